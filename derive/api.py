@@ -1,0 +1,239 @@
+"""The Python API behind the ``forcestab`` command line.
+
+``generate``/``check`` derive every registered model and write/compare ``generated/``.
+``evaluate``, ``stability`` and ``stable_intervals`` run on the generated evaluators
+and ``generated/manifest.json`` alone, so they need no symbolic work at run time.
+"""
+from __future__ import annotations
+
+import difflib
+import math
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from . import criteria, runtime
+from .model import check_value
+
+BACKENDS = ("python", "c", "casadi")
+
+
+def project_root() -> Path:
+    """The checkout holding ``templates/`` and ``generated/`` (FORCESTAB_ROOT overrides)."""
+    return Path(os.environ.get("FORCESTAB_ROOT", Path(__file__).resolve().parent.parent))
+
+
+def render(root: Path | None = None) -> dict[str, str]:
+    """Every file of ``generated/`` as derived now: relative path -> text."""
+    from . import outputs
+    return outputs.render_all(root or project_root())
+
+
+def _current(directory: Path) -> dict[str, str]:
+    if not directory.is_dir():
+        return {}
+    return {p.relative_to(directory).as_posix(): p.read_text(encoding="utf-8")
+            for p in sorted(directory.rglob("*")) if p.is_file()}
+
+
+def generate(root: Path | None = None) -> dict[str, list[str]]:
+    """Re-derive every model and rewrite ``generated/`` atomically: everything is
+    rendered in memory first, written to a sibling folder, and swapped in by rename.
+    Returns the relative paths ``added``, ``changed``, ``removed`` and ``unchanged``."""
+    root = root or project_root()
+    files = render(root)
+    target = root / "generated"
+    old = _current(target)
+    staging = Path(tempfile.mkdtemp(prefix=".generated-", dir=root))
+    try:
+        for rel, text in files.items():
+            path = staging / rel
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(text, encoding="utf-8", newline="\n")
+        backup = root / f"{staging.name}-old"
+        if target.exists():
+            target.rename(backup)
+        staging.rename(target)
+        shutil.rmtree(backup, ignore_errors=True)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+    runtime.clear()
+    return {"added": sorted(set(files) - set(old)),
+            "changed": sorted(p for p in files if p in old and old[p] != files[p]),
+            "removed": sorted(set(old) - set(files)),
+            "unchanged": sorted(p for p in files if old.get(p) == files[p])}
+
+
+def check(root: Path | None = None) -> str:
+    """Unified diff between ``generated/`` and a fresh derivation; empty if current.
+    Writes nothing."""
+    root = root or project_root()
+    files = render(root)
+    old = _current(root / "generated")
+    chunks = []
+    for rel in sorted(set(files) | set(old)):
+        a, b = old.get(rel), files.get(rel)
+        if a != b:
+            chunks.extend(difflib.unified_diff((a or "").splitlines(keepends=True), (b or "").splitlines(keepends=True),
+                                               f"generated/{rel}" if a is not None else "/dev/null",
+                                               f"generated/{rel} (derived)" if b is not None else "/dev/null"))
+    return "".join(chunks)
+
+
+def models() -> list[str]:
+    return sorted(runtime.manifest()["models"])
+
+
+def _model(model: str) -> dict:
+    entries = runtime.manifest()["models"]
+    if model not in entries:
+        raise ValueError(f"unknown model {model!r}; known models: {', '.join(sorted(entries))}")
+    return entries[model]
+
+
+def _function(model: str, function: str) -> dict:
+    functions = _model(model)["functions"]
+    if function not in functions:
+        raise ValueError(f"unknown function {function!r} of model {model}; known: {', '.join(functions)}")
+    return functions[function]
+
+
+def _inputs(model: str, spec: dict, params: dict, extra: tuple[str, ...] = ()) -> dict[str, float]:
+    """Checked input values of a function: unknown, missing and out-of-domain
+    parameters raise ValueError naming them."""
+    names = [i["name"] for i in spec["inputs"]]
+    known = set(_model(model)["parameters"])
+    unknown = sorted(set(params) - known - set(extra))
+    if unknown:
+        raise ValueError(f"unknown parameter {', '.join(unknown)} of model {model}; known: {', '.join(sorted(known))}")
+    unused = sorted(set(params) - set(names) - set(extra))
+    if unused:
+        raise ValueError(f"parameter {', '.join(unused)} is not an input of {spec['name']}; inputs: {', '.join(names)}")
+    missing = [n for n in names if n not in params]
+    if missing:
+        raise ValueError(f"missing parameter {', '.join(missing)}; {spec['name']} needs {', '.join(names)}")
+    values = {i["name"]: check_value(i["name"], params[i["name"]], i["domain"]) for i in spec["inputs"]}
+    for c in spec["constraints"]:
+        if not runtime.holds(c["python"], values):
+            raise ValueError(f"{spec['name']}: requires {c['text']}")
+    return values
+
+
+def evaluate(model: str, function: str, backend: str = "python", sensitivities: bool = False,
+             **params) -> dict[str, float]:
+    """Evaluate a generated function; matrix outputs appear as ``name[i,j]``.
+
+    With ``backend="casadi"`` and ``sensitivities=True`` the derivatives of every
+    output with respect to every input are added as ``d<output>_d<input>`` (by AD).
+    """
+    spec = _function(model, function)
+    if backend not in BACKENDS:
+        raise ValueError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
+    if sensitivities and backend != "casadi":
+        raise ValueError("sensitivities need backend casadi")
+    values = _inputs(model, spec, params)
+    result = runtime.call(model, spec, backend, values)
+    if sensitivities:
+        result.update(runtime.sensitivities(model, spec, values))
+    return result
+
+
+def _methods(model: str) -> dict:
+    return _model(model)["stability"]
+
+
+def _method(model: str, method: str) -> dict:
+    methods = _methods(model)
+    if method not in methods:
+        raise ValueError(f"unknown method {method!r} for model {model}; known: {', '.join(methods)}")
+    return methods[method]
+
+
+def _roots(model: str, method: dict, values: dict) -> tuple[np.ndarray, dict]:
+    spec = _function(model, method["function"])
+    out = runtime.call(model, spec, "python", values, flatten=False)
+    if method["kind"] == "hurwitz":
+        coeffs = [out[o["name"]] for o in spec["outputs"]]
+        stable, decided = criteria.lienard_chipart(coeffs)
+        while coeffs and coeffs[0] == 0.0:
+            coeffs = coeffs[1:]
+        return np.roots(coeffs), {"stable": stable, "coefficients": coeffs, "conditions": decided}
+    matrix = np.array(out[spec["outputs"][0]["name"]], dtype=float)
+    roots = np.linalg.eigvals(matrix)
+    return roots, {"stable": bool(roots.real.max() < 0)}
+
+
+def stability(model: str, method: str = "lag", **params) -> dict:
+    """Stability verdict of ``model`` at one parameter point.
+
+    Returns ``stable``, ``abscissa`` (largest real part of the characteristic roots
+    that decide; structural roots at the origin excluded), the ``roots`` as [re, im]
+    sorted by decreasing real part and, for Hurwitz methods, the coefficients and the
+    Liénard–Chipart ``conditions`` that decided.
+    """
+    m = _method(model, method)
+    values = _inputs(model, _function(model, m["function"]), params)
+    roots, result = _roots(model, m, values)
+    order = sorted(roots, key=lambda z: (-z.real, -z.imag))
+    return {"model": model, "method": method, "stable": bool(result.pop("stable")),
+            "abscissa": float(max(r.real for r in roots)),
+            "roots": [[float(z.real), float(z.imag)] for z in order],
+            "excluded_roots_at_origin": m["excluded_roots"], **result}
+
+
+def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str = "lag", samples: int = 2001,
+                     **params) -> list[tuple[float, float]]:
+    """Maximal sub-intervals of [lo, hi] of the parameter ``gain`` in which the model
+    is stable, edges located by bisection to 1e-9 relative. The verdict is sampled at
+    ``samples`` equidistant points first: an interval shorter than (hi − lo)/samples
+    can be missed."""
+    m = _method(model, method)
+    spec = _function(model, m["function"])
+    names = [i["name"] for i in spec["inputs"]]
+    if gain not in names:
+        raise ValueError(f"unknown gain {gain!r} for method {method}; parameters: {', '.join(names)}")
+    if gain in params:
+        raise ValueError(f"parameter {gain} is the gain: give it as the range, not as a value")
+    domain = next(i["domain"] for i in spec["inputs"] if i["name"] == gain)
+    lo = check_value(gain, lo, domain)
+    hi = check_value(gain, hi, domain)
+    if not lo < hi:
+        raise ValueError(f"range of {gain}: need lo < hi, got {lo}:{hi}")
+    if samples < 2:
+        raise ValueError("samples must be at least 2")
+    fixed = _inputs(model, spec, {**params, gain: lo})
+
+    def stable(g: float) -> bool:
+        return _roots(model, m, {**fixed, gain: g})[1]["stable"]
+
+    grid = np.linspace(lo, hi, samples)
+    verdicts = [stable(float(g)) for g in grid]
+    edges = []
+    for a, b, va, vb in zip(grid[:-1], grid[1:], verdicts[:-1], verdicts[1:]):
+        if va != vb:
+            a, b = float(a), float(b)
+            while b - a > 1e-9 * max(abs(a), abs(b), 1e-300) * 0.5:
+                mid = 0.5 * (a + b)
+                if stable(mid) == va:
+                    a = mid
+                else:
+                    b = mid
+            edges.append(0.5 * (a + b))
+    intervals, start = [], lo if verdicts[0] else None
+    for e in edges:
+        if start is None:
+            start = e
+        else:
+            intervals.append((start, e))
+            start = None
+    if start is not None:
+        intervals.append((start, hi))
+    return [(float(a), float(b)) for a, b in intervals if math.isfinite(a)]
+
+
+def describe(model: str) -> dict:
+    """The manifest entry of a model (parameters, functions, stability methods)."""
+    return _model(model)

@@ -1,0 +1,104 @@
+"""Characteristic matrices and (quasi-)polynomials of linear equations with delays,
+their non-dimensional form, and the removal of structural zero roots. Knows no model."""
+from __future__ import annotations
+
+import sympy as sp
+
+from .mechanics import TIME, apply_signals
+
+LAMBDA = sp.Symbol("lambda")
+
+
+def characteristic_matrix(equations, unknowns, lam=LAMBDA, t=TIME) -> sp.Matrix:
+    """Matrix K(λ) of the linear homogeneous ``equations`` in the signals ``unknowns``
+    under the exponential ansatz q_j(t) = Q_j e^{λt}; a delayed signal q(t − T)
+    contributes e^{−λT}."""
+    amplitudes = [sp.Dummy(f"Q{j}") for j in range(len(unknowns))]
+    ansatz = {q: a * sp.exp(lam * t) for q, a in zip(unknowns, amplitudes)}
+    rows = []
+    for eq in equations:
+        e = sp.expand(sp.powsimp(sp.expand(apply_signals(eq, ansatz, t) * sp.exp(-lam * t))))
+        e = sp.expand(sp.powsimp(e))
+        row = [e.coeff(a) for a in amplitudes]
+        rest = sp.simplify(e - sum(c * a for c, a in zip(row, amplitudes)))
+        if rest != 0 or any(r.has(t) for r in row):
+            raise ValueError(f"equation is not linear homogeneous time-invariant: {eq}")
+        rows.append([sp.expand(sp.powsimp(c)) for c in row])
+    return sp.Matrix(rows)
+
+
+def nondimensional_matrix(matrix, time_scale, unknown_scales, groups, eliminate, lam=LAMBDA):
+    """Non-dimensional form of a characteristic matrix.
+
+    With the dimensionless time t̄ = time_scale · t and q_j = unknown_scales[j] · q̄_j,
+    λ = time_scale · λ̄; each row is divided by the constant part of its diagonal entry
+    so that the own signal of every equation enters with coefficient 1. ``groups``
+    maps each dimensionless symbol to its definition and ``eliminate`` names the
+    dimensional symbol each group replaces; every dimensional symbol must
+    disappear, or ValueError is raised.
+    """
+    n = matrix.shape[0]
+    scaled = sp.Matrix(n, n, lambda i, j: matrix[i, j].subs(lam, time_scale * lam) * unknown_scales[j])
+    rows = []
+    for i in range(n):
+        pivot = scaled[i, i].subs(lam, 0)
+        pivot = pivot.subs({e: 1 for e in pivot.atoms(sp.exp)})
+        if pivot == 0:
+            raise ValueError(f"row {i}: diagonal entry has no constant part to normalize by")
+        rows.append([scaled[i, j] / pivot for j in range(n)])
+    scaled = sp.Matrix(rows)
+    elimination = solve_groups(groups, eliminate)
+    dimensional = set().union(*(d.free_symbols for d in groups.values()))
+    result = scaled.applyfunc(lambda e: sp.expand(sp.powsimp(sp.simplify(e.subs(elimination)), force=True)))
+    left = result.free_symbols & dimensional
+    if left:
+        raise ValueError(f"dimensionless groups do not close: {sorted(map(str, left))} remain")
+    return result
+
+
+def solve_groups(groups: dict, eliminate: dict) -> dict:
+    """Invert the definitions of dimensionless groups: solve each definition for the
+    dimensional symbol ``eliminate[group]``; return dimensional symbol -> expression
+    in the groups and the remaining symbols."""
+    elimination = {}
+    for g, definition in groups.items():
+        s = eliminate[g]
+        sol = sp.solve(sp.Eq(g, definition.subs(elimination)), s, dict=True)
+        if len(sol) != 1:
+            raise ValueError(f"the definition of {g} does not determine {s} uniquely")
+        value = sol[0][s]
+        elimination = {k: v.subs(s, value) for k, v in elimination.items()}
+        elimination[s] = value
+    return elimination
+
+
+def delays_in(expr, lam=LAMBDA) -> list:
+    """Delays τ with a factor e^{−λτ} in ``expr``, sorted."""
+    found = set()
+    for e in sp.sympify(expr).atoms(sp.exp):
+        tau = sp.cancel(-e.args[0] / lam)
+        if not tau.has(lam):
+            found.add(tau)
+    return sorted(found, key=sp.default_sort_key)
+
+
+def replace_delays(expr, approximant, lam=LAMBDA):
+    """Replace every e^{−λτ} by ``approximant(λτ)`` (a rational function)."""
+    expr = sp.sympify(expr)
+    return expr.subs({sp.exp(-lam * tau): approximant(lam * tau) for tau in delays_in(expr, lam)})
+
+
+def characteristic_polynomial(expr, lam=LAMBDA):
+    """Numerator of a rational function of λ as a polynomial, and the number of
+    structural roots at λ = 0 (roots for every parameter value) factored out.
+
+    Returns ``(polynomial, zero_roots, multiplier)`` with expr · multiplier = λ^zero_roots · polynomial.
+    """
+    num, den = sp.fraction(sp.cancel(sp.together(expr)))
+    poly = sp.Poly(sp.expand(num), lam)
+    coeffs = poly.all_coeffs()
+    zeros = 0
+    while coeffs and sp.expand(coeffs[-1]) == 0:
+        coeffs.pop()
+        zeros += 1
+    return sp.Poly(coeffs, lam), zeros, den

@@ -1,0 +1,124 @@
+"""The ``forcestab`` command: a thin shell over :mod:`derive.api`."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from . import api
+
+
+def _params(pairs: list[str]) -> dict[str, str]:
+    params = {}
+    for pair in pairs:
+        name, sep, value = pair.partition("=")
+        if not sep or not name:
+            raise ValueError(f"expected name=value, got {pair!r}")
+        if name in params:
+            raise ValueError(f"parameter {name} given twice")
+        params[name] = value
+    return params
+
+
+def _range(text: str) -> tuple[str, str]:
+    lo, sep, hi = text.partition(":")
+    if not sep:
+        raise ValueError(f"--range must be LO:HI, got {text!r}")
+    return lo, hi
+
+
+def _show(data, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps(data, indent=2))
+    elif isinstance(data, dict):
+        for key, value in data.items():
+            print(f"{key} = {value}")
+    else:
+        for item in data:
+            print(item)
+
+
+class _Parser(argparse.ArgumentParser):
+    """Usage errors as one line and exit code 2."""
+
+    def error(self, message):
+        self.exit(2, f"forcestab: {message}\n")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="forcestab", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    sub.add_parser("generate", help="derive every model and rewrite generated/")
+    sub.add_parser("check", help="exit 1 with a diff if generated/ is not current")
+    sub.add_parser("models", help="list models, their functions and stability methods")
+    ev = sub.add_parser("eval", help="evaluate a generated function")
+    ev.add_argument("model")
+    ev.add_argument("function")
+    ev.add_argument("params", nargs="*", metavar="name=value")
+    ev.add_argument("--backend", default="python", help="python, c or casadi")
+    ev.add_argument("--sensitivities", action="store_true", help="add derivatives (casadi backend)")
+    ev.add_argument("--json", action="store_true")
+    st = sub.add_parser("stability", help="stability verdict at one parameter point")
+    st.add_argument("model")
+    st.add_argument("params", nargs="*", metavar="name=value")
+    st.add_argument("--method", default="lag")
+    st.add_argument("--json", action="store_true")
+    it = sub.add_parser("intervals", help="stable intervals of one gain")
+    it.add_argument("model")
+    it.add_argument("gain")
+    it.add_argument("params", nargs="*", metavar="name=value")
+    it.add_argument("--range", required=True, metavar="LO:HI")
+    it.add_argument("--method", default="lag")
+    it.add_argument("--json", action="store_true")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = _parser()
+    args, rest = parser.parse_known_args(argv)
+    if rest and (not hasattr(args, "params") or any("=" not in r or r.startswith("-") for r in rest)):
+        parser.error(f"unrecognized arguments: {' '.join(rest)}")
+    if rest:
+        args.params += rest
+    try:
+        if args.command == "generate":
+            changes = api.generate()
+            for kind in ("added", "changed", "removed"):
+                for path in changes[kind]:
+                    print(f"{kind}: generated/{path}")
+            print(f"{len(changes['unchanged'])} file(s) unchanged")
+        elif args.command == "check":
+            diff = api.check()
+            if diff:
+                sys.stdout.write(diff)
+                print("generated/ is stale: run `forcestab generate`", file=sys.stderr)
+                return 1
+            print("generated/ is current")
+        elif args.command == "models":
+            for name in api.models():
+                entry = api.describe(name)
+                print(f"{name}: {entry['title']}")
+                for fn in entry["functions"].values():
+                    print(f"  {fn['name']}({', '.join(i['name'] for i in fn['inputs'])}) -> "
+                          f"{', '.join(o['name'] for o in fn['outputs'])}   eq. {fn['equation']}")
+                print(f"  stability methods: {', '.join(entry['stability'])}")
+        elif args.command == "eval":
+            _show(api.evaluate(args.model, args.function, backend=args.backend, sensitivities=args.sensitivities,
+                               **_params(args.params)), args.json)
+        elif args.command == "stability":
+            _show(api.stability(args.model, method=args.method, **_params(args.params)), args.json)
+        elif args.command == "intervals":
+            lo, hi = _range(args.range)
+            found = api.stable_intervals(args.model, args.gain, lo, hi, method=args.method, **_params(args.params))
+            if args.json:
+                print(json.dumps([list(i) for i in found]))
+            else:
+                _show([f"[{a!r}, {b!r}]" for a, b in found] or ["no stable interval"], False)
+    except ValueError as error:
+        print(f"forcestab: {error}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

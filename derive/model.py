@@ -1,0 +1,185 @@
+"""Declarations shared by every model: parameters, domains, generated functions,
+formulas for the report and printed formulas for the errata.
+
+A model module under :mod:`derive.models` exposes ``MODEL`` (a :class:`ModelSpec`)
+and ``derive() -> Derivation``; nothing in the generic machinery knows a model.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+DOMAINS = {
+    "positive": ("> 0", lambda x: x > 0),
+    "nonnegative": (">= 0", lambda x: x >= 0),
+    "real": ("finite", lambda x: True),
+}
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """A model parameter, named after the paper's symbol in ASCII."""
+
+    name: str
+    description: str
+    unit: str = "1"
+    domain: str = "positive"
+
+    def __post_init__(self):
+        if self.domain not in DOMAINS:
+            raise ValueError(f"domain of {self.name} must be one of {sorted(DOMAINS)}")
+
+    @property
+    def symbol(self) -> sp.Symbol:
+        return parameter_symbol(self.name, self.domain)
+
+
+def parameter_symbol(name: str, domain: str = "positive") -> sp.Symbol:
+    """The SymPy symbol of a parameter, with the assumptions its domain gives."""
+    assumptions = {"positive": {"positive": True}, "nonnegative": {"nonnegative": True}}
+    return sp.Symbol(name, real=True, **assumptions.get(domain, {}))
+
+
+def domain_text(name: str, domain: str) -> str:
+    """Human-readable domain, e.g. ``alpha > 0`` or ``beta >= 0``."""
+    rel = DOMAINS[domain][0]
+    return f"{name} finite" if rel == "finite" else f"{name} {rel}"
+
+
+def check_value(name: str, value, domain: str) -> float:
+    """Return ``value`` as a float or raise ValueError naming the parameter."""
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"parameter {name}: {value!r} is not a number") from None
+    if not math.isfinite(x) or not DOMAINS[domain][1](x):
+        raise ValueError(f"parameter {name} = {value!r} is outside its domain: {domain_text(name, domain)}")
+    return x
+
+
+@dataclass(frozen=True)
+class Output:
+    """One output of a generated function: a scalar expression or a matrix."""
+
+    name: str
+    expr: object
+    description: str
+    unit: str = "1"
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(self.expr.shape) if isinstance(self.expr, sp.MatrixBase) else ()
+
+
+@dataclass(frozen=True)
+class Constraint:
+    """A relation between inputs that the domain requires, e.g. ``Mp > Mn``."""
+
+    relation: sp.Basic
+    text: str
+
+
+@dataclass(frozen=True)
+class Function:
+    """A function emitted in every backend (C, Python, CasADi)."""
+
+    name: str
+    inputs: tuple[str, ...]
+    outputs: tuple[Output, ...]
+    equation: str
+    description: str
+    domains: dict = field(default_factory=dict)
+    constraints: tuple[Constraint, ...] = ()
+
+
+@dataclass(frozen=True)
+class Formula:
+    """A derived formula shown in REPORT.md with the paper's equation number."""
+
+    key: str
+    equation: str
+    title: str
+    expr: object
+
+
+@dataclass(frozen=True)
+class Printed:
+    """A formula or value as printed in the paper: data to compare against.
+
+    ``text`` is SymPy syntax in the paper's notation (``lam`` for lambda); ``derived`` is the key of
+    the :class:`Formula` it is compared with. For values, ``digits`` is the
+    number of significant digits printed.
+    """
+
+    key: str
+    equation: str
+    quantity: str
+    text: str
+    derived: str
+    digits: int | None = None
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Certificate:
+    """A symbolic fact proven during the derivation (e.g. a minor is positive)."""
+
+    equation: str
+    claim: str
+    holds: bool
+    evidence: str
+
+
+@dataclass(frozen=True)
+class StabilityMethod:
+    """How ``stability`` decides for one method, in terms of generated functions.
+
+    kind ``hurwitz``: ``function`` returns polynomial coefficients a0 (leading) .. an;
+    kind ``eigenvalues``: ``function`` returns a state matrix ``A``.
+    """
+
+    name: str
+    kind: str
+    function: str
+    description: str
+    excluded_roots: int = 0
+
+
+@dataclass(frozen=True)
+class ModelSpec:
+    """What a model is, cheap to import: name, paper, parameters."""
+
+    name: str
+    paper: str
+    title: str
+    parameters: tuple[Parameter, ...]
+
+    def parameter(self, name: str) -> Parameter:
+        for p in self.parameters:
+            if p.name == name:
+                return p
+        raise KeyError(name)
+
+    def symbols(self, *names: str) -> tuple[sp.Symbol, ...]:
+        return tuple(self.parameter(n).symbol for n in names)
+
+
+@dataclass
+class Derivation:
+    """Everything derived for one model."""
+
+    spec: ModelSpec
+    formulas: list[Formula]
+    functions: list[Function]
+    printed: list[Printed]
+    certificates: list[Certificate]
+    stability: list[StabilityMethod]
+    notation: dict = field(default_factory=dict)
+
+    def formula(self, key: str) -> Formula:
+        for f in self.formulas:
+            if f.key == key:
+                return f
+        raise KeyError(key)

@@ -1,0 +1,153 @@
+"""Loading the generated evaluators: the manifest, the standalone Python modules,
+the CasADi modules and the C sources (compiled once per content into a cache
+folder and called through ctypes)."""
+from __future__ import annotations
+
+import ctypes
+import functools
+import hashlib
+import importlib.util
+import json
+import os
+import subprocess
+import tempfile
+from pathlib import Path
+
+
+def _generated() -> Path:
+    from .api import project_root
+    return project_root() / "generated"
+
+
+@functools.lru_cache(maxsize=None)
+def manifest() -> dict:
+    path = _generated() / "manifest.json"
+    if not path.is_file():
+        raise ValueError(f"{path} is missing: run `forcestab generate`")
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+@functools.lru_cache(maxsize=None)
+def _module(backend: str, model: str):
+    path = _generated() / backend / f"{model}.py"
+    spec = importlib.util.spec_from_file_location(f"forcestab_generated_{backend}_{model}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@functools.lru_cache(maxsize=None)
+def _casadi_functions(model: str) -> dict:
+    return _module("casadi", model).functions()
+
+
+def compile_c(model: str) -> Path:
+    """Shared library built from ``generated/c/<model>.c`` with $CC (default cc),
+    cached by the content of the source and header."""
+    source = _generated() / "c" / f"{model}.c"
+    header = source.with_suffix(".h")
+    digest = hashlib.sha256(source.read_bytes() + header.read_bytes()).hexdigest()[:16]
+    folder = Path(tempfile.gettempdir()) / f"forcestab-{digest}"
+    library = folder / f"lib{model}.so"
+    if not library.is_file():
+        folder.mkdir(parents=True, exist_ok=True)
+        partial = folder / f".lib{model}.{os.getpid()}.so"
+        command = [os.environ.get("CC", "cc"), "-std=c99", "-O2", "-shared", "-fPIC", str(source), "-o", str(partial),
+                   "-lm"]
+        done = subprocess.run(command, capture_output=True, text=True)
+        if done.returncode != 0:
+            raise RuntimeError(f"compiling {source} failed:\n{done.stderr}")
+        partial.replace(library)
+    return library
+
+
+@functools.lru_cache(maxsize=None)
+def _library(model: str):
+    return ctypes.CDLL(str(compile_c(model)))
+
+
+def holds(code: str, values: dict) -> bool:
+    """Evaluate a requirement written by the Python printer (a comparison of inputs)."""
+    return bool(eval(code, {"__builtins__": {}}, dict(values)))  # noqa: S307 - our own manifest
+
+
+def _flatten(spec: dict, out: dict) -> dict[str, float]:
+    result = {}
+    for o in spec["outputs"]:
+        value = out[o["name"]]
+        if o["shape"]:
+            for i, row in enumerate(value):
+                for j, x in enumerate(row):
+                    result[f"{o['name']}[{i},{j}]"] = float(x)
+        else:
+            result[o["name"]] = float(value)
+    return result
+
+
+def _c_call(model: str, spec: dict, values: dict) -> dict:
+    fn = getattr(_library(model), spec["backends"]["c"])
+    n = len(spec["inputs"])
+    buffers = [(ctypes.c_double * max(1, _size(o)))() for o in spec["outputs"]]
+    fn.restype = ctypes.c_int
+    fn.argtypes = [ctypes.c_double] * n + [ctypes.POINTER(ctypes.c_double)] * len(buffers)
+    status = fn(*[values[i["name"]] for i in spec["inputs"]], *buffers)
+    if status != 0:
+        if 1 <= status <= n:
+            raise ValueError(f"parameter {spec['inputs'][status - 1]['name']} is outside its domain (C status {status})")
+        if n < status <= n + len(spec["constraints"]):
+            raise ValueError(f"{spec['name']}: requires {spec['constraints'][status - n - 1]['text']}")
+        raise RuntimeError(f"C function {spec['backends']['c']} returned status {status}")
+    out = {}
+    for o, buf in zip(spec["outputs"], buffers):
+        if o["shape"]:
+            rows, cols = o["shape"]
+            out[o["name"]] = [[buf[r * cols + c] for c in range(cols)] for r in range(rows)]
+        else:
+            out[o["name"]] = buf[0]
+    return out
+
+
+def _size(output: dict) -> int:
+    size = 1
+    for s in output["shape"]:
+        size *= s
+    return size
+
+
+def _casadi_call(model: str, spec: dict, values: dict) -> dict:
+    fn = _casadi_functions(model)[spec["name"]]
+    res = fn(**{i["name"]: values[i["name"]] for i in spec["inputs"]})
+    return {o["name"]: (res[o["name"]].full().tolist() if o["shape"] else float(res[o["name"]]))
+            for o in spec["outputs"]}
+
+
+def call(model: str, spec: dict, backend: str, values: dict, flatten: bool = True) -> dict:
+    """Outputs of one generated function in one backend."""
+    if backend == "python":
+        out = getattr(_module("python", model), spec["name"])(**values)
+    elif backend == "c":
+        out = _c_call(model, spec, values)
+    else:
+        out = _casadi_call(model, spec, values)
+    return _flatten(spec, out) if flatten else out
+
+
+def sensitivities(model: str, spec: dict, values: dict) -> dict[str, float]:
+    """d<output>_d<input> for every scalar output and input, by CasADi's AD."""
+    fn = _module("casadi", model).sensitivities(spec["name"])
+    res = fn(**{i["name"]: values[i["name"]] for i in spec["inputs"]})
+    result = {}
+    for name in fn.name_out():
+        value = res[name].full()
+        if value.size == 1:
+            result[name] = float(value.item())
+        else:
+            for idx, x in enumerate(value.ravel()):
+                result[f"{name}[{idx}]"] = float(x)
+    return result
+
+
+def clear() -> None:
+    """Forget loaded manifests and modules (after ``generate``)."""
+    for cached in (manifest, _module, _casadi_functions, _library):
+        cached.cache_clear()
