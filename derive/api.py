@@ -71,8 +71,12 @@ def check(root: Path | None = None) -> str:
     """Unified diff between ``generated/`` and a fresh derivation; empty if current.
     Writes nothing."""
     root = root or project_root()
-    files = render(root)
-    old = _current(root / "generated")
+    return stale(render(root), root / "generated")
+
+
+def stale(files: dict[str, str], directory: Path) -> str:
+    """Unified diff from the files in ``directory`` to ``files``; empty if equal."""
+    old = _current(directory)
     chunks = []
     for rel in sorted(set(files) | set(old)):
         a, b = old.get(rel), files.get(rel)
