@@ -50,6 +50,7 @@ TABLE = {"m1": "1", "M2": "0.5", "Mp": "0.0147", "Mn": "0.0049", "phi_n": "628",
          "JG": "1.14e-6", "r": "5.7e-2", "j": "350"}
 
 PRINTED = (
+    Printed("F0", "(10)", "resistance force F0 in the stationary mode (F = Fp = -F0)", "-Fp", "F0"),
     Printed("velocity", "(10)", "stationary velocity x1' = x2'", "Fp/d2", "velocity"),
     Printed("deviation", "(13)", "characteristic matrix of the deviation equations",
             "Matrix([[M1*lam**2 + (d2 + b)*lam + k, -b*lam - k, -d1],"
@@ -188,9 +189,10 @@ def derive() -> Derivation:
 
     formulas = [
         Formula("eom", "(9)", "Equations of motion from Lagrange's equations (1)", sp.Matrix(eom)),
+        Formula("F0", "(10)", "Resistance force for which F = Fp is stationary", motion[F0]),
         Formula("velocity", "(10)", "Stationary velocity", motion[v]),
-        Formula("stationary", "(10)", "Stationary mode: F0, voltage and sensor offset x2 - x1",
-                sp.Matrix([motion[F0], motion[u0], motion[s]])),
+        Formula("stationary", "(10)", "Stationary voltage and sensor offset x2 - x1",
+                sp.Matrix([motion[u0], motion[s]])),
         Formula("deviation", "(13)", "Characteristic matrix of the deviation equations (13)", k_dim),
         Formula("groups", "(15)", "Dimensionless groups from the scaling (14)",
                 [sp.Eq(g, d) for g, d in groups.items()]),

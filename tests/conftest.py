@@ -1,0 +1,18 @@
+import json
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="session")
+def manifest():
+    return json.loads((ROOT / "generated" / "manifest.json").read_text(encoding="utf-8"))
+
+
+@pytest.fixture(scope="session")
+def rendered():
+    """generated/ as derived now (derived once per session)."""
+    from derive import api
+    return api.render(ROOT)
