@@ -145,12 +145,8 @@ def evaluate(model: str, function: str, backend: str = "python", sensitivities: 
     return result
 
 
-def _methods(model: str) -> dict:
-    return _model(model)["stability"]
-
-
 def _method(model: str, method: str) -> dict:
-    methods = _methods(model)
+    methods = _model(model)["stability"]
     if method not in methods:
         raise ValueError(f"unknown method {method!r} for model {model}; known: {', '.join(methods)}")
     return methods[method]

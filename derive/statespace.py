@@ -88,8 +88,10 @@ def lag_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Reali
 
 def remove_structural_zeros(real: Realization) -> tuple[Realization, int]:
     """Quotient out the kernel of A that exists for every parameter value (a cyclic
-    coordinate): with A v = 0, y = L x where L v = 0 gives y' = L A Lᵀ... exactly,
-    L = E − (E v / v_p) e_pᵀ and A_red = L A Eᵀ; eig(A_red) = eig(A) without the zero."""
+    coordinate). With A v = 0 and v_p ≠ 0, the coordinates y = L x with
+    L = E − (E v / v_p) e_pᵀ (E: the identity without row p) satisfy y' = A_red y,
+    A_red = L A Eᵀ, and eig(A_red) = eig(A) without one zero. Returns the reduced
+    realization and the number of zeros removed."""
     a, names = real.matrix, list(real.states)
     removed = 0
     while True:
