@@ -33,10 +33,11 @@ def render(root: Path | None = None) -> dict[str, str]:
 
 
 def _current(directory: Path) -> dict[str, str]:
+    """The files under ``directory`` (bytecode caches left by an import excepted)."""
     if not directory.is_dir():
         return {}
     return {p.relative_to(directory).as_posix(): p.read_text(encoding="utf-8")
-            for p in sorted(directory.rglob("*")) if p.is_file()}
+            for p in sorted(directory.rglob("*")) if p.is_file() and "__pycache__" not in p.parts}
 
 
 def generate(root: Path | None = None) -> dict[str, list[str]]:

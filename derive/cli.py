@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 
 from . import api
@@ -27,9 +28,20 @@ def _range(text: str) -> tuple[str, str]:
     return lo, hi
 
 
+def _strict(data):
+    """JSON-safe copy: non-finite floats become the strings "inf", "-inf", "nan"."""
+    if isinstance(data, float) and not math.isfinite(data):
+        return str(data)
+    if isinstance(data, dict):
+        return {k: _strict(v) for k, v in data.items()}
+    if isinstance(data, (list, tuple)):
+        return [_strict(v) for v in data]
+    return data
+
+
 def _show(data, as_json: bool) -> None:
     if as_json:
-        print(json.dumps(data, indent=2))
+        print(json.dumps(_strict(data), indent=2, allow_nan=False))
     elif isinstance(data, dict):
         for key, value in data.items():
             print(f"{key} = {value}")
@@ -50,7 +62,8 @@ def _parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     sub.add_parser("generate", help="derive every model and rewrite generated/")
     sub.add_parser("check", help="exit 1 with a diff if generated/ is not current")
-    sub.add_parser("models", help="list models, their functions and stability methods")
+    md = sub.add_parser("models", help="list models, their functions and stability methods")
+    md.add_argument("--json", action="store_true", help="the manifest entries of every model")
     ev = sub.add_parser("eval", help="evaluate a generated function")
     ev.add_argument("model")
     ev.add_argument("function")
@@ -94,6 +107,8 @@ def main(argv: list[str] | None = None) -> int:
                 print("generated/ is stale: run `forcestab generate`", file=sys.stderr)
                 return 1
             print("generated/ is current")
+        elif args.command == "models" and args.json:
+            _show({name: api.describe(name) for name in api.models()}, True)
         elif args.command == "models":
             for name in api.models():
                 entry = api.describe(name)
@@ -111,7 +126,7 @@ def main(argv: list[str] | None = None) -> int:
             lo, hi = _range(args.range)
             found = api.stable_intervals(args.model, args.gain, lo, hi, method=args.method, **_params(args.params))
             if args.json:
-                print(json.dumps([list(i) for i in found]))
+                print(json.dumps(_strict(found), allow_nan=False))
             else:
                 _show([f"[{a!r}, {b!r}]" for a, b in found] or ["no stable interval"], False)
     except ValueError as error:

@@ -6,11 +6,11 @@ from __future__ import annotations
 import ctypes
 import functools
 import hashlib
-import importlib.util
 import json
 import os
 import subprocess
 import tempfile
+import types
 from pathlib import Path
 
 
@@ -29,10 +29,12 @@ def manifest() -> dict:
 
 @functools.lru_cache(maxsize=None)
 def _module(backend: str, model: str):
+    """The generated module, executed from its source so that no bytecode is
+    written into generated/."""
     path = _generated() / backend / f"{model}.py"
-    spec = importlib.util.spec_from_file_location(f"forcestab_generated_{backend}_{model}", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = types.ModuleType(f"forcestab_generated_{backend}_{model}")
+    module.__file__ = str(path)
+    exec(compile(path.read_text(encoding="utf-8"), str(path), "exec"), module.__dict__)  # noqa: S102
     return module
 
 
