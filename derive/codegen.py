@@ -16,6 +16,17 @@ from .model import Derivation, Function, domain_text
 TEMP_PREFIX = "w"
 
 
+def _nested_choice(printer, expr: sp.Piecewise, pattern: str) -> str:
+    """A Piecewise as nested choices ``pattern.format(c=condition, a=value, b=otherwise)``."""
+    *cases, (last, cond) = expr.args
+    if cond != sp.true:
+        raise ValueError("Piecewise needs a final True branch")
+    code = printer._print(last)
+    for value, condition in reversed(cases):
+        code = pattern.format(c=printer._print(condition), a=printer._print(value), b=code)
+    return code
+
+
 class CPrinter(C99CodePrinter):
     """C99 with small integer powers as products and exact rationals as double quotients."""
 
@@ -39,13 +50,7 @@ class CPrinter(C99CodePrinter):
         return "INFINITY"
 
     def _print_Piecewise(self, expr):
-        *cases, (last, cond) = expr.args
-        if cond != sp.true:
-            raise ValueError("Piecewise needs a final True branch")
-        code = self._print(last)
-        for value, condition in reversed(cases):
-            code = f"(({self._print(condition)}) ? ({self._print(value)}) : ({code}))"
-        return code
+        return _nested_choice(self, expr, "(({c}) ? ({a}) : ({b}))")
 
 
 class PyPrinter(PythonCodePrinter):
@@ -76,13 +81,7 @@ class CasadiPrinter(PythonCodePrinter):
         return "ca.inf"
 
     def _print_Piecewise(self, expr):
-        *cases, (last, cond) = expr.args
-        if cond != sp.true:
-            raise ValueError("Piecewise needs a final True branch")
-        code = self._print(last)
-        for value, condition in reversed(cases):
-            code = f"ca.if_else({self._print(condition)}, {self._print(value)}, {code})"
-        return code
+        return _nested_choice(self, expr, "ca.if_else({c}, {a}, {b})")
 
     def _print_And(self, expr):
         code = self._print(expr.args[0])

@@ -92,3 +92,14 @@ def test_generate_reports_and_repairs_a_stale_file(tmp_path):
     changes = api.generate(root)
     assert changes["changed"] == ["REPORT.md"] and changes["removed"] == ["stray.txt"]
     assert snapshot(root / "generated") == snapshot(GENERATED)
+
+
+def test_forcestab_check_exits_1_with_a_diff_after_an_edit(tmp_path):
+    root = project_copy(tmp_path)
+    header = root / "generated" / "c" / "drill.h"
+    header.write_text(header.read_text(encoding="utf-8").replace("FORCESTAB_OK 0", "FORCESTAB_OK 1"), encoding="utf-8")
+    env = {"PATH": "/usr/bin:/bin", "FORCESTAB_ROOT": str(root)}
+    done = subprocess.run([sys.executable, "-m", "derive.cli", "check"], capture_output=True, text=True, env=env)
+    assert done.returncode == 1
+    assert "-#define FORCESTAB_OK 1" in done.stdout and "+#define FORCESTAB_OK 0" in done.stdout
+    assert header.read_text(encoding="utf-8").count("FORCESTAB_OK 1") == 1
