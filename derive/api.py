@@ -7,7 +7,6 @@ and ``generated/manifest.json`` alone, so they need no symbolic work at run time
 from __future__ import annotations
 
 import difflib
-import math
 import os
 import shutil
 import tempfile
@@ -106,15 +105,15 @@ def _function(model: str, function: str) -> dict:
     return functions[function]
 
 
-def _inputs(model: str, spec: dict, params: dict, extra: tuple[str, ...] = ()) -> dict[str, float]:
+def _inputs(model: str, spec: dict, params: dict) -> dict[str, float]:
     """Checked input values of a function: unknown, missing and out-of-domain
     parameters raise ValueError naming them."""
     names = [i["name"] for i in spec["inputs"]]
     known = set(_model(model)["parameters"])
-    unknown = sorted(set(params) - known - set(extra))
+    unknown = sorted(set(params) - known)
     if unknown:
         raise ValueError(f"unknown parameter {', '.join(unknown)} of model {model}; known: {', '.join(sorted(known))}")
-    unused = sorted(set(params) - set(names) - set(extra))
+    unused = sorted(set(params) - set(names))
     if unused:
         raise ValueError(f"parameter {', '.join(unused)} is not an input of {spec['name']}; inputs: {', '.join(names)}")
     missing = [n for n in names if n not in params]
@@ -157,10 +156,8 @@ def _roots(model: str, method: dict, values: dict) -> tuple[np.ndarray, dict]:
     spec = _function(model, method["function"])
     out = runtime.call(model, spec, "python", values, flatten=False)
     if method["kind"] == "hurwitz":
-        coeffs = [out[o["name"]] for o in spec["outputs"]]
+        coeffs = criteria.trimmed([out[o["name"]] for o in spec["outputs"]])
         stable, decided = criteria.lienard_chipart(coeffs)
-        while coeffs and coeffs[0] == 0.0:
-            coeffs = coeffs[1:]
         return np.roots(coeffs), {"stable": stable, "coefficients": coeffs, "conditions": decided}
     matrix = np.array(out[spec["outputs"][0]["name"]], dtype=float)
     roots = np.linalg.eigvals(matrix)
@@ -232,7 +229,7 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str = 
             start = None
     if start is not None:
         intervals.append((start, hi))
-    return [(float(a), float(b)) for a, b in intervals if math.isfinite(a)]
+    return [(float(a), float(b)) for a, b in intervals]
 
 
 def describe(model: str) -> dict:

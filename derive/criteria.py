@@ -37,15 +37,21 @@ def lienard_chipart_minors(degree: int) -> list[int]:
     return list(range(degree - 1, 0, -2))
 
 
+def trimmed(coeffs) -> list[float]:
+    """Numeric coefficients [a0, …, an] as floats without leading zeros (a lower degree)."""
+    coeffs = [float(c) for c in coeffs]
+    while coeffs and coeffs[0] == 0.0:
+        coeffs.pop(0)
+    return coeffs
+
+
 def lienard_chipart(coeffs) -> tuple[bool, dict]:
     """Liénard–Chipart test of a numeric polynomial [a0, …, an], leading zeros dropped.
 
     Stable (all roots in the open left half-plane) iff every a_i > 0 and
     Δ_{n−1}, Δ_{n−3}, … > 0. Returns the verdict and the quantities that decided it.
     """
-    coeffs = [float(c) for c in coeffs]
-    while coeffs and coeffs[0] == 0.0:
-        coeffs.pop(0)
+    coeffs = trimmed(coeffs)
     if len(coeffs) < 2:
         raise ValueError("polynomial of degree < 1")
     if coeffs[0] < 0:
