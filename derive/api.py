@@ -155,29 +155,38 @@ def _method(model: str, method: str) -> dict:
 def _roots(model: str, method: dict, values: dict) -> tuple[np.ndarray, dict]:
     spec = _function(model, method["function"])
     out = runtime.call(model, spec, "python", values, flatten=False)
-    if method["kind"] == "hurwitz":
-        coeffs = criteria.trimmed([out[o["name"]] for o in spec["outputs"]])
-        stable, decided = criteria.lienard_chipart(coeffs)
+    kind = method["kind"]
+    if kind in ("hurwitz", "schur"):
+        coeffs = criteria.trimmed(np.ravel([out[o["name"]] for o in spec["outputs"]]))
+        test = criteria.lienard_chipart if kind == "hurwitz" else criteria.schur_cohn
+        stable, decided = test(coeffs)
         return np.roots(coeffs), {"stable": stable, "coefficients": coeffs, "conditions": decided}
     matrix = np.array(out[spec["outputs"][0]["name"]], dtype=float)
+    if not np.all(np.isfinite(matrix)):
+        raise ValueError(f"{spec['name']} is not finite at {values}")
     roots = np.linalg.eigvals(matrix)
-    return roots, {"stable": bool(roots.real.max() < 0)}
+    stable = np.abs(roots).max() < 1 if kind == "map" else roots.real.max() < 0
+    return roots, {"stable": bool(stable)}
 
 
 def stability(model: str, method: str = "lag", **params) -> dict:
     """Stability verdict of ``model`` at one parameter point.
 
-    Returns ``stable``, ``abscissa`` (largest real part of the characteristic roots
-    that decide; structural roots at the origin excluded), the ``roots`` as [re, im]
-    sorted by decreasing real part and, for Hurwitz methods, the coefficients and the
-    Liénard–Chipart ``conditions`` that decided.
+    Returns ``stable`` and the ``roots`` as [re, im]: for a continuous-time method the
+    characteristic roots by decreasing real part and their ``abscissa`` (largest real
+    part; structural roots at the origin excluded), for a discrete-time method the
+    multipliers by decreasing modulus and their ``spectral_radius``. Polynomial
+    methods add the coefficients and the ``conditions`` that decided
+    (Liénard–Chipart or Schur–Cohn).
     """
     m = _method(model, method)
     values = _inputs(model, _function(model, m["function"]), params)
     roots, result = _roots(model, m, values)
-    order = sorted(roots, key=lambda z: (-z.real, -z.imag))
-    return {"model": model, "method": method, "stable": bool(result.pop("stable")),
-            "abscissa": float(max(r.real for r in roots)),
+    discrete = m["kind"] in ("schur", "map")
+    order = sorted(roots, key=(lambda z: (-abs(z), -z.imag)) if discrete else (lambda z: (-z.real, -z.imag)))
+    measure = {"spectral_radius": float(np.abs(roots).max())} if discrete else \
+        {"abscissa": float(max(r.real for r in roots))}
+    return {"model": model, "method": method, "stable": bool(result.pop("stable")), **measure,
             "roots": [[float(z.real), float(z.imag)] for z in order],
             "excluded_roots_at_origin": m["excluded_roots"], **result}
 

@@ -84,3 +84,49 @@ def all_terms_positive(expr) -> tuple[bool, str]:
     if bad:
         return False, f"{len(bad)} of {len(terms)} terms have a non-positive coefficient"
     return True, f"{len(terms)} terms after expansion, every coefficient positive"
+
+
+def schur_cohn_reflections(coeffs) -> list:
+    """Reflection coefficients k_1 … k_n of the Schur–Cohn recursion for
+    c0 z^n + c1 z^{n−1} + … + cn (``coeffs`` = [c0, …, cn], c0 ≠ 0).
+
+    With p monic, p*(z) = z^n p(1/z) its reversal and k = p(0), the polynomial
+    (p − k p*)/(z (1 − k²)) is monic of degree n − 1; every root of p lies in the
+    open unit disk iff every |k_i| < 1 (Schur–Cohn–Jury). Works on symbols and on
+    numbers alike; the expressions are nested, not expanded."""
+    p = [c / coeffs[0] for c in coeffs]
+    reflections = []
+    while len(p) > 1:
+        k = p[-1]
+        reflections.append(k)
+        reduced = [(a - k * b) for a, b in zip(p, reversed(p))][:-1]
+        p = [a / (1 - k**2) for a in reduced]
+    return reflections
+
+
+def schur_cohn(coeffs) -> tuple[bool, dict]:
+    """Schur–Cohn test of a numeric polynomial [c0, …, cn], leading zeros dropped:
+    stable (every root strictly inside the unit circle) iff 1 − k_i² > 0 for every
+    reflection coefficient. Returns the verdict and the margins 1 − k_i²."""
+    coeffs = trimmed(coeffs)
+    if len(coeffs) < 2:
+        raise ValueError("polynomial of degree < 1")
+    margins = {}
+    p = [c / coeffs[0] for c in coeffs]
+    i = 0
+    while len(p) > 1:
+        i += 1
+        k = p[-1]
+        margins[f"1-k{i}^2"] = 1.0 - k * k
+        if not margins[f"1-k{i}^2"] > 0:
+            return False, margins
+        p = [(a - k * b) / (1.0 - k * k) for a, b in zip(p, reversed(p))][:-1]
+    return True, margins
+
+
+def schur_cohn_conditions(coeffs) -> list:
+    """Symbolic conditions 1 − k_i² > 0 (as expressions that must be positive) of
+    :func:`schur_cohn_reflections`; together they are necessary and sufficient for
+    every root inside the unit circle, evaluated in order (a later one is defined
+    only where the earlier ones hold)."""
+    return [1 - k**2 for k in schur_cohn_reflections(list(coeffs))]

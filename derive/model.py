@@ -132,12 +132,20 @@ class Certificate:
     evidence: str
 
 
+STABILITY_KINDS = ("hurwitz", "eigenvalues", "schur", "map")
+
+
 @dataclass(frozen=True)
 class StabilityMethod:
     """How ``stability`` decides for one method, in terms of generated functions.
 
+    Continuous time (roots in the left half-plane):
     kind ``hurwitz``: ``function`` returns polynomial coefficients a0 (leading) .. an;
     kind ``eigenvalues``: ``function`` returns a state matrix ``A``.
+    Discrete time (multipliers inside the unit circle):
+    kind ``schur``: ``function`` returns the coefficients of the characteristic
+    polynomial of a map, leading first (Schur–Cohn test);
+    kind ``map``: ``function`` returns the matrix of a map (spectral radius).
     """
 
     name: str
@@ -145,6 +153,14 @@ class StabilityMethod:
     function: str
     description: str
     excluded_roots: int = 0
+
+    def __post_init__(self):
+        if self.kind not in STABILITY_KINDS:
+            raise ValueError(f"stability kind of {self.name} must be one of {sorted(STABILITY_KINDS)}")
+
+    @property
+    def discrete(self) -> bool:
+        return self.kind in ("schur", "map")
 
 
 @dataclass(frozen=True)
@@ -166,6 +182,17 @@ class ModelSpec:
         return tuple(self.parameter(n).symbol for n in names)
 
 
+@dataclass(frozen=True)
+class Table:
+    """A numeric table for REPORT.md (numbers shown to 6 significant digits)."""
+
+    key: str
+    title: str
+    columns: tuple[str, ...]
+    rows: tuple[tuple, ...]
+    note: str = ""
+
+
 @dataclass
 class Derivation:
     """Everything derived for one model."""
@@ -177,6 +204,8 @@ class Derivation:
     certificates: list[Certificate]
     stability: list[StabilityMethod]
     notation: dict = field(default_factory=dict)
+    tables: list[Table] = field(default_factory=list)
+    figures: list = field(default_factory=list)
 
     def formula(self, key: str) -> Formula:
         for f in self.formulas:

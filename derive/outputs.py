@@ -7,7 +7,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from . import codegen, errata, models
+from . import codegen, errata, figures, models
 from .codegen import PRINTERS
 from .model import Derivation, domain_text
 
@@ -60,7 +60,19 @@ def report_view(derivation: Derivation, entries: list[dict]) -> dict:
             "certificates": derivation.certificates,
             "functions": derivation.functions,
             "stability": derivation.stability,
-            "errata": entries}
+            "errata": entries,
+            "tables": [{"title": t.title, "columns": t.columns, "note": t.note,
+                        "rows": [[_cell(v) for v in row] for row in t.rows]} for t in derivation.tables],
+            "figures": [{"path": f"figures/{spec.name}_{f.name}.svg", "title": f.title, "caption": f.caption}
+                        for f in derivation.figures]}
+
+
+def _cell(value) -> str:
+    if isinstance(value, bool) or value is None:
+        return {True: "yes", False: "no", None: "—"}[value]
+    if isinstance(value, (int, float)):
+        return f"{value:.6g}"
+    return str(value)
 
 
 def render_all(root: Path) -> dict[str, str]:
@@ -70,6 +82,8 @@ def render_all(root: Path) -> dict[str, str]:
     for name in models.names():
         derivation = models.load(name).derive()
         files.update(codegen.render_model(derivation, env))
+        for figure in derivation.figures:
+            files[f"figures/{name}_{figure.name}.svg"] = figures.svg(figure)
         manifest["models"][name] = manifest_entry(derivation)
         entries = errata.errata(derivation)
         all_errata.extend(entries)
