@@ -132,7 +132,7 @@ class Certificate:
     evidence: str
 
 
-STABILITY_KINDS = ("hurwitz", "eigenvalues", "schur", "map")
+STABILITY_KINDS = ("hurwitz", "eigenvalues", "schur", "map", "delay")
 
 
 @dataclass(frozen=True)
@@ -146,6 +146,9 @@ class StabilityMethod:
     kind ``schur``: ``function`` returns the coefficients of the characteristic
     polynomial of a map, leading first (Schur–Cohn test);
     kind ``map``: ``function`` returns the matrix of a map (spectral radius).
+    Exact delay (retarded DDE x' = A0 x + Σ A_i x(t − τ_i)):
+    kind ``delay``: ``function`` returns the matrices A0, A1, … and ``delays``
+    names the parameter τ_i of each A_i (i ≥ 1); roots by :mod:`derive.spectral`.
     """
 
     name: str
@@ -153,10 +156,13 @@ class StabilityMethod:
     function: str
     description: str
     excluded_roots: int = 0
+    delays: tuple[str, ...] = ()
 
     def __post_init__(self):
         if self.kind not in STABILITY_KINDS:
             raise ValueError(f"stability kind of {self.name} must be one of {sorted(STABILITY_KINDS)}")
+        if (self.kind == "delay") != bool(self.delays):
+            raise ValueError(f"stability method {self.name}: delays go with kind 'delay' and only with it")
 
     @property
     def discrete(self) -> bool:

@@ -43,7 +43,8 @@ def manifest_entry(derivation: Derivation) -> dict:
                            for p in spec.parameters},
             "functions": functions,
             "stability": {m.name: {"kind": m.kind, "function": m.function, "description": m.description,
-                                   "excluded_roots": m.excluded_roots} for m in derivation.stability}}
+                                   "excluded_roots": m.excluded_roots, "delays": list(m.delays)}
+                          for m in derivation.stability}}
 
 
 def _latex(expr) -> str:
