@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import criteria, runtime
+from . import criteria, runtime, spectral
 from .model import check_value
 
 BACKENDS = ("python", "c", "casadi")
@@ -152,10 +152,23 @@ def _method(model: str, method: str) -> dict:
     return methods[method]
 
 
+def _method_spec(model: str, method: dict) -> dict:
+    """The function spec of a method, its inputs extended by the delays of a
+    ``delay`` method (which must be positive)."""
+    spec = _function(model, method["function"])
+    if method["kind"] != "delay":
+        return spec
+    parameters = _model(model)["parameters"]
+    delays = [{"name": d, "domain": "positive", "unit": parameters[d]["unit"]} for d in method["delays"]]
+    return {**spec, "inputs": spec["inputs"] + delays}
+
+
 def _roots(model: str, method: dict, values: dict) -> tuple[np.ndarray, dict]:
     spec = _function(model, method["function"])
-    out = runtime.call(model, spec, "python", values, flatten=False)
     kind = method["kind"]
+    if kind == "delay":
+        return _delay_roots(model, method, spec, values)
+    out = runtime.call(model, spec, "python", values, flatten=False)
     if kind in ("hurwitz", "schur"):
         coeffs = criteria.trimmed(np.ravel([out[o["name"]] for o in spec["outputs"]]))
         test = criteria.lienard_chipart if kind == "hurwitz" else criteria.schur_cohn
@@ -169,6 +182,17 @@ def _roots(model: str, method: dict, values: dict) -> tuple[np.ndarray, dict]:
     return roots, {"stable": bool(stable)}
 
 
+def _delay_roots(model: str, method: dict, spec: dict, values: dict) -> tuple[np.ndarray, dict]:
+    names = {i["name"] for i in spec["inputs"]}
+    out = runtime.call(model, spec, "python", {k: v for k, v in values.items() if k in names}, flatten=False)
+    mats = [np.array(out[o["name"]], dtype=float) for o in spec["outputs"]]
+    found = spectral.rightmost(mats[0], list(zip(mats[1:], (values[d] for d in method["delays"]))),
+                               right_of=0.0)
+    return found.roots, {"stable": found.abscissa < 0 and found.unstable() == 0, "converged": found.converged,
+                         "accuracy": found.accuracy, "nodes": found.nodes,
+                         **({"reason": found.reason} if found.reason else {})}
+
+
 def stability(model: str, method: str = "lag", **params) -> dict:
     """Stability verdict of ``model`` at one parameter point.
 
@@ -177,10 +201,14 @@ def stability(model: str, method: str = "lag", **params) -> dict:
     part; structural roots at the origin excluded), for a discrete-time method the
     multipliers by decreasing modulus and their ``spectral_radius``. Polynomial
     methods add the coefficients and the ``conditions`` that decided
-    (Liénard–Chipart or Schur–Cohn).
+    (Liénard–Chipart or Schur–Cohn). The exact delay method (kind ``delay``) returns
+    every root right of the imaginary axis and at least six rightmost ones, with
+    ``converged``, the achieved ``accuracy`` (largest last Newton step or relative
+    residual) and the collocation size ``nodes``; a result that did not converge
+    says why in ``reason``.
     """
     m = _method(model, method)
-    values = _inputs(model, _function(model, m["function"]), params)
+    values = _inputs(model, _method_spec(model, m), params)
     roots, result = _roots(model, m, values)
     discrete = m["kind"] in ("schur", "map")
     order = sorted(roots, key=(lambda z: (-abs(z), -z.imag)) if discrete else (lambda z: (-z.real, -z.imag)))
@@ -198,7 +226,7 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str = 
     ``samples`` equidistant points first: an interval shorter than (hi − lo)/samples
     can be missed."""
     m = _method(model, method)
-    spec = _function(model, m["function"])
+    spec = _method_spec(model, m)
     names = [i["name"] for i in spec["inputs"]]
     if gain not in names:
         raise ValueError(f"unknown gain {gain!r} for method {method}; parameters: {', '.join(names)}")
@@ -214,7 +242,10 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str = 
     fixed = _inputs(model, spec, {**params, gain: lo})
 
     def stable(g: float) -> bool:
-        return _roots(model, m, {**fixed, gain: g})[1]["stable"]
+        result = _roots(model, m, {**fixed, gain: g})[1]
+        if not result.get("converged", True):
+            raise ValueError(f"{method} at {gain} = {g!r}: roots did not converge ({result['reason']})")
+        return result["stable"]
 
     grid = np.linspace(lo, hi, samples)
     verdicts = [stable(float(g)) for g in grid]

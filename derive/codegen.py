@@ -49,6 +49,9 @@ class CPrinter(C99CodePrinter):
     def _print_Infinity(self, expr):
         return "INFINITY"
 
+    def _print_Pi(self, expr):
+        return "3.14159265358979323846"
+
     def _print_Piecewise(self, expr):
         return _nested_choice(self, expr, "(({c}) ? ({a}) : ({b}))")
 
@@ -79,6 +82,12 @@ class CasadiPrinter(PythonCodePrinter):
 
     def _print_Infinity(self, expr):
         return "ca.inf"
+
+    def _print_Pi(self, expr):
+        return "ca.pi"
+
+    def _print_atan2(self, expr):
+        return f"ca.atan2({self._print(expr.args[0])}, {self._print(expr.args[1])})"
 
     def _print_Piecewise(self, expr):
         return _nested_choice(self, expr, "ca.if_else({c}, {a}, {b})")

@@ -23,3 +23,10 @@ def pade(m: int, n: int):
 
 
 LAG = pade(0, 1)
+
+
+def pade_order(name: str) -> tuple[int, int] | None:
+    """(m, n) of a method name ``padeMN`` (one digit each), else None."""
+    if len(name) == 6 and name.startswith("pade") and name[4:].isdigit():
+        return int(name[4]), int(name[5])
+    return None

@@ -27,12 +27,14 @@ class Figure:
     size: tuple[float, float] = (6.4, 4.4)
 
 
-def svg(figure: Figure) -> str:
-    """The SVG text of ``figure``, deterministic."""
+def svg(figure: Figure, header: str) -> str:
+    """The SVG text of ``figure``, deterministic, with ``header`` as an XML comment in
+    its first line (in place of the optional XML declaration)."""
     with matplotlib.rc_context(STYLE):
         fig = MplFigure(figsize=figure.size)
         FigureCanvasSVG(fig)
         figure.draw(fig)
         buffer = io.StringIO()
         fig.savefig(buffer, format="svg", metadata=METADATA)
-    return buffer.getvalue()
+    text = buffer.getvalue()
+    return f"<!-- {header} -->\n" + text[text.index("<svg"):]

@@ -44,8 +44,9 @@ SENTINEL = 12345.0
 # Valid points: the dimensionless defaults and the paper's table values.
 VALID = dict(alpha=0.5, beta=0.1, mu=0.3, f=1.0, tau=0.2,
              m1=1.0, M2=0.5, Mp=0.0147, Mn=0.0049, phi_n=628.0, Un=27.0, JG=1.14e-6, r=0.057, j=350.0,
-             k=5000.0, b=0.0, T=0.02, kF=0.8)
-DIMENSIONLESS_RANGES = dict(alpha=(0.05, 3.0), beta=(0.0, 1.0), mu=(0.05, 3.0), f=(0.0, 20.0), tau=(0.01, 3.0))
+             k=5000.0, b=0.0, T=0.02, kF=0.8, omega=1.3)
+DIMENSIONLESS_RANGES = dict(alpha=(0.05, 3.0), beta=(0.0, 1.0), mu=(0.05, 3.0), f=(0.0, 20.0), tau=(0.01, 3.0),
+                            omega=(0.01, 30.0))
 DIMENSIONAL_RANGES = dict(b=(0.0, 5.0), T=(0.001, 0.1))  # the others: table value times [0.5, 2]
 RANDOM_POINTS = 200
 

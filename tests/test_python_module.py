@@ -25,7 +25,7 @@ FUNCTION_NAMES = list(FUNCTIONS)
 CONSTRAINED = [name for name, spec in FUNCTIONS.items()
                if any("Mp > Mn" in c["text"] for c in spec["constraints"])]
 
-VALID = dict(alpha=0.5, beta=0.1, mu=0.3, f=1.0, tau=0.2,
+VALID = dict(alpha=0.5, beta=0.1, mu=0.3, f=1.0, tau=0.2, omega=1.3,
              m1=1.0, M2=0.5, Mp=0.0147, Mn=0.0049, phi_n=628.0, Un=27.0, JG=1.14e-6, r=0.057, j=350.0,
              k=5000.0, b=0.0, T=0.02, kF=0.8)
 HEAVY = ("numpy", "sympy", "casadi")

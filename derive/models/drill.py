@@ -11,10 +11,11 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .. import charpoly, criteria, mechanics, statespace
-from ..delay import LAG
+from .. import charpoly, criteria, dsubdivision, mechanics, statespace
+from ..delay import LAG, pade
 from ..model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
                      Parameter, Printed, StabilityMethod, parameter_symbol)
+from . import _drill_report
 
 MODEL = ModelSpec(
     name="drill",
@@ -26,6 +27,7 @@ MODEL = ModelSpec(
         Parameter("mu", "mass ratio, M2 rho^2/J"),
         Parameter("f", "force feedback gain, kF d1", domain="nonnegative"),
         Parameter("tau", "delay, T rho sqrt(k/J)", domain="nonnegative"),
+        Parameter("omega", "dimensionless frequency of a root i omega on the imaginary axis"),
         Parameter("m1", "mass of the manipulator's bar", "kg"),
         Parameter("M2", "mass of the tool", "kg"),
         Parameter("JG", "moment of inertia of the motor rotor", "kg m^2"),
@@ -43,6 +45,7 @@ MODEL = ModelSpec(
 )
 
 DIMENSIONLESS = ("alpha", "beta", "mu", "f", "tau")
+PADE_ORDERS = ((1, 1), (2, 2))
 DESIGN = ("m1", "JG", "r", "j", "Mp", "Mn", "phi_n", "Un")
 
 # Parameter values of section 3.2 (raw data as printed, exact decimals).
@@ -187,6 +190,24 @@ def derive() -> Derivation:
     # State-space realization of (15) with the lag as a first-order state.
     realization, removed = statespace.remove_structural_zeros(statespace.lag_realization(k_mat, ["x1", "x2", "U"]))
 
+    # The exact delay: (15) as x' = A0 x + A1 x(t - tau), the cyclic coordinate quotiented out.
+    exact, removed_exact = statespace.remove_structural_zeros(statespace.delay_realization(k_mat, ["x1", "x2", "U"]))
+    a_0, (a_1, _) = exact.matrix, exact.delayed[0]
+    size = a_0.shape[0]
+    dde_det = (lam * sp.eye(size) - a_0 - a_1 * sp.exp(-lam * tau)).det()
+    dde_factor = sp.simplify(quasi / (lam**removed_exact * dde_det))
+
+    # Padé [m/n] in place of the lag: P_mn(lambda) and their Liénard–Chipart methods.
+    pade_polys = {}
+    for m_, n_ in PADE_ORDERS:
+        poly, zeros_, _ = charpoly.characteristic_polynomial(charpoly.replace_delays(quasi, pade(m_, n_)))
+        pade_polys[(m_, n_)] = ([sp.expand(c) for c in poly.all_coeffs()], zeros_)
+
+    # D-subdivision of the exact quasi-polynomial in the (tau, f) plane.
+    omega = MODEL.parameter("omega").symbol
+    form = dsubdivision.gain_delay_form(quasi, f)
+    curves = dsubdivision.crossing_curves(form, omega=omega)
+
     formulas = [
         Formula("eom", "(9)", "Equations of motion from Lagrange's equations (1)", sp.Matrix(eom)),
         Formula("F0", "(10)", "Resistance force for which F = Fp is stationary", motion[F0]),
@@ -210,6 +231,13 @@ def derive() -> Derivation:
         Formula("fstar_abc", "(25)", "Critical gain: smallest positive root of A f^2 + B f + C", root_branch),
         Formula("fstar_asym", "(26)", "Small-tau expansion of f* at beta = 0 (SymPy series)", fstar_asym),
         Formula("kF_star_asym", "(27)", "Dimensional form of (26)", kf_star_asym),
+        Formula("dde", "(15)", "Exact delay system x' = A0 x + A1 x(t - tau) on (" + ", ".join(exact.states) + ")",
+                [a_0, a_1]),
+        Formula("dsub_form", "(16)", "det K(lambda) = lambda mu (D(lambda) + f e^(-lambda tau) N(lambda)): D, N",
+                [form.D, form.N]),
+        Formula("dsub_gain", "(16)", "D-subdivision: gain f(omega) on the curve of a root i omega", curves.gain),
+        Formula("dsub_phase", "(16)", "D-subdivision: cos(omega tau), sin(omega tau) on the curve",
+                [sp.simplify(curves.cos), sp.simplify(curves.sin)]),
         Formula("table_rho", "3.2", "rho = r/j from the table", table[rho]),
         Formula("table_d1", "3.2", "d1 from (8)", table[d1]),
         Formula("table_d2", "3.2", "d2 from (8)", table[d2]),
@@ -263,6 +291,25 @@ def derive() -> Derivation:
                  "(15)", "State matrix of (15) with the delayed feedback through a first-order lag state, "
                  "the cyclic coordinate removed.", domains={"tau": "positive"}),
     ]
+    for (m_, n_), (pc, _) in pade_polys.items():
+        functions.append(Function(
+            f"charpoly_pade{m_}{n_}", dimensionless_in,
+            tuple(Output(f"a{i}", c, f"coefficient of lambda^{len(pc) - 1 - i}") for i, c in enumerate(pc)),
+            "(17)", f"Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [{m_}/{n_}] "
+            "approximant, the structural root removed."))
+    functions += [
+        Function("dde_matrices", ("alpha", "beta", "mu", "f"),
+                 (Output("A0", a_0, "undelayed matrix on the states (" + ", ".join(exact.states) + ")"),
+                  Output("A1", a_1, "matrix of the states delayed by tau")),
+                 "(15)", "Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; "
+                 "its rightmost roots come from derive.spectral."),
+        Function("dsubdivision", ("alpha", "beta", "mu", "omega"),
+                 (Output("f", curves.gain, "gain at which lambda = i omega is a root"),
+                  Output("theta", curves.theta, "omega tau modulo 2 pi, in (0, 2 pi]"),
+                  Output("tau0", curves.tau0, "smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega")),
+                 "(16)", "Exact stability boundary in the (tau, f) plane: the D-subdivision curves "
+                 "(tau_k(omega), f(omega)) of det K(i omega) = 0."),
+    ]
     certificates = [
         Certificate("(22)", "Delta2 > 0 for all positive alpha, beta, mu, f (tau = 0 is always stable)",
                     holds, evidence),
@@ -271,6 +318,11 @@ def derive() -> Derivation:
                     f"{zero_roots} structural root(s) at lambda = 0; multiplier {multiplier}"),
         Certificate("(15)", "the state-space realization has exactly one structural zero eigenvalue",
                     removed == 1, f"{removed} kernel vector(s) of the state matrix removed"),
+        Certificate("(15)", "det(lambda I - A0 - A1 e^(-lambda tau)) of the exact delay system is det K(lambda) "
+                    "over lambda times a constant", removed_exact == 1 and not dde_factor.has(lam),
+                    f"det K / (lambda det(...)) = {dde_factor}; {removed_exact} common kernel vector removed"),
+        Certificate("(16)", "the D-subdivision form has no real crossing at lambda = 0 besides the structural root",
+                    curves.static_gain == sp.oo, f"D(0) = {form.D.subs(lam, 0)}, N(0) = {form.N.subs(lam, 0)}"),
     ]
     stability = [
         StabilityMethod("lag", "hurwitz", "charpoly",
@@ -279,8 +331,21 @@ def derive() -> Derivation:
         StabilityMethod("eig", "eigenvalues", "state_matrix",
                         "eigenvalues of a state-space realization of (15) with a first-order lag state",
                         excluded_roots=removed),
+        *[StabilityMethod(f"pade{m_}{n_}", "hurwitz", f"charpoly_pade{m_}{n_}",
+                          f"e^(-lambda tau) -> Padé [{m_}/{n_}]; Liénard–Chipart conditions",
+                          excluded_roots=z_) for (m_, n_), (_, z_) in pade_polys.items()],
+        StabilityMethod("exact", "delay", "dde_matrices",
+                        "exact delay: rightmost roots of (15) by spectral collocation and Newton refinement",
+                        excluded_roots=removed_exact, delays=("tau",)),
     ]
     notation = {s_.name: s_ for s_ in (alpha, beta, mu, f, tau, m1, M2, JG, r, j, Mp, Mn, phi_n, Un, k, b, T, kF,
                                        rho, d1, d2, M1, l0, Fp, A_, B_, C_)}
     notation.update({"lam": lam, "J": M1 * rho**2})
-    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation)
+    charts = _drill_report.build(
+        {"alpha": alpha, "beta": beta, "mu": mu, "f": f, "tau": tau, "omega": omega},
+        fstar=fstar, pade={mn: pc for mn, (pc, _) in pade_polys.items()}, dde=(a_0, a_1), curves=curves,
+        speed=dsubdivision.crossing_speed(form),
+        dimensional={g: dimensional[g] for g in (alpha, beta, mu, tau)}, d1=raw[d1],
+        design={n_: MODEL.parameter(n_).symbol for n_ in DESIGN + ("M2", "k", "b", "T", "kF")}, table=TABLE)
+    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation,
+                      tables=charts.tables, figures=charts.figures)

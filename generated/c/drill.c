@@ -532,3 +532,148 @@ int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f,
     return FORCESTAB_OK;
 }
 
+/* Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root removed. Eq. (17). */
+int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4)
+{
+    int status = FORCESTAB_OK;
+    if (!a0 || !a1 || !a2 || !a3 || !a4) return FORCESTAB_ENULL;
+    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
+    else if (!(isfinite(f) && f >= 0.0)) status = 4;
+    else if (!(isfinite(tau) && tau >= 0.0)) status = 5;
+
+    if (status != FORCESTAB_OK) {
+        *a0 = NAN;
+        *a1 = NAN;
+        *a2 = NAN;
+        *a3 = NAN;
+        *a4 = NAN;
+        return status;
+    }
+    const double w0 = mu*tau;
+    const double w1 = 2*mu;
+    const double w2 = beta*tau;
+    const double w3 = beta*w0;
+    const double w4 = 2*beta;
+    const double w5 = beta*w1;
+    *a0 = w0;
+    *a1 = alpha*w0 - f*w3 + w1 + w2 + w3;
+    *a2 = alpha*w1 + alpha*w2 - f*w0 + f*w5 + tau + w0 + w4 + w5;
+    *a3 = alpha*tau + alpha*w4 + f*w1 + w1 + 2;
+    *a4 = 2*alpha;
+    return FORCESTAB_OK;
+}
+
+/* Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root removed. Eq. (17). */
+int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5)
+{
+    int status = FORCESTAB_OK;
+    if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5) return FORCESTAB_ENULL;
+    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
+    else if (!(isfinite(f) && f >= 0.0)) status = 4;
+    else if (!(isfinite(tau) && tau >= 0.0)) status = 5;
+
+    if (status != FORCESTAB_OK) {
+        *a0 = NAN;
+        *a1 = NAN;
+        *a2 = NAN;
+        *a3 = NAN;
+        *a4 = NAN;
+        *a5 = NAN;
+        return status;
+    }
+    const double w0 = (tau*tau);
+    const double w1 = mu*w0;
+    const double w2 = 6*tau;
+    const double w3 = mu*w2;
+    const double w4 = beta*w0;
+    const double w5 = beta*w1;
+    const double w6 = 12*mu;
+    const double w7 = beta*w2;
+    const double w8 = beta*w3;
+    const double w9 = 12*beta;
+    const double w10 = beta*w6;
+    *a0 = w1;
+    *a1 = alpha*w1 + f*w5 + w3 + w4 + w5;
+    *a2 = alpha*w3 + alpha*w4 + f*w1 - f*w8 + w0 + w1 + w6 + w7 + w8;
+    *a3 = alpha*w0 + alpha*w6 + alpha*w7 + f*w10 - f*w3 + w10 + w2 + w3 + w9;
+    *a4 = alpha*w2 + alpha*w9 + f*w6 + w6 + 12;
+    *a5 = 12*alpha;
+    return FORCESTAB_OK;
+}
+
+/* Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from derive.spectral. Eq. (15). */
+int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f, double *A0, double *A1)
+{
+    int status = FORCESTAB_OK;
+    if (!A0 || !A1) return FORCESTAB_ENULL;
+    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
+    else if (!(isfinite(f) && f >= 0.0)) status = 4;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 9; ++i) A0[i] = NAN;
+        for (int i = 0; i < 9; ++i) A1[i] = NAN;
+        return status;
+    }
+    const double w0 = (1.0/mu);
+    const double w1 = beta*w0;
+    const double w2 = beta*f;
+    A0[0] = -alpha - beta;
+    A0[1] = 1;
+    A0[2] = beta;
+    A0[3] = -1;
+    A0[4] = 0;
+    A0[5] = 1;
+    A0[6] = w1;
+    A0[7] = -w0;
+    A0[8] = -w1;
+    A1[0] = -w2;
+    A1[1] = f;
+    A1[2] = w2;
+    A1[3] = 0;
+    A1[4] = 0;
+    A1[5] = 0;
+    A1[6] = 0;
+    A1[7] = 0;
+    A1[8] = 0;
+    return FORCESTAB_OK;
+}
+
+/* Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) = 0. Eq. (16). */
+int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double omega, double *f, double *theta, double *tau0)
+{
+    int status = FORCESTAB_OK;
+    if (!f || !theta || !tau0) return FORCESTAB_ENULL;
+    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
+    else if (!(isfinite(omega) && omega > 0.0)) status = 4;
+
+    if (status != FORCESTAB_OK) {
+        *f = NAN;
+        *theta = NAN;
+        *tau0 = NAN;
+        return status;
+    }
+    const double w0 = (mu*mu);
+    const double w1 = (omega*omega);
+    const double w2 = (1.0/sqrt((beta*beta)*(omega*omega*omega*omega)*w0 + w0*w1));
+    const double w3 = mu*omega;
+    const double w4 = alpha*beta*omega - mu*(omega*omega*omega) + omega + w3;
+    const double w5 = beta*w1;
+    const double w6 = mu*w5;
+    const double w7 = -alpha*mu*w1 + alpha - w5 - w6;
+    const double w8 = sqrt((w4*w4) + (w7*w7));
+    const double w9 = w2/w8;
+    const double w10 = atan2(-w9*(-w3*w7 - w4*w6), -w9*(-w3*w4 + w6*w7)) + 3.14159265358979323846;
+    *f = w2*w8;
+    *theta = w10;
+    *tau0 = w10/omega;
+    return FORCESTAB_OK;
+}
+

@@ -218,6 +218,80 @@ int forcestab_drill_dimensionless(double m1, double JG, double r, double j, doub
  */
 int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f, double tau, double *A);
 
+/**
+ * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root removed.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param f force feedback gain, kF d1 [1]; domain: f >= 0
+ * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
+ * @param[out] a0 coefficient of lambda^4 [1]
+ * @param[out] a1 coefficient of lambda^3 [1]
+ * @param[out] a2 coefficient of lambda^2 [1]
+ * @param[out] a3 coefficient of lambda^1 [1]
+ * @param[out] a4 coefficient of lambda^0 [1]
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_ENULL if an output pointer is NULL.
+ */
+int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4);
+
+/**
+ * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root removed.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param f force feedback gain, kF d1 [1]; domain: f >= 0
+ * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
+ * @param[out] a0 coefficient of lambda^5 [1]
+ * @param[out] a1 coefficient of lambda^4 [1]
+ * @param[out] a2 coefficient of lambda^3 [1]
+ * @param[out] a3 coefficient of lambda^2 [1]
+ * @param[out] a4 coefficient of lambda^1 [1]
+ * @param[out] a5 coefficient of lambda^0 [1]
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_ENULL if an output pointer is NULL.
+ */
+int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5);
+
+/**
+ * Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from derive.spectral.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param f force feedback gain, kF d1 [1]; domain: f >= 0
+ * @param[out] A0 undelayed matrix on the states (x1', - x1 + x2, x2') [1]; 9 doubles, row-major 3x3
+ * @param[out] A1 matrix of the states delayed by tau [1]; 9 doubles, row-major 3x3
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_ENULL if an output pointer is NULL.
+ */
+int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f, double *A0, double *A1);
+
+/**
+ * Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) = 0.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param omega dimensionless frequency of a root i omega on the imaginary axis [1]; domain: omega > 0
+ * @param[out] f gain at which lambda = i omega is a root [1]
+ * @param[out] theta omega tau modulo 2 pi, in (0, 2 pi] [1]
+ * @param[out] tau0 smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega [1]
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_ENULL if an output pointer is NULL.
+ */
+int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double omega, double *f, double *theta, double *tau0);
+
 #ifdef __cplusplus
 }
 #endif

@@ -462,6 +462,107 @@ def _state_matrix():
                        ["A"])
 
 
+def _charpoly_pade11():
+    """Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root removed. Eq. (17)."""
+    alpha = ca.SX.sym("alpha")
+    beta = ca.SX.sym("beta")
+    mu = ca.SX.sym("mu")
+    f = ca.SX.sym("f")
+    tau = ca.SX.sym("tau")
+    w0 = mu*tau
+    w1 = 2*mu
+    w2 = beta*tau
+    w3 = beta*w0
+    w4 = 2*beta
+    w5 = beta*w1
+    outputs = [
+        ca.SX(w0),
+        ca.SX(alpha*w0 - f*w3 + w1 + w2 + w3),
+        ca.SX(alpha*w1 + alpha*w2 - f*w0 + f*w5 + tau + w0 + w4 + w5),
+        ca.SX(alpha*tau + alpha*w4 + f*w1 + w1 + 2),
+        ca.SX(2*alpha),
+    ]
+    return ca.Function("forcestab_drill_charpoly_pade11", [alpha, beta, mu, f, tau], outputs,
+                       ["alpha", "beta", "mu", "f", "tau"],
+                       ["a0", "a1", "a2", "a3", "a4"])
+
+
+def _charpoly_pade22():
+    """Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root removed. Eq. (17)."""
+    alpha = ca.SX.sym("alpha")
+    beta = ca.SX.sym("beta")
+    mu = ca.SX.sym("mu")
+    f = ca.SX.sym("f")
+    tau = ca.SX.sym("tau")
+    w0 = tau**2
+    w1 = mu*w0
+    w2 = 6*tau
+    w3 = mu*w2
+    w4 = beta*w0
+    w5 = beta*w1
+    w6 = 12*mu
+    w7 = beta*w2
+    w8 = beta*w3
+    w9 = 12*beta
+    w10 = beta*w6
+    outputs = [
+        ca.SX(w1),
+        ca.SX(alpha*w1 + f*w5 + w3 + w4 + w5),
+        ca.SX(alpha*w3 + alpha*w4 + f*w1 - f*w8 + w0 + w1 + w6 + w7 + w8),
+        ca.SX(alpha*w0 + alpha*w6 + alpha*w7 + f*w10 - f*w3 + w10 + w2 + w3 + w9),
+        ca.SX(alpha*w2 + alpha*w9 + f*w6 + w6 + 12),
+        ca.SX(12*alpha),
+    ]
+    return ca.Function("forcestab_drill_charpoly_pade22", [alpha, beta, mu, f, tau], outputs,
+                       ["alpha", "beta", "mu", "f", "tau"],
+                       ["a0", "a1", "a2", "a3", "a4", "a5"])
+
+
+def _dde_matrices():
+    """Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from derive.spectral. Eq. (15)."""
+    alpha = ca.SX.sym("alpha")
+    beta = ca.SX.sym("beta")
+    mu = ca.SX.sym("mu")
+    f = ca.SX.sym("f")
+    w0 = mu**(-1)
+    w1 = beta*w0
+    w2 = beta*f
+    outputs = [
+        ca.reshape(ca.vertcat(-alpha - beta, 1, beta, -1, 0, 1, w1, -w0, -w1), 3, 3).T,
+        ca.reshape(ca.vertcat(-w2, f, w2, 0, 0, 0, 0, 0, 0), 3, 3).T,
+    ]
+    return ca.Function("forcestab_drill_dde_matrices", [alpha, beta, mu, f], outputs,
+                       ["alpha", "beta", "mu", "f"],
+                       ["A0", "A1"])
+
+
+def _dsubdivision():
+    """Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) = 0. Eq. (16)."""
+    alpha = ca.SX.sym("alpha")
+    beta = ca.SX.sym("beta")
+    mu = ca.SX.sym("mu")
+    omega = ca.SX.sym("omega")
+    w0 = mu**2
+    w1 = omega**2
+    w2 = (1/ca.sqrt(beta**2*omega**4*w0 + w0*w1))
+    w3 = mu*omega
+    w4 = alpha*beta*omega - mu*omega**3 + omega + w3
+    w5 = beta*w1
+    w6 = mu*w5
+    w7 = -alpha*mu*w1 + alpha - w5 - w6
+    w8 = ca.sqrt(w4**2 + w7**2)
+    w9 = w2/w8
+    w10 = ca.atan2(-w9*(-w3*w7 - w4*w6), -w9*(-w3*w4 + w6*w7)) + ca.pi
+    outputs = [
+        ca.SX(w2*w8),
+        ca.SX(w10),
+        ca.SX(w10/omega),
+    ]
+    return ca.Function("forcestab_drill_dsubdivision", [alpha, beta, mu, omega], outputs,
+                       ["alpha", "beta", "mu", "omega"],
+                       ["f", "theta", "tau0"])
+
+
 _BUILDERS = {
     "charpoly": _charpoly,
     "hurwitz_minors": _hurwitz_minors,
@@ -473,6 +574,10 @@ _BUILDERS = {
     "derived_parameters": _derived_parameters,
     "dimensionless": _dimensionless,
     "state_matrix": _state_matrix,
+    "charpoly_pade11": _charpoly_pade11,
+    "charpoly_pade22": _charpoly_pade22,
+    "dde_matrices": _dde_matrices,
+    "dsubdivision": _dsubdivision,
 }
 
 

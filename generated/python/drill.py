@@ -674,3 +674,174 @@ def state_matrix(alpha, beta, mu, f, tau):
     return {
         "A": ((-alpha - beta, 1, beta, -1, ), (-1, 0, 1, 0, ), (w1, -w0, -w1, 0, ), (w4, -w3, -w4, -w2, ), ),
     }
+
+
+def charpoly_pade11(alpha, beta, mu, f, tau):
+    """Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root removed.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
+
+    Args:
+        alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+        beta: sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: mass ratio, M2 rho^2/J [1]; domain: mu > 0
+        f: force feedback gain, kF d1 [1]; domain: f >= 0
+        tau: delay, T rho sqrt(k/J) [1]; domain: tau >= 0
+
+    Returns:
+        dict with
+        a0: coefficient of lambda^4 [1]
+        a1: coefficient of lambda^3 [1]
+        a2: coefficient of lambda^2 [1]
+        a3: coefficient of lambda^1 [1]
+        a4: coefficient of lambda^0 [1]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    f = _check("f", f, "nonnegative")
+    tau = _check("tau", tau, "nonnegative")
+
+    w0 = mu*tau
+    w1 = 2*mu
+    w2 = beta*tau
+    w3 = beta*w0
+    w4 = 2*beta
+    w5 = beta*w1
+    return {
+        "a0": w0,
+        "a1": alpha*w0 - f*w3 + w1 + w2 + w3,
+        "a2": alpha*w1 + alpha*w2 - f*w0 + f*w5 + tau + w0 + w4 + w5,
+        "a3": alpha*tau + alpha*w4 + f*w1 + w1 + 2,
+        "a4": 2*alpha,
+    }
+
+
+def charpoly_pade22(alpha, beta, mu, f, tau):
+    """Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root removed.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
+
+    Args:
+        alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+        beta: sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: mass ratio, M2 rho^2/J [1]; domain: mu > 0
+        f: force feedback gain, kF d1 [1]; domain: f >= 0
+        tau: delay, T rho sqrt(k/J) [1]; domain: tau >= 0
+
+    Returns:
+        dict with
+        a0: coefficient of lambda^5 [1]
+        a1: coefficient of lambda^4 [1]
+        a2: coefficient of lambda^3 [1]
+        a3: coefficient of lambda^2 [1]
+        a4: coefficient of lambda^1 [1]
+        a5: coefficient of lambda^0 [1]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    f = _check("f", f, "nonnegative")
+    tau = _check("tau", tau, "nonnegative")
+
+    w0 = tau**2
+    w1 = mu*w0
+    w2 = 6*tau
+    w3 = mu*w2
+    w4 = beta*w0
+    w5 = beta*w1
+    w6 = 12*mu
+    w7 = beta*w2
+    w8 = beta*w3
+    w9 = 12*beta
+    w10 = beta*w6
+    return {
+        "a0": w1,
+        "a1": alpha*w1 + f*w5 + w3 + w4 + w5,
+        "a2": alpha*w3 + alpha*w4 + f*w1 - f*w8 + w0 + w1 + w6 + w7 + w8,
+        "a3": alpha*w0 + alpha*w6 + alpha*w7 + f*w10 - f*w3 + w10 + w2 + w3 + w9,
+        "a4": alpha*w2 + alpha*w9 + f*w6 + w6 + 12,
+        "a5": 12*alpha,
+    }
+
+
+def dde_matrices(alpha, beta, mu, f):
+    """Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from derive.spectral.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
+
+    Args:
+        alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+        beta: sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: mass ratio, M2 rho^2/J [1]; domain: mu > 0
+        f: force feedback gain, kF d1 [1]; domain: f >= 0
+
+    Returns:
+        dict with
+        A0: undelayed matrix on the states (x1', - x1 + x2, x2') [1], 3x3 tuple of rows
+        A1: matrix of the states delayed by tau [1], 3x3 tuple of rows
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    f = _check("f", f, "nonnegative")
+
+    w0 = 1/mu
+    w1 = beta*w0
+    w2 = beta*f
+    return {
+        "A0": ((-alpha - beta, 1, beta, ), (-1, 0, 1, ), (w1, -w0, -w1, ), ),
+        "A1": ((-w2, f, w2, ), (0, 0, 0, ), (0, 0, 0, ), ),
+    }
+
+
+def dsubdivision(alpha, beta, mu, omega):
+    """Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) = 0.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+
+    Args:
+        alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+        beta: sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: mass ratio, M2 rho^2/J [1]; domain: mu > 0
+        omega: dimensionless frequency of a root i omega on the imaginary axis [1]; domain: omega > 0
+
+    Returns:
+        dict with
+        f: gain at which lambda = i omega is a root [1]
+        theta: omega tau modulo 2 pi, in (0, 2 pi] [1]
+        tau0: smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega [1]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    omega = _check("omega", omega, "positive")
+
+    w0 = mu**2
+    w1 = omega**2
+    w2 = (1/_sqrt(beta**2*omega**4*w0 + w0*w1))
+    w3 = mu*omega
+    w4 = alpha*beta*omega - mu*omega**3 + omega + w3
+    w5 = beta*w1
+    w6 = mu*w5
+    w7 = -alpha*mu*w1 + alpha - w5 - w6
+    w8 = _sqrt(w4**2 + w7**2)
+    w9 = w2/w8
+    w10 = math.atan2(-w9*(-w3*w7 - w4*w6), -w9*(-w3*w4 + w6*w7)) + math.pi
+    return {
+        "f": w2*w8,
+        "theta": w10,
+        "tau0": w10/omega,
+    }
