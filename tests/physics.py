@@ -49,3 +49,47 @@ def boundary(stable, lo, hi, rel=1e-12):
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if stable(mid) else (lo, mid)
     return 0.5 * (lo + hi)
+
+
+def delay_system(M1, M2, d1, d2, k, b, kF):
+    """The exact delay on (e, v1, v2): x' = A0 x + A1 x(t - T) with the motor voltage
+    U(t) = -kF F(t - T) acting on the bar."""
+    a0 = np.array([
+        [0.0, 1.0, -1.0],
+        [-k / M1, (-d2 - b) / M1, b / M1],
+        [k / M2, b / M2, -b / M2],
+    ])
+    a1 = np.zeros((3, 3))
+    a1[1] = [-d1 * kF * k / M1, -d1 * kF * b / M1, d1 * kF * b / M1]
+    return a0, a1
+
+
+def delay_dimensionless(alpha, beta, mu, f):
+    return delay_system(1.0, mu, 1.0, alpha, 1.0, beta, f)
+
+
+def simulate_dde(a0, a1, tau, t_end, dt, x0):
+    """Fixed-step RK4 for x' = A0 x + A1 x(t - tau) with constant history x0 and a
+    step that divides tau (the delayed values are grid values or their midpoints by
+    linear interpolation)."""
+    lag = int(round(tau / dt))
+    assert lag >= 1 and abs(lag * dt - tau) < 1e-12 * tau
+    steps = int(round(t_end / dt))
+    xs = np.zeros((steps + 1, len(x0)))
+    xs[0] = x0
+
+    def past(i, half=False):
+        j = i - lag
+        if j < 0:
+            return np.asarray(x0, float)
+        return 0.5 * (xs[j] + xs[j + 1]) if half else xs[j]
+
+    for i in range(steps):
+        x = xs[i]
+        d0, dh, d1 = past(i), past(i, True), past(i + 1)
+        k1 = a0 @ x + a1 @ d0
+        k2 = a0 @ (x + 0.5 * dt * k1) + a1 @ dh
+        k3 = a0 @ (x + 0.5 * dt * k2) + a1 @ dh
+        k4 = a0 @ (x + dt * k3) + a1 @ d1
+        xs[i + 1] = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return xs

@@ -1,0 +1,234 @@
+"""The exact delay engine (derive.spectral, derive.dsubdivision) against cases with
+exact answers (Hayes equation and Lambert W, the delayed oscillator), against the
+independent root finder QPmR, and the drill model's exact boundary against
+independent physics, bisection and a time-domain DDE simulation."""
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+from scipy.special import lambertw
+
+import physics
+from derive import api, spectral
+
+PAPER = dict(alpha=1.2546658229829983, beta=0.0, mu=0.011368169126445952)
+
+
+def hayes_roots(a, b, branches=8):
+    roots = [a + lambertw(b * np.exp(-a), k) for k in range(-branches, branches + 1)]
+    return sorted(roots, key=lambda z: -z.real)
+
+
+def hayes_stable(a, b):
+    """Hayes (1950): every root of λ = a + b e^{-λ} has Re λ < 0 iff a < 1 and
+    a < -b < sqrt(η² + a²), η the root of η = a tan η in (0, π) (π/2 if a = 0)."""
+    if a >= 1:
+        return False
+    if a == 0:
+        eta = math.pi / 2
+    else:
+        eta = brentq(lambda x: x * math.cos(x) - a * math.sin(x), 1e-12, math.pi - 1e-12)
+    return a < -b < math.sqrt(eta**2 + a**2)
+
+
+@pytest.mark.parametrize("a,b", [(0.5, -1.0), (-1.0, 0.5), (0.2, -2.0), (-0.3, -1.7), (-2.0, -3.0), (0.9, -0.95)])
+def test_hayes_roots_equal_lambert_w(a, b):
+    found = spectral.rightmost([[a]], [([[b]], 1.0)], count=6)
+    assert found.converged
+    exact = hayes_roots(a, b)
+    for z in found.roots:
+        assert min(abs(z - w) for w in exact) < 1e-9 * max(1, abs(z))
+    assert abs(found.abscissa - exact[0].real) < 1e-9
+    assert found.accuracy < 1e-9
+
+
+def test_hayes_stability_region_equals_its_closed_form():
+    rng = np.random.default_rng(7)
+    for a, b in rng.uniform([-3, -4], [1.5, 2], size=(150, 2)):
+        verdict = spectral.rightmost([[a]], [([[b]], 1.0)], count=2).abscissa < 0
+        if abs(spectral.rightmost([[a]], [([[b]], 1.0)]).abscissa) > 1e-6:
+            assert verdict == hayes_stable(a, b), (a, b)
+
+
+def oscillator(zeta, gain):
+    return np.array([[0.0, 1.0], [-1.0, -2 * zeta]]), np.array([[0.0, 0.0], [-gain, 0.0]])
+
+
+@pytest.mark.parametrize("zeta", [0.05, 0.2, 0.7])
+def test_delayed_oscillator_crossings_lie_on_the_closed_form_curves(zeta):
+    """x'' + 2ζx' + x = -P x(t - τ): on λ = iω, P(ω) = |1 - ω² + 2iζω| and
+    e^{-iωτ} = -(1 - ω² + 2iζω)/P, so ωτ = -arg(-(1 - ω² + 2iζω)) (mod 2π)."""
+    for w in (0.4, 0.9, 1.3, 2.5):
+        d = 1 - w**2 + 2j * zeta * w
+        gain = abs(d)
+        theta = -np.angle(-d) % (2 * np.pi)
+        for k in range(2):
+            tau = (theta + 2 * np.pi * k) / w
+            a0, a1 = oscillator(zeta, gain)
+            found = spectral.rightmost(a0, [(a1, tau)], count=4, right_of=-1e-6)
+            assert np.min(np.abs(found.roots - 1j * w)) < 1e-8
+
+
+def test_companion_realizes_a_scalar_quasi_polynomial():
+    coefs = np.array([[2.0, 1.5, 1.0], [0.7, 0.3, 0.0]])
+    delays = np.array([0.0, 0.8])
+    a0, delayed = spectral.companion(coefs, delays)
+    found = spectral.rightmost(a0, delayed, count=5)
+    for z in found.roots:
+        h = np.polyval(coefs[0][::-1], z) + np.polyval(coefs[1][::-1], z) * np.exp(-0.8 * z)
+        assert abs(h) < 1e-8 * max(1, abs(z) ** 2)
+
+
+qpmr = pytest.importorskip("qpmr")
+
+
+def _qpmr_roots(coefs, delays, region):
+    roots, _ = qpmr.qpmr(np.array(coefs, float), np.array(delays, float), region=region, e=1e-10)
+    return np.asarray(roots)
+
+
+def _drill_quasi(alpha, beta, mu, f, tau):
+    """Coefficients (ascending) of det(λI - A0 - A1 e^{-λτ}) from the independent physics."""
+    a0, a1 = physics.delay_dimensionless(alpha, beta, mu, f)
+    # det(λI - A0 - A1 e) is linear in e (A1 has rank one): det = P0(λ) + e P1(λ).
+    p0 = np.poly(a0)
+    p1 = np.poly(a0 + a1) - p0  # det with e = 1 minus det with e = 0, as polynomials
+    return np.array([p0[::-1], np.concatenate([p1[::-1][:-1], [0.0]])]), np.array([0.0, tau])
+
+
+@pytest.mark.parametrize("point", [dict(f=0.89, tau=0.107), dict(f=0.89, tau=0.533), dict(f=46.0, tau=0.533),
+                                   dict(f=5.0, tau=3.0)])
+def test_drill_roots_equal_qpmr_roots(point):
+    coefs, delays = _drill_quasi(**PAPER, **point)
+    theirs = _qpmr_roots(coefs, delays, (-1, 1, 0, 15))
+    ours = spectral.rightmost(*spectral.companion(coefs, delays), count=3, right_of=-0.5)
+    assert ours.converged
+    ours_in = ours.roots[(ours.roots.imag > 0) & (ours.roots.imag < 15) & (ours.roots.real > -0.45)]
+    assert ours_in.size > 0
+    for z in ours_in:
+        assert np.min(np.abs(theirs - z)) < 1e-8 * max(1, abs(z))
+    for z in theirs[(theirs.real > -0.45)]:
+        assert np.min(np.abs(ours.roots - z)) < 1e-8 * max(1, abs(z))
+
+
+@pytest.mark.slow
+def test_qpmr_published_example_rightmost_roots():
+    """Vyhlídal & Zítek (2009), the retarded example with nine delays."""
+    coefs, delays = qpmr.examples.vyhlidal2014qpmr_02()
+    theirs = _qpmr_roots(coefs, delays, (-1, 3, 0, 3))
+    ours = spectral.rightmost(*spectral.companion(coefs, delays), count=3)
+    assert ours.roots[0].real == pytest.approx(2.4252369321, abs=1e-8)
+    for z in ours.roots[ours.roots.imag >= 0]:
+        assert np.min(np.abs(theirs - z)) < 1e-8 * max(1, abs(z))
+
+
+@pytest.mark.parametrize("point", [dict(alpha=0.7, beta=0.2, mu=0.5, f=3.0), dict(**PAPER, f=0.89),
+                                   dict(alpha=1.0, beta=0.1, mu=1.0, f=6.0)])
+@pytest.mark.parametrize("tau", [0.05, 0.5, 2.0])
+def test_generated_delay_system_has_the_roots_of_the_physics(point, tau):
+    out = api.evaluate("drill", "dde_matrices", **point)
+    a0 = np.array([[out[f"A0[{i},{j}]"] for j in range(3)] for i in range(3)])
+    a1 = np.array([[out[f"A1[{i},{j}]"] for j in range(3)] for i in range(3)])
+    ours = spectral.rightmost(a0, [(a1, tau)], count=5)
+    p0, p1 = physics.delay_dimensionless(**point)
+    theirs = spectral.rightmost(p0, [(p1, tau)], count=5)
+    np.testing.assert_allclose(np.sort_complex(ours.roots), np.sort_complex(theirs.roots), atol=1e-8)
+
+
+@pytest.mark.parametrize("omega", [0.3, 2.0, 9.4, 15.0])
+@pytest.mark.parametrize("params", [PAPER, dict(alpha=1.0, beta=0.1, mu=1.0)])
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_dsubdivision_curves_carry_a_root_on_the_imaginary_axis(omega, params, backend):
+    out = api.evaluate("drill", "dsubdivision", backend=backend, omega=omega, **params)
+    for k in range(2):
+        tau = out["tau0"] + 2 * np.pi * k / omega
+        a0, a1 = physics.delay_dimensionless(**params, f=out["f"])
+        found = spectral.rightmost(a0, [(a1, tau)], count=6, right_of=-1e-7)
+        assert np.min(np.abs(found.roots - 1j * omega)) < 1e-7 * max(1, omega)
+
+
+def _first_unstable(params, tau, hi=200.0, scan=40):
+    """Bisection on the first instability above f = 1e-4 along a scan, on the
+    independent physics."""
+    def stable(f):
+        a0, a1 = physics.delay_dimensionless(**params, f=f)
+        return spectral.rightmost(a0, [(a1, tau)], count=2, right_of=0.0).abscissa < 0
+    grid = np.geomspace(1e-4, hi, scan)
+    for lo, up in zip(grid[:-1], grid[1:]):
+        if not stable(up):
+            return physics.boundary(stable, lo, up, rel=1e-9)
+    return math.inf
+
+
+@pytest.fixture(scope="module")
+def fstar_table():
+    from derive.models import drill
+    return next(t for t in drill.derive().tables if t.key == "fstar_paper")
+
+
+@pytest.mark.parametrize("tau", [0.01, 0.1, pytest.param(3.0, marks=pytest.mark.slow)])
+def test_exact_fstar_in_the_report_equals_root_finder_bisection(tau, fstar_table):
+    row = next(r for r in fstar_table.rows if abs(r[0] - tau) < 1e-12)
+    expected = _first_unstable(PAPER, tau)
+    assert row[fstar_table.columns.index("f* exact")] == pytest.approx(expected, rel=1e-7)
+
+
+def test_exact_method_bisection_finds_the_upper_stable_lobe():
+    """At T = 50 ms of the experiment (tau = 0.533) the exact stable interval reaches f = 50.75."""
+    found = api.stable_intervals("drill", "f", 1e-3, 60.0, method="exact", samples=31, tau=0.533, **PAPER)
+    assert len(found) == 1
+    assert found[0][1] == pytest.approx(_first_unstable(PAPER, 0.533, hi=60.0, scan=31), rel=1e-7)
+
+
+def test_pade_boundaries_converge_to_the_exact_one_for_small_delays():
+    errors = {}
+    for method in ("lag", "pade11", "pade22"):
+        edges = api.stable_intervals("drill", "f", 1e-4, 80.0, method=method, samples=401, tau=0.03, **PAPER)
+        errors[method] = abs(edges[0][1] / _first_unstable(PAPER, 0.03) - 1)
+    assert errors["pade22"] < errors["pade11"] < errors["lag"]
+    assert errors["pade22"] < 1e-4
+
+
+@pytest.mark.parametrize("f,tau,grows", [(0.89, 0.107, True), (0.89, 0.533, False), (3.0, 0.533, False)])
+def test_exact_verdict_agrees_with_a_dde_simulation(f, tau, grows):
+    result = api.stability("drill", "exact", f=f, tau=tau, **PAPER)
+    assert result["converged"]
+    assert (not result["stable"]) == grows
+    a0, a1 = physics.delay_dimensionless(**PAPER, f=f)
+    dt = tau / math.ceil(tau / 0.005)
+    xs = physics.simulate_dde(a0, a1, tau, 160.0, dt, [1e-3, 0.0, 0.0])
+    early, late = np.abs(xs[: len(xs) // 4]).max(), np.abs(xs[-len(xs) // 4:]).max()
+    expected_ratio = math.exp(result["abscissa"] * 120.0)
+    assert (late > early) == grows
+    assert late / early == pytest.approx(expected_ratio, rel=0.5) or expected_ratio < 1e-3
+
+
+@pytest.mark.parametrize("bad", [0.0, -1.0, math.inf, math.nan])
+def test_bad_delays_raise(bad):
+    with pytest.raises(ValueError, match="tau1"):
+        spectral.rightmost([[0.1]], [([[1.0]], bad)])
+    if not (bad == bad) or bad <= 0 or math.isinf(bad):
+        with pytest.raises(ValueError, match="tau"):
+            api.stability("drill", "exact", f=1.0, tau=bad, **PAPER)
+
+
+def test_nan_in_a_matrix_raises():
+    with pytest.raises(ValueError, match="A1"):
+        spectral.rightmost([[0.1]], [([[math.nan]], 1.0)])
+    with pytest.raises(ValueError, match="A0"):
+        spectral.rightmost([[math.nan]], [([[1.0]], 1.0)])
+
+
+def test_a_discretization_that_cannot_converge_is_flagged(monkeypatch):
+    monkeypatch.setattr(spectral, "MAX_NODES", 14)
+    coefs, delays = np.array([[3.0, 0.0, 1.0], [0.0, 40.0, 0.0]]), np.array([0.0, 5.0])
+    found = spectral.rightmost(*spectral.companion(coefs, delays), count=3)
+    assert not found.converged and found.reason
+
+
+def test_exact_result_reports_its_accuracy():
+    result = api.stability("drill", "exact", f=0.89, tau=0.533, **PAPER)
+    assert result["converged"] and result["accuracy"] < 1e-10
+    assert result["excluded_roots_at_origin"] == 1
+    assert all(abs(complex(*r)) > 1e-6 for r in result["roots"])
