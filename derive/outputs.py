@@ -81,7 +81,7 @@ def render_all(root: Path) -> dict[str, str]:
     env = codegen.environment(root / "templates")
     files, manifest, all_errata, views = {}, {"generated_by": HEADER, "models": {}}, [], []
     for name in models.names():
-        derivation = models.load(name).derive()
+        derivation = models.derivation(name)
         files.update(codegen.render_model(derivation, env))
         for figure in derivation.figures:
             files[f"figures/{name}_{figure.name}.svg"] = figures.svg(figure, HEADER)

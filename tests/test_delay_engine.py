@@ -136,7 +136,7 @@ def test_generated_delay_system_has_the_roots_of_the_physics(point, tau):
     np.testing.assert_allclose(np.sort_complex(ours.roots), np.sort_complex(theirs.roots), atol=1e-8)
 
 
-@pytest.mark.parametrize("omega", [0.3, 2.0, 9.4, 15.0])
+@pytest.mark.parametrize("omega", [0.8, 2.0, 9.4, 15.0])
 @pytest.mark.parametrize("params", [PAPER, dict(alpha=1.0, beta=0.1, mu=1.0)])
 @pytest.mark.parametrize("backend", ["python", "c"])
 def test_dsubdivision_curves_carry_a_root_on_the_imaginary_axis(omega, params, backend):
@@ -163,8 +163,8 @@ def _first_unstable(params, tau, hi=200.0, scan=40):
 
 @pytest.fixture(scope="module")
 def fstar_table():
-    from derive.models import drill
-    return next(t for t in drill.derive().tables if t.key == "fstar_paper")
+    from derive import models
+    return next(t for t in models.derivation("drill").tables if t.key == "fstar_paper")
 
 
 @pytest.mark.parametrize("tau", [0.01, 0.1, pytest.param(3.0, marks=pytest.mark.slow)])

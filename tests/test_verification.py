@@ -11,6 +11,7 @@ from scipy.integrate import solve_ivp
 
 import physics
 from derive import api, criteria, errata
+from derive import models
 from derive.models import drill
 
 BACKENDS = ("python", "c", "casadi")
@@ -114,7 +115,7 @@ def test_abc_quadratic_sign_is_the_stability_verdict(backend):
 
 def test_printed_A_B_give_a_wrong_boundary_where_beta_tau_matter():
     """The erratum of (20) is real: the printed A, B move the boundary; the derived do not."""
-    d = drill.derive()
+    d = models.derivation("drill")
     printed = {p.key: errata.parse(p.text, d.notation) for p in drill.PRINTED if p.key in ("A", "B", "C")}
     q = dict(alpha=0.5, beta=0.1, mu=0.3, tau=0.5)
     subs = {d.notation[k]: v for k, v in q.items()}
@@ -206,7 +207,7 @@ def test_stationary_motion_by_simulation():
     """The derived stationary mode (F0 = Fp, speed -Fp/d2) is where the simulation goes;
     with the printed F0 = -Fp of (10) the force does not settle at Fp."""
     Fp = 10.0
-    d = drill.derive()
+    d = models.derivation("drill")
     derived_F0 = float(d.formula("F0").expr.subs(d.notation["Fp"], Fp))
     v1, v2, force, d2 = simulate_stationary(derived_F0, Fp)
     derived_v = float(d.formula("velocity").expr.subs({d.notation["Fp"]: Fp, d.notation["d2"]: d2}))

@@ -1,6 +1,7 @@
 """Registered models: every module in this package with a ``MODEL`` and a ``derive()``."""
 from __future__ import annotations
 
+import functools
 import importlib
 import pkgutil
 
@@ -15,3 +16,9 @@ def load(name: str):
     if name not in names():
         raise ValueError(f"unknown model {name!r}; known models: {', '.join(names())}")
     return importlib.import_module(f"{__name__}.{name}")
+
+
+@functools.lru_cache(maxsize=None)
+def derivation(name: str):
+    """``load(name).derive()``, once per process (a derivation depends on the source only)."""
+    return load(name).derive()
