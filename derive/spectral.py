@@ -17,9 +17,11 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from threadpoolctl import ThreadpoolController
 
 MAX_NODES = 256
 NEWTON_STEPS = 40
+BLAS = ThreadpoolController()  # eigenvalues of these sizes run several times faster on one BLAS thread
 SPARE = 4  # candidates refined beyond the requested count, so that no conjugate partner is cut off
 
 
@@ -236,6 +238,11 @@ def rightmost(a0, delayed, count: int = 3, right_of: float | None = None, tol: f
     converged with the reason. ``exclude_origin`` removes that many roots at λ = 0
     (structural roots of a cyclic coordinate) and fails if they are not there.
     """
+    with BLAS.limit(limits=1, user_api="blas"):
+        return _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin)
+
+
+def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin) -> Spectrum:
     a0, mats, taus = system(a0, delayed)
     if count < 1:
         raise ValueError("count must be at least 1")
@@ -247,13 +254,14 @@ def rightmost(a0, delayed, count: int = 3, right_of: float | None = None, tol: f
         n2 = min(MAX_NODES, n1 + max(6, n1 // 2))
         r1, s1 = _refine(a0, mats, taus, n1, right_of, want + SPARE, tol)
         r2, _ = _refine(a0, mats, taus, n2, right_of, want + SPARE, tol)
-        agree = _agree(r1, r2, _radius(n1, taus), want, tol)
         if r1.size < want:
             if n1 >= MAX_NODES:
                 reason = f"fewer than {want} roots resolved with N = {MAX_NODES}"
                 break
             n1 = n2
             continue
+        keep = max(want, int(np.count_nonzero(r1.real > right_of)) if right_of is not None else 0)
+        agree = _agree(r1, r2, keep, tol)
         edge = right_of if right_of is not None else r1[want - 1].real
         need = root_bound(a0, mats, taus, edge)
         if agree and need <= _radius(n1, taus):
@@ -266,6 +274,7 @@ def rightmost(a0, delayed, count: int = 3, right_of: float | None = None, tol: f
             break
         n1 = max(n2, _nodes_for(need, taus))
     keep = max(want, int(np.count_nonzero(r1.real > right_of)) if right_of is not None else 0)
+    keep = min(keep, r1.size)
     if 0 < keep < r1.size and abs(r1[keep].imag) > 0 and abs(r1[keep] - np.conj(r1[keep - 1])) <= 1e-7 * abs(r1[keep]):
         keep += 1
     roots, steps = r1[:keep], s1[:keep]
@@ -284,14 +293,16 @@ def rightmost(a0, delayed, count: int = 3, right_of: float | None = None, tol: f
     return Spectrum(roots, steps, res, ok and not reason, n1, reason, excluded)
 
 
-def _agree(r1: np.ndarray, r2: np.ndarray, radius: float, count: int, tol: float) -> bool:
-    """Both discretizations found the same roots within ``radius`` (the smaller
-    one's resolution), and at least ``count`` of them."""
-    if r1.size < count:
+def _agree(r1: np.ndarray, r2: np.ndarray, keep: int, tol: float) -> bool:
+    """The ``keep`` rightmost roots of the first discretization are roots of the
+    second, and the second has no other root right of them."""
+    if r1.size < keep:
         return False
+    edge = r1[keep - 1].real
+    margin = 1e-6 * (1.0 + abs(edge))
     close = lambda z, other: np.any(np.abs(other - z) <= 1e3 * tol * max(1.0, abs(z)))  # noqa: E731
-    return all(close(z, r2) for z in r1[np.abs(r1) <= radius]) and \
-        all(close(z, r1) for z in r2[np.abs(r2) <= 0.8 * radius])
+    return all(close(z, r2) for z in r1[r1.real >= edge - margin]) and \
+        all(close(z, r1) for z in r2[r2.real >= edge + margin])
 
 
 def companion(coefs, delays) -> tuple[np.ndarray, list[tuple[np.ndarray, float]]]:
