@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import criteria, runtime, spectral
+from . import criteria, delay, runtime, spectral
 from .model import check_value
 
 BACKENDS = ("python", "c", "casadi")
@@ -146,17 +146,25 @@ def evaluate(model: str, function: str, backend: str = "python", sensitivities: 
 
 
 def _method(model: str, method: str) -> dict:
+    """A declared stability method, or ``padeMN`` (digits m <= n) realized numerically
+    from the model's exact delay method."""
     methods = _model(model)["stability"]
-    if method not in methods:
-        raise ValueError(f"unknown method {method!r} for model {model}; known: {', '.join(methods)}")
-    return methods[method]
+    if method in methods:
+        return methods[method]
+    order = delay.pade_order(method)
+    exact = next((m for m in methods.values() if m["kind"] == "delay"), None)
+    if order and exact and order[0] <= order[1]:
+        return {**exact, "kind": "pade", "order": list(order),
+                "description": f"Padé [{order[0]}/{order[1]}] of every delay of the exact delay system"}
+    extra = ", or padeMN (m <= n)" if exact else ""
+    raise ValueError(f"unknown method {method!r} for model {model}; known: {', '.join(methods)}{extra}")
 
 
 def _method_spec(model: str, method: dict) -> dict:
     """The function spec of a method, its inputs extended by the delays of a
     ``delay`` method (which must be positive)."""
     spec = _function(model, method["function"])
-    if method["kind"] != "delay":
+    if method["kind"] not in ("delay", "pade"):
         return spec
     parameters = _model(model)["parameters"]
     delays = [{"name": d, "domain": "positive", "unit": parameters[d]["unit"]} for d in method["delays"]]
@@ -166,7 +174,7 @@ def _method_spec(model: str, method: dict) -> dict:
 def _roots(model: str, method: dict, values: dict) -> tuple[np.ndarray, dict]:
     spec = _function(model, method["function"])
     kind = method["kind"]
-    if kind == "delay":
+    if kind in ("delay", "pade"):
         return _delay_roots(model, method, spec, values)
     out = runtime.call(model, spec, "python", values, flatten=False)
     if kind in ("hurwitz", "schur"):
@@ -186,8 +194,11 @@ def _delay_roots(model: str, method: dict, spec: dict, values: dict) -> tuple[np
     names = {i["name"] for i in spec["inputs"]}
     out = runtime.call(model, spec, "python", {k: v for k, v in values.items() if k in names}, flatten=False)
     mats = [np.array(out[o["name"]], dtype=float) for o in spec["outputs"]]
-    found = spectral.rightmost(mats[0], list(zip(mats[1:], (values[d] for d in method["delays"]))),
-                               right_of=0.0)
+    delayed = list(zip(mats[1:], (values[d] for d in method["delays"])))
+    if method["kind"] == "pade":
+        roots = np.linalg.eigvals(delay.pade_realization(mats[0], delayed, *method["order"]))
+        return roots, {"stable": bool(roots.real.max() < 0)}
+    found = spectral.rightmost(mats[0], delayed, right_of=0.0)
     return found.roots, {"stable": found.abscissa < 0 and found.unstable() == 0, "converged": found.converged,
                          "accuracy": found.accuracy, "nodes": found.nodes,
                          **({"reason": found.reason} if found.reason else {})}

@@ -30,3 +30,54 @@ def pade_order(name: str) -> tuple[int, int] | None:
     if len(name) == 6 and name.startswith("pade") and name[4:].isdigit():
         return int(name[4]), int(name[5])
     return None
+
+
+def pade_realization(a0, delayed, m: int, n: int):
+    """State matrix of x' = A0 x + Σ A_i x(t − τ_i) with every delay replaced by its
+    Padé [m/n] approximant (m ≤ n): its eigenvalues are the roots of
+    det(λI − A0 − Σ A_i R_mn(λτ_i)) = 0. With A_i = U_i V_iᵀ of rank r_i (SVD), the
+    signal V_iᵀ x passes through a controllable canonical realization of R_mn(λτ_i),
+    n states per component, so that no uncoupled filter poles are added."""
+    import numpy as np
+
+    if not 0 <= m <= n or n < 1:
+        raise ValueError(f"Padé [{m}/{n}]: need 0 <= m <= n and n >= 1 for a state-space realization")
+    s = sp.Symbol("s")
+    num, den = sp.fraction(sp.together(pade(m, n)(s)))
+    num_c = [float(c) for c in reversed(sp.Poly(num, s).all_coeffs())]
+    den_c = [float(c) for c in reversed(sp.Poly(den, s).all_coeffs())]
+    a0 = np.asarray(a0, dtype=float)
+    size = a0.shape[0]
+    blocks, inputs, outputs, direct = [], [], [], np.zeros_like(a0)
+    for a, tau in delayed:
+        a = np.asarray(a, dtype=float)
+        den_l = [c * tau**k for k, c in enumerate(den_c)]
+        num_l = [c * tau**k for k, c in enumerate(num_c)] + [0.0] * (n - m)
+        lead = den_l[n]
+        alpha = [c / lead for c in den_l]
+        beta = [c / lead for c in num_l]
+        d = beta[n]
+        comp = np.zeros((n, n))
+        comp[:-1, 1:] = np.eye(n - 1)
+        comp[-1, :] = [-x for x in alpha[:n]]
+        c = np.array([beta[k] - d * alpha[k] for k in range(n)])
+        e_n = np.zeros((n, 1))
+        e_n[-1, 0] = 1.0
+        u, sv, vt = np.linalg.svd(a)
+        rank = int(np.count_nonzero(sv > 1e-13 * max(1.0, sv.max(initial=0.0))))
+        left, right = u[:, :rank] * sv[:rank], vt[:rank]
+        blocks.append(np.kron(comp, np.eye(rank)))
+        inputs.append(np.kron(e_n, right))
+        outputs.append(left @ np.kron(c[None, :], np.eye(rank)))
+        direct = direct + d * a
+    lag = sum(b.shape[0] for b in blocks)
+    big = np.zeros((size + lag, size + lag))
+    big[:size, :size] = a0 + direct
+    start = size
+    for block, b_in, c_out in zip(blocks, inputs, outputs):
+        stop = start + block.shape[0]
+        big[:size, start:stop] = c_out
+        big[start:stop, :size] = b_in
+        big[start:stop, start:stop] = block
+        start = stop
+    return big

@@ -232,3 +232,30 @@ def test_exact_result_reports_its_accuracy():
     assert result["converged"] and result["accuracy"] < 1e-10
     assert result["excluded_roots_at_origin"] == 1
     assert all(abs(complex(*r)) > 1e-6 for r in result["roots"])
+
+
+@pytest.mark.parametrize("order", [(1, 1), (2, 2)])
+@pytest.mark.parametrize("tau", [0.05, 0.5, 2.0])
+def test_numeric_pade_realization_has_the_roots_of_the_symbolic_pade_polynomial(order, tau):
+    from derive import delay
+    point = dict(alpha=0.7, beta=0.2, mu=0.5, f=3.0)
+    coeffs = api.evaluate("drill", f"charpoly_pade{order[0]}{order[1]}", tau=tau, **point)
+    expected = np.roots([coeffs[f"a{i}"] for i in range(len(coeffs))])
+    a0, a1 = physics.delay_dimensionless(**point)
+    found = np.linalg.eigvals(delay.pade_realization(a0, [(a1, tau)], *order))
+    np.testing.assert_allclose(np.sort_complex(found), np.sort_complex(expected), rtol=1e-7, atol=1e-9)
+
+
+def test_any_pade_order_converges_to_the_exact_boundary():
+    edges = [api.stable_intervals("drill", "f", 1e-4, 2.0, method=m, samples=201, tau=0.3, **PAPER)[0][1]
+             for m in ("pade01", "pade22", "pade33", "pade44", "exact")]
+    errors = [abs(e / edges[-1] - 1) for e in edges[:-1]]
+    assert errors == sorted(errors, reverse=True)
+    assert errors[-1] < 1e-3
+    lag = api.stable_intervals("drill", "f", 1e-4, 2.0, method="lag", samples=201, tau=0.3, **PAPER)[0][1]
+    assert edges[0] == pytest.approx(lag, rel=1e-8)
+
+
+def test_unknown_or_improper_pade_order_is_refused():
+    with pytest.raises(ValueError, match="padeMN"):
+        api.stability("drill", "pade21", f=1.0, tau=0.3, **PAPER)
