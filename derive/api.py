@@ -107,15 +107,18 @@ def _function(model: str, function: str) -> dict:
 
 def _inputs(model: str, spec: dict, params: dict) -> dict[str, float]:
     """Checked input values of a function: unknown, missing and out-of-domain
-    parameters raise ValueError naming them."""
+    parameters raise ValueError naming them; a parameter left out takes its
+    default (manifest ``default``) if the model declares one."""
     names = [i["name"] for i in spec["inputs"]]
-    known = set(_model(model)["parameters"])
+    declared = _model(model)["parameters"]
+    known = set(declared)
     unknown = sorted(set(params) - known)
     if unknown:
         raise ValueError(f"unknown parameter {', '.join(unknown)} of model {model}; known: {', '.join(sorted(known))}")
     unused = sorted(set(params) - set(names))
     if unused:
         raise ValueError(f"parameter {', '.join(unused)} is not an input of {spec['name']}; inputs: {', '.join(names)}")
+    params = {**{n: declared[n]["default"] for n in names if n not in params and "default" in declared[n]}, **params}
     missing = [n for n in names if n not in params]
     if missing:
         raise ValueError(f"missing parameter {', '.join(missing)}; {spec['name']} needs {', '.join(names)}")

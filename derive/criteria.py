@@ -130,3 +130,23 @@ def schur_cohn_conditions(coeffs) -> list:
     every root inside the unit circle, evaluated in order (a later one is defined
     only where the earlier ones hold)."""
     return [1 - k**2 for k in schur_cohn_reflections(list(coeffs))]
+
+
+def schur_cohn_fraction_free_conditions(coeffs) -> list:
+    """Schur–Cohn (Jury) conditions without a division, as expressions that must all be
+    positive for every root of c0 z^n + … + cn (``coeffs`` = [c0, …, cn]) to lie in the
+    open unit disk.
+
+    Step: with leading p0 and constant pn, p ← (p0 p − pn p*)/z, p* the reversal; the
+    condition of the step is p0² − pn² > 0, i.e. 1 − k² > 0 of
+    :func:`schur_cohn_reflections` times the positive p0², and each new polynomial
+    is the monic one of that recursion times p0² (1 − k²) > 0 where the earlier
+    conditions hold. Division-free, so it evaluates everywhere (also where a
+    reflection coefficient is ±1); coefficients of step i have degree 2^i in the cj."""
+    p = list(coeffs)
+    conditions = []
+    while len(p) > 1:
+        lead, last = p[0], p[-1]
+        conditions.append(lead**2 - last**2)
+        p = [lead * a - last * b for a, b in zip(p, reversed(p))][:-1]
+    return conditions

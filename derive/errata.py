@@ -63,9 +63,14 @@ def compare(item: Printed, derivation: Derivation) -> dict:
     else:
         pairs = list(zip(_entries(printed), _entries(derived)))
         if len(_entries(printed)) != len(_entries(derived)):
-            raise ValueError(f"{item.key}: printed and derived have different sizes")
+            entry.update({"derived": str(derived), "verdict": "differs", "printed_size": len(_entries(printed)),
+                          "derived_size": len(_entries(derived))})
+            if item.note:
+                entry["note"] = item.note
+            return entry
         results = [compare_scalar(p, d) for p, d in pairs]
         factors = {r.get("factor") for r in results if r["verdict"] == "differs_by_factor"}
+        factors |= {"1" for r, (_, d) in zip(results, pairs) if r["verdict"] == "matches" and d != 0}
         if all(r["verdict"] == "matches" for r in results):
             verdict = {"verdict": "matches"}
         elif all(r["verdict"] != "differs" for r in results) and len(factors) == 1:

@@ -42,6 +42,13 @@ def lagrange_equations(kinetic, coords, potential=0, rayleigh=0, forces=None, t=
     return equations
 
 
+def coefficient_matrix(equations, signals) -> sp.Matrix:
+    """Matrix of the coefficients of ``signals`` (signals or their derivatives) in
+    equations that are linear in them: entry (i, j) is the coefficient of signal j in
+    equation i."""
+    return sp.Matrix([[sp.expand(eq).coeff(s) for s in signals] for eq in equations])
+
+
 def delayed(expr: sp.Expr, delay: sp.Expr, t=TIME) -> sp.Expr:
     """The signal ``expr`` evaluated at t − delay."""
     return expr.subs(t, t - delay)

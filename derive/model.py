@@ -20,16 +20,20 @@ DOMAINS = {
 
 @dataclass(frozen=True)
 class Parameter:
-    """A model parameter, named after the paper's symbol in ASCII."""
+    """A model parameter, named after the paper's symbol in ASCII; ``default`` (if
+    given) is the value the API uses when a call leaves the parameter out."""
 
     name: str
     description: str
     unit: str = "1"
     domain: str = "positive"
+    default: float | None = None
 
     def __post_init__(self):
         if self.domain not in DOMAINS:
             raise ValueError(f"domain of {self.name} must be one of {sorted(DOMAINS)}")
+        if self.default is not None:
+            check_value(self.name, self.default, self.domain)
 
     @property
     def symbol(self) -> sp.Symbol:

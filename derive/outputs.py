@@ -39,7 +39,8 @@ def manifest_entry(derivation: Derivation) -> dict:
                              "c_status": len(fn.inputs) + k + 1} for k, c in enumerate(fn.constraints)],
         }
     return {"paper": spec.paper, "title": spec.title,
-            "parameters": {p.name: {"description": p.description, "unit": p.unit, "domain": p.domain}
+            "parameters": {p.name: {"description": p.description, "unit": p.unit, "domain": p.domain,
+                                    **({"default": p.default} if p.default is not None else {})}
                            for p in spec.parameters},
             "functions": functions,
             "stability": {m.name: {"kind": m.kind, "function": m.function, "description": m.description,
