@@ -10,9 +10,11 @@ polynomial of A by its structure and the Schur–Cohn conditions on it.
 """
 from __future__ import annotations
 
+import numpy as np
 import sympy as sp
 
 from .. import criteria
+from ..figures import Figure
 from ..model import Certificate, Derivation, Formula, Function, ModelSpec, Output, Parameter, Printed, StabilityMethod
 from . import _two_dof as two_dof
 
@@ -153,7 +155,48 @@ def derive() -> Derivation:
                         "Schur-Cohn test of the characteristic polynomial of A (the structural multiplier 0 "
                         "factored out)"),
     ]
+    chart = Chart(a_phys, [ph.symbols[p.name] for p in two_dof.PHYSICAL], tau, P)
+    figures = [Figure("chart", "Stability chart, sampling with zero-order hold (Fig. 3)",
+                      "Shaded: stable (spectral radius of A below 1, numpy eigenvalues on a "
+                      f"{COLUMNS} x {ROWS} grid). Solid: the boundary |multiplier| = 1 from the grid; dashed: the "
+                      "closed-form boundaries P = 0 (multiplier 1, q(1) = 4 (1 - c1)(1 - c2) P) and P = 1 (all "
+                      "multipliers on the unit circle). Parameters (15).", chart.draw)]
     notation = two_dof.notation(ph)
     notation.update({"tau": tau, "R": ph.r_modal, "xi_prev": xi_prev[0], "eta_prev": xi_prev[1],
                      "cos": sp.cos, "sin": sp.sin})
-    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation)
+    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation,
+                      figures=figures)
+
+
+TAU_MAX, P_RANGE = 0.12, (-0.5, 2.5)
+COLUMNS, ROWS = 480, 360
+
+
+class Chart:
+    """Fig. 3 for the parameters (15): spectral radius of the map on a grid."""
+
+    def __init__(self, a_map, physical, tau, gain):
+        values = {s: p.default for s, p in zip(physical, two_dof.PHYSICAL)}
+        self.entries = sp.lambdify((tau, gain), list(a_map.subs(values)), "numpy")
+
+    def radius(self, taus, gains) -> np.ndarray:
+        """Spectral radius of A at every (tau, P) of the broadcast arrays."""
+        taus, gains = np.broadcast_arrays(np.asarray(taus, float), np.asarray(gains, float))
+        entries = [np.broadcast_to(e, taus.shape) for e in self.entries(taus, gains)]
+        stack = np.stack(entries, axis=-1).reshape(*taus.shape, 6, 6)
+        return np.abs(np.linalg.eigvals(stack)).max(axis=-1)
+
+    def draw(self, fig):
+        taus = (np.arange(COLUMNS) + 0.5) * TAU_MAX / COLUMNS
+        gains = P_RANGE[0] + (np.arange(ROWS) + 0.5) * (P_RANGE[1] - P_RANGE[0]) / ROWS
+        rho = self.radius(taus[None, :], gains[:, None])
+        ax = fig.add_subplot()
+        ax.imshow(rho < 1, origin="lower", aspect="auto", interpolation="nearest",
+                  extent=(0, TAU_MAX, *P_RANGE), cmap="Greens", vmin=0, vmax=1.6, alpha=0.9)
+        ax.contour(taus, gains, rho, levels=[1.0], colors="black", linewidths=0.6)
+        for level in (0.0, 1.0):
+            ax.axhline(level, color="black", lw=0.8, ls="--")
+        ax.set_xlim(0, TAU_MAX)
+        ax.set_ylim(*P_RANGE)
+        ax.set_xlabel("sampling period tau [s]")
+        ax.set_ylabel("control gain P")
