@@ -155,10 +155,11 @@ def derive() -> Derivation:
                         "Schur-Cohn test of the characteristic polynomial of A (the structural multiplier 0 "
                         "factored out)"),
     ]
-    chart = Chart(a_phys, [ph.symbols[p.name] for p in two_dof.PHYSICAL], tau, P)
+    chart = Chart(conditions, [ph.symbols[p.name] for p in two_dof.PHYSICAL], tau, P)
     figures = [Figure("chart", "Stability chart, sampling with zero-order hold (Fig. 3)",
-                      "Shaded: stable (spectral radius of A below 1, numpy eigenvalues on a "
-                      f"{COLUMNS} x {ROWS} grid). Solid: the boundary |multiplier| = 1 from the grid; dashed: the "
+                      "Shaded: stable (every multiplier of A inside the unit circle, by the Schur-Cohn conditions "
+                      f"of map_stable on a {COLUMNS} x {ROWS} grid). Solid: the boundary of the stable grid cells; "
+                      "dashed: the "
                       "closed-form boundaries P = 0 (multiplier 1, q(1) = 4 (1 - c1)(1 - c2) P) and P = 1 (all "
                       "multipliers on the unit circle). Parameters (15).", chart.draw)]
     notation = two_dof.notation(ph)
@@ -173,27 +174,28 @@ COLUMNS, ROWS = 480, 360
 
 
 class Chart:
-    """Fig. 3 for the parameters (15): spectral radius of the map on a grid."""
+    """Fig. 3 for the parameters (15). The regions are labelled by the Schur–Cohn
+    conditions (every multiplier inside the unit circle), evaluated with elementwise
+    arithmetic only, so that the figure does not depend on the LAPACK build; the
+    tests check the labels against the spectral radius of A (numpy eigenvalues)."""
 
-    def __init__(self, a_map, physical, tau, gain):
+    def __init__(self, conditions, physical, tau, gain):
         values = {s: p.default for s, p in zip(physical, two_dof.PHYSICAL)}
-        self.entries = sp.lambdify((tau, gain), list(a_map.subs(values)), "numpy")
+        self.conditions = sp.lambdify((tau, gain), [c.subs(values) for c in conditions], "numpy", cse=True)
 
-    def radius(self, taus, gains) -> np.ndarray:
-        """Spectral radius of A at every (tau, P) of the broadcast arrays."""
+    def stable(self, taus, gains) -> np.ndarray:
+        """True where every multiplier of A is inside the unit circle (broadcast arrays)."""
         taus, gains = np.broadcast_arrays(np.asarray(taus, float), np.asarray(gains, float))
-        entries = [np.broadcast_to(e, taus.shape) for e in self.entries(taus, gains)]
-        stack = np.stack(entries, axis=-1).reshape(*taus.shape, 6, 6)
-        return np.abs(np.linalg.eigvals(stack)).max(axis=-1)
+        return np.logical_and.reduce([np.broadcast_to(c, taus.shape) > 0 for c in self.conditions(taus, gains)])
 
     def draw(self, fig):
         taus = (np.arange(COLUMNS) + 0.5) * TAU_MAX / COLUMNS
         gains = P_RANGE[0] + (np.arange(ROWS) + 0.5) * (P_RANGE[1] - P_RANGE[0]) / ROWS
-        rho = self.radius(taus[None, :], gains[:, None])
+        stable = self.stable(taus[None, :], gains[:, None])
         ax = fig.add_subplot()
-        ax.imshow(rho < 1, origin="lower", aspect="auto", interpolation="nearest",
+        ax.imshow(stable, origin="lower", aspect="auto", interpolation="nearest",
                   extent=(0, TAU_MAX, *P_RANGE), cmap="Greens", vmin=0, vmax=1.6, alpha=0.9)
-        ax.contour(taus, gains, rho, levels=[1.0], colors="black", linewidths=0.6)
+        ax.contour(taus, gains, stable.astype(float), levels=[0.5], colors="black", linewidths=0.6)
         for level in (0.0, 1.0):
             ax.axhline(level, color="black", lw=0.8, ls="--")
         ax.set_xlim(0, TAU_MAX)
