@@ -49,6 +49,9 @@ class CPrinter(C99CodePrinter):
     def _print_Infinity(self, expr):
         return "INFINITY"
 
+    def _print_Pi(self, expr):
+        return "3.14159265358979323846"  # M_PI is POSIX, not C99
+
     def _print_Piecewise(self, expr):
         return _nested_choice(self, expr, "(({c}) ? ({a}) : ({b}))")
 
@@ -67,7 +70,13 @@ class PyPrinter(PythonCodePrinter):
 
 
 class CasadiPrinter(PythonCodePrinter):
-    """Python building CasADi SX expressions (module imported as ``ca``)."""
+    """Python building CasADi SX expressions (module imported as ``ca``); the
+    functions of ``math`` (cos, sin, exp, …) are CasADi's of the same name."""
+
+    def _module_format(self, fqn, register=True):
+        if fqn.startswith("math."):
+            fqn = "ca." + fqn[len("math."):]
+        return super()._module_format(fqn, register)
 
     def _print_Pow(self, expr, rational=False):
         base, exp = expr.args

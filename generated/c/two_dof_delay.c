@@ -73,7 +73,7 @@ int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, doub
     const double w0 = (omega*omega);
     const double w1 = m*w0;
     const double w2 = M*w0;
-    *tau = M_PI*n/omega;
+    *tau = 3.14159265358979323846*n/omega;
     *P = pow(-1, n)*(-M*m*(omega*omega*omega*omega) - k*ks + k*w2 + ks*w1 + ks*w2)/(ks*(k - w1)) + 1;
     return FORCESTAB_OK;
 }

@@ -57,7 +57,7 @@ def _d_subdivision():
     w1 = m*w0
     w2 = M*w0
     outputs = [
-        ca.SX(math.pi*n/omega),
+        ca.SX(ca.pi*n/omega),
         ca.SX((-1)**n*(-M*m*omega**4 - k*ks + k*w2 + ks*w1 + ks*w2)/(ks*(k - w1)) + 1),
     ]
     return ca.Function("forcestab_two_dof_delay_d_subdivision", [n, omega, m, M, k, ks], outputs,

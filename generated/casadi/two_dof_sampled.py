@@ -80,16 +80,16 @@ def _map_matrix():
     w24 = ca.sqrt(w8)
     w25 = w22*w23*w24
     w26 = w21*w25
-    w27 = math.cos(w26)
-    w28 = w20*math.sin(w26)
+    w27 = ca.cos(w26)
+    w28 = w20*ca.sin(w26)
     w29 = (1/2)*w28/(w22*w23*w24)
     w30 = ca.sqrt(M)
     w31 = ca.sqrt(m)
     w32 = ca.sqrt(w7)
     w33 = (1/2)*w32/(w30*w31)
     w34 = w21*w33
-    w35 = math.cos(w34)
-    w36 = w20*math.sin(w34)
+    w35 = ca.cos(w34)
+    w36 = w20*ca.sin(w34)
     w37 = w30*w31*w36/w32
     outputs = [
         ca.reshape(ca.vertcat(0, 0, w13*w14/w11, w16*w19, 0, 0, 0, 0, w14*w19, w13*w16/w18, 0, 0, w17*(1 - w27)/k, 0, w27, 0, w29, 0, 0, w5*w8*(1 - w35), 0, w35, 0, w37, w29, 0, -w25*w28, 0, w27, 0, 0, w37, 0, -w33*w36, 0, w35), 6, 6).T,
@@ -114,10 +114,10 @@ def _map_charpoly():
     w4 = ks**2
     w5 = M*ks + w0 + w1 + ca.sqrt(2*M*m*w4 + k**2*w3 + 2*k*ks*w3 + m**2*w4 - w1*w2 + w3*w4)
     w6 = ca.sqrt(2)*tau
-    w7 = math.cos((1/2)*ca.sqrt(w5)*w6/(ca.sqrt(M)*ca.sqrt(m)))
+    w7 = ca.cos((1/2)*ca.sqrt(w5)*w6/(ca.sqrt(M)*ca.sqrt(m)))
     w8 = 2*w7
     w9 = w5**(-1)
-    w10 = math.cos(ca.sqrt(k)*ca.sqrt(ks)*w6*ca.sqrt(w9))
+    w10 = ca.cos(ca.sqrt(k)*ca.sqrt(ks)*w6*ca.sqrt(w9))
     w11 = 2*w10
     w12 = m/M
     w13 = w12*(-w2*w9 + 1)**2
@@ -176,10 +176,10 @@ def _map_stable():
     w9 = w8*(-w3*w7 + 1)**2
     w10 = w8*(1 - 1/2*w6/(ks*m))**2
     w11 = ca.sqrt(2)*tau
-    w12 = math.cos((1/2)*w11*ca.sqrt(w6)/(ca.sqrt(M)*ca.sqrt(m)))
+    w12 = ca.cos((1/2)*w11*ca.sqrt(w6)/(ca.sqrt(M)*ca.sqrt(m)))
     w13 = w9 + 1
     w14 = w12*w13
-    w15 = math.cos(ca.sqrt(k)*ca.sqrt(ks)*w11*ca.sqrt(w7))
+    w15 = ca.cos(ca.sqrt(k)*ca.sqrt(ks)*w11*ca.sqrt(w7))
     w16 = w10 + 1
     w17 = w15*w16
     w18 = w10 - w14 - w17 + w9 + 2
