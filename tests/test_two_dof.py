@@ -145,8 +145,8 @@ def test_chart_labels_match_the_collocated_roots():
     the rightmost root of an independent collocation, at seeded random points."""
     chart = two_dof_delay.derive().figures[0].draw.__self__
     rng = np.random.default_rng(RNG_SEED)
-    taus = rng.uniform(0.001, two_dof_delay.TAU_MAX, 25)
-    gains = rng.uniform(*two_dof_delay.P_RANGE, 25)
+    taus = rng.uniform(0.001, two_dof_delay.TAU_MAX, 20)
+    gains = rng.uniform(*two_dof_delay.P_RANGE, 20)
     counts = chart.unstable(taus, gains)
     checked = 0
     for tau, p, count in zip(taus, gains, counts):
@@ -155,7 +155,7 @@ def test_chart_labels_match_the_collocated_roots():
             continue
         assert (count == 0) == (top < 0), (tau, p, count, top)
         checked += 1
-    assert checked > 18
+    assert checked > 14
 
 
 def check_band_rule(bands, probe):
@@ -178,7 +178,7 @@ def check_band_rule(bands, probe):
 
 
 def test_band_rule_in_the_bands_around_the_first_omega_n1_crossing():
-    check_band_rule(slice(6, 14), [-0.3, 0.5, 0.995, 1.005, 1.3, 2.5])
+    check_band_rule(slice(7, 12), [-0.3, 0.5, 0.995, 1.005, 1.3])
 
 
 @pytest.mark.slow

@@ -6,7 +6,8 @@ section 3.3. The physics of section 2 is derived in :mod:`._two_dof`; this modul
 the measured states (21) ξ_m(t) = ξ(t_{j−1}) on [t_j, t_{j+1}), the held input (22),
 the piecewise solution (23), the matrices H_j, H_{j+1}, H_0 of (24) and the
 6-dimensional map A = H_{j+1} H_j⁻¹ + H_0 (25)–(26); then the characteristic
-polynomial of A by its structure and the Schur–Cohn conditions on it.
+polynomial of A by its structure and the Schur–Cohn conditions on it. The printed
+formulas of section 2 are compared in ``two_dof_delay`` only (one errata entry each).
 """
 from __future__ import annotations
 
@@ -37,7 +38,8 @@ _SIGN = ("with (22), a_{j+1} = (1 - P) R xi(t_j): the diagonal entries of R ente
          "row writes (P - 1) times the moduli of the entries of R, which flips the sign of the diagonal entry")
 _NOTES = {0: _SIGN, 1: _SIGN, 4: "the printed row has 7 entries: a spurious 0 before cos(omega_n1 tau); without it "
                                 "the row matches"}
-PRINTED = two_dof.PRINTED + (
+# Section 2 and (16) are compared once, in two_dof_delay; here the print of 3.3.
+PRINTED = (
     Printed("a_j", "(22)", "held input a_j in terms of xi(t_{j-1})", "(1 - P)*R*Matrix([xi_prev, eta_prev])", "a_j"),
 ) + tuple(Printed(f"A_row{i + 1}", "(26)", f"row {i + 1} of the map A", text, f"A_row{i + 1}", note=_NOTES.get(i, ""))
           for i, text in enumerate(_ROWS))
