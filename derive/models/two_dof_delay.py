@@ -156,7 +156,7 @@ def derive() -> Derivation:
                   Output("P", p_n_value, "gain of the n-th D-subdivision curve (20)")),
                  "(19)-(20)", "Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) "
                  "at delay tau and gain P.", constraints=off_asymptote),
-        Function("dde_matrices", ("tau", "P") + physical,
+        Function("dde_matrices", ("P",) + physical,
                  (Output("A0", a0_phys, "undelayed state matrix on (xi, eta, xi', eta')", "1/s"),
                   Output("A1", a1_phys, "delayed state matrix: x' = A0 x + A1 x(t - tau)", "1/s")),
                  "(14)", "First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau)."),

@@ -79,16 +79,15 @@ int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, doub
 }
 
 /* First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau). Eq. (14). */
-int forcestab_two_dof_delay_dde_matrices(double tau, double P, double m, double M, double k, double ks, double *A0, double *A1)
+int forcestab_two_dof_delay_dde_matrices(double P, double m, double M, double k, double ks, double *A0, double *A1)
 {
     int status = FORCESTAB_OK;
     if (!A0 || !A1) return FORCESTAB_ENULL;
-    if (!(isfinite(tau) && tau >= 0.0)) status = 1;
-    else if (!(isfinite(P))) status = 2;
-    else if (!(isfinite(m) && m > 0.0)) status = 3;
-    else if (!(isfinite(M) && M > 0.0)) status = 4;
-    else if (!(isfinite(k) && k > 0.0)) status = 5;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 6;
+    if (!(isfinite(P))) status = 1;
+    else if (!(isfinite(m) && m > 0.0)) status = 2;
+    else if (!(isfinite(M) && M > 0.0)) status = 3;
+    else if (!(isfinite(k) && k > 0.0)) status = 4;
+    else if (!(isfinite(ks) && ks > 0.0)) status = 5;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 16; ++i) A0[i] = NAN;

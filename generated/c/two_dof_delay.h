@@ -61,7 +61,6 @@ int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, doub
  * First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau).
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (14).
  *
- * @param tau feedback delay [s]; domain: tau >= 0
  * @param P proportional control gain of (2) [1]; domain: P finite
  * @param m modal mass of the workpiece [kg]; domain: m > 0
  * @param M inertia of the actuator [kg]; domain: M > 0
@@ -73,7 +72,7 @@ int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, doub
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_ENULL if an output pointer is NULL.
  */
-int forcestab_two_dof_delay_dde_matrices(double tau, double P, double m, double M, double k, double ks, double *A0, double *A1);
+int forcestab_two_dof_delay_dde_matrices(double P, double m, double M, double k, double ks, double *A0, double *A1);
 
 #ifdef __cplusplus
 }

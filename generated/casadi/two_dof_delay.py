@@ -67,7 +67,6 @@ def _d_subdivision():
 
 def _dde_matrices():
     """First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau). Eq. (14)."""
-    tau = ca.SX.sym("tau")
     P = ca.SX.sym("P")
     m = ca.SX.sym("m")
     M = ca.SX.sym("M")
@@ -96,8 +95,8 @@ def _dde_matrices():
         ca.reshape(ca.vertcat(0, 0, 1, 0, 0, 0, 0, 1, -w8, 0, 0, 0, 0, -w11, 0, 0), 4, 4).T,
         ca.reshape(ca.vertcat(0, 0, 0, 0, 0, 0, 0, 0, w15/w13, -w16*w18, 0, 0, -w15*w18, w16/w17, 0, 0), 4, 4).T,
     ]
-    return ca.Function("forcestab_two_dof_delay_dde_matrices", [tau, P, m, M, k, ks], outputs,
-                       ["tau", "P", "m", "M", "k", "ks"],
+    return ca.Function("forcestab_two_dof_delay_dde_matrices", [P, m, M, k, ks], outputs,
+                       ["P", "m", "M", "k", "ks"],
                        ["A0", "A1"])
 
 

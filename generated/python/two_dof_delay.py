@@ -121,13 +121,12 @@ def d_subdivision(n, omega, m, M, k, ks):
     }
 
 
-def dde_matrices(tau, P, m, M, k, ks):
+def dde_matrices(P, m, M, k, ks):
     """First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau).
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (14).
 
     Args:
-        tau: feedback delay [s]; domain: tau >= 0
         P: proportional control gain of (2) [1]; domain: P finite
         m: modal mass of the workpiece [kg]; domain: m > 0
         M: inertia of the actuator [kg]; domain: M > 0
@@ -142,7 +141,6 @@ def dde_matrices(tau, P, m, M, k, ks):
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain.
     """
-    tau = _check("tau", tau, "nonnegative")
     P = _check("P", P, "real")
     m = _check("m", m, "positive")
     M = _check("M", M, "positive")
