@@ -377,3 +377,32 @@ def test_c_equals_python_and_rejects_bad_input(model, name):
         for backend in ("python", "c"):
             with pytest.raises(ValueError, match=rf"\b{inp['name']}\b"):
                 api.evaluate(model, name, backend=backend, **bad)
+
+
+# ---------------------------------------------------------------- the exact delay engine (derive.spectral)
+
+SPECTRAL_POINTS = [(0.003, 0.5), (0.003, 1.3), (0.008, 0.5), (0.03, -0.2), (0.087, 1.4), (0.06, 1.2)]
+
+
+def test_chart_labels_match_the_exact_delay_engine():
+    chart = two_dof_delay.derive().figures[0].draw.__self__
+    taus, gains = (np.array(v) for v in zip(*SPECTRAL_POINTS))
+    counts = chart.unstable(taus, gains)
+    for (tau, p), count in zip(SPECTRAL_POINTS, counts):
+        verdict = api.stability("two_dof_delay", method="exact", tau=tau, P=p)
+        assert verdict["converged"]
+        assert verdict["stable"] == (count == 0), (tau, p, count, verdict["abscissa"])
+        assert sum(r[0] > 0 for r in verdict["roots"]) == count, (tau, p, count, verdict["roots"])
+        assert verdict["abscissa"] == pytest.approx(rightmost(tau, p), abs=1e-6)
+
+
+@pytest.mark.slow
+def test_stable_interval_above_one_ends_on_a_d_subdivision_curve():
+    """At τ = 0.087 the exact method finds one stable interval (1, P*) in P; P* is the
+    gain of a D-subdivision curve (19)–(20) at this delay."""
+    tau = 0.087
+    found = api.stable_intervals("two_dof_delay", "P", -0.5, 2.5, method="exact", samples=31, tau=tau)
+    assert len(found) == 1 and found[0][0] == pytest.approx(1.0, abs=1e-7)
+    edge = found[0][1]
+    curves = [api.evaluate("two_dof_delay", "d_subdivision", n=n, omega=n * math.pi / tau)["P"] for n in range(1, 60)]
+    assert min(abs(c - edge) for c in curves) < 1e-7
