@@ -99,7 +99,7 @@ def derive() -> Derivation:
         re, im = (sp.expand(sp.expand_complex(e)) for e in value.as_real_imag())
         return re, im
 
-    re_m, im_m = parts(d0_m, n_m)
+    re_m, _ = parts(d0_m, n_m)
     re_p, im_p = parts(d0_p, n_p)
     # Im = −(P − 1) N(ω) sin ωτ: the factors give P = 1, N = 0 and sin ωτ = 0, i.e. (19).
     im_factors = [f for f, _ in sp.factor_list(im_p)[1]]
@@ -116,10 +116,8 @@ def derive() -> Derivation:
     p_n_value = 1 + p_n_phys
 
     # Zeros and asymptote of P(ω) − 1; static boundary D(0) = 0; P = 1 leaves D0 only.
-    num, den = sp.fraction(sp.together(p_n_phys))
     zeros = sp.solve(sp.expand(d0_p.subs(lam, sp.I * omega)), omega)
-    asymptote = sp.solve(n_p.subs(lam, sp.I * omega), omega**2) or sp.solve(n_p.subs(lam, sp.I * omega), omega)
-    asym_sq = sp.simplify(asymptote[0]**2) if asymptote[0].has(sp.sqrt) else asymptote[0]
+    (asym_sq,) = sp.solve(n_p.subs(lam, sp.I * omega), omega**2)
     den_modal = sp.fraction(sp.together(p_n_modal))[1]
     modal_asym = sp.solve(sp.expand(den_modal), omega**2)
     modal_asym_check = sp.simplify(ph.modal_values(modal_asym[0]) - k / m) == 0 if modal_asym else False
