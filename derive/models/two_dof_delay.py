@@ -205,7 +205,7 @@ def derive() -> Derivation:
                         "characteristic roots of the DDE (14) with xi_m(t) = xi(t - tau) (derive.spectral)",
                         delays=("tau",)),
     ]
-    chart = Chart(ph, d0_p, n_p, p_n_phys, n)
+    chart = Chart(ph, d0_p, n_p, p_n_phys, n, omega)
     figures = [Figure("chart", "Stability chart, continuous delay (Fig. 2)",
                       "Shaded: stable (no characteristic root with Re >= 0), counted per region by the argument "
                       "principle between the exact boundaries. Curves: D-subdivision (19)-(20) for n = 1, 2, ...; "
@@ -224,8 +224,8 @@ class Chart:
     """Fig. 2 for the parameters (15): exact boundaries from (19)–(20), regions labelled
     by counting the unstable roots once per region of each delay column."""
 
-    def __init__(self, ph, d0, nn, p_minus_1, n):
-        lam, omega = charpoly.LAMBDA, sp.Symbol("omega", positive=True)
+    def __init__(self, ph, d0, nn, p_minus_1, n, omega):
+        lam = charpoly.LAMBDA
         s = ph.symbols
         values = {s[p.name]: p.default for p in two_dof.PHYSICAL}
         self.d0 = sp.lambdify(lam, d0.subs(values), "numpy")
@@ -235,8 +235,7 @@ class Chart:
         w = [float(ph.modal_values(s[name]).subs(values)) for name in ("omega_n1", "omega_n2")]
         self.omega_n = tuple(w)
         self.asymptote = float(sp.sqrt(values[s["k"]] / values[s["m"]]))
-        om = [a for a in p_minus_1.free_symbols if a.name == "omega"][0]
-        self.gain = sp.lambdify((n, om), 1 + p_minus_1.subs(values), "numpy")
+        self.gain = sp.lambdify((n, omega), 1 + p_minus_1.subs(values), "numpy")
         # ω beyond which |(P − 1) N / D0| < 1/2 for every P in the chart: the phase has no further turn.
         self.omega_max = 4 * max(w)
         self.grid = np.linspace(0.0, self.omega_max, 4001)
