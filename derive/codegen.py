@@ -70,7 +70,13 @@ class PyPrinter(PythonCodePrinter):
 
 
 class CasadiPrinter(PythonCodePrinter):
-    """Python building CasADi SX expressions (module imported as ``ca``)."""
+    """Python building CasADi SX expressions (module imported as ``ca``); the
+    functions of ``math`` (cos, sin, exp, …) are CasADi's of the same name."""
+
+    def _module_format(self, fqn, register=True):
+        if fqn.startswith("math."):
+            fqn = "ca." + fqn[len("math."):]
+        return super()._module_format(fqn, register)
 
     def _print_Pow(self, expr, rational=False):
         base, exp = expr.args
