@@ -259,3 +259,29 @@ def test_any_pade_order_converges_to_the_exact_boundary():
 def test_unknown_or_improper_pade_order_is_refused():
     with pytest.raises(ValueError, match="padeMN"):
         api.stability("drill", "pade21", f=1.0, tau=0.3, **PAPER)
+
+
+def test_chart_labels_from_crossing_directions_equal_root_counts():
+    import sympy as sp
+
+    from derive import dsubdivision, models
+    from derive.charpoly import LAMBDA
+    d = models.derivation("drill")
+    a, b, m, tau = (d.notation[n] for n in ("alpha", "beta", "mu", "tau"))
+    form = dsubdivision.gain_delay_form(sp.expand(d.formula("K").expr.det()), d.notation["f"])
+    lam, tt = sp.Dummy("lam"), sp.Dummy("tau")
+    speed = sp.lambdify((a, b, m, lam, tt), dsubdivision.crossing_speed(form).subs({LAMBDA: lam, tau: tt}), "numpy")
+    params = dict(alpha=1.0, beta=0.1, mu=1.0)
+
+    def curve(name):
+        return np.vectorize(lambda w: api.evaluate("drill", "dsubdivision", omega=float(w), **params)[name])
+
+    taus, fs = np.linspace(0.1, 3.0, 7), np.linspace(0.3, 12.0, 7)
+    counts = dsubdivision.unstable_counts(
+        curve("f"), curve("theta"), lambda w, t: float(np.real(speed(1.0, 0.1, 1.0, 1j * w, t))), taus, fs,
+        np.geomspace(1e-2, 60, 3000))
+    assert counts.max() >= 4
+    for i, f in enumerate(fs):
+        a0, a1 = physics.delay_dimensionless(**params, f=f)
+        for j, t in enumerate(taus):
+            assert spectral.rightmost(a0, [(a1, t)], right_of=0.0).unstable() == counts[i, j], (f, t)
