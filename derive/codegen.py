@@ -11,7 +11,7 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.pycode import PythonCodePrinter
 
-from .model import Derivation, Function, domain_text
+from .model import Derivation, Function, Search, domain_text
 
 TEMP_PREFIX = "w"
 
@@ -52,6 +52,12 @@ class CPrinter(C99CodePrinter):
     def _print_Piecewise(self, expr):
         return _nested_choice(self, expr, "(({c}) ? ({a}) : ({b}))")
 
+    def _print_And(self, expr):
+        return " && ".join(f"({self._print(a)})" for a in expr.args)
+
+    def _print_Or(self, expr):
+        return " || ".join(f"({self._print(a)})" for a in expr.args)
+
 
 class PyPrinter(PythonCodePrinter):
     """Python using only ``math``; square roots through the module's ``_sqrt``
@@ -89,6 +95,12 @@ class CasadiPrinter(PythonCodePrinter):
             code = f"ca.logic_and({code}, {self._print(arg)})"
         return code
 
+    def _print_Or(self, expr):
+        code = self._print(expr.args[0])
+        for arg in expr.args[1:]:
+            code = f"ca.logic_or({code}, {self._print(arg)})"
+        return code
+
 
 PRINTERS = {"c": CPrinter(), "python": PyPrinter(), "casadi": CasadiPrinter()}
 
@@ -102,15 +114,24 @@ class Kernel:
 
 
 def kernel(function: Function) -> Kernel:
-    """One CSE pass over every scalar of every output of ``function``."""
+    """One CSE pass over the function's definitions, then one over every scalar of
+    every output (which may use the definitions' symbols)."""
     flat, sizes = [], []
     for out in function.outputs:
         values = list(out.expr) if out.shape else [out.expr]
         flat.extend(values)
         sizes.append(len(values))
-    if any(name.startswith(TEMP_PREFIX) for name in function.inputs):
-        raise ValueError(f"{function.name}: input names must not start with {TEMP_PREFIX!r}")
-    temporaries, reduced = sp.cse(flat, symbols=sp.numbered_symbols(TEMP_PREFIX), order="canonical")
+    names = list(function.inputs) + [str(s) for s, _ in function.definitions]
+    if any(name.startswith(TEMP_PREFIX) for name in names):
+        raise ValueError(f"{function.name}: input and definition names must not start with {TEMP_PREFIX!r}")
+    numbered = sp.numbered_symbols(TEMP_PREFIX)
+    temporaries = []
+    if function.definitions:
+        symbols, exprs = zip(*function.definitions)
+        defined, reduced_defs = sp.cse(list(exprs), symbols=numbered, order="canonical")
+        temporaries = list(defined) + list(zip(symbols, reduced_defs))
+    found, reduced = sp.cse(flat, symbols=numbered, order="canonical")
+    temporaries += list(found)
     outputs, i = [], 0
     for size in sizes:
         outputs.append(tuple(reduced[i:i + size]))
@@ -148,6 +169,38 @@ def _view(model: str, function: Function, parameters: dict, backend: str, kern: 
             "temporaries": [(str(s), printer.doprint(e)) for s, e in kern.temporaries]}
 
 
+def search_inputs(search: Search, test: Function) -> tuple[str, ...]:
+    """Inputs of a search: those of its verdict function without the gain."""
+    if search.gain not in test.inputs:
+        raise ValueError(f"search {search.name}: {search.gain} is not an input of {test.name}")
+    return tuple(n for n in test.inputs if n != search.gain)
+
+
+def search_constraints(search: Search, test: Function) -> tuple:
+    """The requirements of the verdict function that do not involve the gain."""
+    return tuple(c for c in test.constraints if search.gain not in {s.name for s in c.relation.free_symbols})
+
+
+def _search_view(model: str, search: Search, test: Function, parameters: dict, backend: str) -> dict:
+    """What the templates need of one search in one backend."""
+    printer = PRINTERS[backend]
+    shell = Function(search.name, search_inputs(search, test), (), search.equation, search.description,
+                     {n: d for n, d in test.domains.items() if n != search.gain}, search_constraints(search, test))
+    view = _view(model, shell, parameters, backend, Kernel((), ()))
+    gain = parameters[search.gain]
+    maximum, unstable = search.outputs
+    view["outputs"] = [
+        {"name": maximum, "description": f"largest probed {search.gain} that {test.name} calls stable", "unit": gain.unit},
+        {"name": unstable, "description": f"smallest probed {search.gain} above {maximum} that {test.name} calls "
+                                          "unstable", "unit": gain.unit}]
+    view.update({"test": test.name, "test_symbol": f"forcestab_{model}_{test.name}",
+                 "test_output": test.outputs[0].name, "gain": search.gain,
+                 "call": ", ".join("@" if n == search.gain else n for n in test.inputs),
+                 "lower": repr(float(search.lower)), "step": repr(float(search.step)),
+                 "expansions": search.expansions, "iterations": search.iterations})
+    return view
+
+
 def environment(templates: Path) -> jinja2.Environment:
     return jinja2.Environment(loader=jinja2.FileSystemLoader(str(templates)), undefined=jinja2.StrictUndefined,
                               keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
@@ -164,7 +217,9 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
                                ("python", {f"python/{spec.name}.py": "python/module.py.j2"}),
                                ("casadi", {f"casadi/{spec.name}.py": "casadi/module.py.j2"})):
         views = [_view(spec.name, fn, parameters, backend, k) for fn, k in zip(derivation.functions, kernels)]
+        searches = [] if backend == "casadi" else [
+            _search_view(spec.name, s, derivation.function(s.test), parameters, backend) for s in derivation.searches]
         model = {"name": spec.name, "title": _text(spec.title, backend), "paper": spec.paper}
         for path, template in templates.items():
-            files[path] = env.get_template(template).render(model=model, functions=views)
+            files[path] = env.get_template(template).render(model=model, functions=views, searches=searches)
     return files

@@ -130,3 +130,15 @@ def schur_cohn_conditions(coeffs) -> list:
     every root inside the unit circle, evaluated in order (a later one is defined
     only where the earlier ones hold)."""
     return [1 - k**2 for k in schur_cohn_reflections(list(coeffs))]
+
+
+def schur_cohn_polynomial_conditions(coeffs) -> list:
+    """Division-free form of :func:`schur_cohn_conditions`: with k_i = N_i/D_i in lowest
+    terms, 1 − k_i² > 0 ⟺ D_i² − N_i² > 0. Each holds as stated where the earlier ones
+    hold (then D_i ≠ 0); the list is necessary and sufficient for every root of
+    c0 z^n + … + cn (c0 ≠ 0) inside the unit circle."""
+    conditions = []
+    for k in schur_cohn_reflections(list(coeffs)):
+        num, den = sp.fraction(sp.cancel(sp.together(k)))
+        conditions.append(sp.expand(den**2 - num**2))
+    return conditions

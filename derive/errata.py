@@ -26,7 +26,7 @@ def compare_scalar(printed, derived) -> dict:
     difference = sp.expand(printed - derived)
     if difference == 0 or sp.simplify(difference) == 0:
         return {"verdict": "matches"}
-    if derived != 0:
+    if derived != 0 and derived.is_commutative and printed.is_commutative:
         ratio = sp.factor(sp.cancel(sp.together(printed / derived)))
         if ratio != 0 and (ratio.is_number or ratio.is_Symbol or ratio.is_Pow or
                            (ratio.is_Mul and all(a.is_number or a.is_Symbol or a.is_Pow for a in ratio.args))):

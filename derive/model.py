@@ -15,6 +15,7 @@ DOMAINS = {
     "positive": ("> 0", lambda x: x > 0),
     "nonnegative": (">= 0", lambda x: x >= 0),
     "real": ("finite", lambda x: True),
+    "positive_integer": ("integer >= 1", lambda x: x >= 1 and x == math.floor(x)),
 }
 
 
@@ -26,10 +27,13 @@ class Parameter:
     description: str
     unit: str = "1"
     domain: str = "positive"
+    default: float | None = None
 
     def __post_init__(self):
         if self.domain not in DOMAINS:
             raise ValueError(f"domain of {self.name} must be one of {sorted(DOMAINS)}")
+        if self.default is not None:
+            check_value(self.name, self.default, self.domain)
 
     @property
     def symbol(self) -> sp.Symbol:
@@ -38,7 +42,8 @@ class Parameter:
 
 def parameter_symbol(name: str, domain: str = "positive") -> sp.Symbol:
     """The SymPy symbol of a parameter, with the assumptions its domain gives."""
-    assumptions = {"positive": {"positive": True}, "nonnegative": {"nonnegative": True}}
+    assumptions = {"positive": {"positive": True}, "nonnegative": {"nonnegative": True},
+                   "positive_integer": {"positive": True}}
     return sp.Symbol(name, real=True, **assumptions.get(domain, {}))
 
 
@@ -92,6 +97,9 @@ class Function:
     description: str
     domains: dict = field(default_factory=dict)
     constraints: tuple[Constraint, ...] = ()
+    definitions: tuple[tuple[sp.Symbol, sp.Expr], ...] = ()
+    """Intermediate quantities (symbol, expression) in order, computed before the
+    outputs, which may use their symbols (e.g. the entries of a matrix exponential)."""
 
 
 @dataclass(frozen=True)
@@ -149,6 +157,9 @@ class StabilityMethod:
     Exact delay (retarded DDE x' = A0 x + Σ A_i x(t − τ_i)):
     kind ``delay``: ``function`` returns the matrices A0, A1, … and ``delays``
     names the parameter τ_i of each A_i (i ≥ 1); roots by :mod:`derive.spectral`.
+    A discrete method's map spans ``period`` sampling steps: the name of the
+    parameter holding that number, or empty for a one-step map (vibration
+    frequencies of a critical multiplier, :func:`derive.discrete.vibration_frequencies`).
     """
 
     name: str
@@ -157,16 +168,49 @@ class StabilityMethod:
     description: str
     excluded_roots: int = 0
     delays: tuple[str, ...] = ()
+    period: str = ""
 
     def __post_init__(self):
         if self.kind not in STABILITY_KINDS:
             raise ValueError(f"stability kind of {self.name} must be one of {sorted(STABILITY_KINDS)}")
         if (self.kind == "delay") != bool(self.delays):
             raise ValueError(f"stability method {self.name}: delays go with kind 'delay' and only with it")
+        if self.period and not self.discrete:
+            raise ValueError(f"stability method {self.name}: a period goes with a discrete kind only")
 
     @property
     def discrete(self) -> bool:
         return self.kind in ("schur", "map")
+
+
+@dataclass(frozen=True)
+class Search:
+    """A generated search for the upper edge of the stable interval of a gain.
+
+    The function takes the inputs of the verdict function ``test`` (a generated
+    :class:`Function` whose first output is > 0.5 where stable) without ``gain``, and
+    returns ``<gain>_max``, the largest probed gain that ``test`` calls stable, and
+    ``<gain>_unstable``, the smallest probed gain above it that it calls unstable:
+    from ``lower`` (which must be stable) the bracket grows as lower + step·2^k for at
+    most ``expansions`` steps (both outputs +inf if it never leaves the stable set), then
+    ``iterations`` bisection steps at most narrow it. Fixed iteration bounds, no heap.
+    It assumes that the stable set has no gap between ``lower`` and the bracket found.
+    Rendered in C and Python; CasADi has no loops of this kind and skips it.
+    """
+
+    name: str
+    test: str
+    gain: str
+    lower: float
+    step: float
+    equation: str
+    description: str
+    expansions: int = 64
+    iterations: int = 64
+
+    @property
+    def outputs(self) -> tuple[str, str]:
+        return f"{self.gain}_max", f"{self.gain}_unstable"
 
 
 @dataclass(frozen=True)
@@ -212,6 +256,13 @@ class Derivation:
     notation: dict = field(default_factory=dict)
     tables: list[Table] = field(default_factory=list)
     figures: list = field(default_factory=list)
+    searches: list[Search] = field(default_factory=list)
+
+    def function(self, name: str) -> Function:
+        for f in self.functions:
+            if f.name == name:
+                return f
+        raise KeyError(name)
 
     def formula(self, key: str) -> Formula:
         for f in self.formulas:

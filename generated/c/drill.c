@@ -272,7 +272,7 @@ int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, doub
     const double w42 = -tau*w8 + w14*w20 - w16 + w21 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38 + w39 + w41;
     const double w43 = 4*w40*(-w25 - w30 - w36 - w41) - (w42*w42);
     const double w44 = w42 - sqrt(-w43);
-    *fstar = ((w43 <= 0 && w44 < 0) ? (2*w40/w44) : (INFINITY));
+    *fstar = (((w43 <= 0) && (w44 < 0)) ? (2*w40/w44) : (INFINITY));
     return FORCESTAB_OK;
 }
 
@@ -388,7 +388,7 @@ int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp,
     const double w69 = -T*w13*w16*w4 + 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 + w65 + w67 + 3*w68;
     const double w70 = 4*w66*(-w19 - w63 - w67 - w68) - (w69*w69);
     const double w71 = w69 - sqrt(-w70);
-    *kF_star = Un*r*((w70 <= 0 && w71 < 0) ? (2*w66/w71) : (INFINITY))/(Mn*j);
+    *kF_star = Un*r*(((w70 <= 0) && (w71 < 0)) ? (2*w66/w71) : (INFINITY))/(Mn*j);
     return FORCESTAB_OK;
 }
 

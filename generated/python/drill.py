@@ -6,7 +6,8 @@ Paper: schneider-zeidis-zimmermann-manipulator-drill.txt. Standalone: imports no
 import math
 
 _DOMAINS = {"positive": (lambda x: x > 0, "> 0"), "nonnegative": (lambda x: x >= 0, ">= 0"),
-            "real": (lambda x: True, "finite")}
+            "real": (lambda x: True, "finite"),
+            "positive_integer": (lambda x: x >= 1 and x == math.floor(x), "integer >= 1")}
 
 
 def _check(name, value, domain):

@@ -1,0 +1,546 @@
+"""Digital force control with the act-and-wait concept.
+
+T. Insperger, L. L. Kovács, P. Galambos, G. Stépán, "Increasing the Accuracy of
+Digital Force Control Process Using the Act-and-Wait Concept". Equation numbers
+below are the paper's.
+
+The physics: the sampled, one-step-delayed proportional force control (14) of a
+damped oscillator, its act-and-wait version (20)–(22), and the steady state of (11)
+with Coulomb friction. The general discrete-time machinery (zero-order hold, the
+augmented map (3)–(4), the act-and-wait map (7)–(9), the frequencies (24)–(26)) is
+:mod:`derive.discrete`; the paper's printed formulas and values sit in ``PRINTED``.
+
+Structures generated: K = 1 is the continuous controller with R = 1 (Ψ, three
+multipliers); K ≥ R + 1 is act-and-wait for any R ≥ 1 (M, two multipliers), written
+in closed form for real K and R through A^h = e^{Â h}, so K and R are inputs checked
+to be integers.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import sympy as sp
+from scipy.optimize import brentq
+
+from .. import criteria, discrete
+from ..figures import Figure
+from ..model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter,
+                     Printed, Search, StabilityMethod, Table, parameter_symbol)
+
+MODEL = ModelSpec(
+    name="act_and_wait",
+    paper="insperger-kovacs-galambos-stepan-act-and-wait.txt",
+    title="Digital force control with the act-and-wait concept (Insperger, Kovács, Galambos, Stépán)",
+    parameters=(
+        Parameter("alpha", "frequency ratio f_n/f_s = f_n dt (16)"),
+        Parameter("zeta", "damping ratio b/(2 m_b omega_n)"),
+        Parameter("P", "proportional force feedback gain", domain="real"),
+        Parameter("K", "period parameter of the switching g(j) (6); 1 = continuous controller",
+                  domain="positive_integer"),
+        Parameter("R", "feedback delay in sampling steps", domain="positive_integer", default=1),
+        Parameter("mb", "modal mass of robot and environment", "kg"),
+        Parameter("k", "equivalent stiffness", "N/m"),
+        Parameter("b", "equivalent viscous damping", "N s/m"),
+        Parameter("dt", "sampling time", "s"),
+    ),
+)
+
+# Section IV: experimental data, and Table I (sampling times of the tests a..j).
+EXPERIMENT = {"mb": sp.Rational("29.57"), "k": sp.Integer(7144), "b": sp.Integer(1447)}
+ZETA = sp.Rational("1.57")
+TESTS = tuple("abcdefghij")
+DT_MS = tuple(range(10, 101, 10))
+ALPHA_PRINTED = ("0.02474", "0.04948", "0.07422", "0.09896", "0.1237", "0.1484", "0.1732", "0.1979",
+                 "0.2227", "0.2474")
+MEASURED = {"continuous": ("13", "13.5"), "act_and_wait": ("27", "27.5")}  # stable, unstable at test a
+FREQ_PRINTED = {"continuous": ("8.4", "91.6", "108.4", "191.6"),
+                "act_and_wait": ("8.5", "41.5", "58.5", "91.5", "108.5", "141.5")}
+
+# Fig. 2: the (alpha, P) chart, 200 x 200 grid; the finer boundary curves use 1000 alpha values.
+ALPHA_RANGE = (0.25 / 200, 0.25)
+P_RANGE = (-5.0, 45.0)
+GRID = 200
+FINE = 500
+CONTROLLERS = (("continuous", 1), ("act_and_wait", 2))
+DAMPING_CASES = (("under", sp.Rational(1, 2)), ("critical", sp.Integer(1)), ("over", ZETA))
+
+
+def _notation_printed():
+    """Symbols of the paper's printed formulas."""
+    return {n: parameter_symbol(n, "real") for n in ("phi", "T", "h", "C", "Fd")}
+
+
+PRINTED = (
+    Printed("M9", "(9)", "M = A^K + A^(K-R-1) B D (blocks A, B, D; K, R symbolic)",
+            "A**K + A**(K - R - 1)*B*D", "M9"),
+    Printed("Phi8_last", "(8)", "last block of the first row of Phi (coefficient of u(-R))",
+            "A**(R - 1)*B", "Phi8_last",
+            note="the first row runs A^(K-R)B, A^(K-R+1)B, ..., so its R-th block is A^(K-1)B; "
+                 "A^(R-1)B equals it only for K = R, which (7) excludes"),
+    Printed("Fe12", "(12)", "maximum steady-state force error F_e^max", "C/(1 + P)", "Fe12"),
+    Printed("B19_under", "(19)", "B = (e^Ahat - I) Ahat^-1 Bhat, underdamped (zeta = 1/2)",
+            "(eA_under - I2)*Ahat_under**-1*Bhat", "B19_under"),
+    Printed("B19_critical", "(19)", "B = (e^Ahat - I) Ahat^-1 Bhat, critically damped (zeta = 1)",
+            "(eA_critical - I2)*Ahat_critical**-1*Bhat", "B19_critical"),
+    Printed("B19_over", "(19)", "B = (e^Ahat - I) Ahat^-1 Bhat, overdamped (zeta = 1.57, the experiment)",
+            "(eA_over - I2)*Ahat_over**-1*Bhat", "B19_over"),
+    Printed("f26", "(26)", "vibration frequency f_vib/f_s with omega_1 the phase angle phi of mu_1",
+            "phi/(2*pi) + h/T", "f26",
+            note="with mu_1 = exp(lambda_1 T) and lambda_1 = i omega_1 (24), the phase angle of mu_1 is "
+                 "omega_1 T, not omega_1; the printed form holds for T = 1 only. The paper's own "
+                 "act-and-wait frequencies (8.5, 41.5, ... Hz) follow the derived form"),
+    Printed("omega_n", "IV", "omega_n = sqrt(k/m_b) in rad/s", "15.54", "omega_n", digits=4),
+    Printed("zeta_exp", "IV", "damping ratio zeta = b/(2 m_b omega_n)", "1.57", "zeta_exp", digits=3),
+    Printed("f_n", "IV", "natural frequency f_n in Hz", "2.474", "f_n", digits=4),
+    *(Printed(f"alpha_{t}", "Table I", f"alpha of test {t} (dt = {ms} ms)", a, f"alpha_{t}", digits=4,
+              note="derived alpha = f_n dt with f_n = sqrt(k/m_b)/(2 pi); the printed values are 2.474 Hz x dt")
+      for t, ms, a in zip(TESTS, DT_MS, ALPHA_PRINTED)),
+    Printed("transition", "III.C", "alpha above which the act-and-wait boundary is a flip (K = 2)", "0.14",
+            "transition", digits=2),
+    *(Printed(f"P_{c}_{kind}", "IV, Fig. 6",
+              f"{c.replace('_', '-')} controller, test a: largest gain measured {kind}", v, f"P_{c}_a", digits=len(v.replace('.', '')),
+              note="measured in the experiment; compared with the predicted critical gain")
+      for c, (st, un) in MEASURED.items() for kind, v in (("stable", st), ("unstable", un))),
+    *(Printed(f"f_{c}_{i}", "IV", f"{c.replace('_', '-')} controller, test a: vibration frequency {i + 1} in Hz",
+              v, f"f_{c}_{i}", digits=len(v.replace('.', '')),
+              note="derived at the predicted stability boundary by (26) as derived")
+      for c, vs in FREQ_PRINTED.items() for i, v in enumerate(vs)),
+)
+
+
+def _equation_of_motion(alpha, zeta, P):
+    """(14) -> (15) -> (17): the variational system of the sampled loop around q_d, scaled
+    to the sampling time; returns (Ahat, Bhat, Dhat) of (18) and the scaled equation."""
+    mb, k, b, dt = MODEL.symbols("mb", "k", "b", "dt")
+    qd = sp.Symbol("q_d", real=True)
+    y0, y1, y2, yd = sp.symbols("x x' x'' x_{j-1}", real=True)
+    # (14) with q = q_d + x and time t = dt * t~: d/dt = (1/dt) d/dt~; friction neglected.
+    q, dq, ddq, q_prev = qd + y0, y1 / dt, y2 / dt**2, qd + yd
+    eq14 = mb * ddq + b * dq + k * q - (k * qd - P * (k * q_prev - k * qd))
+    omega_n = sp.sqrt(k / mb)
+    scaled = sp.expand(eq14 * dt**2 / mb)
+    # (15)-(16): omega_n = 2 pi alpha / dt, zeta = b / (2 m_b omega_n).
+    groups = {b: 2 * zeta * mb * omega_n, k: mb * (2 * sp.pi * alpha / dt)**2}
+    eq17 = sp.expand(scaled.subs(groups))
+    coeff = {v: eq17.coeff(v) for v in (y0, y1, y2, yd)}
+    if sp.simplify(coeff[y2] - 1) != 0:
+        raise ValueError("(17) is not monic in x''")
+    a_hat = sp.Matrix([[0, 1], [-coeff[y0], -coeff[y1]]])
+    b_hat = sp.Matrix([0, -sp.cancel(coeff[yd] / P)])
+    d_hat = sp.Matrix([[P, 0]])
+    dimensionless = {alpha: sp.simplify(omega_n * dt / (2 * sp.pi)), zeta: sp.simplify(b / (2 * mb * omega_n))}
+    return a_hat, b_hat, d_hat, eq17, dimensionless
+
+
+def _force_error():
+    """(11) in the steady state (all derivatives zero, F_m = k q) with the dry friction at its
+    bound C: the force error k q − F_d; maximal when the friction force is C."""
+    k, P = parameter_symbol("k"), parameter_symbol("P", "real")
+    q, fd, c = sp.symbols("q F_d C", real=True)
+    friction = sp.Symbol("f_c", real=True)  # static friction force, |f_c| <= C
+    static = sp.Eq(k * q, fd - P * (k * q - fd) + friction)
+    error = sp.simplify((k * q - fd).subs(q, sp.solve(static, q)[0]))
+    return error.subs(friction, c), c, (fd, friction)
+
+
+def _jury_verdict(coeffs):
+    """1 where every division-free Schur–Cohn condition of the monic polynomial holds, else 0."""
+    conditions = criteria.schur_cohn_polynomial_conditions(coeffs)
+    return sp.Piecewise((1, sp.And(*[c > 0 for c in conditions])), (0, True)), conditions
+
+
+def _edges(verdict, alphas, lower=0.0, step=1.0, expansions=40, iterations=60):
+    """Upper edge of the stable gain interval from ``lower`` for every alpha (vectorized
+    doubling then bisection on a verdict ``verdict(alpha, P) -> bool array``)."""
+    lo = np.full_like(alphas, lower)
+    hi = np.full_like(alphas, np.inf)
+    steps = np.full_like(alphas, step)
+    for _ in range(expansions):
+        open_ = ~np.isfinite(hi)
+        trial = lower + steps
+        ok = verdict(alphas, trial)
+        lo = np.where(open_ & ok, trial, lo)
+        hi = np.where(open_ & ~ok, trial, hi)
+        steps = np.where(open_ & ok, 2 * steps, steps)
+    for _ in range(iterations):
+        mid = np.where(np.isfinite(hi), 0.5 * (lo + hi), lo)
+        ok = verdict(alphas, mid)
+        lo = np.where(ok, mid, lo)
+        hi = np.where(ok, hi, mid)
+    return lo, hi
+
+
+def _critical(matrix, alphas, edges, period):
+    """Critical multiplier (largest modulus just past the edge), its type and the base
+    frequency phi/(2 pi T) of (26) for every alpha."""
+    mats = matrix(alphas, edges)
+    roots = np.linalg.eigvals(mats)
+    pick = np.abs(roots).argmax(axis=-1)
+    mu = np.take_along_axis(roots, pick[..., None], axis=-1)[..., 0]
+    phase = np.abs(np.angle(mu))
+    kind = np.where(phase < 1e-6, "fold", np.where(np.pi - phase < 1e-6, "flip", "hopf"))
+    return mu, kind, phase / (2 * np.pi * period)
+
+
+def derive() -> Derivation:
+    """Derive the continuous and the act-and-wait digital force control from (14) and (22)."""
+    alpha, zeta, P, K, R = MODEL.symbols("alpha", "zeta", "P", "K", "R")
+    mu = sp.Symbol("mu")
+    a_hat, b_hat, d_hat, eq17, dimensionless = _equation_of_motion(alpha, zeta, P)
+
+    # (19): exact zero-order hold of (18) by damping case; A^h = e^{Ahat h} for any real h.
+    modes = discrete.modes_2x2(a_hat, zeta - 1)
+
+    def power(h):
+        f0, f1, _, _ = modes(h)
+        return f0 * sp.eye(2) + f1 * a_hat
+
+    _, _, g0, g1 = modes(1)
+    a_d, b_d = power(1), (g0 * sp.eye(2) + g1 * a_hat) * b_hat
+
+    # Entry symbols keep the algebra of the maps small; the closed forms go in last.
+    a11, a12, a21, a22, b1, b2 = sp.symbols("a11 a12 a21 a22 b1 b2", real=True)
+    a_sym, b_sym = sp.Matrix([[a11, a12], [a21, a22]]), sp.Matrix([b1, b2])
+    entries = dict(zip((a11, a12, a21, a22, b1, b2), list(a_d) + list(b_d)))
+
+    # (3)-(4) with R = 1: the continuous controller, three multipliers.
+    psi_sym = discrete.augmented_map(a_sym, b_sym, d_hat, 1)
+    cubic = [sp.expand(c) for c in psi_sym.charpoly(mu).all_coeffs()]
+
+    # (7)-(9): act-and-wait, M = A^K + A^{K-R-1} B D for K > R, two multipliers.
+    m_blocks = discrete.act_and_wait_M(K, R)
+    p11, p12, p21, p22, q1, q2 = sp.symbols("p11 p12 p21 p22 q1 q2", real=True)
+    aK_sym, g_sym = sp.Matrix([[p11, p12], [p21, p22]]), sp.Matrix([q1, q2])
+    m_sym = aK_sym + g_sym * d_hat
+    gain_vector = power(K - R - 1) * b_d
+    m_entries = dict(zip((p11, p12, p21, p22, q1, q2), list(power(K)) + list(gain_vector)))
+    m_closed = discrete.block_map(sp.Matrix([[m_blocks]]), a_d, b_d, d_hat, power=power)
+    quadratic = [sp.expand(c) for c in m_sym.charpoly(mu).all_coeffs()]
+    m_mat = m_sym.subs(m_entries)
+
+    # Schur–Cohn (Jury) conditions of both characteristic polynomials, division-free;
+    # the generated code computes the entries first (Function.definitions).
+    cubic_verdict, cubic_conditions = _jury_verdict(cubic)
+    quad_verdict, quad_conditions = _jury_verdict(quadratic)
+    continuous = sp.And(sp.Eq(K, 1), sp.Eq(R, 1))
+    stable = sp.Piecewise((cubic_verdict, continuous), (quad_verdict, True))
+    charpoly = [sp.Piecewise((c, continuous), (q, True)) for c, q in zip(cubic, [0] + quadratic)]
+    m_padded = sp.zeros(3, 3)
+    m_padded[:2, :2] = m_sym
+    monodromy = sp.Matrix(3, 3, lambda i, j: sp.Piecewise((psi_sym[i, j], continuous), (m_padded[i, j], True)))
+    defs_ab = tuple(entries.items())
+    defs_m = tuple(m_entries.items())
+
+    # Act-and-wait boundaries in closed form: the coefficients are affine in P.
+    c1, c2 = quadratic[1], quadratic[2]
+    boundary = {"fold": 1 + c1 + c2, "flip": 1 - c1 + c2, "hopf": c2 - 1}
+    boundary_gain = {name: sp.solve(expr, P)[0].subs(m_entries) for name, expr in boundary.items()}
+
+    # (26) derived from (24)-(25); (12) from (11).
+    f26, (phi, period, h) = discrete.frequency_formula()
+    fe12, friction_c, _ = _force_error()
+
+    # Block-level checks of (7)-(9) against K one-step maps with the switching (6).
+    pairs = [(kk, rr) for kk in range(2, 8) for rr in range(1, kk)]
+    block_ok = all(discrete.one_step_product(kk, rr) == discrete.act_and_wait_blocks(kk, rr).applyfunc(sp.expand)
+                   for kk, rr in pairs)
+    continuous_ok = discrete.one_step_product(1, 1) == discrete.augmented_blocks(1)
+    closed_ok = _check_closed_forms(a_hat, b_hat, a_d, b_d, m_closed, m_mat, alpha, zeta, P, K, R)
+
+    # Numbers: experiment, Table I, charts.
+    numeric = _numerics(alpha, zeta, P, K, R, (cubic_verdict, quad_verdict), (psi_sym, m_sym), entries, m_entries,
+                        boundary_gain)
+    experiment = {MODEL.parameter(n).symbol: v for n, v in EXPERIMENT.items()}
+    omega_n = sp.sqrt(experiment[MODEL.parameter("k").symbol] / experiment[MODEL.parameter("mb").symbol])
+    zeta_exp = dimensionless[zeta].subs(experiment)
+    dt = MODEL.parameter("dt").symbol
+    alpha_of = {t: dimensionless[alpha].subs(experiment).subs(dt, sp.Rational(ms, 1000))
+                for t, ms in zip(TESTS, DT_MS)}
+    _table_rows(numeric, np.array([float(a) for a in alpha_of.values()]))
+
+    formulas = [
+        Formula("eq17", "(17)", "Variational system (14) scaled to the sampling time: x'' + ... = 0", eq17),
+        Formula("dimensionless", "(15)-(16)", "Dimensionless groups", [sp.Eq(s_, v) for s_, v in dimensionless.items()]),
+        Formula("Ahat", "(18)", "State matrix Ahat", a_hat),
+        Formula("Bhat", "(18)", "Input matrix Bhat (Dhat = (P, 0))", b_hat),
+        Formula("A19", "(19)", "A = e^Ahat (SymPy matrix exponential, by damping case)", a_d),
+        Formula("B19", "(19)", "B = integral_0^1 e^(Ahat s) ds Bhat (SymPy integral, by damping case)", b_d),
+        Formula("Phi8_last", "(8)", "Coefficient of u(-R) in x(K) (variation of constants)",
+                discrete.input_coefficient(K, R, -R)),
+        Formula("M9", "(9)", "M from the variation-of-constants sum over one act-and-wait period", m_blocks),
+        Formula("cubic", "(4)", "Characteristic polynomial of Psi (K = 1, R = 1), a_ij, b_i the entries of A, B",
+                cubic),
+        Formula("quadratic", "(9)", "Characteristic polynomial of M, p_ij the entries of A^K, q_i of A^(K-R-1) B",
+                quadratic),
+        Formula("jury_cubic", "(4)", "Schur–Cohn conditions (all > 0) of the cubic, division-free", cubic_conditions),
+        Formula("jury_quadratic", "(9)", "Schur–Cohn conditions (all > 0) of the quadratic, division-free",
+                quad_conditions),
+        Formula("hopf_gain", "(9)", "Act-and-wait: P where det M = 1 (complex pair on the unit circle)",
+                sp.solve(boundary["hopf"], P)[0]),
+        Formula("flip_gain", "(9)", "Act-and-wait: P where M has the multiplier -1", sp.solve(boundary["flip"], P)[0]),
+        Formula("fold_gain", "(9)", "Act-and-wait: P where M has the multiplier +1", sp.solve(boundary["fold"], P)[0]),
+        Formula("Fe12", "(12)", "Maximum steady-state force error from (11)", fe12),
+        Formula("f26", "(26)", "Vibration frequencies f_vib/f_s from the phase angle phi of mu_1 (24)-(25)", f26),
+        Formula("omega_n", "IV", "omega_n = sqrt(k/m_b) in rad/s", omega_n),
+        Formula("zeta_exp", "IV", "zeta = b/(2 m_b omega_n)", zeta_exp),
+        Formula("f_n", "IV", "f_n = omega_n/(2 pi) in Hz", omega_n / (2 * sp.pi)),
+        *(Formula(f"alpha_{t}", "Table I", f"alpha = f_n dt, test {t}", a) for t, a in alpha_of.items()),
+        Formula("transition", "III.C", "alpha where the act-and-wait (K = 2) boundary turns from secondary Hopf "
+                "to flip (zeta = 1.57)", sp.Float(numeric["transition"], 15)),
+        *(Formula(f"P_{c}_a", "Table I", f"predicted critical gain of the {c.replace('_', '-')} controller, test a",
+                  sp.Float(numeric["table"][c][0]["P"], 15)) for c, _ in CONTROLLERS),
+        *(Formula(f"f_{c}_{i}", "(26)", f"{c.replace('_', '-')} controller, test a: frequency {i + 1} in Hz",
+                  sp.Float(100 * f, 15))
+          for c, _ in CONTROLLERS for i, f in enumerate(numeric["frequencies_a"][c][:len(FREQ_PRINTED[c])])),
+    ]
+
+    domain_k = {"K": "positive_integer", "R": "positive_integer"}
+    structure = (Constraint(sp.Or(continuous, K >= R + 1),
+                            "K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait)"),)
+    act_only = (Constraint(K >= R + 1, "K >= R + 1"),)
+    inputs5 = ("alpha", "zeta", "P", "K", "R")
+    functions = [
+        Function("dimensionless", ("mb", "k", "b", "dt"),
+                 (Output("alpha", dimensionless[alpha], "frequency ratio f_n dt"),
+                  Output("zeta", dimensionless[zeta], "damping ratio")),
+                 "(15)-(16)", "Dimensionless parameters of (17) from the physical ones."),
+        Function("zoh", ("alpha", "zeta"),
+                 (Output("A", a_sym, "A = e^Ahat"), Output("B", b_sym, "B = integral of e^(Ahat s) ds Bhat")),
+                 "(19)", "Exact zero-order-hold matrices of (18) over one sampling period, every damping case.",
+                 definitions=defs_ab),
+        Function("continuous_map", ("alpha", "zeta", "P"),
+                 (Output("Psi", psi_sym, "Psi on z = (x, x', u(j-1))"),),
+                 "(3)-(4), (19)", "Map of the continuous controller over one sampling period (R = 1).",
+                 definitions=defs_ab),
+        Function("act_and_wait_map", inputs5,
+                 (Output("M", m_sym, "M = A^K + A^(K-R-1) B D"),),
+                 "(9), (19)", "Matrix M of the act-and-wait map over one period of K steps; its eigenvalues "
+                 "are the nonzero multipliers of Phi (8).", domains=domain_k, constraints=act_only,
+                 definitions=defs_m),
+        Function("monodromy", inputs5,
+                 (Output("Phi", monodromy, "Psi for K = 1; diag(M, 0) for K >= R + 1"),),
+                 "(4), (9)", "A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, "
+                 "one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).",
+                 domains=domain_k, constraints=structure),
+        Function("charpoly", inputs5,
+                 tuple(Output(f"a{i}", c, f"coefficient of mu^{3 - i}") for i, c in enumerate(charpoly)),
+                 "(4), (9)", "Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M "
+                 "(K >= R + 1, then a0 = 0 and a1 = 1).", domains=domain_k, constraints=structure,
+                 definitions=defs_ab + defs_m),
+        Function("stable", inputs5,
+                 (Output("stable", stable, "1 if every multiplier lies inside the unit circle, else 0"),),
+                 "(4), (9)", "Schur–Cohn (Jury) verdict on the characteristic polynomial, no eigenvalue solver.",
+                 domains=domain_k, constraints=structure, definitions=defs_ab + defs_m),
+        Function("force_error_ratio", ("P",),
+                 (Output("ratio", fe12 / friction_c, "F_e^max / C = 1/(1 + P)"),),
+                 "(12)", "Maximum steady-state force error relative to the Coulomb friction.",
+                 domains={"P": "nonnegative"}),
+    ]
+    searches = [Search("max_stable_P", "stable", "P", 0.0, 1.0, "(4), (9), (12)",
+                       "Maximum stable proportional gain: upper edge of the stable interval of P from 0, by "
+                       "bracketing and bisection on the Schur–Cohn verdict.")]
+    certificates = [
+        Certificate("(7)-(9)", "Phi from the variation-of-constants sum equals the product of K one-step maps "
+                    "with the switching g(j) (6), blocks A, B, D of any size", block_ok,
+                    f"{len(pairs)} pairs 1 <= R < K <= 7 compared block by block"),
+        Certificate("(6), (4)", "K = 1 gives g(j) = 1: one step of the continuous controller is Psi",
+                    continuous_ok, "one_step_product(1, 1) == Psi blocks"),
+        Certificate("(19)", "the closed forms of A and B equal the exponential of the augmented matrix "
+                    "[[Ahat, Bhat], [0, 0]] (SymPy), and M equals A^K + A^(K-R-1) B D from integer powers",
+                    closed_ok[0], closed_ok[1]),
+        Certificate("III.C", "the act-and-wait boundaries are affine in P: fold, flip, secondary Hopf gains in "
+                    "closed form", all(sp.diff(e, P, 2) == 0 for e in boundary.values()) and
+                    not any(P in v.free_symbols for v in m_entries.values()),
+                    "entries of A^K and A^(K-R-1) B are free of P; each condition has zero second derivative in P"),
+    ]
+    stability = [
+        StabilityMethod("jury", "schur", "charpoly",
+                        "Schur–Cohn test of the characteristic polynomial of Psi (K = 1) or M (K >= R + 1)",
+                        period="K"),
+        StabilityMethod("eig", "map", "monodromy",
+                        "eigenvalues of Psi (K = 1) or of M padded with a zero multiplier (K >= R + 1)",
+                        period="K"),
+    ]
+    eye = sp.eye(2)
+    notation = {"A": discrete.A, "B": discrete.B, "D": discrete.D, "K": K, "R": R, "P": P, "I2": eye,
+                "Bhat": b_hat, **_notation_printed()}
+    notation["phi"], notation["T"], notation["h"] = phi, period, h
+    notation["C"] = friction_c
+    for case, value in DAMPING_CASES:
+        notation[f"eA_{case}"] = a_d.subs(zeta, value)
+        notation[f"Ahat_{case}"] = a_hat.subs(zeta, value)
+        formulas.append(Formula(f"B19_{case}", "(19)", f"B = integral of e^(Ahat s) ds Bhat, {case}",
+                                b_d.subs(zeta, value)))
+    tables = _tables(numeric, alpha_of)
+    figures = _figures(numeric)
+    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation, tables, figures,
+                      searches)
+
+
+def _check_closed_forms(a_hat, b_hat, a_d, b_d, m_closed, m_mat, alpha, zeta, P, K, R):
+    """Closed forms against the exponential of the augmented matrix and integer powers,
+    at exact points of every damping case (15 digits)."""
+    worst = 0.0
+    for z in (sp.Rational(1, 2), sp.Integer(1), ZETA):
+        point = {alpha: sp.Rational(1, 10), zeta: z}
+        a_ref, b_ref = discrete.zoh(a_hat.subs(point), b_hat.subs(point))
+        for closed, ref in ((a_d, a_ref), (b_d, b_ref)):
+            worst = max(worst, float(max(abs(sp.N(c - r, 30)) for c, r in zip(closed.subs(point), ref))))
+    point = {alpha: sp.Rational(1, 10), zeta: ZETA, P: 2}
+    a_n, b_n, d_n = sp.N(a_d.subs(point), 40), sp.N(b_d.subs(point), 40), sp.Matrix([[2, 0]])
+    for kk, rr in ((2, 1), (3, 1), (4, 2), (5, 3)):
+        ref = a_n**kk + a_n**(kk - rr - 1) * b_n * d_n
+        for m_ in (m_closed, m_mat):
+            value = sp.N(m_.subs(point).subs({K: kk, R: rr}), 40)
+            worst = max(worst, float(max(abs(c - r) for c, r in zip(value, ref))))
+    return worst < 1e-15, f"largest difference {worst:.1e} (zeta = 1/2, 1, 1.57; (K, R) = (2,1), (3,1), (4,2), (5,3))"
+
+
+def _stack(f, *args):
+    """A lambdified matrix function evaluated on arrays, as a stack (..., n, n)."""
+    rows = f(*args)
+    shape = np.broadcast(*args).shape
+    return np.moveaxis(np.array([[np.broadcast_to(np.asarray(e, dtype=float), shape) for e in row]
+                                 for row in rows]), (0, 1), (-2, -1))
+
+
+def _numerics(alpha, zeta, P, K, R, verdict_exprs, matrix_exprs, entries, m_entries, boundary_gain):
+    """Charts, Table I and the transition at zeta = 1.57 from the derived expressions:
+    entry closed forms first, then the verdicts and maps in terms of the entries."""
+    at = {zeta: ZETA}
+    verdicts, matrices = {}, {}
+    for (name, kk), verdict, matrix, defs in zip(CONTROLLERS, verdict_exprs, matrix_exprs, (entries, m_entries)):
+        symbols = tuple(defs)
+        values = sp.lambdify(alpha, [e.subs({**at, K: kk, R: 1}) for e in defs.values()], "numpy")
+        test = sp.lambdify(symbols + (P,), verdict, "numpy")
+        mat = sp.lambdify(symbols + (P,), matrix.tolist(), "numpy")
+
+        def shaped(a, p, values=values, test=test):
+            a, p = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(p, dtype=float))
+            return np.broadcast_to(test(*[np.broadcast_to(v, a.shape) for v in values(a)], p), a.shape) > 0.5
+
+        def stacked(a, p, values=values, mat=mat):
+            a, p = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(p, dtype=float))
+            return _stack(mat, *[np.broadcast_to(v, a.shape) for v in values(a)], p)
+        verdicts[name], matrices[name] = shaped, stacked
+    grid_a = np.linspace(*ALPHA_RANGE, GRID)
+    grid_p = np.linspace(*P_RANGE, GRID)
+    aa, pp = np.meshgrid(grid_a, grid_p)
+    fine = np.linspace(ALPHA_RANGE[0], ALPHA_RANGE[1], FINE)
+    result = {"grid": (grid_a, grid_p), "grid_stable": {}, "fine": fine, "upper": {}, "lower": {}, "kind": {},
+              "base": {}, "table": {}, "frequencies_a": {}}
+    alphas_table = np.array([0.0] * len(TESTS))
+    for name, kk in CONTROLLERS:
+        result["grid_stable"][name] = verdicts[name](aa, pp)
+        upper, upper_unstable = _edges(verdicts[name], fine)
+        result["upper"][name] = upper
+        result["lower"][name] = _edges(verdicts[name], fine, step=-1.0)[0]
+        _, kind, base = _critical(matrices[name], fine, upper_unstable, kk)
+        result["kind"][name], result["base"][name] = kind, base
+    result["alphas_table"] = alphas_table
+    gains = {n: sp.lambdify(alpha, g.subs({**at, K: 2, R: 1}), "numpy") for n, g in boundary_gain.items()}
+    result["transition"] = brentq(lambda a: gains["hopf"](a) - gains["flip"](a), 0.1, 0.2, xtol=1e-15, rtol=1e-15)
+    result["boundary_gains"] = gains
+    result["verdicts"], result["matrices"] = verdicts, matrices
+    return result
+
+
+def _table_rows(numeric, alphas):
+    """Predicted critical gains, types and frequencies at the test points."""
+    for name, kk in CONTROLLERS:
+        lo, hi = _edges(numeric["verdicts"][name], alphas)
+        mu, kind, _ = _critical(numeric["matrices"][name], alphas, hi, kk)
+        numeric["table"][name] = [{"P": float(p), "type": str(t), "frequencies":
+                                   discrete.vibration_frequencies(complex(m), kk)} for p, t, m in zip(lo, kind, mu)]
+        numeric["frequencies_a"][name] = numeric["table"][name][0]["frequencies"]
+
+
+def _tables(numeric, alpha_of):
+    rows = []
+    for i, (t, ms) in enumerate(zip(TESTS, DT_MS)):
+        c, w = numeric["table"]["continuous"][i], numeric["table"]["act_and_wait"][i]
+        measured_c = "/".join(MEASURED["continuous"]) if i == 0 else None
+        measured_w = "/".join(MEASURED["act_and_wait"]) if i == 0 else None
+        rows.append((t, ms, 1000 / ms, float(alpha_of[t]), c["P"], c["type"], c["frequencies"][0], measured_c,
+                     w["P"], w["type"], w["frequencies"][0], measured_w, w["P"] / c["P"],
+                     1 / (1 + c["P"]), 1 / (1 + w["P"])))
+    table1 = Table("table1", "Table I: predicted critical gains at the test points (zeta = 1.57, R = 1)",
+                   ("test", "dt [ms]", "f_s [Hz]", "alpha", "P_crit continuous", "type", "lowest f_vib/f_s",
+                    "measured stable/unstable", "P_crit act-and-wait (K = 2)", "type", "lowest f_vib/f_s",
+                    "measured stable/unstable", "ratio", "F_e/C continuous", "F_e/C act-and-wait"),
+                   tuple(rows),
+                   "alpha = f_n dt with f_n from k and m_b of section IV; P_crit is the largest stable gain "
+                   "(`forcestab critical act_and_wait P alpha=... zeta=1.57 K=1|2`); hopf = secondary Hopf "
+                   "(complex pair), flip = multiplier -1. Measured values of section IV at test a only.")
+    freq_rows = []
+    for name, _ in CONTROLLERS:
+        derived = numeric["frequencies_a"][name]
+        printed = FREQ_PRINTED[name]
+        for i, f in enumerate(derived):
+            freq_rows.append((name.replace("_", "-"), 100 * f, printed[i] if i < len(printed) else None))
+    table2 = Table("frequencies_a", "Vibration frequencies at the stability boundary, test a (f_s = 100 Hz)",
+                   ("controller", "derived [Hz]", "printed [Hz]"), tuple(freq_rows),
+                   "derived by (26) as derived, phi/(2 pi T) + h/T, below 2 f_s; T = 1 continuous, T = K = 2 "
+                   "act-and-wait.")
+    table3 = Table("transition", "Act-and-wait (K = 2): boundary types (zeta = 1.57)",
+                   ("quantity", "value"),
+                   (("alpha where secondary Hopf turns to flip", numeric["transition"]),
+                    ("critical P at the transition", float(numeric["boundary_gains"]["hopf"](numeric["transition"]))),
+                    ("printed transition alpha", "0.14")))
+    return [table1, table2, table3]
+
+
+def _figures(numeric):
+    fine = numeric["fine"]
+    style = {"continuous": {"color": "0.6", "lw": 2.5, "label": "continuous (K = 1)"},
+             "act_and_wait": {"color": "k", "lw": 1.0, "label": "act-and-wait (K = 2)"}}
+
+    def chart(fig):
+        top, mid, bottom = fig.subplots(3, 1, sharex=True, gridspec_kw={"height_ratios": [1, 1.4, 1]})
+        for name, kk in CONTROLLERS:
+            base = numeric["base"][name]
+            for h in range(0, 2 * kk + 1):
+                for sign in (1, -1):
+                    f = sign * base + h / kk
+                    top.plot(fine, np.where((f >= 0) & (f <= 1), f, np.nan), **{**style[name], "label": None})
+            mid.plot(fine, numeric["upper"][name], **style[name])
+            mid.plot(fine, numeric["lower"][name], **{**style[name], "label": None})
+            bottom.plot(fine, 1 / (1 + numeric["upper"][name]), **style[name])
+        mid.axvline(numeric["transition"], color="k", ls=":", lw=0.8)
+        for name, marker in (("continuous", "x"), ("act_and_wait", "+")):
+            for v in MEASURED[name]:
+                mid.plot([0.02474], [float(v)], marker, color="C3", ms=5)
+        top.set_ylabel("f_vib / f_s")
+        top.set_ylim(0, 1)
+        mid.set_ylabel("P")
+        mid.set_ylim(*P_RANGE)
+        mid.legend(loc="upper right", fontsize=7)
+        bottom.set_ylabel("F_e^max / C")
+        bottom.set_xlabel("alpha = f_n / f_s")
+        bottom.set_xlim(0, ALPHA_RANGE[1])
+        fig.tight_layout()
+
+    def grid(fig):
+        axes = fig.subplots(1, 2, sharey=True)
+        grid_a, grid_p = numeric["grid"]
+        for ax, (name, kk) in zip(axes, CONTROLLERS):
+            ax.contourf(grid_a, grid_p, numeric["grid_stable"][name].astype(float), levels=[0.5, 1.5],
+                        colors=["0.85"])
+            ax.plot(fine, numeric["upper"][name], "k", lw=0.8)
+            ax.plot(fine, numeric["lower"][name], "k", lw=0.8)
+            ax.set_title(style[name]["label"], fontsize=9)
+            ax.set_xlabel("alpha")
+            ax.set_xlim(0, ALPHA_RANGE[1])
+            ax.set_ylim(*P_RANGE)
+        axes[0].set_ylabel("P")
+        fig.tight_layout()
+
+    return [Figure("chart", "Fig. 2 derived: vibration frequencies, stability boundaries, force error",
+                   f"zeta = 1.57, R = 1; boundaries on {FINE} alpha values (bisection on the Schur–Cohn verdict), "
+                   "frequencies by (26) as derived; dotted: the alpha where the act-and-wait boundary turns from "
+                   "secondary Hopf to flip; red marks: gains measured stable/unstable at test a.", chart,
+                   size=(6.4, 7.0)),
+            Figure("grid", "Stability charts on the 200 x 200 grid of Fig. 2",
+                   "Shaded: stable by the Schur–Cohn verdict at every point of the 200 x 200 (alpha, P) grid; "
+                   f"lines: the boundaries on {FINE} alpha values.", grid, size=(6.4, 3.4))]
