@@ -7,6 +7,7 @@ and ``generated/manifest.json`` alone, so they need no symbolic work at run time
 from __future__ import annotations
 
 import difflib
+import math
 import os
 import shutil
 import tempfile
@@ -14,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import criteria, runtime
+from . import criteria, discrete, runtime
 from .model import check_value
 
 BACKENDS = ("python", "c", "casadi")
@@ -107,9 +108,13 @@ def _function(model: str, function: str) -> dict:
 
 def _inputs(model: str, spec: dict, params: dict) -> dict[str, float]:
     """Checked input values of a function: unknown, missing and out-of-domain
-    parameters raise ValueError naming them."""
+    parameters raise ValueError naming them; a missing parameter with a default
+    (manifest ``default``) takes it."""
     names = [i["name"] for i in spec["inputs"]]
-    known = set(_model(model)["parameters"])
+    parameters = _model(model)["parameters"]
+    params = {**{n: parameters[n]["default"] for n in names if n not in params and "default" in parameters[n]},
+              **params}
+    known = set(parameters)
     unknown = sorted(set(params) - known)
     if unknown:
         raise ValueError(f"unknown parameter {', '.join(unknown)} of model {model}; known: {', '.join(sorted(known))}")
@@ -136,6 +141,8 @@ def evaluate(model: str, function: str, backend: str = "python", sensitivities: 
     spec = _function(model, function)
     if backend not in BACKENDS:
         raise ValueError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
+    if backend not in spec["backends"]:
+        raise ValueError(f"{function} has no {backend} backend; it has: {', '.join(spec['backends'])}")
     if sensitivities and backend != "casadi":
         raise ValueError("sensitivities need backend casadi")
     values = _inputs(model, spec, params)
@@ -145,11 +152,14 @@ def evaluate(model: str, function: str, backend: str = "python", sensitivities: 
     return result
 
 
-def _method(model: str, method: str) -> dict:
+def _method(model: str, method: str | None) -> dict:
+    """A stability method of the model; ``None`` is the first one it declares."""
     methods = _model(model)["stability"]
+    if method is None:
+        method = next(iter(methods))
     if method not in methods:
         raise ValueError(f"unknown method {method!r} for model {model}; known: {', '.join(methods)}")
-    return methods[method]
+    return {**methods[method], "name": method}
 
 
 def _roots(model: str, method: dict, values: dict) -> tuple[np.ndarray, dict]:
@@ -169,7 +179,7 @@ def _roots(model: str, method: dict, values: dict) -> tuple[np.ndarray, dict]:
     return roots, {"stable": bool(stable)}
 
 
-def stability(model: str, method: str = "lag", **params) -> dict:
+def stability(model: str, method: str | None = None, **params) -> dict:
     """Stability verdict of ``model`` at one parameter point.
 
     Returns ``stable`` and the ``roots`` as [re, im]: for a continuous-time method the
@@ -180,6 +190,7 @@ def stability(model: str, method: str = "lag", **params) -> dict:
     (Liénard–Chipart or Schur–Cohn).
     """
     m = _method(model, method)
+    method = m["name"]
     values = _inputs(model, _function(model, m["function"]), params)
     roots, result = _roots(model, m, values)
     discrete = m["kind"] in ("schur", "map")
@@ -191,7 +202,7 @@ def stability(model: str, method: str = "lag", **params) -> dict:
             "excluded_roots_at_origin": m["excluded_roots"], **result}
 
 
-def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str = "lag", samples: int = 2001,
+def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str | None = None, samples: int = 2001,
                      **params) -> list[tuple[float, float]]:
     """Maximal sub-intervals of [lo, hi] of the parameter ``gain`` in which the model
     is stable, edges located by bisection to 1e-9 relative. The verdict is sampled at
@@ -239,6 +250,89 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str = 
     if start is not None:
         intervals.append((start, hi))
     return [(float(a), float(b)) for a, b in intervals]
+
+
+def _gain_verdict(model: str, gain: str, method: str | None, params: dict):
+    """The method and ``stable(g)`` for the gain ``gain`` with the other parameters fixed."""
+    m = _method(model, method)
+    spec = _function(model, m["function"])
+    names = [i["name"] for i in spec["inputs"]]
+    if gain not in names:
+        raise ValueError(f"unknown gain {gain!r} for method {m['name']}; parameters: {', '.join(names)}")
+    if gain in params:
+        raise ValueError(f"parameter {gain} is the gain: do not give it a value")
+    domain = next(i["domain"] for i in spec["inputs"] if i["name"] == gain)
+    start = 0.0 if domain in ("real", "nonnegative") else 1e-12
+    fixed = _inputs(model, spec, {**params, gain: start})
+
+    def roots(g: float):
+        return _roots(model, m, {**fixed, gain: g})
+
+    return m, start, roots, fixed
+
+
+CRITICAL_SCAN = 200
+CRITICAL_LIMIT = 1e12
+
+
+def critical_gain(model: str, gain: str, method: str | None = None, **params) -> dict:
+    """Upper edge of the stable interval of ``gain`` that contains small positive gains.
+
+    From gain 0 (or 1e-12 for a positive gain) the step doubles until the model is
+    unstable (up to 1e12; beyond it the edge is +inf); the range up to that first
+    unstable gain is then scanned at 200 points, so that an unstable gap wider than
+    1/200 of it is not jumped over, and the first change is bisected to 1e-12 relative.
+
+    Returns ``{gain: edge, "type", "critical_root", "method"}``: for a discrete method
+    ``type`` is ``hopf`` (complex pair: secondary Hopf), ``flip`` (real −1) or ``fold``
+    (real +1) of the largest multiplier just past the edge, and ``f_vib_over_fs`` the
+    vibration frequencies (26) below twice the sampling frequency, lowest first, with
+    the period of the method (``period`` parameter, else 1); for a continuous-time
+    method ``type`` is ``hopf`` or ``fold`` of the rightmost root and ``frequency`` its
+    imaginary part over 2π. ValueError if small positive gains are unstable.
+    """
+    m, start, roots, fixed = _gain_verdict(model, gain, method, params)
+
+    def stable(g: float) -> bool:
+        return roots(g)[1]["stable"]
+
+    if not stable(start):
+        raise ValueError(f"{model} is unstable at {gain} = {start:g}: no stable interval starts at small gains")
+    step, hi = 1.0, None
+    while start + step <= CRITICAL_LIMIT:
+        if not stable(start + step):
+            hi = start + step
+            break
+        step *= 2.0
+    result = {"model": model, "method": m["name"]}
+    if hi is None:
+        return {gain: math.inf, **result, "type": None}
+    grid = np.linspace(start, hi, CRITICAL_SCAN + 1)
+    lo = start
+    for g in grid[1:]:
+        if not stable(float(g)):
+            hi = float(g)
+            break
+        lo = float(g)
+    while hi - lo > 1e-12 * max(abs(hi), 1e-300):
+        mid = 0.5 * (lo + hi)
+        if stable(mid):
+            lo = mid
+        else:
+            hi = mid
+    values, _ = roots(hi)
+    if m["kind"] in ("schur", "map"):
+        critical = max(values, key=lambda z: (abs(z), z.imag))
+        phase = abs(math.atan2(critical.imag, critical.real))
+        kind = "fold" if phase < 1e-6 else "flip" if math.pi - phase < 1e-6 else "hopf"
+        period = fixed[m["period"]] if m["period"] else 1.0
+        extra = {"f_vib_over_fs": discrete.vibration_frequencies(complex(critical), period),
+                 "multiplier_modulus": float(abs(critical))}
+    else:
+        critical = max(values, key=lambda z: (z.real, z.imag))
+        kind = "hopf" if abs(critical.imag) > 1e-9 * max(1.0, abs(critical)) else "fold"
+        extra = {"frequency": float(abs(critical.imag)) / (2 * math.pi)}
+    return {gain: lo, **result, "type": kind, "critical_root": [float(critical.real), float(critical.imag)], **extra}
 
 
 def describe(model: str) -> dict:

@@ -74,15 +74,21 @@ def _parser() -> argparse.ArgumentParser:
     st = sub.add_parser("stability", help="stability verdict at one parameter point")
     st.add_argument("model")
     st.add_argument("params", nargs="*", metavar="name=value")
-    st.add_argument("--method", default="lag")
+    st.add_argument("--method", default=None, help="a stability method of the model (default: its first)")
     st.add_argument("--json", action="store_true")
     it = sub.add_parser("intervals", help="stable intervals of one gain")
     it.add_argument("model")
     it.add_argument("gain")
     it.add_argument("params", nargs="*", metavar="name=value")
     it.add_argument("--range", required=True, metavar="LO:HI")
-    it.add_argument("--method", default="lag")
+    it.add_argument("--method", default=None, help="a stability method of the model (default: its first)")
     it.add_argument("--json", action="store_true")
+    cr = sub.add_parser("critical", help="upper edge of the stable interval of a gain from small positive gains")
+    cr.add_argument("model")
+    cr.add_argument("gain")
+    cr.add_argument("params", nargs="*", metavar="name=value")
+    cr.add_argument("--method", default=None, help="a stability method of the model (default: its first)")
+    cr.add_argument("--json", action="store_true")
     return parser
 
 
@@ -122,6 +128,8 @@ def main(argv: list[str] | None = None) -> int:
                                **_params(args.params)), args.json)
         elif args.command == "stability":
             _show(api.stability(args.model, method=args.method, **_params(args.params)), args.json)
+        elif args.command == "critical":
+            _show(api.critical_gain(args.model, args.gain, method=args.method, **_params(args.params)), args.json)
         elif args.command == "intervals":
             lo, hi = _range(args.range)
             found = api.stable_intervals(args.model, args.gain, lo, hi, method=args.method, **_params(args.params))

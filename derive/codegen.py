@@ -49,6 +49,9 @@ class CPrinter(C99CodePrinter):
     def _print_Infinity(self, expr):
         return "INFINITY"
 
+    def _print_Pi(self, expr):
+        return "3.14159265358979323846"
+
     def _print_Piecewise(self, expr):
         return _nested_choice(self, expr, "(({c}) ? ({a}) : ({b}))")
 

@@ -98,6 +98,10 @@ def _c_call(model: str, spec: dict, values: dict) -> dict:
             raise ValueError(f"parameter {spec['inputs'][status - 1]['name']} is outside its domain (C status {status})")
         if n < status <= n + len(spec["constraints"]):
             raise ValueError(f"{spec['name']}: requires {spec['constraints'][status - n - 1]['text']}")
+        if status == -2 and "search" in spec:
+            search = spec["search"]
+            raise ValueError(f"{spec['name']}: unstable at {search['gain']} = {search['lower']}, "
+                             "the lower end of the search")
         raise RuntimeError(f"C function {spec['backends']['c']} returned status {status}")
     out = {}
     for o, buf in zip(spec["outputs"], buffers):

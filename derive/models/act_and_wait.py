@@ -322,7 +322,7 @@ def derive() -> Derivation:
                  (Output("Phi", monodromy, "Psi for K = 1; diag(M, 0) for K >= R + 1"),),
                  "(4), (9)", "A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, "
                  "one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).",
-                 domains=domain_k, constraints=structure),
+                 domains=domain_k, constraints=structure, definitions=defs_ab + defs_m),
         Function("charpoly", inputs5,
                  tuple(Output(f"a{i}", c, f"coefficient of mu^{3 - i}") for i, c in enumerate(charpoly)),
                  "(4), (9)", "Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M "

@@ -321,9 +321,86 @@ def monodromy(alpha, zeta, P, K, R):
     if not ((K == 1) and (R == 1) or (K >= R + 1)):
         raise ValueError("monodromy: requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait)")
 
-    w0 = (K == 1) and (R == 1)
+    w0 = zeta**2
+    w1 = w0 - 1
+    w2 = _sqrt(-w1)
+    w3 = math.pi*alpha
+    w4 = 2*w3
+    w5 = w2*w4
+    w6 = math.sin(w5)
+    w7 = w2*math.cos(w5)
+    w8 = w6*zeta + w7
+    w9 = w3*zeta
+    w10 = 2*w9
+    w11 = math.exp(-w10)
+    w12 = 1/w2
+    w13 = w11*w12
+    w14 = (zeta < 1)
+    w15 = _sqrt(w1)
+    w16 = w15*w4
+    w17 = math.sinh(w16)
+    w18 = w15*math.cosh(w16)
+    w19 = w17*zeta + w18
+    w20 = 1/w15
+    w21 = w11*w20
+    w22 = (zeta > 1)
+    w23 = w10 + 1
+    w24 = ((w13*w8) if w14 else (w19*w21) if w22 else (w11*w23))
+    w25 = 1/(math.pi*alpha)
+    w26 = w13*w25
+    w27 = (1/2)*w17
+    w28 = w21*w25
+    w29 = (((1/2)*w26*w6) if w14 else (w27*w28) if w22 else (w11))
+    w30 = 4*w29
+    w31 = math.pi**2
+    w32 = alpha**2
+    w33 = w31*w32
+    w34 = math.exp(w10)
+    w35 = (1/4)/(w31*w32)
+    w36 = w15*w34
+    w37 = -w34
+    w38 = ((w13*w35*(w2*w34 - w8)) if w14 else (-w21*w35*(w19 - w36)) if w22 else (w11*w35*(-w23 - w37)/w0))
+    w39 = 4*w33
+    w40 = w38*w39
+    w41 = 4*w9
+    w42 = w39*(-w38*w41 + ((w26*(-w0*w6 + w2*w34*zeta + (1/2)*w6 - w7*zeta)) if w14 else (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) if w22 else (w11*w25*(-w37 - w9 - 1)/zeta)))
+    w43 = K*w5
+    w44 = math.sin(w43)
+    w45 = K*w10
+    w46 = math.exp(-w45)
+    w47 = w12*w46
+    w48 = K*w16
+    w49 = math.sinh(w48)
+    w50 = w20*w46
+    w51 = ((w47*(w2*math.cos(w43) + w44*zeta)) if w14 else (w50*(w15*math.cosh(w48) + w49*zeta)) if w22 else (w46*(w45 + 1)))
+    w52 = (1/2)*w25
+    w53 = ((w44*w47*w52) if w14 else (w49*w50*w52) if w22 else (K*w46))
+    w54 = K - R - 1
+    w55 = w5*w54
+    w56 = math.sin(w55)
+    w57 = w10*w54
+    w58 = math.exp(-w57)
+    w59 = w12*w58
+    w60 = w16*w54
+    w61 = math.sinh(w60)
+    w62 = w20*w58
+    w63 = ((w59*(w2*math.cos(w55) + w56*zeta)) if w14 else (w62*(w15*math.cosh(w60) + w61*zeta)) if w22 else (w58*(w57 + 1)))
+    w64 = ((w52*w56*w59) if w14 else (w52*w61*w62) if w22 else (w54*w58))
+    a11 = w24
+    a12 = w29
+    a21 = -w30*w33
+    a22 = w24 - w30*w9
+    b1 = -w40
+    b2 = -w42
+    p11 = w51
+    p12 = w53
+    p21 = -w39*w53
+    p22 = -w41*w53 + w51
+    q1 = -w40*w63 - w42*w64
+    q2 = 16*math.pi**4*alpha**4*w38*w64 - w42*(-w41*w64 + w63)
+    w65 = (K == 1) and (R == 1)
     return {
-        "Phi": ((((a11) if w0 else (P*q1 + p11)), ((a12) if w0 else (p12)), ((b1) if w0 else (0)), ), (((a21) if w0 else (P*q2 + p21)), ((a22) if w0 else (p22)), ((b2) if w0 else (0)), ), (((P) if w0 else (0)), 0, 0, ), ),
+        "Phi": ((((a11) if w65 else (P*q1 + p11)), ((a12) if w65 else (p12)), ((b1) if w65 else (0)), ), (((a21) if w65 else (P*q2 + p21)), ((a22) if w65 else (p22)), ((b2) if w65 else (0)), ), (((P) if w65 else (0)), 0, 0, ), ),
     }
 
 
