@@ -62,21 +62,47 @@ class CPrinter(C99CodePrinter):
         return " || ".join(f"({self._print(a)})" for a in expr.args)
 
 
+def _positive_power(base, exp):
+    """base**exp unevaluated, or base itself for exp = 1."""
+    return base if exp == 1 else sp.Pow(base, exp, evaluate=False)
+
+
 class PyPrinter(PythonCodePrinter):
-    """Python using only ``math``; square roots through the module's ``_sqrt``
-    (NaN for negative arguments, so that a branch not taken cannot raise)."""
+    """Python using only ``math``; square roots through the module's ``_sqrt`` (NaN
+    for negative arguments) and quotients with a symbolic denominator through ``_div``
+    (IEEE ±inf/NaN for a zero denominator), so that a branch not taken cannot raise."""
 
     def _print_Pow(self, expr, rational=False):
         base, exp = expr.args
         if exp == sp.Rational(1, 2):
             return f"_sqrt({self._print(base)})"
         if exp == -sp.Rational(1, 2):
-            return f"(1/_sqrt({self._print(base)}))"
+            return f"_div(1, _sqrt({self._print(base)}))"
+        if exp.is_Rational and exp.is_negative and not base.is_number:
+            return f"_div(1, {self._print(_positive_power(base, -exp))})"
         return super()._print_Pow(expr, rational=rational)
+
+    def _print_Mul(self, expr):
+        numerator, denominator = [], []
+        for factor in expr.as_ordered_factors():
+            if factor.is_Pow and factor.exp.is_Rational and factor.exp.is_negative and not factor.base.is_number:
+                denominator.append(_positive_power(factor.base, -factor.exp))
+            else:
+                numerator.append(factor)
+        if not denominator:
+            return super()._print_Mul(expr)
+        num = self._print(sp.Mul(*numerator, evaluate=False)) if numerator else "1"
+        return f"_div({num}, {self._print(sp.Mul(*denominator, evaluate=False))})"
 
 
 class CasadiPrinter(PythonCodePrinter):
-    """Python building CasADi SX expressions (module imported as ``ca``)."""
+    """Python building CasADi SX expressions (module imported as ``ca``): the math
+    functions and constants of the Python printer become CasADi's."""
+
+    def _module_format(self, fqn, register=True):
+        if fqn.startswith("math."):
+            return "ca." + fqn[len("math."):]
+        return super()._module_format(fqn, register)
 
     def _print_Pow(self, expr, rational=False):
         base, exp = expr.args

@@ -27,12 +27,17 @@ class Figure:
     size: tuple[float, float] = (6.4, 4.4)
 
 
-def svg(figure: Figure) -> str:
-    """The SVG text of ``figure``, deterministic."""
+def svg(figure: Figure, header: str = "") -> str:
+    """The SVG text of ``figure``, deterministic; with ``header``, the XML declaration
+    (optional in SVG, UTF-8 is the default) is replaced by the comment ``header``."""
     with matplotlib.rc_context(STYLE):
         fig = MplFigure(figsize=figure.size)
         FigureCanvasSVG(fig)
         figure.draw(fig)
         buffer = io.StringIO()
         fig.savefig(buffer, format="svg", metadata=METADATA)
-    return buffer.getvalue()
+    text = buffer.getvalue()
+    if header:
+        first, _, rest = text.partition("\n")
+        text = f"<!-- {header} -->\n" + (rest if first.startswith("<?xml") else text)
+    return text

@@ -106,7 +106,7 @@ def render_all(root: Path) -> dict[str, str]:
         derivation = models.load(name).derive()
         files.update(codegen.render_model(derivation, env))
         for figure in derivation.figures:
-            files[f"figures/{name}_{figure.name}.svg"] = figures.svg(figure)
+            files[f"figures/{name}_{figure.name}.svg"] = figures.svg(figure, HEADER)
         manifest["models"][name] = manifest_entry(derivation)
         entries = errata.errata(derivation)
         all_errata.extend(entries)

@@ -25,6 +25,14 @@ def _sqrt(x):
     return math.sqrt(x) if x >= 0 else math.nan
 
 
+def _div(a, b):
+    if b != 0:
+        return a / b
+    if a == 0 or math.isnan(a):
+        return math.nan
+    return math.copysign(math.inf, a) * math.copysign(1.0, b)
+
+
 def dimensionless(mb, k, b, dt):
     """Dimensionless parameters of (17) from the physical ones.
 
@@ -50,10 +58,10 @@ def dimensionless(mb, k, b, dt):
     dt = _check("dt", dt, "positive")
 
     w0 = _sqrt(k)
-    w1 = (1/2)/_sqrt(mb)
+    w1 = _div(1/2, _sqrt(mb))
     return {
         "alpha": dt*w0*w1/math.pi,
-        "zeta": b*w1/w0,
+        "zeta": _div(b*w1, w0),
     }
 
 
@@ -89,18 +97,18 @@ def zoh(alpha, zeta):
     w9 = w3*zeta
     w10 = 2*w9
     w11 = math.exp(-w10)
-    w12 = w11/w2
+    w12 = _div(w11, w2)
     w13 = (zeta < 1)
     w14 = _sqrt(w1)
     w15 = w14*w4
     w16 = math.sinh(w15)
     w17 = w14*math.cosh(w15)
     w18 = w16*zeta + w17
-    w19 = w11/w14
+    w19 = _div(w11, w14)
     w20 = (zeta > 1)
     w21 = w10 + 1
     w22 = ((w12*w8) if w13 else (w18*w19) if w20 else (w11*w21))
-    w23 = 1/(math.pi*alpha)
+    w23 = _div(1/math.pi, alpha)
     w24 = w12*w23
     w25 = (1/2)*w16
     w26 = w19*w23
@@ -110,17 +118,17 @@ def zoh(alpha, zeta):
     w30 = alpha**2
     w31 = w29*w30
     w32 = math.exp(w10)
-    w33 = (1/4)/(w29*w30)
+    w33 = _div(1/4, w29*w30)
     w34 = w14*w32
     w35 = -w32
-    w36 = ((w12*w33*(w2*w32 - w8)) if w13 else (-w19*w33*(w18 - w34)) if w20 else (w11*w33*(-w21 - w35)/w0))
+    w36 = ((w12*w33*(w2*w32 - w8)) if w13 else (-w19*w33*(w18 - w34)) if w20 else (_div(w11*w33*(-w21 - w35), w0)))
     w37 = 4*w31
     a11 = w22
     a12 = w27
     a21 = -w28*w31
     a22 = w22 - w28*w9
     b1 = -w36*w37
-    b2 = -w37*(-4*w36*w9 + ((w24*(-w0*w6 + w2*w32*zeta + (1/2)*w6 - w7*zeta)) if w13 else (-w26*(w0*w16 + w17*zeta - w25 - w34*zeta)) if w20 else (w11*w23*(-w35 - w9 - 1)/zeta)))
+    b2 = -w37*(-4*w36*w9 + ((w24*(-w0*w6 + w2*w32*zeta + (1/2)*w6 - w7*zeta)) if w13 else (-w26*(w0*w16 + w17*zeta - w25 - w34*zeta)) if w20 else (_div(w11*w23*(-w35 - w9 - 1), zeta))))
     return {
         "A": ((a11, a12, ), (a21, a22, ), ),
         "B": ((b1, ), (b2, ), ),
@@ -160,18 +168,18 @@ def continuous_map(alpha, zeta, P):
     w9 = w3*zeta
     w10 = 2*w9
     w11 = math.exp(-w10)
-    w12 = w11/w2
+    w12 = _div(w11, w2)
     w13 = (zeta < 1)
     w14 = _sqrt(w1)
     w15 = w14*w4
     w16 = math.sinh(w15)
     w17 = w14*math.cosh(w15)
     w18 = w16*zeta + w17
-    w19 = w11/w14
+    w19 = _div(w11, w14)
     w20 = (zeta > 1)
     w21 = w10 + 1
     w22 = ((w12*w8) if w13 else (w18*w19) if w20 else (w11*w21))
-    w23 = 1/(math.pi*alpha)
+    w23 = _div(1/math.pi, alpha)
     w24 = w12*w23
     w25 = (1/2)*w16
     w26 = w19*w23
@@ -181,17 +189,17 @@ def continuous_map(alpha, zeta, P):
     w30 = alpha**2
     w31 = w29*w30
     w32 = math.exp(w10)
-    w33 = (1/4)/(w29*w30)
+    w33 = _div(1/4, w29*w30)
     w34 = w14*w32
     w35 = -w32
-    w36 = ((w12*w33*(w2*w32 - w8)) if w13 else (-w19*w33*(w18 - w34)) if w20 else (w11*w33*(-w21 - w35)/w0))
+    w36 = ((w12*w33*(w2*w32 - w8)) if w13 else (-w19*w33*(w18 - w34)) if w20 else (_div(w11*w33*(-w21 - w35), w0)))
     w37 = 4*w31
     a11 = w22
     a12 = w27
     a21 = -w28*w31
     a22 = w22 - w28*w9
     b1 = -w36*w37
-    b2 = -w37*(-4*w36*w9 + ((w24*(-w0*w6 + w2*w32*zeta + (1/2)*w6 - w7*zeta)) if w13 else (-w26*(w0*w16 + w17*zeta - w25 - w34*zeta)) if w20 else (w11*w23*(-w35 - w9 - 1)/zeta)))
+    b2 = -w37*(-4*w36*w9 + ((w24*(-w0*w6 + w2*w32*zeta + (1/2)*w6 - w7*zeta)) if w13 else (-w26*(w0*w16 + w17*zeta - w25 - w34*zeta)) if w20 else (_div(w11*w23*(-w35 - w9 - 1), zeta))))
     return {
         "Psi": ((a11, a12, b1, ), (a21, a22, b2, ), (P, 0, 0, ), ),
     }
@@ -237,18 +245,18 @@ def act_and_wait_map(alpha, zeta, P, K, R):
     w9 = 2*w8
     w10 = K*w9
     w11 = math.exp(-w10)
-    w12 = 1/w2
+    w12 = _div(1, w2)
     w13 = w11*w12
     w14 = (zeta < 1)
     w15 = _sqrt(w1)
     w16 = w15*w4
     w17 = K*w16
     w18 = math.sinh(w17)
-    w19 = 1/w15
+    w19 = _div(1, w15)
     w20 = w11*w19
     w21 = (zeta > 1)
     w22 = ((w13*(w2*math.cos(w6) + w7*zeta)) if w14 else (w20*(w15*math.cosh(w17) + w18*zeta)) if w21 else (w11*(w10 + 1)))
-    w23 = 1/(math.pi*alpha)
+    w23 = _div(1/math.pi, alpha)
     w24 = (1/2)*w23
     w25 = ((w13*w24*w7) if w14 else (w18*w20*w24) if w21 else (K*w11))
     w26 = 4*w25
@@ -270,18 +278,18 @@ def act_and_wait_map(alpha, zeta, P, K, R):
     w42 = w2*math.cos(w5)
     w43 = math.exp(-w9)
     w44 = w12*w43
-    w45 = (1/4)/(w27*w28)
+    w45 = _div(1/4, w27*w28)
     w46 = math.sinh(w16)
     w47 = w15*w41
     w48 = w15*math.cosh(w16)
     w49 = w43*w45
     w50 = 1 - w41
-    w51 = ((w44*w45*(w2*w41 - w40*zeta - w42)) if w14 else (-w19*w49*(w46*zeta - w47 + w48)) if w21 else (w49*(-w50 - w9)/w0))
+    w51 = ((w44*w45*(w2*w41 - w40*zeta - w42)) if w14 else (-w19*w49*(w46*zeta - w47 + w48)) if w21 else (_div(w49*(-w50 - w9), w0)))
     w52 = 4*w51
     w53 = ((w24*w32*w35) if w14 else (w24*w37*w38) if w21 else (w30*w34))
     w54 = 4*w53
     w55 = w23*w43
-    w56 = w29*(-w52*w8 + ((w23*w44*(-w0*w40 + w2*w41*zeta + (1/2)*w40 - w42*zeta)) if w14 else (-w19*w55*(w0*w46 - 1/2*w46 - w47*zeta + w48*zeta)) if w21 else (w55*(-w50 - w8)/zeta)))
+    w56 = w29*(-w52*w8 + ((w23*w44*(-w0*w40 + w2*w41*zeta + (1/2)*w40 - w42*zeta)) if w14 else (-w19*w55*(w0*w46 - 1/2*w46 - w47*zeta + w48*zeta)) if w21 else (_div(w55*(-w50 - w8), zeta))))
     p11 = w22
     p12 = w25
     p21 = -w26*w29
@@ -333,7 +341,7 @@ def monodromy(alpha, zeta, P, K, R):
     w9 = w3*zeta
     w10 = 2*w9
     w11 = math.exp(-w10)
-    w12 = 1/w2
+    w12 = _div(1, w2)
     w13 = w11*w12
     w14 = (zeta < 1)
     w15 = _sqrt(w1)
@@ -341,12 +349,12 @@ def monodromy(alpha, zeta, P, K, R):
     w17 = math.sinh(w16)
     w18 = w15*math.cosh(w16)
     w19 = w17*zeta + w18
-    w20 = 1/w15
+    w20 = _div(1, w15)
     w21 = w11*w20
     w22 = (zeta > 1)
     w23 = w10 + 1
     w24 = ((w13*w8) if w14 else (w19*w21) if w22 else (w11*w23))
-    w25 = 1/(math.pi*alpha)
+    w25 = _div(1/math.pi, alpha)
     w26 = w13*w25
     w27 = (1/2)*w17
     w28 = w21*w25
@@ -356,14 +364,14 @@ def monodromy(alpha, zeta, P, K, R):
     w32 = alpha**2
     w33 = w31*w32
     w34 = math.exp(w10)
-    w35 = (1/4)/(w31*w32)
+    w35 = _div(1/4, w31*w32)
     w36 = w15*w34
     w37 = -w34
-    w38 = ((w13*w35*(w2*w34 - w8)) if w14 else (-w21*w35*(w19 - w36)) if w22 else (w11*w35*(-w23 - w37)/w0))
+    w38 = ((w13*w35*(w2*w34 - w8)) if w14 else (-w21*w35*(w19 - w36)) if w22 else (_div(w11*w35*(-w23 - w37), w0)))
     w39 = 4*w33
     w40 = w38*w39
     w41 = 4*w9
-    w42 = w39*(-w38*w41 + ((w26*(-w0*w6 + w2*w34*zeta + (1/2)*w6 - w7*zeta)) if w14 else (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) if w22 else (w11*w25*(-w37 - w9 - 1)/zeta)))
+    w42 = w39*(-w38*w41 + ((w26*(-w0*w6 + w2*w34*zeta + (1/2)*w6 - w7*zeta)) if w14 else (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) if w22 else (_div(w11*w25*(-w37 - w9 - 1), zeta))))
     w43 = K*w5
     w44 = math.sin(w43)
     w45 = K*w10
@@ -447,7 +455,7 @@ def charpoly(alpha, zeta, P, K, R):
     w9 = w3*zeta
     w10 = 2*w9
     w11 = math.exp(-w10)
-    w12 = 1/w2
+    w12 = _div(1, w2)
     w13 = w11*w12
     w14 = (zeta < 1)
     w15 = _sqrt(w1)
@@ -455,12 +463,12 @@ def charpoly(alpha, zeta, P, K, R):
     w17 = math.sinh(w16)
     w18 = w15*math.cosh(w16)
     w19 = w17*zeta + w18
-    w20 = 1/w15
+    w20 = _div(1, w15)
     w21 = w11*w20
     w22 = (zeta > 1)
     w23 = w10 + 1
     w24 = ((w13*w8) if w14 else (w19*w21) if w22 else (w11*w23))
-    w25 = 1/(math.pi*alpha)
+    w25 = _div(1/math.pi, alpha)
     w26 = w13*w25
     w27 = (1/2)*w17
     w28 = w21*w25
@@ -470,14 +478,14 @@ def charpoly(alpha, zeta, P, K, R):
     w32 = alpha**2
     w33 = w31*w32
     w34 = math.exp(w10)
-    w35 = (1/4)/(w31*w32)
+    w35 = _div(1/4, w31*w32)
     w36 = w15*w34
     w37 = -w34
-    w38 = ((w13*w35*(w2*w34 - w8)) if w14 else (-w21*w35*(w19 - w36)) if w22 else (w11*w35*(-w23 - w37)/w0))
+    w38 = ((w13*w35*(w2*w34 - w8)) if w14 else (-w21*w35*(w19 - w36)) if w22 else (_div(w11*w35*(-w23 - w37), w0)))
     w39 = 4*w33
     w40 = w38*w39
     w41 = 4*w9
-    w42 = w39*(-w38*w41 + ((w26*(-w0*w6 + w2*w34*zeta + (1/2)*w6 - w7*zeta)) if w14 else (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) if w22 else (w11*w25*(-w37 - w9 - 1)/zeta)))
+    w42 = w39*(-w38*w41 + ((w26*(-w0*w6 + w2*w34*zeta + (1/2)*w6 - w7*zeta)) if w14 else (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) if w22 else (_div(w11*w25*(-w37 - w9 - 1), zeta))))
     w43 = K*w5
     w44 = math.sin(w43)
     w45 = K*w10
@@ -561,7 +569,7 @@ def stable(alpha, zeta, P, K, R):
     w9 = w3*zeta
     w10 = 2*w9
     w11 = math.exp(-w10)
-    w12 = 1/w2
+    w12 = _div(1, w2)
     w13 = w11*w12
     w14 = (zeta < 1)
     w15 = _sqrt(w1)
@@ -569,12 +577,12 @@ def stable(alpha, zeta, P, K, R):
     w17 = math.sinh(w16)
     w18 = w15*math.cosh(w16)
     w19 = w17*zeta + w18
-    w20 = 1/w15
+    w20 = _div(1, w15)
     w21 = w11*w20
     w22 = (zeta > 1)
     w23 = w10 + 1
     w24 = ((w13*w8) if w14 else (w19*w21) if w22 else (w11*w23))
-    w25 = 1/(math.pi*alpha)
+    w25 = _div(1/math.pi, alpha)
     w26 = w13*w25
     w27 = (1/2)*w17
     w28 = w21*w25
@@ -584,14 +592,14 @@ def stable(alpha, zeta, P, K, R):
     w32 = alpha**2
     w33 = w31*w32
     w34 = math.exp(w10)
-    w35 = (1/4)/(w31*w32)
+    w35 = _div(1/4, w31*w32)
     w36 = w15*w34
     w37 = -w34
-    w38 = ((w13*w35*(w2*w34 - w8)) if w14 else (-w21*w35*(w19 - w36)) if w22 else (w11*w35*(-w23 - w37)/w0))
+    w38 = ((w13*w35*(w2*w34 - w8)) if w14 else (-w21*w35*(w19 - w36)) if w22 else (_div(w11*w35*(-w23 - w37), w0)))
     w39 = 4*w33
     w40 = w38*w39
     w41 = 4*w9
-    w42 = w39*(-w38*w41 + ((w26*(-w0*w6 + w2*w34*zeta + (1/2)*w6 - w7*zeta)) if w14 else (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) if w22 else (w11*w25*(-w37 - w9 - 1)/zeta)))
+    w42 = w39*(-w38*w41 + ((w26*(-w0*w6 + w2*w34*zeta + (1/2)*w6 - w7*zeta)) if w14 else (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) if w22 else (_div(w11*w25*(-w37 - w9 - 1), zeta))))
     w43 = K*w5
     w44 = math.sin(w43)
     w45 = K*w10
@@ -741,7 +749,7 @@ def force_error_ratio(P):
     P = _check("P", P, "nonnegative")
 
     return {
-        "ratio": 1/(P + 1),
+        "ratio": _div(1, P + 1),
     }
 
 
@@ -777,16 +785,16 @@ def max_stable_P(alpha, zeta, K, R):
         raise ValueError("max_stable_P: requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait)")
 
 
-    def stable(P):
+    def _stable_at(P):
         return stable(alpha, zeta, P, K, R)["stable"] > 0.5
 
     lo = hi = 0.0
-    if not stable(lo):
+    if not _stable_at(lo):
         raise ValueError("max_stable_P: unstable at P = 0.0, the lower end of the search")
     step = 1.0
     for _ in range(64):
         hi = 0.0 + step
-        if not stable(hi):
+        if not _stable_at(hi):
             break
         lo, step = hi, 2.0 * step
     else:
@@ -795,7 +803,7 @@ def max_stable_P(alpha, zeta, K, R):
         mid = lo + 0.5 * (hi - lo)
         if not lo < mid < hi:
             break
-        if stable(mid):
+        if _stable_at(mid):
             lo = mid
         else:
             hi = mid

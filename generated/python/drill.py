@@ -25,6 +25,14 @@ def _sqrt(x):
     return math.sqrt(x) if x >= 0 else math.nan
 
 
+def _div(a, b):
+    if b != 0:
+        return a / b
+    if a == 0 or math.isnan(a):
+        return math.nan
+    return math.copysign(math.inf, a) * math.copysign(1.0, b)
+
+
 def charpoly(alpha, beta, mu, f, tau):
     """Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay).
 
@@ -336,7 +344,7 @@ def fstar(alpha, beta, mu, tau):
     w43 = 4*w40*(-w25 - w30 - w36 - w41) - w42**2
     w44 = w42 - _sqrt(-w43)
     return {
-        "fstar": ((2*w40/w44) if (w43 <= 0) and (w44 < 0) else (math.inf)),
+        "fstar": ((_div(2*w40, w44)) if (w43 <= 0) and (w44 < 0) else (math.inf)),
     }
 
 
@@ -362,7 +370,7 @@ def fstar_asymptotic(alpha, mu, tau):
     tau = _check("tau", tau, "positive")
 
     return {
-        "fstar_asym": alpha**2 + alpha/tau - 1/mu,
+        "fstar_asym": alpha**2 + _div(alpha, tau) + _div(-1, mu),
     }
 
 
@@ -408,12 +416,12 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     if not ((Mp > Mn)):
         raise ValueError("kF_star: requires Mp > Mn (d2 > 0)")
 
-    w0 = j**2/r**2
+    w0 = _div(j**2, r**2)
     w1 = JG*w0 + m1
-    w2 = w1**(-3/2)
+    w2 = _div(1, w1**(3/2))
     w3 = b**2
     w4 = _sqrt(k)
-    w5 = 1/w4
+    w5 = _div(1, w4)
     w6 = T*w5
     w7 = w3*w6
     w8 = b*w5
@@ -421,26 +429,26 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w10 = T**2
     w11 = w10*w4
     w12 = b*w11
-    w13 = w1**(-5/2)
+    w13 = _div(1, w1**(5/2))
     w14 = M2*w13
     w15 = w14*w7
     w16 = M2**2
-    w17 = w1**(-7/2)
+    w17 = _div(1, w1**(7/2))
     w18 = w16*w17
     w19 = w18*w7
     w20 = w12*w14
     w21 = w12*w18
     w22 = T*w13
     w23 = b**3
-    w24 = k**(-3/2)
+    w24 = _div(1, k**(3/2))
     w25 = -Mn + Mp
-    w26 = w0*w25/phi_n
+    w26 = _div(w0*w25, phi_n)
     w27 = w24*w26
     w28 = w23*w27
     w29 = T**3
     w30 = w29*w4
     w31 = b*w26*w30
-    w32 = j**4*w25**2/(phi_n**2*r**4)
+    w32 = _div(j**4*w25**2, phi_n**2*r**4)
     w33 = w24*w32
     w34 = w27*w3
     w35 = w10*w17
@@ -449,7 +457,7 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w38 = w18*w37
     w39 = w17*w3
     w40 = w29*w32*w5
-    w41 = w1**(-9/2)
+    w41 = _div(1, w1**(9/2))
     w42 = w16*w41
     w43 = w32*w42
     w44 = w10*w3
@@ -457,7 +465,7 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w46 = 2*w45
     w47 = w44*w46
     w48 = T*w42
-    w49 = j**6*w25**3/(phi_n**3*r**6)
+    w49 = _div(j**6*w25**3, phi_n**3*r**6)
     w50 = w24*w49
     w51 = M2*w41
     w52 = 2*w8
@@ -481,7 +489,7 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w70 = 4*w66*(-w19 - w63 - w67 - w68) - w69**2
     w71 = w69 - _sqrt(-w70)
     return {
-        "kF_star": Un*r*((2*w66/w71) if (w70 <= 0) and (w71 < 0) else (math.inf))/(Mn*j),
+        "kF_star": _div(Un*r*((_div(2*w66, w71)) if (w70 <= 0) and (w71 < 0) else (math.inf)), Mn*j),
     }
 
 
@@ -525,12 +533,12 @@ def kF_star_asymptotic(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, T):
     if not ((Mp > Mn)):
         raise ValueError("kF_star_asymptotic: requires Mp > Mn (d2 > 0)")
 
-    w0 = JG*j**2/r**2 + m1
-    w1 = Un/Mn
+    w0 = _div(JG*j**2, r**2) + m1
+    w1 = _div(Un, Mn)
     w2 = -Mn + Mp
-    w3 = w1/k
+    w3 = _div(w1, k)
     return {
-        "kF_star_asym": j**3*w2**2*w3/(phi_n**2*r**3*w0) + j*w2*w3/(T*phi_n*r) - r*w0*w1/(M2*j),
+        "kF_star_asym": _div(j**3*w2**2*w3, phi_n**2*r**3*w0) + _div(j*w2*w3, T*phi_n*r) + _div(-r*w0*w1, M2*j),
     }
 
 
@@ -571,11 +579,11 @@ def derived_parameters(m1, JG, r, j, Mp, Mn, phi_n, Un):
     if not ((Mp > Mn)):
         raise ValueError("derived_parameters: requires Mp > Mn (d2 > 0)")
 
-    w0 = j**2/r**2
+    w0 = _div(j**2, r**2)
     return {
-        "rho": r/j,
-        "d1": Mn*j/(Un*r),
-        "d2": w0*(-Mn + Mp)/phi_n,
+        "rho": _div(r, j),
+        "d1": _div(Mn*j, Un*r),
+        "d2": _div(w0*(-Mn + Mp), phi_n),
         "M1": JG*w0 + m1,
     }
 
@@ -628,16 +636,16 @@ def dimensionless(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T, kF):
     if not ((Mp > Mn)):
         raise ValueError("dimensionless: requires Mp > Mn (d2 > 0)")
 
-    w0 = j**2/r**2
+    w0 = _div(j**2, r**2)
     w1 = _sqrt(k)
     w2 = JG*w0 + m1
-    w3 = (1/_sqrt(w2))
-    w4 = w3/w1
+    w3 = _div(1, _sqrt(w2))
+    w4 = _div(w3, w1)
     return {
-        "alpha": w0*w4*(-Mn + Mp)/phi_n,
+        "alpha": _div(w0*w4*(-Mn + Mp), phi_n),
         "beta": b*w4,
-        "mu": M2/w2,
-        "f": Mn*j*kF/(Un*r),
+        "mu": _div(M2, w2),
+        "f": _div(Mn*j*kF, Un*r),
         "tau": T*w1*w3,
     }
 
@@ -667,9 +675,9 @@ def state_matrix(alpha, beta, mu, f, tau):
     f = _check("f", f, "nonnegative")
     tau = _check("tau", tau, "positive")
 
-    w0 = 1/mu
+    w0 = _div(1, mu)
     w1 = beta*w0
-    w2 = 1/tau
+    w2 = _div(1, tau)
     w3 = f*w2
     w4 = beta*w3
     return {

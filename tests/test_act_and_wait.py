@@ -1,0 +1,425 @@
+"""The act-and-wait model against independent numerics: maps built with scipy's
+matrix exponential, numpy eigenvalues over the whole chart grid, products of one-step
+maps with the switching, a direct simulation of the sampled loop (22), bisection on
+eigenvalue verdicts; plus the embedded-grade C of this model and its CLI."""
+from __future__ import annotations
+
+import ctypes
+import functools
+import json
+import math
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+from scipy.linalg import expm
+
+from conftest import ROOT
+from derive import api, runtime
+from derive.models import act_and_wait as model
+
+MODEL = "act_and_wait"
+GENERATED = ROOT / "generated"
+MANIFEST = json.loads((GENERATED / "manifest.json").read_text(encoding="utf-8"))
+FUNCTIONS = MANIFEST["models"][MODEL]["functions"]
+ZETA = 1.57
+GRID_ALPHA = np.linspace(*model.ALPHA_RANGE, model.GRID)
+GRID_P = np.linspace(*model.P_RANGE, model.GRID)
+VALID = dict(alpha=0.05, zeta=1.57, P=3.0, K=2.0, R=1.0, mb=29.57, k=7144.0, b=1447.0, dt=0.01)
+
+
+@pytest.fixture(autouse=True, scope="module")
+def _no_bytecode_in_generated():
+    old, sys.dont_write_bytecode = sys.dont_write_bytecode, True
+    yield
+    sys.dont_write_bytecode = old
+
+
+# ---------------------------------------------------------------- independent maps
+
+@functools.lru_cache(maxsize=4096)
+def ab(alpha, zeta):
+    """A, B of the zero-order hold from scipy's expm of the augmented matrix (18)."""
+    w = 2 * math.pi * alpha
+    big = np.zeros((3, 3))
+    big[:2, :2] = [[0, 1], [-w * w, -2 * zeta * w]]
+    big[1, 2] = -w * w
+    e = expm(big)
+    e.setflags(write=False)
+    return e[:2, :2], e[:2, 2:]
+
+
+def one_step(a, b, d, g, delay):
+    """One step of (1), (5) on z = (x, u(j-1), ..., u(j-R)) with u(j) = g D x(j)."""
+    n = a.shape[0]
+    size = n + delay
+    z = np.zeros((size, size))
+    z[:n, :n] = a
+    z[:n, n + delay - 1:] = b
+    z[n, :n] = g * d
+    for i in range(1, delay):
+        z[n + i, n + i - 1] = 1.0
+    return z
+
+
+def monodromy(alpha, zeta, p, period, delay):
+    """Product of K one-step maps with the switching g(j) of (6)."""
+    a, b = ab(alpha, zeta)
+    d = np.array([p, 0.0])
+    out = np.eye(2 + delay)
+    for j in range(period):
+        out = one_step(a, b, d, 1.0 if j % period == 0 else 0.0, delay) @ out
+    return out
+
+
+def spectral_radius(alpha, zeta, p, period, delay=1):
+    return float(np.abs(np.linalg.eigvals(monodromy(alpha, zeta, p, period, delay))).max())
+
+
+def edge(alpha, zeta, period, delay=1):
+    """Upper edge of the stable P interval from 0, by eigenvalue bisection."""
+    lo, hi = 0.0, 1.0
+    while spectral_radius(alpha, zeta, hi, period, delay) < 1:
+        lo, hi = hi, 2 * hi
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        if spectral_radius(alpha, zeta, mid, period, delay) < 1:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+def random_points(n, seed):
+    rng = np.random.default_rng(seed)
+    for _ in range(n):
+        yield float(rng.uniform(0.005, 0.3)), float(rng.choice([rng.uniform(0.05, 3.0), 1.0, 1 + 1e-7, 1 - 1e-7]))
+
+
+# ---------------------------------------------------------------- maps and polynomials
+
+@pytest.mark.parametrize("backend", ["python", "c", "casadi"])
+def test_zoh_equals_scipy_expm_in_every_damping_case(backend):
+    for alpha, zeta in random_points(60, seed=1):
+        out = api.evaluate(MODEL, "zoh", backend=backend, alpha=alpha, zeta=zeta)
+        a, b = ab(alpha, zeta)
+        got_a = np.array([[out[f"A[{i},{j}]"] for j in range(2)] for i in range(2)])
+        got_b = np.array([[out[f"B[{i},0]"]] for i in range(2)])
+        np.testing.assert_allclose(got_a, a, rtol=1e-8, atol=1e-10, err_msg=f"{alpha}, {zeta}")
+        np.testing.assert_allclose(got_b, b, rtol=1e-8, atol=1e-10, err_msg=f"{alpha}, {zeta}")
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_maps_equal_products_of_one_step_maps(backend):
+    rng = np.random.default_rng(2)
+    for alpha, zeta in random_points(30, seed=3):
+        p = float(rng.uniform(-2, 30))
+        out = api.evaluate(MODEL, "continuous_map", backend=backend, alpha=alpha, zeta=zeta, P=p)
+        psi = np.array([[out[f"Psi[{i},{j}]"] for j in range(3)] for i in range(3)])
+        np.testing.assert_allclose(psi, monodromy(alpha, zeta, p, 1, 1), rtol=1e-8, atol=1e-10)
+        for period in range(2, 6):
+            for delay in range(1, period):
+                out = api.evaluate(MODEL, "act_and_wait_map", backend=backend, alpha=alpha, zeta=zeta, P=p,
+                                   K=period, R=delay)
+                m = np.array([[out[f"M[{i},{j}]"] for j in range(2)] for i in range(2)])
+                phi = monodromy(alpha, zeta, p, period, delay)
+                # (7)-(9): Phi's first block row is (M, ...), its other rows vanish.
+                np.testing.assert_allclose(phi[:2, :2], m, rtol=1e-8, atol=1e-10)
+                assert np.abs(phi[2:]).max() == 0.0
+
+
+def test_charpoly_is_the_characteristic_polynomial_of_the_maps():
+    rng = np.random.default_rng(4)
+    for alpha, zeta in random_points(40, seed=5):
+        p = float(rng.uniform(-2, 30))
+        for period, delay in ((1, 1), (2, 1), (3, 2), (5, 1)):
+            c = api.evaluate(MODEL, "charpoly", alpha=alpha, zeta=zeta, P=p, K=period, R=delay)
+            coeffs = [c[f"a{i}"] for i in range(4)]
+            phi = monodromy(alpha, zeta, p, period, delay)
+            expected = np.poly(phi if period == 1 else phi[:2, :2])
+            got = coeffs if period == 1 else coeffs[1:]
+            assert period == 1 or coeffs[0] == 0.0
+            np.testing.assert_allclose(got, expected, rtol=1e-8, atol=1e-10)
+
+
+# ---------------------------------------------------------------- verdict over the chart grid
+
+def monodromy_stack(alpha, zeta, gains, period, delay):
+    """:func:`monodromy` for every gain of an array at once, shape (len(gains), n, n)."""
+    a, b = ab(alpha, zeta)
+    size = 2 + delay
+    out = np.broadcast_to(np.eye(size), (len(gains), size, size)).copy()
+    for j in range(period):
+        step = np.zeros((len(gains), size, size))
+        step[:, :2, :2] = a
+        step[:, :2, 1 + delay:] = b
+        step[:, 2, 0] = (1.0 if j % period == 0 else 0.0) * gains
+        for i in range(1, delay):
+            step[:, 2 + i, 1 + i] = 1.0
+        out = step @ out
+    return out
+
+
+def _grid_radii(period):
+    return np.array([np.abs(np.linalg.eigvals(monodromy_stack(alpha, ZETA, GRID_P, period, 1))).max(axis=-1)
+                     for alpha in GRID_ALPHA])
+
+
+@pytest.fixture(scope="module")
+def grid_radii():
+    return {period: _grid_radii(period) for period in (1, 2)}
+
+
+def _c_library():
+    return ctypes.CDLL(str(runtime.compile_c(MODEL)))
+
+
+def _c_function(name):
+    spec = FUNCTIONS[name]
+    fn = getattr(_c_library(), spec["backends"]["c"])
+    fn.restype = ctypes.c_int
+    fn.argtypes = [ctypes.c_double] * len(spec["inputs"]) + [ctypes.POINTER(ctypes.c_double)] * len(spec["outputs"])
+    return fn
+
+
+@pytest.mark.parametrize("period", [1, 2])
+def test_schur_cohn_verdict_equals_eigenvalues_over_the_chart_grid(grid_radii, period):
+    python = runtime._module("python", MODEL)
+    c_stable = _c_function("stable")
+    out = ctypes.c_double()
+    radii = grid_radii[period]
+    checked = disagree = 0
+    for i, alpha in enumerate(GRID_ALPHA):
+        for j, p in enumerate(GRID_P):
+            if abs(radii[i, j] - 1) < 1e-9:
+                continue
+            expected = radii[i, j] < 1
+            py = python.stable(float(alpha), ZETA, float(p), float(period), 1.0)["stable"] == 1.0
+            assert c_stable(float(alpha), ZETA, float(p), float(period), 1.0, ctypes.byref(out)) == 0
+            disagree += (py != expected) + ((out.value == 1.0) != expected)
+            checked += 1
+    assert checked > 0.99 * model.GRID**2
+    assert disagree == 0
+    assert 0.1 < (radii < 1).mean() < 0.9, "both verdicts occur on the grid"
+
+
+@pytest.mark.parametrize("period", [1, 2])
+def test_max_stable_p_equals_eigenvalue_bisection_over_the_grid(period):
+    c_search = _c_function("max_stable_P")
+    python = runtime._module("python", MODEL)
+    p_max, p_unstable = ctypes.c_double(), ctypes.c_double()
+    for alpha in GRID_ALPHA[::5]:
+        expected = edge(float(alpha), ZETA, period)
+        assert c_search(float(alpha), ZETA, float(period), 1.0, ctypes.byref(p_max), ctypes.byref(p_unstable)) == 0
+        py = python.max_stable_P(float(alpha), ZETA, float(period), 1.0)
+        for lo, hi in ((p_max.value, p_unstable.value), (py["P_max"], py["P_unstable"])):
+            assert lo < hi <= lo * (1 + 1e-14)
+            assert math.isclose(lo, expected, rel_tol=1e-9), (alpha, lo, expected)
+            assert spectral_radius(float(alpha), ZETA, lo * (1 - 1e-7), period) < 1
+            assert spectral_radius(float(alpha), ZETA, hi * (1 + 1e-7), period) > 1
+
+
+def test_max_stable_p_for_longer_delays_and_periods():
+    for alpha, period, delay in ((0.05, 3, 1), (0.05, 3, 2), (0.1, 4, 2), (0.02, 5, 4)):
+        got = api.evaluate(MODEL, "max_stable_P", backend="c", alpha=alpha, zeta=ZETA, K=period, R=delay)
+        assert math.isclose(got["P_max"], edge(alpha, ZETA, period, delay), rel_tol=1e-9)
+        py = api.evaluate(MODEL, "max_stable_P", backend="python", alpha=alpha, zeta=ZETA, K=period, R=delay)
+        assert math.isclose(py["P_max"], got["P_max"], rel_tol=1e-12)
+
+
+# ---------------------------------------------------------------- simulation of (22)
+
+def simulate(alpha, zeta, p, period, steps):
+    """Direct integration of (22): x'' + 4 pi zeta alpha x' + 4 pi^2 alpha^2 x = -g(j) 4 pi^2 alpha^2 P x(j-1)
+    on [j, j+1), the sampled position held over each step; returns |x| at the sampling instants."""
+    w2, c = (2 * math.pi * alpha)**2, 4 * math.pi * zeta * alpha
+    state, previous, samples = np.array([1.0, 0.0]), 0.0, []
+    for j in range(steps):
+        force = -(1.0 if j % period == 0 else 0.0) * w2 * p * previous
+        previous = state[0]
+        sol = solve_ivp(lambda t, y: [y[1], -c * y[1] - w2 * y[0] + force], (0.0, 1.0), state, rtol=1e-10,
+                        atol=1e-13, method="DOP853")
+        state = sol.y[:, -1]
+        samples.append(abs(state[0]))
+    return np.array(samples)
+
+
+@pytest.mark.parametrize("alpha,period", [(0.05, 1), (0.2, 1), (0.05, 2), (0.2, 2)])
+def test_simulation_decays_below_and_grows_above_the_critical_gain(alpha, period):
+    critical = api.critical_gain(MODEL, "P", alpha=alpha, zeta=ZETA, K=period)["P"]
+    steps = 600
+    for factor, grows in ((0.97, False), (1.03, True)):
+        x = simulate(alpha, ZETA, factor * critical, period, steps)
+        early, late = x[50:150].max(), x[-100:].max()
+        assert (late > 10 * early) if grows else (late < 0.1 * early), (alpha, period, factor, early, late)
+
+
+# ---------------------------------------------------------------- critical gain, types, frequencies
+
+@pytest.mark.parametrize("alpha,period,kind", [(0.02474, 1, "hopf"), (0.2474, 1, "hopf"), (0.02474, 2, "hopf"),
+                                                (0.12, 2, "hopf"), (0.16, 2, "flip"), (0.2474, 2, "flip"),
+                                                (0.05, 3, None), (0.01, 4, None)])
+def test_critical_gain_equals_eigenvalue_bisection(alpha, period, kind):
+    for method in ("jury", "eig"):
+        out = api.critical_gain(MODEL, "P", method=method, alpha=alpha, zeta=ZETA, K=period)
+        expected = edge(alpha, ZETA, period)
+        assert math.isclose(out["P"], expected, rel_tol=1e-9)
+        mu = np.linalg.eigvals(monodromy(alpha, ZETA, expected * (1 + 1e-9), period, 1))
+        critical = mu[np.abs(mu).argmax()]
+        independent = "hopf" if abs(critical.imag) > 1e-6 else ("flip" if critical.real < 0 else "fold")
+        assert out["type"] == independent == (kind or independent)
+        base = abs(np.angle(critical)) / (2 * math.pi * period)
+        assert math.isclose(out["f_vib_over_fs"][0], min(base, 1 / period - base), abs_tol=1e-7)
+        assert all(0 <= f < 2 for f in out["f_vib_over_fs"])
+        assert out["f_vib_over_fs"] == sorted(out["f_vib_over_fs"])
+
+
+def test_frequencies_at_test_point_a():
+    """(26) with the phase angle of the critical multiplier over the period: the continuous
+    controller at test a gives the paper's 8.4, 91.6, 108.4, 191.6 Hz (f_s = 100 Hz)."""
+    alpha = 0.024738034583200393  # test a, alpha = f_n dt with f_n from k and m_b
+    cont = api.critical_gain(MODEL, "P", alpha=alpha, zeta=ZETA, K=1)
+    assert [round(100 * f, 1) for f in cont["f_vib_over_fs"]] == [8.4, 91.6, 108.4, 191.6]
+    aw = api.critical_gain(MODEL, "P", alpha=alpha, zeta=ZETA, K=2)
+    hz = [100 * f for f in aw["f_vib_over_fs"]]
+    assert len(hz) == 8 and all(math.isclose(h + l, 100 * k, abs_tol=1e-6) for h, l, k in
+                                ((hz[0], hz[1], 0.5), (hz[2], hz[3], 1.5)))
+
+
+def test_transition_from_secondary_hopf_to_flip():
+    derivation = model.derive()
+    (transition,) = [f.expr for f in derivation.formulas if f.key == "transition"]
+    t = float(transition)
+    assert 0.14 < t < 0.141
+    below = api.critical_gain(MODEL, "P", alpha=t - 1e-4, zeta=ZETA, K=2)
+    above = api.critical_gain(MODEL, "P", alpha=t + 1e-4, zeta=ZETA, K=2)
+    assert (below["type"], above["type"]) == ("hopf", "flip")
+    table = {tb.key: tb for tb in derivation.tables}["table1"]
+    for row in table.rows:
+        alpha, p_c, p_w = row[3], row[4], row[8]
+        assert math.isclose(p_c, edge(alpha, ZETA, 1), rel_tol=1e-8)
+        assert math.isclose(p_w, edge(alpha, ZETA, 2), rel_tol=1e-8)
+        assert 1.5 < p_w / p_c < 4.0  # "about double/triple" (section V); 1.82 ... 3.54 here
+
+
+def test_table_one_measured_gains_lie_below_the_predictions():
+    """Measured at test a: continuous 13 stable / 13.5 unstable, act-and-wait 27 / 27.5; the
+    model predicts larger edges (15.17 and 30.69), so every measured gain is stable in the model."""
+    alpha = 0.024738034583200393
+    for period, gains in ((1, (13, 13.5)), (2, (27, 27.5))):
+        for p in gains:
+            assert api.stability(MODEL, alpha=alpha, zeta=ZETA, P=p, K=period)["stable"]
+        assert math.isclose(api.critical_gain(MODEL, "P", alpha=alpha, zeta=ZETA, K=period)["P"],
+                            (15.16999, 30.68749)[period - 1], rel_tol=1e-5)
+
+
+def test_force_error_ratio_and_dimensionless():
+    assert api.evaluate(MODEL, "force_error_ratio", P=13.0)["ratio"] == pytest.approx(1 / 14)
+    out = api.evaluate(MODEL, "dimensionless", backend="c", mb=29.57, k=7144.0, b=1447.0, dt=0.01)
+    assert out["alpha"] == pytest.approx(math.sqrt(7144 / 29.57) / (2 * math.pi) * 0.01, rel=1e-14)
+    assert out["zeta"] == pytest.approx(1447 / (2 * math.sqrt(7144 * 29.57)), rel=1e-14)
+
+
+def test_errata_verdicts():
+    entries = {e["equation"] + " " + e["quantity"]: e for e in
+               json.loads((GENERATED / "errata.json").read_text(encoding="utf-8"))["entries"] if e["model"] == MODEL}
+    by_eq = {}
+    for key, e in entries.items():
+        by_eq.setdefault(e["equation"], []).append(e["verdict"])
+    assert by_eq["(9)"] == ["matches"]
+    assert by_eq["(8)"] == ["differs"]
+    assert by_eq["(12)"] == ["matches"]
+    assert by_eq["(19)"] == ["matches"] * 3
+    assert by_eq["(26)"] == ["differs"]
+    assert by_eq["III.C"] == ["matches"]
+
+
+# ---------------------------------------------------------------- API, defaults, CLI
+
+def test_r_defaults_to_one_and_bad_structures_are_refused():
+    assert MANIFEST["models"][MODEL]["parameters"]["R"]["default"] == 1
+    a = api.stability(MODEL, alpha=0.05, zeta=ZETA, P=3.0, K=2)
+    b = api.stability(MODEL, alpha=0.05, zeta=ZETA, P=3.0, K=2, R=1)
+    assert a == b
+    with pytest.raises(ValueError, match="K >= R"):
+        api.stability(MODEL, alpha=0.05, zeta=ZETA, P=3.0, K=2, R=2)
+    with pytest.raises(ValueError, match="K"):
+        api.stability(MODEL, alpha=0.05, zeta=ZETA, P=3.0, K=1.5)
+    with pytest.raises(ValueError, match="casadi"):
+        api.evaluate(MODEL, "max_stable_P", backend="casadi", alpha=0.05, zeta=ZETA, K=2)
+
+
+def test_python_search_raises_naming_the_parameter():
+    python = runtime._module("python", MODEL)
+    with pytest.raises(ValueError, match="zeta"):
+        python.max_stable_P(0.05, -1.0, 2.0, 1.0)
+    with pytest.raises(ValueError, match="K"):
+        python.max_stable_P(0.05, 1.0, 2.5, 1.0)
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "derive.cli", *map(str, args)], capture_output=True, text=True,
+                          timeout=60, cwd=ROOT, env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(ROOT),
+                                                     "PYTHONDONTWRITEBYTECODE": "1"})
+
+
+def test_cli_critical_json():
+    done = _cli("critical", MODEL, "P", "alpha=0.2", "zeta=1.57", "K=2", "--json")
+    assert done.returncode == 0, done.stderr
+    out = json.loads(done.stdout)
+    assert out["type"] == "flip" and out["f_vib_over_fs"] == [0.25, 0.75, 1.25, 1.75]
+    assert math.isclose(out["P"], edge(0.2, ZETA, 2), rel_tol=1e-9)
+    bad = _cli("critical", MODEL, "P", "alpha=0.2", "zeta=1.57", "K=0")
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "K" in bad.stderr
+
+
+# ---------------------------------------------------------------- embedded-grade C of this model
+
+SOURCE = GENERATED / "c" / f"{MODEL}.c"
+
+
+@pytest.mark.parametrize("compiler", ["gcc", "clang"])
+def test_c_compiles_strictly_and_has_no_globals(compiler, tmp_path):
+    cc = shutil.which(compiler)
+    if cc is None:
+        pytest.skip(f"{compiler} not found")
+    obj = tmp_path / "m.o"
+    done = subprocess.run([cc, "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-O2", "-c", SOURCE, "-o",
+                           obj], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    symbols = [line.split()[:2] for line in subprocess.run(["nm", "-P", obj], capture_output=True, text=True,
+                                                            check=True).stdout.splitlines()]
+    exported = {name for name, kind in symbols if kind == "T"}
+    assert exported == {spec["backends"]["c"] for spec in FUNCTIONS.values()}
+    data = [(n, k) for n, k in symbols if k not in ("T", "t", "U") and not (k == "r" and n.startswith(".L"))]
+    assert data == []
+    undefined = {n for n, k in symbols if k == "U"}
+    assert undefined <= {"sqrt", "exp", "sin", "cos", "sincos", "sinh", "cosh", "floor", "pow"}
+
+
+def test_c_status_codes():
+    lib = _c_library()
+    for name, spec in FUNCTIONS.items():
+        fn = _c_function(name)
+        sizes = [max(1, math.prod(o["shape"])) for o in spec["outputs"]]
+        names = [i["name"] for i in spec["inputs"]]
+        buffers = [(ctypes.c_double * n)() for n in sizes]
+        assert fn(*[VALID[n] for n in names], *buffers) == 0, name
+        assert all(math.isfinite(v) for b in buffers for v in b), name
+        for k, inp in enumerate(spec["inputs"], start=1):
+            for bad in (math.nan, math.inf, -1.0) + ((1.5,) if inp["domain"] == "positive_integer" else ()):
+                values = [VALID[n] for n in names]
+                values[k - 1] = bad
+                if inp["domain"] == "real" and bad == -1.0:
+                    continue
+                assert fn(*values, *buffers) == k, (name, inp["name"], bad)
+                assert all(math.isnan(v) for b in buffers for v in b)
+        if spec["constraints"]:
+            values = dict(VALID, K=2.0, R=2.0)
+            assert fn(*[values[n] for n in names], *buffers) == spec["constraints"][0]["c_status"], name
+            assert all(math.isnan(v) for b in buffers for v in b)
+        assert fn(*[VALID[n] for n in names], *([None] + buffers[1:])) == -1
+    assert lib is not None
