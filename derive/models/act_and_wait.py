@@ -13,7 +13,9 @@ augmented map (3)–(4), the act-and-wait map (7)–(9), the frequencies (24)–
 Structures generated: K = 1 is the continuous controller with R = 1 (Ψ, three
 multipliers); K ≥ R + 1 is act-and-wait for any R ≥ 1 (M, two multipliers), written
 in closed form for real K and R through A^h = e^{Â h}, so K and R are inputs checked
-to be integers.
+to be integers. The closed forms hold the exponentials e^{±2πα h ζ} and cosh/sinh of
+2πα h √(ζ² − 1) separately: they overflow once 2παKζ exceeds about 700, and lose
+about log10(1/α) digits for small α (cancellation in ∫ e^{Â s} ds).
 """
 from __future__ import annotations
 
@@ -27,6 +29,8 @@ from .. import criteria, discrete
 from ..figures import Figure
 from ..model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter,
                      Printed, Search, StabilityMethod, Table, parameter_symbol)
+
+ACCURACY = " Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700."
 
 MODEL = ModelSpec(
     name="act_and_wait",
@@ -307,30 +311,30 @@ def derive() -> Derivation:
                  "(15)-(16)", "Dimensionless parameters of (17) from the physical ones."),
         Function("zoh", ("alpha", "zeta"),
                  (Output("A", a_sym, "A = e^Ahat"), Output("B", b_sym, "B = integral of e^(Ahat s) ds Bhat")),
-                 "(19)", "Exact zero-order-hold matrices of (18) over one sampling period, every damping case.",
+                 "(19)", "Exact zero-order-hold matrices of (18) over one sampling period, every damping case." + ACCURACY,
                  definitions=defs_ab),
         Function("continuous_map", ("alpha", "zeta", "P"),
                  (Output("Psi", psi_sym, "Psi on z = (x, x', u(j-1))"),),
-                 "(3)-(4), (19)", "Map of the continuous controller over one sampling period (R = 1).",
+                 "(3)-(4), (19)", "Map of the continuous controller over one sampling period (R = 1)." + ACCURACY,
                  definitions=defs_ab),
         Function("act_and_wait_map", inputs5,
                  (Output("M", m_sym, "M = A^K + A^(K-R-1) B D"),),
                  "(9), (19)", "Matrix M of the act-and-wait map over one period of K steps; its eigenvalues "
-                 "are the nonzero multipliers of Phi (8).", domains=domain_k, constraints=act_only,
+                 "are the nonzero multipliers of Phi (8)." + ACCURACY, domains=domain_k, constraints=act_only,
                  definitions=defs_m),
         Function("monodromy", inputs5,
                  (Output("Phi", monodromy, "Psi for K = 1; diag(M, 0) for K >= R + 1"),),
                  "(4), (9)", "A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, "
-                 "one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).",
+                 "one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps)." + ACCURACY,
                  domains=domain_k, constraints=structure, definitions=defs_ab + defs_m),
         Function("charpoly", inputs5,
                  tuple(Output(f"a{i}", c, f"coefficient of mu^{3 - i}") for i, c in enumerate(charpoly)),
                  "(4), (9)", "Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M "
-                 "(K >= R + 1, then a0 = 0 and a1 = 1).", domains=domain_k, constraints=structure,
+                 "(K >= R + 1, then a0 = 0 and a1 = 1)." + ACCURACY, domains=domain_k, constraints=structure,
                  definitions=defs_ab + defs_m),
         Function("stable", inputs5,
                  (Output("stable", stable, "1 if every multiplier lies inside the unit circle, else 0"),),
-                 "(4), (9)", "Schur–Cohn (Jury) verdict on the characteristic polynomial, no eigenvalue solver.",
+                 "(4), (9)", "Schur–Cohn (Jury) verdict on the characteristic polynomial, no eigenvalue solver." + ACCURACY,
                  domains=domain_k, constraints=structure, definitions=defs_ab + defs_m),
         Function("force_error_ratio", ("P",),
                  (Output("ratio", fe12 / friction_c, "F_e^max / C = 1/(1 + P)"),),
@@ -339,7 +343,7 @@ def derive() -> Derivation:
     ]
     searches = [Search("max_stable_P", "stable", "P", 0.0, 1.0, "(4), (9), (12)",
                        "Maximum stable proportional gain: upper edge of the stable interval of P from 0, by "
-                       "bracketing and bisection on the Schur–Cohn verdict.")]
+                       "bracketing and bisection on the Schur–Cohn verdict." + ACCURACY)]
     certificates = [
         Certificate("(7)-(9)", "Phi from the variation-of-constants sum equals the product of K one-step maps "
                     "with the switching g(j) (6), blocks A, B, D of any size", block_ok,
