@@ -193,7 +193,8 @@ class Search:
     ``<gain>_unstable``, the smallest probed gain above it that it calls unstable:
     from ``lower`` (which must be stable) the bracket grows as lower + step·2^k for at
     most ``expansions`` steps (both outputs +inf if it never leaves the stable set), then
-    ``iterations`` bisection steps at most narrow it. Fixed iteration bounds, no heap.
+    ``iterations`` bisection steps at most narrow it (to adjacent doubles, or to the
+    bracket width times 2^−iterations). Fixed iteration bounds, no heap.
     It assumes that the stable set has no gap between ``lower`` and the bracket found.
     Rendered in C and Python; CasADi has no loops of this kind and skips it.
     """

@@ -423,3 +423,15 @@ def test_c_status_codes():
             assert all(math.isnan(v) for b in buffers for v in b)
         assert fn(*[VALID[n] for n in names], *([None] + buffers[1:])) == -1
     assert lib is not None
+
+
+def test_critical_gain_of_a_continuous_time_model():
+    """critical_gain is generic: for the drill (lag method) it is the paper's f* (25), a Hopf
+    crossing, at the frequency of the root on the imaginary axis."""
+    point = dict(alpha=0.5, beta=0.0, mu=0.3, tau=0.1)
+    fstar = api.evaluate("drill", "fstar", **point)["fstar"]
+    out = api.critical_gain("drill", "f", **point)
+    assert math.isclose(out["f"], fstar, rel_tol=1e-10)
+    assert out["type"] == "hopf" and out["method"] == "lag"
+    roots = api.stability("drill", f=fstar * (1 + 1e-9), **point)["roots"]
+    assert math.isclose(out["frequency"], abs(roots[0][1]) / (2 * math.pi), rel_tol=1e-6)
