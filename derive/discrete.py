@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 import sympy as sp
 
 A, B, D = sp.symbols("A B D", commutative=False)
@@ -207,7 +206,3 @@ def vibration_frequencies(multiplier: complex, period: float, f_max: float = 2.0
         h += 1
     return sorted(found)
 
-
-def batch_spectral_radius(matrices: np.ndarray) -> np.ndarray:
-    """Spectral radius of every matrix of a stack (..., n, n)."""
-    return np.abs(np.linalg.eigvals(matrices)).max(axis=-1)

@@ -435,3 +435,17 @@ def test_critical_gain_of_a_continuous_time_model():
     assert out["type"] == "hopf" and out["method"] == "lag"
     roots = api.stability("drill", f=fstar * (1 + 1e-9), **point)["roots"]
     assert math.isclose(out["frequency"], abs(roots[0][1]) / (2 * math.pi), rel_tol=1e-6)
+
+
+@pytest.mark.parametrize("a_c,b_c,sign", [([[0, 1], [-2, -3]], [[0], [1]], 1),      # eigenvalues -1, -2
+                                          ([[-1, 4], [-1, -1]], [[1], [2]], -1)])    # -1 +- 2i
+def test_generic_zoh_2x2_equals_scipy_expm(a_c, b_c, sign):
+    import sympy as sp
+    from derive import discrete
+    ac, bc = sp.Matrix(a_c), sp.Matrix(b_c)
+    ad, bd = discrete.zoh_2x2(ac, bc, sign, sp.Rational(7, 10))
+    big = np.zeros((3, 3))
+    big[:2, :2], big[:2, 2:] = a_c, b_c
+    e = expm(big * 0.7)
+    np.testing.assert_allclose(np.array(ad.evalf(), dtype=float), e[:2, :2], rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(np.array(bd.evalf(), dtype=float), e[:2, 2:], rtol=1e-12, atol=1e-14)

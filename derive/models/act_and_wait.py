@@ -19,8 +19,6 @@ about log10(1/α) digits for small α (cancellation in ∫ e^{Â s} ds).
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import sympy as sp
 from scipy.optimize import brentq
@@ -56,6 +54,21 @@ ZETA = sp.Rational("1.57")
 TESTS = tuple("abcdefghij")
 DT_MS = tuple(range(10, 101, 10))
 ALPHA_PRINTED = ("0.02474", "0.04948", "0.07422", "0.09896", "0.1237", "0.1484", "0.1732", "0.1979",
+                 "0.2227", "0.2474")
+MEASURED = {"continuous": ("13", "13.5"), "act_and_wait": ("27", "27.5")}  # stable, unstable at test a
+FREQ_PRINTED = {"continuous": ("8.4", "91.6", "108.4", "191.6"),
+                "act_and_wait": ("8.5", "41.5", "58.5", "91.5", "108.5", "141.5")}
+
+# Fig. 2: the (alpha, P) chart, 200 x 200 grid; the finer boundary curves use 1000 alpha values.
+ALPHA_RANGE = (0.25 / 200, 0.25)
+P_RANGE = (-5.0, 45.0)
+GRID = 200
+FINE = 500
+CONTROLLERS = (("continuous", 1), ("act_and_wait", 2))
+DAMPING_CASES = (("under", sp.Rational(1, 2)), ("critical", sp.Integer(1)), ("over", ZETA))
+
+
+PRINTED = ("0.02474", "0.04948", "0.07422", "0.09896", "0.1237", "0.1484", "0.1732", "0.1979",
                  "0.2227", "0.2474")
 MEASURED = {"continuous": ("13", "13.5"), "act_and_wait": ("27", "27.5")}  # stable, unstable at test a
 FREQ_PRINTED = {"continuous": ("8.4", "91.6", "108.4", "191.6"),
@@ -368,7 +381,7 @@ def derive() -> Derivation:
     ]
     eye = sp.eye(2)
     notation = {"A": discrete.A, "B": discrete.B, "D": discrete.D, "K": K, "R": R, "P": P, "I2": eye,
-                "Bhat": b_hat, **_notation_printed()}
+                "Bhat": b_hat}
     notation["phi"], notation["T"], notation["h"] = phi, period, h
     notation["C"] = friction_c
     for case, value in DAMPING_CASES:
