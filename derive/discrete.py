@@ -12,6 +12,7 @@ identity block, ``0`` a zero block), so that one derivation holds for every n, m
 """
 from __future__ import annotations
 
+import functools
 import math
 
 import sympy as sp
@@ -51,6 +52,23 @@ def _companion_modes():
     return sigma, w, h, f0, f1
 
 
+@functools.lru_cache(maxsize=None)
+def _case_modes():
+    """(f0, f1, g0, g1) of the companion in each damping case, as functions of σ, the
+    case's frequency symbol and h: oscillatory (w = i v), overdamped, critical (w → 0)."""
+    sigma_c, w_c, h_c, f0_c, f1_c = _companion_modes()
+    v = sp.Symbol("v", positive=True)
+    cases = [(f0_c.subs(w_c, sp.I * v), f1_c.subs(w_c, sp.I * v), v), (f0_c, f1_c, w_c),
+             (sp.limit(f0_c, w_c, 0), sp.limit(f1_c, w_c, 0), None)]
+    per_case = []
+    for f0, f1, freq in cases:
+        f0, f1 = sp.simplify(f0), sp.simplify(f1)
+        g0 = sp.simplify(sp.integrate(f0.subs(h_c, _T), (_T, 0, h_c), conds="none"))
+        g1 = sp.simplify(sp.integrate(f1.subs(h_c, _T), (_T, 0, h_c), conds="none"))
+        per_case.append(((f0, f1, g0, g1), freq))
+    return sigma_c, h_c, tuple(per_case)
+
+
 def modes_2x2(a_c: sp.Matrix, sign) -> tuple:
     """Mode functions of a 2×2 matrix a_c in closed form, for every damping case.
 
@@ -59,23 +77,17 @@ def modes_2x2(a_c: sp.Matrix, sign) -> tuple:
     and ∫_0^h e^{a_c s} ds = g0 I + g1 a_c. ``sign`` is an expression with the sign of
     d (checked): d < 0 oscillatory (cos, sin), d > 0 overdamped (cosh, sinh), d = 0
     critical (the limit w → 0). The g's are SymPy integrals of the f's."""
-    sigma_c, w_c, h_c, f0_c, f1_c = _companion_modes()
+    sigma_c, h_c, cases = _case_modes()
     sigma = sp.simplify(-a_c.trace() / 2)
     d = sp.factor(sigma**2 - a_c.det())
     if not sp.simplify(d / sign).is_positive:
         raise ValueError(f"{sign} does not have the sign of the discriminant {d}")
-    v = sp.Symbol("v", positive=True)
-    cases = [(f0_c.subs(w_c, sp.I * v), f1_c.subs(w_c, sp.I * v), v, sp.sqrt(-d)),
-             (f0_c, f1_c, w_c, sp.sqrt(d)),
-             (sp.limit(f0_c, w_c, 0), sp.limit(f1_c, w_c, 0), None, None)]
+    values = (sp.sqrt(-d), sp.sqrt(d), None)
     conditions = [sign < 0, sign > 0, True]
     per_case = []
-    for f0, f1, freq, value in cases:
-        f0, f1 = sp.simplify(f0), sp.simplify(f1)
-        g0 = sp.simplify(sp.integrate(f0.subs(h_c, _T), (_T, 0, h_c), conds="none"))
-        g1 = sp.simplify(sp.integrate(f1.subs(h_c, _T), (_T, 0, h_c), conds="none"))
+    for (exprs, freq), value in zip(cases, values):
         subs = {sigma_c: sigma, **({freq: value} if freq is not None else {})}
-        per_case.append([sp.simplify(sp.factor_terms(e.subs(subs))) for e in (f0, f1, g0, g1)])
+        per_case.append([sp.simplify(sp.factor_terms(e.subs(subs))) for e in exprs])
 
     def at(h):
         return tuple(sp.Piecewise(*[(case[k].subs(h_c, h), cond) for case, cond in zip(per_case, conditions)])
