@@ -130,6 +130,12 @@ class CasadiPrinter(PythonCodePrinter):
             code = f"ca.logic_or({code}, {self._print(arg)})"
         return code
 
+    def _print_Min(self, expr):
+        code = self._print(expr.args[0])
+        for arg in expr.args[1:]:
+            code = f"ca.fmin({code}, {self._print(arg)})"
+        return code
+
 
 PRINTERS = {"c": CPrinter(), "python": PyPrinter(), "casadi": CasadiPrinter()}
 

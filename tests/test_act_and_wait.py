@@ -397,7 +397,7 @@ def test_c_compiles_strictly_and_has_no_globals(compiler, tmp_path):
     data = [(n, k) for n, k in symbols if k not in ("T", "t", "U") and not (k == "r" and n.startswith(".L"))]
     assert data == []
     undefined = {n for n, k in symbols if k == "U"}
-    assert undefined <= {"sqrt", "exp", "sin", "cos", "sincos", "sinh", "cosh", "floor", "pow"}
+    assert undefined <= {"sqrt", "exp", "sin", "cos", "sincos", "sinh", "cosh", "floor", "fmin", "pow"}
 
 
 def test_c_status_codes():
@@ -449,3 +449,18 @@ def test_generic_zoh_2x2_equals_scipy_expm(a_c, b_c, sign):
     e = expm(big * 0.7)
     np.testing.assert_allclose(np.array(ad.evalf(), dtype=float), e[:2, :2], rtol=1e-12, atol=1e-14)
     np.testing.assert_allclose(np.array(bd.evalf(), dtype=float), e[:2, 2:], rtol=1e-12, atol=1e-14)
+
+
+@pytest.mark.parametrize("backend", ["python", "c", "casadi"])
+def test_closed_form_critical_gain_equals_the_search_and_eigenvalues(backend):
+    """boundary_gains: the Schur–Cohn conditions of M are affine in P, so the edge is the
+    smallest positive root of hopf/flip/fold; it equals the search and eigenvalue bisection."""
+    for alpha in GRID_ALPHA[::10]:
+        for period, delay in ((2, 1), (3, 1), (3, 2)):
+            closed = api.evaluate(MODEL, "boundary_gains", backend=backend, alpha=float(alpha), zeta=ZETA,
+                                  K=period, R=delay)
+            search = api.evaluate(MODEL, "max_stable_P", backend="c", alpha=float(alpha), zeta=ZETA, K=period,
+                                  R=delay)
+            assert math.isclose(closed["P_crit"], search["P_max"], rel_tol=1e-10), (alpha, period, delay)
+    assert math.isclose(api.evaluate(MODEL, "boundary_gains", backend=backend, alpha=0.2, zeta=ZETA, K=2)["P_crit"],
+                        edge(0.2, ZETA, 2), rel_tol=1e-10)

@@ -252,7 +252,12 @@ def derive() -> Derivation:
     # Act-and-wait boundaries in closed form: the coefficients are affine in P.
     c1, c2 = quadratic[1], quadratic[2]
     boundary = {"fold": 1 + c1 + c2, "flip": 1 - c1 + c2, "hopf": c2 - 1}
-    boundary_gain = {name: sp.solve(expr, P)[0].subs(m_entries) for name, expr in boundary.items()}
+    boundary_symbolic = {name: sp.solve(expr, P)[0] for name, expr in boundary.items()}
+    boundary_gain = {name: g.subs(m_entries) for name, g in boundary_symbolic.items()}
+    # Each Schur–Cohn condition of M is affine in P: the upper edge from P = 0 is the
+    # smallest positive root among them (none: every P >= 0 is stable).
+    positive_root = [sp.Piecewise((g, g > 0), (sp.oo, True)) for g in boundary_symbolic.values()]
+    closed_edge = sp.Min(*positive_root)
 
     # (26) derived from (24)-(25); (12) from (11).
     f26, (phi, period, h) = discrete.frequency_formula()
@@ -349,6 +354,14 @@ def derive() -> Derivation:
                  (Output("stable", stable, "1 if every multiplier lies inside the unit circle, else 0"),),
                  "(4), (9)", "Schur–Cohn (Jury) verdict on the characteristic polynomial, no eigenvalue solver." + ACCURACY,
                  domains=domain_k, constraints=structure, definitions=defs_ab + defs_m),
+        Function("boundary_gains", ("alpha", "zeta", "K", "R"),
+                 tuple(Output(f"P_{name}", g, f"P where the {name} condition of M holds with equality")
+                       for name, g in boundary_symbolic.items())
+                 + (Output("P_crit", closed_edge, "smallest positive of them: the upper edge of the stable "
+                                                  "interval from P = 0; +inf if none"),),
+                 "(9)", "Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine "
+                 "in P (fold: multiplier +1, flip: -1, hopf: det M = 1)." + ACCURACY,
+                 domains=domain_k, constraints=act_only, definitions=defs_m),
         Function("force_error_ratio", ("P",),
                  (Output("ratio", fe12 / friction_c, "F_e^max / C = 1/(1 + P)"),),
                  "(12)", "Maximum steady-state force error relative to the Coulomb friction.",

@@ -645,6 +645,104 @@ int forcestab_act_and_wait_stable(double alpha, double zeta, double P, double K,
     return FORCESTAB_OK;
 }
 
+/* Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (9). */
+int forcestab_act_and_wait_boundary_gains(double alpha, double zeta, double K, double R, double *P_fold, double *P_flip, double *P_hopf, double *P_crit)
+{
+    int status = FORCESTAB_OK;
+    if (!P_fold || !P_flip || !P_hopf || !P_crit) return FORCESTAB_ENULL;
+    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
+    else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 3;
+    else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 4;
+    else if (!(K >= R + 1)) status = 5;
+
+    if (status != FORCESTAB_OK) {
+        *P_fold = NAN;
+        *P_flip = NAN;
+        *P_hopf = NAN;
+        *P_crit = NAN;
+        return status;
+    }
+    const double w0 = (zeta*zeta);
+    const double w1 = w0 - 1;
+    const double w2 = sqrt(-w1);
+    const double w3 = 3.14159265358979323846*alpha;
+    const double w4 = 2*w3;
+    const double w5 = w2*w4;
+    const double w6 = K*w5;
+    const double w7 = sin(w6);
+    const double w8 = w3*zeta;
+    const double w9 = 2*w8;
+    const double w10 = K*w9;
+    const double w11 = exp(-w10);
+    const double w12 = (1.0/w2);
+    const double w13 = w11*w12;
+    const double w14 = zeta < 1;
+    const double w15 = sqrt(w1);
+    const double w16 = w15*w4;
+    const double w17 = K*w16;
+    const double w18 = sinh(w17);
+    const double w19 = (1.0/w15);
+    const double w20 = w11*w19;
+    const double w21 = zeta > 1;
+    const double w22 = ((w14) ? (w13*(w2*cos(w6) + w7*zeta)) : (((w21) ? (w20*(w15*cosh(w17) + w18*zeta)) : (w11*(w10 + 1)))));
+    const double w23 = 1/(3.14159265358979323846*alpha);
+    const double w24 = ((1.0/2.0))*w23;
+    const double w25 = ((w14) ? (w13*w24*w7) : (((w21) ? (w18*w20*w24) : (K*w11))));
+    const double w26 = 4*w25;
+    const double w27 = (3.14159265358979323846*3.14159265358979323846);
+    const double w28 = (alpha*alpha);
+    const double w29 = w27*w28;
+    const double w30 = K - R - 1;
+    const double w31 = w30*w5;
+    const double w32 = sin(w31);
+    const double w33 = w30*w9;
+    const double w34 = exp(-w33);
+    const double w35 = w12*w34;
+    const double w36 = w16*w30;
+    const double w37 = sinh(w36);
+    const double w38 = w19*w34;
+    const double w39 = ((w14) ? (w35*(w2*cos(w31) + w32*zeta)) : (((w21) ? (w38*(w15*cosh(w36) + w37*zeta)) : (w34*(w33 + 1)))));
+    const double w40 = sin(w5);
+    const double w41 = exp(w9);
+    const double w42 = w2*cos(w5);
+    const double w43 = exp(-w9);
+    const double w44 = w12*w43;
+    const double w45 = ((1.0/4.0))/(w27*w28);
+    const double w46 = sinh(w16);
+    const double w47 = w15*w41;
+    const double w48 = w15*cosh(w16);
+    const double w49 = w43*w45;
+    const double w50 = 1 - w41;
+    const double w51 = ((w14) ? (w44*w45*(w2*w41 - w40*zeta - w42)) : (((w21) ? (-w19*w49*(w46*zeta - w47 + w48)) : (w49*(-w50 - w9)/w0))));
+    const double w52 = 4*w51;
+    const double w53 = ((w14) ? (w24*w32*w35) : (((w21) ? (w24*w37*w38) : (w30*w34))));
+    const double w54 = 4*w53;
+    const double w55 = w23*w43;
+    const double w56 = w29*(-w52*w8 + ((w14) ? (w23*w44*(-w0*w40 + w2*w41*zeta + ((1.0/2.0))*w40 - w42*zeta)) : (((w21) ? (-w19*w55*(w0*w46 - (1.0/2.0)*w46 - w47*zeta + w48*zeta)) : (w55*(-w50 - w8)/zeta)))));
+    const double p11 = w22;
+    const double p12 = w25;
+    const double p21 = -w26*w29;
+    const double p22 = w22 - w26*w8;
+    const double q1 = -w29*w39*w52 - w54*w56;
+    const double q2 = 16*(3.14159265358979323846*3.14159265358979323846*3.14159265358979323846*3.14159265358979323846)*(alpha*alpha*alpha*alpha)*w51*w53 - 4*w56*(w39 - w54*w8);
+    const double w57 = p12*q2;
+    const double w58 = p22*q1;
+    const double w59 = w57 - w58;
+    const double w60 = p12*p21;
+    const double w61 = p11*p22;
+    const double w62 = w60 - w61;
+    const double w63 = p11 + p22;
+    const double w64 = (-w62 - w63 + 1)/(q1 + w59);
+    const double w65 = (w60 - w61 - w63 - 1)/(q1 - w57 + w58);
+    const double w66 = (-w62 - 1)/w59;
+    *P_fold = w64;
+    *P_flip = w65;
+    *P_hopf = w66;
+    *P_crit = fmin(((w64 > 0) ? (w64) : (INFINITY)), fmin(((w65 > 0) ? (w65) : (INFINITY)), ((w66 > 0) ? (w66) : (INFINITY))));
+    return FORCESTAB_OK;
+}
+
 /* Maximum steady-state force error relative to the Coulomb friction. Eq. (12). */
 int forcestab_act_and_wait_force_error_ratio(double P, double *ratio)
 {

@@ -137,6 +137,25 @@ int forcestab_act_and_wait_charpoly(double alpha, double zeta, double P, double 
 int forcestab_act_and_wait_stable(double alpha, double zeta, double P, double K, double R, double *stable);
 
 /**
+ * Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+ * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9).
+ *
+ * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
+ * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
+ * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
+ * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
+ * @param[out] P_fold P where the fold condition of M holds with equality [1]
+ * @param[out] P_flip P where the flip condition of M holds with equality [1]
+ * @param[out] P_hopf P where the hopf condition of M holds with equality [1]
+ * @param[out] P_crit smallest positive of them: the upper edge of the stable interval from P = 0; +inf if none [1]
+ * Requires K >= R + 1 (status 5 otherwise).
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_ENULL if an output pointer is NULL.
+ */
+int forcestab_act_and_wait_boundary_gains(double alpha, double zeta, double K, double R, double *P_fold, double *P_flip, double *P_hopf, double *P_crit);
+
+/**
  * Maximum steady-state force error relative to the Coulomb friction.
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (12).
  *

@@ -590,6 +590,96 @@ def _stable():
                        ["stable"])
 
 
+def _boundary_gains():
+    """Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (9)."""
+    alpha = ca.SX.sym("alpha")
+    zeta = ca.SX.sym("zeta")
+    K = ca.SX.sym("K")
+    R = ca.SX.sym("R")
+    w0 = zeta**2
+    w1 = w0 - 1
+    w2 = ca.sqrt(-w1)
+    w3 = ca.pi*alpha
+    w4 = 2*w3
+    w5 = w2*w4
+    w6 = K*w5
+    w7 = ca.sin(w6)
+    w8 = w3*zeta
+    w9 = 2*w8
+    w10 = K*w9
+    w11 = ca.exp(-w10)
+    w12 = w2**(-1)
+    w13 = w11*w12
+    w14 = (zeta < 1)
+    w15 = ca.sqrt(w1)
+    w16 = w15*w4
+    w17 = K*w16
+    w18 = ca.sinh(w17)
+    w19 = w15**(-1)
+    w20 = w11*w19
+    w21 = (zeta > 1)
+    w22 = ca.if_else(w14, w13*(w2*ca.cos(w6) + w7*zeta), ca.if_else(w21, w20*(w15*ca.cosh(w17) + w18*zeta), w11*(w10 + 1)))
+    w23 = 1/(ca.pi*alpha)
+    w24 = (1/2)*w23
+    w25 = ca.if_else(w14, w13*w24*w7, ca.if_else(w21, w18*w20*w24, K*w11))
+    w26 = 4*w25
+    w27 = ca.pi**2
+    w28 = alpha**2
+    w29 = w27*w28
+    w30 = K - R - 1
+    w31 = w30*w5
+    w32 = ca.sin(w31)
+    w33 = w30*w9
+    w34 = ca.exp(-w33)
+    w35 = w12*w34
+    w36 = w16*w30
+    w37 = ca.sinh(w36)
+    w38 = w19*w34
+    w39 = ca.if_else(w14, w35*(w2*ca.cos(w31) + w32*zeta), ca.if_else(w21, w38*(w15*ca.cosh(w36) + w37*zeta), w34*(w33 + 1)))
+    w40 = ca.sin(w5)
+    w41 = ca.exp(w9)
+    w42 = w2*ca.cos(w5)
+    w43 = ca.exp(-w9)
+    w44 = w12*w43
+    w45 = (1/4)/(w27*w28)
+    w46 = ca.sinh(w16)
+    w47 = w15*w41
+    w48 = w15*ca.cosh(w16)
+    w49 = w43*w45
+    w50 = 1 - w41
+    w51 = ca.if_else(w14, w44*w45*(w2*w41 - w40*zeta - w42), ca.if_else(w21, -w19*w49*(w46*zeta - w47 + w48), w49*(-w50 - w9)/w0))
+    w52 = 4*w51
+    w53 = ca.if_else(w14, w24*w32*w35, ca.if_else(w21, w24*w37*w38, w30*w34))
+    w54 = 4*w53
+    w55 = w23*w43
+    w56 = w29*(-w52*w8 + ca.if_else(w14, w23*w44*(-w0*w40 + w2*w41*zeta + (1/2)*w40 - w42*zeta), ca.if_else(w21, -w19*w55*(w0*w46 - 1/2*w46 - w47*zeta + w48*zeta), w55*(-w50 - w8)/zeta)))
+    p11 = w22
+    p12 = w25
+    p21 = -w26*w29
+    p22 = w22 - w26*w8
+    q1 = -w29*w39*w52 - w54*w56
+    q2 = 16*ca.pi**4*alpha**4*w51*w53 - 4*w56*(w39 - w54*w8)
+    w57 = p12*q2
+    w58 = p22*q1
+    w59 = w57 - w58
+    w60 = p12*p21
+    w61 = p11*p22
+    w62 = w60 - w61
+    w63 = p11 + p22
+    w64 = (-w62 - w63 + 1)/(q1 + w59)
+    w65 = (w60 - w61 - w63 - 1)/(q1 - w57 + w58)
+    w66 = (-w62 - 1)/w59
+    outputs = [
+        ca.SX(w64),
+        ca.SX(w65),
+        ca.SX(w66),
+        ca.SX(ca.fmin(ca.fmin(ca.if_else((w64 > 0), w64, ca.inf), ca.if_else((w65 > 0), w65, ca.inf)), ca.if_else((w66 > 0), w66, ca.inf))),
+    ]
+    return ca.Function("forcestab_act_and_wait_boundary_gains", [alpha, zeta, K, R], outputs,
+                       ["alpha", "zeta", "K", "R"],
+                       ["P_fold", "P_flip", "P_hopf", "P_crit"])
+
+
 def _force_error_ratio():
     """Maximum steady-state force error relative to the Coulomb friction. Eq. (12)."""
     P = ca.SX.sym("P")
@@ -609,6 +699,7 @@ _BUILDERS = {
     "monodromy": _monodromy,
     "charpoly": _charpoly,
     "stable": _stable,
+    "boundary_gains": _boundary_gains,
     "force_error_ratio": _force_error_ratio,
 }
 

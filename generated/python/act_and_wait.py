@@ -731,6 +731,116 @@ def stable(alpha, zeta, P, K, R):
     }
 
 
+def boundary_gains(alpha, zeta, K, R):
+    """Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+
+    Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9).
+
+    Args:
+        alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
+        zeta: damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
+        K: period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
+        R: feedback delay in sampling steps [1]; domain: R integer >= 1
+
+    Returns:
+        dict with
+        P_fold: P where the fold condition of M holds with equality [1]
+        P_flip: P where the flip condition of M holds with equality [1]
+        P_hopf: P where the hopf condition of M holds with equality [1]
+        P_crit: smallest positive of them: the upper edge of the stable interval from P = 0; +inf if none [1]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the requirement that fails: K >= R + 1.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    zeta = _check("zeta", zeta, "positive")
+    K = _check("K", K, "positive_integer")
+    R = _check("R", R, "positive_integer")
+    if not ((K >= R + 1)):
+        raise ValueError("boundary_gains: requires K >= R + 1")
+
+    w0 = zeta**2
+    w1 = w0 - 1
+    w2 = _sqrt(-w1)
+    w3 = math.pi*alpha
+    w4 = 2*w3
+    w5 = w2*w4
+    w6 = K*w5
+    w7 = math.sin(w6)
+    w8 = w3*zeta
+    w9 = 2*w8
+    w10 = K*w9
+    w11 = math.exp(-w10)
+    w12 = _div(1, w2)
+    w13 = w11*w12
+    w14 = (zeta < 1)
+    w15 = _sqrt(w1)
+    w16 = w15*w4
+    w17 = K*w16
+    w18 = math.sinh(w17)
+    w19 = _div(1, w15)
+    w20 = w11*w19
+    w21 = (zeta > 1)
+    w22 = ((w13*(w2*math.cos(w6) + w7*zeta)) if w14 else (w20*(w15*math.cosh(w17) + w18*zeta)) if w21 else (w11*(w10 + 1)))
+    w23 = _div(1/math.pi, alpha)
+    w24 = (1/2)*w23
+    w25 = ((w13*w24*w7) if w14 else (w18*w20*w24) if w21 else (K*w11))
+    w26 = 4*w25
+    w27 = math.pi**2
+    w28 = alpha**2
+    w29 = w27*w28
+    w30 = K - R - 1
+    w31 = w30*w5
+    w32 = math.sin(w31)
+    w33 = w30*w9
+    w34 = math.exp(-w33)
+    w35 = w12*w34
+    w36 = w16*w30
+    w37 = math.sinh(w36)
+    w38 = w19*w34
+    w39 = ((w35*(w2*math.cos(w31) + w32*zeta)) if w14 else (w38*(w15*math.cosh(w36) + w37*zeta)) if w21 else (w34*(w33 + 1)))
+    w40 = math.sin(w5)
+    w41 = math.exp(w9)
+    w42 = w2*math.cos(w5)
+    w43 = math.exp(-w9)
+    w44 = w12*w43
+    w45 = _div(1/4, w27*w28)
+    w46 = math.sinh(w16)
+    w47 = w15*w41
+    w48 = w15*math.cosh(w16)
+    w49 = w43*w45
+    w50 = 1 - w41
+    w51 = ((w44*w45*(w2*w41 - w40*zeta - w42)) if w14 else (-w19*w49*(w46*zeta - w47 + w48)) if w21 else (_div(w49*(-w50 - w9), w0)))
+    w52 = 4*w51
+    w53 = ((w24*w32*w35) if w14 else (w24*w37*w38) if w21 else (w30*w34))
+    w54 = 4*w53
+    w55 = w23*w43
+    w56 = w29*(-w52*w8 + ((w23*w44*(-w0*w40 + w2*w41*zeta + (1/2)*w40 - w42*zeta)) if w14 else (-w19*w55*(w0*w46 - 1/2*w46 - w47*zeta + w48*zeta)) if w21 else (_div(w55*(-w50 - w8), zeta))))
+    p11 = w22
+    p12 = w25
+    p21 = -w26*w29
+    p22 = w22 - w26*w8
+    q1 = -w29*w39*w52 - w54*w56
+    q2 = 16*math.pi**4*alpha**4*w51*w53 - 4*w56*(w39 - w54*w8)
+    w57 = p12*q2
+    w58 = p22*q1
+    w59 = w57 - w58
+    w60 = p12*p21
+    w61 = p11*p22
+    w62 = w60 - w61
+    w63 = p11 + p22
+    w64 = _div(-w62 - w63 + 1, q1 + w59)
+    w65 = _div(w60 - w61 - w63 - 1, q1 - w57 + w58)
+    w66 = _div(-w62 - 1, w59)
+    return {
+        "P_fold": w64,
+        "P_flip": w65,
+        "P_hopf": w66,
+        "P_crit": min(((w64) if (w64 > 0) else (math.inf)), ((w65) if (w65 > 0) else (math.inf)), ((w66) if (w66 > 0) else (math.inf))),
+    }
+
+
 def force_error_ratio(P):
     """Maximum steady-state force error relative to the Coulomb friction.
 
