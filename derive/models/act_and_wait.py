@@ -158,7 +158,7 @@ def _force_error():
     friction = sp.Symbol("f_c", real=True)  # static friction force, |f_c| <= C
     static = sp.Eq(k * q, fd - P * (k * q - fd) + friction)
     error = sp.simplify((k * q - fd).subs(q, sp.solve(static, q)[0]))
-    return error.subs(friction, c), c, (fd, friction)
+    return error.subs(friction, c), c
 
 
 def _jury_verdict(coeffs):
@@ -261,7 +261,7 @@ def derive() -> Derivation:
 
     # (26) derived from (24)-(25); (12) from (11).
     f26, (phi, period, h) = discrete.frequency_formula()
-    fe12, friction_c, _ = _force_error()
+    fe12, friction_c = _force_error()
 
     # Block-level checks of (7)-(9) against K one-step maps with the switching (6).
     pairs = [(kk, rr) for kk in range(2, 8) for rr in range(1, kk)]
