@@ -11,7 +11,7 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.pycode import PythonCodePrinter
 
-from .model import Derivation, Function, domain_text
+from .model import Derivation, Function, Search, domain_text
 
 TEMP_PREFIX = "w"
 
@@ -55,27 +55,53 @@ class CPrinter(C99CodePrinter):
     def _print_Piecewise(self, expr):
         return _nested_choice(self, expr, "(({c}) ? ({a}) : ({b}))")
 
+    def _print_And(self, expr):
+        return " && ".join(f"({self._print(a)})" for a in expr.args)
+
+    def _print_Or(self, expr):
+        return " || ".join(f"({self._print(a)})" for a in expr.args)
+
+
+def _positive_power(base, exp):
+    """base**exp unevaluated, or base itself for exp = 1."""
+    return base if exp == 1 else sp.Pow(base, exp, evaluate=False)
+
 
 class PyPrinter(PythonCodePrinter):
-    """Python using only ``math``; square roots through the module's ``_sqrt``
-    (NaN for negative arguments, so that a branch not taken cannot raise)."""
+    """Python using only ``math``; square roots through the module's ``_sqrt`` (NaN
+    for negative arguments) and quotients with a symbolic denominator through ``_div``
+    (IEEE ±inf/NaN for a zero denominator), so that a branch not taken cannot raise."""
 
     def _print_Pow(self, expr, rational=False):
         base, exp = expr.args
         if exp == sp.Rational(1, 2):
             return f"_sqrt({self._print(base)})"
         if exp == -sp.Rational(1, 2):
-            return f"(1/_sqrt({self._print(base)}))"
+            return f"_div(1, _sqrt({self._print(base)}))"
+        if exp.is_Rational and exp.is_negative and not base.is_number:
+            return f"_div(1, {self._print(_positive_power(base, -exp))})"
         return super()._print_Pow(expr, rational=rational)
+
+    def _print_Mul(self, expr):
+        numerator, denominator = [], []
+        for factor in expr.as_ordered_factors():
+            if factor.is_Pow and factor.exp.is_Rational and factor.exp.is_negative and not factor.base.is_number:
+                denominator.append(_positive_power(factor.base, -factor.exp))
+            else:
+                numerator.append(factor)
+        if not denominator:
+            return super()._print_Mul(expr)
+        num = self._print(sp.Mul(*numerator, evaluate=False)) if numerator else "1"
+        return f"_div({num}, {self._print(sp.Mul(*denominator, evaluate=False))})"
 
 
 class CasadiPrinter(PythonCodePrinter):
-    """Python building CasADi SX expressions (module imported as ``ca``); the
-    functions of ``math`` (cos, sin, exp, …) are CasADi's of the same name."""
+    """Python building CasADi SX expressions (module imported as ``ca``): the math
+    functions and constants of the Python printer become CasADi's."""
 
     def _module_format(self, fqn, register=True):
         if fqn.startswith("math."):
-            fqn = "ca." + fqn[len("math."):]
+            return "ca." + fqn[len("math."):]
         return super()._module_format(fqn, register)
 
     def _print_Pow(self, expr, rational=False):
@@ -89,11 +115,6 @@ class CasadiPrinter(PythonCodePrinter):
     def _print_Infinity(self, expr):
         return "ca.inf"
 
-    def _print_Pi(self, expr):
-        return "ca.pi"
-
-    def _print_atan2(self, expr):
-        return f"ca.atan2({self._print(expr.args[0])}, {self._print(expr.args[1])})"
 
     def _print_Piecewise(self, expr):
         return _nested_choice(self, expr, "ca.if_else({c}, {a}, {b})")
@@ -102,6 +123,18 @@ class CasadiPrinter(PythonCodePrinter):
         code = self._print(expr.args[0])
         for arg in expr.args[1:]:
             code = f"ca.logic_and({code}, {self._print(arg)})"
+        return code
+
+    def _print_Or(self, expr):
+        code = self._print(expr.args[0])
+        for arg in expr.args[1:]:
+            code = f"ca.logic_or({code}, {self._print(arg)})"
+        return code
+
+    def _print_Min(self, expr):
+        code = self._print(expr.args[0])
+        for arg in expr.args[1:]:
+            code = f"ca.fmin({code}, {self._print(arg)})"
         return code
 
 
@@ -117,15 +150,24 @@ class Kernel:
 
 
 def kernel(function: Function) -> Kernel:
-    """One CSE pass over every scalar of every output of ``function``."""
+    """One CSE pass over the function's definitions, then one over every scalar of
+    every output (which may use the definitions' symbols)."""
     flat, sizes = [], []
     for out in function.outputs:
         values = list(out.expr) if out.shape else [out.expr]
         flat.extend(values)
         sizes.append(len(values))
-    if any(name.startswith(TEMP_PREFIX) for name in function.inputs):
-        raise ValueError(f"{function.name}: input names must not start with {TEMP_PREFIX!r}")
-    temporaries, reduced = sp.cse(flat, symbols=sp.numbered_symbols(TEMP_PREFIX), order="canonical")
+    names = list(function.inputs) + [str(s) for s, _ in function.definitions]
+    if any(name.startswith(TEMP_PREFIX) for name in names):
+        raise ValueError(f"{function.name}: input and definition names must not start with {TEMP_PREFIX!r}")
+    numbered = sp.numbered_symbols(TEMP_PREFIX)
+    temporaries = []
+    if function.definitions:
+        symbols, exprs = zip(*function.definitions)
+        defined, reduced_defs = sp.cse(list(exprs), symbols=numbered, order="canonical")
+        temporaries = list(defined) + list(zip(symbols, reduced_defs))
+    found, reduced = sp.cse(flat, symbols=numbered, order="canonical")
+    temporaries += list(found)
     outputs, i = [], 0
     for size in sizes:
         outputs.append(tuple(reduced[i:i + size]))
@@ -163,6 +205,38 @@ def _view(model: str, function: Function, parameters: dict, backend: str, kern: 
             "temporaries": [(str(s), printer.doprint(e)) for s, e in kern.temporaries]}
 
 
+def search_inputs(search: Search, test: Function) -> tuple[str, ...]:
+    """Inputs of a search: those of its verdict function without the gain."""
+    if search.gain not in test.inputs:
+        raise ValueError(f"search {search.name}: {search.gain} is not an input of {test.name}")
+    return tuple(n for n in test.inputs if n != search.gain)
+
+
+def search_constraints(search: Search, test: Function) -> tuple:
+    """The requirements of the verdict function that do not involve the gain."""
+    return tuple(c for c in test.constraints if search.gain not in {s.name for s in c.relation.free_symbols})
+
+
+def _search_view(model: str, search: Search, test: Function, parameters: dict, backend: str) -> dict:
+    """What the templates need of one search in one backend."""
+    printer = PRINTERS[backend]
+    shell = Function(search.name, search_inputs(search, test), (), search.equation, search.description,
+                     {n: d for n, d in test.domains.items() if n != search.gain}, search_constraints(search, test))
+    view = _view(model, shell, parameters, backend, Kernel((), ()))
+    gain = parameters[search.gain]
+    maximum, unstable = search.outputs
+    view["outputs"] = [
+        {"name": maximum, "description": f"largest probed {search.gain} that {test.name} calls stable", "unit": gain.unit},
+        {"name": unstable, "description": f"smallest probed {search.gain} above {maximum} that {test.name} calls "
+                                          "unstable", "unit": gain.unit}]
+    view.update({"test": test.name, "test_symbol": f"forcestab_{model}_{test.name}",
+                 "test_output": test.outputs[0].name, "gain": search.gain,
+                 "call": ", ".join("@" if n == search.gain else n for n in test.inputs),
+                 "lower": repr(float(search.lower)), "step": repr(float(search.step)),
+                 "expansions": search.expansions, "iterations": search.iterations})
+    return view
+
+
 def environment(templates: Path) -> jinja2.Environment:
     return jinja2.Environment(loader=jinja2.FileSystemLoader(str(templates)), undefined=jinja2.StrictUndefined,
                               keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
@@ -179,7 +253,9 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
                                ("python", {f"python/{spec.name}.py": "python/module.py.j2"}),
                                ("casadi", {f"casadi/{spec.name}.py": "casadi/module.py.j2"})):
         views = [_view(spec.name, fn, parameters, backend, k) for fn, k in zip(derivation.functions, kernels)]
+        searches = [] if backend == "casadi" else [
+            _search_view(spec.name, s, derivation.function(s.test), parameters, backend) for s in derivation.searches]
         model = {"name": spec.name, "title": _text(spec.title, backend), "paper": spec.paper}
         for path, template in templates.items():
-            files[path] = env.get_template(template).render(model=model, functions=views)
+            files[path] = env.get_template(template).render(model=model, functions=views, searches=searches)
     return files

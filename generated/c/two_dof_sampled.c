@@ -293,7 +293,7 @@ int forcestab_two_dof_sampled_map_stable(double tau, double P, double m, double 
     const double w59 = -w58;
     const double w60 = w46*w56 - w51*w55;
     const double w61 = -(w59*w59) + ((w53*w60 - w57*w60)*(w53*w60 - w57*w60));
-    *stable = ((w46 > 0 && w23 < 1 && w52 < 0 && w58 < 0 && w61 < 0) ? (1) : (0));
+    *stable = (((w46 > 0) && (w23 < 1) && (w52 < 0) && (w58 < 0) && (w61 < 0)) ? (1) : (0));
     *jury1 = w24;
     *jury2 = w46;
     *jury3 = w53;

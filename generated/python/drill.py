@@ -6,7 +6,8 @@ Paper: schneider-zeidis-zimmermann-manipulator-drill.txt. Standalone: imports no
 import math
 
 _DOMAINS = {"positive": (lambda x: x > 0, "> 0"), "nonnegative": (lambda x: x >= 0, ">= 0"),
-            "real": (lambda x: True, "finite")}
+            "real": (lambda x: True, "finite"),
+            "positive_integer": (lambda x: x >= 1 and x == math.floor(x), "integer >= 1")}
 
 
 def _check(name, value, domain):
@@ -22,6 +23,14 @@ def _check(name, value, domain):
 
 def _sqrt(x):
     return math.sqrt(x) if x >= 0 else math.nan
+
+
+def _div(a, b):
+    if b != 0:
+        return a / b
+    if a == 0 or math.isnan(a):
+        return math.nan
+    return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
 def charpoly(alpha, beta, mu, f, tau):
@@ -335,7 +344,7 @@ def fstar(alpha, beta, mu, tau):
     w43 = 4*w40*(-w25 - w30 - w36 - w41) - w42**2
     w44 = w42 - _sqrt(-w43)
     return {
-        "fstar": ((2*w40/w44) if (w43 <= 0) and (w44 < 0) else (math.inf)),
+        "fstar": ((_div(2*w40, w44)) if (w43 <= 0) and (w44 < 0) else (math.inf)),
     }
 
 
@@ -361,7 +370,7 @@ def fstar_asymptotic(alpha, mu, tau):
     tau = _check("tau", tau, "positive")
 
     return {
-        "fstar_asym": alpha**2 + alpha/tau - 1/mu,
+        "fstar_asym": alpha**2 + _div(alpha, tau) + _div(-1, mu),
     }
 
 
@@ -407,12 +416,12 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     if not ((Mp > Mn)):
         raise ValueError("kF_star: requires Mp > Mn (d2 > 0)")
 
-    w0 = j**2/r**2
+    w0 = _div(j**2, r**2)
     w1 = JG*w0 + m1
-    w2 = w1**(-3/2)
+    w2 = _div(1, w1**(3/2))
     w3 = b**2
     w4 = _sqrt(k)
-    w5 = 1/w4
+    w5 = _div(1, w4)
     w6 = T*w5
     w7 = w3*w6
     w8 = b*w5
@@ -420,26 +429,26 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w10 = T**2
     w11 = w10*w4
     w12 = b*w11
-    w13 = w1**(-5/2)
+    w13 = _div(1, w1**(5/2))
     w14 = M2*w13
     w15 = w14*w7
     w16 = M2**2
-    w17 = w1**(-7/2)
+    w17 = _div(1, w1**(7/2))
     w18 = w16*w17
     w19 = w18*w7
     w20 = w12*w14
     w21 = w12*w18
     w22 = T*w13
     w23 = b**3
-    w24 = k**(-3/2)
+    w24 = _div(1, k**(3/2))
     w25 = -Mn + Mp
-    w26 = w0*w25/phi_n
+    w26 = _div(w0*w25, phi_n)
     w27 = w24*w26
     w28 = w23*w27
     w29 = T**3
     w30 = w29*w4
     w31 = b*w26*w30
-    w32 = j**4*w25**2/(phi_n**2*r**4)
+    w32 = _div(j**4*w25**2, phi_n**2*r**4)
     w33 = w24*w32
     w34 = w27*w3
     w35 = w10*w17
@@ -448,7 +457,7 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w38 = w18*w37
     w39 = w17*w3
     w40 = w29*w32*w5
-    w41 = w1**(-9/2)
+    w41 = _div(1, w1**(9/2))
     w42 = w16*w41
     w43 = w32*w42
     w44 = w10*w3
@@ -456,7 +465,7 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w46 = 2*w45
     w47 = w44*w46
     w48 = T*w42
-    w49 = j**6*w25**3/(phi_n**3*r**6)
+    w49 = _div(j**6*w25**3, phi_n**3*r**6)
     w50 = w24*w49
     w51 = M2*w41
     w52 = 2*w8
@@ -480,7 +489,7 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w70 = 4*w66*(-w19 - w63 - w67 - w68) - w69**2
     w71 = w69 - _sqrt(-w70)
     return {
-        "kF_star": Un*r*((2*w66/w71) if (w70 <= 0) and (w71 < 0) else (math.inf))/(Mn*j),
+        "kF_star": _div(Un*r*((_div(2*w66, w71)) if (w70 <= 0) and (w71 < 0) else (math.inf)), Mn*j),
     }
 
 
@@ -524,12 +533,12 @@ def kF_star_asymptotic(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, T):
     if not ((Mp > Mn)):
         raise ValueError("kF_star_asymptotic: requires Mp > Mn (d2 > 0)")
 
-    w0 = JG*j**2/r**2 + m1
-    w1 = Un/Mn
+    w0 = _div(JG*j**2, r**2) + m1
+    w1 = _div(Un, Mn)
     w2 = -Mn + Mp
-    w3 = w1/k
+    w3 = _div(w1, k)
     return {
-        "kF_star_asym": j**3*w2**2*w3/(phi_n**2*r**3*w0) + j*w2*w3/(T*phi_n*r) - r*w0*w1/(M2*j),
+        "kF_star_asym": _div(j**3*w2**2*w3, phi_n**2*r**3*w0) + _div(j*w2*w3, T*phi_n*r) + _div(-r*w0*w1, M2*j),
     }
 
 
@@ -570,11 +579,11 @@ def derived_parameters(m1, JG, r, j, Mp, Mn, phi_n, Un):
     if not ((Mp > Mn)):
         raise ValueError("derived_parameters: requires Mp > Mn (d2 > 0)")
 
-    w0 = j**2/r**2
+    w0 = _div(j**2, r**2)
     return {
-        "rho": r/j,
-        "d1": Mn*j/(Un*r),
-        "d2": w0*(-Mn + Mp)/phi_n,
+        "rho": _div(r, j),
+        "d1": _div(Mn*j, Un*r),
+        "d2": _div(w0*(-Mn + Mp), phi_n),
         "M1": JG*w0 + m1,
     }
 
@@ -627,16 +636,16 @@ def dimensionless(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T, kF):
     if not ((Mp > Mn)):
         raise ValueError("dimensionless: requires Mp > Mn (d2 > 0)")
 
-    w0 = j**2/r**2
+    w0 = _div(j**2, r**2)
     w1 = _sqrt(k)
     w2 = JG*w0 + m1
-    w3 = (1/_sqrt(w2))
-    w4 = w3/w1
+    w3 = _div(1, _sqrt(w2))
+    w4 = _div(w3, w1)
     return {
-        "alpha": w0*w4*(-Mn + Mp)/phi_n,
+        "alpha": _div(w0*w4*(-Mn + Mp), phi_n),
         "beta": b*w4,
-        "mu": M2/w2,
-        "f": Mn*j*kF/(Un*r),
+        "mu": _div(M2, w2),
+        "f": _div(Mn*j*kF, Un*r),
         "tau": T*w1*w3,
     }
 
@@ -666,9 +675,9 @@ def state_matrix(alpha, beta, mu, f, tau):
     f = _check("f", f, "nonnegative")
     tau = _check("tau", tau, "positive")
 
-    w0 = 1/mu
+    w0 = _div(1, mu)
     w1 = beta*w0
-    w2 = 1/tau
+    w2 = _div(1, tau)
     w3 = f*w2
     w4 = beta*w3
     return {
@@ -795,7 +804,7 @@ def dde_matrices(alpha, beta, mu, f):
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
 
-    w0 = 1/mu
+    w0 = _div(1, mu)
     w1 = beta*w0
     w2 = beta*f
     return {
@@ -831,17 +840,17 @@ def dsubdivision(alpha, beta, mu, omega):
 
     w0 = mu**2
     w1 = omega**2
-    w2 = (1/_sqrt(beta**2*omega**4*w0 + w0*w1))
+    w2 = _div(1, _sqrt(beta**2*omega**4*w0 + w0*w1))
     w3 = mu*omega
     w4 = alpha*beta*omega - mu*omega**3 + omega + w3
     w5 = beta*w1
     w6 = mu*w5
     w7 = -alpha*mu*w1 + alpha - w5 - w6
     w8 = _sqrt(w4**2 + w7**2)
-    w9 = w2/w8
+    w9 = _div(w2, w8)
     w10 = math.atan2(-w9*(-w3*w7 - w4*w6), -w9*(-w3*w4 + w6*w7)) + math.pi
     return {
         "f": w2*w8,
         "theta": w10,
-        "tau0": w10/omega,
+        "tau0": _div(w10, omega),
     }

@@ -6,7 +6,8 @@ Paper: toth-stepan-actuator-dynamics-force-control.txt. Standalone: imports noth
 import math
 
 _DOMAINS = {"positive": (lambda x: x > 0, "> 0"), "nonnegative": (lambda x: x >= 0, ">= 0"),
-            "real": (lambda x: True, "finite")}
+            "real": (lambda x: True, "finite"),
+            "positive_integer": (lambda x: x >= 1 and x == math.floor(x), "integer >= 1")}
 
 
 def _check(name, value, domain):
@@ -22,6 +23,14 @@ def _check(name, value, domain):
 
 def _sqrt(x):
     return math.sqrt(x) if x >= 0 else math.nan
+
+
+def _div(a, b):
+    if b != 0:
+        return a / b
+    if a == 0 or math.isnan(a):
+        return math.nan
+    return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
 def modal_parameters(m, M, k, ks):
@@ -59,23 +68,23 @@ def modal_parameters(m, M, k, ks):
     w5 = ks**2
     w6 = 2*k*ks
     w7 = M*ks + w1 + w2 + _sqrt(2*M*m*w5 + k**2*w4 + m**2*w5 - w2*w3 + w4*w5 + w4*w6)
-    w8 = 1/w7
-    w9 = 1/M
+    w8 = _div(1, w7)
+    w9 = _div(1, M)
     w10 = m*w9
     w11 = w10*(-w3*w8 + 1)**2 + 1
     w12 = _sqrt(w11)
-    w13 = (1/2)*w7/m
-    w14 = w10*(1 - w13/ks)**2 + 1
+    w13 = _div((1/2)*w7, m)
+    w14 = w10*(1 + _div(-w13, ks))**2 + 1
     w15 = _sqrt(w14)
     w16 = w6*w8
     w17 = w13*w9
-    w18 = 1/(w12*w15)
+    w18 = _div(1, w12*w15)
     return {
         "omega_n1": _sqrt(k)*_sqrt(ks)*w0*_sqrt(w8),
-        "omega_n2": (1/2)*w0*_sqrt(w7)/(_sqrt(M)*_sqrt(m)),
+        "omega_n2": _div((1/2)*w0*_sqrt(w7), _sqrt(M)*_sqrt(m)),
         "d1": w12,
         "d2": w15,
-        "R": ((w16/w11, -w17*w18, ), (-w16*w18, w17/w14, ), ),
+        "R": ((_div(w16, w11), -w17*w18, ), (-w16*w18, _div(w17, w14), ), ),
     }
 
 
@@ -116,8 +125,8 @@ def d_subdivision(n, omega, m, M, k, ks):
     w1 = m*w0
     w2 = M*w0
     return {
-        "tau": math.pi*n/omega,
-        "P": (-1)**n*(-M*m*omega**4 - k*ks + k*w2 + ks*w1 + ks*w2)/(ks*(k - w1)) + 1,
+        "tau": _div(math.pi*n, omega),
+        "P": _div((-1)**n*(-M*m*omega**4 - k*ks + k*w2 + ks*w1 + ks*w2), ks*(k - w1)) + 1,
     }
 
 
@@ -154,19 +163,19 @@ def dde_matrices(P, m, M, k, ks):
     w4 = ks**2
     w5 = 2*k*ks
     w6 = M*ks + w0 + w1 + _sqrt(2*M*m*w4 + k**2*w3 + m**2*w4 - w1*w2 + w3*w4 + w3*w5)
-    w7 = 1/w6
+    w7 = _div(1, w6)
     w8 = w5*w7
-    w9 = 1/M
-    w10 = (1/2)*w6/m
+    w9 = _div(1, M)
+    w10 = _div((1/2)*w6, m)
     w11 = w10*w9
     w12 = m*w9
     w13 = w12*(-w2*w7 + 1)**2 + 1
     w14 = 1 - P
     w15 = w14*w8
     w16 = w11*w14
-    w17 = w12*(1 - w10/ks)**2 + 1
-    w18 = 1/(_sqrt(w13)*_sqrt(w17))
+    w17 = w12*(1 + _div(-w10, ks))**2 + 1
+    w18 = _div(1, _sqrt(w13)*_sqrt(w17))
     return {
         "A0": ((0, 0, 1, 0, ), (0, 0, 0, 1, ), (-w8, 0, 0, 0, ), (0, -w11, 0, 0, ), ),
-        "A1": ((0, 0, 0, 0, ), (0, 0, 0, 0, ), (w15/w13, -w16*w18, 0, 0, ), (-w15*w18, w16/w17, 0, 0, ), ),
+        "A1": ((0, 0, 0, 0, ), (0, 0, 0, 0, ), (_div(w15, w13), -w16*w18, 0, 0, ), (-w15*w18, _div(w16, w17), 0, 0, ), ),
     }

@@ -6,7 +6,8 @@ Paper: toth-stepan-actuator-dynamics-force-control.txt. Standalone: imports noth
 import math
 
 _DOMAINS = {"positive": (lambda x: x > 0, "> 0"), "nonnegative": (lambda x: x >= 0, ">= 0"),
-            "real": (lambda x: True, "finite")}
+            "real": (lambda x: True, "finite"),
+            "positive_integer": (lambda x: x >= 1 and x == math.floor(x), "integer >= 1")}
 
 
 def _check(name, value, domain):
@@ -22,6 +23,14 @@ def _check(name, value, domain):
 
 def _sqrt(x):
     return math.sqrt(x) if x >= 0 else math.nan
+
+
+def _div(a, b):
+    if b != 0:
+        return a / b
+    if a == 0 or math.isnan(a):
+        return math.nan
+    return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
 def modal_parameters(m, M, k, ks):
@@ -59,23 +68,23 @@ def modal_parameters(m, M, k, ks):
     w5 = ks**2
     w6 = 2*k*ks
     w7 = M*ks + w1 + w2 + _sqrt(2*M*m*w5 + k**2*w4 + m**2*w5 - w2*w3 + w4*w5 + w4*w6)
-    w8 = 1/w7
-    w9 = 1/M
+    w8 = _div(1, w7)
+    w9 = _div(1, M)
     w10 = m*w9
     w11 = w10*(-w3*w8 + 1)**2 + 1
     w12 = _sqrt(w11)
-    w13 = (1/2)*w7/m
-    w14 = w10*(1 - w13/ks)**2 + 1
+    w13 = _div((1/2)*w7, m)
+    w14 = w10*(1 + _div(-w13, ks))**2 + 1
     w15 = _sqrt(w14)
     w16 = w6*w8
     w17 = w13*w9
-    w18 = 1/(w12*w15)
+    w18 = _div(1, w12*w15)
     return {
         "omega_n1": _sqrt(k)*_sqrt(ks)*w0*_sqrt(w8),
-        "omega_n2": (1/2)*w0*_sqrt(w7)/(_sqrt(M)*_sqrt(m)),
+        "omega_n2": _div((1/2)*w0*_sqrt(w7), _sqrt(M)*_sqrt(m)),
         "d1": w12,
         "d2": w15,
-        "R": ((w16/w11, -w17*w18, ), (-w16*w18, w17/w14, ), ),
+        "R": ((_div(w16, w11), -w17*w18, ), (-w16*w18, _div(w17, w14), ), ),
     }
 
 
@@ -114,18 +123,18 @@ def map_matrix(tau, P, m, M, k, ks):
     w5 = 2*M*m
     w6 = 2*k*ks
     w7 = M*ks + w0 + w1 + _sqrt(k**2*w3 + m**2*w4 - w1*w2 + w3*w4 + w3*w6 + w4*w5)
-    w8 = 1/w7
-    w9 = 1/M
+    w8 = _div(1, w7)
+    w9 = _div(1, M)
     w10 = m*w9
     w11 = w10*(-w2*w8 + 1)**2 + 1
     w12 = P - 1
     w13 = -w12
     w14 = w6*w8
-    w15 = 1/m
+    w15 = _div(1, m)
     w16 = (1/2)*w15*w7*w9
-    w17 = (1/2)*w7/ks
+    w17 = _div((1/2)*w7, ks)
     w18 = w10*(-w15*w17 + 1)**2 + 1
-    w19 = w12/(_sqrt(w11)*_sqrt(w18))
+    w19 = _div(w12, _sqrt(w11)*_sqrt(w18))
     w20 = _sqrt(2)
     w21 = tau*w20
     w22 = _sqrt(k)
@@ -135,17 +144,17 @@ def map_matrix(tau, P, m, M, k, ks):
     w26 = w21*w25
     w27 = math.cos(w26)
     w28 = w20*math.sin(w26)
-    w29 = (1/2)*w28/(w22*w23*w24)
+    w29 = _div((1/2)*w28, w22*w23*w24)
     w30 = _sqrt(M)
     w31 = _sqrt(m)
     w32 = _sqrt(w7)
-    w33 = (1/2)*w32/(w30*w31)
+    w33 = _div((1/2)*w32, w30*w31)
     w34 = w21*w33
     w35 = math.cos(w34)
     w36 = w20*math.sin(w34)
-    w37 = w30*w31*w36/w32
+    w37 = _div(w30*w31*w36, w32)
     return {
-        "A": ((0, 0, w13*w14/w11, w16*w19, 0, 0, ), (0, 0, w14*w19, w13*w16/w18, 0, 0, ), (w17*(1 - w27)/k, 0, w27, 0, w29, 0, ), (0, w5*w8*(1 - w35), 0, w35, 0, w37, ), (w29, 0, -w25*w28, 0, w27, 0, ), (0, w37, 0, -w33*w36, 0, w35, ), ),
+        "A": ((0, 0, _div(w13*w14, w11), w16*w19, 0, 0, ), (0, 0, w14*w19, _div(w13*w16, w18), 0, 0, ), (_div(w17*(1 - w27), k), 0, w27, 0, w29, 0, ), (0, w5*w8*(1 - w35), 0, w35, 0, w37, ), (w29, 0, -w25*w28, 0, w27, 0, ), (0, w37, 0, -w33*w36, 0, w35, ), ),
     }
 
 
@@ -188,15 +197,15 @@ def map_charpoly(tau, P, m, M, k, ks):
     w4 = ks**2
     w5 = M*ks + w0 + w1 + _sqrt(2*M*m*w4 + k**2*w3 + 2*k*ks*w3 + m**2*w4 - w1*w2 + w3*w4)
     w6 = _sqrt(2)*tau
-    w7 = math.cos((1/2)*_sqrt(w5)*w6/(_sqrt(M)*_sqrt(m)))
+    w7 = math.cos(_div((1/2)*_sqrt(w5)*w6, _sqrt(M)*_sqrt(m)))
     w8 = 2*w7
-    w9 = 1/w5
+    w9 = _div(1, w5)
     w10 = math.cos(_sqrt(k)*_sqrt(ks)*w6*_sqrt(w9))
     w11 = 2*w10
-    w12 = m/M
+    w12 = _div(m, M)
     w13 = w12*(-w2*w9 + 1)**2
     w14 = w13 + 1
-    w15 = w12*(1 - 1/2*w5/(ks*m))**2
+    w15 = w12*(1 + _div(-1/2*w5, ks*m))**2
     w16 = w15 + 1
     w17 = w14*w16
     w18 = w14*w7
@@ -206,7 +215,7 @@ def map_charpoly(tau, P, m, M, k, ks):
     w22 = w20*w7
     w23 = w10*w21
     w24 = -w13 - w15 + w18 + w19 + w20 + w21 - w22 - w23 - 2
-    w25 = 1/(w14*w16)
+    w25 = _div(1, w14*w16)
     w26 = w11*w14
     w27 = w16*w8
     w28 = w11*w20
@@ -266,12 +275,12 @@ def map_stable(tau, P, m, M, k, ks):
     w4 = M**2
     w5 = ks**2
     w6 = M*ks + w1 + w2 + _sqrt(2*M*m*w5 + k**2*w4 + 2*k*ks*w4 + m**2*w5 - w2*w3 + w4*w5)
-    w7 = 1/w6
-    w8 = m/M
+    w7 = _div(1, w6)
+    w8 = _div(m, M)
     w9 = w8*(-w3*w7 + 1)**2
-    w10 = w8*(1 - 1/2*w6/(ks*m))**2
+    w10 = w8*(1 + _div(-1/2*w6, ks*m))**2
     w11 = _sqrt(2)*tau
-    w12 = math.cos((1/2)*w11*_sqrt(w6)/(_sqrt(M)*_sqrt(m)))
+    w12 = math.cos(_div((1/2)*w11*_sqrt(w6), _sqrt(M)*_sqrt(m)))
     w13 = w9 + 1
     w14 = w12*w13
     w15 = math.cos(_sqrt(k)*_sqrt(ks)*w11*_sqrt(w7))
@@ -279,15 +288,15 @@ def map_stable(tau, P, m, M, k, ks):
     w17 = w15*w16
     w18 = w10 - w14 - w17 + w9 + 2
     w19 = -w18
-    w20 = w13**(-2)
-    w21 = w16**(-2)
+    w20 = _div(1, w13**2)
+    w21 = _div(1, w16**2)
     w22 = w20*w21
     w23 = w0**2*w19**2*w22
     w24 = 1 - w23
     w25 = 2*w12
     w26 = 2*w15
     w27 = w25 + w26
-    w28 = 1/(w13*w16)
+    w28 = _div(1, w13*w16)
     w29 = w0*w19
     w30 = w13*w16
     w31 = w13*w26
