@@ -159,3 +159,41 @@ def _secant(fn, a: float, b: float, steps: int = 80) -> float:
             fa *= 0.5
         b, fb = c, fc
     return b
+
+
+def continue_curve(q, omegas, gain0: float, tau0: float, tol: float = 1e-12, steps: int = 30):
+    """A crossing curve of a characteristic function with no closed form, by numeric
+    continuation in ω: for each ω of ``omegas`` (in order) Newton's method solves
+    Re q(iω, g, τ) = Im q(iω, g, τ) = 0 for (g, τ), started from the previous point
+    (the first from ``gain0``, ``tau0``), with a finite-difference Jacobian.
+
+    ``q(lam, gain, tau)`` is the characteristic function (complex). Returns arrays
+    g(ω), τ(ω) and the residual |q| at each point; NaN from the first ω at which
+    Newton fails (a fold of the curve in ω or a singular Jacobian)."""
+    omegas = np.asarray(omegas, dtype=float)
+    gains, taus, residuals = (np.full(omegas.size, np.nan) for _ in range(3))
+    x = np.array([gain0, tau0], dtype=float)
+    for i, w in enumerate(omegas):
+        for _ in range(steps):
+            r = _split(q(1j * w, *x))
+            jac = np.empty((2, 2))
+            for j in range(2):
+                h = 1e-7 * max(1.0, abs(x[j]))
+                dx = np.zeros(2)
+                dx[j] = h
+                jac[:, j] = (_split(q(1j * w, *(x + dx))) - r) / h
+            try:
+                step = np.linalg.solve(jac, -r)
+            except np.linalg.LinAlgError:
+                return gains, taus, residuals
+            x = x + step
+            if np.all(np.abs(step) <= tol * np.maximum(1.0, np.abs(x))):
+                break
+        else:
+            return gains, taus, residuals
+        gains[i], taus[i], residuals[i] = x[0], x[1], abs(q(1j * w, *x))
+    return gains, taus, residuals
+
+
+def _split(z: complex) -> np.ndarray:
+    return np.array([z.real, z.imag])

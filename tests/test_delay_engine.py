@@ -285,3 +285,36 @@ def test_chart_labels_from_crossing_directions_equal_root_counts():
         a0, a1 = physics.delay_dimensionless(**params, f=f)
         for j, t in enumerate(taus):
             assert spectral.rightmost(a0, [(a1, t)], right_of=0.0).unstable() == counts[i, j], (f, t)
+
+
+def test_symbolic_dsubdivision_of_the_delayed_oscillator_is_the_closed_form():
+    import sympy as sp
+
+    from derive import dsubdivision
+    from derive.charpoly import LAMBDA
+    zeta, gain, tau = sp.symbols("zeta P tau", positive=True)
+    form = dsubdivision.gain_delay_form(LAMBDA**2 + 2 * zeta * LAMBDA + 1 + gain * sp.exp(-LAMBDA * tau), gain)
+    curves = dsubdivision.crossing_curves(form)
+    g = sp.lambdify((zeta, curves.omega), curves.gain)
+    t0 = sp.lambdify((zeta, curves.omega), curves.tau0)
+    for z in (0.05, 0.7):
+        for w in (0.3, 0.9, 2.5):
+            d = 1 - w**2 + 2j * z * w
+            assert g(z, w) == pytest.approx(abs(d), rel=1e-12)
+            assert t0(z, w) == pytest.approx((-np.angle(-d)) % (2 * np.pi) / w, rel=1e-12)
+
+
+def test_numeric_continuation_follows_the_closed_form_curve_of_the_drill():
+    from derive import dsubdivision
+    params = dict(alpha=1.0, beta=0.1, mu=1.0)
+
+    def q(lam, f, tau):
+        a0, a1 = physics.delay_dimensionless(**params, f=f)
+        return np.linalg.det(lam * np.eye(3) - a0 - a1 * np.exp(-lam * tau))
+
+    omegas = np.linspace(0.8, 3.0, 45)
+    closed = [api.evaluate("drill", "dsubdivision", omega=float(w), **params) for w in omegas]
+    gains, taus, residuals = dsubdivision.continue_curve(q, omegas, 1.1 * closed[0]["f"], 0.9 * closed[0]["tau0"])
+    np.testing.assert_allclose(gains, [c["f"] for c in closed], rtol=1e-9)
+    np.testing.assert_allclose(taus, [c["tau0"] for c in closed], rtol=1e-9)
+    assert np.max(residuals) < 1e-10
