@@ -122,7 +122,8 @@ def main(argv: list[str] | None = None) -> int:
                 for fn in entry["functions"].values():
                     print(f"  {fn['name']}({', '.join(i['name'] for i in fn['inputs'])}) -> "
                           f"{', '.join(o['name'] for o in fn['outputs'])}   eq. {fn['equation']}")
-                print(f"  stability methods: {', '.join(entry['stability'])}")
+                pade = any(m["kind"] == "delay" for m in entry["stability"].values())
+                print(f"  stability methods: {', '.join(entry['stability'])}{', padeMN (m <= n)' if pade else ''}")
         elif args.command == "eval":
             _show(api.evaluate(args.model, args.function, backend=args.backend, sensitivities=args.sensitivities,
                                **_params(args.params)), args.json)
