@@ -1,14 +1,14 @@
 """The act-and-wait model against independent numerics: maps built with scipy's
 matrix exponential, numpy eigenvalues over the whole chart grid, products of one-step
 maps with the switching, a direct simulation of the sampled loop (22), bisection on
-eigenvalue verdicts; plus the embedded-grade C of this model and its CLI."""
+eigenvalue verdicts; plus its API defaults and CLI (the embedded-grade C and Python
+of every model: test_c_embedded.py, test_python_module.py)."""
 from __future__ import annotations
 
 import ctypes
 import functools
 import json
 import math
-import shutil
 import subprocess
 import sys
 
@@ -28,7 +28,6 @@ FUNCTIONS = MANIFEST["models"][MODEL]["functions"]
 ZETA = 1.57
 GRID_ALPHA = np.linspace(*model.ALPHA_RANGE, model.GRID)
 GRID_P = np.linspace(*model.P_RANGE, model.GRID)
-VALID = dict(alpha=0.05, zeta=1.57, P=3.0, K=2.0, R=1.0, mb=29.57, k=7144.0, b=1447.0, dt=0.01)
 
 
 @pytest.fixture(autouse=True, scope="module")
@@ -352,14 +351,6 @@ def test_r_defaults_to_one_and_bad_structures_are_refused():
         api.evaluate(MODEL, "max_stable_P", backend="casadi", alpha=0.05, zeta=ZETA, K=2)
 
 
-def test_python_search_raises_naming_the_parameter():
-    python = runtime._module("python", MODEL)
-    with pytest.raises(ValueError, match="zeta"):
-        python.max_stable_P(0.05, -1.0, 2.0, 1.0)
-    with pytest.raises(ValueError, match="K"):
-        python.max_stable_P(0.05, 1.0, 2.5, 1.0)
-
-
 def _cli(*args):
     return subprocess.run([sys.executable, "-m", "derive.cli", *map(str, args)], capture_output=True, text=True,
                           timeout=60, cwd=ROOT, env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(ROOT),
@@ -374,55 +365,6 @@ def test_cli_critical_json():
     assert math.isclose(out["P"], edge(0.2, ZETA, 2), rel_tol=1e-9)
     bad = _cli("critical", MODEL, "P", "alpha=0.2", "zeta=1.57", "K=0")
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "K" in bad.stderr
-
-
-# ---------------------------------------------------------------- embedded-grade C of this model
-
-SOURCE = GENERATED / "c" / f"{MODEL}.c"
-
-
-@pytest.mark.parametrize("compiler", ["gcc", "clang"])
-def test_c_compiles_strictly_and_has_no_globals(compiler, tmp_path):
-    cc = shutil.which(compiler)
-    if cc is None:
-        pytest.skip(f"{compiler} not found")
-    obj = tmp_path / "m.o"
-    done = subprocess.run([cc, "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-O2", "-c", SOURCE, "-o",
-                           obj], capture_output=True, text=True)
-    assert done.returncode == 0, done.stderr
-    symbols = [line.split()[:2] for line in subprocess.run(["nm", "-P", obj], capture_output=True, text=True,
-                                                            check=True).stdout.splitlines()]
-    exported = {name for name, kind in symbols if kind == "T"}
-    assert exported == {spec["backends"]["c"] for spec in FUNCTIONS.values()}
-    data = [(n, k) for n, k in symbols if k not in ("T", "t", "U") and not (k == "r" and n.startswith(".L"))]
-    assert data == []
-    undefined = {n for n, k in symbols if k == "U"}
-    assert undefined <= {"sqrt", "exp", "sin", "cos", "sincos", "sinh", "cosh", "floor", "fmin", "pow"}
-
-
-def test_c_status_codes():
-    lib = _c_library()
-    for name, spec in FUNCTIONS.items():
-        fn = _c_function(name)
-        sizes = [max(1, math.prod(o["shape"])) for o in spec["outputs"]]
-        names = [i["name"] for i in spec["inputs"]]
-        buffers = [(ctypes.c_double * n)() for n in sizes]
-        assert fn(*[VALID[n] for n in names], *buffers) == 0, name
-        assert all(math.isfinite(v) for b in buffers for v in b), name
-        for k, inp in enumerate(spec["inputs"], start=1):
-            for bad in (math.nan, math.inf, -1.0) + ((1.5,) if inp["domain"] == "positive_integer" else ()):
-                values = [VALID[n] for n in names]
-                values[k - 1] = bad
-                if inp["domain"] == "real" and bad == -1.0:
-                    continue
-                assert fn(*values, *buffers) == k, (name, inp["name"], bad)
-                assert all(math.isnan(v) for b in buffers for v in b)
-        if spec["constraints"]:
-            values = dict(VALID, K=2.0, R=2.0)
-            assert fn(*[values[n] for n in names], *buffers) == spec["constraints"][0]["c_status"], name
-            assert all(math.isnan(v) for b in buffers for v in b)
-        assert fn(*[VALID[n] for n in names], *([None] + buffers[1:])) == -1
-    assert lib is not None
 
 
 def test_critical_gain_of_a_continuous_time_model():

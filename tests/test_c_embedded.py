@@ -1,13 +1,14 @@
-"""The generated C is embedded grade.
+"""The generated C of every model in the manifest is embedded grade.
 
-* ``generated/c/drill.c`` compiles warning-free as strict C99 under gcc and clang,
+* ``generated/c/<model>.c`` compiles warning-free as strict C99 under gcc and clang,
   and its header is usable from C++ (``extern "C"`` guards);
 * the object file has no data/bss (no globals, no statics) and needs nothing but
   libm (no heap, no I/O);
-* every function validates its inputs: status 0 at a valid point, status k (1-based)
+* every function validates its inputs: status 0 and finite outputs at a valid point, status k (1-based)
   with NaN in every output when input k is NaN/inf/outside its domain, FORCESTAB_ENULL
   for a NULL output pointer, the manifest's ``c_status`` when a requirement fails;
-* the C backend equals the Python backend to 1e-12 at seeded random valid points.
+* the C backend equals the Python backend to 1e-12 at the valid point and at seeded
+  random points (tests/valid_points.py holds the points of every model).
 """
 from __future__ import annotations
 
@@ -21,34 +22,21 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
-GENERATED = ROOT / "generated"
-C_DIR = GENERATED / "c"
-SOURCE = C_DIR / "drill.c"
-HEADER = C_DIR / "drill.h"
-MODEL = "drill"
+import valid_points as vp
+from valid_points import FUNCTIONS, MANIFEST, MODELS
 
-MANIFEST = json.loads((GENERATED / "manifest.json").read_text(encoding="utf-8"))
-FUNCTIONS = MANIFEST["models"][MODEL]["functions"]
-FUNCTION_NAMES = list(FUNCTIONS)
-CONSTRAINED = [name for name, spec in FUNCTIONS.items()
-               if any("Mp > Mn" in c["text"] for c in spec["constraints"])]
+ROOT = Path(__file__).resolve().parent.parent
+C_DIR = ROOT / "generated" / "c"
+FUNCTION_IDS = [f"{model}-{name}" for model, name in FUNCTIONS]
+CONSTRAINED = [(model, name) for model, name in FUNCTIONS if vp.spec(model, name)["constraints"]]
 
 FORCESTAB_OK = 0
 FORCESTAB_ENULL = -1
 SENTINEL = 12345.0
-
-# Valid points: the dimensionless defaults and the paper's table values.
-VALID = dict(alpha=0.5, beta=0.1, mu=0.3, f=1.0, tau=0.2,
-             m1=1.0, M2=0.5, Mp=0.0147, Mn=0.0049, phi_n=628.0, Un=27.0, JG=1.14e-6, r=0.057, j=350.0,
-             k=5000.0, b=0.0, T=0.02, kF=0.8, omega=1.3)
-DIMENSIONLESS_RANGES = dict(alpha=(0.05, 3.0), beta=(0.0, 1.0), mu=(0.05, 3.0), f=(0.0, 20.0), tau=(0.01, 3.0),
-                            omega=(0.01, 30.0))
-DIMENSIONAL_RANGES = dict(b=(0.0, 5.0), T=(0.001, 0.1))  # the others: table value times [0.5, 2]
 RANDOM_POINTS = 200
+TOLERANCE = 1e-12
 
 # What an embedded build may link against: the C99 math library, nothing else.
 LIBM = {
@@ -56,12 +44,21 @@ LIBM = {
     "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "asinh", "acosh", "atanh",
     "fabs", "floor", "ceil", "trunc", "round", "lround", "nearbyint", "rint", "fmod", "remainder",
     "fmin", "fmax", "fma", "copysign", "nan", "frexp", "ldexp", "modf", "scalbn",
+    "sincos",  # gcc -O2 merges sin and cos of one argument into glibc's libm sincos
     # classification helpers some C libraries use behind isfinite/isnan/isinf
     "__fpclassify", "__finite", "__isfinite", "__isnan", "__isinf", "__signbit",
 }
 FORBIDDEN_UNDEFINED = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "printf", "fprintf", "sprintf",
                        "snprintf", "puts", "putchar", "fputs", "fwrite", "abort", "exit", "memcpy", "memset",
                        "__errno_location", "__stack_chk_fail"}
+
+
+def _source(model: str) -> Path:
+    return C_DIR / f"{model}.c"
+
+
+def _header(model: str) -> Path:
+    return C_DIR / f"{model}.h"
 
 
 def _in_ci() -> bool:
@@ -88,50 +85,55 @@ def _run(command: list[str], **kwargs) -> subprocess.CompletedProcess:
 
 @pytest.fixture(autouse=True, scope="module")
 def _no_bytecode_in_generated():
-    """Loading generated/python/drill.py must not leave __pycache__ in generated/."""
+    """Loading generated/python/<model>.py must not leave __pycache__ in generated/."""
     old, sys.dont_write_bytecode = sys.dont_write_bytecode, True
     yield
     sys.dont_write_bytecode = old
-
-
-def _size(output: dict) -> int:
-    return math.prod(output["shape"]) if output["shape"] else 1
 
 
 # ---------------------------------------------------------------- compilation
 
 @pytest.mark.parametrize("optimization", ["-O0", "-O2"])
 @pytest.mark.parametrize("compiler", ["gcc", "clang"])
-def test_compiles_as_strict_c99_without_warnings(compiler, optimization, tmp_path):
+@pytest.mark.parametrize("model", MODELS)
+def test_compiles_as_strict_c99_without_warnings(model, compiler, optimization, tmp_path):
     cc = _compiler(compiler)
-    done = _run([cc, "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", optimization, "-c", SOURCE,
-                 "-o", tmp_path / "drill.o"])
+    done = _run([cc, "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", optimization, "-c", _source(model),
+                 "-o", tmp_path / f"{model}.o"])
     assert done.returncode == 0, f"{compiler} {optimization}:\n{done.stderr}"
     assert done.stderr.strip() == ""
 
 
-def test_header_is_usable_from_cplusplus(tmp_path):
+def _cplusplus_caller(model: str) -> str:
+    """A C++ program calling every function of the model at its valid point, and the
+    first one with a NULL output pointer; exit status 0 when every status is as expected."""
+    lines = [f'#include "{model}.h"', f'#include "{model}.h"  /* include guard */', "int main() {", "    int ok = 1;"]
+    for i, (m, name) in enumerate(f for f in FUNCTIONS if f[0] == model):
+        spec = vp.spec(m, name)
+        args = [repr(v) for v in vp.inputs(m, name)]
+        for j, o in enumerate(spec["outputs"]):
+            lines.append(f"    double out{i}_{j}[{vp.size(o)}];")
+            args.append(f"out{i}_{j}")
+        lines.append(f"    ok = ok && {spec['backends']['c']}({', '.join(args)}) == FORCESTAB_OK;")
+        if i == 0:
+            args[len(spec["inputs"])] = "0"
+            lines.append(f"    ok = ok && {spec['backends']['c']}({', '.join(args)}) == FORCESTAB_ENULL;")
+    return "\n".join(lines + ["    return ok ? 0 : 1;", "}", ""])
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_header_is_usable_from_cplusplus(model, tmp_path):
     """The header compiles as C++11 and declares C linkage (extern "C" guards)."""
     cxx = _tool("g++")
     program = tmp_path / "use_header.cpp"
-    program.write_text(
-        '#include "drill.h"\n'
-        '#include "drill.h"  /* include guard */\n'
-        "int main() {\n"
-        "    double fstar = 0.0;\n"
-        "    double A[16];\n"
-        "    int s = forcestab_drill_fstar(0.5, 0.0, 0.3, 0.1, &fstar);\n"
-        "    int t = forcestab_drill_state_matrix(0.5, 0.1, 0.3, 1.0, 0.2, A);\n"
-        "    int u = forcestab_drill_fstar(0.5, 0.0, 0.3, 0.1, 0);\n"
-        "    return (s == FORCESTAB_OK && t == FORCESTAB_OK && u == FORCESTAB_ENULL && fstar > 0.0) ? 0 : 1;\n"
-        "}\n", encoding="utf-8")
+    program.write_text(_cplusplus_caller(model), encoding="utf-8")
     done = _run([cxx, "-x", "c++", "-std=c++11", "-Wall", "-Werror", "-fsyntax-only", "-I", C_DIR, program])
     assert done.returncode == 0, done.stderr
 
     # Linking the C++ caller against the C object proves the names are not mangled.
     gcc = _compiler("gcc")
-    c_object, cxx_object, executable = tmp_path / "drill.o", tmp_path / "use_header.o", tmp_path / "use_header"
-    for command in ([gcc, "-std=c99", "-O2", "-c", SOURCE, "-o", c_object],
+    c_object, cxx_object, executable = tmp_path / f"{model}.o", tmp_path / "use_header.o", tmp_path / "use_header"
+    for command in ([gcc, "-std=c99", "-O2", "-c", _source(model), "-o", c_object],
                     [cxx, "-x", "c++", "-std=c++11", "-Wall", "-Werror", "-I", C_DIR, "-c", program,
                      "-o", cxx_object],
                     [cxx, cxx_object, c_object, "-lm", "-o", executable]):
@@ -157,15 +159,16 @@ def _nm(obj: Path) -> list[tuple[str, str]]:
 
 @pytest.mark.parametrize("optimization", ["-O0", "-O2"])
 @pytest.mark.parametrize("compiler", ["gcc", "clang"])
-def test_object_has_no_globals_and_needs_only_libm(compiler, optimization, tmp_path):
+@pytest.mark.parametrize("model", MODELS)
+def test_object_has_no_globals_and_needs_only_libm(model, compiler, optimization, tmp_path):
     cc = _compiler(compiler)
-    obj = tmp_path / "drill.o"
-    done = _run([cc, "-std=c99", optimization, "-c", SOURCE, "-o", obj])
+    obj = tmp_path / f"{model}.o"
+    done = _run([cc, "-std=c99", optimization, "-c", _source(model), "-o", obj])
     assert done.returncode == 0, done.stderr
     symbols = _nm(obj)
 
     exported = {name for name, kind in symbols if kind == "T"}
-    assert exported == {spec["backends"]["c"] for spec in FUNCTIONS.values()}
+    assert exported == {spec["backends"]["c"] for spec in MANIFEST["models"][model]["functions"].values()}
 
     # Code (T/t) and undefined references (U) only; read-only constant pools that the
     # compiler itself emits for floating-point literals (.LC*/.LCPI*, local 'r') are code.
@@ -196,37 +199,56 @@ def _includes(path: Path) -> list[str]:
             for line in path.read_text(encoding="utf-8").splitlines() if re.match(r"\s*#\s*include\b", line)]
 
 
-def test_source_includes_only_its_header_and_math():
-    assert sorted(_includes(SOURCE)) == sorted(['#include "drill.h"', "#include <math.h>"])
-    assert _includes(HEADER) == [], "the header must be self-contained"
+@pytest.mark.parametrize("model", MODELS)
+def test_source_includes_only_its_header_and_math(model):
+    assert sorted(_includes(_source(model))) == sorted([f'#include "{model}.h"', "#include <math.h>"])
+    assert _includes(_header(model)) == [], "the header must be self-contained"
 
 
-def test_header_documents_the_requirement_status():
-    header = HEADER.read_text(encoding="utf-8")
-    for name in CONSTRAINED:
-        spec = FUNCTIONS[name]
-        block = header[:header.index(f"int {spec['backends']['c']}(")]
-        block = block[block.rindex("/**"):]
-        for c in spec["constraints"]:
-            assert f"(status {c['c_status']} otherwise)" in block, (name, c)
-            assert c["c_status"] > len(spec["inputs"]), "requirement statuses follow the input statuses"
+@pytest.mark.parametrize("model, name", CONSTRAINED, ids=[f"{m}-{n}" for m, n in CONSTRAINED])
+def test_header_documents_the_requirement_status(model, name):
+    spec = vp.spec(model, name)
+    header = _header(model).read_text(encoding="utf-8")
+    block = header[:header.index(f"int {spec['backends']['c']}(")]
+    block = block[block.rindex("/**"):]
+    for c in spec["constraints"]:
+        assert f"(status {c['c_status']} otherwise)" in block, (name, c)
+        assert c["c_status"] > len(spec["inputs"]), "requirement statuses follow the input statuses"
+
+
+def test_manifest_lists_requirements_for_the_dimensional_functions():
+    assert {name for model, name in CONSTRAINED if model == "drill"} == {
+        "kF_star", "kF_star_asymptotic", "derived_parameters", "dimensionless"}
 
 
 # ---------------------------------------------------------------- calling through ctypes
 
-@pytest.fixture(scope="module", params=["gcc", "clang"])
-def library_path(request, tmp_path_factory) -> Path:
-    cc = _compiler(request.param)
-    folder = tmp_path_factory.mktemp(f"lib-{request.param}")
-    shared = folder / "libdrill.so"
-    done = _run([cc, "-std=c99", "-O2", "-shared", "-fPIC", SOURCE, "-o", shared, "-lm"])
-    assert done.returncode == 0, done.stderr
+@pytest.fixture(scope="module")
+def build(tmp_path_factory):
+    """build(model, compiler) -> path of the shared library, built once per module."""
+    built = {}
+
+    def shared(model: str, compiler: str) -> Path:
+        if (model, compiler) not in built:
+            cc = _compiler(compiler)
+            path = tmp_path_factory.mktemp(f"lib-{model}-{compiler}") / f"lib{model}.so"
+            done = _run([cc, "-std=c99", "-O2", "-shared", "-fPIC", _source(model), "-o", path, "-lm"])
+            assert done.returncode == 0, done.stderr
+            built[model, compiler] = path
+        return built[model, compiler]
     return shared
 
 
 @pytest.fixture(scope="module")
-def library(library_path):
-    return ctypes.CDLL(str(library_path))
+def load(build):
+    """load(model, compiler) -> the shared library loaded through ctypes."""
+    loaded = {}
+
+    def library(model: str, compiler: str) -> ctypes.CDLL:
+        if (model, compiler) not in loaded:
+            loaded[model, compiler] = ctypes.CDLL(str(build(model, compiler)))
+        return loaded[model, compiler]
+    return library
 
 
 def _c_function(library, spec):
@@ -236,57 +258,84 @@ def _c_function(library, spec):
     return fn
 
 
-def _c_call(library, spec, values: list[float], null: int | None = None) -> tuple[int, list[list[float]]]:
-    """Status and output buffers (pre-filled with SENTINEL); output ``null`` passed as NULL."""
-    buffers = [(ctypes.c_double * _size(o))(*([SENTINEL] * _size(o))) for o in spec["outputs"]]
-    args = [None if i == null else b for i, b in enumerate(buffers)]
-    status = _c_function(library, spec)(*values, *args)
+def _c_call(library, spec, values: list[float]) -> tuple[int, list[list[float]]]:
+    """Status and output buffers (pre-filled with SENTINEL)."""
+    buffers = [(ctypes.c_double * vp.size(o))(*([SENTINEL] * vp.size(o))) for o in spec["outputs"]]
+    status = _c_function(library, spec)(*values, *buffers)
     return status, [list(b) for b in buffers]
-
-
-def _valid(spec) -> list[float]:
-    return [VALID[i["name"]] for i in spec["inputs"]]
 
 
 def _invalid_values(domain: str) -> list[float]:
     values = [math.nan, math.inf, -math.inf]
-    if domain == "positive":
+    if domain in ("positive", "positive_integer"):
         values += [0.0, -1.0]
     elif domain == "nonnegative":
         values += [-1e-300]
+    if domain == "positive_integer":
+        values += [1.5]
     return values
 
 
-@pytest.mark.parametrize("name", FUNCTION_NAMES)
-def test_valid_point_returns_ok(library, name):
-    spec = FUNCTIONS[name]
-    status, outputs = _c_call(library, spec, _valid(spec))
+def _same(a: float, b: float) -> bool:
+    if math.isinf(a) or math.isinf(b):
+        return a == b
+    return math.isclose(a, b, rel_tol=TOLERANCE, abs_tol=TOLERANCE)
+
+
+def _all_nan(outputs: list[list[float]]) -> bool:
+    return all(math.isnan(v) for out in outputs for v in out)
+
+
+@pytest.mark.parametrize("compiler", ["gcc", "clang"])
+@pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
+def test_valid_point_returns_ok_and_equals_python(load, model, name, compiler):
+    from derive import api
+    spec = vp.spec(model, name)
+    status, outputs = _c_call(load(model, compiler), spec, vp.inputs(model, name))
     assert status == FORCESTAB_OK
     for o, values in zip(spec["outputs"], outputs):
-        assert len(values) == _size(o)
-        assert all(v != SENTINEL and not math.isnan(v) for v in values), (o["name"], values)
+        assert len(values) == vp.size(o)
+        assert all(v != SENTINEL and math.isfinite(v) for v in values), (o["name"], values)
+    py = api.evaluate(model, name, backend="python", **vp.arguments(model, name))
+    flat = [v for out in outputs for v in out]
+    assert len(flat) == len(py)
+    mismatches = [(key, expected, got) for (key, expected), got in zip(py.items(), flat) if not _same(expected, got)]
+    assert mismatches == []
 
 
-@pytest.mark.parametrize("name", FUNCTION_NAMES)
-def test_invalid_input_returns_its_index_and_nan_outputs(library, name):
-    spec = FUNCTIONS[name]
+@pytest.mark.parametrize("compiler", ["gcc", "clang"])
+@pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
+def test_invalid_input_returns_its_index_and_nan_outputs(load, model, name, compiler):
+    spec = vp.spec(model, name)
     failures = []
     for k, inp in enumerate(spec["inputs"], start=1):
         for bad in _invalid_values(inp["domain"]):
-            values = _valid(spec)
+            values = vp.inputs(model, name)
             values[k - 1] = bad
-            status, outputs = _c_call(library, spec, values)
-            if status != k or not all(math.isnan(v) for out in outputs for v in out):
+            status, outputs = _c_call(load(model, compiler), spec, values)
+            if status != k or not _all_nan(outputs):
                 failures.append((inp["name"], bad, status, outputs))
     assert failures == []
 
 
-@pytest.mark.parametrize("name", FUNCTION_NAMES)
-def test_first_invalid_input_wins(library, name):
-    spec = FUNCTIONS[name]
-    status, outputs = _c_call(library, spec, [math.nan] * len(spec["inputs"]))
+@pytest.mark.parametrize("compiler", ["gcc", "clang"])
+@pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
+def test_first_invalid_input_wins(load, model, name, compiler):
+    spec = vp.spec(model, name)
+    status, outputs = _c_call(load(model, compiler), spec, [math.nan] * len(spec["inputs"]))
     assert status == 1
-    assert all(math.isnan(v) for out in outputs for v in out)
+    assert _all_nan(outputs)
+
+
+@pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
+def test_api_c_backend_names_the_invalid_input(model, name):
+    """Through derive.api the C status becomes a ValueError naming the input."""
+    from derive import api
+    spec = vp.spec(model, name)
+    for inp in spec["inputs"]:
+        point = {**vp.arguments(model, name), inp["name"]: math.nan}
+        with pytest.raises(ValueError, match=rf"(?<![A-Za-z0-9_]){re.escape(inp['name'])}(?![A-Za-z0-9_])"):
+            api.evaluate(model, name, backend="c", **point)
 
 
 _NULL_PROBE = """
@@ -305,71 +354,43 @@ print(json.dumps(result))
 """
 
 
-@pytest.mark.parametrize("name", FUNCTION_NAMES)
-def test_null_output_pointer_returns_enull(library_path, name):
+@pytest.mark.parametrize("compiler", ["gcc", "clang"])
+@pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
+def test_null_output_pointer_returns_enull(build, model, name, compiler):
     """Each output pointer in turn NULL, at a valid and at an invalid point (run in a
     child process so that a NULL dereference fails this test instead of crashing pytest)."""
-    spec = FUNCTIONS[name]
+    spec = vp.spec(model, name)
     n_out = len(spec["outputs"])
-    done = _run([sys.executable, "-c", _NULL_PROBE, library_path, spec["backends"]["c"], json.dumps(_valid(spec)),
-                 json.dumps([_size(o) for o in spec["outputs"]])])
+    done = _run([sys.executable, "-c", _NULL_PROBE, build(model, compiler), spec["backends"]["c"],
+                 json.dumps(vp.inputs(model, name)), json.dumps([vp.size(o) for o in spec["outputs"]])])
     assert done.returncode == 0, f"child process died (signal {-done.returncode}?):\n{done.stderr}"
     statuses = json.loads(done.stdout)
     assert statuses == [FORCESTAB_ENULL] * (2 * n_out), "NULL outputs are reported first, before invalid inputs"
 
 
-@pytest.mark.parametrize("name", CONSTRAINED)
-def test_requirement_violation_returns_its_status_and_nan_outputs(library, name):
-    spec = FUNCTIONS[name]
-    (constraint,) = [c for c in spec["constraints"] if "Mp > Mn" in c["text"]]
-    names = [i["name"] for i in spec["inputs"]]
-    for mp, mn in ((VALID["Mn"], VALID["Mp"]), (VALID["Mn"], VALID["Mn"])):  # Mp < Mn and Mp == Mn
-        point = dict(zip(names, _valid(spec)), Mp=mp, Mn=mn)
-        status, outputs = _c_call(library, spec, [point[n] for n in names])
-        assert status == constraint["c_status"], (mp, mn)
-        assert all(math.isnan(v) for out in outputs for v in out)
-
-
-def test_manifest_lists_requirements_for_the_dimensional_functions():
-    assert set(CONSTRAINED) == {"kF_star", "kF_star_asymptotic", "derived_parameters", "dimensionless"}
+@pytest.mark.parametrize("compiler", ["gcc", "clang"])
+@pytest.mark.parametrize("model, name", CONSTRAINED, ids=[f"{m}-{n}" for m, n in CONSTRAINED])
+def test_requirement_violation_returns_its_status_and_nan_outputs(load, model, name, compiler):
+    spec = vp.spec(model, name)
+    for constraint, point in vp.violations(model, name):
+        status, outputs = _c_call(load(model, compiler), spec, vp.inputs(model, name, point))
+        assert status == constraint["c_status"], (constraint["text"], point)
+        assert _all_nan(outputs)
 
 
 # ---------------------------------------------------------------- C equals Python
 
-def _random_points(spec, seed: int) -> list[dict[str, float]]:
-    rng = np.random.default_rng(seed)
-    names = [i["name"] for i in spec["inputs"]]
-    points = []
-    for _ in range(RANDOM_POINTS):
-        point = {}
-        for n in names:
-            if n in DIMENSIONLESS_RANGES:
-                point[n] = float(rng.uniform(*DIMENSIONLESS_RANGES[n]))
-            elif n in DIMENSIONAL_RANGES:
-                point[n] = float(rng.uniform(*DIMENSIONAL_RANGES[n]))
-            else:
-                point[n] = VALID[n] * float(rng.uniform(0.5, 2.0))
-        while "Mp" in point and not point["Mp"] > point["Mn"]:
-            point["Mp"] = VALID["Mp"] * float(rng.uniform(0.5, 2.0))
-            point["Mn"] = VALID["Mn"] * float(rng.uniform(0.5, 2.0))
-        points.append(point)
-    return points
+def _seed(model: str, name: str) -> int:
+    return FUNCTIONS.index((model, name))
 
 
-def _same(a: float, b: float) -> bool:
-    if math.isinf(a) or math.isinf(b):
-        return a == b
-    return math.isclose(a, b, rel_tol=1e-12, abs_tol=1e-12)
-
-
-@pytest.mark.parametrize("name", FUNCTION_NAMES)
-def test_c_backend_equals_python_backend(name):
+@pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
+def test_c_backend_equals_python_backend(model, name):
     from derive import api
-    spec = FUNCTIONS[name]
     mismatches, finite = [], 0
-    for point in _random_points(spec, seed=FUNCTION_NAMES.index(name)):
-        py = api.evaluate(MODEL, name, backend="python", **point)
-        c = api.evaluate(MODEL, name, backend="c", **point)
+    for point in vp.random_points(model, name, RANDOM_POINTS, seed=_seed(model, name)):
+        py = api.evaluate(model, name, backend="python", **point)
+        c = api.evaluate(model, name, backend="c", **point)
         assert py.keys() == c.keys()
         for key in py:
             assert not math.isnan(py[key]), (key, point)
@@ -380,16 +401,16 @@ def test_c_backend_equals_python_backend(name):
     assert finite > 0, "every output infinite: the comparison proved nothing"
 
 
-@pytest.mark.parametrize("name", FUNCTION_NAMES)
-def test_each_compiler_build_equals_python_backend(library, name):
+@pytest.mark.parametrize("compiler", ["gcc", "clang"])
+@pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
+def test_each_compiler_build_equals_python_backend(load, model, name, compiler):
     """The gcc and the clang build (-O2) agree with the Python backend too."""
     from derive import api
-    spec = FUNCTIONS[name]
-    names = [i["name"] for i in spec["inputs"]]
+    spec = vp.spec(model, name)
     mismatches = []
-    for point in _random_points(spec, seed=1000 + FUNCTION_NAMES.index(name)):
-        py = api.evaluate(MODEL, name, backend="python", **point)
-        status, outputs = _c_call(library, spec, [point[n] for n in names])
+    for point in vp.random_points(model, name, RANDOM_POINTS, seed=1000 + _seed(model, name)):
+        py = api.evaluate(model, name, backend="python", **point)
+        status, outputs = _c_call(load(model, compiler), spec, vp.inputs(model, name, point))
         assert status == FORCESTAB_OK, point
         flat = [v for out in outputs for v in out]
         assert len(flat) == len(py)

@@ -1,4 +1,5 @@
-"""The generated Python module is standalone, validates its inputs, and every file
+"""The generated Python module of every model is standalone, validates its inputs
+(points of every model in tests/valid_points.py), and every file
 under ``generated/`` is marked as generated and reproducible (no paths, dates or
 tool versions baked in)."""
 from __future__ import annotations
@@ -15,20 +16,18 @@ from pathlib import Path
 
 import pytest
 
+import valid_points as vp
+from valid_points import FUNCTIONS, MANIFEST, MODELS
+
 ROOT = Path(__file__).resolve().parent.parent
 GENERATED = ROOT / "generated"
-MODULE = GENERATED / "python" / "drill.py"
-
-MANIFEST = json.loads((GENERATED / "manifest.json").read_text(encoding="utf-8"))
-FUNCTIONS = MANIFEST["models"]["drill"]["functions"]
-FUNCTION_NAMES = list(FUNCTIONS)
-CONSTRAINED = [name for name, spec in FUNCTIONS.items()
-               if any("Mp > Mn" in c["text"] for c in spec["constraints"])]
-
-VALID = dict(alpha=0.5, beta=0.1, mu=0.3, f=1.0, tau=0.2, omega=1.3,
-             m1=1.0, M2=0.5, Mp=0.0147, Mn=0.0049, phi_n=628.0, Un=27.0, JG=1.14e-6, r=0.057, j=350.0,
-             k=5000.0, b=0.0, T=0.02, kF=0.8)
+FUNCTION_IDS = [f"{model}-{name}" for model, name in FUNCTIONS]
+CONSTRAINED = [(model, name) for model, name in FUNCTIONS if vp.spec(model, name)["constraints"]]
 HEAVY = ("numpy", "sympy", "casadi")
+
+
+def _module_path(model: str) -> Path:
+    return GENERATED / "python" / f"{model}.py"
 
 
 def _generated_files() -> list[Path]:
@@ -46,22 +45,29 @@ def _rel(path: Path) -> str:
 
 
 @pytest.fixture(scope="module")
-def drill():
-    """generated/python/drill.py loaded from its file (no bytecode left in generated/)."""
-    old, sys.dont_write_bytecode = sys.dont_write_bytecode, True
-    try:
-        spec = importlib.util.spec_from_file_location("forcestab_test_generated_drill", MODULE)
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-    finally:
-        sys.dont_write_bytecode = old
+def generated():
+    """generated(model) -> generated/python/<model>.py loaded from its file (no bytecode left in generated/)."""
+    loaded = {}
+
+    def module(model: str):
+        if model not in loaded:
+            old, sys.dont_write_bytecode = sys.dont_write_bytecode, True
+            try:
+                spec = importlib.util.spec_from_file_location(f"forcestab_test_generated_{model}", _module_path(model))
+                loaded[model] = importlib.util.module_from_spec(spec)
+                spec.loader.exec_module(loaded[model])
+            finally:
+                sys.dont_write_bytecode = old
+        return loaded[model]
     return module
 
 
 # ---------------------------------------------------------------- standalone
 
-def test_only_import_is_math():
-    tree = ast.parse(MODULE.read_text(encoding="utf-8"), filename=str(MODULE))
+@pytest.mark.parametrize("model", MODELS)
+def test_only_import_is_math(model):
+    path = _module_path(model)
+    tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
     imported = []
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
@@ -76,41 +82,46 @@ def test_only_import_is_math():
 
 
 @pytest.mark.parametrize("flags", [["-B"], ["-I", "-S", "-B"]], ids=["plain", "isolated-no-site"])
-def test_loads_in_a_fresh_interpreter_without_heavy_modules(flags):
+@pytest.mark.parametrize("model", MODELS)
+def test_loads_in_a_fresh_interpreter_without_heavy_modules(model, flags):
     """Loads and evaluates in a fresh interpreter; with ``-I -S`` there are no
     site-packages at all, so any import of numpy/sympy/casadi would fail."""
+    name = next(n for m, n in FUNCTIONS if m == model)
     code = ("import importlib.util, sys\n"
-            f"spec = importlib.util.spec_from_file_location('m', {str(MODULE)!r})\n"
+            f"spec = importlib.util.spec_from_file_location('m', {str(_module_path(model))!r})\n"
             "m = importlib.util.module_from_spec(spec)\n"
             "spec.loader.exec_module(m)\n"
-            "print(repr(m.fstar(0.5, 0.0, 0.3, 0.1)['fstar']))\n"
+            f"print(list(m.{name}(*{vp.inputs(model, name)!r})))\n"
             f"print(sorted(k for k in sys.modules if k in {HEAVY!r}))\n")
     done = subprocess.run([sys.executable, *flags, "-c", code], capture_output=True, text=True, timeout=60,
                           cwd=GENERATED / "python")
     assert done.returncode == 0, done.stderr
-    value, heavy = done.stdout.splitlines()
-    assert math.isfinite(float(value)) and float(value) > 0
+    outputs, heavy = done.stdout.splitlines()
+    assert outputs == repr([o["name"] for o in vp.spec(model, name)["outputs"]])
     assert heavy == "[]"
 
 
-def test_functions_match_the_manifest(drill):
-    for name, spec in FUNCTIONS.items():
-        assert spec["backends"]["python"] == f"drill.{name}"
-        fn = getattr(drill, name)
+@pytest.mark.parametrize("model", MODELS)
+def test_functions_match_the_manifest(generated, model):
+    for name, spec in MANIFEST["models"][model]["functions"].items():
+        assert spec["backends"]["python"] == f"{model}.{name}"
+        fn = getattr(generated(model), name)
         assert list(inspect.signature(fn).parameters) == [i["name"] for i in spec["inputs"]], name
-        out = fn(*[VALID[i["name"]] for i in spec["inputs"]])
+        out = fn(*vp.inputs(model, name))
         assert list(out) == [o["name"] for o in spec["outputs"]], name
 
 
 # ---------------------------------------------------------------- validation
 
-BAD_KINDS = ["nan", "inf", "negative", "string", "none"]
+BAD_KINDS = ["nan", "inf", "outside", "string", "none"]
 
 
 def _bad_values(kind: str, domain: str) -> list:
+    outside = {"positive": [-1.0, 0.0], "nonnegative": [-1.0, -1e-300], "positive_integer": [-1.0, 0.0, 1.5],
+               "real": []}[domain]
     return {"nan": [math.nan, float("-nan")],
             "inf": [math.inf, -math.inf],
-            "negative": [-1.0, 0.0] if domain == "positive" else [-1.0, -1e-300],
+            "outside": outside,
             "string": ["abc"],
             "none": [None]}[kind]
 
@@ -123,29 +134,26 @@ def _names_only(message: str, name: str, others: list[str]) -> bool:
 
 
 @pytest.mark.parametrize("kind", BAD_KINDS)
-@pytest.mark.parametrize("name", FUNCTION_NAMES)
-def test_invalid_input_raises_value_error_naming_it(drill, name, kind):
-    spec = FUNCTIONS[name]
+@pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
+def test_invalid_input_raises_value_error_naming_it(generated, model, name, kind):
+    spec = vp.spec(model, name)
     names = [i["name"] for i in spec["inputs"]]
-    fn = getattr(drill, name)
+    fn = getattr(generated(model), name)
     for inp in spec["inputs"]:
         for bad in _bad_values(kind, inp["domain"]):
-            args = dict((n, VALID[n]) for n in names)
-            args[inp["name"]] = bad
+            args = {**vp.arguments(model, name), inp["name"]: bad}
             with pytest.raises(ValueError) as excinfo:
                 fn(**args)
             message = str(excinfo.value)
             assert _names_only(message, inp["name"], names), (inp["name"], bad, message)
 
 
-@pytest.mark.parametrize("name", CONSTRAINED)
-def test_requirement_violation_raises_value_error(drill, name):
-    spec = FUNCTIONS[name]
-    fn = getattr(drill, name)
-    base = {i["name"]: VALID[i["name"]] for i in spec["inputs"]}
-    for mp, mn in ((VALID["Mn"], VALID["Mp"]), (VALID["Mn"], VALID["Mn"])):
-        with pytest.raises(ValueError, match=re.escape("Mp > Mn")):
-            fn(**{**base, "Mp": mp, "Mn": mn})
+@pytest.mark.parametrize("model, name", CONSTRAINED, ids=[f"{m}-{n}" for m, n in CONSTRAINED])
+def test_requirement_violation_raises_value_error(generated, model, name):
+    fn = getattr(generated(model), name)
+    for constraint, point in vp.violations(model, name):
+        with pytest.raises(ValueError, match=re.escape(constraint["text"])):
+            fn(*vp.inputs(model, name, point))
 
 
 # ---------------------------------------------------------------- generated files
@@ -188,8 +196,8 @@ def test_no_absolute_paths_dates_or_tool_versions(path):
 
 def test_generated_files_cover_the_manifest():
     listed = set()
-    for spec in FUNCTIONS.values():
-        files = spec["files"]
+    for model, name in FUNCTIONS:
+        files = vp.spec(model, name)["files"]
         listed.update(files["c"])
-        listed.update([files["python"], files["casadi"]])
+        listed.update(f for backend, f in files.items() if backend != "c")
     assert listed <= {_rel(p) for p in GENERATED_FILES}

@@ -5,19 +5,15 @@ collocation of the DDE's generator, scipy expm of the ZOH-augmented system, nump
 eigenvalues, and time-domain simulations (RK4 with a history buffer for the delay,
 RK4 between samples with the held force for the sampling)."""
 import math
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
 from scipy.optimize import fsolve
 
 import two_dof_physics as tp
-from conftest import ROOT
 from derive import api, errata
 from derive.models import two_dof_delay, two_dof_sampled
 
-MODELS = ("two_dof_delay", "two_dof_sampled")
 BACKENDS = ("python", "c", "casadi")
 RNG_SEED = 20261214
 
@@ -337,46 +333,6 @@ def test_zoh_simulation_grows_where_the_chart_says_unstable(tau, p, periods):
     window = periods // 6
     ratio = norms[-window:].max() / norms[:window].max()
     assert (ratio < 0.2) if stable else (ratio > 5), (tau, p, ratio)
-
-
-# ---------------------------------------------------------------- generated C of the new models
-
-FUNCTIONS = {(model, name): spec for model in MODELS
-             for name, spec in api.describe(model)["functions"].items()}
-VALID = dict(tau=0.01, P=0.5, n=2.0, omega=100.0, **tp.PAPER)
-
-
-@pytest.mark.parametrize("model", MODELS)
-def test_c_compiles_as_strict_c99(model, tmp_path):
-    gcc = shutil.which("gcc")
-    assert gcc, "gcc is required"
-    done = subprocess.run([gcc, "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-O2", "-c",
-                           str(ROOT / "generated" / "c" / f"{model}.c"), "-o", str(tmp_path / "m.o")],
-                          capture_output=True, text=True)
-    assert done.returncode == 0, done.stderr
-
-
-@pytest.mark.parametrize("model, name", sorted(FUNCTIONS))
-def test_c_equals_python_and_rejects_bad_input(model, name):
-    spec = FUNCTIONS[(model, name)]
-    names = [i["name"] for i in spec["inputs"]]
-    rng = np.random.default_rng(len(name))
-    for _ in range(60):
-        point = {n: VALID[n] * float(rng.uniform(0.5, 2.0)) for n in names}
-        if "n" in point:
-            point["n"] = float(rng.integers(0, 20))
-        if "P" in point:
-            point["P"] = float(rng.uniform(-1, 3))
-        py = api.evaluate(model, name, backend="python", **point)
-        c = api.evaluate(model, name, backend="c", **point)
-        for key in py:
-            assert math.isclose(py[key], c[key], rel_tol=1e-9, abs_tol=1e-9 * (1 + abs(py[key]))), (key, point)
-    for inp in spec["inputs"]:
-        bad = {n: VALID[n] for n in names}
-        bad[inp["name"]] = math.nan
-        for backend in ("python", "c"):
-            with pytest.raises(ValueError, match=rf"\b{inp['name']}\b"):
-                api.evaluate(model, name, backend=backend, **bad)
 
 
 # ---------------------------------------------------------------- the exact delay engine (derive.spectral)
