@@ -245,14 +245,7 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str | 
     is stable, edges located by bisection to 1e-9 relative. The verdict is sampled at
     ``samples`` equidistant points first: an interval shorter than (hi − lo)/samples
     can be missed."""
-    m = _method(model, method)
-    spec = _method_spec(model, m)
-    names = [i["name"] for i in spec["inputs"]]
-    if gain not in names:
-        raise ValueError(f"unknown gain {gain!r} for method {method}; parameters: {', '.join(names)}")
-    if gain in params:
-        raise ValueError(f"parameter {gain} is the gain: give it as the range, not as a value")
-    domain = next(i["domain"] for i in spec["inputs"] if i["name"] == gain)
+    m, spec, domain = _gain_setup(model, gain, method, params)
     lo = check_value(gain, lo, domain)
     hi = check_value(gain, hi, domain)
     if not lo < hi:
@@ -264,7 +257,7 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str | 
     def stable(g: float) -> bool:
         result = _roots(model, m, {**fixed, gain: g})[1]
         if not result.get("converged", True):
-            raise ValueError(f"{method} at {gain} = {g!r}: roots did not converge ({result['reason']})")
+            raise ValueError(f"{m['name']} at {gain} = {g!r}: roots did not converge ({result['reason']})")
         return result["stable"]
 
     grid = np.linspace(lo, hi, samples)
@@ -292,8 +285,9 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str | 
     return [(float(a), float(b)) for a, b in intervals]
 
 
-def _gain_verdict(model: str, gain: str, method: str | None, params: dict):
-    """The method and ``stable(g)`` for the gain ``gain`` with the other parameters fixed."""
+def _gain_setup(model: str, gain: str, method: str | None, params: dict) -> tuple[dict, dict, str]:
+    """The method, its input spec and the domain of the gain ``gain``; ValueError if
+    the method has no such input or ``params`` gives the gain a value."""
     m = _method(model, method)
     spec = _method_spec(model, m)
     names = [i["name"] for i in spec["inputs"]]
@@ -301,7 +295,12 @@ def _gain_verdict(model: str, gain: str, method: str | None, params: dict):
         raise ValueError(f"unknown gain {gain!r} for method {m['name']}; parameters: {', '.join(names)}")
     if gain in params:
         raise ValueError(f"parameter {gain} is the gain: do not give it a value")
-    domain = next(i["domain"] for i in spec["inputs"] if i["name"] == gain)
+    return m, spec, next(i["domain"] for i in spec["inputs"] if i["name"] == gain)
+
+
+def _gain_verdict(model: str, gain: str, method: str | None, params: dict):
+    """The method and ``stable(g)`` for the gain ``gain`` with the other parameters fixed."""
+    m, spec, domain = _gain_setup(model, gain, method, params)
     start = 0.0 if domain in ("real", "nonnegative") else 1e-12
     fixed = _inputs(model, spec, {**params, gain: start})
 

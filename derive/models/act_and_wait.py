@@ -59,22 +59,7 @@ MEASURED = {"continuous": ("13", "13.5"), "act_and_wait": ("27", "27.5")}  # sta
 FREQ_PRINTED = {"continuous": ("8.4", "91.6", "108.4", "191.6"),
                 "act_and_wait": ("8.5", "41.5", "58.5", "91.5", "108.5", "141.5")}
 
-# Fig. 2: the (alpha, P) chart, 200 x 200 grid; the finer boundary curves use 1000 alpha values.
-ALPHA_RANGE = (0.25 / 200, 0.25)
-P_RANGE = (-5.0, 45.0)
-GRID = 200
-FINE = 500
-CONTROLLERS = (("continuous", 1), ("act_and_wait", 2))
-DAMPING_CASES = (("under", sp.Rational(1, 2)), ("critical", sp.Integer(1)), ("over", ZETA))
-
-
-PRINTED = ("0.02474", "0.04948", "0.07422", "0.09896", "0.1237", "0.1484", "0.1732", "0.1979",
-                 "0.2227", "0.2474")
-MEASURED = {"continuous": ("13", "13.5"), "act_and_wait": ("27", "27.5")}  # stable, unstable at test a
-FREQ_PRINTED = {"continuous": ("8.4", "91.6", "108.4", "191.6"),
-                "act_and_wait": ("8.5", "41.5", "58.5", "91.5", "108.5", "141.5")}
-
-# Fig. 2: the (alpha, P) chart, 200 x 200 grid; the finer boundary curves use 1000 alpha values.
+# Fig. 2: the (alpha, P) chart, 200 x 200 grid; the finer boundary curves use FINE alpha values.
 ALPHA_RANGE = (0.25 / 200, 0.25)
 P_RANGE = (-5.0, 45.0)
 GRID = 200
