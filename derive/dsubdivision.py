@@ -88,23 +88,30 @@ def crossing_speed(form: GainDelayForm, lam=LAMBDA) -> sp.Expr:
     return d * n / (sp.diff(d, lam) * n - d * sp.diff(n, lam) + form.delay * d * n)
 
 
-def crossings(gain_of, theta_of, tau: float, omegas, limit: float) -> list[tuple[float, float]]:
-    """Every crossing (g, ω) with g ≤ ``limit`` at the delay ``tau``: the roots of
-    τ_k(ω) = τ on the increasing grid ``omegas``, refined by regula falsi."""
+def _sampled(gain_of, theta_of, omegas):
+    """The grid, g and θ on it, and the smallest gain at or beyond each grid point."""
     omegas = np.asarray(omegas, dtype=float)
-    g, th = gain_of(omegas), theta_of(omegas)
+    g = gain_of(omegas)
     tail = np.minimum.accumulate(np.where(np.isfinite(g), g, np.inf)[::-1])[::-1]
-    found, k = [], 0
+    return omegas, theta_of(omegas), tail
+
+
+def _crossings(gain_of, theta_of, sampled, tau: float, limit):
+    """Crossings (g, ω) at the delay ``tau``, branch k = 0, 1, … of τ_k(ω) = τ after
+    branch: the roots on the grid refined by regula falsi. A branch k needs
+    ω ≥ 2πk/τ, so the branches stop once every gain beyond that ω exceeds
+    ``limit()`` (re-read after each branch, so that a caller may lower it)."""
+    omegas, th, tail = sampled
+    k = 0
     while True:
         start = np.searchsorted(omegas, 2 * np.pi * k / tau)
-        if start >= omegas.size or tail[start] > limit:
-            return sorted(found)
+        if start >= omegas.size or tail[start] > limit():
+            return
         h = (th + 2 * np.pi * k) / omegas - tau
         sign = np.flatnonzero(np.sign(h[:-1]) * np.sign(h[1:]) < 0)
         for i in sign[np.abs(np.diff(th))[sign] < np.pi]:
             w = _secant(lambda x, k=k: (theta_of(x) + 2 * np.pi * k) / x - tau, omegas[i], omegas[i + 1])
-            if gain_of(w) <= limit:
-                found.append((float(gain_of(w)), float(w)))
+            yield float(gain_of(w)), float(w)
         k += 1
 
 
@@ -114,34 +121,27 @@ def unstable_counts(gain_of, theta_of, speed_of, taus, gains, omegas) -> np.ndar
     removes 2 by the sign of Re E(iω) (:func:`crossing_speed`, ``speed_of(ω, τ)``)."""
     counts = np.zeros((len(gains), len(taus)), int)
     gains = np.asarray(gains, dtype=float)
+    limit = gains.max()
+    sampled = _sampled(gain_of, theta_of, omegas)
     for j, tau in enumerate(taus):
-        for g, w in crossings(gain_of, theta_of, tau, omegas, gains.max()):
-            counts[gains > g, j] += 2 if speed_of(w, tau) > 0 else -2
+        for g, w in _crossings(gain_of, theta_of, sampled, tau, lambda: limit):
+            if g <= limit:
+                counts[gains > g, j] += 2 if speed_of(w, tau) > 0 else -2
     return counts
 
 
-def first_crossing(gain_of, theta_of, taus, omegas, static_gain=np.inf, branches: int = 100000) -> np.ndarray:
+def first_crossing(gain_of, theta_of, taus, omegas, static_gain=np.inf) -> np.ndarray:
     """For each delay in ``taus``, the smallest positive gain on a crossing curve:
     the upper edge of the stable gain interval that starts at g = 0 (when g = 0 is
     stable). ``gain_of`` and ``theta_of`` are vectorized callables of ω; crossings
-    are located on the increasing grid ``omegas`` and refined by regula falsi. A
-    branch k needs ω ≥ 2πk/τ, so the branches stop once the gain beyond that ω
-    exceeds the best crossing found. The static crossing ``static_gain`` (λ = 0)
-    counts when positive."""
-    omegas = np.asarray(omegas, dtype=float)
-    g, th = gain_of(omegas), theta_of(omegas)
-    tail = np.minimum.accumulate(np.where(np.isfinite(g), g, np.inf)[::-1])[::-1]
+    are located on the increasing grid ``omegas`` and refined by regula falsi, the
+    branches stopping once no gain beyond them can beat the best crossing found.
+    The static crossing ``static_gain`` (λ = 0) counts when positive."""
+    sampled = _sampled(gain_of, theta_of, omegas)
     best = np.full(len(taus), static_gain if static_gain > 0 else np.inf, dtype=float)
     for idx, tau in enumerate(taus):
-        for k in range(branches):
-            start = np.searchsorted(omegas, 2 * np.pi * k / tau)
-            if start >= omegas.size or tail[start] >= best[idx]:
-                break
-            h = (th + 2 * np.pi * k) / omegas - tau
-            sign = np.flatnonzero(np.sign(h[:-1]) * np.sign(h[1:]) < 0)
-            for i in sign[np.abs(np.diff(th))[sign] < np.pi]:
-                w = _secant(lambda x: (theta_of(x) + 2 * np.pi * k) / x - tau, omegas[i], omegas[i + 1])
-                best[idx] = min(best[idx], float(gain_of(w)))
+        for g, _ in _crossings(gain_of, theta_of, sampled, tau, lambda: best[idx]):
+            best[idx] = min(best[idx], g)
     return best
 
 
