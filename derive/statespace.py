@@ -108,18 +108,10 @@ def lag_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Reali
     dim = len(states) + len(lags)
 
     def split(poly_row):
-        """Coefficients of a row of polynomials on the tops and on the states."""
-        top = [sp.Integer(0)] * (n + len(lags))
-        state = [sp.Integer(0)] * dim
-        for j, p in enumerate(poly_row):
-            for (k,), c in sp.Poly(p, lam).terms():
-                if k == order[j]:
-                    top[j] += c
-                elif k < order[j]:
-                    state[states.index((j, k))] += c
-                else:
-                    raise ValueError(f"derivative of order {k} of {unknowns[j]} under a delay")
-        return top, state
+        """Coefficients on the tops and the states, with zeros for the lag states."""
+        top, state = _split_row(poly_row, order, states, lam, unknowns)
+        pad = [sp.Integer(0)] * len(lags)
+        return top + pad, state + pad
 
     top_rows, state_rows = [], []
     for i in range(n):
