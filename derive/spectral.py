@@ -253,15 +253,14 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin) -> Spec
     while True:
         n2 = min(MAX_NODES, n1 + max(6, n1 // 2))
         r1, s1 = _refine(a0, mats, taus, n1, right_of, want + SPARE, tol)
-        r2, _ = _refine(a0, mats, taus, n2, right_of, want + SPARE, tol)
         if r1.size < want:
             if n1 >= MAX_NODES:
                 reason = f"fewer than {want} roots resolved with N = {MAX_NODES}"
                 break
             n1 = n2
             continue
-        keep = max(want, int(np.count_nonzero(r1.real > right_of)) if right_of is not None else 0)
-        agree = _agree(r1, r2, keep, tol)
+        r2, _ = _refine(a0, mats, taus, n2, right_of, want + SPARE, tol)
+        agree = _agree(r1, r2, _reported(r1, want, right_of), tol)
         edge = right_of if right_of is not None else r1[want - 1].real
         need = root_bound(a0, mats, taus, edge)
         if agree and need <= _radius(n1, taus):
@@ -273,8 +272,7 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin) -> Spec
                       f"the discretization did not converge up to N = {MAX_NODES}")
             break
         n1 = max(n2, _nodes_for(need, taus))
-    keep = max(want, int(np.count_nonzero(r1.real > right_of)) if right_of is not None else 0)
-    keep = min(keep, r1.size)
+    keep = min(_reported(r1, want, right_of), r1.size)
     if 0 < keep < r1.size and abs(r1[keep].imag) > 0 and abs(r1[keep] - np.conj(r1[keep - 1])) <= 1e-7 * abs(r1[keep]):
         keep += 1
     roots, steps = r1[:keep], s1[:keep]
@@ -291,6 +289,12 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin) -> Spec
     if not ok and not reason:
         reason = "Newton's method did not reach the tolerance for every root"
     return Spectrum(roots, steps, res, ok and not reason, n1, reason, excluded)
+
+
+def _reported(roots: np.ndarray, want: int, right_of: float | None) -> int:
+    """How many of the sorted ``roots`` a result reports: ``want``, or every root
+    right of ``right_of`` if there are more."""
+    return max(want, int(np.count_nonzero(roots.real > right_of)) if right_of is not None else 0)
 
 
 def _agree(r1: np.ndarray, r2: np.ndarray, keep: int, tol: float) -> bool:
