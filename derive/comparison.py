@@ -12,9 +12,9 @@ from . import criteria
 
 def hurwitz_stable(coefficients: Callable[..., list]) -> Callable[..., bool]:
     """Stability verdict from a callable returning polynomial coefficients
-    [a0, …, an] (Liénard–Chipart)."""
-    def stable(**values) -> bool:
-        return criteria.lienard_chipart([float(c) for c in coefficients(**values)])[0]
+    [a0, …, an] (Liénard–Chipart); the verdict takes the callable's arguments."""
+    def stable(*args) -> bool:
+        return criteria.lienard_chipart([float(c) for c in coefficients(*args)])[0]
     return stable
 
 

@@ -20,7 +20,7 @@ TAUS = (1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0)
 T_MS = (1, 2, 5, 10, 20, 50, 100)
 STIFFNESS = (1e3, 5e3, 1e4)
 EXPERIMENT = {"k": 5e3, "kF": 0.8, "b": 0.0, "T_ms": (0, 10, 20, 50)}
-# The paper's dimensional parameters at k = 5e3 N/m with b = 0 (alpha, mu from (14)), and a damped generic point.
+# Frequency grid on which the D-subdivision crossings are located.
 OMEGAS = np.geomspace(1e-3, 1e5, 24001)
 
 
@@ -50,8 +50,7 @@ class Numerics:
 
     def fstar_pade(self, mn, alpha, beta, mu, tau) -> float:
         coeffs = self.pade[mn]
-        stable = comparison.hurwitz_stable(lambda f: coeffs(alpha, beta, mu, f, tau))
-        return comparison.gain_edge(lambda f: stable(f=f), 1e-6)
+        return comparison.gain_edge(comparison.hurwitz_stable(lambda f: coeffs(alpha, beta, mu, f, tau)), 1e-6)
 
     def fstar_exact(self, alpha, beta, mu, taus) -> np.ndarray:
         return dsubdivision.first_crossing(lambda w: self.gain(alpha, beta, mu, w),
