@@ -219,7 +219,6 @@ def search_constraints(search: Search, test: Function) -> tuple:
 
 def _search_view(model: str, search: Search, test: Function, parameters: dict, backend: str) -> dict:
     """What the templates need of one search in one backend."""
-    printer = PRINTERS[backend]
     shell = Function(search.name, search_inputs(search, test), (), search.equation, search.description,
                      {n: d for n, d in test.domains.items() if n != search.gain}, search_constraints(search, test))
     view = _view(model, shell, parameters, backend, Kernel((), ()))

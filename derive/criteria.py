@@ -86,28 +86,13 @@ def all_terms_positive(expr) -> tuple[bool, str]:
     return True, f"{len(terms)} terms after expansion, every coefficient positive"
 
 
-def schur_cohn_reflections(coeffs) -> list:
-    """Reflection coefficients k_1 … k_n of the Schur–Cohn recursion for
-    c0 z^n + c1 z^{n−1} + … + cn (``coeffs`` = [c0, …, cn], c0 ≠ 0).
-
-    With p monic, p*(z) = z^n p(1/z) its reversal and k = p(0), the polynomial
-    (p − k p*)/(z (1 − k²)) is monic of degree n − 1; every root of p lies in the
-    open unit disk iff every |k_i| < 1 (Schur–Cohn–Jury). Works on symbols and on
-    numbers alike; the expressions are nested, not expanded."""
-    p = [c / coeffs[0] for c in coeffs]
-    reflections = []
-    while len(p) > 1:
-        k = p[-1]
-        reflections.append(k)
-        reduced = [(a - k * b) for a, b in zip(p, reversed(p))][:-1]
-        p = [a / (1 - k**2) for a in reduced]
-    return reflections
-
-
 def schur_cohn(coeffs) -> tuple[bool, dict]:
-    """Schur–Cohn test of a numeric polynomial [c0, …, cn], leading zeros dropped:
-    stable (every root strictly inside the unit circle) iff 1 − k_i² > 0 for every
-    reflection coefficient. Returns the verdict and the margins 1 − k_i²."""
+    """Schur–Cohn test of a numeric polynomial [c0, …, cn], leading zeros dropped.
+
+    With p monic, p*(z) = z^n p(1/z) its reversal and the reflection coefficient
+    k = p(0), the polynomial (p − k p*)/(z (1 − k²)) is monic of degree n − 1; every
+    root lies strictly inside the unit circle iff every 1 − k_i² > 0
+    (Schur–Cohn–Jury). Returns the verdict and the margins 1 − k_i²."""
     coeffs = trimmed(coeffs)
     if len(coeffs) < 2:
         raise ValueError("polynomial of degree < 1")
@@ -124,22 +109,14 @@ def schur_cohn(coeffs) -> tuple[bool, dict]:
     return True, margins
 
 
-def schur_cohn_conditions(coeffs) -> list:
-    """Symbolic conditions 1 − k_i² > 0 (as expressions that must be positive) of
-    :func:`schur_cohn_reflections`; together they are necessary and sufficient for
-    every root inside the unit circle, evaluated in order (a later one is defined
-    only where the earlier ones hold)."""
-    return [1 - k**2 for k in schur_cohn_reflections(list(coeffs))]
-
-
 def schur_cohn_fraction_free_conditions(coeffs) -> list:
     """Schur–Cohn (Jury) conditions without a division, as expressions that must all be
     positive for every root of c0 z^n + … + cn (``coeffs`` = [c0, …, cn]) to lie in the
     open unit disk.
 
     Step: with leading p0 and constant pn, p ← (p0 p − pn p*)/z, p* the reversal; the
-    condition of the step is p0² − pn² > 0, i.e. 1 − k² > 0 of
-    :func:`schur_cohn_reflections` times the positive p0², and each new polynomial
+    condition of the step is p0² − pn² > 0, i.e. 1 − k² > 0 of the recursion in
+    :func:`schur_cohn` times the positive p0², and each new polynomial
     is the monic one of that recursion times p0² (1 − k²) > 0 where the earlier
     conditions hold. Division-free, so it evaluates everywhere (also where a
     reflection coefficient is ±1); coefficients of step i have degree 2^i in the cj."""

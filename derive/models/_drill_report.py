@@ -82,7 +82,7 @@ def build(symbols, fstar, pade, dde, curves, speed, dimensional, d1, design, tab
     method_names = ["lag"] + [f"pade{m}{n}" for m, n in pade] + ["exact"]
     tables, figures = [], []
     for label, (alpha, beta, mu) in points.items():
-        rows, curves_tau = [], {}
+        rows = []
         for tau in TAUS:
             v = num.methods(alpha, beta, mu, tau)
             rows.append((tau, *[v[k] for k in method_names],

@@ -68,11 +68,6 @@ CONTROLLERS = (("continuous", 1), ("act_and_wait", 2))
 DAMPING_CASES = (("under", sp.Rational(1, 2)), ("critical", sp.Integer(1)), ("over", ZETA))
 
 
-def _notation_printed():
-    """Symbols of the paper's printed formulas."""
-    return {n: parameter_symbol(n, "real") for n in ("phi", "T", "h", "C", "Fd")}
-
-
 PRINTED = (
     Printed("M9", "(9)", "M = A^K + A^(K-R-1) B D (blocks A, B, D; K, R symbolic)",
             "A**K + A**(K - R - 1)*B*D", "M9"),
