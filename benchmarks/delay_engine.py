@@ -54,22 +54,13 @@ def engine_chart(taus, fs, workers: int) -> tuple[float, np.ndarray]:
 
 def dsubdivision_chart(taus, fs) -> tuple[float, np.ndarray]:
     """The same counts from the D-subdivision curves and the crossing directions."""
-    import sympy as sp
-
-    from derive import dsubdivision, models
-    from derive.charpoly import LAMBDA
-    d = models.derivation("drill")
-    a, b, m, tau = (d.notation[n] for n in ("alpha", "beta", "mu", "tau"))
-    curves = next(fn for fn in d.functions if fn.name == "dsubdivision").outputs
-    w = next(s for s in curves[0].expr.free_symbols if s.name == "omega")
-    gain = sp.lambdify((a, b, m, w), curves[0].expr, "numpy")
-    theta = sp.lambdify((a, b, m, w), curves[1].expr, "numpy")
-    form = dsubdivision.gain_delay_form(sp.expand(d.formula("K").expr.det()), d.notation["f"])
-    lam, tt = sp.Dummy("lam"), sp.Dummy("tau")
-    speed = sp.lambdify((a, b, m, lam, tt), dsubdivision.crossing_speed(form).subs({LAMBDA: lam, tau: tt}), "numpy")
+    from derive import crossings, models
+    from derive.studies.drill import Numerics
+    num = Numerics(models.derivation("drill"))
+    gain, theta, speed = num.gain, num.theta, num.speed
     p = (PAPER["alpha"], PAPER["beta"], PAPER["mu"])
     t = time.perf_counter()
-    counts = dsubdivision.unstable_counts(lambda x: gain(*p, x), lambda x: theta(*p, x),
+    counts = crossings.unstable_counts(lambda x: gain(*p, x), lambda x: theta(*p, x),
                                           lambda x, y: float(np.real(speed(*p, 1j * x, y))), taus, fs,
                                           np.geomspace(1e-3, 1e3, 20001))
     return time.perf_counter() - t, counts

@@ -1,92 +1,17 @@
-"""The Python API behind the ``forcestab`` command line.
-
-``generate``/``check`` derive every registered model and write/compare ``generated/``.
-``evaluate``, ``stability`` and ``stable_intervals`` run on the generated evaluators
-and ``generated/manifest.json`` alone, so they need no symbolic work at run time.
+"""The Python API behind the ``forcestab`` command line, at run time: evaluate a
+generated function, decide stability, find stable intervals and critical gains. It
+reads ``generated/manifest.json`` and the generated evaluators only (numpy, and
+scipy or CasADi where a method or backend needs them); deriving and writing
+``generated/`` is the build layer's (:mod:`derive.build.generate`).
 """
 from __future__ import annotations
 
-import difflib
 import math
-import os
-import shutil
-import tempfile
-from pathlib import Path
 
 import numpy as np
 
-from . import criteria, delay, discrete, runtime, spectral
-from .model import check_value
-
-BACKENDS = ("python", "c", "casadi")
-
-
-def project_root() -> Path:
-    """The checkout holding ``templates/`` and ``generated/`` (FORCESTAB_ROOT overrides)."""
-    return Path(os.environ.get("FORCESTAB_ROOT", Path(__file__).resolve().parent.parent))
-
-
-def render(root: Path | None = None) -> dict[str, str]:
-    """Every file of ``generated/`` as derived now: relative path -> text."""
-    from . import outputs
-    return outputs.render_all(root or project_root())
-
-
-def _current(directory: Path) -> dict[str, str]:
-    """The files under ``directory`` (bytecode caches left by an import excepted)."""
-    if not directory.is_dir():
-        return {}
-    return {p.relative_to(directory).as_posix(): p.read_text(encoding="utf-8")
-            for p in sorted(directory.rglob("*")) if p.is_file() and "__pycache__" not in p.parts}
-
-
-def generate(root: Path | None = None) -> dict[str, list[str]]:
-    """Re-derive every model and rewrite ``generated/`` atomically: everything is
-    rendered in memory first, written to a sibling folder, and swapped in by rename.
-    Returns the relative paths ``added``, ``changed``, ``removed`` and ``unchanged``."""
-    root = root or project_root()
-    files = render(root)
-    target = root / "generated"
-    old = _current(target)
-    staging = Path(tempfile.mkdtemp(prefix=".generated-", dir=root))
-    try:
-        for rel, text in files.items():
-            path = staging / rel
-            path.parent.mkdir(parents=True, exist_ok=True)
-            path.write_text(text, encoding="utf-8", newline="\n")
-        backup = root / f"{staging.name}-old"
-        if target.exists():
-            target.rename(backup)
-        staging.rename(target)
-        shutil.rmtree(backup, ignore_errors=True)
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
-    runtime.clear()
-    return {"added": sorted(set(files) - set(old)),
-            "changed": sorted(p for p in files if p in old and old[p] != files[p]),
-            "removed": sorted(set(old) - set(files)),
-            "unchanged": sorted(p for p in files if old.get(p) == files[p])}
-
-
-def check(root: Path | None = None) -> str:
-    """Unified diff between ``generated/`` and a fresh derivation; empty if current.
-    Writes nothing."""
-    root = root or project_root()
-    return stale(render(root), root / "generated")
-
-
-def stale(files: dict[str, str], directory: Path) -> str:
-    """Unified diff from the files in ``directory`` to ``files``; empty if equal."""
-    old = _current(directory)
-    chunks = []
-    for rel in sorted(set(files) | set(old)):
-        a, b = old.get(rel), files.get(rel)
-        if a != b:
-            chunks.extend(difflib.unified_diff((a or "").splitlines(keepends=True), (b or "").splitlines(keepends=True),
-                                               f"generated/{rel}" if a is not None else "/dev/null",
-                                               f"generated/{rel} (derived)" if b is not None else "/dev/null"))
-    return "".join(chunks)
-
+from . import classify, decide, runtime, search
+from .domains import check_value
 
 def models() -> list[str]:
     return sorted(runtime.manifest()["models"])
@@ -138,8 +63,8 @@ def evaluate(model: str, function: str, backend: str = "python", sensitivities: 
     output with respect to every input are added as ``d<output>_d<input>`` (by AD).
     """
     spec = _function(model, function)
-    if backend not in BACKENDS:
-        raise ValueError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
+    if backend not in runtime.BACKENDS:
+        raise ValueError(f"unknown backend {backend!r}; known: {', '.join(runtime.BACKENDS)}")
     if backend not in spec["backends"]:
         raise ValueError(f"{function} has no {backend} backend; it has: {', '.join(spec['backends'])}")
     if sensitivities and backend != "casadi":
@@ -154,18 +79,7 @@ def evaluate(model: str, function: str, backend: str = "python", sensitivities: 
 def _method(model: str, method: str | None) -> dict:
     """A stability method of the model (``None``: the first one it declares), or
     ``padeMN`` (digits m <= n) realized numerically from its exact delay method."""
-    methods = _model(model)["stability"]
-    if method is None:
-        method = next(iter(methods))
-    if method in methods:
-        return {**methods[method], "name": method}
-    order = delay.pade_order(method)
-    exact = next((m for m in methods.values() if m["kind"] == "delay"), None)
-    if order and exact and order[0] <= order[1]:
-        return {**exact, "kind": "pade", "order": list(order), "name": method,
-                "description": f"Padé [{order[0]}/{order[1]}] of every delay of the exact delay system"}
-    extra = ", or padeMN (m <= n)" if exact else ""
-    raise ValueError(f"unknown method {method!r} for model {model}; known: {', '.join(methods)}{extra}")
+    return decide.resolve(model, _model(model)["stability"], method)
 
 
 def _method_spec(model: str, method: dict) -> dict:
@@ -180,36 +94,13 @@ def _method_spec(model: str, method: dict) -> dict:
 
 
 def _roots(model: str, method: dict, values: dict) -> tuple[np.ndarray, dict]:
+    """Roots (or multipliers) of ``method`` at ``values`` and the details of the
+    decision, ``stable`` among them."""
     spec = _function(model, method["function"])
-    kind = method["kind"]
-    if kind in ("delay", "pade"):
-        return _delay_roots(model, method, spec, values)
-    out = runtime.call(model, spec, "python", values, flatten=False)
-    if kind in ("hurwitz", "schur"):
-        coeffs = criteria.trimmed(np.ravel([out[o["name"]] for o in spec["outputs"]]))
-        test = criteria.lienard_chipart if kind == "hurwitz" else criteria.schur_cohn
-        stable, decided = test(coeffs)
-        return np.roots(coeffs), {"stable": stable, "coefficients": coeffs, "conditions": decided}
-    matrix = np.array(out[spec["outputs"][0]["name"]], dtype=float)
-    if not np.all(np.isfinite(matrix)):
-        raise ValueError(f"{spec['name']} is not finite at {values}")
-    roots = np.linalg.eigvals(matrix)
-    stable = np.abs(roots).max() < 1 if kind == "map" else roots.real.max() < 0
-    return roots, {"stable": bool(stable)}
-
-
-def _delay_roots(model: str, method: dict, spec: dict, values: dict) -> tuple[np.ndarray, dict]:
     names = {i["name"] for i in spec["inputs"]}
     out = runtime.call(model, spec, "python", {k: v for k, v in values.items() if k in names}, flatten=False)
-    mats = [np.array(out[o["name"]], dtype=float) for o in spec["outputs"]]
-    delayed = list(zip(mats[1:], (values[d] for d in method["delays"])))
-    if method["kind"] == "pade":
-        roots = np.linalg.eigvals(delay.pade_realization(mats[0], delayed, *method["order"]))
-        return roots, {"stable": bool(roots.real.max() < 0)}
-    found = spectral.rightmost(mats[0], delayed, right_of=0.0)
-    return found.roots, {"stable": found.abscissa < 0 and found.unstable() == 0, "converged": found.converged,
-                         "accuracy": found.accuracy, "nodes": found.nodes,
-                         **({"reason": found.reason} if found.reason else {})}
+    found = decide.decide(method, [out[o["name"]] for o in spec["outputs"]], values)
+    return found.roots, {"stable": bool(found.stable), **found.details}
 
 
 def stability(model: str, method: str | None = None, **params) -> dict:
@@ -230,13 +121,19 @@ def stability(model: str, method: str | None = None, **params) -> dict:
     method = m["name"]
     values = _inputs(model, _method_spec(model, m), params)
     roots, result = _roots(model, m, values)
-    discrete = m["kind"] in ("schur", "map")
+    discrete = decide.discrete(m)
     order = sorted(roots, key=(lambda z: (-abs(z), -z.imag)) if discrete else (lambda z: (-z.real, -z.imag)))
     measure = {"spectral_radius": float(np.abs(roots).max())} if discrete else \
         {"abscissa": float(max(r.real for r in roots))}
     return {"model": model, "method": method, "stable": bool(result.pop("stable")), **measure,
             "roots": [[float(z.real), float(z.imag)] for z in order],
             "excluded_roots_at_origin": m["excluded_roots"], **result}
+
+
+INTERVAL_POLICY = search.Policy(rtol=5e-10)
+"""Edges of stable intervals: bisected to 1e-9 relative width."""
+CRITICAL_POLICY = search.Policy(scan=200, rtol=1e-12, limit=1e12)
+"""Critical gains: doubling up to 1e12, a 200-point scan, bisection to 1e-12 relative."""
 
 
 def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str | None = None, samples: int = 2001,
@@ -260,19 +157,7 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str | 
             raise ValueError(f"{m['name']} at {gain} = {g!r}: roots did not converge ({result['reason']})")
         return result["stable"]
 
-    grid = np.linspace(lo, hi, samples)
-    verdicts = [stable(float(g)) for g in grid]
-    edges = []
-    for a, b, va, vb in zip(grid[:-1], grid[1:], verdicts[:-1], verdicts[1:]):
-        if va != vb:
-            a, b = float(a), float(b)
-            while b - a > 1e-9 * max(abs(a), abs(b), 1e-300) * 0.5:
-                mid = 0.5 * (a + b)
-                if stable(mid) == va:
-                    a = mid
-                else:
-                    b = mid
-            edges.append(0.5 * (a + b))
+    verdicts, edges = search.edges(stable, np.linspace(lo, hi, samples), INTERVAL_POLICY)
     intervals, start = [], lo if verdicts[0] else None
     for e in edges:
         if start is None:
@@ -310,17 +195,14 @@ def _gain_verdict(model: str, gain: str, method: str | None, params: dict):
     return m, start, roots, fixed
 
 
-CRITICAL_SCAN = 200
-CRITICAL_LIMIT = 1e12
-
-
 def critical_gain(model: str, gain: str, method: str | None = None, **params) -> dict:
     """Upper edge of the stable interval of ``gain`` that contains small positive gains.
 
     From gain 0 (or 1e-12 for a positive gain) the step doubles until the model is
     unstable (up to 1e12; beyond it the edge is +inf); the range up to that first
     unstable gain is then scanned at 200 points, so that an unstable gap wider than
-    1/200 of it is not jumped over, and the first change is bisected to 1e-12 relative.
+    1/200 of it is not jumped over, and the first change is bisected to 1e-12 relative
+    (:data:`CRITICAL_POLICY` of :mod:`derive.search`).
 
     Returns ``{gain: edge, "type", "critical_root", "method"}``: for a discrete method
     ``type`` is ``hopf`` (complex pair: secondary Hopf), ``flip`` (real −1) or ``fold``
@@ -335,43 +217,25 @@ def critical_gain(model: str, gain: str, method: str | None = None, **params) ->
     def stable(g: float) -> bool:
         return roots(g)[1]["stable"]
 
-    if not stable(start):
+    edge = search.first_edge(stable, start, 1.0, CRITICAL_POLICY)
+    if edge.start_unstable:
         raise ValueError(f"{model} is unstable at {gain} = {start:g}: no stable interval starts at small gains")
-    step, hi = 1.0, None
-    while start + step <= CRITICAL_LIMIT:
-        if not stable(start + step):
-            hi = start + step
-            break
-        step *= 2.0
     result = {"model": model, "method": m["name"]}
-    if hi is None:
+    if not edge.found:
         return {gain: math.inf, **result, "type": None}
-    grid = np.linspace(start, hi, CRITICAL_SCAN + 1)
-    lo = start
-    for g in grid[1:]:
-        if not stable(float(g)):
-            hi = float(g)
-            break
-        lo = float(g)
-    while hi - lo > 1e-12 * max(abs(hi), 1e-300):
-        mid = 0.5 * (lo + hi)
-        if stable(mid):
-            lo = mid
-        else:
-            hi = mid
-    values, _ = roots(hi)
-    if m["kind"] in ("schur", "map"):
-        critical = max(values, key=lambda z: (abs(z), z.imag))
-        phase = abs(math.atan2(critical.imag, critical.real))
-        kind = "fold" if phase < 1e-6 else "flip" if math.pi - phase < 1e-6 else "hopf"
+    values, _ = roots(edge.unstable)
+    if decide.discrete(m):
+        critical = classify.critical_multiplier(values)
         period = fixed[m["period"]] if m["period"] else 1.0
-        extra = {"f_vib_over_fs": discrete.vibration_frequencies(complex(critical), period),
+        kind = classify.multiplier_kind(critical)
+        extra = {"f_vib_over_fs": classify.vibration_frequencies(critical, period),
                  "multiplier_modulus": float(abs(critical))}
     else:
-        critical = max(values, key=lambda z: (z.real, z.imag))
-        kind = "hopf" if abs(critical.imag) > 1e-9 * max(1.0, abs(critical)) else "fold"
+        critical = classify.critical_root(values)
+        kind = classify.root_kind(critical)
         extra = {"frequency": float(abs(critical.imag)) / (2 * math.pi)}
-    return {gain: lo, **result, "type": kind, "critical_root": [float(critical.real), float(critical.imag)], **extra}
+    return {gain: edge.stable, **result, "type": kind, "critical_root": [float(critical.real), float(critical.imag)],
+            **extra}
 
 
 def describe(model: str) -> dict:

@@ -60,8 +60,11 @@ class _Parser(argparse.ArgumentParser):
 def _parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="forcestab", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    sub.add_parser("generate", help="derive every model and rewrite generated/")
-    sub.add_parser("check", help="exit 1 with a diff if generated/ is not current")
+    for name, text in (("generate", "derive every model and rewrite the generated folder atomically"),
+                       ("check", "exit 1 with a diff if the generated folder is not current; writes nothing")):
+        cmd = sub.add_parser(name, help=text)
+        cmd.add_argument("--out", metavar="DIR", default=None,
+                         help="the generated folder (default: the checkout's generated/; never site-packages)")
     md = sub.add_parser("models", help="list models, their functions and stability methods")
     md.add_argument("--json", action="store_true", help="the manifest entries of every model")
     ev = sub.add_parser("eval", help="evaluate a generated function")
@@ -92,6 +95,32 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _build(args) -> int:
+    """``generate`` and ``check``: the only commands that load the build layer."""
+    from .build import generate
+    out = generate.output_folder(args.out)
+    if args.command == "generate":
+        changes = generate.generate(out)
+        for kind in ("added", "changed", "removed"):
+            for path in changes[kind]:
+                print(f"{kind}: {out.name}/{path}")
+        print(f"{len(changes['unchanged'])} file(s) unchanged")
+        return 0
+    result = generate.check(out)
+    if result.toolchain:
+        print(f"forcestab: the installed generator toolchain differs from the one that wrote {out}: "
+              + "; ".join(result.toolchain) + " (install it with pip -c derive/build/toolchain.txt)", file=sys.stderr)
+    if not result.current:
+        if result.toolchain:
+            print("\n".join(f"stale: {out.name}/{rel}" for rel in result.files))
+        else:
+            sys.stdout.write(result.diff)
+        print(f"{out} is stale: run `forcestab generate`", file=sys.stderr)
+        return 1
+    print(f"{out.name}/ is current")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = _parser()
     args, rest = parser.parse_known_args(argv)
@@ -100,19 +129,8 @@ def main(argv: list[str] | None = None) -> int:
     if rest:
         args.params += rest
     try:
-        if args.command == "generate":
-            changes = api.generate()
-            for kind in ("added", "changed", "removed"):
-                for path in changes[kind]:
-                    print(f"{kind}: generated/{path}")
-            print(f"{len(changes['unchanged'])} file(s) unchanged")
-        elif args.command == "check":
-            diff = api.check()
-            if diff:
-                sys.stdout.write(diff)
-                print("generated/ is stale: run `forcestab generate`", file=sys.stderr)
-                return 1
-            print("generated/ is current")
+        if args.command in ("generate", "check"):
+            return _build(args)
         elif args.command == "models" and args.json:
             _show({name: api.describe(name) for name in api.models()}, True)
         elif args.command == "models":

@@ -27,3 +27,19 @@ def unstable_count(values: np.ndarray, degree: int, leading: complex = 1.0) -> n
     tail = np.angle(np.exp(1j * (limit - phase[..., -1])))
     change = phase[..., -1] + tail - phase[..., 0]
     return np.rint(degree / 2 - change / np.pi).astype(int)
+
+
+def unstable_counts_gain_delay(d, n, taus, gains, omegas, degree: int, leading: complex = 1.0,
+                               batch: int = 256) -> np.ndarray:
+    """Roots in the open right half-plane of D(λ) + g N(λ) e^{−λτ} at the points
+    (τ, g) (broadcast arrays), from ``d`` = D(iω) and ``n`` = N(iω) on the grid
+    ``omegas`` (see :func:`unstable_count` for what the grid must resolve); evaluated
+    ``batch`` points at a time."""
+    taus, gains = np.broadcast_arrays(np.asarray(taus, float), np.asarray(gains, float))
+    out = np.empty(taus.shape, dtype=int)
+    lam = 1j * np.asarray(omegas, dtype=float)
+    flat_t, flat_g, flat_o = taus.ravel(), gains.ravel(), out.reshape(-1)
+    for start in range(0, flat_t.size, batch):
+        tt, gg = flat_t[start:start + batch, None], flat_g[start:start + batch, None]
+        flat_o[start:start + batch] = unstable_count(d + gg * n * np.exp(-lam * tt), degree, leading)
+    return out

@@ -13,10 +13,11 @@ import tempfile
 import types
 from pathlib import Path
 
+from . import locations
+
 
 def _generated() -> Path:
-    from .api import project_root
-    return project_root() / "generated"
+    return locations.generated()
 
 
 @functools.lru_cache(maxsize=None)
@@ -127,14 +128,19 @@ def _casadi_call(model: str, spec: dict, values: dict) -> dict:
             for o in spec["outputs"]}
 
 
+def _python_call(model: str, spec: dict, values: dict) -> dict:
+    return getattr(_module("python", model), spec["name"])(**values)
+
+
+CALLERS = {"python": _python_call, "c": _c_call, "casadi": _casadi_call}
+"""How the run time calls a generated function of each backend (the backends the
+build layer renders, :data:`derive.build.codegen.backends.BACKENDS`)."""
+BACKENDS = tuple(CALLERS)
+
+
 def call(model: str, spec: dict, backend: str, values: dict, flatten: bool = True) -> dict:
     """Outputs of one generated function in one backend."""
-    if backend == "python":
-        out = getattr(_module("python", model), spec["name"])(**values)
-    elif backend == "c":
-        out = _c_call(model, spec, values)
-    else:
-        out = _casadi_call(model, spec, values)
+    out = CALLERS[backend](model, spec, values)
     return _flatten(spec, out) if flatten else out
 
 

@@ -13,6 +13,6 @@ def manifest():
 
 @pytest.fixture(scope="session")
 def rendered():
-    """generated/ as derived now (derived once per session)."""
-    from derive import api
-    return api.render(ROOT)
+    """generated/ as derived now (derived once per session, by the build layer's cache)."""
+    from derive.build import generate
+    return generate.render()

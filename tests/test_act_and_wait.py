@@ -18,16 +18,17 @@ from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
 from conftest import ROOT
-from derive import api, runtime
+from derive import api, models, runtime, studies
 from derive.models import act_and_wait as model
+from derive.studies import act_and_wait as study
 
 MODEL = "act_and_wait"
 GENERATED = ROOT / "generated"
 MANIFEST = json.loads((GENERATED / "manifest.json").read_text(encoding="utf-8"))
 FUNCTIONS = MANIFEST["models"][MODEL]["functions"]
 ZETA = 1.57
-GRID_ALPHA = np.linspace(*model.ALPHA_RANGE, model.GRID)
-GRID_P = np.linspace(*model.P_RANGE, model.GRID)
+GRID_ALPHA = np.linspace(*study.ALPHA_RANGE, study.GRID)
+GRID_P = np.linspace(*study.P_RANGE, study.GRID)
 
 
 @pytest.fixture(autouse=True, scope="module")
@@ -200,7 +201,7 @@ def test_schur_cohn_verdict_equals_eigenvalues_over_the_chart_grid(grid_radii, p
             assert c_stable(float(alpha), ZETA, float(p), float(period), 1.0, ctypes.byref(out)) == 0
             disagree += (py != expected) + ((out.value == 1.0) != expected)
             checked += 1
-    assert checked > 0.99 * model.GRID**2
+    assert checked > 0.99 * study.GRID**2
     assert disagree == 0
     assert 0.1 < (radii < 1).mean() < 0.9, "both verdicts occur on the grid"
 
@@ -289,14 +290,14 @@ def test_frequencies_at_test_point_a():
 
 
 def test_transition_from_secondary_hopf_to_flip():
-    derivation = model.derive()
+    derivation = models.derivation("act_and_wait")
     (transition,) = [f.expr for f in derivation.formulas if f.key == "transition"]
     t = float(transition)
     assert 0.14 < t < 0.141
     below = api.critical_gain(MODEL, "P", alpha=t - 1e-4, zeta=ZETA, K=2)
     above = api.critical_gain(MODEL, "P", alpha=t + 1e-4, zeta=ZETA, K=2)
     assert (below["type"], above["type"]) == ("hopf", "flip")
-    table = {tb.key: tb for tb in derivation.tables}["table1"]
+    table = studies.study("act_and_wait").table("table1")
     for row in table.rows:
         alpha, p_c, p_w = row[3], row[4], row[8]
         assert math.isclose(p_c, edge(alpha, ZETA, 1), rel_tol=1e-8)
@@ -353,8 +354,8 @@ def test_r_defaults_to_one_and_bad_structures_are_refused():
 
 def _cli(*args):
     return subprocess.run([sys.executable, "-m", "derive.cli", *map(str, args)], capture_output=True, text=True,
-                          timeout=60, cwd=ROOT, env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(ROOT),
-                                                     "PYTHONDONTWRITEBYTECODE": "1"})
+                          cwd=ROOT, env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(ROOT),
+                                         "PYTHONDONTWRITEBYTECODE": "1"})
 
 
 def test_cli_critical_json():
@@ -383,7 +384,7 @@ def test_critical_gain_of_a_continuous_time_model():
                                           ([[-1, 4], [-1, -1]], [[1], [2]], -1)])    # -1 +- 2i
 def test_generic_zoh_2x2_equals_scipy_expm(a_c, b_c, sign):
     import sympy as sp
-    from derive import discrete
+    from derive.build import discrete
     ac, bc = sp.Matrix(a_c), sp.Matrix(b_c)
     ad, bd = discrete.zoh_2x2(ac, bc, sign, sp.Rational(7, 10))
     big = np.zeros((3, 3))

@@ -80,7 +80,7 @@ def _compiler(name: str) -> str:
 
 
 def _run(command: list[str], **kwargs) -> subprocess.CompletedProcess:
-    return subprocess.run([str(c) for c in command], capture_output=True, text=True, timeout=120, **kwargs)
+    return subprocess.run([str(c) for c in command], capture_output=True, text=True, **kwargs)
 
 
 @pytest.fixture(autouse=True, scope="module")

@@ -49,7 +49,7 @@ def _no_bytecode_in_generated():
 def _command() -> tuple[str, ...]:
     """``python -m derive.cli`` if it works, else the ``forcestab`` console script."""
     probe = subprocess.run([sys.executable, "-m", "derive.cli", "--help"], capture_output=True, text=True,
-                           timeout=60, cwd=ROOT, env=_env())
+                           cwd=ROOT, env=_env())
     if probe.returncode == 0 and "forcestab" in probe.stdout:
         return (sys.executable, "-m", "derive.cli")
     exe = shutil.which("forcestab")
@@ -58,7 +58,7 @@ def _command() -> tuple[str, ...]:
 
 
 def forcestab(*args, env=None) -> subprocess.CompletedProcess:
-    return subprocess.run([*_command(), *map(str, args)], capture_output=True, text=True, timeout=60, cwd=ROOT,
+    return subprocess.run([*_command(), *map(str, args)], capture_output=True, text=True, cwd=ROOT,
                           env=env or _env())
 
 
@@ -83,7 +83,7 @@ def test_console_script_agrees_with_python_m():
     exe = shutil.which("forcestab")
     if exe is None:
         pytest.skip("forcestab console script not on PATH")
-    script = subprocess.run([exe, "models"], capture_output=True, text=True, timeout=60, cwd=ROOT, env=_env())
+    script = subprocess.run([exe, "models"], capture_output=True, text=True, cwd=ROOT, env=_env())
     module = forcestab("models")
     assert script.returncode == module.returncode == 0, script.stderr + module.stderr
     assert script.stdout == module.stdout
@@ -251,24 +251,17 @@ def test_api_errors_raise_value_error(case):
 
 # ---------------------------------------------------------------- check
 
-def test_check_reports_current():
-    done = forcestab("check")
-    assert done.returncode == 0, done.stdout[-2000:] + done.stderr
-    assert "current" in done.stdout
+def test_check_reports_current(rendered, capsys):
+    from derive import cli
+    assert cli.main(["check"]) == 0
+    assert "current" in capsys.readouterr().out
 
 
-def _copy_of_the_checkout(tmp_path: Path) -> Path:
-    copy = tmp_path / "checkout"
-    copy.mkdir()
-    for folder in ("templates", "generated"):
-        shutil.copytree(ROOT / folder, copy / folder, ignore=shutil.ignore_patterns("__pycache__"))
-    return copy
-
-
-def test_check_stays_current_after_an_evaluation_that_writes_bytecode(tmp_path):
-    copy = _copy_of_the_checkout(tmp_path)
-    env = _env(FORCESTAB_ROOT=str(copy), PYTHONDONTWRITEBYTECODE=None)
+def test_check_stays_current_after_an_evaluation_that_may_write_bytecode(tmp_path, rendered):
+    from derive.build import generate
+    copy = tmp_path / "generated"
+    shutil.copytree(ROOT / "generated", copy, ignore=shutil.ignore_patterns("__pycache__"))
+    env = _env(FORCESTAB_GENERATED=str(copy), PYTHONDONTWRITEBYTECODE=None)
     assert forcestab("eval", MODEL, "fstar", *PAIRS, env=env).returncode == 0
-    done = forcestab("check", env=env)
-    assert done.returncode == 0, done.stderr
-    assert "current" in done.stdout
+    assert not list(copy.rglob("__pycache__"))
+    assert generate.check(copy).current

@@ -163,8 +163,8 @@ def _first_unstable(params, tau, hi=200.0, scan=40):
 
 @pytest.fixture(scope="module")
 def fstar_table():
-    from derive import models
-    return next(t for t in models.derivation("drill").tables if t.key == "fstar_paper")
+    from derive import studies
+    return studies.study("drill").table("fstar_paper")
 
 
 @pytest.mark.parametrize("tau", [0.01, 0.1, pytest.param(3.0, marks=pytest.mark.slow)])
@@ -237,12 +237,12 @@ def test_exact_result_reports_its_accuracy():
 @pytest.mark.parametrize("order", [(1, 1), (2, 2)])
 @pytest.mark.parametrize("tau", [0.05, 0.5, 2.0])
 def test_numeric_pade_realization_has_the_roots_of_the_symbolic_pade_polynomial(order, tau):
-    from derive import delay
+    from derive import pade
     point = dict(alpha=0.7, beta=0.2, mu=0.5, f=3.0)
     coeffs = api.evaluate("drill", f"charpoly_pade{order[0]}{order[1]}", tau=tau, **point)
     expected = np.roots([coeffs[f"a{i}"] for i in range(len(coeffs))])
     a0, a1 = physics.delay_dimensionless(**point)
-    found = np.linalg.eigvals(delay.pade_realization(a0, [(a1, tau)], *order))
+    found = np.linalg.eigvals(pade.pade_realization(a0, [(a1, tau)], *order))
     np.testing.assert_allclose(np.sort_complex(found), np.sort_complex(expected), rtol=1e-7, atol=1e-9)
 
 
@@ -262,22 +262,16 @@ def test_unknown_or_improper_pade_order_is_refused():
 
 
 def test_chart_labels_from_crossing_directions_equal_root_counts():
-    import sympy as sp
-
-    from derive import dsubdivision, models
-    from derive.charpoly import LAMBDA
-    d = models.derivation("drill")
-    a, b, m, tau = (d.notation[n] for n in ("alpha", "beta", "mu", "tau"))
-    form = dsubdivision.gain_delay_form(sp.expand(d.formula("K").expr.det()), d.notation["f"])
-    lam, tt = sp.Dummy("lam"), sp.Dummy("tau")
-    speed = sp.lambdify((a, b, m, lam, tt), dsubdivision.crossing_speed(form).subs({LAMBDA: lam, tau: tt}), "numpy")
+    from derive import crossings, models
+    from derive.studies.drill import Numerics
+    speed = Numerics(models.derivation("drill")).speed
     params = dict(alpha=1.0, beta=0.1, mu=1.0)
 
     def curve(name):
         return np.vectorize(lambda w: api.evaluate("drill", "dsubdivision", omega=float(w), **params)[name])
 
     taus, fs = np.linspace(0.1, 3.0, 7), np.linspace(0.3, 12.0, 7)
-    counts = dsubdivision.unstable_counts(
+    counts = crossings.unstable_counts(
         curve("f"), curve("theta"), lambda w, t: float(np.real(speed(1.0, 0.1, 1.0, 1j * w, t))), taus, fs,
         np.geomspace(1e-2, 60, 3000))
     assert counts.max() >= 4
@@ -290,8 +284,8 @@ def test_chart_labels_from_crossing_directions_equal_root_counts():
 def test_symbolic_dsubdivision_of_the_delayed_oscillator_is_the_closed_form():
     import sympy as sp
 
-    from derive import dsubdivision
-    from derive.charpoly import LAMBDA
+    from derive.build import dsubdivision
+    from derive.build.charpoly import LAMBDA
     zeta, gain, tau = sp.symbols("zeta P tau", positive=True)
     form = dsubdivision.gain_delay_form(LAMBDA**2 + 2 * zeta * LAMBDA + 1 + gain * sp.exp(-LAMBDA * tau), gain)
     curves = dsubdivision.crossing_curves(form)
@@ -305,7 +299,7 @@ def test_symbolic_dsubdivision_of_the_delayed_oscillator_is_the_closed_form():
 
 
 def test_numeric_continuation_follows_the_closed_form_curve_of_the_drill():
-    from derive import dsubdivision
+    from derive import crossings
     params = dict(alpha=1.0, beta=0.1, mu=1.0)
 
     def q(lam, f, tau):
@@ -314,7 +308,7 @@ def test_numeric_continuation_follows_the_closed_form_curve_of_the_drill():
 
     omegas = np.linspace(0.8, 3.0, 45)
     closed = [api.evaluate("drill", "dsubdivision", omega=float(w), **params) for w in omegas]
-    gains, taus, residuals = dsubdivision.continue_curve(q, omegas, 1.1 * closed[0]["f"], 0.9 * closed[0]["tau0"])
+    gains, taus, residuals = crossings.continue_curve(q, omegas, 1.1 * closed[0]["f"], 0.9 * closed[0]["tau0"])
     np.testing.assert_allclose(gains, [c["f"] for c in closed], rtol=1e-9)
     np.testing.assert_allclose(taus, [c["tau0"] for c in closed], rtol=1e-9)
     assert np.max(residuals) < 1e-10

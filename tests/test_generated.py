@@ -1,5 +1,9 @@
-"""generated/ is a product: current, deterministic, and written atomically."""
+"""generated/ is a product: current, deterministic under any hash seed, written
+atomically, proven current by ``check``. Exactly one subprocess runs ``generate`` and
+one runs ``check`` (each re-derives every model, under a hash seed of its own); the
+other tests reuse the session's derivation."""
 import hashlib
+import os
 import shutil
 import subprocess
 import sys
@@ -7,7 +11,8 @@ import sys
 import pytest
 
 from conftest import ROOT
-from derive import api, errata
+from derive import cli
+from derive.build import generate, outputs, toolchain
 
 GENERATED = ROOT / "generated"
 
@@ -16,8 +21,22 @@ def digest(files):
     return hashlib.sha256("".join(f"{k}\0{v}\0" for k, v in sorted(files.items())).encode()).hexdigest()
 
 
+def snapshot(directory):
+    return {p.relative_to(directory).as_posix(): p.read_bytes() for p in sorted(directory.rglob("*")) if p.is_file()}
+
+
+def copy_of_generated(tmp_path):
+    copy = tmp_path / "generated"
+    shutil.copytree(GENERATED, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    return copy
+
+
+def _env(seed: str) -> dict:
+    return {**os.environ, "PYTHONHASHSEED": seed, "PYTHONDONTWRITEBYTECODE": "1"}
+
+
 def test_generated_is_current(rendered):
-    assert api.stale(rendered, GENERATED) == ""
+    assert generate.stale(rendered, GENERATED) == ""
 
 
 def test_one_character_edit_of_any_generated_file_is_detected(rendered, tmp_path):
@@ -28,78 +47,112 @@ def test_one_character_edit_of_any_generated_file_is_detected(rendered, tmp_path
         text = path.read_text(encoding="utf-8")
         middle = len(text) // 2
         path.write_text(text[:middle] + ("X" if text[middle] != "X" else "Y") + text[middle + 1:], encoding="utf-8")
-        diff = api.stale(rendered, copy)
+        diff = generate.stale(rendered, copy)
         assert f"generated/{rel}" in diff, rel
 
 
 def test_missing_and_extra_files_are_detected(rendered, tmp_path):
-    copy = tmp_path / "g"
-    shutil.copytree(GENERATED, copy)
+    copy = copy_of_generated(tmp_path)
     (copy / "c" / "drill.h").unlink()
     (copy / "stray.txt").write_text("x\n")
-    diff = api.stale(rendered, copy)
+    diff = generate.stale(rendered, copy)
     assert "generated/c/drill.h (derived)" in diff and "generated/stray.txt" in diff
 
 
-@pytest.mark.parametrize("seed", ["0", "4242"])
-def test_byte_identical_under_any_hash_seed(rendered, seed):
-    code = ("import hashlib; from derive import api; fs = api.render(); "
-            "print(hashlib.sha256(''.join(f'{k}\\0{v}\\0' for k, v in sorted(fs.items())).encode()).hexdigest())")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
-                         env={"PYTHONHASHSEED": seed, "PATH": "/usr/bin:/bin"}, cwd=ROOT)
-    assert out.stdout.strip() == digest(rendered)
+def test_generate_in_a_fresh_process_repairs_a_copy_and_is_byte_identical(tmp_path):
+    """`forcestab generate --out` under PYTHONHASHSEED=0 rewrites a damaged copy into
+    exactly the checked-in generated/ and says what it changed."""
+    copy = copy_of_generated(tmp_path)
+    (copy / "REPORT.md").write_text("stale\n")
+    (copy / "stray.txt").write_text("x\n")
+    done = subprocess.run([sys.executable, "-m", "derive.cli", "generate", "--out", str(copy)], capture_output=True,
+                          text=True, env=_env("0"), cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "changed: generated/REPORT.md" in done.stdout and "removed: generated/stray.txt" in done.stdout
+    assert snapshot(copy) == snapshot(GENERATED)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["generated"]
 
 
-def project_copy(tmp_path):
-    root = tmp_path / "project"
-    shutil.copytree(ROOT / "templates", root / "templates")
-    shutil.copytree(GENERATED, root / "generated")
-    return root
+def test_check_in_a_fresh_process_reports_current(tmp_path):
+    """`forcestab check` under PYTHONHASHSEED=4242 finds the checked-in generated/ current
+    (so the derivation does not depend on the hash seed) and writes nothing."""
+    before = snapshot(GENERATED)
+    done = subprocess.run([sys.executable, "-m", "derive.cli", "check"], capture_output=True, text=True,
+                          env=_env("4242"), cwd=tmp_path)
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr
+    assert "current" in done.stdout
+    assert snapshot(GENERATED) == before
 
 
-def snapshot(directory):
-    return {p.relative_to(directory).as_posix(): p.read_bytes() for p in sorted(directory.rglob("*")) if p.is_file()}
-
-
-def test_generate_twice_changes_nothing(tmp_path):
-    root = project_copy(tmp_path)
-    before = snapshot(root / "generated")
-    changes = api.generate(root)
-    assert changes["added"] == changes["changed"] == changes["removed"] == []
-    assert snapshot(root / "generated") == before
-    assert sorted(p.name for p in root.iterdir()) == ["generated", "templates"]
+def test_generate_twice_changes_nothing(tmp_path, rendered):
+    copy = copy_of_generated(tmp_path)
+    before = snapshot(copy)
+    for _ in range(2):
+        changes = generate.generate(copy)
+        assert changes["added"] == changes["changed"] == changes["removed"] == []
+    assert snapshot(copy) == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["generated"]
 
 
 def test_generate_failing_half_way_leaves_generated_untouched(tmp_path, monkeypatch):
-    root = project_copy(tmp_path)
-    (root / "generated" / "REPORT.md").write_text("stale\n")
-    before = snapshot(root / "generated")
+    copy = copy_of_generated(tmp_path)
+    (copy / "REPORT.md").write_text("stale\n")
+    before = snapshot(copy)
 
-    def boom(derivation):
+    def boom(folder, files):
         raise RuntimeError("failure half-way")
 
-    monkeypatch.setattr(errata, "errata", boom)
+    monkeypatch.setattr(generate, "_write", boom)
     with pytest.raises(RuntimeError, match="half-way"):
-        api.generate(root)
-    assert snapshot(root / "generated") == before
-    assert sorted(p.name for p in root.iterdir()) == ["generated", "templates"]
+        generate.generate(copy)
+    assert snapshot(copy) == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["generated"]
 
 
-def test_generate_reports_and_repairs_a_stale_file(tmp_path):
-    root = project_copy(tmp_path)
-    (root / "generated" / "REPORT.md").write_text("stale\n")
-    (root / "generated" / "stray.txt").write_text("x\n")
-    changes = api.generate(root)
-    assert changes["changed"] == ["REPORT.md"] and changes["removed"] == ["stray.txt"]
-    assert snapshot(root / "generated") == snapshot(GENERATED)
-
-
-def test_forcestab_check_exits_1_with_a_diff_after_an_edit(tmp_path):
-    root = project_copy(tmp_path)
-    header = root / "generated" / "c" / "drill.h"
+def test_check_exits_1_with_a_diff_after_an_edit(tmp_path, capsys):
+    copy = copy_of_generated(tmp_path)
+    header = copy / "c" / "drill.h"
     header.write_text(header.read_text(encoding="utf-8").replace("FORCESTAB_OK 0", "FORCESTAB_OK 1"), encoding="utf-8")
-    env = {"PATH": "/usr/bin:/bin", "FORCESTAB_ROOT": str(root)}
-    done = subprocess.run([sys.executable, "-m", "derive.cli", "check"], capture_output=True, text=True, env=env)
-    assert done.returncode == 1
-    assert "-#define FORCESTAB_OK 1" in done.stdout and "+#define FORCESTAB_OK 0" in done.stdout
+    assert cli.main(["check", "--out", str(copy)]) == 1
+    out = capsys.readouterr().out
+    assert "-#define FORCESTAB_OK 1" in out and "+#define FORCESTAB_OK 0" in out
     assert header.read_text(encoding="utf-8").count("FORCESTAB_OK 1") == 1
+
+
+def test_check_names_a_different_toolchain_instead_of_a_wall_of_diffs(tmp_path, capsys, monkeypatch):
+    copy = copy_of_generated(tmp_path)
+    recorded = toolchain.recorded(copy)
+    monkeypatch.setattr(toolchain, "installed", lambda: {**recorded, "sympy": "0.0.1"})
+    monkeypatch.setattr(generate, "render", lambda: {**generate.current(copy), "REPORT.md": "changed\n"})
+    assert cli.main(["check", "--out", str(copy)]) == 1
+    captured = capsys.readouterr()
+    assert "sympy 0.0.1 installed, 1.14.0 expected" in captured.err.replace(recorded["sympy"], "1.14.0")
+    assert captured.out.strip() == "stale: generated/REPORT.md"
+
+
+def test_toolchain_record_equals_the_pins():
+    """generated/ was written by exactly the pinned generator toolchain."""
+    assert toolchain.recorded(GENERATED) == toolchain.pinned()
+
+
+def test_a_failing_certificate_stops_generate_unless_it_is_expected(monkeypatch, tmp_path):
+    from dataclasses import replace
+
+    from derive import models
+    drill = models.derivation("drill")
+    broken = replace(drill.certificates[0], holds=False)
+    monkeypatch.setattr(drill, "certificates", [broken, *drill.certificates[1:]])
+    assert outputs.unproven(drill) == [f"drill {broken.equation}: {broken.claim} ({broken.evidence})"]
+    with pytest.raises(ValueError, match="certificate does not hold"):
+        outputs.render_all(ROOT / "templates")
+    expected = replace(broken, expected_failure="known to fail for the test")
+    monkeypatch.setattr(drill, "certificates", [expected, *drill.certificates[1:]])
+    assert outputs.unproven(drill) == []
+    report = outputs.render_all(ROOT / "templates")["REPORT.md"]
+    assert "no (expected: known to fail for the test)" in report
+
+
+def test_generate_refuses_the_python_installation():
+    import sysconfig
+    with pytest.raises(ValueError, match="refusing to write into the Python installation"):
+        generate.output_folder(sysconfig.get_paths()["purelib"] + "/derive/generated")

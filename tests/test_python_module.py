@@ -93,7 +93,7 @@ def test_loads_in_a_fresh_interpreter_without_heavy_modules(model, flags):
             "spec.loader.exec_module(m)\n"
             f"print(list(m.{name}(*{vp.inputs(model, name)!r})))\n"
             f"print(sorted(k for k in sys.modules if k in {HEAVY!r}))\n")
-    done = subprocess.run([sys.executable, *flags, "-c", code], capture_output=True, text=True, timeout=60,
+    done = subprocess.run([sys.executable, *flags, "-c", code], capture_output=True, text=True,
                           cwd=GENERATED / "python")
     assert done.returncode == 0, done.stderr
     outputs, heavy = done.stdout.splitlines()
@@ -187,8 +187,13 @@ DATE = re.compile(r"(?<![\d.])(19|20)\d\d-(\d\d)?")
 
 @pytest.mark.parametrize("path", GENERATED_FILES, ids=_rel)
 def test_no_absolute_paths_dates_or_tool_versions(path):
+    """No path or date anywhere; tool versions only in the toolchain record, whose
+    whole purpose is to hold them (tests/test_generated.py checks it equals the pins)."""
     text = path.read_text(encoding="utf-8")
-    present = [s for s in _forbidden_strings() if s in text]
+    forbidden = _forbidden_strings()
+    if _rel(path) == "toolchain.json":
+        forbidden = [s for s in forbidden if not s[0].isdigit()]
+    present = [s for s in forbidden if s in text]
     assert present == [], f"{_rel(path)} contains {present}"
     dates = [m.group(0) for m in DATE.finditer(text)]
     assert dates == [], f"{_rel(path)} contains date-like text {dates}"

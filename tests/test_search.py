@@ -12,8 +12,8 @@ import pytest
 import sympy as sp
 
 from conftest import ROOT
-from derive import codegen
-from derive.model import Derivation, Function, ModelSpec, Output, Parameter, Search
+from derive.build import codegen
+from derive.build.model import Derivation, Function, ModelSpec, Output, Parameter, Search
 
 SPEC = ModelSpec("toy", "none.txt", "toy", (Parameter("g", "gain", domain="real"), Parameter("c", "edge")))
 G, C = SPEC.symbols("g", "c")

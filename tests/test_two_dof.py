@@ -11,8 +11,11 @@ import pytest
 from scipy.optimize import fsolve
 
 import two_dof_physics as tp
-from derive import api, errata
-from derive.models import two_dof_delay, two_dof_sampled
+from derive import api, models, studies
+from derive.build import errata
+from derive.models import two_dof_sampled
+from derive.studies import two_dof_delay as delay_study
+from derive.studies import two_dof_sampled as sampled_study
 
 BACKENDS = ("python", "c", "casadi")
 RNG_SEED = 20261214
@@ -139,10 +142,10 @@ def test_no_delay_is_marginal_for_positive_gain():
 def test_chart_labels_match_the_collocated_roots():
     """The labels of Fig. 2 (argument principle between the exact boundaries) against
     the rightmost root of an independent collocation, at seeded random points."""
-    chart = two_dof_delay.derive().figures[0].draw.__self__
+    chart = delay_study.Chart(models.derivation("two_dof_delay"))
     rng = np.random.default_rng(RNG_SEED)
-    taus = rng.uniform(0.001, two_dof_delay.TAU_MAX, 20)
-    gains = rng.uniform(*two_dof_delay.P_RANGE, 20)
+    taus = rng.uniform(0.001, delay_study.TAU_MAX, 20)
+    gains = rng.uniform(*delay_study.P_RANGE, 20)
     counts = chart.unstable(taus, gains)
     checked = 0
     for tau, p, count in zip(taus, gains, counts):
@@ -183,7 +186,7 @@ def test_band_rule_over_many_bands():
 
 
 def test_band_table_of_the_report_agrees_with_the_rule():
-    table = two_dof_delay.derive().tables[0]
+    table = studies.study("two_dof_delay").table("bands")
     assert all(row[-1] for row in table.rows) and len(table.rows) > 40
 
 
@@ -193,7 +196,7 @@ DDE_POINTS = [(0.003, 0.5, True), (0.003, 1.3, False), (0.008, 0.5, False), (0.0
 
 
 def test_dde_simulation_grows_where_the_chart_says_unstable():
-    chart = two_dof_delay.derive().figures[0].draw.__self__
+    chart = delay_study.Chart(models.derivation("two_dof_delay"))
     taus, gains, expected = (np.array(v) for v in zip(*DDE_POINTS))
     assert list(chart.unstable(taus, gains) == 0) == list(expected)
     norms = tp.simulate_dde(taus, gains, duration=3.0, step=1e-4, **tp.PAPER)
@@ -240,7 +243,7 @@ def test_map_equals_the_zoh_discretization_in_modal_coordinates():
 def test_printed_map_gives_wrong_multipliers():
     """The printed (26) (rows 1–2 with (P − 1) on the diagonal of R, row 5 read without
     its spurious zero) does not have the multipliers of the ZOH discretization."""
-    d = two_dof_sampled.derive()
+    d = models.derivation("two_dof_sampled")
     printed = [errata.parse(p.text, d.notation) for p in two_dof_sampled.PRINTED if p.key.startswith("A_row")]
     printed[4] = printed[4][:4] + printed[4][5:]
     modal = api.evaluate("two_dof_sampled", "modal_parameters")
@@ -310,10 +313,10 @@ def test_stability_methods_and_intervals_of_the_sampled_case():
 
 
 def test_sampled_chart_labels_equal_the_spectral_radius():
-    chart = two_dof_sampled.derive().figures[0].draw.__self__
+    chart = sampled_study.Chart(models.derivation("two_dof_sampled"))
     rng = np.random.default_rng(RNG_SEED)
-    taus = rng.uniform(1e-4, two_dof_sampled.TAU_MAX, 150)
-    gains = rng.uniform(*two_dof_sampled.P_RANGE, 150)
+    taus = rng.uniform(1e-4, sampled_study.TAU_MAX, 150)
+    gains = rng.uniform(*sampled_study.P_RANGE, 150)
     labels = chart.stable(taus, gains)
     for tau, p, label in zip(taus, gains, labels):
         rho = np.abs(np.linalg.eigvals(tp.zoh_map(tau, p, **tp.PAPER))).max()
@@ -341,7 +344,7 @@ SPECTRAL_POINTS = [(0.003, 0.5), (0.003, 1.3), (0.008, 0.5), (0.03, -0.2), (0.08
 
 
 def test_chart_labels_match_the_exact_delay_engine():
-    chart = two_dof_delay.derive().figures[0].draw.__self__
+    chart = delay_study.Chart(models.derivation("two_dof_delay"))
     taus, gains = (np.array(v) for v in zip(*SPECTRAL_POINTS))
     counts = chart.unstable(taus, gains)
     for (tau, p), count in zip(SPECTRAL_POINTS, counts):

@@ -10,8 +10,8 @@ from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
 import physics
-from derive import api, criteria, errata
-from derive import models
+from derive import api, models, polynomials
+from derive.build import errata
 from derive.models import drill
 
 BACKENDS = ("python", "c", "casadi")
@@ -250,5 +250,5 @@ def test_lienard_chipart_agrees_with_polynomial_roots(coeffs):
     roots = np.roots(coeffs)
     if np.min(np.abs(roots.real)) < 1e-6 or np.max(np.abs(roots)) > 1e4:
         return
-    stable, _ = criteria.lienard_chipart(coeffs)
+    stable, _ = polynomials.lienard_chipart(coeffs)
     assert stable == bool(np.all(roots.real < 0))

@@ -22,8 +22,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .. import mechanics
-from ..model import Certificate, Formula, Function, Output, Parameter, Printed, parameter_symbol
+from ..build import mechanics
+from ..build.model import Certificate, Formula, Function, Output, Parameter, Printed, parameter_symbol
 
 PAPER = "toth-stepan-actuator-dynamics-force-control.txt"
 

@@ -19,14 +19,16 @@ about log10(1/α) digits for small α (cancellation in ∫ e^{Â s} ds).
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import sympy as sp
 from scipy.optimize import brentq
 
-from .. import criteria, discrete
-from ..figures import Figure
-from ..model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter,
-                     Printed, Search, StabilityMethod, Table, parameter_symbol)
+from .. import classify, search
+from ..build import criteria, discrete
+from ..build.model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter,
+                           Printed, Search, StabilityMethod, parameter_symbol)
 
 ACCURACY = " Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700."
 
@@ -58,12 +60,6 @@ ALPHA_PRINTED = ("0.02474", "0.04948", "0.07422", "0.09896", "0.1237", "0.1484",
 MEASURED = {"continuous": ("13", "13.5"), "act_and_wait": ("27", "27.5")}  # stable, unstable at test a
 FREQ_PRINTED = {"continuous": ("8.4", "91.6", "108.4", "191.6"),
                 "act_and_wait": ("8.5", "41.5", "58.5", "91.5", "108.5", "141.5")}
-
-# Fig. 2: the (alpha, P) chart, 200 x 200 grid; the finer boundary curves use FINE alpha values.
-ALPHA_RANGE = (0.25 / 200, 0.25)
-P_RANGE = (-5.0, 45.0)
-GRID = 200
-FINE = 500
 CONTROLLERS = (("continuous", 1), ("act_and_wait", 2))
 DAMPING_CASES = (("under", sp.Rational(1, 2)), ("critical", sp.Integer(1)), ("over", ZETA))
 
@@ -147,39 +143,6 @@ def _jury_verdict(coeffs):
     return sp.Piecewise((1, sp.And(*[c > 0 for c in conditions])), (0, True)), conditions
 
 
-def _edges(verdict, alphas, lower=0.0, step=1.0, expansions=40, iterations=60):
-    """Upper edge of the stable gain interval from ``lower`` for every alpha (vectorized
-    doubling then bisection on a verdict ``verdict(alpha, P) -> bool array``)."""
-    lo = np.full_like(alphas, lower)
-    hi = np.full_like(alphas, np.inf)
-    steps = np.full_like(alphas, step)
-    for _ in range(expansions):
-        open_ = ~np.isfinite(hi)
-        trial = lower + steps
-        ok = verdict(alphas, trial)
-        lo = np.where(open_ & ok, trial, lo)
-        hi = np.where(open_ & ~ok, trial, hi)
-        steps = np.where(open_ & ok, 2 * steps, steps)
-    for _ in range(iterations):
-        mid = np.where(np.isfinite(hi), 0.5 * (lo + hi), lo)
-        ok = verdict(alphas, mid)
-        lo = np.where(ok, mid, lo)
-        hi = np.where(ok, hi, mid)
-    return lo, hi
-
-
-def _critical(matrix, alphas, edges, period):
-    """Critical multiplier (largest modulus just past the edge), its type and the base
-    frequency phi/(2 pi T) of (26) for every alpha."""
-    mats = matrix(alphas, edges)
-    roots = np.linalg.eigvals(mats)
-    pick = np.abs(roots).argmax(axis=-1)
-    mu = np.take_along_axis(roots, pick[..., None], axis=-1)[..., 0]
-    phase = np.abs(np.angle(mu))
-    kind = np.where(phase < 1e-6, "fold", np.where(np.pi - phase < 1e-6, "flip", "hopf"))
-    return mu, kind, phase / (2 * np.pi * period)
-
-
 def derive() -> Derivation:
     """Derive the continuous and the act-and-wait digital force control from (14) and (22)."""
     alpha, zeta, P, K, R = MODEL.symbols("alpha", "zeta", "P", "K", "R")
@@ -250,16 +213,13 @@ def derive() -> Derivation:
     continuous_ok = discrete.one_step_product(1, 1) == discrete.augmented_blocks(1)
     closed_ok = _check_closed_forms(a_hat, b_hat, a_d, b_d, m_closed, m_mat, alpha, zeta, P, K, R)
 
-    # Numbers: experiment, Table I, charts.
-    numeric = _numerics(alpha, zeta, P, K, R, (cubic_verdict, quad_verdict), (psi_sym, m_sym), entries, m_entries,
-                        boundary_gain)
+    # Numbers compared with print: the experiment, Table I at test a, the transition.
     experiment = {MODEL.parameter(n).symbol: v for n, v in EXPERIMENT.items()}
     omega_n = sp.sqrt(experiment[MODEL.parameter("k").symbol] / experiment[MODEL.parameter("mb").symbol])
     zeta_exp = dimensionless[zeta].subs(experiment)
     dt = MODEL.parameter("dt").symbol
     alpha_of = {t: dimensionless[alpha].subs(experiment).subs(dt, sp.Rational(ms, 1000))
                 for t, ms in zip(TESTS, DT_MS)}
-    _table_rows(numeric, np.array([float(a) for a in alpha_of.values()]))
 
     formulas = [
         Formula("eq17", "(17)", "Variational system (14) scaled to the sampling time: x'' + ... = 0", eq17),
@@ -288,13 +248,6 @@ def derive() -> Derivation:
         Formula("zeta_exp", "IV", "zeta = b/(2 m_b omega_n)", zeta_exp),
         Formula("f_n", "IV", "f_n = omega_n/(2 pi) in Hz", omega_n / (2 * sp.pi)),
         *(Formula(f"alpha_{t}", "Table I", f"alpha = f_n dt, test {t}", a) for t, a in alpha_of.items()),
-        Formula("transition", "III.C", "alpha where the act-and-wait (K = 2) boundary turns from secondary Hopf "
-                "to flip (zeta = 1.57)", sp.Float(numeric["transition"], 15)),
-        *(Formula(f"P_{c}_a", "Table I", f"predicted critical gain of the {c.replace('_', '-')} controller, test a",
-                  sp.Float(numeric["table"][c][0]["P"], 15)) for c, _ in CONTROLLERS),
-        *(Formula(f"f_{c}_{i}", "(26)", f"{c.replace('_', '-')} controller, test a: frequency {i + 1} in Hz",
-                  sp.Float(100 * f, 15))
-          for c, _ in CONTROLLERS for i, f in enumerate(numeric["frequencies_a"][c][:len(FREQ_PRINTED[c])])),
     ]
 
     domain_k = {"K": "positive_integer", "R": "positive_integer"}
@@ -347,6 +300,7 @@ def derive() -> Derivation:
                  "(12)", "Maximum steady-state force error relative to the Coulomb friction.",
                  domains={"P": "nonnegative"}),
     ]
+    formulas += _predictions(controllers({fn.name: fn for fn in functions}), float(alpha_of["a"]))
     searches = [Search("max_stable_P", "stable", "P", 0.0, 1.0, "(4), (9), (12)",
                        "Maximum stable proportional gain: upper edge of the stable interval of P from 0, by "
                        "bracketing and bisection on the Schur–Cohn verdict." + ACCURACY)]
@@ -382,10 +336,8 @@ def derive() -> Derivation:
         notation[f"Ahat_{case}"] = a_hat.subs(zeta, value)
         formulas.append(Formula(f"B19_{case}", "(19)", f"B = integral of e^(Ahat s) ds Bhat, {case}",
                                 b_d.subs(zeta, value)))
-    tables = _tables(numeric, alpha_of)
-    figures = _figures(numeric)
-    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation, tables, figures,
-                      searches)
+    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation,
+                      searches=searches)
 
 
 def _check_closed_forms(a_hat, b_hat, a_d, b_d, m_closed, m_mat, alpha, zeta, P, K, R):
@@ -407,24 +359,47 @@ def _check_closed_forms(a_hat, b_hat, a_d, b_d, m_closed, m_mat, alpha, zeta, P,
     return worst < 1e-15, f"largest difference {worst:.1e} (zeta = 1/2, 1, 1.57; (K, R) = (2,1), (3,1), (4,2), (5,3))"
 
 
-def _stack(f, *args):
-    """A lambdified matrix function evaluated on arrays, as a stack (..., n, n)."""
-    rows = f(*args)
-    shape = np.broadcast(*args).shape
-    return np.moveaxis(np.array([[np.broadcast_to(np.asarray(e, dtype=float), shape) for e in row]
-                                 for row in rows]), (0, 1), (-2, -1))
 
 
-def _numerics(alpha, zeta, P, K, R, verdict_exprs, matrix_exprs, entries, m_entries, boundary_gain):
-    """Charts, Table I and the transition at zeta = 1.57 from the derived expressions:
-    entry closed forms first, then the verdicts and maps in terms of the entries."""
+@dataclass(frozen=True)
+class Controllers:
+    """Numeric forms of the generated functions at zeta = 1.57, R = 1, for the numbers
+    compared with print and for the study: per controller (:data:`CONTROLLERS`) the
+    verdict ``(alpha, P) -> bool`` and the map ``(alpha, P) -> stack of matrices``
+    (broadcast arrays), and the act-and-wait (K = 2) boundary gains ``alpha -> P``."""
+
+    verdicts: dict
+    maps: dict
+    gains: dict
+
+    def edge(self, name: str, alphas, step: float = 1.0):
+        """Last stable and first unstable P from P = 0 in the direction of ``step``."""
+        alphas = np.asarray(alphas, dtype=float)
+        return search.first_edge_vectorized(lambda p: self.verdicts[name](alphas, p), 0.0, step, alphas.shape)
+
+    def critical(self, name: str, alphas, gains):
+        """The critical multiplier (largest modulus) at the gains, and its kind."""
+        roots = np.linalg.eigvals(self.maps[name](alphas, gains))
+        pick = np.abs(roots).argmax(axis=-1)
+        mu = np.take_along_axis(roots, pick[..., None], axis=-1)[..., 0]
+        return mu, classify.multiplier_kind(mu)
+
+
+def controllers(functions: dict) -> Controllers:
+    """:class:`Controllers` from the declared functions: the entries (the functions'
+    definitions) as closed forms in alpha, then the verdict of ``stable`` and the maps
+    ``continuous_map`` / ``act_and_wait_map`` in terms of the entries."""
+    alpha, zeta, P, K, R = MODEL.symbols("alpha", "zeta", "P", "K", "R")
     at = {zeta: ZETA}
-    verdicts, matrices = {}, {}
-    for (name, kk), verdict, matrix, defs in zip(CONTROLLERS, verdict_exprs, matrix_exprs, (entries, m_entries)):
+    verdict = functions["stable"].outputs[0].expr
+    verdicts, maps = {}, {}
+    for (name, kk), source in zip(CONTROLLERS, ("continuous_map", "act_and_wait_map")):
+        fn = functions[source]
+        defs = dict(fn.definitions)
         symbols = tuple(defs)
         values = sp.lambdify(alpha, [e.subs({**at, K: kk, R: 1}) for e in defs.values()], "numpy")
-        test = sp.lambdify(symbols + (P,), verdict, "numpy")
-        mat = sp.lambdify(symbols + (P,), matrix.tolist(), "numpy")
+        test = sp.lambdify(symbols + (P,), verdict.subs({K: kk, R: 1}), "numpy")
+        mat = sp.lambdify(symbols + (P,), fn.outputs[0].expr.tolist(), "numpy")
 
         def shaped(a, p, values=values, test=test):
             a, p = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(p, dtype=float))
@@ -433,124 +408,48 @@ def _numerics(alpha, zeta, P, K, R, verdict_exprs, matrix_exprs, entries, m_entr
         def stacked(a, p, values=values, mat=mat):
             a, p = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(p, dtype=float))
             return _stack(mat, *[np.broadcast_to(v, a.shape) for v in values(a)], p)
-        verdicts[name], matrices[name] = shaped, stacked
-    grid_a = np.linspace(*ALPHA_RANGE, GRID)
-    grid_p = np.linspace(*P_RANGE, GRID)
-    aa, pp = np.meshgrid(grid_a, grid_p)
-    fine = np.linspace(ALPHA_RANGE[0], ALPHA_RANGE[1], FINE)
-    result = {"grid": (grid_a, grid_p), "grid_stable": {}, "fine": fine, "upper": {}, "lower": {}, "kind": {},
-              "base": {}, "table": {}, "frequencies_a": {}}
-    alphas_table = np.array([0.0] * len(TESTS))
+        verdicts[name], maps[name] = shaped, stacked
+    boundary = functions["boundary_gains"]
+    defs_m = dict(boundary.definitions)
+    gains = {o.name[2:]: sp.lambdify(alpha, o.expr.subs(defs_m).subs({**at, K: 2, R: 1}), "numpy")
+             for o in boundary.outputs if o.name != "P_crit"}
+    return Controllers(verdicts, maps, gains)
+
+
+def _stack(f, *args):
+    """A lambdified matrix function evaluated on arrays, as a stack (..., n, n)."""
+    rows = f(*args)
+    shape = np.broadcast(*args).shape
+    return np.moveaxis(np.array([[np.broadcast_to(np.asarray(e, dtype=float), shape) for e in row]
+                                 for row in rows]), (0, 1), (-2, -1))
+
+
+def transition(ctrl: Controllers) -> float:
+    """alpha where the act-and-wait (K = 2) boundary turns from secondary Hopf to flip."""
+    return brentq(lambda a: ctrl.gains["hopf"](a) - ctrl.gains["flip"](a), 0.1, 0.2, xtol=1e-15, rtol=1e-15)
+
+
+def predictions(ctrl: Controllers, alphas) -> dict:
+    """Per controller: the critical gain, the kind of the critical multiplier and the
+    vibration frequencies (26) at each alpha."""
+    table = {}
     for name, kk in CONTROLLERS:
-        result["grid_stable"][name] = verdicts[name](aa, pp)
-        upper, upper_unstable = _edges(verdicts[name], fine)
-        result["upper"][name] = upper
-        result["lower"][name] = _edges(verdicts[name], fine, step=-1.0)[0]
-        _, kind, base = _critical(matrices[name], fine, upper_unstable, kk)
-        result["kind"][name], result["base"][name] = kind, base
-    result["alphas_table"] = alphas_table
-    gains = {n: sp.lambdify(alpha, g.subs({**at, K: 2, R: 1}), "numpy") for n, g in boundary_gain.items()}
-    result["transition"] = brentq(lambda a: gains["hopf"](a) - gains["flip"](a), 0.1, 0.2, xtol=1e-15, rtol=1e-15)
-    result["boundary_gains"] = gains
-    result["verdicts"], result["matrices"] = verdicts, matrices
-    return result
+        lo, hi = ctrl.edge(name, alphas)
+        mu, kind = ctrl.critical(name, np.asarray(alphas, dtype=float), hi)
+        table[name] = [{"P": float(p), "type": str(t), "frequencies": classify.vibration_frequencies(complex(m), kk)}
+                       for p, t, m in zip(lo, np.atleast_1d(kind), mu)]
+    return table
 
 
-def _table_rows(numeric, alphas):
-    """Predicted critical gains, types and frequencies at the test points."""
-    for name, kk in CONTROLLERS:
-        lo, hi = _edges(numeric["verdicts"][name], alphas)
-        mu, kind, _ = _critical(numeric["matrices"][name], alphas, hi, kk)
-        numeric["table"][name] = [{"P": float(p), "type": str(t), "frequencies":
-                                   discrete.vibration_frequencies(complex(m), kk)} for p, t, m in zip(lo, kind, mu)]
-        numeric["frequencies_a"][name] = numeric["table"][name][0]["frequencies"]
-
-
-def _tables(numeric, alpha_of):
-    rows = []
-    for i, (t, ms) in enumerate(zip(TESTS, DT_MS)):
-        c, w = numeric["table"]["continuous"][i], numeric["table"]["act_and_wait"][i]
-        measured_c = "/".join(MEASURED["continuous"]) if i == 0 else None
-        measured_w = "/".join(MEASURED["act_and_wait"]) if i == 0 else None
-        rows.append((t, ms, 1000 / ms, float(alpha_of[t]), c["P"], c["type"], c["frequencies"][0], measured_c,
-                     w["P"], w["type"], w["frequencies"][0], measured_w, w["P"] / c["P"],
-                     1 / (1 + c["P"]), 1 / (1 + w["P"])))
-    table1 = Table("table1", "Table I: predicted critical gains at the test points (zeta = 1.57, R = 1)",
-                   ("test", "dt [ms]", "f_s [Hz]", "alpha", "P_crit continuous", "type", "lowest f_vib/f_s",
-                    "measured stable/unstable", "P_crit act-and-wait (K = 2)", "type", "lowest f_vib/f_s",
-                    "measured stable/unstable", "ratio", "F_e/C continuous", "F_e/C act-and-wait"),
-                   tuple(rows),
-                   "alpha = f_n dt with f_n from k and m_b of section IV; P_crit is the largest stable gain "
-                   "(`forcestab critical act_and_wait P alpha=... zeta=1.57 K=1|2`); hopf = secondary Hopf "
-                   "(complex pair), flip = multiplier -1. Measured values of section IV at test a only.")
-    freq_rows = []
-    for name, _ in CONTROLLERS:
-        derived = numeric["frequencies_a"][name]
-        printed = FREQ_PRINTED[name]
-        for i, f in enumerate(derived):
-            freq_rows.append((name.replace("_", "-"), 100 * f, printed[i] if i < len(printed) else None))
-    table2 = Table("frequencies_a", "Vibration frequencies at the stability boundary, test a (f_s = 100 Hz)",
-                   ("controller", "derived [Hz]", "printed [Hz]"), tuple(freq_rows),
-                   "derived by (26) as derived, phi/(2 pi T) + h/T, below 2 f_s; T = 1 continuous, T = K = 2 "
-                   "act-and-wait.")
-    table3 = Table("transition", "Act-and-wait (K = 2): boundary types (zeta = 1.57)",
-                   ("quantity", "value"),
-                   (("alpha where secondary Hopf turns to flip", numeric["transition"]),
-                    ("critical P at the transition", float(numeric["boundary_gains"]["hopf"](numeric["transition"]))),
-                    ("printed transition alpha", "0.14")))
-    return [table1, table2, table3]
-
-
-def _figures(numeric):
-    fine = numeric["fine"]
-    style = {"continuous": {"color": "0.6", "lw": 2.5, "label": "continuous (K = 1)"},
-             "act_and_wait": {"color": "k", "lw": 1.0, "label": "act-and-wait (K = 2)"}}
-
-    def chart(fig):
-        top, mid, bottom = fig.subplots(3, 1, sharex=True, gridspec_kw={"height_ratios": [1, 1.4, 1]})
-        for name, kk in CONTROLLERS:
-            base = numeric["base"][name]
-            for h in range(0, 2 * kk + 1):
-                for sign in (1, -1):
-                    f = sign * base + h / kk
-                    top.plot(fine, np.where((f >= 0) & (f <= 1), f, np.nan), **{**style[name], "label": None})
-            mid.plot(fine, numeric["upper"][name], **style[name])
-            mid.plot(fine, numeric["lower"][name], **{**style[name], "label": None})
-            bottom.plot(fine, 1 / (1 + numeric["upper"][name]), **style[name])
-        mid.axvline(numeric["transition"], color="k", ls=":", lw=0.8)
-        for name, marker in (("continuous", "x"), ("act_and_wait", "+")):
-            for v in MEASURED[name]:
-                mid.plot([0.02474], [float(v)], marker, color="C3", ms=5)
-        top.set_ylabel("f_vib / f_s")
-        top.set_ylim(0, 1)
-        mid.set_ylabel("P")
-        mid.set_ylim(*P_RANGE)
-        mid.legend(loc="upper right", fontsize=7)
-        bottom.set_ylabel("F_e^max / C")
-        bottom.set_xlabel("alpha = f_n / f_s")
-        bottom.set_xlim(0, ALPHA_RANGE[1])
-        fig.tight_layout()
-
-    def grid(fig):
-        axes = fig.subplots(1, 2, sharey=True)
-        grid_a, grid_p = numeric["grid"]
-        for ax, (name, kk) in zip(axes, CONTROLLERS):
-            ax.contourf(grid_a, grid_p, numeric["grid_stable"][name].astype(float), levels=[0.5, 1.5],
-                        colors=["0.85"])
-            ax.plot(fine, numeric["upper"][name], "k", lw=0.8)
-            ax.plot(fine, numeric["lower"][name], "k", lw=0.8)
-            ax.set_title(style[name]["label"], fontsize=9)
-            ax.set_xlabel("alpha")
-            ax.set_xlim(0, ALPHA_RANGE[1])
-            ax.set_ylim(*P_RANGE)
-        axes[0].set_ylabel("P")
-        fig.tight_layout()
-
-    return [Figure("chart", "Fig. 2 derived: vibration frequencies, stability boundaries, force error",
-                   f"zeta = 1.57, R = 1; boundaries on {FINE} alpha values (bisection on the Schur–Cohn verdict), "
-                   "frequencies by (26) as derived; dotted: the alpha where the act-and-wait boundary turns from "
-                   "secondary Hopf to flip; red marks: gains measured stable/unstable at test a.", chart,
-                   size=(6.4, 7.0)),
-            Figure("grid", "Stability charts on the 200 x 200 grid of Fig. 2",
-                   "Shaded: stable by the Schur–Cohn verdict at every point of the 200 x 200 (alpha, P) grid; "
-                   f"lines: the boundaries on {FINE} alpha values.", grid, size=(6.4, 3.4))]
+def _predictions(ctrl: Controllers, alpha_a: float) -> list[Formula]:
+    """The formulas compared with the printed transition, critical gains and frequencies of test a."""
+    at_a = predictions(ctrl, [alpha_a])
+    return [
+        Formula("transition", "III.C", "alpha where the act-and-wait (K = 2) boundary turns from secondary Hopf "
+                "to flip (zeta = 1.57)", sp.Float(transition(ctrl), 15)),
+        *(Formula(f"P_{c}_a", "Table I", f"predicted critical gain of the {c.replace('_', '-')} controller, test a",
+                  sp.Float(at_a[c][0]["P"], 15)) for c, _ in CONTROLLERS),
+        *(Formula(f"f_{c}_{i}", "(26)", f"{c.replace('_', '-')} controller, test a: frequency {i + 1} in Hz",
+                  sp.Float(100 * f, 15))
+          for c, _ in CONTROLLERS for i, f in enumerate(at_a[c][0]["frequencies"][:len(FREQ_PRINTED[c])])),
+    ]

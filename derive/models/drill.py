@@ -11,11 +11,10 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .. import charpoly, criteria, dsubdivision, mechanics, statespace
-from ..delay import LAG, pade
-from ..model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
+from ..build import charpoly, criteria, dsubdivision, mechanics, statespace
+from ..build.delay import LAG, pade
+from ..build.model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
                      Parameter, Printed, StabilityMethod, parameter_symbol)
-from . import _drill_report
 
 MODEL = ModelSpec(
     name="drill",
@@ -341,11 +340,4 @@ def derive() -> Derivation:
     notation = {s_.name: s_ for s_ in (alpha, beta, mu, f, tau, m1, M2, JG, r, j, Mp, Mn, phi_n, Un, k, b, T, kF,
                                        rho, d1, d2, M1, l0, Fp, A_, B_, C_)}
     notation.update({"lam": lam, "J": M1 * rho**2})
-    charts = _drill_report.build(
-        {"alpha": alpha, "beta": beta, "mu": mu, "f": f, "tau": tau, "omega": omega},
-        fstar=fstar, pade={mn: pc for mn, (pc, _) in pade_polys.items()}, dde=(a_0, a_1), curves=curves,
-        speed=dsubdivision.crossing_speed(form),
-        dimensional={g: dimensional[g] for g in (alpha, beta, mu, tau)}, d1=raw[d1],
-        design={n_: MODEL.parameter(n_).symbol for n_ in DESIGN + ("M2", "k", "b", "T", "kF")}, table=TABLE)
-    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation,
-                      tables=charts.tables, figures=charts.figures)
+    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation)

@@ -9,18 +9,12 @@ band rule of 3.2 (from the root sensitivities at P = 1).
 """
 from __future__ import annotations
 
-import numpy as np
 import sympy as sp
 
-from .. import charpoly, mechanics, quasipolynomial
-from ..figures import Figure
-from ..model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter,
-                     Printed, StabilityMethod, Table)
+from ..build import charpoly, mechanics
+from ..build.model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter,
+                           Printed, StabilityMethod)
 from . import _two_dof as two_dof
-
-# The chart of Fig. 2: delay range, gain range, raster resolution.
-TAU_MAX, P_RANGE = 0.12, (-0.5, 2.5)
-COLUMNS, ROWS = 480, 360
 
 MODEL = ModelSpec(
     name="two_dof_delay",
@@ -205,132 +199,8 @@ def derive() -> Derivation:
                         "characteristic roots of the DDE (14) with xi_m(t) = xi(t - tau) (derive.spectral)",
                         delays=("tau",)),
     ]
-    chart = Chart(ph, d0_p, n_p, p_n_phys, n, omega)
-    figures = [Figure("chart", "Stability chart, continuous delay (Fig. 2)",
-                      "Shaded: stable (no characteristic root with Re >= 0), counted per region by the argument "
-                      "principle between the exact boundaries. Curves: D-subdivision (19)-(20) for n = 1, 2, ...; "
-                      "dashed: the static boundary P = 0 and the line P = 1; dotted: n pi/omega_n1. Parameters (15).",
-                      chart.draw)]
-    tables = [chart.band_table()]
     notation = two_dof.notation(ph)
     notation.update({"tau": tau, "n": n, "omega": omega, "a1": sp.Symbol("a1", positive=True),
                      "a2": sp.Symbol("a2", positive=True), "eye": sp.eye, "det": lambda a: a.det(),
                      "Omega": omega_mat, "R": ph.r_modal, "sign": sp.sign, "sin": sp.sin})
-    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation,
-                      tables=tables, figures=figures)
-
-
-class Chart:
-    """Fig. 2 for the parameters (15): exact boundaries from (19)–(20), regions labelled
-    by counting the unstable roots once per region of each delay column."""
-
-    def __init__(self, ph, d0, nn, p_minus_1, n, omega):
-        lam = charpoly.LAMBDA
-        s = ph.symbols
-        values = {s[p.name]: p.default for p in two_dof.PHYSICAL}
-        self.d0 = sp.lambdify(lam, d0.subs(values), "numpy")
-        self.nn = sp.lambdify(lam, nn.subs(values), "numpy")
-        self.leading = float(sp.Poly(d0.subs(values), lam).LC())
-        self.degree = int(sp.degree(d0, lam))
-        w = [float(ph.modal_values(s[name]).subs(values)) for name in ("omega_n1", "omega_n2")]
-        self.omega_n = tuple(w)
-        self.asymptote = float(sp.sqrt(values[s["k"]] / values[s["m"]]))
-        self.gain = sp.lambdify((n, omega), 1 + p_minus_1.subs(values), "numpy")
-        # ω beyond which |(P − 1) N / D0| < 1/2 for every P in the chart: the phase has no further turn.
-        self.omega_max = 4 * max(w)
-        self.grid = np.linspace(0.0, self.omega_max, 4001)
-
-    def boundaries(self, tau: float, p_range=P_RANGE) -> np.ndarray:
-        """Gains of every boundary crossing the column at delay ``tau`` > 0 inside
-        ``p_range``, sorted."""
-        n = np.arange(1, int(self.omega_max * tau / np.pi) + 2)
-        omega = n * np.pi / tau
-        with np.errstate(divide="ignore", invalid="ignore"):
-            p = self.gain(n, omega)
-        p = np.concatenate([p[np.isfinite(p)], [0.0, 1.0]])
-        return np.unique(p[(p > p_range[0]) & (p < p_range[1])])
-
-    def intervals(self, taus, p_range=P_RANGE):
-        """Per delay in ``taus``: the edges in P of the regions of the column and the
-        number of unstable roots in each (counted once per region, at its middle)."""
-        edges = [np.concatenate([[p_range[0]], self.boundaries(t, p_range), [p_range[1]]]) for t in taus]
-        mids_t = np.concatenate([np.full(len(e) - 1, t) for t, e in zip(taus, edges)])
-        mids_p = np.concatenate([0.5 * (e[1:] + e[:-1]) for e in edges])
-        counts = self.unstable(mids_t, mids_p)
-        return edges, np.split(counts, np.cumsum([len(e) - 1 for e in edges])[:-1])
-
-    def unstable(self, tau, p) -> np.ndarray:
-        """Number of characteristic roots with Re > 0 at the points (tau, p) (arrays)."""
-        tau, p = np.broadcast_arrays(np.asarray(tau, float), np.asarray(p, float))
-        out = np.empty(tau.shape, dtype=int)
-        lam = 1j * self.grid
-        d0, nn = self.d0(lam), self.nn(lam)
-        flat_t, flat_p, flat_o = tau.ravel(), p.ravel(), out.reshape(-1)
-        for start in range(0, flat_t.size, 256):
-            tt, pp = flat_t[start:start + 256, None], flat_p[start:start + 256, None]
-            values = d0 + (pp - 1) * nn * np.exp(-lam * tt)
-            flat_o[start:start + 256] = quasipolynomial.unstable_count(values, self.degree, self.leading)
-        return out
-
-    def raster(self) -> np.ndarray:
-        """Stable (True) / unstable on a ROWS x COLUMNS raster, rows from P_RANGE[0] up."""
-        taus = (np.arange(COLUMNS) + 0.5) * TAU_MAX / COLUMNS
-        rows = P_RANGE[0] + (np.arange(ROWS) + 0.5) * (P_RANGE[1] - P_RANGE[0]) / ROWS
-        image = np.empty((ROWS, COLUMNS), dtype=bool)
-        for j, (e, c) in enumerate(zip(*self.intervals(taus))):
-            image[:, j] = c[np.clip(np.searchsorted(e, rows) - 1, 0, len(c) - 1)] == 0
-        return image
-
-    def curves(self):
-        """The D-subdivision curves (τ_n(ω), P_n(ω)) inside the chart, split at the asymptote."""
-        result = []
-        for n in range(1, int(4 * self.omega_max * TAU_MAX / np.pi) + 1):
-            lo = n * np.pi / TAU_MAX
-            for a, b in ((lo, self.asymptote), (max(lo, self.asymptote), 40 * self.omega_max)):
-                if a >= b:
-                    continue
-                omega = np.geomspace(a, b, 1500)[1:-1]
-                p = self.gain(n, omega)
-                inside = (p > P_RANGE[0] - 1) & (p < P_RANGE[1] + 1)
-                if inside.any():
-                    result.append((n * np.pi / omega[inside], p[inside]))
-        return result
-
-    def draw(self, fig):
-        ax = fig.add_subplot()
-        ax.imshow(self.raster(), origin="lower", aspect="auto", interpolation="nearest",
-                  extent=(0, TAU_MAX, *P_RANGE), cmap="Greens", vmin=0, vmax=1.6, alpha=0.9)
-        for t, p in self.curves():
-            ax.plot(t, p, color="black", lw=0.6)
-        for level in (0.0, 1.0):
-            ax.axhline(level, color="black", lw=0.8, ls="--")
-        for j in range(1, int(TAU_MAX * self.omega_n[0] / np.pi) + 1):
-            ax.axvline(j * np.pi / self.omega_n[0], color="tab:blue", lw=0.8, ls=":")
-        ax.set_xlim(0, TAU_MAX)
-        ax.set_ylim(*P_RANGE)
-        ax.set_xlabel("delay tau [s]")
-        ax.set_ylabel("control gain P")
-
-    def band_table(self) -> Table:
-        """The band rule of 3.2, band by band: rule's prediction against the counted regions."""
-        w1, w2 = self.omega_n
-        edges = sorted({j * np.pi / w for w in (w1, w2) for j in range(0, int(BAND_TAU * w / np.pi) + 1)})
-        mids = [0.5 * (a + b) for a, b in zip(edges[:-1], edges[1:])]
-        rows = []
-        for a, b, tau, (e, c) in zip(edges[:-1], edges[1:], mids, zip(*self.intervals(mids, BAND_P))):
-            s1, s2 = np.sign(np.sin(w1 * tau)), np.sign(np.sin(w2 * tau))
-            predicted = "none" if s1 != s2 else ("0 < P < 1" if s1 > 0 else "P > 1")
-            stable = [(lo, hi) for lo, hi, count in zip(e[:-1], e[1:], c) if count == 0]
-            side = ("none" if not stable else "0 < P < 1" if all(hi <= 1 for _, hi in stable) else
-                    "P > 1" if all(lo >= 1 for lo, _ in stable) else "both")
-            text = ", ".join(f"({lo:.4g}, {hi:.4g})" for lo, hi in stable) or "—"
-            rows.append((round(a, 6), round(b, 6), int(np.floor(w1 * tau / np.pi)), int(np.floor(w2 * tau / np.pi)),
-                         predicted, side, text, predicted == side))
-        return Table("bands", "Band rule of 3.2 against the exact stable gain intervals at mid-band",
-                     ("tau from [s]", "tau to [s]", "n pi/omega_n1 crossed", "n pi/omega_n2 crossed",
-                      "rule", "found", "stable P intervals", "agrees"), tuple(rows),
-                     note=f"Stable intervals in P within {BAND_P}: exact edges from (19)-(20) and P = 0, 1; the "
-                          "unstable roots counted once per interval (argument principle).")
-
-
-BAND_TAU, BAND_P = 0.23, (-1.0, 5.0)
+    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation)

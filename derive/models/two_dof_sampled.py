@@ -11,12 +11,10 @@ formulas of section 2 are compared in ``two_dof_delay`` only (one errata entry e
 """
 from __future__ import annotations
 
-import numpy as np
 import sympy as sp
 
-from .. import criteria
-from ..figures import Figure
-from ..model import Certificate, Derivation, Formula, Function, ModelSpec, Output, Parameter, Printed, StabilityMethod
+from ..build import criteria
+from ..build.model import Certificate, Derivation, Formula, Function, ModelSpec, Output, Parameter, Printed, StabilityMethod
 from . import _two_dof as two_dof
 
 MODEL = ModelSpec(
@@ -157,50 +155,7 @@ def derive() -> Derivation:
                         "Schur-Cohn test of the characteristic polynomial of A (the structural multiplier 0 "
                         "factored out)"),
     ]
-    chart = Chart(conditions, [ph.symbols[p.name] for p in two_dof.PHYSICAL], tau, P)
-    figures = [Figure("chart", "Stability chart, sampling with zero-order hold (Fig. 3)",
-                      "Shaded: stable (every multiplier of A inside the unit circle, by the Schur-Cohn conditions "
-                      f"of map_stable on a {COLUMNS} x {ROWS} grid). Solid: the boundary of the stable grid cells; "
-                      "dashed: the "
-                      "closed-form boundaries P = 0 (multiplier 1, q(1) = 4 (1 - c1)(1 - c2) P) and P = 1 (all "
-                      "multipliers on the unit circle). Parameters (15).", chart.draw)]
     notation = two_dof.notation(ph)
     notation.update({"tau": tau, "R": ph.r_modal, "xi_prev": xi_prev[0], "eta_prev": xi_prev[1],
                      "cos": sp.cos, "sin": sp.sin})
-    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation,
-                      figures=figures)
-
-
-TAU_MAX, P_RANGE = 0.12, (-0.5, 2.5)
-COLUMNS, ROWS = 480, 360
-
-
-class Chart:
-    """Fig. 3 for the parameters (15). The regions are labelled by the Schur–Cohn
-    conditions (every multiplier inside the unit circle), evaluated with elementwise
-    arithmetic only, so that the figure does not depend on the LAPACK build; the
-    tests check the labels against the spectral radius of A (numpy eigenvalues)."""
-
-    def __init__(self, conditions, physical, tau, gain):
-        values = {s: p.default for s, p in zip(physical, two_dof.PHYSICAL)}
-        self.conditions = sp.lambdify((tau, gain), [c.subs(values) for c in conditions], "numpy", cse=True)
-
-    def stable(self, taus, gains) -> np.ndarray:
-        """True where every multiplier of A is inside the unit circle (broadcast arrays)."""
-        taus, gains = np.broadcast_arrays(np.asarray(taus, float), np.asarray(gains, float))
-        return np.logical_and.reduce([np.broadcast_to(c, taus.shape) > 0 for c in self.conditions(taus, gains)])
-
-    def draw(self, fig):
-        taus = (np.arange(COLUMNS) + 0.5) * TAU_MAX / COLUMNS
-        gains = P_RANGE[0] + (np.arange(ROWS) + 0.5) * (P_RANGE[1] - P_RANGE[0]) / ROWS
-        stable = self.stable(taus[None, :], gains[:, None])
-        ax = fig.add_subplot()
-        ax.imshow(stable, origin="lower", aspect="auto", interpolation="nearest",
-                  extent=(0, TAU_MAX, *P_RANGE), cmap="Greens", vmin=0, vmax=1.6, alpha=0.9)
-        ax.contour(taus, gains, stable.astype(float), levels=[0.5], colors="black", linewidths=0.6)
-        for level in (0.0, 1.0):
-            ax.axhline(level, color="black", lw=0.8, ls="--")
-        ax.set_xlim(0, TAU_MAX)
-        ax.set_ylim(*P_RANGE)
-        ax.set_xlabel("sampling period tau [s]")
-        ax.set_ylabel("control gain P")
+    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation)

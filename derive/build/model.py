@@ -6,17 +6,12 @@ and ``derive() -> Derivation``; nothing in the generic machinery knows a model.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import sympy as sp
 
-DOMAINS = {
-    "positive": ("> 0", lambda x: x > 0),
-    "nonnegative": (">= 0", lambda x: x >= 0),
-    "real": ("finite", lambda x: True),
-    "positive_integer": ("integer >= 1", lambda x: x >= 1 and x == math.floor(x)),
-}
+from .. import search
+from ..domains import DOMAINS, check_value, domain
 
 
 @dataclass(frozen=True)
@@ -41,28 +36,9 @@ class Parameter:
         return parameter_symbol(self.name, self.domain)
 
 
-def parameter_symbol(name: str, domain: str = "positive") -> sp.Symbol:
+def parameter_symbol(name: str, domain_name: str = "positive") -> sp.Symbol:
     """The SymPy symbol of a parameter, with the assumptions its domain gives."""
-    assumptions = {"positive": {"positive": True}, "nonnegative": {"nonnegative": True},
-                   "positive_integer": {"positive": True}}
-    return sp.Symbol(name, real=True, **assumptions.get(domain, {}))
-
-
-def domain_text(name: str, domain: str) -> str:
-    """Human-readable domain, e.g. ``alpha > 0`` or ``beta >= 0``."""
-    rel = DOMAINS[domain][0]
-    return f"{name} finite" if rel == "finite" else f"{name} {rel}"
-
-
-def check_value(name: str, value, domain: str) -> float:
-    """Return ``value`` as a float or raise ValueError naming the parameter."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"parameter {name}: {value!r} is not a number") from None
-    if not math.isfinite(x) or not DOMAINS[domain][1](x):
-        raise ValueError(f"parameter {name} = {value!r} is outside its domain: {domain_text(name, domain)}")
-    return x
+    return sp.Symbol(name, real=True, **dict(domain(domain_name).assumptions))
 
 
 @dataclass(frozen=True)
@@ -133,12 +109,16 @@ class Printed:
 
 @dataclass(frozen=True)
 class Certificate:
-    """A symbolic fact proven during the derivation (e.g. a minor is positive)."""
+    """A symbolic fact proven during the derivation (e.g. a minor is positive).
+
+    ``generate`` refuses a derivation in which a certificate does not hold, unless
+    ``expected_failure`` gives the reason it is known not to (shown in the report)."""
 
     equation: str
     claim: str
     holds: bool
     evidence: str
+    expected_failure: str = ""
 
 
 STABILITY_KINDS = ("hurwitz", "eigenvalues", "schur", "map", "delay")
@@ -195,7 +175,8 @@ class Search:
     from ``lower`` (which must be stable) the bracket grows as lower + step·2^k for at
     most ``expansions`` steps (both outputs +inf if it never leaves the stable set), then
     ``iterations`` bisection steps at most narrow it (to adjacent doubles, or to the
-    bracket width times 2^−iterations). Fixed iteration bounds, no heap.
+    bracket width times 2^−iterations): the policy :data:`derive.search.GENERATED`.
+    Fixed iteration bounds, no heap.
     It assumes that the stable set has no gap between ``lower`` and the bracket found.
     Rendered in C and Python; CasADi has no loops of this kind and skips it.
     """
@@ -207,8 +188,8 @@ class Search:
     step: float
     equation: str
     description: str
-    expansions: int = 64
-    iterations: int = 64
+    expansions: int = search.EXPANSIONS
+    iterations: int = search.ITERATIONS
 
     @property
     def outputs(self) -> tuple[str, str]:
@@ -234,20 +215,10 @@ class ModelSpec:
         return tuple(self.parameter(n).symbol for n in names)
 
 
-@dataclass(frozen=True)
-class Table:
-    """A numeric table for REPORT.md (numbers shown to 6 significant digits)."""
-
-    key: str
-    title: str
-    columns: tuple[str, ...]
-    rows: tuple[tuple, ...]
-    note: str = ""
-
-
 @dataclass
 class Derivation:
-    """Everything derived for one model."""
+    """Everything derived for one model: declarations only. Report tables and figures
+    come from the model's study (:mod:`derive.studies`), which takes a derivation."""
 
     spec: ModelSpec
     formulas: list[Formula]
@@ -256,8 +227,6 @@ class Derivation:
     certificates: list[Certificate]
     stability: list[StabilityMethod]
     notation: dict = field(default_factory=dict)
-    tables: list[Table] = field(default_factory=list)
-    figures: list = field(default_factory=list)
     searches: list[Search] = field(default_factory=list)
 
     def function(self, name: str) -> Function:

@@ -1,20 +1,21 @@
-"""Tables and charts of the drill model for REPORT.md: the critical gain f* by the
-paper's lag (25), by Padé [1/1] and [2/2] and exact (D-subdivision), over τ and over
-T in the dimensional parameters of section 3.2, and the experiment of section 4.
-Numbers only; the physics is in :mod:`derive.models.drill`."""
+"""Study of the drill model for REPORT.md: the critical gain f* by the paper's lag
+(25), by Padé [1/1] and [2/2] and exact (D-subdivision), over τ and over T in the
+dimensional parameters of section 3.2, and the experiment of section 4. Numbers
+from the derived expressions only; the physics is in :mod:`derive.models.drill`."""
 from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
 
-from .. import comparison, dsubdivision, spectral
-from ..charpoly import LAMBDA
-from ..figures import Figure
-from ..model import Table
+from .. import crossings, spectral
+from ..build import comparison, dsubdivision
+from ..build.charpoly import LAMBDA
+from ..build.model import Derivation
+from ..build.study import Figure, Study, Table
+from ..models.drill import TABLE
 
 TAUS = (1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0)
 T_MS = (1, 2, 5, 10, 20, 50, 100)
@@ -24,47 +25,58 @@ EXPERIMENT = {"k": 5e3, "kF": 0.8, "b": 0.0, "T_ms": (0, 10, 20, 50)}
 OMEGAS = np.geomspace(1e-3, 1e5, 24001)
 
 
-@dataclass
-class Charts:
-    tables: list
-    figures: list
+def _outputs(derivation: Derivation, name: str) -> tuple[tuple[sp.Symbol, ...], list]:
+    """The input symbols and output expressions of a generated function."""
+    fn = derivation.function(name)
+    return derivation.spec.symbols(*fn.inputs), [o.expr for o in fn.outputs]
 
 
 class Numerics:
-    """Numeric callables of the derived expressions."""
+    """Numeric callables of the derived expressions (the generated functions' and the
+    D-subdivision form's)."""
 
-    def __init__(self, s, fstar, pade, dde, curves, speed, dimensional, d1, design):
-        a, b, m, f, t, w = (s[k] for k in ("alpha", "beta", "mu", "f", "tau", "omega"))
-        self.lag = sp.lambdify((a, b, m, t), fstar, "math")
-        self.pade = {mn: sp.lambdify((a, b, m, f, t), coeffs, "math") for mn, coeffs in pade.items()}
-        self.dde = sp.lambdify((a, b, m, f), list(dde), "numpy")
-        self.gain = sp.lambdify((a, b, m, w), curves.gain, "numpy")
-        self.theta = sp.lambdify((a, b, m, w), curves.theta, "numpy")
+    def __init__(self, derivation: Derivation):
+        a, b, m, f, t = derivation.spec.symbols("alpha", "beta", "mu", "f", "tau")
+        inputs, (fstar,) = _outputs(derivation, "fstar")
+        self.lag = sp.lambdify(inputs, fstar, "math")
+        self.pade_methods = [s.name for s in derivation.stability if s.kind == "hurwitz" and s.name.startswith("pade")]
+        self.pade = {name: sp.lambdify(*_outputs(derivation, f"charpoly_{name}"), "math")
+                     for name in self.pade_methods}
+        self.dde = sp.lambdify(*_outputs(derivation, "dde_matrices"), "numpy")
+        inputs, (gain, theta, _) = _outputs(derivation, "dsubdivision")
+        self.gain = sp.lambdify(inputs, gain, "numpy")
+        self.theta = sp.lambdify(inputs, theta, "numpy")
+        d, n = derivation.formula("dsub_form").expr
         lam, tau_ = sp.Dummy("lam"), sp.Dummy("tau")
-        speed = speed.subs({LAMBDA: lam, t: tau_})
+        speed = dsubdivision.crossing_speed(dsubdivision.GainDelayForm(f, t, d, n, 1)).subs({LAMBDA: lam, t: tau_})
         self.speed = sp.lambdify((a, b, m, lam, tau_), speed, "numpy")
-        names = tuple(design)
-        self.groups = {g.name: sp.lambdify([design[n] for n in names], e, "math") for g, e in dimensional.items()}
-        self.d1 = sp.lambdify([design[n] for n in names], d1, "math")
-        self.names = names
+        groups = derivation.function("dimensionless")
+        self.names = groups.inputs
+        symbols = derivation.spec.symbols(*self.names)
+        self.groups = {o.name: sp.lambdify(symbols, o.expr, "math") for o in groups.outputs
+                       if o.name in ("alpha", "beta", "mu", "tau")}
+        drive = derivation.function("derived_parameters")
+        d1 = next(o.expr for o in drive.outputs if o.name == "d1")
+        self.d1 = sp.lambdify(derivation.spec.symbols(*drive.inputs), d1, "math")
+        self.drive = drive.inputs
 
-    def fstar_pade(self, mn, alpha, beta, mu, tau) -> float:
-        coeffs = self.pade[mn]
+    def fstar_pade(self, name, alpha, beta, mu, tau) -> float:
+        coeffs = self.pade[name]
         return comparison.gain_edge(comparison.hurwitz_stable(lambda f: coeffs(alpha, beta, mu, f, tau)), 1e-6)
 
     def fstar_exact(self, alpha, beta, mu, taus) -> np.ndarray:
-        return dsubdivision.first_crossing(lambda w: self.gain(alpha, beta, mu, w),
-                                           lambda w: self.theta(alpha, beta, mu, w), taus, OMEGAS)
+        return crossings.first_crossing(lambda w: self.gain(alpha, beta, mu, w),
+                                        lambda w: self.theta(alpha, beta, mu, w), taus, OMEGAS)
 
     @functools.lru_cache(maxsize=None)
     def methods(self, alpha, beta, mu, tau) -> dict:
         return {"lag": float(self.lag(alpha, beta, mu, tau)),
-                **{f"pade{m}{n}": self.fstar_pade((m, n), alpha, beta, mu, tau) for m, n in self.pade},
+                **{name: self.fstar_pade(name, alpha, beta, mu, tau) for name in self.pade_methods},
                 "exact": float(self.fstar_exact(alpha, beta, mu, [tau])[0])}
 
     def dimensionless(self, values: dict) -> dict:
         args = [values[n] for n in self.names]
-        return {g: fn(*args) for g, fn in self.groups.items()} | {"d1": self.d1(*args)}
+        return {g: fn(*args) for g, fn in self.groups.items()} | {"d1": self.d1(*[values[n] for n in self.drive])}
 
     def exact_abscissa(self, alpha, beta, mu, f, tau) -> float:
         a0, a1 = (np.array(x, dtype=float) for x in self.dde(alpha, beta, mu, f))
@@ -73,14 +85,15 @@ class Numerics:
         return spectral.rightmost(a0, [(a1, tau)], count=4).abscissa
 
 
-def build(symbols, fstar, pade, dde, curves, speed, dimensional, d1, design, table) -> Charts:
-    num = Numerics(symbols, fstar, pade, dde, curves, speed, dimensional, d1, design)
-    base = {k: float(v) for k, v in table.items()}
+def study(derivation: Derivation) -> Study:
+    """Tables of f* and kF* by method, the experiment of section 4, three figures."""
+    num = Numerics(derivation)
+    base = {k: float(v) for k, v in TABLE.items()}
     paper = num.dimensionless({**base, "k": EXPERIMENT["k"], "b": 0.0, "T": 0.01, "kF": 0.0})
     points = {"paper (k = 5e3 N/m, b = 0)": (paper["alpha"], 0.0, paper["mu"]), "damped (alpha = mu = 1, beta = 0.1)":
               (1.0, 0.1, 1.0)}
-    method_names = ["lag"] + [f"pade{m}{n}" for m, n in pade] + ["exact"]
-    tables, figures = [], []
+    method_names = ["lag"] + num.pade_methods + ["exact"]
+    tables = []
     for label, (alpha, beta, mu) in points.items():
         rows = []
         for tau in TAUS:
@@ -97,7 +110,6 @@ def build(symbols, fstar, pade, dde, curves, speed, dimensional, d1, design, tab
             f"alpha = {alpha:.6g}, beta = {beta:.6g}, mu = {mu:.6g}",
             ("tau", *[f"f* {k}" for k in method_names], *[f"error {k} [%]" for k in method_names[:-1]]),
             tuple(rows), note + " (the lag formula (25) is the paper's)."))
-    figures.append(_fstar_figure(num, points, method_names))
     dim_rows = []
     for k in STIFFNESS:
         for t_ms in T_MS:
@@ -123,9 +135,8 @@ def build(symbols, fstar, pade, dde, curves, speed, dimensional, d1, design, tab
         "what each method predicts", ("T [ms]", "alpha", "mu", "f", "tau", *method_names, "exact abscissa"),
         tuple(exp_rows), "The paper reports decaying vibrations at T = 0, 10, 20 ms and growing ones at 50 ms. "
         "The exact abscissa is the largest real part of the roots (spectral collocation + Newton; eigenvalues at T = 0)."))
-    figures.append(_kf_figure(num, base, method_names))
-    figures.append(_chart(num, 1.0, 0.1, 1.0))
-    return Charts(tables, figures)
+    figures = (_fstar_figure(num, points, method_names), _kf_figure(num, base), _chart(num, 1.0, 0.1, 1.0))
+    return Study(tuple(tables), figures)
 
 
 def _fmt(x: float) -> str:
@@ -134,29 +145,30 @@ def _fmt(x: float) -> str:
 
 def _fstar_figure(num, points, method_names) -> Figure:
     taus = np.geomspace(1e-3, 3, 40)
-    data = {}
+    series = {}
     for label, (alpha, beta, mu) in points.items():
-        data[label] = {m: [] for m in method_names}
+        series[label] = {m: [] for m in method_names}
         for tau in taus:
             for m, v in num.methods(alpha, beta, mu, tau).items():
-                data[label][m].append(v)
-
-    def draw(fig):
-        axes = fig.subplots(1, len(points), sharey=False)
-        for ax, (label, series) in zip(axes, data.items()):
-            for m in method_names:
-                ax.loglog(taus, series[m], "-" if m == "exact" else "--", label=m, lw=1.6 if m == "exact" else 1.0)
-            ax.set_xlabel("tau")
-            ax.set_title(label, fontsize=8)
-        axes[0].set_ylabel("f*")
-        axes[0].legend(fontsize=7)
-
+                series[label][m].append(v)
     return Figure("fstar_methods", "f* by lag, Padé and exact delay",
                   "Upper edge of the stable gain interval over the dimensionless delay; "
-                  "the lag curve is the paper's (25).", draw, size=(7.6, 3.6))
+                  "the lag curve is the paper's (25).", draw_fstar,
+                  {"taus": taus, "series": series, "methods": method_names}, size=(7.6, 3.6))
 
 
-def _kf_figure(num, base, method_names) -> Figure:
+def draw_fstar(fig, data) -> None:
+    axes = fig.subplots(1, len(data["series"]), sharey=False)
+    for ax, (label, series) in zip(axes, data["series"].items()):
+        for m in data["methods"]:
+            ax.loglog(data["taus"], series[m], "-" if m == "exact" else "--", label=m, lw=1.6 if m == "exact" else 1.0)
+        ax.set_xlabel("tau")
+        ax.set_title(label, fontsize=8)
+    axes[0].set_ylabel("f*")
+    axes[0].legend(fontsize=7)
+
+
+def _kf_figure(num, base) -> Figure:
     t_ms = np.geomspace(1, 100, 40)
     series = {}
     for k in STIFFNESS:
@@ -168,20 +180,22 @@ def _kf_figure(num, base, method_names) -> Figure:
                     num.fstar_exact(g["alpha"], 0.0, g["mu"], [g["tau"]])[0]
                 values.append(v / g["d1"])
             series[(k, m)] = values
-
-    def draw(fig):
-        ax = fig.add_subplot()
-        for i, k in enumerate(STIFFNESS):
-            color = f"C{i}"
-            ax.loglog(t_ms, series[(k, "exact")], "-", color=color, label=f"k = {k:g} N/m, exact")
-            ax.loglog(t_ms, series[(k, "lag")], "--", color=color, label=f"k = {k:g} N/m, lag (25)")
-        ax.plot(EXPERIMENT["T_ms"][1:], [EXPERIMENT["kF"]] * 3, "ks", label="experiment kF = 0.8")
-        ax.set_xlabel("T [ms]")
-        ax.set_ylabel("kF* [V/N]")
-        ax.legend(fontsize=7)
-
     return Figure("kF_star", "kF*(T) for the section 3.2 data, as in Fig. 3",
-                  "Stable below each curve (b = 0); squares: the experiment's points.", draw)
+                  "Stable below each curve (b = 0); squares: the experiment's points.", draw_kf,
+                  {"t_ms": t_ms, "series": series, "stiffness": STIFFNESS, "experiment": EXPERIMENT})
+
+
+def draw_kf(fig, data) -> None:
+    ax = fig.add_subplot()
+    for i, k in enumerate(data["stiffness"]):
+        color = f"C{i}"
+        ax.loglog(data["t_ms"], data["series"][(k, "exact")], "-", color=color, label=f"k = {k:g} N/m, exact")
+        ax.loglog(data["t_ms"], data["series"][(k, "lag")], "--", color=color, label=f"k = {k:g} N/m, lag (25)")
+    experiment = data["experiment"]
+    ax.plot(experiment["T_ms"][1:], [experiment["kF"]] * 3, "ks", label="experiment kF = 0.8")
+    ax.set_xlabel("T [ms]")
+    ax.set_ylabel("kF* [V/N]")
+    ax.legend(fontsize=7)
 
 
 def _chart(num, alpha, beta, mu) -> Figure:
@@ -191,23 +205,26 @@ def _chart(num, alpha, beta, mu) -> Figure:
     gain_of = lambda w: num.gain(alpha, beta, mu, w)  # noqa: E731
     theta_of = lambda w: num.theta(alpha, beta, mu, w)  # noqa: E731
     speed_of = lambda w, tau: float(np.real(num.speed(alpha, beta, mu, 1j * w, tau)))  # noqa: E731
-    counts = dsubdivision.unstable_counts(gain_of, theta_of, speed_of, taus, fs, omega)
+    counts = crossings.unstable_counts(gain_of, theta_of, speed_of, taus, fs, omega)
     omega = np.geomspace(1e-2, 50, 4000)
-    gain, theta = gain_of(omega), theta_of(omega)
-
-    def draw(fig):
-        ax = fig.add_subplot()
-        mesh = ax.pcolormesh(taus, fs, counts, shading="nearest", cmap="Greys", vmin=0, vmax=max(4, counts.max()))
-        fig.colorbar(mesh, ax=ax, label="roots in the right half-plane")
-        for k in range(6):
-            ax.plot((theta + 2 * np.pi * k) / omega, gain, color="C3", lw=1.0)
-        ax.set_xlim(taus[0], taus[-1])
-        ax.set_ylim(0, fs[-1])
-        ax.set_xlabel("tau")
-        ax.set_ylabel("f")
-        ax.set_title(f"alpha = {alpha:g}, beta = {beta:g}, mu = {mu:g}", fontsize=8)
-
     return Figure("chart_tau_f", "Exact stability chart in the (tau, f) plane",
                   "Red: D-subdivision curves tau_k(omega), f(omega), k = 0..5; shading: number of "
                   "unstable roots counted along each tau from f = 0 by the crossing directions "
-                  "(white = stable); the tests check the labels with the spectral root finder.", draw)
+                  "(white = stable); the tests check the labels with the spectral root finder.", draw_chart,
+                  {"taus": taus, "fs": fs, "counts": counts, "omega": omega, "gain": gain_of(omega),
+                   "theta": theta_of(omega), "point": (alpha, beta, mu)})
+
+
+def draw_chart(fig, data) -> None:
+    ax = fig.add_subplot()
+    taus, fs, counts, omega = data["taus"], data["fs"], data["counts"], data["omega"]
+    mesh = ax.pcolormesh(taus, fs, counts, shading="nearest", cmap="Greys", vmin=0, vmax=max(4, counts.max()))
+    fig.colorbar(mesh, ax=ax, label="roots in the right half-plane")
+    for k in range(6):
+        ax.plot((data["theta"] + 2 * np.pi * k) / omega, data["gain"], color="C3", lw=1.0)
+    ax.set_xlim(taus[0], taus[-1])
+    ax.set_ylim(0, fs[-1])
+    ax.set_xlabel("tau")
+    ax.set_ylabel("f")
+    alpha, beta, mu = data["point"]
+    ax.set_title(f"alpha = {alpha:g}, beta = {beta:g}, mu = {mu:g}", fontsize=8)

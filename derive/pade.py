@@ -1,28 +1,27 @@
-"""Rational approximations of the delay factor e^{−s} (s = λτ). Knows no model."""
+"""Padé approximants of the delay factor e^{−s} (s = λτ), numerically: their exact
+coefficients, the method names ``padeMN`` and the state-space realization of a delay
+system with every delay replaced by its approximant. Knows no model; the symbolic
+approximant is :func:`derive.build.delay.pade`."""
 from __future__ import annotations
 
+from fractions import Fraction
 from math import factorial
 
-import sympy as sp
+import numpy as np
 
 
-def pade(m: int, n: int):
-    """The [m/n] Padé approximant of e^{−s} as a function of s; [0/1] is the paper's
-    lag 1/(1 + s) (drill paper, text after (16))."""
+def coefficients(m: int, n: int) -> tuple[list[Fraction], list[Fraction]]:
+    """Numerator and denominator coefficients of the [m/n] approximant of e^{−s},
+    ascending in powers of s (exact rationals; the denominator's constant is 1):
+    p_k = (−1)^k (m+n−k)! m! / ((m+n)! k! (m−k)!), q_k = (m+n−k)! n! / ((m+n)! k! (n−k)!).
+    [0/1] is the lag 1/(1 + s)."""
     if m < 0 or n < 0 or m + n == 0:
         raise ValueError("Padé orders must be non-negative and not both zero")
 
-    def approximant(s):
-        num = sum(sp.Rational(factorial(m + n - k) * factorial(m), factorial(m + n) * factorial(k) * factorial(m - k)) * (-s) ** k
-                  for k in range(m + 1))
-        den = sum(sp.Rational(factorial(m + n - k) * factorial(n), factorial(m + n) * factorial(k) * factorial(n - k)) * s ** k
-                  for k in range(n + 1))
-        return num / den
+    def term(k: int, order: int) -> Fraction:
+        return Fraction(factorial(m + n - k) * factorial(order), factorial(m + n) * factorial(k) * factorial(order - k))
 
-    return approximant
-
-
-LAG = pade(0, 1)
+    return [(-1) ** k * term(k, m) for k in range(m + 1)], [term(k, n) for k in range(n + 1)]
 
 
 def pade_order(name: str) -> tuple[int, int] | None:
@@ -32,20 +31,15 @@ def pade_order(name: str) -> tuple[int, int] | None:
     return None
 
 
-def pade_realization(a0, delayed, m: int, n: int):
+def pade_realization(a0, delayed, m: int, n: int) -> np.ndarray:
     """State matrix of x' = A0 x + Σ A_i x(t − τ_i) with every delay replaced by its
     Padé [m/n] approximant (m ≤ n): its eigenvalues are the roots of
     det(λI − A0 − Σ A_i R_mn(λτ_i)) = 0. With A_i = U_i V_iᵀ of rank r_i (SVD), the
     signal V_iᵀ x passes through a controllable canonical realization of R_mn(λτ_i),
     n states per component, so that no uncoupled filter poles are added."""
-    import numpy as np
-
     if not 0 <= m <= n or n < 1:
         raise ValueError(f"Padé [{m}/{n}]: need 0 <= m <= n and n >= 1 for a state-space realization")
-    s = sp.Symbol("s")
-    num, den = sp.fraction(sp.together(pade(m, n)(s)))
-    num_c = [float(c) for c in reversed(sp.Poly(num, s).all_coeffs())]
-    den_c = [float(c) for c in reversed(sp.Poly(den, s).all_coeffs())]
+    num_c, den_c = (list(map(float, c)) for c in coefficients(m, n))
     a0 = np.asarray(a0, dtype=float)
     size = a0.shape[0]
     blocks, inputs, outputs, direct = [], [], [], np.zeros_like(a0)

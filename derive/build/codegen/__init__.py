@@ -1,0 +1,145 @@
+"""Code generation: one CSE pass per function over all its outputs, the views the
+Jinja2 templates render for each backend (:mod:`.backends`), and the shell of a
+generated search. Knows no model."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import jinja2
+import sympy as sp
+
+from ...domains import DOMAINS, domain
+from ..model import Derivation, Function, Search
+from .backends import BACKENDS, Backend
+
+TEMP_PREFIX = "w"
+
+
+@dataclass(frozen=True)
+class Kernel:
+    """A function after common-subexpression elimination over all its outputs."""
+
+    temporaries: tuple[tuple[sp.Symbol, sp.Expr], ...]
+    outputs: tuple[tuple[sp.Expr, ...], ...]
+
+
+def kernel(function: Function) -> Kernel:
+    """One CSE pass over the function's definitions, then one over every scalar of
+    every output (which may use the definitions' symbols)."""
+    flat, sizes = [], []
+    for out in function.outputs:
+        values = list(out.expr) if out.shape else [out.expr]
+        flat.extend(values)
+        sizes.append(len(values))
+    names = list(function.inputs) + [str(s) for s, _ in function.definitions]
+    if any(name.startswith(TEMP_PREFIX) for name in names):
+        raise ValueError(f"{function.name}: input and definition names must not start with {TEMP_PREFIX!r}")
+    numbered = sp.numbered_symbols(TEMP_PREFIX)
+    temporaries = []
+    if function.definitions:
+        symbols, exprs = zip(*function.definitions)
+        defined, reduced_defs = sp.cse(list(exprs), symbols=numbered, order="canonical")
+        temporaries = list(defined) + list(zip(symbols, reduced_defs))
+    found, reduced = sp.cse(flat, symbols=numbered, order="canonical")
+    temporaries += list(found)
+    outputs, i = [], 0
+    for size in sizes:
+        outputs.append(tuple(reduced[i:i + size]))
+        i += size
+    return Kernel(tuple(temporaries), tuple(outputs))
+
+
+def search_shell(search: Search, test: Function) -> Function:
+    """The signature of a search as a :class:`Function` without outputs: the inputs,
+    domains and requirements of its verdict function ``test`` that do not involve the
+    gain."""
+    if search.gain not in test.inputs:
+        raise ValueError(f"search {search.name}: {search.gain} is not an input of {test.name}")
+    return Function(search.name, tuple(n for n in test.inputs if n != search.gain), (), search.equation,
+                    search.description, {n: d for n, d in test.domains.items() if n != search.gain},
+                    tuple(c for c in test.constraints
+                          if search.gain not in {s.name for s in c.relation.free_symbols}))
+
+
+def search_outputs(search: Search, test: Function, unit: str) -> list[dict]:
+    """The two outputs of a search (name, description, unit)."""
+    maximum, unstable = search.outputs
+    return [{"name": maximum, "description": f"largest probed {search.gain} that {test.name} calls stable",
+             "unit": unit},
+            {"name": unstable, "description": f"smallest probed {search.gain} above {maximum} that {test.name} calls "
+                                              "unstable", "unit": unit}]
+
+
+def _view(model: str, function: Function, parameters: dict, backend: Backend, kern: Kernel) -> dict:
+    """What the templates need of one function in one backend."""
+    printer = backend.printer
+    inputs = []
+    for name in function.inputs:
+        p = parameters[name]
+        dom = function.domains.get(name, p.domain)
+        inputs.append({"name": name, "description": backend.text(p.description), "unit": p.unit,
+                       "domain": dom, "domain_text": domain(dom).text(name),
+                       "check": domain(dom).c.format(x=name)})
+    outputs = []
+    for out, values in zip(function.outputs, kern.outputs):
+        outputs.append({"name": out.name, "description": backend.text(out.description), "unit": out.unit,
+                        "shape": list(out.shape), "size": len(values),
+                        "code": [printer.doprint(v) for v in values]})
+    constraints = [{"code": printer.doprint(c.relation), "text": backend.text(c.text), "status": len(inputs) + k + 1}
+                   for k, c in enumerate(function.constraints)]
+    return {"name": function.name, "symbol": BACKENDS["c"].function_symbol(model, function.name),
+            "equation": function.equation, "description": backend.text(function.description),
+            "inputs": inputs, "outputs": outputs, "constraints": constraints,
+            "temporaries": [(str(s), printer.doprint(e)) for s, e in kern.temporaries]}
+
+
+def _search_view(model: str, search: Search, test: Function, parameters: dict, backend: Backend) -> dict:
+    """What the templates need of one search in one backend."""
+    view = _view(model, search_shell(search, test), parameters, backend, Kernel((), ()))
+    view["outputs"] = search_outputs(search, test, parameters[search.gain].unit)
+    view.update({"test": test.name, "test_symbol": BACKENDS["c"].function_symbol(model, test.name),
+                 "test_output": test.outputs[0].name, "gain": search.gain,
+                 "call": ", ".join("@" if n == search.gain else n for n in test.inputs),
+                 "lower": repr(float(search.lower)), "step": repr(float(search.step)),
+                 "expansions": search.expansions, "iterations": search.iterations})
+    return view
+
+
+def python_domains(width: int = 100) -> str:
+    """The ``_DOMAINS`` table of the generated Python module, from :data:`derive.domains.DOMAINS`
+    (predicate and text per domain), wrapped at ``width`` columns."""
+    entries = [f'"{d.name}": (lambda x: {d.python}, "{d.relation}")' for d in DOMAINS.values()]
+    lines, line = [], "_DOMAINS = {"
+    indent = " " * len(line)
+    for k, entry in enumerate(entries):
+        piece = entry + ("}" if k == len(entries) - 1 else ",")
+        if line.strip() not in ("_DOMAINS = {", "") and len(line) + 1 + len(piece) > width:
+            lines.append(line)
+            line = indent + piece
+        else:
+            line = line + ("" if line.endswith("{") else " ") + piece
+    return "\n".join(lines + [line])
+
+
+def environment(templates: Path) -> jinja2.Environment:
+    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(templates)), undefined=jinja2.StrictUndefined,
+                              keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
+                              autoescape=False)
+
+
+def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, str]:
+    """Every generated file of one model, in every backend: relative path -> text."""
+    spec = derivation.spec
+    parameters = {p.name: p for p in spec.parameters}
+    kernels = [kernel(fn) for fn in derivation.functions]
+    files = {}
+    for backend in BACKENDS.values():
+        views = [_view(spec.name, fn, parameters, backend, k) for fn, k in zip(derivation.functions, kernels)]
+        searches = [_search_view(spec.name, s, derivation.function(s.test), parameters, backend)
+                    for s in derivation.searches] if backend.searches else []
+        model = {"name": spec.name, "title": backend.text(spec.title), "paper": spec.paper}
+        for (pattern, template), path in zip(backend.files, backend.paths(spec.name)):
+            files[path] = env.get_template(template).render(model=model, functions=views, searches=searches,
+                                                            domains=python_domains())
+    return files

@@ -1,0 +1,57 @@
+"""Numeric comparison of stability boundaries obtained by different treatments of
+a delay (lag, Padé [m/n], exact): the upper edge of the stable gain interval that
+starts at small gains, by each method, and where an approximation leaves a
+tolerance. Works on numeric callables; knows no model."""
+from __future__ import annotations
+
+import math
+from typing import Callable
+
+from .. import polynomials, search
+
+
+def hurwitz_stable(coefficients: Callable[..., list]) -> Callable[..., bool]:
+    """Stability verdict from a callable returning polynomial coefficients
+    [a0, …, an] (Liénard–Chipart); the verdict takes the callable's arguments."""
+    def stable(*args) -> bool:
+        return polynomials.lienard_chipart([float(c) for c in coefficients(*args)])[0]
+    return stable
+
+
+EDGE_POLICY = search.Policy(scan=64, rtol=1e-10, limit=1e12)
+"""Edges of the report's comparisons: doubling up to 1e12, a 64-point scan, 1e-10 relative."""
+
+
+def gain_edge(stable: Callable[[float], bool], start: float) -> float:
+    """Upper edge of the stable interval of a gain that contains ``start`` (small and
+    stable), by :data:`EDGE_POLICY`: the middle of the final bracket; +inf if stable up
+    to the limit; NaN if ``start`` itself is unstable."""
+    edge = search.first_edge(stable, start, start, EDGE_POLICY)
+    if edge.start_unstable:
+        return math.nan
+    return 0.5 * (edge.stable + edge.unstable) if edge.found else math.inf
+
+
+def relative_error(approximate, exact) -> float:
+    """(approximate − exact)/exact; NaN where the exact value is not finite."""
+    if not (math.isfinite(exact) and math.isfinite(approximate)) or exact == 0:
+        return math.nan
+    return (approximate - exact) / exact
+
+
+THRESHOLD_POLICY = search.Policy(rtol=1e-12)
+"""Where an approximation leaves its tolerance: bisected to 1e-12 relative."""
+
+
+def threshold(error: Callable[[float], float], grid, limit: float = 0.05) -> float:
+    """Smallest x on the increasing ``grid`` beyond which |error(x)| > ``limit``
+    first, refined by bisection between grid points (:data:`THRESHOLD_POLICY`); +inf if never."""
+    grid = list(grid)
+    within = lambda x: abs(error(x)) <= limit  # noqa: E731
+    if not within(grid[0]):
+        return grid[0]
+    for previous, x in zip(grid[:-1], grid[1:]):
+        if not within(x):
+            return search.bisect(within, previous, x, THRESHOLD_POLICY)[1]
+    return math.inf
+

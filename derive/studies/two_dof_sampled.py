@@ -1,0 +1,61 @@
+"""Study of force control with actuator dynamics under sampling with zero-order
+hold for REPORT.md: the stability chart of Fig. 3, regions labelled by the Schur–Cohn
+conditions of ``map_stable`` with elementwise arithmetic only (so that the figure
+does not depend on the LAPACK build; the tests check the labels against the spectral
+radius of the map). The physics is in :mod:`derive.models.two_dof_sampled`."""
+from __future__ import annotations
+
+import numpy as np
+import sympy as sp
+
+from ..build.model import Derivation
+from ..build.study import Figure, Study
+from ..models import _two_dof as two_dof
+
+TAU_MAX, P_RANGE = 0.12, (-0.5, 2.5)
+COLUMNS, ROWS = 480, 360
+
+
+def study(derivation: Derivation) -> Study:
+    """The chart of Fig. 3 at the parameters (15)."""
+    chart = Chart(derivation)
+    taus = (np.arange(COLUMNS) + 0.5) * TAU_MAX / COLUMNS
+    gains = P_RANGE[0] + (np.arange(ROWS) + 0.5) * (P_RANGE[1] - P_RANGE[0]) / ROWS
+    data = {"taus": taus, "gains": gains, "stable": chart.stable(taus[None, :], gains[:, None])}
+    return Study(figures=(Figure(
+        "chart", "Stability chart, sampling with zero-order hold (Fig. 3)",
+        "Shaded: stable (every multiplier of A inside the unit circle, by the Schur-Cohn conditions "
+        f"of map_stable on a {COLUMNS} x {ROWS} grid). Solid: the boundary of the stable grid cells; dashed: the "
+        "closed-form boundaries P = 0 (multiplier 1, q(1) = 4 (1 - c1)(1 - c2) P) and P = 1 (all "
+        "multipliers on the unit circle). Parameters (15).", draw_chart, data),))
+
+
+class Chart:
+    """The verdict of Fig. 3 at the parameters (15) from the Schur–Cohn conditions
+    (outputs ``jury1`` … of ``map_stable``)."""
+
+    def __init__(self, derivation: Derivation):
+        spec = derivation.spec
+        fn = derivation.function("map_stable")
+        values = {spec.parameter(p.name).symbol: p.default for p in two_dof.PHYSICAL}
+        conditions = [o.expr.subs(values) for o in fn.outputs if o.name.startswith("jury")]
+        self.conditions = sp.lambdify(spec.symbols("tau", "P"), conditions, "numpy", cse=True)
+
+    def stable(self, taus, gains) -> np.ndarray:
+        """True where every multiplier of A is inside the unit circle (broadcast arrays)."""
+        taus, gains = np.broadcast_arrays(np.asarray(taus, float), np.asarray(gains, float))
+        return np.logical_and.reduce([np.broadcast_to(c, taus.shape) > 0 for c in self.conditions(taus, gains)])
+
+
+def draw_chart(fig, data) -> None:
+    taus, gains, stable = data["taus"], data["gains"], data["stable"]
+    ax = fig.add_subplot()
+    ax.imshow(stable, origin="lower", aspect="auto", interpolation="nearest",
+              extent=(0, TAU_MAX, *P_RANGE), cmap="Greens", vmin=0, vmax=1.6, alpha=0.9)
+    ax.contour(taus, gains, stable.astype(float), levels=[0.5], colors="black", linewidths=0.6)
+    for level in (0.0, 1.0):
+        ax.axhline(level, color="black", lw=0.8, ls="--")
+    ax.set_xlim(0, TAU_MAX)
+    ax.set_ylim(*P_RANGE)
+    ax.set_xlabel("sampling period tau [s]")
+    ax.set_ylabel("control gain P")
