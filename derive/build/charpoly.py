@@ -27,12 +27,13 @@ def characteristic_matrix(equations, unknowns, lam=LAMBDA, t=TIME) -> sp.Matrix:
     return sp.Matrix(rows)
 
 
-def nondimensional_matrix(matrix, time_scale, unknown_scales, groups, eliminate, lam=LAMBDA):
+def nondimensional_matrix(matrix, time_scale, unknown_scales, groups, eliminate, lam=LAMBDA, row_scales=None):
     """Non-dimensional form of a characteristic matrix.
 
     With the dimensionless time t̄ = time_scale · t and q_j = unknown_scales[j] · q̄_j,
     λ = time_scale · λ̄; each row is divided by the constant part of its diagonal entry
-    so that the own signal of every equation enters with coefficient 1. ``groups``
+    so that the own signal of every equation enters with coefficient 1 (or by
+    ``row_scales[i]``, the scale of the terms of equation i, where given). ``groups``
     maps each dimensionless symbol to its definition and ``eliminate`` names the
     dimensional symbol each group replaces; every dimensional symbol must
     disappear, or ValueError is raised.
@@ -41,7 +42,7 @@ def nondimensional_matrix(matrix, time_scale, unknown_scales, groups, eliminate,
     scaled = sp.Matrix(n, n, lambda i, j: matrix[i, j].subs(lam, time_scale * lam) * unknown_scales[j])
     rows = []
     for i in range(n):
-        pivot = scaled[i, i].subs(lam, 0)
+        pivot = scaled[i, i].subs(lam, 0) if row_scales is None else row_scales[i]
         pivot = pivot.subs({e: 1 for e in pivot.atoms(sp.exp)})
         if pivot == 0:
             raise ValueError(f"row {i}: diagonal entry has no constant part to normalize by")

@@ -54,6 +54,13 @@ def delayed(expr: sp.Expr, delay: sp.Expr, t=TIME) -> sp.Expr:
     return expr.subs(t, t - delay)
 
 
+def advanced(expr: sp.Expr, shift: sp.Expr, order: int, t=TIME) -> sp.Expr:
+    """The Taylor polynomial of ``expr`` at t + shift to ``order`` in the shift,
+    Σ_{n ≤ order} shiftⁿ/n! dⁿexpr/dtⁿ: a signal ahead of time truncated to a
+    differential expression (order 1: expr + shift · d expr/dt)."""
+    return sum((shift**n / sp.factorial(n) * expr.diff(t, n) for n in range(1, order + 1)), expr)
+
+
 def apply_signals(expr: sp.Expr, signals: dict, t=TIME) -> sp.Expr:
     """Replace every signal q(·) by the function of time ``signals[q]`` (also at delayed
     arguments and inside derivatives) and evaluate the derivatives."""
