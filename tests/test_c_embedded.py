@@ -282,6 +282,22 @@ def _same(a: float, b: float) -> bool:
     return math.isclose(a, b, rel_tol=TOLERANCE, abs_tol=TOLERANCE)
 
 
+FORCESTAB_EUNSTABLE = -2
+UNSTABLE_AT_LOWER = "unstable at the lower end of the search"
+
+
+def _python_or_unstable(model: str, name: str, point: dict):
+    """The Python backend's outputs, or UNSTABLE_AT_LOWER where a search starts unstable
+    (a ValueError in Python, FORCESTAB_EUNSTABLE in C: the two must agree)."""
+    from derive import api
+    try:
+        return api.evaluate(model, name, backend="python", **point)
+    except ValueError as error:
+        if "search" in vp.spec(model, name) and "the lower end of the search" in str(error):
+            return UNSTABLE_AT_LOWER
+        raise
+
+
 def _all_nan(outputs: list[list[float]]) -> bool:
     return all(math.isnan(v) for out in outputs for v in out)
 
@@ -389,7 +405,11 @@ def test_c_backend_equals_python_backend(model, name):
     from derive import api
     mismatches, finite = [], 0
     for point in vp.random_points(model, name, RANDOM_POINTS, seed=_seed(model, name)):
-        py = api.evaluate(model, name, backend="python", **point)
+        py = _python_or_unstable(model, name, point)
+        if py == UNSTABLE_AT_LOWER:
+            with pytest.raises(ValueError, match="the lower end of the search"):
+                api.evaluate(model, name, backend="c", **point)
+            continue
         c = api.evaluate(model, name, backend="c", **point)
         assert py.keys() == c.keys()
         for key in py:
@@ -409,8 +429,11 @@ def test_each_compiler_build_equals_python_backend(load, model, name, compiler):
     spec = vp.spec(model, name)
     mismatches = []
     for point in vp.random_points(model, name, RANDOM_POINTS, seed=1000 + _seed(model, name)):
-        py = api.evaluate(model, name, backend="python", **point)
+        py = _python_or_unstable(model, name, point)
         status, outputs = _c_call(load(model, compiler), spec, vp.inputs(model, name, point))
+        if py == UNSTABLE_AT_LOWER:
+            assert status == FORCESTAB_EUNSTABLE and _all_nan(outputs), point
+            continue
         assert status == FORCESTAB_OK, point
         flat = [v for out in outputs for v in out]
         assert len(flat) == len(py)

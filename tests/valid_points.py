@@ -30,6 +30,13 @@ VALUES = {
     "two_dof_sampled": dict(tau=0.01, P=0.5),
     # test point A of the paper (alpha = 0.05, zeta = 1.57), act-and-wait K = 2 >= R + 1 (R defaults to 1)
     "act_and_wait": dict(alpha=0.05, zeta=1.57, P=3.0, K=2.0, mb=29.57, k=7144.0, b=1447.0, dt=0.01),
+    # a stable dimensionless point (omega = 1 crosses on both branches of both factors), the data of 3.2
+    # with J = 6.96e-6 kg m^2, and two different manipulators of that size
+    "cooperating": dict(alpha=0.5, beta=0.1, mu=0.5, f=0.5, v=0.5, tau=0.2, s=1.0, omega=1.0,
+                        C1=2.64e-3, C2=6e-5, rho=2.94e-4, J=6.96e-6, k=1e5, M0=10.0, b=0.0, kV=5e4, kF=1.0,
+                        kp=1e5, T=0.01, M1=80.0, M2=60.0, k1=1e5, k2=8e4, b1=0.0, b2=20.0, d11=9.0, d12=8.0,
+                        d21=700.0, d22=600.0, kp1=1e3, kp2=2e3, kV1=5.0, kV2=4.0, kF1=1e-3, kF2=2e-3,
+                        T1=1e-3, T2=2e-3),
 }
 
 # name: (low, high) uniform, or a list of values to choose from; a parameter not
@@ -42,6 +49,9 @@ RANGES = {
     # the charts' alpha and P, damping up to the experiment's 1.57 and a little beyond
     "act_and_wait": dict(alpha=(0.005, 0.25), zeta=(0.05, 2.0), P=(-5.0, 45.0), K=[1.0, 2.0, 3.0, 4.0],
                          R=[1.0, 2.0, 3.0]),
+    "cooperating": dict(alpha=(0.05, 3.0), beta=(0.0, 1.0), mu=(0.05, 3.0), f=(0.0, 10.0), v=(0.0, 10.0),
+                        tau=(0.01, 3.0), s=(0.01, 50.0), omega=(0.01, 30.0), b=(0.0, 50.0), T=(1e-4, 0.1),
+                        b1=(0.0, 50.0), b2=(0.0, 50.0)),
 }
 
 DOMAINS = {"positive": lambda x: x > 0, "nonnegative": lambda x: x >= 0, "real": lambda x: True,
