@@ -70,10 +70,11 @@ def installation_folders() -> list[Path]:
 
 
 def writable_output(folder: Path) -> Path:
-    """``folder`` resolved, or ValueError if it lies inside the Python installation
-    (an installed package must not be rewritten by ``generate``)."""
+    """``folder`` resolved, or ValueError if it lies inside the Python installation or
+    inside an installed copy of this package (which ``generate`` must not rewrite)."""
     target = Path(folder).resolve()
-    for place in installation_folders():
+    protected = installation_folders() + ([] if checkout() else [_package().resolve()])
+    for place in protected:
         if target == place or place in target.parents:
             raise ValueError(f"refusing to write into the Python installation: {target} is inside {place}")
     return target

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from .. import search
+from ..decide import DECLARED_KINDS, DISCRETE_KINDS
 from ..domains import DOMAINS, check_value, domain
 
 
@@ -121,7 +122,7 @@ class Certificate:
     expected_failure: str = ""
 
 
-STABILITY_KINDS = ("hurwitz", "eigenvalues", "schur", "map", "delay")
+STABILITY_KINDS = DECLARED_KINDS
 
 
 @dataclass(frozen=True)
@@ -161,7 +162,7 @@ class StabilityMethod:
 
     @property
     def discrete(self) -> bool:
-        return self.kind in ("schur", "map")
+        return self.kind in DISCRETE_KINDS
 
 
 @dataclass(frozen=True)
