@@ -86,7 +86,7 @@ def _method_spec(model: str, method: dict) -> dict:
     """The function spec of a method, its inputs extended by the delays of a
     ``delay`` method (which must be positive)."""
     spec = _function(model, method["function"])
-    if method["kind"] not in ("delay", "pade"):
+    if not decide.delayed(method):
         return spec
     parameters = _model(model)["parameters"]
     delays = [{"name": d, "domain": "positive", "unit": parameters[d]["unit"]} for d in method["delays"]]

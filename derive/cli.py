@@ -6,7 +6,7 @@ import json
 import math
 import sys
 
-from . import api
+from . import api, decide
 
 
 def _params(pairs: list[str]) -> dict[str, str]:
@@ -140,8 +140,8 @@ def main(argv: list[str] | None = None) -> int:
                 for fn in entry["functions"].values():
                     print(f"  {fn['name']}({', '.join(i['name'] for i in fn['inputs'])}) -> "
                           f"{', '.join(o['name'] for o in fn['outputs'])}   eq. {fn['equation']}")
-                pade = any(m["kind"] == "delay" for m in entry["stability"].values())
-                print(f"  stability methods: {', '.join(entry['stability'])}{', padeMN (m <= n)' if pade else ''}")
+                methods = list(entry["stability"]) + decide.derived_methods(entry["stability"])
+                print(f"  stability methods: {', '.join(methods)}")
         elif args.command == "eval":
             _show(api.evaluate(args.model, args.function, backend=args.backend, sensitivities=args.sensitivities,
                                **_params(args.params)), args.json)

@@ -96,6 +96,20 @@ def discrete(method: dict) -> bool:
     return method["kind"] in DISCRETE_KINDS
 
 
+DELAY_KINDS = ("delay", "pade")
+"""Kinds whose inputs include the delays τ_i of a delay system."""
+
+
+def delayed(method: dict) -> bool:
+    """Whether a method decides on a delay system (its delays are extra inputs)."""
+    return method["kind"] in DELAY_KINDS
+
+
+def derived_methods(methods: dict) -> list[str]:
+    """The method families a model has beyond those it declares (``padeMN`` from a delay method)."""
+    return ["padeMN (m <= n)"] if any(m["kind"] == "delay" for m in methods.values()) else []
+
+
 def resolve(model: str, methods: dict, name: str | None) -> dict:
     """The method ``name`` of a model's manifest ``methods`` (None: the first one), or
     ``padeMN`` (digits m <= n) derived from its ``delay`` method; ValueError otherwise."""
@@ -108,7 +122,7 @@ def resolve(model: str, methods: dict, name: str | None) -> dict:
     if order and exact and order[0] <= order[1]:
         return {**exact, "kind": "pade", "order": list(order), "name": name,
                 "description": f"Padé [{order[0]}/{order[1]}] of every delay of the exact delay system"}
-    extra = ", or padeMN (m <= n)" if exact else ""
+    extra = "".join(f", or {m}" for m in derived_methods(methods))
     raise ValueError(f"unknown method {name!r} for model {model}; known: {', '.join(methods)}{extra}")
 
 

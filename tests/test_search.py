@@ -8,10 +8,12 @@ import math
 import subprocess
 import types
 
+import numpy as np
 import pytest
 import sympy as sp
 
 from conftest import ROOT
+from derive import search
 from derive.build import codegen
 from derive.build.model import Derivation, Function, ModelSpec, Output, Parameter, Search
 
@@ -61,6 +63,26 @@ def test_search_finds_the_edge(toy, c):
     assert status == 0 and lo < c <= hi and hi - lo <= max(4 * math.ulp(c), 0.25 * 2.0**-64)
     out = module.edge(c)
     assert (out["g_max"], out["g_unstable"]) == (lo, hi)
+
+
+@pytest.mark.parametrize("c", [0.1, 1.0, 2.9, 1e-3, 2.5e-7, 4.0])
+def test_generated_search_is_the_search_policy(toy, c):
+    """The rendered searches probe exactly like derive.search with the GENERATED policy,
+    scalar and vectorized."""
+    lib, _ = toy
+
+    def stable(g):
+        return c - 3 < g < c
+
+    edge = search.first_edge(stable, 0.0, 0.25, search.GENERATED)
+    status, lo, hi = _c(lib, "edge", c)
+    if edge.start_unstable:
+        assert status == -2
+    else:
+        assert (status, lo, hi) == (0, edge.stable, edge.unstable)
+    cs = np.array([c, 0.5 * c])
+    vlo, vhi = search.first_edge_vectorized(lambda g: (cs - 3 < g) & (g < cs), 0.0, 0.25, cs.shape)
+    assert (np.isnan(vlo[0]) if edge.start_unstable else (vlo[0], vhi[0]) == (edge.stable, edge.unstable))
 
 
 def test_search_reports_inf_when_it_never_leaves_the_stable_set(toy):

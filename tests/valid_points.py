@@ -15,6 +15,7 @@ import numpy as np
 
 from conftest import ROOT
 from derive import runtime
+from derive.domains import DOMAINS
 
 MANIFEST = json.loads((ROOT / "generated" / "manifest.json").read_text(encoding="utf-8"))
 MODELS = sorted(MANIFEST["models"])
@@ -44,8 +45,6 @@ RANGES = {
                          R=[1.0, 2.0, 3.0]),
 }
 
-DOMAINS = {"positive": lambda x: x > 0, "nonnegative": lambda x: x >= 0, "real": lambda x: True,
-           "positive_integer": lambda x: x >= 1 and x == math.floor(x)}
 
 # requirement text: overrides of the valid point that break it
 VIOLATIONS = {
@@ -122,7 +121,7 @@ def random_points(model: str, name: str, n: int, seed: int) -> list[dict[str, fl
                 point[inp] = base[inp]
             else:
                 point[inp] = base[inp] * float(rng.uniform(0.5, 2.0))
-        inside = all(DOMAINS[domains[n]](x) for n, x in point.items())
+        inside = all(DOMAINS[domains[n]].holds(x) for n, x in point.items())
         if inside and first_failing(model, name, point) is None:
             points.append(point)
             if len(points) == n:
