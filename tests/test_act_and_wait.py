@@ -19,7 +19,6 @@ from scipy.linalg import expm
 
 from conftest import ROOT
 from derive import api, models, runtime, studies
-from derive.models import act_and_wait as model
 from derive.studies import act_and_wait as study
 
 MODEL = "act_and_wait"

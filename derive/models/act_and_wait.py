@@ -196,7 +196,6 @@ def derive() -> Derivation:
     c1, c2 = quadratic[1], quadratic[2]
     boundary = {"fold": 1 + c1 + c2, "flip": 1 - c1 + c2, "hopf": c2 - 1}
     boundary_symbolic = {name: sp.solve(expr, P)[0] for name, expr in boundary.items()}
-    boundary_gain = {name: g.subs(m_entries) for name, g in boundary_symbolic.items()}
     # Each Schur–Cohn condition of M is affine in P: the upper edge from P = 0 is the
     # smallest positive root among them (none: every P >= 0 is stable).
     positive_root = [sp.Piecewise((g, g > 0), (sp.oo, True)) for g in boundary_symbolic.values()]
