@@ -97,7 +97,11 @@ def _parser() -> argparse.ArgumentParser:
 
 def _build(args) -> int:
     """``generate`` and ``check``: the only commands that load the build layer."""
-    from .build import generate
+    try:
+        from .build import generate
+    except ImportError as error:
+        raise ValueError(f"{args.command} needs the build dependencies ({error.name} is not installed): "
+                         "pip install 'forcestab[generate]'") from None
     out = generate.output_folder(args.out)
     if args.command == "generate":
         changes = generate.generate(out)

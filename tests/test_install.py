@@ -88,6 +88,14 @@ def test_installed_command_line_works_from_another_directory(installed):
     assert json.loads(done.stdout)["P"] == pytest.approx(15.1689, rel=1e-4)
 
 
+def test_generate_without_the_build_packages_says_what_to_install(installed):
+    code = ("import sys\nsys.modules['sympy'] = None\nfrom derive import cli\n"
+            "sys.exit(cli.main(['check', '--out', 'g']))")
+    done = installed(code)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert "forcestab[generate]" in done.stderr and "sympy" in done.stderr
+
+
 def test_installed_package_refuses_to_regenerate_into_itself(installed):
     no_out = installed("", "-m", "derive.cli", "check")
     assert no_out.returncode == 2 and "--out" in no_out.stderr and "Traceback" not in no_out.stderr
