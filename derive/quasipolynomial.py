@@ -43,3 +43,85 @@ def unstable_counts_gain_delay(d, n, taus, gains, omegas, degree: int, leading: 
         tt, gg = flat_t[start:start + batch, None], flat_g[start:start + batch, None]
         flat_o[start:start + batch] = unstable_count(d + gg * n * np.exp(-lam * tt), degree, leading)
     return out
+
+
+PHASE_STEP = np.pi / 4
+"""Largest phase change of D(c + iω) accepted between neighbouring samples."""
+SLOPE_MISMATCH = np.pi / 8
+"""Largest accepted difference between that change and the trapezoidal integral of
+the phase slope Re D'/D at the two samples (a turn hidden between samples shows here)."""
+ROUNDS = 60
+"""Halvings of a sampling interval at most; an interval that still fails lies on a root."""
+MAX_SAMPLES = 1 << 20
+"""Samples per line at most: a line with more roots right of it than this resolves is not counted."""
+
+
+def count_right_of(evaluate, degree: int, lines, omega_max, step) -> np.ndarray:
+    """Roots with Re λ > c_b of retarded characteristic functions D_b, b = 0 … B−1,
+    by Stépán's formula on the line Re λ = c_b: the count is n/2 − Δ/π with Δ the
+    change of arg D_b(c_b + iω) for ω from 0 to ∞ (D_b real on the real axis).
+
+    ``evaluate(b, lam)`` returns D and D'/D at the points ``lam`` of the systems ``b``
+    (index and point arrays of equal length). ``omega_max[b]`` must be so large that
+    for ω ≥ ω_max every eigenvalue-like factor of D_b(λ)/λ^n keeps the phase of that
+    quotient in (−π, π) and lets it go to 0 (for a matrix system: the eigenvalues of
+    M(λ)/λ, M = Σ A_i e^{−λτ_i}, below sin(π/n) in modulus); the change beyond ω_max is
+    then n(π/2 − arg(c + iω_max)) − Arg(D/λ^n) at ω_max, exactly.
+
+    The samples start equidistant at most ``step[b]`` apart; an interval is halved
+    until the wrapped phase change across it is at most :data:`PHASE_STEP` and agrees
+    with the trapezoidal integral of the slope to :data:`SLOPE_MISMATCH`, at most
+    :data:`ROUNDS` times. Returns the counts, −1 where the line passes through or too
+    near a root (an interval did not resolve, or D or its slope is not finite) or
+    where more than :data:`MAX_SAMPLES` samples would be needed.
+    """
+    lines = np.asarray(lines, dtype=float)
+    omega_max = np.broadcast_to(np.asarray(omega_max, dtype=float), lines.shape)
+    step = np.broadcast_to(np.asarray(step, dtype=float), lines.shape)
+    with np.errstate(all="ignore"):
+        wanted = np.ceil(omega_max / step) + 1
+    failed = ~(wanted <= MAX_SAMPLES)
+    sizes = np.where(failed, 16, np.maximum(16, np.nan_to_num(wanted))).astype(int)
+    system = np.repeat(np.arange(lines.size), sizes)
+    start = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+    fraction = (np.arange(system.size) - start[system]) / (sizes[system] - 1)
+    omega = omega_max[system] * fraction
+    value, slope = evaluate(system, lines[system] + 1j * omega)
+    for _ in range(ROUNDS):
+        same = system[1:] == system[:-1]
+        change, bad = _increments(omega, value, slope, same)
+        width = omega[1:] - omega[:-1]
+        stuck = bad & (width <= 1e-12 * np.maximum(1.0, np.abs(omega[1:])))
+        failed[system[:-1][stuck]] = True
+        split = np.flatnonzero(bad & ~stuck & ~failed[system[:-1]])
+        if split.size == 0:
+            break
+        mid_system, mid = system[split], 0.5 * (omega[split] + omega[split + 1])
+        mid_value, mid_slope = evaluate(mid_system, lines[mid_system] + 1j * mid)
+        order = np.lexsort((np.concatenate([omega, mid]), np.concatenate([system, mid_system])))
+        system = np.concatenate([system, mid_system])[order]
+        omega = np.concatenate([omega, mid])[order]
+        value = np.concatenate([value, mid_value])[order]
+        slope = np.concatenate([slope, mid_slope])[order]
+    same = system[1:] == system[:-1]
+    change, bad = _increments(omega, value, slope, same)
+    failed[system[:-1][bad]] = True
+    total = np.bincount(system[:-1][same], weights=change[same], minlength=lines.size)
+    ends = np.flatnonzero(np.concatenate([system[1:] != system[:-1], [True]]))
+    lam_end = lines + 1j * omega[ends]
+    total += degree * (np.pi / 2 - np.angle(lam_end)) - np.angle(value[ends] / lam_end**degree)
+    counts = degree / 2 - total / np.pi
+    rounded = np.rint(counts)
+    failed |= ~np.isfinite(counts) | (np.abs(counts - rounded) > 0.25)
+    return np.where(failed, -1, np.where(np.isfinite(rounded), rounded, -1)).astype(int)
+
+
+def _increments(omega, value, slope, same):
+    """Wrapped phase changes between neighbouring samples and which intervals fail
+    the resolution test (only intervals within one system, ``same``)."""
+    with np.errstate(all="ignore"):
+        unit = value / np.abs(value)
+        change = np.angle(unit[1:] * np.conj(unit[:-1]))
+        predicted = 0.5 * (omega[1:] - omega[:-1]) * (slope[1:].real + slope[:-1].real)
+        bad = ~(np.abs(change) <= PHASE_STEP) | ~(np.abs(predicted - change) <= SLOPE_MISMATCH)
+    return change, same & bad

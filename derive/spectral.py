@@ -3,13 +3,22 @@
     x'(t) = A0 x(t) + Σ_i A_i x(t − τ_i),   Δ(λ) = λI − A0 − Σ_i A_i e^{−λτ_i},
 
 by Chebyshev collocation of the infinitesimal generator on [−τ_max, 0] (Breda,
-Maset & Vermiglio; the method of TRACE-DDE and DDE-BIFTOOL) and Newton refinement
-of every candidate on the exact characteristic equation det Δ(λ) = 0. Knows no model.
+Maset & Vermiglio; the method of TRACE-DDE and DDE-BIFTOOL), Newton refinement of
+every candidate on the exact characteristic equation det Δ(λ) = 0, and an a
+posteriori proof that no root was missed: the argument principle (Stépán's formula,
+:func:`derive.quasipolynomial.count_right_of`) counts the roots right of a line
+Re λ = c drawn between the reported roots and the rest, and the count must equal the
+number of reported roots. Knows no model.
+
+Only the history of the delayed outputs y = Vᵀx is discretized (V spans the row
+spaces of the A_i, rank r), so the collocation matrix has size n + rN instead of
+n(N + 1), with the same characteristic roots (:func:`generator`). N is chosen to
+resolve the roots that are asked for, not twice as many; when the count says that a
+root is missing, N grows.
 
 A root is reported as converged only if its last Newton step and its relative
 residual σ_min(Δ(λ)) / (|λ| + ‖A0‖ + Σ‖A_i‖ |e^{−λτ_i}|) are below the tolerance,
-and if the roots right of the reported abscissa agree between two discretization
-sizes N and ≈ 1.5 N.
+and the argument principle confirms that every root right of the line is reported.
 """
 from __future__ import annotations
 
@@ -19,10 +28,20 @@ from dataclasses import dataclass, field
 import numpy as np
 from threadpoolctl import ThreadpoolController
 
-MAX_NODES = 256
+from . import quasipolynomial
+
+MAX_NODES = 400
 NEWTON_STEPS = 40
 BLAS = ThreadpoolController()  # eigenvalues of these sizes run several times faster on one BLAS thread
-SPARE = 4  # candidates refined beyond the requested count, so that no conjugate partner is cut off
+SPARE = 4  # candidates refined beyond the reported ones: conjugate partners and the gap below them
+RESOLUTION = 0.55
+"""N − 12 ≥ RESOLUTION · |λ| τ_max: the collocation eigenvalue near a root of modulus |λ| lies
+well inside Newton's basin (measured on the drill and two-DOF systems, τ_max from 0.09 to 30:
+relative error 1e-5 or better at this ratio, 1e-13 at 0.8 of it)."""
+GAP = 1e-5
+"""The verifying line keeps this relative distance (1 + |c|) from the nearest root on either side."""
+TAIL = 0.9
+"""ω_max = R_c / (TAIL · sin(π/n)): beyond it the eigenvalues of M(λ)/λ stay below TAIL · sin(π/n)."""
 
 
 @dataclass(frozen=True)
@@ -31,8 +50,10 @@ class Spectrum:
 
     ``steps`` are the sizes of the last Newton steps (the achieved accuracy of each
     root), ``residuals`` the relative residuals; ``converged`` is False if any root
-    failed the tolerance or the discretization check, and ``reason`` says why.
-    ``excluded`` are the roots at the origin removed on request."""
+    failed the tolerance or the argument principle counts another number of roots right
+    of the verifying line, and ``reason`` says why. ``excluded`` are the roots at the
+    origin removed on request; ``line`` is the abscissa c of the verifying line (every
+    root with Re λ > c is in ``roots`` or ``excluded`` when converged)."""
 
     roots: np.ndarray
     steps: np.ndarray
@@ -41,6 +62,7 @@ class Spectrum:
     nodes: int
     reason: str = ""
     excluded: np.ndarray = field(default_factory=lambda: np.zeros(0, complex))
+    line: float = math.nan
 
     @property
     def abscissa(self) -> float:
@@ -79,24 +101,54 @@ def system(a0, delayed) -> tuple[np.ndarray, list[np.ndarray], np.ndarray]:
     return a0, mats, np.array(taus)
 
 
-def root_bound(a0, mats, taus, sigma: float = 0.0) -> float:
+def root_bound(a0, mats, taus, sigma=0.0):
     """R with |λ| ≤ R for every root with Re λ ≥ σ: λ is an eigenvalue of
     A0 + Σ A_i e^{−λτ_i} and |e^{−λτ_i}| ≤ e^{−στ_i}, so
     |λ| ≤ ‖S⁻¹A0S‖ + Σ e^{−στ_i}‖S⁻¹A_iS‖ for any diagonal S, here the one that
-    balances |A0| + Σ e^{−στ_i}|A_i| (Osborne's iteration)."""
-    weights = [math.exp(min(-sigma * tau, 700.0)) for tau in taus]
-    total = np.abs(a0) + sum(w * np.abs(a) for w, a in zip(weights, mats))
-    scale = np.ones(a0.shape[0])
-    off = ~np.eye(a0.shape[0], dtype=bool)
+    balances |A0| + Σ e^{−στ_i}|A_i| (Osborne's iteration).
+
+    Batched: ``a0`` and each of ``mats`` of shape (..., n, n), each of ``taus`` and
+    ``sigma`` broadcastable to (...); a float for a single system."""
+    a0 = np.asarray(a0, dtype=float)
+    sigma = np.asarray(sigma, dtype=float)
+    weights = [np.exp(np.minimum(-sigma * np.asarray(tau, dtype=float), 700.0)) for tau in taus]
+    total = np.abs(a0) + sum(w[..., None, None] * np.abs(a) for w, a in zip(weights, mats))
+    n = a0.shape[-1]
+    scale = np.ones(total.shape[:-1])
+    off = ~np.eye(n, dtype=bool)
     for _ in range(20):
-        for i in range(a0.shape[0]):
-            b = total * scale[None, :] / scale[:, None]
-            row, col = (b[i] * off[i]).sum(), (b[:, i] * off[:, i]).sum()
-            if row > 0 and col > 0:
-                scale[i] *= math.sqrt(row / col)
-    similar = lambda a: a * scale[None, :] / scale[:, None]  # noqa: E731
-    return float(np.linalg.norm(similar(a0), 2) + sum(w * np.linalg.norm(similar(a), 2)
-                                                      for w, a in zip(weights, mats)))
+        before = scale.copy()
+        for i in range(n):
+            b = total * scale[..., None, :] / scale[..., :, None]
+            row, col = (b[..., i, :] * off[i]).sum(axis=-1), (b[..., :, i] * off[:, i]).sum(axis=-1)
+            ok = (row > 0) & (col > 0)
+            scale[..., i] *= np.sqrt(np.where(ok, row, 1.0) / np.where(ok, col, 1.0))
+        if np.all(np.abs(scale / before - 1) < 0.05):
+            break
+
+    def norm(a):
+        return np.linalg.norm(a * scale[..., None, :] / scale[..., :, None], 2, axis=(-2, -1))
+
+    bound = norm(a0) + sum(w * norm(a) for w, a in zip(weights, mats))
+    return float(bound) if np.ndim(bound) == 0 else bound
+
+
+def modulus_estimate(a0, mats, taus, sigma: float, samples: int = 48) -> float:
+    """The largest spectral radius of A0 + Σ A_i z_i over sampled |z_i| = e^{−στ_i}
+    (deterministic samples of the torus): every root with Re λ ≥ σ has |λ| ≤ the
+    maximum over the whole torus (λ is an eigenvalue of A0 + Σ A_i e^{−λτ_i}, and the
+    spectral radius is subharmonic in z, so the maximum over |z_i| ≤ e^{−στ_i} lies on
+    the torus). Sampled, so not a bound: it sizes the discretization, the argument
+    principle verifies."""
+    radii = np.exp(np.minimum(-sigma * np.asarray(taus, dtype=float), 700.0))
+    primes = [p for p in range(2, 8 * len(mats) + 8) if all(p % q for q in range(2, int(p**0.5) + 1))]
+    steps = np.sqrt(np.array(primes[:len(mats)], dtype=float)) % 1.0  # a Kronecker sequence on the torus
+    turns = (np.arange(samples)[:, None] * (1.0 / samples if len(mats) == 1 else steps[None, :])) % 1.0
+    z = radii[None, :] * np.exp(2j * np.pi * turns)
+    stack = a0 + sum(z[:, i, None, None] * a for i, a in enumerate(mats))
+    with np.errstate(all="ignore"):
+        value = float(np.abs(np.linalg.eigvals(stack)).max())
+    return value if math.isfinite(value) else math.inf
 
 
 def chebyshev(n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -124,30 +176,51 @@ def _lagrange(x: np.ndarray, point: float) -> np.ndarray:
     return terms / terms.sum()
 
 
+def history_basis(mats) -> np.ndarray:
+    """An orthonormal basis V (n × r) of the joint row space of the A_i: every
+    A_i = A_i V Vᵀ, so only y = Vᵀx enters the delayed terms."""
+    _, s, vt = np.linalg.svd(np.vstack(mats))
+    rank = int(np.count_nonzero(s > 1e-13 * s[0])) if s.size and s[0] > 0 else 0
+    return vt[:rank].T
+
+
 def generator(a0, mats, taus, nodes: int) -> np.ndarray:
-    """Collocation matrix of size n(N+1) of the infinitesimal generator: its
-    eigenvalues approximate the rightmost characteristic roots."""
+    """Collocation matrix of the infinitesimal generator on (x(0), y(θ_1), …, y(θ_N)),
+    y = Vᵀx (:func:`history_basis`, rank r) at the Chebyshev nodes θ_j of
+    [−τ_max, 0] (θ_0 = 0, where y = Vᵀx(0)); size n + rN.
+
+    An eigenvector is x(0) = v, y(θ_j) = s_j(λ) Vᵀv with the collocation's rational
+    approximant s_j of e^{λθ_j}, so its eigenvalues are the zeros of
+    det(λI − A0 − Σ A_i s(λ, −τ_i)): those of the full collocation of x on the same
+    nodes (Breda, Maset & Vermiglio) without its n − r spurious copies of the
+    differentiation matrix's eigenvalues."""
     n, tmax = a0.shape[0], float(taus.max())
+    basis = history_basis(mats)
+    r = basis.shape[1]
     x, d = chebyshev(nodes)
-    big = np.kron(d * (2.0 / tmax), np.eye(n))
-    big[:n, :] = 0.0
+    d = d * (2.0 / tmax)
+    big = np.zeros((n + r * nodes, n + r * nodes))
     big[:n, :n] = a0
     for a, tau in zip(mats, taus):
         weights = _lagrange(x, 1.0 - 2.0 * tau / tmax)
-        big[:n, :] += np.kron(weights[None, :], a)
+        big[:n, :n] += weights[0] * a
+        big[:n, n:] += np.kron(weights[None, 1:], a @ basis)
+    big[n:, :n] = np.kron(d[1:, :1], basis.T)
+    big[n:, n:] = np.kron(d[1:, 1:], np.eye(r))
     return big
 
 
 def characteristic(a0, mats, taus, lam) -> tuple[np.ndarray, np.ndarray]:
-    """Δ(λ) and Δ'(λ) for an array of λ: shapes (..., n, n)."""
+    """Δ(λ) and Δ'(λ) for an array of λ: shapes (..., n, n). Also batched: ``a0`` and
+    each of ``mats`` of shape (..., n, n), each of ``taus`` of shape (...)."""
     lam = np.asarray(lam, dtype=complex)
-    eye = np.eye(a0.shape[0])
+    eye = np.eye(a0.shape[-1])
     delta = lam[..., None, None] * eye - a0
     slope = np.broadcast_to(eye, delta.shape).astype(complex)
     for a, tau in zip(mats, taus):
         e = np.exp(-lam * tau)[..., None, None]
         delta = delta - a * e
-        slope = slope + tau * a * e
+        slope = slope + np.asarray(tau)[..., None, None] * a * e
     return delta, slope
 
 
@@ -155,34 +228,19 @@ def residual(a0, mats, taus, lam) -> np.ndarray:
     """Relative residual σ_min(Δ(λ)) / (|λ| + ‖A0‖ + Σ‖A_i‖ |e^{−λτ_i}|)."""
     lam = np.asarray(lam, dtype=complex)
     delta, _ = characteristic(a0, mats, taus, lam)
-    scale = np.abs(lam) + np.linalg.norm(a0, 2)
+    scale = np.abs(lam) + np.linalg.norm(a0, 2, axis=(-2, -1))
     for a, tau in zip(mats, taus):
-        scale = scale + np.linalg.norm(a, 2) * np.abs(np.exp(-lam * tau))
+        scale = scale + np.linalg.norm(a, 2, axis=(-2, -1)) * np.abs(np.exp(-lam * tau))
     return np.linalg.svd(delta, compute_uv=False)[..., -1] / scale
 
 
-def newton(a0, mats, taus, guesses, tol: float) -> tuple[np.ndarray, np.ndarray]:
-    """Newton's method on det Δ(λ) = 0 for all guesses at once:
-    λ ← λ − 1 / tr(Δ(λ)^{-1} Δ'(λ)). Returns the roots and the last step sizes."""
-    lam = np.array(guesses, dtype=complex)
-    step = np.full(lam.shape, np.inf)
-    active = np.ones(lam.shape, bool)
-    for _ in range(NEWTON_STEPS):
-        if not active.any():
-            break
-        delta, slope = characteristic(a0, mats, taus, lam[active])
-        with np.errstate(all="ignore"):
-            try:
-                trace = np.trace(np.linalg.solve(delta, slope), axis1=-2, axis2=-1)
-            except np.linalg.LinAlgError:
-                trace = np.array([_trace(d, s) for d, s in zip(delta, slope)])
-            dl = np.where(np.isfinite(trace) & (trace != 0), 1.0 / trace, 0.0)
-        lam[active] -= dl
-        step[active] = np.abs(dl)
-        done = np.abs(dl) <= tol * np.maximum(1.0, np.abs(lam[active]))
-        index = np.flatnonzero(active)
-        active[index[done]] = False
-    return lam, step
+def _log_derivative(delta, slope) -> np.ndarray:
+    """tr(Δ⁻¹Δ') = (det Δ)'/det Δ for stacks of matrices; inf where Δ is singular."""
+    with np.errstate(all="ignore"):
+        try:
+            return np.trace(np.linalg.solve(delta, slope), axis1=-2, axis2=-1)
+        except np.linalg.LinAlgError:
+            return np.array([_trace(d, s) for d, s in zip(delta, slope)], dtype=complex)
 
 
 def _trace(delta, slope) -> complex:
@@ -192,29 +250,106 @@ def _trace(delta, slope) -> complex:
         return complex("inf")
 
 
+def newton(a0, mats, taus, guesses, tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Newton's method on det Δ(λ) = 0 for all guesses at once:
+    λ ← λ − 1 / tr(Δ(λ)^{-1} Δ'(λ)). Returns the roots and the last step sizes.
+    Batched like :func:`characteristic`: then ``guesses`` has the batch shape."""
+    lam = np.array(guesses, dtype=complex)
+    step = np.full(lam.shape, np.inf)
+    active = np.ones(lam.shape, bool)
+    batched = np.ndim(a0) > 2
+    for _ in range(NEWTON_STEPS):
+        if not active.any():
+            break
+        if batched:
+            pick = (lambda m: m[active])  # noqa: E731
+            delta, slope = characteristic(pick(a0), [pick(a) for a in mats], [pick(np.asarray(t)) for t in taus],
+                                          lam[active])
+        else:
+            delta, slope = characteristic(a0, mats, taus, lam[active])
+        trace = _log_derivative(delta, slope)
+        with np.errstate(all="ignore"):
+            dl = np.where(np.isfinite(trace) & (trace != 0), 1.0 / trace, 0.0)
+        lam[active] -= dl
+        step[active] = np.abs(dl)
+        done = np.abs(dl) <= tol * np.maximum(1.0, np.abs(lam[active]))
+        index = np.flatnonzero(active)
+        active.flat[index[done]] = False
+    return lam, step
+
+
+def counts_right_of(a0, mats, taus, lines) -> np.ndarray:
+    """Number of characteristic roots with Re λ > c for each line c of ``lines``, by
+    the argument principle (:func:`derive.quasipolynomial.count_right_of`); −1 where
+    a root lies on or too near the line. Batched: ``a0`` and each of ``mats`` of shape
+    (..., n, n), each of ``taus`` and ``lines`` broadcastable to (...)."""
+    a0 = np.asarray(a0, dtype=float)
+    shape = np.broadcast_shapes(a0.shape[:-2], *(np.shape(t) for t in taus), np.shape(lines))
+    n = a0.shape[-1]
+    flat = lambda m, tail=(n, n): np.broadcast_to(m, shape + tail).reshape((-1,) + tail)  # noqa: E731
+    a0f, matf = flat(a0), [flat(np.asarray(a, float)) for a in mats]
+    tauf = [flat(np.asarray(t, float), ()) for t in taus]
+    linef = flat(np.asarray(lines, float), ())
+    tail = TAIL * math.sin(math.pi / max(n, 2))
+    omega_max = root_bound(a0f, matf, tauf, linef) / tail
+    rate = sum(np.linalg.matrix_rank(a) * t for a, t in zip(matf, tauf))
+    step = np.pi / (8.0 * np.maximum(rate, 1e-300))
+
+    def evaluate(index, lam):
+        delta, slope = characteristic(a0f[index], [a[index] for a in matf], [t[index] for t in tauf], lam)
+        with np.errstate(all="ignore"):
+            return np.linalg.det(delta), _log_derivative(delta, slope)
+
+    counts = quasipolynomial.count_right_of(evaluate, n, linef, omega_max, step)
+    return counts.reshape(shape)
+
+
+def count_right_of(a0, delayed, line: float = 0.0) -> int | None:
+    """Number of characteristic roots of x' = A0 x + Σ A_i x(t − τ_i) with Re λ > ``line``,
+    by the argument principle, without computing them; None if a root lies on or too
+    near the line. ``delayed`` is a sequence of pairs (A_i, τ_i)."""
+    a0, mats, taus = system(a0, delayed)
+    if not math.isfinite(line):
+        raise ValueError("line must be finite")
+    with BLAS.limit(limits=1, user_api="blas"):
+        found = int(counts_right_of(a0, mats, list(taus), line))
+    return None if found < 0 else found
+
+
 def _radius(nodes: int, taus) -> float:
-    """Modulus up to which N collocation nodes resolve e^{λθ} on [−τ_max, 0]
-    (Chebyshev coefficients of e^{cx} decay fast beyond degree c = |λ|τ_max/2;
-    N − 4 ≥ 2c keeps a margin)."""
-    return (nodes - 4.0) / float(taus.max())
+    """Modulus up to which N collocation nodes give candidates inside Newton's basin
+    (:data:`RESOLUTION`)."""
+    return max(0.0, nodes - 12.0) / (RESOLUTION * float(taus.max()))
 
 
 def _nodes_for(radius: float, taus) -> int:
-    return int(min(MAX_NODES, max(12, math.ceil(radius * float(taus.max())) + 12)))
+    return int(min(MAX_NODES, max(16, math.ceil(RESOLUTION * radius * float(taus.max())) + 12)))
+
+
+def _first_nodes(a0, mats, taus, right_of, most) -> int:
+    """The first discretization size: one that resolves every root right of
+    ``right_of`` (or of the imaginary axis) by :func:`modulus_estimate`; with ``most``,
+    at most one that holds about that many roots besides those right of the axis
+    (retarded roots thin out along chains, about rank · τ/π per unit of modulus)."""
+    reach = modulus_estimate(a0, mats, taus, 0.0 if right_of is None else right_of)
+    if most is not None:
+        rank = history_basis(mats).shape[1]
+        reach = min(reach, modulus_estimate(a0, mats, taus, max(0.0, right_of or 0.0))
+                    + most * math.pi / (max(rank, 1) * float(taus.max())))
+    return _nodes_for(reach, taus)
 
 
 def _refine(a0, mats, taus, nodes, right_of, count, tol):
-    """Refined distinct roots from the discretization with ``nodes``, among the
-    candidates it resolves (|λ| within :func:`_radius`): every one right of
-    ``right_of`` and at least the ``count`` rightmost."""
+    """Refined distinct roots (sorted by decreasing real part), their last Newton
+    steps, and whether every candidate was refined, from the candidates that the
+    discretization with ``nodes`` resolves (|λ| within :func:`_radius`): every one
+    right of ``right_of`` (and :data:`SPARE` more) and at least the ``count`` rightmost."""
     eigs = np.linalg.eigvals(generator(a0, mats, taus, nodes))
-    eigs = eigs[np.argsort(-eigs.real)]
     eigs = eigs[np.abs(eigs) <= _radius(nodes, taus)]
-    chosen = eigs[:count]
-    if right_of is not None:
-        chosen = eigs[:max(count, int(np.count_nonzero(eigs.real > right_of)))]
-    roots, steps = newton(a0, mats, taus, chosen, tol)
-    keep = np.isfinite(roots)
+    eigs = eigs[np.argsort(-eigs.real, kind="stable")]
+    take = count if right_of is None else max(count, int(np.count_nonzero(eigs.real > right_of)) + SPARE)
+    roots, steps = newton(a0, mats, taus, eigs[:take], tol)
+    keep = np.isfinite(roots) & (steps <= tol * np.maximum(1.0, np.abs(roots)))
     roots, steps = roots[keep], steps[keep]
     order = np.argsort(-roots.real, kind="stable")
     distinct, dsteps = [], []
@@ -222,60 +357,99 @@ def _refine(a0, mats, taus, nodes, right_of, count, tol):
         if all(abs(z - w) > 1e-7 * max(1.0, abs(z)) for w in distinct):
             distinct.append(z)
             dsteps.append(s)
-    return np.array(distinct, dtype=complex), np.array(dsteps)
+    return np.array(distinct, dtype=complex), np.array(dsteps), take >= eigs.size
+
+
+def _reported(roots: np.ndarray, want: int, right_of: float | None) -> int:
+    """How many of the sorted ``roots`` a result reports: ``want``, or every root
+    right of ``right_of`` if there are more."""
+    return max(want, int(np.count_nonzero(roots.real > right_of)) if right_of is not None else 0)
+
+
+def _split(roots: np.ndarray, want: int, right_of: float | None, most: int | None) -> tuple[int, float] | None:
+    """The number k of leading ``roots`` to report and the abscissa c of a line
+    between them and the rest, :data:`GAP` away from every root and at most
+    ``right_of`` unless ``most`` cut the report short: k grows past conjugate
+    partners and roots too close to the line. None if fewer than the requested roots
+    are at hand."""
+    k = _reported(roots, want, right_of)
+    limit = math.inf if right_of is None else right_of
+    if most is not None and k > most:
+        k, limit = most, math.inf
+    if roots.size < k or k == 0:
+        return None
+    while k < roots.size:
+        hi, lo = roots[k - 1].real, roots[k].real
+        c = min(0.5 * (hi + lo), limit)
+        gap = GAP * (1.0 + abs(c))
+        if hi - c >= gap and c - lo >= gap:
+            return k, c
+        k += 1
+    hi = roots[-1].real
+    below = hi - GAP * (1.0 + abs(hi))
+    return k, limit if limit <= below else hi - max(1.0, 0.1 * abs(hi))
 
 
 def rightmost(a0, delayed, count: int = 3, right_of: float | None = None, tol: float = 1e-10,
-              nodes: int | None = None, exclude_origin: int = 0) -> Spectrum:
+              nodes: int | None = None, exclude_origin: int = 0, most: int | None = None) -> Spectrum:
     """Rightmost characteristic roots of x' = A0 x + Σ A_i x(t − τ_i).
 
     ``delayed`` is a sequence of pairs (A_i, τ_i). The result holds the ``count``
     rightmost roots and every root right of ``right_of`` (e.g. 0 to count the
-    unstable ones). ``nodes`` fixes the first discretization size N (default: one
-    that resolves the bound of :func:`root_bound`). N grows until two sizes N and
-    ≈ 1.5 N give the same roots and N resolves every modulus that a root right of the
-    reported ones can have; otherwise (N = MAX_NODES) the result is flagged not
-    converged with the reason. ``exclude_origin`` removes that many roots at λ = 0
-    (structural roots of a cyclic coordinate) and fails if they are not there.
+    unstable ones), but at most ``most`` roots if given (the rightmost; more only to
+    keep a conjugate pair together or a root closer than :data:`GAP` to the next).
+    ``nodes`` fixes the first discretization size N (default: one that resolves the
+    bound of :func:`root_bound` right of ``right_of``, or of the imaginary axis). The
+    result is converged when every reported root met the tolerance and the argument
+    principle counts exactly the reported roots right of a line just left of them;
+    otherwise N grows (by half, or to resolve the bound at that line) up to
+    :data:`MAX_NODES`, and the result is flagged not converged with the reason.
+    ``exclude_origin`` removes that many roots at λ = 0 (structural roots of a cyclic
+    coordinate) and fails if they are not there.
     """
     with BLAS.limit(limits=1, user_api="blas"):
-        return _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin)
+        return _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most)
 
 
-def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin) -> Spectrum:
+def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -> Spectrum:
     a0, mats, taus = system(a0, delayed)
     if count < 1:
         raise ValueError("count must be at least 1")
     if not (tol > 0 and math.isfinite(tol)):
         raise ValueError("tol must be positive")
+    if right_of is not None and not math.isfinite(right_of):
+        raise ValueError("right_of must be finite")
     want = count + exclude_origin
-    n1 = nodes or _nodes_for(root_bound(a0, mats, taus, right_of or 0.0), taus)
+    if most is not None and most < want:
+        raise ValueError(f"most = {most} is less than the {want} roots asked for")
+    n1 = nodes or _first_nodes(a0, mats, taus, right_of, most)
+    extra = SPARE
     while True:
-        n2 = min(MAX_NODES, n1 + max(6, n1 // 2))
-        r1, s1 = _refine(a0, mats, taus, n1, right_of, want + SPARE, tol)
-        if r1.size < want:
-            if n1 >= MAX_NODES:
-                reason = f"fewer than {want} roots resolved with N = {MAX_NODES}"
-                break
-            n1 = n2
+        roots, steps, exhausted = _refine(a0, mats, taus, n1, right_of, want + extra, tol)
+        split = _split(roots, want, right_of, most)
+        if split is not None and split[0] == roots.size and not exhausted:
+            extra *= 2  # every refined root is needed for the gap: refine more candidates
             continue
-        r2, _ = _refine(a0, mats, taus, n2, right_of, want + SPARE, tol)
-        agree = _agree(r1, r2, _reported(r1, want, right_of), tol)
-        edge = right_of if right_of is not None else r1[want - 1].real
-        need = root_bound(a0, mats, taus, edge)
-        if agree and need <= _radius(n1, taus):
-            reason = ""
-            break
+        if split is None:
+            reason = f"fewer than {want} roots resolved with N = {n1}"
+            line = math.nan
+        else:
+            keep, line = split
+            found = int(counts_right_of(a0, mats, list(taus), line))
+            if found == keep:
+                reason = ""
+                break
+            reason = (f"a root lies on or near the line Re = {line:.6g}, or too many lie right of it to count"
+                      if found < 0 else f"the argument principle counts {found} roots right of Re = {line:.6g}, "
+                      f"N = {n1} resolved {keep}")
         if n1 >= MAX_NODES:
-            reason = (f"roots right of Re = {edge:.6g} may reach |lambda| = {need:.6g}, beyond the "
-                      f"{_radius(n1, taus):.6g} that N = {MAX_NODES} resolves" if agree else
-                      f"the discretization did not converge up to N = {MAX_NODES}")
             break
-        n1 = max(n2, _nodes_for(need, taus))
-    keep = min(_reported(r1, want, right_of), r1.size)
-    if 0 < keep < r1.size and abs(r1[keep].imag) > 0 and abs(r1[keep] - np.conj(r1[keep - 1])) <= 1e-7 * abs(r1[keep]):
-        keep += 1
-    roots, steps = r1[:keep], s1[:keep]
+        reach = modulus_estimate(a0, mats, taus, line if math.isfinite(line) else 0.0)
+        n1 = max(min(MAX_NODES, n1 + max(8, n1 // 2)), _nodes_for(reach, taus))
+        extra = SPARE
+    if split is None:
+        return Spectrum(roots[:0], steps[:0], np.zeros(0), False, n1, reason)
+    roots, steps = roots[:keep], steps[:keep]
     excluded = np.zeros(0, complex)
     if exclude_origin:
         at_origin = np.flatnonzero(np.abs(roots) <= 1e3 * tol)
@@ -288,25 +462,7 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin) -> Spec
     ok = bool(np.all(steps <= tol * np.maximum(1.0, np.abs(roots))) and np.all(res <= max(1e3 * tol, 1e-12)))
     if not ok and not reason:
         reason = "Newton's method did not reach the tolerance for every root"
-    return Spectrum(roots, steps, res, ok and not reason, n1, reason, excluded)
-
-
-def _reported(roots: np.ndarray, want: int, right_of: float | None) -> int:
-    """How many of the sorted ``roots`` a result reports: ``want``, or every root
-    right of ``right_of`` if there are more."""
-    return max(want, int(np.count_nonzero(roots.real > right_of)) if right_of is not None else 0)
-
-
-def _agree(r1: np.ndarray, r2: np.ndarray, keep: int, tol: float) -> bool:
-    """The ``keep`` rightmost roots of the first discretization are roots of the
-    second, and the second has no other root right of them."""
-    if r1.size < keep:
-        return False
-    edge = r1[keep - 1].real
-    margin = 1e-6 * (1.0 + abs(edge))
-    close = lambda z, other: np.any(np.abs(other - z) <= 1e3 * tol * max(1.0, abs(z)))  # noqa: E731
-    return all(close(z, r2) for z in r1[r1.real >= edge - margin]) and \
-        all(close(z, r1) for z in r2[r2.real >= edge + margin])
+    return Spectrum(roots, steps, res, ok and not reason, n1, reason, excluded, line)
 
 
 def companion(coefs, delays) -> tuple[np.ndarray, list[tuple[np.ndarray, float]]]:

@@ -80,6 +80,93 @@ def test_companion_realizes_a_scalar_quasi_polynomial():
         assert abs(h) < 1e-8 * max(1, abs(z) ** 2)
 
 
+def _full_collocation(a0, mats, taus, nodes):
+    """The collocation of the whole state x on the Chebyshev nodes (size n(N+1)),
+    written out here as Breda, Maset & Vermiglio give it."""
+    n, tmax = a0.shape[0], max(taus)
+    x = np.cos(np.pi * np.arange(nodes + 1) / nodes)
+    c = np.r_[2.0, np.ones(nodes - 1), 2.0] * (-1.0) ** np.arange(nodes + 1)
+    d = np.outer(c, 1 / c) / (x[:, None] - x[None, :] + np.eye(nodes + 1))
+    d -= np.diag(d.sum(axis=1))
+    big = np.kron(d * 2 / tmax, np.eye(n))
+    big[:n] = 0
+    big[:n, :n] = a0
+    for a, tau in zip(mats, taus):
+        theta = 1 - 2 * tau / tmax
+        ell = np.array([np.prod([(theta - x[m]) / (x[j] - x[m]) for m in range(nodes + 1) if m != j])
+                        for j in range(nodes + 1)])
+        big[:n] += np.kron(ell[None, :], a)
+    return big
+
+
+def test_collocation_of_the_delayed_outputs_has_the_eigenvalues_of_the_full_collocation():
+    rng = np.random.default_rng(3)
+    a0 = rng.standard_normal((4, 4))
+    mats = [np.outer(rng.standard_normal(4), rng.standard_normal(4)),
+            rng.standard_normal((4, 2)) @ rng.standard_normal((2, 4))]
+    taus = np.array([0.7, 1.3])
+    reduced = np.linalg.eigvals(spectral.generator(a0, mats, taus, 24))
+    full = np.linalg.eigvals(_full_collocation(a0, mats, taus, 24))
+    assert reduced.size == 4 + 3 * 24 < full.size
+    near = reduced[np.abs(reduced) < 10]
+    assert near.size > 8
+    for z in near:
+        assert np.min(np.abs(full - z)) < 1e-8 * max(1, abs(z))
+
+
+def _hayes_count(a, b, line, branches=400):
+    return sum(1 for z in hayes_roots(a, b, branches) if z.real > line)
+
+
+def test_argument_principle_counts_equal_lambert_w():
+    rng = np.random.default_rng(11)
+    for a, b, line in rng.uniform([-3, -4, -2.5], [1.5, 2, 1.0], size=(60, 3)):
+        roots = hayes_roots(a, b, 400)
+        if min(abs(z.real - line) for z in roots) < 1e-6:
+            continue
+        assert spectral.count_right_of([[a]], [([[b]], 1.0)], line) == _hayes_count(a, b, line), (a, b, line)
+
+
+def test_batched_counts_equal_one_by_one_counts():
+    rng = np.random.default_rng(5)
+    a0 = rng.standard_normal((7, 3, 3))
+    a1 = rng.standard_normal((7, 3, 3))
+    taus = rng.uniform(0.1, 3.0, 7)
+    lines = rng.uniform(-1.0, 0.5, 7)
+    batched = spectral.counts_right_of(a0, [a1], [taus], lines)
+    for i in range(7):
+        assert batched[i] == spectral.count_right_of(a0[i], [(a1[i], taus[i])], lines[i])
+
+
+def test_a_line_through_a_root_is_not_counted():
+    root = hayes_roots(-1.0, 0.5)[0]
+    assert abs(root.imag) < 1e-12
+    assert spectral.count_right_of([[-1.0]], [([[0.5]], 1.0)], root.real) is None
+
+
+@pytest.mark.parametrize("tau", [10.0, 30.0])
+def test_large_delays_converge_and_every_root_is_a_root(tau):
+    a0, a1 = physics.delay_dimensionless(**PAPER, f=5.0)
+    found = spectral.rightmost(a0, [(a1, tau)], count=4, right_of=0.0)
+    assert found.converged and found.accuracy < 1e-10 * np.abs(found.roots).max()
+    assert found.unstable() == spectral.count_right_of(a0, [(a1, tau)], 0.0) > 0
+    assert spectral.count_right_of(a0, [(a1, tau)], found.line) == found.roots.size
+    for z in found.roots:
+        assert abs(np.linalg.det(z * np.eye(3) - a0 - a1 * np.exp(-z * tau))) < 1e-9 * max(1, abs(z)) ** 3
+
+
+def test_most_caps_the_report_at_the_rightmost_roots():
+    a0, a1 = physics.delay_dimensionless(**PAPER, f=5.0)
+    found = spectral.rightmost(a0, [(a1, 10.0)], count=1, right_of=-1.0, most=20)
+    assert found.converged and 20 <= found.roots.size <= 21
+    assert found.line > -1.0
+    everything = spectral.rightmost(a0, [(a1, 10.0)], count=30)
+    np.testing.assert_allclose(np.sort_complex(found.roots),
+                               np.sort_complex(everything.roots[:found.roots.size]), atol=1e-9)
+    with pytest.raises(ValueError, match="most"):
+        spectral.rightmost(a0, [(a1, 10.0)], count=5, most=3)
+
+
 qpmr = pytest.importorskip("qpmr")
 
 
