@@ -92,7 +92,84 @@ def _parser() -> argparse.ArgumentParser:
     cr.add_argument("params", nargs="*", metavar="name=value")
     cr.add_argument("--method", default=None, help="a stability method of the model (default: its first)")
     cr.add_argument("--json", action="store_true")
+    ch = sub.add_parser("chart", help="stability chart over two parameters (PNG and/or CSV)")
+    ch.add_argument("model")
+    ch.add_argument("params", nargs="*", metavar="name=value")
+    ch.add_argument("--x", required=True, metavar="NAME:LO:HI:N", help="the horizontal axis")
+    ch.add_argument("--y", required=True, metavar="NAME:LO:HI:N", help="the vertical axis")
+    ch.add_argument("--method", default=None, help="a stability method of the model (default: its first)")
+    ch.add_argument("-o", "--output", default=None, metavar="chart.png", help="write the chart as PNG")
+    ch.add_argument("--csv", default=None, metavar="chart.csv", help="write every point as CSV")
+    ch.add_argument("--boundary", action="append", default=[], metavar="FUNCTION",
+                    help="draw the outputs of a generated closed form named after the y parameter")
+    _sweep_options(ch)
+    rb = sub.add_parser("robustness", help="stable share of Monte Carlo samples under parameter tolerances")
+    rb.add_argument("model")
+    rb.add_argument("params", nargs="*", metavar="name=value")
+    rb.add_argument("--tolerance", action="append", default=[], metavar="NAME=PCT%", required=True,
+                    help="relative tolerance of a parameter (uniform), repeatable")
+    rb.add_argument("--gain", default=None, metavar="NAME:LO:HI:N", help="a share for each value of a gain")
+    rb.add_argument("--samples", type=int, default=1000)
+    rb.add_argument("--seed", type=int, default=0)
+    rb.add_argument("--method", default=None, help="a stability method of the model (default: its first)")
+    _sweep_options(rb)
+    bn = sub.add_parser("bench", help="points per second of every evaluation path, as ratios, into a Markdown file")
+    bn.add_argument("models", nargs="*", metavar="MODEL", help="default: every model")
+    bn.add_argument("--points", type=int, default=2000, help="random valid points per model")
+    bn.add_argument("-o", "--output", default="benchmarks/results.md", metavar="results.md")
     return parser
+
+
+def _sweep_options(cmd) -> None:
+    cmd.add_argument("--executor", default="local", help="local (processes, default) or dask")
+    cmd.add_argument("--scheduler", default=None, metavar="ADDRESS", help="the Dask scheduler (default: a local cluster)")
+    cmd.add_argument("--workers", type=int, default=None, help="local processes (default: every core)")
+    cmd.add_argument("--json", action="store_true")
+
+
+def _chart(args) -> None:
+    """``chart``: compute, write the PNG and/or CSV, print the summary."""
+    from . import chart
+    if not (args.output or args.csv):
+        raise ValueError("nothing to write: give -o chart.png and/or --csv chart.csv")
+    if args.workers is not None and args.workers < 1:
+        raise ValueError("--workers must be at least 1")
+    found = chart.chart(args.model, chart.Axis.parse(args.x), chart.Axis.parse(args.y), method=args.method,
+                        executor=args.executor, scheduler=args.scheduler, workers=args.workers,
+                        boundaries=tuple(args.boundary), **_params(args.params))
+    if args.output:
+        chart.write_png(found, args.output)
+    if args.csv:
+        chart.write_csv(found, args.csv)
+    _show({**found.summary(), **{k: v for k, v in (("png", args.output), ("csv", args.csv)) if v}}, args.json)
+
+
+def _robustness(args) -> None:
+    from . import chart, robustness
+    if args.workers is not None and args.workers < 1:
+        raise ValueError("--workers must be at least 1")
+    tolerances = dict(robustness.parse_tolerance(t) for t in args.tolerance)
+    found = robustness.stable_share(args.model, tolerances, args.samples,
+                                    chart.Axis.parse(args.gain) if args.gain else None, args.method, args.seed,
+                                    args.executor, args.scheduler, args.workers, **_params(args.params))
+    if args.json:
+        _show(found, True)
+        return
+    print(f"model = {found['model']}, method = {found['method']}, {found['samples']} samples, seed {found['seed']}, "
+          + ", ".join(f"{k} ±{100 * v:g}%" for k, v in found["tolerances"].items()))
+    for row in found["rows"]:
+        head = next((f"{k} = {v:.12g}: " for k, v in row.items() if k not in robustness.ROW_KEYS), "")
+        low, high = row["interval"]
+        print(f"{head}stable share {row['share']:.4f} [{low:.4f}, {high:.4f}] ({row['stable']} stable, "
+              f"{row['unstable']} unstable, {row['undecided']} undecided, {row['outside']} outside)")
+
+
+def _bench(args) -> None:
+    from . import bench
+    if args.points < 10:
+        raise ValueError("--points must be at least 10")
+    path = bench.run(args.models or None, args.points, args.output)
+    print(f"wrote {path}")
 
 
 def _build(args) -> int:
@@ -153,6 +230,12 @@ def main(argv: list[str] | None = None) -> int:
             _show(api.stability(args.model, method=args.method, **_params(args.params)), args.json)
         elif args.command == "critical":
             _show(api.critical_gain(args.model, args.gain, method=args.method, **_params(args.params)), args.json)
+        elif args.command == "chart":
+            _chart(args)
+        elif args.command == "robustness":
+            _robustness(args)
+        elif args.command == "bench":
+            _bench(args)
         elif args.command == "intervals":
             lo, hi = _range(args.range)
             found = api.stable_intervals(args.model, args.gain, lo, hi, method=args.method, **_params(args.params))

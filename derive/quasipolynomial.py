@@ -109,7 +109,8 @@ def count_right_of(evaluate, degree: int, lines, omega_max, step) -> np.ndarray:
     total = np.bincount(system[:-1][same], weights=change[same], minlength=lines.size)
     ends = np.flatnonzero(np.concatenate([system[1:] != system[:-1], [True]]))
     lam_end = lines + 1j * omega[ends]
-    total += degree * (np.pi / 2 - np.angle(lam_end)) - np.angle(value[ends] / lam_end**degree)
+    with np.errstate(all="ignore"):
+        total += degree * (np.pi / 2 - np.angle(lam_end)) - np.angle(value[ends] / lam_end**degree)
     counts = degree / 2 - total / np.pi
     rounded = np.rint(counts)
     failed |= ~np.isfinite(counts) | (np.abs(counts - rounded) > 0.25)

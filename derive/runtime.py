@@ -13,6 +13,8 @@ import tempfile
 import types
 from pathlib import Path
 
+import numpy as np
+
 from . import locations
 
 
@@ -87,13 +89,24 @@ def _flatten(spec: dict, out: dict) -> dict[str, float]:
     return result
 
 
-def _c_call(model: str, spec: dict, values: dict) -> dict:
-    fn = getattr(_library(model), spec["backends"]["c"])
-    n = len(spec["inputs"])
-    buffers = [(ctypes.c_double * max(1, _size(o)))() for o in spec["outputs"]]
+@functools.lru_cache(maxsize=None)
+def _c_function(model: str, name: str, inputs: int, outputs: int, addresses: bool = False):
+    """The C function with its argument types declared once (outputs as ctypes
+    arrays, or with ``addresses`` as plain integer addresses)."""
+    fn = _library(model)[name]
     fn.restype = ctypes.c_int
-    fn.argtypes = [ctypes.c_double] * n + [ctypes.POINTER(ctypes.c_double)] * len(buffers)
-    status = fn(*[values[i["name"]] for i in spec["inputs"]], *buffers)
+    pointer = ctypes.c_void_p if addresses else ctypes.POINTER(ctypes.c_double)
+    fn.argtypes = [ctypes.c_double] * inputs + [pointer] * outputs
+    return fn
+
+
+def _c_buffers(spec: dict) -> list:
+    return [(ctypes.c_double * max(1, _size(o)))() for o in spec["outputs"]]
+
+
+def _c_status(spec: dict, status: int) -> None:
+    """ValueError naming the bad input or requirement of a nonzero C status."""
+    n = len(spec["inputs"])
     if status != 0:
         if 1 <= status <= n:
             raise ValueError(f"parameter {spec['inputs'][status - 1]['name']} is outside its domain (C status {status})")
@@ -104,6 +117,12 @@ def _c_call(model: str, spec: dict, values: dict) -> dict:
             raise ValueError(f"{spec['name']}: unstable at {search['gain']} = {search['lower']}, "
                              "the lower end of the search")
         raise RuntimeError(f"C function {spec['backends']['c']} returned status {status}")
+
+
+def _c_call(model: str, spec: dict, values: dict) -> dict:
+    fn = _c_function(model, spec["backends"]["c"], len(spec["inputs"]), len(spec["outputs"]))
+    buffers = _c_buffers(spec)
+    _c_status(spec, fn(*[values[i["name"]] for i in spec["inputs"]], *buffers))
     out = {}
     for o, buf in zip(spec["outputs"], buffers):
         if o["shape"]:
@@ -144,6 +163,45 @@ def call(model: str, spec: dict, backend: str, values: dict, flatten: bool = Tru
     return _flatten(spec, out) if flatten else out
 
 
+def call_many(model: str, spec: dict, backend: str, columns: dict) -> dict[str, np.ndarray]:
+    """Outputs of one generated function at many points: ``columns`` maps every
+    input to a 1-d array (all of one length); each output comes back as an array of
+    shape (points, *shape). C: one call per point on declared argument types and
+    reused buffers; Python: one call per point; CasADi: one call of
+    ``Function.map`` over all points. Bad input raises as :func:`call` does."""
+    names = [i["name"] for i in spec["inputs"]]
+    args = [np.asarray(columns[name], dtype=float).ravel() for name in names]
+    points = args[0].size if args else 1
+    shapes = [tuple(o["shape"]) for o in spec["outputs"]]
+    result = {o["name"]: np.empty((points,) + shape) for o, shape in zip(spec["outputs"], shapes)}
+    if backend == "c":
+        fn = _c_function(model, spec["backends"]["c"], len(names), len(spec["outputs"]), True)
+        flat = [np.empty((points, max(1, _size(o)))) for o in spec["outputs"]]
+        bases = [a.ctypes.data for a in flat]
+        strides = [a.strides[0] for a in flat]
+        rows = np.stack(args, axis=1).tolist() if args else [[]] * points
+        for k, row in enumerate(rows):
+            status = fn(*row, *[b + k * st for b, st in zip(bases, strides)])
+            if status:
+                _c_status(spec, status)
+        for o, shape, a in zip(spec["outputs"], shapes, flat):
+            result[o["name"]] = a[:, :max(1, _size(o))].reshape((points,) + shape)
+    elif backend == "casadi":
+        fn = _casadi_functions(model)[spec["name"]].map(points)
+        out = fn(**{name: np.asarray(a)[None, :] for name, a in zip(names, args)})
+        for o, shape in zip(spec["outputs"], shapes):
+            value = np.asarray(out[o["name"]].full())
+            rows, cols = shape if shape else (1, 1)
+            result[o["name"]][:] = value.reshape(rows, points, cols).transpose(1, 0, 2).reshape((points,) + shape)
+    else:
+        fn = getattr(_module("python", model), spec["name"])
+        for k in range(points):
+            out = fn(**{name: float(a[k]) for name, a in zip(names, args)})
+            for o in spec["outputs"]:
+                result[o["name"]][k] = out[o["name"]]
+    return result
+
+
 def sensitivities(model: str, spec: dict, values: dict) -> dict[str, float]:
     """d<output>_d<input> for every scalar output and input, by CasADi's AD."""
     fn = _module("casadi", model).sensitivities(spec["name"])
@@ -161,5 +219,5 @@ def sensitivities(model: str, spec: dict, values: dict) -> dict[str, float]:
 
 def clear() -> None:
     """Forget loaded manifests and modules (after ``generate``)."""
-    for cached in (manifest, _module, _casadi_functions, _library):
+    for cached in (manifest, _module, _casadi_functions, _library, _c_function):
         cached.cache_clear()

@@ -217,10 +217,11 @@ def characteristic(a0, mats, taus, lam) -> tuple[np.ndarray, np.ndarray]:
     eye = np.eye(a0.shape[-1])
     delta = lam[..., None, None] * eye - a0
     slope = np.broadcast_to(eye, delta.shape).astype(complex)
-    for a, tau in zip(mats, taus):
-        e = np.exp(-lam * tau)[..., None, None]
-        delta = delta - a * e
-        slope = slope + np.asarray(tau)[..., None, None] * a * e
+    with np.errstate(over="ignore", invalid="ignore"):
+        for a, tau in zip(mats, taus):
+            e = np.exp(-lam * tau)[..., None, None]
+            delta = delta - a * e
+            slope = slope + np.asarray(tau)[..., None, None] * a * e
     return delta, slope
 
 
@@ -366,12 +367,13 @@ def _reported(roots: np.ndarray, want: int, right_of: float | None) -> int:
     return max(want, int(np.count_nonzero(roots.real > right_of)) if right_of is not None else 0)
 
 
-def _split(roots: np.ndarray, want: int, right_of: float | None, most: int | None) -> tuple[int, float] | None:
-    """The number k of leading ``roots`` to report and the abscissa c of a line
-    between them and the rest, :data:`GAP` away from every root and at most
-    ``right_of`` unless ``most`` cut the report short: k grows past conjugate
-    partners and roots too close to the line. None if fewer than the requested roots
-    are at hand."""
+def verifying_line(roots: np.ndarray, want: int, right_of: float | None, most: int | None) -> tuple[int, float] | None:
+    """The number k of leading ``roots`` (sorted by decreasing real part) to report
+    and the abscissa c of a line between them and the rest: midway, but no further
+    than max(1, |Re|/10) below the last reported root (a deeper line costs samples,
+    e^{−cτ} grows), :data:`GAP` away from every root and at most ``right_of`` unless
+    ``most`` cut the report short; k grows past conjugate partners and roots too close
+    to the line. None if fewer than the requested roots are at hand."""
     k = _reported(roots, want, right_of)
     limit = math.inf if right_of is None else right_of
     if most is not None and k > most:
@@ -380,7 +382,7 @@ def _split(roots: np.ndarray, want: int, right_of: float | None, most: int | Non
         return None
     while k < roots.size:
         hi, lo = roots[k - 1].real, roots[k].real
-        c = min(0.5 * (hi + lo), limit)
+        c = min(max(0.5 * (hi + lo), hi - max(1.0, 0.1 * abs(hi))), limit)
         gap = GAP * (1.0 + abs(c))
         if hi - c >= gap and c - lo >= gap:
             return k, c
@@ -426,7 +428,7 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
     extra = SPARE
     while True:
         roots, steps, exhausted = _refine(a0, mats, taus, n1, right_of, want + extra, tol)
-        split = _split(roots, want, right_of, most)
+        split = verifying_line(roots, want, right_of, most)
         if split is not None and split[0] == roots.size and not exhausted:
             extra *= 2  # every refined root is needed for the gap: refine more candidates
             continue

@@ -1,0 +1,337 @@
+"""Stability charts over any two parameters of a model, for any of its stability
+methods, at run time.
+
+Every point gets the verdict of the method (stable / unstable / undecided, or
+outside where a requirement between the parameters fails), its margin (the abscissa
+of the roots, or the spectral radius of a map) and the number of roots (multipliers)
+on the wrong side. The generated function of the method is evaluated in C where a
+compiler is at hand (else the generated Python), once per distinct input; then
+
+* kind ``delay`` (the exact delay system): the rightmost roots are tracked from row
+  to row by Newton's method and verified at every point by the argument principle,
+  re-discretized only where tracking fails (:mod:`derive.continuation`);
+* every other kind: the registry's decider at each point (:func:`derive.decide.decide`),
+
+in blocks of columns spread over the cores or a Dask cluster (:mod:`derive.sweep`).
+The region boundary is the level set margin = 0 (continuous) or 1 (maps), sub-grid
+accurate; generated closed forms of a gain (``--boundary FUNCTION``: every output
+named after the y parameter, e.g. act_and_wait ``boundary_gains``) are drawn over it.
+Matplotlib (the ``generate`` extra) is imported only to write a PNG.
+"""
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import api, continuation, decide, runtime, sweep
+from .domains import check_value
+
+STABLE, UNSTABLE, UNDECIDED, OUTSIDE = 1, 0, -1, -2
+LABELS = {STABLE: "stable", UNSTABLE: "unstable", UNDECIDED: "undecided", OUTSIDE: "outside"}
+MAX_POINTS = 4_000_000
+"""Points of one chart at most (a 2000 × 2000 grid)."""
+
+
+@dataclass(frozen=True)
+class Axis:
+    """``points`` equidistant values of the parameter ``name`` from ``lo`` to ``hi``."""
+
+    name: str
+    lo: float
+    hi: float
+    points: int
+
+    @classmethod
+    def parse(cls, text: str) -> "Axis":
+        """``NAME:LO:HI:N``, e.g. ``tau:0.01:3:200``; ValueError otherwise."""
+        parts = text.split(":")
+        if len(parts) != 4 or not parts[0]:
+            raise ValueError(f"an axis is NAME:LO:HI:N, got {text!r}")
+        name, lo, hi, points = parts
+        try:
+            lo_, hi_ = float(lo), float(hi)
+        except ValueError:
+            raise ValueError(f"axis {name}: LO and HI must be numbers, got {lo!r}, {hi!r}") from None
+        if not (math.isfinite(lo_) and math.isfinite(hi_) and lo_ < hi_):
+            raise ValueError(f"axis {name}: need finite LO < HI, got {lo}:{hi}")
+        if not points.isdigit() or int(points) < 2:
+            raise ValueError(f"axis {name}: N must be an integer >= 2, got {points!r}")
+        return cls(name, lo_, hi_, int(points))
+
+    @property
+    def values(self) -> np.ndarray:
+        return np.linspace(self.lo, self.hi, self.points)
+
+
+@dataclass
+class Chart:
+    """A computed chart: arrays of shape (y points, x points)."""
+
+    model: str
+    method: str
+    kind: str
+    x: Axis
+    y: Axis
+    fixed: dict
+    verdict: np.ndarray
+    margin: np.ndarray
+    wrong_side: np.ndarray
+    margin_name: str
+    level: float
+    units: dict
+    boundaries: list = field(default_factory=list)
+    stats: dict = field(default_factory=dict)
+
+    def summary(self) -> dict:
+        """Counts per verdict, what decided, and the time taken."""
+        counts = {LABELS[v]: int(np.count_nonzero(self.verdict == v)) for v in LABELS}
+        return {"model": self.model, "method": self.method, "x": self.x.name, "y": self.y.name,
+                "points": int(self.verdict.size), **counts, **self.stats}
+
+
+def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str = "local",
+          scheduler: str | None = None, workers: int | None = None, progress: bool | None = None,
+          boundaries: tuple[str, ...] = (), **params) -> Chart:
+    """The chart of ``model`` over the axes ``x`` and ``y`` (parameters of the
+    method's function or its delays) with every other parameter in ``params`` (or
+    its default). See the module docstring; ValueError names a bad parameter, axis,
+    method, executor or boundary function."""
+    sweep.check_executor(executor, scheduler)
+    m = api._method(model, method)
+    spec = api._method_spec(model, m)
+    names = [i["name"] for i in spec["inputs"]]
+    for axis in (x, y):
+        if axis.name not in names:
+            raise ValueError(f"axis {axis.name!r} is not a parameter of method {m['name']}; "
+                             f"parameters: {', '.join(names)}")
+        if axis.name in params:
+            raise ValueError(f"parameter {axis.name} is an axis: do not give it a value")
+        domain = next(i["domain"] for i in spec["inputs"] if i["name"] == axis.name)
+        for value in axis.values:
+            check_value(axis.name, value, domain)
+    if x.name == y.name:
+        raise ValueError("the x and y axes need two different parameters")
+    if x.points * y.points > MAX_POINTS:
+        raise ValueError(f"{x.points} x {y.points} points: at most {MAX_POINTS} per chart")
+    fixed = api._inputs(model, spec, {**params, x.name: x.lo, y.name: y.lo})
+    fixed = {k: v for k, v in fixed.items() if k not in (x.name, y.name)}
+    curves = [_boundary(model, name, x, y, fixed) for name in boundaries]
+    workers = workers or os.cpu_count() or 1
+    width = max(8, math.ceil(x.points / (4 * workers)))
+    starts = list(range(0, x.points, width))
+    task = dict(model=model, method=m, spec=spec, fixed=fixed, x=x.name, y=y.name, ys=y.values,
+                backend=fastest_backend(model))
+    tasks = [{**task, "xs": x.values[s:s + width]} for s in starts]
+    started = time.perf_counter()
+    blocks = sweep.run(block, tasks, executor, scheduler, workers, [y.points * len(t["xs"]) for t in tasks], progress)
+    seconds = time.perf_counter() - started
+    joined = {key: np.concatenate([b[key] for b in blocks], axis=1) for key in blocks[0] if key != "refreshed"}
+    discrete = decide.discrete(m)
+    parameters = api.describe(model)["parameters"]
+    stats = {"engine": "continuation" if m["kind"] == "delay" else "decider", "backend": task["backend"],
+             "executor": executor, "workers": workers, "seconds": round(seconds, 3)}
+    if m["kind"] == "delay":
+        stats["rediscretized"] = int(sum(b["refreshed"] for b in blocks))
+    return Chart(model, m["name"], m["kind"], x, y, fixed, joined["verdict"], joined["margin"], joined["wrong_side"],
+                 "spectral_radius" if discrete else "abscissa", 1.0 if discrete else 0.0,
+                 {a.name: parameters[a.name]["unit"] for a in (x, y)}, curves, stats)
+
+
+def fastest_backend(model: str) -> str:
+    """``c`` if the generated C compiles here, else ``python``."""
+    try:
+        runtime.compile_c(model)
+    except (RuntimeError, OSError):
+        return "python"
+    return "c"
+
+
+def _columns(task: dict) -> tuple[dict, tuple[int, int]]:
+    """Every parameter of the method as an array over the block's points (rows: y)."""
+    grid_y, grid_x = np.meshgrid(task["ys"], task["xs"], indexing="ij")
+    columns = {name: np.full(grid_x.size, value) for name, value in task["fixed"].items()}
+    columns[task["x"]], columns[task["y"]] = grid_x.ravel(), grid_y.ravel()
+    return columns, grid_x.shape
+
+
+def _evaluate(model: str, method: dict, backend: str, columns: dict) -> tuple[dict, dict]:
+    """Outputs of the method's generated function (and its spec), once per distinct input."""
+    function = api.describe(model)["functions"][method["function"]]
+    names = [i["name"] for i in function["inputs"]]
+    table = np.stack([columns[n] for n in names], axis=1)
+    distinct, inverse = np.unique(table, axis=0, return_inverse=True)
+    out = runtime.call_many(model, function, backend, dict(zip(names, distinct.T)))
+    return {name: value[inverse.ravel()] for name, value in out.items()}, function
+
+
+def _outside(model: str, method: dict, columns: dict) -> np.ndarray:
+    """Points where a requirement between the parameters of the method's function fails."""
+    function = api.describe(model)["functions"][method["function"]]
+    bad = np.zeros(len(next(iter(columns.values()))), bool)
+    for c in function["constraints"]:
+        for k in range(bad.size):
+            if not runtime.holds(c["python"], {name: float(v[k]) for name, v in columns.items()}):
+                bad[k] = True
+    return bad
+
+
+def block(task: dict) -> dict:
+    """One block of columns of a chart (a sweep task): verdict, margin, roots on the
+    wrong side; for the exact delay the number of re-discretized points."""
+    columns, shape = _columns(task)
+    method = task["method"]
+    if method["kind"] == "delay":
+        if _outside(task["model"], method, columns).any():
+            raise ValueError(f"{task['model']}: a requirement of {method['function']} fails inside the chart")
+        return _delay_block(task, columns, shape)
+    verdict, margin, wrong = decide_points(task["model"], method, task["backend"], columns)
+    return {"verdict": verdict.reshape(shape), "margin": margin.reshape(shape), "wrong_side": wrong.reshape(shape),
+            "refreshed": 0}
+
+
+def decide_points(model: str, method: dict, backend: str, columns: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Verdict, margin and roots on the wrong side at each point of ``columns`` (every
+    parameter of the method as an array) by the registry's decider, the generated
+    function evaluated once per distinct input; OUTSIDE where a requirement fails,
+    UNDECIDED where the decider raises or did not converge."""
+    outside = _outside(model, method, columns)
+    inside = np.flatnonzero(~outside)
+    verdict = np.full(outside.size, OUTSIDE)
+    margin = np.full(outside.size, np.nan)
+    wrong = np.full(outside.size, -1)
+    if inside.size:
+        outputs, function = _evaluate(model, method, backend, {k: v[inside] for k, v in columns.items()})
+        discrete = decide.discrete(method)
+        names = [o["name"] for o in function["outputs"]]
+        for k, point in enumerate(inside):
+            values = {name: float(v[point]) for name, v in columns.items()}
+            try:
+                found = decide.decide(method, [outputs[n][k] for n in names], values)
+            except ValueError:
+                verdict[point] = UNDECIDED
+                continue
+            verdict[point] = {True: STABLE, False: UNSTABLE}.get(found.stable, UNDECIDED)
+            if not found.details.get("converged", True):
+                verdict[point] = UNDECIDED
+            roots = np.asarray(found.roots)
+            if roots.size:
+                margin[point] = np.abs(roots).max() if discrete else roots.real.max()
+                wrong[point] = np.count_nonzero(np.abs(roots) >= 1 if discrete else roots.real >= 0)
+    return verdict, margin, wrong
+
+
+def _delay_block(task: dict, columns: dict, shape) -> dict:
+    outputs, function = _evaluate(task["model"], task["method"], task["backend"], columns)
+    names = [o["name"] for o in function["outputs"]]
+    n = outputs[names[0]].shape[-1]
+    mats = [outputs[name].reshape(shape + (n, n)) for name in names]
+    taus = [columns[d].reshape(shape) for d in task["method"]["delays"]]
+    found = continuation.track(mats[0], mats[1:], taus)
+    verdict = np.where(~found.decided, UNDECIDED, np.where(found.abscissa < 0, STABLE, UNSTABLE))
+    return {"verdict": verdict, "margin": found.abscissa, "wrong_side": found.unstable,
+            "refreshed": int(found.refreshed.sum())}
+
+
+def _boundary(model: str, name: str, x: Axis, y: Axis, fixed: dict) -> tuple[str, list]:
+    """A generated closed form drawn over the chart: the function ``name`` of the x
+    parameter and fixed ones, each output named after the y parameter (``y_…``,
+    ``ystar``, ``y_star``) a curve y(x); NaN where it is undefined."""
+    functions = api.describe(model)["functions"]
+    if name not in functions:
+        raise ValueError(f"unknown boundary function {name!r} of model {model}; known: {', '.join(functions)}")
+    function = functions[name]
+    inputs = [i["name"] for i in function["inputs"]]
+    missing = [i for i in inputs if i != x.name and i not in fixed]
+    if missing:
+        raise ValueError(f"boundary {name} needs {', '.join(missing)}, which is neither the x axis nor fixed")
+    outputs = [o["name"] for o in function["outputs"]
+               if not o["shape"] and (o["name"].startswith(y.name + "_") or o["name"] in (y.name + "star",))]
+    if not outputs:
+        raise ValueError(f"boundary {name} has no output named after {y.name} ({y.name}_..., {y.name}star)")
+    curves = {o: np.full(x.points, np.nan) for o in outputs}
+    for k, value in enumerate(x.values):
+        try:
+            out = api.evaluate(model, name, **{i: (value if i == x.name else fixed[i]) for i in inputs})
+        except ValueError:
+            continue
+        for o in outputs:
+            curves[o][k] = out[o]
+    return name, [(o, x.values, curves[o]) for o in outputs]
+
+
+def write_csv(found: Chart, path) -> None:
+    """The chart as CSV, one line per point (y outer, x inner), written atomically."""
+    lines = [f"{found.x.name},{found.y.name},verdict,{found.margin_name},wrong_side"]
+    for i, yv in enumerate(found.y.values):
+        for j, xv in enumerate(found.x.values):
+            lines.append(f"{float(xv)!r},{float(yv)!r},{LABELS[int(found.verdict[i, j])]},"
+                         f"{float(found.margin[i, j])!r},{int(found.wrong_side[i, j])}")
+    _atomic(path, ("\n".join(lines) + "\n").encode())
+
+
+def write_png(found: Chart, path, dpi: int = 150) -> None:
+    """The chart as a PNG image (Matplotlib, imported here), written atomically:
+    stable white, unstable grey by the number of roots on the wrong side, undecided
+    red, outside hatched; the boundary margin = level in black; closed forms dashed."""
+    try:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.colors import ListedColormap
+        from matplotlib.figure import Figure
+    except ImportError:
+        raise ValueError("writing a PNG needs matplotlib: pip install 'forcestab[generate]'") from None
+    fig = Figure(figsize=(7.0, 5.2))
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    dx, dy = (found.x.hi - found.x.lo) / (found.x.points - 1), (found.y.hi - found.y.lo) / (found.y.points - 1)
+    extent = (found.x.lo - dx / 2, found.x.hi + dx / 2, found.y.lo - dy / 2, found.y.hi + dy / 2)
+    shade = np.where(found.verdict == STABLE, 0.0, np.minimum(1.0, 0.25 + 0.1 * np.maximum(found.wrong_side, 0)))
+    ax.imshow(np.ma.masked_where(found.verdict < 0, shade), origin="lower", extent=extent, aspect="auto",
+              cmap="Greys", vmin=0.0, vmax=1.0, interpolation="nearest")
+    for value, colour in ((UNDECIDED, "#d62728"), (OUTSIDE, "#9ecae1")):
+        if (found.verdict == value).any():
+            ax.imshow(np.ma.masked_where(found.verdict != value, np.ones_like(shade)), origin="lower", extent=extent,
+                      aspect="auto", cmap=ListedColormap([colour]), interpolation="nearest")
+    finite = np.isfinite(found.margin)
+    if finite.any() and np.nanmin(found.margin) < found.level < np.nanmax(found.margin):
+        ax.contour(found.x.values, found.y.values, np.where(finite, found.margin, found.level + 1.0), [found.level],
+                   colors="black", linewidths=1.0)
+    for name, curves in found.boundaries:
+        for label, xs, ys in curves:
+            inside = (ys >= found.y.lo) & (ys <= found.y.hi)
+            if inside.any():
+                ax.plot(xs, np.where(inside, ys, np.nan), "--", linewidth=1.2, label=f"{name}: {label}")
+    if found.boundaries:
+        ax.legend(loc="best", fontsize=8)
+    ax.set_xlim(found.x.lo, found.x.hi)
+    ax.set_ylim(found.y.lo, found.y.hi)
+    ax.set_xlabel(_label(found.x.name, found.units[found.x.name]))
+    ax.set_ylabel(_label(found.y.name, found.units[found.y.name]))
+    fixed = ", ".join(f"{k} = {v:g}" for k, v in found.fixed.items())
+    ax.set_title(f"{found.model}, method {found.method}: white stable, grey unstable\n{fixed}", fontsize=9)
+    buffer = tempfile.SpooledTemporaryFile()
+    fig.savefig(buffer, format="png", dpi=dpi, metadata={"Software": None})
+    buffer.seek(0)
+    _atomic(path, buffer.read())
+
+
+def _label(name: str, unit: str) -> str:
+    return name if unit == "1" else f"{name} [{unit}]"
+
+
+def _atomic(path, data: bytes) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, partial = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    try:
+        with os.fdopen(handle, "wb") as stream:
+            stream.write(data)
+        os.replace(partial, path)
+    except BaseException:
+        Path(partial).unlink(missing_ok=True)
+        raise
