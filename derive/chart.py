@@ -119,7 +119,7 @@ def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str
         raise ValueError("the x and y axes need two different parameters")
     if x.points * y.points > MAX_POINTS:
         raise ValueError(f"{x.points} x {y.points} points: at most {MAX_POINTS} per chart")
-    fixed = api._inputs(model, spec, {**params, x.name: x.lo, y.name: y.lo})
+    fixed = api._inputs(model, {**spec, "constraints": []}, {**params, x.name: x.lo, y.name: y.lo})
     fixed = {k: v for k, v in fixed.items() if k not in (x.name, y.name)}
     curves = [_boundary(model, name, x, y, fixed) for name in boundaries]
     workers = workers or os.cpu_count() or 1

@@ -79,7 +79,7 @@ def stable_share(model: str, tolerances: dict, samples: int = 1000, gain: chart.
         for value in gain.values:
             check_value(gain.name, value, domains[gain.name])
     gains = gain.values if gain is not None else np.array([np.nan])
-    nominal = api._inputs(model, spec, {**params, **({gain.name: gains[0]} if gain else {})})
+    nominal = api._inputs(model, {**spec, "constraints": []}, {**params, **({gain.name: gains[0]} if gain else {})})
     rng = np.random.default_rng(seed)
     draws = {}
     for name, t in tolerances.items():

@@ -82,15 +82,12 @@ def _dask(function, tasks, scheduler, weights, bar) -> list:
 
 def _bar(total: int, label: str, show: bool | None):
     """A callable advancing a tqdm bar on stderr by its argument (None closes it);
-    a no-op when not shown or tqdm is missing."""
+    a no-op when not shown."""
     if show is None:
         show = sys.stderr.isatty()
     if not show:
         return lambda step: None
-    try:
-        from tqdm import tqdm
-    except ImportError:
-        return lambda step: None
+    from tqdm import tqdm
     bar = tqdm(total=total, unit=f" {label}", file=sys.stderr, leave=False, dynamic_ncols=True)
 
     def advance(step):
