@@ -116,7 +116,8 @@ def _parser() -> argparse.ArgumentParser:
     bn = sub.add_parser("bench", help="points per second of every evaluation path, as ratios, into a Markdown file")
     bn.add_argument("models", nargs="*", metavar="MODEL", help="default: every model")
     bn.add_argument("--points", type=int, default=2000, help="random valid points per model")
-    bn.add_argument("-o", "--output", default="benchmarks/results.md", metavar="results.md")
+    bn.add_argument("-o", "--output", default=None, metavar="results.md",
+                    help="default: the checkout's benchmarks/results.md")
     return parser
 
 

@@ -51,7 +51,7 @@ SLOPE_MISMATCH = np.pi / 8
 """Largest accepted difference between that change and the trapezoidal integral of
 the phase slope Re D'/D at the two samples (a turn hidden between samples shows here)."""
 ROUNDS = 60
-"""Halvings of a sampling interval at most; an interval that still fails lies on a root."""
+"""Rounds of splitting at most; an interval that still fails lies on a root."""
 MAX_SAMPLES = 1 << 20
 """Samples per line at most: a line with more roots right of it than this resolves is not counted."""
 
@@ -68,10 +68,11 @@ def count_right_of(evaluate, degree: int, lines, omega_max, step) -> np.ndarray:
     M(λ)/λ, M = Σ A_i e^{−λτ_i}, below sin(π/n) in modulus); the change beyond ω_max is
     then n(π/2 − arg(c + iω_max)) − Arg(D/λ^n) at ω_max, exactly.
 
-    The samples start equidistant at most ``step[b]`` apart; an interval is halved
-    until the wrapped phase change across it is at most :data:`PHASE_STEP` and agrees
-    with the trapezoidal integral of the slope to :data:`SLOPE_MISMATCH`, at most
-    :data:`ROUNDS` times. Returns the counts, −1 where the line passes through or too
+    The samples start equidistant at most ``step[b]`` apart; an interval is split
+    (into as many pieces as its phase change or slope suggests, two at least) until
+    the wrapped phase change across every piece is at most :data:`PHASE_STEP` and
+    agrees with the trapezoidal integral of the slope to :data:`SLOPE_MISMATCH`, in at
+    most :data:`ROUNDS` rounds. Returns the counts, −1 where the line passes through or too
     near a root (an interval did not resolve, or D or its slope is not finite) or
     where more than :data:`MAX_SAMPLES` samples would be needed.
     """
@@ -96,7 +97,14 @@ def count_right_of(evaluate, degree: int, lines, omega_max, step) -> np.ndarray:
         split = np.flatnonzero(bad & ~stuck & ~failed[system[:-1]])
         if split.size == 0:
             break
-        mid_system, mid = system[split], 0.5 * (omega[split] + omega[split + 1])
+        expected = np.maximum(np.abs(change[split]), 0.5 * width[split] * np.maximum(
+            np.abs(slope[split].real), np.abs(slope[split + 1].real)))
+        with np.errstate(invalid="ignore"):
+            pieces = np.where(np.isfinite(expected), np.clip(np.ceil(2 * expected / PHASE_STEP), 2, 64), 2).astype(int)
+        cut = np.repeat(split, pieces - 1)
+        offset = np.arange(cut.size) - np.repeat(np.cumsum(pieces - 1) - (pieces - 1), pieces - 1) + 1
+        mid_system = system[cut]
+        mid = omega[cut] + width[cut] * offset / np.repeat(pieces, pieces - 1)
         mid_value, mid_slope = evaluate(mid_system, lines[mid_system] + 1j * mid)
         order = np.lexsort((np.concatenate([omega, mid]), np.concatenate([system, mid_system])))
         system = np.concatenate([system, mid_system])[order]

@@ -294,7 +294,7 @@ def counts_right_of(a0, mats, taus, lines) -> np.ndarray:
     tail = TAIL * math.sin(math.pi / max(n, 2))
     omega_max = root_bound(a0f, matf, tauf, linef) / tail
     rate = sum(np.linalg.matrix_rank(a) * t for a, t in zip(matf, tauf))
-    step = np.pi / (8.0 * np.maximum(rate, 1e-300))
+    step = np.pi / (4.0 * np.maximum(rate, 1e-300))
 
     def evaluate(index, lam):
         delta, slope = characteristic(a0f[index], [a[index] for a in matf], [t[index] for t in tauf], lam)

@@ -1,0 +1,386 @@
+"""``forcestab bench``: speed of every evaluation path, as ratios measured in one run
+on one machine, written to ``benchmarks/results.md`` with the machine's description.
+Not part of the test suite (the tests assert values, never times).
+
+For each model and non-delay stability method, points per second on random valid
+points (``benchmarks/points.json``) of
+
+  (a) a naive per-point loop: the generated Python function, then ``numpy.roots``
+      (polynomial methods) or ``numpy.linalg.eigvals`` (matrix methods);
+  (b) batched numpy: the generated C function at every point, then one stacked
+      ``eigvals`` (companion matrices for polynomials);
+  (c) the generated Python verdict (a generated function of the method's inputs whose
+      first output is ``stable``), per point; without one, as (a);
+  (d) the same in generated C, per point through ctypes;
+  (e) CasADi ``Function.map`` of the verdict (or of the method's function, then (b)'s
+      batched eigvals) over all points in one call,
+
+as ratios to (a). For each delay method, at the benchmark points: the exact engine
+(:func:`derive.spectral.rightmost`, roots right of Re = −1, at most 20, to 1e-10)
+against QPmR (``qpmr``, the test extra, on the box that the engine's result covers)
+and, when ``$FORCESTAB_DDEBIFTOOL`` names a DDE-BIFTOOL checkout and ``octave`` is on
+the PATH, against DDE-BIFTOOL's ``dde_stst_eig_cheb`` on the same matrices (its
+defaults: Re ≥ −1, at most 20 roots, residual 1e-6; and with ``maxsize`` 2000 so that
+it can converge at large delays); then the 200 × 200 exact chart by continuation and
+its check by the root finder on a 20 × 20 subgrid. Times are CPU seconds of one
+process on one BLAS thread (Octave: ``cputime`` with ``OPENBLAS_NUM_THREADS=1``), the
+chart's wall-clock seconds on every core.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import platform
+import shutil
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from . import api, chart, decide, locations, runtime, spectral
+
+DDEBIFTOOL_ENV = "FORCESTAB_DDEBIFTOOL"
+"""Environment variable naming a DDE-BIFTOOL checkout (the folder holding ``ddebiftool/``)."""
+MIN_SECONDS = 0.3
+"""Each measurement repeats until it has taken this much CPU time."""
+POLYNOMIAL_KINDS = ("hurwitz", "schur")
+
+
+def _cpu(fn) -> float:
+    """CPU seconds per call of ``fn`` (repeated for :data:`MIN_SECONDS`, at least twice)."""
+    fn()
+    calls, start = 0, time.process_time()
+    while calls < 2 or time.process_time() - start < MIN_SECONDS:
+        fn()
+        calls += 1
+    return (time.process_time() - start) / calls
+
+
+def _settings() -> dict:
+    root = locations.checkout()
+    if root is None:
+        raise ValueError("forcestab bench runs from a checkout (it reads benchmarks/points.json)")
+    return json.loads((root / "benchmarks" / "points.json").read_text(encoding="utf-8"))
+
+
+def _points(model: str, function: dict, setting: dict, count: int, seed: int = 0) -> list[dict]:
+    """Random valid points of ``function``: each input uniform in its range, else its
+    nominal value or default; points that break a requirement are dropped."""
+    rng = np.random.default_rng(seed)
+    parameters = api.describe(model)["parameters"]
+    points = []
+    for _ in range(count):
+        point = {}
+        for i in function["inputs"]:
+            name = i["name"]
+            if name in setting.get("ranges", {}):
+                point[name] = float(rng.uniform(*setting["ranges"][name]))
+            else:
+                point[name] = float(setting["nominal"].get(name, parameters[name].get("default", math.nan)))
+        if all(runtime.holds(c["python"], point) for c in function["constraints"]):
+            points.append(point)
+    return points
+
+
+def _polynomial_verdicts(kind: str, coefficients: np.ndarray) -> np.ndarray:
+    """Verdicts of stacked polynomials (rows: leading coefficient first) from the
+    eigenvalues of their companion matrices, one stacked call per degree (leading
+    zeros dropped, as the deciders do)."""
+    zeros = np.argmax(coefficients != 0, axis=1)
+    verdicts = np.zeros(coefficients.shape[0], bool)
+    for skip in np.unique(zeros):
+        rows = np.flatnonzero(zeros == skip)
+        c = coefficients[rows, skip:]
+        degree = c.shape[1] - 1
+        stack = np.zeros((rows.size, degree, degree))
+        stack[:, 0, :] = -c[:, 1:] / c[:, :1]
+        stack[:, np.arange(1, degree), np.arange(degree - 1)] = 1.0
+        verdicts[rows] = _verdicts(kind, np.linalg.eigvals(stack))
+    return verdicts
+
+
+def _verdicts(kind: str, values: np.ndarray) -> np.ndarray:
+    """Verdicts from stacked roots (continuous: Re < 0; discrete: |z| < 1)."""
+    return np.abs(values).max(axis=-1) < 1 if kind in decide.DISCRETE_KINDS else values.real.max(axis=-1) < 0
+
+
+def _verdict_function(model: str, function: dict) -> dict | None:
+    """A generated function of the same inputs whose first output is ``stable``."""
+    inputs = [i["name"] for i in function["inputs"]]
+    for spec in api.describe(model)["functions"].values():
+        if [i["name"] for i in spec["inputs"]] == inputs and spec["outputs"][0]["name"] == "stable":
+            return spec
+    return None
+
+
+def method_rates(model: str, method: dict, points: list[dict]) -> dict:
+    """Points per second of the paths (a)–(e) for one non-delay method."""
+    function = api.describe(model)["functions"][method["function"]]
+    names = [i["name"] for i in function["inputs"]]
+    columns = {n: np.array([p[n] for p in points]) for n in names}
+    module = runtime._module("python", model)
+    generated = getattr(module, function["name"])
+    outputs = [o["name"] for o in function["outputs"]]
+    polynomial = method["kind"] in POLYNOMIAL_KINDS
+
+    def naive():
+        for p in points:
+            out = generated(**p)
+            if polynomial:
+                np.roots([out[o] for o in outputs])
+            else:
+                np.linalg.eigvals(np.array(out[outputs[0]]))
+
+    def stacked(out):
+        if polynomial:
+            return _polynomial_verdicts(method["kind"], np.stack([out[o] for o in outputs], 1))
+        return _verdicts(method["kind"], np.linalg.eigvals(out[outputs[0]]))
+
+    rates = {"points": len(points), "naive": len(points) / _cpu(naive)}
+    rates["batched numpy"] = len(points) / _cpu(lambda: stacked(runtime.call_many(model, function, "c", columns)))
+    verdict = _verdict_function(model, function)
+    rates["verdict"] = verdict["name"] if verdict else ""
+    if verdict:
+        fn = getattr(module, verdict["name"])
+        rates["generated Python"] = len(points) / _cpu(lambda: [fn(**p) for p in points])
+        rates["generated C"] = len(points) / _cpu(lambda: runtime.call_many(model, verdict, "c", columns))
+    try:
+        target = verdict or function
+        runtime.call_many(model, target, "casadi", columns)
+        rates["CasADi map"] = len(points) / _cpu(
+            lambda: runtime.call_many(model, target, "casadi", columns) if verdict
+            else stacked(runtime.call_many(model, function, "casadi", columns)))
+    except ImportError:
+        pass
+    return rates
+
+
+def _matrices(model: str, method: dict, point: dict) -> tuple[np.ndarray, list[tuple[np.ndarray, float]]]:
+    spec = api.describe(model)["functions"][method["function"]]
+    values = api._inputs(model, api._method_spec(model, method), point)
+    out = runtime.call(model, spec, "python", {i["name"]: values[i["name"]] for i in spec["inputs"]}, flatten=False)
+    mats = [np.array(out[o["name"]], dtype=float) for o in spec["outputs"]]
+    return mats[0], list(zip(mats[1:], (values[d] for d in method["delays"])))
+
+
+def _quasi_polynomial(a0, a1, tau) -> tuple[np.ndarray, np.ndarray]:
+    """QPmR's layout of det(λI − A0 − A1 e^{−λτ}) = Σ_j P_j(λ) e^{−jλτ}: rows of
+    coefficients ascending in λ, one per delay jτ (j ≤ rank A1), by interpolation in z."""
+    n, rank = a0.shape[0], int(np.linalg.matrix_rank(a1))
+    zs = np.arange(rank + 1, dtype=float)
+    values = np.array([np.poly(a0 + z * a1) for z in zs])             # descending in λ, one row per z
+    per_power = np.linalg.solve(np.vander(zs, increasing=True), values)  # rows: z^j
+    return per_power[:, ::-1].copy(), tau * np.arange(rank + 1)
+
+
+def delay_rows(model: str, method: dict, setting: dict) -> list[dict]:
+    """The exact engine against QPmR and DDE-BIFTOOL at the model's delay points."""
+    rows = []
+    for point in setting.get("delay_points", []):
+        values = {**setting["nominal"], **point}
+        a0, delayed = _matrices(model, method, values)
+        found = spectral.rightmost(a0, delayed, count=1, right_of=-1.0, most=20)
+        row = {"point": point, "roots": int(found.roots.size), "nodes": found.nodes, "converged": found.converged,
+               "accuracy": found.accuracy, "abscissa": found.abscissa, "line": found.line,
+               "ours": _cpu(lambda: spectral.rightmost(a0, delayed, count=1, right_of=-1.0, most=20)),
+               "_roots": found.roots, "_system": (a0, delayed)}
+        row.update(_qpmr(a0, delayed, found))
+        rows.append(row)
+    _ddebiftool(rows)
+    for row in rows:
+        del row["_roots"], row["_system"]
+    return rows
+
+
+def _qpmr(a0, delayed, found) -> dict:
+    try:
+        import qpmr
+    except ImportError:
+        return {}
+    if len(delayed) != 1 or not found.converged:
+        return {}
+    coefs, delays = _quasi_polynomial(a0, delayed[0][0], delayed[0][1])
+    top = float(np.abs(found.roots.imag).max()) + 1.0
+    region = (found.line + 1e-3 * (1 + abs(found.line)), found.abscissa + 1.0, 0.0, top)
+    roots, _ = qpmr.qpmr(coefs, delays, region=region, e=1e-10)
+    roots = np.asarray(roots, dtype=complex)
+    ours = found.roots[(found.roots.imag >= 0) & (found.roots.real > region[0])]
+    seconds = _cpu(lambda: qpmr.qpmr(coefs, delays, region=region, e=1e-10))
+    return {"qpmr": seconds, "qpmr roots": int(roots.size), "qpmr agree": roots.size == ours.size and all(
+        np.min(np.abs(ours - z)) < 1e-7 * max(1.0, abs(z)) for z in roots)}
+
+
+OCTAVE = """addpath('{path}/ddebiftool');
+function run_point(A, tau, opts)
+  s = dde_stst_eig_cheb(A, tau, opts{{:}});
+  t0 = cputime; calls = 0;
+  while calls < 2 || cputime - t0 < {seconds}
+    s = dde_stst_eig_cheb(A, tau, opts{{:}}); calls = calls + 1;
+  end
+  err = max([s.err(:); 0]);
+  printf('point %.9e %d %.6e\\n', (cputime - t0) / calls, numel(s.l0), err);
+  printf('%.17g %.17g\\n', [real(s.l0(:)).'; imag(s.l0(:)).']);
+end
+"""
+
+
+def _ddebiftool(rows: list[dict]) -> None:
+    """DDE-BIFTOOL's time and roots at each row's matrices (in place), both variants."""
+    folder, octave = os.environ.get(DDEBIFTOOL_ENV), shutil.which("octave")
+    if not rows or not folder or not octave or not (Path(folder) / "ddebiftool" / "dde_stst_eig_cheb.m").is_file():
+        return
+    script = [OCTAVE.format(path=Path(folder).resolve().as_posix(), seconds=MIN_SECONDS)]
+    variants = (("DDE-BIFTOOL", "{}"), ("DDE-BIFTOOL maxsize 2000", "{'maxsize', 2000}"))
+    for row in rows:
+        a0, delayed = row["_system"]
+        stack = np.stack([a0, *(a for a, _ in delayed)], axis=2)
+        entries = ",".join(repr(float(x)) for x in stack.ravel(order="F"))
+        taus = " ".join(repr(float(t)) for _, t in delayed)
+        for _, options in variants:
+            script.append(f"run_point(reshape([{entries}], {list(stack.shape)}), [{taus}], {options});")
+    with tempfile.TemporaryDirectory() as scratch:
+        path = Path(scratch) / "bench_ddebiftool.m"
+        path.write_text("\n".join(script) + "\n", encoding="utf-8")
+        done = subprocess.run([octave, "--no-gui", "--quiet", "--no-window-system", str(path)], capture_output=True,
+                              text=True, env={**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"},
+                              cwd=scratch)
+    blocks = [b for b in done.stdout.split("point ")[1:]]
+    if len(blocks) != len(rows) * len(variants):
+        raise RuntimeError(f"DDE-BIFTOOL run failed:\n{done.stderr[-2000:]}")
+    for k, text in enumerate(blocks):
+        row, (label, _) = rows[k // len(variants)], variants[k % len(variants)]
+        lines = text.strip().splitlines()
+        seconds, count, err = lines[0].split()
+        theirs = np.array([complex(float(a), float(b)) for a, b in (line.split() for line in lines[1:])])
+        ours = row["_roots"]
+        distance = max((np.min(np.abs(ours - z)) / max(1.0, abs(z)) for z in theirs), default=math.nan)
+        row[label] = {"seconds": float(seconds), "roots": int(count), "residual": float(err),
+                      "abscissa": float(theirs.real.max()) if theirs.size else math.nan, "distance": float(distance)}
+
+
+def chart_row(model: str, method: dict, setting: dict) -> dict:
+    """The 200 × 200 exact chart by continuation on every core and its check by the
+    root finder on a 20 × 20 subgrid (disagreements in the number of unstable roots)."""
+    x, y = chart.Axis.parse(setting["chart"]["x"]), chart.Axis.parse(setting["chart"]["y"])
+    fixed = {k: v for k, v in setting["nominal"].items() if k not in (x.name, y.name)}
+    found = chart.chart(model, x, y, method=method["name"], progress=False, **fixed)
+    wrong = 0
+    step_x, step_y = max(1, x.points // 20), max(1, y.points // 20)
+    for i in range(0, y.points, step_y):
+        for j in range(0, x.points, step_x):
+            a0, delayed = _matrices(model, method, {**fixed, x.name: x.values[j], y.name: y.values[i]})
+            exact = spectral.rightmost(a0, delayed, count=1, right_of=0.0)
+            wrong += int(not exact.converged or exact.unstable() != found.wrong_side[i, j])
+    checked = len(range(0, y.points, step_y)) * len(range(0, x.points, step_x))
+    return {"x": setting["chart"]["x"], "y": setting["chart"]["y"], "seconds": found.stats["seconds"],
+            "workers": found.stats["workers"], "rediscretized": found.stats["rediscretized"],
+            "undecided": found.summary()["undecided"], "checked": checked, "disagreements": wrong}
+
+
+def machine() -> dict:
+    """What the numbers were measured on."""
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    info = {"cpu": cpu, "cores": os.cpu_count(), "system": f"{platform.system()} {platform.release()}",
+            "python": platform.python_version(), "numpy": np.__version__}
+    try:
+        import scipy
+        info["scipy"] = scipy.__version__
+    except ImportError:
+        pass
+    blas = [f"{p['internal_api']} {p.get('version') or ''}".strip() for p in spectral.BLAS.info()
+            if p.get("user_api") == "blas"]
+    info["blas"] = ", ".join(blas)
+    octave = shutil.which("octave")
+    if octave and os.environ.get(DDEBIFTOOL_ENV):
+        done = subprocess.run([octave, "--version"], capture_output=True, text=True)
+        info["octave"] = done.stdout.splitlines()[0] if done.stdout else ""
+    return info
+
+
+def run(models: list[str] | None, count: int, output: str | None) -> Path:
+    """Measure every path of every model (or those named) and write the Markdown report."""
+    settings = _settings()
+    models = models or api.models()
+    unknown = [m for m in models if m not in api.models()]
+    if unknown:
+        raise ValueError(f"unknown model {', '.join(unknown)}; known models: {', '.join(api.models())}")
+    results = {}
+    for model in models:
+        setting = settings.get(model)
+        if setting is None:
+            raise ValueError(f"benchmarks/points.json has no entry for model {model}")
+        entry = {"methods": {}, "delay": {}, "chart": {}}
+        for name, declared in api.describe(model)["stability"].items():
+            method = {**declared, "name": name}
+            if method["kind"] == "delay":
+                entry["delay"][name] = delay_rows(model, method, setting)
+                if "chart" in setting:
+                    entry["chart"][name] = chart_row(model, method, setting)
+            else:
+                function = api.describe(model)["functions"][method["function"]]
+                entry["methods"][name] = method_rates(model, method, _points(model, function, setting, count))
+        results[model] = entry
+    path = Path(output) if output else locations.checkout() / "benchmarks" / "results.md"
+    text = report(results, machine())
+    chart._atomic(path, text.encode())
+    return path
+
+
+def _ratio(value, base) -> str:
+    return f"{value / base:.3g}×" if value and base else "—"
+
+
+def report(results: dict, described: dict) -> str:
+    """The Markdown report of :func:`run`'s measurements."""
+    lines = ["# forcestab bench", "", "Written by `forcestab bench` (see `derive/bench.py` for what each column",
+             "measures); ratios are of one run on this machine:", ""]
+    lines += [f"- {k}: {v}" for k, v in described.items()]
+    paths = ("batched numpy", "generated Python", "generated C", "CasADi map")
+    lines += ["", "## Stability verdicts: points per second, as multiples of the naive loop (a)", "",
+              "| model | method | verdict function | (a) naive, points/s | (b) batched numpy | (c) generated Python "
+              "| (d) generated C | (e) CasADi map |", "|---|---|---|---|---|---|---|---|"]
+    for model, entry in results.items():
+        for name, r in entry["methods"].items():
+            lines.append(f"| {model} | {name} | {r['verdict'] or '—'} | {r['naive']:.3g} | "
+                         + " | ".join(_ratio(r.get(p), r["naive"]) for p in paths) + " |")
+    lines += ["", "## Exact delay engine: rightmost roots (Re > −1, at most 20) to 1e-10",
+              "", "Time of the engine as a fraction of each peer's time on the same matrices (< 1: the engine is "
+              "faster); QPmR on the box [line, abscissa + 1] × [0, max Im + 1] that the engine's result covers; "
+              "DDE-BIFTOOL with its defaults (residual 1e-6, at most 20 roots with Re ≥ −1, at most a 200 × 200 "
+              "matrix) and with maxsize 2000; `distance` is the largest relative distance of a DDE-BIFTOOL root to "
+              "the engine's nearest root.", "",
+              "| model | point | roots | N | engine accuracy | ÷ QPmR | QPmR agrees | ÷ DDE-BIFTOOL | its residual "
+              "| its abscissa − ours | distance | ÷ DDE-BIFTOOL maxsize 2000 | its residual |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for model, entry in results.items():
+        for name, rows in entry["delay"].items():
+            for r in rows:
+                point = ", ".join(f"{k} = {v:g}" for k, v in r["point"].items())
+                plain, big = r.get("DDE-BIFTOOL"), r.get("DDE-BIFTOOL maxsize 2000")
+                lines.append(
+                    f"| {model} | {point} | {r['roots']} | {r['nodes']} | "
+                    f"{r['accuracy']:.1e}{'' if r['converged'] else ' (not converged)'} | "
+                    f"{_ratio(r['ours'], r.get('qpmr'))} | {r.get('qpmr agree', '—')} | "
+                    f"{_ratio(r['ours'], plain and plain['seconds'])} | {plain['residual']:.1e} | "
+                    f"{plain['abscissa'] - r['abscissa']:.1e} | {plain['distance']:.1e} | "
+                    f"{_ratio(r['ours'], big['seconds'])} | {big['residual']:.1e} |" if plain else
+                    f"| {model} | {point} | {r['roots']} | {r['nodes']} | {r['accuracy']:.1e} | "
+                    f"{_ratio(r['ours'], r.get('qpmr'))} | {r.get('qpmr agree', '—')} | — | — | — | — | — | — |")
+    lines += ["", "## Exact charts by continuation (every core), checked by the root finder on a subgrid", "",
+              "| model | method | x | y | seconds | workers | re-discretized points | undecided | checked points "
+              "| disagreements |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for model, entry in results.items():
+        for name, r in entry["chart"].items():
+            lines.append(f"| {model} | {name} | {r['x']} | {r['y']} | {r['seconds']:.1f} | {r['workers']} | "
+                         f"{r['rediscretized']} | {r['undecided']} | {r['checked']} | {r['disagreements']} |")
+    return "\n".join(lines) + "\n"
