@@ -36,6 +36,7 @@ import shutil
 import subprocess
 import tempfile
 import time
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -205,10 +206,12 @@ def _qpmr(a0, delayed, found) -> dict:
     coefs, delays = _quasi_polynomial(a0, delayed[0][0], delayed[0][1])
     top = float(np.abs(found.roots.imag).max()) + 1.0
     region = (found.line + 1e-3 * (1 + abs(found.line)), found.abscissa + 1.0, 0.0, top)
-    roots, _ = qpmr.qpmr(coefs, delays, region=region, e=1e-10)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", np.exceptions.ComplexWarning)  # qpmr casts internally
+        roots, _ = qpmr.qpmr(coefs, delays, region=region, e=1e-10)
+        seconds = _cpu(lambda: qpmr.qpmr(coefs, delays, region=region, e=1e-10))
     roots = np.asarray(roots, dtype=complex)
     ours = found.roots[(found.roots.imag >= 0) & (found.roots.real > region[0])]
-    seconds = _cpu(lambda: qpmr.qpmr(coefs, delays, region=region, e=1e-10))
     return {"qpmr": seconds, "qpmr roots": int(roots.size), "qpmr agree": roots.size == ours.size and all(
         np.min(np.abs(ours - z)) < 1e-7 * max(1.0, abs(z)) for z in roots)}
 
@@ -256,7 +259,8 @@ def _ddebiftool(rows: list[dict]) -> None:
         seconds, count, err = lines[0].split()
         theirs = np.array([complex(float(a), float(b)) for a, b in (line.split() for line in lines[1:])])
         ours = row["_roots"]
-        distance = max((np.min(np.abs(ours - z)) / max(1.0, abs(z)) for z in theirs), default=math.nan)
+        inside = theirs[theirs.real > row["line"] + 1e-6 * (1 + abs(row["line"]))]
+        distance = max((np.min(np.abs(ours - z)) / max(1.0, abs(z)) for z in inside), default=math.nan)
         row[label] = {"seconds": float(seconds), "roots": int(count), "residual": float(err),
                       "abscissa": float(theirs.real.max()) if theirs.size else math.nan, "distance": float(distance)}
 
@@ -276,6 +280,7 @@ def chart_row(model: str, method: dict, setting: dict) -> dict:
             wrong += int(not exact.converged or exact.unstable() != found.wrong_side[i, j])
     checked = len(range(0, y.points, step_y)) * len(range(0, x.points, step_x))
     return {"x": setting["chart"]["x"], "y": setting["chart"]["y"], "seconds": found.stats["seconds"],
+            "cpu seconds": found.stats["cpu_seconds"],
             "workers": found.stats["workers"], "rediscretized": found.stats["rediscretized"],
             "undecided": found.summary()["undecided"], "checked": checked, "disagreements": wrong}
 
@@ -358,7 +363,7 @@ def report(results: dict, described: dict) -> str:
               "faster); QPmR on the box [line, abscissa + 1] × [0, max Im + 1] that the engine's result covers; "
               "DDE-BIFTOOL with its defaults (residual 1e-6, at most 20 roots with Re ≥ −1, at most a 200 × 200 "
               "matrix) and with maxsize 2000; `distance` is the largest relative distance of a DDE-BIFTOOL root to "
-              "the engine's nearest root.", "",
+              "the engine's nearest root (of those right of the engine's verifying line).", "",
               "| model | point | roots | N | engine accuracy | ÷ QPmR | QPmR agrees | ÷ DDE-BIFTOOL | its residual "
               "| its abscissa − ours | distance | ÷ DDE-BIFTOOL maxsize 2000 | its residual |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -377,10 +382,11 @@ def report(results: dict, described: dict) -> str:
                     f"| {model} | {point} | {r['roots']} | {r['nodes']} | {r['accuracy']:.1e} | "
                     f"{_ratio(r['ours'], r.get('qpmr'))} | {r.get('qpmr agree', '—')} | — | — | — | — | — | — |")
     lines += ["", "## Exact charts by continuation (every core), checked by the root finder on a subgrid", "",
-              "| model | method | x | y | seconds | workers | re-discretized points | undecided | checked points "
-              "| disagreements |", "|---|---|---|---|---|---|---|---|---|---|"]
+              "| model | method | x | y | seconds | CPU seconds (all workers) | workers | re-discretized points "
+              "| undecided | checked points | disagreements |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for model, entry in results.items():
         for name, r in entry["chart"].items():
-            lines.append(f"| {model} | {name} | {r['x']} | {r['y']} | {r['seconds']:.1f} | {r['workers']} | "
+            lines.append(f"| {model} | {name} | {r['x']} | {r['y']} | {r['seconds']:.1f} | {r['cpu seconds']:.1f} | "
+                         f"{r['workers']} | "
                          f"{r['rediscretized']} | {r['undecided']} | {r['checked']} | {r['disagreements']} |")
     return "\n".join(lines) + "\n"

@@ -131,11 +131,12 @@ def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str
     started = time.perf_counter()
     blocks = sweep.run(block, tasks, executor, scheduler, workers, [y.points * len(t["xs"]) for t in tasks], progress)
     seconds = time.perf_counter() - started
-    joined = {key: np.concatenate([b[key] for b in blocks], axis=1) for key in blocks[0] if key != "refreshed"}
+    joined = {key: np.concatenate([b[key] for b in blocks], axis=1) for key in ("verdict", "margin", "wrong_side")}
     discrete = decide.discrete(m)
     parameters = api.describe(model)["parameters"]
     stats = {"engine": "continuation" if m["kind"] == "delay" else "decider", "backend": task["backend"],
-             "executor": executor, "workers": workers, "seconds": round(seconds, 3)}
+             "executor": executor, "workers": workers, "seconds": round(seconds, 3),
+             "cpu_seconds": round(sum(b["cpu"] for b in blocks), 3)}
     if m["kind"] == "delay":
         stats["rediscretized"] = int(sum(b["refreshed"] for b in blocks))
     return Chart(model, m["name"], m["kind"], x, y, fixed, joined["verdict"], joined["margin"], joined["wrong_side"],
@@ -183,16 +184,20 @@ def _outside(model: str, method: dict, columns: dict) -> np.ndarray:
 
 def block(task: dict) -> dict:
     """One block of columns of a chart (a sweep task): verdict, margin, roots on the
-    wrong side; for the exact delay the number of re-discretized points."""
+    wrong side, the CPU seconds it took; for the exact delay the number of
+    re-discretized points."""
+    started = time.process_time()
     columns, shape = _columns(task)
     method = task["method"]
     if method["kind"] == "delay":
         if _outside(task["model"], method, columns).any():
             raise ValueError(f"{task['model']}: a requirement of {method['function']} fails inside the chart")
-        return _delay_block(task, columns, shape)
-    verdict, margin, wrong = decide_points(task["model"], method, task["backend"], columns)
-    return {"verdict": verdict.reshape(shape), "margin": margin.reshape(shape), "wrong_side": wrong.reshape(shape),
-            "refreshed": 0}
+        out = _delay_block(task, columns, shape)
+    else:
+        verdict, margin, wrong = decide_points(task["model"], method, task["backend"], columns)
+        out = {"verdict": verdict.reshape(shape), "margin": margin.reshape(shape), "wrong_side": wrong.reshape(shape),
+               "refreshed": 0}
+    return {**out, "cpu": time.process_time() - started}
 
 
 def decide_points(model: str, method: dict, backend: str, columns: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

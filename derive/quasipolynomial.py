@@ -1,10 +1,13 @@
 """Counting the characteristic roots of a retarded quasi-polynomial in the right
-half-plane from its values on the imaginary axis. Knows no model.
+half-plane from its values on the imaginary axis, or right of any vertical line.
+Knows no model.
 
 For D(λ) = a λⁿ + … with every delayed term of lower degree in λ (retarded), real
 coefficients and no root on the imaginary axis, the argument principle gives
 Stépán's formula: the number of roots with positive real part is
-n/2 − Δ/π, where Δ is the change of arg D(iω) for ω from 0 to ∞.
+n/2 − Δ/π, where Δ is the change of arg D(iω) for ω from 0 to ∞. Applied to
+D(λ + c) it counts the roots right of Re λ = c (:func:`count_right_of`, with its own
+adaptive sampling; the exact delay engine verifies its roots with it).
 """
 from __future__ import annotations
 
@@ -106,11 +109,9 @@ def count_right_of(evaluate, degree: int, lines, omega_max, step) -> np.ndarray:
         mid_system = system[cut]
         mid = omega[cut] + width[cut] * offset / np.repeat(pieces, pieces - 1)
         mid_value, mid_slope = evaluate(mid_system, lines[mid_system] + 1j * mid)
-        order = np.lexsort((np.concatenate([omega, mid]), np.concatenate([system, mid_system])))
-        system = np.concatenate([system, mid_system])[order]
-        omega = np.concatenate([omega, mid])[order]
-        value = np.concatenate([value, mid_value])[order]
-        slope = np.concatenate([slope, mid_slope])[order]
+        at = cut + 1  # the new samples go in order right after the left end of their interval
+        system, omega = np.insert(system, at, mid_system), np.insert(omega, at, mid)
+        value, slope = np.insert(value, at, mid_value), np.insert(slope, at, mid_slope)
     same = system[1:] == system[:-1]
     change, bad = _increments(omega, value, slope, same)
     failed[system[:-1][bad]] = True

@@ -292,12 +292,13 @@ def newton(a0, mats, taus, guesses, tol: float) -> tuple[np.ndarray, np.ndarray]
     return lam, step
 
 
-def counts_right_of(a0, mats, taus, lines, ranks=None) -> np.ndarray:
+def counts_right_of(a0, mats, taus, lines, ranks=None, bound=None) -> np.ndarray:
     """Number of characteristic roots with Re λ > c for each line c of ``lines``, by
     the argument principle (:func:`derive.quasipolynomial.count_right_of`); −1 where
     a root lies on or too near the line. Batched: ``a0`` and each of ``mats`` of shape
     (..., n, n), each of ``taus`` and ``lines`` broadcastable to (...); ``ranks`` of the
-    A_i (they set the first sampling step) if known."""
+    A_i (they set the first sampling step) and ``bound`` (:func:`root_bound` at the
+    lines) if known."""
     a0 = np.asarray(a0, dtype=float)
     shape = np.broadcast_shapes(a0.shape[:-2], *(np.shape(t) for t in taus), np.shape(lines))
     n = a0.shape[-1]
@@ -306,7 +307,7 @@ def counts_right_of(a0, mats, taus, lines, ranks=None) -> np.ndarray:
     tauf = [flat(np.asarray(t, float), ()) for t in taus]
     linef = flat(np.asarray(lines, float), ())
     tail = TAIL * math.sin(math.pi / max(n, 2))
-    omega_max = root_bound(a0f, matf, tauf, linef) / tail
+    omega_max = (root_bound(a0f, matf, tauf, linef) if bound is None else np.ravel(bound)) / tail
     ranks = [np.linalg.matrix_rank(a) for a in matf] if ranks is None else ranks
     rate = sum(k * t for k, t in zip(ranks, tauf))
     step = np.pi / (4.0 * np.maximum(rate, 1e-300))
@@ -342,15 +343,15 @@ def _nodes_for(radius: float, taus) -> int:
     return int(min(MAX_NODES, max(16, math.ceil(RESOLUTION * radius * float(taus.max())) + 12)))
 
 
-def _first_nodes(a0, mats, taus, right_of, most, rank: int) -> int:
+def _first_nodes(a0, mats, taus, right_of, most, rank: int, bound: float) -> int:
     """The first discretization size: one that resolves every root right of
     ``right_of`` (or of the imaginary axis) by :func:`modulus_estimate`; with ``most``,
     at most one that holds about that many roots besides those right of the axis
     (retarded roots thin out along chains, about rank · τ/π per unit of modulus).
-    When the bound of :func:`root_bound` asks for at most :data:`SMALL_NODES`, it is
-    taken as it is (the estimate would cost more than it saves)."""
+    When ``bound`` (:func:`root_bound` at ``right_of``) asks for at most
+    :data:`SMALL_NODES`, it is taken as it is (the estimate would cost more than it saves)."""
     edge = 0.0 if right_of is None else right_of
-    cheap = _nodes_for(root_bound(a0, mats, taus, edge), taus)
+    cheap = _nodes_for(bound, taus)
     if cheap <= SMALL_NODES:
         return cheap
     if most is None:
@@ -445,7 +446,9 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
         raise ValueError(f"most = {most} is less than the {want} roots asked for")
     basis = history_basis(mats)
     ranks = [int(np.linalg.matrix_rank(a)) for a in mats] if len(mats) > 1 else [basis.shape[1]]
-    n1 = nodes or _first_nodes(a0, mats, taus, right_of, most, basis.shape[1])
+    edge = 0.0 if right_of is None else right_of
+    bounds = {edge: root_bound(a0, mats, taus, edge)}
+    n1 = nodes or _first_nodes(a0, mats, taus, right_of, most, basis.shape[1], bounds[edge])
     extra = SPARE
     while True:
         roots, steps, exhausted = _refine(a0, mats, taus, n1, right_of, want + extra, tol, basis)
@@ -458,7 +461,8 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
             line = math.nan
         else:
             keep, line = split
-            found = int(counts_right_of(a0, mats, list(taus), line, ranks))
+            known = bounds.get(line)
+            found = int(counts_right_of(a0, mats, list(taus), line, ranks, known))
             if found == keep:
                 reason = ""
                 break
