@@ -35,7 +35,7 @@ MAX_NODES = 400
 NEWTON_STEPS = 40
 BLAS = ThreadpoolController()  # eigenvalues of these sizes run several times faster on one BLAS thread
 SPARE = 4  # candidates refined beyond the reported ones: conjugate partners and the gap below them
-RESOLUTION = 0.55
+RESOLUTION = 0.5
 """N − 12 ≥ RESOLUTION · |λ| τ_max: the collocation eigenvalue near a root of modulus |λ| lies
 well inside Newton's basin (measured on the drill and two-DOF systems, τ_max from 0.09 to 30:
 relative error 1e-5 or better at this ratio, 1e-13 at 0.8 of it)."""
@@ -360,25 +360,25 @@ def _first_nodes(a0, mats, taus, right_of, most, rank: int, bound: float) -> int
     return _nodes_for(min(reach, axis + most * math.pi / (max(rank, 1) * float(taus.max()))), taus)
 
 
-def _refine(a0, mats, taus, nodes, right_of, count, tol, basis):
+def _refine(a0, mats, taus, nodes, right_of, count, tol, basis, most):
     """Refined distinct roots (sorted by decreasing real part), their last Newton
     steps, and whether every candidate was refined, from the candidates that the
     discretization with ``nodes`` resolves (|λ| within :func:`_radius`): every one
-    right of ``right_of`` (and :data:`SPARE` more) and at least the ``count`` rightmost."""
+    right of ``right_of`` (and :data:`SPARE` more), but no more than ``most`` +
+    ``count`` if ``most`` is given, and at least the ``count`` rightmost."""
     eigs = np.linalg.eigvals(generator(a0, mats, taus, nodes, basis))
     eigs = eigs[np.abs(eigs) <= _radius(nodes, taus)]
     eigs = eigs[np.argsort(-eigs.real, kind="stable")]
     take = count if right_of is None else max(count, int(np.count_nonzero(eigs.real > right_of)) + SPARE)
+    if most is not None:
+        take = min(take, most + count)
     roots, steps = newton(a0, mats, taus, eigs[:take], tol)
     keep = np.isfinite(roots) & (steps <= tol * np.maximum(1.0, np.abs(roots)))
-    roots, steps = roots[keep], steps[keep]
-    order = np.argsort(-roots.real, kind="stable")
-    distinct, dsteps = [], []
-    for z, s in zip(roots[order], steps[order]):
-        if all(abs(z - w) > 1e-7 * max(1.0, abs(z)) for w in distinct):
-            distinct.append(z)
-            dsteps.append(s)
-    return np.array(distinct, dtype=complex), np.array(dsteps), take >= eigs.size
+    order = np.flatnonzero(keep)[np.argsort(-roots[keep].real, kind="stable")]
+    roots, steps = roots[order], steps[order]
+    close = np.abs(roots[:, None] - roots[None, :]) <= 1e-7 * np.maximum(1.0, np.abs(roots))[None, :]
+    repeated = np.triu(close, 1).any(axis=0)  # a root within 1e-7 of one before it (in that order)
+    return roots[~repeated], steps[~repeated], take >= eigs.size
 
 
 def _reported(roots: np.ndarray, want: int, right_of: float | None) -> int:
@@ -451,7 +451,7 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
     n1 = nodes or _first_nodes(a0, mats, taus, right_of, most, basis.shape[1], bounds[edge])
     extra = SPARE
     while True:
-        roots, steps, exhausted = _refine(a0, mats, taus, n1, right_of, want + extra, tol, basis)
+        roots, steps, exhausted = _refine(a0, mats, taus, n1, right_of, want + extra, tol, basis, most)
         split = verifying_line(roots, want, right_of, most)
         if split is not None and split[0] == roots.size and not exhausted:
             extra *= 2  # every refined root is needed for the gap: refine more candidates
