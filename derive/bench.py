@@ -271,16 +271,19 @@ def chart_row(model: str, method: dict, setting: dict) -> dict:
     x, y = chart.Axis.parse(setting["chart"]["x"]), chart.Axis.parse(setting["chart"]["y"])
     fixed = {k: v for k, v in setting["nominal"].items() if k not in (x.name, y.name)}
     found = chart.chart(model, x, y, method=method["name"], progress=False, **fixed)
-    wrong = 0
+    wrong, finder = 0, 0.0
     step_x, step_y = max(1, x.points // 20), max(1, y.points // 20)
     for i in range(0, y.points, step_y):
         for j in range(0, x.points, step_x):
             a0, delayed = _matrices(model, method, {**fixed, x.name: x.values[j], y.name: y.values[i]})
+            started = time.process_time()
             exact = spectral.rightmost(a0, delayed, count=1, right_of=0.0)
+            finder += time.process_time() - started
             wrong += int(not exact.converged or exact.unstable() != found.wrong_side[i, j])
     checked = len(range(0, y.points, step_y)) * len(range(0, x.points, step_x))
     return {"x": setting["chart"]["x"], "y": setting["chart"]["y"], "seconds": found.stats["seconds"],
             "cpu seconds": found.stats["cpu_seconds"],
+            "per point ÷ root finder": found.stats["cpu_seconds"] / (x.points * y.points) / (finder / checked),
             "workers": found.stats["workers"], "rediscretized": found.stats["rediscretized"],
             "undecided": found.summary()["undecided"], "checked": checked, "disagreements": wrong}
 
@@ -364,7 +367,7 @@ def report(results: dict, described: dict) -> str:
               "DDE-BIFTOOL with its defaults (residual 1e-6, at most 20 roots with Re ≥ −1, at most a 200 × 200 "
               "matrix) and with maxsize 2000; `distance` is the largest relative distance of a DDE-BIFTOOL root to "
               "the engine's nearest root (of those right of the engine's verifying line).", "",
-              "| model | point | roots | N | engine accuracy | ÷ QPmR | QPmR agrees | ÷ DDE-BIFTOOL | its residual "
+              "| model | point | roots | N | engine accuracy (absolute) | ÷ QPmR | QPmR agrees | ÷ DDE-BIFTOOL | its residual "
               "| its abscissa − ours | distance | ÷ DDE-BIFTOOL maxsize 2000 | its residual |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for model, entry in results.items():
@@ -382,11 +385,12 @@ def report(results: dict, described: dict) -> str:
                     f"| {model} | {point} | {r['roots']} | {r['nodes']} | {r['accuracy']:.1e} | "
                     f"{_ratio(r['ours'], r.get('qpmr'))} | {r.get('qpmr agree', '—')} | — | — | — | — | — | — |")
     lines += ["", "## Exact charts by continuation (every core), checked by the root finder on a subgrid", "",
-              "| model | method | x | y | seconds | CPU seconds (all workers) | workers | re-discretized points "
-              "| undecided | checked points | disagreements |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+              "| model | method | x | y | seconds | CPU seconds (all workers) | CPU per point ÷ root finder's | workers "
+              "| re-discretized points | undecided | checked points | disagreements |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for model, entry in results.items():
         for name, r in entry["chart"].items():
             lines.append(f"| {model} | {name} | {r['x']} | {r['y']} | {r['seconds']:.1f} | {r['cpu seconds']:.1f} | "
-                         f"{r['workers']} | "
+                         f"{r['per point ÷ root finder']:.2g} | {r['workers']} | "
                          f"{r['rediscretized']} | {r['undecided']} | {r['checked']} | {r['disagreements']} |")
     return "\n".join(lines) + "\n"
