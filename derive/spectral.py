@@ -38,7 +38,8 @@ SPARE = 4  # candidates refined beyond the reported ones: conjugate partners and
 RESOLUTION = 0.5
 """N − 12 ≥ RESOLUTION · |λ| τ_max: the collocation eigenvalue near a root of modulus |λ| lies
 well inside Newton's basin (measured on the drill and two-DOF systems, τ_max from 0.09 to 30:
-relative error 1e-5 or better at this ratio, 1e-13 at 0.8 of it)."""
+relative error 3e-5 or better at this ratio, 1e-13 at 0.6 of it); a root missed for want of
+resolution shows in the count, and N grows."""
 SMALL_NODES = 40
 """Discretizations this small are cheaper than a sharper estimate of their size."""
 GAP = 1e-5
@@ -421,11 +422,13 @@ def rightmost(a0, delayed, count: int = 3, right_of: float | None = None, tol: f
     unstable ones), but at most ``most`` roots if given (the rightmost; more only to
     keep a conjugate pair together or a root closer than :data:`GAP` to the next).
     ``nodes`` fixes the first discretization size N (default: one that resolves the
-    bound of :func:`root_bound` right of ``right_of``, or of the imaginary axis). The
-    result is converged when every reported root met the tolerance and the argument
-    principle counts exactly the reported roots right of a line just left of them;
-    otherwise N grows (by half, or to resolve the bound at that line) up to
-    :data:`MAX_NODES`, and the result is flagged not converged with the reason.
+    moduli that roots right of ``right_of``, or of the imaginary axis, can have:
+    :func:`root_bound` when that is small, else :func:`modulus_estimate`; with ``most``
+    no more than that many roots need). The result is converged when every reported
+    root met the tolerance and the argument principle counts exactly the reported
+    roots right of a line just left of them (``line``); otherwise N grows (by half, or
+    to resolve the moduli at that line) up to :data:`MAX_NODES`, and the result is
+    flagged not converged with the reason.
     ``exclude_origin`` removes that many roots at λ = 0 (structural roots of a cyclic
     coordinate) and fails if they are not there.
     """
