@@ -38,7 +38,7 @@ SPARE = 4  # candidates refined beyond the reported ones: conjugate partners and
 RESOLUTION = 0.5
 """N − 12 ≥ RESOLUTION · |λ| τ_max: the collocation eigenvalue near a root of modulus |λ| lies
 well inside Newton's basin (measured on the drill and two-DOF systems, τ_max from 0.09 to 30:
-relative error 3e-5 or better at this ratio, 1e-13 at 0.6 of it); a root missed for want of
+relative error 3e-5 or better at this ratio, 1e-12 at 0.6 of it); a root missed for want of
 resolution shows in the count, and N grows."""
 SMALL_NODES = 40
 """Discretizations this small are cheaper than a sharper estimate of their size."""
@@ -233,9 +233,9 @@ def characteristic(a0, mats, taus, lam) -> tuple[np.ndarray, np.ndarray]:
     slope = np.broadcast_to(eye, delta.shape).astype(complex)
     with np.errstate(over="ignore", invalid="ignore"):
         for a, tau in zip(mats, taus):
-            e = np.exp(-lam * tau)[..., None, None]
-            delta = delta - a * e
-            slope = slope + np.asarray(tau)[..., None, None] * a * e
+            term = a * np.exp(-lam * tau)[..., None, None]
+            delta -= term
+            slope += np.asarray(tau)[..., None, None] * term
     return delta, slope
 
 
