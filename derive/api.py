@@ -3,14 +3,24 @@ generated function, decide stability, find stable intervals and critical gains. 
 reads ``generated/manifest.json`` and the generated evaluators only (numpy, and
 scipy or CasADi where a method or backend needs them); deriving and writing
 ``generated/`` is the build layer's (:mod:`derive.build.generate`).
+
+The verdict contract: ``stability`` answers ``stable`` True, False or None
+(undecided, with a ``reason``); ``stable_intervals`` and ``critical_gain`` rest on
+decided verdicts only and raise :class:`derive.decide.Undecided` (with the decided
+part in ``partial``) where an undecided verdict would change the answer. Bad input
+raises ValueError naming the parameter. The model, function and gain are
+positional, the options (``method``, ``backend``, ``samples``, ``lo``, ``hi``) are
+never taken for model parameters.
 """
 from __future__ import annotations
 
 import math
+import operator
 
 import numpy as np
 
 from . import classify, decide, runtime, search
+from .decide import Undecided
 from .domains import check_value
 
 def models() -> list[str]:
@@ -52,10 +62,20 @@ def _inputs(model: str, spec: dict, params: dict) -> dict[str, float]:
     for c in spec["constraints"]:
         if not runtime.holds(c["python"], values):
             raise ValueError(f"{spec['name']}: requires {c['text']}")
+    for c in (spec.get("accuracy") or {}).get("conditions", []):
+        if not runtime.holds(c["python"], values):
+            at = ", ".join(f"{k} = {values[k]!r}" for k in values if _names(k, c["text"]))
+            raise runtime.OutsideAccuracy(f"{spec['name']}: {at} is outside its accurate domain, which requires "
+                                          f"{c['text']}")
     return values
 
 
-def evaluate(model: str, function: str, backend: str = "python", sensitivities: bool = False,
+def _names(name: str, text: str) -> bool:
+    """Whether the condition ``text`` mentions the parameter ``name`` (as a word)."""
+    return name in text.replace("(", " ").replace(")", " ").replace("*", " ").split()
+
+
+def evaluate(model: str, function: str, /, *, backend: str = "python", sensitivities: bool = False,
              **params) -> dict[str, float]:
     """Evaluate a generated function; matrix outputs appear as ``name[i,j]``.
 
@@ -95,16 +115,29 @@ def _method_spec(model: str, method: dict) -> dict:
 
 def _roots(model: str, method: dict, values: dict) -> tuple[np.ndarray, dict]:
     """Roots (or multipliers) of ``method`` at ``values`` and the details of the
-    decision, ``stable`` among them."""
+    decision, ``stable`` (True, False or None) and ``reason`` among them. A point
+    outside the accurate domain of the method's function is undecided."""
     spec = _function(model, method["function"])
     names = {i["name"] for i in spec["inputs"]}
-    out = runtime.call(model, spec, "python", {k: v for k, v in values.items() if k in names}, flatten=False)
-    found = decide.decide(method, [out[o["name"]] for o in spec["outputs"]], values)
-    return found.roots, {"stable": bool(found.stable), **found.details}
+    inputs = {k: v for k, v in values.items() if k in names}
+    try:
+        _inputs(model, spec, inputs)
+    except runtime.OutsideAccuracy as error:
+        return np.zeros(0, complex), {"stable": None, "reason": str(error)}
+    out = runtime.call(model, spec, "python", inputs, flatten=False)
+    rtol = (spec.get("accuracy") or {}).get("rtol", 0.0)
+    try:
+        found = decide.decide(method, [out[o["name"]] for o in spec["outputs"]], values, rtol)
+    except (ArithmeticError, np.linalg.LinAlgError, ValueError) as error:
+        return np.zeros(0, complex), {"stable": None, "reason": f"the decider failed: {error}"}
+    return found.roots, {"stable": found.stable, **found.details, **({"reason": found.reason} if found.reason else {})}
 
 
-def stability(model: str, method: str | None = None, **params) -> dict:
-    """Stability verdict of ``model`` at one parameter point.
+def stability(model: str, /, *, method: str | None = None, **params) -> dict:
+    """Stability verdict of ``model`` at one parameter point: ``stable`` is True,
+    False or None (undecided: a deciding quantity within its error bound, the exact
+    engine not converged, or the point outside the accurate domain of the method's
+    generated function), and an undecided verdict says why in ``reason``.
 
     Returns ``stable`` and the ``roots`` as [re, im]: for a continuous-time method the
     characteristic roots by decreasing real part and their ``abscissa`` (largest real
@@ -119,55 +152,76 @@ def stability(model: str, method: str | None = None, **params) -> dict:
     """
     m = _method(model, method)
     method = m["name"]
-    values = _inputs(model, _method_spec(model, m), params)
+    values = _checked(model, _method_spec(model, m), params)
     roots, result = _roots(model, m, values)
     discrete = decide.discrete(m)
     order = sorted(roots, key=(lambda z: (-abs(z), -z.imag)) if discrete else (lambda z: (-z.real, -z.imag)))
-    measure = {"spectral_radius": float(np.abs(roots).max())} if discrete else \
-        {"abscissa": float(max(r.real for r in roots))}
-    return {"model": model, "method": method, "stable": bool(result.pop("stable")), **measure,
-            "roots": [[float(z.real), float(z.imag)] for z in order],
+    measure = ({"spectral_radius": float(np.abs(roots).max()) if roots.size else math.nan} if discrete else
+               {"abscissa": float(max(r.real for r in roots)) if roots.size else math.nan})
+    stable = result.pop("stable")
+    reason = result.pop("reason", "")
+    return {"model": model, "method": method, "stable": stable, **({"reason": reason} if stable is None else {}),
+            **measure, "roots": [[float(z.real), float(z.imag)] for z in order],
             "excluded_roots_at_origin": m["excluded_roots"], **result}
+
+
+def _checked(model: str, spec: dict, params: dict) -> dict[str, float]:
+    """The input values of ``spec`` checked for domains and requirements; the accurate
+    domain is left to the decision (outside it the verdict is undecided)."""
+    return _inputs(model, {**spec, "accuracy": None}, params)
 
 
 INTERVAL_POLICY = search.Policy(rtol=5e-10)
 """Edges of stable intervals: bisected to 1e-9 relative width."""
 CRITICAL_POLICY = search.Policy(scan=200, rtol=1e-12, limit=1e12)
 """Critical gains: doubling up to 1e12, a 200-point scan, bisection to 1e-12 relative."""
+EDGE_RTOL = 1e-9
+"""A critical gain is decided when the gap between its last decided-stable and first
+decided-unstable probe is no wider than this, relative."""
 
 
-def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str | None = None, samples: int = 2001,
-                     **params) -> list[tuple[float, float]]:
+def _samples(samples) -> int:
+    try:
+        count = operator.index(samples)
+    except TypeError:
+        raise ValueError(f"samples must be an integer, got {samples!r}") from None
+    if count < 2:
+        raise ValueError(f"samples must be at least 2, got {count}")
+    return count
+
+
+def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: str | None = None,
+                     samples: int = 2001, **params) -> list[tuple[float, float]]:
     """Maximal sub-intervals of [lo, hi] of the parameter ``gain`` in which the model
-    is stable, edges located by bisection to 1e-9 relative. The verdict is sampled at
-    ``samples`` equidistant points first: an interval shorter than (hi − lo)/samples
-    can be missed."""
+    is decided stable, edges located by bisection to 1e-9 relative. The verdict is
+    sampled at ``samples`` equidistant points first: an interval shorter than
+    (hi − lo)/samples can be missed. A change of verdict whose undecided band is no
+    wider than the bisection's tolerance is an edge; a wider undecided part raises
+    :class:`~derive.decide.Undecided` whose ``partial`` holds ``intervals`` (the
+    decided-stable ones) and ``undecided`` (the ranges of undecided verdicts)."""
+    samples = _samples(samples)
     m, spec, domain = _gain_setup(model, gain, method, params)
     lo = check_value(gain, lo, domain)
     hi = check_value(gain, hi, domain)
     if not lo < hi:
         raise ValueError(f"range of {gain}: need lo < hi, got {lo}:{hi}")
-    if samples < 2:
-        raise ValueError("samples must be at least 2")
-    fixed = _inputs(model, spec, {**params, gain: lo})
+    fixed = _checked(model, spec, {**params, gain: lo})
+    reasons = []
 
-    def stable(g: float) -> bool:
+    def verdict(g: float) -> bool | None:
         result = _roots(model, m, {**fixed, gain: g})[1]
-        if not result.get("converged", True):
-            raise ValueError(f"{m['name']} at {gain} = {g!r}: roots did not converge ({result['reason']})")
+        if result["stable"] is None and not reasons:
+            reasons.append(f"at {gain} = {g!r}: {result.get('reason', 'undecided')}")
         return result["stable"]
 
-    verdicts, edges = search.edges(stable, np.linspace(lo, hi, samples), INTERVAL_POLICY)
-    intervals, start = [], lo if verdicts[0] else None
-    for e in edges:
-        if start is None:
-            start = e
-        else:
-            intervals.append((start, e))
-            start = None
-    if start is not None:
-        intervals.append((start, hi))
-    return [(float(a), float(b)) for a, b in intervals]
+    runs = search.segments(verdict, np.linspace(lo, hi, samples), INTERVAL_POLICY)
+    intervals = [(float(r.start), float(r.stop)) for r in runs if r.verdict is True]
+    undecided = [(float(r.start), float(r.stop)) for r in runs if r.verdict is None]
+    if undecided:
+        where = ", ".join(f"[{a!r}, {b!r}]" for a, b in undecided)
+        raise Undecided(f"{m['name']}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
+                        {"intervals": intervals, "undecided": undecided})
+    return intervals
 
 
 def _gain_setup(model: str, gain: str, method: str | None, params: dict) -> tuple[dict, dict, str]:
@@ -183,47 +237,56 @@ def _gain_setup(model: str, gain: str, method: str | None, params: dict) -> tupl
     return m, spec, next(i["domain"] for i in spec["inputs"] if i["name"] == gain)
 
 
-def _gain_verdict(model: str, gain: str, method: str | None, params: dict):
-    """The method and ``stable(g)`` for the gain ``gain`` with the other parameters fixed."""
-    m, spec, domain = _gain_setup(model, gain, method, params)
-    start = 0.0 if domain in ("real", "nonnegative") else 1e-12
-    fixed = _inputs(model, spec, {**params, gain: start})
-
-    def roots(g: float):
-        return _roots(model, m, {**fixed, gain: g})
-
-    return m, start, roots, fixed
-
-
-def critical_gain(model: str, gain: str, method: str | None = None, **params) -> dict:
+def critical_gain(model: str, gain: str, /, *, method: str | None = None, **params) -> dict:
     """Upper edge of the stable interval of ``gain`` that contains small positive gains.
 
     From gain 0 (or 1e-12 for a positive gain) the step doubles until the model is
-    unstable (up to 1e12; beyond it the edge is +inf); the range up to that first
-    unstable gain is then scanned at 200 points, so that an unstable gap wider than
-    1/200 of it is not jumped over, and the first change is bisected to 1e-12 relative
+    not decided stable (up to 1e12; beyond it the edge is +inf); the range up to that
+    probe is then scanned at 200 points, so that an unstable gap wider than 1/200 of it
+    is not jumped over, and the first change is bisected to 1e-12 relative
     (:data:`CRITICAL_POLICY` of :mod:`derive.search`).
 
-    Returns ``{gain: edge, "type", "critical_root", "method"}``: for a discrete method
-    ``type`` is ``hopf`` (complex pair: secondary Hopf), ``flip`` (real −1) or ``fold``
-    (real +1) of the largest multiplier just past the edge, and ``f_vib_over_fs`` the
-    vibration frequencies (26) below twice the sampling frequency, lowest first, with
-    the period of the method (``period`` parameter, else 1); for a continuous-time
-    method ``type`` is ``hopf`` or ``fold`` of the rightmost root and ``frequency`` its
-    imaginary part over 2π. ValueError if small positive gains are unstable.
+    Returns ``{gain: edge, "unstable_at", "type", "critical_root", "method"}``: ``edge``
+    is the largest probed gain decided stable, ``unstable_at`` the smallest decided
+    unstable above it; for a discrete method ``type`` is ``hopf`` (complex pair:
+    secondary Hopf), ``flip`` (real −1) or ``fold`` (real +1) of the largest multiplier
+    at ``unstable_at``, and ``f_vib_over_fs`` the vibration frequencies (26) below twice
+    the sampling frequency, lowest first, with the period of the method (``period``
+    parameter, else 1); for a continuous-time method ``type`` is ``hopf`` or ``fold`` of
+    the rightmost root and ``frequency`` its imaginary part over 2π. ValueError if small
+    positive gains are unstable; :class:`~derive.decide.Undecided` if the verdict at
+    small gains is undecided or undecided gains separate the edge from the first decided
+    unstable gain by more than :data:`EDGE_RTOL` (``partial`` holds what was decided).
     """
-    m, start, roots, fixed = _gain_verdict(model, gain, method, params)
+    m, spec, domain = _gain_setup(model, gain, method, params)
+    start = 0.0 if domain in ("real", "nonnegative") else 1e-12
+    fixed = _checked(model, spec, {**params, gain: start})
+    reasons = []
 
-    def stable(g: float) -> bool:
-        return roots(g)[1]["stable"]
+    def verdict(g: float) -> bool | None:
+        result = _roots(model, m, {**fixed, gain: g})[1]
+        if result["stable"] is None:
+            reasons.append(f"at {gain} = {g!r}: {result.get('reason', 'undecided')}")
+        return result["stable"]
 
-    edge = search.first_edge(stable, start, 1.0, CRITICAL_POLICY)
+    edge = search.first_edge(verdict, start, 1.0, CRITICAL_POLICY)
+    result = {"model": model, "method": m["name"]}
     if edge.start_unstable:
         raise ValueError(f"{model} is unstable at {gain} = {start:g}: no stable interval starts at small gains")
-    result = {"model": model, "method": m["name"]}
-    if not edge.found:
-        return {gain: math.inf, **result, "type": None}
-    values, _ = roots(edge.unstable)
+    if edge.start is None:
+        raise Undecided(f"{m['name']}: the verdict at {gain} = {start:g} is undecided ({reasons[0]})", result)
+    if edge.stable == math.inf:
+        return {gain: math.inf, "unstable_at": math.inf, **result, "type": None}
+    partial = {gain: edge.stable, "unstable_at": edge.unstable, **result}
+    if math.isnan(edge.unstable):
+        raise Undecided(f"{m['name']}: no decided-unstable {gain} above the undecided {gain} = {edge.undecided!r} "
+                        f"({reasons[0]}); decided stable up to {edge.stable!r}", partial)
+    if not search.narrow(edge.stable, edge.unstable, search.Policy(rtol=EDGE_RTOL)):
+        why = reasons[0] if reasons else "the bisection steps ran out"
+        raise Undecided(f"{m['name']}: the verdict is undecided between {gain} = {edge.stable!r} (decided stable) "
+                        f"and {edge.unstable!r} (decided unstable) ({why})",
+                        {**partial, "undecided_from": edge.undecided})
+    values, _ = _roots(model, m, {**fixed, gain: edge.unstable})
     if decide.discrete(m):
         critical = classify.critical_multiplier(values)
         period = fixed[m["period"]] if m["period"] else 1.0
@@ -234,8 +297,7 @@ def critical_gain(model: str, gain: str, method: str | None = None, **params) ->
         critical = classify.critical_root(values)
         kind = classify.root_kind(critical)
         extra = {"frequency": float(abs(critical.imag)) / (2 * math.pi)}
-    return {gain: edge.stable, **result, "type": kind, "critical_root": [float(critical.real), float(critical.imag)],
-            **extra}
+    return {**partial, "type": kind, "critical_root": [float(critical.real), float(critical.imag)], **extra}
 
 
 def describe(model: str) -> dict:

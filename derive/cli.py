@@ -7,6 +7,17 @@ import math
 import sys
 
 from . import api
+from .decide import Undecided
+
+EXIT_CODES = """exit codes:
+  0  done: the answer is decided
+  1  check: generated/ is stale
+  2  bad input (one line on stderr naming the parameter)
+  3  undecided: a verdict could not be decided (within its error bound, the exact
+     engine did not converge, or a point outside the accurate domain); what was
+     decided is printed, the reason goes to stderr"""
+OPTIONS = ("method", "backend", "samples", "range", "lo", "hi", "json", "sensitivities", "out")
+"""Names that are options of the command line, never model parameters."""
 
 
 def _params(pairs: list[str]) -> dict[str, str]:
@@ -15,6 +26,9 @@ def _params(pairs: list[str]) -> dict[str, str]:
         name, sep, value = pair.partition("=")
         if not sep or not name:
             raise ValueError(f"expected name=value, got {pair!r}")
+        if name in OPTIONS:
+            flag = "--range LO:HI" if name in ("lo", "hi", "range") else f"--{name}"
+            raise ValueError(f"{name} is an option, not a model parameter: use {flag}")
         if name in params:
             raise ValueError(f"parameter {name} given twice")
         params[name] = value
@@ -58,7 +72,8 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="forcestab", description=__doc__)
+    parser = _Parser(prog="forcestab", description=__doc__, epilog=EXIT_CODES,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     for name, text in (("generate", "derive every model and rewrite the generated folder atomically"),
                        ("check", "exit 1 with a diff if the generated folder is not current; writes nothing")):
@@ -84,6 +99,8 @@ def _parser() -> argparse.ArgumentParser:
     it.add_argument("gain")
     it.add_argument("params", nargs="*", metavar="name=value")
     it.add_argument("--range", required=True, metavar="LO:HI")
+    it.add_argument("--samples", type=int, default=2001, metavar="N",
+                    help="verdicts sampled on N equidistant points before bisection (default 2001)")
     it.add_argument("--method", default=None, help="a stability method of the model (default: its first)")
     it.add_argument("--json", action="store_true")
     cr = sub.add_parser("critical", help="upper edge of the stable interval of a gain from small positive gains")
@@ -121,6 +138,14 @@ def _build(args) -> int:
     return 0
 
 
+def _undecided(error: Undecided, as_json: bool) -> int:
+    """What was decided on stdout, the reason on stderr, exit code 3."""
+    if error.partial:
+        _show(error.partial, as_json)
+    print(f"forcestab: undecided: {error}", file=sys.stderr)
+    return 3
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = _parser()
     args, rest = parser.parse_known_args(argv)
@@ -129,37 +154,54 @@ def main(argv: list[str] | None = None) -> int:
     if rest:
         args.params += rest
     try:
-        if args.command in ("generate", "check"):
-            return _build(args)
-        elif args.command == "models" and args.json:
-            _show({name: api.describe(name) for name in api.models()}, True)
-        elif args.command == "models":
-            for name in api.models():
-                entry = api.describe(name)
-                print(f"{name}: {entry['title']}")
-                for fn in entry["functions"].values():
-                    print(f"  {fn['name']}({', '.join(i['name'] for i in fn['inputs'])}) -> "
-                          f"{', '.join(o['name'] for o in fn['outputs'])}   eq. {fn['equation']}")
-                pade = any(m["kind"] == "delay" for m in entry["stability"].values())
-                print(f"  stability methods: {', '.join(entry['stability'])}{', padeMN (m <= n)' if pade else ''}")
-        elif args.command == "eval":
-            _show(api.evaluate(args.model, args.function, backend=args.backend, sensitivities=args.sensitivities,
-                               **_params(args.params)), args.json)
-        elif args.command == "stability":
-            _show(api.stability(args.model, method=args.method, **_params(args.params)), args.json)
-        elif args.command == "critical":
-            _show(api.critical_gain(args.model, args.gain, method=args.method, **_params(args.params)), args.json)
-        elif args.command == "intervals":
-            lo, hi = _range(args.range)
-            found = api.stable_intervals(args.model, args.gain, lo, hi, method=args.method, **_params(args.params))
-            if args.json:
-                print(json.dumps(_strict(found), allow_nan=False))
-            else:
-                _show([f"[{a!r}, {b!r}]" for a, b in found] or ["no stable interval"], False)
+        return _run(args)
+    except Undecided as error:
+        return _undecided(error, getattr(args, "json", False))
     except ValueError as error:
         print(f"forcestab: {error}", file=sys.stderr)
         return 2
+    except (ArithmeticError, FloatingPointError) as error:
+        print(f"forcestab: numeric failure: {error}", file=sys.stderr)
+        return 2
+
+
+def _run(args) -> int:
+    """Run one parsed command; the exit code (errors are raised)."""
+    if args.command in ("generate", "check"):
+        return _build(args)
+    if args.command == "models" and args.json:
+        _show({name: api.describe(name) for name in api.models()}, True)
+    elif args.command == "models":
+        for name in api.models():
+            entry = api.describe(name)
+            print(f"{name}: {entry['title']}")
+            for fn in entry["functions"].values():
+                print(f"  {fn['name']}({', '.join(i['name'] for i in fn['inputs'])}) -> "
+                      f"{', '.join(o['name'] for o in fn['outputs'])}   eq. {fn['equation']}")
+            pade = any(m["kind"] == "delay" for m in entry["stability"].values())
+            print(f"  stability methods: {', '.join(entry['stability'])}{', padeMN (m <= n)' if pade else ''}")
+    elif args.command == "eval":
+        _show(api.evaluate(args.model, args.function, backend=args.backend, sensitivities=args.sensitivities,
+                           **_params(args.params)), args.json)
+    elif args.command == "stability":
+        result = api.stability(args.model, method=args.method, **_params(args.params))
+        _show(result, args.json)
+        if result["stable"] is None:
+            print(f"forcestab: undecided: {result['reason']}", file=sys.stderr)
+            return 3
+    elif args.command == "critical":
+        _show(api.critical_gain(args.model, args.gain, method=args.method, **_params(args.params)), args.json)
+    elif args.command == "intervals":
+        lo, hi = _range(args.range)
+        found = api.stable_intervals(args.model, args.gain, lo, hi, method=args.method, samples=args.samples,
+                                     **_params(args.params))
+        if args.json:
+            print(json.dumps(_strict(found), allow_nan=False))
+        else:
+            _show([f"[{a!r}, {b!r}]" for a, b in found] or ["no stable interval"], False)
     return 0
+
+
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 """One registry from a stability kind to the code that decides it. A model's
 stability method names a kind and a generated function; the decider takes that
-function's outputs (and the delays of a delay system) and returns the verdict with
-the roots or multipliers and what decided. Knows no model.
+function's outputs (and the delays of a delay system) and returns a three-valued
+verdict — stable, unstable or undecided — with the roots or multipliers and what
+decided. Knows no model.
 
 Continuous time (roots in the open left half-plane):
 ``hurwitz`` polynomial coefficients a0 (leading) … an, Liénard–Chipart;
@@ -11,6 +12,12 @@ same matrices with every delay replaced by its Padé [m/n] approximant (methods
 ``padeMN``, derived from a model's ``delay`` method).
 Discrete time (multipliers in the open unit disk): ``schur`` polynomial
 coefficients (Schur–Cohn), ``map`` the matrix of a map (spectral radius).
+
+Every decider attaches an error bound to each quantity it decides on, from the
+accuracy ``rtol`` that the generated function declares for its outputs and the
+rounding of the decider itself; a quantity within its bound makes the verdict
+undecided (``stable`` is None, ``reason`` says which quantity), and so does an
+engine that did not converge or an input outside the function's accurate domain.
 """
 from __future__ import annotations
 
@@ -18,21 +25,42 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
+import scipy.linalg
 
 from . import pade, polynomials
 
 DECLARED_KINDS = ("hurwitz", "eigenvalues", "schur", "map", "delay")
 """Kinds a model may declare; ``pade`` is derived from ``delay``."""
 DISCRETE_KINDS = ("schur", "map")
+EIGEN_BACKWARD = 10.0
+"""Backward error of the QR algorithm in units of n·u·‖A‖_F (a generous constant)."""
+DELAY_TOL = 1e-10
+"""Tolerance of the exact delay engine's Newton steps (relative to max(1, |λ|)); a
+root is refined when its step and relative residual are below it (the residual
+1e3 times)."""
+DELAY_BAND = 1e-8
+"""An exact-delay root with |Re λ| ≤ DELAY_BAND·max(1, |λ|) (plus its accuracy) is
+on the imaginary axis as far as the engine can tell: the verdict is undecided."""
+
+
+class Undecided(Exception):
+    """An answer that rests on a verdict that could not be decided. ``partial`` holds
+    what was decided (e.g. the stable intervals found and the undecided ranges)."""
+
+    def __init__(self, message: str, partial=None):
+        super().__init__(message)
+        self.partial = partial
 
 
 @dataclass(frozen=True)
 class Decision:
-    """A verdict, the roots (or multipliers) it rests on, and what decided it."""
+    """A verdict (True stable, False unstable, None undecided), the roots (or
+    multipliers) it rests on, what decided it, and why it is undecided."""
 
-    stable: bool
+    stable: bool | None
     roots: np.ndarray
     details: dict = field(default_factory=dict)
+    reason: str = ""
 
 
 def _matrix(outputs: list) -> np.ndarray:
@@ -44,21 +72,47 @@ def _matrix(outputs: list) -> np.ndarray:
 
 
 def _polynomial(test: Callable) -> Callable:
-    def decide(outputs: list, method: dict, values: dict) -> Decision:
+    def decide(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
         coeffs = polynomials.trimmed(np.ravel(outputs))
-        stable, conditions = test(coeffs)
-        return Decision(stable, np.roots(coeffs), {"coefficients": coeffs, "conditions": conditions})
+        if not all(np.isfinite(coeffs)):
+            return Decision(None, np.zeros(0, complex), {"coefficients": coeffs},
+                            "a coefficient is not finite at this point")
+        stable, details = test(coeffs, rtol)
+        return Decision(stable, np.roots(coeffs), {"coefficients": coeffs, **details},
+                        details.pop("reason", ""))
     return decide
 
 
-def _eigenvalues(outputs: list, method: dict, values: dict) -> Decision:
-    roots = np.linalg.eigvals(_matrix(outputs))
-    return Decision(bool(roots.real.max() < 0), roots)
+def eigenvalue_bounds(matrix: np.ndarray, rtol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues of ``matrix`` and a first-order bound on the error of each:
+    κ_i·(rtol + EIGEN_BACKWARD·n·u)·‖A‖_F times :data:`polynomials.SAFETY`, κ_i = 1/|y_iᴴx_i|
+    the condition number of λ_i (unit left and right eigenvectors; infinite for a
+    defective eigenvalue)."""
+    n = matrix.shape[0]
+    roots, left, right = scipy.linalg.eig(matrix, left=True, right=True)
+    overlap = np.abs(np.einsum("ij,ij->j", left.conj(), right))
+    with np.errstate(divide="ignore"):
+        kappa = np.where(overlap > 0, 1.0 / overlap, np.inf)
+    scale = (rtol + EIGEN_BACKWARD * n * polynomials.UNIT_ROUNDOFF) * np.linalg.norm(matrix, "fro")
+    return roots, polynomials.SAFETY * kappa * scale
 
 
-def _spectral_radius(outputs: list, method: dict, values: dict) -> Decision:
-    roots = np.linalg.eigvals(_matrix(outputs))
-    return Decision(bool(np.abs(roots).max() < 1), roots)
+def _eigen_decision(roots: np.ndarray, bounds: np.ndarray, discrete: bool) -> Decision:
+    """Every root strictly inside (left half-plane or unit disk) by more than its bound:
+    stable; one outside by more than its bound: unstable; else undecided."""
+    margins = 1.0 - np.abs(roots) if discrete else -roots.real
+    what = "1 - |mu|" if discrete else "-Re lambda"
+    conditions = {f"{what} at {complex(z):.6g}": (float(m), float(b)) for z, m, b in zip(roots, margins, bounds)}
+    stable, reason = polynomials.verdict(conditions)
+    return Decision(stable, roots, {"error_bounds": [float(b) for b in bounds]}, reason)
+
+
+def _eigenvalues(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
+    return _eigen_decision(*eigenvalue_bounds(_matrix(outputs), rtol), discrete=False)
+
+
+def _spectral_radius(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
+    return _eigen_decision(*eigenvalue_bounds(_matrix(outputs), rtol), discrete=True)
 
 
 def _delayed(outputs: list, method: dict, values: dict):
@@ -66,22 +120,37 @@ def _delayed(outputs: list, method: dict, values: dict):
     return mats[0], list(zip(mats[1:], (values[d] for d in method["delays"])))
 
 
-def _exact_delay(outputs: list, method: dict, values: dict) -> Decision:
+def _exact_delay(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
+    """Unstable if a root refined to the tolerance lies right of the band
+    (:data:`DELAY_BAND`), whatever else the engine found; stable only if the engine
+    converged and every root lies left of it; else undecided with the reason."""
     from . import spectral
     a0, delayed = _delayed(outputs, method, values)
-    found = spectral.rightmost(a0, delayed, right_of=0.0)
-    return Decision(found.abscissa < 0 and found.unstable() == 0, found.roots,
-                    {"converged": found.converged, "accuracy": found.accuracy, "nodes": found.nodes,
-                     **({"reason": found.reason} if found.reason else {})})
+    found = spectral.rightmost(a0, delayed, right_of=0.0, tol=DELAY_TOL)
+    details = {"converged": found.converged, "accuracy": found.accuracy, "nodes": found.nodes,
+               **({"reason": found.reason} if found.reason else {})}
+    size = np.maximum(1.0, np.abs(found.roots))
+    band = DELAY_BAND * size + found.steps
+    refined = (found.steps <= DELAY_TOL * size) & (found.residuals <= 1e3 * DELAY_TOL)
+    if np.any(refined & (found.roots.real > band)):
+        return Decision(False, found.roots, details)
+    if not found.converged:
+        return Decision(None, found.roots, details, f"the exact delay engine did not converge: {found.reason}")
+    near = np.abs(found.roots.real) <= band
+    if np.any(near):
+        z = found.roots[near][0]
+        return Decision(None, found.roots, details,
+                        f"the root {z:.6g} lies within {band[near][0]:.3g} of the imaginary axis")
+    return Decision(bool(np.all(found.roots.real < 0)), found.roots, details)
 
 
-def _pade(outputs: list, method: dict, values: dict) -> Decision:
+def _pade(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
     a0, delayed = _delayed(outputs, method, values)
-    roots = np.linalg.eigvals(pade.pade_realization(a0, delayed, *method["order"]))
-    return Decision(bool(roots.real.max() < 0), roots)
+    return _eigen_decision(*eigenvalue_bounds(pade.pade_realization(a0, delayed, *method["order"]), rtol),
+                           discrete=False)
 
 
-DECIDERS: dict[str, Callable[[list, dict, dict], Decision]] = {
+DECIDERS: dict[str, Callable[[list, dict, dict, float], Decision]] = {
     "hurwitz": _polynomial(polynomials.lienard_chipart),
     "eigenvalues": _eigenvalues,
     "schur": _polynomial(polynomials.schur_cohn),
@@ -101,6 +170,8 @@ def resolve(model: str, methods: dict, name: str | None) -> dict:
     ``padeMN`` (digits m <= n) derived from its ``delay`` method; ValueError otherwise."""
     if name is None:
         name = next(iter(methods))
+    if not isinstance(name, str):
+        raise ValueError(f"method must be a name, got {name!r}")
     if name in methods:
         return {**methods[name], "name": name}
     order = pade.pade_order(name)
@@ -112,6 +183,7 @@ def resolve(model: str, methods: dict, name: str | None) -> dict:
     raise ValueError(f"unknown method {name!r} for model {model}; known: {', '.join(methods)}{extra}")
 
 
-def decide(method: dict, outputs: list, values: dict) -> Decision:
-    """The verdict of ``method`` from the outputs of its generated function."""
-    return DECIDERS[method["kind"]](outputs, method, values)
+def decide(method: dict, outputs: list, values: dict, rtol: float = 0.0) -> Decision:
+    """The verdict of ``method`` from the outputs of its generated function, which are
+    accurate to ``rtol`` (the function's declared accuracy)."""
+    return DECIDERS[method["kind"]](outputs, method, values, rtol)

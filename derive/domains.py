@@ -42,6 +42,46 @@ DOMAINS = {d.name: d for d in (
 )}
 
 
+def number(x: float) -> str:
+    """A bound as written in texts and tables: 1000, 0.005, 1e-06, 700."""
+    if x == int(x) and abs(x) < 1e6:
+        return str(int(x))
+    mantissa, _, exponent = f"{x:g}".partition("e")
+    return f"{mantissa}e{int(exponent)}" if exponent else mantissa
+
+
+@dataclass(frozen=True)
+class Range:
+    """The accurate range lo <= x <= hi of one input of a generated function (an end
+    may be infinite: no bound on that side); see :class:`derive.build.model.Accuracy`."""
+
+    lo: float = -math.inf
+    hi: float = math.inf
+
+    def __post_init__(self):
+        if not self.lo < self.hi or (math.isinf(self.lo) and math.isinf(self.hi)):
+            raise ValueError(f"a range needs lo < hi and a finite end, got {self.lo}, {self.hi}")
+
+    def text(self, name: str) -> str:
+        """E.g. ``0.001 <= alpha <= 1000`` or ``zeta <= 100``."""
+        low = f"{number(self.lo)} <= " if math.isfinite(self.lo) else ""
+        high = f" <= {number(self.hi)}" if math.isfinite(self.hi) else ""
+        return f"{low}{name}{high}"
+
+    def holds(self, x: float) -> bool:
+        return self.lo <= x <= self.hi
+
+    def relation(self, symbol):
+        """The condition on a SymPy ``symbol`` (build time; ends as exact decimals)."""
+        from fractions import Fraction
+        parts = []
+        if math.isfinite(self.lo):
+            parts.append(symbol >= Fraction(number(self.lo)))
+        if math.isfinite(self.hi):
+            parts.append(symbol <= Fraction(number(self.hi)))
+        return parts[0] if len(parts) == 1 else parts[0] & parts[1]
+
+
 def domain(name: str) -> Domain:
     """The domain ``name``; ValueError naming the known ones otherwise."""
     if name not in DOMAINS:

@@ -1,10 +1,28 @@
-"""Numeric stability tests of polynomials: Hurwitz minors and the Liénard–Chipart
-conditions (roots in the open left half-plane), the Schur–Cohn recursion (roots in
-the open unit disk). Knows no model; the symbolic forms are in
-:mod:`derive.build.criteria`."""
+"""Stability tests of polynomials with a margin and an error bound per condition:
+the Liénard–Chipart conditions (roots in the open left half-plane) and the
+normalized Schur–Cohn recursion (roots in the open unit disk). Each condition is
+decided only where its value lies outside its own error bound; otherwise the
+verdict is undecided (``None``). Knows no model.
+
+The Schur–Cohn recursion is written once, generically over the arithmetic
+(:class:`Ops`): on floats for the run-time deciders, on numpy arrays for charts and
+on SymPy expressions for the generated verdict functions
+(:func:`derive.build.criteria.schur_cohn_conditions`).
+"""
 from __future__ import annotations
 
+import functools
+import itertools
+import math
+from dataclasses import dataclass
+from typing import Callable
+
 import numpy as np
+
+UNIT_ROUNDOFF = 2.0**-53
+"""u of IEEE double: every operation is exact to a relative u."""
+SAFETY = 2.0
+"""Factor on the first-order error bounds, for the neglected higher-order terms."""
 
 
 def coefficient(coeffs, k):
@@ -14,10 +32,40 @@ def coefficient(coeffs, k):
 
 def hurwitz_minors_numeric(coeffs) -> np.ndarray:
     """Δ1 … Δn for numeric coefficients [a0, …, an]."""
+    h = _hurwitz(coeffs)
+    return np.array([_expansion(h[:k, :k])[0] for k in range(1, h.shape[0] + 1)])
+
+
+def _hurwitz(coeffs) -> np.ndarray:
     coeffs = [float(c) for c in coeffs]
     n = len(coeffs) - 1
-    h = np.array([[coefficient(coeffs, 2 * j - i) for j in range(1, n + 1)] for i in range(1, n + 1)])
-    return np.array([np.linalg.det(h[:k, :k]) for k in range(1, n + 1)])
+    return np.array([[coefficient(coeffs, 2 * j - i) for j in range(1, n + 1)] for i in range(1, n + 1)])
+
+
+@functools.lru_cache(maxsize=None)
+def _permutations(k: int) -> tuple[np.ndarray, np.ndarray]:
+    perms = np.array(list(itertools.permutations(range(k))), dtype=int).reshape(-1, k)
+    signs = np.array([_sign(p) for p in perms], dtype=float)
+    return perms, signs
+
+
+def _sign(perm) -> int:
+    perm, sign = list(perm), 1
+    for i in range(len(perm)):
+        while perm[i] != i:
+            j = perm[i]
+            perm[i], perm[j] = perm[j], perm[i]
+            sign = -sign
+    return sign
+
+
+def _expansion(h: np.ndarray) -> tuple[float, float]:
+    """det h by the permutation expansion, and the permanent of |h| (the sum of the
+    moduli of its terms: the scale of its rounding and perturbation errors)."""
+    k = h.shape[0]
+    perms, signs = _permutations(k)
+    terms = np.prod(h[np.arange(k)[None, :], perms], axis=1)
+    return float(np.dot(signs, terms)), float(np.abs(terms).sum())
 
 
 def lienard_chipart_minors(degree: int) -> list[int]:
@@ -34,42 +82,142 @@ def trimmed(coeffs) -> list[float]:
     return coeffs
 
 
-def lienard_chipart(coeffs) -> tuple[bool, dict]:
+def verdict(conditions: dict[str, tuple[float, float]]) -> tuple[bool | None, str]:
+    """Three-valued verdict from conditions name -> (value, bound) that must all be
+    positive (necessary and sufficient together): one decided negative
+    (value < −bound) makes it False; else one within its bound (|value| ≤ bound, or
+    NaN) makes it undecided (None, with the reason of the first such); else True."""
+    if any(value < -bound for value, bound in conditions.values()):
+        return False, ""
+    for name, (value, bound) in conditions.items():
+        if not value > bound:
+            return None, f"{name} = {value:.3g} lies within its error bound {bound:.3g}"
+    return True, ""
+
+
+def lienard_chipart(coeffs, rtol: float = 0.0) -> tuple[bool | None, dict]:
     """Liénard–Chipart test of a numeric polynomial [a0, …, an], leading zeros dropped.
 
     Stable (all roots in the open left half-plane) iff every a_i > 0 and
-    Δ_{n−1}, Δ_{n−3}, … > 0. Returns the verdict and the quantities that decided it.
+    Δ_{n−1}, Δ_{n−3}, … > 0. Each coefficient is taken as exact to ``rtol`` relative
+    (the accuracy of the function that computed it); a minor Δk, evaluated by the
+    permutation expansion, is then known to (k·rtol + (k + 2)·u)·perm|H_k| (first
+    order, times :data:`SAFETY`). Returns the verdict of :func:`verdict` and the
+    conditions (value, bound) that decided it.
     """
     coeffs = trimmed(coeffs)
     if len(coeffs) < 2:
         raise ValueError("polynomial of degree < 1")
     if coeffs[0] < 0:
         coeffs = [-c for c in coeffs]
-    minors = hurwitz_minors_numeric(coeffs)
-    needed = lienard_chipart_minors(len(coeffs) - 1)
-    decided = {f"a{i}": c for i, c in enumerate(coeffs)}
-    decided.update({f"Delta{k}": float(minors[k - 1]) for k in needed})
-    return all(v > 0 for v in decided.values()), decided
+    h = _hurwitz(coeffs)
+    conditions = {f"a{i}": (c, SAFETY * rtol * abs(c)) for i, c in enumerate(coeffs)}
+    for k in lienard_chipart_minors(len(coeffs) - 1):
+        det, scale = _expansion(h[:k, :k])
+        conditions[f"Delta{k}"] = (det, SAFETY * (k * rtol + (k + 2) * UNIT_ROUNDOFF) * scale)
+    stable, reason = verdict(conditions)
+    return stable, {"conditions": {k: v for k, (v, _) in conditions.items()},
+                    "bounds": {k: b for k, (_, b) in conditions.items()}, **({"reason": reason} if reason else {})}
 
 
-def schur_cohn(coeffs) -> tuple[bool, dict]:
-    """Schur–Cohn test of a numeric polynomial [c0, …, cn], leading zeros dropped.
+@dataclass(frozen=True)
+class Ops:
+    """The arithmetic the Schur–Cohn recursion runs on: modulus, maximum, a choice
+    ``where(condition, a, b)``, a conjunction, the value NaN, and ``name`` applied to
+    every intermediate value (the identity for numbers; a new symbol and its
+    definition for expressions)."""
 
-    With p monic, p*(z) = z^n p(1/z) its reversal and the reflection coefficient
-    k = p(0), the polynomial (p − k p*)/(z (1 − k²)) is monic of degree n − 1; every
-    root lies strictly inside the unit circle iff every 1 − k_i² > 0
-    (Schur–Cohn–Jury). Returns the verdict and the margins 1 − k_i²."""
+    abs: Callable
+    max: Callable
+    where: Callable
+    both: Callable
+    nan: object
+    name: Callable = lambda value: value
+
+
+FLOATS = Ops(abs, max, lambda c, a, b: a if c else b, lambda a, b: a and b, math.nan)
+ARRAYS = Ops(np.abs, np.maximum, np.where, np.logical_and, np.nan)
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step of the Schur–Cohn recursion: the reflection coefficient ``k``, the
+    margin 1 − k² (must be > 0), its error ``bound``, and the margin as reported
+    (NaN once an earlier margin is not decided positive: the step is not reached)."""
+
+    k: object
+    margin: object
+    bound: object
+    reported: object
+
+
+def schur_cohn_steps(coeffs, rtol, ops: Ops = FLOATS) -> list[Step]:
+    """The normalized Schur–Cohn (Jury) recursion on c0 z^n + … + cn with a running
+    error bound (c0 ≠ 0; ``coeffs`` are known to ``rtol`` relative to their largest).
+
+    With p monic, k = p(0) and p*(z) = z^n p(1/z), the polynomial
+    q = (p − k p*)/(z (1 − k²)) is monic of degree n − 1; every root lies in the open
+    unit disk iff every margin 1 − k_i² > 0. The coefficients stay of the size of the
+    roots' elementary symmetric functions (no growth like the fraction-free form).
+    With E the absolute error of the coefficients of p (E0 = rtol·max|p_j| + u), to first
+    order |δk| ≤ E, |δ(1 − k²)| ≤ 2|k|E and each coefficient of q is off by at most
+    E' = [E(1 + |k| + S) + 2uS(1 + |k|) + Q(2|k|E + u)]/(1 − k²) + uQ, S and Q the
+    largest coefficients of p and q; a margin is known to 2|k|E + E² + 2u, times
+    :data:`SAFETY`. Where a margin is not decided positive the recursion goes on
+    with the denominator 1 (its later steps are then not reached, reported NaN),
+    so that it never divides by zero."""
+    lead = coeffs[0]
+    p = [ops.name(c / lead) for c in coeffs]
+    error = ops.name(rtol * _largest(p, ops) + UNIT_ROUNDOFF)
+    steps, reached = [], None
+    while len(p) > 1:
+        n = len(p) - 1
+        k = p[n]
+        margin = ops.name(1 - k * k)
+        bound = ops.name(SAFETY * (2 * ops.abs(k) * error + error * error + 2 * UNIT_ROUNDOFF))
+        reported = margin if reached is None else ops.name(ops.where(reached, margin, ops.nan))
+        steps.append(Step(k, margin, bound, reported))
+        positive = margin > bound
+        reached = positive if reached is None else ops.both(reached, positive)
+        denominator = ops.name(ops.where(positive, margin, 1))
+        q = [1] + [ops.name((p[j] - k * p[n - j]) / denominator) for j in range(1, n)]
+        size_p, size_q = ops.name(_largest(p[1:], ops)), ops.name(_largest(q, ops))
+        error = ops.name((error * (1 + ops.abs(k) + size_p) + 2 * UNIT_ROUNDOFF * size_p * (1 + ops.abs(k))
+                          + size_q * (2 * ops.abs(k) * error + UNIT_ROUNDOFF)) / denominator
+                         + UNIT_ROUNDOFF * size_q)
+        p = q
+    return steps
+
+
+def _largest(values, ops: Ops):
+    values = list(values)
+    largest = ops.abs(values[0])
+    for v in values[1:]:
+        largest = ops.max(largest, ops.abs(v))
+    return largest
+
+
+def schur_cohn_verdict(steps: list[Step], ops: Ops = FLOATS):
+    """1 (stable), 0 (unstable) or NaN (undecided) from the steps, in the arithmetic
+    ``ops``: the first margin decided negative gives 0, the first within its bound NaN."""
+    value = 1
+    for step in reversed(steps):
+        value = ops.where(step.margin < -step.bound, 0, ops.where(step.margin <= step.bound, ops.nan, value))
+    return value
+
+
+def schur_cohn(coeffs, rtol: float = 0.0) -> tuple[bool | None, dict]:
+    """Schur–Cohn test of a numeric polynomial [c0, …, cn], leading zeros dropped,
+    coefficients known to ``rtol`` (relative to the largest): the verdict of
+    :func:`verdict` on the margins 1 − k_i² of :func:`schur_cohn_steps` and their bounds."""
     coeffs = trimmed(coeffs)
     if len(coeffs) < 2:
         raise ValueError("polynomial of degree < 1")
-    margins = {}
-    p = [c / coeffs[0] for c in coeffs]
-    i = 0
-    while len(p) > 1:
-        i += 1
-        k = p[-1]
-        margins[f"1-k{i}^2"] = 1.0 - k * k
-        if not margins[f"1-k{i}^2"] > 0:
-            return False, margins
-        p = [(a - k * b) / (1.0 - k * k) for a, b in zip(p, reversed(p))][:-1]
-    return True, margins
+    conditions = {}
+    for i, step in enumerate(schur_cohn_steps(coeffs, rtol), start=1):
+        conditions[f"1-k{i}^2"] = (float(step.margin), float(step.bound))
+        if not step.margin > step.bound:
+            break
+    stable, reason = verdict(conditions)
+    return stable, {"conditions": {k: v for k, (v, _) in conditions.items()},
+                    "bounds": {k: b for k, (_, b) in conditions.items()}, **({"reason": reason} if reason else {})}

@@ -14,6 +14,14 @@ import types
 from pathlib import Path
 
 from . import locations
+from .decide import Undecided
+
+UNSTABLE, UNDECIDED = -2, -3
+"""FORCESTAB_EUNSTABLE and FORCESTAB_EUNDECIDED of the generated C."""
+
+
+class OutsideAccuracy(ValueError):
+    """An input outside the domain in which a generated function is accurate."""
 
 
 def _generated() -> Path:
@@ -95,14 +103,22 @@ def _c_call(model: str, spec: dict, values: dict) -> dict:
     fn.argtypes = [ctypes.c_double] * n + [ctypes.POINTER(ctypes.c_double)] * len(buffers)
     status = fn(*[values[i["name"]] for i in spec["inputs"]], *buffers)
     if status != 0:
+        conditions = {c["c_status"]: c for c in spec["constraints"]}
+        accurate = {c["c_status"]: c for c in (spec["accuracy"] or {}).get("conditions", [])}
         if 1 <= status <= n:
             raise ValueError(f"parameter {spec['inputs'][status - 1]['name']} is outside its domain (C status {status})")
-        if n < status <= n + len(spec["constraints"]):
-            raise ValueError(f"{spec['name']}: requires {spec['constraints'][status - n - 1]['text']}")
-        if status == -2 and "search" in spec:
+        if status in conditions:
+            raise ValueError(f"{spec['name']}: requires {conditions[status]['text']}")
+        if status in accurate:
+            raise OutsideAccuracy(f"{spec['name']}: outside its accurate domain, which requires "
+                                  f"{accurate[status]['text']} (C status {status})")
+        if status == UNSTABLE and "search" in spec:
             search = spec["search"]
             raise ValueError(f"{spec['name']}: unstable at {search['gain']} = {search['lower']}, "
                              "the lower end of the search")
+        if status == UNDECIDED:
+            raise Undecided(f"{spec['name']}: undecided (C status {status}): a deciding quantity lies within its "
+                            "error bound")
         raise RuntimeError(f"C function {spec['backends']['c']} returned status {status}")
     out = {}
     for o, buf in zip(spec["outputs"], buffers):
@@ -129,7 +145,16 @@ def _casadi_call(model: str, spec: dict, values: dict) -> dict:
 
 
 def _python_call(model: str, spec: dict, values: dict) -> dict:
-    return getattr(_module("python", model), spec["name"])(**values)
+    module = _module("python", model)
+    try:
+        return getattr(module, spec["name"])(**values)
+    except getattr(module, "Undecided", ()) as error:
+        raise Undecided(str(error)) from None
+    except (ArithmeticError, ValueError) as error:
+        if isinstance(error, ValueError) and "math domain error" not in str(error):
+            raise
+        at = ", ".join(f"{k}={v!r}" for k, v in values.items())
+        raise ValueError(f"{spec['name']}: numeric failure ({error}) at {at}") from None
 
 
 CALLERS = {"python": _python_call, "c": _c_call, "casadi": _casadi_call}

@@ -239,7 +239,11 @@ def rightmost(a0, delayed, count: int = 3, right_of: float | None = None, tol: f
     (structural roots of a cyclic coordinate) and fails if they are not there.
     """
     with BLAS.limit(limits=1, user_api="blas"):
-        return _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin)
+        try:
+            return _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin)
+        except np.linalg.LinAlgError as error:
+            empty = np.zeros(0)
+            return Spectrum(empty.astype(complex), empty, empty, False, 0, f"linear algebra failed: {error}")
 
 
 def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin) -> Spectrum:

@@ -1,11 +1,33 @@
 """Symbolic stability criteria for polynomials: Hurwitz matrix and minors, Liénard–Chipart
-conditions, division-free Schur–Cohn conditions, quadratic boundaries and positivity
-certificates. Knows no model; the numeric tests are in :mod:`derive.polynomials`."""
+conditions, the normalized Schur–Cohn conditions with their error bounds (the run-time
+recursion of :mod:`derive.polynomials` on SymPy expressions), quadratic boundaries and
+positivity certificates. Knows no model."""
 from __future__ import annotations
 
 import sympy as sp
 
-from ..polynomials import coefficient
+from ..polynomials import Ops, coefficient, schur_cohn_steps, schur_cohn_verdict
+
+
+
+class _Named:
+    """Intermediate values of a recursion as symbols ``<prefix>0``, ``<prefix>1``, …
+    with their definitions in order (so that the expressions stay small)."""
+
+    def __init__(self, prefix: str):
+        self.prefix, self.definitions = prefix, []
+
+    def __call__(self, value):
+        if not isinstance(value, sp.Expr) or value.is_Atom:
+            return value
+        symbol = sp.Symbol(f"{self.prefix}{len(self.definitions)}", real=True)
+        self.definitions.append((symbol, value))
+        return symbol
+
+
+def _sympy_ops(name: _Named) -> Ops:
+    """The Schur–Cohn recursion's arithmetic on SymPy expressions, every intermediate named."""
+    return Ops(sp.Abs, sp.Max, lambda c, a, b: sp.Piecewise((a, c), (b, True)), sp.And, sp.nan, name)
 
 
 def hurwitz_matrix(coeffs) -> sp.Matrix:
@@ -23,11 +45,13 @@ def hurwitz_minors(coeffs) -> list:
 
 def stable_edge_of_quadratic(a, b, c):
     """Upper edge of the interval [0, g*) on which a g² + b g + c < 0, given c < 0:
-    the smallest positive root g* = −2c / (b + √(b² − 4ac)), written so that it is
-    also right for a ≤ 0; +∞ where no positive root exists."""
+    the smallest positive root, +∞ where none exists. Each branch is free of
+    cancellation: for b > 0 it is g* = −2c/(b + √(b² − 4ac)) (any sign of a; no root if
+    b² < 4ac), for b ≤ 0 and a > 0 it is g* = (−b + √(b² − 4ac))/(2a) (the two roots
+    have opposite signs), and for b ≤ 0, a ≤ 0 no root is positive."""
     disc = b**2 - 4 * a * c
-    root = -2 * c / (b + sp.sqrt(disc))
-    return sp.Piecewise((root, sp.And(disc >= 0, b + sp.sqrt(disc) > 0)), (sp.oo, True))
+    return sp.Piecewise((-2 * c / (b + sp.sqrt(disc)), sp.And(b > 0, disc >= 0)),
+                        ((-b + sp.sqrt(disc)) / (2 * a), a > 0), (sp.oo, True))
 
 
 def all_terms_positive(expr) -> tuple[bool, str]:
@@ -44,21 +68,16 @@ def all_terms_positive(expr) -> tuple[bool, str]:
     return True, f"{len(terms)} terms after expansion, every coefficient positive"
 
 
-def schur_cohn_fraction_free_conditions(coeffs) -> list:
-    """Schur–Cohn (Jury) conditions without a division, as expressions that must all be
-    positive for every root of c0 z^n + … + cn (``coeffs`` = [c0, …, cn]) to lie in the
-    open unit disk.
-
-    Step: with leading p0 and constant pn, p ← (p0 p − pn p*)/z, p* the reversal; the
-    condition of the step is p0² − pn² > 0, i.e. 1 − k² > 0 of the recursion in
-    :func:`derive.polynomials.schur_cohn` times the positive p0², and each new polynomial
-    is the monic one of that recursion times p0² (1 − k²) > 0 where the earlier
-    conditions hold. Division-free, so it evaluates everywhere (also where a
-    reflection coefficient is ±1); coefficients of step i have degree 2^i in the cj."""
-    p = list(coeffs)
-    conditions = []
-    while len(p) > 1:
-        lead, last = p[0], p[-1]
-        conditions.append(lead**2 - last**2)
-        p = [lead * a - last * b for a, b in zip(p, reversed(p))][:-1]
-    return conditions
+def schur_cohn_conditions(coeffs, rtol: float, prefix: str) -> tuple[sp.Expr, list, tuple]:
+    """The normalized Schur–Cohn (Jury) test of c0 z^n + … + cn (``coeffs`` = [c0, …, cn],
+    known to ``rtol`` relative to the largest) as expressions: the verdict, 1 (every
+    root in the open unit disk), 0 (not) or NaN (a margin within its error bound:
+    undecided), the margins 1 − k_i² as reported (NaN where not reached), and the
+    definitions (symbol ``<prefix>i``, expression) of the intermediate values, in order.
+    The recursion and its error bounds are :func:`derive.polynomials.schur_cohn_steps`,
+    the same code that decides at run time; its coefficients stay of the size of the
+    roots' symmetric functions (no growth like a fraction-free form)."""
+    name = _Named(prefix)
+    ops = _sympy_ops(name)
+    steps = schur_cohn_steps(list(coeffs), rtol, ops)
+    return schur_cohn_verdict(steps, ops), [step.reported for step in steps], tuple(name.definitions)

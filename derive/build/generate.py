@@ -1,11 +1,16 @@
 """``forcestab generate`` and ``forcestab check``: derive every model, render its
-files and write them atomically into an output folder, or compare them with what is
-there. Knows no model."""
+files and write them atomically into an output folder, or compare them byte for byte
+(content, line endings, no executable bit, no file or folder besides the rendered
+ones) with what is there. Knows no model."""
 from __future__ import annotations
 
+import ctypes
 import difflib
+import errno
 import functools
+import os
 import shutil
+import stat
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,28 +31,55 @@ def render(templates: Path | None = None) -> dict[str, str]:
 
 
 def current(folder: Path) -> dict[str, str]:
-    """The files under ``folder`` (bytecode caches excepted): relative path -> text."""
+    """Every file under ``folder``, caches included: relative path -> its bytes as text
+    (UTF-8, line endings kept, undecodable bytes escaped)."""
     folder = Path(folder)
     if not folder.is_dir():
         return {}
-    return {p.relative_to(folder).as_posix(): p.read_text(encoding="utf-8")
-            for p in sorted(folder.rglob("*")) if p.is_file() and "__pycache__" not in p.parts}
+    return {p.relative_to(folder).as_posix(): p.read_bytes().decode("utf-8", errors="surrogateescape")
+            for p in sorted(folder.rglob("*")) if p.is_file()}
 
 
-def differing(files: dict[str, str], old: dict[str, str]) -> list[str]:
-    """Relative paths that are added, changed or removed from ``old`` to ``files``."""
-    return sorted(rel for rel in set(files) | set(old) if old.get(rel) != files.get(rel))
+def _irregular(files: dict[str, str], folder: Path) -> dict[str, str]:
+    """What a byte comparison of contents does not show: rendered files with an
+    executable bit, and folders (e.g. empty caches) that hold no rendered file."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        return {}
+    found = {}
+    parents = {Path(rel).parent.as_posix() for rel in files} | {"."}
+    parents |= {p.as_posix() for rel in files for p in Path(rel).parents}
+    for path in sorted(folder.rglob("*")):
+        rel = path.relative_to(folder).as_posix()
+        if path.is_dir() and not path.is_symlink() and rel not in parents:
+            found[rel] = "unexpected folder"
+        elif path.is_file() and rel in files and path.stat().st_mode & (stat.S_IXUSR | stat.S_IXGRP | stat.S_IXOTH):
+            found[rel] = f"mode {stat.S_IMODE(path.stat().st_mode):o}: a generated file is not executable"
+    return found
+
+
+def differing(files: dict[str, str], old: dict[str, str], folder: Path | None = None) -> list[str]:
+    """Relative paths that are added, changed or removed from ``old`` to ``files``
+    (and, with ``folder``, those of :func:`_irregular`)."""
+    changed = {rel for rel in set(files) | set(old) if old.get(rel) != files.get(rel)}
+    return sorted(changed | (set(_irregular(files, folder)) if folder is not None else set()))
 
 
 def stale(files: dict[str, str], folder: Path) -> str:
-    """Unified diff from the files in ``folder`` to ``files``; empty if equal."""
+    """What differs between the files in ``folder`` and ``files``, byte for byte: a
+    unified diff per file (a note where only line endings differ), and a line per
+    wrong mode or unexpected folder; empty if equal."""
     old = current(folder)
     chunks = []
     for rel in differing(files, old):
         a, b = old.get(rel), files.get(rel)
+        if a is not None and b is not None and a.replace("\r\n", "\n") == b:
+            chunks.append(f"generated/{rel}: line endings differ (CRLF where the derivation writes LF)\n")
+            continue
         chunks.extend(difflib.unified_diff((a or "").splitlines(keepends=True), (b or "").splitlines(keepends=True),
                                            f"generated/{rel}" if a is not None else "/dev/null",
                                            f"generated/{rel} (derived)" if b is not None else "/dev/null"))
+    chunks.extend(f"generated/{rel}: {what}\n" for rel, what in _irregular(files, folder).items())
     return "".join(chunks)
 
 
@@ -57,22 +89,65 @@ def output_folder(out: Path | None) -> Path:
     return locations.writable_output(Path(out) if out is not None else locations.default_output())
 
 
+RENAME_EXCHANGE = 2
+AT_FDCWD = -100
+
+
+def _exchange(a: Path, b: Path) -> bool:
+    """Swap two folders in one atomic step (Linux ``renameat2`` with RENAME_EXCHANGE);
+    False where the system or file system cannot, so that the caller falls back."""
+    try:
+        renameat2 = ctypes.CDLL(None, use_errno=True).renameat2
+    except (OSError, AttributeError):
+        return False
+    renameat2.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
+    renameat2.restype = ctypes.c_int
+    if renameat2(AT_FDCWD, os.fsencode(a), AT_FDCWD, os.fsencode(b), RENAME_EXCHANGE) == 0:
+        return True
+    code = ctypes.get_errno()
+    if code in (errno.ENOSYS, errno.EINVAL, errno.ENOTSUP, errno.EOPNOTSUPP, errno.EXDEV):
+        return False
+    raise OSError(code, os.strerror(code), str(a))
+
+
+def _leftovers(target: Path) -> list[Path]:
+    """Folders an interrupted ``generate`` may have left beside ``target``."""
+    return sorted(p for p in target.parent.glob(f".{target.name}-*") if p.is_dir())
+
+
+def recover(target: Path) -> None:
+    """Undo what an interrupted ``generate`` left: if ``target`` is missing but the
+    backup of the two-rename fallback exists, move the backup back; then remove every
+    leftover staging or backup folder."""
+    left = _leftovers(target)
+    backups = [p for p in left if p.name.endswith("-old")]
+    if not target.exists() and backups:
+        backups[-1].rename(target)
+    for path in _leftovers(target):
+        shutil.rmtree(path, ignore_errors=True)
+
+
 def generate(out: Path | None = None) -> dict[str, list[str]]:
     """Re-derive every model and rewrite the output folder atomically: everything is
-    rendered in memory first, written to a sibling folder, and swapped in by rename.
+    rendered in memory first, written to a sibling folder, and swapped with the old one
+    in one atomic exchange, so that there is no moment without the folder (where the
+    system cannot exchange, by two renames; an interruption between them is undone by
+    :func:`recover` on the next run, which also removes leftovers of any interrupted run).
     Returns the relative paths ``added``, ``changed``, ``removed`` and ``unchanged``."""
     target = output_folder(out)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    recover(target)
     files = render()
     old = current(target)
-    target.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{target.name}-", dir=target.parent))
     try:
         _write(staging, files)
-        backup = target.parent / f"{staging.name}-old"
-        if target.exists():
-            target.rename(backup)
-        staging.rename(target)
-        shutil.rmtree(backup, ignore_errors=True)
+        if not (target.exists() and _exchange(staging, target)):
+            backup = target.parent / f"{staging.name}-old"
+            if target.exists():
+                target.rename(backup)
+            staging.rename(target)
+            shutil.rmtree(backup, ignore_errors=True)
     finally:
         shutil.rmtree(staging, ignore_errors=True)
     runtime.clear()
@@ -83,10 +158,12 @@ def generate(out: Path | None = None) -> dict[str, list[str]]:
 
 
 def _write(folder: Path, files: dict[str, str]) -> None:
+    os.chmod(folder, 0o755)
     for rel, text in files.items():
         path = folder / rel
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8", newline="\n")
+        path.write_bytes(text.encode("utf-8"))
+        os.chmod(path, 0o644)
 
 
 @dataclass(frozen=True)
@@ -109,4 +186,4 @@ def check(out: Path | None = None) -> Check:
     recorded = toolchain.recorded(target)
     differs = toolchain.differences(recorded, toolchain.installed()) if recorded is not None else []
     files = render()
-    return Check(stale(files, target), differing(files, current(target)), differs)
+    return Check(stale(files, target), differing(files, current(target), target), differs)

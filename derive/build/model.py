@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from .. import search
-from ..domains import DOMAINS, check_value, domain
+from ..domains import DOMAINS, Range, check_value, domain
 
 
 @dataclass(frozen=True)
@@ -64,8 +64,42 @@ class Constraint:
 
 
 @dataclass(frozen=True)
+class Accuracy:
+    """Where a generated function's double result is accurate: every output within
+    ``rtol`` of the exact value of its expression, relative to the output's largest
+    entry (normwise; a verdict output is decided correctly or undecided), for inputs
+    inside ``ranges`` (input name -> :class:`~derive.domains.Range`) that satisfy
+    ``bounds``. Outside it the generated function refuses: C returns the status of
+    the failed condition, Python raises ValueError naming it. The differential tests
+    (tests/test_differential.py) check the statement against 50-digit references."""
+
+    rtol: float
+    ranges: dict = field(default_factory=dict)
+    bounds: tuple[Constraint, ...] = ()
+    note: str = ""
+
+    def __post_init__(self):
+        if not 0 < self.rtol < 1:
+            raise ValueError("rtol must lie in (0, 1)")
+        for name, r in self.ranges.items():
+            if not isinstance(r, Range):
+                raise ValueError(f"accurate range of {name} must be a derive.domains.Range")
+
+    def conditions(self, inputs: tuple[str, ...], symbols: dict) -> tuple[Constraint, ...]:
+        """The checks of the accurate domain in input order, then the bounds."""
+        ranged = tuple(Constraint(self.ranges[n].relation(symbols[n]), self.ranges[n].text(n))
+                       for n in inputs if n in self.ranges)
+        return ranged + self.bounds
+
+
+@dataclass(frozen=True)
 class Function:
-    """A function emitted in every backend (C, Python, CasADi)."""
+    """A function emitted in every backend (C, Python, CasADi).
+
+    ``verdict`` names the output that is 1 (stable), 0 (unstable) or NaN (undecided:
+    a deciding quantity within its own error bound); where it is NaN, C returns
+    FORCESTAB_EUNDECIDED with NaN in every output and Python raises ``Undecided``.
+    ``accuracy`` states where the double result can be trusted (:class:`Accuracy`)."""
 
     name: str
     inputs: tuple[str, ...]
@@ -77,6 +111,14 @@ class Function:
     definitions: tuple[tuple[sp.Symbol, sp.Expr], ...] = ()
     """Intermediate quantities (symbol, expression) in order, computed before the
     outputs, which may use their symbols (e.g. the entries of a matrix exponential)."""
+    accuracy: Accuracy | None = None
+    verdict: str = ""
+
+    def __post_init__(self):
+        if self.verdict and self.verdict not in [o.name for o in self.outputs]:
+            raise ValueError(f"{self.name}: verdict {self.verdict!r} is not an output")
+        if self.accuracy is not None and set(self.accuracy.ranges) - set(self.inputs):
+            raise ValueError(f"{self.name}: accurate ranges for non-inputs {set(self.accuracy.ranges) - set(self.inputs)}")
 
 
 @dataclass(frozen=True)

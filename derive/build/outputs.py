@@ -23,7 +23,15 @@ def _dump(data) -> str:
 
 
 def _entry(model: str, fn, kind: str, backends, outputs, parameters) -> dict:
-    """The manifest entry of one function (or the shell of a search) in ``backends``."""
+    """The manifest entry of one function (or the shell of a search) in ``backends``:
+    its requirements (``constraints``) and the conditions of its accurate domain
+    (``accuracy``), each with the Python test and the C status."""
+    found = codegen.checks(fn, parameters)
+    python = BACKENDS["python"].printer
+    conditions = lambda kind_: [{"text": c["text"], "python": python.doprint(c["relation"]),  # noqa: E731
+                                 "c_status": c["status"]} for c in found if c["kind"] == kind_]
+    accuracy = ({"rtol": fn.accuracy.rtol, "statement": codegen.accuracy_text(fn), "conditions": conditions("accuracy")}
+                if fn.accuracy is not None else None)
     return {
         "name": fn.name, "kind": kind, "equation": fn.equation, "description": fn.description,
         "backends": {b: BACKENDS[b].function_symbol(model, fn.name) for b in backends},
@@ -33,8 +41,10 @@ def _entry(model: str, fn, kind: str, backends, outputs, parameters) -> dict:
                     "domain_text": domain(fn.domains.get(n, parameters[n].domain)).text(n)}
                    for n in fn.inputs],
         "outputs": outputs,
-        "constraints": [{"text": c.text, "python": BACKENDS["python"].printer.doprint(c.relation),
-                         "c_status": len(fn.inputs) + k + 1} for k, c in enumerate(fn.constraints)],
+        "constraints": conditions("requirement"),
+        "accuracy": accuracy,
+        **({"verdict": fn.verdict, "undecided_status": "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"}
+           if fn.verdict else {}),
     }
 
 
@@ -57,7 +67,8 @@ def manifest_entry(derivation: Derivation) -> dict:
             **_entry(spec.name, codegen.search_shell(search, test), "search", looping, outputs, parameters),
             "search": {"test": search.test, "gain": search.gain, "lower": search.lower, "step": search.step,
                        "expansions": search.expansions, "iterations": search.iterations,
-                       "unstable_status": "FORCESTAB_EUNSTABLE (-2) in C, ValueError in Python"},
+                       "unstable_status": "FORCESTAB_EUNSTABLE (-2) in C, ValueError in Python",
+                       "undecided_status": "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"},
         }
     return {"paper": spec.paper, "title": spec.title,
             "parameters": {p.name: {"description": p.description, "unit": p.unit, "domain": p.domain,
@@ -106,9 +117,11 @@ def figure_path(model: str, name: str) -> str:
 
 def unproven(derivation: Derivation) -> list[str]:
     """The certificates of a derivation that do not hold and are not marked as
-    expected to fail, as one line each."""
+    expected to fail, and the functions that declare no accurate domain, as one line each."""
     return [f"{derivation.spec.name} {c.equation}: {c.claim} ({c.evidence})"
-            for c in derivation.certificates if not c.holds and not c.expected_failure]
+            for c in derivation.certificates if not c.holds and not c.expected_failure] + \
+        [f"{derivation.spec.name}.{fn.name}: declares no accurate domain (model.Accuracy)"
+         for fn in derivation.functions if fn.accuracy is None]
 
 
 def render_all(templates: Path) -> dict[str, str]:

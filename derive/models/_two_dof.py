@@ -23,7 +23,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..build import mechanics
-from ..build.model import Certificate, Formula, Function, Output, Parameter, Printed, parameter_symbol
+from ..build.model import Accuracy, Certificate, Formula, Function, Output, Parameter, Printed, parameter_symbol
+from ..domains import Range
 
 PAPER = "toth-stepan-actuator-dynamics-force-control.txt"
 
@@ -35,6 +36,8 @@ PHYSICAL = (
     Parameter("ks", "stiffness of the force sensor", "N/m", default=1.0e6),
 )
 GAIN = Parameter("P", "proportional control gain of (2)", domain="real")
+# Accurate domain of the physical parameters: 1e-3 … 1e3 times their values in (15).
+RANGES = {p.name: Range(1e-3 * p.default, 1e3 * p.default) for p in PHYSICAL}
 
 PRINTED = (
     Printed("mass", "(1)", "mass matrix", "Matrix([[m, 0], [0, M]])", "mass"),
@@ -214,7 +217,8 @@ def modal_function(ph: Physics) -> Function:
                      Output("d1", ph.d[0], "modal parameter d1 of (13)"),
                      Output("d2", ph.d[1], "modal parameter d2 of (13)"),
                      Output("R", ph.modal_values(ph.r_modal), "modal feedback matrix R of (13)-(14)", "1/s^2")),
-                    "(13)-(16)", "Natural angular frequencies, d1, d2 and R of the modal form (13)-(14).")
+                    "(13)-(16)", "Natural angular frequencies, d1, d2 and R of the modal form (13)-(14).",
+                    accuracy=Accuracy(1e-12, RANGES))
 
 
 def notation(ph: Physics) -> dict:

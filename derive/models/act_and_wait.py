@@ -25,12 +25,12 @@ import numpy as np
 import sympy as sp
 from scipy.optimize import brentq
 
-from .. import classify, search
+from .. import classify, polynomials, search
 from ..build import criteria, discrete
-from ..build.model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter,
-                           Printed, Search, StabilityMethod, parameter_symbol)
+from ..build.model import (Accuracy, Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
+                           Parameter, Printed, Search, StabilityMethod, parameter_symbol)
+from ..domains import Range
 
-ACCURACY = " Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700."
 
 MODEL = ModelSpec(
     name="act_and_wait",
@@ -49,6 +49,19 @@ MODEL = ModelSpec(
         Parameter("dt", "sampling time", "s"),
     ),
 )
+
+# Where the double results are accurate (tests/test_differential.py checks it against 50 digits):
+# the closed forms hold e^(-2 pi alpha h zeta) and cosh/sinh of 2 pi alpha h sqrt(zeta^2 - 1) apart,
+# which overflow once 2 pi alpha K zeta passes about 709, and lose about log10(1/alpha) digits
+# in the integral of e^(Ahat s) for small alpha.
+RTOL = 1e-9
+RANGES = {"alpha": Range(1e-3, 10.0), "zeta": Range(1e-3, 100.0), "P": Range(-1e3, 1e3), "K": Range(1, 1000),
+          "R": Range(1, 999), "mb": Range(1e-3, 1e6), "k": Range(1e-3, 1e9), "b": Range(1e-3, 1e9),
+          "dt": Range(1e-6, 10.0)}
+_ALPHA, _ZETA, _K = (parameter_symbol(n, d) for n, d in (("alpha", "positive"), ("zeta", "positive"),
+                                                          ("K", "positive_integer")))
+EXPONENT = Constraint(2 * sp.pi * _ALPHA * _K * _ZETA < 700, "2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
+EXPONENT_ONE = Constraint(2 * sp.pi * _ALPHA * _ZETA < 700, "2 pi alpha zeta < 700 (no overflow in e^Ahat)")
 
 # Section IV: experimental data, and Table I (sampling times of the tests a..j).
 EXPERIMENT = {"mb": sp.Rational("29.57"), "k": sp.Integer(7144), "b": sp.Integer(1447)}
@@ -137,10 +150,23 @@ def _force_error():
     return error.subs(friction, c), c
 
 
-def _jury_verdict(coeffs):
-    """1 where every division-free Schur–Cohn condition of the monic polynomial holds, else 0."""
-    conditions = criteria.schur_cohn_fraction_free_conditions(coeffs)
-    return sp.Piecewise((1, sp.And(*[c > 0 for c in conditions])), (0, True)), conditions
+def _margins(coeffs) -> list:
+    """The Schur–Cohn margins 1 − k_i² of a monic polynomial in closed form (for the
+    report): the recursion of :func:`derive.polynomials.schur_cohn_steps` without its
+    guards and bounds."""
+    p, margins = list(coeffs), []
+    while len(p) > 1:
+        n, k = len(p) - 1, p[-1]
+        margins.append(sp.factor(1 - k**2))
+        p = [1] + [sp.cancel((p[j] - k * p[n - j]) / (1 - k**2)) for j in range(1, n)]
+    return margins
+
+
+def _accuracy(inputs, note: str = "") -> Accuracy:
+    """The accurate domain of a function of ``inputs`` (:data:`RANGES`, the bound of
+    :data:`EXPONENT` where K enters)."""
+    return Accuracy(RTOL, {n: RANGES[n] for n in inputs if n in RANGES},
+                    (EXPONENT,) if "K" in inputs else (EXPONENT_ONE,) if "zeta" in inputs else (), note)
 
 
 def derive() -> Derivation:
@@ -179,10 +205,10 @@ def derive() -> Derivation:
     quadratic = [sp.expand(c) for c in m_sym.charpoly(mu).all_coeffs()]
     m_mat = m_sym.subs(m_entries)
 
-    # Schur–Cohn (Jury) conditions of both characteristic polynomials, division-free;
-    # the generated code computes the entries first (Function.definitions).
-    cubic_verdict, cubic_conditions = _jury_verdict(cubic)
-    quad_verdict, quad_conditions = _jury_verdict(quadratic)
+    # Normalized Schur–Cohn (Jury) recursions of both characteristic polynomials with their
+    # error bounds; the generated code computes the entries first (Function.definitions).
+    cubic_verdict, _, cubic_steps = criteria.schur_cohn_conditions(cubic, RTOL, "scc")
+    quad_verdict, _, quad_steps = criteria.schur_cohn_conditions(quadratic, RTOL, "scq")
     continuous = sp.And(sp.Eq(K, 1), sp.Eq(R, 1))
     stable = sp.Piecewise((cubic_verdict, continuous), (quad_verdict, True))
     charpoly = [sp.Piecewise((c, continuous), (q, True)) for c, q in zip(cubic, [0] + quadratic)]
@@ -235,9 +261,9 @@ def derive() -> Derivation:
                 cubic),
         Formula("quadratic", "(9)", "Characteristic polynomial of M, p_ij the entries of A^K, q_i of A^(K-R-1) B",
                 quadratic),
-        Formula("jury_cubic", "(4)", "Schur–Cohn conditions (all > 0) of the cubic, division-free", cubic_conditions),
-        Formula("jury_quadratic", "(9)", "Schur–Cohn conditions (all > 0) of the quadratic, division-free",
-                quad_conditions),
+        Formula("jury_cubic", "(4)", "Schur–Cohn margins 1 - k_i^2 (all > 0) of the cubic", _margins(cubic)),
+        Formula("jury_quadratic", "(9)", "Schur–Cohn margins 1 - k_i^2 (all > 0) of the quadratic",
+                _margins(quadratic)),
         Formula("hopf_gain", "(9)", "Act-and-wait: P where det M = 1 (complex pair on the unit circle)",
                 sp.solve(boundary["hopf"], P)[0]),
         Formula("flip_gain", "(9)", "Act-and-wait: P where M has the multiplier -1", sp.solve(boundary["flip"], P)[0]),
@@ -259,51 +285,55 @@ def derive() -> Derivation:
         Function("dimensionless", ("mb", "k", "b", "dt"),
                  (Output("alpha", dimensionless[alpha], "frequency ratio f_n dt"),
                   Output("zeta", dimensionless[zeta], "damping ratio")),
-                 "(15)-(16)", "Dimensionless parameters of (17) from the physical ones."),
+                 "(15)-(16)", "Dimensionless parameters of (17) from the physical ones.",
+                 accuracy=_accuracy(("mb", "k", "b", "dt"))),
         Function("zoh", ("alpha", "zeta"),
                  (Output("A", a_sym, "A = e^Ahat"), Output("B", b_sym, "B = integral of e^(Ahat s) ds Bhat")),
-                 "(19)", "Exact zero-order-hold matrices of (18) over one sampling period, every damping case." + ACCURACY,
-                 definitions=defs_ab),
+                 "(19)", "Exact zero-order-hold matrices of (18) over one sampling period, every damping case.",
+                 definitions=defs_ab, accuracy=_accuracy(("alpha", "zeta"))),
         Function("continuous_map", ("alpha", "zeta", "P"),
                  (Output("Psi", psi_sym, "Psi on z = (x, x', u(j-1))"),),
-                 "(3)-(4), (19)", "Map of the continuous controller over one sampling period (R = 1)." + ACCURACY,
-                 definitions=defs_ab),
+                 "(3)-(4), (19)", "Map of the continuous controller over one sampling period (R = 1).",
+                 definitions=defs_ab, accuracy=_accuracy(("alpha", "zeta", "P"))),
         Function("act_and_wait_map", inputs5,
                  (Output("M", m_sym, "M = A^K + A^(K-R-1) B D"),),
                  "(9), (19)", "Matrix M of the act-and-wait map over one period of K steps; its eigenvalues "
-                 "are the nonzero multipliers of Phi (8)." + ACCURACY, domains=domain_k, constraints=act_only,
-                 definitions=defs_m),
+                 "are the nonzero multipliers of Phi (8).", domains=domain_k, constraints=act_only,
+                 definitions=defs_m, accuracy=_accuracy(inputs5)),
         Function("monodromy", inputs5,
                  (Output("Phi", monodromy, "Psi for K = 1; diag(M, 0) for K >= R + 1"),),
                  "(4), (9)", "A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, "
-                 "one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps)." + ACCURACY,
-                 domains=domain_k, constraints=structure, definitions=defs_ab + defs_m),
+                 "one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).",
+                 domains=domain_k, constraints=structure, definitions=defs_ab + defs_m, accuracy=_accuracy(inputs5)),
         Function("charpoly", inputs5,
                  tuple(Output(f"a{i}", c, f"coefficient of mu^{3 - i}") for i, c in enumerate(charpoly)),
                  "(4), (9)", "Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M "
-                 "(K >= R + 1, then a0 = 0 and a1 = 1)." + ACCURACY, domains=domain_k, constraints=structure,
-                 definitions=defs_ab + defs_m),
+                 "(K >= R + 1, then a0 = 0 and a1 = 1).", domains=domain_k, constraints=structure,
+                 definitions=defs_ab + defs_m, accuracy=_accuracy(inputs5)),
         Function("stable", inputs5,
-                 (Output("stable", stable, "1 if every multiplier lies inside the unit circle, else 0"),),
-                 "(4), (9)", "Schur–Cohn (Jury) verdict on the characteristic polynomial, no eigenvalue solver." + ACCURACY,
-                 domains=domain_k, constraints=structure, definitions=defs_ab + defs_m),
+                 (Output("stable", stable, "1 if every multiplier lies inside the unit circle, 0 if not"),),
+                 "(4), (9)", "Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin "
+                 "with its error bound; no eigenvalue solver.",
+                 domains=domain_k, constraints=structure, definitions=defs_ab + defs_m + cubic_steps + quad_steps,
+                 accuracy=_accuracy(inputs5, "the verdict is decided correctly or undecided"), verdict="stable"),
         Function("boundary_gains", ("alpha", "zeta", "K", "R"),
                  tuple(Output(f"P_{name}", g, f"P where the {name} condition of M holds with equality")
                        for name, g in boundary_symbolic.items())
                  + (Output("P_crit", closed_edge, "smallest positive of them: the upper edge of the stable "
                                                   "interval from P = 0; +inf if none"),),
                  "(9)", "Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine "
-                 "in P (fold: multiplier +1, flip: -1, hopf: det M = 1)." + ACCURACY,
-                 domains=domain_k, constraints=act_only, definitions=defs_m),
+                 "in P (fold: multiplier +1, flip: -1, hopf: det M = 1).",
+                 domains=domain_k, constraints=act_only, definitions=defs_m,
+                 accuracy=_accuracy(("alpha", "zeta", "K", "R"))),
         Function("force_error_ratio", ("P",),
                  (Output("ratio", fe12 / friction_c, "F_e^max / C = 1/(1 + P)"),),
                  "(12)", "Maximum steady-state force error relative to the Coulomb friction.",
-                 domains={"P": "nonnegative"}),
+                 domains={"P": "nonnegative"}, accuracy=Accuracy(1e-15)),
     ]
     formulas += _predictions(controllers({fn.name: fn for fn in functions}), float(alpha_of["a"]))
     searches = [Search("max_stable_P", "stable", "P", 0.0, 1.0, "(4), (9), (12)",
                        "Maximum stable proportional gain: upper edge of the stable interval of P from 0, by "
-                       "bracketing and bisection on the Schur–Cohn verdict." + ACCURACY)]
+                       "bracketing and bisection on the Schur–Cohn verdict.")]
     certificates = [
         Certificate("(7)-(9)", "Phi from the variation-of-constants sum equals the product of K one-step maps "
                     "with the switching g(j) (6), blocks A, B, D of any size", block_ok,
@@ -387,23 +417,28 @@ class Controllers:
 
 def controllers(functions: dict) -> Controllers:
     """:class:`Controllers` from the declared functions: the entries (the functions'
-    definitions) as closed forms in alpha, then the verdict of ``stable`` and the maps
-    ``continuous_map`` / ``act_and_wait_map`` in terms of the entries."""
+    definitions) as closed forms in alpha, then the characteristic polynomial of
+    ``charpoly`` decided by the Schur–Cohn recursion of :mod:`derive.polynomials` on
+    arrays (the algorithm of ``stable``; an undecided point counts as not stable), and
+    the maps ``continuous_map`` / ``act_and_wait_map`` in terms of the entries."""
     alpha, zeta, P, K, R = MODEL.symbols("alpha", "zeta", "P", "K", "R")
     at = {zeta: ZETA}
-    verdict = functions["stable"].outputs[0].expr
+    charpoly = functions["charpoly"]
     verdicts, maps = {}, {}
     for (name, kk), source in zip(CONTROLLERS, ("continuous_map", "act_and_wait_map")):
         fn = functions[source]
         defs = dict(fn.definitions)
         symbols = tuple(defs)
         values = sp.lambdify(alpha, [e.subs({**at, K: kk, R: 1}) for e in defs.values()], "numpy")
-        test = sp.lambdify(symbols + (P,), verdict.subs({K: kk, R: 1}), "numpy")
+        coeffs = [c for c in (o.expr.subs({K: kk, R: 1}) for o in charpoly.outputs) if c != 0]
+        polynomial = sp.lambdify(symbols + (P,), coeffs, "numpy")
         mat = sp.lambdify(symbols + (P,), fn.outputs[0].expr.tolist(), "numpy")
 
-        def shaped(a, p, values=values, test=test):
+        def shaped(a, p, values=values, polynomial=polynomial):
             a, p = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(p, dtype=float))
-            return np.broadcast_to(test(*[np.broadcast_to(v, a.shape) for v in values(a)], p), a.shape) > 0.5
+            cs = [np.broadcast_to(c, a.shape) for c in polynomial(*[np.broadcast_to(v, a.shape) for v in values(a)], p)]
+            steps = polynomials.schur_cohn_steps(cs, RTOL, polynomials.ARRAYS)
+            return polynomials.schur_cohn_verdict(steps, polynomials.ARRAYS) > 0.5
 
         def stacked(a, p, values=values, mat=mat):
             a, p = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(p, dtype=float))

@@ -9,12 +9,15 @@ generic machinery; the paper's printed formulas sit in ``PRINTED`` as data only.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import sympy as sp
 
 from ..build import charpoly, criteria, dsubdivision, mechanics, statespace
 from ..build.delay import LAG, pade
-from ..build.model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
-                     Parameter, Printed, StabilityMethod, parameter_symbol)
+from ..build.model import (Accuracy, Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
+                           Parameter, Printed, StabilityMethod, parameter_symbol)
+from ..domains import Range
 
 MODEL = ModelSpec(
     name="drill",
@@ -50,6 +53,27 @@ DESIGN = ("m1", "JG", "r", "j", "Mp", "Mn", "phi_n", "Un")
 # Parameter values of section 3.2 (raw data as printed, exact decimals).
 TABLE = {"m1": "1", "M2": "0.5", "Mp": "0.0147", "Mn": "0.0049", "phi_n": "628", "Un": "27",
          "JG": "1.14e-6", "r": "5.7e-2", "j": "350"}
+
+# Where the double results are accurate (tests/test_differential.py checks it against 50 digits):
+# the dimensionless groups over 1e-3 … 1e3 (beta, f, tau from 0), the design data over 1e-3 … 1e3
+# times the values of section 3.2.
+_WIDE = Range(1e-3, 1e3)
+_FROM_ZERO = Range(0.0, 1e3)
+_DESIGN = {"m1": 1.0, "M2": 0.5, "JG": 1.14e-6, "r": 0.057, "j": 350.0, "Mp": 0.0147, "Mn": 0.0049,
+           "phi_n": 628.0, "Un": 27.0, "k": 5e3, "b": 1.0, "T": 0.02, "kF": 0.8}
+RANGES = {"alpha": _WIDE, "beta": _FROM_ZERO, "mu": _WIDE, "f": _FROM_ZERO, "tau": _FROM_ZERO, "omega": _WIDE,
+          **{n: Range(1e-3 * v, 1e3 * v) for n, v in _DESIGN.items()}, "b": Range(0.0, 1e3), "T": Range(0.0, 20.0),
+          "kF": Range(0.0, 1e3)}
+RTOL = {"charpoly": 1e-13, "hurwitz_minors": 1e-9, "abc": 1e-10, "fstar": 1e-9, "fstar_asymptotic": 1e-13,
+        "kF_star": 1e-9, "kF_star_asymptotic": 1e-12, "derived_parameters": 1e-14, "dimensionless": 1e-14,
+        "state_matrix": 1e-14, "charpoly_pade11": 1e-13, "charpoly_pade22": 1e-13, "dde_matrices": 1e-14,
+        "dsubdivision": 1e-9}
+
+
+def _accurate(fn: Function) -> Function:
+    """``fn`` with its accurate domain: :data:`RTOL` within :data:`RANGES`."""
+    return replace(fn, accuracy=Accuracy(RTOL[fn.name], {n: RANGES[n] for n in fn.inputs}))
+
 
 PRINTED = (
     Printed("F0", "(10)", "resistance force F0 in the stationary mode (F = Fp = -F0)", "-Fp", "F0"),
@@ -340,4 +364,5 @@ def derive() -> Derivation:
     notation = {s_.name: s_ for s_ in (alpha, beta, mu, f, tau, m1, M2, JG, r, j, Mp, Mn, phi_n, Un, k, b, T, kF,
                                        rho, d1, d2, M1, l0, Fp, A_, B_, C_)}
     notation.update({"lam": lam, "J": M1 * rho**2})
-    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation)
+    return Derivation(MODEL, formulas, [_accurate(fn) for fn in functions], list(PRINTED), certificates, stability,
+                      notation)

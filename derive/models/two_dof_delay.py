@@ -12,8 +12,9 @@ from __future__ import annotations
 import sympy as sp
 
 from ..build import charpoly, mechanics
-from ..build.model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter,
-                           Printed, StabilityMethod)
+from ..build.model import (Accuracy, Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
+                           Parameter, Printed, StabilityMethod)
+from ..domains import Range
 from . import _two_dof as two_dof
 
 MODEL = ModelSpec(
@@ -25,6 +26,16 @@ MODEL = ModelSpec(
                 Parameter("omega", "angular frequency of the root iω on the boundary", "rad/s"),
                 *two_dof.PHYSICAL),
 )
+
+# Where the double results are accurate (tests/test_differential.py checks it against 50 digits):
+# the physical parameters over 1e-3 … 1e3 times their values in (15), the gain within ±1e3,
+# curve indices up to 1e3 and frequencies from 1e-3 to 1e6 rad/s.
+RANGES = {"P": Range(-1e3, 1e3), "n": Range(0.0, 1e3), "omega": Range(1e-3, 1e6), **two_dof.RANGES}
+
+
+def _accurate(rtol: float, inputs) -> Accuracy:
+    return Accuracy(rtol, {n: RANGES[n] for n in inputs if n in RANGES})
+
 
 PRINTED = two_dof.PRINTED + (
     Printed("charfun", "(18)", "characteristic function on the imaginary axis",
@@ -147,11 +158,13 @@ def derive() -> Derivation:
                  (Output("tau", tau_n, "delay of the n-th D-subdivision curve (19)", "s"),
                   Output("P", p_n_value, "gain of the n-th D-subdivision curve (20)")),
                  "(19)-(20)", "Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) "
-                 "at delay tau and gain P.", constraints=off_asymptote),
+                 "at delay tau and gain P.", constraints=off_asymptote,
+                 accuracy=_accurate(1e-9, ("n", "omega") + physical)),
         Function("dde_matrices", ("P",) + physical,
                  (Output("A0", a0_phys, "undelayed state matrix on (xi, eta, xi', eta')", "1/s"),
                   Output("A1", a1_phys, "delayed state matrix: x' = A0 x + A1 x(t - tau)", "1/s")),
-                 "(14)", "First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau)."),
+                 "(14)", "First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau).",
+                 accuracy=_accurate(1e-12, ("P",) + physical)),
     ]
     formulas = list(ph.formulas) + [
         Formula("charfun_modal", "(18)", "Characteristic function det(-omega^2 I + Omega + (P-1) R e^{-i omega tau})",

@@ -14,7 +14,9 @@ from __future__ import annotations
 import sympy as sp
 
 from ..build import criteria
-from ..build.model import Certificate, Derivation, Formula, Function, ModelSpec, Output, Parameter, Printed, StabilityMethod
+from ..build.model import (Accuracy, Certificate, Derivation, Formula, Function, ModelSpec, Output, Parameter, Printed,
+                           StabilityMethod)
+from ..domains import Range
 from . import _two_dof as two_dof
 
 MODEL = ModelSpec(
@@ -23,6 +25,14 @@ MODEL = ModelSpec(
     title="Force control with actuator dynamics, sampling with zero-order hold (Tóth, Stépán)",
     parameters=(Parameter("tau", "sampling period 1/f_s", "s"), two_dof.GAIN, *two_dof.PHYSICAL),
 )
+
+# Where the double results are accurate (tests/test_differential.py checks it against 50 digits):
+# every physical parameter over 1e-3 … 1e3 times its value in (15), the sampling period from
+# 1e-6 s to 10 s, the gain within ±1e3.
+RANGES = {"tau": Range(1e-6, 10.0), "P": Range(-1e3, 1e3), **two_dof.RANGES}
+MAP_ACCURACY = Accuracy(1e-12, RANGES)
+CHARPOLY_ACCURACY = Accuracy(1e-12, RANGES)
+VERDICT_ACCURACY = Accuracy(1e-12, RANGES, note="the verdict is decided correctly or undecided")
 
 _ROWS = (
     "[0, 0, (P - 1)*omega_n1**2/d1**2, (P - 1)*omega_n2**2/(d1*d2), 0, 0]",
@@ -106,8 +116,8 @@ def derive() -> Derivation:
 
     untrig = {v: k for k, v in trig.items()}
     coeffs_tau = [ph.modal_values(ci.subs(untrig)) for ci in coeffs]
-    conditions = criteria.schur_cohn_fraction_free_conditions(coeffs_tau)
-    stable = sp.Piecewise((1, sp.And(*[cond > 0 for cond in conditions])), (0, True))
+    c_sym = sp.symbols(f"c0:{len(coeffs_tau)}", real=True)
+    stable, margins, recursion = criteria.schur_cohn_conditions(c_sym, CHARPOLY_ACCURACY.rtol, "sc")
     a_phys = ph.modal_values(a_map)
 
     physical = ("m", "M", "k", "ks")
@@ -115,18 +125,22 @@ def derive() -> Derivation:
         two_dof.modal_function(ph),
         Function("map_matrix", ("tau", "P") + physical,
                  (Output("A", a_phys, "map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples"),),
-                 "(25)-(26)", "The 6x6 map of one sampling period with zero-order hold and one-step delay."),
+                 "(25)-(26)", "The 6x6 map of one sampling period with zero-order hold and one-step delay.",
+                 accuracy=MAP_ACCURACY),
         Function("map_charpoly", ("tau", "P") + physical,
                  tuple(Output(f"c{i}", ci, f"coefficient of z^{len(coeffs_tau) - 1 - i}")
                        for i, ci in enumerate(coeffs_tau)),
                  "(26)", f"Characteristic polynomial of A divided by z^{zero_roots} (monic, degree "
-                 f"{len(coeffs_tau) - 1}), leading coefficient first."),
+                 f"{len(coeffs_tau) - 1}), leading coefficient first.", accuracy=CHARPOLY_ACCURACY),
         Function("map_stable", ("tau", "P") + physical,
-                 (Output("stable", stable, "1 if every eigenvalue of A is inside the unit circle, else 0"),
-                  *[Output(f"jury{i + 1}", cond, f"fraction-free Schur-Cohn determinant {i + 1} (must be > 0)")
-                    for i, cond in enumerate(conditions)]),
-                 "(26)", "Stable/unstable test of the map without an eigenvalue solver: fraction-free "
-                 "Schur-Cohn (Jury) conditions on the characteristic polynomial of A."),
+                 (Output("stable", stable, "1 if every eigenvalue of A is inside the unit circle, 0 if not"),
+                  *[Output(f"margin{i + 1}", m_, f"Schur-Cohn margin 1 - k{i + 1}^2 (must be > 0; NaN where an "
+                                                 "earlier margin is not decided positive)")
+                    for i, m_ in enumerate(margins)]),
+                 "(26)", "Stable/unstable test of the map without an eigenvalue solver: the normalized "
+                 "Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its "
+                 "error bound.", definitions=tuple(zip(c_sym, coeffs_tau)) + recursion, accuracy=VERDICT_ACCURACY,
+                 verdict="stable"),
     ]
     formulas = list(ph.formulas) + [
         Formula("a_j", "(22)", "Held input", a_j),

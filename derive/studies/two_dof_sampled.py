@@ -1,13 +1,15 @@
 """Study of force control with actuator dynamics under sampling with zero-order
 hold for REPORT.md: the stability chart of Fig. 3, regions labelled by the Schur–Cohn
-conditions of ``map_stable`` with elementwise arithmetic only (so that the figure
-does not depend on the LAPACK build; the tests check the labels against the spectral
-radius of the map). The physics is in :mod:`derive.models.two_dof_sampled`."""
+recursion of ``map_stable`` (:mod:`derive.polynomials` on arrays) on the coefficients
+of ``map_charpoly``, with elementwise arithmetic only (so that the figure does not
+depend on the LAPACK build; the tests check the labels against the spectral radius of
+the map). The physics is in :mod:`derive.models.two_dof_sampled`."""
 from __future__ import annotations
 
 import numpy as np
 import sympy as sp
 
+from .. import polynomials
 from ..build.model import Derivation
 from ..build.study import Figure, Study
 from ..models import _two_dof as two_dof
@@ -24,27 +26,30 @@ def study(derivation: Derivation) -> Study:
     data = {"taus": taus, "gains": gains, "stable": chart.stable(taus[None, :], gains[:, None])}
     return Study(figures=(Figure(
         "chart", "Stability chart, sampling with zero-order hold (Fig. 3)",
-        "Shaded: stable (every multiplier of A inside the unit circle, by the Schur-Cohn conditions "
-        f"of map_stable on a {COLUMNS} x {ROWS} grid). Solid: the boundary of the stable grid cells; dashed: the "
+        "Shaded: stable (every multiplier of A inside the unit circle, by the Schur-Cohn recursion "
+        f"of map_stable on a {COLUMNS} x {ROWS} grid; undecided cells unshaded). Solid: the boundary of the stable grid cells; dashed: the "
         "closed-form boundaries P = 0 (multiplier 1, q(1) = 4 (1 - c1)(1 - c2) P) and P = 1 (all "
         "multipliers on the unit circle). Parameters (15).", draw_chart, data),))
 
 
 class Chart:
-    """The verdict of Fig. 3 at the parameters (15) from the Schur–Cohn conditions
-    (outputs ``jury1`` … of ``map_stable``)."""
+    """The verdict of Fig. 3 at the parameters (15): the Schur–Cohn recursion of
+    ``map_stable`` on the coefficients of ``map_charpoly``, with its accuracy."""
 
     def __init__(self, derivation: Derivation):
         spec = derivation.spec
-        fn = derivation.function("map_stable")
+        fn = derivation.function("map_charpoly")
         values = {spec.parameter(p.name).symbol: p.default for p in two_dof.PHYSICAL}
-        conditions = [o.expr.subs(values) for o in fn.outputs if o.name.startswith("jury")]
-        self.conditions = sp.lambdify(spec.symbols("tau", "P"), conditions, "numpy", cse=True)
+        self.rtol = fn.accuracy.rtol
+        self.coefficients = sp.lambdify(spec.symbols("tau", "P"), [o.expr.subs(values) for o in fn.outputs],
+                                        "numpy", cse=True)
 
     def stable(self, taus, gains) -> np.ndarray:
-        """True where every multiplier of A is inside the unit circle (broadcast arrays)."""
+        """True where every multiplier of A is decided inside the unit circle (broadcast arrays)."""
         taus, gains = np.broadcast_arrays(np.asarray(taus, float), np.asarray(gains, float))
-        return np.logical_and.reduce([np.broadcast_to(c, taus.shape) > 0 for c in self.conditions(taus, gains)])
+        coeffs = [np.broadcast_to(c, taus.shape) for c in self.coefficients(taus, gains)]
+        steps = polynomials.schur_cohn_steps(coeffs, self.rtol, polynomials.ARRAYS)
+        return polynomials.schur_cohn_verdict(steps, polynomials.ARRAYS) == 1
 
 
 def draw_chart(fig, data) -> None:

@@ -7,11 +7,19 @@
 int forcestab_act_and_wait_dimensionless(double mb, double k, double b, double dt, double *alpha, double *zeta)
 {
     int status = FORCESTAB_OK;
-    if (!alpha || !zeta) return FORCESTAB_ENULL;
+    if (!alpha || !zeta) {
+        if (alpha) *alpha = NAN;
+        if (zeta) *zeta = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(mb) && mb > 0.0)) status = 1;
     else if (!(isfinite(k) && k > 0.0)) status = 2;
     else if (!(isfinite(b) && b > 0.0)) status = 3;
     else if (!(isfinite(dt) && dt > 0.0)) status = 4;
+    else if (!((mb >= (1.0/1000.0)) && (mb <= 1000000))) status = 5;
+    else if (!((k >= (1.0/1000.0)) && (k <= 1000000000))) status = 6;
+    else if (!((b >= (1.0/1000.0)) && (b <= 1000000000))) status = 7;
+    else if (!((dt >= (1.0/1000000.0)) && (dt <= 10))) status = 8;
 
     if (status != FORCESTAB_OK) {
         *alpha = NAN;
@@ -25,13 +33,20 @@ int forcestab_act_and_wait_dimensionless(double mb, double k, double b, double d
     return FORCESTAB_OK;
 }
 
-/* Exact zero-order-hold matrices of (18) over one sampling period, every damping case. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (19). */
+/* Exact zero-order-hold matrices of (18) over one sampling period, every damping case. Eq. (19). */
 int forcestab_act_and_wait_zoh(double alpha, double zeta, double *A, double *B)
 {
     int status = FORCESTAB_OK;
-    if (!A || !B) return FORCESTAB_ENULL;
+    if (!A || !B) {
+        if (A) for (int i = 0; i < 4; ++i) A[i] = NAN;
+        if (B) for (int i = 0; i < 2; ++i) B[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 3;
+    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 4;
+    else if (!(2*3.14159265358979323846*alpha*zeta < 700)) status = 5;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 4; ++i) A[i] = NAN;
@@ -91,14 +106,21 @@ int forcestab_act_and_wait_zoh(double alpha, double zeta, double *A, double *B)
     return FORCESTAB_OK;
 }
 
-/* Map of the continuous controller over one sampling period (R = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (3)-(4), (19). */
+/* Map of the continuous controller over one sampling period (R = 1). Eq. (3)-(4), (19). */
 int forcestab_act_and_wait_continuous_map(double alpha, double zeta, double P, double *Psi)
 {
     int status = FORCESTAB_OK;
-    if (!Psi) return FORCESTAB_ENULL;
+    if (!Psi) {
+        if (Psi) for (int i = 0; i < 9; ++i) Psi[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
     else if (!(isfinite(P))) status = 3;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 4;
+    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 5;
+    else if (!((P >= -1000) && (P <= 1000))) status = 6;
+    else if (!(2*3.14159265358979323846*alpha*zeta < 700)) status = 7;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 9; ++i) Psi[i] = NAN;
@@ -160,17 +182,26 @@ int forcestab_act_and_wait_continuous_map(double alpha, double zeta, double P, d
     return FORCESTAB_OK;
 }
 
-/* Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (9), (19). */
+/* Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8). Eq. (9), (19). */
 int forcestab_act_and_wait_act_and_wait_map(double alpha, double zeta, double P, double K, double R, double *M)
 {
     int status = FORCESTAB_OK;
-    if (!M) return FORCESTAB_ENULL;
+    if (!M) {
+        if (M) for (int i = 0; i < 4; ++i) M[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
     else if (!(isfinite(P))) status = 3;
     else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 4;
     else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 5;
     else if (!(K >= R + 1)) status = 6;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 7;
+    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 8;
+    else if (!((P >= -1000) && (P <= 1000))) status = 9;
+    else if (!((K >= 1) && (K <= 1000))) status = 10;
+    else if (!((R >= 1) && (R <= 999))) status = 11;
+    else if (!(2*3.14159265358979323846*K*alpha*zeta < 700)) status = 12;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 4; ++i) M[i] = NAN;
@@ -246,17 +277,26 @@ int forcestab_act_and_wait_act_and_wait_map(double alpha, double zeta, double P,
     return FORCESTAB_OK;
 }
 
-/* A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (4), (9). */
+/* A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps). Eq. (4), (9). */
 int forcestab_act_and_wait_monodromy(double alpha, double zeta, double P, double K, double R, double *Phi)
 {
     int status = FORCESTAB_OK;
-    if (!Phi) return FORCESTAB_ENULL;
+    if (!Phi) {
+        if (Phi) for (int i = 0; i < 9; ++i) Phi[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
     else if (!(isfinite(P))) status = 3;
     else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 4;
     else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 5;
     else if (!((K >= R + 1) || ((K == 1) && (R == 1)))) status = 6;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 7;
+    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 8;
+    else if (!((P >= -1000) && (P <= 1000))) status = 9;
+    else if (!((K >= 1) && (K <= 1000))) status = 10;
+    else if (!((R >= 1) && (R <= 999))) status = 11;
+    else if (!(2*3.14159265358979323846*K*alpha*zeta < 700)) status = 12;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 9; ++i) Phi[i] = NAN;
@@ -352,17 +392,29 @@ int forcestab_act_and_wait_monodromy(double alpha, double zeta, double P, double
     return FORCESTAB_OK;
 }
 
-/* Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (4), (9). */
+/* Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Eq. (4), (9). */
 int forcestab_act_and_wait_charpoly(double alpha, double zeta, double P, double K, double R, double *a0, double *a1, double *a2, double *a3)
 {
     int status = FORCESTAB_OK;
-    if (!a0 || !a1 || !a2 || !a3) return FORCESTAB_ENULL;
+    if (!a0 || !a1 || !a2 || !a3) {
+        if (a0) *a0 = NAN;
+        if (a1) *a1 = NAN;
+        if (a2) *a2 = NAN;
+        if (a3) *a3 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
     else if (!(isfinite(P))) status = 3;
     else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 4;
     else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 5;
     else if (!((K >= R + 1) || ((K == 1) && (R == 1)))) status = 6;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 7;
+    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 8;
+    else if (!((P >= -1000) && (P <= 1000))) status = 9;
+    else if (!((K >= 1) && (K <= 1000))) status = 10;
+    else if (!((R >= 1) && (R <= 999))) status = 11;
+    else if (!(2*3.14159265358979323846*K*alpha*zeta < 700)) status = 12;
 
     if (status != FORCESTAB_OK) {
         *a0 = NAN;
@@ -456,17 +508,26 @@ int forcestab_act_and_wait_charpoly(double alpha, double zeta, double P, double 
     return FORCESTAB_OK;
 }
 
-/* Schur–Cohn (Jury) verdict on the characteristic polynomial, no eigenvalue solver. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (4), (9). */
+/* Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver. Eq. (4), (9). */
 int forcestab_act_and_wait_stable(double alpha, double zeta, double P, double K, double R, double *stable)
 {
     int status = FORCESTAB_OK;
-    if (!stable) return FORCESTAB_ENULL;
+    if (!stable) {
+        if (stable) *stable = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
     else if (!(isfinite(P))) status = 3;
     else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 4;
     else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 5;
     else if (!((K >= R + 1) || ((K == 1) && (R == 1)))) status = 6;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 7;
+    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 8;
+    else if (!((P >= -1000) && (P <= 1000))) status = 9;
+    else if (!((K >= 1) && (K <= 1000))) status = 10;
+    else if (!((R >= 1) && (R <= 999))) status = 11;
+    else if (!(2*3.14159265358979323846*K*alpha*zeta < 700)) status = 12;
 
     if (status != FORCESTAB_OK) {
         *stable = NAN;
@@ -549,31 +610,91 @@ int forcestab_act_and_wait_stable(double alpha, double zeta, double P, double K,
     const double p22 = -w41*w53 + w51;
     const double q1 = -w40*w63 - w42*w64;
     const double q2 = 16*(3.14159265358979323846*3.14159265358979323846*3.14159265358979323846*3.14159265358979323846)*(alpha*alpha*alpha*alpha)*w38*w64 - w42*(-w41*w64 + w63);
-    const double w65 = -P*a12*b2 + P*a22*b1;
-    const double w66 = (w65*w65);
-    const double w67 = 1 - w66;
-    const double w68 = a11 + a22;
-    const double w69 = P*b1 - a11*a22 + a12*a21;
-    const double w70 = w65*w68 - w69;
-    const double w71 = (w67*w67) - (w70*w70);
-    const double w72 = w65*w69 - w68;
-    const double w73 = -P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21;
-    const double w74 = (w73*w73);
-    const double w75 = P*q1 + p11 + p22;
-    *stable = (((K == 1) && (R == 1)) ? ((((w71 > 0) && (w66 < 1) && ((w71*w71) - ((w67*w72 - w70*w72)*(w67*w72 - w70*w72)) > 0)) ? (1) : (0))) : ((((w74 < 1) && (((1 - w74)*(1 - w74)) - ((w73*w75 - w75)*(w73*w75 - w75)) > 0)) ? (1) : (0))));
+    const double scc0 = -a11 - a22;
+    const double w65 = fabs(scc0);
+    const double scc1 = -P*b1 + a11*a22 - a12*a21;
+    const double w66 = fabs(scc1);
+    const double scc2 = -P*a12*b2 + P*a22*b1;
+    const double w67 = fabs(scc2);
+    const double scc3 = 1.0000000000000001e-9*fmax(1, fmax(w65, fmax(w66, w67))) + 1.1102230246251565e-16;
+    const double w68 = scc3*w67;
+    const double scc4 = 1 - (scc2*scc2);
+    const double scc5 = 2.0*(scc3*scc3) + 4.0*w68 + 4.4408920985006262e-16;
+    const double w69 = scc4 > scc5;
+    const double scc6 = ((w69) ? (scc4) : (1));
+    const double w70 = (1.0/scc6);
+    const double scc7 = w70*(scc0 - scc1*scc2);
+    const double w71 = fabs(scc7);
+    const double scc8 = w70*(-scc0*scc2 + scc1);
+    const double w72 = fabs(scc8);
+    const double w73 = w67 + 1;
+    const double scc9 = fmax(w65, fmax(w66, w67));
+    const double scc10 = fmax(1, fmax(w71, w72));
+    const double scc11 = 1.1102230246251565e-16*scc10 + w70*(scc10*(2*w68 + 1.1102230246251565e-16) + scc3*(scc9 + w73) + 2.2204460492503131e-16*scc9*w73);
+    const double w74 = scc11*w72;
+    const double scc12 = 1 - (scc8*scc8);
+    const double scc13 = 2.0*(scc11*scc11) + 4.0*w74 + 4.4408920985006262e-16;
+    const double w75 = scc12 > scc13;
+    const double scc15 = ((w75) ? (scc12) : (1));
+    const double w76 = (1.0/scc15);
+    const double scc16 = w76*(-scc7*scc8 + scc7);
+    const double w77 = fabs(scc16);
+    const double w78 = w72 + 1;
+    const double scc17 = fmax(w71, w72);
+    const double scc18 = fmax(1, w77);
+    const double scc19 = 1.1102230246251565e-16*scc18 + w76*(scc11*(scc17 + w78) + 2.2204460492503131e-16*scc17*w78 + scc18*(2*w74 + 1.1102230246251565e-16));
+    const double w79 = scc19*w77;
+    const double scc20 = 1 - (scc16*scc16);
+    const double scc21 = 2.0*(scc19*scc19) + 4.0*w79 + 4.4408920985006262e-16;
+    const double scq0 = -P*q1 - p11 - p22;
+    const double w81 = fabs(scq0);
+    const double scq1 = -P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21;
+    const double w82 = fabs(scq1);
+    const double scq2 = 1.0000000000000001e-9*fmax(1, fmax(w81, w82)) + 1.1102230246251565e-16;
+    const double w83 = scq2*w82;
+    const double scq3 = 1 - (scq1*scq1);
+    const double scq4 = 2.0*(scq2*scq2) + 4.0*w83 + 4.4408920985006262e-16;
+    const double w84 = scq3 > scq4;
+    const double scq5 = ((w84) ? (scq3) : (1));
+    const double w85 = (1.0/scq5);
+    const double scq6 = w85*(-scq0*scq1 + scq0);
+    const double w86 = fabs(scq6);
+    const double w87 = w82 + 1;
+    const double scq7 = fmax(w81, w82);
+    const double scq8 = fmax(1, w86);
+    const double scq9 = 1.1102230246251565e-16*scq8 + w85*(scq2*(scq7 + w87) + 2.2204460492503131e-16*scq7*w87 + scq8*(2*w83 + 1.1102230246251565e-16));
+    const double w88 = scq9*w86;
+    const double scq10 = 1 - (scq6*scq6);
+    const double scq11 = 2.0*(scq9*scq9) + 4.0*w88 + 4.4408920985006262e-16;
+    *stable = (((K == 1) && (R == 1)) ? (((scc4 < -scc5) ? (0) : (((scc4 <= scc5) ? (NAN) : (((scc12 < -scc13) ? (0) : (((scc12 <= scc13) ? (NAN) : (((scc20 < -scc21) ? (0) : (((scc20 <= scc21) ? (NAN) : (1))))))))))))) : (((scq3 < -scq4) ? (0) : (((scq3 <= scq4) ? (NAN) : (((scq10 < -scq11) ? (0) : (((scq10 <= scq11) ? (NAN) : (1))))))))));
+    if (isnan(*stable)) {
+        *stable = NAN;
+        return FORCESTAB_EUNDECIDED;
+    }
     return FORCESTAB_OK;
 }
 
-/* Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (9). */
+/* Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Eq. (9). */
 int forcestab_act_and_wait_boundary_gains(double alpha, double zeta, double K, double R, double *P_fold, double *P_flip, double *P_hopf, double *P_crit)
 {
     int status = FORCESTAB_OK;
-    if (!P_fold || !P_flip || !P_hopf || !P_crit) return FORCESTAB_ENULL;
+    if (!P_fold || !P_flip || !P_hopf || !P_crit) {
+        if (P_fold) *P_fold = NAN;
+        if (P_flip) *P_flip = NAN;
+        if (P_hopf) *P_hopf = NAN;
+        if (P_crit) *P_crit = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
     else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 3;
     else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 4;
     else if (!(K >= R + 1)) status = 5;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 6;
+    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 7;
+    else if (!((K >= 1) && (K <= 1000))) status = 8;
+    else if (!((R >= 1) && (R <= 999))) status = 9;
+    else if (!(2*3.14159265358979323846*K*alpha*zeta < 700)) status = 10;
 
     if (status != FORCESTAB_OK) {
         *P_fold = NAN;
@@ -666,7 +787,10 @@ int forcestab_act_and_wait_boundary_gains(double alpha, double zeta, double K, d
 int forcestab_act_and_wait_force_error_ratio(double P, double *ratio)
 {
     int status = FORCESTAB_OK;
-    if (!ratio) return FORCESTAB_ENULL;
+    if (!ratio) {
+        if (ratio) *ratio = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(P) && P >= 0.0)) status = 1;
 
     if (status != FORCESTAB_OK) {
@@ -677,54 +801,93 @@ int forcestab_act_and_wait_force_error_ratio(double P, double *ratio)
     return FORCESTAB_OK;
 }
 
-/* Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the Schur–Cohn verdict. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (4), (9), (12). */
+/* forcestab_act_and_wait_stable at P: 1 decided stable, 0 decided unstable, -1 undecided (or refused). */
+static int forcestab_act_and_wait_max_stable_P_verdict(double alpha, double zeta, double K, double R, double P)
+{
+    double verdict = NAN;
+    const int status = forcestab_act_and_wait_stable(alpha, zeta, P, K, R, &verdict);
+    if (status != FORCESTAB_OK) return -1;
+    return verdict > 0.5 ? 1 : 0;
+}
+
+/* Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the Schur–Cohn verdict. Eq. (4), (9), (12). */
 int forcestab_act_and_wait_max_stable_P(double alpha, double zeta, double K, double R, double *P_max, double *P_unstable)
 {
     int status = FORCESTAB_OK;
-    double verdict = 0.0;
     double lo = 0.0;
     double hi = 0.0;
-    double step = 1.0;
-    int bracketed = 0;
-    if (!P_max || !P_unstable) return FORCESTAB_ENULL;
+    double top = INFINITY;
+    int at_hi = 1;
+    int k = 0;
+    if (!P_max || !P_unstable) {
+        if (P_max) *P_max = NAN;
+        if (P_unstable) *P_unstable = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
     else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 3;
     else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 4;
     else if (!((K >= R + 1) || ((K == 1) && (R == 1)))) status = 5;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 6;
+    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 7;
+    else if (!((K >= 1) && (K <= 1000))) status = 8;
+    else if (!((R >= 1) && (R <= 999))) status = 9;
+    else if (!(2*3.14159265358979323846*K*alpha*zeta < 700)) status = 10;
 
-    if (status == FORCESTAB_OK && !(forcestab_act_and_wait_stable(alpha, zeta, lo, K, R, &verdict) == FORCESTAB_OK
-                                    && verdict > 0.5)) status = FORCESTAB_EUNSTABLE;
+    if (status == FORCESTAB_OK) {
+        const int start = forcestab_act_and_wait_max_stable_P_verdict(alpha, zeta, K, R, lo);
+        if (start == 0) status = FORCESTAB_EUNSTABLE;
+        else if (start < 0) status = FORCESTAB_EUNDECIDED;
+    }
     if (status != FORCESTAB_OK) {
         *P_max = NAN;
         *P_unstable = NAN;
         return status;
     }
-    for (int k = 0; k < 64 && !bracketed; ++k) {
-        hi = 0.0 + step;
-        if (forcestab_act_and_wait_stable(alpha, zeta, hi, K, R, &verdict) == FORCESTAB_OK && verdict > 0.5) {
-            lo = hi;
-            step *= 2.0;
-        } else {
-            bracketed = 1;
-        }
+    for (; k < 64 && at_hi == 1; ++k) {
+        hi = 0.0 + 1.0 * ldexp(1.0, k);
+        at_hi = forcestab_act_and_wait_max_stable_P_verdict(alpha, zeta, K, R, hi);
+        if (at_hi == 1) lo = hi;
+        else if (at_hi == 0) top = hi;
     }
-    if (!bracketed) {
+    if (at_hi == 1) {
         *P_max = INFINITY;
         *P_unstable = INFINITY;
         return FORCESTAB_OK;
     }
-    for (int k = 0; k < 64; ++k) {
+    for (int i = 0; i < 64; ++i) {
         const double mid = lo + 0.5 * (hi - lo);
+        int at_mid;
         if (!(mid > lo && mid < hi)) break;
-        if (forcestab_act_and_wait_stable(alpha, zeta, mid, K, R, &verdict) == FORCESTAB_OK && verdict > 0.5) {
+        at_mid = forcestab_act_and_wait_max_stable_P_verdict(alpha, zeta, K, R, mid);
+        if (at_mid == 1) {
             lo = mid;
         } else {
             hi = mid;
+            at_hi = at_mid;
+            if (at_mid == 0) top = mid;
+        }
+    }
+    if (at_hi < 0) {
+        for (; k < 64 && !(top < INFINITY); ++k) {
+            const double probe = 0.0 + 1.0 * ldexp(1.0, k);
+            if (forcestab_act_and_wait_max_stable_P_verdict(alpha, zeta, K, R, probe) == 0) top = probe;
+        }
+        if (!(top < INFINITY)) {
+            *P_max = NAN;
+            *P_unstable = NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        for (int i = 0; i < 64; ++i) {
+            const double mid = hi + 0.5 * (top - hi);
+            if (!(mid > hi && mid < top)) break;
+            if (forcestab_act_and_wait_max_stable_P_verdict(alpha, zeta, K, R, mid) == 0) top = mid;
+            else hi = mid;
         }
     }
     *P_max = lo;
-    *P_unstable = hi;
+    *P_unstable = top;
     return FORCESTAB_OK;
 }
 

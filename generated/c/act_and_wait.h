@@ -4,7 +4,9 @@
  * Paper: insperger-kovacs-galambos-stepan-act-and-wait.txt
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
- * Every function validates its inputs before computing.
+ * Every function validates its inputs before computing, including the domain in
+ * which its double result is accurate to the stated tolerance, and writes NaN into
+ * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
  */
 #ifndef FORCESTAB_ACT_AND_WAIT_H
 #define FORCESTAB_ACT_AND_WAIT_H
@@ -20,6 +22,9 @@ extern "C" {
 #ifndef FORCESTAB_EUNSTABLE
 #define FORCESTAB_EUNSTABLE (-2)
 #endif
+#ifndef FORCESTAB_EUNDECIDED
+#define FORCESTAB_EUNDECIDED (-3)
+#endif
 
 /**
  * Dimensionless parameters of (17) from the physical ones.
@@ -31,42 +36,62 @@ extern "C" {
  * @param dt sampling time [s]; domain: dt > 0
  * @param[out] alpha frequency ratio f_n dt [1]
  * @param[out] zeta damping ratio [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-9 relative for 0.001 <= mb <= 1e6; 0.001 <= k <= 1e9; 0.001 <= b <= 1e9; 1e-6 <= dt <= 10; refuses outside.
+ * Accurate domain: 0.001 <= mb <= 1e6 (status 5 otherwise).
+ * Accurate domain: 0.001 <= k <= 1e9 (status 6 otherwise).
+ * Accurate domain: 0.001 <= b <= 1e9 (status 7 otherwise).
+ * Accurate domain: 1e-6 <= dt <= 10 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_act_and_wait_dimensionless(double mb, double k, double b, double dt, double *alpha, double *zeta);
 
 /**
- * Exact zero-order-hold matrices of (18) over one sampling period, every damping case. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+ * Exact zero-order-hold matrices of (18) over one sampling period, every damping case.
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (19).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param[out] A A = e^Ahat [1]; 4 doubles, row-major 2x2
  * @param[out] B B = integral of e^(Ahat s) ds Bhat [1]; 2 doubles, row-major 2x1
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 700 (no overflow in e^Ahat); refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 10 (status 3 otherwise).
+ * Accurate domain: 0.001 <= zeta <= 100 (status 4 otherwise).
+ * Accurate domain: 2 pi alpha zeta < 700 (no overflow in e^Ahat) (status 5 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_act_and_wait_zoh(double alpha, double zeta, double *A, double *B);
 
 /**
- * Map of the continuous controller over one sampling period (R = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+ * Map of the continuous controller over one sampling period (R = 1).
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (3)-(4), (19).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param P proportional force feedback gain [1]; domain: P finite
  * @param[out] Psi Psi on z = (x, x', u(j-1)) [1]; 9 doubles, row-major 3x3
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 700 (no overflow in e^Ahat); refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 10 (status 4 otherwise).
+ * Accurate domain: 0.001 <= zeta <= 100 (status 5 otherwise).
+ * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
+ * Accurate domain: 2 pi alpha zeta < 700 (no overflow in e^Ahat) (status 7 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_act_and_wait_continuous_map(double alpha, double zeta, double P, double *Psi);
 
 /**
- * Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+ * Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8).
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9), (19).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -75,15 +100,24 @@ int forcestab_act_and_wait_continuous_map(double alpha, double zeta, double P, d
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] M M = A^K + A^(K-R-1) B D [1]; 4 doubles, row-major 2x2
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
  * Requires K >= R + 1 (status 6 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
+ * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
+ * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
+ * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
+ * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (status 12 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_act_and_wait_act_and_wait_map(double alpha, double zeta, double P, double K, double R, double *M);
 
 /**
- * A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+ * A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -92,15 +126,24 @@ int forcestab_act_and_wait_act_and_wait_map(double alpha, double zeta, double P,
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] Phi Psi for K = 1; diag(M, 0) for K >= R + 1 [1]; 9 doubles, row-major 3x3
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
+ * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
+ * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
+ * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
+ * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (status 12 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_act_and_wait_monodromy(double alpha, double zeta, double P, double K, double R, double *Phi);
 
 /**
- * Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+ * Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1).
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -112,15 +155,24 @@ int forcestab_act_and_wait_monodromy(double alpha, double zeta, double P, double
  * @param[out] a1 coefficient of mu^2 [1]
  * @param[out] a2 coefficient of mu^1 [1]
  * @param[out] a3 coefficient of mu^0 [1]
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
+ * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
+ * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
+ * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
+ * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (status 12 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_act_and_wait_charpoly(double alpha, double zeta, double P, double K, double R, double *a0, double *a1, double *a2, double *a3);
 
 /**
- * Schur–Cohn (Jury) verdict on the characteristic polynomial, no eigenvalue solver. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+ * Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver.
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -128,16 +180,28 @@ int forcestab_act_and_wait_charpoly(double alpha, double zeta, double P, double 
  * @param P proportional force feedback gain [1]; domain: P finite
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
- * @param[out] stable 1 if every multiplier lies inside the unit circle, else 0 [1]
+ * @param[out] stable 1 if every multiplier lies inside the unit circle, 0 if not [1]
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
+ * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
+ * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
+ * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
+ * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (status 12 otherwise).
+
+ * The verdict stable is 1 (stable) or 0 (unstable); where a deciding quantity lies
+ * within its error bound the function returns FORCESTAB_EUNDECIDED (NaN in every output).
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_EUNDECIDED if the verdict cannot be decided;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_act_and_wait_stable(double alpha, double zeta, double P, double K, double R, double *stable);
 
 /**
- * Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+ * Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1).
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -148,10 +212,18 @@ int forcestab_act_and_wait_stable(double alpha, double zeta, double P, double K,
  * @param[out] P_flip P where the flip condition of M holds with equality [1]
  * @param[out] P_hopf P where the hopf condition of M holds with equality [1]
  * @param[out] P_crit smallest positive of them: the upper edge of the stable interval from P = 0; +inf if none [1]
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
  * Requires K >= R + 1 (status 5 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
+ * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).
+ * Accurate domain: 1 <= K <= 1000 (status 8 otherwise).
+ * Accurate domain: 1 <= R <= 999 (status 9 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_act_and_wait_boundary_gains(double alpha, double zeta, double K, double R, double *P_fold, double *P_flip, double *P_hopf, double *P_crit);
 
@@ -161,31 +233,47 @@ int forcestab_act_and_wait_boundary_gains(double alpha, double zeta, double K, d
  *
  * @param P proportional force feedback gain [1]; domain: P >= 0
  * @param[out] ratio F_e^max / C = 1/(1 + P) [1]
+ * Accurate to 1e-15 relative; refuses outside.
+
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ *         NaN, infinite or outside its domain;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_act_and_wait_force_error_ratio(double P, double *ratio);
 
 /**
- * Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the Schur–Cohn verdict. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+ * Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the Schur–Cohn verdict.
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9), (12).
  *
- * Search on forcestab_act_and_wait_stable: from P = 0.0 (must be stable) the bracket
- * grows as 0.0 + 1.0 * 2^k (64 steps at most), then at most 64
- * bisection steps narrow it. Assumes no unstable gap below the bracket found.
+ * Search on forcestab_act_and_wait_stable: from P = 0.0 (must be decided stable) the
+ * bracket grows as 0.0 + 1.0 * 2^k (64 steps at most) to the first probe not
+ * decided stable, then at most 64 bisection steps narrow it; if that probe is undecided,
+ * at most 64 more find the first decided-unstable probe above it (policy of
+ * derive.search). Both outputs are decided verdicts; the edge lies between them. Assumes
+ * no unstable gap below the bracket found.
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
- * @param[out] P_max largest probed P that stable calls stable [1]; +INFINITY if no unstable gain was found
- * @param[out] P_unstable smallest probed P above P_max that stable calls unstable [1]; +INFINITY if no unstable gain was found
+ * @param[out] P_max largest probed P that stable decides stable [1]; +INFINITY if no unstable gain was found
+ * @param[out] P_unstable smallest probed P above P_max that stable decides unstable [1]; +INFINITY if no unstable gain was found
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 5 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_EUNSTABLE if P = 0.0 is already unstable (NaN outputs);
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
+ * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).
+ * Accurate domain: 1 <= K <= 1000 (status 8 otherwise).
+ * Accurate domain: 1 <= R <= 999 (status 9 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_EUNSTABLE if P = 0.0 is already unstable;
+ *         FORCESTAB_EUNDECIDED if the verdict at P = 0.0 is undecided or no
+ *         decided-unstable gain follows an undecided one;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_act_and_wait_max_stable_P(double alpha, double zeta, double K, double R, double *P_max, double *P_unstable);
 

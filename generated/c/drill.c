@@ -7,12 +7,24 @@
 int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4)
 {
     int status = FORCESTAB_OK;
-    if (!a0 || !a1 || !a2 || !a3 || !a4) return FORCESTAB_ENULL;
+    if (!a0 || !a1 || !a2 || !a3 || !a4) {
+        if (a0) *a0 = NAN;
+        if (a1) *a1 = NAN;
+        if (a2) *a2 = NAN;
+        if (a3) *a3 = NAN;
+        if (a4) *a4 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(f) && f >= 0.0)) status = 4;
     else if (!(isfinite(tau) && tau >= 0.0)) status = 5;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
+    else if (!(beta <= 1000)) status = 7;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
+    else if (!(f <= 1000)) status = 9;
+    else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
         *a0 = NAN;
@@ -37,12 +49,23 @@ int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, dou
 int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double f, double tau, double *Delta1, double *Delta2, double *Delta3, double *Delta4)
 {
     int status = FORCESTAB_OK;
-    if (!Delta1 || !Delta2 || !Delta3 || !Delta4) return FORCESTAB_ENULL;
+    if (!Delta1 || !Delta2 || !Delta3 || !Delta4) {
+        if (Delta1) *Delta1 = NAN;
+        if (Delta2) *Delta2 = NAN;
+        if (Delta3) *Delta3 = NAN;
+        if (Delta4) *Delta4 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(f) && f >= 0.0)) status = 4;
     else if (!(isfinite(tau) && tau >= 0.0)) status = 5;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
+    else if (!(beta <= 1000)) status = 7;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
+    else if (!(f <= 1000)) status = 9;
+    else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
         *Delta1 = NAN;
@@ -154,11 +177,20 @@ int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double 
 int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double *A, double *B, double *C)
 {
     int status = FORCESTAB_OK;
-    if (!A || !B || !C) return FORCESTAB_ENULL;
+    if (!A || !B || !C) {
+        if (A) *A = NAN;
+        if (B) *B = NAN;
+        if (C) *C = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(tau) && tau >= 0.0)) status = 4;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 5;
+    else if (!(beta <= 1000)) status = 6;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
+    else if (!(tau <= 1000)) status = 8;
 
     if (status != FORCESTAB_OK) {
         *A = NAN;
@@ -217,11 +249,18 @@ int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double
 int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, double *fstar)
 {
     int status = FORCESTAB_OK;
-    if (!fstar) return FORCESTAB_ENULL;
+    if (!fstar) {
+        if (fstar) *fstar = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(tau) && tau >= 0.0)) status = 4;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 5;
+    else if (!(beta <= 1000)) status = 6;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
+    else if (!(tau <= 1000)) status = 8;
 
     if (status != FORCESTAB_OK) {
         *fstar = NAN;
@@ -268,11 +307,13 @@ int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, doub
     const double w38 = 2*w22;
     const double w39 = w1*w34 + w1*w37 + w11*w24 + w15*w3 + 2*w16*w3 + 3*w24*w6 + w29*w7 + w37 + w38*w7 + 2*w9;
     const double w40 = -alpha*w5*w9 - beta*w24*w27 - mu*w1*w27*w3 - mu*w18 - mu*w19 - tau*w26 - w0*w27*w5 - w0 - 4*w1*w14 - w12 - w13*w20 - w14 - w16 - w17*w8 - w18 - w19 - w2 - w21*w7 - 3*w21 - 3*w22 - 3*w23 - 3*w25 - 2*w26*w5 - 2*w30 - 2*w31 - w32*w7 - 2*w33 - w36 - w39 - w4 - w5*w6 - w7*w9;
-    const double w41 = -tau*w28;
-    const double w42 = -tau*w8 + w14*w20 - w16 + w21 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38 + w39 + w41;
-    const double w43 = 4*w40*(-w25 - w30 - w36 - w41) - (w42*w42);
-    const double w44 = w42 - sqrt(-w43);
-    *fstar = (((w43 <= 0) && (w44 < 0)) ? (2*w40/w44) : (INFINITY));
+    const double w41 = -w29;
+    const double w42 = w14*w20 - w16 + w21 - w24 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38 + w39 + w41;
+    const double w43 = w25 + w30 + w36 + w41;
+    const double w44 = -w43;
+    const double w45 = 4*w40*w44 - (w42*w42);
+    const double w46 = sqrt(-w45);
+    *fstar = (((w45 <= 0) && (w42 < 0)) ? (-2*w40/(-w42 + w46)) : (((w43 < 0) ? (((1.0/2.0))*(w42 + w46)/w44) : (INFINITY))));
     return FORCESTAB_OK;
 }
 
@@ -280,10 +321,16 @@ int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, doub
 int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double *fstar_asym)
 {
     int status = FORCESTAB_OK;
-    if (!fstar_asym) return FORCESTAB_ENULL;
+    if (!fstar_asym) {
+        if (fstar_asym) *fstar_asym = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(mu) && mu > 0.0)) status = 2;
     else if (!(isfinite(tau) && tau > 0.0)) status = 3;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 4;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 5;
+    else if (!(tau <= 1000)) status = 6;
 
     if (status != FORCESTAB_OK) {
         *fstar_asym = NAN;
@@ -297,7 +344,10 @@ int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double
 int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star)
 {
     int status = FORCESTAB_OK;
-    if (!kF_star) return FORCESTAB_ENULL;
+    if (!kF_star) {
+        if (kF_star) *kF_star = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(m1) && m1 > 0.0)) status = 1;
     else if (!(isfinite(JG) && JG > 0.0)) status = 2;
     else if (!(isfinite(r) && r > 0.0)) status = 3;
@@ -311,6 +361,18 @@ int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp,
     else if (!(isfinite(b) && b >= 0.0)) status = 11;
     else if (!(isfinite(T) && T >= 0.0)) status = 12;
     else if (!(Mp > Mn)) status = 13;
+    else if (!((m1 >= (1.0/1000.0)) && (m1 <= 1000))) status = 14;
+    else if (!((JG >= (57.0/50000000000.0)) && (JG <= (57.0/50000.0)))) status = 15;
+    else if (!((r >= (57.0/1000000.0)) && (r <= 57))) status = 16;
+    else if (!((j >= (7.0/20.0)) && (j <= 350000))) status = 17;
+    else if (!((Mp >= (147.0/10000000.0)) && (Mp <= (147.0/10.0)))) status = 18;
+    else if (!((Mn >= (49.0/10000000.0)) && (Mn <= (49.0/10.0)))) status = 19;
+    else if (!((phi_n >= (157.0/250.0)) && (phi_n <= 628000))) status = 20;
+    else if (!((Un >= (27.0/1000.0)) && (Un <= 27000))) status = 21;
+    else if (!((M2 >= (1.0/2000.0)) && (M2 <= 500))) status = 22;
+    else if (!((k >= 5) && (k <= 5000000))) status = 23;
+    else if (!(b <= 1000)) status = 24;
+    else if (!(T <= 20)) status = 25;
 
     if (status != FORCESTAB_OK) {
         *kF_star = NAN;
@@ -380,15 +442,19 @@ int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp,
     const double w61 = w60*w8;
     const double w62 = w54*w7;
     const double w63 = w61 + w62;
-    const double w64 = T*w26*w8;
-    const double w65 = w10*w43*w52 + w12*w54 + w13*w16*w52 + w18*w34 + 3*w18*w64 + w32*w54*w6 + w37*w54 + w42*w47 + w42*w55 + w45*w60;
-    const double w66 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2 - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28 - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40 - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w65;
-    const double w67 = -T*w17*w4*w53;
-    const double w68 = w54*w64;
-    const double w69 = -T*w13*w16*w4 + 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 + w65 + w67 + 3*w68;
-    const double w70 = 4*w66*(-w19 - w63 - w67 - w68) - (w69*w69);
-    const double w71 = w69 - sqrt(-w70);
-    *kF_star = Un*r*(((w70 <= 0) && (w71 < 0)) ? (2*w66/w71) : (INFINITY))/(Mn*j);
+    const double w64 = w13*w16;
+    const double w65 = T*w26*w8;
+    const double w66 = w10*w43*w52 + w12*w54 + w18*w34 + 3*w18*w65 + w32*w54*w6 + w37*w54 + w42*w47 + w42*w55 + w45*w60 + w52*w64;
+    const double w67 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2 - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28 - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40 - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w66;
+    const double w68 = T*w4;
+    const double w69 = -w60*w68;
+    const double w70 = w54*w65;
+    const double w71 = 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 - w64*w68 + w66 + w69 + 3*w70;
+    const double w72 = w19 + w63 + w69 + w70;
+    const double w73 = -w72;
+    const double w74 = 4*w67*w73 - (w71*w71);
+    const double w75 = sqrt(-w74);
+    *kF_star = Un*r*(((w74 <= 0) && (w71 < 0)) ? (-2*w67/(-w71 + w75)) : (((w72 < 0) ? (((1.0/2.0))*(w71 + w75)/w73) : (INFINITY))))/(Mn*j);
     return FORCESTAB_OK;
 }
 
@@ -396,7 +462,10 @@ int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp,
 int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double T, double *kF_star_asym)
 {
     int status = FORCESTAB_OK;
-    if (!kF_star_asym) return FORCESTAB_ENULL;
+    if (!kF_star_asym) {
+        if (kF_star_asym) *kF_star_asym = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(m1) && m1 > 0.0)) status = 1;
     else if (!(isfinite(JG) && JG > 0.0)) status = 2;
     else if (!(isfinite(r) && r > 0.0)) status = 3;
@@ -409,6 +478,17 @@ int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j,
     else if (!(isfinite(k) && k > 0.0)) status = 10;
     else if (!(isfinite(T) && T > 0.0)) status = 11;
     else if (!(Mp > Mn)) status = 12;
+    else if (!((m1 >= (1.0/1000.0)) && (m1 <= 1000))) status = 13;
+    else if (!((JG >= (57.0/50000000000.0)) && (JG <= (57.0/50000.0)))) status = 14;
+    else if (!((r >= (57.0/1000000.0)) && (r <= 57))) status = 15;
+    else if (!((j >= (7.0/20.0)) && (j <= 350000))) status = 16;
+    else if (!((Mp >= (147.0/10000000.0)) && (Mp <= (147.0/10.0)))) status = 17;
+    else if (!((Mn >= (49.0/10000000.0)) && (Mn <= (49.0/10.0)))) status = 18;
+    else if (!((phi_n >= (157.0/250.0)) && (phi_n <= 628000))) status = 19;
+    else if (!((Un >= (27.0/1000.0)) && (Un <= 27000))) status = 20;
+    else if (!((M2 >= (1.0/2000.0)) && (M2 <= 500))) status = 21;
+    else if (!((k >= 5) && (k <= 5000000))) status = 22;
+    else if (!(T <= 20)) status = 23;
 
     if (status != FORCESTAB_OK) {
         *kF_star_asym = NAN;
@@ -426,7 +506,13 @@ int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j,
 int forcestab_drill_derived_parameters(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double *rho, double *d1, double *d2, double *M1)
 {
     int status = FORCESTAB_OK;
-    if (!rho || !d1 || !d2 || !M1) return FORCESTAB_ENULL;
+    if (!rho || !d1 || !d2 || !M1) {
+        if (rho) *rho = NAN;
+        if (d1) *d1 = NAN;
+        if (d2) *d2 = NAN;
+        if (M1) *M1 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(m1) && m1 > 0.0)) status = 1;
     else if (!(isfinite(JG) && JG > 0.0)) status = 2;
     else if (!(isfinite(r) && r > 0.0)) status = 3;
@@ -436,6 +522,14 @@ int forcestab_drill_derived_parameters(double m1, double JG, double r, double j,
     else if (!(isfinite(phi_n) && phi_n > 0.0)) status = 7;
     else if (!(isfinite(Un) && Un > 0.0)) status = 8;
     else if (!(Mp > Mn)) status = 9;
+    else if (!((m1 >= (1.0/1000.0)) && (m1 <= 1000))) status = 10;
+    else if (!((JG >= (57.0/50000000000.0)) && (JG <= (57.0/50000.0)))) status = 11;
+    else if (!((r >= (57.0/1000000.0)) && (r <= 57))) status = 12;
+    else if (!((j >= (7.0/20.0)) && (j <= 350000))) status = 13;
+    else if (!((Mp >= (147.0/10000000.0)) && (Mp <= (147.0/10.0)))) status = 14;
+    else if (!((Mn >= (49.0/10000000.0)) && (Mn <= (49.0/10.0)))) status = 15;
+    else if (!((phi_n >= (157.0/250.0)) && (phi_n <= 628000))) status = 16;
+    else if (!((Un >= (27.0/1000.0)) && (Un <= 27000))) status = 17;
 
     if (status != FORCESTAB_OK) {
         *rho = NAN;
@@ -456,7 +550,14 @@ int forcestab_drill_derived_parameters(double m1, double JG, double r, double j,
 int forcestab_drill_dimensionless(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double kF, double *alpha, double *beta, double *mu, double *f, double *tau)
 {
     int status = FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !f || !tau) return FORCESTAB_ENULL;
+    if (!alpha || !beta || !mu || !f || !tau) {
+        if (alpha) *alpha = NAN;
+        if (beta) *beta = NAN;
+        if (mu) *mu = NAN;
+        if (f) *f = NAN;
+        if (tau) *tau = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(m1) && m1 > 0.0)) status = 1;
     else if (!(isfinite(JG) && JG > 0.0)) status = 2;
     else if (!(isfinite(r) && r > 0.0)) status = 3;
@@ -471,6 +572,19 @@ int forcestab_drill_dimensionless(double m1, double JG, double r, double j, doub
     else if (!(isfinite(T) && T >= 0.0)) status = 12;
     else if (!(isfinite(kF) && kF >= 0.0)) status = 13;
     else if (!(Mp > Mn)) status = 14;
+    else if (!((m1 >= (1.0/1000.0)) && (m1 <= 1000))) status = 15;
+    else if (!((JG >= (57.0/50000000000.0)) && (JG <= (57.0/50000.0)))) status = 16;
+    else if (!((r >= (57.0/1000000.0)) && (r <= 57))) status = 17;
+    else if (!((j >= (7.0/20.0)) && (j <= 350000))) status = 18;
+    else if (!((Mp >= (147.0/10000000.0)) && (Mp <= (147.0/10.0)))) status = 19;
+    else if (!((Mn >= (49.0/10000000.0)) && (Mn <= (49.0/10.0)))) status = 20;
+    else if (!((phi_n >= (157.0/250.0)) && (phi_n <= 628000))) status = 21;
+    else if (!((Un >= (27.0/1000.0)) && (Un <= 27000))) status = 22;
+    else if (!((M2 >= (1.0/2000.0)) && (M2 <= 500))) status = 23;
+    else if (!((k >= 5) && (k <= 5000000))) status = 24;
+    else if (!(b <= 1000)) status = 25;
+    else if (!(T <= 20)) status = 26;
+    else if (!(kF <= 1000)) status = 27;
 
     if (status != FORCESTAB_OK) {
         *alpha = NAN;
@@ -497,12 +611,20 @@ int forcestab_drill_dimensionless(double m1, double JG, double r, double j, doub
 int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f, double tau, double *A)
 {
     int status = FORCESTAB_OK;
-    if (!A) return FORCESTAB_ENULL;
+    if (!A) {
+        if (A) for (int i = 0; i < 16; ++i) A[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(f) && f >= 0.0)) status = 4;
     else if (!(isfinite(tau) && tau > 0.0)) status = 5;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
+    else if (!(beta <= 1000)) status = 7;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
+    else if (!(f <= 1000)) status = 9;
+    else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 16; ++i) A[i] = NAN;
@@ -536,12 +658,24 @@ int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f,
 int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4)
 {
     int status = FORCESTAB_OK;
-    if (!a0 || !a1 || !a2 || !a3 || !a4) return FORCESTAB_ENULL;
+    if (!a0 || !a1 || !a2 || !a3 || !a4) {
+        if (a0) *a0 = NAN;
+        if (a1) *a1 = NAN;
+        if (a2) *a2 = NAN;
+        if (a3) *a3 = NAN;
+        if (a4) *a4 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(f) && f >= 0.0)) status = 4;
     else if (!(isfinite(tau) && tau >= 0.0)) status = 5;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
+    else if (!(beta <= 1000)) status = 7;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
+    else if (!(f <= 1000)) status = 9;
+    else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
         *a0 = NAN;
@@ -569,12 +703,25 @@ int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double
 int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5)
 {
     int status = FORCESTAB_OK;
-    if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5) return FORCESTAB_ENULL;
+    if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5) {
+        if (a0) *a0 = NAN;
+        if (a1) *a1 = NAN;
+        if (a2) *a2 = NAN;
+        if (a3) *a3 = NAN;
+        if (a4) *a4 = NAN;
+        if (a5) *a5 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(f) && f >= 0.0)) status = 4;
     else if (!(isfinite(tau) && tau >= 0.0)) status = 5;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
+    else if (!(beta <= 1000)) status = 7;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
+    else if (!(f <= 1000)) status = 9;
+    else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
         *a0 = NAN;
@@ -609,11 +756,19 @@ int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double
 int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f, double *A0, double *A1)
 {
     int status = FORCESTAB_OK;
-    if (!A0 || !A1) return FORCESTAB_ENULL;
+    if (!A0 || !A1) {
+        if (A0) for (int i = 0; i < 9; ++i) A0[i] = NAN;
+        if (A1) for (int i = 0; i < 9; ++i) A1[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(f) && f >= 0.0)) status = 4;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 5;
+    else if (!(beta <= 1000)) status = 6;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
+    else if (!(f <= 1000)) status = 8;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 9; ++i) A0[i] = NAN;
@@ -648,11 +803,20 @@ int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f,
 int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double omega, double *f, double *theta, double *tau0)
 {
     int status = FORCESTAB_OK;
-    if (!f || !theta || !tau0) return FORCESTAB_ENULL;
+    if (!f || !theta || !tau0) {
+        if (f) *f = NAN;
+        if (theta) *theta = NAN;
+        if (tau0) *tau0 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(omega) && omega > 0.0)) status = 4;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 5;
+    else if (!(beta <= 1000)) status = 6;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
+    else if (!((omega >= (1.0/1000.0)) && (omega <= 1000))) status = 8;
 
     if (status != FORCESTAB_OK) {
         *f = NAN;

@@ -4,7 +4,9 @@
  * Paper: schneider-zeidis-zimmermann-manipulator-drill.txt
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
- * Every function validates its inputs before computing.
+ * Every function validates its inputs before computing, including the domain in
+ * which its double result is accurate to the stated tolerance, and writes NaN into
+ * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
  */
 #ifndef FORCESTAB_DRILL_H
 #define FORCESTAB_DRILL_H
@@ -32,9 +34,17 @@ extern "C" {
  * @param[out] a2 coefficient of lambda^2 in P4 [1]
  * @param[out] a3 coefficient of lambda^1 in P4 [1]
  * @param[out] a4 coefficient of lambda^0 in P4 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4);
 
@@ -51,9 +61,17 @@ int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, dou
  * @param[out] Delta2 Hurwitz minor Delta2 of P4 [1]
  * @param[out] Delta3 Hurwitz minor Delta3 of P4 [1]
  * @param[out] Delta4 Hurwitz minor Delta4 of P4 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double f, double tau, double *Delta1, double *Delta2, double *Delta3, double *Delta4);
 
@@ -68,9 +86,16 @@ int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double 
  * @param[out] A coefficient of f^2 [1]
  * @param[out] B coefficient of f [1]
  * @param[out] C constant term [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double *A, double *B, double *C);
 
@@ -83,9 +108,16 @@ int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
  * @param[out] fstar critical dimensionless gain; +inf if every f >= 0 is stable [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, double *fstar);
 
@@ -97,9 +129,15 @@ int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, doub
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] fstar_asym small-tau expansion of f* at beta = 0 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 4 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 5 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 6 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double *fstar_asym);
 
@@ -120,10 +158,25 @@ int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double
  * @param b damping of the force sensor [N s/m]; domain: b >= 0
  * @param T time delay in the control loop [s]; domain: T >= 0
  * @param[out] kF_star critical force feedback factor; +inf if every kF >= 0 is stable [V/N]
+ * Accurate to 1e-9 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; refuses outside.
  * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= m1 <= 1000 (status 14 otherwise).
+ * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 15 otherwise).
+ * Accurate domain: 5.7e-5 <= r <= 57 (status 16 otherwise).
+ * Accurate domain: 0.35 <= j <= 350000 (status 17 otherwise).
+ * Accurate domain: 1.47e-5 <= Mp <= 14.7 (status 18 otherwise).
+ * Accurate domain: 4.9e-6 <= Mn <= 4.9 (status 19 otherwise).
+ * Accurate domain: 0.628 <= phi_n <= 628000 (status 20 otherwise).
+ * Accurate domain: 0.027 <= Un <= 27000 (status 21 otherwise).
+ * Accurate domain: 0.0005 <= M2 <= 500 (status 22 otherwise).
+ * Accurate domain: 5 <= k <= 5e6 (status 23 otherwise).
+ * Accurate domain: 0 <= b <= 1000 (status 24 otherwise).
+ * Accurate domain: 0 <= T <= 20 (status 25 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star);
 
@@ -143,10 +196,24 @@ int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp,
  * @param k stiffness of the force sensor [N/m]; domain: k > 0
  * @param T time delay in the control loop [s]; domain: T > 0
  * @param[out] kF_star_asym small-T expansion of kF* at b = 0 [V/N]
+ * Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= T <= 20; refuses outside.
  * Requires Mp > Mn (d2 > 0) (status 12 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= m1 <= 1000 (status 13 otherwise).
+ * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 14 otherwise).
+ * Accurate domain: 5.7e-5 <= r <= 57 (status 15 otherwise).
+ * Accurate domain: 0.35 <= j <= 350000 (status 16 otherwise).
+ * Accurate domain: 1.47e-5 <= Mp <= 14.7 (status 17 otherwise).
+ * Accurate domain: 4.9e-6 <= Mn <= 4.9 (status 18 otherwise).
+ * Accurate domain: 0.628 <= phi_n <= 628000 (status 19 otherwise).
+ * Accurate domain: 0.027 <= Un <= 27000 (status 20 otherwise).
+ * Accurate domain: 0.0005 <= M2 <= 500 (status 21 otherwise).
+ * Accurate domain: 5 <= k <= 5e6 (status 22 otherwise).
+ * Accurate domain: 0 <= T <= 20 (status 23 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double T, double *kF_star_asym);
 
@@ -166,10 +233,21 @@ int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j,
  * @param[out] d1 motor force per volt [N/V]
  * @param[out] d2 motor damping [N s/m]
  * @param[out] M1 reduced mass of arm and rotor [kg]
+ * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; refuses outside.
  * Requires Mp > Mn (d2 > 0) (status 9 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= m1 <= 1000 (status 10 otherwise).
+ * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 11 otherwise).
+ * Accurate domain: 5.7e-5 <= r <= 57 (status 12 otherwise).
+ * Accurate domain: 0.35 <= j <= 350000 (status 13 otherwise).
+ * Accurate domain: 1.47e-5 <= Mp <= 14.7 (status 14 otherwise).
+ * Accurate domain: 4.9e-6 <= Mn <= 4.9 (status 15 otherwise).
+ * Accurate domain: 0.628 <= phi_n <= 628000 (status 16 otherwise).
+ * Accurate domain: 0.027 <= Un <= 27000 (status 17 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_derived_parameters(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double *rho, double *d1, double *d2, double *M1);
 
@@ -195,10 +273,26 @@ int forcestab_drill_derived_parameters(double m1, double JG, double r, double j,
  * @param[out] mu dimensionless mu [1]
  * @param[out] f dimensionless f [1]
  * @param[out] tau dimensionless tau [1]
+ * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; 0 <= kF <= 1000; refuses outside.
  * Requires Mp > Mn (d2 > 0) (status 14 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= m1 <= 1000 (status 15 otherwise).
+ * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 16 otherwise).
+ * Accurate domain: 5.7e-5 <= r <= 57 (status 17 otherwise).
+ * Accurate domain: 0.35 <= j <= 350000 (status 18 otherwise).
+ * Accurate domain: 1.47e-5 <= Mp <= 14.7 (status 19 otherwise).
+ * Accurate domain: 4.9e-6 <= Mn <= 4.9 (status 20 otherwise).
+ * Accurate domain: 0.628 <= phi_n <= 628000 (status 21 otherwise).
+ * Accurate domain: 0.027 <= Un <= 27000 (status 22 otherwise).
+ * Accurate domain: 0.0005 <= M2 <= 500 (status 23 otherwise).
+ * Accurate domain: 5 <= k <= 5e6 (status 24 otherwise).
+ * Accurate domain: 0 <= b <= 1000 (status 25 otherwise).
+ * Accurate domain: 0 <= T <= 20 (status 26 otherwise).
+ * Accurate domain: 0 <= kF <= 1000 (status 27 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_dimensionless(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double kF, double *alpha, double *beta, double *mu, double *f, double *tau);
 
@@ -212,9 +306,17 @@ int forcestab_drill_dimensionless(double m1, double JG, double r, double j, doub
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; 16 doubles, row-major 4x4
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f, double tau, double *A);
 
@@ -232,9 +334,17 @@ int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f,
  * @param[out] a2 coefficient of lambda^2 [1]
  * @param[out] a3 coefficient of lambda^1 [1]
  * @param[out] a4 coefficient of lambda^0 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4);
 
@@ -253,9 +363,17 @@ int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double
  * @param[out] a3 coefficient of lambda^2 [1]
  * @param[out] a4 coefficient of lambda^1 [1]
  * @param[out] a5 coefficient of lambda^0 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5);
 
@@ -269,9 +387,16 @@ int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
  * @param[out] A0 undelayed matrix on the states (x1', - x1 + x2, x2') [1]; 9 doubles, row-major 3x3
  * @param[out] A1 matrix of the states delayed by tau [1]; 9 doubles, row-major 3x3
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f, double *A0, double *A1);
 
@@ -286,9 +411,16 @@ int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f,
  * @param[out] f gain at which lambda = i omega is a root [1]
  * @param[out] theta omega tau modulo 2 pi, in (0, 2 pi] [1]
  * @param[out] tau0 smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.001 <= omega <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= omega <= 1000 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double omega, double *f, double *theta, double *tau0);
 

@@ -7,11 +7,22 @@
 int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, double ks, double *omega_n1, double *omega_n2, double *d1, double *d2, double *R)
 {
     int status = FORCESTAB_OK;
-    if (!omega_n1 || !omega_n2 || !d1 || !d2 || !R) return FORCESTAB_ENULL;
+    if (!omega_n1 || !omega_n2 || !d1 || !d2 || !R) {
+        if (omega_n1) *omega_n1 = NAN;
+        if (omega_n2) *omega_n2 = NAN;
+        if (d1) *d1 = NAN;
+        if (d2) *d2 = NAN;
+        if (R) for (int i = 0; i < 4; ++i) R[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(m) && m > 0.0)) status = 1;
     else if (!(isfinite(M) && M > 0.0)) status = 2;
     else if (!(isfinite(k) && k > 0.0)) status = 3;
     else if (!(isfinite(ks) && ks > 0.0)) status = 4;
+    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 5;
+    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 6;
+    else if (!((k >= 500) && (k <= 500000000))) status = 7;
+    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 8;
 
     if (status != FORCESTAB_OK) {
         *omega_n1 = NAN;
@@ -55,7 +66,11 @@ int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, doubl
 int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, double M, double k, double ks, double *tau, double *P)
 {
     int status = FORCESTAB_OK;
-    if (!tau || !P) return FORCESTAB_ENULL;
+    if (!tau || !P) {
+        if (tau) *tau = NAN;
+        if (P) *P = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(n) && n >= 0.0)) status = 1;
     else if (!(isfinite(omega) && omega > 0.0)) status = 2;
     else if (!(isfinite(m) && m > 0.0)) status = 3;
@@ -64,6 +79,12 @@ int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, doub
     else if (!(isfinite(ks) && ks > 0.0)) status = 6;
     else if (!(k - m*(omega*omega) != 0)) status = 7;
     else if (!(fmod(n, 1) == 0)) status = 8;
+    else if (!(n <= 1000)) status = 9;
+    else if (!((omega >= (1.0/1000.0)) && (omega <= 1000000))) status = 10;
+    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 11;
+    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 12;
+    else if (!((k >= 500) && (k <= 500000000))) status = 13;
+    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 14;
 
     if (status != FORCESTAB_OK) {
         *tau = NAN;
@@ -82,12 +103,21 @@ int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, doub
 int forcestab_two_dof_delay_dde_matrices(double P, double m, double M, double k, double ks, double *A0, double *A1)
 {
     int status = FORCESTAB_OK;
-    if (!A0 || !A1) return FORCESTAB_ENULL;
+    if (!A0 || !A1) {
+        if (A0) for (int i = 0; i < 16; ++i) A0[i] = NAN;
+        if (A1) for (int i = 0; i < 16; ++i) A1[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(P))) status = 1;
     else if (!(isfinite(m) && m > 0.0)) status = 2;
     else if (!(isfinite(M) && M > 0.0)) status = 3;
     else if (!(isfinite(k) && k > 0.0)) status = 4;
     else if (!(isfinite(ks) && ks > 0.0)) status = 5;
+    else if (!((P >= -1000) && (P <= 1000))) status = 6;
+    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 7;
+    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 8;
+    else if (!((k >= 500) && (k <= 500000000))) status = 9;
+    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 10;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 16; ++i) A0[i] = NAN;

@@ -4,7 +4,9 @@
  * Paper: toth-stepan-actuator-dynamics-force-control.txt
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
- * Every function validates its inputs before computing.
+ * Every function validates its inputs before computing, including the domain in
+ * which its double result is accurate to the stated tolerance, and writes NaN into
+ * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
  */
 #ifndef FORCESTAB_TWO_DOF_DELAY_H
 #define FORCESTAB_TWO_DOF_DELAY_H
@@ -31,9 +33,16 @@ extern "C" {
  * @param[out] d1 modal parameter d1 of (13) [1]
  * @param[out] d2 modal parameter d2 of (13) [1]
  * @param[out] R modal feedback matrix R of (13)-(14) [1/s^2]; 4 doubles, row-major 2x2
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * Accurate domain: 0.005 <= m <= 5000 (status 5 otherwise).
+ * Accurate domain: 0.1 <= M <= 100000 (status 6 otherwise).
+ * Accurate domain: 500 <= k <= 5e8 (status 7 otherwise).
+ * Accurate domain: 1000 <= ks <= 1e9 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, double ks, double *omega_n1, double *omega_n2, double *d1, double *d2, double *R);
 
@@ -49,11 +58,20 @@ int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, doubl
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
  * @param[out] tau delay of the n-th D-subdivision curve (19) [s]
  * @param[out] P gain of the n-th D-subdivision curve (20) [1]
+ * Accurate to 1e-9 relative for 0 <= n <= 1000; 0.001 <= omega <= 1e6; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
  * Requires omega != sqrt(k/m) (asymptote of (20)) (status 7 otherwise).
  * Requires n integer (status 8 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0 <= n <= 1000 (status 9 otherwise).
+ * Accurate domain: 0.001 <= omega <= 1e6 (status 10 otherwise).
+ * Accurate domain: 0.005 <= m <= 5000 (status 11 otherwise).
+ * Accurate domain: 0.1 <= M <= 100000 (status 12 otherwise).
+ * Accurate domain: 500 <= k <= 5e8 (status 13 otherwise).
+ * Accurate domain: 1000 <= ks <= 1e9 (status 14 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, double M, double k, double ks, double *tau, double *P);
 
@@ -68,9 +86,17 @@ int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, doub
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
  * @param[out] A0 undelayed state matrix on (xi, eta, xi', eta') [1/s]; 16 doubles, row-major 4x4
  * @param[out] A1 delayed state matrix: x' = A0 x + A1 x(t - tau) [1/s]; 16 doubles, row-major 4x4
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-12 relative for -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.005 <= m <= 5000 (status 7 otherwise).
+ * Accurate domain: 0.1 <= M <= 100000 (status 8 otherwise).
+ * Accurate domain: 500 <= k <= 5e8 (status 9 otherwise).
+ * Accurate domain: 1000 <= ks <= 1e9 (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_two_dof_delay_dde_matrices(double P, double m, double M, double k, double ks, double *A0, double *A1);
 

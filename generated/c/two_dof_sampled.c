@@ -7,11 +7,22 @@
 int forcestab_two_dof_sampled_modal_parameters(double m, double M, double k, double ks, double *omega_n1, double *omega_n2, double *d1, double *d2, double *R)
 {
     int status = FORCESTAB_OK;
-    if (!omega_n1 || !omega_n2 || !d1 || !d2 || !R) return FORCESTAB_ENULL;
+    if (!omega_n1 || !omega_n2 || !d1 || !d2 || !R) {
+        if (omega_n1) *omega_n1 = NAN;
+        if (omega_n2) *omega_n2 = NAN;
+        if (d1) *d1 = NAN;
+        if (d2) *d2 = NAN;
+        if (R) for (int i = 0; i < 4; ++i) R[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(m) && m > 0.0)) status = 1;
     else if (!(isfinite(M) && M > 0.0)) status = 2;
     else if (!(isfinite(k) && k > 0.0)) status = 3;
     else if (!(isfinite(ks) && ks > 0.0)) status = 4;
+    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 5;
+    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 6;
+    else if (!((k >= 500) && (k <= 500000000))) status = 7;
+    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 8;
 
     if (status != FORCESTAB_OK) {
         *omega_n1 = NAN;
@@ -55,13 +66,22 @@ int forcestab_two_dof_sampled_modal_parameters(double m, double M, double k, dou
 int forcestab_two_dof_sampled_map_matrix(double tau, double P, double m, double M, double k, double ks, double *A)
 {
     int status = FORCESTAB_OK;
-    if (!A) return FORCESTAB_ENULL;
+    if (!A) {
+        if (A) for (int i = 0; i < 36; ++i) A[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(tau) && tau > 0.0)) status = 1;
     else if (!(isfinite(P))) status = 2;
     else if (!(isfinite(m) && m > 0.0)) status = 3;
     else if (!(isfinite(M) && M > 0.0)) status = 4;
     else if (!(isfinite(k) && k > 0.0)) status = 5;
     else if (!(isfinite(ks) && ks > 0.0)) status = 6;
+    else if (!((tau >= (1.0/1000000.0)) && (tau <= 10))) status = 7;
+    else if (!((P >= -1000) && (P <= 1000))) status = 8;
+    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 9;
+    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 10;
+    else if (!((k >= 500) && (k <= 500000000))) status = 11;
+    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 12;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 36; ++i) A[i] = NAN;
@@ -148,13 +168,27 @@ int forcestab_two_dof_sampled_map_matrix(double tau, double P, double m, double 
 int forcestab_two_dof_sampled_map_charpoly(double tau, double P, double m, double M, double k, double ks, double *c0, double *c1, double *c2, double *c3, double *c4, double *c5)
 {
     int status = FORCESTAB_OK;
-    if (!c0 || !c1 || !c2 || !c3 || !c4 || !c5) return FORCESTAB_ENULL;
+    if (!c0 || !c1 || !c2 || !c3 || !c4 || !c5) {
+        if (c0) *c0 = NAN;
+        if (c1) *c1 = NAN;
+        if (c2) *c2 = NAN;
+        if (c3) *c3 = NAN;
+        if (c4) *c4 = NAN;
+        if (c5) *c5 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(tau) && tau > 0.0)) status = 1;
     else if (!(isfinite(P))) status = 2;
     else if (!(isfinite(m) && m > 0.0)) status = 3;
     else if (!(isfinite(M) && M > 0.0)) status = 4;
     else if (!(isfinite(k) && k > 0.0)) status = 5;
     else if (!(isfinite(ks) && ks > 0.0)) status = 6;
+    else if (!((tau >= (1.0/1000000.0)) && (tau <= 10))) status = 7;
+    else if (!((P >= -1000) && (P <= 1000))) status = 8;
+    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 9;
+    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 10;
+    else if (!((k >= 500) && (k <= 500000000))) status = 11;
+    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 12;
 
     if (status != FORCESTAB_OK) {
         *c0 = NAN;
@@ -210,95 +244,177 @@ int forcestab_two_dof_sampled_map_charpoly(double tau, double P, double m, doubl
     return FORCESTAB_OK;
 }
 
-/* Stable/unstable test of the map without an eigenvalue solver: fraction-free Schur-Cohn (Jury) conditions on the characteristic polynomial of A. Eq. (26). */
-int forcestab_two_dof_sampled_map_stable(double tau, double P, double m, double M, double k, double ks, double *stable, double *jury1, double *jury2, double *jury3, double *jury4, double *jury5)
+/* Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound. Eq. (26). */
+int forcestab_two_dof_sampled_map_stable(double tau, double P, double m, double M, double k, double ks, double *stable, double *margin1, double *margin2, double *margin3, double *margin4, double *margin5)
 {
     int status = FORCESTAB_OK;
-    if (!stable || !jury1 || !jury2 || !jury3 || !jury4 || !jury5) return FORCESTAB_ENULL;
+    if (!stable || !margin1 || !margin2 || !margin3 || !margin4 || !margin5) {
+        if (stable) *stable = NAN;
+        if (margin1) *margin1 = NAN;
+        if (margin2) *margin2 = NAN;
+        if (margin3) *margin3 = NAN;
+        if (margin4) *margin4 = NAN;
+        if (margin5) *margin5 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(tau) && tau > 0.0)) status = 1;
     else if (!(isfinite(P))) status = 2;
     else if (!(isfinite(m) && m > 0.0)) status = 3;
     else if (!(isfinite(M) && M > 0.0)) status = 4;
     else if (!(isfinite(k) && k > 0.0)) status = 5;
     else if (!(isfinite(ks) && ks > 0.0)) status = 6;
+    else if (!((tau >= (1.0/1000000.0)) && (tau <= 10))) status = 7;
+    else if (!((P >= -1000) && (P <= 1000))) status = 8;
+    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 9;
+    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 10;
+    else if (!((k >= 500) && (k <= 500000000))) status = 11;
+    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 12;
 
     if (status != FORCESTAB_OK) {
         *stable = NAN;
-        *jury1 = NAN;
-        *jury2 = NAN;
-        *jury3 = NAN;
-        *jury4 = NAN;
-        *jury5 = NAN;
+        *margin1 = NAN;
+        *margin2 = NAN;
+        *margin3 = NAN;
+        *margin4 = NAN;
+        *margin5 = NAN;
         return status;
     }
-    const double w0 = P - 1;
-    const double w1 = M*k;
-    const double w2 = ks*m;
-    const double w3 = 2*w1;
-    const double w4 = (M*M);
-    const double w5 = (ks*ks);
-    const double w6 = M*ks + w1 + w2 + sqrt(2*M*m*w5 + (k*k)*w4 + 2*k*ks*w4 + (m*m)*w5 - w2*w3 + w4*w5);
-    const double w7 = (1.0/w6);
-    const double w8 = m/M;
-    const double w9 = w8*((-w3*w7 + 1)*(-w3*w7 + 1));
-    const double w10 = w8*((1 - (1.0/2.0)*w6/(ks*m))*(1 - (1.0/2.0)*w6/(ks*m)));
-    const double w11 = sqrt(2)*tau;
-    const double w12 = cos(((1.0/2.0))*w11*sqrt(w6)/(sqrt(M)*sqrt(m)));
-    const double w13 = w9 + 1;
-    const double w14 = w12*w13;
-    const double w15 = cos(sqrt(k)*sqrt(ks)*w11*sqrt(w7));
-    const double w16 = w10 + 1;
-    const double w17 = w15*w16;
-    const double w18 = w10 - w14 - w17 + w9 + 2;
-    const double w19 = -w18;
-    const double w20 = (1.0/(w13*w13));
-    const double w21 = (1.0/(w16*w16));
-    const double w22 = w20*w21;
-    const double w23 = (w0*w0)*(w19*w19)*w22;
-    const double w24 = 1 - w23;
-    const double w25 = 2*w12;
-    const double w26 = 2*w15;
-    const double w27 = w25 + w26;
-    const double w28 = 1/(w13*w16);
-    const double w29 = w0*w19;
-    const double w30 = w13*w16;
-    const double w31 = w13*w26;
-    const double w32 = w16*w25;
-    const double w33 = P*w13;
-    const double w34 = w26*w33;
-    const double w35 = P*w16;
-    const double w36 = w25*w35;
-    const double w37 = w14*w26;
-    const double w38 = w17*w25;
-    const double w39 = P*w14;
-    const double w40 = w26*w39;
-    const double w41 = P*w17;
-    const double w42 = w25*w41;
-    const double w43 = -w10 + w14 + w17 + w33 + w35 - w39 - w41 - w9 - 2;
-    const double w44 = w30 + w31 + w32 - w34 - w36 - w37 - w38 + w40 + w42 + w43;
-    const double w45 = -w27*w28*w29 + w28*w44;
-    const double w46 = (w24*w24) - (w45*w45);
-    const double w47 = 4*w14*w17 + 2*w30 + w43;
-    const double w48 = 2*w13*w17 + 2*w14*w16 + w18 - w31 - w32 - w33 + w34 - w35 + w36 + w37 + w38 + w39 - w40 + w41 - w42;
-    const double w49 = w0*w19*w20*w21*w47 - w28*w48;
-    const double w50 = w0*w19*w20*w21*w44 - w27;
-    const double w51 = w24*w49 - w45*w50;
-    const double w52 = -(w46*w46) + (w51*w51);
-    const double w53 = -w52;
-    const double w54 = -w22*w29*w48 + w28*w47;
-    const double w55 = w24*w54 - w45*w54;
-    const double w56 = w24*w50 - w45*w49;
-    const double w57 = w46*w55 - w51*w56;
-    const double w58 = -(w53*w53) + (w57*w57);
-    const double w59 = -w58;
-    const double w60 = w46*w56 - w51*w55;
-    const double w61 = -(w59*w59) + ((w53*w60 - w57*w60)*(w53*w60 - w57*w60));
-    *stable = (((w46 > 0) && (w23 < 1) && (w52 < 0) && (w58 < 0) && (w61 < 0)) ? (1) : (0));
-    *jury1 = w24;
-    *jury2 = w46;
-    *jury3 = w53;
-    *jury4 = w59;
-    *jury5 = -w61;
+    const double w0 = M*k;
+    const double w1 = ks*m;
+    const double w2 = 2*w0;
+    const double w3 = (M*M);
+    const double w4 = (ks*ks);
+    const double w5 = M*ks + w0 + w1 + sqrt(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2 + w3*w4);
+    const double w6 = sqrt(2)*tau;
+    const double w7 = cos(((1.0/2.0))*sqrt(w5)*w6/(sqrt(M)*sqrt(m)));
+    const double w8 = 2*w7;
+    const double w9 = (1.0/w5);
+    const double w10 = cos(sqrt(k)*sqrt(ks)*w6*sqrt(w9));
+    const double w11 = 2*w10;
+    const double w12 = m/M;
+    const double w13 = w12*((-w2*w9 + 1)*(-w2*w9 + 1));
+    const double w14 = w13 + 1;
+    const double w15 = w12*((1 - (1.0/2.0)*w5/(ks*m))*(1 - (1.0/2.0)*w5/(ks*m)));
+    const double w16 = w15 + 1;
+    const double w17 = w14*w16;
+    const double w18 = w14*w7;
+    const double w19 = w10*w16;
+    const double w20 = P*w14;
+    const double w21 = P*w16;
+    const double w22 = w20*w7;
+    const double w23 = w10*w21;
+    const double w24 = -w13 - w15 + w18 + w19 + w20 + w21 - w22 - w23 - 2;
+    const double w25 = 1/(w14*w16);
+    const double w26 = w11*w14;
+    const double w27 = w16*w8;
+    const double w28 = w11*w20;
+    const double w29 = w21*w8;
+    const double w30 = w11*w18;
+    const double w31 = w11*w7;
+    const double w32 = w16*w31;
+    const double w33 = w11*w22;
+    const double w34 = w21*w31;
+    const double w35 = w13 + w15 - w18 - w19 + 2;
+    const double c0 = 1;
+    const double w36 = (1.0/c0);
+    const double c1 = -w11 - w8;
+    const double c2 = w25*(2*w17 + 4*w18*w19 + w24);
+    const double c3 = -w25*(w11*w17 + w17*w8 - w20 - w21 + w22 + w23 - w26 - w27 + w28 + w29 + w30 + w32 - w33 - w34 + w35);
+    const double c4 = w25*(w17 + w24 + w26 + w27 - w28 - w29 - w30 - w32 + w33 + w34);
+    const double c5 = w25*w35*(P - 1);
+    const double sc0 = c1*w36;
+    const double w37 = fabs(sc0);
+    const double sc1 = c2*w36;
+    const double w38 = fabs(sc1);
+    const double sc2 = c3*w36;
+    const double w39 = fabs(sc2);
+    const double sc3 = c4*w36;
+    const double w40 = fabs(sc3);
+    const double sc4 = c5*w36;
+    const double w41 = fabs(sc4);
+    const double sc5 = 9.9999999999999998e-13*fmax(1, fmax(w37, fmax(w38, fmax(w39, fmax(w40, w41))))) + 1.1102230246251565e-16;
+    const double w42 = sc5*w41;
+    const double sc6 = 1 - (sc4*sc4);
+    const double sc7 = 2.0*(sc5*sc5) + 4.0*w42 + 4.4408920985006262e-16;
+    const double w43 = sc6 > sc7;
+    const double sc8 = ((w43) ? (sc6) : (1));
+    const double w44 = (1.0/sc8);
+    const double sc9 = w44*(sc0 - sc3*sc4);
+    const double sc10 = w44*(sc1 - sc2*sc4);
+    const double w45 = fabs(sc10);
+    const double sc11 = w44*(-sc1*sc4 + sc2);
+    const double w46 = fabs(sc11);
+    const double sc12 = w44*(-sc0*sc4 + sc3);
+    const double w47 = fabs(sc12);
+    const double w48 = fabs(sc9);
+    const double w49 = w41 + 1;
+    const double sc13 = fmax(w37, fmax(w38, fmax(w39, fmax(w40, w41))));
+    const double sc14 = fmax(1, fmax(w45, fmax(w46, fmax(w47, w48))));
+    const double sc15 = 1.1102230246251565e-16*sc14 + w44*(2.2204460492503131e-16*sc13*w49 + sc14*(2*w42 + 1.1102230246251565e-16) + sc5*(sc13 + w49));
+    const double w50 = sc15*w47;
+    const double sc16 = 1 - (sc12*sc12);
+    const double sc17 = 2.0*(sc15*sc15) + 4.0*w50 + 4.4408920985006262e-16;
+    const double w51 = sc16 > sc17;
+    const double sc18 = ((w43) ? (sc16) : (NAN));
+    const double sc19 = ((w51) ? (sc16) : (1));
+    const double w52 = (1.0/sc19);
+    const double sc20 = w52*(-sc11*sc12 + sc9);
+    const double w53 = fabs(sc20);
+    const double sc21 = w52*(-sc10*sc12 + sc10);
+    const double w54 = fabs(sc21);
+    const double sc22 = w52*(sc11 - sc12*sc9);
+    const double w55 = fabs(sc22);
+    const double w56 = w47 + 1;
+    const double sc23 = fmax(w45, fmax(w46, fmax(w47, w48)));
+    const double sc24 = fmax(1, fmax(w53, fmax(w54, w55)));
+    const double sc25 = 1.1102230246251565e-16*sc24 + w52*(sc15*(sc23 + w56) + 2.2204460492503131e-16*sc23*w56 + sc24*(2*w50 + 1.1102230246251565e-16));
+    const double w57 = sc25*w55;
+    const double sc26 = 1 - (sc22*sc22);
+    const double sc27 = 2.0*(sc25*sc25) + 4.0*w57 + 4.4408920985006262e-16;
+    const double w58 = sc26 > sc27;
+    const double sc28 = (((w43) && (w51)) ? (sc26) : (NAN));
+    const double sc29 = ((w58) ? (sc26) : (1));
+    const double w59 = (1.0/sc29);
+    const double sc30 = w59*(sc20 - sc21*sc22);
+    const double w60 = fabs(sc30);
+    const double sc31 = w59*(-sc20*sc22 + sc21);
+    const double w61 = fabs(sc31);
+    const double w62 = w55 + 1;
+    const double sc32 = fmax(w53, fmax(w54, w55));
+    const double sc33 = fmax(1, fmax(w60, w61));
+    const double sc34 = 1.1102230246251565e-16*sc33 + w59*(sc25*(sc32 + w62) + 2.2204460492503131e-16*sc32*w62 + sc33*(2*w57 + 1.1102230246251565e-16));
+    const double w63 = sc34*w61;
+    const double sc35 = 1 - (sc31*sc31);
+    const double sc36 = 2.0*(sc34*sc34) + 4.0*w63 + 4.4408920985006262e-16;
+    const double w64 = sc35 > sc36;
+    const double sc37 = (((w43) && (w51) && (w58)) ? (sc35) : (NAN));
+    const double sc38 = ((w64) ? (sc35) : (1));
+    const double w65 = (1.0/sc38);
+    const double sc39 = w65*(-sc30*sc31 + sc30);
+    const double w66 = fabs(sc39);
+    const double w67 = w61 + 1;
+    const double sc40 = fmax(w60, w61);
+    const double sc41 = fmax(1, w66);
+    const double sc42 = 1.1102230246251565e-16*sc41 + w65*(sc34*(sc40 + w67) + 2.2204460492503131e-16*sc40*w67 + sc41*(2*w63 + 1.1102230246251565e-16));
+    const double w68 = sc42*w66;
+    const double sc43 = 1 - (sc39*sc39);
+    const double sc44 = 2.0*(sc42*sc42) + 4.0*w68 + 4.4408920985006262e-16;
+    const double sc45 = (((w43) && (w51) && (w58) && (w64)) ? (sc43) : (NAN));
+    *stable = ((sc6 < -sc7) ? (0) : (((sc6 <= sc7) ? (NAN) : (((sc16 < -sc17) ? (0) : (((sc16 <= sc17) ? (NAN) : (((sc26 < -sc27) ? (0) : (((sc26 <= sc27) ? (NAN) : (((sc35 < -sc36) ? (0) : (((sc35 <= sc36) ? (NAN) : (((sc43 < -sc44) ? (0) : (((sc43 <= sc44) ? (NAN) : (1))))))))))))))))))));
+    *margin1 = sc6;
+    *margin2 = sc18;
+    *margin3 = sc28;
+    *margin4 = sc37;
+    *margin5 = sc45;
+    if (isnan(*stable)) {
+        *stable = NAN;
+        *margin1 = NAN;
+        *margin2 = NAN;
+        *margin3 = NAN;
+        *margin4 = NAN;
+        *margin5 = NAN;
+        return FORCESTAB_EUNDECIDED;
+    }
     return FORCESTAB_OK;
 }
 

@@ -4,7 +4,9 @@
  * Paper: toth-stepan-actuator-dynamics-force-control.txt
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
- * Every function validates its inputs before computing.
+ * Every function validates its inputs before computing, including the domain in
+ * which its double result is accurate to the stated tolerance, and writes NaN into
+ * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
  */
 #ifndef FORCESTAB_TWO_DOF_SAMPLED_H
 #define FORCESTAB_TWO_DOF_SAMPLED_H
@@ -16,6 +18,9 @@ extern "C" {
 #ifndef FORCESTAB_OK
 #define FORCESTAB_OK 0
 #define FORCESTAB_ENULL (-1)
+#endif
+#ifndef FORCESTAB_EUNDECIDED
+#define FORCESTAB_EUNDECIDED (-3)
 #endif
 
 /**
@@ -31,9 +36,16 @@ extern "C" {
  * @param[out] d1 modal parameter d1 of (13) [1]
  * @param[out] d2 modal parameter d2 of (13) [1]
  * @param[out] R modal feedback matrix R of (13)-(14) [1/s^2]; 4 doubles, row-major 2x2
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * Accurate domain: 0.005 <= m <= 5000 (status 5 otherwise).
+ * Accurate domain: 0.1 <= M <= 100000 (status 6 otherwise).
+ * Accurate domain: 500 <= k <= 5e8 (status 7 otherwise).
+ * Accurate domain: 1000 <= ks <= 1e9 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_two_dof_sampled_modal_parameters(double m, double M, double k, double ks, double *omega_n1, double *omega_n2, double *d1, double *d2, double *R);
 
@@ -48,9 +60,18 @@ int forcestab_two_dof_sampled_modal_parameters(double m, double M, double k, dou
  * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
  * @param[out] A map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples [1]; 36 doubles, row-major 6x6
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
+ * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
+ * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).
+ * Accurate domain: 0.1 <= M <= 100000 (status 10 otherwise).
+ * Accurate domain: 500 <= k <= 5e8 (status 11 otherwise).
+ * Accurate domain: 1000 <= ks <= 1e9 (status 12 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_two_dof_sampled_map_matrix(double tau, double P, double m, double M, double k, double ks, double *A);
 
@@ -70,14 +91,23 @@ int forcestab_two_dof_sampled_map_matrix(double tau, double P, double m, double 
  * @param[out] c3 coefficient of z^2 [1]
  * @param[out] c4 coefficient of z^1 [1]
  * @param[out] c5 coefficient of z^0 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
+ * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
+ * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).
+ * Accurate domain: 0.1 <= M <= 100000 (status 10 otherwise).
+ * Accurate domain: 500 <= k <= 5e8 (status 11 otherwise).
+ * Accurate domain: 1000 <= ks <= 1e9 (status 12 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_two_dof_sampled_map_charpoly(double tau, double P, double m, double M, double k, double ks, double *c0, double *c1, double *c2, double *c3, double *c4, double *c5);
 
 /**
- * Stable/unstable test of the map without an eigenvalue solver: fraction-free Schur-Cohn (Jury) conditions on the characteristic polynomial of A.
+ * Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound.
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (26).
  *
  * @param tau sampling period 1/f_s [s]; domain: tau > 0
@@ -86,17 +116,29 @@ int forcestab_two_dof_sampled_map_charpoly(double tau, double P, double m, doubl
  * @param M inertia of the actuator [kg]; domain: M > 0
  * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
- * @param[out] stable 1 if every eigenvalue of A is inside the unit circle, else 0 [1]
- * @param[out] jury1 fraction-free Schur-Cohn determinant 1 (must be > 0) [1]
- * @param[out] jury2 fraction-free Schur-Cohn determinant 2 (must be > 0) [1]
- * @param[out] jury3 fraction-free Schur-Cohn determinant 3 (must be > 0) [1]
- * @param[out] jury4 fraction-free Schur-Cohn determinant 4 (must be > 0) [1]
- * @param[out] jury5 fraction-free Schur-Cohn determinant 5 (must be > 0) [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * @param[out] stable 1 if every eigenvalue of A is inside the unit circle, 0 if not [1]
+ * @param[out] margin1 Schur-Cohn margin 1 - k1^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+ * @param[out] margin2 Schur-Cohn margin 1 - k2^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+ * @param[out] margin3 Schur-Cohn margin 1 - k3^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+ * @param[out] margin4 Schur-Cohn margin 1 - k4^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+ * @param[out] margin5 Schur-Cohn margin 1 - k5^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+ * Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9 (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
+ * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
+ * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).
+ * Accurate domain: 0.1 <= M <= 100000 (status 10 otherwise).
+ * Accurate domain: 500 <= k <= 5e8 (status 11 otherwise).
+ * Accurate domain: 1000 <= ks <= 1e9 (status 12 otherwise).
+
+ * The verdict stable is 1 (stable) or 0 (unstable); where a deciding quantity lies
+ * within its error bound the function returns FORCESTAB_EUNDECIDED (NaN in every output).
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_EUNDECIDED if the verdict cannot be decided;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
-int forcestab_two_dof_sampled_map_stable(double tau, double P, double m, double M, double k, double ks, double *stable, double *jury1, double *jury2, double *jury3, double *jury4, double *jury5);
+int forcestab_two_dof_sampled_map_stable(double tau, double P, double m, double M, double k, double ks, double *stable, double *margin1, double *margin2, double *margin3, double *margin4, double *margin5);
 
 #ifdef __cplusplus
 }

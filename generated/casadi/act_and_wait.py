@@ -26,7 +26,7 @@ def _dimensionless():
 
 
 def _zoh():
-    """Exact zero-order-hold matrices of (18) over one sampling period, every damping case. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (19)."""
+    """Exact zero-order-hold matrices of (18) over one sampling period, every damping case. Eq. (19)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     w0 = zeta**2
@@ -83,7 +83,7 @@ def _zoh():
 
 
 def _continuous_map():
-    """Map of the continuous controller over one sampling period (R = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (3)-(4), (19)."""
+    """Map of the continuous controller over one sampling period (R = 1). Eq. (3)-(4), (19)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     P = ca.SX.sym("P")
@@ -140,7 +140,7 @@ def _continuous_map():
 
 
 def _act_and_wait_map():
-    """Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (9), (19)."""
+    """Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8). Eq. (9), (19)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     P = ca.SX.sym("P")
@@ -218,7 +218,7 @@ def _act_and_wait_map():
 
 
 def _monodromy():
-    """A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (4), (9)."""
+    """A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps). Eq. (4), (9)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     P = ca.SX.sym("P")
@@ -311,7 +311,7 @@ def _monodromy():
 
 
 def _charpoly():
-    """Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (4), (9)."""
+    """Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Eq. (4), (9)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     P = ca.SX.sym("P")
@@ -407,7 +407,7 @@ def _charpoly():
 
 
 def _stable():
-    """Schur–Cohn (Jury) verdict on the characteristic polynomial, no eigenvalue solver. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (4), (9)."""
+    """Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver. Eq. (4), (9)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     P = ca.SX.sym("P")
@@ -490,19 +490,64 @@ def _stable():
     p22 = -w41*w53 + w51
     q1 = -w40*w63 - w42*w64
     q2 = 16*ca.pi**4*alpha**4*w38*w64 - w42*(-w41*w64 + w63)
-    w65 = -P*a12*b2 + P*a22*b1
-    w66 = w65**2
-    w67 = 1 - w66
-    w68 = a11 + a22
-    w69 = P*b1 - a11*a22 + a12*a21
-    w70 = w65*w68 - w69
-    w71 = w67**2 - w70**2
-    w72 = w65*w69 - w68
-    w73 = -P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21
-    w74 = w73**2
-    w75 = P*q1 + p11 + p22
+    scc0 = -a11 - a22
+    w65 = abs(scc0)
+    scc1 = -P*b1 + a11*a22 - a12*a21
+    w66 = abs(scc1)
+    scc2 = -P*a12*b2 + P*a22*b1
+    w67 = abs(scc2)
+    scc3 = 1.0e-9*ca.fmax(ca.fmax(ca.fmax(1, w65), w66), w67) + 1.11022302462516e-16
+    w68 = scc3*w67
+    scc4 = 1 - scc2**2
+    scc5 = 2.0*scc3**2 + 4.0*w68 + 4.44089209850063e-16
+    w69 = (scc4 > scc5)
+    scc6 = ca.if_else(w69, scc4, 1)
+    w70 = scc6**(-1)
+    scc7 = w70*(scc0 - scc1*scc2)
+    w71 = abs(scc7)
+    scc8 = w70*(-scc0*scc2 + scc1)
+    w72 = abs(scc8)
+    w73 = w67 + 1
+    scc9 = ca.fmax(ca.fmax(w65, w66), w67)
+    scc10 = ca.fmax(ca.fmax(1, w71), w72)
+    scc11 = 1.11022302462516e-16*scc10 + w70*(scc10*(2*w68 + 1.11022302462516e-16) + scc3*(scc9 + w73) + 2.22044604925031e-16*scc9*w73)
+    w74 = scc11*w72
+    scc12 = 1 - scc8**2
+    scc13 = 2.0*scc11**2 + 4.0*w74 + 4.44089209850063e-16
+    w75 = (scc12 > scc13)
+    scc15 = ca.if_else(w75, scc12, 1)
+    w76 = scc15**(-1)
+    scc16 = w76*(-scc7*scc8 + scc7)
+    w77 = abs(scc16)
+    w78 = w72 + 1
+    scc17 = ca.fmax(w71, w72)
+    scc18 = ca.fmax(1, w77)
+    scc19 = 1.11022302462516e-16*scc18 + w76*(scc11*(scc17 + w78) + 2.22044604925031e-16*scc17*w78 + scc18*(2*w74 + 1.11022302462516e-16))
+    w79 = scc19*w77
+    scc20 = 1 - scc16**2
+    scc21 = 2.0*scc19**2 + 4.0*w79 + 4.44089209850063e-16
+    scq0 = -P*q1 - p11 - p22
+    w81 = abs(scq0)
+    scq1 = -P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21
+    w82 = abs(scq1)
+    scq2 = 1.0e-9*ca.fmax(ca.fmax(1, w81), w82) + 1.11022302462516e-16
+    w83 = scq2*w82
+    scq3 = 1 - scq1**2
+    scq4 = 2.0*scq2**2 + 4.0*w83 + 4.44089209850063e-16
+    w84 = (scq3 > scq4)
+    scq5 = ca.if_else(w84, scq3, 1)
+    w85 = scq5**(-1)
+    scq6 = w85*(-scq0*scq1 + scq0)
+    w86 = abs(scq6)
+    w87 = w82 + 1
+    scq7 = ca.fmax(w81, w82)
+    scq8 = ca.fmax(1, w86)
+    scq9 = 1.11022302462516e-16*scq8 + w85*(scq2*(scq7 + w87) + 2.22044604925031e-16*scq7*w87 + scq8*(2*w83 + 1.11022302462516e-16))
+    w88 = scq9*w86
+    scq10 = 1 - scq6**2
+    scq11 = 2.0*scq9**2 + 4.0*w88 + 4.44089209850063e-16
     outputs = [
-        ca.SX(ca.if_else(ca.logic_and((K == 1), (R == 1)), ca.if_else(ca.logic_and(ca.logic_and((w71 > 0), (w66 < 1)), (w71**2 - (w67*w72 - w70*w72)**2 > 0)), 1, 0), ca.if_else(ca.logic_and((w74 < 1), ((1 - w74)**2 - (w73*w75 - w75)**2 > 0)), 1, 0))),
+        ca.SX(ca.if_else(ca.logic_and((K == 1), (R == 1)), ca.if_else((scc4 < -scc5), 0, ca.if_else((scc4 <= scc5), ca.nan, ca.if_else((scc12 < -scc13), 0, ca.if_else((scc12 <= scc13), ca.nan, ca.if_else((scc20 < -scc21), 0, ca.if_else((scc20 <= scc21), ca.nan, 1)))))), ca.if_else((scq3 < -scq4), 0, ca.if_else((scq3 <= scq4), ca.nan, ca.if_else((scq10 < -scq11), 0, ca.if_else((scq10 <= scq11), ca.nan, 1)))))),
     ]
     return ca.Function("forcestab_act_and_wait_stable", [alpha, zeta, P, K, R], outputs,
                        ["alpha", "zeta", "P", "K", "R"],
@@ -510,7 +555,7 @@ def _stable():
 
 
 def _boundary_gains():
-    """Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (9)."""
+    """Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Eq. (9)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     K = ca.SX.sym("K")

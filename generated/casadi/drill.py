@@ -244,12 +244,14 @@ def _fstar():
     w38 = 2*w22
     w39 = w1*w34 + w1*w37 + w11*w24 + w15*w3 + 2*w16*w3 + 3*w24*w6 + w29*w7 + w37 + w38*w7 + 2*w9
     w40 = -alpha*w5*w9 - beta*w24*w27 - mu*w1*w27*w3 - mu*w18 - mu*w19 - tau*w26 - w0*w27*w5 - w0 - 4*w1*w14 - w12 - w13*w20 - w14 - w16 - w17*w8 - w18 - w19 - w2 - w21*w7 - 3*w21 - 3*w22 - 3*w23 - 3*w25 - 2*w26*w5 - 2*w30 - 2*w31 - w32*w7 - 2*w33 - w36 - w39 - w4 - w5*w6 - w7*w9
-    w41 = -tau*w28
-    w42 = -tau*w8 + w14*w20 - w16 + w21 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38 + w39 + w41
-    w43 = 4*w40*(-w25 - w30 - w36 - w41) - w42**2
-    w44 = w42 - ca.sqrt(-w43)
+    w41 = -w29
+    w42 = w14*w20 - w16 + w21 - w24 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38 + w39 + w41
+    w43 = w25 + w30 + w36 + w41
+    w44 = -w43
+    w45 = 4*w40*w44 - w42**2
+    w46 = ca.sqrt(-w45)
     outputs = [
-        ca.SX(ca.if_else(ca.logic_and((w43 <= 0), (w44 < 0)), 2*w40/w44, ca.inf)),
+        ca.SX(ca.if_else(ca.logic_and((w45 <= 0), (w42 < 0)), -2*w40/(-w42 + w46), ca.if_else((w43 < 0), (1/2)*(w42 + w46)/w44, ca.inf))),
     ]
     return ca.Function("forcestab_drill_fstar", [alpha, beta, mu, tau], outputs,
                        ["alpha", "beta", "mu", "tau"],
@@ -347,16 +349,20 @@ def _kF_star():
     w61 = w60*w8
     w62 = w54*w7
     w63 = w61 + w62
-    w64 = T*w26*w8
-    w65 = w10*w43*w52 + w12*w54 + w13*w16*w52 + w18*w34 + 3*w18*w64 + w32*w54*w6 + w37*w54 + w42*w47 + w42*w55 + w45*w60
-    w66 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2 - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28 - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40 - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w65
-    w67 = -T*w17*w4*w53
-    w68 = w54*w64
-    w69 = -T*w13*w16*w4 + 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 + w65 + w67 + 3*w68
-    w70 = 4*w66*(-w19 - w63 - w67 - w68) - w69**2
-    w71 = w69 - ca.sqrt(-w70)
+    w64 = w13*w16
+    w65 = T*w26*w8
+    w66 = w10*w43*w52 + w12*w54 + w18*w34 + 3*w18*w65 + w32*w54*w6 + w37*w54 + w42*w47 + w42*w55 + w45*w60 + w52*w64
+    w67 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2 - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28 - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40 - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w66
+    w68 = T*w4
+    w69 = -w60*w68
+    w70 = w54*w65
+    w71 = 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 - w64*w68 + w66 + w69 + 3*w70
+    w72 = w19 + w63 + w69 + w70
+    w73 = -w72
+    w74 = 4*w67*w73 - w71**2
+    w75 = ca.sqrt(-w74)
     outputs = [
-        ca.SX(Un*r*ca.if_else(ca.logic_and((w70 <= 0), (w71 < 0)), 2*w66/w71, ca.inf)/(Mn*j)),
+        ca.SX(Un*r*ca.if_else(ca.logic_and((w74 <= 0), (w71 < 0)), -2*w67/(-w71 + w75), ca.if_else((w72 < 0), (1/2)*(w71 + w75)/w73, ca.inf))/(Mn*j)),
     ]
     return ca.Function("forcestab_drill_kF_star", [m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T], outputs,
                        ["m1", "JG", "r", "j", "Mp", "Mn", "phi_n", "Un", "M2", "k", "b", "T"],

@@ -157,86 +157,145 @@ def _map_charpoly():
 
 
 def _map_stable():
-    """Stable/unstable test of the map without an eigenvalue solver: fraction-free Schur-Cohn (Jury) conditions on the characteristic polynomial of A. Eq. (26)."""
+    """Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound. Eq. (26)."""
     tau = ca.SX.sym("tau")
     P = ca.SX.sym("P")
     m = ca.SX.sym("m")
     M = ca.SX.sym("M")
     k = ca.SX.sym("k")
     ks = ca.SX.sym("ks")
-    w0 = P - 1
-    w1 = M*k
-    w2 = ks*m
-    w3 = 2*w1
-    w4 = M**2
-    w5 = ks**2
-    w6 = M*ks + w1 + w2 + ca.sqrt(2*M*m*w5 + k**2*w4 + 2*k*ks*w4 + m**2*w5 - w2*w3 + w4*w5)
-    w7 = w6**(-1)
-    w8 = m/M
-    w9 = w8*(-w3*w7 + 1)**2
-    w10 = w8*(1 - 1/2*w6/(ks*m))**2
-    w11 = ca.sqrt(2)*tau
-    w12 = ca.cos((1/2)*w11*ca.sqrt(w6)/(ca.sqrt(M)*ca.sqrt(m)))
-    w13 = w9 + 1
-    w14 = w12*w13
-    w15 = ca.cos(ca.sqrt(k)*ca.sqrt(ks)*w11*ca.sqrt(w7))
-    w16 = w10 + 1
-    w17 = w15*w16
-    w18 = w10 - w14 - w17 + w9 + 2
-    w19 = -w18
-    w20 = w13**(-2)
-    w21 = w16**(-2)
-    w22 = w20*w21
-    w23 = w0**2*w19**2*w22
-    w24 = 1 - w23
-    w25 = 2*w12
-    w26 = 2*w15
-    w27 = w25 + w26
-    w28 = 1/(w13*w16)
-    w29 = w0*w19
-    w30 = w13*w16
-    w31 = w13*w26
-    w32 = w16*w25
-    w33 = P*w13
-    w34 = w26*w33
-    w35 = P*w16
-    w36 = w25*w35
-    w37 = w14*w26
-    w38 = w17*w25
-    w39 = P*w14
-    w40 = w26*w39
-    w41 = P*w17
-    w42 = w25*w41
-    w43 = -w10 + w14 + w17 + w33 + w35 - w39 - w41 - w9 - 2
-    w44 = w30 + w31 + w32 - w34 - w36 - w37 - w38 + w40 + w42 + w43
-    w45 = -w27*w28*w29 + w28*w44
-    w46 = w24**2 - w45**2
-    w47 = 4*w14*w17 + 2*w30 + w43
-    w48 = 2*w13*w17 + 2*w14*w16 + w18 - w31 - w32 - w33 + w34 - w35 + w36 + w37 + w38 + w39 - w40 + w41 - w42
-    w49 = w0*w19*w20*w21*w47 - w28*w48
-    w50 = w0*w19*w20*w21*w44 - w27
-    w51 = w24*w49 - w45*w50
-    w52 = -w46**2 + w51**2
-    w53 = -w52
-    w54 = -w22*w29*w48 + w28*w47
-    w55 = w24*w54 - w45*w54
-    w56 = w24*w50 - w45*w49
-    w57 = w46*w55 - w51*w56
-    w58 = -w53**2 + w57**2
-    w59 = -w58
-    w60 = w46*w56 - w51*w55
-    w61 = -w59**2 + (w53*w60 - w57*w60)**2
+    w0 = M*k
+    w1 = ks*m
+    w2 = 2*w0
+    w3 = M**2
+    w4 = ks**2
+    w5 = M*ks + w0 + w1 + ca.sqrt(2*M*m*w4 + k**2*w3 + 2*k*ks*w3 + m**2*w4 - w1*w2 + w3*w4)
+    w6 = ca.sqrt(2)*tau
+    w7 = ca.cos((1/2)*ca.sqrt(w5)*w6/(ca.sqrt(M)*ca.sqrt(m)))
+    w8 = 2*w7
+    w9 = w5**(-1)
+    w10 = ca.cos(ca.sqrt(k)*ca.sqrt(ks)*w6*ca.sqrt(w9))
+    w11 = 2*w10
+    w12 = m/M
+    w13 = w12*(-w2*w9 + 1)**2
+    w14 = w13 + 1
+    w15 = w12*(1 - 1/2*w5/(ks*m))**2
+    w16 = w15 + 1
+    w17 = w14*w16
+    w18 = w14*w7
+    w19 = w10*w16
+    w20 = P*w14
+    w21 = P*w16
+    w22 = w20*w7
+    w23 = w10*w21
+    w24 = -w13 - w15 + w18 + w19 + w20 + w21 - w22 - w23 - 2
+    w25 = 1/(w14*w16)
+    w26 = w11*w14
+    w27 = w16*w8
+    w28 = w11*w20
+    w29 = w21*w8
+    w30 = w11*w18
+    w31 = w11*w7
+    w32 = w16*w31
+    w33 = w11*w22
+    w34 = w21*w31
+    w35 = w13 + w15 - w18 - w19 + 2
+    c0 = 1
+    w36 = c0**(-1)
+    c1 = -w11 - w8
+    c2 = w25*(2*w17 + 4*w18*w19 + w24)
+    c3 = -w25*(w11*w17 + w17*w8 - w20 - w21 + w22 + w23 - w26 - w27 + w28 + w29 + w30 + w32 - w33 - w34 + w35)
+    c4 = w25*(w17 + w24 + w26 + w27 - w28 - w29 - w30 - w32 + w33 + w34)
+    c5 = w25*w35*(P - 1)
+    sc0 = c1*w36
+    w37 = abs(sc0)
+    sc1 = c2*w36
+    w38 = abs(sc1)
+    sc2 = c3*w36
+    w39 = abs(sc2)
+    sc3 = c4*w36
+    w40 = abs(sc3)
+    sc4 = c5*w36
+    w41 = abs(sc4)
+    sc5 = 1.0e-12*ca.fmax(ca.fmax(ca.fmax(ca.fmax(ca.fmax(1, w37), w38), w39), w40), w41) + 1.11022302462516e-16
+    w42 = sc5*w41
+    sc6 = 1 - sc4**2
+    sc7 = 2.0*sc5**2 + 4.0*w42 + 4.44089209850063e-16
+    w43 = (sc6 > sc7)
+    sc8 = ca.if_else(w43, sc6, 1)
+    w44 = sc8**(-1)
+    sc9 = w44*(sc0 - sc3*sc4)
+    sc10 = w44*(sc1 - sc2*sc4)
+    w45 = abs(sc10)
+    sc11 = w44*(-sc1*sc4 + sc2)
+    w46 = abs(sc11)
+    sc12 = w44*(-sc0*sc4 + sc3)
+    w47 = abs(sc12)
+    w48 = abs(sc9)
+    w49 = w41 + 1
+    sc13 = ca.fmax(ca.fmax(ca.fmax(ca.fmax(w37, w38), w39), w40), w41)
+    sc14 = ca.fmax(ca.fmax(ca.fmax(ca.fmax(1, w45), w46), w47), w48)
+    sc15 = 1.11022302462516e-16*sc14 + w44*(2.22044604925031e-16*sc13*w49 + sc14*(2*w42 + 1.11022302462516e-16) + sc5*(sc13 + w49))
+    w50 = sc15*w47
+    sc16 = 1 - sc12**2
+    sc17 = 2.0*sc15**2 + 4.0*w50 + 4.44089209850063e-16
+    w51 = (sc16 > sc17)
+    sc18 = ca.if_else(w43, sc16, ca.nan)
+    sc19 = ca.if_else(w51, sc16, 1)
+    w52 = sc19**(-1)
+    sc20 = w52*(-sc11*sc12 + sc9)
+    w53 = abs(sc20)
+    sc21 = w52*(-sc10*sc12 + sc10)
+    w54 = abs(sc21)
+    sc22 = w52*(sc11 - sc12*sc9)
+    w55 = abs(sc22)
+    w56 = w47 + 1
+    sc23 = ca.fmax(ca.fmax(ca.fmax(w45, w46), w47), w48)
+    sc24 = ca.fmax(ca.fmax(ca.fmax(1, w53), w54), w55)
+    sc25 = 1.11022302462516e-16*sc24 + w52*(sc15*(sc23 + w56) + 2.22044604925031e-16*sc23*w56 + sc24*(2*w50 + 1.11022302462516e-16))
+    w57 = sc25*w55
+    sc26 = 1 - sc22**2
+    sc27 = 2.0*sc25**2 + 4.0*w57 + 4.44089209850063e-16
+    w58 = (sc26 > sc27)
+    sc28 = ca.if_else(ca.logic_and(w43, w51), sc26, ca.nan)
+    sc29 = ca.if_else(w58, sc26, 1)
+    w59 = sc29**(-1)
+    sc30 = w59*(sc20 - sc21*sc22)
+    w60 = abs(sc30)
+    sc31 = w59*(-sc20*sc22 + sc21)
+    w61 = abs(sc31)
+    w62 = w55 + 1
+    sc32 = ca.fmax(ca.fmax(w53, w54), w55)
+    sc33 = ca.fmax(ca.fmax(1, w60), w61)
+    sc34 = 1.11022302462516e-16*sc33 + w59*(sc25*(sc32 + w62) + 2.22044604925031e-16*sc32*w62 + sc33*(2*w57 + 1.11022302462516e-16))
+    w63 = sc34*w61
+    sc35 = 1 - sc31**2
+    sc36 = 2.0*sc34**2 + 4.0*w63 + 4.44089209850063e-16
+    w64 = (sc35 > sc36)
+    sc37 = ca.if_else(ca.logic_and(ca.logic_and(w43, w51), w58), sc35, ca.nan)
+    sc38 = ca.if_else(w64, sc35, 1)
+    w65 = sc38**(-1)
+    sc39 = w65*(-sc30*sc31 + sc30)
+    w66 = abs(sc39)
+    w67 = w61 + 1
+    sc40 = ca.fmax(w60, w61)
+    sc41 = ca.fmax(1, w66)
+    sc42 = 1.11022302462516e-16*sc41 + w65*(sc34*(sc40 + w67) + 2.22044604925031e-16*sc40*w67 + sc41*(2*w63 + 1.11022302462516e-16))
+    w68 = sc42*w66
+    sc43 = 1 - sc39**2
+    sc44 = 2.0*sc42**2 + 4.0*w68 + 4.44089209850063e-16
+    sc45 = ca.if_else(ca.logic_and(ca.logic_and(ca.logic_and(w43, w51), w58), w64), sc43, ca.nan)
     outputs = [
-        ca.SX(ca.if_else(ca.logic_and(ca.logic_and(ca.logic_and(ca.logic_and((w46 > 0), (w23 < 1)), (w52 < 0)), (w58 < 0)), (w61 < 0)), 1, 0)),
-        ca.SX(w24),
-        ca.SX(w46),
-        ca.SX(w53),
-        ca.SX(w59),
-        ca.SX(-w61),
+        ca.SX(ca.if_else((sc6 < -sc7), 0, ca.if_else((sc6 <= sc7), ca.nan, ca.if_else((sc16 < -sc17), 0, ca.if_else((sc16 <= sc17), ca.nan, ca.if_else((sc26 < -sc27), 0, ca.if_else((sc26 <= sc27), ca.nan, ca.if_else((sc35 < -sc36), 0, ca.if_else((sc35 <= sc36), ca.nan, ca.if_else((sc43 < -sc44), 0, ca.if_else((sc43 <= sc44), ca.nan, 1))))))))))),
+        ca.SX(sc6),
+        ca.SX(sc18),
+        ca.SX(sc28),
+        ca.SX(sc37),
+        ca.SX(sc45),
     ]
     return ca.Function("forcestab_two_dof_sampled_map_stable", [tau, P, m, M, k, ks], outputs,
                        ["tau", "P", "m", "M", "k", "ks"],
-                       ["stable", "jury1", "jury2", "jury3", "jury4", "jury5"])
+                       ["stable", "margin1", "margin2", "margin3", "margin4", "margin5"])
 
 
 _BUILDERS = {

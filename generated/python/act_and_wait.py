@@ -21,6 +21,10 @@ def _check(name, value, domain):
     return x
 
 
+class Undecided(ArithmeticError):
+    """A verdict that cannot be decided: a deciding quantity lies within its error bound."""
+
+
 def _sqrt(x):
     return math.sqrt(x) if x >= 0 else math.nan
 
@@ -33,10 +37,33 @@ def _div(a, b):
     return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
+def _exp(x):
+    try:
+        return math.exp(x)
+    except OverflowError:
+        return math.inf
+
+
+def _sinh(x):
+    try:
+        return math.sinh(x)
+    except OverflowError:
+        return math.copysign(math.inf, x)
+
+
+def _cosh(x):
+    try:
+        return math.cosh(x)
+    except OverflowError:
+        return math.inf
+
+
+
 def dimensionless(mb, k, b, dt):
     """Dimensionless parameters of (17) from the physical ones.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (15)-(16).
+    Accurate to 1e-9 relative for 0.001 <= mb <= 1e6; 0.001 <= k <= 1e9; 0.001 <= b <= 1e9; 1e-6 <= dt <= 10; refuses outside.
 
     Args:
         mb: modal mass of robot and environment [kg]; domain: mb > 0
@@ -49,13 +76,22 @@ def dimensionless(mb, k, b, dt):
         alpha: frequency ratio f_n dt [1]
         zeta: damping ratio [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= mb <= 1e6; 0.001 <= k <= 1e9; 0.001 <= b <= 1e9; 1e-6 <= dt <= 10.
     """
     mb = _check("mb", mb, "positive")
     k = _check("k", k, "positive")
     b = _check("b", b, "positive")
     dt = _check("dt", dt, "positive")
+    if not ((mb >= 1/1000) and (mb <= 1000000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.001 <= mb <= 1e6")
+    if not ((k >= 1/1000) and (k <= 1000000000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.001 <= k <= 1e9")
+    if not ((b >= 1/1000) and (b <= 1000000000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.001 <= b <= 1e9")
+    if not ((dt >= 1/1000000) and (dt <= 10)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 1e-6 <= dt <= 10")
 
     w0 = _sqrt(k)
     w1 = _div(1/2, _sqrt(mb))
@@ -66,9 +102,10 @@ def dimensionless(mb, k, b, dt):
 
 
 def zoh(alpha, zeta):
-    """Exact zero-order-hold matrices of (18) over one sampling period, every damping case. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+    """Exact zero-order-hold matrices of (18) over one sampling period, every damping case.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (19).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 700 (no overflow in e^Ahat); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -79,13 +116,20 @@ def zoh(alpha, zeta):
         A: A = e^Ahat [1], 2x2 tuple of rows
         B: B = integral of e^(Ahat s) ds Bhat [1], 2x1 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 700 (no overflow in e^Ahat).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 10)):
+        raise ValueError("zoh: outside its accurate domain, which requires 0.001 <= alpha <= 10")
+    if not ((zeta >= 1/1000) and (zeta <= 100)):
+        raise ValueError("zoh: outside its accurate domain, which requires 0.001 <= zeta <= 100")
+    if not ((2*math.pi*alpha*zeta < 700)):
+        raise ValueError("zoh: outside its accurate domain, which requires 2 pi alpha zeta < 700 (no overflow in e^Ahat)")
 
-    w0 = zeta**2
+    w0 = (zeta*zeta)
     w1 = w0 - 1
     w2 = _sqrt(-w1)
     w3 = math.pi*alpha
@@ -96,13 +140,13 @@ def zoh(alpha, zeta):
     w8 = w6*zeta + w7
     w9 = w3*zeta
     w10 = 2*w9
-    w11 = math.exp(-w10)
+    w11 = _exp(-w10)
     w12 = _div(w11, w2)
     w13 = (zeta < 1)
     w14 = _sqrt(w1)
     w15 = w14*w4
-    w16 = math.sinh(w15)
-    w17 = w14*math.cosh(w15)
+    w16 = _sinh(w15)
+    w17 = w14*_cosh(w15)
     w18 = w16*zeta + w17
     w19 = _div(w11, w14)
     w20 = (zeta > 1)
@@ -114,10 +158,10 @@ def zoh(alpha, zeta):
     w26 = w19*w23
     w27 = (((1/2)*w24*w6) if w13 else (w25*w26) if w20 else (w11))
     w28 = 4*w27
-    w29 = math.pi**2
-    w30 = alpha**2
+    w29 = (math.pi*math.pi)
+    w30 = (alpha*alpha)
     w31 = w29*w30
-    w32 = math.exp(w10)
+    w32 = _exp(w10)
     w33 = _div(1/4, w29*w30)
     w34 = w14*w32
     w35 = -w32
@@ -136,9 +180,10 @@ def zoh(alpha, zeta):
 
 
 def continuous_map(alpha, zeta, P):
-    """Map of the continuous controller over one sampling period (R = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+    """Map of the continuous controller over one sampling period (R = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (3)-(4), (19).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 700 (no overflow in e^Ahat); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -149,14 +194,23 @@ def continuous_map(alpha, zeta, P):
         dict with
         Psi: Psi on z = (x, x', u(j-1)) [1], 3x3 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 700 (no overflow in e^Ahat).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
     P = _check("P", P, "real")
+    if not ((alpha >= 1/1000) and (alpha <= 10)):
+        raise ValueError("continuous_map: outside its accurate domain, which requires 0.001 <= alpha <= 10")
+    if not ((zeta >= 1/1000) and (zeta <= 100)):
+        raise ValueError("continuous_map: outside its accurate domain, which requires 0.001 <= zeta <= 100")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("continuous_map: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((2*math.pi*alpha*zeta < 700)):
+        raise ValueError("continuous_map: outside its accurate domain, which requires 2 pi alpha zeta < 700 (no overflow in e^Ahat)")
 
-    w0 = zeta**2
+    w0 = (zeta*zeta)
     w1 = w0 - 1
     w2 = _sqrt(-w1)
     w3 = math.pi*alpha
@@ -167,13 +221,13 @@ def continuous_map(alpha, zeta, P):
     w8 = w6*zeta + w7
     w9 = w3*zeta
     w10 = 2*w9
-    w11 = math.exp(-w10)
+    w11 = _exp(-w10)
     w12 = _div(w11, w2)
     w13 = (zeta < 1)
     w14 = _sqrt(w1)
     w15 = w14*w4
-    w16 = math.sinh(w15)
-    w17 = w14*math.cosh(w15)
+    w16 = _sinh(w15)
+    w17 = w14*_cosh(w15)
     w18 = w16*zeta + w17
     w19 = _div(w11, w14)
     w20 = (zeta > 1)
@@ -185,10 +239,10 @@ def continuous_map(alpha, zeta, P):
     w26 = w19*w23
     w27 = (((1/2)*w24*w6) if w13 else (w25*w26) if w20 else (w11))
     w28 = 4*w27
-    w29 = math.pi**2
-    w30 = alpha**2
+    w29 = (math.pi*math.pi)
+    w30 = (alpha*alpha)
     w31 = w29*w30
-    w32 = math.exp(w10)
+    w32 = _exp(w10)
     w33 = _div(1/4, w29*w30)
     w34 = w14*w32
     w35 = -w32
@@ -206,9 +260,10 @@ def continuous_map(alpha, zeta, P):
 
 
 def act_and_wait_map(alpha, zeta, P, K, R):
-    """Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+    """Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9), (19).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -221,9 +276,9 @@ def act_and_wait_map(alpha, zeta, P, K, R):
         dict with
         M: M = A^K + A^(K-R-1) B D [1], 2x2 tuple of rows
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: K >= R + 1.
+            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -232,8 +287,20 @@ def act_and_wait_map(alpha, zeta, P, K, R):
     R = _check("R", R, "positive_integer")
     if not ((K >= R + 1)):
         raise ValueError("act_and_wait_map: requires K >= R + 1")
+    if not ((alpha >= 1/1000) and (alpha <= 10)):
+        raise ValueError("act_and_wait_map: outside its accurate domain, which requires 0.001 <= alpha <= 10")
+    if not ((zeta >= 1/1000) and (zeta <= 100)):
+        raise ValueError("act_and_wait_map: outside its accurate domain, which requires 0.001 <= zeta <= 100")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("act_and_wait_map: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((K >= 1) and (K <= 1000)):
+        raise ValueError("act_and_wait_map: outside its accurate domain, which requires 1 <= K <= 1000")
+    if not ((R >= 1) and (R <= 999)):
+        raise ValueError("act_and_wait_map: outside its accurate domain, which requires 1 <= R <= 999")
+    if not ((2*math.pi*K*alpha*zeta < 700)):
+        raise ValueError("act_and_wait_map: outside its accurate domain, which requires 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
 
-    w0 = zeta**2
+    w0 = (zeta*zeta)
     w1 = w0 - 1
     w2 = _sqrt(-w1)
     w3 = math.pi*alpha
@@ -244,44 +311,44 @@ def act_and_wait_map(alpha, zeta, P, K, R):
     w8 = w3*zeta
     w9 = 2*w8
     w10 = K*w9
-    w11 = math.exp(-w10)
+    w11 = _exp(-w10)
     w12 = _div(1, w2)
     w13 = w11*w12
     w14 = (zeta < 1)
     w15 = _sqrt(w1)
     w16 = w15*w4
     w17 = K*w16
-    w18 = math.sinh(w17)
+    w18 = _sinh(w17)
     w19 = _div(1, w15)
     w20 = w11*w19
     w21 = (zeta > 1)
-    w22 = ((w13*(w2*math.cos(w6) + w7*zeta)) if w14 else (w20*(w15*math.cosh(w17) + w18*zeta)) if w21 else (w11*(w10 + 1)))
+    w22 = ((w13*(w2*math.cos(w6) + w7*zeta)) if w14 else (w20*(w15*_cosh(w17) + w18*zeta)) if w21 else (w11*(w10 + 1)))
     w23 = _div(1/math.pi, alpha)
     w24 = (1/2)*w23
     w25 = ((w13*w24*w7) if w14 else (w18*w20*w24) if w21 else (K*w11))
     w26 = 4*w25
-    w27 = math.pi**2
-    w28 = alpha**2
+    w27 = (math.pi*math.pi)
+    w28 = (alpha*alpha)
     w29 = w27*w28
     w30 = K - R - 1
     w31 = w30*w5
     w32 = math.sin(w31)
     w33 = w30*w9
-    w34 = math.exp(-w33)
+    w34 = _exp(-w33)
     w35 = w12*w34
     w36 = w16*w30
-    w37 = math.sinh(w36)
+    w37 = _sinh(w36)
     w38 = w19*w34
-    w39 = ((w35*(w2*math.cos(w31) + w32*zeta)) if w14 else (w38*(w15*math.cosh(w36) + w37*zeta)) if w21 else (w34*(w33 + 1)))
+    w39 = ((w35*(w2*math.cos(w31) + w32*zeta)) if w14 else (w38*(w15*_cosh(w36) + w37*zeta)) if w21 else (w34*(w33 + 1)))
     w40 = math.sin(w5)
-    w41 = math.exp(w9)
+    w41 = _exp(w9)
     w42 = w2*math.cos(w5)
-    w43 = math.exp(-w9)
+    w43 = _exp(-w9)
     w44 = w12*w43
     w45 = _div(1/4, w27*w28)
-    w46 = math.sinh(w16)
+    w46 = _sinh(w16)
     w47 = w15*w41
-    w48 = w15*math.cosh(w16)
+    w48 = w15*_cosh(w16)
     w49 = w43*w45
     w50 = 1 - w41
     w51 = ((w44*w45*(w2*w41 - w40*zeta - w42)) if w14 else (-w19*w49*(w46*zeta - w47 + w48)) if w21 else (_div(w49*(-w50 - w9), w0)))
@@ -295,16 +362,17 @@ def act_and_wait_map(alpha, zeta, P, K, R):
     p21 = -w26*w29
     p22 = w22 - w26*w8
     q1 = -w29*w39*w52 - w54*w56
-    q2 = 16*math.pi**4*alpha**4*w51*w53 - 4*w56*(w39 - w54*w8)
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w51*w53 - 4*w56*(w39 - w54*w8)
     return {
         "M": ((P*q1 + p11, p12, ), (P*q2 + p21, p22, ), ),
     }
 
 
 def monodromy(alpha, zeta, P, K, R):
-    """A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+    """A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -317,9 +385,9 @@ def monodromy(alpha, zeta, P, K, R):
         dict with
         Phi: Psi for K = 1; diag(M, 0) for K >= R + 1 [1], 3x3 tuple of rows
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -328,8 +396,20 @@ def monodromy(alpha, zeta, P, K, R):
     R = _check("R", R, "positive_integer")
     if not ((K == 1) and (R == 1) or (K >= R + 1)):
         raise ValueError("monodromy: requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait)")
+    if not ((alpha >= 1/1000) and (alpha <= 10)):
+        raise ValueError("monodromy: outside its accurate domain, which requires 0.001 <= alpha <= 10")
+    if not ((zeta >= 1/1000) and (zeta <= 100)):
+        raise ValueError("monodromy: outside its accurate domain, which requires 0.001 <= zeta <= 100")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("monodromy: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((K >= 1) and (K <= 1000)):
+        raise ValueError("monodromy: outside its accurate domain, which requires 1 <= K <= 1000")
+    if not ((R >= 1) and (R <= 999)):
+        raise ValueError("monodromy: outside its accurate domain, which requires 1 <= R <= 999")
+    if not ((2*math.pi*K*alpha*zeta < 700)):
+        raise ValueError("monodromy: outside its accurate domain, which requires 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
 
-    w0 = zeta**2
+    w0 = (zeta*zeta)
     w1 = w0 - 1
     w2 = _sqrt(-w1)
     w3 = math.pi*alpha
@@ -340,14 +420,14 @@ def monodromy(alpha, zeta, P, K, R):
     w8 = w6*zeta + w7
     w9 = w3*zeta
     w10 = 2*w9
-    w11 = math.exp(-w10)
+    w11 = _exp(-w10)
     w12 = _div(1, w2)
     w13 = w11*w12
     w14 = (zeta < 1)
     w15 = _sqrt(w1)
     w16 = w15*w4
-    w17 = math.sinh(w16)
-    w18 = w15*math.cosh(w16)
+    w17 = _sinh(w16)
+    w18 = w15*_cosh(w16)
     w19 = w17*zeta + w18
     w20 = _div(1, w15)
     w21 = w11*w20
@@ -360,10 +440,10 @@ def monodromy(alpha, zeta, P, K, R):
     w28 = w21*w25
     w29 = (((1/2)*w26*w6) if w14 else (w27*w28) if w22 else (w11))
     w30 = 4*w29
-    w31 = math.pi**2
-    w32 = alpha**2
+    w31 = (math.pi*math.pi)
+    w32 = (alpha*alpha)
     w33 = w31*w32
-    w34 = math.exp(w10)
+    w34 = _exp(w10)
     w35 = _div(1/4, w31*w32)
     w36 = w15*w34
     w37 = -w34
@@ -375,24 +455,24 @@ def monodromy(alpha, zeta, P, K, R):
     w43 = K*w5
     w44 = math.sin(w43)
     w45 = K*w10
-    w46 = math.exp(-w45)
+    w46 = _exp(-w45)
     w47 = w12*w46
     w48 = K*w16
-    w49 = math.sinh(w48)
+    w49 = _sinh(w48)
     w50 = w20*w46
-    w51 = ((w47*(w2*math.cos(w43) + w44*zeta)) if w14 else (w50*(w15*math.cosh(w48) + w49*zeta)) if w22 else (w46*(w45 + 1)))
+    w51 = ((w47*(w2*math.cos(w43) + w44*zeta)) if w14 else (w50*(w15*_cosh(w48) + w49*zeta)) if w22 else (w46*(w45 + 1)))
     w52 = (1/2)*w25
     w53 = ((w44*w47*w52) if w14 else (w49*w50*w52) if w22 else (K*w46))
     w54 = K - R - 1
     w55 = w5*w54
     w56 = math.sin(w55)
     w57 = w10*w54
-    w58 = math.exp(-w57)
+    w58 = _exp(-w57)
     w59 = w12*w58
     w60 = w16*w54
-    w61 = math.sinh(w60)
+    w61 = _sinh(w60)
     w62 = w20*w58
-    w63 = ((w59*(w2*math.cos(w55) + w56*zeta)) if w14 else (w62*(w15*math.cosh(w60) + w61*zeta)) if w22 else (w58*(w57 + 1)))
+    w63 = ((w59*(w2*math.cos(w55) + w56*zeta)) if w14 else (w62*(w15*_cosh(w60) + w61*zeta)) if w22 else (w58*(w57 + 1)))
     w64 = ((w52*w56*w59) if w14 else (w52*w61*w62) if w22 else (w54*w58))
     a11 = w24
     a12 = w29
@@ -405,7 +485,7 @@ def monodromy(alpha, zeta, P, K, R):
     p21 = -w39*w53
     p22 = -w41*w53 + w51
     q1 = -w40*w63 - w42*w64
-    q2 = 16*math.pi**4*alpha**4*w38*w64 - w42*(-w41*w64 + w63)
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w38*w64 - w42*(-w41*w64 + w63)
     w65 = (K == 1) and (R == 1)
     return {
         "Phi": ((((a11) if w65 else (P*q1 + p11)), ((a12) if w65 else (p12)), ((b1) if w65 else (0)), ), (((a21) if w65 else (P*q2 + p21)), ((a22) if w65 else (p22)), ((b2) if w65 else (0)), ), (((P) if w65 else (0)), 0, 0, ), ),
@@ -413,9 +493,10 @@ def monodromy(alpha, zeta, P, K, R):
 
 
 def charpoly(alpha, zeta, P, K, R):
-    """Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+    """Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -431,9 +512,9 @@ def charpoly(alpha, zeta, P, K, R):
         a2: coefficient of mu^1 [1]
         a3: coefficient of mu^0 [1]
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -442,8 +523,20 @@ def charpoly(alpha, zeta, P, K, R):
     R = _check("R", R, "positive_integer")
     if not ((K == 1) and (R == 1) or (K >= R + 1)):
         raise ValueError("charpoly: requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait)")
+    if not ((alpha >= 1/1000) and (alpha <= 10)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0.001 <= alpha <= 10")
+    if not ((zeta >= 1/1000) and (zeta <= 100)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0.001 <= zeta <= 100")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((K >= 1) and (K <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 1 <= K <= 1000")
+    if not ((R >= 1) and (R <= 999)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 1 <= R <= 999")
+    if not ((2*math.pi*K*alpha*zeta < 700)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
 
-    w0 = zeta**2
+    w0 = (zeta*zeta)
     w1 = w0 - 1
     w2 = _sqrt(-w1)
     w3 = math.pi*alpha
@@ -454,14 +547,14 @@ def charpoly(alpha, zeta, P, K, R):
     w8 = w6*zeta + w7
     w9 = w3*zeta
     w10 = 2*w9
-    w11 = math.exp(-w10)
+    w11 = _exp(-w10)
     w12 = _div(1, w2)
     w13 = w11*w12
     w14 = (zeta < 1)
     w15 = _sqrt(w1)
     w16 = w15*w4
-    w17 = math.sinh(w16)
-    w18 = w15*math.cosh(w16)
+    w17 = _sinh(w16)
+    w18 = w15*_cosh(w16)
     w19 = w17*zeta + w18
     w20 = _div(1, w15)
     w21 = w11*w20
@@ -474,10 +567,10 @@ def charpoly(alpha, zeta, P, K, R):
     w28 = w21*w25
     w29 = (((1/2)*w26*w6) if w14 else (w27*w28) if w22 else (w11))
     w30 = 4*w29
-    w31 = math.pi**2
-    w32 = alpha**2
+    w31 = (math.pi*math.pi)
+    w32 = (alpha*alpha)
     w33 = w31*w32
-    w34 = math.exp(w10)
+    w34 = _exp(w10)
     w35 = _div(1/4, w31*w32)
     w36 = w15*w34
     w37 = -w34
@@ -489,24 +582,24 @@ def charpoly(alpha, zeta, P, K, R):
     w43 = K*w5
     w44 = math.sin(w43)
     w45 = K*w10
-    w46 = math.exp(-w45)
+    w46 = _exp(-w45)
     w47 = w12*w46
     w48 = K*w16
-    w49 = math.sinh(w48)
+    w49 = _sinh(w48)
     w50 = w20*w46
-    w51 = ((w47*(w2*math.cos(w43) + w44*zeta)) if w14 else (w50*(w15*math.cosh(w48) + w49*zeta)) if w22 else (w46*(w45 + 1)))
+    w51 = ((w47*(w2*math.cos(w43) + w44*zeta)) if w14 else (w50*(w15*_cosh(w48) + w49*zeta)) if w22 else (w46*(w45 + 1)))
     w52 = (1/2)*w25
     w53 = ((w44*w47*w52) if w14 else (w49*w50*w52) if w22 else (K*w46))
     w54 = K - R - 1
     w55 = w5*w54
     w56 = math.sin(w55)
     w57 = w10*w54
-    w58 = math.exp(-w57)
+    w58 = _exp(-w57)
     w59 = w12*w58
     w60 = w16*w54
-    w61 = math.sinh(w60)
+    w61 = _sinh(w60)
     w62 = w20*w58
-    w63 = ((w59*(w2*math.cos(w55) + w56*zeta)) if w14 else (w62*(w15*math.cosh(w60) + w61*zeta)) if w22 else (w58*(w57 + 1)))
+    w63 = ((w59*(w2*math.cos(w55) + w56*zeta)) if w14 else (w62*(w15*_cosh(w60) + w61*zeta)) if w22 else (w58*(w57 + 1)))
     w64 = ((w52*w56*w59) if w14 else (w52*w61*w62) if w22 else (w54*w58))
     a11 = w24
     a12 = w29
@@ -519,7 +612,7 @@ def charpoly(alpha, zeta, P, K, R):
     p21 = -w39*w53
     p22 = -w41*w53 + w51
     q1 = -w40*w63 - w42*w64
-    q2 = 16*math.pi**4*alpha**4*w38*w64 - w42*(-w41*w64 + w63)
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w38*w64 - w42*(-w41*w64 + w63)
     w65 = (K == 1) and (R == 1)
     return {
         "a0": ((1) if w65 else (0)),
@@ -530,9 +623,10 @@ def charpoly(alpha, zeta, P, K, R):
 
 
 def stable(alpha, zeta, P, K, R):
-    """Schur–Cohn (Jury) verdict on the characteristic polynomial, no eigenvalue solver. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+    """Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -543,11 +637,12 @@ def stable(alpha, zeta, P, K, R):
 
     Returns:
         dict with
-        stable: 1 if every multiplier lies inside the unit circle, else 0 [1]
+        stable: 1 if every multiplier lies inside the unit circle, 0 if not [1]
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)).
+        Undecided: if a quantity that decides stable lies within its error bound.
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -556,8 +651,20 @@ def stable(alpha, zeta, P, K, R):
     R = _check("R", R, "positive_integer")
     if not ((K == 1) and (R == 1) or (K >= R + 1)):
         raise ValueError("stable: requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait)")
+    if not ((alpha >= 1/1000) and (alpha <= 10)):
+        raise ValueError("stable: outside its accurate domain, which requires 0.001 <= alpha <= 10")
+    if not ((zeta >= 1/1000) and (zeta <= 100)):
+        raise ValueError("stable: outside its accurate domain, which requires 0.001 <= zeta <= 100")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("stable: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((K >= 1) and (K <= 1000)):
+        raise ValueError("stable: outside its accurate domain, which requires 1 <= K <= 1000")
+    if not ((R >= 1) and (R <= 999)):
+        raise ValueError("stable: outside its accurate domain, which requires 1 <= R <= 999")
+    if not ((2*math.pi*K*alpha*zeta < 700)):
+        raise ValueError("stable: outside its accurate domain, which requires 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
 
-    w0 = zeta**2
+    w0 = (zeta*zeta)
     w1 = w0 - 1
     w2 = _sqrt(-w1)
     w3 = math.pi*alpha
@@ -568,14 +675,14 @@ def stable(alpha, zeta, P, K, R):
     w8 = w6*zeta + w7
     w9 = w3*zeta
     w10 = 2*w9
-    w11 = math.exp(-w10)
+    w11 = _exp(-w10)
     w12 = _div(1, w2)
     w13 = w11*w12
     w14 = (zeta < 1)
     w15 = _sqrt(w1)
     w16 = w15*w4
-    w17 = math.sinh(w16)
-    w18 = w15*math.cosh(w16)
+    w17 = _sinh(w16)
+    w18 = w15*_cosh(w16)
     w19 = w17*zeta + w18
     w20 = _div(1, w15)
     w21 = w11*w20
@@ -588,10 +695,10 @@ def stable(alpha, zeta, P, K, R):
     w28 = w21*w25
     w29 = (((1/2)*w26*w6) if w14 else (w27*w28) if w22 else (w11))
     w30 = 4*w29
-    w31 = math.pi**2
-    w32 = alpha**2
+    w31 = (math.pi*math.pi)
+    w32 = (alpha*alpha)
     w33 = w31*w32
-    w34 = math.exp(w10)
+    w34 = _exp(w10)
     w35 = _div(1/4, w31*w32)
     w36 = w15*w34
     w37 = -w34
@@ -603,24 +710,24 @@ def stable(alpha, zeta, P, K, R):
     w43 = K*w5
     w44 = math.sin(w43)
     w45 = K*w10
-    w46 = math.exp(-w45)
+    w46 = _exp(-w45)
     w47 = w12*w46
     w48 = K*w16
-    w49 = math.sinh(w48)
+    w49 = _sinh(w48)
     w50 = w20*w46
-    w51 = ((w47*(w2*math.cos(w43) + w44*zeta)) if w14 else (w50*(w15*math.cosh(w48) + w49*zeta)) if w22 else (w46*(w45 + 1)))
+    w51 = ((w47*(w2*math.cos(w43) + w44*zeta)) if w14 else (w50*(w15*_cosh(w48) + w49*zeta)) if w22 else (w46*(w45 + 1)))
     w52 = (1/2)*w25
     w53 = ((w44*w47*w52) if w14 else (w49*w50*w52) if w22 else (K*w46))
     w54 = K - R - 1
     w55 = w5*w54
     w56 = math.sin(w55)
     w57 = w10*w54
-    w58 = math.exp(-w57)
+    w58 = _exp(-w57)
     w59 = w12*w58
     w60 = w16*w54
-    w61 = math.sinh(w60)
+    w61 = _sinh(w60)
     w62 = w20*w58
-    w63 = ((w59*(w2*math.cos(w55) + w56*zeta)) if w14 else (w62*(w15*math.cosh(w60) + w61*zeta)) if w22 else (w58*(w57 + 1)))
+    w63 = ((w59*(w2*math.cos(w55) + w56*zeta)) if w14 else (w62*(w15*_cosh(w60) + w61*zeta)) if w22 else (w58*(w57 + 1)))
     w64 = ((w52*w56*w59) if w14 else (w52*w61*w62) if w22 else (w54*w58))
     a11 = w24
     a12 = w29
@@ -633,27 +740,76 @@ def stable(alpha, zeta, P, K, R):
     p21 = -w39*w53
     p22 = -w41*w53 + w51
     q1 = -w40*w63 - w42*w64
-    q2 = 16*math.pi**4*alpha**4*w38*w64 - w42*(-w41*w64 + w63)
-    w65 = -P*a12*b2 + P*a22*b1
-    w66 = w65**2
-    w67 = 1 - w66
-    w68 = a11 + a22
-    w69 = P*b1 - a11*a22 + a12*a21
-    w70 = w65*w68 - w69
-    w71 = w67**2 - w70**2
-    w72 = w65*w69 - w68
-    w73 = -P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21
-    w74 = w73**2
-    w75 = P*q1 + p11 + p22
-    return {
-        "stable": ((((1) if (w71 > 0) and (w71**2 - (w67*w72 - w70*w72)**2 > 0) and (w66 < 1) else (0))) if (K == 1) and (R == 1) else (((1) if ((1 - w74)**2 - (w73*w75 - w75)**2 > 0) and (w74 < 1) else (0)))),
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w38*w64 - w42*(-w41*w64 + w63)
+    scc0 = -a11 - a22
+    w65 = abs(scc0)
+    scc1 = -P*b1 + a11*a22 - a12*a21
+    w66 = abs(scc1)
+    scc2 = -P*a12*b2 + P*a22*b1
+    w67 = abs(scc2)
+    scc3 = 1.0e-9*max(1, w65, w66, w67) + 1.11022302462516e-16
+    w68 = scc3*w67
+    scc4 = 1 - (scc2*scc2)
+    scc5 = 2.0*(scc3*scc3) + 4.0*w68 + 4.44089209850063e-16
+    w69 = (scc4 > scc5)
+    scc6 = ((scc4) if w69 else (1))
+    w70 = _div(1, scc6)
+    scc7 = w70*(scc0 - scc1*scc2)
+    w71 = abs(scc7)
+    scc8 = w70*(-scc0*scc2 + scc1)
+    w72 = abs(scc8)
+    w73 = w67 + 1
+    scc9 = max(w65, w66, w67)
+    scc10 = max(1, w71, w72)
+    scc11 = 1.11022302462516e-16*scc10 + w70*(scc10*(2*w68 + 1.11022302462516e-16) + scc3*(scc9 + w73) + 2.22044604925031e-16*scc9*w73)
+    w74 = scc11*w72
+    scc12 = 1 - (scc8*scc8)
+    scc13 = 2.0*(scc11*scc11) + 4.0*w74 + 4.44089209850063e-16
+    w75 = (scc12 > scc13)
+    scc15 = ((scc12) if w75 else (1))
+    w76 = _div(1, scc15)
+    scc16 = w76*(-scc7*scc8 + scc7)
+    w77 = abs(scc16)
+    w78 = w72 + 1
+    scc17 = max(w71, w72)
+    scc18 = max(1, w77)
+    scc19 = 1.11022302462516e-16*scc18 + w76*(scc11*(scc17 + w78) + 2.22044604925031e-16*scc17*w78 + scc18*(2*w74 + 1.11022302462516e-16))
+    w79 = scc19*w77
+    scc20 = 1 - (scc16*scc16)
+    scc21 = 2.0*(scc19*scc19) + 4.0*w79 + 4.44089209850063e-16
+    scq0 = -P*q1 - p11 - p22
+    w81 = abs(scq0)
+    scq1 = -P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21
+    w82 = abs(scq1)
+    scq2 = 1.0e-9*max(1, w81, w82) + 1.11022302462516e-16
+    w83 = scq2*w82
+    scq3 = 1 - (scq1*scq1)
+    scq4 = 2.0*(scq2*scq2) + 4.0*w83 + 4.44089209850063e-16
+    w84 = (scq3 > scq4)
+    scq5 = ((scq3) if w84 else (1))
+    w85 = _div(1, scq5)
+    scq6 = w85*(-scq0*scq1 + scq0)
+    w86 = abs(scq6)
+    w87 = w82 + 1
+    scq7 = max(w81, w82)
+    scq8 = max(1, w86)
+    scq9 = 1.11022302462516e-16*scq8 + w85*(scq2*(scq7 + w87) + 2.22044604925031e-16*scq7*w87 + scq8*(2*w83 + 1.11022302462516e-16))
+    w88 = scq9*w86
+    scq10 = 1 - (scq6*scq6)
+    scq11 = 2.0*(scq9*scq9) + 4.0*w88 + 4.44089209850063e-16
+    result = {
+        "stable": ((((0) if (scc4 < -scc5) else (((math.nan) if (scc4 <= scc5) else (((0) if (scc12 < -scc13) else (((math.nan) if (scc12 <= scc13) else (((0) if (scc20 < -scc21) else (((math.nan) if (scc20 <= scc21) else (1))))))))))))) if (K == 1) and (R == 1) else (((0) if (scq3 < -scq4) else (((math.nan) if (scq3 <= scq4) else (((0) if (scq10 < -scq11) else (((math.nan) if (scq10 <= scq11) else (1)))))))))),
     }
+    if math.isnan(result["stable"]):
+        raise Undecided("stable: undecided: a deciding quantity lies within its error bound")
+    return result
 
 
 def boundary_gains(alpha, zeta, K, R):
-    """Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+    """Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -668,9 +824,9 @@ def boundary_gains(alpha, zeta, K, R):
         P_hopf: P where the hopf condition of M holds with equality [1]
         P_crit: smallest positive of them: the upper edge of the stable interval from P = 0; +inf if none [1]
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: K >= R + 1.
+            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -678,8 +834,18 @@ def boundary_gains(alpha, zeta, K, R):
     R = _check("R", R, "positive_integer")
     if not ((K >= R + 1)):
         raise ValueError("boundary_gains: requires K >= R + 1")
+    if not ((alpha >= 1/1000) and (alpha <= 10)):
+        raise ValueError("boundary_gains: outside its accurate domain, which requires 0.001 <= alpha <= 10")
+    if not ((zeta >= 1/1000) and (zeta <= 100)):
+        raise ValueError("boundary_gains: outside its accurate domain, which requires 0.001 <= zeta <= 100")
+    if not ((K >= 1) and (K <= 1000)):
+        raise ValueError("boundary_gains: outside its accurate domain, which requires 1 <= K <= 1000")
+    if not ((R >= 1) and (R <= 999)):
+        raise ValueError("boundary_gains: outside its accurate domain, which requires 1 <= R <= 999")
+    if not ((2*math.pi*K*alpha*zeta < 700)):
+        raise ValueError("boundary_gains: outside its accurate domain, which requires 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
 
-    w0 = zeta**2
+    w0 = (zeta*zeta)
     w1 = w0 - 1
     w2 = _sqrt(-w1)
     w3 = math.pi*alpha
@@ -690,44 +856,44 @@ def boundary_gains(alpha, zeta, K, R):
     w8 = w3*zeta
     w9 = 2*w8
     w10 = K*w9
-    w11 = math.exp(-w10)
+    w11 = _exp(-w10)
     w12 = _div(1, w2)
     w13 = w11*w12
     w14 = (zeta < 1)
     w15 = _sqrt(w1)
     w16 = w15*w4
     w17 = K*w16
-    w18 = math.sinh(w17)
+    w18 = _sinh(w17)
     w19 = _div(1, w15)
     w20 = w11*w19
     w21 = (zeta > 1)
-    w22 = ((w13*(w2*math.cos(w6) + w7*zeta)) if w14 else (w20*(w15*math.cosh(w17) + w18*zeta)) if w21 else (w11*(w10 + 1)))
+    w22 = ((w13*(w2*math.cos(w6) + w7*zeta)) if w14 else (w20*(w15*_cosh(w17) + w18*zeta)) if w21 else (w11*(w10 + 1)))
     w23 = _div(1/math.pi, alpha)
     w24 = (1/2)*w23
     w25 = ((w13*w24*w7) if w14 else (w18*w20*w24) if w21 else (K*w11))
     w26 = 4*w25
-    w27 = math.pi**2
-    w28 = alpha**2
+    w27 = (math.pi*math.pi)
+    w28 = (alpha*alpha)
     w29 = w27*w28
     w30 = K - R - 1
     w31 = w30*w5
     w32 = math.sin(w31)
     w33 = w30*w9
-    w34 = math.exp(-w33)
+    w34 = _exp(-w33)
     w35 = w12*w34
     w36 = w16*w30
-    w37 = math.sinh(w36)
+    w37 = _sinh(w36)
     w38 = w19*w34
-    w39 = ((w35*(w2*math.cos(w31) + w32*zeta)) if w14 else (w38*(w15*math.cosh(w36) + w37*zeta)) if w21 else (w34*(w33 + 1)))
+    w39 = ((w35*(w2*math.cos(w31) + w32*zeta)) if w14 else (w38*(w15*_cosh(w36) + w37*zeta)) if w21 else (w34*(w33 + 1)))
     w40 = math.sin(w5)
-    w41 = math.exp(w9)
+    w41 = _exp(w9)
     w42 = w2*math.cos(w5)
-    w43 = math.exp(-w9)
+    w43 = _exp(-w9)
     w44 = w12*w43
     w45 = _div(1/4, w27*w28)
-    w46 = math.sinh(w16)
+    w46 = _sinh(w16)
     w47 = w15*w41
-    w48 = w15*math.cosh(w16)
+    w48 = w15*_cosh(w16)
     w49 = w43*w45
     w50 = 1 - w41
     w51 = ((w44*w45*(w2*w41 - w40*zeta - w42)) if w14 else (-w19*w49*(w46*zeta - w47 + w48)) if w21 else (_div(w49*(-w50 - w9), w0)))
@@ -741,7 +907,7 @@ def boundary_gains(alpha, zeta, K, R):
     p21 = -w26*w29
     p22 = w22 - w26*w8
     q1 = -w29*w39*w52 - w54*w56
-    q2 = 16*math.pi**4*alpha**4*w51*w53 - 4*w56*(w39 - w54*w8)
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w51*w53 - 4*w56*(w39 - w54*w8)
     w57 = p12*q2
     w58 = p22*q1
     w59 = w57 - w58
@@ -764,6 +930,7 @@ def force_error_ratio(P):
     """Maximum steady-state force error relative to the Coulomb friction.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (12).
+    Accurate to 1e-15 relative; refuses outside.
 
     Args:
         P: proportional force feedback gain [1]; domain: P >= 0
@@ -772,7 +939,7 @@ def force_error_ratio(P):
         dict with
         ratio: F_e^max / C = 1/(1 + P) [1]
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain.
     """
     P = _check("P", P, "nonnegative")
@@ -783,12 +950,16 @@ def force_error_ratio(P):
 
 
 def max_stable_P(alpha, zeta, K, R):
-    """Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the Schur–Cohn verdict. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700.
+    """Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the Schur–Cohn verdict.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9), (12). Search on stable: from
-    P = 0.0 (must be stable) the bracket grows as 0.0 + 1.0 * 2^k
-    (64 steps at most), then at most 64 bisection steps narrow it.
-    Assumes no unstable gap below the bracket found.
+    P = 0.0 (must be decided stable) the bracket grows as 0.0 + 1.0 * 2^k
+    (64 steps at most) to the first probe not decided stable, then at most 64
+    bisection steps narrow it; if that probe is undecided, at most 64 more find the
+    first decided-unstable probe above it (policy of derive.search). Both outputs are
+    decided verdicts; the edge lies between them. Assumes no unstable gap below the
+    bracket found.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -798,13 +969,15 @@ def max_stable_P(alpha, zeta, K, R):
 
     Returns:
         dict with
-        P_max: largest probed P that stable calls stable [1]; inf if no unstable gain was found
-        P_unstable: smallest probed P above P_max that stable calls unstable [1]; inf if no unstable gain was found
+        P_max: largest probed P that stable decides stable [1]; inf if no unstable gain was found
+        P_unstable: smallest probed P above P_max that stable decides unstable [1]; inf if no unstable gain was found
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait);
-            or if P = 0.0 is already unstable.
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)).
+            Also if P = 0.0 is already unstable.
+        Undecided: if the verdict at P = 0.0 is undecided, or no decided-unstable
+            gain follows an undecided one.
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -812,28 +985,66 @@ def max_stable_P(alpha, zeta, K, R):
     R = _check("R", R, "positive_integer")
     if not ((K == 1) and (R == 1) or (K >= R + 1)):
         raise ValueError("max_stable_P: requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait)")
+    if not ((alpha >= 1/1000) and (alpha <= 10)):
+        raise ValueError("max_stable_P: outside its accurate domain, which requires 0.001 <= alpha <= 10")
+    if not ((zeta >= 1/1000) and (zeta <= 100)):
+        raise ValueError("max_stable_P: outside its accurate domain, which requires 0.001 <= zeta <= 100")
+    if not ((K >= 1) and (K <= 1000)):
+        raise ValueError("max_stable_P: outside its accurate domain, which requires 1 <= K <= 1000")
+    if not ((R >= 1) and (R <= 999)):
+        raise ValueError("max_stable_P: outside its accurate domain, which requires 1 <= R <= 999")
+    if not ((2*math.pi*K*alpha*zeta < 700)):
+        raise ValueError("max_stable_P: outside its accurate domain, which requires 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
 
 
-    def _stable_at(P):
-        return stable(alpha, zeta, P, K, R)["stable"] > 0.5
+    def _verdict(P):
+        try:
+            return stable(alpha, zeta, P, K, R)["stable"] > 0.5
+        except (Undecided, ValueError):
+            return None
 
     lo = hi = 0.0
-    if not _stable_at(lo):
+    start = _verdict(lo)
+    if start is False:
         raise ValueError("max_stable_P: unstable at P = 0.0, the lower end of the search")
-    step = 1.0
-    for _ in range(64):
-        hi = 0.0 + step
-        if not _stable_at(hi):
-            break
-        lo, step = hi, 2.0 * step
-    else:
+    if start is None:
+        raise Undecided("max_stable_P: the verdict at P = 0.0, the lower end of the search, is undecided")
+    top, at_hi, k = math.inf, True, 0
+    while k < 64 and at_hi is True:
+        hi = 0.0 + 1.0 * 2.0**k
+        k += 1
+        at_hi = _verdict(hi)
+        if at_hi is True:
+            lo = hi
+        elif at_hi is False:
+            top = hi
+    if at_hi is True:
         return {"P_max": math.inf, "P_unstable": math.inf}
     for _ in range(64):
         mid = lo + 0.5 * (hi - lo)
         if not lo < mid < hi:
             break
-        if _stable_at(mid):
+        at_mid = _verdict(mid)
+        if at_mid is True:
             lo = mid
         else:
-            hi = mid
-    return {"P_max": lo, "P_unstable": hi}
+            hi, at_hi = mid, at_mid
+            if at_mid is False:
+                top = mid
+    if at_hi is None:
+        while k < 64 and top == math.inf:
+            probe = 0.0 + 1.0 * 2.0**k
+            k += 1
+            if _verdict(probe) is False:
+                top = probe
+        if top == math.inf:
+            raise Undecided("max_stable_P: no decided-unstable P follows the undecided P = " + repr(hi))
+        for _ in range(64):
+            mid = hi + 0.5 * (top - hi)
+            if not hi < mid < top:
+                break
+            if _verdict(mid) is False:
+                top = mid
+            else:
+                hi = mid
+    return {"P_max": lo, "P_unstable": top}

@@ -33,10 +33,24 @@ def _div(a, b):
     return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
+def _pow(x, y):
+    odd = y == math.floor(y) and y % 2 == 1
+    try:
+        return math.pow(x, y)
+    except OverflowError:
+        return math.copysign(math.inf, x) if odd else math.inf
+    except ValueError:
+        if x == 0:
+            return math.copysign(math.inf, x) if odd else math.inf
+        return math.nan
+
+
+
 def charpoly(alpha, beta, mu, f, tau):
     """Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay).
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -53,14 +67,25 @@ def charpoly(alpha, beta, mu, f, tau):
         a3: coefficient of lambda^1 in P4 [1]
         a4: coefficient of lambda^0 in P4 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
     tau = _check("tau", tau, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((tau <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0 <= tau <= 1000")
 
     w0 = mu*tau
     w1 = beta*tau
@@ -78,6 +103,7 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
     """Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the Liénard–Chipart condition.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (18).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -93,30 +119,41 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
         Delta3: Hurwitz minor Delta3 of P4 [1]
         Delta4: Hurwitz minor Delta4 of P4 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
     tau = _check("tau", tau, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((tau <= 1000)):
+        raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0 <= tau <= 1000")
 
     w0 = beta*tau
     w1 = alpha*tau
     w2 = mu*w1
     w3 = mu*w0
-    w4 = mu**2
+    w4 = (mu*mu)
     w5 = beta*w4
     w6 = alpha*w4
     w7 = f*w5
-    w8 = tau**2
+    w8 = (tau*tau)
     w9 = beta*w8
     w10 = w4*w9
-    w11 = beta**2
+    w11 = (beta*beta)
     w12 = tau*w11
     w13 = w12*w4
-    w14 = alpha**2
+    w14 = (alpha*alpha)
     w15 = tau*w4
     w16 = w14*w15
     w17 = alpha*w11
@@ -133,18 +170,18 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
     w28 = w6*w8
     w29 = w14*w8
     w30 = -f*w15 + w12 + w19*w29 + w19 + w28 + w9
-    w31 = mu**3
+    w31 = (mu*mu*mu)
     w32 = beta*w31
     w33 = alpha*w31
     w34 = 2*w5
-    w35 = tau**3
+    w35 = (tau*tau*tau)
     w36 = beta*w35
-    w37 = f**2
+    w37 = (f*f)
     w38 = w32*w37
     w39 = w31*w9
     w40 = w14*w5
     w41 = f*w33
-    w42 = beta**3
+    w42 = (beta*beta*beta)
     w43 = w12*w31
     w44 = w14*w31
     w45 = tau*w44
@@ -157,7 +194,7 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
     w52 = f*w51
     w53 = 2*w7
     w54 = 2*f
-    w55 = alpha**3
+    w55 = (alpha*alpha*alpha)
     w56 = w0*w4
     w57 = w35*w55
     w58 = tau*w6
@@ -181,7 +218,7 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
     w76 = w64*w8
     w77 = mu*w71
     w78 = w12*w33
-    w79 = alpha**4
+    w79 = (alpha*alpha*alpha*alpha)
     w80 = w4*w72
     w81 = w29*w4
     w82 = w11*w57
@@ -206,6 +243,7 @@ def abc(alpha, beta, mu, tau):
     """Coefficients of the stability condition A f^2 + B f + C < 0.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (19)-(20).
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -219,18 +257,27 @@ def abc(alpha, beta, mu, tau):
         B: coefficient of f [1]
         C: constant term [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     tau = _check("tau", tau, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("abc: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("abc: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("abc: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((tau <= 1000)):
+        raise ValueError("abc: outside its accurate domain, which requires 0 <= tau <= 1000")
 
-    w0 = mu**3
+    w0 = (mu*mu*mu)
     w1 = -tau*w0
-    w2 = beta**2
-    w3 = mu**2
+    w2 = (beta*beta)
+    w3 = (mu*mu)
     w4 = tau*w3
     w5 = w2*w4
     w6 = tau*w0
@@ -239,7 +286,7 @@ def abc(alpha, beta, mu, tau):
     w9 = beta*w0
     w10 = w2*w6
     w11 = w10 + w9
-    w12 = tau**2
+    w12 = (tau*tau)
     w13 = beta*mu
     w14 = w12*w13
     w15 = alpha*w3
@@ -250,11 +297,11 @@ def abc(alpha, beta, mu, tau):
     w20 = tau*w2
     w21 = mu*w20
     w22 = 2*w21
-    w23 = beta**3
+    w23 = (beta*beta*beta)
     w24 = alpha*w23
     w25 = tau*w24
     w26 = mu*w25
-    w27 = alpha**2
+    w27 = (alpha*alpha)
     w28 = w27*w5
     w29 = alpha*w2
     w30 = mu*w29
@@ -262,12 +309,12 @@ def abc(alpha, beta, mu, tau):
     w32 = alpha*w0
     w33 = beta*w3
     w34 = w12*w32 + w12*w9 + w15*w2 + 2*w16*w2 + w19*w27 + w24*w4 + w27*w6 + w32 + 2*w33 + 3*w4*w7
-    w35 = tau**3
+    w35 = (tau*tau*tau)
     w36 = w27*w35
     w37 = w2*w36
     w38 = w12*w23*w27
     w39 = alpha*w13
-    w40 = alpha**3
+    w40 = (alpha*alpha*alpha)
     return {
         "A": -w1 - w11 - w5 - w8,
         "B": tau*w3 - w1 - 2*w10 - w14 + w16 - w19 - w22 - w26 - w28 - w30*w31 - w34 - 4*w5 - 3*w8 - 2*w9,
@@ -279,6 +326,7 @@ def fstar(alpha, beta, mu, tau):
     """Upper edge of the stable gain interval [0, f*) under the lag approximation.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (25).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -290,25 +338,34 @@ def fstar(alpha, beta, mu, tau):
         dict with
         fstar: critical dimensionless gain; +inf if every f >= 0 is stable [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     tau = _check("tau", tau, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("fstar: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("fstar: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("fstar: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((tau <= 1000)):
+        raise ValueError("fstar: outside its accurate domain, which requires 0 <= tau <= 1000")
 
     w0 = beta*mu
-    w1 = tau**2
+    w1 = (tau*tau)
     w2 = beta*w1
-    w3 = beta**2
+    w3 = (beta*beta)
     w4 = tau*w3
-    w5 = tau**3
+    w5 = (tau*tau*tau)
     w6 = alpha*beta
-    w7 = alpha**2
-    w8 = mu**2
+    w7 = (alpha*alpha)
+    w8 = (mu*mu)
     w9 = beta*w8
-    w10 = beta**3
+    w10 = (beta*beta*beta)
     w11 = alpha*w10
     w12 = tau*w11
     w13 = alpha*w3
@@ -325,8 +382,8 @@ def fstar(alpha, beta, mu, tau):
     w24 = tau*w8
     w25 = w24*w3
     w26 = alpha*w0
-    w27 = alpha**3
-    w28 = mu**3
+    w27 = (alpha*alpha*alpha)
+    w28 = (mu*mu*mu)
     w29 = tau*w28
     w30 = w29*w6
     w31 = mu*w12
@@ -339,12 +396,14 @@ def fstar(alpha, beta, mu, tau):
     w38 = 2*w22
     w39 = w1*w34 + w1*w37 + w11*w24 + w15*w3 + 2*w16*w3 + 3*w24*w6 + w29*w7 + w37 + w38*w7 + 2*w9
     w40 = -alpha*w5*w9 - beta*w24*w27 - mu*w1*w27*w3 - mu*w18 - mu*w19 - tau*w26 - w0*w27*w5 - w0 - 4*w1*w14 - w12 - w13*w20 - w14 - w16 - w17*w8 - w18 - w19 - w2 - w21*w7 - 3*w21 - 3*w22 - 3*w23 - 3*w25 - 2*w26*w5 - 2*w30 - 2*w31 - w32*w7 - 2*w33 - w36 - w39 - w4 - w5*w6 - w7*w9
-    w41 = -tau*w28
-    w42 = -tau*w8 + w14*w20 - w16 + w21 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38 + w39 + w41
-    w43 = 4*w40*(-w25 - w30 - w36 - w41) - w42**2
-    w44 = w42 - _sqrt(-w43)
+    w41 = -w29
+    w42 = w14*w20 - w16 + w21 - w24 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38 + w39 + w41
+    w43 = w25 + w30 + w36 + w41
+    w44 = -w43
+    w45 = 4*w40*w44 - (w42*w42)
+    w46 = _sqrt(-w45)
     return {
-        "fstar": ((_div(2*w40, w44)) if (w43 <= 0) and (w44 < 0) else (math.inf)),
+        "fstar": ((_div(-2*w40, -w42 + w46)) if (w45 <= 0) and (w42 < 0) else (_div((1/2)*(w42 + w46), w44)) if (w43 < 0) else (math.inf)),
     }
 
 
@@ -352,6 +411,7 @@ def fstar_asymptotic(alpha, mu, tau):
     """Small-delay expansion of f* for an undamped sensor (beta = 0).
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (26).
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -362,15 +422,22 @@ def fstar_asymptotic(alpha, mu, tau):
         dict with
         fstar_asym: small-tau expansion of f* at beta = 0 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     mu = _check("mu", mu, "positive")
     tau = _check("tau", tau, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("fstar_asymptotic: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("fstar_asymptotic: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((tau <= 1000)):
+        raise ValueError("fstar_asymptotic: outside its accurate domain, which requires 0 <= tau <= 1000")
 
     return {
-        "fstar_asym": alpha**2 + _div(alpha, tau) + _div(-1, mu),
+        "fstar_asym": (alpha*alpha) + _div(alpha, tau) + _div(-1, mu),
     }
 
 
@@ -378,6 +445,7 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     """Critical force feedback factor k_F* = f*/d1 in dimensional variables.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (25), (14).
+    Accurate to 1e-9 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; refuses outside.
 
     Args:
         m1: mass of the manipulator's bar [kg]; domain: m1 > 0
@@ -397,9 +465,9 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
         dict with
         kF_star: critical force feedback factor; +inf if every kF >= 0 is stable [V/N]
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: Mp > Mn (d2 > 0).
+            or the condition that fails: Mp > Mn (d2 > 0); 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20.
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
@@ -415,40 +483,64 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     T = _check("T", T, "nonnegative")
     if not ((Mp > Mn)):
         raise ValueError("kF_star: requires Mp > Mn (d2 > 0)")
+    if not ((m1 >= 1/1000) and (m1 <= 1000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0.001 <= m1 <= 1000")
+    if not ((JG >= 57/50000000000) and (JG <= 57/50000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 1.14e-9 <= JG <= 0.00114")
+    if not ((r >= 57/1000000) and (r <= 57)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 5.7e-5 <= r <= 57")
+    if not ((j >= 7/20) and (j <= 350000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0.35 <= j <= 350000")
+    if not ((Mp >= 147/10000000) and (Mp <= 147/10)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 1.47e-5 <= Mp <= 14.7")
+    if not ((Mn >= 49/10000000) and (Mn <= 49/10)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 4.9e-6 <= Mn <= 4.9")
+    if not ((phi_n >= 157/250) and (phi_n <= 628000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0.628 <= phi_n <= 628000")
+    if not ((Un >= 27/1000) and (Un <= 27000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0.027 <= Un <= 27000")
+    if not ((M2 >= 1/2000) and (M2 <= 500)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0.0005 <= M2 <= 500")
+    if not ((k >= 5) and (k <= 5000000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 5 <= k <= 5e6")
+    if not ((b <= 1000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0 <= b <= 1000")
+    if not ((T <= 20)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0 <= T <= 20")
 
-    w0 = _div(j**2, r**2)
+    w0 = _div((j*j), (r*r))
     w1 = JG*w0 + m1
-    w2 = _div(1, w1**(3/2))
-    w3 = b**2
+    w2 = _div(1, _pow(w1, 1.5))
+    w3 = (b*b)
     w4 = _sqrt(k)
     w5 = _div(1, w4)
     w6 = T*w5
     w7 = w3*w6
     w8 = b*w5
     w9 = M2*w8
-    w10 = T**2
+    w10 = (T*T)
     w11 = w10*w4
     w12 = b*w11
-    w13 = _div(1, w1**(5/2))
+    w13 = _div(1, _pow(w1, 2.5))
     w14 = M2*w13
     w15 = w14*w7
-    w16 = M2**2
-    w17 = _div(1, w1**(7/2))
+    w16 = (M2*M2)
+    w17 = _div(1, _pow(w1, 3.5))
     w18 = w16*w17
     w19 = w18*w7
     w20 = w12*w14
     w21 = w12*w18
     w22 = T*w13
-    w23 = b**3
-    w24 = _div(1, k**(3/2))
+    w23 = (b*b*b)
+    w24 = _div(1, _pow(k, 1.5))
     w25 = -Mn + Mp
     w26 = _div(w0*w25, phi_n)
     w27 = w24*w26
     w28 = w23*w27
-    w29 = T**3
+    w29 = (T*T*T)
     w30 = w29*w4
     w31 = b*w26*w30
-    w32 = _div(j**4*w25**2, phi_n**2*r**4)
+    w32 = _div((j*j*j*j)*(w25*w25), (phi_n*phi_n)*(r*r*r*r))
     w33 = w24*w32
     w34 = w27*w3
     w35 = w10*w17
@@ -457,7 +549,7 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w38 = w18*w37
     w39 = w17*w3
     w40 = w29*w32*w5
-    w41 = _div(1, w1**(9/2))
+    w41 = _div(1, _pow(w1, 4.5))
     w42 = w16*w41
     w43 = w32*w42
     w44 = w10*w3
@@ -465,11 +557,11 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w46 = 2*w45
     w47 = w44*w46
     w48 = T*w42
-    w49 = _div(j**6*w25**3, phi_n**3*r**6)
+    w49 = _div(_pow(j, 6)*(w25*w25*w25), (phi_n*phi_n*phi_n)*_pow(r, 6))
     w50 = w24*w49
     w51 = M2*w41
     w52 = 2*w8
-    w53 = M2**3
+    w53 = (M2*M2*M2)
     w54 = w41*w53
     w55 = T*w28
     w56 = M2*w17
@@ -480,16 +572,20 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w61 = w60*w8
     w62 = w54*w7
     w63 = w61 + w62
-    w64 = T*w26*w8
-    w65 = w10*w43*w52 + w12*w54 + w13*w16*w52 + w18*w34 + 3*w18*w64 + w32*w54*w6 + w37*w54 + w42*w47 + w42*w55 + w45*w60
-    w66 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2 - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28 - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40 - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w65
-    w67 = -T*w17*w4*w53
-    w68 = w54*w64
-    w69 = -T*w13*w16*w4 + 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 + w65 + w67 + 3*w68
-    w70 = 4*w66*(-w19 - w63 - w67 - w68) - w69**2
-    w71 = w69 - _sqrt(-w70)
+    w64 = w13*w16
+    w65 = T*w26*w8
+    w66 = w10*w43*w52 + w12*w54 + w18*w34 + 3*w18*w65 + w32*w54*w6 + w37*w54 + w42*w47 + w42*w55 + w45*w60 + w52*w64
+    w67 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2 - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28 - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40 - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w66
+    w68 = T*w4
+    w69 = -w60*w68
+    w70 = w54*w65
+    w71 = 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 - w64*w68 + w66 + w69 + 3*w70
+    w72 = w19 + w63 + w69 + w70
+    w73 = -w72
+    w74 = 4*w67*w73 - (w71*w71)
+    w75 = _sqrt(-w74)
     return {
-        "kF_star": _div(Un*r*((_div(2*w66, w71)) if (w70 <= 0) and (w71 < 0) else (math.inf)), Mn*j),
+        "kF_star": _div(Un*r*((_div(-2*w67, -w71 + w75)) if (w74 <= 0) and (w71 < 0) else (_div((1/2)*(w71 + w75), w73)) if (w72 < 0) else (math.inf)), Mn*j),
     }
 
 
@@ -497,6 +593,7 @@ def kF_star_asymptotic(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, T):
     """Small-delay expansion of k_F* for an undamped sensor, derived from (26).
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (27).
+    Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= T <= 20; refuses outside.
 
     Args:
         m1: mass of the manipulator's bar [kg]; domain: m1 > 0
@@ -515,9 +612,9 @@ def kF_star_asymptotic(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, T):
         dict with
         kF_star_asym: small-T expansion of kF* at b = 0 [V/N]
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: Mp > Mn (d2 > 0).
+            or the condition that fails: Mp > Mn (d2 > 0); 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= T <= 20.
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
@@ -532,13 +629,35 @@ def kF_star_asymptotic(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, T):
     T = _check("T", T, "positive")
     if not ((Mp > Mn)):
         raise ValueError("kF_star_asymptotic: requires Mp > Mn (d2 > 0)")
+    if not ((m1 >= 1/1000) and (m1 <= 1000)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0.001 <= m1 <= 1000")
+    if not ((JG >= 57/50000000000) and (JG <= 57/50000)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 1.14e-9 <= JG <= 0.00114")
+    if not ((r >= 57/1000000) and (r <= 57)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 5.7e-5 <= r <= 57")
+    if not ((j >= 7/20) and (j <= 350000)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0.35 <= j <= 350000")
+    if not ((Mp >= 147/10000000) and (Mp <= 147/10)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 1.47e-5 <= Mp <= 14.7")
+    if not ((Mn >= 49/10000000) and (Mn <= 49/10)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 4.9e-6 <= Mn <= 4.9")
+    if not ((phi_n >= 157/250) and (phi_n <= 628000)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0.628 <= phi_n <= 628000")
+    if not ((Un >= 27/1000) and (Un <= 27000)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0.027 <= Un <= 27000")
+    if not ((M2 >= 1/2000) and (M2 <= 500)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0.0005 <= M2 <= 500")
+    if not ((k >= 5) and (k <= 5000000)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 5 <= k <= 5e6")
+    if not ((T <= 20)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0 <= T <= 20")
 
-    w0 = _div(JG*j**2, r**2) + m1
+    w0 = _div(JG*(j*j), (r*r)) + m1
     w1 = _div(Un, Mn)
     w2 = -Mn + Mp
     w3 = _div(w1, k)
     return {
-        "kF_star_asym": _div(j**3*w2**2*w3, phi_n**2*r**3*w0) + _div(j*w2*w3, T*phi_n*r) + _div(-r*w0*w1, M2*j),
+        "kF_star_asym": _div((j*j*j)*(w2*w2)*w3, (phi_n*phi_n)*(r*r*r)*w0) + _div(j*w2*w3, T*phi_n*r) + _div(-r*w0*w1, M2*j),
     }
 
 
@@ -546,6 +665,7 @@ def derived_parameters(m1, JG, r, j, Mp, Mn, phi_n, Un):
     """Derived drive quantities of section 3.2.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (3), (8), (9).
+    Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; refuses outside.
 
     Args:
         m1: mass of the manipulator's bar [kg]; domain: m1 > 0
@@ -564,9 +684,9 @@ def derived_parameters(m1, JG, r, j, Mp, Mn, phi_n, Un):
         d2: motor damping [N s/m]
         M1: reduced mass of arm and rotor [kg]
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: Mp > Mn (d2 > 0).
+            or the condition that fails: Mp > Mn (d2 > 0); 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000.
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
@@ -578,8 +698,24 @@ def derived_parameters(m1, JG, r, j, Mp, Mn, phi_n, Un):
     Un = _check("Un", Un, "positive")
     if not ((Mp > Mn)):
         raise ValueError("derived_parameters: requires Mp > Mn (d2 > 0)")
+    if not ((m1 >= 1/1000) and (m1 <= 1000)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 0.001 <= m1 <= 1000")
+    if not ((JG >= 57/50000000000) and (JG <= 57/50000)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 1.14e-9 <= JG <= 0.00114")
+    if not ((r >= 57/1000000) and (r <= 57)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 5.7e-5 <= r <= 57")
+    if not ((j >= 7/20) and (j <= 350000)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 0.35 <= j <= 350000")
+    if not ((Mp >= 147/10000000) and (Mp <= 147/10)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 1.47e-5 <= Mp <= 14.7")
+    if not ((Mn >= 49/10000000) and (Mn <= 49/10)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 4.9e-6 <= Mn <= 4.9")
+    if not ((phi_n >= 157/250) and (phi_n <= 628000)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 0.628 <= phi_n <= 628000")
+    if not ((Un >= 27/1000) and (Un <= 27000)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 0.027 <= Un <= 27000")
 
-    w0 = _div(j**2, r**2)
+    w0 = _div((j*j), (r*r))
     return {
         "rho": _div(r, j),
         "d1": _div(Mn*j, Un*r),
@@ -592,6 +728,7 @@ def dimensionless(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T, kF):
     """Dimensionless parameters of (15) from the dimensional ones.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (14)-(15).
+    Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; 0 <= kF <= 1000; refuses outside.
 
     Args:
         m1: mass of the manipulator's bar [kg]; domain: m1 > 0
@@ -616,9 +753,9 @@ def dimensionless(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T, kF):
         f: dimensionless f [1]
         tau: dimensionless tau [1]
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: Mp > Mn (d2 > 0).
+            or the condition that fails: Mp > Mn (d2 > 0); 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; 0 <= kF <= 1000.
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
@@ -635,8 +772,34 @@ def dimensionless(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T, kF):
     kF = _check("kF", kF, "nonnegative")
     if not ((Mp > Mn)):
         raise ValueError("dimensionless: requires Mp > Mn (d2 > 0)")
+    if not ((m1 >= 1/1000) and (m1 <= 1000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.001 <= m1 <= 1000")
+    if not ((JG >= 57/50000000000) and (JG <= 57/50000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 1.14e-9 <= JG <= 0.00114")
+    if not ((r >= 57/1000000) and (r <= 57)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 5.7e-5 <= r <= 57")
+    if not ((j >= 7/20) and (j <= 350000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.35 <= j <= 350000")
+    if not ((Mp >= 147/10000000) and (Mp <= 147/10)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 1.47e-5 <= Mp <= 14.7")
+    if not ((Mn >= 49/10000000) and (Mn <= 49/10)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 4.9e-6 <= Mn <= 4.9")
+    if not ((phi_n >= 157/250) and (phi_n <= 628000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.628 <= phi_n <= 628000")
+    if not ((Un >= 27/1000) and (Un <= 27000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.027 <= Un <= 27000")
+    if not ((M2 >= 1/2000) and (M2 <= 500)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.0005 <= M2 <= 500")
+    if not ((k >= 5) and (k <= 5000000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 5 <= k <= 5e6")
+    if not ((b <= 1000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0 <= b <= 1000")
+    if not ((T <= 20)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0 <= T <= 20")
+    if not ((kF <= 1000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0 <= kF <= 1000")
 
-    w0 = _div(j**2, r**2)
+    w0 = _div((j*j), (r*r))
     w1 = _sqrt(k)
     w2 = JG*w0 + m1
     w3 = _div(1, _sqrt(w2))
@@ -654,6 +817,7 @@ def state_matrix(alpha, beta, mu, f, tau):
     """State matrix of (15) with the delayed feedback through a first-order lag state, the cyclic coordinate removed.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -666,14 +830,25 @@ def state_matrix(alpha, beta, mu, f, tau):
         dict with
         A: state matrix on the states (x1', - x1 + x2, x2', z1) [1], 4x4 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
     tau = _check("tau", tau, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((tau <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= tau <= 1000")
 
     w0 = _div(1, mu)
     w1 = beta*w0
@@ -689,6 +864,7 @@ def charpoly_pade11(alpha, beta, mu, f, tau):
     """Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root removed.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -705,14 +881,25 @@ def charpoly_pade11(alpha, beta, mu, f, tau):
         a3: coefficient of lambda^1 [1]
         a4: coefficient of lambda^0 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
     tau = _check("tau", tau, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((tau <= 1000)):
+        raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0 <= tau <= 1000")
 
     w0 = mu*tau
     w1 = 2*mu
@@ -733,6 +920,7 @@ def charpoly_pade22(alpha, beta, mu, f, tau):
     """Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root removed.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -750,16 +938,27 @@ def charpoly_pade22(alpha, beta, mu, f, tau):
         a4: coefficient of lambda^1 [1]
         a5: coefficient of lambda^0 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
     tau = _check("tau", tau, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((tau <= 1000)):
+        raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0 <= tau <= 1000")
 
-    w0 = tau**2
+    w0 = (tau*tau)
     w1 = mu*w0
     w2 = 6*tau
     w3 = mu*w2
@@ -784,6 +983,7 @@ def dde_matrices(alpha, beta, mu, f):
     """Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from derive.spectral.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -796,13 +996,22 @@ def dde_matrices(alpha, beta, mu, f):
         A0: undelayed matrix on the states (x1', - x1 + x2, x2') [1], 3x3 tuple of rows
         A1: matrix of the states delayed by tau [1], 3x3 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0 <= f <= 1000")
 
     w0 = _div(1, mu)
     w1 = beta*w0
@@ -817,6 +1026,7 @@ def dsubdivision(alpha, beta, mu, omega):
     """Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) = 0.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.001 <= omega <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -830,23 +1040,32 @@ def dsubdivision(alpha, beta, mu, omega):
         theta: omega tau modulo 2 pi, in (0, 2 pi] [1]
         tau0: smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.001 <= omega <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     omega = _check("omega", omega, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("dsubdivision: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("dsubdivision: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("dsubdivision: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((omega >= 1/1000) and (omega <= 1000)):
+        raise ValueError("dsubdivision: outside its accurate domain, which requires 0.001 <= omega <= 1000")
 
-    w0 = mu**2
-    w1 = omega**2
-    w2 = _div(1, _sqrt(beta**2*omega**4*w0 + w0*w1))
+    w0 = (mu*mu)
+    w1 = (omega*omega)
+    w2 = _div(1, _sqrt((beta*beta)*(omega*omega*omega*omega)*w0 + w0*w1))
     w3 = mu*omega
-    w4 = alpha*beta*omega - mu*omega**3 + omega + w3
+    w4 = alpha*beta*omega - mu*(omega*omega*omega) + omega + w3
     w5 = beta*w1
     w6 = mu*w5
     w7 = -alpha*mu*w1 + alpha - w5 - w6
-    w8 = _sqrt(w4**2 + w7**2)
+    w8 = _sqrt((w4*w4) + (w7*w7))
     w9 = _div(w2, w8)
     w10 = math.atan2(-w9*(-w3*w7 - w4*w6), -w9*(-w3*w4 + w6*w7)) + math.pi
     return {

@@ -33,10 +33,24 @@ def _div(a, b):
     return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
+def _pow(x, y):
+    odd = y == math.floor(y) and y % 2 == 1
+    try:
+        return math.pow(x, y)
+    except OverflowError:
+        return math.copysign(math.inf, x) if odd else math.inf
+    except ValueError:
+        if x == 0:
+            return math.copysign(math.inf, x) if odd else math.inf
+        return math.nan
+
+
+
 def modal_parameters(m, M, k, ks):
     """Natural angular frequencies, d1, d2 and R of the modal form (13)-(14).
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (13)-(16).
+    Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
 
     Args:
         m: modal mass of the workpiece [kg]; domain: m > 0
@@ -52,29 +66,38 @@ def modal_parameters(m, M, k, ks):
         d2: modal parameter d2 of (13) [1]
         R: modal feedback matrix R of (13)-(14) [1/s^2], 2x2 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9.
     """
     m = _check("m", m, "positive")
     M = _check("M", M, "positive")
     k = _check("k", k, "positive")
     ks = _check("ks", ks, "positive")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("modal_parameters: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("modal_parameters: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("modal_parameters: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("modal_parameters: outside its accurate domain, which requires 1000 <= ks <= 1e9")
 
     w0 = _sqrt(2)
     w1 = M*k
     w2 = ks*m
     w3 = 2*w1
-    w4 = M**2
-    w5 = ks**2
+    w4 = (M*M)
+    w5 = (ks*ks)
     w6 = 2*k*ks
-    w7 = M*ks + w1 + w2 + _sqrt(2*M*m*w5 + k**2*w4 + m**2*w5 - w2*w3 + w4*w5 + w4*w6)
+    w7 = M*ks + w1 + w2 + _sqrt(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5 + w4*w6)
     w8 = _div(1, w7)
     w9 = _div(1, M)
     w10 = m*w9
-    w11 = w10*(-w3*w8 + 1)**2 + 1
+    w11 = w10*((-w3*w8 + 1)*(-w3*w8 + 1)) + 1
     w12 = _sqrt(w11)
     w13 = _div((1/2)*w7, m)
-    w14 = w10*(1 + _div(-w13, ks))**2 + 1
+    w14 = w10*((1 + _div(-w13, ks))*(1 + _div(-w13, ks))) + 1
     w15 = _sqrt(w14)
     w16 = w6*w8
     w17 = w13*w9
@@ -92,6 +115,7 @@ def d_subdivision(n, omega, m, M, k, ks):
     """Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (19)-(20).
+    Accurate to 1e-9 relative for 0 <= n <= 1000; 0.001 <= omega <= 1e6; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
 
     Args:
         n: index of the D-subdivision curve (integer) [1]; domain: n >= 0
@@ -106,9 +130,9 @@ def d_subdivision(n, omega, m, M, k, ks):
         tau: delay of the n-th D-subdivision curve (19) [s]
         P: gain of the n-th D-subdivision curve (20) [1]
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: omega != sqrt(k/m) (asymptote of (20)); n integer.
+            or the condition that fails: omega != sqrt(k/m) (asymptote of (20)); n integer; 0 <= n <= 1000; 0.001 <= omega <= 1e6; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9.
     """
     n = _check("n", n, "nonnegative")
     omega = _check("omega", omega, "positive")
@@ -116,17 +140,29 @@ def d_subdivision(n, omega, m, M, k, ks):
     M = _check("M", M, "positive")
     k = _check("k", k, "positive")
     ks = _check("ks", ks, "positive")
-    if not ((k - m*omega**2 != 0)):
+    if not ((k - m*(omega*omega) != 0)):
         raise ValueError("d_subdivision: requires omega != sqrt(k/m) (asymptote of (20))")
     if not ((n % 1 == 0)):
         raise ValueError("d_subdivision: requires n integer")
+    if not ((n <= 1000)):
+        raise ValueError("d_subdivision: outside its accurate domain, which requires 0 <= n <= 1000")
+    if not ((omega >= 1/1000) and (omega <= 1000000)):
+        raise ValueError("d_subdivision: outside its accurate domain, which requires 0.001 <= omega <= 1e6")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("d_subdivision: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("d_subdivision: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("d_subdivision: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("d_subdivision: outside its accurate domain, which requires 1000 <= ks <= 1e9")
 
-    w0 = omega**2
+    w0 = (omega*omega)
     w1 = m*w0
     w2 = M*w0
     return {
         "tau": _div(math.pi*n, omega),
-        "P": _div((-1)**n*(-M*m*omega**4 - k*ks + k*w2 + ks*w1 + ks*w2), ks*(k - w1)) + 1,
+        "P": _div(_pow(-1, n)*(-M*m*(omega*omega*omega*omega) - k*ks + k*w2 + ks*w1 + ks*w2), ks*(k - w1)) + 1,
     }
 
 
@@ -134,6 +170,7 @@ def dde_matrices(P, m, M, k, ks):
     """First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau).
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (14).
+    Accurate to 1e-12 relative for -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
 
     Args:
         P: proportional control gain of (2) [1]; domain: P finite
@@ -147,33 +184,44 @@ def dde_matrices(P, m, M, k, ks):
         A0: undelayed state matrix on (xi, eta, xi', eta') [1/s], 4x4 tuple of rows
         A1: delayed state matrix: x' = A0 x + A1 x(t - tau) [1/s], 4x4 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9.
     """
     P = _check("P", P, "real")
     m = _check("m", m, "positive")
     M = _check("M", M, "positive")
     k = _check("k", k, "positive")
     ks = _check("ks", ks, "positive")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 1000 <= ks <= 1e9")
 
     w0 = M*k
     w1 = ks*m
     w2 = 2*w0
-    w3 = M**2
-    w4 = ks**2
+    w3 = (M*M)
+    w4 = (ks*ks)
     w5 = 2*k*ks
-    w6 = M*ks + w0 + w1 + _sqrt(2*M*m*w4 + k**2*w3 + m**2*w4 - w1*w2 + w3*w4 + w3*w5)
+    w6 = M*ks + w0 + w1 + _sqrt(2*M*m*w4 + (k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4 + w3*w5)
     w7 = _div(1, w6)
     w8 = w5*w7
     w9 = _div(1, M)
     w10 = _div((1/2)*w6, m)
     w11 = w10*w9
     w12 = m*w9
-    w13 = w12*(-w2*w7 + 1)**2 + 1
+    w13 = w12*((-w2*w7 + 1)*(-w2*w7 + 1)) + 1
     w14 = 1 - P
     w15 = w14*w8
     w16 = w11*w14
-    w17 = w12*(1 + _div(-w10, ks))**2 + 1
+    w17 = w12*((1 + _div(-w10, ks))*(1 + _div(-w10, ks))) + 1
     w18 = _div(1, _sqrt(w13)*_sqrt(w17))
     return {
         "A0": ((0, 0, 1, 0, ), (0, 0, 0, 1, ), (-w8, 0, 0, 0, ), (0, -w11, 0, 0, ), ),

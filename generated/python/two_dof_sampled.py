@@ -21,6 +21,10 @@ def _check(name, value, domain):
     return x
 
 
+class Undecided(ArithmeticError):
+    """A verdict that cannot be decided: a deciding quantity lies within its error bound."""
+
+
 def _sqrt(x):
     return math.sqrt(x) if x >= 0 else math.nan
 
@@ -33,10 +37,12 @@ def _div(a, b):
     return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
+
 def modal_parameters(m, M, k, ks):
     """Natural angular frequencies, d1, d2 and R of the modal form (13)-(14).
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (13)-(16).
+    Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
 
     Args:
         m: modal mass of the workpiece [kg]; domain: m > 0
@@ -52,29 +58,38 @@ def modal_parameters(m, M, k, ks):
         d2: modal parameter d2 of (13) [1]
         R: modal feedback matrix R of (13)-(14) [1/s^2], 2x2 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9.
     """
     m = _check("m", m, "positive")
     M = _check("M", M, "positive")
     k = _check("k", k, "positive")
     ks = _check("ks", ks, "positive")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("modal_parameters: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("modal_parameters: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("modal_parameters: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("modal_parameters: outside its accurate domain, which requires 1000 <= ks <= 1e9")
 
     w0 = _sqrt(2)
     w1 = M*k
     w2 = ks*m
     w3 = 2*w1
-    w4 = M**2
-    w5 = ks**2
+    w4 = (M*M)
+    w5 = (ks*ks)
     w6 = 2*k*ks
-    w7 = M*ks + w1 + w2 + _sqrt(2*M*m*w5 + k**2*w4 + m**2*w5 - w2*w3 + w4*w5 + w4*w6)
+    w7 = M*ks + w1 + w2 + _sqrt(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5 + w4*w6)
     w8 = _div(1, w7)
     w9 = _div(1, M)
     w10 = m*w9
-    w11 = w10*(-w3*w8 + 1)**2 + 1
+    w11 = w10*((-w3*w8 + 1)*(-w3*w8 + 1)) + 1
     w12 = _sqrt(w11)
     w13 = _div((1/2)*w7, m)
-    w14 = w10*(1 + _div(-w13, ks))**2 + 1
+    w14 = w10*((1 + _div(-w13, ks))*(1 + _div(-w13, ks))) + 1
     w15 = _sqrt(w14)
     w16 = w6*w8
     w17 = w13*w9
@@ -92,6 +107,7 @@ def map_matrix(tau, P, m, M, k, ks):
     """The 6x6 map of one sampling period with zero-order hold and one-step delay.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (25)-(26).
+    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
@@ -105,8 +121,9 @@ def map_matrix(tau, P, m, M, k, ks):
         dict with
         A: map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples [1], 6x6 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9.
     """
     tau = _check("tau", tau, "positive")
     P = _check("P", P, "real")
@@ -114,26 +131,38 @@ def map_matrix(tau, P, m, M, k, ks):
     M = _check("M", M, "positive")
     k = _check("k", k, "positive")
     ks = _check("ks", ks, "positive")
+    if not ((tau >= 1/1000000) and (tau <= 10)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires 1e-6 <= tau <= 10")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires 1000 <= ks <= 1e9")
 
     w0 = M*k
     w1 = ks*m
     w2 = 2*w0
-    w3 = M**2
-    w4 = ks**2
+    w3 = (M*M)
+    w4 = (ks*ks)
     w5 = 2*M*m
     w6 = 2*k*ks
-    w7 = M*ks + w0 + w1 + _sqrt(k**2*w3 + m**2*w4 - w1*w2 + w3*w4 + w3*w6 + w4*w5)
+    w7 = M*ks + w0 + w1 + _sqrt((k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4 + w3*w6 + w4*w5)
     w8 = _div(1, w7)
     w9 = _div(1, M)
     w10 = m*w9
-    w11 = w10*(-w2*w8 + 1)**2 + 1
+    w11 = w10*((-w2*w8 + 1)*(-w2*w8 + 1)) + 1
     w12 = P - 1
     w13 = -w12
     w14 = w6*w8
     w15 = _div(1, m)
     w16 = (1/2)*w15*w7*w9
     w17 = _div((1/2)*w7, ks)
-    w18 = w10*(-w15*w17 + 1)**2 + 1
+    w18 = w10*((-w15*w17 + 1)*(-w15*w17 + 1)) + 1
     w19 = _div(w12, _sqrt(w11)*_sqrt(w18))
     w20 = _sqrt(2)
     w21 = tau*w20
@@ -162,6 +191,7 @@ def map_charpoly(tau, P, m, M, k, ks):
     """Characteristic polynomial of A divided by z^1 (monic, degree 5), leading coefficient first.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (26).
+    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
@@ -180,8 +210,9 @@ def map_charpoly(tau, P, m, M, k, ks):
         c4: coefficient of z^1 [1]
         c5: coefficient of z^0 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9.
     """
     tau = _check("tau", tau, "positive")
     P = _check("P", P, "real")
@@ -189,13 +220,25 @@ def map_charpoly(tau, P, m, M, k, ks):
     M = _check("M", M, "positive")
     k = _check("k", k, "positive")
     ks = _check("ks", ks, "positive")
+    if not ((tau >= 1/1000000) and (tau <= 10)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires 1e-6 <= tau <= 10")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires 1000 <= ks <= 1e9")
 
     w0 = M*k
     w1 = ks*m
     w2 = 2*w0
-    w3 = M**2
-    w4 = ks**2
-    w5 = M*ks + w0 + w1 + _sqrt(2*M*m*w4 + k**2*w3 + 2*k*ks*w3 + m**2*w4 - w1*w2 + w3*w4)
+    w3 = (M*M)
+    w4 = (ks*ks)
+    w5 = M*ks + w0 + w1 + _sqrt(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2 + w3*w4)
     w6 = _sqrt(2)*tau
     w7 = math.cos(_div((1/2)*_sqrt(w5)*w6, _sqrt(M)*_sqrt(m)))
     w8 = 2*w7
@@ -203,9 +246,9 @@ def map_charpoly(tau, P, m, M, k, ks):
     w10 = math.cos(_sqrt(k)*_sqrt(ks)*w6*_sqrt(w9))
     w11 = 2*w10
     w12 = _div(m, M)
-    w13 = w12*(-w2*w9 + 1)**2
+    w13 = w12*((-w2*w9 + 1)*(-w2*w9 + 1))
     w14 = w13 + 1
-    w15 = w12*(1 + _div(-1/2*w5, ks*m))**2
+    w15 = w12*((1 + _div(-1/2*w5, ks*m))*(1 + _div(-1/2*w5, ks*m)))
     w16 = w15 + 1
     w17 = w14*w16
     w18 = w14*w7
@@ -237,9 +280,10 @@ def map_charpoly(tau, P, m, M, k, ks):
 
 
 def map_stable(tau, P, m, M, k, ks):
-    """Stable/unstable test of the map without an eigenvalue solver: fraction-free Schur-Cohn (Jury) conditions on the characteristic polynomial of A.
+    """Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (26).
+    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9 (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
@@ -251,15 +295,17 @@ def map_stable(tau, P, m, M, k, ks):
 
     Returns:
         dict with
-        stable: 1 if every eigenvalue of A is inside the unit circle, else 0 [1]
-        jury1: fraction-free Schur-Cohn determinant 1 (must be > 0) [1]
-        jury2: fraction-free Schur-Cohn determinant 2 (must be > 0) [1]
-        jury3: fraction-free Schur-Cohn determinant 3 (must be > 0) [1]
-        jury4: fraction-free Schur-Cohn determinant 4 (must be > 0) [1]
-        jury5: fraction-free Schur-Cohn determinant 5 (must be > 0) [1]
+        stable: 1 if every eigenvalue of A is inside the unit circle, 0 if not [1]
+        margin1: Schur-Cohn margin 1 - k1^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+        margin2: Schur-Cohn margin 1 - k2^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+        margin3: Schur-Cohn margin 1 - k3^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+        margin4: Schur-Cohn margin 1 - k4^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+        margin5: Schur-Cohn margin 1 - k5^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9.
+        Undecided: if a quantity that decides stable lies within its error bound.
     """
     tau = _check("tau", tau, "positive")
     P = _check("P", P, "real")
@@ -267,74 +313,148 @@ def map_stable(tau, P, m, M, k, ks):
     M = _check("M", M, "positive")
     k = _check("k", k, "positive")
     ks = _check("ks", ks, "positive")
+    if not ((tau >= 1/1000000) and (tau <= 10)):
+        raise ValueError("map_stable: outside its accurate domain, which requires 1e-6 <= tau <= 10")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("map_stable: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("map_stable: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("map_stable: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("map_stable: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("map_stable: outside its accurate domain, which requires 1000 <= ks <= 1e9")
 
-    w0 = P - 1
-    w1 = M*k
-    w2 = ks*m
-    w3 = 2*w1
-    w4 = M**2
-    w5 = ks**2
-    w6 = M*ks + w1 + w2 + _sqrt(2*M*m*w5 + k**2*w4 + 2*k*ks*w4 + m**2*w5 - w2*w3 + w4*w5)
-    w7 = _div(1, w6)
-    w8 = _div(m, M)
-    w9 = w8*(-w3*w7 + 1)**2
-    w10 = w8*(1 + _div(-1/2*w6, ks*m))**2
-    w11 = _sqrt(2)*tau
-    w12 = math.cos(_div((1/2)*w11*_sqrt(w6), _sqrt(M)*_sqrt(m)))
-    w13 = w9 + 1
-    w14 = w12*w13
-    w15 = math.cos(_sqrt(k)*_sqrt(ks)*w11*_sqrt(w7))
-    w16 = w10 + 1
-    w17 = w15*w16
-    w18 = w10 - w14 - w17 + w9 + 2
-    w19 = -w18
-    w20 = _div(1, w13**2)
-    w21 = _div(1, w16**2)
-    w22 = w20*w21
-    w23 = w0**2*w19**2*w22
-    w24 = 1 - w23
-    w25 = 2*w12
-    w26 = 2*w15
-    w27 = w25 + w26
-    w28 = _div(1, w13*w16)
-    w29 = w0*w19
-    w30 = w13*w16
-    w31 = w13*w26
-    w32 = w16*w25
-    w33 = P*w13
-    w34 = w26*w33
-    w35 = P*w16
-    w36 = w25*w35
-    w37 = w14*w26
-    w38 = w17*w25
-    w39 = P*w14
-    w40 = w26*w39
-    w41 = P*w17
-    w42 = w25*w41
-    w43 = -w10 + w14 + w17 + w33 + w35 - w39 - w41 - w9 - 2
-    w44 = w30 + w31 + w32 - w34 - w36 - w37 - w38 + w40 + w42 + w43
-    w45 = -w27*w28*w29 + w28*w44
-    w46 = w24**2 - w45**2
-    w47 = 4*w14*w17 + 2*w30 + w43
-    w48 = 2*w13*w17 + 2*w14*w16 + w18 - w31 - w32 - w33 + w34 - w35 + w36 + w37 + w38 + w39 - w40 + w41 - w42
-    w49 = w0*w19*w20*w21*w47 - w28*w48
-    w50 = w0*w19*w20*w21*w44 - w27
-    w51 = w24*w49 - w45*w50
-    w52 = -w46**2 + w51**2
-    w53 = -w52
-    w54 = -w22*w29*w48 + w28*w47
-    w55 = w24*w54 - w45*w54
-    w56 = w24*w50 - w45*w49
-    w57 = w46*w55 - w51*w56
-    w58 = -w53**2 + w57**2
-    w59 = -w58
-    w60 = w46*w56 - w51*w55
-    w61 = -w59**2 + (w53*w60 - w57*w60)**2
-    return {
-        "stable": ((1) if (w46 > 0) and (w23 < 1) and (w52 < 0) and (w58 < 0) and (w61 < 0) else (0)),
-        "jury1": w24,
-        "jury2": w46,
-        "jury3": w53,
-        "jury4": w59,
-        "jury5": -w61,
+    w0 = M*k
+    w1 = ks*m
+    w2 = 2*w0
+    w3 = (M*M)
+    w4 = (ks*ks)
+    w5 = M*ks + w0 + w1 + _sqrt(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2 + w3*w4)
+    w6 = _sqrt(2)*tau
+    w7 = math.cos(_div((1/2)*_sqrt(w5)*w6, _sqrt(M)*_sqrt(m)))
+    w8 = 2*w7
+    w9 = _div(1, w5)
+    w10 = math.cos(_sqrt(k)*_sqrt(ks)*w6*_sqrt(w9))
+    w11 = 2*w10
+    w12 = _div(m, M)
+    w13 = w12*((-w2*w9 + 1)*(-w2*w9 + 1))
+    w14 = w13 + 1
+    w15 = w12*((1 + _div(-1/2*w5, ks*m))*(1 + _div(-1/2*w5, ks*m)))
+    w16 = w15 + 1
+    w17 = w14*w16
+    w18 = w14*w7
+    w19 = w10*w16
+    w20 = P*w14
+    w21 = P*w16
+    w22 = w20*w7
+    w23 = w10*w21
+    w24 = -w13 - w15 + w18 + w19 + w20 + w21 - w22 - w23 - 2
+    w25 = _div(1, w14*w16)
+    w26 = w11*w14
+    w27 = w16*w8
+    w28 = w11*w20
+    w29 = w21*w8
+    w30 = w11*w18
+    w31 = w11*w7
+    w32 = w16*w31
+    w33 = w11*w22
+    w34 = w21*w31
+    w35 = w13 + w15 - w18 - w19 + 2
+    c0 = 1
+    w36 = _div(1, c0)
+    c1 = -w11 - w8
+    c2 = w25*(2*w17 + 4*w18*w19 + w24)
+    c3 = -w25*(w11*w17 + w17*w8 - w20 - w21 + w22 + w23 - w26 - w27 + w28 + w29 + w30 + w32 - w33 - w34 + w35)
+    c4 = w25*(w17 + w24 + w26 + w27 - w28 - w29 - w30 - w32 + w33 + w34)
+    c5 = w25*w35*(P - 1)
+    sc0 = c1*w36
+    w37 = abs(sc0)
+    sc1 = c2*w36
+    w38 = abs(sc1)
+    sc2 = c3*w36
+    w39 = abs(sc2)
+    sc3 = c4*w36
+    w40 = abs(sc3)
+    sc4 = c5*w36
+    w41 = abs(sc4)
+    sc5 = 1.0e-12*max(1, w37, w38, w39, w40, w41) + 1.11022302462516e-16
+    w42 = sc5*w41
+    sc6 = 1 - (sc4*sc4)
+    sc7 = 2.0*(sc5*sc5) + 4.0*w42 + 4.44089209850063e-16
+    w43 = (sc6 > sc7)
+    sc8 = ((sc6) if w43 else (1))
+    w44 = _div(1, sc8)
+    sc9 = w44*(sc0 - sc3*sc4)
+    sc10 = w44*(sc1 - sc2*sc4)
+    w45 = abs(sc10)
+    sc11 = w44*(-sc1*sc4 + sc2)
+    w46 = abs(sc11)
+    sc12 = w44*(-sc0*sc4 + sc3)
+    w47 = abs(sc12)
+    w48 = abs(sc9)
+    w49 = w41 + 1
+    sc13 = max(w37, w38, w39, w40, w41)
+    sc14 = max(1, w45, w46, w47, w48)
+    sc15 = 1.11022302462516e-16*sc14 + w44*(2.22044604925031e-16*sc13*w49 + sc14*(2*w42 + 1.11022302462516e-16) + sc5*(sc13 + w49))
+    w50 = sc15*w47
+    sc16 = 1 - (sc12*sc12)
+    sc17 = 2.0*(sc15*sc15) + 4.0*w50 + 4.44089209850063e-16
+    w51 = (sc16 > sc17)
+    sc18 = ((sc16) if w43 else (math.nan))
+    sc19 = ((sc16) if w51 else (1))
+    w52 = _div(1, sc19)
+    sc20 = w52*(-sc11*sc12 + sc9)
+    w53 = abs(sc20)
+    sc21 = w52*(-sc10*sc12 + sc10)
+    w54 = abs(sc21)
+    sc22 = w52*(sc11 - sc12*sc9)
+    w55 = abs(sc22)
+    w56 = w47 + 1
+    sc23 = max(w45, w46, w47, w48)
+    sc24 = max(1, w53, w54, w55)
+    sc25 = 1.11022302462516e-16*sc24 + w52*(sc15*(sc23 + w56) + 2.22044604925031e-16*sc23*w56 + sc24*(2*w50 + 1.11022302462516e-16))
+    w57 = sc25*w55
+    sc26 = 1 - (sc22*sc22)
+    sc27 = 2.0*(sc25*sc25) + 4.0*w57 + 4.44089209850063e-16
+    w58 = (sc26 > sc27)
+    sc28 = ((sc26) if w43 and w51 else (math.nan))
+    sc29 = ((sc26) if w58 else (1))
+    w59 = _div(1, sc29)
+    sc30 = w59*(sc20 - sc21*sc22)
+    w60 = abs(sc30)
+    sc31 = w59*(-sc20*sc22 + sc21)
+    w61 = abs(sc31)
+    w62 = w55 + 1
+    sc32 = max(w53, w54, w55)
+    sc33 = max(1, w60, w61)
+    sc34 = 1.11022302462516e-16*sc33 + w59*(sc25*(sc32 + w62) + 2.22044604925031e-16*sc32*w62 + sc33*(2*w57 + 1.11022302462516e-16))
+    w63 = sc34*w61
+    sc35 = 1 - (sc31*sc31)
+    sc36 = 2.0*(sc34*sc34) + 4.0*w63 + 4.44089209850063e-16
+    w64 = (sc35 > sc36)
+    sc37 = ((sc35) if w43 and w51 and w58 else (math.nan))
+    sc38 = ((sc35) if w64 else (1))
+    w65 = _div(1, sc38)
+    sc39 = w65*(-sc30*sc31 + sc30)
+    w66 = abs(sc39)
+    w67 = w61 + 1
+    sc40 = max(w60, w61)
+    sc41 = max(1, w66)
+    sc42 = 1.11022302462516e-16*sc41 + w65*(sc34*(sc40 + w67) + 2.22044604925031e-16*sc40*w67 + sc41*(2*w63 + 1.11022302462516e-16))
+    w68 = sc42*w66
+    sc43 = 1 - (sc39*sc39)
+    sc44 = 2.0*(sc42*sc42) + 4.0*w68 + 4.44089209850063e-16
+    sc45 = ((sc43) if w43 and w51 and w58 and w64 else (math.nan))
+    result = {
+        "stable": ((0) if (sc6 < -sc7) else (((math.nan) if (sc6 <= sc7) else (((0) if (sc16 < -sc17) else (((math.nan) if (sc16 <= sc17) else (((0) if (sc26 < -sc27) else (((math.nan) if (sc26 <= sc27) else (((0) if (sc35 < -sc36) else (((math.nan) if (sc35 <= sc36) else (((0) if (sc43 < -sc44) else (((math.nan) if (sc43 <= sc44) else (1)))))))))))))))))))),
+        "margin1": sc6,
+        "margin2": sc18,
+        "margin3": sc28,
+        "margin4": sc37,
+        "margin5": sc45,
     }
+    if math.isnan(result["stable"]):
+        raise Undecided("map_stable: undecided: a deciding quantity lies within its error bound")
+    return result

@@ -9,9 +9,10 @@ from pathlib import Path
 import jinja2
 import sympy as sp
 
-from ...domains import DOMAINS, domain
-from ..model import Derivation, Function, Search
+from ...domains import DOMAINS, domain, number
+from ..model import Accuracy, Derivation, Function, Search
 from .backends import BACKENDS, Backend
+from .printers import PYTHON_HELPERS
 
 TEMP_PREFIX = "w"
 
@@ -26,7 +27,8 @@ class Kernel:
 
 def kernel(function: Function) -> Kernel:
     """One CSE pass over the function's definitions, then one over every scalar of
-    every output (which may use the definitions' symbols)."""
+    every output (which may use the definitions' symbols); the temporaries in an
+    order in which each follows what it uses, and only those the outputs need."""
     flat, sizes = [], []
     for out in function.outputs:
         values = list(out.expr) if out.shape else [out.expr]
@@ -40,14 +42,42 @@ def kernel(function: Function) -> Kernel:
     if function.definitions:
         symbols, exprs = zip(*function.definitions)
         defined, reduced_defs = sp.cse(list(exprs), symbols=numbered, order="canonical")
-        temporaries = list(defined) + list(zip(symbols, reduced_defs))
+        temporaries = _ordered(list(defined), list(zip(symbols, reduced_defs)))
     found, reduced = sp.cse(flat, symbols=numbered, order="canonical")
-    temporaries += list(found)
+    temporaries = _needed(temporaries + list(found), reduced)
     outputs, i = [], 0
     for size in sizes:
         outputs.append(tuple(reduced[i:i + size]))
         i += size
     return Kernel(tuple(temporaries), tuple(outputs))
+
+
+def _ordered(first: list, second: list) -> list:
+    """Two lists of (symbol, expression), each in dependency order, merged so that
+    every expression follows the symbols of both lists that it uses."""
+    pending = {s for s, _ in first + second}
+    merged, queues = [], [list(first), list(second)]
+    while any(queues):
+        for queue in queues:
+            if queue and not (queue[0][1].free_symbols & pending):
+                symbol, expr = queue.pop(0)
+                pending.discard(symbol)
+                merged.append((symbol, expr))
+                break
+        else:
+            raise ValueError("definitions refer to each other in a cycle")
+    return merged
+
+
+def _needed(temporaries: list, outputs: list) -> list:
+    """The temporaries that the outputs use, directly or through other temporaries."""
+    used = set().union(*(e.free_symbols for e in outputs)) if outputs else set()
+    keep = []
+    for symbol, expr in reversed(temporaries):
+        if symbol in used:
+            keep.append((symbol, expr))
+            used |= expr.free_symbols
+    return keep[::-1]
 
 
 def search_shell(search: Search, test: Function) -> Function:
@@ -56,19 +86,45 @@ def search_shell(search: Search, test: Function) -> Function:
     gain."""
     if search.gain not in test.inputs:
         raise ValueError(f"search {search.name}: {search.gain} is not an input of {test.name}")
+    free = lambda c: search.gain not in {s.name for s in c.relation.free_symbols}  # noqa: E731
+    accuracy = None
+    if test.accuracy is not None:
+        accuracy = Accuracy(test.accuracy.rtol, {n: r for n, r in test.accuracy.ranges.items() if n != search.gain},
+                            tuple(c for c in test.accuracy.bounds if free(c)), test.accuracy.note)
     return Function(search.name, tuple(n for n in test.inputs if n != search.gain), (), search.equation,
                     search.description, {n: d for n, d in test.domains.items() if n != search.gain},
-                    tuple(c for c in test.constraints
-                          if search.gain not in {s.name for s in c.relation.free_symbols}))
+                    tuple(c for c in test.constraints if free(c)), accuracy=accuracy)
+
+
+def checks(function: Function, parameters: dict) -> list[dict]:
+    """The requirements and then the accurate-domain conditions of a function, in
+    status order (after the inputs): kind, SymPy relation, text and C status."""
+    found = [("requirement", c) for c in function.constraints]
+    if function.accuracy is not None:
+        symbols = {n: parameters[n].symbol for n in function.inputs}
+        found += [("accuracy", c) for c in function.accuracy.conditions(function.inputs, symbols)]
+    return [{"kind": kind, "relation": c.relation, "text": c.text, "status": len(function.inputs) + k + 1}
+            for k, (kind, c) in enumerate(found)]
+
+
+def accuracy_text(function: Function) -> str:
+    """One sentence on where the function is accurate, for comments and docstrings."""
+    acc = function.accuracy
+    if acc is None:
+        return ""
+    names = [n for n in function.inputs if n in acc.ranges]
+    where = "; ".join([acc.ranges[n].text(n) for n in names] + [c.text for c in acc.bounds])
+    return (f"Accurate to {number(acc.rtol)} relative" + (f" for {where}" if where else "")
+            + (f" ({acc.note})" if acc.note else "") + "; refuses outside.")
 
 
 def search_outputs(search: Search, test: Function, unit: str) -> list[dict]:
     """The two outputs of a search (name, description, unit)."""
     maximum, unstable = search.outputs
-    return [{"name": maximum, "description": f"largest probed {search.gain} that {test.name} calls stable",
-             "unit": unit},
-            {"name": unstable, "description": f"smallest probed {search.gain} above {maximum} that {test.name} calls "
-                                              "unstable", "unit": unit}]
+    return [{"name": maximum, "description": f"largest probed {search.gain} that {test.name} decides stable",
+             "unit": unit, "shape": [], "size": 1},
+            {"name": unstable, "description": f"smallest probed {search.gain} above {maximum} that {test.name} decides "
+                                              "unstable", "unit": unit, "shape": [], "size": 1}]
 
 
 def _view(model: str, function: Function, parameters: dict, backend: Backend, kern: Kernel) -> dict:
@@ -86,11 +142,13 @@ def _view(model: str, function: Function, parameters: dict, backend: Backend, ke
         outputs.append({"name": out.name, "description": backend.text(out.description), "unit": out.unit,
                         "shape": list(out.shape), "size": len(values),
                         "code": [printer.doprint(v) for v in values]})
-    constraints = [{"code": printer.doprint(c.relation), "text": backend.text(c.text), "status": len(inputs) + k + 1}
-                   for k, c in enumerate(function.constraints)]
+    found = checks(function, parameters)
+    constraints = [{"code": printer.doprint(c["relation"]), "text": backend.text(c["text"]), "status": c["status"],
+                    "kind": c["kind"]} for c in found]
     return {"name": function.name, "symbol": BACKENDS["c"].function_symbol(model, function.name),
             "equation": function.equation, "description": backend.text(function.description),
-            "inputs": inputs, "outputs": outputs, "constraints": constraints,
+            "accuracy": backend.text(accuracy_text(function)),
+            "inputs": inputs, "outputs": outputs, "constraints": constraints, "verdict": function.verdict,
             "temporaries": [(str(s), printer.doprint(e)) for s, e in kern.temporaries]}
 
 
@@ -138,8 +196,17 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
         views = [_view(spec.name, fn, parameters, backend, k) for fn, k in zip(derivation.functions, kernels)]
         searches = [_search_view(spec.name, s, derivation.function(s.test), parameters, backend)
                     for s in derivation.searches] if backend.searches else []
-        model = {"name": spec.name, "title": backend.text(spec.title), "paper": spec.paper}
+        model = {"name": spec.name, "title": backend.text(spec.title), "paper": spec.paper,
+                 "verdicts": any(fn.verdict for fn in derivation.functions)}
+        helpers = used_helpers(views)
         for (pattern, template), path in zip(backend.files, backend.paths(spec.name)):
             files[path] = env.get_template(template).render(model=model, functions=views, searches=searches,
-                                                            domains=python_domains())
+                                                            domains=python_domains(), helpers=helpers)
     return files
+
+
+def used_helpers(views: list[dict]) -> list[str]:
+    """The Python helpers (:data:`~.printers.PYTHON_HELPERS`) that the printed code calls."""
+    code = "\n".join(c for v in views for c in [e for _, e in v["temporaries"]] + [x for o in v["outputs"]
+                                                                                     for x in o["code"]])
+    return [h for h in PYTHON_HELPERS if f"{h}(" in code]

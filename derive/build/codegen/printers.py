@@ -1,7 +1,8 @@
 """The printers of the three backends: C99 (small integer powers as products, exact
-rationals as double quotients), standalone Python on ``math`` (quotients and square
-roots that cannot raise in a branch not taken) and Python building CasADi SX
-expressions. Knows no model."""
+rationals as double quotients), standalone Python on ``math`` (the same products;
+quotients, square roots, powers and exponentials through helpers that give IEEE
+results, ±inf or NaN, as the C does, instead of raising) and Python building CasADi
+SX expressions. Knows no model."""
 from __future__ import annotations
 
 import sympy as sp
@@ -60,10 +61,17 @@ def _positive_power(base, exp):
     return base if exp == 1 else sp.Pow(base, exp, evaluate=False)
 
 
+PYTHON_HELPERS = ("_sqrt", "_div", "_pow", "_exp", "_sinh", "_cosh")
+"""The helpers of the generated Python module that printed code may call."""
+
+
 class PyPrinter(PythonCodePrinter):
-    """Python using only ``math``; square roots through the module's ``_sqrt`` (NaN
-    for negative arguments) and quotients with a symbolic denominator through ``_div``
-    (IEEE ±inf/NaN for a zero denominator), so that a branch not taken cannot raise."""
+    """Python using only ``math``, with the C printer's arithmetic: integer powers 2 … 4
+    as products; square roots through the module's ``_sqrt`` (NaN for negative
+    arguments), quotients with a symbolic denominator through ``_div`` (IEEE ±inf/NaN
+    for a zero denominator), other powers through ``_pow`` and exp, sinh, cosh through
+    ``_exp``, ``_sinh``, ``_cosh`` (±inf on overflow, where ``math`` raises), so that no
+    finite input raises and a branch not taken cannot either (:data:`PYTHON_HELPERS`)."""
 
     def _print_Pow(self, expr, rational=False):
         base, exp = expr.args
@@ -73,7 +81,20 @@ class PyPrinter(PythonCodePrinter):
             return f"_div(1, _sqrt({self._print(base)}))"
         if exp.is_Rational and exp.is_negative and not base.is_number:
             return f"_div(1, {self._print(_positive_power(base, -exp))})"
-        return super()._print_Pow(expr, rational=rational)
+        if exp.is_Integer and 2 <= int(exp) <= 4:
+            return "(" + "*".join([self.parenthesize(base, 100)] * int(exp)) + ")"
+        if base.is_number and exp.is_number:
+            return super()._print_Pow(expr, rational=rational)
+        return f"_pow({self._print(base)}, {self._print(sp.Float(exp) if exp.is_Rational and not exp.is_Integer else exp)})"
+
+    def _print_exp(self, expr):
+        return f"_exp({self._print(expr.args[0])})"
+
+    def _print_sinh(self, expr):
+        return f"_sinh({self._print(expr.args[0])})"
+
+    def _print_cosh(self, expr):
+        return f"_cosh({self._print(expr.args[0])})"
 
     def _print_Mul(self, expr):
         numerator, denominator = [], []
@@ -128,3 +149,12 @@ class CasadiPrinter(PythonCodePrinter):
         for arg in expr.args[1:]:
             code = f"ca.fmin({code}, {self._print(arg)})"
         return code
+
+    def _print_Max(self, expr):
+        code = self._print(expr.args[0])
+        for arg in expr.args[1:]:
+            code = f"ca.fmax({code}, {self._print(arg)})"
+        return code
+
+    def _print_NaN(self, expr):
+        return "ca.nan"
