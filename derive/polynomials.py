@@ -159,33 +159,36 @@ def schur_cohn_steps(coeffs, rtol, ops: Ops = FLOATS) -> list[Step]:
     q = (p − k p*)/(z (1 − k²)) is monic of degree n − 1; every root lies in the open
     unit disk iff every margin 1 − k_i² > 0. The coefficients stay of the size of the
     roots' elementary symmetric functions (no growth like the fraction-free form).
-    With E the absolute error of the coefficients of p (E0 = rtol·max|p_j| + u), to first
-    order |δk| ≤ E, |δ(1 − k²)| ≤ 2|k|E and each coefficient of q is off by at most
-    E' = [E(1 + |k| + S) + 2uS(1 + |k|) + Q(2|k|E + u)]/(1 − k²) + uQ, S and Q the
-    largest coefficients of p and q; a margin is known to 2|k|E + E² + 2u, times
-    :data:`SAFETY`. Where a margin is not decided positive the recursion goes on
-    with the denominator 1 (its later steps are then not reached, reported NaN),
-    so that it never divides by zero."""
+    Each coefficient p_j carries an absolute error bound e_j (initially
+    rtol·max|c|/|c0| + u|p_j|); to first order |δk| ≤ e_n, |δ(1 − k²)| ≤ 2|k|e_n, and
+    q_j = (p_j − k p_{n−j})/(1 − k²) is off by at most
+    [e_j + |k|e_{n−j} + |p_{n−j}|e_n + 2u(|p_j| + |k p_{n−j}|) + |q_j|(2|k|e_n + u)]/(1 − k²) + u|q_j|.
+    A margin is known to 2|k|e_n + e_n² + 2u, times :data:`SAFETY`. Where a margin is not
+    decided positive the recursion goes on with the denominator 1 (its later steps are
+    then not reached, reported NaN), so that it never divides by zero."""
     lead = coeffs[0]
     p = [ops.name(c / lead) for c in coeffs]
-    error = ops.name(rtol * _largest(p, ops) + UNIT_ROUNDOFF)
+    floor = ops.name(rtol * _largest(p, ops))
+    errors = [0] + [ops.name(floor + UNIT_ROUNDOFF * ops.abs(c)) for c in p[1:]]
     steps, reached = [], None
     while len(p) > 1:
         n = len(p) - 1
-        k = p[n]
+        k, e_k = p[n], errors[n]
         margin = ops.name(1 - k * k)
-        bound = ops.name(SAFETY * (2 * ops.abs(k) * error + error * error + 2 * UNIT_ROUNDOFF))
+        bound = ops.name(SAFETY * (2 * ops.abs(k) * e_k + e_k * e_k + 2 * UNIT_ROUNDOFF))
         reported = margin if reached is None else ops.name(ops.where(reached, margin, ops.nan))
         steps.append(Step(k, margin, bound, reported))
         positive = margin > bound
         reached = positive if reached is None else ops.both(reached, positive)
         denominator = ops.name(ops.where(positive, margin, 1))
-        q = [1] + [ops.name((p[j] - k * p[n - j]) / denominator) for j in range(1, n)]
-        size_p, size_q = ops.name(_largest(p[1:], ops)), ops.name(_largest(q, ops))
-        error = ops.name((error * (1 + ops.abs(k) + size_p) + 2 * UNIT_ROUNDOFF * size_p * (1 + ops.abs(k))
-                          + size_q * (2 * ops.abs(k) * error + UNIT_ROUNDOFF)) / denominator
-                         + UNIT_ROUNDOFF * size_q)
-        p = q
+        q, e_q = [1], [0]
+        for j in range(1, n):
+            q.append(ops.name((p[j] - k * p[n - j]) / denominator))
+            e_q.append(ops.name((errors[j] + ops.abs(k) * errors[n - j] + ops.abs(p[n - j]) * e_k
+                                 + 2 * UNIT_ROUNDOFF * (ops.abs(p[j]) + ops.abs(k * p[n - j]))
+                                 + ops.abs(q[j]) * (2 * ops.abs(k) * e_k + UNIT_ROUNDOFF)) / denominator
+                                + UNIT_ROUNDOFF * ops.abs(q[j])))
+        p, errors = q, e_q
     return steps
 
 

@@ -6,6 +6,7 @@ and ``derive() -> Derivation``; nothing in the generic machinery knows a model.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -67,7 +68,8 @@ class Constraint:
 class Accuracy:
     """Where a generated function's double result is accurate: every output within
     ``rtol`` of the exact value of its expression, relative to the output's largest
-    entry (normwise; a verdict output is decided correctly or undecided), for inputs
+    entry (normwise; with ``joint``, to the largest entry of all outputs; a verdict
+    output is decided correctly or undecided), for inputs
     inside ``ranges`` (input name -> :class:`~derive.domains.Range`) that satisfy
     ``bounds``. Outside it the generated function refuses: C returns the status of
     the failed condition, Python raises ValueError naming it. The differential tests
@@ -77,6 +79,15 @@ class Accuracy:
     ranges: dict = field(default_factory=dict)
     bounds: tuple[Constraint, ...] = ()
     note: str = ""
+    joint: bool = False
+    """The error is relative to the largest entry of all outputs together (coefficients
+    of one polynomial, minors of one matrix) instead of each output's own."""
+    scale: float = 0.0
+    """The error is relative to max(scale, the exact value) (an output of natural size 1
+    that passes through 0, e.g. P = 1 + (P − 1) on a D-subdivision curve)."""
+    beyond: float = math.inf
+    """An output whose exact modulus exceeds this carries no digits: it only says that
+    the modulus exceeds beyond/10 (e.g. a boundary gain far outside the range of the gain)."""
 
     def __post_init__(self):
         if not 0 < self.rtol < 1:

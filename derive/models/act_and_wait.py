@@ -19,6 +19,7 @@ about log10(1/α) digits for small α (cancellation in ∫ e^{Â s} ds).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -60,8 +61,8 @@ RANGES = {"alpha": Range(1e-3, 10.0), "zeta": Range(1e-3, 100.0), "P": Range(-1e
           "dt": Range(1e-6, 10.0)}
 _ALPHA, _ZETA, _K = (parameter_symbol(n, d) for n, d in (("alpha", "positive"), ("zeta", "positive"),
                                                           ("K", "positive_integer")))
-EXPONENT = Constraint(2 * sp.pi * _ALPHA * _K * _ZETA < 700, "2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
-EXPONENT_ONE = Constraint(2 * sp.pi * _ALPHA * _ZETA < 700, "2 pi alpha zeta < 700 (no overflow in e^Ahat)")
+EXPONENT = Constraint(2 * sp.pi * _ALPHA * _K * _ZETA < 350, "2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+EXPONENT_ONE = Constraint(2 * sp.pi * _ALPHA * _ZETA < 350, "2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat)")
 
 # Section IV: experimental data, and Table I (sampling times of the tests a..j).
 EXPERIMENT = {"mb": sp.Rational("29.57"), "k": sp.Integer(7144), "b": sp.Integer(1447)}
@@ -162,11 +163,12 @@ def _margins(coeffs) -> list:
     return margins
 
 
-def _accuracy(inputs, note: str = "") -> Accuracy:
+def _accuracy(inputs, note: str = "", joint: bool = False, rtol: float = RTOL, beyond: float = math.inf) -> Accuracy:
     """The accurate domain of a function of ``inputs`` (:data:`RANGES`, the bound of
     :data:`EXPONENT` where K enters)."""
-    return Accuracy(RTOL, {n: RANGES[n] for n in inputs if n in RANGES},
-                    (EXPONENT,) if "K" in inputs else (EXPONENT_ONE,) if "zeta" in inputs else (), note)
+    return Accuracy(rtol, {n: RANGES[n] for n in inputs if n in RANGES},
+                    (EXPONENT,) if "K" in inputs else (EXPONENT_ONE,) if "zeta" in inputs else (), note, joint,
+                    beyond=beyond)
 
 
 def derive() -> Derivation:
@@ -309,7 +311,7 @@ def derive() -> Derivation:
                  tuple(Output(f"a{i}", c, f"coefficient of mu^{3 - i}") for i, c in enumerate(charpoly)),
                  "(4), (9)", "Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M "
                  "(K >= R + 1, then a0 = 0 and a1 = 1).", domains=domain_k, constraints=structure,
-                 definitions=defs_ab + defs_m, accuracy=_accuracy(inputs5)),
+                 definitions=defs_ab + defs_m, accuracy=_accuracy(inputs5, joint=True)),
         Function("stable", inputs5,
                  (Output("stable", stable, "1 if every multiplier lies inside the unit circle, 0 if not"),),
                  "(4), (9)", "Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin "
@@ -324,7 +326,7 @@ def derive() -> Derivation:
                  "(9)", "Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine "
                  "in P (fold: multiplier +1, flip: -1, hopf: det M = 1).",
                  domains=domain_k, constraints=act_only, definitions=defs_m,
-                 accuracy=_accuracy(("alpha", "zeta", "K", "R"))),
+                 accuracy=_accuracy(("alpha", "zeta", "K", "R"), rtol=1e-8, beyond=1e4)),
         Function("force_error_ratio", ("P",),
                  (Output("ratio", fe12 / friction_c, "F_e^max / C = 1/(1 + P)"),),
                  "(12)", "Maximum steady-state force error relative to the Coulomb friction.",

@@ -70,9 +70,19 @@ RTOL = {"charpoly": 1e-13, "hurwitz_minors": 1e-9, "abc": 1e-10, "fstar": 1e-9, 
         "dsubdivision": 1e-9}
 
 
+JOINT = ("charpoly", "hurwitz_minors", "abc", "charpoly_pade11", "charpoly_pade22")
+"""Functions whose outputs are accurate together (coefficients of one polynomial, its minors)."""
+
+
+WIDER = {"fstar": {"alpha": Range(1e-3, 1e9)}, "abc": {"alpha": Range(1e-3, 1e9)}}
+"""Inputs over which a function stays accurate beyond :data:`RANGES` (f* is the cancellation-free
+root of (25), e.g. still exact to 1e-15 at alpha = 1e9)."""
+
+
 def _accurate(fn: Function) -> Function:
-    """``fn`` with its accurate domain: :data:`RTOL` within :data:`RANGES`."""
-    return replace(fn, accuracy=Accuracy(RTOL[fn.name], {n: RANGES[n] for n in fn.inputs}))
+    """``fn`` with its accurate domain: :data:`RTOL` within :data:`RANGES` (:data:`WIDER`)."""
+    ranges = {n: WIDER.get(fn.name, {}).get(n, RANGES[n]) for n in fn.inputs}
+    return replace(fn, accuracy=Accuracy(RTOL[fn.name], ranges, joint=fn.name in JOINT))
 
 
 PRINTED = (

@@ -33,8 +33,8 @@ MODEL = ModelSpec(
 RANGES = {"P": Range(-1e3, 1e3), "n": Range(0.0, 1e3), "omega": Range(1e-3, 1e6), **two_dof.RANGES}
 
 
-def _accurate(rtol: float, inputs) -> Accuracy:
-    return Accuracy(rtol, {n: RANGES[n] for n in inputs if n in RANGES})
+def _accurate(rtol: float, inputs, scale: float = 0.0) -> Accuracy:
+    return Accuracy(rtol, {n: RANGES[n] for n in inputs if n in RANGES}, scale=scale)
 
 
 PRINTED = two_dof.PRINTED + (
@@ -159,7 +159,7 @@ def derive() -> Derivation:
                   Output("P", p_n_value, "gain of the n-th D-subdivision curve (20)")),
                  "(19)-(20)", "Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) "
                  "at delay tau and gain P.", constraints=off_asymptote,
-                 accuracy=_accurate(1e-9, ("n", "omega") + physical)),
+                 accuracy=_accurate(1e-9, ("n", "omega") + physical, scale=1.0)),
         Function("dde_matrices", ("P",) + physical,
                  (Output("A0", a0_phys, "undelayed state matrix on (xi, eta, xi', eta')", "1/s"),
                   Output("A1", a1_phys, "delayed state matrix: x' = A0 x + A1 x(t - tau)", "1/s")),

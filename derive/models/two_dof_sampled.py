@@ -14,7 +14,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..build import criteria
-from ..build.model import (Accuracy, Certificate, Derivation, Formula, Function, ModelSpec, Output, Parameter, Printed,
+from ..build.model import (Accuracy, Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter, Printed,
                            StabilityMethod)
 from ..domains import Range
 from . import _two_dof as two_dof
@@ -30,9 +30,16 @@ MODEL = ModelSpec(
 # every physical parameter over 1e-3 … 1e3 times its value in (15), the sampling period from
 # 1e-6 s to 10 s, the gain within ±1e3.
 RANGES = {"tau": Range(1e-6, 10.0), "P": Range(-1e3, 1e3), **two_dof.RANGES}
-MAP_ACCURACY = Accuracy(1e-12, RANGES)
-CHARPOLY_ACCURACY = Accuracy(1e-12, RANGES)
-VERDICT_ACCURACY = Accuracy(1e-12, RANGES, note="the verdict is decided correctly or undecided")
+# The phases omega_ni tau carry an absolute error of about 1e-16 omega_n2 tau: bounded by
+# omega_n2 tau <= 1000 (at most 160 periods of the faster mode per sampling period).
+RTOL = 1e-12
+PHASES = 1000
+
+
+def _accuracy(omega_n2, joint: bool = False, note: str = "") -> Accuracy:
+    tau = MODEL.parameter("tau").symbol
+    bound = Constraint(omega_n2 * tau <= PHASES, f"omega_n2 tau <= {PHASES} (omega_n2 of (13) in m, M, k, ks)")
+    return Accuracy(RTOL, RANGES, (bound,), note, joint)
 
 _ROWS = (
     "[0, 0, (P - 1)*omega_n1**2/d1**2, (P - 1)*omega_n2**2/(d1*d2), 0, 0]",
@@ -117,7 +124,8 @@ def derive() -> Derivation:
     untrig = {v: k for k, v in trig.items()}
     coeffs_tau = [ph.modal_values(ci.subs(untrig)) for ci in coeffs]
     c_sym = sp.symbols(f"c0:{len(coeffs_tau)}", real=True)
-    stable, margins, recursion = criteria.schur_cohn_conditions(c_sym, CHARPOLY_ACCURACY.rtol, "sc")
+    stable, margins, recursion = criteria.schur_cohn_conditions(c_sym, RTOL, "sc")
+    omega_n2 = ph.modal_values(s["omega_n2"])
     a_phys = ph.modal_values(a_map)
 
     physical = ("m", "M", "k", "ks")
@@ -126,12 +134,12 @@ def derive() -> Derivation:
         Function("map_matrix", ("tau", "P") + physical,
                  (Output("A", a_phys, "map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples"),),
                  "(25)-(26)", "The 6x6 map of one sampling period with zero-order hold and one-step delay.",
-                 accuracy=MAP_ACCURACY),
+                 accuracy=_accuracy(omega_n2)),
         Function("map_charpoly", ("tau", "P") + physical,
                  tuple(Output(f"c{i}", ci, f"coefficient of z^{len(coeffs_tau) - 1 - i}")
                        for i, ci in enumerate(coeffs_tau)),
                  "(26)", f"Characteristic polynomial of A divided by z^{zero_roots} (monic, degree "
-                 f"{len(coeffs_tau) - 1}), leading coefficient first.", accuracy=CHARPOLY_ACCURACY),
+                 f"{len(coeffs_tau) - 1}), leading coefficient first.", accuracy=_accuracy(omega_n2, joint=True)),
         Function("map_stable", ("tau", "P") + physical,
                  (Output("stable", stable, "1 if every eigenvalue of A is inside the unit circle, 0 if not"),
                   *[Output(f"margin{i + 1}", m_, f"Schur-Cohn margin 1 - k{i + 1}^2 (must be > 0; NaN where an "
@@ -139,7 +147,7 @@ def derive() -> Derivation:
                     for i, m_ in enumerate(margins)]),
                  "(26)", "Stable/unstable test of the map without an eigenvalue solver: the normalized "
                  "Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its "
-                 "error bound.", definitions=tuple(zip(c_sym, coeffs_tau)) + recursion, accuracy=VERDICT_ACCURACY,
+                 "error bound.", definitions=tuple(zip(c_sym, coeffs_tau)) + recursion, accuracy=_accuracy(omega_n2, note="the verdict is decided correctly or undecided"),
                  verdict="stable"),
     ]
     formulas = list(ph.formulas) + [

@@ -46,7 +46,7 @@ int forcestab_act_and_wait_zoh(double alpha, double zeta, double *A, double *B)
     else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
     else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 3;
     else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 4;
-    else if (!(2*3.14159265358979323846*alpha*zeta < 700)) status = 5;
+    else if (!(2*3.14159265358979323846*alpha*zeta < 350)) status = 5;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 4; ++i) A[i] = NAN;
@@ -120,7 +120,7 @@ int forcestab_act_and_wait_continuous_map(double alpha, double zeta, double P, d
     else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 4;
     else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 5;
     else if (!((P >= -1000) && (P <= 1000))) status = 6;
-    else if (!(2*3.14159265358979323846*alpha*zeta < 700)) status = 7;
+    else if (!(2*3.14159265358979323846*alpha*zeta < 350)) status = 7;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 9; ++i) Psi[i] = NAN;
@@ -201,7 +201,7 @@ int forcestab_act_and_wait_act_and_wait_map(double alpha, double zeta, double P,
     else if (!((P >= -1000) && (P <= 1000))) status = 9;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*3.14159265358979323846*K*alpha*zeta < 700)) status = 12;
+    else if (!(2*3.14159265358979323846*K*alpha*zeta < 350)) status = 12;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 4; ++i) M[i] = NAN;
@@ -296,7 +296,7 @@ int forcestab_act_and_wait_monodromy(double alpha, double zeta, double P, double
     else if (!((P >= -1000) && (P <= 1000))) status = 9;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*3.14159265358979323846*K*alpha*zeta < 700)) status = 12;
+    else if (!(2*3.14159265358979323846*K*alpha*zeta < 350)) status = 12;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 9; ++i) Phi[i] = NAN;
@@ -414,7 +414,7 @@ int forcestab_act_and_wait_charpoly(double alpha, double zeta, double P, double 
     else if (!((P >= -1000) && (P <= 1000))) status = 9;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*3.14159265358979323846*K*alpha*zeta < 700)) status = 12;
+    else if (!(2*3.14159265358979323846*K*alpha*zeta < 350)) status = 12;
 
     if (status != FORCESTAB_OK) {
         *a0 = NAN;
@@ -527,7 +527,7 @@ int forcestab_act_and_wait_stable(double alpha, double zeta, double P, double K,
     else if (!((P >= -1000) && (P <= 1000))) status = 9;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*3.14159265358979323846*K*alpha*zeta < 700)) status = 12;
+    else if (!(2*3.14159265358979323846*K*alpha*zeta < 350)) status = 12;
 
     if (status != FORCESTAB_OK) {
         *stable = NAN;
@@ -616,57 +616,57 @@ int forcestab_act_and_wait_stable(double alpha, double zeta, double P, double K,
     const double w66 = fabs(scc1);
     const double scc2 = -P*a12*b2 + P*a22*b1;
     const double w67 = fabs(scc2);
-    const double scc3 = 1.0000000000000001e-9*fmax(1, fmax(w65, fmax(w66, w67))) + 1.1102230246251565e-16;
-    const double w68 = scc3*w67;
-    const double scc4 = 1 - (scc2*scc2);
-    const double scc5 = 2.0*(scc3*scc3) + 4.0*w68 + 4.4408920985006262e-16;
-    const double w69 = scc4 > scc5;
-    const double scc6 = ((w69) ? (scc4) : (1));
-    const double w70 = (1.0/scc6);
-    const double scc7 = w70*(scc0 - scc1*scc2);
-    const double w71 = fabs(scc7);
-    const double scc8 = w70*(-scc0*scc2 + scc1);
-    const double w72 = fabs(scc8);
-    const double w73 = w67 + 1;
-    const double scc9 = fmax(w65, fmax(w66, w67));
-    const double scc10 = fmax(1, fmax(w71, w72));
-    const double scc11 = 1.1102230246251565e-16*scc10 + w70*(scc10*(2*w68 + 1.1102230246251565e-16) + scc3*(scc9 + w73) + 2.2204460492503131e-16*scc9*w73);
-    const double w74 = scc11*w72;
-    const double scc12 = 1 - (scc8*scc8);
-    const double scc13 = 2.0*(scc11*scc11) + 4.0*w74 + 4.4408920985006262e-16;
-    const double w75 = scc12 > scc13;
-    const double scc15 = ((w75) ? (scc12) : (1));
-    const double w76 = (1.0/scc15);
-    const double scc16 = w76*(-scc7*scc8 + scc7);
-    const double w77 = fabs(scc16);
-    const double w78 = w72 + 1;
-    const double scc17 = fmax(w71, w72);
-    const double scc18 = fmax(1, w77);
-    const double scc19 = 1.1102230246251565e-16*scc18 + w76*(scc11*(scc17 + w78) + 2.2204460492503131e-16*scc17*w78 + scc18*(2*w74 + 1.1102230246251565e-16));
-    const double w79 = scc19*w77;
-    const double scc20 = 1 - (scc16*scc16);
-    const double scc21 = 2.0*(scc19*scc19) + 4.0*w79 + 4.4408920985006262e-16;
+    const double scc3 = 1.0000000000000001e-9*fmax(1, fmax(w65, fmax(w66, w67)));
+    const double scc4 = scc3 + 1.1102230246251565e-16*w65;
+    const double scc5 = scc3 + 1.1102230246251565e-16*w66;
+    const double scc6 = scc3 + 1.1102230246251565e-16*w67;
+    const double w68 = scc6*w67;
+    const double scc7 = 1 - (scc2*scc2);
+    const double scc8 = 2.0*(scc6*scc6) + 4.0*w68 + 4.4408920985006262e-16;
+    const double w69 = scc7 > scc8;
+    const double scc9 = ((w69) ? (scc7) : (1));
+    const double w70 = (1.0/scc9);
+    const double w71 = scc1*scc2;
+    const double scc10 = w70*(scc0 - w71);
+    const double w72 = fabs(scc10);
+    const double w73 = 2*w68 + 1.1102230246251565e-16;
+    const double w74 = scc0*scc2;
+    const double scc11 = w70*(scc4 + scc5*w67 + scc6*w66 + 2.2204460492503131e-16*w65 + w72*w73 + 2.2204460492503131e-16*fabs(w71)) + 1.1102230246251565e-16*w72;
+    const double scc12 = w70*(scc1 - w74);
+    const double w75 = fabs(scc12);
+    const double scc13 = w70*(scc4*w67 + scc5 + scc6*w65 + 2.2204460492503131e-16*w66 + w73*w75 + 2.2204460492503131e-16*fabs(w74)) + 1.1102230246251565e-16*w75;
+    const double w76 = scc13*w75;
+    const double scc14 = 1 - (scc12*scc12);
+    const double scc15 = 2.0*(scc13*scc13) + 4.0*w76 + 4.4408920985006262e-16;
+    const double w77 = scc14 > scc15;
+    const double scc17 = ((w77) ? (scc14) : (1));
+    const double w78 = (1.0/scc17);
+    const double w79 = scc10*scc12;
+    const double scc18 = w78*(scc10 - w79);
+    const double w80 = fabs(scc18);
+    const double scc19 = w78*(scc11*w75 + scc11 + scc13*w72 + 2.2204460492503131e-16*w72 + w80*(2*w76 + 1.1102230246251565e-16) + 2.2204460492503131e-16*fabs(w79)) + 1.1102230246251565e-16*w80;
+    const double scc20 = 1 - (scc18*scc18);
+    const double scc21 = 2.0*(scc19*scc19) + 4.0*scc19*w80 + 4.4408920985006262e-16;
     const double scq0 = -P*q1 - p11 - p22;
     const double w81 = fabs(scq0);
     const double scq1 = -P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21;
     const double w82 = fabs(scq1);
-    const double scq2 = 1.0000000000000001e-9*fmax(1, fmax(w81, w82)) + 1.1102230246251565e-16;
-    const double w83 = scq2*w82;
-    const double scq3 = 1 - (scq1*scq1);
-    const double scq4 = 2.0*(scq2*scq2) + 4.0*w83 + 4.4408920985006262e-16;
-    const double w84 = scq3 > scq4;
-    const double scq5 = ((w84) ? (scq3) : (1));
-    const double w85 = (1.0/scq5);
-    const double scq6 = w85*(-scq0*scq1 + scq0);
-    const double w86 = fabs(scq6);
-    const double w87 = w82 + 1;
-    const double scq7 = fmax(w81, w82);
-    const double scq8 = fmax(1, w86);
-    const double scq9 = 1.1102230246251565e-16*scq8 + w85*(scq2*(scq7 + w87) + 2.2204460492503131e-16*scq7*w87 + scq8*(2*w83 + 1.1102230246251565e-16));
-    const double w88 = scq9*w86;
-    const double scq10 = 1 - (scq6*scq6);
-    const double scq11 = 2.0*(scq9*scq9) + 4.0*w88 + 4.4408920985006262e-16;
-    *stable = (((K == 1) && (R == 1)) ? (((scc4 < -scc5) ? (0) : (((scc4 <= scc5) ? (NAN) : (((scc12 < -scc13) ? (0) : (((scc12 <= scc13) ? (NAN) : (((scc20 < -scc21) ? (0) : (((scc20 <= scc21) ? (NAN) : (1))))))))))))) : (((scq3 < -scq4) ? (0) : (((scq3 <= scq4) ? (NAN) : (((scq10 < -scq11) ? (0) : (((scq10 <= scq11) ? (NAN) : (1))))))))));
+    const double scq2 = 1.0000000000000001e-9*fmax(1, fmax(w81, w82));
+    const double scq3 = scq2 + 1.1102230246251565e-16*w81;
+    const double scq4 = scq2 + 1.1102230246251565e-16*w82;
+    const double w83 = scq4*w82;
+    const double scq5 = 1 - (scq1*scq1);
+    const double scq6 = 2.0*(scq4*scq4) + 4.0*w83 + 4.4408920985006262e-16;
+    const double w84 = scq5 > scq6;
+    const double scq7 = ((w84) ? (scq5) : (1));
+    const double w85 = (1.0/scq7);
+    const double w86 = scq0*scq1;
+    const double scq8 = w85*(scq0 - w86);
+    const double w87 = fabs(scq8);
+    const double scq9 = w85*(scq3*w82 + scq3 + scq4*w81 + 2.2204460492503131e-16*w81 + w87*(2*w83 + 1.1102230246251565e-16) + 2.2204460492503131e-16*fabs(w86)) + 1.1102230246251565e-16*w87;
+    const double scq10 = 1 - (scq8*scq8);
+    const double scq11 = 2.0*(scq9*scq9) + 4.0*scq9*w87 + 4.4408920985006262e-16;
+    *stable = (((K == 1) && (R == 1)) ? (((scc7 < -scc8) ? (0) : (((scc7 <= scc8) ? (NAN) : (((scc14 < -scc15) ? (0) : (((scc14 <= scc15) ? (NAN) : (((scc20 < -scc21) ? (0) : (((scc20 <= scc21) ? (NAN) : (1))))))))))))) : (((scq5 < -scq6) ? (0) : (((scq5 <= scq6) ? (NAN) : (((scq10 < -scq11) ? (0) : (((scq10 <= scq11) ? (NAN) : (1))))))))));
     if (isnan(*stable)) {
         *stable = NAN;
         return FORCESTAB_EUNDECIDED;
@@ -694,7 +694,7 @@ int forcestab_act_and_wait_boundary_gains(double alpha, double zeta, double K, d
     else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 7;
     else if (!((K >= 1) && (K <= 1000))) status = 8;
     else if (!((R >= 1) && (R <= 999))) status = 9;
-    else if (!(2*3.14159265358979323846*K*alpha*zeta < 700)) status = 10;
+    else if (!(2*3.14159265358979323846*K*alpha*zeta < 350)) status = 10;
 
     if (status != FORCESTAB_OK) {
         *P_fold = NAN;
@@ -833,7 +833,7 @@ int forcestab_act_and_wait_max_stable_P(double alpha, double zeta, double K, dou
     else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 7;
     else if (!((K >= 1) && (K <= 1000))) status = 8;
     else if (!((R >= 1) && (R <= 999))) status = 9;
-    else if (!(2*3.14159265358979323846*K*alpha*zeta < 700)) status = 10;
+    else if (!(2*3.14159265358979323846*K*alpha*zeta < 350)) status = 10;
 
     if (status == FORCESTAB_OK) {
         const int start = forcestab_act_and_wait_max_stable_P_verdict(alpha, zeta, K, R, lo);

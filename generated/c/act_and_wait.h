@@ -57,10 +57,10 @@ int forcestab_act_and_wait_dimensionless(double mb, double k, double b, double d
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param[out] A A = e^Ahat [1]; 4 doubles, row-major 2x2
  * @param[out] B B = integral of e^(Ahat s) ds Bhat [1]; 2 doubles, row-major 2x1
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 700 (no overflow in e^Ahat); refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
  * Accurate domain: 0.001 <= alpha <= 10 (status 3 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 4 otherwise).
- * Accurate domain: 2 pi alpha zeta < 700 (no overflow in e^Ahat) (status 5 otherwise).
+ * Accurate domain: 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat) (status 5 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -77,11 +77,11 @@ int forcestab_act_and_wait_zoh(double alpha, double zeta, double *A, double *B);
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param P proportional force feedback gain [1]; domain: P finite
  * @param[out] Psi Psi on z = (x, x', u(j-1)) [1]; 9 doubles, row-major 3x3
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 700 (no overflow in e^Ahat); refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
  * Accurate domain: 0.001 <= alpha <= 10 (status 4 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 5 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
- * Accurate domain: 2 pi alpha zeta < 700 (no overflow in e^Ahat) (status 7 otherwise).
+ * Accurate domain: 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat) (status 7 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -100,14 +100,14 @@ int forcestab_act_and_wait_continuous_map(double alpha, double zeta, double P, d
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] M M = A^K + A^(K-R-1) B D [1]; 4 doubles, row-major 2x2
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Requires K >= R + 1 (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (status 12 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -126,14 +126,14 @@ int forcestab_act_and_wait_act_and_wait_map(double alpha, double zeta, double P,
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] Phi Psi for K = 1; diag(M, 0) for K >= R + 1 [1]; 9 doubles, row-major 3x3
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (status 12 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -155,14 +155,14 @@ int forcestab_act_and_wait_monodromy(double alpha, double zeta, double P, double
  * @param[out] a1 coefficient of mu^2 [1]
  * @param[out] a2 coefficient of mu^1 [1]
  * @param[out] a3 coefficient of mu^0 [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (status 12 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -181,14 +181,14 @@ int forcestab_act_and_wait_charpoly(double alpha, double zeta, double P, double 
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] stable 1 if every multiplier lies inside the unit circle, 0 if not [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (status 12 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
 
  * The verdict stable is 1 (stable) or 0 (unstable); where a deciding quantity lies
  * within its error bound the function returns FORCESTAB_EUNDECIDED (NaN in every output).
@@ -212,13 +212,13 @@ int forcestab_act_and_wait_stable(double alpha, double zeta, double P, double K,
  * @param[out] P_flip P where the flip condition of M holds with equality [1]
  * @param[out] P_hopf P where the hopf condition of M holds with equality [1]
  * @param[out] P_crit smallest positive of them: the upper edge of the stable interval from P = 0; +inf if none [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
+ * Accurate to 1e-8 relative, for values up to 10000 in modulus (a larger one only says |value| > 1000) for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Requires K >= R + 1 (status 5 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 8 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 9 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (status 10 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (status 10 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -259,13 +259,13 @@ int forcestab_act_and_wait_force_error_ratio(double P, double *ratio);
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] P_max largest probed P that stable decides stable [1]; +INFINITY if no unstable gain was found
  * @param[out] P_unstable smallest probed P above P_max that stable decides unstable [1]; +INFINITY if no unstable gain was found
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 5 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 8 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 9 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (status 10 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (status 10 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;

@@ -187,7 +187,7 @@ int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(tau) && tau >= 0.0)) status = 4;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 5;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000000000))) status = 5;
     else if (!(beta <= 1000)) status = 6;
     else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
     else if (!(tau <= 1000)) status = 8;
@@ -257,7 +257,7 @@ int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, doub
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(tau) && tau >= 0.0)) status = 4;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 5;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000000000))) status = 5;
     else if (!(beta <= 1000)) status = 6;
     else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
     else if (!(tau <= 1000)) status = 8;

@@ -86,8 +86,8 @@ int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double 
  * @param[out] A coefficient of f^2 [1]
  * @param[out] B coefficient of f [1]
  * @param[out] C constant term [1]
- * Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
- * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1e9 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= tau <= 1000 (status 8 otherwise).
@@ -108,8 +108,8 @@ int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
  * @param[out] fstar critical dimensionless gain; +inf if every f >= 0 is stable [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
- * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1e9 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= tau <= 1000 (status 8 otherwise).

@@ -58,7 +58,7 @@ int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, doubl
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
  * @param[out] tau delay of the n-th D-subdivision curve (19) [s]
  * @param[out] P gain of the n-th D-subdivision curve (20) [1]
- * Accurate to 1e-9 relative for 0 <= n <= 1000; 0.001 <= omega <= 1e6; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * Accurate to 1e-9 relative to max(1, |value|) for 0 <= n <= 1000; 0.001 <= omega <= 1e6; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
  * Requires omega != sqrt(k/m) (asymptote of (20)) (status 7 otherwise).
  * Requires n integer (status 8 otherwise).
  * Accurate domain: 0 <= n <= 1000 (status 9 otherwise).

@@ -60,13 +60,14 @@ int forcestab_two_dof_sampled_modal_parameters(double m, double M, double k, dou
  * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
  * @param[out] A map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples [1]; 36 doubles, row-major 6x6
- * Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).
  * Accurate domain: 0.1 <= M <= 100000 (status 10 otherwise).
  * Accurate domain: 500 <= k <= 5e8 (status 11 otherwise).
  * Accurate domain: 1000 <= ks <= 1e9 (status 12 otherwise).
+ * Accurate domain: omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (status 13 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -91,13 +92,14 @@ int forcestab_two_dof_sampled_map_matrix(double tau, double P, double m, double 
  * @param[out] c3 coefficient of z^2 [1]
  * @param[out] c4 coefficient of z^1 [1]
  * @param[out] c5 coefficient of z^0 [1]
- * Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).
  * Accurate domain: 0.1 <= M <= 100000 (status 10 otherwise).
  * Accurate domain: 500 <= k <= 5e8 (status 11 otherwise).
  * Accurate domain: 1000 <= ks <= 1e9 (status 12 otherwise).
+ * Accurate domain: omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (status 13 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -122,13 +124,14 @@ int forcestab_two_dof_sampled_map_charpoly(double tau, double P, double m, doubl
  * @param[out] margin3 Schur-Cohn margin 1 - k3^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
  * @param[out] margin4 Schur-Cohn margin 1 - k4^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
  * @param[out] margin5 Schur-Cohn margin 1 - k5^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
- * Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9 (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided correctly or undecided); refuses outside.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).
  * Accurate domain: 0.1 <= M <= 100000 (status 10 otherwise).
  * Accurate domain: 500 <= k <= 5e8 (status 11 otherwise).
  * Accurate domain: 1000 <= ks <= 1e9 (status 12 otherwise).
+ * Accurate domain: omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (status 13 otherwise).
 
  * The verdict stable is 1 (stable) or 0 (unstable); where a deciding quantity lies
  * within its error bound the function returns FORCESTAB_EUNDECIDED (NaN in every output).

@@ -217,81 +217,92 @@ def _map_stable():
     w40 = abs(sc3)
     sc4 = c5*w36
     w41 = abs(sc4)
-    sc5 = 1.0e-12*ca.fmax(ca.fmax(ca.fmax(ca.fmax(ca.fmax(1, w37), w38), w39), w40), w41) + 1.11022302462516e-16
-    w42 = sc5*w41
-    sc6 = 1 - sc4**2
-    sc7 = 2.0*sc5**2 + 4.0*w42 + 4.44089209850063e-16
-    w43 = (sc6 > sc7)
-    sc8 = ca.if_else(w43, sc6, 1)
-    w44 = sc8**(-1)
-    sc9 = w44*(sc0 - sc3*sc4)
-    sc10 = w44*(sc1 - sc2*sc4)
-    w45 = abs(sc10)
-    sc11 = w44*(-sc1*sc4 + sc2)
-    w46 = abs(sc11)
-    sc12 = w44*(-sc0*sc4 + sc3)
-    w47 = abs(sc12)
-    w48 = abs(sc9)
-    w49 = w41 + 1
-    sc13 = ca.fmax(ca.fmax(ca.fmax(ca.fmax(w37, w38), w39), w40), w41)
-    sc14 = ca.fmax(ca.fmax(ca.fmax(ca.fmax(1, w45), w46), w47), w48)
-    sc15 = 1.11022302462516e-16*sc14 + w44*(2.22044604925031e-16*sc13*w49 + sc14*(2*w42 + 1.11022302462516e-16) + sc5*(sc13 + w49))
-    w50 = sc15*w47
-    sc16 = 1 - sc12**2
-    sc17 = 2.0*sc15**2 + 4.0*w50 + 4.44089209850063e-16
-    w51 = (sc16 > sc17)
-    sc18 = ca.if_else(w43, sc16, ca.nan)
-    sc19 = ca.if_else(w51, sc16, 1)
-    w52 = sc19**(-1)
-    sc20 = w52*(-sc11*sc12 + sc9)
+    sc5 = 1.0e-12*ca.fmax(ca.fmax(ca.fmax(ca.fmax(ca.fmax(1, w37), w38), w39), w40), w41)
+    sc6 = sc5 + 1.11022302462516e-16*w37
+    sc7 = sc5 + 1.11022302462516e-16*w38
+    sc8 = sc5 + 1.11022302462516e-16*w39
+    sc9 = sc5 + 1.11022302462516e-16*w40
+    sc10 = sc5 + 1.11022302462516e-16*w41
+    w42 = sc10*w41
+    sc11 = 1 - sc4**2
+    sc12 = 2.0*sc10**2 + 4.0*w42 + 4.44089209850063e-16
+    w43 = (sc11 > sc12)
+    sc13 = ca.if_else(w43, sc11, 1)
+    w44 = sc13**(-1)
+    w45 = sc3*sc4
+    sc14 = w44*(sc0 - w45)
+    w46 = abs(sc14)
+    w47 = 2*w42 + 1.11022302462516e-16
+    w48 = sc2*sc4
+    sc15 = w44*(sc10*w40 + sc6 + sc9*w41 + 2.22044604925031e-16*w37 + w46*w47 + 2.22044604925031e-16*abs(w45)) + 1.11022302462516e-16*w46
+    sc16 = w44*(sc1 - w48)
+    w49 = abs(sc16)
+    w50 = sc1*sc4
+    sc17 = w44*(sc10*w39 + sc7 + sc8*w41 + 2.22044604925031e-16*w38 + w47*w49 + 2.22044604925031e-16*abs(w48)) + 1.11022302462516e-16*w49
+    sc18 = w44*(sc2 - w50)
+    w51 = abs(sc18)
+    w52 = sc0*sc4
+    sc19 = w44*(sc10*w38 + sc7*w41 + sc8 + 2.22044604925031e-16*w39 + w47*w51 + 2.22044604925031e-16*abs(w50)) + 1.11022302462516e-16*w51
+    sc20 = w44*(sc3 - w52)
     w53 = abs(sc20)
-    sc21 = w52*(-sc10*sc12 + sc10)
-    w54 = abs(sc21)
-    sc22 = w52*(sc11 - sc12*sc9)
-    w55 = abs(sc22)
-    w56 = w47 + 1
-    sc23 = ca.fmax(ca.fmax(ca.fmax(w45, w46), w47), w48)
-    sc24 = ca.fmax(ca.fmax(ca.fmax(1, w53), w54), w55)
-    sc25 = 1.11022302462516e-16*sc24 + w52*(sc15*(sc23 + w56) + 2.22044604925031e-16*sc23*w56 + sc24*(2*w50 + 1.11022302462516e-16))
-    w57 = sc25*w55
-    sc26 = 1 - sc22**2
-    sc27 = 2.0*sc25**2 + 4.0*w57 + 4.44089209850063e-16
-    w58 = (sc26 > sc27)
-    sc28 = ca.if_else(ca.logic_and(w43, w51), sc26, ca.nan)
-    sc29 = ca.if_else(w58, sc26, 1)
-    w59 = sc29**(-1)
-    sc30 = w59*(sc20 - sc21*sc22)
-    w60 = abs(sc30)
-    sc31 = w59*(-sc20*sc22 + sc21)
-    w61 = abs(sc31)
-    w62 = w55 + 1
-    sc32 = ca.fmax(ca.fmax(w53, w54), w55)
-    sc33 = ca.fmax(ca.fmax(1, w60), w61)
-    sc34 = 1.11022302462516e-16*sc33 + w59*(sc25*(sc32 + w62) + 2.22044604925031e-16*sc32*w62 + sc33*(2*w57 + 1.11022302462516e-16))
-    w63 = sc34*w61
-    sc35 = 1 - sc31**2
-    sc36 = 2.0*sc34**2 + 4.0*w63 + 4.44089209850063e-16
-    w64 = (sc35 > sc36)
-    sc37 = ca.if_else(ca.logic_and(ca.logic_and(w43, w51), w58), sc35, ca.nan)
-    sc38 = ca.if_else(w64, sc35, 1)
-    w65 = sc38**(-1)
-    sc39 = w65*(-sc30*sc31 + sc30)
-    w66 = abs(sc39)
-    w67 = w61 + 1
-    sc40 = ca.fmax(w60, w61)
-    sc41 = ca.fmax(1, w66)
-    sc42 = 1.11022302462516e-16*sc41 + w65*(sc34*(sc40 + w67) + 2.22044604925031e-16*sc40*w67 + sc41*(2*w63 + 1.11022302462516e-16))
-    w68 = sc42*w66
-    sc43 = 1 - sc39**2
-    sc44 = 2.0*sc42**2 + 4.0*w68 + 4.44089209850063e-16
-    sc45 = ca.if_else(ca.logic_and(ca.logic_and(ca.logic_and(w43, w51), w58), w64), sc43, ca.nan)
+    sc21 = w44*(sc10*w37 + sc6*w41 + sc9 + 2.22044604925031e-16*w40 + w47*w53 + 2.22044604925031e-16*abs(w52)) + 1.11022302462516e-16*w53
+    w54 = sc21*w53
+    sc22 = 1 - sc20**2
+    sc23 = 2.0*sc21**2 + 4.0*w54 + 4.44089209850063e-16
+    w55 = (sc22 > sc23)
+    sc24 = ca.if_else(w43, sc22, float("nan"))
+    sc25 = ca.if_else(w55, sc22, 1)
+    w56 = sc25**(-1)
+    w57 = sc18*sc20
+    sc26 = w56*(sc14 - w57)
+    w58 = abs(sc26)
+    w59 = 2*w54 + 1.11022302462516e-16
+    w60 = sc16*sc20
+    sc27 = w56*(sc15 + sc19*w53 + sc21*w51 + 2.22044604925031e-16*w46 + w58*w59 + 2.22044604925031e-16*abs(w57)) + 1.11022302462516e-16*w58
+    sc28 = w56*(sc16 - w60)
+    w61 = abs(sc28)
+    w62 = sc14*sc20
+    sc29 = w56*(sc17*w53 + sc17 + sc21*w49 + 2.22044604925031e-16*w49 + w59*w61 + 2.22044604925031e-16*abs(w60)) + 1.11022302462516e-16*w61
+    sc30 = w56*(sc18 - w62)
+    w63 = abs(sc30)
+    sc31 = w56*(sc15*w53 + sc19 + sc21*w46 + 2.22044604925031e-16*w51 + w59*w63 + 2.22044604925031e-16*abs(w62)) + 1.11022302462516e-16*w63
+    w64 = sc31*w63
+    sc32 = 1 - sc30**2
+    sc33 = 2.0*sc31**2 + 4.0*w64 + 4.44089209850063e-16
+    w65 = (sc32 > sc33)
+    sc34 = ca.if_else(ca.logic_and(w43, w55), sc32, float("nan"))
+    sc35 = ca.if_else(w65, sc32, 1)
+    w66 = sc35**(-1)
+    w67 = sc28*sc30
+    sc36 = w66*(sc26 - w67)
+    w68 = abs(sc36)
+    w69 = 2*w64 + 1.11022302462516e-16
+    w70 = sc26*sc30
+    sc37 = w66*(sc27 + sc29*w63 + sc31*w61 + 2.22044604925031e-16*w58 + w68*w69 + 2.22044604925031e-16*abs(w67)) + 1.11022302462516e-16*w68
+    sc38 = w66*(sc28 - w70)
+    w71 = abs(sc38)
+    sc39 = w66*(sc27*w63 + sc29 + sc31*w58 + 2.22044604925031e-16*w61 + w69*w71 + 2.22044604925031e-16*abs(w70)) + 1.11022302462516e-16*w71
+    w72 = sc39*w71
+    sc40 = 1 - sc38**2
+    sc41 = 2.0*sc39**2 + 4.0*w72 + 4.44089209850063e-16
+    w73 = (sc40 > sc41)
+    sc42 = ca.if_else(ca.logic_and(ca.logic_and(w43, w55), w65), sc40, float("nan"))
+    sc43 = ca.if_else(w73, sc40, 1)
+    w74 = sc43**(-1)
+    w75 = sc36*sc38
+    sc44 = w74*(sc36 - w75)
+    w76 = abs(sc44)
+    sc45 = w74*(sc37*w71 + sc37 + sc39*w68 + 2.22044604925031e-16*w68 + w76*(2*w72 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w75)) + 1.11022302462516e-16*w76
+    sc46 = 1 - sc44**2
+    sc47 = 2.0*sc45**2 + 4.0*sc45*w76 + 4.44089209850063e-16
+    sc48 = ca.if_else(ca.logic_and(ca.logic_and(ca.logic_and(w43, w55), w65), w73), sc46, float("nan"))
     outputs = [
-        ca.SX(ca.if_else((sc6 < -sc7), 0, ca.if_else((sc6 <= sc7), ca.nan, ca.if_else((sc16 < -sc17), 0, ca.if_else((sc16 <= sc17), ca.nan, ca.if_else((sc26 < -sc27), 0, ca.if_else((sc26 <= sc27), ca.nan, ca.if_else((sc35 < -sc36), 0, ca.if_else((sc35 <= sc36), ca.nan, ca.if_else((sc43 < -sc44), 0, ca.if_else((sc43 <= sc44), ca.nan, 1))))))))))),
-        ca.SX(sc6),
-        ca.SX(sc18),
-        ca.SX(sc28),
-        ca.SX(sc37),
-        ca.SX(sc45),
+        ca.SX(ca.if_else((sc11 < -sc12), 0, ca.if_else((sc11 <= sc12), float("nan"), ca.if_else((sc22 < -sc23), 0, ca.if_else((sc22 <= sc23), float("nan"), ca.if_else((sc32 < -sc33), 0, ca.if_else((sc32 <= sc33), float("nan"), ca.if_else((sc40 < -sc41), 0, ca.if_else((sc40 <= sc41), float("nan"), ca.if_else((sc46 < -sc47), 0, ca.if_else((sc46 <= sc47), float("nan"), 1))))))))))),
+        ca.SX(sc11),
+        ca.SX(sc24),
+        ca.SX(sc34),
+        ca.SX(sc42),
+        ca.SX(sc48),
     ]
     return ca.Function("forcestab_two_dof_sampled_map_stable", [tau, P, m, M, k, ks], outputs,
                        ["tau", "P", "m", "M", "k", "ks"],

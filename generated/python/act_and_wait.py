@@ -105,7 +105,7 @@ def zoh(alpha, zeta):
     """Exact zero-order-hold matrices of (18) over one sampling period, every damping case.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (19).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 700 (no overflow in e^Ahat); refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -118,7 +118,7 @@ def zoh(alpha, zeta):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 700 (no overflow in e^Ahat).
+            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -126,8 +126,8 @@ Raises:
         raise ValueError("zoh: outside its accurate domain, which requires 0.001 <= alpha <= 10")
     if not ((zeta >= 1/1000) and (zeta <= 100)):
         raise ValueError("zoh: outside its accurate domain, which requires 0.001 <= zeta <= 100")
-    if not ((2*math.pi*alpha*zeta < 700)):
-        raise ValueError("zoh: outside its accurate domain, which requires 2 pi alpha zeta < 700 (no overflow in e^Ahat)")
+    if not ((2*math.pi*alpha*zeta < 350)):
+        raise ValueError("zoh: outside its accurate domain, which requires 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat)")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -183,7 +183,7 @@ def continuous_map(alpha, zeta, P):
     """Map of the continuous controller over one sampling period (R = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (3)-(4), (19).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 700 (no overflow in e^Ahat); refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -196,7 +196,7 @@ def continuous_map(alpha, zeta, P):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 700 (no overflow in e^Ahat).
+            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -207,8 +207,8 @@ Raises:
         raise ValueError("continuous_map: outside its accurate domain, which requires 0.001 <= zeta <= 100")
     if not ((P >= -1000) and (P <= 1000)):
         raise ValueError("continuous_map: outside its accurate domain, which requires -1000 <= P <= 1000")
-    if not ((2*math.pi*alpha*zeta < 700)):
-        raise ValueError("continuous_map: outside its accurate domain, which requires 2 pi alpha zeta < 700 (no overflow in e^Ahat)")
+    if not ((2*math.pi*alpha*zeta < 350)):
+        raise ValueError("continuous_map: outside its accurate domain, which requires 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat)")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -263,7 +263,7 @@ def act_and_wait_map(alpha, zeta, P, K, R):
     """Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9), (19).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -278,7 +278,7 @@ def act_and_wait_map(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)).
+            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -297,8 +297,8 @@ Raises:
         raise ValueError("act_and_wait_map: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("act_and_wait_map: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 700)):
-        raise ValueError("act_and_wait_map: outside its accurate domain, which requires 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350)):
+        raise ValueError("act_and_wait_map: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -372,7 +372,7 @@ def monodromy(alpha, zeta, P, K, R):
     """A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -387,7 +387,7 @@ def monodromy(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -406,8 +406,8 @@ Raises:
         raise ValueError("monodromy: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("monodromy: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 700)):
-        raise ValueError("monodromy: outside its accurate domain, which requires 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350)):
+        raise ValueError("monodromy: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -496,7 +496,7 @@ def charpoly(alpha, zeta, P, K, R):
     """Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -514,7 +514,7 @@ def charpoly(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -533,8 +533,8 @@ Raises:
         raise ValueError("charpoly: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("charpoly: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 700)):
-        raise ValueError("charpoly: outside its accurate domain, which requires 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -626,7 +626,7 @@ def stable(alpha, zeta, P, K, R):
     """Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -641,7 +641,7 @@ def stable(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
         Undecided: if a quantity that decides stable lies within its error bound.
     """
     alpha = _check("alpha", alpha, "positive")
@@ -661,8 +661,8 @@ Raises:
         raise ValueError("stable: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("stable: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 700)):
-        raise ValueError("stable: outside its accurate domain, which requires 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350)):
+        raise ValueError("stable: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -747,58 +747,58 @@ Raises:
     w66 = abs(scc1)
     scc2 = -P*a12*b2 + P*a22*b1
     w67 = abs(scc2)
-    scc3 = 1.0e-9*max(1, w65, w66, w67) + 1.11022302462516e-16
-    w68 = scc3*w67
-    scc4 = 1 - (scc2*scc2)
-    scc5 = 2.0*(scc3*scc3) + 4.0*w68 + 4.44089209850063e-16
-    w69 = (scc4 > scc5)
-    scc6 = ((scc4) if w69 else (1))
-    w70 = _div(1, scc6)
-    scc7 = w70*(scc0 - scc1*scc2)
-    w71 = abs(scc7)
-    scc8 = w70*(-scc0*scc2 + scc1)
-    w72 = abs(scc8)
-    w73 = w67 + 1
-    scc9 = max(w65, w66, w67)
-    scc10 = max(1, w71, w72)
-    scc11 = 1.11022302462516e-16*scc10 + w70*(scc10*(2*w68 + 1.11022302462516e-16) + scc3*(scc9 + w73) + 2.22044604925031e-16*scc9*w73)
-    w74 = scc11*w72
-    scc12 = 1 - (scc8*scc8)
-    scc13 = 2.0*(scc11*scc11) + 4.0*w74 + 4.44089209850063e-16
-    w75 = (scc12 > scc13)
-    scc15 = ((scc12) if w75 else (1))
-    w76 = _div(1, scc15)
-    scc16 = w76*(-scc7*scc8 + scc7)
-    w77 = abs(scc16)
-    w78 = w72 + 1
-    scc17 = max(w71, w72)
-    scc18 = max(1, w77)
-    scc19 = 1.11022302462516e-16*scc18 + w76*(scc11*(scc17 + w78) + 2.22044604925031e-16*scc17*w78 + scc18*(2*w74 + 1.11022302462516e-16))
-    w79 = scc19*w77
-    scc20 = 1 - (scc16*scc16)
-    scc21 = 2.0*(scc19*scc19) + 4.0*w79 + 4.44089209850063e-16
+    scc3 = 1.0e-9*max(1, w65, w66, w67)
+    scc4 = scc3 + 1.11022302462516e-16*w65
+    scc5 = scc3 + 1.11022302462516e-16*w66
+    scc6 = scc3 + 1.11022302462516e-16*w67
+    w68 = scc6*w67
+    scc7 = 1 - (scc2*scc2)
+    scc8 = 2.0*(scc6*scc6) + 4.0*w68 + 4.44089209850063e-16
+    w69 = (scc7 > scc8)
+    scc9 = ((scc7) if w69 else (1))
+    w70 = _div(1, scc9)
+    w71 = scc1*scc2
+    scc10 = w70*(scc0 - w71)
+    w72 = abs(scc10)
+    w73 = 2*w68 + 1.11022302462516e-16
+    w74 = scc0*scc2
+    scc11 = w70*(scc4 + scc5*w67 + scc6*w66 + 2.22044604925031e-16*w65 + w72*w73 + 2.22044604925031e-16*abs(w71)) + 1.11022302462516e-16*w72
+    scc12 = w70*(scc1 - w74)
+    w75 = abs(scc12)
+    scc13 = w70*(scc4*w67 + scc5 + scc6*w65 + 2.22044604925031e-16*w66 + w73*w75 + 2.22044604925031e-16*abs(w74)) + 1.11022302462516e-16*w75
+    w76 = scc13*w75
+    scc14 = 1 - (scc12*scc12)
+    scc15 = 2.0*(scc13*scc13) + 4.0*w76 + 4.44089209850063e-16
+    w77 = (scc14 > scc15)
+    scc17 = ((scc14) if w77 else (1))
+    w78 = _div(1, scc17)
+    w79 = scc10*scc12
+    scc18 = w78*(scc10 - w79)
+    w80 = abs(scc18)
+    scc19 = w78*(scc11*w75 + scc11 + scc13*w72 + 2.22044604925031e-16*w72 + w80*(2*w76 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w79)) + 1.11022302462516e-16*w80
+    scc20 = 1 - (scc18*scc18)
+    scc21 = 2.0*(scc19*scc19) + 4.0*scc19*w80 + 4.44089209850063e-16
     scq0 = -P*q1 - p11 - p22
     w81 = abs(scq0)
     scq1 = -P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21
     w82 = abs(scq1)
-    scq2 = 1.0e-9*max(1, w81, w82) + 1.11022302462516e-16
-    w83 = scq2*w82
-    scq3 = 1 - (scq1*scq1)
-    scq4 = 2.0*(scq2*scq2) + 4.0*w83 + 4.44089209850063e-16
-    w84 = (scq3 > scq4)
-    scq5 = ((scq3) if w84 else (1))
-    w85 = _div(1, scq5)
-    scq6 = w85*(-scq0*scq1 + scq0)
-    w86 = abs(scq6)
-    w87 = w82 + 1
-    scq7 = max(w81, w82)
-    scq8 = max(1, w86)
-    scq9 = 1.11022302462516e-16*scq8 + w85*(scq2*(scq7 + w87) + 2.22044604925031e-16*scq7*w87 + scq8*(2*w83 + 1.11022302462516e-16))
-    w88 = scq9*w86
-    scq10 = 1 - (scq6*scq6)
-    scq11 = 2.0*(scq9*scq9) + 4.0*w88 + 4.44089209850063e-16
+    scq2 = 1.0e-9*max(1, w81, w82)
+    scq3 = scq2 + 1.11022302462516e-16*w81
+    scq4 = scq2 + 1.11022302462516e-16*w82
+    w83 = scq4*w82
+    scq5 = 1 - (scq1*scq1)
+    scq6 = 2.0*(scq4*scq4) + 4.0*w83 + 4.44089209850063e-16
+    w84 = (scq5 > scq6)
+    scq7 = ((scq5) if w84 else (1))
+    w85 = _div(1, scq7)
+    w86 = scq0*scq1
+    scq8 = w85*(scq0 - w86)
+    w87 = abs(scq8)
+    scq9 = w85*(scq3*w82 + scq3 + scq4*w81 + 2.22044604925031e-16*w81 + w87*(2*w83 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w86)) + 1.11022302462516e-16*w87
+    scq10 = 1 - (scq8*scq8)
+    scq11 = 2.0*(scq9*scq9) + 4.0*scq9*w87 + 4.44089209850063e-16
     result = {
-        "stable": ((((0) if (scc4 < -scc5) else (((math.nan) if (scc4 <= scc5) else (((0) if (scc12 < -scc13) else (((math.nan) if (scc12 <= scc13) else (((0) if (scc20 < -scc21) else (((math.nan) if (scc20 <= scc21) else (1))))))))))))) if (K == 1) and (R == 1) else (((0) if (scq3 < -scq4) else (((math.nan) if (scq3 <= scq4) else (((0) if (scq10 < -scq11) else (((math.nan) if (scq10 <= scq11) else (1)))))))))),
+        "stable": ((((0) if (scc7 < -scc8) else (((math.nan) if (scc7 <= scc8) else (((0) if (scc14 < -scc15) else (((math.nan) if (scc14 <= scc15) else (((0) if (scc20 < -scc21) else (((math.nan) if (scc20 <= scc21) else (1))))))))))))) if (K == 1) and (R == 1) else (((0) if (scq5 < -scq6) else (((math.nan) if (scq5 <= scq6) else (((0) if (scq10 < -scq11) else (((math.nan) if (scq10 <= scq11) else (1)))))))))),
     }
     if math.isnan(result["stable"]):
         raise Undecided("stable: undecided: a deciding quantity lies within its error bound")
@@ -809,7 +809,7 @@ def boundary_gains(alpha, zeta, K, R):
     """Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)); refuses outside.
+    Accurate to 1e-8 relative, for values up to 10000 in modulus (a larger one only says |value| > 1000) for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -826,7 +826,7 @@ def boundary_gains(alpha, zeta, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)).
+            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -842,8 +842,8 @@ Raises:
         raise ValueError("boundary_gains: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("boundary_gains: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 700)):
-        raise ValueError("boundary_gains: outside its accurate domain, which requires 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350)):
+        raise ValueError("boundary_gains: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -959,7 +959,7 @@ def max_stable_P(alpha, zeta, K, R):
     first decided-unstable probe above it (policy of derive.search). Both outputs are
     decided verdicts; the edge lies between them. Assumes no unstable gap below the
     bracket found.
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -974,7 +974,7 @@ def max_stable_P(alpha, zeta, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
             Also if P = 0.0 is already unstable.
         Undecided: if the verdict at P = 0.0 is undecided, or no decided-unstable
             gain follows an undecided one.
@@ -993,8 +993,8 @@ Raises:
         raise ValueError("max_stable_P: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("max_stable_P: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 700)):
-        raise ValueError("max_stable_P: outside its accurate domain, which requires 2 pi alpha K zeta < 700 (no overflow in e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350)):
+        raise ValueError("max_stable_P: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
 
 
     def _verdict(P):

@@ -243,7 +243,7 @@ def abc(alpha, beta, mu, tau):
     """Coefficients of the stability condition A f^2 + B f + C < 0.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (19)-(20).
-    Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -259,14 +259,14 @@ def abc(alpha, beta, mu, tau):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000.
+            or the condition that fails: 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     tau = _check("tau", tau, "nonnegative")
-    if not ((alpha >= 1/1000) and (alpha <= 1000)):
-        raise ValueError("abc: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((alpha >= 1/1000) and (alpha <= 1000000000)):
+        raise ValueError("abc: outside its accurate domain, which requires 0.001 <= alpha <= 1e9")
     if not ((beta <= 1000)):
         raise ValueError("abc: outside its accurate domain, which requires 0 <= beta <= 1000")
     if not ((mu >= 1/1000) and (mu <= 1000)):
@@ -326,7 +326,7 @@ def fstar(alpha, beta, mu, tau):
     """Upper edge of the stable gain interval [0, f*) under the lag approximation.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (25).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -340,14 +340,14 @@ def fstar(alpha, beta, mu, tau):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000.
+            or the condition that fails: 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     tau = _check("tau", tau, "nonnegative")
-    if not ((alpha >= 1/1000) and (alpha <= 1000)):
-        raise ValueError("fstar: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((alpha >= 1/1000) and (alpha <= 1000000000)):
+        raise ValueError("fstar: outside its accurate domain, which requires 0.001 <= alpha <= 1e9")
     if not ((beta <= 1000)):
         raise ValueError("fstar: outside its accurate domain, which requires 0 <= beta <= 1000")
     if not ((mu >= 1/1000) and (mu <= 1000)):

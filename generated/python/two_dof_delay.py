@@ -115,7 +115,7 @@ def d_subdivision(n, omega, m, M, k, ks):
     """Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (19)-(20).
-    Accurate to 1e-9 relative for 0 <= n <= 1000; 0.001 <= omega <= 1e6; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+    Accurate to 1e-9 relative to max(1, |value|) for 0 <= n <= 1000; 0.001 <= omega <= 1e6; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
 
     Args:
         n: index of the D-subdivision curve (integer) [1]; domain: n >= 0

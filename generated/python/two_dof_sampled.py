@@ -107,7 +107,7 @@ def map_matrix(tau, P, m, M, k, ks):
     """The 6x6 map of one sampling period with zero-order hold and one-step delay.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (25)-(26).
-    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
@@ -123,7 +123,7 @@ def map_matrix(tau, P, m, M, k, ks):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9.
+            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks).
     """
     tau = _check("tau", tau, "positive")
     P = _check("P", P, "real")
@@ -143,6 +143,8 @@ Raises:
         raise ValueError("map_matrix: outside its accurate domain, which requires 500 <= k <= 5e8")
     if not ((ks >= 1000) and (ks <= 1000000000)):
         raise ValueError("map_matrix: outside its accurate domain, which requires 1000 <= ks <= 1e9")
+    if not ((_div((1/2)*_sqrt(2)*tau*_sqrt(M*k + M*ks + ks*m + _sqrt((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m))), _sqrt(M)*_sqrt(m)) <= 1000)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks)")
 
     w0 = M*k
     w1 = ks*m
@@ -191,7 +193,7 @@ def map_charpoly(tau, P, m, M, k, ks):
     """Characteristic polynomial of A divided by z^1 (monic, degree 5), leading coefficient first.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (26).
-    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
@@ -212,7 +214,7 @@ def map_charpoly(tau, P, m, M, k, ks):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9.
+            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks).
     """
     tau = _check("tau", tau, "positive")
     P = _check("P", P, "real")
@@ -232,6 +234,8 @@ Raises:
         raise ValueError("map_charpoly: outside its accurate domain, which requires 500 <= k <= 5e8")
     if not ((ks >= 1000) and (ks <= 1000000000)):
         raise ValueError("map_charpoly: outside its accurate domain, which requires 1000 <= ks <= 1e9")
+    if not ((_div((1/2)*_sqrt(2)*tau*_sqrt(M*k + M*ks + ks*m + _sqrt((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m))), _sqrt(M)*_sqrt(m)) <= 1000)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks)")
 
     w0 = M*k
     w1 = ks*m
@@ -283,7 +287,7 @@ def map_stable(tau, P, m, M, k, ks):
     """Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (26).
-    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9 (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
@@ -304,7 +308,7 @@ def map_stable(tau, P, m, M, k, ks):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9.
+            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks).
         Undecided: if a quantity that decides stable lies within its error bound.
     """
     tau = _check("tau", tau, "positive")
@@ -325,6 +329,8 @@ Raises:
         raise ValueError("map_stable: outside its accurate domain, which requires 500 <= k <= 5e8")
     if not ((ks >= 1000) and (ks <= 1000000000)):
         raise ValueError("map_stable: outside its accurate domain, which requires 1000 <= ks <= 1e9")
+    if not ((_div((1/2)*_sqrt(2)*tau*_sqrt(M*k + M*ks + ks*m + _sqrt((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m))), _sqrt(M)*_sqrt(m)) <= 1000)):
+        raise ValueError("map_stable: outside its accurate domain, which requires omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks)")
 
     w0 = M*k
     w1 = ks*m
@@ -379,81 +385,92 @@ Raises:
     w40 = abs(sc3)
     sc4 = c5*w36
     w41 = abs(sc4)
-    sc5 = 1.0e-12*max(1, w37, w38, w39, w40, w41) + 1.11022302462516e-16
-    w42 = sc5*w41
-    sc6 = 1 - (sc4*sc4)
-    sc7 = 2.0*(sc5*sc5) + 4.0*w42 + 4.44089209850063e-16
-    w43 = (sc6 > sc7)
-    sc8 = ((sc6) if w43 else (1))
-    w44 = _div(1, sc8)
-    sc9 = w44*(sc0 - sc3*sc4)
-    sc10 = w44*(sc1 - sc2*sc4)
-    w45 = abs(sc10)
-    sc11 = w44*(-sc1*sc4 + sc2)
-    w46 = abs(sc11)
-    sc12 = w44*(-sc0*sc4 + sc3)
-    w47 = abs(sc12)
-    w48 = abs(sc9)
-    w49 = w41 + 1
-    sc13 = max(w37, w38, w39, w40, w41)
-    sc14 = max(1, w45, w46, w47, w48)
-    sc15 = 1.11022302462516e-16*sc14 + w44*(2.22044604925031e-16*sc13*w49 + sc14*(2*w42 + 1.11022302462516e-16) + sc5*(sc13 + w49))
-    w50 = sc15*w47
-    sc16 = 1 - (sc12*sc12)
-    sc17 = 2.0*(sc15*sc15) + 4.0*w50 + 4.44089209850063e-16
-    w51 = (sc16 > sc17)
-    sc18 = ((sc16) if w43 else (math.nan))
-    sc19 = ((sc16) if w51 else (1))
-    w52 = _div(1, sc19)
-    sc20 = w52*(-sc11*sc12 + sc9)
+    sc5 = 1.0e-12*max(1, w37, w38, w39, w40, w41)
+    sc6 = sc5 + 1.11022302462516e-16*w37
+    sc7 = sc5 + 1.11022302462516e-16*w38
+    sc8 = sc5 + 1.11022302462516e-16*w39
+    sc9 = sc5 + 1.11022302462516e-16*w40
+    sc10 = sc5 + 1.11022302462516e-16*w41
+    w42 = sc10*w41
+    sc11 = 1 - (sc4*sc4)
+    sc12 = 2.0*(sc10*sc10) + 4.0*w42 + 4.44089209850063e-16
+    w43 = (sc11 > sc12)
+    sc13 = ((sc11) if w43 else (1))
+    w44 = _div(1, sc13)
+    w45 = sc3*sc4
+    sc14 = w44*(sc0 - w45)
+    w46 = abs(sc14)
+    w47 = 2*w42 + 1.11022302462516e-16
+    w48 = sc2*sc4
+    sc15 = w44*(sc10*w40 + sc6 + sc9*w41 + 2.22044604925031e-16*w37 + w46*w47 + 2.22044604925031e-16*abs(w45)) + 1.11022302462516e-16*w46
+    sc16 = w44*(sc1 - w48)
+    w49 = abs(sc16)
+    w50 = sc1*sc4
+    sc17 = w44*(sc10*w39 + sc7 + sc8*w41 + 2.22044604925031e-16*w38 + w47*w49 + 2.22044604925031e-16*abs(w48)) + 1.11022302462516e-16*w49
+    sc18 = w44*(sc2 - w50)
+    w51 = abs(sc18)
+    w52 = sc0*sc4
+    sc19 = w44*(sc10*w38 + sc7*w41 + sc8 + 2.22044604925031e-16*w39 + w47*w51 + 2.22044604925031e-16*abs(w50)) + 1.11022302462516e-16*w51
+    sc20 = w44*(sc3 - w52)
     w53 = abs(sc20)
-    sc21 = w52*(-sc10*sc12 + sc10)
-    w54 = abs(sc21)
-    sc22 = w52*(sc11 - sc12*sc9)
-    w55 = abs(sc22)
-    w56 = w47 + 1
-    sc23 = max(w45, w46, w47, w48)
-    sc24 = max(1, w53, w54, w55)
-    sc25 = 1.11022302462516e-16*sc24 + w52*(sc15*(sc23 + w56) + 2.22044604925031e-16*sc23*w56 + sc24*(2*w50 + 1.11022302462516e-16))
-    w57 = sc25*w55
-    sc26 = 1 - (sc22*sc22)
-    sc27 = 2.0*(sc25*sc25) + 4.0*w57 + 4.44089209850063e-16
-    w58 = (sc26 > sc27)
-    sc28 = ((sc26) if w43 and w51 else (math.nan))
-    sc29 = ((sc26) if w58 else (1))
-    w59 = _div(1, sc29)
-    sc30 = w59*(sc20 - sc21*sc22)
-    w60 = abs(sc30)
-    sc31 = w59*(-sc20*sc22 + sc21)
-    w61 = abs(sc31)
-    w62 = w55 + 1
-    sc32 = max(w53, w54, w55)
-    sc33 = max(1, w60, w61)
-    sc34 = 1.11022302462516e-16*sc33 + w59*(sc25*(sc32 + w62) + 2.22044604925031e-16*sc32*w62 + sc33*(2*w57 + 1.11022302462516e-16))
-    w63 = sc34*w61
-    sc35 = 1 - (sc31*sc31)
-    sc36 = 2.0*(sc34*sc34) + 4.0*w63 + 4.44089209850063e-16
-    w64 = (sc35 > sc36)
-    sc37 = ((sc35) if w43 and w51 and w58 else (math.nan))
-    sc38 = ((sc35) if w64 else (1))
-    w65 = _div(1, sc38)
-    sc39 = w65*(-sc30*sc31 + sc30)
-    w66 = abs(sc39)
-    w67 = w61 + 1
-    sc40 = max(w60, w61)
-    sc41 = max(1, w66)
-    sc42 = 1.11022302462516e-16*sc41 + w65*(sc34*(sc40 + w67) + 2.22044604925031e-16*sc40*w67 + sc41*(2*w63 + 1.11022302462516e-16))
-    w68 = sc42*w66
-    sc43 = 1 - (sc39*sc39)
-    sc44 = 2.0*(sc42*sc42) + 4.0*w68 + 4.44089209850063e-16
-    sc45 = ((sc43) if w43 and w51 and w58 and w64 else (math.nan))
+    sc21 = w44*(sc10*w37 + sc6*w41 + sc9 + 2.22044604925031e-16*w40 + w47*w53 + 2.22044604925031e-16*abs(w52)) + 1.11022302462516e-16*w53
+    w54 = sc21*w53
+    sc22 = 1 - (sc20*sc20)
+    sc23 = 2.0*(sc21*sc21) + 4.0*w54 + 4.44089209850063e-16
+    w55 = (sc22 > sc23)
+    sc24 = ((sc22) if w43 else (math.nan))
+    sc25 = ((sc22) if w55 else (1))
+    w56 = _div(1, sc25)
+    w57 = sc18*sc20
+    sc26 = w56*(sc14 - w57)
+    w58 = abs(sc26)
+    w59 = 2*w54 + 1.11022302462516e-16
+    w60 = sc16*sc20
+    sc27 = w56*(sc15 + sc19*w53 + sc21*w51 + 2.22044604925031e-16*w46 + w58*w59 + 2.22044604925031e-16*abs(w57)) + 1.11022302462516e-16*w58
+    sc28 = w56*(sc16 - w60)
+    w61 = abs(sc28)
+    w62 = sc14*sc20
+    sc29 = w56*(sc17*w53 + sc17 + sc21*w49 + 2.22044604925031e-16*w49 + w59*w61 + 2.22044604925031e-16*abs(w60)) + 1.11022302462516e-16*w61
+    sc30 = w56*(sc18 - w62)
+    w63 = abs(sc30)
+    sc31 = w56*(sc15*w53 + sc19 + sc21*w46 + 2.22044604925031e-16*w51 + w59*w63 + 2.22044604925031e-16*abs(w62)) + 1.11022302462516e-16*w63
+    w64 = sc31*w63
+    sc32 = 1 - (sc30*sc30)
+    sc33 = 2.0*(sc31*sc31) + 4.0*w64 + 4.44089209850063e-16
+    w65 = (sc32 > sc33)
+    sc34 = ((sc32) if w43 and w55 else (math.nan))
+    sc35 = ((sc32) if w65 else (1))
+    w66 = _div(1, sc35)
+    w67 = sc28*sc30
+    sc36 = w66*(sc26 - w67)
+    w68 = abs(sc36)
+    w69 = 2*w64 + 1.11022302462516e-16
+    w70 = sc26*sc30
+    sc37 = w66*(sc27 + sc29*w63 + sc31*w61 + 2.22044604925031e-16*w58 + w68*w69 + 2.22044604925031e-16*abs(w67)) + 1.11022302462516e-16*w68
+    sc38 = w66*(sc28 - w70)
+    w71 = abs(sc38)
+    sc39 = w66*(sc27*w63 + sc29 + sc31*w58 + 2.22044604925031e-16*w61 + w69*w71 + 2.22044604925031e-16*abs(w70)) + 1.11022302462516e-16*w71
+    w72 = sc39*w71
+    sc40 = 1 - (sc38*sc38)
+    sc41 = 2.0*(sc39*sc39) + 4.0*w72 + 4.44089209850063e-16
+    w73 = (sc40 > sc41)
+    sc42 = ((sc40) if w43 and w55 and w65 else (math.nan))
+    sc43 = ((sc40) if w73 else (1))
+    w74 = _div(1, sc43)
+    w75 = sc36*sc38
+    sc44 = w74*(sc36 - w75)
+    w76 = abs(sc44)
+    sc45 = w74*(sc37*w71 + sc37 + sc39*w68 + 2.22044604925031e-16*w68 + w76*(2*w72 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w75)) + 1.11022302462516e-16*w76
+    sc46 = 1 - (sc44*sc44)
+    sc47 = 2.0*(sc45*sc45) + 4.0*sc45*w76 + 4.44089209850063e-16
+    sc48 = ((sc46) if w43 and w55 and w65 and w73 else (math.nan))
     result = {
-        "stable": ((0) if (sc6 < -sc7) else (((math.nan) if (sc6 <= sc7) else (((0) if (sc16 < -sc17) else (((math.nan) if (sc16 <= sc17) else (((0) if (sc26 < -sc27) else (((math.nan) if (sc26 <= sc27) else (((0) if (sc35 < -sc36) else (((math.nan) if (sc35 <= sc36) else (((0) if (sc43 < -sc44) else (((math.nan) if (sc43 <= sc44) else (1)))))))))))))))))))),
-        "margin1": sc6,
-        "margin2": sc18,
-        "margin3": sc28,
-        "margin4": sc37,
-        "margin5": sc45,
+        "stable": ((0) if (sc11 < -sc12) else (((math.nan) if (sc11 <= sc12) else (((0) if (sc22 < -sc23) else (((math.nan) if (sc22 <= sc23) else (((0) if (sc32 < -sc33) else (((math.nan) if (sc32 <= sc33) else (((0) if (sc40 < -sc41) else (((math.nan) if (sc40 <= sc41) else (((0) if (sc46 < -sc47) else (((math.nan) if (sc46 <= sc47) else (1)))))))))))))))))))),
+        "margin1": sc11,
+        "margin2": sc24,
+        "margin3": sc34,
+        "margin4": sc42,
+        "margin5": sc48,
     }
     if math.isnan(result["stable"]):
         raise Undecided("map_stable: undecided: a deciding quantity lies within its error bound")

@@ -3,6 +3,7 @@ Jinja2 templates render for each backend (:mod:`.backends`), and the shell of a
 generated search. Knows no model."""
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -114,7 +115,10 @@ def accuracy_text(function: Function) -> str:
         return ""
     names = [n for n in function.inputs if n in acc.ranges]
     where = "; ".join([acc.ranges[n].text(n) for n in names] + [c.text for c in acc.bounds])
-    return (f"Accurate to {number(acc.rtol)} relative" + (f" for {where}" if where else "")
+    relative = f"relative to max({number(acc.scale)}, |value|)" if acc.scale else "relative"
+    beyond = f", for values up to {number(acc.beyond)} in modulus (a larger one only says |value| > " \
+             f"{number(acc.beyond / 10)})" if math.isfinite(acc.beyond) else ""
+    return (f"Accurate to {number(acc.rtol)} {relative}{beyond}" + (f" for {where}" if where else "")
             + (f" ({acc.note})" if acc.note else "") + "; refuses outside.")
 
 

@@ -157,4 +157,4 @@ class CasadiPrinter(PythonCodePrinter):
         return code
 
     def _print_NaN(self, expr):
-        return "ca.nan"
+        return 'float("nan")'

@@ -1,0 +1,73 @@
+"""Differential tests of every generated function, search and polynomial or matrix
+decider against 50-digit references (derive.build.reference): seeded log-uniform
+points over the whole declared accurate domain of every input; the C, Python and
+CasADi backends. Every output lies within its declared tolerance of the 50-digit
+evaluation of the same SymPy expressions; every decided verdict equals the verdict of
+50-digit roots or eigenvalues; an undecided verdict occurs only within the stated band
+(reference.BAND of the boundary, or reference.DATA_BAND of it in the data). The slow run
+takes at least 1e5 points per model."""
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from derive import models
+from derive.build import reference
+
+MODELS = models.names()
+POINTS = 100
+"""Per function in the default suite (about 4000 function-points in all)."""
+SLOW_POINTS = 100_000
+"""Per model in the slow run, shared among its functions."""
+
+
+def _cases():
+    cases = []
+    for model in MODELS:
+        derivation = models.derivation(model)
+        cases += [(model, "function", fn.name) for fn in derivation.functions]
+        cases += [(model, "method", m.name) for m in derivation.stability
+                  if m.kind in ("hurwitz", "schur", "eigenvalues", "map")]
+        cases += [(model, "search", s.name) for s in derivation.searches]
+    return cases
+
+
+CASES = _cases()
+
+
+def _run(model: str, what: str, name: str, points: int, seed: int) -> list[reference.Figures]:
+    derivation = models.derivation(model)
+    if what == "function":
+        return reference.run_function(derivation, derivation.function(name), points, seed)
+    if what == "method":
+        method = next(m for m in derivation.stability if m.name == name)
+        return [reference.run_method(derivation, method, points, seed)]
+    search = next(s for s in derivation.searches if s.name == name)
+    return reference.run_search(derivation, search, points, seed)
+
+
+def _check(model: str, what: str, name: str, figures: list[reference.Figures]) -> None:
+    derivation = models.derivation(model)
+    for fig in figures:
+        assert fig.points > 0, (model, name, fig.backend)
+        assert fig.wrong == 0, f"{model}.{name} ({fig.backend}): {fig.wrong} wrong verdicts: {fig.failures}"
+        assert fig.outside_band == 0, f"{model}.{name} ({fig.backend}): undecided outside the band: {fig.failures}"
+        if what == "function" and not derivation.function(name).verdict:
+            rtol = derivation.function(name).accuracy.rtol
+            assert fig.worst <= rtol, f"{model}.{name} ({fig.backend}): error {fig.worst:.3g} > {rtol:g}: {fig.failures}"
+
+
+@pytest.mark.parametrize("model, what, name", CASES, ids=[f"{m}-{w}-{n}" for m, w, n in CASES])
+def test_against_50_digit_references(model, what, name):
+    seed = CASES.index((model, what, name))
+    _check(model, what, name, _run(model, what, name, POINTS, seed))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("model", MODELS)
+def test_against_50_digit_references_at_1e5_points_per_model(model):
+    cases = [c for c in CASES if c[0] == model]
+    per_case = math.ceil(SLOW_POINTS / len(cases))
+    for i, (m, what, name) in enumerate(cases):
+        _check(m, what, name, _run(m, what, name, per_case, 10_000 + i))
