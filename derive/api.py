@@ -63,7 +63,7 @@ def _inputs(model: str, spec: dict, params: dict) -> dict[str, float]:
         if not runtime.holds(c["python"], values):
             raise ValueError(f"{spec['name']}: requires {c['text']}")
     for c in (spec.get("accuracy") or {}).get("conditions", []):
-        if not runtime.holds(c["python"], values):
+        if not runtime.holds(c["python"], values, model):
             at = ", ".join(f"{k} = {values[k]!r}" for k in values if _names(k, c["text"]))
             raise runtime.OutsideAccuracy(f"{spec['name']}: {at} is outside its accurate domain, which requires "
                                           f"{c['text']}")
@@ -175,9 +175,6 @@ INTERVAL_POLICY = search.Policy(rtol=5e-10)
 """Edges of stable intervals: bisected to 1e-9 relative width."""
 CRITICAL_POLICY = search.Policy(scan=200, rtol=1e-12, limit=1e12)
 """Critical gains: doubling up to 1e12, a 200-point scan, bisection to 1e-12 relative."""
-EDGE_RTOL = 1e-9
-"""A critical gain is decided when the gap between its last decided-stable and first
-decided-unstable probe is no wider than this, relative."""
 
 
 def _samples(samples) -> int:
@@ -196,7 +193,9 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     is decided stable, edges located by bisection to 1e-9 relative. The verdict is
     sampled at ``samples`` equidistant points first: an interval shorter than
     (hi − lo)/samples can be missed. A change of verdict whose undecided band is no
-    wider than the bisection's tolerance is an edge; a wider undecided part raises
+    wider than the bisection's tolerance is an edge; a band up to :data:`EDGE_BAND`
+    between a stable and an unstable run is the uncertainty of its edge (the interval
+    ends where the band begins); any other undecided part raises
     :class:`~derive.decide.Undecided` whose ``partial`` holds ``intervals`` (the
     decided-stable ones) and ``undecided`` (the ranges of undecided verdicts)."""
     samples = _samples(samples)
@@ -216,12 +215,27 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
 
     runs = search.segments(verdict, np.linspace(lo, hi, samples), INTERVAL_POLICY)
     intervals = [(float(r.start), float(r.stop)) for r in runs if r.verdict is True]
-    undecided = [(float(r.start), float(r.stop)) for r in runs if r.verdict is None]
+    undecided = [(float(r.start), float(r.stop)) for i, r in enumerate(runs)
+                 if r.verdict is None and not _edge_band(runs, i)]
     if undecided:
         where = ", ".join(f"[{a!r}, {b!r}]" for a, b in undecided)
         raise Undecided(f"{m['name']}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
                         {"intervals": intervals, "undecided": undecided})
     return intervals
+
+
+EDGE_BAND = 1e-3
+"""An undecided run between a stable and an unstable one, no wider than this relative to
+the gain, is the rounding band of an edge: the stable interval ends where it begins (so
+that every reported interval is decided stable; only the edge is less sharp)."""
+
+
+def _edge_band(runs: list, i: int) -> bool:
+    """Whether the undecided run ``i`` is the narrow band of an edge (:data:`EDGE_BAND`)."""
+    if not 0 < i < len(runs) - 1 or {runs[i - 1].verdict, runs[i + 1].verdict} != {True, False}:
+        return False
+    r = runs[i]
+    return r.stop - r.start <= EDGE_BAND * max(abs(r.start), abs(r.stop))
 
 
 def _gain_setup(model: str, gain: str, method: str | None, params: dict) -> tuple[dict, dict, str]:
@@ -246,17 +260,19 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
     is not jumped over, and the first change is bisected to 1e-12 relative
     (:data:`CRITICAL_POLICY` of :mod:`derive.search`).
 
-    Returns ``{gain: edge, "unstable_at", "type", "critical_root", "method"}``: ``edge``
-    is the largest probed gain decided stable, ``unstable_at`` the smallest decided
-    unstable above it; for a discrete method ``type`` is ``hopf`` (complex pair:
+    Returns ``{gain: edge, "unstable_at", "accuracy", "type", "critical_root", "method"}``:
+    ``edge`` is the largest probed gain decided stable, ``unstable_at`` the smallest
+    decided unstable above it and ``accuracy`` their distance (the true edge lies between;
+    ``undecided_from`` is the first undecided gain above ``edge`` where the verdicts
+    between could not be decided); for a discrete method ``type`` is ``hopf`` (complex pair:
     secondary Hopf), ``flip`` (real −1) or ``fold`` (real +1) of the largest multiplier
     at ``unstable_at``, and ``f_vib_over_fs`` the vibration frequencies (26) below twice
     the sampling frequency, lowest first, with the period of the method (``period``
     parameter, else 1); for a continuous-time method ``type`` is ``hopf`` or ``fold`` of
     the rightmost root and ``frequency`` its imaginary part over 2π. ValueError if small
     positive gains are unstable; :class:`~derive.decide.Undecided` if the verdict at
-    small gains is undecided or undecided gains separate the edge from the first decided
-    unstable gain by more than :data:`EDGE_RTOL` (``partial`` holds what was decided).
+    small gains is undecided or no decided-unstable gain follows an undecided one
+    (``partial`` holds what was decided).
     """
     m, spec, domain = _gain_setup(model, gain, method, params)
     start = 0.0 if domain in ("real", "nonnegative") else 1e-12
@@ -281,11 +297,9 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
     if math.isnan(edge.unstable):
         raise Undecided(f"{m['name']}: no decided-unstable {gain} above the undecided {gain} = {edge.undecided!r} "
                         f"({reasons[0]}); decided stable up to {edge.stable!r}", partial)
-    if not search.narrow(edge.stable, edge.unstable, search.Policy(rtol=EDGE_RTOL)):
-        why = reasons[0] if reasons else "the bisection steps ran out"
-        raise Undecided(f"{m['name']}: the verdict is undecided between {gain} = {edge.stable!r} (decided stable) "
-                        f"and {edge.unstable!r} (decided unstable) ({why})",
-                        {**partial, "undecided_from": edge.undecided})
+    partial["accuracy"] = edge.unstable - edge.stable
+    if not math.isnan(edge.undecided):
+        partial["undecided_from"] = edge.undecided
     values, _ = _roots(model, m, {**fixed, gain: edge.unstable})
     if decide.discrete(m):
         critical = classify.critical_multiplier(values)

@@ -149,9 +149,19 @@ def _exact_delay(outputs: list, method: dict, values: dict, rtol: float) -> Deci
 
 
 def _pade(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
+    """Eigenvalues of the Padé realization, each refined by Newton's method on the
+    characteristic function det(λI − A0 − Σ A_i R_mn(λτ_i)) itself (the realization's
+    companion blocks make its eigenvalues far worse conditioned than these roots): a
+    refined root is known to its last step plus :data:`DELAY_BAND`; one that does not
+    refine keeps the bound of :func:`eigenvalue_bounds`."""
     a0, delayed = _delayed(outputs, method, values)
-    return _eigen_decision(*eigenvalue_bounds(pade.pade_realization(a0, delayed, *method["order"]), rtol),
-                           discrete=False)
+    m, n = method["order"]
+    roots, bounds = eigenvalue_bounds(pade.pade_realization(a0, delayed, m, n), rtol)
+    refined, steps = pade.refine_roots(a0, delayed, m, n, roots, DELAY_TOL)
+    good = np.isfinite(refined) & (steps <= DELAY_TOL * np.maximum(1.0, np.abs(refined)))
+    roots = np.where(good, refined, roots)
+    bounds = np.where(good, DELAY_BAND * np.maximum(1.0, np.abs(roots)) + steps, bounds)
+    return _eigen_decision(roots, bounds, discrete=False)
 
 
 DECIDERS: dict[str, Callable[[list, dict, dict, float], Decision]] = {

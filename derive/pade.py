@@ -75,3 +75,47 @@ def pade_realization(a0, delayed, m: int, n: int) -> np.ndarray:
         big[start:stop, start:stop] = block
         start = stop
     return big
+
+
+def _rational(coefficients: list[float], s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A polynomial with ascending ``coefficients`` and its derivative at ``s``."""
+    value = np.zeros_like(s)
+    slope = np.zeros_like(s)
+    for k in range(len(coefficients) - 1, -1, -1):
+        slope = slope * s + value
+        value = value * s + coefficients[k]
+    return value, slope
+
+
+def refine_roots(a0, delayed, m: int, n: int, guesses, tol: float, steps: int = 30) -> tuple[np.ndarray, np.ndarray]:
+    """Newton's method on det(λI − A0 − Σ A_i R_mn(λτ_i)) = 0 from every guess:
+    λ ← λ − 1/tr(Δ(λ)⁻¹Δ'(λ)), R_mn = N/D the [m/n] approximant of e^{−s}. Returns the
+    roots and the last step sizes (inf where a step failed)."""
+    num, den = (list(map(float, c)) for c in coefficients(m, n))
+    a0 = np.asarray(a0, dtype=float)
+    mats = [(np.asarray(a, dtype=float), float(tau)) for a, tau in delayed]
+    eye = np.eye(a0.shape[0])
+    lam = np.array(guesses, dtype=complex)
+    last = np.full(lam.shape, np.inf)
+    for _ in range(steps):
+        delta = lam[:, None, None] * eye - a0
+        slope = np.broadcast_to(eye, delta.shape).astype(complex)
+        for a, tau in mats:
+            s = lam * tau
+            p, dp = _rational(num, s)
+            q, dq = _rational(den, s)
+            with np.errstate(all="ignore"):
+                r, dr = p / q, (dp * q - p * dq) / (q * q)
+            delta = delta - a * r[:, None, None]
+            slope = slope - a * (tau * dr)[:, None, None]
+        with np.errstate(all="ignore"):
+            try:
+                trace = np.trace(np.linalg.solve(delta, slope), axis1=-2, axis2=-1)
+            except np.linalg.LinAlgError:
+                return lam, np.full(lam.shape, np.inf)
+            step = np.where(np.isfinite(trace) & (trace != 0), 1.0 / trace, np.inf)
+        lam = np.where(np.isfinite(step), lam - step, lam)
+        last = np.abs(step)
+        if np.all(last <= tol * np.maximum(1.0, np.abs(lam))):
+            break
+    return lam, last

@@ -152,44 +152,74 @@ class Step:
 
 
 def schur_cohn_steps(coeffs, rtol, ops: Ops = FLOATS) -> list[Step]:
-    """The normalized Schur–Cohn (Jury) recursion on c0 z^n + … + cn with a running
-    error bound (c0 ≠ 0; ``coeffs`` are known to ``rtol`` relative to their largest).
+    """The normalized Schur–Cohn (Jury) recursion on c0 z^n + … + cn with an error
+    bound per step (c0 ≠ 0; ``coeffs`` are known to ``rtol`` relative to their largest).
 
     With p monic, k = p(0) and p*(z) = z^n p(1/z), the polynomial
     q = (p − k p*)/(z (1 − k²)) is monic of degree n − 1; every root lies in the open
     unit disk iff every margin 1 − k_i² > 0. The coefficients stay of the size of the
     roots' elementary symmetric functions (no growth like the fraction-free form).
-    Each coefficient p_j carries an absolute error bound e_j (initially
-    rtol·max|c|/|c0| + u|p_j|); to first order |δk| ≤ e_n, |δ(1 − k²)| ≤ 2|k|e_n, and
-    q_j = (p_j − k p_{n−j})/(1 − k²) is off by at most
-    [e_j + |k|e_{n−j} + |p_{n−j}|e_n + 2u(|p_j| + |k p_{n−j}|) + |q_j|(2|k|e_n + u)]/(1 − k²) + u|q_j|.
-    A margin is known to 2|k|e_n + e_n² + 2u, times :data:`SAFETY`. Where a margin is not
-    decided positive the recursion goes on with the denominator 1 (its later steps are
-    then not reached, reported NaN), so that it never divides by zero."""
+
+    Two errors are bounded. The data error: the recursion carries the derivatives
+    J_j = ∂p_j/∂c of its coefficients with respect to the input coefficients
+    (∂q_j = [∂p_j − p_{n−j}∂k − k ∂p_{n−j}]/(1 − k²) + 2k q_j ∂k/(1 − k²)), so that an
+    input error of rtol·max|c| moves k by at most σ = Σ_i |∂k/∂c_i|·rtol·max|c| (first
+    order, without the overestimate of bounding every step). The rounding error: each
+    coefficient carries e_j (initially u|p_j|), with
+    e(q_j) ≤ [e_j + |k|e_{n−j} + |p_{n−j}|e_n + 2u(|p_j| + |k p_{n−j}|) + |q_j|(2|k|e_n + u)]/(1 − k²) + u|q_j|.
+    A margin is known to 2|k|(σ + e_n) + (σ + e_n)² + 2u, times :data:`SAFETY`. Where a
+    margin is not decided positive the recursion goes on with the denominator 1 (its later
+    steps are then not reached, reported NaN), so that it never divides by zero."""
     lead = coeffs[0]
+    count = len(coeffs)
     p = [ops.name(c / lead) for c in coeffs]
-    floor = ops.name(rtol * _largest(p, ops))
-    errors = [0] + [ops.name(floor + UNIT_ROUNDOFF * ops.abs(c)) for c in p[1:]]
+    size = ops.name(rtol * _largest(coeffs, ops))
+    # ∂p_j/∂c_i for p_j = c_j/c_0: 1/c0 on the diagonal, −c_j/c0² in the first column.
+    jac = [[0] * count] + [[ops.name(-c / (lead * lead)) if i == 0 else (ops.name(1 / lead) if i == j else 0)
+                            for i in range(count)] for j, c in enumerate(coeffs) if j > 0]
+    errors = [0] + [ops.name(UNIT_ROUNDOFF * ops.abs(c)) for c in p[1:]]
     steps, reached = [], None
     while len(p) > 1:
         n = len(p) - 1
-        k, e_k = p[n], errors[n]
+        k, e_k, d_k = p[n], errors[n], jac[n]
+        sigma = _total(d_k, ops)
+        known = e_k if isinstance(sigma, int) else ops.name(sigma * size + e_k)
         margin = ops.name(1 - k * k)
-        bound = ops.name(SAFETY * (2 * ops.abs(k) * e_k + e_k * e_k + 2 * UNIT_ROUNDOFF))
+        bound = ops.name(SAFETY * (2 * ops.abs(k) * known + known * known + 2 * UNIT_ROUNDOFF))
         reported = margin if reached is None else ops.name(ops.where(reached, margin, ops.nan))
         steps.append(Step(k, margin, bound, reported))
         positive = margin > bound
         reached = positive if reached is None else ops.both(reached, positive)
         denominator = ops.name(ops.where(positive, margin, 1))
-        q, e_q = [1], [0]
+        q, e_q, j_q = [1], [0], [[0] * count]
         for j in range(1, n):
             q.append(ops.name((p[j] - k * p[n - j]) / denominator))
             e_q.append(ops.name((errors[j] + ops.abs(k) * errors[n - j] + ops.abs(p[n - j]) * e_k
                                  + 2 * UNIT_ROUNDOFF * (ops.abs(p[j]) + ops.abs(k * p[n - j]))
                                  + ops.abs(q[j]) * (2 * ops.abs(k) * e_k + UNIT_ROUNDOFF)) / denominator
                                 + UNIT_ROUNDOFF * ops.abs(q[j])))
-        p, errors = q, e_q
+            j_q.append([_derivative(jac[j][i], jac[n - j][i], d_k[i], p[n - j], k, q[j], denominator, ops)
+                        for i in range(count)])
+        p, errors, jac = q, e_q, j_q
     return steps
+
+
+def _derivative(dp, dp_mirror, dk, p_mirror, k, q, denominator, ops: Ops):
+    """∂q_j of one input coefficient (see :func:`schur_cohn_steps`); 0 stays 0."""
+    if all(isinstance(x, int) and x == 0 for x in (dp, dp_mirror, dk)):
+        return 0
+    return ops.name((dp - p_mirror * dk - k * dp_mirror + 2 * k * q * dk) / denominator)
+
+
+def _total(values, ops: Ops):
+    """Σ|v| over the values that are not structurally 0."""
+    terms = [ops.abs(v) for v in values if not (isinstance(v, int) and v == 0)]
+    if not terms:
+        return 0
+    total = terms[0]
+    for t in terms[1:]:
+        total = total + t
+    return total
 
 
 def _largest(values, ops: Ops):

@@ -77,9 +77,12 @@ def _library(model: str):
     return ctypes.CDLL(str(compile_c(model)))
 
 
-def holds(code: str, values: dict) -> bool:
-    """Evaluate a requirement written by the Python printer (a comparison of inputs)."""
-    return bool(eval(code, {"__builtins__": {}}, dict(values)))  # noqa: S307 - our own manifest
+def holds(code: str, values: dict, model: str | None = None) -> bool:
+    """Evaluate a condition written by the Python printer (a comparison of inputs; with
+    ``model``, in the namespace of its generated module, whose helpers it may call)."""
+    namespace = dict(_module("python", model).__dict__) if model else {}
+    namespace["__builtins__"] = {}
+    return bool(eval(code, namespace, dict(values)))  # noqa: S307 - our own manifest
 
 
 def _flatten(spec: dict, out: dict) -> dict[str, float]:

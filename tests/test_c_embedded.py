@@ -34,6 +34,7 @@ CONSTRAINED = [(model, name) for model, name in FUNCTIONS if vp.spec(model, name
 
 FORCESTAB_OK = 0
 FORCESTAB_ENULL = -1
+FORCESTAB_EUNDECIDED = -3
 SENTINEL = 12345.0
 RANDOM_POINTS = 200
 TOLERANCE = 1e-12
@@ -277,6 +278,8 @@ def _invalid_values(domain: str) -> list[float]:
 
 
 def _same(a: float, b: float) -> bool:
+    if math.isnan(a) or math.isnan(b):
+        return math.isnan(a) and math.isnan(b)
     if math.isinf(a) or math.isinf(b):
         return a == b
     return math.isclose(a, b, rel_tol=TOLERANCE, abs_tol=TOLERANCE)
@@ -345,12 +348,13 @@ n_in, n_out = len(valid), len(sizes)
 fn = getattr(ctypes.CDLL(library), symbol)
 fn.restype = ctypes.c_int
 fn.argtypes = [ctypes.c_double] * n_in + [ctypes.POINTER(ctypes.c_double)] * n_out
-result = []
+result, written = [], []
 for inputs in (valid, [math.nan] * n_in):
     for null in range(n_out):
-        buffers = [(ctypes.c_double * n)() for n in sizes]
+        buffers = [(ctypes.c_double * n)(*([12345.0] * n)) for n in sizes]
         result.append(fn(*inputs, *[None if i == null else b for i, b in enumerate(buffers)]))
-print(json.dumps(result))
+        written.append(all(math.isnan(x) for i, b in enumerate(buffers) if i != null for x in b))
+print(json.dumps([result, written]))
 """
 
 
@@ -358,14 +362,16 @@ print(json.dumps(result))
 @pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
 def test_null_output_pointer_returns_enull(build, model, name, compiler):
     """Each output pointer in turn NULL, at a valid and at an invalid point (run in a
-    child process so that a NULL dereference fails this test instead of crashing pytest)."""
+    child process so that a NULL dereference fails this test instead of crashing pytest):
+    FORCESTAB_ENULL, and NaN in every other output."""
     spec = vp.spec(model, name)
     n_out = len(spec["outputs"])
     done = _run([sys.executable, "-c", _NULL_PROBE, build(model, compiler), spec["backends"]["c"],
                  json.dumps(vp.inputs(model, name)), json.dumps([vp.size(o) for o in spec["outputs"]])])
     assert done.returncode == 0, f"child process died (signal {-done.returncode}?):\n{done.stderr}"
-    statuses = json.loads(done.stdout)
+    statuses, written = json.loads(done.stdout)
     assert statuses == [FORCESTAB_ENULL] * (2 * n_out), "NULL outputs are reported first, before invalid inputs"
+    assert all(written), "on FORCESTAB_ENULL every non-NULL output is NaN (the documented contract)"
 
 
 @pytest.mark.parametrize("compiler", ["gcc", "clang"])
@@ -384,16 +390,34 @@ def _seed(model: str, name: str) -> int:
     return FUNCTIONS.index((model, name))
 
 
+def _evaluate(model: str, name: str, backend: str, point: dict):
+    """The outputs, or None where the verdict is undecided (Python Undecided, C status
+    FORCESTAB_EUNDECIDED)."""
+    from derive import api
+    from derive.decide import Undecided
+    try:
+        return api.evaluate(model, name, backend=backend, **point)
+    except Undecided:
+        return None
+
+
+def _may_be_nan(key: str) -> bool:
+    """Schur–Cohn margins after one that is not decided positive are NaN (not reached)."""
+    return key.startswith("margin")
+
+
 @pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
 def test_c_backend_equals_python_backend(model, name):
-    from derive import api
     mismatches, finite = [], 0
     for point in vp.random_points(model, name, RANDOM_POINTS, seed=_seed(model, name)):
-        py = api.evaluate(model, name, backend="python", **point)
-        c = api.evaluate(model, name, backend="c", **point)
+        py = _evaluate(model, name, "python", point)
+        c = _evaluate(model, name, "c", point)
+        assert (py is None) == (c is None), point
+        if py is None:
+            continue
         assert py.keys() == c.keys()
         for key in py:
-            assert not math.isnan(py[key]), (key, point)
+            assert _may_be_nan(key) or not math.isnan(py[key]), (key, point)
             finite += math.isfinite(py[key])
             if not _same(py[key], c[key]):
                 mismatches.append((key, py[key], c[key], point))
@@ -409,8 +433,11 @@ def test_each_compiler_build_equals_python_backend(load, model, name, compiler):
     spec = vp.spec(model, name)
     mismatches = []
     for point in vp.random_points(model, name, RANDOM_POINTS, seed=1000 + _seed(model, name)):
-        py = api.evaluate(model, name, backend="python", **point)
+        py = _evaluate(model, name, "python", point)
         status, outputs = _c_call(load(model, compiler), spec, vp.inputs(model, name, point))
+        if py is None:
+            assert status == FORCESTAB_EUNDECIDED and _all_nan(outputs), point
+            continue
         assert status == FORCESTAB_OK, point
         flat = [v for out in outputs for v in out]
         assert len(flat) == len(py)

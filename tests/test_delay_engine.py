@@ -192,7 +192,7 @@ def test_pade_boundaries_converge_to_the_exact_one_for_small_delays():
 
 @pytest.mark.parametrize("f,tau,grows", [(0.89, 0.107, True), (0.89, 0.533, False), (3.0, 0.533, False)])
 def test_exact_verdict_agrees_with_a_dde_simulation(f, tau, grows):
-    result = api.stability("drill", "exact", f=f, tau=tau, **PAPER)
+    result = api.stability("drill", method="exact", f=f, tau=tau, **PAPER)
     assert result["converged"]
     assert (not result["stable"]) == grows
     a0, a1 = physics.delay_dimensionless(**PAPER, f=f)
@@ -210,7 +210,7 @@ def test_bad_delays_raise(bad):
         spectral.rightmost([[0.1]], [([[1.0]], bad)])
     if not (bad == bad) or bad <= 0 or math.isinf(bad):
         with pytest.raises(ValueError, match="tau"):
-            api.stability("drill", "exact", f=1.0, tau=bad, **PAPER)
+            api.stability("drill", method="exact", f=1.0, tau=bad, **PAPER)
 
 
 def test_nan_in_a_matrix_raises():
@@ -228,7 +228,7 @@ def test_a_discretization_that_cannot_converge_is_flagged(monkeypatch):
 
 
 def test_exact_result_reports_its_accuracy():
-    result = api.stability("drill", "exact", f=0.89, tau=0.533, **PAPER)
+    result = api.stability("drill", method="exact", f=0.89, tau=0.533, **PAPER)
     assert result["converged"] and result["accuracy"] < 1e-10
     assert result["excluded_roots_at_origin"] == 1
     assert all(abs(complex(*r)) > 1e-6 for r in result["roots"])
@@ -258,7 +258,7 @@ def test_any_pade_order_converges_to_the_exact_boundary():
 
 def test_unknown_or_improper_pade_order_is_refused():
     with pytest.raises(ValueError, match="padeMN"):
-        api.stability("drill", "pade21", f=1.0, tau=0.3, **PAPER)
+        api.stability("drill", method="pade21", f=1.0, tau=0.3, **PAPER)
 
 
 def test_chart_labels_from_crossing_directions_equal_root_counts():

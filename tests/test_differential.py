@@ -8,14 +8,17 @@ evaluation of the same SymPy expressions; every decided verdict equals the verdi
 takes at least 1e5 points per model."""
 from __future__ import annotations
 
+import json
 import math
 
 import pytest
 
+from conftest import ROOT
 from derive import models
 from derive.build import reference
 
-MODELS = models.names()
+MANIFEST = json.loads((ROOT / "generated" / "manifest.json").read_text(encoding="utf-8"))["models"]
+MODELS = sorted(MANIFEST)
 POINTS = 100
 """Per function in the default suite (about 4000 function-points in all)."""
 SLOW_POINTS = 100_000
@@ -23,14 +26,15 @@ SLOW_POINTS = 100_000
 
 
 def _cases():
+    """(model, what, name) from the manifest: functions, searches, polynomial and matrix methods."""
     cases = []
     for model in MODELS:
-        derivation = models.derivation(model)
-        cases += [(model, "function", fn.name) for fn in derivation.functions]
-        cases += [(model, "method", m.name) for m in derivation.stability
-                  if m.kind in ("hurwitz", "schur", "eigenvalues", "map")]
-        cases += [(model, "search", s.name) for s in derivation.searches]
-    return cases
+        entry = MANIFEST[model]
+        cases += [(model, fn["kind"], name) for name, fn in entry["functions"].items()]
+        cases += [(model, "method", name) for name, m in entry["stability"].items()
+                  if m["kind"] in ("hurwitz", "schur", "eigenvalues", "map")]
+    return sorted(cases, key=lambda c: (c[0], c[1] != "function", c[1], list(MANIFEST[c[0]]["functions"]).index(c[2])
+                                        if c[1] != "method" else 0))
 
 
 CASES = _cases()

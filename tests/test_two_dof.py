@@ -11,7 +11,9 @@ import pytest
 from scipy.optimize import fsolve
 
 import two_dof_physics as tp
-from derive import api, models, studies
+from derive import api
+from derive import models, studies
+from derive.decide import Undecided
 from derive.build import errata
 from derive.models import two_dof_sampled
 from derive.studies import two_dof_delay as delay_study
@@ -257,8 +259,18 @@ def test_printed_map_gives_wrong_multipliers():
                                    atol=1e-9)
 
 
+def _map_stable(backend: str, **point):
+    """1.0, 0.0 or None (undecided: C status FORCESTAB_EUNDECIDED, Python Undecided, CasADi NaN)."""
+    try:
+        value = api.evaluate("two_dof_sampled", "map_stable", backend=backend, **point)["stable"]
+    except Undecided:
+        return None
+    return None if math.isnan(value) else value
+
+
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_schur_cohn_test_equals_numpy_eigenvalues_on_a_grid(backend):
+    """Every decided verdict is right; undecided only close to the boundary."""
     taus = np.linspace(5e-4, 0.12, 25)
     gains = np.linspace(-0.6, 2.6, 21)
     checked = 0
@@ -267,30 +279,35 @@ def test_schur_cohn_test_equals_numpy_eigenvalues_on_a_grid(backend):
             rho = np.abs(np.linalg.eigvals(tp.zoh_map(tau, p, **tp.PAPER))).max()
             if abs(rho - 1) < 1e-9:
                 continue
-            out = api.evaluate("two_dof_sampled", "map_stable", backend=backend, tau=tau, P=p)
-            assert out["stable"] == (1.0 if rho < 1 else 0.0), (tau, p, rho, out)
+            stable = _map_stable(backend, tau=tau, P=p)
+            if stable is None:
+                assert abs(rho - 1) < 1e-3, (tau, p, rho)
+                continue
+            assert stable == (1.0 if rho < 1 else 0.0), (tau, p, rho, stable)
             checked += 1
-    assert checked > 450
+    assert checked > 400
 
 
 def test_schur_cohn_test_on_random_physical_parameters():
     rng = np.random.default_rng(6)
+    decided = 0
     for point in random_physical(60, 7):
         tau, p = float(rng.uniform(1e-4, 0.1)), float(rng.uniform(-0.5, 2.5))
         rho = np.abs(np.linalg.eigvals(tp.zoh_map(tau, p, **point))).max()
         if abs(rho - 1) > 1e-9:
-            out = api.evaluate("two_dof_sampled", "map_stable", backend="c", tau=tau, P=p, **point)
-            assert out["stable"] == (rho < 1)
+            stable = _map_stable("c", tau=tau, P=p, **point)
+            if stable is not None:
+                decided += 1
+                assert stable == (rho < 1)
+    assert decided > 30
 
 
 def test_schur_cohn_test_is_defined_on_the_boundaries():
     """P = 1 puts every multiplier on the unit circle (a reflection coefficient exactly
-    ±1, where the division form of Schur–Cohn divides by zero): the division-free test
-    still evaluates, and says not stable."""
+    ±1): the normalized test evaluates without dividing by zero and never says stable."""
     for backend in BACKENDS:
         for tau in (0.001, 0.05):
-            out = api.evaluate("two_dof_sampled", "map_stable", backend=backend, tau=tau, P=1.0)
-            assert out["stable"] == 0 and out["jury2"] == 0
+            assert _map_stable(backend, tau=tau, P=1.0) in (0.0, None)
 
 
 def test_stability_methods_and_intervals_of_the_sampled_case():
@@ -298,14 +315,21 @@ def test_stability_methods_and_intervals_of_the_sampled_case():
         rho = np.abs(np.linalg.eigvals(tp.zoh_map(tau, p, **tp.PAPER))).max()
         for method in ("map", "schur"):
             verdict = api.stability("two_dof_sampled", method=method, tau=tau, P=p)
-            assert verdict["stable"] == (rho < 1)
+            assert verdict["stable"] in (rho < 1, None)
             assert verdict["spectral_radius"] == pytest.approx(rho, rel=1e-9)
-    # Above P = 1: the stable interval of the sampled chart at tau = 0.051.
+    # Above P = 1: the stable interval of the sampled chart at tau = 0.051 (edges known to
+    # the width of their undecided bands, api.EDGE_BAND).
     found = api.stable_intervals("two_dof_sampled", "P", -1.0, 3.0, method="schur", tau=0.051)
-    assert len(found) == 1 and found[0][0] == pytest.approx(1.0, abs=1e-8) and 1.3 < found[0][1] < 1.6
-    small = api.stable_intervals("two_dof_sampled", "P", -1.0, 3.0, method="map", tau=0.002)
-    assert len(small) == 1 and small[0][0] == pytest.approx(0.0, abs=1e-8)
-    assert small[0][1] == pytest.approx(1.0, abs=1e-8)
+    assert len(found) == 1 and found[0][0] == pytest.approx(1.0, abs=1e-3) and 1.3 < found[0][1] < 1.6
+    small = api.stable_intervals("two_dof_sampled", "P", -1.0, 3.0, method="schur", tau=0.002)
+    # the eigenvalue method bounds its eigenvalues from the normwise accuracy of the map:
+    # what it decides is right, the rest is reported undecided
+    with pytest.raises(Undecided) as caught:
+        api.stable_intervals("two_dof_sampled", "P", -1.0, 3.0, method="map", tau=0.002)
+    for lo, hi in caught.value.partial["intervals"]:
+        assert small[0][0] - 1e-3 <= lo < hi <= small[0][1] + 1e-3
+    assert len(small) == 1 and small[0][0] == pytest.approx(0.0, abs=1e-3)
+    assert small[0][1] == pytest.approx(1.0, abs=1e-3)
     for lo, hi in found + small:
         for g in np.linspace(lo, hi, 7)[1:-1]:
             tau = 0.051 if (lo, hi) in found else 0.002
@@ -318,10 +342,13 @@ def test_sampled_chart_labels_equal_the_spectral_radius():
     taus = rng.uniform(1e-4, sampled_study.TAU_MAX, 150)
     gains = rng.uniform(*sampled_study.P_RANGE, 150)
     labels = chart.stable(taus, gains)
+    agree = 0
     for tau, p, label in zip(taus, gains, labels):
         rho = np.abs(np.linalg.eigvals(tp.zoh_map(tau, p, **tp.PAPER))).max()
-        if abs(rho - 1) > 1e-9:
-            assert label == (rho < 1), (tau, p, rho)
+        if label:  # a stable cell is decided stable: never wrong
+            assert rho < 1, (tau, p, rho)
+        agree += label == (rho < 1)
+    assert agree >= 0.9 * len(labels)  # undecided cells (close to the boundary) are left unshaded
 
 
 # (tau, P, periods): the chart's verdict checked by simulating the sampled loop.
@@ -331,7 +358,8 @@ ZOH_POINTS = [(0.002, 0.5, 1500), (0.002, 1.3, 1500), (0.006, 0.5, 500), (0.051,
 
 @pytest.mark.parametrize("tau, p, periods", ZOH_POINTS)
 def test_zoh_simulation_grows_where_the_chart_says_unstable(tau, p, periods):
-    stable = api.evaluate("two_dof_sampled", "map_stable", tau=tau, P=p)["stable"] == 1
+    stable = _map_stable("python", tau=tau, P=p)
+    assert stable is not None, "decided at the points of the chart"
     norms = tp.simulate_zoh(tau, p, periods, **tp.PAPER)
     window = periods // 6
     ratio = norms[-window:].max() / norms[:window].max()

@@ -55,10 +55,12 @@ MODEL = ModelSpec(
 # the closed forms hold e^(-2 pi alpha h zeta) and cosh/sinh of 2 pi alpha h sqrt(zeta^2 - 1) apart,
 # which overflow once 2 pi alpha K zeta passes about 709, and lose about log10(1/alpha) digits
 # in the integral of e^(Ahat s) for small alpha.
-RTOL = 1e-9
+RTOL = 1e-10
 RANGES = {"alpha": Range(1e-3, 10.0), "zeta": Range(1e-3, 100.0), "P": Range(-1e3, 1e3), "K": Range(1, 1000),
           "R": Range(1, 999), "mb": Range(1e-3, 1e6), "k": Range(1e-3, 1e9), "b": Range(1e-3, 1e9),
           "dt": Range(1e-6, 10.0)}
+CHARPOLY_RTOL = 1e-11
+"""The characteristic polynomial is accurate to 1e-11 relative to its largest coefficient."""
 _ALPHA, _ZETA, _K = (parameter_symbol(n, d) for n, d in (("alpha", "positive"), ("zeta", "positive"),
                                                           ("K", "positive_integer")))
 EXPONENT = Constraint(2 * sp.pi * _ALPHA * _K * _ZETA < 350, "2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
@@ -209,8 +211,8 @@ def derive() -> Derivation:
 
     # Normalized Schur–Cohn (Jury) recursions of both characteristic polynomials with their
     # error bounds; the generated code computes the entries first (Function.definitions).
-    cubic_verdict, _, cubic_steps = criteria.schur_cohn_conditions(cubic, RTOL, "scc")
-    quad_verdict, _, quad_steps = criteria.schur_cohn_conditions(quadratic, RTOL, "scq")
+    cubic_verdict, _, cubic_steps = criteria.schur_cohn_conditions(cubic, CHARPOLY_RTOL, "scc")
+    quad_verdict, _, quad_steps = criteria.schur_cohn_conditions(quadratic, CHARPOLY_RTOL, "scq")
     continuous = sp.And(sp.Eq(K, 1), sp.Eq(R, 1))
     stable = sp.Piecewise((cubic_verdict, continuous), (quad_verdict, True))
     charpoly = [sp.Piecewise((c, continuous), (q, True)) for c, q in zip(cubic, [0] + quadratic)]
@@ -311,13 +313,14 @@ def derive() -> Derivation:
                  tuple(Output(f"a{i}", c, f"coefficient of mu^{3 - i}") for i, c in enumerate(charpoly)),
                  "(4), (9)", "Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M "
                  "(K >= R + 1, then a0 = 0 and a1 = 1).", domains=domain_k, constraints=structure,
-                 definitions=defs_ab + defs_m, accuracy=_accuracy(inputs5, joint=True)),
+                 definitions=defs_ab + defs_m, accuracy=_accuracy(inputs5, joint=True, rtol=CHARPOLY_RTOL)),
         Function("stable", inputs5,
                  (Output("stable", stable, "1 if every multiplier lies inside the unit circle, 0 if not"),),
                  "(4), (9)", "Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin "
                  "with its error bound; no eigenvalue solver.",
                  domains=domain_k, constraints=structure, definitions=defs_ab + defs_m + cubic_steps + quad_steps,
-                 accuracy=_accuracy(inputs5, "the verdict is decided correctly or undecided"), verdict="stable"),
+                 accuracy=_accuracy(inputs5, "the verdict is decided correctly or undecided", rtol=CHARPOLY_RTOL),
+                 verdict="stable"),
         Function("boundary_gains", ("alpha", "zeta", "K", "R"),
                  tuple(Output(f"P_{name}", g, f"P where the {name} condition of M holds with equality")
                        for name, g in boundary_symbolic.items())
@@ -439,7 +442,7 @@ def controllers(functions: dict) -> Controllers:
         def shaped(a, p, values=values, polynomial=polynomial):
             a, p = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(p, dtype=float))
             cs = [np.broadcast_to(c, a.shape) for c in polynomial(*[np.broadcast_to(v, a.shape) for v in values(a)], p)]
-            steps = polynomials.schur_cohn_steps(cs, RTOL, polynomials.ARRAYS)
+            steps = polynomials.schur_cohn_steps(cs, CHARPOLY_RTOL, polynomials.ARRAYS)
             return polynomials.schur_cohn_verdict(steps, polynomials.ARRAYS) > 0.5
 
         def stacked(a, p, values=values, mat=mat):

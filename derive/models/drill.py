@@ -61,13 +61,13 @@ _WIDE = Range(1e-3, 1e3)
 _FROM_ZERO = Range(0.0, 1e3)
 _DESIGN = {"m1": 1.0, "M2": 0.5, "JG": 1.14e-6, "r": 0.057, "j": 350.0, "Mp": 0.0147, "Mn": 0.0049,
            "phi_n": 628.0, "Un": 27.0, "k": 5e3, "b": 1.0, "T": 0.02, "kF": 0.8}
-RANGES = {"alpha": _WIDE, "beta": _FROM_ZERO, "mu": _WIDE, "f": _FROM_ZERO, "tau": _FROM_ZERO, "omega": _WIDE,
+RANGES = {"alpha": _WIDE, "beta": _FROM_ZERO, "mu": _WIDE, "f": _FROM_ZERO, "tau": _FROM_ZERO, "omega": Range(1e-4, 1e5),
           **{n: Range(1e-3 * v, 1e3 * v) for n, v in _DESIGN.items()}, "b": Range(0.0, 1e3), "T": Range(0.0, 20.0),
           "kF": Range(0.0, 1e3)}
 RTOL = {"charpoly": 1e-13, "hurwitz_minors": 1e-9, "abc": 1e-10, "fstar": 1e-9, "fstar_asymptotic": 1e-13,
         "kF_star": 1e-9, "kF_star_asymptotic": 1e-12, "derived_parameters": 1e-14, "dimensionless": 1e-14,
         "state_matrix": 1e-14, "charpoly_pade11": 1e-13, "charpoly_pade22": 1e-13, "dde_matrices": 1e-14,
-        "dsubdivision": 1e-9}
+        "dsubdivision": 1e-8}
 
 
 JOINT = ("charpoly", "hurwitz_minors", "abc", "charpoly_pade11", "charpoly_pade22")

@@ -36,7 +36,7 @@ extern "C" {
  * @param dt sampling time [s]; domain: dt > 0
  * @param[out] alpha frequency ratio f_n dt [1]
  * @param[out] zeta damping ratio [1]
- * Accurate to 1e-9 relative for 0.001 <= mb <= 1e6; 0.001 <= k <= 1e9; 0.001 <= b <= 1e9; 1e-6 <= dt <= 10; refuses outside.
+ * Accurate to 1e-10 relative for 0.001 <= mb <= 1e6; 0.001 <= k <= 1e9; 0.001 <= b <= 1e9; 1e-6 <= dt <= 10; refuses outside.
  * Accurate domain: 0.001 <= mb <= 1e6 (status 5 otherwise).
  * Accurate domain: 0.001 <= k <= 1e9 (status 6 otherwise).
  * Accurate domain: 0.001 <= b <= 1e9 (status 7 otherwise).
@@ -57,7 +57,7 @@ int forcestab_act_and_wait_dimensionless(double mb, double k, double b, double d
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param[out] A A = e^Ahat [1]; 4 doubles, row-major 2x2
  * @param[out] B B = integral of e^(Ahat s) ds Bhat [1]; 2 doubles, row-major 2x1
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
  * Accurate domain: 0.001 <= alpha <= 10 (status 3 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 4 otherwise).
  * Accurate domain: 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat) (status 5 otherwise).
@@ -77,7 +77,7 @@ int forcestab_act_and_wait_zoh(double alpha, double zeta, double *A, double *B);
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param P proportional force feedback gain [1]; domain: P finite
  * @param[out] Psi Psi on z = (x, x', u(j-1)) [1]; 9 doubles, row-major 3x3
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
  * Accurate domain: 0.001 <= alpha <= 10 (status 4 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 5 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
@@ -100,7 +100,7 @@ int forcestab_act_and_wait_continuous_map(double alpha, double zeta, double P, d
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] M M = A^K + A^(K-R-1) B D [1]; 4 doubles, row-major 2x2
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Requires K >= R + 1 (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
@@ -126,7 +126,7 @@ int forcestab_act_and_wait_act_and_wait_map(double alpha, double zeta, double P,
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] Phi Psi for K = 1; diag(M, 0) for K >= R + 1 [1]; 9 doubles, row-major 3x3
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
@@ -155,7 +155,7 @@ int forcestab_act_and_wait_monodromy(double alpha, double zeta, double P, double
  * @param[out] a1 coefficient of mu^2 [1]
  * @param[out] a2 coefficient of mu^1 [1]
  * @param[out] a3 coefficient of mu^0 [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
@@ -181,7 +181,7 @@ int forcestab_act_and_wait_charpoly(double alpha, double zeta, double P, double 
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] stable 1 if every multiplier lies inside the unit circle, 0 if not [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
@@ -259,7 +259,7 @@ int forcestab_act_and_wait_force_error_ratio(double P, double *ratio);
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] P_max largest probed P that stable decides stable [1]; +INFINITY if no unstable gain was found
  * @param[out] P_unstable smallest probed P above P_max that stable decides unstable [1]; +INFINITY if no unstable gain was found
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 5 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).

@@ -816,7 +816,7 @@ int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double om
     else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 5;
     else if (!(beta <= 1000)) status = 6;
     else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
-    else if (!((omega >= (1.0/1000.0)) && (omega <= 1000))) status = 8;
+    else if (!((omega >= (1.0/10000.0)) && (omega <= 100000))) status = 8;
 
     if (status != FORCESTAB_OK) {
         *f = NAN;

@@ -411,11 +411,11 @@ int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f,
  * @param[out] f gain at which lambda = i omega is a root [1]
  * @param[out] theta omega tau modulo 2 pi, in (0, 2 pi] [1]
  * @param[out] tau0 smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.001 <= omega <= 1000; refuses outside.
+ * Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.0001 <= omega <= 100000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
- * Accurate domain: 0.001 <= omega <= 1000 (status 8 otherwise).
+ * Accurate domain: 0.0001 <= omega <= 100000 (status 8 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;

@@ -63,7 +63,7 @@ def dimensionless(mb, k, b, dt):
     """Dimensionless parameters of (17) from the physical ones.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (15)-(16).
-    Accurate to 1e-9 relative for 0.001 <= mb <= 1e6; 0.001 <= k <= 1e9; 0.001 <= b <= 1e9; 1e-6 <= dt <= 10; refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= mb <= 1e6; 0.001 <= k <= 1e9; 0.001 <= b <= 1e9; 1e-6 <= dt <= 10; refuses outside.
 
     Args:
         mb: modal mass of robot and environment [kg]; domain: mb > 0
@@ -105,7 +105,7 @@ def zoh(alpha, zeta):
     """Exact zero-order-hold matrices of (18) over one sampling period, every damping case.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (19).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -183,7 +183,7 @@ def continuous_map(alpha, zeta, P):
     """Map of the continuous controller over one sampling period (R = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (3)-(4), (19).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -263,7 +263,7 @@ def act_and_wait_map(alpha, zeta, P, K, R):
     """Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9), (19).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -372,7 +372,7 @@ def monodromy(alpha, zeta, P, K, R):
     """A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -496,7 +496,7 @@ def charpoly(alpha, zeta, P, K, R):
     """Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -626,7 +626,7 @@ def stable(alpha, zeta, P, K, R):
     """Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -733,72 +733,100 @@ Raises:
     a12 = w29
     a21 = -w30*w33
     a22 = w24 - w30*w9
+    w65 = a11 + a22
     b1 = -w40
+    w66 = P*b1 - a11*a22 + a12*a21
     b2 = -w42
+    w67 = P*a12*b2 - P*a22*b1
     p11 = w51
     p12 = w53
     p21 = -w39*w53
     p22 = -w41*w53 + w51
     q1 = -w40*w63 - w42*w64
     q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w38*w64 - w42*(-w41*w64 + w63)
-    scc0 = -a11 - a22
-    w65 = abs(scc0)
-    scc1 = -P*b1 + a11*a22 - a12*a21
-    w66 = abs(scc1)
-    scc2 = -P*a12*b2 + P*a22*b1
-    w67 = abs(scc2)
-    scc3 = 1.0e-9*max(1, w65, w66, w67)
-    scc4 = scc3 + 1.11022302462516e-16*w65
-    scc5 = scc3 + 1.11022302462516e-16*w66
-    scc6 = scc3 + 1.11022302462516e-16*w67
-    w68 = scc6*w67
-    scc7 = 1 - (scc2*scc2)
-    scc8 = 2.0*(scc6*scc6) + 4.0*w68 + 4.44089209850063e-16
-    w69 = (scc7 > scc8)
-    scc9 = ((scc7) if w69 else (1))
-    w70 = _div(1, scc9)
-    w71 = scc1*scc2
-    scc10 = w70*(scc0 - w71)
-    w72 = abs(scc10)
-    w73 = 2*w68 + 1.11022302462516e-16
-    w74 = scc0*scc2
-    scc11 = w70*(scc4 + scc5*w67 + scc6*w66 + 2.22044604925031e-16*w65 + w72*w73 + 2.22044604925031e-16*abs(w71)) + 1.11022302462516e-16*w72
-    scc12 = w70*(scc1 - w74)
-    w75 = abs(scc12)
-    scc13 = w70*(scc4*w67 + scc5 + scc6*w65 + 2.22044604925031e-16*w66 + w73*w75 + 2.22044604925031e-16*abs(w74)) + 1.11022302462516e-16*w75
-    w76 = scc13*w75
-    scc14 = 1 - (scc12*scc12)
-    scc15 = 2.0*(scc13*scc13) + 4.0*w76 + 4.44089209850063e-16
-    w77 = (scc14 > scc15)
-    scc17 = ((scc14) if w77 else (1))
-    w78 = _div(1, scc17)
-    w79 = scc10*scc12
-    scc18 = w78*(scc10 - w79)
-    w80 = abs(scc18)
-    scc19 = w78*(scc11*w75 + scc11 + scc13*w72 + 2.22044604925031e-16*w72 + w80*(2*w76 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w79)) + 1.11022302462516e-16*w80
-    scc20 = 1 - (scc18*scc18)
-    scc21 = 2.0*(scc19*scc19) + 4.0*scc19*w80 + 4.44089209850063e-16
-    scq0 = -P*q1 - p11 - p22
-    w81 = abs(scq0)
-    scq1 = -P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21
-    w82 = abs(scq1)
-    scq2 = 1.0e-9*max(1, w81, w82)
-    scq3 = scq2 + 1.11022302462516e-16*w81
-    scq4 = scq2 + 1.11022302462516e-16*w82
-    w83 = scq4*w82
-    scq5 = 1 - (scq1*scq1)
-    scq6 = 2.0*(scq4*scq4) + 4.0*w83 + 4.44089209850063e-16
-    w84 = (scq5 > scq6)
-    scq7 = ((scq5) if w84 else (1))
-    w85 = _div(1, scq7)
-    w86 = scq0*scq1
-    scq8 = w85*(scq0 - w86)
-    w87 = abs(scq8)
-    scq9 = w85*(scq3*w82 + scq3 + scq4*w81 + 2.22044604925031e-16*w81 + w87*(2*w83 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w86)) + 1.11022302462516e-16*w87
-    scq10 = 1 - (scq8*scq8)
-    scq11 = 2.0*(scq9*scq9) + 4.0*scq9*w87 + 4.44089209850063e-16
+    scc0 = -w65
+    w68 = abs(scc0)
+    scc1 = -w66
+    w69 = abs(scc1)
+    scc2 = -w67
+    w70 = abs(scc2)
+    scc3 = 1.0e-11*max(1, abs(w65), abs(w66), abs(w67))
+    scc4 = w65
+    scc5 = w66
+    scc6 = w67
+    scc7 = 1.11022302462516e-16*w68
+    scc8 = 1.11022302462516e-16*w69
+    scc9 = 1.11022302462516e-16*w70
+    scc10 = scc3*(abs(scc6) + 1) + scc9
+    scc11 = 1 - (scc2*scc2)
+    scc12 = 2.0*(scc10*scc10) + 4.0*scc10*w70 + 4.44089209850063e-16
+    w71 = (scc11 > scc12)
+    scc13 = ((scc11) if w71 else (1))
+    w72 = _div(1, scc13)
+    w73 = scc1*scc2
+    scc14 = w72*(scc0 - w73)
+    w74 = abs(scc14)
+    w75 = 2*scc9*w70 + 1.11022302462516e-16
+    w76 = -scc2*w72
+    w77 = scc0*scc2
+    scc15 = w72*(scc7 + scc8*w70 + scc9*w69 + 2.22044604925031e-16*w68 + w74*w75 + 2.22044604925031e-16*abs(w73)) + 1.11022302462516e-16*w74
+    scc16 = w72*(-scc1*scc6 + 2*scc14*scc2*scc6 - scc2*scc5 + scc4)
+    scc17 = w72
+    scc18 = w76
+    scc19 = w72*(-scc1 + 2*scc14*scc2)
+    scc20 = w72*(scc1 - w77)
+    w78 = abs(scc20)
+    scc21 = w72*(scc7*w70 + scc8 + scc9*w68 + 2.22044604925031e-16*w69 + w75*w78 + 2.22044604925031e-16*abs(w77)) + 1.11022302462516e-16*w78
+    scc22 = w72*(-scc0*scc6 + 2*scc2*scc20*scc6 - scc2*scc4 + scc5)
+    scc23 = w76
+    scc24 = w72
+    scc25 = w72*(-scc0 + 2*scc2*scc20)
+    scc26 = scc21 + scc3*(abs(scc22) + abs(scc23) + abs(scc24) + abs(scc25))
+    scc27 = 1 - (scc20*scc20)
+    scc28 = 2.0*(scc26*scc26) + 4.0*scc26*w78 + 4.44089209850063e-16
+    w79 = (scc27 > scc28)
+    scc30 = ((scc27) if w79 else (1))
+    w80 = _div(1, scc30)
+    w81 = scc14*scc20
+    scc31 = w80*(scc14 - w81)
+    w82 = abs(scc31)
+    w83 = P*q1 + p11 + p22
+    w84 = P*p12*q2 - P*p22*q1 - p11*p22 + p12*p21
+    scc32 = w80*(scc15*w78 + scc15 + scc21*w74 + 2.22044604925031e-16*w74 + w82*(2*scc21*w78 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w81)) + 1.11022302462516e-16*w82
+    scc33 = w80*(-scc14*scc22 - scc16*scc20 + scc16 + 2*scc20*scc22*scc31)
+    scc34 = w80*(-scc14*scc23 - scc17*scc20 + scc17 + 2*scc20*scc23*scc31)
+    scc35 = w80*(-scc14*scc24 - scc18*scc20 + scc18 + 2*scc20*scc24*scc31)
+    scc36 = w80*(-scc14*scc25 - scc19*scc20 + scc19 + 2*scc20*scc25*scc31)
+    scc37 = scc3*(abs(scc33) + abs(scc34) + abs(scc35) + abs(scc36)) + scc32
+    scc38 = 1 - (scc31*scc31)
+    scc39 = 2.0*(scc37*scc37) + 4.0*scc37*w82 + 4.44089209850063e-16
+    scq0 = -w83
+    w85 = abs(scq0)
+    scq1 = -w84
+    w86 = abs(scq1)
+    scq2 = 1.0e-11*max(1, abs(w83), abs(w84))
+    scq3 = w83
+    scq4 = w84
+    scq5 = 1.11022302462516e-16*w85
+    scq6 = 1.11022302462516e-16*w86
+    scq7 = scq2*(abs(scq4) + 1) + scq6
+    scq8 = 1 - (scq1*scq1)
+    scq9 = 2.0*(scq7*scq7) + 4.0*scq7*w86 + 4.44089209850063e-16
+    w87 = (scq8 > scq9)
+    scq10 = ((scq8) if w87 else (1))
+    w88 = _div(1, scq10)
+    w89 = scq0*scq1
+    scq11 = w88*(scq0 - w89)
+    w90 = abs(scq11)
+    scq12 = w88*(scq5*w86 + scq5 + scq6*w85 + 2.22044604925031e-16*w85 + w90*(2*scq6*w86 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w89)) + 1.11022302462516e-16*w90
+    scq13 = w88*(-scq0*scq4 + 2*scq1*scq11*scq4 - scq1*scq3 + scq3)
+    scq14 = w88*(1 - scq1)
+    scq15 = w88*(-scq0 + 2*scq1*scq11)
+    scq16 = scq12 + scq2*(abs(scq13) + abs(scq14) + abs(scq15))
+    scq17 = 1 - (scq11*scq11)
+    scq18 = 2.0*(scq16*scq16) + 4.0*scq16*w90 + 4.44089209850063e-16
     result = {
-        "stable": ((((0) if (scc7 < -scc8) else (((math.nan) if (scc7 <= scc8) else (((0) if (scc14 < -scc15) else (((math.nan) if (scc14 <= scc15) else (((0) if (scc20 < -scc21) else (((math.nan) if (scc20 <= scc21) else (1))))))))))))) if (K == 1) and (R == 1) else (((0) if (scq5 < -scq6) else (((math.nan) if (scq5 <= scq6) else (((0) if (scq10 < -scq11) else (((math.nan) if (scq10 <= scq11) else (1)))))))))),
+        "stable": ((((0) if (scc11 < -scc12) else (((math.nan) if (scc11 <= scc12) else (((0) if (scc27 < -scc28) else (((math.nan) if (scc27 <= scc28) else (((0) if (scc38 < -scc39) else (((math.nan) if (scc38 <= scc39) else (1))))))))))))) if (K == 1) and (R == 1) else (((0) if (scq8 < -scq9) else (((math.nan) if (scq8 <= scq9) else (((0) if (scq17 < -scq18) else (((math.nan) if (scq17 <= scq18) else (1)))))))))),
     }
     if math.isnan(result["stable"]):
         raise Undecided("stable: undecided: a deciding quantity lies within its error bound")
@@ -959,7 +987,7 @@ def max_stable_P(alpha, zeta, K, R):
     first decided-unstable probe above it (policy of derive.search). Both outputs are
     decided verdicts; the edge lies between them. Assumes no unstable gap below the
     bracket found.
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0

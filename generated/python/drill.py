@@ -1026,7 +1026,7 @@ def dsubdivision(alpha, beta, mu, omega):
     """Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) = 0.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.001 <= omega <= 1000; refuses outside.
+    Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.0001 <= omega <= 100000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -1042,7 +1042,7 @@ def dsubdivision(alpha, beta, mu, omega):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.001 <= omega <= 1000.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.0001 <= omega <= 100000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -1054,8 +1054,8 @@ Raises:
         raise ValueError("dsubdivision: outside its accurate domain, which requires 0 <= beta <= 1000")
     if not ((mu >= 1/1000) and (mu <= 1000)):
         raise ValueError("dsubdivision: outside its accurate domain, which requires 0.001 <= mu <= 1000")
-    if not ((omega >= 1/1000) and (omega <= 1000)):
-        raise ValueError("dsubdivision: outside its accurate domain, which requires 0.001 <= omega <= 1000")
+    if not ((omega >= 1/10000) and (omega <= 100000)):
+        raise ValueError("dsubdivision: outside its accurate domain, which requires 0.0001 <= omega <= 100000")
 
     w0 = (mu*mu)
     w1 = (omega*omega)

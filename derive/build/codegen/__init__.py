@@ -212,5 +212,6 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
 def used_helpers(views: list[dict]) -> list[str]:
     """The Python helpers (:data:`~.printers.PYTHON_HELPERS`) that the printed code calls."""
     code = "\n".join(c for v in views for c in [e for _, e in v["temporaries"]] + [x for o in v["outputs"]
-                                                                                     for x in o["code"]])
+                                                                                     for x in o["code"]]
+                     + [c["code"] for c in v["constraints"]])
     return [h for h in PYTHON_HELPERS if f"{h}(" in code]
