@@ -226,16 +226,17 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
 
 EDGE_BAND = 1e-3
 """An undecided run between a stable and an unstable one, no wider than this relative to
-the gain, is the rounding band of an edge: the stable interval ends where it begins (so
+the gain (or to the range searched, near 0), is the rounding band of an edge: the stable interval ends where it begins (so
 that every reported interval is decided stable; only the edge is less sharp)."""
 
 
 def _edge_band(runs: list, i: int) -> bool:
-    """Whether the undecided run ``i`` is the narrow band of an edge (:data:`EDGE_BAND`)."""
+    """Whether the undecided run ``i`` is the narrow band of an edge: no wider than
+    :data:`EDGE_BAND` times the larger of the edge's modulus and the range searched."""
     if not 0 < i < len(runs) - 1 or {runs[i - 1].verdict, runs[i + 1].verdict} != {True, False}:
         return False
     r = runs[i]
-    return r.stop - r.start <= EDGE_BAND * max(abs(r.start), abs(r.stop))
+    return r.stop - r.start <= EDGE_BAND * max(abs(r.start), abs(r.stop), runs[-1].stop - runs[0].start)
 
 
 def _gain_setup(model: str, gain: str, method: str | None, params: dict) -> tuple[dict, dict, str]:

@@ -84,21 +84,19 @@ def _polynomial(test: Callable) -> Callable:
 
 
 def eigenvalue_bounds(matrix: np.ndarray, rtol: float) -> tuple[np.ndarray, np.ndarray]:
-    """Eigenvalues of ``matrix`` (entries known to ``rtol`` relative to the largest) and a
-    first-order bound on the error of each: κ_i·‖E‖_F times :data:`polynomials.SAFETY`,
-    computed on B = D⁻¹AD balanced by a diagonal similarity (the same eigenvalues), where
-    the entry errors become |E_ij| ≤ rtol·max|A|·d_j/d_i, plus the backward error
-    EIGEN_BACKWARD·n·u·‖B‖_F of the QR algorithm; κ_i = 1/|y_iᴴx_i| is the condition
-    number of λ_i in B (unit left and right eigenvectors; infinite if defective)."""
+    """Eigenvalues of ``matrix`` (entries known to ``rtol`` relative to the largest, i.e. a
+    perturbation E with ‖E‖_F ≤ rtol·‖A‖_F) and a first-order bound on the error of each:
+    κ_i·(rtol + EIGEN_BACKWARD·n·u)·‖A‖_F times :data:`polynomials.SAFETY`, κ_i = 1/|y_iᴴx_i|
+    the condition number of λ_i (unit left and right eigenvectors; infinite if defective).
+    An eigenvalue undecided by this bound is one that a relative perturbation of the
+    matrix of about rtol moves onto the stability boundary."""
     n = matrix.shape[0]
-    balanced, (scale, _) = scipy.linalg.matrix_balance(matrix, permute=False, separate=True)
-    roots, left, right = scipy.linalg.eig(balanced, left=True, right=True)
+    roots, left, right = scipy.linalg.eig(matrix, left=True, right=True)
     overlap = np.abs(np.einsum("ij,ij->j", left.conj(), right))
     with np.errstate(divide="ignore"):
         kappa = np.where(overlap > 0, 1.0 / overlap, np.inf)
-    data = rtol * np.abs(matrix).max() * np.linalg.norm(scale[None, :] / scale[:, None], "fro")
-    rounding = EIGEN_BACKWARD * n * polynomials.UNIT_ROUNDOFF * np.linalg.norm(balanced, "fro")
-    return roots, polynomials.SAFETY * kappa * (data + rounding)
+    scale = (rtol + EIGEN_BACKWARD * n * polynomials.UNIT_ROUNDOFF) * np.linalg.norm(matrix, "fro")
+    return roots, polynomials.SAFETY * kappa * scale
 
 
 def _eigen_decision(roots: np.ndarray, bounds: np.ndarray, discrete: bool) -> Decision:

@@ -156,3 +156,51 @@ def test_generate_refuses_the_python_installation():
     import sysconfig
     with pytest.raises(ValueError, match="refusing to write into the Python installation"):
         generate.output_folder(sysconfig.get_paths()["purelib"] + "/derive/generated")
+
+
+# ---------------------------------------------------------------- byte-exact check, atomic generate
+
+def test_check_is_byte_exact(rendered, tmp_path):
+    """CRLF line endings, an executable bit and a stray cache folder are all stale."""
+    copy = copy_of_generated(tmp_path)
+    header = copy / "c" / "drill.h"
+    header.write_bytes(header.read_bytes().replace(b"\n", b"\r\n"))
+    source = copy / "c" / "drill.c"
+    source.chmod(0o755)
+    (copy / "python" / "__pycache__").mkdir()
+    (copy / "python" / "__pycache__" / "drill.cpython-311.pyc").write_bytes(b"\0\1")
+    (copy / "empty").mkdir()
+    diff = generate.stale(rendered, copy)
+    assert "generated/c/drill.h: line endings differ" in diff
+    assert "generated/c/drill.c: mode 755" in diff
+    assert "generated/python/__pycache__/drill.cpython-311.pyc" in diff
+    assert "generated/empty: unexpected folder" in diff
+    assert not generate.check(copy).current
+
+
+def test_generate_swaps_the_folder_in_one_step_and_leaves_nothing_behind(tmp_path, monkeypatch):
+    copy = copy_of_generated(tmp_path)
+    swaps = []
+    exchange = generate._exchange
+    monkeypatch.setattr(generate, "_exchange", lambda a, b: swaps.append(exchange(a, b)) or swaps[-1])
+    generate.generate(copy)
+    assert swaps == [True], "Linux renameat2(RENAME_EXCHANGE) swaps staging and output folder atomically"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["generated"]
+    assert generate.check(copy).current
+
+
+def test_an_interrupted_generate_is_recovered_by_the_next(tmp_path, monkeypatch):
+    """The two-rename fallback killed between its renames leaves no output folder, only the
+    backup and the staging folder: the next generate restores and cleans up first."""
+    copy = copy_of_generated(tmp_path)
+    before = snapshot(copy)
+    backup = tmp_path / ".generated-interrupted-old"
+    copy.rename(backup)
+    (tmp_path / ".generated-interrupted").mkdir()
+    generate.recover(copy)
+    assert snapshot(copy) == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["generated"]
+    monkeypatch.setattr(generate, "_exchange", lambda a, b: False)
+    generate.generate(copy)
+    assert snapshot(copy) == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["generated"]

@@ -54,11 +54,19 @@ def test_schur_cohn_never_calls_an_unstable_map_stable(point):
 
 
 def test_schur_cohn_margins_stay_of_order_one():
-    """The normalized margins 1 - k_i^2 lie in [-inf, 1] (no growth like degree 2^i)."""
-    for point in SCHUR_POINTS:
-        out = api.evaluate("two_dof_sampled", "map_stable", **{**point, "P": 0.5})
+    """The normalized margins 1 - k_i^2 lie in (-inf, 1] (no growth like degree 2^i), also
+    where the fraction-free determinants had fallen to 1e-70."""
+    decided = 0
+    for point in SCHUR_POINTS + [dict(tau=0.01, P=0.5), dict(tau=0.051, P=1.3)]:
+        try:
+            out = api.evaluate("two_dof_sampled", "map_stable", **point)
+        except Undecided:
+            continue
+        decided += 1
         margins = [v for k, v in out.items() if k.startswith("margin") and not math.isnan(v)]
         assert margins and all(m <= 1.0 for m in margins), out
+        assert max(abs(m) for m in margins) > 1e-3, out
+    assert decided >= 2
 
 
 # ---------------------------------------------------------------- class 2: cancellation in f*
@@ -75,10 +83,16 @@ def test_fstar_has_no_cancellation_for_large_alpha(alpha):
 
 
 def test_fstar_is_on_the_stable_side_at_alpha_1e5():
+    """P4 at 50 digits has its roots left of the axis just below the returned f* and one
+    pair right of it just above (where the old f* was already unstable)."""
     point = dict(alpha=1e5, beta=0.0, mu=0.3, tau=0.1)
     fstar = api.evaluate("drill", "fstar", **point)["fstar"]
-    assert api.stability("drill", method="lag", f=fstar * (1 - 1e-9), **point)["stable"] is True
-    assert api.stability("drill", method="lag", f=fstar * (1 + 1e-9), **point)["stable"] is False
+    derivation = models.derivation("drill")
+    p4 = reference.Reference(derivation, derivation.function("charpoly"))
+    for factor, stable in ((1 - 1e-12, True), (1 + 1e-12, False)):
+        values = p4({**point, "f": fstar * factor})
+        roots = reference.reference_roots("hurwitz", [x for v in values.values() for x in v])
+        assert (reference.margin("hurwitz", roots) < 0) == stable, factor
 
 
 # ---------------------------------------------------------------- class 3: overflow past the accurate range
@@ -88,7 +102,7 @@ OVERFLOW = dict(alpha=0.2, zeta=1.57, P=0.0, K=1000.0, R=1.0)
 
 def test_act_and_wait_refuses_outside_its_accurate_domain():
     spec = api.describe("act_and_wait")["functions"]["stable"]
-    bound = next(c for c in spec["accuracy"]["conditions"] if "zeta" in c["text"])
+    bound = next(c for c in spec["accuracy"]["conditions"] if "2 pi alpha K zeta" in c["text"])
     with pytest.raises(ValueError, match="accurate domain.*2 pi alpha K zeta"):
         api.evaluate("act_and_wait", "stable", **OVERFLOW)
     with pytest.raises(ValueError, match="accurate domain"):

@@ -10,7 +10,7 @@ import sympy as sp
 
 from .. import models, studies
 from ..domains import domain
-from . import codegen, errata, figures, toolchain
+from . import codegen, errata, figures, reference, toolchain
 from .codegen.backends import BACKENDS
 from .model import Derivation
 from .study import Study
@@ -95,7 +95,31 @@ def _cell(value) -> str:
     return str(value)
 
 
-def report_view(derivation: Derivation, study: Study, entries: list[dict]) -> dict:
+def accuracy_rows(derivation: Derivation, measured: dict) -> list[list[str]]:
+    """The report's accuracy table of one model: per function (and search, and method's
+    decider) the declared tolerance, the measured worst relative error over the backends
+    against 50-digit references, the share of undecided verdicts and the wrong ones, from
+    the last differential run (:data:`derive.build.reference.MEASURED`)."""
+    declared = {fn.name: fn for fn in derivation.functions}
+    rows, seen = [], {}
+    for f in measured.get("models", {}).get(derivation.spec.name, []):
+        seen.setdefault(f["function"], []).append(f)
+    for name, figs in seen.items():
+        fn = declared.get(name)
+        points = min(f["points"] for f in figs)
+        worst = max(f["worst"] for f in figs)
+        undecided = max(f["undecided"] for f in figs) / max(1, points)
+        verdict = fn is None or bool(fn.verdict)
+        rows.append([f"`{name}`", ", ".join(f["backend"] for f in figs),
+                     f"{fn.accuracy.rtol:.0e}" if fn is not None else "—", str(points),
+                     "—" if verdict and fn is not None else (f"{worst:.1e}" if name in declared else
+                                                            (f"gap {worst:.1e}" if worst else "—")),
+                     f"{100 * undecided:.1f} %" if verdict else "—",
+                     str(sum(f["wrong"] + f["outside_band"] for f in figs)) if verdict else "—"])
+    return rows
+
+
+def report_view(derivation: Derivation, study: Study, entries: list[dict], measured: dict) -> dict:
     """What the report template needs of one model."""
     spec = derivation.spec
     return {"name": spec.name, "title": spec.title, "paper": spec.paper,
@@ -108,7 +132,9 @@ def report_view(derivation: Derivation, study: Study, entries: list[dict]) -> di
             "tables": [{"title": t.title, "columns": t.columns, "note": t.note,
                         "rows": [[_cell(v) for v in row] for row in t.rows]} for t in study.tables],
             "figures": [{"path": figure_path(spec.name, f.name), "title": f.title, "caption": f.caption}
-                        for f in study.figures]}
+                        for f in study.figures],
+            "accuracy": [{"name": fn.name, "statement": codegen.accuracy_text(fn)} for fn in derivation.functions],
+            "measured": accuracy_rows(derivation, measured)}
 
 
 def figure_path(model: str, name: str) -> str:
@@ -131,6 +157,7 @@ def render_all(templates: Path) -> dict[str, str]:
     if failed:
         raise ValueError("certificate does not hold: " + "; ".join(failed))
     env = codegen.environment(templates)
+    measured = reference.read_measured()
     files, manifest, all_errata, views = {}, {"generated_by": HEADER, "models": {}}, [], []
     for name in models.names():
         derivation = models.derivation(name)
@@ -141,10 +168,11 @@ def render_all(templates: Path) -> dict[str, str]:
         manifest["models"][name] = manifest_entry(derivation)
         entries = errata.errata(derivation)
         all_errata.extend(entries)
-        views.append(report_view(derivation, study, entries))
+        views.append(report_view(derivation, study, entries, measured))
     files["manifest.json"] = _dump(manifest)
     files["errata.json"] = _dump({"generated_by": HEADER, "verdicts": list(errata.VERDICTS),
                                   "factor_means": "printed = factor * derived", "entries": all_errata})
-    files["REPORT.md"] = env.get_template("report/REPORT.md.j2").render(models=views, header=HEADER)
+    files["REPORT.md"] = env.get_template("report/REPORT.md.j2").render(
+        models=views, header=HEADER, measured={k: v for k, v in measured.items() if k != "models"})
     files[toolchain.RECORD] = _dump({"generated_by": HEADER, **toolchain.record()})
     return dict(sorted(files.items()))

@@ -74,9 +74,12 @@ JOINT = ("charpoly", "hurwitz_minors", "abc", "charpoly_pade11", "charpoly_pade2
 """Functions whose outputs are accurate together (coefficients of one polynomial, its minors)."""
 
 
-WIDER = {"fstar": {"alpha": Range(1e-3, 1e9)}, "abc": {"alpha": Range(1e-3, 1e9)}}
-"""Inputs over which a function stays accurate beyond :data:`RANGES` (f* is the cancellation-free
-root of (25), e.g. still exact to 1e-15 at alpha = 1e9)."""
+WIDER = {"fstar": {"alpha": Range(1e-3, 1e9)}, "abc": {"alpha": Range(1e-3, 1e9)},
+         "state_matrix": {"tau": Range(1e-6, 1e3)}, "fstar_asymptotic": {"tau": Range(1e-6, 1e3)},
+         "kF_star_asymptotic": {"T": Range(1e-6, 20.0)}}
+"""Inputs whose accurate range differs from :data:`RANGES`: f* is the cancellation-free root of
+(25), e.g. still exact to 1e-15 at alpha = 1e9; the lag state and the small-delay expansions
+divide by tau (T), which must not underflow (found by benchmarks/fuzz.py)."""
 
 
 def _accurate(fn: Function) -> Function:

@@ -330,7 +330,7 @@ int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double
     else if (!(isfinite(tau) && tau > 0.0)) status = 3;
     else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 4;
     else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 5;
-    else if (!(tau <= 1000)) status = 6;
+    else if (!((tau >= (1.0/1000000.0)) && (tau <= 1000))) status = 6;
 
     if (status != FORCESTAB_OK) {
         *fstar_asym = NAN;
@@ -488,7 +488,7 @@ int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j,
     else if (!((Un >= (27.0/1000.0)) && (Un <= 27000))) status = 20;
     else if (!((M2 >= (1.0/2000.0)) && (M2 <= 500))) status = 21;
     else if (!((k >= 5) && (k <= 5000000))) status = 22;
-    else if (!(T <= 20)) status = 23;
+    else if (!((T >= (1.0/1000000.0)) && (T <= 20))) status = 23;
 
     if (status != FORCESTAB_OK) {
         *kF_star_asym = NAN;
@@ -624,7 +624,7 @@ int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f,
     else if (!(beta <= 1000)) status = 7;
     else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
     else if (!(f <= 1000)) status = 9;
-    else if (!(tau <= 1000)) status = 10;
+    else if (!((tau >= (1.0/1000000.0)) && (tau <= 1000))) status = 10;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 16; ++i) A[i] = NAN;

@@ -129,10 +129,10 @@ int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, doub
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] fstar_asym small-tau expansion of f* at beta = 0 [1]
- * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 1e-6 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 4 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 5 otherwise).
- * Accurate domain: 0 <= tau <= 1000 (status 6 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 6 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -196,7 +196,7 @@ int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp,
  * @param k stiffness of the force sensor [N/m]; domain: k > 0
  * @param T time delay in the control loop [s]; domain: T > 0
  * @param[out] kF_star_asym small-T expansion of kF* at b = 0 [V/N]
- * Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= T <= 20; refuses outside.
+ * Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 1e-6 <= T <= 20; refuses outside.
  * Requires Mp > Mn (d2 > 0) (status 12 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 13 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 14 otherwise).
@@ -208,7 +208,7 @@ int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp,
  * Accurate domain: 0.027 <= Un <= 27000 (status 20 otherwise).
  * Accurate domain: 0.0005 <= M2 <= 500 (status 21 otherwise).
  * Accurate domain: 5 <= k <= 5e6 (status 22 otherwise).
- * Accurate domain: 0 <= T <= 20 (status 23 otherwise).
+ * Accurate domain: 1e-6 <= T <= 20 (status 23 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -306,12 +306,12 @@ int forcestab_drill_dimensionless(double m1, double JG, double r, double j, doub
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; 16 doubles, row-major 4x4
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 1e-6 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 9 otherwise).
- * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 10 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;

@@ -411,7 +411,7 @@ def fstar_asymptotic(alpha, mu, tau):
     """Small-delay expansion of f* for an undamped sensor (beta = 0).
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (26).
-    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -424,7 +424,7 @@ def fstar_asymptotic(alpha, mu, tau):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 1e-6 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     mu = _check("mu", mu, "positive")
@@ -433,8 +433,8 @@ Raises:
         raise ValueError("fstar_asymptotic: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
     if not ((mu >= 1/1000) and (mu <= 1000)):
         raise ValueError("fstar_asymptotic: outside its accurate domain, which requires 0.001 <= mu <= 1000")
-    if not ((tau <= 1000)):
-        raise ValueError("fstar_asymptotic: outside its accurate domain, which requires 0 <= tau <= 1000")
+    if not ((tau >= 1/1000000) and (tau <= 1000)):
+        raise ValueError("fstar_asymptotic: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
     return {
         "fstar_asym": (alpha*alpha) + _div(alpha, tau) + _div(-1, mu),
@@ -593,7 +593,7 @@ def kF_star_asymptotic(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, T):
     """Small-delay expansion of k_F* for an undamped sensor, derived from (26).
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (27).
-    Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= T <= 20; refuses outside.
+    Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 1e-6 <= T <= 20; refuses outside.
 
     Args:
         m1: mass of the manipulator's bar [kg]; domain: m1 > 0
@@ -614,7 +614,7 @@ def kF_star_asymptotic(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, T):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: Mp > Mn (d2 > 0); 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= T <= 20.
+            or the condition that fails: Mp > Mn (d2 > 0); 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 1e-6 <= T <= 20.
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
@@ -649,8 +649,8 @@ Raises:
         raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0.0005 <= M2 <= 500")
     if not ((k >= 5) and (k <= 5000000)):
         raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 5 <= k <= 5e6")
-    if not ((T <= 20)):
-        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0 <= T <= 20")
+    if not ((T >= 1/1000000) and (T <= 20)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 1e-6 <= T <= 20")
 
     w0 = _div(JG*(j*j), (r*r)) + m1
     w1 = _div(Un, Mn)
@@ -817,7 +817,7 @@ def state_matrix(alpha, beta, mu, f, tau):
     """State matrix of (15) with the delayed feedback through a first-order lag state, the cyclic coordinate removed.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
-    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -832,7 +832,7 @@ def state_matrix(alpha, beta, mu, f, tau):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 1e-6 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -847,8 +847,8 @@ Raises:
         raise ValueError("state_matrix: outside its accurate domain, which requires 0.001 <= mu <= 1000")
     if not ((f <= 1000)):
         raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= f <= 1000")
-    if not ((tau <= 1000)):
-        raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= tau <= 1000")
+    if not ((tau >= 1/1000000) and (tau <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
     w0 = _div(1, mu)
     w1 = beta*w0

@@ -1,0 +1,43 @@
+"""The differential run against 50-digit references (derive.build.reference) for every
+model, with its figures written to derive/build/measured_accuracy.json, which
+REPORT.md shows (worst relative error per function and backend, share undecided,
+wrong verdicts). Not part of the test suite; the slow tests run >= 1e5 points per model.
+
+    python benchmarks/accuracy.py [--points 1000] [--seed 0]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+
+from derive import models
+from derive.build import reference
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--points", type=int, default=1000, help="points per function (default 1000)")
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args(argv)
+    found, bad = {}, 0
+    for model in models.names():
+        start = time.process_time()
+        figures = reference.run_model(model, args.points, args.seed)
+        found[model] = [{"function": f.function, "backend": f.backend, "points": f.points, "worst": f.worst,
+                         "undecided": f.undecided, "wrong": f.wrong, "outside_band": f.outside_band}
+                        for f in figures]
+        bad += sum(f.wrong + f.outside_band for f in figures)
+        print(f"{model}: {sum(f.points for f in figures)} function-points in {time.process_time() - start:.0f} s CPU, "
+              f"{sum(f.wrong for f in figures)} wrong verdicts, {sum(f.outside_band for f in figures)} undecided "
+              "outside the band")
+    record = {"command": f"python benchmarks/accuracy.py --points {args.points} --seed {args.seed}",
+              "digits": reference.DIGITS, "band": reference.BAND, "data_band": reference.DATA_BAND, "models": found}
+    reference.MEASURED.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
+    print(f"wrote {reference.MEASURED}")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
