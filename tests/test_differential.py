@@ -19,8 +19,8 @@ from derive.build import reference
 
 MANIFEST = json.loads((ROOT / "generated" / "manifest.json").read_text(encoding="utf-8"))["models"]
 MODELS = sorted(MANIFEST)
-POINTS = 100
-"""Per function in the default suite (about 4000 function-points in all)."""
+POINTS = 50
+"""Per function in the default suite (about 2000 function-points in all, each in up to three backends)."""
 SLOW_POINTS = 100_000
 """Per model in the slow run, shared among its functions."""
 

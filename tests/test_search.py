@@ -87,3 +87,34 @@ def test_search_checks_its_inputs(toy):
     fn.restype = ctypes.c_int
     fn.argtypes = [ctypes.c_double, ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double)]
     assert fn(1.0, None, None) == -1
+
+
+# ---------------------------------------------------------------- three-valued verdicts (derive.search)
+
+def test_first_edge_brackets_an_undecided_band_by_decided_verdicts():
+    from derive import search
+    band = lambda g: True if g < 1.0 else (None if g < 1.0 + 1e-6 else False)  # noqa: E731
+    edge = search.first_edge(band, 0.0, 0.3)
+    assert edge.stable < 1.0 <= edge.undecided < 1.0 + 1e-6 <= edge.unstable
+    assert band(edge.stable) is True and band(edge.unstable) is False and not edge.decided
+
+
+def test_first_edge_without_a_decided_unstable_gain_reports_none():
+    from derive import search
+    edge = search.first_edge(lambda g: True if g < 2.0 else None, 0.0, 1.0)
+    assert edge.stable < 2.0 and math.isnan(edge.unstable) and not edge.found
+
+
+def test_segments_merge_a_rounding_band_and_keep_a_wide_undecided_run():
+    from derive import search
+    verdict = lambda g: True if g < 1 else (None if g < 1 + 1e-13 else (False if g < 3 else None))  # noqa: E731
+    runs = search.segments(verdict, [0.0, 2.0, 5.0], search.Policy(rtol=5e-10))
+    assert [r.verdict for r in runs] == [True, False, None]
+    assert math.isclose(runs[0].stop, 1.0, rel_tol=1e-9) and math.isclose(runs[1].stop, 3.0, rel_tol=1e-9)
+
+
+def test_generated_search_reports_an_undecided_lower_end(toy):
+    """The toy verdicts have no undecided band; a start outside the test's domain is refused."""
+    lib, module = toy
+    status, lo, hi = _c(lib, "edge", math.inf)
+    assert status == 1 and math.isnan(lo) and math.isnan(hi)

@@ -162,13 +162,10 @@ def test_exact_undecided_exits_3_with_the_reason():
 
 
 def test_critical_gain_does_not_rest_on_an_undecided_verdict():
-    try:
-        result = api.critical_gain("drill", "f", method="exact", tau=30.0, **DRILL)
-    except Undecided as error:
-        assert error.partial is None or "f" in error.partial
-        return
-    assert api.stability("drill", method="exact", f=result["f"], tau=30.0, **DRILL)["stable"] is True
-    assert api.stability("drill", method="exact", f=result["unstable_at"], tau=30.0, **DRILL)["stable"] is False
+    """At tau = 1e6 the engine cannot resolve the roots near the origin even at f = 0:
+    critical_gain says so instead of searching on "stable" verdicts that did not converge."""
+    with pytest.raises(Undecided, match="undecided"):
+        api.critical_gain("drill", "f", method="exact", tau=1e6, **DRILL)
 
 
 # ---------------------------------------------------------------- the contract around them

@@ -9,7 +9,7 @@ from pathlib import Path
 import sympy as sp
 
 from .. import models, studies
-from ..domains import domain
+from ..domains import domain, number
 from . import codegen, errata, figures, reference, toolchain
 from .codegen.backends import BACKENDS
 from .model import Derivation
@@ -111,7 +111,7 @@ def accuracy_rows(derivation: Derivation, measured: dict) -> list[list[str]]:
         undecided = max(f["undecided"] for f in figs) / max(1, points)
         verdict = fn is None or bool(fn.verdict)
         rows.append([f"`{name}`", ", ".join(f["backend"] for f in figs),
-                     f"{fn.accuracy.rtol:.0e}" if fn is not None else "—", str(points),
+                     number(fn.accuracy.rtol) if fn is not None else "—", str(points),
                      "—" if verdict and fn is not None else (f"{worst:.1e}" if name in declared else
                                                             (f"gap {worst:.1e}" if worst else "—")),
                      f"{100 * undecided:.1f} %" if verdict else "—",

@@ -55,13 +55,13 @@ TABLE = {"m1": "1", "M2": "0.5", "Mp": "0.0147", "Mn": "0.0049", "phi_n": "628",
          "JG": "1.14e-6", "r": "5.7e-2", "j": "350"}
 
 # Where the double results are accurate (tests/test_differential.py checks it against 50 digits):
-# the dimensionless groups over 1e-3 … 1e3 (beta, f, tau from 0), the design data over 1e-3 … 1e3
+# the dimensionless groups over 1e-3 … 1e3 (beta, tau from 0; the gain f from 0 to 1e6), the design data over 1e-3 … 1e3
 # times the values of section 3.2.
 _WIDE = Range(1e-3, 1e3)
 _FROM_ZERO = Range(0.0, 1e3)
 _DESIGN = {"m1": 1.0, "M2": 0.5, "JG": 1.14e-6, "r": 0.057, "j": 350.0, "Mp": 0.0147, "Mn": 0.0049,
            "phi_n": 628.0, "Un": 27.0, "k": 5e3, "b": 1.0, "T": 0.02, "kF": 0.8}
-RANGES = {"alpha": _WIDE, "beta": _FROM_ZERO, "mu": _WIDE, "f": _FROM_ZERO, "tau": _FROM_ZERO, "omega": Range(1e-4, 1e5),
+RANGES = {"alpha": _WIDE, "beta": _FROM_ZERO, "mu": _WIDE, "f": Range(0.0, 1e6), "tau": _FROM_ZERO, "omega": Range(1e-4, 1e5),
           **{n: Range(1e-3 * v, 1e3 * v) for n, v in _DESIGN.items()}, "b": Range(0.0, 1e3), "T": Range(0.0, 20.0),
           "kF": Range(0.0, 1e3)}
 RTOL = {"charpoly": 1e-13, "hurwitz_minors": 1e-9, "abc": 1e-10, "fstar": 1e-9, "fstar_asymptotic": 1e-13,

@@ -23,7 +23,7 @@ int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, dou
     else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
     else if (!(beta <= 1000)) status = 7;
     else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
-    else if (!(f <= 1000)) status = 9;
+    else if (!(f <= 1000000)) status = 9;
     else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
@@ -64,7 +64,7 @@ int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double 
     else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
     else if (!(beta <= 1000)) status = 7;
     else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
-    else if (!(f <= 1000)) status = 9;
+    else if (!(f <= 1000000)) status = 9;
     else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
@@ -623,7 +623,7 @@ int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f,
     else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
     else if (!(beta <= 1000)) status = 7;
     else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
-    else if (!(f <= 1000)) status = 9;
+    else if (!(f <= 1000000)) status = 9;
     else if (!((tau >= (1.0/1000000.0)) && (tau <= 1000))) status = 10;
 
     if (status != FORCESTAB_OK) {
@@ -674,7 +674,7 @@ int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double
     else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
     else if (!(beta <= 1000)) status = 7;
     else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
-    else if (!(f <= 1000)) status = 9;
+    else if (!(f <= 1000000)) status = 9;
     else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
@@ -720,7 +720,7 @@ int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double
     else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
     else if (!(beta <= 1000)) status = 7;
     else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
-    else if (!(f <= 1000)) status = 9;
+    else if (!(f <= 1000000)) status = 9;
     else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
@@ -768,7 +768,7 @@ int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f,
     else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 5;
     else if (!(beta <= 1000)) status = 6;
     else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
-    else if (!(f <= 1000)) status = 8;
+    else if (!(f <= 1000000)) status = 8;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 9; ++i) A0[i] = NAN;

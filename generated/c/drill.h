@@ -34,11 +34,11 @@ extern "C" {
  * @param[out] a2 coefficient of lambda^2 in P4 [1]
  * @param[out] a3 coefficient of lambda^1 in P4 [1]
  * @param[out] a4 coefficient of lambda^0 in P4 [1]
- * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
- * Accurate domain: 0 <= f <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 9 otherwise).
  * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
@@ -61,11 +61,11 @@ int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, dou
  * @param[out] Delta2 Hurwitz minor Delta2 of P4 [1]
  * @param[out] Delta3 Hurwitz minor Delta3 of P4 [1]
  * @param[out] Delta4 Hurwitz minor Delta4 of P4 [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
- * Accurate domain: 0 <= f <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 9 otherwise).
  * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
@@ -306,11 +306,11 @@ int forcestab_drill_dimensionless(double m1, double JG, double r, double j, doub
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; 16 doubles, row-major 4x4
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
- * Accurate domain: 0 <= f <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 9 otherwise).
  * Accurate domain: 1e-6 <= tau <= 1000 (status 10 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
@@ -334,11 +334,11 @@ int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f,
  * @param[out] a2 coefficient of lambda^2 [1]
  * @param[out] a3 coefficient of lambda^1 [1]
  * @param[out] a4 coefficient of lambda^0 [1]
- * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
- * Accurate domain: 0 <= f <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 9 otherwise).
  * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
@@ -363,11 +363,11 @@ int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double
  * @param[out] a3 coefficient of lambda^2 [1]
  * @param[out] a4 coefficient of lambda^1 [1]
  * @param[out] a5 coefficient of lambda^0 [1]
- * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
- * Accurate domain: 0 <= f <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 9 otherwise).
  * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
@@ -387,11 +387,11 @@ int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
  * @param[out] A0 undelayed matrix on the states (x1', - x1 + x2, x2') [1]; 9 doubles, row-major 3x3
  * @param[out] A1 matrix of the states delayed by tau [1]; 9 doubles, row-major 3x3
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
- * Accurate domain: 0 <= f <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 8 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;

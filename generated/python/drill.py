@@ -50,7 +50,7 @@ def charpoly(alpha, beta, mu, f, tau):
     """Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay).
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
-    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -69,7 +69,7 @@ def charpoly(alpha, beta, mu, f, tau):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -82,8 +82,8 @@ Raises:
         raise ValueError("charpoly: outside its accurate domain, which requires 0 <= beta <= 1000")
     if not ((mu >= 1/1000) and (mu <= 1000)):
         raise ValueError("charpoly: outside its accurate domain, which requires 0.001 <= mu <= 1000")
-    if not ((f <= 1000)):
-        raise ValueError("charpoly: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0 <= f <= 1e6")
     if not ((tau <= 1000)):
         raise ValueError("charpoly: outside its accurate domain, which requires 0 <= tau <= 1000")
 
@@ -103,7 +103,7 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
     """Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the Liénard–Chipart condition.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (18).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -121,7 +121,7 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -134,8 +134,8 @@ Raises:
         raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0 <= beta <= 1000")
     if not ((mu >= 1/1000) and (mu <= 1000)):
         raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0.001 <= mu <= 1000")
-    if not ((f <= 1000)):
-        raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0 <= f <= 1e6")
     if not ((tau <= 1000)):
         raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0 <= tau <= 1000")
 
@@ -817,7 +817,7 @@ def state_matrix(alpha, beta, mu, f, tau):
     """State matrix of (15) with the delayed feedback through a first-order lag state, the cyclic coordinate removed.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
-    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -832,7 +832,7 @@ def state_matrix(alpha, beta, mu, f, tau):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 1e-6 <= tau <= 1000.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -845,8 +845,8 @@ Raises:
         raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= beta <= 1000")
     if not ((mu >= 1/1000) and (mu <= 1000)):
         raise ValueError("state_matrix: outside its accurate domain, which requires 0.001 <= mu <= 1000")
-    if not ((f <= 1000)):
-        raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= f <= 1e6")
     if not ((tau >= 1/1000000) and (tau <= 1000)):
         raise ValueError("state_matrix: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
@@ -864,7 +864,7 @@ def charpoly_pade11(alpha, beta, mu, f, tau):
     """Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root removed.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
-    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -883,7 +883,7 @@ def charpoly_pade11(alpha, beta, mu, f, tau):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -896,8 +896,8 @@ Raises:
         raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0 <= beta <= 1000")
     if not ((mu >= 1/1000) and (mu <= 1000)):
         raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0.001 <= mu <= 1000")
-    if not ((f <= 1000)):
-        raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0 <= f <= 1e6")
     if not ((tau <= 1000)):
         raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0 <= tau <= 1000")
 
@@ -920,7 +920,7 @@ def charpoly_pade22(alpha, beta, mu, f, tau):
     """Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root removed.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
-    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000; refuses outside.
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -940,7 +940,7 @@ def charpoly_pade22(alpha, beta, mu, f, tau):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= tau <= 1000.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -953,8 +953,8 @@ Raises:
         raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0 <= beta <= 1000")
     if not ((mu >= 1/1000) and (mu <= 1000)):
         raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0.001 <= mu <= 1000")
-    if not ((f <= 1000)):
-        raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0 <= f <= 1e6")
     if not ((tau <= 1000)):
         raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0 <= tau <= 1000")
 
@@ -983,7 +983,7 @@ def dde_matrices(alpha, beta, mu, f):
     """Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from derive.spectral.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
-    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; refuses outside.
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -998,7 +998,7 @@ def dde_matrices(alpha, beta, mu, f):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -1010,8 +1010,8 @@ Raises:
         raise ValueError("dde_matrices: outside its accurate domain, which requires 0 <= beta <= 1000")
     if not ((mu >= 1/1000) and (mu <= 1000)):
         raise ValueError("dde_matrices: outside its accurate domain, which requires 0.001 <= mu <= 1000")
-    if not ((f <= 1000)):
-        raise ValueError("dde_matrices: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0 <= f <= 1e6")
 
     w0 = _div(1, mu)
     w1 = beta*w0
