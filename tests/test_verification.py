@@ -250,5 +250,8 @@ def test_lienard_chipart_agrees_with_polynomial_roots(coeffs):
     roots = np.roots(coeffs)
     if np.min(np.abs(roots.real)) < 1e-6 or np.max(np.abs(roots)) > 1e4:
         return
-    stable, _ = polynomials.lienard_chipart(coeffs)
+    stable, details = polynomials.lienard_chipart(coeffs)
+    if stable is None:  # a condition within its error bound (e.g. a minor that is exactly 0)
+        assert any(abs(v) <= details["bounds"][k] for k, v in details["conditions"].items())
+        return
     assert stable == bool(np.all(roots.real < 0))
