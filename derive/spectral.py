@@ -433,7 +433,11 @@ def rightmost(a0, delayed, count: int = 3, right_of: float | None = None, tol: f
     coordinate) and fails if they are not there.
     """
     with BLAS.limit(limits=1, user_api="blas"):
-        return _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most)
+        try:
+            return _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most)
+        except np.linalg.LinAlgError as error:
+            empty = np.zeros(0)
+            return Spectrum(empty.astype(complex), empty, empty, False, 0, f"linear algebra failed: {error}")
 
 
 def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -> Spectrum:

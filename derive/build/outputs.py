@@ -9,8 +9,8 @@ from pathlib import Path
 import sympy as sp
 
 from .. import models, studies
-from ..domains import domain
-from . import codegen, errata, figures, toolchain
+from ..domains import domain, number
+from . import codegen, errata, figures, reference, toolchain
 from .codegen.backends import BACKENDS
 from .model import Derivation
 from .study import Study
@@ -23,7 +23,15 @@ def _dump(data) -> str:
 
 
 def _entry(model: str, fn, kind: str, backends, outputs, parameters) -> dict:
-    """The manifest entry of one function (or the shell of a search) in ``backends``."""
+    """The manifest entry of one function (or the shell of a search) in ``backends``:
+    its requirements (``constraints``) and the conditions of its accurate domain
+    (``accuracy``), each with the Python test and the C status."""
+    found = codegen.checks(fn, parameters)
+    python = BACKENDS["python"].printer
+    conditions = lambda kind_: [{"text": c["text"], "python": python.doprint(c["relation"]),  # noqa: E731
+                                 "c_status": c["status"]} for c in found if c["kind"] == kind_]
+    accuracy = ({"rtol": fn.accuracy.rtol, "statement": codegen.accuracy_text(fn), "conditions": conditions("accuracy")}
+                if fn.accuracy is not None else None)
     return {
         "name": fn.name, "kind": kind, "equation": fn.equation, "description": fn.description,
         "backends": {b: BACKENDS[b].function_symbol(model, fn.name) for b in backends},
@@ -33,8 +41,10 @@ def _entry(model: str, fn, kind: str, backends, outputs, parameters) -> dict:
                     "domain_text": domain(fn.domains.get(n, parameters[n].domain)).text(n)}
                    for n in fn.inputs],
         "outputs": outputs,
-        "constraints": [{"text": c.text, "python": BACKENDS["python"].printer.doprint(c.relation),
-                         "c_status": len(fn.inputs) + k + 1} for k, c in enumerate(fn.constraints)],
+        "constraints": conditions("requirement"),
+        "accuracy": accuracy,
+        **({"verdict": fn.verdict, "undecided_status": "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"}
+           if fn.verdict else {}),
     }
 
 
@@ -57,7 +67,8 @@ def manifest_entry(derivation: Derivation) -> dict:
             **_entry(spec.name, codegen.search_shell(search, test), "search", looping, outputs, parameters),
             "search": {"test": search.test, "gain": search.gain, "lower": search.lower, "step": search.step,
                        "expansions": search.expansions, "iterations": search.iterations,
-                       "unstable_status": "FORCESTAB_EUNSTABLE (-2) in C, ValueError in Python"},
+                       "unstable_status": "FORCESTAB_EUNSTABLE (-2) in C, ValueError in Python",
+                       "undecided_status": "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"},
         }
     return {"paper": spec.paper, "title": spec.title,
             "parameters": {p.name: {"description": p.description, "unit": p.unit, "domain": p.domain,
@@ -84,7 +95,31 @@ def _cell(value) -> str:
     return str(value)
 
 
-def report_view(derivation: Derivation, study: Study, entries: list[dict]) -> dict:
+def accuracy_rows(derivation: Derivation, measured: dict) -> list[list[str]]:
+    """The report's accuracy table of one model: per function (and search, and method's
+    decider) the declared tolerance, the measured worst relative error over the backends
+    against 50-digit references, the share of undecided verdicts and the wrong ones, from
+    the last differential run (:data:`derive.build.reference.MEASURED`)."""
+    declared = {fn.name: fn for fn in derivation.functions}
+    rows, seen = [], {}
+    for f in measured.get("models", {}).get(derivation.spec.name, []):
+        seen.setdefault(f["function"], []).append(f)
+    for name, figs in seen.items():
+        fn = declared.get(name)
+        points = min(f["points"] for f in figs)
+        worst = max(f["worst"] for f in figs)
+        undecided = max(f["undecided"] for f in figs) / max(1, points)
+        verdict = fn is None or bool(fn.verdict)
+        rows.append([f"`{name}`", ", ".join(f["backend"] for f in figs),
+                     number(fn.accuracy.rtol) if fn is not None else "—", str(points),
+                     "—" if verdict and fn is not None else (f"{worst:.1e}" if name in declared else
+                                                            (f"gap {worst:.1e}" if worst else "—")),
+                     f"{100 * undecided:.1f} %" if verdict else "—",
+                     str(sum(f["wrong"] + f["outside_band"] for f in figs)) if verdict else "—"])
+    return rows
+
+
+def report_view(derivation: Derivation, study: Study, entries: list[dict], measured: dict) -> dict:
     """What the report template needs of one model."""
     spec = derivation.spec
     return {"name": spec.name, "title": spec.title, "paper": spec.paper,
@@ -97,7 +132,9 @@ def report_view(derivation: Derivation, study: Study, entries: list[dict]) -> di
             "tables": [{"title": t.title, "columns": t.columns, "note": t.note,
                         "rows": [[_cell(v) for v in row] for row in t.rows]} for t in study.tables],
             "figures": [{"path": figure_path(spec.name, f.name), "title": f.title, "caption": f.caption}
-                        for f in study.figures]}
+                        for f in study.figures],
+            "accuracy": [{"name": fn.name, "statement": codegen.accuracy_text(fn)} for fn in derivation.functions],
+            "measured": accuracy_rows(derivation, measured)}
 
 
 def figure_path(model: str, name: str) -> str:
@@ -106,9 +143,11 @@ def figure_path(model: str, name: str) -> str:
 
 def unproven(derivation: Derivation) -> list[str]:
     """The certificates of a derivation that do not hold and are not marked as
-    expected to fail, as one line each."""
+    expected to fail, and the functions that declare no accurate domain, as one line each."""
     return [f"{derivation.spec.name} {c.equation}: {c.claim} ({c.evidence})"
-            for c in derivation.certificates if not c.holds and not c.expected_failure]
+            for c in derivation.certificates if not c.holds and not c.expected_failure] + \
+        [f"{derivation.spec.name}.{fn.name}: declares no accurate domain (model.Accuracy)"
+         for fn in derivation.functions if fn.accuracy is None]
 
 
 def render_all(templates: Path) -> dict[str, str]:
@@ -118,6 +157,7 @@ def render_all(templates: Path) -> dict[str, str]:
     if failed:
         raise ValueError("certificate does not hold: " + "; ".join(failed))
     env = codegen.environment(templates)
+    measured = reference.read_measured()
     files, manifest, all_errata, views = {}, {"generated_by": HEADER, "models": {}}, [], []
     for name in models.names():
         derivation = models.derivation(name)
@@ -128,10 +168,11 @@ def render_all(templates: Path) -> dict[str, str]:
         manifest["models"][name] = manifest_entry(derivation)
         entries = errata.errata(derivation)
         all_errata.extend(entries)
-        views.append(report_view(derivation, study, entries))
+        views.append(report_view(derivation, study, entries, measured))
     files["manifest.json"] = _dump(manifest)
     files["errata.json"] = _dump({"generated_by": HEADER, "verdicts": list(errata.VERDICTS),
                                   "factor_means": "printed = factor * derived", "entries": all_errata})
-    files["REPORT.md"] = env.get_template("report/REPORT.md.j2").render(models=views, header=HEADER)
+    files["REPORT.md"] = env.get_template("report/REPORT.md.j2").render(
+        models=views, header=HEADER, measured={k: v for k, v in measured.items() if k != "models"})
     files[toolchain.RECORD] = _dump({"generated_by": HEADER, **toolchain.record()})
     return dict(sorted(files.items()))

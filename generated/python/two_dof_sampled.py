@@ -21,6 +21,10 @@ def _check(name, value, domain):
     return x
 
 
+class Undecided(ArithmeticError):
+    """A verdict that cannot be decided: a deciding quantity lies within its error bound."""
+
+
 def _sqrt(x):
     return math.sqrt(x) if x >= 0 else math.nan
 
@@ -33,10 +37,12 @@ def _div(a, b):
     return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
+
 def modal_parameters(m, M, k, ks):
     """Natural angular frequencies, d1, d2 and R of the modal form (13)-(14).
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (13)-(16).
+    Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
 
     Args:
         m: modal mass of the workpiece [kg]; domain: m > 0
@@ -52,29 +58,38 @@ def modal_parameters(m, M, k, ks):
         d2: modal parameter d2 of (13) [1]
         R: modal feedback matrix R of (13)-(14) [1/s^2], 2x2 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9.
     """
     m = _check("m", m, "positive")
     M = _check("M", M, "positive")
     k = _check("k", k, "positive")
     ks = _check("ks", ks, "positive")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("modal_parameters: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("modal_parameters: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("modal_parameters: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("modal_parameters: outside its accurate domain, which requires 1000 <= ks <= 1e9")
 
     w0 = _sqrt(2)
     w1 = M*k
     w2 = ks*m
     w3 = 2*w1
-    w4 = M**2
-    w5 = ks**2
+    w4 = (M*M)
+    w5 = (ks*ks)
     w6 = 2*k*ks
-    w7 = M*ks + w1 + w2 + _sqrt(2*M*m*w5 + k**2*w4 + m**2*w5 - w2*w3 + w4*w5 + w4*w6)
+    w7 = M*ks + w1 + w2 + _sqrt(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5 + w4*w6)
     w8 = _div(1, w7)
     w9 = _div(1, M)
     w10 = m*w9
-    w11 = w10*(-w3*w8 + 1)**2 + 1
+    w11 = w10*((-w3*w8 + 1)*(-w3*w8 + 1)) + 1
     w12 = _sqrt(w11)
     w13 = _div((1/2)*w7, m)
-    w14 = w10*(1 + _div(-w13, ks))**2 + 1
+    w14 = w10*((1 + _div(-w13, ks))*(1 + _div(-w13, ks))) + 1
     w15 = _sqrt(w14)
     w16 = w6*w8
     w17 = w13*w9
@@ -92,6 +107,7 @@ def map_matrix(tau, P, m, M, k, ks):
     """The 6x6 map of one sampling period with zero-order hold and one-step delay.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (25)-(26).
+    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
@@ -105,8 +121,9 @@ def map_matrix(tau, P, m, M, k, ks):
         dict with
         A: map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples [1], 6x6 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks).
     """
     tau = _check("tau", tau, "positive")
     P = _check("P", P, "real")
@@ -114,26 +131,40 @@ def map_matrix(tau, P, m, M, k, ks):
     M = _check("M", M, "positive")
     k = _check("k", k, "positive")
     ks = _check("ks", ks, "positive")
+    if not ((tau >= 1/1000000) and (tau <= 10)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires 1e-6 <= tau <= 10")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires 1000 <= ks <= 1e9")
+    if not ((_div((1/2)*_sqrt(2)*tau*_sqrt(M*k + M*ks + ks*m + _sqrt((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m))), _sqrt(M)*_sqrt(m)) <= 1000)):
+        raise ValueError("map_matrix: outside its accurate domain, which requires omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks)")
 
     w0 = M*k
     w1 = ks*m
     w2 = 2*w0
-    w3 = M**2
-    w4 = ks**2
+    w3 = (M*M)
+    w4 = (ks*ks)
     w5 = 2*M*m
     w6 = 2*k*ks
-    w7 = M*ks + w0 + w1 + _sqrt(k**2*w3 + m**2*w4 - w1*w2 + w3*w4 + w3*w6 + w4*w5)
+    w7 = M*ks + w0 + w1 + _sqrt((k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4 + w3*w6 + w4*w5)
     w8 = _div(1, w7)
     w9 = _div(1, M)
     w10 = m*w9
-    w11 = w10*(-w2*w8 + 1)**2 + 1
+    w11 = w10*((-w2*w8 + 1)*(-w2*w8 + 1)) + 1
     w12 = P - 1
     w13 = -w12
     w14 = w6*w8
     w15 = _div(1, m)
     w16 = (1/2)*w15*w7*w9
     w17 = _div((1/2)*w7, ks)
-    w18 = w10*(-w15*w17 + 1)**2 + 1
+    w18 = w10*((-w15*w17 + 1)*(-w15*w17 + 1)) + 1
     w19 = _div(w12, _sqrt(w11)*_sqrt(w18))
     w20 = _sqrt(2)
     w21 = tau*w20
@@ -162,6 +193,7 @@ def map_charpoly(tau, P, m, M, k, ks):
     """Characteristic polynomial of A divided by z^1 (monic, degree 5), leading coefficient first.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (26).
+    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
@@ -180,8 +212,9 @@ def map_charpoly(tau, P, m, M, k, ks):
         c4: coefficient of z^1 [1]
         c5: coefficient of z^0 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks).
     """
     tau = _check("tau", tau, "positive")
     P = _check("P", P, "real")
@@ -189,13 +222,27 @@ def map_charpoly(tau, P, m, M, k, ks):
     M = _check("M", M, "positive")
     k = _check("k", k, "positive")
     ks = _check("ks", ks, "positive")
+    if not ((tau >= 1/1000000) and (tau <= 10)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires 1e-6 <= tau <= 10")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires 1000 <= ks <= 1e9")
+    if not ((_div((1/2)*_sqrt(2)*tau*_sqrt(M*k + M*ks + ks*m + _sqrt((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m))), _sqrt(M)*_sqrt(m)) <= 1000)):
+        raise ValueError("map_charpoly: outside its accurate domain, which requires omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks)")
 
     w0 = M*k
     w1 = ks*m
     w2 = 2*w0
-    w3 = M**2
-    w4 = ks**2
-    w5 = M*ks + w0 + w1 + _sqrt(2*M*m*w4 + k**2*w3 + 2*k*ks*w3 + m**2*w4 - w1*w2 + w3*w4)
+    w3 = (M*M)
+    w4 = (ks*ks)
+    w5 = M*ks + w0 + w1 + _sqrt(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2 + w3*w4)
     w6 = _sqrt(2)*tau
     w7 = math.cos(_div((1/2)*_sqrt(w5)*w6, _sqrt(M)*_sqrt(m)))
     w8 = 2*w7
@@ -203,9 +250,9 @@ def map_charpoly(tau, P, m, M, k, ks):
     w10 = math.cos(_sqrt(k)*_sqrt(ks)*w6*_sqrt(w9))
     w11 = 2*w10
     w12 = _div(m, M)
-    w13 = w12*(-w2*w9 + 1)**2
+    w13 = w12*((-w2*w9 + 1)*(-w2*w9 + 1))
     w14 = w13 + 1
-    w15 = w12*(1 + _div(-1/2*w5, ks*m))**2
+    w15 = w12*((1 + _div(-1/2*w5, ks*m))*(1 + _div(-1/2*w5, ks*m)))
     w16 = w15 + 1
     w17 = w14*w16
     w18 = w14*w7
@@ -237,9 +284,10 @@ def map_charpoly(tau, P, m, M, k, ks):
 
 
 def map_stable(tau, P, m, M, k, ks):
-    """Stable/unstable test of the map without an eigenvalue solver: fraction-free Schur-Cohn (Jury) conditions on the characteristic polynomial of A.
+    """Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (26).
+    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
@@ -251,15 +299,17 @@ def map_stable(tau, P, m, M, k, ks):
 
     Returns:
         dict with
-        stable: 1 if every eigenvalue of A is inside the unit circle, else 0 [1]
-        jury1: fraction-free Schur-Cohn determinant 1 (must be > 0) [1]
-        jury2: fraction-free Schur-Cohn determinant 2 (must be > 0) [1]
-        jury3: fraction-free Schur-Cohn determinant 3 (must be > 0) [1]
-        jury4: fraction-free Schur-Cohn determinant 4 (must be > 0) [1]
-        jury5: fraction-free Schur-Cohn determinant 5 (must be > 0) [1]
+        stable: 1 if every eigenvalue of A is inside the unit circle, 0 if not [1]
+        margin1: Schur-Cohn margin 1 - k1^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+        margin2: Schur-Cohn margin 1 - k2^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+        margin3: Schur-Cohn margin 1 - k3^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+        margin4: Schur-Cohn margin 1 - k4^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
+        margin5: Schur-Cohn margin 1 - k5^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks).
+        Undecided: if a quantity that decides stable lies within its error bound.
     """
     tau = _check("tau", tau, "positive")
     P = _check("P", P, "real")
@@ -267,74 +317,234 @@ def map_stable(tau, P, m, M, k, ks):
     M = _check("M", M, "positive")
     k = _check("k", k, "positive")
     ks = _check("ks", ks, "positive")
+    if not ((tau >= 1/1000000) and (tau <= 10)):
+        raise ValueError("map_stable: outside its accurate domain, which requires 1e-6 <= tau <= 10")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("map_stable: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("map_stable: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("map_stable: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("map_stable: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("map_stable: outside its accurate domain, which requires 1000 <= ks <= 1e9")
+    if not ((_div((1/2)*_sqrt(2)*tau*_sqrt(M*k + M*ks + ks*m + _sqrt((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m))), _sqrt(M)*_sqrt(m)) <= 1000)):
+        raise ValueError("map_stable: outside its accurate domain, which requires omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks)")
 
-    w0 = P - 1
-    w1 = M*k
-    w2 = ks*m
-    w3 = 2*w1
-    w4 = M**2
-    w5 = ks**2
-    w6 = M*ks + w1 + w2 + _sqrt(2*M*m*w5 + k**2*w4 + 2*k*ks*w4 + m**2*w5 - w2*w3 + w4*w5)
-    w7 = _div(1, w6)
-    w8 = _div(m, M)
-    w9 = w8*(-w3*w7 + 1)**2
-    w10 = w8*(1 + _div(-1/2*w6, ks*m))**2
-    w11 = _sqrt(2)*tau
-    w12 = math.cos(_div((1/2)*w11*_sqrt(w6), _sqrt(M)*_sqrt(m)))
-    w13 = w9 + 1
-    w14 = w12*w13
-    w15 = math.cos(_sqrt(k)*_sqrt(ks)*w11*_sqrt(w7))
-    w16 = w10 + 1
-    w17 = w15*w16
-    w18 = w10 - w14 - w17 + w9 + 2
-    w19 = -w18
-    w20 = _div(1, w13**2)
-    w21 = _div(1, w16**2)
-    w22 = w20*w21
-    w23 = w0**2*w19**2*w22
-    w24 = 1 - w23
-    w25 = 2*w12
-    w26 = 2*w15
-    w27 = w25 + w26
-    w28 = _div(1, w13*w16)
-    w29 = w0*w19
-    w30 = w13*w16
-    w31 = w13*w26
-    w32 = w16*w25
-    w33 = P*w13
-    w34 = w26*w33
-    w35 = P*w16
-    w36 = w25*w35
-    w37 = w14*w26
-    w38 = w17*w25
-    w39 = P*w14
-    w40 = w26*w39
-    w41 = P*w17
-    w42 = w25*w41
-    w43 = -w10 + w14 + w17 + w33 + w35 - w39 - w41 - w9 - 2
-    w44 = w30 + w31 + w32 - w34 - w36 - w37 - w38 + w40 + w42 + w43
-    w45 = -w27*w28*w29 + w28*w44
-    w46 = w24**2 - w45**2
-    w47 = 4*w14*w17 + 2*w30 + w43
-    w48 = 2*w13*w17 + 2*w14*w16 + w18 - w31 - w32 - w33 + w34 - w35 + w36 + w37 + w38 + w39 - w40 + w41 - w42
-    w49 = w0*w19*w20*w21*w47 - w28*w48
-    w50 = w0*w19*w20*w21*w44 - w27
-    w51 = w24*w49 - w45*w50
-    w52 = -w46**2 + w51**2
-    w53 = -w52
-    w54 = -w22*w29*w48 + w28*w47
-    w55 = w24*w54 - w45*w54
-    w56 = w24*w50 - w45*w49
-    w57 = w46*w55 - w51*w56
-    w58 = -w53**2 + w57**2
-    w59 = -w58
-    w60 = w46*w56 - w51*w55
-    w61 = -w59**2 + (w53*w60 - w57*w60)**2
-    return {
-        "stable": ((1) if (w46 > 0) and (w23 < 1) and (w52 < 0) and (w58 < 0) and (w61 < 0) else (0)),
-        "jury1": w24,
-        "jury2": w46,
-        "jury3": w53,
-        "jury4": w59,
-        "jury5": -w61,
+    w0 = M*k
+    w1 = ks*m
+    w2 = 2*w0
+    w3 = (M*M)
+    w4 = (ks*ks)
+    w5 = M*ks + w0 + w1 + _sqrt(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2 + w3*w4)
+    w6 = _sqrt(2)*tau
+    w7 = math.cos(_div((1/2)*_sqrt(w5)*w6, _sqrt(M)*_sqrt(m)))
+    w8 = 2*w7
+    w9 = _div(1, w5)
+    w10 = math.cos(_sqrt(k)*_sqrt(ks)*w6*_sqrt(w9))
+    w11 = 2*w10
+    w12 = _div(m, M)
+    w13 = w12*((-w2*w9 + 1)*(-w2*w9 + 1))
+    w14 = w13 + 1
+    w15 = w12*((1 + _div(-1/2*w5, ks*m))*(1 + _div(-1/2*w5, ks*m)))
+    w16 = w15 + 1
+    w17 = w14*w16
+    w18 = w14*w7
+    w19 = w10*w16
+    w20 = P*w14
+    w21 = P*w16
+    w22 = w20*w7
+    w23 = w10*w21
+    w24 = -w13 - w15 + w18 + w19 + w20 + w21 - w22 - w23 - 2
+    w25 = _div(1, w14*w16)
+    w26 = w11*w14
+    w27 = w16*w8
+    w28 = w11*w20
+    w29 = w21*w8
+    w30 = w11*w18
+    w31 = w11*w7
+    w32 = w16*w31
+    w33 = w11*w22
+    w34 = w21*w31
+    w35 = w13 + w15 - w18 - w19 + 2
+    c0 = 1
+    w36 = _div(1, c0)
+    w37 = _div(1, (c0*c0))
+    c1 = -w11 - w8
+    c2 = w25*(2*w17 + 4*w18*w19 + w24)
+    c3 = -w25*(w11*w17 + w17*w8 - w20 - w21 + w22 + w23 - w26 - w27 + w28 + w29 + w30 + w32 - w33 - w34 + w35)
+    c4 = w25*(w17 + w24 + w26 + w27 - w28 - w29 - w30 - w32 + w33 + w34)
+    c5 = w25*w35*(P - 1)
+    sc0 = c1*w36
+    w38 = abs(sc0)
+    sc1 = c2*w36
+    w39 = abs(sc1)
+    sc2 = c3*w36
+    w40 = abs(sc2)
+    sc3 = c4*w36
+    w41 = abs(sc3)
+    sc4 = c5*w36
+    w42 = abs(sc4)
+    sc5 = 1.0e-12*max(abs(c0), abs(c1), abs(c2), abs(c3), abs(c4), abs(c5))
+    sc6 = -c1*w37
+    sc7 = w36
+    sc8 = -c2*w37
+    sc9 = w36
+    sc10 = -c3*w37
+    sc11 = w36
+    sc12 = -c4*w37
+    sc13 = w36
+    sc14 = -c5*w37
+    sc15 = w36
+    sc16 = 1.11022302462516e-16*w38
+    sc17 = 1.11022302462516e-16*w39
+    sc18 = 1.11022302462516e-16*w40
+    sc19 = 1.11022302462516e-16*w41
+    sc20 = 1.11022302462516e-16*w42
+    sc21 = sc20 + sc5*(abs(sc14) + abs(sc15))
+    sc22 = 1 - (sc4*sc4)
+    sc23 = 2.0*(sc21*sc21) + 4.0*sc21*w42 + 4.44089209850063e-16
+    w43 = (sc22 > sc23)
+    sc24 = ((sc22) if w43 else (1))
+    w44 = _div(1, sc24)
+    w45 = sc3*sc4
+    sc25 = w44*(sc0 - w45)
+    w46 = abs(sc25)
+    w47 = 2*sc20*w42 + 1.11022302462516e-16
+    w48 = sc7*w44
+    w49 = sc13*w44
+    w50 = sc2*sc4
+    sc26 = w44*(sc16 + sc19*w42 + sc20*w41 + 2.22044604925031e-16*w38 + w46*w47 + 2.22044604925031e-16*abs(w45)) + 1.11022302462516e-16*w46
+    sc27 = w44*(-sc12*sc4 + 2*sc14*sc25*sc4 - sc14*sc3 + sc6)
+    sc28 = w48
+    sc29 = -sc4*w49
+    sc30 = w44*(2*sc15*sc25*sc4 - sc15*sc3)
+    sc31 = w44*(sc1 - w50)
+    w51 = abs(sc31)
+    w52 = sc9*w44
+    w53 = sc11*w44
+    w54 = sc1*sc4
+    sc32 = w44*(sc17 + sc18*w42 + sc20*w40 + 2.22044604925031e-16*w39 + w47*w51 + 2.22044604925031e-16*abs(w50)) + 1.11022302462516e-16*w51
+    sc33 = w44*(-sc10*sc4 - sc14*sc2 + 2*sc14*sc31*sc4 + sc8)
+    sc34 = w52
+    sc35 = -sc4*w53
+    sc36 = w44*(-sc15*sc2 + 2*sc15*sc31*sc4)
+    sc37 = w44*(sc2 - w54)
+    w55 = abs(sc37)
+    w56 = sc0*sc4
+    sc38 = w44*(sc17*w42 + sc18 + sc20*w39 + 2.22044604925031e-16*w40 + w47*w55 + 2.22044604925031e-16*abs(w54)) + 1.11022302462516e-16*w55
+    sc39 = w44*(-sc1*sc14 + sc10 + 2*sc14*sc37*sc4 - sc4*sc8)
+    sc40 = -sc4*w52
+    sc41 = w53
+    sc42 = w44*(-sc1*sc15 + 2*sc15*sc37*sc4)
+    sc43 = w44*(sc3 - w56)
+    w57 = abs(sc43)
+    sc44 = w44*(sc16*w42 + sc19 + sc20*w38 + 2.22044604925031e-16*w41 + w47*w57 + 2.22044604925031e-16*abs(w56)) + 1.11022302462516e-16*w57
+    sc45 = w44*(-sc0*sc14 + sc12 + 2*sc14*sc4*sc43 - sc4*sc6)
+    sc46 = -sc4*w48
+    sc47 = w49
+    sc48 = w44*(-sc0*sc15 + 2*sc15*sc4*sc43)
+    sc49 = sc44 + sc5*(abs(sc45) + abs(sc46) + abs(sc47) + abs(sc48))
+    sc50 = 1 - (sc43*sc43)
+    sc51 = 2.0*(sc49*sc49) + 4.0*sc49*w57 + 4.44089209850063e-16
+    w58 = (sc50 > sc51)
+    sc52 = ((sc50) if w43 else (math.nan))
+    sc53 = ((sc50) if w58 else (1))
+    w59 = _div(1, sc53)
+    w60 = sc37*sc43
+    sc54 = w59*(sc25 - w60)
+    w61 = abs(sc54)
+    w62 = 2*sc44*w57 + 1.11022302462516e-16
+    w63 = 2*sc43*sc54
+    w64 = sc40*w59
+    w65 = sc41*w59
+    w66 = sc31*sc43
+    sc55 = w59*(sc26 + sc38*w57 + sc44*w55 + 2.22044604925031e-16*w46 + w61*w62 + 2.22044604925031e-16*abs(w60)) + 1.11022302462516e-16*w61
+    sc56 = w59*(sc27 - sc37*sc45 - sc39*sc43 + sc45*w63)
+    sc57 = w59*(sc28 - sc37*sc46 + sc46*w63)
+    sc58 = -sc43*w64
+    sc59 = -sc43*w65
+    sc60 = w59*(sc29 - sc37*sc47 + sc47*w63)
+    sc61 = w59*(sc30 - sc37*sc48 - sc42*sc43 + sc48*w63)
+    sc62 = w59*(sc31 - w66)
+    w67 = abs(sc62)
+    w68 = sc25*sc43
+    sc63 = w59*(sc32*w57 + sc32 + sc44*w51 + 2.22044604925031e-16*w51 + w62*w67 + 2.22044604925031e-16*abs(w66)) + 1.11022302462516e-16*w67
+    sc64 = w59*(-sc31*sc45 - sc33*sc43 + sc33 + 2*sc43*sc45*sc62)
+    sc65 = w59*(-sc31*sc46 + 2*sc43*sc46*sc62)
+    sc66 = w59*(-sc34*sc43 + sc34)
+    sc67 = w59*(-sc35*sc43 + sc35)
+    sc68 = w59*(-sc31*sc47 + 2*sc43*sc47*sc62)
+    sc69 = w59*(-sc31*sc48 - sc36*sc43 + sc36 + 2*sc43*sc48*sc62)
+    sc70 = w59*(sc37 - w68)
+    w69 = abs(sc70)
+    sc71 = w59*(sc26*w57 + sc38 + sc44*w46 + 2.22044604925031e-16*w55 + w62*w69 + 2.22044604925031e-16*abs(w68)) + 1.11022302462516e-16*w69
+    sc72 = w59*(-sc25*sc45 - sc27*sc43 + sc39 + 2*sc43*sc45*sc70)
+    sc73 = w59*(-sc25*sc46 - sc28*sc43 + 2*sc43*sc46*sc70)
+    sc74 = w64
+    sc75 = w65
+    sc76 = w59*(-sc25*sc47 - sc29*sc43 + 2*sc43*sc47*sc70)
+    sc77 = w59*(-sc25*sc48 - sc30*sc43 + sc42 + 2*sc43*sc48*sc70)
+    sc78 = sc5*(abs(sc72) + abs(sc73) + abs(sc74) + abs(sc75) + abs(sc76) + abs(sc77)) + sc71
+    sc79 = 1 - (sc70*sc70)
+    sc80 = 2.0*(sc78*sc78) + 4.0*sc78*w69 + 4.44089209850063e-16
+    w70 = (sc79 > sc80)
+    sc81 = ((sc79) if w43 and w58 else (math.nan))
+    sc82 = ((sc79) if w70 else (1))
+    w71 = _div(1, sc82)
+    w72 = sc62*sc70
+    sc83 = w71*(sc54 - w72)
+    w73 = abs(sc83)
+    w74 = 2*sc71*w69 + 1.11022302462516e-16
+    w75 = 2*sc70*sc83
+    w76 = sc54*sc70
+    sc84 = w71*(sc55 + sc63*w69 + sc71*w67 + 2.22044604925031e-16*w61 + w73*w74 + 2.22044604925031e-16*abs(w72)) + 1.11022302462516e-16*w73
+    sc85 = w71*(sc56 - sc62*sc72 - sc64*sc70 + sc72*w75)
+    sc86 = w71*(sc57 - sc62*sc73 - sc65*sc70 + sc73*w75)
+    sc87 = w71*(sc58 - sc62*sc74 - sc66*sc70 + sc74*w75)
+    sc88 = w71*(sc59 - sc62*sc75 - sc67*sc70 + sc75*w75)
+    sc89 = w71*(sc60 - sc62*sc76 - sc68*sc70 + sc76*w75)
+    sc90 = w71*(sc61 - sc62*sc77 - sc69*sc70 + sc77*w75)
+    sc91 = w71*(sc62 - w76)
+    w77 = abs(sc91)
+    sc92 = w71*(sc55*w69 + sc63 + sc71*w61 + 2.22044604925031e-16*w67 + w74*w77 + 2.22044604925031e-16*abs(w76)) + 1.11022302462516e-16*w77
+    sc93 = w71*(-sc54*sc72 - sc56*sc70 + sc64 + 2*sc70*sc72*sc91)
+    sc94 = w71*(-sc54*sc73 - sc57*sc70 + sc65 + 2*sc70*sc73*sc91)
+    sc95 = w71*(-sc54*sc74 - sc58*sc70 + sc66 + 2*sc70*sc74*sc91)
+    sc96 = w71*(-sc54*sc75 - sc59*sc70 + sc67 + 2*sc70*sc75*sc91)
+    sc97 = w71*(-sc54*sc76 - sc60*sc70 + sc68 + 2*sc70*sc76*sc91)
+    sc98 = w71*(-sc54*sc77 - sc61*sc70 + sc69 + 2*sc70*sc77*sc91)
+    sc99 = sc5*(abs(sc93) + abs(sc94) + abs(sc95) + abs(sc96) + abs(sc97) + abs(sc98)) + sc92
+    sc100 = 1 - (sc91*sc91)
+    sc101 = 2.0*(sc99*sc99) + 4.0*sc99*w77 + 4.44089209850063e-16
+    w78 = (sc100 > sc101)
+    sc102 = ((sc100) if w43 and w58 and w70 else (math.nan))
+    sc103 = ((sc100) if w78 else (1))
+    w79 = _div(1, sc103)
+    w80 = sc83*sc91
+    sc104 = w79*(sc83 - w80)
+    w81 = abs(sc104)
+    w82 = 2*sc104*sc91
+    sc105 = w79*(sc84*w77 + sc84 + sc92*w73 + 2.22044604925031e-16*w73 + w81*(2*sc92*w77 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w80)) + 1.11022302462516e-16*w81
+    sc106 = w79*(-sc83*sc93 - sc85*sc91 + sc85 + sc93*w82)
+    sc107 = w79*(-sc83*sc94 - sc86*sc91 + sc86 + sc94*w82)
+    sc108 = w79*(-sc83*sc95 - sc87*sc91 + sc87 + sc95*w82)
+    sc109 = w79*(-sc83*sc96 - sc88*sc91 + sc88 + sc96*w82)
+    sc110 = w79*(-sc83*sc97 - sc89*sc91 + sc89 + sc97*w82)
+    sc111 = w79*(-sc83*sc98 - sc90*sc91 + sc90 + sc98*w82)
+    sc112 = sc105 + sc5*(abs(sc106) + abs(sc107) + abs(sc108) + abs(sc109) + abs(sc110) + abs(sc111))
+    sc113 = 1 - (sc104*sc104)
+    sc114 = 2.0*(sc112*sc112) + 4.0*sc112*w81 + 4.44089209850063e-16
+    sc115 = ((sc113) if w43 and w58 and w70 and w78 else (math.nan))
+    result = {
+        "stable": ((0) if (sc22 < -sc23) else (((math.nan) if (sc22 <= sc23) else (((0) if (sc50 < -sc51) else (((math.nan) if (sc50 <= sc51) else (((0) if (sc79 < -sc80) else (((math.nan) if (sc79 <= sc80) else (((0) if (sc100 < -sc101) else (((math.nan) if (sc100 <= sc101) else (((0) if (sc113 < -sc114) else (((math.nan) if (sc113 <= sc114) else (1)))))))))))))))))))),
+        "margin1": sc22,
+        "margin2": sc52,
+        "margin3": sc81,
+        "margin4": sc102,
+        "margin5": sc115,
     }
+    if math.isnan(result["stable"]):
+        raise Undecided("map_stable: undecided: a deciding quantity lies within its error bound")
+    return result
