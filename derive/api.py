@@ -1,8 +1,13 @@
 """The Python API behind the ``forcestab`` command line, at run time: evaluate a
-generated function, decide stability, find stable intervals and critical gains. It
-reads ``generated/manifest.json`` and the generated evaluators only (numpy, and
-scipy or CasADi where a method or backend needs them); deriving and writing
-``generated/`` is the build layer's (:mod:`derive.build.generate`).
+generated function, decide stability, find stable intervals, critical gains and
+delay margins. It reads ``generated/manifest.json`` and the generated evaluators
+only (numpy, and scipy or CasADi where a method or backend needs them); deriving and
+writing ``generated/`` is the build layer's (:mod:`derive.build.generate`).
+
+Every call takes a model's dimensional parameters as well as its dimensionless ones
+(:mod:`derive.units`); the default method is the model's first exact one; an answer
+from an approximation (a method that ``approximates`` another) carries its measured
+error against the exact answer at that point (:mod:`derive.trust`).
 """
 from __future__ import annotations
 
@@ -10,7 +15,7 @@ import math
 
 import numpy as np
 
-from . import classify, decide, runtime, search
+from . import boundaries, classify, decide, gain_delay, runtime, search, trust, units
 from .domains import check_value
 
 def models() -> list[str]:
@@ -77,9 +82,26 @@ def evaluate(model: str, function: str, backend: str = "python", sensitivities: 
 
 
 def _method(model: str, method: str | None) -> dict:
-    """A stability method of the model (``None``: the first one it declares), or
-    ``padeMN`` (digits m <= n) realized numerically from its exact delay method."""
-    return decide.resolve(model, _model(model)["stability"], method)
+    """A stability method of the model (``None``: the first exact one it declares, i.e.
+    the first that ``approximates`` nothing), or ``padeMN`` (digits m <= n) realized
+    numerically from its exact delay method."""
+    methods = _model(model)["stability"]
+    if method is None:
+        method = next((name for name, m in methods.items() if not m.get("approximates")), None)
+    return decide.resolve(model, methods, method)
+
+
+def _call(model: str, spec: dict, params: dict, sweep: str | None = None) -> units.Call:
+    """The parameters of a call on their way to the inputs of ``spec`` (dimensional ones
+    through the model's scaling)."""
+    return units.prepare(model, [i["name"] for i in spec["inputs"]], params,
+                         lambda fn, p: _inputs(model, fn, p), sweep)
+
+
+def _scaled_roots(result: dict, rate: float) -> dict:
+    """Roots and abscissa of a continuous-time result in 1/s (times the time scale)."""
+    return {**result, "abscissa": result["abscissa"] * rate,
+            "roots": [[re * rate, im * rate] for re, im in result["roots"]], "root_unit": "1/s"}
 
 
 def _method_spec(model: str, method: dict) -> dict:
@@ -118,14 +140,33 @@ def stability(model: str, method: str | None = None, **params) -> dict:
     says why in ``reason``.
     """
     m = _method(model, method)
-    method = m["name"]
-    values = _inputs(model, _method_spec(model, m), params)
+    spec = _method_spec(model, m)
+    call = _call(model, spec, params)
+    values = _inputs(model, spec, call.values())
+    result = _decided(model, m, values)
+    scale = call.rate if call.dimensional is not None and call.rate is not None and not decide.discrete(m) else None
+    if m.get("approximates"):
+        try:
+            exact = _decided(model, _method(model, m["approximates"]), values)
+        except ValueError as error:
+            result.update(trust.unavailable(error))
+        else:
+            if scale is not None:
+                exact = _scaled_roots(exact, scale)
+            result.update(trust.verdict(result, exact))
+    if call.dimensional is not None:
+        result["dimensionless"] = values
+    return _scaled_roots(result, scale) if scale is not None else result
+
+
+def _decided(model: str, m: dict, values: dict) -> dict:
+    """The stability result of the method ``m`` at the method's own ``values``."""
     roots, result = _roots(model, m, values)
     discrete = decide.discrete(m)
     order = sorted(roots, key=(lambda z: (-abs(z), -z.imag)) if discrete else (lambda z: (-z.real, -z.imag)))
     measure = {"spectral_radius": float(np.abs(roots).max())} if discrete else \
         {"abscissa": float(max(r.real for r in roots))}
-    return {"model": model, "method": method, "stable": bool(result.pop("stable")), **measure,
+    return {"model": model, "method": m["name"], "stable": bool(result.pop("stable")), **measure,
             "roots": [[float(z.real), float(z.imag)] for z in order],
             "excluded_roots_at_origin": m["excluded_roots"], **result}
 
@@ -136,27 +177,92 @@ CRITICAL_POLICY = search.Policy(scan=200, rtol=1e-12, limit=1e12)
 """Critical gains: doubling up to 1e12, a 200-point scan, bisection to 1e-12 relative."""
 
 
+class Intervals(list):
+    """Stable intervals: a list of (lo, hi) pairs; ``details`` says how they were found
+    and, for an approximation, their measured error against the exact ones."""
+
+    details: dict
+
+    def __init__(self, intervals, details: dict | None = None):
+        super().__init__(intervals)
+        self.details = details or {}
+
+
+def _sweep(model: str, gain: str, method: str | None, params: dict):
+    """The method, its input spec, the call and the domain of the swept ``gain``;
+    ValueError if the method has no such parameter or ``params`` gives it a value."""
+    m = _method(model, method)
+    spec = _method_spec(model, m)
+    names = [i["name"] for i in spec["inputs"]]
+    scaled = units.scaling_inputs(model)
+    if gain not in names and gain not in scaled:
+        raise ValueError(f"unknown gain {gain!r} for method {m['name']}; parameters: {', '.join(names)}"
+                         + (f" or the dimensional {', '.join(sorted(scaled))}" if scaled else ""))
+    if gain in params:
+        raise ValueError(f"parameter {gain} is the gain: do not give it a value")
+    call = _call(model, spec, params, sweep=gain)
+    if call.dimensional is not None and gain in scaled:
+        domain = _model(model)["parameters"][gain]["domain"]
+    else:
+        domain = next(i["domain"] for i in spec["inputs"] if i["name"] == gain)
+    return m, spec, call, domain
+
+
+def _verdict(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str):
+    """``roots(g)``: roots and details of ``m`` with the swept parameter at g (checked)."""
+    def roots(g: float):
+        values = _inputs(model, spec, call.values(check_value(gain, g, domain)))
+        return _roots(model, m, values)
+    return roots
+
+
+def _converged(m: dict, gain: str, roots):
+    """``stable(g)`` from ``roots(g)``; ValueError where the roots did not converge."""
+    def stable(g: float) -> bool:
+        result = roots(g)[1]
+        if not result.get("converged", True):
+            raise ValueError(f"{m['name']} at {gain} = {g!r}: roots did not converge ({result['reason']})")
+        return result["stable"]
+    return stable
+
+
+def _form(model: str, values: dict) -> boundaries.Form | None:
+    """The numbers of the model's gain–delay form at the method's ``values``, or None."""
+    entry = _model(model).get("gain_delay")
+    if entry is None:
+        return None
+    spec = _function(model, entry["function"])
+    names = [i["name"] for i in spec["inputs"]]
+    if not set(names) <= set(values):
+        return None
+    out = runtime.call(model, spec, "python", {n: values[n] for n in names}, flatten=False)
+    column = lambda name: tuple(float(row[0]) for row in out[name])  # noqa: E731
+    return boundaries.Form(column("D"), column("N"), column("p"), column("q"), entry["real"], entry["offset"])
+
+
 def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str | None = None, samples: int = 2001,
-                     **params) -> list[tuple[float, float]]:
-    """Maximal sub-intervals of [lo, hi] of the parameter ``gain`` in which the model
-    is stable, edges located by bisection to 1e-9 relative. The verdict is sampled at
-    ``samples`` equidistant points first: an interval shorter than (hi − lo)/samples
-    can be missed."""
-    m, spec, domain = _gain_setup(model, gain, method, params)
+                     **params) -> Intervals:
+    """Maximal sub-intervals of [lo, hi] of the parameter ``gain`` (dimensional or not)
+    in which the model is stable.
+
+    With the exact method, where ``gain`` is the gain of the model's gain–delay form
+    (or its dimensional partner), the edges are the exact crossing gains at the delay
+    (:mod:`derive.boundaries`) and one exact verdict labels each piece between them.
+    Otherwise the verdict is sampled at ``samples`` equidistant points and every change
+    is bisected to 1e-9 relative: an interval shorter than (hi − lo)/samples can be
+    missed. An approximate method's answer carries its error against the exact edges
+    in ``details`` (also when those come from the form)."""
+    m, spec, call, domain = _sweep(model, gain, method, params)
     lo = check_value(gain, lo, domain)
     hi = check_value(gain, hi, domain)
     if not lo < hi:
         raise ValueError(f"range of {gain}: need lo < hi, got {lo}:{hi}")
     if samples < 2:
         raise ValueError("samples must be at least 2")
-    fixed = _inputs(model, spec, {**params, gain: lo})
-
-    def stable(g: float) -> bool:
-        result = _roots(model, m, {**fixed, gain: g})[1]
-        if not result.get("converged", True):
-            raise ValueError(f"{m['name']} at {gain} = {g!r}: roots did not converge ({result['reason']})")
-        return result["stable"]
-
+    stable = _converged(m, gain, _verdict(model, m, spec, call, gain, domain))
+    found = _crossing_intervals(model, m, call, gain, lo, hi, stable)
+    if found is not None:
+        return Intervals(found, {"method": m["name"], "edges": "exact crossings of the gain-delay form"})
     verdicts, edges = search.edges(stable, np.linspace(lo, hi, samples), INTERVAL_POLICY)
     intervals, start = [], lo if verdicts[0] else None
     for e in edges:
@@ -167,42 +273,65 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, method: str | 
             start = None
     if start is not None:
         intervals.append((start, hi))
-    return [(float(a), float(b)) for a, b in intervals]
+    result = [(float(a), float(b)) for a, b in intervals]
+    details = {"method": m["name"], "edges": f"verdict sampled at {samples} points, changes bisected"}
+    if m.get("approximates"):
+        exact = _method(model, m["approximates"])
+        try:
+            reference = _first_exact_edge(model, exact, call, gain, lo, hi, domain)
+        except ValueError as error:
+            details.update(trust.unavailable(error))
+        else:
+            details.update(trust.intervals(result, lo, reference))
+    return Intervals(result, details)
 
 
-def _gain_setup(model: str, gain: str, method: str | None, params: dict) -> tuple[dict, dict, str]:
-    """The method, its input spec and the domain of the gain ``gain``; ValueError if
-    the method has no such input or ``params`` gives the gain a value."""
-    m = _method(model, method)
-    spec = _method_spec(model, m)
-    names = [i["name"] for i in spec["inputs"]]
-    if gain not in names:
-        raise ValueError(f"unknown gain {gain!r} for method {m['name']}; parameters: {', '.join(names)}")
-    if gain in params:
-        raise ValueError(f"parameter {gain} is the gain: do not give it a value")
-    return m, spec, next(i["domain"] for i in spec["inputs"] if i["name"] == gain)
+def _first_exact_edge(model: str, exact: dict, call: units.Call, gain: str, lo: float, hi: float, domain: str):
+    """(stable at lo, upper edge of the exact stable interval from lo) by the exact method:
+    from lo (if stable) the first crossing gain of the form above it ends the interval
+    (no eigenvalue solver beyond the verdict at lo); None without a form for ``gain``."""
+    entry = _model(model).get("gain_delay")
+    if entry is None or call.target != entry["gain"] or not call.factor:
+        return None
+    spec = _method_spec(model, exact)
+    values = _inputs(model, spec, call.values(lo))
+    form = _form(model, values)
+    if form is None:
+        return None
+    stable = _converged(exact, gain, _verdict(model, exact, spec, call, gain, domain))(lo)
+    scale = call.factor
+    level = max(abs(scale * lo - form.offset), abs(scale * hi - form.offset))
+    found = gain_delay.crossing_gains(form.d, form.n, form.p, form.q, values[entry["delay"]], level, form.real)
+    above = sorted(g + form.offset for g, _ in found if g + form.offset > scale * lo)
+    return stable, (above[0] / scale if above and above[0] <= scale * hi else hi)
 
 
-def _gain_verdict(model: str, gain: str, method: str | None, params: dict):
-    """The method and ``stable(g)`` for the gain ``gain`` with the other parameters fixed."""
-    m, spec, domain = _gain_setup(model, gain, method, params)
-    start = 0.0 if domain in ("real", "nonnegative") else 1e-12
-    fixed = _inputs(model, spec, {**params, gain: start})
-
-    def roots(g: float):
-        return _roots(model, m, {**fixed, gain: g})
-
-    return m, start, roots, fixed
+def _crossing_intervals(model: str, m: dict, call: units.Call, gain: str, lo: float, hi: float, stable):
+    """Stable intervals of ``gain`` from the exact crossings of the form, if ``m`` is the
+    exact delay method and ``gain`` moves the form's gain linearly; else None."""
+    entry = _model(model).get("gain_delay")
+    if m["kind"] != "delay" or entry is None or call.target != entry["gain"] or not call.factor:
+        return None
+    values = _inputs(model, _method_spec(model, m), call.values(lo))
+    form = _form(model, values)
+    if form is None or entry["delay"] not in values:
+        return None
+    scale = call.factor
+    pieces = boundaries.gain_intervals(form, values[entry["delay"]], scale * lo, scale * hi,
+                                       lambda g: stable(g / scale))
+    return [(lo if a == scale * lo else a / scale, hi if b == scale * hi else b / scale) for a, b in pieces]
 
 
 def critical_gain(model: str, gain: str, method: str | None = None, **params) -> dict:
     """Upper edge of the stable interval of ``gain`` that contains small positive gains.
 
-    From gain 0 (or 1e-12 for a positive gain) the step doubles until the model is
-    unstable (up to 1e12; beyond it the edge is +inf); the range up to that first
-    unstable gain is then scanned at 200 points, so that an unstable gap wider than
-    1/200 of it is not jumped over, and the first change is bisected to 1e-12 relative
-    (:data:`CRITICAL_POLICY` of :mod:`derive.search`).
+    ``gain`` and the parameters may be dimensional (e.g. ``kF`` in V/N with ``m1``, ``k``,
+    ``T``, …): the edge is in the unit of ``gain`` (``unit``), roots in 1/s. From gain 0
+    (or 1e-12 for a positive gain) the step doubles until the model is unstable (up to
+    1e12; beyond it the edge is +inf); the range up to that first unstable gain is then
+    scanned at 200 points, so that an unstable gap wider than 1/200 of it is not jumped
+    over, and the first change is bisected to 1e-12 relative (:data:`CRITICAL_POLICY`
+    of :mod:`derive.search`).
 
     Returns ``{gain: edge, "type", "critical_root", "method"}``: for a discrete method
     ``type`` is ``hopf`` (complex pair: secondary Hopf), ``flip`` (real −1) or ``fold``
@@ -210,9 +339,26 @@ def critical_gain(model: str, gain: str, method: str | None = None, **params) ->
     vibration frequencies (26) below twice the sampling frequency, lowest first, with
     the period of the method (``period`` parameter, else 1); for a continuous-time
     method ``type`` is ``hopf`` or ``fold`` of the rightmost root and ``frequency`` its
-    imaginary part over 2π. ValueError if small positive gains are unstable.
+    imaginary part over 2π (in Hz for a dimensional call). An approximate method adds
+    ``exact``, ``error_vs_exact`` and, beyond 5 %, a ``warning``. ValueError if small
+    positive gains are unstable.
     """
-    m, start, roots, fixed = _gain_verdict(model, gain, method, params)
+    m, spec, call, domain = _sweep(model, gain, method, params)
+    result = _critical(model, m, spec, call, gain, domain)
+    if m.get("approximates"):
+        try:
+            exact = _exact_edge(model, m, call, gain, domain, params)
+        except ValueError as error:
+            result.update(trust.unavailable(error))
+        else:
+            result.update(trust.edge(result[gain], exact))
+    return result
+
+
+def _critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str) -> dict:
+    """:func:`critical_gain` by the search policy on the verdicts of ``m``."""
+    start = 0.0 if domain in ("real", "nonnegative") else 1e-12
+    roots = _verdict(model, m, spec, call, gain, domain)
 
     def stable(g: float) -> bool:
         return roots(g)[1]["stable"]
@@ -220,22 +366,106 @@ def critical_gain(model: str, gain: str, method: str | None = None, **params) ->
     edge = search.first_edge(stable, start, 1.0, CRITICAL_POLICY)
     if edge.start_unstable:
         raise ValueError(f"{model} is unstable at {gain} = {start:g}: no stable interval starts at small gains")
-    result = {"model": model, "method": m["name"]}
+    result = {"model": model, "method": m["name"], **({"unit": units.unit(model, gain)} if call.dimensional else {})}
     if not edge.found:
         return {gain: math.inf, **result, "type": None}
     values, _ = roots(edge.unstable)
     if decide.discrete(m):
         critical = classify.critical_multiplier(values)
+        fixed = _inputs(model, spec, call.values(edge.unstable))
         period = fixed[m["period"]] if m["period"] else 1.0
         kind = classify.multiplier_kind(critical)
         extra = {"f_vib_over_fs": classify.vibration_frequencies(critical, period),
                  "multiplier_modulus": float(abs(critical))}
     else:
         critical = classify.critical_root(values)
+        rate = call.rate if call.dimensional is not None and call.rate is not None else 1.0
+        critical = critical * rate
         kind = classify.root_kind(critical)
         extra = {"frequency": float(abs(critical.imag)) / (2 * math.pi)}
+        if rate != 1.0:
+            extra["frequency_unit"] = "Hz"
     return {gain: edge.stable, **result, "type": kind, "critical_root": [float(critical.real), float(critical.imag)],
             **extra}
+
+
+def _exact_edge(model: str, m: dict, call: units.Call, gain: str, domain: str, params: dict) -> float:
+    """The exact counterpart of an approximate critical gain: the generated exact crossing
+    function of ``gain`` where the model has one (no eigenvalue solver), else the
+    critical gain by the exact method's verdicts."""
+    for spec in _model(model)["functions"].values():
+        crossing = spec.get("crossing")
+        if not crossing or crossing["edges"]["parameter"] != gain or "lower" in crossing["edges"]:
+            continue
+        names = [i["name"] for i in spec["inputs"] if i["name"] != gain]
+        available = call.dimensional if call.dimensional is not None else call.fixed
+        if set(names) <= set(available) and "upper" in crossing["edges"]:
+            out = runtime.call(model, spec, "python", {n: available[n] for n in names})
+            return out[crossing["edges"]["upper"]]
+    exact = _method(model, m["approximates"])
+    return _critical(model, exact, _method_spec(model, exact), _call(model, _method_spec(model, exact), params,
+                                                                      sweep=gain), gain, domain)[gain]
+
+
+def delay_margin(model: str, delay: str, method: str | None = None, **params) -> dict:
+    """The delay margin at a given gain, and the stable delay intervals: ``critical_gain``'s
+    twin over the delay ``delay`` (the method's delay, e.g. ``tau``, or its dimensional
+    partner, e.g. ``T`` in s with the dimensional parameters).
+
+    With the exact method and a gain–delay form (:mod:`derive.boundaries`): the exact
+    crossing delays τ0 + 2πk/ω at the gain split the delay axis, one exact verdict
+    labels each piece, and the walk ends where no stable interval can follow
+    (``checked_up_to`` = inf) or after a bound. Returns ``{delay: margin}`` (stable for
+    0 < delay < margin; 0 if small delays are unstable; inf if every delay is stable),
+    ``intervals``, ``frequency`` of the root crossing at the margin (Hz for a dimensional
+    call, else ω/2π), ``crossing_frequencies`` and ``unit``. Without a form, or for an
+    approximate method, the margin is the critical value of the delay by the search
+    policy (:func:`critical_gain` with the delay as the gain); an approximation adds its
+    error against the exact margin.
+    """
+    m, spec, call, domain = _sweep(model, delay, method, params)
+    entry = _model(model).get("gain_delay")
+    values = _inputs(model, spec, call.values(1.0)) if entry else {}
+    form = _form(model, values) if entry else None
+    if m["kind"] == "delay" and form is not None and call.target == entry["delay"] and call.factor:
+        result = _exact_margin(model, m, spec, call, delay, domain, form, values[entry["gain"]])
+    else:
+        found = _critical(model, m, spec, call, delay, domain)
+        result = {delay: found[delay], "model": model, "method": m["name"],
+                  **({"unit": units.unit(model, delay)} if call.dimensional else {}),
+                  "frequency": found.get("frequency"), "edges": "critical value of the delay by the search policy"}
+    if m.get("approximates"):
+        try:
+            reference = delay_margin(model, delay, m["approximates"], **params)[delay]
+        except ValueError as error:
+            result.update(trust.unavailable(error))
+        else:
+            result.update(trust.edge(result[delay], reference))
+    return result
+
+
+def _exact_margin(model, m, spec, call, delay, domain, form, gain) -> dict:
+    """:func:`delay_margin` from the exact crossing delays of the form at the model's ``gain``."""
+    scale = call.factor
+    roots = _verdict(model, m, spec, call, delay, domain)
+
+    def unstable(tau: float) -> int | None:
+        found, result = roots(tau / scale)
+        return int(np.sum(np.real(found) > 0)) if result.get("converged", True) else None
+
+    found = boundaries.delay_intervals(form, gain, unstable)
+    intervals = [(a / scale, b / scale) for a, b in found.intervals]
+    margin = intervals[0][1] if intervals and intervals[0][0] == 0.0 else 0.0
+    rate = call.rate if call.dimensional is not None and call.rate is not None else 1.0
+    at = [w for w, tau0, _ in found.frequencies if math.isclose(tau0 / scale, margin, rel_tol=1e-12)]
+    return {delay: margin, "model": model, "method": m["name"],
+            **({"unit": units.unit(model, delay)} if call.dimensional else {}),
+            "intervals": intervals, "verified": found.verified, "checked_up_to": found.checked_up_to / scale,
+            "frequency": at[0] * rate / (2 * math.pi) if at else None,
+            "crossing_frequencies": [{"omega": w * rate, "first_delay": tau0 / scale,
+                                      "direction": "destabilizing" if s > 0 else "stabilizing" if s < 0 else "tangent"}
+                                     for w, tau0, s in found.frequencies],
+            "edges": "exact crossing delays of the gain-delay form, each interval labelled by an exact verdict"}
 
 
 def describe(model: str) -> dict:

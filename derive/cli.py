@@ -77,27 +77,27 @@ def _parser() -> argparse.ArgumentParser:
     st = sub.add_parser("stability", help="stability verdict at one parameter point")
     st.add_argument("model")
     st.add_argument("params", nargs="*", metavar="name=value")
-    st.add_argument("--method", default=None, help="a stability method of the model (default: its first)")
+    st.add_argument("--method", default=None, help="a stability method of the model (default: its first exact one)")
     st.add_argument("--json", action="store_true")
     it = sub.add_parser("intervals", help="stable intervals of one gain")
     it.add_argument("model")
     it.add_argument("gain")
     it.add_argument("params", nargs="*", metavar="name=value")
     it.add_argument("--range", required=True, metavar="LO:HI")
-    it.add_argument("--method", default=None, help="a stability method of the model (default: its first)")
+    it.add_argument("--method", default=None, help="a stability method of the model (default: its first exact one)")
     it.add_argument("--json", action="store_true")
     cr = sub.add_parser("critical", help="upper edge of the stable interval of a gain from small positive gains")
     cr.add_argument("model")
     cr.add_argument("gain")
     cr.add_argument("params", nargs="*", metavar="name=value")
-    cr.add_argument("--method", default=None, help="a stability method of the model (default: its first)")
+    cr.add_argument("--method", default=None, help="a stability method of the model (default: its first exact one)")
     cr.add_argument("--json", action="store_true")
     ch = sub.add_parser("chart", help="stability chart over two parameters (PNG and/or CSV)")
     ch.add_argument("model")
     ch.add_argument("params", nargs="*", metavar="name=value")
     ch.add_argument("--x", required=True, metavar="NAME:LO:HI:N", help="the horizontal axis")
     ch.add_argument("--y", required=True, metavar="NAME:LO:HI:N", help="the vertical axis")
-    ch.add_argument("--method", default=None, help="a stability method of the model (default: its first)")
+    ch.add_argument("--method", default=None, help="a stability method of the model (default: its first exact one)")
     ch.add_argument("-o", "--output", default=None, metavar="chart.png", help="write the chart as PNG")
     ch.add_argument("--csv", default=None, metavar="chart.csv", help="write every point as CSV")
     ch.add_argument("--boundary", action="append", default=[], metavar="FUNCTION",
@@ -111,13 +111,19 @@ def _parser() -> argparse.ArgumentParser:
     rb.add_argument("--gain", default=None, metavar="NAME:LO:HI:N", help="a share for each value of a gain")
     rb.add_argument("--samples", type=int, default=1000)
     rb.add_argument("--seed", type=int, default=0)
-    rb.add_argument("--method", default=None, help="a stability method of the model (default: its first)")
+    rb.add_argument("--method", default=None, help="a stability method of the model (default: its first exact one)")
     _sweep_options(rb)
     bn = sub.add_parser("bench", help="points per second of every evaluation path, as ratios, into a Markdown file")
     bn.add_argument("models", nargs="*", metavar="MODEL", help="default: every model")
     bn.add_argument("--points", type=int, default=2000, help="random valid points per model")
     bn.add_argument("-o", "--output", default=None, metavar="results.md",
                     help="default: the checkout's benchmarks/results.md")
+    mg = sub.add_parser("margin", help="delay margin and stable delay intervals at a given gain")
+    mg.add_argument("model")
+    mg.add_argument("delay", help="the delay parameter (dimensionless, e.g. tau, or dimensional, e.g. T)")
+    mg.add_argument("params", nargs="*", metavar="name=value")
+    mg.add_argument("--method", default=None, help="a stability method with a delay (default: the exact one)")
+    mg.add_argument("--json", action="store_true")
     return parser
 
 
@@ -237,6 +243,8 @@ def main(argv: list[str] | None = None) -> int:
             _robustness(args)
         elif args.command == "bench":
             _bench(args)
+        elif args.command == "margin":
+            _show(api.delay_margin(args.model, args.delay, method=args.method, **_params(args.params)), args.json)
         elif args.command == "intervals":
             lo, hi = _range(args.range)
             found = api.stable_intervals(args.model, args.gain, lo, hi, method=args.method, **_params(args.params))
@@ -244,6 +252,8 @@ def main(argv: list[str] | None = None) -> int:
                 print(json.dumps(_strict(found), allow_nan=False))
             else:
                 _show([f"[{a!r}, {b!r}]" for a, b in found] or ["no stable interval"], False)
+                for key, value in found.details.items():
+                    print(f"# {key} = {value}")
     except ValueError as error:
         print(f"forcestab: {error}", file=sys.stderr)
         return 2

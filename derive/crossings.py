@@ -1,8 +1,9 @@
 """Crossings of characteristic roots over the imaginary axis, numerically, on the
 D-subdivision curves (τ_k(ω), g(ω)), τ_k = (θ(ω) + 2πk)/ω, of a quasi-polynomial
-D(λ) + g e^{−λτ} N(λ) (derived by :mod:`derive.build.dsubdivision`): the first
-crossing in the gain at given delays, the number of unstable roots per region, and
-numeric continuation of a curve where no closed form exists. Knows no model."""
+D(λ) + g e^{−λτ} N(λ) (derived by :mod:`derive.build.dsubdivision`): the number of
+unstable roots per region of a chart, and numeric continuation of a curve where no
+closed form exists. The nearest crossing gain at a delay, with its derived bounds,
+is :mod:`derive.gain_delay`'s. Knows no model."""
 from __future__ import annotations
 
 import numpy as np
@@ -48,21 +49,6 @@ def unstable_counts(gain_of, theta_of, speed_of, taus, gains, omegas) -> np.ndar
             if g <= limit:
                 counts[gains > g, j] += 2 if speed_of(w, tau) > 0 else -2
     return counts
-
-
-def first_crossing(gain_of, theta_of, taus, omegas, static_gain=np.inf) -> np.ndarray:
-    """For each delay in ``taus``, the smallest positive gain on a crossing curve:
-    the upper edge of the stable gain interval that starts at g = 0 (when g = 0 is
-    stable). ``gain_of`` and ``theta_of`` are vectorized callables of ω; crossings
-    are located on the increasing grid ``omegas`` and refined by regula falsi, the
-    branches stopping once no gain beyond them can beat the best crossing found.
-    The static crossing ``static_gain`` (λ = 0) counts when positive."""
-    sampled = _sampled(gain_of, theta_of, omegas)
-    best = np.full(len(taus), static_gain if static_gain > 0 else np.inf, dtype=float)
-    for idx, tau in enumerate(taus):
-        for g, _ in _crossings(gain_of, theta_of, sampled, tau, lambda: best[idx]):
-            best[idx] = min(best[idx], g)
-    return best
 
 
 def _secant(fn, a: float, b: float, steps: int = 80) -> float:

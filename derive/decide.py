@@ -120,7 +120,8 @@ def resolve(model: str, methods: dict, name: str | None) -> dict:
     order = pade.pade_order(name)
     exact = next((m for m in methods.values() if m["kind"] == "delay"), None)
     if order and exact and order[0] <= order[1]:
-        return {**exact, "kind": "pade", "order": list(order), "name": name,
+        exact_name = next(n for n, m in methods.items() if m is exact)
+        return {**exact, "kind": "pade", "order": list(order), "name": name, "approximates": exact_name,
                 "description": f"Padé [{order[0]}/{order[1]}] of every delay of the exact delay system"}
     extra = "".join(f", or {m}" for m in derived_methods(methods))
     raise ValueError(f"unknown method {name!r} for model {model}; known: {', '.join(methods)}{extra}")

@@ -116,6 +116,10 @@ def _c_status(spec: dict, status: int) -> None:
             search = spec["search"]
             raise ValueError(f"{spec['name']}: unstable at {search['gain']} = {search['lower']}, "
                              "the lower end of the search")
+        if status == -2 and "crossing" in spec:
+            raise ValueError(f"{spec['name']}: the loop is not stable at zero delay")
+        if status == -3 and "crossing" in spec:
+            raise ValueError(f"{spec['name']}: the crossing search did not resolve within its bound of evaluations")
         raise RuntimeError(f"C function {spec['backends']['c']} returned status {status}")
 
 
@@ -140,9 +144,23 @@ def _size(output: dict) -> int:
     return size
 
 
+def _casadi_arguments(model: str, spec: dict, values: dict) -> dict:
+    """The CasADi inputs of a function: its inputs, and for an exact crossing (an implicit
+    function) the guess of the crossing frequency from the Python backend."""
+    arguments = {i["name"]: values[i["name"]] for i in spec["inputs"]}
+    guess = spec.get("crossing", {}).get("casadi_guess")
+    if guess:
+        start = _python_call(model, spec, arguments)[guess["from"]]
+        if not (start > 0 and start < float("inf")):
+            raise ValueError(f"{spec['name']}: no crossing here ({guess['from']} = {start}), "
+                             "so the implicit function is not defined")
+        arguments[guess["input"]] = start
+    return arguments
+
+
 def _casadi_call(model: str, spec: dict, values: dict) -> dict:
     fn = _casadi_functions(model)[spec["name"]]
-    res = fn(**{i["name"]: values[i["name"]] for i in spec["inputs"]})
+    res = fn(**_casadi_arguments(model, spec, values))
     return {o["name"]: (res[o["name"]].full().tolist() if o["shape"] else float(res[o["name"]]))
             for o in spec["outputs"]}
 
@@ -205,9 +223,12 @@ def call_many(model: str, spec: dict, backend: str, columns: dict) -> dict[str, 
 def sensitivities(model: str, spec: dict, values: dict) -> dict[str, float]:
     """d<output>_d<input> for every scalar output and input, by CasADi's AD."""
     fn = _module("casadi", model).sensitivities(spec["name"])
-    res = fn(**{i["name"]: values[i["name"]] for i in spec["inputs"]})
+    res = fn(**_casadi_arguments(model, spec, values))
+    guess = spec.get("crossing", {}).get("casadi_guess")
     result = {}
     for name in fn.name_out():
+        if guess and name.endswith(f"_d{guess['input']}"):
+            continue
         value = res[name].full()
         if value.size == 1:
             result[name] = float(value.item())

@@ -372,10 +372,10 @@ def test_critical_gain_of_a_continuous_time_model():
     crossing, at the frequency of the root on the imaginary axis."""
     point = dict(alpha=0.5, beta=0.0, mu=0.3, tau=0.1)
     fstar = api.evaluate("drill", "fstar", **point)["fstar"]
-    out = api.critical_gain("drill", "f", **point)
+    out = api.critical_gain("drill", "f", method="lag", **point)
     assert math.isclose(out["f"], fstar, rel_tol=1e-10)
     assert out["type"] == "hopf" and out["method"] == "lag"
-    roots = api.stability("drill", f=fstar * (1 + 1e-9), **point)["roots"]
+    roots = api.stability("drill", "lag", f=fstar * (1 + 1e-9), **point)["roots"]
     assert math.isclose(out["frequency"], abs(roots[0][1]) / (2 * math.pi), rel_tol=1e-6)
 
 

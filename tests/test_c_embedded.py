@@ -218,7 +218,7 @@ def test_header_documents_the_requirement_status(model, name):
 
 def test_manifest_lists_requirements_for_the_dimensional_functions():
     assert {name for model, name in CONSTRAINED if model == "drill"} == {
-        "kF_star", "kF_star_asymptotic", "derived_parameters", "dimensionless"}
+        "kF_star", "kF_star_asymptotic", "derived_parameters", "dimensionless", "kF_star_exact", "T_margin_exact"}
 
 
 # ---------------------------------------------------------------- calling through ctypes

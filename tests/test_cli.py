@@ -184,7 +184,7 @@ def test_stability_verdicts_of_the_sample_points():
 # ---------------------------------------------------------------- intervals
 
 def test_intervals_end_at_fstar():
-    done = forcestab("intervals", MODEL, "f", "--range", "0:20", *PAIRS, "--json")
+    done = forcestab("intervals", MODEL, "f", "--range", "0:20", *PAIRS, "--method", "lag", "--json")
     intervals = _json(done)
     fstar = api.evaluate(MODEL, "fstar", **POINT)["fstar"]
     assert 0 < fstar < 20

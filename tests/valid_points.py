@@ -22,8 +22,9 @@ MODELS = sorted(MANIFEST["models"])
 FUNCTIONS = [(model, name) for model in MODELS for name in MANIFEST["models"][model]["functions"]]
 
 VALUES = {
-    # dimensionless defaults and the paper's table values (m1 .. kF)
-    "drill": dict(alpha=0.5, beta=0.1, mu=0.3, f=1.0, tau=0.2, omega=1.3,
+    # dimensionless defaults (f = 2 is above the delay-independent bound min f(omega), so a delay margin exists)
+    # and the paper's table values (m1 .. kF)
+    "drill": dict(alpha=0.5, beta=0.1, mu=0.3, f=2.0, tau=0.2, omega=1.3,
                   m1=1.0, M2=0.5, Mp=0.0147, Mn=0.0049, phi_n=628.0, Un=27.0, JG=1.14e-6, r=0.057, j=350.0,
                   k=5000.0, b=0.0, T=0.02, kF=0.8),
     # omega = 100 rad/s stays below the asymptote sqrt(k/m) = 316 rad/s of (20); n is an integer

@@ -44,6 +44,23 @@ def all_terms_positive(expr) -> tuple[bool, str]:
     return True, f"{len(terms)} terms after expansion, every coefficient positive"
 
 
+def positive_where_nonnegative(expr) -> tuple[bool, str]:
+    """Certificate that a polynomial is positive where its symbols are positive or
+    nonnegative (by their assumptions): after expansion every coefficient is positive
+    and some term involves positive symbols only (it stays when the others vanish)."""
+    expanded = sp.expand(expr)
+    symbols = expanded.free_symbols
+    if not all(s.is_nonnegative for s in symbols):
+        return False, "not all symbols are known to be nonnegative"
+    terms = sp.Add.make_args(expanded)
+    bad = [t for t in terms if not t.as_coeff_Mul()[0].is_positive]
+    if bad:
+        return False, f"{len(bad)} of {len(terms)} terms have a non-positive coefficient"
+    if not any(all(s.is_positive for s in t.free_symbols) for t in terms):
+        return False, "every term vanishes where a nonnegative symbol is zero"
+    return True, f"{len(terms)} terms after expansion, every coefficient positive, one in positive symbols only"
+
+
 def schur_cohn_fraction_free_conditions(coeffs) -> list:
     """Schur–Cohn (Jury) conditions without a division, as expressions that must all be
     positive for every root of c0 z^n + … + cn (``coeffs`` = [c0, …, cn]) to lie in the

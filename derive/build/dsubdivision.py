@@ -17,7 +17,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from . import criteria
 from .charpoly import LAMBDA, delays_in
+from .model import Certificate, Function, GainDelay, Output
 
 
 @dataclass(frozen=True)
@@ -86,3 +88,69 @@ def crossing_speed(form: GainDelayForm, lam=LAMBDA) -> sp.Expr:
     enters the right half-plane with growing g where Re E(iω) > 0."""
     d, n = form.D, form.N
     return d * n / (sp.diff(d, lam) * n - d * sp.diff(n, lam) + form.delay * d * n)
+
+
+def _coefficients(expr, var) -> tuple[sp.Expr, ...]:
+    """Coefficients of the polynomial ``expr`` in ``var``, ascending."""
+    return tuple(sp.expand(c) for c in reversed(sp.Poly(expr, var).all_coeffs()))
+
+
+def _squared_magnitude(coeffs, w, x) -> tuple[sp.Expr, ...]:
+    """Coefficients (ascending in x = ω²) of |c(iω)|² for real coefficients c (ascending in λ)."""
+    value = sum(c * (sp.I * w)**k for k, c in enumerate(coeffs))
+    re, im = (sp.expand(e) for e in sp.expand_complex(sp.expand(value)).as_real_imag())
+    poly = sp.Poly(sp.expand(re**2 + im**2), w)
+    if any(k % 2 for (k,), c in poly.terms() if c != 0):
+        raise ValueError("|c(i omega)|^2 must be even in omega")
+    degree = poly.degree() // 2
+    return tuple(sp.expand(poly.coeff_monomial(w**(2 * k))) for k in range(degree + 1))
+
+
+def gain_delay(form: GainDelayForm, gain: str, offset, delay: str, parameters: tuple[str, ...],
+               lam=LAMBDA) -> tuple[GainDelay, list[Certificate]]:
+    """The declaration of a gain–delay form for the exact crossing searches, and the
+    certificates they rest on: deg N < deg D (retarded: |g(ω)| grows without bound, so
+    the gain window is bounded); D(iω) conj(N(iω)) real for every ω (the real case), or
+    else D Hurwitz for every admissible parameter (no root of D on the imaginary axis,
+    which the scan needs, and g = 0 stable)."""
+    w, x = sp.Symbol("omega_", positive=True), sp.Symbol("x_", positive=True)
+    d, n = _coefficients(form.D, lam), _coefficients(form.N, lam)
+    p, q = _squared_magnitude(d, w, x), _squared_magnitude(n, w, x)
+    value_d = sum(c * (sp.I * w)**k for k, c in enumerate(d))
+    value_n = sum(c * (sp.I * w)**k for k, c in enumerate(n))
+    cross = sp.expand(sp.im(sp.expand_complex(sp.expand(value_d * sp.conjugate(value_n)))))
+    real = sp.simplify(cross) == 0
+    degree_d, degree_n = sp.degree(form.D, lam), sp.degree(form.N, lam)
+    lead = sp.Poly(form.D, lam).LC()
+    certificates = [Certificate("(16)", "deg N < deg D with a nonzero leading coefficient of D: retarded, the crossing "
+                                "gain abs D(i omega) / abs N(i omega) grows without bound, so every crossing "
+                                "with a gain of at most G lies in a bounded window of omega",
+                                degree_n < degree_d and bool(sp.ask(sp.Q.nonzero(lead)) or lead.is_nonzero),
+                                f"deg D = {degree_d}, deg N = {degree_n}, leading coefficient {lead}")]
+    if real:
+        certificates.append(Certificate("(16)", "D(i omega) conj N(i omega) is real for every omega: crossings only at "
+                                        "omega tau = k pi", True, "imaginary part expands to 0"))
+    else:
+        minors = criteria.hurwitz_minors(list(reversed(d)))
+        proofs = [criteria.positive_where_nonnegative(m_) for m_ in minors]
+        certificates.append(Certificate("(16)", "D(lambda) is Hurwitz wherever the parameters are admissible (positive "
+                                        "Hurwitz minors): no root of D on the imaginary axis, g = 0 is stable",
+                                        all(ok for ok, _ in proofs) and bool(lead.is_positive),
+                                        "; ".join(f"Delta{k + 1}: {e}" for k, (_, e) in enumerate(proofs))))
+    return GainDelay(gain, sp.sympify(offset), delay, tuple(parameters), d, n, p, q, bool(real)), certificates
+
+
+FORM_FUNCTION = "gain_delay_form"
+"""The generated function holding a model's gain–delay form (the run time's margins read it)."""
+
+
+def form_function(form: GainDelay, spec) -> Function:
+    """The generated function of the coefficients of D, N, |D(iω)|², |N(iω)|² of a form."""
+    gain = f"{form.gain} - {form.offset}" if form.offset != 0 else form.gain
+    return Function(FORM_FUNCTION, form.parameters,
+                    (Output("D", sp.Matrix(form.D), "coefficients of D(lambda), ascending powers"),
+                     Output("N", sp.Matrix(form.N), "coefficients of N(lambda), ascending powers"),
+                     Output("p", sp.Matrix(form.p), "coefficients of |D(i omega)|^2, ascending powers of omega^2"),
+                     Output("q", sp.Matrix(form.q), "coefficients of |N(i omega)|^2, ascending powers of omega^2")),
+                    "(16)", f"The characteristic function as D(lambda) + g e^(-lambda {form.delay}) N(lambda), "
+                    f"g = {gain}: the D-subdivision form of the exact crossing searches.")

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from .. import search
+from .. import gain_delay, search
 from ..decide import DECLARED_KINDS, DISCRETE_KINDS
 from ..domains import DOMAINS, check_value, domain
 
@@ -78,6 +78,9 @@ class Function:
     definitions: tuple[tuple[sp.Symbol, sp.Expr], ...] = ()
     """Intermediate quantities (symbol, expression) in order, computed before the
     outputs, which may use their symbols (e.g. the entries of a matrix exponential)."""
+    approximation: str = ""
+    """Non-empty for an approximation: what it approximates and how far to trust it
+    (shown in the manifest, the C header and the report)."""
 
 
 @dataclass(frozen=True)
@@ -151,6 +154,9 @@ class StabilityMethod:
     excluded_roots: int = 0
     delays: tuple[str, ...] = ()
     period: str = ""
+    approximates: str = ""
+    """The method this one approximates (e.g. ``exact``), empty for an exact method; the
+    default method of a model is its first exact one."""
 
     def __post_init__(self):
         if self.kind not in STABILITY_KINDS:
@@ -197,6 +203,102 @@ class Search:
         return f"{self.gain}_max", f"{self.gain}_unstable"
 
 
+CROSSING_SYMBOLS = {"gain": tuple(sp.Symbol(n, real=True) for n in ("g_minus_", "omega_minus_", "g_plus_", "omega_plus_")),
+                    "delay": tuple(sp.Symbol(n, real=True) for n in ("tau_margin_", "omega_margin_"))}
+"""What the outputs of a :class:`Crossing` may use besides its inputs: for ``solve="gain"``
+the nearest crossing gains g- < 0 < g+ of the form at the delay and their frequencies
+(ω = 0 for the static crossing); for ``solve="delay"`` the delay margin and its frequency."""
+
+
+@dataclass(frozen=True)
+class GainDelay:
+    """A model's characteristic function in the D-subdivision form
+    Q(λ) = λ^z (D(λ) + g e^{−λτ} N(λ)) with g = ``gain`` − ``offset`` and τ = ``delay``
+    (model parameters), D and N in the model parameters ``parameters``: ``D``, ``N``
+    the coefficients in ascending powers of λ, ``p``, ``q`` those of |D(iω)|², |N(iω)|²
+    in ascending powers of ω² (the gain window of :mod:`derive.gain_delay`); ``real``
+    when D(iω) conj(N(iω)) is real for every ω. Built by
+    :func:`derive.build.dsubdivision.gain_delay`, which proves what the searches need."""
+
+    gain: str
+    offset: sp.Expr
+    delay: str
+    parameters: tuple[str, ...]
+    D: tuple[sp.Expr, ...]
+    N: tuple[sp.Expr, ...]
+    p: tuple[sp.Expr, ...]
+    q: tuple[sp.Expr, ...]
+    real: bool
+
+
+@dataclass(frozen=True)
+class Crossing:
+    """A generated exact boundary from the model's :class:`GainDelay` form, without an
+    eigenvalue solver (:mod:`derive.gain_delay`, rendered in C and Python, CasADi as an
+    implicit function where ``casadi_guess`` names an output holding the frequency).
+
+    ``solve="gain"``: at the delay, the nearest crossing gains on both sides of g = 0;
+    ``solve="delay"``: at the gain, the delay margin. ``values`` gives the form's
+    parameters and then the delay (or the gain g) as expressions of the ``inputs``;
+    the ``outputs`` are expressions of the inputs and :data:`CROSSING_SYMBOLS`.
+    ``edges`` says which boundary the outputs are, for the run time: ``parameter``
+    (the model parameter whose edge they are, e.g. ``kF``) and ``lower``/``upper``
+    (the names of the outputs holding the edges). ``accuracy``: the stated relative
+    accuracy of the edges."""
+
+    name: str
+    inputs: tuple[str, ...]
+    solve: str
+    values: tuple[sp.Expr, ...]
+    outputs: tuple[Output, ...]
+    equation: str
+    description: str
+    edges: dict
+    domains: dict = field(default_factory=dict)
+    constraints: tuple[Constraint, ...] = ()
+    casadi_guess: str = ""
+    accuracy: float = gain_delay.ACCURACY
+
+    def __post_init__(self):
+        if self.solve not in CROSSING_SYMBOLS:
+            raise ValueError(f"crossing {self.name}: solve must be one of {sorted(CROSSING_SYMBOLS)}")
+        if set(self.edges) - {"parameter", "lower", "upper"} or "parameter" not in self.edges:
+            raise ValueError(f"crossing {self.name}: edges need 'parameter' and 'lower' and/or 'upper'")
+
+    def symbols(self) -> tuple[sp.Symbol, ...]:
+        return CROSSING_SYMBOLS[self.solve]
+
+
+@dataclass(frozen=True)
+class Scaling:
+    """How a model's dimensional parameters reach its stability methods: the generated
+    :class:`Function` ``function`` maps them (its inputs) to the dimensionless
+    parameters of the methods (its outputs). ``linear`` pairs (dimensional,
+    dimensionless) whose dimensionless value is a factor times the dimensional one, the
+    factor free of it (certified by :func:`linear_pairs`); ``time`` the pair of the
+    delay, whose factor is the time scale (characteristic roots in 1/s are the
+    dimensionless ones times it)."""
+
+    function: str
+    linear: tuple[tuple[str, str], ...]
+    time: tuple[str, str] | None = None
+
+
+def linear_pairs(scaling: Scaling, function: Function, spec: "ModelSpec") -> Certificate:
+    """The certificate that every pair of ``scaling.linear`` is linear and homogeneous:
+    the output is its dimensional input times an expression free of it."""
+    outputs = {o.name: o.expr for o in function.outputs}
+    failed = []
+    for dim, dimless in scaling.linear:
+        x = spec.parameter(dim).symbol
+        expr = outputs[dimless]
+        if sp.simplify(expr - x * sp.diff(expr, x)) != 0 or sp.diff(expr, x, 2) != 0:
+            failed.append(f"{dimless}({dim})")
+    pairs = ", ".join(f"{b} = c {a}" for a, b in scaling.linear)
+    return Certificate(function.equation, f"the dimensionless {pairs} with c free of the dimensional value",
+                       not failed, "; ".join(failed) or "d2/dx2 = 0 and expr = x d/dx expr")
+
+
 @dataclass(frozen=True)
 class ModelSpec:
     """What a model is, cheap to import: name, paper, parameters."""
@@ -229,6 +331,9 @@ class Derivation:
     stability: list[StabilityMethod]
     notation: dict = field(default_factory=dict)
     searches: list[Search] = field(default_factory=list)
+    gain_delay: GainDelay | None = None
+    crossings: list[Crossing] = field(default_factory=list)
+    scaling: Scaling | None = None
 
     def function(self, name: str) -> Function:
         for f in self.functions:

@@ -10,7 +10,7 @@ import sympy as sp
 
 from .. import models, studies
 from ..domains import domain
-from . import codegen, errata, figures, toolchain
+from . import codegen, dsubdivision, errata, figures, toolchain
 from .codegen.backends import BACKENDS
 from .model import Derivation
 from .study import Study
@@ -26,6 +26,7 @@ def _entry(model: str, fn, kind: str, backends, outputs, parameters) -> dict:
     """The manifest entry of one function (or the shell of a search) in ``backends``."""
     return {
         "name": fn.name, "kind": kind, "equation": fn.equation, "description": fn.description,
+        **({"approximation": fn.approximation} if fn.approximation else {}),
         "backends": {b: BACKENDS[b].function_symbol(model, fn.name) for b in backends},
         "files": {b: (paths if len(paths := BACKENDS[b].paths(model)) > 1 else paths[0]) for b in backends},
         "inputs": [{"name": n, "unit": parameters[n].unit, "description": parameters[n].description,
@@ -59,6 +60,26 @@ def manifest_entry(derivation: Derivation) -> dict:
                        "expansions": search.expansions, "iterations": search.iterations,
                        "unstable_status": "FORCESTAB_EUNSTABLE (-2) in C, ValueError in Python"},
         }
+    form = derivation.gain_delay
+    for crossing in derivation.crossings:
+        backends = ("c", "python") + (("casadi",) if codegen.casadi_guess(crossing) and not form.real else ())
+        outputs = [{"name": o.name, "shape": [], "unit": o.unit, "description": o.description}
+                   for o in crossing.outputs]
+        guess = codegen.casadi_guess(crossing) if "casadi" in backends else None
+        functions[crossing.name] = {
+            **_entry(spec.name, codegen.crossing_shell(crossing), "crossing", backends, outputs, parameters),
+            "crossing": {"solve": crossing.solve, "edges": crossing.edges, "accuracy": crossing.accuracy,
+                         "method": codegen.crossing_method(crossing, form),
+                         **({"casadi_guess": {"input": guess[0], "from": crossing.casadi_guess}} if guess else {})},
+        }
+    extra = {}
+    if form is not None:
+        extra["gain_delay"] = {"function": dsubdivision.FORM_FUNCTION, "gain": form.gain, "offset": float(form.offset),
+                               "delay": form.delay, "real": form.real}
+    if derivation.scaling is not None:
+        scaling = derivation.scaling
+        extra["scaling"] = {"function": scaling.function, "linear": dict(scaling.linear),
+                            **({"time": list(scaling.time)} if scaling.time else {})}
     return {"paper": spec.paper, "title": spec.title,
             "parameters": {p.name: {"description": p.description, "unit": p.unit, "domain": p.domain,
                                     **({"default": p.default} if p.default is not None else {})}
@@ -66,8 +87,9 @@ def manifest_entry(derivation: Derivation) -> dict:
             "functions": functions,
             "stability": {m.name: {"kind": m.kind, "function": m.function, "description": m.description,
                                    "excluded_roots": m.excluded_roots, "delays": list(m.delays),
-                                   "period": m.period}
-                          for m in derivation.stability}}
+                                   "period": m.period, **({"approximates": m.approximates} if m.approximates else {})}
+                          for m in derivation.stability},
+            **extra}
 
 
 def _latex(expr) -> str:
@@ -92,6 +114,7 @@ def report_view(derivation: Derivation, study: Study, entries: list[dict]) -> di
             "formulas": [{"equation": f.equation, "title": f.title, "latex": _latex(f.expr)} for f in derivation.formulas],
             "certificates": derivation.certificates,
             "functions": derivation.functions,
+            "crossings": derivation.crossings,
             "stability": derivation.stability,
             "errata": entries,
             "tables": [{"title": t.title, "columns": t.columns, "note": t.note,

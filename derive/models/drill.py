@@ -13,8 +13,9 @@ import sympy as sp
 
 from ..build import charpoly, criteria, dsubdivision, mechanics, statespace
 from ..build.delay import LAG, pade
-from ..build.model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
-                     Parameter, Printed, StabilityMethod, parameter_symbol)
+from ..build.model import (CROSSING_SYMBOLS, Certificate, Constraint, Crossing, Derivation, Formula, Function,
+                           ModelSpec, Output, Parameter, Printed, Scaling, StabilityMethod, linear_pairs,
+                           parameter_symbol)
 
 MODEL = ModelSpec(
     name="drill",
@@ -45,6 +46,10 @@ MODEL = ModelSpec(
 
 DIMENSIONLESS = ("alpha", "beta", "mu", "f", "tau")
 PADE_ORDERS = ((1, 1), (2, 2))
+SCALING = Scaling("dimensionless", (("kF", "f"), ("T", "tau")), time=("T", "tau"))
+"""Dimensional parameters reach every method through the generated (14)-(15)."""
+LAG_TRUST = ("lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at small "
+             "delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*, robots)")
 DESIGN = ("m1", "JG", "r", "j", "Mp", "Mn", "phi_n", "Un")
 
 # Parameter values of section 3.2 (raw data as printed, exact decimals).
@@ -206,6 +211,7 @@ def derive() -> Derivation:
     omega = MODEL.parameter("omega").symbol
     form = dsubdivision.gain_delay_form(quasi, f)
     curves = dsubdivision.crossing_curves(form, omega=omega)
+    exact_form, form_certificates = dsubdivision.gain_delay(form, "f", 0, "tau", ("alpha", "beta", "mu"))
 
     formulas = [
         Formula("eom", "(9)", "Equations of motion from Lagrange's equations (1)", sp.Matrix(eom)),
@@ -248,32 +254,37 @@ def derive() -> Derivation:
     functions = [
         Function("charpoly", dimensionless_in,
                  tuple(Output(f"a{i}", c, f"coefficient of lambda^{4 - i} in P4") for i, c in enumerate(coeffs)),
-                 "(17)", "Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay)."),
+                 "(17)", "Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay).",
+                 approximation=LAG_TRUST),
         Function("hurwitz_minors", dimensionless_in,
                  tuple(Output(f"Delta{i + 1}", m_, f"Hurwitz minor Delta{i + 1} of P4") for i, m_ in enumerate(minors)),
                  "(18)", "Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the "
-                 "Liénard–Chipart condition."),
+                 "Liénard–Chipart condition.", approximation=LAG_TRUST),
         Function("abc", ("alpha", "beta", "mu", "tau"),
                  (Output("A", a_, "coefficient of f^2"), Output("B", b_, "coefficient of f"),
                   Output("C", c_, "constant term")),
-                 "(19)-(20)", "Coefficients of the stability condition A f^2 + B f + C < 0."),
+                 "(19)-(20)", "Coefficients of the stability condition A f^2 + B f + C < 0.",
+                 approximation=LAG_TRUST),
         Function("fstar", ("alpha", "beta", "mu", "tau"),
                  (Output("fstar", fstar, "critical dimensionless gain; +inf if every f >= 0 is stable"),),
-                 "(25)", "Upper edge of the stable gain interval [0, f*) under the lag approximation."),
+                 "(25)", "Upper edge of the stable gain interval [0, f*) under the lag approximation.",
+                 approximation=LAG_TRUST + "; the exact edge is fstar_exact"),
         Function("fstar_asymptotic", ("alpha", "mu", "tau"),
                  (Output("fstar_asym", fstar_asym, "small-tau expansion of f* at beta = 0"),),
                  "(26)", "Small-delay expansion of f* for an undamped sensor (beta = 0).",
-                 domains={"tau": "positive"}),
+                 domains={"tau": "positive"}, approximation="the small-tau expansion of the lag edge (25); "
+                 "the exact edge is fstar_exact"),
         Function("kF_star", design + ("M2", "k", "b", "T"),
                  (Output("kF_star", kf_star, "critical force feedback factor; +inf if every kF >= 0 is stable",
                          "V/N"),),
                  "(25), (14)", "Critical force feedback factor k_F* = f*/d1 in dimensional variables.",
-                 constraints=needs_d2),
+                 constraints=needs_d2, approximation=LAG_TRUST + "; the exact edge is kF_star_exact"),
         Function("kF_star_asymptotic", design + ("M2", "k", "T"),
                  (Output("kF_star_asym", kf_star_asym.subs(expand_defs).subs(rho, definitions[rho]),
                          "small-T expansion of kF* at b = 0", "V/N"),),
                  "(27)", "Small-delay expansion of k_F* for an undamped sensor, derived from (26).",
-                 domains={"T": "positive"}, constraints=needs_d2),
+                 domains={"T": "positive"}, constraints=needs_d2,
+                 approximation="the small-T expansion of the lag edge (25); the exact edge is kF_star_exact"),
         Function("derived_parameters", design,
                  (Output("rho", raw[rho], "r/j", "m"),
                   Output("d1", raw[d1], "motor force per volt", "N/V"),
@@ -288,14 +299,16 @@ def derive() -> Derivation:
                  (Output("A", realization.matrix,
                          "state matrix on the states (" + ", ".join(realization.states) + ")"),),
                  "(15)", "State matrix of (15) with the delayed feedback through a first-order lag state, "
-                 "the cyclic coordinate removed.", domains={"tau": "positive"}),
+                 "the cyclic coordinate removed.", domains={"tau": "positive"}, approximation=LAG_TRUST),
     ]
     for (m_, n_), (pc, _) in pade_polys.items():
         functions.append(Function(
             f"charpoly_pade{m_}{n_}", dimensionless_in,
             tuple(Output(f"a{i}", c, f"coefficient of lambda^{len(pc) - 1 - i}") for i, c in enumerate(pc)),
             "(17)", f"Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [{m_}/{n_}] "
-            "approximant, the structural root removed."))
+            "approximant, the structural root removed.",
+            approximation=f"Padé [{m_}/{n_}] of e^(-lambda tau); within 5 % of the exact edge only up to a delay "
+            "that grows with the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)"))
     functions += [
         Function("dde_matrices", ("alpha", "beta", "mu", "f"),
                  (Output("A0", a_0, "undelayed matrix on the states (" + ", ".join(exact.states) + ")"),
@@ -309,7 +322,52 @@ def derive() -> Derivation:
                  "(16)", "Exact stability boundary in the (tau, f) plane: the D-subdivision curves "
                  "(tau_k(omega), f(omega)) of det K(i omega) = 0."),
     ]
+    functions.append(dsubdivision.form_function(exact_form, MODEL))
+
+    # The exact boundary as generated functions (no eigenvalue solver): the nearest crossing
+    # gain at a delay and the delay margin at a gain, dimensionless and dimensional.
+    _, _, g_plus, omega_plus = CROSSING_SYMBOLS["gain"]
+    tau_margin, omega_margin = CROSSING_SYMBOLS["delay"]
+    rate = sp.simplify(dimensional[tau] / T)
+    d1_value = raw[d1]
+    groups_of = tuple(dimensional[g] for g in (alpha, beta, mu))
+    exact_text = ("the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch "
+                  "tau_k(omega) = (theta + 2 pi k)/omega, lobes included")
+    crossings = [
+        Crossing("fstar_exact", ("alpha", "beta", "mu", "tau"), "gain", (alpha, beta, mu, tau),
+                 (Output("fstar_exact", g_plus, "critical dimensionless gain: the smallest f > 0 at which a root "
+                         "reaches the imaginary axis; +inf if none (tau = 0)"),
+                  Output("omega_exact", omega_plus, "dimensionless frequency omega of the critical root i omega "
+                         "(0 if none)")),
+                 "(16)", "Upper edge of the stable gain interval [0, f*) under " + exact_text + ".",
+                 {"parameter": "f", "upper": "fstar_exact"}, casadi_guess="omega_exact"),
+        Crossing("kF_star_exact", design + ("M2", "k", "b", "T"), "gain", groups_of + (dimensional[tau],),
+                 (Output("kF_star_exact", g_plus / d1_value, "critical force feedback factor: the smallest kF > 0 "
+                         "at which a root reaches the imaginary axis; +inf if none (T = 0)", "V/N"),
+                  Output("omega_star", omega_plus * rate, "angular frequency of the critical vibration (0 if none)",
+                         "rad/s")),
+                 "(16), (14)", "Critical force feedback factor k_F* = f*/d1 in dimensional variables under "
+                 + exact_text + ".", {"parameter": "kF", "upper": "kF_star_exact"}, constraints=needs_d2,
+                 casadi_guess="omega_star"),
+        Crossing("tau_margin_exact", ("alpha", "beta", "mu", "f"), "delay", (alpha, beta, mu, f),
+                 (Output("tau_margin", tau_margin, "delay margin: stable for 0 <= tau < tau_margin; +inf if stable "
+                         "for every delay"),
+                  Output("omega_margin", omega_margin, "dimensionless frequency of the root that crosses at "
+                         "tau_margin (0 if none)")),
+                 "(16)", "Delay margin at the gain f under " + exact_text + ".",
+                 {"parameter": "tau", "upper": "tau_margin"}, casadi_guess="omega_margin"),
+        Crossing("T_margin_exact", design + ("M2", "k", "b", "kF"), "delay", groups_of + (dimensional[f],),
+                 (Output("T_margin", tau_margin / rate, "delay margin: stable for 0 <= T < T_margin; +inf if stable "
+                         "for every delay", "s"),
+                  Output("omega_margin", omega_margin * rate, "angular frequency of the root that crosses at "
+                         "T_margin (0 if none)", "rad/s")),
+                 "(16), (14)", "Delay margin at the force feedback factor kF in dimensional variables under "
+                 + exact_text + ".", {"parameter": "T", "upper": "T_margin"}, constraints=needs_d2,
+                 casadi_guess="omega_margin"),
+    ]
     certificates = [
+        *form_certificates,
+        linear_pairs(SCALING, next(fn for fn in functions if fn.name == SCALING.function), MODEL),
         Certificate("(22)", "Delta2 > 0 for all positive alpha, beta, mu, f (tau = 0 is always stable)",
                     holds, evidence),
         Certificate("(17)", f"P5 = lambda^{zero_roots} P4 with P5 = (1 + lambda tau) K(lambda); "
@@ -326,13 +384,13 @@ def derive() -> Derivation:
     stability = [
         StabilityMethod("lag", "hurwitz", "charpoly",
                         "e^{-lambda tau} -> 1/(1 + lambda tau); Liénard–Chipart conditions on P4 (17)-(18)",
-                        excluded_roots=zero_roots),
+                        excluded_roots=zero_roots, approximates="exact"),
         StabilityMethod("eig", "eigenvalues", "state_matrix",
                         "eigenvalues of a state-space realization of (15) with a first-order lag state",
-                        excluded_roots=removed),
+                        excluded_roots=removed, approximates="exact"),
         *[StabilityMethod(f"pade{m_}{n_}", "hurwitz", f"charpoly_pade{m_}{n_}",
                           f"e^(-lambda tau) -> Padé [{m_}/{n_}]; Liénard–Chipart conditions",
-                          excluded_roots=z_) for (m_, n_), (_, z_) in pade_polys.items()],
+                          excluded_roots=z_, approximates="exact") for (m_, n_), (_, z_) in pade_polys.items()],
         StabilityMethod("exact", "delay", "dde_matrices",
                         "exact delay: rightmost roots of (15) by spectral collocation and Newton refinement",
                         excluded_roots=removed_exact, delays=("tau",)),
@@ -340,4 +398,5 @@ def derive() -> Derivation:
     notation = {s_.name: s_ for s_ in (alpha, beta, mu, f, tau, m1, M2, JG, r, j, Mp, Mn, phi_n, Un, k, b, T, kF,
                                        rho, d1, d2, M1, l0, Fp, A_, B_, C_)}
     notation.update({"lam": lam, "J": M1 * rho**2})
-    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation)
+    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation,
+                      gain_delay=exact_form, crossings=crossings, scaling=SCALING)

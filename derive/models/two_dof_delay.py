@@ -11,9 +11,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..build import charpoly, mechanics
-from ..build.model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter,
-                           Printed, StabilityMethod)
+from ..build import charpoly, dsubdivision, mechanics
+from ..build.model import (CROSSING_SYMBOLS, Certificate, Constraint, Crossing, Derivation, Formula, Function,
+                           ModelSpec, Output, Parameter, Printed, StabilityMethod)
 from . import _two_dof as two_dof
 
 MODEL = ModelSpec(
@@ -139,10 +139,33 @@ def derive() -> Derivation:
     a0, a1 = two_dof.modal_state_matrices(ph)
     a0_phys, a1_phys = (ph.modal_values(a) for a in (a0, a1))
     physical = ("m", "M", "k", "ks")
+
+    # The exact stable interval at a delay: (18) as D0(λ) + g e^{−λτ} N(λ), g = P − 1. At P = 1 the
+    # roots are ±iω_n1, ±iω_n2 (certificate below) and every other root comes from Re λ = −∞, so the
+    # stable interval next to P = 1 is on the side where both pairs move left (the band rule's
+    # sensitivities) and ends at the nearest crossing gain on that side (P = 0 is the static one).
+    g = sp.Symbol("g", real=True)
+    exact_form, form_certificates = dsubdivision.gain_delay(
+        dsubdivision.gain_delay_form(sp.expand(k_phys.det()).subs(P, g + 1), g), "P", 1, "tau", physical)
+    g_minus, _, g_plus, _ = CROSSING_SYMBOLS["gain"]
+    s1, s2 = (ph.modal_values(e) for e in sensitivity)
+    below, above = sp.And(s1 > 0, s2 > 0), sp.And(s1 < 0, s2 < 0)
+    crossings = [
+        Crossing("stable_P_exact", ("tau",) + physical, "gain", (m, M, k, ks, tau),
+                 (Output("P_lo", sp.Piecewise((1 + g_minus, below), (sp.Float(1), True)),
+                         "lower edge of the stable interval (P_lo, P_hi) next to P = 1 (P_lo = P_hi = 1: none)"),
+                  Output("P_hi", sp.Piecewise((1 + g_plus, above), (sp.Float(1), True)),
+                         "upper edge of the stable interval next to P = 1")),
+                 "(18)-(20), 3.2", "Exact stable interval of the gain P at the delay tau: on the side of P = 1 "
+                 "where Re d lambda/dP < 0 at both i omega_n1 and i omega_n2 (band rule), up to the nearest "
+                 "crossing of (19)-(20) or the static boundary P = 0.",
+                 {"parameter": "P", "lower": "P_lo", "upper": "P_hi"}, domains={"tau": "positive"}),
+    ]
     off_asymptote = (Constraint(sp.Ne(k - m * omega**2, 0), "omega != sqrt(k/m) (asymptote of (20))"),
                      Constraint(sp.Eq(sp.Mod(n, 1), 0), "n integer"))
     functions = [
         two_dof.modal_function(ph),
+        dsubdivision.form_function(exact_form, MODEL),
         Function("d_subdivision", ("n", "omega") + physical,
                  (Output("tau", tau_n, "delay of the n-th D-subdivision curve (19)", "s"),
                   Output("P", p_n_value, "gain of the n-th D-subdivision curve (20)")),
@@ -170,7 +193,7 @@ def derive() -> Derivation:
         Formula("band_rule", "3.2", "Signs of Re d lambda/dP at lambda = i omega_ni, P = 1", band_rule),
         Formula("sensitivity", "3.2", "Re d lambda/dP at lambda = i omega_ni, P = 1", sensitivity),
     ]
-    certificates = list(ph.certificates) + [
+    certificates = list(ph.certificates) + form_certificates + [
         Certificate("(18)", "no e^{-2 lambda tau} term (R has rank one)", q_m == 0 and q_p == 0,
                     "coefficient of e^{-2 lambda tau} expands to 0"),
         Certificate("(18)", "the physical and modal characteristic functions agree up to det(Phi)^2 = 1/(m M)",
@@ -203,4 +226,5 @@ def derive() -> Derivation:
     notation.update({"tau": tau, "n": n, "omega": omega, "a1": sp.Symbol("a1", positive=True),
                      "a2": sp.Symbol("a2", positive=True), "eye": sp.eye, "det": lambda a: a.det(),
                      "Omega": omega_mat, "R": ph.r_modal, "sign": sp.sign, "sin": sp.sin})
-    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation)
+    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation,
+                      gain_delay=exact_form, crossings=crossings)

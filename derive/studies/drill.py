@@ -1,6 +1,7 @@
 """Study of the drill model for REPORT.md: the critical gain f* by the paper's lag
-(25), by Padé [1/1] and [2/2] and exact (D-subdivision), over τ and over T in the
-dimensional parameters of section 3.2, and the experiment of section 4. Numbers
+(25), by Padé [1/1] and [2/2] and exact (the crossing search of :mod:`derive.gain_delay`
+on the derived D-subdivision form), over τ and over T in the dimensional parameters of
+section 3.2, at other robots (m1, k, T), and the experiment of section 4. Numbers
 from the derived expressions only; the physics is in :mod:`derive.models.drill`."""
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import math
 import numpy as np
 import sympy as sp
 
-from .. import crossings, spectral
+from .. import crossings, gain_delay, spectral
 from ..build import comparison, dsubdivision
 from ..build.charpoly import LAMBDA
 from ..build.model import Derivation
@@ -21,8 +22,9 @@ TAUS = (1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0)
 T_MS = (1, 2, 5, 10, 20, 50, 100)
 STIFFNESS = (1e3, 5e3, 1e4)
 EXPERIMENT = {"k": 5e3, "kF": 0.8, "b": 0.0, "T_ms": (0, 10, 20, 50)}
-# Frequency grid on which the D-subdivision crossings are located.
-OMEGAS = np.geomspace(1e-3, 1e5, 24001)
+# Robots (m1 [kg], k [N/m], T [ms]) beside the paper's: the drive and tool of section 3.2, b = 0.
+ROBOTS = ((1.0, 5e3, 2.0), (1.0, 5e3, 10.0), (1.0, 5e3, 20.0), (2.0, 8e3, 15.0), (0.5, 1e3, 50.0),
+          (5.0, 2e4, 5.0), (10.0, 1e4, 20.0), (2.0, 5e4, 1.0))
 
 
 def _outputs(derivation: Derivation, name: str) -> tuple[tuple[sp.Symbol, ...], list]:
@@ -46,6 +48,8 @@ class Numerics:
         inputs, (gain, theta, _) = _outputs(derivation, "dsubdivision")
         self.gain = sp.lambdify(inputs, gain, "numpy")
         self.theta = sp.lambdify(inputs, theta, "numpy")
+        form = derivation.gain_delay
+        self.form = sp.lambdify(derivation.spec.symbols(*form.parameters), [form.D, form.N, form.p, form.q], "math")
         d, n = derivation.formula("dsub_form").expr
         lam, tau_ = sp.Dummy("lam"), sp.Dummy("tau")
         speed = dsubdivision.crossing_speed(dsubdivision.GainDelayForm(f, t, d, n, 1)).subs({LAMBDA: lam, t: tau_})
@@ -65,8 +69,9 @@ class Numerics:
         return comparison.gain_edge(comparison.hurwitz_stable(lambda f: coeffs(alpha, beta, mu, f, tau)), 1e-6)
 
     def fstar_exact(self, alpha, beta, mu, taus) -> np.ndarray:
-        return crossings.first_crossing(lambda w: self.gain(alpha, beta, mu, w),
-                                        lambda w: self.theta(alpha, beta, mu, w), taus, OMEGAS)
+        """The exact f* at each delay: the nearest positive crossing gain of the form."""
+        d, n, p, q = self.form(alpha, beta, mu)
+        return np.array([gain_delay.nearest_gains(d, n, p, q, tau)[2] for tau in taus])
 
     @functools.lru_cache(maxsize=None)
     def methods(self, alpha, beta, mu, tau) -> dict:
@@ -119,6 +124,7 @@ def study(derivation: Derivation) -> Study:
     tables.append(Table("kF_star", "Critical force feedback factor kF* [V/N] over the delay T (section 3.2 data, "
                         "b = 0), as in Fig. 3", ("k [N/m]", "T [ms]", "tau", *[f"kF* {m}" for m in method_names]),
                         tuple(dim_rows)))
+    tables.append(_robots(num, base, method_names))
     exp_rows = []
     for t_ms in EXPERIMENT["T_ms"]:
         g = num.dimensionless({**base, "k": EXPERIMENT["k"], "b": 0.0, "T": t_ms * 1e-3, "kF": EXPERIMENT["kF"]})
@@ -137,6 +143,22 @@ def study(derivation: Derivation) -> Study:
         "The exact abscissa is the largest real part of the roots (spectral collocation + Newton; eigenvalues at T = 0)."))
     figures = (_fstar_figure(num, points, method_names), _kf_figure(num, base), _chart(num, 1.0, 0.1, 1.0))
     return Study(tuple(tables), figures)
+
+
+def _robots(num: Numerics, base: dict, method_names) -> Table:
+    """kF* by every method at other robots (arm mass m1, sensor stiffness k, delay T)."""
+    rows = []
+    for m1, k, t_ms in ROBOTS:
+        g = num.dimensionless({**base, "m1": m1, "k": k, "b": 0.0, "T": t_ms * 1e-3, "kF": 0.0})
+        v = num.methods(g["alpha"], 0.0, g["mu"], g["tau"])
+        rows.append((m1, k, t_ms, g["tau"], *[v[m] / g["d1"] for m in method_names],
+                     *[100 * comparison.relative_error(v[m], v["exact"]) for m in method_names[:-1]]))
+    return Table("robots", "Critical force feedback factor kF* [V/N] by each treatment of the delay at other robots "
+                 "(the motor, gear and tool of section 3.2, b = 0; m1 = 1, k = 5e3 is the paper's)",
+                 ("m1 [kg]", "k [N/m]", "T [ms]", "tau", *[f"kF* {m}" for m in method_names],
+                  *[f"error {m} [%]" for m in method_names[:-1]]), tuple(rows),
+                 "Exact: the generated kF_star_exact (D-subdivision, no eigenvalue solver); the lag column is the "
+                 "paper's (25), the generated kF_star. Above the exact kF* the loop is unstable.")
 
 
 def _fmt(x: float) -> str:

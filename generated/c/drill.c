@@ -3,6 +3,395 @@
 
 #include <math.h>
 
+/* ---- exact crossings of D(lambda) + g e^(-lambda tau) N(lambda) (derive/gain_delay.py) ---- */
+
+#define forcestab_drill_crossing_EXPANSIONS 64
+#define forcestab_drill_crossing_ITERATIONS 64
+#define forcestab_drill_crossing_CELLS 1048576L
+#define forcestab_drill_crossing_PHASE 1.0
+#define forcestab_drill_crossing_RESOLUTION 5.684341886080802e-14
+#define forcestab_drill_crossing_PI 3.14159265358979323846
+
+/* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme. */
+static void forcestab_drill_crossing_axis(const double *c, int len, double w, double *v)
+{
+    double re = 0.0, im = 0.0, dre = 0.0, dim = 0.0;
+    for (int k = len - 1; k >= 0; --k) {
+        const double dre1 = re - dim * w, dim1 = im + dre * w;
+        const double re1 = c[k] - im * w, im1 = re * w;
+        dre = dre1; dim = dim1; re = re1; im = im1;
+    }
+    v[0] = re; v[1] = im; v[2] = dre; v[3] = dim;
+}
+
+/* The index of the last nonzero coefficient (-1 for the zero polynomial). */
+static int forcestab_drill_crossing_degree(const double *c, int len)
+{
+    int m = len - 1;
+    while (m >= 0 && c[m] == 0.0) --m;
+    return m;
+}
+
+/* Kioustelidis' bound on the positive roots of r of degree m (r[m] > 0), or of its reversal (r[0] > 0). */
+static double forcestab_drill_crossing_root_bound(const double *r, int m, int reverse)
+{
+    const double lead = reverse ? r[0] : r[m];
+    double bound = 0.0;
+    for (int i = 0; i < m; ++i) {
+        const double c = reverse ? r[m - i] : r[i];
+        if (c < 0.0) bound = fmax(bound, pow(-c / lead, 1.0 / (double)(m - i)));
+    }
+    return 2.0 * bound;
+}
+
+/* Sum k |c_k| w^(k-1): a bound of |c'(i omega)| for 0 <= omega <= w. */
+static double forcestab_drill_crossing_slope(const double *c, int len, double w)
+{
+    double s = 0.0;
+    for (int k = len - 1; k > 0; --k) s = s * w + k * fabs(c[k]);
+    return s;
+}
+
+/* [lo, hi] holding every omega > 0 with |D(i omega)| <= level |N(i omega)|; 0 if there is none. */
+static int forcestab_drill_crossing_window(const double *p, int np, const double *q, int nq, double level, double *lo, double *hi)
+{
+    double r[5];
+    const double g2 = level * level;
+    for (int i = 0; i < np; ++i) r[i] = p[i] - g2 * (i < nq ? q[i] : 0.0);
+    const int m = forcestab_drill_crossing_degree(r, np);
+    if (m < 1 || r[m] <= 0.0) return 0;
+    const double top = forcestab_drill_crossing_root_bound(r, m, 0);
+    if (top <= 0.0) return 0;
+    double bottom = 0.0;
+    if (r[0] > 0.0) {
+        const double y = forcestab_drill_crossing_root_bound(r, m, 1);
+        if (y <= 0.0) return 0;
+        bottom = 1.0 / y;
+    }
+    *lo = sqrt(bottom);
+    *hi = sqrt(top);
+    return 1;
+}
+
+/* At omega = w: z = D conj(N) e^(i w tau) (re, im), |D|, |N| and the phase speed. */
+static void forcestab_drill_crossing_point(const double *d, int nd, const double *n, int nn, double tau, double w, double *out)
+{
+    double dv[4], nv[4];
+    forcestab_drill_crossing_axis(d, nd, w, dv);
+    forcestab_drill_crossing_axis(n, nn, w, nv);
+    const double ad2 = dv[0] * dv[0] + dv[1] * dv[1], an2 = nv[0] * nv[0] + nv[1] * nv[1];
+    const double ar = dv[0] * nv[0] + dv[1] * nv[1], ai = dv[1] * nv[0] - dv[0] * nv[1];
+    const double c = cos(w * tau), s = sin(w * tau);
+    double speed = tau;
+    if (ad2 > 0.0) speed += (dv[2] * dv[0] + dv[3] * dv[1]) / ad2;
+    if (an2 > 0.0) speed -= (nv[2] * nv[0] + nv[3] * nv[1]) / an2;
+    out[0] = ar * c - ai * s;
+    out[1] = ar * s + ai * c;
+    out[2] = sqrt(ad2);
+    out[3] = sqrt(an2);
+    out[4] = speed;
+}
+
+/* Note a crossing of |gain| on side (0: g < 0, 1: g > 0) at omega = w if it is nearer. */
+static void forcestab_drill_crossing_record(double *best, int side, double gain, double w)
+{
+    if (gain < best[2 * side]) {
+        best[2 * side] = gain;
+        best[2 * side + 1] = w;
+    }
+}
+
+/* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
+static double forcestab_drill_crossing_refine(const double *d, int nd, const double *n, int nn, double tau, double a, double fa,
+                            double b, double fb)
+{
+    double v[5];
+    for (int it = 0; it < forcestab_drill_crossing_ITERATIONS; ++it) {
+        double c = b - fb * (b - a) / (fb - fa);
+        if (!(fmin(a, b) < c && c < fmax(a, b))) c = a + 0.5 * (b - a);
+        forcestab_drill_crossing_point(d, nd, n, nn, tau, c, v);
+        const double fc = v[1] / (v[2] * v[3]);
+        if (fc == 0.0) return c;
+        if ((fc > 0.0) == (fb > 0.0)) {
+            fa *= 0.5;
+        } else {
+            a = b;
+            fa = fb;
+        }
+        b = c;
+        fb = fc;
+        if (fabs(b - a) <= 4.0 * 2.220446049250313e-16 * fabs(b)) break;
+    }
+    return b;
+}
+
+/* The next cell width from omega = w (PHASE at the local speed, or past the next multiple of pi). */
+static double forcestab_drill_crossing_step(double zr, double zi, double speed, double hmin)
+{
+    if (speed == 0.0) return INFINITY;
+    const double u = atan2(zi, zr);
+    const double dist = speed > 0.0 ? forcestab_drill_crossing_PI * (floor(u / forcestab_drill_crossing_PI) + 1.0) - u
+                                    : u - forcestab_drill_crossing_PI * (ceil(u / forcestab_drill_crossing_PI) - 1.0);
+    const double turn = fmin(forcestab_drill_crossing_PHASE, 1.25 * dist);
+    return fmax(turn / fabs(speed), hmin);
+}
+
+/* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); -1 past the budget. */
+static long forcestab_drill_crossing_scan(const double *d, int nd, const double *n, int nn, double tau, double a, double b,
+                        double *best, long used)
+{
+    double buffers[2][5];
+    double *v = buffers[0], *v2 = buffers[1];
+    double w = a;
+    forcestab_drill_crossing_point(d, nd, n, nn, tau, w, v);
+    double h = forcestab_drill_crossing_step(v[0], v[1], v[4], forcestab_drill_crossing_RESOLUTION * fmax(w, 1e-3 * b));
+    while (w < b) {
+        if (++used > forcestab_drill_crossing_CELLS) return -1;
+        const double hmin = forcestab_drill_crossing_RESOLUTION * fmax(w, 1e-3 * b);
+        const double x = fmin(w + h, b);
+        h = x - w;
+        const double sd = forcestab_drill_crossing_slope(d, nd, x), sn = forcestab_drill_crossing_slope(n, nn, x);
+        const double ld = v[2] - h * sd, ln = v[3] - h * sn;
+        const double glb = fmax(ld, 0.0) / (v[3] + h * sn);
+        const double bound = (ld > 0.0 && ln > 0.0) ? tau + sd / ld + sn / ln : INFINITY;
+        if (bound * h > forcestab_drill_crossing_PHASE) {
+            if (h > hmin) {
+                h *= 0.5;
+                continue;
+            }
+            forcestab_drill_crossing_record(best, 0, glb, w);
+            forcestab_drill_crossing_record(best, 1, glb, w);
+        } else if (glb < fmax(best[0], best[2])) {
+            const int side = v[0] < 0.0 ? 1 : 0;
+            forcestab_drill_crossing_point(d, nd, n, nn, tau, x, v2);
+            if (v2[1] == 0.0) {
+                forcestab_drill_crossing_record(best, v2[0] < 0.0 ? 1 : 0, v2[2] / v2[3], x);
+            } else if (v[1] != 0.0 && (v[1] > 0.0) != (v2[1] > 0.0)) {
+                if (glb < best[2 * side]) {
+                    double vc[5];
+                    const double c = forcestab_drill_crossing_refine(d, nd, n, nn, tau, w, v[1] / (v[2] * v[3]), x,
+                                                   v2[1] / (v2[2] * v2[3]));
+                    forcestab_drill_crossing_point(d, nd, n, nn, tau, c, vc);
+                    forcestab_drill_crossing_record(best, side, vc[2] / vc[3], c);
+                }
+            } else if (v[1] != 0.0 && glb < best[2 * side]) {
+                const double u = atan2(v[1], v[0]);
+                double turn = atan2(v2[1], v2[0]) - u;
+                turn -= 2.0 * forcestab_drill_crossing_PI * floor((turn + forcestab_drill_crossing_PI) / (2.0 * forcestab_drill_crossing_PI));
+                const double mid = u + 0.5 * turn, half = 0.5 * bound * h;
+                if (ceil((mid - half) / forcestab_drill_crossing_PI) <= floor((mid + half) / forcestab_drill_crossing_PI)) {
+                    if (h > hmin) {
+                        h *= 0.5;
+                        continue;
+                    }
+                    forcestab_drill_crossing_record(best, side, glb, w);
+                }
+            }
+            double *spare = v;
+            v = v2;
+            v2 = spare;
+            w = x;
+            h = forcestab_drill_crossing_step(v[0], v[1], v[4], hmin);
+            continue;
+        }
+        w = x;
+        forcestab_drill_crossing_point(d, nd, n, nn, tau, w, v);
+        h = forcestab_drill_crossing_step(v[0], v[1], v[4], hmin);
+    }
+    return used;
+}
+
+/* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2. */
+static long forcestab_drill_crossing_scan_real(const double *d, int nd, const double *n, int nn, double tau, double a, double b,
+                             double *best, long used)
+{
+    const double k0 = fmax(1.0, ceil(a * tau / forcestab_drill_crossing_PI)), k1 = ceil(b * tau / forcestab_drill_crossing_PI) - 1.0;
+    if (k1 - k0 + (double)used > (double)forcestab_drill_crossing_CELLS) return -1;
+    for (double k = k0; k <= k1; k += 1.0) {
+        double dv[4], nv[4];
+        const double w = k * forcestab_drill_crossing_PI / tau;
+        forcestab_drill_crossing_axis(d, nd, w, dv);
+        forcestab_drill_crossing_axis(n, nn, w, nv);
+        const double den = nv[0] * nv[0] + nv[1] * nv[1];
+        if (den > 0.0) {
+            double g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
+            if (fmod(k, 2.0) != 1.0) g = -g;
+            if (g != 0.0) forcestab_drill_crossing_record(best, g > 0.0 ? 1 : 0, fabs(g), w);
+        }
+        ++used;
+    }
+    return used;
+}
+
+/* A first gain level for the window: |D/N| at omega = pi/tau (1 where that is not finite and positive). */
+static double forcestab_drill_crossing_first_level(const double *d, int nd, const double *n, int nn, double tau)
+{
+    double dv[4], nv[4];
+    const double w = tau > 0.0 ? forcestab_drill_crossing_PI / tau : 1.0;
+    forcestab_drill_crossing_axis(d, nd, w, dv);
+    forcestab_drill_crossing_axis(n, nn, w, nv);
+    const double level = (nv[0] != 0.0 || nv[1] != 0.0)
+                         ? sqrt(dv[0] * dv[0] + dv[1] * dv[1]) / sqrt(nv[0] * nv[0] + nv[1] * nv[1]) : INFINITY;
+    return (level > 0.0 && level < INFINITY) ? level : 1.0;
+}
+
+/* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau.
+   Returns 0, or 1 (LIMIT) past the budget. */
+static int forcestab_drill_crossing_nearest_gains(const double *d, int nd, const double *n, int nn, const double *p, int np,
+                                const double *q, int nq, double tau, int real, double *out)
+{
+    double best[4] = {INFINITY, 0.0, INFINITY, 0.0};
+    if (n[0] != 0.0 && d[0] != 0.0) {
+        const double g0 = -d[0] / n[0];
+        forcestab_drill_crossing_record(best, g0 > 0.0 ? 1 : 0, fabs(g0), 0.0);
+    }
+    double level = forcestab_drill_crossing_first_level(d, nd, n, nn, tau);
+    double lo = -1.0, hi = -1.0;
+    long used = 0;
+    for (int e = 0; e < forcestab_drill_crossing_EXPANSIONS; ++e) {
+        double a, b;
+        if (forcestab_drill_crossing_window(p, np, q, nq, level, &a, &b)) {
+            double pieces[4];
+            int count;
+            if (lo < 0.0) {
+                pieces[0] = a; pieces[1] = b; count = 1;
+                lo = a; hi = b;
+            } else {
+                pieces[0] = a; pieces[1] = lo; pieces[2] = hi; pieces[3] = b; count = 2;
+                lo = fmin(lo, a); hi = fmax(hi, b);
+            }
+            for (int i = 0; i < count; ++i) {
+                if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
+                    used = real ? forcestab_drill_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i], pieces[2 * i + 1], best, used)
+                                : forcestab_drill_crossing_scan(d, nd, n, nn, tau, pieces[2 * i], pieces[2 * i + 1], best, used);
+                }
+            }
+            if (used < 0) return 1;
+        }
+        if (best[0] <= level && best[2] <= level) break;
+        level = (best[0] < INFINITY && best[2] < INFINITY) ? fmax(2.0 * level, fmax(best[0], best[2])) : 2.0 * level;
+        if (!(level < INFINITY)) return 1;
+    }
+    out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
+    return 0;
+}
+
+/* The level-th derivative at x of the polynomial c of degree m (ascending). */
+static double forcestab_drill_crossing_derivative(const double *c, int m, int level, double x)
+{
+    double s = 0.0;
+    for (int i = m; i >= level; --i) {
+        double factor = 1.0;
+        for (int j = i - level + 1; j <= i; ++j) factor *= j;
+        s = s * x + factor * c[i];
+    }
+    return s;
+}
+
+/* The root of the level-th derivative of c on [a, b] (monotone, value fa at a, sign change), to adjacent doubles. */
+static double forcestab_drill_crossing_bisect_monotone(const double *c, int m, int level, double a, double fa, double b)
+{
+    for (int it = 0; it < forcestab_drill_crossing_ITERATIONS; ++it) {
+        const double mid = a + 0.5 * (b - a);
+        if (!(a < mid && mid < b)) break;
+        const double fm = forcestab_drill_crossing_derivative(c, m, level, mid);
+        if (fm == 0.0) return mid;
+        if ((fm > 0.0) == (fa > 0.0)) {
+            a = mid;
+            fa = fm;
+        } else {
+            b = mid;
+        }
+    }
+    return a + 0.5 * (b - a);
+}
+
+/* The positive roots of r (ascending coefficients), increasing, into roots: each between consecutive roots of
+   its derivative, from the linear derivative up (level 0 writes roots itself: buffers alternate, no copies). */
+static int forcestab_drill_crossing_positive_roots(const double *r, int len, double *roots)
+{
+    const int m = forcestab_drill_crossing_degree(r, len);
+    if (m < 1) return 0;
+    double top[5], other[5];
+    const double sign = r[m] > 0.0 ? 1.0 : -1.0;
+    for (int i = 0; i <= m; ++i) top[i] = sign * r[i];
+    const double hi = forcestab_drill_crossing_root_bound(top, m, 0);
+    if (hi <= 0.0) return 0;
+    int count = 0;
+    for (int level = m - 1; level >= 0; --level) {
+        const double *previous = (level % 2) ? roots : other;
+        double *found = (level % 2) ? other : roots;
+        int nfound = 0;
+        for (int i = 0; i <= count; ++i) {
+            const double a = i > 0 ? previous[i - 1] : 0.0, b = i < count ? previous[i] : hi;
+            const double fa = forcestab_drill_crossing_derivative(top, m, level, a), fb = forcestab_drill_crossing_derivative(top, m, level, b);
+            if (fa == 0.0 && a > 0.0) {
+                found[nfound++] = a;
+            } else if (fa != 0.0 && fb != 0.0 && (fa > 0.0) != (fb > 0.0)) {
+                found[nfound++] = forcestab_drill_crossing_bisect_monotone(top, m, level, a, fa, b);
+            }
+        }
+        count = nfound;
+    }
+    return count;
+}
+
+/* Whether every root of c (ascending coefficients) has Re < 0: Routh's first column of one sign, nonzero. */
+static int forcestab_drill_crossing_hurwitz(const double *c, int len)
+{
+    const int m = forcestab_drill_crossing_degree(c, len);
+    if (m < 0) return 0;
+    double rows[3][5];
+    double *row0 = rows[0], *row1 = rows[1], *next = rows[2];
+    int n0 = m / 2 + 1, n1 = (m + 1) / 2;
+    for (int i = 0; i < n0; ++i) row0[i] = c[m - 2 * i];
+    for (int i = 0; i < n1; ++i) row1[i] = c[m - 1 - 2 * i];
+    if (n1 == 0) row1[n1++] = 0.0;
+    const int sign = c[m] > 0.0;
+    for (int it = 0; it < m; ++it) {
+        if (row1[0] == 0.0 || (row1[0] > 0.0) != sign) return 0;
+        int nn = n0 - 1;
+        for (int i = 0; i < nn; ++i) next[i] = row0[i + 1] - row0[0] * (i + 1 < n1 ? row1[i + 1] : 0.0) / row1[0];
+        if (nn == 0) next[nn++] = 0.0;
+        double *spare = row0;
+        row0 = row1;
+        n0 = n1;
+        row1 = next;
+        n1 = nn;
+        next = spare;
+    }
+    return 1;
+}
+
+/* out = (tau_m, w_m): stable for 0 <= tau < tau_m at the gain g; (inf, 0) if no root ever reaches the axis.
+   Returns 0, or 2 (UNSTABLE) if D + g N is not Hurwitz. */
+static int forcestab_drill_crossing_delay_margin(const double *d, int nd, const double *n, int nn, const double *p, int np,
+                               const double *q, int nq, double g, double *out)
+{
+    double c[5], r[5], roots[5];
+    for (int i = 0; i < nd; ++i) c[i] = d[i] + g * (i < nn ? n[i] : 0.0);
+    if (!forcestab_drill_crossing_hurwitz(c, nd)) return 2;
+    for (int i = 0; i < np; ++i) r[i] = p[i] - g * g * (i < nq ? q[i] : 0.0);
+    const int count = forcestab_drill_crossing_positive_roots(r, np, roots);
+    double margin = INFINITY, omega = 0.0;
+    for (int i = 0; i < count; ++i) {
+        double dv[4], nv[4];
+        const double w = sqrt(roots[i]);
+        forcestab_drill_crossing_axis(d, nd, w, dv);
+        forcestab_drill_crossing_axis(n, nn, w, nv);
+        double theta = -atan2(-(dv[1] * nv[0] - dv[0] * nv[1]) / g, -(dv[0] * nv[0] + dv[1] * nv[1]) / g);
+        if (theta < 0.0) theta += 2.0 * forcestab_drill_crossing_PI;
+        if (fabs(theta) / w < margin) {
+            margin = fabs(theta) / w;
+            omega = w;
+        }
+    }
+    out[0] = margin;
+    out[1] = omega;
+    return 0;
+}
+
+
 /* Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay). Eq. (17). */
 int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4)
 {
@@ -674,6 +1063,335 @@ int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double om
     *f = w2*w8;
     *theta = w10;
     *tau0 = w10/omega;
+    return FORCESTAB_OK;
+}
+
+/* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact crossing searches. Eq. (16). */
+int forcestab_drill_gain_delay_form(double alpha, double beta, double mu, double *D, double *N, double *p, double *q)
+{
+    int status = FORCESTAB_OK;
+    if (!D || !N || !p || !q) return FORCESTAB_ENULL;
+    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 4; ++i) D[i] = NAN;
+        for (int i = 0; i < 3; ++i) N[i] = NAN;
+        for (int i = 0; i < 4; ++i) p[i] = NAN;
+        for (int i = 0; i < 3; ++i) q[i] = NAN;
+        return status;
+    }
+    const double w0 = alpha*beta;
+    const double w1 = beta*mu;
+    const double w2 = (alpha*alpha);
+    const double w3 = 2*mu;
+    const double w4 = (mu*mu);
+    const double w5 = (beta*beta);
+    const double w6 = 2*w4;
+    const double w7 = w4*w5;
+    D[0] = alpha;
+    D[1] = mu + w0 + 1;
+    D[2] = alpha*mu + beta + w1;
+    D[3] = mu;
+    N[0] = 0;
+    N[1] = mu;
+    N[2] = w1;
+    p[0] = w2;
+    p[1] = -w2*w3 + w2*w5 + w3 + w4 + 1;
+    p[2] = w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7;
+    p[3] = w4;
+    q[0] = 0;
+    q[1] = w4;
+    q[2] = w7;
+    return FORCESTAB_OK;
+}
+
+/* Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16). */
+int forcestab_drill_fstar_exact(double alpha, double beta, double mu, double tau, double *fstar_exact, double *omega_exact)
+{
+    int status = FORCESTAB_OK;
+    if (!fstar_exact || !omega_exact) return FORCESTAB_ENULL;
+    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
+    else if (!(isfinite(tau) && tau >= 0.0)) status = 4;
+
+    if (status != FORCESTAB_OK) {
+        *fstar_exact = NAN;
+        *omega_exact = NAN;
+        return status;
+    }
+    const double w0 = alpha*beta;
+    const double w1 = beta*mu;
+    const double w2 = (alpha*alpha);
+    const double w3 = 2*mu;
+    const double w4 = (mu*mu);
+    const double w5 = (beta*beta);
+    const double w6 = 2*w4;
+    const double w7 = w4*w5;
+    const double d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
+    const double n_[3] = {0, mu, w1};
+    const double p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
+    const double q_[3] = {0, w4, w7};
+    const double at_ = tau;
+    double found_[4];
+    if (forcestab_drill_crossing_nearest_gains(d_, 4, n_, 3, p_, 4, q_, 3, at_, 0, found_) != 0) {
+        *fstar_exact = NAN;
+        *omega_exact = NAN;
+        return FORCESTAB_ELIMIT;
+    }
+    const double g_plus_ = found_[2];
+    const double omega_plus_ = found_[3];
+    *fstar_exact = g_plus_;
+    *omega_exact = omega_plus_;
+    return FORCESTAB_OK;
+}
+
+/* Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16), (14). */
+int forcestab_drill_kF_star_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star_exact, double *omega_star)
+{
+    int status = FORCESTAB_OK;
+    if (!kF_star_exact || !omega_star) return FORCESTAB_ENULL;
+    if (!(isfinite(m1) && m1 > 0.0)) status = 1;
+    else if (!(isfinite(JG) && JG > 0.0)) status = 2;
+    else if (!(isfinite(r) && r > 0.0)) status = 3;
+    else if (!(isfinite(j) && j > 0.0)) status = 4;
+    else if (!(isfinite(Mp) && Mp > 0.0)) status = 5;
+    else if (!(isfinite(Mn) && Mn > 0.0)) status = 6;
+    else if (!(isfinite(phi_n) && phi_n > 0.0)) status = 7;
+    else if (!(isfinite(Un) && Un > 0.0)) status = 8;
+    else if (!(isfinite(M2) && M2 > 0.0)) status = 9;
+    else if (!(isfinite(k) && k > 0.0)) status = 10;
+    else if (!(isfinite(b) && b >= 0.0)) status = 11;
+    else if (!(isfinite(T) && T >= 0.0)) status = 12;
+    else if (!(Mp > Mn)) status = 13;
+
+    if (status != FORCESTAB_OK) {
+        *kF_star_exact = NAN;
+        *omega_star = NAN;
+        return status;
+    }
+    const double w0 = (j*j);
+    const double w1 = Mn*w0;
+    const double w2 = (r*r);
+    const double w3 = (1.0/w2);
+    const double w4 = (1.0/phi_n);
+    const double w5 = sqrt(k);
+    const double w6 = (1.0/w5);
+    const double w7 = JG*w0;
+    const double w8 = w3*w7;
+    const double w9 = m1 + w8;
+    const double w10 = sqrt(w9);
+    const double w11 = (1.0/w10);
+    const double w12 = w11*w6;
+    const double w13 = M2/w9;
+    const double w14 = Mp*w0;
+    const double w15 = phi_n*w7;
+    const double w16 = k*m1;
+    const double w17 = phi_n*w2;
+    const double w18 = b/(k*w15 + w16*w17);
+    const double w19 = w10*w5;
+    const double w20 = m1*w19;
+    const double w21 = M2*b/(w19*w8 + w20);
+    const double w22 = M2/(w15*w19 + w17*w20);
+    const double w23 = (Mn*Mn);
+    const double w24 = (j*j*j*j);
+    const double w25 = (phi_n*phi_n);
+    const double w26 = (r*r*r*r);
+    const double w27 = w25*w26;
+    const double w28 = w2*w25*w7;
+    const double w29 = w24/(k*w28 + w16*w27);
+    const double w30 = (Mp*Mp);
+    const double w31 = Mn*Mp;
+    const double w32 = 2*w31;
+    const double w33 = 2*w13;
+    const double w34 = (M2*M2);
+    const double w35 = (m1*m1);
+    const double w36 = (1.0/w26);
+    const double w37 = (JG*JG)*w24;
+    const double w38 = w36*w37;
+    const double w39 = 2*w8;
+    const double w40 = w34/(m1*w39 + w35 + w38);
+    const double w41 = w25*w37;
+    const double w42 = k*w35;
+    const double w43 = 2*w28;
+    const double w44 = (1.0/(k*w41 + w16*w43 + w27*w42));
+    const double w45 = w23*w24;
+    const double w46 = 2*M2;
+    const double w47 = w44*w46;
+    const double w48 = w24*w30;
+    const double w49 = (b*b);
+    const double w50 = (k*k);
+    const double w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
+    const double w52 = w24*w32;
+    const double w53 = k*(m1*m1*m1);
+    const double w54 = (JG*JG*JG)*pow(j, 6.0)*k;
+    const double w55 = 3*w42;
+    const double w56 = 3*w16;
+    const double w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/pow(r, 6.0));
+    const double w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
+    const double w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
+    const double d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13};
+    const double n_[3] = {0, w13, w21};
+    const double p_[4] = {w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16) - w52*w59 + w57, w40};
+    const double q_[3] = {0, w40, w57};
+    const double at_ = T*w11*w5;
+    double found_[4];
+    if (forcestab_drill_crossing_nearest_gains(d_, 4, n_, 3, p_, 4, q_, 3, at_, 0, found_) != 0) {
+        *kF_star_exact = NAN;
+        *omega_star = NAN;
+        return FORCESTAB_ELIMIT;
+    }
+    const double g_plus_ = found_[2];
+    const double omega_plus_ = found_[3];
+    *kF_star_exact = Un*g_plus_*r/(Mn*j);
+    *omega_star = sqrt(k)*omega_plus_*r/sqrt(JG*(j*j) + m1*(r*r));
+    return FORCESTAB_OK;
+}
+
+/* Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16). */
+int forcestab_drill_tau_margin_exact(double alpha, double beta, double mu, double f, double *tau_margin, double *omega_margin)
+{
+    int status = FORCESTAB_OK;
+    if (!tau_margin || !omega_margin) return FORCESTAB_ENULL;
+    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
+    else if (!(isfinite(f) && f >= 0.0)) status = 4;
+
+    if (status != FORCESTAB_OK) {
+        *tau_margin = NAN;
+        *omega_margin = NAN;
+        return status;
+    }
+    const double w0 = alpha*beta;
+    const double w1 = beta*mu;
+    const double w2 = (alpha*alpha);
+    const double w3 = 2*mu;
+    const double w4 = (mu*mu);
+    const double w5 = (beta*beta);
+    const double w6 = 2*w4;
+    const double w7 = w4*w5;
+    const double d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
+    const double n_[3] = {0, mu, w1};
+    const double p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
+    const double q_[3] = {0, w4, w7};
+    const double at_ = f;
+    double found_[4];
+    if (forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_) != 0) {
+        *tau_margin = NAN;
+        *omega_margin = NAN;
+        return FORCESTAB_EUNSTABLE;
+    }
+    const double tau_margin_ = found_[0];
+    const double omega_margin_ = found_[1];
+    *tau_margin = tau_margin_;
+    *omega_margin = omega_margin_;
+    return FORCESTAB_OK;
+}
+
+/* Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16), (14). */
+int forcestab_drill_T_margin_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double kF, double *T_margin, double *omega_margin)
+{
+    int status = FORCESTAB_OK;
+    if (!T_margin || !omega_margin) return FORCESTAB_ENULL;
+    if (!(isfinite(m1) && m1 > 0.0)) status = 1;
+    else if (!(isfinite(JG) && JG > 0.0)) status = 2;
+    else if (!(isfinite(r) && r > 0.0)) status = 3;
+    else if (!(isfinite(j) && j > 0.0)) status = 4;
+    else if (!(isfinite(Mp) && Mp > 0.0)) status = 5;
+    else if (!(isfinite(Mn) && Mn > 0.0)) status = 6;
+    else if (!(isfinite(phi_n) && phi_n > 0.0)) status = 7;
+    else if (!(isfinite(Un) && Un > 0.0)) status = 8;
+    else if (!(isfinite(M2) && M2 > 0.0)) status = 9;
+    else if (!(isfinite(k) && k > 0.0)) status = 10;
+    else if (!(isfinite(b) && b >= 0.0)) status = 11;
+    else if (!(isfinite(kF) && kF >= 0.0)) status = 12;
+    else if (!(Mp > Mn)) status = 13;
+
+    if (status != FORCESTAB_OK) {
+        *T_margin = NAN;
+        *omega_margin = NAN;
+        return status;
+    }
+    const double w0 = (j*j);
+    const double w1 = Mn*w0;
+    const double w2 = (r*r);
+    const double w3 = (1.0/w2);
+    const double w4 = (1.0/phi_n);
+    const double w5 = sqrt(k);
+    const double w6 = (1.0/w5);
+    const double w7 = JG*w0;
+    const double w8 = w3*w7;
+    const double w9 = m1 + w8;
+    const double w10 = sqrt(w9);
+    const double w11 = (1.0/w10);
+    const double w12 = w11*w6;
+    const double w13 = M2/w9;
+    const double w14 = Mp*w0;
+    const double w15 = phi_n*w7;
+    const double w16 = k*m1;
+    const double w17 = phi_n*w2;
+    const double w18 = b/(k*w15 + w16*w17);
+    const double w19 = w10*w5;
+    const double w20 = m1*w19;
+    const double w21 = M2*b/(w19*w8 + w20);
+    const double w22 = M2/(w15*w19 + w17*w20);
+    const double w23 = (Mn*Mn);
+    const double w24 = (j*j*j*j);
+    const double w25 = (phi_n*phi_n);
+    const double w26 = (r*r*r*r);
+    const double w27 = w25*w26;
+    const double w28 = w2*w25*w7;
+    const double w29 = w24/(k*w28 + w16*w27);
+    const double w30 = (Mp*Mp);
+    const double w31 = Mn*Mp;
+    const double w32 = 2*w31;
+    const double w33 = 2*w13;
+    const double w34 = (M2*M2);
+    const double w35 = (m1*m1);
+    const double w36 = (1.0/w26);
+    const double w37 = (JG*JG)*w24;
+    const double w38 = w36*w37;
+    const double w39 = 2*w8;
+    const double w40 = w34/(m1*w39 + w35 + w38);
+    const double w41 = w25*w37;
+    const double w42 = k*w35;
+    const double w43 = 2*w28;
+    const double w44 = (1.0/(k*w41 + w16*w43 + w27*w42));
+    const double w45 = w23*w24;
+    const double w46 = 2*M2;
+    const double w47 = w44*w46;
+    const double w48 = w24*w30;
+    const double w49 = (b*b);
+    const double w50 = (k*k);
+    const double w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
+    const double w52 = w24*w32;
+    const double w53 = k*(m1*m1*m1);
+    const double w54 = (JG*JG*JG)*pow(j, 6.0)*k;
+    const double w55 = 3*w42;
+    const double w56 = 3*w16;
+    const double w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/pow(r, 6.0));
+    const double w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
+    const double w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
+    const double d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13};
+    const double n_[3] = {0, w13, w21};
+    const double p_[4] = {w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16) - w52*w59 + w57, w40};
+    const double q_[3] = {0, w40, w57};
+    const double at_ = Mn*j*kF/(Un*r);
+    double found_[4];
+    if (forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_) != 0) {
+        *T_margin = NAN;
+        *omega_margin = NAN;
+        return FORCESTAB_EUNSTABLE;
+    }
+    const double tau_margin_ = found_[0];
+    const double omega_margin_ = found_[1];
+    const double w60 = sqrt(k);
+    const double w61 = sqrt(JG*(j*j) + m1*(r*r));
+    *T_margin = tau_margin_*w61/(r*w60);
+    *omega_margin = omega_margin_*r*w60/w61;
     return FORCESTAB_OK;
 }
 

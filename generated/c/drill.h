@@ -5,6 +5,36 @@
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
  * Every function validates its inputs before computing.
+ *
+ * Exact (the true delay, by D-subdivision, no eigenvalue solver):
+ *   forcestab_drill_fstar_exact: upper edge fstar_exact of the stable interval of f
+ *   forcestab_drill_kF_star_exact: upper edge kF_star_exact of the stable interval of kF
+ *   forcestab_drill_tau_margin_exact: upper edge tau_margin of the stable interval of tau
+ *   forcestab_drill_T_margin_exact: upper edge T_margin of the stable interval of T
+ * Approximations (see each function; prefer the exact functions above where they exist):
+ *   forcestab_drill_charpoly, forcestab_drill_hurwitz_minors, forcestab_drill_abc,
+ *   forcestab_drill_state_matrix:
+ *     lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only
+ *     at small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables
+ *     fstar_*, robots)
+ *   forcestab_drill_fstar:
+ *     lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only
+ *     at small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables
+ *     fstar_*, robots); the exact edge is fstar_exact
+ *   forcestab_drill_kF_star:
+ *     lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only
+ *     at small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables
+ *     fstar_*, robots); the exact edge is kF_star_exact
+ *   forcestab_drill_charpoly_pade11:
+ *     Padé [1/1] of e^(-lambda tau); within 5 % of the exact edge only up to a delay that grows
+ *     with the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)
+ *   forcestab_drill_charpoly_pade22:
+ *     Padé [2/2] of e^(-lambda tau); within 5 % of the exact edge only up to a delay that grows
+ *     with the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)
+ *   forcestab_drill_kF_star_asymptotic:
+ *     the small-T expansion of the lag edge (25); the exact edge is kF_star_exact
+ *   forcestab_drill_fstar_asymptotic:
+ *     the small-tau expansion of the lag edge (25); the exact edge is fstar_exact
  */
 #ifndef FORCESTAB_DRILL_H
 #define FORCESTAB_DRILL_H
@@ -16,6 +46,12 @@ extern "C" {
 #ifndef FORCESTAB_OK
 #define FORCESTAB_OK 0
 #define FORCESTAB_ENULL (-1)
+#endif
+#ifndef FORCESTAB_EUNSTABLE
+#define FORCESTAB_EUNSTABLE (-2)
+#endif
+#ifndef FORCESTAB_ELIMIT
+#define FORCESTAB_ELIMIT (-3)
 #endif
 
 /**
@@ -32,6 +68,9 @@ extern "C" {
  * @param[out] a2 coefficient of lambda^2 in P4 [1]
  * @param[out] a3 coefficient of lambda^1 in P4 [1]
  * @param[out] a4 coefficient of lambda^0 in P4 [1]
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots)
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_ENULL if an output pointer is NULL.
@@ -51,6 +90,9 @@ int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, dou
  * @param[out] Delta2 Hurwitz minor Delta2 of P4 [1]
  * @param[out] Delta3 Hurwitz minor Delta3 of P4 [1]
  * @param[out] Delta4 Hurwitz minor Delta4 of P4 [1]
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots)
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_ENULL if an output pointer is NULL.
@@ -68,6 +110,9 @@ int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double 
  * @param[out] A coefficient of f^2 [1]
  * @param[out] B coefficient of f [1]
  * @param[out] C constant term [1]
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots)
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_ENULL if an output pointer is NULL.
@@ -83,6 +128,9 @@ int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
  * @param[out] fstar critical dimensionless gain; +inf if every f >= 0 is stable [1]
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots); the exact edge is fstar_exact
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_ENULL if an output pointer is NULL.
@@ -97,6 +145,7 @@ int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, doub
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] fstar_asym small-tau expansion of f* at beta = 0 [1]
+ * Approximation: the small-tau expansion of the lag edge (25); the exact edge is fstar_exact
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_ENULL if an output pointer is NULL.
@@ -121,6 +170,9 @@ int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double
  * @param T time delay in the control loop [s]; domain: T >= 0
  * @param[out] kF_star critical force feedback factor; +inf if every kF >= 0 is stable [V/N]
  * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots); the exact edge is kF_star_exact
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_ENULL if an output pointer is NULL.
@@ -144,6 +196,7 @@ int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp,
  * @param T time delay in the control loop [s]; domain: T > 0
  * @param[out] kF_star_asym small-T expansion of kF* at b = 0 [V/N]
  * Requires Mp > Mn (d2 > 0) (status 12 otherwise).
+ * Approximation: the small-T expansion of the lag edge (25); the exact edge is kF_star_exact
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_ENULL if an output pointer is NULL.
@@ -212,6 +265,9 @@ int forcestab_drill_dimensionless(double m1, double JG, double r, double j, doub
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; 16 doubles, row-major 4x4
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots)
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_ENULL if an output pointer is NULL.
@@ -232,6 +288,8 @@ int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f,
  * @param[out] a2 coefficient of lambda^2 [1]
  * @param[out] a3 coefficient of lambda^1 [1]
  * @param[out] a4 coefficient of lambda^0 [1]
+ * Approximation: Padé [1/1] of e^(-lambda tau); within 5 % of the exact edge only up to a delay that grows with
+ *   the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_ENULL if an output pointer is NULL.
@@ -253,6 +311,8 @@ int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double
  * @param[out] a3 coefficient of lambda^2 [1]
  * @param[out] a4 coefficient of lambda^1 [1]
  * @param[out] a5 coefficient of lambda^0 [1]
+ * Approximation: Padé [2/2] of e^(-lambda tau); within 5 % of the exact edge only up to a delay that grows with
+ *   the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_ENULL if an output pointer is NULL.
@@ -291,6 +351,135 @@ int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f,
  *         FORCESTAB_ENULL if an output pointer is NULL.
  */
 int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double omega, double *f, double *theta, double *tau0);
+
+/**
+ * The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact crossing searches.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param[out] D coefficients of D(lambda), ascending powers [1]; 4 doubles, row-major 4x1
+ * @param[out] N coefficients of N(lambda), ascending powers [1]; 3 doubles, row-major 3x1
+ * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; 4 doubles, row-major 4x1
+ * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; 3 doubles, row-major 3x1
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_ENULL if an output pointer is NULL.
+ */
+int forcestab_drill_gain_delay_form(double alpha, double beta, double mu, double *D, double *N, double *p, double *q);
+
+/**
+ * Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+ *
+ * Exact: the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the imaginary
+ * axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega) e^(i omega
+ * tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the window of
+ * omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i omega)|^2 - G^2
+ * |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it. Relative accuracy
+ * of the result: 1e-09.
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
+ * @param[out] fstar_exact critical dimensionless gain: the smallest f > 0 at which a root reaches the imaginary axis; +inf if none (tau = 0) [1]
+ * @param[out] omega_exact dimensionless frequency omega of the critical root i omega (0 if none) [1]
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_ELIMIT if the search needed more than 1048576 evaluations (NaN outputs);
+ *         FORCESTAB_ENULL if an output pointer is NULL.
+ */
+int forcestab_drill_fstar_exact(double alpha, double beta, double mu, double tau, double *fstar_exact, double *omega_exact);
+
+/**
+ * Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
+ *
+ * Exact: the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the imaginary
+ * axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega) e^(i omega
+ * tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the window of
+ * omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i omega)|^2 - G^2
+ * |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it. Relative accuracy
+ * of the result: 1e-09.
+ *
+ * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
+ * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
+ * @param r radius of the output gear wheel [m]; domain: r > 0
+ * @param j gear reduction factor [1]; domain: j > 0
+ * @param Mp starting moment of the motor [N m]; domain: Mp > 0
+ * @param Mn nominal moment of the motor [N m]; domain: Mn > 0
+ * @param phi_n nominal angular velocity of the rotor [rad/s]; domain: phi_n > 0
+ * @param Un nominal voltage [V]; domain: Un > 0
+ * @param M2 mass of the tool [kg]; domain: M2 > 0
+ * @param k stiffness of the force sensor [N/m]; domain: k > 0
+ * @param b damping of the force sensor [N s/m]; domain: b >= 0
+ * @param T time delay in the control loop [s]; domain: T >= 0
+ * @param[out] kF_star_exact critical force feedback factor: the smallest kF > 0 at which a root reaches the imaginary axis; +inf if none (T = 0) [V/N]
+ * @param[out] omega_star angular frequency of the critical vibration (0 if none) [rad/s]
+ * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_ELIMIT if the search needed more than 1048576 evaluations (NaN outputs);
+ *         FORCESTAB_ENULL if an output pointer is NULL.
+ */
+int forcestab_drill_kF_star_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star_exact, double *omega_star);
+
+/**
+ * Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+ *
+ * Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary
+ * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
+ * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
+ * 1e-09.
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param f force feedback gain, kF d1 [1]; domain: f >= 0
+ * @param[out] tau_margin delay margin: stable for 0 <= tau < tau_margin; +inf if stable for every delay [1]
+ * @param[out] omega_margin dimensionless frequency of the root that crosses at tau_margin (0 if none) [1]
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (NaN outputs);
+ *         FORCESTAB_ELIMIT if the search needed more than 1048576 evaluations (NaN outputs);
+ *         FORCESTAB_ENULL if an output pointer is NULL.
+ */
+int forcestab_drill_tau_margin_exact(double alpha, double beta, double mu, double f, double *tau_margin, double *omega_margin);
+
+/**
+ * Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
+ *
+ * Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary
+ * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
+ * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
+ * 1e-09.
+ *
+ * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
+ * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
+ * @param r radius of the output gear wheel [m]; domain: r > 0
+ * @param j gear reduction factor [1]; domain: j > 0
+ * @param Mp starting moment of the motor [N m]; domain: Mp > 0
+ * @param Mn nominal moment of the motor [N m]; domain: Mn > 0
+ * @param phi_n nominal angular velocity of the rotor [rad/s]; domain: phi_n > 0
+ * @param Un nominal voltage [V]; domain: Un > 0
+ * @param M2 mass of the tool [kg]; domain: M2 > 0
+ * @param k stiffness of the force sensor [N/m]; domain: k > 0
+ * @param b damping of the force sensor [N s/m]; domain: b >= 0
+ * @param kF force feedback factor [V/N]; domain: kF >= 0
+ * @param[out] T_margin delay margin: stable for 0 <= T < T_margin; +inf if stable for every delay [s]
+ * @param[out] omega_margin angular frequency of the root that crosses at T_margin (0 if none) [rad/s]
+ * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (NaN outputs);
+ *         FORCESTAB_ELIMIT if the search needed more than 1048576 evaluations (NaN outputs);
+ *         FORCESTAB_ENULL if an output pointer is NULL.
+ */
+int forcestab_drill_T_margin_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double kF, double *T_margin, double *omega_margin);
 
 #ifdef __cplusplus
 }

@@ -3,6 +3,280 @@
 
 #include <math.h>
 
+/* ---- exact crossings of D(lambda) + g e^(-lambda tau) N(lambda) (derive/gain_delay.py) ---- */
+
+#define forcestab_two_dof_delay_crossing_EXPANSIONS 64
+#define forcestab_two_dof_delay_crossing_ITERATIONS 64
+#define forcestab_two_dof_delay_crossing_CELLS 1048576L
+#define forcestab_two_dof_delay_crossing_PHASE 1.0
+#define forcestab_two_dof_delay_crossing_RESOLUTION 5.684341886080802e-14
+#define forcestab_two_dof_delay_crossing_PI 3.14159265358979323846
+
+/* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme. */
+static void forcestab_two_dof_delay_crossing_axis(const double *c, int len, double w, double *v)
+{
+    double re = 0.0, im = 0.0, dre = 0.0, dim = 0.0;
+    for (int k = len - 1; k >= 0; --k) {
+        const double dre1 = re - dim * w, dim1 = im + dre * w;
+        const double re1 = c[k] - im * w, im1 = re * w;
+        dre = dre1; dim = dim1; re = re1; im = im1;
+    }
+    v[0] = re; v[1] = im; v[2] = dre; v[3] = dim;
+}
+
+/* The index of the last nonzero coefficient (-1 for the zero polynomial). */
+static int forcestab_two_dof_delay_crossing_degree(const double *c, int len)
+{
+    int m = len - 1;
+    while (m >= 0 && c[m] == 0.0) --m;
+    return m;
+}
+
+/* Kioustelidis' bound on the positive roots of r of degree m (r[m] > 0), or of its reversal (r[0] > 0). */
+static double forcestab_two_dof_delay_crossing_root_bound(const double *r, int m, int reverse)
+{
+    const double lead = reverse ? r[0] : r[m];
+    double bound = 0.0;
+    for (int i = 0; i < m; ++i) {
+        const double c = reverse ? r[m - i] : r[i];
+        if (c < 0.0) bound = fmax(bound, pow(-c / lead, 1.0 / (double)(m - i)));
+    }
+    return 2.0 * bound;
+}
+
+/* Sum k |c_k| w^(k-1): a bound of |c'(i omega)| for 0 <= omega <= w. */
+static double forcestab_two_dof_delay_crossing_slope(const double *c, int len, double w)
+{
+    double s = 0.0;
+    for (int k = len - 1; k > 0; --k) s = s * w + k * fabs(c[k]);
+    return s;
+}
+
+/* [lo, hi] holding every omega > 0 with |D(i omega)| <= level |N(i omega)|; 0 if there is none. */
+static int forcestab_two_dof_delay_crossing_window(const double *p, int np, const double *q, int nq, double level, double *lo, double *hi)
+{
+    double r[6];
+    const double g2 = level * level;
+    for (int i = 0; i < np; ++i) r[i] = p[i] - g2 * (i < nq ? q[i] : 0.0);
+    const int m = forcestab_two_dof_delay_crossing_degree(r, np);
+    if (m < 1 || r[m] <= 0.0) return 0;
+    const double top = forcestab_two_dof_delay_crossing_root_bound(r, m, 0);
+    if (top <= 0.0) return 0;
+    double bottom = 0.0;
+    if (r[0] > 0.0) {
+        const double y = forcestab_two_dof_delay_crossing_root_bound(r, m, 1);
+        if (y <= 0.0) return 0;
+        bottom = 1.0 / y;
+    }
+    *lo = sqrt(bottom);
+    *hi = sqrt(top);
+    return 1;
+}
+
+/* At omega = w: z = D conj(N) e^(i w tau) (re, im), |D|, |N| and the phase speed. */
+static void forcestab_two_dof_delay_crossing_point(const double *d, int nd, const double *n, int nn, double tau, double w, double *out)
+{
+    double dv[4], nv[4];
+    forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
+    forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
+    const double ad2 = dv[0] * dv[0] + dv[1] * dv[1], an2 = nv[0] * nv[0] + nv[1] * nv[1];
+    const double ar = dv[0] * nv[0] + dv[1] * nv[1], ai = dv[1] * nv[0] - dv[0] * nv[1];
+    const double c = cos(w * tau), s = sin(w * tau);
+    double speed = tau;
+    if (ad2 > 0.0) speed += (dv[2] * dv[0] + dv[3] * dv[1]) / ad2;
+    if (an2 > 0.0) speed -= (nv[2] * nv[0] + nv[3] * nv[1]) / an2;
+    out[0] = ar * c - ai * s;
+    out[1] = ar * s + ai * c;
+    out[2] = sqrt(ad2);
+    out[3] = sqrt(an2);
+    out[4] = speed;
+}
+
+/* Note a crossing of |gain| on side (0: g < 0, 1: g > 0) at omega = w if it is nearer. */
+static void forcestab_two_dof_delay_crossing_record(double *best, int side, double gain, double w)
+{
+    if (gain < best[2 * side]) {
+        best[2 * side] = gain;
+        best[2 * side + 1] = w;
+    }
+}
+
+/* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
+static double forcestab_two_dof_delay_crossing_refine(const double *d, int nd, const double *n, int nn, double tau, double a, double fa,
+                            double b, double fb)
+{
+    double v[5];
+    for (int it = 0; it < forcestab_two_dof_delay_crossing_ITERATIONS; ++it) {
+        double c = b - fb * (b - a) / (fb - fa);
+        if (!(fmin(a, b) < c && c < fmax(a, b))) c = a + 0.5 * (b - a);
+        forcestab_two_dof_delay_crossing_point(d, nd, n, nn, tau, c, v);
+        const double fc = v[1] / (v[2] * v[3]);
+        if (fc == 0.0) return c;
+        if ((fc > 0.0) == (fb > 0.0)) {
+            fa *= 0.5;
+        } else {
+            a = b;
+            fa = fb;
+        }
+        b = c;
+        fb = fc;
+        if (fabs(b - a) <= 4.0 * 2.220446049250313e-16 * fabs(b)) break;
+    }
+    return b;
+}
+
+/* The next cell width from omega = w (PHASE at the local speed, or past the next multiple of pi). */
+static double forcestab_two_dof_delay_crossing_step(double zr, double zi, double speed, double hmin)
+{
+    if (speed == 0.0) return INFINITY;
+    const double u = atan2(zi, zr);
+    const double dist = speed > 0.0 ? forcestab_two_dof_delay_crossing_PI * (floor(u / forcestab_two_dof_delay_crossing_PI) + 1.0) - u
+                                    : u - forcestab_two_dof_delay_crossing_PI * (ceil(u / forcestab_two_dof_delay_crossing_PI) - 1.0);
+    const double turn = fmin(forcestab_two_dof_delay_crossing_PHASE, 1.25 * dist);
+    return fmax(turn / fabs(speed), hmin);
+}
+
+/* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); -1 past the budget. */
+static long forcestab_two_dof_delay_crossing_scan(const double *d, int nd, const double *n, int nn, double tau, double a, double b,
+                        double *best, long used)
+{
+    double buffers[2][5];
+    double *v = buffers[0], *v2 = buffers[1];
+    double w = a;
+    forcestab_two_dof_delay_crossing_point(d, nd, n, nn, tau, w, v);
+    double h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], forcestab_two_dof_delay_crossing_RESOLUTION * fmax(w, 1e-3 * b));
+    while (w < b) {
+        if (++used > forcestab_two_dof_delay_crossing_CELLS) return -1;
+        const double hmin = forcestab_two_dof_delay_crossing_RESOLUTION * fmax(w, 1e-3 * b);
+        const double x = fmin(w + h, b);
+        h = x - w;
+        const double sd = forcestab_two_dof_delay_crossing_slope(d, nd, x), sn = forcestab_two_dof_delay_crossing_slope(n, nn, x);
+        const double ld = v[2] - h * sd, ln = v[3] - h * sn;
+        const double glb = fmax(ld, 0.0) / (v[3] + h * sn);
+        const double bound = (ld > 0.0 && ln > 0.0) ? tau + sd / ld + sn / ln : INFINITY;
+        if (bound * h > forcestab_two_dof_delay_crossing_PHASE) {
+            if (h > hmin) {
+                h *= 0.5;
+                continue;
+            }
+            forcestab_two_dof_delay_crossing_record(best, 0, glb, w);
+            forcestab_two_dof_delay_crossing_record(best, 1, glb, w);
+        } else if (glb < fmax(best[0], best[2])) {
+            const int side = v[0] < 0.0 ? 1 : 0;
+            forcestab_two_dof_delay_crossing_point(d, nd, n, nn, tau, x, v2);
+            if (v2[1] == 0.0) {
+                forcestab_two_dof_delay_crossing_record(best, v2[0] < 0.0 ? 1 : 0, v2[2] / v2[3], x);
+            } else if (v[1] != 0.0 && (v[1] > 0.0) != (v2[1] > 0.0)) {
+                if (glb < best[2 * side]) {
+                    double vc[5];
+                    const double c = forcestab_two_dof_delay_crossing_refine(d, nd, n, nn, tau, w, v[1] / (v[2] * v[3]), x,
+                                                   v2[1] / (v2[2] * v2[3]));
+                    forcestab_two_dof_delay_crossing_point(d, nd, n, nn, tau, c, vc);
+                    forcestab_two_dof_delay_crossing_record(best, side, vc[2] / vc[3], c);
+                }
+            } else if (v[1] != 0.0 && glb < best[2 * side]) {
+                const double u = atan2(v[1], v[0]);
+                double turn = atan2(v2[1], v2[0]) - u;
+                turn -= 2.0 * forcestab_two_dof_delay_crossing_PI * floor((turn + forcestab_two_dof_delay_crossing_PI) / (2.0 * forcestab_two_dof_delay_crossing_PI));
+                const double mid = u + 0.5 * turn, half = 0.5 * bound * h;
+                if (ceil((mid - half) / forcestab_two_dof_delay_crossing_PI) <= floor((mid + half) / forcestab_two_dof_delay_crossing_PI)) {
+                    if (h > hmin) {
+                        h *= 0.5;
+                        continue;
+                    }
+                    forcestab_two_dof_delay_crossing_record(best, side, glb, w);
+                }
+            }
+            double *spare = v;
+            v = v2;
+            v2 = spare;
+            w = x;
+            h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], hmin);
+            continue;
+        }
+        w = x;
+        forcestab_two_dof_delay_crossing_point(d, nd, n, nn, tau, w, v);
+        h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], hmin);
+    }
+    return used;
+}
+
+/* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2. */
+static long forcestab_two_dof_delay_crossing_scan_real(const double *d, int nd, const double *n, int nn, double tau, double a, double b,
+                             double *best, long used)
+{
+    const double k0 = fmax(1.0, ceil(a * tau / forcestab_two_dof_delay_crossing_PI)), k1 = ceil(b * tau / forcestab_two_dof_delay_crossing_PI) - 1.0;
+    if (k1 - k0 + (double)used > (double)forcestab_two_dof_delay_crossing_CELLS) return -1;
+    for (double k = k0; k <= k1; k += 1.0) {
+        double dv[4], nv[4];
+        const double w = k * forcestab_two_dof_delay_crossing_PI / tau;
+        forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
+        forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
+        const double den = nv[0] * nv[0] + nv[1] * nv[1];
+        if (den > 0.0) {
+            double g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
+            if (fmod(k, 2.0) != 1.0) g = -g;
+            if (g != 0.0) forcestab_two_dof_delay_crossing_record(best, g > 0.0 ? 1 : 0, fabs(g), w);
+        }
+        ++used;
+    }
+    return used;
+}
+
+/* A first gain level for the window: |D/N| at omega = pi/tau (1 where that is not finite and positive). */
+static double forcestab_two_dof_delay_crossing_first_level(const double *d, int nd, const double *n, int nn, double tau)
+{
+    double dv[4], nv[4];
+    const double w = tau > 0.0 ? forcestab_two_dof_delay_crossing_PI / tau : 1.0;
+    forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
+    forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
+    const double level = (nv[0] != 0.0 || nv[1] != 0.0)
+                         ? sqrt(dv[0] * dv[0] + dv[1] * dv[1]) / sqrt(nv[0] * nv[0] + nv[1] * nv[1]) : INFINITY;
+    return (level > 0.0 && level < INFINITY) ? level : 1.0;
+}
+
+/* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau.
+   Returns 0, or 1 (LIMIT) past the budget. */
+static int forcestab_two_dof_delay_crossing_nearest_gains(const double *d, int nd, const double *n, int nn, const double *p, int np,
+                                const double *q, int nq, double tau, int real, double *out)
+{
+    double best[4] = {INFINITY, 0.0, INFINITY, 0.0};
+    if (n[0] != 0.0 && d[0] != 0.0) {
+        const double g0 = -d[0] / n[0];
+        forcestab_two_dof_delay_crossing_record(best, g0 > 0.0 ? 1 : 0, fabs(g0), 0.0);
+    }
+    double level = forcestab_two_dof_delay_crossing_first_level(d, nd, n, nn, tau);
+    double lo = -1.0, hi = -1.0;
+    long used = 0;
+    for (int e = 0; e < forcestab_two_dof_delay_crossing_EXPANSIONS; ++e) {
+        double a, b;
+        if (forcestab_two_dof_delay_crossing_window(p, np, q, nq, level, &a, &b)) {
+            double pieces[4];
+            int count;
+            if (lo < 0.0) {
+                pieces[0] = a; pieces[1] = b; count = 1;
+                lo = a; hi = b;
+            } else {
+                pieces[0] = a; pieces[1] = lo; pieces[2] = hi; pieces[3] = b; count = 2;
+                lo = fmin(lo, a); hi = fmax(hi, b);
+            }
+            for (int i = 0; i < count; ++i) {
+                if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
+                    used = real ? forcestab_two_dof_delay_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i], pieces[2 * i + 1], best, used)
+                                : forcestab_two_dof_delay_crossing_scan(d, nd, n, nn, tau, pieces[2 * i], pieces[2 * i + 1], best, used);
+                }
+            }
+            if (used < 0) return 1;
+        }
+        if (best[0] <= level && best[2] <= level) break;
+        level = (best[0] < INFINITY && best[2] < INFINITY) ? fmax(2.0 * level, fmax(best[0], best[2])) : 2.0 * level;
+        if (!(level < INFINITY)) return 1;
+    }
+    out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
+    return 0;
+}
+
+
 /* Natural angular frequencies, d1, d2 and R of the modal form (13)-(14). Eq. (13)-(16). */
 int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, double ks, double *omega_n1, double *omega_n2, double *d1, double *d2, double *R)
 {
@@ -48,6 +322,58 @@ int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, doubl
     R[1] = -w17*w18;
     R[2] = -w16*w18;
     R[3] = w17/w14;
+    return FORCESTAB_OK;
+}
+
+/* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches. Eq. (16). */
+int forcestab_two_dof_delay_gain_delay_form(double m, double M, double k, double ks, double *D, double *N, double *p, double *q)
+{
+    int status = FORCESTAB_OK;
+    if (!D || !N || !p || !q) return FORCESTAB_ENULL;
+    if (!(isfinite(m) && m > 0.0)) status = 1;
+    else if (!(isfinite(M) && M > 0.0)) status = 2;
+    else if (!(isfinite(k) && k > 0.0)) status = 3;
+    else if (!(isfinite(ks) && ks > 0.0)) status = 4;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 5; ++i) D[i] = NAN;
+        for (int i = 0; i < 3; ++i) N[i] = NAN;
+        for (int i = 0; i < 5; ++i) p[i] = NAN;
+        for (int i = 0; i < 3; ++i) q[i] = NAN;
+        return status;
+    }
+    const double w0 = k*ks;
+    const double w1 = M*k;
+    const double w2 = M*ks;
+    const double w3 = ks*m;
+    const double w4 = M*m;
+    const double w5 = (k*k);
+    const double w6 = (ks*ks);
+    const double w7 = w5*w6;
+    const double w8 = 2*w6;
+    const double w9 = 2*w2;
+    const double w10 = k*m;
+    const double w11 = w10*w8;
+    const double w12 = (M*M);
+    const double w13 = (m*m);
+    const double w14 = w13*w6;
+    const double w15 = 2*w12;
+    D[0] = w0;
+    D[1] = 0;
+    D[2] = w1 + w2 + w3;
+    D[3] = 0;
+    D[4] = w4;
+    N[0] = w0;
+    N[1] = 0;
+    N[2] = w3;
+    p[0] = w7;
+    p[1] = -w1*w8 - w11 - w5*w9;
+    p[2] = w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8;
+    p[3] = -w10*w15 - w13*w9 - w15*w3;
+    p[4] = w12*w13;
+    q[0] = w7;
+    q[1] = -w11;
+    q[2] = w14;
     return FORCESTAB_OK;
 }
 
@@ -145,6 +471,70 @@ int forcestab_two_dof_delay_dde_matrices(double P, double m, double M, double k,
     A1[13] = w16/w17;
     A1[14] = 0;
     A1[15] = 0;
+    return FORCESTAB_OK;
+}
+
+/* Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0. Eq. (18)-(20), 3.2. */
+int forcestab_two_dof_delay_stable_P_exact(double tau, double m, double M, double k, double ks, double *P_lo, double *P_hi)
+{
+    int status = FORCESTAB_OK;
+    if (!P_lo || !P_hi) return FORCESTAB_ENULL;
+    if (!(isfinite(tau) && tau > 0.0)) status = 1;
+    else if (!(isfinite(m) && m > 0.0)) status = 2;
+    else if (!(isfinite(M) && M > 0.0)) status = 3;
+    else if (!(isfinite(k) && k > 0.0)) status = 4;
+    else if (!(isfinite(ks) && ks > 0.0)) status = 5;
+
+    if (status != FORCESTAB_OK) {
+        *P_lo = NAN;
+        *P_hi = NAN;
+        return status;
+    }
+    const double w0 = k*ks;
+    const double w1 = M*k;
+    const double w2 = M*ks;
+    const double w3 = ks*m;
+    const double w4 = M*m;
+    const double w5 = (k*k);
+    const double w6 = (ks*ks);
+    const double w7 = w5*w6;
+    const double w8 = 2*w6;
+    const double w9 = 2*w2;
+    const double w10 = k*m;
+    const double w11 = w10*w8;
+    const double w12 = (M*M);
+    const double w13 = (m*m);
+    const double w14 = w13*w6;
+    const double w15 = 2*w12;
+    const double d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
+    const double n_[3] = {w0, 0, w3};
+    const double p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8, -w10*w15 - w13*w9 - w15*w3, w12*w13};
+    const double q_[3] = {w7, -w11, w14};
+    const double at_ = tau;
+    double found_[4];
+    if (forcestab_two_dof_delay_crossing_nearest_gains(d_, 5, n_, 3, p_, 5, q_, 3, at_, 1, found_) != 0) {
+        *P_lo = NAN;
+        *P_hi = NAN;
+        return FORCESTAB_ELIMIT;
+    }
+    const double g_minus_ = found_[0];
+    const double g_plus_ = found_[2];
+    const double w16 = sqrt(2);
+    const double w17 = M*k;
+    const double w18 = ks*m;
+    const double w19 = 2*w17;
+    const double w20 = (M*M);
+    const double w21 = (ks*ks);
+    const double w22 = M*ks + w17 + w18 + sqrt(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20 + (m*m)*w21 - w18*w19 + w20*w21);
+    const double w23 = m/M;
+    const double w24 = tau*w16;
+    const double w25 = sqrt(w22)/(sqrt(M)*sqrt(m));
+    const double w26 = w16*w25*sin(((1.0/2.0))*w24*w25)/(w23*((1 - (1.0/2.0)*w22/(ks*m))*(1 - (1.0/2.0)*w22/(ks*m))) + 1);
+    const double w27 = (1.0/w22);
+    const double w28 = sqrt(k)*sqrt(ks)*sqrt(w27);
+    const double w29 = w16*w28*sin(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
+    *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (1.0));
+    *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (1.0));
     return FORCESTAB_OK;
 }
 

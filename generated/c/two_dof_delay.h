@@ -5,6 +5,9 @@
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
  * Every function validates its inputs before computing.
+ *
+ * Exact (the true delay, by D-subdivision, no eigenvalue solver):
+ *   forcestab_two_dof_delay_stable_P_exact: lower edge P_lo and upper edge P_hi of the stable interval of P
  */
 #ifndef FORCESTAB_TWO_DOF_DELAY_H
 #define FORCESTAB_TWO_DOF_DELAY_H
@@ -16,6 +19,12 @@ extern "C" {
 #ifndef FORCESTAB_OK
 #define FORCESTAB_OK 0
 #define FORCESTAB_ENULL (-1)
+#endif
+#ifndef FORCESTAB_EUNSTABLE
+#define FORCESTAB_EUNSTABLE (-2)
+#endif
+#ifndef FORCESTAB_ELIMIT
+#define FORCESTAB_ELIMIT (-3)
 #endif
 
 /**
@@ -36,6 +45,24 @@ extern "C" {
  *         FORCESTAB_ENULL if an output pointer is NULL.
  */
 int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, double ks, double *omega_n1, double *omega_n2, double *d1, double *d2, double *R);
+
+/**
+ * The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches.
+ * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (16).
+ *
+ * @param m modal mass of the workpiece [kg]; domain: m > 0
+ * @param M inertia of the actuator [kg]; domain: M > 0
+ * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
+ * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
+ * @param[out] D coefficients of D(lambda), ascending powers [1]; 5 doubles, row-major 5x1
+ * @param[out] N coefficients of N(lambda), ascending powers [1]; 3 doubles, row-major 3x1
+ * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; 5 doubles, row-major 5x1
+ * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; 3 doubles, row-major 3x1
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_ENULL if an output pointer is NULL.
+ */
+int forcestab_two_dof_delay_gain_delay_form(double m, double M, double k, double ks, double *D, double *N, double *p, double *q);
 
 /**
  * Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P.
@@ -73,6 +100,30 @@ int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, doub
  *         FORCESTAB_ENULL if an output pointer is NULL.
  */
 int forcestab_two_dof_delay_dde_matrices(double P, double m, double M, double k, double ks, double *A0, double *A1);
+
+/**
+ * Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0.
+ * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (18)-(20), 3.2.
+ *
+ * Exact: the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the imaginary
+ * axis at the delay, over every branch k: the crossings omega tau = k pi (D(i omega) conj N(i omega)
+ * is real), in the window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound
+ * on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies
+ * below it. Relative accuracy of the result: 1e-09.
+ *
+ * @param tau feedback delay [s]; domain: tau > 0
+ * @param m modal mass of the workpiece [kg]; domain: m > 0
+ * @param M inertia of the actuator [kg]; domain: M > 0
+ * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
+ * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
+ * @param[out] P_lo lower edge of the stable interval (P_lo, P_hi) next to P = 1 (P_lo = P_hi = 1: none) [1]
+ * @param[out] P_hi upper edge of the stable interval next to P = 1 [1]
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_ELIMIT if the search needed more than 1048576 evaluations (NaN outputs);
+ *         FORCESTAB_ENULL if an output pointer is NULL.
+ */
+int forcestab_two_dof_delay_stable_P_exact(double tau, double m, double M, double k, double ks, double *P_lo, double *P_hi);
 
 #ifdef __cplusplus
 }

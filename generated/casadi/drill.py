@@ -4,6 +4,10 @@
 Paper: schneider-zeidis-zimmermann-manipulator-drill.txt. ``functions()`` returns every function as a
 ``casadi.Function`` with named inputs and outputs; ``sensitivities(name)`` its
 Jacobian with respect to every input, by algorithmic differentiation.
+An exact boundary (fstar_exact, kF_star_exact, tau_margin_exact, T_margin_exact) is an implicit function: a
+rootfinder on the crossing conditions Re Q(i omega) = Im Q(i omega) = 0 of
+Q(lambda) = D(lambda) + g e^(-lambda tau) N(lambda), started from the extra input
+``<output>_guess`` (the crossing frequency as the C or Python function returns it).
 """
 import casadi as ca
 
@@ -563,6 +567,311 @@ def _dsubdivision():
                        ["f", "theta", "tau0"])
 
 
+def _gain_delay_form():
+    """The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact crossing searches. Eq. (16)."""
+    alpha = ca.SX.sym("alpha")
+    beta = ca.SX.sym("beta")
+    mu = ca.SX.sym("mu")
+    w0 = alpha*beta
+    w1 = beta*mu
+    w2 = alpha**2
+    w3 = 2*mu
+    w4 = mu**2
+    w5 = beta**2
+    w6 = 2*w4
+    w7 = w4*w5
+    outputs = [
+        ca.reshape(ca.vertcat(alpha, mu + w0 + 1, alpha*mu + beta + w1, mu), 1, 4).T,
+        ca.reshape(ca.vertcat(0, mu, w1), 1, 3).T,
+        ca.reshape(ca.vertcat(w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4), 1, 4).T,
+        ca.reshape(ca.vertcat(0, w4, w7), 1, 3).T,
+    ]
+    return ca.Function("forcestab_drill_gain_delay_form", [alpha, beta, mu], outputs,
+                       ["alpha", "beta", "mu"],
+                       ["D", "N", "p", "q"])
+
+
+def _axis(c, w):
+    """c(i w) and c'(i w) for the coefficients c (ascending powers of lambda)."""
+    re = im = dre = dim = 0.0
+    for k in range(len(c) - 1, -1, -1):
+        dre, dim = re - dim * w, im + dre * w
+        re, im = c[k] - im * w, re * w
+    return re, im, dre, dim
+
+
+def _residual(d, n, omega, gain, tau):
+    """Re and Im of Q(i omega) = D + g e^(-i omega tau) N, over |D(i omega)| + |g N(i omega)|."""
+    dr, di, _, _ = _axis(d, omega)
+    nr, ni, _, _ = _axis(n, omega)
+    c, s = ca.cos(omega * tau), ca.sin(omega * tau)
+    scale = ca.sqrt(dr * dr + di * di) + ca.fabs(gain) * ca.sqrt(nr * nr + ni * ni)
+    return ca.vertcat(dr + gain * (c * nr + s * ni), di + gain * (c * ni - s * nr)) / scale
+
+
+def _implicit(name, inputs, names, guess, start, unknowns, residual, outputs, output_names):
+    """The implicit function x(inputs) of residual(x, inputs) = 0 from start(inputs, guess),
+    and the outputs of (inputs, x), as a casadi.Function of the inputs and the guess."""
+    p = ca.vertcat(*inputs)
+    solver = ca.rootfinder(name + "_rootfinder", "newton", ca.Function(name + "_residual", [unknowns, p], [residual]),
+                           {"abstol": 1e-12, "abstolStep": 1e-14, "max_iter": 50})
+    first = ca.Function(name + "_start", [p, guess], [start])
+    last = ca.Function(name + "_outputs", [p, unknowns], outputs)
+    args = [ca.MX.sym(n) for n in names]
+    hint = ca.MX.sym(guess.name())
+    solution = solver(first(ca.vertcat(*args), hint), ca.vertcat(*args))
+    return ca.Function(name, args + [hint], last.call([ca.vertcat(*args), solution]), names + [guess.name()],
+                       output_names)
+
+
+def _fstar_exact():
+    """Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16). Implicit function of the crossing conditions."""
+    alpha = ca.SX.sym("alpha")
+    beta = ca.SX.sym("beta")
+    mu = ca.SX.sym("mu")
+    tau = ca.SX.sym("tau")
+    omega_exact_guess = ca.SX.sym("omega_exact_guess")
+    w0 = alpha*beta
+    w1 = beta*mu
+    w2 = alpha**2
+    w3 = 2*mu
+    w4 = mu**2
+    w5 = beta**2
+    w6 = 2*w4
+    w7 = w4*w5
+    d_ = [alpha, mu + w0 + 1, alpha*mu + beta + w1, mu]
+    n_ = [0, mu, w1]
+    at_ = tau
+    unknowns = ca.SX.sym("x", 2)
+    residual = _residual(d_, n_, unknowns[0], unknowns[1], at_)
+    omega0 = omega_exact_guess
+    dr, di, _, _ = _axis(d_, omega0)
+    nr, ni, _, _ = _axis(n_, omega0)
+    start = ca.vertcat(omega0, ca.sqrt(dr * dr + di * di) / ca.sqrt(nr * nr + ni * ni))
+    g_plus_, omega_plus_ = unknowns[1], unknowns[0]
+    return _implicit("forcestab_drill_fstar_exact", [alpha, beta, mu, tau],
+                     ["alpha", "beta", "mu", "tau"], omega_exact_guess, start, unknowns, residual,
+                     [ca.SX(g_plus_), ca.SX(omega_plus_)],
+                     ["fstar_exact", "omega_exact"])
+
+
+def _kF_star_exact():
+    """Critical force feedback factor k_F* = f*/d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16), (14). Implicit function of the crossing conditions."""
+    m1 = ca.SX.sym("m1")
+    JG = ca.SX.sym("JG")
+    r = ca.SX.sym("r")
+    j = ca.SX.sym("j")
+    Mp = ca.SX.sym("Mp")
+    Mn = ca.SX.sym("Mn")
+    phi_n = ca.SX.sym("phi_n")
+    Un = ca.SX.sym("Un")
+    M2 = ca.SX.sym("M2")
+    k = ca.SX.sym("k")
+    b = ca.SX.sym("b")
+    T = ca.SX.sym("T")
+    omega_star_guess = ca.SX.sym("omega_star_guess")
+    w0 = j**2
+    w1 = Mn*w0
+    w2 = r**2
+    w3 = w2**(-1)
+    w4 = phi_n**(-1)
+    w5 = ca.sqrt(k)
+    w6 = w5**(-1)
+    w7 = JG*w0
+    w8 = w3*w7
+    w9 = m1 + w8
+    w10 = ca.sqrt(w9)
+    w11 = w10**(-1)
+    w12 = w11*w6
+    w13 = M2/w9
+    w14 = Mp*w0
+    w15 = phi_n*w7
+    w16 = k*m1
+    w17 = phi_n*w2
+    w18 = b/(k*w15 + w16*w17)
+    w19 = w10*w5
+    w20 = m1*w19
+    w21 = M2*b/(w19*w8 + w20)
+    w22 = M2/(w15*w19 + w17*w20)
+    w23 = Mn**2
+    w24 = j**4
+    w25 = phi_n**2
+    w26 = r**4
+    w27 = w25*w26
+    w28 = w2*w25*w7
+    w29 = w24/(k*w28 + w16*w27)
+    w30 = Mp**2
+    w31 = Mn*Mp
+    w32 = 2*w31
+    w33 = 2*w13
+    w34 = M2**2
+    w35 = m1**2
+    w36 = w26**(-1)
+    w37 = JG**2*w24
+    w38 = w36*w37
+    w39 = 2*w8
+    w40 = w34/(m1*w39 + w35 + w38)
+    w41 = w25*w37
+    w42 = k*w35
+    w43 = 2*w28
+    w44 = (k*w41 + w16*w43 + w27*w42)**(-1)
+    w45 = w23*w24
+    w46 = 2*M2
+    w47 = w44*w46
+    w48 = w24*w30
+    w49 = b**2
+    w50 = k**2
+    w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50)
+    w52 = w24*w32
+    w53 = k*m1**3
+    w54 = JG**3*j**6*k
+    w55 = 3*w42
+    w56 = 3*w16
+    w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/r**6)
+    w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53)
+    w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56)
+    d_ = [Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13]
+    n_ = [0, w13, w21]
+    at_ = T*w11*w5
+    unknowns = ca.SX.sym("x", 2)
+    residual = _residual(d_, n_, unknowns[0], unknowns[1], at_)
+    omega0 = omega_star_guess*ca.sqrt(JG*j**2 + m1*r**2)/(ca.sqrt(k)*r)
+    dr, di, _, _ = _axis(d_, omega0)
+    nr, ni, _, _ = _axis(n_, omega0)
+    start = ca.vertcat(omega0, ca.sqrt(dr * dr + di * di) / ca.sqrt(nr * nr + ni * ni))
+    g_plus_, omega_plus_ = unknowns[1], unknowns[0]
+    return _implicit("forcestab_drill_kF_star_exact", [m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T],
+                     ["m1", "JG", "r", "j", "Mp", "Mn", "phi_n", "Un", "M2", "k", "b", "T"], omega_star_guess, start, unknowns, residual,
+                     [ca.SX(Un*g_plus_*r/(Mn*j)), ca.SX(ca.sqrt(k)*omega_plus_*r/ca.sqrt(JG*j**2 + m1*r**2))],
+                     ["kF_star_exact", "omega_star"])
+
+
+def _tau_margin_exact():
+    """Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16). Implicit function of the crossing conditions."""
+    alpha = ca.SX.sym("alpha")
+    beta = ca.SX.sym("beta")
+    mu = ca.SX.sym("mu")
+    f = ca.SX.sym("f")
+    omega_margin_guess = ca.SX.sym("omega_margin_guess")
+    w0 = alpha*beta
+    w1 = beta*mu
+    w2 = alpha**2
+    w3 = 2*mu
+    w4 = mu**2
+    w5 = beta**2
+    w6 = 2*w4
+    w7 = w4*w5
+    d_ = [alpha, mu + w0 + 1, alpha*mu + beta + w1, mu]
+    n_ = [0, mu, w1]
+    at_ = f
+    unknowns = ca.SX.sym("x", 2)
+    residual = _residual(d_, n_, unknowns[0], at_, unknowns[1])
+    omega0 = omega_margin_guess
+    dr, di, _, _ = _axis(d_, omega0)
+    nr, ni, _, _ = _axis(n_, omega0)
+    theta = -ca.atan2(-(di * nr - dr * ni) / at_, -(dr * nr + di * ni) / at_)
+    start = ca.vertcat(omega0, ca.if_else(theta < 0, theta + 2 * ca.pi, theta) / omega0)
+    tau_margin_, omega_margin_ = unknowns[1], unknowns[0]
+    return _implicit("forcestab_drill_tau_margin_exact", [alpha, beta, mu, f],
+                     ["alpha", "beta", "mu", "f"], omega_margin_guess, start, unknowns, residual,
+                     [ca.SX(tau_margin_), ca.SX(omega_margin_)],
+                     ["tau_margin", "omega_margin"])
+
+
+def _T_margin_exact():
+    """Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16), (14). Implicit function of the crossing conditions."""
+    m1 = ca.SX.sym("m1")
+    JG = ca.SX.sym("JG")
+    r = ca.SX.sym("r")
+    j = ca.SX.sym("j")
+    Mp = ca.SX.sym("Mp")
+    Mn = ca.SX.sym("Mn")
+    phi_n = ca.SX.sym("phi_n")
+    Un = ca.SX.sym("Un")
+    M2 = ca.SX.sym("M2")
+    k = ca.SX.sym("k")
+    b = ca.SX.sym("b")
+    kF = ca.SX.sym("kF")
+    omega_margin_guess = ca.SX.sym("omega_margin_guess")
+    w0 = j**2
+    w1 = Mn*w0
+    w2 = r**2
+    w3 = w2**(-1)
+    w4 = phi_n**(-1)
+    w5 = ca.sqrt(k)
+    w6 = w5**(-1)
+    w7 = JG*w0
+    w8 = w3*w7
+    w9 = m1 + w8
+    w10 = ca.sqrt(w9)
+    w11 = w10**(-1)
+    w12 = w11*w6
+    w13 = M2/w9
+    w14 = Mp*w0
+    w15 = phi_n*w7
+    w16 = k*m1
+    w17 = phi_n*w2
+    w18 = b/(k*w15 + w16*w17)
+    w19 = w10*w5
+    w20 = m1*w19
+    w21 = M2*b/(w19*w8 + w20)
+    w22 = M2/(w15*w19 + w17*w20)
+    w23 = Mn**2
+    w24 = j**4
+    w25 = phi_n**2
+    w26 = r**4
+    w27 = w25*w26
+    w28 = w2*w25*w7
+    w29 = w24/(k*w28 + w16*w27)
+    w30 = Mp**2
+    w31 = Mn*Mp
+    w32 = 2*w31
+    w33 = 2*w13
+    w34 = M2**2
+    w35 = m1**2
+    w36 = w26**(-1)
+    w37 = JG**2*w24
+    w38 = w36*w37
+    w39 = 2*w8
+    w40 = w34/(m1*w39 + w35 + w38)
+    w41 = w25*w37
+    w42 = k*w35
+    w43 = 2*w28
+    w44 = (k*w41 + w16*w43 + w27*w42)**(-1)
+    w45 = w23*w24
+    w46 = 2*M2
+    w47 = w44*w46
+    w48 = w24*w30
+    w49 = b**2
+    w50 = k**2
+    w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50)
+    w52 = w24*w32
+    w53 = k*m1**3
+    w54 = JG**3*j**6*k
+    w55 = 3*w42
+    w56 = 3*w16
+    w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/r**6)
+    w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53)
+    w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56)
+    d_ = [Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13]
+    n_ = [0, w13, w21]
+    at_ = Mn*j*kF/(Un*r)
+    unknowns = ca.SX.sym("x", 2)
+    residual = _residual(d_, n_, unknowns[0], at_, unknowns[1])
+    omega0 = omega_margin_guess*ca.sqrt(JG*j**2 + m1*r**2)/(ca.sqrt(k)*r)
+    dr, di, _, _ = _axis(d_, omega0)
+    nr, ni, _, _ = _axis(n_, omega0)
+    theta = -ca.atan2(-(di * nr - dr * ni) / at_, -(dr * nr + di * ni) / at_)
+    start = ca.vertcat(omega0, ca.if_else(theta < 0, theta + 2 * ca.pi, theta) / omega0)
+    tau_margin_, omega_margin_ = unknowns[1], unknowns[0]
+    w60 = ca.sqrt(k)
+    w61 = ca.sqrt(JG*j**2 + m1*r**2)
+    return _implicit("forcestab_drill_T_margin_exact", [m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, kF],
+                     ["m1", "JG", "r", "j", "Mp", "Mn", "phi_n", "Un", "M2", "k", "b", "kF"], omega_margin_guess, start, unknowns, residual,
+                     [ca.SX(tau_margin_*w61/(r*w60)), ca.SX(omega_margin_*r*w60/w61)],
+                     ["T_margin", "omega_margin"])
+
+
 _BUILDERS = {
     "charpoly": _charpoly,
     "hurwitz_minors": _hurwitz_minors,
@@ -578,6 +887,11 @@ _BUILDERS = {
     "charpoly_pade22": _charpoly_pade22,
     "dde_matrices": _dde_matrices,
     "dsubdivision": _dsubdivision,
+    "gain_delay_form": _gain_delay_form,
+    "fstar_exact": _fstar_exact,
+    "kF_star_exact": _kF_star_exact,
+    "tau_margin_exact": _tau_margin_exact,
+    "T_margin_exact": _T_margin_exact,
 }
 
 
@@ -590,7 +904,7 @@ def sensitivities(name):
     """``casadi.Function`` of the Jacobian of every output of ``name`` with respect to
     every input: outputs ``d<output>_d<input>``."""
     fn = _BUILDERS[name]()
-    inputs = [fn.sx_in(i) for i in range(fn.n_in())]
+    inputs = [fn.mx_in(i) for i in range(fn.n_in())]
     outputs = fn.call(inputs)
     jac, names = [], []
     for k in range(fn.n_out()):

@@ -45,6 +45,39 @@ def _modal_parameters():
                        ["omega_n1", "omega_n2", "d1", "d2", "R"])
 
 
+def _gain_delay_form():
+    """The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches. Eq. (16)."""
+    m = ca.SX.sym("m")
+    M = ca.SX.sym("M")
+    k = ca.SX.sym("k")
+    ks = ca.SX.sym("ks")
+    w0 = k*ks
+    w1 = M*k
+    w2 = M*ks
+    w3 = ks*m
+    w4 = M*m
+    w5 = k**2
+    w6 = ks**2
+    w7 = w5*w6
+    w8 = 2*w6
+    w9 = 2*w2
+    w10 = k*m
+    w11 = w10*w8
+    w12 = M**2
+    w13 = m**2
+    w14 = w13*w6
+    w15 = 2*w12
+    outputs = [
+        ca.reshape(ca.vertcat(w0, 0, w1 + w2 + w3, 0, w4), 1, 5).T,
+        ca.reshape(ca.vertcat(w0, 0, w3), 1, 3).T,
+        ca.reshape(ca.vertcat(w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8, -w10*w15 - w13*w9 - w15*w3, w12*w13), 1, 5).T,
+        ca.reshape(ca.vertcat(w7, -w11, w14), 1, 3).T,
+    ]
+    return ca.Function("forcestab_two_dof_delay_gain_delay_form", [m, M, k, ks], outputs,
+                       ["m", "M", "k", "ks"],
+                       ["D", "N", "p", "q"])
+
+
 def _d_subdivision():
     """Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P. Eq. (19)-(20)."""
     n = ca.SX.sym("n")
@@ -102,6 +135,7 @@ def _dde_matrices():
 
 _BUILDERS = {
     "modal_parameters": _modal_parameters,
+    "gain_delay_form": _gain_delay_form,
     "d_subdivision": _d_subdivision,
     "dde_matrices": _dde_matrices,
 }
@@ -116,7 +150,7 @@ def sensitivities(name):
     """``casadi.Function`` of the Jacobian of every output of ``name`` with respect to
     every input: outputs ``d<output>_d<input>``."""
     fn = _BUILDERS[name]()
-    inputs = [fn.sx_in(i) for i in range(fn.n_in())]
+    inputs = [fn.mx_in(i) for i in range(fn.n_in())]
     outputs = fn.call(inputs)
     jac, names = [], []
     for k in range(fn.n_out()):

@@ -256,7 +256,7 @@ def sensitivities(name):
     """``casadi.Function`` of the Jacobian of every output of ``name`` with respect to
     every input: outputs ``d<output>_d<input>``."""
     fn = _BUILDERS[name]()
-    inputs = [fn.sx_in(i) for i in range(fn.n_in())]
+    inputs = [fn.mx_in(i) for i in range(fn.n_in())]
     outputs = fn.call(inputs)
     jac, names = [], []
     for k in range(fn.n_out()):

@@ -33,6 +33,364 @@ def _div(a, b):
     return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
+# ---- exact crossings of D(lambda) + g e^(-lambda tau) N(lambda): derive/gain_delay.py, verbatim
+_EXPANSIONS = 64
+_ITERATIONS = 64
+_CELLS = 1048576
+_PHASE = 1.0
+_RESOLUTION = 5.684341886080802e-14
+_OK = 0
+_LIMIT = 1
+_UNSTABLE = 2
+
+
+def _axis(c, w):
+    """c(iω) and c′(iω) for the real coefficients c (ascending powers of λ):
+    (re c, im c, re c′, im c′), by Horner's scheme in real arithmetic."""
+    re = im = dre = dim = 0.0
+    for k in range(len(c) - 1, -1, -1):
+        dre, dim = re - dim * w, im + dre * w
+        re, im = c[k] - im * w, re * w
+    return re, im, dre, dim
+
+
+def _slope(c, w):
+    """Σ k |c_k| w^(k−1): a bound of |c′(iω)| for 0 <= ω <= w."""
+    s = 0.0
+    for k in range(len(c) - 1, 0, -1):
+        s = s * w + k * abs(c[k])
+    return s
+
+
+def _degree(c):
+    """The index of the last nonzero coefficient (−1 for the zero polynomial)."""
+    m = len(c) - 1
+    while m >= 0 and c[m] == 0.0:
+        m -= 1
+    return m
+
+
+def _root_bound(r, m, reverse):
+    """Kioustelidis' bound on the positive roots of r of degree m (r[m] > 0), or of
+    its reversal x^m r(1/x) (r[0] > 0) when ``reverse``: 0 if no coefficient is
+    negative (no positive root)."""
+    lead = r[0] if reverse else r[m]
+    bound = 0.0
+    for i in range(m):
+        c = r[m - i] if reverse else r[i]
+        if c < 0.0:
+            bound = max(bound, (-c / lead) ** (1.0 / (m - i)))
+    return 2.0 * bound
+
+
+def _window(p, q, level):
+    """[ω_lo, ω_hi] holding every ω > 0 with |D(iω)| <= level |N(iω)|, from
+    r(x) = p(x) − level² q(x); None if there is none."""
+    g2 = level * level
+    r = [p[i] - g2 * (q[i] if i < len(q) else 0.0) for i in range(len(p))]
+    m = _degree(r)
+    if m < 1 or r[m] <= 0.0:
+        return None
+    hi = _root_bound(r, m, False)
+    if hi <= 0.0:
+        return None
+    lo = 0.0
+    if r[0] > 0.0:
+        y = _root_bound(r, m, True)
+        if y <= 0.0:
+            return None
+        lo = 1.0 / y
+    return math.sqrt(lo), math.sqrt(hi)
+
+
+def _point(d, n, tau, w):
+    """At ω = w: z = D conj(N) e^{iωτ} (re, im), |D|, |N| and the phase speed
+    du/dω = τ + Re(D′/D) − Re(N′/N)."""
+    dr, di, ddr, ddi = _axis(d, w)
+    nr, ni, dnr, dni = _axis(n, w)
+    ad2, an2 = dr * dr + di * di, nr * nr + ni * ni
+    ar, ai = dr * nr + di * ni, di * nr - dr * ni
+    c, s = math.cos(w * tau), math.sin(w * tau)
+    speed = tau
+    if ad2 > 0.0:
+        speed += (ddr * dr + ddi * di) / ad2
+    if an2 > 0.0:
+        speed -= (dnr * nr + dni * ni) / an2
+    return ar * c - ai * s, ar * s + ai * c, math.sqrt(ad2), math.sqrt(an2), speed
+
+
+def _record(best, found, side, gain, w):
+    """Note a crossing of |gain| on ``side`` (0: g < 0, 1: g > 0) at ω = w: into the
+    list ``found`` (as (signed gain, ω)), else into ``best`` if it is nearer."""
+    if found is not None:
+        found.append((gain if side == 1 else -gain, w))
+    elif gain < best[2 * side]:
+        best[2 * side] = gain
+        best[2 * side + 1] = w
+
+
+def _refine(d, n, tau, a, fa, b, fb):
+    """A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method."""
+    for _ in range(_ITERATIONS):
+        c = b - fb * (b - a) / (fb - fa)
+        if not (min(a, b) < c < max(a, b)):
+            c = a + 0.5 * (b - a)
+        zr, zi, ad, an, _ = _point(d, n, tau, c)
+        fc = zi / (ad * an)
+        if fc == 0.0:
+            return c
+        if (fc > 0.0) == (fb > 0.0):
+            fa *= 0.5
+        else:
+            a, fa = b, fb
+        b, fb = c, fc
+        if abs(b - a) <= 4.0 * 2.0**-52 * abs(b):
+            break
+    return b
+
+
+def _step(zr, zi, speed, hmin):
+    """The next cell width: the phase turn PHASE at the local speed, or a little past
+    the next multiple of π in the direction of motion if that is nearer."""
+    if speed == 0.0:
+        return math.inf
+    u = math.atan2(zi, zr)
+    if speed > 0.0:
+        dist = math.pi * (math.floor(u / math.pi) + 1.0) - u
+    else:
+        dist = u - math.pi * (math.ceil(u / math.pi) - 1.0)
+    turn = min(_PHASE, 1.25 * dist)
+    return max(turn / abs(speed), hmin)
+
+
+def _scan(d, n, tau, a, b, best, used, found):
+    """Every crossing in [a, b] that can be nearer than ``best`` (|g-|, ω-, |g+|, ω+),
+    or, with a list ``found``, every crossing with |g| below the entries of ``best``,
+    by the cells of the module docstring. Returns the evaluations used so far, −1
+    once more than CELLS."""
+    w = a
+    zr, zi, ad, an, speed = _point(d, n, tau, w)
+    h = _step(zr, zi, speed, _RESOLUTION * max(w, 1e-3 * b))
+    while w < b:
+        used += 1
+        if used > _CELLS:
+            return -1
+        hmin = _RESOLUTION * max(w, 1e-3 * b)
+        x = min(w + h, b)
+        h = x - w
+        sd, sn = _slope(d, x), _slope(n, x)
+        ld, ln = ad - h * sd, an - h * sn
+        glb = max(ld, 0.0) / (an + h * sn)
+        bound = tau + sd / ld + sn / ln if ld > 0.0 and ln > 0.0 else math.inf
+        if bound * h > _PHASE:
+            if h > hmin:
+                h *= 0.5
+                continue
+            _record(best, found, 0, glb, w)
+            _record(best, found, 1, glb, w)
+        elif glb < max(best[0], best[2]):
+            side = 1 if zr < 0.0 else 0
+            zr2, zi2, ad2, an2, speed2 = _point(d, n, tau, x)
+            if zi2 == 0.0:
+                _record(best, found, 1 if zr2 < 0.0 else 0, ad2 / an2, x)
+            elif zi != 0.0 and (zi > 0.0) != (zi2 > 0.0):
+                if glb < best[2 * side]:
+                    c = _refine(d, n, tau, w, zi / (ad * an), x, zi2 / (ad2 * an2))
+                    _, _, adc, anc, _ = _point(d, n, tau, c)
+                    _record(best, found, side, adc / anc, c)
+            elif zi != 0.0 and glb < best[2 * side]:
+                u = math.atan2(zi, zr)
+                turn = math.atan2(zi2, zr2) - u
+                turn -= 2.0 * math.pi * math.floor((turn + math.pi) / (2.0 * math.pi))
+                mid, half = u + 0.5 * turn, 0.5 * bound * h
+                if math.ceil((mid - half) / math.pi) <= math.floor((mid + half) / math.pi):
+                    if h > hmin:
+                        h *= 0.5
+                        continue
+                    _record(best, found, side, glb, w)
+            zr, zi, ad, an, speed = zr2, zi2, ad2, an2, speed2
+            w = x
+            h = _step(zr, zi, speed, hmin)
+            continue
+        w = x
+        zr, zi, ad, an, speed = _point(d, n, tau, w)
+        h = _step(zr, zi, speed, hmin)
+    return used
+
+
+def _scan_real(d, n, tau, a, b, best, used, found):
+    """The real case: the crossings ω = kπ/τ in [a, b) with g = −(−1)^k D N̄/|N|²."""
+    k0, k1 = max(1.0, math.ceil(a * tau / math.pi)), math.ceil(b * tau / math.pi) - 1.0
+    if k1 - k0 + used > _CELLS:
+        return -1
+    k = k0
+    while k <= k1:
+        w = k * math.pi / tau
+        dr, di, _, _ = _axis(d, w)
+        nr, ni, _, _ = _axis(n, w)
+        den = nr * nr + ni * ni
+        if den > 0.0:
+            g = (dr * nr + di * ni) / den
+            g = g if k % 2.0 == 1.0 else -g
+            if g != 0.0:
+                _record(best, found, 1 if g > 0.0 else 0, abs(g), w)
+        used += 1
+        k += 1.0
+    return used
+
+
+def _first_level(d, n, tau):
+    """A first gain level for the window: |D/N| at ω = π/τ (1 where that is not finite and positive)."""
+    w = math.pi / tau if tau > 0.0 else 1.0
+    dr, di, _, _ = _axis(d, w)
+    nr, ni, _, _ = _axis(n, w)
+    level = math.sqrt(dr * dr + di * di) / math.sqrt(nr * nr + ni * ni) if nr != 0.0 or ni != 0.0 else math.inf
+    return level if 0.0 < level < math.inf else 1.0
+
+
+def _nearest_gains(d, n, p, q, tau, real):
+    """(g-, ω-, g+, ω+, status): the largest negative and the smallest positive gain at
+    which Q has a root on the imaginary axis at the delay tau >= 0 (the static
+    crossing included, with ω = 0), ∓inf with ω = 0 where there is none within the
+    last window. ``real``: D(iω) conj(N(iω)) is real for every ω (the real case)."""
+    best = [math.inf, 0.0, math.inf, 0.0]
+    if n[0] != 0.0 and d[0] != 0.0:
+        g0 = -d[0] / n[0]
+        _record(best, None, 1 if g0 > 0.0 else 0, abs(g0), 0.0)
+    level = _first_level(d, n, tau)
+    lo = hi = -1.0
+    used = 0
+    for _ in range(_EXPANSIONS):
+        window = _window(p, q, level)
+        if window is not None:
+            a, b = window
+            if lo < 0.0:
+                pieces = ((a, b),)
+                lo, hi = a, b
+            else:
+                pieces = ((a, lo), (hi, b))
+                lo, hi = min(lo, a), max(hi, b)
+            for a_, b_ in pieces:
+                if a_ < b_ and used >= 0:
+                    if real:
+                        used = _scan_real(d, n, tau, a_, b_, best, used, None)
+                    else:
+                        used = _scan(d, n, tau, a_, b_, best, used, None)
+            if used < 0:
+                return math.nan, math.nan, math.nan, math.nan, _LIMIT
+        if best[0] <= level and best[2] <= level:
+            break
+        level = max(2.0 * level, best[0], best[2]) if best[0] < math.inf and best[2] < math.inf else 2.0 * level
+        if not level < math.inf:
+            return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    return -best[0], best[1], best[2], best[3], _OK
+
+
+def _derivative(c, m, level, x):
+    """The level-th derivative at x of the polynomial c of degree m (ascending)."""
+    s = 0.0
+    for i in range(m, level - 1, -1):
+        factor = 1.0
+        for j in range(i - level + 1, i + 1):
+            factor *= j
+        s = s * x + factor * c[i]
+    return s
+
+
+def _bisect_monotone(c, m, level, a, fa, b):
+    """The root of the level-th derivative of c on [a, b], where it is monotone and
+    changes sign (value fa at a), to adjacent doubles."""
+    for _ in range(_ITERATIONS):
+        mid = a + 0.5 * (b - a)
+        if not (a < mid < b):
+            break
+        fm = _derivative(c, m, level, mid)
+        if fm == 0.0:
+            return mid
+        if (fm > 0.0) == (fa > 0.0):
+            a, fa = mid, fm
+        else:
+            b = mid
+    return a + 0.5 * (b - a)
+
+
+def _positive_roots(r, roots):
+    """The positive roots of the polynomial r (ascending coefficients), increasing,
+    appended to ``roots``: each between consecutive roots of its derivative (where it
+    is monotone), from the linear derivative up, in (0, Kioustelidis' bound]. Returns
+    the number of roots."""
+    m = _degree(r)
+    if m < 1:
+        return 0
+    sign = 1.0 if r[m] > 0.0 else -1.0
+    top = [sign * r[i] for i in range(m + 1)]
+    hi = _root_bound(top, m, False)
+    if hi <= 0.0:
+        return 0
+    previous = []
+    for level in range(m - 1, -1, -1):
+        found = []
+        for i in range(len(previous) + 1):
+            a = previous[i - 1] if i > 0 else 0.0
+            b = previous[i] if i < len(previous) else hi
+            fa, fb = _derivative(top, m, level, a), _derivative(top, m, level, b)
+            if fa == 0.0 and a > 0.0:
+                found.append(a)
+            elif fa != 0.0 and fb != 0.0 and (fa > 0.0) != (fb > 0.0):
+                found.append(_bisect_monotone(top, m, level, a, fa, b))
+        previous = found
+    roots.extend(previous)
+    return len(previous)
+
+
+def _hurwitz(c):
+    """Whether every root of the polynomial c (ascending coefficients) has Re < 0: the
+    first column of Routh's array nonzero and of one sign (a zero pivot counts as not)."""
+    m = _degree(c)
+    if m < 0:
+        return False
+    row0 = [c[m - 2 * i] for i in range(m // 2 + 1)]
+    row1 = [c[m - 1 - 2 * i] for i in range((m + 1) // 2)] or [0.0]
+    sign = c[m] > 0.0
+    for _ in range(m):
+        if row1[0] == 0.0 or (row1[0] > 0.0) != sign:
+            return False
+        nxt = [row0[i + 1] - row0[0] * (row1[i + 1] if i + 1 < len(row1) else 0.0) / row1[0]
+               for i in range(len(row0) - 1)] or [0.0]
+        row0, row1 = row1, nxt
+    return True
+
+
+def _crossing_frequency(d, n, g, x):
+    """At x = ω² (a root of p − g² q): ω and the smallest delay θ/ω >= 0 of the crossing."""
+    w = math.sqrt(x)
+    dr, di, _, _ = _axis(d, w)
+    nr, ni, _, _ = _axis(n, w)
+    # e^{-iωτ} = −D conj(N)/(g |N|²); θ = −arg of it, in [0, 2π).
+    theta = -math.atan2(-(di * nr - dr * ni) / g, -(dr * nr + di * ni) / g)
+    if theta < 0.0:
+        theta += 2.0 * math.pi
+    return w, abs(theta) / w
+
+
+def _delay_margin(d, n, p, q, g):
+    """(τ_m, ω_m, status): the loop is stable for 0 <= τ < τ_m at the gain g, where a
+    root crosses at iω_m; (inf, 0) if no root ever reaches the axis; status UNSTABLE
+    (NaN, NaN) if D + g N is not Hurwitz (unstable or marginal at τ = 0)."""
+    c = [d[i] + g * (n[i] if i < len(n) else 0.0) for i in range(len(d))]
+    if not _hurwitz(c):
+        return math.nan, math.nan, _UNSTABLE
+    r = [p[i] - g * g * (q[i] if i < len(q) else 0.0) for i in range(len(p))]
+    roots = []
+    _positive_roots(r, roots)
+    margin, omega = math.inf, 0.0
+    for x in roots:
+        w, tau0 = _crossing_frequency(d, n, g, x)
+        if tau0 < margin:
+            margin, omega = tau0, w
+    return margin, omega, _OK
+
+
 def charpoly(alpha, beta, mu, f, tau):
     """Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay).
 
@@ -52,6 +410,10 @@ def charpoly(alpha, beta, mu, f, tau):
         a2: coefficient of lambda^2 in P4 [1]
         a3: coefficient of lambda^1 in P4 [1]
         a4: coefficient of lambda^0 in P4 [1]
+
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots)
 
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain.
@@ -92,6 +454,10 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
         Delta2: Hurwitz minor Delta2 of P4 [1]
         Delta3: Hurwitz minor Delta3 of P4 [1]
         Delta4: Hurwitz minor Delta4 of P4 [1]
+
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots)
 
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain.
@@ -219,6 +585,10 @@ def abc(alpha, beta, mu, tau):
         B: coefficient of f [1]
         C: constant term [1]
 
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots)
+
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain.
     """
@@ -289,6 +659,10 @@ def fstar(alpha, beta, mu, tau):
     Returns:
         dict with
         fstar: critical dimensionless gain; +inf if every f >= 0 is stable [1]
+
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots); the exact edge is fstar_exact
 
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain.
@@ -362,6 +736,8 @@ def fstar_asymptotic(alpha, mu, tau):
         dict with
         fstar_asym: small-tau expansion of f* at beta = 0 [1]
 
+    Approximation: the small-tau expansion of the lag edge (25); the exact edge is fstar_exact
+
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain.
     """
@@ -396,6 +772,10 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     Returns:
         dict with
         kF_star: critical force feedback factor; +inf if every kF >= 0 is stable [V/N]
+
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots); the exact edge is kF_star_exact
 
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
@@ -514,6 +894,8 @@ def kF_star_asymptotic(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, T):
     Returns:
         dict with
         kF_star_asym: small-T expansion of kF* at b = 0 [V/N]
+
+    Approximation: the small-T expansion of the lag edge (25); the exact edge is kF_star_exact
 
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
@@ -666,6 +1048,10 @@ def state_matrix(alpha, beta, mu, f, tau):
         dict with
         A: state matrix on the states (x1', - x1 + x2, x2', z1) [1], 4x4 tuple of rows
 
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots)
+
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain.
     """
@@ -704,6 +1090,9 @@ def charpoly_pade11(alpha, beta, mu, f, tau):
         a2: coefficient of lambda^2 [1]
         a3: coefficient of lambda^1 [1]
         a4: coefficient of lambda^0 [1]
+
+    Approximation: Padé [1/1] of e^(-lambda tau); within 5 % of the exact edge only up to a delay that grows with
+        the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)
 
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain.
@@ -749,6 +1138,9 @@ def charpoly_pade22(alpha, beta, mu, f, tau):
         a3: coefficient of lambda^2 [1]
         a4: coefficient of lambda^1 [1]
         a5: coefficient of lambda^0 [1]
+
+    Approximation: Padé [2/2] of e^(-lambda tau); within 5 % of the exact edge only up to a delay that grows with
+        the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)
 
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain.
@@ -853,4 +1245,396 @@ def dsubdivision(alpha, beta, mu, omega):
         "f": w2*w8,
         "theta": w10,
         "tau0": _div(w10, omega),
+    }
+
+
+def gain_delay_form(alpha, beta, mu):
+    """The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact crossing searches.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+
+    Args:
+        alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+        beta: sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: mass ratio, M2 rho^2/J [1]; domain: mu > 0
+
+    Returns:
+        dict with
+        D: coefficients of D(lambda), ascending powers [1], 4x1 tuple of rows
+        N: coefficients of N(lambda), ascending powers [1], 3x1 tuple of rows
+        p: coefficients of |D(i omega)|^2, ascending powers of omega^2 [1], 4x1 tuple of rows
+        q: coefficients of |N(i omega)|^2, ascending powers of omega^2 [1], 3x1 tuple of rows
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+
+    w0 = alpha*beta
+    w1 = beta*mu
+    w2 = alpha**2
+    w3 = 2*mu
+    w4 = mu**2
+    w5 = beta**2
+    w6 = 2*w4
+    w7 = w4*w5
+    return {
+        "D": ((alpha, ), (mu + w0 + 1, ), (alpha*mu + beta + w1, ), (mu, ), ),
+        "N": ((0, ), (mu, ), (w1, ), ),
+        "p": ((w2, ), (-w2*w3 + w2*w5 + w3 + w4 + 1, ), (w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, ), (w4, ), ),
+        "q": ((0, ), (w4, ), (w7, ), ),
+    }
+
+
+def fstar_exact(alpha, beta, mu, tau):
+    """Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+    Exact: the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
+    imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i
+    omega) e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois
+    method, in the window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis'
+    bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign
+    lies below it. Relative accuracy of the result: 1e-09.
+
+    Args:
+        alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+        beta: sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: mass ratio, M2 rho^2/J [1]; domain: mu > 0
+        tau: delay, T rho sqrt(k/J) [1]; domain: tau >= 0
+
+    Returns:
+        dict with
+        fstar_exact: critical dimensionless gain: the smallest f > 0 at which a root reaches the imaginary axis; +inf if none (tau = 0) [1]
+        omega_exact: dimensionless frequency omega of the critical root i omega (0 if none) [1]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain;
+            or if the search needs more than 1048576 evaluations.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    tau = _check("tau", tau, "nonnegative")
+
+    w0 = alpha*beta
+    w1 = beta*mu
+    w2 = alpha**2
+    w3 = 2*mu
+    w4 = mu**2
+    w5 = beta**2
+    w6 = 2*w4
+    w7 = w4*w5
+    d_ = (alpha, mu + w0 + 1, alpha*mu + beta + w1, mu,)
+    n_ = (0, mu, w1,)
+    p_ = (w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4,)
+    q_ = (0, w4, w7,)
+    at_ = tau
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, False)
+    if status_ != _OK:
+        raise ValueError("fstar_exact: the crossing search did not resolve within 1048576 evaluations")
+    return {
+        "fstar_exact": g_plus_,
+        "omega_exact": omega_plus_,
+    }
+
+
+def kF_star_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
+    """Critical force feedback factor k_F* = f*/d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
+    Exact: the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
+    imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i
+    omega) e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois
+    method, in the window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis'
+    bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign
+    lies below it. Relative accuracy of the result: 1e-09.
+
+    Args:
+        m1: mass of the manipulator's bar [kg]; domain: m1 > 0
+        JG: moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
+        r: radius of the output gear wheel [m]; domain: r > 0
+        j: gear reduction factor [1]; domain: j > 0
+        Mp: starting moment of the motor [N m]; domain: Mp > 0
+        Mn: nominal moment of the motor [N m]; domain: Mn > 0
+        phi_n: nominal angular velocity of the rotor [rad/s]; domain: phi_n > 0
+        Un: nominal voltage [V]; domain: Un > 0
+        M2: mass of the tool [kg]; domain: M2 > 0
+        k: stiffness of the force sensor [N/m]; domain: k > 0
+        b: damping of the force sensor [N s/m]; domain: b >= 0
+        T: time delay in the control loop [s]; domain: T >= 0
+
+    Returns:
+        dict with
+        kF_star_exact: critical force feedback factor: the smallest kF > 0 at which a root reaches the imaginary axis; +inf if none (T = 0) [V/N]
+        omega_star: angular frequency of the critical vibration (0 if none) [rad/s]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the requirement that fails: Mp > Mn (d2 > 0);
+            or if the search needs more than 1048576 evaluations.
+    """
+    m1 = _check("m1", m1, "positive")
+    JG = _check("JG", JG, "positive")
+    r = _check("r", r, "positive")
+    j = _check("j", j, "positive")
+    Mp = _check("Mp", Mp, "positive")
+    Mn = _check("Mn", Mn, "positive")
+    phi_n = _check("phi_n", phi_n, "positive")
+    Un = _check("Un", Un, "positive")
+    M2 = _check("M2", M2, "positive")
+    k = _check("k", k, "positive")
+    b = _check("b", b, "nonnegative")
+    T = _check("T", T, "nonnegative")
+    if not ((Mp > Mn)):
+        raise ValueError("kF_star_exact: requires Mp > Mn (d2 > 0)")
+
+    w0 = j**2
+    w1 = Mn*w0
+    w2 = r**2
+    w3 = _div(1, w2)
+    w4 = _div(1, phi_n)
+    w5 = _sqrt(k)
+    w6 = _div(1, w5)
+    w7 = JG*w0
+    w8 = w3*w7
+    w9 = m1 + w8
+    w10 = _sqrt(w9)
+    w11 = _div(1, w10)
+    w12 = w11*w6
+    w13 = _div(M2, w9)
+    w14 = Mp*w0
+    w15 = phi_n*w7
+    w16 = k*m1
+    w17 = phi_n*w2
+    w18 = _div(b, k*w15 + w16*w17)
+    w19 = w10*w5
+    w20 = m1*w19
+    w21 = _div(M2*b, w19*w8 + w20)
+    w22 = _div(M2, w15*w19 + w17*w20)
+    w23 = Mn**2
+    w24 = j**4
+    w25 = phi_n**2
+    w26 = r**4
+    w27 = w25*w26
+    w28 = w2*w25*w7
+    w29 = _div(w24, k*w28 + w16*w27)
+    w30 = Mp**2
+    w31 = Mn*Mp
+    w32 = 2*w31
+    w33 = 2*w13
+    w34 = M2**2
+    w35 = m1**2
+    w36 = _div(1, w26)
+    w37 = JG**2*w24
+    w38 = w36*w37
+    w39 = 2*w8
+    w40 = _div(w34, m1*w39 + w35 + w38)
+    w41 = w25*w37
+    w42 = k*w35
+    w43 = 2*w28
+    w44 = _div(1, k*w41 + w16*w43 + w27*w42)
+    w45 = w23*w24
+    w46 = 2*M2
+    w47 = w44*w46
+    w48 = w24*w30
+    w49 = b**2
+    w50 = k**2
+    w51 = _div(w49, m1*w43*w50 + w27*w35*w50 + w41*w50)
+    w52 = w24*w32
+    w53 = k*m1**3
+    w54 = JG**3*j**6*k
+    w55 = 3*w42
+    w56 = 3*w16
+    w57 = _div(w34*w49, w38*w56 + w53 + w55*w8 + _div(w54, r**6))
+    w58 = _div(2*b*w34, phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53)
+    w59 = _div(w34, w25*w3*w54 + w27*w53 + w28*w55 + w41*w56)
+    d_ = (Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13,)
+    n_ = (0, w13, w21,)
+    p_ = (w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + _div(w46*w49, k*w38 + w16*w39 + w42) + w48*w59 + _div(w49, k*w8 + w16) - w52*w59 + w57, w40,)
+    q_ = (0, w40, w57,)
+    at_ = T*w11*w5
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, False)
+    if status_ != _OK:
+        raise ValueError("kF_star_exact: the crossing search did not resolve within 1048576 evaluations")
+    return {
+        "kF_star_exact": _div(Un*g_plus_*r, Mn*j),
+        "omega_star": _div(_sqrt(k)*omega_plus_*r, _sqrt(JG*j**2 + m1*r**2)),
+    }
+
+
+def tau_margin_exact(alpha, beta, mu, f):
+    """Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+    Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the
+    imaginary axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated
+    between the roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy
+    of the result: 1e-09.
+
+    Args:
+        alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+        beta: sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: mass ratio, M2 rho^2/J [1]; domain: mu > 0
+        f: force feedback gain, kF d1 [1]; domain: f >= 0
+
+    Returns:
+        dict with
+        tau_margin: delay margin: stable for 0 <= tau < tau_margin; +inf if stable for every delay [1]
+        omega_margin: dimensionless frequency of the root that crosses at tau_margin (0 if none) [1]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain;
+            or if the loop is not stable at zero delay.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    f = _check("f", f, "nonnegative")
+
+    w0 = alpha*beta
+    w1 = beta*mu
+    w2 = alpha**2
+    w3 = 2*mu
+    w4 = mu**2
+    w5 = beta**2
+    w6 = 2*w4
+    w7 = w4*w5
+    d_ = (alpha, mu + w0 + 1, alpha*mu + beta + w1, mu,)
+    n_ = (0, mu, w1,)
+    p_ = (w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4,)
+    q_ = (0, w4, w7,)
+    at_ = f
+    tau_margin_, omega_margin_, status_ = _delay_margin(d_, n_, p_, q_, at_)
+    if status_ != _OK:
+        raise ValueError("tau_margin_exact: the loop is not stable at zero delay")
+    return {
+        "tau_margin": tau_margin_,
+        "omega_margin": omega_margin_,
+    }
+
+
+def T_margin_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, kF):
+    """Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
+    Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the
+    imaginary axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated
+    between the roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy
+    of the result: 1e-09.
+
+    Args:
+        m1: mass of the manipulator's bar [kg]; domain: m1 > 0
+        JG: moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
+        r: radius of the output gear wheel [m]; domain: r > 0
+        j: gear reduction factor [1]; domain: j > 0
+        Mp: starting moment of the motor [N m]; domain: Mp > 0
+        Mn: nominal moment of the motor [N m]; domain: Mn > 0
+        phi_n: nominal angular velocity of the rotor [rad/s]; domain: phi_n > 0
+        Un: nominal voltage [V]; domain: Un > 0
+        M2: mass of the tool [kg]; domain: M2 > 0
+        k: stiffness of the force sensor [N/m]; domain: k > 0
+        b: damping of the force sensor [N s/m]; domain: b >= 0
+        kF: force feedback factor [V/N]; domain: kF >= 0
+
+    Returns:
+        dict with
+        T_margin: delay margin: stable for 0 <= T < T_margin; +inf if stable for every delay [s]
+        omega_margin: angular frequency of the root that crosses at T_margin (0 if none) [rad/s]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the requirement that fails: Mp > Mn (d2 > 0);
+            or if the loop is not stable at zero delay.
+    """
+    m1 = _check("m1", m1, "positive")
+    JG = _check("JG", JG, "positive")
+    r = _check("r", r, "positive")
+    j = _check("j", j, "positive")
+    Mp = _check("Mp", Mp, "positive")
+    Mn = _check("Mn", Mn, "positive")
+    phi_n = _check("phi_n", phi_n, "positive")
+    Un = _check("Un", Un, "positive")
+    M2 = _check("M2", M2, "positive")
+    k = _check("k", k, "positive")
+    b = _check("b", b, "nonnegative")
+    kF = _check("kF", kF, "nonnegative")
+    if not ((Mp > Mn)):
+        raise ValueError("T_margin_exact: requires Mp > Mn (d2 > 0)")
+
+    w0 = j**2
+    w1 = Mn*w0
+    w2 = r**2
+    w3 = _div(1, w2)
+    w4 = _div(1, phi_n)
+    w5 = _sqrt(k)
+    w6 = _div(1, w5)
+    w7 = JG*w0
+    w8 = w3*w7
+    w9 = m1 + w8
+    w10 = _sqrt(w9)
+    w11 = _div(1, w10)
+    w12 = w11*w6
+    w13 = _div(M2, w9)
+    w14 = Mp*w0
+    w15 = phi_n*w7
+    w16 = k*m1
+    w17 = phi_n*w2
+    w18 = _div(b, k*w15 + w16*w17)
+    w19 = w10*w5
+    w20 = m1*w19
+    w21 = _div(M2*b, w19*w8 + w20)
+    w22 = _div(M2, w15*w19 + w17*w20)
+    w23 = Mn**2
+    w24 = j**4
+    w25 = phi_n**2
+    w26 = r**4
+    w27 = w25*w26
+    w28 = w2*w25*w7
+    w29 = _div(w24, k*w28 + w16*w27)
+    w30 = Mp**2
+    w31 = Mn*Mp
+    w32 = 2*w31
+    w33 = 2*w13
+    w34 = M2**2
+    w35 = m1**2
+    w36 = _div(1, w26)
+    w37 = JG**2*w24
+    w38 = w36*w37
+    w39 = 2*w8
+    w40 = _div(w34, m1*w39 + w35 + w38)
+    w41 = w25*w37
+    w42 = k*w35
+    w43 = 2*w28
+    w44 = _div(1, k*w41 + w16*w43 + w27*w42)
+    w45 = w23*w24
+    w46 = 2*M2
+    w47 = w44*w46
+    w48 = w24*w30
+    w49 = b**2
+    w50 = k**2
+    w51 = _div(w49, m1*w43*w50 + w27*w35*w50 + w41*w50)
+    w52 = w24*w32
+    w53 = k*m1**3
+    w54 = JG**3*j**6*k
+    w55 = 3*w42
+    w56 = 3*w16
+    w57 = _div(w34*w49, w38*w56 + w53 + w55*w8 + _div(w54, r**6))
+    w58 = _div(2*b*w34, phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53)
+    w59 = _div(w34, w25*w3*w54 + w27*w53 + w28*w55 + w41*w56)
+    d_ = (Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13,)
+    n_ = (0, w13, w21,)
+    p_ = (w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + _div(w46*w49, k*w38 + w16*w39 + w42) + w48*w59 + _div(w49, k*w8 + w16) - w52*w59 + w57, w40,)
+    q_ = (0, w40, w57,)
+    at_ = _div(Mn*j*kF, Un*r)
+    tau_margin_, omega_margin_, status_ = _delay_margin(d_, n_, p_, q_, at_)
+    if status_ != _OK:
+        raise ValueError("T_margin_exact: the loop is not stable at zero delay")
+    w60 = _sqrt(k)
+    w61 = _sqrt(JG*j**2 + m1*r**2)
+    return {
+        "T_margin": _div(tau_margin_*w61, r*w60),
+        "omega_margin": _div(omega_margin_*r*w60, w61),
     }

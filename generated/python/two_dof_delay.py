@@ -33,6 +33,259 @@ def _div(a, b):
     return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
+# ---- exact crossings of D(lambda) + g e^(-lambda tau) N(lambda): derive/gain_delay.py, verbatim
+_EXPANSIONS = 64
+_ITERATIONS = 64
+_CELLS = 1048576
+_PHASE = 1.0
+_RESOLUTION = 5.684341886080802e-14
+_OK = 0
+_LIMIT = 1
+_UNSTABLE = 2
+
+
+def _axis(c, w):
+    """c(iω) and c′(iω) for the real coefficients c (ascending powers of λ):
+    (re c, im c, re c′, im c′), by Horner's scheme in real arithmetic."""
+    re = im = dre = dim = 0.0
+    for k in range(len(c) - 1, -1, -1):
+        dre, dim = re - dim * w, im + dre * w
+        re, im = c[k] - im * w, re * w
+    return re, im, dre, dim
+
+
+def _slope(c, w):
+    """Σ k |c_k| w^(k−1): a bound of |c′(iω)| for 0 <= ω <= w."""
+    s = 0.0
+    for k in range(len(c) - 1, 0, -1):
+        s = s * w + k * abs(c[k])
+    return s
+
+
+def _degree(c):
+    """The index of the last nonzero coefficient (−1 for the zero polynomial)."""
+    m = len(c) - 1
+    while m >= 0 and c[m] == 0.0:
+        m -= 1
+    return m
+
+
+def _root_bound(r, m, reverse):
+    """Kioustelidis' bound on the positive roots of r of degree m (r[m] > 0), or of
+    its reversal x^m r(1/x) (r[0] > 0) when ``reverse``: 0 if no coefficient is
+    negative (no positive root)."""
+    lead = r[0] if reverse else r[m]
+    bound = 0.0
+    for i in range(m):
+        c = r[m - i] if reverse else r[i]
+        if c < 0.0:
+            bound = max(bound, (-c / lead) ** (1.0 / (m - i)))
+    return 2.0 * bound
+
+
+def _window(p, q, level):
+    """[ω_lo, ω_hi] holding every ω > 0 with |D(iω)| <= level |N(iω)|, from
+    r(x) = p(x) − level² q(x); None if there is none."""
+    g2 = level * level
+    r = [p[i] - g2 * (q[i] if i < len(q) else 0.0) for i in range(len(p))]
+    m = _degree(r)
+    if m < 1 or r[m] <= 0.0:
+        return None
+    hi = _root_bound(r, m, False)
+    if hi <= 0.0:
+        return None
+    lo = 0.0
+    if r[0] > 0.0:
+        y = _root_bound(r, m, True)
+        if y <= 0.0:
+            return None
+        lo = 1.0 / y
+    return math.sqrt(lo), math.sqrt(hi)
+
+
+def _point(d, n, tau, w):
+    """At ω = w: z = D conj(N) e^{iωτ} (re, im), |D|, |N| and the phase speed
+    du/dω = τ + Re(D′/D) − Re(N′/N)."""
+    dr, di, ddr, ddi = _axis(d, w)
+    nr, ni, dnr, dni = _axis(n, w)
+    ad2, an2 = dr * dr + di * di, nr * nr + ni * ni
+    ar, ai = dr * nr + di * ni, di * nr - dr * ni
+    c, s = math.cos(w * tau), math.sin(w * tau)
+    speed = tau
+    if ad2 > 0.0:
+        speed += (ddr * dr + ddi * di) / ad2
+    if an2 > 0.0:
+        speed -= (dnr * nr + dni * ni) / an2
+    return ar * c - ai * s, ar * s + ai * c, math.sqrt(ad2), math.sqrt(an2), speed
+
+
+def _record(best, found, side, gain, w):
+    """Note a crossing of |gain| on ``side`` (0: g < 0, 1: g > 0) at ω = w: into the
+    list ``found`` (as (signed gain, ω)), else into ``best`` if it is nearer."""
+    if found is not None:
+        found.append((gain if side == 1 else -gain, w))
+    elif gain < best[2 * side]:
+        best[2 * side] = gain
+        best[2 * side + 1] = w
+
+
+def _refine(d, n, tau, a, fa, b, fb):
+    """A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method."""
+    for _ in range(_ITERATIONS):
+        c = b - fb * (b - a) / (fb - fa)
+        if not (min(a, b) < c < max(a, b)):
+            c = a + 0.5 * (b - a)
+        zr, zi, ad, an, _ = _point(d, n, tau, c)
+        fc = zi / (ad * an)
+        if fc == 0.0:
+            return c
+        if (fc > 0.0) == (fb > 0.0):
+            fa *= 0.5
+        else:
+            a, fa = b, fb
+        b, fb = c, fc
+        if abs(b - a) <= 4.0 * 2.0**-52 * abs(b):
+            break
+    return b
+
+
+def _step(zr, zi, speed, hmin):
+    """The next cell width: the phase turn PHASE at the local speed, or a little past
+    the next multiple of π in the direction of motion if that is nearer."""
+    if speed == 0.0:
+        return math.inf
+    u = math.atan2(zi, zr)
+    if speed > 0.0:
+        dist = math.pi * (math.floor(u / math.pi) + 1.0) - u
+    else:
+        dist = u - math.pi * (math.ceil(u / math.pi) - 1.0)
+    turn = min(_PHASE, 1.25 * dist)
+    return max(turn / abs(speed), hmin)
+
+
+def _scan(d, n, tau, a, b, best, used, found):
+    """Every crossing in [a, b] that can be nearer than ``best`` (|g-|, ω-, |g+|, ω+),
+    or, with a list ``found``, every crossing with |g| below the entries of ``best``,
+    by the cells of the module docstring. Returns the evaluations used so far, −1
+    once more than CELLS."""
+    w = a
+    zr, zi, ad, an, speed = _point(d, n, tau, w)
+    h = _step(zr, zi, speed, _RESOLUTION * max(w, 1e-3 * b))
+    while w < b:
+        used += 1
+        if used > _CELLS:
+            return -1
+        hmin = _RESOLUTION * max(w, 1e-3 * b)
+        x = min(w + h, b)
+        h = x - w
+        sd, sn = _slope(d, x), _slope(n, x)
+        ld, ln = ad - h * sd, an - h * sn
+        glb = max(ld, 0.0) / (an + h * sn)
+        bound = tau + sd / ld + sn / ln if ld > 0.0 and ln > 0.0 else math.inf
+        if bound * h > _PHASE:
+            if h > hmin:
+                h *= 0.5
+                continue
+            _record(best, found, 0, glb, w)
+            _record(best, found, 1, glb, w)
+        elif glb < max(best[0], best[2]):
+            side = 1 if zr < 0.0 else 0
+            zr2, zi2, ad2, an2, speed2 = _point(d, n, tau, x)
+            if zi2 == 0.0:
+                _record(best, found, 1 if zr2 < 0.0 else 0, ad2 / an2, x)
+            elif zi != 0.0 and (zi > 0.0) != (zi2 > 0.0):
+                if glb < best[2 * side]:
+                    c = _refine(d, n, tau, w, zi / (ad * an), x, zi2 / (ad2 * an2))
+                    _, _, adc, anc, _ = _point(d, n, tau, c)
+                    _record(best, found, side, adc / anc, c)
+            elif zi != 0.0 and glb < best[2 * side]:
+                u = math.atan2(zi, zr)
+                turn = math.atan2(zi2, zr2) - u
+                turn -= 2.0 * math.pi * math.floor((turn + math.pi) / (2.0 * math.pi))
+                mid, half = u + 0.5 * turn, 0.5 * bound * h
+                if math.ceil((mid - half) / math.pi) <= math.floor((mid + half) / math.pi):
+                    if h > hmin:
+                        h *= 0.5
+                        continue
+                    _record(best, found, side, glb, w)
+            zr, zi, ad, an, speed = zr2, zi2, ad2, an2, speed2
+            w = x
+            h = _step(zr, zi, speed, hmin)
+            continue
+        w = x
+        zr, zi, ad, an, speed = _point(d, n, tau, w)
+        h = _step(zr, zi, speed, hmin)
+    return used
+
+
+def _scan_real(d, n, tau, a, b, best, used, found):
+    """The real case: the crossings ω = kπ/τ in [a, b) with g = −(−1)^k D N̄/|N|²."""
+    k0, k1 = max(1.0, math.ceil(a * tau / math.pi)), math.ceil(b * tau / math.pi) - 1.0
+    if k1 - k0 + used > _CELLS:
+        return -1
+    k = k0
+    while k <= k1:
+        w = k * math.pi / tau
+        dr, di, _, _ = _axis(d, w)
+        nr, ni, _, _ = _axis(n, w)
+        den = nr * nr + ni * ni
+        if den > 0.0:
+            g = (dr * nr + di * ni) / den
+            g = g if k % 2.0 == 1.0 else -g
+            if g != 0.0:
+                _record(best, found, 1 if g > 0.0 else 0, abs(g), w)
+        used += 1
+        k += 1.0
+    return used
+
+
+def _first_level(d, n, tau):
+    """A first gain level for the window: |D/N| at ω = π/τ (1 where that is not finite and positive)."""
+    w = math.pi / tau if tau > 0.0 else 1.0
+    dr, di, _, _ = _axis(d, w)
+    nr, ni, _, _ = _axis(n, w)
+    level = math.sqrt(dr * dr + di * di) / math.sqrt(nr * nr + ni * ni) if nr != 0.0 or ni != 0.0 else math.inf
+    return level if 0.0 < level < math.inf else 1.0
+
+
+def _nearest_gains(d, n, p, q, tau, real):
+    """(g-, ω-, g+, ω+, status): the largest negative and the smallest positive gain at
+    which Q has a root on the imaginary axis at the delay tau >= 0 (the static
+    crossing included, with ω = 0), ∓inf with ω = 0 where there is none within the
+    last window. ``real``: D(iω) conj(N(iω)) is real for every ω (the real case)."""
+    best = [math.inf, 0.0, math.inf, 0.0]
+    if n[0] != 0.0 and d[0] != 0.0:
+        g0 = -d[0] / n[0]
+        _record(best, None, 1 if g0 > 0.0 else 0, abs(g0), 0.0)
+    level = _first_level(d, n, tau)
+    lo = hi = -1.0
+    used = 0
+    for _ in range(_EXPANSIONS):
+        window = _window(p, q, level)
+        if window is not None:
+            a, b = window
+            if lo < 0.0:
+                pieces = ((a, b),)
+                lo, hi = a, b
+            else:
+                pieces = ((a, lo), (hi, b))
+                lo, hi = min(lo, a), max(hi, b)
+            for a_, b_ in pieces:
+                if a_ < b_ and used >= 0:
+                    if real:
+                        used = _scan_real(d, n, tau, a_, b_, best, used, None)
+                    else:
+                        used = _scan(d, n, tau, a_, b_, best, used, None)
+            if used < 0:
+                return math.nan, math.nan, math.nan, math.nan, _LIMIT
+        if best[0] <= level and best[2] <= level:
+            break
+        level = max(2.0 * level, best[0], best[2]) if best[0] < math.inf and best[2] < math.inf else 2.0 * level
+        if not level < math.inf:
+            return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    return -best[0], best[1], best[2], best[3], _OK
+
+
 def modal_parameters(m, M, k, ks):
     """Natural angular frequencies, d1, d2 and R of the modal form (13)-(14).
 
@@ -85,6 +338,56 @@ def modal_parameters(m, M, k, ks):
         "d1": w12,
         "d2": w15,
         "R": ((_div(w16, w11), -w17*w18, ), (-w16*w18, _div(w17, w14), ), ),
+    }
+
+
+def gain_delay_form(m, M, k, ks):
+    """The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches.
+
+    Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (16).
+
+    Args:
+        m: modal mass of the workpiece [kg]; domain: m > 0
+        M: inertia of the actuator [kg]; domain: M > 0
+        k: modal stiffness of the workpiece [N/m]; domain: k > 0
+        ks: stiffness of the force sensor [N/m]; domain: ks > 0
+
+    Returns:
+        dict with
+        D: coefficients of D(lambda), ascending powers [1], 5x1 tuple of rows
+        N: coefficients of N(lambda), ascending powers [1], 3x1 tuple of rows
+        p: coefficients of |D(i omega)|^2, ascending powers of omega^2 [1], 5x1 tuple of rows
+        q: coefficients of |N(i omega)|^2, ascending powers of omega^2 [1], 3x1 tuple of rows
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain.
+    """
+    m = _check("m", m, "positive")
+    M = _check("M", M, "positive")
+    k = _check("k", k, "positive")
+    ks = _check("ks", ks, "positive")
+
+    w0 = k*ks
+    w1 = M*k
+    w2 = M*ks
+    w3 = ks*m
+    w4 = M*m
+    w5 = k**2
+    w6 = ks**2
+    w7 = w5*w6
+    w8 = 2*w6
+    w9 = 2*w2
+    w10 = k*m
+    w11 = w10*w8
+    w12 = M**2
+    w13 = m**2
+    w14 = w13*w6
+    w15 = 2*w12
+    return {
+        "D": ((w0, ), (0, ), (w1 + w2 + w3, ), (0, ), (w4, ), ),
+        "N": ((w0, ), (0, ), (w3, ), ),
+        "p": ((w7, ), (-w1*w8 - w11 - w5*w9, ), (w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8, ), (-w10*w15 - w13*w9 - w15*w3, ), (w12*w13, ), ),
+        "q": ((w7, ), (-w11, ), (w14, ), ),
     }
 
 
@@ -178,4 +481,80 @@ def dde_matrices(P, m, M, k, ks):
     return {
         "A0": ((0, 0, 1, 0, ), (0, 0, 0, 1, ), (-w8, 0, 0, 0, ), (0, -w11, 0, 0, ), ),
         "A1": ((0, 0, 0, 0, ), (0, 0, 0, 0, ), (_div(w15, w13), -w16*w18, 0, 0, ), (-w15*w18, _div(w16, w17), 0, 0, ), ),
+    }
+
+
+def stable_P_exact(tau, m, M, k, ks):
+    """Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0.
+
+    Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (18)-(20), 3.2.
+    Exact: the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
+    imaginary axis at the delay, over every branch k: the crossings omega tau = k pi (D(i omega)
+    conj N(i omega) is real), in the window of omega outside of which |D(i omega)| > G |N(i omega)|
+    (Kioustelidis' bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest
+    crossing of each sign lies below it. Relative accuracy of the result: 1e-09.
+
+    Args:
+        tau: feedback delay [s]; domain: tau > 0
+        m: modal mass of the workpiece [kg]; domain: m > 0
+        M: inertia of the actuator [kg]; domain: M > 0
+        k: modal stiffness of the workpiece [N/m]; domain: k > 0
+        ks: stiffness of the force sensor [N/m]; domain: ks > 0
+
+    Returns:
+        dict with
+        P_lo: lower edge of the stable interval (P_lo, P_hi) next to P = 1 (P_lo = P_hi = 1: none) [1]
+        P_hi: upper edge of the stable interval next to P = 1 [1]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain;
+            or if the search needs more than 1048576 evaluations.
+    """
+    tau = _check("tau", tau, "positive")
+    m = _check("m", m, "positive")
+    M = _check("M", M, "positive")
+    k = _check("k", k, "positive")
+    ks = _check("ks", ks, "positive")
+
+    w0 = k*ks
+    w1 = M*k
+    w2 = M*ks
+    w3 = ks*m
+    w4 = M*m
+    w5 = k**2
+    w6 = ks**2
+    w7 = w5*w6
+    w8 = 2*w6
+    w9 = 2*w2
+    w10 = k*m
+    w11 = w10*w8
+    w12 = M**2
+    w13 = m**2
+    w14 = w13*w6
+    w15 = 2*w12
+    d_ = (w0, 0, w1 + w2 + w3, 0, w4,)
+    n_ = (w0, 0, w3,)
+    p_ = (w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8, -w10*w15 - w13*w9 - w15*w3, w12*w13,)
+    q_ = (w7, -w11, w14,)
+    at_ = tau
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, True)
+    if status_ != _OK:
+        raise ValueError("stable_P_exact: the crossing search did not resolve within 1048576 evaluations")
+    w16 = _sqrt(2)
+    w17 = M*k
+    w18 = ks*m
+    w19 = 2*w17
+    w20 = M**2
+    w21 = ks**2
+    w22 = M*ks + w17 + w18 + _sqrt(2*M*m*w21 + k**2*w20 + 2*k*ks*w20 + m**2*w21 - w18*w19 + w20*w21)
+    w23 = _div(m, M)
+    w24 = tau*w16
+    w25 = _div(_sqrt(w22), _sqrt(M)*_sqrt(m))
+    w26 = _div(w16*w25*math.sin((1/2)*w24*w25), w23*(1 + _div(-1/2*w22, ks*m))**2 + 1)
+    w27 = _div(1, w22)
+    w28 = _sqrt(k)*_sqrt(ks)*_sqrt(w27)
+    w29 = _div(w16*w28*math.sin(w24*w28), w23*(-w19*w27 + 1)**2 + 1)
+    return {
+        "P_lo": ((g_minus_ + 1) if (w26 > 0) and (w29 > 0) else (1.0)),
+        "P_hi": ((g_plus_ + 1) if (w26 < 0) and (w29 < 0) else (1.0)),
     }

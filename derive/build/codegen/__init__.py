@@ -1,16 +1,20 @@
 """Code generation: one CSE pass per function over all its outputs, the views the
-Jinja2 templates render for each backend (:mod:`.backends`), and the shell of a
-generated search. Knows no model."""
+Jinja2 templates render for each backend (:mod:`.backends`), the shell of a
+generated search and of an exact crossing search (:class:`~derive.build.model.Crossing`),
+whose Python helpers are embedded from :mod:`derive.gain_delay`. Knows no model."""
 from __future__ import annotations
 
+import ast
+import inspect
 from dataclasses import dataclass
 from pathlib import Path
 
 import jinja2
 import sympy as sp
 
+from ... import gain_delay
 from ...domains import DOMAINS, domain
-from ..model import Derivation, Function, Search
+from ..model import Crossing, Derivation, Function, GainDelay, Search
 from .backends import BACKENDS, Backend
 
 TEMP_PREFIX = "w"
@@ -71,6 +75,181 @@ def search_outputs(search: Search, test: Function, unit: str) -> list[dict]:
                                               "unstable", "unit": unit}]
 
 
+ARRAYS = ("d_", "n_", "p_", "q_")
+"""Local names of the coefficient arrays of D, N, p, q in a generated crossing search."""
+AT = "at_"
+"""Local name of the delay (``solve="gain"``) or the gain g (``solve="delay"``)."""
+
+
+@dataclass(frozen=True)
+class CrossingKernel:
+    """A crossing search after CSE: temporaries and the coefficient arrays and the
+    delay or gain before the search; temporaries and outputs after it."""
+
+    before: tuple[tuple[sp.Symbol, sp.Expr], ...]
+    arrays: tuple[tuple[sp.Expr, ...], ...]
+    at: sp.Expr
+    after: tuple[tuple[sp.Symbol, sp.Expr], ...]
+    outputs: tuple[tuple[sp.Expr, ...], ...]
+
+
+def crossing_shell(crossing: Crossing) -> Function:
+    """The signature of a crossing search as a :class:`Function` without outputs."""
+    return Function(crossing.name, crossing.inputs, (), crossing.equation, crossing.description,
+                    crossing.domains, crossing.constraints)
+
+
+def crossing_arrays(crossing: Crossing, form: GainDelay, spec) -> tuple[tuple[tuple[sp.Expr, ...], ...], sp.Expr]:
+    """The coefficients of D, N, p, q and the delay (or gain) in the crossing's inputs."""
+    if len(crossing.values) != len(form.parameters) + 1:
+        raise ValueError(f"crossing {crossing.name}: values give {', '.join(form.parameters)} and the "
+                         f"{'delay' if crossing.solve == 'gain' else 'gain'}")
+    at = dict(zip(spec.symbols(*form.parameters), crossing.values[:-1]))
+    arrays = tuple(tuple(sp.expand(c.subs(at, simultaneous=True)) for c in coeffs)
+                   for coeffs in (form.D, form.N, form.p, form.q))
+    return arrays, crossing.values[-1]
+
+
+def crossing_kernel(crossing: Crossing, form: GainDelay, spec) -> CrossingKernel:
+    """One CSE pass over the arrays and the delay (or gain), one over the outputs."""
+    names = set(crossing.inputs) | {o.name for o in crossing.outputs}
+    clash = names & (set(ARRAYS) | {AT} | {str(s) for s in crossing.symbols()})
+    if clash or any(n.startswith(TEMP_PREFIX) for n in crossing.inputs):
+        raise ValueError(f"{crossing.name}: inputs and outputs must not be named {sorted(clash)}, inputs not start "
+                         f"with {TEMP_PREFIX!r}")
+    arrays, at = crossing_arrays(crossing, form, spec)
+    numbered = sp.numbered_symbols(TEMP_PREFIX)
+    flat = [c for coeffs in arrays for c in coeffs] + [at]
+    before, reduced = sp.cse(flat, symbols=numbered, order="canonical")
+    split, i = [], 0
+    for coeffs in arrays:
+        split.append(tuple(reduced[i:i + len(coeffs)]))
+        i += len(coeffs)
+    allowed = set(spec.symbols(*crossing.inputs)) | set(crossing.symbols())
+    for o in crossing.outputs:
+        if not o.expr.free_symbols <= allowed:
+            raise ValueError(f"{crossing.name}: output {o.name} uses {o.expr.free_symbols - allowed}")
+    after, outputs = sp.cse([o.expr for o in crossing.outputs], symbols=numbered, order="canonical")
+    return CrossingKernel(tuple(before), tuple(split), reduced[-1], tuple(after), tuple((e,) for e in outputs))
+
+
+def crossing_method(crossing: Crossing, form: GainDelay) -> str:
+    """How a crossing search finds its edge, in words (C header, docstrings, manifest)."""
+    if crossing.solve == "delay":
+        return ("the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary "
+                "axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the "
+                "roots of its derivatives; stable at zero delay by Routh's array.")
+    how = ("the crossings omega tau = k pi (D(i omega) conj N(i omega) is real)" if form.real else
+           "a scan of the phase of D(i omega) conj N(i omega) e^(i omega tau) in cells with a bounded turn, each "
+           "crossing refined by the Illinois method")
+    return ("the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the imaginary "
+            "axis at the delay, over every branch k: " + how + ", in the window of omega outside of which "
+            "|D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled "
+            "until the nearest crossing of each sign lies below it.")
+
+
+def edges_text(crossing: Crossing) -> str:
+    """Which edge the outputs of a crossing search are, e.g. ``upper edge kF_star_exact of kF``."""
+    parts = [f"{side} edge {crossing.edges[side]}" for side in ("lower", "upper") if side in crossing.edges]
+    return f"{' and '.join(parts)} of the stable interval of {crossing.edges['parameter']}"
+
+
+def casadi_guess(crossing: Crossing) -> tuple[str, sp.Symbol, sp.Expr] | None:
+    """For CasADi: the output named ``casadi_guess`` and the crossing frequency as an
+    expression of that output's value (symbol ``<output>_guess``) and the inputs."""
+    if not crossing.casadi_guess:
+        return None
+    out = next(o for o in crossing.outputs if o.name == crossing.casadi_guess)
+    omega = next(s for s in crossing.symbols()[1::2] if out.expr.has(s))
+    guess = sp.Symbol(f"{out.name}_guess", real=True)
+    (solution,) = sp.solve(sp.Eq(out.expr, guess), omega)
+    return guess.name, omega, solution
+
+
+def _crossing_view(model: str, crossing: Crossing, form: GainDelay, spec, parameters: dict, backend: Backend,
+                   kern: CrossingKernel) -> dict:
+    """What the templates need of one crossing search in one backend."""
+    printer = backend.printer
+    view = _view(model, crossing_shell(crossing), parameters, backend, Kernel((), ()))
+    view["outputs"] = [{"name": o.name, "description": backend.text(o.description), "unit": o.unit, "shape": [],
+                        "size": 1, "code": [printer.doprint(v[0])]} for o, v in zip(crossing.outputs, kern.outputs)]
+    symbols = [str(s) for s in crossing.symbols()]
+    pairs = {"minus": crossing.symbols()[:2], "plus": crossing.symbols()[2:]} if crossing.solve == "gain" else {}
+    sides = [s for s, pair in pairs.items() if any(o.expr.has(*pair) for o in crossing.outputs)]
+    referenced = set().union(*[e.free_symbols for _, e in kern.after], *[v[0].free_symbols for v in kern.outputs])
+    used = [(str(s), i) for i, s in enumerate(crossing.symbols()) if s in referenced]
+    view.update({"solve": crossing.solve, "real": form.real, "symbols": symbols, "sides": sides, "used": used,
+                 "method_text": backend.text(crossing_method(crossing, form)),
+                 "edges_text": backend.text(edges_text(crossing)),
+                 "before": [(str(a), printer.doprint(e)) for a, e in kern.before],
+                 "arrays": [{"name": name, "size": len(c), "code": [printer.doprint(e) for e in c]}
+                            for name, c in zip(ARRAYS, kern.arrays)],
+                 "at": printer.doprint(kern.at), "at_name": AT,
+                 "after": [(str(a), printer.doprint(e)) for a, e in kern.after],
+                 "accuracy": repr(crossing.accuracy), "edges": crossing.edges,
+                 "delay": form.delay, "gain": form.gain,
+                 "casadi": None})
+    guess = casadi_guess(crossing) if not form.real else None
+    if guess is not None and backend.name == "casadi":
+        name, omega, solution = guess
+        side = "plus" if crossing.solve == "gain" and "plus" in sides else "minus"
+        unknowns = pairs[side] if crossing.solve == "gain" else crossing.symbols()
+        view["casadi"] = {"guess": name, "omega_code": printer.doprint(solution), "side": side,
+                          "unknowns": [str(u) for u in unknowns]}
+    return view
+
+
+def _helper_names(entries: tuple[str, ...]) -> list[str]:
+    """The helpers of :mod:`derive.gain_delay` the ``entries`` need (their closure under
+    references), in the module's order."""
+    tree = ast.parse(inspect.getsource(gain_delay))
+    nodes = {}
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef):
+            nodes[node.name] = node
+        elif isinstance(node, ast.Assign):
+            for target in node.targets:
+                for name in ast.walk(target):
+                    if isinstance(name, ast.Name):
+                        nodes[name.id] = node
+    wanted, todo = set(), list(entries)
+    while todo:
+        name = todo.pop()
+        if name in wanted:
+            continue
+        if name not in gain_delay.GENERATED:
+            raise ValueError(f"derive.gain_delay.{name} is not in GENERATED")
+        wanted.add(name)
+        todo += [n.id for n in ast.walk(nodes[name]) if isinstance(n, ast.Name) and n.id in gain_delay.GENERATED]
+    return [n for n in gain_delay.GENERATED if n in wanted]
+
+
+def python_helpers(entries: tuple[str, ...]) -> str:
+    """Source of the helpers the ``entries`` need: constants by value, functions verbatim."""
+    chunks = []
+    for name in _helper_names(entries):
+        value = getattr(gain_delay, name)
+        if callable(value):
+            chunks.append("\n\n" + inspect.getsource(value).rstrip("\n"))
+        else:
+            chunks.append(f"{name} = {value!r}")
+    return "\n".join(chunks)
+
+
+def crossing_helpers(derivation: Derivation, model: str) -> dict | None:
+    """What the templates need to emit the helpers of a model's crossing searches once."""
+    if not derivation.crossings:
+        return None
+    form = derivation.gain_delay
+    solves = {c.solve for c in derivation.crossings}
+    entries = tuple(e for solve, e in (("gain", "_nearest_gains"), ("delay", "_delay_margin")) if solve in solves)
+    return {"prefix": f"forcestab_{model}_crossing_", "maxlen": max(len(form.D), len(form.p)) + 1,
+            "gain": "gain" in solves, "delay": "delay" in solves,
+            "expansions": gain_delay.EXPANSIONS, "iterations": gain_delay.ITERATIONS, "cells": gain_delay.CELLS,
+            "phase": repr(gain_delay.PHASE), "resolution": repr(gain_delay.RESOLUTION),
+            "python": python_helpers(entries)}
+
+
 def _view(model: str, function: Function, parameters: dict, backend: Backend, kern: Kernel) -> dict:
     """What the templates need of one function in one backend."""
     printer = backend.printer
@@ -90,6 +269,7 @@ def _view(model: str, function: Function, parameters: dict, backend: Backend, ke
                    for k, c in enumerate(function.constraints)]
     return {"name": function.name, "symbol": BACKENDS["c"].function_symbol(model, function.name),
             "equation": function.equation, "description": backend.text(function.description),
+            "approximation": backend.text(function.approximation),
             "inputs": inputs, "outputs": outputs, "constraints": constraints,
             "temporaries": [(str(s), printer.doprint(e)) for s, e in kern.temporaries]}
 
@@ -133,13 +313,22 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
     spec = derivation.spec
     parameters = {p.name: p for p in spec.parameters}
     kernels = [kernel(fn) for fn in derivation.functions]
+    crossing_kernels = [crossing_kernel(c, derivation.gain_delay, spec) for c in derivation.crossings]
+    helpers = crossing_helpers(derivation, spec.name)
     files = {}
     for backend in BACKENDS.values():
         views = [_view(spec.name, fn, parameters, backend, k) for fn, k in zip(derivation.functions, kernels)]
         searches = [_search_view(spec.name, s, derivation.function(s.test), parameters, backend)
                     for s in derivation.searches] if backend.searches else []
+        crossings = [_crossing_view(spec.name, c, derivation.gain_delay, spec, parameters, backend, k)
+                     for c, k in zip(derivation.crossings, crossing_kernels)]
+        if backend.name == "casadi":
+            crossings = [c for c in crossings if c["casadi"]]
         model = {"name": spec.name, "title": backend.text(spec.title), "paper": spec.paper}
+        approximations = [v for v in views if v["approximation"]]
         for (pattern, template), path in zip(backend.files, backend.paths(spec.name)):
             files[path] = env.get_template(template).render(model=model, functions=views, searches=searches,
+                                                            crossings=crossings, helpers=helpers,
+                                                            approximations=approximations,
                                                             domains=python_domains())
     return files
