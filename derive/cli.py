@@ -226,10 +226,16 @@ def main(argv: list[str] | None = None) -> int:
                 entry = api.describe(name)
                 print(f"{name}: {entry['title']}")
                 for fn in entry["functions"].values():
+                    trust = " [approximation]" if "approximation" in fn else " [exact]" if fn["kind"] == "crossing" else ""
                     print(f"  {fn['name']}({', '.join(i['name'] for i in fn['inputs'])}) -> "
-                          f"{', '.join(o['name'] for o in fn['outputs'])}   eq. {fn['equation']}")
-                methods = list(entry["stability"]) + decide.derived_methods(entry["stability"])
-                print(f"  stability methods: {', '.join(methods)}")
+                          f"{', '.join(o['name'] for o in fn['outputs'])}   eq. {fn['equation']}{trust}")
+                exact = [n for n, m in entry["stability"].items() if not m.get("approximates")]
+                approximate = [n for n, m in entry["stability"].items() if m.get("approximates")]
+                approximate += decide.derived_methods(entry["stability"])
+                print(f"  stability methods: {', '.join(exact)} (default: {exact[0]})"
+                      + (f"; approximations: {', '.join(approximate)}" if approximate else ""))
+                if "scaling" in entry:
+                    print(f"  physical units: every method also takes the inputs of {entry['scaling']['function']}")
         elif args.command == "eval":
             _show(api.evaluate(args.model, args.function, backend=args.backend, sensitivities=args.sensitivities,
                                **_params(args.params)), args.json)

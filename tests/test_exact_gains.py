@@ -431,3 +431,29 @@ def test_mixed_and_incomplete_physical_calls_are_refused():
         api.stability("drill", kF=0.1, **{k: v for k, v in ROBOT.items() if k != "M2"})
     with pytest.raises(ValueError, match="kF"):
         api.critical_gain("drill", "kF", kF=0.1, **ROBOT)
+
+
+def _cli(*args):
+    import subprocess
+    import sys
+    from conftest import ROOT
+    return subprocess.run([sys.executable, "-m", "derive.cli", *map(str, args)], capture_output=True, text=True,
+                          cwd=ROOT, env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(ROOT),
+                                         "PYTHONDONTWRITEBYTECODE": "1"})
+
+
+def test_cli_critical_and_margin_in_physical_units():
+    """`forcestab critical drill kF --method exact m1=2 k=8e3 T=0.015 ...` prints the gain in V/N;
+    `forcestab margin drill T kF=0.1 ...` the delay margin in s; a bad pairing exits 2 naming it."""
+    pairs = [f"{k}={v!r}" for k, v in ROBOT.items()]
+    done = _cli("critical", "drill", "kF", "--method", "exact", *pairs)
+    assert done.returncode == 0, done.stderr
+    lines = dict(line.split(" = ", 1) for line in done.stdout.splitlines())
+    assert lines["unit"] == "V/N" and float(lines["kF"]) == pytest.approx(0.0943942, rel=1e-6)
+    import json
+    done = _cli("margin", "drill", "T", "kF=0.1", *[p for p in pairs if not p.startswith("T=")], "--json")
+    assert done.returncode == 0, done.stderr
+    out = json.loads(done.stdout)
+    assert out["unit"] == "s" and out["T"] == pytest.approx(0.00994395, rel=1e-6)
+    bad = _cli("critical", "drill", "kF", "alpha=1", *pairs)
+    assert bad.returncode == 2 and "alpha" in bad.stderr and bad.stderr.count("\n") == 1

@@ -28,7 +28,7 @@ from scipy.optimize import brentq
 from .. import classify, search
 from ..build import criteria, discrete
 from ..build.model import (Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter,
-                           Printed, Search, StabilityMethod, parameter_symbol)
+                           Printed, Scaling, Search, StabilityMethod, linear_pairs, parameter_symbol)
 
 ACCURACY = " Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700."
 
@@ -49,6 +49,9 @@ MODEL = ModelSpec(
         Parameter("dt", "sampling time", "s"),
     ),
 )
+
+SCALING = Scaling("dimensionless", (("dt", "alpha"),))
+"""The physical mb, k, b, dt reach every method through the generated (15)-(16)."""
 
 # Section IV: experimental data, and Table I (sampling times of the tests a..j).
 EXPERIMENT = {"mb": sp.Rational("29.57"), "k": sp.Integer(7144), "b": sp.Integer(1447)}
@@ -304,6 +307,7 @@ def derive() -> Derivation:
                        "Maximum stable proportional gain: upper edge of the stable interval of P from 0, by "
                        "bracketing and bisection on the Schur–Cohn verdict." + ACCURACY)]
     certificates = [
+        linear_pairs(SCALING, functions[0], MODEL),
         Certificate("(7)-(9)", "Phi from the variation-of-constants sum equals the product of K one-step maps "
                     "with the switching g(j) (6), blocks A, B, D of any size", block_ok,
                     f"{len(pairs)} pairs 1 <= R < K <= 7 compared block by block"),
@@ -335,7 +339,7 @@ def derive() -> Derivation:
         notation[f"Ahat_{case}"] = a_hat.subs(zeta, value)
         formulas.append(Formula(f"B19_{case}", "(19)", f"B = integral of e^(Ahat s) ds Bhat, {case}",
                                 b_d.subs(zeta, value)))
-    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation,
+    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation, scaling=SCALING,
                       searches=searches)
 
 
