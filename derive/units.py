@@ -17,7 +17,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from . import runtime
-from .domains import check_value
 
 
 def _model(model: str) -> dict:

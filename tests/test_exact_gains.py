@@ -127,6 +127,12 @@ def test_kF_star_exact_equals_the_critical_gain_in_physical_units(robot):
     assert found["frequency_unit"] == "Hz"
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("robot", _random_robots(25, seed=22), ids=lambda r: f"m1={r['m1']:.3g},k={r['k']:.3g}")
+def test_kF_star_exact_equals_the_critical_gain_over_random_robots(robot):
+    test_kF_star_exact_equals_the_critical_gain_in_physical_units(robot)
+
+
 def test_the_issue_robot_lag_against_exact():
     """m1 = 2 kg, k = 8e3 N/m, T = 15 ms: the lag formula (25) says 0.237 V/N, the exact delay 0.094 V/N."""
     lag = api.evaluate("drill", "kF_star", **ROBOT)["kF_star"]
@@ -259,6 +265,12 @@ def test_tau_margin_exact_is_the_first_delay_edge_of_the_exact_engine(point, bac
     assert found["intervals"][0] == (0.0, found["tau"])
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("point", _random_margins(20, seed=42), ids=lambda p: f"f={p['f']:.3g}")
+def test_tau_margin_exact_over_the_domain(point):
+    test_tau_margin_exact_is_the_first_delay_edge_of_the_exact_engine(point, "c")
+
+
 def test_delay_intervals_are_the_stable_set_of_the_exact_engine():
     """Stability switches: at alpha = 0.5, beta = 0.1, mu = 0.3, f = 2 the loop is stable for small
     delays, unstable, stable again, and unstable for good; sampled verdicts agree."""
@@ -349,6 +361,16 @@ def test_stable_P_exact_is_the_stable_interval_of_the_exact_engine(point):
 @pytest.mark.parametrize("point", _random_two_dof(30, seed=52, longest=0.3), ids=lambda p: f"tau={p['tau']:.4g}")
 def test_stable_P_exact_over_the_domain(point):
     _check_stable_P(point)
+
+
+def test_a_dde_simulation_decays_inside_and_grows_outside_stable_P_exact():
+    """tau = 87.8 ms: stable for 1 < P < P_hi = 1.5916; simulated inside (P = 1.45) and beyond (1.75)."""
+    edge = api.evaluate("two_dof_delay", "stable_P_exact", backend="c", tau=0.0878)["P_hi"]
+    for P, grows in ((0.9 * edge, False), (1.1 * edge, True)):
+        a0, a1 = tdp.first_order(P, **tdp.PAPER)
+        rate = spectral.rightmost(a0, [(a1, 0.0878)], count=2).abscissa
+        assert (rate > 0) == grows
+        assert (_simulated_growth(a0, a1, 0.0878, rate, [1e-6, 0.0, 0.0, 0.0], dt_max=5e-5) > 1) == grows, P
 
 
 def test_two_dof_delay_margin_bands():

@@ -373,12 +373,12 @@ int forcestab_drill_gain_delay_form(double alpha, double beta, double mu, double
  * Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
  *
- * Exact: the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the imaginary
- * axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega) e^(i omega
- * tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the window of
- * omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i omega)|^2 - G^2
- * |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it. Relative accuracy
- * of the result: 1e-09.
+ * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
+ * imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega)
+ * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the
+ * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
+ * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
+ * Relative accuracy of the result: 1e-09.
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -397,12 +397,12 @@ int forcestab_drill_fstar_exact(double alpha, double beta, double mu, double tau
  * Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
  *
- * Exact: the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the imaginary
- * axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega) e^(i omega
- * tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the window of
- * omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i omega)|^2 - G^2
- * |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it. Relative accuracy
- * of the result: 1e-09.
+ * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
+ * imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega)
+ * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the
+ * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
+ * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
+ * Relative accuracy of the result: 1e-09.
  *
  * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
  * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0

@@ -1292,7 +1292,7 @@ def fstar_exact(alpha, beta, mu, tau):
     """Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
-    Exact: the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
+    Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
     imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i
     omega) e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois
     method, in the window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis'
@@ -1345,7 +1345,7 @@ def kF_star_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     """Critical force feedback factor k_F* = f*/d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
-    Exact: the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
+    Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
     imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i
     omega) e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois
     method, in the window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis'

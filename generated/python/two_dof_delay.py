@@ -488,7 +488,7 @@ def stable_P_exact(tau, m, M, k, ks):
     """Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (18)-(20), 3.2.
-    Exact: the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
+    Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
     imaginary axis at the delay, over every branch k: the crossings omega tau = k pi (D(i omega)
     conj N(i omega) is real), in the window of omega outside of which |D(i omega)| > G |N(i omega)|
     (Kioustelidis' bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest

@@ -142,7 +142,7 @@ def crossing_method(crossing: Crossing, form: GainDelay) -> str:
     how = ("the crossings omega tau = k pi (D(i omega) conj N(i omega) is real)" if form.real else
            "a scan of the phase of D(i omega) conj N(i omega) e^(i omega tau) in cells with a bounded turn, each "
            "crossing refined by the Illinois method")
-    return ("the nearest gains g < 0 < g of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the imaginary "
+    return ("the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the imaginary "
             "axis at the delay, over every branch k: " + how + ", in the window of omega outside of which "
             "|D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled "
             "until the nearest crossing of each sign lies below it.")
