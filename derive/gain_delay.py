@@ -26,7 +26,8 @@ crossing (refined by the Illinois method); without one, a crossing can hide in t
 cell only if u can reach a multiple of π within its range [ū − S h/2, ū + S h/2] (ū
 the mid-cell phase), and then the cell is halved, down to :data:`RESOLUTION` times
 the frequency, where its lower bound of |g| counts as a crossing (conservative: a
-gain never above the true one). Cells whose lower bound of |g| cannot beat the best
+gain never above the true one; a cell on which |D| or |N| cannot be bounded from below
+at that resolution ends the search with status LIMIT). Cells whose lower bound of |g| cannot beat the best
 crossing of their sign are skipped. This needs D without roots on the imaginary
 axis (the model's certificate). Where D(iω) conj(N(iω)) is real for every ω (the
 real case, e.g. an undamped structure), the crossings are exactly ω = kπ/τ,
@@ -53,7 +54,7 @@ EXPANSIONS = search.EXPANSIONS
 """Doublings of the gain level at most (the window of the last one bounds the search)."""
 ITERATIONS = search.ITERATIONS
 """Refinement steps of one crossing (Illinois) or one root (bisection) at most."""
-CELLS = 1 << 20
+CELLS = 1 << 18
 """Evaluations of the characteristic function per search at most (then status LIMIT)."""
 PHASE = 1.0
 """Largest turn of the phase arg z over one scan cell, in radians (below π/2)."""
@@ -196,12 +197,12 @@ def _scan(d, n, tau, a, b, best, used, found):
     once more than CELLS."""
     w = a
     zr, zi, ad, an, speed = _point(d, n, tau, w)
-    h = _step(zr, zi, speed, _RESOLUTION * max(w, 1e-3 * b))
+    h = _step(zr, zi, speed, _RESOLUTION * max(w, _RESOLUTION * b))
     while w < b:
         used += 1
         if used > _CELLS:
             return -1
-        hmin = _RESOLUTION * max(w, 1e-3 * b)
+        hmin = _RESOLUTION * max(w, _RESOLUTION * b)
         x = min(w + h, b)
         h = x - w
         sd, sn = _slope(d, x), _slope(n, x)
@@ -212,6 +213,8 @@ def _scan(d, n, tau, a, b, best, used, found):
             if h > hmin:
                 h *= 0.5
                 continue
+            if ld <= 0.0 or ln <= 0.0:
+                return -1
             _record(best, found, 0, glb, w)
             _record(best, found, 1, glb, w)
         elif glb < max(best[0], best[2]):
@@ -274,12 +277,15 @@ def _first_level(d, n, tau):
     return level if 0.0 < level < math.inf else 1.0
 
 
-def _nearest_gains(d, n, p, q, tau, real):
+def _nearest_gains(d, n, p, q, tau, real, sides):
     """(g-, ω-, g+, ω+, status): the largest negative and the smallest positive gain at
     which Q has a root on the imaginary axis at the delay tau >= 0 (the static
     crossing included, with ω = 0), ∓inf with ω = 0 where there is none within the
-    last window. ``real``: D(iω) conj(N(iω)) is real for every ω (the real case)."""
-    best = [math.inf, 0.0, math.inf, 0.0]
+    last window (only at tau = 0: for tau > 0 both exist, and status LIMIT says that the
+    search did not reach them, or that a cell could not be resolved at RESOLUTION).
+    ``real``: D(iω) conj(N(iω)) is real for every ω (the real case). ``sides``: 1 for
+    g- only, 2 for g+ only, 3 for both; a side not asked for is NaN."""
+    best = [math.inf if sides & 1 else 0.0, 0.0, math.inf if sides & 2 else 0.0, 0.0]
     if n[0] != 0.0 and d[0] != 0.0:
         g0 = -d[0] / n[0]
         _record(best, None, 1 if g0 > 0.0 else 0, abs(g0), 0.0)
@@ -309,6 +315,12 @@ def _nearest_gains(d, n, p, q, tau, real):
         level = max(2.0 * level, best[0], best[2]) if best[0] < math.inf and best[2] < math.inf else 2.0 * level
         if not level < math.inf:
             return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    if tau > 0.0 and not (best[0] < math.inf and best[2] < math.inf):
+        return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    if not sides & 1:
+        best[0] = best[1] = math.nan
+    if not sides & 2:
+        best[2] = best[3] = math.nan
     return -best[0], best[1], best[2], best[3], _OK
 
 
@@ -434,7 +446,7 @@ def nearest_gains(d, n, p, q, tau: float, real: bool = False) -> tuple[float, fl
     """(g-, ω-, g+, ω+): the nearest crossing gains on both sides of g = 0 at the delay
     ``tau`` (see the module docstring). ValueError if the search runs out of budget."""
     g_minus, w_minus, g_plus, w_plus, status = _nearest_gains(_floats(d), _floats(n), _floats(p), _floats(q),
-                                                              float(tau), real)
+                                                              float(tau), real, 3)
     if status != OK:
         raise ValueError(f"crossing search at tau = {tau!r}: not resolved within {CELLS} evaluations")
     return g_minus, w_minus, g_plus, w_plus

@@ -208,6 +208,38 @@ def test_no_branch_is_missed_against_a_dense_scan_of_the_window(point):
     assert dense == pytest.approx(gplus, rel=1e-9)
 
 
+EXTREMES = [(a, b, m, t) for t in (1e-12, 1e-6, 1e3) for a, b, m in ((1e-6, 0.0, 1e-6), (1e6, 0.0, 1e6),
+                                                                        (1.0, 10.0, 1e-3), (1e-3, 1e3, 1e3))]
+
+
+@pytest.mark.parametrize("point", EXTREMES, ids=lambda p: f"a={p[0]:g},b={p[1]:g},mu={p[2]:g},tau={p[3]:g}")
+def test_extreme_parameters_give_the_edge_or_a_refusal(point):
+    """Far outside the papers' values the search either returns the edge (checked by a dense scan of
+    the crossing condition and by the exact engine on both sides) or refuses (C: FORCESTAB_ELIMIT,
+    Python: ValueError), never another number; C and Python agree."""
+    alpha, beta, mu, tau = point
+    results = []
+    for backend in ("c", "python"):
+        try:
+            results.append(api.evaluate("drill", "fstar_exact", backend=backend, alpha=alpha, beta=beta, mu=mu,
+                                        tau=tau)["fstar_exact"])
+        except ValueError as error:
+            assert "did not resolve" in str(error)
+            results.append(None)
+    assert results[0] == results[1]
+    if results[0] is None:
+        return
+    d, n, p, q = _form(alpha, beta, mu)
+    lo, hi = gain_delay._window(p, q, results[0])
+    assert _brute_force(np.array(d), np.array(n), tau, lo, 3 * hi, points=1000001) == pytest.approx(results[0],
+                                                                                                      rel=1e-9)
+    for factor, stable in ((0.999, True), (1.001, False)):
+        a0, a1 = physics.delay_dimensionless(alpha=alpha, beta=beta, mu=mu, f=factor * results[0])
+        found = spectral.rightmost(a0, [(a1, tau)], count=2, right_of=0.0)
+        if found.converged:  # (the engine's discretization does not reach tau = 1e3 at small alpha)
+            assert (found.abscissa < 0) == stable, factor
+
+
 @pytest.mark.parametrize("seed", range(8))
 def test_the_gain_window_holds_every_frequency_with_a_smaller_gain(seed):
     """Kioustelidis' bounds: every ω with |D(iω)| <= G |N(iω)| lies in the window (numpy roots of p − G² q)."""

@@ -388,7 +388,7 @@ int forcestab_drill_gain_delay_form(double alpha, double beta, double mu, double
  * @param[out] omega_exact dimensionless frequency omega of the critical root i omega (0 if none) [1]
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ELIMIT if the search needed more than 1048576 evaluations (NaN outputs);
+ *         FORCESTAB_ELIMIT if the search needed more than 262144 evaluations (NaN outputs);
  *         FORCESTAB_ENULL if an output pointer is NULL.
  */
 int forcestab_drill_fstar_exact(double alpha, double beta, double mu, double tau, double *fstar_exact, double *omega_exact);
@@ -421,7 +421,7 @@ int forcestab_drill_fstar_exact(double alpha, double beta, double mu, double tau
  * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
  *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ELIMIT if the search needed more than 1048576 evaluations (NaN outputs);
+ *         FORCESTAB_ELIMIT if the search needed more than 262144 evaluations (NaN outputs);
  *         FORCESTAB_ENULL if an output pointer is NULL.
  */
 int forcestab_drill_kF_star_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star_exact, double *omega_star);
@@ -444,7 +444,7 @@ int forcestab_drill_kF_star_exact(double m1, double JG, double r, double j, doub
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (NaN outputs);
- *         FORCESTAB_ELIMIT if the search needed more than 1048576 evaluations (NaN outputs);
+ *         FORCESTAB_ELIMIT if the search needed more than 262144 evaluations (NaN outputs);
  *         FORCESTAB_ENULL if an output pointer is NULL.
  */
 int forcestab_drill_tau_margin_exact(double alpha, double beta, double mu, double f, double *tau_margin, double *omega_margin);
@@ -476,7 +476,7 @@ int forcestab_drill_tau_margin_exact(double alpha, double beta, double mu, doubl
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (NaN outputs);
- *         FORCESTAB_ELIMIT if the search needed more than 1048576 evaluations (NaN outputs);
+ *         FORCESTAB_ELIMIT if the search needed more than 262144 evaluations (NaN outputs);
  *         FORCESTAB_ENULL if an output pointer is NULL.
  */
 int forcestab_drill_T_margin_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double kF, double *T_margin, double *omega_margin);

@@ -7,7 +7,7 @@
 
 #define forcestab_two_dof_delay_crossing_EXPANSIONS 64
 #define forcestab_two_dof_delay_crossing_ITERATIONS 64
-#define forcestab_two_dof_delay_crossing_CELLS 1048576L
+#define forcestab_two_dof_delay_crossing_CELLS 262144L
 #define forcestab_two_dof_delay_crossing_PHASE 1.0
 #define forcestab_two_dof_delay_crossing_RESOLUTION 5.684341886080802e-14
 #define forcestab_two_dof_delay_crossing_PI 3.14159265358979323846
@@ -144,10 +144,10 @@ static long forcestab_two_dof_delay_crossing_scan(const double *d, int nd, const
     double *v = buffers[0], *v2 = buffers[1];
     double w = a;
     forcestab_two_dof_delay_crossing_point(d, nd, n, nn, tau, w, v);
-    double h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], forcestab_two_dof_delay_crossing_RESOLUTION * fmax(w, 1e-3 * b));
+    double h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], forcestab_two_dof_delay_crossing_RESOLUTION * fmax(w, forcestab_two_dof_delay_crossing_RESOLUTION * b));
     while (w < b) {
         if (++used > forcestab_two_dof_delay_crossing_CELLS) return -1;
-        const double hmin = forcestab_two_dof_delay_crossing_RESOLUTION * fmax(w, 1e-3 * b);
+        const double hmin = forcestab_two_dof_delay_crossing_RESOLUTION * fmax(w, forcestab_two_dof_delay_crossing_RESOLUTION * b);
         const double x = fmin(w + h, b);
         h = x - w;
         const double sd = forcestab_two_dof_delay_crossing_slope(d, nd, x), sn = forcestab_two_dof_delay_crossing_slope(n, nn, x);
@@ -159,6 +159,7 @@ static long forcestab_two_dof_delay_crossing_scan(const double *d, int nd, const
                 h *= 0.5;
                 continue;
             }
+            if (ld <= 0.0 || ln <= 0.0) return -1;
             forcestab_two_dof_delay_crossing_record(best, 0, glb, w);
             forcestab_two_dof_delay_crossing_record(best, 1, glb, w);
         } else if (glb < fmax(best[0], best[2])) {
@@ -235,12 +236,12 @@ static double forcestab_two_dof_delay_crossing_first_level(const double *d, int 
     return (level > 0.0 && level < INFINITY) ? level : 1.0;
 }
 
-/* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau.
-   Returns 0, or 1 (LIMIT) past the budget. */
+/* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
+   2 for g+, 3 for both; NaN for a side not asked). Returns 0, or 1 (LIMIT) past the budget. */
 static int forcestab_two_dof_delay_crossing_nearest_gains(const double *d, int nd, const double *n, int nn, const double *p, int np,
-                                const double *q, int nq, double tau, int real, double *out)
+                                const double *q, int nq, double tau, int real, int sides, double *out)
 {
-    double best[4] = {INFINITY, 0.0, INFINITY, 0.0};
+    double best[4] = {(sides & 1) ? INFINITY : 0.0, 0.0, (sides & 2) ? INFINITY : 0.0, 0.0};
     if (n[0] != 0.0 && d[0] != 0.0) {
         const double g0 = -d[0] / n[0];
         forcestab_two_dof_delay_crossing_record(best, g0 > 0.0 ? 1 : 0, fabs(g0), 0.0);
@@ -272,6 +273,9 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const double *d, int n
         level = (best[0] < INFINITY && best[2] < INFINITY) ? fmax(2.0 * level, fmax(best[0], best[2])) : 2.0 * level;
         if (!(level < INFINITY)) return 1;
     }
+    if (tau > 0.0 && !(best[0] < INFINITY && best[2] < INFINITY)) return 1;
+    if (!(sides & 1)) best[0] = best[1] = NAN;
+    if (!(sides & 2)) best[2] = best[3] = NAN;
     out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
     return 0;
 }
@@ -512,7 +516,7 @@ int forcestab_two_dof_delay_stable_P_exact(double tau, double m, double M, doubl
     const double q_[3] = {w7, -w11, w14};
     const double at_ = tau;
     double found_[4];
-    if (forcestab_two_dof_delay_crossing_nearest_gains(d_, 5, n_, 3, p_, 5, q_, 3, at_, 1, found_) != 0) {
+    if (forcestab_two_dof_delay_crossing_nearest_gains(d_, 5, n_, 3, p_, 5, q_, 3, at_, 1, 3, found_) != 0) {
         *P_lo = NAN;
         *P_hi = NAN;
         return FORCESTAB_ELIMIT;

@@ -120,7 +120,7 @@ int forcestab_two_dof_delay_dde_matrices(double P, double m, double M, double k,
  * @param[out] P_hi upper edge of the stable interval next to P = 1 [1]
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ELIMIT if the search needed more than 1048576 evaluations (NaN outputs);
+ *         FORCESTAB_ELIMIT if the search needed more than 262144 evaluations (NaN outputs);
  *         FORCESTAB_ENULL if an output pointer is NULL.
  */
 int forcestab_two_dof_delay_stable_P_exact(double tau, double m, double M, double k, double ks, double *P_lo, double *P_hi);

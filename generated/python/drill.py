@@ -36,7 +36,7 @@ def _div(a, b):
 # ---- exact crossings of D(lambda) + g e^(-lambda tau) N(lambda): derive/gain_delay.py, verbatim
 _EXPANSIONS = 64
 _ITERATIONS = 64
-_CELLS = 1048576
+_CELLS = 262144
 _PHASE = 1.0
 _RESOLUTION = 5.684341886080802e-14
 _OK = 0
@@ -170,12 +170,12 @@ def _scan(d, n, tau, a, b, best, used, found):
     once more than CELLS."""
     w = a
     zr, zi, ad, an, speed = _point(d, n, tau, w)
-    h = _step(zr, zi, speed, _RESOLUTION * max(w, 1e-3 * b))
+    h = _step(zr, zi, speed, _RESOLUTION * max(w, _RESOLUTION * b))
     while w < b:
         used += 1
         if used > _CELLS:
             return -1
-        hmin = _RESOLUTION * max(w, 1e-3 * b)
+        hmin = _RESOLUTION * max(w, _RESOLUTION * b)
         x = min(w + h, b)
         h = x - w
         sd, sn = _slope(d, x), _slope(n, x)
@@ -186,6 +186,8 @@ def _scan(d, n, tau, a, b, best, used, found):
             if h > hmin:
                 h *= 0.5
                 continue
+            if ld <= 0.0 or ln <= 0.0:
+                return -1
             _record(best, found, 0, glb, w)
             _record(best, found, 1, glb, w)
         elif glb < max(best[0], best[2]):
@@ -248,12 +250,15 @@ def _first_level(d, n, tau):
     return level if 0.0 < level < math.inf else 1.0
 
 
-def _nearest_gains(d, n, p, q, tau, real):
+def _nearest_gains(d, n, p, q, tau, real, sides):
     """(g-, ω-, g+, ω+, status): the largest negative and the smallest positive gain at
     which Q has a root on the imaginary axis at the delay tau >= 0 (the static
     crossing included, with ω = 0), ∓inf with ω = 0 where there is none within the
-    last window. ``real``: D(iω) conj(N(iω)) is real for every ω (the real case)."""
-    best = [math.inf, 0.0, math.inf, 0.0]
+    last window (only at tau = 0: for tau > 0 both exist, and status LIMIT says that the
+    search did not reach them, or that a cell could not be resolved at RESOLUTION).
+    ``real``: D(iω) conj(N(iω)) is real for every ω (the real case). ``sides``: 1 for
+    g- only, 2 for g+ only, 3 for both; a side not asked for is NaN."""
+    best = [math.inf if sides & 1 else 0.0, 0.0, math.inf if sides & 2 else 0.0, 0.0]
     if n[0] != 0.0 and d[0] != 0.0:
         g0 = -d[0] / n[0]
         _record(best, None, 1 if g0 > 0.0 else 0, abs(g0), 0.0)
@@ -283,6 +288,12 @@ def _nearest_gains(d, n, p, q, tau, real):
         level = max(2.0 * level, best[0], best[2]) if best[0] < math.inf and best[2] < math.inf else 2.0 * level
         if not level < math.inf:
             return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    if tau > 0.0 and not (best[0] < math.inf and best[2] < math.inf):
+        return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    if not sides & 1:
+        best[0] = best[1] = math.nan
+    if not sides & 2:
+        best[2] = best[3] = math.nan
     return -best[0], best[1], best[2], best[3], _OK
 
 
@@ -1312,7 +1323,7 @@ def fstar_exact(alpha, beta, mu, tau):
 
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain;
-            or if the search needs more than 1048576 evaluations.
+            or if the search needs more than 262144 evaluations.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -1332,9 +1343,9 @@ def fstar_exact(alpha, beta, mu, tau):
     p_ = (w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4,)
     q_ = (0, w4, w7,)
     at_ = tau
-    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, False)
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, False, 2)
     if status_ != _OK:
-        raise ValueError("fstar_exact: the crossing search did not resolve within 1048576 evaluations")
+        raise ValueError("fstar_exact: the crossing search did not resolve within 262144 evaluations")
     return {
         "fstar_exact": g_plus_,
         "omega_exact": omega_plus_,
@@ -1374,7 +1385,7 @@ def kF_star_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
             or the requirement that fails: Mp > Mn (d2 > 0);
-            or if the search needs more than 1048576 evaluations.
+            or if the search needs more than 262144 evaluations.
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
@@ -1456,9 +1467,9 @@ def kF_star_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     p_ = (w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + _div(w46*w49, k*w38 + w16*w39 + w42) + w48*w59 + _div(w49, k*w8 + w16) - w52*w59 + w57, w40,)
     q_ = (0, w40, w57,)
     at_ = T*w11*w5
-    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, False)
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, False, 2)
     if status_ != _OK:
-        raise ValueError("kF_star_exact: the crossing search did not resolve within 1048576 evaluations")
+        raise ValueError("kF_star_exact: the crossing search did not resolve within 262144 evaluations")
     return {
         "kF_star_exact": _div(Un*g_plus_*r, Mn*j),
         "omega_star": _div(_sqrt(k)*omega_plus_*r, _sqrt(JG*j**2 + m1*r**2)),

@@ -36,7 +36,7 @@ def _div(a, b):
 # ---- exact crossings of D(lambda) + g e^(-lambda tau) N(lambda): derive/gain_delay.py, verbatim
 _EXPANSIONS = 64
 _ITERATIONS = 64
-_CELLS = 1048576
+_CELLS = 262144
 _PHASE = 1.0
 _RESOLUTION = 5.684341886080802e-14
 _OK = 0
@@ -170,12 +170,12 @@ def _scan(d, n, tau, a, b, best, used, found):
     once more than CELLS."""
     w = a
     zr, zi, ad, an, speed = _point(d, n, tau, w)
-    h = _step(zr, zi, speed, _RESOLUTION * max(w, 1e-3 * b))
+    h = _step(zr, zi, speed, _RESOLUTION * max(w, _RESOLUTION * b))
     while w < b:
         used += 1
         if used > _CELLS:
             return -1
-        hmin = _RESOLUTION * max(w, 1e-3 * b)
+        hmin = _RESOLUTION * max(w, _RESOLUTION * b)
         x = min(w + h, b)
         h = x - w
         sd, sn = _slope(d, x), _slope(n, x)
@@ -186,6 +186,8 @@ def _scan(d, n, tau, a, b, best, used, found):
             if h > hmin:
                 h *= 0.5
                 continue
+            if ld <= 0.0 or ln <= 0.0:
+                return -1
             _record(best, found, 0, glb, w)
             _record(best, found, 1, glb, w)
         elif glb < max(best[0], best[2]):
@@ -248,12 +250,15 @@ def _first_level(d, n, tau):
     return level if 0.0 < level < math.inf else 1.0
 
 
-def _nearest_gains(d, n, p, q, tau, real):
+def _nearest_gains(d, n, p, q, tau, real, sides):
     """(g-, ω-, g+, ω+, status): the largest negative and the smallest positive gain at
     which Q has a root on the imaginary axis at the delay tau >= 0 (the static
     crossing included, with ω = 0), ∓inf with ω = 0 where there is none within the
-    last window. ``real``: D(iω) conj(N(iω)) is real for every ω (the real case)."""
-    best = [math.inf, 0.0, math.inf, 0.0]
+    last window (only at tau = 0: for tau > 0 both exist, and status LIMIT says that the
+    search did not reach them, or that a cell could not be resolved at RESOLUTION).
+    ``real``: D(iω) conj(N(iω)) is real for every ω (the real case). ``sides``: 1 for
+    g- only, 2 for g+ only, 3 for both; a side not asked for is NaN."""
+    best = [math.inf if sides & 1 else 0.0, 0.0, math.inf if sides & 2 else 0.0, 0.0]
     if n[0] != 0.0 and d[0] != 0.0:
         g0 = -d[0] / n[0]
         _record(best, None, 1 if g0 > 0.0 else 0, abs(g0), 0.0)
@@ -283,6 +288,12 @@ def _nearest_gains(d, n, p, q, tau, real):
         level = max(2.0 * level, best[0], best[2]) if best[0] < math.inf and best[2] < math.inf else 2.0 * level
         if not level < math.inf:
             return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    if tau > 0.0 and not (best[0] < math.inf and best[2] < math.inf):
+        return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    if not sides & 1:
+        best[0] = best[1] = math.nan
+    if not sides & 2:
+        best[2] = best[3] = math.nan
     return -best[0], best[1], best[2], best[3], _OK
 
 
@@ -508,7 +519,7 @@ def stable_P_exact(tau, m, M, k, ks):
 
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain;
-            or if the search needs more than 1048576 evaluations.
+            or if the search needs more than 262144 evaluations.
     """
     tau = _check("tau", tau, "positive")
     m = _check("m", m, "positive")
@@ -537,9 +548,9 @@ def stable_P_exact(tau, m, M, k, ks):
     p_ = (w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8, -w10*w15 - w13*w9 - w15*w3, w12*w13,)
     q_ = (w7, -w11, w14,)
     at_ = tau
-    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, True)
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, True, 3)
     if status_ != _OK:
-        raise ValueError("stable_P_exact: the crossing search did not resolve within 1048576 evaluations")
+        raise ValueError("stable_P_exact: the crossing search did not resolve within 262144 evaluations")
     w16 = _sqrt(2)
     w17 = M*k
     w18 = ks*m

@@ -178,7 +178,9 @@ def _crossing_view(model: str, crossing: Crossing, form: GainDelay, spec, parame
     sides = [s for s, pair in pairs.items() if any(o.expr.has(*pair) for o in crossing.outputs)]
     referenced = set().union(*[e.free_symbols for _, e in kern.after], *[v[0].free_symbols for v in kern.outputs])
     used = [(str(s), i) for i, s in enumerate(crossing.symbols()) if s in referenced]
+    mask = sum(bit for side, bit in (("minus", 1), ("plus", 2)) if side in sides)
     view.update({"solve": crossing.solve, "real": form.real, "symbols": symbols, "sides": sides, "used": used,
+                 "side_mask": mask,
                  "method_text": backend.text(crossing_method(crossing, form)),
                  "edges_text": backend.text(edges_text(crossing)),
                  "before": [(str(a), printer.doprint(e)) for a, e in kern.before],
