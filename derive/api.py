@@ -393,12 +393,14 @@ def _exact_edge(model: str, m: dict, call: units.Call, gain: str, domain: str, p
     """The exact counterpart of an approximate critical gain: the generated exact crossing
     function of ``gain`` where the model has one (no eigenvalue solver), else the
     critical gain by the exact method's verdicts."""
+    start = 0.0 if domain in ("real", "nonnegative") else 1e-12
+    available = call.dimensional if call.dimensional is not None else \
+        _inputs(model, _method_spec(model, m), call.values(start))
     for spec in _model(model)["functions"].values():
         crossing = spec.get("crossing")
         if not crossing or crossing["edges"]["parameter"] != gain or "lower" in crossing["edges"]:
             continue
         names = [i["name"] for i in spec["inputs"] if i["name"] != gain]
-        available = call.dimensional if call.dimensional is not None else call.fixed
         if set(names) <= set(available) and "upper" in crossing["edges"]:
             out = runtime.call(model, spec, "python", {n: available[n] for n in names})
             return out[crossing["edges"]["upper"]]
