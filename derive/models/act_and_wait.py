@@ -29,7 +29,7 @@ from scipy.optimize import brentq
 from .. import classify, polynomials, search
 from ..build import criteria, discrete
 from ..build.model import (Accuracy, Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
-                           Parameter, Printed, Search, StabilityMethod, parameter_symbol)
+                           Parameter, Printed, Scaling, Search, StabilityMethod, linear_pairs, parameter_symbol)
 from ..domains import Range
 
 
@@ -60,11 +60,15 @@ RANGES = {"alpha": Range(1e-3, 10.0), "zeta": Range(1e-3, 100.0), "P": Range(-1e
           "R": Range(1, 999), "mb": Range(1e-3, 1e6), "k": Range(1e-3, 1e9), "b": Range(1e-3, 1e9),
           "dt": Range(1e-6, 10.0)}
 CHARPOLY_RTOL = 1e-11
+POWER_RTOL = 1e-9
+"""The matrix M = A^K + A^(K-R-1) B D: worst 1.1e-10 relative at 1e5 log-uniform points (pytest -m slow)."""
 """The characteristic polynomial is accurate to 1e-11 relative to its largest coefficient."""
 _ALPHA, _ZETA, _K = (parameter_symbol(n, d) for n, d in (("alpha", "positive"), ("zeta", "positive"),
                                                           ("K", "positive_integer")))
 EXPONENT = Constraint(2 * sp.pi * _ALPHA * _K * _ZETA < 350, "2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
 EXPONENT_ONE = Constraint(2 * sp.pi * _ALPHA * _ZETA < 350, "2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat)")
+SCALING = Scaling("dimensionless", (("dt", "alpha"),))
+"""The physical mb, k, b, dt reach every method through the generated (15)-(16)."""
 
 # Section IV: experimental data, and Table I (sampling times of the tests a..j).
 EXPERIMENT = {"mb": sp.Rational("29.57"), "k": sp.Integer(7144), "b": sp.Integer(1447)}
@@ -302,7 +306,7 @@ def derive() -> Derivation:
                  (Output("M", m_sym, "M = A^K + A^(K-R-1) B D"),),
                  "(9), (19)", "Matrix M of the act-and-wait map over one period of K steps; its eigenvalues "
                  "are the nonzero multipliers of Phi (8).", domains=domain_k, constraints=act_only,
-                 definitions=defs_m, accuracy=_accuracy(inputs5)),
+                 definitions=defs_m, accuracy=_accuracy(inputs5, rtol=POWER_RTOL)),
         Function("monodromy", inputs5,
                  (Output("Phi", monodromy, "Psi for K = 1; diag(M, 0) for K >= R + 1"),),
                  "(4), (9)", "A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, "
@@ -339,6 +343,7 @@ def derive() -> Derivation:
                        "Maximum stable proportional gain: upper edge of the stable interval of P from 0, by "
                        "bracketing and bisection on the Schur–Cohn verdict.")]
     certificates = [
+        linear_pairs(SCALING, functions[0], MODEL),
         Certificate("(7)-(9)", "Phi from the variation-of-constants sum equals the product of K one-step maps "
                     "with the switching g(j) (6), blocks A, B, D of any size", block_ok,
                     f"{len(pairs)} pairs 1 <= R < K <= 7 compared block by block"),
@@ -370,7 +375,7 @@ def derive() -> Derivation:
         notation[f"Ahat_{case}"] = a_hat.subs(zeta, value)
         formulas.append(Formula(f"B19_{case}", "(19)", f"B = integral of e^(Ahat s) ds Bhat, {case}",
                                 b_d.subs(zeta, value)))
-    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation,
+    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation, scaling=SCALING,
                       searches=searches)
 
 

@@ -100,7 +100,7 @@ int forcestab_act_and_wait_continuous_map(double alpha, double zeta, double P, d
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] M M = A^K + A^(K-R-1) B D [1]; 4 doubles, row-major 2x2
- * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Requires K >= R + 1 (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).

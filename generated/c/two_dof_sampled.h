@@ -60,7 +60,7 @@ int forcestab_two_dof_sampled_modal_parameters(double m, double M, double k, dou
  * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
  * @param[out] A map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples [1]; 36 doubles, row-major 6x6
- * Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
+ * Accurate to 1e-11 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).

@@ -263,7 +263,7 @@ def act_and_wait_map(alpha, zeta, P, K, R):
     """Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9), (19).
-    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
