@@ -80,6 +80,93 @@ def test_companion_realizes_a_scalar_quasi_polynomial():
         assert abs(h) < 1e-8 * max(1, abs(z) ** 2)
 
 
+def _full_collocation(a0, mats, taus, nodes):
+    """The collocation of the whole state x on the Chebyshev nodes (size n(N+1)),
+    written out here as Breda, Maset & Vermiglio give it."""
+    n, tmax = a0.shape[0], max(taus)
+    x = np.cos(np.pi * np.arange(nodes + 1) / nodes)
+    c = np.r_[2.0, np.ones(nodes - 1), 2.0] * (-1.0) ** np.arange(nodes + 1)
+    d = np.outer(c, 1 / c) / (x[:, None] - x[None, :] + np.eye(nodes + 1))
+    d -= np.diag(d.sum(axis=1))
+    big = np.kron(d * 2 / tmax, np.eye(n))
+    big[:n] = 0
+    big[:n, :n] = a0
+    for a, tau in zip(mats, taus):
+        theta = 1 - 2 * tau / tmax
+        ell = np.array([np.prod([(theta - x[m]) / (x[j] - x[m]) for m in range(nodes + 1) if m != j])
+                        for j in range(nodes + 1)])
+        big[:n] += np.kron(ell[None, :], a)
+    return big
+
+
+def test_collocation_of_the_delayed_outputs_has_the_eigenvalues_of_the_full_collocation():
+    rng = np.random.default_rng(3)
+    a0 = rng.standard_normal((4, 4))
+    mats = [np.outer(rng.standard_normal(4), rng.standard_normal(4)),
+            rng.standard_normal((4, 2)) @ rng.standard_normal((2, 4))]
+    taus = np.array([0.7, 1.3])
+    reduced = np.linalg.eigvals(spectral.generator(a0, mats, taus, 24))
+    full = np.linalg.eigvals(_full_collocation(a0, mats, taus, 24))
+    assert reduced.size == 4 + 3 * 24 < full.size
+    near = reduced[np.abs(reduced) < 10]
+    assert near.size > 8
+    for z in near:
+        assert np.min(np.abs(full - z)) < 1e-8 * max(1, abs(z))
+
+
+def _hayes_count(a, b, line, branches=400):
+    return sum(1 for z in hayes_roots(a, b, branches) if z.real > line)
+
+
+def test_argument_principle_counts_equal_lambert_w():
+    rng = np.random.default_rng(11)
+    for a, b, line in rng.uniform([-3, -4, -2.5], [1.5, 2, 1.0], size=(60, 3)):
+        roots = hayes_roots(a, b, 400)
+        if min(abs(z.real - line) for z in roots) < 1e-6:
+            continue
+        assert spectral.count_right_of([[a]], [([[b]], 1.0)], line) == _hayes_count(a, b, line), (a, b, line)
+
+
+def test_batched_counts_equal_one_by_one_counts():
+    rng = np.random.default_rng(5)
+    a0 = rng.standard_normal((7, 3, 3))
+    a1 = rng.standard_normal((7, 3, 3))
+    taus = rng.uniform(0.1, 3.0, 7)
+    lines = rng.uniform(-1.0, 0.5, 7)
+    batched = spectral.counts_right_of(a0, [a1], [taus], lines)
+    for i in range(7):
+        assert batched[i] == spectral.count_right_of(a0[i], [(a1[i], taus[i])], lines[i])
+
+
+def test_a_line_through_a_root_is_not_counted():
+    root = hayes_roots(-1.0, 0.5)[0]
+    assert abs(root.imag) < 1e-12
+    assert spectral.count_right_of([[-1.0]], [([[0.5]], 1.0)], root.real) is None
+
+
+@pytest.mark.parametrize("tau", [10.0, 30.0])
+def test_large_delays_converge_and_every_root_is_a_root(tau):
+    a0, a1 = physics.delay_dimensionless(**PAPER, f=5.0)
+    found = spectral.rightmost(a0, [(a1, tau)], count=4, right_of=0.0)
+    assert found.converged and found.accuracy < 1e-10 * np.abs(found.roots).max()
+    assert found.unstable() == spectral.count_right_of(a0, [(a1, tau)], 0.0) > 0
+    assert spectral.count_right_of(a0, [(a1, tau)], found.line) == found.roots.size
+    for z in found.roots:
+        assert abs(np.linalg.det(z * np.eye(3) - a0 - a1 * np.exp(-z * tau))) < 1e-9 * max(1, abs(z)) ** 3
+
+
+def test_most_caps_the_report_at_the_rightmost_roots():
+    a0, a1 = physics.delay_dimensionless(**PAPER, f=5.0)
+    found = spectral.rightmost(a0, [(a1, 10.0)], count=1, right_of=-1.0, most=20)
+    assert found.converged and 20 <= found.roots.size <= 21
+    assert found.line > -1.0
+    everything = spectral.rightmost(a0, [(a1, 10.0)], count=30)
+    np.testing.assert_allclose(np.sort_complex(found.roots),
+                               np.sort_complex(everything.roots[:found.roots.size]), atol=1e-9)
+    with pytest.raises(ValueError, match="most"):
+        spectral.rightmost(a0, [(a1, 10.0)], count=5, most=3)
+
+
 qpmr = pytest.importorskip("qpmr")
 
 
@@ -192,7 +279,7 @@ def test_pade_boundaries_converge_to_the_exact_one_for_small_delays():
 
 @pytest.mark.parametrize("f,tau,grows", [(0.89, 0.107, True), (0.89, 0.533, False), (3.0, 0.533, False)])
 def test_exact_verdict_agrees_with_a_dde_simulation(f, tau, grows):
-    result = api.stability("drill", "exact", f=f, tau=tau, **PAPER)
+    result = api.stability("drill", method="exact", f=f, tau=tau, **PAPER)
     assert result["converged"]
     assert (not result["stable"]) == grows
     a0, a1 = physics.delay_dimensionless(**PAPER, f=f)
@@ -210,7 +297,7 @@ def test_bad_delays_raise(bad):
         spectral.rightmost([[0.1]], [([[1.0]], bad)])
     if not (bad == bad) or bad <= 0 or math.isinf(bad):
         with pytest.raises(ValueError, match="tau"):
-            api.stability("drill", "exact", f=1.0, tau=bad, **PAPER)
+            api.stability("drill", method="exact", f=1.0, tau=bad, **PAPER)
 
 
 def test_nan_in_a_matrix_raises():
@@ -228,7 +315,7 @@ def test_a_discretization_that_cannot_converge_is_flagged(monkeypatch):
 
 
 def test_exact_result_reports_its_accuracy():
-    result = api.stability("drill", "exact", f=0.89, tau=0.533, **PAPER)
+    result = api.stability("drill", method="exact", f=0.89, tau=0.533, **PAPER)
     assert result["converged"] and result["accuracy"] < 1e-10
     assert result["excluded_roots_at_origin"] == 1
     assert all(abs(complex(*r)) > 1e-6 for r in result["roots"])
@@ -253,12 +340,12 @@ def test_any_pade_order_converges_to_the_exact_boundary():
     assert errors == sorted(errors, reverse=True)
     assert errors[-1] < 1e-3
     lag = api.stable_intervals("drill", "f", 1e-4, 2.0, method="lag", samples=201, tau=0.3, **PAPER)[0][1]
-    assert edges[0] == pytest.approx(lag, rel=1e-8)
+    assert edges[0] == pytest.approx(lag, rel=1e-4)  # Padé [0/1] is the lag; its edge ends where the undecided band of its roots begins
 
 
 def test_unknown_or_improper_pade_order_is_refused():
     with pytest.raises(ValueError, match="padeMN"):
-        api.stability("drill", "pade21", f=1.0, tau=0.3, **PAPER)
+        api.stability("drill", method="pade21", f=1.0, tau=0.3, **PAPER)
 
 
 def test_chart_labels_from_crossing_directions_equal_root_counts():

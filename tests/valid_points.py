@@ -15,14 +15,16 @@ import numpy as np
 
 from conftest import ROOT
 from derive import runtime
+from derive.domains import DOMAINS
 
 MANIFEST = json.loads((ROOT / "generated" / "manifest.json").read_text(encoding="utf-8"))
 MODELS = sorted(MANIFEST["models"])
 FUNCTIONS = [(model, name) for model in MODELS for name in MANIFEST["models"][model]["functions"]]
 
 VALUES = {
-    # dimensionless defaults and the paper's table values (m1 .. kF)
-    "drill": dict(alpha=0.5, beta=0.1, mu=0.3, f=1.0, tau=0.2, omega=1.3,
+    # dimensionless defaults (f = 2 is above the delay-independent bound min f(omega), so a delay margin exists)
+    # and the paper's table values (m1 .. kF)
+    "drill": dict(alpha=0.5, beta=0.1, mu=0.3, f=2.0, tau=0.2, omega=1.3,
                   m1=1.0, M2=0.5, Mp=0.0147, Mn=0.0049, phi_n=628.0, Un=27.0, JG=1.14e-6, r=0.057, j=350.0,
                   k=5000.0, b=0.0, T=0.02, kF=0.8),
     # omega = 100 rad/s stays below the asymptote sqrt(k/m) = 316 rad/s of (20); n is an integer
@@ -54,8 +56,6 @@ RANGES = {
                         b1=(0.0, 50.0), b2=(0.0, 50.0)),
 }
 
-DOMAINS = {"positive": lambda x: x > 0, "nonnegative": lambda x: x >= 0, "real": lambda x: True,
-           "positive_integer": lambda x: x >= 1 and x == math.floor(x)}
 
 # requirement text: overrides of the valid point that break it
 VIOLATIONS = {
@@ -132,7 +132,7 @@ def random_points(model: str, name: str, n: int, seed: int) -> list[dict[str, fl
                 point[inp] = base[inp]
             else:
                 point[inp] = base[inp] * float(rng.uniform(0.5, 2.0))
-        inside = all(DOMAINS[domains[n]](x) for n, x in point.items())
+        inside = all(DOMAINS[domains[n]].holds(x) for n, x in point.items())
         if inside and first_failing(model, name, point) is None:
             points.append(point)
             if len(points) == n:

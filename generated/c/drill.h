@@ -4,7 +4,39 @@
  * Paper: schneider-zeidis-zimmermann-manipulator-drill.txt
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
- * Every function validates its inputs before computing.
+ * Every function validates its inputs before computing, including the domain in
+ * which its double result is accurate to the stated tolerance, and writes NaN into
+ * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
+ *
+ * Exact (the true delay, by D-subdivision, no eigenvalue solver):
+ *   forcestab_drill_fstar_exact: upper edge fstar_exact of the stable interval of f
+ *   forcestab_drill_kF_star_exact: upper edge kF_star_exact of the stable interval of kF
+ *   forcestab_drill_tau_margin_exact: upper edge tau_margin of the stable interval of tau
+ *   forcestab_drill_T_margin_exact: upper edge T_margin of the stable interval of T
+ * Approximations (see each function; prefer the exact functions above where they exist):
+ *   forcestab_drill_charpoly, forcestab_drill_hurwitz_minors, forcestab_drill_abc,
+ *   forcestab_drill_state_matrix:
+ *     lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only
+ *     at small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables
+ *     fstar_*, robots)
+ *   forcestab_drill_fstar:
+ *     lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only
+ *     at small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables
+ *     fstar_*, robots); the exact edge is fstar_exact
+ *   forcestab_drill_kF_star:
+ *     lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only
+ *     at small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables
+ *     fstar_*, robots); the exact edge is kF_star_exact
+ *   forcestab_drill_charpoly_pade11:
+ *     Padé [1/1] of e^(-lambda tau); within 5 % of the exact edge only up to a delay that grows
+ *     with the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)
+ *   forcestab_drill_charpoly_pade22:
+ *     Padé [2/2] of e^(-lambda tau); within 5 % of the exact edge only up to a delay that grows
+ *     with the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)
+ *   forcestab_drill_kF_star_asymptotic:
+ *     the small-T expansion of the lag edge (25); the exact edge is kF_star_exact
+ *   forcestab_drill_fstar_asymptotic:
+ *     the small-tau expansion of the lag edge (25); the exact edge is fstar_exact
  */
 #ifndef FORCESTAB_DRILL_H
 #define FORCESTAB_DRILL_H
@@ -16,6 +48,12 @@ extern "C" {
 #ifndef FORCESTAB_OK
 #define FORCESTAB_OK 0
 #define FORCESTAB_ENULL (-1)
+#endif
+#ifndef FORCESTAB_EUNSTABLE
+#define FORCESTAB_EUNSTABLE (-2)
+#endif
+#ifndef FORCESTAB_EUNDECIDED
+#define FORCESTAB_EUNDECIDED (-3)
 #endif
 
 /**
@@ -32,9 +70,20 @@ extern "C" {
  * @param[out] a2 coefficient of lambda^2 in P4 [1]
  * @param[out] a3 coefficient of lambda^1 in P4 [1]
  * @param[out] a4 coefficient of lambda^0 in P4 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 9 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
+
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots)
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4);
 
@@ -51,9 +100,20 @@ int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, dou
  * @param[out] Delta2 Hurwitz minor Delta2 of P4 [1]
  * @param[out] Delta3 Hurwitz minor Delta3 of P4 [1]
  * @param[out] Delta4 Hurwitz minor Delta4 of P4 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 9 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
+
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots)
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double f, double tau, double *Delta1, double *Delta2, double *Delta3, double *Delta4);
 
@@ -68,9 +128,19 @@ int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double 
  * @param[out] A coefficient of f^2 [1]
  * @param[out] B coefficient of f [1]
  * @param[out] C constant term [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1e9 (status 5 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 8 otherwise).
+
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots)
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double *A, double *B, double *C);
 
@@ -83,9 +153,19 @@ int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
  * @param[out] fstar critical dimensionless gain; +inf if every f >= 0 is stable [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1e9 (status 5 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 8 otherwise).
+
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots); the exact edge is fstar_exact
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, double *fstar);
 
@@ -97,9 +177,16 @@ int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, doub
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] fstar_asym small-tau expansion of f* at beta = 0 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 4 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 5 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 6 otherwise).
+
+ * Approximation: the small-tau expansion of the lag edge (25); the exact edge is fstar_exact
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double *fstar_asym);
 
@@ -120,10 +207,28 @@ int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double
  * @param b damping of the force sensor [N s/m]; domain: b >= 0
  * @param T time delay in the control loop [s]; domain: T >= 0
  * @param[out] kF_star critical force feedback factor; +inf if every kF >= 0 is stable [V/N]
+ * Accurate to 1e-9 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; refuses outside.
  * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= m1 <= 1000 (status 14 otherwise).
+ * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 15 otherwise).
+ * Accurate domain: 5.7e-5 <= r <= 57 (status 16 otherwise).
+ * Accurate domain: 0.35 <= j <= 350000 (status 17 otherwise).
+ * Accurate domain: 1.47e-5 <= Mp <= 14.7 (status 18 otherwise).
+ * Accurate domain: 4.9e-6 <= Mn <= 4.9 (status 19 otherwise).
+ * Accurate domain: 0.628 <= phi_n <= 628000 (status 20 otherwise).
+ * Accurate domain: 0.027 <= Un <= 27000 (status 21 otherwise).
+ * Accurate domain: 0.0005 <= M2 <= 500 (status 22 otherwise).
+ * Accurate domain: 5 <= k <= 5e6 (status 23 otherwise).
+ * Accurate domain: 0 <= b <= 1000 (status 24 otherwise).
+ * Accurate domain: 0 <= T <= 20 (status 25 otherwise).
+
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots); the exact edge is kF_star_exact
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star);
 
@@ -143,10 +248,25 @@ int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp,
  * @param k stiffness of the force sensor [N/m]; domain: k > 0
  * @param T time delay in the control loop [s]; domain: T > 0
  * @param[out] kF_star_asym small-T expansion of kF* at b = 0 [V/N]
+ * Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 1e-6 <= T <= 20; refuses outside.
  * Requires Mp > Mn (d2 > 0) (status 12 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= m1 <= 1000 (status 13 otherwise).
+ * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 14 otherwise).
+ * Accurate domain: 5.7e-5 <= r <= 57 (status 15 otherwise).
+ * Accurate domain: 0.35 <= j <= 350000 (status 16 otherwise).
+ * Accurate domain: 1.47e-5 <= Mp <= 14.7 (status 17 otherwise).
+ * Accurate domain: 4.9e-6 <= Mn <= 4.9 (status 18 otherwise).
+ * Accurate domain: 0.628 <= phi_n <= 628000 (status 19 otherwise).
+ * Accurate domain: 0.027 <= Un <= 27000 (status 20 otherwise).
+ * Accurate domain: 0.0005 <= M2 <= 500 (status 21 otherwise).
+ * Accurate domain: 5 <= k <= 5e6 (status 22 otherwise).
+ * Accurate domain: 1e-6 <= T <= 20 (status 23 otherwise).
+
+ * Approximation: the small-T expansion of the lag edge (25); the exact edge is kF_star_exact
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double T, double *kF_star_asym);
 
@@ -166,10 +286,21 @@ int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j,
  * @param[out] d1 motor force per volt [N/V]
  * @param[out] d2 motor damping [N s/m]
  * @param[out] M1 reduced mass of arm and rotor [kg]
+ * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; refuses outside.
  * Requires Mp > Mn (d2 > 0) (status 9 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= m1 <= 1000 (status 10 otherwise).
+ * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 11 otherwise).
+ * Accurate domain: 5.7e-5 <= r <= 57 (status 12 otherwise).
+ * Accurate domain: 0.35 <= j <= 350000 (status 13 otherwise).
+ * Accurate domain: 1.47e-5 <= Mp <= 14.7 (status 14 otherwise).
+ * Accurate domain: 4.9e-6 <= Mn <= 4.9 (status 15 otherwise).
+ * Accurate domain: 0.628 <= phi_n <= 628000 (status 16 otherwise).
+ * Accurate domain: 0.027 <= Un <= 27000 (status 17 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_derived_parameters(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double *rho, double *d1, double *d2, double *M1);
 
@@ -195,10 +326,26 @@ int forcestab_drill_derived_parameters(double m1, double JG, double r, double j,
  * @param[out] mu dimensionless mu [1]
  * @param[out] f dimensionless f [1]
  * @param[out] tau dimensionless tau [1]
+ * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; 0 <= kF <= 1000; refuses outside.
  * Requires Mp > Mn (d2 > 0) (status 14 otherwise).
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate domain: 0.001 <= m1 <= 1000 (status 15 otherwise).
+ * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 16 otherwise).
+ * Accurate domain: 5.7e-5 <= r <= 57 (status 17 otherwise).
+ * Accurate domain: 0.35 <= j <= 350000 (status 18 otherwise).
+ * Accurate domain: 1.47e-5 <= Mp <= 14.7 (status 19 otherwise).
+ * Accurate domain: 4.9e-6 <= Mn <= 4.9 (status 20 otherwise).
+ * Accurate domain: 0.628 <= phi_n <= 628000 (status 21 otherwise).
+ * Accurate domain: 0.027 <= Un <= 27000 (status 22 otherwise).
+ * Accurate domain: 0.0005 <= M2 <= 500 (status 23 otherwise).
+ * Accurate domain: 5 <= k <= 5e6 (status 24 otherwise).
+ * Accurate domain: 0 <= b <= 1000 (status 25 otherwise).
+ * Accurate domain: 0 <= T <= 20 (status 26 otherwise).
+ * Accurate domain: 0 <= kF <= 1000 (status 27 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_dimensionless(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double kF, double *alpha, double *beta, double *mu, double *f, double *tau);
 
@@ -212,9 +359,20 @@ int forcestab_drill_dimensionless(double m1, double JG, double r, double j, doub
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; 16 doubles, row-major 4x4
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 9 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 10 otherwise).
+
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots)
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f, double tau, double *A);
 
@@ -232,9 +390,19 @@ int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f,
  * @param[out] a2 coefficient of lambda^2 [1]
  * @param[out] a3 coefficient of lambda^1 [1]
  * @param[out] a4 coefficient of lambda^0 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 9 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
+
+ * Approximation: Padé [1/1] of e^(-lambda tau); within 5 % of the exact edge only up to a delay that grows with
+ *   the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4);
 
@@ -253,9 +421,19 @@ int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double
  * @param[out] a3 coefficient of lambda^2 [1]
  * @param[out] a4 coefficient of lambda^1 [1]
  * @param[out] a5 coefficient of lambda^0 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 9 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 10 otherwise).
+
+ * Approximation: Padé [2/2] of e^(-lambda tau); within 5 % of the exact edge only up to a delay that grows with
+ *   the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5);
 
@@ -269,9 +447,16 @@ int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
  * @param[out] A0 undelayed matrix on the states (x1', - x1 + x2, x2') [1]; 9 doubles, row-major 3x3
  * @param[out] A1 matrix of the states delayed by tau [1]; 9 doubles, row-major 3x3
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f, double *A0, double *A1);
 
@@ -286,11 +471,161 @@ int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f,
  * @param[out] f gain at which lambda = i omega is a root [1]
  * @param[out] theta omega tau modulo 2 pi, in (0, 2 pi] [1]
  * @param[out] tau0 smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.0001 <= omega <= 100000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.0001 <= omega <= 100000 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double omega, double *f, double *theta, double *tau0);
+
+/**
+ * The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact crossing searches.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param[out] D coefficients of D(lambda), ascending powers [1]; 4 doubles, row-major 4x1
+ * @param[out] N coefficients of N(lambda), ascending powers [1]; 3 doubles, row-major 3x1
+ * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; 4 doubles, row-major 4x1
+ * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; 3 doubles, row-major 3x1
+ * Accurate to 1e-12 relative for 1e-6 <= alpha <= 1e6; 0 <= beta <= 1000; 1e-6 <= mu <= 1e6; refuses outside.
+ * Accurate domain: 1e-6 <= alpha <= 1e6 (status 4 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 5 otherwise).
+ * Accurate domain: 1e-6 <= mu <= 1e6 (status 6 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_drill_gain_delay_form(double alpha, double beta, double mu, double *D, double *N, double *p, double *q);
+
+/**
+ * Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+ *
+ * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
+ * imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega)
+ * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the
+ * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
+ * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
+ * Relative accuracy of the result: 1e-09.
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
+ * @param[out] fstar_exact critical dimensionless gain: the smallest f > 0 at which a root reaches the imaginary axis; +inf if none (tau = 0) [1]
+ * @param[out] omega_exact dimensionless frequency omega of the critical root i omega (0 if none) [1]
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_EUNDECIDED if the search needed more than 262144 evaluations
+ *         (it refuses rather than guesses);
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_drill_fstar_exact(double alpha, double beta, double mu, double tau, double *fstar_exact, double *omega_exact);
+
+/**
+ * Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
+ *
+ * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
+ * imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega)
+ * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the
+ * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
+ * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
+ * Relative accuracy of the result: 1e-09.
+ *
+ * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
+ * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
+ * @param r radius of the output gear wheel [m]; domain: r > 0
+ * @param j gear reduction factor [1]; domain: j > 0
+ * @param Mp starting moment of the motor [N m]; domain: Mp > 0
+ * @param Mn nominal moment of the motor [N m]; domain: Mn > 0
+ * @param phi_n nominal angular velocity of the rotor [rad/s]; domain: phi_n > 0
+ * @param Un nominal voltage [V]; domain: Un > 0
+ * @param M2 mass of the tool [kg]; domain: M2 > 0
+ * @param k stiffness of the force sensor [N/m]; domain: k > 0
+ * @param b damping of the force sensor [N s/m]; domain: b >= 0
+ * @param T time delay in the control loop [s]; domain: T >= 0
+ * @param[out] kF_star_exact critical force feedback factor: the smallest kF > 0 at which a root reaches the imaginary axis; +inf if none (T = 0) [V/N]
+ * @param[out] omega_star angular frequency of the critical vibration (0 if none) [rad/s]
+ * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_EUNDECIDED if the search needed more than 262144 evaluations
+ *         (it refuses rather than guesses);
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_drill_kF_star_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star_exact, double *omega_star);
+
+/**
+ * Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+ *
+ * Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary
+ * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
+ * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
+ * 1e-09.
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param f force feedback gain, kF d1 [1]; domain: f >= 0
+ * @param[out] tau_margin delay margin: stable for 0 <= tau < tau_margin; +inf if stable for every delay [1]
+ * @param[out] omega_margin dimensionless frequency of the root that crosses at tau_margin (0 if none) [1]
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (NaN outputs);
+ *         FORCESTAB_EUNDECIDED if the search needed more than 262144 evaluations
+ *         (it refuses rather than guesses);
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_drill_tau_margin_exact(double alpha, double beta, double mu, double f, double *tau_margin, double *omega_margin);
+
+/**
+ * Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
+ *
+ * Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary
+ * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
+ * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
+ * 1e-09.
+ *
+ * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
+ * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
+ * @param r radius of the output gear wheel [m]; domain: r > 0
+ * @param j gear reduction factor [1]; domain: j > 0
+ * @param Mp starting moment of the motor [N m]; domain: Mp > 0
+ * @param Mn nominal moment of the motor [N m]; domain: Mn > 0
+ * @param phi_n nominal angular velocity of the rotor [rad/s]; domain: phi_n > 0
+ * @param Un nominal voltage [V]; domain: Un > 0
+ * @param M2 mass of the tool [kg]; domain: M2 > 0
+ * @param k stiffness of the force sensor [N/m]; domain: k > 0
+ * @param b damping of the force sensor [N s/m]; domain: b >= 0
+ * @param kF force feedback factor [V/N]; domain: kF >= 0
+ * @param[out] T_margin delay margin: stable for 0 <= T < T_margin; +inf if stable for every delay [s]
+ * @param[out] omega_margin angular frequency of the root that crosses at T_margin (0 if none) [rad/s]
+ * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (NaN outputs);
+ *         FORCESTAB_EUNDECIDED if the search needed more than 262144 evaluations
+ *         (it refuses rather than guesses);
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_drill_T_margin_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double kF, double *T_margin, double *omega_margin);
 
 #ifdef __cplusplus
 }

@@ -26,7 +26,7 @@ def _dimensionless():
 
 
 def _zoh():
-    """Exact zero-order-hold matrices of (18) over one sampling period, every damping case. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (19)."""
+    """Exact zero-order-hold matrices of (18) over one sampling period, every damping case. Eq. (19)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     w0 = zeta**2
@@ -83,7 +83,7 @@ def _zoh():
 
 
 def _continuous_map():
-    """Map of the continuous controller over one sampling period (R = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (3)-(4), (19)."""
+    """Map of the continuous controller over one sampling period (R = 1). Eq. (3)-(4), (19)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     P = ca.SX.sym("P")
@@ -140,7 +140,7 @@ def _continuous_map():
 
 
 def _act_and_wait_map():
-    """Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (9), (19)."""
+    """Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8). Eq. (9), (19)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     P = ca.SX.sym("P")
@@ -218,7 +218,7 @@ def _act_and_wait_map():
 
 
 def _monodromy():
-    """A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (4), (9)."""
+    """A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps). Eq. (4), (9)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     P = ca.SX.sym("P")
@@ -311,7 +311,7 @@ def _monodromy():
 
 
 def _charpoly():
-    """Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (4), (9)."""
+    """Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Eq. (4), (9)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     P = ca.SX.sym("P")
@@ -407,7 +407,7 @@ def _charpoly():
 
 
 def _stable():
-    """Schur–Cohn (Jury) verdict on the characteristic polynomial, no eigenvalue solver. Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (4), (9)."""
+    """Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver. Eq. (4), (9)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     P = ca.SX.sym("P")
@@ -482,27 +482,100 @@ def _stable():
     a12 = w29
     a21 = -w30*w33
     a22 = w24 - w30*w9
+    w65 = a11 + a22
     b1 = -w40
+    w66 = P*b1 - a11*a22 + a12*a21
     b2 = -w42
+    w67 = P*a12*b2 - P*a22*b1
     p11 = w51
     p12 = w53
     p21 = -w39*w53
     p22 = -w41*w53 + w51
     q1 = -w40*w63 - w42*w64
     q2 = 16*ca.pi**4*alpha**4*w38*w64 - w42*(-w41*w64 + w63)
-    w65 = -P*a12*b2 + P*a22*b1
-    w66 = w65**2
-    w67 = 1 - w66
-    w68 = a11 + a22
-    w69 = P*b1 - a11*a22 + a12*a21
-    w70 = w65*w68 - w69
-    w71 = w67**2 - w70**2
-    w72 = w65*w69 - w68
-    w73 = -P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21
-    w74 = w73**2
-    w75 = P*q1 + p11 + p22
+    scc0 = -w65
+    w68 = abs(scc0)
+    scc1 = -w66
+    w69 = abs(scc1)
+    scc2 = -w67
+    w70 = abs(scc2)
+    scc3 = 1.0e-11*ca.fmax(ca.fmax(ca.fmax(1, abs(w65)), abs(w66)), abs(w67))
+    scc4 = w65
+    scc5 = w66
+    scc6 = w67
+    scc7 = 1.11022302462516e-16*w68
+    scc8 = 1.11022302462516e-16*w69
+    scc9 = 1.11022302462516e-16*w70
+    scc10 = scc3*(abs(scc6) + 1) + scc9
+    scc11 = 1 - scc2**2
+    scc12 = 2.0*scc10**2 + 4.0*scc10*w70 + 4.44089209850063e-16
+    w71 = (scc11 > scc12)
+    scc13 = ca.if_else(w71, scc11, 1)
+    w72 = scc13**(-1)
+    w73 = scc1*scc2
+    scc14 = w72*(scc0 - w73)
+    w74 = abs(scc14)
+    w75 = 2*scc9*w70 + 1.11022302462516e-16
+    w76 = -scc2*w72
+    w77 = scc0*scc2
+    scc15 = w72*(scc7 + scc8*w70 + scc9*w69 + 2.22044604925031e-16*w68 + w74*w75 + 2.22044604925031e-16*abs(w73)) + 1.11022302462516e-16*w74
+    scc16 = w72*(-scc1*scc6 + 2*scc14*scc2*scc6 - scc2*scc5 + scc4)
+    scc17 = w72
+    scc18 = w76
+    scc19 = w72*(-scc1 + 2*scc14*scc2)
+    scc20 = w72*(scc1 - w77)
+    w78 = abs(scc20)
+    scc21 = w72*(scc7*w70 + scc8 + scc9*w68 + 2.22044604925031e-16*w69 + w75*w78 + 2.22044604925031e-16*abs(w77)) + 1.11022302462516e-16*w78
+    scc22 = w72*(-scc0*scc6 + 2*scc2*scc20*scc6 - scc2*scc4 + scc5)
+    scc23 = w76
+    scc24 = w72
+    scc25 = w72*(-scc0 + 2*scc2*scc20)
+    scc26 = scc21 + scc3*(abs(scc22) + abs(scc23) + abs(scc24) + abs(scc25))
+    scc27 = 1 - scc20**2
+    scc28 = 2.0*scc26**2 + 4.0*scc26*w78 + 4.44089209850063e-16
+    w79 = (scc27 > scc28)
+    scc30 = ca.if_else(w79, scc27, 1)
+    w80 = scc30**(-1)
+    w81 = scc14*scc20
+    scc31 = w80*(scc14 - w81)
+    w82 = abs(scc31)
+    w83 = P*q1 + p11 + p22
+    w84 = P*p12*q2 - P*p22*q1 - p11*p22 + p12*p21
+    scc32 = w80*(scc15*w78 + scc15 + scc21*w74 + 2.22044604925031e-16*w74 + w82*(2*scc21*w78 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w81)) + 1.11022302462516e-16*w82
+    scc33 = w80*(-scc14*scc22 - scc16*scc20 + scc16 + 2*scc20*scc22*scc31)
+    scc34 = w80*(-scc14*scc23 - scc17*scc20 + scc17 + 2*scc20*scc23*scc31)
+    scc35 = w80*(-scc14*scc24 - scc18*scc20 + scc18 + 2*scc20*scc24*scc31)
+    scc36 = w80*(-scc14*scc25 - scc19*scc20 + scc19 + 2*scc20*scc25*scc31)
+    scc37 = scc3*(abs(scc33) + abs(scc34) + abs(scc35) + abs(scc36)) + scc32
+    scc38 = 1 - scc31**2
+    scc39 = 2.0*scc37**2 + 4.0*scc37*w82 + 4.44089209850063e-16
+    scq0 = -w83
+    w85 = abs(scq0)
+    scq1 = -w84
+    w86 = abs(scq1)
+    scq2 = 1.0e-11*ca.fmax(ca.fmax(1, abs(w83)), abs(w84))
+    scq3 = w83
+    scq4 = w84
+    scq5 = 1.11022302462516e-16*w85
+    scq6 = 1.11022302462516e-16*w86
+    scq7 = scq2*(abs(scq4) + 1) + scq6
+    scq8 = 1 - scq1**2
+    scq9 = 2.0*scq7**2 + 4.0*scq7*w86 + 4.44089209850063e-16
+    w87 = (scq8 > scq9)
+    scq10 = ca.if_else(w87, scq8, 1)
+    w88 = scq10**(-1)
+    w89 = scq0*scq1
+    scq11 = w88*(scq0 - w89)
+    w90 = abs(scq11)
+    scq12 = w88*(scq5*w86 + scq5 + scq6*w85 + 2.22044604925031e-16*w85 + w90*(2*scq6*w86 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w89)) + 1.11022302462516e-16*w90
+    scq13 = w88*(-scq0*scq4 + 2*scq1*scq11*scq4 - scq1*scq3 + scq3)
+    scq14 = w88*(1 - scq1)
+    scq15 = w88*(-scq0 + 2*scq1*scq11)
+    scq16 = scq12 + scq2*(abs(scq13) + abs(scq14) + abs(scq15))
+    scq17 = 1 - scq11**2
+    scq18 = 2.0*scq16**2 + 4.0*scq16*w90 + 4.44089209850063e-16
     outputs = [
-        ca.SX(ca.if_else(ca.logic_and((K == 1), (R == 1)), ca.if_else(ca.logic_and(ca.logic_and((w71 > 0), (w66 < 1)), (w71**2 - (w67*w72 - w70*w72)**2 > 0)), 1, 0), ca.if_else(ca.logic_and((w74 < 1), ((1 - w74)**2 - (w73*w75 - w75)**2 > 0)), 1, 0))),
+        ca.SX(ca.if_else(ca.logic_and((K == 1), (R == 1)), ca.if_else((scc11 < -scc12), 0, ca.if_else((scc11 <= scc12), float("nan"), ca.if_else((scc27 < -scc28), 0, ca.if_else((scc27 <= scc28), float("nan"), ca.if_else((scc38 < -scc39), 0, ca.if_else((scc38 <= scc39), float("nan"), 1)))))), ca.if_else((scq8 < -scq9), 0, ca.if_else((scq8 <= scq9), float("nan"), ca.if_else((scq17 < -scq18), 0, ca.if_else((scq17 <= scq18), float("nan"), 1)))))),
     ]
     return ca.Function("forcestab_act_and_wait_stable", [alpha, zeta, P, K, R], outputs,
                        ["alpha", "zeta", "P", "K", "R"],
@@ -510,7 +583,7 @@ def _stable():
 
 
 def _boundary_gains():
-    """Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Accurate to about 1e-12 (normwise) for alpha >= 0.005, while 2 pi alpha K zeta < 700. Eq. (9)."""
+    """Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Eq. (9)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     K = ca.SX.sym("K")
@@ -632,7 +705,7 @@ def sensitivities(name):
     """``casadi.Function`` of the Jacobian of every output of ``name`` with respect to
     every input: outputs ``d<output>_d<input>``."""
     fn = _BUILDERS[name]()
-    inputs = [fn.sx_in(i) for i in range(fn.n_in())]
+    inputs = [fn.mx_in(i) for i in range(fn.n_in())]
     outputs = fn.call(inputs)
     jac, names = [], []
     for k in range(fn.n_out()):

@@ -21,6 +21,10 @@ def _check(name, value, domain):
     return x
 
 
+class Undecided(ArithmeticError):
+    """A verdict that cannot be decided: a deciding quantity lies within its error bound."""
+
+
 def _sqrt(x):
     return math.sqrt(x) if x >= 0 else math.nan
 
@@ -33,10 +37,393 @@ def _div(a, b):
     return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
+def _pow(x, y):
+    odd = y == math.floor(y) and y % 2 == 1
+    try:
+        return math.pow(x, y)
+    except OverflowError:
+        return math.copysign(math.inf, x) if odd else math.inf
+    except ValueError:
+        if x == 0:
+            return math.copysign(math.inf, x) if odd else math.inf
+        return math.nan
+
+
+
+
+# ---- exact crossings of D(lambda) + g e^(-lambda tau) N(lambda): derive/gain_delay.py, verbatim
+_EXPANSIONS = 64
+_ITERATIONS = 64
+_CELLS = 262144
+_PHASE = 1.0
+_RESOLUTION = 5.684341886080802e-14
+_OK = 0
+_LIMIT = 1
+_UNSTABLE = 2
+
+
+def _axis(c, w):
+    """c(iω) and c′(iω) for the real coefficients c (ascending powers of λ):
+    (re c, im c, re c′, im c′), by Horner's scheme in real arithmetic."""
+    re = im = dre = dim = 0.0
+    for k in range(len(c) - 1, -1, -1):
+        dre, dim = re - dim * w, im + dre * w
+        re, im = c[k] - im * w, re * w
+    return re, im, dre, dim
+
+
+def _slope(c, w):
+    """Σ k |c_k| w^(k−1): a bound of |c′(iω)| for 0 <= ω <= w."""
+    s = 0.0
+    for k in range(len(c) - 1, 0, -1):
+        s = s * w + k * abs(c[k])
+    return s
+
+
+def _degree(c):
+    """The index of the last nonzero coefficient (−1 for the zero polynomial)."""
+    m = len(c) - 1
+    while m >= 0 and c[m] == 0.0:
+        m -= 1
+    return m
+
+
+def _root_bound(r, m, reverse):
+    """Kioustelidis' bound on the positive roots of r of degree m (r[m] > 0), or of
+    its reversal x^m r(1/x) (r[0] > 0) when ``reverse``: 0 if no coefficient is
+    negative (no positive root)."""
+    lead = r[0] if reverse else r[m]
+    bound = 0.0
+    for i in range(m):
+        c = r[m - i] if reverse else r[i]
+        if c < 0.0:
+            bound = max(bound, (-c / lead) ** (1.0 / (m - i)))
+    return 2.0 * bound
+
+
+def _window(p, q, level):
+    """[ω_lo, ω_hi] holding every ω > 0 with |D(iω)| <= level |N(iω)|, from
+    r(x) = p(x) − level² q(x); None if there is none."""
+    g2 = level * level
+    r = [p[i] - g2 * (q[i] if i < len(q) else 0.0) for i in range(len(p))]
+    m = _degree(r)
+    if m < 1 or r[m] <= 0.0:
+        return None
+    hi = _root_bound(r, m, False)
+    if hi <= 0.0:
+        return None
+    lo = 0.0
+    if r[0] > 0.0:
+        y = _root_bound(r, m, True)
+        if y <= 0.0:
+            return None
+        lo = 1.0 / y
+    return math.sqrt(lo), math.sqrt(hi)
+
+
+def _point(d, n, tau, w):
+    """At ω = w: z = D conj(N) e^{iωτ} (re, im), |D|, |N| and the phase speed
+    du/dω = τ + Re(D′/D) − Re(N′/N)."""
+    dr, di, ddr, ddi = _axis(d, w)
+    nr, ni, dnr, dni = _axis(n, w)
+    ad2, an2 = dr * dr + di * di, nr * nr + ni * ni
+    ar, ai = dr * nr + di * ni, di * nr - dr * ni
+    c, s = math.cos(w * tau), math.sin(w * tau)
+    speed = tau
+    if ad2 > 0.0:
+        speed += (ddr * dr + ddi * di) / ad2
+    if an2 > 0.0:
+        speed -= (dnr * nr + dni * ni) / an2
+    return ar * c - ai * s, ar * s + ai * c, math.sqrt(ad2), math.sqrt(an2), speed
+
+
+def _record(best, found, side, gain, w):
+    """Note a crossing of |gain| on ``side`` (0: g < 0, 1: g > 0) at ω = w: into the
+    list ``found`` (as (signed gain, ω)), else into ``best`` if it is nearer."""
+    if found is not None:
+        found.append((gain if side == 1 else -gain, w))
+    elif gain < best[2 * side]:
+        best[2 * side] = gain
+        best[2 * side + 1] = w
+
+
+def _refine(d, n, tau, a, fa, b, fb):
+    """A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method."""
+    for _ in range(_ITERATIONS):
+        c = b - fb * (b - a) / (fb - fa)
+        if not (min(a, b) < c < max(a, b)):
+            c = a + 0.5 * (b - a)
+        zr, zi, ad, an, _ = _point(d, n, tau, c)
+        fc = zi / (ad * an)
+        if fc == 0.0:
+            return c
+        if (fc > 0.0) == (fb > 0.0):
+            fa *= 0.5
+        else:
+            a, fa = b, fb
+        b, fb = c, fc
+        if abs(b - a) <= 4.0 * 2.0**-52 * abs(b):
+            break
+    return b
+
+
+def _step(zr, zi, speed, hmin):
+    """The next cell width: the phase turn PHASE at the local speed, or a little past
+    the next multiple of π in the direction of motion if that is nearer."""
+    if speed == 0.0:
+        return math.inf
+    u = math.atan2(zi, zr)
+    if speed > 0.0:
+        dist = math.pi * (math.floor(u / math.pi) + 1.0) - u
+    else:
+        dist = u - math.pi * (math.ceil(u / math.pi) - 1.0)
+    turn = min(_PHASE, 1.25 * dist)
+    return max(turn / abs(speed), hmin)
+
+
+def _scan(d, n, tau, a, b, best, used, found):
+    """Every crossing in [a, b] that can be nearer than ``best`` (|g-|, ω-, |g+|, ω+),
+    or, with a list ``found``, every crossing with |g| below the entries of ``best``,
+    by the cells of the module docstring. Returns the evaluations used so far, −1
+    once more than CELLS."""
+    w = a
+    zr, zi, ad, an, speed = _point(d, n, tau, w)
+    h = _step(zr, zi, speed, _RESOLUTION * max(w, _RESOLUTION * b))
+    while w < b:
+        used += 1
+        if used > _CELLS:
+            return -1
+        hmin = _RESOLUTION * max(w, _RESOLUTION * b)
+        x = min(w + h, b)
+        h = x - w
+        sd, sn = _slope(d, x), _slope(n, x)
+        ld, ln = ad - h * sd, an - h * sn
+        glb = max(ld, 0.0) / (an + h * sn)
+        bound = tau + sd / ld + sn / ln if ld > 0.0 and ln > 0.0 else math.inf
+        if bound * h > _PHASE:
+            if h > hmin:
+                h *= 0.5
+                continue
+            if ld <= 0.0 or ln <= 0.0:
+                return -1
+            _record(best, found, 0, glb, w)
+            _record(best, found, 1, glb, w)
+        elif glb < max(best[0], best[2]):
+            side = 1 if zr < 0.0 else 0
+            zr2, zi2, ad2, an2, speed2 = _point(d, n, tau, x)
+            if zi2 == 0.0:
+                _record(best, found, 1 if zr2 < 0.0 else 0, ad2 / an2, x)
+            elif zi != 0.0 and (zi > 0.0) != (zi2 > 0.0):
+                if glb < best[2 * side]:
+                    c = _refine(d, n, tau, w, zi / (ad * an), x, zi2 / (ad2 * an2))
+                    _, _, adc, anc, _ = _point(d, n, tau, c)
+                    _record(best, found, side, adc / anc, c)
+            elif zi != 0.0 and glb < best[2 * side]:
+                u = math.atan2(zi, zr)
+                turn = math.atan2(zi2, zr2) - u
+                turn -= 2.0 * math.pi * math.floor((turn + math.pi) / (2.0 * math.pi))
+                mid, half = u + 0.5 * turn, 0.5 * bound * h
+                if math.ceil((mid - half) / math.pi) <= math.floor((mid + half) / math.pi):
+                    if h > hmin:
+                        h *= 0.5
+                        continue
+                    _record(best, found, side, glb, w)
+            zr, zi, ad, an, speed = zr2, zi2, ad2, an2, speed2
+            w = x
+            h = _step(zr, zi, speed, hmin)
+            continue
+        w = x
+        zr, zi, ad, an, speed = _point(d, n, tau, w)
+        h = _step(zr, zi, speed, hmin)
+    return used
+
+
+def _scan_real(d, n, tau, a, b, best, used, found):
+    """The real case: the crossings ω = kπ/τ in [a, b) with g = −(−1)^k D N̄/|N|²."""
+    k0, k1 = max(1.0, math.ceil(a * tau / math.pi)), math.ceil(b * tau / math.pi) - 1.0
+    if k1 - k0 + used > _CELLS:
+        return -1
+    k = k0
+    while k <= k1:
+        w = k * math.pi / tau
+        dr, di, _, _ = _axis(d, w)
+        nr, ni, _, _ = _axis(n, w)
+        den = nr * nr + ni * ni
+        if den > 0.0:
+            g = (dr * nr + di * ni) / den
+            g = g if k % 2.0 == 1.0 else -g
+            if g != 0.0:
+                _record(best, found, 1 if g > 0.0 else 0, abs(g), w)
+        used += 1
+        k += 1.0
+    return used
+
+
+def _first_level(d, n, tau):
+    """A first gain level for the window: |D/N| at ω = π/τ (1 where that is not finite and positive)."""
+    w = math.pi / tau if tau > 0.0 else 1.0
+    dr, di, _, _ = _axis(d, w)
+    nr, ni, _, _ = _axis(n, w)
+    level = math.sqrt(dr * dr + di * di) / math.sqrt(nr * nr + ni * ni) if nr != 0.0 or ni != 0.0 else math.inf
+    return level if 0.0 < level < math.inf else 1.0
+
+
+def _nearest_gains(d, n, p, q, tau, real, sides):
+    """(g-, ω-, g+, ω+, status): the largest negative and the smallest positive gain at
+    which Q has a root on the imaginary axis at the delay tau >= 0 (the static
+    crossing included, with ω = 0), ∓inf with ω = 0 where there is none within the
+    last window (only at tau = 0: for tau > 0 both exist, and status LIMIT says that the
+    search did not reach them, or that a cell could not be resolved at RESOLUTION).
+    ``real``: D(iω) conj(N(iω)) is real for every ω (the real case). ``sides``: 1 for
+    g- only, 2 for g+ only, 3 for both; a side not asked for is NaN."""
+    best = [math.inf if sides & 1 else 0.0, 0.0, math.inf if sides & 2 else 0.0, 0.0]
+    if n[0] != 0.0 and d[0] != 0.0:
+        g0 = -d[0] / n[0]
+        _record(best, None, 1 if g0 > 0.0 else 0, abs(g0), 0.0)
+    level = _first_level(d, n, tau)
+    lo = hi = -1.0
+    used = 0
+    for _ in range(_EXPANSIONS):
+        window = _window(p, q, level)
+        if window is not None:
+            a, b = window
+            if lo < 0.0:
+                pieces = ((a, b),)
+                lo, hi = a, b
+            else:
+                pieces = ((a, lo), (hi, b))
+                lo, hi = min(lo, a), max(hi, b)
+            for a_, b_ in pieces:
+                if a_ < b_ and used >= 0:
+                    if real:
+                        used = _scan_real(d, n, tau, a_, b_, best, used, None)
+                    else:
+                        used = _scan(d, n, tau, a_, b_, best, used, None)
+            if used < 0:
+                return math.nan, math.nan, math.nan, math.nan, _LIMIT
+        if best[0] <= level and best[2] <= level:
+            break
+        level = max(2.0 * level, best[0], best[2]) if best[0] < math.inf and best[2] < math.inf else 2.0 * level
+        if not level < math.inf:
+            return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    if tau > 0.0 and not (best[0] < math.inf and best[2] < math.inf):
+        return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    if not sides & 1:
+        best[0] = best[1] = math.nan
+    if not sides & 2:
+        best[2] = best[3] = math.nan
+    return -best[0], best[1], best[2], best[3], _OK
+
+
+def _derivative(c, m, level, x):
+    """The level-th derivative at x of the polynomial c of degree m (ascending)."""
+    s = 0.0
+    for i in range(m, level - 1, -1):
+        factor = 1.0
+        for j in range(i - level + 1, i + 1):
+            factor *= j
+        s = s * x + factor * c[i]
+    return s
+
+
+def _bisect_monotone(c, m, level, a, fa, b):
+    """The root of the level-th derivative of c on [a, b], where it is monotone and
+    changes sign (value fa at a), to adjacent doubles."""
+    for _ in range(_ITERATIONS):
+        mid = a + 0.5 * (b - a)
+        if not (a < mid < b):
+            break
+        fm = _derivative(c, m, level, mid)
+        if fm == 0.0:
+            return mid
+        if (fm > 0.0) == (fa > 0.0):
+            a, fa = mid, fm
+        else:
+            b = mid
+    return a + 0.5 * (b - a)
+
+
+def _positive_roots(r, roots):
+    """The positive roots of the polynomial r (ascending coefficients), increasing,
+    appended to ``roots``: each between consecutive roots of its derivative (where it
+    is monotone), from the linear derivative up, in (0, Kioustelidis' bound]. Returns
+    the number of roots."""
+    m = _degree(r)
+    if m < 1:
+        return 0
+    sign = 1.0 if r[m] > 0.0 else -1.0
+    top = [sign * r[i] for i in range(m + 1)]
+    hi = _root_bound(top, m, False)
+    if hi <= 0.0:
+        return 0
+    previous = []
+    for level in range(m - 1, -1, -1):
+        found = []
+        for i in range(len(previous) + 1):
+            a = previous[i - 1] if i > 0 else 0.0
+            b = previous[i] if i < len(previous) else hi
+            fa, fb = _derivative(top, m, level, a), _derivative(top, m, level, b)
+            if fa == 0.0 and a > 0.0:
+                found.append(a)
+            elif fa != 0.0 and fb != 0.0 and (fa > 0.0) != (fb > 0.0):
+                found.append(_bisect_monotone(top, m, level, a, fa, b))
+        previous = found
+    roots.extend(previous)
+    return len(previous)
+
+
+def _hurwitz(c):
+    """Whether every root of the polynomial c (ascending coefficients) has Re < 0: the
+    first column of Routh's array nonzero and of one sign (a zero pivot counts as not)."""
+    m = _degree(c)
+    if m < 0:
+        return False
+    row0 = [c[m - 2 * i] for i in range(m // 2 + 1)]
+    row1 = [c[m - 1 - 2 * i] for i in range((m + 1) // 2)] or [0.0]
+    sign = c[m] > 0.0
+    for _ in range(m):
+        if row1[0] == 0.0 or (row1[0] > 0.0) != sign:
+            return False
+        nxt = [row0[i + 1] - row0[0] * (row1[i + 1] if i + 1 < len(row1) else 0.0) / row1[0]
+               for i in range(len(row0) - 1)] or [0.0]
+        row0, row1 = row1, nxt
+    return True
+
+
+def _crossing_frequency(d, n, g, x):
+    """At x = ω² (a root of p − g² q): ω and the smallest delay θ/ω >= 0 of the crossing."""
+    w = math.sqrt(x)
+    dr, di, _, _ = _axis(d, w)
+    nr, ni, _, _ = _axis(n, w)
+    # e^{-iωτ} = −D conj(N)/(g |N|²); θ = −arg of it, in [0, 2π).
+    theta = -math.atan2(-(di * nr - dr * ni) / g, -(dr * nr + di * ni) / g)
+    if theta < 0.0:
+        theta += 2.0 * math.pi
+    return w, abs(theta) / w
+
+
+def _delay_margin(d, n, p, q, g):
+    """(τ_m, ω_m, status): the loop is stable for 0 <= τ < τ_m at the gain g, where a
+    root crosses at iω_m; (inf, 0) if no root ever reaches the axis; status UNSTABLE
+    (NaN, NaN) if D + g N is not Hurwitz (unstable or marginal at τ = 0)."""
+    c = [d[i] + g * (n[i] if i < len(n) else 0.0) for i in range(len(d))]
+    if not _hurwitz(c):
+        return math.nan, math.nan, _UNSTABLE
+    r = [p[i] - g * g * (q[i] if i < len(q) else 0.0) for i in range(len(p))]
+    roots = []
+    _positive_roots(r, roots)
+    margin, omega = math.inf, 0.0
+    for x in roots:
+        w, tau0 = _crossing_frequency(d, n, g, x)
+        if tau0 < margin:
+            margin, omega = tau0, w
+    return margin, omega, _OK
+
 def charpoly(alpha, beta, mu, f, tau):
     """Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay).
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -53,14 +440,29 @@ def charpoly(alpha, beta, mu, f, tau):
         a3: coefficient of lambda^1 in P4 [1]
         a4: coefficient of lambda^0 in P4 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots)
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
     tau = _check("tau", tau, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0 <= f <= 1e6")
+    if not ((tau <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0 <= tau <= 1000")
 
     w0 = mu*tau
     w1 = beta*tau
@@ -78,6 +480,7 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
     """Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the Liénard–Chipart condition.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (18).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -93,30 +496,45 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
         Delta3: Hurwitz minor Delta3 of P4 [1]
         Delta4: Hurwitz minor Delta4 of P4 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots)
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
     tau = _check("tau", tau, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0 <= f <= 1e6")
+    if not ((tau <= 1000)):
+        raise ValueError("hurwitz_minors: outside its accurate domain, which requires 0 <= tau <= 1000")
 
     w0 = beta*tau
     w1 = alpha*tau
     w2 = mu*w1
     w3 = mu*w0
-    w4 = mu**2
+    w4 = (mu*mu)
     w5 = beta*w4
     w6 = alpha*w4
     w7 = f*w5
-    w8 = tau**2
+    w8 = (tau*tau)
     w9 = beta*w8
     w10 = w4*w9
-    w11 = beta**2
+    w11 = (beta*beta)
     w12 = tau*w11
     w13 = w12*w4
-    w14 = alpha**2
+    w14 = (alpha*alpha)
     w15 = tau*w4
     w16 = w14*w15
     w17 = alpha*w11
@@ -133,18 +551,18 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
     w28 = w6*w8
     w29 = w14*w8
     w30 = -f*w15 + w12 + w19*w29 + w19 + w28 + w9
-    w31 = mu**3
+    w31 = (mu*mu*mu)
     w32 = beta*w31
     w33 = alpha*w31
     w34 = 2*w5
-    w35 = tau**3
+    w35 = (tau*tau*tau)
     w36 = beta*w35
-    w37 = f**2
+    w37 = (f*f)
     w38 = w32*w37
     w39 = w31*w9
     w40 = w14*w5
     w41 = f*w33
-    w42 = beta**3
+    w42 = (beta*beta*beta)
     w43 = w12*w31
     w44 = w14*w31
     w45 = tau*w44
@@ -157,7 +575,7 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
     w52 = f*w51
     w53 = 2*w7
     w54 = 2*f
-    w55 = alpha**3
+    w55 = (alpha*alpha*alpha)
     w56 = w0*w4
     w57 = w35*w55
     w58 = tau*w6
@@ -181,7 +599,7 @@ def hurwitz_minors(alpha, beta, mu, f, tau):
     w76 = w64*w8
     w77 = mu*w71
     w78 = w12*w33
-    w79 = alpha**4
+    w79 = (alpha*alpha*alpha*alpha)
     w80 = w4*w72
     w81 = w29*w4
     w82 = w11*w57
@@ -206,6 +624,7 @@ def abc(alpha, beta, mu, tau):
     """Coefficients of the stability condition A f^2 + B f + C < 0.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (19)-(20).
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -219,18 +638,31 @@ def abc(alpha, beta, mu, tau):
         B: coefficient of f [1]
         C: constant term [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots)
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     tau = _check("tau", tau, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000000000)):
+        raise ValueError("abc: outside its accurate domain, which requires 0.001 <= alpha <= 1e9")
+    if not ((beta <= 1000)):
+        raise ValueError("abc: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("abc: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((tau <= 1000)):
+        raise ValueError("abc: outside its accurate domain, which requires 0 <= tau <= 1000")
 
-    w0 = mu**3
+    w0 = (mu*mu*mu)
     w1 = -tau*w0
-    w2 = beta**2
-    w3 = mu**2
+    w2 = (beta*beta)
+    w3 = (mu*mu)
     w4 = tau*w3
     w5 = w2*w4
     w6 = tau*w0
@@ -239,7 +671,7 @@ def abc(alpha, beta, mu, tau):
     w9 = beta*w0
     w10 = w2*w6
     w11 = w10 + w9
-    w12 = tau**2
+    w12 = (tau*tau)
     w13 = beta*mu
     w14 = w12*w13
     w15 = alpha*w3
@@ -250,11 +682,11 @@ def abc(alpha, beta, mu, tau):
     w20 = tau*w2
     w21 = mu*w20
     w22 = 2*w21
-    w23 = beta**3
+    w23 = (beta*beta*beta)
     w24 = alpha*w23
     w25 = tau*w24
     w26 = mu*w25
-    w27 = alpha**2
+    w27 = (alpha*alpha)
     w28 = w27*w5
     w29 = alpha*w2
     w30 = mu*w29
@@ -262,12 +694,12 @@ def abc(alpha, beta, mu, tau):
     w32 = alpha*w0
     w33 = beta*w3
     w34 = w12*w32 + w12*w9 + w15*w2 + 2*w16*w2 + w19*w27 + w24*w4 + w27*w6 + w32 + 2*w33 + 3*w4*w7
-    w35 = tau**3
+    w35 = (tau*tau*tau)
     w36 = w27*w35
     w37 = w2*w36
     w38 = w12*w23*w27
     w39 = alpha*w13
-    w40 = alpha**3
+    w40 = (alpha*alpha*alpha)
     return {
         "A": -w1 - w11 - w5 - w8,
         "B": tau*w3 - w1 - 2*w10 - w14 + w16 - w19 - w22 - w26 - w28 - w30*w31 - w34 - 4*w5 - 3*w8 - 2*w9,
@@ -279,6 +711,7 @@ def fstar(alpha, beta, mu, tau):
     """Upper edge of the stable gain interval [0, f*) under the lag approximation.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (25).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -290,25 +723,38 @@ def fstar(alpha, beta, mu, tau):
         dict with
         fstar: critical dimensionless gain; +inf if every f >= 0 is stable [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots); the exact edge is fstar_exact
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     tau = _check("tau", tau, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000000000)):
+        raise ValueError("fstar: outside its accurate domain, which requires 0.001 <= alpha <= 1e9")
+    if not ((beta <= 1000)):
+        raise ValueError("fstar: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("fstar: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((tau <= 1000)):
+        raise ValueError("fstar: outside its accurate domain, which requires 0 <= tau <= 1000")
 
     w0 = beta*mu
-    w1 = tau**2
+    w1 = (tau*tau)
     w2 = beta*w1
-    w3 = beta**2
+    w3 = (beta*beta)
     w4 = tau*w3
-    w5 = tau**3
+    w5 = (tau*tau*tau)
     w6 = alpha*beta
-    w7 = alpha**2
-    w8 = mu**2
+    w7 = (alpha*alpha)
+    w8 = (mu*mu)
     w9 = beta*w8
-    w10 = beta**3
+    w10 = (beta*beta*beta)
     w11 = alpha*w10
     w12 = tau*w11
     w13 = alpha*w3
@@ -325,8 +771,8 @@ def fstar(alpha, beta, mu, tau):
     w24 = tau*w8
     w25 = w24*w3
     w26 = alpha*w0
-    w27 = alpha**3
-    w28 = mu**3
+    w27 = (alpha*alpha*alpha)
+    w28 = (mu*mu*mu)
     w29 = tau*w28
     w30 = w29*w6
     w31 = mu*w12
@@ -339,12 +785,14 @@ def fstar(alpha, beta, mu, tau):
     w38 = 2*w22
     w39 = w1*w34 + w1*w37 + w11*w24 + w15*w3 + 2*w16*w3 + 3*w24*w6 + w29*w7 + w37 + w38*w7 + 2*w9
     w40 = -alpha*w5*w9 - beta*w24*w27 - mu*w1*w27*w3 - mu*w18 - mu*w19 - tau*w26 - w0*w27*w5 - w0 - 4*w1*w14 - w12 - w13*w20 - w14 - w16 - w17*w8 - w18 - w19 - w2 - w21*w7 - 3*w21 - 3*w22 - 3*w23 - 3*w25 - 2*w26*w5 - 2*w30 - 2*w31 - w32*w7 - 2*w33 - w36 - w39 - w4 - w5*w6 - w7*w9
-    w41 = -tau*w28
-    w42 = -tau*w8 + w14*w20 - w16 + w21 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38 + w39 + w41
-    w43 = 4*w40*(-w25 - w30 - w36 - w41) - w42**2
-    w44 = w42 - _sqrt(-w43)
+    w41 = -w29
+    w42 = w14*w20 - w16 + w21 - w24 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38 + w39 + w41
+    w43 = w25 + w30 + w36 + w41
+    w44 = -w43
+    w45 = 4*w40*w44 - (w42*w42)
+    w46 = _sqrt(-w45)
     return {
-        "fstar": ((_div(2*w40, w44)) if (w43 <= 0) and (w44 < 0) else (math.inf)),
+        "fstar": ((_div(-2*w40, -w42 + w46)) if (w45 <= 0) and (w42 < 0) else (_div((1/2)*(w42 + w46), w44)) if (w43 < 0) else (math.inf)),
     }
 
 
@@ -352,6 +800,7 @@ def fstar_asymptotic(alpha, mu, tau):
     """Small-delay expansion of f* for an undamped sensor (beta = 0).
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (26).
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -362,15 +811,24 @@ def fstar_asymptotic(alpha, mu, tau):
         dict with
         fstar_asym: small-tau expansion of f* at beta = 0 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+    Approximation: the small-tau expansion of the lag edge (25); the exact edge is fstar_exact
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 1e-6 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     mu = _check("mu", mu, "positive")
     tau = _check("tau", tau, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("fstar_asymptotic: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("fstar_asymptotic: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((tau >= 1/1000000) and (tau <= 1000)):
+        raise ValueError("fstar_asymptotic: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
     return {
-        "fstar_asym": alpha**2 + _div(alpha, tau) + _div(-1, mu),
+        "fstar_asym": (alpha*alpha) + _div(alpha, tau) + _div(-1, mu),
     }
 
 
@@ -378,6 +836,7 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     """Critical force feedback factor k_F* = f*/d1 in dimensional variables.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (25), (14).
+    Accurate to 1e-9 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; refuses outside.
 
     Args:
         m1: mass of the manipulator's bar [kg]; domain: m1 > 0
@@ -397,9 +856,13 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
         dict with
         kF_star: critical force feedback factor; +inf if every kF >= 0 is stable [V/N]
 
-    Raises:
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots); the exact edge is kF_star_exact
+
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: Mp > Mn (d2 > 0).
+            or the condition that fails: Mp > Mn (d2 > 0); 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20.
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
@@ -415,40 +878,64 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     T = _check("T", T, "nonnegative")
     if not ((Mp > Mn)):
         raise ValueError("kF_star: requires Mp > Mn (d2 > 0)")
+    if not ((m1 >= 1/1000) and (m1 <= 1000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0.001 <= m1 <= 1000")
+    if not ((JG >= 57/50000000000) and (JG <= 57/50000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 1.14e-9 <= JG <= 0.00114")
+    if not ((r >= 57/1000000) and (r <= 57)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 5.7e-5 <= r <= 57")
+    if not ((j >= 7/20) and (j <= 350000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0.35 <= j <= 350000")
+    if not ((Mp >= 147/10000000) and (Mp <= 147/10)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 1.47e-5 <= Mp <= 14.7")
+    if not ((Mn >= 49/10000000) and (Mn <= 49/10)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 4.9e-6 <= Mn <= 4.9")
+    if not ((phi_n >= 157/250) and (phi_n <= 628000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0.628 <= phi_n <= 628000")
+    if not ((Un >= 27/1000) and (Un <= 27000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0.027 <= Un <= 27000")
+    if not ((M2 >= 1/2000) and (M2 <= 500)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0.0005 <= M2 <= 500")
+    if not ((k >= 5) and (k <= 5000000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 5 <= k <= 5e6")
+    if not ((b <= 1000)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0 <= b <= 1000")
+    if not ((T <= 20)):
+        raise ValueError("kF_star: outside its accurate domain, which requires 0 <= T <= 20")
 
-    w0 = _div(j**2, r**2)
+    w0 = _div((j*j), (r*r))
     w1 = JG*w0 + m1
-    w2 = _div(1, w1**(3/2))
-    w3 = b**2
+    w2 = _div(1, _pow(w1, 1.5))
+    w3 = (b*b)
     w4 = _sqrt(k)
     w5 = _div(1, w4)
     w6 = T*w5
     w7 = w3*w6
     w8 = b*w5
     w9 = M2*w8
-    w10 = T**2
+    w10 = (T*T)
     w11 = w10*w4
     w12 = b*w11
-    w13 = _div(1, w1**(5/2))
+    w13 = _div(1, _pow(w1, 2.5))
     w14 = M2*w13
     w15 = w14*w7
-    w16 = M2**2
-    w17 = _div(1, w1**(7/2))
+    w16 = (M2*M2)
+    w17 = _div(1, _pow(w1, 3.5))
     w18 = w16*w17
     w19 = w18*w7
     w20 = w12*w14
     w21 = w12*w18
     w22 = T*w13
-    w23 = b**3
-    w24 = _div(1, k**(3/2))
+    w23 = (b*b*b)
+    w24 = _div(1, _pow(k, 1.5))
     w25 = -Mn + Mp
     w26 = _div(w0*w25, phi_n)
     w27 = w24*w26
     w28 = w23*w27
-    w29 = T**3
+    w29 = (T*T*T)
     w30 = w29*w4
     w31 = b*w26*w30
-    w32 = _div(j**4*w25**2, phi_n**2*r**4)
+    w32 = _div((j*j*j*j)*(w25*w25), (phi_n*phi_n)*(r*r*r*r))
     w33 = w24*w32
     w34 = w27*w3
     w35 = w10*w17
@@ -457,7 +944,7 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w38 = w18*w37
     w39 = w17*w3
     w40 = w29*w32*w5
-    w41 = _div(1, w1**(9/2))
+    w41 = _div(1, _pow(w1, 4.5))
     w42 = w16*w41
     w43 = w32*w42
     w44 = w10*w3
@@ -465,11 +952,11 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w46 = 2*w45
     w47 = w44*w46
     w48 = T*w42
-    w49 = _div(j**6*w25**3, phi_n**3*r**6)
+    w49 = _div(_pow(j, 6)*(w25*w25*w25), (phi_n*phi_n*phi_n)*_pow(r, 6))
     w50 = w24*w49
     w51 = M2*w41
     w52 = 2*w8
-    w53 = M2**3
+    w53 = (M2*M2*M2)
     w54 = w41*w53
     w55 = T*w28
     w56 = M2*w17
@@ -480,16 +967,20 @@ def kF_star(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     w61 = w60*w8
     w62 = w54*w7
     w63 = w61 + w62
-    w64 = T*w26*w8
-    w65 = w10*w43*w52 + w12*w54 + w13*w16*w52 + w18*w34 + 3*w18*w64 + w32*w54*w6 + w37*w54 + w42*w47 + w42*w55 + w45*w60
-    w66 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2 - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28 - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40 - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w65
-    w67 = -T*w17*w4*w53
-    w68 = w54*w64
-    w69 = -T*w13*w16*w4 + 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 + w65 + w67 + 3*w68
-    w70 = 4*w66*(-w19 - w63 - w67 - w68) - w69**2
-    w71 = w69 - _sqrt(-w70)
+    w64 = w13*w16
+    w65 = T*w26*w8
+    w66 = w10*w43*w52 + w12*w54 + w18*w34 + 3*w18*w65 + w32*w54*w6 + w37*w54 + w42*w47 + w42*w55 + w45*w60 + w52*w64
+    w67 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2 - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28 - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40 - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w66
+    w68 = T*w4
+    w69 = -w60*w68
+    w70 = w54*w65
+    w71 = 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 - w64*w68 + w66 + w69 + 3*w70
+    w72 = w19 + w63 + w69 + w70
+    w73 = -w72
+    w74 = 4*w67*w73 - (w71*w71)
+    w75 = _sqrt(-w74)
     return {
-        "kF_star": _div(Un*r*((_div(2*w66, w71)) if (w70 <= 0) and (w71 < 0) else (math.inf)), Mn*j),
+        "kF_star": _div(Un*r*((_div(-2*w67, -w71 + w75)) if (w74 <= 0) and (w71 < 0) else (_div((1/2)*(w71 + w75), w73)) if (w72 < 0) else (math.inf)), Mn*j),
     }
 
 
@@ -497,6 +988,7 @@ def kF_star_asymptotic(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, T):
     """Small-delay expansion of k_F* for an undamped sensor, derived from (26).
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (27).
+    Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 1e-6 <= T <= 20; refuses outside.
 
     Args:
         m1: mass of the manipulator's bar [kg]; domain: m1 > 0
@@ -515,9 +1007,11 @@ def kF_star_asymptotic(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, T):
         dict with
         kF_star_asym: small-T expansion of kF* at b = 0 [V/N]
 
-    Raises:
+    Approximation: the small-T expansion of the lag edge (25); the exact edge is kF_star_exact
+
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: Mp > Mn (d2 > 0).
+            or the condition that fails: Mp > Mn (d2 > 0); 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 1e-6 <= T <= 20.
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
@@ -532,13 +1026,35 @@ def kF_star_asymptotic(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, T):
     T = _check("T", T, "positive")
     if not ((Mp > Mn)):
         raise ValueError("kF_star_asymptotic: requires Mp > Mn (d2 > 0)")
+    if not ((m1 >= 1/1000) and (m1 <= 1000)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0.001 <= m1 <= 1000")
+    if not ((JG >= 57/50000000000) and (JG <= 57/50000)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 1.14e-9 <= JG <= 0.00114")
+    if not ((r >= 57/1000000) and (r <= 57)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 5.7e-5 <= r <= 57")
+    if not ((j >= 7/20) and (j <= 350000)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0.35 <= j <= 350000")
+    if not ((Mp >= 147/10000000) and (Mp <= 147/10)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 1.47e-5 <= Mp <= 14.7")
+    if not ((Mn >= 49/10000000) and (Mn <= 49/10)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 4.9e-6 <= Mn <= 4.9")
+    if not ((phi_n >= 157/250) and (phi_n <= 628000)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0.628 <= phi_n <= 628000")
+    if not ((Un >= 27/1000) and (Un <= 27000)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0.027 <= Un <= 27000")
+    if not ((M2 >= 1/2000) and (M2 <= 500)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 0.0005 <= M2 <= 500")
+    if not ((k >= 5) and (k <= 5000000)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 5 <= k <= 5e6")
+    if not ((T >= 1/1000000) and (T <= 20)):
+        raise ValueError("kF_star_asymptotic: outside its accurate domain, which requires 1e-6 <= T <= 20")
 
-    w0 = _div(JG*j**2, r**2) + m1
+    w0 = _div(JG*(j*j), (r*r)) + m1
     w1 = _div(Un, Mn)
     w2 = -Mn + Mp
     w3 = _div(w1, k)
     return {
-        "kF_star_asym": _div(j**3*w2**2*w3, phi_n**2*r**3*w0) + _div(j*w2*w3, T*phi_n*r) + _div(-r*w0*w1, M2*j),
+        "kF_star_asym": _div((j*j*j)*(w2*w2)*w3, (phi_n*phi_n)*(r*r*r)*w0) + _div(j*w2*w3, T*phi_n*r) + _div(-r*w0*w1, M2*j),
     }
 
 
@@ -546,6 +1062,7 @@ def derived_parameters(m1, JG, r, j, Mp, Mn, phi_n, Un):
     """Derived drive quantities of section 3.2.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (3), (8), (9).
+    Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; refuses outside.
 
     Args:
         m1: mass of the manipulator's bar [kg]; domain: m1 > 0
@@ -564,9 +1081,9 @@ def derived_parameters(m1, JG, r, j, Mp, Mn, phi_n, Un):
         d2: motor damping [N s/m]
         M1: reduced mass of arm and rotor [kg]
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: Mp > Mn (d2 > 0).
+            or the condition that fails: Mp > Mn (d2 > 0); 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000.
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
@@ -578,8 +1095,24 @@ def derived_parameters(m1, JG, r, j, Mp, Mn, phi_n, Un):
     Un = _check("Un", Un, "positive")
     if not ((Mp > Mn)):
         raise ValueError("derived_parameters: requires Mp > Mn (d2 > 0)")
+    if not ((m1 >= 1/1000) and (m1 <= 1000)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 0.001 <= m1 <= 1000")
+    if not ((JG >= 57/50000000000) and (JG <= 57/50000)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 1.14e-9 <= JG <= 0.00114")
+    if not ((r >= 57/1000000) and (r <= 57)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 5.7e-5 <= r <= 57")
+    if not ((j >= 7/20) and (j <= 350000)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 0.35 <= j <= 350000")
+    if not ((Mp >= 147/10000000) and (Mp <= 147/10)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 1.47e-5 <= Mp <= 14.7")
+    if not ((Mn >= 49/10000000) and (Mn <= 49/10)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 4.9e-6 <= Mn <= 4.9")
+    if not ((phi_n >= 157/250) and (phi_n <= 628000)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 0.628 <= phi_n <= 628000")
+    if not ((Un >= 27/1000) and (Un <= 27000)):
+        raise ValueError("derived_parameters: outside its accurate domain, which requires 0.027 <= Un <= 27000")
 
-    w0 = _div(j**2, r**2)
+    w0 = _div((j*j), (r*r))
     return {
         "rho": _div(r, j),
         "d1": _div(Mn*j, Un*r),
@@ -592,6 +1125,7 @@ def dimensionless(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T, kF):
     """Dimensionless parameters of (15) from the dimensional ones.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (14)-(15).
+    Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; 0 <= kF <= 1000; refuses outside.
 
     Args:
         m1: mass of the manipulator's bar [kg]; domain: m1 > 0
@@ -616,9 +1150,9 @@ def dimensionless(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T, kF):
         f: dimensionless f [1]
         tau: dimensionless tau [1]
 
-    Raises:
+Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the requirement that fails: Mp > Mn (d2 > 0).
+            or the condition that fails: Mp > Mn (d2 > 0); 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; 0 <= kF <= 1000.
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
@@ -635,8 +1169,34 @@ def dimensionless(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T, kF):
     kF = _check("kF", kF, "nonnegative")
     if not ((Mp > Mn)):
         raise ValueError("dimensionless: requires Mp > Mn (d2 > 0)")
+    if not ((m1 >= 1/1000) and (m1 <= 1000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.001 <= m1 <= 1000")
+    if not ((JG >= 57/50000000000) and (JG <= 57/50000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 1.14e-9 <= JG <= 0.00114")
+    if not ((r >= 57/1000000) and (r <= 57)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 5.7e-5 <= r <= 57")
+    if not ((j >= 7/20) and (j <= 350000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.35 <= j <= 350000")
+    if not ((Mp >= 147/10000000) and (Mp <= 147/10)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 1.47e-5 <= Mp <= 14.7")
+    if not ((Mn >= 49/10000000) and (Mn <= 49/10)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 4.9e-6 <= Mn <= 4.9")
+    if not ((phi_n >= 157/250) and (phi_n <= 628000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.628 <= phi_n <= 628000")
+    if not ((Un >= 27/1000) and (Un <= 27000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.027 <= Un <= 27000")
+    if not ((M2 >= 1/2000) and (M2 <= 500)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.0005 <= M2 <= 500")
+    if not ((k >= 5) and (k <= 5000000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 5 <= k <= 5e6")
+    if not ((b <= 1000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0 <= b <= 1000")
+    if not ((T <= 20)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0 <= T <= 20")
+    if not ((kF <= 1000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0 <= kF <= 1000")
 
-    w0 = _div(j**2, r**2)
+    w0 = _div((j*j), (r*r))
     w1 = _sqrt(k)
     w2 = JG*w0 + m1
     w3 = _div(1, _sqrt(w2))
@@ -654,6 +1214,7 @@ def state_matrix(alpha, beta, mu, f, tau):
     """State matrix of (15) with the delayed feedback through a first-order lag state, the cyclic coordinate removed.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -666,14 +1227,29 @@ def state_matrix(alpha, beta, mu, f, tau):
         dict with
         A: state matrix on the states (x1', - x1 + x2, x2', z1) [1], 4x4 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots)
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
     tau = _check("tau", tau, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= f <= 1e6")
+    if not ((tau >= 1/1000000) and (tau <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
     w0 = _div(1, mu)
     w1 = beta*w0
@@ -689,6 +1265,7 @@ def charpoly_pade11(alpha, beta, mu, f, tau):
     """Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root removed.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -705,14 +1282,28 @@ def charpoly_pade11(alpha, beta, mu, f, tau):
         a3: coefficient of lambda^1 [1]
         a4: coefficient of lambda^0 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+    Approximation: Padé [1/1] of e^(-lambda tau); within 5 % of the exact edge only up to a delay that grows with
+        the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
     tau = _check("tau", tau, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0 <= f <= 1e6")
+    if not ((tau <= 1000)):
+        raise ValueError("charpoly_pade11: outside its accurate domain, which requires 0 <= tau <= 1000")
 
     w0 = mu*tau
     w1 = 2*mu
@@ -733,6 +1324,7 @@ def charpoly_pade22(alpha, beta, mu, f, tau):
     """Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root removed.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -750,16 +1342,30 @@ def charpoly_pade22(alpha, beta, mu, f, tau):
         a4: coefficient of lambda^1 [1]
         a5: coefficient of lambda^0 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+    Approximation: Padé [2/2] of e^(-lambda tau); within 5 % of the exact edge only up to a delay that grows with
+        the order (at the paper's alpha, mu: tau < 0.08 for [1/1], 0.25 for [2/2]; REPORT)
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
     tau = _check("tau", tau, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0 <= f <= 1e6")
+    if not ((tau <= 1000)):
+        raise ValueError("charpoly_pade22: outside its accurate domain, which requires 0 <= tau <= 1000")
 
-    w0 = tau**2
+    w0 = (tau*tau)
     w1 = mu*w0
     w2 = 6*tau
     w3 = mu*w2
@@ -784,6 +1390,7 @@ def dde_matrices(alpha, beta, mu, f):
     """Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from derive.spectral.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -796,13 +1403,22 @@ def dde_matrices(alpha, beta, mu, f):
         A0: undelayed matrix on the states (x1', - x1 + x2, x2') [1], 3x3 tuple of rows
         A1: matrix of the states delayed by tau [1], 3x3 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0 <= f <= 1e6")
 
     w0 = _div(1, mu)
     w1 = beta*w0
@@ -817,6 +1433,7 @@ def dsubdivision(alpha, beta, mu, omega):
     """Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) = 0.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+    Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.0001 <= omega <= 100000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -830,27 +1447,436 @@ def dsubdivision(alpha, beta, mu, omega):
         theta: omega tau modulo 2 pi, in (0, 2 pi] [1]
         tau0: smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.0001 <= omega <= 100000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     mu = _check("mu", mu, "positive")
     omega = _check("omega", omega, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("dsubdivision: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("dsubdivision: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("dsubdivision: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((omega >= 1/10000) and (omega <= 100000)):
+        raise ValueError("dsubdivision: outside its accurate domain, which requires 0.0001 <= omega <= 100000")
 
-    w0 = mu**2
-    w1 = omega**2
-    w2 = _div(1, _sqrt(beta**2*omega**4*w0 + w0*w1))
+    w0 = (mu*mu)
+    w1 = (omega*omega)
+    w2 = _div(1, _sqrt((beta*beta)*(omega*omega*omega*omega)*w0 + w0*w1))
     w3 = mu*omega
-    w4 = alpha*beta*omega - mu*omega**3 + omega + w3
+    w4 = alpha*beta*omega - mu*(omega*omega*omega) + omega + w3
     w5 = beta*w1
     w6 = mu*w5
     w7 = -alpha*mu*w1 + alpha - w5 - w6
-    w8 = _sqrt(w4**2 + w7**2)
+    w8 = _sqrt((w4*w4) + (w7*w7))
     w9 = _div(w2, w8)
     w10 = math.atan2(-w9*(-w3*w7 - w4*w6), -w9*(-w3*w4 + w6*w7)) + math.pi
     return {
         "f": w2*w8,
         "theta": w10,
         "tau0": _div(w10, omega),
+    }
+
+
+def gain_delay_form(alpha, beta, mu):
+    """The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact crossing searches.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+    Accurate to 1e-12 relative for 1e-6 <= alpha <= 1e6; 0 <= beta <= 1000; 1e-6 <= mu <= 1e6; refuses outside.
+
+    Args:
+        alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+        beta: sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: mass ratio, M2 rho^2/J [1]; domain: mu > 0
+
+    Returns:
+        dict with
+        D: coefficients of D(lambda), ascending powers [1], 4x1 tuple of rows
+        N: coefficients of N(lambda), ascending powers [1], 3x1 tuple of rows
+        p: coefficients of |D(i omega)|^2, ascending powers of omega^2 [1], 4x1 tuple of rows
+        q: coefficients of |N(i omega)|^2, ascending powers of omega^2 [1], 3x1 tuple of rows
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 1e-6 <= alpha <= 1e6; 0 <= beta <= 1000; 1e-6 <= mu <= 1e6.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    if not ((alpha >= 1/1000000) and (alpha <= 1000000)):
+        raise ValueError("gain_delay_form: outside its accurate domain, which requires 1e-6 <= alpha <= 1e6")
+    if not ((beta <= 1000)):
+        raise ValueError("gain_delay_form: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000000) and (mu <= 1000000)):
+        raise ValueError("gain_delay_form: outside its accurate domain, which requires 1e-6 <= mu <= 1e6")
+
+    w0 = alpha*beta
+    w1 = beta*mu
+    w2 = (alpha*alpha)
+    w3 = 2*mu
+    w4 = (mu*mu)
+    w5 = (beta*beta)
+    w6 = 2*w4
+    w7 = w4*w5
+    return {
+        "D": ((alpha, ), (mu + w0 + 1, ), (alpha*mu + beta + w1, ), (mu, ), ),
+        "N": ((0, ), (mu, ), (w1, ), ),
+        "p": ((w2, ), (-w2*w3 + w2*w5 + w3 + w4 + 1, ), (w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, ), (w4, ), ),
+        "q": ((0, ), (w4, ), (w7, ), ),
+    }
+
+
+def fstar_exact(alpha, beta, mu, tau):
+    """Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+    Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
+    imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i
+    omega) e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois
+    method, in the window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis'
+    bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign
+    lies below it. Relative accuracy of the result: 1e-09.
+
+    Args:
+        alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+        beta: sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: mass ratio, M2 rho^2/J [1]; domain: mu > 0
+        tau: delay, T rho sqrt(k/J) [1]; domain: tau >= 0
+
+    Returns:
+        dict with
+        fstar_exact: critical dimensionless gain: the smallest f > 0 at which a root reaches the imaginary axis; +inf if none (tau = 0) [1]
+        omega_exact: dimensionless frequency omega of the critical root i omega (0 if none) [1]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain;
+            Undecided if the search needs more than 262144 evaluations.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    tau = _check("tau", tau, "nonnegative")
+
+    w0 = alpha*beta
+    w1 = beta*mu
+    w2 = (alpha*alpha)
+    w3 = 2*mu
+    w4 = (mu*mu)
+    w5 = (beta*beta)
+    w6 = 2*w4
+    w7 = w4*w5
+    d_ = (alpha, mu + w0 + 1, alpha*mu + beta + w1, mu,)
+    n_ = (0, mu, w1,)
+    p_ = (w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4,)
+    q_ = (0, w4, w7,)
+    at_ = tau
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, False, 2)
+    if status_ != _OK:
+        raise Undecided("fstar_exact: the crossing search did not resolve within 262144 evaluations")
+    return {
+        "fstar_exact": g_plus_,
+        "omega_exact": omega_plus_,
+    }
+
+
+def kF_star_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
+    """Critical force feedback factor k_F* = f*/d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
+    Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
+    imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i
+    omega) e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois
+    method, in the window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis'
+    bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign
+    lies below it. Relative accuracy of the result: 1e-09.
+
+    Args:
+        m1: mass of the manipulator's bar [kg]; domain: m1 > 0
+        JG: moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
+        r: radius of the output gear wheel [m]; domain: r > 0
+        j: gear reduction factor [1]; domain: j > 0
+        Mp: starting moment of the motor [N m]; domain: Mp > 0
+        Mn: nominal moment of the motor [N m]; domain: Mn > 0
+        phi_n: nominal angular velocity of the rotor [rad/s]; domain: phi_n > 0
+        Un: nominal voltage [V]; domain: Un > 0
+        M2: mass of the tool [kg]; domain: M2 > 0
+        k: stiffness of the force sensor [N/m]; domain: k > 0
+        b: damping of the force sensor [N s/m]; domain: b >= 0
+        T: time delay in the control loop [s]; domain: T >= 0
+
+    Returns:
+        dict with
+        kF_star_exact: critical force feedback factor: the smallest kF > 0 at which a root reaches the imaginary axis; +inf if none (T = 0) [V/N]
+        omega_star: angular frequency of the critical vibration (0 if none) [rad/s]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the requirement that fails: Mp > Mn (d2 > 0);
+            Undecided if the search needs more than 262144 evaluations.
+    """
+    m1 = _check("m1", m1, "positive")
+    JG = _check("JG", JG, "positive")
+    r = _check("r", r, "positive")
+    j = _check("j", j, "positive")
+    Mp = _check("Mp", Mp, "positive")
+    Mn = _check("Mn", Mn, "positive")
+    phi_n = _check("phi_n", phi_n, "positive")
+    Un = _check("Un", Un, "positive")
+    M2 = _check("M2", M2, "positive")
+    k = _check("k", k, "positive")
+    b = _check("b", b, "nonnegative")
+    T = _check("T", T, "nonnegative")
+    if not ((Mp > Mn)):
+        raise ValueError("kF_star_exact: requires Mp > Mn (d2 > 0)")
+
+    w0 = (j*j)
+    w1 = Mn*w0
+    w2 = (r*r)
+    w3 = _div(1, w2)
+    w4 = _div(1, phi_n)
+    w5 = _sqrt(k)
+    w6 = _div(1, w5)
+    w7 = JG*w0
+    w8 = w3*w7
+    w9 = m1 + w8
+    w10 = _sqrt(w9)
+    w11 = _div(1, w10)
+    w12 = w11*w6
+    w13 = _div(M2, w9)
+    w14 = Mp*w0
+    w15 = phi_n*w7
+    w16 = k*m1
+    w17 = phi_n*w2
+    w18 = _div(b, k*w15 + w16*w17)
+    w19 = w10*w5
+    w20 = m1*w19
+    w21 = _div(M2*b, w19*w8 + w20)
+    w22 = _div(M2, w15*w19 + w17*w20)
+    w23 = (Mn*Mn)
+    w24 = (j*j*j*j)
+    w25 = (phi_n*phi_n)
+    w26 = (r*r*r*r)
+    w27 = w25*w26
+    w28 = w2*w25*w7
+    w29 = _div(w24, k*w28 + w16*w27)
+    w30 = (Mp*Mp)
+    w31 = Mn*Mp
+    w32 = 2*w31
+    w33 = 2*w13
+    w34 = (M2*M2)
+    w35 = (m1*m1)
+    w36 = _div(1, w26)
+    w37 = (JG*JG)*w24
+    w38 = w36*w37
+    w39 = 2*w8
+    w40 = _div(w34, m1*w39 + w35 + w38)
+    w41 = w25*w37
+    w42 = k*w35
+    w43 = 2*w28
+    w44 = _div(1, k*w41 + w16*w43 + w27*w42)
+    w45 = w23*w24
+    w46 = 2*M2
+    w47 = w44*w46
+    w48 = w24*w30
+    w49 = (b*b)
+    w50 = (k*k)
+    w51 = _div(w49, m1*w43*w50 + w27*w35*w50 + w41*w50)
+    w52 = w24*w32
+    w53 = k*(m1*m1*m1)
+    w54 = (JG*JG*JG)*_pow(j, 6)*k
+    w55 = 3*w42
+    w56 = 3*w16
+    w57 = _div(w34*w49, w38*w56 + w53 + w55*w8 + _div(w54, _pow(r, 6)))
+    w58 = _div(2*b*w34, phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53)
+    w59 = _div(w34, w25*w3*w54 + w27*w53 + w28*w55 + w41*w56)
+    d_ = (Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13,)
+    n_ = (0, w13, w21,)
+    p_ = (w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + _div(w46*w49, k*w38 + w16*w39 + w42) + w48*w59 + _div(w49, k*w8 + w16) - w52*w59 + w57, w40,)
+    q_ = (0, w40, w57,)
+    at_ = T*w11*w5
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, False, 2)
+    if status_ != _OK:
+        raise Undecided("kF_star_exact: the crossing search did not resolve within 262144 evaluations")
+    return {
+        "kF_star_exact": _div(Un*g_plus_*r, Mn*j),
+        "omega_star": _div(_sqrt(k)*omega_plus_*r, _sqrt(JG*(j*j) + m1*(r*r))),
+    }
+
+
+def tau_margin_exact(alpha, beta, mu, f):
+    """Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
+    Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the
+    imaginary axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated
+    between the roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy
+    of the result: 1e-09.
+
+    Args:
+        alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+        beta: sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: mass ratio, M2 rho^2/J [1]; domain: mu > 0
+        f: force feedback gain, kF d1 [1]; domain: f >= 0
+
+    Returns:
+        dict with
+        tau_margin: delay margin: stable for 0 <= tau < tau_margin; +inf if stable for every delay [1]
+        omega_margin: dimensionless frequency of the root that crosses at tau_margin (0 if none) [1]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain;
+            or if the loop is not stable at zero delay.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    f = _check("f", f, "nonnegative")
+
+    w0 = alpha*beta
+    w1 = beta*mu
+    w2 = (alpha*alpha)
+    w3 = 2*mu
+    w4 = (mu*mu)
+    w5 = (beta*beta)
+    w6 = 2*w4
+    w7 = w4*w5
+    d_ = (alpha, mu + w0 + 1, alpha*mu + beta + w1, mu,)
+    n_ = (0, mu, w1,)
+    p_ = (w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4,)
+    q_ = (0, w4, w7,)
+    at_ = f
+    tau_margin_, omega_margin_, status_ = _delay_margin(d_, n_, p_, q_, at_)
+    if status_ != _OK:
+        raise ValueError("tau_margin_exact: the loop is not stable at zero delay")
+    return {
+        "tau_margin": tau_margin_,
+        "omega_margin": omega_margin_,
+    }
+
+
+def T_margin_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, kF):
+    """Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
+    Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the
+    imaginary axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated
+    between the roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy
+    of the result: 1e-09.
+
+    Args:
+        m1: mass of the manipulator's bar [kg]; domain: m1 > 0
+        JG: moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
+        r: radius of the output gear wheel [m]; domain: r > 0
+        j: gear reduction factor [1]; domain: j > 0
+        Mp: starting moment of the motor [N m]; domain: Mp > 0
+        Mn: nominal moment of the motor [N m]; domain: Mn > 0
+        phi_n: nominal angular velocity of the rotor [rad/s]; domain: phi_n > 0
+        Un: nominal voltage [V]; domain: Un > 0
+        M2: mass of the tool [kg]; domain: M2 > 0
+        k: stiffness of the force sensor [N/m]; domain: k > 0
+        b: damping of the force sensor [N s/m]; domain: b >= 0
+        kF: force feedback factor [V/N]; domain: kF >= 0
+
+    Returns:
+        dict with
+        T_margin: delay margin: stable for 0 <= T < T_margin; +inf if stable for every delay [s]
+        omega_margin: angular frequency of the root that crosses at T_margin (0 if none) [rad/s]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the requirement that fails: Mp > Mn (d2 > 0);
+            or if the loop is not stable at zero delay.
+    """
+    m1 = _check("m1", m1, "positive")
+    JG = _check("JG", JG, "positive")
+    r = _check("r", r, "positive")
+    j = _check("j", j, "positive")
+    Mp = _check("Mp", Mp, "positive")
+    Mn = _check("Mn", Mn, "positive")
+    phi_n = _check("phi_n", phi_n, "positive")
+    Un = _check("Un", Un, "positive")
+    M2 = _check("M2", M2, "positive")
+    k = _check("k", k, "positive")
+    b = _check("b", b, "nonnegative")
+    kF = _check("kF", kF, "nonnegative")
+    if not ((Mp > Mn)):
+        raise ValueError("T_margin_exact: requires Mp > Mn (d2 > 0)")
+
+    w0 = (j*j)
+    w1 = Mn*w0
+    w2 = (r*r)
+    w3 = _div(1, w2)
+    w4 = _div(1, phi_n)
+    w5 = _sqrt(k)
+    w6 = _div(1, w5)
+    w7 = JG*w0
+    w8 = w3*w7
+    w9 = m1 + w8
+    w10 = _sqrt(w9)
+    w11 = _div(1, w10)
+    w12 = w11*w6
+    w13 = _div(M2, w9)
+    w14 = Mp*w0
+    w15 = phi_n*w7
+    w16 = k*m1
+    w17 = phi_n*w2
+    w18 = _div(b, k*w15 + w16*w17)
+    w19 = w10*w5
+    w20 = m1*w19
+    w21 = _div(M2*b, w19*w8 + w20)
+    w22 = _div(M2, w15*w19 + w17*w20)
+    w23 = (Mn*Mn)
+    w24 = (j*j*j*j)
+    w25 = (phi_n*phi_n)
+    w26 = (r*r*r*r)
+    w27 = w25*w26
+    w28 = w2*w25*w7
+    w29 = _div(w24, k*w28 + w16*w27)
+    w30 = (Mp*Mp)
+    w31 = Mn*Mp
+    w32 = 2*w31
+    w33 = 2*w13
+    w34 = (M2*M2)
+    w35 = (m1*m1)
+    w36 = _div(1, w26)
+    w37 = (JG*JG)*w24
+    w38 = w36*w37
+    w39 = 2*w8
+    w40 = _div(w34, m1*w39 + w35 + w38)
+    w41 = w25*w37
+    w42 = k*w35
+    w43 = 2*w28
+    w44 = _div(1, k*w41 + w16*w43 + w27*w42)
+    w45 = w23*w24
+    w46 = 2*M2
+    w47 = w44*w46
+    w48 = w24*w30
+    w49 = (b*b)
+    w50 = (k*k)
+    w51 = _div(w49, m1*w43*w50 + w27*w35*w50 + w41*w50)
+    w52 = w24*w32
+    w53 = k*(m1*m1*m1)
+    w54 = (JG*JG*JG)*_pow(j, 6)*k
+    w55 = 3*w42
+    w56 = 3*w16
+    w57 = _div(w34*w49, w38*w56 + w53 + w55*w8 + _div(w54, _pow(r, 6)))
+    w58 = _div(2*b*w34, phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53)
+    w59 = _div(w34, w25*w3*w54 + w27*w53 + w28*w55 + w41*w56)
+    d_ = (Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13,)
+    n_ = (0, w13, w21,)
+    p_ = (w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + _div(w46*w49, k*w38 + w16*w39 + w42) + w48*w59 + _div(w49, k*w8 + w16) - w52*w59 + w57, w40,)
+    q_ = (0, w40, w57,)
+    at_ = _div(Mn*j*kF, Un*r)
+    tau_margin_, omega_margin_, status_ = _delay_margin(d_, n_, p_, q_, at_)
+    if status_ != _OK:
+        raise ValueError("T_margin_exact: the loop is not stable at zero delay")
+    w60 = _sqrt(k)
+    w61 = _sqrt(JG*(j*j) + m1*(r*r))
+    return {
+        "T_margin": _div(tau_margin_*w61, r*w60),
+        "omega_margin": _div(omega_margin_*r*w60, w61),
     }
