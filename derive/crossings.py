@@ -36,6 +36,23 @@ def _crossings(gain_of, theta_of, sampled, tau: float, limit):
         k += 1
 
 
+def first_crossing(gain_of, theta_of, taus, omegas, static_gain=np.inf) -> np.ndarray:
+    """For each delay in ``taus``, the smallest positive gain on a crossing curve:
+    the upper edge of the stable gain interval that starts at g = 0 (when g = 0 is
+    stable), for curves that :mod:`derive.gain_delay` does not cover (a gain that is
+    not a factor of the whole delayed term). ``gain_of`` and ``theta_of`` are
+    vectorized callables of ω; crossings are located on the increasing grid ``omegas``
+    and refined by regula falsi, the branches stopping once no gain beyond them can
+    beat the best crossing found. The static crossing ``static_gain`` (λ = 0) counts
+    when positive."""
+    sampled = _sampled(gain_of, theta_of, omegas)
+    best = np.full(len(taus), static_gain if static_gain > 0 else np.inf, dtype=float)
+    for idx, tau in enumerate(taus):
+        for g, _ in _crossings(gain_of, theta_of, sampled, tau, lambda: best[idx]):
+            best[idx] = min(best[idx], g)
+    return best
+
+
 def unstable_counts(gain_of, theta_of, speed_of, taus, gains, omegas) -> np.ndarray:
     """Number of roots in the right half-plane on the grid gains × taus (rows:
     gains), counted from g = 0 (assumed stable) upward: each crossing adds 2 or

@@ -8,7 +8,7 @@ import itertools
 
 import sympy as sp
 
-from ..polynomials import Ops, coefficient, schur_cohn_steps, schur_cohn_verdict
+from ..polynomials import SAFETY, UNIT_ROUNDOFF, Ops, coefficient, schur_cohn_steps, schur_cohn_verdict
 
 
 
@@ -142,6 +142,29 @@ def positive_where_nonnegative(expr) -> tuple[bool, str]:
     if not any(all(s.is_positive for s in t.free_symbols) for t in terms):
         return False, "every term vanishes where a nonnegative symbol is zero"
     return True, f"{len(terms)} terms after expansion, every coefficient positive, one in positive symbols only"
+
+
+def rounding_bound(expr) -> sp.Expr:
+    """A bound on the rounding error of a double evaluation of the polynomial ``expr``
+    in nonnegative symbols (exact double inputs): SAFETY·(terms + degree)·u times the
+    sum of the moduli of its expanded terms (the standard bound γ_k Σ|terms| of a sum of
+    products, with a margin for the evaluation order that common subexpressions give)."""
+    poly = sp.Poly(sp.expand(expr), *sorted(sp.expand(expr).free_symbols, key=sp.default_sort_key))
+    if poly.is_zero:
+        return sp.Integer(0)
+    moduli = sum(abs(c) * sp.Mul(*[g**e for g, e in zip(poly.gens, m)]) for m, c in poly.terms())
+    count = len(poly.terms()) + poly.total_degree()
+    return sp.Float(SAFETY * count * UNIT_ROUNDOFF, 3) * moduli
+
+
+def positive_conditions_verdict(conditions) -> sp.Expr:
+    """The three-valued verdict of conditions that must all be positive (polynomials in
+    nonnegative symbols, e.g. the Liénard–Chipart coefficients and minors): 0 where one
+    is below minus its :func:`rounding_bound`, 1 where all exceed theirs, NaN
+    (undecided) otherwise — :func:`derive.polynomials.verdict` as an expression."""
+    bounds = [rounding_bound(c) for c in conditions]
+    return sp.Piecewise((0, sp.Or(*[c < -b for c, b in zip(conditions, bounds)])),
+                        (1, sp.And(*[c > b for c, b in zip(conditions, bounds)])), (sp.nan, True))
 
 
 def schur_cohn_conditions(coeffs, rtol: float, prefix: str) -> tuple[sp.Expr, list, tuple]:

@@ -13,12 +13,15 @@ generic machinery; the paper's printed formulas sit in ``PRINTED`` as data only.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import sympy as sp
 
 from ..build import charpoly, criteria, dsubdivision, extrema, mechanics, statespace, symmetry, units
 from ..build.delay import LAG
-from ..build.model import (Certificate, Derivation, Formula, Function, ModelSpec, Output, Parameter, Printed,
-                           Search, StabilityMethod, parameter_symbol)
+from ..build.model import (Accuracy, Certificate, Derivation, Formula, Function, ModelSpec, Output, Parameter,
+                           Printed, Scaling, Search, StabilityMethod, linear_pairs, parameter_symbol)
+from ..domains import Range
 
 MODEL = ModelSpec(
     name="cooperating",
@@ -78,6 +81,47 @@ TABLE = {"C1": "2.64e-3", "C2": "6e-5", "rho": "2.94e-4", "J": "6.96e6", "k": "1
 READING = {**TABLE, "J": "6.96e-6"}
 # Delays of the printed range of Fig. 2 and the position at which 3.2 reports the minimum of Fig. 3.
 T_RANGE = ("0.01", "0.1")
+
+SCALING = Scaling("dimensionless", (("C2", "alpha"), ("b", "beta"), ("M0", "mu"), ("kF", "f"), ("kV", "v"),
+                                    ("T", "tau"), ("kp", "s")), time=("T", "tau"))
+"""The dimensional parameters of 3.2 reach the methods through (16): every group is linear in one of them."""
+
+# Where the double results are accurate (tests/test_differential.py checks it against 50 digits):
+# the groups of (17) over six decades (beta, f, v, tau from 0), the frequency over eight, the table's
+# quantities of 3.2 over two decades either side of their values (J as read, 6.96e-6), the delay T
+# from 0.1 ms to 100 s, and two different manipulators over the decades of tests/test_cooperating.py.
+_TABLE_VALUES = {"C1": 2.64e-3, "C2": 6e-5, "rho": 2.94e-4, "J": 6.96e-6, "k": 1e5, "M0": 10.0, "kV": 5e4,
+                 "kF": 1.0, "kp": 1e5}
+RANGES = {"alpha": Range(1e-3, 1e3), "beta": Range(0.0, 1e3), "mu": Range(1e-3, 1e3), "f": Range(0.0, 1e3),
+          "v": Range(0.0, 1e3), "tau": Range(0.0, 1e3), "s": Range(1e-12, 1e8), "omega": Range(1e-4, 1e4),
+          **{n: Range(1e-2 * x, 1e2 * x) for n, x in _TABLE_VALUES.items()},
+          "kV": Range(0.0, 5e6), "kF": Range(0.0, 1e2), "kp": Range(1e-2, 1e8), "b": Range(0.0, 1e4),
+          "T": Range(1e-4, 1e2),
+          "M0": Range(1e-2, 1e4), "M1": Range(1e-1, 1e4), "M2": Range(1e-1, 1e4), "k1": Range(1e2, 1e7),
+          "k2": Range(1e2, 1e7), "b1": Range(0.0, 1e4), "b2": Range(0.0, 1e4), "d11": Range(1e-1, 1e3),
+          "d12": Range(1e-1, 1e3), "d21": Range(1.0, 1e4), "d22": Range(1.0, 1e4), "kp1": Range(0.0, 1e6),
+          "kp2": Range(0.0, 1e6), "kV1": Range(0.0, 1e4), "kV2": Range(0.0, 1e4), "kF1": Range(0.0, 10.0),
+          "kF2": Range(0.0, 10.0), "T1": Range(1e-5, 1.0), "T2": Range(1e-5, 1.0)}
+WIDER = {"state_matrix": {"tau": Range(1e-6, 1e3)}, "minors": {"tau": Range(1e-6, 1e3)},
+         "stable": {"tau": Range(1e-6, 1e3)}, "sstar": {"tau": Range(1e-6, 1e3)},
+         "sstar_small_tau": {"tau": Range(1e-6, 1e3), "f": Range(1e-6, 1e3)},
+         "sstar_kF0": {"tau": Range(1e-6, 1e3)}}
+"""Inputs whose accurate range differs from :data:`RANGES` (a delay that must stay positive)."""
+RTOL = {"charpoly": 1e-13, "factors": 1e-13, "minors": 1e-12, "stable": 1e-13, "sstar": 1e-9, "sstar_small_tau": 1e-12,
+        "sstar_kF0": 1e-9, "kp_star": 1e-9, "kp_star_small_T": 1e-12, "kp_star_limits": 1e-12, "dimensionless": 1e-14,
+        "state_matrix": 1e-14, "dde_matrices": 1e-14, "dsubdivision_antisymmetric": 1e-8,
+        "dsubdivision_symmetric": 1e-8, "charpoly_unequal": 1e-12, "state_matrix_unequal": 1e-14,
+        "dde_matrices_unequal": 1e-14}
+JOINT = ("charpoly", "factors", "minors", "charpoly_unequal")
+"""Functions whose outputs are accurate together (coefficients of one polynomial, its minors)."""
+
+
+def _accurate(fn: Function) -> Function:
+    """``fn`` with its accurate domain: :data:`RTOL` within :data:`RANGES` (:data:`WIDER`)."""
+    ranges = {n: WIDER.get(fn.name, {}).get(n, RANGES[n]) for n in fn.inputs}
+    note = "the verdict is decided correctly or undecided" if fn.verdict else ""
+    return replace(fn, accuracy=Accuracy(RTOL[fn.name], ranges, joint=fn.name in JOINT, note=note))
+
 
 PRINTED = (
     Printed("eom", "(6)", "equations of motion of load and manipulators",
@@ -359,7 +403,7 @@ def derive() -> Derivation:
     f3c, f5c, f8c = ([sp.expand(c) for c in p.all_coeffs()] for p in (f3, f5, f8))
     minors3, minors5 = criteria.hurwitz_minors(f3c), criteria.hurwitz_minors(f5c)
     conditions = f3c + f5c + [minors3[i - 1] for i in (2,)] + [minors5[i - 1] for i in (4, 2)]
-    stable = sp.Piecewise((1, sp.And(*[c > 0 for c in conditions])), (0, True))
+    stable = criteria.positive_conditions_verdict(conditions)
     # Without delay (tau = 0) F3 and F5 drop to degrees 2 and 4: their Liénard–Chipart conditions.
     f3_0, f5_0 = ([sp.expand(c.subs(tau, 0)) for c in p][1:] for p in (f3c, f5c))
     no_delay = f3_0 + f5_0 + [criteria.hurwitz_minors(f5_0)[2]]
@@ -508,7 +552,8 @@ def derive() -> Derivation:
         free = set().union(*(sp.sympify(e).free_symbols for e in exprs))
         return tuple(p.name for p in MODEL.parameters if p.symbol in free)
 
-    stable_text = "1 if every coefficient and Liénard–Chipart minor of F3 and F5 is positive, else 0"
+    stable_text = ("1 if every coefficient and Liénard–Chipart minor of F3 and F5 exceeds its rounding bound, 0 if "
+                   "one is below minus its bound, NaN (undecided) otherwise")
     functions = [
         Function("charpoly", dimless, vector("a", f8c, "F8 = F3 F5"), "(18)",
                  "Characteristic polynomial F8 = F3 F5 of (17) with the first-order delay model (9)."),
@@ -522,7 +567,7 @@ def derive() -> Derivation:
                  "besides positive coefficients.", domains=positive_tau),
         Function("stable", dimless, (Output("stable", stable, stable_text),), "(19)",
                  "Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder.",
-                 domains=positive_tau),
+                 domains=positive_tau, verdict="stable"),
         Function("sstar", ("alpha", "mu", "f", "v", "tau"),
                  (Output("sstar", sstar_edge, "S* of (20): the smaller root of the binding minor Delta4 of F5 "
                                              "(beta = 0); stable for 0 < s < S*; negative: no stable s; +inf: "
@@ -625,23 +670,30 @@ def derive() -> Derivation:
                     f"det K_exact / det(...) = {dde_factor}"),
     ]
     stability = [
-        StabilityMethod("lag", "hurwitz", "charpoly",
-                        "the paper's first-order model (9); Liénard–Chipart conditions on F8 = F3 F5 (18)"),
-        StabilityMethod("eig", "eigenvalues", "state_matrix",
-                        "eigenvalues of a state-space form of (17) with the first-order model (tau > 0)"),
         StabilityMethod("exact", "delay", "dde_matrices",
                         "exact delay U_i(t) = law_i(t - tau): rightmost roots by spectral collocation and Newton",
                         delays=("tau",)),
-        StabilityMethod("lag_unequal", "hurwitz", "charpoly_unequal",
-                        "two different manipulators (11)-(12), first-order model; Liénard–Chipart on F8"),
-        StabilityMethod("eig_unequal", "eigenvalues", "state_matrix_unequal",
-                        "two different manipulators, eigenvalues of a state-space form of (11)-(12)"),
+        StabilityMethod("lag", "hurwitz", "charpoly",
+                        "the paper's first-order model (9); Liénard–Chipart conditions on F8 = F3 F5 (18)",
+                        approximates="exact"),
+        StabilityMethod("eig", "eigenvalues", "state_matrix",
+                        "eigenvalues of a state-space form of (17) with the first-order model (tau > 0)",
+                        approximates="exact"),
         StabilityMethod("exact_unequal", "delay", "dde_matrices_unequal",
                         "two different manipulators, exact delays T1, T2 (spectral collocation and Newton)",
                         delays=tuple(str(d_) for _, d_ in exact_u.delayed)),
+        StabilityMethod("lag_unequal", "hurwitz", "charpoly_unequal",
+                        "two different manipulators (11)-(12), first-order model; Liénard–Chipart on F8",
+                        approximates="exact_unequal"),
+        StabilityMethod("eig_unequal", "eigenvalues", "state_matrix_unequal",
+                        "two different manipulators, eigenvalues of a state-space form of (11)-(12)",
+                        approximates="exact_unequal"),
     ]
+    functions = [_accurate(fn) for fn in functions]
+    certificates.append(linear_pairs(SCALING, next(fn for fn in functions if fn.name == SCALING.function), MODEL))
     notation = {p.name: p.symbol for p in MODEL.parameters}
     notation.update({"lam": lam, "t": t, "Derivative": sp.Derivative, "x": x, "x1": x1, "x2": x2, "U1": U1, "U2": U2,
                      "l1": l1, "l2": l2, "l": l1, "Fp": Fp, "xp1": xp1, "xp2": xp2, "M": J / rho**2, "d1": C1 / rho,
                      "d2": C2 / rho**2, "D": d_sym, "D0": d0_sym})
-    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation, searches)
+    return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation, searches,
+                      scaling=SCALING)

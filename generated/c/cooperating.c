@@ -7,7 +7,18 @@
 int forcestab_cooperating_charpoly(double alpha, double beta, double mu, double f, double v, double tau, double s, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5, double *a6, double *a7, double *a8)
 {
     int status = FORCESTAB_OK;
-    if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !a6 || !a7 || !a8) return FORCESTAB_ENULL;
+    if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !a6 || !a7 || !a8) {
+        if (a0) *a0 = NAN;
+        if (a1) *a1 = NAN;
+        if (a2) *a2 = NAN;
+        if (a3) *a3 = NAN;
+        if (a4) *a4 = NAN;
+        if (a5) *a5 = NAN;
+        if (a6) *a6 = NAN;
+        if (a7) *a7 = NAN;
+        if (a8) *a8 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
@@ -15,6 +26,13 @@ int forcestab_cooperating_charpoly(double alpha, double beta, double mu, double 
     else if (!(isfinite(v) && v >= 0.0)) status = 5;
     else if (!(isfinite(tau) && tau >= 0.0)) status = 6;
     else if (!(isfinite(s) && s > 0.0)) status = 7;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 8;
+    else if (!(beta <= 1000)) status = 9;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 10;
+    else if (!(f <= 1000)) status = 11;
+    else if (!(v <= 1000)) status = 12;
+    else if (!(tau <= 1000)) status = 13;
+    else if (!((s >= (1.0/1000000000000.0)) && (s <= 100000000))) status = 14;
 
     if (status != FORCESTAB_OK) {
         *a0 = NAN;
@@ -105,7 +123,19 @@ int forcestab_cooperating_charpoly(double alpha, double beta, double mu, double 
 int forcestab_cooperating_factors(double alpha, double beta, double mu, double f, double v, double tau, double s, double *F3_0, double *F3_1, double *F3_2, double *F3_3, double *F5_0, double *F5_1, double *F5_2, double *F5_3, double *F5_4, double *F5_5)
 {
     int status = FORCESTAB_OK;
-    if (!F3_0 || !F3_1 || !F3_2 || !F3_3 || !F5_0 || !F5_1 || !F5_2 || !F5_3 || !F5_4 || !F5_5) return FORCESTAB_ENULL;
+    if (!F3_0 || !F3_1 || !F3_2 || !F3_3 || !F5_0 || !F5_1 || !F5_2 || !F5_3 || !F5_4 || !F5_5) {
+        if (F3_0) *F3_0 = NAN;
+        if (F3_1) *F3_1 = NAN;
+        if (F3_2) *F3_2 = NAN;
+        if (F3_3) *F3_3 = NAN;
+        if (F5_0) *F5_0 = NAN;
+        if (F5_1) *F5_1 = NAN;
+        if (F5_2) *F5_2 = NAN;
+        if (F5_3) *F5_3 = NAN;
+        if (F5_4) *F5_4 = NAN;
+        if (F5_5) *F5_5 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
@@ -113,6 +143,13 @@ int forcestab_cooperating_factors(double alpha, double beta, double mu, double f
     else if (!(isfinite(v) && v >= 0.0)) status = 5;
     else if (!(isfinite(tau) && tau >= 0.0)) status = 6;
     else if (!(isfinite(s) && s > 0.0)) status = 7;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 8;
+    else if (!(beta <= 1000)) status = 9;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 10;
+    else if (!(f <= 1000)) status = 11;
+    else if (!(v <= 1000)) status = 12;
+    else if (!(tau <= 1000)) status = 13;
+    else if (!((s >= (1.0/1000000000000.0)) && (s <= 100000000))) status = 14;
 
     if (status != FORCESTAB_OK) {
         *F3_0 = NAN;
@@ -150,7 +187,17 @@ int forcestab_cooperating_factors(double alpha, double beta, double mu, double f
 int forcestab_cooperating_minors(double alpha, double beta, double mu, double f, double v, double tau, double s, double *Delta3_1, double *Delta3_2, double *Delta3_3, double *Delta5_1, double *Delta5_2, double *Delta5_3, double *Delta5_4, double *Delta5_5)
 {
     int status = FORCESTAB_OK;
-    if (!Delta3_1 || !Delta3_2 || !Delta3_3 || !Delta5_1 || !Delta5_2 || !Delta5_3 || !Delta5_4 || !Delta5_5) return FORCESTAB_ENULL;
+    if (!Delta3_1 || !Delta3_2 || !Delta3_3 || !Delta5_1 || !Delta5_2 || !Delta5_3 || !Delta5_4 || !Delta5_5) {
+        if (Delta3_1) *Delta3_1 = NAN;
+        if (Delta3_2) *Delta3_2 = NAN;
+        if (Delta3_3) *Delta3_3 = NAN;
+        if (Delta5_1) *Delta5_1 = NAN;
+        if (Delta5_2) *Delta5_2 = NAN;
+        if (Delta5_3) *Delta5_3 = NAN;
+        if (Delta5_4) *Delta5_4 = NAN;
+        if (Delta5_5) *Delta5_5 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
@@ -158,6 +205,13 @@ int forcestab_cooperating_minors(double alpha, double beta, double mu, double f,
     else if (!(isfinite(v) && v >= 0.0)) status = 5;
     else if (!(isfinite(tau) && tau > 0.0)) status = 6;
     else if (!(isfinite(s) && s > 0.0)) status = 7;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 8;
+    else if (!(beta <= 1000)) status = 9;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 10;
+    else if (!(f <= 1000)) status = 11;
+    else if (!(v <= 1000)) status = 12;
+    else if (!((tau >= (1.0/1000000.0)) && (tau <= 1000))) status = 13;
+    else if (!((s >= (1.0/1000000000000.0)) && (s <= 100000000))) status = 14;
 
     if (status != FORCESTAB_OK) {
         *Delta3_1 = NAN;
@@ -604,7 +658,10 @@ int forcestab_cooperating_minors(double alpha, double beta, double mu, double f,
 int forcestab_cooperating_stable(double alpha, double beta, double mu, double f, double v, double tau, double s, double *stable)
 {
     int status = FORCESTAB_OK;
-    if (!stable) return FORCESTAB_ENULL;
+    if (!stable) {
+        if (stable) *stable = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
@@ -612,227 +669,386 @@ int forcestab_cooperating_stable(double alpha, double beta, double mu, double f,
     else if (!(isfinite(v) && v >= 0.0)) status = 5;
     else if (!(isfinite(tau) && tau > 0.0)) status = 6;
     else if (!(isfinite(s) && s > 0.0)) status = 7;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 8;
+    else if (!(beta <= 1000)) status = 9;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 10;
+    else if (!(f <= 1000)) status = 11;
+    else if (!(v <= 1000)) status = 12;
+    else if (!((tau >= (1.0/1000000.0)) && (tau <= 1000))) status = 13;
+    else if (!((s >= (1.0/1000000000000.0)) && (s <= 100000000))) status = 14;
 
     if (status != FORCESTAB_OK) {
         *stable = NAN;
         return status;
     }
-    const double w0 = mu*tau;
-    const double w1 = beta*f;
-    const double w2 = f*tau;
-    const double w3 = s*tau;
-    const double w4 = tau*v;
-    const double w5 = alpha*w4;
-    const double w6 = beta*w4;
-    const double w7 = (tau*tau);
-    const double w8 = alpha*w7;
-    const double w9 = (alpha*alpha);
-    const double w10 = tau*w9;
-    const double w11 = beta*w7;
-    const double w12 = (beta*beta);
-    const double w13 = tau*w12;
-    const double w14 = 2*beta;
-    const double w15 = alpha*tau;
-    const double w16 = w1*w15;
-    const double w17 = f*w13;
-    const double w18 = (mu*mu);
-    const double w19 = alpha*w18;
-    const double w20 = beta*w18;
-    const double w21 = v*w18;
-    const double w22 = 4*w11;
-    const double w23 = 4*w13;
-    const double w24 = w1*w18;
-    const double w25 = 4*alpha;
-    const double w26 = beta*w0;
-    const double w27 = 4*w12;
-    const double w28 = w18*w2;
-    const double w29 = w18*w3;
-    const double w30 = w15*w21;
-    const double w31 = w20*w4;
-    const double w32 = w18*w8;
-    const double w33 = w10*w18;
-    const double w34 = w11*w18;
-    const double w35 = w13*w18;
-    const double w36 = w0*w12;
-    const double w37 = w1*w19;
-    const double w38 = w17*w18;
-    const double w39 = mu*w12;
-    const double w40 = w39*w8;
-    const double w41 = mu*w11;
-    const double w42 = w41*w9;
-    const double w43 = beta*mu;
-    const double w44 = 8*alpha;
-    const double w45 = 8*v;
-    const double w46 = 8*s;
-    const double w47 = w20*w44;
-    const double w48 = (mu*mu*mu);
-    const double w49 = w14*w48;
-    const double w50 = alpha*w49;
-    const double w51 = 16*w11;
-    const double w52 = alpha*w51;
-    const double w53 = 16*w13;
-    const double w54 = v*w48;
-    const double w55 = w25*w54;
-    const double w56 = w20*w45;
-    const double w57 = v*w49;
-    const double w58 = 16*s;
-    const double w59 = (tau*tau*tau);
-    const double w60 = beta*w59;
-    const double w61 = 2*w48;
-    const double w62 = w61*w9;
-    const double w63 = (v*v);
-    const double w64 = w61*w63;
-    const double w65 = w25*w48;
-    const double w66 = 24*w41;
-    const double w67 = 16*w60;
-    const double w68 = alpha*v;
-    const double w69 = w67*w68;
-    const double w70 = 24*w36;
-    const double w71 = (beta*beta*beta);
-    const double w72 = s*w71;
-    const double w73 = mu*w72;
-    const double w74 = 32*w71;
-    const double w75 = (beta*beta*beta*beta);
-    const double w76 = 16*w75;
-    const double w77 = w3*w76;
-    const double w78 = 4*w2;
-    const double w79 = w19*w78;
-    const double w80 = w2*w61;
-    const double w81 = alpha*w80;
-    const double w82 = 8*w9;
-    const double w83 = 8*w1;
-    const double w84 = w21*w83;
-    const double w85 = 4*w54;
-    const double w86 = mu*w60;
-    const double w87 = 24*s;
-    const double w88 = 8*w20;
-    const double w89 = w45*w73;
-    const double w90 = w21*w78;
-    const double w91 = v*w80;
-    const double w92 = w67*w9;
-    const double w93 = 16*w71;
-    const double w94 = f*w62;
-    const double w95 = (alpha*alpha*alpha);
-    const double w96 = 4*w20;
-    const double w97 = w61*w95;
-    const double w98 = (v*v*v);
-    const double w99 = w96*w98;
-    const double w100 = 8*w63;
-    const double w101 = w12*w7;
-    const double w102 = tau*w63;
-    const double w103 = mu*w8;
-    const double w104 = alpha*w48;
-    const double w105 = 16*w12;
-    const double w106 = w0*w105;
-    const double w107 = f*w106;
-    const double w108 = 32*w36;
-    const double w109 = s*w108;
-    const double w110 = w0*w75;
-    const double w111 = 4*w24;
-    const double w112 = w1*w61;
-    const double w113 = v*w58;
-    const double w114 = (f*f);
-    const double w115 = 12*w11;
-    const double w116 = 12*w20;
-    const double w117 = alpha*w63;
-    const double w118 = (s*s);
-    const double w119 = w11*w61;
-    const double w120 = 12*w13;
-    const double w121 = w12*w21;
-    const double w122 = w121*w44;
-    const double w123 = w13*w61;
-    const double w124 = alpha*w59;
-    const double w125 = w124*w58;
-    const double w126 = v*w8;
-    const double w127 = 4*w19;
-    const double w128 = w127*w72;
-    const double w129 = w58*w71;
-    const double w130 = w129*w8;
-    const double w131 = w114*w61;
-    const double w132 = s*w59;
-    const double w133 = 4*w21;
-    const double w134 = w133*w8;
-    const double w135 = s*w61;
-    const double w136 = w126*w61;
-    const double w137 = w10*w116;
-    const double w138 = v*w9;
-    const double w139 = w10*w48;
-    const double w140 = w0*w93;
-    const double w141 = w10*w85;
-    const double w142 = 8*w95;
-    const double w143 = (alpha*alpha*alpha*alpha);
-    const double w144 = 8*w143;
-    const double w145 = 12*s;
-    const double w146 = mu*w101;
-    const double w147 = 8*w71;
-    const double w148 = w118*w147;
-    const double w149 = 4*w71;
-    const double w150 = s*w149;
-    const double w151 = w150*w21;
-    const double w152 = v*w7;
-    const double w153 = w129*w152;
-    const double w154 = 4*w18;
-    const double w155 = f*w7;
-    const double w156 = w0*w129;
-    const double w157 = f*w0;
-    const double w158 = s*w75;
-    const double w159 = w157*w158;
-    const double w160 = w18*w27;
-    const double w161 = w160*w9;
-    const double w162 = w101*w9;
-    const double w163 = 32*w162;
-    const double w164 = w7*w9;
-    const double w165 = w154*w164;
-    const double w166 = w62*w7;
-    const double w167 = w59*w95;
-    const double w168 = w7*w95;
-    const double w169 = w160*w63;
-    const double w170 = w118*w61;
-    const double w171 = w12*w170;
-    const double w172 = w118*w7;
-    const double w173 = w172*w76;
-    const double w174 = 8*w24;
-    const double w175 = w11*w19;
-    const double w176 = s*w22;
-    const double w177 = 16*w17;
-    const double w178 = v*w40;
-    const double w179 = 32*w178;
-    const double w180 = w13*w58;
-    const double w181 = w3*w75;
-    const double w182 = s*w82;
-    const double w183 = tau*w170;
-    const double w184 = f*w46;
-    const double w185 = w100*w71;
-    const double w186 = w59*w9;
-    const double w187 = mu*w163;
-    const double w188 = w149*w33;
-    const double w189 = v*w164;
-    const double w190 = w164*w75;
-    const double w191 = mu*w168;
-    const double w192 = w101*w18;
-    const double w193 = w18*w23;
-    const double w194 = w101*w135;
-    const double w195 = alpha*w131;
-    const double w196 = alpha*w170;
-    const double w197 = 16*f;
-    const double w198 = s*w17;
-    const double w199 = w2*w71;
-    const double w200 = w114*w23;
-    const double w201 = w118*w23;
-    const double w202 = w19*w63;
-    const double w203 = w121*w8;
-    const double w204 = 8*w203;
-    const double w205 = w10*w49;
-    const double w206 = w11*w21;
-    const double w207 = mu*w162;
-    const double w208 = w13*w21;
-    const double w209 = f*w188;
-    const double w210 = w46*w71;
-    const double w211 = v*w13;
-    const double w212 = w118*w149;
-    const double w213 = w149*w63;
-    const double w214 = w192*w82;
-    *stable = (((tau > 0) && (w0 > 0) && (alpha + beta + v + w1 + w10 + w11 + w13 + w14*w15 + w16 + w17 - w2 - w3 + w5 + w6 + w8 > 0) && (2*f*w36 + mu*w14 + mu*w22 + tau*w37 + w0*w27 + 2*w15*w20 + w19 + w20 + w21 + w22 + w23 + w24 + w25*w26 + w27*w8 - w28 - w29 + w30 + w31 + w32 + w33 + w34 + w35 + w38 + 2*w40 + 2*w42 > 0) && (alpha*w107 - alpha*w109 + alpha*w110*w58 + alpha*w119 + alpha*w123 + alpha*w2*w64 + 12*alpha*w21*w3*w71 - alpha*w26*w45 + alpha*w53 + alpha*w66 + alpha*w70 + alpha*w77 + 4*beta*w139 + f*w122 + f*w128 - f*w134 + f*w136 + f*w140*w68 + f*w141 + f*w151 + f*w161 - f*w165 + f*w169 + f*w171 - f*w194 + f*w204 + f*w214 + f*w55 + f*w64 + mu*w1*w45*w7 - mu*w130 - mu*w153 - mu*w173 + mu*w189*w93 + mu*w190*w46 - mu*w52*w63 + mu*w69 + mu*w92 - (s*s*s)*tau*w49 - 20*s*w10*w20 - s*w111*w8 + s*w122 + s*w154*w155 + s*w161 - s*w166 + s*w169 - s*w179 - s*w187 + s*w193*w95 + s*w202*w23 + s*w209 - s*w47 - s*w56 - s*w81 - s*w91 + tau*w1*w64 + tau*w118*w88 + tau*w143*w96 + tau*w97 + v*w105*w186 + v*w107 - v*w109 - v*w11*w135 + v*w119 + v*w123 + v*w124*w96 + 16*v*w146*w95 + v*w51 + v*w53 + v*w66 + v*w70 + v*w77 - w0*w148 + w0*w68*w74 - w1*w135*w8 + 6*w1*w139 - w1*w183 + w1*w65 + w1*w85 + 12*w10*w24 + w10*w93 + w100*w207 + w100*w39 + w101*w170 - w101*w58 - w102*w111 + w102*w154*w71 + w102*w49 + w102*w93 - w102*w96 - w103*w148 + w103*w158*w45 + w103*w185 + w103*w83 - w104*w176 + w104*w201 + 6*w104*w6 + w105*w167 + w106*w117 + w106*w95 + w108*w138 + w11*w196 + w110*w113 - w111*w3 + w112*w152 - w112*w3 + w112*w8 + w113*w41 + w114*w205 + w114*w50 + w114*w57 + w115*w19 + w115*w21 + w116*w117 + w116*w138 + 24*w118*w146 + 8*w118*w175 + 16*w118*w192 + w118*w205 + w118*w50 + w118*w57 - w12*w125 + 32*w12*w126 + w120*w19 + w120*w21 + w122 - w124*w135 - w125*w39 - w126*w135 + w126*w58*w75 - w127*w132 + w127*w17*w63 + w127*w181 - w127*w198 + w128 + w13*w195 - w130 - w131*w15 + w131*w211 - w131*w4 - w132*w19*w27 - w132*w49 - w132*w9*w96 + w133*w181 + w133*w186 - w133*w198 + w134 + w135*w155 + w136 + w137*w63 + w137 + w140*w63 + w140*w9 + w141 + w142*w34 + w142*w35 + w142*w41 + w144*w146 + w144*w86 - w145*w162*w18 - w145*w192 - w145*w20*w59 - w145*w203 - w146*w184 - w146*w87 + w147*w191 + w147*w30 + w15*w64 + w15*w99 - w150*w32 - w151*w7 + w151 - w153 + w154*w167 - w154*w172*w75 + w156*w68 + w156*w9 + w157*w185 + w157*w71*w82 + w158*w79 + w158*w90 + w159*w44 + w159*w45 + 8*w16*w21 + w161 + w163 + w164*w84 + w164*w89 + w165 + w166 + 8*w167*w39 + w168*w174 + w168*w93 + w169 + w17*w196 + w17*w21*w82 + w17*w65 + w17*w85 + w170*w199 + w170*w211 + w171 + w172*w61 - w173 + w174*w8 - w175*w46 + w176*w21 + w177*w19 + w177*w21 + w178*w197 + w179 - w180*w19 - w180*w21 - w182*w206 + w182*w208 - w182*w86 + w183*w71 - w184*w192 + w186*w39*w45 + w186*w96 + w187 + w188 + w189*w74 + w19*w200 - w19*w201 + w190*w58 + w191*w210 + w193*w98 - w194 + w195*w6 + w196*w6 + w197*w207 + w199*w21*w44 + w2*w21*w25*w72 + w2*w97 - 24*w20*w3*w68 + w200*w21 - w201*w21 + w202*w53 + w204 + w206*w82 + 20*w208*w9 + w209 + w210*w33 + w212*w28 - w212*w32 + w213*w28 + w213*w29 + w214 - w26*w46 - 16*w26*w63 + w26*w82 - w3*w49 - w3*w63*w96 - w3*w65 - w3*w85 - w3*w88 + 12*w31*w95 - w34*w46*w95 + 8*w37 + 4*w38*w95 + 16*w39*w68 + w39*w82 - w42*w45 + w43*w44 + w43*w45 + w44*w73 + w45*w86*w95 + w47 + w48*w5*w83 + w5*w74 + w5*w88 + w50 + w52 + w55 + w56 + w57 - w58*w60 + w62 + w63*w8*w93 + w64 + w69 + w7*w84 + w7*w94 - w79 - w81 + w84 - w86*w87 + w89 - w90 - w91 + w92 + w94 + w95*w96 + w99 > 0)) ? (1) : (0));
+    const double w0 = beta*f;
+    const double w1 = f*tau;
+    const double w2 = s*tau;
+    const double w3 = tau*v;
+    const double w4 = alpha*w3;
+    const double w5 = beta*w3;
+    const double w6 = (tau*tau);
+    const double w7 = alpha*w6;
+    const double w8 = (alpha*alpha);
+    const double w9 = tau*w8;
+    const double w10 = beta*w6;
+    const double w11 = (beta*beta);
+    const double w12 = tau*w11;
+    const double w13 = alpha*tau;
+    const double w14 = beta*w13;
+    const double w15 = w0*w13;
+    const double w16 = f*w12;
+    const double w17 = alpha + beta + v + w0 - w1 + w10 + w12 + 2*w14 + w15 + w16 - w2 + w4 + w5 + w7 + w9;
+    const double w18 = 4.2188474935755949e-15*alpha;
+    const double w19 = 4.2188474935755949e-15*beta;
+    const double w20 = 4.2188474935755949e-15*v;
+    const double w21 = tau*w0;
+    const double w22 = 4.2188474935755949e-15*w0 + 4.2188474935755949e-15*w1 + 4.2188474935755949e-15*w10 + 4.2188474935755949e-15*w12 + w13*w20 + 8.4376949871511897e-15*w14 + 4.2188474935755949e-15*w16 + w18*w21 + w18 + w19*w3 + w19 + 4.2188474935755949e-15*w2 + w20 + 4.2188474935755949e-15*w7 + 4.2188474935755949e-15*w9;
+    const double w23 = beta*mu;
+    const double w24 = (mu*mu);
+    const double w25 = alpha*w24;
+    const double w26 = 6.8833827526759706e-15*w25;
+    const double w27 = beta*w24;
+    const double w28 = 6.8833827526759706e-15*w27;
+    const double w29 = 2.7533531010703882e-14*w10;
+    const double w30 = 2.7533531010703882e-14*w12;
+    const double w31 = v*w24;
+    const double w32 = 6.8833827526759706e-15*w31;
+    const double w33 = mu*tau;
+    const double w34 = beta*w33;
+    const double w35 = alpha*w34;
+    const double w36 = w0*w24;
+    const double w37 = w1*w24;
+    const double w38 = w2*w24;
+    const double w39 = w13*w27;
+    const double w40 = 1.3766765505351941e-14*mu;
+    const double w41 = w11*w7;
+    const double w42 = w24*w7;
+    const double w43 = w24*w9;
+    const double w44 = w10*w24;
+    const double w45 = w12*w24;
+    const double w46 = w10*w8;
+    const double w47 = w16*w24;
+    const double w48 = mu*w29 + mu*w30 + w13*w32 + w16*w40 + w21*w26 + 1.3766765505351941e-14*w23 + w26 + w28*w3 + w28 + w29 + w30 + w32 + 2.7533531010703882e-14*w35 + 6.8833827526759706e-15*w36 + 6.8833827526759706e-15*w37 + 6.8833827526759706e-15*w38 + 1.3766765505351941e-14*w39 + w40*w41 + w40*w46 + 2.7533531010703882e-14*w41 + 6.8833827526759706e-15*w42 + 6.8833827526759706e-15*w43 + 6.8833827526759706e-15*w44 + 6.8833827526759706e-15*w45 + 6.8833827526759706e-15*w47;
+    const double w49 = 4*w10;
+    const double w50 = 4*w12;
+    const double w51 = w13*w31;
+    const double w52 = w27*w3;
+    const double w53 = 2*mu;
+    const double w54 = -f*tau*w24 + mu*w49 + mu*w50 - s*tau*w24 + w16*w53 + w21*w25 + 2*w23 + w25 + w27 + w31 + 4*w35 + w36 + 2*w39 + w41*w53 + 4*w41 + w42 + w43 + w44 + w45 + w46*w53 + w47 + w49 + w50 + w51 + w52;
+    const double w55 = 5.4001247917767614e-13*alpha;
+    const double w56 = 5.4001247917767614e-13*v;
+    const double w57 = w23*w56;
+    const double w58 = 5.4001247917767614e-13*w23;
+    const double w59 = w27*w55;
+    const double w60 = (mu*mu*mu);
+    const double w61 = 1.3500311979441904e-13*w60;
+    const double w62 = beta*w61;
+    const double w63 = alpha*w62;
+    const double w64 = 1.0800249583553523e-12*w10;
+    const double w65 = alpha*w64;
+    const double w66 = 1.0800249583553523e-12*w12;
+    const double w67 = alpha*w66;
+    const double w68 = 2.7000623958883807e-13*w60;
+    const double w69 = alpha*v;
+    const double w70 = w68*w69;
+    const double w71 = w27*w56;
+    const double w72 = v*w62;
+    const double w73 = 1.0800249583553523e-12*s;
+    const double w74 = (tau*tau*tau);
+    const double w75 = beta*w74;
+    const double w76 = v*w64;
+    const double w77 = w61*w8;
+    const double w78 = (v*v);
+    const double w79 = w61*w78;
+    const double w80 = 5.4001247917767614e-13*w0;
+    const double w81 = w0*w68;
+    const double w82 = 1.6200374375330284e-12*mu;
+    const double w83 = alpha*w82;
+    const double w84 = 1.0800249583553523e-12*w69;
+    const double w85 = mu*w11;
+    const double w86 = (beta*beta*beta);
+    const double w87 = mu*s;
+    const double w88 = w86*w87;
+    const double w89 = 2.1600499167107046e-12*w86;
+    const double w90 = (beta*beta*beta*beta);
+    const double w91 = 1.0800249583553523e-12*w90;
+    const double w92 = w2*w91;
+    const double w93 = alpha*w92;
+    const double w94 = 2.7000623958883807e-13*w1;
+    const double w95 = w25*w94;
+    const double w96 = w1*w61;
+    const double w97 = alpha*w96;
+    const double w98 = w2*w68;
+    const double w99 = w31*w80;
+    const double w100 = s*w74;
+    const double w101 = v*w10;
+    const double w102 = 5.4001247917767614e-13*w27;
+    const double w103 = v*w12;
+    const double w104 = w56*w88;
+    const double w105 = v*w92;
+    const double w106 = w31*w94;
+    const double w107 = v*w96;
+    const double w108 = w75*w8;
+    const double w109 = 5.4001247917767614e-13*mu;
+    const double w110 = w11*w8;
+    const double w111 = 1.0800249583553523e-12*w86;
+    const double w112 = w111*w9;
+    const double w113 = f*w77;
+    const double w114 = (alpha*alpha*alpha);
+    const double w115 = 2.7000623958883807e-13*w27;
+    const double w116 = tau*w114;
+    const double w117 = (v*v*v);
+    const double w118 = w115*w117;
+    const double w119 = w11*w78;
+    const double w120 = w109*w119;
+    const double w121 = w11*w6;
+    const double w122 = tau*w78;
+    const double w123 = w109*w7;
+    const double w124 = w23*w74;
+    const double w125 = 4.0500935938325711e-13*w60;
+    const double w126 = alpha*w5;
+    const double w127 = mu*w16;
+    const double w128 = alpha*w12;
+    const double w129 = 2.1600499167107046e-12*w87;
+    const double w130 = w33*w86;
+    const double w131 = w130*w69;
+    const double w132 = mu*w56;
+    const double w133 = w0*w6;
+    const double w134 = w0*w61;
+    const double w135 = 1.0800249583553523e-12*v;
+    const double w136 = (f*f);
+    const double w137 = 8.1001871876651421e-13*w10;
+    const double w138 = 8.1001871876651421e-13*w27;
+    const double w139 = alpha*w78;
+    const double w140 = (s*s);
+    const double w141 = w10*w61;
+    const double w142 = 8.1001871876651421e-13*w12;
+    const double w143 = w11*w31;
+    const double w144 = w143*w55;
+    const double w145 = w12*w61;
+    const double w146 = alpha*w145;
+    const double w147 = alpha*w74;
+    const double w148 = v*w41;
+    const double w149 = 2.1600499167107046e-12*w148;
+    const double w150 = 2.7000623958883807e-13*w86;
+    const double w151 = s*w150;
+    const double w152 = w151*w25;
+    const double w153 = w73*w86;
+    const double w154 = w153*w7;
+    const double w155 = w136*w61;
+    const double w156 = 2.7000623958883807e-13*w100*w25;
+    const double w157 = 2.7000623958883807e-13*w31;
+    const double w158 = w157*w7;
+    const double w159 = v*w7;
+    const double w160 = w159*w61;
+    const double w161 = w74*w8;
+    const double w162 = w161*w23;
+    const double w163 = w138*w9;
+    const double w164 = v*w8;
+    const double w165 = w68*w9;
+    const double w166 = v*w165;
+    const double w167 = w10*w114;
+    const double w168 = mu*w114;
+    const double w169 = (alpha*alpha*alpha*alpha);
+    const double w170 = w169*w74;
+    const double w171 = tau*w169;
+    const double w172 = tau*w140;
+    const double w173 = (s*s*s);
+    const double w174 = beta*tau;
+    const double w175 = v*w141;
+    const double w176 = v*w145;
+    const double w177 = 5.4001247917767614e-13*w140;
+    const double w178 = w111*w78;
+    const double w179 = w151*w31;
+    const double w180 = v*w6;
+    const double w181 = w153*w180;
+    const double w182 = 2.7000623958883807e-13*w24;
+    const double w183 = f*w6;
+    const double w184 = s*w183;
+    const double w185 = s*w61;
+    const double w186 = 5.4001247917767614e-13*w31;
+    const double w187 = w4*w60;
+    const double w188 = mu*w69;
+    const double w189 = w111*w188;
+    const double w190 = w87*w90;
+    const double w191 = w1*w190;
+    const double w192 = w182*w8;
+    const double w193 = w11*w192;
+    const double w194 = w110*w6;
+    const double w195 = 2.1600499167107046e-12*w194;
+    const double w196 = w192*w6;
+    const double w197 = w6*w77;
+    const double w198 = w114*w74;
+    const double w199 = w11*w198;
+    const double w200 = w114*w6;
+    const double w201 = w119*w182;
+    const double w202 = w140*w61;
+    const double w203 = w11*w202;
+    const double w204 = w140*w6;
+    const double w205 = w204*w91;
+    const double w206 = 5.4001247917767614e-13*w36;
+    const double w207 = mu*w78;
+    const double w208 = s*w10;
+    const double w209 = w69*w74;
+    const double w210 = alpha*w10;
+    const double w211 = 1.0800249583553523e-12*w16;
+    const double w212 = w16*w68;
+    const double w213 = w12*w73;
+    const double w214 = 5.4001247917767614e-13*w86;
+    const double w215 = w2*w90;
+    const double w216 = 2.7000623958883807e-13*w25;
+    const double w217 = w159*w90;
+    const double w218 = alpha*w1;
+    const double w219 = w36*w9;
+    const double w220 = w0*w9;
+    const double w221 = w100*w8;
+    const double w222 = mu*w12*w164;
+    const double w223 = f*w109;
+    const double w224 = w86*w9;
+    const double w225 = w114*w52;
+    const double w226 = w1*w86;
+    const double w227 = w226*w78;
+    const double w228 = w110*w74;
+    const double w229 = w150*w43;
+    const double w230 = w6*w8;
+    const double w231 = v*w230;
+    const double w232 = w230*w90;
+    const double w233 = 5.4001247917767614e-13*w114;
+    const double w234 = w233*w44;
+    const double w235 = w200*w86;
+    const double w236 = w109*w235;
+    const double w237 = w121*w169;
+    const double w238 = w121*w140;
+    const double w239 = w121*w24;
+    const double w240 = s*w239;
+    const double w241 = 2.7000623958883807e-13*w45;
+    const double w242 = w121*w185;
+    const double w243 = w122*w86;
+    const double w244 = tau*w86;
+    const double w245 = f*mu;
+    const double w246 = s*w16;
+    const double w247 = w226*w31;
+    const double w248 = 8.1001871876651421e-13*w31;
+    const double w249 = alpha*w86;
+    const double w250 = w2*w249;
+    const double w251 = s*w90;
+    const double w252 = w190*w7;
+    const double w253 = w10*w25;
+    const double w254 = w12*w216;
+    const double w255 = w25*w78;
+    const double w256 = w186*w41;
+    const double w257 = w123*w86;
+    const double w258 = w62*w9;
+    const double w259 = w186*w46;
+    const double w260 = w194*w245;
+    const double w261 = w12*w8;
+    const double w262 = w261*w31;
+    const double w263 = f*w229;
+    const double w264 = mu*w231;
+    const double w265 = s*w43;
+    const double w266 = s*w232;
+    const double w267 = w114*w47;
+    const double w268 = w121*w168;
+    const double w269 = s*w114;
+    const double w270 = w12*w157;
+    const double w271 = w150*w37;
+    const double w272 = w38*w78;
+    const double w273 = w194*w24;
+    const double w274 = 5.4001247917767614e-13*w273;
+    const double w275 = w140*w239;
+    const double w276 = w16*w78;
+    const double w277 = alpha*w16;
+    const double w278 = w16*w8;
+    const double w279 = alpha*w100*w61 + 1.0800249583553523e-12*alpha*w127 + alpha*w141 + alpha*w212 + alpha*w81 + alpha*w98 + beta*w165 + f*w144 + f*w152 + f*w158 + f*w160 + f*w166 + f*w179 + f*w193 + f*w196 + f*w201 + f*w203 + 5.4001247917767614e-13*f*w240 + f*w242 + f*w256 + f*w274 + f*w70 + f*w79 + mu*w105 + mu*w112 + mu*w149 + mu*w153*w9 + mu*w154 + mu*w181 + mu*w195 + mu*w205 + mu*w93 + s*w106*w249 + s*w107 + s*w121*w223 + s*w144 + s*w175 + s*w186*w261 + s*w193 + s*w197 + s*w201 + s*w210*w68 + s*w234 + s*w236 + s*w248*w41 + s*w254*w78 + s*w259 + s*w263 + 1.3500311979441904e-12*s*w27*w9 + 8.1001871876651421e-13*s*w273 + 2.7000623958883807e-13*s*w36*w7 + s*w59 + s*w71 + s*w97 + tau*w173*w62 + v*w212 + v*w66 + v*w81 + v*w98 + w0*w123 + w0*w185*w7 + 2.7000623958883807e-13*w0*w38 + w1*w189 + w10*w83 + w100*w138 + 1.6200374375330284e-12*w100*w23 + w100*w62 + w101*w82 + w102*w172 + w102*w2 + w102*w4 + w103*w129 + w103*w202 + w103*w82 + w104*w230 + w104 + w105 + w106*w251 + w106 + w107 + 1.0800249583553523e-12*w108 + w109*w110 + w109*w167 + w109*w199 + w109*w227 + w109*w237 + w109*w266 + w11*w147*w73 + w11*w156 + w111*w122 + w111*w200 + w111*w264 + w112 + w113*w6 + w113 + w114*w115 + w114*w96 + w115*w122 + w115*w161 + w115*w171 + w115*w2*w78 + w115*w209 + w115*w221 + w116*w61 + w117*w241 + w118*w13 + w118 + w12*w83 + w120*w230 + w120 + w121*w73 + 1.6200374375330284e-12*w121*w87 + 2.7000623958883807e-13*w122*w36 + w124*w84 + w125*w126 + w125*w220 + w126*w155 + w126*w202 + w127*w135 + w128*w129 + w128*w140*w68 + w13*w155 + w13*w79 + w130*w177 + 2.1600499167107046e-12*w131 + w132*w133 + w132*w228 + w132*w46 + w134*w180 + w134*w2 + w134*w7 + w135*w228 + w135*w245*w41 + w135*w268 + w136*w146 + w136*w176 + w136*w254 + w136*w258 + w136*w270 + w136*w63 + w136*w72 + w137*w25 + w137*w31 + w138*w139 + w138*w164 + w140*w150*w42 + w140*w254 + w140*w257 + w140*w258 + w140*w270 + w140*w271 + w140*w63 + w140*w72 + w142*w25 + w142*w31 + w144 + w146 + w147*w73*w85 + w149*w87 + w149 + w15*w186 + w150*w272 + w151*w42 + w152 + w154 + w155*w3 + w156 + w157*w161 + w157*w208 + w157*w215 + w157*w246 + w158 + w159*w185 + w160 + 1.0800249583553523e-12*w162 + w163*w78 + w163 + w166 + w168*w66 + w170*w58 + w174*w79 + w175 + w176 + w177*w253 + w178*w33 + w178*w7 + w179*w6 + w179 + w181 + w182*w184 + w182*w198 + w182*w204*w90 + w182*w243 + w183*w185 + w186*w278 + w187*w80 + w189*w2 + w191*w55 + w191*w56 + w193 + w195*w87 + w195 + w196 + w197 + w198*w57 + 1.0800249583553523e-12*w199 + 1.6200374375330284e-12*w2*w27*w69 + w2*w58 + w2*w62 + w200*w206 + w201 + w202*w21 + w202*w210 + w202*w226 + w202*w244 + w202*w277 + w202*w6 + w203*w6 + w203 + w205 + w206*w7 + w207*w65 + w207*w67 + 5.4001247917767614e-13*w208*w25 + w21*w79 + w211*w25 + w211*w31 + w213*w25 + w213*w31 + w214*w265 + w214*w51 + w215*w216 + w216*w246 + w216*w276 + w217*w73 + w218*w79 + 8.1001871876651421e-13*w219 + w221*w58 + 2.1600499167107046e-12*w222 + w223*w224 + 8.1001871876651421e-13*w225 + w229 + w23*w55 + w230*w99 + w231*w89 + w232*w73 + w233*w45 + w234 + w236 + w238*w82 + 8.1001871876651421e-13*w240 + w241*w269 + w242 + w247*w55 + w248*w250 + w25*w80 + w251*w95 + w252*w56 + w255*w66 + w256 + w257*w78 + w259 + 1.0800249583553523e-12*w260 + 1.3500311979441904e-12*w262 + w263 + 2.7000623958883807e-13*w267 + w271*w78 + w274 + 1.0800249583553523e-12*w275 + 5.4001247917767614e-13*w34*w69 + 1.0800249583553523e-12*w34*w78 + w4*w89 + w55*w88 + w57 + w58*w9 + w59 + w6*w99 + w63 + w65 + w67 + w70 + w71 + w72 + w73*w75 + w75*w84 + w76*w87 + w76 + w77 + w79 + w84*w85 + w93 + w95 + w97 + w99;
+    const double w280 = 8*alpha;
+    const double w281 = 8*v;
+    const double w282 = w23*w281;
+    const double w283 = 2*w60;
+    const double w284 = beta*w283;
+    const double w285 = alpha*w284;
+    const double w286 = 16*w10;
+    const double w287 = 16*w12;
+    const double w288 = alpha*w287;
+    const double w289 = 4*w60;
+    const double w290 = w289*w69;
+    const double w291 = v*w284;
+    const double w292 = v*w286;
+    const double w293 = w283*w8;
+    const double w294 = w283*w78;
+    const double w295 = 8*w0;
+    const double w296 = w0*w289;
+    const double w297 = 24*mu;
+    const double w298 = alpha*w297;
+    const double w299 = 16*w69;
+    const double w300 = 32*w86;
+    const double w301 = 16*alpha;
+    const double w302 = w215*w301;
+    const double w303 = 8*w23;
+    const double w304 = w295*w31;
+    const double w305 = w281*w88;
+    const double w306 = 16*v;
+    const double w307 = w215*w306;
+    const double w308 = 8*mu;
+    const double w309 = 16*w86;
+    const double w310 = w309*w9;
+    const double w311 = f*w293;
+    const double w312 = 4*w27;
+    const double w313 = w117*w312;
+    const double w314 = w119*w308;
+    const double w315 = w308*w7;
+    const double w316 = 8*w27;
+    const double w317 = 6*w60;
+    const double w318 = mu*w281;
+    const double w319 = 12*w10;
+    const double w320 = 12*w27;
+    const double w321 = alpha*w283;
+    const double w322 = 12*w12;
+    const double w323 = w143*w280;
+    const double w324 = w12*w321;
+    const double w325 = 32*w148;
+    const double w326 = 4*w86;
+    const double w327 = s*w326;
+    const double w328 = w25*w327;
+    const double w329 = 4*w31;
+    const double w330 = w159*w283;
+    const double w331 = w320*w9;
+    const double w332 = w289*w9;
+    const double w333 = v*w332;
+    const double w334 = w103*w283;
+    const double w335 = w309*w78;
+    const double w336 = w31*w327;
+    const double w337 = 4*w24;
+    const double w338 = 8*w31;
+    const double w339 = w188*w309;
+    const double w340 = w110*w337;
+    const double w341 = 32*w194;
+    const double w342 = w119*w337;
+    const double w343 = w140*w283;
+    const double w344 = w11*w343;
+    const double w345 = 8*w36;
+    const double w346 = w0*w283;
+    const double w347 = 16*w16;
+    const double w348 = w16*w289;
+    const double w349 = 8*w86;
+    const double w350 = 4*w25;
+    const double w351 = 16*s;
+    const double w352 = w326*w43;
+    const double w353 = 8*w114;
+    const double w354 = w235*w308;
+    const double w355 = w24*w50;
+    const double w356 = w136*w50;
+    const double w357 = w338*w41;
+    const double w358 = w284*w9;
+    const double w359 = f*w352;
+    const double w360 = w326*w37;
+    const double w361 = 8*w273;
+    const double w362 = -4*alpha*beta*f*s*w24*w6 - 2*alpha*beta*f*s*w6*w60 - 8*alpha*beta*mu*tau*v - 16*alpha*beta*mu*w6*w78 - 24*alpha*beta*s*tau*v*w24 - 8*alpha*beta*s*w24*w6 - 8*alpha*beta*s*w24 - 4*alpha*beta*s*w6*w60 - 4*alpha*f*s*tau*w11*w24 - 2*alpha*f*s*tau*w60 - 4*alpha*f*tau*w24 - 2*alpha*f*tau*w60 - 4*alpha*f*v*w24*w6 - 32*alpha*mu*s*tau*w11 - 32*alpha*mu*s*v*w11*w6 - 16*alpha*mu*s*w11*w74 - 16*alpha*mu*s*w6*w86 - 8*alpha*mu*w140*w6*w86 - 16*alpha*s*tau*w11*w24 - 4*alpha*s*tau*w60 - 12*alpha*s*v*w11*w24*w6 - 2*alpha*s*v*w6*w60 - 4*alpha*s*w11*w24*w74 - 16*alpha*s*w11*w74 - 4*alpha*s*w24*w6*w86 - 4*alpha*s*w24*w74 - 16*alpha*s*w6*w86 - 2*alpha*s*w60*w74 - 4*alpha*tau*w11*w140*w24 - 2*alpha*tau*w136*w60 - 4*alpha*w140*w24*w6*w86 + alpha*w140*w50*w60 + alpha*w286 + alpha*w296 + alpha*w348 - 4*beta*f*s*tau*w24 - 2*beta*f*s*tau*w60 - 2*beta*f*tau*w140*w60 - 4*beta*f*tau*w24*w78 - 8*beta*mu*s*tau - 8*beta*mu*s*w74*w8 - 24*beta*mu*s*w74 - 16*beta*mu*tau*w78 - 8*beta*mu*v*w6*w8 - 4*beta*s*tau*w24*w78 - 20*beta*s*tau*w24*w8 - 8*beta*s*tau*w24 - 2*beta*s*tau*w60 - 8*beta*s*v*w24*w6*w8 - 8*beta*s*v*w24 - 2*beta*s*v*w6*w60 - 8*beta*s*w114*w24*w6 - 4*beta*s*w24*w74*w8 - 12*beta*s*w24*w74 - 2*beta*s*w60*w74 - 16*beta*s*w74 - 2*beta*tau*w173*w60 - 4*beta*tau*w24*w78 + beta*w332 - 8*f*mu*s*w11*w6 - 4*f*s*tau*v*w11*w24 - 2*f*s*tau*v*w60 - 8*f*s*w11*w24*w6 - 2*f*s*w11*w6*w60 - 4*f*tau*v*w24 - 2*f*tau*v*w60 + f*w224*w308 - 4*f*w24*w6*w8 + f*w290 + f*w294 + f*w323 + f*w328 + f*w330 + f*w333 + f*w336 + f*w340 + f*w342 + f*w344 + f*w357 + f*w361 - 32*mu*s*tau*v*w11 - 16*mu*s*v*w6*w86 - 32*mu*s*w11*w6*w8 - 24*mu*s*w11*w6 - 8*mu*tau*w140*w86 - 16*mu*w140*w6*w90 + mu*w302 + mu*w307 + mu*w310 + mu*w325 + mu*w341 - 16*s*tau*v*w11*w24 - 4*s*tau*v*w60 - 4*s*v*w24*w6*w86 - 16*s*v*w6*w86 - 12*s*w11*w24*w6*w8 - 12*s*w11*w24*w6 - 2*s*w11*w6*w60 - 16*s*w11*w6 + s*w255*w50 + 8*s*w262 + s*w31*w49 + s*w323 + s*w340 + s*w342 + s*w354 + s*w359 - 2*s*w6*w60*w8 - 4*tau*v*w11*w140*w24 - 2*tau*v*w136*w60 + v*w287 + v*w296 + v*w348 + w0*w315 + w1*w114*w283 + w1*w251*w329 + w1*w251*w350 + w1*w339 + w10*w298 + w10*w321 + w101*w283 + w101*w297 + w103*w297 + w103*w343 + 16*w108 + w110*w308 + w114*w312 + w116*w283 + w117*w355 + w12*w298 + w121*w343 + w122*w309 + w124*w299 + w126*w317 + w126*w343 + w127*w301 + w127*w306 + w13*w294 + w13*w313 + 32*w131 + w133*w318 + w136*w285 + w136*w291 + w136*w321*w5 + w136*w324 + w136*w334 + w136*w358 + w139*w320 - 4*w140*w24*w6*w90 + 8*w140*w253 + w140*w285 + w140*w291 + w140*w358 + w140*w360 - 16*w140*w6*w90 + 16*w148*w245 + w15*w338 + w161*w312 + w161*w329 + 16*w162 + w164*w320 + w167*w308 + w168*w287 + w170*w303 + w171*w312 + w172*w316 + w174*w294 + w180*w346 + w184*w283 + w184*w337 + w187*w295 + w191*w280 + w191*w281 + w198*w282 + w198*w337 + w199*w308 + 16*w199 + w2*w339 + w200*w309 + w200*w345 + w204*w283 + w207*w288 + w209*w312 + w21*w294 + w210*w343 + w215*w329 + w215*w350 + w217*w351 + w218*w294 + w218*w336 + 12*w219 + w220*w317 + 32*w222 + 12*w225 + w226*w343 + w227*w308 + w228*w306 + w228*w318 + w23*w280 + w230*w304 + w230*w305 + w230*w314 + w230*w337 + w231*w300 + w232*w351 + w237*w308 + w238*w297 + w243*w337 + w244*w343 + w247*w280 + w25*w295 + w25*w319 + w25*w322 + w25*w347 + w25*w356 + 12*w250*w31 + w252*w281 + w255*w287 + 16*w260 + 20*w262 + w264*w309 + w265*w349 + w266*w308 + 4*w267 + w268*w306 + w269*w355 + w27*w280 + w27*w281 + w272*w326 + 16*w275 + w276*w350 + w277*w343 + w278*w338 + w280*w88 + w282 + w285 + w288 + w290 + w291 + w292*w87 + w292 + w293*w6 + w293 + w294 + w299*w75 + w299*w85 + w300*w4 + w302 + w303*w9 + w304*w6 + w304 + w305 + w307 + w31*w319 + w31*w322 + w31*w347 + w31*w356 + w310*w87 + w310 + w311*w6 + w311 + w313 + w314 + w315*w78*w86 + w316*w4 + w323 + w324 + w325 + w328 + w329*w7 + w33*w335 + w330 + w331*w78 + w331 + w333 + w334 + w335*w7 + w336 + w338*w46 + w340 + w341 + w342 + w344 + w345*w7 + w346*w7 + w349*w51 + w352 + w353*w44 + w353*w45 + w354 + w357 + w359 + w360*w78 + w361;
+    *stable = (((w17 < -w22) || (w279 < -w362) || (w48 < -w54)) ? (0) : ((((w17 > w22) && (w279 < w362) && (w48 < w54) && (tau > 4.4408920985006262e-16*tau) && (w33 > 6.6613381477509392e-16*w33)) ? (1) : (NAN))));
+    if (isnan(*stable)) {
+        *stable = NAN;
+        return FORCESTAB_EUNDECIDED;
+    }
     return FORCESTAB_OK;
 }
 
@@ -840,12 +1056,21 @@ int forcestab_cooperating_stable(double alpha, double beta, double mu, double f,
 int forcestab_cooperating_sstar(double alpha, double mu, double f, double v, double tau, double *sstar, double *D)
 {
     int status = FORCESTAB_OK;
-    if (!sstar || !D) return FORCESTAB_ENULL;
+    if (!sstar || !D) {
+        if (sstar) *sstar = NAN;
+        if (D) *D = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(mu) && mu > 0.0)) status = 2;
     else if (!(isfinite(f) && f >= 0.0)) status = 3;
     else if (!(isfinite(v) && v >= 0.0)) status = 4;
     else if (!(isfinite(tau) && tau > 0.0)) status = 5;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
+    else if (!(f <= 1000)) status = 8;
+    else if (!(v <= 1000)) status = 9;
+    else if (!((tau >= (1.0/1000000.0)) && (tau <= 1000))) status = 10;
 
     if (status != FORCESTAB_OK) {
         *sstar = NAN;
@@ -897,23 +1122,22 @@ int forcestab_cooperating_sstar(double alpha, double mu, double f, double v, dou
     const double w42 = -w35*w41;
     const double w43 = alpha*v;
     const double w44 = 4*mu*w16*(alpha*f*mu*tau + 2*alpha*f*v*w16 + alpha*mu*tau*w29 + f*mu*tau*v + 2*f*tau*v + 2*f*w16*w5 - f*w30 + mu*tau*v*w29 - tau*v*w7 - tau*w14*w19 - w1*w23 - w1*w9 - w14*w17 - w14*w34 - w19 - w22 - w23 - 2*w24 - 2*w27 - w28*w6 - w30 - w32 - w38*w43 - w39 - w42 - w6 - w9) + (w40*w40);
-    const double w45 = w40 + sqrt(w44);
-    const double w46 = w0*w5;
-    const double w47 = tau*w5;
-    const double w48 = (1.0/(mu*mu));
-    const double w49 = 4*w29;
-    const double w50 = (1.0/mu);
-    const double w51 = w49*w50;
-    const double w52 = alpha*w41;
-    const double w53 = 8*w50;
-    const double w54 = f*w53;
-    const double w55 = (1.0/tau);
-    const double w56 = w29*w55;
-    const double w57 = f*w55;
-    const double w58 = w29/w16;
-    const double w59 = v*w55;
-    *sstar = (((w44 >= 0) && (w45 > 0)) ? ((-alpha*w18*w28 - f*w13 - f*w15 - f*w25 + tau*w23*w35 - tau*w4 - w0*w1 + w0*w3 + w1*w10 + w10 - w13*w29 - w15*w29 + w16*w30 + w17*w18 + w18*w34 + w19*w31 + 2*w19 + 2*w22 + 2*w23 + w25 + 4*w27 + w3*w36 + 4*w3 + w31*w6 + 2*w32 + 2*w33 + w36*w6 + w7)/w45) : (INFINITY));
-    *D = (alpha*alpha*alpha*alpha) + alpha*w14*w58 - alpha*w4 - alpha*w51*w55 + w14*w20 + w14*w47 + w14*w56 - w18*w47*w50 - 2*w20*w57 - 4*w21*w50 + 2*w21 + w24 + w25*w48 + w25*w50 + w29 + w35*w56 - w35*w57*w8 + w42 + w43*w54 - w46*w59 - w46 + w48*w49 - 8*w48*w52 + w5*w54 + w5*w58 + w5*w8 - w51*w59 + w51 - w52*w53 + w58*w8;
+    const double w45 = w0*w5;
+    const double w46 = tau*w5;
+    const double w47 = (1.0/(mu*mu));
+    const double w48 = 4*w29;
+    const double w49 = (1.0/mu);
+    const double w50 = w48*w49;
+    const double w51 = alpha*w41;
+    const double w52 = 8*w49;
+    const double w53 = f*w52;
+    const double w54 = (1.0/tau);
+    const double w55 = w29*w54;
+    const double w56 = f*w54;
+    const double w57 = w29/w16;
+    const double w58 = v*w54;
+    *sstar = (((w44 >= 0) && (w40 > 0)) ? ((-alpha*w18*w28 - f*w13 - f*w15 - f*w25 + tau*w23*w35 - tau*w4 - w0*w1 + w0*w3 + w1*w10 + w10 - w13*w29 - w15*w29 + w16*w30 + w17*w18 + w18*w34 + w19*w31 + 2*w19 + 2*w22 + 2*w23 + w25 + 4*w27 + w3*w36 + 4*w3 + w31*w6 + 2*w32 + 2*w33 + w36*w6 + w7)/(w40 + sqrt(w44))) : (INFINITY));
+    *D = (alpha*alpha*alpha*alpha) + alpha*w14*w57 - alpha*w4 - alpha*w50*w54 + w14*w20 + w14*w46 + w14*w55 - w18*w46*w49 - 2*w20*w56 - 4*w21*w49 + 2*w21 + w24 + w25*w47 + w25*w49 + w29 + w35*w55 - w35*w56*w8 + w42 + w43*w53 - w45*w58 - w45 + w47*w48 - 8*w47*w51 + w5*w53 + w5*w57 + w5*w8 - w50*w58 + w50 - w51*w52 + w57*w8;
     return FORCESTAB_OK;
 }
 
@@ -921,11 +1145,18 @@ int forcestab_cooperating_sstar(double alpha, double mu, double f, double v, dou
 int forcestab_cooperating_sstar_small_tau(double alpha, double f, double v, double tau, double *sstar_small_tau)
 {
     int status = FORCESTAB_OK;
-    if (!sstar_small_tau) return FORCESTAB_ENULL;
+    if (!sstar_small_tau) {
+        if (sstar_small_tau) *sstar_small_tau = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(f) && f > 0.0)) status = 2;
     else if (!(isfinite(v) && v >= 0.0)) status = 3;
     else if (!(isfinite(tau) && tau > 0.0)) status = 4;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 5;
+    else if (!((f >= (1.0/1000000.0)) && (f <= 1000))) status = 6;
+    else if (!(v <= 1000)) status = 7;
+    else if (!((tau >= (1.0/1000000.0)) && (tau <= 1000))) status = 8;
 
     if (status != FORCESTAB_OK) {
         *sstar_small_tau = NAN;
@@ -940,11 +1171,19 @@ int forcestab_cooperating_sstar_small_tau(double alpha, double f, double v, doub
 int forcestab_cooperating_sstar_kF0(double alpha, double mu, double v, double tau, double *sstar, double *D)
 {
     int status = FORCESTAB_OK;
-    if (!sstar || !D) return FORCESTAB_ENULL;
+    if (!sstar || !D) {
+        if (sstar) *sstar = NAN;
+        if (D) *D = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(mu) && mu > 0.0)) status = 2;
     else if (!(isfinite(v) && v >= 0.0)) status = 3;
     else if (!(isfinite(tau) && tau > 0.0)) status = 4;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 5;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 6;
+    else if (!(v <= 1000)) status = 7;
+    else if (!((tau >= (1.0/1000000.0)) && (tau <= 1000))) status = 8;
 
     if (status != FORCESTAB_OK) {
         *sstar = NAN;
@@ -977,10 +1216,9 @@ int forcestab_cooperating_sstar_kF0(double alpha, double mu, double v, double ta
     const double w23 = alpha*w21 + mu*w20 + v*w21 + 2*w20 + w22;
     const double w24 = 2*w0;
     const double w25 = 4*w15*(-mu*w24 - w10 - 2*w11 - 2*w13 - w14*w5 - w17*w4 - 2*w19 - w22 - w24*w7 - w3 - w5) + (w23*w23);
-    const double w26 = w23 + sqrt(w25);
-    const double w27 = alpha + v;
-    *sstar = (((w25 >= 0) && (w26 > 0)) ? ((mu*w1 + w1*w7 + 2*w10 + 4*w11 + 4*w13 + w14*w6 + 2*w16 + 4*w17*w3 + 2*w18 + 4*w19 + w4 + w6)/w26) : (INFINITY));
-    *D = (w27*w27) + 2*tau*w27*(mu - 2)/mu + w7*((mu + 2)*(mu + 2))/(mu*mu);
+    const double w26 = alpha + v;
+    *sstar = (((w25 >= 0) && (w23 > 0)) ? ((mu*w1 + w1*w7 + 2*w10 + 4*w11 + 4*w13 + w14*w6 + 2*w16 + 4*w17*w3 + 2*w18 + 4*w19 + w4 + w6)/(w23 + sqrt(w25))) : (INFINITY));
+    *D = (w26*w26) + 2*tau*w26*(mu - 2)/mu + w7*((mu + 2)*(mu + 2))/(mu*mu);
     return FORCESTAB_OK;
 }
 
@@ -988,7 +1226,10 @@ int forcestab_cooperating_sstar_kF0(double alpha, double mu, double v, double ta
 int forcestab_cooperating_kp_star(double C1, double C2, double rho, double J, double k, double M0, double kV, double kF, double T, double *kp_star)
 {
     int status = FORCESTAB_OK;
-    if (!kp_star) return FORCESTAB_ENULL;
+    if (!kp_star) {
+        if (kp_star) *kp_star = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(C1) && C1 > 0.0)) status = 1;
     else if (!(isfinite(C2) && C2 > 0.0)) status = 2;
     else if (!(isfinite(rho) && rho > 0.0)) status = 3;
@@ -998,6 +1239,15 @@ int forcestab_cooperating_kp_star(double C1, double C2, double rho, double J, do
     else if (!(isfinite(kV) && kV >= 0.0)) status = 7;
     else if (!(isfinite(kF) && kF >= 0.0)) status = 8;
     else if (!(isfinite(T) && T >= 0.0)) status = 9;
+    else if (!((C1 >= (33.0/1250000.0)) && (C1 <= (33.0/125.0)))) status = 10;
+    else if (!((C2 >= (3.0/5000000.0)) && (C2 <= (3.0/500.0)))) status = 11;
+    else if (!((rho >= (147.0/50000000.0)) && (rho <= (147.0/5000.0)))) status = 12;
+    else if (!((J >= (87.0/1250000000.0)) && (J <= (87.0/125000.0)))) status = 13;
+    else if (!((k >= 1000) && (k <= 10000000))) status = 14;
+    else if (!((M0 >= (1.0/100.0)) && (M0 <= 10000))) status = 15;
+    else if (!(kV <= 5000000)) status = 16;
+    else if (!(kF <= 100)) status = 17;
+    else if (!((T >= (1.0/10000.0)) && (T <= 100))) status = 18;
 
     if (status != FORCESTAB_OK) {
         *kp_star = NAN;
@@ -1076,8 +1326,7 @@ int forcestab_cooperating_kp_star(double C1, double C2, double rho, double J, do
     const double w70 = -C1*w3*w41*w63*w67 + T*w10*w57*w67 + T*w17*w21 + k*w13*w38*w62 - w12*w43*w65 + w15*w39 + w42*w64*w8 + w47*w66 + w69;
     const double w71 = 2*w26;
     const double w72 = w1*w4*w64*(C1*C2*M0*T*kF*rho*w1 + 2*C1*C2*T*kF*w11*w24 + 2*C1*kF*w0*w1*w24*w3 + C2*M0*T*w1*w10*w33 + 2*C2*kF*kV*w1*w10*w3 + M0*T*kF*kV*w1*w10*w38 + M0*T*kV*rho*w1*w33*w48 + 2*T*kF*kV*w10*w11 - w17*w3*w31 - w19*w50 - w19 - w2*w37 - w22*w43 - w27*w50 - w27 - 2*w29 - w32*w62 - w32*w71 - w35*w57*w68 - 2*w46 - w55 - w56 - w58*w71 - w60 - w61 - w62*w7 - w69) + (w70*w70);
-    const double w73 = w70 + sqrt(w72);
-    *kp_star = w65*(((w72 >= 0) && (w73 > 0)) ? ((-4*C2*T*w12*w25 - 4*T*kV*w10*w12 + kF*w31*w44 + kV*w41*w42*w44 - rho*w15*w17 - w10*w15*w34 + w20*w50 + w20 + w23*w4 + w28*w50 + w28 + 4*w29 + w32*w51 + w32*w9 - w34*w47*w49 - w35*w36*w4 + w35*w37*w42*w57 - w35*w39*w47 + w37*w40 + 4*w46 - w5*w50 + w5 + w51*w58 + 2*w55 + 2*w56 + 2*w60 + 2*w61 + w7*w9)/w73) : (INFINITY))/C1;
+    *kp_star = w65*(((w72 >= 0) && (w70 > 0)) ? ((-4*C2*T*w12*w25 - 4*T*kV*w10*w12 + kF*w31*w44 + kV*w41*w42*w44 - rho*w15*w17 - w10*w15*w34 + w20*w50 + w20 + w23*w4 + w28*w50 + w28 + 4*w29 + w32*w51 + w32*w9 - w34*w47*w49 - w35*w36*w4 + w35*w37*w42*w57 - w35*w39*w47 + w37*w40 + 4*w46 - w5*w50 + w5 + w51*w58 + 2*w55 + 2*w56 + 2*w60 + 2*w61 + w7*w9)/(w70 + sqrt(w72))) : (INFINITY))/C1;
     return FORCESTAB_OK;
 }
 
@@ -1085,7 +1334,11 @@ int forcestab_cooperating_kp_star(double C1, double C2, double rho, double J, do
 int forcestab_cooperating_kp_star_small_T(double C1, double C2, double rho, double J, double k, double kV, double kF, double T, double *kp_small_T, double *kp_large_kV)
 {
     int status = FORCESTAB_OK;
-    if (!kp_small_T || !kp_large_kV) return FORCESTAB_ENULL;
+    if (!kp_small_T || !kp_large_kV) {
+        if (kp_small_T) *kp_small_T = NAN;
+        if (kp_large_kV) *kp_large_kV = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(C1) && C1 > 0.0)) status = 1;
     else if (!(isfinite(C2) && C2 > 0.0)) status = 2;
     else if (!(isfinite(rho) && rho > 0.0)) status = 3;
@@ -1094,6 +1347,14 @@ int forcestab_cooperating_kp_star_small_T(double C1, double C2, double rho, doub
     else if (!(isfinite(kV) && kV >= 0.0)) status = 6;
     else if (!(isfinite(kF) && kF > 0.0)) status = 7;
     else if (!(isfinite(T) && T > 0.0)) status = 8;
+    else if (!((C1 >= (33.0/1250000.0)) && (C1 <= (33.0/125.0)))) status = 9;
+    else if (!((C2 >= (3.0/5000000.0)) && (C2 <= (3.0/500.0)))) status = 10;
+    else if (!((rho >= (147.0/50000000.0)) && (rho <= (147.0/5000.0)))) status = 11;
+    else if (!((J >= (87.0/1250000000.0)) && (J <= (87.0/125000.0)))) status = 12;
+    else if (!((k >= 1000) && (k <= 10000000))) status = 13;
+    else if (!(kV <= 5000000)) status = 14;
+    else if (!(kF <= 100)) status = 15;
+    else if (!((T >= (1.0/10000.0)) && (T <= 100))) status = 16;
 
     if (status != FORCESTAB_OK) {
         *kp_small_T = NAN;
@@ -1113,7 +1374,12 @@ int forcestab_cooperating_kp_star_small_T(double C1, double C2, double rho, doub
 int forcestab_cooperating_kp_star_limits(double C1, double C2, double rho, double J, double M0, double kV, double T, double *asymptote, double *M0_infinite, double *M0_zero)
 {
     int status = FORCESTAB_OK;
-    if (!asymptote || !M0_infinite || !M0_zero) return FORCESTAB_ENULL;
+    if (!asymptote || !M0_infinite || !M0_zero) {
+        if (asymptote) *asymptote = NAN;
+        if (M0_infinite) *M0_infinite = NAN;
+        if (M0_zero) *M0_zero = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(C1) && C1 > 0.0)) status = 1;
     else if (!(isfinite(C2) && C2 > 0.0)) status = 2;
     else if (!(isfinite(rho) && rho > 0.0)) status = 3;
@@ -1121,6 +1387,13 @@ int forcestab_cooperating_kp_star_limits(double C1, double C2, double rho, doubl
     else if (!(isfinite(M0) && M0 > 0.0)) status = 5;
     else if (!(isfinite(kV) && kV >= 0.0)) status = 6;
     else if (!(isfinite(T) && T > 0.0)) status = 7;
+    else if (!((C1 >= (33.0/1250000.0)) && (C1 <= (33.0/125.0)))) status = 8;
+    else if (!((C2 >= (3.0/5000000.0)) && (C2 <= (3.0/500.0)))) status = 9;
+    else if (!((rho >= (147.0/50000000.0)) && (rho <= (147.0/5000.0)))) status = 10;
+    else if (!((J >= (87.0/1250000000.0)) && (J <= (87.0/125000.0)))) status = 11;
+    else if (!((M0 >= (1.0/100.0)) && (M0 <= 10000))) status = 12;
+    else if (!(kV <= 5000000)) status = 13;
+    else if (!((T >= (1.0/10000.0)) && (T <= 100))) status = 14;
 
     if (status != FORCESTAB_OK) {
         *asymptote = NAN;
@@ -1140,7 +1413,16 @@ int forcestab_cooperating_kp_star_limits(double C1, double C2, double rho, doubl
 int forcestab_cooperating_dimensionless(double C1, double C2, double rho, double J, double k, double M0, double b, double kV, double kF, double kp, double T, double *alpha, double *beta, double *mu, double *f, double *v, double *tau, double *s)
 {
     int status = FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !f || !v || !tau || !s) return FORCESTAB_ENULL;
+    if (!alpha || !beta || !mu || !f || !v || !tau || !s) {
+        if (alpha) *alpha = NAN;
+        if (beta) *beta = NAN;
+        if (mu) *mu = NAN;
+        if (f) *f = NAN;
+        if (v) *v = NAN;
+        if (tau) *tau = NAN;
+        if (s) *s = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(C1) && C1 > 0.0)) status = 1;
     else if (!(isfinite(C2) && C2 > 0.0)) status = 2;
     else if (!(isfinite(rho) && rho > 0.0)) status = 3;
@@ -1152,6 +1434,17 @@ int forcestab_cooperating_dimensionless(double C1, double C2, double rho, double
     else if (!(isfinite(kF) && kF >= 0.0)) status = 9;
     else if (!(isfinite(kp) && kp > 0.0)) status = 10;
     else if (!(isfinite(T) && T >= 0.0)) status = 11;
+    else if (!((C1 >= (33.0/1250000.0)) && (C1 <= (33.0/125.0)))) status = 12;
+    else if (!((C2 >= (3.0/5000000.0)) && (C2 <= (3.0/500.0)))) status = 13;
+    else if (!((rho >= (147.0/50000000.0)) && (rho <= (147.0/5000.0)))) status = 14;
+    else if (!((J >= (87.0/1250000000.0)) && (J <= (87.0/125000.0)))) status = 15;
+    else if (!((k >= 1000) && (k <= 10000000))) status = 16;
+    else if (!((M0 >= (1.0/100.0)) && (M0 <= 10000))) status = 17;
+    else if (!(b <= 10000)) status = 18;
+    else if (!(kV <= 5000000)) status = 19;
+    else if (!(kF <= 100)) status = 20;
+    else if (!((kp >= (1.0/100.0)) && (kp <= 100000000))) status = 21;
+    else if (!((T >= (1.0/10000.0)) && (T <= 100))) status = 22;
 
     if (status != FORCESTAB_OK) {
         *alpha = NAN;
@@ -1182,7 +1475,10 @@ int forcestab_cooperating_dimensionless(double C1, double C2, double rho, double
 int forcestab_cooperating_state_matrix(double alpha, double beta, double mu, double f, double v, double tau, double s, double *A)
 {
     int status = FORCESTAB_OK;
-    if (!A) return FORCESTAB_ENULL;
+    if (!A) {
+        if (A) for (int i = 0; i < 64; ++i) A[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
@@ -1190,6 +1486,13 @@ int forcestab_cooperating_state_matrix(double alpha, double beta, double mu, dou
     else if (!(isfinite(v) && v >= 0.0)) status = 5;
     else if (!(isfinite(tau) && tau > 0.0)) status = 6;
     else if (!(isfinite(s) && s > 0.0)) status = 7;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 8;
+    else if (!(beta <= 1000)) status = 9;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 10;
+    else if (!(f <= 1000)) status = 11;
+    else if (!(v <= 1000)) status = 12;
+    else if (!((tau >= (1.0/1000000.0)) && (tau <= 1000))) status = 13;
+    else if (!((s >= (1.0/1000000000000.0)) && (s <= 100000000))) status = 14;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 64; ++i) A[i] = NAN;
@@ -1276,13 +1579,23 @@ int forcestab_cooperating_state_matrix(double alpha, double beta, double mu, dou
 int forcestab_cooperating_dde_matrices(double alpha, double beta, double mu, double f, double v, double s, double *A0, double *A1)
 {
     int status = FORCESTAB_OK;
-    if (!A0 || !A1) return FORCESTAB_ENULL;
+    if (!A0 || !A1) {
+        if (A0) for (int i = 0; i < 36; ++i) A0[i] = NAN;
+        if (A1) for (int i = 0; i < 36; ++i) A1[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(f) && f >= 0.0)) status = 4;
     else if (!(isfinite(v) && v >= 0.0)) status = 5;
     else if (!(isfinite(s) && s > 0.0)) status = 6;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 7;
+    else if (!(beta <= 1000)) status = 8;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 9;
+    else if (!(f <= 1000)) status = 10;
+    else if (!(v <= 1000)) status = 11;
+    else if (!((s >= (1.0/1000000000000.0)) && (s <= 100000000))) status = 12;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 36; ++i) A0[i] = NAN;
@@ -1375,12 +1688,25 @@ int forcestab_cooperating_dde_matrices(double alpha, double beta, double mu, dou
 int forcestab_cooperating_dsubdivision_antisymmetric(double alpha, double beta, double f, double v, double omega, double *s_plus, double *theta_plus, double *tau0_plus, double *s_minus, double *theta_minus, double *tau0_minus)
 {
     int status = FORCESTAB_OK;
-    if (!s_plus || !theta_plus || !tau0_plus || !s_minus || !theta_minus || !tau0_minus) return FORCESTAB_ENULL;
+    if (!s_plus || !theta_plus || !tau0_plus || !s_minus || !theta_minus || !tau0_minus) {
+        if (s_plus) *s_plus = NAN;
+        if (theta_plus) *theta_plus = NAN;
+        if (tau0_plus) *tau0_plus = NAN;
+        if (s_minus) *s_minus = NAN;
+        if (theta_minus) *theta_minus = NAN;
+        if (tau0_minus) *tau0_minus = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(f) && f >= 0.0)) status = 3;
     else if (!(isfinite(v) && v >= 0.0)) status = 4;
     else if (!(isfinite(omega) && omega > 0.0)) status = 5;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
+    else if (!(beta <= 1000)) status = 7;
+    else if (!(f <= 1000)) status = 8;
+    else if (!(v <= 1000)) status = 9;
+    else if (!((omega >= (1.0/10000.0)) && (omega <= 10000))) status = 10;
 
     if (status != FORCESTAB_OK) {
         *s_plus = NAN;
@@ -1420,13 +1746,27 @@ int forcestab_cooperating_dsubdivision_antisymmetric(double alpha, double beta, 
 int forcestab_cooperating_dsubdivision_symmetric(double alpha, double beta, double mu, double f, double v, double omega, double *s_plus, double *theta_plus, double *tau0_plus, double *s_minus, double *theta_minus, double *tau0_minus)
 {
     int status = FORCESTAB_OK;
-    if (!s_plus || !theta_plus || !tau0_plus || !s_minus || !theta_minus || !tau0_minus) return FORCESTAB_ENULL;
+    if (!s_plus || !theta_plus || !tau0_plus || !s_minus || !theta_minus || !tau0_minus) {
+        if (s_plus) *s_plus = NAN;
+        if (theta_plus) *theta_plus = NAN;
+        if (tau0_plus) *tau0_plus = NAN;
+        if (s_minus) *s_minus = NAN;
+        if (theta_minus) *theta_minus = NAN;
+        if (tau0_minus) *tau0_minus = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(f) && f >= 0.0)) status = 4;
     else if (!(isfinite(v) && v >= 0.0)) status = 5;
     else if (!(isfinite(omega) && omega > 0.0)) status = 6;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 7;
+    else if (!(beta <= 1000)) status = 8;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 9;
+    else if (!(f <= 1000)) status = 10;
+    else if (!(v <= 1000)) status = 11;
+    else if (!((omega >= (1.0/10000.0)) && (omega <= 10000))) status = 12;
 
     if (status != FORCESTAB_OK) {
         *s_plus = NAN;
@@ -1482,7 +1822,18 @@ int forcestab_cooperating_dsubdivision_symmetric(double alpha, double beta, doub
 int forcestab_cooperating_charpoly_unequal(double M0, double M1, double M2, double k1, double k2, double b1, double b2, double d11, double d12, double d21, double d22, double kp1, double kp2, double kV1, double kV2, double kF1, double kF2, double T1, double T2, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5, double *a6, double *a7, double *a8)
 {
     int status = FORCESTAB_OK;
-    if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !a6 || !a7 || !a8) return FORCESTAB_ENULL;
+    if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !a6 || !a7 || !a8) {
+        if (a0) *a0 = NAN;
+        if (a1) *a1 = NAN;
+        if (a2) *a2 = NAN;
+        if (a3) *a3 = NAN;
+        if (a4) *a4 = NAN;
+        if (a5) *a5 = NAN;
+        if (a6) *a6 = NAN;
+        if (a7) *a7 = NAN;
+        if (a8) *a8 = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(M0) && M0 > 0.0)) status = 1;
     else if (!(isfinite(M1) && M1 > 0.0)) status = 2;
     else if (!(isfinite(M2) && M2 > 0.0)) status = 3;
@@ -1502,6 +1853,25 @@ int forcestab_cooperating_charpoly_unequal(double M0, double M1, double M2, doub
     else if (!(isfinite(kF2) && kF2 >= 0.0)) status = 17;
     else if (!(isfinite(T1) && T1 >= 0.0)) status = 18;
     else if (!(isfinite(T2) && T2 >= 0.0)) status = 19;
+    else if (!((M0 >= (1.0/100.0)) && (M0 <= 10000))) status = 20;
+    else if (!((M1 >= (1.0/10.0)) && (M1 <= 10000))) status = 21;
+    else if (!((M2 >= (1.0/10.0)) && (M2 <= 10000))) status = 22;
+    else if (!((k1 >= 100) && (k1 <= 10000000))) status = 23;
+    else if (!((k2 >= 100) && (k2 <= 10000000))) status = 24;
+    else if (!(b1 <= 10000)) status = 25;
+    else if (!(b2 <= 10000)) status = 26;
+    else if (!((d11 >= (1.0/10.0)) && (d11 <= 1000))) status = 27;
+    else if (!((d12 >= (1.0/10.0)) && (d12 <= 1000))) status = 28;
+    else if (!((d21 >= 1) && (d21 <= 10000))) status = 29;
+    else if (!((d22 >= 1) && (d22 <= 10000))) status = 30;
+    else if (!(kp1 <= 1000000)) status = 31;
+    else if (!(kp2 <= 1000000)) status = 32;
+    else if (!(kV1 <= 10000)) status = 33;
+    else if (!(kV2 <= 10000)) status = 34;
+    else if (!(kF1 <= 10)) status = 35;
+    else if (!(kF2 <= 10)) status = 36;
+    else if (!((T1 >= (1.0/100000.0)) && (T1 <= 1))) status = 37;
+    else if (!((T2 >= (1.0/100000.0)) && (T2 <= 1))) status = 38;
 
     if (status != FORCESTAB_OK) {
         *a0 = NAN;
@@ -1747,7 +2117,10 @@ int forcestab_cooperating_charpoly_unequal(double M0, double M1, double M2, doub
 int forcestab_cooperating_state_matrix_unequal(double M0, double M1, double M2, double k1, double k2, double b1, double b2, double d11, double d12, double d21, double d22, double kp1, double kp2, double kV1, double kV2, double kF1, double kF2, double T1, double T2, double *A)
 {
     int status = FORCESTAB_OK;
-    if (!A) return FORCESTAB_ENULL;
+    if (!A) {
+        if (A) for (int i = 0; i < 64; ++i) A[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(M0) && M0 > 0.0)) status = 1;
     else if (!(isfinite(M1) && M1 > 0.0)) status = 2;
     else if (!(isfinite(M2) && M2 > 0.0)) status = 3;
@@ -1767,6 +2140,25 @@ int forcestab_cooperating_state_matrix_unequal(double M0, double M1, double M2, 
     else if (!(isfinite(kF2) && kF2 >= 0.0)) status = 17;
     else if (!(isfinite(T1) && T1 > 0.0)) status = 18;
     else if (!(isfinite(T2) && T2 > 0.0)) status = 19;
+    else if (!((M0 >= (1.0/100.0)) && (M0 <= 10000))) status = 20;
+    else if (!((M1 >= (1.0/10.0)) && (M1 <= 10000))) status = 21;
+    else if (!((M2 >= (1.0/10.0)) && (M2 <= 10000))) status = 22;
+    else if (!((k1 >= 100) && (k1 <= 10000000))) status = 23;
+    else if (!((k2 >= 100) && (k2 <= 10000000))) status = 24;
+    else if (!(b1 <= 10000)) status = 25;
+    else if (!(b2 <= 10000)) status = 26;
+    else if (!((d11 >= (1.0/10.0)) && (d11 <= 1000))) status = 27;
+    else if (!((d12 >= (1.0/10.0)) && (d12 <= 1000))) status = 28;
+    else if (!((d21 >= 1) && (d21 <= 10000))) status = 29;
+    else if (!((d22 >= 1) && (d22 <= 10000))) status = 30;
+    else if (!(kp1 <= 1000000)) status = 31;
+    else if (!(kp2 <= 1000000)) status = 32;
+    else if (!(kV1 <= 10000)) status = 33;
+    else if (!(kV2 <= 10000)) status = 34;
+    else if (!(kF1 <= 10)) status = 35;
+    else if (!(kF2 <= 10)) status = 36;
+    else if (!((T1 >= (1.0/100000.0)) && (T1 <= 1))) status = 37;
+    else if (!((T2 >= (1.0/100000.0)) && (T2 <= 1))) status = 38;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 64; ++i) A[i] = NAN;
@@ -1854,7 +2246,12 @@ int forcestab_cooperating_state_matrix_unequal(double M0, double M1, double M2, 
 int forcestab_cooperating_dde_matrices_unequal(double M0, double M1, double M2, double k1, double k2, double b1, double b2, double d11, double d12, double d21, double d22, double kp1, double kp2, double kV1, double kV2, double kF1, double kF2, double *A0, double *A1, double *A2)
 {
     int status = FORCESTAB_OK;
-    if (!A0 || !A1 || !A2) return FORCESTAB_ENULL;
+    if (!A0 || !A1 || !A2) {
+        if (A0) for (int i = 0; i < 36; ++i) A0[i] = NAN;
+        if (A1) for (int i = 0; i < 36; ++i) A1[i] = NAN;
+        if (A2) for (int i = 0; i < 36; ++i) A2[i] = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(M0) && M0 > 0.0)) status = 1;
     else if (!(isfinite(M1) && M1 > 0.0)) status = 2;
     else if (!(isfinite(M2) && M2 > 0.0)) status = 3;
@@ -1872,6 +2269,23 @@ int forcestab_cooperating_dde_matrices_unequal(double M0, double M1, double M2, 
     else if (!(isfinite(kV2) && kV2 >= 0.0)) status = 15;
     else if (!(isfinite(kF1) && kF1 >= 0.0)) status = 16;
     else if (!(isfinite(kF2) && kF2 >= 0.0)) status = 17;
+    else if (!((M0 >= (1.0/100.0)) && (M0 <= 10000))) status = 18;
+    else if (!((M1 >= (1.0/10.0)) && (M1 <= 10000))) status = 19;
+    else if (!((M2 >= (1.0/10.0)) && (M2 <= 10000))) status = 20;
+    else if (!((k1 >= 100) && (k1 <= 10000000))) status = 21;
+    else if (!((k2 >= 100) && (k2 <= 10000000))) status = 22;
+    else if (!(b1 <= 10000)) status = 23;
+    else if (!(b2 <= 10000)) status = 24;
+    else if (!((d11 >= (1.0/10.0)) && (d11 <= 1000))) status = 25;
+    else if (!((d12 >= (1.0/10.0)) && (d12 <= 1000))) status = 26;
+    else if (!((d21 >= 1) && (d21 <= 10000))) status = 27;
+    else if (!((d22 >= 1) && (d22 <= 10000))) status = 28;
+    else if (!(kp1 <= 1000000)) status = 29;
+    else if (!(kp2 <= 1000000)) status = 30;
+    else if (!(kV1 <= 10000)) status = 31;
+    else if (!(kV2 <= 10000)) status = 32;
+    else if (!(kF1 <= 10)) status = 33;
+    else if (!(kF2 <= 10)) status = 34;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 36; ++i) A0[i] = NAN;
@@ -1999,55 +2413,95 @@ int forcestab_cooperating_dde_matrices_unequal(double M0, double M1, double M2, 
     return FORCESTAB_OK;
 }
 
+/* forcestab_cooperating_stable at s: 1 decided stable, 0 decided unstable, -1 undecided (or refused). */
+static int forcestab_cooperating_max_stable_s_verdict(double alpha, double beta, double mu, double f, double v, double tau, double s)
+{
+    double verdict = NAN;
+    const int status = forcestab_cooperating_stable(alpha, beta, mu, f, v, tau, s, &verdict);
+    if (status != FORCESTAB_OK) return -1;
+    return verdict > 0.5 ? 1 : 0;
+}
+
 /* Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19). */
 int forcestab_cooperating_max_stable_s(double alpha, double beta, double mu, double f, double v, double tau, double *s_max, double *s_unstable)
 {
     int status = FORCESTAB_OK;
-    double verdict = 0.0;
     double lo = 1e-09;
     double hi = 1e-09;
-    double step = 0.001;
-    int bracketed = 0;
-    if (!s_max || !s_unstable) return FORCESTAB_ENULL;
+    double top = INFINITY;
+    int at_hi = 1;
+    int k = 0;
+    if (!s_max || !s_unstable) {
+        if (s_max) *s_max = NAN;
+        if (s_unstable) *s_unstable = NAN;
+        return FORCESTAB_ENULL;
+    }
     if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
     else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
     else if (!(isfinite(mu) && mu > 0.0)) status = 3;
     else if (!(isfinite(f) && f >= 0.0)) status = 4;
     else if (!(isfinite(v) && v >= 0.0)) status = 5;
     else if (!(isfinite(tau) && tau > 0.0)) status = 6;
+    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 7;
+    else if (!(beta <= 1000)) status = 8;
+    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 9;
+    else if (!(f <= 1000)) status = 10;
+    else if (!(v <= 1000)) status = 11;
+    else if (!((tau >= (1.0/1000000.0)) && (tau <= 1000))) status = 12;
 
-    if (status == FORCESTAB_OK && !(forcestab_cooperating_stable(alpha, beta, mu, f, v, tau, lo, &verdict) == FORCESTAB_OK
-                                    && verdict > 0.5)) status = FORCESTAB_EUNSTABLE;
+    if (status == FORCESTAB_OK) {
+        const int start = forcestab_cooperating_max_stable_s_verdict(alpha, beta, mu, f, v, tau, lo);
+        if (start == 0) status = FORCESTAB_EUNSTABLE;
+        else if (start < 0) status = FORCESTAB_EUNDECIDED;
+    }
     if (status != FORCESTAB_OK) {
         *s_max = NAN;
         *s_unstable = NAN;
         return status;
     }
-    for (int k = 0; k < 64 && !bracketed; ++k) {
-        hi = 1e-09 + step;
-        if (forcestab_cooperating_stable(alpha, beta, mu, f, v, tau, hi, &verdict) == FORCESTAB_OK && verdict > 0.5) {
-            lo = hi;
-            step *= 2.0;
-        } else {
-            bracketed = 1;
-        }
+    for (; k < 64 && at_hi == 1; ++k) {
+        hi = 1e-09 + 0.001 * ldexp(1.0, k);
+        at_hi = forcestab_cooperating_max_stable_s_verdict(alpha, beta, mu, f, v, tau, hi);
+        if (at_hi == 1) lo = hi;
+        else if (at_hi == 0) top = hi;
     }
-    if (!bracketed) {
+    if (at_hi == 1) {
         *s_max = INFINITY;
         *s_unstable = INFINITY;
         return FORCESTAB_OK;
     }
-    for (int k = 0; k < 64; ++k) {
+    for (int i = 0; i < 64; ++i) {
         const double mid = lo + 0.5 * (hi - lo);
+        int at_mid;
         if (!(mid > lo && mid < hi)) break;
-        if (forcestab_cooperating_stable(alpha, beta, mu, f, v, tau, mid, &verdict) == FORCESTAB_OK && verdict > 0.5) {
+        at_mid = forcestab_cooperating_max_stable_s_verdict(alpha, beta, mu, f, v, tau, mid);
+        if (at_mid == 1) {
             lo = mid;
         } else {
             hi = mid;
+            at_hi = at_mid;
+            if (at_mid == 0) top = mid;
+        }
+    }
+    if (at_hi < 0) {
+        for (; k < 64 && !(top < INFINITY); ++k) {
+            const double probe = 1e-09 + 0.001 * ldexp(1.0, k);
+            if (forcestab_cooperating_max_stable_s_verdict(alpha, beta, mu, f, v, tau, probe) == 0) top = probe;
+        }
+        if (!(top < INFINITY)) {
+            *s_max = NAN;
+            *s_unstable = NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        for (int i = 0; i < 64; ++i) {
+            const double mid = hi + 0.5 * (top - hi);
+            if (!(mid > hi && mid < top)) break;
+            if (forcestab_cooperating_max_stable_s_verdict(alpha, beta, mu, f, v, tau, mid) == 0) top = mid;
+            else hi = mid;
         }
     }
     *s_max = lo;
-    *s_unstable = hi;
+    *s_unstable = top;
     return FORCESTAB_OK;
 }
 

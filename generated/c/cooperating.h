@@ -4,7 +4,9 @@
  * Paper: zeidis-schneider-cooperating-manipulators.txt
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
- * Every function validates its inputs before computing.
+ * Every function validates its inputs before computing, including the domain in
+ * which its double result is accurate to the stated tolerance, and writes NaN into
+ * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
  */
 #ifndef FORCESTAB_COOPERATING_H
 #define FORCESTAB_COOPERATING_H
@@ -19,6 +21,9 @@ extern "C" {
 #endif
 #ifndef FORCESTAB_EUNSTABLE
 #define FORCESTAB_EUNSTABLE (-2)
+#endif
+#ifndef FORCESTAB_EUNDECIDED
+#define FORCESTAB_EUNDECIDED (-3)
 #endif
 
 /**
@@ -41,9 +46,19 @@ extern "C" {
  * @param[out] a6 coefficient of lambda^2 of F8 = F3 F5 [1]
  * @param[out] a7 coefficient of lambda^1 of F8 = F3 F5 [1]
  * @param[out] a8 coefficient of lambda^0 of F8 = F3 F5 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 10 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 11 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 12 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 13 otherwise).
+ * Accurate domain: 1e-12 <= s <= 1e8 (status 14 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_charpoly(double alpha, double beta, double mu, double f, double v, double tau, double s, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5, double *a6, double *a7, double *a8);
 
@@ -68,9 +83,19 @@ int forcestab_cooperating_charpoly(double alpha, double beta, double mu, double 
  * @param[out] F5_3 coefficient of lambda^2 of F5 [1]
  * @param[out] F5_4 coefficient of lambda^1 of F5 [1]
  * @param[out] F5_5 coefficient of lambda^0 of F5 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 10 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 11 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 12 otherwise).
+ * Accurate domain: 0 <= tau <= 1000 (status 13 otherwise).
+ * Accurate domain: 1e-12 <= s <= 1e8 (status 14 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_factors(double alpha, double beta, double mu, double f, double v, double tau, double s, double *F3_0, double *F3_1, double *F3_2, double *F3_3, double *F5_0, double *F5_1, double *F5_2, double *F5_3, double *F5_4, double *F5_5);
 
@@ -93,9 +118,19 @@ int forcestab_cooperating_factors(double alpha, double beta, double mu, double f
  * @param[out] Delta5_3 Hurwitz minor Delta3 of F5 [1]
  * @param[out] Delta5_4 Hurwitz minor Delta4 of F5 [1]
  * @param[out] Delta5_5 Hurwitz minor Delta5 of F5 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 10 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 11 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 12 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 13 otherwise).
+ * Accurate domain: 1e-12 <= s <= 1e8 (status 14 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_minors(double alpha, double beta, double mu, double f, double v, double tau, double s, double *Delta3_1, double *Delta3_2, double *Delta3_3, double *Delta5_1, double *Delta5_2, double *Delta5_3, double *Delta5_4, double *Delta5_5);
 
@@ -110,10 +145,23 @@ int forcestab_cooperating_minors(double alpha, double beta, double mu, double f,
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
- * @param[out] stable 1 if every coefficient and Liénard–Chipart minor of F3 and F5 is positive, else 0 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * @param[out] stable 1 if every coefficient and Liénard–Chipart minor of F3 and F5 exceeds its rounding bound, 0 if one is below minus its bound, NaN (undecided) otherwise [1]
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8 (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 10 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 11 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 12 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 13 otherwise).
+ * Accurate domain: 1e-12 <= s <= 1e8 (status 14 otherwise).
+
+ * The verdict stable is 1 (stable) or 0 (unstable); where a deciding quantity lies
+ * within its error bound the function returns FORCESTAB_EUNDECIDED (NaN in every output).
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_EUNDECIDED if the verdict cannot be decided;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_stable(double alpha, double beta, double mu, double f, double v, double tau, double s, double *stable);
 
@@ -128,9 +176,17 @@ int forcestab_cooperating_stable(double alpha, double beta, double mu, double f,
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] sstar S* of (20): the smaller root of the binding minor Delta4 of F5 (beta = 0); stable for 0 < s < S*; negative: no stable s; +inf: Delta4 > 0 for every s > 0 [1]
  * @param[out] D D of (20) [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 9 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_sstar(double alpha, double mu, double f, double v, double tau, double *sstar, double *D);
 
@@ -143,9 +199,16 @@ int forcestab_cooperating_sstar(double alpha, double mu, double f, double v, dou
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] sstar_small_tau S* to O(1) for tau -> 0 at fixed f > 0 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
+ * Accurate domain: 1e-6 <= f <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 7 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_sstar_small_tau(double alpha, double f, double v, double tau, double *sstar_small_tau);
 
@@ -159,9 +222,16 @@ int forcestab_cooperating_sstar_small_tau(double alpha, double f, double v, doub
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] sstar S* of (23) [1]
  * @param[out] D D of (23) [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 7 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_sstar_kF0(double alpha, double mu, double v, double tau, double *sstar, double *D);
 
@@ -179,9 +249,21 @@ int forcestab_cooperating_sstar_kF0(double alpha, double mu, double v, double ta
  * @param kF force feedback gain [V/N]; domain: kF >= 0
  * @param T time delay in the control loop [s]; domain: T >= 0
  * @param[out] kp_star critical position gain; stable for 0 < kp < kp_star; negative: no stable kp; +inf: every kp > 0 meets Delta4 [V/m]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-9 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 100; refuses outside.
+ * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 10 otherwise).
+ * Accurate domain: 6e-7 <= C2 <= 0.006 (status 11 otherwise).
+ * Accurate domain: 2.94e-6 <= rho <= 0.0294 (status 12 otherwise).
+ * Accurate domain: 6.96e-8 <= J <= 0.000696 (status 13 otherwise).
+ * Accurate domain: 1000 <= k <= 1e7 (status 14 otherwise).
+ * Accurate domain: 0.01 <= M0 <= 10000 (status 15 otherwise).
+ * Accurate domain: 0 <= kV <= 5e6 (status 16 otherwise).
+ * Accurate domain: 0 <= kF <= 100 (status 17 otherwise).
+ * Accurate domain: 0.0001 <= T <= 100 (status 18 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_kp_star(double C1, double C2, double rho, double J, double k, double M0, double kV, double kF, double T, double *kp_star);
 
@@ -199,9 +281,20 @@ int forcestab_cooperating_kp_star(double C1, double C2, double rho, double J, do
  * @param T time delay in the control loop [s]; domain: T > 0
  * @param[out] kp_small_T kp* to O(1) for T -> 0 at fixed kF > 0 [V/m]
  * @param[out] kp_large_kV the same without the motor damping C2 (22) [V/m]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-12 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 100; refuses outside.
+ * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 9 otherwise).
+ * Accurate domain: 6e-7 <= C2 <= 0.006 (status 10 otherwise).
+ * Accurate domain: 2.94e-6 <= rho <= 0.0294 (status 11 otherwise).
+ * Accurate domain: 6.96e-8 <= J <= 0.000696 (status 12 otherwise).
+ * Accurate domain: 1000 <= k <= 1e7 (status 13 otherwise).
+ * Accurate domain: 0 <= kV <= 5e6 (status 14 otherwise).
+ * Accurate domain: 0 <= kF <= 100 (status 15 otherwise).
+ * Accurate domain: 0.0001 <= T <= 100 (status 16 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_kp_star_small_T(double C1, double C2, double rho, double J, double k, double kV, double kF, double T, double *kp_small_T, double *kp_large_kV);
 
@@ -219,9 +312,19 @@ int forcestab_cooperating_kp_star_small_T(double C1, double C2, double rho, doub
  * @param[out] asymptote lim T -> oo of kp* (kF -> 0) [V/m]
  * @param[out] M0_infinite lim M0 -> oo of kp* (kF -> 0) [V/m]
  * @param[out] M0_zero lim M0 -> 0 of kp* (kF -> 0) [V/m]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-12 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0.0001 <= T <= 100; refuses outside.
+ * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 8 otherwise).
+ * Accurate domain: 6e-7 <= C2 <= 0.006 (status 9 otherwise).
+ * Accurate domain: 2.94e-6 <= rho <= 0.0294 (status 10 otherwise).
+ * Accurate domain: 6.96e-8 <= J <= 0.000696 (status 11 otherwise).
+ * Accurate domain: 0.01 <= M0 <= 10000 (status 12 otherwise).
+ * Accurate domain: 0 <= kV <= 5e6 (status 13 otherwise).
+ * Accurate domain: 0.0001 <= T <= 100 (status 14 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_kp_star_limits(double C1, double C2, double rho, double J, double M0, double kV, double T, double *asymptote, double *M0_infinite, double *M0_zero);
 
@@ -247,9 +350,23 @@ int forcestab_cooperating_kp_star_limits(double C1, double C2, double rho, doubl
  * @param[out] v dimensionless v [1]
  * @param[out] tau dimensionless tau [1]
  * @param[out] s dimensionless s [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0.01 <= M0 <= 10000; 0 <= b <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.01 <= kp <= 1e8; 0.0001 <= T <= 100; refuses outside.
+ * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 12 otherwise).
+ * Accurate domain: 6e-7 <= C2 <= 0.006 (status 13 otherwise).
+ * Accurate domain: 2.94e-6 <= rho <= 0.0294 (status 14 otherwise).
+ * Accurate domain: 6.96e-8 <= J <= 0.000696 (status 15 otherwise).
+ * Accurate domain: 1000 <= k <= 1e7 (status 16 otherwise).
+ * Accurate domain: 0.01 <= M0 <= 10000 (status 17 otherwise).
+ * Accurate domain: 0 <= b <= 10000 (status 18 otherwise).
+ * Accurate domain: 0 <= kV <= 5e6 (status 19 otherwise).
+ * Accurate domain: 0 <= kF <= 100 (status 20 otherwise).
+ * Accurate domain: 0.01 <= kp <= 1e8 (status 21 otherwise).
+ * Accurate domain: 0.0001 <= T <= 100 (status 22 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_dimensionless(double C1, double C2, double rho, double J, double k, double M0, double b, double kV, double kF, double kp, double T, double *alpha, double *beta, double *mu, double *f, double *v, double *tau, double *s);
 
@@ -265,9 +382,19 @@ int forcestab_cooperating_dimensionless(double C1, double C2, double rho, double
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
  * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; 64 doubles, row-major 8x8
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 10 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 11 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 12 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 13 otherwise).
+ * Accurate domain: 1e-12 <= s <= 1e8 (status 14 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_state_matrix(double alpha, double beta, double mu, double f, double v, double tau, double s, double *A);
 
@@ -283,9 +410,18 @@ int forcestab_cooperating_state_matrix(double alpha, double beta, double mu, dou
  * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
  * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; 36 doubles, row-major 6x6
  * @param[out] A1 matrix of the states delayed by tau [1]; 36 doubles, row-major 6x6
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 10 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 11 otherwise).
+ * Accurate domain: 1e-12 <= s <= 1e8 (status 12 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_dde_matrices(double alpha, double beta, double mu, double f, double v, double s, double *A0, double *A1);
 
@@ -304,9 +440,17 @@ int forcestab_cooperating_dde_matrices(double alpha, double beta, double mu, dou
  * @param[out] s_minus gain s of the minus branch at which lambda = i omega is a root; +inf where the branch is not real [1]
  * @param[out] theta_minus omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
  * @param[out] tau0_minus smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 9 otherwise).
+ * Accurate domain: 0.0001 <= omega <= 10000 (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_dsubdivision_antisymmetric(double alpha, double beta, double f, double v, double omega, double *s_plus, double *theta_plus, double *tau0_plus, double *s_minus, double *theta_minus, double *tau0_minus);
 
@@ -326,9 +470,18 @@ int forcestab_cooperating_dsubdivision_antisymmetric(double alpha, double beta, 
  * @param[out] s_minus gain s of the minus branch at which lambda = i omega is a root; +inf where the branch is not real [1]
  * @param[out] theta_minus omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
  * @param[out] tau0_minus smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 10 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 11 otherwise).
+ * Accurate domain: 0.0001 <= omega <= 10000 (status 12 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_dsubdivision_symmetric(double alpha, double beta, double mu, double f, double v, double omega, double *s_plus, double *theta_plus, double *tau0_plus, double *s_minus, double *theta_minus, double *tau0_minus);
 
@@ -364,9 +517,31 @@ int forcestab_cooperating_dsubdivision_symmetric(double alpha, double beta, doub
  * @param[out] a6 coefficient of lambda^2 of F8 [1]
  * @param[out] a7 coefficient of lambda^1 of F8 [1]
  * @param[out] a8 coefficient of lambda^0 of F8 [1]
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-12 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
+ * Accurate domain: 0.01 <= M0 <= 10000 (status 20 otherwise).
+ * Accurate domain: 0.1 <= M1 <= 10000 (status 21 otherwise).
+ * Accurate domain: 0.1 <= M2 <= 10000 (status 22 otherwise).
+ * Accurate domain: 100 <= k1 <= 1e7 (status 23 otherwise).
+ * Accurate domain: 100 <= k2 <= 1e7 (status 24 otherwise).
+ * Accurate domain: 0 <= b1 <= 10000 (status 25 otherwise).
+ * Accurate domain: 0 <= b2 <= 10000 (status 26 otherwise).
+ * Accurate domain: 0.1 <= d11 <= 1000 (status 27 otherwise).
+ * Accurate domain: 0.1 <= d12 <= 1000 (status 28 otherwise).
+ * Accurate domain: 1 <= d21 <= 10000 (status 29 otherwise).
+ * Accurate domain: 1 <= d22 <= 10000 (status 30 otherwise).
+ * Accurate domain: 0 <= kp1 <= 1e6 (status 31 otherwise).
+ * Accurate domain: 0 <= kp2 <= 1e6 (status 32 otherwise).
+ * Accurate domain: 0 <= kV1 <= 10000 (status 33 otherwise).
+ * Accurate domain: 0 <= kV2 <= 10000 (status 34 otherwise).
+ * Accurate domain: 0 <= kF1 <= 10 (status 35 otherwise).
+ * Accurate domain: 0 <= kF2 <= 10 (status 36 otherwise).
+ * Accurate domain: 1e-5 <= T1 <= 1 (status 37 otherwise).
+ * Accurate domain: 1e-5 <= T2 <= 1 (status 38 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_charpoly_unequal(double M0, double M1, double M2, double k1, double k2, double b1, double b2, double d11, double d12, double d21, double d22, double kp1, double kp2, double kV1, double kV2, double kF1, double kF2, double T1, double T2, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5, double *a6, double *a7, double *a8);
 
@@ -394,9 +569,31 @@ int forcestab_cooperating_charpoly_unequal(double M0, double M1, double M2, doub
  * @param T1 time delay in the loop of manipulator 1 [s]; domain: T1 > 0
  * @param T2 time delay in the loop of manipulator 2 [s]; domain: T2 > 0
  * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; 64 doubles, row-major 8x8
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
+ * Accurate domain: 0.01 <= M0 <= 10000 (status 20 otherwise).
+ * Accurate domain: 0.1 <= M1 <= 10000 (status 21 otherwise).
+ * Accurate domain: 0.1 <= M2 <= 10000 (status 22 otherwise).
+ * Accurate domain: 100 <= k1 <= 1e7 (status 23 otherwise).
+ * Accurate domain: 100 <= k2 <= 1e7 (status 24 otherwise).
+ * Accurate domain: 0 <= b1 <= 10000 (status 25 otherwise).
+ * Accurate domain: 0 <= b2 <= 10000 (status 26 otherwise).
+ * Accurate domain: 0.1 <= d11 <= 1000 (status 27 otherwise).
+ * Accurate domain: 0.1 <= d12 <= 1000 (status 28 otherwise).
+ * Accurate domain: 1 <= d21 <= 10000 (status 29 otherwise).
+ * Accurate domain: 1 <= d22 <= 10000 (status 30 otherwise).
+ * Accurate domain: 0 <= kp1 <= 1e6 (status 31 otherwise).
+ * Accurate domain: 0 <= kp2 <= 1e6 (status 32 otherwise).
+ * Accurate domain: 0 <= kV1 <= 10000 (status 33 otherwise).
+ * Accurate domain: 0 <= kV2 <= 10000 (status 34 otherwise).
+ * Accurate domain: 0 <= kF1 <= 10 (status 35 otherwise).
+ * Accurate domain: 0 <= kF2 <= 10 (status 36 otherwise).
+ * Accurate domain: 1e-5 <= T1 <= 1 (status 37 otherwise).
+ * Accurate domain: 1e-5 <= T2 <= 1 (status 38 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_state_matrix_unequal(double M0, double M1, double M2, double k1, double k2, double b1, double b2, double d11, double d12, double d21, double d22, double kp1, double kp2, double kV1, double kV2, double kF1, double kF2, double T1, double T2, double *A);
 
@@ -424,9 +621,29 @@ int forcestab_cooperating_state_matrix_unequal(double M0, double M1, double M2, 
  * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; 36 doubles, row-major 6x6
  * @param[out] A1 matrix of the states delayed by T1 [1]; 36 doubles, row-major 6x6
  * @param[out] A2 matrix of the states delayed by T2 [1]; 36 doubles, row-major 6x6
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; refuses outside.
+ * Accurate domain: 0.01 <= M0 <= 10000 (status 18 otherwise).
+ * Accurate domain: 0.1 <= M1 <= 10000 (status 19 otherwise).
+ * Accurate domain: 0.1 <= M2 <= 10000 (status 20 otherwise).
+ * Accurate domain: 100 <= k1 <= 1e7 (status 21 otherwise).
+ * Accurate domain: 100 <= k2 <= 1e7 (status 22 otherwise).
+ * Accurate domain: 0 <= b1 <= 10000 (status 23 otherwise).
+ * Accurate domain: 0 <= b2 <= 10000 (status 24 otherwise).
+ * Accurate domain: 0.1 <= d11 <= 1000 (status 25 otherwise).
+ * Accurate domain: 0.1 <= d12 <= 1000 (status 26 otherwise).
+ * Accurate domain: 1 <= d21 <= 10000 (status 27 otherwise).
+ * Accurate domain: 1 <= d22 <= 10000 (status 28 otherwise).
+ * Accurate domain: 0 <= kp1 <= 1e6 (status 29 otherwise).
+ * Accurate domain: 0 <= kp2 <= 1e6 (status 30 otherwise).
+ * Accurate domain: 0 <= kV1 <= 10000 (status 31 otherwise).
+ * Accurate domain: 0 <= kV2 <= 10000 (status 32 otherwise).
+ * Accurate domain: 0 <= kF1 <= 10 (status 33 otherwise).
+ * Accurate domain: 0 <= kF2 <= 10 (status 34 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_dde_matrices_unequal(double M0, double M1, double M2, double k1, double k2, double b1, double b2, double d11, double d12, double d21, double d22, double kp1, double kp2, double kV1, double kV2, double kF1, double kF2, double *A0, double *A1, double *A2);
 
@@ -434,9 +651,12 @@ int forcestab_cooperating_dde_matrices_unequal(double M0, double M1, double M2, 
  * Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the Liénard–Chipart verdict of F3 and F5 (any beta).
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19).
  *
- * Search on forcestab_cooperating_stable: from s = 1e-09 (must be stable) the bracket
- * grows as 1e-09 + 0.001 * 2^k (64 steps at most), then at most 64
- * bisection steps narrow it. Assumes no unstable gap below the bracket found.
+ * Search on forcestab_cooperating_stable: from s = 1e-09 (must be decided stable) the
+ * bracket grows as 1e-09 + 0.001 * 2^k (64 steps at most) to the first probe not
+ * decided stable, then at most 64 bisection steps narrow it; if that probe is undecided,
+ * at most 64 more find the first decided-unstable probe above it (policy of
+ * derive.search). Both outputs are decided verdicts; the edge lies between them. Assumes
+ * no unstable gap below the bracket found.
  *
  * @param alpha motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
  * @param beta sensor damping, b/sqrt(M k) = b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -444,12 +664,23 @@ int forcestab_cooperating_dde_matrices_unequal(double M0, double M1, double M2, 
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
- * @param[out] s_max largest probed s that stable calls stable [1]; +INFINITY if no unstable gain was found
- * @param[out] s_unstable smallest probed s above s_max that stable calls unstable [1]; +INFINITY if no unstable gain was found
- * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
- *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_EUNSTABLE if s = 1e-09 is already unstable (NaN outputs);
- *         FORCESTAB_ENULL if an output pointer is NULL.
+ * @param[out] s_max largest probed s that stable decides stable [1]; +INFINITY if no unstable gain was found
+ * @param[out] s_unstable smallest probed s above s_max that stable decides unstable [1]; +INFINITY if no unstable gain was found
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 10 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 11 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 12 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_EUNSTABLE if s = 1e-09 is already unstable;
+ *         FORCESTAB_EUNDECIDED if the verdict at s = 1e-09 is undecided or no
+ *         decided-unstable gain follows an undecided one;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
  */
 int forcestab_cooperating_max_stable_s(double alpha, double beta, double mu, double f, double v, double tau, double *s_max, double *s_unstable);
 

@@ -21,6 +21,10 @@ def _check(name, value, domain):
     return x
 
 
+class Undecided(ArithmeticError):
+    """A verdict that cannot be decided: a deciding quantity lies within its error bound."""
+
+
 def _sqrt(x):
     return math.sqrt(x) if x >= 0 else math.nan
 
@@ -33,10 +37,12 @@ def _div(a, b):
     return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
+
 def charpoly(alpha, beta, mu, f, v, tau, s):
     """Characteristic polynomial F8 = F3 F5 of (17) with the first-order delay model (9).
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (18).
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -59,8 +65,9 @@ def charpoly(alpha, beta, mu, f, v, tau, s):
         a7: coefficient of lambda^1 of F8 = F3 F5 [1]
         a8: coefficient of lambda^0 of F8 = F3 F5 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -69,8 +76,22 @@ def charpoly(alpha, beta, mu, f, v, tau, s):
     v = _check("v", v, "nonnegative")
     tau = _check("tau", tau, "nonnegative")
     s = _check("s", s, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((tau <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 0 <= tau <= 1000")
+    if not ((s >= 1/1000000000000) and (s <= 100000000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 1e-12 <= s <= 1e8")
 
-    w0 = tau**2
+    w0 = (tau*tau)
     w1 = mu*w0
     w2 = 2*w0
     w3 = beta*w2
@@ -80,11 +101,11 @@ def charpoly(alpha, beta, mu, f, v, tau, s):
     w7 = w1*w6
     w8 = 2*alpha
     w9 = w1*w8 + w7
-    w10 = beta**2
+    w10 = (beta*beta)
     w11 = w10*w2
     w12 = 4*tau
     w13 = beta*w12
-    w14 = alpha**2
+    w14 = (alpha*alpha)
     w15 = mu*w6
     w16 = f*w15
     w17 = tau*w16
@@ -109,9 +130,9 @@ def charpoly(alpha, beta, mu, f, v, tau, s):
     w36 = beta*w35
     w37 = alpha*w36 + w12 + w15 + w30 + w31 + w32 + w33 + w34
     w38 = mu*w10
-    w39 = v**2
+    w39 = (v*v)
     w40 = v*w12
-    w41 = f**2
+    w41 = (f*f)
     w42 = f*w4
     w43 = v*w26
     w44 = f*w13
@@ -128,7 +149,7 @@ def charpoly(alpha, beta, mu, f, v, tau, s):
     w55 = s*w12
     w56 = mu*w41
     w57 = s*w26
-    w58 = s**2
+    w58 = (s*s)
     w59 = 2*v
     w60 = 2*s
     return {
@@ -148,6 +169,7 @@ def factors(alpha, beta, mu, f, v, tau, s):
     """Coefficients of the antisymmetric factor F3 and the symmetric factor F5.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (18).
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -171,8 +193,9 @@ def factors(alpha, beta, mu, f, v, tau, s):
         F5_4: coefficient of lambda^1 of F5 [1]
         F5_5: coefficient of lambda^0 of F5 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -181,6 +204,20 @@ def factors(alpha, beta, mu, f, v, tau, s):
     v = _check("v", v, "nonnegative")
     tau = _check("tau", tau, "nonnegative")
     s = _check("s", s, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("factors: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("factors: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("factors: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("factors: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("factors: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((tau <= 1000)):
+        raise ValueError("factors: outside its accurate domain, which requires 0 <= tau <= 1000")
+    if not ((s >= 1/1000000000000) and (s <= 100000000)):
+        raise ValueError("factors: outside its accurate domain, which requires 1e-12 <= s <= 1e8")
 
     w0 = alpha*tau
     w1 = beta*tau
@@ -206,6 +243,7 @@ def minors(alpha, beta, mu, f, v, tau, s):
     """Every Hurwitz minor of F3 and F5; Liénard–Chipart needs Delta3_2, Delta5_2, Delta5_4 > 0 besides positive coefficients.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19).
+    Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -227,8 +265,9 @@ def minors(alpha, beta, mu, f, v, tau, s):
         Delta5_4: Hurwitz minor Delta4 of F5 [1]
         Delta5_5: Hurwitz minor Delta5 of F5 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -237,18 +276,32 @@ def minors(alpha, beta, mu, f, v, tau, s):
     v = _check("v", v, "nonnegative")
     tau = _check("tau", tau, "positive")
     s = _check("s", s, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("minors: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("minors: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("minors: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("minors: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("minors: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((tau >= 1/1000000) and (tau <= 1000)):
+        raise ValueError("minors: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
+    if not ((s >= 1/1000000000000) and (s <= 100000000)):
+        raise ValueError("minors: outside its accurate domain, which requires 1e-12 <= s <= 1e8")
 
     w0 = alpha*tau
     w1 = beta*tau
     w2 = beta*f
-    w3 = beta**2
+    w3 = (beta*beta)
     w4 = tau*w3
     w5 = f*w4
     w6 = alpha*f
     w7 = w1*w6
-    w8 = tau**2
+    w8 = (tau*tau)
     w9 = beta*w8
-    w10 = alpha**2
+    w10 = (alpha*alpha)
     w11 = tau*w10
     w12 = alpha*w8
     w13 = f*tau
@@ -259,13 +312,13 @@ def minors(alpha, beta, mu, f, v, tau, s):
     w18 = alpha*w17
     w19 = alpha + beta + v + w11 + w12 - w13 - w14 + w15 + w16 + w18 + w4 + w9
     w20 = beta*s
-    w21 = f**2
+    w21 = (f*f)
     w22 = beta*w21
     w23 = f*v
     w24 = s*v
     w25 = alpha*s
     w26 = tau*w21
-    w27 = s**2
+    w27 = (s*s)
     w28 = tau*w27
     w29 = 2*w2
     w30 = s*w2
@@ -289,7 +342,7 @@ def minors(alpha, beta, mu, f, v, tau, s):
     w48 = mu*w0
     w49 = mu*w1
     w50 = beta*mu
-    w51 = mu**2
+    w51 = (mu*mu)
     w52 = alpha*w51
     w53 = beta*w51
     w54 = v*w51
@@ -316,7 +369,7 @@ def minors(alpha, beta, mu, f, v, tau, s):
     w75 = mu*w10
     w76 = 2*w9
     w77 = 4*w50
-    w78 = mu**3
+    w78 = (mu*mu*mu)
     w79 = alpha*w78
     w80 = beta*w78
     w81 = v*w78
@@ -330,10 +383,10 @@ def minors(alpha, beta, mu, f, v, tau, s):
     w89 = w24*w78
     w90 = 8*mu
     w91 = 8*alpha
-    w92 = tau**3
+    w92 = (tau*tau*tau)
     w93 = beta*w92
     w94 = mu*w71
-    w95 = beta**3
+    w95 = (beta*beta*beta)
     w96 = 8*w95
     w97 = w29*w78
     w98 = 12*mu
@@ -354,7 +407,7 @@ def minors(alpha, beta, mu, f, v, tau, s):
     w113 = 16*w3
     w114 = w113*w12
     w115 = 2*w53
-    w116 = v**2
+    w116 = (v*v)
     w117 = s*w8
     w118 = w117*w96
     w119 = w28*w78
@@ -370,7 +423,7 @@ def minors(alpha, beta, mu, f, v, tau, s):
     w129 = mu*w114
     w130 = 2*w51
     w131 = w0*w130*w95
-    w132 = alpha**3
+    w132 = (alpha*alpha*alpha)
     w133 = w132*w92
     w134 = w132*w51
     w135 = 4*w51
@@ -413,7 +466,7 @@ def minors(alpha, beta, mu, f, v, tau, s):
     w172 = mu*w96
     w173 = 32*w95
     w174 = w16*w173
-    w175 = beta**4
+    w175 = (beta*beta*beta*beta)
     w176 = 16*w175
     w177 = s*w0
     w178 = f*w0
@@ -439,7 +492,7 @@ def minors(alpha, beta, mu, f, v, tau, s):
     w198 = 16*w95
     w199 = w11*w198
     w200 = f*w163
-    w201 = v**3
+    w201 = (v*v*v)
     w202 = w116*w123
     w203 = w113*w117
     w204 = tau*w116
@@ -478,12 +531,12 @@ def minors(alpha, beta, mu, f, v, tau, s):
     w237 = w10*w236
     w238 = mu*w132
     w239 = w102*w132
-    w240 = alpha**4
+    w240 = (alpha*alpha*alpha*alpha)
     w241 = w50*w92
     w242 = w187*w27
     w243 = 8*w242
     w244 = w116*w211
-    w245 = s**3
+    w245 = (s*s*s)
     w246 = w245*w78
     w247 = w116*w189
     w248 = w117*w3
@@ -665,7 +718,7 @@ def minors(alpha, beta, mu, f, v, tau, s):
         "Delta5_2": mu*w40 + mu*w56 + w12*w71 + 2*w50 + w52 + w53 + w54 + w55 + w56 + w57 + w59 + w60 - w61 - w62 + w63 + w64 + w65 + w66 + w67 + w68 + w69 + w70 + w72 + w73*w74 + w75*w76,
         "Delta5_3": alpha*w94 + f*w131 + mu*w101 + s*w120 + tau*w140 + v*w111*w13*w95 + w0*w81 + w0*w88 + w0*w89 + w0*w96 + w1*w89 + w10*w115 + w10*w136 + w10*w60 + 4*w10*w64 + w100*w12 + w101 - w102*w39 - w102 - w103 + w104 + w105 + w106 + w107 + w108*w92 + 6*w109 + w110*w82 + w111*w147 + w111*w31 - w111*w35 + w112 + w114 + w115*w116 + w115*w127 + 2*w116*w68 + w116*w69 - w118 - w119 + 3*w120 - w121*w83 + w123*w16 + w123*w34 + w124*w125 + w124*w145 - w126*w23 - w126*w24 + w128*w23 - w128*w38 + w128*w44 + w128*w6 + w129 + w13*w140 + w130*w141 - w130*w34 + w130*w37 + w131 + w133*w77 + w134*w17 + w136 + w137*w5 - w138 + w141*w94 + w142 + w143*w99 + w144 + w146*w40 + w146*w55 + w146*w56 + w148*w94 - w149*w39*w51 - w15*w90 + w150*w34 - w17*w54 + w17*w79 + w17*w86 + w22*w78 - w26*w78 + 6*w3*w63 + w30*w78 + w31*w78 + 6*w32*w51 + w32*w78 + w32*w90 + w33*w78 + w34*w78 + w35*w78 + w36*w78 + w37*w78 + w38*w78 - w38*w94 + w39*w72 + w4*w78 + w4*w98 + w43*w79 + w45*w78 - w47*w51 + w48*w96 + w5*w90 + w52*w73 + w54*w73 + 4*w57 + w59 - 2*w61 + w65*w71 + 2*w65 + 6*w67 + 6*w68 + 6*w70 + 8*w72 + w75*w84 + w77 + w79 + w80 + w81 + w82 + w83 + w84 + w85 + w86 + w87 + w88 + w89 + w9*w98 + w91*w93 + w97 + w99,
         "Delta5_4": 6*alpha*w104 + alpha*w116*w220 + alpha*w162*w93 + alpha*w168 + beta*w197 + f*w143*w171 - f*w190 + f*w235 - f*w244 + f*w247 + f*w257 - f*w259 + f*w261 + f*w262 + f*w269 + 6*f*w276 - f*w282 - f*w293 + f*w320 - mu*w15*w91 + mu*w174 + mu*w193 + mu*w199 + mu*w205 - mu*w217 - mu*w227 - mu*w230 - mu*w252 + mu*w258 - mu*w264 + s*w175*w179 - s*w180 + s*w257 - s*w269 + s*w310 + tau*w132*w137 + v*w10*w220 + v*w113*w141 + v*w127*w82 + v*w148*w171 + v*w156 + v*w168 + v*w286 - v*w75*w83 - w0*w150*w27 + w0*w164 + w0*w206 + w0*w225 + w0*w291 + w10*w123 + w10*w189*w21 + w10*w282 + w102*w139*w27 + w105*w29 - 2*w107*w24 + w108 + 4*w109*w201 + w11*w185 + w11*w280 + w110*w171 + w113*w116*w48 + w113*w125 + w116*w12*w198 + w116*w13*w172 - w116*w186 + w116*w235 + w116*w269 - w117*w163 + w119*w139 + w12*w122*w54 + w12*w194 + w12*w195 - w12*w218 + w12*w228 + 2*w12*w88 + w122*w23*w65 + w123*w133 + w123*w240*w8 - w123*w253 + w124*w66 + w125*w153*w175 + w127*w162*w50 + w129*w23 - w13*w194 - w13*w195 - w13*w218 + w13*w256*w90 + w132*w138 + w132*w301 + 12*w132*w64 + w132*w82 + w133*w135 + w133*w152 - w135*w149*w24 - w135*w226 + w135*w253 - w135*w277 - w137*w231 + w137*w253 + w137*w263 + w14*w175*w194 + w141*w194 + w141*w82 + w142*w308 + w143*w202 + w144*w213 - 12*w146*w248 + w148*w172 + w148*w198 - w150*w226 + w150*w231 - w150*w295 + w151*w210 + w151*w53 + w152 - w153*w49 + w155*w27 + w155 + w156*w213 - w157*w266 + w157 + w158 + w159*w27 + w159 - w160*w167 - w160*w222 - w161 + w162*w4 + w163*w8 + w163 + w164 + w165*w52 + w165*w54 + w165*w74 + w166*w2 + w166*w23 + w167*w191 - w167*w248 + w167*w290 - w169*w52 - w169*w54 - w17*w246 + w170*w48 + w172*w24 + w172*w25 - w172*w28 + w172*w33 + w174 + w176*w177 + w176*w209 + w176*w274 + w176*w287 + w177*w273 + w178*w261 + w178*w262 + w178*w271 - w179 + w18*w21*w81 + w18*w294 - w180 - w183 - w184*w24*w67 + w184*w281 + w184*w323 + w184*w324 + w184*w49 + w185*w2 - w188 - w190 + 32*w191*w75 + w193 + w194*w37 + w195*w22 - w195*w26 + w195*w37 - w196 + w198*w23*w48 + w199 + w200*w8 + w200 + w201*w82 + w202 - w203 + w204*w229 + w205 + w206 - w207*w307 - w208*w48 - w211*w212 + w211*w240 - w211*w283 + w214*w215 + w214*w238 + w219*w52 + w219*w54 + 2*w22*w79 + w221*w27 + w221 + w222*w223 - w222*w248 + w222*w298 + w224*w91 + w225*w231 + w225*w263 - w227 + w228*w74 + w229*w24 + w229*w25 - w229*w38 + w23*w270 + w23*w272 - w23*w275 + w23*w285 - w23*w301 - w230 - w232*w86 - w232*w87 + w233 + w235 + w237 + w238*w83 + 2*w239 + w24*w270 - w24*w285 - 12*w24*w3*w65 + 8*w240*w241 + w243 - w244 + w247 + 12*w249 + w250*w27 + w250 + w251*w48 - w252 - w253*w316 + w254*w52 + w254*w79 - 24*w255 + 4*w256*w61 + w257 + w258 + w259 + w260 + w261 + w262 - w263*w273 - w264 + 8*w265 - w267*w67 - w268 + w27*w303*w71 + w272*w44 + w272*w6 - w275*w30 - w277*w90 - 20*w278 + w279*w36 + 8*w281 + w284*w55 + w288*w67 + w289 + w29*w8*w81 + w291 + w292*w56 - w293 - w296*w74 + w297*w44 + w299*w300 + w299*w307 + w302*w83 - w304*w74 + w305*w74 + w306*w83 + 20*w309 + w31*w314 + w310 + w312 + w313 - w314*w32 + w315*w72 - w317*w56 + w318*w61 - w318*w65 + w319*w61 + w319*w62 + w320 + w322 - w38*w97 + w53*w91 + w56*w88 + w58*w81 + w63*w96 + w64*w91 + w76*w81,
-        "Delta5_5": -alpha*w186*w24 + alpha*w340 - alpha*w349*w64 - f*w236*w245 - f*w243 - f*w322 + f*w333 - f*w350 + f*w364 + f*w374 + f*w386 + f*w389 - f*w414 + f*w418 + mu*s*w260 + mu*w13*w401 - mu*w191*w369 + mu*w348 + mu*w355 + mu*w357 - mu*w366 - mu*w381 - mu*w390 - s**4*w236 + s*w10*w186 + s*w113*w75 + 4*s*w239 + v*w12*w346 + v*w161*w238 + v*w245*w351 + w0*w122*w246 - w0*w245*w316 + w0*w335 + w0*w346 + w0*w412 + w1*w335 + w1*w358 - w10*w156*w317 + w10*w181*w253 + w10*w24*w416 + 40*w10*w324 + w10*w387 + w102*w124*w245 + w103*w315 + w104*w344 + w106*w331 + w11*w397 + w110*w339 + w112*w379 + w113*w25*w395 + w113*w345*w54 + w113*w398 + w116*w203*w75 - w116*w243 + w116*w28*w297 + w116*w368*w52 + w117*w132*w173 + w117*w388 + w117*w407 - 24*w12*w224*w27 + w12*w342 - w12*w378 - w12*w382 + w121*w339 - w122*w27*w383 + w122*w295*w78 + w125*w176*w27 + w125*w208 + w13*w279*w283 - w13*w342 + w13*w347*w409 - w13*w378 - w132*w27*w416 + w133*w208 + w133*w341 + w134*w169 + w134*w375 + w134*w406 + 24*w134*w42 + w141*w171*w24 + w141*w296 + 32*w141*w326 - 8*w141*w343 + w143*w346 - w145*w370 + w146*w23*w406 + w146*w31*w362 + w147*w361 + w148*w340 + w148*w360*w51 + w153*w276 - w156*w24*w75 + w156*w245*w52 - w156*w302 + w16*w397 + w160*w54*w91 + w161*w376 + w162*w326 - w162*w343 + w165*w86 + w165*w89 + w166*w21*w42 - w166*w384 + w169*w292 + w169*w405 - w170*w321 - w170*w410*w51 + w171*w283 - w171*w392 + w173*w209*w23 + w176*w417 + w177*w207 + w177*w271 - w178*w181*w27 - w178*w182 + w178*w335 - w178*w341 + w178*w364 + w178*w389 - w178*w411 + w181*w287 + w181*w353*w95 + w181*w365 + w181*w392 - w181*w410 - w183*w21 - w186*w27 + w187*w201*w267 + 16*w187*w245 + w188*w240 - w196*w21 - w198*w245*w74 + w198*w27*w66 + w198*w371*w44 + w198*w46*w51 - w2*w27*w393 + w203*w376 + w207*w215*w38 + w207*w253*w75 - w207*w263 + w207*w413 + w208*w394 + 48*w209*w3 + w21*w328 + w21*w332 + w210*w362 + 12*w212*w276 + w213*w286 + w215*w363 + w216*w337 + 64*w216*w75 + w217 + 24*w223*w371 + w23*w403 + w230*w266 - w233*w27 - 40*w234*w27 + 24*w234*w283 + w237*w245 + w238*w363 + w238*w375 + w24*w329 + w24*w336 + w24*w338 + w24*w367 - w241*w349 - 16*w242 - w245*w54*w84 + w245*w55*w79 + w245*w56*w81 - w249*w334 + w25*w336 + w25*w338 + w25*w367 - w253*w388 + 16*w255 + w263*w407 - w263*w54*w96 - w265*w347 - w266*w330 + w267*w88 + w268 + w27*w289 + 16*w27*w309 + w27*w312 + w27*w385 - w27*w79*w83 + w271*w365 + w271*w415 + w274*w373 + 32*w277 + w279*w345 - w279*w353 + w279*w399 + w280*w38 - 32*w283*w49 + w283*w61*w96 + 16*w284*w31 - w290*w337 + w292*w400 - w294*w55 + w297*w399 + 64*w298 - w299*w413 + w3*w337*w365 + w30*w393 + w300*w373 - w303*w347 + w304*w52 + w304*w54 - w304*w65 + w305*w62 + w306*w368 + w308*w334*w9 + w31*w342 + w311*w352 + w313 + w314*w45 + w316*w415 + w317*w83 + w321*w391 - w323*w347 + 24*w324 + w325*w326 - w325*w343 + w327*w52 + w327*w54 + w328 + w33*w403 + w330 + w331*w37*w51 + w331*w405 - w331*w61 + w331*w65 + w331*w79 + w332 + w333*w43 + w333 - w334*w93 + w335 + w342*w37 - 24*w343*w92 + w344*w80 + w346*w48 - w347*w383 + w348 - w350 - w351*w384 + 24*w352*w63 + w354*w38 + w355 + w357 + w358 + w359*w409 - w359*w81 + 8*w36*w88 + w360*w65 + w360*w74 + w361*w48*w95 + w363*w395 + w364 - w366 - w370*w48 + w372*w52 + w372*w65 - w373*w417 + w374 - w377*w391 - 8*w377 + w379*w41*w51 - w380*w402 - w381 - w382*w74 + w386 + w387*w75 + w389 - w390 + w394*w404 + w396*w402 + w396*w48 - 8*w398 + w400*w88 + w401*w74 + w402*w404 + w403*w44 + w403*w6 + w408*w61 - w408*w65 + w412 - w414 + w418 + 12*w42*w79 + w55*w89 + w56*w89,
+        "Delta5_5": -alpha*w186*w24 + alpha*w340 - alpha*w349*w64 - f*w236*w245 - f*w243 - f*w322 + f*w333 - f*w350 + f*w364 + f*w374 + f*w386 + f*w389 - f*w414 + f*w418 + mu*s*w260 + mu*w13*w401 - mu*w191*w369 + mu*w348 + mu*w355 + mu*w357 - mu*w366 - mu*w381 - mu*w390 - (s*s*s*s)*w236 + s*w10*w186 + s*w113*w75 + 4*s*w239 + v*w12*w346 + v*w161*w238 + v*w245*w351 + w0*w122*w246 - w0*w245*w316 + w0*w335 + w0*w346 + w0*w412 + w1*w335 + w1*w358 - w10*w156*w317 + w10*w181*w253 + w10*w24*w416 + 40*w10*w324 + w10*w387 + w102*w124*w245 + w103*w315 + w104*w344 + w106*w331 + w11*w397 + w110*w339 + w112*w379 + w113*w25*w395 + w113*w345*w54 + w113*w398 + w116*w203*w75 - w116*w243 + w116*w28*w297 + w116*w368*w52 + w117*w132*w173 + w117*w388 + w117*w407 - 24*w12*w224*w27 + w12*w342 - w12*w378 - w12*w382 + w121*w339 - w122*w27*w383 + w122*w295*w78 + w125*w176*w27 + w125*w208 + w13*w279*w283 - w13*w342 + w13*w347*w409 - w13*w378 - w132*w27*w416 + w133*w208 + w133*w341 + w134*w169 + w134*w375 + w134*w406 + 24*w134*w42 + w141*w171*w24 + w141*w296 + 32*w141*w326 - 8*w141*w343 + w143*w346 - w145*w370 + w146*w23*w406 + w146*w31*w362 + w147*w361 + w148*w340 + w148*w360*w51 + w153*w276 - w156*w24*w75 + w156*w245*w52 - w156*w302 + w16*w397 + w160*w54*w91 + w161*w376 + w162*w326 - w162*w343 + w165*w86 + w165*w89 + w166*w21*w42 - w166*w384 + w169*w292 + w169*w405 - w170*w321 - w170*w410*w51 + w171*w283 - w171*w392 + w173*w209*w23 + w176*w417 + w177*w207 + w177*w271 - w178*w181*w27 - w178*w182 + w178*w335 - w178*w341 + w178*w364 + w178*w389 - w178*w411 + w181*w287 + w181*w353*w95 + w181*w365 + w181*w392 - w181*w410 - w183*w21 - w186*w27 + w187*w201*w267 + 16*w187*w245 + w188*w240 - w196*w21 - w198*w245*w74 + w198*w27*w66 + w198*w371*w44 + w198*w46*w51 - w2*w27*w393 + w203*w376 + w207*w215*w38 + w207*w253*w75 - w207*w263 + w207*w413 + w208*w394 + 48*w209*w3 + w21*w328 + w21*w332 + w210*w362 + 12*w212*w276 + w213*w286 + w215*w363 + w216*w337 + 64*w216*w75 + w217 + 24*w223*w371 + w23*w403 + w230*w266 - w233*w27 - 40*w234*w27 + 24*w234*w283 + w237*w245 + w238*w363 + w238*w375 + w24*w329 + w24*w336 + w24*w338 + w24*w367 - w241*w349 - 16*w242 - w245*w54*w84 + w245*w55*w79 + w245*w56*w81 - w249*w334 + w25*w336 + w25*w338 + w25*w367 - w253*w388 + 16*w255 + w263*w407 - w263*w54*w96 - w265*w347 - w266*w330 + w267*w88 + w268 + w27*w289 + 16*w27*w309 + w27*w312 + w27*w385 - w27*w79*w83 + w271*w365 + w271*w415 + w274*w373 + 32*w277 + w279*w345 - w279*w353 + w279*w399 + w280*w38 - 32*w283*w49 + w283*w61*w96 + 16*w284*w31 - w290*w337 + w292*w400 - w294*w55 + w297*w399 + 64*w298 - w299*w413 + w3*w337*w365 + w30*w393 + w300*w373 - w303*w347 + w304*w52 + w304*w54 - w304*w65 + w305*w62 + w306*w368 + w308*w334*w9 + w31*w342 + w311*w352 + w313 + w314*w45 + w316*w415 + w317*w83 + w321*w391 - w323*w347 + 24*w324 + w325*w326 - w325*w343 + w327*w52 + w327*w54 + w328 + w33*w403 + w330 + w331*w37*w51 + w331*w405 - w331*w61 + w331*w65 + w331*w79 + w332 + w333*w43 + w333 - w334*w93 + w335 + w342*w37 - 24*w343*w92 + w344*w80 + w346*w48 - w347*w383 + w348 - w350 - w351*w384 + 24*w352*w63 + w354*w38 + w355 + w357 + w358 + w359*w409 - w359*w81 + 8*w36*w88 + w360*w65 + w360*w74 + w361*w48*w95 + w363*w395 + w364 - w366 - w370*w48 + w372*w52 + w372*w65 - w373*w417 + w374 - w377*w391 - 8*w377 + w379*w41*w51 - w380*w402 - w381 - w382*w74 + w386 + w387*w75 + w389 - w390 + w394*w404 + w396*w402 + w396*w48 - 8*w398 + w400*w88 + w401*w74 + w402*w404 + w403*w44 + w403*w6 + w408*w61 - w408*w65 + w412 - w414 + w418 + 12*w42*w79 + w55*w89 + w56*w89,
     }
 
 
@@ -673,6 +726,7 @@ def stable(alpha, beta, mu, f, v, tau, s):
     """Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19).
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8 (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -685,10 +739,12 @@ def stable(alpha, beta, mu, f, v, tau, s):
 
     Returns:
         dict with
-        stable: 1 if every coefficient and Liénard–Chipart minor of F3 and F5 is positive, else 0 [1]
+        stable: 1 if every coefficient and Liénard–Chipart minor of F3 and F5 exceeds its rounding bound, 0 if one is below minus its bound, NaN (undecided) otherwise [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8.
+        Undecided: if a quantity that decides stable lies within its error bound.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -697,231 +753,397 @@ def stable(alpha, beta, mu, f, v, tau, s):
     v = _check("v", v, "nonnegative")
     tau = _check("tau", tau, "positive")
     s = _check("s", s, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("stable: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("stable: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("stable: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("stable: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("stable: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((tau >= 1/1000000) and (tau <= 1000)):
+        raise ValueError("stable: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
+    if not ((s >= 1/1000000000000) and (s <= 100000000)):
+        raise ValueError("stable: outside its accurate domain, which requires 1e-12 <= s <= 1e8")
 
-    w0 = mu*tau
-    w1 = beta*f
-    w2 = f*tau
-    w3 = s*tau
-    w4 = tau*v
-    w5 = alpha*w4
-    w6 = beta*w4
-    w7 = tau**2
-    w8 = alpha*w7
-    w9 = alpha**2
-    w10 = tau*w9
-    w11 = beta*w7
-    w12 = beta**2
-    w13 = tau*w12
-    w14 = 2*beta
-    w15 = alpha*tau
-    w16 = w1*w15
-    w17 = f*w13
-    w18 = mu**2
-    w19 = alpha*w18
-    w20 = beta*w18
-    w21 = v*w18
-    w22 = 4*w11
-    w23 = 4*w13
-    w24 = w1*w18
-    w25 = 4*alpha
-    w26 = beta*w0
-    w27 = 4*w12
-    w28 = w18*w2
-    w29 = w18*w3
-    w30 = w15*w21
-    w31 = w20*w4
-    w32 = w18*w8
-    w33 = w10*w18
-    w34 = w11*w18
-    w35 = w13*w18
-    w36 = w0*w12
-    w37 = w1*w19
-    w38 = w17*w18
-    w39 = mu*w12
-    w40 = w39*w8
-    w41 = mu*w11
-    w42 = w41*w9
-    w43 = beta*mu
-    w44 = 8*alpha
-    w45 = 8*v
-    w46 = 8*s
-    w47 = w20*w44
-    w48 = mu**3
-    w49 = w14*w48
-    w50 = alpha*w49
-    w51 = 16*w11
-    w52 = alpha*w51
-    w53 = 16*w13
-    w54 = v*w48
-    w55 = w25*w54
-    w56 = w20*w45
-    w57 = v*w49
-    w58 = 16*s
-    w59 = tau**3
-    w60 = beta*w59
-    w61 = 2*w48
-    w62 = w61*w9
-    w63 = v**2
-    w64 = w61*w63
-    w65 = w25*w48
-    w66 = 24*w41
-    w67 = 16*w60
-    w68 = alpha*v
-    w69 = w67*w68
-    w70 = 24*w36
-    w71 = beta**3
-    w72 = s*w71
-    w73 = mu*w72
-    w74 = 32*w71
-    w75 = beta**4
-    w76 = 16*w75
-    w77 = w3*w76
-    w78 = 4*w2
-    w79 = w19*w78
-    w80 = w2*w61
-    w81 = alpha*w80
-    w82 = 8*w9
-    w83 = 8*w1
-    w84 = w21*w83
-    w85 = 4*w54
-    w86 = mu*w60
-    w87 = 24*s
-    w88 = 8*w20
-    w89 = w45*w73
-    w90 = w21*w78
-    w91 = v*w80
-    w92 = w67*w9
-    w93 = 16*w71
-    w94 = f*w62
-    w95 = alpha**3
-    w96 = 4*w20
-    w97 = w61*w95
-    w98 = v**3
-    w99 = w96*w98
-    w100 = 8*w63
-    w101 = w12*w7
-    w102 = tau*w63
-    w103 = mu*w8
-    w104 = alpha*w48
-    w105 = 16*w12
-    w106 = w0*w105
-    w107 = f*w106
-    w108 = 32*w36
-    w109 = s*w108
-    w110 = w0*w75
-    w111 = 4*w24
-    w112 = w1*w61
-    w113 = v*w58
-    w114 = f**2
-    w115 = 12*w11
-    w116 = 12*w20
-    w117 = alpha*w63
-    w118 = s**2
-    w119 = w11*w61
-    w120 = 12*w13
-    w121 = w12*w21
-    w122 = w121*w44
-    w123 = w13*w61
-    w124 = alpha*w59
-    w125 = w124*w58
-    w126 = v*w8
-    w127 = 4*w19
-    w128 = w127*w72
-    w129 = w58*w71
-    w130 = w129*w8
-    w131 = w114*w61
-    w132 = s*w59
-    w133 = 4*w21
-    w134 = w133*w8
-    w135 = s*w61
-    w136 = w126*w61
-    w137 = w10*w116
-    w138 = v*w9
-    w139 = w10*w48
-    w140 = w0*w93
-    w141 = w10*w85
-    w142 = 8*w95
-    w143 = alpha**4
-    w144 = 8*w143
-    w145 = 12*s
-    w146 = mu*w101
-    w147 = 8*w71
-    w148 = w118*w147
-    w149 = 4*w71
-    w150 = s*w149
-    w151 = w150*w21
-    w152 = v*w7
-    w153 = w129*w152
-    w154 = 4*w18
-    w155 = f*w7
-    w156 = w0*w129
-    w157 = f*w0
-    w158 = s*w75
-    w159 = w157*w158
-    w160 = w18*w27
-    w161 = w160*w9
-    w162 = w101*w9
-    w163 = 32*w162
-    w164 = w7*w9
-    w165 = w154*w164
-    w166 = w62*w7
-    w167 = w59*w95
-    w168 = w7*w95
-    w169 = w160*w63
-    w170 = w118*w61
-    w171 = w12*w170
-    w172 = w118*w7
-    w173 = w172*w76
-    w174 = 8*w24
-    w175 = w11*w19
-    w176 = s*w22
-    w177 = 16*w17
-    w178 = v*w40
-    w179 = 32*w178
-    w180 = w13*w58
-    w181 = w3*w75
-    w182 = s*w82
-    w183 = tau*w170
-    w184 = f*w46
-    w185 = w100*w71
-    w186 = w59*w9
-    w187 = mu*w163
-    w188 = w149*w33
-    w189 = v*w164
-    w190 = w164*w75
-    w191 = mu*w168
-    w192 = w101*w18
-    w193 = w18*w23
-    w194 = w101*w135
-    w195 = alpha*w131
-    w196 = alpha*w170
-    w197 = 16*f
-    w198 = s*w17
-    w199 = w2*w71
-    w200 = w114*w23
-    w201 = w118*w23
-    w202 = w19*w63
-    w203 = w121*w8
-    w204 = 8*w203
-    w205 = w10*w49
-    w206 = w11*w21
-    w207 = mu*w162
-    w208 = w13*w21
-    w209 = f*w188
-    w210 = w46*w71
-    w211 = v*w13
-    w212 = w118*w149
-    w213 = w149*w63
-    w214 = w192*w82
-    return {
-        "stable": ((1) if (tau > 0) and (w0 > 0) and (alpha + beta + v + w1 + w10 + w11 + w13 + w14*w15 + w16 + w17 - w2 - w3 + w5 + w6 + w8 > 0) and (2*f*w36 + mu*w14 + mu*w22 + tau*w37 + w0*w27 + 2*w15*w20 + w19 + w20 + w21 + w22 + w23 + w24 + w25*w26 + w27*w8 - w28 - w29 + w30 + w31 + w32 + w33 + w34 + w35 + w38 + 2*w40 + 2*w42 > 0) and (alpha*w107 - alpha*w109 + alpha*w110*w58 + alpha*w119 + alpha*w123 + alpha*w2*w64 + 12*alpha*w21*w3*w71 - alpha*w26*w45 + alpha*w53 + alpha*w66 + alpha*w70 + alpha*w77 + 4*beta*w139 + f*w122 + f*w128 - f*w134 + f*w136 + f*w140*w68 + f*w141 + f*w151 + f*w161 - f*w165 + f*w169 + f*w171 - f*w194 + f*w204 + f*w214 + f*w55 + f*w64 + mu*w1*w45*w7 - mu*w130 - mu*w153 - mu*w173 + mu*w189*w93 + mu*w190*w46 - mu*w52*w63 + mu*w69 + mu*w92 - s**3*tau*w49 - 20*s*w10*w20 - s*w111*w8 + s*w122 + s*w154*w155 + s*w161 - s*w166 + s*w169 - s*w179 - s*w187 + s*w193*w95 + s*w202*w23 + s*w209 - s*w47 - s*w56 - s*w81 - s*w91 + tau*w1*w64 + tau*w118*w88 + tau*w143*w96 + tau*w97 + v*w105*w186 + v*w107 - v*w109 - v*w11*w135 + v*w119 + v*w123 + v*w124*w96 + 16*v*w146*w95 + v*w51 + v*w53 + v*w66 + v*w70 + v*w77 - w0*w148 + w0*w68*w74 - w1*w135*w8 + 6*w1*w139 - w1*w183 + w1*w65 + w1*w85 + 12*w10*w24 + w10*w93 + w100*w207 + w100*w39 + w101*w170 - w101*w58 - w102*w111 + w102*w154*w71 + w102*w49 + w102*w93 - w102*w96 - w103*w148 + w103*w158*w45 + w103*w185 + w103*w83 - w104*w176 + w104*w201 + 6*w104*w6 + w105*w167 + w106*w117 + w106*w95 + w108*w138 + w11*w196 + w110*w113 - w111*w3 + w112*w152 - w112*w3 + w112*w8 + w113*w41 + w114*w205 + w114*w50 + w114*w57 + w115*w19 + w115*w21 + w116*w117 + w116*w138 + 24*w118*w146 + 8*w118*w175 + 16*w118*w192 + w118*w205 + w118*w50 + w118*w57 - w12*w125 + 32*w12*w126 + w120*w19 + w120*w21 + w122 - w124*w135 - w125*w39 - w126*w135 + w126*w58*w75 - w127*w132 + w127*w17*w63 + w127*w181 - w127*w198 + w128 + w13*w195 - w130 - w131*w15 + w131*w211 - w131*w4 - w132*w19*w27 - w132*w49 - w132*w9*w96 + w133*w181 + w133*w186 - w133*w198 + w134 + w135*w155 + w136 + w137*w63 + w137 + w140*w63 + w140*w9 + w141 + w142*w34 + w142*w35 + w142*w41 + w144*w146 + w144*w86 - w145*w162*w18 - w145*w192 - w145*w20*w59 - w145*w203 - w146*w184 - w146*w87 + w147*w191 + w147*w30 + w15*w64 + w15*w99 - w150*w32 - w151*w7 + w151 - w153 + w154*w167 - w154*w172*w75 + w156*w68 + w156*w9 + w157*w185 + w157*w71*w82 + w158*w79 + w158*w90 + w159*w44 + w159*w45 + 8*w16*w21 + w161 + w163 + w164*w84 + w164*w89 + w165 + w166 + 8*w167*w39 + w168*w174 + w168*w93 + w169 + w17*w196 + w17*w21*w82 + w17*w65 + w17*w85 + w170*w199 + w170*w211 + w171 + w172*w61 - w173 + w174*w8 - w175*w46 + w176*w21 + w177*w19 + w177*w21 + w178*w197 + w179 - w180*w19 - w180*w21 - w182*w206 + w182*w208 - w182*w86 + w183*w71 - w184*w192 + w186*w39*w45 + w186*w96 + w187 + w188 + w189*w74 + w19*w200 - w19*w201 + w190*w58 + w191*w210 + w193*w98 - w194 + w195*w6 + w196*w6 + w197*w207 + w199*w21*w44 + w2*w21*w25*w72 + w2*w97 - 24*w20*w3*w68 + w200*w21 - w201*w21 + w202*w53 + w204 + w206*w82 + 20*w208*w9 + w209 + w210*w33 + w212*w28 - w212*w32 + w213*w28 + w213*w29 + w214 - w26*w46 - 16*w26*w63 + w26*w82 - w3*w49 - w3*w63*w96 - w3*w65 - w3*w85 - w3*w88 + 12*w31*w95 - w34*w46*w95 + 8*w37 + 4*w38*w95 + 16*w39*w68 + w39*w82 - w42*w45 + w43*w44 + w43*w45 + w44*w73 + w45*w86*w95 + w47 + w48*w5*w83 + w5*w74 + w5*w88 + w50 + w52 + w55 + w56 + w57 - w58*w60 + w62 + w63*w8*w93 + w64 + w69 + w7*w84 + w7*w94 - w79 - w81 + w84 - w86*w87 + w89 - w90 - w91 + w92 + w94 + w95*w96 + w99 > 0) else (0)),
+    w0 = beta*f
+    w1 = f*tau
+    w2 = s*tau
+    w3 = tau*v
+    w4 = alpha*w3
+    w5 = beta*w3
+    w6 = (tau*tau)
+    w7 = alpha*w6
+    w8 = (alpha*alpha)
+    w9 = tau*w8
+    w10 = beta*w6
+    w11 = (beta*beta)
+    w12 = tau*w11
+    w13 = alpha*tau
+    w14 = beta*w13
+    w15 = w0*w13
+    w16 = f*w12
+    w17 = alpha + beta + v + w0 - w1 + w10 + w12 + 2*w14 + w15 + w16 - w2 + w4 + w5 + w7 + w9
+    w18 = 4.22e-15*alpha
+    w19 = 4.22e-15*beta
+    w20 = 4.22e-15*v
+    w21 = tau*w0
+    w22 = 4.22e-15*w0 + 4.22e-15*w1 + 4.22e-15*w10 + 4.22e-15*w12 + w13*w20 + 8.44e-15*w14 + 4.22e-15*w16 + w18*w21 + w18 + w19*w3 + w19 + 4.22e-15*w2 + w20 + 4.22e-15*w7 + 4.22e-15*w9
+    w23 = beta*mu
+    w24 = (mu*mu)
+    w25 = alpha*w24
+    w26 = 6.88e-15*w25
+    w27 = beta*w24
+    w28 = 6.88e-15*w27
+    w29 = 2.75e-14*w10
+    w30 = 2.75e-14*w12
+    w31 = v*w24
+    w32 = 6.88e-15*w31
+    w33 = mu*tau
+    w34 = beta*w33
+    w35 = alpha*w34
+    w36 = w0*w24
+    w37 = w1*w24
+    w38 = w2*w24
+    w39 = w13*w27
+    w40 = 1.38e-14*mu
+    w41 = w11*w7
+    w42 = w24*w7
+    w43 = w24*w9
+    w44 = w10*w24
+    w45 = w12*w24
+    w46 = w10*w8
+    w47 = w16*w24
+    w48 = mu*w29 + mu*w30 + w13*w32 + w16*w40 + w21*w26 + 1.38e-14*w23 + w26 + w28*w3 + w28 + w29 + w30 + w32 + 2.75e-14*w35 + 6.88e-15*w36 + 6.88e-15*w37 + 6.88e-15*w38 + 1.38e-14*w39 + w40*w41 + w40*w46 + 2.75e-14*w41 + 6.88e-15*w42 + 6.88e-15*w43 + 6.88e-15*w44 + 6.88e-15*w45 + 6.88e-15*w47
+    w49 = 4*w10
+    w50 = 4*w12
+    w51 = w13*w31
+    w52 = w27*w3
+    w53 = 2*mu
+    w54 = -f*tau*w24 + mu*w49 + mu*w50 - s*tau*w24 + w16*w53 + w21*w25 + 2*w23 + w25 + w27 + w31 + 4*w35 + w36 + 2*w39 + w41*w53 + 4*w41 + w42 + w43 + w44 + w45 + w46*w53 + w47 + w49 + w50 + w51 + w52
+    w55 = 5.4e-13*alpha
+    w56 = 5.4e-13*v
+    w57 = w23*w56
+    w58 = 5.4e-13*w23
+    w59 = w27*w55
+    w60 = (mu*mu*mu)
+    w61 = 1.35e-13*w60
+    w62 = beta*w61
+    w63 = alpha*w62
+    w64 = 1.08e-12*w10
+    w65 = alpha*w64
+    w66 = 1.08e-12*w12
+    w67 = alpha*w66
+    w68 = 2.7e-13*w60
+    w69 = alpha*v
+    w70 = w68*w69
+    w71 = w27*w56
+    w72 = v*w62
+    w73 = 1.08e-12*s
+    w74 = (tau*tau*tau)
+    w75 = beta*w74
+    w76 = v*w64
+    w77 = w61*w8
+    w78 = (v*v)
+    w79 = w61*w78
+    w80 = 5.4e-13*w0
+    w81 = w0*w68
+    w82 = 1.62e-12*mu
+    w83 = alpha*w82
+    w84 = 1.08e-12*w69
+    w85 = mu*w11
+    w86 = (beta*beta*beta)
+    w87 = mu*s
+    w88 = w86*w87
+    w89 = 2.16e-12*w86
+    w90 = (beta*beta*beta*beta)
+    w91 = 1.08e-12*w90
+    w92 = w2*w91
+    w93 = alpha*w92
+    w94 = 2.7e-13*w1
+    w95 = w25*w94
+    w96 = w1*w61
+    w97 = alpha*w96
+    w98 = w2*w68
+    w99 = w31*w80
+    w100 = s*w74
+    w101 = v*w10
+    w102 = 5.4e-13*w27
+    w103 = v*w12
+    w104 = w56*w88
+    w105 = v*w92
+    w106 = w31*w94
+    w107 = v*w96
+    w108 = w75*w8
+    w109 = 5.4e-13*mu
+    w110 = w11*w8
+    w111 = 1.08e-12*w86
+    w112 = w111*w9
+    w113 = f*w77
+    w114 = (alpha*alpha*alpha)
+    w115 = 2.7e-13*w27
+    w116 = tau*w114
+    w117 = (v*v*v)
+    w118 = w115*w117
+    w119 = w11*w78
+    w120 = w109*w119
+    w121 = w11*w6
+    w122 = tau*w78
+    w123 = w109*w7
+    w124 = w23*w74
+    w125 = 4.05e-13*w60
+    w126 = alpha*w5
+    w127 = mu*w16
+    w128 = alpha*w12
+    w129 = 2.16e-12*w87
+    w130 = w33*w86
+    w131 = w130*w69
+    w132 = mu*w56
+    w133 = w0*w6
+    w134 = w0*w61
+    w135 = 1.08e-12*v
+    w136 = (f*f)
+    w137 = 8.1e-13*w10
+    w138 = 8.1e-13*w27
+    w139 = alpha*w78
+    w140 = (s*s)
+    w141 = w10*w61
+    w142 = 8.1e-13*w12
+    w143 = w11*w31
+    w144 = w143*w55
+    w145 = w12*w61
+    w146 = alpha*w145
+    w147 = alpha*w74
+    w148 = v*w41
+    w149 = 2.16e-12*w148
+    w150 = 2.7e-13*w86
+    w151 = s*w150
+    w152 = w151*w25
+    w153 = w73*w86
+    w154 = w153*w7
+    w155 = w136*w61
+    w156 = 2.7e-13*w100*w25
+    w157 = 2.7e-13*w31
+    w158 = w157*w7
+    w159 = v*w7
+    w160 = w159*w61
+    w161 = w74*w8
+    w162 = w161*w23
+    w163 = w138*w9
+    w164 = v*w8
+    w165 = w68*w9
+    w166 = v*w165
+    w167 = w10*w114
+    w168 = mu*w114
+    w169 = (alpha*alpha*alpha*alpha)
+    w170 = w169*w74
+    w171 = tau*w169
+    w172 = tau*w140
+    w173 = (s*s*s)
+    w174 = beta*tau
+    w175 = v*w141
+    w176 = v*w145
+    w177 = 5.4e-13*w140
+    w178 = w111*w78
+    w179 = w151*w31
+    w180 = v*w6
+    w181 = w153*w180
+    w182 = 2.7e-13*w24
+    w183 = f*w6
+    w184 = s*w183
+    w185 = s*w61
+    w186 = 5.4e-13*w31
+    w187 = w4*w60
+    w188 = mu*w69
+    w189 = w111*w188
+    w190 = w87*w90
+    w191 = w1*w190
+    w192 = w182*w8
+    w193 = w11*w192
+    w194 = w110*w6
+    w195 = 2.16e-12*w194
+    w196 = w192*w6
+    w197 = w6*w77
+    w198 = w114*w74
+    w199 = w11*w198
+    w200 = w114*w6
+    w201 = w119*w182
+    w202 = w140*w61
+    w203 = w11*w202
+    w204 = w140*w6
+    w205 = w204*w91
+    w206 = 5.4e-13*w36
+    w207 = mu*w78
+    w208 = s*w10
+    w209 = w69*w74
+    w210 = alpha*w10
+    w211 = 1.08e-12*w16
+    w212 = w16*w68
+    w213 = w12*w73
+    w214 = 5.4e-13*w86
+    w215 = w2*w90
+    w216 = 2.7e-13*w25
+    w217 = w159*w90
+    w218 = alpha*w1
+    w219 = w36*w9
+    w220 = w0*w9
+    w221 = w100*w8
+    w222 = mu*w12*w164
+    w223 = f*w109
+    w224 = w86*w9
+    w225 = w114*w52
+    w226 = w1*w86
+    w227 = w226*w78
+    w228 = w110*w74
+    w229 = w150*w43
+    w230 = w6*w8
+    w231 = v*w230
+    w232 = w230*w90
+    w233 = 5.4e-13*w114
+    w234 = w233*w44
+    w235 = w200*w86
+    w236 = w109*w235
+    w237 = w121*w169
+    w238 = w121*w140
+    w239 = w121*w24
+    w240 = s*w239
+    w241 = 2.7e-13*w45
+    w242 = w121*w185
+    w243 = w122*w86
+    w244 = tau*w86
+    w245 = f*mu
+    w246 = s*w16
+    w247 = w226*w31
+    w248 = 8.1e-13*w31
+    w249 = alpha*w86
+    w250 = w2*w249
+    w251 = s*w90
+    w252 = w190*w7
+    w253 = w10*w25
+    w254 = w12*w216
+    w255 = w25*w78
+    w256 = w186*w41
+    w257 = w123*w86
+    w258 = w62*w9
+    w259 = w186*w46
+    w260 = w194*w245
+    w261 = w12*w8
+    w262 = w261*w31
+    w263 = f*w229
+    w264 = mu*w231
+    w265 = s*w43
+    w266 = s*w232
+    w267 = w114*w47
+    w268 = w121*w168
+    w269 = s*w114
+    w270 = w12*w157
+    w271 = w150*w37
+    w272 = w38*w78
+    w273 = w194*w24
+    w274 = 5.4e-13*w273
+    w275 = w140*w239
+    w276 = w16*w78
+    w277 = alpha*w16
+    w278 = w16*w8
+    w279 = alpha*w100*w61 + 1.08e-12*alpha*w127 + alpha*w141 + alpha*w212 + alpha*w81 + alpha*w98 + beta*w165 + f*w144 + f*w152 + f*w158 + f*w160 + f*w166 + f*w179 + f*w193 + f*w196 + f*w201 + f*w203 + 5.4e-13*f*w240 + f*w242 + f*w256 + f*w274 + f*w70 + f*w79 + mu*w105 + mu*w112 + mu*w149 + mu*w153*w9 + mu*w154 + mu*w181 + mu*w195 + mu*w205 + mu*w93 + s*w106*w249 + s*w107 + s*w121*w223 + s*w144 + s*w175 + s*w186*w261 + s*w193 + s*w197 + s*w201 + s*w210*w68 + s*w234 + s*w236 + s*w248*w41 + s*w254*w78 + s*w259 + s*w263 + 1.35e-12*s*w27*w9 + 8.1e-13*s*w273 + 2.7e-13*s*w36*w7 + s*w59 + s*w71 + s*w97 + tau*w173*w62 + v*w212 + v*w66 + v*w81 + v*w98 + w0*w123 + w0*w185*w7 + 2.7e-13*w0*w38 + w1*w189 + w10*w83 + w100*w138 + 1.62e-12*w100*w23 + w100*w62 + w101*w82 + w102*w172 + w102*w2 + w102*w4 + w103*w129 + w103*w202 + w103*w82 + w104*w230 + w104 + w105 + w106*w251 + w106 + w107 + 1.08e-12*w108 + w109*w110 + w109*w167 + w109*w199 + w109*w227 + w109*w237 + w109*w266 + w11*w147*w73 + w11*w156 + w111*w122 + w111*w200 + w111*w264 + w112 + w113*w6 + w113 + w114*w115 + w114*w96 + w115*w122 + w115*w161 + w115*w171 + w115*w2*w78 + w115*w209 + w115*w221 + w116*w61 + w117*w241 + w118*w13 + w118 + w12*w83 + w120*w230 + w120 + w121*w73 + 1.62e-12*w121*w87 + 2.7e-13*w122*w36 + w124*w84 + w125*w126 + w125*w220 + w126*w155 + w126*w202 + w127*w135 + w128*w129 + w128*w140*w68 + w13*w155 + w13*w79 + w130*w177 + 2.16e-12*w131 + w132*w133 + w132*w228 + w132*w46 + w134*w180 + w134*w2 + w134*w7 + w135*w228 + w135*w245*w41 + w135*w268 + w136*w146 + w136*w176 + w136*w254 + w136*w258 + w136*w270 + w136*w63 + w136*w72 + w137*w25 + w137*w31 + w138*w139 + w138*w164 + w140*w150*w42 + w140*w254 + w140*w257 + w140*w258 + w140*w270 + w140*w271 + w140*w63 + w140*w72 + w142*w25 + w142*w31 + w144 + w146 + w147*w73*w85 + w149*w87 + w149 + w15*w186 + w150*w272 + w151*w42 + w152 + w154 + w155*w3 + w156 + w157*w161 + w157*w208 + w157*w215 + w157*w246 + w158 + w159*w185 + w160 + 1.08e-12*w162 + w163*w78 + w163 + w166 + w168*w66 + w170*w58 + w174*w79 + w175 + w176 + w177*w253 + w178*w33 + w178*w7 + w179*w6 + w179 + w181 + w182*w184 + w182*w198 + w182*w204*w90 + w182*w243 + w183*w185 + w186*w278 + w187*w80 + w189*w2 + w191*w55 + w191*w56 + w193 + w195*w87 + w195 + w196 + w197 + w198*w57 + 1.08e-12*w199 + 1.62e-12*w2*w27*w69 + w2*w58 + w2*w62 + w200*w206 + w201 + w202*w21 + w202*w210 + w202*w226 + w202*w244 + w202*w277 + w202*w6 + w203*w6 + w203 + w205 + w206*w7 + w207*w65 + w207*w67 + 5.4e-13*w208*w25 + w21*w79 + w211*w25 + w211*w31 + w213*w25 + w213*w31 + w214*w265 + w214*w51 + w215*w216 + w216*w246 + w216*w276 + w217*w73 + w218*w79 + 8.1e-13*w219 + w221*w58 + 2.16e-12*w222 + w223*w224 + 8.1e-13*w225 + w229 + w23*w55 + w230*w99 + w231*w89 + w232*w73 + w233*w45 + w234 + w236 + w238*w82 + 8.1e-13*w240 + w241*w269 + w242 + w247*w55 + w248*w250 + w25*w80 + w251*w95 + w252*w56 + w255*w66 + w256 + w257*w78 + w259 + 1.08e-12*w260 + 1.35e-12*w262 + w263 + 2.7e-13*w267 + w271*w78 + w274 + 1.08e-12*w275 + 5.4e-13*w34*w69 + 1.08e-12*w34*w78 + w4*w89 + w55*w88 + w57 + w58*w9 + w59 + w6*w99 + w63 + w65 + w67 + w70 + w71 + w72 + w73*w75 + w75*w84 + w76*w87 + w76 + w77 + w79 + w84*w85 + w93 + w95 + w97 + w99
+    w280 = 8*alpha
+    w281 = 8*v
+    w282 = w23*w281
+    w283 = 2*w60
+    w284 = beta*w283
+    w285 = alpha*w284
+    w286 = 16*w10
+    w287 = 16*w12
+    w288 = alpha*w287
+    w289 = 4*w60
+    w290 = w289*w69
+    w291 = v*w284
+    w292 = v*w286
+    w293 = w283*w8
+    w294 = w283*w78
+    w295 = 8*w0
+    w296 = w0*w289
+    w297 = 24*mu
+    w298 = alpha*w297
+    w299 = 16*w69
+    w300 = 32*w86
+    w301 = 16*alpha
+    w302 = w215*w301
+    w303 = 8*w23
+    w304 = w295*w31
+    w305 = w281*w88
+    w306 = 16*v
+    w307 = w215*w306
+    w308 = 8*mu
+    w309 = 16*w86
+    w310 = w309*w9
+    w311 = f*w293
+    w312 = 4*w27
+    w313 = w117*w312
+    w314 = w119*w308
+    w315 = w308*w7
+    w316 = 8*w27
+    w317 = 6*w60
+    w318 = mu*w281
+    w319 = 12*w10
+    w320 = 12*w27
+    w321 = alpha*w283
+    w322 = 12*w12
+    w323 = w143*w280
+    w324 = w12*w321
+    w325 = 32*w148
+    w326 = 4*w86
+    w327 = s*w326
+    w328 = w25*w327
+    w329 = 4*w31
+    w330 = w159*w283
+    w331 = w320*w9
+    w332 = w289*w9
+    w333 = v*w332
+    w334 = w103*w283
+    w335 = w309*w78
+    w336 = w31*w327
+    w337 = 4*w24
+    w338 = 8*w31
+    w339 = w188*w309
+    w340 = w110*w337
+    w341 = 32*w194
+    w342 = w119*w337
+    w343 = w140*w283
+    w344 = w11*w343
+    w345 = 8*w36
+    w346 = w0*w283
+    w347 = 16*w16
+    w348 = w16*w289
+    w349 = 8*w86
+    w350 = 4*w25
+    w351 = 16*s
+    w352 = w326*w43
+    w353 = 8*w114
+    w354 = w235*w308
+    w355 = w24*w50
+    w356 = w136*w50
+    w357 = w338*w41
+    w358 = w284*w9
+    w359 = f*w352
+    w360 = w326*w37
+    w361 = 8*w273
+    w362 = -4*alpha*beta*f*s*w24*w6 - 2*alpha*beta*f*s*w6*w60 - 8*alpha*beta*mu*tau*v - 16*alpha*beta*mu*w6*w78 - 24*alpha*beta*s*tau*v*w24 - 8*alpha*beta*s*w24*w6 - 8*alpha*beta*s*w24 - 4*alpha*beta*s*w6*w60 - 4*alpha*f*s*tau*w11*w24 - 2*alpha*f*s*tau*w60 - 4*alpha*f*tau*w24 - 2*alpha*f*tau*w60 - 4*alpha*f*v*w24*w6 - 32*alpha*mu*s*tau*w11 - 32*alpha*mu*s*v*w11*w6 - 16*alpha*mu*s*w11*w74 - 16*alpha*mu*s*w6*w86 - 8*alpha*mu*w140*w6*w86 - 16*alpha*s*tau*w11*w24 - 4*alpha*s*tau*w60 - 12*alpha*s*v*w11*w24*w6 - 2*alpha*s*v*w6*w60 - 4*alpha*s*w11*w24*w74 - 16*alpha*s*w11*w74 - 4*alpha*s*w24*w6*w86 - 4*alpha*s*w24*w74 - 16*alpha*s*w6*w86 - 2*alpha*s*w60*w74 - 4*alpha*tau*w11*w140*w24 - 2*alpha*tau*w136*w60 - 4*alpha*w140*w24*w6*w86 + alpha*w140*w50*w60 + alpha*w286 + alpha*w296 + alpha*w348 - 4*beta*f*s*tau*w24 - 2*beta*f*s*tau*w60 - 2*beta*f*tau*w140*w60 - 4*beta*f*tau*w24*w78 - 8*beta*mu*s*tau - 8*beta*mu*s*w74*w8 - 24*beta*mu*s*w74 - 16*beta*mu*tau*w78 - 8*beta*mu*v*w6*w8 - 4*beta*s*tau*w24*w78 - 20*beta*s*tau*w24*w8 - 8*beta*s*tau*w24 - 2*beta*s*tau*w60 - 8*beta*s*v*w24*w6*w8 - 8*beta*s*v*w24 - 2*beta*s*v*w6*w60 - 8*beta*s*w114*w24*w6 - 4*beta*s*w24*w74*w8 - 12*beta*s*w24*w74 - 2*beta*s*w60*w74 - 16*beta*s*w74 - 2*beta*tau*w173*w60 - 4*beta*tau*w24*w78 + beta*w332 - 8*f*mu*s*w11*w6 - 4*f*s*tau*v*w11*w24 - 2*f*s*tau*v*w60 - 8*f*s*w11*w24*w6 - 2*f*s*w11*w6*w60 - 4*f*tau*v*w24 - 2*f*tau*v*w60 + f*w224*w308 - 4*f*w24*w6*w8 + f*w290 + f*w294 + f*w323 + f*w328 + f*w330 + f*w333 + f*w336 + f*w340 + f*w342 + f*w344 + f*w357 + f*w361 - 32*mu*s*tau*v*w11 - 16*mu*s*v*w6*w86 - 32*mu*s*w11*w6*w8 - 24*mu*s*w11*w6 - 8*mu*tau*w140*w86 - 16*mu*w140*w6*w90 + mu*w302 + mu*w307 + mu*w310 + mu*w325 + mu*w341 - 16*s*tau*v*w11*w24 - 4*s*tau*v*w60 - 4*s*v*w24*w6*w86 - 16*s*v*w6*w86 - 12*s*w11*w24*w6*w8 - 12*s*w11*w24*w6 - 2*s*w11*w6*w60 - 16*s*w11*w6 + s*w255*w50 + 8*s*w262 + s*w31*w49 + s*w323 + s*w340 + s*w342 + s*w354 + s*w359 - 2*s*w6*w60*w8 - 4*tau*v*w11*w140*w24 - 2*tau*v*w136*w60 + v*w287 + v*w296 + v*w348 + w0*w315 + w1*w114*w283 + w1*w251*w329 + w1*w251*w350 + w1*w339 + w10*w298 + w10*w321 + w101*w283 + w101*w297 + w103*w297 + w103*w343 + 16*w108 + w110*w308 + w114*w312 + w116*w283 + w117*w355 + w12*w298 + w121*w343 + w122*w309 + w124*w299 + w126*w317 + w126*w343 + w127*w301 + w127*w306 + w13*w294 + w13*w313 + 32*w131 + w133*w318 + w136*w285 + w136*w291 + w136*w321*w5 + w136*w324 + w136*w334 + w136*w358 + w139*w320 - 4*w140*w24*w6*w90 + 8*w140*w253 + w140*w285 + w140*w291 + w140*w358 + w140*w360 - 16*w140*w6*w90 + 16*w148*w245 + w15*w338 + w161*w312 + w161*w329 + 16*w162 + w164*w320 + w167*w308 + w168*w287 + w170*w303 + w171*w312 + w172*w316 + w174*w294 + w180*w346 + w184*w283 + w184*w337 + w187*w295 + w191*w280 + w191*w281 + w198*w282 + w198*w337 + w199*w308 + 16*w199 + w2*w339 + w200*w309 + w200*w345 + w204*w283 + w207*w288 + w209*w312 + w21*w294 + w210*w343 + w215*w329 + w215*w350 + w217*w351 + w218*w294 + w218*w336 + 12*w219 + w220*w317 + 32*w222 + 12*w225 + w226*w343 + w227*w308 + w228*w306 + w228*w318 + w23*w280 + w230*w304 + w230*w305 + w230*w314 + w230*w337 + w231*w300 + w232*w351 + w237*w308 + w238*w297 + w243*w337 + w244*w343 + w247*w280 + w25*w295 + w25*w319 + w25*w322 + w25*w347 + w25*w356 + 12*w250*w31 + w252*w281 + w255*w287 + 16*w260 + 20*w262 + w264*w309 + w265*w349 + w266*w308 + 4*w267 + w268*w306 + w269*w355 + w27*w280 + w27*w281 + w272*w326 + 16*w275 + w276*w350 + w277*w343 + w278*w338 + w280*w88 + w282 + w285 + w288 + w290 + w291 + w292*w87 + w292 + w293*w6 + w293 + w294 + w299*w75 + w299*w85 + w300*w4 + w302 + w303*w9 + w304*w6 + w304 + w305 + w307 + w31*w319 + w31*w322 + w31*w347 + w31*w356 + w310*w87 + w310 + w311*w6 + w311 + w313 + w314 + w315*w78*w86 + w316*w4 + w323 + w324 + w325 + w328 + w329*w7 + w33*w335 + w330 + w331*w78 + w331 + w333 + w334 + w335*w7 + w336 + w338*w46 + w340 + w341 + w342 + w344 + w345*w7 + w346*w7 + w349*w51 + w352 + w353*w44 + w353*w45 + w354 + w357 + w359 + w360*w78 + w361
+    result = {
+        "stable": ((0) if (w17 < -w22) or (w279 < -w362) or (w48 < -w54) else (1) if (tau > 4.44e-16*tau) and (w17 > w22) and (w33 > 6.66e-16*w33) and (w279 < w362) and (w48 < w54) else (math.nan)),
     }
+    if math.isnan(result["stable"]):
+        raise Undecided("stable: undecided: a deciding quantity lies within its error bound")
+    return result
 
 
 def sstar(alpha, mu, f, v, tau):
     """Limit gain S* and its D (elastic sensors, beta = 0); S* without a quotient by q2.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19)-(20).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -935,24 +1157,35 @@ def sstar(alpha, mu, f, v, tau):
         sstar: S* of (20): the smaller root of the binding minor Delta4 of F5 (beta = 0); stable for 0 < s < S*; negative: no stable s; +inf: Delta4 > 0 for every s > 0 [1]
         D: D of (20) [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     mu = _check("mu", mu, "positive")
     f = _check("f", f, "nonnegative")
     v = _check("v", v, "nonnegative")
     tau = _check("tau", tau, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("sstar: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("sstar: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("sstar: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("sstar: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((tau >= 1/1000000) and (tau <= 1000)):
+        raise ValueError("sstar: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
     w0 = 4*f
     w1 = alpha*tau
     w2 = alpha*mu
     w3 = v*w2
     w4 = v*w0
-    w5 = alpha**2
+    w5 = (alpha*alpha)
     w6 = mu*w5
     w7 = 2*w6
-    w8 = v**2
+    w8 = (v*v)
     w9 = mu*w8
     w10 = 2*w9
     w11 = mu*tau
@@ -960,20 +1193,20 @@ def sstar(alpha, mu, f, v, tau):
     w13 = 2*w12
     w14 = 2*v
     w15 = w11*w14
-    w16 = tau**2
+    w16 = (tau*tau)
     w17 = alpha*w16
     w18 = 4*v
     w19 = f*w6
-    w20 = alpha**3
+    w20 = (alpha*alpha*alpha)
     w21 = tau*w20
     w22 = mu*w21
     w23 = f*w9
     w24 = w16*w5
     w25 = 4*w24
-    w26 = tau**3
+    w26 = (tau*tau*tau)
     w27 = w20*w26
     w28 = f*w16
-    w29 = f**2
+    w29 = (f*f)
     w30 = w14*w2
     w31 = tau*w18
     w32 = f*w22
@@ -988,25 +1221,24 @@ def sstar(alpha, mu, f, v, tau):
     w41 = f*tau
     w42 = -w35*w41
     w43 = alpha*v
-    w44 = 4*mu*w16*(alpha*f*mu*tau + 2*alpha*f*v*w16 + alpha*mu*tau*w29 + f*mu*tau*v + 2*f*tau*v + 2*f*w16*w5 - f*w30 + mu*tau*v*w29 - tau*v*w7 - tau*w14*w19 - w1*w23 - w1*w9 - w14*w17 - w14*w34 - w19 - w22 - w23 - 2*w24 - 2*w27 - w28*w6 - w30 - w32 - w38*w43 - w39 - w42 - w6 - w9) + w40**2
-    w45 = w40 + _sqrt(w44)
-    w46 = w0*w5
-    w47 = tau*w5
-    w48 = _div(1, mu**2)
-    w49 = 4*w29
-    w50 = _div(1, mu)
-    w51 = w49*w50
-    w52 = alpha*w41
-    w53 = 8*w50
-    w54 = f*w53
-    w55 = _div(1, tau)
-    w56 = w29*w55
-    w57 = f*w55
-    w58 = _div(w29, w16)
-    w59 = v*w55
+    w44 = 4*mu*w16*(alpha*f*mu*tau + 2*alpha*f*v*w16 + alpha*mu*tau*w29 + f*mu*tau*v + 2*f*tau*v + 2*f*w16*w5 - f*w30 + mu*tau*v*w29 - tau*v*w7 - tau*w14*w19 - w1*w23 - w1*w9 - w14*w17 - w14*w34 - w19 - w22 - w23 - 2*w24 - 2*w27 - w28*w6 - w30 - w32 - w38*w43 - w39 - w42 - w6 - w9) + (w40*w40)
+    w45 = w0*w5
+    w46 = tau*w5
+    w47 = _div(1, (mu*mu))
+    w48 = 4*w29
+    w49 = _div(1, mu)
+    w50 = w48*w49
+    w51 = alpha*w41
+    w52 = 8*w49
+    w53 = f*w52
+    w54 = _div(1, tau)
+    w55 = w29*w54
+    w56 = f*w54
+    w57 = _div(w29, w16)
+    w58 = v*w54
     return {
-        "sstar": ((_div(-alpha*w18*w28 - f*w13 - f*w15 - f*w25 + tau*w23*w35 - tau*w4 - w0*w1 + w0*w3 + w1*w10 + w10 - w13*w29 - w15*w29 + w16*w30 + w17*w18 + w18*w34 + w19*w31 + 2*w19 + 2*w22 + 2*w23 + w25 + 4*w27 + w3*w36 + 4*w3 + w31*w6 + 2*w32 + 2*w33 + w36*w6 + w7, w45)) if (w44 >= 0) and (w45 > 0) else (math.inf)),
-        "D": alpha**4 + alpha*w14*w58 - alpha*w4 - alpha*w51*w55 + w14*w20 + w14*w47 + w14*w56 - w18*w47*w50 - 2*w20*w57 - 4*w21*w50 + 2*w21 + w24 + w25*w48 + w25*w50 + w29 + w35*w56 - w35*w57*w8 + w42 + w43*w54 - w46*w59 - w46 + w48*w49 - 8*w48*w52 + w5*w54 + w5*w58 + w5*w8 - w51*w59 + w51 - w52*w53 + w58*w8,
+        "sstar": ((_div(-alpha*w18*w28 - f*w13 - f*w15 - f*w25 + tau*w23*w35 - tau*w4 - w0*w1 + w0*w3 + w1*w10 + w10 - w13*w29 - w15*w29 + w16*w30 + w17*w18 + w18*w34 + w19*w31 + 2*w19 + 2*w22 + 2*w23 + w25 + 4*w27 + w3*w36 + 4*w3 + w31*w6 + 2*w32 + 2*w33 + w36*w6 + w7, w40 + _sqrt(w44))) if (w44 >= 0) and (w40 > 0) else (math.inf)),
+        "D": (alpha*alpha*alpha*alpha) + alpha*w14*w57 - alpha*w4 - alpha*w50*w54 + w14*w20 + w14*w46 + w14*w55 - w18*w46*w49 - 2*w20*w56 - 4*w21*w49 + 2*w21 + w24 + w25*w47 + w25*w49 + w29 + w35*w55 - w35*w56*w8 + w42 + w43*w53 - w45*w58 - w45 + w47*w48 - 8*w47*w51 + w5*w53 + w5*w57 + w5*w8 - w50*w58 + w50 - w51*w52 + w57*w8,
     }
 
 
@@ -1014,6 +1246,7 @@ def sstar_small_tau(alpha, f, v, tau):
     """Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (21).
+    Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1025,17 +1258,26 @@ def sstar_small_tau(alpha, f, v, tau):
         dict with
         sstar_small_tau: S* to O(1) for tau -> 0 at fixed f > 0 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     f = _check("f", f, "positive")
     v = _check("v", v, "nonnegative")
     tau = _check("tau", tau, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("sstar_small_tau: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((f >= 1/1000000) and (f <= 1000)):
+        raise ValueError("sstar_small_tau: outside its accurate domain, which requires 1e-6 <= f <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("sstar_small_tau: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((tau >= 1/1000000) and (tau <= 1000)):
+        raise ValueError("sstar_small_tau: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
     w0 = _div(1, tau)
     return {
-        "sstar_small_tau": alpha**2 + alpha*v + alpha*w0 - f + v*w0,
+        "sstar_small_tau": (alpha*alpha) + alpha*v + alpha*w0 - f + v*w0,
     }
 
 
@@ -1043,6 +1285,7 @@ def sstar_kF0(alpha, mu, v, tau):
     """Limit gain S* and D for kF -> 0 (beta = 0).
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (23).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1055,27 +1298,36 @@ def sstar_kF0(alpha, mu, v, tau):
         sstar: S* of (23) [1]
         D: D of (23) [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000.
     """
     alpha = _check("alpha", alpha, "positive")
     mu = _check("mu", mu, "positive")
     v = _check("v", v, "nonnegative")
     tau = _check("tau", tau, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("sstar_kF0: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("sstar_kF0: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("sstar_kF0: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((tau >= 1/1000000) and (tau <= 1000)):
+        raise ValueError("sstar_kF0: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
     w0 = alpha*v
     w1 = 4*w0
-    w2 = alpha**2
+    w2 = (alpha*alpha)
     w3 = mu*w2
     w4 = 2*w3
-    w5 = mu*v**2
+    w5 = mu*(v*v)
     w6 = 2*w5
-    w7 = tau**2
-    w8 = alpha**3
+    w7 = (tau*tau)
+    w8 = (alpha*alpha*alpha)
     w9 = mu*tau
     w10 = w8*w9
     w11 = w2*w7
-    w12 = tau**3
+    w12 = (tau*tau*tau)
     w13 = w12*w8
     w14 = alpha*tau
     w15 = mu*w7
@@ -1088,12 +1340,11 @@ def sstar_kF0(alpha, mu, v, tau):
     w22 = w16 + w18
     w23 = alpha*w21 + mu*w20 + v*w21 + 2*w20 + w22
     w24 = 2*w0
-    w25 = 4*w15*(-mu*w24 - w10 - 2*w11 - 2*w13 - w14*w5 - w17*w4 - 2*w19 - w22 - w24*w7 - w3 - w5) + w23**2
-    w26 = w23 + _sqrt(w25)
-    w27 = alpha + v
+    w25 = 4*w15*(-mu*w24 - w10 - 2*w11 - 2*w13 - w14*w5 - w17*w4 - 2*w19 - w22 - w24*w7 - w3 - w5) + (w23*w23)
+    w26 = alpha + v
     return {
-        "sstar": ((_div(mu*w1 + w1*w7 + 2*w10 + 4*w11 + 4*w13 + w14*w6 + 2*w16 + 4*w17*w3 + 2*w18 + 4*w19 + w4 + w6, w26)) if (w25 >= 0) and (w26 > 0) else (math.inf)),
-        "D": w27**2 + _div(2*tau*w27*(mu - 2), mu) + _div(w7*(mu + 2)**2, mu**2),
+        "sstar": ((_div(mu*w1 + w1*w7 + 2*w10 + 4*w11 + 4*w13 + w14*w6 + 2*w16 + 4*w17*w3 + 2*w18 + 4*w19 + w4 + w6, w23 + _sqrt(w25))) if (w25 >= 0) and (w23 > 0) else (math.inf)),
+        "D": (w26*w26) + _div(2*tau*w26*(mu - 2), mu) + _div(w7*((mu + 2)*(mu + 2)), (mu*mu)),
     }
 
 
@@ -1101,6 +1352,7 @@ def kp_star(C1, C2, rho, J, k, M0, kV, kF, T):
     """Critical position gain k_p*(T) in the table's quantities (first-order delay model, b = 0).
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (20), (16).
+    Accurate to 1e-9 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 100; refuses outside.
 
     Args:
         C1: motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
@@ -1117,8 +1369,9 @@ def kp_star(C1, C2, rho, J, k, M0, kV, kF, T):
         dict with
         kp_star: critical position gain; stable for 0 < kp < kp_star; negative: no stable kp; +inf: every kp > 0 meets Delta4 [V/m]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 100.
     """
     C1 = _check("C1", C1, "positive")
     C2 = _check("C2", C2, "positive")
@@ -1129,18 +1382,36 @@ def kp_star(C1, C2, rho, J, k, M0, kV, kF, T):
     kV = _check("kV", kV, "nonnegative")
     kF = _check("kF", kF, "nonnegative")
     T = _check("T", T, "nonnegative")
+    if not ((C1 >= 33/1250000) and (C1 <= 33/125)):
+        raise ValueError("kp_star: outside its accurate domain, which requires 2.64e-5 <= C1 <= 0.264")
+    if not ((C2 >= 3/5000000) and (C2 <= 3/500)):
+        raise ValueError("kp_star: outside its accurate domain, which requires 6e-7 <= C2 <= 0.006")
+    if not ((rho >= 147/50000000) and (rho <= 147/5000)):
+        raise ValueError("kp_star: outside its accurate domain, which requires 2.94e-6 <= rho <= 0.0294")
+    if not ((J >= 87/1250000000) and (J <= 87/125000)):
+        raise ValueError("kp_star: outside its accurate domain, which requires 6.96e-8 <= J <= 0.000696")
+    if not ((k >= 1000) and (k <= 10000000)):
+        raise ValueError("kp_star: outside its accurate domain, which requires 1000 <= k <= 1e7")
+    if not ((M0 >= 1/100) and (M0 <= 10000)):
+        raise ValueError("kp_star: outside its accurate domain, which requires 0.01 <= M0 <= 10000")
+    if not ((kV <= 5000000)):
+        raise ValueError("kp_star: outside its accurate domain, which requires 0 <= kV <= 5e6")
+    if not ((kF <= 100)):
+        raise ValueError("kp_star: outside its accurate domain, which requires 0 <= kF <= 100")
+    if not ((T >= 1/10000) and (T <= 100)):
+        raise ValueError("kp_star: outside its accurate domain, which requires 0.0001 <= T <= 100")
 
-    w0 = C2**2
-    w1 = _div(1, J**2)
+    w0 = (C2*C2)
+    w1 = _div(1, (J*J))
     w2 = w0*w1
-    w3 = T**2
+    w3 = (T*T)
     w4 = 4*w3
     w5 = w2*w4
-    w6 = _div(1, J**3)
-    w7 = C2**3*w6
-    w8 = T**3
+    w6 = _div(1, (J*J*J))
+    w7 = (C2*C2*C2)*w6
+    w8 = (T*T*T)
     w9 = 4*w8
-    w10 = C1**2
+    w10 = (C1*C1)
     w11 = _div(1, J)
     w12 = kF*w11
     w13 = C2*w1
@@ -1163,26 +1434,26 @@ def kp_star(C1, C2, rho, J, k, M0, kV, kF, T):
     w30 = w0*w6
     w31 = rho*w30
     w32 = C1*kV*w31
-    w33 = kF**2
+    w33 = (kF*kF)
     w34 = M0*w33
     w35 = kF*w10
     w36 = kV*w13
     w37 = 2*w3
-    w38 = rho**2
+    w38 = (rho*rho)
     w39 = M0*w38
     w40 = w30*w39
-    w41 = rho**3
+    w41 = (rho*rho*rho)
     w42 = C2*w6
     w43 = C1*w37
     w44 = M0*w43
     w45 = w10*w18
     w46 = kF*w36*w45
     w47 = kV*w1*w14
-    w48 = C1**3
+    w48 = (C1*C1*C1)
     w49 = rho*w48
     w50 = kF*w25
     w51 = 4*w26
-    w52 = kV**2
+    w52 = (kV*kV)
     w53 = w1*w52
     w54 = kF*w49
     w55 = w18*w53*w54
@@ -1194,7 +1465,7 @@ def kp_star(C1, C2, rho, J, k, M0, kV, kF, T):
     w61 = w10*w38*w59
     w62 = 2*w8
     w63 = M0*k
-    w64 = rho**4*w63
+    w64 = (rho*rho*rho*rho)*w63
     w65 = k*rho
     w66 = w16*w41
     w67 = kF*w1
@@ -1202,10 +1473,9 @@ def kp_star(C1, C2, rho, J, k, M0, kV, kF, T):
     w69 = kV*w66*w68 + w3*w40
     w70 = -C1*w3*w41*w63*w67 + T*w10*w57*w67 + T*w17*w21 + k*w13*w38*w62 - w12*w43*w65 + w15*w39 + w42*w64*w8 + w47*w66 + w69
     w71 = 2*w26
-    w72 = w1*w4*w64*(C1*C2*M0*T*kF*rho*w1 + 2*C1*C2*T*kF*w11*w24 + 2*C1*kF*w0*w1*w24*w3 + C2*M0*T*w1*w10*w33 + 2*C2*kF*kV*w1*w10*w3 + M0*T*kF*kV*w1*w10*w38 + M0*T*kV*rho*w1*w33*w48 + 2*T*kF*kV*w10*w11 - w17*w3*w31 - w19*w50 - w19 - w2*w37 - w22*w43 - w27*w50 - w27 - 2*w29 - w32*w62 - w32*w71 - w35*w57*w68 - 2*w46 - w55 - w56 - w58*w71 - w60 - w61 - w62*w7 - w69) + w70**2
-    w73 = w70 + _sqrt(w72)
+    w72 = w1*w4*w64*(C1*C2*M0*T*kF*rho*w1 + 2*C1*C2*T*kF*w11*w24 + 2*C1*kF*w0*w1*w24*w3 + C2*M0*T*w1*w10*w33 + 2*C2*kF*kV*w1*w10*w3 + M0*T*kF*kV*w1*w10*w38 + M0*T*kV*rho*w1*w33*w48 + 2*T*kF*kV*w10*w11 - w17*w3*w31 - w19*w50 - w19 - w2*w37 - w22*w43 - w27*w50 - w27 - 2*w29 - w32*w62 - w32*w71 - w35*w57*w68 - 2*w46 - w55 - w56 - w58*w71 - w60 - w61 - w62*w7 - w69) + (w70*w70)
     return {
-        "kp_star": _div(w65*((_div(-4*C2*T*w12*w25 - 4*T*kV*w10*w12 + kF*w31*w44 + kV*w41*w42*w44 - rho*w15*w17 - w10*w15*w34 + w20*w50 + w20 + w23*w4 + w28*w50 + w28 + 4*w29 + w32*w51 + w32*w9 - w34*w47*w49 - w35*w36*w4 + w35*w37*w42*w57 - w35*w39*w47 + w37*w40 + 4*w46 - w5*w50 + w5 + w51*w58 + 2*w55 + 2*w56 + 2*w60 + 2*w61 + w7*w9, w73)) if (w72 >= 0) and (w73 > 0) else (math.inf)), C1),
+        "kp_star": _div(w65*((_div(-4*C2*T*w12*w25 - 4*T*kV*w10*w12 + kF*w31*w44 + kV*w41*w42*w44 - rho*w15*w17 - w10*w15*w34 + w20*w50 + w20 + w23*w4 + w28*w50 + w28 + 4*w29 + w32*w51 + w32*w9 - w34*w47*w49 - w35*w36*w4 + w35*w37*w42*w57 - w35*w39*w47 + w37*w40 + 4*w46 - w5*w50 + w5 + w51*w58 + 2*w55 + 2*w56 + 2*w60 + 2*w61 + w7*w9, w70 + _sqrt(w72))) if (w72 >= 0) and (w70 > 0) else (math.inf)), C1),
     }
 
 
@@ -1213,6 +1483,7 @@ def kp_star_small_T(C1, C2, rho, J, k, kV, kF, T):
     """Small-delay bounds on k_p in dimensional form.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (21)-(22).
+    Accurate to 1e-12 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 100; refuses outside.
 
     Args:
         C1: motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
@@ -1229,8 +1500,9 @@ def kp_star_small_T(C1, C2, rho, J, k, kV, kF, T):
         kp_small_T: kp* to O(1) for T -> 0 at fixed kF > 0 [V/m]
         kp_large_kV: the same without the motor damping C2 (22) [V/m]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 100.
     """
     C1 = _check("C1", C1, "positive")
     C2 = _check("C2", C2, "positive")
@@ -1240,13 +1512,29 @@ def kp_star_small_T(C1, C2, rho, J, k, kV, kF, T):
     kV = _check("kV", kV, "nonnegative")
     kF = _check("kF", kF, "positive")
     T = _check("T", T, "positive")
+    if not ((C1 >= 33/1250000) and (C1 <= 33/125)):
+        raise ValueError("kp_star_small_T: outside its accurate domain, which requires 2.64e-5 <= C1 <= 0.264")
+    if not ((C2 >= 3/5000000) and (C2 <= 3/500)):
+        raise ValueError("kp_star_small_T: outside its accurate domain, which requires 6e-7 <= C2 <= 0.006")
+    if not ((rho >= 147/50000000) and (rho <= 147/5000)):
+        raise ValueError("kp_star_small_T: outside its accurate domain, which requires 2.94e-6 <= rho <= 0.0294")
+    if not ((J >= 87/1250000000) and (J <= 87/125000)):
+        raise ValueError("kp_star_small_T: outside its accurate domain, which requires 6.96e-8 <= J <= 0.000696")
+    if not ((k >= 1000) and (k <= 10000000)):
+        raise ValueError("kp_star_small_T: outside its accurate domain, which requires 1000 <= k <= 1e7")
+    if not ((kV <= 5000000)):
+        raise ValueError("kp_star_small_T: outside its accurate domain, which requires 0 <= kV <= 5e6")
+    if not ((kF <= 100)):
+        raise ValueError("kp_star_small_T: outside its accurate domain, which requires 0 <= kF <= 100")
+    if not ((T >= 1/10000) and (T <= 100)):
+        raise ValueError("kp_star_small_T: outside its accurate domain, which requires 0.0001 <= T <= 100")
 
     w0 = k*kF
     w1 = _div(1, T)
     w2 = _div(1, J)
     w3 = _div(1, C1*rho)
     return {
-        "kp_small_T": C2**2*w2*w3 + C2*kV*w2 + C2*w1*w3 + kV*w1 - w0,
+        "kp_small_T": (C2*C2)*w2*w3 + C2*kV*w2 + C2*w1*w3 + kV*w1 - w0,
         "kp_large_kV": kV*w1 - w0,
     }
 
@@ -1255,6 +1543,7 @@ def kp_star_limits(C1, C2, rho, J, M0, kV, T):
     """Limits of k_p*(T) for kF -> 0.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. 3.2.
+    Accurate to 1e-12 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0.0001 <= T <= 100; refuses outside.
 
     Args:
         C1: motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
@@ -1271,8 +1560,9 @@ def kp_star_limits(C1, C2, rho, J, M0, kV, T):
         M0_infinite: lim M0 -> oo of kp* (kF -> 0) [V/m]
         M0_zero: lim M0 -> 0 of kp* (kF -> 0) [V/m]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0.0001 <= T <= 100.
     """
     C1 = _check("C1", C1, "positive")
     C2 = _check("C2", C2, "positive")
@@ -1281,11 +1571,25 @@ def kp_star_limits(C1, C2, rho, J, M0, kV, T):
     M0 = _check("M0", M0, "positive")
     kV = _check("kV", kV, "nonnegative")
     T = _check("T", T, "positive")
+    if not ((C1 >= 33/1250000) and (C1 <= 33/125)):
+        raise ValueError("kp_star_limits: outside its accurate domain, which requires 2.64e-5 <= C1 <= 0.264")
+    if not ((C2 >= 3/5000000) and (C2 <= 3/500)):
+        raise ValueError("kp_star_limits: outside its accurate domain, which requires 6e-7 <= C2 <= 0.006")
+    if not ((rho >= 147/50000000) and (rho <= 147/5000)):
+        raise ValueError("kp_star_limits: outside its accurate domain, which requires 2.94e-6 <= rho <= 0.0294")
+    if not ((J >= 87/1250000000) and (J <= 87/125000)):
+        raise ValueError("kp_star_limits: outside its accurate domain, which requires 6.96e-8 <= J <= 0.000696")
+    if not ((M0 >= 1/100) and (M0 <= 10000)):
+        raise ValueError("kp_star_limits: outside its accurate domain, which requires 0.01 <= M0 <= 10000")
+    if not ((kV <= 5000000)):
+        raise ValueError("kp_star_limits: outside its accurate domain, which requires 0 <= kV <= 5e6")
+    if not ((T >= 1/10000) and (T <= 100)):
+        raise ValueError("kp_star_limits: outside its accurate domain, which requires 0.0001 <= T <= 100")
 
     w0 = _div(C1*kV*rho + C2, C1*rho)
     w1 = _div(w0, T)
     return {
-        "asymptote": _div(2*C2*w0, 2*J + M0*rho**2),
+        "asymptote": _div(2*C2*w0, 2*J + M0*(rho*rho)),
         "M0_infinite": w1,
         "M0_zero": _div(w1*(C2*T + J), J),
     }
@@ -1295,6 +1599,7 @@ def dimensionless(C1, C2, rho, J, k, M0, b, kV, kF, kp, T):
     """Dimensionless parameters of (17) from the table's quantities.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (16)-(17).
+    Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0.01 <= M0 <= 10000; 0 <= b <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.01 <= kp <= 1e8; 0.0001 <= T <= 100; refuses outside.
 
     Args:
         C1: motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
@@ -1319,8 +1624,9 @@ def dimensionless(C1, C2, rho, J, k, M0, b, kV, kF, kp, T):
         tau: dimensionless tau [1]
         s: dimensionless s [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0.01 <= M0 <= 10000; 0 <= b <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.01 <= kp <= 1e8; 0.0001 <= T <= 100.
     """
     C1 = _check("C1", C1, "positive")
     C2 = _check("C2", C2, "positive")
@@ -1333,6 +1639,28 @@ def dimensionless(C1, C2, rho, J, k, M0, b, kV, kF, kp, T):
     kF = _check("kF", kF, "nonnegative")
     kp = _check("kp", kp, "positive")
     T = _check("T", T, "nonnegative")
+    if not ((C1 >= 33/1250000) and (C1 <= 33/125)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 2.64e-5 <= C1 <= 0.264")
+    if not ((C2 >= 3/5000000) and (C2 <= 3/500)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 6e-7 <= C2 <= 0.006")
+    if not ((rho >= 147/50000000) and (rho <= 147/5000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 2.94e-6 <= rho <= 0.0294")
+    if not ((J >= 87/1250000000) and (J <= 87/125000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 6.96e-8 <= J <= 0.000696")
+    if not ((k >= 1000) and (k <= 10000000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 1000 <= k <= 1e7")
+    if not ((M0 >= 1/100) and (M0 <= 10000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.01 <= M0 <= 10000")
+    if not ((b <= 10000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0 <= b <= 10000")
+    if not ((kV <= 5000000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0 <= kV <= 5e6")
+    if not ((kF <= 100)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0 <= kF <= 100")
+    if not ((kp >= 1/100) and (kp <= 100000000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.01 <= kp <= 1e8")
+    if not ((T >= 1/10000) and (T <= 100)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 0.0001 <= T <= 100")
 
     w0 = _div(1, rho)
     w1 = _div(1, _sqrt(J))
@@ -1342,7 +1670,7 @@ def dimensionless(C1, C2, rho, J, k, M0, b, kV, kF, kp, T):
     return {
         "alpha": C2*w0*w3,
         "beta": b*rho*w3,
-        "mu": _div(M0*rho**2, J),
+        "mu": _div(M0*(rho*rho), J),
         "f": kF*w4,
         "v": C1*kV*w3,
         "tau": T*rho*w1*w2,
@@ -1354,6 +1682,7 @@ def state_matrix(alpha, beta, mu, f, v, tau, s):
     """State matrix of (17) with the first-order delay model: U1, U2 are states.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (17).
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1368,8 +1697,9 @@ def state_matrix(alpha, beta, mu, f, v, tau, s):
         dict with
         A: state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1], 8x8 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -1378,6 +1708,20 @@ def state_matrix(alpha, beta, mu, f, v, tau, s):
     v = _check("v", v, "nonnegative")
     tau = _check("tau", tau, "positive")
     s = _check("s", s, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((tau >= 1/1000000) and (tau <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
+    if not ((s >= 1/1000000000000) and (s <= 100000000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 1e-12 <= s <= 1e8")
 
     w0 = _div(1, mu)
     w1 = 2*w0
@@ -1398,6 +1742,7 @@ def dde_matrices(alpha, beta, mu, f, v, s):
     """Exact delay system x' = A0 x + A1 x(t - tau) of (17): U_i(t) = law_i(t - tau).
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (17).
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1412,8 +1757,9 @@ def dde_matrices(alpha, beta, mu, f, v, s):
         A0: undelayed matrix on (x, x', x1, x1', x2, x2') [1], 6x6 tuple of rows
         A1: matrix of the states delayed by tau [1], 6x6 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -1421,6 +1767,18 @@ def dde_matrices(alpha, beta, mu, f, v, s):
     f = _check("f", f, "nonnegative")
     v = _check("v", v, "nonnegative")
     s = _check("s", s, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((s >= 1/1000000000000) and (s <= 100000000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 1e-12 <= s <= 1e8")
 
     w0 = _div(1, mu)
     w1 = 2*w0
@@ -1439,6 +1797,7 @@ def dsubdivision_antisymmetric(alpha, beta, f, v, omega):
     """Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two branches.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
+    Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1456,21 +1815,32 @@ def dsubdivision_antisymmetric(alpha, beta, f, v, omega):
         theta_minus: omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
         tau0_minus: smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
     f = _check("f", f, "nonnegative")
     v = _check("v", v, "nonnegative")
     omega = _check("omega", omega, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("dsubdivision_antisymmetric: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("dsubdivision_antisymmetric: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("dsubdivision_antisymmetric: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("dsubdivision_antisymmetric: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((omega >= 1/10000) and (omega <= 10000)):
+        raise ValueError("dsubdivision_antisymmetric: outside its accurate domain, which requires 0.0001 <= omega <= 10000")
 
     w0 = beta*omega
     w1 = f*w0 + omega*v
-    w2 = 1 - omega**2
+    w2 = 1 - (omega*omega)
     w3 = alpha*omega + w0
-    w4 = w2**2 + w3**2
-    w5 = -w1**2 + w4
+    w4 = (w2*w2) + (w3*w3)
+    w5 = -(w1*w1) + w4
     w6 = _sqrt(w5)
     w7 = (w5 >= 0)
     w8 = _div(1, w4)
@@ -1495,6 +1865,7 @@ def dsubdivision_symmetric(alpha, beta, mu, f, v, omega):
     """Crossing curves (tau_k(omega), s(omega)) of the exact symmetric factor D + e^(-lambda tau) (R + s N): two branches.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
+    Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1513,8 +1884,9 @@ def dsubdivision_symmetric(alpha, beta, mu, f, v, omega):
         theta_minus: omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
         tau0_minus: smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -1522,27 +1894,39 @@ def dsubdivision_symmetric(alpha, beta, mu, f, v, omega):
     f = _check("f", f, "nonnegative")
     v = _check("v", v, "nonnegative")
     omega = _check("omega", omega, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("dsubdivision_symmetric: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("dsubdivision_symmetric: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("dsubdivision_symmetric: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("dsubdivision_symmetric: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("dsubdivision_symmetric: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((omega >= 1/10000) and (omega <= 10000)):
+        raise ValueError("dsubdivision_symmetric: outside its accurate domain, which requires 0.0001 <= omega <= 10000")
 
-    w0 = omega**2
+    w0 = (omega*omega)
     w1 = mu*w0
     w2 = 2 - w1
-    w3 = 4*beta**2*w0 + w2**2
+    w3 = 4*(beta*beta)*w0 + (w2*w2)
     w4 = _div(1, w3)
     w5 = 2*w0
     w6 = beta*w5
     w7 = f*w1 + v*w6
     w8 = -w7
-    w9 = omega**3
+    w9 = (omega*omega*omega)
     w10 = mu*w9
     w11 = beta*w10
     w12 = f*w11 - 2*omega*v + v*w10
     w13 = -w12
     w14 = 2*beta*omega*w13 + w2*w8
-    w15 = -alpha*w6 + mu*omega**4 - w1 - w5
-    w16 = w15**2
+    w15 = -alpha*w6 + mu*(omega*omega*omega*omega) - w1 - w5
+    w16 = (w15*w15)
     w17 = 2*alpha*omega - alpha*w10 - 2*beta*w9 - w11
-    w18 = w17**2
-    w19 = -w14**2 + w3*(w13**2 - w16 - w18 + w8**2)
+    w18 = (w17*w17)
+    w19 = -(w14*w14) + w3*((w13*w13) - w16 - w18 + (w8*w8))
     w20 = _sqrt(-w19)
     w21 = -w14 + w20
     w22 = (w19 <= 0)
@@ -1569,6 +1953,7 @@ def charpoly_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp2, k
     """Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model).
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (11)-(12).
+    Accurate to 1e-12 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
 
     Args:
         M0: mass of the load [kg]; domain: M0 > 0
@@ -1603,8 +1988,9 @@ def charpoly_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp2, k
         a7: coefficient of lambda^1 of F8 [1]
         a8: coefficient of lambda^0 of F8 [1]
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1.
     """
     M0 = _check("M0", M0, "positive")
     M1 = _check("M1", M1, "positive")
@@ -1625,6 +2011,44 @@ def charpoly_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp2, k
     kF2 = _check("kF2", kF2, "nonnegative")
     T1 = _check("T1", T1, "nonnegative")
     T2 = _check("T2", T2, "nonnegative")
+    if not ((M0 >= 1/100) and (M0 <= 10000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0.01 <= M0 <= 10000")
+    if not ((M1 >= 1/10) and (M1 <= 10000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0.1 <= M1 <= 10000")
+    if not ((M2 >= 1/10) and (M2 <= 10000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0.1 <= M2 <= 10000")
+    if not ((k1 >= 100) and (k1 <= 10000000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 100 <= k1 <= 1e7")
+    if not ((k2 >= 100) and (k2 <= 10000000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 100 <= k2 <= 1e7")
+    if not ((b1 <= 10000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= b1 <= 10000")
+    if not ((b2 <= 10000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= b2 <= 10000")
+    if not ((d11 >= 1/10) and (d11 <= 1000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0.1 <= d11 <= 1000")
+    if not ((d12 >= 1/10) and (d12 <= 1000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0.1 <= d12 <= 1000")
+    if not ((d21 >= 1) and (d21 <= 10000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 1 <= d21 <= 10000")
+    if not ((d22 >= 1) and (d22 <= 10000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 1 <= d22 <= 10000")
+    if not ((kp1 <= 1000000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= kp1 <= 1e6")
+    if not ((kp2 <= 1000000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= kp2 <= 1e6")
+    if not ((kV1 <= 10000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= kV1 <= 10000")
+    if not ((kV2 <= 10000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= kV2 <= 10000")
+    if not ((kF1 <= 10)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= kF1 <= 10")
+    if not ((kF2 <= 10)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= kF2 <= 10")
+    if not ((T1 >= 1/100000) and (T1 <= 1)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 1e-5 <= T1 <= 1")
+    if not ((T2 >= 1/100000) and (T2 <= 1)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 1e-5 <= T2 <= 1")
 
     w0 = M0*M2
     w1 = M1*w0
@@ -1859,6 +2283,7 @@ def state_matrix_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp
     """State matrix of (11)-(12) for two different manipulators; U1, U2 are states.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (11)-(12).
+    Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
 
     Args:
         M0: mass of the load [kg]; domain: M0 > 0
@@ -1885,8 +2310,9 @@ def state_matrix_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp
         dict with
         A: state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1], 8x8 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1.
     """
     M0 = _check("M0", M0, "positive")
     M1 = _check("M1", M1, "positive")
@@ -1907,6 +2333,44 @@ def state_matrix_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp
     kF2 = _check("kF2", kF2, "nonnegative")
     T1 = _check("T1", T1, "positive")
     T2 = _check("T2", T2, "positive")
+    if not ((M0 >= 1/100) and (M0 <= 10000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0.01 <= M0 <= 10000")
+    if not ((M1 >= 1/10) and (M1 <= 10000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0.1 <= M1 <= 10000")
+    if not ((M2 >= 1/10) and (M2 <= 10000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0.1 <= M2 <= 10000")
+    if not ((k1 >= 100) and (k1 <= 10000000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 100 <= k1 <= 1e7")
+    if not ((k2 >= 100) and (k2 <= 10000000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 100 <= k2 <= 1e7")
+    if not ((b1 <= 10000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= b1 <= 10000")
+    if not ((b2 <= 10000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= b2 <= 10000")
+    if not ((d11 >= 1/10) and (d11 <= 1000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0.1 <= d11 <= 1000")
+    if not ((d12 >= 1/10) and (d12 <= 1000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0.1 <= d12 <= 1000")
+    if not ((d21 >= 1) and (d21 <= 10000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 1 <= d21 <= 10000")
+    if not ((d22 >= 1) and (d22 <= 10000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 1 <= d22 <= 10000")
+    if not ((kp1 <= 1000000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= kp1 <= 1e6")
+    if not ((kp2 <= 1000000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= kp2 <= 1e6")
+    if not ((kV1 <= 10000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= kV1 <= 10000")
+    if not ((kV2 <= 10000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= kV2 <= 10000")
+    if not ((kF1 <= 10)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= kF1 <= 10")
+    if not ((kF2 <= 10)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= kF2 <= 10")
+    if not ((T1 >= 1/100000) and (T1 <= 1)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 1e-5 <= T1 <= 1")
+    if not ((T2 >= 1/100000) and (T2 <= 1)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 1e-5 <= T2 <= 1")
 
     w0 = _div(1, M0)
     w1 = _div(1, M1)
@@ -1928,6 +2392,7 @@ def dde_matrices_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp
     """Exact delay system of two different manipulators, delays T1 and T2.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (11).
+    Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; refuses outside.
 
     Args:
         M0: mass of the load [kg]; domain: M0 > 0
@@ -1954,8 +2419,9 @@ def dde_matrices_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp
         A1: matrix of the states delayed by T1 [1], 6x6 tuple of rows
         A2: matrix of the states delayed by T2 [1], 6x6 tuple of rows
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10.
     """
     M0 = _check("M0", M0, "positive")
     M1 = _check("M1", M1, "positive")
@@ -1974,6 +2440,40 @@ def dde_matrices_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp
     kV2 = _check("kV2", kV2, "nonnegative")
     kF1 = _check("kF1", kF1, "nonnegative")
     kF2 = _check("kF2", kF2, "nonnegative")
+    if not ((M0 >= 1/100) and (M0 <= 10000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0.01 <= M0 <= 10000")
+    if not ((M1 >= 1/10) and (M1 <= 10000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0.1 <= M1 <= 10000")
+    if not ((M2 >= 1/10) and (M2 <= 10000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0.1 <= M2 <= 10000")
+    if not ((k1 >= 100) and (k1 <= 10000000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 100 <= k1 <= 1e7")
+    if not ((k2 >= 100) and (k2 <= 10000000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 100 <= k2 <= 1e7")
+    if not ((b1 <= 10000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= b1 <= 10000")
+    if not ((b2 <= 10000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= b2 <= 10000")
+    if not ((d11 >= 1/10) and (d11 <= 1000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0.1 <= d11 <= 1000")
+    if not ((d12 >= 1/10) and (d12 <= 1000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0.1 <= d12 <= 1000")
+    if not ((d21 >= 1) and (d21 <= 10000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 1 <= d21 <= 10000")
+    if not ((d22 >= 1) and (d22 <= 10000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 1 <= d22 <= 10000")
+    if not ((kp1 <= 1000000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= kp1 <= 1e6")
+    if not ((kp2 <= 1000000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= kp2 <= 1e6")
+    if not ((kV1 <= 10000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= kV1 <= 10000")
+    if not ((kV2 <= 10000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= kV2 <= 10000")
+    if not ((kF1 <= 10)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= kF1 <= 10")
+    if not ((kF2 <= 10)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= kF2 <= 10")
 
     w0 = _div(1, M0)
     w1 = _div(1, M1)
@@ -1995,9 +2495,13 @@ def max_stable_s(alpha, beta, mu, f, v, tau):
     """Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the Liénard–Chipart verdict of F3 and F5 (any beta).
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19). Search on stable: from
-    s = 1e-09 (must be stable) the bracket grows as 1e-09 + 0.001 * 2^k
-    (64 steps at most), then at most 64 bisection steps narrow it.
-    Assumes no unstable gap below the bracket found.
+    s = 1e-09 (must be decided stable) the bracket grows as 1e-09 + 0.001 * 2^k
+    (64 steps at most) to the first probe not decided stable, then at most 64
+    bisection steps narrow it; if that probe is undecided, at most 64 more find the
+    first decided-unstable probe above it (policy of derive.search). Both outputs are
+    decided verdicts; the edge lies between them. Assumes no unstable gap below the
+    bracket found.
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -2009,12 +2513,15 @@ def max_stable_s(alpha, beta, mu, f, v, tau):
 
     Returns:
         dict with
-        s_max: largest probed s that stable calls stable [1]; inf if no unstable gain was found
-        s_unstable: smallest probed s above s_max that stable calls unstable [1]; inf if no unstable gain was found
+        s_max: largest probed s that stable decides stable [1]; inf if no unstable gain was found
+        s_unstable: smallest probed s above s_max that stable decides unstable [1]; inf if no unstable gain was found
 
-    Raises:
-        ValueError: naming the parameter that is not a finite number in its domain;
-            or if s = 1e-09 is already unstable.
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000.
+            Also if s = 1e-09 is already unstable.
+        Undecided: if the verdict at s = 1e-09 is undecided, or no decided-unstable
+            gain follows an undecided one.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -2022,28 +2529,68 @@ def max_stable_s(alpha, beta, mu, f, v, tau):
     f = _check("f", f, "nonnegative")
     v = _check("v", v, "nonnegative")
     tau = _check("tau", tau, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("max_stable_s: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("max_stable_s: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("max_stable_s: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("max_stable_s: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("max_stable_s: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((tau >= 1/1000000) and (tau <= 1000)):
+        raise ValueError("max_stable_s: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
 
-    def _stable_at(s):
-        return stable(alpha, beta, mu, f, v, tau, s)["stable"] > 0.5
+    def _verdict(s):
+        try:
+            return stable(alpha, beta, mu, f, v, tau, s)["stable"] > 0.5
+        except (Undecided, ValueError):
+            return None
 
     lo = hi = 1e-09
-    if not _stable_at(lo):
+    start = _verdict(lo)
+    if start is False:
         raise ValueError("max_stable_s: unstable at s = 1e-09, the lower end of the search")
-    step = 0.001
-    for _ in range(64):
-        hi = 1e-09 + step
-        if not _stable_at(hi):
-            break
-        lo, step = hi, 2.0 * step
-    else:
+    if start is None:
+        raise Undecided("max_stable_s: the verdict at s = 1e-09, the lower end of the search, is undecided")
+    top, at_hi, k = math.inf, True, 0
+    while k < 64 and at_hi is True:
+        hi = 1e-09 + 0.001 * 2.0**k
+        k += 1
+        at_hi = _verdict(hi)
+        if at_hi is True:
+            lo = hi
+        elif at_hi is False:
+            top = hi
+    if at_hi is True:
         return {"s_max": math.inf, "s_unstable": math.inf}
     for _ in range(64):
         mid = lo + 0.5 * (hi - lo)
         if not lo < mid < hi:
             break
-        if _stable_at(mid):
+        at_mid = _verdict(mid)
+        if at_mid is True:
             lo = mid
         else:
-            hi = mid
-    return {"s_max": lo, "s_unstable": hi}
+            hi, at_hi = mid, at_mid
+            if at_mid is False:
+                top = mid
+    if at_hi is None:
+        while k < 64 and top == math.inf:
+            probe = 1e-09 + 0.001 * 2.0**k
+            k += 1
+            if _verdict(probe) is False:
+                top = probe
+        if top == math.inf:
+            raise Undecided("max_stable_s: no decided-unstable s follows the undecided s = " + repr(hi))
+        for _ in range(64):
+            mid = hi + 0.5 * (top - hi)
+            if not hi < mid < top:
+                break
+            if _verdict(mid) is False:
+                top = mid
+            else:
+                hi = mid
+    return {"s_max": lo, "s_unstable": top}
