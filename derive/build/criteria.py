@@ -44,13 +44,15 @@ def hurwitz_minors(coeffs) -> list:
     return leading_principal_minors(hurwitz_matrix(coeffs))
 
 
-def stable_edge_of_quadratic(a, b, c):
+def stable_edge_of_quadratic(a, b, c, disc=None):
     """Upper edge of the interval [0, g*) on which a g² + b g + c < 0, given c < 0:
     the smallest positive root, +∞ where none exists. Each branch is free of
     cancellation: for b > 0 it is g* = −2c/(b + √(b² − 4ac)) (any sign of a; no root if
     b² < 4ac), for b ≤ 0 and a > 0 it is g* = (−b + √(b² − 4ac))/(2a) (the two roots
-    have opposite signs), and for b ≤ 0, a ≤ 0 no root is positive."""
-    disc = b**2 - 4 * a * c
+    have opposite signs), and for b ≤ 0, a ≤ 0 no root is positive. ``disc`` may give
+    b² − 4ac in a form without cancellation (e.g. expanded, its leading terms cancelled
+    symbolically)."""
+    disc = b**2 - 4 * a * c if disc is None else disc
     return sp.Piecewise((-2 * c / (b + sp.sqrt(disc)), sp.And(b > 0, disc >= 0)),
                         ((-b + sp.sqrt(disc)) / (2 * a), a > 0), (sp.oo, True))
 

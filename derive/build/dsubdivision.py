@@ -142,7 +142,8 @@ def affine_crossing_curves(form: AffineGainDelayForm, lam=LAMBDA, omega: sp.Symb
     A root λ = iω needs |R + g N| = |D| at λ = iω, a quadratic in g:
     |N|² g² + 2 Re(R N̄) g + |R|² − |D|² = 0, so
     g± = (−Re(R N̄) ± √(Re(R N̄)² − |N|² (|R|² − |D|²))) / |N|²
-    (real where the radicand is ≥ 0), and then e^{−iωτ} = −D conj(R + g N) / |D|²:
+    (real where the radicand is ≥ 0; its root is taken of max(radicand, 0), so that
+    every branch evaluates to a real number), and then e^{−iωτ} = −D conj(R + g N) / |D|²:
     cos ωτ = −Re(D conj(R + g N)) / |D|², sin ωτ = Im(D conj(R + g N)) / |D|².
     The static crossing (λ = 0) is at g = −(D(0) + R(0)) / N(0)."""
     w = omega if omega is not None else sp.Symbol("omega", positive=True)
@@ -158,7 +159,7 @@ def affine_crossing_curves(form: AffineGainDelayForm, lam=LAMBDA, omega: sp.Symb
     static = sp.cancel(-(form.D + form.R).subs(lam, 0) / n0) if n0 != 0 else sp.oo
     branches = []
     for sign in (1, -1):
-        g = (-cross + sign * sp.sqrt(radicand)) / n2
+        g = (-cross + sign * sp.sqrt(sp.Max(radicand, 0))) / n2
         pr, pi = rr + g * nr, ri + g * ni
         cos = -(dr * pr + di * pi) / d2
         sin = (di * pr - dr * pi) / d2

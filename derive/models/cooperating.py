@@ -102,16 +102,22 @@ RANGES = {"alpha": Range(1e-3, 1e3), "beta": Range(0.0, 1e3), "mu": Range(1e-3, 
           "d12": Range(1e-1, 1e3), "d21": Range(1.0, 1e4), "d22": Range(1.0, 1e4), "kp1": Range(0.0, 1e6),
           "kp2": Range(0.0, 1e6), "kV1": Range(0.0, 1e4), "kV2": Range(0.0, 1e4), "kF1": Range(0.0, 10.0),
           "kF2": Range(0.0, 10.0), "T1": Range(1e-5, 1.0), "T2": Range(1e-5, 1.0)}
-WIDER = {"state_matrix": {"tau": Range(1e-6, 1e3)}, "minors": {"tau": Range(1e-6, 1e3)},
-         "stable": {"tau": Range(1e-6, 1e3)}, "sstar": {"tau": Range(1e-6, 1e3)},
-         "sstar_small_tau": {"tau": Range(1e-6, 1e3), "f": Range(1e-6, 1e3)},
-         "sstar_kF0": {"tau": Range(1e-6, 1e3)}}
-"""Inputs whose accurate range differs from :data:`RANGES` (a delay that must stay positive)."""
-RTOL = {"charpoly": 1e-13, "factors": 1e-13, "minors": 1e-12, "stable": 1e-13, "sstar": 1e-9, "sstar_small_tau": 1e-12,
-        "sstar_kF0": 1e-9, "kp_star": 1e-9, "kp_star_small_T": 1e-12, "kp_star_limits": 1e-12, "dimensionless": 1e-14,
-        "state_matrix": 1e-14, "dde_matrices": 1e-14, "dsubdivision_antisymmetric": 1e-8,
-        "dsubdivision_symmetric": 1e-8, "charpoly_unequal": 1e-12, "state_matrix_unequal": 1e-14,
-        "dde_matrices_unequal": 1e-14}
+_LIGHT = Range(1e-9, 1e3)
+WIDER = {"charpoly": {"mu": _LIGHT}, "factors": {"mu": _LIGHT}, "minors": {"tau": Range(1e-6, 1e3), "mu": _LIGHT},
+         "stable": {"tau": Range(1e-6, 1e3), "mu": _LIGHT}, "state_matrix": {"tau": Range(1e-6, 1e3), "mu": _LIGHT},
+         "dde_matrices": {"mu": _LIGHT}, "sstar": {"tau": Range(1e-6, 1e3)},
+         "sstar_small_tau": {"tau": Range(1e-6, 1e3), "f": Range(1e-6, 1e3)}, "sstar_kF0": {"tau": Range(1e-6, 1e3)},
+         "kp_star": {"M0": Range(1e-8, 1e10), "T": Range(1e-4, 1e6)}}
+"""Inputs whose accurate range differs from :data:`RANGES`: a delay that must stay positive; the
+polynomial forms down to a load of 1e-9 of the manipulator's mass (the singular limit M0 -> 0 of
+3.2); k_p* from a nearly massless to a very heavy load and up to T = 1e6 s (its limits)."""
+RTOL = {"charpoly": 1e-14, "factors": 1e-14, "minors": 1e-12, "stable": 1e-14, "sstar": 1e-11,
+        "sstar_small_tau": 1e-14, "sstar_kF0": 1e-12, "kp_star": 1e-11, "kp_star_small_T": 1e-12,
+        "kp_star_limits": 1e-14, "dimensionless": 1e-14, "state_matrix": 1e-14, "dde_matrices": 1e-14,
+        "dsubdivision_antisymmetric": 1e-10, "dsubdivision_symmetric": 1e-10, "charpoly_unequal": 1e-13,
+        "state_matrix_unequal": 1e-14, "dde_matrices_unequal": 1e-14}
+"""Declared with a margin of 10 to 100 over the worst errors of ``python benchmarks/accuracy.py --points 200``
+(REPORT.md shows the measured figures)."""
 JOINT = ("charpoly", "factors", "minors", "charpoly_unequal")
 """Functions whose outputs are accurate together (coefficients of one polynomial, its minors)."""
 
@@ -281,11 +287,12 @@ def _sstar(quadratic, s):
     """S* of (20) from the binding minor written as q2 s² + q1 s + q0 > 0 (q2 > 0): the
     paper's (B − √D)/2 with B = −q1/q2, D = B² − 4 q0/q2, and the same smaller root in
     a form without a quotient by q2 (so that it holds as q2 → 0): the edge of
-    criteria.stable_edge_of_quadratic for −(q2 s² + q1 s + q0) < 0."""
+    criteria.stable_edge_of_quadratic for −(q2 s² + q1 s + q0) < 0, its discriminant
+    q1² − 4 q2 q0 expanded (the leading terms cancel symbolically, not in doubles)."""
     q2, q1, q0 = (sp.expand(c) for c in sp.Poly(quadratic, s).all_coeffs())
     big_b, big_c = sp.cancel(-q1 / q2), sp.cancel(q0 / q2)
     disc = sp.expand(big_b**2 - 4 * big_c)
-    edge = criteria.stable_edge_of_quadratic(-q2, -q1, -q0)
+    edge = criteria.stable_edge_of_quadratic(-q2, -q1, -q0, disc=sp.expand(q1**2 - 4 * q2 * q0))
     return (q2, q1, q0), big_b, disc, edge
 
 

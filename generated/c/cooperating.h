@@ -46,10 +46,10 @@ extern "C" {
  * @param[out] a6 coefficient of lambda^2 of F8 = F3 F5 [1]
  * @param[out] a7 coefficient of lambda^1 of F8 = F3 F5 [1]
  * @param[out] a8 coefficient of lambda^0 of F8 = F3 F5 [1]
- * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
- * Accurate domain: 0.001 <= mu <= 1000 (status 10 otherwise).
+ * Accurate domain: 1e-9 <= mu <= 1000 (status 10 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 11 otherwise).
  * Accurate domain: 0 <= v <= 1000 (status 12 otherwise).
  * Accurate domain: 0 <= tau <= 1000 (status 13 otherwise).
@@ -83,10 +83,10 @@ int forcestab_cooperating_charpoly(double alpha, double beta, double mu, double 
  * @param[out] F5_3 coefficient of lambda^2 of F5 [1]
  * @param[out] F5_4 coefficient of lambda^1 of F5 [1]
  * @param[out] F5_5 coefficient of lambda^0 of F5 [1]
- * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
- * Accurate domain: 0.001 <= mu <= 1000 (status 10 otherwise).
+ * Accurate domain: 1e-9 <= mu <= 1000 (status 10 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 11 otherwise).
  * Accurate domain: 0 <= v <= 1000 (status 12 otherwise).
  * Accurate domain: 0 <= tau <= 1000 (status 13 otherwise).
@@ -118,10 +118,10 @@ int forcestab_cooperating_factors(double alpha, double beta, double mu, double f
  * @param[out] Delta5_3 Hurwitz minor Delta3 of F5 [1]
  * @param[out] Delta5_4 Hurwitz minor Delta4 of F5 [1]
  * @param[out] Delta5_5 Hurwitz minor Delta5 of F5 [1]
- * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
- * Accurate domain: 0.001 <= mu <= 1000 (status 10 otherwise).
+ * Accurate domain: 1e-9 <= mu <= 1000 (status 10 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 11 otherwise).
  * Accurate domain: 0 <= v <= 1000 (status 12 otherwise).
  * Accurate domain: 1e-6 <= tau <= 1000 (status 13 otherwise).
@@ -146,10 +146,10 @@ int forcestab_cooperating_minors(double alpha, double beta, double mu, double f,
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
  * @param[out] stable 1 if every coefficient and Liénard–Chipart minor of F3 and F5 exceeds its rounding bound, 0 if one is below minus its bound, NaN (undecided) otherwise [1]
- * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8 (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8 (the verdict is decided correctly or undecided); refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
- * Accurate domain: 0.001 <= mu <= 1000 (status 10 otherwise).
+ * Accurate domain: 1e-9 <= mu <= 1000 (status 10 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 11 otherwise).
  * Accurate domain: 0 <= v <= 1000 (status 12 otherwise).
  * Accurate domain: 1e-6 <= tau <= 1000 (status 13 otherwise).
@@ -176,7 +176,7 @@ int forcestab_cooperating_stable(double alpha, double beta, double mu, double f,
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] sstar S* of (20): the smaller root of the binding minor Delta4 of F5 (beta = 0); stable for 0 < s < S*; negative: no stable s; +inf: Delta4 > 0 for every s > 0 [1]
  * @param[out] D D of (20) [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-11 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 8 otherwise).
@@ -199,7 +199,7 @@ int forcestab_cooperating_sstar(double alpha, double mu, double f, double v, dou
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] sstar_small_tau S* to O(1) for tau -> 0 at fixed f > 0 [1]
- * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 1e-6 <= f <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= v <= 1000 (status 7 otherwise).
@@ -222,7 +222,7 @@ int forcestab_cooperating_sstar_small_tau(double alpha, double f, double v, doub
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] sstar S* of (23) [1]
  * @param[out] D D of (23) [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= v <= 1000 (status 7 otherwise).
@@ -249,16 +249,16 @@ int forcestab_cooperating_sstar_kF0(double alpha, double mu, double v, double ta
  * @param kF force feedback gain [V/N]; domain: kF >= 0
  * @param T time delay in the control loop [s]; domain: T >= 0
  * @param[out] kp_star critical position gain; stable for 0 < kp < kp_star; negative: no stable kp; +inf: every kp > 0 meets Delta4 [V/m]
- * Accurate to 1e-9 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 100; refuses outside.
+ * Accurate to 1e-11 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 1e-8 <= M0 <= 1e10; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 1e6; refuses outside.
  * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 10 otherwise).
  * Accurate domain: 6e-7 <= C2 <= 0.006 (status 11 otherwise).
  * Accurate domain: 2.94e-6 <= rho <= 0.0294 (status 12 otherwise).
  * Accurate domain: 6.96e-8 <= J <= 0.000696 (status 13 otherwise).
  * Accurate domain: 1000 <= k <= 1e7 (status 14 otherwise).
- * Accurate domain: 0.01 <= M0 <= 10000 (status 15 otherwise).
+ * Accurate domain: 1e-8 <= M0 <= 1e10 (status 15 otherwise).
  * Accurate domain: 0 <= kV <= 5e6 (status 16 otherwise).
  * Accurate domain: 0 <= kF <= 100 (status 17 otherwise).
- * Accurate domain: 0.0001 <= T <= 100 (status 18 otherwise).
+ * Accurate domain: 0.0001 <= T <= 1e6 (status 18 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -312,7 +312,7 @@ int forcestab_cooperating_kp_star_small_T(double C1, double C2, double rho, doub
  * @param[out] asymptote lim T -> oo of kp* (kF -> 0) [V/m]
  * @param[out] M0_infinite lim M0 -> oo of kp* (kF -> 0) [V/m]
  * @param[out] M0_zero lim M0 -> 0 of kp* (kF -> 0) [V/m]
- * Accurate to 1e-12 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0.0001 <= T <= 100; refuses outside.
+ * Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0.0001 <= T <= 100; refuses outside.
  * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 8 otherwise).
  * Accurate domain: 6e-7 <= C2 <= 0.006 (status 9 otherwise).
  * Accurate domain: 2.94e-6 <= rho <= 0.0294 (status 10 otherwise).
@@ -382,10 +382,10 @@ int forcestab_cooperating_dimensionless(double C1, double C2, double rho, double
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
  * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; 64 doubles, row-major 8x8
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
- * Accurate domain: 0.001 <= mu <= 1000 (status 10 otherwise).
+ * Accurate domain: 1e-9 <= mu <= 1000 (status 10 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 11 otherwise).
  * Accurate domain: 0 <= v <= 1000 (status 12 otherwise).
  * Accurate domain: 1e-6 <= tau <= 1000 (status 13 otherwise).
@@ -410,10 +410,10 @@ int forcestab_cooperating_state_matrix(double alpha, double beta, double mu, dou
  * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
  * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; 36 doubles, row-major 6x6
  * @param[out] A1 matrix of the states delayed by tau [1]; 36 doubles, row-major 6x6
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
- * Accurate domain: 0.001 <= mu <= 1000 (status 9 otherwise).
+ * Accurate domain: 1e-9 <= mu <= 1000 (status 9 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 10 otherwise).
  * Accurate domain: 0 <= v <= 1000 (status 11 otherwise).
  * Accurate domain: 1e-12 <= s <= 1e8 (status 12 otherwise).
@@ -440,7 +440,7 @@ int forcestab_cooperating_dde_matrices(double alpha, double beta, double mu, dou
  * @param[out] s_minus gain s of the minus branch at which lambda = i omega is a root; +inf where the branch is not real [1]
  * @param[out] theta_minus omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
  * @param[out] tau0_minus smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
- * Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 8 otherwise).
@@ -470,7 +470,7 @@ int forcestab_cooperating_dsubdivision_antisymmetric(double alpha, double beta, 
  * @param[out] s_minus gain s of the minus branch at which lambda = i omega is a root; +inf where the branch is not real [1]
  * @param[out] theta_minus omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
  * @param[out] tau0_minus smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
- * Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 9 otherwise).
@@ -517,7 +517,7 @@ int forcestab_cooperating_dsubdivision_symmetric(double alpha, double beta, doub
  * @param[out] a6 coefficient of lambda^2 of F8 [1]
  * @param[out] a7 coefficient of lambda^1 of F8 [1]
  * @param[out] a8 coefficient of lambda^0 of F8 [1]
- * Accurate to 1e-12 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
+ * Accurate to 1e-13 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
  * Accurate domain: 0.01 <= M0 <= 10000 (status 20 otherwise).
  * Accurate domain: 0.1 <= M1 <= 10000 (status 21 otherwise).
  * Accurate domain: 0.1 <= M2 <= 10000 (status 22 otherwise).
@@ -666,10 +666,10 @@ int forcestab_cooperating_dde_matrices_unequal(double M0, double M1, double M2, 
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] s_max largest probed s that stable decides stable [1]; +INFINITY if no unstable gain was found
  * @param[out] s_unstable smallest probed s above s_max that stable decides unstable [1]; +INFINITY if no unstable gain was found
- * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided); refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
- * Accurate domain: 0.001 <= mu <= 1000 (status 9 otherwise).
+ * Accurate domain: 1e-9 <= mu <= 1000 (status 9 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 10 otherwise).
  * Accurate domain: 0 <= v <= 1000 (status 11 otherwise).
  * Accurate domain: 1e-6 <= tau <= 1000 (status 12 otherwise).

@@ -37,12 +37,24 @@ def _div(a, b):
     return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
+def _pow(x, y):
+    odd = y == math.floor(y) and y % 2 == 1
+    try:
+        return math.pow(x, y)
+    except OverflowError:
+        return math.copysign(math.inf, x) if odd else math.inf
+    except ValueError:
+        if x == 0:
+            return math.copysign(math.inf, x) if odd else math.inf
+        return math.nan
+
+
 
 def charpoly(alpha, beta, mu, f, v, tau, s):
     """Characteristic polynomial F8 = F3 F5 of (17) with the first-order delay model (9).
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (18).
-    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -67,7 +79,7 @@ def charpoly(alpha, beta, mu, f, v, tau, s):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -80,8 +92,8 @@ Raises:
         raise ValueError("charpoly: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
     if not ((beta <= 1000)):
         raise ValueError("charpoly: outside its accurate domain, which requires 0 <= beta <= 1000")
-    if not ((mu >= 1/1000) and (mu <= 1000)):
-        raise ValueError("charpoly: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((mu >= 1/1000000000) and (mu <= 1000)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 1e-9 <= mu <= 1000")
     if not ((f <= 1000)):
         raise ValueError("charpoly: outside its accurate domain, which requires 0 <= f <= 1000")
     if not ((v <= 1000)):
@@ -169,7 +181,7 @@ def factors(alpha, beta, mu, f, v, tau, s):
     """Coefficients of the antisymmetric factor F3 and the symmetric factor F5.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (18).
-    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -195,7 +207,7 @@ def factors(alpha, beta, mu, f, v, tau, s):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -208,8 +220,8 @@ Raises:
         raise ValueError("factors: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
     if not ((beta <= 1000)):
         raise ValueError("factors: outside its accurate domain, which requires 0 <= beta <= 1000")
-    if not ((mu >= 1/1000) and (mu <= 1000)):
-        raise ValueError("factors: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((mu >= 1/1000000000) and (mu <= 1000)):
+        raise ValueError("factors: outside its accurate domain, which requires 1e-9 <= mu <= 1000")
     if not ((f <= 1000)):
         raise ValueError("factors: outside its accurate domain, which requires 0 <= f <= 1000")
     if not ((v <= 1000)):
@@ -243,7 +255,7 @@ def minors(alpha, beta, mu, f, v, tau, s):
     """Every Hurwitz minor of F3 and F5; Liénard–Chipart needs Delta3_2, Delta5_2, Delta5_4 > 0 besides positive coefficients.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19).
-    Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+    Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -267,7 +279,7 @@ def minors(alpha, beta, mu, f, v, tau, s):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -280,8 +292,8 @@ Raises:
         raise ValueError("minors: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
     if not ((beta <= 1000)):
         raise ValueError("minors: outside its accurate domain, which requires 0 <= beta <= 1000")
-    if not ((mu >= 1/1000) and (mu <= 1000)):
-        raise ValueError("minors: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((mu >= 1/1000000000) and (mu <= 1000)):
+        raise ValueError("minors: outside its accurate domain, which requires 1e-9 <= mu <= 1000")
     if not ((f <= 1000)):
         raise ValueError("minors: outside its accurate domain, which requires 0 <= f <= 1000")
     if not ((v <= 1000)):
@@ -726,7 +738,7 @@ def stable(alpha, beta, mu, f, v, tau, s):
     """Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19).
-    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8 (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8 (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -743,7 +755,7 @@ def stable(alpha, beta, mu, f, v, tau, s):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8.
         Undecided: if a quantity that decides stable lies within its error bound.
     """
     alpha = _check("alpha", alpha, "positive")
@@ -757,8 +769,8 @@ Raises:
         raise ValueError("stable: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
     if not ((beta <= 1000)):
         raise ValueError("stable: outside its accurate domain, which requires 0 <= beta <= 1000")
-    if not ((mu >= 1/1000) and (mu <= 1000)):
-        raise ValueError("stable: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((mu >= 1/1000000000) and (mu <= 1000)):
+        raise ValueError("stable: outside its accurate domain, which requires 1e-9 <= mu <= 1000")
     if not ((f <= 1000)):
         raise ValueError("stable: outside its accurate domain, which requires 0 <= f <= 1000")
     if not ((v <= 1000)):
@@ -1143,7 +1155,7 @@ def sstar(alpha, mu, f, v, tau):
     """Limit gain S* and its D (elastic sensors, beta = 0); S* without a quotient by q2.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19)-(20).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+    Accurate to 1e-11 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1178,67 +1190,83 @@ Raises:
         raise ValueError("sstar: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
     w0 = 4*f
-    w1 = alpha*tau
-    w2 = alpha*mu
-    w3 = v*w2
-    w4 = v*w0
-    w5 = (alpha*alpha)
-    w6 = mu*w5
-    w7 = 2*w6
-    w8 = (v*v)
-    w9 = mu*w8
-    w10 = 2*w9
-    w11 = mu*tau
-    w12 = alpha*w11
-    w13 = 2*w12
-    w14 = 2*v
-    w15 = w11*w14
-    w16 = (tau*tau)
-    w17 = alpha*w16
-    w18 = 4*v
-    w19 = f*w6
-    w20 = (alpha*alpha*alpha)
-    w21 = tau*w20
-    w22 = mu*w21
-    w23 = f*w9
-    w24 = w16*w5
-    w25 = 4*w24
-    w26 = (tau*tau*tau)
-    w27 = w20*w26
-    w28 = f*w16
-    w29 = (f*f)
-    w30 = w14*w2
-    w31 = tau*w18
-    w32 = f*w22
-    w33 = w16*w6
-    w34 = w26*w5
-    w35 = 2*alpha
-    w36 = 2*w28
-    w37 = alpha*w26
-    w38 = mu*w28
-    w39 = w16*w3 + w33
-    w40 = f*v*w11 + f*w12 + mu*w37 + w13 + w15 - w36 + 2*w37 - w38 + w39
-    w41 = f*tau
-    w42 = -w35*w41
-    w43 = alpha*v
-    w44 = 4*mu*w16*(alpha*f*mu*tau + 2*alpha*f*v*w16 + alpha*mu*tau*w29 + f*mu*tau*v + 2*f*tau*v + 2*f*w16*w5 - f*w30 + mu*tau*v*w29 - tau*v*w7 - tau*w14*w19 - w1*w23 - w1*w9 - w14*w17 - w14*w34 - w19 - w22 - w23 - 2*w24 - 2*w27 - w28*w6 - w30 - w32 - w38*w43 - w39 - w42 - w6 - w9) + (w40*w40)
-    w45 = w0*w5
-    w46 = tau*w5
-    w47 = _div(1, (mu*mu))
-    w48 = 4*w29
-    w49 = _div(1, mu)
-    w50 = w48*w49
-    w51 = alpha*w41
-    w52 = 8*w49
-    w53 = f*w52
-    w54 = _div(1, tau)
-    w55 = w29*w54
-    w56 = f*w54
-    w57 = _div(w29, w16)
-    w58 = v*w54
+    w1 = tau*w0
+    w2 = alpha*v
+    w3 = mu*w2
+    w4 = (alpha*alpha)
+    w5 = 2*mu
+    w6 = w4*w5
+    w7 = (v*v)
+    w8 = w5*w7
+    w9 = alpha*f
+    w10 = tau*w5
+    w11 = v*w10
+    w12 = (tau*tau)
+    w13 = 4*w2
+    w14 = (alpha*alpha*alpha)
+    w15 = w10*w14
+    w16 = w12*w4
+    w17 = 4*w16
+    w18 = (tau*tau*tau)
+    w19 = 4*w14
+    w20 = f*w12
+    w21 = (f*f)
+    w22 = alpha*w10
+    w23 = tau*w8
+    w24 = mu*tau
+    w25 = v*w24
+    w26 = mu*w16
+    w27 = 2*w26
+    w28 = v*w4
+    w29 = 4*w28
+    w30 = 2*w20
+    w31 = w0*w4
+    w32 = _pow(tau, 5)
+    w33 = w32*w9
+    w34 = 8*w33
+    w35 = _pow(tau, 6)*w4
+    w36 = 4*w35
+    w37 = (tau*tau*tau*tau)
+    w38 = w21*w37
+    w39 = 4*w38
+    w40 = mu*w32
+    w41 = 8*mu*w37
+    w42 = v*w9
+    w43 = (mu*mu)
+    w44 = (alpha*alpha*alpha*alpha)
+    w45 = w37*w43
+    w46 = 2*w43
+    w47 = alpha*w18
+    w48 = mu*w47
+    w49 = 4*w21
+    w50 = f*w4
+    w51 = v*w18
+    w52 = 2*w14
+    w53 = w43*w52
+    w54 = w0*w2
+    w55 = 2*w47
+    w56 = w21*w43
+    w57 = v*w52
+    w58 = 2*v
+    w59 = w4*w7
+    w60 = w12*w56
+    w61 = 2*w2
+    w62 = -f*w18*w53 - f*w43*w55*w7 - mu*w34 + mu*w36 + mu*w39 - mu*w49*w51 + w16*w56 + w18*w56*w58 - w19*w40 + w28*w32*w46 - w29*w40 - w31*w43*w51 - w31*w45 + w32*w53 - w33*w46 - w34 + w35*w43 + w36 + w38*w43 + w39 + w41*w42 + w41*w50 + w44*w45 - w45*w54 + w45*w57 + w45*w59 - w48*w49 + w55*w56 + w60*w61 + w60*w7
+    w63 = f*w25 - mu*w20 + w11 + w12*w3 + w22 + w24*w9 + w26 - w30 + w48 + w55
+    w64 = 2*tau
+    w65 = _div(1, w43)
+    w66 = _div(1, mu)
+    w67 = w49*w66
+    w68 = 8*w9
+    w69 = tau*w66
+    w70 = 8*w66
+    w71 = _div(1, tau)
+    w72 = w21*w71
+    w73 = _div(w21, w12)
+    w74 = v*w71
     return {
-        "sstar": ((_div(-alpha*w18*w28 - f*w13 - f*w15 - f*w25 + tau*w23*w35 - tau*w4 - w0*w1 + w0*w3 + w1*w10 + w10 - w13*w29 - w15*w29 + w16*w30 + w17*w18 + w18*w34 + w19*w31 + 2*w19 + 2*w22 + 2*w23 + w25 + 4*w27 + w3*w36 + 4*w3 + w31*w6 + 2*w32 + 2*w33 + w36*w6 + w7, w40 + _sqrt(w44))) if (w44 >= 0) and (w40 > 0) else (math.inf)),
-        "D": (alpha*alpha*alpha*alpha) + alpha*w14*w57 - alpha*w4 - alpha*w50*w54 + w14*w20 + w14*w46 + w14*w55 - w18*w46*w49 - 2*w20*w56 - 4*w21*w49 + 2*w21 + w24 + w25*w47 + w25*w49 + w29 + w35*w55 - w35*w56*w8 + w42 + w43*w53 - w45*w58 - w45 + w47*w48 - 8*w47*w51 + w5*w53 + w5*w57 + w5*w8 - w50*w58 + w50 - w51*w52 + w57*w8,
+        "sstar": ((_div(-alpha*w1 + alpha*w23 - f*w11 + f*w15 - f*w17 + f*w27 + f*w6 + f*w8 - v*w1 + w0*w3 - w10*w9 - w11*w21 + w12*w13 + w12*w2*w5 - w13*w20 + w15 + w17 + w18*w19 + w18*w29 - w21*w22 + w23*w9 + w25*w31 + 4*w25*w4 + w27 + w3*w30 + 4*w3 + w6 + w8, _sqrt(w62) + w63)) if (w62 >= 0) and (w63 > 0) else (math.inf)),
+        "D": -alpha*w67*w71 + 2*alpha*w72 - f*w52*w71 + tau*w52 - tau*w65*w68 + w16 + w17*w65 + w17*w66 - w19*w69 + w21 + w28*w64 - w29*w69 - w31*w74 - w31 + w4*w73 + w42*w70 + w44 + w49*w65 + w50*w70 - w54 + w57 + w58*w72 + w59 + w61*w73 - w64*w9 - w67*w74 + w67 - w68*w69 - 2*w7*w71*w9 + w7*w73,
     }
 
 
@@ -1246,7 +1274,7 @@ def sstar_small_tau(alpha, f, v, tau):
     """Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (21).
-    Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1285,7 +1313,7 @@ def sstar_kF0(alpha, mu, v, tau):
     """Limit gain S* and D for kF -> 0 (beta = 0).
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (23).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+    Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1316,35 +1344,35 @@ Raises:
         raise ValueError("sstar_kF0: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
     w0 = alpha*v
-    w1 = 4*w0
+    w1 = mu*w0
     w2 = (alpha*alpha)
     w3 = mu*w2
-    w4 = 2*w3
-    w5 = mu*(v*v)
-    w6 = 2*w5
+    w4 = (v*v)
+    w5 = 2*mu
+    w6 = w4*w5
     w7 = (tau*tau)
-    w8 = (alpha*alpha*alpha)
-    w9 = mu*tau
-    w10 = w8*w9
-    w11 = w2*w7
-    w12 = (tau*tau*tau)
-    w13 = w12*w8
-    w14 = alpha*tau
-    w15 = mu*w7
-    w16 = w0*w15
-    w17 = tau*v
-    w18 = w3*w7
-    w19 = v*w12*w2
-    w20 = alpha*w12
+    w8 = 4*w7
+    w9 = (alpha*alpha*alpha)
+    w10 = tau*w5
+    w11 = (tau*tau*tau)
+    w12 = 4*w9
+    w13 = 4*v
+    w14 = w13*w3
+    w15 = w3*w7
+    w16 = _pow(tau, 6)*w2
+    w17 = 4*w16
+    w18 = _pow(tau, 5)
+    w19 = (mu*mu)
+    w20 = (tau*tau*tau*tau)*w19
     w21 = 2*w9
-    w22 = w16 + w18
-    w23 = alpha*w21 + mu*w20 + v*w21 + 2*w20 + w22
-    w24 = 2*w0
-    w25 = 4*w15*(-mu*w24 - w10 - 2*w11 - 2*w13 - w14*w5 - w17*w4 - 2*w19 - w22 - w24*w7 - w3 - w5) + (w23*w23)
+    w22 = w18*w19
+    w23 = (alpha*alpha*alpha*alpha)*w20 - mu*w12*w18 + mu*w17 + 2*v*w2*w22 + v*w20*w21 - w14*w18 + w16*w19 + w17 + w2*w20*w4 + w21*w22
+    w24 = alpha*w11
+    w25 = alpha*w10 + mu*w24 + v*w10 + w1*w7 + w15 + 2*w24
     w26 = alpha + v
     return {
-        "sstar": ((_div(mu*w1 + w1*w7 + 2*w10 + 4*w11 + 4*w13 + w14*w6 + 2*w16 + 4*w17*w3 + 2*w18 + 4*w19 + w4 + w6, w23 + _sqrt(w25))) if (w25 >= 0) and (w23 > 0) else (math.inf)),
-        "D": (w26*w26) + _div(2*tau*w26*(mu - 2), mu) + _div(w7*((mu + 2)*(mu + 2)), (mu*mu)),
+        "sstar": ((_div(alpha*tau*w6 + tau*w14 + w0*w5*w7 + w0*w8 + 4*w1 + w10*w9 + w11*w12 + w11*w13*w2 + 2*w15 + w2*w8 + 2*w3 + w6, _sqrt(w23) + w25)) if (w23 >= 0) and (w25 > 0) else (math.inf)),
+        "D": (w26*w26) + _div(w7*((mu + 2)*(mu + 2)), w19) + _div(2*tau*w26*(mu - 2), mu),
     }
 
 
@@ -1352,7 +1380,7 @@ def kp_star(C1, C2, rho, J, k, M0, kV, kF, T):
     """Critical position gain k_p*(T) in the table's quantities (first-order delay model, b = 0).
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (20), (16).
-    Accurate to 1e-9 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 100; refuses outside.
+    Accurate to 1e-11 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 1e-8 <= M0 <= 1e10; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 1e6; refuses outside.
 
     Args:
         C1: motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
@@ -1371,7 +1399,7 @@ def kp_star(C1, C2, rho, J, k, M0, kV, kF, T):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 100.
+            or the condition that fails: 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 1e-8 <= M0 <= 1e10; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 1e6.
     """
     C1 = _check("C1", C1, "positive")
     C2 = _check("C2", C2, "positive")
@@ -1392,90 +1420,126 @@ Raises:
         raise ValueError("kp_star: outside its accurate domain, which requires 6.96e-8 <= J <= 0.000696")
     if not ((k >= 1000) and (k <= 10000000)):
         raise ValueError("kp_star: outside its accurate domain, which requires 1000 <= k <= 1e7")
-    if not ((M0 >= 1/100) and (M0 <= 10000)):
-        raise ValueError("kp_star: outside its accurate domain, which requires 0.01 <= M0 <= 10000")
+    if not ((M0 >= 1/100000000) and (M0 <= 10000000000)):
+        raise ValueError("kp_star: outside its accurate domain, which requires 1e-8 <= M0 <= 1e10")
     if not ((kV <= 5000000)):
         raise ValueError("kp_star: outside its accurate domain, which requires 0 <= kV <= 5e6")
     if not ((kF <= 100)):
         raise ValueError("kp_star: outside its accurate domain, which requires 0 <= kF <= 100")
-    if not ((T >= 1/10000) and (T <= 100)):
-        raise ValueError("kp_star: outside its accurate domain, which requires 0.0001 <= T <= 100")
+    if not ((T >= 1/10000) and (T <= 1000000)):
+        raise ValueError("kp_star: outside its accurate domain, which requires 0.0001 <= T <= 1e6")
 
-    w0 = (C2*C2)
-    w1 = _div(1, (J*J))
+    w0 = (T*T)
+    w1 = (C2*C2)
     w2 = w0*w1
-    w3 = (T*T)
+    w3 = _div(1, (J*J))
     w4 = 4*w3
     w5 = w2*w4
-    w6 = _div(1, (J*J*J))
-    w7 = (C2*C2*C2)*w6
-    w8 = (T*T*T)
-    w9 = 4*w8
-    w10 = (C1*C1)
-    w11 = _div(1, J)
-    w12 = kF*w11
-    w13 = C2*w1
-    w14 = 2*T
-    w15 = w13*w14
-    w16 = C1*M0
-    w17 = kF*w16
-    w18 = _div(M0, k)
-    w19 = w18*w2
-    w20 = 2*w19
-    w21 = rho*w13
-    w22 = kV*w21
-    w23 = C1*w22
-    w24 = _div(1, rho)
-    w25 = C1*w24
-    w26 = T*w18
-    w27 = w26*w7
-    w28 = 2*w27
-    w29 = w18*w23
-    w30 = w0*w6
-    w31 = rho*w30
-    w32 = C1*kV*w31
-    w33 = (kF*kF)
-    w34 = M0*w33
-    w35 = kF*w10
-    w36 = kV*w13
-    w37 = 2*w3
-    w38 = (rho*rho)
-    w39 = M0*w38
-    w40 = w30*w39
-    w41 = (rho*rho*rho)
-    w42 = C2*w6
-    w43 = C1*w37
-    w44 = M0*w43
-    w45 = w10*w18
-    w46 = kF*w36*w45
-    w47 = kV*w1*w14
-    w48 = (C1*C1*C1)
-    w49 = rho*w48
-    w50 = kF*w25
-    w51 = 4*w26
-    w52 = (kV*kV)
-    w53 = w1*w52
-    w54 = kF*w49
-    w55 = w18*w53*w54
-    w56 = w38*w45*w53
-    w57 = kV*w39
-    w58 = kV*w30*w35
-    w59 = w26*w42*w52
-    w60 = w54*w59
-    w61 = w10*w38*w59
-    w62 = 2*w8
-    w63 = M0*k
-    w64 = (rho*rho*rho*rho)*w63
-    w65 = k*rho
-    w66 = w16*w41
-    w67 = kF*w1
-    w68 = w3*w42
-    w69 = kV*w66*w68 + w3*w40
-    w70 = -C1*w3*w41*w63*w67 + T*w10*w57*w67 + T*w17*w21 + k*w13*w38*w62 - w12*w43*w65 + w15*w39 + w42*w64*w8 + w47*w66 + w69
-    w71 = 2*w26
-    w72 = w1*w4*w64*(C1*C2*M0*T*kF*rho*w1 + 2*C1*C2*T*kF*w11*w24 + 2*C1*kF*w0*w1*w24*w3 + C2*M0*T*w1*w10*w33 + 2*C2*kF*kV*w1*w10*w3 + M0*T*kF*kV*w1*w10*w38 + M0*T*kV*rho*w1*w33*w48 + 2*T*kF*kV*w10*w11 - w17*w3*w31 - w19*w50 - w19 - w2*w37 - w22*w43 - w27*w50 - w27 - 2*w29 - w32*w62 - w32*w71 - w35*w57*w68 - 2*w46 - w55 - w56 - w58*w71 - w60 - w61 - w62*w7 - w69) + (w70*w70)
+    w6 = (T*T*T)
+    w7 = _div(1, (J*J*J))
+    w8 = w6*w7
+    w9 = (C2*C2*C2)
+    w10 = 4*w9
+    w11 = _div(kF, J)
+    w12 = T*kV
+    w13 = (C1*C1)
+    w14 = 4*w13
+    w15 = w12*w14
+    w16 = 2*w3
+    w17 = C2*w16
+    w18 = M0*T
+    w19 = w17*w18
+    w20 = C1*kF
+    w21 = rho*w20
+    w22 = M0*w1
+    w23 = _div(1, k)
+    w24 = w16*w23
+    w25 = w22*w24
+    w26 = C1*w0
+    w27 = kV*w26
+    w28 = C2*w4
+    w29 = _div(1, rho)
+    w30 = C1*T
+    w31 = 2*w9
+    w32 = w23*w7
+    w33 = w18*w31*w32
+    w34 = C2*M0
+    w35 = rho*w34
+    w36 = C1*kV
+    w37 = w23*w4
+    w38 = 4*w1
+    w39 = (kF*kF)
+    w40 = kF*kV*w13
+    w41 = w0*w40
+    w42 = (rho*rho)
+    w43 = M0*w42
+    w44 = w2*w7
+    w45 = w43*w44
+    w46 = 2*w26
+    w47 = (rho*rho*rho)
+    w48 = w47*w7
+    w49 = w34*w48
+    w50 = w34*w40
+    w51 = T*w43
+    w52 = w13*w51
+    w53 = kV*w52
+    w54 = (C1*C1*C1)
+    w55 = w39*w54
+    w56 = M0*rho
+    w57 = w20*w29
+    w58 = 4*w22
+    w59 = C1*w12
+    w60 = (kV*kV)
+    w61 = w24*w60
+    w62 = kF*w54
+    w63 = C2*w43
+    w64 = 2*C2
+    w65 = w60*w64
+    w66 = (M0*M0)
+    w67 = _div(w66, _pow(J, 6))
+    w68 = (T*T*T*T)
+    w69 = (rho*rho*rho*rho)
+    w70 = w68*w69
+    w71 = k*w69
+    w72 = _pow(T, 5)
+    w73 = _div(1, _pow(J, 5))
+    w74 = w72*w73
+    w75 = _div(1, (J*J*J*J))
+    w76 = w69*w75
+    w77 = (k*k)
+    w78 = _pow(T, 6)*w77
+    w79 = C2*w77
+    w80 = 8*w20
+    w81 = w72*w80
+    w82 = _pow(rho, 6)
+    w83 = w73*w82
+    w84 = w31*w67
+    w85 = k*w72
+    w86 = _pow(rho, 5)
+    w87 = w47*w75
+    w88 = w1*w67
+    w89 = w68*w86
+    w90 = w20*w66
+    w91 = w6*w73
+    w92 = w13*w68
+    w93 = w39*w77
+    w94 = w92*w93
+    w95 = 2*_pow(rho, 7)
+    w96 = k*w14
+    w97 = M0*w47
+    w98 = k*w97
+    w99 = w39*w66
+    w100 = w75*w99
+    w101 = w0*w99
+    w102 = k*w6
+    w103 = w66*w91
+    w104 = kV*w54
+    w105 = (C1*C1*C1*C1)*w101*w60*w76 + (C2*C2*C2*C2)*w67*w70 - C2*kF*kV*w66*w68*w83*w96 - M0*w10*w71*w74 + M0*w14*w7*w70*w93 + k*w22*w68*w80*w87 - k*w36*w58*w74*w86 - k*w38*w73*w89*w90 + 8*k*w50*w70*w75 - 4*kV*w55*w8*w98 + _pow(rho, 8)*w78*w88 + 2*w100*w102*w104*w86 + w100*w13*w2*w42 + w101*w104*w64*w87 + w102*w13*w64*w76*w99 - w103*w38*w40*w69 - w103*w62*w65*w86 - w31*w47*w90*w91 - w34*w75*w77*w81*w86 + w36*w84*w89 + w36*w85*w88*w95 + w38*w76*w78 - w39*w63*w8*w96 + w4*w42*w94 - w48*w79*w81 + w58*w78*w83 + w60*w82*w88*w92 + w66*w75*w82*w94 - w74*w79*w90*w95 + w82*w84*w85
+    w106 = kF*w3
+    w107 = k*rho
+    w108 = w102*w17*w42 - w106*w26*w98 + w106*w30*w35 + w106*w53 - w107*w11*w46 + w16*w59*w97 + w17*w51 + w27*w49 + w34*w71*w8 + w45
     return {
-        "kp_star": _div(w65*((_div(-4*C2*T*w12*w25 - 4*T*kV*w10*w12 + kF*w31*w44 + kV*w41*w42*w44 - rho*w15*w17 - w10*w15*w34 + w20*w50 + w20 + w23*w4 + w28*w50 + w28 + 4*w29 + w32*w51 + w32*w9 - w34*w47*w49 - w35*w36*w4 + w35*w37*w42*w57 - w35*w39*w47 + w37*w40 + 4*w46 - w5*w50 + w5 + w51*w58 + 2*w55 + 2*w56 + 2*w60 + 2*w61 + w7*w9, w70 + _sqrt(w72))) if (w72 >= 0) and (w70 > 0) else (math.inf)), C1),
+        "kp_star": _div(w107*((_div(-4*C2*w11*w29*w30 + 2*M0*w21*w44 + 2*T*w32*w35*w60*w62 + kF*w15*w22*w32 - kF*w16*w53 + kV*w46*w49 + rho*w27*w28 + rho*w32*w58*w59 + rho*w36*w38*w8 + w10*w8 - w11*w15 - w12*w16*w55*w56 - w13*w19*w39 + w13*w43*w61 - w19*w21 + w25*w57 + w25 - w28*w41 + w32*w52*w65 + w33*w57 + w33 + w35*w36*w37 + w37*w50 + 2*w41*w63*w7 + 2*w45 - w5*w57 + w5 + w56*w61*w62, _sqrt(w105) + w108)) if (w105 >= 0) and (w108 > 0) else (math.inf)), C1),
     }
 
 
@@ -1543,7 +1607,7 @@ def kp_star_limits(C1, C2, rho, J, M0, kV, T):
     """Limits of k_p*(T) for kF -> 0.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. 3.2.
-    Accurate to 1e-12 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0.0001 <= T <= 100; refuses outside.
+    Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0.0001 <= T <= 100; refuses outside.
 
     Args:
         C1: motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
@@ -1682,7 +1746,7 @@ def state_matrix(alpha, beta, mu, f, v, tau, s):
     """State matrix of (17) with the first-order delay model: U1, U2 are states.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (17).
-    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1699,7 +1763,7 @@ def state_matrix(alpha, beta, mu, f, v, tau, s):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -1712,8 +1776,8 @@ Raises:
         raise ValueError("state_matrix: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
     if not ((beta <= 1000)):
         raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= beta <= 1000")
-    if not ((mu >= 1/1000) and (mu <= 1000)):
-        raise ValueError("state_matrix: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((mu >= 1/1000000000) and (mu <= 1000)):
+        raise ValueError("state_matrix: outside its accurate domain, which requires 1e-9 <= mu <= 1000")
     if not ((f <= 1000)):
         raise ValueError("state_matrix: outside its accurate domain, which requires 0 <= f <= 1000")
     if not ((v <= 1000)):
@@ -1742,7 +1806,7 @@ def dde_matrices(alpha, beta, mu, f, v, s):
     """Exact delay system x' = A0 x + A1 x(t - tau) of (17): U_i(t) = law_i(t - tau).
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (17).
-    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1759,7 +1823,7 @@ def dde_matrices(alpha, beta, mu, f, v, s):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -1771,8 +1835,8 @@ Raises:
         raise ValueError("dde_matrices: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
     if not ((beta <= 1000)):
         raise ValueError("dde_matrices: outside its accurate domain, which requires 0 <= beta <= 1000")
-    if not ((mu >= 1/1000) and (mu <= 1000)):
-        raise ValueError("dde_matrices: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((mu >= 1/1000000000) and (mu <= 1000)):
+        raise ValueError("dde_matrices: outside its accurate domain, which requires 1e-9 <= mu <= 1000")
     if not ((f <= 1000)):
         raise ValueError("dde_matrices: outside its accurate domain, which requires 0 <= f <= 1000")
     if not ((v <= 1000)):
@@ -1797,7 +1861,7 @@ def dsubdivision_antisymmetric(alpha, beta, f, v, omega):
     """Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two branches.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
-    Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1841,7 +1905,7 @@ Raises:
     w3 = alpha*omega + w0
     w4 = (w2*w2) + (w3*w3)
     w5 = -(w1*w1) + w4
-    w6 = _sqrt(w5)
+    w6 = _sqrt(max(0, w5))
     w7 = (w5 >= 0)
     w8 = _div(1, w4)
     w9 = w1*w2
@@ -1865,7 +1929,7 @@ def dsubdivision_symmetric(alpha, beta, mu, f, v, omega):
     """Crossing curves (tau_k(omega), s(omega)) of the exact symmetric factor D + e^(-lambda tau) (R + s N): two branches.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
-    Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1927,7 +1991,7 @@ Raises:
     w17 = 2*alpha*omega - alpha*w10 - 2*beta*w9 - w11
     w18 = (w17*w17)
     w19 = -(w14*w14) + w3*((w13*w13) - w16 - w18 + (w8*w8))
-    w20 = _sqrt(-w19)
+    w20 = _sqrt(max(0, -w19))
     w21 = -w14 + w20
     w22 = (w19 <= 0)
     w23 = _div(1, w16 + w18)
@@ -1953,7 +2017,7 @@ def charpoly_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp2, k
     """Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model).
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (11)-(12).
-    Accurate to 1e-12 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
+    Accurate to 1e-13 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
 
     Args:
         M0: mass of the load [kg]; domain: M0 > 0
@@ -2501,7 +2565,7 @@ def max_stable_s(alpha, beta, mu, f, v, tau):
     first decided-unstable probe above it (policy of derive.search). Both outputs are
     decided verdicts; the edge lies between them. Assumes no unstable gap below the
     bracket found.
-    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -2518,7 +2582,7 @@ def max_stable_s(alpha, beta, mu, f, v, tau):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000.
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000.
             Also if s = 1e-09 is already unstable.
         Undecided: if the verdict at s = 1e-09 is undecided, or no decided-unstable
             gain follows an undecided one.
@@ -2533,8 +2597,8 @@ Raises:
         raise ValueError("max_stable_s: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
     if not ((beta <= 1000)):
         raise ValueError("max_stable_s: outside its accurate domain, which requires 0 <= beta <= 1000")
-    if not ((mu >= 1/1000) and (mu <= 1000)):
-        raise ValueError("max_stable_s: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((mu >= 1/1000000000) and (mu <= 1000)):
+        raise ValueError("max_stable_s: outside its accurate domain, which requires 1e-9 <= mu <= 1000")
     if not ((f <= 1000)):
         raise ValueError("max_stable_s: outside its accurate domain, which requires 0 <= f <= 1000")
     if not ((v <= 1000)):
