@@ -147,7 +147,8 @@ def simulate(p, t_end, z0, steps=4000):
 def stationary(p, l1, l2, Fp, xp1, xp2, t_end):
     """The full equations (6) with the control laws (10) (constants kept, first-order
     model), from the programmed position of arm 1 at rest with the sensors unloaded;
-    returns the sensor forces F1, F2 at t_end (Radau, rtol 1e-11)."""
+    returns the sensor forces F1, F2 at t_end (the right-hand side is affine: its exact
+    propagator, a matrix exponential, instead of a stiff integrator)."""
     def forces(z):
         x, x1, x2, v, v1, v2 = z[:6]
         return (-p["k1"] * (x - x1 - l1) - p["b1"] * (v - v1), -p["k2"] * (x - x2 + l2) - p["b2"] * (v - v2))
@@ -160,6 +161,9 @@ def stationary(p, l1, l2, Fp, xp1, xp2, t_end):
         return [v, v1, v2, (f1 + f2) / p["M0"], (-p["d21"] * v1 - f1 + p["d11"] * u1) / p["M1"],
                 (-p["d22"] * v2 - f2 + p["d12"] * u2) / p["M2"], (law1 - u1) / p["T1"], (law2 - u2) / p["T2"]]
 
-    z0 = [xp1 + l1, xp1, xp1 + l1 + l2, 0, 0, 0, 0, 0]
-    done = scipy.integrate.solve_ivp(rhs, (0.0, t_end), z0, method="Radau", rtol=1e-11, atol=1e-13)
-    return forces(done.y[:, -1])
+    z0 = np.array([xp1 + l1, xp1, xp1 + l1 + l2, 0, 0, 0, 0, 0], dtype=float)
+    # The right-hand side is affine, z' = A z + c: read A and c off it and step by the exact propagator.
+    c = np.array(rhs(0.0, np.zeros(8)), dtype=float)
+    a = np.column_stack([np.array(rhs(0.0, e), dtype=float) - c for e in np.eye(8)])
+    rest = np.linalg.solve(a, -c)
+    return forces(rest + scipy.linalg.expm(a * t_end) @ (z0 - rest))

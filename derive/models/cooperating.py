@@ -99,15 +99,16 @@ RANGES = {"alpha": Range(1e-3, 1e3), "beta": Range(0.0, 1e3), "mu": Range(1e-3, 
           "T": Range(1e-4, 1e2),
           "M0": Range(1e-2, 1e4), "M1": Range(1e-1, 1e4), "M2": Range(1e-1, 1e4), "k1": Range(1e2, 1e7),
           "k2": Range(1e2, 1e7), "b1": Range(0.0, 1e4), "b2": Range(0.0, 1e4), "d11": Range(1e-1, 1e3),
-          "d12": Range(1e-1, 1e3), "d21": Range(1.0, 1e4), "d22": Range(1.0, 1e4), "kp1": Range(0.0, 1e6),
-          "kp2": Range(0.0, 1e6), "kV1": Range(0.0, 1e4), "kV2": Range(0.0, 1e4), "kF1": Range(0.0, 10.0),
+          "d12": Range(1e-1, 1e3), "d21": Range(1.0, 1e4), "d22": Range(1.0, 1e4), "kp1": Range(0.0, 1e9),
+          "kp2": Range(0.0, 1e9), "kV1": Range(0.0, 1e4), "kV2": Range(0.0, 1e4), "kF1": Range(0.0, 10.0),
           "kF2": Range(0.0, 10.0), "T1": Range(1e-5, 1.0), "T2": Range(1e-5, 1.0)}
 _LIGHT = Range(1e-9, 1e3)
 WIDER = {"charpoly": {"mu": _LIGHT}, "factors": {"mu": _LIGHT}, "minors": {"tau": Range(1e-6, 1e3), "mu": _LIGHT},
          "stable": {"tau": Range(1e-6, 1e3), "mu": _LIGHT}, "state_matrix": {"tau": Range(1e-6, 1e3), "mu": _LIGHT},
          "dde_matrices": {"mu": _LIGHT}, "sstar": {"tau": Range(1e-6, 1e3)},
          "sstar_small_tau": {"tau": Range(1e-6, 1e3), "f": Range(1e-6, 1e3)}, "sstar_kF0": {"tau": Range(1e-6, 1e3)},
-         "kp_star": {"M0": Range(1e-8, 1e10), "T": Range(1e-4, 1e6)}}
+         "kp_star": {"M0": Range(1e-8, 1e10), "T": Range(1e-4, 1e6)},
+         "dimensionless": {"M0": Range(1e-8, 1e10), "T": Range(1e-8, 1e6), "kp": Range(1e-6, 1e12)}}
 """Inputs whose accurate range differs from :data:`RANGES`: a delay that must stay positive; the
 polynomial forms down to a load of 1e-9 of the manipulator's mass (the singular limit M0 -> 0 of
 3.2); k_p* from a nearly massless to a very heavy load and up to T = 1e6 s (its limits)."""
@@ -421,7 +422,13 @@ def derive() -> Derivation:
     delta4 = sp.Poly(sp.expand(minors5[3].subs(undamped)), s)
     content = sp.factor(sp.gcd_list(delta4.all_coeffs()))
     quadratic = sp.expand(delta4.as_expr() / content)
-    (q2, q1, q0), big_b, disc, sstar_edge = _sstar(quadratic, s)
+    (q2, q1, q0), big_b, disc, delta4_edge = _sstar(quadratic, s)
+    # Delta2 of F3 (= Delta2(F5)/mu^2 at beta = 0) is affine in s: its root, the other edge of the stable set.
+    delta2_edge = sp.expand(sp.solve(minors3[1].subs(undamped), s)[0])
+    # Where Delta4 <= 0 at s = 0+ (q0 <= 0) no s near 0 is stable: the edge is 0 (the quadratic's edge
+    # assumes q0 > 0).
+    delta4_edge = sp.Piecewise((delta4_edge, q0 > 0), (0, True))
+    sstar_edge = sp.Min(delta4_edge, delta2_edge)
     sstar = (big_b - sp.sqrt(disc)) / 2
     delta2_same = sp.expand(minors5[1].subs(undamped) - mu**2 * minors3[1].subs(undamped)) == 0
 
@@ -576,22 +583,29 @@ def derive() -> Derivation:
                  "Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder.",
                  domains=positive_tau, verdict="stable"),
         Function("sstar", ("alpha", "mu", "f", "v", "tau"),
-                 (Output("sstar", sstar_edge, "S* of (20): the smaller root of the binding minor Delta4 of F5 "
-                                             "(beta = 0); stable for 0 < s < S*; negative: no stable s; +inf: "
-                                             "Delta4 > 0 for every s > 0"),
+                 (Output("sstar", sstar_edge, "upper edge of the stable interval from s = 0+ (beta = 0): the root "
+                                             "of the minor that binds, the smaller of the two below; stable for "
+                                             "0 < s < sstar; <= 0: no stable s"),
+                  Output("sstar_delta4", delta4_edge, "S* of (20): the smaller positive root of Delta4 of F5; "
+                                                      "<= 0: Delta4 <= 0 at s = 0+; +inf: Delta4 > 0 for every s > 0"),
+                  Output("s_delta2", delta2_edge, "the root of Delta2 of F3 (Delta2 of F5 over mu^2): "
+                                                  "(alpha + v)/tau + alpha (alpha + v + tau) - f"),
                   Output("D", disc, "D of (20)")),
-                 "(19)-(20)", "Limit gain S* and its D (elastic sensors, beta = 0); S* without a quotient by q2.",
-                 domains=positive_tau),
+                 "(19)-(20)", "Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root "
+                 "of Delta2, which binds where S* exceeds it (D < 0 or small tau with f > 0), and the smaller of the "
+                 "two; S* without a quotient by q2.", domains=positive_tau),
         Function("sstar_small_tau", ("alpha", "f", "v", "tau"),
                  (Output("sstar_small_tau", small_tau, "S* to O(1) for tau -> 0 at fixed f > 0"),),
                  "(21)", "Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead.",
                  domains={"tau": "positive", "f": "positive"}),
         Function("sstar_kF0", ("alpha", "mu", "v", "tau"),
-                 (Output("sstar", sstar_edge.subs(f, 0), "S* of (23)"), Output("D", d23, "D of (23)")),
+                 (Output("sstar", sstar_edge.subs(f, 0), "upper edge of the stable interval from s = 0+: the "
+                                                         "smaller of S* of (23) and the root of Delta2"),
+                  Output("sstar_delta4", delta4_edge.subs(f, 0), "S* of (23)"), Output("D", d23, "D of (23)")),
                  "(23)", "Limit gain S* and D for kF -> 0 (beta = 0).", domains=positive_tau),
         Function("kp_star", table_in,
-                 (Output("kp_star", kp_star, "critical position gain; stable for 0 < kp < kp_star; negative: no "
-                                             "stable kp; +inf: every kp > 0 meets Delta4", "V/m"),),
+                 (Output("kp_star", kp_star, "critical position gain; stable for 0 < kp < kp_star; <= 0: no "
+                                             "stable kp (the edge of the binding minor, Delta4 or Delta2)", "V/m"),),
                  "(20), (16)", "Critical position gain k_p*(T) in the table's quantities (first-order delay model, "
                  "b = 0)."),
         Function("kp_star_small_T", ("C1", "C2", "rho", "J", "k", "kV", "kF", "T"),

@@ -166,7 +166,7 @@ int forcestab_cooperating_minors(double alpha, double beta, double mu, double f,
 int forcestab_cooperating_stable(double alpha, double beta, double mu, double f, double v, double tau, double s, double *stable);
 
 /**
- * Limit gain S* and its D (elastic sensors, beta = 0); S* without a quotient by q2.
+ * Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2, which binds where S* exceeds it (D < 0 or small tau with f > 0), and the smaller of the two; S* without a quotient by q2.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19)-(20).
  *
  * @param alpha motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -174,7 +174,9 @@ int forcestab_cooperating_stable(double alpha, double beta, double mu, double f,
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
- * @param[out] sstar S* of (20): the smaller root of the binding minor Delta4 of F5 (beta = 0); stable for 0 < s < S*; negative: no stable s; +inf: Delta4 > 0 for every s > 0 [1]
+ * @param[out] sstar upper edge of the stable interval from s = 0+ (beta = 0): the root of the minor that binds, the smaller of the two below; stable for 0 < s < sstar; <= 0: no stable s [1]
+ * @param[out] sstar_delta4 S* of (20): the smaller positive root of Delta4 of F5; <= 0: Delta4 <= 0 at s = 0+; +inf: Delta4 > 0 for every s > 0 [1]
+ * @param[out] s_delta2 the root of Delta2 of F3 (Delta2 of F5 over mu^2): (alpha + v)/tau + alpha (alpha + v + tau) - f [1]
  * @param[out] D D of (20) [1]
  * Accurate to 1e-11 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
@@ -188,7 +190,7 @@ int forcestab_cooperating_stable(double alpha, double beta, double mu, double f,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_sstar(double alpha, double mu, double f, double v, double tau, double *sstar, double *D);
+int forcestab_cooperating_sstar(double alpha, double mu, double f, double v, double tau, double *sstar, double *sstar_delta4, double *s_delta2, double *D);
 
 /**
  * Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead.
@@ -220,7 +222,8 @@ int forcestab_cooperating_sstar_small_tau(double alpha, double f, double v, doub
  * @param mu load mass ratio, M0/M = M0 rho^2/J (M0 -> 0 is a singular limit) [1]; domain: mu > 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
- * @param[out] sstar S* of (23) [1]
+ * @param[out] sstar upper edge of the stable interval from s = 0+: the smaller of S* of (23) and the root of Delta2 [1]
+ * @param[out] sstar_delta4 S* of (23) [1]
  * @param[out] D D of (23) [1]
  * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
@@ -233,7 +236,7 @@ int forcestab_cooperating_sstar_small_tau(double alpha, double f, double v, doub
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_sstar_kF0(double alpha, double mu, double v, double tau, double *sstar, double *D);
+int forcestab_cooperating_sstar_kF0(double alpha, double mu, double v, double tau, double *sstar, double *sstar_delta4, double *D);
 
 /**
  * Critical position gain k_p*(T) in the table's quantities (first-order delay model, b = 0).
@@ -248,7 +251,7 @@ int forcestab_cooperating_sstar_kF0(double alpha, double mu, double v, double ta
  * @param kV velocity feedback gain [V s/m]; domain: kV >= 0
  * @param kF force feedback gain [V/N]; domain: kF >= 0
  * @param T time delay in the control loop [s]; domain: T >= 0
- * @param[out] kp_star critical position gain; stable for 0 < kp < kp_star; negative: no stable kp; +inf: every kp > 0 meets Delta4 [V/m]
+ * @param[out] kp_star critical position gain; stable for 0 < kp < kp_star; <= 0: no stable kp (the edge of the binding minor, Delta4 or Delta2) [V/m]
  * Accurate to 1e-11 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 1e-8 <= M0 <= 1e10; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 1e6; refuses outside.
  * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 10 otherwise).
  * Accurate domain: 6e-7 <= C2 <= 0.006 (status 11 otherwise).
@@ -350,18 +353,18 @@ int forcestab_cooperating_kp_star_limits(double C1, double C2, double rho, doubl
  * @param[out] v dimensionless v [1]
  * @param[out] tau dimensionless tau [1]
  * @param[out] s dimensionless s [1]
- * Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0.01 <= M0 <= 10000; 0 <= b <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.01 <= kp <= 1e8; 0.0001 <= T <= 100; refuses outside.
+ * Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 1e-8 <= M0 <= 1e10; 0 <= b <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 1e-6 <= kp <= 1e12; 1e-8 <= T <= 1e6; refuses outside.
  * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 12 otherwise).
  * Accurate domain: 6e-7 <= C2 <= 0.006 (status 13 otherwise).
  * Accurate domain: 2.94e-6 <= rho <= 0.0294 (status 14 otherwise).
  * Accurate domain: 6.96e-8 <= J <= 0.000696 (status 15 otherwise).
  * Accurate domain: 1000 <= k <= 1e7 (status 16 otherwise).
- * Accurate domain: 0.01 <= M0 <= 10000 (status 17 otherwise).
+ * Accurate domain: 1e-8 <= M0 <= 1e10 (status 17 otherwise).
  * Accurate domain: 0 <= b <= 10000 (status 18 otherwise).
  * Accurate domain: 0 <= kV <= 5e6 (status 19 otherwise).
  * Accurate domain: 0 <= kF <= 100 (status 20 otherwise).
- * Accurate domain: 0.01 <= kp <= 1e8 (status 21 otherwise).
- * Accurate domain: 0.0001 <= T <= 100 (status 22 otherwise).
+ * Accurate domain: 1e-6 <= kp <= 1e12 (status 21 otherwise).
+ * Accurate domain: 1e-8 <= T <= 1e6 (status 22 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -517,7 +520,7 @@ int forcestab_cooperating_dsubdivision_symmetric(double alpha, double beta, doub
  * @param[out] a6 coefficient of lambda^2 of F8 [1]
  * @param[out] a7 coefficient of lambda^1 of F8 [1]
  * @param[out] a8 coefficient of lambda^0 of F8 [1]
- * Accurate to 1e-13 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
+ * Accurate to 1e-13 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
  * Accurate domain: 0.01 <= M0 <= 10000 (status 20 otherwise).
  * Accurate domain: 0.1 <= M1 <= 10000 (status 21 otherwise).
  * Accurate domain: 0.1 <= M2 <= 10000 (status 22 otherwise).
@@ -529,8 +532,8 @@ int forcestab_cooperating_dsubdivision_symmetric(double alpha, double beta, doub
  * Accurate domain: 0.1 <= d12 <= 1000 (status 28 otherwise).
  * Accurate domain: 1 <= d21 <= 10000 (status 29 otherwise).
  * Accurate domain: 1 <= d22 <= 10000 (status 30 otherwise).
- * Accurate domain: 0 <= kp1 <= 1e6 (status 31 otherwise).
- * Accurate domain: 0 <= kp2 <= 1e6 (status 32 otherwise).
+ * Accurate domain: 0 <= kp1 <= 1e9 (status 31 otherwise).
+ * Accurate domain: 0 <= kp2 <= 1e9 (status 32 otherwise).
  * Accurate domain: 0 <= kV1 <= 10000 (status 33 otherwise).
  * Accurate domain: 0 <= kV2 <= 10000 (status 34 otherwise).
  * Accurate domain: 0 <= kF1 <= 10 (status 35 otherwise).
@@ -569,7 +572,7 @@ int forcestab_cooperating_charpoly_unequal(double M0, double M1, double M2, doub
  * @param T1 time delay in the loop of manipulator 1 [s]; domain: T1 > 0
  * @param T2 time delay in the loop of manipulator 2 [s]; domain: T2 > 0
  * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; 64 doubles, row-major 8x8
- * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
+ * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
  * Accurate domain: 0.01 <= M0 <= 10000 (status 20 otherwise).
  * Accurate domain: 0.1 <= M1 <= 10000 (status 21 otherwise).
  * Accurate domain: 0.1 <= M2 <= 10000 (status 22 otherwise).
@@ -581,8 +584,8 @@ int forcestab_cooperating_charpoly_unequal(double M0, double M1, double M2, doub
  * Accurate domain: 0.1 <= d12 <= 1000 (status 28 otherwise).
  * Accurate domain: 1 <= d21 <= 10000 (status 29 otherwise).
  * Accurate domain: 1 <= d22 <= 10000 (status 30 otherwise).
- * Accurate domain: 0 <= kp1 <= 1e6 (status 31 otherwise).
- * Accurate domain: 0 <= kp2 <= 1e6 (status 32 otherwise).
+ * Accurate domain: 0 <= kp1 <= 1e9 (status 31 otherwise).
+ * Accurate domain: 0 <= kp2 <= 1e9 (status 32 otherwise).
  * Accurate domain: 0 <= kV1 <= 10000 (status 33 otherwise).
  * Accurate domain: 0 <= kV2 <= 10000 (status 34 otherwise).
  * Accurate domain: 0 <= kF1 <= 10 (status 35 otherwise).
@@ -621,7 +624,7 @@ int forcestab_cooperating_state_matrix_unequal(double M0, double M1, double M2, 
  * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; 36 doubles, row-major 6x6
  * @param[out] A1 matrix of the states delayed by T1 [1]; 36 doubles, row-major 6x6
  * @param[out] A2 matrix of the states delayed by T2 [1]; 36 doubles, row-major 6x6
- * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; refuses outside.
+ * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; refuses outside.
  * Accurate domain: 0.01 <= M0 <= 10000 (status 18 otherwise).
  * Accurate domain: 0.1 <= M1 <= 10000 (status 19 otherwise).
  * Accurate domain: 0.1 <= M2 <= 10000 (status 20 otherwise).
@@ -633,8 +636,8 @@ int forcestab_cooperating_state_matrix_unequal(double M0, double M1, double M2, 
  * Accurate domain: 0.1 <= d12 <= 1000 (status 26 otherwise).
  * Accurate domain: 1 <= d21 <= 10000 (status 27 otherwise).
  * Accurate domain: 1 <= d22 <= 10000 (status 28 otherwise).
- * Accurate domain: 0 <= kp1 <= 1e6 (status 29 otherwise).
- * Accurate domain: 0 <= kp2 <= 1e6 (status 30 otherwise).
+ * Accurate domain: 0 <= kp1 <= 1e9 (status 29 otherwise).
+ * Accurate domain: 0 <= kp2 <= 1e9 (status 30 otherwise).
  * Accurate domain: 0 <= kV1 <= 10000 (status 31 otherwise).
  * Accurate domain: 0 <= kV2 <= 10000 (status 32 otherwise).
  * Accurate domain: 0 <= kF1 <= 10 (status 33 otherwise).

@@ -1152,7 +1152,7 @@ Raises:
 
 
 def sstar(alpha, mu, f, v, tau):
-    """Limit gain S* and its D (elastic sensors, beta = 0); S* without a quotient by q2.
+    """Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2, which binds where S* exceeds it (D < 0 or small tau with f > 0), and the smaller of the two; S* without a quotient by q2.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19)-(20).
     Accurate to 1e-11 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
@@ -1166,7 +1166,9 @@ def sstar(alpha, mu, f, v, tau):
 
     Returns:
         dict with
-        sstar: S* of (20): the smaller root of the binding minor Delta4 of F5 (beta = 0); stable for 0 < s < S*; negative: no stable s; +inf: Delta4 > 0 for every s > 0 [1]
+        sstar: upper edge of the stable interval from s = 0+ (beta = 0): the root of the minor that binds, the smaller of the two below; stable for 0 < s < sstar; <= 0: no stable s [1]
+        sstar_delta4: S* of (20): the smaller positive root of Delta4 of F5; <= 0: Delta4 <= 0 at s = 0+; +inf: Delta4 > 0 for every s > 0 [1]
+        s_delta2: the root of Delta2 of F3 (Delta2 of F5 over mu^2): (alpha + v)/tau + alpha (alpha + v + tau) - f [1]
         D: D of (20) [1]
 
 Raises:
@@ -1189,84 +1191,98 @@ Raises:
     if not ((tau >= 1/1000000) and (tau <= 1000)):
         raise ValueError("sstar: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
-    w0 = 4*f
-    w1 = tau*w0
+    w0 = (alpha*alpha)
+    w1 = alpha*tau
     w2 = alpha*v
-    w3 = mu*w2
-    w4 = (alpha*alpha)
-    w5 = 2*mu
-    w6 = w4*w5
-    w7 = (v*v)
-    w8 = w5*w7
-    w9 = alpha*f
-    w10 = tau*w5
-    w11 = v*w10
-    w12 = (tau*tau)
-    w13 = 4*w2
-    w14 = (alpha*alpha*alpha)
-    w15 = w10*w14
-    w16 = w12*w4
-    w17 = 4*w16
-    w18 = (tau*tau*tau)
-    w19 = 4*w14
-    w20 = f*w12
-    w21 = (f*f)
-    w22 = alpha*w10
-    w23 = tau*w8
-    w24 = mu*tau
-    w25 = v*w24
-    w26 = mu*w16
-    w27 = 2*w26
-    w28 = v*w4
-    w29 = 4*w28
-    w30 = 2*w20
-    w31 = w0*w4
-    w32 = _pow(tau, 5)
-    w33 = w32*w9
-    w34 = 8*w33
-    w35 = _pow(tau, 6)*w4
-    w36 = 4*w35
-    w37 = (tau*tau*tau*tau)
-    w38 = w21*w37
-    w39 = 4*w38
-    w40 = mu*w32
-    w41 = 8*mu*w37
-    w42 = v*w9
-    w43 = (mu*mu)
-    w44 = (alpha*alpha*alpha*alpha)
-    w45 = w37*w43
-    w46 = 2*w43
-    w47 = alpha*w18
-    w48 = mu*w47
-    w49 = 4*w21
-    w50 = f*w4
-    w51 = v*w18
-    w52 = 2*w14
-    w53 = w43*w52
-    w54 = w0*w2
-    w55 = 2*w47
-    w56 = w21*w43
-    w57 = v*w52
-    w58 = 2*v
-    w59 = w4*w7
-    w60 = w12*w56
-    w61 = 2*w2
-    w62 = -f*w18*w53 - f*w43*w55*w7 - mu*w34 + mu*w36 + mu*w39 - mu*w49*w51 + w16*w56 + w18*w56*w58 - w19*w40 + w28*w32*w46 - w29*w40 - w31*w43*w51 - w31*w45 + w32*w53 - w33*w46 - w34 + w35*w43 + w36 + w38*w43 + w39 + w41*w42 + w41*w50 + w44*w45 - w45*w54 + w45*w57 + w45*w59 - w48*w49 + w55*w56 + w60*w61 + w60*w7
-    w63 = f*w25 - mu*w20 + w11 + w12*w3 + w22 + w24*w9 + w26 - w30 + w48 + w55
-    w64 = 2*tau
-    w65 = _div(1, w43)
-    w66 = _div(1, mu)
-    w67 = w49*w66
-    w68 = 8*w9
-    w69 = tau*w66
-    w70 = 8*w66
-    w71 = _div(1, tau)
-    w72 = w21*w71
-    w73 = _div(w21, w12)
-    w74 = v*w71
+    w3 = _div(1, tau)
+    w4 = alpha*w3
+    w5 = v*w3
+    w6 = -f + w0 + w1 + w2 + w4 + w5
+    w7 = 4*f
+    w8 = 4*mu
+    w9 = tau*v
+    w10 = mu*w0
+    w11 = 2*w10
+    w12 = (v*v)
+    w13 = mu*w12
+    w14 = 2*w13
+    w15 = 2*mu
+    w16 = w1*w15
+    w17 = w2*w7
+    w18 = w15*w9
+    w19 = (tau*tau)
+    w20 = w19*w2
+    w21 = f*w11
+    w22 = (alpha*alpha*alpha)
+    w23 = tau*w22
+    w24 = mu*w23
+    w25 = 2*w24
+    w26 = f*w14
+    w27 = w0*w19
+    w28 = 4*w27
+    w29 = (tau*tau*tau)
+    w30 = w22*w29
+    w31 = f*w19
+    w32 = (f*f)
+    w33 = 4*w10
+    w34 = w10*w19
+    w35 = v*w29
+    w36 = 4*w0
+    w37 = 2*w31
+    w38 = w2*w37
+    w39 = f*w10
+    w40 = 8*f
+    w41 = _pow(tau, 5)
+    w42 = alpha*w41
+    w43 = w40*w42
+    w44 = _pow(tau, 6)
+    w45 = w0*w44
+    w46 = (tau*tau*tau*tau)
+    w47 = w32*w46
+    w48 = 4*w47
+    w49 = (mu*mu)
+    w50 = (alpha*alpha*alpha*alpha)
+    w51 = w46*w49
+    w52 = 2*f
+    w53 = alpha*w29
+    w54 = mu*w53
+    w55 = 4*w32
+    w56 = 2*w22
+    w57 = w41*w49
+    w58 = 2*w53
+    w59 = w32*w49
+    w60 = w0*w7
+    w61 = 2*w0
+    w62 = 2*w30
+    w63 = f*w49
+    w64 = v*w56
+    w65 = w0*w12
+    w66 = w19*w59
+    w67 = 2*w2
+    w68 = mu*w2*w40*w46 - mu*w35*w55 - mu*w43 + mu*w48 - v*w33*w41 + v*w57*w61 - w12*w58*w63 + w12*w66 - w17*w51 - w22*w41*w8 + w27*w59 + w33*w44 - w35*w49*w60 + 2*w35*w59 + 8*w39*w46 - w42*w49*w52 - w43 + w45*w49 + 4*w45 + w47*w49 + w48 + w50*w51 - w51*w60 + w51*w64 + w51*w65 - w54*w55 + w56*w57 + w58*w59 - w62*w63 + w66*w67
+    w69 = mu*w31
+    w70 = f*mu
+    w71 = w70*w9
+    w72 = w1*w70
+    w73 = mu*w20 + w34
+    w74 = w16 + w18 - w37 + w54 + w58 - w69 + w71 + w72 + w73
+    w75 = 2*w27
+    w76 = f*w13
+    w77 = -w1*w52
+    w78 = w15*w2
+    w79 = mu*w32
+    w80 = ((((_div(-f*w16 - f*w18 + f*w25 - f*w28 + mu*w17 + mu*w38 + w1*w14 + w1*w26 - w1*w7 + w10*w37 + w11 + w14 + w15*w20 - w16*w32 - w18*w32 - 4*w2*w31 + w2*w8 + 4*w20 + w21 + w25 + w26 + w28 + 4*w30 + w33*w9 + 2*w34 + w35*w36 + 4*w39*w9 - w7*w9, _sqrt(w68) + w74)) if (w68 >= 0) and (w74 > 0) else (math.inf))) if (f*w24 - f*w75 + f*w78 + w1*w13 + w1*w76 - w1*w79 + w10*w31 + w10 + w11*w9 + w13 + w2*w69 + 2*w20 + w21*w9 + w24 + w35*w61 - w38 + w39 - w52*w9 + w62 - w71 - w72 + w73 + w75 + w76 + w77 + w78 - w79*w9 > 0) else (0))
+    w81 = _div(1, w49)
+    w82 = _div(1, mu)
+    w83 = w55*w82
+    w84 = w40*w82
+    w85 = 2*w32
+    w86 = _div(w32, w19)
     return {
-        "sstar": ((_div(-alpha*w1 + alpha*w23 - f*w11 + f*w15 - f*w17 + f*w27 + f*w6 + f*w8 - v*w1 + w0*w3 - w10*w9 - w11*w21 + w12*w13 + w12*w2*w5 - w13*w20 + w15 + w17 + w18*w19 + w18*w29 - w21*w22 + w23*w9 + w25*w31 + 4*w25*w4 + w27 + w3*w30 + 4*w3 + w6 + w8, _sqrt(w62) + w63)) if (w62 >= 0) and (w63 > 0) else (math.inf)),
-        "D": -alpha*w67*w71 + 2*alpha*w72 - f*w52*w71 + tau*w52 - tau*w65*w68 + w16 + w17*w65 + w17*w66 - w19*w69 + w21 + w28*w64 - w29*w69 - w31*w74 - w31 + w4*w73 + w42*w70 + w44 + w49*w65 + w50*w70 - w54 + w57 + w58*w72 + w59 + w61*w73 - w64*w9 - w67*w74 + w67 - w68*w69 - 2*w7*w71*w9 + w7*w73,
+        "sstar": min(w6, w80),
+        "sstar_delta4": w80,
+        "s_delta2": w6,
+        "D": -f*w3*w56 + w0*w84 + w0*w86 - w1*w40*w81 - w1*w84 - w12*w4*w52 + w12*w86 - w17 + w2*w84 - 4*w23*w82 + 2*w23 + w27 + w28*w81 + w28*w82 + w32 - w36*w82*w9 - w4*w83 + w4*w85 - w5*w60 - w5*w83 + w5*w85 + w50 + w55*w81 - w60 + w61*w9 + w64 + w65 + w67*w86 + w77 + w83,
     }
 
 
@@ -1323,7 +1339,8 @@ def sstar_kF0(alpha, mu, v, tau):
 
     Returns:
         dict with
-        sstar: S* of (23) [1]
+        sstar: upper edge of the stable interval from s = 0+: the smaller of S* of (23) and the root of Delta2 [1]
+        sstar_delta4: S* of (23) [1]
         D: D of (23) [1]
 
 Raises:
@@ -1343,36 +1360,40 @@ Raises:
     if not ((tau >= 1/1000000) and (tau <= 1000)):
         raise ValueError("sstar_kF0: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
 
-    w0 = alpha*v
-    w1 = mu*w0
-    w2 = (alpha*alpha)
-    w3 = mu*w2
-    w4 = (v*v)
-    w5 = 2*mu
-    w6 = w4*w5
-    w7 = (tau*tau)
-    w8 = 4*w7
-    w9 = (alpha*alpha*alpha)
-    w10 = tau*w5
-    w11 = (tau*tau*tau)
-    w12 = 4*w9
-    w13 = 4*v
-    w14 = w13*w3
-    w15 = w3*w7
-    w16 = _pow(tau, 6)*w2
-    w17 = 4*w16
-    w18 = _pow(tau, 5)
-    w19 = (mu*mu)
-    w20 = (tau*tau*tau*tau)*w19
-    w21 = 2*w9
-    w22 = w18*w19
-    w23 = (alpha*alpha*alpha*alpha)*w20 - mu*w12*w18 + mu*w17 + 2*v*w2*w22 + v*w20*w21 - w14*w18 + w16*w19 + w17 + w2*w20*w4 + w21*w22
-    w24 = alpha*w11
-    w25 = alpha*w10 + mu*w24 + v*w10 + w1*w7 + w15 + 2*w24
-    w26 = alpha + v
+    w0 = (alpha*alpha)
+    w1 = alpha*tau
+    w2 = alpha*v
+    w3 = _div(1, tau)
+    w4 = mu*w2
+    w5 = mu*w0
+    w6 = (v*v)
+    w7 = 2*mu
+    w8 = w6*w7
+    w9 = (tau*tau)
+    w10 = 4*w9
+    w11 = (alpha*alpha*alpha)
+    w12 = tau*w7
+    w13 = (tau*tau*tau)
+    w14 = 4*w11
+    w15 = 4*v
+    w16 = w15*w5
+    w17 = w5*w9
+    w18 = _pow(tau, 6)*w0
+    w19 = 4*w18
+    w20 = _pow(tau, 5)
+    w21 = (mu*mu)
+    w22 = (tau*tau*tau*tau)*w21
+    w23 = 2*w11
+    w24 = w20*w21
+    w25 = (alpha*alpha*alpha*alpha)*w22 - mu*w14*w20 + mu*w19 + 2*v*w0*w24 + v*w22*w23 + w0*w22*w6 - w16*w20 + w18*w21 + w19 + w23*w24
+    w26 = alpha*w13
+    w27 = mu*w26 + v*w12 + w1*w7 + w17 + 2*w26 + w4*w9
+    w28 = ((_div(tau*w16 + w0*w10 + w0*w13*w15 + w1*w8 + w10*w2 + w11*w12 + w13*w14 + 2*w17 + w2*w7*w9 + 4*w4 + 2*w5 + w8, _sqrt(w25) + w27)) if (w25 >= 0) and (w27 > 0) else (math.inf))
+    w29 = alpha + v
     return {
-        "sstar": ((_div(alpha*tau*w6 + tau*w14 + w0*w5*w7 + w0*w8 + 4*w1 + w10*w9 + w11*w12 + w11*w13*w2 + 2*w15 + w2*w8 + 2*w3 + w6, _sqrt(w23) + w25)) if (w23 >= 0) and (w25 > 0) else (math.inf)),
-        "D": (w26*w26) + _div(w7*((mu + 2)*(mu + 2)), w19) + _div(2*tau*w26*(mu - 2), mu),
+        "sstar": min(w28, alpha*w3 + v*w3 + w0 + w1 + w2),
+        "sstar_delta4": w28,
+        "D": (w29*w29) + _div(w9*((mu + 2)*(mu + 2)), w21) + _div(2*tau*w29*(mu - 2), mu),
     }
 
 
@@ -1395,7 +1416,7 @@ def kp_star(C1, C2, rho, J, k, M0, kV, kF, T):
 
     Returns:
         dict with
-        kp_star: critical position gain; stable for 0 < kp < kp_star; negative: no stable kp; +inf: every kp > 0 meets Delta4 [V/m]
+        kp_star: critical position gain; stable for 0 < kp < kp_star; <= 0: no stable kp (the edge of the binding minor, Delta4 or Delta2) [V/m]
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
@@ -1429,117 +1450,145 @@ Raises:
     if not ((T >= 1/10000) and (T <= 1000000)):
         raise ValueError("kp_star: outside its accurate domain, which requires 0.0001 <= T <= 1e6")
 
-    w0 = (T*T)
-    w1 = (C2*C2)
-    w2 = w0*w1
-    w3 = _div(1, (J*J))
-    w4 = 4*w3
-    w5 = w2*w4
-    w6 = (T*T*T)
-    w7 = _div(1, (J*J*J))
-    w8 = w6*w7
-    w9 = (C2*C2*C2)
-    w10 = 4*w9
-    w11 = _div(kF, J)
-    w12 = T*kV
-    w13 = (C1*C1)
-    w14 = 4*w13
-    w15 = w12*w14
-    w16 = 2*w3
-    w17 = C2*w16
-    w18 = M0*T
-    w19 = w17*w18
-    w20 = C1*kF
-    w21 = rho*w20
-    w22 = M0*w1
-    w23 = _div(1, k)
-    w24 = w16*w23
-    w25 = w22*w24
-    w26 = C1*w0
-    w27 = kV*w26
-    w28 = C2*w4
-    w29 = _div(1, rho)
-    w30 = C1*T
-    w31 = 2*w9
-    w32 = w23*w7
-    w33 = w18*w31*w32
-    w34 = C2*M0
-    w35 = rho*w34
-    w36 = C1*kV
-    w37 = w23*w4
-    w38 = 4*w1
-    w39 = (kF*kF)
-    w40 = kF*kV*w13
-    w41 = w0*w40
-    w42 = (rho*rho)
-    w43 = M0*w42
-    w44 = w2*w7
-    w45 = w43*w44
-    w46 = 2*w26
-    w47 = (rho*rho*rho)
-    w48 = w47*w7
-    w49 = w34*w48
-    w50 = w34*w40
-    w51 = T*w43
-    w52 = w13*w51
-    w53 = kV*w52
-    w54 = (C1*C1*C1)
-    w55 = w39*w54
-    w56 = M0*rho
-    w57 = w20*w29
-    w58 = 4*w22
-    w59 = C1*w12
-    w60 = (kV*kV)
-    w61 = w24*w60
-    w62 = kF*w54
-    w63 = C2*w43
-    w64 = 2*C2
-    w65 = w60*w64
-    w66 = (M0*M0)
-    w67 = _div(w66, _pow(J, 6))
-    w68 = (T*T*T*T)
-    w69 = (rho*rho*rho*rho)
-    w70 = w68*w69
-    w71 = k*w69
-    w72 = _pow(T, 5)
-    w73 = _div(1, _pow(J, 5))
-    w74 = w72*w73
-    w75 = _div(1, (J*J*J*J))
-    w76 = w69*w75
-    w77 = (k*k)
-    w78 = _pow(T, 6)*w77
-    w79 = C2*w77
-    w80 = 8*w20
-    w81 = w72*w80
-    w82 = _pow(rho, 6)
-    w83 = w73*w82
-    w84 = w31*w67
-    w85 = k*w72
-    w86 = _pow(rho, 5)
-    w87 = w47*w75
-    w88 = w1*w67
-    w89 = w68*w86
-    w90 = w20*w66
-    w91 = w6*w73
-    w92 = w13*w68
-    w93 = w39*w77
-    w94 = w92*w93
-    w95 = 2*_pow(rho, 7)
-    w96 = k*w14
-    w97 = M0*w47
-    w98 = k*w97
-    w99 = w39*w66
-    w100 = w75*w99
-    w101 = w0*w99
-    w102 = k*w6
-    w103 = w66*w91
-    w104 = kV*w54
-    w105 = (C1*C1*C1*C1)*w101*w60*w76 + (C2*C2*C2*C2)*w67*w70 - C2*kF*kV*w66*w68*w83*w96 - M0*w10*w71*w74 + M0*w14*w7*w70*w93 + k*w22*w68*w80*w87 - k*w36*w58*w74*w86 - k*w38*w73*w89*w90 + 8*k*w50*w70*w75 - 4*kV*w55*w8*w98 + _pow(rho, 8)*w78*w88 + 2*w100*w102*w104*w86 + w100*w13*w2*w42 + w101*w104*w64*w87 + w102*w13*w64*w76*w99 - w103*w38*w40*w69 - w103*w62*w65*w86 - w31*w47*w90*w91 - w34*w75*w77*w81*w86 + w36*w84*w89 + w36*w85*w88*w95 + w38*w76*w78 - w39*w63*w8*w96 + w4*w42*w94 - w48*w79*w81 + w58*w78*w83 + w60*w82*w88*w92 + w66*w75*w82*w94 - w74*w79*w90*w95 + w82*w84*w85
-    w106 = kF*w3
-    w107 = k*rho
-    w108 = w102*w17*w42 - w106*w26*w98 + w106*w30*w35 + w106*w53 - w107*w11*w46 + w16*w59*w97 + w17*w51 + w27*w49 + w34*w71*w8 + w45
+    w0 = _div(1, J)
+    w1 = C2*w0
+    w2 = T*w1
+    w3 = _div(C1, rho)
+    w4 = kF*w3
+    w5 = _div(1, T)
+    w6 = _div(1, k)
+    w7 = (rho*rho)
+    w8 = _div(w6, w7)
+    w9 = kV*w3*w6
+    w10 = (C2*C2)
+    w11 = (T*T)
+    w12 = _div(1, (J*J))
+    w13 = w10*w12
+    w14 = w11*w13
+    w15 = 4*w14
+    w16 = (C2*C2*C2)
+    w17 = _div(1, (J*J*J))
+    w18 = w16*w17
+    w19 = (T*T*T)
+    w20 = 4*w19
+    w21 = (C1*C1)
+    w22 = T*w21
+    w23 = kF*w0
+    w24 = 4*kV
+    w25 = C2*w12
+    w26 = 2*T
+    w27 = w25*w26
+    w28 = C1*rho
+    w29 = kF*w28
+    w30 = M0*w29
+    w31 = M0*w6
+    w32 = w13*w31
+    w33 = 2*w32
+    w34 = C1*w11
+    w35 = w24*w25
+    w36 = w2*w4
+    w37 = T*w31
+    w38 = w18*w37
+    w39 = 2*w38
+    w40 = w31*w35
+    w41 = w10*w17
+    w42 = kV*w28
+    w43 = w41*w42
+    w44 = (kF*kF)
+    w45 = M0*w44
+    w46 = kF*w21
+    w47 = w11*w46
+    w48 = M0*w7
+    w49 = w11*w41
+    w50 = w48*w49
+    w51 = 2*w34
+    w52 = (rho*rho*rho)
+    w53 = M0*w52
+    w54 = C2*w17
+    w55 = kV*w54
+    w56 = w53*w55
+    w57 = w30*w49
+    w58 = kV*w26
+    w59 = w21*w58
+    w60 = kF*w12
+    w61 = w48*w60
+    w62 = w12*w58
+    w63 = (C1*C1*C1)
+    w64 = rho*w63
+    w65 = w45*w64
+    w66 = w24*w37*w41
+    w67 = (kV*kV)
+    w68 = w31*w67
+    w69 = w60*w64*w68
+    w70 = w21*w7
+    w71 = w12*w70
+    w72 = w68*w71
+    w73 = 2*w47
+    w74 = w48*w55
+    w75 = w37*w54*w67
+    w76 = kF*w64*w75
+    w77 = w70*w75
+    w78 = (M0*M0)
+    w79 = _div(w78, _pow(J, 6))
+    w80 = (T*T*T*T)
+    w81 = (rho*rho*rho*rho)
+    w82 = w80*w81
+    w83 = 4*w81
+    w84 = _pow(T, 5)
+    w85 = w16*w84
+    w86 = _div(1, _pow(J, 5))
+    w87 = M0*k
+    w88 = w86*w87
+    w89 = _div(1, (J*J*J*J))
+    w90 = w10*w89
+    w91 = (k*k)
+    w92 = _pow(T, 6)*w91
+    w93 = C1*kF
+    w94 = w52*w93
+    w95 = w84*w91
+    w96 = 8*w95
+    w97 = w10*w92
+    w98 = 4*M0
+    w99 = _pow(rho, 6)
+    w100 = w86*w99
+    w101 = w79*w99
+    w102 = 2*k
+    w103 = _pow(rho, 5)
+    w104 = w103*w93
+    w105 = C2*w89
+    w106 = C1*w103
+    w107 = w10*w84
+    w108 = w52*w87
+    w109 = 2*kV
+    w110 = 2*w19
+    w111 = w78*w86
+    w112 = w110*w111
+    w113 = w44*w91
+    w114 = 4*w80
+    w115 = _pow(rho, 7)
+    w116 = w10*w111
+    w117 = w21*w44
+    w118 = kV*w20
+    w119 = w44*w63
+    w120 = w21*w80
+    w121 = w11*w44
+    w122 = w78*w89
+    w123 = w121*w122
+    w124 = k*w110
+    w125 = w122*w124
+    w126 = C2*w63
+    w127 = (C1*C1*C1*C1)*w123*w67*w81 + C1*kV*w102*w107*w115*w79 + (C2*C2*C2*C2)*w79*w82 - C2*k*kF*w100*w120*w24*w78 - 2*C2*w111*w115*w93*w95 + C2*w117*w125*w81 - M0*w104*w105*w96 - k*w104*w114*w116 - k*w117*w20*w48*w54 - kF*w103*w112*w126*w67 + kV*w103*w119*w125 + 8*kV*w105*w46*w82*w87 + _pow(rho, 8)*w79*w97 + w10*w101*w120*w67 + w100*w97*w98 + w101*w102*w85 - w106*w107*w24*w88 + w106*w109*w16*w79*w80 - w108*w118*w119*w17 + 8*w108*w80*w90*w93 + w109*w123*w126*w52 - w112*w16*w94 + w113*w114*w71 + w113*w120*w122*w99 + w113*w17*w21*w82*w98 - w116*w118*w46*w81 + w121*w70*w78*w90 - w54*w94*w96 - w83*w85*w88 + w83*w90*w92
+    w128 = k*rho
+    w129 = kV*w22*w61
+    w130 = M0*w25
+    w131 = T*w130*w29
+    w132 = w34*w56 + w50
+    w133 = C1*w53*w62 - w108*w34*w60 + w124*w25*w7 - w128*w23*w51 + w129 + w131 + w132 + w19*w54*w81*w87 + w27*w48
+    w134 = 2*w14
+    w135 = kV*w25
+    w136 = 2*w31
     return {
-        "kp_star": _div(w107*((_div(-4*C2*w11*w29*w30 + 2*M0*w21*w44 + 2*T*w32*w35*w60*w62 + kF*w15*w22*w32 - kF*w16*w53 + kV*w46*w49 + rho*w27*w28 + rho*w32*w58*w59 + rho*w36*w38*w8 + w10*w8 - w11*w15 - w12*w16*w55*w56 - w13*w19*w39 + w13*w43*w61 - w19*w21 + w25*w57 + w25 - w28*w41 + w32*w52*w65 + w33*w57 + w33 + w35*w36*w37 + w37*w50 + 2*w41*w63*w7 + 2*w45 - w5*w57 + w5 + w56*w61*w62, _sqrt(w105) + w108)) if (w105 >= 0) and (w108 > 0) else (math.inf)), C1),
+        "kp_star": _div(w128*min(C2*w5*w8 + w0*w10*w8 + w1*w9 + w2 - w4 + w5*w9, ((((_div(rho*w34*w35 - w15*w4 + w15 + w18*w20 + w20*w43 - w21*w27*w45 - w22*w23*w24 - w27*w30 + w28*w40 + w28*w66 + w33*w4 + w33 - w35*w47 - 4*w36 + w39*w4 + w39 + w40*w46 + w46*w66 + 2*w50 + w51*w56 + 2*w57 - w59*w61 - w62*w65 + 2*w69 + 2*w72 + w73*w74 + 2*w76 + 2*w77, _sqrt(w127) + w133)) if (w127 >= 0) and (w133 > 0) else (math.inf))) if (-T*kV*w12*w65 + rho*w135*w51 + w109*w37*w41*w46 + w110*w18 + w110*w43 - w129 - w130*w22*w44 - w131 + w132 - w134*w4 + w134 + w135*w136*w46 - w135*w73 + w136*w25*w42 - w23*w59 + w32*w4 + w32 - 2*w36 + 2*w37*w43 + w38*w4 + w38 + w47*w74 + w57 + w69 + w72 + w76 + w77 > 0) else (0))), C1),
     }
 
 
@@ -1663,7 +1712,7 @@ def dimensionless(C1, C2, rho, J, k, M0, b, kV, kF, kp, T):
     """Dimensionless parameters of (17) from the table's quantities.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (16)-(17).
-    Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0.01 <= M0 <= 10000; 0 <= b <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.01 <= kp <= 1e8; 0.0001 <= T <= 100; refuses outside.
+    Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 1e-8 <= M0 <= 1e10; 0 <= b <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 1e-6 <= kp <= 1e12; 1e-8 <= T <= 1e6; refuses outside.
 
     Args:
         C1: motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
@@ -1690,7 +1739,7 @@ def dimensionless(C1, C2, rho, J, k, M0, b, kV, kF, kp, T):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0.01 <= M0 <= 10000; 0 <= b <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.01 <= kp <= 1e8; 0.0001 <= T <= 100.
+            or the condition that fails: 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 1e-8 <= M0 <= 1e10; 0 <= b <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 1e-6 <= kp <= 1e12; 1e-8 <= T <= 1e6.
     """
     C1 = _check("C1", C1, "positive")
     C2 = _check("C2", C2, "positive")
@@ -1713,18 +1762,18 @@ Raises:
         raise ValueError("dimensionless: outside its accurate domain, which requires 6.96e-8 <= J <= 0.000696")
     if not ((k >= 1000) and (k <= 10000000)):
         raise ValueError("dimensionless: outside its accurate domain, which requires 1000 <= k <= 1e7")
-    if not ((M0 >= 1/100) and (M0 <= 10000)):
-        raise ValueError("dimensionless: outside its accurate domain, which requires 0.01 <= M0 <= 10000")
+    if not ((M0 >= 1/100000000) and (M0 <= 10000000000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 1e-8 <= M0 <= 1e10")
     if not ((b <= 10000)):
         raise ValueError("dimensionless: outside its accurate domain, which requires 0 <= b <= 10000")
     if not ((kV <= 5000000)):
         raise ValueError("dimensionless: outside its accurate domain, which requires 0 <= kV <= 5e6")
     if not ((kF <= 100)):
         raise ValueError("dimensionless: outside its accurate domain, which requires 0 <= kF <= 100")
-    if not ((kp >= 1/100) and (kp <= 100000000)):
-        raise ValueError("dimensionless: outside its accurate domain, which requires 0.01 <= kp <= 1e8")
-    if not ((T >= 1/10000) and (T <= 100)):
-        raise ValueError("dimensionless: outside its accurate domain, which requires 0.0001 <= T <= 100")
+    if not ((kp >= 1/1000000) and (kp <= 1000000000000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 1e-6 <= kp <= 1e12")
+    if not ((T >= 1/100000000) and (T <= 1000000)):
+        raise ValueError("dimensionless: outside its accurate domain, which requires 1e-8 <= T <= 1e6")
 
     w0 = _div(1, rho)
     w1 = _div(1, _sqrt(J))
@@ -2017,7 +2066,7 @@ def charpoly_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp2, k
     """Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model).
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (11)-(12).
-    Accurate to 1e-13 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
+    Accurate to 1e-13 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
 
     Args:
         M0: mass of the load [kg]; domain: M0 > 0
@@ -2054,7 +2103,7 @@ def charpoly_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp2, k
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1.
+            or the condition that fails: 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1.
     """
     M0 = _check("M0", M0, "positive")
     M1 = _check("M1", M1, "positive")
@@ -2097,10 +2146,10 @@ Raises:
         raise ValueError("charpoly_unequal: outside its accurate domain, which requires 1 <= d21 <= 10000")
     if not ((d22 >= 1) and (d22 <= 10000)):
         raise ValueError("charpoly_unequal: outside its accurate domain, which requires 1 <= d22 <= 10000")
-    if not ((kp1 <= 1000000)):
-        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= kp1 <= 1e6")
-    if not ((kp2 <= 1000000)):
-        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= kp2 <= 1e6")
+    if not ((kp1 <= 1000000000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= kp1 <= 1e9")
+    if not ((kp2 <= 1000000000)):
+        raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= kp2 <= 1e9")
     if not ((kV1 <= 10000)):
         raise ValueError("charpoly_unequal: outside its accurate domain, which requires 0 <= kV1 <= 10000")
     if not ((kV2 <= 10000)):
@@ -2347,7 +2396,7 @@ def state_matrix_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp
     """State matrix of (11)-(12) for two different manipulators; U1, U2 are states.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (11)-(12).
-    Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
+    Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
 
     Args:
         M0: mass of the load [kg]; domain: M0 > 0
@@ -2376,7 +2425,7 @@ def state_matrix_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1.
+            or the condition that fails: 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1.
     """
     M0 = _check("M0", M0, "positive")
     M1 = _check("M1", M1, "positive")
@@ -2419,10 +2468,10 @@ Raises:
         raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 1 <= d21 <= 10000")
     if not ((d22 >= 1) and (d22 <= 10000)):
         raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 1 <= d22 <= 10000")
-    if not ((kp1 <= 1000000)):
-        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= kp1 <= 1e6")
-    if not ((kp2 <= 1000000)):
-        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= kp2 <= 1e6")
+    if not ((kp1 <= 1000000000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= kp1 <= 1e9")
+    if not ((kp2 <= 1000000000)):
+        raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= kp2 <= 1e9")
     if not ((kV1 <= 10000)):
         raise ValueError("state_matrix_unequal: outside its accurate domain, which requires 0 <= kV1 <= 10000")
     if not ((kV2 <= 10000)):
@@ -2456,7 +2505,7 @@ def dde_matrices_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp
     """Exact delay system of two different manipulators, delays T1 and T2.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (11).
-    Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; refuses outside.
+    Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; refuses outside.
 
     Args:
         M0: mass of the load [kg]; domain: M0 > 0
@@ -2485,7 +2534,7 @@ def dde_matrices_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e6; 0 <= kp2 <= 1e6; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10.
+            or the condition that fails: 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10.
     """
     M0 = _check("M0", M0, "positive")
     M1 = _check("M1", M1, "positive")
@@ -2526,10 +2575,10 @@ Raises:
         raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 1 <= d21 <= 10000")
     if not ((d22 >= 1) and (d22 <= 10000)):
         raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 1 <= d22 <= 10000")
-    if not ((kp1 <= 1000000)):
-        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= kp1 <= 1e6")
-    if not ((kp2 <= 1000000)):
-        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= kp2 <= 1e6")
+    if not ((kp1 <= 1000000000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= kp1 <= 1e9")
+    if not ((kp2 <= 1000000000)):
+        raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= kp2 <= 1e9")
     if not ((kV1 <= 10000)):
         raise ValueError("dde_matrices_unequal: outside its accurate domain, which requires 0 <= kV1 <= 10000")
     if not ((kV2 <= 10000)):
