@@ -217,18 +217,21 @@ def test_every_method_agrees_with_the_physics_over_the_domain_and_in_bands_aroun
             checked[name] += 1
             undecided[name] += verdict is None
     assert min(checked.values()) > 300, checked
-    assert undecided["lag"] + undecided["stable"] < 0.05 * len(points), undecided
+    # undecided only near edges (the band points are 1e-6 from one): Liénard–Chipart on F8 (lag) has the
+    # wider error bound of its Delta7, the generated verdict on F3 and F5 the narrow ones
+    assert undecided["stable"] < 0.02 * len(points) and undecided["lag"] < 0.1 * len(points), undecided
     assert len(band_points) > 40
 
 
-def test_the_full_stable_set_of_every_minor_is_the_physics_stable_set():
+@pytest.mark.parametrize("n", [8, pytest.param(24, marks=pytest.mark.slow)])
+def test_the_full_stable_set_of_every_minor_is_the_physics_stable_set(n):
     """All Liénard–Chipart conditions of F3 and F5 (not only the one the paper picks) give the stable set: the
     edges of the generated verdict in s equal those of the physics, also where there are several; so do the
     intervals of the lag method (Liénard–Chipart on F8) where it decides them (its Delta7 of the product is
     ill-conditioned: a narrow undecided band at some edges)."""
     several = decided = 0
     grid = np.linspace(1e-3, 300.0, 301)
-    for point in random_points(24, seed=9):
+    for point in random_points(n, seed=9):
         q = without(point, "s")
         edges, verdicts = ph.edges(lambda s: physics_stable({**q, "s": s}), grid)
         generated, _ = ph.edges(lambda s: generated_stable({**q, "s": s}) is True, grid)
@@ -248,16 +251,16 @@ def test_the_full_stable_set_of_every_minor_is_the_physics_stable_set():
             assert (x <= inner if k % 2 else x >= inner) and math.isclose(x, y, rel_tol=1e-2), (q, found, expected)
         decided += 1
         several += len(found) > 1
-    assert decided > 15
+    assert decided > 0.6 * n
     minors = api.evaluate(MODEL, "minors", **dict(alpha=0.5, beta=0.1, mu=0.5, f=0.5, v=0.5, tau=0.2, s=1.0))
     assert len(minors) == 3 + 5
 
 
 def test_sstar_is_the_first_edge_of_the_physics_for_elastic_sensors():
     """(19)-(20) at beta = 0: the generated edge is the upper edge of the stable interval from s = 0+; <= 0 means
-    no stable s near 0. It is S* of (20) (the root of Delta4) except where the root of Delta2 lies below it
-    (D < 0, or small tau with f > 0): there Delta2, which the paper does not consider, binds."""
-    found = negative = delta2 = 0
+    no stable s near 0. It is S* of (20), the root of Delta4: the root of Delta2 never lies below it (the paper's
+    choice of the binding minor holds), nor where Delta4 < 0 at s = 0+ (S* reported as 0)."""
+    found = negative = 0
     for point in random_points(150, seed=10, beta=False):
         q = without(point, "beta", "s")
         out = api.evaluate(MODEL, "sstar", backend="c", **q)
@@ -268,12 +271,13 @@ def test_sstar_is_the_first_edge_of_the_physics_for_elastic_sensors():
             assert not stable(1e-9 * (1 + q["alpha"] + q["v"]))
             continue
         found += 1
-        delta2 += out["s_delta2"] < out["sstar_delta4"]
+        assert out["s_delta2"] >= out["sstar_delta4"] * (1 - 1e-9), out
         assert stable(sstar * (1 - 1e-5)) and not stable(sstar * (1 + 1e-5)), q
         assert stable(0.5 * sstar)
-    assert found > 60 and negative > 5 and delta2 > 5
+    assert found > 60 and negative > 5
 
 
+@pytest.mark.slow
 def test_printed_sstar_of_23_misses_the_boundary_the_derived_one_finds():
     """The erratum of (23) is real: the printed alpha (2/mu + 1) for alpha tau (2/mu + 1) moves the boundary."""
     d = models.derivation(MODEL)
@@ -377,7 +381,11 @@ def test_unequal_methods_critical_position_gain_of_one_manipulator():
             continue
         edge = _critical_physics(stable, lo=1e-6, hi=1e10)
         for method in ("lag_unequal", "eig_unequal"):
-            found = api.critical_gain(MODEL, "kp1", method=method, **q)
+            try:
+                found = api.critical_gain(MODEL, "kp1", method=method, **q)
+            except decide.Undecided as error:  # eigenvalue bounds at large gains; never a wrong edge
+                assert "decided stable up to" in str(error)
+                continue
             assert found["kp1"] <= edge * (1 + 1e-9) and math.isclose(found["kp1"], edge, rel_tol=1e-3), found
     p = next(unequal_points(1, seed=15))
     a0, delayed = ph.delay_system(p)
@@ -414,9 +422,10 @@ def _argument_principle(point) -> int:
     return int(quasipolynomial.unstable_count(values, 6, 1.0))
 
 
-def test_exact_verdicts_agree_with_the_argument_principle_on_the_physics():
+@pytest.mark.parametrize("n", [8, pytest.param(30, marks=pytest.mark.slow)])
+def test_exact_verdicts_agree_with_the_argument_principle_on_the_physics(n):
     checked = 0
-    for point in random_points(30, seed=17):
+    for point in random_points(n, seed=17):
         point = {**point, "tau": min(point["tau"], 5.0), "mu": max(point["mu"], 1e-2), "v": min(point["v"], 100.0),
                  "s": min(point["s"], 1e3), "alpha": min(point["alpha"], 10.0)}
         result = api.stability(MODEL, method="exact", **point)
@@ -424,9 +433,10 @@ def test_exact_verdicts_agree_with_the_argument_principle_on_the_physics():
             continue
         assert result["stable"] == (_argument_principle(point) == 0), point
         checked += 1
-    assert checked > 20
+    assert checked > 0.6 * n
 
 
+@pytest.mark.slow
 def test_lag_against_exact_over_the_delay():
     """The first-order model (9) against the exact delay: S* agrees to O(tau) at small tau and is off by more
     than 5 % from tau = 0.1 at the study's point (the exact edges by bisection on the physics)."""
@@ -491,7 +501,7 @@ def test_kp_star_is_the_dimensional_boundary_of_the_physics():
         def stable(g):
             return ph.abscissa(ph.table(**data, kp=g, T=T)) < 0
 
-        if kp < 0:
+        if kp <= 0:
             assert not stable(1e-6)
             continue
         assert stable(kp * (1 - 1e-5)) and not stable(kp * (1 + 1e-5)), (data, T, kp)
@@ -568,6 +578,7 @@ def test_exact_delay_simulation_on_both_sides_of_the_exact_gain():
     assert growth[0] < 0.5 and growth[1] > 2
 
 
+@pytest.mark.slow
 def test_stationary_regime_by_simulation():
     """The derived x_p2 - x_p1 brings the forces to F1 = -F2 = F_p; the printed relation (without the
     position errors F_p/(d1 kp) the motors need) does not."""

@@ -592,8 +592,9 @@ def derive() -> Derivation:
                                                   "(alpha + v)/tau + alpha (alpha + v + tau) - f"),
                   Output("D", disc, "D of (20)")),
                  "(19)-(20)", "Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root "
-                 "of Delta2, which binds where S* exceeds it (D < 0 or small tau with f > 0), and the smaller of the "
-                 "two; S* without a quotient by q2.", domains=positive_tau),
+                 "of Delta2 and the smaller of the two, the edge of the stable set by construction (the tests find "
+                 "Delta2 never binding first, as the paper assumes); S* without a quotient by q2.",
+                 domains=positive_tau),
         Function("sstar_small_tau", ("alpha", "f", "v", "tau"),
                  (Output("sstar_small_tau", small_tau, "S* to O(1) for tau -> 0 at fixed f > 0"),),
                  "(21)", "Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead.",

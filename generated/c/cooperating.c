@@ -1052,7 +1052,7 @@ int forcestab_cooperating_stable(double alpha, double beta, double mu, double f,
     return FORCESTAB_OK;
 }
 
-/* Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2, which binds where S* exceeds it (D < 0 or small tau with f > 0), and the smaller of the two; S* without a quotient by q2. Eq. (19)-(20). */
+/* Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper assumes); S* without a quotient by q2. Eq. (19)-(20). */
 int forcestab_cooperating_sstar(double alpha, double mu, double f, double v, double tau, double *sstar, double *sstar_delta4, double *s_delta2, double *D)
 {
     int status = FORCESTAB_OK;

@@ -166,7 +166,7 @@ int forcestab_cooperating_minors(double alpha, double beta, double mu, double f,
 int forcestab_cooperating_stable(double alpha, double beta, double mu, double f, double v, double tau, double s, double *stable);
 
 /**
- * Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2, which binds where S* exceeds it (D < 0 or small tau with f > 0), and the smaller of the two; S* without a quotient by q2.
+ * Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper assumes); S* without a quotient by q2.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19)-(20).
  *
  * @param alpha motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0

@@ -950,7 +950,7 @@ def _stable():
 
 
 def _sstar():
-    """Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2, which binds where S* exceeds it (D < 0 or small tau with f > 0), and the smaller of the two; S* without a quotient by q2. Eq. (19)-(20)."""
+    """Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper assumes); S* without a quotient by q2. Eq. (19)-(20)."""
     alpha = ca.SX.sym("alpha")
     mu = ca.SX.sym("mu")
     f = ca.SX.sym("f")

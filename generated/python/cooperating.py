@@ -1152,7 +1152,7 @@ Raises:
 
 
 def sstar(alpha, mu, f, v, tau):
-    """Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2, which binds where S* exceeds it (D < 0 or small tau with f > 0), and the smaller of the two; S* without a quotient by q2.
+    """Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper assumes); S* without a quotient by q2.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19)-(20).
     Accurate to 1e-11 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
