@@ -34,6 +34,7 @@ CONSTRAINED = [(model, name) for model, name in FUNCTIONS if vp.spec(model, name
 
 FORCESTAB_OK = 0
 FORCESTAB_ENULL = -1
+FORCESTAB_EUNSTABLE = -2
 FORCESTAB_EUNDECIDED = -3
 SENTINEL = 12345.0
 RANDOM_POINTS = 200
@@ -390,15 +391,23 @@ def _seed(model: str, name: str) -> int:
     return FUNCTIONS.index((model, name))
 
 
+UNSTABLE_AT_LOWER = "unstable at the lower end of the search"
+
+
 def _evaluate(model: str, name: str, backend: str, point: dict):
-    """The outputs, or None where the verdict is undecided (Python Undecided, C status
-    FORCESTAB_EUNDECIDED)."""
+    """The outputs, None where the verdict is undecided (Python Undecided, C status
+    FORCESTAB_EUNDECIDED), or UNSTABLE_AT_LOWER where a search starts unstable (a
+    ValueError in both backends, C status FORCESTAB_EUNSTABLE)."""
     from derive import api
     from derive.decide import Undecided
     try:
         return api.evaluate(model, name, backend=backend, **point)
     except Undecided:
         return None
+    except ValueError as error:
+        if "search" in vp.spec(model, name) and "the lower end of the search" in str(error):
+            return UNSTABLE_AT_LOWER
+        raise
 
 
 def _may_be_nan(key: str) -> bool:
@@ -412,8 +421,8 @@ def test_c_backend_equals_python_backend(model, name):
     for point in vp.random_points(model, name, RANDOM_POINTS, seed=_seed(model, name)):
         py = _evaluate(model, name, "python", point)
         c = _evaluate(model, name, "c", point)
-        assert (py is None) == (c is None), point
-        if py is None:
+        assert (py is None) == (c is None) and (py == UNSTABLE_AT_LOWER) == (c == UNSTABLE_AT_LOWER), point
+        if py is None or py == UNSTABLE_AT_LOWER:
             continue
         assert py.keys() == c.keys()
         for key in py:
@@ -437,6 +446,9 @@ def test_each_compiler_build_equals_python_backend(load, model, name, compiler):
         status, outputs = _c_call(load(model, compiler), spec, vp.inputs(model, name, point))
         if py is None:
             assert status == FORCESTAB_EUNDECIDED and _all_nan(outputs), point
+            continue
+        if py == UNSTABLE_AT_LOWER:
+            assert status == FORCESTAB_EUNSTABLE and _all_nan(outputs), point
             continue
         assert status == FORCESTAB_OK, point
         flat = [v for out in outputs for v in out]

@@ -443,7 +443,7 @@ int forcestab_cooperating_dde_matrices(double alpha, double beta, double mu, dou
  * @param[out] s_minus gain s of the minus branch at which lambda = i omega is a root; +inf where the branch is not real [1]
  * @param[out] theta_minus omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
  * @param[out] tau0_minus smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
- * Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 8 otherwise).
@@ -473,7 +473,7 @@ int forcestab_cooperating_dsubdivision_antisymmetric(double alpha, double beta, 
  * @param[out] s_minus gain s of the minus branch at which lambda = i omega is a root; +inf where the branch is not real [1]
  * @param[out] theta_minus omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
  * @param[out] tau0_minus smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
- * Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 9 otherwise).

@@ -1910,7 +1910,7 @@ def dsubdivision_antisymmetric(alpha, beta, f, v, omega):
     """Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two branches.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
-    Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1978,7 +1978,7 @@ def dsubdivision_symmetric(alpha, beta, mu, f, v, omega):
     """Crossing curves (tau_k(omega), s(omega)) of the exact symmetric factor D + e^(-lambda tau) (R + s N): two branches.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
-    Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
