@@ -83,6 +83,13 @@ def _polynomial(test: Callable) -> Callable:
     return decide
 
 
+def _perturbation(matrix: np.ndarray, rtol: float) -> float:
+    """The bound on ‖E‖_F of :func:`eigenvalue_bounds`: the data error rtol·‖A‖_F plus the
+    backward error of the eigenvalue solver."""
+    n = matrix.shape[0]
+    return (rtol + EIGEN_BACKWARD * n * polynomials.UNIT_ROUNDOFF) * float(np.linalg.norm(matrix, "fro"))
+
+
 def eigenvalue_bounds(matrix: np.ndarray, rtol: float) -> tuple[np.ndarray, np.ndarray]:
     """Eigenvalues of ``matrix`` (entries known to ``rtol`` relative to the largest, i.e. a
     perturbation E with ‖E‖_F ≤ rtol·‖A‖_F) and a first-order bound on the error of each:
@@ -90,13 +97,54 @@ def eigenvalue_bounds(matrix: np.ndarray, rtol: float) -> tuple[np.ndarray, np.n
     the condition number of λ_i (unit left and right eigenvectors; infinite if defective).
     An eigenvalue undecided by this bound is one that a relative perturbation of the
     matrix of about rtol moves onto the stability boundary."""
-    n = matrix.shape[0]
     roots, left, right = scipy.linalg.eig(matrix, left=True, right=True)
     overlap = np.abs(np.einsum("ij,ij->j", left.conj(), right))
     with np.errstate(divide="ignore"):
         kappa = np.where(overlap > 0, 1.0 / overlap, np.inf)
-    scale = (rtol + EIGEN_BACKWARD * n * polynomials.UNIT_ROUNDOFF) * np.linalg.norm(matrix, "fro")
-    return roots, polynomials.SAFETY * kappa * scale
+    return roots, polynomials.SAFETY * kappa * _perturbation(matrix, rtol)
+
+
+PSEUDOSPECTRAL_EVALUATIONS = 20_000
+"""At most this many singular value decompositions certify a boundary clear of the
+pseudospectrum (:func:`boundary_clear`); beyond, the verdict stays undecided."""
+
+
+def boundary_clear(matrix: np.ndarray, eps: float, discrete: bool) -> bool:
+    """Whether σ_min(zI − A) > ``eps`` at every z of the stability boundary (the unit
+    circle, or the imaginary axis), i.e. the ε-pseudospectrum of the real matrix A does
+    not touch it: then no perturbation with ‖E‖₂ ≤ eps moves an eigenvalue across, and
+    the computed eigenvalues are on the right sides. σ_min(zI − A) is 1-Lipschitz in z and
+    the boundary is parametrized by arc length t (z = e^{it}, t ∈ [0, π]; z = it,
+    t ∈ [0, ‖A‖₂ + 2 eps], beyond which σ_min ≥ t − ‖A‖₂ > eps), so a segment whose end
+    values s_a, s_b satisfy (s_a + s_b − (b − a))/2 > eps is clear; others are halved.
+    Computed singular values are lowered by their rounding bound."""
+    n = matrix.shape[0]
+    norm2 = float(np.linalg.norm(matrix, 2))
+    top = np.pi if discrete else norm2 + 2.0 * eps
+    rounding = polynomials.SAFETY * EIGEN_BACKWARD * n * polynomials.UNIT_ROUNDOFF
+
+    def sigma(t: np.ndarray) -> np.ndarray:
+        z = np.exp(1j * t) if discrete else 1j * t
+        shifted = z[:, None, None] * np.eye(n) - matrix
+        return np.linalg.svd(shifted, compute_uv=False)[:, -1] - rounding * (np.abs(z) + norm2)
+
+    ends = np.linspace(0.0, top, 65)
+    values = sigma(ends)
+    left, right, s_left, s_right = ends[:-1], ends[1:], values[:-1], values[1:]
+    used = ends.size
+    while used <= PSEUDOSPECTRAL_EVALUATIONS:
+        if np.any(s_left <= eps) or np.any(s_right <= eps):
+            return False
+        open_ = (s_left + s_right - (right - left)) / 2.0 <= eps
+        if not np.any(open_):
+            return True
+        left, right, s_left, s_right = left[open_], right[open_], s_left[open_], s_right[open_]
+        mid = (left + right) / 2.0
+        s_mid = sigma(mid)
+        used += mid.size
+        left, right = np.concatenate([left, mid]), np.concatenate([mid, right])
+        s_left, s_right = np.concatenate([s_left, s_mid]), np.concatenate([s_mid, s_right])
+    return False
 
 
 def _eigen_decision(roots: np.ndarray, bounds: np.ndarray, discrete: bool) -> Decision:
@@ -109,12 +157,29 @@ def _eigen_decision(roots: np.ndarray, bounds: np.ndarray, discrete: bool) -> De
     return Decision(stable, roots, {"error_bounds": [float(b) for b in bounds]}, reason)
 
 
+def _matrix_decision(matrix: np.ndarray, rtol: float, discrete: bool, roots=None, bounds=None) -> Decision:
+    """:func:`_eigen_decision` on the first-order bounds; where they leave it undecided
+    (ill-conditioned eigenvalues, e.g. a nearly defective one far from the boundary),
+    the pseudospectral test :func:`boundary_clear` with the same perturbation decides
+    by the computed eigenvalues."""
+    if roots is None:
+        roots, bounds = eigenvalue_bounds(matrix, rtol)
+    decision = _eigen_decision(roots, bounds, discrete)
+    if decision.stable is not None or not np.all(np.isfinite(roots)):
+        return decision
+    eps = polynomials.SAFETY * _perturbation(matrix, rtol)
+    if not boundary_clear(matrix, eps, discrete):
+        return decision
+    margins = 1.0 - np.abs(roots) if discrete else -roots.real
+    return Decision(bool(np.all(margins > 0)), roots, {**decision.details, "pseudospectral_eps": eps})
+
+
 def _eigenvalues(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
-    return _eigen_decision(*eigenvalue_bounds(_matrix(outputs), rtol), discrete=False)
+    return _matrix_decision(_matrix(outputs), rtol, discrete=False)
 
 
 def _spectral_radius(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
-    return _eigen_decision(*eigenvalue_bounds(_matrix(outputs), rtol), discrete=True)
+    return _matrix_decision(_matrix(outputs), rtol, discrete=True)
 
 
 def _delayed(outputs: list, method: dict, values: dict):

@@ -10,10 +10,11 @@ import subprocess
 import sys
 
 import mpmath
+import numpy as np
 import pytest
 
 from conftest import ROOT
-from derive import api, models, runtime
+from derive import api, decide, models, runtime
 from derive.build import reference
 from derive.decide import Undecided
 
@@ -221,3 +222,34 @@ def test_no_traceback_from_finite_input(model):
             except (ValueError, ArithmeticError) as error:
                 assert not isinstance(error, (OverflowError, ZeroDivisionError)), (name, scale, error)
                 assert "math domain error" not in str(error), (name, scale)
+
+
+# A nearly defective eigenvalue far from the boundary made the first-order eigenvalue
+# bounds (condition number times the perturbation) undecided for stable maps and state
+# matrices; the pseudospectrum of the same perturbation decides them.
+def test_pseudospectrum_decides_where_a_nearly_defective_eigenvalue_is_far_from_the_boundary():
+    jordan = np.array([[0.0, 1e8, 0.0], [1e-30, 0.0, 0.0], [0.0, 0.0, 0.5]])
+    roots, bounds = decide.eigenvalue_bounds(jordan, 1e-12)
+    assert decide._eigen_decision(roots, bounds, discrete=True).stable is None
+    assert decide.boundary_clear(jordan, 1e-12 * np.linalg.norm(jordan), discrete=True) is False
+    scaled = np.array([[0.0, 1.0, 0.0], [1e-30, 0.0, 0.0], [0.0, 0.0, 0.5]])
+    assert decide._matrix_decision(scaled, 1e-12, discrete=True).stable is True
+    assert decide._matrix_decision(scaled - 2.0 * np.eye(3), 1e-12, discrete=False).stable is True
+    assert decide._matrix_decision(scaled + 0.6 * np.eye(3), 1e-12, discrete=True).stable is False
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_pseudospectral_verdicts_equal_50_digit_eigenvalues(seed):
+    """Random badly scaled matrices (D A D^-1, D over eight decades) with eigenvalues
+    placed on both sides of the boundary: every decided verdict is the verdict of
+    50-digit eigenvalues."""
+    rng = np.random.default_rng(seed)
+    n = 4
+    lam = np.concatenate([rng.uniform(-2.0, -0.01, n - 1), [rng.choice([-1.0, 1.0]) * rng.uniform(1e-3, 1.0)]])
+    basis = rng.normal(size=(n, n))
+    scale = np.diag(10.0 ** rng.uniform(-4, 4, n))
+    a = scale @ basis @ np.diag(lam) @ np.linalg.inv(basis) @ np.linalg.inv(scale)
+    decision = decide._matrix_decision(a, 1e-12, discrete=False)
+    exact = mpmath.eig(mpmath.matrix(a.tolist()))[0]
+    if decision.stable is not None:
+        assert decision.stable == all(mpmath.re(z) < 0 for z in exact)

@@ -32,8 +32,10 @@ MODEL = ModelSpec(
 RANGES = {"tau": Range(1e-6, 10.0), "P": Range(-1e3, 1e3), **two_dof.RANGES}
 # The phases omega_ni tau carry an absolute error of about 1e-16 omega_n2 tau: bounded by
 # omega_n2 tau <= 1000 (at most 160 periods of the faster mode per sampling period).
-RTOL = 1e-12
-# The entries of A: worst 1.9e-12 relative at 1e5 log-uniform points (pytest -m slow).
+# Worst measured at 1e5 log-uniform points (pytest -m slow): 1.5e-12 (coefficients of the
+# characteristic polynomial, which the Schur-Cohn bounds take as their data error),
+# 1.9e-12 (entries of A).
+RTOL = 2e-12
 MAP_RTOL = 1e-11
 PHASES = 1000
 

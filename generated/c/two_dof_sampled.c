@@ -336,7 +336,7 @@ int forcestab_two_dof_sampled_map_stable(double tau, double P, double m, double 
     const double w41 = fabs(sc3);
     const double sc4 = c5*w36;
     const double w42 = fabs(sc4);
-    const double sc5 = 9.9999999999999998e-13*fmax(fabs(c0), fmax(fabs(c1), fmax(fabs(c2), fmax(fabs(c3), fmax(fabs(c4), fabs(c5))))));
+    const double sc5 = 2.0e-12*fmax(fabs(c0), fmax(fabs(c1), fmax(fabs(c2), fmax(fabs(c3), fmax(fabs(c4), fabs(c5))))));
     const double sc6 = -c1*w37;
     const double sc7 = w36;
     const double sc8 = -c2*w37;

@@ -92,7 +92,7 @@ int forcestab_two_dof_sampled_map_matrix(double tau, double P, double m, double 
  * @param[out] c3 coefficient of z^2 [1]
  * @param[out] c4 coefficient of z^1 [1]
  * @param[out] c5 coefficient of z^0 [1]
- * Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
+ * Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).
@@ -124,7 +124,7 @@ int forcestab_two_dof_sampled_map_charpoly(double tau, double P, double m, doubl
  * @param[out] margin3 Schur-Cohn margin 1 - k3^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
  * @param[out] margin4 Schur-Cohn margin 1 - k4^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
  * @param[out] margin5 Schur-Cohn margin 1 - k5^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
- * Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided correctly or undecided); refuses outside.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).

@@ -218,7 +218,7 @@ def _map_stable():
     w41 = abs(sc3)
     sc4 = c5*w36
     w42 = abs(sc4)
-    sc5 = 1.0e-12*ca.fmax(ca.fmax(ca.fmax(ca.fmax(ca.fmax(abs(c0), abs(c1)), abs(c2)), abs(c3)), abs(c4)), abs(c5))
+    sc5 = 2.0e-12*ca.fmax(ca.fmax(ca.fmax(ca.fmax(ca.fmax(abs(c0), abs(c1)), abs(c2)), abs(c3)), abs(c4)), abs(c5))
     sc6 = -c1*w37
     sc7 = w36
     sc8 = -c2*w37

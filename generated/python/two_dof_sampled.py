@@ -193,7 +193,7 @@ def map_charpoly(tau, P, m, M, k, ks):
     """Characteristic polynomial of A divided by z^1 (monic, degree 5), leading coefficient first.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (26).
-    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
+    Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
@@ -287,7 +287,7 @@ def map_stable(tau, P, m, M, k, ks):
     """Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (26).
-    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
@@ -386,7 +386,7 @@ Raises:
     w41 = abs(sc3)
     sc4 = c5*w36
     w42 = abs(sc4)
-    sc5 = 1.0e-12*max(abs(c0), abs(c1), abs(c2), abs(c3), abs(c4), abs(c5))
+    sc5 = 2.0e-12*max(abs(c0), abs(c1), abs(c2), abs(c3), abs(c4), abs(c5))
     sc6 = -c1*w37
     sc7 = w36
     sc8 = -c2*w37
