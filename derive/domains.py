@@ -1,5 +1,6 @@
 """The parameter domains, in one table: each domain's text, its test in Python, the
-condition the generated C and Python write for it, and the SymPy assumptions of its
+condition the generated C (in the scalar type's macros, no exact float equality) and
+Python write for it, and the SymPy assumptions of its
 symbols. The run-time checks, the model declarations and the templates all read it.
 Knows no model."""
 from __future__ import annotations
@@ -34,11 +35,11 @@ class Domain:
 
 
 DOMAINS = {d.name: d for d in (
-    Domain("positive", "> 0", lambda x: x > 0, "{x} > 0.0", "x > 0", (("positive", True),)),
-    Domain("nonnegative", ">= 0", lambda x: x >= 0, "{x} >= 0.0", "x >= 0", (("nonnegative", True),)),
+    Domain("positive", "> 0", lambda x: x > 0, "{x} > 0", "x > 0", (("positive", True),)),
+    Domain("nonnegative", ">= 0", lambda x: x >= 0, "{x} >= 0", "x >= 0", (("nonnegative", True),)),
     Domain("real", "finite", lambda x: True, "", "True"),
     Domain("positive_integer", "integer >= 1", lambda x: x >= 1 and x == math.floor(x),
-           "{x} >= 1.0 && {x} == floor({x})", "x >= 1 and x == math.floor(x)", (("positive", True),)),
+           "{x} >= 1 && FORCESTAB_FLOOR({x}) >= {x}", "x >= 1 and x == math.floor(x)", (("positive", True),)),
 )}
 
 

@@ -151,7 +151,7 @@ class Step:
     reported: object
 
 
-def schur_cohn_steps(coeffs, rtol, ops: Ops = FLOATS) -> list[Step]:
+def schur_cohn_steps(coeffs, rtol, ops: Ops = FLOATS, unit_roundoff=UNIT_ROUNDOFF) -> list[Step]:
     """The normalized Schur–Cohn (Jury) recursion on c0 z^n + … + cn with an error
     bound per step (c0 ≠ 0; ``coeffs`` are known to ``rtol`` relative to their largest).
 
@@ -169,7 +169,9 @@ def schur_cohn_steps(coeffs, rtol, ops: Ops = FLOATS) -> list[Step]:
     e(q_j) ≤ [e_j + |k|e_{n−j} + |p_{n−j}|e_n + 2u(|p_j| + |k p_{n−j}|) + |q_j|(2|k|e_n + u)]/(1 − k²) + u|q_j|.
     A margin is known to 2|k|(σ + e_n) + (σ + e_n)² + 2u, times :data:`SAFETY`. Where a
     margin is not decided positive the recursion goes on with the denominator 1 (its later
-    steps are then not reached, reported NaN), so that it never divides by zero."""
+    steps are then not reached, reported NaN), so that it never divides by zero.
+    ``unit_roundoff`` is u of the arithmetic that runs the recursion (a symbol of the
+    scalar type in generated code)."""
     lead = coeffs[0]
     count = len(coeffs)
     p = [ops.name(c / lead) for c in coeffs]
@@ -177,7 +179,7 @@ def schur_cohn_steps(coeffs, rtol, ops: Ops = FLOATS) -> list[Step]:
     # ∂p_j/∂c_i for p_j = c_j/c_0: 1/c0 on the diagonal, −c_j/c0² in the first column.
     jac = [[0] * count] + [[ops.name(-c / (lead * lead)) if i == 0 else (ops.name(1 / lead) if i == j else 0)
                             for i in range(count)] for j, c in enumerate(coeffs) if j > 0]
-    errors = [0] + [ops.name(UNIT_ROUNDOFF * ops.abs(c)) for c in p[1:]]
+    errors = [0] + [ops.name(unit_roundoff * ops.abs(c)) for c in p[1:]]
     steps, reached = [], None
     while len(p) > 1:
         n = len(p) - 1
@@ -185,7 +187,7 @@ def schur_cohn_steps(coeffs, rtol, ops: Ops = FLOATS) -> list[Step]:
         sigma = _total(d_k, ops)
         known = e_k if isinstance(sigma, int) else ops.name(sigma * size + e_k)
         margin = ops.name(1 - k * k)
-        bound = ops.name(SAFETY * (2 * ops.abs(k) * known + known * known + 2 * UNIT_ROUNDOFF))
+        bound = ops.name(SAFETY * (2 * ops.abs(k) * known + known * known + 2 * unit_roundoff))
         reported = margin if reached is None else ops.name(ops.where(reached, margin, ops.nan))
         steps.append(Step(k, margin, bound, reported))
         positive = margin > bound
@@ -195,9 +197,9 @@ def schur_cohn_steps(coeffs, rtol, ops: Ops = FLOATS) -> list[Step]:
         for j in range(1, n):
             q.append(ops.name((p[j] - k * p[n - j]) / denominator))
             e_q.append(ops.name((errors[j] + ops.abs(k) * errors[n - j] + ops.abs(p[n - j]) * e_k
-                                 + 2 * UNIT_ROUNDOFF * (ops.abs(p[j]) + ops.abs(k * p[n - j]))
-                                 + ops.abs(q[j]) * (2 * ops.abs(k) * e_k + UNIT_ROUNDOFF)) / denominator
-                                + UNIT_ROUNDOFF * ops.abs(q[j])))
+                                 + 2 * unit_roundoff * (ops.abs(p[j]) + ops.abs(k * p[n - j]))
+                                 + ops.abs(q[j]) * (2 * ops.abs(k) * e_k + unit_roundoff)) / denominator
+                                + unit_roundoff * ops.abs(q[j])))
             j_q.append([_derivative(jac[j][i], jac[n - j][i], d_k[i], p[n - j], k, q[j], denominator, ops)
                         for i in range(count)])
         p, errors, jac = q, e_q, j_q

@@ -54,19 +54,23 @@ def _casadi_functions(model: str) -> dict:
     return _module("casadi", model).functions()
 
 
-def compile_c(model: str) -> Path:
-    """Shared library built from ``generated/c/<model>.c`` with $CC (default cc),
-    cached by the content of the source and header."""
+REALS = {"double": ctypes.c_double, "float": ctypes.c_float}
+"""The scalar types the generated C compiles for (``-DFORCESTAB_REAL=...``), as ctypes."""
+
+
+def compile_c(model: str, real: str = "double") -> Path:
+    """Shared library built from ``generated/c/<model>.c`` with $CC (default cc) for the
+    scalar type ``real`` (:data:`REALS`), cached by the content of the source and header."""
     source = _generated() / "c" / f"{model}.c"
     header = source.with_suffix(".h")
-    digest = hashlib.sha256(source.read_bytes() + header.read_bytes()).hexdigest()[:16]
+    digest = hashlib.sha256(source.read_bytes() + header.read_bytes() + real.encode()).hexdigest()[:16]
     folder = Path(tempfile.gettempdir()) / f"forcestab-{digest}"
     library = folder / f"lib{model}.so"
     if not library.is_file():
         folder.mkdir(parents=True, exist_ok=True)
         partial = folder / f".lib{model}.{os.getpid()}.so"
-        command = [os.environ.get("CC", "cc"), "-std=c99", "-O2", "-shared", "-fPIC", str(source), "-o", str(partial),
-                   "-lm"]
+        command = [os.environ.get("CC", "cc"), "-std=c99", "-O2", f"-DFORCESTAB_REAL={real}", "-shared", "-fPIC",
+                   str(source), "-o", str(partial), "-lm"]
         done = subprocess.run(command, capture_output=True, text=True)
         if done.returncode != 0:
             raise RuntimeError(f"compiling {source} failed:\n{done.stderr}")
@@ -75,8 +79,8 @@ def compile_c(model: str) -> Path:
 
 
 @functools.lru_cache(maxsize=None)
-def _library(model: str):
-    return ctypes.CDLL(str(compile_c(model)))
+def _library(model: str, real: str = "double"):
+    return ctypes.CDLL(str(compile_c(model, real)))
 
 
 def holds(code: str, values: dict, model: str | None = None) -> bool:
@@ -101,18 +105,18 @@ def _flatten(spec: dict, out: dict) -> dict[str, float]:
 
 
 @functools.lru_cache(maxsize=None)
-def _c_function(model: str, name: str, inputs: int, outputs: int, addresses: bool = False):
+def _c_function(model: str, name: str, inputs: int, outputs: int, addresses: bool = False, real: str = "double"):
     """The C function with its argument types declared once (outputs as ctypes
     arrays, or with ``addresses`` as plain integer addresses)."""
-    fn = _library(model)[name]
+    fn = _library(model, real)[name]
     fn.restype = ctypes.c_int
-    pointer = ctypes.c_void_p if addresses else ctypes.POINTER(ctypes.c_double)
-    fn.argtypes = [ctypes.c_double] * inputs + [pointer] * outputs
+    pointer = ctypes.c_void_p if addresses else ctypes.POINTER(REALS[real])
+    fn.argtypes = [REALS[real]] * inputs + [pointer] * outputs
     return fn
 
 
-def _c_buffers(spec: dict) -> list:
-    return [(ctypes.c_double * max(1, _size(o)))() for o in spec["outputs"]]
+def _c_buffers(spec: dict, real: str = "double") -> list:
+    return [(REALS[real] * max(1, _size(o)))() for o in spec["outputs"]]
 
 
 def _c_status(spec: dict, status: int) -> None:
@@ -138,9 +142,11 @@ def _c_status(spec: dict, status: int) -> None:
         raise RuntimeError(f"C function {spec['backends']['c']} returned status {status}")
 
 
-def _c_call(model: str, spec: dict, values: dict) -> dict:
-    fn = _c_function(model, spec["backends"]["c"], len(spec["inputs"]), len(spec["outputs"]))
-    buffers = _c_buffers(spec)
+def _c_call(model: str, spec: dict, values: dict, real: str = "double") -> dict:
+    """Outputs of the generated C in the scalar type ``real`` (float only for measuring
+    the float build: inputs rounded to float, outputs widened back)."""
+    fn = _c_function(model, spec["backends"]["c"], len(spec["inputs"]), len(spec["outputs"]), real=real)
+    buffers = _c_buffers(spec, real)
     _c_status(spec, fn(*[values[i["name"]] for i in spec["inputs"]], *buffers))
     out = {}
     for o, buf in zip(spec["outputs"], buffers):
@@ -150,6 +156,12 @@ def _c_call(model: str, spec: dict, values: dict) -> dict:
         else:
             out[o["name"]] = buf[0]
     return out
+
+
+def call_c(model: str, spec: dict, values: dict, real: str = "double") -> dict:
+    """Outputs (flattened) of the generated C compiled for the scalar type ``real``
+    (:data:`REALS`); bad input raises as :func:`call` does."""
+    return _flatten(spec, _c_call(model, spec, values, real))
 
 
 def _size(output: dict) -> int:

@@ -169,7 +169,10 @@ def test_object_has_no_globals_and_needs_only_libm(model, compiler, optimization
     symbols = _nm(obj)
 
     exported = {name for name, kind in symbols if kind == "T"}
-    assert exported == {spec["backends"]["c"] for spec in MANIFEST["models"][model]["functions"].values()}
+    functions = MANIFEST["models"][model]["functions"].values()
+    assert exported == ({spec["backends"]["c"] for spec in functions}
+                        | {spec["prepared"][part] for spec in functions if "prepared" in spec
+                           for part in ("prepare", "evaluate")})
 
     # Code (T/t) and undefined references (U) only; read-only constant pools that the
     # compiler itself emits for floating-point literals (.LC*/.LCPI*, local 'r') are code.

@@ -112,11 +112,11 @@ def test_generate_failing_half_way_leaves_generated_untouched(tmp_path, monkeypa
 def test_check_exits_1_with_a_diff_after_an_edit(tmp_path, capsys):
     copy = copy_of_generated(tmp_path)
     header = copy / "c" / "drill.h"
-    header.write_text(header.read_text(encoding="utf-8").replace("FORCESTAB_OK 0", "FORCESTAB_OK 1"), encoding="utf-8")
+    header.write_text(header.read_text(encoding="utf-8").replace("FORCESTAB_OK = 0,", "FORCESTAB_OK = 1,"), encoding="utf-8")
     assert cli.main(["check", "--out", str(copy)]) == 1
     out = capsys.readouterr().out
-    assert "-#define FORCESTAB_OK 1" in out and "+#define FORCESTAB_OK 0" in out
-    assert header.read_text(encoding="utf-8").count("FORCESTAB_OK 1") == 1
+    assert "-    FORCESTAB_OK = 1," in out and "+    FORCESTAB_OK = 0," in out
+    assert header.read_text(encoding="utf-8").count("FORCESTAB_OK = 1,") == 1
 
 
 def test_check_names_a_different_toolchain_instead_of_a_wall_of_diffs(tmp_path, capsys, monkeypatch):

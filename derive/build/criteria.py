@@ -6,7 +6,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..polynomials import Ops, coefficient, schur_cohn_steps, schur_cohn_verdict
+from ..polynomials import UNIT_ROUNDOFF, Ops, coefficient, schur_cohn_steps, schur_cohn_verdict
+from .codegen.printers import real_constant
 
 
 
@@ -76,8 +77,14 @@ def schur_cohn_conditions(coeffs, rtol: float, prefix: str) -> tuple[sp.Expr, li
     definitions (symbol ``<prefix>i``, expression) of the intermediate values, in order.
     The recursion and its error bounds are :func:`derive.polynomials.schur_cohn_steps`,
     the same code that decides at run time; its coefficients stay of the size of the
-    roots' symmetric functions (no growth like a fraction-free form)."""
+    roots' symmetric functions (no growth like a fraction-free form).
+
+    The bounds are in the unit roundoff u of the scalar type the code computes in (the
+    symbol FORCESTAB_UNIT_ROUNDOFF: double or float in C), and so is the data error: the
+    coefficients, known to ``rtol`` in double, are taken as known to rtol·u/2^−53 (an
+    error proportional to u; tests/test_firmware.py measures it in float)."""
     name = _Named(prefix)
     ops = _sympy_ops(name)
-    steps = schur_cohn_steps(list(coeffs), rtol, ops)
+    u = real_constant("FORCESTAB_UNIT_ROUNDOFF")
+    steps = schur_cohn_steps(list(coeffs), sp.Float(rtol / UNIT_ROUNDOFF, 17) * u, ops, unit_roundoff=u)
     return schur_cohn_verdict(steps, ops), [step.reported for step in steps], tuple(name.definitions)

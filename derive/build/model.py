@@ -111,7 +111,10 @@ class Function:
     ``verdict`` names the output that is 1 (stable), 0 (unstable) or NaN (undecided:
     a deciding quantity within its own error bound); where it is NaN, C returns
     FORCESTAB_EUNDECIDED with NaN in every output and Python raises ``Undecided``.
-    ``accuracy`` states where the double result can be trusted (:class:`Accuracy`)."""
+    ``accuracy`` states where the double result can be trusted (:class:`Accuracy`).
+    ``gain`` names an input that a controller varies with the others fixed: the C then
+    also gets ``<name>_prepare`` (the terms free of the gain, once, into a caller-owned
+    struct) and ``<name>_evaluate`` (at one gain); a :class:`Search` needs it of its test."""
 
     name: str
     inputs: tuple[str, ...]
@@ -125,8 +128,11 @@ class Function:
     outputs, which may use their symbols (e.g. the entries of a matrix exponential)."""
     accuracy: Accuracy | None = None
     verdict: str = ""
+    gain: str = ""
 
     def __post_init__(self):
+        if self.gain and self.gain not in self.inputs:
+            raise ValueError(f"{self.name}: gain {self.gain!r} is not an input")
         if self.verdict and self.verdict not in [o.name for o in self.outputs]:
             raise ValueError(f"{self.name}: verdict {self.verdict!r} is not an output")
         if self.accuracy is not None and set(self.accuracy.ranges) - set(self.inputs):

@@ -45,6 +45,9 @@ def _entry(model: str, fn, kind: str, backends, outputs, parameters) -> dict:
         "accuracy": accuracy,
         **({"verdict": fn.verdict, "undecided_status": "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"}
            if fn.verdict else {}),
+        **({"prepared": {"gain": fn.gain, **{part: f"{BACKENDS['c'].function_symbol(model, fn.name)}_{part}"
+                                             for part in ("prepare", "evaluate", "prepared")}}}
+           if getattr(fn, "gain", "") else {}),
     }
 
 

@@ -25,6 +25,7 @@ import numpy as np
 import sympy as sp
 
 from ..domains import domain
+from .codegen.printers import double_values, real_values
 from .model import Derivation, Function
 
 DIGITS = 50
@@ -66,17 +67,20 @@ def _draw(rng: np.random.Generator, name: str, dom: str, lo: float, hi: float) -
 
 
 @functools.lru_cache(maxsize=None)
-def _relation(relation: sp.Basic):
-    return sp.lambdify(sorted(relation.free_symbols, key=str), relation, "math")
-
-
-def _holds(relation: sp.Basic, point: dict) -> bool:
+def _relation(relation: sp.Basic, real: str):
+    relation = real_values(relation, real)
     names = sorted(relation.free_symbols, key=str)
-    return bool(_relation(relation)(*[point[s.name] for s in names]))
+    return names, sp.lambdify(names, relation, "math")
 
 
-def sample(derivation: Derivation, fn: Function, n: int, seed: int) -> list[dict[str, float]]:
-    """``n`` seeded points in the accurate domain of ``fn`` that meet its requirements."""
+def _holds(relation: sp.Basic, point: dict, real: str = "double") -> bool:
+    names, test = _relation(relation, real)
+    return bool(test(*[point[s.name] for s in names]))
+
+
+def sample(derivation: Derivation, fn: Function, n: int, seed: int, real: str = "double") -> list[dict[str, float]]:
+    """``n`` seeded points in the accurate domain of ``fn`` (for the scalar type ``real``)
+    that meet its requirements."""
     rng = np.random.default_rng(seed)
     parameters = {p.name: p for p in derivation.spec.parameters}
     acc = fn.accuracy
@@ -91,7 +95,7 @@ def sample(derivation: Derivation, fn: Function, n: int, seed: int) -> list[dict
             hi = r.hi if r else 1e3
             lo = -1e3 if (r is None and dom == "real") else lo
             point[name] = _draw(rng, name, dom, lo, hi)
-        if all(_holds(c, point) for c in checks):
+        if all(_holds(c, point, real) for c in checks):
             points.append(point)
             if len(points) == n:
                 return points
@@ -110,10 +114,10 @@ class Reference:
         self.inputs = list(fn.inputs)
         self.steps = []
         for symbol, expr in fn.definitions:
-            self.steps.append((symbol.name, sp.lambdify(known, expr, "mpmath")))
+            self.steps.append((symbol.name, sp.lambdify(known, double_values(expr), "mpmath")))
             known = known + [symbol]
         self.args = [s.name for s in known]
-        flat = [e for o in fn.outputs for e in (list(o.expr) if o.shape else [o.expr])]
+        flat = [double_values(e) for o in fn.outputs for e in (list(o.expr) if o.shape else [o.expr])]
         self.outputs = sp.lambdify(known, flat, "mpmath", cse=True)
         self.sizes = [(o.name, int(np.prod(o.shape)) if o.shape else 1) for o in fn.outputs]
 
@@ -278,6 +282,9 @@ def read_measured() -> dict:
 # ---------------------------------------------------------------- differential runs
 
 BACKENDS = ("python", "c", "casadi")
+FLOAT = "c_float"
+"""The generated C compiled with -DFORCESTAB_REAL=float: measured alone, at points rounded
+to float (:func:`run_function` with ``backends=(FLOAT,)``)."""
 
 
 def _flat(value) -> list[float]:
@@ -291,10 +298,34 @@ def _call(model: str, spec: dict, backend: str, point: dict):
     from .. import runtime
     from ..decide import Undecided
     try:
+        if backend == FLOAT:
+            flat = runtime.call_c(model, spec, point, "float")
+            out, values = {}, iter(flat.values())
+            for o in spec["outputs"]:
+                out[o["name"]] = [next(values) for _ in range(max(1, math.prod(o["shape"])))]
+            return out
         out = runtime.call(model, spec, backend, point, flatten=False)
     except Undecided:
         return None
     return {name: _flat(v) for name, v in out.items()}
+
+
+def _rounded(points: list[dict], backends) -> list[dict]:
+    """The points as the float build receives them (every input rounded to float) when
+    the run is of :data:`FLOAT` alone."""
+    if FLOAT not in backends:
+        return points
+    if tuple(backends) != (FLOAT,):
+        raise ValueError(f"{FLOAT} is measured alone (at points rounded to float)")
+    return [{k: float(np.float32(v)) for k, v in p.items()} for p in points]
+
+
+def _real(backends) -> str:
+    return "float" if FLOAT in backends else "double"
+
+
+def _has(spec: dict, backend: str) -> bool:
+    return (backend == FLOAT and "c" in spec["backends"]) or backend in spec["backends"]
 
 
 def _polynomial_method(derivation: Derivation, fn: Function):
@@ -355,8 +386,8 @@ def run_function(derivation: Derivation, fn: Function, points: int, seed: int,
     from .. import runtime
     model = derivation.spec.name
     spec = runtime.manifest()["models"][model]["functions"][fn.name]
-    figures = {b: Figures(fn.name, b) for b in backends if b in spec["backends"]}
-    sample_points = sample(derivation, fn, points, seed)
+    figures = {b: Figures(fn.name, b) for b in backends if _has(spec, b)}
+    sample_points = _rounded(sample(derivation, fn, points, seed, _real(backends)), backends)
     if fn.verdict:
         kind, data = _polynomial_method(derivation, fn) or _matrix_method(derivation, fn)
         truth = Truth(derivation, kind, data)
@@ -366,8 +397,11 @@ def run_function(derivation: Derivation, fn: Function, points: int, seed: int,
                 continue
             allowed = functools.lru_cache(maxsize=None)(lambda: truth.allowed(point, reference))
             for backend, fig in figures.items():
+                try:
+                    out = _call(model, spec, backend, point)
+                except ValueError:
+                    continue  # a float-rounded point outside the accurate domain
                 fig.points += 1
-                out = _call(model, spec, backend, point)
                 verdict = None if out is None or math.isnan(out[fn.verdict][0]) else out[fn.verdict][0] > 0.5
                 if verdict is None:
                     fig.undecided += 1
@@ -384,8 +418,12 @@ def run_function(derivation: Derivation, fn: Function, points: int, seed: int,
         if exact is None:
             continue
         for backend, fig in figures.items():
+            try:
+                values = _call(model, spec, backend, point)
+            except ValueError:
+                continue  # a float-rounded point outside the accurate domain
             fig.points += 1
-            error = relative_error(_call(model, spec, backend, point), exact, fn.accuracy)
+            error = relative_error(values, exact, fn.accuracy)
             if error > fig.worst:
                 fig.worst = error
                 if error > fn.accuracy.rtol:
@@ -436,11 +474,12 @@ def run_search(derivation: Derivation, search, points: int, seed: int, backends=
     shell = [n for n in test.inputs if n != search.gain]
     figures = {b: Figures(search.name, b) for b in backends}
     lo_name, hi_name = search.outputs
-    for point in sample(derivation, test, points, seed):
+    for point in _rounded(sample(derivation, test, points, seed, _real(backends)), backends):
         values = {n: point[n] for n in shell}
         for backend, fig in figures.items():
             try:
-                out = runtime.call(model, spec, backend, values)
+                out = (runtime.call_c(model, spec, values, "float") if backend == FLOAT
+                       else runtime.call(model, spec, backend, values))
             except Undecided:
                 fig.points += 1
                 fig.undecided += 1
@@ -462,18 +501,20 @@ def run_search(derivation: Derivation, search, points: int, seed: int, backends=
     return list(figures.values())
 
 
-def run_model(model: str, points: int, seed: int = 0) -> list[Figures]:
+def run_model(model: str, points: int, seed: int = 0, real: str = "double") -> list[Figures]:
     """Every generated function, search and polynomial or matrix method of ``model``,
-    ``points`` points each."""
+    ``points`` points each; with ``real="float"`` the float build of the C alone
+    (functions and searches)."""
     from .. import models
     derivation = models.derivation(model)
+    single = real == "float"
     found = []
     for i, fn in enumerate(derivation.functions):
-        found += run_function(derivation, fn, points, seed + i)
-    for i, method in enumerate(derivation.stability):
+        found += run_function(derivation, fn, points, seed + i, *([(FLOAT,)] if single else []))
+    for i, method in enumerate([] if single else derivation.stability):
         fig = run_method(derivation, method, points, seed + 100 + i)
         if fig is not None:
             found.append(fig)
     for i, search in enumerate(derivation.searches):
-        found += run_search(derivation, search, points, seed + 200 + i)
+        found += run_search(derivation, search, points, seed + 200 + i, *([(FLOAT,)] if single else []))
     return found

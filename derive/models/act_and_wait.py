@@ -28,6 +28,7 @@ from scipy.optimize import brentq
 
 from .. import classify, polynomials, search
 from ..build import criteria, discrete
+from ..build.codegen.printers import real_constant, real_text
 from ..build.model import (Accuracy, Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
                            Parameter, Printed, Search, StabilityMethod, parameter_symbol)
 from ..domains import Range
@@ -63,8 +64,11 @@ CHARPOLY_RTOL = 1e-11
 """The characteristic polynomial is accurate to 1e-11 relative to its largest coefficient."""
 _ALPHA, _ZETA, _K = (parameter_symbol(n, d) for n, d in (("alpha", "positive"), ("zeta", "positive"),
                                                           ("K", "positive_integer")))
-EXPONENT = Constraint(2 * sp.pi * _ALPHA * _K * _ZETA < 350, "2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
-EXPONENT_ONE = Constraint(2 * sp.pi * _ALPHA * _ZETA < 350, "2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat)")
+_RANGE = real_constant("FORCESTAB_EXP_RANGE")
+EXPONENT = Constraint(2 * sp.pi * _ALPHA * _K * _ZETA < _RANGE, f"2 pi alpha K zeta < {real_text(_RANGE.name)} (no "
+                      "overflow or underflow in products of the entries of e^(Ahat K))")
+EXPONENT_ONE = Constraint(2 * sp.pi * _ALPHA * _ZETA < _RANGE, f"2 pi alpha zeta < {real_text(_RANGE.name)} (no "
+                          "overflow or underflow in products of the entries of e^Ahat)")
 
 # Section IV: experimental data, and Table I (sampling times of the tests a..j).
 EXPERIMENT = {"mb": sp.Rational("29.57"), "k": sp.Integer(7144), "b": sp.Integer(1447)}
@@ -319,7 +323,7 @@ def derive() -> Derivation:
                  "with its error bound; no eigenvalue solver.",
                  domains=domain_k, constraints=structure, definitions=defs_ab + defs_m + cubic_steps + quad_steps,
                  accuracy=_accuracy(inputs5, "the verdict is decided correctly or undecided", rtol=CHARPOLY_RTOL),
-                 verdict="stable"),
+                 verdict="stable", gain="P"),
         Function("boundary_gains", ("alpha", "zeta", "K", "R"),
                  tuple(Output(f"P_{name}", g, f"P where the {name} condition of M holds with equality")
                        for name, g in boundary_symbolic.items())

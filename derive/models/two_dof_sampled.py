@@ -148,7 +148,7 @@ def derive() -> Derivation:
                  "(26)", "Stable/unstable test of the map without an eigenvalue solver: the normalized "
                  "Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its "
                  "error bound.", definitions=tuple(zip(c_sym, coeffs_tau)) + recursion, accuracy=_accuracy(omega_n2, note="the verdict is decided correctly or undecided"),
-                 verdict="stable"),
+                 verdict="stable", gain="P"),
     ]
     formulas = list(ph.formulas) + [
         Formula("a_j", "(22)", "Held input", a_j),

@@ -3,892 +3,1124 @@
 
 #include <math.h>
 
+/* Literals, libm functions and constants in the scalar type (forcestab_real). */
+#if FORCESTAB_REAL_IS_FLOAT
+#define FORCESTAB_R(x) x##F
+#define FORCESTAB_ACOS acosf
+#define FORCESTAB_ASIN asinf
+#define FORCESTAB_ATAN atanf
+#define FORCESTAB_ATAN2 atan2f
+#define FORCESTAB_CBRT cbrtf
+#define FORCESTAB_CEIL ceilf
+#define FORCESTAB_COS cosf
+#define FORCESTAB_COSH coshf
+#define FORCESTAB_EXP expf
+#define FORCESTAB_EXPM1 expm1f
+#define FORCESTAB_FABS fabsf
+#define FORCESTAB_FLOOR floorf
+#define FORCESTAB_FMAX fmaxf
+#define FORCESTAB_FMIN fminf
+#define FORCESTAB_FMOD fmodf
+#define FORCESTAB_HYPOT hypotf
+#define FORCESTAB_LDEXP ldexpf
+#define FORCESTAB_LOG logf
+#define FORCESTAB_LOG1P log1pf
+#define FORCESTAB_POW powf
+#define FORCESTAB_SIN sinf
+#define FORCESTAB_SINH sinhf
+#define FORCESTAB_SQRT sqrtf
+#define FORCESTAB_TAN tanf
+#define FORCESTAB_TANH tanhf
+#define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(5.960464477539063e-08)  /* the unit roundoff of the scalar type */
+#else
+#define FORCESTAB_R(x) x
+#define FORCESTAB_ACOS acos
+#define FORCESTAB_ASIN asin
+#define FORCESTAB_ATAN atan
+#define FORCESTAB_ATAN2 atan2
+#define FORCESTAB_CBRT cbrt
+#define FORCESTAB_CEIL ceil
+#define FORCESTAB_COS cos
+#define FORCESTAB_COSH cosh
+#define FORCESTAB_EXP exp
+#define FORCESTAB_EXPM1 expm1
+#define FORCESTAB_FABS fabs
+#define FORCESTAB_FLOOR floor
+#define FORCESTAB_FMAX fmax
+#define FORCESTAB_FMIN fmin
+#define FORCESTAB_FMOD fmod
+#define FORCESTAB_HYPOT hypot
+#define FORCESTAB_LDEXP ldexp
+#define FORCESTAB_LOG log
+#define FORCESTAB_LOG1P log1p
+#define FORCESTAB_POW pow
+#define FORCESTAB_SIN sin
+#define FORCESTAB_SINH sinh
+#define FORCESTAB_SQRT sqrt
+#define FORCESTAB_TAN tan
+#define FORCESTAB_TANH tanh
+#define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(1.1102230246251565e-16)  /* the unit roundoff of the scalar type */
+#endif
+#define FORCESTAB_NAN ((forcestab_real)NAN)
+#define FORCESTAB_INF ((forcestab_real)INFINITY)
+
 /* Dimensionless parameters of (17) from the physical ones. Eq. (15)-(16). */
-int forcestab_act_and_wait_dimensionless(double mb, double k, double b, double dt, double *alpha, double *zeta)
+int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, forcestab_real b, forcestab_real dt, forcestab_real *alpha, forcestab_real *zeta)
 {
     int status = FORCESTAB_OK;
     if (!alpha || !zeta) {
-        if (alpha) *alpha = NAN;
-        if (zeta) *zeta = NAN;
+        if (alpha) *alpha = FORCESTAB_NAN;
+        if (zeta) *zeta = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(mb) && mb > 0.0)) status = 1;
-    else if (!(isfinite(k) && k > 0.0)) status = 2;
-    else if (!(isfinite(b) && b > 0.0)) status = 3;
-    else if (!(isfinite(dt) && dt > 0.0)) status = 4;
-    else if (!((mb >= (1.0/1000.0)) && (mb <= 1000000))) status = 5;
-    else if (!((k >= (1.0/1000.0)) && (k <= 1000000000))) status = 6;
-    else if (!((b >= (1.0/1000.0)) && (b <= 1000000000))) status = 7;
-    else if (!((dt >= (1.0/1000000.0)) && (dt <= 10))) status = 8;
+    if (!(isfinite(mb) && mb > 0)) status = 1;
+    else if (!(isfinite(k) && k > 0)) status = 2;
+    else if (!(isfinite(b) && b > 0)) status = 3;
+    else if (!(isfinite(dt) && dt > 0)) status = 4;
+    else if (!((mb >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mb <= 1000000))) status = 5;
+    else if (!((k >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (k <= FORCESTAB_R(1000000000.0)))) status = 6;
+    else if (!((b >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (b <= FORCESTAB_R(1000000000.0)))) status = 7;
+    else if (!((dt >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (dt <= 10))) status = 8;
 
     if (status != FORCESTAB_OK) {
-        *alpha = NAN;
-        *zeta = NAN;
+        *alpha = FORCESTAB_NAN;
+        *zeta = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = sqrt(k);
-    const double w1 = ((1.0/2.0))/sqrt(mb);
-    *alpha = dt*w0*w1/3.14159265358979323846;
-    *zeta = b*w1/w0;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = FORCESTAB_SQRT(k);
+        const forcestab_real w1 = (FORCESTAB_R(0.5))/FORCESTAB_SQRT(mb);
+
+        *alpha = dt*w0*w1/FORCESTAB_R(3.14159265358979323846);
+        *zeta = b*w1/w0;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Exact zero-order-hold matrices of (18) over one sampling period, every damping case. Eq. (19). */
-int forcestab_act_and_wait_zoh(double alpha, double zeta, double *A, double *B)
+int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta, forcestab_real A[FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE], forcestab_real B[FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A || !B) {
-        if (A) for (int i = 0; i < 4; ++i) A[i] = NAN;
-        if (B) for (int i = 0; i < 2; ++i) B[i] = NAN;
+        if (A) for (int i = 0; i < 4; ++i) A[i] = FORCESTAB_NAN;
+        if (B) for (int i = 0; i < 2; ++i) B[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 3;
-    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 4;
-    else if (!(2*3.14159265358979323846*alpha*zeta < 350)) status = 5;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0)) status = 2;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 3;
+    else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 4;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*alpha*zeta < 350)) status = 5;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 4; ++i) A[i] = NAN;
-        for (int i = 0; i < 2; ++i) B[i] = NAN;
+        for (int i = 0; i < 4; ++i) A[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 2; ++i) B[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (zeta*zeta);
-    const double w1 = w0 - 1;
-    const double w2 = sqrt(-w1);
-    const double w3 = 3.14159265358979323846*alpha;
-    const double w4 = 2*w3;
-    const double w5 = w2*w4;
-    const double w6 = sin(w5);
-    const double w7 = w2*cos(w5);
-    const double w8 = w6*zeta + w7;
-    const double w9 = w3*zeta;
-    const double w10 = 2*w9;
-    const double w11 = exp(-w10);
-    const double w12 = w11/w2;
-    const double w13 = zeta < 1;
-    const double w14 = sqrt(w1);
-    const double w15 = w14*w4;
-    const double w16 = sinh(w15);
-    const double w17 = w14*cosh(w15);
-    const double w18 = w16*zeta + w17;
-    const double w19 = w11/w14;
-    const double w20 = zeta > 1;
-    const double w21 = w10 + 1;
-    const double w22 = ((w13) ? (w12*w8) : (((w20) ? (w18*w19) : (w11*w21))));
-    const double w23 = 1/(3.14159265358979323846*alpha);
-    const double w24 = w12*w23;
-    const double w25 = ((1.0/2.0))*w16;
-    const double w26 = w19*w23;
-    const double w27 = ((w13) ? (((1.0/2.0))*w24*w6) : (((w20) ? (w25*w26) : (w11))));
-    const double w28 = 4*w27;
-    const double w29 = (3.14159265358979323846*3.14159265358979323846);
-    const double w30 = (alpha*alpha);
-    const double w31 = w29*w30;
-    const double w32 = exp(w10);
-    const double w33 = ((1.0/4.0))/(w29*w30);
-    const double w34 = w14*w32;
-    const double w35 = -w32;
-    const double w36 = ((w13) ? (w12*w33*(w2*w32 - w8)) : (((w20) ? (-w19*w33*(w18 - w34)) : (w11*w33*(-w21 - w35)/w0))));
-    const double w37 = 4*w31;
-    const double a11 = w22;
-    const double a12 = w27;
-    const double a21 = -w28*w31;
-    const double a22 = w22 - w28*w9;
-    const double b1 = -w36*w37;
-    const double b2 = -w37*(-4*w36*w9 + ((w13) ? (w24*(-w0*w6 + w2*w32*zeta + ((1.0/2.0))*w6 - w7*zeta)) : (((w20) ? (-w26*(w0*w16 + w17*zeta - w25 - w34*zeta)) : (w11*w23*(-w35 - w9 - 1)/zeta)))));
-    A[0] = a11;
-    A[1] = a12;
-    A[2] = a21;
-    A[3] = a22;
-    B[0] = b1;
-    B[1] = b2;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (zeta*zeta);
+        const forcestab_real w1 = w0 - 1;
+        const int w2 = zeta < 1;
+        const forcestab_real w3 = FORCESTAB_SQRT(((w2) ? (-w1) : (1)));
+        const forcestab_real w4 = FORCESTAB_R(3.14159265358979323846)*alpha;
+        const forcestab_real w5 = 2*w4;
+        const forcestab_real w6 = w3*w5;
+        const forcestab_real w7 = FORCESTAB_SIN(w6);
+        const forcestab_real w8 = w3*FORCESTAB_COS(w6);
+        const forcestab_real w9 = w7*zeta + w8;
+        const forcestab_real w10 = w4*zeta;
+        const forcestab_real w11 = 2*w10;
+        const forcestab_real w12 = -w11;
+        const forcestab_real w13 = FORCESTAB_EXP(((w2) ? (w12) : (0)))/w3;
+        const int w14 = zeta >= 1;
+        const int w15 = zeta > 1;
+        const int w16 = (w14) && (w15);
+        const forcestab_real w17 = FORCESTAB_SQRT(((w16) ? (w1) : (1)));
+        const forcestab_real w18 = ((w16) ? (w17*w5) : (0));
+        const forcestab_real w19 = FORCESTAB_SINH(w18);
+        const forcestab_real w20 = w17*FORCESTAB_COSH(w18);
+        const forcestab_real w21 = w19*zeta + w20;
+        const forcestab_real w22 = FORCESTAB_EXP(((w16) ? (w12) : (0)))/w17;
+        const forcestab_real w23 = w11 + 1;
+        const int w24 = (w14) && (zeta <= 1);
+        const forcestab_real w25 = FORCESTAB_EXP(((w24) ? (w12) : (0)));
+        const forcestab_real w26 = ((w2) ? (w13*w9) : (((w15) ? (w21*w22) : (w23*w25))));
+        const forcestab_real w27 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w28 = w13*w27;
+        const forcestab_real w29 = (FORCESTAB_R(0.5))*w19;
+        const forcestab_real w30 = w22*w27;
+        const forcestab_real w31 = ((w2) ? ((FORCESTAB_R(0.5))*w28*w7) : (((w15) ? (w29*w30) : (w25))));
+        const forcestab_real w32 = 4*w31;
+        const forcestab_real w33 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w34 = (alpha*alpha);
+        const forcestab_real w35 = w33*w34;
+        const forcestab_real w36 = FORCESTAB_EXP(((w2) ? (w11) : (0)));
+        const forcestab_real w37 = (FORCESTAB_R(0.25))/(w33*w34);
+        const forcestab_real w38 = w17*FORCESTAB_EXP(((w16) ? (w11) : (0)));
+        const forcestab_real w39 = -FORCESTAB_EXP(((w24) ? (w11) : (0)));
+        const forcestab_real w40 = ((w2) ? (w13*w37*(w3*w36 - w9)) : (((w15) ? (-w22*w37*(w21 - w38)) : (w25*w37*(-w23 - w39)/w0))));
+        const forcestab_real w41 = 4*w35;
+        const forcestab_real a11 = w26;
+        const forcestab_real a12 = w31;
+        const forcestab_real a21 = -w32*w35;
+        const forcestab_real a22 = -w10*w32 + w26;
+        const forcestab_real b1 = -w40*w41;
+        const forcestab_real b2 = -w41*(-4*w10*w40 + ((w2) ? (w28*(-w0*w7 + w3*w36*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta)) : (((w15) ? (-w30*(w0*w19 + w20*zeta - w29 - w38*zeta)) : (w25*w27*(-w10 - w39 - 1)/zeta)))));
+
+        A[0] = a11;
+        A[1] = a12;
+        A[2] = a21;
+        A[3] = a22;
+        B[0] = b1;
+        B[1] = b2;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Map of the continuous controller over one sampling period (R = 1). Eq. (3)-(4), (19). */
-int forcestab_act_and_wait_continuous_map(double alpha, double zeta, double P, double *Psi)
+int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real Psi[FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!Psi) {
-        if (Psi) for (int i = 0; i < 9; ++i) Psi[i] = NAN;
+        if (Psi) for (int i = 0; i < 9; ++i) Psi[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0)) status = 2;
     else if (!(isfinite(P))) status = 3;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 4;
-    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 4;
+    else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 5;
     else if (!((P >= -1000) && (P <= 1000))) status = 6;
-    else if (!(2*3.14159265358979323846*alpha*zeta < 350)) status = 7;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*alpha*zeta < 350)) status = 7;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 9; ++i) Psi[i] = NAN;
+        for (int i = 0; i < 9; ++i) Psi[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (zeta*zeta);
-    const double w1 = w0 - 1;
-    const double w2 = sqrt(-w1);
-    const double w3 = 3.14159265358979323846*alpha;
-    const double w4 = 2*w3;
-    const double w5 = w2*w4;
-    const double w6 = sin(w5);
-    const double w7 = w2*cos(w5);
-    const double w8 = w6*zeta + w7;
-    const double w9 = w3*zeta;
-    const double w10 = 2*w9;
-    const double w11 = exp(-w10);
-    const double w12 = w11/w2;
-    const double w13 = zeta < 1;
-    const double w14 = sqrt(w1);
-    const double w15 = w14*w4;
-    const double w16 = sinh(w15);
-    const double w17 = w14*cosh(w15);
-    const double w18 = w16*zeta + w17;
-    const double w19 = w11/w14;
-    const double w20 = zeta > 1;
-    const double w21 = w10 + 1;
-    const double w22 = ((w13) ? (w12*w8) : (((w20) ? (w18*w19) : (w11*w21))));
-    const double w23 = 1/(3.14159265358979323846*alpha);
-    const double w24 = w12*w23;
-    const double w25 = ((1.0/2.0))*w16;
-    const double w26 = w19*w23;
-    const double w27 = ((w13) ? (((1.0/2.0))*w24*w6) : (((w20) ? (w25*w26) : (w11))));
-    const double w28 = 4*w27;
-    const double w29 = (3.14159265358979323846*3.14159265358979323846);
-    const double w30 = (alpha*alpha);
-    const double w31 = w29*w30;
-    const double w32 = exp(w10);
-    const double w33 = ((1.0/4.0))/(w29*w30);
-    const double w34 = w14*w32;
-    const double w35 = -w32;
-    const double w36 = ((w13) ? (w12*w33*(w2*w32 - w8)) : (((w20) ? (-w19*w33*(w18 - w34)) : (w11*w33*(-w21 - w35)/w0))));
-    const double w37 = 4*w31;
-    const double a11 = w22;
-    const double a12 = w27;
-    const double a21 = -w28*w31;
-    const double a22 = w22 - w28*w9;
-    const double b1 = -w36*w37;
-    const double b2 = -w37*(-4*w36*w9 + ((w13) ? (w24*(-w0*w6 + w2*w32*zeta + ((1.0/2.0))*w6 - w7*zeta)) : (((w20) ? (-w26*(w0*w16 + w17*zeta - w25 - w34*zeta)) : (w11*w23*(-w35 - w9 - 1)/zeta)))));
-    Psi[0] = a11;
-    Psi[1] = a12;
-    Psi[2] = b1;
-    Psi[3] = a21;
-    Psi[4] = a22;
-    Psi[5] = b2;
-    Psi[6] = P;
-    Psi[7] = 0;
-    Psi[8] = 0;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (zeta*zeta);
+        const forcestab_real w1 = w0 - 1;
+        const int w2 = zeta < 1;
+        const forcestab_real w3 = FORCESTAB_SQRT(((w2) ? (-w1) : (1)));
+        const forcestab_real w4 = FORCESTAB_R(3.14159265358979323846)*alpha;
+        const forcestab_real w5 = 2*w4;
+        const forcestab_real w6 = w3*w5;
+        const forcestab_real w7 = FORCESTAB_SIN(w6);
+        const forcestab_real w8 = w3*FORCESTAB_COS(w6);
+        const forcestab_real w9 = w7*zeta + w8;
+        const forcestab_real w10 = w4*zeta;
+        const forcestab_real w11 = 2*w10;
+        const forcestab_real w12 = -w11;
+        const forcestab_real w13 = FORCESTAB_EXP(((w2) ? (w12) : (0)))/w3;
+        const int w14 = zeta >= 1;
+        const int w15 = zeta > 1;
+        const int w16 = (w14) && (w15);
+        const forcestab_real w17 = FORCESTAB_SQRT(((w16) ? (w1) : (1)));
+        const forcestab_real w18 = ((w16) ? (w17*w5) : (0));
+        const forcestab_real w19 = FORCESTAB_SINH(w18);
+        const forcestab_real w20 = w17*FORCESTAB_COSH(w18);
+        const forcestab_real w21 = w19*zeta + w20;
+        const forcestab_real w22 = FORCESTAB_EXP(((w16) ? (w12) : (0)))/w17;
+        const forcestab_real w23 = w11 + 1;
+        const int w24 = (w14) && (zeta <= 1);
+        const forcestab_real w25 = FORCESTAB_EXP(((w24) ? (w12) : (0)));
+        const forcestab_real w26 = ((w2) ? (w13*w9) : (((w15) ? (w21*w22) : (w23*w25))));
+        const forcestab_real w27 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w28 = w13*w27;
+        const forcestab_real w29 = (FORCESTAB_R(0.5))*w19;
+        const forcestab_real w30 = w22*w27;
+        const forcestab_real w31 = ((w2) ? ((FORCESTAB_R(0.5))*w28*w7) : (((w15) ? (w29*w30) : (w25))));
+        const forcestab_real w32 = 4*w31;
+        const forcestab_real w33 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w34 = (alpha*alpha);
+        const forcestab_real w35 = w33*w34;
+        const forcestab_real w36 = FORCESTAB_EXP(((w2) ? (w11) : (0)));
+        const forcestab_real w37 = (FORCESTAB_R(0.25))/(w33*w34);
+        const forcestab_real w38 = w17*FORCESTAB_EXP(((w16) ? (w11) : (0)));
+        const forcestab_real w39 = -FORCESTAB_EXP(((w24) ? (w11) : (0)));
+        const forcestab_real w40 = ((w2) ? (w13*w37*(w3*w36 - w9)) : (((w15) ? (-w22*w37*(w21 - w38)) : (w25*w37*(-w23 - w39)/w0))));
+        const forcestab_real w41 = 4*w35;
+        const forcestab_real a11 = w26;
+        const forcestab_real a12 = w31;
+        const forcestab_real a21 = -w32*w35;
+        const forcestab_real a22 = -w10*w32 + w26;
+        const forcestab_real b1 = -w40*w41;
+        const forcestab_real b2 = -w41*(-4*w10*w40 + ((w2) ? (w28*(-w0*w7 + w3*w36*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta)) : (((w15) ? (-w30*(w0*w19 + w20*zeta - w29 - w38*zeta)) : (w25*w27*(-w10 - w39 - 1)/zeta)))));
+
+        Psi[0] = a11;
+        Psi[1] = a12;
+        Psi[2] = b1;
+        Psi[3] = a21;
+        Psi[4] = a22;
+        Psi[5] = b2;
+        Psi[6] = P;
+        Psi[7] = 0;
+        Psi[8] = 0;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8). Eq. (9), (19). */
-int forcestab_act_and_wait_act_and_wait_map(double alpha, double zeta, double P, double K, double R, double *M)
+int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real M[FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!M) {
-        if (M) for (int i = 0; i < 4; ++i) M[i] = NAN;
+        if (M) for (int i = 0; i < 4; ++i) M[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0)) status = 2;
     else if (!(isfinite(P))) status = 3;
-    else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 4;
-    else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 5;
+    else if (!(isfinite(K) && K >= 1 && FORCESTAB_FLOOR(K) >= K)) status = 4;
+    else if (!(isfinite(R) && R >= 1 && FORCESTAB_FLOOR(R) >= R)) status = 5;
     else if (!(K >= R + 1)) status = 6;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 7;
-    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 8;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 7;
+    else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 8;
     else if (!((P >= -1000) && (P <= 1000))) status = 9;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*3.14159265358979323846*K*alpha*zeta < 350)) status = 12;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 12;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 4; ++i) M[i] = NAN;
+        for (int i = 0; i < 4; ++i) M[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (zeta*zeta);
-    const double w1 = w0 - 1;
-    const double w2 = sqrt(-w1);
-    const double w3 = 3.14159265358979323846*alpha;
-    const double w4 = 2*w3;
-    const double w5 = w2*w4;
-    const double w6 = K*w5;
-    const double w7 = sin(w6);
-    const double w8 = w3*zeta;
-    const double w9 = 2*w8;
-    const double w10 = K*w9;
-    const double w11 = exp(-w10);
-    const double w12 = (1.0/w2);
-    const double w13 = w11*w12;
-    const double w14 = zeta < 1;
-    const double w15 = sqrt(w1);
-    const double w16 = w15*w4;
-    const double w17 = K*w16;
-    const double w18 = sinh(w17);
-    const double w19 = (1.0/w15);
-    const double w20 = w11*w19;
-    const double w21 = zeta > 1;
-    const double w22 = ((w14) ? (w13*(w2*cos(w6) + w7*zeta)) : (((w21) ? (w20*(w15*cosh(w17) + w18*zeta)) : (w11*(w10 + 1)))));
-    const double w23 = 1/(3.14159265358979323846*alpha);
-    const double w24 = ((1.0/2.0))*w23;
-    const double w25 = ((w14) ? (w13*w24*w7) : (((w21) ? (w18*w20*w24) : (K*w11))));
-    const double w26 = 4*w25;
-    const double w27 = (3.14159265358979323846*3.14159265358979323846);
-    const double w28 = (alpha*alpha);
-    const double w29 = w27*w28;
-    const double w30 = K - R - 1;
-    const double w31 = w30*w5;
-    const double w32 = sin(w31);
-    const double w33 = w30*w9;
-    const double w34 = exp(-w33);
-    const double w35 = w12*w34;
-    const double w36 = w16*w30;
-    const double w37 = sinh(w36);
-    const double w38 = w19*w34;
-    const double w39 = ((w14) ? (w35*(w2*cos(w31) + w32*zeta)) : (((w21) ? (w38*(w15*cosh(w36) + w37*zeta)) : (w34*(w33 + 1)))));
-    const double w40 = sin(w5);
-    const double w41 = exp(w9);
-    const double w42 = w2*cos(w5);
-    const double w43 = exp(-w9);
-    const double w44 = w12*w43;
-    const double w45 = ((1.0/4.0))/(w27*w28);
-    const double w46 = sinh(w16);
-    const double w47 = w15*w41;
-    const double w48 = w15*cosh(w16);
-    const double w49 = w43*w45;
-    const double w50 = 1 - w41;
-    const double w51 = ((w14) ? (w44*w45*(w2*w41 - w40*zeta - w42)) : (((w21) ? (-w19*w49*(w46*zeta - w47 + w48)) : (w49*(-w50 - w9)/w0))));
-    const double w52 = 4*w51;
-    const double w53 = ((w14) ? (w24*w32*w35) : (((w21) ? (w24*w37*w38) : (w30*w34))));
-    const double w54 = 4*w53;
-    const double w55 = w23*w43;
-    const double w56 = w29*(-w52*w8 + ((w14) ? (w23*w44*(-w0*w40 + w2*w41*zeta + ((1.0/2.0))*w40 - w42*zeta)) : (((w21) ? (-w19*w55*(w0*w46 - (1.0/2.0)*w46 - w47*zeta + w48*zeta)) : (w55*(-w50 - w8)/zeta)))));
-    const double p11 = w22;
-    const double p12 = w25;
-    const double p21 = -w26*w29;
-    const double p22 = w22 - w26*w8;
-    const double q1 = -w29*w39*w52 - w54*w56;
-    const double q2 = 16*(3.14159265358979323846*3.14159265358979323846*3.14159265358979323846*3.14159265358979323846)*(alpha*alpha*alpha*alpha)*w51*w53 - 4*w56*(w39 - w54*w8);
-    M[0] = P*q1 + p11;
-    M[1] = p12;
-    M[2] = P*q2 + p21;
-    M[3] = p22;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (zeta*zeta);
+        const forcestab_real w1 = w0 - 1;
+        const int w2 = zeta < 1;
+        const forcestab_real w3 = FORCESTAB_SQRT(((w2) ? (-w1) : (1)));
+        const forcestab_real w4 = FORCESTAB_R(3.14159265358979323846)*alpha;
+        const forcestab_real w5 = 2*w4;
+        const forcestab_real w6 = w3*w5;
+        const forcestab_real w7 = K*w6;
+        const forcestab_real w8 = FORCESTAB_SIN(w7);
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/w3);
+        const forcestab_real w10 = w4*zeta;
+        const forcestab_real w11 = 2*w10;
+        const forcestab_real w12 = K*w11;
+        const forcestab_real w13 = -w12;
+        const forcestab_real w14 = w9*FORCESTAB_EXP(((w2) ? (w13) : (0)));
+        const int w15 = zeta >= 1;
+        const int w16 = zeta > 1;
+        const int w17 = (w15) && (w16);
+        const forcestab_real w18 = FORCESTAB_SQRT(((w17) ? (w1) : (1)));
+        const forcestab_real w19 = w18*w5;
+        const forcestab_real w20 = ((w17) ? (K*w19) : (0));
+        const forcestab_real w21 = FORCESTAB_SINH(w20);
+        const forcestab_real w22 = (FORCESTAB_R(1.0)/w18);
+        const forcestab_real w23 = w22*FORCESTAB_EXP(((w17) ? (w13) : (0)));
+        const int w24 = (w15) && (zeta <= 1);
+        const forcestab_real w25 = FORCESTAB_EXP(((w24) ? (w13) : (0)));
+        const forcestab_real w26 = ((w2) ? (w14*(w3*FORCESTAB_COS(w7) + w8*zeta)) : (((w16) ? (w23*(w18*FORCESTAB_COSH(w20) + w21*zeta)) : (w25*(w12 + 1)))));
+        const forcestab_real w27 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w28 = (FORCESTAB_R(0.5))*w27;
+        const forcestab_real w29 = ((w2) ? (w14*w28*w8) : (((w16) ? (w21*w23*w28) : (K*w25))));
+        const forcestab_real w30 = 4*w29;
+        const forcestab_real w31 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w32 = (alpha*alpha);
+        const forcestab_real w33 = w31*w32;
+        const forcestab_real w34 = K - R - 1;
+        const forcestab_real w35 = w34*w6;
+        const forcestab_real w36 = FORCESTAB_SIN(w35);
+        const forcestab_real w37 = w11*w34;
+        const forcestab_real w38 = -w37;
+        const forcestab_real w39 = w9*FORCESTAB_EXP(((w2) ? (w38) : (0)));
+        const forcestab_real w40 = ((w17) ? (w19*w34) : (0));
+        const forcestab_real w41 = FORCESTAB_SINH(w40);
+        const forcestab_real w42 = w22*FORCESTAB_EXP(((w17) ? (w38) : (0)));
+        const forcestab_real w43 = FORCESTAB_EXP(((w24) ? (w38) : (0)));
+        const forcestab_real w44 = ((w2) ? (w39*(w3*FORCESTAB_COS(w35) + w36*zeta)) : (((w16) ? (w42*(w18*FORCESTAB_COSH(w40) + w41*zeta)) : (w43*(w37 + 1)))));
+        const forcestab_real w45 = FORCESTAB_SIN(w6);
+        const forcestab_real w46 = FORCESTAB_EXP(((w2) ? (w11) : (0)));
+        const forcestab_real w47 = w3*FORCESTAB_COS(w6);
+        const forcestab_real w48 = -w11;
+        const forcestab_real w49 = w9*FORCESTAB_EXP(((w2) ? (w48) : (0)));
+        const forcestab_real w50 = (FORCESTAB_R(0.25))/(w31*w32);
+        const forcestab_real w51 = ((w17) ? (w19) : (0));
+        const forcestab_real w52 = FORCESTAB_SINH(w51);
+        const forcestab_real w53 = w18*FORCESTAB_EXP(((w17) ? (w11) : (0)));
+        const forcestab_real w54 = w18*FORCESTAB_COSH(w51);
+        const forcestab_real w55 = w22*FORCESTAB_EXP(((w17) ? (w48) : (0)));
+        const forcestab_real w56 = FORCESTAB_EXP(((w24) ? (w48) : (0)));
+        const forcestab_real w57 = 1 - FORCESTAB_EXP(((w24) ? (w11) : (0)));
+        const forcestab_real w58 = ((w2) ? (w49*w50*(w3*w46 - w45*zeta - w47)) : (((w16) ? (-w50*w55*(w52*zeta - w53 + w54)) : (w50*w56*(-w11 - w57)/w0))));
+        const forcestab_real w59 = 4*w58;
+        const forcestab_real w60 = ((w2) ? (w28*w36*w39) : (((w16) ? (w28*w41*w42) : (w34*w43))));
+        const forcestab_real w61 = 4*w60;
+        const forcestab_real w62 = w33*(-w10*w59 + ((w2) ? (w27*w49*(-w0*w45 + w3*w46*zeta + (FORCESTAB_R(0.5))*w45 - w47*zeta)) : (((w16) ? (-w27*w55*(w0*w52 - FORCESTAB_R(0.5)*w52 - w53*zeta + w54*zeta)) : (w27*w56*(-w10 - w57)/zeta)))));
+        const forcestab_real p11 = w26;
+        const forcestab_real p12 = w29;
+        const forcestab_real p21 = -w30*w33;
+        const forcestab_real p22 = -w10*w30 + w26;
+        const forcestab_real q1 = -w33*w44*w59 - w61*w62;
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w58*w60 - 4*w62*(-w10*w61 + w44);
+
+        M[0] = P*q1 + p11;
+        M[1] = p12;
+        M[2] = P*q2 + p21;
+        M[3] = p22;
+        return FORCESTAB_OK;
+    }
 }
 
 /* A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps). Eq. (4), (9). */
-int forcestab_act_and_wait_monodromy(double alpha, double zeta, double P, double K, double R, double *Phi)
+int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real Phi[FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!Phi) {
-        if (Phi) for (int i = 0; i < 9; ++i) Phi[i] = NAN;
+        if (Phi) for (int i = 0; i < 9; ++i) Phi[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0)) status = 2;
     else if (!(isfinite(P))) status = 3;
-    else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 4;
-    else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 5;
-    else if (!((K >= R + 1) || ((K == 1) && (R == 1)))) status = 6;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 7;
-    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 8;
+    else if (!(isfinite(K) && K >= 1 && FORCESTAB_FLOOR(K) >= K)) status = 4;
+    else if (!(isfinite(R) && R >= 1 && FORCESTAB_FLOOR(R) >= R)) status = 5;
+    else if (!((K >= R + 1) || ((((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)))))) status = 6;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 7;
+    else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 8;
     else if (!((P >= -1000) && (P <= 1000))) status = 9;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*3.14159265358979323846*K*alpha*zeta < 350)) status = 12;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 12;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 9; ++i) Phi[i] = NAN;
+        for (int i = 0; i < 9; ++i) Phi[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (zeta*zeta);
-    const double w1 = w0 - 1;
-    const double w2 = sqrt(-w1);
-    const double w3 = 3.14159265358979323846*alpha;
-    const double w4 = 2*w3;
-    const double w5 = w2*w4;
-    const double w6 = sin(w5);
-    const double w7 = w2*cos(w5);
-    const double w8 = w6*zeta + w7;
-    const double w9 = w3*zeta;
-    const double w10 = 2*w9;
-    const double w11 = exp(-w10);
-    const double w12 = (1.0/w2);
-    const double w13 = w11*w12;
-    const double w14 = zeta < 1;
-    const double w15 = sqrt(w1);
-    const double w16 = w15*w4;
-    const double w17 = sinh(w16);
-    const double w18 = w15*cosh(w16);
-    const double w19 = w17*zeta + w18;
-    const double w20 = (1.0/w15);
-    const double w21 = w11*w20;
-    const double w22 = zeta > 1;
-    const double w23 = w10 + 1;
-    const double w24 = ((w14) ? (w13*w8) : (((w22) ? (w19*w21) : (w11*w23))));
-    const double w25 = 1/(3.14159265358979323846*alpha);
-    const double w26 = w13*w25;
-    const double w27 = ((1.0/2.0))*w17;
-    const double w28 = w21*w25;
-    const double w29 = ((w14) ? (((1.0/2.0))*w26*w6) : (((w22) ? (w27*w28) : (w11))));
-    const double w30 = 4*w29;
-    const double w31 = (3.14159265358979323846*3.14159265358979323846);
-    const double w32 = (alpha*alpha);
-    const double w33 = w31*w32;
-    const double w34 = exp(w10);
-    const double w35 = ((1.0/4.0))/(w31*w32);
-    const double w36 = w15*w34;
-    const double w37 = -w34;
-    const double w38 = ((w14) ? (w13*w35*(w2*w34 - w8)) : (((w22) ? (-w21*w35*(w19 - w36)) : (w11*w35*(-w23 - w37)/w0))));
-    const double w39 = 4*w33;
-    const double w40 = w38*w39;
-    const double w41 = 4*w9;
-    const double w42 = w39*(-w38*w41 + ((w14) ? (w26*(-w0*w6 + w2*w34*zeta + ((1.0/2.0))*w6 - w7*zeta)) : (((w22) ? (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) : (w11*w25*(-w37 - w9 - 1)/zeta)))));
-    const double w43 = K*w5;
-    const double w44 = sin(w43);
-    const double w45 = K*w10;
-    const double w46 = exp(-w45);
-    const double w47 = w12*w46;
-    const double w48 = K*w16;
-    const double w49 = sinh(w48);
-    const double w50 = w20*w46;
-    const double w51 = ((w14) ? (w47*(w2*cos(w43) + w44*zeta)) : (((w22) ? (w50*(w15*cosh(w48) + w49*zeta)) : (w46*(w45 + 1)))));
-    const double w52 = ((1.0/2.0))*w25;
-    const double w53 = ((w14) ? (w44*w47*w52) : (((w22) ? (w49*w50*w52) : (K*w46))));
-    const double w54 = K - R - 1;
-    const double w55 = w5*w54;
-    const double w56 = sin(w55);
-    const double w57 = w10*w54;
-    const double w58 = exp(-w57);
-    const double w59 = w12*w58;
-    const double w60 = w16*w54;
-    const double w61 = sinh(w60);
-    const double w62 = w20*w58;
-    const double w63 = ((w14) ? (w59*(w2*cos(w55) + w56*zeta)) : (((w22) ? (w62*(w15*cosh(w60) + w61*zeta)) : (w58*(w57 + 1)))));
-    const double w64 = ((w14) ? (w52*w56*w59) : (((w22) ? (w52*w61*w62) : (w54*w58))));
-    const double a11 = w24;
-    const double a12 = w29;
-    const double a21 = -w30*w33;
-    const double a22 = w24 - w30*w9;
-    const double b1 = -w40;
-    const double b2 = -w42;
-    const double p11 = w51;
-    const double p12 = w53;
-    const double p21 = -w39*w53;
-    const double p22 = -w41*w53 + w51;
-    const double q1 = -w40*w63 - w42*w64;
-    const double q2 = 16*(3.14159265358979323846*3.14159265358979323846*3.14159265358979323846*3.14159265358979323846)*(alpha*alpha*alpha*alpha)*w38*w64 - w42*(-w41*w64 + w63);
-    const double w65 = (K == 1) && (R == 1);
-    Phi[0] = ((w65) ? (a11) : (P*q1 + p11));
-    Phi[1] = ((w65) ? (a12) : (p12));
-    Phi[2] = ((w65) ? (b1) : (0));
-    Phi[3] = ((w65) ? (a21) : (P*q2 + p21));
-    Phi[4] = ((w65) ? (a22) : (p22));
-    Phi[5] = ((w65) ? (b2) : (0));
-    Phi[6] = ((w65) ? (P) : (0));
-    Phi[7] = 0;
-    Phi[8] = 0;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (zeta*zeta);
+        const forcestab_real w1 = w0 - 1;
+        const int w2 = zeta < 1;
+        const forcestab_real w3 = FORCESTAB_SQRT(((w2) ? (-w1) : (1)));
+        const forcestab_real w4 = FORCESTAB_R(3.14159265358979323846)*alpha;
+        const forcestab_real w5 = 2*w4;
+        const forcestab_real w6 = w3*w5;
+        const forcestab_real w7 = FORCESTAB_SIN(w6);
+        const forcestab_real w8 = w3*FORCESTAB_COS(w6);
+        const forcestab_real w9 = w7*zeta + w8;
+        const forcestab_real w10 = (FORCESTAB_R(1.0)/w3);
+        const forcestab_real w11 = w4*zeta;
+        const forcestab_real w12 = 2*w11;
+        const forcestab_real w13 = -w12;
+        const forcestab_real w14 = w10*FORCESTAB_EXP(((w2) ? (w13) : (0)));
+        const int w15 = zeta >= 1;
+        const int w16 = zeta > 1;
+        const int w17 = (w15) && (w16);
+        const forcestab_real w18 = FORCESTAB_SQRT(((w17) ? (w1) : (1)));
+        const forcestab_real w19 = w18*w5;
+        const forcestab_real w20 = ((w17) ? (w19) : (0));
+        const forcestab_real w21 = FORCESTAB_SINH(w20);
+        const forcestab_real w22 = w18*FORCESTAB_COSH(w20);
+        const forcestab_real w23 = w21*zeta + w22;
+        const forcestab_real w24 = (FORCESTAB_R(1.0)/w18);
+        const forcestab_real w25 = w24*FORCESTAB_EXP(((w17) ? (w13) : (0)));
+        const forcestab_real w26 = w12 + 1;
+        const int w27 = (w15) && (zeta <= 1);
+        const forcestab_real w28 = FORCESTAB_EXP(((w27) ? (w13) : (0)));
+        const forcestab_real w29 = ((w2) ? (w14*w9) : (((w16) ? (w23*w25) : (w26*w28))));
+        const forcestab_real w30 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w31 = w14*w30;
+        const forcestab_real w32 = (FORCESTAB_R(0.5))*w21;
+        const forcestab_real w33 = w25*w30;
+        const forcestab_real w34 = ((w2) ? ((FORCESTAB_R(0.5))*w31*w7) : (((w16) ? (w32*w33) : (w28))));
+        const forcestab_real w35 = 4*w34;
+        const forcestab_real w36 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w37 = (alpha*alpha);
+        const forcestab_real w38 = w36*w37;
+        const forcestab_real w39 = FORCESTAB_EXP(((w2) ? (w12) : (0)));
+        const forcestab_real w40 = (FORCESTAB_R(0.25))/(w36*w37);
+        const forcestab_real w41 = w18*FORCESTAB_EXP(((w17) ? (w12) : (0)));
+        const forcestab_real w42 = -FORCESTAB_EXP(((w27) ? (w12) : (0)));
+        const forcestab_real w43 = ((w2) ? (w14*w40*(w3*w39 - w9)) : (((w16) ? (-w25*w40*(w23 - w41)) : (w28*w40*(-w26 - w42)/w0))));
+        const forcestab_real w44 = 4*w38;
+        const forcestab_real w45 = w43*w44;
+        const forcestab_real w46 = 4*w11;
+        const forcestab_real w47 = w44*(-w43*w46 + ((w2) ? (w31*(-w0*w7 + w3*w39*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta)) : (((w16) ? (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) : (w28*w30*(-w11 - w42 - 1)/zeta)))));
+        const forcestab_real w48 = K*w6;
+        const forcestab_real w49 = FORCESTAB_SIN(w48);
+        const forcestab_real w50 = K*w12;
+        const forcestab_real w51 = -w50;
+        const forcestab_real w52 = w10*FORCESTAB_EXP(((w2) ? (w51) : (0)));
+        const forcestab_real w53 = ((w17) ? (K*w19) : (0));
+        const forcestab_real w54 = FORCESTAB_SINH(w53);
+        const forcestab_real w55 = w24*FORCESTAB_EXP(((w17) ? (w51) : (0)));
+        const forcestab_real w56 = FORCESTAB_EXP(((w27) ? (w51) : (0)));
+        const forcestab_real w57 = ((w2) ? (w52*(w3*FORCESTAB_COS(w48) + w49*zeta)) : (((w16) ? (w55*(w18*FORCESTAB_COSH(w53) + w54*zeta)) : (w56*(w50 + 1)))));
+        const forcestab_real w58 = (FORCESTAB_R(0.5))*w30;
+        const forcestab_real w59 = ((w2) ? (w49*w52*w58) : (((w16) ? (w54*w55*w58) : (K*w56))));
+        const forcestab_real w60 = K - R - 1;
+        const forcestab_real w61 = w6*w60;
+        const forcestab_real w62 = FORCESTAB_SIN(w61);
+        const forcestab_real w63 = w12*w60;
+        const forcestab_real w64 = -w63;
+        const forcestab_real w65 = w10*FORCESTAB_EXP(((w2) ? (w64) : (0)));
+        const forcestab_real w66 = ((w17) ? (w19*w60) : (0));
+        const forcestab_real w67 = FORCESTAB_SINH(w66);
+        const forcestab_real w68 = w24*FORCESTAB_EXP(((w17) ? (w64) : (0)));
+        const forcestab_real w69 = FORCESTAB_EXP(((w27) ? (w64) : (0)));
+        const forcestab_real w70 = ((w2) ? (w65*(w3*FORCESTAB_COS(w61) + w62*zeta)) : (((w16) ? (w68*(w18*FORCESTAB_COSH(w66) + w67*zeta)) : (w69*(w63 + 1)))));
+        const forcestab_real w71 = ((w2) ? (w58*w62*w65) : (((w16) ? (w58*w67*w68) : (w60*w69))));
+        const forcestab_real a11 = w29;
+        const forcestab_real a12 = w34;
+        const forcestab_real a21 = -w35*w38;
+        const forcestab_real a22 = -w11*w35 + w29;
+        const forcestab_real b1 = -w45;
+        const forcestab_real b2 = -w47;
+        const forcestab_real p11 = w57;
+        const forcestab_real p12 = w59;
+        const forcestab_real p21 = -w44*w59;
+        const forcestab_real p22 = -w46*w59 + w57;
+        const forcestab_real q1 = -w45*w70 - w47*w71;
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w43*w71 - w47*(-w46*w71 + w70);
+        const int w72 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
+
+        Phi[0] = ((w72) ? (a11) : (P*q1 + p11));
+        Phi[1] = ((w72) ? (a12) : (p12));
+        Phi[2] = ((w72) ? (b1) : (0));
+        Phi[3] = ((w72) ? (a21) : (P*q2 + p21));
+        Phi[4] = ((w72) ? (a22) : (p22));
+        Phi[5] = ((w72) ? (b2) : (0));
+        Phi[6] = ((w72) ? (P) : (0));
+        Phi[7] = 0;
+        Phi[8] = 0;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Eq. (4), (9). */
-int forcestab_act_and_wait_charpoly(double alpha, double zeta, double P, double K, double R, double *a0, double *a1, double *a2, double *a3)
+int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3)
 {
     int status = FORCESTAB_OK;
     if (!a0 || !a1 || !a2 || !a3) {
-        if (a0) *a0 = NAN;
-        if (a1) *a1 = NAN;
-        if (a2) *a2 = NAN;
-        if (a3) *a3 = NAN;
+        if (a0) *a0 = FORCESTAB_NAN;
+        if (a1) *a1 = FORCESTAB_NAN;
+        if (a2) *a2 = FORCESTAB_NAN;
+        if (a3) *a3 = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0)) status = 2;
     else if (!(isfinite(P))) status = 3;
-    else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 4;
-    else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 5;
-    else if (!((K >= R + 1) || ((K == 1) && (R == 1)))) status = 6;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 7;
-    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 8;
+    else if (!(isfinite(K) && K >= 1 && FORCESTAB_FLOOR(K) >= K)) status = 4;
+    else if (!(isfinite(R) && R >= 1 && FORCESTAB_FLOOR(R) >= R)) status = 5;
+    else if (!((K >= R + 1) || ((((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)))))) status = 6;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 7;
+    else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 8;
     else if (!((P >= -1000) && (P <= 1000))) status = 9;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*3.14159265358979323846*K*alpha*zeta < 350)) status = 12;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 12;
 
     if (status != FORCESTAB_OK) {
-        *a0 = NAN;
-        *a1 = NAN;
-        *a2 = NAN;
-        *a3 = NAN;
+        *a0 = FORCESTAB_NAN;
+        *a1 = FORCESTAB_NAN;
+        *a2 = FORCESTAB_NAN;
+        *a3 = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (zeta*zeta);
-    const double w1 = w0 - 1;
-    const double w2 = sqrt(-w1);
-    const double w3 = 3.14159265358979323846*alpha;
-    const double w4 = 2*w3;
-    const double w5 = w2*w4;
-    const double w6 = sin(w5);
-    const double w7 = w2*cos(w5);
-    const double w8 = w6*zeta + w7;
-    const double w9 = w3*zeta;
-    const double w10 = 2*w9;
-    const double w11 = exp(-w10);
-    const double w12 = (1.0/w2);
-    const double w13 = w11*w12;
-    const double w14 = zeta < 1;
-    const double w15 = sqrt(w1);
-    const double w16 = w15*w4;
-    const double w17 = sinh(w16);
-    const double w18 = w15*cosh(w16);
-    const double w19 = w17*zeta + w18;
-    const double w20 = (1.0/w15);
-    const double w21 = w11*w20;
-    const double w22 = zeta > 1;
-    const double w23 = w10 + 1;
-    const double w24 = ((w14) ? (w13*w8) : (((w22) ? (w19*w21) : (w11*w23))));
-    const double w25 = 1/(3.14159265358979323846*alpha);
-    const double w26 = w13*w25;
-    const double w27 = ((1.0/2.0))*w17;
-    const double w28 = w21*w25;
-    const double w29 = ((w14) ? (((1.0/2.0))*w26*w6) : (((w22) ? (w27*w28) : (w11))));
-    const double w30 = 4*w29;
-    const double w31 = (3.14159265358979323846*3.14159265358979323846);
-    const double w32 = (alpha*alpha);
-    const double w33 = w31*w32;
-    const double w34 = exp(w10);
-    const double w35 = ((1.0/4.0))/(w31*w32);
-    const double w36 = w15*w34;
-    const double w37 = -w34;
-    const double w38 = ((w14) ? (w13*w35*(w2*w34 - w8)) : (((w22) ? (-w21*w35*(w19 - w36)) : (w11*w35*(-w23 - w37)/w0))));
-    const double w39 = 4*w33;
-    const double w40 = w38*w39;
-    const double w41 = 4*w9;
-    const double w42 = w39*(-w38*w41 + ((w14) ? (w26*(-w0*w6 + w2*w34*zeta + ((1.0/2.0))*w6 - w7*zeta)) : (((w22) ? (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) : (w11*w25*(-w37 - w9 - 1)/zeta)))));
-    const double w43 = K*w5;
-    const double w44 = sin(w43);
-    const double w45 = K*w10;
-    const double w46 = exp(-w45);
-    const double w47 = w12*w46;
-    const double w48 = K*w16;
-    const double w49 = sinh(w48);
-    const double w50 = w20*w46;
-    const double w51 = ((w14) ? (w47*(w2*cos(w43) + w44*zeta)) : (((w22) ? (w50*(w15*cosh(w48) + w49*zeta)) : (w46*(w45 + 1)))));
-    const double w52 = ((1.0/2.0))*w25;
-    const double w53 = ((w14) ? (w44*w47*w52) : (((w22) ? (w49*w50*w52) : (K*w46))));
-    const double w54 = K - R - 1;
-    const double w55 = w5*w54;
-    const double w56 = sin(w55);
-    const double w57 = w10*w54;
-    const double w58 = exp(-w57);
-    const double w59 = w12*w58;
-    const double w60 = w16*w54;
-    const double w61 = sinh(w60);
-    const double w62 = w20*w58;
-    const double w63 = ((w14) ? (w59*(w2*cos(w55) + w56*zeta)) : (((w22) ? (w62*(w15*cosh(w60) + w61*zeta)) : (w58*(w57 + 1)))));
-    const double w64 = ((w14) ? (w52*w56*w59) : (((w22) ? (w52*w61*w62) : (w54*w58))));
-    const double a11 = w24;
-    const double a12 = w29;
-    const double a21 = -w30*w33;
-    const double a22 = w24 - w30*w9;
-    const double b1 = -w40;
-    const double b2 = -w42;
-    const double p11 = w51;
-    const double p12 = w53;
-    const double p21 = -w39*w53;
-    const double p22 = -w41*w53 + w51;
-    const double q1 = -w40*w63 - w42*w64;
-    const double q2 = 16*(3.14159265358979323846*3.14159265358979323846*3.14159265358979323846*3.14159265358979323846)*(alpha*alpha*alpha*alpha)*w38*w64 - w42*(-w41*w64 + w63);
-    const double w65 = (K == 1) && (R == 1);
-    *a0 = ((w65) ? (1) : (0));
-    *a1 = ((w65) ? (-a11 - a22) : (1));
-    *a2 = ((w65) ? (-P*b1 + a11*a22 - a12*a21) : (-P*q1 - p11 - p22));
-    *a3 = ((w65) ? (-P*a12*b2 + P*a22*b1) : (-P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21));
+    {
+        const forcestab_real w0 = (zeta*zeta);
+        const forcestab_real w1 = w0 - 1;
+        const int w2 = zeta < 1;
+        const forcestab_real w3 = FORCESTAB_SQRT(((w2) ? (-w1) : (1)));
+        const forcestab_real w4 = FORCESTAB_R(3.14159265358979323846)*alpha;
+        const forcestab_real w5 = 2*w4;
+        const forcestab_real w6 = w3*w5;
+        const forcestab_real w7 = FORCESTAB_SIN(w6);
+        const forcestab_real w8 = w3*FORCESTAB_COS(w6);
+        const forcestab_real w9 = w7*zeta + w8;
+        const forcestab_real w10 = (FORCESTAB_R(1.0)/w3);
+        const forcestab_real w11 = w4*zeta;
+        const forcestab_real w12 = 2*w11;
+        const forcestab_real w13 = -w12;
+        const forcestab_real w14 = w10*FORCESTAB_EXP(((w2) ? (w13) : (0)));
+        const int w15 = zeta >= 1;
+        const int w16 = zeta > 1;
+        const int w17 = (w15) && (w16);
+        const forcestab_real w18 = FORCESTAB_SQRT(((w17) ? (w1) : (1)));
+        const forcestab_real w19 = w18*w5;
+        const forcestab_real w20 = ((w17) ? (w19) : (0));
+        const forcestab_real w21 = FORCESTAB_SINH(w20);
+        const forcestab_real w22 = w18*FORCESTAB_COSH(w20);
+        const forcestab_real w23 = w21*zeta + w22;
+        const forcestab_real w24 = (FORCESTAB_R(1.0)/w18);
+        const forcestab_real w25 = w24*FORCESTAB_EXP(((w17) ? (w13) : (0)));
+        const forcestab_real w26 = w12 + 1;
+        const int w27 = (w15) && (zeta <= 1);
+        const forcestab_real w28 = FORCESTAB_EXP(((w27) ? (w13) : (0)));
+        const forcestab_real w29 = ((w2) ? (w14*w9) : (((w16) ? (w23*w25) : (w26*w28))));
+        const forcestab_real w30 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w31 = w14*w30;
+        const forcestab_real w32 = (FORCESTAB_R(0.5))*w21;
+        const forcestab_real w33 = w25*w30;
+        const forcestab_real w34 = ((w2) ? ((FORCESTAB_R(0.5))*w31*w7) : (((w16) ? (w32*w33) : (w28))));
+        const forcestab_real w35 = 4*w34;
+        const forcestab_real w36 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w37 = (alpha*alpha);
+        const forcestab_real w38 = w36*w37;
+        const forcestab_real w39 = FORCESTAB_EXP(((w2) ? (w12) : (0)));
+        const forcestab_real w40 = (FORCESTAB_R(0.25))/(w36*w37);
+        const forcestab_real w41 = w18*FORCESTAB_EXP(((w17) ? (w12) : (0)));
+        const forcestab_real w42 = -FORCESTAB_EXP(((w27) ? (w12) : (0)));
+        const forcestab_real w43 = ((w2) ? (w14*w40*(w3*w39 - w9)) : (((w16) ? (-w25*w40*(w23 - w41)) : (w28*w40*(-w26 - w42)/w0))));
+        const forcestab_real w44 = 4*w38;
+        const forcestab_real w45 = w43*w44;
+        const forcestab_real w46 = 4*w11;
+        const forcestab_real w47 = w44*(-w43*w46 + ((w2) ? (w31*(-w0*w7 + w3*w39*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta)) : (((w16) ? (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) : (w28*w30*(-w11 - w42 - 1)/zeta)))));
+        const forcestab_real w48 = K*w6;
+        const forcestab_real w49 = FORCESTAB_SIN(w48);
+        const forcestab_real w50 = K*w12;
+        const forcestab_real w51 = -w50;
+        const forcestab_real w52 = w10*FORCESTAB_EXP(((w2) ? (w51) : (0)));
+        const forcestab_real w53 = ((w17) ? (K*w19) : (0));
+        const forcestab_real w54 = FORCESTAB_SINH(w53);
+        const forcestab_real w55 = w24*FORCESTAB_EXP(((w17) ? (w51) : (0)));
+        const forcestab_real w56 = FORCESTAB_EXP(((w27) ? (w51) : (0)));
+        const forcestab_real w57 = ((w2) ? (w52*(w3*FORCESTAB_COS(w48) + w49*zeta)) : (((w16) ? (w55*(w18*FORCESTAB_COSH(w53) + w54*zeta)) : (w56*(w50 + 1)))));
+        const forcestab_real w58 = (FORCESTAB_R(0.5))*w30;
+        const forcestab_real w59 = ((w2) ? (w49*w52*w58) : (((w16) ? (w54*w55*w58) : (K*w56))));
+        const forcestab_real w60 = K - R - 1;
+        const forcestab_real w61 = w6*w60;
+        const forcestab_real w62 = FORCESTAB_SIN(w61);
+        const forcestab_real w63 = w12*w60;
+        const forcestab_real w64 = -w63;
+        const forcestab_real w65 = w10*FORCESTAB_EXP(((w2) ? (w64) : (0)));
+        const forcestab_real w66 = ((w17) ? (w19*w60) : (0));
+        const forcestab_real w67 = FORCESTAB_SINH(w66);
+        const forcestab_real w68 = w24*FORCESTAB_EXP(((w17) ? (w64) : (0)));
+        const forcestab_real w69 = FORCESTAB_EXP(((w27) ? (w64) : (0)));
+        const forcestab_real w70 = ((w2) ? (w65*(w3*FORCESTAB_COS(w61) + w62*zeta)) : (((w16) ? (w68*(w18*FORCESTAB_COSH(w66) + w67*zeta)) : (w69*(w63 + 1)))));
+        const forcestab_real w71 = ((w2) ? (w58*w62*w65) : (((w16) ? (w58*w67*w68) : (w60*w69))));
+        const forcestab_real a11 = w29;
+        const forcestab_real a12 = w34;
+        const forcestab_real a21 = -w35*w38;
+        const forcestab_real a22 = -w11*w35 + w29;
+        const forcestab_real b1 = -w45;
+        const forcestab_real b2 = -w47;
+        const forcestab_real p11 = w57;
+        const forcestab_real p12 = w59;
+        const forcestab_real p21 = -w44*w59;
+        const forcestab_real p22 = -w46*w59 + w57;
+        const forcestab_real q1 = -w45*w70 - w47*w71;
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w43*w71 - w47*(-w46*w71 + w70);
+        const int w72 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
+
+        *a0 = ((w72) ? (1) : (0));
+        *a1 = ((w72) ? (-a11 - a22) : (1));
+        *a2 = ((w72) ? (-P*b1 + a11*a22 - a12*a21) : (-P*q1 - p11 - p22));
+        *a3 = ((w72) ? (-P*a12*b2 + P*a22*b1) : (-P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21));
+        return FORCESTAB_OK;
+    }
+}
+
+/* Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver. Eq. (4), (9): the terms free of P, then any P. */
+int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R, forcestab_act_and_wait_stable_prepared *prepared)
+{
+    int status = FORCESTAB_OK;
+    if (!prepared) return FORCESTAB_ENULL;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0)) status = 2;
+    else if (!(isfinite(K) && K >= 1 && FORCESTAB_FLOOR(K) >= K)) status = 4;
+    else if (!(isfinite(R) && R >= 1 && FORCESTAB_FLOOR(R) >= R)) status = 5;
+    else if (!((K >= R + 1) || ((((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)))))) status = 6;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 7;
+    else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 8;
+    else if (!((K >= 1) && (K <= 1000))) status = 10;
+    else if (!((R >= 1) && (R <= 999))) status = 11;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 12;
+
+    prepared->status = status;
+    if (status != FORCESTAB_OK) return status;
+    {
+        const forcestab_real w0 = (zeta*zeta);
+        const forcestab_real w1 = w0 - 1;
+        const int w2 = zeta < 1;
+        const forcestab_real w3 = FORCESTAB_SQRT(((w2) ? (-w1) : (1)));
+        const forcestab_real w4 = FORCESTAB_R(3.14159265358979323846)*alpha;
+        const forcestab_real w5 = 2*w4;
+        const forcestab_real w6 = w3*w5;
+        const forcestab_real w7 = FORCESTAB_SIN(w6);
+        const forcestab_real w8 = w3*FORCESTAB_COS(w6);
+        const forcestab_real w9 = w7*zeta + w8;
+        const forcestab_real w10 = (FORCESTAB_R(1.0)/w3);
+        const forcestab_real w11 = w4*zeta;
+        const forcestab_real w12 = 2*w11;
+        const forcestab_real w13 = -w12;
+        const forcestab_real w14 = w10*FORCESTAB_EXP(((w2) ? (w13) : (0)));
+        const int w15 = zeta >= 1;
+        const int w16 = zeta > 1;
+        const int w17 = (w15) && (w16);
+        const forcestab_real w18 = FORCESTAB_SQRT(((w17) ? (w1) : (1)));
+        const forcestab_real w19 = w18*w5;
+        const forcestab_real w20 = ((w17) ? (w19) : (0));
+        const forcestab_real w21 = FORCESTAB_SINH(w20);
+        const forcestab_real w22 = w18*FORCESTAB_COSH(w20);
+        const forcestab_real w23 = w21*zeta + w22;
+        const forcestab_real w24 = (FORCESTAB_R(1.0)/w18);
+        const forcestab_real w25 = w24*FORCESTAB_EXP(((w17) ? (w13) : (0)));
+        const forcestab_real w26 = w12 + 1;
+        const int w27 = (w15) && (zeta <= 1);
+        const forcestab_real w28 = FORCESTAB_EXP(((w27) ? (w13) : (0)));
+        const forcestab_real w29 = ((w2) ? (w14*w9) : (((w16) ? (w23*w25) : (w26*w28))));
+        const forcestab_real w30 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w31 = w14*w30;
+        const forcestab_real w32 = (FORCESTAB_R(0.5))*w21;
+        const forcestab_real w33 = w25*w30;
+        const forcestab_real w34 = ((w2) ? ((FORCESTAB_R(0.5))*w31*w7) : (((w16) ? (w32*w33) : (w28))));
+        const forcestab_real w35 = 4*w34;
+        const forcestab_real w36 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w37 = (alpha*alpha);
+        const forcestab_real w38 = w36*w37;
+        const forcestab_real w39 = FORCESTAB_EXP(((w2) ? (w12) : (0)));
+        const forcestab_real w40 = (FORCESTAB_R(0.25))/(w36*w37);
+        const forcestab_real w41 = w18*FORCESTAB_EXP(((w17) ? (w12) : (0)));
+        const forcestab_real w42 = -FORCESTAB_EXP(((w27) ? (w12) : (0)));
+        const forcestab_real w43 = ((w2) ? (w14*w40*(w3*w39 - w9)) : (((w16) ? (-w25*w40*(w23 - w41)) : (w28*w40*(-w26 - w42)/w0))));
+        const forcestab_real w44 = 4*w38;
+        const forcestab_real w45 = w43*w44;
+        const forcestab_real w46 = 4*w11;
+        const forcestab_real w47 = w44*(-w43*w46 + ((w2) ? (w31*(-w0*w7 + w3*w39*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta)) : (((w16) ? (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) : (w28*w30*(-w11 - w42 - 1)/zeta)))));
+        const forcestab_real w48 = K*w6;
+        const forcestab_real w49 = FORCESTAB_SIN(w48);
+        const forcestab_real w50 = K*w12;
+        const forcestab_real w51 = -w50;
+        const forcestab_real w52 = w10*FORCESTAB_EXP(((w2) ? (w51) : (0)));
+        const forcestab_real w53 = ((w17) ? (K*w19) : (0));
+        const forcestab_real w54 = FORCESTAB_SINH(w53);
+        const forcestab_real w55 = w24*FORCESTAB_EXP(((w17) ? (w51) : (0)));
+        const forcestab_real w56 = FORCESTAB_EXP(((w27) ? (w51) : (0)));
+        const forcestab_real w57 = ((w2) ? (w52*(w3*FORCESTAB_COS(w48) + w49*zeta)) : (((w16) ? (w55*(w18*FORCESTAB_COSH(w53) + w54*zeta)) : (w56*(w50 + 1)))));
+        const forcestab_real w58 = (FORCESTAB_R(0.5))*w30;
+        const forcestab_real w59 = ((w2) ? (w49*w52*w58) : (((w16) ? (w54*w55*w58) : (K*w56))));
+        const forcestab_real w60 = K - R - 1;
+        const forcestab_real w61 = w6*w60;
+        const forcestab_real w62 = FORCESTAB_SIN(w61);
+        const forcestab_real w63 = w12*w60;
+        const forcestab_real w64 = -w63;
+        const forcestab_real w65 = w10*FORCESTAB_EXP(((w2) ? (w64) : (0)));
+        const forcestab_real w66 = ((w17) ? (w19*w60) : (0));
+        const forcestab_real w67 = FORCESTAB_SINH(w66);
+        const forcestab_real w68 = w24*FORCESTAB_EXP(((w17) ? (w64) : (0)));
+        const forcestab_real w69 = FORCESTAB_EXP(((w27) ? (w64) : (0)));
+        const forcestab_real w70 = ((w2) ? (w65*(w3*FORCESTAB_COS(w61) + w62*zeta)) : (((w16) ? (w68*(w18*FORCESTAB_COSH(w66) + w67*zeta)) : (w69*(w63 + 1)))));
+        const forcestab_real w71 = ((w2) ? (w58*w62*w65) : (((w16) ? (w58*w67*w68) : (w60*w69))));
+        const forcestab_real a11 = w29;
+        const forcestab_real a12 = w34;
+        const forcestab_real a21 = -w35*w38;
+        const forcestab_real a22 = -w11*w35 + w29;
+        const forcestab_real w72 = a11 + a22;
+        const forcestab_real b1 = -w45;
+        const forcestab_real b2 = -w47;
+        const forcestab_real w75 = FORCESTAB_R(90071.992547409915)*FORCESTAB_UNIT_ROUNDOFF;
+        const forcestab_real p11 = w57;
+        const forcestab_real p12 = w59;
+        const forcestab_real p21 = -w44*w59;
+        const forcestab_real p22 = -w46*w59 + w57;
+        const forcestab_real q1 = -w45*w70 - w47*w71;
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w43*w71 - w47*(-w46*w71 + w70);
+        const forcestab_real scc0 = -w72;
+        const forcestab_real w76 = FORCESTAB_FABS(scc0);
+        const forcestab_real w79 = FORCESTAB_R(4.0)*FORCESTAB_UNIT_ROUNDOFF;
+        const forcestab_real scc4 = w72;
+        const forcestab_real scc7 = FORCESTAB_UNIT_ROUNDOFF*w76;
+        const forcestab_real w84 = 2*FORCESTAB_UNIT_ROUNDOFF;
+
+        prepared->K = K;
+        prepared->R = R;
+        prepared->a11 = a11;
+        prepared->a12 = a12;
+        prepared->a21 = a21;
+        prepared->a22 = a22;
+        prepared->w72 = w72;
+        prepared->b1 = b1;
+        prepared->b2 = b2;
+        prepared->w75 = w75;
+        prepared->p11 = p11;
+        prepared->p12 = p12;
+        prepared->p21 = p21;
+        prepared->p22 = p22;
+        prepared->q1 = q1;
+        prepared->q2 = q2;
+        prepared->scc0 = scc0;
+        prepared->w76 = w76;
+        prepared->w79 = w79;
+        prepared->scc4 = scc4;
+        prepared->scc7 = scc7;
+        prepared->w84 = w84;
+    }
     return FORCESTAB_OK;
+}
+
+int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_prepared *prepared, forcestab_real P, forcestab_real *stable)
+{
+    int status = FORCESTAB_OK;
+    if (!prepared || !stable) {
+        if (stable) *stable = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(prepared->status == FORCESTAB_OK)) status = prepared->status;
+    else if (!(isfinite(P))) status = 3;
+    else if (!((P >= -1000) && (P <= 1000))) status = 9;
+
+    if (status != FORCESTAB_OK) {
+        *stable = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real K = prepared->K;
+        const forcestab_real R = prepared->R;
+        const forcestab_real a11 = prepared->a11;
+        const forcestab_real a12 = prepared->a12;
+        const forcestab_real a21 = prepared->a21;
+        const forcestab_real a22 = prepared->a22;
+        const forcestab_real w72 = prepared->w72;
+        const forcestab_real b1 = prepared->b1;
+        const forcestab_real b2 = prepared->b2;
+        const forcestab_real w75 = prepared->w75;
+        const forcestab_real p11 = prepared->p11;
+        const forcestab_real p12 = prepared->p12;
+        const forcestab_real p21 = prepared->p21;
+        const forcestab_real p22 = prepared->p22;
+        const forcestab_real q1 = prepared->q1;
+        const forcestab_real q2 = prepared->q2;
+        const forcestab_real scc0 = prepared->scc0;
+        const forcestab_real w76 = prepared->w76;
+        const forcestab_real w79 = prepared->w79;
+        const forcestab_real scc4 = prepared->scc4;
+        const forcestab_real scc7 = prepared->scc7;
+        const forcestab_real w84 = prepared->w84;
+        const forcestab_real w73 = P*b1 - a11*a22 + a12*a21;
+        const forcestab_real w74 = P*a12*b2 - P*a22*b1;
+        const forcestab_real scc1 = -w73;
+        const forcestab_real w77 = FORCESTAB_FABS(scc1);
+        const forcestab_real scc2 = -w74;
+        const forcestab_real w78 = FORCESTAB_FABS(scc2);
+        const forcestab_real scc3 = w75*FORCESTAB_FMAX(1, FORCESTAB_FMAX(FORCESTAB_FABS(w72), FORCESTAB_FMAX(FORCESTAB_FABS(w73), FORCESTAB_FABS(w74))));
+        const forcestab_real scc5 = w73;
+        const forcestab_real scc6 = w74;
+        const forcestab_real scc8 = FORCESTAB_UNIT_ROUNDOFF*w77;
+        const forcestab_real scc9 = FORCESTAB_UNIT_ROUNDOFF*w78;
+        const forcestab_real scc10 = scc3*(FORCESTAB_FABS(scc6) + 1) + scc9;
+        const forcestab_real scc11 = 1 - (scc2*scc2);
+        const forcestab_real scc12 = FORCESTAB_R(2.0)*(scc10*scc10) + FORCESTAB_R(4.0)*scc10*w78 + w79;
+        const int w80 = scc11 > scc12;
+        const forcestab_real scc13 = ((w80) ? (scc11) : (1));
+        const forcestab_real w81 = (FORCESTAB_R(1.0)/scc13);
+        const forcestab_real w82 = scc1*scc2;
+        const forcestab_real scc14 = w81*(scc0 - w82);
+        const forcestab_real w83 = FORCESTAB_FABS(scc14);
+        const forcestab_real w85 = FORCESTAB_UNIT_ROUNDOFF + 2*scc9*w78;
+        const forcestab_real w86 = -scc2*w81;
+        const forcestab_real w87 = scc0*scc2;
+        const forcestab_real scc15 = FORCESTAB_UNIT_ROUNDOFF*w83 + w81*(scc7 + scc8*w78 + scc9*w77 + w83*w85 + w84*(w76 + FORCESTAB_FABS(w82)));
+        const forcestab_real scc16 = w81*(-scc1*scc6 + 2*scc14*scc2*scc6 - scc2*scc5 + scc4);
+        const forcestab_real scc17 = w81;
+        const forcestab_real scc18 = w86;
+        const forcestab_real scc19 = w81*(-scc1 + 2*scc14*scc2);
+        const forcestab_real scc20 = w81*(scc1 - w87);
+        const forcestab_real w88 = FORCESTAB_FABS(scc20);
+        const forcestab_real scc21 = FORCESTAB_UNIT_ROUNDOFF*w88 + w81*(scc7*w78 + scc8 + scc9*w76 + w84*(w77 + FORCESTAB_FABS(w87)) + w85*w88);
+        const forcestab_real scc22 = w81*(-scc0*scc6 + 2*scc2*scc20*scc6 - scc2*scc4 + scc5);
+        const forcestab_real scc23 = w86;
+        const forcestab_real scc24 = w81;
+        const forcestab_real scc25 = w81*(-scc0 + 2*scc2*scc20);
+        const forcestab_real scc26 = scc21 + scc3*(FORCESTAB_FABS(scc22) + FORCESTAB_FABS(scc23) + FORCESTAB_FABS(scc24) + FORCESTAB_FABS(scc25));
+        const forcestab_real scc27 = 1 - (scc20*scc20);
+        const forcestab_real scc28 = FORCESTAB_R(2.0)*(scc26*scc26) + FORCESTAB_R(4.0)*scc26*w88 + w79;
+        const int w89 = scc27 > scc28;
+        const forcestab_real scc30 = ((w89) ? (scc27) : (1));
+        const forcestab_real w90 = (FORCESTAB_R(1.0)/scc30);
+        const forcestab_real w91 = scc14*scc20;
+        const forcestab_real scc31 = w90*(scc14 - w91);
+        const forcestab_real w92 = FORCESTAB_FABS(scc31);
+        const forcestab_real w93 = P*q1 + p11 + p22;
+        const forcestab_real w94 = P*p12*q2 - P*p22*q1 - p11*p22 + p12*p21;
+        const forcestab_real scc32 = FORCESTAB_UNIT_ROUNDOFF*w92 + w90*(scc15*w88 + scc15 + scc21*w83 + w84*(w83 + FORCESTAB_FABS(w91)) + w92*(FORCESTAB_UNIT_ROUNDOFF + 2*scc21*w88));
+        const forcestab_real scc33 = w90*(-scc14*scc22 - scc16*scc20 + scc16 + 2*scc20*scc22*scc31);
+        const forcestab_real scc34 = w90*(-scc14*scc23 - scc17*scc20 + scc17 + 2*scc20*scc23*scc31);
+        const forcestab_real scc35 = w90*(-scc14*scc24 - scc18*scc20 + scc18 + 2*scc20*scc24*scc31);
+        const forcestab_real scc36 = w90*(-scc14*scc25 - scc19*scc20 + scc19 + 2*scc20*scc25*scc31);
+        const forcestab_real scc37 = scc3*(FORCESTAB_FABS(scc33) + FORCESTAB_FABS(scc34) + FORCESTAB_FABS(scc35) + FORCESTAB_FABS(scc36)) + scc32;
+        const forcestab_real scc38 = 1 - (scc31*scc31);
+        const forcestab_real scc39 = FORCESTAB_R(2.0)*(scc37*scc37) + FORCESTAB_R(4.0)*scc37*w92 + w79;
+        const forcestab_real scq0 = -w93;
+        const forcestab_real w95 = FORCESTAB_FABS(scq0);
+        const forcestab_real scq1 = -w94;
+        const forcestab_real w96 = FORCESTAB_FABS(scq1);
+        const forcestab_real scq2 = w75*FORCESTAB_FMAX(1, FORCESTAB_FMAX(FORCESTAB_FABS(w93), FORCESTAB_FABS(w94)));
+        const forcestab_real scq3 = w93;
+        const forcestab_real scq4 = w94;
+        const forcestab_real scq5 = FORCESTAB_UNIT_ROUNDOFF*w95;
+        const forcestab_real scq6 = FORCESTAB_UNIT_ROUNDOFF*w96;
+        const forcestab_real scq7 = scq2*(FORCESTAB_FABS(scq4) + 1) + scq6;
+        const forcestab_real scq8 = 1 - (scq1*scq1);
+        const forcestab_real scq9 = FORCESTAB_R(2.0)*(scq7*scq7) + FORCESTAB_R(4.0)*scq7*w96 + w79;
+        const int w97 = scq8 > scq9;
+        const forcestab_real scq10 = ((w97) ? (scq8) : (1));
+        const forcestab_real w98 = (FORCESTAB_R(1.0)/scq10);
+        const forcestab_real w99 = scq0*scq1;
+        const forcestab_real scq11 = w98*(scq0 - w99);
+        const forcestab_real w100 = FORCESTAB_FABS(scq11);
+        const forcestab_real scq12 = FORCESTAB_UNIT_ROUNDOFF*w100 + w98*(scq5*w96 + scq5 + scq6*w95 + w100*(FORCESTAB_UNIT_ROUNDOFF + 2*scq6*w96) + w84*(w95 + FORCESTAB_FABS(w99)));
+        const forcestab_real scq13 = w98*(-scq0*scq4 + 2*scq1*scq11*scq4 - scq1*scq3 + scq3);
+        const forcestab_real scq14 = w98*(1 - scq1);
+        const forcestab_real scq15 = w98*(-scq0 + 2*scq1*scq11);
+        const forcestab_real scq16 = scq12 + scq2*(FORCESTAB_FABS(scq13) + FORCESTAB_FABS(scq14) + FORCESTAB_FABS(scq15));
+        const forcestab_real scq17 = 1 - (scq11*scq11);
+        const forcestab_real scq18 = FORCESTAB_R(2.0)*(scq16*scq16) + FORCESTAB_R(4.0)*scq16*w100 + w79;
+
+        *stable = (((((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)))) ? (((scc11 < -scc12) ? (0) : (((scc11 <= scc12) ? (FORCESTAB_NAN) : (((scc27 < -scc28) ? (0) : (((scc27 <= scc28) ? (FORCESTAB_NAN) : (((scc38 < -scc39) ? (0) : (((scc38 <= scc39) ? (FORCESTAB_NAN) : (1))))))))))))) : (((scq8 < -scq9) ? (0) : (((scq8 <= scq9) ? (FORCESTAB_NAN) : (((scq17 < -scq18) ? (0) : (((scq17 <= scq18) ? (FORCESTAB_NAN) : (1))))))))));
+        if (isnan(*stable)) {
+            *stable = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        return FORCESTAB_OK;
+    }
 }
 
 /* Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver. Eq. (4), (9). */
-int forcestab_act_and_wait_stable(double alpha, double zeta, double P, double K, double R, double *stable)
+int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real *stable)
 {
     int status = FORCESTAB_OK;
     if (!stable) {
-        if (stable) *stable = NAN;
+        if (stable) *stable = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0)) status = 2;
     else if (!(isfinite(P))) status = 3;
-    else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 4;
-    else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 5;
-    else if (!((K >= R + 1) || ((K == 1) && (R == 1)))) status = 6;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 7;
-    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 8;
+    else if (!(isfinite(K) && K >= 1 && FORCESTAB_FLOOR(K) >= K)) status = 4;
+    else if (!(isfinite(R) && R >= 1 && FORCESTAB_FLOOR(R) >= R)) status = 5;
+    else if (!((K >= R + 1) || ((((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)))))) status = 6;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 7;
+    else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 8;
     else if (!((P >= -1000) && (P <= 1000))) status = 9;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*3.14159265358979323846*K*alpha*zeta < 350)) status = 12;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 12;
 
     if (status != FORCESTAB_OK) {
-        *stable = NAN;
+        *stable = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (zeta*zeta);
-    const double w1 = w0 - 1;
-    const double w2 = sqrt(-w1);
-    const double w3 = 3.14159265358979323846*alpha;
-    const double w4 = 2*w3;
-    const double w5 = w2*w4;
-    const double w6 = sin(w5);
-    const double w7 = w2*cos(w5);
-    const double w8 = w6*zeta + w7;
-    const double w9 = w3*zeta;
-    const double w10 = 2*w9;
-    const double w11 = exp(-w10);
-    const double w12 = (1.0/w2);
-    const double w13 = w11*w12;
-    const double w14 = zeta < 1;
-    const double w15 = sqrt(w1);
-    const double w16 = w15*w4;
-    const double w17 = sinh(w16);
-    const double w18 = w15*cosh(w16);
-    const double w19 = w17*zeta + w18;
-    const double w20 = (1.0/w15);
-    const double w21 = w11*w20;
-    const double w22 = zeta > 1;
-    const double w23 = w10 + 1;
-    const double w24 = ((w14) ? (w13*w8) : (((w22) ? (w19*w21) : (w11*w23))));
-    const double w25 = 1/(3.14159265358979323846*alpha);
-    const double w26 = w13*w25;
-    const double w27 = ((1.0/2.0))*w17;
-    const double w28 = w21*w25;
-    const double w29 = ((w14) ? (((1.0/2.0))*w26*w6) : (((w22) ? (w27*w28) : (w11))));
-    const double w30 = 4*w29;
-    const double w31 = (3.14159265358979323846*3.14159265358979323846);
-    const double w32 = (alpha*alpha);
-    const double w33 = w31*w32;
-    const double w34 = exp(w10);
-    const double w35 = ((1.0/4.0))/(w31*w32);
-    const double w36 = w15*w34;
-    const double w37 = -w34;
-    const double w38 = ((w14) ? (w13*w35*(w2*w34 - w8)) : (((w22) ? (-w21*w35*(w19 - w36)) : (w11*w35*(-w23 - w37)/w0))));
-    const double w39 = 4*w33;
-    const double w40 = w38*w39;
-    const double w41 = 4*w9;
-    const double w42 = w39*(-w38*w41 + ((w14) ? (w26*(-w0*w6 + w2*w34*zeta + ((1.0/2.0))*w6 - w7*zeta)) : (((w22) ? (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) : (w11*w25*(-w37 - w9 - 1)/zeta)))));
-    const double w43 = K*w5;
-    const double w44 = sin(w43);
-    const double w45 = K*w10;
-    const double w46 = exp(-w45);
-    const double w47 = w12*w46;
-    const double w48 = K*w16;
-    const double w49 = sinh(w48);
-    const double w50 = w20*w46;
-    const double w51 = ((w14) ? (w47*(w2*cos(w43) + w44*zeta)) : (((w22) ? (w50*(w15*cosh(w48) + w49*zeta)) : (w46*(w45 + 1)))));
-    const double w52 = ((1.0/2.0))*w25;
-    const double w53 = ((w14) ? (w44*w47*w52) : (((w22) ? (w49*w50*w52) : (K*w46))));
-    const double w54 = K - R - 1;
-    const double w55 = w5*w54;
-    const double w56 = sin(w55);
-    const double w57 = w10*w54;
-    const double w58 = exp(-w57);
-    const double w59 = w12*w58;
-    const double w60 = w16*w54;
-    const double w61 = sinh(w60);
-    const double w62 = w20*w58;
-    const double w63 = ((w14) ? (w59*(w2*cos(w55) + w56*zeta)) : (((w22) ? (w62*(w15*cosh(w60) + w61*zeta)) : (w58*(w57 + 1)))));
-    const double w64 = ((w14) ? (w52*w56*w59) : (((w22) ? (w52*w61*w62) : (w54*w58))));
-    const double a11 = w24;
-    const double a12 = w29;
-    const double a21 = -w30*w33;
-    const double a22 = w24 - w30*w9;
-    const double w65 = a11 + a22;
-    const double b1 = -w40;
-    const double w66 = P*b1 - a11*a22 + a12*a21;
-    const double b2 = -w42;
-    const double w67 = P*a12*b2 - P*a22*b1;
-    const double p11 = w51;
-    const double p12 = w53;
-    const double p21 = -w39*w53;
-    const double p22 = -w41*w53 + w51;
-    const double q1 = -w40*w63 - w42*w64;
-    const double q2 = 16*(3.14159265358979323846*3.14159265358979323846*3.14159265358979323846*3.14159265358979323846)*(alpha*alpha*alpha*alpha)*w38*w64 - w42*(-w41*w64 + w63);
-    const double scc0 = -w65;
-    const double w68 = fabs(scc0);
-    const double scc1 = -w66;
-    const double w69 = fabs(scc1);
-    const double scc2 = -w67;
-    const double w70 = fabs(scc2);
-    const double scc3 = 9.9999999999999994e-12*fmax(1, fmax(fabs(w65), fmax(fabs(w66), fabs(w67))));
-    const double scc4 = w65;
-    const double scc5 = w66;
-    const double scc6 = w67;
-    const double scc7 = 1.1102230246251565e-16*w68;
-    const double scc8 = 1.1102230246251565e-16*w69;
-    const double scc9 = 1.1102230246251565e-16*w70;
-    const double scc10 = scc3*(fabs(scc6) + 1) + scc9;
-    const double scc11 = 1 - (scc2*scc2);
-    const double scc12 = 2.0*(scc10*scc10) + 4.0*scc10*w70 + 4.4408920985006262e-16;
-    const double w71 = scc11 > scc12;
-    const double scc13 = ((w71) ? (scc11) : (1));
-    const double w72 = (1.0/scc13);
-    const double w73 = scc1*scc2;
-    const double scc14 = w72*(scc0 - w73);
-    const double w74 = fabs(scc14);
-    const double w75 = 2*scc9*w70 + 1.1102230246251565e-16;
-    const double w76 = -scc2*w72;
-    const double w77 = scc0*scc2;
-    const double scc15 = w72*(scc7 + scc8*w70 + scc9*w69 + 2.2204460492503131e-16*w68 + w74*w75 + 2.2204460492503131e-16*fabs(w73)) + 1.1102230246251565e-16*w74;
-    const double scc16 = w72*(-scc1*scc6 + 2*scc14*scc2*scc6 - scc2*scc5 + scc4);
-    const double scc17 = w72;
-    const double scc18 = w76;
-    const double scc19 = w72*(-scc1 + 2*scc14*scc2);
-    const double scc20 = w72*(scc1 - w77);
-    const double w78 = fabs(scc20);
-    const double scc21 = w72*(scc7*w70 + scc8 + scc9*w68 + 2.2204460492503131e-16*w69 + w75*w78 + 2.2204460492503131e-16*fabs(w77)) + 1.1102230246251565e-16*w78;
-    const double scc22 = w72*(-scc0*scc6 + 2*scc2*scc20*scc6 - scc2*scc4 + scc5);
-    const double scc23 = w76;
-    const double scc24 = w72;
-    const double scc25 = w72*(-scc0 + 2*scc2*scc20);
-    const double scc26 = scc21 + scc3*(fabs(scc22) + fabs(scc23) + fabs(scc24) + fabs(scc25));
-    const double scc27 = 1 - (scc20*scc20);
-    const double scc28 = 2.0*(scc26*scc26) + 4.0*scc26*w78 + 4.4408920985006262e-16;
-    const double w79 = scc27 > scc28;
-    const double scc30 = ((w79) ? (scc27) : (1));
-    const double w80 = (1.0/scc30);
-    const double w81 = scc14*scc20;
-    const double scc31 = w80*(scc14 - w81);
-    const double w82 = fabs(scc31);
-    const double w83 = P*q1 + p11 + p22;
-    const double w84 = P*p12*q2 - P*p22*q1 - p11*p22 + p12*p21;
-    const double scc32 = w80*(scc15*w78 + scc15 + scc21*w74 + 2.2204460492503131e-16*w74 + w82*(2*scc21*w78 + 1.1102230246251565e-16) + 2.2204460492503131e-16*fabs(w81)) + 1.1102230246251565e-16*w82;
-    const double scc33 = w80*(-scc14*scc22 - scc16*scc20 + scc16 + 2*scc20*scc22*scc31);
-    const double scc34 = w80*(-scc14*scc23 - scc17*scc20 + scc17 + 2*scc20*scc23*scc31);
-    const double scc35 = w80*(-scc14*scc24 - scc18*scc20 + scc18 + 2*scc20*scc24*scc31);
-    const double scc36 = w80*(-scc14*scc25 - scc19*scc20 + scc19 + 2*scc20*scc25*scc31);
-    const double scc37 = scc3*(fabs(scc33) + fabs(scc34) + fabs(scc35) + fabs(scc36)) + scc32;
-    const double scc38 = 1 - (scc31*scc31);
-    const double scc39 = 2.0*(scc37*scc37) + 4.0*scc37*w82 + 4.4408920985006262e-16;
-    const double scq0 = -w83;
-    const double w85 = fabs(scq0);
-    const double scq1 = -w84;
-    const double w86 = fabs(scq1);
-    const double scq2 = 9.9999999999999994e-12*fmax(1, fmax(fabs(w83), fabs(w84)));
-    const double scq3 = w83;
-    const double scq4 = w84;
-    const double scq5 = 1.1102230246251565e-16*w85;
-    const double scq6 = 1.1102230246251565e-16*w86;
-    const double scq7 = scq2*(fabs(scq4) + 1) + scq6;
-    const double scq8 = 1 - (scq1*scq1);
-    const double scq9 = 2.0*(scq7*scq7) + 4.0*scq7*w86 + 4.4408920985006262e-16;
-    const double w87 = scq8 > scq9;
-    const double scq10 = ((w87) ? (scq8) : (1));
-    const double w88 = (1.0/scq10);
-    const double w89 = scq0*scq1;
-    const double scq11 = w88*(scq0 - w89);
-    const double w90 = fabs(scq11);
-    const double scq12 = w88*(scq5*w86 + scq5 + scq6*w85 + 2.2204460492503131e-16*w85 + w90*(2*scq6*w86 + 1.1102230246251565e-16) + 2.2204460492503131e-16*fabs(w89)) + 1.1102230246251565e-16*w90;
-    const double scq13 = w88*(-scq0*scq4 + 2*scq1*scq11*scq4 - scq1*scq3 + scq3);
-    const double scq14 = w88*(1 - scq1);
-    const double scq15 = w88*(-scq0 + 2*scq1*scq11);
-    const double scq16 = scq12 + scq2*(fabs(scq13) + fabs(scq14) + fabs(scq15));
-    const double scq17 = 1 - (scq11*scq11);
-    const double scq18 = 2.0*(scq16*scq16) + 4.0*scq16*w90 + 4.4408920985006262e-16;
-    *stable = (((K == 1) && (R == 1)) ? (((scc11 < -scc12) ? (0) : (((scc11 <= scc12) ? (NAN) : (((scc27 < -scc28) ? (0) : (((scc27 <= scc28) ? (NAN) : (((scc38 < -scc39) ? (0) : (((scc38 <= scc39) ? (NAN) : (1))))))))))))) : (((scq8 < -scq9) ? (0) : (((scq8 <= scq9) ? (NAN) : (((scq17 < -scq18) ? (0) : (((scq17 <= scq18) ? (NAN) : (1))))))))));
-    if (isnan(*stable)) {
-        *stable = NAN;
-        return FORCESTAB_EUNDECIDED;
+    {
+        forcestab_act_and_wait_stable_prepared prepared;
+        (void)forcestab_act_and_wait_stable_prepare(alpha, zeta, K, R, &prepared);
+        return forcestab_act_and_wait_stable_evaluate(&prepared, P, stable);
     }
-    return FORCESTAB_OK;
 }
 
 /* Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Eq. (9). */
-int forcestab_act_and_wait_boundary_gains(double alpha, double zeta, double K, double R, double *P_fold, double *P_flip, double *P_hopf, double *P_crit)
+int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R, forcestab_real *P_fold, forcestab_real *P_flip, forcestab_real *P_hopf, forcestab_real *P_crit)
 {
     int status = FORCESTAB_OK;
     if (!P_fold || !P_flip || !P_hopf || !P_crit) {
-        if (P_fold) *P_fold = NAN;
-        if (P_flip) *P_flip = NAN;
-        if (P_hopf) *P_hopf = NAN;
-        if (P_crit) *P_crit = NAN;
+        if (P_fold) *P_fold = FORCESTAB_NAN;
+        if (P_flip) *P_flip = FORCESTAB_NAN;
+        if (P_hopf) *P_hopf = FORCESTAB_NAN;
+        if (P_crit) *P_crit = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
-    else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 3;
-    else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 4;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0)) status = 2;
+    else if (!(isfinite(K) && K >= 1 && FORCESTAB_FLOOR(K) >= K)) status = 3;
+    else if (!(isfinite(R) && R >= 1 && FORCESTAB_FLOOR(R) >= R)) status = 4;
     else if (!(K >= R + 1)) status = 5;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 6;
-    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 7;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 6;
+    else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 7;
     else if (!((K >= 1) && (K <= 1000))) status = 8;
     else if (!((R >= 1) && (R <= 999))) status = 9;
-    else if (!(2*3.14159265358979323846*K*alpha*zeta < 350)) status = 10;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 10;
 
     if (status != FORCESTAB_OK) {
-        *P_fold = NAN;
-        *P_flip = NAN;
-        *P_hopf = NAN;
-        *P_crit = NAN;
+        *P_fold = FORCESTAB_NAN;
+        *P_flip = FORCESTAB_NAN;
+        *P_hopf = FORCESTAB_NAN;
+        *P_crit = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (zeta*zeta);
-    const double w1 = w0 - 1;
-    const double w2 = sqrt(-w1);
-    const double w3 = 3.14159265358979323846*alpha;
-    const double w4 = 2*w3;
-    const double w5 = w2*w4;
-    const double w6 = K*w5;
-    const double w7 = sin(w6);
-    const double w8 = w3*zeta;
-    const double w9 = 2*w8;
-    const double w10 = K*w9;
-    const double w11 = exp(-w10);
-    const double w12 = (1.0/w2);
-    const double w13 = w11*w12;
-    const double w14 = zeta < 1;
-    const double w15 = sqrt(w1);
-    const double w16 = w15*w4;
-    const double w17 = K*w16;
-    const double w18 = sinh(w17);
-    const double w19 = (1.0/w15);
-    const double w20 = w11*w19;
-    const double w21 = zeta > 1;
-    const double w22 = ((w14) ? (w13*(w2*cos(w6) + w7*zeta)) : (((w21) ? (w20*(w15*cosh(w17) + w18*zeta)) : (w11*(w10 + 1)))));
-    const double w23 = 1/(3.14159265358979323846*alpha);
-    const double w24 = ((1.0/2.0))*w23;
-    const double w25 = ((w14) ? (w13*w24*w7) : (((w21) ? (w18*w20*w24) : (K*w11))));
-    const double w26 = 4*w25;
-    const double w27 = (3.14159265358979323846*3.14159265358979323846);
-    const double w28 = (alpha*alpha);
-    const double w29 = w27*w28;
-    const double w30 = K - R - 1;
-    const double w31 = w30*w5;
-    const double w32 = sin(w31);
-    const double w33 = w30*w9;
-    const double w34 = exp(-w33);
-    const double w35 = w12*w34;
-    const double w36 = w16*w30;
-    const double w37 = sinh(w36);
-    const double w38 = w19*w34;
-    const double w39 = ((w14) ? (w35*(w2*cos(w31) + w32*zeta)) : (((w21) ? (w38*(w15*cosh(w36) + w37*zeta)) : (w34*(w33 + 1)))));
-    const double w40 = sin(w5);
-    const double w41 = exp(w9);
-    const double w42 = w2*cos(w5);
-    const double w43 = exp(-w9);
-    const double w44 = w12*w43;
-    const double w45 = ((1.0/4.0))/(w27*w28);
-    const double w46 = sinh(w16);
-    const double w47 = w15*w41;
-    const double w48 = w15*cosh(w16);
-    const double w49 = w43*w45;
-    const double w50 = 1 - w41;
-    const double w51 = ((w14) ? (w44*w45*(w2*w41 - w40*zeta - w42)) : (((w21) ? (-w19*w49*(w46*zeta - w47 + w48)) : (w49*(-w50 - w9)/w0))));
-    const double w52 = 4*w51;
-    const double w53 = ((w14) ? (w24*w32*w35) : (((w21) ? (w24*w37*w38) : (w30*w34))));
-    const double w54 = 4*w53;
-    const double w55 = w23*w43;
-    const double w56 = w29*(-w52*w8 + ((w14) ? (w23*w44*(-w0*w40 + w2*w41*zeta + ((1.0/2.0))*w40 - w42*zeta)) : (((w21) ? (-w19*w55*(w0*w46 - (1.0/2.0)*w46 - w47*zeta + w48*zeta)) : (w55*(-w50 - w8)/zeta)))));
-    const double p11 = w22;
-    const double p12 = w25;
-    const double p21 = -w26*w29;
-    const double p22 = w22 - w26*w8;
-    const double q1 = -w29*w39*w52 - w54*w56;
-    const double q2 = 16*(3.14159265358979323846*3.14159265358979323846*3.14159265358979323846*3.14159265358979323846)*(alpha*alpha*alpha*alpha)*w51*w53 - 4*w56*(w39 - w54*w8);
-    const double w57 = p12*q2;
-    const double w58 = p22*q1;
-    const double w59 = w57 - w58;
-    const double w60 = p12*p21;
-    const double w61 = p11*p22;
-    const double w62 = w60 - w61;
-    const double w63 = p11 + p22;
-    const double w64 = (-w62 - w63 + 1)/(q1 + w59);
-    const double w65 = (w60 - w61 - w63 - 1)/(q1 - w57 + w58);
-    const double w66 = (-w62 - 1)/w59;
-    *P_fold = w64;
-    *P_flip = w65;
-    *P_hopf = w66;
-    *P_crit = fmin(((w64 > 0) ? (w64) : (INFINITY)), fmin(((w65 > 0) ? (w65) : (INFINITY)), ((w66 > 0) ? (w66) : (INFINITY))));
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (zeta*zeta);
+        const forcestab_real w1 = w0 - 1;
+        const int w2 = zeta < 1;
+        const forcestab_real w3 = FORCESTAB_SQRT(((w2) ? (-w1) : (1)));
+        const forcestab_real w4 = FORCESTAB_R(3.14159265358979323846)*alpha;
+        const forcestab_real w5 = 2*w4;
+        const forcestab_real w6 = w3*w5;
+        const forcestab_real w7 = K*w6;
+        const forcestab_real w8 = FORCESTAB_SIN(w7);
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/w3);
+        const forcestab_real w10 = w4*zeta;
+        const forcestab_real w11 = 2*w10;
+        const forcestab_real w12 = K*w11;
+        const forcestab_real w13 = -w12;
+        const forcestab_real w14 = w9*FORCESTAB_EXP(((w2) ? (w13) : (0)));
+        const int w15 = zeta >= 1;
+        const int w16 = zeta > 1;
+        const int w17 = (w15) && (w16);
+        const forcestab_real w18 = FORCESTAB_SQRT(((w17) ? (w1) : (1)));
+        const forcestab_real w19 = w18*w5;
+        const forcestab_real w20 = ((w17) ? (K*w19) : (0));
+        const forcestab_real w21 = FORCESTAB_SINH(w20);
+        const forcestab_real w22 = (FORCESTAB_R(1.0)/w18);
+        const forcestab_real w23 = w22*FORCESTAB_EXP(((w17) ? (w13) : (0)));
+        const int w24 = (w15) && (zeta <= 1);
+        const forcestab_real w25 = FORCESTAB_EXP(((w24) ? (w13) : (0)));
+        const forcestab_real w26 = ((w2) ? (w14*(w3*FORCESTAB_COS(w7) + w8*zeta)) : (((w16) ? (w23*(w18*FORCESTAB_COSH(w20) + w21*zeta)) : (w25*(w12 + 1)))));
+        const forcestab_real w27 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w28 = (FORCESTAB_R(0.5))*w27;
+        const forcestab_real w29 = ((w2) ? (w14*w28*w8) : (((w16) ? (w21*w23*w28) : (K*w25))));
+        const forcestab_real w30 = 4*w29;
+        const forcestab_real w31 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w32 = (alpha*alpha);
+        const forcestab_real w33 = w31*w32;
+        const forcestab_real w34 = K - R - 1;
+        const forcestab_real w35 = w34*w6;
+        const forcestab_real w36 = FORCESTAB_SIN(w35);
+        const forcestab_real w37 = w11*w34;
+        const forcestab_real w38 = -w37;
+        const forcestab_real w39 = w9*FORCESTAB_EXP(((w2) ? (w38) : (0)));
+        const forcestab_real w40 = ((w17) ? (w19*w34) : (0));
+        const forcestab_real w41 = FORCESTAB_SINH(w40);
+        const forcestab_real w42 = w22*FORCESTAB_EXP(((w17) ? (w38) : (0)));
+        const forcestab_real w43 = FORCESTAB_EXP(((w24) ? (w38) : (0)));
+        const forcestab_real w44 = ((w2) ? (w39*(w3*FORCESTAB_COS(w35) + w36*zeta)) : (((w16) ? (w42*(w18*FORCESTAB_COSH(w40) + w41*zeta)) : (w43*(w37 + 1)))));
+        const forcestab_real w45 = FORCESTAB_SIN(w6);
+        const forcestab_real w46 = FORCESTAB_EXP(((w2) ? (w11) : (0)));
+        const forcestab_real w47 = w3*FORCESTAB_COS(w6);
+        const forcestab_real w48 = -w11;
+        const forcestab_real w49 = w9*FORCESTAB_EXP(((w2) ? (w48) : (0)));
+        const forcestab_real w50 = (FORCESTAB_R(0.25))/(w31*w32);
+        const forcestab_real w51 = ((w17) ? (w19) : (0));
+        const forcestab_real w52 = FORCESTAB_SINH(w51);
+        const forcestab_real w53 = w18*FORCESTAB_EXP(((w17) ? (w11) : (0)));
+        const forcestab_real w54 = w18*FORCESTAB_COSH(w51);
+        const forcestab_real w55 = w22*FORCESTAB_EXP(((w17) ? (w48) : (0)));
+        const forcestab_real w56 = FORCESTAB_EXP(((w24) ? (w48) : (0)));
+        const forcestab_real w57 = 1 - FORCESTAB_EXP(((w24) ? (w11) : (0)));
+        const forcestab_real w58 = ((w2) ? (w49*w50*(w3*w46 - w45*zeta - w47)) : (((w16) ? (-w50*w55*(w52*zeta - w53 + w54)) : (w50*w56*(-w11 - w57)/w0))));
+        const forcestab_real w59 = 4*w58;
+        const forcestab_real w60 = ((w2) ? (w28*w36*w39) : (((w16) ? (w28*w41*w42) : (w34*w43))));
+        const forcestab_real w61 = 4*w60;
+        const forcestab_real w62 = w33*(-w10*w59 + ((w2) ? (w27*w49*(-w0*w45 + w3*w46*zeta + (FORCESTAB_R(0.5))*w45 - w47*zeta)) : (((w16) ? (-w27*w55*(w0*w52 - FORCESTAB_R(0.5)*w52 - w53*zeta + w54*zeta)) : (w27*w56*(-w10 - w57)/zeta)))));
+        const forcestab_real p11 = w26;
+        const forcestab_real p12 = w29;
+        const forcestab_real p21 = -w30*w33;
+        const forcestab_real p22 = -w10*w30 + w26;
+        const forcestab_real q1 = -w33*w44*w59 - w61*w62;
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w58*w60 - 4*w62*(-w10*w61 + w44);
+        const forcestab_real w63 = p12*q2;
+        const forcestab_real w64 = p22*q1;
+        const forcestab_real w65 = w63 - w64;
+        const forcestab_real w66 = q1 + w65;
+        const forcestab_real w67 = p12*p21;
+        const forcestab_real w68 = p11*p22;
+        const forcestab_real w69 = w67 - w68;
+        const forcestab_real w70 = p11 + p22;
+        const forcestab_real w71 = -w69 - w70 + 1;
+        const forcestab_real w72 = w71/w66;
+        const forcestab_real w73 = q1 - w63 + w64;
+        const forcestab_real w74 = w67 - w68 - w70 - 1;
+        const forcestab_real w75 = w74/w73;
+        const forcestab_real w76 = -w69 - 1;
+        const forcestab_real w77 = w76/w65;
+        const int w78 = w77 > 0;
+        const int w79 = w75 > 0;
+        const int w80 = w72 > 0;
+
+        *P_fold = w72;
+        *P_flip = w75;
+        *P_hopf = w77;
+        *P_crit = FORCESTAB_FMIN(((w80) ? (w71/((w80) ? (w66) : (1))) : (FORCESTAB_INF)), FORCESTAB_FMIN(((w79) ? (w74/((w79) ? (w73) : (1))) : (FORCESTAB_INF)), ((w78) ? (w76/((w78) ? (w65) : (1))) : (FORCESTAB_INF))));
+        return FORCESTAB_OK;
+    }
 }
 
 /* Maximum steady-state force error relative to the Coulomb friction. Eq. (12). */
-int forcestab_act_and_wait_force_error_ratio(double P, double *ratio)
+int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *ratio)
 {
     int status = FORCESTAB_OK;
     if (!ratio) {
-        if (ratio) *ratio = NAN;
+        if (ratio) *ratio = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(P) && P >= 0.0)) status = 1;
+    if (!(isfinite(P) && P >= 0)) status = 1;
 
     if (status != FORCESTAB_OK) {
-        *ratio = NAN;
+        *ratio = FORCESTAB_NAN;
         return status;
     }
-    *ratio = (1.0/(P + 1));
-    return FORCESTAB_OK;
+    {
+
+        *ratio = (FORCESTAB_R(1.0)/(P + 1));
+        return FORCESTAB_OK;
+    }
 }
 
 /* forcestab_act_and_wait_stable at P: 1 decided stable, 0 decided unstable, -1 undecided (or refused). */
-static int forcestab_act_and_wait_max_stable_P_verdict(double alpha, double zeta, double K, double R, double P)
+static int forcestab_act_and_wait_max_stable_P_verdict(const forcestab_act_and_wait_stable_prepared *prepared, forcestab_real P)
 {
-    double verdict = NAN;
-    const int status = forcestab_act_and_wait_stable(alpha, zeta, P, K, R, &verdict);
+    forcestab_real stable[1];
+    const int status = forcestab_act_and_wait_stable_evaluate(prepared, P, stable);
     if (status != FORCESTAB_OK) return -1;
-    return verdict > 0.5 ? 1 : 0;
+    return stable[0] > FORCESTAB_R(0.5) ? 1 : 0;
 }
 
 /* Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the Schur–Cohn verdict. Eq. (4), (9), (12). */
-int forcestab_act_and_wait_max_stable_P(double alpha, double zeta, double K, double R, double *P_max, double *P_unstable)
+int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R, forcestab_real *P_max, forcestab_real *P_unstable)
 {
     int status = FORCESTAB_OK;
-    double lo = 0.0;
-    double hi = 0.0;
-    double top = INFINITY;
+    forcestab_act_and_wait_stable_prepared prepared;
+    forcestab_real lo = FORCESTAB_R(0.0);
+    forcestab_real hi = FORCESTAB_R(0.0);
+    forcestab_real top = FORCESTAB_INF;
     int at_hi = 1;
     int k = 0;
     if (!P_max || !P_unstable) {
-        if (P_max) *P_max = NAN;
-        if (P_unstable) *P_unstable = NAN;
+        if (P_max) *P_max = FORCESTAB_NAN;
+        if (P_unstable) *P_unstable = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(zeta) && zeta > 0.0)) status = 2;
-    else if (!(isfinite(K) && K >= 1.0 && K == floor(K))) status = 3;
-    else if (!(isfinite(R) && R >= 1.0 && R == floor(R))) status = 4;
-    else if (!((K >= R + 1) || ((K == 1) && (R == 1)))) status = 5;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 10))) status = 6;
-    else if (!((zeta >= (1.0/1000.0)) && (zeta <= 100))) status = 7;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0)) status = 2;
+    else if (!(isfinite(K) && K >= 1 && FORCESTAB_FLOOR(K) >= K)) status = 3;
+    else if (!(isfinite(R) && R >= 1 && FORCESTAB_FLOOR(R) >= R)) status = 4;
+    else if (!((K >= R + 1) || ((((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)))))) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 6;
+    else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 7;
     else if (!((K >= 1) && (K <= 1000))) status = 8;
     else if (!((R >= 1) && (R <= 999))) status = 9;
-    else if (!(2*3.14159265358979323846*K*alpha*zeta < 350)) status = 10;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 10;
 
+    if (status == FORCESTAB_OK) status = forcestab_act_and_wait_stable_prepare(alpha, zeta, K, R, &prepared);
     if (status == FORCESTAB_OK) {
-        const int start = forcestab_act_and_wait_max_stable_P_verdict(alpha, zeta, K, R, lo);
+        const int start = forcestab_act_and_wait_max_stable_P_verdict(&prepared, lo);
         if (start == 0) status = FORCESTAB_EUNSTABLE;
         else if (start < 0) status = FORCESTAB_EUNDECIDED;
     }
     if (status != FORCESTAB_OK) {
-        *P_max = NAN;
-        *P_unstable = NAN;
+        *P_max = FORCESTAB_NAN;
+        *P_unstable = FORCESTAB_NAN;
         return status;
     }
     for (; k < 64 && at_hi == 1; ++k) {
-        hi = 0.0 + 1.0 * ldexp(1.0, k);
-        at_hi = forcestab_act_and_wait_max_stable_P_verdict(alpha, zeta, K, R, hi);
+        hi = FORCESTAB_R(0.0) + FORCESTAB_R(1.0) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k);
+        at_hi = forcestab_act_and_wait_max_stable_P_verdict(&prepared, hi);
         if (at_hi == 1) lo = hi;
         else if (at_hi == 0) top = hi;
     }
     if (at_hi == 1) {
-        *P_max = INFINITY;
-        *P_unstable = INFINITY;
+        *P_max = FORCESTAB_INF;
+        *P_unstable = FORCESTAB_INF;
         return FORCESTAB_OK;
     }
     for (int i = 0; i < 64; ++i) {
-        const double mid = lo + 0.5 * (hi - lo);
+        const forcestab_real mid = lo + FORCESTAB_R(0.5) * (hi - lo);
         int at_mid;
         if (!(mid > lo && mid < hi)) break;
-        at_mid = forcestab_act_and_wait_max_stable_P_verdict(alpha, zeta, K, R, mid);
+        at_mid = forcestab_act_and_wait_max_stable_P_verdict(&prepared, mid);
         if (at_mid == 1) {
             lo = mid;
         } else {
@@ -898,19 +1130,19 @@ int forcestab_act_and_wait_max_stable_P(double alpha, double zeta, double K, dou
         }
     }
     if (at_hi < 0) {
-        for (; k < 64 && !(top < INFINITY); ++k) {
-            const double probe = 0.0 + 1.0 * ldexp(1.0, k);
-            if (forcestab_act_and_wait_max_stable_P_verdict(alpha, zeta, K, R, probe) == 0) top = probe;
+        for (; k < 64 && !(top < FORCESTAB_INF); ++k) {
+            const forcestab_real probe = FORCESTAB_R(0.0) + FORCESTAB_R(1.0) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k);
+            if (forcestab_act_and_wait_max_stable_P_verdict(&prepared, probe) == 0) top = probe;
         }
-        if (!(top < INFINITY)) {
-            *P_max = NAN;
-            *P_unstable = NAN;
+        if (!(top < FORCESTAB_INF)) {
+            *P_max = FORCESTAB_NAN;
+            *P_unstable = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
         }
         for (int i = 0; i < 64; ++i) {
-            const double mid = hi + 0.5 * (top - hi);
+            const forcestab_real mid = hi + FORCESTAB_R(0.5) * (top - hi);
             if (!(mid > hi && mid < top)) break;
-            if (forcestab_act_and_wait_max_stable_P_verdict(alpha, zeta, K, R, mid) == 0) top = mid;
+            if (forcestab_act_and_wait_max_stable_P_verdict(&prepared, mid) == 0) top = mid;
             else hi = mid;
         }
     }

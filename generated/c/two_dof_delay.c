@@ -3,178 +3,248 @@
 
 #include <math.h>
 
+/* Literals, libm functions and constants in the scalar type (forcestab_real). */
+#if FORCESTAB_REAL_IS_FLOAT
+#define FORCESTAB_R(x) x##F
+#define FORCESTAB_ACOS acosf
+#define FORCESTAB_ASIN asinf
+#define FORCESTAB_ATAN atanf
+#define FORCESTAB_ATAN2 atan2f
+#define FORCESTAB_CBRT cbrtf
+#define FORCESTAB_CEIL ceilf
+#define FORCESTAB_COS cosf
+#define FORCESTAB_COSH coshf
+#define FORCESTAB_EXP expf
+#define FORCESTAB_EXPM1 expm1f
+#define FORCESTAB_FABS fabsf
+#define FORCESTAB_FLOOR floorf
+#define FORCESTAB_FMAX fmaxf
+#define FORCESTAB_FMIN fminf
+#define FORCESTAB_FMOD fmodf
+#define FORCESTAB_HYPOT hypotf
+#define FORCESTAB_LDEXP ldexpf
+#define FORCESTAB_LOG logf
+#define FORCESTAB_LOG1P log1pf
+#define FORCESTAB_POW powf
+#define FORCESTAB_SIN sinf
+#define FORCESTAB_SINH sinhf
+#define FORCESTAB_SQRT sqrtf
+#define FORCESTAB_TAN tanf
+#define FORCESTAB_TANH tanhf
+#define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(5.960464477539063e-08)  /* the unit roundoff of the scalar type */
+#else
+#define FORCESTAB_R(x) x
+#define FORCESTAB_ACOS acos
+#define FORCESTAB_ASIN asin
+#define FORCESTAB_ATAN atan
+#define FORCESTAB_ATAN2 atan2
+#define FORCESTAB_CBRT cbrt
+#define FORCESTAB_CEIL ceil
+#define FORCESTAB_COS cos
+#define FORCESTAB_COSH cosh
+#define FORCESTAB_EXP exp
+#define FORCESTAB_EXPM1 expm1
+#define FORCESTAB_FABS fabs
+#define FORCESTAB_FLOOR floor
+#define FORCESTAB_FMAX fmax
+#define FORCESTAB_FMIN fmin
+#define FORCESTAB_FMOD fmod
+#define FORCESTAB_HYPOT hypot
+#define FORCESTAB_LDEXP ldexp
+#define FORCESTAB_LOG log
+#define FORCESTAB_LOG1P log1p
+#define FORCESTAB_POW pow
+#define FORCESTAB_SIN sin
+#define FORCESTAB_SINH sinh
+#define FORCESTAB_SQRT sqrt
+#define FORCESTAB_TAN tan
+#define FORCESTAB_TANH tanh
+#define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(1.1102230246251565e-16)  /* the unit roundoff of the scalar type */
+#endif
+#define FORCESTAB_NAN ((forcestab_real)NAN)
+#define FORCESTAB_INF ((forcestab_real)INFINITY)
+
 /* Natural angular frequencies, d1, d2 and R of the modal form (13)-(14). Eq. (13)-(16). */
-int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, double ks, double *omega_n1, double *omega_n2, double *d1, double *d2, double *R)
+int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2, forcestab_real R[FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!omega_n1 || !omega_n2 || !d1 || !d2 || !R) {
-        if (omega_n1) *omega_n1 = NAN;
-        if (omega_n2) *omega_n2 = NAN;
-        if (d1) *d1 = NAN;
-        if (d2) *d2 = NAN;
-        if (R) for (int i = 0; i < 4; ++i) R[i] = NAN;
+        if (omega_n1) *omega_n1 = FORCESTAB_NAN;
+        if (omega_n2) *omega_n2 = FORCESTAB_NAN;
+        if (d1) *d1 = FORCESTAB_NAN;
+        if (d2) *d2 = FORCESTAB_NAN;
+        if (R) for (int i = 0; i < 4; ++i) R[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(m) && m > 0.0)) status = 1;
-    else if (!(isfinite(M) && M > 0.0)) status = 2;
-    else if (!(isfinite(k) && k > 0.0)) status = 3;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 4;
-    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 5;
-    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 6;
-    else if (!((k >= 500) && (k <= 500000000))) status = 7;
-    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 8;
+    if (!(isfinite(m) && m > 0)) status = 1;
+    else if (!(isfinite(M) && M > 0)) status = 2;
+    else if (!(isfinite(k) && k > 0)) status = 3;
+    else if (!(isfinite(ks) && ks > 0)) status = 4;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 5;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 6;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 7;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 8;
 
     if (status != FORCESTAB_OK) {
-        *omega_n1 = NAN;
-        *omega_n2 = NAN;
-        *d1 = NAN;
-        *d2 = NAN;
-        for (int i = 0; i < 4; ++i) R[i] = NAN;
+        *omega_n1 = FORCESTAB_NAN;
+        *omega_n2 = FORCESTAB_NAN;
+        *d1 = FORCESTAB_NAN;
+        *d2 = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) R[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = sqrt(2);
-    const double w1 = M*k;
-    const double w2 = ks*m;
-    const double w3 = 2*w1;
-    const double w4 = (M*M);
-    const double w5 = (ks*ks);
-    const double w6 = 2*k*ks;
-    const double w7 = M*ks + w1 + w2 + sqrt(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5 + w4*w6);
-    const double w8 = (1.0/w7);
-    const double w9 = (1.0/M);
-    const double w10 = m*w9;
-    const double w11 = w10*((-w3*w8 + 1)*(-w3*w8 + 1)) + 1;
-    const double w12 = sqrt(w11);
-    const double w13 = ((1.0/2.0))*w7/m;
-    const double w14 = w10*((1 - w13/ks)*(1 - w13/ks)) + 1;
-    const double w15 = sqrt(w14);
-    const double w16 = w6*w8;
-    const double w17 = w13*w9;
-    const double w18 = 1/(w12*w15);
-    *omega_n1 = sqrt(k)*sqrt(ks)*w0*sqrt(w8);
-    *omega_n2 = ((1.0/2.0))*w0*sqrt(w7)/(sqrt(M)*sqrt(m));
-    *d1 = w12;
-    *d2 = w15;
-    R[0] = w16/w11;
-    R[1] = -w17*w18;
-    R[2] = -w16*w18;
-    R[3] = w17/w14;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = FORCESTAB_SQRT(2);
+        const forcestab_real w1 = M*k;
+        const forcestab_real w2 = ks*m;
+        const forcestab_real w3 = 2*w1;
+        const forcestab_real w4 = (M*M);
+        const forcestab_real w5 = (ks*ks);
+        const forcestab_real w6 = 2*k*ks;
+        const forcestab_real w7 = M*ks + w1 + w2 + FORCESTAB_SQRT(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5 + w4*w6);
+        const forcestab_real w8 = (FORCESTAB_R(1.0)/w7);
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/M);
+        const forcestab_real w10 = m*w9;
+        const forcestab_real w11 = w10*((-w3*w8 + 1)*(-w3*w8 + 1)) + 1;
+        const forcestab_real w12 = FORCESTAB_SQRT(w11);
+        const forcestab_real w13 = (FORCESTAB_R(0.5))*w7/m;
+        const forcestab_real w14 = w10*((1 - w13/ks)*(1 - w13/ks)) + 1;
+        const forcestab_real w15 = FORCESTAB_SQRT(w14);
+        const forcestab_real w16 = w6*w8;
+        const forcestab_real w17 = w13*w9;
+        const forcestab_real w18 = 1/(w12*w15);
+
+        *omega_n1 = FORCESTAB_SQRT(k)*FORCESTAB_SQRT(ks)*w0*FORCESTAB_SQRT(w8);
+        *omega_n2 = (FORCESTAB_R(0.5))*w0*FORCESTAB_SQRT(w7)/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m));
+        *d1 = w12;
+        *d2 = w15;
+        R[0] = w16/w11;
+        R[1] = -w17*w18;
+        R[2] = -w16*w18;
+        R[3] = w17/w14;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P. Eq. (19)-(20). */
-int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, double M, double k, double ks, double *tau, double *P)
+int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *tau, forcestab_real *P)
 {
     int status = FORCESTAB_OK;
     if (!tau || !P) {
-        if (tau) *tau = NAN;
-        if (P) *P = NAN;
+        if (tau) *tau = FORCESTAB_NAN;
+        if (P) *P = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(n) && n >= 0.0)) status = 1;
-    else if (!(isfinite(omega) && omega > 0.0)) status = 2;
-    else if (!(isfinite(m) && m > 0.0)) status = 3;
-    else if (!(isfinite(M) && M > 0.0)) status = 4;
-    else if (!(isfinite(k) && k > 0.0)) status = 5;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 6;
-    else if (!(k - m*(omega*omega) != 0)) status = 7;
-    else if (!(fmod(n, 1) == 0)) status = 8;
+    if (!(isfinite(n) && n >= 0)) status = 1;
+    else if (!(isfinite(omega) && omega > 0)) status = 2;
+    else if (!(isfinite(m) && m > 0)) status = 3;
+    else if (!(isfinite(M) && M > 0)) status = 4;
+    else if (!(isfinite(k) && k > 0)) status = 5;
+    else if (!(isfinite(ks) && ks > 0)) status = 6;
+    else if (!(((k - m*(omega*omega) < 0) || (k - m*(omega*omega) > 0)))) status = 7;
+    else if (!((FORCESTAB_FLOOR(n) >= n))) status = 8;
     else if (!(n <= 1000)) status = 9;
-    else if (!((omega >= (1.0/1000.0)) && (omega <= 1000000))) status = 10;
-    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 11;
-    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 12;
-    else if (!((k >= 500) && (k <= 500000000))) status = 13;
-    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 14;
+    else if (!((omega >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (omega <= 1000000))) status = 10;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 11;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 12;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 13;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 14;
 
     if (status != FORCESTAB_OK) {
-        *tau = NAN;
-        *P = NAN;
+        *tau = FORCESTAB_NAN;
+        *P = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (omega*omega);
-    const double w1 = m*w0;
-    const double w2 = M*w0;
-    *tau = 3.14159265358979323846*n/omega;
-    *P = pow(-1, n)*(-M*m*(omega*omega*omega*omega) - k*ks + k*w2 + ks*w1 + ks*w2)/(ks*(k - w1)) + 1;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (omega*omega);
+        const forcestab_real w1 = m*w0;
+        const forcestab_real w2 = M*w0;
+
+        *tau = FORCESTAB_R(3.14159265358979323846)*n/omega;
+        *P = ((n) - 2*FORCESTAB_FLOOR(FORCESTAB_R(0.5)*(n)) < FORCESTAB_R(0.5) ? 1 : -1)*(-M*m*(omega*omega*omega*omega) - k*ks + k*w2 + ks*w1 + ks*w2)/(ks*(k - w1)) + 1;
+        return FORCESTAB_OK;
+    }
 }
 
 /* First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau). Eq. (14). */
-int forcestab_two_dof_delay_dde_matrices(double P, double m, double M, double k, double ks, double *A0, double *A1)
+int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real A0[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A0 || !A1) {
-        if (A0) for (int i = 0; i < 16; ++i) A0[i] = NAN;
-        if (A1) for (int i = 0; i < 16; ++i) A1[i] = NAN;
+        if (A0) for (int i = 0; i < 16; ++i) A0[i] = FORCESTAB_NAN;
+        if (A1) for (int i = 0; i < 16; ++i) A1[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
     if (!(isfinite(P))) status = 1;
-    else if (!(isfinite(m) && m > 0.0)) status = 2;
-    else if (!(isfinite(M) && M > 0.0)) status = 3;
-    else if (!(isfinite(k) && k > 0.0)) status = 4;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 5;
+    else if (!(isfinite(m) && m > 0)) status = 2;
+    else if (!(isfinite(M) && M > 0)) status = 3;
+    else if (!(isfinite(k) && k > 0)) status = 4;
+    else if (!(isfinite(ks) && ks > 0)) status = 5;
     else if (!((P >= -1000) && (P <= 1000))) status = 6;
-    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 7;
-    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 8;
-    else if (!((k >= 500) && (k <= 500000000))) status = 9;
-    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 10;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 7;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 8;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 9;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 10;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 16; ++i) A0[i] = NAN;
-        for (int i = 0; i < 16; ++i) A1[i] = NAN;
+        for (int i = 0; i < 16; ++i) A0[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 16; ++i) A1[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = M*k;
-    const double w1 = ks*m;
-    const double w2 = 2*w0;
-    const double w3 = (M*M);
-    const double w4 = (ks*ks);
-    const double w5 = 2*k*ks;
-    const double w6 = M*ks + w0 + w1 + sqrt(2*M*m*w4 + (k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4 + w3*w5);
-    const double w7 = (1.0/w6);
-    const double w8 = w5*w7;
-    const double w9 = (1.0/M);
-    const double w10 = ((1.0/2.0))*w6/m;
-    const double w11 = w10*w9;
-    const double w12 = m*w9;
-    const double w13 = w12*((-w2*w7 + 1)*(-w2*w7 + 1)) + 1;
-    const double w14 = 1 - P;
-    const double w15 = w14*w8;
-    const double w16 = w11*w14;
-    const double w17 = w12*((1 - w10/ks)*(1 - w10/ks)) + 1;
-    const double w18 = 1/(sqrt(w13)*sqrt(w17));
-    A0[0] = 0;
-    A0[1] = 0;
-    A0[2] = 1;
-    A0[3] = 0;
-    A0[4] = 0;
-    A0[5] = 0;
-    A0[6] = 0;
-    A0[7] = 1;
-    A0[8] = -w8;
-    A0[9] = 0;
-    A0[10] = 0;
-    A0[11] = 0;
-    A0[12] = 0;
-    A0[13] = -w11;
-    A0[14] = 0;
-    A0[15] = 0;
-    A1[0] = 0;
-    A1[1] = 0;
-    A1[2] = 0;
-    A1[3] = 0;
-    A1[4] = 0;
-    A1[5] = 0;
-    A1[6] = 0;
-    A1[7] = 0;
-    A1[8] = w15/w13;
-    A1[9] = -w16*w18;
-    A1[10] = 0;
-    A1[11] = 0;
-    A1[12] = -w15*w18;
-    A1[13] = w16/w17;
-    A1[14] = 0;
-    A1[15] = 0;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = M*k;
+        const forcestab_real w1 = ks*m;
+        const forcestab_real w2 = 2*w0;
+        const forcestab_real w3 = (M*M);
+        const forcestab_real w4 = (ks*ks);
+        const forcestab_real w5 = 2*k*ks;
+        const forcestab_real w6 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4 + w3*w5);
+        const forcestab_real w7 = (FORCESTAB_R(1.0)/w6);
+        const forcestab_real w8 = w5*w7;
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/M);
+        const forcestab_real w10 = (FORCESTAB_R(0.5))*w6/m;
+        const forcestab_real w11 = w10*w9;
+        const forcestab_real w12 = m*w9;
+        const forcestab_real w13 = w12*((-w2*w7 + 1)*(-w2*w7 + 1)) + 1;
+        const forcestab_real w14 = 1 - P;
+        const forcestab_real w15 = w14*w8;
+        const forcestab_real w16 = w11*w14;
+        const forcestab_real w17 = w12*((1 - w10/ks)*(1 - w10/ks)) + 1;
+        const forcestab_real w18 = 1/(FORCESTAB_SQRT(w13)*FORCESTAB_SQRT(w17));
+
+        A0[0] = 0;
+        A0[1] = 0;
+        A0[2] = 1;
+        A0[3] = 0;
+        A0[4] = 0;
+        A0[5] = 0;
+        A0[6] = 0;
+        A0[7] = 1;
+        A0[8] = -w8;
+        A0[9] = 0;
+        A0[10] = 0;
+        A0[11] = 0;
+        A0[12] = 0;
+        A0[13] = -w11;
+        A0[14] = 0;
+        A0[15] = 0;
+        A1[0] = 0;
+        A1[1] = 0;
+        A1[2] = 0;
+        A1[3] = 0;
+        A1[4] = 0;
+        A1[5] = 0;
+        A1[6] = 0;
+        A1[7] = 0;
+        A1[8] = w15/w13;
+        A1[9] = -w16*w18;
+        A1[10] = 0;
+        A1[11] = 0;
+        A1[12] = -w15*w18;
+        A1[13] = w16/w17;
+        A1[14] = 0;
+        A1[15] = 0;
+        return FORCESTAB_OK;
+    }
 }
 

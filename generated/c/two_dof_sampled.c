@@ -3,505 +3,703 @@
 
 #include <math.h>
 
+/* Literals, libm functions and constants in the scalar type (forcestab_real). */
+#if FORCESTAB_REAL_IS_FLOAT
+#define FORCESTAB_R(x) x##F
+#define FORCESTAB_ACOS acosf
+#define FORCESTAB_ASIN asinf
+#define FORCESTAB_ATAN atanf
+#define FORCESTAB_ATAN2 atan2f
+#define FORCESTAB_CBRT cbrtf
+#define FORCESTAB_CEIL ceilf
+#define FORCESTAB_COS cosf
+#define FORCESTAB_COSH coshf
+#define FORCESTAB_EXP expf
+#define FORCESTAB_EXPM1 expm1f
+#define FORCESTAB_FABS fabsf
+#define FORCESTAB_FLOOR floorf
+#define FORCESTAB_FMAX fmaxf
+#define FORCESTAB_FMIN fminf
+#define FORCESTAB_FMOD fmodf
+#define FORCESTAB_HYPOT hypotf
+#define FORCESTAB_LDEXP ldexpf
+#define FORCESTAB_LOG logf
+#define FORCESTAB_LOG1P log1pf
+#define FORCESTAB_POW powf
+#define FORCESTAB_SIN sinf
+#define FORCESTAB_SINH sinhf
+#define FORCESTAB_SQRT sqrtf
+#define FORCESTAB_TAN tanf
+#define FORCESTAB_TANH tanhf
+#define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(5.960464477539063e-08)  /* the unit roundoff of the scalar type */
+#else
+#define FORCESTAB_R(x) x
+#define FORCESTAB_ACOS acos
+#define FORCESTAB_ASIN asin
+#define FORCESTAB_ATAN atan
+#define FORCESTAB_ATAN2 atan2
+#define FORCESTAB_CBRT cbrt
+#define FORCESTAB_CEIL ceil
+#define FORCESTAB_COS cos
+#define FORCESTAB_COSH cosh
+#define FORCESTAB_EXP exp
+#define FORCESTAB_EXPM1 expm1
+#define FORCESTAB_FABS fabs
+#define FORCESTAB_FLOOR floor
+#define FORCESTAB_FMAX fmax
+#define FORCESTAB_FMIN fmin
+#define FORCESTAB_FMOD fmod
+#define FORCESTAB_HYPOT hypot
+#define FORCESTAB_LDEXP ldexp
+#define FORCESTAB_LOG log
+#define FORCESTAB_LOG1P log1p
+#define FORCESTAB_POW pow
+#define FORCESTAB_SIN sin
+#define FORCESTAB_SINH sinh
+#define FORCESTAB_SQRT sqrt
+#define FORCESTAB_TAN tan
+#define FORCESTAB_TANH tanh
+#define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(1.1102230246251565e-16)  /* the unit roundoff of the scalar type */
+#endif
+#define FORCESTAB_NAN ((forcestab_real)NAN)
+#define FORCESTAB_INF ((forcestab_real)INFINITY)
+
 /* Natural angular frequencies, d1, d2 and R of the modal form (13)-(14). Eq. (13)-(16). */
-int forcestab_two_dof_sampled_modal_parameters(double m, double M, double k, double ks, double *omega_n1, double *omega_n2, double *d1, double *d2, double *R)
+int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2, forcestab_real R[FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!omega_n1 || !omega_n2 || !d1 || !d2 || !R) {
-        if (omega_n1) *omega_n1 = NAN;
-        if (omega_n2) *omega_n2 = NAN;
-        if (d1) *d1 = NAN;
-        if (d2) *d2 = NAN;
-        if (R) for (int i = 0; i < 4; ++i) R[i] = NAN;
+        if (omega_n1) *omega_n1 = FORCESTAB_NAN;
+        if (omega_n2) *omega_n2 = FORCESTAB_NAN;
+        if (d1) *d1 = FORCESTAB_NAN;
+        if (d2) *d2 = FORCESTAB_NAN;
+        if (R) for (int i = 0; i < 4; ++i) R[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(m) && m > 0.0)) status = 1;
-    else if (!(isfinite(M) && M > 0.0)) status = 2;
-    else if (!(isfinite(k) && k > 0.0)) status = 3;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 4;
-    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 5;
-    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 6;
-    else if (!((k >= 500) && (k <= 500000000))) status = 7;
-    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 8;
+    if (!(isfinite(m) && m > 0)) status = 1;
+    else if (!(isfinite(M) && M > 0)) status = 2;
+    else if (!(isfinite(k) && k > 0)) status = 3;
+    else if (!(isfinite(ks) && ks > 0)) status = 4;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 5;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 6;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 7;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 8;
 
     if (status != FORCESTAB_OK) {
-        *omega_n1 = NAN;
-        *omega_n2 = NAN;
-        *d1 = NAN;
-        *d2 = NAN;
-        for (int i = 0; i < 4; ++i) R[i] = NAN;
+        *omega_n1 = FORCESTAB_NAN;
+        *omega_n2 = FORCESTAB_NAN;
+        *d1 = FORCESTAB_NAN;
+        *d2 = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) R[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = sqrt(2);
-    const double w1 = M*k;
-    const double w2 = ks*m;
-    const double w3 = 2*w1;
-    const double w4 = (M*M);
-    const double w5 = (ks*ks);
-    const double w6 = 2*k*ks;
-    const double w7 = M*ks + w1 + w2 + sqrt(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5 + w4*w6);
-    const double w8 = (1.0/w7);
-    const double w9 = (1.0/M);
-    const double w10 = m*w9;
-    const double w11 = w10*((-w3*w8 + 1)*(-w3*w8 + 1)) + 1;
-    const double w12 = sqrt(w11);
-    const double w13 = ((1.0/2.0))*w7/m;
-    const double w14 = w10*((1 - w13/ks)*(1 - w13/ks)) + 1;
-    const double w15 = sqrt(w14);
-    const double w16 = w6*w8;
-    const double w17 = w13*w9;
-    const double w18 = 1/(w12*w15);
-    *omega_n1 = sqrt(k)*sqrt(ks)*w0*sqrt(w8);
-    *omega_n2 = ((1.0/2.0))*w0*sqrt(w7)/(sqrt(M)*sqrt(m));
-    *d1 = w12;
-    *d2 = w15;
-    R[0] = w16/w11;
-    R[1] = -w17*w18;
-    R[2] = -w16*w18;
-    R[3] = w17/w14;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = FORCESTAB_SQRT(2);
+        const forcestab_real w1 = M*k;
+        const forcestab_real w2 = ks*m;
+        const forcestab_real w3 = 2*w1;
+        const forcestab_real w4 = (M*M);
+        const forcestab_real w5 = (ks*ks);
+        const forcestab_real w6 = 2*k*ks;
+        const forcestab_real w7 = M*ks + w1 + w2 + FORCESTAB_SQRT(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5 + w4*w6);
+        const forcestab_real w8 = (FORCESTAB_R(1.0)/w7);
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/M);
+        const forcestab_real w10 = m*w9;
+        const forcestab_real w11 = w10*((-w3*w8 + 1)*(-w3*w8 + 1)) + 1;
+        const forcestab_real w12 = FORCESTAB_SQRT(w11);
+        const forcestab_real w13 = (FORCESTAB_R(0.5))*w7/m;
+        const forcestab_real w14 = w10*((1 - w13/ks)*(1 - w13/ks)) + 1;
+        const forcestab_real w15 = FORCESTAB_SQRT(w14);
+        const forcestab_real w16 = w6*w8;
+        const forcestab_real w17 = w13*w9;
+        const forcestab_real w18 = 1/(w12*w15);
+
+        *omega_n1 = FORCESTAB_SQRT(k)*FORCESTAB_SQRT(ks)*w0*FORCESTAB_SQRT(w8);
+        *omega_n2 = (FORCESTAB_R(0.5))*w0*FORCESTAB_SQRT(w7)/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m));
+        *d1 = w12;
+        *d2 = w15;
+        R[0] = w16/w11;
+        R[1] = -w17*w18;
+        R[2] = -w16*w18;
+        R[3] = w17/w14;
+        return FORCESTAB_OK;
+    }
 }
 
 /* The 6x6 map of one sampling period with zero-order hold and one-step delay. Eq. (25)-(26). */
-int forcestab_two_dof_sampled_map_matrix(double tau, double P, double m, double M, double k, double ks, double *A)
+int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real A[FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A) {
-        if (A) for (int i = 0; i < 36; ++i) A[i] = NAN;
+        if (A) for (int i = 0; i < 36; ++i) A[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(tau) && tau > 0.0)) status = 1;
+    if (!(isfinite(tau) && tau > 0)) status = 1;
     else if (!(isfinite(P))) status = 2;
-    else if (!(isfinite(m) && m > 0.0)) status = 3;
-    else if (!(isfinite(M) && M > 0.0)) status = 4;
-    else if (!(isfinite(k) && k > 0.0)) status = 5;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 6;
-    else if (!((tau >= (1.0/1000000.0)) && (tau <= 10))) status = 7;
+    else if (!(isfinite(m) && m > 0)) status = 3;
+    else if (!(isfinite(M) && M > 0)) status = 4;
+    else if (!(isfinite(k) && k > 0)) status = 5;
+    else if (!(isfinite(ks) && ks > 0)) status = 6;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 10))) status = 7;
     else if (!((P >= -1000) && (P <= 1000))) status = 8;
-    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 9;
-    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 10;
-    else if (!((k >= 500) && (k <= 500000000))) status = 11;
-    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 12;
-    else if (!(((1.0/2.0))*sqrt(2)*tau*sqrt(M*k + M*ks + ks*m + sqrt((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(sqrt(M)*sqrt(m)) <= 1000)) status = 13;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 9;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 10;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 11;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 12;
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 36; ++i) A[i] = NAN;
+        for (int i = 0; i < 36; ++i) A[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = M*k;
-    const double w1 = ks*m;
-    const double w2 = 2*w0;
-    const double w3 = (M*M);
-    const double w4 = (ks*ks);
-    const double w5 = 2*M*m;
-    const double w6 = 2*k*ks;
-    const double w7 = M*ks + w0 + w1 + sqrt((k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4 + w3*w6 + w4*w5);
-    const double w8 = (1.0/w7);
-    const double w9 = (1.0/M);
-    const double w10 = m*w9;
-    const double w11 = w10*((-w2*w8 + 1)*(-w2*w8 + 1)) + 1;
-    const double w12 = P - 1;
-    const double w13 = -w12;
-    const double w14 = w6*w8;
-    const double w15 = (1.0/m);
-    const double w16 = ((1.0/2.0))*w15*w7*w9;
-    const double w17 = ((1.0/2.0))*w7/ks;
-    const double w18 = w10*((-w15*w17 + 1)*(-w15*w17 + 1)) + 1;
-    const double w19 = w12/(sqrt(w11)*sqrt(w18));
-    const double w20 = sqrt(2);
-    const double w21 = tau*w20;
-    const double w22 = sqrt(k);
-    const double w23 = sqrt(ks);
-    const double w24 = sqrt(w8);
-    const double w25 = w22*w23*w24;
-    const double w26 = w21*w25;
-    const double w27 = cos(w26);
-    const double w28 = w20*sin(w26);
-    const double w29 = ((1.0/2.0))*w28/(w22*w23*w24);
-    const double w30 = sqrt(M);
-    const double w31 = sqrt(m);
-    const double w32 = sqrt(w7);
-    const double w33 = ((1.0/2.0))*w32/(w30*w31);
-    const double w34 = w21*w33;
-    const double w35 = cos(w34);
-    const double w36 = w20*sin(w34);
-    const double w37 = w30*w31*w36/w32;
-    A[0] = 0;
-    A[1] = 0;
-    A[2] = w13*w14/w11;
-    A[3] = w16*w19;
-    A[4] = 0;
-    A[5] = 0;
-    A[6] = 0;
-    A[7] = 0;
-    A[8] = w14*w19;
-    A[9] = w13*w16/w18;
-    A[10] = 0;
-    A[11] = 0;
-    A[12] = w17*(1 - w27)/k;
-    A[13] = 0;
-    A[14] = w27;
-    A[15] = 0;
-    A[16] = w29;
-    A[17] = 0;
-    A[18] = 0;
-    A[19] = w5*w8*(1 - w35);
-    A[20] = 0;
-    A[21] = w35;
-    A[22] = 0;
-    A[23] = w37;
-    A[24] = w29;
-    A[25] = 0;
-    A[26] = -w25*w28;
-    A[27] = 0;
-    A[28] = w27;
-    A[29] = 0;
-    A[30] = 0;
-    A[31] = w37;
-    A[32] = 0;
-    A[33] = -w33*w36;
-    A[34] = 0;
-    A[35] = w35;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = M*k;
+        const forcestab_real w1 = ks*m;
+        const forcestab_real w2 = 2*w0;
+        const forcestab_real w3 = (M*M);
+        const forcestab_real w4 = (ks*ks);
+        const forcestab_real w5 = 2*M*m;
+        const forcestab_real w6 = 2*k*ks;
+        const forcestab_real w7 = M*ks + w0 + w1 + FORCESTAB_SQRT((k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4 + w3*w6 + w4*w5);
+        const forcestab_real w8 = (FORCESTAB_R(1.0)/w7);
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/M);
+        const forcestab_real w10 = m*w9;
+        const forcestab_real w11 = w10*((-w2*w8 + 1)*(-w2*w8 + 1)) + 1;
+        const forcestab_real w12 = P - 1;
+        const forcestab_real w13 = -w12;
+        const forcestab_real w14 = w6*w8;
+        const forcestab_real w15 = (FORCESTAB_R(1.0)/m);
+        const forcestab_real w16 = (FORCESTAB_R(0.5))*w15*w7*w9;
+        const forcestab_real w17 = (FORCESTAB_R(0.5))*w7/ks;
+        const forcestab_real w18 = w10*((-w15*w17 + 1)*(-w15*w17 + 1)) + 1;
+        const forcestab_real w19 = w12/(FORCESTAB_SQRT(w11)*FORCESTAB_SQRT(w18));
+        const forcestab_real w20 = FORCESTAB_SQRT(2);
+        const forcestab_real w21 = tau*w20;
+        const forcestab_real w22 = FORCESTAB_SQRT(k);
+        const forcestab_real w23 = FORCESTAB_SQRT(ks);
+        const forcestab_real w24 = FORCESTAB_SQRT(w8);
+        const forcestab_real w25 = w22*w23*w24;
+        const forcestab_real w26 = w21*w25;
+        const forcestab_real w27 = FORCESTAB_COS(w26);
+        const forcestab_real w28 = w20*FORCESTAB_SIN(w26);
+        const forcestab_real w29 = (FORCESTAB_R(0.5))*w28/(w22*w23*w24);
+        const forcestab_real w30 = FORCESTAB_SQRT(M);
+        const forcestab_real w31 = FORCESTAB_SQRT(m);
+        const forcestab_real w32 = FORCESTAB_SQRT(w7);
+        const forcestab_real w33 = (FORCESTAB_R(0.5))*w32/(w30*w31);
+        const forcestab_real w34 = w21*w33;
+        const forcestab_real w35 = FORCESTAB_COS(w34);
+        const forcestab_real w36 = w20*FORCESTAB_SIN(w34);
+        const forcestab_real w37 = w30*w31*w36/w32;
+
+        A[0] = 0;
+        A[1] = 0;
+        A[2] = w13*w14/w11;
+        A[3] = w16*w19;
+        A[4] = 0;
+        A[5] = 0;
+        A[6] = 0;
+        A[7] = 0;
+        A[8] = w14*w19;
+        A[9] = w13*w16/w18;
+        A[10] = 0;
+        A[11] = 0;
+        A[12] = w17*(1 - w27)/k;
+        A[13] = 0;
+        A[14] = w27;
+        A[15] = 0;
+        A[16] = w29;
+        A[17] = 0;
+        A[18] = 0;
+        A[19] = w5*w8*(1 - w35);
+        A[20] = 0;
+        A[21] = w35;
+        A[22] = 0;
+        A[23] = w37;
+        A[24] = w29;
+        A[25] = 0;
+        A[26] = -w25*w28;
+        A[27] = 0;
+        A[28] = w27;
+        A[29] = 0;
+        A[30] = 0;
+        A[31] = w37;
+        A[32] = 0;
+        A[33] = -w33*w36;
+        A[34] = 0;
+        A[35] = w35;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Characteristic polynomial of A divided by z^1 (monic, degree 5), leading coefficient first. Eq. (26). */
-int forcestab_two_dof_sampled_map_charpoly(double tau, double P, double m, double M, double k, double ks, double *c0, double *c1, double *c2, double *c3, double *c4, double *c5)
+int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *c0, forcestab_real *c1, forcestab_real *c2, forcestab_real *c3, forcestab_real *c4, forcestab_real *c5)
 {
     int status = FORCESTAB_OK;
     if (!c0 || !c1 || !c2 || !c3 || !c4 || !c5) {
-        if (c0) *c0 = NAN;
-        if (c1) *c1 = NAN;
-        if (c2) *c2 = NAN;
-        if (c3) *c3 = NAN;
-        if (c4) *c4 = NAN;
-        if (c5) *c5 = NAN;
+        if (c0) *c0 = FORCESTAB_NAN;
+        if (c1) *c1 = FORCESTAB_NAN;
+        if (c2) *c2 = FORCESTAB_NAN;
+        if (c3) *c3 = FORCESTAB_NAN;
+        if (c4) *c4 = FORCESTAB_NAN;
+        if (c5) *c5 = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(tau) && tau > 0.0)) status = 1;
+    if (!(isfinite(tau) && tau > 0)) status = 1;
     else if (!(isfinite(P))) status = 2;
-    else if (!(isfinite(m) && m > 0.0)) status = 3;
-    else if (!(isfinite(M) && M > 0.0)) status = 4;
-    else if (!(isfinite(k) && k > 0.0)) status = 5;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 6;
-    else if (!((tau >= (1.0/1000000.0)) && (tau <= 10))) status = 7;
+    else if (!(isfinite(m) && m > 0)) status = 3;
+    else if (!(isfinite(M) && M > 0)) status = 4;
+    else if (!(isfinite(k) && k > 0)) status = 5;
+    else if (!(isfinite(ks) && ks > 0)) status = 6;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 10))) status = 7;
     else if (!((P >= -1000) && (P <= 1000))) status = 8;
-    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 9;
-    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 10;
-    else if (!((k >= 500) && (k <= 500000000))) status = 11;
-    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 12;
-    else if (!(((1.0/2.0))*sqrt(2)*tau*sqrt(M*k + M*ks + ks*m + sqrt((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(sqrt(M)*sqrt(m)) <= 1000)) status = 13;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 9;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 10;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 11;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 12;
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
 
     if (status != FORCESTAB_OK) {
-        *c0 = NAN;
-        *c1 = NAN;
-        *c2 = NAN;
-        *c3 = NAN;
-        *c4 = NAN;
-        *c5 = NAN;
+        *c0 = FORCESTAB_NAN;
+        *c1 = FORCESTAB_NAN;
+        *c2 = FORCESTAB_NAN;
+        *c3 = FORCESTAB_NAN;
+        *c4 = FORCESTAB_NAN;
+        *c5 = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = M*k;
-    const double w1 = ks*m;
-    const double w2 = 2*w0;
-    const double w3 = (M*M);
-    const double w4 = (ks*ks);
-    const double w5 = M*ks + w0 + w1 + sqrt(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2 + w3*w4);
-    const double w6 = sqrt(2)*tau;
-    const double w7 = cos(((1.0/2.0))*sqrt(w5)*w6/(sqrt(M)*sqrt(m)));
-    const double w8 = 2*w7;
-    const double w9 = (1.0/w5);
-    const double w10 = cos(sqrt(k)*sqrt(ks)*w6*sqrt(w9));
-    const double w11 = 2*w10;
-    const double w12 = m/M;
-    const double w13 = w12*((-w2*w9 + 1)*(-w2*w9 + 1));
-    const double w14 = w13 + 1;
-    const double w15 = w12*((1 - (1.0/2.0)*w5/(ks*m))*(1 - (1.0/2.0)*w5/(ks*m)));
-    const double w16 = w15 + 1;
-    const double w17 = w14*w16;
-    const double w18 = w14*w7;
-    const double w19 = w10*w16;
-    const double w20 = P*w14;
-    const double w21 = P*w16;
-    const double w22 = w20*w7;
-    const double w23 = w10*w21;
-    const double w24 = -w13 - w15 + w18 + w19 + w20 + w21 - w22 - w23 - 2;
-    const double w25 = 1/(w14*w16);
-    const double w26 = w11*w14;
-    const double w27 = w16*w8;
-    const double w28 = w11*w20;
-    const double w29 = w21*w8;
-    const double w30 = w11*w18;
-    const double w31 = w11*w7;
-    const double w32 = w16*w31;
-    const double w33 = w11*w22;
-    const double w34 = w21*w31;
-    const double w35 = w13 + w15 - w18 - w19 + 2;
-    *c0 = 1;
-    *c1 = -w11 - w8;
-    *c2 = w25*(2*w17 + 4*w18*w19 + w24);
-    *c3 = -w25*(w11*w17 + w17*w8 - w20 - w21 + w22 + w23 - w26 - w27 + w28 + w29 + w30 + w32 - w33 - w34 + w35);
-    *c4 = w25*(w17 + w24 + w26 + w27 - w28 - w29 - w30 - w32 + w33 + w34);
-    *c5 = w25*w35*(P - 1);
+    {
+        const forcestab_real w0 = M*k;
+        const forcestab_real w1 = ks*m;
+        const forcestab_real w2 = 2*w0;
+        const forcestab_real w3 = (M*M);
+        const forcestab_real w4 = (ks*ks);
+        const forcestab_real w5 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2 + w3*w4);
+        const forcestab_real w6 = FORCESTAB_SQRT(2)*tau;
+        const forcestab_real w7 = FORCESTAB_COS((FORCESTAB_R(0.5))*FORCESTAB_SQRT(w5)*w6/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)));
+        const forcestab_real w8 = 2*w7;
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/w5);
+        const forcestab_real w10 = FORCESTAB_COS(FORCESTAB_SQRT(k)*FORCESTAB_SQRT(ks)*w6*FORCESTAB_SQRT(w9));
+        const forcestab_real w11 = 2*w10;
+        const forcestab_real w12 = m/M;
+        const forcestab_real w13 = w12*((-w2*w9 + 1)*(-w2*w9 + 1));
+        const forcestab_real w14 = w13 + 1;
+        const forcestab_real w15 = w12*((1 - FORCESTAB_R(0.5)*w5/(ks*m))*(1 - FORCESTAB_R(0.5)*w5/(ks*m)));
+        const forcestab_real w16 = w15 + 1;
+        const forcestab_real w17 = w14*w16;
+        const forcestab_real w18 = w14*w7;
+        const forcestab_real w19 = w10*w16;
+        const forcestab_real w20 = P*w14;
+        const forcestab_real w21 = P*w16;
+        const forcestab_real w22 = w20*w7;
+        const forcestab_real w23 = w10*w21;
+        const forcestab_real w24 = -w13 - w15 + w18 + w19 + w20 + w21 - w22 - w23 - 2;
+        const forcestab_real w25 = 1/(w14*w16);
+        const forcestab_real w26 = w11*w14;
+        const forcestab_real w27 = w16*w8;
+        const forcestab_real w28 = w11*w20;
+        const forcestab_real w29 = w21*w8;
+        const forcestab_real w30 = w11*w18;
+        const forcestab_real w31 = w11*w7;
+        const forcestab_real w32 = w16*w31;
+        const forcestab_real w33 = w11*w22;
+        const forcestab_real w34 = w21*w31;
+        const forcestab_real w35 = w13 + w15 - w18 - w19 + 2;
+
+        *c0 = 1;
+        *c1 = -w11 - w8;
+        *c2 = w25*(2*w17 + 4*w18*w19 + w24);
+        *c3 = -w25*(w11*w17 + w17*w8 - w20 - w21 + w22 + w23 - w26 - w27 + w28 + w29 + w30 + w32 - w33 - w34 + w35);
+        *c4 = w25*(w17 + w24 + w26 + w27 - w28 - w29 - w30 - w32 + w33 + w34);
+        *c5 = w25*w35*(P - 1);
+        return FORCESTAB_OK;
+    }
+}
+
+/* Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound. Eq. (26): the terms free of P, then any P. */
+int forcestab_two_dof_sampled_map_stable_prepare(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_two_dof_sampled_map_stable_prepared *prepared)
+{
+    int status = FORCESTAB_OK;
+    if (!prepared) return FORCESTAB_ENULL;
+    if (!(isfinite(tau) && tau > 0)) status = 1;
+    else if (!(isfinite(m) && m > 0)) status = 3;
+    else if (!(isfinite(M) && M > 0)) status = 4;
+    else if (!(isfinite(k) && k > 0)) status = 5;
+    else if (!(isfinite(ks) && ks > 0)) status = 6;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 10))) status = 7;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 9;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 10;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 11;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 12;
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
+
+    prepared->status = status;
+    if (status != FORCESTAB_OK) return status;
+    {
+        const forcestab_real w0 = M*k;
+        const forcestab_real w1 = ks*m;
+        const forcestab_real w2 = 2*w0;
+        const forcestab_real w3 = (M*M);
+        const forcestab_real w4 = (ks*ks);
+        const forcestab_real w5 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2 + w3*w4);
+        const forcestab_real w6 = FORCESTAB_SQRT(2)*tau;
+        const forcestab_real w7 = FORCESTAB_COS((FORCESTAB_R(0.5))*FORCESTAB_SQRT(w5)*w6/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)));
+        const forcestab_real w8 = 2*w7;
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/w5);
+        const forcestab_real w10 = FORCESTAB_COS(FORCESTAB_SQRT(k)*FORCESTAB_SQRT(ks)*w6*FORCESTAB_SQRT(w9));
+        const forcestab_real w11 = 2*w10;
+        const forcestab_real w12 = m/M;
+        const forcestab_real w13 = w12*((-w2*w9 + 1)*(-w2*w9 + 1));
+        const forcestab_real w14 = w13 + 1;
+        const forcestab_real w15 = w12*((1 - FORCESTAB_R(0.5)*w5/(ks*m))*(1 - FORCESTAB_R(0.5)*w5/(ks*m)));
+        const forcestab_real w16 = w15 + 1;
+        const forcestab_real w17 = w14*w16;
+        const forcestab_real w18 = w14*w7;
+        const forcestab_real w19 = w10*w16;
+        const forcestab_real w25 = 1/(w14*w16);
+        const forcestab_real w26 = w11*w14;
+        const forcestab_real w27 = w16*w8;
+        const forcestab_real w30 = w11*w18;
+        const forcestab_real w31 = w11*w7;
+        const forcestab_real w32 = w16*w31;
+        const forcestab_real w35 = w13 + w15 - w18 - w19 + 2;
+        const forcestab_real c0 = 1;
+        const forcestab_real w36 = (FORCESTAB_R(1.0)/c0);
+        const forcestab_real w37 = (FORCESTAB_R(1.0)/(c0*c0));
+        const forcestab_real c1 = -w11 - w8;
+        const forcestab_real sc0 = c1*w36;
+        const forcestab_real w38 = FORCESTAB_FABS(sc0);
+        const forcestab_real w43 = FORCESTAB_R(4.0)*FORCESTAB_UNIT_ROUNDOFF;
+        const forcestab_real sc6 = -c1*w37;
+        const forcestab_real sc7 = w36;
+        const forcestab_real sc9 = w36;
+        const forcestab_real sc11 = w36;
+        const forcestab_real sc13 = w36;
+        const forcestab_real sc15 = w36;
+        const forcestab_real sc16 = FORCESTAB_UNIT_ROUNDOFF*w38;
+        const forcestab_real w48 = 2*FORCESTAB_UNIT_ROUNDOFF;
+
+        prepared->w7 = w7;
+        prepared->w8 = w8;
+        prepared->w10 = w10;
+        prepared->w11 = w11;
+        prepared->w13 = w13;
+        prepared->w14 = w14;
+        prepared->w15 = w15;
+        prepared->w16 = w16;
+        prepared->w17 = w17;
+        prepared->w18 = w18;
+        prepared->w19 = w19;
+        prepared->w25 = w25;
+        prepared->w26 = w26;
+        prepared->w27 = w27;
+        prepared->w30 = w30;
+        prepared->w31 = w31;
+        prepared->w32 = w32;
+        prepared->w35 = w35;
+        prepared->c0 = c0;
+        prepared->w36 = w36;
+        prepared->w37 = w37;
+        prepared->c1 = c1;
+        prepared->sc0 = sc0;
+        prepared->w38 = w38;
+        prepared->w43 = w43;
+        prepared->sc6 = sc6;
+        prepared->sc7 = sc7;
+        prepared->sc9 = sc9;
+        prepared->sc11 = sc11;
+        prepared->sc13 = sc13;
+        prepared->sc15 = sc15;
+        prepared->sc16 = sc16;
+        prepared->w48 = w48;
+    }
     return FORCESTAB_OK;
 }
 
+int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sampled_map_stable_prepared *prepared, forcestab_real P, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2, forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5)
+{
+    int status = FORCESTAB_OK;
+    if (!prepared || !stable || !margin1 || !margin2 || !margin3 || !margin4 || !margin5) {
+        if (stable) *stable = FORCESTAB_NAN;
+        if (margin1) *margin1 = FORCESTAB_NAN;
+        if (margin2) *margin2 = FORCESTAB_NAN;
+        if (margin3) *margin3 = FORCESTAB_NAN;
+        if (margin4) *margin4 = FORCESTAB_NAN;
+        if (margin5) *margin5 = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(prepared->status == FORCESTAB_OK)) status = prepared->status;
+    else if (!(isfinite(P))) status = 2;
+    else if (!((P >= -1000) && (P <= 1000))) status = 8;
+
+    if (status != FORCESTAB_OK) {
+        *stable = FORCESTAB_NAN;
+        *margin1 = FORCESTAB_NAN;
+        *margin2 = FORCESTAB_NAN;
+        *margin3 = FORCESTAB_NAN;
+        *margin4 = FORCESTAB_NAN;
+        *margin5 = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w7 = prepared->w7;
+        const forcestab_real w8 = prepared->w8;
+        const forcestab_real w10 = prepared->w10;
+        const forcestab_real w11 = prepared->w11;
+        const forcestab_real w13 = prepared->w13;
+        const forcestab_real w14 = prepared->w14;
+        const forcestab_real w15 = prepared->w15;
+        const forcestab_real w16 = prepared->w16;
+        const forcestab_real w17 = prepared->w17;
+        const forcestab_real w18 = prepared->w18;
+        const forcestab_real w19 = prepared->w19;
+        const forcestab_real w25 = prepared->w25;
+        const forcestab_real w26 = prepared->w26;
+        const forcestab_real w27 = prepared->w27;
+        const forcestab_real w30 = prepared->w30;
+        const forcestab_real w31 = prepared->w31;
+        const forcestab_real w32 = prepared->w32;
+        const forcestab_real w35 = prepared->w35;
+        const forcestab_real c0 = prepared->c0;
+        const forcestab_real w36 = prepared->w36;
+        const forcestab_real w37 = prepared->w37;
+        const forcestab_real c1 = prepared->c1;
+        const forcestab_real sc0 = prepared->sc0;
+        const forcestab_real w38 = prepared->w38;
+        const forcestab_real w43 = prepared->w43;
+        const forcestab_real sc6 = prepared->sc6;
+        const forcestab_real sc7 = prepared->sc7;
+        const forcestab_real sc9 = prepared->sc9;
+        const forcestab_real sc11 = prepared->sc11;
+        const forcestab_real sc13 = prepared->sc13;
+        const forcestab_real sc15 = prepared->sc15;
+        const forcestab_real sc16 = prepared->sc16;
+        const forcestab_real w48 = prepared->w48;
+        const forcestab_real w20 = P*w14;
+        const forcestab_real w21 = P*w16;
+        const forcestab_real w22 = w20*w7;
+        const forcestab_real w23 = w10*w21;
+        const forcestab_real w24 = -w13 - w15 + w18 + w19 + w20 + w21 - w22 - w23 - 2;
+        const forcestab_real w28 = w11*w20;
+        const forcestab_real w29 = w21*w8;
+        const forcestab_real w33 = w11*w22;
+        const forcestab_real w34 = w21*w31;
+        const forcestab_real c2 = w25*(2*w17 + 4*w18*w19 + w24);
+        const forcestab_real c3 = -w25*(w11*w17 + w17*w8 - w20 - w21 + w22 + w23 - w26 - w27 + w28 + w29 + w30 + w32 - w33 - w34 + w35);
+        const forcestab_real c4 = w25*(w17 + w24 + w26 + w27 - w28 - w29 - w30 - w32 + w33 + w34);
+        const forcestab_real c5 = w25*w35*(P - 1);
+        const forcestab_real sc1 = c2*w36;
+        const forcestab_real w39 = FORCESTAB_FABS(sc1);
+        const forcestab_real sc2 = c3*w36;
+        const forcestab_real w40 = FORCESTAB_FABS(sc2);
+        const forcestab_real sc3 = c4*w36;
+        const forcestab_real w41 = FORCESTAB_FABS(sc3);
+        const forcestab_real sc4 = c5*w36;
+        const forcestab_real w42 = FORCESTAB_FABS(sc4);
+        const forcestab_real sc5 = FORCESTAB_R(9007.1992547409918)*FORCESTAB_UNIT_ROUNDOFF*FORCESTAB_FMAX(FORCESTAB_FABS(c0), FORCESTAB_FMAX(FORCESTAB_FABS(c1), FORCESTAB_FMAX(FORCESTAB_FABS(c2), FORCESTAB_FMAX(FORCESTAB_FABS(c3), FORCESTAB_FMAX(FORCESTAB_FABS(c4), FORCESTAB_FABS(c5))))));
+        const forcestab_real sc8 = -c2*w37;
+        const forcestab_real sc10 = -c3*w37;
+        const forcestab_real sc12 = -c4*w37;
+        const forcestab_real sc14 = -c5*w37;
+        const forcestab_real sc17 = FORCESTAB_UNIT_ROUNDOFF*w39;
+        const forcestab_real sc18 = FORCESTAB_UNIT_ROUNDOFF*w40;
+        const forcestab_real sc19 = FORCESTAB_UNIT_ROUNDOFF*w41;
+        const forcestab_real sc20 = FORCESTAB_UNIT_ROUNDOFF*w42;
+        const forcestab_real sc21 = sc20 + sc5*(FORCESTAB_FABS(sc14) + FORCESTAB_FABS(sc15));
+        const forcestab_real sc22 = 1 - (sc4*sc4);
+        const forcestab_real sc23 = FORCESTAB_R(2.0)*(sc21*sc21) + FORCESTAB_R(4.0)*sc21*w42 + w43;
+        const int w44 = sc22 > sc23;
+        const forcestab_real sc24 = ((w44) ? (sc22) : (1));
+        const forcestab_real w45 = (FORCESTAB_R(1.0)/sc24);
+        const forcestab_real w46 = sc3*sc4;
+        const forcestab_real sc25 = w45*(sc0 - w46);
+        const forcestab_real w47 = FORCESTAB_FABS(sc25);
+        const forcestab_real w49 = FORCESTAB_UNIT_ROUNDOFF + 2*sc20*w42;
+        const forcestab_real w50 = sc7*w45;
+        const forcestab_real w51 = sc13*w45;
+        const forcestab_real w52 = sc2*sc4;
+        const forcestab_real sc26 = FORCESTAB_UNIT_ROUNDOFF*w47 + w45*(sc16 + sc19*w42 + sc20*w41 + w47*w49 + w48*(w38 + FORCESTAB_FABS(w46)));
+        const forcestab_real sc27 = w45*(-sc12*sc4 + 2*sc14*sc25*sc4 - sc14*sc3 + sc6);
+        const forcestab_real sc28 = w50;
+        const forcestab_real sc29 = -sc4*w51;
+        const forcestab_real sc30 = w45*(2*sc15*sc25*sc4 - sc15*sc3);
+        const forcestab_real sc31 = w45*(sc1 - w52);
+        const forcestab_real w53 = FORCESTAB_FABS(sc31);
+        const forcestab_real w54 = sc9*w45;
+        const forcestab_real w55 = sc11*w45;
+        const forcestab_real w56 = sc1*sc4;
+        const forcestab_real sc32 = FORCESTAB_UNIT_ROUNDOFF*w53 + w45*(sc17 + sc18*w42 + sc20*w40 + w48*(w39 + FORCESTAB_FABS(w52)) + w49*w53);
+        const forcestab_real sc33 = w45*(-sc10*sc4 - sc14*sc2 + 2*sc14*sc31*sc4 + sc8);
+        const forcestab_real sc34 = w54;
+        const forcestab_real sc35 = -sc4*w55;
+        const forcestab_real sc36 = w45*(-sc15*sc2 + 2*sc15*sc31*sc4);
+        const forcestab_real sc37 = w45*(sc2 - w56);
+        const forcestab_real w57 = FORCESTAB_FABS(sc37);
+        const forcestab_real w58 = sc0*sc4;
+        const forcestab_real sc38 = FORCESTAB_UNIT_ROUNDOFF*w57 + w45*(sc17*w42 + sc18 + sc20*w39 + w48*(w40 + FORCESTAB_FABS(w56)) + w49*w57);
+        const forcestab_real sc39 = w45*(-sc1*sc14 + sc10 + 2*sc14*sc37*sc4 - sc4*sc8);
+        const forcestab_real sc40 = -sc4*w54;
+        const forcestab_real sc41 = w55;
+        const forcestab_real sc42 = w45*(-sc1*sc15 + 2*sc15*sc37*sc4);
+        const forcestab_real sc43 = w45*(sc3 - w58);
+        const forcestab_real w59 = FORCESTAB_FABS(sc43);
+        const forcestab_real sc44 = FORCESTAB_UNIT_ROUNDOFF*w59 + w45*(sc16*w42 + sc19 + sc20*w38 + w48*(w41 + FORCESTAB_FABS(w58)) + w49*w59);
+        const forcestab_real sc45 = w45*(-sc0*sc14 + sc12 + 2*sc14*sc4*sc43 - sc4*sc6);
+        const forcestab_real sc46 = -sc4*w50;
+        const forcestab_real sc47 = w51;
+        const forcestab_real sc48 = w45*(-sc0*sc15 + 2*sc15*sc4*sc43);
+        const forcestab_real sc49 = sc44 + sc5*(FORCESTAB_FABS(sc45) + FORCESTAB_FABS(sc46) + FORCESTAB_FABS(sc47) + FORCESTAB_FABS(sc48));
+        const forcestab_real sc50 = 1 - (sc43*sc43);
+        const forcestab_real sc51 = FORCESTAB_R(2.0)*(sc49*sc49) + FORCESTAB_R(4.0)*sc49*w59 + w43;
+        const int w60 = sc50 > sc51;
+        const forcestab_real sc52 = ((w44) ? (sc50) : (FORCESTAB_NAN));
+        const forcestab_real sc53 = ((w60) ? (sc50) : (1));
+        const forcestab_real w61 = (FORCESTAB_R(1.0)/sc53);
+        const forcestab_real w62 = sc37*sc43;
+        const forcestab_real sc54 = w61*(sc25 - w62);
+        const forcestab_real w63 = FORCESTAB_FABS(sc54);
+        const forcestab_real w64 = FORCESTAB_UNIT_ROUNDOFF + 2*sc44*w59;
+        const forcestab_real w65 = 2*sc43*sc54;
+        const forcestab_real w66 = sc40*w61;
+        const forcestab_real w67 = sc41*w61;
+        const forcestab_real w68 = sc31*sc43;
+        const forcestab_real sc55 = FORCESTAB_UNIT_ROUNDOFF*w63 + w61*(sc26 + sc38*w59 + sc44*w57 + w48*(w47 + FORCESTAB_FABS(w62)) + w63*w64);
+        const forcestab_real sc56 = w61*(sc27 - sc37*sc45 - sc39*sc43 + sc45*w65);
+        const forcestab_real sc57 = w61*(sc28 - sc37*sc46 + sc46*w65);
+        const forcestab_real sc58 = -sc43*w66;
+        const forcestab_real sc59 = -sc43*w67;
+        const forcestab_real sc60 = w61*(sc29 - sc37*sc47 + sc47*w65);
+        const forcestab_real sc61 = w61*(sc30 - sc37*sc48 - sc42*sc43 + sc48*w65);
+        const forcestab_real sc62 = w61*(sc31 - w68);
+        const forcestab_real w69 = FORCESTAB_FABS(sc62);
+        const forcestab_real w70 = sc25*sc43;
+        const forcestab_real sc63 = FORCESTAB_UNIT_ROUNDOFF*w69 + w61*(sc32*w59 + sc32 + sc44*w53 + w48*(w53 + FORCESTAB_FABS(w68)) + w64*w69);
+        const forcestab_real sc64 = w61*(-sc31*sc45 - sc33*sc43 + sc33 + 2*sc43*sc45*sc62);
+        const forcestab_real sc65 = w61*(-sc31*sc46 + 2*sc43*sc46*sc62);
+        const forcestab_real sc66 = w61*(-sc34*sc43 + sc34);
+        const forcestab_real sc67 = w61*(-sc35*sc43 + sc35);
+        const forcestab_real sc68 = w61*(-sc31*sc47 + 2*sc43*sc47*sc62);
+        const forcestab_real sc69 = w61*(-sc31*sc48 - sc36*sc43 + sc36 + 2*sc43*sc48*sc62);
+        const forcestab_real sc70 = w61*(sc37 - w70);
+        const forcestab_real w71 = FORCESTAB_FABS(sc70);
+        const forcestab_real sc71 = FORCESTAB_UNIT_ROUNDOFF*w71 + w61*(sc26*w59 + sc38 + sc44*w47 + w48*(w57 + FORCESTAB_FABS(w70)) + w64*w71);
+        const forcestab_real sc72 = w61*(-sc25*sc45 - sc27*sc43 + sc39 + 2*sc43*sc45*sc70);
+        const forcestab_real sc73 = w61*(-sc25*sc46 - sc28*sc43 + 2*sc43*sc46*sc70);
+        const forcestab_real sc74 = w66;
+        const forcestab_real sc75 = w67;
+        const forcestab_real sc76 = w61*(-sc25*sc47 - sc29*sc43 + 2*sc43*sc47*sc70);
+        const forcestab_real sc77 = w61*(-sc25*sc48 - sc30*sc43 + sc42 + 2*sc43*sc48*sc70);
+        const forcestab_real sc78 = sc5*(FORCESTAB_FABS(sc72) + FORCESTAB_FABS(sc73) + FORCESTAB_FABS(sc74) + FORCESTAB_FABS(sc75) + FORCESTAB_FABS(sc76) + FORCESTAB_FABS(sc77)) + sc71;
+        const forcestab_real sc79 = 1 - (sc70*sc70);
+        const forcestab_real sc80 = FORCESTAB_R(2.0)*(sc78*sc78) + FORCESTAB_R(4.0)*sc78*w71 + w43;
+        const int w72 = sc79 > sc80;
+        const forcestab_real sc81 = (((w44) && (w60)) ? (sc79) : (FORCESTAB_NAN));
+        const forcestab_real sc82 = ((w72) ? (sc79) : (1));
+        const forcestab_real w73 = (FORCESTAB_R(1.0)/sc82);
+        const forcestab_real w74 = sc62*sc70;
+        const forcestab_real sc83 = w73*(sc54 - w74);
+        const forcestab_real w75 = FORCESTAB_FABS(sc83);
+        const forcestab_real w76 = FORCESTAB_UNIT_ROUNDOFF + 2*sc71*w71;
+        const forcestab_real w77 = 2*sc70*sc83;
+        const forcestab_real w78 = sc54*sc70;
+        const forcestab_real sc84 = FORCESTAB_UNIT_ROUNDOFF*w75 + w73*(sc55 + sc63*w71 + sc71*w69 + w48*(w63 + FORCESTAB_FABS(w74)) + w75*w76);
+        const forcestab_real sc85 = w73*(sc56 - sc62*sc72 - sc64*sc70 + sc72*w77);
+        const forcestab_real sc86 = w73*(sc57 - sc62*sc73 - sc65*sc70 + sc73*w77);
+        const forcestab_real sc87 = w73*(sc58 - sc62*sc74 - sc66*sc70 + sc74*w77);
+        const forcestab_real sc88 = w73*(sc59 - sc62*sc75 - sc67*sc70 + sc75*w77);
+        const forcestab_real sc89 = w73*(sc60 - sc62*sc76 - sc68*sc70 + sc76*w77);
+        const forcestab_real sc90 = w73*(sc61 - sc62*sc77 - sc69*sc70 + sc77*w77);
+        const forcestab_real sc91 = w73*(sc62 - w78);
+        const forcestab_real w79 = FORCESTAB_FABS(sc91);
+        const forcestab_real sc92 = FORCESTAB_UNIT_ROUNDOFF*w79 + w73*(sc55*w71 + sc63 + sc71*w63 + w48*(w69 + FORCESTAB_FABS(w78)) + w76*w79);
+        const forcestab_real sc93 = w73*(-sc54*sc72 - sc56*sc70 + sc64 + 2*sc70*sc72*sc91);
+        const forcestab_real sc94 = w73*(-sc54*sc73 - sc57*sc70 + sc65 + 2*sc70*sc73*sc91);
+        const forcestab_real sc95 = w73*(-sc54*sc74 - sc58*sc70 + sc66 + 2*sc70*sc74*sc91);
+        const forcestab_real sc96 = w73*(-sc54*sc75 - sc59*sc70 + sc67 + 2*sc70*sc75*sc91);
+        const forcestab_real sc97 = w73*(-sc54*sc76 - sc60*sc70 + sc68 + 2*sc70*sc76*sc91);
+        const forcestab_real sc98 = w73*(-sc54*sc77 - sc61*sc70 + sc69 + 2*sc70*sc77*sc91);
+        const forcestab_real sc99 = sc5*(FORCESTAB_FABS(sc93) + FORCESTAB_FABS(sc94) + FORCESTAB_FABS(sc95) + FORCESTAB_FABS(sc96) + FORCESTAB_FABS(sc97) + FORCESTAB_FABS(sc98)) + sc92;
+        const forcestab_real sc100 = 1 - (sc91*sc91);
+        const forcestab_real sc101 = FORCESTAB_R(2.0)*(sc99*sc99) + FORCESTAB_R(4.0)*sc99*w79 + w43;
+        const int w80 = sc100 > sc101;
+        const forcestab_real sc102 = (((w44) && (w60) && (w72)) ? (sc100) : (FORCESTAB_NAN));
+        const forcestab_real sc103 = ((w80) ? (sc100) : (1));
+        const forcestab_real w81 = (FORCESTAB_R(1.0)/sc103);
+        const forcestab_real w82 = sc83*sc91;
+        const forcestab_real sc104 = w81*(sc83 - w82);
+        const forcestab_real w83 = FORCESTAB_FABS(sc104);
+        const forcestab_real w84 = 2*sc104*sc91;
+        const forcestab_real sc105 = FORCESTAB_UNIT_ROUNDOFF*w83 + w81*(sc84*w79 + sc84 + sc92*w75 + w48*(w75 + FORCESTAB_FABS(w82)) + w83*(FORCESTAB_UNIT_ROUNDOFF + 2*sc92*w79));
+        const forcestab_real sc106 = w81*(-sc83*sc93 - sc85*sc91 + sc85 + sc93*w84);
+        const forcestab_real sc107 = w81*(-sc83*sc94 - sc86*sc91 + sc86 + sc94*w84);
+        const forcestab_real sc108 = w81*(-sc83*sc95 - sc87*sc91 + sc87 + sc95*w84);
+        const forcestab_real sc109 = w81*(-sc83*sc96 - sc88*sc91 + sc88 + sc96*w84);
+        const forcestab_real sc110 = w81*(-sc83*sc97 - sc89*sc91 + sc89 + sc97*w84);
+        const forcestab_real sc111 = w81*(-sc83*sc98 - sc90*sc91 + sc90 + sc98*w84);
+        const forcestab_real sc112 = sc105 + sc5*(FORCESTAB_FABS(sc106) + FORCESTAB_FABS(sc107) + FORCESTAB_FABS(sc108) + FORCESTAB_FABS(sc109) + FORCESTAB_FABS(sc110) + FORCESTAB_FABS(sc111));
+        const forcestab_real sc113 = 1 - (sc104*sc104);
+        const forcestab_real sc114 = FORCESTAB_R(2.0)*(sc112*sc112) + FORCESTAB_R(4.0)*sc112*w83 + w43;
+        const forcestab_real sc115 = (((w44) && (w60) && (w72) && (w80)) ? (sc113) : (FORCESTAB_NAN));
+
+        *stable = ((sc22 < -sc23) ? (0) : (((sc22 <= sc23) ? (FORCESTAB_NAN) : (((sc50 < -sc51) ? (0) : (((sc50 <= sc51) ? (FORCESTAB_NAN) : (((sc79 < -sc80) ? (0) : (((sc79 <= sc80) ? (FORCESTAB_NAN) : (((sc100 < -sc101) ? (0) : (((sc100 <= sc101) ? (FORCESTAB_NAN) : (((sc113 < -sc114) ? (0) : (((sc113 <= sc114) ? (FORCESTAB_NAN) : (1))))))))))))))))))));
+        *margin1 = sc22;
+        *margin2 = sc52;
+        *margin3 = sc81;
+        *margin4 = sc102;
+        *margin5 = sc115;
+        if (isnan(*stable)) {
+            *stable = FORCESTAB_NAN;
+            *margin1 = FORCESTAB_NAN;
+            *margin2 = FORCESTAB_NAN;
+            *margin3 = FORCESTAB_NAN;
+            *margin4 = FORCESTAB_NAN;
+            *margin5 = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        return FORCESTAB_OK;
+    }
+}
+
 /* Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound. Eq. (26). */
-int forcestab_two_dof_sampled_map_stable(double tau, double P, double m, double M, double k, double ks, double *stable, double *margin1, double *margin2, double *margin3, double *margin4, double *margin5)
+int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2, forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5)
 {
     int status = FORCESTAB_OK;
     if (!stable || !margin1 || !margin2 || !margin3 || !margin4 || !margin5) {
-        if (stable) *stable = NAN;
-        if (margin1) *margin1 = NAN;
-        if (margin2) *margin2 = NAN;
-        if (margin3) *margin3 = NAN;
-        if (margin4) *margin4 = NAN;
-        if (margin5) *margin5 = NAN;
+        if (stable) *stable = FORCESTAB_NAN;
+        if (margin1) *margin1 = FORCESTAB_NAN;
+        if (margin2) *margin2 = FORCESTAB_NAN;
+        if (margin3) *margin3 = FORCESTAB_NAN;
+        if (margin4) *margin4 = FORCESTAB_NAN;
+        if (margin5) *margin5 = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(tau) && tau > 0.0)) status = 1;
+    if (!(isfinite(tau) && tau > 0)) status = 1;
     else if (!(isfinite(P))) status = 2;
-    else if (!(isfinite(m) && m > 0.0)) status = 3;
-    else if (!(isfinite(M) && M > 0.0)) status = 4;
-    else if (!(isfinite(k) && k > 0.0)) status = 5;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 6;
-    else if (!((tau >= (1.0/1000000.0)) && (tau <= 10))) status = 7;
+    else if (!(isfinite(m) && m > 0)) status = 3;
+    else if (!(isfinite(M) && M > 0)) status = 4;
+    else if (!(isfinite(k) && k > 0)) status = 5;
+    else if (!(isfinite(ks) && ks > 0)) status = 6;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 10))) status = 7;
     else if (!((P >= -1000) && (P <= 1000))) status = 8;
-    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 9;
-    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 10;
-    else if (!((k >= 500) && (k <= 500000000))) status = 11;
-    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 12;
-    else if (!(((1.0/2.0))*sqrt(2)*tau*sqrt(M*k + M*ks + ks*m + sqrt((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(sqrt(M)*sqrt(m)) <= 1000)) status = 13;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 9;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 10;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 11;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 12;
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
 
     if (status != FORCESTAB_OK) {
-        *stable = NAN;
-        *margin1 = NAN;
-        *margin2 = NAN;
-        *margin3 = NAN;
-        *margin4 = NAN;
-        *margin5 = NAN;
+        *stable = FORCESTAB_NAN;
+        *margin1 = FORCESTAB_NAN;
+        *margin2 = FORCESTAB_NAN;
+        *margin3 = FORCESTAB_NAN;
+        *margin4 = FORCESTAB_NAN;
+        *margin5 = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = M*k;
-    const double w1 = ks*m;
-    const double w2 = 2*w0;
-    const double w3 = (M*M);
-    const double w4 = (ks*ks);
-    const double w5 = M*ks + w0 + w1 + sqrt(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2 + w3*w4);
-    const double w6 = sqrt(2)*tau;
-    const double w7 = cos(((1.0/2.0))*sqrt(w5)*w6/(sqrt(M)*sqrt(m)));
-    const double w8 = 2*w7;
-    const double w9 = (1.0/w5);
-    const double w10 = cos(sqrt(k)*sqrt(ks)*w6*sqrt(w9));
-    const double w11 = 2*w10;
-    const double w12 = m/M;
-    const double w13 = w12*((-w2*w9 + 1)*(-w2*w9 + 1));
-    const double w14 = w13 + 1;
-    const double w15 = w12*((1 - (1.0/2.0)*w5/(ks*m))*(1 - (1.0/2.0)*w5/(ks*m)));
-    const double w16 = w15 + 1;
-    const double w17 = w14*w16;
-    const double w18 = w14*w7;
-    const double w19 = w10*w16;
-    const double w20 = P*w14;
-    const double w21 = P*w16;
-    const double w22 = w20*w7;
-    const double w23 = w10*w21;
-    const double w24 = -w13 - w15 + w18 + w19 + w20 + w21 - w22 - w23 - 2;
-    const double w25 = 1/(w14*w16);
-    const double w26 = w11*w14;
-    const double w27 = w16*w8;
-    const double w28 = w11*w20;
-    const double w29 = w21*w8;
-    const double w30 = w11*w18;
-    const double w31 = w11*w7;
-    const double w32 = w16*w31;
-    const double w33 = w11*w22;
-    const double w34 = w21*w31;
-    const double w35 = w13 + w15 - w18 - w19 + 2;
-    const double c0 = 1;
-    const double w36 = (1.0/c0);
-    const double w37 = (1.0/(c0*c0));
-    const double c1 = -w11 - w8;
-    const double c2 = w25*(2*w17 + 4*w18*w19 + w24);
-    const double c3 = -w25*(w11*w17 + w17*w8 - w20 - w21 + w22 + w23 - w26 - w27 + w28 + w29 + w30 + w32 - w33 - w34 + w35);
-    const double c4 = w25*(w17 + w24 + w26 + w27 - w28 - w29 - w30 - w32 + w33 + w34);
-    const double c5 = w25*w35*(P - 1);
-    const double sc0 = c1*w36;
-    const double w38 = fabs(sc0);
-    const double sc1 = c2*w36;
-    const double w39 = fabs(sc1);
-    const double sc2 = c3*w36;
-    const double w40 = fabs(sc2);
-    const double sc3 = c4*w36;
-    const double w41 = fabs(sc3);
-    const double sc4 = c5*w36;
-    const double w42 = fabs(sc4);
-    const double sc5 = 9.9999999999999998e-13*fmax(fabs(c0), fmax(fabs(c1), fmax(fabs(c2), fmax(fabs(c3), fmax(fabs(c4), fabs(c5))))));
-    const double sc6 = -c1*w37;
-    const double sc7 = w36;
-    const double sc8 = -c2*w37;
-    const double sc9 = w36;
-    const double sc10 = -c3*w37;
-    const double sc11 = w36;
-    const double sc12 = -c4*w37;
-    const double sc13 = w36;
-    const double sc14 = -c5*w37;
-    const double sc15 = w36;
-    const double sc16 = 1.1102230246251565e-16*w38;
-    const double sc17 = 1.1102230246251565e-16*w39;
-    const double sc18 = 1.1102230246251565e-16*w40;
-    const double sc19 = 1.1102230246251565e-16*w41;
-    const double sc20 = 1.1102230246251565e-16*w42;
-    const double sc21 = sc20 + sc5*(fabs(sc14) + fabs(sc15));
-    const double sc22 = 1 - (sc4*sc4);
-    const double sc23 = 2.0*(sc21*sc21) + 4.0*sc21*w42 + 4.4408920985006262e-16;
-    const double w43 = sc22 > sc23;
-    const double sc24 = ((w43) ? (sc22) : (1));
-    const double w44 = (1.0/sc24);
-    const double w45 = sc3*sc4;
-    const double sc25 = w44*(sc0 - w45);
-    const double w46 = fabs(sc25);
-    const double w47 = 2*sc20*w42 + 1.1102230246251565e-16;
-    const double w48 = sc7*w44;
-    const double w49 = sc13*w44;
-    const double w50 = sc2*sc4;
-    const double sc26 = w44*(sc16 + sc19*w42 + sc20*w41 + 2.2204460492503131e-16*w38 + w46*w47 + 2.2204460492503131e-16*fabs(w45)) + 1.1102230246251565e-16*w46;
-    const double sc27 = w44*(-sc12*sc4 + 2*sc14*sc25*sc4 - sc14*sc3 + sc6);
-    const double sc28 = w48;
-    const double sc29 = -sc4*w49;
-    const double sc30 = w44*(2*sc15*sc25*sc4 - sc15*sc3);
-    const double sc31 = w44*(sc1 - w50);
-    const double w51 = fabs(sc31);
-    const double w52 = sc9*w44;
-    const double w53 = sc11*w44;
-    const double w54 = sc1*sc4;
-    const double sc32 = w44*(sc17 + sc18*w42 + sc20*w40 + 2.2204460492503131e-16*w39 + w47*w51 + 2.2204460492503131e-16*fabs(w50)) + 1.1102230246251565e-16*w51;
-    const double sc33 = w44*(-sc10*sc4 - sc14*sc2 + 2*sc14*sc31*sc4 + sc8);
-    const double sc34 = w52;
-    const double sc35 = -sc4*w53;
-    const double sc36 = w44*(-sc15*sc2 + 2*sc15*sc31*sc4);
-    const double sc37 = w44*(sc2 - w54);
-    const double w55 = fabs(sc37);
-    const double w56 = sc0*sc4;
-    const double sc38 = w44*(sc17*w42 + sc18 + sc20*w39 + 2.2204460492503131e-16*w40 + w47*w55 + 2.2204460492503131e-16*fabs(w54)) + 1.1102230246251565e-16*w55;
-    const double sc39 = w44*(-sc1*sc14 + sc10 + 2*sc14*sc37*sc4 - sc4*sc8);
-    const double sc40 = -sc4*w52;
-    const double sc41 = w53;
-    const double sc42 = w44*(-sc1*sc15 + 2*sc15*sc37*sc4);
-    const double sc43 = w44*(sc3 - w56);
-    const double w57 = fabs(sc43);
-    const double sc44 = w44*(sc16*w42 + sc19 + sc20*w38 + 2.2204460492503131e-16*w41 + w47*w57 + 2.2204460492503131e-16*fabs(w56)) + 1.1102230246251565e-16*w57;
-    const double sc45 = w44*(-sc0*sc14 + sc12 + 2*sc14*sc4*sc43 - sc4*sc6);
-    const double sc46 = -sc4*w48;
-    const double sc47 = w49;
-    const double sc48 = w44*(-sc0*sc15 + 2*sc15*sc4*sc43);
-    const double sc49 = sc44 + sc5*(fabs(sc45) + fabs(sc46) + fabs(sc47) + fabs(sc48));
-    const double sc50 = 1 - (sc43*sc43);
-    const double sc51 = 2.0*(sc49*sc49) + 4.0*sc49*w57 + 4.4408920985006262e-16;
-    const double w58 = sc50 > sc51;
-    const double sc52 = ((w43) ? (sc50) : (NAN));
-    const double sc53 = ((w58) ? (sc50) : (1));
-    const double w59 = (1.0/sc53);
-    const double w60 = sc37*sc43;
-    const double sc54 = w59*(sc25 - w60);
-    const double w61 = fabs(sc54);
-    const double w62 = 2*sc44*w57 + 1.1102230246251565e-16;
-    const double w63 = 2*sc43*sc54;
-    const double w64 = sc40*w59;
-    const double w65 = sc41*w59;
-    const double w66 = sc31*sc43;
-    const double sc55 = w59*(sc26 + sc38*w57 + sc44*w55 + 2.2204460492503131e-16*w46 + w61*w62 + 2.2204460492503131e-16*fabs(w60)) + 1.1102230246251565e-16*w61;
-    const double sc56 = w59*(sc27 - sc37*sc45 - sc39*sc43 + sc45*w63);
-    const double sc57 = w59*(sc28 - sc37*sc46 + sc46*w63);
-    const double sc58 = -sc43*w64;
-    const double sc59 = -sc43*w65;
-    const double sc60 = w59*(sc29 - sc37*sc47 + sc47*w63);
-    const double sc61 = w59*(sc30 - sc37*sc48 - sc42*sc43 + sc48*w63);
-    const double sc62 = w59*(sc31 - w66);
-    const double w67 = fabs(sc62);
-    const double w68 = sc25*sc43;
-    const double sc63 = w59*(sc32*w57 + sc32 + sc44*w51 + 2.2204460492503131e-16*w51 + w62*w67 + 2.2204460492503131e-16*fabs(w66)) + 1.1102230246251565e-16*w67;
-    const double sc64 = w59*(-sc31*sc45 - sc33*sc43 + sc33 + 2*sc43*sc45*sc62);
-    const double sc65 = w59*(-sc31*sc46 + 2*sc43*sc46*sc62);
-    const double sc66 = w59*(-sc34*sc43 + sc34);
-    const double sc67 = w59*(-sc35*sc43 + sc35);
-    const double sc68 = w59*(-sc31*sc47 + 2*sc43*sc47*sc62);
-    const double sc69 = w59*(-sc31*sc48 - sc36*sc43 + sc36 + 2*sc43*sc48*sc62);
-    const double sc70 = w59*(sc37 - w68);
-    const double w69 = fabs(sc70);
-    const double sc71 = w59*(sc26*w57 + sc38 + sc44*w46 + 2.2204460492503131e-16*w55 + w62*w69 + 2.2204460492503131e-16*fabs(w68)) + 1.1102230246251565e-16*w69;
-    const double sc72 = w59*(-sc25*sc45 - sc27*sc43 + sc39 + 2*sc43*sc45*sc70);
-    const double sc73 = w59*(-sc25*sc46 - sc28*sc43 + 2*sc43*sc46*sc70);
-    const double sc74 = w64;
-    const double sc75 = w65;
-    const double sc76 = w59*(-sc25*sc47 - sc29*sc43 + 2*sc43*sc47*sc70);
-    const double sc77 = w59*(-sc25*sc48 - sc30*sc43 + sc42 + 2*sc43*sc48*sc70);
-    const double sc78 = sc5*(fabs(sc72) + fabs(sc73) + fabs(sc74) + fabs(sc75) + fabs(sc76) + fabs(sc77)) + sc71;
-    const double sc79 = 1 - (sc70*sc70);
-    const double sc80 = 2.0*(sc78*sc78) + 4.0*sc78*w69 + 4.4408920985006262e-16;
-    const double w70 = sc79 > sc80;
-    const double sc81 = (((w43) && (w58)) ? (sc79) : (NAN));
-    const double sc82 = ((w70) ? (sc79) : (1));
-    const double w71 = (1.0/sc82);
-    const double w72 = sc62*sc70;
-    const double sc83 = w71*(sc54 - w72);
-    const double w73 = fabs(sc83);
-    const double w74 = 2*sc71*w69 + 1.1102230246251565e-16;
-    const double w75 = 2*sc70*sc83;
-    const double w76 = sc54*sc70;
-    const double sc84 = w71*(sc55 + sc63*w69 + sc71*w67 + 2.2204460492503131e-16*w61 + w73*w74 + 2.2204460492503131e-16*fabs(w72)) + 1.1102230246251565e-16*w73;
-    const double sc85 = w71*(sc56 - sc62*sc72 - sc64*sc70 + sc72*w75);
-    const double sc86 = w71*(sc57 - sc62*sc73 - sc65*sc70 + sc73*w75);
-    const double sc87 = w71*(sc58 - sc62*sc74 - sc66*sc70 + sc74*w75);
-    const double sc88 = w71*(sc59 - sc62*sc75 - sc67*sc70 + sc75*w75);
-    const double sc89 = w71*(sc60 - sc62*sc76 - sc68*sc70 + sc76*w75);
-    const double sc90 = w71*(sc61 - sc62*sc77 - sc69*sc70 + sc77*w75);
-    const double sc91 = w71*(sc62 - w76);
-    const double w77 = fabs(sc91);
-    const double sc92 = w71*(sc55*w69 + sc63 + sc71*w61 + 2.2204460492503131e-16*w67 + w74*w77 + 2.2204460492503131e-16*fabs(w76)) + 1.1102230246251565e-16*w77;
-    const double sc93 = w71*(-sc54*sc72 - sc56*sc70 + sc64 + 2*sc70*sc72*sc91);
-    const double sc94 = w71*(-sc54*sc73 - sc57*sc70 + sc65 + 2*sc70*sc73*sc91);
-    const double sc95 = w71*(-sc54*sc74 - sc58*sc70 + sc66 + 2*sc70*sc74*sc91);
-    const double sc96 = w71*(-sc54*sc75 - sc59*sc70 + sc67 + 2*sc70*sc75*sc91);
-    const double sc97 = w71*(-sc54*sc76 - sc60*sc70 + sc68 + 2*sc70*sc76*sc91);
-    const double sc98 = w71*(-sc54*sc77 - sc61*sc70 + sc69 + 2*sc70*sc77*sc91);
-    const double sc99 = sc5*(fabs(sc93) + fabs(sc94) + fabs(sc95) + fabs(sc96) + fabs(sc97) + fabs(sc98)) + sc92;
-    const double sc100 = 1 - (sc91*sc91);
-    const double sc101 = 2.0*(sc99*sc99) + 4.0*sc99*w77 + 4.4408920985006262e-16;
-    const double w78 = sc100 > sc101;
-    const double sc102 = (((w43) && (w58) && (w70)) ? (sc100) : (NAN));
-    const double sc103 = ((w78) ? (sc100) : (1));
-    const double w79 = (1.0/sc103);
-    const double w80 = sc83*sc91;
-    const double sc104 = w79*(sc83 - w80);
-    const double w81 = fabs(sc104);
-    const double w82 = 2*sc104*sc91;
-    const double sc105 = w79*(sc84*w77 + sc84 + sc92*w73 + 2.2204460492503131e-16*w73 + w81*(2*sc92*w77 + 1.1102230246251565e-16) + 2.2204460492503131e-16*fabs(w80)) + 1.1102230246251565e-16*w81;
-    const double sc106 = w79*(-sc83*sc93 - sc85*sc91 + sc85 + sc93*w82);
-    const double sc107 = w79*(-sc83*sc94 - sc86*sc91 + sc86 + sc94*w82);
-    const double sc108 = w79*(-sc83*sc95 - sc87*sc91 + sc87 + sc95*w82);
-    const double sc109 = w79*(-sc83*sc96 - sc88*sc91 + sc88 + sc96*w82);
-    const double sc110 = w79*(-sc83*sc97 - sc89*sc91 + sc89 + sc97*w82);
-    const double sc111 = w79*(-sc83*sc98 - sc90*sc91 + sc90 + sc98*w82);
-    const double sc112 = sc105 + sc5*(fabs(sc106) + fabs(sc107) + fabs(sc108) + fabs(sc109) + fabs(sc110) + fabs(sc111));
-    const double sc113 = 1 - (sc104*sc104);
-    const double sc114 = 2.0*(sc112*sc112) + 4.0*sc112*w81 + 4.4408920985006262e-16;
-    const double sc115 = (((w43) && (w58) && (w70) && (w78)) ? (sc113) : (NAN));
-    *stable = ((sc22 < -sc23) ? (0) : (((sc22 <= sc23) ? (NAN) : (((sc50 < -sc51) ? (0) : (((sc50 <= sc51) ? (NAN) : (((sc79 < -sc80) ? (0) : (((sc79 <= sc80) ? (NAN) : (((sc100 < -sc101) ? (0) : (((sc100 <= sc101) ? (NAN) : (((sc113 < -sc114) ? (0) : (((sc113 <= sc114) ? (NAN) : (1))))))))))))))))))));
-    *margin1 = sc22;
-    *margin2 = sc52;
-    *margin3 = sc81;
-    *margin4 = sc102;
-    *margin5 = sc115;
-    if (isnan(*stable)) {
-        *stable = NAN;
-        *margin1 = NAN;
-        *margin2 = NAN;
-        *margin3 = NAN;
-        *margin4 = NAN;
-        *margin5 = NAN;
-        return FORCESTAB_EUNDECIDED;
+    {
+        forcestab_two_dof_sampled_map_stable_prepared prepared;
+        (void)forcestab_two_dof_sampled_map_stable_prepare(tau, m, M, k, ks, &prepared);
+        return forcestab_two_dof_sampled_map_stable_evaluate(&prepared, P, stable, margin1, margin2, margin3, margin4, margin5);
     }
-    return FORCESTAB_OK;
 }
 

@@ -249,9 +249,12 @@ def _fstar():
     w43 = w25 + w30 + w36 + w41
     w44 = -w43
     w45 = 4*w40*w44 - w42**2
-    w46 = ca.sqrt(-w45)
+    w46 = -w45
+    w47 = ca.logic_and((w45 <= 0), (w42 < 0))
+    w48 = (w43 < 0)
+    w49 = ca.logic_and(w48, not w47)
     outputs = [
-        ca.SX(ca.if_else(ca.logic_and((w45 <= 0), (w42 < 0)), -2*w40/(-w42 + w46), ca.if_else((w43 < 0), (1/2)*(w42 + w46)/w44, ca.inf))),
+        ca.SX(ca.if_else(w47, -2*w40/ca.if_else(w47, -w42 + ca.sqrt(ca.if_else(w47, w46, 1)), 1), ca.if_else(w48, (1/2)*(w42 + ca.sqrt(ca.if_else(w49, w46, 1)))/ca.if_else(w49, w44, 1), ca.inf))),
     ]
     return ca.Function("forcestab_drill_fstar", [alpha, beta, mu, tau], outputs,
                        ["alpha", "beta", "mu", "tau"],
@@ -360,9 +363,12 @@ def _kF_star():
     w72 = w19 + w63 + w69 + w70
     w73 = -w72
     w74 = 4*w67*w73 - w71**2
-    w75 = ca.sqrt(-w74)
+    w75 = -w74
+    w76 = ca.logic_and((w74 <= 0), (w71 < 0))
+    w77 = (w72 < 0)
+    w78 = ca.logic_and(w77, not w76)
     outputs = [
-        ca.SX(Un*r*ca.if_else(ca.logic_and((w74 <= 0), (w71 < 0)), -2*w67/(-w71 + w75), ca.if_else((w72 < 0), (1/2)*(w71 + w75)/w73, ca.inf))/(Mn*j)),
+        ca.SX(Un*r*ca.if_else(w76, -2*w67/ca.if_else(w76, -w71 + ca.sqrt(ca.if_else(w76, w75, 1)), 1), ca.if_else(w77, (1/2)*(w71 + ca.sqrt(ca.if_else(w78, w75, 1)))/ca.if_else(w78, w73, 1), ca.inf))/(Mn*j)),
     ]
     return ca.Function("forcestab_drill_kF_star", [m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T], outputs,
                        ["m1", "JG", "r", "j", "Mp", "Mn", "phi_n", "Un", "M2", "k", "b", "T"],

@@ -401,9 +401,12 @@ Raises:
     w43 = w25 + w30 + w36 + w41
     w44 = -w43
     w45 = 4*w40*w44 - (w42*w42)
-    w46 = _sqrt(-w45)
+    w46 = -w45
+    w47 = (w45 <= 0) and (w42 < 0)
+    w48 = (w43 < 0)
+    w49 = w48 and not w47
     return {
-        "fstar": ((_div(-2*w40, -w42 + w46)) if (w45 <= 0) and (w42 < 0) else (_div((1/2)*(w42 + w46), w44)) if (w43 < 0) else (math.inf)),
+        "fstar": ((_div(-2*w40, (-w42 + _sqrt((w46 if w47 else 1)) if w47 else 1))) if w47 else (_div((1/2)*(w42 + _sqrt((w46 if w49 else 1))), (w44 if w49 else 1))) if w48 else (math.inf)),
     }
 
 
@@ -583,9 +586,12 @@ Raises:
     w72 = w19 + w63 + w69 + w70
     w73 = -w72
     w74 = 4*w67*w73 - (w71*w71)
-    w75 = _sqrt(-w74)
+    w75 = -w74
+    w76 = (w74 <= 0) and (w71 < 0)
+    w77 = (w72 < 0)
+    w78 = w77 and not w76
     return {
-        "kF_star": _div(Un*r*((_div(-2*w67, -w71 + w75)) if (w74 <= 0) and (w71 < 0) else (_div((1/2)*(w71 + w75), w73)) if (w72 < 0) else (math.inf)), Mn*j),
+        "kF_star": _div(Un*r*((_div(-2*w67, (-w71 + _sqrt((w75 if w76 else 1)) if w76 else 1))) if w76 else (_div((1/2)*(w71 + _sqrt((w75 if w78 else 1))), (w73 if w78 else 1))) if w77 else (math.inf)), Mn*j),
     }
 
 

@@ -9,11 +9,12 @@ from pathlib import Path
 
 import jinja2
 import sympy as sp
+from sympy.logic.boolalg import Boolean
 
 from ...domains import DOMAINS, domain, number
 from ..model import Accuracy, Derivation, Function, Search
 from .backends import BACKENDS, Backend
-from .printers import PYTHON_HELPERS
+from .printers import C_MATH, PYTHON_HELPERS, REAL_CONSTANTS, Guarded
 
 TEMP_PREFIX = "w"
 
@@ -26,13 +27,50 @@ class Kernel:
     outputs: tuple[tuple[sp.Expr, ...], ...]
 
 
+GUARD_SAFE = {sp.exp: 0, sp.sinh: 0, sp.cosh: 0, sp.log: 1}
+"""Functions whose argument a branch of a Piecewise guards, and the harmless argument
+they get where the branch is not chosen (no overflow, no log of 0)."""
+
+
+def _safe(arg, condition, value):
+    return Guarded(arg, condition, sp.Integer(value))
+
+
+def guarded(expr, condition=sp.true):
+    """``expr`` with every branch of every Piecewise made safe to evaluate where it is
+    not chosen: code evaluates all branches (CSE hoists them) before choosing, so inside
+    a branch (whose choice is ``condition`` and the branch's own condition, and not the
+    earlier ones) the argument of a square root, a negative or fractional power with a
+    base not known positive, exp, sinh, cosh and log is replaced by itself where the
+    branch is chosen and by a harmless value (1, or 0 for exp, sinh, cosh) elsewhere.
+    The value is unchanged; no branch raises a floating-point exception or sets errno
+    where it is not taken."""
+    if not isinstance(expr, sp.Basic) or expr.is_Atom:
+        return expr
+    if isinstance(expr, sp.Piecewise):
+        pieces, previous = [], sp.true
+        for value, cond in expr.args:
+            chosen = sp.And(condition, previous, cond)
+            pieces.append((guarded(value, chosen), guarded(cond, sp.And(condition, previous))))
+            previous = sp.And(previous, sp.Not(cond))
+        return sp.Piecewise(*pieces, evaluate=False)
+    args = [guarded(a, condition) for a in expr.args]
+    if condition != sp.true:
+        if expr.is_Pow and not (expr.exp.is_Integer and expr.exp >= 0) and not expr.base.is_positive:
+            args[0] = _safe(args[0], condition, 1)
+        elif expr.func in GUARD_SAFE:
+            args[0] = _safe(args[0], condition, GUARD_SAFE[expr.func])
+    return expr.func(*args)
+
+
 def kernel(function: Function) -> Kernel:
     """One CSE pass over the function's definitions, then one over every scalar of
-    every output (which may use the definitions' symbols); the temporaries in an
-    order in which each follows what it uses, and only those the outputs need."""
+    every output (which may use the definitions' symbols), every Piecewise
+    :func:`guarded`; the temporaries in an order in which each follows what it uses,
+    and only those the outputs need."""
     flat, sizes = [], []
     for out in function.outputs:
-        values = list(out.expr) if out.shape else [out.expr]
+        values = [guarded(v) for v in (list(out.expr) if out.shape else [out.expr])]
         flat.extend(values)
         sizes.append(len(values))
     names = list(function.inputs) + [str(s) for s, _ in function.definitions]
@@ -42,6 +80,7 @@ def kernel(function: Function) -> Kernel:
     temporaries = []
     if function.definitions:
         symbols, exprs = zip(*function.definitions)
+        exprs = [guarded(e) for e in exprs]
         defined, reduced_defs = sp.cse(list(exprs), symbols=numbered, order="canonical")
         temporaries = _ordered(list(defined), list(zip(symbols, reduced_defs)))
     found, reduced = sp.cse(flat, symbols=numbered, order="canonical")
@@ -135,37 +174,100 @@ def _view(model: str, function: Function, parameters: dict, backend: Backend, ke
     """What the templates need of one function in one backend."""
     printer = backend.printer
     inputs = []
-    for name in function.inputs:
+    for k, name in enumerate(function.inputs, start=1):
         p = parameters[name]
         dom = function.domains.get(name, p.domain)
         inputs.append({"name": name, "description": backend.text(p.description), "unit": p.unit,
                        "domain": dom, "domain_text": domain(dom).text(name),
-                       "check": domain(dom).c.format(x=name)})
+                       "check": domain(dom).c.format(x=name), "status": k})
     outputs = []
     for out, values in zip(function.outputs, kern.outputs):
         outputs.append({"name": out.name, "description": backend.text(out.description), "unit": out.unit,
                         "shape": list(out.shape), "size": len(values),
+                        "size_macro": f"{BACKENDS['c'].function_symbol(model, function.name)}_{out.name}_size".upper(),
                         "code": [printer.doprint(v) for v in values]})
     found = checks(function, parameters)
     constraints = [{"code": printer.doprint(c["relation"]), "text": backend.text(c["text"]), "status": c["status"],
-                    "kind": c["kind"]} for c in found]
-    return {"name": function.name, "symbol": BACKENDS["c"].function_symbol(model, function.name),
+                    "kind": c["kind"], "symbols": {s.name for s in c["relation"].free_symbols}} for c in found]
+    view = {"name": function.name, "symbol": BACKENDS["c"].function_symbol(model, function.name),
             "equation": function.equation, "description": backend.text(function.description),
             "accuracy": backend.text(accuracy_text(function)),
             "inputs": inputs, "outputs": outputs, "constraints": constraints, "verdict": function.verdict,
-            "temporaries": [(str(s), printer.doprint(e)) for s, e in kern.temporaries]}
+            "temporaries": [(str(s), printer.doprint(e)) for s, e in kern.temporaries],
+            "ints": _booleans(kern.temporaries), "prepared": None,
+            "float_accuracy": ""}
+    view["checks"] = [_input_check(i) for i in inputs] + constraints
+    if function.gain:
+        view["prepared"] = _prepared(view, function, kern, printer)
+    return view
+
+
+def _prepared(view: dict, function: Function, kern: Kernel, printer) -> dict:
+    """The split of a function with a ``gain`` into the terms free of it (computed once by
+    ``<symbol>_prepare`` into a caller-owned struct) and the rest (``<symbol>_evaluate``):
+    which temporaries, inputs and checks go where, and which values the struct stores."""
+    gain = function.gain
+    dependent = {gain}
+    for symbol, expr in kern.temporaries:
+        if {s.name for s in expr.free_symbols} & dependent:
+            dependent.add(str(symbol))
+    before = [(n, c) for n, c in view["temporaries"] if n not in dependent]
+    after = [(n, c) for n, c in view["temporaries"] if n in dependent]
+    used = set()
+    for symbol, expr in kern.temporaries:
+        if str(symbol) in dependent:
+            used |= {s.name for s in expr.free_symbols}
+    for values in kern.outputs:
+        used |= {s.name for v in values for s in v.free_symbols}
+    fixed = [i for i in view["inputs"] if i["name"] != gain]
+    stored = [i["name"] for i in fixed if i["name"] in used] + [n for n, _ in before if n in used]
+    symbol = view["symbol"]
+    return {"struct": f"{symbol}_prepared", "prepare": f"{symbol}_prepare", "evaluate": f"{symbol}_evaluate",
+            "gain": next(i for i in view["inputs"] if i["name"] == gain), "inputs": fixed,
+            "stored": stored, "before": before, "after": after,
+            "ints": view["ints"],
+            "checks_before": [_input_check(i) for i in fixed] + [c for c in view["constraints"]
+                                                                  if gain not in c["symbols"]],
+            "checks_after": [_input_check(i) for i in view["inputs"] if i["name"] == gain]
+                            + [c for c in view["constraints"] if gain in c["symbols"]]}
+
+
+def _booleans(temporaries) -> list[str]:
+    """The temporaries that hold a truth value (C int): a relation, a logical
+    combination, or another such temporary."""
+    found = set()
+    for symbol, expr in temporaries:
+        if (isinstance(expr, Boolean) and not isinstance(expr, sp.Expr)) or (expr.is_Symbol and expr.name in found):
+            found.add(str(symbol))
+    return sorted(found)
+
+
+def _input_check(i: dict) -> dict:
+    """The C check of one input: finite and inside its domain."""
+    return {"code": f"isfinite({i['name']})" + (f" && {i['check']}" if i["check"] else ""), "status": i["status"]}
 
 
 def _search_view(model: str, search: Search, test: Function, parameters: dict, backend: Backend) -> dict:
     """What the templates need of one search in one backend."""
+    if test.gain != search.gain:
+        raise ValueError(f"search {search.name}: its test {test.name} must declare gain={search.gain!r}")
     view = _view(model, search_shell(search, test), parameters, backend, Kernel((), ()))
     view["outputs"] = search_outputs(search, test, parameters[search.gain].unit)
     view.update({"test": test.name, "test_symbol": BACKENDS["c"].function_symbol(model, test.name),
                  "test_output": test.outputs[0].name, "gain": search.gain,
                  "call": ", ".join("@" if n == search.gain else n for n in test.inputs),
+                 "fixed": ", ".join(n for n in test.inputs if n != search.gain),
+                 "test_outputs": [{"name": o.name, "size": len(o.expr) if o.shape else 1} for o in test.outputs],
                  "lower": repr(float(search.lower)), "step": repr(float(search.step)),
                  "expansions": search.expansions, "iterations": search.iterations})
     return view
+
+
+SCALAR = {"math": sorted(C_MATH),
+          "constants": [{"name": n, "double": repr(d), "float": repr(f), "meaning": meaning}
+                        for n, (d, f, meaning) in REAL_CONSTANTS.items()]}
+"""What the C source needs to define its scalar macros (:data:`~.printers.C_MATH`,
+:data:`~.printers.REAL_CONSTANTS`)."""
 
 
 def python_domains(width: int = 100) -> str:
@@ -205,7 +307,8 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
         helpers = used_helpers(views)
         for (pattern, template), path in zip(backend.files, backend.paths(spec.name)):
             files[path] = env.get_template(template).render(model=model, functions=views, searches=searches,
-                                                            domains=python_domains(), helpers=helpers)
+                                                            domains=python_domains(), helpers=helpers,
+                                                            scalar=SCALAR)
     return files
 
 
