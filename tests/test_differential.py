@@ -26,11 +26,14 @@ SLOW_POINTS = 100_000
 
 
 def _cases():
-    """(model, what, name) from the manifest: functions, searches, polynomial and matrix methods."""
+    """(model, what, name) from the manifest: functions, searches, polynomial and matrix
+    methods. The exact crossing searches (kind ``crossing``) have no 50-digit reference
+    here: tests/test_exact_gains.py checks them against the exact engine's bisection and
+    DDE simulations."""
     cases = []
     for model in MODELS:
         entry = MANIFEST[model]
-        cases += [(model, fn["kind"], name) for name, fn in entry["functions"].items()]
+        cases += [(model, fn["kind"], name) for name, fn in entry["functions"].items() if fn["kind"] != "crossing"]
         cases += [(model, "method", name) for name, m in entry["stability"].items()
                   if m["kind"] in ("hurwitz", "schur", "eigenvalues", "map")]
     return sorted(cases, key=lambda c: (c[0], c[1] != "function", c[1], list(MANIFEST[c[0]]["functions"]).index(c[2])

@@ -33,13 +33,15 @@ RANGES = {"tau": Range(1e-6, 10.0), "P": Range(-1e3, 1e3), **two_dof.RANGES}
 # The phases omega_ni tau carry an absolute error of about 1e-16 omega_n2 tau: bounded by
 # omega_n2 tau <= 1000 (at most 160 periods of the faster mode per sampling period).
 RTOL = 1e-12
+# The entries of A: worst 1.9e-12 relative at 1e5 log-uniform points (pytest -m slow).
+MAP_RTOL = 1e-11
 PHASES = 1000
 
 
-def _accuracy(omega_n2, joint: bool = False, note: str = "") -> Accuracy:
+def _accuracy(omega_n2, joint: bool = False, note: str = "", rtol: float = RTOL) -> Accuracy:
     tau = MODEL.parameter("tau").symbol
     bound = Constraint(omega_n2 * tau <= PHASES, f"omega_n2 tau <= {PHASES} (omega_n2 of (13) in m, M, k, ks)")
-    return Accuracy(RTOL, RANGES, (bound,), note, joint)
+    return Accuracy(rtol, RANGES, (bound,), note, joint)
 
 _ROWS = (
     "[0, 0, (P - 1)*omega_n1**2/d1**2, (P - 1)*omega_n2**2/(d1*d2), 0, 0]",
@@ -134,7 +136,7 @@ def derive() -> Derivation:
         Function("map_matrix", ("tau", "P") + physical,
                  (Output("A", a_phys, "map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples"),),
                  "(25)-(26)", "The 6x6 map of one sampling period with zero-order hold and one-step delay.",
-                 accuracy=_accuracy(omega_n2)),
+                 accuracy=_accuracy(omega_n2, rtol=MAP_RTOL)),
         Function("map_charpoly", ("tau", "P") + physical,
                  tuple(Output(f"c{i}", ci, f"coefficient of z^{len(coeffs_tau) - 1 - i}")
                        for i, ci in enumerate(coeffs_tau)),

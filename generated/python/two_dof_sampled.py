@@ -107,7 +107,7 @@ def map_matrix(tau, P, m, M, k, ks):
     """The 6x6 map of one sampling period with zero-order hold and one-step delay.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (25)-(26).
-    Accurate to 1e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
+    Accurate to 1e-11 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
