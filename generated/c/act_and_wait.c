@@ -32,6 +32,8 @@
 #define FORCESTAB_TAN tanf
 #define FORCESTAB_TANH tanhf
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(5.960464477539063e-08)  /* the unit roundoff of the scalar type */
+#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
+#define FORCESTAB_EXP_RANGE FORCESTAB_R(40.0)  /* x with e^(+-2x) and products of two such factors normal */
 #else
 #define FORCESTAB_R(x) x
 #define FORCESTAB_ACOS acos
@@ -60,9 +62,12 @@
 #define FORCESTAB_TAN tan
 #define FORCESTAB_TANH tanh
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(1.1102230246251565e-16)  /* the unit roundoff of the scalar type */
+#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
+#define FORCESTAB_EXP_RANGE FORCESTAB_R(350.0)  /* x with e^(+-2x) and products of two such factors normal */
 #endif
 #define FORCESTAB_NAN ((forcestab_real)NAN)
 #define FORCESTAB_INF ((forcestab_real)INFINITY)
+#define FORCESTAB_IS_ZERO(x) ((x) <= FORCESTAB_R(0.0) && (x) >= FORCESTAB_R(0.0))  /* x == 0 without -Wfloat-equal */
 
 /* Dimensionless parameters of (17) from the physical ones. Eq. (15)-(16). */
 int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, forcestab_real b, forcestab_real dt, forcestab_real *alpha, forcestab_real *zeta)
@@ -110,7 +115,7 @@ int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta, forces
     else if (!(isfinite(zeta) && zeta > 0)) status = 2;
     else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 3;
     else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 4;
-    else if (!(2*FORCESTAB_R(3.14159265358979323846)*alpha*zeta < 350)) status = 5;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 5;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 4; ++i) A[i] = FORCESTAB_NAN;
@@ -191,7 +196,7 @@ int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real z
     else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 4;
     else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 5;
     else if (!((P >= -1000) && (P <= 1000))) status = 6;
-    else if (!(2*FORCESTAB_R(3.14159265358979323846)*alpha*zeta < 350)) status = 7;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 7;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 9; ++i) Psi[i] = FORCESTAB_NAN;
@@ -279,7 +284,7 @@ int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real
     else if (!((P >= -1000) && (P <= 1000))) status = 9;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 12;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 12;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 4; ++i) M[i] = FORCESTAB_NAN;
@@ -383,7 +388,7 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
     else if (!((P >= -1000) && (P <= 1000))) status = 9;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 12;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 12;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 9; ++i) Phi[i] = FORCESTAB_NAN;
@@ -511,7 +516,7 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
     else if (!((P >= -1000) && (P <= 1000))) status = 9;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 12;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 12;
 
     if (status != FORCESTAB_OK) {
         *a0 = FORCESTAB_NAN;
@@ -629,7 +634,7 @@ int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real z
     else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 8;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 12;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 12;
 
     prepared->status = status;
     if (status != FORCESTAB_OK) return status;
@@ -899,7 +904,7 @@ int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, for
     else if (!((P >= -1000) && (P <= 1000))) status = 9;
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
-    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 12;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 12;
 
     if (status != FORCESTAB_OK) {
         *stable = FORCESTAB_NAN;
@@ -932,7 +937,7 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
     else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 7;
     else if (!((K >= 1) && (K <= 1000))) status = 8;
     else if (!((R >= 1) && (R <= 999))) status = 9;
-    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 10;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 10;
 
     if (status != FORCESTAB_OK) {
         *P_fold = FORCESTAB_NAN;
@@ -1092,7 +1097,7 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
     else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 7;
     else if (!((K >= 1) && (K <= 1000))) status = 8;
     else if (!((R >= 1) && (R <= 999))) status = 9;
-    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 350)) status = 10;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 10;
 
     if (status == FORCESTAB_OK) status = forcestab_act_and_wait_stable_prepare(alpha, zeta, K, R, &prepared);
     if (status == FORCESTAB_OK) {

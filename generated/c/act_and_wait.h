@@ -5,8 +5,10 @@
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
  * Every function validates its inputs before computing, including the domain in
- * which its double result is accurate to the stated tolerance, and writes NaN into
+ * which its result is accurate to the stated tolerance, and writes NaN into
  * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
+ * No floating-point exception (invalid, division by zero, overflow) and no errno
+ * at inputs inside the accurate domain.
  */
 #ifndef FORCESTAB_ACT_AND_WAIT_H
 #define FORCESTAB_ACT_AND_WAIT_H
@@ -15,16 +17,44 @@
 extern "C" {
 #endif
 
-#ifndef FORCESTAB_OK
-#define FORCESTAB_OK 0
-#define FORCESTAB_ENULL (-1)
+#ifndef FORCESTAB_COMMON_H
+#define FORCESTAB_COMMON_H
+/*
+ * The scalar type of every input and output: double, or float when compiled with
+ * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
+ * every literal and libm call is single precision (no double arithmetic), the error
+ * bounds of the verdicts are in float's unit roundoff, and each function's header
+ * comment states its measured float accuracy.
+ */
+#ifndef FORCESTAB_REAL
+#define FORCESTAB_REAL double
 #endif
-#ifndef FORCESTAB_EUNSTABLE
-#define FORCESTAB_EUNSTABLE (-2)
+#define FORCESTAB_TYPE_float 1
+#define FORCESTAB_TYPE_double 2
+#define FORCESTAB_TYPE_(t) FORCESTAB_TYPE_##t
+#define FORCESTAB_TYPE(t) FORCESTAB_TYPE_(t)
+#if FORCESTAB_TYPE(FORCESTAB_REAL) == 1
+#define FORCESTAB_REAL_IS_FLOAT 1
+#elif FORCESTAB_TYPE(FORCESTAB_REAL) == 2
+#define FORCESTAB_REAL_IS_FLOAT 0
+#else
+#error "FORCESTAB_REAL must be double or float"
 #endif
-#ifndef FORCESTAB_EUNDECIDED
-#define FORCESTAB_EUNDECIDED (-3)
-#endif
+typedef FORCESTAB_REAL forcestab_real;
+
+/*
+ * Every function returns an int: one of these codes, or k > 0 when its k-th input is
+ * NaN, infinite or outside its domain (then the requirements and the conditions of
+ * the accurate domain, numbered on after the inputs, each listed with its status).
+ * On any code but FORCESTAB_OK every non-NULL output is NaN.
+ */
+typedef enum forcestab_status {
+    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+} forcestab_status;
+#endif /* FORCESTAB_COMMON_H */
 
 /**
  * Dimensionless parameters of (17) from the physical ones.
@@ -47,28 +77,31 @@ extern "C" {
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_dimensionless(double mb, double k, double b, double dt, double *alpha, double *zeta);
+int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, forcestab_real b, forcestab_real dt, forcestab_real *alpha, forcestab_real *zeta);
 
+#define FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE 4  /* A: row-major 2x2 */
+#define FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE 2  /* B: row-major 2x1 */
 /**
  * Exact zero-order-hold matrices of (18) over one sampling period, every damping case.
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (19).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
- * @param[out] A A = e^Ahat [1]; 4 doubles, row-major 2x2
- * @param[out] B B = integral of e^(Ahat s) ds Bhat [1]; 2 doubles, row-major 2x1
- * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
+ * @param[out] A A = e^Ahat [1]; FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE (4) values, row-major 2x2
+ * @param[out] B B = integral of e^(Ahat s) ds Bhat [1]; FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE (2) values, row-major 2x1
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
  * Accurate domain: 0.001 <= alpha <= 10 (status 3 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 4 otherwise).
- * Accurate domain: 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat) (status 5 otherwise).
+ * Accurate domain: 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat) (status 5 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_zoh(double alpha, double zeta, double *A, double *B);
+int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta, forcestab_real A[FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE], forcestab_real B[FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE]);
 
+#define FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE 9  /* Psi: row-major 3x3 */
 /**
  * Map of the continuous controller over one sampling period (R = 1).
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (3)-(4), (19).
@@ -76,20 +109,21 @@ int forcestab_act_and_wait_zoh(double alpha, double zeta, double *A, double *B);
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param P proportional force feedback gain [1]; domain: P finite
- * @param[out] Psi Psi on z = (x, x', u(j-1)) [1]; 9 doubles, row-major 3x3
- * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
+ * @param[out] Psi Psi on z = (x, x', u(j-1)) [1]; FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE (9) values, row-major 3x3
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
  * Accurate domain: 0.001 <= alpha <= 10 (status 4 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 5 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
- * Accurate domain: 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat) (status 7 otherwise).
+ * Accurate domain: 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat) (status 7 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_continuous_map(double alpha, double zeta, double P, double *Psi);
+int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real Psi[FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE]);
 
+#define FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE 4  /* M: row-major 2x2 */
 /**
  * Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8).
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9), (19).
@@ -99,23 +133,24 @@ int forcestab_act_and_wait_continuous_map(double alpha, double zeta, double P, d
  * @param P proportional force feedback gain [1]; domain: P finite
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
- * @param[out] M M = A^K + A^(K-R-1) B D [1]; 4 doubles, row-major 2x2
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * @param[out] M M = A^K + A^(K-R-1) B D [1]; FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE (4) values, row-major 2x2
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Requires K >= R + 1 (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_act_and_wait_map(double alpha, double zeta, double P, double K, double R, double *M);
+int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real M[FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE]);
 
+#define FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE 9  /* Phi: row-major 3x3 */
 /**
  * A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
@@ -125,22 +160,22 @@ int forcestab_act_and_wait_act_and_wait_map(double alpha, double zeta, double P,
  * @param P proportional force feedback gain [1]; domain: P finite
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
- * @param[out] Phi Psi for K = 1; diag(M, 0) for K >= R + 1 [1]; 9 doubles, row-major 3x3
- * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * @param[out] Phi Psi for K = 1; diag(M, 0) for K >= R + 1 [1]; FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE (9) values, row-major 3x3
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_monodromy(double alpha, double zeta, double P, double K, double R, double *Phi);
+int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real Phi[FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE]);
 
 /**
  * Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1).
@@ -155,21 +190,21 @@ int forcestab_act_and_wait_monodromy(double alpha, double zeta, double P, double
  * @param[out] a1 coefficient of mu^2 [1]
  * @param[out] a2 coefficient of mu^1 [1]
  * @param[out] a3 coefficient of mu^0 [1]
- * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_charpoly(double alpha, double zeta, double P, double K, double R, double *a0, double *a1, double *a2, double *a3);
+int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3);
 
 /**
  * Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver.
@@ -181,14 +216,14 @@ int forcestab_act_and_wait_charpoly(double alpha, double zeta, double P, double 
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] stable 1 if every multiplier lies inside the unit circle, 0 if not [1]
- * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
 
  * The verdict stable is 1 (stable) or 0 (unstable); where a deciding quantity lies
  * within its error bound the function returns FORCESTAB_EUNDECIDED (NaN in every output).
@@ -198,7 +233,52 @@ int forcestab_act_and_wait_charpoly(double alpha, double zeta, double P, double 
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_stable(double alpha, double zeta, double P, double K, double R, double *stable);
+int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real *stable);
+
+/**
+ * The terms of forcestab_act_and_wait_stable that do not depend on P, computed once by
+ * forcestab_act_and_wait_stable_prepare for forcestab_act_and_wait_stable_evaluate at any P (a controller that varies
+ * P with the rest fixed). Caller-owned (no heap); the members are not part
+ * of the interface.
+ */
+typedef struct forcestab_act_and_wait_stable_prepared {
+    int status;
+    forcestab_real K;
+    forcestab_real R;
+    forcestab_real a11;
+    forcestab_real a12;
+    forcestab_real a21;
+    forcestab_real a22;
+    forcestab_real w72;
+    forcestab_real b1;
+    forcestab_real b2;
+    forcestab_real w75;
+    forcestab_real p11;
+    forcestab_real p12;
+    forcestab_real p21;
+    forcestab_real p22;
+    forcestab_real q1;
+    forcestab_real q2;
+    forcestab_real scc0;
+    forcestab_real w76;
+    forcestab_real w79;
+    forcestab_real scc4;
+    forcestab_real scc7;
+    forcestab_real w84;
+} forcestab_act_and_wait_stable_prepared;
+
+/**
+ * forcestab_act_and_wait_stable without P: checks the other inputs and the conditions free of
+ * P (with the statuses of forcestab_act_and_wait_stable) and fills *prepared.
+ * @return that status (also kept in *prepared); FORCESTAB_ENULL if prepared is NULL.
+ */
+int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R, forcestab_act_and_wait_stable_prepared *prepared);
+
+/**
+ * forcestab_act_and_wait_stable at P from a struct filled by forcestab_act_and_wait_stable_prepare: the same
+ * outputs and statuses (that of a failed forcestab_act_and_wait_stable_prepare first, then those of P).
+ */
+int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_prepared *prepared, forcestab_real P, forcestab_real *stable);
 
 /**
  * Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1).
@@ -212,20 +292,20 @@ int forcestab_act_and_wait_stable(double alpha, double zeta, double P, double K,
  * @param[out] P_flip P where the flip condition of M holds with equality [1]
  * @param[out] P_hopf P where the hopf condition of M holds with equality [1]
  * @param[out] P_crit smallest positive of them: the upper edge of the stable interval from P = 0; +inf if none [1]
- * Accurate to 1e-8 relative, for values up to 10000 in modulus (a larger one only says |value| > 1000) for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * Accurate to 1e-8 relative, for values up to 10000 in modulus (a larger one only says |value| > 1000) for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Requires K >= R + 1 (status 5 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 8 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 9 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (status 10 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 10 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_boundary_gains(double alpha, double zeta, double K, double R, double *P_fold, double *P_flip, double *P_hopf, double *P_crit);
+int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R, forcestab_real *P_fold, forcestab_real *P_flip, forcestab_real *P_hopf, forcestab_real *P_crit);
 
 /**
  * Maximum steady-state force error relative to the Coulomb friction.
@@ -240,7 +320,7 @@ int forcestab_act_and_wait_boundary_gains(double alpha, double zeta, double K, d
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_force_error_ratio(double P, double *ratio);
+int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *ratio);
 
 /**
  * Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the Schur–Cohn verdict.
@@ -251,7 +331,8 @@ int forcestab_act_and_wait_force_error_ratio(double P, double *ratio);
  * decided stable, then at most 64 bisection steps narrow it; if that probe is undecided,
  * at most 64 more find the first decided-unstable probe above it (policy of
  * derive.search). Both outputs are decided verdicts; the edge lies between them. Assumes
- * no unstable gap below the bracket found.
+ * no unstable gap below the bracket found. The terms free of P are computed once
+ * (forcestab_act_and_wait_stable_prepare).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
@@ -259,13 +340,13 @@ int forcestab_act_and_wait_force_error_ratio(double P, double *ratio);
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] P_max largest probed P that stable decides stable [1]; +INFINITY if no unstable gain was found
  * @param[out] P_unstable smallest probed P above P_max that stable decides unstable [1]; +INFINITY if no unstable gain was found
- * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 5 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 8 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 9 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (status 10 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 10 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -275,7 +356,7 @@ int forcestab_act_and_wait_force_error_ratio(double P, double *ratio);
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_max_stable_P(double alpha, double zeta, double K, double R, double *P_max, double *P_unstable);
+int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R, forcestab_real *P_max, forcestab_real *P_unstable);
 
 #ifdef __cplusplus
 }

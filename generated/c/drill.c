@@ -3,97 +3,167 @@
 
 #include <math.h>
 
+/* Literals, libm functions and constants in the scalar type (forcestab_real). */
+#if FORCESTAB_REAL_IS_FLOAT
+#define FORCESTAB_R(x) x##F
+#define FORCESTAB_ACOS acosf
+#define FORCESTAB_ASIN asinf
+#define FORCESTAB_ATAN atanf
+#define FORCESTAB_ATAN2 atan2f
+#define FORCESTAB_CBRT cbrtf
+#define FORCESTAB_CEIL ceilf
+#define FORCESTAB_COS cosf
+#define FORCESTAB_COSH coshf
+#define FORCESTAB_EXP expf
+#define FORCESTAB_EXPM1 expm1f
+#define FORCESTAB_FABS fabsf
+#define FORCESTAB_FLOOR floorf
+#define FORCESTAB_FMAX fmaxf
+#define FORCESTAB_FMIN fminf
+#define FORCESTAB_FMOD fmodf
+#define FORCESTAB_HYPOT hypotf
+#define FORCESTAB_LDEXP ldexpf
+#define FORCESTAB_LOG logf
+#define FORCESTAB_LOG1P log1pf
+#define FORCESTAB_POW powf
+#define FORCESTAB_SIN sinf
+#define FORCESTAB_SINH sinhf
+#define FORCESTAB_SQRT sqrtf
+#define FORCESTAB_TAN tanf
+#define FORCESTAB_TANH tanhf
+#define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(5.960464477539063e-08)  /* the unit roundoff of the scalar type */
+#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
+#define FORCESTAB_EXP_RANGE FORCESTAB_R(40.0)  /* x with e^(+-2x) and products of two such factors normal */
+#else
+#define FORCESTAB_R(x) x
+#define FORCESTAB_ACOS acos
+#define FORCESTAB_ASIN asin
+#define FORCESTAB_ATAN atan
+#define FORCESTAB_ATAN2 atan2
+#define FORCESTAB_CBRT cbrt
+#define FORCESTAB_CEIL ceil
+#define FORCESTAB_COS cos
+#define FORCESTAB_COSH cosh
+#define FORCESTAB_EXP exp
+#define FORCESTAB_EXPM1 expm1
+#define FORCESTAB_FABS fabs
+#define FORCESTAB_FLOOR floor
+#define FORCESTAB_FMAX fmax
+#define FORCESTAB_FMIN fmin
+#define FORCESTAB_FMOD fmod
+#define FORCESTAB_HYPOT hypot
+#define FORCESTAB_LDEXP ldexp
+#define FORCESTAB_LOG log
+#define FORCESTAB_LOG1P log1p
+#define FORCESTAB_POW pow
+#define FORCESTAB_SIN sin
+#define FORCESTAB_SINH sinh
+#define FORCESTAB_SQRT sqrt
+#define FORCESTAB_TAN tan
+#define FORCESTAB_TANH tanh
+#define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(1.1102230246251565e-16)  /* the unit roundoff of the scalar type */
+#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
+#define FORCESTAB_EXP_RANGE FORCESTAB_R(350.0)  /* x with e^(+-2x) and products of two such factors normal */
+#endif
+#define FORCESTAB_NAN ((forcestab_real)NAN)
+#define FORCESTAB_INF ((forcestab_real)INFINITY)
+#define FORCESTAB_IS_ZERO(x) ((x) <= FORCESTAB_R(0.0) && (x) >= FORCESTAB_R(0.0))  /* x == 0 without -Wfloat-equal */
+
 /* ---- exact crossings of D(lambda) + g e^(-lambda tau) N(lambda) (derive/gain_delay.py) ---- */
 
 #define forcestab_drill_crossing_EXPANSIONS 64
 #define forcestab_drill_crossing_ITERATIONS 64
 #define forcestab_drill_crossing_CELLS 262144L
-#define forcestab_drill_crossing_PHASE 1.0
-#define forcestab_drill_crossing_RESOLUTION 5.684341886080802e-14
-#define forcestab_drill_crossing_PI 3.14159265358979323846
+#define forcestab_drill_crossing_PHASE FORCESTAB_R(1.0)
+#if FORCESTAB_REAL_IS_FLOAT
+#define forcestab_drill_crossing_RESOLUTION FORCESTAB_R(3.0517578125e-05)
+#else
+#define forcestab_drill_crossing_RESOLUTION FORCESTAB_R(5.684341886080802e-14)
+#endif
+#define forcestab_drill_crossing_PI FORCESTAB_R(3.14159265358979323846)
 
 /* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme. */
-static void forcestab_drill_crossing_axis(const double *c, int len, double w, double *v)
+static void forcestab_drill_crossing_axis(const forcestab_real *c, int len, forcestab_real w, forcestab_real *v)
 {
-    double re = 0.0, im = 0.0, dre = 0.0, dim = 0.0;
+    forcestab_real re = FORCESTAB_R(0.0), im = FORCESTAB_R(0.0), dre = FORCESTAB_R(0.0), dim = FORCESTAB_R(0.0);
     for (int k = len - 1; k >= 0; --k) {
-        const double dre1 = re - dim * w, dim1 = im + dre * w;
-        const double re1 = c[k] - im * w, im1 = re * w;
+        const forcestab_real dre1 = re - dim * w, dim1 = im + dre * w;
+        const forcestab_real re1 = c[k] - im * w, im1 = re * w;
         dre = dre1; dim = dim1; re = re1; im = im1;
     }
     v[0] = re; v[1] = im; v[2] = dre; v[3] = dim;
 }
 
 /* The index of the last nonzero coefficient (-1 for the zero polynomial). */
-static int forcestab_drill_crossing_degree(const double *c, int len)
+static int forcestab_drill_crossing_degree(const forcestab_real *c, int len)
 {
     int m = len - 1;
-    while (m >= 0 && c[m] == 0.0) --m;
+    while (m >= 0 && FORCESTAB_IS_ZERO(c[m])) --m;
     return m;
 }
 
 /* Kioustelidis' bound on the positive roots of r of degree m (r[m] > 0), or of its reversal (r[0] > 0). */
-static double forcestab_drill_crossing_root_bound(const double *r, int m, int reverse)
+static forcestab_real forcestab_drill_crossing_root_bound(const forcestab_real *r, int m, int reverse)
 {
-    const double lead = reverse ? r[0] : r[m];
-    double bound = 0.0;
+    const forcestab_real lead = reverse ? r[0] : r[m];
+    forcestab_real bound = FORCESTAB_R(0.0);
     for (int i = 0; i < m; ++i) {
-        const double c = reverse ? r[m - i] : r[i];
-        if (c < 0.0) bound = fmax(bound, pow(-c / lead, 1.0 / (double)(m - i)));
+        const forcestab_real c = reverse ? r[m - i] : r[i];
+        if (c < FORCESTAB_R(0.0)) bound = FORCESTAB_FMAX(bound, FORCESTAB_POW(-c / lead, FORCESTAB_R(1.0) / (forcestab_real)(m - i)));
     }
-    return 2.0 * bound;
+    return FORCESTAB_R(2.0) * bound;
 }
 
 /* Sum k |c_k| w^(k-1): a bound of |c'(i omega)| for 0 <= omega <= w. */
-static double forcestab_drill_crossing_slope(const double *c, int len, double w)
+static forcestab_real forcestab_drill_crossing_slope(const forcestab_real *c, int len, forcestab_real w)
 {
-    double s = 0.0;
-    for (int k = len - 1; k > 0; --k) s = s * w + k * fabs(c[k]);
+    forcestab_real s = FORCESTAB_R(0.0);
+    for (int k = len - 1; k > 0; --k) s = s * w + (forcestab_real)k * FORCESTAB_FABS(c[k]);
     return s;
 }
 
 /* [lo, hi] holding every omega > 0 with |D(i omega)| <= level |N(i omega)|; 0 if there is none. */
-static int forcestab_drill_crossing_window(const double *p, int np, const double *q, int nq, double level, double *lo, double *hi)
+static int forcestab_drill_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq, forcestab_real level, forcestab_real *lo, forcestab_real *hi)
 {
-    double r[5];
-    const double g2 = level * level;
-    for (int i = 0; i < np; ++i) r[i] = p[i] - g2 * (i < nq ? q[i] : 0.0);
+    forcestab_real r[5];
+    const forcestab_real g2 = level * level;
+    for (int i = 0; i < np; ++i) r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0));
     const int m = forcestab_drill_crossing_degree(r, np);
-    if (m < 1 || r[m] <= 0.0) return 0;
-    const double top = forcestab_drill_crossing_root_bound(r, m, 0);
-    if (top <= 0.0) return 0;
-    double bottom = 0.0;
-    if (r[0] > 0.0) {
-        const double y = forcestab_drill_crossing_root_bound(r, m, 1);
-        if (y <= 0.0) return 0;
-        bottom = 1.0 / y;
+    if (m < 1 || r[m] <= FORCESTAB_R(0.0)) return 0;
+    const forcestab_real top = forcestab_drill_crossing_root_bound(r, m, 0);
+    if (top <= FORCESTAB_R(0.0)) return 0;
+    forcestab_real bottom = FORCESTAB_R(0.0);
+    if (r[0] > FORCESTAB_R(0.0)) {
+        const forcestab_real y = forcestab_drill_crossing_root_bound(r, m, 1);
+        if (y <= FORCESTAB_R(0.0)) return 0;
+        bottom = FORCESTAB_R(1.0) / y;
     }
-    *lo = sqrt(bottom);
-    *hi = sqrt(top);
+    *lo = FORCESTAB_SQRT(bottom);
+    *hi = FORCESTAB_SQRT(top);
     return 1;
 }
 
 /* At omega = w: z = D conj(N) e^(i w tau) (re, im), |D|, |N| and the phase speed. */
-static void forcestab_drill_crossing_point(const double *d, int nd, const double *n, int nn, double tau, double w, double *out)
+static void forcestab_drill_crossing_point(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real w, forcestab_real *out)
 {
-    double dv[4], nv[4];
+    forcestab_real dv[4], nv[4];
     forcestab_drill_crossing_axis(d, nd, w, dv);
     forcestab_drill_crossing_axis(n, nn, w, nv);
-    const double ad2 = dv[0] * dv[0] + dv[1] * dv[1], an2 = nv[0] * nv[0] + nv[1] * nv[1];
-    const double ar = dv[0] * nv[0] + dv[1] * nv[1], ai = dv[1] * nv[0] - dv[0] * nv[1];
-    const double c = cos(w * tau), s = sin(w * tau);
-    double speed = tau;
-    if (ad2 > 0.0) speed += (dv[2] * dv[0] + dv[3] * dv[1]) / ad2;
-    if (an2 > 0.0) speed -= (nv[2] * nv[0] + nv[3] * nv[1]) / an2;
+    const forcestab_real ad2 = dv[0] * dv[0] + dv[1] * dv[1], an2 = nv[0] * nv[0] + nv[1] * nv[1];
+    const forcestab_real ar = dv[0] * nv[0] + dv[1] * nv[1], ai = dv[1] * nv[0] - dv[0] * nv[1];
+    const forcestab_real c = FORCESTAB_COS(w * tau), s = FORCESTAB_SIN(w * tau);
+    forcestab_real speed = tau;
+    if (ad2 > FORCESTAB_R(0.0)) speed += (dv[2] * dv[0] + dv[3] * dv[1]) / ad2;
+    if (an2 > FORCESTAB_R(0.0)) speed -= (nv[2] * nv[0] + nv[3] * nv[1]) / an2;
     out[0] = ar * c - ai * s;
     out[1] = ar * s + ai * c;
-    out[2] = sqrt(ad2);
-    out[3] = sqrt(an2);
+    out[2] = FORCESTAB_SQRT(ad2);
+    out[3] = FORCESTAB_SQRT(an2);
     out[4] = speed;
 }
 
 /* Note a crossing of |gain| on side (0: g < 0, 1: g > 0) at omega = w if it is nearer. */
-static void forcestab_drill_crossing_record(double *best, int side, double gain, double w)
+static void forcestab_drill_crossing_record(forcestab_real *best, int side, forcestab_real gain, forcestab_real w)
 {
     if (gain < best[2 * side]) {
         best[2 * side] = gain;
@@ -102,93 +172,93 @@ static void forcestab_drill_crossing_record(double *best, int side, double gain,
 }
 
 /* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
-static double forcestab_drill_crossing_refine(const double *d, int nd, const double *n, int nn, double tau, double a, double fa,
-                            double b, double fb)
+static forcestab_real forcestab_drill_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real a, forcestab_real fa,
+                            forcestab_real b, forcestab_real fb)
 {
-    double v[5];
+    forcestab_real v[5];
     for (int it = 0; it < forcestab_drill_crossing_ITERATIONS; ++it) {
-        double c = b - fb * (b - a) / (fb - fa);
-        if (!(fmin(a, b) < c && c < fmax(a, b))) c = a + 0.5 * (b - a);
+        forcestab_real c = b - fb * (b - a) / (fb - fa);
+        if (!(FORCESTAB_FMIN(a, b) < c && c < FORCESTAB_FMAX(a, b))) c = a + FORCESTAB_R(0.5) * (b - a);
         forcestab_drill_crossing_point(d, nd, n, nn, tau, c, v);
-        const double fc = v[1] / (v[2] * v[3]);
-        if (fc == 0.0) return c;
-        if ((fc > 0.0) == (fb > 0.0)) {
-            fa *= 0.5;
+        const forcestab_real fc = v[1] / (v[2] * v[3]);
+        if (FORCESTAB_IS_ZERO(fc)) return c;
+        if ((fc > FORCESTAB_R(0.0)) == (fb > FORCESTAB_R(0.0))) {
+            fa *= FORCESTAB_R(0.5);
         } else {
             a = b;
             fa = fb;
         }
         b = c;
         fb = fc;
-        if (fabs(b - a) <= 4.0 * 2.220446049250313e-16 * fabs(b)) break;
+        if (FORCESTAB_FABS(b - a) <= FORCESTAB_R(4.0) * FORCESTAB_EPSILON * FORCESTAB_FABS(b)) break;
     }
     return b;
 }
 
 /* The next cell width from omega = w (PHASE at the local speed, or past the next multiple of pi). */
-static double forcestab_drill_crossing_step(double zr, double zi, double speed, double hmin)
+static forcestab_real forcestab_drill_crossing_step(forcestab_real zr, forcestab_real zi, forcestab_real speed, forcestab_real hmin)
 {
-    if (speed == 0.0) return INFINITY;
-    const double u = atan2(zi, zr);
-    const double dist = speed > 0.0 ? forcestab_drill_crossing_PI * (floor(u / forcestab_drill_crossing_PI) + 1.0) - u
-                                    : u - forcestab_drill_crossing_PI * (ceil(u / forcestab_drill_crossing_PI) - 1.0);
-    const double turn = fmin(forcestab_drill_crossing_PHASE, 1.25 * dist);
-    return fmax(turn / fabs(speed), hmin);
+    if (FORCESTAB_IS_ZERO(speed)) return FORCESTAB_INF;
+    const forcestab_real u = FORCESTAB_ATAN2(zi, zr);
+    const forcestab_real dist = speed > FORCESTAB_R(0.0) ? forcestab_drill_crossing_PI * (FORCESTAB_FLOOR(u / forcestab_drill_crossing_PI) + FORCESTAB_R(1.0)) - u
+                                    : u - forcestab_drill_crossing_PI * (FORCESTAB_CEIL(u / forcestab_drill_crossing_PI) - FORCESTAB_R(1.0));
+    const forcestab_real turn = FORCESTAB_FMIN(forcestab_drill_crossing_PHASE, FORCESTAB_R(1.25) * dist);
+    return FORCESTAB_FMAX(turn / FORCESTAB_FABS(speed), hmin);
 }
 
 /* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); -1 past the budget. */
-static long forcestab_drill_crossing_scan(const double *d, int nd, const double *n, int nn, double tau, double a, double b,
-                        double *best, long used)
+static long forcestab_drill_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real a, forcestab_real b,
+                        forcestab_real *best, long used)
 {
-    double buffers[2][5];
-    double *v = buffers[0], *v2 = buffers[1];
-    double w = a;
+    forcestab_real buffers[2][5];
+    forcestab_real *v = buffers[0], *v2 = buffers[1];
+    forcestab_real w = a;
     forcestab_drill_crossing_point(d, nd, n, nn, tau, w, v);
-    double h = forcestab_drill_crossing_step(v[0], v[1], v[4], forcestab_drill_crossing_RESOLUTION * fmax(w, forcestab_drill_crossing_RESOLUTION * b));
+    forcestab_real h = forcestab_drill_crossing_step(v[0], v[1], v[4], forcestab_drill_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_drill_crossing_RESOLUTION * b));
     while (w < b) {
         if (++used > forcestab_drill_crossing_CELLS) return -1;
-        const double hmin = forcestab_drill_crossing_RESOLUTION * fmax(w, forcestab_drill_crossing_RESOLUTION * b);
-        const double x = fmin(w + h, b);
+        const forcestab_real hmin = forcestab_drill_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_drill_crossing_RESOLUTION * b);
+        const forcestab_real x = FORCESTAB_FMIN(w + h, b);
         h = x - w;
-        const double sd = forcestab_drill_crossing_slope(d, nd, x), sn = forcestab_drill_crossing_slope(n, nn, x);
-        const double ld = v[2] - h * sd, ln = v[3] - h * sn;
-        const double glb = fmax(ld, 0.0) / (v[3] + h * sn);
-        const double bound = (ld > 0.0 && ln > 0.0) ? tau + sd / ld + sn / ln : INFINITY;
+        const forcestab_real sd = forcestab_drill_crossing_slope(d, nd, x), sn = forcestab_drill_crossing_slope(n, nn, x);
+        const forcestab_real ld = v[2] - h * sd, ln = v[3] - h * sn;
+        const forcestab_real glb = FORCESTAB_FMAX(ld, FORCESTAB_R(0.0)) / (v[3] + h * sn);
+        const forcestab_real bound = (ld > FORCESTAB_R(0.0) && ln > FORCESTAB_R(0.0)) ? tau + sd / ld + sn / ln : FORCESTAB_INF;
         if (bound * h > forcestab_drill_crossing_PHASE) {
             if (h > hmin) {
-                h *= 0.5;
+                h *= FORCESTAB_R(0.5);
                 continue;
             }
-            if (ld <= 0.0 || ln <= 0.0) return -1;
+            if (ld <= FORCESTAB_R(0.0) || ln <= FORCESTAB_R(0.0)) return -1;
             forcestab_drill_crossing_record(best, 0, glb, w);
             forcestab_drill_crossing_record(best, 1, glb, w);
-        } else if (glb < fmax(best[0], best[2])) {
-            const int side = v[0] < 0.0 ? 1 : 0;
+        } else if (glb < FORCESTAB_FMAX(best[0], best[2])) {
+            const int side = v[0] < FORCESTAB_R(0.0) ? 1 : 0;
             forcestab_drill_crossing_point(d, nd, n, nn, tau, x, v2);
-            if (v2[1] == 0.0) {
-                forcestab_drill_crossing_record(best, v2[0] < 0.0 ? 1 : 0, v2[2] / v2[3], x);
-            } else if (v[1] != 0.0 && (v[1] > 0.0) != (v2[1] > 0.0)) {
+            if (FORCESTAB_IS_ZERO(v2[1])) {
+                forcestab_drill_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0, v2[2] / v2[3], x);
+            } else if (!FORCESTAB_IS_ZERO(v[1]) && (v[1] > FORCESTAB_R(0.0)) != (v2[1] > FORCESTAB_R(0.0))) {
                 if (glb < best[2 * side]) {
-                    double vc[5];
-                    const double c = forcestab_drill_crossing_refine(d, nd, n, nn, tau, w, v[1] / (v[2] * v[3]), x,
+                    forcestab_real vc[5];
+                    const forcestab_real c = forcestab_drill_crossing_refine(d, nd, n, nn, tau, w, v[1] / (v[2] * v[3]), x,
                                                    v2[1] / (v2[2] * v2[3]));
                     forcestab_drill_crossing_point(d, nd, n, nn, tau, c, vc);
                     forcestab_drill_crossing_record(best, side, vc[2] / vc[3], c);
                 }
-            } else if (v[1] != 0.0 && glb < best[2 * side]) {
-                const double u = atan2(v[1], v[0]);
-                double turn = atan2(v2[1], v2[0]) - u;
-                turn -= 2.0 * forcestab_drill_crossing_PI * floor((turn + forcestab_drill_crossing_PI) / (2.0 * forcestab_drill_crossing_PI));
-                const double mid = u + 0.5 * turn, half = 0.5 * bound * h;
-                if (ceil((mid - half) / forcestab_drill_crossing_PI) <= floor((mid + half) / forcestab_drill_crossing_PI)) {
+            } else if (!FORCESTAB_IS_ZERO(v[1]) && glb < best[2 * side]) {
+                const forcestab_real u = FORCESTAB_ATAN2(v[1], v[0]);
+                forcestab_real turn = FORCESTAB_ATAN2(v2[1], v2[0]) - u;
+                turn -= FORCESTAB_R(2.0) * forcestab_drill_crossing_PI * FORCESTAB_FLOOR((turn + forcestab_drill_crossing_PI) / (FORCESTAB_R(2.0) * forcestab_drill_crossing_PI));
+                const forcestab_real mid = u + FORCESTAB_R(0.5) * turn, half = FORCESTAB_R(0.5) * bound * h;
+                if (FORCESTAB_CEIL((mid - half) / forcestab_drill_crossing_PI) <= FORCESTAB_FLOOR((mid + half) / forcestab_drill_crossing_PI)) {
                     if (h > hmin) {
-                        h *= 0.5;
+                        h *= FORCESTAB_R(0.5);
                         continue;
                     }
                     forcestab_drill_crossing_record(best, side, glb, w);
                 }
             }
-            double *spare = v;
+            forcestab_real *spare = v;
             v = v2;
             v2 = spare;
             w = x;
@@ -203,21 +273,21 @@ static long forcestab_drill_crossing_scan(const double *d, int nd, const double 
 }
 
 /* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2. */
-static long forcestab_drill_crossing_scan_real(const double *d, int nd, const double *n, int nn, double tau, double a, double b,
-                             double *best, long used)
+static long forcestab_drill_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real a, forcestab_real b,
+                             forcestab_real *best, long used)
 {
-    const double k0 = fmax(1.0, ceil(a * tau / forcestab_drill_crossing_PI)), k1 = ceil(b * tau / forcestab_drill_crossing_PI) - 1.0;
-    if (k1 - k0 + (double)used > (double)forcestab_drill_crossing_CELLS) return -1;
-    for (double k = k0; k <= k1; k += 1.0) {
-        double dv[4], nv[4];
-        const double w = k * forcestab_drill_crossing_PI / tau;
+    const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0), FORCESTAB_CEIL(a * tau / forcestab_drill_crossing_PI)), k1 = FORCESTAB_CEIL(b * tau / forcestab_drill_crossing_PI) - FORCESTAB_R(1.0);
+    if (k1 - k0 + (forcestab_real)used > (forcestab_real)forcestab_drill_crossing_CELLS) return -1;
+    for (forcestab_real k = k0; k <= k1; k += FORCESTAB_R(1.0)) {
+        forcestab_real dv[4], nv[4];
+        const forcestab_real w = k * forcestab_drill_crossing_PI / tau;
         forcestab_drill_crossing_axis(d, nd, w, dv);
         forcestab_drill_crossing_axis(n, nn, w, nv);
-        const double den = nv[0] * nv[0] + nv[1] * nv[1];
-        if (den > 0.0) {
-            double g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
-            if (fmod(k, 2.0) != 1.0) g = -g;
-            if (g != 0.0) forcestab_drill_crossing_record(best, g > 0.0 ? 1 : 0, fabs(g), w);
+        const forcestab_real den = nv[0] * nv[0] + nv[1] * nv[1];
+        if (den > FORCESTAB_R(0.0)) {
+            forcestab_real g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
+            if (FORCESTAB_FMOD(k, FORCESTAB_R(2.0)) < FORCESTAB_R(0.5)) g = -g;
+            if (!FORCESTAB_IS_ZERO(g)) forcestab_drill_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g), w);
         }
         ++used;
     }
@@ -225,41 +295,41 @@ static long forcestab_drill_crossing_scan_real(const double *d, int nd, const do
 }
 
 /* A first gain level for the window: |D/N| at omega = pi/tau (1 where that is not finite and positive). */
-static double forcestab_drill_crossing_first_level(const double *d, int nd, const double *n, int nn, double tau)
+static forcestab_real forcestab_drill_crossing_first_level(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau)
 {
-    double dv[4], nv[4];
-    const double w = tau > 0.0 ? forcestab_drill_crossing_PI / tau : 1.0;
+    forcestab_real dv[4], nv[4];
+    const forcestab_real w = tau > FORCESTAB_R(0.0) ? forcestab_drill_crossing_PI / tau : FORCESTAB_R(1.0);
     forcestab_drill_crossing_axis(d, nd, w, dv);
     forcestab_drill_crossing_axis(n, nn, w, nv);
-    const double level = (nv[0] != 0.0 || nv[1] != 0.0)
-                         ? sqrt(dv[0] * dv[0] + dv[1] * dv[1]) / sqrt(nv[0] * nv[0] + nv[1] * nv[1]) : INFINITY;
-    return (level > 0.0 && level < INFINITY) ? level : 1.0;
+    const forcestab_real level = (!FORCESTAB_IS_ZERO(nv[0]) || !FORCESTAB_IS_ZERO(nv[1]))
+                         ? FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1]) / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1]) : FORCESTAB_INF;
+    return (level > FORCESTAB_R(0.0) && level < FORCESTAB_INF) ? level : FORCESTAB_R(1.0);
 }
 
 /* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
    2 for g+, 3 for both; NaN for a side not asked). Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_drill_crossing_nearest_gains(const double *d, int nd, const double *n, int nn, const double *p, int np,
-                                const double *q, int nq, double tau, int real, int sides, double *out)
+static int forcestab_drill_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *n, int nn, const forcestab_real *p, int np,
+                                const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *out)
 {
-    double best[4] = {(sides & 1) ? INFINITY : 0.0, 0.0, (sides & 2) ? INFINITY : 0.0, 0.0};
-    if (n[0] != 0.0 && d[0] != 0.0) {
-        const double g0 = -d[0] / n[0];
-        forcestab_drill_crossing_record(best, g0 > 0.0 ? 1 : 0, fabs(g0), 0.0);
+    forcestab_real best[4] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0), (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0)};
+    if (!FORCESTAB_IS_ZERO(n[0]) && !FORCESTAB_IS_ZERO(d[0])) {
+        const forcestab_real g0 = -d[0] / n[0];
+        forcestab_drill_crossing_record(best, g0 > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g0), FORCESTAB_R(0.0));
     }
-    double level = forcestab_drill_crossing_first_level(d, nd, n, nn, tau);
-    double lo = -1.0, hi = -1.0;
+    forcestab_real level = forcestab_drill_crossing_first_level(d, nd, n, nn, tau);
+    forcestab_real lo = -FORCESTAB_R(1.0), hi = -FORCESTAB_R(1.0);
     long used = 0;
     for (int e = 0; e < forcestab_drill_crossing_EXPANSIONS; ++e) {
-        double a, b;
+        forcestab_real a, b;
         if (forcestab_drill_crossing_window(p, np, q, nq, level, &a, &b)) {
-            double pieces[4];
+            forcestab_real pieces[4];
             int count;
-            if (lo < 0.0) {
+            if (lo < FORCESTAB_R(0.0)) {
                 pieces[0] = a; pieces[1] = b; count = 1;
                 lo = a; hi = b;
             } else {
                 pieces[0] = a; pieces[1] = lo; pieces[2] = hi; pieces[3] = b; count = 2;
-                lo = fmin(lo, a); hi = fmax(hi, b);
+                lo = FORCESTAB_FMIN(lo, a); hi = FORCESTAB_FMAX(hi, b);
             }
             for (int i = 0; i < count; ++i) {
                 if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
@@ -270,68 +340,68 @@ static int forcestab_drill_crossing_nearest_gains(const double *d, int nd, const
             if (used < 0) return 1;
         }
         if (best[0] <= level && best[2] <= level) break;
-        level = (best[0] < INFINITY && best[2] < INFINITY) ? fmax(2.0 * level, fmax(best[0], best[2])) : 2.0 * level;
-        if (!(level < INFINITY)) return 1;
+        level = (best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF) ? FORCESTAB_FMAX(FORCESTAB_R(2.0) * level, FORCESTAB_FMAX(best[0], best[2])) : FORCESTAB_R(2.0) * level;
+        if (!(level < FORCESTAB_INF)) return 1;
     }
-    if (tau > 0.0 && !(best[0] < INFINITY && best[2] < INFINITY)) return 1;
-    if (!(sides & 1)) best[0] = best[1] = NAN;
-    if (!(sides & 2)) best[2] = best[3] = NAN;
+    if (tau > FORCESTAB_R(0.0) && !(best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)) return 1;
+    if (!(sides & 1)) best[0] = best[1] = FORCESTAB_NAN;
+    if (!(sides & 2)) best[2] = best[3] = FORCESTAB_NAN;
     out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
     return 0;
 }
 
 /* The level-th derivative at x of the polynomial c of degree m (ascending). */
-static double forcestab_drill_crossing_derivative(const double *c, int m, int level, double x)
+static forcestab_real forcestab_drill_crossing_derivative(const forcestab_real *c, int m, int level, forcestab_real x)
 {
-    double s = 0.0;
+    forcestab_real s = FORCESTAB_R(0.0);
     for (int i = m; i >= level; --i) {
-        double factor = 1.0;
-        for (int j = i - level + 1; j <= i; ++j) factor *= j;
+        forcestab_real factor = FORCESTAB_R(1.0);
+        for (int j = i - level + 1; j <= i; ++j) factor *= (forcestab_real)j;
         s = s * x + factor * c[i];
     }
     return s;
 }
 
 /* The root of the level-th derivative of c on [a, b] (monotone, value fa at a, sign change), to adjacent doubles. */
-static double forcestab_drill_crossing_bisect_monotone(const double *c, int m, int level, double a, double fa, double b)
+static forcestab_real forcestab_drill_crossing_bisect_monotone(const forcestab_real *c, int m, int level, forcestab_real a, forcestab_real fa, forcestab_real b)
 {
     for (int it = 0; it < forcestab_drill_crossing_ITERATIONS; ++it) {
-        const double mid = a + 0.5 * (b - a);
+        const forcestab_real mid = a + FORCESTAB_R(0.5) * (b - a);
         if (!(a < mid && mid < b)) break;
-        const double fm = forcestab_drill_crossing_derivative(c, m, level, mid);
-        if (fm == 0.0) return mid;
-        if ((fm > 0.0) == (fa > 0.0)) {
+        const forcestab_real fm = forcestab_drill_crossing_derivative(c, m, level, mid);
+        if (FORCESTAB_IS_ZERO(fm)) return mid;
+        if ((fm > FORCESTAB_R(0.0)) == (fa > FORCESTAB_R(0.0))) {
             a = mid;
             fa = fm;
         } else {
             b = mid;
         }
     }
-    return a + 0.5 * (b - a);
+    return a + FORCESTAB_R(0.5) * (b - a);
 }
 
 /* The positive roots of r (ascending coefficients), increasing, into roots: each between consecutive roots of
    its derivative, from the linear derivative up (level 0 writes roots itself: buffers alternate, no copies). */
-static int forcestab_drill_crossing_positive_roots(const double *r, int len, double *roots)
+static int forcestab_drill_crossing_positive_roots(const forcestab_real *r, int len, forcestab_real *roots)
 {
     const int m = forcestab_drill_crossing_degree(r, len);
     if (m < 1) return 0;
-    double top[5], other[5];
-    const double sign = r[m] > 0.0 ? 1.0 : -1.0;
+    forcestab_real top[5], other[5];
+    const forcestab_real sign = r[m] > FORCESTAB_R(0.0) ? FORCESTAB_R(1.0) : -FORCESTAB_R(1.0);
     for (int i = 0; i <= m; ++i) top[i] = sign * r[i];
-    const double hi = forcestab_drill_crossing_root_bound(top, m, 0);
-    if (hi <= 0.0) return 0;
+    const forcestab_real hi = forcestab_drill_crossing_root_bound(top, m, 0);
+    if (hi <= FORCESTAB_R(0.0)) return 0;
     int count = 0;
     for (int level = m - 1; level >= 0; --level) {
-        const double *previous = (level % 2) ? roots : other;
-        double *found = (level % 2) ? other : roots;
+        const forcestab_real *previous = (level % 2) ? roots : other;
+        forcestab_real *found = (level % 2) ? other : roots;
         int nfound = 0;
         for (int i = 0; i <= count; ++i) {
-            const double a = i > 0 ? previous[i - 1] : 0.0, b = i < count ? previous[i] : hi;
-            const double fa = forcestab_drill_crossing_derivative(top, m, level, a), fb = forcestab_drill_crossing_derivative(top, m, level, b);
-            if (fa == 0.0 && a > 0.0) {
+            const forcestab_real a = i > 0 ? previous[i - 1] : FORCESTAB_R(0.0), b = i < count ? previous[i] : hi;
+            const forcestab_real fa = forcestab_drill_crossing_derivative(top, m, level, a), fb = forcestab_drill_crossing_derivative(top, m, level, b);
+            if (FORCESTAB_IS_ZERO(fa) && a > FORCESTAB_R(0.0)) {
                 found[nfound++] = a;
-            } else if (fa != 0.0 && fb != 0.0 && (fa > 0.0) != (fb > 0.0)) {
+            } else if (!FORCESTAB_IS_ZERO(fa) && !FORCESTAB_IS_ZERO(fb) && (fa > FORCESTAB_R(0.0)) != (fb > FORCESTAB_R(0.0))) {
                 found[nfound++] = forcestab_drill_crossing_bisect_monotone(top, m, level, a, fa, b);
             }
         }
@@ -341,23 +411,23 @@ static int forcestab_drill_crossing_positive_roots(const double *r, int len, dou
 }
 
 /* Whether every root of c (ascending coefficients) has Re < 0: Routh's first column of one sign, nonzero. */
-static int forcestab_drill_crossing_hurwitz(const double *c, int len)
+static int forcestab_drill_crossing_hurwitz(const forcestab_real *c, int len)
 {
     const int m = forcestab_drill_crossing_degree(c, len);
     if (m < 0) return 0;
-    double rows[3][5];
-    double *row0 = rows[0], *row1 = rows[1], *next = rows[2];
+    forcestab_real rows[3][5];
+    forcestab_real *row0 = rows[0], *row1 = rows[1], *next = rows[2];
     int n0 = m / 2 + 1, n1 = (m + 1) / 2;
     for (int i = 0; i < n0; ++i) row0[i] = c[m - 2 * i];
     for (int i = 0; i < n1; ++i) row1[i] = c[m - 1 - 2 * i];
-    if (n1 == 0) row1[n1++] = 0.0;
-    const int sign = c[m] > 0.0;
+    if (n1 == 0) row1[n1++] = FORCESTAB_R(0.0);
+    const int sign = c[m] > FORCESTAB_R(0.0);
     for (int it = 0; it < m; ++it) {
-        if (row1[0] == 0.0 || (row1[0] > 0.0) != sign) return 0;
+        if (FORCESTAB_IS_ZERO(row1[0]) || (row1[0] > FORCESTAB_R(0.0)) != sign) return 0;
         int nn = n0 - 1;
-        for (int i = 0; i < nn; ++i) next[i] = row0[i + 1] - row0[0] * (i + 1 < n1 ? row1[i + 1] : 0.0) / row1[0];
-        if (nn == 0) next[nn++] = 0.0;
-        double *spare = row0;
+        for (int i = 0; i < nn; ++i) next[i] = row0[i + 1] - row0[0] * (i + 1 < n1 ? row1[i + 1] : FORCESTAB_R(0.0)) / row1[0];
+        if (nn == 0) next[nn++] = FORCESTAB_R(0.0);
+        forcestab_real *spare = row0;
         row0 = row1;
         n0 = n1;
         row1 = next;
@@ -369,24 +439,24 @@ static int forcestab_drill_crossing_hurwitz(const double *c, int len)
 
 /* out = (tau_m, w_m): stable for 0 <= tau < tau_m at the gain g; (inf, 0) if no root ever reaches the axis.
    Returns 0, or 2 (UNSTABLE) if D + g N is not Hurwitz. */
-static int forcestab_drill_crossing_delay_margin(const double *d, int nd, const double *n, int nn, const double *p, int np,
-                               const double *q, int nq, double g, double *out)
+static int forcestab_drill_crossing_delay_margin(const forcestab_real *d, int nd, const forcestab_real *n, int nn, const forcestab_real *p, int np,
+                               const forcestab_real *q, int nq, forcestab_real g, forcestab_real *out)
 {
-    double c[5], r[5], roots[5];
-    for (int i = 0; i < nd; ++i) c[i] = d[i] + g * (i < nn ? n[i] : 0.0);
+    forcestab_real c[5], r[5], roots[5];
+    for (int i = 0; i < nd; ++i) c[i] = d[i] + g * (i < nn ? n[i] : FORCESTAB_R(0.0));
     if (!forcestab_drill_crossing_hurwitz(c, nd)) return 2;
-    for (int i = 0; i < np; ++i) r[i] = p[i] - g * g * (i < nq ? q[i] : 0.0);
+    for (int i = 0; i < np; ++i) r[i] = p[i] - g * g * (i < nq ? q[i] : FORCESTAB_R(0.0));
     const int count = forcestab_drill_crossing_positive_roots(r, np, roots);
-    double margin = INFINITY, omega = 0.0;
+    forcestab_real margin = FORCESTAB_INF, omega = FORCESTAB_R(0.0);
     for (int i = 0; i < count; ++i) {
-        double dv[4], nv[4];
-        const double w = sqrt(roots[i]);
+        forcestab_real dv[4], nv[4];
+        const forcestab_real w = FORCESTAB_SQRT(roots[i]);
         forcestab_drill_crossing_axis(d, nd, w, dv);
         forcestab_drill_crossing_axis(n, nn, w, nv);
-        double theta = -atan2(-(dv[1] * nv[0] - dv[0] * nv[1]) / g, -(dv[0] * nv[0] + dv[1] * nv[1]) / g);
-        if (theta < 0.0) theta += 2.0 * forcestab_drill_crossing_PI;
-        if (fabs(theta) / w < margin) {
-            margin = fabs(theta) / w;
+        forcestab_real theta = -FORCESTAB_ATAN2(-(dv[1] * nv[0] - dv[0] * nv[1]) / g, -(dv[0] * nv[0] + dv[1] * nv[1]) / g);
+        if (theta < FORCESTAB_R(0.0)) theta += FORCESTAB_R(2.0) * forcestab_drill_crossing_PI;
+        if (FORCESTAB_FABS(theta) / w < margin) {
+            margin = FORCESTAB_FABS(theta) / w;
             omega = w;
         }
     }
@@ -397,1194 +467,1265 @@ static int forcestab_drill_crossing_delay_margin(const double *d, int nd, const 
 
 
 /* Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay). Eq. (17). */
-int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4)
+int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4)
 {
     int status = FORCESTAB_OK;
     if (!a0 || !a1 || !a2 || !a3 || !a4) {
-        if (a0) *a0 = NAN;
-        if (a1) *a1 = NAN;
-        if (a2) *a2 = NAN;
-        if (a3) *a3 = NAN;
-        if (a4) *a4 = NAN;
+        if (a0) *a0 = FORCESTAB_NAN;
+        if (a1) *a1 = FORCESTAB_NAN;
+        if (a2) *a2 = FORCESTAB_NAN;
+        if (a3) *a3 = FORCESTAB_NAN;
+        if (a4) *a4 = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
-    else if (!(isfinite(f) && f >= 0.0)) status = 4;
-    else if (!(isfinite(tau) && tau >= 0.0)) status = 5;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(tau) && tau >= 0)) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
     else if (!(beta <= 1000)) status = 7;
-    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
     else if (!(f <= 1000000)) status = 9;
     else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
-        *a0 = NAN;
-        *a1 = NAN;
-        *a2 = NAN;
-        *a3 = NAN;
-        *a4 = NAN;
+        *a0 = FORCESTAB_NAN;
+        *a1 = FORCESTAB_NAN;
+        *a2 = FORCESTAB_NAN;
+        *a3 = FORCESTAB_NAN;
+        *a4 = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = mu*tau;
-    const double w1 = beta*tau;
-    const double w2 = beta*mu;
-    *a0 = w0;
-    *a1 = alpha*w0 + beta*w0 + mu + w1;
-    *a2 = alpha*mu + alpha*w1 + beta + f*w2 + tau + w0 + w2;
-    *a3 = alpha*beta + alpha*tau + f*mu + mu + 1;
-    *a4 = alpha;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = mu*tau;
+        const forcestab_real w1 = beta*tau;
+        const forcestab_real w2 = beta*mu;
+
+        *a0 = w0;
+        *a1 = alpha*w0 + beta*w0 + mu + w1;
+        *a2 = alpha*mu + alpha*w1 + beta + f*w2 + tau + w0 + w2;
+        *a3 = alpha*beta + alpha*tau + f*mu + mu + 1;
+        *a4 = alpha;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the Liénard–Chipart condition. Eq. (18). */
-int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double f, double tau, double *Delta1, double *Delta2, double *Delta3, double *Delta4)
+int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *Delta1, forcestab_real *Delta2, forcestab_real *Delta3, forcestab_real *Delta4)
 {
     int status = FORCESTAB_OK;
     if (!Delta1 || !Delta2 || !Delta3 || !Delta4) {
-        if (Delta1) *Delta1 = NAN;
-        if (Delta2) *Delta2 = NAN;
-        if (Delta3) *Delta3 = NAN;
-        if (Delta4) *Delta4 = NAN;
+        if (Delta1) *Delta1 = FORCESTAB_NAN;
+        if (Delta2) *Delta2 = FORCESTAB_NAN;
+        if (Delta3) *Delta3 = FORCESTAB_NAN;
+        if (Delta4) *Delta4 = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
-    else if (!(isfinite(f) && f >= 0.0)) status = 4;
-    else if (!(isfinite(tau) && tau >= 0.0)) status = 5;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(tau) && tau >= 0)) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
     else if (!(beta <= 1000)) status = 7;
-    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
     else if (!(f <= 1000000)) status = 9;
     else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
-        *Delta1 = NAN;
-        *Delta2 = NAN;
-        *Delta3 = NAN;
-        *Delta4 = NAN;
+        *Delta1 = FORCESTAB_NAN;
+        *Delta2 = FORCESTAB_NAN;
+        *Delta3 = FORCESTAB_NAN;
+        *Delta4 = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = beta*tau;
-    const double w1 = alpha*tau;
-    const double w2 = mu*w1;
-    const double w3 = mu*w0;
-    const double w4 = (mu*mu);
-    const double w5 = beta*w4;
-    const double w6 = alpha*w4;
-    const double w7 = f*w5;
-    const double w8 = (tau*tau);
-    const double w9 = beta*w8;
-    const double w10 = w4*w9;
-    const double w11 = (beta*beta);
-    const double w12 = tau*w11;
-    const double w13 = w12*w4;
-    const double w14 = (alpha*alpha);
-    const double w15 = tau*w4;
-    const double w16 = w14*w15;
-    const double w17 = alpha*w11;
-    const double w18 = w17*w8;
-    const double w19 = beta*mu;
-    const double w20 = w19*w8;
-    const double w21 = mu*w12;
-    const double w22 = 2*w21;
-    const double w23 = f*w13;
-    const double w24 = mu*w18;
-    const double w25 = alpha*w3;
-    const double w26 = w0*w6;
-    const double w27 = f*w26;
-    const double w28 = w6*w8;
-    const double w29 = w14*w8;
-    const double w30 = -f*w15 + w12 + w19*w29 + w19 + w28 + w9;
-    const double w31 = (mu*mu*mu);
-    const double w32 = beta*w31;
-    const double w33 = alpha*w31;
-    const double w34 = 2*w5;
-    const double w35 = (tau*tau*tau);
-    const double w36 = beta*w35;
-    const double w37 = (f*f);
-    const double w38 = w32*w37;
-    const double w39 = w31*w9;
-    const double w40 = w14*w5;
-    const double w41 = f*w33;
-    const double w42 = (beta*beta*beta);
-    const double w43 = w12*w31;
-    const double w44 = w14*w31;
-    const double w45 = tau*w44;
-    const double w46 = w11*w6;
-    const double w47 = w14*w35;
-    const double w48 = w11*w47;
-    const double w49 = w14*w42;
-    const double w50 = w49*w8;
-    const double w51 = tau*w31;
-    const double w52 = f*w51;
-    const double w53 = 2*w7;
-    const double w54 = 2*f;
-    const double w55 = (alpha*alpha*alpha);
-    const double w56 = w0*w4;
-    const double w57 = w35*w55;
-    const double w58 = tau*w6;
-    const double w59 = w42*w58;
-    const double w60 = w55*w8;
-    const double w61 = mu*w11;
-    const double w62 = w10*w54;
-    const double w63 = 2*w0;
-    const double w64 = alpha*w19;
-    const double w65 = 2*w14;
-    const double w66 = w2*w42;
-    const double w67 = w11*w28;
-    const double w68 = w33*w37;
-    const double w69 = 3*w0;
-    const double w70 = alpha*w32;
-    const double w71 = alpha*w12;
-    const double w72 = w11*w14;
-    const double w73 = mu*w72;
-    const double w74 = tau*w49;
-    const double w75 = f*w44;
-    const double w76 = w64*w8;
-    const double w77 = mu*w71;
-    const double w78 = w12*w33;
-    const double w79 = (alpha*alpha*alpha*alpha);
-    const double w80 = w4*w72;
-    const double w81 = w29*w4;
-    const double w82 = w11*w57;
-    const double w83 = w42*w60;
-    const double w84 = 3*w6;
-    const double w85 = 3*w14*w56;
-    const double w86 = mu*w74;
-    const double w87 = 2*w8;
-    const double w88 = w16*w42;
-    const double w89 = w12*w6;
-    const double w90 = w73*w8;
-    const double w91 = 2*w55;
-    *Delta1 = mu + w0 + w2 + w3;
-    *Delta2 = f*w21 + w10 + w13 + w16 + w18 + 2*w20 + w22 + w23 + w24 + 2*w25 + 2*w26 + w27 + w30 + w5 + w6 + w7;
-    *Delta3 = alpha*w35*w5 + alpha*w36 + f*w20 + f*w22 - f*w28 + f*w39 + f*w45 + f*w46 + f*w59 + f*w66 + mu*w17 + mu*w48 + mu*w50 + w0*w68 + w1*w42 + w10*w65 + 3*w10 + w13*w37 + w13*w65 + 3*w13 + w14*w22 + w14*w23 + w14*w62 + 2*w18 + w19*w57 + 3*w20 + 3*w21 + 4*w23 + w24*w54 + 4*w24 + w25 + 3*w26 + 3*w27 + w30 + w32*w54 + w32 + w33*w63 + w33*w8 + w33 + w34 + 2*w35*w64 + w37*w43 - w37*w51 + w38 + w39 + w4*w47 + w40 + w41*w69 + w41*w8 + w41 + w43*w54 + w43 + w45 + w46 + w48 + w50 - w52 + w53 + w54*w67 + w55*w56 + w59 + w60*w61 + w62 + 2*w66 + 2*w67;
-    *Delta4 = alpha*w34 + alpha*w38 + alpha*w53 + alpha*w9 - f*w58 + f*w76 + f*w80 - f*w81 + f*w85 + f*w86 + f*w88 + 4*f*w89 + mu*w82 + mu*w83 - tau*w41 - tau*w68 + w0*w37*w44 + w10*w91 + 2*w12*w41 + w12*w84 + w13*w91 + w14*w3 + w14*w36 + w19*w35*w79 + 2*w19*w47 + w19*w60 + w22*w55 + w23*w55 + w33*w9 + w35*w40 + w37*w78 + w37*w89 + w4*w57 + w41*w9 + w44*w63 + w44*w8 + w44 + w5*w55 + w51*w55 + w52*w55 + w54*w6*w9 + w54*w70 + w54*w77 + w54*w8*w80 + w54*w90 + w55*w62 + w56*w79 + w61*w79*w8 + w64 + w69*w75 + w70 + w71 + w72*w87 + w73 + w74 + w75*w8 + w75 + 3*w76 + 3*w77 + w78 + w80*w87 + w80 + w81 + w82 + w83 + w84*w9 + w85 + 2*w86 + w88 + 4*w90;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = beta*tau;
+        const forcestab_real w1 = alpha*tau;
+        const forcestab_real w2 = mu*w1;
+        const forcestab_real w3 = mu*w0;
+        const forcestab_real w4 = (mu*mu);
+        const forcestab_real w5 = beta*w4;
+        const forcestab_real w6 = alpha*w4;
+        const forcestab_real w7 = f*w5;
+        const forcestab_real w8 = (tau*tau);
+        const forcestab_real w9 = beta*w8;
+        const forcestab_real w10 = w4*w9;
+        const forcestab_real w11 = (beta*beta);
+        const forcestab_real w12 = tau*w11;
+        const forcestab_real w13 = w12*w4;
+        const forcestab_real w14 = (alpha*alpha);
+        const forcestab_real w15 = tau*w4;
+        const forcestab_real w16 = w14*w15;
+        const forcestab_real w17 = alpha*w11;
+        const forcestab_real w18 = w17*w8;
+        const forcestab_real w19 = beta*mu;
+        const forcestab_real w20 = w19*w8;
+        const forcestab_real w21 = mu*w12;
+        const forcestab_real w22 = 2*w21;
+        const forcestab_real w23 = f*w13;
+        const forcestab_real w24 = mu*w18;
+        const forcestab_real w25 = alpha*w3;
+        const forcestab_real w26 = w0*w6;
+        const forcestab_real w27 = f*w26;
+        const forcestab_real w28 = w6*w8;
+        const forcestab_real w29 = w14*w8;
+        const forcestab_real w30 = -f*w15 + w12 + w19*w29 + w19 + w28 + w9;
+        const forcestab_real w31 = (mu*mu*mu);
+        const forcestab_real w32 = beta*w31;
+        const forcestab_real w33 = alpha*w31;
+        const forcestab_real w34 = 2*w5;
+        const forcestab_real w35 = (tau*tau*tau);
+        const forcestab_real w36 = beta*w35;
+        const forcestab_real w37 = (f*f);
+        const forcestab_real w38 = w32*w37;
+        const forcestab_real w39 = w31*w9;
+        const forcestab_real w40 = w14*w5;
+        const forcestab_real w41 = f*w33;
+        const forcestab_real w42 = (beta*beta*beta);
+        const forcestab_real w43 = w12*w31;
+        const forcestab_real w44 = w14*w31;
+        const forcestab_real w45 = tau*w44;
+        const forcestab_real w46 = w11*w6;
+        const forcestab_real w47 = w14*w35;
+        const forcestab_real w48 = w11*w47;
+        const forcestab_real w49 = w14*w42;
+        const forcestab_real w50 = w49*w8;
+        const forcestab_real w51 = tau*w31;
+        const forcestab_real w52 = f*w51;
+        const forcestab_real w53 = 2*w7;
+        const forcestab_real w54 = 2*f;
+        const forcestab_real w55 = (alpha*alpha*alpha);
+        const forcestab_real w56 = w0*w4;
+        const forcestab_real w57 = w35*w55;
+        const forcestab_real w58 = tau*w6;
+        const forcestab_real w59 = w42*w58;
+        const forcestab_real w60 = w55*w8;
+        const forcestab_real w61 = mu*w11;
+        const forcestab_real w62 = w10*w54;
+        const forcestab_real w63 = 2*w0;
+        const forcestab_real w64 = alpha*w19;
+        const forcestab_real w65 = 2*w14;
+        const forcestab_real w66 = w2*w42;
+        const forcestab_real w67 = w11*w28;
+        const forcestab_real w68 = w33*w37;
+        const forcestab_real w69 = 3*w0;
+        const forcestab_real w70 = alpha*w32;
+        const forcestab_real w71 = alpha*w12;
+        const forcestab_real w72 = w11*w14;
+        const forcestab_real w73 = mu*w72;
+        const forcestab_real w74 = tau*w49;
+        const forcestab_real w75 = f*w44;
+        const forcestab_real w76 = w64*w8;
+        const forcestab_real w77 = mu*w71;
+        const forcestab_real w78 = w12*w33;
+        const forcestab_real w79 = (alpha*alpha*alpha*alpha);
+        const forcestab_real w80 = w4*w72;
+        const forcestab_real w81 = w29*w4;
+        const forcestab_real w82 = w11*w57;
+        const forcestab_real w83 = w42*w60;
+        const forcestab_real w84 = 3*w6;
+        const forcestab_real w85 = 3*w14*w56;
+        const forcestab_real w86 = mu*w74;
+        const forcestab_real w87 = 2*w8;
+        const forcestab_real w88 = w16*w42;
+        const forcestab_real w89 = w12*w6;
+        const forcestab_real w90 = w73*w8;
+        const forcestab_real w91 = 2*w55;
+
+        *Delta1 = mu + w0 + w2 + w3;
+        *Delta2 = f*w21 + w10 + w13 + w16 + w18 + 2*w20 + w22 + w23 + w24 + 2*w25 + 2*w26 + w27 + w30 + w5 + w6 + w7;
+        *Delta3 = alpha*w35*w5 + alpha*w36 + f*w20 + f*w22 - f*w28 + f*w39 + f*w45 + f*w46 + f*w59 + f*w66 + mu*w17 + mu*w48 + mu*w50 + w0*w68 + w1*w42 + w10*w65 + 3*w10 + w13*w37 + w13*w65 + 3*w13 + w14*w22 + w14*w23 + w14*w62 + 2*w18 + w19*w57 + 3*w20 + 3*w21 + 4*w23 + w24*w54 + 4*w24 + w25 + 3*w26 + 3*w27 + w30 + w32*w54 + w32 + w33*w63 + w33*w8 + w33 + w34 + 2*w35*w64 + w37*w43 - w37*w51 + w38 + w39 + w4*w47 + w40 + w41*w69 + w41*w8 + w41 + w43*w54 + w43 + w45 + w46 + w48 + w50 - w52 + w53 + w54*w67 + w55*w56 + w59 + w60*w61 + w62 + 2*w66 + 2*w67;
+        *Delta4 = alpha*w34 + alpha*w38 + alpha*w53 + alpha*w9 - f*w58 + f*w76 + f*w80 - f*w81 + f*w85 + f*w86 + f*w88 + 4*f*w89 + mu*w82 + mu*w83 - tau*w41 - tau*w68 + w0*w37*w44 + w10*w91 + 2*w12*w41 + w12*w84 + w13*w91 + w14*w3 + w14*w36 + w19*w35*w79 + 2*w19*w47 + w19*w60 + w22*w55 + w23*w55 + w33*w9 + w35*w40 + w37*w78 + w37*w89 + w4*w57 + w41*w9 + w44*w63 + w44*w8 + w44 + w5*w55 + w51*w55 + w52*w55 + w54*w6*w9 + w54*w70 + w54*w77 + w54*w8*w80 + w54*w90 + w55*w62 + w56*w79 + w61*w79*w8 + w64 + w69*w75 + w70 + w71 + w72*w87 + w73 + w74 + w75*w8 + w75 + 3*w76 + 3*w77 + w78 + w80*w87 + w80 + w81 + w82 + w83 + w84*w9 + w85 + 2*w86 + w88 + 4*w90;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Coefficients of the stability condition A f^2 + B f + C < 0. Eq. (19)-(20). */
-int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double *A, double *B, double *C)
+int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *A, forcestab_real *B, forcestab_real *C)
 {
     int status = FORCESTAB_OK;
     if (!A || !B || !C) {
-        if (A) *A = NAN;
-        if (B) *B = NAN;
-        if (C) *C = NAN;
+        if (A) *A = FORCESTAB_NAN;
+        if (B) *B = FORCESTAB_NAN;
+        if (C) *C = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
-    else if (!(isfinite(tau) && tau >= 0.0)) status = 4;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000000000))) status = 5;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(tau) && tau >= 0)) status = 4;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= FORCESTAB_R(1000000000.0)))) status = 5;
     else if (!(beta <= 1000)) status = 6;
-    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
     else if (!(tau <= 1000)) status = 8;
 
     if (status != FORCESTAB_OK) {
-        *A = NAN;
-        *B = NAN;
-        *C = NAN;
+        *A = FORCESTAB_NAN;
+        *B = FORCESTAB_NAN;
+        *C = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (mu*mu*mu);
-    const double w1 = -tau*w0;
-    const double w2 = (beta*beta);
-    const double w3 = (mu*mu);
-    const double w4 = tau*w3;
-    const double w5 = w2*w4;
-    const double w6 = tau*w0;
-    const double w7 = alpha*beta;
-    const double w8 = w6*w7;
-    const double w9 = beta*w0;
-    const double w10 = w2*w6;
-    const double w11 = w10 + w9;
-    const double w12 = (tau*tau);
-    const double w13 = beta*mu;
-    const double w14 = w12*w13;
-    const double w15 = alpha*w3;
-    const double w16 = w12*w15;
-    const double w17 = beta*w12;
-    const double w18 = w17*w3;
-    const double w19 = 2*w18;
-    const double w20 = tau*w2;
-    const double w21 = mu*w20;
-    const double w22 = 2*w21;
-    const double w23 = (beta*beta*beta);
-    const double w24 = alpha*w23;
-    const double w25 = tau*w24;
-    const double w26 = mu*w25;
-    const double w27 = (alpha*alpha);
-    const double w28 = w27*w5;
-    const double w29 = alpha*w2;
-    const double w30 = mu*w29;
-    const double w31 = 2*w12;
-    const double w32 = alpha*w0;
-    const double w33 = beta*w3;
-    const double w34 = w12*w32 + w12*w9 + w15*w2 + 2*w16*w2 + w19*w27 + w24*w4 + w27*w6 + w32 + 2*w33 + 3*w4*w7;
-    const double w35 = (tau*tau*tau);
-    const double w36 = w27*w35;
-    const double w37 = w2*w36;
-    const double w38 = w12*w23*w27;
-    const double w39 = alpha*w13;
-    const double w40 = (alpha*alpha*alpha);
-    *A = -w1 - w11 - w5 - w8;
-    *B = tau*w3 - w1 - 2*w10 - w14 + w16 - w19 - w22 - w26 - w28 - w30*w31 - w34 - 4*w5 - 3*w8 - 2*w9;
-    *C = -alpha*w33*w35 - beta*w4*w40 - mu*w12*w2*w40 - mu*w37 - mu*w38 - tau*w39 - w11 - 4*w12*w30 - w13*w35*w40 - w13 - w14*w27 - 3*w14 - w16 - w17 - 3*w18 - w20 - 3*w21 - w22*w27 - w25 - 2*w26 - w27*w33 - 2*w28 - w29*w31 - w3*w36 - w30 - w34 - 2*w35*w39 - w35*w7 - w37 - w38 - 3*w5 - 2*w8;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (mu*mu*mu);
+        const forcestab_real w1 = -tau*w0;
+        const forcestab_real w2 = (beta*beta);
+        const forcestab_real w3 = (mu*mu);
+        const forcestab_real w4 = tau*w3;
+        const forcestab_real w5 = w2*w4;
+        const forcestab_real w6 = tau*w0;
+        const forcestab_real w7 = alpha*beta;
+        const forcestab_real w8 = w6*w7;
+        const forcestab_real w9 = beta*w0;
+        const forcestab_real w10 = w2*w6;
+        const forcestab_real w11 = w10 + w9;
+        const forcestab_real w12 = (tau*tau);
+        const forcestab_real w13 = beta*mu;
+        const forcestab_real w14 = w12*w13;
+        const forcestab_real w15 = alpha*w3;
+        const forcestab_real w16 = w12*w15;
+        const forcestab_real w17 = beta*w12;
+        const forcestab_real w18 = w17*w3;
+        const forcestab_real w19 = 2*w18;
+        const forcestab_real w20 = tau*w2;
+        const forcestab_real w21 = mu*w20;
+        const forcestab_real w22 = 2*w21;
+        const forcestab_real w23 = (beta*beta*beta);
+        const forcestab_real w24 = alpha*w23;
+        const forcestab_real w25 = tau*w24;
+        const forcestab_real w26 = mu*w25;
+        const forcestab_real w27 = (alpha*alpha);
+        const forcestab_real w28 = w27*w5;
+        const forcestab_real w29 = alpha*w2;
+        const forcestab_real w30 = mu*w29;
+        const forcestab_real w31 = 2*w12;
+        const forcestab_real w32 = alpha*w0;
+        const forcestab_real w33 = beta*w3;
+        const forcestab_real w34 = w12*w32 + w12*w9 + w15*w2 + 2*w16*w2 + w19*w27 + w24*w4 + w27*w6 + w32 + 2*w33 + 3*w4*w7;
+        const forcestab_real w35 = (tau*tau*tau);
+        const forcestab_real w36 = w27*w35;
+        const forcestab_real w37 = w2*w36;
+        const forcestab_real w38 = w12*w23*w27;
+        const forcestab_real w39 = alpha*w13;
+        const forcestab_real w40 = (alpha*alpha*alpha);
+
+        *A = -w1 - w11 - w5 - w8;
+        *B = tau*w3 - w1 - 2*w10 - w14 + w16 - w19 - w22 - w26 - w28 - w30*w31 - w34 - 4*w5 - 3*w8 - 2*w9;
+        *C = -alpha*w33*w35 - beta*w4*w40 - mu*w12*w2*w40 - mu*w37 - mu*w38 - tau*w39 - w11 - 4*w12*w30 - w13*w35*w40 - w13 - w14*w27 - 3*w14 - w16 - w17 - 3*w18 - w20 - 3*w21 - w22*w27 - w25 - 2*w26 - w27*w33 - 2*w28 - w29*w31 - w3*w36 - w30 - w34 - 2*w35*w39 - w35*w7 - w37 - w38 - 3*w5 - 2*w8;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Upper edge of the stable gain interval [0, f*) under the lag approximation. Eq. (25). */
-int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, double *fstar)
+int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *fstar)
 {
     int status = FORCESTAB_OK;
     if (!fstar) {
-        if (fstar) *fstar = NAN;
+        if (fstar) *fstar = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
-    else if (!(isfinite(tau) && tau >= 0.0)) status = 4;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000000000))) status = 5;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(tau) && tau >= 0)) status = 4;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= FORCESTAB_R(1000000000.0)))) status = 5;
     else if (!(beta <= 1000)) status = 6;
-    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
     else if (!(tau <= 1000)) status = 8;
 
     if (status != FORCESTAB_OK) {
-        *fstar = NAN;
+        *fstar = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = beta*mu;
-    const double w1 = (tau*tau);
-    const double w2 = beta*w1;
-    const double w3 = (beta*beta);
-    const double w4 = tau*w3;
-    const double w5 = (tau*tau*tau);
-    const double w6 = alpha*beta;
-    const double w7 = (alpha*alpha);
-    const double w8 = (mu*mu);
-    const double w9 = beta*w8;
-    const double w10 = (beta*beta*beta);
-    const double w11 = alpha*w10;
-    const double w12 = tau*w11;
-    const double w13 = alpha*w3;
-    const double w14 = mu*w13;
-    const double w15 = alpha*w8;
-    const double w16 = w1*w15;
-    const double w17 = w5*w7;
-    const double w18 = w17*w3;
-    const double w19 = w1*w10*w7;
-    const double w20 = 2*w1;
-    const double w21 = w0*w1;
-    const double w22 = w2*w8;
-    const double w23 = mu*w4;
-    const double w24 = tau*w8;
-    const double w25 = w24*w3;
-    const double w26 = alpha*w0;
-    const double w27 = (alpha*alpha*alpha);
-    const double w28 = (mu*mu*mu);
-    const double w29 = tau*w28;
-    const double w30 = w29*w6;
-    const double w31 = mu*w12;
-    const double w32 = 2*w23;
-    const double w33 = w25*w7;
-    const double w34 = beta*w28;
-    const double w35 = w29*w3;
-    const double w36 = w34 + w35;
-    const double w37 = alpha*w28;
-    const double w38 = 2*w22;
-    const double w39 = w1*w34 + w1*w37 + w11*w24 + w15*w3 + 2*w16*w3 + 3*w24*w6 + w29*w7 + w37 + w38*w7 + 2*w9;
-    const double w40 = -alpha*w5*w9 - beta*w24*w27 - mu*w1*w27*w3 - mu*w18 - mu*w19 - tau*w26 - w0*w27*w5 - w0 - 4*w1*w14 - w12 - w13*w20 - w14 - w16 - w17*w8 - w18 - w19 - w2 - w21*w7 - 3*w21 - 3*w22 - 3*w23 - 3*w25 - 2*w26*w5 - 2*w30 - 2*w31 - w32*w7 - 2*w33 - w36 - w39 - w4 - w5*w6 - w7*w9;
-    const double w41 = -w29;
-    const double w42 = w14*w20 - w16 + w21 - w24 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38 + w39 + w41;
-    const double w43 = w25 + w30 + w36 + w41;
-    const double w44 = -w43;
-    const double w45 = 4*w40*w44 - (w42*w42);
-    const double w46 = sqrt(-w45);
-    *fstar = (((w45 <= 0) && (w42 < 0)) ? (-2*w40/(-w42 + w46)) : (((w43 < 0) ? (((1.0/2.0))*(w42 + w46)/w44) : (INFINITY))));
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = beta*mu;
+        const forcestab_real w1 = (tau*tau);
+        const forcestab_real w2 = beta*w1;
+        const forcestab_real w3 = (beta*beta);
+        const forcestab_real w4 = tau*w3;
+        const forcestab_real w5 = (tau*tau*tau);
+        const forcestab_real w6 = alpha*beta;
+        const forcestab_real w7 = (alpha*alpha);
+        const forcestab_real w8 = (mu*mu);
+        const forcestab_real w9 = beta*w8;
+        const forcestab_real w10 = (beta*beta*beta);
+        const forcestab_real w11 = alpha*w10;
+        const forcestab_real w12 = tau*w11;
+        const forcestab_real w13 = alpha*w3;
+        const forcestab_real w14 = mu*w13;
+        const forcestab_real w15 = alpha*w8;
+        const forcestab_real w16 = w1*w15;
+        const forcestab_real w17 = w5*w7;
+        const forcestab_real w18 = w17*w3;
+        const forcestab_real w19 = w1*w10*w7;
+        const forcestab_real w20 = 2*w1;
+        const forcestab_real w21 = w0*w1;
+        const forcestab_real w22 = w2*w8;
+        const forcestab_real w23 = mu*w4;
+        const forcestab_real w24 = tau*w8;
+        const forcestab_real w25 = w24*w3;
+        const forcestab_real w26 = alpha*w0;
+        const forcestab_real w27 = (alpha*alpha*alpha);
+        const forcestab_real w28 = (mu*mu*mu);
+        const forcestab_real w29 = tau*w28;
+        const forcestab_real w30 = w29*w6;
+        const forcestab_real w31 = mu*w12;
+        const forcestab_real w32 = 2*w23;
+        const forcestab_real w33 = w25*w7;
+        const forcestab_real w34 = beta*w28;
+        const forcestab_real w35 = w29*w3;
+        const forcestab_real w36 = w34 + w35;
+        const forcestab_real w37 = alpha*w28;
+        const forcestab_real w38 = 2*w22;
+        const forcestab_real w39 = w1*w34 + w1*w37 + w11*w24 + w15*w3 + 2*w16*w3 + 3*w24*w6 + w29*w7 + w37 + w38*w7 + 2*w9;
+        const forcestab_real w40 = -alpha*w5*w9 - beta*w24*w27 - mu*w1*w27*w3 - mu*w18 - mu*w19 - tau*w26 - w0*w27*w5 - w0 - 4*w1*w14 - w12 - w13*w20 - w14 - w16 - w17*w8 - w18 - w19 - w2 - w21*w7 - 3*w21 - 3*w22 - 3*w23 - 3*w25 - 2*w26*w5 - 2*w30 - 2*w31 - w32*w7 - 2*w33 - w36 - w39 - w4 - w5*w6 - w7*w9;
+        const forcestab_real w41 = -w29;
+        const forcestab_real w42 = w14*w20 - w16 + w21 - w24 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38 + w39 + w41;
+        const forcestab_real w43 = w25 + w30 + w36 + w41;
+        const forcestab_real w44 = -w43;
+        const forcestab_real w45 = 4*w40*w44 - (w42*w42);
+        const forcestab_real w46 = -w45;
+        const int w47 = (w45 <= 0) && (w42 < 0);
+        const int w48 = w43 < 0;
+        const int w49 = (w48) && (!(w47));
+
+        *fstar = ((w47) ? (-2*w40/((w47) ? (-w42 + FORCESTAB_SQRT(((w47) ? (w46) : (1)))) : (1))) : (((w48) ? ((FORCESTAB_R(0.5))*(w42 + FORCESTAB_SQRT(((w49) ? (w46) : (1))))/((w49) ? (w44) : (1))) : (FORCESTAB_INF))));
+        return FORCESTAB_OK;
+    }
 }
 
 /* Small-delay expansion of f* for an undamped sensor (beta = 0). Eq. (26). */
-int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double *fstar_asym)
+int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, forcestab_real tau, forcestab_real *fstar_asym)
 {
     int status = FORCESTAB_OK;
     if (!fstar_asym) {
-        if (fstar_asym) *fstar_asym = NAN;
+        if (fstar_asym) *fstar_asym = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 2;
-    else if (!(isfinite(tau) && tau > 0.0)) status = 3;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 4;
-    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 5;
-    else if (!((tau >= (1.0/1000000.0)) && (tau <= 1000))) status = 6;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(mu) && mu > 0)) status = 2;
+    else if (!(isfinite(tau) && tau > 0)) status = 3;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 4;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 5;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 6;
 
     if (status != FORCESTAB_OK) {
-        *fstar_asym = NAN;
+        *fstar_asym = FORCESTAB_NAN;
         return status;
     }
-    *fstar_asym = (alpha*alpha) + alpha/tau - 1/mu;
-    return FORCESTAB_OK;
+    {
+
+        *fstar_asym = (alpha*alpha) + alpha/tau - 1/mu;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Critical force feedback factor k_F* = f* /d1 in dimensional variables. Eq. (25), (14). */
-int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star)
+int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star)
 {
     int status = FORCESTAB_OK;
     if (!kF_star) {
-        if (kF_star) *kF_star = NAN;
+        if (kF_star) *kF_star = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(m1) && m1 > 0.0)) status = 1;
-    else if (!(isfinite(JG) && JG > 0.0)) status = 2;
-    else if (!(isfinite(r) && r > 0.0)) status = 3;
-    else if (!(isfinite(j) && j > 0.0)) status = 4;
-    else if (!(isfinite(Mp) && Mp > 0.0)) status = 5;
-    else if (!(isfinite(Mn) && Mn > 0.0)) status = 6;
-    else if (!(isfinite(phi_n) && phi_n > 0.0)) status = 7;
-    else if (!(isfinite(Un) && Un > 0.0)) status = 8;
-    else if (!(isfinite(M2) && M2 > 0.0)) status = 9;
-    else if (!(isfinite(k) && k > 0.0)) status = 10;
-    else if (!(isfinite(b) && b >= 0.0)) status = 11;
-    else if (!(isfinite(T) && T >= 0.0)) status = 12;
+    if (!(isfinite(m1) && m1 > 0)) status = 1;
+    else if (!(isfinite(JG) && JG > 0)) status = 2;
+    else if (!(isfinite(r) && r > 0)) status = 3;
+    else if (!(isfinite(j) && j > 0)) status = 4;
+    else if (!(isfinite(Mp) && Mp > 0)) status = 5;
+    else if (!(isfinite(Mn) && Mn > 0)) status = 6;
+    else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
+    else if (!(isfinite(Un) && Un > 0)) status = 8;
+    else if (!(isfinite(M2) && M2 > 0)) status = 9;
+    else if (!(isfinite(k) && k > 0)) status = 10;
+    else if (!(isfinite(b) && b >= 0)) status = 11;
+    else if (!(isfinite(T) && T >= 0)) status = 12;
     else if (!(Mp > Mn)) status = 13;
-    else if (!((m1 >= (1.0/1000.0)) && (m1 <= 1000))) status = 14;
-    else if (!((JG >= (57.0/50000000000.0)) && (JG <= (57.0/50000.0)))) status = 15;
-    else if (!((r >= (57.0/1000000.0)) && (r <= 57))) status = 16;
-    else if (!((j >= (7.0/20.0)) && (j <= 350000))) status = 17;
-    else if (!((Mp >= (147.0/10000000.0)) && (Mp <= (147.0/10.0)))) status = 18;
-    else if (!((Mn >= (49.0/10000000.0)) && (Mn <= (49.0/10.0)))) status = 19;
-    else if (!((phi_n >= (157.0/250.0)) && (phi_n <= 628000))) status = 20;
-    else if (!((Un >= (27.0/1000.0)) && (Un <= 27000))) status = 21;
-    else if (!((M2 >= (1.0/2000.0)) && (M2 <= 500))) status = 22;
+    else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 14;
+    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0))) && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 15;
+    else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 16;
+    else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 17;
+    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0))) && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 18;
+    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0))) && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 19;
+    else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 20;
+    else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 21;
+    else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(2000.0))) && (M2 <= 500))) status = 22;
     else if (!((k >= 5) && (k <= 5000000))) status = 23;
     else if (!(b <= 1000)) status = 24;
     else if (!(T <= 20)) status = 25;
 
     if (status != FORCESTAB_OK) {
-        *kF_star = NAN;
+        *kF_star = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (j*j)/(r*r);
-    const double w1 = JG*w0 + m1;
-    const double w2 = pow(w1, -1.5);
-    const double w3 = (b*b);
-    const double w4 = sqrt(k);
-    const double w5 = (1.0/w4);
-    const double w6 = T*w5;
-    const double w7 = w3*w6;
-    const double w8 = b*w5;
-    const double w9 = M2*w8;
-    const double w10 = (T*T);
-    const double w11 = w10*w4;
-    const double w12 = b*w11;
-    const double w13 = pow(w1, -2.5);
-    const double w14 = M2*w13;
-    const double w15 = w14*w7;
-    const double w16 = (M2*M2);
-    const double w17 = pow(w1, -3.5);
-    const double w18 = w16*w17;
-    const double w19 = w18*w7;
-    const double w20 = w12*w14;
-    const double w21 = w12*w18;
-    const double w22 = T*w13;
-    const double w23 = (b*b*b);
-    const double w24 = pow(k, -1.5);
-    const double w25 = -Mn + Mp;
-    const double w26 = w0*w25/phi_n;
-    const double w27 = w24*w26;
-    const double w28 = w23*w27;
-    const double w29 = (T*T*T);
-    const double w30 = w29*w4;
-    const double w31 = b*w26*w30;
-    const double w32 = (j*j*j*j)*(w25*w25)/((phi_n*phi_n)*(r*r*r*r));
-    const double w33 = w24*w32;
-    const double w34 = w27*w3;
-    const double w35 = w10*w17;
-    const double w36 = w23*w33;
-    const double w37 = w11*w26;
-    const double w38 = w18*w37;
-    const double w39 = w17*w3;
-    const double w40 = w29*w32*w5;
-    const double w41 = pow(w1, -4.5);
-    const double w42 = w16*w41;
-    const double w43 = w32*w42;
-    const double w44 = w10*w3;
-    const double w45 = w26*w5;
-    const double w46 = 2*w45;
-    const double w47 = w44*w46;
-    const double w48 = T*w42;
-    const double w49 = pow(j, 6.0)*(w25*w25*w25)/((phi_n*phi_n*phi_n)*pow(r, 6.0));
-    const double w50 = w24*w49;
-    const double w51 = M2*w41;
-    const double w52 = 2*w8;
-    const double w53 = (M2*M2*M2);
-    const double w54 = w41*w53;
-    const double w55 = T*w28;
-    const double w56 = M2*w17;
-    const double w57 = w55*w56;
-    const double w58 = w3*w33*w48;
-    const double w59 = M2*w3*w35;
-    const double w60 = w17*w53;
-    const double w61 = w60*w8;
-    const double w62 = w54*w7;
-    const double w63 = w61 + w62;
-    const double w64 = w13*w16;
-    const double w65 = T*w26*w8;
-    const double w66 = w10*w43*w52 + w12*w54 + w18*w34 + 3*w18*w65 + w32*w54*w6 + w37*w54 + w42*w47 + w42*w55 + w45*w60 + w52*w64;
-    const double w67 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2 - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28 - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40 - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w66;
-    const double w68 = T*w4;
-    const double w69 = -w60*w68;
-    const double w70 = w54*w65;
-    const double w71 = 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 - w64*w68 + w66 + w69 + 3*w70;
-    const double w72 = w19 + w63 + w69 + w70;
-    const double w73 = -w72;
-    const double w74 = 4*w67*w73 - (w71*w71);
-    const double w75 = sqrt(-w74);
-    *kF_star = Un*r*(((w74 <= 0) && (w71 < 0)) ? (-2*w67/(-w71 + w75)) : (((w72 < 0) ? (((1.0/2.0))*(w71 + w75)/w73) : (INFINITY))))/(Mn*j);
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (j*j)/(r*r);
+        const forcestab_real w1 = JG*w0 + m1;
+        const forcestab_real w2 = (FORCESTAB_R(1.0)/(w1*FORCESTAB_SQRT(w1)));
+        const forcestab_real w3 = (b*b);
+        const forcestab_real w4 = FORCESTAB_SQRT(k);
+        const forcestab_real w5 = (FORCESTAB_R(1.0)/w4);
+        const forcestab_real w6 = T*w5;
+        const forcestab_real w7 = w3*w6;
+        const forcestab_real w8 = b*w5;
+        const forcestab_real w9 = M2*w8;
+        const forcestab_real w10 = (T*T);
+        const forcestab_real w11 = w10*w4;
+        const forcestab_real w12 = b*w11;
+        const forcestab_real w13 = (FORCESTAB_R(1.0)/(w1*w1*FORCESTAB_SQRT(w1)));
+        const forcestab_real w14 = M2*w13;
+        const forcestab_real w15 = w14*w7;
+        const forcestab_real w16 = (M2*M2);
+        const forcestab_real w17 = (FORCESTAB_R(1.0)/(w1*w1*w1*FORCESTAB_SQRT(w1)));
+        const forcestab_real w18 = w16*w17;
+        const forcestab_real w19 = w18*w7;
+        const forcestab_real w20 = w12*w14;
+        const forcestab_real w21 = w12*w18;
+        const forcestab_real w22 = T*w13;
+        const forcestab_real w23 = (b*b*b);
+        const forcestab_real w24 = (FORCESTAB_R(1.0)/(k*FORCESTAB_SQRT(k)));
+        const forcestab_real w25 = -Mn + Mp;
+        const forcestab_real w26 = w0*w25/phi_n;
+        const forcestab_real w27 = w24*w26;
+        const forcestab_real w28 = w23*w27;
+        const forcestab_real w29 = (T*T*T);
+        const forcestab_real w30 = w29*w4;
+        const forcestab_real w31 = b*w26*w30;
+        const forcestab_real w32 = (j*j*j*j)*(w25*w25)/((phi_n*phi_n)*(r*r*r*r));
+        const forcestab_real w33 = w24*w32;
+        const forcestab_real w34 = w27*w3;
+        const forcestab_real w35 = w10*w17;
+        const forcestab_real w36 = w23*w33;
+        const forcestab_real w37 = w11*w26;
+        const forcestab_real w38 = w18*w37;
+        const forcestab_real w39 = w17*w3;
+        const forcestab_real w40 = w29*w32*w5;
+        const forcestab_real w41 = (FORCESTAB_R(1.0)/(w1*w1*w1*w1*FORCESTAB_SQRT(w1)));
+        const forcestab_real w42 = w16*w41;
+        const forcestab_real w43 = w32*w42;
+        const forcestab_real w44 = w10*w3;
+        const forcestab_real w45 = w26*w5;
+        const forcestab_real w46 = 2*w45;
+        const forcestab_real w47 = w44*w46;
+        const forcestab_real w48 = T*w42;
+        const forcestab_real w49 = (j*j*j*j*j*j)*(w25*w25*w25)/((phi_n*phi_n*phi_n)*(r*r*r*r*r*r));
+        const forcestab_real w50 = w24*w49;
+        const forcestab_real w51 = M2*w41;
+        const forcestab_real w52 = 2*w8;
+        const forcestab_real w53 = (M2*M2*M2);
+        const forcestab_real w54 = w41*w53;
+        const forcestab_real w55 = T*w28;
+        const forcestab_real w56 = M2*w17;
+        const forcestab_real w57 = w55*w56;
+        const forcestab_real w58 = w3*w33*w48;
+        const forcestab_real w59 = M2*w3*w35;
+        const forcestab_real w60 = w17*w53;
+        const forcestab_real w61 = w60*w8;
+        const forcestab_real w62 = w54*w7;
+        const forcestab_real w63 = w61 + w62;
+        const forcestab_real w64 = w13*w16;
+        const forcestab_real w65 = T*w26*w8;
+        const forcestab_real w66 = w10*w43*w52 + w12*w54 + w18*w34 + 3*w18*w65 + w32*w54*w6 + w37*w54 + w42*w47 + w42*w55 + w45*w60 + w52*w64;
+        const forcestab_real w67 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2 - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28 - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40 - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w66;
+        const forcestab_real w68 = T*w4;
+        const forcestab_real w69 = -w60*w68;
+        const forcestab_real w70 = w54*w65;
+        const forcestab_real w71 = 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 - w64*w68 + w66 + w69 + 3*w70;
+        const forcestab_real w72 = w19 + w63 + w69 + w70;
+        const forcestab_real w73 = -w72;
+        const forcestab_real w74 = 4*w67*w73 - (w71*w71);
+        const forcestab_real w75 = -w74;
+        const int w76 = (w74 <= 0) && (w71 < 0);
+        const int w77 = w72 < 0;
+        const int w78 = (w77) && (!(w76));
+
+        *kF_star = Un*r*((w76) ? (-2*w67/((w76) ? (-w71 + FORCESTAB_SQRT(((w76) ? (w75) : (1)))) : (1))) : (((w77) ? ((FORCESTAB_R(0.5))*(w71 + FORCESTAB_SQRT(((w78) ? (w75) : (1))))/((w78) ? (w73) : (1))) : (FORCESTAB_INF))))/(Mn*j);
+        return FORCESTAB_OK;
+    }
 }
 
 /* Small-delay expansion of k_F* for an undamped sensor, derived from (26). Eq. (27). */
-int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double T, double *kF_star_asym)
+int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real T, forcestab_real *kF_star_asym)
 {
     int status = FORCESTAB_OK;
     if (!kF_star_asym) {
-        if (kF_star_asym) *kF_star_asym = NAN;
+        if (kF_star_asym) *kF_star_asym = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(m1) && m1 > 0.0)) status = 1;
-    else if (!(isfinite(JG) && JG > 0.0)) status = 2;
-    else if (!(isfinite(r) && r > 0.0)) status = 3;
-    else if (!(isfinite(j) && j > 0.0)) status = 4;
-    else if (!(isfinite(Mp) && Mp > 0.0)) status = 5;
-    else if (!(isfinite(Mn) && Mn > 0.0)) status = 6;
-    else if (!(isfinite(phi_n) && phi_n > 0.0)) status = 7;
-    else if (!(isfinite(Un) && Un > 0.0)) status = 8;
-    else if (!(isfinite(M2) && M2 > 0.0)) status = 9;
-    else if (!(isfinite(k) && k > 0.0)) status = 10;
-    else if (!(isfinite(T) && T > 0.0)) status = 11;
+    if (!(isfinite(m1) && m1 > 0)) status = 1;
+    else if (!(isfinite(JG) && JG > 0)) status = 2;
+    else if (!(isfinite(r) && r > 0)) status = 3;
+    else if (!(isfinite(j) && j > 0)) status = 4;
+    else if (!(isfinite(Mp) && Mp > 0)) status = 5;
+    else if (!(isfinite(Mn) && Mn > 0)) status = 6;
+    else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
+    else if (!(isfinite(Un) && Un > 0)) status = 8;
+    else if (!(isfinite(M2) && M2 > 0)) status = 9;
+    else if (!(isfinite(k) && k > 0)) status = 10;
+    else if (!(isfinite(T) && T > 0)) status = 11;
     else if (!(Mp > Mn)) status = 12;
-    else if (!((m1 >= (1.0/1000.0)) && (m1 <= 1000))) status = 13;
-    else if (!((JG >= (57.0/50000000000.0)) && (JG <= (57.0/50000.0)))) status = 14;
-    else if (!((r >= (57.0/1000000.0)) && (r <= 57))) status = 15;
-    else if (!((j >= (7.0/20.0)) && (j <= 350000))) status = 16;
-    else if (!((Mp >= (147.0/10000000.0)) && (Mp <= (147.0/10.0)))) status = 17;
-    else if (!((Mn >= (49.0/10000000.0)) && (Mn <= (49.0/10.0)))) status = 18;
-    else if (!((phi_n >= (157.0/250.0)) && (phi_n <= 628000))) status = 19;
-    else if (!((Un >= (27.0/1000.0)) && (Un <= 27000))) status = 20;
-    else if (!((M2 >= (1.0/2000.0)) && (M2 <= 500))) status = 21;
+    else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 13;
+    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0))) && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 14;
+    else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 15;
+    else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 16;
+    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0))) && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 17;
+    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0))) && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 18;
+    else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 19;
+    else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 20;
+    else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(2000.0))) && (M2 <= 500))) status = 21;
     else if (!((k >= 5) && (k <= 5000000))) status = 22;
-    else if (!((T >= (1.0/1000000.0)) && (T <= 20))) status = 23;
+    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (T <= 20))) status = 23;
 
     if (status != FORCESTAB_OK) {
-        *kF_star_asym = NAN;
+        *kF_star_asym = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = JG*(j*j)/(r*r) + m1;
-    const double w1 = Un/Mn;
-    const double w2 = -Mn + Mp;
-    const double w3 = w1/k;
-    *kF_star_asym = (j*j*j)*(w2*w2)*w3/((phi_n*phi_n)*(r*r*r)*w0) + j*w2*w3/(T*phi_n*r) - r*w0*w1/(M2*j);
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = JG*(j*j)/(r*r) + m1;
+        const forcestab_real w1 = Un/Mn;
+        const forcestab_real w2 = -Mn + Mp;
+        const forcestab_real w3 = w1/k;
+
+        *kF_star_asym = (j*j*j)*(w2*w2)*w3/((phi_n*phi_n)*(r*r*r)*w0) + j*w2*w3/(T*phi_n*r) - r*w0*w1/(M2*j);
+        return FORCESTAB_OK;
+    }
 }
 
 /* Derived drive quantities of section 3.2. Eq. (3), (8), (9). */
-int forcestab_drill_derived_parameters(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double *rho, double *d1, double *d2, double *M1)
+int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real *rho, forcestab_real *d1, forcestab_real *d2, forcestab_real *M1)
 {
     int status = FORCESTAB_OK;
     if (!rho || !d1 || !d2 || !M1) {
-        if (rho) *rho = NAN;
-        if (d1) *d1 = NAN;
-        if (d2) *d2 = NAN;
-        if (M1) *M1 = NAN;
+        if (rho) *rho = FORCESTAB_NAN;
+        if (d1) *d1 = FORCESTAB_NAN;
+        if (d2) *d2 = FORCESTAB_NAN;
+        if (M1) *M1 = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(m1) && m1 > 0.0)) status = 1;
-    else if (!(isfinite(JG) && JG > 0.0)) status = 2;
-    else if (!(isfinite(r) && r > 0.0)) status = 3;
-    else if (!(isfinite(j) && j > 0.0)) status = 4;
-    else if (!(isfinite(Mp) && Mp > 0.0)) status = 5;
-    else if (!(isfinite(Mn) && Mn > 0.0)) status = 6;
-    else if (!(isfinite(phi_n) && phi_n > 0.0)) status = 7;
-    else if (!(isfinite(Un) && Un > 0.0)) status = 8;
+    if (!(isfinite(m1) && m1 > 0)) status = 1;
+    else if (!(isfinite(JG) && JG > 0)) status = 2;
+    else if (!(isfinite(r) && r > 0)) status = 3;
+    else if (!(isfinite(j) && j > 0)) status = 4;
+    else if (!(isfinite(Mp) && Mp > 0)) status = 5;
+    else if (!(isfinite(Mn) && Mn > 0)) status = 6;
+    else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
+    else if (!(isfinite(Un) && Un > 0)) status = 8;
     else if (!(Mp > Mn)) status = 9;
-    else if (!((m1 >= (1.0/1000.0)) && (m1 <= 1000))) status = 10;
-    else if (!((JG >= (57.0/50000000000.0)) && (JG <= (57.0/50000.0)))) status = 11;
-    else if (!((r >= (57.0/1000000.0)) && (r <= 57))) status = 12;
-    else if (!((j >= (7.0/20.0)) && (j <= 350000))) status = 13;
-    else if (!((Mp >= (147.0/10000000.0)) && (Mp <= (147.0/10.0)))) status = 14;
-    else if (!((Mn >= (49.0/10000000.0)) && (Mn <= (49.0/10.0)))) status = 15;
-    else if (!((phi_n >= (157.0/250.0)) && (phi_n <= 628000))) status = 16;
-    else if (!((Un >= (27.0/1000.0)) && (Un <= 27000))) status = 17;
+    else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 10;
+    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0))) && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 11;
+    else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 12;
+    else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 13;
+    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0))) && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 14;
+    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0))) && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 15;
+    else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 16;
+    else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 17;
 
     if (status != FORCESTAB_OK) {
-        *rho = NAN;
-        *d1 = NAN;
-        *d2 = NAN;
-        *M1 = NAN;
+        *rho = FORCESTAB_NAN;
+        *d1 = FORCESTAB_NAN;
+        *d2 = FORCESTAB_NAN;
+        *M1 = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (j*j)/(r*r);
-    *rho = r/j;
-    *d1 = Mn*j/(Un*r);
-    *d2 = w0*(-Mn + Mp)/phi_n;
-    *M1 = JG*w0 + m1;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (j*j)/(r*r);
+
+        *rho = r/j;
+        *d1 = Mn*j/(Un*r);
+        *d2 = w0*(-Mn + Mp)/phi_n;
+        *M1 = JG*w0 + m1;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Dimensionless parameters of (15) from the dimensional ones. Eq. (14)-(15). */
-int forcestab_drill_dimensionless(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double kF, double *alpha, double *beta, double *mu, double *f, double *tau)
+int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real kF, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *tau)
 {
     int status = FORCESTAB_OK;
     if (!alpha || !beta || !mu || !f || !tau) {
-        if (alpha) *alpha = NAN;
-        if (beta) *beta = NAN;
-        if (mu) *mu = NAN;
-        if (f) *f = NAN;
-        if (tau) *tau = NAN;
+        if (alpha) *alpha = FORCESTAB_NAN;
+        if (beta) *beta = FORCESTAB_NAN;
+        if (mu) *mu = FORCESTAB_NAN;
+        if (f) *f = FORCESTAB_NAN;
+        if (tau) *tau = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(m1) && m1 > 0.0)) status = 1;
-    else if (!(isfinite(JG) && JG > 0.0)) status = 2;
-    else if (!(isfinite(r) && r > 0.0)) status = 3;
-    else if (!(isfinite(j) && j > 0.0)) status = 4;
-    else if (!(isfinite(Mp) && Mp > 0.0)) status = 5;
-    else if (!(isfinite(Mn) && Mn > 0.0)) status = 6;
-    else if (!(isfinite(phi_n) && phi_n > 0.0)) status = 7;
-    else if (!(isfinite(Un) && Un > 0.0)) status = 8;
-    else if (!(isfinite(M2) && M2 > 0.0)) status = 9;
-    else if (!(isfinite(k) && k > 0.0)) status = 10;
-    else if (!(isfinite(b) && b >= 0.0)) status = 11;
-    else if (!(isfinite(T) && T >= 0.0)) status = 12;
-    else if (!(isfinite(kF) && kF >= 0.0)) status = 13;
+    if (!(isfinite(m1) && m1 > 0)) status = 1;
+    else if (!(isfinite(JG) && JG > 0)) status = 2;
+    else if (!(isfinite(r) && r > 0)) status = 3;
+    else if (!(isfinite(j) && j > 0)) status = 4;
+    else if (!(isfinite(Mp) && Mp > 0)) status = 5;
+    else if (!(isfinite(Mn) && Mn > 0)) status = 6;
+    else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
+    else if (!(isfinite(Un) && Un > 0)) status = 8;
+    else if (!(isfinite(M2) && M2 > 0)) status = 9;
+    else if (!(isfinite(k) && k > 0)) status = 10;
+    else if (!(isfinite(b) && b >= 0)) status = 11;
+    else if (!(isfinite(T) && T >= 0)) status = 12;
+    else if (!(isfinite(kF) && kF >= 0)) status = 13;
     else if (!(Mp > Mn)) status = 14;
-    else if (!((m1 >= (1.0/1000.0)) && (m1 <= 1000))) status = 15;
-    else if (!((JG >= (57.0/50000000000.0)) && (JG <= (57.0/50000.0)))) status = 16;
-    else if (!((r >= (57.0/1000000.0)) && (r <= 57))) status = 17;
-    else if (!((j >= (7.0/20.0)) && (j <= 350000))) status = 18;
-    else if (!((Mp >= (147.0/10000000.0)) && (Mp <= (147.0/10.0)))) status = 19;
-    else if (!((Mn >= (49.0/10000000.0)) && (Mn <= (49.0/10.0)))) status = 20;
-    else if (!((phi_n >= (157.0/250.0)) && (phi_n <= 628000))) status = 21;
-    else if (!((Un >= (27.0/1000.0)) && (Un <= 27000))) status = 22;
-    else if (!((M2 >= (1.0/2000.0)) && (M2 <= 500))) status = 23;
+    else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 15;
+    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0))) && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 16;
+    else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 17;
+    else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 18;
+    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0))) && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 19;
+    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0))) && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 20;
+    else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 21;
+    else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 22;
+    else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(2000.0))) && (M2 <= 500))) status = 23;
     else if (!((k >= 5) && (k <= 5000000))) status = 24;
     else if (!(b <= 1000)) status = 25;
     else if (!(T <= 20)) status = 26;
     else if (!(kF <= 1000)) status = 27;
 
     if (status != FORCESTAB_OK) {
-        *alpha = NAN;
-        *beta = NAN;
-        *mu = NAN;
-        *f = NAN;
-        *tau = NAN;
+        *alpha = FORCESTAB_NAN;
+        *beta = FORCESTAB_NAN;
+        *mu = FORCESTAB_NAN;
+        *f = FORCESTAB_NAN;
+        *tau = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (j*j)/(r*r);
-    const double w1 = sqrt(k);
-    const double w2 = JG*w0 + m1;
-    const double w3 = (1.0/sqrt(w2));
-    const double w4 = w3/w1;
-    *alpha = w0*w4*(-Mn + Mp)/phi_n;
-    *beta = b*w4;
-    *mu = M2/w2;
-    *f = Mn*j*kF/(Un*r);
-    *tau = T*w1*w3;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (j*j)/(r*r);
+        const forcestab_real w1 = FORCESTAB_SQRT(k);
+        const forcestab_real w2 = JG*w0 + m1;
+        const forcestab_real w3 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(w2));
+        const forcestab_real w4 = w3/w1;
+
+        *alpha = w0*w4*(-Mn + Mp)/phi_n;
+        *beta = b*w4;
+        *mu = M2/w2;
+        *f = Mn*j*kF/(Un*r);
+        *tau = T*w1*w3;
+        return FORCESTAB_OK;
+    }
 }
 
 /* State matrix of (15) with the delayed feedback through a first-order lag state, the cyclic coordinate removed. Eq. (15). */
-int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f, double tau, double *A)
+int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real A[FORCESTAB_DRILL_STATE_MATRIX_A_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A) {
-        if (A) for (int i = 0; i < 16; ++i) A[i] = NAN;
+        if (A) for (int i = 0; i < 16; ++i) A[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
-    else if (!(isfinite(f) && f >= 0.0)) status = 4;
-    else if (!(isfinite(tau) && tau > 0.0)) status = 5;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(tau) && tau > 0)) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
     else if (!(beta <= 1000)) status = 7;
-    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
     else if (!(f <= 1000000)) status = 9;
-    else if (!((tau >= (1.0/1000000.0)) && (tau <= 1000))) status = 10;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 10;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 16; ++i) A[i] = NAN;
+        for (int i = 0; i < 16; ++i) A[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (1.0/mu);
-    const double w1 = beta*w0;
-    const double w2 = (1.0/tau);
-    const double w3 = f*w2;
-    const double w4 = beta*w3;
-    A[0] = -alpha - beta;
-    A[1] = 1;
-    A[2] = beta;
-    A[3] = -1;
-    A[4] = -1;
-    A[5] = 0;
-    A[6] = 1;
-    A[7] = 0;
-    A[8] = w1;
-    A[9] = -w0;
-    A[10] = -w1;
-    A[11] = 0;
-    A[12] = w4;
-    A[13] = -w3;
-    A[14] = -w4;
-    A[15] = -w2;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (FORCESTAB_R(1.0)/mu);
+        const forcestab_real w1 = beta*w0;
+        const forcestab_real w2 = (FORCESTAB_R(1.0)/tau);
+        const forcestab_real w3 = f*w2;
+        const forcestab_real w4 = beta*w3;
+
+        A[0] = -alpha - beta;
+        A[1] = 1;
+        A[2] = beta;
+        A[3] = -1;
+        A[4] = -1;
+        A[5] = 0;
+        A[6] = 1;
+        A[7] = 0;
+        A[8] = w1;
+        A[9] = -w0;
+        A[10] = -w1;
+        A[11] = 0;
+        A[12] = w4;
+        A[13] = -w3;
+        A[14] = -w4;
+        A[15] = -w2;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root removed. Eq. (17). */
-int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4)
+int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4)
 {
     int status = FORCESTAB_OK;
     if (!a0 || !a1 || !a2 || !a3 || !a4) {
-        if (a0) *a0 = NAN;
-        if (a1) *a1 = NAN;
-        if (a2) *a2 = NAN;
-        if (a3) *a3 = NAN;
-        if (a4) *a4 = NAN;
+        if (a0) *a0 = FORCESTAB_NAN;
+        if (a1) *a1 = FORCESTAB_NAN;
+        if (a2) *a2 = FORCESTAB_NAN;
+        if (a3) *a3 = FORCESTAB_NAN;
+        if (a4) *a4 = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
-    else if (!(isfinite(f) && f >= 0.0)) status = 4;
-    else if (!(isfinite(tau) && tau >= 0.0)) status = 5;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(tau) && tau >= 0)) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
     else if (!(beta <= 1000)) status = 7;
-    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
     else if (!(f <= 1000000)) status = 9;
     else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
-        *a0 = NAN;
-        *a1 = NAN;
-        *a2 = NAN;
-        *a3 = NAN;
-        *a4 = NAN;
+        *a0 = FORCESTAB_NAN;
+        *a1 = FORCESTAB_NAN;
+        *a2 = FORCESTAB_NAN;
+        *a3 = FORCESTAB_NAN;
+        *a4 = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = mu*tau;
-    const double w1 = 2*mu;
-    const double w2 = beta*tau;
-    const double w3 = beta*w0;
-    const double w4 = 2*beta;
-    const double w5 = beta*w1;
-    *a0 = w0;
-    *a1 = alpha*w0 - f*w3 + w1 + w2 + w3;
-    *a2 = alpha*w1 + alpha*w2 - f*w0 + f*w5 + tau + w0 + w4 + w5;
-    *a3 = alpha*tau + alpha*w4 + f*w1 + w1 + 2;
-    *a4 = 2*alpha;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = mu*tau;
+        const forcestab_real w1 = 2*mu;
+        const forcestab_real w2 = beta*tau;
+        const forcestab_real w3 = beta*w0;
+        const forcestab_real w4 = 2*beta;
+        const forcestab_real w5 = beta*w1;
+
+        *a0 = w0;
+        *a1 = alpha*w0 - f*w3 + w1 + w2 + w3;
+        *a2 = alpha*w1 + alpha*w2 - f*w0 + f*w5 + tau + w0 + w4 + w5;
+        *a3 = alpha*tau + alpha*w4 + f*w1 + w1 + 2;
+        *a4 = 2*alpha;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root removed. Eq. (17). */
-int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5)
+int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5)
 {
     int status = FORCESTAB_OK;
     if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5) {
-        if (a0) *a0 = NAN;
-        if (a1) *a1 = NAN;
-        if (a2) *a2 = NAN;
-        if (a3) *a3 = NAN;
-        if (a4) *a4 = NAN;
-        if (a5) *a5 = NAN;
+        if (a0) *a0 = FORCESTAB_NAN;
+        if (a1) *a1 = FORCESTAB_NAN;
+        if (a2) *a2 = FORCESTAB_NAN;
+        if (a3) *a3 = FORCESTAB_NAN;
+        if (a4) *a4 = FORCESTAB_NAN;
+        if (a5) *a5 = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
-    else if (!(isfinite(f) && f >= 0.0)) status = 4;
-    else if (!(isfinite(tau) && tau >= 0.0)) status = 5;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 6;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(tau) && tau >= 0)) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
     else if (!(beta <= 1000)) status = 7;
-    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 8;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
     else if (!(f <= 1000000)) status = 9;
     else if (!(tau <= 1000)) status = 10;
 
     if (status != FORCESTAB_OK) {
-        *a0 = NAN;
-        *a1 = NAN;
-        *a2 = NAN;
-        *a3 = NAN;
-        *a4 = NAN;
-        *a5 = NAN;
+        *a0 = FORCESTAB_NAN;
+        *a1 = FORCESTAB_NAN;
+        *a2 = FORCESTAB_NAN;
+        *a3 = FORCESTAB_NAN;
+        *a4 = FORCESTAB_NAN;
+        *a5 = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (tau*tau);
-    const double w1 = mu*w0;
-    const double w2 = 6*tau;
-    const double w3 = mu*w2;
-    const double w4 = beta*w0;
-    const double w5 = beta*w1;
-    const double w6 = 12*mu;
-    const double w7 = beta*w2;
-    const double w8 = beta*w3;
-    const double w9 = 12*beta;
-    const double w10 = beta*w6;
-    *a0 = w1;
-    *a1 = alpha*w1 + f*w5 + w3 + w4 + w5;
-    *a2 = alpha*w3 + alpha*w4 + f*w1 - f*w8 + w0 + w1 + w6 + w7 + w8;
-    *a3 = alpha*w0 + alpha*w6 + alpha*w7 + f*w10 - f*w3 + w10 + w2 + w3 + w9;
-    *a4 = alpha*w2 + alpha*w9 + f*w6 + w6 + 12;
-    *a5 = 12*alpha;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (tau*tau);
+        const forcestab_real w1 = mu*w0;
+        const forcestab_real w2 = 6*tau;
+        const forcestab_real w3 = mu*w2;
+        const forcestab_real w4 = beta*w0;
+        const forcestab_real w5 = beta*w1;
+        const forcestab_real w6 = 12*mu;
+        const forcestab_real w7 = beta*w2;
+        const forcestab_real w8 = beta*w3;
+        const forcestab_real w9 = 12*beta;
+        const forcestab_real w10 = beta*w6;
+
+        *a0 = w1;
+        *a1 = alpha*w1 + f*w5 + w3 + w4 + w5;
+        *a2 = alpha*w3 + alpha*w4 + f*w1 - f*w8 + w0 + w1 + w6 + w7 + w8;
+        *a3 = alpha*w0 + alpha*w6 + alpha*w7 + f*w10 - f*w3 + w10 + w2 + w3 + w9;
+        *a4 = alpha*w2 + alpha*w9 + f*w6 + w6 + 12;
+        *a5 = 12*alpha;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from derive.spectral. Eq. (15). */
-int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f, double *A0, double *A1)
+int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real A0[FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A0 || !A1) {
-        if (A0) for (int i = 0; i < 9; ++i) A0[i] = NAN;
-        if (A1) for (int i = 0; i < 9; ++i) A1[i] = NAN;
+        if (A0) for (int i = 0; i < 9; ++i) A0[i] = FORCESTAB_NAN;
+        if (A1) for (int i = 0; i < 9; ++i) A1[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
-    else if (!(isfinite(f) && f >= 0.0)) status = 4;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 5;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 5;
     else if (!(beta <= 1000)) status = 6;
-    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
     else if (!(f <= 1000000)) status = 8;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 9; ++i) A0[i] = NAN;
-        for (int i = 0; i < 9; ++i) A1[i] = NAN;
+        for (int i = 0; i < 9; ++i) A0[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 9; ++i) A1[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (1.0/mu);
-    const double w1 = beta*w0;
-    const double w2 = beta*f;
-    A0[0] = -alpha - beta;
-    A0[1] = 1;
-    A0[2] = beta;
-    A0[3] = -1;
-    A0[4] = 0;
-    A0[5] = 1;
-    A0[6] = w1;
-    A0[7] = -w0;
-    A0[8] = -w1;
-    A1[0] = -w2;
-    A1[1] = f;
-    A1[2] = w2;
-    A1[3] = 0;
-    A1[4] = 0;
-    A1[5] = 0;
-    A1[6] = 0;
-    A1[7] = 0;
-    A1[8] = 0;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (FORCESTAB_R(1.0)/mu);
+        const forcestab_real w1 = beta*w0;
+        const forcestab_real w2 = beta*f;
+
+        A0[0] = -alpha - beta;
+        A0[1] = 1;
+        A0[2] = beta;
+        A0[3] = -1;
+        A0[4] = 0;
+        A0[5] = 1;
+        A0[6] = w1;
+        A0[7] = -w0;
+        A0[8] = -w1;
+        A1[0] = -w2;
+        A1[1] = f;
+        A1[2] = w2;
+        A1[3] = 0;
+        A1[4] = 0;
+        A1[5] = 0;
+        A1[6] = 0;
+        A1[7] = 0;
+        A1[8] = 0;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) = 0. Eq. (16). */
-int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double omega, double *f, double *theta, double *tau0)
+int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real omega, forcestab_real *f, forcestab_real *theta, forcestab_real *tau0)
 {
     int status = FORCESTAB_OK;
     if (!f || !theta || !tau0) {
-        if (f) *f = NAN;
-        if (theta) *theta = NAN;
-        if (tau0) *tau0 = NAN;
+        if (f) *f = FORCESTAB_NAN;
+        if (theta) *theta = FORCESTAB_NAN;
+        if (tau0) *tau0 = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
-    else if (!(isfinite(omega) && omega > 0.0)) status = 4;
-    else if (!((alpha >= (1.0/1000.0)) && (alpha <= 1000))) status = 5;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(omega) && omega > 0)) status = 4;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 5;
     else if (!(beta <= 1000)) status = 6;
-    else if (!((mu >= (1.0/1000.0)) && (mu <= 1000))) status = 7;
-    else if (!((omega >= (1.0/10000.0)) && (omega <= 100000))) status = 8;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
+    else if (!((omega >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (omega <= 100000))) status = 8;
 
     if (status != FORCESTAB_OK) {
-        *f = NAN;
-        *theta = NAN;
-        *tau0 = NAN;
+        *f = FORCESTAB_NAN;
+        *theta = FORCESTAB_NAN;
+        *tau0 = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (mu*mu);
-    const double w1 = (omega*omega);
-    const double w2 = (1.0/sqrt((beta*beta)*(omega*omega*omega*omega)*w0 + w0*w1));
-    const double w3 = mu*omega;
-    const double w4 = alpha*beta*omega - mu*(omega*omega*omega) + omega + w3;
-    const double w5 = beta*w1;
-    const double w6 = mu*w5;
-    const double w7 = -alpha*mu*w1 + alpha - w5 - w6;
-    const double w8 = sqrt((w4*w4) + (w7*w7));
-    const double w9 = w2/w8;
-    const double w10 = atan2(-w9*(-w3*w7 - w4*w6), -w9*(-w3*w4 + w6*w7)) + 3.14159265358979323846;
-    *f = w2*w8;
-    *theta = w10;
-    *tau0 = w10/omega;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (mu*mu);
+        const forcestab_real w1 = (omega*omega);
+        const forcestab_real w2 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT((beta*beta)*(omega*omega*omega*omega)*w0 + w0*w1));
+        const forcestab_real w3 = mu*omega;
+        const forcestab_real w4 = alpha*beta*omega - mu*(omega*omega*omega) + omega + w3;
+        const forcestab_real w5 = beta*w1;
+        const forcestab_real w6 = mu*w5;
+        const forcestab_real w7 = -alpha*mu*w1 + alpha - w5 - w6;
+        const forcestab_real w8 = FORCESTAB_SQRT((w4*w4) + (w7*w7));
+        const forcestab_real w9 = w2/w8;
+        const forcestab_real w10 = FORCESTAB_ATAN2(-w9*(-w3*w7 - w4*w6), -w9*(-w3*w4 + w6*w7)) + FORCESTAB_R(3.14159265358979323846);
+
+        *f = w2*w8;
+        *theta = w10;
+        *tau0 = w10/omega;
+        return FORCESTAB_OK;
+    }
 }
 
 /* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact crossing searches. Eq. (16). */
-int forcestab_drill_gain_delay_form(double alpha, double beta, double mu, double *D, double *N, double *p, double *q)
+int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real D[FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE], forcestab_real N[FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE], forcestab_real p[FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE], forcestab_real q[FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!D || !N || !p || !q) {
-        if (D) for (int i = 0; i < 4; ++i) D[i] = NAN;
-        if (N) for (int i = 0; i < 3; ++i) N[i] = NAN;
-        if (p) for (int i = 0; i < 4; ++i) p[i] = NAN;
-        if (q) for (int i = 0; i < 3; ++i) q[i] = NAN;
+        if (D) for (int i = 0; i < 4; ++i) D[i] = FORCESTAB_NAN;
+        if (N) for (int i = 0; i < 3; ++i) N[i] = FORCESTAB_NAN;
+        if (p) for (int i = 0; i < 4; ++i) p[i] = FORCESTAB_NAN;
+        if (q) for (int i = 0; i < 3; ++i) q[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
-    else if (!((alpha >= (1.0/1000000.0)) && (alpha <= 1000000))) status = 4;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (alpha <= 1000000))) status = 4;
     else if (!(beta <= 1000)) status = 5;
-    else if (!((mu >= (1.0/1000000.0)) && (mu <= 1000000))) status = 6;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (mu <= 1000000))) status = 6;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 4; ++i) D[i] = NAN;
-        for (int i = 0; i < 3; ++i) N[i] = NAN;
-        for (int i = 0; i < 4; ++i) p[i] = NAN;
-        for (int i = 0; i < 3; ++i) q[i] = NAN;
+        for (int i = 0; i < 4; ++i) D[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) N[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) p[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) q[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = alpha*beta;
-    const double w1 = beta*mu;
-    const double w2 = (alpha*alpha);
-    const double w3 = 2*mu;
-    const double w4 = (mu*mu);
-    const double w5 = (beta*beta);
-    const double w6 = 2*w4;
-    const double w7 = w4*w5;
-    D[0] = alpha;
-    D[1] = mu + w0 + 1;
-    D[2] = alpha*mu + beta + w1;
-    D[3] = mu;
-    N[0] = 0;
-    N[1] = mu;
-    N[2] = w1;
-    p[0] = w2;
-    p[1] = -w2*w3 + w2*w5 + w3 + w4 + 1;
-    p[2] = w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7;
-    p[3] = w4;
-    q[0] = 0;
-    q[1] = w4;
-    q[2] = w7;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = alpha*beta;
+        const forcestab_real w1 = beta*mu;
+        const forcestab_real w2 = (alpha*alpha);
+        const forcestab_real w3 = 2*mu;
+        const forcestab_real w4 = (mu*mu);
+        const forcestab_real w5 = (beta*beta);
+        const forcestab_real w6 = 2*w4;
+        const forcestab_real w7 = w4*w5;
+
+        D[0] = alpha;
+        D[1] = mu + w0 + 1;
+        D[2] = alpha*mu + beta + w1;
+        D[3] = mu;
+        N[0] = 0;
+        N[1] = mu;
+        N[2] = w1;
+        p[0] = w2;
+        p[1] = -w2*w3 + w2*w5 + w3 + w4 + 1;
+        p[2] = w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7;
+        p[3] = w4;
+        q[0] = 0;
+        q[1] = w4;
+        q[2] = w7;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16). */
-int forcestab_drill_fstar_exact(double alpha, double beta, double mu, double tau, double *fstar_exact, double *omega_exact)
+int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *fstar_exact, forcestab_real *omega_exact)
 {
     int status = FORCESTAB_OK;
     if (!fstar_exact || !omega_exact) {
-        if (fstar_exact) *fstar_exact = NAN;
-        if (omega_exact) *omega_exact = NAN;
+        if (fstar_exact) *fstar_exact = FORCESTAB_NAN;
+        if (omega_exact) *omega_exact = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
-    else if (!(isfinite(tau) && tau >= 0.0)) status = 4;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(tau) && tau >= 0)) status = 4;
 
     if (status != FORCESTAB_OK) {
-        *fstar_exact = NAN;
-        *omega_exact = NAN;
+        *fstar_exact = FORCESTAB_NAN;
+        *omega_exact = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = alpha*beta;
-    const double w1 = beta*mu;
-    const double w2 = (alpha*alpha);
-    const double w3 = 2*mu;
-    const double w4 = (mu*mu);
-    const double w5 = (beta*beta);
-    const double w6 = 2*w4;
-    const double w7 = w4*w5;
-    const double d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
-    const double n_[3] = {0, mu, w1};
-    const double p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
-    const double q_[3] = {0, w4, w7};
-    const double at_ = tau;
-    double found_[4];
-    if (forcestab_drill_crossing_nearest_gains(d_, 4, n_, 3, p_, 4, q_, 3, at_, 0, 2, found_) != 0) {
-        *fstar_exact = NAN;
-        *omega_exact = NAN;
-        return FORCESTAB_EUNDECIDED;
+    {
+        const forcestab_real w0 = alpha*beta;
+        const forcestab_real w1 = beta*mu;
+        const forcestab_real w2 = (alpha*alpha);
+        const forcestab_real w3 = 2*mu;
+        const forcestab_real w4 = (mu*mu);
+        const forcestab_real w5 = (beta*beta);
+        const forcestab_real w6 = 2*w4;
+        const forcestab_real w7 = w4*w5;
+
+        const forcestab_real d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
+        const forcestab_real n_[3] = {0, mu, w1};
+        const forcestab_real p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
+        const forcestab_real q_[3] = {0, w4, w7};
+        const forcestab_real at_ = tau;
+        forcestab_real found_[4];
+        if (forcestab_drill_crossing_nearest_gains(d_, 4, n_, 3, p_, 4, q_, 3, at_, 0, 2, found_) != 0) {
+            *fstar_exact = FORCESTAB_NAN;
+            *omega_exact = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        {
+            const forcestab_real g_plus_ = found_[2];
+            const forcestab_real omega_plus_ = found_[3];
+            *fstar_exact = g_plus_;
+            *omega_exact = omega_plus_;
+        }
     }
-    const double g_plus_ = found_[2];
-    const double omega_plus_ = found_[3];
-    *fstar_exact = g_plus_;
-    *omega_exact = omega_plus_;
     return FORCESTAB_OK;
 }
 
 /* Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16), (14). */
-int forcestab_drill_kF_star_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star_exact, double *omega_star)
+int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star_exact, forcestab_real *omega_star)
 {
     int status = FORCESTAB_OK;
     if (!kF_star_exact || !omega_star) {
-        if (kF_star_exact) *kF_star_exact = NAN;
-        if (omega_star) *omega_star = NAN;
+        if (kF_star_exact) *kF_star_exact = FORCESTAB_NAN;
+        if (omega_star) *omega_star = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(m1) && m1 > 0.0)) status = 1;
-    else if (!(isfinite(JG) && JG > 0.0)) status = 2;
-    else if (!(isfinite(r) && r > 0.0)) status = 3;
-    else if (!(isfinite(j) && j > 0.0)) status = 4;
-    else if (!(isfinite(Mp) && Mp > 0.0)) status = 5;
-    else if (!(isfinite(Mn) && Mn > 0.0)) status = 6;
-    else if (!(isfinite(phi_n) && phi_n > 0.0)) status = 7;
-    else if (!(isfinite(Un) && Un > 0.0)) status = 8;
-    else if (!(isfinite(M2) && M2 > 0.0)) status = 9;
-    else if (!(isfinite(k) && k > 0.0)) status = 10;
-    else if (!(isfinite(b) && b >= 0.0)) status = 11;
-    else if (!(isfinite(T) && T >= 0.0)) status = 12;
+    if (!(isfinite(m1) && m1 > 0)) status = 1;
+    else if (!(isfinite(JG) && JG > 0)) status = 2;
+    else if (!(isfinite(r) && r > 0)) status = 3;
+    else if (!(isfinite(j) && j > 0)) status = 4;
+    else if (!(isfinite(Mp) && Mp > 0)) status = 5;
+    else if (!(isfinite(Mn) && Mn > 0)) status = 6;
+    else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
+    else if (!(isfinite(Un) && Un > 0)) status = 8;
+    else if (!(isfinite(M2) && M2 > 0)) status = 9;
+    else if (!(isfinite(k) && k > 0)) status = 10;
+    else if (!(isfinite(b) && b >= 0)) status = 11;
+    else if (!(isfinite(T) && T >= 0)) status = 12;
     else if (!(Mp > Mn)) status = 13;
 
     if (status != FORCESTAB_OK) {
-        *kF_star_exact = NAN;
-        *omega_star = NAN;
+        *kF_star_exact = FORCESTAB_NAN;
+        *omega_star = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (j*j);
-    const double w1 = Mn*w0;
-    const double w2 = (r*r);
-    const double w3 = (1.0/w2);
-    const double w4 = (1.0/phi_n);
-    const double w5 = sqrt(k);
-    const double w6 = (1.0/w5);
-    const double w7 = JG*w0;
-    const double w8 = w3*w7;
-    const double w9 = m1 + w8;
-    const double w10 = sqrt(w9);
-    const double w11 = (1.0/w10);
-    const double w12 = w11*w6;
-    const double w13 = M2/w9;
-    const double w14 = Mp*w0;
-    const double w15 = phi_n*w7;
-    const double w16 = k*m1;
-    const double w17 = phi_n*w2;
-    const double w18 = b/(k*w15 + w16*w17);
-    const double w19 = w10*w5;
-    const double w20 = m1*w19;
-    const double w21 = M2*b/(w19*w8 + w20);
-    const double w22 = M2/(w15*w19 + w17*w20);
-    const double w23 = (Mn*Mn);
-    const double w24 = (j*j*j*j);
-    const double w25 = (phi_n*phi_n);
-    const double w26 = (r*r*r*r);
-    const double w27 = w25*w26;
-    const double w28 = w2*w25*w7;
-    const double w29 = w24/(k*w28 + w16*w27);
-    const double w30 = (Mp*Mp);
-    const double w31 = Mn*Mp;
-    const double w32 = 2*w31;
-    const double w33 = 2*w13;
-    const double w34 = (M2*M2);
-    const double w35 = (m1*m1);
-    const double w36 = (1.0/w26);
-    const double w37 = (JG*JG)*w24;
-    const double w38 = w36*w37;
-    const double w39 = 2*w8;
-    const double w40 = w34/(m1*w39 + w35 + w38);
-    const double w41 = w25*w37;
-    const double w42 = k*w35;
-    const double w43 = 2*w28;
-    const double w44 = (1.0/(k*w41 + w16*w43 + w27*w42));
-    const double w45 = w23*w24;
-    const double w46 = 2*M2;
-    const double w47 = w44*w46;
-    const double w48 = w24*w30;
-    const double w49 = (b*b);
-    const double w50 = (k*k);
-    const double w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
-    const double w52 = w24*w32;
-    const double w53 = k*(m1*m1*m1);
-    const double w54 = (JG*JG*JG)*pow(j, 6.0)*k;
-    const double w55 = 3*w42;
-    const double w56 = 3*w16;
-    const double w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/pow(r, 6.0));
-    const double w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
-    const double w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
-    const double d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13};
-    const double n_[3] = {0, w13, w21};
-    const double p_[4] = {w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16) - w52*w59 + w57, w40};
-    const double q_[3] = {0, w40, w57};
-    const double at_ = T*w11*w5;
-    double found_[4];
-    if (forcestab_drill_crossing_nearest_gains(d_, 4, n_, 3, p_, 4, q_, 3, at_, 0, 2, found_) != 0) {
-        *kF_star_exact = NAN;
-        *omega_star = NAN;
-        return FORCESTAB_EUNDECIDED;
+    {
+        const forcestab_real w0 = (j*j);
+        const forcestab_real w1 = Mn*w0;
+        const forcestab_real w2 = (r*r);
+        const forcestab_real w3 = (FORCESTAB_R(1.0)/w2);
+        const forcestab_real w4 = (FORCESTAB_R(1.0)/phi_n);
+        const forcestab_real w5 = FORCESTAB_SQRT(k);
+        const forcestab_real w6 = (FORCESTAB_R(1.0)/w5);
+        const forcestab_real w7 = JG*w0;
+        const forcestab_real w8 = w3*w7;
+        const forcestab_real w9 = m1 + w8;
+        const forcestab_real w10 = FORCESTAB_SQRT(w9);
+        const forcestab_real w11 = (FORCESTAB_R(1.0)/w10);
+        const forcestab_real w12 = w11*w6;
+        const forcestab_real w13 = M2/w9;
+        const forcestab_real w14 = Mp*w0;
+        const forcestab_real w15 = phi_n*w7;
+        const forcestab_real w16 = k*m1;
+        const forcestab_real w17 = phi_n*w2;
+        const forcestab_real w18 = b/(k*w15 + w16*w17);
+        const forcestab_real w19 = w10*w5;
+        const forcestab_real w20 = m1*w19;
+        const forcestab_real w21 = M2*b/(w19*w8 + w20);
+        const forcestab_real w22 = M2/(w15*w19 + w17*w20);
+        const forcestab_real w23 = (Mn*Mn);
+        const forcestab_real w24 = (j*j*j*j);
+        const forcestab_real w25 = (phi_n*phi_n);
+        const forcestab_real w26 = (r*r*r*r);
+        const forcestab_real w27 = w25*w26;
+        const forcestab_real w28 = w2*w25*w7;
+        const forcestab_real w29 = w24/(k*w28 + w16*w27);
+        const forcestab_real w30 = (Mp*Mp);
+        const forcestab_real w31 = Mn*Mp;
+        const forcestab_real w32 = 2*w31;
+        const forcestab_real w33 = 2*w13;
+        const forcestab_real w34 = (M2*M2);
+        const forcestab_real w35 = (m1*m1);
+        const forcestab_real w36 = (FORCESTAB_R(1.0)/w26);
+        const forcestab_real w37 = (JG*JG)*w24;
+        const forcestab_real w38 = w36*w37;
+        const forcestab_real w39 = 2*w8;
+        const forcestab_real w40 = w34/(m1*w39 + w35 + w38);
+        const forcestab_real w41 = w25*w37;
+        const forcestab_real w42 = k*w35;
+        const forcestab_real w43 = 2*w28;
+        const forcestab_real w44 = (FORCESTAB_R(1.0)/(k*w41 + w16*w43 + w27*w42));
+        const forcestab_real w45 = w23*w24;
+        const forcestab_real w46 = 2*M2;
+        const forcestab_real w47 = w44*w46;
+        const forcestab_real w48 = w24*w30;
+        const forcestab_real w49 = (b*b);
+        const forcestab_real w50 = (k*k);
+        const forcestab_real w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
+        const forcestab_real w52 = w24*w32;
+        const forcestab_real w53 = k*(m1*m1*m1);
+        const forcestab_real w54 = (JG*JG*JG)*(j*j*j*j*j*j)*k;
+        const forcestab_real w55 = 3*w42;
+        const forcestab_real w56 = 3*w16;
+        const forcestab_real w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/(r*r*r*r*r*r));
+        const forcestab_real w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
+        const forcestab_real w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
+
+        const forcestab_real d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13};
+        const forcestab_real n_[3] = {0, w13, w21};
+        const forcestab_real p_[4] = {w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16) - w52*w59 + w57, w40};
+        const forcestab_real q_[3] = {0, w40, w57};
+        const forcestab_real at_ = T*w11*w5;
+        forcestab_real found_[4];
+        if (forcestab_drill_crossing_nearest_gains(d_, 4, n_, 3, p_, 4, q_, 3, at_, 0, 2, found_) != 0) {
+            *kF_star_exact = FORCESTAB_NAN;
+            *omega_star = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        {
+            const forcestab_real g_plus_ = found_[2];
+            const forcestab_real omega_plus_ = found_[3];
+            *kF_star_exact = Un*g_plus_*r/(Mn*j);
+            *omega_star = FORCESTAB_SQRT(k)*omega_plus_*r/FORCESTAB_SQRT(JG*(j*j) + m1*(r*r));
+        }
     }
-    const double g_plus_ = found_[2];
-    const double omega_plus_ = found_[3];
-    *kF_star_exact = Un*g_plus_*r/(Mn*j);
-    *omega_star = sqrt(k)*omega_plus_*r/sqrt(JG*(j*j) + m1*(r*r));
     return FORCESTAB_OK;
 }
 
 /* Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16). */
-int forcestab_drill_tau_margin_exact(double alpha, double beta, double mu, double f, double *tau_margin, double *omega_margin)
+int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real *tau_margin, forcestab_real *omega_margin)
 {
     int status = FORCESTAB_OK;
     if (!tau_margin || !omega_margin) {
-        if (tau_margin) *tau_margin = NAN;
-        if (omega_margin) *omega_margin = NAN;
+        if (tau_margin) *tau_margin = FORCESTAB_NAN;
+        if (omega_margin) *omega_margin = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(alpha) && alpha > 0.0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0.0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0.0)) status = 3;
-    else if (!(isfinite(f) && f >= 0.0)) status = 4;
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
 
     if (status != FORCESTAB_OK) {
-        *tau_margin = NAN;
-        *omega_margin = NAN;
+        *tau_margin = FORCESTAB_NAN;
+        *omega_margin = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = alpha*beta;
-    const double w1 = beta*mu;
-    const double w2 = (alpha*alpha);
-    const double w3 = 2*mu;
-    const double w4 = (mu*mu);
-    const double w5 = (beta*beta);
-    const double w6 = 2*w4;
-    const double w7 = w4*w5;
-    const double d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
-    const double n_[3] = {0, mu, w1};
-    const double p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
-    const double q_[3] = {0, w4, w7};
-    const double at_ = f;
-    double found_[4];
-    if (forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_) != 0) {
-        *tau_margin = NAN;
-        *omega_margin = NAN;
-        return FORCESTAB_EUNSTABLE;
+    {
+        const forcestab_real w0 = alpha*beta;
+        const forcestab_real w1 = beta*mu;
+        const forcestab_real w2 = (alpha*alpha);
+        const forcestab_real w3 = 2*mu;
+        const forcestab_real w4 = (mu*mu);
+        const forcestab_real w5 = (beta*beta);
+        const forcestab_real w6 = 2*w4;
+        const forcestab_real w7 = w4*w5;
+
+        const forcestab_real d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
+        const forcestab_real n_[3] = {0, mu, w1};
+        const forcestab_real p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
+        const forcestab_real q_[3] = {0, w4, w7};
+        const forcestab_real at_ = f;
+        forcestab_real found_[4];
+        if (forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_) != 0) {
+            *tau_margin = FORCESTAB_NAN;
+            *omega_margin = FORCESTAB_NAN;
+            return FORCESTAB_EUNSTABLE;
+        }
+        {
+            const forcestab_real tau_margin_ = found_[0];
+            const forcestab_real omega_margin_ = found_[1];
+            *tau_margin = tau_margin_;
+            *omega_margin = omega_margin_;
+        }
     }
-    const double tau_margin_ = found_[0];
-    const double omega_margin_ = found_[1];
-    *tau_margin = tau_margin_;
-    *omega_margin = omega_margin_;
     return FORCESTAB_OK;
 }
 
 /* Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16), (14). */
-int forcestab_drill_T_margin_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double kF, double *T_margin, double *omega_margin)
+int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real kF, forcestab_real *T_margin, forcestab_real *omega_margin)
 {
     int status = FORCESTAB_OK;
     if (!T_margin || !omega_margin) {
-        if (T_margin) *T_margin = NAN;
-        if (omega_margin) *omega_margin = NAN;
+        if (T_margin) *T_margin = FORCESTAB_NAN;
+        if (omega_margin) *omega_margin = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(m1) && m1 > 0.0)) status = 1;
-    else if (!(isfinite(JG) && JG > 0.0)) status = 2;
-    else if (!(isfinite(r) && r > 0.0)) status = 3;
-    else if (!(isfinite(j) && j > 0.0)) status = 4;
-    else if (!(isfinite(Mp) && Mp > 0.0)) status = 5;
-    else if (!(isfinite(Mn) && Mn > 0.0)) status = 6;
-    else if (!(isfinite(phi_n) && phi_n > 0.0)) status = 7;
-    else if (!(isfinite(Un) && Un > 0.0)) status = 8;
-    else if (!(isfinite(M2) && M2 > 0.0)) status = 9;
-    else if (!(isfinite(k) && k > 0.0)) status = 10;
-    else if (!(isfinite(b) && b >= 0.0)) status = 11;
-    else if (!(isfinite(kF) && kF >= 0.0)) status = 12;
+    if (!(isfinite(m1) && m1 > 0)) status = 1;
+    else if (!(isfinite(JG) && JG > 0)) status = 2;
+    else if (!(isfinite(r) && r > 0)) status = 3;
+    else if (!(isfinite(j) && j > 0)) status = 4;
+    else if (!(isfinite(Mp) && Mp > 0)) status = 5;
+    else if (!(isfinite(Mn) && Mn > 0)) status = 6;
+    else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
+    else if (!(isfinite(Un) && Un > 0)) status = 8;
+    else if (!(isfinite(M2) && M2 > 0)) status = 9;
+    else if (!(isfinite(k) && k > 0)) status = 10;
+    else if (!(isfinite(b) && b >= 0)) status = 11;
+    else if (!(isfinite(kF) && kF >= 0)) status = 12;
     else if (!(Mp > Mn)) status = 13;
 
     if (status != FORCESTAB_OK) {
-        *T_margin = NAN;
-        *omega_margin = NAN;
+        *T_margin = FORCESTAB_NAN;
+        *omega_margin = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (j*j);
-    const double w1 = Mn*w0;
-    const double w2 = (r*r);
-    const double w3 = (1.0/w2);
-    const double w4 = (1.0/phi_n);
-    const double w5 = sqrt(k);
-    const double w6 = (1.0/w5);
-    const double w7 = JG*w0;
-    const double w8 = w3*w7;
-    const double w9 = m1 + w8;
-    const double w10 = sqrt(w9);
-    const double w11 = (1.0/w10);
-    const double w12 = w11*w6;
-    const double w13 = M2/w9;
-    const double w14 = Mp*w0;
-    const double w15 = phi_n*w7;
-    const double w16 = k*m1;
-    const double w17 = phi_n*w2;
-    const double w18 = b/(k*w15 + w16*w17);
-    const double w19 = w10*w5;
-    const double w20 = m1*w19;
-    const double w21 = M2*b/(w19*w8 + w20);
-    const double w22 = M2/(w15*w19 + w17*w20);
-    const double w23 = (Mn*Mn);
-    const double w24 = (j*j*j*j);
-    const double w25 = (phi_n*phi_n);
-    const double w26 = (r*r*r*r);
-    const double w27 = w25*w26;
-    const double w28 = w2*w25*w7;
-    const double w29 = w24/(k*w28 + w16*w27);
-    const double w30 = (Mp*Mp);
-    const double w31 = Mn*Mp;
-    const double w32 = 2*w31;
-    const double w33 = 2*w13;
-    const double w34 = (M2*M2);
-    const double w35 = (m1*m1);
-    const double w36 = (1.0/w26);
-    const double w37 = (JG*JG)*w24;
-    const double w38 = w36*w37;
-    const double w39 = 2*w8;
-    const double w40 = w34/(m1*w39 + w35 + w38);
-    const double w41 = w25*w37;
-    const double w42 = k*w35;
-    const double w43 = 2*w28;
-    const double w44 = (1.0/(k*w41 + w16*w43 + w27*w42));
-    const double w45 = w23*w24;
-    const double w46 = 2*M2;
-    const double w47 = w44*w46;
-    const double w48 = w24*w30;
-    const double w49 = (b*b);
-    const double w50 = (k*k);
-    const double w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
-    const double w52 = w24*w32;
-    const double w53 = k*(m1*m1*m1);
-    const double w54 = (JG*JG*JG)*pow(j, 6.0)*k;
-    const double w55 = 3*w42;
-    const double w56 = 3*w16;
-    const double w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/pow(r, 6.0));
-    const double w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
-    const double w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
-    const double d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13};
-    const double n_[3] = {0, w13, w21};
-    const double p_[4] = {w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16) - w52*w59 + w57, w40};
-    const double q_[3] = {0, w40, w57};
-    const double at_ = Mn*j*kF/(Un*r);
-    double found_[4];
-    if (forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_) != 0) {
-        *T_margin = NAN;
-        *omega_margin = NAN;
-        return FORCESTAB_EUNSTABLE;
+    {
+        const forcestab_real w0 = (j*j);
+        const forcestab_real w1 = Mn*w0;
+        const forcestab_real w2 = (r*r);
+        const forcestab_real w3 = (FORCESTAB_R(1.0)/w2);
+        const forcestab_real w4 = (FORCESTAB_R(1.0)/phi_n);
+        const forcestab_real w5 = FORCESTAB_SQRT(k);
+        const forcestab_real w6 = (FORCESTAB_R(1.0)/w5);
+        const forcestab_real w7 = JG*w0;
+        const forcestab_real w8 = w3*w7;
+        const forcestab_real w9 = m1 + w8;
+        const forcestab_real w10 = FORCESTAB_SQRT(w9);
+        const forcestab_real w11 = (FORCESTAB_R(1.0)/w10);
+        const forcestab_real w12 = w11*w6;
+        const forcestab_real w13 = M2/w9;
+        const forcestab_real w14 = Mp*w0;
+        const forcestab_real w15 = phi_n*w7;
+        const forcestab_real w16 = k*m1;
+        const forcestab_real w17 = phi_n*w2;
+        const forcestab_real w18 = b/(k*w15 + w16*w17);
+        const forcestab_real w19 = w10*w5;
+        const forcestab_real w20 = m1*w19;
+        const forcestab_real w21 = M2*b/(w19*w8 + w20);
+        const forcestab_real w22 = M2/(w15*w19 + w17*w20);
+        const forcestab_real w23 = (Mn*Mn);
+        const forcestab_real w24 = (j*j*j*j);
+        const forcestab_real w25 = (phi_n*phi_n);
+        const forcestab_real w26 = (r*r*r*r);
+        const forcestab_real w27 = w25*w26;
+        const forcestab_real w28 = w2*w25*w7;
+        const forcestab_real w29 = w24/(k*w28 + w16*w27);
+        const forcestab_real w30 = (Mp*Mp);
+        const forcestab_real w31 = Mn*Mp;
+        const forcestab_real w32 = 2*w31;
+        const forcestab_real w33 = 2*w13;
+        const forcestab_real w34 = (M2*M2);
+        const forcestab_real w35 = (m1*m1);
+        const forcestab_real w36 = (FORCESTAB_R(1.0)/w26);
+        const forcestab_real w37 = (JG*JG)*w24;
+        const forcestab_real w38 = w36*w37;
+        const forcestab_real w39 = 2*w8;
+        const forcestab_real w40 = w34/(m1*w39 + w35 + w38);
+        const forcestab_real w41 = w25*w37;
+        const forcestab_real w42 = k*w35;
+        const forcestab_real w43 = 2*w28;
+        const forcestab_real w44 = (FORCESTAB_R(1.0)/(k*w41 + w16*w43 + w27*w42));
+        const forcestab_real w45 = w23*w24;
+        const forcestab_real w46 = 2*M2;
+        const forcestab_real w47 = w44*w46;
+        const forcestab_real w48 = w24*w30;
+        const forcestab_real w49 = (b*b);
+        const forcestab_real w50 = (k*k);
+        const forcestab_real w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
+        const forcestab_real w52 = w24*w32;
+        const forcestab_real w53 = k*(m1*m1*m1);
+        const forcestab_real w54 = (JG*JG*JG)*(j*j*j*j*j*j)*k;
+        const forcestab_real w55 = 3*w42;
+        const forcestab_real w56 = 3*w16;
+        const forcestab_real w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/(r*r*r*r*r*r));
+        const forcestab_real w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
+        const forcestab_real w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
+
+        const forcestab_real d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13};
+        const forcestab_real n_[3] = {0, w13, w21};
+        const forcestab_real p_[4] = {w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16) - w52*w59 + w57, w40};
+        const forcestab_real q_[3] = {0, w40, w57};
+        const forcestab_real at_ = Mn*j*kF/(Un*r);
+        forcestab_real found_[4];
+        if (forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_) != 0) {
+            *T_margin = FORCESTAB_NAN;
+            *omega_margin = FORCESTAB_NAN;
+            return FORCESTAB_EUNSTABLE;
+        }
+        {
+            const forcestab_real tau_margin_ = found_[0];
+            const forcestab_real omega_margin_ = found_[1];
+            const forcestab_real w60 = FORCESTAB_SQRT(k);
+            const forcestab_real w61 = FORCESTAB_SQRT(JG*(j*j) + m1*(r*r));
+            *T_margin = tau_margin_*w61/(r*w60);
+            *omega_margin = omega_margin_*r*w60/w61;
+        }
     }
-    const double tau_margin_ = found_[0];
-    const double omega_margin_ = found_[1];
-    const double w60 = sqrt(k);
-    const double w61 = sqrt(JG*(j*j) + m1*(r*r));
-    *T_margin = tau_margin_*w61/(r*w60);
-    *omega_margin = omega_margin_*r*w60/w61;
     return FORCESTAB_OK;
 }
 

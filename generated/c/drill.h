@@ -5,8 +5,10 @@
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
  * Every function validates its inputs before computing, including the domain in
- * which its double result is accurate to the stated tolerance, and writes NaN into
+ * which its result is accurate to the stated tolerance, and writes NaN into
  * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
+ * No floating-point exception (invalid, division by zero, overflow) and no errno
+ * at inputs inside the accurate domain.
  *
  * Exact (the true delay, by D-subdivision, no eigenvalue solver):
  *   forcestab_drill_fstar_exact: upper edge fstar_exact of the stable interval of f
@@ -45,16 +47,44 @@
 extern "C" {
 #endif
 
-#ifndef FORCESTAB_OK
-#define FORCESTAB_OK 0
-#define FORCESTAB_ENULL (-1)
+#ifndef FORCESTAB_COMMON_H
+#define FORCESTAB_COMMON_H
+/*
+ * The scalar type of every input and output: double, or float when compiled with
+ * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
+ * every literal and libm call is single precision (no double arithmetic), the error
+ * bounds of the verdicts are in float's unit roundoff, and each function's header
+ * comment states its measured float accuracy.
+ */
+#ifndef FORCESTAB_REAL
+#define FORCESTAB_REAL double
 #endif
-#ifndef FORCESTAB_EUNSTABLE
-#define FORCESTAB_EUNSTABLE (-2)
+#define FORCESTAB_TYPE_float 1
+#define FORCESTAB_TYPE_double 2
+#define FORCESTAB_TYPE_(t) FORCESTAB_TYPE_##t
+#define FORCESTAB_TYPE(t) FORCESTAB_TYPE_(t)
+#if FORCESTAB_TYPE(FORCESTAB_REAL) == 1
+#define FORCESTAB_REAL_IS_FLOAT 1
+#elif FORCESTAB_TYPE(FORCESTAB_REAL) == 2
+#define FORCESTAB_REAL_IS_FLOAT 0
+#else
+#error "FORCESTAB_REAL must be double or float"
 #endif
-#ifndef FORCESTAB_EUNDECIDED
-#define FORCESTAB_EUNDECIDED (-3)
-#endif
+typedef FORCESTAB_REAL forcestab_real;
+
+/*
+ * Every function returns an int: one of these codes, or k > 0 when its k-th input is
+ * NaN, infinite or outside its domain (then the requirements and the conditions of
+ * the accurate domain, numbered on after the inputs, each listed with its status).
+ * On any code but FORCESTAB_OK every non-NULL output is NaN.
+ */
+typedef enum forcestab_status {
+    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+} forcestab_status;
+#endif /* FORCESTAB_COMMON_H */
 
 /**
  * Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay).
@@ -85,7 +115,7 @@ extern "C" {
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4);
+int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4);
 
 /**
  * Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the Liénard–Chipart condition.
@@ -115,7 +145,7 @@ int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, dou
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double f, double tau, double *Delta1, double *Delta2, double *Delta3, double *Delta4);
+int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *Delta1, forcestab_real *Delta2, forcestab_real *Delta3, forcestab_real *Delta4);
 
 /**
  * Coefficients of the stability condition A f^2 + B f + C < 0.
@@ -142,7 +172,7 @@ int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double 
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double *A, double *B, double *C);
+int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *A, forcestab_real *B, forcestab_real *C);
 
 /**
  * Upper edge of the stable gain interval [0, f*) under the lag approximation.
@@ -167,7 +197,7 @@ int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, double *fstar);
+int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *fstar);
 
 /**
  * Small-delay expansion of f* for an undamped sensor (beta = 0).
@@ -188,7 +218,7 @@ int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, doub
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double *fstar_asym);
+int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, forcestab_real tau, forcestab_real *fstar_asym);
 
 /**
  * Critical force feedback factor k_F* = f* /d1 in dimensional variables.
@@ -230,7 +260,7 @@ int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star);
+int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star);
 
 /**
  * Small-delay expansion of k_F* for an undamped sensor, derived from (26).
@@ -268,7 +298,7 @@ int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double T, double *kF_star_asym);
+int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real T, forcestab_real *kF_star_asym);
 
 /**
  * Derived drive quantities of section 3.2.
@@ -302,7 +332,7 @@ int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_derived_parameters(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double *rho, double *d1, double *d2, double *M1);
+int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real *rho, forcestab_real *d1, forcestab_real *d2, forcestab_real *M1);
 
 /**
  * Dimensionless parameters of (15) from the dimensional ones.
@@ -347,8 +377,9 @@ int forcestab_drill_derived_parameters(double m1, double JG, double r, double j,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_dimensionless(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double kF, double *alpha, double *beta, double *mu, double *f, double *tau);
+int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real kF, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *tau);
 
+#define FORCESTAB_DRILL_STATE_MATRIX_A_SIZE 16  /* A: row-major 4x4 */
 /**
  * State matrix of (15) with the delayed feedback through a first-order lag state, the cyclic coordinate removed.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
@@ -358,7 +389,7 @@ int forcestab_drill_dimensionless(double m1, double JG, double r, double j, doub
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
- * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; 16 doubles, row-major 4x4
+ * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; FORCESTAB_DRILL_STATE_MATRIX_A_SIZE (16) values, row-major 4x4
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
@@ -374,7 +405,7 @@ int forcestab_drill_dimensionless(double m1, double JG, double r, double j, doub
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f, double tau, double *A);
+int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real A[FORCESTAB_DRILL_STATE_MATRIX_A_SIZE]);
 
 /**
  * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root removed.
@@ -404,7 +435,7 @@ int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4);
+int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4);
 
 /**
  * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root removed.
@@ -435,8 +466,10 @@ int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5);
+int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5);
 
+#define FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE 9  /* A0: row-major 3x3 */
+#define FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE 9  /* A1: row-major 3x3 */
 /**
  * Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from derive.spectral.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
@@ -445,8 +478,8 @@ int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
- * @param[out] A0 undelayed matrix on the states (x1', - x1 + x2, x2') [1]; 9 doubles, row-major 3x3
- * @param[out] A1 matrix of the states delayed by tau [1]; 9 doubles, row-major 3x3
+ * @param[out] A0 undelayed matrix on the states (x1', - x1 + x2, x2') [1]; FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE (9) values, row-major 3x3
+ * @param[out] A1 matrix of the states delayed by tau [1]; FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE (9) values, row-major 3x3
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
@@ -458,7 +491,7 @@ int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f, double *A0, double *A1);
+int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real A0[FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE]);
 
 /**
  * Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) = 0.
@@ -482,8 +515,12 @@ int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double omega, double *f, double *theta, double *tau0);
+int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real omega, forcestab_real *f, forcestab_real *theta, forcestab_real *tau0);
 
+#define FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE 4  /* D: row-major 4x1 */
+#define FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE 3  /* N: row-major 3x1 */
+#define FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE 4  /* p: row-major 4x1 */
+#define FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE 3  /* q: row-major 3x1 */
 /**
  * The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact crossing searches.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
@@ -491,10 +528,10 @@ int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double om
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
- * @param[out] D coefficients of D(lambda), ascending powers [1]; 4 doubles, row-major 4x1
- * @param[out] N coefficients of N(lambda), ascending powers [1]; 3 doubles, row-major 3x1
- * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; 4 doubles, row-major 4x1
- * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; 3 doubles, row-major 3x1
+ * @param[out] D coefficients of D(lambda), ascending powers [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE (4) values, row-major 4x1
+ * @param[out] N coefficients of N(lambda), ascending powers [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE (3) values, row-major 3x1
+ * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE (4) values, row-major 4x1
+ * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE (3) values, row-major 3x1
  * Accurate to 1e-12 relative for 1e-6 <= alpha <= 1e6; 0 <= beta <= 1000; 1e-6 <= mu <= 1e6; refuses outside.
  * Accurate domain: 1e-6 <= alpha <= 1e6 (status 4 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 5 otherwise).
@@ -505,7 +542,7 @@ int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double om
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_gain_delay_form(double alpha, double beta, double mu, double *D, double *N, double *p, double *q);
+int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real D[FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE], forcestab_real N[FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE], forcestab_real p[FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE], forcestab_real q[FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE]);
 
 /**
  * Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
@@ -531,7 +568,7 @@ int forcestab_drill_gain_delay_form(double alpha, double beta, double mu, double
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_fstar_exact(double alpha, double beta, double mu, double tau, double *fstar_exact, double *omega_exact);
+int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *fstar_exact, forcestab_real *omega_exact);
 
 /**
  * Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
@@ -566,7 +603,7 @@ int forcestab_drill_fstar_exact(double alpha, double beta, double mu, double tau
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_kF_star_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star_exact, double *omega_star);
+int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star_exact, forcestab_real *omega_star);
 
 /**
  * Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
@@ -591,7 +628,7 @@ int forcestab_drill_kF_star_exact(double m1, double JG, double r, double j, doub
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_tau_margin_exact(double alpha, double beta, double mu, double f, double *tau_margin, double *omega_margin);
+int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real *tau_margin, forcestab_real *omega_margin);
 
 /**
  * Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
@@ -625,7 +662,7 @@ int forcestab_drill_tau_margin_exact(double alpha, double beta, double mu, doubl
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_T_margin_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double kF, double *T_margin, double *omega_margin);
+int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real kF, forcestab_real *T_margin, forcestab_real *omega_margin);
 
 #ifdef __cplusplus
 }

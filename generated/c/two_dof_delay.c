@@ -3,97 +3,167 @@
 
 #include <math.h>
 
+/* Literals, libm functions and constants in the scalar type (forcestab_real). */
+#if FORCESTAB_REAL_IS_FLOAT
+#define FORCESTAB_R(x) x##F
+#define FORCESTAB_ACOS acosf
+#define FORCESTAB_ASIN asinf
+#define FORCESTAB_ATAN atanf
+#define FORCESTAB_ATAN2 atan2f
+#define FORCESTAB_CBRT cbrtf
+#define FORCESTAB_CEIL ceilf
+#define FORCESTAB_COS cosf
+#define FORCESTAB_COSH coshf
+#define FORCESTAB_EXP expf
+#define FORCESTAB_EXPM1 expm1f
+#define FORCESTAB_FABS fabsf
+#define FORCESTAB_FLOOR floorf
+#define FORCESTAB_FMAX fmaxf
+#define FORCESTAB_FMIN fminf
+#define FORCESTAB_FMOD fmodf
+#define FORCESTAB_HYPOT hypotf
+#define FORCESTAB_LDEXP ldexpf
+#define FORCESTAB_LOG logf
+#define FORCESTAB_LOG1P log1pf
+#define FORCESTAB_POW powf
+#define FORCESTAB_SIN sinf
+#define FORCESTAB_SINH sinhf
+#define FORCESTAB_SQRT sqrtf
+#define FORCESTAB_TAN tanf
+#define FORCESTAB_TANH tanhf
+#define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(5.960464477539063e-08)  /* the unit roundoff of the scalar type */
+#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
+#define FORCESTAB_EXP_RANGE FORCESTAB_R(40.0)  /* x with e^(+-2x) and products of two such factors normal */
+#else
+#define FORCESTAB_R(x) x
+#define FORCESTAB_ACOS acos
+#define FORCESTAB_ASIN asin
+#define FORCESTAB_ATAN atan
+#define FORCESTAB_ATAN2 atan2
+#define FORCESTAB_CBRT cbrt
+#define FORCESTAB_CEIL ceil
+#define FORCESTAB_COS cos
+#define FORCESTAB_COSH cosh
+#define FORCESTAB_EXP exp
+#define FORCESTAB_EXPM1 expm1
+#define FORCESTAB_FABS fabs
+#define FORCESTAB_FLOOR floor
+#define FORCESTAB_FMAX fmax
+#define FORCESTAB_FMIN fmin
+#define FORCESTAB_FMOD fmod
+#define FORCESTAB_HYPOT hypot
+#define FORCESTAB_LDEXP ldexp
+#define FORCESTAB_LOG log
+#define FORCESTAB_LOG1P log1p
+#define FORCESTAB_POW pow
+#define FORCESTAB_SIN sin
+#define FORCESTAB_SINH sinh
+#define FORCESTAB_SQRT sqrt
+#define FORCESTAB_TAN tan
+#define FORCESTAB_TANH tanh
+#define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(1.1102230246251565e-16)  /* the unit roundoff of the scalar type */
+#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
+#define FORCESTAB_EXP_RANGE FORCESTAB_R(350.0)  /* x with e^(+-2x) and products of two such factors normal */
+#endif
+#define FORCESTAB_NAN ((forcestab_real)NAN)
+#define FORCESTAB_INF ((forcestab_real)INFINITY)
+#define FORCESTAB_IS_ZERO(x) ((x) <= FORCESTAB_R(0.0) && (x) >= FORCESTAB_R(0.0))  /* x == 0 without -Wfloat-equal */
+
 /* ---- exact crossings of D(lambda) + g e^(-lambda tau) N(lambda) (derive/gain_delay.py) ---- */
 
 #define forcestab_two_dof_delay_crossing_EXPANSIONS 64
 #define forcestab_two_dof_delay_crossing_ITERATIONS 64
 #define forcestab_two_dof_delay_crossing_CELLS 262144L
-#define forcestab_two_dof_delay_crossing_PHASE 1.0
-#define forcestab_two_dof_delay_crossing_RESOLUTION 5.684341886080802e-14
-#define forcestab_two_dof_delay_crossing_PI 3.14159265358979323846
+#define forcestab_two_dof_delay_crossing_PHASE FORCESTAB_R(1.0)
+#if FORCESTAB_REAL_IS_FLOAT
+#define forcestab_two_dof_delay_crossing_RESOLUTION FORCESTAB_R(3.0517578125e-05)
+#else
+#define forcestab_two_dof_delay_crossing_RESOLUTION FORCESTAB_R(5.684341886080802e-14)
+#endif
+#define forcestab_two_dof_delay_crossing_PI FORCESTAB_R(3.14159265358979323846)
 
 /* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme. */
-static void forcestab_two_dof_delay_crossing_axis(const double *c, int len, double w, double *v)
+static void forcestab_two_dof_delay_crossing_axis(const forcestab_real *c, int len, forcestab_real w, forcestab_real *v)
 {
-    double re = 0.0, im = 0.0, dre = 0.0, dim = 0.0;
+    forcestab_real re = FORCESTAB_R(0.0), im = FORCESTAB_R(0.0), dre = FORCESTAB_R(0.0), dim = FORCESTAB_R(0.0);
     for (int k = len - 1; k >= 0; --k) {
-        const double dre1 = re - dim * w, dim1 = im + dre * w;
-        const double re1 = c[k] - im * w, im1 = re * w;
+        const forcestab_real dre1 = re - dim * w, dim1 = im + dre * w;
+        const forcestab_real re1 = c[k] - im * w, im1 = re * w;
         dre = dre1; dim = dim1; re = re1; im = im1;
     }
     v[0] = re; v[1] = im; v[2] = dre; v[3] = dim;
 }
 
 /* The index of the last nonzero coefficient (-1 for the zero polynomial). */
-static int forcestab_two_dof_delay_crossing_degree(const double *c, int len)
+static int forcestab_two_dof_delay_crossing_degree(const forcestab_real *c, int len)
 {
     int m = len - 1;
-    while (m >= 0 && c[m] == 0.0) --m;
+    while (m >= 0 && FORCESTAB_IS_ZERO(c[m])) --m;
     return m;
 }
 
 /* Kioustelidis' bound on the positive roots of r of degree m (r[m] > 0), or of its reversal (r[0] > 0). */
-static double forcestab_two_dof_delay_crossing_root_bound(const double *r, int m, int reverse)
+static forcestab_real forcestab_two_dof_delay_crossing_root_bound(const forcestab_real *r, int m, int reverse)
 {
-    const double lead = reverse ? r[0] : r[m];
-    double bound = 0.0;
+    const forcestab_real lead = reverse ? r[0] : r[m];
+    forcestab_real bound = FORCESTAB_R(0.0);
     for (int i = 0; i < m; ++i) {
-        const double c = reverse ? r[m - i] : r[i];
-        if (c < 0.0) bound = fmax(bound, pow(-c / lead, 1.0 / (double)(m - i)));
+        const forcestab_real c = reverse ? r[m - i] : r[i];
+        if (c < FORCESTAB_R(0.0)) bound = FORCESTAB_FMAX(bound, FORCESTAB_POW(-c / lead, FORCESTAB_R(1.0) / (forcestab_real)(m - i)));
     }
-    return 2.0 * bound;
+    return FORCESTAB_R(2.0) * bound;
 }
 
 /* Sum k |c_k| w^(k-1): a bound of |c'(i omega)| for 0 <= omega <= w. */
-static double forcestab_two_dof_delay_crossing_slope(const double *c, int len, double w)
+static forcestab_real forcestab_two_dof_delay_crossing_slope(const forcestab_real *c, int len, forcestab_real w)
 {
-    double s = 0.0;
-    for (int k = len - 1; k > 0; --k) s = s * w + k * fabs(c[k]);
+    forcestab_real s = FORCESTAB_R(0.0);
+    for (int k = len - 1; k > 0; --k) s = s * w + (forcestab_real)k * FORCESTAB_FABS(c[k]);
     return s;
 }
 
 /* [lo, hi] holding every omega > 0 with |D(i omega)| <= level |N(i omega)|; 0 if there is none. */
-static int forcestab_two_dof_delay_crossing_window(const double *p, int np, const double *q, int nq, double level, double *lo, double *hi)
+static int forcestab_two_dof_delay_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq, forcestab_real level, forcestab_real *lo, forcestab_real *hi)
 {
-    double r[6];
-    const double g2 = level * level;
-    for (int i = 0; i < np; ++i) r[i] = p[i] - g2 * (i < nq ? q[i] : 0.0);
+    forcestab_real r[6];
+    const forcestab_real g2 = level * level;
+    for (int i = 0; i < np; ++i) r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0));
     const int m = forcestab_two_dof_delay_crossing_degree(r, np);
-    if (m < 1 || r[m] <= 0.0) return 0;
-    const double top = forcestab_two_dof_delay_crossing_root_bound(r, m, 0);
-    if (top <= 0.0) return 0;
-    double bottom = 0.0;
-    if (r[0] > 0.0) {
-        const double y = forcestab_two_dof_delay_crossing_root_bound(r, m, 1);
-        if (y <= 0.0) return 0;
-        bottom = 1.0 / y;
+    if (m < 1 || r[m] <= FORCESTAB_R(0.0)) return 0;
+    const forcestab_real top = forcestab_two_dof_delay_crossing_root_bound(r, m, 0);
+    if (top <= FORCESTAB_R(0.0)) return 0;
+    forcestab_real bottom = FORCESTAB_R(0.0);
+    if (r[0] > FORCESTAB_R(0.0)) {
+        const forcestab_real y = forcestab_two_dof_delay_crossing_root_bound(r, m, 1);
+        if (y <= FORCESTAB_R(0.0)) return 0;
+        bottom = FORCESTAB_R(1.0) / y;
     }
-    *lo = sqrt(bottom);
-    *hi = sqrt(top);
+    *lo = FORCESTAB_SQRT(bottom);
+    *hi = FORCESTAB_SQRT(top);
     return 1;
 }
 
 /* At omega = w: z = D conj(N) e^(i w tau) (re, im), |D|, |N| and the phase speed. */
-static void forcestab_two_dof_delay_crossing_point(const double *d, int nd, const double *n, int nn, double tau, double w, double *out)
+static void forcestab_two_dof_delay_crossing_point(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real w, forcestab_real *out)
 {
-    double dv[4], nv[4];
+    forcestab_real dv[4], nv[4];
     forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
     forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
-    const double ad2 = dv[0] * dv[0] + dv[1] * dv[1], an2 = nv[0] * nv[0] + nv[1] * nv[1];
-    const double ar = dv[0] * nv[0] + dv[1] * nv[1], ai = dv[1] * nv[0] - dv[0] * nv[1];
-    const double c = cos(w * tau), s = sin(w * tau);
-    double speed = tau;
-    if (ad2 > 0.0) speed += (dv[2] * dv[0] + dv[3] * dv[1]) / ad2;
-    if (an2 > 0.0) speed -= (nv[2] * nv[0] + nv[3] * nv[1]) / an2;
+    const forcestab_real ad2 = dv[0] * dv[0] + dv[1] * dv[1], an2 = nv[0] * nv[0] + nv[1] * nv[1];
+    const forcestab_real ar = dv[0] * nv[0] + dv[1] * nv[1], ai = dv[1] * nv[0] - dv[0] * nv[1];
+    const forcestab_real c = FORCESTAB_COS(w * tau), s = FORCESTAB_SIN(w * tau);
+    forcestab_real speed = tau;
+    if (ad2 > FORCESTAB_R(0.0)) speed += (dv[2] * dv[0] + dv[3] * dv[1]) / ad2;
+    if (an2 > FORCESTAB_R(0.0)) speed -= (nv[2] * nv[0] + nv[3] * nv[1]) / an2;
     out[0] = ar * c - ai * s;
     out[1] = ar * s + ai * c;
-    out[2] = sqrt(ad2);
-    out[3] = sqrt(an2);
+    out[2] = FORCESTAB_SQRT(ad2);
+    out[3] = FORCESTAB_SQRT(an2);
     out[4] = speed;
 }
 
 /* Note a crossing of |gain| on side (0: g < 0, 1: g > 0) at omega = w if it is nearer. */
-static void forcestab_two_dof_delay_crossing_record(double *best, int side, double gain, double w)
+static void forcestab_two_dof_delay_crossing_record(forcestab_real *best, int side, forcestab_real gain, forcestab_real w)
 {
     if (gain < best[2 * side]) {
         best[2 * side] = gain;
@@ -102,93 +172,93 @@ static void forcestab_two_dof_delay_crossing_record(double *best, int side, doub
 }
 
 /* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
-static double forcestab_two_dof_delay_crossing_refine(const double *d, int nd, const double *n, int nn, double tau, double a, double fa,
-                            double b, double fb)
+static forcestab_real forcestab_two_dof_delay_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real a, forcestab_real fa,
+                            forcestab_real b, forcestab_real fb)
 {
-    double v[5];
+    forcestab_real v[5];
     for (int it = 0; it < forcestab_two_dof_delay_crossing_ITERATIONS; ++it) {
-        double c = b - fb * (b - a) / (fb - fa);
-        if (!(fmin(a, b) < c && c < fmax(a, b))) c = a + 0.5 * (b - a);
+        forcestab_real c = b - fb * (b - a) / (fb - fa);
+        if (!(FORCESTAB_FMIN(a, b) < c && c < FORCESTAB_FMAX(a, b))) c = a + FORCESTAB_R(0.5) * (b - a);
         forcestab_two_dof_delay_crossing_point(d, nd, n, nn, tau, c, v);
-        const double fc = v[1] / (v[2] * v[3]);
-        if (fc == 0.0) return c;
-        if ((fc > 0.0) == (fb > 0.0)) {
-            fa *= 0.5;
+        const forcestab_real fc = v[1] / (v[2] * v[3]);
+        if (FORCESTAB_IS_ZERO(fc)) return c;
+        if ((fc > FORCESTAB_R(0.0)) == (fb > FORCESTAB_R(0.0))) {
+            fa *= FORCESTAB_R(0.5);
         } else {
             a = b;
             fa = fb;
         }
         b = c;
         fb = fc;
-        if (fabs(b - a) <= 4.0 * 2.220446049250313e-16 * fabs(b)) break;
+        if (FORCESTAB_FABS(b - a) <= FORCESTAB_R(4.0) * FORCESTAB_EPSILON * FORCESTAB_FABS(b)) break;
     }
     return b;
 }
 
 /* The next cell width from omega = w (PHASE at the local speed, or past the next multiple of pi). */
-static double forcestab_two_dof_delay_crossing_step(double zr, double zi, double speed, double hmin)
+static forcestab_real forcestab_two_dof_delay_crossing_step(forcestab_real zr, forcestab_real zi, forcestab_real speed, forcestab_real hmin)
 {
-    if (speed == 0.0) return INFINITY;
-    const double u = atan2(zi, zr);
-    const double dist = speed > 0.0 ? forcestab_two_dof_delay_crossing_PI * (floor(u / forcestab_two_dof_delay_crossing_PI) + 1.0) - u
-                                    : u - forcestab_two_dof_delay_crossing_PI * (ceil(u / forcestab_two_dof_delay_crossing_PI) - 1.0);
-    const double turn = fmin(forcestab_two_dof_delay_crossing_PHASE, 1.25 * dist);
-    return fmax(turn / fabs(speed), hmin);
+    if (FORCESTAB_IS_ZERO(speed)) return FORCESTAB_INF;
+    const forcestab_real u = FORCESTAB_ATAN2(zi, zr);
+    const forcestab_real dist = speed > FORCESTAB_R(0.0) ? forcestab_two_dof_delay_crossing_PI * (FORCESTAB_FLOOR(u / forcestab_two_dof_delay_crossing_PI) + FORCESTAB_R(1.0)) - u
+                                    : u - forcestab_two_dof_delay_crossing_PI * (FORCESTAB_CEIL(u / forcestab_two_dof_delay_crossing_PI) - FORCESTAB_R(1.0));
+    const forcestab_real turn = FORCESTAB_FMIN(forcestab_two_dof_delay_crossing_PHASE, FORCESTAB_R(1.25) * dist);
+    return FORCESTAB_FMAX(turn / FORCESTAB_FABS(speed), hmin);
 }
 
 /* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); -1 past the budget. */
-static long forcestab_two_dof_delay_crossing_scan(const double *d, int nd, const double *n, int nn, double tau, double a, double b,
-                        double *best, long used)
+static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real a, forcestab_real b,
+                        forcestab_real *best, long used)
 {
-    double buffers[2][5];
-    double *v = buffers[0], *v2 = buffers[1];
-    double w = a;
+    forcestab_real buffers[2][5];
+    forcestab_real *v = buffers[0], *v2 = buffers[1];
+    forcestab_real w = a;
     forcestab_two_dof_delay_crossing_point(d, nd, n, nn, tau, w, v);
-    double h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], forcestab_two_dof_delay_crossing_RESOLUTION * fmax(w, forcestab_two_dof_delay_crossing_RESOLUTION * b));
+    forcestab_real h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], forcestab_two_dof_delay_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_two_dof_delay_crossing_RESOLUTION * b));
     while (w < b) {
         if (++used > forcestab_two_dof_delay_crossing_CELLS) return -1;
-        const double hmin = forcestab_two_dof_delay_crossing_RESOLUTION * fmax(w, forcestab_two_dof_delay_crossing_RESOLUTION * b);
-        const double x = fmin(w + h, b);
+        const forcestab_real hmin = forcestab_two_dof_delay_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_two_dof_delay_crossing_RESOLUTION * b);
+        const forcestab_real x = FORCESTAB_FMIN(w + h, b);
         h = x - w;
-        const double sd = forcestab_two_dof_delay_crossing_slope(d, nd, x), sn = forcestab_two_dof_delay_crossing_slope(n, nn, x);
-        const double ld = v[2] - h * sd, ln = v[3] - h * sn;
-        const double glb = fmax(ld, 0.0) / (v[3] + h * sn);
-        const double bound = (ld > 0.0 && ln > 0.0) ? tau + sd / ld + sn / ln : INFINITY;
+        const forcestab_real sd = forcestab_two_dof_delay_crossing_slope(d, nd, x), sn = forcestab_two_dof_delay_crossing_slope(n, nn, x);
+        const forcestab_real ld = v[2] - h * sd, ln = v[3] - h * sn;
+        const forcestab_real glb = FORCESTAB_FMAX(ld, FORCESTAB_R(0.0)) / (v[3] + h * sn);
+        const forcestab_real bound = (ld > FORCESTAB_R(0.0) && ln > FORCESTAB_R(0.0)) ? tau + sd / ld + sn / ln : FORCESTAB_INF;
         if (bound * h > forcestab_two_dof_delay_crossing_PHASE) {
             if (h > hmin) {
-                h *= 0.5;
+                h *= FORCESTAB_R(0.5);
                 continue;
             }
-            if (ld <= 0.0 || ln <= 0.0) return -1;
+            if (ld <= FORCESTAB_R(0.0) || ln <= FORCESTAB_R(0.0)) return -1;
             forcestab_two_dof_delay_crossing_record(best, 0, glb, w);
             forcestab_two_dof_delay_crossing_record(best, 1, glb, w);
-        } else if (glb < fmax(best[0], best[2])) {
-            const int side = v[0] < 0.0 ? 1 : 0;
+        } else if (glb < FORCESTAB_FMAX(best[0], best[2])) {
+            const int side = v[0] < FORCESTAB_R(0.0) ? 1 : 0;
             forcestab_two_dof_delay_crossing_point(d, nd, n, nn, tau, x, v2);
-            if (v2[1] == 0.0) {
-                forcestab_two_dof_delay_crossing_record(best, v2[0] < 0.0 ? 1 : 0, v2[2] / v2[3], x);
-            } else if (v[1] != 0.0 && (v[1] > 0.0) != (v2[1] > 0.0)) {
+            if (FORCESTAB_IS_ZERO(v2[1])) {
+                forcestab_two_dof_delay_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0, v2[2] / v2[3], x);
+            } else if (!FORCESTAB_IS_ZERO(v[1]) && (v[1] > FORCESTAB_R(0.0)) != (v2[1] > FORCESTAB_R(0.0))) {
                 if (glb < best[2 * side]) {
-                    double vc[5];
-                    const double c = forcestab_two_dof_delay_crossing_refine(d, nd, n, nn, tau, w, v[1] / (v[2] * v[3]), x,
+                    forcestab_real vc[5];
+                    const forcestab_real c = forcestab_two_dof_delay_crossing_refine(d, nd, n, nn, tau, w, v[1] / (v[2] * v[3]), x,
                                                    v2[1] / (v2[2] * v2[3]));
                     forcestab_two_dof_delay_crossing_point(d, nd, n, nn, tau, c, vc);
                     forcestab_two_dof_delay_crossing_record(best, side, vc[2] / vc[3], c);
                 }
-            } else if (v[1] != 0.0 && glb < best[2 * side]) {
-                const double u = atan2(v[1], v[0]);
-                double turn = atan2(v2[1], v2[0]) - u;
-                turn -= 2.0 * forcestab_two_dof_delay_crossing_PI * floor((turn + forcestab_two_dof_delay_crossing_PI) / (2.0 * forcestab_two_dof_delay_crossing_PI));
-                const double mid = u + 0.5 * turn, half = 0.5 * bound * h;
-                if (ceil((mid - half) / forcestab_two_dof_delay_crossing_PI) <= floor((mid + half) / forcestab_two_dof_delay_crossing_PI)) {
+            } else if (!FORCESTAB_IS_ZERO(v[1]) && glb < best[2 * side]) {
+                const forcestab_real u = FORCESTAB_ATAN2(v[1], v[0]);
+                forcestab_real turn = FORCESTAB_ATAN2(v2[1], v2[0]) - u;
+                turn -= FORCESTAB_R(2.0) * forcestab_two_dof_delay_crossing_PI * FORCESTAB_FLOOR((turn + forcestab_two_dof_delay_crossing_PI) / (FORCESTAB_R(2.0) * forcestab_two_dof_delay_crossing_PI));
+                const forcestab_real mid = u + FORCESTAB_R(0.5) * turn, half = FORCESTAB_R(0.5) * bound * h;
+                if (FORCESTAB_CEIL((mid - half) / forcestab_two_dof_delay_crossing_PI) <= FORCESTAB_FLOOR((mid + half) / forcestab_two_dof_delay_crossing_PI)) {
                     if (h > hmin) {
-                        h *= 0.5;
+                        h *= FORCESTAB_R(0.5);
                         continue;
                     }
                     forcestab_two_dof_delay_crossing_record(best, side, glb, w);
                 }
             }
-            double *spare = v;
+            forcestab_real *spare = v;
             v = v2;
             v2 = spare;
             w = x;
@@ -203,21 +273,21 @@ static long forcestab_two_dof_delay_crossing_scan(const double *d, int nd, const
 }
 
 /* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2. */
-static long forcestab_two_dof_delay_crossing_scan_real(const double *d, int nd, const double *n, int nn, double tau, double a, double b,
-                             double *best, long used)
+static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real a, forcestab_real b,
+                             forcestab_real *best, long used)
 {
-    const double k0 = fmax(1.0, ceil(a * tau / forcestab_two_dof_delay_crossing_PI)), k1 = ceil(b * tau / forcestab_two_dof_delay_crossing_PI) - 1.0;
-    if (k1 - k0 + (double)used > (double)forcestab_two_dof_delay_crossing_CELLS) return -1;
-    for (double k = k0; k <= k1; k += 1.0) {
-        double dv[4], nv[4];
-        const double w = k * forcestab_two_dof_delay_crossing_PI / tau;
+    const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0), FORCESTAB_CEIL(a * tau / forcestab_two_dof_delay_crossing_PI)), k1 = FORCESTAB_CEIL(b * tau / forcestab_two_dof_delay_crossing_PI) - FORCESTAB_R(1.0);
+    if (k1 - k0 + (forcestab_real)used > (forcestab_real)forcestab_two_dof_delay_crossing_CELLS) return -1;
+    for (forcestab_real k = k0; k <= k1; k += FORCESTAB_R(1.0)) {
+        forcestab_real dv[4], nv[4];
+        const forcestab_real w = k * forcestab_two_dof_delay_crossing_PI / tau;
         forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
         forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
-        const double den = nv[0] * nv[0] + nv[1] * nv[1];
-        if (den > 0.0) {
-            double g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
-            if (fmod(k, 2.0) != 1.0) g = -g;
-            if (g != 0.0) forcestab_two_dof_delay_crossing_record(best, g > 0.0 ? 1 : 0, fabs(g), w);
+        const forcestab_real den = nv[0] * nv[0] + nv[1] * nv[1];
+        if (den > FORCESTAB_R(0.0)) {
+            forcestab_real g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
+            if (FORCESTAB_FMOD(k, FORCESTAB_R(2.0)) < FORCESTAB_R(0.5)) g = -g;
+            if (!FORCESTAB_IS_ZERO(g)) forcestab_two_dof_delay_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g), w);
         }
         ++used;
     }
@@ -225,41 +295,41 @@ static long forcestab_two_dof_delay_crossing_scan_real(const double *d, int nd, 
 }
 
 /* A first gain level for the window: |D/N| at omega = pi/tau (1 where that is not finite and positive). */
-static double forcestab_two_dof_delay_crossing_first_level(const double *d, int nd, const double *n, int nn, double tau)
+static forcestab_real forcestab_two_dof_delay_crossing_first_level(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau)
 {
-    double dv[4], nv[4];
-    const double w = tau > 0.0 ? forcestab_two_dof_delay_crossing_PI / tau : 1.0;
+    forcestab_real dv[4], nv[4];
+    const forcestab_real w = tau > FORCESTAB_R(0.0) ? forcestab_two_dof_delay_crossing_PI / tau : FORCESTAB_R(1.0);
     forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
     forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
-    const double level = (nv[0] != 0.0 || nv[1] != 0.0)
-                         ? sqrt(dv[0] * dv[0] + dv[1] * dv[1]) / sqrt(nv[0] * nv[0] + nv[1] * nv[1]) : INFINITY;
-    return (level > 0.0 && level < INFINITY) ? level : 1.0;
+    const forcestab_real level = (!FORCESTAB_IS_ZERO(nv[0]) || !FORCESTAB_IS_ZERO(nv[1]))
+                         ? FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1]) / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1]) : FORCESTAB_INF;
+    return (level > FORCESTAB_R(0.0) && level < FORCESTAB_INF) ? level : FORCESTAB_R(1.0);
 }
 
 /* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
    2 for g+, 3 for both; NaN for a side not asked). Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_two_dof_delay_crossing_nearest_gains(const double *d, int nd, const double *n, int nn, const double *p, int np,
-                                const double *q, int nq, double tau, int real, int sides, double *out)
+static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *n, int nn, const forcestab_real *p, int np,
+                                const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *out)
 {
-    double best[4] = {(sides & 1) ? INFINITY : 0.0, 0.0, (sides & 2) ? INFINITY : 0.0, 0.0};
-    if (n[0] != 0.0 && d[0] != 0.0) {
-        const double g0 = -d[0] / n[0];
-        forcestab_two_dof_delay_crossing_record(best, g0 > 0.0 ? 1 : 0, fabs(g0), 0.0);
+    forcestab_real best[4] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0), (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0)};
+    if (!FORCESTAB_IS_ZERO(n[0]) && !FORCESTAB_IS_ZERO(d[0])) {
+        const forcestab_real g0 = -d[0] / n[0];
+        forcestab_two_dof_delay_crossing_record(best, g0 > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g0), FORCESTAB_R(0.0));
     }
-    double level = forcestab_two_dof_delay_crossing_first_level(d, nd, n, nn, tau);
-    double lo = -1.0, hi = -1.0;
+    forcestab_real level = forcestab_two_dof_delay_crossing_first_level(d, nd, n, nn, tau);
+    forcestab_real lo = -FORCESTAB_R(1.0), hi = -FORCESTAB_R(1.0);
     long used = 0;
     for (int e = 0; e < forcestab_two_dof_delay_crossing_EXPANSIONS; ++e) {
-        double a, b;
+        forcestab_real a, b;
         if (forcestab_two_dof_delay_crossing_window(p, np, q, nq, level, &a, &b)) {
-            double pieces[4];
+            forcestab_real pieces[4];
             int count;
-            if (lo < 0.0) {
+            if (lo < FORCESTAB_R(0.0)) {
                 pieces[0] = a; pieces[1] = b; count = 1;
                 lo = a; hi = b;
             } else {
                 pieces[0] = a; pieces[1] = lo; pieces[2] = hi; pieces[3] = b; count = 2;
-                lo = fmin(lo, a); hi = fmax(hi, b);
+                lo = FORCESTAB_FMIN(lo, a); hi = FORCESTAB_FMAX(hi, b);
             }
             for (int i = 0; i < count; ++i) {
                 if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
@@ -270,319 +340,336 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const double *d, int n
             if (used < 0) return 1;
         }
         if (best[0] <= level && best[2] <= level) break;
-        level = (best[0] < INFINITY && best[2] < INFINITY) ? fmax(2.0 * level, fmax(best[0], best[2])) : 2.0 * level;
-        if (!(level < INFINITY)) return 1;
+        level = (best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF) ? FORCESTAB_FMAX(FORCESTAB_R(2.0) * level, FORCESTAB_FMAX(best[0], best[2])) : FORCESTAB_R(2.0) * level;
+        if (!(level < FORCESTAB_INF)) return 1;
     }
-    if (tau > 0.0 && !(best[0] < INFINITY && best[2] < INFINITY)) return 1;
-    if (!(sides & 1)) best[0] = best[1] = NAN;
-    if (!(sides & 2)) best[2] = best[3] = NAN;
+    if (tau > FORCESTAB_R(0.0) && !(best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)) return 1;
+    if (!(sides & 1)) best[0] = best[1] = FORCESTAB_NAN;
+    if (!(sides & 2)) best[2] = best[3] = FORCESTAB_NAN;
     out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
     return 0;
 }
 
 
 /* Natural angular frequencies, d1, d2 and R of the modal form (13)-(14). Eq. (13)-(16). */
-int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, double ks, double *omega_n1, double *omega_n2, double *d1, double *d2, double *R)
+int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2, forcestab_real R[FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!omega_n1 || !omega_n2 || !d1 || !d2 || !R) {
-        if (omega_n1) *omega_n1 = NAN;
-        if (omega_n2) *omega_n2 = NAN;
-        if (d1) *d1 = NAN;
-        if (d2) *d2 = NAN;
-        if (R) for (int i = 0; i < 4; ++i) R[i] = NAN;
+        if (omega_n1) *omega_n1 = FORCESTAB_NAN;
+        if (omega_n2) *omega_n2 = FORCESTAB_NAN;
+        if (d1) *d1 = FORCESTAB_NAN;
+        if (d2) *d2 = FORCESTAB_NAN;
+        if (R) for (int i = 0; i < 4; ++i) R[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(m) && m > 0.0)) status = 1;
-    else if (!(isfinite(M) && M > 0.0)) status = 2;
-    else if (!(isfinite(k) && k > 0.0)) status = 3;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 4;
-    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 5;
-    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 6;
-    else if (!((k >= 500) && (k <= 500000000))) status = 7;
-    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 8;
+    if (!(isfinite(m) && m > 0)) status = 1;
+    else if (!(isfinite(M) && M > 0)) status = 2;
+    else if (!(isfinite(k) && k > 0)) status = 3;
+    else if (!(isfinite(ks) && ks > 0)) status = 4;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 5;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 6;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 7;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 8;
 
     if (status != FORCESTAB_OK) {
-        *omega_n1 = NAN;
-        *omega_n2 = NAN;
-        *d1 = NAN;
-        *d2 = NAN;
-        for (int i = 0; i < 4; ++i) R[i] = NAN;
+        *omega_n1 = FORCESTAB_NAN;
+        *omega_n2 = FORCESTAB_NAN;
+        *d1 = FORCESTAB_NAN;
+        *d2 = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) R[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = sqrt(2);
-    const double w1 = M*k;
-    const double w2 = ks*m;
-    const double w3 = 2*w1;
-    const double w4 = (M*M);
-    const double w5 = (ks*ks);
-    const double w6 = 2*k*ks;
-    const double w7 = M*ks + w1 + w2 + sqrt(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5 + w4*w6);
-    const double w8 = (1.0/w7);
-    const double w9 = (1.0/M);
-    const double w10 = m*w9;
-    const double w11 = w10*((-w3*w8 + 1)*(-w3*w8 + 1)) + 1;
-    const double w12 = sqrt(w11);
-    const double w13 = ((1.0/2.0))*w7/m;
-    const double w14 = w10*((1 - w13/ks)*(1 - w13/ks)) + 1;
-    const double w15 = sqrt(w14);
-    const double w16 = w6*w8;
-    const double w17 = w13*w9;
-    const double w18 = 1/(w12*w15);
-    *omega_n1 = sqrt(k)*sqrt(ks)*w0*sqrt(w8);
-    *omega_n2 = ((1.0/2.0))*w0*sqrt(w7)/(sqrt(M)*sqrt(m));
-    *d1 = w12;
-    *d2 = w15;
-    R[0] = w16/w11;
-    R[1] = -w17*w18;
-    R[2] = -w16*w18;
-    R[3] = w17/w14;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = FORCESTAB_SQRT(2);
+        const forcestab_real w1 = M*k;
+        const forcestab_real w2 = ks*m;
+        const forcestab_real w3 = 2*w1;
+        const forcestab_real w4 = (M*M);
+        const forcestab_real w5 = (ks*ks);
+        const forcestab_real w6 = 2*k*ks;
+        const forcestab_real w7 = M*ks + w1 + w2 + FORCESTAB_SQRT(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5 + w4*w6);
+        const forcestab_real w8 = (FORCESTAB_R(1.0)/w7);
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/M);
+        const forcestab_real w10 = m*w9;
+        const forcestab_real w11 = w10*((-w3*w8 + 1)*(-w3*w8 + 1)) + 1;
+        const forcestab_real w12 = FORCESTAB_SQRT(w11);
+        const forcestab_real w13 = (FORCESTAB_R(0.5))*w7/m;
+        const forcestab_real w14 = w10*((1 - w13/ks)*(1 - w13/ks)) + 1;
+        const forcestab_real w15 = FORCESTAB_SQRT(w14);
+        const forcestab_real w16 = w6*w8;
+        const forcestab_real w17 = w13*w9;
+        const forcestab_real w18 = 1/(w12*w15);
+
+        *omega_n1 = FORCESTAB_SQRT(k)*FORCESTAB_SQRT(ks)*w0*FORCESTAB_SQRT(w8);
+        *omega_n2 = (FORCESTAB_R(0.5))*w0*FORCESTAB_SQRT(w7)/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m));
+        *d1 = w12;
+        *d2 = w15;
+        R[0] = w16/w11;
+        R[1] = -w17*w18;
+        R[2] = -w16*w18;
+        R[3] = w17/w14;
+        return FORCESTAB_OK;
+    }
 }
 
 /* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches. Eq. (16). */
-int forcestab_two_dof_delay_gain_delay_form(double m, double M, double k, double ks, double *D, double *N, double *p, double *q)
+int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real D[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE], forcestab_real N[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE], forcestab_real p[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE], forcestab_real q[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!D || !N || !p || !q) {
-        if (D) for (int i = 0; i < 5; ++i) D[i] = NAN;
-        if (N) for (int i = 0; i < 3; ++i) N[i] = NAN;
-        if (p) for (int i = 0; i < 5; ++i) p[i] = NAN;
-        if (q) for (int i = 0; i < 3; ++i) q[i] = NAN;
+        if (D) for (int i = 0; i < 5; ++i) D[i] = FORCESTAB_NAN;
+        if (N) for (int i = 0; i < 3; ++i) N[i] = FORCESTAB_NAN;
+        if (p) for (int i = 0; i < 5; ++i) p[i] = FORCESTAB_NAN;
+        if (q) for (int i = 0; i < 3; ++i) q[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(m) && m > 0.0)) status = 1;
-    else if (!(isfinite(M) && M > 0.0)) status = 2;
-    else if (!(isfinite(k) && k > 0.0)) status = 3;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 4;
-    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 5;
-    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 6;
-    else if (!((k >= 500) && (k <= 500000000))) status = 7;
-    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 8;
+    if (!(isfinite(m) && m > 0)) status = 1;
+    else if (!(isfinite(M) && M > 0)) status = 2;
+    else if (!(isfinite(k) && k > 0)) status = 3;
+    else if (!(isfinite(ks) && ks > 0)) status = 4;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 5;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 6;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 7;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 8;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 5; ++i) D[i] = NAN;
-        for (int i = 0; i < 3; ++i) N[i] = NAN;
-        for (int i = 0; i < 5; ++i) p[i] = NAN;
-        for (int i = 0; i < 3; ++i) q[i] = NAN;
+        for (int i = 0; i < 5; ++i) D[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) N[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 5; ++i) p[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) q[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = k*ks;
-    const double w1 = M*k;
-    const double w2 = M*ks;
-    const double w3 = ks*m;
-    const double w4 = M*m;
-    const double w5 = (k*k);
-    const double w6 = (ks*ks);
-    const double w7 = w5*w6;
-    const double w8 = 2*w6;
-    const double w9 = 2*w2;
-    const double w10 = k*m;
-    const double w11 = w10*w8;
-    const double w12 = (M*M);
-    const double w13 = (m*m);
-    const double w14 = w13*w6;
-    const double w15 = 2*w12;
-    D[0] = w0;
-    D[1] = 0;
-    D[2] = w1 + w2 + w3;
-    D[3] = 0;
-    D[4] = w4;
-    N[0] = w0;
-    N[1] = 0;
-    N[2] = w3;
-    p[0] = w7;
-    p[1] = -w1*w8 - w11 - w5*w9;
-    p[2] = w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8;
-    p[3] = -w10*w15 - w13*w9 - w15*w3;
-    p[4] = w12*w13;
-    q[0] = w7;
-    q[1] = -w11;
-    q[2] = w14;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = k*ks;
+        const forcestab_real w1 = M*k;
+        const forcestab_real w2 = M*ks;
+        const forcestab_real w3 = ks*m;
+        const forcestab_real w4 = M*m;
+        const forcestab_real w5 = (k*k);
+        const forcestab_real w6 = (ks*ks);
+        const forcestab_real w7 = w5*w6;
+        const forcestab_real w8 = 2*w6;
+        const forcestab_real w9 = 2*w2;
+        const forcestab_real w10 = k*m;
+        const forcestab_real w11 = w10*w8;
+        const forcestab_real w12 = (M*M);
+        const forcestab_real w13 = (m*m);
+        const forcestab_real w14 = w13*w6;
+        const forcestab_real w15 = 2*w12;
+
+        D[0] = w0;
+        D[1] = 0;
+        D[2] = w1 + w2 + w3;
+        D[3] = 0;
+        D[4] = w4;
+        N[0] = w0;
+        N[1] = 0;
+        N[2] = w3;
+        p[0] = w7;
+        p[1] = -w1*w8 - w11 - w5*w9;
+        p[2] = w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8;
+        p[3] = -w10*w15 - w13*w9 - w15*w3;
+        p[4] = w12*w13;
+        q[0] = w7;
+        q[1] = -w11;
+        q[2] = w14;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P. Eq. (19)-(20). */
-int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, double M, double k, double ks, double *tau, double *P)
+int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *tau, forcestab_real *P)
 {
     int status = FORCESTAB_OK;
     if (!tau || !P) {
-        if (tau) *tau = NAN;
-        if (P) *P = NAN;
+        if (tau) *tau = FORCESTAB_NAN;
+        if (P) *P = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(n) && n >= 0.0)) status = 1;
-    else if (!(isfinite(omega) && omega > 0.0)) status = 2;
-    else if (!(isfinite(m) && m > 0.0)) status = 3;
-    else if (!(isfinite(M) && M > 0.0)) status = 4;
-    else if (!(isfinite(k) && k > 0.0)) status = 5;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 6;
-    else if (!(k - m*(omega*omega) != 0)) status = 7;
-    else if (!(fmod(n, 1) == 0)) status = 8;
+    if (!(isfinite(n) && n >= 0)) status = 1;
+    else if (!(isfinite(omega) && omega > 0)) status = 2;
+    else if (!(isfinite(m) && m > 0)) status = 3;
+    else if (!(isfinite(M) && M > 0)) status = 4;
+    else if (!(isfinite(k) && k > 0)) status = 5;
+    else if (!(isfinite(ks) && ks > 0)) status = 6;
+    else if (!(((k - m*(omega*omega) < 0) || (k - m*(omega*omega) > 0)))) status = 7;
+    else if (!((FORCESTAB_FLOOR(n) >= n))) status = 8;
     else if (!(n <= 1000)) status = 9;
-    else if (!((omega >= (1.0/1000.0)) && (omega <= 1000000))) status = 10;
-    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 11;
-    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 12;
-    else if (!((k >= 500) && (k <= 500000000))) status = 13;
-    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 14;
+    else if (!((omega >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (omega <= 1000000))) status = 10;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 11;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 12;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 13;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 14;
 
     if (status != FORCESTAB_OK) {
-        *tau = NAN;
-        *P = NAN;
+        *tau = FORCESTAB_NAN;
+        *P = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = (omega*omega);
-    const double w1 = m*w0;
-    const double w2 = M*w0;
-    *tau = 3.14159265358979323846*n/omega;
-    *P = pow(-1, n)*(-M*m*(omega*omega*omega*omega) - k*ks + k*w2 + ks*w1 + ks*w2)/(ks*(k - w1)) + 1;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = (omega*omega);
+        const forcestab_real w1 = m*w0;
+        const forcestab_real w2 = M*w0;
+
+        *tau = FORCESTAB_R(3.14159265358979323846)*n/omega;
+        *P = ((n) - 2*FORCESTAB_FLOOR(FORCESTAB_R(0.5)*(n)) < FORCESTAB_R(0.5) ? 1 : -1)*(-M*m*(omega*omega*omega*omega) - k*ks + k*w2 + ks*w1 + ks*w2)/(ks*(k - w1)) + 1;
+        return FORCESTAB_OK;
+    }
 }
 
 /* First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau). Eq. (14). */
-int forcestab_two_dof_delay_dde_matrices(double P, double m, double M, double k, double ks, double *A0, double *A1)
+int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real A0[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A0 || !A1) {
-        if (A0) for (int i = 0; i < 16; ++i) A0[i] = NAN;
-        if (A1) for (int i = 0; i < 16; ++i) A1[i] = NAN;
+        if (A0) for (int i = 0; i < 16; ++i) A0[i] = FORCESTAB_NAN;
+        if (A1) for (int i = 0; i < 16; ++i) A1[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
     if (!(isfinite(P))) status = 1;
-    else if (!(isfinite(m) && m > 0.0)) status = 2;
-    else if (!(isfinite(M) && M > 0.0)) status = 3;
-    else if (!(isfinite(k) && k > 0.0)) status = 4;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 5;
+    else if (!(isfinite(m) && m > 0)) status = 2;
+    else if (!(isfinite(M) && M > 0)) status = 3;
+    else if (!(isfinite(k) && k > 0)) status = 4;
+    else if (!(isfinite(ks) && ks > 0)) status = 5;
     else if (!((P >= -1000) && (P <= 1000))) status = 6;
-    else if (!((m >= (1.0/200.0)) && (m <= 5000))) status = 7;
-    else if (!((M >= (1.0/10.0)) && (M <= 100000))) status = 8;
-    else if (!((k >= 500) && (k <= 500000000))) status = 9;
-    else if (!((ks >= 1000) && (ks <= 1000000000))) status = 10;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 7;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 8;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 9;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 10;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 16; ++i) A0[i] = NAN;
-        for (int i = 0; i < 16; ++i) A1[i] = NAN;
+        for (int i = 0; i < 16; ++i) A0[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 16; ++i) A1[i] = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = M*k;
-    const double w1 = ks*m;
-    const double w2 = 2*w0;
-    const double w3 = (M*M);
-    const double w4 = (ks*ks);
-    const double w5 = 2*k*ks;
-    const double w6 = M*ks + w0 + w1 + sqrt(2*M*m*w4 + (k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4 + w3*w5);
-    const double w7 = (1.0/w6);
-    const double w8 = w5*w7;
-    const double w9 = (1.0/M);
-    const double w10 = ((1.0/2.0))*w6/m;
-    const double w11 = w10*w9;
-    const double w12 = m*w9;
-    const double w13 = w12*((-w2*w7 + 1)*(-w2*w7 + 1)) + 1;
-    const double w14 = 1 - P;
-    const double w15 = w14*w8;
-    const double w16 = w11*w14;
-    const double w17 = w12*((1 - w10/ks)*(1 - w10/ks)) + 1;
-    const double w18 = 1/(sqrt(w13)*sqrt(w17));
-    A0[0] = 0;
-    A0[1] = 0;
-    A0[2] = 1;
-    A0[3] = 0;
-    A0[4] = 0;
-    A0[5] = 0;
-    A0[6] = 0;
-    A0[7] = 1;
-    A0[8] = -w8;
-    A0[9] = 0;
-    A0[10] = 0;
-    A0[11] = 0;
-    A0[12] = 0;
-    A0[13] = -w11;
-    A0[14] = 0;
-    A0[15] = 0;
-    A1[0] = 0;
-    A1[1] = 0;
-    A1[2] = 0;
-    A1[3] = 0;
-    A1[4] = 0;
-    A1[5] = 0;
-    A1[6] = 0;
-    A1[7] = 0;
-    A1[8] = w15/w13;
-    A1[9] = -w16*w18;
-    A1[10] = 0;
-    A1[11] = 0;
-    A1[12] = -w15*w18;
-    A1[13] = w16/w17;
-    A1[14] = 0;
-    A1[15] = 0;
-    return FORCESTAB_OK;
+    {
+        const forcestab_real w0 = M*k;
+        const forcestab_real w1 = ks*m;
+        const forcestab_real w2 = 2*w0;
+        const forcestab_real w3 = (M*M);
+        const forcestab_real w4 = (ks*ks);
+        const forcestab_real w5 = 2*k*ks;
+        const forcestab_real w6 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4 + w3*w5);
+        const forcestab_real w7 = (FORCESTAB_R(1.0)/w6);
+        const forcestab_real w8 = w5*w7;
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/M);
+        const forcestab_real w10 = (FORCESTAB_R(0.5))*w6/m;
+        const forcestab_real w11 = w10*w9;
+        const forcestab_real w12 = m*w9;
+        const forcestab_real w13 = w12*((-w2*w7 + 1)*(-w2*w7 + 1)) + 1;
+        const forcestab_real w14 = 1 - P;
+        const forcestab_real w15 = w14*w8;
+        const forcestab_real w16 = w11*w14;
+        const forcestab_real w17 = w12*((1 - w10/ks)*(1 - w10/ks)) + 1;
+        const forcestab_real w18 = 1/(FORCESTAB_SQRT(w13)*FORCESTAB_SQRT(w17));
+
+        A0[0] = 0;
+        A0[1] = 0;
+        A0[2] = 1;
+        A0[3] = 0;
+        A0[4] = 0;
+        A0[5] = 0;
+        A0[6] = 0;
+        A0[7] = 1;
+        A0[8] = -w8;
+        A0[9] = 0;
+        A0[10] = 0;
+        A0[11] = 0;
+        A0[12] = 0;
+        A0[13] = -w11;
+        A0[14] = 0;
+        A0[15] = 0;
+        A1[0] = 0;
+        A1[1] = 0;
+        A1[2] = 0;
+        A1[3] = 0;
+        A1[4] = 0;
+        A1[5] = 0;
+        A1[6] = 0;
+        A1[7] = 0;
+        A1[8] = w15/w13;
+        A1[9] = -w16*w18;
+        A1[10] = 0;
+        A1[11] = 0;
+        A1[12] = -w15*w18;
+        A1[13] = w16/w17;
+        A1[14] = 0;
+        A1[15] = 0;
+        return FORCESTAB_OK;
+    }
 }
 
 /* Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0. Eq. (18)-(20), 3.2. */
-int forcestab_two_dof_delay_stable_P_exact(double tau, double m, double M, double k, double ks, double *P_lo, double *P_hi)
+int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *P_lo, forcestab_real *P_hi)
 {
     int status = FORCESTAB_OK;
     if (!P_lo || !P_hi) {
-        if (P_lo) *P_lo = NAN;
-        if (P_hi) *P_hi = NAN;
+        if (P_lo) *P_lo = FORCESTAB_NAN;
+        if (P_hi) *P_hi = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
-    if (!(isfinite(tau) && tau > 0.0)) status = 1;
-    else if (!(isfinite(m) && m > 0.0)) status = 2;
-    else if (!(isfinite(M) && M > 0.0)) status = 3;
-    else if (!(isfinite(k) && k > 0.0)) status = 4;
-    else if (!(isfinite(ks) && ks > 0.0)) status = 5;
+    if (!(isfinite(tau) && tau > 0)) status = 1;
+    else if (!(isfinite(m) && m > 0)) status = 2;
+    else if (!(isfinite(M) && M > 0)) status = 3;
+    else if (!(isfinite(k) && k > 0)) status = 4;
+    else if (!(isfinite(ks) && ks > 0)) status = 5;
 
     if (status != FORCESTAB_OK) {
-        *P_lo = NAN;
-        *P_hi = NAN;
+        *P_lo = FORCESTAB_NAN;
+        *P_hi = FORCESTAB_NAN;
         return status;
     }
-    const double w0 = k*ks;
-    const double w1 = M*k;
-    const double w2 = M*ks;
-    const double w3 = ks*m;
-    const double w4 = M*m;
-    const double w5 = (k*k);
-    const double w6 = (ks*ks);
-    const double w7 = w5*w6;
-    const double w8 = 2*w6;
-    const double w9 = 2*w2;
-    const double w10 = k*m;
-    const double w11 = w10*w8;
-    const double w12 = (M*M);
-    const double w13 = (m*m);
-    const double w14 = w13*w6;
-    const double w15 = 2*w12;
-    const double d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
-    const double n_[3] = {w0, 0, w3};
-    const double p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8, -w10*w15 - w13*w9 - w15*w3, w12*w13};
-    const double q_[3] = {w7, -w11, w14};
-    const double at_ = tau;
-    double found_[4];
-    if (forcestab_two_dof_delay_crossing_nearest_gains(d_, 5, n_, 3, p_, 5, q_, 3, at_, 1, 3, found_) != 0) {
-        *P_lo = NAN;
-        *P_hi = NAN;
-        return FORCESTAB_EUNDECIDED;
+    {
+        const forcestab_real w0 = k*ks;
+        const forcestab_real w1 = M*k;
+        const forcestab_real w2 = M*ks;
+        const forcestab_real w3 = ks*m;
+        const forcestab_real w4 = M*m;
+        const forcestab_real w5 = (k*k);
+        const forcestab_real w6 = (ks*ks);
+        const forcestab_real w7 = w5*w6;
+        const forcestab_real w8 = 2*w6;
+        const forcestab_real w9 = 2*w2;
+        const forcestab_real w10 = k*m;
+        const forcestab_real w11 = w10*w8;
+        const forcestab_real w12 = (M*M);
+        const forcestab_real w13 = (m*m);
+        const forcestab_real w14 = w13*w6;
+        const forcestab_real w15 = 2*w12;
+
+        const forcestab_real d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
+        const forcestab_real n_[3] = {w0, 0, w3};
+        const forcestab_real p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8, -w10*w15 - w13*w9 - w15*w3, w12*w13};
+        const forcestab_real q_[3] = {w7, -w11, w14};
+        const forcestab_real at_ = tau;
+        forcestab_real found_[4];
+        if (forcestab_two_dof_delay_crossing_nearest_gains(d_, 5, n_, 3, p_, 5, q_, 3, at_, 1, 3, found_) != 0) {
+            *P_lo = FORCESTAB_NAN;
+            *P_hi = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        {
+            const forcestab_real g_minus_ = found_[0];
+            const forcestab_real g_plus_ = found_[2];
+            const forcestab_real w16 = FORCESTAB_SQRT(2);
+            const forcestab_real w17 = M*k;
+            const forcestab_real w18 = ks*m;
+            const forcestab_real w19 = 2*w17;
+            const forcestab_real w20 = (M*M);
+            const forcestab_real w21 = (ks*ks);
+            const forcestab_real w22 = M*ks + w17 + w18 + FORCESTAB_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20 + (m*m)*w21 - w18*w19 + w20*w21);
+            const forcestab_real w23 = m/M;
+            const forcestab_real w24 = tau*w16;
+            const forcestab_real w25 = FORCESTAB_SQRT(w22)/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m));
+            const forcestab_real w26 = w16*w25*FORCESTAB_SIN((FORCESTAB_R(0.5))*w24*w25)/(w23*((1 - FORCESTAB_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_R(0.5)*w22/(ks*m))) + 1);
+            const forcestab_real w27 = (FORCESTAB_R(1.0)/w22);
+            const forcestab_real w28 = FORCESTAB_SQRT(k)*FORCESTAB_SQRT(ks)*FORCESTAB_SQRT(w27);
+            const forcestab_real w29 = w16*w28*FORCESTAB_SIN(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
+            *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (FORCESTAB_R(1.0)));
+            *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (FORCESTAB_R(1.0)));
+        }
     }
-    const double g_minus_ = found_[0];
-    const double g_plus_ = found_[2];
-    const double w16 = sqrt(2);
-    const double w17 = M*k;
-    const double w18 = ks*m;
-    const double w19 = 2*w17;
-    const double w20 = (M*M);
-    const double w21 = (ks*ks);
-    const double w22 = M*ks + w17 + w18 + sqrt(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20 + (m*m)*w21 - w18*w19 + w20*w21);
-    const double w23 = m/M;
-    const double w24 = tau*w16;
-    const double w25 = sqrt(w22)/(sqrt(M)*sqrt(m));
-    const double w26 = w16*w25*sin(((1.0/2.0))*w24*w25)/(w23*((1 - (1.0/2.0)*w22/(ks*m))*(1 - (1.0/2.0)*w22/(ks*m))) + 1);
-    const double w27 = (1.0/w22);
-    const double w28 = sqrt(k)*sqrt(ks)*sqrt(w27);
-    const double w29 = w16*w28*sin(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
-    *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (1.0));
-    *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (1.0));
     return FORCESTAB_OK;
 }
 

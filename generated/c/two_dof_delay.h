@@ -5,8 +5,10 @@
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
  * Every function validates its inputs before computing, including the domain in
- * which its double result is accurate to the stated tolerance, and writes NaN into
+ * which its result is accurate to the stated tolerance, and writes NaN into
  * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
+ * No floating-point exception (invalid, division by zero, overflow) and no errno
+ * at inputs inside the accurate domain.
  *
  * Exact (the true delay, by D-subdivision, no eigenvalue solver):
  *   forcestab_two_dof_delay_stable_P_exact: lower edge P_lo and upper edge P_hi of the stable interval of P
@@ -18,17 +20,46 @@
 extern "C" {
 #endif
 
-#ifndef FORCESTAB_OK
-#define FORCESTAB_OK 0
-#define FORCESTAB_ENULL (-1)
+#ifndef FORCESTAB_COMMON_H
+#define FORCESTAB_COMMON_H
+/*
+ * The scalar type of every input and output: double, or float when compiled with
+ * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
+ * every literal and libm call is single precision (no double arithmetic), the error
+ * bounds of the verdicts are in float's unit roundoff, and each function's header
+ * comment states its measured float accuracy.
+ */
+#ifndef FORCESTAB_REAL
+#define FORCESTAB_REAL double
 #endif
-#ifndef FORCESTAB_EUNSTABLE
-#define FORCESTAB_EUNSTABLE (-2)
+#define FORCESTAB_TYPE_float 1
+#define FORCESTAB_TYPE_double 2
+#define FORCESTAB_TYPE_(t) FORCESTAB_TYPE_##t
+#define FORCESTAB_TYPE(t) FORCESTAB_TYPE_(t)
+#if FORCESTAB_TYPE(FORCESTAB_REAL) == 1
+#define FORCESTAB_REAL_IS_FLOAT 1
+#elif FORCESTAB_TYPE(FORCESTAB_REAL) == 2
+#define FORCESTAB_REAL_IS_FLOAT 0
+#else
+#error "FORCESTAB_REAL must be double or float"
 #endif
-#ifndef FORCESTAB_EUNDECIDED
-#define FORCESTAB_EUNDECIDED (-3)
-#endif
+typedef FORCESTAB_REAL forcestab_real;
 
+/*
+ * Every function returns an int: one of these codes, or k > 0 when its k-th input is
+ * NaN, infinite or outside its domain (then the requirements and the conditions of
+ * the accurate domain, numbered on after the inputs, each listed with its status).
+ * On any code but FORCESTAB_OK every non-NULL output is NaN.
+ */
+typedef enum forcestab_status {
+    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+} forcestab_status;
+#endif /* FORCESTAB_COMMON_H */
+
+#define FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE 4  /* R: row-major 2x2 */
 /**
  * Natural angular frequencies, d1, d2 and R of the modal form (13)-(14).
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (13)-(16).
@@ -41,7 +72,7 @@ extern "C" {
  * @param[out] omega_n2 higher natural angular frequency [rad/s]
  * @param[out] d1 modal parameter d1 of (13) [1]
  * @param[out] d2 modal parameter d2 of (13) [1]
- * @param[out] R modal feedback matrix R of (13)-(14) [1/s^2]; 4 doubles, row-major 2x2
+ * @param[out] R modal feedback matrix R of (13)-(14) [1/s^2]; FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE (4) values, row-major 2x2
  * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
  * Accurate domain: 0.005 <= m <= 5000 (status 5 otherwise).
  * Accurate domain: 0.1 <= M <= 100000 (status 6 otherwise).
@@ -53,8 +84,12 @@ extern "C" {
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, double ks, double *omega_n1, double *omega_n2, double *d1, double *d2, double *R);
+int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2, forcestab_real R[FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE]);
 
+#define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE 5  /* D: row-major 5x1 */
+#define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE 3  /* N: row-major 3x1 */
+#define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE 5  /* p: row-major 5x1 */
+#define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE 3  /* q: row-major 3x1 */
 /**
  * The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches.
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (16).
@@ -63,10 +98,10 @@ int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, doubl
  * @param M inertia of the actuator [kg]; domain: M > 0
  * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
- * @param[out] D coefficients of D(lambda), ascending powers [1]; 5 doubles, row-major 5x1
- * @param[out] N coefficients of N(lambda), ascending powers [1]; 3 doubles, row-major 3x1
- * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; 5 doubles, row-major 5x1
- * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; 3 doubles, row-major 3x1
+ * @param[out] D coefficients of D(lambda), ascending powers [1]; FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE (5) values, row-major 5x1
+ * @param[out] N coefficients of N(lambda), ascending powers [1]; FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE (3) values, row-major 3x1
+ * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE (5) values, row-major 5x1
+ * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE (3) values, row-major 3x1
  * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
  * Accurate domain: 0.005 <= m <= 5000 (status 5 otherwise).
  * Accurate domain: 0.1 <= M <= 100000 (status 6 otherwise).
@@ -78,7 +113,7 @@ int forcestab_two_dof_delay_modal_parameters(double m, double M, double k, doubl
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_delay_gain_delay_form(double m, double M, double k, double ks, double *D, double *N, double *p, double *q);
+int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real D[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE], forcestab_real N[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE], forcestab_real p[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE], forcestab_real q[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE]);
 
 /**
  * Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P.
@@ -107,8 +142,10 @@ int forcestab_two_dof_delay_gain_delay_form(double m, double M, double k, double
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, double M, double k, double ks, double *tau, double *P);
+int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *tau, forcestab_real *P);
 
+#define FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE 16  /* A0: row-major 4x4 */
+#define FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE 16  /* A1: row-major 4x4 */
 /**
  * First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau).
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (14).
@@ -118,8 +155,8 @@ int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, doub
  * @param M inertia of the actuator [kg]; domain: M > 0
  * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
- * @param[out] A0 undelayed state matrix on (xi, eta, xi', eta') [1/s]; 16 doubles, row-major 4x4
- * @param[out] A1 delayed state matrix: x' = A0 x + A1 x(t - tau) [1/s]; 16 doubles, row-major 4x4
+ * @param[out] A0 undelayed state matrix on (xi, eta, xi', eta') [1/s]; FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE (16) values, row-major 4x4
+ * @param[out] A1 delayed state matrix: x' = A0 x + A1 x(t - tau) [1/s]; FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE (16) values, row-major 4x4
  * Accurate to 1e-12 relative for -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
  * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 7 otherwise).
@@ -132,7 +169,7 @@ int forcestab_two_dof_delay_d_subdivision(double n, double omega, double m, doub
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_delay_dde_matrices(double P, double m, double M, double k, double ks, double *A0, double *A1);
+int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real A0[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE]);
 
 /**
  * Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0.
@@ -158,7 +195,7 @@ int forcestab_two_dof_delay_dde_matrices(double P, double m, double M, double k,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_delay_stable_P_exact(double tau, double m, double M, double k, double ks, double *P_lo, double *P_hi);
+int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *P_lo, forcestab_real *P_hi);
 
 #ifdef __cplusplus
 }

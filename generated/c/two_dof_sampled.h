@@ -5,8 +5,10 @@
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
  * Every function validates its inputs before computing, including the domain in
- * which its double result is accurate to the stated tolerance, and writes NaN into
+ * which its result is accurate to the stated tolerance, and writes NaN into
  * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
+ * No floating-point exception (invalid, division by zero, overflow) and no errno
+ * at inputs inside the accurate domain.
  */
 #ifndef FORCESTAB_TWO_DOF_SAMPLED_H
 #define FORCESTAB_TWO_DOF_SAMPLED_H
@@ -15,14 +17,46 @@
 extern "C" {
 #endif
 
-#ifndef FORCESTAB_OK
-#define FORCESTAB_OK 0
-#define FORCESTAB_ENULL (-1)
+#ifndef FORCESTAB_COMMON_H
+#define FORCESTAB_COMMON_H
+/*
+ * The scalar type of every input and output: double, or float when compiled with
+ * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
+ * every literal and libm call is single precision (no double arithmetic), the error
+ * bounds of the verdicts are in float's unit roundoff, and each function's header
+ * comment states its measured float accuracy.
+ */
+#ifndef FORCESTAB_REAL
+#define FORCESTAB_REAL double
 #endif
-#ifndef FORCESTAB_EUNDECIDED
-#define FORCESTAB_EUNDECIDED (-3)
+#define FORCESTAB_TYPE_float 1
+#define FORCESTAB_TYPE_double 2
+#define FORCESTAB_TYPE_(t) FORCESTAB_TYPE_##t
+#define FORCESTAB_TYPE(t) FORCESTAB_TYPE_(t)
+#if FORCESTAB_TYPE(FORCESTAB_REAL) == 1
+#define FORCESTAB_REAL_IS_FLOAT 1
+#elif FORCESTAB_TYPE(FORCESTAB_REAL) == 2
+#define FORCESTAB_REAL_IS_FLOAT 0
+#else
+#error "FORCESTAB_REAL must be double or float"
 #endif
+typedef FORCESTAB_REAL forcestab_real;
 
+/*
+ * Every function returns an int: one of these codes, or k > 0 when its k-th input is
+ * NaN, infinite or outside its domain (then the requirements and the conditions of
+ * the accurate domain, numbered on after the inputs, each listed with its status).
+ * On any code but FORCESTAB_OK every non-NULL output is NaN.
+ */
+typedef enum forcestab_status {
+    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+} forcestab_status;
+#endif /* FORCESTAB_COMMON_H */
+
+#define FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE 4  /* R: row-major 2x2 */
 /**
  * Natural angular frequencies, d1, d2 and R of the modal form (13)-(14).
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (13)-(16).
@@ -35,7 +69,7 @@ extern "C" {
  * @param[out] omega_n2 higher natural angular frequency [rad/s]
  * @param[out] d1 modal parameter d1 of (13) [1]
  * @param[out] d2 modal parameter d2 of (13) [1]
- * @param[out] R modal feedback matrix R of (13)-(14) [1/s^2]; 4 doubles, row-major 2x2
+ * @param[out] R modal feedback matrix R of (13)-(14) [1/s^2]; FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE (4) values, row-major 2x2
  * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
  * Accurate domain: 0.005 <= m <= 5000 (status 5 otherwise).
  * Accurate domain: 0.1 <= M <= 100000 (status 6 otherwise).
@@ -47,8 +81,9 @@ extern "C" {
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_sampled_modal_parameters(double m, double M, double k, double ks, double *omega_n1, double *omega_n2, double *d1, double *d2, double *R);
+int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2, forcestab_real R[FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE]);
 
+#define FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE 36  /* A: row-major 6x6 */
 /**
  * The 6x6 map of one sampling period with zero-order hold and one-step delay.
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (25)-(26).
@@ -59,7 +94,7 @@ int forcestab_two_dof_sampled_modal_parameters(double m, double M, double k, dou
  * @param M inertia of the actuator [kg]; domain: M > 0
  * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
- * @param[out] A map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples [1]; 36 doubles, row-major 6x6
+ * @param[out] A map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples [1]; FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE (36) values, row-major 6x6
  * Accurate to 1e-11 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
@@ -74,7 +109,7 @@ int forcestab_two_dof_sampled_modal_parameters(double m, double M, double k, dou
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_sampled_map_matrix(double tau, double P, double m, double M, double k, double ks, double *A);
+int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real A[FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE]);
 
 /**
  * Characteristic polynomial of A divided by z^1 (monic, degree 5), leading coefficient first.
@@ -106,7 +141,7 @@ int forcestab_two_dof_sampled_map_matrix(double tau, double P, double m, double 
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_sampled_map_charpoly(double tau, double P, double m, double M, double k, double ks, double *c0, double *c1, double *c2, double *c3, double *c4, double *c5);
+int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *c0, forcestab_real *c1, forcestab_real *c2, forcestab_real *c3, forcestab_real *c4, forcestab_real *c5);
 
 /**
  * Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound.
@@ -141,7 +176,63 @@ int forcestab_two_dof_sampled_map_charpoly(double tau, double P, double m, doubl
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_sampled_map_stable(double tau, double P, double m, double M, double k, double ks, double *stable, double *margin1, double *margin2, double *margin3, double *margin4, double *margin5);
+int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2, forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5);
+
+/**
+ * The terms of forcestab_two_dof_sampled_map_stable that do not depend on P, computed once by
+ * forcestab_two_dof_sampled_map_stable_prepare for forcestab_two_dof_sampled_map_stable_evaluate at any P (a controller that varies
+ * P with the rest fixed). Caller-owned (no heap); the members are not part
+ * of the interface.
+ */
+typedef struct forcestab_two_dof_sampled_map_stable_prepared {
+    int status;
+    forcestab_real w7;
+    forcestab_real w8;
+    forcestab_real w10;
+    forcestab_real w11;
+    forcestab_real w13;
+    forcestab_real w14;
+    forcestab_real w15;
+    forcestab_real w16;
+    forcestab_real w17;
+    forcestab_real w18;
+    forcestab_real w19;
+    forcestab_real w25;
+    forcestab_real w26;
+    forcestab_real w27;
+    forcestab_real w30;
+    forcestab_real w31;
+    forcestab_real w32;
+    forcestab_real w35;
+    forcestab_real c0;
+    forcestab_real w36;
+    forcestab_real w37;
+    forcestab_real c1;
+    forcestab_real sc0;
+    forcestab_real w38;
+    forcestab_real w43;
+    forcestab_real sc6;
+    forcestab_real sc7;
+    forcestab_real sc9;
+    forcestab_real sc11;
+    forcestab_real sc13;
+    forcestab_real sc15;
+    forcestab_real sc16;
+    forcestab_real w48;
+} forcestab_two_dof_sampled_map_stable_prepared;
+
+/**
+ * forcestab_two_dof_sampled_map_stable without P: checks the other inputs and the conditions free of
+ * P (with the statuses of forcestab_two_dof_sampled_map_stable) and fills *prepared.
+ * @return that status (also kept in *prepared); FORCESTAB_ENULL if prepared is NULL.
+ */
+int forcestab_two_dof_sampled_map_stable_prepare(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_two_dof_sampled_map_stable_prepared *prepared);
+
+/**
+ * forcestab_two_dof_sampled_map_stable at P from a struct filled by forcestab_two_dof_sampled_map_stable_prepare: the same
+ * outputs and statuses (that of a failed forcestab_two_dof_sampled_map_stable_prepare first, then those of P).
+ */
+int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sampled_map_stable_prepared *prepared, forcestab_real P, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2, forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5);
 
 #ifdef __cplusplus
 }

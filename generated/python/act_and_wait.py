@@ -105,7 +105,7 @@ def zoh(alpha, zeta):
     """Exact zero-order-hold matrices of (18) over one sampling period, every damping case.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (19).
-    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -118,7 +118,7 @@ def zoh(alpha, zeta):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat).
+            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -126,8 +126,8 @@ Raises:
         raise ValueError("zoh: outside its accurate domain, which requires 0.001 <= alpha <= 10")
     if not ((zeta >= 1/1000) and (zeta <= 100)):
         raise ValueError("zoh: outside its accurate domain, which requires 0.001 <= zeta <= 100")
-    if not ((2*math.pi*alpha*zeta < 350)):
-        raise ValueError("zoh: outside its accurate domain, which requires 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat)")
+    if not ((2*math.pi*alpha*zeta < 350.0)):
+        raise ValueError("zoh: outside its accurate domain, which requires 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat)")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -187,7 +187,7 @@ def continuous_map(alpha, zeta, P):
     """Map of the continuous controller over one sampling period (R = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (3)-(4), (19).
-    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -200,7 +200,7 @@ def continuous_map(alpha, zeta, P):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat).
+            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -211,8 +211,8 @@ Raises:
         raise ValueError("continuous_map: outside its accurate domain, which requires 0.001 <= zeta <= 100")
     if not ((P >= -1000) and (P <= 1000)):
         raise ValueError("continuous_map: outside its accurate domain, which requires -1000 <= P <= 1000")
-    if not ((2*math.pi*alpha*zeta < 350)):
-        raise ValueError("continuous_map: outside its accurate domain, which requires 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat)")
+    if not ((2*math.pi*alpha*zeta < 350.0)):
+        raise ValueError("continuous_map: outside its accurate domain, which requires 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat)")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -271,7 +271,7 @@ def act_and_wait_map(alpha, zeta, P, K, R):
     """Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9), (19).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -286,7 +286,7 @@ def act_and_wait_map(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -305,8 +305,8 @@ Raises:
         raise ValueError("act_and_wait_map: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("act_and_wait_map: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 350)):
-        raise ValueError("act_and_wait_map: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("act_and_wait_map: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -386,7 +386,7 @@ def monodromy(alpha, zeta, P, K, R):
     """A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -401,7 +401,7 @@ def monodromy(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -420,8 +420,8 @@ Raises:
         raise ValueError("monodromy: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("monodromy: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 350)):
-        raise ValueError("monodromy: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("monodromy: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -517,7 +517,7 @@ def charpoly(alpha, zeta, P, K, R):
     """Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -535,7 +535,7 @@ def charpoly(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -554,8 +554,8 @@ Raises:
         raise ValueError("charpoly: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("charpoly: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 350)):
-        raise ValueError("charpoly: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -654,7 +654,7 @@ def stable(alpha, zeta, P, K, R):
     """Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -669,7 +669,7 @@ def stable(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
         Undecided: if a quantity that decides stable lies within its error bound.
     """
     alpha = _check("alpha", alpha, "positive")
@@ -689,8 +689,8 @@ Raises:
         raise ValueError("stable: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("stable: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 350)):
-        raise ValueError("stable: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("stable: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -875,7 +875,7 @@ def boundary_gains(alpha, zeta, K, R):
     """Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9).
-    Accurate to 1e-8 relative, for values up to 10000 in modulus (a larger one only says |value| > 1000) for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+    Accurate to 1e-8 relative, for values up to 10000 in modulus (a larger one only says |value| > 1000) for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -892,7 +892,7 @@ def boundary_gains(alpha, zeta, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -908,8 +908,8 @@ Raises:
         raise ValueError("boundary_gains: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("boundary_gains: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 350)):
-        raise ValueError("boundary_gains: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("boundary_gains: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -1039,7 +1039,7 @@ def max_stable_P(alpha, zeta, K, R):
     first decided-unstable probe above it (policy of derive.search). Both outputs are
     decided verdicts; the edge lies between them. Assumes no unstable gap below the
     bracket found.
-    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -1054,7 +1054,7 @@ def max_stable_P(alpha, zeta, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
             Also if P = 0.0 is already unstable.
         Undecided: if the verdict at P = 0.0 is undecided, or no decided-unstable
             gain follows an undecided one.
@@ -1073,8 +1073,8 @@ Raises:
         raise ValueError("max_stable_P: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("max_stable_P: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 350)):
-        raise ValueError("max_stable_P: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("max_stable_P: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
 
 
     def _verdict(P):

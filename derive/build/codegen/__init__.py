@@ -348,6 +348,7 @@ def crossing_code(derivation: Derivation, model: str) -> dict | None:
             "gain": "gain" in solves, "delay": "delay" in solves,
             "expansions": gain_delay.EXPANSIONS, "iterations": gain_delay.ITERATIONS, "cells": gain_delay.CELLS,
             "phase": repr(gain_delay.PHASE), "resolution": repr(gain_delay.RESOLUTION),
+            "resolution_float": repr(gain_delay.RESOLUTION * 2.0**29),
             "python": python_helpers(entries)}
 
 

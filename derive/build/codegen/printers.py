@@ -43,6 +43,7 @@ def _nested_choice(printer, expr: sp.Piecewise, pattern: str) -> str:
 
 REAL_CONSTANTS = {
     "FORCESTAB_UNIT_ROUNDOFF": (2.0**-53, 2.0**-24, "the unit roundoff of the scalar type"),
+    "FORCESTAB_EPSILON": (2.0**-52, 2.0**-23, "the machine epsilon of the scalar type (twice the unit roundoff)"),
     "FORCESTAB_EXP_RANGE": (350.0, 40.0, "x with e^(+-2x) and products of two such factors normal"),
 }
 """Constants of the scalar type, as SymPy symbols (:func:`real_constant`): name -> (value
