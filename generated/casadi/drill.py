@@ -256,7 +256,7 @@ def _fstar():
     w46 = -w45
     w47 = ca.logic_and((w45 <= 0), (w42 < 0))
     w48 = (w43 < 0)
-    w49 = ca.logic_and(w48, not w47)
+    w49 = ca.logic_and(w48, ca.logic_not(w47))
     outputs = [
         ca.SX(ca.if_else(w47, -2*w40/ca.if_else(w47, -w42 + ca.sqrt(ca.if_else(w47, w46, 1)), 1), ca.if_else(w48, (1/2)*(w42 + ca.sqrt(ca.if_else(w49, w46, 1)))/ca.if_else(w49, w44, 1), ca.inf))),
     ]
@@ -370,7 +370,7 @@ def _kF_star():
     w75 = -w74
     w76 = ca.logic_and((w74 <= 0), (w71 < 0))
     w77 = (w72 < 0)
-    w78 = ca.logic_and(w77, not w76)
+    w78 = ca.logic_and(w77, ca.logic_not(w76))
     outputs = [
         ca.SX(Un*r*ca.if_else(w76, -2*w67/ca.if_else(w76, -w71 + ca.sqrt(ca.if_else(w76, w75, 1)), 1), ca.if_else(w77, (1/2)*(w71 + ca.sqrt(ca.if_else(w78, w75, 1)))/ca.if_else(w78, w73, 1), ca.inf))/(Mn*j)),
     ]

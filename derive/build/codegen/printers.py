@@ -314,6 +314,9 @@ class CasadiPrinter(_DoubleConstants, PythonCodePrinter):
             code = f"ca.logic_or({code}, {self._print(arg)})"
         return code
 
+    def _print_Not(self, expr):
+        return f"ca.logic_not({self._print(expr.args[0])})"
+
     def _print_Min(self, expr):
         code = self._print(expr.args[0])
         for arg in expr.args[1:]:
