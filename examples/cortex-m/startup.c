@@ -34,8 +34,14 @@ void forcestab_fault(void)
     }
 }
 
-__attribute__((section(".vectors"), used)) static void (*const vectors[16])(void) = {
-    (void (*)(void))(&__stack_top), forcestab_reset, forcestab_fault, forcestab_fault, forcestab_fault,
-    forcestab_fault, forcestab_fault, 0, 0, 0, 0, forcestab_fault, forcestab_fault, 0, forcestab_fault,
-    forcestab_fault,
+/* The vector table: the initial stack pointer, then the reset and fault handlers. */
+struct forcestab_vectors {
+    uint32_t *stack;
+    void (*handlers[15])(void);
+};
+
+__attribute__((section(".vectors"), used)) static const struct forcestab_vectors vectors = {
+    &__stack_top,
+    {forcestab_reset, forcestab_fault, forcestab_fault, forcestab_fault, forcestab_fault, forcestab_fault, 0, 0, 0,
+     0, forcestab_fault, forcestab_fault, 0, forcestab_fault, forcestab_fault},
 };

@@ -1,0 +1,284 @@
+"""A test harness for the generated C of one model, built for the host or for a Cortex-M
+board under QEMU (tests/test_firmware.py, benchmarks/firmware.py).
+
+:func:`harness_source` writes a C program that calls every generated function of a
+model (and the prepare/evaluate split where there is one) at recorded input vectors
+and prints, per call, the status, the floating-point exceptions raised (host: fenv),
+the peak stack (target: a painted stack) and the SysTick ticks (target), and the bytes
+of every output, so that host and target results compare bit for bit or to a tolerance.
+:func:`host_run` and :func:`target_run` build and run it; :func:`parse` reads the lines.
+
+The boards: mps2-an386 (Cortex-M4F, single-precision FPU) and mps2-an500 (Cortex-M7,
+double-precision FPU), semihosting, newlib-nano; examples/cortex-m holds the start-up
+code and the linker script. Under ``-icount shift=0`` QEMU advances its virtual clock
+1 ns per instruction and the SysTick counts the 25 MHz board clock: one tick is
+:data:`INSTRUCTIONS_PER_TICK` instructions.
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import struct
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+C_DIR = ROOT / "generated" / "c"
+BOARD_DIR = ROOT / "examples" / "cortex-m"
+
+STRICT = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wdouble-promotion", "-Wconversion", "-Wfloat-equal",
+          "-Wshadow", "-Werror"]
+"""The warnings every generated .c (and the harness and the example) compiles under."""
+
+TARGETS = {
+    "m4f": {"cpu": ["-mcpu=cortex-m4", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard"], "machine": "mps2-an386"},
+    "m7": {"cpu": ["-mcpu=cortex-m7", "-mfpu=fpv5-d16", "-mfloat-abi=hard"], "machine": "mps2-an500"},
+}
+"""The Cortex-M targets: compiler flags and the QEMU machine."""
+
+INSTRUCTIONS_PER_TICK = 40
+"""Instructions per SysTick tick under ``qemu -icount shift=0`` (1 ns each, 25 MHz clock)."""
+
+STACK_PAINTED = 16384
+"""Bytes below the harness's stack pointer painted before each call (the most a call may use)."""
+
+_PRELUDE = r"""
+#include <stdio.h>
+#include <string.h>
+#ifdef FORCESTAB_HARNESS_FENV
+#include <fenv.h>
+#define CHECKED_ (FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW)
+#endif
+#ifdef FORCESTAB_HARNESS_TARGET
+#include <stdint.h>
+#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
+#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
+#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
+#define PAINT_ 0xA5A5A5A5u
+
+static uintptr_t stack_pointer_(void) __attribute__((always_inline));
+static inline uintptr_t stack_pointer_(void)
+{
+    uintptr_t sp;
+    __asm__ volatile("mov %0, sp" : "=r"(sp));
+    return sp;
+}
+
+/* Paint [top - PAINTED, top - 64) so that the deepest word a call writes shows. */
+static void __attribute__((noinline)) paint_(uintptr_t top)
+{
+    for (volatile uint32_t *p = (volatile uint32_t *)(top - PAINTED_); p < (volatile uint32_t *)(top - 64u); ++p) {
+        *p = PAINT_;
+    }
+}
+
+/* Bytes below top that a call wrote (the first word from the bottom that lost the paint). */
+static unsigned long used_(uintptr_t top)
+{
+    const volatile uint32_t *p = (const volatile uint32_t *)(top - PAINTED_);
+    while (p < (const volatile uint32_t *)(top - 64u) && *p == PAINT_) ++p;
+    return (unsigned long)(top - (uintptr_t)p);
+}
+#endif
+
+static unsigned long ticks_;
+static unsigned long stack_;
+static int flags_;
+#ifdef FORCESTAB_HARNESS_TARGET
+static uintptr_t top_;
+static uint32_t start_;
+#define BEGIN_() do { top_ = stack_pointer_(); paint_(top_); SYST_CVR = 0u; start_ = SYST_CVR; } while (0)
+#define END_() do { ticks_ = (unsigned long)((start_ - SYST_CVR) & 0xFFFFFFu); stack_ = used_(top_); } while (0)
+#elif defined(FORCESTAB_HARNESS_FENV)
+#define BEGIN_() do { feclearexcept(FE_ALL_EXCEPT); } while (0)
+#define END_() do { flags_ = fetestexcept(CHECKED_); } while (0)
+#else
+#define BEGIN_() do { } while (0)
+#define END_() do { } while (0)
+#endif
+
+/* One line: name, vector, status, exceptions, stack, ticks, then the bytes of each output (big-endian hex). */
+static void emit_(const char *name, int vector, int status, const forcestab_real *out, int count)
+{
+    printf("%s %d %d %d %lu %lu", name, vector, status, flags_, stack_, ticks_);
+    for (int i = 0; i < count; ++i) {
+        unsigned char bytes[sizeof(forcestab_real)];
+        memcpy(bytes, &out[i], sizeof bytes);
+        printf(" ");
+        for (int b = (int)sizeof bytes - 1; b >= 0; --b) printf("%02x", (unsigned)bytes[b]);
+    }
+    printf("\n");
+}
+"""
+
+
+def _literal(x: float) -> str:
+    if x != x:
+        return "FORCESTAB_NAN"
+    if x in (float("inf"), float("-inf")):
+        return ("-" if x < 0 else "") + "FORCESTAB_INF"
+    return f"(forcestab_real){float(x).hex()}"
+
+
+def _outputs(spec: dict) -> list[tuple[str, int]]:
+    return [(o["name"], max(1, _size(o))) for o in spec["outputs"]]
+
+
+def _size(output: dict) -> int:
+    size = 1
+    for s in output["shape"]:
+        size *= s
+    return size
+
+
+def _call_block(label: str, call: str, spec: dict, vectors: list[list[float]], inputs: list[str],
+                setup: str = "") -> str:
+    """C that calls ``call`` (with ``in_[v][k]`` for input k and the output arrays) at every vector."""
+    outs = _outputs(spec)
+    total = sum(n for _, n in outs)
+    rows = ",\n        ".join("{" + ", ".join(_literal(x) for x in v) + "}" for v in vectors)
+    args = ", ".join([f"in_[v][{k}]" for k in range(len(inputs))] + [f"out_ + {sum(n for _, n in outs[:i])}"
+                                                                      for i in range(len(outs))])
+    return f"""    {{
+        static const forcestab_real in_[{len(vectors)}][{len(inputs)}] = {{
+        {rows}}};
+        for (int v = 0; v < {len(vectors)}; ++v) {{
+            forcestab_real out_[{total}];
+            int status;
+{setup}            BEGIN_();
+            status = {call.format(args=args)};
+            END_();
+            emit_("{label}", v, status, out_, {total});
+        }}
+    }}
+"""
+
+
+def harness_source(model: str, vectors: dict[str, list[list[float]]], manifest: dict) -> str:
+    """The harness program of ``model``: for each function name in ``vectors`` (in that
+    order) a call at each of its vectors (inputs in the manifest's order); a function
+    with a prepare/evaluate split also as ``<name>/evaluate`` (prepare, then evaluate at
+    the same gain: the cost of evaluate alone, the same outputs)."""
+    functions = manifest["models"][model]["functions"]
+    blocks = []
+    for name, rows in vectors.items():
+        spec = functions[name]
+        inputs = [i["name"] for i in spec["inputs"]]
+        blocks.append(_call_block(name, spec["backends"]["c"] + "({args})", spec, rows, inputs))
+        prepared = spec.get("prepared")
+        if prepared:
+            gain = inputs.index(prepared["gain"])
+            fixed = [f"in_[v][{k}]" for k in range(len(inputs)) if k != gain]
+            setup = (f"            {prepared['prepared']} prepared_;\n"
+                     f"            (void){prepared['prepare']}({', '.join(fixed)}, &prepared_);\n")
+            outs = _outputs(spec)
+            call = (f"{prepared['evaluate']}(&prepared_, in_[v][{gain}], "
+                    + ", ".join(f"out_ + {sum(n for _, n in outs[:i])}" for i in range(len(outs))) + ")")
+            blocks.append(_call_block(f"{name}/evaluate", call, spec, rows, inputs, setup))
+    target_setup = ("#ifdef FORCESTAB_HARNESS_TARGET\n    SYST_RVR = 0xFFFFFFu;\n    SYST_CVR = 0u;\n"
+                    "    SYST_CSR = 5u;\n#endif\n")
+    return (f'/* harness of {model} (tests/firmware.py) */\n#include "{model}.h"\n'
+            f"#define PAINTED_ {STACK_PAINTED}u\n" + _PRELUDE
+            + "\nint main(void)\n{\n" + target_setup + "".join(blocks) + '    printf("done\\n");\n    return 0;\n}\n')
+
+
+@dataclass
+class Call:
+    """One line of the harness output."""
+    name: str
+    vector: int
+    status: int
+    flags: int
+    stack: int
+    ticks: int
+    outputs: list[float]
+
+    @property
+    def instructions(self) -> int:
+        return self.ticks * INSTRUCTIONS_PER_TICK
+
+
+def parse(text: str, real: str) -> list[Call]:
+    """The calls printed by a harness (``real``: double or float); the last line must be ``done``."""
+    lines = text.strip().splitlines()
+    if not lines or lines[-1] != "done":
+        raise AssertionError(f"the harness did not finish:\n{text[-2000:]}")
+    code, width = ("<d", 16) if real == "double" else ("<f", 8)
+    calls = []
+    for line in lines[:-1]:
+        name, vector, status, flags, stack, ticks, *outs = line.split()
+        values = [struct.unpack(code, bytes.fromhex(h)[::-1])[0] for h in outs]
+        assert all(len(h) == width for h in outs), line
+        calls.append(Call(name, int(vector), int(status), int(flags), int(stack), int(ticks), values))
+    return calls
+
+
+def run(command: list, **kwargs) -> subprocess.CompletedProcess:
+    return subprocess.run([str(c) for c in command], capture_output=True, text=True, **kwargs)
+
+
+def _built(command: list) -> None:
+    done = run(command)
+    if done.returncode != 0 or done.stderr.strip():
+        raise AssertionError(f"{' '.join(map(str, command))}\n{done.stderr}")
+
+
+def host_run(model: str, source: str, real: str, folder: Path, cc: str = "gcc") -> list[Call]:
+    """Build the harness for the host (strict flags, fenv checks) and run it."""
+    harness = folder / f"harness_{model}_{real}.c"
+    harness.write_text(source, encoding="utf-8")
+    exe = folder / f"harness_{model}_{real}_{Path(cc).name}"
+    _built([cc, *STRICT, "-O2", "-ffp-contract=off", f"-DFORCESTAB_REAL={real}",
+            "-DFORCESTAB_HARNESS_FENV", f"-I{C_DIR}", harness, C_DIR / f"{model}.c", "-o", exe, "-lm"])
+    done = run([exe])
+    assert done.returncode == 0, done.stderr
+    return parse(done.stdout, real)
+
+
+def target_flags(target: str, real: str) -> list[str]:
+    """Compiler flags of a generated .c for a Cortex-M target in the scalar type ``real``."""
+    return ["-mthumb", *TARGETS[target]["cpu"], *STRICT, "-Os", "-ffp-contract=off", "-fno-math-errno",
+            f"-DFORCESTAB_REAL={real}"]
+
+
+def target_elf(model: str, source: str, target: str, real: str, folder: Path, cc: str) -> Path:
+    """The harness linked for a board (newlib-nano, semihosting)."""
+    harness = folder / f"harness_{model}_{real}_{target}.c"
+    harness.write_text(source, encoding="utf-8")
+    elf = folder / f"harness_{model}_{real}_{target}.elf"
+    _built([cc, *target_flags(target, real), "-DFORCESTAB_HARNESS_TARGET", f"-I{C_DIR}", harness,
+            C_DIR / f"{model}.c", BOARD_DIR / "startup.c", "-T", BOARD_DIR / "mps2.ld", "--specs=nano.specs",
+            "--specs=rdimon.specs", "-Wl,--gc-sections", "-o", elf, "-lm"])
+    return elf
+
+
+def qemu(elf: Path, target: str, qemu_binary: str) -> str:
+    """Run an ELF on the target's board with semihosting; its standard output."""
+    done = run([qemu_binary, "-M", TARGETS[target]["machine"], "-nographic", "-monitor", "none",
+                "-semihosting-config", "enable=on,target=native", "-icount", "shift=0", "-kernel", elf])
+    assert done.returncode == 0, f"qemu exit {done.returncode}:\n{done.stdout[-2000:]}\n{done.stderr[-2000:]}"
+    return done.stdout
+
+
+def object_size(model: str, target: str, real: str, folder: Path, cc: str) -> dict[str, int]:
+    """Text bytes of the generated object for a target: total and per function symbol."""
+    obj = folder / f"{model}_{target}_{real}.o"
+    _built([cc, *target_flags(target, real), "-ffunction-sections", "-c", C_DIR / f"{model}.c", "-o", obj])
+    nm = shutil.which(Path(cc).name.replace("gcc", "nm")) or "arm-none-eabi-nm"
+    done = run([nm, "--size-sort", "-S", obj])
+    sizes = {}
+    for line in done.stdout.splitlines():
+        parts = line.split()
+        if len(parts) == 4 and parts[2] in "Tt":
+            sizes[parts[3]] = int(parts[1], 16)
+    sizes["total"] = sum(sizes.values())
+    return sizes
+
+
+def tool(name: str) -> str | None:
+    return shutil.which(name)
+
+
+def in_ci() -> bool:
+    return os.environ.get("CI", "").strip().lower() not in ("", "0", "false", "no")

@@ -1,0 +1,196 @@
+"""The generated C as firmware (issue 13), through the harness of tests/firmware.py.
+
+* host (gcc, strict warnings, double and float): no FE_INVALID, FE_DIVBYZERO or
+  FE_OVERFLOW at the valid point and seeded random points of every function
+  (tests/valid_points.py), and the prepare/evaluate split equals the one-call function;
+* every generated .c cross-compiles for Cortex-M4F and M7 under the strict warnings, and
+  the float build needs no double arithmetic (no __aeabi_d* helper, only the f-suffixed
+  libm functions);
+* under QEMU (mps2-an386 / mps2-an500, semihosting) every function returns the host's
+  status and outputs (to a tolerance for libm's last bits), in double and float;
+* code size and peak stack stay within 10 % of derive/build/measured_firmware.json.
+
+The cross tools are skipped when absent, but fail the test when ``CI`` is set (.ci/run
+installs them). The default run covers M4F float and M7 double with a few points; ``-m
+slow`` every target and type with more.
+"""
+from __future__ import annotations
+
+import functools
+import json
+import math
+import re
+from pathlib import Path
+
+import pytest
+
+import firmware as fw
+import valid_points as vp
+from valid_points import MANIFEST, MODELS
+
+POINTS = 3
+SLOW_POINTS = 40
+REALS = ("double", "float")
+MEASURED = fw.ROOT / "derive" / "build" / "measured_firmware.json"
+TOLERANCE = {"double": 1e-9, "float": 2e-3}
+"""Host against target, relative to the larger magnitude of an output vector: libm's last
+bits (glibc against newlib) may move a result by a few ulps, amplified by cancellation."""
+
+
+def _need(name: str) -> str:
+    path = fw.tool(name)
+    if path is None:
+        if fw.in_ci():
+            pytest.fail(f"{name} is required in CI but not found on PATH")
+        pytest.skip(f"{name} not found on PATH (set CI=true to make this a failure)")
+    return path
+
+
+@functools.lru_cache(maxsize=None)
+def vectors(model: str, points: int) -> dict[str, list[list[float]]]:
+    """Per function: the valid point and ``points`` seeded random points."""
+    found = {}
+    for name in MANIFEST["models"][model]["functions"]:
+        chosen = [vp.valid(model)] + (vp.random_points(model, name, points, 13) if points else [])
+        found[name] = [vp.inputs(model, name, p) for p in chosen]
+    return found
+
+
+@functools.lru_cache(maxsize=None)
+def host(model: str, real: str, points: int, folder: str) -> list[fw.Call]:
+    return fw.host_run(model, fw.harness_source(model, vectors(model, points), MANIFEST), real, Path(folder))
+
+
+@pytest.fixture(scope="module")
+def folder(tmp_path_factory) -> str:
+    return str(tmp_path_factory.mktemp("firmware"))
+
+
+# ---------------------------------------------------------------- host
+
+@pytest.mark.parametrize("real", REALS)
+@pytest.mark.parametrize("model", MODELS)
+def test_no_floating_point_exception_at_valid_points(model, real, folder):
+    calls = host(model, real, POINTS, folder)
+    raised = [(c.name, c.vector, c.flags) for c in calls if c.flags]
+    assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised (name, vector, flags): {raised}"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("real", REALS)
+@pytest.mark.parametrize("model", MODELS)
+def test_no_floating_point_exception_at_many_valid_points(model, real, folder):
+    calls = host(model, real, SLOW_POINTS, folder)
+    raised = [(c.name, c.vector, c.flags) for c in calls if c.flags]
+    assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised (name, vector, flags): {raised}"
+
+
+@pytest.mark.parametrize("real", REALS)
+@pytest.mark.parametrize("model", [m for m in MODELS if any("prepared" in s for s in
+                                                            MANIFEST["models"][m]["functions"].values())])
+def test_prepare_evaluate_equals_the_one_call_function(model, real, folder):
+    calls = {(c.name, c.vector): c for c in host(model, real, POINTS, folder)}
+    split = [key for key in calls if key[0].endswith("/evaluate")]
+    assert split
+    for name, vector in split:
+        whole, part = calls[(name.split("/")[0], vector)], calls[(name, vector)]
+        assert whole.status == part.status
+        assert _same(whole.outputs, part.outputs), (name, vector)
+
+
+def _same(a: list[float], b: list[float]) -> bool:
+    return all((math.isnan(x) and math.isnan(y)) or x == y for x, y in zip(a, b))
+
+
+# ---------------------------------------------------------------- cross-compilation
+
+@pytest.mark.parametrize("real", REALS)
+@pytest.mark.parametrize("target", sorted(fw.TARGETS))
+@pytest.mark.parametrize("model", MODELS)
+def test_cross_compiles_strict(model, target, real, tmp_path):
+    cc = _need("arm-none-eabi-gcc")
+    done = fw.run([cc, *fw.target_flags(target, real), "-c", fw.C_DIR / f"{model}.c", "-o", tmp_path / "x.o"])
+    assert done.returncode == 0 and not done.stderr.strip(), done.stderr
+    if real == "float":
+        nm = _need("arm-none-eabi-nm")
+        undefined = {line.split()[-1] for line in fw.run([nm, "-u", tmp_path / "x.o"]).stdout.splitlines()}
+        doubles = sorted(u for u in undefined if u.startswith("__aeabi_d") or u in DOUBLE_LIBM)
+        assert not doubles, f"double arithmetic in the float build: {doubles}"
+        assert all(u.endswith("f") for u in undefined), sorted(undefined)
+
+
+DOUBLE_LIBM = {"sqrt", "fabs", "exp", "log", "sin", "cos", "tan", "sinh", "cosh", "tanh", "asin", "acos", "atan",
+               "atan2", "floor", "ceil", "fmax", "fmin", "fmod", "pow", "cbrt", "ldexp", "hypot", "expm1", "log1p"}
+
+
+# ---------------------------------------------------------------- QEMU
+
+@functools.lru_cache(maxsize=None)
+def target(model: str, board: str, real: str, points: int, folder: str) -> list[fw.Call]:
+    source = fw.harness_source(model, vectors(model, points), MANIFEST)
+    elf = fw.target_elf(model, source, board, real, Path(folder), fw.tool("arm-none-eabi-gcc"))
+    return fw.parse(fw.qemu(elf, board, fw.tool("qemu-system-arm")), real)
+
+
+def _compare(model: str, board: str, real: str, points: int, folder: str) -> None:
+    _need("arm-none-eabi-gcc")
+    _need("qemu-system-arm")
+    here = host(model, real, points, folder)
+    there = target(model, board, real, points, folder)
+    assert [(c.name, c.vector) for c in here] == [(c.name, c.vector) for c in there]
+    for h, t in zip(here, there):
+        assert h.status == t.status, (h.name, h.vector, h.status, t.status)
+        scale = max([abs(x) for x in h.outputs if math.isfinite(x)] + [1e-300])
+        for x, y in zip(h.outputs, t.outputs):
+            if math.isnan(x) or math.isinf(x):
+                assert (math.isnan(x) and math.isnan(y)) or x == y, (h.name, h.vector, h.outputs, t.outputs)
+            else:
+                assert abs(x - y) <= TOLERANCE[real] * scale, (h.name, h.vector, h.outputs, t.outputs)
+
+
+@pytest.mark.parametrize("board, real", [("m4f", "float"), ("m7", "double")])
+@pytest.mark.parametrize("model", MODELS)
+def test_qemu_equals_host(model, board, real, folder):
+    _compare(model, board, real, POINTS, folder)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("real", REALS)
+@pytest.mark.parametrize("board", sorted(fw.TARGETS))
+@pytest.mark.parametrize("model", MODELS)
+def test_qemu_equals_host_at_many_points(model, board, real, folder):
+    _compare(model, board, real, SLOW_POINTS, folder)
+
+
+# ---------------------------------------------------------------- size and stack
+
+def _recorded() -> dict:
+    return json.loads(MEASURED.read_text(encoding="utf-8"))
+
+
+def _toolchain(cc: str) -> str:
+    return fw.run([cc, "--version"]).stdout.splitlines()[0]
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_size_and_stack_within_ten_percent_of_the_record(model, folder):
+    cc = _need("arm-none-eabi-gcc")
+    _need("qemu-system-arm")
+    record = _recorded()
+    if record["toolchain"] != _toolchain(cc) and not fw.in_ci():
+        pytest.skip(f"recorded with {record['toolchain']!r}, not {_toolchain(cc)!r}")
+    for row in record["models"][model]:
+        if (row["target"], row["real"]) not in (("m4f", "float"), ("m7", "double")):
+            continue
+        sizes = fw.object_size(model, row["target"], row["real"], Path(folder), cc)
+        assert sizes["total"] <= 1.1 * row["text"] + 64, (row, sizes["total"])
+        calls = target(model, row["target"], row["real"], POINTS, folder)
+        for name, stack in row["stack"].items():
+            measured = max(c.stack for c in calls if c.name == name)
+            assert measured <= 1.1 * stack + 64, (model, row["target"], row["real"], name, measured, stack)
+
+
+def test_record_names_its_command_and_toolchain():
+    record = _recorded()
+    assert re.match(r"python benchmarks/firmware\.py", record["command"])
+    assert record["toolchain"] and set(record["models"]) == set(MODELS)
