@@ -4,6 +4,11 @@ REPORT.md shows (worst relative error per function and backend, share undecided,
 wrong verdicts). Not part of the test suite; the slow tests run >= 1e5 points per model.
 
     python benchmarks/accuracy.py [--points 1000] [--seed 0]
+    python benchmarks/accuracy.py --float [--points 300]   # the float build of the C alone
+
+With --float the rows of the float build (backend c_float: the generated C compiled with
+-DFORCESTAB_REAL=float, at points rounded to float) replace those of the record, the
+other rows stay; the C headers state them.
 """
 from __future__ import annotations
 
@@ -20,7 +25,10 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--points", type=int, default=1000, help="points per function (default 1000)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--float", action="store_true", help="measure the float build of the C alone")
     args = parser.parse_args(argv)
+    if args.float:
+        return _float(args)
     found, bad = {}, 0
     for model in models.names():
         start = time.process_time()
@@ -34,6 +42,24 @@ def main(argv: list[str] | None = None) -> int:
               "outside the band")
     record = {"command": f"python benchmarks/accuracy.py --points {args.points} --seed {args.seed}",
               "digits": reference.DIGITS, "band": reference.BAND, "data_band": reference.DATA_BAND, "models": found}
+    reference.MEASURED.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
+    print(f"wrote {reference.MEASURED}")
+    return 1 if bad else 0
+
+
+def _float(args) -> int:
+    """The float rows: measured, then merged into the record (wrong verdicts fail)."""
+    record = reference.read_measured()
+    bad = 0
+    for model in models.names():
+        figures = reference.run_model(model, args.points, args.seed, real="float")
+        rows = [r for r in record["models"].get(model, []) if r["backend"] != reference.FLOAT]
+        rows += [{"function": f.function, "backend": f.backend, "points": f.points, "worst": f.worst,
+                  "undecided": f.undecided, "wrong": f.wrong, "outside_band": f.outside_band} for f in figures]
+        record["models"][model] = rows
+        bad += sum(f.wrong for f in figures)
+        print(f"{model}: float build, {sum(f.wrong for f in figures)} wrong verdicts")
+    record["float_command"] = f"python benchmarks/accuracy.py --float --points {args.points} --seed {args.seed}"
     reference.MEASURED.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
     print(f"wrote {reference.MEASURED}")
     return 1 if bad else 0

@@ -23,19 +23,17 @@ import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
+from derive.build import firmware as firmware_build
+
 ROOT = Path(__file__).resolve().parent.parent
 C_DIR = ROOT / "generated" / "c"
 BOARD_DIR = ROOT / "examples" / "cortex-m"
 
-STRICT = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wdouble-promotion", "-Wconversion", "-Wfloat-equal",
-          "-Wshadow", "-Werror"]
+STRICT = list(firmware_build.STRICT)
 """The warnings every generated .c (and the harness and the example) compiles under."""
 
-TARGETS = {
-    "m4f": {"cpu": ["-mcpu=cortex-m4", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard"], "machine": "mps2-an386"},
-    "m7": {"cpu": ["-mcpu=cortex-m7", "-mfpu=fpv5-d16", "-mfloat-abi=hard"], "machine": "mps2-an500"},
-}
-"""The Cortex-M targets: compiler flags and the QEMU machine."""
+TARGETS = {name: {"cpu": list(t["cpu"]), "machine": t["machine"]} for name, t in firmware_build.TARGETS.items()}
+"""The Cortex-M targets: compiler flags and the QEMU machine (derive/build/firmware.py)."""
 
 INSTRUCTIONS_PER_TICK = 40
 """Instructions per SysTick tick under ``qemu -icount shift=0`` (1 ns each, 25 MHz clock)."""
@@ -246,11 +244,33 @@ def target_elf(model: str, source: str, target: str, real: str, folder: Path, cc
     """The harness linked for a board (newlib-nano, semihosting)."""
     harness = folder / f"harness_{model}_{real}_{target}.c"
     harness.write_text(source, encoding="utf-8")
-    elf = folder / f"harness_{model}_{real}_{target}.elf"
-    _built([cc, *target_flags(target, real), "-DFORCESTAB_HARNESS_TARGET", f"-I{C_DIR}", harness,
-            C_DIR / f"{model}.c", BOARD_DIR / "startup.c", "-T", BOARD_DIR / "mps2.ld", "--specs=nano.specs",
-            "--specs=rdimon.specs", "-Wl,--gc-sections", "-o", elf, "-lm"])
+    return link(folder / f"harness_{model}_{real}_{target}.elf", [harness, C_DIR / f"{model}.c"], target, real, cc,
+                ["-DFORCESTAB_HARNESS_TARGET"])
+
+
+def link(elf: Path, sources: list, target: str, real: str, cc: str, extra: list = ()) -> Path:
+    """``sources`` compiled under the strict flags and linked for a board with the start-up
+    code of examples/cortex-m (newlib-nano with float printf, semihosting)."""
+    _built([cc, *target_flags(target, real), *extra, f"-I{C_DIR}", *sources, BOARD_DIR / "startup.c",
+            "-T", BOARD_DIR / "mps2.ld", "--specs=nano.specs", "--specs=rdimon.specs", "-u", "_printf_float",
+            "-Wl,--gc-sections", "-o", elf, "-lm"])
     return elf
+
+
+CONTROLLER = ROOT / "examples" / "controller"
+CONTROLLER_MODELS = ("act_and_wait", "drill")
+"""The example controller and the generated models it uses."""
+
+
+def controller_sources() -> list[Path]:
+    return [CONTROLLER / "controller.c", *[C_DIR / f"{m}.c" for m in CONTROLLER_MODELS]]
+
+
+def controller_host(real: str, folder: Path, cc: str = "gcc") -> subprocess.CompletedProcess:
+    """Build the example controller for the host (strict flags) and run it."""
+    exe = folder / f"controller_{real}"
+    _built([cc, *STRICT, "-O2", f"-DFORCESTAB_REAL={real}", f"-I{C_DIR}", *controller_sources(), "-o", exe, "-lm"])
+    return run([exe])
 
 
 def qemu(elf: Path, target: str, qemu_binary: str) -> str:

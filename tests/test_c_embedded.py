@@ -25,6 +25,7 @@ from pathlib import Path
 import pytest
 
 import valid_points as vp
+from firmware import STRICT
 from valid_points import FUNCTIONS, MANIFEST, MODELS
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -94,14 +95,15 @@ def _no_bytecode_in_generated():
 
 # ---------------------------------------------------------------- compilation
 
-@pytest.mark.parametrize("optimization", ["-O0", "-O2"])
+@pytest.mark.parametrize("real", ["double", "float"])
 @pytest.mark.parametrize("compiler", ["gcc", "clang"])
 @pytest.mark.parametrize("model", MODELS)
-def test_compiles_as_strict_c99_without_warnings(model, compiler, optimization, tmp_path):
+def test_compiles_as_strict_c99_without_warnings(model, compiler, real, tmp_path):
+    """The firmware warnings (tests/firmware.py STRICT: -Wdouble-promotion -Wconversion
+    -Wfloat-equal -Wshadow ... -Werror), in double and in float."""
     cc = _compiler(compiler)
-    done = _run([cc, "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", optimization, "-c", _source(model),
-                 "-o", tmp_path / f"{model}.o"])
-    assert done.returncode == 0, f"{compiler} {optimization}:\n{done.stderr}"
+    done = _run([cc, *STRICT, "-O2", f"-DFORCESTAB_REAL={real}", "-c", _source(model), "-o", tmp_path / f"{model}.o"])
+    assert done.returncode == 0, f"{compiler} {real}:\n{done.stderr}"
     assert done.stderr.strip() == ""
 
 

@@ -25,6 +25,7 @@ from pathlib import Path
 import pytest
 
 import firmware as fw
+from derive.build import firmware as firmware_build
 import valid_points as vp
 from valid_points import MANIFEST, MODELS
 
@@ -194,3 +195,53 @@ def test_record_names_its_command_and_toolchain():
     record = _recorded()
     assert re.match(r"python benchmarks/firmware\.py", record["command"])
     assert record["toolchain"] and set(record["models"]) == set(MODELS)
+
+
+# ---------------------------------------------------------------- the example and the README
+
+@pytest.mark.parametrize("real", REALS)
+def test_example_controller_runs_on_the_host(real, tmp_path):
+    done = fw.controller_host(real, tmp_path)
+    assert done.returncode == 0 and "all checks passed" in done.stdout, done.stdout + done.stderr
+
+
+@pytest.mark.parametrize("board, real", [("m4f", "float"), ("m7", "double")])
+def test_example_controller_runs_under_qemu(board, real, tmp_path):
+    cc = _need("arm-none-eabi-gcc")
+    qemu = _need("qemu-system-arm")
+    elf = fw.link(tmp_path / "controller.elf", fw.controller_sources(), board, real, cc)
+    assert "all checks passed" in fw.qemu(elf, board, qemu)
+
+
+def test_readme_firmware_table_is_current():
+    readme = (fw.ROOT / "README.md").read_text(encoding="utf-8")
+    assert firmware_build.table(firmware_build.read_measured()) in readme, \
+        "README.md: paste derive.build.firmware.table(read_measured()) after python benchmarks/firmware.py"
+
+
+def test_generated_build_files_list_every_model():
+    cmake = (fw.C_DIR / "CMakeLists.txt").read_text(encoding="utf-8")
+    make = (fw.C_DIR / "Makefile").read_text(encoding="utf-8")
+    for model in MODELS:
+        assert f"{model}.c" in cmake and f"{model}.c" in make
+
+
+def test_makefile_builds_the_library(tmp_path):
+    make = _need("make")
+    done = fw.run([make, "-C", fw.C_DIR, f"OUT={tmp_path}", "REAL=float", "CC=gcc", "AR=ar"])
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert (tmp_path / "libforcestab.a").is_file()
+
+
+@pytest.mark.parametrize("toolchain", ["host", "arm-none-eabi"])
+def test_cmake_builds_the_library(toolchain, tmp_path):
+    cmake = _need("cmake")
+    options = ["-DFORCESTAB_REAL=float"]
+    if toolchain != "host":
+        _need("arm-none-eabi-gcc")
+        options += [f"-DCMAKE_TOOLCHAIN_FILE={fw.C_DIR / 'arm-none-eabi.cmake'}", "-DFORCESTAB_CPU=m4f"]
+    done = fw.run([cmake, "-S", fw.C_DIR, "-B", tmp_path, *options])
+    assert done.returncode == 0, done.stdout + done.stderr
+    done = fw.run([cmake, "--build", tmp_path])
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert (tmp_path / "libforcestab.a").is_file()

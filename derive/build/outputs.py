@@ -10,7 +10,7 @@ import sympy as sp
 
 from .. import models, studies
 from ..domains import domain, number
-from . import codegen, dsubdivision, errata, figures, reference, toolchain
+from . import codegen, dsubdivision, errata, figures, firmware, reference, toolchain
 from .codegen.backends import BACKENDS
 from .model import Derivation
 from .study import Study
@@ -195,6 +195,7 @@ def render_all(templates: Path) -> dict[str, str]:
         entries = errata.errata(derivation)
         all_errata.extend(entries)
         views.append(report_view(derivation, study, entries, measured))
+    files.update(firmware.build_files(env, models.names()))
     files["manifest.json"] = _dump(manifest)
     files["errata.json"] = _dump({"generated_by": HEADER, "verdicts": list(errata.VERDICTS),
                                   "factor_means": "printed = factor * derived", "entries": all_errata})

@@ -101,6 +101,8 @@ typedef enum forcestab_status {
  * @param[out] a3 coefficient of lambda^1 in P4 [1]
  * @param[out] a4 coefficient of lambda^0 in P4 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.6e-07 against 50-digit references at
+ * 300 points of the accurate domain; 1.7e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -131,6 +133,8 @@ int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcesta
  * @param[out] Delta3 Hurwitz minor Delta3 of P4 [1]
  * @param[out] Delta4 Hurwitz minor Delta4 of P4 [1]
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 9.2e-07 against 50-digit references at
+ * 300 points of the accurate domain; 1.4e-06 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -159,6 +163,8 @@ int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, fo
  * @param[out] B coefficient of f [1]
  * @param[out] C constant term [1]
  * Accurate to 1e-10 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2.6e-07 against 50-digit references at
+ * 300 points of the accurate domain; 1.9e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1e9 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
@@ -184,6 +190,9 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
  * @param[out] fstar critical dimensionless gain; +inf if every f >= 0 is stable [1]
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error unbounded against 50-digit references at
+ * 300 points of the accurate domain (not accurate in float over all of it: use double there); 1.8e-07
+ * from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1e9 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
@@ -208,6 +217,8 @@ int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_r
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] fstar_asym small-tau expansion of f* at beta = 0 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 3.1e-07 against 50-digit references at
+ * 300 points of the accurate domain; 2.5e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 4 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 5 otherwise).
  * Accurate domain: 1e-6 <= tau <= 1000 (status 6 otherwise).
@@ -238,6 +249,9 @@ int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, fo
  * @param T time delay in the control loop [s]; domain: T >= 0
  * @param[out] kF_star critical force feedback factor; +inf if every kF >= 0 is stable [V/N]
  * Accurate to 1e-9 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error unbounded against 50-digit references at
+ * 300 points of the accurate domain (not accurate in float over all of it: use double there); 4.4e-07
+ * from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 14 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 15 otherwise).
@@ -279,6 +293,8 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
  * @param T time delay in the control loop [s]; domain: T > 0
  * @param[out] kF_star_asym small-T expansion of kF* at b = 0 [V/N]
  * Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 1e-6 <= T <= 20; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 4.1e-06 against 50-digit references at
+ * 300 points of the accurate domain; 3.3e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 12 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 13 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 14 otherwise).
@@ -317,6 +333,8 @@ int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, for
  * @param[out] d2 motor damping [N s/m]
  * @param[out] M1 reduced mass of arm and rotor [kg]
  * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.5e-07 against 50-digit references at
+ * 300 points of the accurate domain; 3e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 9 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 10 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 11 otherwise).
@@ -357,6 +375,8 @@ int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, for
  * @param[out] f dimensionless f [1]
  * @param[out] tau dimensionless tau [1]
  * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; 0 <= kF <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2.1e-07 against 50-digit references at
+ * 300 points of the accurate domain; 1.6e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 14 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 15 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 16 otherwise).
@@ -391,6 +411,8 @@ int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcesta
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; FORCESTAB_DRILL_STATE_MATRIX_A_SIZE (16) values, row-major 4x4
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1e-07 against 50-digit references at 300
+ * points of the accurate domain; 1.3e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -422,6 +444,8 @@ int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forc
  * @param[out] a3 coefficient of lambda^1 [1]
  * @param[out] a4 coefficient of lambda^0 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2.3e-07 against 50-digit references at
+ * 300 points of the accurate domain; 1.4e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -453,6 +477,8 @@ int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, f
  * @param[out] a4 coefficient of lambda^1 [1]
  * @param[out] a5 coefficient of lambda^0 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2.1e-07 against 50-digit references at
+ * 300 points of the accurate domain; 1.4e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -481,6 +507,8 @@ int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, f
  * @param[out] A0 undelayed matrix on the states (x1', - x1 + x2, x2') [1]; FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE (9) values, row-major 3x3
  * @param[out] A1 matrix of the states delayed by tau [1]; FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE (9) values, row-major 3x3
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 7.7e-08 against 50-digit references at
+ * 300 points of the accurate domain; 4.8e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
@@ -505,6 +533,9 @@ int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forc
  * @param[out] theta omega tau modulo 2 pi, in (0, 2 pi] [1]
  * @param[out] tau0 smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega [1]
  * Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.0001 <= omega <= 100000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 0.059 against 50-digit references at 300
+ * points of the accurate domain (not accurate in float over all of it: use double there); 2e-07 from
+ * the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
@@ -533,6 +564,8 @@ int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forc
  * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE (4) values, row-major 4x1
  * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE (3) values, row-major 3x1
  * Accurate to 1e-12 relative for 1e-6 <= alpha <= 1e6; 0 <= beta <= 1000; 1e-6 <= mu <= 1e6; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.8e-07 against 50-digit references at
+ * 300 points of the accurate domain; 2.6e-07 from the double build at 21 test points.
  * Accurate domain: 1e-6 <= alpha <= 1e6 (status 4 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 5 otherwise).
  * Accurate domain: 1e-6 <= mu <= 1e6 (status 6 otherwise).
@@ -554,6 +587,7 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
  * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
  * Relative accuracy of the result: 1e-09.
+ * Float build (-DFORCESTAB_REAL=float): 7.7e-07 from the double build at 21 test points.
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -580,6 +614,7 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
  * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
  * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
  * Relative accuracy of the result: 1e-09.
+ * Float build (-DFORCESTAB_REAL=float): 2e-06 from the double build at 21 test points.
  *
  * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
  * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
@@ -613,6 +648,7 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
  * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
  * 1e-09.
+ * Float build (-DFORCESTAB_REAL=float): 2.3e-07 from the double build at 21 test points.
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -638,6 +674,7 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
  * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
  * 1e-09.
+ * Float build (-DFORCESTAB_REAL=float): 3.4e-05 from the double build at 21 test points.
  *
  * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
  * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0

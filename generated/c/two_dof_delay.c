@@ -75,6 +75,7 @@
 #define forcestab_two_dof_delay_crossing_ITERATIONS 64
 #define forcestab_two_dof_delay_crossing_CELLS 262144L
 #define forcestab_two_dof_delay_crossing_PHASE FORCESTAB_R(1.0)
+/* The smallest scan cell relative to its frequency: 256 machine epsilons of the scalar type. */
 #if FORCESTAB_REAL_IS_FLOAT
 #define forcestab_two_dof_delay_crossing_RESOLUTION FORCESTAB_R(3.0517578125e-05)
 #else

@@ -5,6 +5,7 @@ whose Python helpers are embedded from :mod:`derive.gain_delay`. Knows no model.
 from __future__ import annotations
 
 import ast
+import functools
 import inspect
 import math
 from dataclasses import dataclass
@@ -17,6 +18,7 @@ from sympy.logic.boolalg import Boolean
 from ... import gain_delay
 from ...domains import DOMAINS, domain, number
 from ..model import Accuracy, Crossing, Derivation, Function, GainDelay, Search
+from .. import firmware
 from .backends import BACKENDS, Backend
 from .printers import C_MATH, PYTHON_HELPERS, REAL_CONSTANTS, Guarded
 
@@ -338,7 +340,9 @@ def python_helpers(entries: tuple[str, ...]) -> str:
 
 
 def crossing_code(derivation: Derivation, model: str) -> dict | None:
-    """What the templates need to emit the helpers of a model's crossing searches once."""
+    """What the templates need to emit the helpers of a model's crossing searches once
+    (the float build's scan resolution is RESOLUTION scaled from double's machine
+    epsilon to float's, 2^29, so that a cell still advances the frequency)."""
     if not derivation.crossings:
         return None
     form = derivation.gain_delay
@@ -350,6 +354,13 @@ def crossing_code(derivation: Derivation, model: str) -> dict | None:
             "phase": repr(gain_delay.PHASE), "resolution": repr(gain_delay.RESOLUTION),
             "resolution_float": repr(gain_delay.RESOLUTION * 2.0**29),
             "python": python_helpers(entries)}
+
+
+@functools.lru_cache(maxsize=None)
+def _measured() -> tuple[dict, dict]:
+    """The measured accuracy (:mod:`..reference`) and firmware (:mod:`..firmware`) records."""
+    from .. import reference
+    return reference.read_measured(), firmware.read_measured()
 
 
 def _view(model: str, function: Function, parameters: dict, backend: Backend, kern: Kernel) -> dict:
@@ -378,7 +389,7 @@ def _view(model: str, function: Function, parameters: dict, backend: Backend, ke
             "inputs": inputs, "outputs": outputs, "constraints": constraints, "verdict": function.verdict,
             "temporaries": [(str(s), printer.doprint(e)) for s, e in kern.temporaries],
             "ints": _booleans(kern.temporaries), "prepared": None,
-            "float_accuracy": ""}
+            "float_accuracy": backend.text(firmware.float_text(model, function.name, "verdict" if function.verdict else "value", *_measured()))}
     view["checks"] = [_input_check(i) for i in inputs] + constraints
     if function.gain:
         view["prepared"] = _prepared(view, function, kern, printer)
@@ -435,6 +446,7 @@ def _search_view(model: str, search: Search, test: Function, parameters: dict, b
     if test.gain != search.gain:
         raise ValueError(f"search {search.name}: its test {test.name} must declare gain={search.gain!r}")
     view = _view(model, search_shell(search, test), parameters, backend, Kernel((), ()))
+    view["float_accuracy"] = backend.text(firmware.float_text(model, search.name, "search", *_measured()))
     view["outputs"] = search_outputs(search, test, parameters[search.gain].unit)
     view.update({"test": test.name, "test_symbol": BACKENDS["c"].function_symbol(model, test.name),
                  "test_output": test.outputs[0].name, "gain": search.gain,
