@@ -105,8 +105,12 @@ def _same(a: list[float], b: list[float]) -> bool:
 
 # ---------------------------------------------------------------- cross-compilation
 
-@pytest.mark.parametrize("real", REALS)
-@pytest.mark.parametrize("target", sorted(fw.TARGETS))
+CROSS = [pytest.param(t, r, marks=() if (t, r) == ("m4f", "float") else pytest.mark.slow)
+         for t in sorted(fw.TARGETS) for r in REALS]
+"""M4F float by default (the QEMU tests build M4F float and M7 double strictly too); all with -m slow."""
+
+
+@pytest.mark.parametrize("target, real", CROSS)
 @pytest.mark.parametrize("model", MODELS)
 def test_cross_compiles_strict(model, target, real, tmp_path):
     cc = _need("arm-none-eabi-gcc")
