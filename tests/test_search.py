@@ -27,8 +27,8 @@ WIDE = sp.Piecewise((1, G > -1), (0, True))
 
 @pytest.fixture(scope="module")
 def toy(tmp_path_factory):
-    derivation = Derivation(SPEC, [], [Function("stable", ("g", "c"), (Output("stable", VERDICT, "verdict"),), "-", "v"),
-                                       Function("wide", ("g", "c"), (Output("stable", WIDE, "verdict"),), "-", "w")],
+    derivation = Derivation(SPEC, [], [Function("stable", ("g", "c"), (Output("stable", VERDICT, "verdict"),), "-", "v", gain="g"),
+                                       Function("wide", ("g", "c"), (Output("stable", WIDE, "verdict"),), "-", "w", gain="g")],
                             [], [], [],
                             searches=[Search("edge", "stable", "g", 0.0, 0.25, "-", "edge of the toy"),
                                       Search("edge_wide", "wide", "g", 0.0, 1.0, "-", "never", expansions=10)])
