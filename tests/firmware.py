@@ -3,10 +3,11 @@ board under QEMU (tests/test_firmware.py, benchmarks/firmware.py).
 
 :func:`harness_source` writes a C program that calls every generated function of a
 model (and the prepare/evaluate split where there is one) at recorded input vectors
-and prints, per call, the status, the floating-point exceptions raised (host: fenv),
-the peak stack (target: a painted stack) and the SysTick ticks (target), and the bytes
-of every output, so that host and target results compare bit for bit or to a tolerance.
-:func:`host_run` and :func:`target_run` build and run it; :func:`parse` reads the lines.
+and prints, per call, the status, the floating-point exceptions raised and errno (host:
+fenv; errno set adds 1 << 30), the peak stack (target: a painted stack) and the SysTick
+ticks (target), and the bytes of every output, so that host and target results compare
+to a tolerance. :func:`host_run`, :func:`target_elf` with :func:`qemu` build and run it;
+:func:`parse` reads the lines.
 
 The boards: mps2-an386 (Cortex-M4F, single-precision FPU) and mps2-an500 (Cortex-M7,
 double-precision FPU), semihosting, newlib-nano; examples/cortex-m holds the start-up
@@ -45,8 +46,10 @@ _PRELUDE = r"""
 #include <stdio.h>
 #include <string.h>
 #ifdef FORCESTAB_HARNESS_FENV
+#include <errno.h>
 #include <fenv.h>
 #define CHECKED_ (FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW)
+#define ERRNO_ (1 << 30)
 #endif
 #ifdef FORCESTAB_HARNESS_TARGET
 #include <stdint.h>
@@ -89,8 +92,8 @@ static uint32_t start_;
 #define BEGIN_() do { top_ = stack_pointer_(); paint_(top_); SYST_CVR = 0u; start_ = SYST_CVR; } while (0)
 #define END_() do { ticks_ = (unsigned long)((start_ - SYST_CVR) & 0xFFFFFFu); stack_ = used_(top_); } while (0)
 #elif defined(FORCESTAB_HARNESS_FENV)
-#define BEGIN_() do { feclearexcept(FE_ALL_EXCEPT); } while (0)
-#define END_() do { flags_ = fetestexcept(CHECKED_); } while (0)
+#define BEGIN_() do { errno = 0; feclearexcept(FE_ALL_EXCEPT); } while (0)
+#define END_() do { flags_ = fetestexcept(CHECKED_) | (errno ? ERRNO_ : 0); } while (0)
 #else
 #define BEGIN_() do { } while (0)
 #define END_() do { } while (0)

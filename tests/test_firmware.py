@@ -1,7 +1,7 @@
 """The generated C as firmware (issue 13), through the harness of tests/firmware.py.
 
 * host (gcc, strict warnings, double and float): no FE_INVALID, FE_DIVBYZERO or
-  FE_OVERFLOW at the valid point and seeded random points of every function
+  FE_OVERFLOW and no errno at the valid point and seeded random points of every function
   (tests/valid_points.py), and the prepare/evaluate split equals the one-call function;
 * every generated .c cross-compiles for Cortex-M4F and M7 under the strict warnings, and
   the float build needs no double arithmetic (no __aeabi_d* helper, only the f-suffixed
@@ -74,7 +74,7 @@ def folder(tmp_path_factory) -> str:
 def test_no_floating_point_exception_at_valid_points(model, real, folder):
     calls = host(model, real, POINTS, folder)
     raised = [(c.name, c.vector, c.flags) for c in calls if c.flags]
-    assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised (name, vector, flags): {raised}"
+    assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised or errno set (name, vector, flags): {raised}"
 
 
 @pytest.mark.slow
@@ -83,7 +83,7 @@ def test_no_floating_point_exception_at_valid_points(model, real, folder):
 def test_no_floating_point_exception_at_many_valid_points(model, real, folder):
     calls = host(model, real, SLOW_POINTS, folder)
     raised = [(c.name, c.vector, c.flags) for c in calls if c.flags]
-    assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised (name, vector, flags): {raised}"
+    assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised or errno set (name, vector, flags): {raised}"
 
 
 @pytest.mark.parametrize("real", REALS)

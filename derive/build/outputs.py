@@ -124,11 +124,13 @@ def accuracy_rows(derivation: Derivation, measured: dict) -> list[list[str]]:
     """The report's accuracy table of one model: per function (and search, and method's
     decider) the declared tolerance, the measured worst relative error over the backends
     against 50-digit references, the share of undecided verdicts and the wrong ones, from
-    the last differential run (:data:`derive.build.reference.MEASURED`)."""
+    the last differential run (:data:`derive.build.reference.MEASURED`). The float build
+    of the C (its own accuracy, stated in the C headers) is not among the backends."""
     declared = {fn.name: fn for fn in derivation.functions}
     rows, seen = [], {}
     for f in measured.get("models", {}).get(derivation.spec.name, []):
-        seen.setdefault(f["function"], []).append(f)
+        if f["backend"] != reference.FLOAT:
+            seen.setdefault(f["function"], []).append(f)
     for name, figs in seen.items():
         fn = declared.get(name)
         points = min(f["points"] for f in figs)
