@@ -9,9 +9,12 @@ peak stack and the most instructions over the harness's vectors (the valid point
 --points seeded random points of tests/valid_points.py). Per function: the largest
 relative deviation of the float build from the double build on the host (normwise
 over each output vector, at points where both return FORCESTAB_OK), and how often the
-float build returns a status the double build does not.
+float build returns a status the double build does not. Per function and scalar type:
+at how many of --domain-points seeded points of its accurate domain
+(derive.build.reference.sample) a call raised FE_INVALID, FE_DIVBYZERO or FE_OVERFLOW
+or set errno (only nonzero counts are listed).
 
-    python benchmarks/firmware.py [--points 40]
+    python benchmarks/firmware.py [--points 20] [--domain-points 300]
 """
 from __future__ import annotations
 
@@ -57,16 +60,18 @@ def _deviation(double: list[fw.Call], single: list[fw.Call]) -> dict:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--points", type=int, default=40, help="random points per function (default 40)")
+    parser.add_argument("--points", type=int, default=20, help="random points per function (default 20)")
+    parser.add_argument("--domain-points", type=int, default=300,
+                        help="points of each accurate domain for the exception counts (default 300)")
     args = parser.parse_args(argv)
     cc, qemu = fw.tool("arm-none-eabi-gcc"), fw.tool("qemu-system-arm")
     if not (cc and qemu):
         print("needs arm-none-eabi-gcc and qemu-system-arm", file=sys.stderr)
         return 2
-    record = {"command": f"python benchmarks/firmware.py --points {args.points}",
+    record = {"command": f"python benchmarks/firmware.py --points {args.points} --domain-points {args.domain_points}",
               "toolchain": fw.run([cc, "--version"]).stdout.splitlines()[0],
               "qemu": fw.run([qemu, "--version"]).stdout.splitlines()[0],
-              "instructions_per_tick": fw.INSTRUCTIONS_PER_TICK, "models": {}, "float_vs_double": {}}
+              "instructions_per_tick": fw.INSTRUCTIONS_PER_TICK, "models": {}, "float_vs_double": {}, "exceptions": {}}
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         for model in vp.MODELS:
@@ -74,6 +79,16 @@ def main(argv: list[str] | None = None) -> int:
             source = fw.harness_source(model, vectors, vp.MANIFEST)
             hosts = {real: fw.host_run(model, source, real, folder) for real in ("double", "float")}
             record["float_vs_double"][model] = _deviation(hosts["double"], hosts["float"])
+            record["exceptions"][model] = {}
+            for real in ("double", "float"):
+                domain = fw.domain_vectors(model, real, args.domain_points, 7)
+                calls = fw.host_run(model, fw.harness_source(model, domain, vp.MANIFEST), real, folder)
+                counts = {}
+                for c in calls:
+                    if c.flags:
+                        counts[c.name] = counts.get(c.name, 0) + 1
+                record["exceptions"][model][real] = {"points": args.domain_points, "raised": counts}
+                print(f"{model} {real}: exceptions over the accurate domains {counts or 'none'}", flush=True)
             rows = []
             for target in sorted(fw.TARGETS):
                 for real in ("double", "float"):

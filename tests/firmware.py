@@ -299,6 +299,26 @@ def object_size(model: str, target: str, real: str, folder: Path, cc: str) -> di
     return sizes
 
 
+def domain_vectors(model: str, real: str, points: int, seed: int) -> dict[str, list[list[float]]]:
+    """Per generated function with an accurate domain: ``points`` seeded points of that
+    domain for the scalar type ``real`` (derive.build.reference.sample; rounded to float
+    for float), inputs in order."""
+    import numpy as np
+
+    from derive import models
+    from derive.build import reference
+    derivation = models.derivation(model)
+    found = {}
+    for i, fn in enumerate(derivation.functions):
+        if fn.accuracy is None:
+            continue
+        chosen = reference.sample(derivation, fn, points, seed + i, real)
+        if real == "float":
+            chosen = [{k: float(np.float32(v)) for k, v in p.items()} for p in chosen]
+        found[fn.name] = [[p[n] for n in fn.inputs] for p in chosen]
+    return found
+
+
 def tool(name: str) -> str | None:
     return shutil.which(name)
 

@@ -86,6 +86,17 @@ def test_no_floating_point_exception_at_many_valid_points(model, real, folder):
     assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised or errno set (name, vector, flags): {raised}"
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("model", MODELS)
+def test_no_floating_point_exception_over_the_accurate_domain_in_double(model, tmp_path):
+    """Seeded points of every function's accurate domain (derive.build.reference.sample),
+    double: the header's promise. (Float at the far ends of those domains may overflow:
+    measured by benchmarks/firmware.py and stated in each header.)"""
+    source = fw.harness_source(model, fw.domain_vectors(model, "double", SLOW_POINTS * 5, 7), MANIFEST)
+    raised = [(c.name, c.vector, c.flags) for c in fw.host_run(model, source, "double", tmp_path) if c.flags]
+    assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised or errno set (name, vector, flags): {raised}"
+
+
 @pytest.mark.parametrize("real", REALS)
 @pytest.mark.parametrize("model", [m for m in MODELS if any("prepared" in s for s in
                                                             MANIFEST["models"][m]["functions"].values())])

@@ -76,6 +76,10 @@ def float_text(model: str, name: str, kind: str, accuracy: dict, firmware: dict)
     if dev:
         parts.append(f"{_short(dev['worst'])} from the double build at {dev['points']} test points"
                      + (f", a different status at {dev['status_differs']}" if dev["status_differs"] else ""))
+    raised = firmware.get("exceptions", {}).get(model, {}).get("float", {})
+    if raised.get("raised", {}).get(name):
+        parts.append(f"overflow or invalid at {raised['raised'][name]} of {raised['points']} points of the accurate "
+                     "domain (its far ends exceed float's range)")
     return ("Float build (-DFORCESTAB_REAL=float): " + "; ".join(parts) + ".") if parts else ""
 
 

@@ -71,6 +71,10 @@ EXPONENT = Constraint(2 * sp.pi * _ALPHA * _K * _ZETA < _RANGE, f"2 pi alpha K z
                       "overflow or underflow in products of the entries of e^(Ahat K))")
 EXPONENT_ONE = Constraint(2 * sp.pi * _ALPHA * _ZETA < _RANGE, f"2 pi alpha zeta < {real_text(_RANGE.name)} (no "
                           "overflow or underflow in products of the entries of e^Ahat)")
+_CUBIC = real_constant("FORCESTAB_CUBIC_RANGE")
+CUBIC = Constraint(sp.Or(_K > 1, 2 * sp.pi * _ALPHA * _ZETA < _CUBIC),
+                   f"K >= 2 or 2 pi alpha zeta < {real_text(_CUBIC.name)} (no overflow in the error bounds of the "
+                   "cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat)")
 SCALING = Scaling("dimensionless", (("dt", "alpha"),))
 """The physical mb, k, b, dt reach every method through the generated (15)-(16)."""
 
@@ -173,12 +177,13 @@ def _margins(coeffs) -> list:
     return margins
 
 
-def _accuracy(inputs, note: str = "", joint: bool = False, rtol: float = RTOL, beyond: float = math.inf) -> Accuracy:
+def _accuracy(inputs, note: str = "", joint: bool = False, rtol: float = RTOL, beyond: float = math.inf,
+              bounds: tuple = ()) -> Accuracy:
     """The accurate domain of a function of ``inputs`` (:data:`RANGES`, the bound of
-    :data:`EXPONENT` where K enters)."""
+    :data:`EXPONENT` where K enters, and any further ``bounds``)."""
     return Accuracy(rtol, {n: RANGES[n] for n in inputs if n in RANGES},
-                    (EXPONENT,) if "K" in inputs else (EXPONENT_ONE,) if "zeta" in inputs else (), note, joint,
-                    beyond=beyond)
+                    ((EXPONENT,) if "K" in inputs else (EXPONENT_ONE,) if "zeta" in inputs else ()) + tuple(bounds),
+                    note, joint, beyond=beyond)
 
 
 def derive() -> Derivation:
@@ -326,7 +331,8 @@ def derive() -> Derivation:
                  "(4), (9)", "Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin "
                  "with its error bound; no eigenvalue solver.",
                  domains=domain_k, constraints=structure, definitions=defs_ab + defs_m + cubic_steps + quad_steps,
-                 accuracy=_accuracy(inputs5, "the verdict is decided correctly or undecided", rtol=CHARPOLY_RTOL),
+                 accuracy=_accuracy(inputs5, "the verdict is decided correctly or undecided", rtol=CHARPOLY_RTOL,
+                                    bounds=(CUBIC,)),
                  verdict="stable", gain="P"),
         Function("boundary_gains", ("alpha", "zeta", "K", "R"),
                  tuple(Output(f"P_{name}", g, f"P where the {name} condition of M holds with equality")

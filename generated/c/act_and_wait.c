@@ -33,6 +33,7 @@
 #define FORCESTAB_TANH tanhf
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(5.960464477539063e-08)  /* the unit roundoff of the scalar type */
 #define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
+#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(8.0)  /* x with products of seven factors e^x (and the gain's powers) finite */
 #define FORCESTAB_EXP_RANGE FORCESTAB_R(40.0)  /* x with e^(+-2x) and products of two such factors normal */
 #else
 #define FORCESTAB_R(x) x
@@ -63,6 +64,7 @@
 #define FORCESTAB_TANH tanh
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(1.1102230246251565e-16)  /* the unit roundoff of the scalar type */
 #define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
+#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(80.0)  /* x with products of seven factors e^x (and the gain's powers) finite */
 #define FORCESTAB_EXP_RANGE FORCESTAB_R(350.0)  /* x with e^(+-2x) and products of two such factors normal */
 #endif
 #define FORCESTAB_NAN ((forcestab_real)NAN)
@@ -635,6 +637,7 @@ int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real z
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
     else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 12;
+    else if (!((K > 1) || (2*FORCESTAB_R(3.14159265358979323846)*alpha*zeta < FORCESTAB_CUBIC_RANGE))) status = 13;
 
     prepared->status = status;
     if (status != FORCESTAB_OK) return status;
@@ -905,6 +908,7 @@ int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, for
     else if (!((K >= 1) && (K <= 1000))) status = 10;
     else if (!((R >= 1) && (R <= 999))) status = 11;
     else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 12;
+    else if (!((K > 1) || (2*FORCESTAB_R(3.14159265358979323846)*alpha*zeta < FORCESTAB_CUBIC_RANGE))) status = 13;
 
     if (status != FORCESTAB_OK) {
         *stable = FORCESTAB_NAN;
@@ -1098,6 +1102,7 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
     else if (!((K >= 1) && (K <= 1000))) status = 8;
     else if (!((R >= 1) && (R <= 999))) status = 9;
     else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 10;
+    else if (!((K > 1) || (2*FORCESTAB_R(3.14159265358979323846)*alpha*zeta < FORCESTAB_CUBIC_RANGE))) status = 11;
 
     if (status == FORCESTAB_OK) status = forcestab_act_and_wait_stable_prepare(alpha, zeta, K, R, &prepared);
     if (status == FORCESTAB_OK) {

@@ -8,7 +8,8 @@
  * which its result is accurate to the stated tolerance, and writes NaN into
  * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
  * No floating-point exception (invalid, division by zero, overflow) and no errno
- * at inputs inside the accurate domain.
+ * at inputs inside the accurate domain (in double; the float build states per function
+ * where it was measured to overflow).
  */
 #ifndef FORCESTAB_ACT_AND_WAIT_H
 #define FORCESTAB_ACT_AND_WAIT_H
@@ -228,7 +229,7 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] stable 1 if every multiplier lies inside the unit circle, 0 if not [1]
- * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of the accurate
  * domain: 35 % undecided, 0 wrong verdicts; 0 from the double build at 21 test points, a different
  * status at 1.
@@ -239,6 +240,7 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
  * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
+ * Accurate domain: K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (status 13 otherwise).
 
  * The verdict stable is 1 (stable) or 0 (unstable); where a deciding quantity lies
  * within its error bound the function returns FORCESTAB_EUNDECIDED (NaN in every output).
@@ -359,7 +361,7 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] P_max largest probed P that stable decides stable [1]; +INFINITY if no unstable gain was found
  * @param[out] P_unstable smallest probed P above P_max that stable decides unstable [1]; +INFINITY if no unstable gain was found
- * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): at 300 points of the accurate domain the bracket is at most
  * 0.93 wide relative to its upper end, 0 wrong sides against 50-digit references, 50 % undecided; 0.11
  * from the double build at 21 test points.
@@ -369,6 +371,7 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
  * Accurate domain: 1 <= K <= 1000 (status 8 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 9 otherwise).
  * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 10 otherwise).
+ * Accurate domain: K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (status 11 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;

@@ -8,7 +8,8 @@
  * which its result is accurate to the stated tolerance, and writes NaN into
  * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
  * No floating-point exception (invalid, division by zero, overflow) and no errno
- * at inputs inside the accurate domain.
+ * at inputs inside the accurate domain (in double; the float build states per function
+ * where it was measured to overflow).
  *
  * Exact (the true delay, by D-subdivision, no eigenvalue solver):
  *   forcestab_drill_fstar_exact: upper edge fstar_exact of the stable interval of f
@@ -192,7 +193,8 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error unbounded against 50-digit references at
  * 300 points of the accurate domain (not accurate in float over all of it: use double there); 1.8e-07
- * from the double build at 21 test points.
+ * from the double build at 21 test points; overflow or invalid at 28 of 300 points of the accurate
+ * domain (its far ends exceed float's range).
  * Accurate domain: 0.001 <= alpha <= 1e9 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
@@ -251,7 +253,8 @@ int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, fo
  * Accurate to 1e-9 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error unbounded against 50-digit references at
  * 300 points of the accurate domain (not accurate in float over all of it: use double there); 4.4e-07
- * from the double build at 21 test points.
+ * from the double build at 21 test points; overflow or invalid at 21 of 300 points of the accurate
+ * domain (its far ends exceed float's range).
  * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 14 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 15 otherwise).

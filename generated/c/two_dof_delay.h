@@ -8,7 +8,8 @@
  * which its result is accurate to the stated tolerance, and writes NaN into
  * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
  * No floating-point exception (invalid, division by zero, overflow) and no errno
- * at inputs inside the accurate domain.
+ * at inputs inside the accurate domain (in double; the float build states per function
+ * where it was measured to overflow).
  *
  * Exact (the true delay, by D-subdivision, no eigenvalue solver):
  *   forcestab_two_dof_delay_stable_P_exact: lower edge P_lo and upper edge P_hi of the stable interval of P

@@ -654,7 +654,7 @@ def stable(alpha, zeta, P, K, R):
     """Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -669,7 +669,7 @@ def stable(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat).
         Undecided: if a quantity that decides stable lies within its error bound.
     """
     alpha = _check("alpha", alpha, "positive")
@@ -691,6 +691,8 @@ Raises:
         raise ValueError("stable: outside its accurate domain, which requires 1 <= R <= 999")
     if not ((2*math.pi*K*alpha*zeta < 350.0)):
         raise ValueError("stable: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((K > 1) or (2*math.pi*alpha*zeta < 80.0)):
+        raise ValueError("stable: outside its accurate domain, which requires K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat)")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
@@ -1039,7 +1041,7 @@ def max_stable_P(alpha, zeta, K, R):
     first decided-unstable probe above it (policy of derive.search). Both outputs are
     decided verdicts; the edge lies between them. Assumes no unstable gap below the
     bracket found.
-    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -1054,7 +1056,7 @@ def max_stable_P(alpha, zeta, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat).
             Also if P = 0.0 is already unstable.
         Undecided: if the verdict at P = 0.0 is undecided, or no decided-unstable
             gain follows an undecided one.
@@ -1075,6 +1077,8 @@ Raises:
         raise ValueError("max_stable_P: outside its accurate domain, which requires 1 <= R <= 999")
     if not ((2*math.pi*K*alpha*zeta < 350.0)):
         raise ValueError("max_stable_P: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((K > 1) or (2*math.pi*alpha*zeta < 80.0)):
+        raise ValueError("max_stable_P: outside its accurate domain, which requires K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat)")
 
 
     def _verdict(P):

@@ -44,6 +44,7 @@ def _nested_choice(printer, expr: sp.Piecewise, pattern: str) -> str:
 REAL_CONSTANTS = {
     "FORCESTAB_UNIT_ROUNDOFF": (2.0**-53, 2.0**-24, "the unit roundoff of the scalar type"),
     "FORCESTAB_EPSILON": (2.0**-52, 2.0**-23, "the machine epsilon of the scalar type (twice the unit roundoff)"),
+    "FORCESTAB_CUBIC_RANGE": (80.0, 8.0, "x with products of seven factors e^x (and the gain's powers) finite"),
     "FORCESTAB_EXP_RANGE": (350.0, 40.0, "x with e^(+-2x) and products of two such factors normal"),
 }
 """Constants of the scalar type, as SymPy symbols (:func:`real_constant`): name -> (value
