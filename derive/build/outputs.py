@@ -10,7 +10,7 @@ import sympy as sp
 
 from .. import models, studies
 from ..domains import domain, number
-from . import codegen, dsubdivision, errata, figures, reference, toolchain
+from . import codegen, dsubdivision, errata, figures, firmware, reference, toolchain
 from .codegen.backends import BACKENDS
 from .model import Derivation
 from .study import Study
@@ -46,6 +46,9 @@ def _entry(model: str, fn, kind: str, backends, outputs, parameters) -> dict:
         "accuracy": accuracy,
         **({"verdict": fn.verdict, "undecided_status": "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"}
            if fn.verdict else {}),
+        **({"prepared": {"gain": fn.gain, **{part: f"{BACKENDS['c'].function_symbol(model, fn.name)}_{part}"
+                                             for part in ("prepare", "evaluate", "prepared")}}}
+           if getattr(fn, "gain", "") else {}),
     }
 
 
@@ -121,11 +124,13 @@ def accuracy_rows(derivation: Derivation, measured: dict) -> list[list[str]]:
     """The report's accuracy table of one model: per function (and search, and method's
     decider) the declared tolerance, the measured worst relative error over the backends
     against 50-digit references, the share of undecided verdicts and the wrong ones, from
-    the last differential run (:data:`derive.build.reference.MEASURED`)."""
+    the last differential run (:data:`derive.build.reference.MEASURED`). The float build
+    of the C (its own accuracy, stated in the C headers) is not among the backends."""
     declared = {fn.name: fn for fn in derivation.functions}
     rows, seen = [], {}
     for f in measured.get("models", {}).get(derivation.spec.name, []):
-        seen.setdefault(f["function"], []).append(f)
+        if f["backend"] != reference.FLOAT:
+            seen.setdefault(f["function"], []).append(f)
     for name, figs in seen.items():
         fn = declared.get(name)
         points = min(f["points"] for f in figs)
@@ -192,6 +197,7 @@ def render_all(templates: Path) -> dict[str, str]:
         entries = errata.errata(derivation)
         all_errata.extend(entries)
         views.append(report_view(derivation, study, entries, measured))
+    files.update(firmware.build_files(env, models.names()))
     files["manifest.json"] = _dump(manifest)
     files["errata.json"] = _dump({"generated_by": HEADER, "verdicts": list(errata.VERDICTS),
                                   "factor_means": "printed = factor * derived", "entries": all_errata})

@@ -105,7 +105,7 @@ def zoh(alpha, zeta):
     """Exact zero-order-hold matrices of (18) over one sampling period, every damping case.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (19).
-    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -118,7 +118,7 @@ def zoh(alpha, zeta):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat).
+            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -126,53 +126,57 @@ Raises:
         raise ValueError("zoh: outside its accurate domain, which requires 0.001 <= alpha <= 10")
     if not ((zeta >= 1/1000) and (zeta <= 100)):
         raise ValueError("zoh: outside its accurate domain, which requires 0.001 <= zeta <= 100")
-    if not ((2*math.pi*alpha*zeta < 350)):
-        raise ValueError("zoh: outside its accurate domain, which requires 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat)")
+    if not ((2*math.pi*alpha*zeta < 350.0)):
+        raise ValueError("zoh: outside its accurate domain, which requires 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat)")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
-    w2 = _sqrt(-w1)
-    w3 = math.pi*alpha
-    w4 = 2*w3
-    w5 = w2*w4
-    w6 = math.sin(w5)
-    w7 = w2*math.cos(w5)
-    w8 = w6*zeta + w7
-    w9 = w3*zeta
-    w10 = 2*w9
-    w11 = _exp(-w10)
-    w12 = _div(w11, w2)
-    w13 = (zeta < 1)
-    w14 = _sqrt(w1)
-    w15 = w14*w4
-    w16 = _sinh(w15)
-    w17 = w14*_cosh(w15)
-    w18 = w16*zeta + w17
-    w19 = _div(w11, w14)
-    w20 = (zeta > 1)
-    w21 = w10 + 1
-    w22 = ((w12*w8) if w13 else (w18*w19) if w20 else (w11*w21))
-    w23 = _div(1/math.pi, alpha)
-    w24 = w12*w23
-    w25 = (1/2)*w16
-    w26 = w19*w23
-    w27 = (((1/2)*w24*w6) if w13 else (w25*w26) if w20 else (w11))
-    w28 = 4*w27
-    w29 = (math.pi*math.pi)
-    w30 = (alpha*alpha)
-    w31 = w29*w30
-    w32 = _exp(w10)
-    w33 = _div(1/4, w29*w30)
-    w34 = w14*w32
-    w35 = -w32
-    w36 = ((w12*w33*(w2*w32 - w8)) if w13 else (-w19*w33*(w18 - w34)) if w20 else (_div(w11*w33*(-w21 - w35), w0)))
-    w37 = 4*w31
-    a11 = w22
-    a12 = w27
-    a21 = -w28*w31
-    a22 = w22 - w28*w9
-    b1 = -w36*w37
-    b2 = -w37*(-4*w36*w9 + ((w24*(-w0*w6 + w2*w32*zeta + (1/2)*w6 - w7*zeta)) if w13 else (-w26*(w0*w16 + w17*zeta - w25 - w34*zeta)) if w20 else (_div(w11*w23*(-w35 - w9 - 1), zeta))))
+    w2 = (zeta < 1)
+    w3 = _sqrt((-w1 if w2 else 1))
+    w4 = math.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = math.sin(w6)
+    w8 = w3*math.cos(w6)
+    w9 = w7*zeta + w8
+    w10 = w4*zeta
+    w11 = 2*w10
+    w12 = -w11
+    w13 = _div(_exp((w12 if w2 else 0)), w3)
+    w14 = (zeta >= 1)
+    w15 = (zeta > 1)
+    w16 = w14 and w15
+    w17 = _sqrt((w1 if w16 else 1))
+    w18 = (w17*w5 if w16 else 0)
+    w19 = _sinh(w18)
+    w20 = w17*_cosh(w18)
+    w21 = w19*zeta + w20
+    w22 = _div(_exp((w12 if w16 else 0)), w17)
+    w23 = w11 + 1
+    w24 = w14 and (zeta <= 1)
+    w25 = _exp((w12 if w24 else 0))
+    w26 = ((w13*w9) if w2 else (w21*w22) if w15 else (w23*w25))
+    w27 = _div(1/math.pi, alpha)
+    w28 = w13*w27
+    w29 = (1/2)*w19
+    w30 = w22*w27
+    w31 = (((1/2)*w28*w7) if w2 else (w29*w30) if w15 else (w25))
+    w32 = 4*w31
+    w33 = (math.pi*math.pi)
+    w34 = (alpha*alpha)
+    w35 = w33*w34
+    w36 = _exp((w11 if w2 else 0))
+    w37 = _div(1/4, w33*w34)
+    w38 = w17*_exp((w11 if w16 else 0))
+    w39 = -_exp((w11 if w24 else 0))
+    w40 = ((w13*w37*(w3*w36 - w9)) if w2 else (-w22*w37*(w21 - w38)) if w15 else (_div(w25*w37*(-w23 - w39), w0)))
+    w41 = 4*w35
+    a11 = w26
+    a12 = w31
+    a21 = -w32*w35
+    a22 = -w10*w32 + w26
+    b1 = -w40*w41
+    b2 = -w41*(-4*w10*w40 + ((w28*(-w0*w7 + w3*w36*zeta + (1/2)*w7 - w8*zeta)) if w2 else (-w30*(w0*w19 + w20*zeta - w29 - w38*zeta)) if w15 else (_div(w25*w27*(-w10 - w39 - 1), zeta))))
     return {
         "A": ((a11, a12, ), (a21, a22, ), ),
         "B": ((b1, ), (b2, ), ),
@@ -183,7 +187,7 @@ def continuous_map(alpha, zeta, P):
     """Map of the continuous controller over one sampling period (R = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (3)-(4), (19).
-    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -196,7 +200,7 @@ def continuous_map(alpha, zeta, P):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat).
+            or the condition that fails: 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -207,53 +211,57 @@ Raises:
         raise ValueError("continuous_map: outside its accurate domain, which requires 0.001 <= zeta <= 100")
     if not ((P >= -1000) and (P <= 1000)):
         raise ValueError("continuous_map: outside its accurate domain, which requires -1000 <= P <= 1000")
-    if not ((2*math.pi*alpha*zeta < 350)):
-        raise ValueError("continuous_map: outside its accurate domain, which requires 2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat)")
+    if not ((2*math.pi*alpha*zeta < 350.0)):
+        raise ValueError("continuous_map: outside its accurate domain, which requires 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat)")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
-    w2 = _sqrt(-w1)
-    w3 = math.pi*alpha
-    w4 = 2*w3
-    w5 = w2*w4
-    w6 = math.sin(w5)
-    w7 = w2*math.cos(w5)
-    w8 = w6*zeta + w7
-    w9 = w3*zeta
-    w10 = 2*w9
-    w11 = _exp(-w10)
-    w12 = _div(w11, w2)
-    w13 = (zeta < 1)
-    w14 = _sqrt(w1)
-    w15 = w14*w4
-    w16 = _sinh(w15)
-    w17 = w14*_cosh(w15)
-    w18 = w16*zeta + w17
-    w19 = _div(w11, w14)
-    w20 = (zeta > 1)
-    w21 = w10 + 1
-    w22 = ((w12*w8) if w13 else (w18*w19) if w20 else (w11*w21))
-    w23 = _div(1/math.pi, alpha)
-    w24 = w12*w23
-    w25 = (1/2)*w16
-    w26 = w19*w23
-    w27 = (((1/2)*w24*w6) if w13 else (w25*w26) if w20 else (w11))
-    w28 = 4*w27
-    w29 = (math.pi*math.pi)
-    w30 = (alpha*alpha)
-    w31 = w29*w30
-    w32 = _exp(w10)
-    w33 = _div(1/4, w29*w30)
-    w34 = w14*w32
-    w35 = -w32
-    w36 = ((w12*w33*(w2*w32 - w8)) if w13 else (-w19*w33*(w18 - w34)) if w20 else (_div(w11*w33*(-w21 - w35), w0)))
-    w37 = 4*w31
-    a11 = w22
-    a12 = w27
-    a21 = -w28*w31
-    a22 = w22 - w28*w9
-    b1 = -w36*w37
-    b2 = -w37*(-4*w36*w9 + ((w24*(-w0*w6 + w2*w32*zeta + (1/2)*w6 - w7*zeta)) if w13 else (-w26*(w0*w16 + w17*zeta - w25 - w34*zeta)) if w20 else (_div(w11*w23*(-w35 - w9 - 1), zeta))))
+    w2 = (zeta < 1)
+    w3 = _sqrt((-w1 if w2 else 1))
+    w4 = math.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = math.sin(w6)
+    w8 = w3*math.cos(w6)
+    w9 = w7*zeta + w8
+    w10 = w4*zeta
+    w11 = 2*w10
+    w12 = -w11
+    w13 = _div(_exp((w12 if w2 else 0)), w3)
+    w14 = (zeta >= 1)
+    w15 = (zeta > 1)
+    w16 = w14 and w15
+    w17 = _sqrt((w1 if w16 else 1))
+    w18 = (w17*w5 if w16 else 0)
+    w19 = _sinh(w18)
+    w20 = w17*_cosh(w18)
+    w21 = w19*zeta + w20
+    w22 = _div(_exp((w12 if w16 else 0)), w17)
+    w23 = w11 + 1
+    w24 = w14 and (zeta <= 1)
+    w25 = _exp((w12 if w24 else 0))
+    w26 = ((w13*w9) if w2 else (w21*w22) if w15 else (w23*w25))
+    w27 = _div(1/math.pi, alpha)
+    w28 = w13*w27
+    w29 = (1/2)*w19
+    w30 = w22*w27
+    w31 = (((1/2)*w28*w7) if w2 else (w29*w30) if w15 else (w25))
+    w32 = 4*w31
+    w33 = (math.pi*math.pi)
+    w34 = (alpha*alpha)
+    w35 = w33*w34
+    w36 = _exp((w11 if w2 else 0))
+    w37 = _div(1/4, w33*w34)
+    w38 = w17*_exp((w11 if w16 else 0))
+    w39 = -_exp((w11 if w24 else 0))
+    w40 = ((w13*w37*(w3*w36 - w9)) if w2 else (-w22*w37*(w21 - w38)) if w15 else (_div(w25*w37*(-w23 - w39), w0)))
+    w41 = 4*w35
+    a11 = w26
+    a12 = w31
+    a21 = -w32*w35
+    a22 = -w10*w32 + w26
+    b1 = -w40*w41
+    b2 = -w41*(-4*w10*w40 + ((w28*(-w0*w7 + w3*w36*zeta + (1/2)*w7 - w8*zeta)) if w2 else (-w30*(w0*w19 + w20*zeta - w29 - w38*zeta)) if w15 else (_div(w25*w27*(-w10 - w39 - 1), zeta))))
     return {
         "Psi": ((a11, a12, b1, ), (a21, a22, b2, ), (P, 0, 0, ), ),
     }
@@ -263,7 +271,7 @@ def act_and_wait_map(alpha, zeta, P, K, R):
     """Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9), (19).
-    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -278,7 +286,7 @@ def act_and_wait_map(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -297,72 +305,78 @@ Raises:
         raise ValueError("act_and_wait_map: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("act_and_wait_map: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 350)):
-        raise ValueError("act_and_wait_map: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("act_and_wait_map: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
-    w2 = _sqrt(-w1)
-    w3 = math.pi*alpha
-    w4 = 2*w3
-    w5 = w2*w4
-    w6 = K*w5
-    w7 = math.sin(w6)
-    w8 = w3*zeta
-    w9 = 2*w8
-    w10 = K*w9
-    w11 = _exp(-w10)
-    w12 = _div(1, w2)
-    w13 = w11*w12
-    w14 = (zeta < 1)
-    w15 = _sqrt(w1)
-    w16 = w15*w4
-    w17 = K*w16
-    w18 = _sinh(w17)
-    w19 = _div(1, w15)
-    w20 = w11*w19
-    w21 = (zeta > 1)
-    w22 = ((w13*(w2*math.cos(w6) + w7*zeta)) if w14 else (w20*(w15*_cosh(w17) + w18*zeta)) if w21 else (w11*(w10 + 1)))
-    w23 = _div(1/math.pi, alpha)
-    w24 = (1/2)*w23
-    w25 = ((w13*w24*w7) if w14 else (w18*w20*w24) if w21 else (K*w11))
-    w26 = 4*w25
-    w27 = (math.pi*math.pi)
-    w28 = (alpha*alpha)
-    w29 = w27*w28
-    w30 = K - R - 1
-    w31 = w30*w5
-    w32 = math.sin(w31)
-    w33 = w30*w9
-    w34 = _exp(-w33)
-    w35 = w12*w34
-    w36 = w16*w30
-    w37 = _sinh(w36)
-    w38 = w19*w34
-    w39 = ((w35*(w2*math.cos(w31) + w32*zeta)) if w14 else (w38*(w15*_cosh(w36) + w37*zeta)) if w21 else (w34*(w33 + 1)))
-    w40 = math.sin(w5)
-    w41 = _exp(w9)
-    w42 = w2*math.cos(w5)
-    w43 = _exp(-w9)
-    w44 = w12*w43
-    w45 = _div(1/4, w27*w28)
-    w46 = _sinh(w16)
-    w47 = w15*w41
-    w48 = w15*_cosh(w16)
-    w49 = w43*w45
-    w50 = 1 - w41
-    w51 = ((w44*w45*(w2*w41 - w40*zeta - w42)) if w14 else (-w19*w49*(w46*zeta - w47 + w48)) if w21 else (_div(w49*(-w50 - w9), w0)))
-    w52 = 4*w51
-    w53 = ((w24*w32*w35) if w14 else (w24*w37*w38) if w21 else (w30*w34))
-    w54 = 4*w53
-    w55 = w23*w43
-    w56 = w29*(-w52*w8 + ((w23*w44*(-w0*w40 + w2*w41*zeta + (1/2)*w40 - w42*zeta)) if w14 else (-w19*w55*(w0*w46 - 1/2*w46 - w47*zeta + w48*zeta)) if w21 else (_div(w55*(-w50 - w8), zeta))))
-    p11 = w22
-    p12 = w25
-    p21 = -w26*w29
-    p22 = w22 - w26*w8
-    q1 = -w29*w39*w52 - w54*w56
-    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w51*w53 - 4*w56*(w39 - w54*w8)
+    w2 = (zeta < 1)
+    w3 = _sqrt((-w1 if w2 else 1))
+    w4 = math.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = K*w6
+    w8 = math.sin(w7)
+    w9 = _div(1, w3)
+    w10 = w4*zeta
+    w11 = 2*w10
+    w12 = K*w11
+    w13 = -w12
+    w14 = w9*_exp((w13 if w2 else 0))
+    w15 = (zeta >= 1)
+    w16 = (zeta > 1)
+    w17 = w15 and w16
+    w18 = _sqrt((w1 if w17 else 1))
+    w19 = w18*w5
+    w20 = (K*w19 if w17 else 0)
+    w21 = _sinh(w20)
+    w22 = _div(1, w18)
+    w23 = w22*_exp((w13 if w17 else 0))
+    w24 = w15 and (zeta <= 1)
+    w25 = _exp((w13 if w24 else 0))
+    w26 = ((w14*(w3*math.cos(w7) + w8*zeta)) if w2 else (w23*(w18*_cosh(w20) + w21*zeta)) if w16 else (w25*(w12 + 1)))
+    w27 = _div(1/math.pi, alpha)
+    w28 = (1/2)*w27
+    w29 = ((w14*w28*w8) if w2 else (w21*w23*w28) if w16 else (K*w25))
+    w30 = 4*w29
+    w31 = (math.pi*math.pi)
+    w32 = (alpha*alpha)
+    w33 = w31*w32
+    w34 = K - R - 1
+    w35 = w34*w6
+    w36 = math.sin(w35)
+    w37 = w11*w34
+    w38 = -w37
+    w39 = w9*_exp((w38 if w2 else 0))
+    w40 = (w19*w34 if w17 else 0)
+    w41 = _sinh(w40)
+    w42 = w22*_exp((w38 if w17 else 0))
+    w43 = _exp((w38 if w24 else 0))
+    w44 = ((w39*(w3*math.cos(w35) + w36*zeta)) if w2 else (w42*(w18*_cosh(w40) + w41*zeta)) if w16 else (w43*(w37 + 1)))
+    w45 = math.sin(w6)
+    w46 = _exp((w11 if w2 else 0))
+    w47 = w3*math.cos(w6)
+    w48 = -w11
+    w49 = w9*_exp((w48 if w2 else 0))
+    w50 = _div(1/4, w31*w32)
+    w51 = (w19 if w17 else 0)
+    w52 = _sinh(w51)
+    w53 = w18*_exp((w11 if w17 else 0))
+    w54 = w18*_cosh(w51)
+    w55 = w22*_exp((w48 if w17 else 0))
+    w56 = _exp((w48 if w24 else 0))
+    w57 = 1 - _exp((w11 if w24 else 0))
+    w58 = ((w49*w50*(w3*w46 - w45*zeta - w47)) if w2 else (-w50*w55*(w52*zeta - w53 + w54)) if w16 else (_div(w50*w56*(-w11 - w57), w0)))
+    w59 = 4*w58
+    w60 = ((w28*w36*w39) if w2 else (w28*w41*w42) if w16 else (w34*w43))
+    w61 = 4*w60
+    w62 = w33*(-w10*w59 + ((w27*w49*(-w0*w45 + w3*w46*zeta + (1/2)*w45 - w47*zeta)) if w2 else (-w27*w55*(w0*w52 - 1/2*w52 - w53*zeta + w54*zeta)) if w16 else (_div(w27*w56*(-w10 - w57), zeta))))
+    p11 = w26
+    p12 = w29
+    p21 = -w30*w33
+    p22 = -w10*w30 + w26
+    q1 = -w33*w44*w59 - w61*w62
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w58*w60 - 4*w62*(-w10*w61 + w44)
     return {
         "M": ((P*q1 + p11, p12, ), (P*q2 + p21, p22, ), ),
     }
@@ -372,7 +386,7 @@ def monodromy(alpha, zeta, P, K, R):
     """A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -387,7 +401,7 @@ def monodromy(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -406,89 +420,96 @@ Raises:
         raise ValueError("monodromy: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("monodromy: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 350)):
-        raise ValueError("monodromy: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("monodromy: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
-    w2 = _sqrt(-w1)
-    w3 = math.pi*alpha
-    w4 = 2*w3
-    w5 = w2*w4
-    w6 = math.sin(w5)
-    w7 = w2*math.cos(w5)
-    w8 = w6*zeta + w7
-    w9 = w3*zeta
-    w10 = 2*w9
-    w11 = _exp(-w10)
-    w12 = _div(1, w2)
-    w13 = w11*w12
-    w14 = (zeta < 1)
-    w15 = _sqrt(w1)
-    w16 = w15*w4
-    w17 = _sinh(w16)
-    w18 = w15*_cosh(w16)
-    w19 = w17*zeta + w18
-    w20 = _div(1, w15)
-    w21 = w11*w20
-    w22 = (zeta > 1)
-    w23 = w10 + 1
-    w24 = ((w13*w8) if w14 else (w19*w21) if w22 else (w11*w23))
-    w25 = _div(1/math.pi, alpha)
-    w26 = w13*w25
-    w27 = (1/2)*w17
-    w28 = w21*w25
-    w29 = (((1/2)*w26*w6) if w14 else (w27*w28) if w22 else (w11))
-    w30 = 4*w29
-    w31 = (math.pi*math.pi)
-    w32 = (alpha*alpha)
-    w33 = w31*w32
-    w34 = _exp(w10)
-    w35 = _div(1/4, w31*w32)
-    w36 = w15*w34
-    w37 = -w34
-    w38 = ((w13*w35*(w2*w34 - w8)) if w14 else (-w21*w35*(w19 - w36)) if w22 else (_div(w11*w35*(-w23 - w37), w0)))
-    w39 = 4*w33
-    w40 = w38*w39
-    w41 = 4*w9
-    w42 = w39*(-w38*w41 + ((w26*(-w0*w6 + w2*w34*zeta + (1/2)*w6 - w7*zeta)) if w14 else (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) if w22 else (_div(w11*w25*(-w37 - w9 - 1), zeta))))
-    w43 = K*w5
-    w44 = math.sin(w43)
-    w45 = K*w10
-    w46 = _exp(-w45)
-    w47 = w12*w46
-    w48 = K*w16
-    w49 = _sinh(w48)
-    w50 = w20*w46
-    w51 = ((w47*(w2*math.cos(w43) + w44*zeta)) if w14 else (w50*(w15*_cosh(w48) + w49*zeta)) if w22 else (w46*(w45 + 1)))
-    w52 = (1/2)*w25
-    w53 = ((w44*w47*w52) if w14 else (w49*w50*w52) if w22 else (K*w46))
-    w54 = K - R - 1
-    w55 = w5*w54
-    w56 = math.sin(w55)
-    w57 = w10*w54
-    w58 = _exp(-w57)
-    w59 = w12*w58
-    w60 = w16*w54
-    w61 = _sinh(w60)
-    w62 = w20*w58
-    w63 = ((w59*(w2*math.cos(w55) + w56*zeta)) if w14 else (w62*(w15*_cosh(w60) + w61*zeta)) if w22 else (w58*(w57 + 1)))
-    w64 = ((w52*w56*w59) if w14 else (w52*w61*w62) if w22 else (w54*w58))
-    a11 = w24
-    a12 = w29
-    a21 = -w30*w33
-    a22 = w24 - w30*w9
-    b1 = -w40
-    b2 = -w42
-    p11 = w51
-    p12 = w53
-    p21 = -w39*w53
-    p22 = -w41*w53 + w51
-    q1 = -w40*w63 - w42*w64
-    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w38*w64 - w42*(-w41*w64 + w63)
-    w65 = (K == 1) and (R == 1)
+    w2 = (zeta < 1)
+    w3 = _sqrt((-w1 if w2 else 1))
+    w4 = math.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = math.sin(w6)
+    w8 = w3*math.cos(w6)
+    w9 = w7*zeta + w8
+    w10 = _div(1, w3)
+    w11 = w4*zeta
+    w12 = 2*w11
+    w13 = -w12
+    w14 = w10*_exp((w13 if w2 else 0))
+    w15 = (zeta >= 1)
+    w16 = (zeta > 1)
+    w17 = w15 and w16
+    w18 = _sqrt((w1 if w17 else 1))
+    w19 = w18*w5
+    w20 = (w19 if w17 else 0)
+    w21 = _sinh(w20)
+    w22 = w18*_cosh(w20)
+    w23 = w21*zeta + w22
+    w24 = _div(1, w18)
+    w25 = w24*_exp((w13 if w17 else 0))
+    w26 = w12 + 1
+    w27 = w15 and (zeta <= 1)
+    w28 = _exp((w13 if w27 else 0))
+    w29 = ((w14*w9) if w2 else (w23*w25) if w16 else (w26*w28))
+    w30 = _div(1/math.pi, alpha)
+    w31 = w14*w30
+    w32 = (1/2)*w21
+    w33 = w25*w30
+    w34 = (((1/2)*w31*w7) if w2 else (w32*w33) if w16 else (w28))
+    w35 = 4*w34
+    w36 = (math.pi*math.pi)
+    w37 = (alpha*alpha)
+    w38 = w36*w37
+    w39 = _exp((w12 if w2 else 0))
+    w40 = _div(1/4, w36*w37)
+    w41 = w18*_exp((w12 if w17 else 0))
+    w42 = -_exp((w12 if w27 else 0))
+    w43 = ((w14*w40*(w3*w39 - w9)) if w2 else (-w25*w40*(w23 - w41)) if w16 else (_div(w28*w40*(-w26 - w42), w0)))
+    w44 = 4*w38
+    w45 = w43*w44
+    w46 = 4*w11
+    w47 = w44*(-w43*w46 + ((w31*(-w0*w7 + w3*w39*zeta + (1/2)*w7 - w8*zeta)) if w2 else (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) if w16 else (_div(w28*w30*(-w11 - w42 - 1), zeta))))
+    w48 = K*w6
+    w49 = math.sin(w48)
+    w50 = K*w12
+    w51 = -w50
+    w52 = w10*_exp((w51 if w2 else 0))
+    w53 = (K*w19 if w17 else 0)
+    w54 = _sinh(w53)
+    w55 = w24*_exp((w51 if w17 else 0))
+    w56 = _exp((w51 if w27 else 0))
+    w57 = ((w52*(w3*math.cos(w48) + w49*zeta)) if w2 else (w55*(w18*_cosh(w53) + w54*zeta)) if w16 else (w56*(w50 + 1)))
+    w58 = (1/2)*w30
+    w59 = ((w49*w52*w58) if w2 else (w54*w55*w58) if w16 else (K*w56))
+    w60 = K - R - 1
+    w61 = w6*w60
+    w62 = math.sin(w61)
+    w63 = w12*w60
+    w64 = -w63
+    w65 = w10*_exp((w64 if w2 else 0))
+    w66 = (w19*w60 if w17 else 0)
+    w67 = _sinh(w66)
+    w68 = w24*_exp((w64 if w17 else 0))
+    w69 = _exp((w64 if w27 else 0))
+    w70 = ((w65*(w3*math.cos(w61) + w62*zeta)) if w2 else (w68*(w18*_cosh(w66) + w67*zeta)) if w16 else (w69*(w63 + 1)))
+    w71 = ((w58*w62*w65) if w2 else (w58*w67*w68) if w16 else (w60*w69))
+    a11 = w29
+    a12 = w34
+    a21 = -w35*w38
+    a22 = -w11*w35 + w29
+    b1 = -w45
+    b2 = -w47
+    p11 = w57
+    p12 = w59
+    p21 = -w44*w59
+    p22 = -w46*w59 + w57
+    q1 = -w45*w70 - w47*w71
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w43*w71 - w47*(-w46*w71 + w70)
+    w72 = (K == 1) and (R == 1)
     return {
-        "Phi": ((((a11) if w65 else (P*q1 + p11)), ((a12) if w65 else (p12)), ((b1) if w65 else (0)), ), (((a21) if w65 else (P*q2 + p21)), ((a22) if w65 else (p22)), ((b2) if w65 else (0)), ), (((P) if w65 else (0)), 0, 0, ), ),
+        "Phi": ((((a11) if w72 else (P*q1 + p11)), ((a12) if w72 else (p12)), ((b1) if w72 else (0)), ), (((a21) if w72 else (P*q2 + p21)), ((a22) if w72 else (p22)), ((b2) if w72 else (0)), ), (((P) if w72 else (0)), 0, 0, ), ),
     }
 
 
@@ -496,7 +517,7 @@ def charpoly(alpha, zeta, P, K, R):
     """Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -514,7 +535,7 @@ def charpoly(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -533,92 +554,99 @@ Raises:
         raise ValueError("charpoly: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("charpoly: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 350)):
-        raise ValueError("charpoly: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("charpoly: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
-    w2 = _sqrt(-w1)
-    w3 = math.pi*alpha
-    w4 = 2*w3
-    w5 = w2*w4
-    w6 = math.sin(w5)
-    w7 = w2*math.cos(w5)
-    w8 = w6*zeta + w7
-    w9 = w3*zeta
-    w10 = 2*w9
-    w11 = _exp(-w10)
-    w12 = _div(1, w2)
-    w13 = w11*w12
-    w14 = (zeta < 1)
-    w15 = _sqrt(w1)
-    w16 = w15*w4
-    w17 = _sinh(w16)
-    w18 = w15*_cosh(w16)
-    w19 = w17*zeta + w18
-    w20 = _div(1, w15)
-    w21 = w11*w20
-    w22 = (zeta > 1)
-    w23 = w10 + 1
-    w24 = ((w13*w8) if w14 else (w19*w21) if w22 else (w11*w23))
-    w25 = _div(1/math.pi, alpha)
-    w26 = w13*w25
-    w27 = (1/2)*w17
-    w28 = w21*w25
-    w29 = (((1/2)*w26*w6) if w14 else (w27*w28) if w22 else (w11))
-    w30 = 4*w29
-    w31 = (math.pi*math.pi)
-    w32 = (alpha*alpha)
-    w33 = w31*w32
-    w34 = _exp(w10)
-    w35 = _div(1/4, w31*w32)
-    w36 = w15*w34
-    w37 = -w34
-    w38 = ((w13*w35*(w2*w34 - w8)) if w14 else (-w21*w35*(w19 - w36)) if w22 else (_div(w11*w35*(-w23 - w37), w0)))
-    w39 = 4*w33
-    w40 = w38*w39
-    w41 = 4*w9
-    w42 = w39*(-w38*w41 + ((w26*(-w0*w6 + w2*w34*zeta + (1/2)*w6 - w7*zeta)) if w14 else (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) if w22 else (_div(w11*w25*(-w37 - w9 - 1), zeta))))
-    w43 = K*w5
-    w44 = math.sin(w43)
-    w45 = K*w10
-    w46 = _exp(-w45)
-    w47 = w12*w46
-    w48 = K*w16
-    w49 = _sinh(w48)
-    w50 = w20*w46
-    w51 = ((w47*(w2*math.cos(w43) + w44*zeta)) if w14 else (w50*(w15*_cosh(w48) + w49*zeta)) if w22 else (w46*(w45 + 1)))
-    w52 = (1/2)*w25
-    w53 = ((w44*w47*w52) if w14 else (w49*w50*w52) if w22 else (K*w46))
-    w54 = K - R - 1
-    w55 = w5*w54
-    w56 = math.sin(w55)
-    w57 = w10*w54
-    w58 = _exp(-w57)
-    w59 = w12*w58
-    w60 = w16*w54
-    w61 = _sinh(w60)
-    w62 = w20*w58
-    w63 = ((w59*(w2*math.cos(w55) + w56*zeta)) if w14 else (w62*(w15*_cosh(w60) + w61*zeta)) if w22 else (w58*(w57 + 1)))
-    w64 = ((w52*w56*w59) if w14 else (w52*w61*w62) if w22 else (w54*w58))
-    a11 = w24
-    a12 = w29
-    a21 = -w30*w33
-    a22 = w24 - w30*w9
-    b1 = -w40
-    b2 = -w42
-    p11 = w51
-    p12 = w53
-    p21 = -w39*w53
-    p22 = -w41*w53 + w51
-    q1 = -w40*w63 - w42*w64
-    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w38*w64 - w42*(-w41*w64 + w63)
-    w65 = (K == 1) and (R == 1)
+    w2 = (zeta < 1)
+    w3 = _sqrt((-w1 if w2 else 1))
+    w4 = math.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = math.sin(w6)
+    w8 = w3*math.cos(w6)
+    w9 = w7*zeta + w8
+    w10 = _div(1, w3)
+    w11 = w4*zeta
+    w12 = 2*w11
+    w13 = -w12
+    w14 = w10*_exp((w13 if w2 else 0))
+    w15 = (zeta >= 1)
+    w16 = (zeta > 1)
+    w17 = w15 and w16
+    w18 = _sqrt((w1 if w17 else 1))
+    w19 = w18*w5
+    w20 = (w19 if w17 else 0)
+    w21 = _sinh(w20)
+    w22 = w18*_cosh(w20)
+    w23 = w21*zeta + w22
+    w24 = _div(1, w18)
+    w25 = w24*_exp((w13 if w17 else 0))
+    w26 = w12 + 1
+    w27 = w15 and (zeta <= 1)
+    w28 = _exp((w13 if w27 else 0))
+    w29 = ((w14*w9) if w2 else (w23*w25) if w16 else (w26*w28))
+    w30 = _div(1/math.pi, alpha)
+    w31 = w14*w30
+    w32 = (1/2)*w21
+    w33 = w25*w30
+    w34 = (((1/2)*w31*w7) if w2 else (w32*w33) if w16 else (w28))
+    w35 = 4*w34
+    w36 = (math.pi*math.pi)
+    w37 = (alpha*alpha)
+    w38 = w36*w37
+    w39 = _exp((w12 if w2 else 0))
+    w40 = _div(1/4, w36*w37)
+    w41 = w18*_exp((w12 if w17 else 0))
+    w42 = -_exp((w12 if w27 else 0))
+    w43 = ((w14*w40*(w3*w39 - w9)) if w2 else (-w25*w40*(w23 - w41)) if w16 else (_div(w28*w40*(-w26 - w42), w0)))
+    w44 = 4*w38
+    w45 = w43*w44
+    w46 = 4*w11
+    w47 = w44*(-w43*w46 + ((w31*(-w0*w7 + w3*w39*zeta + (1/2)*w7 - w8*zeta)) if w2 else (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) if w16 else (_div(w28*w30*(-w11 - w42 - 1), zeta))))
+    w48 = K*w6
+    w49 = math.sin(w48)
+    w50 = K*w12
+    w51 = -w50
+    w52 = w10*_exp((w51 if w2 else 0))
+    w53 = (K*w19 if w17 else 0)
+    w54 = _sinh(w53)
+    w55 = w24*_exp((w51 if w17 else 0))
+    w56 = _exp((w51 if w27 else 0))
+    w57 = ((w52*(w3*math.cos(w48) + w49*zeta)) if w2 else (w55*(w18*_cosh(w53) + w54*zeta)) if w16 else (w56*(w50 + 1)))
+    w58 = (1/2)*w30
+    w59 = ((w49*w52*w58) if w2 else (w54*w55*w58) if w16 else (K*w56))
+    w60 = K - R - 1
+    w61 = w6*w60
+    w62 = math.sin(w61)
+    w63 = w12*w60
+    w64 = -w63
+    w65 = w10*_exp((w64 if w2 else 0))
+    w66 = (w19*w60 if w17 else 0)
+    w67 = _sinh(w66)
+    w68 = w24*_exp((w64 if w17 else 0))
+    w69 = _exp((w64 if w27 else 0))
+    w70 = ((w65*(w3*math.cos(w61) + w62*zeta)) if w2 else (w68*(w18*_cosh(w66) + w67*zeta)) if w16 else (w69*(w63 + 1)))
+    w71 = ((w58*w62*w65) if w2 else (w58*w67*w68) if w16 else (w60*w69))
+    a11 = w29
+    a12 = w34
+    a21 = -w35*w38
+    a22 = -w11*w35 + w29
+    b1 = -w45
+    b2 = -w47
+    p11 = w57
+    p12 = w59
+    p21 = -w44*w59
+    p22 = -w46*w59 + w57
+    q1 = -w45*w70 - w47*w71
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w43*w71 - w47*(-w46*w71 + w70)
+    w72 = (K == 1) and (R == 1)
     return {
-        "a0": ((1) if w65 else (0)),
-        "a1": ((-a11 - a22) if w65 else (1)),
-        "a2": ((-P*b1 + a11*a22 - a12*a21) if w65 else (-P*q1 - p11 - p22)),
-        "a3": ((-P*a12*b2 + P*a22*b1) if w65 else (-P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21)),
+        "a0": ((1) if w72 else (0)),
+        "a1": ((-a11 - a22) if w72 else (1)),
+        "a2": ((-P*b1 + a11*a22 - a12*a21) if w72 else (-P*q1 - p11 - p22)),
+        "a3": ((-P*a12*b2 + P*a22*b1) if w72 else (-P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21)),
     }
 
 
@@ -626,7 +654,7 @@ def stable(alpha, zeta, P, K, R):
     """Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
-    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -641,7 +669,7 @@ def stable(alpha, zeta, P, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat).
         Undecided: if a quantity that decides stable lies within its error bound.
     """
     alpha = _check("alpha", alpha, "positive")
@@ -661,170 +689,182 @@ Raises:
         raise ValueError("stable: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("stable: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 350)):
-        raise ValueError("stable: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("stable: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((K > 1) or (2*math.pi*alpha*zeta < 80.0)):
+        raise ValueError("stable: outside its accurate domain, which requires K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat)")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
-    w2 = _sqrt(-w1)
-    w3 = math.pi*alpha
-    w4 = 2*w3
-    w5 = w2*w4
-    w6 = math.sin(w5)
-    w7 = w2*math.cos(w5)
-    w8 = w6*zeta + w7
-    w9 = w3*zeta
-    w10 = 2*w9
-    w11 = _exp(-w10)
-    w12 = _div(1, w2)
-    w13 = w11*w12
-    w14 = (zeta < 1)
-    w15 = _sqrt(w1)
-    w16 = w15*w4
-    w17 = _sinh(w16)
-    w18 = w15*_cosh(w16)
-    w19 = w17*zeta + w18
-    w20 = _div(1, w15)
-    w21 = w11*w20
-    w22 = (zeta > 1)
-    w23 = w10 + 1
-    w24 = ((w13*w8) if w14 else (w19*w21) if w22 else (w11*w23))
-    w25 = _div(1/math.pi, alpha)
-    w26 = w13*w25
-    w27 = (1/2)*w17
-    w28 = w21*w25
-    w29 = (((1/2)*w26*w6) if w14 else (w27*w28) if w22 else (w11))
-    w30 = 4*w29
-    w31 = (math.pi*math.pi)
-    w32 = (alpha*alpha)
-    w33 = w31*w32
-    w34 = _exp(w10)
-    w35 = _div(1/4, w31*w32)
-    w36 = w15*w34
-    w37 = -w34
-    w38 = ((w13*w35*(w2*w34 - w8)) if w14 else (-w21*w35*(w19 - w36)) if w22 else (_div(w11*w35*(-w23 - w37), w0)))
-    w39 = 4*w33
-    w40 = w38*w39
-    w41 = 4*w9
-    w42 = w39*(-w38*w41 + ((w26*(-w0*w6 + w2*w34*zeta + (1/2)*w6 - w7*zeta)) if w14 else (-w28*(w0*w17 + w18*zeta - w27 - w36*zeta)) if w22 else (_div(w11*w25*(-w37 - w9 - 1), zeta))))
-    w43 = K*w5
-    w44 = math.sin(w43)
-    w45 = K*w10
-    w46 = _exp(-w45)
-    w47 = w12*w46
-    w48 = K*w16
-    w49 = _sinh(w48)
-    w50 = w20*w46
-    w51 = ((w47*(w2*math.cos(w43) + w44*zeta)) if w14 else (w50*(w15*_cosh(w48) + w49*zeta)) if w22 else (w46*(w45 + 1)))
-    w52 = (1/2)*w25
-    w53 = ((w44*w47*w52) if w14 else (w49*w50*w52) if w22 else (K*w46))
-    w54 = K - R - 1
-    w55 = w5*w54
-    w56 = math.sin(w55)
-    w57 = w10*w54
-    w58 = _exp(-w57)
-    w59 = w12*w58
-    w60 = w16*w54
-    w61 = _sinh(w60)
-    w62 = w20*w58
-    w63 = ((w59*(w2*math.cos(w55) + w56*zeta)) if w14 else (w62*(w15*_cosh(w60) + w61*zeta)) if w22 else (w58*(w57 + 1)))
-    w64 = ((w52*w56*w59) if w14 else (w52*w61*w62) if w22 else (w54*w58))
-    a11 = w24
-    a12 = w29
-    a21 = -w30*w33
-    a22 = w24 - w30*w9
-    w65 = a11 + a22
-    b1 = -w40
-    w66 = P*b1 - a11*a22 + a12*a21
-    b2 = -w42
-    w67 = P*a12*b2 - P*a22*b1
-    p11 = w51
-    p12 = w53
-    p21 = -w39*w53
-    p22 = -w41*w53 + w51
-    q1 = -w40*w63 - w42*w64
-    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w38*w64 - w42*(-w41*w64 + w63)
-    scc0 = -w65
-    w68 = abs(scc0)
-    scc1 = -w66
-    w69 = abs(scc1)
-    scc2 = -w67
-    w70 = abs(scc2)
-    scc3 = 1.0e-11*max(1, abs(w65), abs(w66), abs(w67))
-    scc4 = w65
-    scc5 = w66
-    scc6 = w67
-    scc7 = 1.11022302462516e-16*w68
-    scc8 = 1.11022302462516e-16*w69
-    scc9 = 1.11022302462516e-16*w70
+    w2 = (zeta < 1)
+    w3 = _sqrt((-w1 if w2 else 1))
+    w4 = math.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = math.sin(w6)
+    w8 = w3*math.cos(w6)
+    w9 = w7*zeta + w8
+    w10 = _div(1, w3)
+    w11 = w4*zeta
+    w12 = 2*w11
+    w13 = -w12
+    w14 = w10*_exp((w13 if w2 else 0))
+    w15 = (zeta >= 1)
+    w16 = (zeta > 1)
+    w17 = w15 and w16
+    w18 = _sqrt((w1 if w17 else 1))
+    w19 = w18*w5
+    w20 = (w19 if w17 else 0)
+    w21 = _sinh(w20)
+    w22 = w18*_cosh(w20)
+    w23 = w21*zeta + w22
+    w24 = _div(1, w18)
+    w25 = w24*_exp((w13 if w17 else 0))
+    w26 = w12 + 1
+    w27 = w15 and (zeta <= 1)
+    w28 = _exp((w13 if w27 else 0))
+    w29 = ((w14*w9) if w2 else (w23*w25) if w16 else (w26*w28))
+    w30 = _div(1/math.pi, alpha)
+    w31 = w14*w30
+    w32 = (1/2)*w21
+    w33 = w25*w30
+    w34 = (((1/2)*w31*w7) if w2 else (w32*w33) if w16 else (w28))
+    w35 = 4*w34
+    w36 = (math.pi*math.pi)
+    w37 = (alpha*alpha)
+    w38 = w36*w37
+    w39 = _exp((w12 if w2 else 0))
+    w40 = _div(1/4, w36*w37)
+    w41 = w18*_exp((w12 if w17 else 0))
+    w42 = -_exp((w12 if w27 else 0))
+    w43 = ((w14*w40*(w3*w39 - w9)) if w2 else (-w25*w40*(w23 - w41)) if w16 else (_div(w28*w40*(-w26 - w42), w0)))
+    w44 = 4*w38
+    w45 = w43*w44
+    w46 = 4*w11
+    w47 = w44*(-w43*w46 + ((w31*(-w0*w7 + w3*w39*zeta + (1/2)*w7 - w8*zeta)) if w2 else (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) if w16 else (_div(w28*w30*(-w11 - w42 - 1), zeta))))
+    w48 = K*w6
+    w49 = math.sin(w48)
+    w50 = K*w12
+    w51 = -w50
+    w52 = w10*_exp((w51 if w2 else 0))
+    w53 = (K*w19 if w17 else 0)
+    w54 = _sinh(w53)
+    w55 = w24*_exp((w51 if w17 else 0))
+    w56 = _exp((w51 if w27 else 0))
+    w57 = ((w52*(w3*math.cos(w48) + w49*zeta)) if w2 else (w55*(w18*_cosh(w53) + w54*zeta)) if w16 else (w56*(w50 + 1)))
+    w58 = (1/2)*w30
+    w59 = ((w49*w52*w58) if w2 else (w54*w55*w58) if w16 else (K*w56))
+    w60 = K - R - 1
+    w61 = w6*w60
+    w62 = math.sin(w61)
+    w63 = w12*w60
+    w64 = -w63
+    w65 = w10*_exp((w64 if w2 else 0))
+    w66 = (w19*w60 if w17 else 0)
+    w67 = _sinh(w66)
+    w68 = w24*_exp((w64 if w17 else 0))
+    w69 = _exp((w64 if w27 else 0))
+    w70 = ((w65*(w3*math.cos(w61) + w62*zeta)) if w2 else (w68*(w18*_cosh(w66) + w67*zeta)) if w16 else (w69*(w63 + 1)))
+    w71 = ((w58*w62*w65) if w2 else (w58*w67*w68) if w16 else (w60*w69))
+    a11 = w29
+    a12 = w34
+    a21 = -w35*w38
+    a22 = -w11*w35 + w29
+    w72 = a11 + a22
+    b1 = -w45
+    w73 = P*b1 - a11*a22 + a12*a21
+    b2 = -w47
+    w74 = P*a12*b2 - P*a22*b1
+    w75 = 90071.992547409915*1.1102230246251565e-16
+    p11 = w57
+    p12 = w59
+    p21 = -w44*w59
+    p22 = -w46*w59 + w57
+    q1 = -w45*w70 - w47*w71
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w43*w71 - w47*(-w46*w71 + w70)
+    scc0 = -w72
+    w76 = abs(scc0)
+    scc1 = -w73
+    w77 = abs(scc1)
+    scc2 = -w74
+    w78 = abs(scc2)
+    w79 = 4.0*1.1102230246251565e-16
+    scc3 = w75*max(1, abs(w72), abs(w73), abs(w74))
+    scc4 = w72
+    scc5 = w73
+    scc6 = w74
+    scc7 = 1.1102230246251565e-16*w76
+    scc8 = 1.1102230246251565e-16*w77
+    scc9 = 1.1102230246251565e-16*w78
     scc10 = scc3*(abs(scc6) + 1) + scc9
     scc11 = 1 - (scc2*scc2)
-    scc12 = 2.0*(scc10*scc10) + 4.0*scc10*w70 + 4.44089209850063e-16
-    w71 = (scc11 > scc12)
-    scc13 = ((scc11) if w71 else (1))
-    w72 = _div(1, scc13)
-    w73 = scc1*scc2
-    scc14 = w72*(scc0 - w73)
-    w74 = abs(scc14)
-    w75 = 2*scc9*w70 + 1.11022302462516e-16
-    w76 = -scc2*w72
-    w77 = scc0*scc2
-    scc15 = w72*(scc7 + scc8*w70 + scc9*w69 + 2.22044604925031e-16*w68 + w74*w75 + 2.22044604925031e-16*abs(w73)) + 1.11022302462516e-16*w74
-    scc16 = w72*(-scc1*scc6 + 2*scc14*scc2*scc6 - scc2*scc5 + scc4)
-    scc17 = w72
-    scc18 = w76
-    scc19 = w72*(-scc1 + 2*scc14*scc2)
-    scc20 = w72*(scc1 - w77)
-    w78 = abs(scc20)
-    scc21 = w72*(scc7*w70 + scc8 + scc9*w68 + 2.22044604925031e-16*w69 + w75*w78 + 2.22044604925031e-16*abs(w77)) + 1.11022302462516e-16*w78
-    scc22 = w72*(-scc0*scc6 + 2*scc2*scc20*scc6 - scc2*scc4 + scc5)
-    scc23 = w76
-    scc24 = w72
-    scc25 = w72*(-scc0 + 2*scc2*scc20)
+    scc12 = 2.0*(scc10*scc10) + 4.0*scc10*w78 + w79
+    w80 = (scc11 > scc12)
+    scc13 = ((scc11) if w80 else (1))
+    w81 = _div(1, scc13)
+    w82 = scc1*scc2
+    scc14 = w81*(scc0 - w82)
+    w83 = abs(scc14)
+    w84 = 2*1.1102230246251565e-16
+    w85 = 1.1102230246251565e-16 + 2*scc9*w78
+    w86 = -scc2*w81
+    w87 = scc0*scc2
+    scc15 = 1.1102230246251565e-16*w83 + w81*(scc7 + scc8*w78 + scc9*w77 + w83*w85 + w84*(w76 + abs(w82)))
+    scc16 = w81*(-scc1*scc6 + 2*scc14*scc2*scc6 - scc2*scc5 + scc4)
+    scc17 = w81
+    scc18 = w86
+    scc19 = w81*(-scc1 + 2*scc14*scc2)
+    scc20 = w81*(scc1 - w87)
+    w88 = abs(scc20)
+    scc21 = 1.1102230246251565e-16*w88 + w81*(scc7*w78 + scc8 + scc9*w76 + w84*(w77 + abs(w87)) + w85*w88)
+    scc22 = w81*(-scc0*scc6 + 2*scc2*scc20*scc6 - scc2*scc4 + scc5)
+    scc23 = w86
+    scc24 = w81
+    scc25 = w81*(-scc0 + 2*scc2*scc20)
     scc26 = scc21 + scc3*(abs(scc22) + abs(scc23) + abs(scc24) + abs(scc25))
     scc27 = 1 - (scc20*scc20)
-    scc28 = 2.0*(scc26*scc26) + 4.0*scc26*w78 + 4.44089209850063e-16
-    w79 = (scc27 > scc28)
-    scc30 = ((scc27) if w79 else (1))
-    w80 = _div(1, scc30)
-    w81 = scc14*scc20
-    scc31 = w80*(scc14 - w81)
-    w82 = abs(scc31)
-    w83 = P*q1 + p11 + p22
-    w84 = P*p12*q2 - P*p22*q1 - p11*p22 + p12*p21
-    scc32 = w80*(scc15*w78 + scc15 + scc21*w74 + 2.22044604925031e-16*w74 + w82*(2*scc21*w78 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w81)) + 1.11022302462516e-16*w82
-    scc33 = w80*(-scc14*scc22 - scc16*scc20 + scc16 + 2*scc20*scc22*scc31)
-    scc34 = w80*(-scc14*scc23 - scc17*scc20 + scc17 + 2*scc20*scc23*scc31)
-    scc35 = w80*(-scc14*scc24 - scc18*scc20 + scc18 + 2*scc20*scc24*scc31)
-    scc36 = w80*(-scc14*scc25 - scc19*scc20 + scc19 + 2*scc20*scc25*scc31)
+    scc28 = 2.0*(scc26*scc26) + 4.0*scc26*w88 + w79
+    w89 = (scc27 > scc28)
+    scc30 = ((scc27) if w89 else (1))
+    w90 = _div(1, scc30)
+    w91 = scc14*scc20
+    scc31 = w90*(scc14 - w91)
+    w92 = abs(scc31)
+    w93 = P*q1 + p11 + p22
+    w94 = P*p12*q2 - P*p22*q1 - p11*p22 + p12*p21
+    scc32 = 1.1102230246251565e-16*w92 + w90*(scc15*w88 + scc15 + scc21*w83 + w84*(w83 + abs(w91)) + w92*(1.1102230246251565e-16 + 2*scc21*w88))
+    scc33 = w90*(-scc14*scc22 - scc16*scc20 + scc16 + 2*scc20*scc22*scc31)
+    scc34 = w90*(-scc14*scc23 - scc17*scc20 + scc17 + 2*scc20*scc23*scc31)
+    scc35 = w90*(-scc14*scc24 - scc18*scc20 + scc18 + 2*scc20*scc24*scc31)
+    scc36 = w90*(-scc14*scc25 - scc19*scc20 + scc19 + 2*scc20*scc25*scc31)
     scc37 = scc3*(abs(scc33) + abs(scc34) + abs(scc35) + abs(scc36)) + scc32
     scc38 = 1 - (scc31*scc31)
-    scc39 = 2.0*(scc37*scc37) + 4.0*scc37*w82 + 4.44089209850063e-16
-    scq0 = -w83
-    w85 = abs(scq0)
-    scq1 = -w84
-    w86 = abs(scq1)
-    scq2 = 1.0e-11*max(1, abs(w83), abs(w84))
-    scq3 = w83
-    scq4 = w84
-    scq5 = 1.11022302462516e-16*w85
-    scq6 = 1.11022302462516e-16*w86
+    scc39 = 2.0*(scc37*scc37) + 4.0*scc37*w92 + w79
+    scq0 = -w93
+    w95 = abs(scq0)
+    scq1 = -w94
+    w96 = abs(scq1)
+    scq2 = w75*max(1, abs(w93), abs(w94))
+    scq3 = w93
+    scq4 = w94
+    scq5 = 1.1102230246251565e-16*w95
+    scq6 = 1.1102230246251565e-16*w96
     scq7 = scq2*(abs(scq4) + 1) + scq6
     scq8 = 1 - (scq1*scq1)
-    scq9 = 2.0*(scq7*scq7) + 4.0*scq7*w86 + 4.44089209850063e-16
-    w87 = (scq8 > scq9)
-    scq10 = ((scq8) if w87 else (1))
-    w88 = _div(1, scq10)
-    w89 = scq0*scq1
-    scq11 = w88*(scq0 - w89)
-    w90 = abs(scq11)
-    scq12 = w88*(scq5*w86 + scq5 + scq6*w85 + 2.22044604925031e-16*w85 + w90*(2*scq6*w86 + 1.11022302462516e-16) + 2.22044604925031e-16*abs(w89)) + 1.11022302462516e-16*w90
-    scq13 = w88*(-scq0*scq4 + 2*scq1*scq11*scq4 - scq1*scq3 + scq3)
-    scq14 = w88*(1 - scq1)
-    scq15 = w88*(-scq0 + 2*scq1*scq11)
+    scq9 = 2.0*(scq7*scq7) + 4.0*scq7*w96 + w79
+    w97 = (scq8 > scq9)
+    scq10 = ((scq8) if w97 else (1))
+    w98 = _div(1, scq10)
+    w99 = scq0*scq1
+    scq11 = w98*(scq0 - w99)
+    w100 = abs(scq11)
+    scq12 = 1.1102230246251565e-16*w100 + w98*(scq5*w96 + scq5 + scq6*w95 + w100*(1.1102230246251565e-16 + 2*scq6*w96) + w84*(w95 + abs(w99)))
+    scq13 = w98*(-scq0*scq4 + 2*scq1*scq11*scq4 - scq1*scq3 + scq3)
+    scq14 = w98*(1 - scq1)
+    scq15 = w98*(-scq0 + 2*scq1*scq11)
     scq16 = scq12 + scq2*(abs(scq13) + abs(scq14) + abs(scq15))
     scq17 = 1 - (scq11*scq11)
-    scq18 = 2.0*(scq16*scq16) + 4.0*scq16*w90 + 4.44089209850063e-16
+    scq18 = 2.0*(scq16*scq16) + 4.0*scq16*w100 + w79
     result = {
         "stable": ((((0) if (scc11 < -scc12) else (((math.nan) if (scc11 <= scc12) else (((0) if (scc27 < -scc28) else (((math.nan) if (scc27 <= scc28) else (((0) if (scc38 < -scc39) else (((math.nan) if (scc38 <= scc39) else (1))))))))))))) if (K == 1) and (R == 1) else (((0) if (scq8 < -scq9) else (((math.nan) if (scq8 <= scq9) else (((0) if (scq17 < -scq18) else (((math.nan) if (scq17 <= scq18) else (1)))))))))),
     }
@@ -837,7 +877,7 @@ def boundary_gains(alpha, zeta, K, R):
     """Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9).
-    Accurate to 1e-8 relative, for values up to 10000 in modulus (a larger one only says |value| > 1000) for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+    Accurate to 1e-8 relative, for values up to 10000 in modulus (a larger one only says |value| > 1000) for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -854,7 +894,7 @@ def boundary_gains(alpha, zeta, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -870,87 +910,101 @@ Raises:
         raise ValueError("boundary_gains: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("boundary_gains: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 350)):
-        raise ValueError("boundary_gains: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("boundary_gains: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
-    w2 = _sqrt(-w1)
-    w3 = math.pi*alpha
-    w4 = 2*w3
-    w5 = w2*w4
-    w6 = K*w5
-    w7 = math.sin(w6)
-    w8 = w3*zeta
-    w9 = 2*w8
-    w10 = K*w9
-    w11 = _exp(-w10)
-    w12 = _div(1, w2)
-    w13 = w11*w12
-    w14 = (zeta < 1)
-    w15 = _sqrt(w1)
-    w16 = w15*w4
-    w17 = K*w16
-    w18 = _sinh(w17)
-    w19 = _div(1, w15)
-    w20 = w11*w19
-    w21 = (zeta > 1)
-    w22 = ((w13*(w2*math.cos(w6) + w7*zeta)) if w14 else (w20*(w15*_cosh(w17) + w18*zeta)) if w21 else (w11*(w10 + 1)))
-    w23 = _div(1/math.pi, alpha)
-    w24 = (1/2)*w23
-    w25 = ((w13*w24*w7) if w14 else (w18*w20*w24) if w21 else (K*w11))
-    w26 = 4*w25
-    w27 = (math.pi*math.pi)
-    w28 = (alpha*alpha)
-    w29 = w27*w28
-    w30 = K - R - 1
-    w31 = w30*w5
-    w32 = math.sin(w31)
-    w33 = w30*w9
-    w34 = _exp(-w33)
-    w35 = w12*w34
-    w36 = w16*w30
-    w37 = _sinh(w36)
-    w38 = w19*w34
-    w39 = ((w35*(w2*math.cos(w31) + w32*zeta)) if w14 else (w38*(w15*_cosh(w36) + w37*zeta)) if w21 else (w34*(w33 + 1)))
-    w40 = math.sin(w5)
-    w41 = _exp(w9)
-    w42 = w2*math.cos(w5)
-    w43 = _exp(-w9)
-    w44 = w12*w43
-    w45 = _div(1/4, w27*w28)
-    w46 = _sinh(w16)
-    w47 = w15*w41
-    w48 = w15*_cosh(w16)
-    w49 = w43*w45
-    w50 = 1 - w41
-    w51 = ((w44*w45*(w2*w41 - w40*zeta - w42)) if w14 else (-w19*w49*(w46*zeta - w47 + w48)) if w21 else (_div(w49*(-w50 - w9), w0)))
-    w52 = 4*w51
-    w53 = ((w24*w32*w35) if w14 else (w24*w37*w38) if w21 else (w30*w34))
-    w54 = 4*w53
-    w55 = w23*w43
-    w56 = w29*(-w52*w8 + ((w23*w44*(-w0*w40 + w2*w41*zeta + (1/2)*w40 - w42*zeta)) if w14 else (-w19*w55*(w0*w46 - 1/2*w46 - w47*zeta + w48*zeta)) if w21 else (_div(w55*(-w50 - w8), zeta))))
-    p11 = w22
-    p12 = w25
-    p21 = -w26*w29
-    p22 = w22 - w26*w8
-    q1 = -w29*w39*w52 - w54*w56
-    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w51*w53 - 4*w56*(w39 - w54*w8)
-    w57 = p12*q2
-    w58 = p22*q1
-    w59 = w57 - w58
-    w60 = p12*p21
-    w61 = p11*p22
-    w62 = w60 - w61
-    w63 = p11 + p22
-    w64 = _div(-w62 - w63 + 1, q1 + w59)
-    w65 = _div(w60 - w61 - w63 - 1, q1 - w57 + w58)
-    w66 = _div(-w62 - 1, w59)
+    w2 = (zeta < 1)
+    w3 = _sqrt((-w1 if w2 else 1))
+    w4 = math.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = K*w6
+    w8 = math.sin(w7)
+    w9 = _div(1, w3)
+    w10 = w4*zeta
+    w11 = 2*w10
+    w12 = K*w11
+    w13 = -w12
+    w14 = w9*_exp((w13 if w2 else 0))
+    w15 = (zeta >= 1)
+    w16 = (zeta > 1)
+    w17 = w15 and w16
+    w18 = _sqrt((w1 if w17 else 1))
+    w19 = w18*w5
+    w20 = (K*w19 if w17 else 0)
+    w21 = _sinh(w20)
+    w22 = _div(1, w18)
+    w23 = w22*_exp((w13 if w17 else 0))
+    w24 = w15 and (zeta <= 1)
+    w25 = _exp((w13 if w24 else 0))
+    w26 = ((w14*(w3*math.cos(w7) + w8*zeta)) if w2 else (w23*(w18*_cosh(w20) + w21*zeta)) if w16 else (w25*(w12 + 1)))
+    w27 = _div(1/math.pi, alpha)
+    w28 = (1/2)*w27
+    w29 = ((w14*w28*w8) if w2 else (w21*w23*w28) if w16 else (K*w25))
+    w30 = 4*w29
+    w31 = (math.pi*math.pi)
+    w32 = (alpha*alpha)
+    w33 = w31*w32
+    w34 = K - R - 1
+    w35 = w34*w6
+    w36 = math.sin(w35)
+    w37 = w11*w34
+    w38 = -w37
+    w39 = w9*_exp((w38 if w2 else 0))
+    w40 = (w19*w34 if w17 else 0)
+    w41 = _sinh(w40)
+    w42 = w22*_exp((w38 if w17 else 0))
+    w43 = _exp((w38 if w24 else 0))
+    w44 = ((w39*(w3*math.cos(w35) + w36*zeta)) if w2 else (w42*(w18*_cosh(w40) + w41*zeta)) if w16 else (w43*(w37 + 1)))
+    w45 = math.sin(w6)
+    w46 = _exp((w11 if w2 else 0))
+    w47 = w3*math.cos(w6)
+    w48 = -w11
+    w49 = w9*_exp((w48 if w2 else 0))
+    w50 = _div(1/4, w31*w32)
+    w51 = (w19 if w17 else 0)
+    w52 = _sinh(w51)
+    w53 = w18*_exp((w11 if w17 else 0))
+    w54 = w18*_cosh(w51)
+    w55 = w22*_exp((w48 if w17 else 0))
+    w56 = _exp((w48 if w24 else 0))
+    w57 = 1 - _exp((w11 if w24 else 0))
+    w58 = ((w49*w50*(w3*w46 - w45*zeta - w47)) if w2 else (-w50*w55*(w52*zeta - w53 + w54)) if w16 else (_div(w50*w56*(-w11 - w57), w0)))
+    w59 = 4*w58
+    w60 = ((w28*w36*w39) if w2 else (w28*w41*w42) if w16 else (w34*w43))
+    w61 = 4*w60
+    w62 = w33*(-w10*w59 + ((w27*w49*(-w0*w45 + w3*w46*zeta + (1/2)*w45 - w47*zeta)) if w2 else (-w27*w55*(w0*w52 - 1/2*w52 - w53*zeta + w54*zeta)) if w16 else (_div(w27*w56*(-w10 - w57), zeta))))
+    p11 = w26
+    p12 = w29
+    p21 = -w30*w33
+    p22 = -w10*w30 + w26
+    q1 = -w33*w44*w59 - w61*w62
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w58*w60 - 4*w62*(-w10*w61 + w44)
+    w63 = p12*q2
+    w64 = p22*q1
+    w65 = w63 - w64
+    w66 = q1 + w65
+    w67 = p12*p21
+    w68 = p11*p22
+    w69 = w67 - w68
+    w70 = p11 + p22
+    w71 = -w69 - w70 + 1
+    w72 = _div(w71, w66)
+    w73 = q1 - w63 + w64
+    w74 = w67 - w68 - w70 - 1
+    w75 = _div(w74, w73)
+    w76 = -w69 - 1
+    w77 = _div(w76, w65)
+    w78 = (w77 > 0)
+    w79 = (w75 > 0)
+    w80 = (w72 > 0)
     return {
-        "P_fold": w64,
-        "P_flip": w65,
-        "P_hopf": w66,
-        "P_crit": min(((w64) if (w64 > 0) else (math.inf)), ((w65) if (w65 > 0) else (math.inf)), ((w66) if (w66 > 0) else (math.inf))),
+        "P_fold": w72,
+        "P_flip": w75,
+        "P_hopf": w77,
+        "P_crit": min(((_div(w71, (w66 if w80 else 1))) if w80 else (math.inf)), ((_div(w74, (w73 if w79 else 1))) if w79 else (math.inf)), ((_div(w76, (w65 if w78 else 1))) if w78 else (math.inf))),
     }
 
 
@@ -987,7 +1041,7 @@ def max_stable_P(alpha, zeta, K, R):
     first decided-unstable probe above it (policy of derive.search). Both outputs are
     decided verdicts; the edge lies between them. Assumes no unstable gap below the
     bracket found.
-    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)) (the verdict is decided correctly or undecided); refuses outside.
+    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -1002,7 +1056,7 @@ def max_stable_P(alpha, zeta, K, R):
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
-            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K)).
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat).
             Also if P = 0.0 is already unstable.
         Undecided: if the verdict at P = 0.0 is undecided, or no decided-unstable
             gain follows an undecided one.
@@ -1021,8 +1075,10 @@ Raises:
         raise ValueError("max_stable_P: outside its accurate domain, which requires 1 <= K <= 1000")
     if not ((R >= 1) and (R <= 999)):
         raise ValueError("max_stable_P: outside its accurate domain, which requires 1 <= R <= 999")
-    if not ((2*math.pi*K*alpha*zeta < 350)):
-        raise ValueError("max_stable_P: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("max_stable_P: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((K > 1) or (2*math.pi*alpha*zeta < 80.0)):
+        raise ValueError("max_stable_P: outside its accurate domain, which requires K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat)")
 
 
     def _verdict(P):
