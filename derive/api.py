@@ -19,14 +19,41 @@ parameter. The model, function and gain are positional, the options (``method``,
 """
 from __future__ import annotations
 
+import functools
 import math
 import operator
 
 import numpy as np
 
-from . import boundaries, classify, decide, gain_delay, runtime, search, trust, units
+from . import boundaries, classify, decide, gain_delay, plausible, runtime, search, suggest, trust, units
 from .decide import Undecided
 from .domains import check_value
+
+
+class MissingParameter(ValueError):
+    """Parameters a generated function needs that the call did not give; the API
+    rephrases it in terms of the user's call (:func:`_phrased`)."""
+
+    def __init__(self, function: str, missing: list[str], needs: list[str]):
+        super().__init__(f"missing parameter {', '.join(missing)}; {function} needs {', '.join(needs)}")
+        self.function, self.missing, self.needs = function, missing, needs
+
+
+class NotAnInput(ValueError):
+    """Parameters of the model that the called function does not take."""
+
+    def __init__(self, function: str, unused: list[str], needs: list[str]):
+        super().__init__(f"parameter {', '.join(unused)} is not an input of {function}; inputs: {', '.join(needs)}")
+        self.function, self.unused, self.needs = function, unused, needs
+
+
+class Requirement(ValueError):
+    """A requirement between inputs (e.g. Mp > Mn) that the values break."""
+
+    def __init__(self, function: str, text: str):
+        super().__init__(f"{function}: requires {text}")
+        self.function, self.text = function, text
+
 
 def models() -> list[str]:
     return sorted(runtime.manifest()["models"])
@@ -35,15 +62,66 @@ def models() -> list[str]:
 def _model(model: str) -> dict:
     entries = runtime.manifest()["models"]
     if model not in entries:
-        raise ValueError(f"unknown model {model!r}; known models: {', '.join(sorted(entries))}")
+        raise ValueError(suggest.unknown("model", model, sorted(entries)))
     return entries[model]
 
 
 def _function(model: str, function: str) -> dict:
     functions = _model(model)["functions"]
     if function not in functions:
-        raise ValueError(f"unknown function {function!r} of model {model}; known: {', '.join(functions)}")
+        raise ValueError(suggest.unknown("function", function, functions, f" of model {model}"))
     return functions[function]
+
+
+SWEEPS = {"stable_intervals": "intervals", "critical_gain": "critical", "delay_margin": "margin"}
+"""API functions whose second argument is a swept parameter, and their commands."""
+
+
+def _phrased(fn):
+    """Run an API call with its parameters checked for plausibility (a
+    :class:`~derive.plausible.PlausibilityWarning` per implausible dimensional value)
+    and the errors of the generated functions it calls phrased in terms of the call:
+    which parameters the call needs, not which internal function does."""
+    command = SWEEPS.get(fn.__name__, {"evaluate": "eval"}.get(fn.__name__, fn.__name__))
+
+    @functools.wraps(fn)
+    def call(model, *args, **kwargs):
+        params = {k: v for k, v in kwargs.items() if k not in ("method", "backend", "sensitivities", "samples")}
+        if isinstance(model, str) and model in runtime.manifest()["models"]:
+            parameters = _model(model)["parameters"]
+            if fn.__name__ == "stable_intervals" and len(args) >= 3:
+                params = {**params, args[0]: args[2]} if args[0] not in params else params
+            plausible.check(parameters, params)
+        try:
+            return fn(model, *args, **kwargs)
+        except (MissingParameter, NotAnInput, Requirement) as error:
+            raise ValueError(_rephrase(error, command, model, args, kwargs)) from None
+    return call
+
+
+def _rephrase(error: ValueError, command: str, model: str, args: tuple, kwargs: dict) -> str:
+    """The message of ``error`` for the user's call ``command model ...``."""
+    sweep = args[0] if command in SWEEPS.values() and args else None
+    where = f"{command} {model}" + (f" {args[0]}" if args and command != "stability" else "")
+    if command != "eval":
+        try:
+            where += f" (method {_method(model, kwargs.get('method'))['name']})"
+        except ValueError:
+            pass
+    if isinstance(error, Requirement):
+        return f"{where}: the parameters must satisfy {error.text}"
+    scaling = _model(model).get("scaling")
+    physical = scaling is not None and error.function == scaling["function"] and command != "eval"
+    needs = [n for n in error.needs if n != sweep]
+    text = f"in physical units it needs {', '.join(needs)}" if physical else f"it needs {', '.join(needs) or 'nothing'}"
+    if not physical and scaling is not None and command != "eval":
+        dimensional = sorted(units.scaling_inputs(model) - {sweep}, key=str.lower)
+        text += f", or in physical units {', '.join(dimensional)}"
+    if sweep:
+        text += f" ({sweep} is swept)"
+    if isinstance(error, MissingParameter):
+        return f"{where}: missing parameter {', '.join(error.missing)}; {text}"
+    return f"{where}: {', '.join(error.unused)} is not a parameter of this call; {text}"
 
 
 def _inputs(model: str, spec: dict, params: dict) -> dict[str, float]:
@@ -55,18 +133,18 @@ def _inputs(model: str, spec: dict, params: dict) -> dict[str, float]:
     known = set(declared)
     unknown = sorted(set(params) - known)
     if unknown:
-        raise ValueError(f"unknown parameter {', '.join(unknown)} of model {model}; known: {', '.join(sorted(known))}")
+        raise ValueError(suggest.unknown("parameter", unknown[0], sorted(known, key=str.lower), f" of model {model}"))
     unused = sorted(set(params) - set(names))
     if unused:
-        raise ValueError(f"parameter {', '.join(unused)} is not an input of {spec['name']}; inputs: {', '.join(names)}")
+        raise NotAnInput(spec["name"], unused, names)
     params = {**{n: declared[n]["default"] for n in names if n not in params and "default" in declared[n]}, **params}
     missing = [n for n in names if n not in params]
     if missing:
-        raise ValueError(f"missing parameter {', '.join(missing)}; {spec['name']} needs {', '.join(names)}")
+        raise MissingParameter(spec["name"], missing, names)
     values = {i["name"]: check_value(i["name"], params[i["name"]], i["domain"]) for i in spec["inputs"]}
     for c in spec["constraints"]:
         if not runtime.holds(c["python"], values):
-            raise ValueError(f"{spec['name']}: requires {c['text']}")
+            raise Requirement(spec["name"], c["text"])
     for c in (spec.get("accuracy") or {}).get("conditions", []):
         if not runtime.holds(c["python"], values, model):
             at = ", ".join(f"{k} = {values[k]!r}" for k in values if _names(k, c["text"]))
@@ -80,6 +158,7 @@ def _names(name: str, text: str) -> bool:
     return name in text.replace("(", " ").replace(")", " ").replace("*", " ").split()
 
 
+@_phrased
 def evaluate(model: str, function: str, /, *, backend: str = "python", sensitivities: bool = False,
              **params) -> dict[str, float]:
     """Evaluate a generated function; matrix outputs appear as ``name[i,j]``.
@@ -155,6 +234,7 @@ def _roots(model: str, method: dict, values: dict) -> tuple[np.ndarray, dict]:
     return found.roots, {"stable": found.stable, **found.details, **({"reason": found.reason} if found.reason else {})}
 
 
+@_phrased
 def stability(model: str, /, *, method: str | None = None, **params) -> dict:
     """Stability verdict of ``model`` at one parameter point: ``stable`` is True,
     False or None (undecided: a deciding quantity within its error bound, the exact
@@ -237,7 +317,8 @@ def _sweep(model: str, gain: str, method: str | None, params: dict):
     names = [i["name"] for i in spec["inputs"]]
     scaled = units.scaling_inputs(model)
     if gain not in names and gain not in scaled:
-        raise ValueError(f"unknown gain {gain!r} for method {m['name']}; parameters: {', '.join(names)}"
+        raise ValueError(f"unknown gain {gain!r} for method {m['name']}{suggest.hint(gain, [*names, *scaled])}; "
+                         f"parameters: {', '.join(names)}"
                          + (f" or the dimensional {', '.join(sorted(scaled))}" if scaled else ""))
     if gain in params:
         raise ValueError(f"parameter {gain} is the gain: do not give it a value")
@@ -293,6 +374,7 @@ def _form(model: str, values: dict) -> boundaries.Form | None:
     return boundaries.Form(column("D"), column("N"), column("p"), column("q"), entry["real"], entry["offset"])
 
 
+@_phrased
 def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: str | None = None,
                      samples: int = 2001, **params) -> Intervals:
     """Maximal sub-intervals of [lo, hi] of the parameter ``gain`` (dimensional or not)
@@ -405,6 +487,7 @@ def _edge_band(runs: list, i: int) -> bool:
     return r.stop - r.start <= EDGE_BAND * max(abs(r.start), abs(r.stop), runs[-1].stop - runs[0].start)
 
 
+@_phrased
 def critical_gain(model: str, gain: str, /, *, method: str | None = None, **params) -> dict:
     """Upper edge of the stable interval of ``gain`` that contains small positive gains.
 
@@ -502,6 +585,7 @@ def _exact_edge(model: str, m: dict, call: units.Call, gain: str, domain: str, p
                                                                       sweep=gain), gain, domain)[gain]
 
 
+@_phrased
 def delay_margin(model: str, delay: str, /, *, method: str | None = None, **params) -> dict:
     """The delay margin at a given gain, and the stable delay intervals: ``critical_gain``'s
     twin over the delay ``delay`` (the method's delay, e.g. ``tau``, or its dimensional
@@ -566,3 +650,12 @@ def _exact_margin(model, m, spec, call, delay, domain, form, gain) -> dict:
 def describe(model: str) -> dict:
     """The manifest entry of a model (parameters, functions, stability methods)."""
     return _model(model)
+
+
+def summary(model: str) -> dict:
+    """What a user needs to know about a model: parameters (meaning, unit, domain,
+    default, typical range), functions (inputs, outputs, units, equation, exact or
+    approximation) and stability methods (what each needs, exact or approximation);
+    see :mod:`derive.describe`."""
+    from . import describe as describing
+    return describing.summary(model, _model(model))

@@ -4,20 +4,70 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
+import signal
 import sys
+import warnings
 
-from . import api, decide
+from . import api, describe
 from .decide import Undecided
+from .plausible import PlausibilityWarning
 
+DESCRIPTION = """Stability of force-controlled machines with delay and sampling: evaluate the
+generated formulas, decide stability, find stable gain intervals, critical gains and
+delay margins, and regenerate the evaluators (C, Python, CasADi) from the models.
+
+Start with `forcestab models` (the models) and `forcestab models MODEL` (its parameters,
+functions and methods); `forcestab COMMAND --help` shows examples."""
 EXIT_CODES = """exit codes:
-  0  done: the answer is decided
-  1  check: generated/ is stale
-  2  bad input (one line on stderr naming the parameter)
-  3  undecided: a verdict could not be decided (within its error bound, the exact
-     engine did not converge, or a point outside the accurate domain); what was
-     decided is printed, the reason goes to stderr"""
-OPTIONS = ("method", "backend", "samples", "range", "lo", "hi", "json", "sensitivities", "out")
+  0    done: the answer is decided
+  1    check: generated/ is stale
+  2    bad input (one line on stderr naming the parameter)
+  3    undecided: a verdict could not be decided (within its error bound, the exact
+       engine did not converge, or a point outside the accurate domain); what was
+       decided is printed, the reason goes to stderr
+  130  interrupted (Ctrl-C); nothing is left half-written
+  141  the reader of the output went away (e.g. `| head`)
+
+environment:
+  FORCESTAB_MODELS     folders written by `forcestab generate --model FILE --out DIR`
+                       (separated by '%s'), used beside the built-in models
+  FORCESTAB_GENERATED  a generated folder used instead of the packaged one""" % os.pathsep
+OPTIONS = ("method", "backend", "samples", "range", "lo", "hi", "json", "sensitivities", "out", "models", "model")
 """Names that are options of the command line, never model parameters."""
+DRILL = "m1=2 k=8e3 T=0.015 b=0 JG=1.14e-6 r=0.057 j=350 Mp=0.0147 Mn=0.0049 phi_n=628 Un=27 M2=0.5"
+"""The drill robot of the README examples, in physical units."""
+EXAMPLES = {
+    "generate": ["forcestab generate                         # rewrite the checkout's generated/",
+                 "forcestab generate --out /tmp/gen          # into another folder",
+                 "forcestab generate --model examples/force_1dof.py --out build/force_1dof",
+                 "                                           # your own model file, anywhere"],
+    "check": ["forcestab check                            # exit 1 with a diff if generated/ is stale",
+              "forcestab check --model examples/force_1dof.py --out build/force_1dof"],
+    "models": ["forcestab models                           # every model, one line each",
+               "forcestab models drill                     # parameters, functions, methods of one model",
+               "forcestab models drill --json              # the same as JSON"],
+    "eval": ["forcestab eval drill fstar alpha=0.5 beta=0 mu=0.3 tau=0.1",
+             "forcestab eval drill fstar alpha=0.5 beta=0 mu=0.3 tau=0.1 --backend c",
+             "forcestab eval drill fstar alpha=0.5 beta=0 mu=0.3 tau=0.1 --backend casadi --sensitivities",
+             f"forcestab eval drill kF_star_exact {DRILL}"],
+    "stability": ["forcestab stability drill alpha=0.5 beta=0 mu=0.3 f=4 tau=0.1",
+                  "forcestab stability drill alpha=0.5 beta=0 mu=0.3 f=4 tau=0.1 --method lag --json",
+                  f"forcestab stability drill kF=0.05 {DRILL}      # physical units"],
+    "intervals": ["forcestab intervals drill f --range 0:20 alpha=0.5 beta=0 mu=0.3 tau=0.1",
+                  "forcestab intervals two_dof_delay P --range -1:3 tau=0.01 --method pade22"],
+    "critical": ["forcestab critical drill f alpha=0.5 beta=0 mu=0.3 tau=0.1",
+                 f"forcestab critical drill kF {DRILL}      # -> kF = 0.0944 V/N"],
+    "margin": ["forcestab margin drill tau alpha=0.5 beta=0 mu=0.3 f=2",
+               "forcestab margin drill T kF=0.1 " + DRILL.replace("T=0.015 ", "")],
+    "chart": ["forcestab chart drill alpha=0.5 beta=0 mu=0.3 --x tau:0.01:3:120 --y f:0:20:120 -o chart.png"],
+    "robustness": ["forcestab robustness drill alpha=0.5 beta=0 mu=0.3 f=2 tau=0.2 --tolerance mu=10% --samples 500"],
+    "bench": ["forcestab bench drill --points 500 -o /tmp/bench.md"],
+    "reproduce": ["forcestab reproduce drill -o /tmp/drill      # the paper's figures (SVG + PNG) and tables"],
+}
+"""Examples shown by ``forcestab COMMAND --help``."""
+MODELS_OPTION = ("folder written by `forcestab generate --model FILE --out DIR` whose models to use beside the "
+                 "built-in ones (repeatable; also $FORCESTAB_MODELS)")
 
 
 def _params(pairs: list[str]) -> dict[str, str]:
@@ -71,77 +121,124 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"forcestab: {message}\n")
 
 
+def _command(sub, name: str, text: str, details: str = ""):
+    """A subcommand with its one-line ``text``, the ``details`` and its examples."""
+    examples = EXAMPLES.get(name, [])
+    epilog = "examples:\n" + "\n".join(f"  {e}" for e in examples) if examples else None
+    return sub.add_parser(name, help=text, description=text[0].upper() + text[1:] + "." + (
+        f"\n\n{details}" if details else ""), epilog=epilog, formatter_class=argparse.RawDescriptionHelpFormatter)
+
+
+def _model_options(cmd, positional: bool = True) -> None:
+    if positional:
+        cmd.add_argument("model", help="a model name (forcestab models lists them)")
+    cmd.add_argument("--models", action="append", default=[], metavar="DIR", help=MODELS_OPTION)
+
+
+PARAMS_HELP = ("the model's parameters, dimensionless or in physical units (forcestab models MODEL lists "
+               "them); a parameter with a default may be left out")
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="forcestab", description=__doc__, epilog=EXIT_CODES,
+    parser = _Parser(prog="forcestab", description=DESCRIPTION, epilog=EXIT_CODES,
                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    for name, text in (("generate", "derive every model and rewrite the generated folder atomically"),
-                       ("check", "exit 1 with a diff if the generated folder is not current; writes nothing")):
-        cmd = sub.add_parser(name, help=text)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser, metavar="COMMAND")
+    for name, text, details in (
+            ("generate", "derive every model and rewrite the generated folder atomically",
+             "Writes C, Python and CasADi evaluators, the manifest, errata, report and figures. With --model FILE "
+             "it derives your own model file (built-in declarations, or a plant and controller as transfer "
+             "functions) into --out DIR."),
+            ("check", "exit 1 with a diff if the generated folder is not current; writes nothing", "")):
+        cmd = _command(sub, name, text, details)
         cmd.add_argument("--out", metavar="DIR", default=None,
                          help="the generated folder (default: the checkout's generated/; never site-packages)")
-    md = sub.add_parser("models", help="list models, their functions and stability methods")
-    md.add_argument("--json", action="store_true", help="the manifest entries of every model")
-    ev = sub.add_parser("eval", help="evaluate a generated function")
-    ev.add_argument("model")
-    ev.add_argument("function")
-    ev.add_argument("params", nargs="*", metavar="name=value")
-    ev.add_argument("--backend", default="python", help="python, c or casadi")
-    ev.add_argument("--sensitivities", action="store_true", help="add derivatives (casadi backend)")
-    ev.add_argument("--json", action="store_true")
-    st = sub.add_parser("stability", help="stability verdict at one parameter point")
-    st.add_argument("model")
-    st.add_argument("params", nargs="*", metavar="name=value")
-    st.add_argument("--method", default=None, help="a stability method of the model (default: its first exact one)")
-    st.add_argument("--json", action="store_true")
-    it = sub.add_parser("intervals", help="stable intervals of one gain")
-    it.add_argument("model")
-    it.add_argument("gain")
-    it.add_argument("params", nargs="*", metavar="name=value")
-    it.add_argument("--range", required=True, metavar="LO:HI")
+        cmd.add_argument("--model", metavar="FILE", default=None,
+                         help="a model file of your own (with --out DIR): derive only it")
+    md = _command(sub, "models", "list the models, or describe one",
+                  "Without MODEL: one line per model. With MODEL: every parameter (meaning, unit, domain, default, "
+                  "typical range), every stability method (what it needs, exact or approximation) and every "
+                  "generated function (inputs, outputs, units, source equation).")
+    md.add_argument("model", nargs="?", default=None, help="the model to describe")
+    md.add_argument("--json", action="store_true", help="the description (or every model's) as JSON")
+    _model_options(md, positional=False)
+    ev = _command(sub, "eval", "evaluate a generated function",
+                  "Matrix outputs print as name[i,j]. --backend c compiles the generated C once (needs cc).")
+    _model_options(ev)
+    ev.add_argument("function", help="a function of the model (forcestab models MODEL lists them)")
+    ev.add_argument("params", nargs="*", metavar="NAME=VALUE", help=PARAMS_HELP)
+    ev.add_argument("--backend", default="python", help="python (default), c or casadi")
+    ev.add_argument("--sensitivities", action="store_true", help="add the derivatives by AD (casadi backend)")
+    ev.add_argument("--json", action="store_true", help="strict JSON (inf as the string \"inf\")")
+    st = _command(sub, "stability", "stability verdict at one parameter point",
+                  "stable = True, False or None (undecided, exit 3, with the reason on stderr); the roots by "
+                  "decreasing real part (multipliers by decreasing modulus for a sampled model).")
+    _model_options(st)
+    st.add_argument("params", nargs="*", metavar="NAME=VALUE", help=PARAMS_HELP)
+    _method_option(st)
+    st.add_argument("--json", action="store_true", help="strict JSON")
+    it = _command(sub, "intervals", "stable intervals of one gain",
+                  "Every maximal stable sub-interval of --range; with the exact method the edges are the exact "
+                  "crossing gains.")
+    _model_options(it)
+    it.add_argument("gain", help="the swept parameter (dimensionless or physical)")
+    it.add_argument("params", nargs="*", metavar="NAME=VALUE", help=PARAMS_HELP)
+    it.add_argument("--range", required=True, metavar="LO:HI", help="the range of the gain")
     it.add_argument("--samples", type=int, default=2001, metavar="N",
                     help="verdicts sampled on N equidistant points before bisection (default 2001)")
-    it.add_argument("--method", default=None, help="a stability method of the model (default: its first exact one)")
-    it.add_argument("--json", action="store_true")
-    cr = sub.add_parser("critical", help="upper edge of the stable interval of a gain from small positive gains")
-    cr.add_argument("model")
-    cr.add_argument("gain")
-    cr.add_argument("params", nargs="*", metavar="name=value")
-    cr.add_argument("--method", default=None, help="a stability method of the model (default: its first exact one)")
-    cr.add_argument("--json", action="store_true")
-    ch = sub.add_parser("chart", help="stability chart over two parameters (PNG and/or CSV)")
-    ch.add_argument("model")
-    ch.add_argument("params", nargs="*", metavar="name=value")
+    _method_option(it)
+    it.add_argument("--json", action="store_true", help="strict JSON")
+    cr = _command(sub, "critical", "upper edge of the stable interval of a gain from small positive gains",
+                  "The edge comes with its accuracy (the smallest decided-unstable gain above it), the type of "
+                  "the loss of stability and the frequency of the critical root.")
+    _model_options(cr)
+    cr.add_argument("gain", help="the swept parameter (dimensionless or physical, e.g. kF in V/N)")
+    cr.add_argument("params", nargs="*", metavar="NAME=VALUE", help=PARAMS_HELP)
+    _method_option(cr)
+    cr.add_argument("--json", action="store_true", help="strict JSON")
+    ch = _command(sub, "chart", "stability chart over two parameters (PNG and/or CSV)")
+    _model_options(ch)
+    ch.add_argument("params", nargs="*", metavar="NAME=VALUE", help=PARAMS_HELP)
     ch.add_argument("--x", required=True, metavar="NAME:LO:HI:N", help="the horizontal axis")
     ch.add_argument("--y", required=True, metavar="NAME:LO:HI:N", help="the vertical axis")
-    ch.add_argument("--method", default=None, help="a stability method of the model (default: its first exact one)")
+    _method_option(ch)
     ch.add_argument("-o", "--output", default=None, metavar="chart.png", help="write the chart as PNG")
     ch.add_argument("--csv", default=None, metavar="chart.csv", help="write every point as CSV")
     ch.add_argument("--boundary", action="append", default=[], metavar="FUNCTION",
                     help="draw the outputs of a generated closed form named after the y parameter")
     _sweep_options(ch)
-    rb = sub.add_parser("robustness", help="stable share of Monte Carlo samples under parameter tolerances")
-    rb.add_argument("model")
-    rb.add_argument("params", nargs="*", metavar="name=value")
+    rb = _command(sub, "robustness", "stable share of Monte Carlo samples under parameter tolerances")
+    _model_options(rb)
+    rb.add_argument("params", nargs="*", metavar="NAME=VALUE", help=PARAMS_HELP)
     rb.add_argument("--tolerance", action="append", default=[], metavar="NAME=PCT%", required=True,
                     help="relative tolerance of a parameter (uniform), repeatable")
     rb.add_argument("--gain", default=None, metavar="NAME:LO:HI:N", help="a share for each value of a gain")
-    rb.add_argument("--samples", type=int, default=1000)
-    rb.add_argument("--seed", type=int, default=0)
-    rb.add_argument("--method", default=None, help="a stability method of the model (default: its first exact one)")
+    rb.add_argument("--samples", type=int, default=1000, help="Monte Carlo samples (default 1000)")
+    rb.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    _method_option(rb)
     _sweep_options(rb)
-    bn = sub.add_parser("bench", help="points per second of every evaluation path, as ratios, into a Markdown file")
+    bn = _command(sub, "bench", "points per second of every evaluation path, as ratios, into a Markdown file")
     bn.add_argument("models", nargs="*", metavar="MODEL", help="default: every model")
     bn.add_argument("--points", type=int, default=2000, help="random valid points per model")
     bn.add_argument("-o", "--output", default=None, metavar="results.md",
                     help="default: the checkout's benchmarks/results.md")
-    mg = sub.add_parser("margin", help="delay margin and stable delay intervals at a given gain")
-    mg.add_argument("model")
+    mg = _command(sub, "margin", "delay margin and stable delay intervals at a given gain",
+                  "The largest delay from 0 for which the loop is stable at the given gain, and every stable "
+                  "delay interval.")
+    _model_options(mg)
     mg.add_argument("delay", help="the delay parameter (dimensionless, e.g. tau, or dimensional, e.g. T)")
-    mg.add_argument("params", nargs="*", metavar="name=value")
-    mg.add_argument("--method", default=None, help="a stability method with a delay (default: the exact one)")
-    mg.add_argument("--json", action="store_true")
+    mg.add_argument("params", nargs="*", metavar="NAME=VALUE", help=PARAMS_HELP)
+    _method_option(mg, "a stability method with a delay (default: the exact one)")
+    mg.add_argument("--json", action="store_true", help="strict JSON")
+    rp = _command(sub, "reproduce", "write a paper's figures (SVG and PNG) and tables into a folder, without Jupyter",
+                  "Needs the build dependencies (pip install 'forcestab[generate]').")
+    rp.add_argument("paper", help="a built-in model (drill, two_dof_delay, two_dof_sampled, act_and_wait, ...)")
+    rp.add_argument("-o", "--output", required=True, metavar="DIR", help="the folder to write")
     return parser
+
+
+def _method_option(cmd, text: str = "a stability method of the model (default: its first exact one; "
+                                    "forcestab models MODEL lists them)") -> None:
+    cmd.add_argument("--method", default=None, help=text)
 
 
 def _sweep_options(cmd) -> None:
@@ -197,21 +294,47 @@ def _bench(args) -> None:
 
 
 def _build(args) -> int:
-    """``generate`` and ``check``: the only commands that load the build layer."""
+    """``generate`` and ``check`` (and ``reproduce``): the only commands that load the build layer."""
     try:
         from .build import generate
     except ImportError as error:
         raise ValueError(f"{args.command} needs the build dependencies ({error.name} is not installed): "
                          "pip install 'forcestab[generate]'") from None
+    if args.model is not None and args.out is None:
+        raise ValueError(f"--model {args.model} needs --out DIR: the folder to write its generated files into")
     out = generate.output_folder(args.out)
+    if args.model is not None:
+        return _user_model(args, generate, out)
+    return _builtin(args, generate, out)
+
+
+def _user_model(args, generate, out) -> int:
+    """``generate``/``check`` of a user's model file: an exception raised by the file's
+    own code is a bad input (exit 2), told as one line with its place in the file."""
+    import traceback
+    from pathlib import Path
+    try:
+        return _builtin(args, generate, out)
+    except (ValueError, KeyboardInterrupt):
+        raise
+    except Exception as error:  # noqa: BLE001 - the user's code may raise anything
+        path = Path(args.model).resolve()
+        frames = [f for f in traceback.extract_tb(error.__traceback__) if Path(f.filename).resolve() == path]
+        where = f" (line {frames[-1].lineno}: {frames[-1].line})" if frames else ""
+        raise ValueError(f"model file {args.model}: {type(error).__name__}: {error}{where}") from None
+
+
+def _builtin(args, generate, out) -> int:
     if args.command == "generate":
-        changes = generate.generate(out)
+        changes = generate.generate(out, model_file=args.model)
         for kind in ("added", "changed", "removed"):
             for path in changes[kind]:
                 print(f"{kind}: {out.name}/{path}")
         print(f"{len(changes['unchanged'])} file(s) unchanged")
+        if args.model is not None:
+            print(f"use it with: forcestab models --models {out}   (or export FORCESTAB_MODELS={out})")
         return 0
-    result = generate.check(out)
+    result = generate.check(out, model_file=args.model)
     if result.toolchain:
         print(f"forcestab: the installed generator toolchain differs from the one that wrote {out}: "
               + "; ".join(result.toolchain) + " (install it with pip -c derive/build/toolchain.txt)", file=sys.stderr)
@@ -220,10 +343,45 @@ def _build(args) -> int:
             print("\n".join(f"stale: {out.name}/{rel}" for rel in result.files))
         else:
             sys.stdout.write(result.diff)
-        print(f"{out} is stale: run `forcestab generate`", file=sys.stderr)
+        print(f"{out} is stale: run `forcestab generate`" + (f" --model {args.model} --out {args.out}"
+                                                           if args.model else ""), file=sys.stderr)
         return 1
     print(f"{out.name}/ is current")
     return 0
+
+
+def _reproduce(args) -> int:
+    try:
+        from .build import reproduce
+    except ImportError as error:
+        raise ValueError(f"reproduce needs the build dependencies ({error.name} is not installed): "
+                         "pip install 'forcestab[generate]'") from None
+    for path in reproduce.reproduce(args.paper, args.output):
+        print(f"wrote {path}")
+    return 0
+
+
+def _models(args) -> None:
+    """``models``: one line per model, or the description of one."""
+    if args.model is not None:
+        described = api.summary(args.model)
+        if args.json:
+            _show(described, True)
+        else:
+            print("\n".join(describe.lines(described)))
+        return
+    if args.json:
+        _show({name: api.summary(name) for name in api.models()}, True)
+        return
+    for name in api.models():
+        entry = api.describe(name)
+        methods = describe.summary(name, entry)["methods"]
+        default = next(m["name"] for m in methods if m["default"])
+        others = [m["name"] for m in methods if not m["default"]]
+        print(f"{name}: {entry['title']}")
+        print(f"  methods: {default} (default)" + (f", {', '.join(others)}" if others else ""))
+        print(f"  {len(entry['parameters'])} parameters, {len(entry['functions'])} functions: "
+              f"forcestab models {name}")
 
 
 def _undecided(error: Undecided, as_json: bool) -> int:
@@ -234,46 +392,66 @@ def _undecided(error: Undecided, as_json: bool) -> int:
     return 3
 
 
+def _warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Warnings as one line on stderr: ``forcestab: warning: ...``."""
+    print(f"forcestab: warning: {message}", file=sys.stderr)
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Run the command line; the exit code. Ctrl-C exits 130 (atomic writes leave
+    nothing half-written), a closed pipe (``| head``) exits 141 quietly."""
+    try:
+        return _main(argv)
+    except KeyboardInterrupt:
+        print("forcestab: interrupted", file=sys.stderr)
+        return 128 + signal.SIGINT
+    except BrokenPipeError:
+        _quiet_stdout()
+        return 128 + signal.SIGPIPE
+
+
+def _quiet_stdout() -> None:
+    """Point stdout at /dev/null, so that flushing it at exit raises nothing more."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+
+
+def _main(argv: list[str] | None) -> int:
     parser = _parser()
     args, rest = parser.parse_known_args(argv)
     if rest and (not hasattr(args, "params") or any("=" not in r or r.startswith("-") for r in rest)):
         parser.error(f"unrecognized arguments: {' '.join(rest)}")
     if rest:
         args.params += rest
-    try:
-        return _run(args)
-    except Undecided as error:
-        return _undecided(error, getattr(args, "json", False))
-    except ValueError as error:
-        print(f"forcestab: {error}", file=sys.stderr)
-        return 2
-    except (ArithmeticError, FloatingPointError) as error:
-        print(f"forcestab: numeric failure: {error}", file=sys.stderr)
-        return 2
+    with warnings.catch_warnings():
+        warnings.simplefilter("always", PlausibilityWarning)
+        warnings.showwarning = _warning
+        try:
+            if getattr(args, "models", None) and args.command != "bench":
+                from . import runtime
+                runtime.use(*args.models)
+            return _run(args)
+        except Undecided as error:
+            return _undecided(error, getattr(args, "json", False))
+        except ValueError as error:
+            print(f"forcestab: {error}", file=sys.stderr)
+            return 2
+        except (ArithmeticError, FloatingPointError) as error:
+            print(f"forcestab: numeric failure: {error}", file=sys.stderr)
+            return 2
 
 
 def _run(args) -> int:
     """Run one parsed command; the exit code (errors are raised)."""
     if args.command in ("generate", "check"):
         return _build(args)
-    if args.command == "models" and args.json:
-        _show({name: api.describe(name) for name in api.models()}, True)
-    elif args.command == "models":
-        for name in api.models():
-            entry = api.describe(name)
-            print(f"{name}: {entry['title']}")
-            for fn in entry["functions"].values():
-                trust = " [approximation]" if "approximation" in fn else " [exact]" if fn["kind"] == "crossing" else ""
-                print(f"  {fn['name']}({', '.join(i['name'] for i in fn['inputs'])}) -> "
-                      f"{', '.join(o['name'] for o in fn['outputs'])}   eq. {fn['equation']}{trust}")
-            exact = [n for n, m in entry["stability"].items() if not m.get("approximates")]
-            approximate = [n for n, m in entry["stability"].items() if m.get("approximates")]
-            approximate += decide.derived_methods(entry["stability"])
-            print(f"  stability methods: {', '.join(exact)} (default: {exact[0]})"
-                  + (f"; approximations: {', '.join(approximate)}" if approximate else ""))
-            if "scaling" in entry:
-                print(f"  physical units: every method also takes the inputs of {entry['scaling']['function']}")
+    if args.command == "reproduce":
+        return _reproduce(args)
+    if args.command == "models":
+        _models(args)
     elif args.command == "eval":
         _show(api.evaluate(args.model, args.function, backend=args.backend, sensitivities=args.sensitivities,
                            **_params(args.params)), args.json)

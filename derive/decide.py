@@ -27,7 +27,7 @@ from typing import Callable
 import numpy as np
 import scipy.linalg
 
-from . import pade, polynomials
+from . import pade, polynomials, suggest
 
 DECLARED_KINDS = ("hurwitz", "eigenvalues", "schur", "map", "delay")
 """Kinds a model may declare; ``pade`` is derived from ``delay``."""
@@ -207,7 +207,8 @@ def resolve(model: str, methods: dict, name: str | None) -> dict:
         return {**exact, "kind": "pade", "order": list(order), "name": name, "approximates": exact_name,
                 "description": f"Padé [{order[0]}/{order[1]}] of every delay of the exact delay system"}
     extra = "".join(f", or {m}" for m in derived_methods(methods))
-    raise ValueError(f"unknown method {name!r} for model {model}; known: {', '.join(methods)}{extra}")
+    raise ValueError(f"unknown method {name!r} for model {model}{suggest.hint(name, methods)}; "
+                     f"known: {', '.join(methods)}{extra}")
 
 
 def decide(method: dict, outputs: list, values: dict, rtol: float = 0.0) -> Decision:

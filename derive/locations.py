@@ -15,6 +15,9 @@ from pathlib import Path
 
 GENERATED_ENV = "FORCESTAB_GENERATED"
 """Environment variable naming a generated folder to use instead of the packaged one."""
+MODELS_ENV = "FORCESTAB_MODELS"
+"""Environment variable naming folders of user models (``forcestab generate --model FILE
+--out DIR``), separated by :data:`os.pathsep`, used beside the built-in models."""
 
 
 def _package() -> Path:
@@ -46,6 +49,11 @@ def generated() -> Path:
     packaged copy, else the checkout's ``generated/``."""
     override = os.environ.get(GENERATED_ENV)
     return Path(override) if override else _data("generated")
+
+
+def model_folders() -> list[Path]:
+    """The folders of ``$FORCESTAB_MODELS`` (empty entries skipped)."""
+    return [Path(p).resolve() for p in os.environ.get(MODELS_ENV, "").split(os.pathsep) if p.strip()]
 
 
 def templates() -> Path:

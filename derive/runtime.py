@@ -30,19 +30,57 @@ def _generated() -> Path:
     return locations.generated()
 
 
-@functools.lru_cache(maxsize=None)
-def manifest() -> dict:
-    path = _generated() / "manifest.json"
+_EXTRA: list[Path] = []
+"""Folders of user models added by :func:`use` (``--models DIR``)."""
+
+
+def use(*folders) -> None:
+    """Use the models generated into ``folders`` (by ``forcestab generate --model FILE
+    --out DIR``) beside the built-in ones, as ``$FORCESTAB_MODELS`` does."""
+    for folder in folders:
+        path = Path(folder).resolve()
+        if path not in _EXTRA:
+            _EXTRA.append(path)
+    clear()
+
+
+def _read(path: Path) -> dict:
     if not path.is_file():
-        raise ValueError(f"{path} is missing: run `forcestab generate`")
+        raise ValueError(f"{path} is missing: run `forcestab generate`"
+                         + ("" if path.parent == _generated() else " --model FILE --out DIR"))
     return json.loads(path.read_text(encoding="utf-8"))
+
+
+@functools.lru_cache(maxsize=None)
+def _manifest_and_folders() -> tuple[dict, dict]:
+    found = _read(_generated() / "manifest.json")
+    folders = {name: _generated() for name in found["models"]}
+    for folder in [*locations.model_folders(), *_EXTRA]:
+        extra = _read(folder / "manifest.json")
+        for name, entry in extra["models"].items():
+            if name in folders and folders[name] != folder:
+                raise ValueError(f"model {name} of {folder} has the name of a model of {folders[name]}: rename it")
+            found["models"][name] = entry
+            folders[name] = folder
+    return found, folders
+
+
+def manifest() -> dict:
+    """The manifest of every model: the built-in ones and those of the folders of
+    ``$FORCESTAB_MODELS`` and :func:`use`."""
+    return _manifest_and_folders()[0]
+
+
+def folder(model: str) -> Path:
+    """The generated folder holding ``model``'s files."""
+    return _manifest_and_folders()[1].get(model, _generated())
 
 
 @functools.lru_cache(maxsize=None)
 def _module(backend: str, model: str):
     """The generated module, executed from its source so that no bytecode is
     written into generated/."""
-    path = _generated() / backend / f"{model}.py"
+    path = folder(model) / backend / f"{model}.py"
     module = types.ModuleType(f"forcestab_generated_{backend}_{model}")
     module.__file__ = str(path)
     exec(compile(path.read_text(encoding="utf-8"), str(path), "exec"), module.__dict__)  # noqa: S102
@@ -57,14 +95,14 @@ def _casadi_functions(model: str) -> dict:
 def compile_c(model: str) -> Path:
     """Shared library built from ``generated/c/<model>.c`` with $CC (default cc),
     cached by the content of the source and header."""
-    source = _generated() / "c" / f"{model}.c"
+    source = folder(model) / "c" / f"{model}.c"
     header = source.with_suffix(".h")
     digest = hashlib.sha256(source.read_bytes() + header.read_bytes()).hexdigest()[:16]
-    folder = Path(tempfile.gettempdir()) / f"forcestab-{digest}"
-    library = folder / f"lib{model}.so"
+    cache = Path(tempfile.gettempdir()) / f"forcestab-{digest}"
+    library = cache / f"lib{model}.so"
     if not library.is_file():
-        folder.mkdir(parents=True, exist_ok=True)
-        partial = folder / f".lib{model}.{os.getpid()}.so"
+        cache.mkdir(parents=True, exist_ok=True)
+        partial = cache / f".lib{model}.{os.getpid()}.so"
         command = [os.environ.get("CC", "cc"), "-std=c99", "-O2", "-shared", "-fPIC", str(source), "-o", str(partial),
                    "-lm"]
         done = subprocess.run(command, capture_output=True, text=True)
@@ -268,5 +306,5 @@ def sensitivities(model: str, spec: dict, values: dict) -> dict[str, float]:
 
 def clear() -> None:
     """Forget loaded manifests and modules (after ``generate``)."""
-    for cached in (manifest, _module, _casadi_functions, _library, _c_function):
+    for cached in (_manifest_and_folders, _module, _casadi_functions, _library, _c_function):
         cached.cache_clear()

@@ -440,6 +440,24 @@ def rightmost(a0, delayed, count: int = 3, right_of: float | None = None, tol: f
             return Spectrum(empty.astype(complex), empty, empty, False, 0, f"linear algebra failed: {error}")
 
 
+def _undelayed(a0, exclude_origin: int, tol: float) -> Spectrum:
+    """Every root of x' = A0 x where every delayed matrix vanishes (e.g. a loop at gain
+    0): the n eigenvalues of A0, all of them, so the line left of them verifies."""
+    roots = np.linalg.eigvals(a0)
+    roots = roots[np.lexsort((-roots.imag, -roots.real))]
+    excluded = np.zeros(0, complex)
+    if exclude_origin:
+        at_origin = np.flatnonzero(np.abs(roots) <= 1e3 * tol * max(1.0, float(np.abs(a0).max())))
+        if at_origin.size < exclude_origin:
+            raise ValueError(f"expected {exclude_origin} structural root(s) at the origin, found {at_origin.size}")
+        excluded = roots[at_origin[:exclude_origin]]
+        roots = np.delete(roots, at_origin[:exclude_origin])
+    res = residual(a0, [], [], roots) if roots.size else np.zeros(0)
+    line = float(roots.real.min()) - 1.0 if roots.size else -1.0
+    return Spectrum(roots, np.zeros(roots.size), res, bool(np.all(res <= max(1e3 * tol, 1e-12))), 0,
+                    "" if np.all(res <= max(1e3 * tol, 1e-12)) else "eigenvalues of A0 inaccurate", excluded, line)
+
+
 def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -> Spectrum:
     a0, mats, taus = system(a0, delayed)
     if count < 1:
@@ -452,6 +470,8 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
     if most is not None and most < want:
         raise ValueError(f"most = {most} is less than the {want} roots asked for")
     basis = history_basis(mats)
+    if basis.shape[1] == 0:
+        return _undelayed(a0, exclude_origin, tol)
     ranks = [int(np.linalg.matrix_rank(a)) for a in mats] if len(mats) > 1 else [basis.shape[1]]
     edge = 0.0 if right_of is None else right_of
     bounds = {edge: root_bound(a0, mats, taus, edge)}

@@ -12,9 +12,10 @@ installed. A progress bar goes to stderr when it is a terminal.
 from __future__ import annotations
 
 import os
-import sys
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Callable, Sequence
+
+from . import progress
 
 EXECUTORS = ("local", "dask")
 
@@ -81,18 +82,5 @@ def _dask(function, tasks, scheduler, weights, bar) -> list:
 
 
 def _bar(total: int, label: str, show: bool | None):
-    """A callable advancing a tqdm bar on stderr by its argument (None closes it);
-    a no-op when not shown."""
-    if show is None:
-        show = sys.stderr.isatty()
-    if not show:
-        return lambda step: None
-    from tqdm import tqdm
-    bar = tqdm(total=total, unit=f" {label}", file=sys.stderr, leave=False, dynamic_ncols=True)
-
-    def advance(step):
-        if step is None:
-            bar.close()
-        else:
-            bar.update(step)
-    return advance
+    """A callable advancing a progress bar on stderr (:mod:`derive.progress`)."""
+    return progress.bar(total, "", show, unit=label)

@@ -8,7 +8,7 @@
   with NaN in every output when input k is NaN/inf/outside its domain, FORCESTAB_ENULL
   for a NULL output pointer, the manifest's ``c_status`` when a requirement fails;
 * the C backend equals the Python backend to 1e-12 at the valid point and at seeded
-  random points (tests/valid_points.py holds the points of every model).
+  random points (the TEST_POINTS of each model file, through tests/valid_points.py).
 """
 from __future__ import annotations
 

@@ -83,8 +83,8 @@ def test_console_script_agrees_with_python_m():
     exe = shutil.which("forcestab")
     if exe is None:
         pytest.skip("forcestab console script not on PATH")
-    script = subprocess.run([exe, "models"], capture_output=True, text=True, cwd=ROOT, env=_env())
-    module = forcestab("models")
+    script = subprocess.run([exe, "models", MODEL], capture_output=True, text=True, cwd=ROOT, env=_env())
+    module = forcestab("models", MODEL)
     assert script.returncode == module.returncode == 0, script.stderr + module.stderr
     assert script.stdout == module.stdout
     assert "fstar(alpha, beta, mu, tau)" in module.stdout

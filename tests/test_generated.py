@@ -123,7 +123,7 @@ def test_check_names_a_different_toolchain_instead_of_a_wall_of_diffs(tmp_path, 
     copy = copy_of_generated(tmp_path)
     recorded = toolchain.recorded(copy)
     monkeypatch.setattr(toolchain, "installed", lambda: {**recorded, "sympy": "0.0.1"})
-    monkeypatch.setattr(generate, "render", lambda: {**generate.current(copy), "REPORT.md": "changed\n"})
+    monkeypatch.setattr(generate, "render", lambda **_: {**generate.current(copy), "REPORT.md": "changed\n"})
     assert cli.main(["check", "--out", str(copy)]) == 1
     captured = capsys.readouterr()
     assert "sympy 0.0.1 installed, 1.14.0 expected" in captured.err.replace(recorded["sympy"], "1.14.0")

@@ -42,7 +42,7 @@ def test_run_time_module_does_not_import_the_build_layer(module):
                    if any(name == f"derive.{b}" or name.startswith(f"derive.{b}.") for b in BUILD)
                    or name.split(".")[0] in HEAVY)
     if module == "cli":  # generate/check load the build layer lazily, inside _build only
-        wrong = [name for name in wrong if name != "derive.build" and name != "derive.build.generate"]
+        wrong = [name for name in wrong if name not in ("derive.build", "derive.build.generate", "derive.build.reproduce")]
     if module == "chart":  # a PNG needs Matplotlib, imported inside write_png only
         wrong = [name for name in wrong if name.split(".")[0] != "matplotlib"]
     assert wrong == [], f"derive/{module}.py imports {wrong}"

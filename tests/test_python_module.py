@@ -1,5 +1,5 @@
 """The generated Python module of every model is standalone, validates its inputs
-(points of every model in tests/valid_points.py), and every file
+(the TEST_POINTS of each model file, through tests/valid_points.py), and every file
 under ``generated/`` is marked as generated and reproducible (no paths, dates or
 tool versions baked in)."""
 from __future__ import annotations

@@ -144,14 +144,15 @@ FORM_FUNCTION = "gain_delay_form"
 """The generated function holding a model's gain–delay form (the run time's margins read it)."""
 
 
-def form_function(form: GainDelay, spec, accuracy=None) -> Function:
+def form_function(form: GainDelay, spec, accuracy=None, equation: str = "(16)") -> Function:
     """The generated function of the coefficients of D, N, |D(iω)|², |N(iω)|² of a form,
-    accurate as ``accuracy`` (a :class:`~derive.build.model.Accuracy`) states."""
+    accurate as ``accuracy`` (a :class:`~derive.build.model.Accuracy`) states; ``equation``
+    is the source's number of the characteristic function."""
     gain = f"{form.gain} - {form.offset}" if form.offset != 0 else form.gain
     return Function(FORM_FUNCTION, form.parameters,
                     (Output("D", sp.Matrix(form.D), "coefficients of D(lambda), ascending powers"),
                      Output("N", sp.Matrix(form.N), "coefficients of N(lambda), ascending powers"),
                      Output("p", sp.Matrix(form.p), "coefficients of |D(i omega)|^2, ascending powers of omega^2"),
                      Output("q", sp.Matrix(form.q), "coefficients of |N(i omega)|^2, ascending powers of omega^2")),
-                    "(16)", f"The characteristic function as D(lambda) + g e^(-lambda {form.delay}) N(lambda), "
+                    equation, f"The characteristic function as D(lambda) + g e^(-lambda {form.delay}) N(lambda), "
                     f"g = {gain}: the D-subdivision form of the exact crossing searches.", accuracy=accuracy)

@@ -7,6 +7,7 @@ from __future__ import annotations
 import io
 
 import matplotlib
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure as MplFigure
 
@@ -15,6 +16,17 @@ from .study import Figure
 STYLE = {"svg.hashsalt": "forcestab", "svg.fonttype": "path", "font.family": "DejaVu Sans", "font.size": 9,
          "axes.grid": True, "grid.alpha": 0.3, "path.simplify": False}
 METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
+
+
+def png(figure: Figure, dpi: int = 150) -> bytes:
+    """The PNG image of ``figure`` (for READMEs and slides; not checked in)."""
+    with matplotlib.rc_context(STYLE):
+        fig = MplFigure(figsize=figure.size)
+        FigureCanvasAgg(fig)
+        figure.draw(fig, figure.data)
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format="png", dpi=dpi, metadata={"Software": None})
+    return buffer.getvalue()
 
 
 def svg(figure: Figure, header: str) -> str:

@@ -20,14 +20,17 @@ from . import outputs, toolchain
 
 
 @functools.lru_cache(maxsize=None)
-def _rendered(templates: str) -> tuple[tuple[str, str], ...]:
-    return tuple(outputs.render_all(Path(templates)).items())
+def _rendered(templates: str, model_file: str | None) -> tuple[tuple[str, str], ...]:
+    sources = outputs.file_sources(model_file) if model_file else None
+    return tuple(outputs.render_all(Path(templates), sources).items())
 
 
-def render(templates: Path | None = None) -> dict[str, str]:
-    """Every file of ``generated/`` as derived now: relative path -> text (rendered
-    once per process and template folder)."""
-    return dict(_rendered(str(Path(templates or locations.templates()).resolve())))
+def render(templates: Path | None = None, model_file: Path | None = None) -> dict[str, str]:
+    """Every file of ``generated/`` as derived now (or, with ``model_file``, of the folder
+    of that one model file): relative path -> text (rendered once per process, template
+    folder and model file)."""
+    return dict(_rendered(str(Path(templates or locations.templates()).resolve()),
+                          str(Path(model_file).resolve()) if model_file else None))
 
 
 def current(folder: Path) -> dict[str, str]:
@@ -127,17 +130,21 @@ def recover(target: Path) -> None:
         shutil.rmtree(path, ignore_errors=True)
 
 
-def generate(out: Path | None = None) -> dict[str, list[str]]:
+def generate(out: Path | None = None, model_file: Path | None = None) -> dict[str, list[str]]:
     """Re-derive every model and rewrite the output folder atomically: everything is
     rendered in memory first, written to a sibling folder, and swapped with the old one
     in one atomic exchange, so that there is no moment without the folder (where the
     system cannot exchange, by two renames; an interruption between them is undone by
     :func:`recover` on the next run, which also removes leftovers of any interrupted run).
-    Returns the relative paths ``added``, ``changed``, ``removed`` and ``unchanged``."""
+    With ``model_file``, the folder holds that one model (its code, manifest, errata,
+    report) and ``out`` is required. Returns the relative paths ``added``, ``changed``,
+    ``removed`` and ``unchanged``."""
+    if model_file is not None and out is None:
+        raise ValueError("a model file needs an output folder (--out DIR)")
     target = output_folder(out)
+    files = render(model_file=model_file)
     target.parent.mkdir(parents=True, exist_ok=True)
     recover(target)
-    files = render()
     old = current(target)
     staging = Path(tempfile.mkdtemp(prefix=f".{target.name}-", dir=target.parent))
     try:
@@ -180,10 +187,12 @@ class Check:
         return not self.diff
 
 
-def check(out: Path | None = None) -> Check:
-    """Compare the output folder with a fresh derivation; writes nothing."""
+def check(out: Path | None = None, model_file: Path | None = None) -> Check:
+    """Compare the output folder with a fresh derivation (of ``model_file`` if given); writes nothing."""
+    if model_file is not None and out is None:
+        raise ValueError("a model file needs an output folder (--out DIR)")
     target = output_folder(out)
     recorded = toolchain.recorded(target)
     differs = toolchain.differences(recorded, toolchain.installed()) if recorded is not None else []
-    files = render()
+    files = render(model_file=model_file)
     return Check(stale(files, target), differing(files, current(target), target), differs)

@@ -19,19 +19,26 @@ from ..domains import DOMAINS, Range, check_value, domain
 @dataclass(frozen=True)
 class Parameter:
     """A model parameter, named after the paper's symbol in ASCII; ``default`` (if
-    given) is the value the API uses when a call leaves the parameter out."""
+    given) is the value the API uses when a call leaves the parameter out.
+    ``typical`` (lo, hi) is the range of values a machine of the model's kind has
+    (lo may be 0 for "no lower bound"); a value more than
+    :data:`derive.plausible.FACTOR` outside it draws a plausibility warning (a unit
+    slip, e.g. a delay of 15 s meant as 15 ms), never an error."""
 
     name: str
     description: str
     unit: str = "1"
     domain: str = "positive"
     default: float | None = None
+    typical: tuple[float, float] | None = None
 
     def __post_init__(self):
         if self.domain not in DOMAINS:
             raise ValueError(f"domain of {self.name} must be one of {sorted(DOMAINS)}")
         if self.default is not None:
             check_value(self.name, self.default, self.domain)
+        if self.typical is not None and not (len(self.typical) == 2 and 0 <= self.typical[0] < self.typical[1]):
+            raise ValueError(f"typical range of {self.name} must be (lo, hi) with 0 <= lo < hi")
 
     @property
     def symbol(self) -> sp.Symbol:
@@ -350,6 +357,23 @@ def linear_pairs(scaling: Scaling, function: Function, spec: "ModelSpec") -> Cer
     pairs = ", ".join(f"{b} = c {a}" for a, b in scaling.linear)
     return Certificate(function.equation, f"the dimensionless {pairs} with c free of the dimensional value",
                        not failed, "; ".join(failed) or "d2/dx2 = 0 and expr = x d/dx expr")
+
+
+@dataclass(frozen=True)
+class TestPoints:
+    """Valid test points of a model, declared in its file (``TEST_POINTS``) for the
+    generic tests of its generated functions: ``values`` gives a valid value of every
+    parameter without a default (inside its domain, meeting every requirement);
+    ``ranges`` the sampling of random points per parameter, (low, high) uniform or a list
+    of values to choose from (a parameter not listed takes its valid value times
+    U(0.5, 2)); ``violations`` maps a requirement's text to overrides of the valid point
+    that break it."""
+
+    __test__ = False  # not a pytest class
+
+    values: dict = field(default_factory=dict)
+    ranges: dict = field(default_factory=dict)
+    violations: dict = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

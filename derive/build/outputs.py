@@ -3,12 +3,13 @@ tables from the model's study, the manifest, the errata, the report and the
 toolchain record. Knows no model."""
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
 import sympy as sp
 
-from .. import models, studies
+from .. import models, progress, studies
 from ..domains import domain, number
 from . import codegen, dsubdivision, errata, figures, reference, toolchain
 from .codegen.backends import BACKENDS
@@ -93,7 +94,8 @@ def manifest_entry(derivation: Derivation) -> dict:
                             **({"time": list(scaling.time)} if scaling.time else {})}
     return {"paper": spec.paper, "title": spec.title,
             "parameters": {p.name: {"description": p.description, "unit": p.unit, "domain": p.domain,
-                                    **({"default": p.default} if p.default is not None else {})}
+                                    **({"default": p.default} if p.default is not None else {}),
+                                    **({"typical": [float(x) for x in p.typical]} if p.typical else {})}
                            for p in spec.parameters},
             "functions": functions,
             "stability": {m.name: {"kind": m.kind, "function": m.function, "description": m.description,
@@ -173,25 +175,56 @@ def unproven(derivation: Derivation) -> list[str]:
          for fn in derivation.functions if fn.accuracy is None]
 
 
-def render_all(templates: Path) -> dict[str, str]:
-    """Relative path under generated/ -> text, for every registered model.
-    ValueError if a certificate does not hold (:func:`unproven`)."""
-    failed = [line for name in models.names() for line in unproven(models.derivation(name))]
-    if failed:
-        raise ValueError("certificate does not hold: " + "; ".join(failed))
-    env = codegen.environment(templates)
-    measured = reference.read_measured()
-    files, manifest, all_errata, views = {}, {"generated_by": HEADER, "models": {}}, [], []
-    for name in models.names():
-        derivation = models.derivation(name)
-        study = studies.study(name)
-        files.update(codegen.render_model(derivation, env))
-        for figure in study.figures:
-            files[figure_path(name, figure.name)] = figures.svg(figure, HEADER)
-        manifest["models"][name] = manifest_entry(derivation)
-        entries = errata.errata(derivation)
-        all_errata.extend(entries)
-        views.append(report_view(derivation, study, entries, measured))
+def builtin_sources() -> list[tuple]:
+    """(name, derive, study) of every registered model: ``derive()`` gives its
+    derivation (cached per process), ``study(derivation)`` its study."""
+    return [(name, functools.partial(models.derivation, name), lambda _d, n=name: studies.study(n))
+            for name in models.names()]
+
+
+def file_sources(path) -> list[tuple]:
+    """(name, derive, study) of the model file ``path`` (its ``study(derivation)`` if it
+    defines one, else no tables or figures)."""
+    module = models.from_file(path)
+    name = module.MODEL.name
+    if not name.isidentifier():
+        raise ValueError(f"{path}: the model name {name!r} must be an identifier (it names C functions and files)")
+    return [(name, module.derive, getattr(module, "study", lambda _d: Study()))]
+
+
+def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str, str]:
+    """Relative path under generated/ -> text, for every model of ``sources`` (default:
+    every registered model, :func:`builtin_sources`). ValueError if a certificate does
+    not hold (:func:`unproven`). A progress bar on stderr (a terminal only) shows the
+    model and stage."""
+    sources = builtin_sources() if sources is None else sources
+    advance = progress.bar(2 * len(sources), "generate", unit="stages")
+    try:
+        derivations = {}
+        for name, derive_, _ in sources:
+            advance(f"{name}: derive")
+            derivations[name] = derive_()
+            advance(1)
+        failed = [line for name in derivations for line in unproven(derivations[name])]
+        if failed:
+            raise ValueError("certificate does not hold: " + "; ".join(failed))
+        env = codegen.environment(templates)
+        measured = reference.read_measured()
+        files, manifest, all_errata, views = {}, {"generated_by": HEADER, "models": {}}, [], []
+        for name, _, study_ in sources:
+            advance(f"{name}: study, code, figures")
+            derivation = derivations[name]
+            study = study_(derivation)
+            files.update(codegen.render_model(derivation, env))
+            for figure in study.figures:
+                files[figure_path(name, figure.name)] = figures.svg(figure, HEADER)
+            manifest["models"][name] = manifest_entry(derivation)
+            entries = errata.errata(derivation)
+            all_errata.extend(entries)
+            views.append(report_view(derivation, study, entries, measured))
+            advance(1)
+    finally:
+        advance(None)
     files["manifest.json"] = _dump(manifest)
     files["errata.json"] = _dump({"generated_by": HEADER, "verdicts": list(errata.VERDICTS),
                                   "factor_means": "printed = factor * derived", "entries": all_errata})

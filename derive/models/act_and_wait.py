@@ -29,7 +29,7 @@ from scipy.optimize import brentq
 from .. import classify, polynomials, search
 from ..build import criteria, discrete
 from ..build.model import (Accuracy, Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
-                           Parameter, Printed, Scaling, Search, StabilityMethod, linear_pairs, parameter_symbol)
+                           Parameter, Printed, Scaling, Search, StabilityMethod, TestPoints, linear_pairs, parameter_symbol)
 from ..domains import Range
 
 
@@ -44,11 +44,22 @@ MODEL = ModelSpec(
         Parameter("K", "period parameter of the switching g(j) (6); 1 = continuous controller",
                   domain="positive_integer"),
         Parameter("R", "feedback delay in sampling steps", domain="positive_integer", default=1),
-        Parameter("mb", "modal mass of robot and environment", "kg"),
-        Parameter("k", "equivalent stiffness", "N/m"),
-        Parameter("b", "equivalent viscous damping", "N s/m"),
-        Parameter("dt", "sampling time", "s"),
+        Parameter("mb", "modal mass of robot and environment", "kg", typical=(0.1, 1e3)),
+        Parameter("k", "equivalent stiffness", "N/m", typical=(1e2, 1e8)),
+        Parameter("b", "equivalent viscous damping", "N s/m", typical=(0.0, 1e5)),
+        Parameter("dt", "sampling time", "s", typical=(1e-5, 0.1)),
     ),
+)
+
+# Valid points for the generic tests: test point A of the paper (alpha = 0.05, zeta = 1.57), act-and-wait
+# K = 2 >= R + 1 (R defaults to 1); random points over the charts' alpha and P, damping up to the experiment's
+# 1.57 and a little beyond.
+TEST_POINTS = TestPoints(
+    values=dict(alpha=0.05, zeta=1.57, P=3.0, K=2.0, mb=29.57, k=7144.0, b=1447.0, dt=0.01),
+    ranges=dict(alpha=(0.005, 0.25), zeta=(0.05, 2.0), P=(-5.0, 45.0), K=[1.0, 2.0, 3.0, 4.0], R=[1.0, 2.0, 3.0]),
+    violations={"K >= R + 1": [dict(K=2.0, R=2.0), dict(K=1.0, R=1.0)],
+                "K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait)":
+                    [dict(K=2.0, R=2.0), dict(K=1.0, R=2.0), dict(K=3.0, R=3.0)]},
 )
 
 # Where the double results are accurate (tests/test_differential.py checks it against 50 digits):

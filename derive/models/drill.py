@@ -16,7 +16,7 @@ import sympy as sp
 from ..build import charpoly, criteria, dsubdivision, mechanics, statespace
 from ..build.delay import LAG, pade
 from ..build.model import (CROSSING_SYMBOLS, Accuracy, Certificate, Constraint, Crossing, Derivation, Formula,
-                           Function, ModelSpec, Output, Parameter, Printed, Scaling, StabilityMethod, linear_pairs,
+                           Function, ModelSpec, Output, Parameter, Printed, Scaling, StabilityMethod, TestPoints, linear_pairs,
                            parameter_symbol)
 from ..domains import Range
 
@@ -31,20 +31,32 @@ MODEL = ModelSpec(
         Parameter("f", "force feedback gain, kF d1", domain="nonnegative"),
         Parameter("tau", "delay, T rho sqrt(k/J)", domain="nonnegative"),
         Parameter("omega", "dimensionless frequency of a root i omega on the imaginary axis"),
-        Parameter("m1", "mass of the manipulator's bar", "kg"),
-        Parameter("M2", "mass of the tool", "kg"),
-        Parameter("JG", "moment of inertia of the motor rotor", "kg m^2"),
-        Parameter("r", "radius of the output gear wheel", "m"),
-        Parameter("j", "gear reduction factor"),
-        Parameter("Mp", "starting moment of the motor", "N m"),
-        Parameter("Mn", "nominal moment of the motor", "N m"),
-        Parameter("phi_n", "nominal angular velocity of the rotor", "rad/s"),
-        Parameter("Un", "nominal voltage", "V"),
-        Parameter("k", "stiffness of the force sensor", "N/m"),
-        Parameter("b", "damping of the force sensor", "N s/m", domain="nonnegative"),
-        Parameter("T", "time delay in the control loop", "s", domain="nonnegative"),
-        Parameter("kF", "force feedback factor", "V/N", domain="nonnegative"),
+        Parameter("m1", "mass of the manipulator's bar", "kg", typical=(0.1, 100.0)),
+        Parameter("M2", "mass of the tool", "kg", typical=(0.01, 50.0)),
+        Parameter("JG", "moment of inertia of the motor rotor", "kg m^2", typical=(1e-8, 1e-2)),
+        Parameter("r", "radius of the output gear wheel", "m", typical=(1e-3, 0.5)),
+        Parameter("j", "gear reduction factor", typical=(1.0, 1e3)),
+        Parameter("Mp", "starting moment of the motor", "N m", typical=(1e-4, 10.0)),
+        Parameter("Mn", "nominal moment of the motor", "N m", typical=(1e-4, 10.0)),
+        Parameter("phi_n", "nominal angular velocity of the rotor", "rad/s", typical=(10.0, 1e4)),
+        Parameter("Un", "nominal voltage", "V", typical=(1.0, 1e3)),
+        Parameter("k", "stiffness of the force sensor", "N/m", typical=(1e2, 1e8)),
+        Parameter("b", "damping of the force sensor", "N s/m", domain="nonnegative", typical=(0.0, 1e4)),
+        Parameter("T", "time delay in the control loop", "s", domain="nonnegative",
+                  typical=(0.0, 0.5)),
+        Parameter("kF", "force feedback factor", "V/N", domain="nonnegative", typical=(0.0, 10.0)),
     ),
+)
+
+# Valid points for the generic tests of the generated functions: dimensionless values (f = 2 is above the
+# delay-independent bound min f(omega), so a delay margin exists) and the paper's table values (m1 .. kF).
+TEST_POINTS = TestPoints(
+    values=dict(alpha=0.5, beta=0.1, mu=0.3, f=2.0, tau=0.2, omega=1.3,
+                m1=1.0, M2=0.5, Mp=0.0147, Mn=0.0049, phi_n=628.0, Un=27.0, JG=1.14e-6, r=0.057, j=350.0,
+                k=5000.0, b=0.0, T=0.02, kF=0.8),
+    ranges=dict(alpha=(0.05, 3.0), beta=(0.0, 1.0), mu=(0.05, 3.0), f=(0.0, 20.0), tau=(0.01, 3.0),
+                omega=(0.01, 30.0), b=(0.0, 5.0), T=(0.001, 0.1)),
+    violations={"Mp > Mn (d2 > 0)": [dict(Mp=0.0049, Mn=0.0147), dict(Mp=0.0049, Mn=0.0049)]},
 )
 
 DIMENSIONLESS = ("alpha", "beta", "mu", "f", "tau")

@@ -13,7 +13,7 @@ import sympy as sp
 
 from ..build import charpoly, dsubdivision, mechanics
 from ..build.model import (CROSSING_SYMBOLS, Accuracy, Certificate, Constraint, Crossing, Derivation, Formula, Function,
-                           ModelSpec, Output, Parameter, Printed, StabilityMethod)
+                           ModelSpec, Output, Parameter, Printed, StabilityMethod, TestPoints)
 from ..domains import Range
 from . import _two_dof as two_dof
 
@@ -21,10 +21,19 @@ MODEL = ModelSpec(
     name="two_dof_delay",
     paper=two_dof.PAPER,
     title="Force control with actuator dynamics, continuous delay (Tóth, Stépán)",
-    parameters=(Parameter("tau", "feedback delay", "s", domain="nonnegative"), two_dof.GAIN,
+    parameters=(Parameter("tau", "feedback delay", "s", domain="nonnegative", typical=(0.0, 0.5)), two_dof.GAIN,
                 Parameter("n", "index of the D-subdivision curve (integer)", domain="nonnegative"),
                 Parameter("omega", "angular frequency of the root iω on the boundary", "rad/s"),
                 *two_dof.PHYSICAL),
+)
+
+# Valid points for the generic tests: omega = 100 rad/s stays below the asymptote sqrt(k/m) = 316 rad/s
+# of (20); n is an integer.
+TEST_POINTS = TestPoints(
+    values=dict(tau=0.01, P=0.5, n=2.0, omega=100.0),
+    ranges=dict(P=(-1.0, 3.0), n=[float(n) for n in range(20)]),
+    violations={"omega != sqrt(k/m) (asymptote of (20))": [dict(omega=100.0, k=50000.0)],
+                "n integer": [dict(n=1.5)]},
 )
 
 # Where the double results are accurate (tests/test_differential.py checks it against 50 digits):

@@ -15,7 +15,7 @@ import sympy as sp
 
 from ..build import criteria
 from ..build.model import (Accuracy, Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter, Printed,
-                           StabilityMethod)
+                           StabilityMethod, TestPoints)
 from ..domains import Range
 from . import _two_dof as two_dof
 
@@ -23,8 +23,11 @@ MODEL = ModelSpec(
     name="two_dof_sampled",
     paper=two_dof.PAPER,
     title="Force control with actuator dynamics, sampling with zero-order hold (Tóth, Stépán)",
-    parameters=(Parameter("tau", "sampling period 1/f_s", "s"), two_dof.GAIN, *two_dof.PHYSICAL),
+    parameters=(Parameter("tau", "sampling period 1/f_s", "s", typical=(1e-5, 0.1)), two_dof.GAIN, *two_dof.PHYSICAL),
 )
+
+TEST_POINTS = TestPoints(values=dict(tau=0.01, P=0.5), ranges=dict(P=(-1.0, 3.0)))
+"""Valid points for the generic tests of the generated functions."""
 
 # Where the double results are accurate (tests/test_differential.py checks it against 50 digits):
 # every physical parameter over 1e-3 … 1e3 times its value in (15), the sampling period from

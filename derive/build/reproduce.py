@@ -1,0 +1,63 @@
+"""``forcestab reproduce PAPER -o DIR``: a built-in model's figures (SVG and PNG) and
+tables (CSV and Markdown) from its study, written into a folder without Jupyter.
+Every file is written atomically (a staging folder renamed into place), so an
+interrupted run leaves nothing half-written. Knows no model."""
+from __future__ import annotations
+
+import csv
+import io
+import shutil
+import tempfile
+from pathlib import Path
+
+from .. import models, studies
+from . import figures
+from .outputs import HEADER, _cell
+
+
+def _table_csv(table) -> str:
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(table.columns)
+    writer.writerows(table.rows)
+    return buffer.getvalue()
+
+
+def _table_md(table) -> str:
+    lines = [f"# {table.title}", "", "| " + " | ".join(table.columns) + " |",
+             "|" + "---|" * len(table.columns)]
+    lines += ["| " + " | ".join(_cell(v) for v in row) + " |" for row in table.rows]
+    return "\n".join(lines + ([f"", table.note] if table.note else [])) + "\n"
+
+
+def files(paper: str) -> dict[str, bytes]:
+    """Relative path -> content of everything ``reproduce`` writes for the model ``paper``."""
+    models.load(paper)
+    study = studies.study(paper)
+    out = {}
+    for figure in study.figures:
+        out[f"{paper}_{figure.name}.svg"] = figures.svg(figure, HEADER).encode()
+        out[f"{paper}_{figure.name}.png"] = figures.png(figure)
+    for table in study.tables:
+        out[f"{paper}_{table.key}.csv"] = _table_csv(table).encode()
+        out[f"{paper}_{table.key}.md"] = _table_md(table).encode()
+    return out
+
+
+def reproduce(paper: str, folder) -> list[Path]:
+    """Write the figures and tables of ``paper`` into ``folder`` (created; files of the
+    same names replaced); the written paths."""
+    content = files(paper)
+    target = Path(folder)
+    target.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=f".{paper}-", dir=target))
+    try:
+        for rel, data in content.items():
+            (staging / rel).write_bytes(data)
+        written = []
+        for rel in content:
+            (staging / rel).replace(target / rel)
+            written.append(target / rel)
+        return written
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)

@@ -1,0 +1,225 @@
+"""The second front door: a delayed feedback loop given by its characteristic
+quasi-polynomial, or by a plant and a controller as transfer functions or state-space
+matrices (python-control's conventions: ``tf(num, den)`` with coefficients highest
+power first, ``ss(A, B, C, D)``, ``pade(T, n)``), yields the same machinery as a model
+derived from energies: the gain–delay form D(λ) + g e^{−λT} N(λ) with its
+certificates, the exact delay method, the exact critical gain and delay margin as
+generated C, Python and CasADi. Knows no model.
+
+The loop is the negative feedback u(t) = −C y(t − T) of the plant y = P u (the delay
+anywhere in the loop gives the same characteristic function):
+1 + C(λ) P(λ) e^{−λT} = 0, i.e. den_C den_P + e^{−λT} num_C num_P = 0, with the swept
+gain g a factor of num_C num_P (a P controller's kp, or the kp of kp (1 + Td s)).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..domains import Range
+from . import dsubdivision
+from .charpoly import LAMBDA
+from .model import (CROSSING_SYMBOLS, Accuracy, Certificate, Crossing, Derivation, Formula, Function, ModelSpec,
+                    Output, StabilityMethod)
+
+S = sp.Symbol("s")
+"""The Laplace variable of transfer functions written as expressions (python-control's ``s``)."""
+
+
+def _polynomial(coefficients) -> sp.Expr:
+    """A polynomial in :data:`S` from coefficients highest power first, or an expression in s."""
+    if isinstance(coefficients, (list, tuple)):
+        n = len(coefficients) - 1
+        return sp.expand(sum(sp.sympify(c) * S**(n - k) for k, c in enumerate(coefficients)))
+    return sp.expand(sp.sympify(coefficients))
+
+
+@dataclass(frozen=True)
+class TransferFunction:
+    """A SISO transfer function num(s)/den(s), polynomials in :data:`S` whose
+    coefficients may hold model parameters."""
+
+    num: sp.Expr
+    den: sp.Expr
+
+    def __post_init__(self):
+        if sp.expand(self.den) == 0:
+            raise ValueError("a transfer function needs a nonzero denominator")
+        for part in (self.num, self.den):
+            if not sp.sympify(part).is_polynomial(S):
+                raise ValueError(f"{part} is not a polynomial in s")
+
+    def __mul__(self, other: "TransferFunction") -> "TransferFunction":
+        other = other if isinstance(other, TransferFunction) else tf([other], [1])
+        return TransferFunction(sp.expand(self.num * other.num), sp.expand(self.den * other.den))
+
+    __rmul__ = __mul__
+
+    def expr(self, var=S) -> sp.Expr:
+        """num/den as an expression in ``var``."""
+        return (self.num / self.den).subs(S, var)
+
+
+def tf(num, den) -> TransferFunction:
+    """``tf([b0, b1, ...], [a0, a1, ...])``: coefficients highest power first (as
+    ``control.tf``), SymPy expressions of the parameters allowed; or expressions in :data:`S`."""
+    return TransferFunction(_polynomial(num), _polynomial(den))
+
+
+def ss(A, B, C, D=0) -> TransferFunction:
+    """The transfer function C (sI − A)^{-1} B + D of a SISO state-space system (as
+    ``control.ss`` then ``control.ss2tf``): numerator C adj(sI − A) B + D det(sI − A)
+    over det(sI − A)."""
+    A, B, C = sp.Matrix(A), sp.Matrix(B), sp.Matrix(C)
+    n = A.shape[0]
+    if A.shape != (n, n) or B.shape != (n, 1) or C.shape != (1, n):
+        raise ValueError(f"ss needs A n x n, B n x 1, C 1 x n (SISO); got {A.shape}, {B.shape}, {C.shape}")
+    resolvent = S * sp.eye(n) - A
+    den = sp.expand(resolvent.det())
+    num = sp.expand((C * resolvent.adjugate() * B)[0, 0] + sp.sympify(D) * den)
+    return TransferFunction(num, den)
+
+
+def pade(T, n: int = 1, numdeg: int | None = None) -> tuple[list, list]:
+    """The Padé approximant of e^{−sT} as ``(num, den)``, coefficients highest power
+    first, denominator degree ``n`` and numerator degree ``numdeg`` (default n), as
+    ``control.pade`` returns them (here exact, in the symbol T if it is one)."""
+    from ..pade import coefficients
+    m = n if numdeg is None else numdeg
+    num, den = coefficients(m, n)
+    T = sp.sympify(T)
+    scaled = lambda cs: [sp.Rational(c.numerator, c.denominator) * T**k for k, c in enumerate(cs)][::-1]  # noqa: E731
+    return scaled(num), scaled(den)
+
+
+def loop_quasi_polynomial(plant: TransferFunction, controller: TransferFunction, delay: sp.Symbol,
+                          lam=LAMBDA) -> sp.Expr:
+    """den_C den_P + e^{−λT} num_C num_P: the characteristic function of the loop
+    u = −C e^{−sT} y, y = P u (zeros of 1 + C P e^{−λT} with the poles cleared)."""
+    return sp.expand((controller.den * plant.den).subs(S, lam)
+                     + sp.exp(-lam * delay) * (controller.num * plant.num).subs(S, lam))
+
+
+def _ranges(spec: ModelSpec, names) -> dict:
+    """The accurate ranges of the generated functions: three decades beyond each
+    parameter's typical range (from 0 where it starts at 0); none without one."""
+    found = {}
+    for n in names:
+        typical = spec.parameter(n).typical
+        if typical:
+            lo, hi = typical
+            found[n] = Range(1e-3 * lo if lo > 0 else 0.0, 1e3 * hi)
+    return found
+
+
+ACCURACY_NOTE = ("stated for coefficient products of a small loop (not measured by the package's differential "
+                 "tests, which cover the built-in models)")
+
+
+def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equation: str = "",
+                formulas=(), printed=(), certificates=(), notation=None, rtol: float = 1e-10) -> Derivation:
+    """The derivation of a model whose characteristic function ``quasi`` (in
+    :data:`~derive.build.charpoly.LAMBDA`) is D(λ) + g e^{−λT} N(λ) with g the parameter
+    ``gain`` and T the parameter ``delay``: the generated gain–delay form, the exact
+    delay system x' = A0 x + A1 x(t − T) (controllable canonical realization of N/D
+    closed by u = −g y(t − T)), the exact method (default; ``padeMN`` follow from it),
+    the exact critical gain ``<gain>_star_exact`` at a delay and the delay margin
+    ``<delay>_margin_exact`` at a gain. ValueError if ``quasi`` is not of that form or
+    has a root at λ = 0 for every gain (never asymptotically stable)."""
+    lam = LAMBDA
+    g, T = spec.symbols(gain, delay)
+    form = dsubdivision.gain_delay_form(quasi, g, lam)
+    if form.delay != T:
+        raise ValueError(f"the delay of the characteristic function is {form.delay}, not the parameter {delay}")
+    if form.zero_roots:
+        raise ValueError(f"the loop has {form.zero_roots} root(s) at lambda = 0 for every {gain} (a pole at 0 that "
+                         "the feedback cannot move): it is never asymptotically stable")
+    used = (form.D.free_symbols | form.N.free_symbols) - {lam}
+    parameters = tuple(p.name for p in spec.parameters if p.symbol in used and p.name not in (gain, delay))
+    unknown = used - set(spec.symbols(*parameters)) - {lam}
+    if unknown:
+        raise ValueError(f"the characteristic function uses {', '.join(sorted(map(str, unknown)))}, which are not "
+                         f"parameters of {spec.name} (or are the gain {gain} or delay {delay} outside e^(-lambda {delay}))")
+    declaration, form_certificates = dsubdivision.gain_delay(form, gain, 0, delay, parameters, lam)
+    d, nn = declaration.D, declaration.N
+    order = len(d) - 1
+    lead = d[-1]
+    a0 = sp.zeros(order, order)
+    for i in range(order - 1):
+        a0[i, i + 1] = 1
+    for k in range(order):
+        a0[order - 1, k] = sp.cancel(-d[k] / lead)
+    a1 = sp.zeros(order, order)
+    for k, c in enumerate(nn):
+        a1[order - 1, k] = sp.cancel(-g * c / lead)
+    e = sp.Symbol("E_")
+    det = sp.expand((lam * sp.eye(order) - a0 - a1 * e).det() * lead)
+    realized = sp.expand(det - (form.D + g * e * form.N)) == 0
+    inputs = parameters + (gain,)
+    ranges = _ranges(spec, inputs + (delay,))
+    accurate = lambda names: Accuracy(rtol, {n: r for n, r in ranges.items() if n in names},  # noqa: E731
+                                      note=ACCURACY_NOTE, joint=True)
+    unit = lambda name: spec.parameter(name).unit  # noqa: E731
+    rate_unit = "1/" + unit(delay) if unit(delay) != "1" else "1"
+    _, _, g_plus, omega_plus = CROSSING_SYMBOLS["gain"]
+    tau_margin, omega_margin = CROSSING_SYMBOLS["delay"]
+    source = equation or "loop"
+    functions = [
+        dsubdivision.form_function(declaration, spec, accurate(parameters), source),
+        Function("dde_matrices", inputs,
+                 (Output("A0", a0, "undelayed state matrix (controllable canonical form of N/D)", rate_unit),
+                  Output("A1", a1, f"delayed state matrix: x' = A0 x + A1 x(t - {delay})", rate_unit)),
+                 source, f"The loop as a delay system x' = A0 x + A1 x(t - {delay}) (u = -{gain} y(t - {delay})).",
+                 accuracy=accurate(inputs)),
+    ]
+    crossings = [
+        Crossing(f"{gain}_star_exact", parameters + (delay,), "gain", spec.symbols(*parameters, delay),
+                 (Output(f"{gain}_star", g_plus, f"critical gain: the smallest {gain} > 0 at which a root reaches the "
+                         f"imaginary axis; +inf if none", unit(gain)),
+                  Output("omega_star", omega_plus, "angular frequency of the critical root (0 if none)", rate_unit)),
+                 source, f"Exact critical gain at the delay {delay}: the loop is stable for 0 <= {gain} < "
+                 f"{gain}_star (by D-subdivision of the exact characteristic function; stable at {gain} = 0 by the "
+                 "Hurwitz certificate of D).",
+                 {"parameter": gain, "upper": f"{gain}_star"}, casadi_guess="omega_star"),
+        Crossing(f"{delay}_margin_exact", parameters + (gain,), "delay", spec.symbols(*parameters, gain),
+                 (Output(f"{delay}_margin", tau_margin, f"delay margin: stable for 0 <= {delay} < {delay}_margin; "
+                         "+inf if stable for every delay", unit(delay)),
+                  Output("omega_margin", omega_margin, f"angular frequency of the root that crosses at {delay}_margin "
+                         "(0 if none)", rate_unit)),
+                 source, f"Delay margin at the gain {gain}, by D-subdivision of the exact characteristic function.",
+                 {"parameter": delay, "upper": f"{delay}_margin"}, casadi_guess="omega_margin"),
+    ]
+    proven = list(certificates) + form_certificates + [
+        Certificate(source, f"det(lambda I - A0 - A1 e^(-lambda {delay})) times the leading coefficient of D is "
+                    "the characteristic function", realized, "expanded difference is 0"),
+    ]
+    derived = list(formulas) + [
+        Formula("characteristic", source, "Characteristic function D(lambda) + g e^(-lambda T) N(lambda)",
+                sp.collect(sp.expand(quasi), sp.exp(-lam * T))),
+        Formula("D", source, "D(lambda)", sp.factor(form.D)),
+        Formula("N", source, "N(lambda)", sp.factor(form.N)),
+    ]
+    stability = [StabilityMethod("exact", "delay", "dde_matrices",
+                                 "exact delay: rightmost roots of the loop by spectral collocation and Newton "
+                                 "refinement", delays=(delay,))]
+    symbols = {p.name: p.symbol for p in spec.parameters}
+    return Derivation(spec, derived, functions, list(printed), proven, stability,
+                      {**symbols, "lam": lam, "s": lam, **(notation or {})},
+                      gain_delay=declaration, crossings=crossings)
+
+
+def feedback_model(spec: ModelSpec, plant: TransferFunction, controller: TransferFunction, gain: str, delay: str,
+                   **options) -> Derivation:
+    """:func:`delay_model` of the loop ``controller``–``plant`` closed through the delay
+    e^{−s·delay} (:func:`loop_quasi_polynomial`), with the plant, controller and loop
+    transfer functions in the report."""
+    T = spec.symbols(delay)[0]
+    lam = LAMBDA
+    formulas = [Formula("plant", options.get("equation", "loop"), "Plant P(s)", plant.expr(lam)),
+                Formula("controller", options.get("equation", "loop"), "Controller C(s)", controller.expr(lam)),
+                Formula("loop", options.get("equation", "loop"), "Open loop C(s) P(s) e^(-s T)",
+                        sp.factor(controller.expr(lam) * plant.expr(lam)) * sp.exp(-lam * T)),
+                *options.pop("formulas", ())]
+    return delay_model(spec, loop_quasi_polynomial(plant, controller, T, lam), gain, delay, formulas=formulas,
+                       **options)
