@@ -25,7 +25,7 @@ import operator
 
 import numpy as np
 
-from . import boundaries, classify, decide, gain_delay, plausible, runtime, search, suggest, trust, units
+from . import boundaries, classify, decide, gain_delay, plausible, progress, runtime, search, suggest, trust, units
 from .decide import Undecided
 from .domains import check_value
 
@@ -350,6 +350,23 @@ def _labels(gain: str, roots, reasons: list):
     return verdict
 
 
+class _progress:
+    """``with _progress(verdict, total, label) as counted``: ``verdict`` counted on a
+    progress bar (stderr, a terminal only, :mod:`derive.progress`)."""
+
+    def __init__(self, verdict, total: int, label: str):
+        self.verdict, self.advance = verdict, progress.bar(total, label, unit="verdicts")
+
+    def __enter__(self):
+        def counted(g):
+            self.advance(1)
+            return self.verdict(g)
+        return counted
+
+    def __exit__(self, *_):
+        self.advance(None)
+
+
 def _samples(samples) -> int:
     try:
         count = operator.index(samples)
@@ -405,7 +422,8 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     found = _crossing_intervals(model, m, call, gain, lo, hi, verdict)
     if found is not None:
         return Intervals(found, {"method": m["name"], "edges": "exact crossings of the gain-delay form"})
-    runs = search.segments(verdict, np.linspace(lo, hi, samples), INTERVAL_POLICY)
+    with _progress(verdict, samples, f"{model} {gain}") as counted:
+        runs = search.segments(counted, np.linspace(lo, hi, samples), INTERVAL_POLICY)
     result = [(float(r.start), float(r.stop)) for r in runs if r.verdict is True]
     undecided = [(float(r.start), float(r.stop)) for i, r in enumerate(runs)
                  if r.verdict is None and not _edge_band(runs, i)]
@@ -531,7 +549,8 @@ def _critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, doma
     start = 0.0 if domain in ("real", "nonnegative") else 1e-12
     roots = _verdict(model, m, spec, call, gain, domain)
     reasons = []
-    edge = search.first_edge(_labels(gain, roots, reasons), start, 1.0, CRITICAL_POLICY)
+    with _progress(_labels(gain, roots, reasons), CRITICAL_POLICY.scan, f"{model} {gain}") as counted:
+        edge = search.first_edge(counted, start, 1.0, CRITICAL_POLICY)
     result = {"model": model, "method": m["name"], **({"unit": units.unit(model, gain)} if call.dimensional else {})}
     if edge.start_unstable:
         raise ValueError(f"{model} is unstable at {gain} = {start:g}: no stable interval starts at small gains")

@@ -83,14 +83,16 @@ def ss(A, B, C, D=0) -> TransferFunction:
 
 def pade(T, n: int = 1, numdeg: int | None = None) -> tuple[list, list]:
     """The Padé approximant of e^{−sT} as ``(num, den)``, coefficients highest power
-    first, denominator degree ``n`` and numerator degree ``numdeg`` (default n), as
-    ``control.pade`` returns them (here exact, in the symbol T if it is one)."""
+    first, denominator degree ``n`` and numerator degree ``numdeg`` (default n), the
+    denominator's leading coefficient 1, as ``control.pade`` returns them (here exact,
+    in the symbol T if it is one)."""
     from ..pade import coefficients
     m = n if numdeg is None else numdeg
     num, den = coefficients(m, n)
     T = sp.sympify(T)
     scaled = lambda cs: [sp.Rational(c.numerator, c.denominator) * T**k for k, c in enumerate(cs)][::-1]  # noqa: E731
-    return scaled(num), scaled(den)
+    num, den = scaled(num), scaled(den)
+    return [sp.simplify(c / den[0]) for c in num], [sp.simplify(c / den[0]) for c in den]
 
 
 def loop_quasi_polynomial(plant: TransferFunction, controller: TransferFunction, delay: sp.Symbol,
