@@ -122,20 +122,21 @@ def test_two_folders_with_one_model_name_are_refused(folders, tmp_path):
     assert done.returncode == 2 and "rename it" in done.stderr
 
 
-def test_a_model_file_with_an_error_is_one_line(tmp_path):
+def test_a_model_file_with_an_error_is_one_line(tmp_path, capsys):
+    from derive import cli as command
     bad = tmp_path / "bad.py"
     bad.write_text("from derive.build.model import ModelSpec\nMODEL = ModelSpec('bad', 'x', 'x', ())\n"
                    "def derive():\n    return 1 / 0\n")
-    done = cli("generate", "--model", bad, "--out", tmp_path / "out")
-    assert done.returncode == 2 and done.stderr.count("\n") == 1
-    assert "ZeroDivisionError" in done.stderr and "line 4" in done.stderr
+    assert command.main(["generate", "--model", str(bad), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "ZeroDivisionError" in err and "line 4" in err
     assert not (tmp_path / "out").exists()
     clash = tmp_path / "clash.py"
     clash.write_text("from derive.build.model import ModelSpec\nMODEL = ModelSpec('drill', 'x', 'x', ())\n"
                      "def derive():\n    pass\n")
-    done = cli("generate", "--model", clash, "--out", tmp_path / "out")
-    assert done.returncode == 2 and "built-in model" in done.stderr
-    assert cli("generate", "--model", clash).returncode == 2
+    assert command.main(["generate", "--model", str(clash), "--out", str(tmp_path / "out")]) == 2
+    assert "built-in model" in capsys.readouterr().err
+    assert command.main(["generate", "--model", str(clash)]) == 2
 
 
 # ---------------------------------------------------------------- the transfer-function front door

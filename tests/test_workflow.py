@@ -76,15 +76,25 @@ def test_the_defaults_of_two_dof_are_shown_as_defaults():
     assert {p["name"]: p.get("default") for p in data["parameters"]}["m"] == 5.0
 
 
+def _help(*args) -> str:
+    out = io.StringIO()
+    old, sys.stdout = sys.stdout, out
+    try:
+        with pytest.raises(SystemExit) as done:
+            cli.main([*args, "--help"])
+    finally:
+        sys.stdout = old
+    assert done.value.code == 0
+    return out.getvalue()
+
+
 def test_help_has_no_sphinx_markup_and_every_subcommand_has_examples():
-    code = subprocess.run([sys.executable, "-m", "derive.cli", "--help"], capture_output=True, text=True, cwd=ROOT)
-    assert code.returncode == 0 and ":mod:" not in code.stdout and "``" not in code.stdout
-    assert "FORCESTAB_MODELS" in code.stdout
+    text = _help()
+    assert ":mod:" not in text and "``" not in text and "FORCESTAB_MODELS" in text
     for command in cli.EXAMPLES:
-        done = subprocess.run([sys.executable, "-m", "derive.cli", command, "--help"], capture_output=True,
-                              text=True, cwd=ROOT)
-        assert done.returncode == 0, command
-        assert "examples:" in done.stdout and f"forcestab {command}" in done.stdout, command
+        text = _help(command)
+        assert "examples:" in text and f"forcestab {command}" in text, command
+        assert ":mod:" not in text and "``" not in text, command
 
 
 @pytest.mark.parametrize("args, hint", [
@@ -127,15 +137,13 @@ def test_errors_are_phrased_in_the_users_call(args, wanted):
 
 
 def test_a_delay_of_seconds_draws_a_plausibility_warning_not_an_error():
-    params = {**DRILL, "T": 15}
     with pytest.warns(PlausibilityWarning, match=r"T = 15 s is far outside its typical range"):
-        try:
-            api.critical_gain("drill", "kF", **params)
-        except (ValueError, api.Undecided):
-            pass
+        api.evaluate("drill", "kF_star_exact", **DRILL, T=15)
+    with pytest.warns(PlausibilityWarning, match=r"r = 6 m is far outside"):
+        api.stability("drill", method="lag", **{**DRILL, "r": 6}, T=0.015, kF=0.01)
     with warnings.catch_warnings():
         warnings.simplefilter("error", PlausibilityWarning)
-        api.critical_gain("drill", "kF", **{**DRILL, "T": 0.015})
+        api.evaluate("drill", "kF_star_exact", **DRILL, T=0.015)
 
 
 def test_the_command_line_prints_the_warning_on_stderr_and_goes_on():
