@@ -1,4 +1,7 @@
-"""Every notebook in ``notebooks/`` executes from top to bottom without a cell error.
+"""Every notebook in ``notebooks/`` executes from top to bottom without a cell error,
+headless (``FORCESTAB_HEADLESS=1``: the exploration cells run once at the slider values),
+with a time limit per cell on the executor; and every notebook is stored with its
+outputs stripped (no outputs, execution counts or widget state in git).
 
 Needs nbclient, nbformat and ipykernel (extra ``notebook``). Without them the test is
 skipped locally; where the environment variable CI is set it fails instead, because
@@ -7,6 +10,7 @@ the CI installs them and a skip there would hide a broken notebook.
 from __future__ import annotations
 
 import importlib
+import json
 import os
 from pathlib import Path
 
@@ -34,12 +38,33 @@ def test_notebooks_exist():
     assert NOTEBOOKS, f"no notebooks in {NOTEBOOK_DIR}"
 
 
+PAPERS = ("drill", "two_dof_delay", "act_and_wait")
+"""The papers with a live notebook each (cooperating: add it here when its model lands)."""
+CELL_LIMIT = 600
+"""Seconds the executor allows one cell (a hang fails the run instead of blocking it)."""
+
+
+def test_one_notebook_per_paper():
+    assert {p.stem for p in NOTEBOOKS} >= set(PAPERS)
+
+
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
-def test_notebook_executes(path: Path):
+def test_notebook_is_stored_without_outputs(path: Path):
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    for cell in nb["cells"]:
+        if cell["cell_type"] == "code":
+            assert cell["outputs"] == [] and cell["execution_count"] is None, f"{path.name}: strip the outputs"
+    assert "widgets" not in nb["metadata"], f"{path.name}: strip the widget state"
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
+def test_notebook_executes(path: Path, monkeypatch):
     nbformat = _require("nbformat")
     nbclient = _require("nbclient")
     _require("ipykernel")
+    monkeypatch.setenv("FORCESTAB_HEADLESS", "1")  # the kernel inherits it
+    monkeypatch.setenv("MPLBACKEND", "Agg")
     nb = nbformat.read(path, as_version=4)
-    client = nbclient.NotebookClient(nb, timeout=None, startup_timeout=600, kernel_name="python3",
+    client = nbclient.NotebookClient(nb, timeout=CELL_LIMIT, startup_timeout=600, kernel_name="python3",
                                      resources={"metadata": {"path": str(path.parent)}})
     client.execute()  # raises CellExecutionError on the first failing cell
