@@ -148,7 +148,7 @@ def test_a_failing_certificate_stops_generate_unless_it_is_expected(monkeypatch,
     expected = replace(broken, expected_failure="known to fail for the test")
     monkeypatch.setattr(drill, "certificates", [expected, *drill.certificates[1:]])
     assert outputs.unproven(drill) == []
-    report = outputs.render_all(ROOT / "templates")["REPORT.md"]
+    report = outputs.render_all(ROOT / "templates")["report/drill.md"]
     assert "no (expected: known to fail for the test)" in report
 
 

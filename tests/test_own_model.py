@@ -49,7 +49,7 @@ def cli(*args, env=None):
 def test_generate_writes_c_python_casadi_manifest_errata_report(folders):
     for name, folder in folders.items():
         for rel in (f"c/{name}.c", f"c/{name}.h", f"python/{name}.py", f"casadi/{name}.py", "manifest.json",
-                    "errata.json", "REPORT.md", "toolchain.json"):
+                    "errata.json", "REPORT.md", f"report/{name}.md", "toolchain.json"):
             assert (folder / rel).is_file(), rel
         assert list(json.loads((folder / "manifest.json").read_text())["models"]) == [name]
     entries = json.loads((folders["force_1dof"] / "errata.json").read_text())["entries"]

@@ -37,6 +37,6 @@ def svg(figure: Figure, header: str) -> str:
         FigureCanvasSVG(fig)
         figure.draw(fig, figure.data)
         buffer = io.StringIO()
-        fig.savefig(buffer, format="svg", metadata=METADATA)
+        fig.savefig(buffer, format="svg", metadata=METADATA, dpi=150)  # dpi: of rasterized dense fills only
     text = buffer.getvalue()
     return f"<!-- {header} -->\n" + text[text.index("<svg"):]

@@ -162,6 +162,19 @@ def report_view(derivation: Derivation, study: Study, entries: list[dict], measu
             "measured": accuracy_rows(derivation, measured)}
 
 
+LONG_FORMULA = 1200
+"""Characters of LaTeX from which a derived formula is folded in the report (expand to read)."""
+
+
+def markdown_text(text) -> str:
+    """``text`` safe inside Markdown prose and tables: asterisks and underscores that
+    would open emphasis (``f*``, ``F_e^max``) escaped, outside `code` spans; pipes escaped."""
+    parts = str(text).split("`")
+    for i in range(0, len(parts), 2):
+        parts[i] = parts[i].replace("\\", "\\\\").replace("*", "\\*").replace("_", "\\_").replace("|", "\\|")
+    return "`".join(parts)
+
+
 def figure_path(model: str, name: str) -> str:
     return f"figures/{model}_{name}.svg"
 
@@ -228,7 +241,11 @@ def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str,
     files["manifest.json"] = _dump(manifest)
     files["errata.json"] = _dump({"generated_by": HEADER, "verdicts": list(errata.VERDICTS),
                                   "factor_means": "printed = factor * derived", "entries": all_errata})
-    files["REPORT.md"] = env.get_template("report/REPORT.md.j2").render(
-        models=views, header=HEADER, measured={k: v for k, v in measured.items() if k != "models"})
+    env.filters["md"] = markdown_text
+    shown = {k: v for k, v in measured.items() if k != "models"}
+    files["REPORT.md"] = env.get_template("report/REPORT.md.j2").render(models=views, header=HEADER)
+    for view in views:
+        files[f"report/{view['name']}.md"] = env.get_template("report/model.md.j2").render(
+            model=view, header=HEADER, measured=shown, long=LONG_FORMULA)
     files[toolchain.RECORD] = _dump({"generated_by": HEADER, **toolchain.record()})
     return dict(sorted(files.items()))

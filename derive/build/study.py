@@ -7,6 +7,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable, Mapping
 
+import numpy as np
+
 
 @dataclass(frozen=True)
 class Table:
@@ -45,3 +47,40 @@ class Study:
             if t.key == key:
                 return t
         raise KeyError(key)
+
+
+def adaptive(f: Callable, xs, *, log: bool = True, tol: float = 0.02, max_points: int = 600,
+             rounds: int = 12) -> tuple[np.ndarray, np.ndarray]:
+    """A curve y = f(x) sampled where it bends or jumps: from the sorted start points
+    ``xs``, every interval whose ends differ by more than ``tol`` (in log y where
+    ``log``, else relative to the range of y), or whose midpoint lies more than ``tol``
+    off the chord, or where y is not finite at one end only, is halved (geometrically
+    where ``log``), for at most ``rounds`` rounds and ``max_points`` points. ``f`` maps
+    an array of x to an array of y. Returns (x, y), sorted; so that drawn lobes and
+    jumps are resolved, not zigzags between coarse samples."""
+    x = np.asarray(xs, dtype=float)
+    y = np.asarray(f(x), dtype=float)
+
+    def scale(v):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.log(np.abs(v)) if log else v / max(np.ptp(v[np.isfinite(v)], initial=0.0), 1e-300)
+
+    def mid(a, b):
+        return np.sqrt(a * b) if log else 0.5 * (a + b)
+
+    for _ in range(rounds):
+        sy = scale(y)
+        finite = np.isfinite(sy)
+        jump = np.abs(np.diff(sy)) > tol
+        broken = finite[:-1] != finite[1:]
+        flagged = np.flatnonzero((jump & finite[:-1] & finite[1:]) | broken)
+        flagged = flagged[(x[flagged + 1] - x[flagged]) > 1e-9 * np.abs(x[flagged + 1])]
+        room = max_points - x.size
+        if flagged.size == 0 or room <= 0:
+            break
+        flagged = flagged[np.argsort(-np.nan_to_num(np.abs(np.diff(sy))[flagged], nan=np.inf))][:room]
+        xm = mid(x[flagged], x[flagged + 1])
+        ym = np.asarray(f(xm), dtype=float)
+        order = np.argsort(np.concatenate([x, xm]), kind="stable")
+        x, y = np.concatenate([x, xm])[order], np.concatenate([y, ym])[order]
+    return x, y

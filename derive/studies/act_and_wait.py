@@ -106,13 +106,18 @@ def draw_chart(fig, numeric) -> None:
     for name, marker in (("continuous", "x"), ("act_and_wait", "+")):
         for v in MEASURED[name]:
             mid.plot([0.02474], [float(v)], marker, color="C3", ms=5)
-    top.set_ylabel("f_vib / f_s")
+    top.set_ylabel(r"$f_\mathrm{vib}/f_s$")
     top.set_ylim(0, 1)
-    mid.set_ylabel("P")
+    mid.set_ylabel(r"gain $P$ [1]")
     mid.set_ylim(*P_RANGE)
-    mid.legend(loc="upper right", fontsize=7)
-    bottom.set_ylabel("F_e^max / C")
-    bottom.set_xlabel("alpha = f_n / f_s")
+    handles, labels = mid.get_legend_handles_labels()
+    from matplotlib.lines import Line2D
+    handles += [Line2D([], [], ls="", marker="x", color="C3", label="measured, continuous"),
+                Line2D([], [], ls="", marker="+", color="C3", label="measured, act-and-wait"),
+                Line2D([], [], color="k", ls=":", lw=0.8, label="Hopf turns to flip")]
+    mid.legend(handles=handles, loc="upper right", fontsize=7)
+    bottom.set_ylabel(r"$F_e^\mathrm{max}/C$")
+    bottom.set_xlabel(r"frequency ratio $\alpha = f_n/f_s$")
     bottom.set_xlim(0, ALPHA_RANGE[1])
     fig.tight_layout()
 
@@ -127,8 +132,10 @@ def draw_grid(fig, numeric) -> None:
         ax.plot(fine, numeric["upper"][name], "k", lw=0.8)
         ax.plot(fine, numeric["lower"][name], "k", lw=0.8)
         ax.set_title(STYLE[name]["label"], fontsize=9)
-        ax.set_xlabel("alpha")
+        ax.set_xlabel(r"frequency ratio $\alpha$")
         ax.set_xlim(0, ALPHA_RANGE[1])
         ax.set_ylim(*P_RANGE)
-    axes[0].set_ylabel("P")
+    axes[0].set_ylabel(r"gain $P$ [1]")
+    from matplotlib.patches import Patch
+    axes[1].legend(handles=[Patch(facecolor="0.85", label="stable grid points")], fontsize=7, loc="upper right")
     fig.tight_layout()

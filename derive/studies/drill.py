@@ -15,7 +15,7 @@ from .. import crossings, gain_delay, spectral
 from ..build import comparison, dsubdivision
 from ..build.charpoly import LAMBDA
 from ..build.model import Derivation
-from ..build.study import Figure, Study, Table
+from ..build.study import Figure, Study, Table, adaptive
 from ..models.drill import TABLE
 
 TAUS = (1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0)
@@ -167,27 +167,33 @@ def _fmt(x: float) -> str:
 
 def _fstar_figure(num, points, method_names) -> Figure:
     taus = np.geomspace(1e-3, 3, 40)
-    series = {}
+    series, exact = {}, {}
     for label, (alpha, beta, mu) in points.items():
         series[label] = {m: [] for m in method_names}
         for tau in taus:
             for m, v in num.methods(alpha, beta, mu, tau).items():
                 series[label][m].append(v)
+        exact[label] = adaptive(lambda ts, a=alpha, b=beta, u=mu: num.fstar_exact(a, b, u, ts), taus)
     return Figure("fstar_methods", "f* by lag, Padé and exact delay",
                   "Upper edge of the stable gain interval over the dimensionless delay; "
-                  "the lag curve is the paper's (25).", draw_fstar,
-                  {"taus": taus, "series": series, "methods": method_names}, size=(7.6, 3.6))
+                  "the lag curve is the paper's (25); the exact curve is sampled adaptively (refined where it "
+                  "bends or jumps), so its lobes are drawn, not zigzags.", draw_fstar,
+                  {"taus": taus, "series": series, "exact": exact, "methods": method_names}, size=(7.6, 3.6))
 
 
 def draw_fstar(fig, data) -> None:
     axes = fig.subplots(1, len(data["series"]), sharey=False)
     for ax, (label, series) in zip(axes, data["series"].items()):
         for m in data["methods"]:
-            ax.loglog(data["taus"], series[m], "-" if m == "exact" else "--", label=m, lw=1.6 if m == "exact" else 1.0)
-        ax.set_xlabel("tau")
+            if m == "exact":
+                ax.loglog(*data["exact"][label], "-", color="k", label="exact delay", lw=1.6)
+            else:
+                ax.loglog(data["taus"], series[m], "--", label="lag (25)" if m == "lag" else m, lw=1.0)
+        ax.set_xlabel(r"dimensionless delay $\tau$")
         ax.set_title(label, fontsize=8)
-    axes[0].set_ylabel("f*")
-    axes[0].legend(fontsize=7)
+    axes[0].set_ylabel(r"critical gain $f^*$ (dimensionless)")
+    axes[0].legend(fontsize=7, loc="best")
+    fig.tight_layout()
 
 
 def _kf_figure(num, base) -> Figure:
@@ -214,10 +220,10 @@ def draw_kf(fig, data) -> None:
         ax.loglog(data["t_ms"], data["series"][(k, "exact")], "-", color=color, label=f"k = {k:g} N/m, exact")
         ax.loglog(data["t_ms"], data["series"][(k, "lag")], "--", color=color, label=f"k = {k:g} N/m, lag (25)")
     experiment = data["experiment"]
-    ax.plot(experiment["T_ms"][1:], [experiment["kF"]] * 3, "ks", label="experiment kF = 0.8")
-    ax.set_xlabel("T [ms]")
-    ax.set_ylabel("kF* [V/N]")
-    ax.legend(fontsize=7)
+    ax.plot(experiment["T_ms"][1:], [experiment["kF"]] * 3, "ks", label=r"experiment, $k_F$ = 0.8 V/N")
+    ax.set_xlabel(r"delay $T$ [ms]")
+    ax.set_ylabel(r"critical force feedback factor $k_F^*$ [V/N]")
+    ax.legend(fontsize=7, loc="best")
 
 
 def _chart(num, alpha, beta, mu) -> Figure:
@@ -238,15 +244,24 @@ def _chart(num, alpha, beta, mu) -> Figure:
 
 
 def draw_chart(fig, data) -> None:
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
     ax = fig.add_subplot()
     taus, fs, counts, omega = data["taus"], data["fs"], data["counts"], data["omega"]
-    mesh = ax.pcolormesh(taus, fs, counts, shading="nearest", cmap="Greys", vmin=0, vmax=max(4, counts.max()))
-    fig.colorbar(mesh, ax=ax, label="roots in the right half-plane")
+    top = int(max(1, counts.max()))
+    shades = ["white"] + [str(0.8 - 0.6 * (c - 1) / max(1, top - 1)) for c in range(1, top + 1)]
+    ax.pcolormesh(taus, fs, counts, shading="nearest", cmap=ListedColormap(shades),
+                  norm=BoundaryNorm(np.arange(-0.5, top + 1), top + 1), rasterized=True)
     for k in range(6):
         ax.plot((data["theta"] + 2 * np.pi * k) / omega, data["gain"], color="C3", lw=1.0)
     ax.set_xlim(taus[0], taus[-1])
     ax.set_ylim(0, fs[-1])
-    ax.set_xlabel("tau")
-    ax.set_ylabel("f")
+    ax.set_xlabel(r"dimensionless delay $\tau$")
+    ax.set_ylabel(r"dimensionless gain $f$")
+    handles = [Patch(facecolor=shades[c], edgecolor="0.5", label="stable" if c == 0 else
+                     f"{c} root{'s' if c > 1 else ''} with Re > 0") for c in range(top + 1) if (counts == c).any()]
+    handles.append(Line2D([], [], color="C3", lw=1.0, label=r"D-subdivision $\tau_k(\omega), f(\omega)$"))
+    ax.legend(handles=handles, fontsize=7, loc="upper right", framealpha=0.9)
     alpha, beta, mu = data["point"]
-    ax.set_title(f"alpha = {alpha:g}, beta = {beta:g}, mu = {mu:g}", fontsize=8)
+    ax.set_title(rf"$\alpha$ = {alpha:g}, $\beta$ = {beta:g}, $\mu$ = {mu:g}", fontsize=8)

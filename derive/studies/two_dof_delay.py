@@ -133,6 +133,8 @@ class Chart:
 
 
 def draw_chart(fig, data) -> None:
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
     ax = fig.add_subplot()
     ax.imshow(data["raster"], origin="lower", aspect="auto", interpolation="nearest",
               extent=(0, TAU_MAX, *P_RANGE), cmap="Greens", vmin=0, vmax=1.6, alpha=0.9)
@@ -144,6 +146,17 @@ def draw_chart(fig, data) -> None:
         ax.axvline(j * np.pi / data["omega_n"][0], color="tab:blue", lw=0.8, ls=":")
     ax.set_xlim(0, TAU_MAX)
     ax.set_ylim(*P_RANGE)
-    ax.set_xlabel("delay tau [s]")
-    ax.set_ylabel("control gain P")
+    ax.set_xlabel(r"delay $\tau$ [s]")
+    ax.set_ylabel(r"control gain $P$ [1]")
+    ax.legend(handles=[Patch(facecolor=matplotlib_green(), label="stable (no root with Re >= 0)"),
+                       Line2D([], [], color="black", lw=0.6, label="D-subdivision (19)-(20)"),
+                       Line2D([], [], color="black", lw=0.8, ls="--", label="P = 0 and P = 1"),
+                       Line2D([], [], color="tab:blue", lw=0.8, ls=":", label=r"$n\pi/\omega_{n1}$")],
+              fontsize=7, loc="upper right", framealpha=0.9)
+
+
+def matplotlib_green() -> str:
+    """The colour of a stable cell (Greens at 1/1.6, alpha 0.9 over white)."""
+    from matplotlib import colormaps
+    return colormaps["Greens"](1 / 1.6)
 

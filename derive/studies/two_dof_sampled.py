@@ -53,6 +53,8 @@ class Chart:
 
 
 def draw_chart(fig, data) -> None:
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
     taus, gains, stable = data["taus"], data["gains"], data["stable"]
     ax = fig.add_subplot()
     ax.imshow(stable, origin="lower", aspect="auto", interpolation="nearest",
@@ -62,5 +64,10 @@ def draw_chart(fig, data) -> None:
         ax.axhline(level, color="black", lw=0.8, ls="--")
     ax.set_xlim(0, TAU_MAX)
     ax.set_ylim(*P_RANGE)
-    ax.set_xlabel("sampling period tau [s]")
-    ax.set_ylabel("control gain P")
+    ax.set_xlabel(r"sampling period $\tau$ [s]")
+    ax.set_ylabel(r"control gain $P$ [1]")
+    from matplotlib import colormaps
+    ax.legend(handles=[Patch(facecolor=colormaps["Greens"](1 / 1.6), label="stable (Schur-Cohn)"),
+                       Line2D([], [], color="black", lw=0.6, label="boundary of the stable cells"),
+                       Line2D([], [], color="black", lw=0.8, ls="--", label="P = 0 and P = 1")],
+              fontsize=7, loc="upper right", framealpha=0.9)
