@@ -20,12 +20,12 @@ delay margins, and regenerate the evaluators (C, Python, CasADi) from the models
 Start with `forcestab models` (the models) and `forcestab models MODEL` (its parameters,
 functions and methods); `forcestab COMMAND --help` shows examples."""
 EXIT_CODES = """exit codes:
-  0    done: the answer is decided
-  1    check: generated/ is stale
-  2    bad input (one line on stderr naming the parameter)
-  3    undecided: a verdict could not be decided (within its error bound, the exact
-       engine did not converge, or a point outside the accurate domain); what was
-       decided is printed, the reason goes to stderr
+  0  done: the answer is decided
+  1  check: generated/ is stale
+  2  bad input (one line on stderr naming the parameter)
+  3  undecided: a verdict could not be decided (within its error bound, the exact
+     engine did not converge, or a point outside the accurate domain); what was
+     decided is printed, the reason goes to stderr
   130  interrupted (Ctrl-C); nothing is left half-written
   141  the reader of the output went away (e.g. `| head`)
 

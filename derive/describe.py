@@ -47,17 +47,20 @@ def _methods(entry: dict) -> list[dict]:
     methods = entry["stability"]
     default = next((n for n, m in methods.items() if not m.get("approximates")), next(iter(methods), None))
     found = []
+    defaults = {n: p["default"] for n, p in entry["parameters"].items() if "default" in p}
     for name, m in methods.items():
         inputs = [i["name"] for i in entry["functions"][m["function"]]["inputs"]]
+        needs = inputs + [d for d in m["delays"] if d not in inputs]
         found.append({"name": name, "default": name == default, "kind": m["kind"],
                       "exact": not m.get("approximates"),
                       **({"approximates": m["approximates"]} if m.get("approximates") else {}),
-                      "needs": inputs + [d for d in m["delays"] if d not in inputs],
+                      "needs": needs, "optional": {n: defaults[n] for n in needs if n in defaults},
                       "description": m["description"], "decides_by": KINDS.get(m["kind"], m["kind"])})
     for family in decide.derived_methods(methods):
         exact = next(n for n, m in methods.items() if m["kind"] == "delay")
         found.append({"name": family, "default": False, "kind": "pade", "exact": False, "approximates": exact,
                       "needs": found[[f["name"] for f in found].index(exact)]["needs"],
+                      "optional": found[[f["name"] for f in found].index(exact)]["optional"],
                       "description": f"Padé [m/n] of every delay of the {exact} delay system, realized numerically",
                       "decides_by": KINDS["pade"]})
     return sorted(found, key=lambda m: not m["default"])
@@ -99,7 +102,10 @@ def lines(described: dict) -> list[str]:
     out += ["", f"stability methods (forcestab stability {name} NAME=VALUE ... --method METHOD):"]
     for m in d["methods"]:
         trust = "exact" if m["exact"] else f"approximation of {m['approximates']}"
-        out.append(f"  {m['name']}: {trust}{', the default' if m['default'] else ''}; needs {', '.join(m['needs'])}")
+        required = [n for n in m["needs"] if n not in m["optional"]]
+        optional = ", ".join(f"{n} = {_number(v)}" for n, v in m["optional"].items())
+        out.append(f"  {m['name']}: {trust}{', the default' if m['default'] else ''}; needs {', '.join(required)}"
+                   + (f" (optional, by default {optional})" if optional else ""))
         out.append(f"      {m['description']}")
     if "physical_units" in d:
         u = d["physical_units"]

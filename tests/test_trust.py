@@ -162,10 +162,12 @@ def test_exact_undecided_exits_3_with_the_reason():
 
 
 def test_critical_gain_does_not_rest_on_an_undecided_verdict():
-    """At tau = 1e6 the engine cannot resolve the roots near the origin even at f = 0:
-    critical_gain says so instead of searching on "stable" verdicts that did not converge."""
-    with pytest.raises(Undecided, match="undecided"):
-        api.critical_gain("drill", "f", method="exact", tau=1e6, **DRILL)
+    """At tau = 1e6 the engine cannot resolve the roots near the origin for f > 0 (at f = 0
+    the delayed term vanishes and the roots are the eigenvalues of A0, decided): critical_gain
+    reports the decided edge f = 0 and where the verdicts became undecided instead of
+    searching on "stable" verdicts that did not converge."""
+    found = api.critical_gain("drill", "f", method="exact", tau=1e6, **DRILL)
+    assert found["f"] == 0.0 and 0 < found["undecided_from"] < found["unstable_at"]
 
 
 # ---------------------------------------------------------------- the contract around them

@@ -63,7 +63,10 @@ def adaptive(f: Callable, xs, *, log: bool = True, tol: float = 0.02, max_points
 
     def scale(v):
         with np.errstate(divide="ignore", invalid="ignore"):
-            return np.log(np.abs(v)) if log else v / max(np.ptp(v[np.isfinite(v)], initial=0.0), 1e-300)
+            if log:
+                return np.log(np.abs(v))
+            finite = v[np.isfinite(v)]
+            return v / max(float(np.ptp(finite)) if finite.size else 0.0, 1e-300)
 
     def mid(a, b):
         return np.sqrt(a * b) if log else 0.5 * (a + b)
