@@ -179,3 +179,16 @@ def test_a_gain_that_is_not_linear_in_the_delayed_term_is_refused():
 def test_generate_of_a_model_file_needs_an_output_folder():
     with pytest.raises(ValueError, match="--out"):
         generate.generate(None, model_file=EXAMPLES / "force_1dof.py")
+
+
+@pytest.mark.parametrize("name", ["force_1dof", "force_1dof_tf"])
+def test_the_declared_accuracy_of_a_user_model_holds_against_50_digits(folders, name):
+    """The accurate domain transfer.delay_model states (three decades beyond the typical
+    ranges) checked like a built-in model's: seeded points against 50-digit references."""
+    from derive import models
+    from derive.build import reference
+    runtime.use(*folders.values())
+    derivation = models.from_file(EXAMPLES / f"{name}.py").derive()
+    for seed, fn in enumerate(derivation.functions):
+        for fig in reference.run_function(derivation, fn, 50, seed):
+            assert fig.points > 0 and fig.worst <= fn.accuracy.rtol, (name, fn.name, fig.backend, fig.failures)

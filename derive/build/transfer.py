@@ -115,8 +115,8 @@ def _ranges(spec: ModelSpec, names) -> dict:
     return found
 
 
-ACCURACY_NOTE = ("stated for coefficient products of a small loop (not measured by the package's differential "
-                 "tests, which cover the built-in models)")
+ACCURACY_NOTE = ("stated for the coefficient products of a small loop; checked for the examples against 50-digit "
+                 "references (tests/test_own_model.py); check yours with derive.build.reference.run_function")
 
 
 def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equation: str = "",
