@@ -373,12 +373,14 @@ def _models(args) -> None:
     if args.json:
         _show({name: api.summary(name) for name in api.models()}, True)
         return
+    from . import locations, runtime
     for name in api.models():
         entry = api.describe(name)
         methods = describe.summary(name, entry)["methods"]
         default = next(m["name"] for m in methods if m["default"])
         others = [m["name"] for m in methods if not m["default"]]
-        print(f"{name}: {entry['title']}")
+        where = runtime.folder(name)
+        print(f"{name}: {entry['title']}" + ("" if where == locations.generated() else f"  [{where}]"))
         print(f"  methods: {default} (default)" + (f", {', '.join(others)}" if others else ""))
         print(f"  {len(entry['parameters'])} parameters, {len(entry['functions'])} functions: "
               f"forcestab models {name}")

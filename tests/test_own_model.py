@@ -192,3 +192,29 @@ def test_the_declared_accuracy_of_a_user_model_holds_against_50_digits(folders, 
     for seed, fn in enumerate(derivation.functions):
         for fig in reference.run_function(derivation, fn, 50, seed):
             assert fig.points > 0 and fig.worst <= fn.accuracy.rtol, (name, fn.name, fig.backend, fig.failures)
+
+
+def test_the_c_of_a_user_model_compiles_strictly_and_runs(folders, tmp_path):
+    """The generated C of the example, as a controller would embed it: C99 with every warning an
+    error, linked into a program that calls the exact critical gain."""
+    import shutil
+    cc = shutil.which("gcc") or shutil.which("cc")
+    if cc is None:
+        pytest.skip("no C compiler")
+    folder = folders["force_1dof_tf"] / "c"
+    program = tmp_path / "main.c"
+    program.write_text('#include <stdio.h>\n#include "force_1dof_tf.h"\nint main(void) {\n'
+                       "    double kp, omega;\n"
+                       "    int status = forcestab_force_1dof_tf_kp_star_exact(2.0, 40.0, 1e5, 0.002, &kp, &omega);\n"
+                       '    printf("%d %.17g %.17g\\n", status, kp, omega);\n'
+                       "    status = forcestab_force_1dof_tf_kp_star_exact(2.0, -1.0, 1e5, 0.002, &kp, &omega);\n"
+                       '    printf("%d\\n", status);\n    return 0;\n}\n')
+    exe = tmp_path / "main"
+    done = subprocess.run([cc, "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-O2", "-I", str(folder),
+                           str(program), str(folder / "force_1dof_tf.c"), "-o", str(exe), "-lm"],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    first, second = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.splitlines()
+    status, kp, omega = first.split()
+    assert status == "0" and math.isclose(float(kp), _independent_critical_gain(0.002), rel_tol=1e-7)
+    assert second == "2"  # the second input (c = -1) is outside its domain
