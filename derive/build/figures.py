@@ -7,6 +7,7 @@ from __future__ import annotations
 import io
 
 import matplotlib
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure as MplFigure
 
@@ -17,6 +18,17 @@ STYLE = {"svg.hashsalt": "forcestab", "svg.fonttype": "path", "font.family": "De
 METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
 
 
+def png(figure: Figure, dpi: int = 150) -> bytes:
+    """The PNG image of ``figure`` (for READMEs and slides; not checked in)."""
+    with matplotlib.rc_context(STYLE):
+        fig = MplFigure(figsize=figure.size)
+        FigureCanvasAgg(fig)
+        figure.draw(fig, figure.data)
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format="png", dpi=dpi, metadata={"Software": None})
+    return buffer.getvalue()
+
+
 def svg(figure: Figure, header: str) -> str:
     """The SVG text of ``figure``, deterministic, with ``header`` as an XML comment in
     its first line (in place of the optional XML declaration)."""
@@ -25,6 +37,6 @@ def svg(figure: Figure, header: str) -> str:
         FigureCanvasSVG(fig)
         figure.draw(fig, figure.data)
         buffer = io.StringIO()
-        fig.savefig(buffer, format="svg", metadata=METADATA)
+        fig.savefig(buffer, format="svg", metadata=METADATA, dpi=150)  # dpi: of rasterized dense fills only
     text = buffer.getvalue()
     return f"<!-- {header} -->\n" + text[text.index("<svg"):]
