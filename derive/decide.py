@@ -157,13 +157,12 @@ def _eigen_decision(roots: np.ndarray, bounds: np.ndarray, discrete: bool) -> De
     return Decision(stable, roots, {"error_bounds": [float(b) for b in bounds]}, reason)
 
 
-def _matrix_decision(matrix: np.ndarray, rtol: float, discrete: bool, roots=None, bounds=None) -> Decision:
+def _matrix_decision(matrix: np.ndarray, rtol: float, discrete: bool) -> Decision:
     """:func:`_eigen_decision` on the first-order bounds; where they leave it undecided
     (ill-conditioned eigenvalues, e.g. a nearly defective one far from the boundary),
     the pseudospectral test :func:`boundary_clear` with the same perturbation decides
     by the computed eigenvalues."""
-    if roots is None:
-        roots, bounds = eigenvalue_bounds(matrix, rtol)
+    roots, bounds = eigenvalue_bounds(matrix, rtol)
     decision = _eigen_decision(roots, bounds, discrete)
     if decision.stable is not None or not np.all(np.isfinite(roots)):
         return decision
