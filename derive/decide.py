@@ -147,10 +147,15 @@ def boundary_clear(matrix: np.ndarray, eps: float, discrete: bool) -> bool:
     return False
 
 
+def _margins(roots: np.ndarray, discrete: bool) -> np.ndarray:
+    """How far each root lies inside: 1 − |μ| (discrete) or −Re λ (continuous)."""
+    return 1.0 - np.abs(roots) if discrete else -roots.real
+
+
 def _eigen_decision(roots: np.ndarray, bounds: np.ndarray, discrete: bool) -> Decision:
     """Every root strictly inside (left half-plane or unit disk) by more than its bound:
     stable; one outside by more than its bound: unstable; else undecided."""
-    margins = 1.0 - np.abs(roots) if discrete else -roots.real
+    margins = _margins(roots, discrete)
     what = "1 - |mu|" if discrete else "-Re lambda"
     conditions = {f"{what} at {complex(z):.6g}": (float(m), float(b)) for z, m, b in zip(roots, margins, bounds)}
     stable, reason = polynomials.verdict(conditions)
@@ -169,8 +174,7 @@ def _matrix_decision(matrix: np.ndarray, rtol: float, discrete: bool) -> Decisio
     eps = polynomials.SAFETY * _perturbation(matrix, rtol)
     if not boundary_clear(matrix, eps, discrete):
         return decision
-    margins = 1.0 - np.abs(roots) if discrete else -roots.real
-    return Decision(bool(np.all(margins > 0)), roots, {**decision.details, "pseudospectral_eps": eps})
+    return Decision(bool(np.all(_margins(roots, discrete) > 0)), roots, {**decision.details, "pseudospectral_eps": eps})
 
 
 def _eigenvalues(outputs: list, method: dict, values: dict, rtol: float) -> Decision:

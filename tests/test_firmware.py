@@ -69,21 +69,22 @@ def folder(tmp_path_factory) -> str:
 
 # ---------------------------------------------------------------- host
 
+def _assert_no_exception(calls) -> None:
+    raised = [(c.name, c.vector, c.flags) for c in calls if c.flags]
+    assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised or errno set (name, vector, flags): {raised}"
+
+
 @pytest.mark.parametrize("real", REALS)
 @pytest.mark.parametrize("model", MODELS)
 def test_no_floating_point_exception_at_valid_points(model, real, folder):
-    calls = host(model, real, POINTS, folder)
-    raised = [(c.name, c.vector, c.flags) for c in calls if c.flags]
-    assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised or errno set (name, vector, flags): {raised}"
+    _assert_no_exception(host(model, real, POINTS, folder))
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("real", REALS)
 @pytest.mark.parametrize("model", MODELS)
 def test_no_floating_point_exception_at_many_valid_points(model, real, folder):
-    calls = host(model, real, SLOW_POINTS, folder)
-    raised = [(c.name, c.vector, c.flags) for c in calls if c.flags]
-    assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised or errno set (name, vector, flags): {raised}"
+    _assert_no_exception(host(model, real, SLOW_POINTS, folder))
 
 
 @pytest.mark.slow
@@ -93,8 +94,7 @@ def test_no_floating_point_exception_over_the_accurate_domain_in_double(model, t
     double: the header's promise. (Float at the far ends of those domains may overflow:
     measured by benchmarks/firmware.py and stated in each header.)"""
     source = fw.harness_source(model, fw.domain_vectors(model, "double", SLOW_POINTS * 5, 7), MANIFEST)
-    raised = [(c.name, c.vector, c.flags) for c in fw.host_run(model, source, "double", tmp_path) if c.flags]
-    assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised or errno set (name, vector, flags): {raised}"
+    _assert_no_exception(fw.host_run(model, source, "double", tmp_path))
 
 
 @pytest.mark.parametrize("real", REALS)
