@@ -30,19 +30,57 @@ def _generated() -> Path:
     return locations.generated()
 
 
-@functools.lru_cache(maxsize=None)
-def manifest() -> dict:
-    path = _generated() / "manifest.json"
+_EXTRA: list[Path] = []
+"""Folders of user models added by :func:`use` (``--models DIR``)."""
+
+
+def use(*folders) -> None:
+    """Use the models generated into ``folders`` (by ``forcestab generate --model FILE
+    --out DIR``) beside the built-in ones, as ``$FORCESTAB_MODELS`` does."""
+    for folder in folders:
+        path = Path(folder).resolve()
+        if path not in _EXTRA:
+            _EXTRA.append(path)
+    clear()
+
+
+def _read(path: Path) -> dict:
     if not path.is_file():
-        raise ValueError(f"{path} is missing: run `forcestab generate`")
+        raise ValueError(f"{path} is missing: run `forcestab generate`"
+                         + ("" if path.parent == _generated() else " --model FILE --out DIR"))
     return json.loads(path.read_text(encoding="utf-8"))
+
+
+@functools.lru_cache(maxsize=None)
+def _manifest_and_folders() -> tuple[dict, dict]:
+    found = _read(_generated() / "manifest.json")
+    folders = {name: _generated() for name in found["models"]}
+    for folder in [*locations.model_folders(), *_EXTRA]:
+        extra = _read(folder / "manifest.json")
+        for name, entry in extra["models"].items():
+            if name in folders and folders[name] != folder:
+                raise ValueError(f"model {name} of {folder} has the name of a model of {folders[name]}: rename it")
+            found["models"][name] = entry
+            folders[name] = folder
+    return found, folders
+
+
+def manifest() -> dict:
+    """The manifest of every model: the built-in ones and those of the folders of
+    ``$FORCESTAB_MODELS`` and :func:`use`."""
+    return _manifest_and_folders()[0]
+
+
+def folder(model: str) -> Path:
+    """The generated folder holding ``model``'s files."""
+    return _manifest_and_folders()[1].get(model, _generated())
 
 
 @functools.lru_cache(maxsize=None)
 def _module(backend: str, model: str):
     """The generated module, executed from its source so that no bytecode is
     written into generated/."""
-    path = _generated() / backend / f"{model}.py"
+    path = folder(model) / backend / f"{model}.py"
     module = types.ModuleType(f"forcestab_generated_{backend}_{model}")
     module.__file__ = str(path)
     exec(compile(path.read_text(encoding="utf-8"), str(path), "exec"), module.__dict__)  # noqa: S102
@@ -54,19 +92,23 @@ def _casadi_functions(model: str) -> dict:
     return _module("casadi", model).functions()
 
 
-def compile_c(model: str) -> Path:
-    """Shared library built from ``generated/c/<model>.c`` with $CC (default cc),
-    cached by the content of the source and header."""
-    source = _generated() / "c" / f"{model}.c"
+REALS = {"double": ctypes.c_double, "float": ctypes.c_float}
+"""The scalar types the generated C compiles for (``-DFORCESTAB_REAL=...``), as ctypes."""
+
+
+def compile_c(model: str, real: str = "double") -> Path:
+    """Shared library built from ``generated/c/<model>.c`` with $CC (default cc) for the
+    scalar type ``real`` (:data:`REALS`), cached by the content of the source and header."""
+    source = folder(model) / "c" / f"{model}.c"
     header = source.with_suffix(".h")
-    digest = hashlib.sha256(source.read_bytes() + header.read_bytes()).hexdigest()[:16]
-    folder = Path(tempfile.gettempdir()) / f"forcestab-{digest}"
-    library = folder / f"lib{model}.so"
+    digest = hashlib.sha256(source.read_bytes() + header.read_bytes() + real.encode()).hexdigest()[:16]
+    cache = Path(tempfile.gettempdir()) / f"forcestab-{digest}"
+    library = cache / f"lib{model}.so"
     if not library.is_file():
-        folder.mkdir(parents=True, exist_ok=True)
-        partial = folder / f".lib{model}.{os.getpid()}.so"
-        command = [os.environ.get("CC", "cc"), "-std=c99", "-O2", "-shared", "-fPIC", str(source), "-o", str(partial),
-                   "-lm"]
+        cache.mkdir(parents=True, exist_ok=True)
+        partial = cache / f".lib{model}.{os.getpid()}.so"
+        command = [os.environ.get("CC", "cc"), "-std=c99", "-O2", f"-DFORCESTAB_REAL={real}", "-shared", "-fPIC",
+                   str(source), "-o", str(partial), "-lm"]
         done = subprocess.run(command, capture_output=True, text=True)
         if done.returncode != 0:
             raise RuntimeError(f"compiling {source} failed:\n{done.stderr}")
@@ -75,8 +117,8 @@ def compile_c(model: str) -> Path:
 
 
 @functools.lru_cache(maxsize=None)
-def _library(model: str):
-    return ctypes.CDLL(str(compile_c(model)))
+def _library(model: str, real: str = "double"):
+    return ctypes.CDLL(str(compile_c(model, real)))
 
 
 def holds(code: str, values: dict, model: str | None = None) -> bool:
@@ -101,18 +143,18 @@ def _flatten(spec: dict, out: dict) -> dict[str, float]:
 
 
 @functools.lru_cache(maxsize=None)
-def _c_function(model: str, name: str, inputs: int, outputs: int, addresses: bool = False):
+def _c_function(model: str, name: str, inputs: int, outputs: int, addresses: bool = False, real: str = "double"):
     """The C function with its argument types declared once (outputs as ctypes
     arrays, or with ``addresses`` as plain integer addresses)."""
-    fn = _library(model)[name]
+    fn = _library(model, real)[name]
     fn.restype = ctypes.c_int
-    pointer = ctypes.c_void_p if addresses else ctypes.POINTER(ctypes.c_double)
-    fn.argtypes = [ctypes.c_double] * inputs + [pointer] * outputs
+    pointer = ctypes.c_void_p if addresses else ctypes.POINTER(REALS[real])
+    fn.argtypes = [REALS[real]] * inputs + [pointer] * outputs
     return fn
 
 
-def _c_buffers(spec: dict) -> list:
-    return [(ctypes.c_double * max(1, _size(o)))() for o in spec["outputs"]]
+def _c_buffers(spec: dict, real: str = "double") -> list:
+    return [(REALS[real] * max(1, _size(o)))() for o in spec["outputs"]]
 
 
 def _c_status(spec: dict, status: int) -> None:
@@ -142,9 +184,11 @@ def _c_status(spec: dict, status: int) -> None:
         raise RuntimeError(f"C function {spec['backends']['c']} returned status {status}")
 
 
-def _c_call(model: str, spec: dict, values: dict) -> dict:
-    fn = _c_function(model, spec["backends"]["c"], len(spec["inputs"]), len(spec["outputs"]))
-    buffers = _c_buffers(spec)
+def _c_call(model: str, spec: dict, values: dict, real: str = "double") -> dict:
+    """Outputs of the generated C in the scalar type ``real`` (float only for measuring
+    the float build: inputs rounded to float, outputs widened back)."""
+    fn = _c_function(model, spec["backends"]["c"], len(spec["inputs"]), len(spec["outputs"]), real=real)
+    buffers = _c_buffers(spec, real)
     _c_status(spec, fn(*[values[i["name"]] for i in spec["inputs"]], *buffers))
     out = {}
     for o, buf in zip(spec["outputs"], buffers):
@@ -154,6 +198,12 @@ def _c_call(model: str, spec: dict, values: dict) -> dict:
         else:
             out[o["name"]] = buf[0]
     return out
+
+
+def call_c(model: str, spec: dict, values: dict, real: str = "double") -> dict:
+    """Outputs (flattened) of the generated C compiled for the scalar type ``real``
+    (:data:`REALS`); bad input raises as :func:`call` does."""
+    return _flatten(spec, _c_call(model, spec, values, real))
 
 
 def _size(output: dict) -> int:
@@ -268,5 +318,5 @@ def sensitivities(model: str, spec: dict, values: dict) -> dict[str, float]:
 
 def clear() -> None:
     """Forget loaded manifests and modules (after ``generate``)."""
-    for cached in (manifest, _module, _casadi_functions, _library, _c_function):
+    for cached in (_manifest_and_folders, _module, _casadi_functions, _library, _c_function):
         cached.cache_clear()

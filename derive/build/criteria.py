@@ -9,6 +9,7 @@ import itertools
 import sympy as sp
 
 from ..polynomials import SAFETY, UNIT_ROUNDOFF, Ops, coefficient, schur_cohn_steps, schur_cohn_verdict
+from .codegen.printers import real_constant
 
 
 
@@ -148,15 +149,16 @@ def positive_where_nonnegative(expr) -> tuple[bool, str]:
 
 def rounding_bound(expr) -> sp.Expr:
     """A bound on the rounding error of a double evaluation of the polynomial ``expr``
-    in nonnegative symbols (exact double inputs): SAFETY·(terms + degree)·u times the
-    sum of the moduli of its expanded terms (the standard bound γ_k Σ|terms| of a sum of
-    products, with a margin for the evaluation order that common subexpressions give)."""
+    in nonnegative symbols (exact inputs): SAFETY·(terms + degree)·u times the sum of the
+    moduli of its expanded terms (the standard bound γ_k Σ|terms| of a sum of products,
+    with a margin for the evaluation order that common subexpressions give), u the unit
+    roundoff of the scalar type the code computes in (FORCESTAB_UNIT_ROUNDOFF)."""
     poly = sp.Poly(sp.expand(expr), *sorted(sp.expand(expr).free_symbols, key=sp.default_sort_key))
     if poly.is_zero:
         return sp.Integer(0)
     moduli = sum(abs(c) * sp.Mul(*[g**e for g, e in zip(poly.gens, m)]) for m, c in poly.terms())
     count = len(poly.terms()) + poly.total_degree()
-    return sp.Float(SAFETY * count * UNIT_ROUNDOFF, 3) * moduli
+    return sp.Float(SAFETY * count, 3) * real_constant("FORCESTAB_UNIT_ROUNDOFF") * moduli
 
 
 def positive_conditions_verdict(conditions) -> sp.Expr:
@@ -177,8 +179,14 @@ def schur_cohn_conditions(coeffs, rtol: float, prefix: str) -> tuple[sp.Expr, li
     definitions (symbol ``<prefix>i``, expression) of the intermediate values, in order.
     The recursion and its error bounds are :func:`derive.polynomials.schur_cohn_steps`,
     the same code that decides at run time; its coefficients stay of the size of the
-    roots' symmetric functions (no growth like a fraction-free form)."""
+    roots' symmetric functions (no growth like a fraction-free form).
+
+    The bounds are in the unit roundoff u of the scalar type the code computes in (the
+    symbol FORCESTAB_UNIT_ROUNDOFF: double or float in C), and so is the data error: the
+    coefficients, known to ``rtol`` in double, are taken as known to rtol·u/2^−53 (an
+    error proportional to u; tests/test_firmware.py measures it in float)."""
     name = _Named(prefix)
     ops = _sympy_ops(name)
-    steps = schur_cohn_steps(list(coeffs), rtol, ops)
+    u = real_constant("FORCESTAB_UNIT_ROUNDOFF")
+    steps = schur_cohn_steps(list(coeffs), sp.Float(rtol / UNIT_ROUNDOFF, 17) * u, ops, unit_roundoff=u)
     return schur_cohn_verdict(steps, ops), [step.reported for step in steps], tuple(name.definitions)

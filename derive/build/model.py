@@ -19,19 +19,26 @@ from ..domains import DOMAINS, Range, check_value, domain
 @dataclass(frozen=True)
 class Parameter:
     """A model parameter, named after the paper's symbol in ASCII; ``default`` (if
-    given) is the value the API uses when a call leaves the parameter out."""
+    given) is the value the API uses when a call leaves the parameter out.
+    ``typical`` (lo, hi) is the range of values a machine of the model's kind has
+    (lo may be 0 for "no lower bound"); a value more than
+    :data:`derive.plausible.FACTOR` outside it draws a plausibility warning (a unit
+    slip, e.g. a delay of 15 s meant as 15 ms), never an error."""
 
     name: str
     description: str
     unit: str = "1"
     domain: str = "positive"
     default: float | None = None
+    typical: tuple[float, float] | None = None
 
     def __post_init__(self):
         if self.domain not in DOMAINS:
             raise ValueError(f"domain of {self.name} must be one of {sorted(DOMAINS)}")
         if self.default is not None:
             check_value(self.name, self.default, self.domain)
+        if self.typical is not None and not (len(self.typical) == 2 and 0 <= self.typical[0] < self.typical[1]):
+            raise ValueError(f"typical range of {self.name} must be (lo, hi) with 0 <= lo < hi")
 
     @property
     def symbol(self) -> sp.Symbol:
@@ -111,7 +118,10 @@ class Function:
     ``verdict`` names the output that is 1 (stable), 0 (unstable) or NaN (undecided:
     a deciding quantity within its own error bound); where it is NaN, C returns
     FORCESTAB_EUNDECIDED with NaN in every output and Python raises ``Undecided``.
-    ``accuracy`` states where the double result can be trusted (:class:`Accuracy`)."""
+    ``accuracy`` states where the double result can be trusted (:class:`Accuracy`).
+    ``gain`` names an input that a controller varies with the others fixed: the C then
+    also gets ``<name>_prepare`` (the terms free of the gain, once, into a caller-owned
+    struct) and ``<name>_evaluate`` (at one gain); a :class:`Search` needs it of its test."""
 
     name: str
     inputs: tuple[str, ...]
@@ -125,11 +135,14 @@ class Function:
     outputs, which may use their symbols (e.g. the entries of a matrix exponential)."""
     accuracy: Accuracy | None = None
     verdict: str = ""
+    gain: str = ""
     approximation: str = ""
     """Non-empty for an approximation: what it approximates and how far to trust it
     (shown in the manifest, the C header and the report)."""
 
     def __post_init__(self):
+        if self.gain and self.gain not in self.inputs:
+            raise ValueError(f"{self.name}: gain {self.gain!r} is not an input")
         if self.verdict and self.verdict not in [o.name for o in self.outputs]:
             raise ValueError(f"{self.name}: verdict {self.verdict!r} is not an output")
         if self.accuracy is not None and set(self.accuracy.ranges) - set(self.inputs):
@@ -350,6 +363,23 @@ def linear_pairs(scaling: Scaling, function: Function, spec: "ModelSpec") -> Cer
     pairs = ", ".join(f"{b} = c {a}" for a, b in scaling.linear)
     return Certificate(function.equation, f"the dimensionless {pairs} with c free of the dimensional value",
                        not failed, "; ".join(failed) or "d2/dx2 = 0 and expr = x d/dx expr")
+
+
+@dataclass(frozen=True)
+class TestPoints:
+    """Valid test points of a model, declared in its file (``TEST_POINTS``) for the
+    generic tests of its generated functions: ``values`` gives a valid value of every
+    parameter without a default (inside its domain, meeting every requirement);
+    ``ranges`` the sampling of random points per parameter, (low, high) uniform or a list
+    of values to choose from (a parameter not listed takes its valid value times
+    U(0.5, 2)); ``violations`` maps a requirement's text to overrides of the valid point
+    that break it."""
+
+    __test__ = False  # not a pytest class
+
+    values: dict = field(default_factory=dict)
+    ranges: dict = field(default_factory=dict)
+    violations: dict = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

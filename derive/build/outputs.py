@@ -3,14 +3,15 @@ tables from the model's study, the manifest, the errata, the report and the
 toolchain record. Knows no model."""
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
 import sympy as sp
 
-from .. import models, studies
+from .. import models, progress, studies
 from ..domains import domain, number
-from . import codegen, dsubdivision, errata, figures, reference, toolchain
+from . import codegen, dsubdivision, errata, figures, firmware, reference, toolchain
 from .codegen.backends import BACKENDS
 from .model import Derivation
 from .study import Study
@@ -46,6 +47,9 @@ def _entry(model: str, fn, kind: str, backends, outputs, parameters) -> dict:
         "accuracy": accuracy,
         **({"verdict": fn.verdict, "undecided_status": "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"}
            if fn.verdict else {}),
+        **({"prepared": {"gain": fn.gain, **{part: f"{BACKENDS['c'].function_symbol(model, fn.name)}_{part}"
+                                             for part in ("prepare", "evaluate", "prepared")}}}
+           if getattr(fn, "gain", "") else {}),
     }
 
 
@@ -93,7 +97,8 @@ def manifest_entry(derivation: Derivation) -> dict:
                             **({"time": list(scaling.time)} if scaling.time else {})}
     return {"paper": spec.paper, "title": spec.title,
             "parameters": {p.name: {"description": p.description, "unit": p.unit, "domain": p.domain,
-                                    **({"default": p.default} if p.default is not None else {})}
+                                    **({"default": p.default} if p.default is not None else {}),
+                                    **({"typical": [float(x) for x in p.typical]} if p.typical else {})}
                            for p in spec.parameters},
             "functions": functions,
             "stability": {m.name: {"kind": m.kind, "function": m.function, "description": m.description,
@@ -121,11 +126,13 @@ def accuracy_rows(derivation: Derivation, measured: dict) -> list[list[str]]:
     """The report's accuracy table of one model: per function (and search, and method's
     decider) the declared tolerance, the measured worst relative error over the backends
     against 50-digit references, the share of undecided verdicts and the wrong ones, from
-    the last differential run (:data:`derive.build.reference.MEASURED`)."""
+    the last differential run (:data:`derive.build.reference.MEASURED`). The float build
+    of the C (its own accuracy, stated in the C headers) is not among the backends."""
     declared = {fn.name: fn for fn in derivation.functions}
     rows, seen = [], {}
     for f in measured.get("models", {}).get(derivation.spec.name, []):
-        seen.setdefault(f["function"], []).append(f)
+        if f["backend"] != reference.FLOAT:
+            seen.setdefault(f["function"], []).append(f)
     for name, figs in seen.items():
         fn = declared.get(name)
         points = min(f["points"] for f in figs)
@@ -160,6 +167,19 @@ def report_view(derivation: Derivation, study: Study, entries: list[dict], measu
             "measured": accuracy_rows(derivation, measured)}
 
 
+LONG_FORMULA = 1200
+"""Characters of LaTeX from which a derived formula is folded in the report (expand to read)."""
+
+
+def markdown_text(text) -> str:
+    """``text`` safe inside Markdown prose and tables: asterisks and underscores that
+    would open emphasis (``f*``, ``F_e^max``) escaped, outside `code` spans; pipes escaped."""
+    parts = str(text).split("`")
+    for i in range(0, len(parts), 2):
+        parts[i] = parts[i].replace("\\", "\\\\").replace("*", "\\*").replace("_", "\\_").replace("|", "\\|")
+    return "`".join(parts)
+
+
 def figure_path(model: str, name: str) -> str:
     return f"figures/{model}_{name}.svg"
 
@@ -173,29 +193,65 @@ def unproven(derivation: Derivation) -> list[str]:
          for fn in derivation.functions if fn.accuracy is None]
 
 
-def render_all(templates: Path) -> dict[str, str]:
-    """Relative path under generated/ -> text, for every registered model.
-    ValueError if a certificate does not hold (:func:`unproven`)."""
-    failed = [line for name in models.names() for line in unproven(models.derivation(name))]
-    if failed:
-        raise ValueError("certificate does not hold: " + "; ".join(failed))
-    env = codegen.environment(templates)
-    measured = reference.read_measured()
-    files, manifest, all_errata, views = {}, {"generated_by": HEADER, "models": {}}, [], []
-    for name in models.names():
-        derivation = models.derivation(name)
-        study = studies.study(name)
-        files.update(codegen.render_model(derivation, env))
-        for figure in study.figures:
-            files[figure_path(name, figure.name)] = figures.svg(figure, HEADER)
-        manifest["models"][name] = manifest_entry(derivation)
-        entries = errata.errata(derivation)
-        all_errata.extend(entries)
-        views.append(report_view(derivation, study, entries, measured))
+def builtin_sources() -> list[tuple]:
+    """(name, derive, study) of every registered model: ``derive()`` gives its
+    derivation (cached per process), ``study(derivation)`` its study."""
+    return [(name, functools.partial(models.derivation, name), lambda _d, n=name: studies.study(n))
+            for name in models.names()]
+
+
+def file_sources(path) -> list[tuple]:
+    """(name, derive, study) of the model file ``path`` (its ``study(derivation)`` if it
+    defines one, else no tables or figures)."""
+    module = models.from_file(path)
+    name = module.MODEL.name
+    if not name.isidentifier():
+        raise ValueError(f"{path}: the model name {name!r} must be an identifier (it names C functions and files)")
+    return [(name, module.derive, getattr(module, "study", lambda _d: Study()))]
+
+
+def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str, str]:
+    """Relative path under generated/ -> text, for every model of ``sources`` (default:
+    every registered model, :func:`builtin_sources`). ValueError if a certificate does
+    not hold (:func:`unproven`). A progress bar on stderr (a terminal only) shows the
+    model and stage."""
+    sources = builtin_sources() if sources is None else sources
+    advance = progress.bar(2 * len(sources), "generate", unit="stages")
+    try:
+        derivations = {}
+        for name, derive_, _ in sources:
+            advance(f"{name}: derive")
+            derivations[name] = derive_()
+            advance(1)
+        failed = [line for name in derivations for line in unproven(derivations[name])]
+        if failed:
+            raise ValueError("certificate does not hold: " + "; ".join(failed))
+        env = codegen.environment(templates)
+        measured = reference.read_measured()
+        files, manifest, all_errata, views = {}, {"generated_by": HEADER, "models": {}}, [], []
+        for name, _, study_ in sources:
+            advance(f"{name}: study, code, figures")
+            derivation = derivations[name]
+            study = study_(derivation)
+            files.update(codegen.render_model(derivation, env))
+            for figure in study.figures:
+                files[figure_path(name, figure.name)] = figures.svg(figure, HEADER)
+            manifest["models"][name] = manifest_entry(derivation)
+            entries = errata.errata(derivation)
+            all_errata.extend(entries)
+            views.append(report_view(derivation, study, entries, measured))
+            advance(1)
+        files.update(firmware.build_files(env, list(derivations)))
+    finally:
+        advance(None)
     files["manifest.json"] = _dump(manifest)
     files["errata.json"] = _dump({"generated_by": HEADER, "verdicts": list(errata.VERDICTS),
                                   "factor_means": "printed = factor * derived", "entries": all_errata})
-    files["REPORT.md"] = env.get_template("report/REPORT.md.j2").render(
-        models=views, header=HEADER, measured={k: v for k, v in measured.items() if k != "models"})
+    env.filters["md"] = markdown_text
+    shown = {k: v for k, v in measured.items() if k != "models"}
+    files["REPORT.md"] = env.get_template("report/REPORT.md.j2").render(models=views, header=HEADER)
+    for view in views:
+        files[f"report/{view['name']}.md"] = env.get_template("report/model.md.j2").render(
+            model=view, header=HEADER, measured=shown, long=LONG_FORMULA)
     files[toolchain.RECORD] = _dump({"generated_by": HEADER, **toolchain.record()})
     return dict(sorted(files.items()))

@@ -28,8 +28,9 @@ from scipy.optimize import brentq
 
 from .. import classify, polynomials, search
 from ..build import criteria, discrete
+from ..build.codegen.printers import real_constant, real_text
 from ..build.model import (Accuracy, Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
-                           Parameter, Printed, Scaling, Search, StabilityMethod, linear_pairs, parameter_symbol)
+                           Parameter, Printed, Scaling, Search, StabilityMethod, TestPoints, linear_pairs, parameter_symbol)
 from ..domains import Range
 
 
@@ -44,11 +45,22 @@ MODEL = ModelSpec(
         Parameter("K", "period parameter of the switching g(j) (6); 1 = continuous controller",
                   domain="positive_integer"),
         Parameter("R", "feedback delay in sampling steps", domain="positive_integer", default=1),
-        Parameter("mb", "modal mass of robot and environment", "kg"),
-        Parameter("k", "equivalent stiffness", "N/m"),
-        Parameter("b", "equivalent viscous damping", "N s/m"),
-        Parameter("dt", "sampling time", "s"),
+        Parameter("mb", "modal mass of robot and environment", "kg", typical=(0.1, 1e3)),
+        Parameter("k", "equivalent stiffness", "N/m", typical=(1e2, 1e8)),
+        Parameter("b", "equivalent viscous damping", "N s/m", typical=(0.0, 1e5)),
+        Parameter("dt", "sampling time", "s", typical=(1e-5, 0.1)),
     ),
+)
+
+# Valid points for the generic tests: test point A of the paper (alpha = 0.05, zeta = 1.57), act-and-wait
+# K = 2 >= R + 1 (R defaults to 1); random points over the charts' alpha and P, damping up to the experiment's
+# 1.57 and a little beyond.
+TEST_POINTS = TestPoints(
+    values=dict(alpha=0.05, zeta=1.57, P=3.0, K=2.0, mb=29.57, k=7144.0, b=1447.0, dt=0.01),
+    ranges=dict(alpha=(0.005, 0.25), zeta=(0.05, 2.0), P=(-5.0, 45.0), K=[1.0, 2.0, 3.0, 4.0], R=[1.0, 2.0, 3.0]),
+    violations={"K >= R + 1": [dict(K=2.0, R=2.0), dict(K=1.0, R=1.0)],
+                "K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait)":
+                    [dict(K=2.0, R=2.0), dict(K=1.0, R=2.0), dict(K=3.0, R=3.0)]},
 )
 
 # Where the double results are accurate (tests/test_differential.py checks it against 50 digits):
@@ -65,8 +77,15 @@ POWER_RTOL = 1e-9
 """The characteristic polynomial is accurate to 1e-11 relative to its largest coefficient."""
 _ALPHA, _ZETA, _K = (parameter_symbol(n, d) for n, d in (("alpha", "positive"), ("zeta", "positive"),
                                                           ("K", "positive_integer")))
-EXPONENT = Constraint(2 * sp.pi * _ALPHA * _K * _ZETA < 350, "2 pi alpha K zeta < 350 (no overflow or underflow in products of the entries of e^(Ahat K))")
-EXPONENT_ONE = Constraint(2 * sp.pi * _ALPHA * _ZETA < 350, "2 pi alpha zeta < 350 (no overflow or underflow in products of the entries of e^Ahat)")
+_RANGE = real_constant("FORCESTAB_EXP_RANGE")
+EXPONENT = Constraint(2 * sp.pi * _ALPHA * _K * _ZETA < _RANGE, f"2 pi alpha K zeta < {real_text(_RANGE.name)} (no "
+                      "overflow or underflow in products of the entries of e^(Ahat K))")
+EXPONENT_ONE = Constraint(2 * sp.pi * _ALPHA * _ZETA < _RANGE, f"2 pi alpha zeta < {real_text(_RANGE.name)} (no "
+                          "overflow or underflow in products of the entries of e^Ahat)")
+_CUBIC = real_constant("FORCESTAB_CUBIC_RANGE")
+CUBIC = Constraint(sp.Or(_K > 1, 2 * sp.pi * _ALPHA * _ZETA < _CUBIC),
+                   f"K >= 2 or 2 pi alpha zeta < {real_text(_CUBIC.name)} (no overflow in the error bounds of the "
+                   "cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat)")
 SCALING = Scaling("dimensionless", (("dt", "alpha"),))
 """The physical mb, k, b, dt reach every method through the generated (15)-(16)."""
 
@@ -169,12 +188,13 @@ def _margins(coeffs) -> list:
     return margins
 
 
-def _accuracy(inputs, note: str = "", joint: bool = False, rtol: float = RTOL, beyond: float = math.inf) -> Accuracy:
+def _accuracy(inputs, note: str = "", joint: bool = False, rtol: float = RTOL, beyond: float = math.inf,
+              bounds: tuple = ()) -> Accuracy:
     """The accurate domain of a function of ``inputs`` (:data:`RANGES`, the bound of
-    :data:`EXPONENT` where K enters)."""
+    :data:`EXPONENT` where K enters, and any further ``bounds``)."""
     return Accuracy(rtol, {n: RANGES[n] for n in inputs if n in RANGES},
-                    (EXPONENT,) if "K" in inputs else (EXPONENT_ONE,) if "zeta" in inputs else (), note, joint,
-                    beyond=beyond)
+                    ((EXPONENT,) if "K" in inputs else (EXPONENT_ONE,) if "zeta" in inputs else ()) + tuple(bounds),
+                    note, joint, beyond=beyond)
 
 
 def derive() -> Derivation:
@@ -322,8 +342,9 @@ def derive() -> Derivation:
                  "(4), (9)", "Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin "
                  "with its error bound; no eigenvalue solver.",
                  domains=domain_k, constraints=structure, definitions=defs_ab + defs_m + cubic_steps + quad_steps,
-                 accuracy=_accuracy(inputs5, "the verdict is decided correctly or undecided", rtol=CHARPOLY_RTOL),
-                 verdict="stable"),
+                 accuracy=_accuracy(inputs5, "the verdict is decided correctly or undecided", rtol=CHARPOLY_RTOL,
+                                    bounds=(CUBIC,)),
+                 verdict="stable", gain="P"),
         Function("boundary_gains", ("alpha", "zeta", "K", "R"),
                  tuple(Output(f"P_{name}", g, f"P where the {name} condition of M holds with equality")
                        for name, g in boundary_symbolic.items())

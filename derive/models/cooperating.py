@@ -20,7 +20,7 @@ import sympy as sp
 from ..build import charpoly, criteria, dsubdivision, extrema, mechanics, statespace, symmetry, units
 from ..build.delay import LAG
 from ..build.model import (Accuracy, Certificate, Derivation, Formula, Function, ModelSpec, Output, Parameter,
-                           Printed, Scaling, Search, StabilityMethod, linear_pairs, parameter_symbol)
+                           Printed, Scaling, Search, StabilityMethod, TestPoints, linear_pairs, parameter_symbol)
 from ..domains import Range
 
 MODEL = ModelSpec(
@@ -37,36 +37,49 @@ MODEL = ModelSpec(
         Parameter("s", "position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common "
                        "translation free: a root at 0)"),
         Parameter("omega", "dimensionless frequency of a root i omega on the imaginary axis"),
-        Parameter("C1", "motor torque per volt, Mn/Un", "N m/V"),
-        Parameter("C2", "motor damping, (Mp - Mn)/phi_n", "N m s"),
-        Parameter("rho", "pinion radius over gear reduction, r/j", "m"),
-        Parameter("J", "reduced moment of inertia of arm and rotor, M rho^2", "kg m^2"),
-        Parameter("k", "stiffness of each force sensor", "N/m"),
-        Parameter("M0", "mass of the load", "kg"),
-        Parameter("b", "damping of each force sensor", "N s/m", domain="nonnegative"),
-        Parameter("kV", "velocity feedback gain", "V s/m", domain="nonnegative"),
-        Parameter("kF", "force feedback gain", "V/N", domain="nonnegative"),
-        Parameter("kp", "position feedback gain", "V/m"),
-        Parameter("T", "time delay in the control loop", "s", domain="nonnegative"),
-        Parameter("M1", "reduced mass of manipulator 1, m1 + JG1/rho1^2", "kg"),
-        Parameter("M2", "reduced mass of manipulator 2, m2 + JG2/rho2^2", "kg"),
-        Parameter("k1", "stiffness of force sensor 1", "N/m"),
-        Parameter("k2", "stiffness of force sensor 2", "N/m"),
-        Parameter("b1", "damping of force sensor 1", "N s/m", domain="nonnegative"),
-        Parameter("b2", "damping of force sensor 2", "N s/m", domain="nonnegative"),
-        Parameter("d11", "motor force per volt of manipulator 1, C11/rho1", "N/V"),
-        Parameter("d12", "motor force per volt of manipulator 2, C12/rho2", "N/V"),
-        Parameter("d21", "motor damping of manipulator 1, C21/rho1^2", "N s/m"),
-        Parameter("d22", "motor damping of manipulator 2, C22/rho2^2", "N s/m"),
-        Parameter("kp1", "position feedback gain of manipulator 1", "V/m", domain="nonnegative"),
-        Parameter("kp2", "position feedback gain of manipulator 2", "V/m", domain="nonnegative"),
-        Parameter("kV1", "velocity feedback gain of manipulator 1", "V s/m", domain="nonnegative"),
-        Parameter("kV2", "velocity feedback gain of manipulator 2", "V s/m", domain="nonnegative"),
-        Parameter("kF1", "force feedback gain of manipulator 1", "V/N", domain="nonnegative"),
-        Parameter("kF2", "force feedback gain of manipulator 2", "V/N", domain="nonnegative"),
-        Parameter("T1", "time delay in the loop of manipulator 1", "s", domain="nonnegative"),
-        Parameter("T2", "time delay in the loop of manipulator 2", "s", domain="nonnegative"),
+        Parameter("C1", "motor torque per volt, Mn/Un", "N m/V", typical=(1e-4, 1.0)),
+        Parameter("C2", "motor damping, (Mp - Mn)/phi_n", "N m s", typical=(1e-7, 0.1)),
+        Parameter("rho", "pinion radius over gear reduction, r/j", "m", typical=(1e-5, 0.1)),
+        Parameter("J", "reduced moment of inertia of arm and rotor, M rho^2", "kg m^2", typical=(1e-9, 1e-2)),
+        Parameter("k", "stiffness of each force sensor", "N/m", typical=(1e2, 1e8)),
+        Parameter("M0", "mass of the load", "kg", typical=(0.0, 1e3)),
+        Parameter("b", "damping of each force sensor", "N s/m", domain="nonnegative", typical=(0.0, 1e4)),
+        Parameter("kV", "velocity feedback gain", "V s/m", domain="nonnegative", typical=(0.0, 1e7)),
+        Parameter("kF", "force feedback gain", "V/N", domain="nonnegative", typical=(0.0, 1e3)),
+        Parameter("kp", "position feedback gain", "V/m", typical=(0.0, 1e9)),
+        Parameter("T", "time delay in the control loop", "s", domain="nonnegative", typical=(0.0, 0.5)),
+        Parameter("M1", "reduced mass of manipulator 1, m1 + JG1/rho1^2", "kg", typical=(0.1, 1e4)),
+        Parameter("M2", "reduced mass of manipulator 2, m2 + JG2/rho2^2", "kg", typical=(0.1, 1e4)),
+        Parameter("k1", "stiffness of force sensor 1", "N/m", typical=(1e2, 1e8)),
+        Parameter("k2", "stiffness of force sensor 2", "N/m", typical=(1e2, 1e8)),
+        Parameter("b1", "damping of force sensor 1", "N s/m", domain="nonnegative", typical=(0.0, 1e4)),
+        Parameter("b2", "damping of force sensor 2", "N s/m", domain="nonnegative", typical=(0.0, 1e4)),
+        Parameter("d11", "motor force per volt of manipulator 1, C11/rho1", "N/V", typical=(0.1, 1e4)),
+        Parameter("d12", "motor force per volt of manipulator 2, C12/rho2", "N/V", typical=(0.1, 1e4)),
+        Parameter("d21", "motor damping of manipulator 1, C21/rho1^2", "N s/m", typical=(1.0, 1e6)),
+        Parameter("d22", "motor damping of manipulator 2, C22/rho2^2", "N s/m", typical=(1.0, 1e6)),
+        Parameter("kp1", "position feedback gain of manipulator 1", "V/m", domain="nonnegative", typical=(0.0, 1e9)),
+        Parameter("kp2", "position feedback gain of manipulator 2", "V/m", domain="nonnegative", typical=(0.0, 1e9)),
+        Parameter("kV1", "velocity feedback gain of manipulator 1", "V s/m", domain="nonnegative", typical=(0.0, 1e7)),
+        Parameter("kV2", "velocity feedback gain of manipulator 2", "V s/m", domain="nonnegative", typical=(0.0, 1e7)),
+        Parameter("kF1", "force feedback gain of manipulator 1", "V/N", domain="nonnegative", typical=(0.0, 1e3)),
+        Parameter("kF2", "force feedback gain of manipulator 2", "V/N", domain="nonnegative", typical=(0.0, 1e3)),
+        Parameter("T1", "time delay in the loop of manipulator 1", "s", domain="nonnegative", typical=(0.0, 0.5)),
+        Parameter("T2", "time delay in the loop of manipulator 2", "s", domain="nonnegative", typical=(0.0, 0.5)),
     ),
+)
+
+TEST_POINTS = TestPoints(
+    # a stable dimensionless point (omega = 1 crosses on both branches of both factors), the data of 3.2
+    # with J = 6.96e-6 kg m^2, and two different manipulators of that size
+    values=dict(alpha=0.5, beta=0.1, mu=0.5, f=0.5, v=0.5, tau=0.2, s=1.0, omega=1.0,
+                C1=2.64e-3, C2=6e-5, rho=2.94e-4, J=6.96e-6, k=1e5, M0=10.0, b=0.0, kV=5e4, kF=1.0,
+                kp=1e5, T=0.01, M1=80.0, M2=60.0, k1=1e5, k2=8e4, b1=0.0, b2=20.0, d11=9.0, d12=8.0,
+                d21=700.0, d22=600.0, kp1=1e3, kp2=2e3, kV1=5.0, kV2=4.0, kF1=1e-3, kF2=2e-3,
+                T1=1e-3, T2=2e-3),
+    ranges=dict(alpha=(0.05, 3.0), beta=(0.0, 1.0), mu=(0.05, 3.0), f=(0.0, 10.0), v=(0.0, 10.0),
+                tau=(0.01, 3.0), s=(0.01, 50.0), omega=(0.01, 30.0), b=(0.0, 50.0), T=(1e-4, 0.1),
+                b1=(0.0, 50.0), b2=(0.0, 50.0)),
 )
 
 DIMENSIONLESS = ("alpha", "beta", "mu", "f", "v", "tau", "s")
@@ -581,7 +594,7 @@ def derive() -> Derivation:
                  "besides positive coefficients.", domains=positive_tau),
         Function("stable", dimless, (Output("stable", stable, stable_text),), "(19)",
                  "Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder.",
-                 domains=positive_tau, verdict="stable"),
+                 domains=positive_tau, verdict="stable", gain="s"),
         Function("sstar", ("alpha", "mu", "f", "v", "tau"),
                  (Output("sstar", sstar_edge, "upper edge of the stable interval from s = 0+ (beta = 0): the root "
                                              "of the minor that binds, the smaller of the two below; stable for "

@@ -15,7 +15,7 @@ import sympy as sp
 
 from ..build import criteria
 from ..build.model import (Accuracy, Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter, Printed,
-                           StabilityMethod)
+                           StabilityMethod, TestPoints)
 from ..domains import Range
 from . import _two_dof as two_dof
 
@@ -23,8 +23,11 @@ MODEL = ModelSpec(
     name="two_dof_sampled",
     paper=two_dof.PAPER,
     title="Force control with actuator dynamics, sampling with zero-order hold (Tóth, Stépán)",
-    parameters=(Parameter("tau", "sampling period 1/f_s", "s"), two_dof.GAIN, *two_dof.PHYSICAL),
+    parameters=(Parameter("tau", "sampling period 1/f_s", "s", typical=(1e-5, 0.1)), two_dof.GAIN, *two_dof.PHYSICAL),
 )
+
+TEST_POINTS = TestPoints(values=dict(tau=0.01, P=0.5), ranges=dict(P=(-1.0, 3.0)))
+"""Valid points for the generic tests of the generated functions."""
 
 # Where the double results are accurate (tests/test_differential.py checks it against 50 digits):
 # every physical parameter over 1e-3 … 1e3 times its value in (15), the sampling period from
@@ -32,8 +35,10 @@ MODEL = ModelSpec(
 RANGES = {"tau": Range(1e-6, 10.0), "P": Range(-1e3, 1e3), **two_dof.RANGES}
 # The phases omega_ni tau carry an absolute error of about 1e-16 omega_n2 tau: bounded by
 # omega_n2 tau <= 1000 (at most 160 periods of the faster mode per sampling period).
-RTOL = 1e-12
-# The entries of A: worst 1.9e-12 relative at 1e5 log-uniform points (pytest -m slow).
+# Worst measured at 1e5 log-uniform points (pytest -m slow): 1.5e-12 (coefficients of the
+# characteristic polynomial, which the Schur-Cohn bounds take as their data error),
+# 1.9e-12 (entries of A).
+RTOL = 2e-12
 MAP_RTOL = 1e-11
 PHASES = 1000
 
@@ -150,7 +155,7 @@ def derive() -> Derivation:
                  "(26)", "Stable/unstable test of the map without an eigenvalue solver: the normalized "
                  "Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its "
                  "error bound.", definitions=tuple(zip(c_sym, coeffs_tau)) + recursion, accuracy=_accuracy(omega_n2, note="the verdict is decided correctly or undecided"),
-                 verdict="stable"),
+                 verdict="stable", gain="P"),
     ]
     formulas = list(ph.formulas) + [
         Formula("a_j", "(22)", "Held input", a_j),

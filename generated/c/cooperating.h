@@ -5,8 +5,11 @@
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
  * Every function validates its inputs before computing, including the domain in
- * which its double result is accurate to the stated tolerance, and writes NaN into
+ * which its result is accurate to the stated tolerance, and writes NaN into
  * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
+ * No floating-point exception (invalid, division by zero, overflow) and no errno
+ * at inputs inside the accurate domain (in double; the float build states per function
+ * where it was measured to overflow).
  */
 #ifndef FORCESTAB_COOPERATING_H
 #define FORCESTAB_COOPERATING_H
@@ -15,16 +18,44 @@
 extern "C" {
 #endif
 
-#ifndef FORCESTAB_OK
-#define FORCESTAB_OK 0
-#define FORCESTAB_ENULL (-1)
+#ifndef FORCESTAB_COMMON_H
+#define FORCESTAB_COMMON_H
+/*
+ * The scalar type of every input and output: double, or float when compiled with
+ * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
+ * every literal and libm call is single precision (no double arithmetic), the error
+ * bounds of the verdicts are in float's unit roundoff, and each function's header
+ * comment states its measured float accuracy.
+ */
+#ifndef FORCESTAB_REAL
+#define FORCESTAB_REAL double
 #endif
-#ifndef FORCESTAB_EUNSTABLE
-#define FORCESTAB_EUNSTABLE (-2)
+#define FORCESTAB_TYPE_float 1
+#define FORCESTAB_TYPE_double 2
+#define FORCESTAB_TYPE_(t) FORCESTAB_TYPE_##t
+#define FORCESTAB_TYPE(t) FORCESTAB_TYPE_(t)
+#if FORCESTAB_TYPE(FORCESTAB_REAL) == 1
+#define FORCESTAB_REAL_IS_FLOAT 1
+#elif FORCESTAB_TYPE(FORCESTAB_REAL) == 2
+#define FORCESTAB_REAL_IS_FLOAT 0
+#else
+#error "FORCESTAB_REAL must be double or float"
 #endif
-#ifndef FORCESTAB_EUNDECIDED
-#define FORCESTAB_EUNDECIDED (-3)
-#endif
+typedef FORCESTAB_REAL forcestab_real;
+
+/*
+ * Every function returns an int: one of these codes, or k > 0 when its k-th input is
+ * NaN, infinite or outside its domain (then the requirements and the conditions of
+ * the accurate domain, numbered on after the inputs, each listed with its status).
+ * On any code but FORCESTAB_OK every non-NULL output is NaN.
+ */
+typedef enum forcestab_status {
+    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+} forcestab_status;
+#endif /* FORCESTAB_COMMON_H */
 
 /**
  * Characteristic polynomial F8 = F3 F5 of (17) with the first-order delay model (9).
@@ -60,7 +91,7 @@ extern "C" {
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_charpoly(double alpha, double beta, double mu, double f, double v, double tau, double s, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5, double *a6, double *a7, double *a8);
+int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8);
 
 /**
  * Coefficients of the antisymmetric factor F3 and the symmetric factor F5.
@@ -97,7 +128,7 @@ int forcestab_cooperating_charpoly(double alpha, double beta, double mu, double 
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_factors(double alpha, double beta, double mu, double f, double v, double tau, double s, double *F3_0, double *F3_1, double *F3_2, double *F3_3, double *F5_0, double *F5_1, double *F5_2, double *F5_3, double *F5_4, double *F5_5);
+int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *F3_0, forcestab_real *F3_1, forcestab_real *F3_2, forcestab_real *F3_3, forcestab_real *F5_0, forcestab_real *F5_1, forcestab_real *F5_2, forcestab_real *F5_3, forcestab_real *F5_4, forcestab_real *F5_5);
 
 /**
  * Every Hurwitz minor of F3 and F5; Liénard–Chipart needs Delta3_2, Delta5_2, Delta5_4 > 0 besides positive coefficients.
@@ -132,7 +163,7 @@ int forcestab_cooperating_factors(double alpha, double beta, double mu, double f
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_minors(double alpha, double beta, double mu, double f, double v, double tau, double s, double *Delta3_1, double *Delta3_2, double *Delta3_3, double *Delta5_1, double *Delta5_2, double *Delta5_3, double *Delta5_4, double *Delta5_5);
+int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *Delta3_1, forcestab_real *Delta3_2, forcestab_real *Delta3_3, forcestab_real *Delta5_1, forcestab_real *Delta5_2, forcestab_real *Delta5_3, forcestab_real *Delta5_4, forcestab_real *Delta5_5);
 
 /**
  * Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder.
@@ -163,7 +194,226 @@ int forcestab_cooperating_minors(double alpha, double beta, double mu, double f,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_stable(double alpha, double beta, double mu, double f, double v, double tau, double s, double *stable);
+int forcestab_cooperating_stable(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *stable);
+
+/**
+ * The terms of forcestab_cooperating_stable that do not depend on s, computed once by
+ * forcestab_cooperating_stable_prepare for forcestab_cooperating_stable_evaluate at any s (a controller that varies
+ * s with the rest fixed). Caller-owned (no heap); the members are not part
+ * of the interface.
+ */
+typedef struct forcestab_cooperating_stable_prepared {
+    int status;
+    forcestab_real alpha;
+    forcestab_real beta;
+    forcestab_real mu;
+    forcestab_real f;
+    forcestab_real v;
+    forcestab_real tau;
+    forcestab_real w0;
+    forcestab_real w2;
+    forcestab_real w3;
+    forcestab_real w5;
+    forcestab_real w7;
+    forcestab_real w8;
+    forcestab_real w9;
+    forcestab_real w10;
+    forcestab_real w11;
+    forcestab_real w12;
+    forcestab_real w13;
+    forcestab_real w14;
+    forcestab_real w15;
+    forcestab_real w16;
+    forcestab_real w17;
+    forcestab_real w19;
+    forcestab_real w22;
+    forcestab_real w23;
+    forcestab_real w25;
+    forcestab_real w26;
+    forcestab_real w27;
+    forcestab_real w28;
+    forcestab_real w29;
+    forcestab_real w30;
+    forcestab_real w31;
+    forcestab_real w33;
+    forcestab_real w34;
+    forcestab_real w35;
+    forcestab_real w36;
+    forcestab_real w37;
+    forcestab_real w38;
+    forcestab_real w39;
+    forcestab_real w40;
+    forcestab_real w41;
+    forcestab_real w42;
+    forcestab_real w43;
+    forcestab_real w45;
+    forcestab_real w47;
+    forcestab_real w48;
+    forcestab_real w49;
+    forcestab_real w53;
+    forcestab_real w54;
+    forcestab_real w56;
+    forcestab_real w60;
+    forcestab_real w61;
+    forcestab_real w67;
+    forcestab_real w68;
+    forcestab_real w69;
+    forcestab_real w71;
+    forcestab_real w73;
+    forcestab_real w79;
+    forcestab_real w82;
+    forcestab_real w84;
+    forcestab_real w86;
+    forcestab_real w88;
+    forcestab_real w93;
+    forcestab_real w94;
+    forcestab_real w95;
+    forcestab_real w97;
+    forcestab_real w98;
+    forcestab_real w99;
+    forcestab_real w100;
+    forcestab_real w101;
+    forcestab_real w102;
+    forcestab_real w103;
+    forcestab_real w105;
+    forcestab_real w110;
+    forcestab_real w114;
+    forcestab_real w118;
+    forcestab_real w120;
+    forcestab_real w121;
+    forcestab_real w122;
+    forcestab_real w123;
+    forcestab_real w124;
+    forcestab_real w125;
+    forcestab_real w126;
+    forcestab_real w127;
+    forcestab_real w131;
+    forcestab_real w132;
+    forcestab_real w135;
+    forcestab_real w139;
+    forcestab_real w140;
+    forcestab_real w143;
+    forcestab_real w144;
+    forcestab_real w145;
+    forcestab_real w146;
+    forcestab_real w150;
+    forcestab_real w153;
+    forcestab_real w156;
+    forcestab_real w158;
+    forcestab_real w159;
+    forcestab_real w161;
+    forcestab_real w162;
+    forcestab_real w163;
+    forcestab_real w164;
+    forcestab_real w168;
+    forcestab_real w169;
+    forcestab_real w170;
+    forcestab_real w176;
+    forcestab_real w178;
+    forcestab_real w181;
+    forcestab_real w184;
+    forcestab_real w185;
+    forcestab_real w186;
+    forcestab_real w190;
+    forcestab_real w198;
+    forcestab_real w201;
+    forcestab_real w202;
+    forcestab_real w204;
+    forcestab_real w209;
+    forcestab_real w211;
+    forcestab_real w212;
+    forcestab_real w217;
+    forcestab_real w218;
+    forcestab_real w219;
+    forcestab_real w226;
+    forcestab_real w227;
+    forcestab_real w228;
+    forcestab_real w229;
+    forcestab_real w230;
+    forcestab_real w231;
+    forcestab_real w234;
+    forcestab_real w235;
+    forcestab_real w236;
+    forcestab_real w238;
+    forcestab_real w239;
+    forcestab_real w240;
+    forcestab_real w241;
+    forcestab_real w242;
+    forcestab_real w243;
+    forcestab_real w244;
+    forcestab_real w245;
+    forcestab_real w246;
+    forcestab_real w247;
+    forcestab_real w248;
+    forcestab_real w249;
+    forcestab_real w250;
+    forcestab_real w251;
+    forcestab_real w252;
+    forcestab_real w253;
+    forcestab_real w254;
+    forcestab_real w255;
+    forcestab_real w256;
+    forcestab_real w257;
+    forcestab_real w258;
+    forcestab_real w259;
+    forcestab_real w260;
+    forcestab_real w263;
+    forcestab_real w264;
+    forcestab_real w265;
+    forcestab_real w267;
+    forcestab_real w268;
+    forcestab_real w269;
+    forcestab_real w270;
+    forcestab_real w271;
+    forcestab_real w272;
+    forcestab_real w273;
+    forcestab_real w274;
+    forcestab_real w276;
+    forcestab_real w277;
+    forcestab_real w278;
+    forcestab_real w279;
+    forcestab_real w280;
+    forcestab_real w281;
+    forcestab_real w282;
+    forcestab_real w283;
+    forcestab_real w284;
+    forcestab_real w285;
+    forcestab_real w286;
+    forcestab_real w287;
+    forcestab_real w288;
+    forcestab_real w290;
+    forcestab_real w291;
+    forcestab_real w292;
+    forcestab_real w293;
+    forcestab_real w294;
+    forcestab_real w295;
+    forcestab_real w296;
+    forcestab_real w297;
+    forcestab_real w298;
+    forcestab_real w299;
+    forcestab_real w302;
+    forcestab_real w303;
+    forcestab_real w307;
+    forcestab_real w309;
+    forcestab_real w310;
+    forcestab_real w311;
+    forcestab_real w312;
+    forcestab_real w314;
+    forcestab_real w316;
+} forcestab_cooperating_stable_prepared;
+
+/**
+ * forcestab_cooperating_stable without s: checks the other inputs and the conditions free of
+ * s (with the statuses of forcestab_cooperating_stable) and fills *prepared.
+ * @return that status (also kept in *prepared); FORCESTAB_ENULL if prepared is NULL.
+ */
+int forcestab_cooperating_stable_prepare(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_cooperating_stable_prepared *prepared);
+
+/**
+ * forcestab_cooperating_stable at s from a struct filled by forcestab_cooperating_stable_prepare: the same
+ * outputs and statuses (that of a failed forcestab_cooperating_stable_prepare first, then those of s).
+ */
+int forcestab_cooperating_stable_evaluate(const forcestab_cooperating_stable_prepared *prepared, forcestab_real s, forcestab_real *stable);
 
 /**
  * Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper assumes); S* without a quotient by q2.
@@ -190,7 +440,7 @@ int forcestab_cooperating_stable(double alpha, double beta, double mu, double f,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_sstar(double alpha, double mu, double f, double v, double tau, double *sstar, double *sstar_delta4, double *s_delta2, double *D);
+int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *s_delta2, forcestab_real *D);
 
 /**
  * Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead.
@@ -212,7 +462,7 @@ int forcestab_cooperating_sstar(double alpha, double mu, double f, double v, dou
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_sstar_small_tau(double alpha, double f, double v, double tau, double *sstar_small_tau);
+int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *sstar_small_tau);
 
 /**
  * Limit gain S* and D for kF -> 0 (beta = 0).
@@ -236,7 +486,7 @@ int forcestab_cooperating_sstar_small_tau(double alpha, double f, double v, doub
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_sstar_kF0(double alpha, double mu, double v, double tau, double *sstar, double *sstar_delta4, double *D);
+int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, forcestab_real v, forcestab_real tau, forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *D);
 
 /**
  * Critical position gain k_p*(T) in the table's quantities (first-order delay model, b = 0).
@@ -268,7 +518,7 @@ int forcestab_cooperating_sstar_kF0(double alpha, double mu, double v, double ta
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_kp_star(double C1, double C2, double rho, double J, double k, double M0, double kV, double kF, double T, double *kp_star);
+int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real M0, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_star);
 
 /**
  * Small-delay bounds on k_p in dimensional form.
@@ -299,7 +549,7 @@ int forcestab_cooperating_kp_star(double C1, double C2, double rho, double J, do
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_kp_star_small_T(double C1, double C2, double rho, double J, double k, double kV, double kF, double T, double *kp_small_T, double *kp_large_kV);
+int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_small_T, forcestab_real *kp_large_kV);
 
 /**
  * Limits of k_p*(T) for kF -> 0.
@@ -329,7 +579,7 @@ int forcestab_cooperating_kp_star_small_T(double C1, double C2, double rho, doub
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_kp_star_limits(double C1, double C2, double rho, double J, double M0, double kV, double T, double *asymptote, double *M0_infinite, double *M0_zero);
+int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real M0, forcestab_real kV, forcestab_real T, forcestab_real *asymptote, forcestab_real *M0_infinite, forcestab_real *M0_zero);
 
 /**
  * Dimensionless parameters of (17) from the table's quantities.
@@ -371,8 +621,9 @@ int forcestab_cooperating_kp_star_limits(double C1, double C2, double rho, doubl
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_dimensionless(double C1, double C2, double rho, double J, double k, double M0, double b, double kV, double kF, double kp, double T, double *alpha, double *beta, double *mu, double *f, double *v, double *tau, double *s);
+int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real kp, forcestab_real T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *v, forcestab_real *tau, forcestab_real *s);
 
+#define FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE 64  /* A: row-major 8x8 */
 /**
  * State matrix of (17) with the first-order delay model: U1, U2 are states.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (17).
@@ -384,7 +635,7 @@ int forcestab_cooperating_dimensionless(double C1, double C2, double rho, double
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
- * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; 64 doubles, row-major 8x8
+ * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE (64) values, row-major 8x8
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
@@ -399,8 +650,10 @@ int forcestab_cooperating_dimensionless(double C1, double C2, double rho, double
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_state_matrix(double alpha, double beta, double mu, double f, double v, double tau, double s, double *A);
+int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE]);
 
+#define FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE 36  /* A0: row-major 6x6 */
+#define FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE 36  /* A1: row-major 6x6 */
 /**
  * Exact delay system x' = A0 x + A1 x(t - tau) of (17): U_i(t) = law_i(t - tau).
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (17).
@@ -411,8 +664,8 @@ int forcestab_cooperating_state_matrix(double alpha, double beta, double mu, dou
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
- * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; 36 doubles, row-major 6x6
- * @param[out] A1 matrix of the states delayed by tau [1]; 36 doubles, row-major 6x6
+ * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE (36) values, row-major 6x6
+ * @param[out] A1 matrix of the states delayed by tau [1]; FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE (36) values, row-major 6x6
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
@@ -426,7 +679,7 @@ int forcestab_cooperating_state_matrix(double alpha, double beta, double mu, dou
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_dde_matrices(double alpha, double beta, double mu, double f, double v, double s, double *A0, double *A1);
+int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real s, forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE]);
 
 /**
  * Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two branches.
@@ -455,7 +708,7 @@ int forcestab_cooperating_dde_matrices(double alpha, double beta, double mu, dou
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_dsubdivision_antisymmetric(double alpha, double beta, double f, double v, double omega, double *s_plus, double *theta_plus, double *tau0_plus, double *s_minus, double *theta_minus, double *tau0_minus);
+int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, forcestab_real beta, forcestab_real f, forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus);
 
 /**
  * Crossing curves (tau_k(omega), s(omega)) of the exact symmetric factor D + e^(-lambda tau) (R + s N): two branches.
@@ -486,7 +739,7 @@ int forcestab_cooperating_dsubdivision_antisymmetric(double alpha, double beta, 
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_dsubdivision_symmetric(double alpha, double beta, double mu, double f, double v, double omega, double *s_plus, double *theta_plus, double *tau0_plus, double *s_minus, double *theta_minus, double *tau0_minus);
+int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus);
 
 /**
  * Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model).
@@ -546,8 +799,9 @@ int forcestab_cooperating_dsubdivision_symmetric(double alpha, double beta, doub
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_charpoly_unequal(double M0, double M1, double M2, double k1, double k2, double b1, double b2, double d11, double d12, double d21, double d22, double kp1, double kp2, double kV1, double kV2, double kF1, double kF2, double T1, double T2, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5, double *a6, double *a7, double *a8);
+int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1, forcestab_real T2, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8);
 
+#define FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE 64  /* A: row-major 8x8 */
 /**
  * State matrix of (11)-(12) for two different manipulators; U1, U2 are states.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (11)-(12).
@@ -571,7 +825,7 @@ int forcestab_cooperating_charpoly_unequal(double M0, double M1, double M2, doub
  * @param kF2 force feedback gain of manipulator 2 [V/N]; domain: kF2 >= 0
  * @param T1 time delay in the loop of manipulator 1 [s]; domain: T1 > 0
  * @param T2 time delay in the loop of manipulator 2 [s]; domain: T2 > 0
- * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; 64 doubles, row-major 8x8
+ * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE (64) values, row-major 8x8
  * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
  * Accurate domain: 0.01 <= M0 <= 10000 (status 20 otherwise).
  * Accurate domain: 0.1 <= M1 <= 10000 (status 21 otherwise).
@@ -598,8 +852,11 @@ int forcestab_cooperating_charpoly_unequal(double M0, double M1, double M2, doub
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_state_matrix_unequal(double M0, double M1, double M2, double k1, double k2, double b1, double b2, double d11, double d12, double d21, double d22, double kp1, double kp2, double kV1, double kV2, double kF1, double kF2, double T1, double T2, double *A);
+int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1, forcestab_real T2, forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE]);
 
+#define FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE 36  /* A0: row-major 6x6 */
+#define FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE 36  /* A1: row-major 6x6 */
+#define FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE 36  /* A2: row-major 6x6 */
 /**
  * Exact delay system of two different manipulators, delays T1 and T2.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (11).
@@ -621,9 +878,9 @@ int forcestab_cooperating_state_matrix_unequal(double M0, double M1, double M2, 
  * @param kV2 velocity feedback gain of manipulator 2 [V s/m]; domain: kV2 >= 0
  * @param kF1 force feedback gain of manipulator 1 [V/N]; domain: kF1 >= 0
  * @param kF2 force feedback gain of manipulator 2 [V/N]; domain: kF2 >= 0
- * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; 36 doubles, row-major 6x6
- * @param[out] A1 matrix of the states delayed by T1 [1]; 36 doubles, row-major 6x6
- * @param[out] A2 matrix of the states delayed by T2 [1]; 36 doubles, row-major 6x6
+ * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE (36) values, row-major 6x6
+ * @param[out] A1 matrix of the states delayed by T1 [1]; FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE (36) values, row-major 6x6
+ * @param[out] A2 matrix of the states delayed by T2 [1]; FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE (36) values, row-major 6x6
  * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; refuses outside.
  * Accurate domain: 0.01 <= M0 <= 10000 (status 18 otherwise).
  * Accurate domain: 0.1 <= M1 <= 10000 (status 19 otherwise).
@@ -648,7 +905,7 @@ int forcestab_cooperating_state_matrix_unequal(double M0, double M1, double M2, 
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_dde_matrices_unequal(double M0, double M1, double M2, double k1, double k2, double b1, double b2, double d11, double d12, double d21, double d22, double kp1, double kp2, double kV1, double kV2, double kF1, double kF2, double *A0, double *A1, double *A2);
+int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE], forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE], forcestab_real A2[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE]);
 
 /**
  * Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the Liénard–Chipart verdict of F3 and F5 (any beta).
@@ -659,7 +916,8 @@ int forcestab_cooperating_dde_matrices_unequal(double M0, double M1, double M2, 
  * decided stable, then at most 64 bisection steps narrow it; if that probe is undecided,
  * at most 64 more find the first decided-unstable probe above it (policy of
  * derive.search). Both outputs are decided verdicts; the edge lies between them. Assumes
- * no unstable gap below the bracket found.
+ * no unstable gap below the bracket found. The terms free of s are computed once
+ * (forcestab_cooperating_stable_prepare).
  *
  * @param alpha motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
  * @param beta sensor damping, b/sqrt(M k) = b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -685,7 +943,7 @@ int forcestab_cooperating_dde_matrices_unequal(double M0, double M1, double M2, 
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_max_stable_s(double alpha, double beta, double mu, double f, double v, double tau, double *s_max, double *s_unstable);
+int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable);
 
 #ifdef __cplusplus
 }

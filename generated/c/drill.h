@@ -5,8 +5,11 @@
  *
  * C99, no heap, no globals, no I/O; link with the math library (-lm).
  * Every function validates its inputs before computing, including the domain in
- * which its double result is accurate to the stated tolerance, and writes NaN into
+ * which its result is accurate to the stated tolerance, and writes NaN into
  * every non-NULL output whenever it returns a status other than FORCESTAB_OK.
+ * No floating-point exception (invalid, division by zero, overflow) and no errno
+ * at inputs inside the accurate domain (in double; the float build states per function
+ * where it was measured to overflow).
  *
  * Exact (the true delay, by D-subdivision, no eigenvalue solver):
  *   forcestab_drill_fstar_exact: upper edge fstar_exact of the stable interval of f
@@ -45,16 +48,44 @@
 extern "C" {
 #endif
 
-#ifndef FORCESTAB_OK
-#define FORCESTAB_OK 0
-#define FORCESTAB_ENULL (-1)
+#ifndef FORCESTAB_COMMON_H
+#define FORCESTAB_COMMON_H
+/*
+ * The scalar type of every input and output: double, or float when compiled with
+ * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
+ * every literal and libm call is single precision (no double arithmetic), the error
+ * bounds of the verdicts are in float's unit roundoff, and each function's header
+ * comment states its measured float accuracy.
+ */
+#ifndef FORCESTAB_REAL
+#define FORCESTAB_REAL double
 #endif
-#ifndef FORCESTAB_EUNSTABLE
-#define FORCESTAB_EUNSTABLE (-2)
+#define FORCESTAB_TYPE_float 1
+#define FORCESTAB_TYPE_double 2
+#define FORCESTAB_TYPE_(t) FORCESTAB_TYPE_##t
+#define FORCESTAB_TYPE(t) FORCESTAB_TYPE_(t)
+#if FORCESTAB_TYPE(FORCESTAB_REAL) == 1
+#define FORCESTAB_REAL_IS_FLOAT 1
+#elif FORCESTAB_TYPE(FORCESTAB_REAL) == 2
+#define FORCESTAB_REAL_IS_FLOAT 0
+#else
+#error "FORCESTAB_REAL must be double or float"
 #endif
-#ifndef FORCESTAB_EUNDECIDED
-#define FORCESTAB_EUNDECIDED (-3)
-#endif
+typedef FORCESTAB_REAL forcestab_real;
+
+/*
+ * Every function returns an int: one of these codes, or k > 0 when its k-th input is
+ * NaN, infinite or outside its domain (then the requirements and the conditions of
+ * the accurate domain, numbered on after the inputs, each listed with its status).
+ * On any code but FORCESTAB_OK every non-NULL output is NaN.
+ */
+typedef enum forcestab_status {
+    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+} forcestab_status;
+#endif /* FORCESTAB_COMMON_H */
 
 /**
  * Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay).
@@ -71,6 +102,8 @@ extern "C" {
  * @param[out] a3 coefficient of lambda^1 in P4 [1]
  * @param[out] a4 coefficient of lambda^0 in P4 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.6e-07 against 50-digit references at
+ * 300 points of the accurate domain; 1.7e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -85,7 +118,7 @@ extern "C" {
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4);
+int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4);
 
 /**
  * Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the Liénard–Chipart condition.
@@ -101,6 +134,8 @@ int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, dou
  * @param[out] Delta3 Hurwitz minor Delta3 of P4 [1]
  * @param[out] Delta4 Hurwitz minor Delta4 of P4 [1]
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 9.2e-07 against 50-digit references at
+ * 300 points of the accurate domain; 1.4e-06 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -115,7 +150,7 @@ int forcestab_drill_charpoly(double alpha, double beta, double mu, double f, dou
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double f, double tau, double *Delta1, double *Delta2, double *Delta3, double *Delta4);
+int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *Delta1, forcestab_real *Delta2, forcestab_real *Delta3, forcestab_real *Delta4);
 
 /**
  * Coefficients of the stability condition A f^2 + B f + C < 0.
@@ -129,6 +164,8 @@ int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double 
  * @param[out] B coefficient of f [1]
  * @param[out] C constant term [1]
  * Accurate to 1e-10 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2.6e-07 against 50-digit references at
+ * 300 points of the accurate domain; 1.9e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1e9 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
@@ -142,7 +179,7 @@ int forcestab_drill_hurwitz_minors(double alpha, double beta, double mu, double 
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double *A, double *B, double *C);
+int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *A, forcestab_real *B, forcestab_real *C);
 
 /**
  * Upper edge of the stable gain interval [0, f*) under the lag approximation.
@@ -154,6 +191,10 @@ int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
  * @param[out] fstar critical dimensionless gain; +inf if every f >= 0 is stable [1]
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error unbounded against 50-digit references at
+ * 300 points of the accurate domain (not accurate in float over all of it: use double there); 1.8e-07
+ * from the double build at 21 test points; overflow or invalid at 28 of 300 points of the accurate
+ * domain (its far ends exceed float's range).
  * Accurate domain: 0.001 <= alpha <= 1e9 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
@@ -167,7 +208,7 @@ int forcestab_drill_abc(double alpha, double beta, double mu, double tau, double
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, double *fstar);
+int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *fstar);
 
 /**
  * Small-delay expansion of f* for an undamped sensor (beta = 0).
@@ -178,6 +219,8 @@ int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, doub
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] fstar_asym small-tau expansion of f* at beta = 0 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 3.1e-07 against 50-digit references at
+ * 300 points of the accurate domain; 2.5e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 4 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 5 otherwise).
  * Accurate domain: 1e-6 <= tau <= 1000 (status 6 otherwise).
@@ -188,7 +231,7 @@ int forcestab_drill_fstar(double alpha, double beta, double mu, double tau, doub
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double *fstar_asym);
+int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, forcestab_real tau, forcestab_real *fstar_asym);
 
 /**
  * Critical force feedback factor k_F* = f* /d1 in dimensional variables.
@@ -208,6 +251,10 @@ int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double
  * @param T time delay in the control loop [s]; domain: T >= 0
  * @param[out] kF_star critical force feedback factor; +inf if every kF >= 0 is stable [V/N]
  * Accurate to 1e-9 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error unbounded against 50-digit references at
+ * 300 points of the accurate domain (not accurate in float over all of it: use double there); 4.4e-07
+ * from the double build at 21 test points; overflow or invalid at 21 of 300 points of the accurate
+ * domain (its far ends exceed float's range).
  * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 14 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 15 otherwise).
@@ -230,7 +277,7 @@ int forcestab_drill_fstar_asymptotic(double alpha, double mu, double tau, double
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star);
+int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star);
 
 /**
  * Small-delay expansion of k_F* for an undamped sensor, derived from (26).
@@ -249,6 +296,8 @@ int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp,
  * @param T time delay in the control loop [s]; domain: T > 0
  * @param[out] kF_star_asym small-T expansion of kF* at b = 0 [V/N]
  * Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 1e-6 <= T <= 20; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 4.1e-06 against 50-digit references at
+ * 300 points of the accurate domain; 3.3e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 12 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 13 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 14 otherwise).
@@ -268,7 +317,7 @@ int forcestab_drill_kF_star(double m1, double JG, double r, double j, double Mp,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double T, double *kF_star_asym);
+int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real T, forcestab_real *kF_star_asym);
 
 /**
  * Derived drive quantities of section 3.2.
@@ -287,6 +336,8 @@ int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j,
  * @param[out] d2 motor damping [N s/m]
  * @param[out] M1 reduced mass of arm and rotor [kg]
  * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.5e-07 against 50-digit references at
+ * 300 points of the accurate domain; 3e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 9 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 10 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 11 otherwise).
@@ -302,7 +353,7 @@ int forcestab_drill_kF_star_asymptotic(double m1, double JG, double r, double j,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_derived_parameters(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double *rho, double *d1, double *d2, double *M1);
+int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real *rho, forcestab_real *d1, forcestab_real *d2, forcestab_real *M1);
 
 /**
  * Dimensionless parameters of (15) from the dimensional ones.
@@ -327,6 +378,8 @@ int forcestab_drill_derived_parameters(double m1, double JG, double r, double j,
  * @param[out] f dimensionless f [1]
  * @param[out] tau dimensionless tau [1]
  * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; 0 <= kF <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2.1e-07 against 50-digit references at
+ * 300 points of the accurate domain; 1.6e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 14 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 15 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 16 otherwise).
@@ -347,8 +400,9 @@ int forcestab_drill_derived_parameters(double m1, double JG, double r, double j,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_dimensionless(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double kF, double *alpha, double *beta, double *mu, double *f, double *tau);
+int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real kF, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *tau);
 
+#define FORCESTAB_DRILL_STATE_MATRIX_A_SIZE 16  /* A: row-major 4x4 */
 /**
  * State matrix of (15) with the delayed feedback through a first-order lag state, the cyclic coordinate removed.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
@@ -358,8 +412,10 @@ int forcestab_drill_dimensionless(double m1, double JG, double r, double j, doub
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
- * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; 16 doubles, row-major 4x4
+ * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; FORCESTAB_DRILL_STATE_MATRIX_A_SIZE (16) values, row-major 4x4
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1e-07 against 50-digit references at 300
+ * points of the accurate domain; 1.3e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -374,7 +430,7 @@ int forcestab_drill_dimensionless(double m1, double JG, double r, double j, doub
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f, double tau, double *A);
+int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real A[FORCESTAB_DRILL_STATE_MATRIX_A_SIZE]);
 
 /**
  * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root removed.
@@ -391,6 +447,8 @@ int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f,
  * @param[out] a3 coefficient of lambda^1 [1]
  * @param[out] a4 coefficient of lambda^0 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2.3e-07 against 50-digit references at
+ * 300 points of the accurate domain; 1.4e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -404,7 +462,7 @@ int forcestab_drill_state_matrix(double alpha, double beta, double mu, double f,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4);
+int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4);
 
 /**
  * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root removed.
@@ -422,6 +480,8 @@ int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double
  * @param[out] a4 coefficient of lambda^1 [1]
  * @param[out] a5 coefficient of lambda^0 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2.1e-07 against 50-digit references at
+ * 300 points of the accurate domain; 1.4e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -435,8 +495,10 @@ int forcestab_drill_charpoly_pade11(double alpha, double beta, double mu, double
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double f, double tau, double *a0, double *a1, double *a2, double *a3, double *a4, double *a5);
+int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5);
 
+#define FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE 9  /* A0: row-major 3x3 */
+#define FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE 9  /* A1: row-major 3x3 */
 /**
  * Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from derive.spectral.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
@@ -445,9 +507,11 @@ int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
- * @param[out] A0 undelayed matrix on the states (x1', - x1 + x2, x2') [1]; 9 doubles, row-major 3x3
- * @param[out] A1 matrix of the states delayed by tau [1]; 9 doubles, row-major 3x3
+ * @param[out] A0 undelayed matrix on the states (x1', - x1 + x2, x2') [1]; FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE (9) values, row-major 3x3
+ * @param[out] A1 matrix of the states delayed by tau [1]; FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE (9) values, row-major 3x3
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 7.7e-08 against 50-digit references at
+ * 300 points of the accurate domain; 4.8e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
@@ -458,7 +522,7 @@ int forcestab_drill_charpoly_pade22(double alpha, double beta, double mu, double
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f, double *A0, double *A1);
+int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real A0[FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE]);
 
 /**
  * Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) = 0.
@@ -472,6 +536,9 @@ int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f,
  * @param[out] theta omega tau modulo 2 pi, in (0, 2 pi] [1]
  * @param[out] tau0 smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega [1]
  * Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.0001 <= omega <= 100000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 0.059 against 50-digit references at 300
+ * points of the accurate domain (not accurate in float over all of it: use double there); 2e-07 from
+ * the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
@@ -482,8 +549,12 @@ int forcestab_drill_dde_matrices(double alpha, double beta, double mu, double f,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double omega, double *f, double *theta, double *tau0);
+int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real omega, forcestab_real *f, forcestab_real *theta, forcestab_real *tau0);
 
+#define FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE 4  /* D: row-major 4x1 */
+#define FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE 3  /* N: row-major 3x1 */
+#define FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE 4  /* p: row-major 4x1 */
+#define FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE 3  /* q: row-major 3x1 */
 /**
  * The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact crossing searches.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
@@ -491,11 +562,13 @@ int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double om
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
- * @param[out] D coefficients of D(lambda), ascending powers [1]; 4 doubles, row-major 4x1
- * @param[out] N coefficients of N(lambda), ascending powers [1]; 3 doubles, row-major 3x1
- * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; 4 doubles, row-major 4x1
- * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; 3 doubles, row-major 3x1
+ * @param[out] D coefficients of D(lambda), ascending powers [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE (4) values, row-major 4x1
+ * @param[out] N coefficients of N(lambda), ascending powers [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE (3) values, row-major 3x1
+ * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE (4) values, row-major 4x1
+ * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE (3) values, row-major 3x1
  * Accurate to 1e-12 relative for 1e-6 <= alpha <= 1e6; 0 <= beta <= 1000; 1e-6 <= mu <= 1e6; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.8e-07 against 50-digit references at
+ * 300 points of the accurate domain; 2.6e-07 from the double build at 21 test points.
  * Accurate domain: 1e-6 <= alpha <= 1e6 (status 4 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 5 otherwise).
  * Accurate domain: 1e-6 <= mu <= 1e6 (status 6 otherwise).
@@ -505,7 +578,7 @@ int forcestab_drill_dsubdivision(double alpha, double beta, double mu, double om
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_gain_delay_form(double alpha, double beta, double mu, double *D, double *N, double *p, double *q);
+int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real D[FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE], forcestab_real N[FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE], forcestab_real p[FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE], forcestab_real q[FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE]);
 
 /**
  * Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
@@ -517,6 +590,7 @@ int forcestab_drill_gain_delay_form(double alpha, double beta, double mu, double
  * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
  * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
  * Relative accuracy of the result: 1e-09.
+ * Float build (-DFORCESTAB_REAL=float): 7.7e-07 from the double build at 21 test points.
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -531,7 +605,7 @@ int forcestab_drill_gain_delay_form(double alpha, double beta, double mu, double
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_fstar_exact(double alpha, double beta, double mu, double tau, double *fstar_exact, double *omega_exact);
+int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *fstar_exact, forcestab_real *omega_exact);
 
 /**
  * Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
@@ -543,6 +617,7 @@ int forcestab_drill_fstar_exact(double alpha, double beta, double mu, double tau
  * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
  * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
  * Relative accuracy of the result: 1e-09.
+ * Float build (-DFORCESTAB_REAL=float): 2e-06 from the double build at 21 test points.
  *
  * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
  * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
@@ -566,7 +641,7 @@ int forcestab_drill_fstar_exact(double alpha, double beta, double mu, double tau
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_kF_star_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double T, double *kF_star_exact, double *omega_star);
+int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star_exact, forcestab_real *omega_star);
 
 /**
  * Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
@@ -576,6 +651,7 @@ int forcestab_drill_kF_star_exact(double m1, double JG, double r, double j, doub
  * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
  * 1e-09.
+ * Float build (-DFORCESTAB_REAL=float): 2.3e-07 from the double build at 21 test points.
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -591,7 +667,7 @@ int forcestab_drill_kF_star_exact(double m1, double JG, double r, double j, doub
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_tau_margin_exact(double alpha, double beta, double mu, double f, double *tau_margin, double *omega_margin);
+int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real *tau_margin, forcestab_real *omega_margin);
 
 /**
  * Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
@@ -601,6 +677,7 @@ int forcestab_drill_tau_margin_exact(double alpha, double beta, double mu, doubl
  * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
  * 1e-09.
+ * Float build (-DFORCESTAB_REAL=float): 3.4e-05 from the double build at 21 test points.
  *
  * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
  * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
@@ -625,7 +702,7 @@ int forcestab_drill_tau_margin_exact(double alpha, double beta, double mu, doubl
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_T_margin_exact(double m1, double JG, double r, double j, double Mp, double Mn, double phi_n, double Un, double M2, double k, double b, double kF, double *T_margin, double *omega_margin);
+int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real kF, forcestab_real *T_margin, forcestab_real *omega_margin);
 
 #ifdef __cplusplus
 }
