@@ -370,8 +370,9 @@ def test_critical_gain_and_stable_intervals_of_every_method():
     assert exact < lag
 
 
-def test_unequal_methods_critical_position_gain_of_one_manipulator():
-    for point in list(unequal_points(6, seed=14)):
+@pytest.mark.parametrize("n", [2, pytest.param(12, marks=pytest.mark.slow)])
+def test_unequal_methods_critical_position_gain_of_one_manipulator(n):
+    for point in list(unequal_points(n, seed=14)):
         q = without(point, "kp1")
 
         def stable(kp):
@@ -422,7 +423,7 @@ def _argument_principle(point) -> int:
     return int(quasipolynomial.unstable_count(values, 6, 1.0))
 
 
-@pytest.mark.parametrize("n", [8, pytest.param(30, marks=pytest.mark.slow)])
+@pytest.mark.parametrize("n", [4, pytest.param(30, marks=pytest.mark.slow)])
 def test_exact_verdicts_agree_with_the_argument_principle_on_the_physics(n):
     checked = 0
     for point in random_points(n, seed=17):

@@ -38,8 +38,8 @@ def test_notebooks_exist():
     assert NOTEBOOKS, f"no notebooks in {NOTEBOOK_DIR}"
 
 
-PAPERS = ("drill", "two_dof_delay", "act_and_wait")
-"""The papers with a live notebook each (cooperating: add it here when its model lands)."""
+PAPERS = ("drill", "cooperating", "two_dof_delay", "act_and_wait")
+"""The papers with a live notebook each."""
 CELL_LIMIT = 600
 """Seconds the executor allows one cell (a hang fails the run instead of blocking it)."""
 
