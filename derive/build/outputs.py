@@ -11,7 +11,7 @@ import sympy as sp
 
 from .. import models, progress, studies
 from ..domains import domain, number
-from . import codegen, dsubdivision, errata, figures, firmware, reference, toolchain
+from . import abbreviate, codegen, dsubdivision, errata, figures, firmware, reference, toolchain
 from .codegen.backends import BACKENDS
 from .model import Derivation
 from .study import Study
@@ -114,6 +114,18 @@ def _latex(expr) -> str:
     return sp.latex(expr)
 
 
+def _formula_view(formula) -> dict:
+    """A derived formula for the report: its LaTeX, and where that is longer than
+    :data:`LONG_FORMULA`, its structure in named parts and the whole broken into lines
+    (:func:`derive.build.abbreviate.aligned`)."""
+    latex = _latex(formula.expr)
+    view = {"equation": formula.equation, "title": formula.title, "latex": latex, "structure": None, "lines": None}
+    if len(latex) > LONG_FORMULA:
+        name = r"\mathrm{" + formula.key.replace("_", r"\_") + "}"
+        view["structure"], view["lines"] = abbreviate.aligned(formula.expr, name)
+    return view
+
+
 def _cell(value) -> str:
     if isinstance(value, bool) or value is None:
         return {True: "yes", False: "no", None: "—"}[value]
@@ -153,7 +165,7 @@ def report_view(derivation: Derivation, study: Study, entries: list[dict], measu
     spec = derivation.spec
     return {"name": spec.name, "title": spec.title, "paper": spec.paper,
             "parameters": spec.parameters,
-            "formulas": [{"equation": f.equation, "title": f.title, "latex": _latex(f.expr)} for f in derivation.formulas],
+            "formulas": [_formula_view(f) for f in derivation.formulas],
             "certificates": derivation.certificates,
             "functions": derivation.functions,
             "crossings": derivation.crossings,

@@ -1,0 +1,89 @@
+"""Long derived formulas in a form a reader can follow: the expression with its largest
+subexpressions named (w_1, w_2, …, each defined once, a name's definition before its
+first use), sums broken at their terms, every line of LaTeX about :data:`LINE`
+characters at most. The report shows this form and folds the expanded one. Knows no
+model."""
+from __future__ import annotations
+
+import sympy as sp
+
+LINE = 320
+"""Characters of LaTeX per line of the abbreviated form."""
+
+
+class _Namer:
+    """Names the subexpressions that keep a node longer than :data:`LINE`, children first."""
+
+    def __init__(self, line: int):
+        self.line = line
+        self.definitions: list[tuple[sp.Symbol, sp.Expr]] = []
+        self._sizes: dict = {}
+
+    def size(self, expr) -> int:
+        if expr not in self._sizes:
+            self._sizes[expr] = len(sp.latex(expr))
+        return self._sizes[expr]
+
+    def name(self, expr) -> sp.Symbol:
+        symbol = sp.Symbol(f"w_{{{len(self.definitions) + 1}}}")
+        self.definitions.append((symbol, expr))
+        return symbol
+
+    def visit(self, expr, top: bool = False):
+        if isinstance(expr, sp.MatrixBase):
+            return expr.applyfunc(self.visit)
+        if expr.is_Atom or self.size(expr) <= self.line:
+            return expr
+        shorter = expr.func(*[self.visit(a) for a in expr.args])
+        if shorter.is_Add:  # a sum is broken at its terms where it stands alone, else named
+            return shorter if top else self.name(shorter)
+        while self.size(shorter) > self.line:
+            named = [a for a in shorter.args if isinstance(a, sp.Expr) and not a.is_Atom]
+            if not named:
+                break
+            largest = max(named, key=lambda a: (self.size(a), str(a)))
+            shorter = shorter.xreplace({largest: self.name(largest)})
+        return shorter
+
+
+def _terms(expr, line: int) -> list[str]:
+    """The LaTeX of ``expr`` in lines of about ``line`` characters (a sum broken at its terms)."""
+    if not getattr(expr, "is_Add", False):
+        return [sp.latex(expr)]
+    lines, current = [], ""
+    for term in sorted(expr.args, key=sp.default_sort_key):
+        text = sp.latex(term)
+        signed = text if text.startswith("-") else f"+ {text}"
+        if not current:
+            current = text if not lines else signed
+        elif len(current) + len(signed) + 1 > line:
+            lines.append(current)
+            current = signed
+        else:
+            current += f" {signed}"
+    return lines + [current]
+
+
+def _rows(lhs: str, expr, line: int) -> list[str]:
+    first, *rest = _terms(expr, line)
+    return [f"{lhs} &= {first}"] + [rf"&\quad {r}" for r in rest]
+
+
+def _block(rows: list[str]) -> str:
+    return "\\begin{aligned}\n" + " \\\\\n".join(rows) + "\n\\end{aligned}"
+
+
+def aligned(expr, result: str, line: int = LINE) -> tuple[str, str]:
+    """``expr`` (an expression, a matrix, or a list/tuple of them) abbreviated and broken
+    into lines, ``result`` being the LaTeX of the formula's name: LaTeX ``aligned``
+    blocks of the structure (``result = …`` in the named parts) and of the whole (the
+    definitions of the parts, then the structure)."""
+    namer = _Namer(line)
+    parts = list(expr) if isinstance(expr, (list, tuple)) else [expr]
+    shortened = [namer.visit(p, top=True) for p in parts]
+    if len(shortened) == 1:
+        structure = _rows(result, shortened[0], line)
+    else:
+        structure = [row for i, p in enumerate(shortened) for row in _rows(f"{result}_{{{i + 1}}}", p, line)]
+    definitions = [row for symbol, value in namer.definitions for row in _rows(sp.latex(symbol), value, line)]
+    return _block(structure), _block(definitions + structure)

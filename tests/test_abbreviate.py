@@ -1,0 +1,38 @@
+"""The report's form of long derived formulas (derive.build.abbreviate): the named parts
+put back give the formula exactly, and no line of a broken sum is much longer than LINE."""
+from __future__ import annotations
+
+import sympy as sp
+
+from derive import models
+from derive.build import abbreviate, outputs
+
+
+def _restore(expr, definitions):
+    for symbol, value in reversed(definitions):
+        expr = expr.xreplace({symbol: value})
+    return expr
+
+
+def test_named_parts_put_back_give_every_long_formula():
+    checked = 0
+    for model in ("drill", "cooperating", "two_dof_sampled", "act_and_wait"):
+        for formula in models.derivation(model).formulas:
+            if len(outputs._latex(formula.expr)) <= outputs.LONG_FORMULA:
+                continue
+            namer = abbreviate._Namer(abbreviate.LINE)
+            parts = list(formula.expr) if isinstance(formula.expr, (list, tuple)) else [formula.expr]
+            for part in parts:
+                restored = _restore(namer.visit(part, top=True), namer.definitions)
+                assert restored == part, (model, formula.key)
+            checked += 1
+    assert checked >= 4
+
+
+def test_a_long_sum_is_broken_into_lines_of_about_line_characters():
+    x, y = sp.symbols("x y")
+    expr = sum(sp.Rational(k, 7) * x**k * y**(40 - k) for k in range(1, 40))
+    structure, whole = abbreviate.aligned(expr, "E", line=120)
+    rows = whole.split("\n")[1:-1]
+    assert len(rows) > 5 and max(len(r) for r in rows) <= 120 + 40
+    assert structure == whole  # a sum alone is broken, not named
