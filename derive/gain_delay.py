@@ -2,34 +2,43 @@
 nearest crossing gains at a given delay, every crossing gain up to a level, and the
 crossing delays (delay margin) at a given gain. Knows no model.
 
-Q(λ) = D(λ) + g e^{−λτ} N(λ), D and N real polynomials with deg N < deg D (retarded),
-has a root λ = iω (ω > 0) iff z(ω) = D(iω) conj(N(iω)) e^{iωτ} is real; then
-g = −z/|N(iω)|², so |g| = |D(iω)|/|N(iω)|, g > 0 where Re z < 0 and g < 0 where
-Re z > 0 (the D-subdivision curves of :mod:`derive.build.dsubdivision`). A real root
-λ = 0 needs g = −D(0)/N(0) at every delay (the static crossing).
+Q(λ) = D(λ) + e^{−λτ} (R(λ) + g N(λ)), D, R and N real polynomials with deg R, deg N < deg D
+(retarded; R = 0 is the form D + g e^{−λτ} N), has a root λ = iω (ω > 0) iff
+z(ω) = W(iω) conj(N(iω)), W = D e^{iωτ} + R, is real; then g = −z/|N(iω)|², so
+|g| = |W(iω)|/|N(iω)|, g > 0 where Re z < 0 and g < 0 where Re z > 0 (the D-subdivision
+curves of :mod:`derive.build.dsubdivision`). A real root λ = 0 needs g = −(D(0) + R(0))/N(0)
+at every delay (the static crossing). Where D and R share the factor λ^m (e.g. a free
+translation, D(0) = R(0) = 0), the searches take D̃ = D/λ^m, R̃ = R/λ^m: then
+z = (iω)^m W̃ conj(N), W̃ = D̃ e^{iωτ} + R̃, whose phase is that of i^m W̃ conj(N), and
+|g| = ω^m |W̃|/|N|; g = 0 is then a static crossing (the reference itself, not reported).
 
-**The gain window** (derived, not guessed). With x = ω², p(x) = |D(iω)|² and
-q(x) = |N(iω)|² (coefficients derived symbolically), a crossing with |g| ≤ G needs
-r(x) = p(x) − G² q(x) ≤ 0; deg q < deg p and the leading coefficient of p is positive,
-so every such x lies below Kioustelidis' bound on the positive roots of r,
+**The gain window** (derived, not guessed). With x = ω², p(x) = |D(iω)|²,
+ρ(x) = |R(iω)|² and q(x) = |N(iω)|² (coefficients derived symbolically), a crossing with
+|g| ≤ G has |D| = |R + gN| ≤ |R| + G|N|, so it needs r(x) ≤ 0 with r = p − G² q if R = 0 and
+r = p − 2ρ − 2G² q otherwise ((a + b)² ≤ 2a² + 2b²); deg ρ, deg q < deg p and the leading
+coefficient of p is positive, so r has p's leading coefficient and every such x lies below
+Kioustelidis' bound on the positive roots of r,
 2 max_{r_i < 0} (−r_i/r_n)^{1/(n−i)}, and, when r(0) > 0, above the reciprocal of the
 same bound for the reversed polynomial. The search for the nearest gains scans the
 window of a level G and doubles G until the best crossing of each sign lies below it
 (:data:`EXPANSIONS` levels at most): every crossing with a smaller gain is inside the
 scanned window, so no branch τ_k(ω) = (θ(ω) + 2πk)/ω is missed and lobes are handled.
 
-**The scan** (general case). On a cell [a, b] the phase u = arg z turns at most
-S (b − a), S = τ + D̂′(b)/L_D + N̂′(b)/L_N, where D̂′(ω) = Σ k |d_k| ω^{k−1} bounds |D′(iω)|
-on [0, b] and L_D = |D(ia)| − (b − a) D̂′(b) > 0 bounds |D| from below (likewise N).
+**The scan** (general case). On a cell [a, b] of width h the phase u = arg z turns at most
+S h, S = τ (1 + U_R/L_W) + (D̂′(b) + R̂′(b))/L_W + N̂′(b)/L_N, where D̂′(ω) = Σ k |d_k| ω^{k−1}
+bounds |D′(iω)| on [0, b] (likewise R, N), U_R = |R(ia)| + h R̂′(b) bounds |R|, and
+L_W = |W(ia)| − h (D̂′(b) + R̂′(b) + τ U_D) > 0 bounds |W| from below (the τ term only where
+R ≠ 0: with R = 0, |W| = |D|), L_N likewise |N|: from dW/dω = i((D′ + τD) e^{iωτ} + R′) and
+τ D e^{iωτ}/W = τ (1 − R/W). With R = 0 this is S = τ + D̂′/L_D + N̂′/L_N.
 Cells are chosen with S (b − a) ≤ :data:`PHASE`: a sign change of Im z brackets a
 crossing (refined by the Illinois method); without one, a crossing can hide in the
 cell only if u can reach a multiple of π within its range [ū − S h/2, ū + S h/2] (ū
 the mid-cell phase), and then the cell is halved, down to :data:`RESOLUTION` times
-the frequency, where its lower bound of |g| counts as a crossing (conservative: a
-gain never above the true one; a cell on which |D| or |N| cannot be bounded from below
-at that resolution ends the search with status LIMIT). Cells whose lower bound of |g| cannot beat the best
-crossing of their sign are skipped. This needs D without roots on the imaginary
-axis (the model's certificate). Where D(iω) conj(N(iω)) is real for every ω (the
+the frequency, where its lower bound ω^m L_W/U_N of |g| counts as a crossing (conservative: a
+gain never above the true one; a cell on which |W| cannot be bounded from below at that
+or |N| at that resolution ends the search with status LIMIT). Cells whose lower bound of |g|
+cannot beat the best crossing of either sign are skipped before any phase bound (so a zero
+of N on the axis, whose gains are large, is passed once a crossing is known). Where D(iω) conj(N(iω)) is real for every ω (the
 real case, e.g. an undamped structure), the crossings are exactly ω = kπ/τ,
 g = −(−1)^k D N̄/|N|², enumerated over the window.
 
@@ -39,6 +48,16 @@ bisection to adjacent doubles), each with the delays τ_k = (θ + 2πk)/ω, θ �
 the phase of e^{−iωτ} = −D/(gN); a root moves right as τ grows there iff the
 derivative of p − g² q at x is positive (Cooke & van den Driessche). The margin is the
 smallest crossing delay if D + gN is Hurwitz (Routh), i.e. the loop is stable at τ = 0.
+
+**Stability next to g = 0** (affine forms, where no certificate gives it). The number of
+roots of D̃ + e^{−λτ} R̃ in the right half-plane at the delay τ is the number at τ = 0
+(Routh's array on D̃ + R̃, counting sign changes; undecided on a zero pivot) plus 2 for
+every crossing delay τ0 + 2πk/ω < τ of a destabilizing frequency and −2 of a stabilizing
+one (the positive roots x = ω² of |D̃|² − |R̃|², the same isolation and direction rule as the
+delay margin; retarded, so no root comes from infinity). With m = 1 the root at λ = 0 of
+g = 0 moves to λ ≈ −g N(0)/(D̃(0) + R̃(0)), into the left half-plane for g → 0+ iff
+N(0)/(D̃(0) + R̃(0)) > 0. The loop is stable for g → 0+ iff that total is 0; undecided where
+τ is within rounding of a crossing delay, at a tangency, or for m > 1.
 
 The functions whose names start with ``_`` use nothing but :mod:`math`: the
 generated standalone Python modules embed them verbatim (:data:`GENERATED`), and the
@@ -110,11 +129,13 @@ def _root_bound(r, m, reverse):
     return 2.0 * bound
 
 
-def _window(p, q, level):
-    """[ω_lo, ω_hi] holding every ω > 0 with |D(iω)| <= level |N(iω)|, from
-    r(x) = p(x) − level² q(x); None if there is none."""
-    g2 = level * level
-    r = [p[i] - g2 * (q[i] if i < len(q) else 0.0) for i in range(len(p))]
+def _window(p, q, level, rho=(0.0,)):
+    """[ω_lo, ω_hi] holding every ω > 0 with |D(iω)| <= |R(iω)| + level |N(iω)|, from
+    r(x) = p(x) − level² q(x) (R = 0) or p(x) − 2 ρ(x) − 2 level² q(x); None if there is none."""
+    affine = _degree(rho) >= 0
+    g2 = 2.0 * level * level if affine else level * level
+    r = [p[i] - g2 * (q[i] if i < len(q) else 0.0) - (2.0 * rho[i] if affine and i < len(rho) else 0.0)
+         for i in range(len(p))]
     m = _degree(r)
     if m < 1 or r[m] <= 0.0:
         return None
@@ -130,20 +151,26 @@ def _window(p, q, level):
     return math.sqrt(lo), math.sqrt(hi)
 
 
-def _point(d, n, tau, w):
-    """At ω = w: z = D conj(N) e^{iωτ} (re, im), |D|, |N| and the phase speed
-    du/dω = τ + Re(D′/D) − Re(N′/N)."""
+def _point(d, r, n, m, tau, w):
+    """At ω = w: the phase carrier i^m W̃ conj(N) (re, im), |W̃|, |N|, the phase speed
+    du/dω = Re(W̃′/W̃) − Re(N′/N) with W̃′ = (D̃′ + τ D̃) e^{iωτ} + R̃′, and |D̃|, |R̃|."""
     dr, di, ddr, ddi = _axis(d, w)
+    rr, ri, drr, dri = _axis(r, w)
     nr, ni, dnr, dni = _axis(n, w)
-    ad2, an2 = dr * dr + di * di, nr * nr + ni * ni
-    ar, ai = dr * nr + di * ni, di * nr - dr * ni
     c, s = math.cos(w * tau), math.sin(w * tau)
-    speed = tau
-    if ad2 > 0.0:
-        speed += (ddr * dr + ddi * di) / ad2
+    wr, wi = dr * c - di * s + rr, dr * s + di * c + ri
+    vr, vi = ddr + tau * dr, ddi + tau * di
+    dwr, dwi = vr * c - vi * s + drr, vr * s + vi * c + dri
+    aw2, an2 = wr * wr + wi * wi, nr * nr + ni * ni
+    zr, zi = wr * nr + wi * ni, wi * nr - wr * ni
+    for _ in range(m % 4):
+        zr, zi = -zi, zr
+    speed = 0.0
+    if aw2 > 0.0:
+        speed = (dwr * wr + dwi * wi) / aw2
     if an2 > 0.0:
         speed -= (dnr * nr + dni * ni) / an2
-    return ar * c - ai * s, ar * s + ai * c, math.sqrt(ad2), math.sqrt(an2), speed
+    return zr, zi, math.sqrt(aw2), math.sqrt(an2), speed, math.sqrt(dr * dr + di * di), math.sqrt(rr * rr + ri * ri)
 
 
 def _record(best, found, side, gain, w):
@@ -156,14 +183,14 @@ def _record(best, found, side, gain, w):
         best[2 * side + 1] = w
 
 
-def _refine(d, n, tau, a, fa, b, fb):
+def _refine(d, r, n, m, tau, a, fa, b, fb):
     """A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method."""
     for _ in range(_ITERATIONS):
         c = b - fb * (b - a) / (fb - fa)
         if not (min(a, b) < c < max(a, b)):
             c = a + 0.5 * (b - a)
-        zr, zi, ad, an, _ = _point(d, n, tau, c)
-        fc = zi / (ad * an)
+        zr, zi, aw, an, _, _, _ = _point(d, r, n, m, tau, c)
+        fc = zi / (aw * an)
         if fc == 0.0:
             return c
         if (fc > 0.0) == (fb > 0.0):
@@ -190,13 +217,14 @@ def _step(zr, zi, speed, hmin):
     return max(turn / abs(speed), hmin)
 
 
-def _scan(d, n, tau, a, b, best, used, found):
+def _scan(d, r, n, m, tau, a, b, best, used, found):
     """Every crossing in [a, b] that can be nearer than ``best`` (|g-|, ω-, |g+|, ω+),
     or, with a list ``found``, every crossing with |g| below the entries of ``best``,
     by the cells of the module docstring. Returns the evaluations used so far, −1
     once more than CELLS."""
+    affine = _degree(r) >= 0
     w = a
-    zr, zi, ad, an, speed = _point(d, n, tau, w)
+    zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
     h = _step(zr, zi, speed, _RESOLUTION * max(w, _RESOLUTION * b))
     while w < b:
         used += 1
@@ -205,28 +233,35 @@ def _scan(d, n, tau, a, b, best, used, found):
         hmin = _RESOLUTION * max(w, _RESOLUTION * b)
         x = min(w + h, b)
         h = x - w
-        sd, sn = _slope(d, x), _slope(n, x)
-        ld, ln = ad - h * sd, an - h * sn
-        glb = max(ld, 0.0) / (an + h * sn)
-        bound = tau + sd / ld + sn / ln if ld > 0.0 and ln > 0.0 else math.inf
+        sd, sr, sn = _slope(d, x), _slope(r, x), _slope(n, x)
+        ur = ar + h * sr
+        lw = aw - h * (sd + sr + (tau * (ad + h * sd) if affine else 0.0))
+        ln = an - h * sn
+        glb = w**m * max(lw, 0.0) / (an + h * sn)
+        if glb >= max(best[0], best[2]):
+            w = x
+            zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
+            h = _step(zr, zi, speed, hmin)
+            continue
+        bound = tau * (1.0 + ur / lw) + (sd + sr) / lw + sn / ln if lw > 0.0 and ln > 0.0 else math.inf
         if bound * h > _PHASE:
             if h > hmin:
                 h *= 0.5
                 continue
-            if ld <= 0.0 or ln <= 0.0:
+            if lw <= 0.0 or ln <= 0.0:
                 return -1
             _record(best, found, 0, glb, w)
             _record(best, found, 1, glb, w)
-        elif glb < max(best[0], best[2]):
+        else:
             side = 1 if zr < 0.0 else 0
-            zr2, zi2, ad2, an2, speed2 = _point(d, n, tau, x)
+            zr2, zi2, aw2, an2, speed2, ad2, ar2 = _point(d, r, n, m, tau, x)
             if zi2 == 0.0:
-                _record(best, found, 1 if zr2 < 0.0 else 0, ad2 / an2, x)
+                _record(best, found, 1 if zr2 < 0.0 else 0, x**m * aw2 / an2, x)
             elif zi != 0.0 and (zi > 0.0) != (zi2 > 0.0):
                 if glb < best[2 * side]:
-                    c = _refine(d, n, tau, w, zi / (ad * an), x, zi2 / (ad2 * an2))
-                    _, _, adc, anc, _ = _point(d, n, tau, c)
-                    _record(best, found, side, adc / anc, c)
+                    c = _refine(d, r, n, m, tau, w, zi / (aw * an), x, zi2 / (aw2 * an2))
+                    _, _, awc, anc, _, _, _ = _point(d, r, n, m, tau, c)
+                    _record(best, found, side, c**m * awc / anc, c)
             elif zi != 0.0 and glb < best[2 * side]:
                 u = math.atan2(zi, zr)
                 turn = math.atan2(zi2, zr2) - u
@@ -237,12 +272,12 @@ def _scan(d, n, tau, a, b, best, used, found):
                         h *= 0.5
                         continue
                     _record(best, found, side, glb, w)
-            zr, zi, ad, an, speed = zr2, zi2, ad2, an2, speed2
+            zr, zi, aw, an, speed, ad, ar = zr2, zi2, aw2, an2, speed2, ad2, ar2
             w = x
             h = _step(zr, zi, speed, hmin)
             continue
         w = x
-        zr, zi, ad, an, speed = _point(d, n, tau, w)
+        zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
         h = _step(zr, zi, speed, hmin)
     return used
 
@@ -268,32 +303,36 @@ def _scan_real(d, n, tau, a, b, best, used, found):
     return used
 
 
-def _first_level(d, n, tau):
-    """A first gain level for the window: |D/N| at ω = π/τ (1 where that is not finite and positive)."""
+def _first_level(d, n, m, tau):
+    """A first gain level for the window: |D/N| = ω^m |D̃/N| at ω = π/τ (1 where that is not
+    finite and positive)."""
     w = math.pi / tau if tau > 0.0 else 1.0
     dr, di, _, _ = _axis(d, w)
     nr, ni, _, _ = _axis(n, w)
-    level = math.sqrt(dr * dr + di * di) / math.sqrt(nr * nr + ni * ni) if nr != 0.0 or ni != 0.0 else math.inf
+    level = w**m * math.sqrt(dr * dr + di * di) / math.sqrt(nr * nr + ni * ni) if nr != 0.0 or ni != 0.0 else math.inf
     return level if 0.0 < level < math.inf else 1.0
 
 
-def _nearest_gains(d, n, p, q, tau, real, sides):
+def _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides):
     """(g-, ω-, g+, ω+, status): the largest negative and the smallest positive gain at
     which Q has a root on the imaginary axis at the delay tau >= 0 (the static
     crossing included, with ω = 0), ∓inf with ω = 0 where there is none within the
     last window (only at tau = 0: for tau > 0 both exist, and status LIMIT says that the
     search did not reach them, or that a cell could not be resolved at RESOLUTION).
-    ``real``: D(iω) conj(N(iω)) is real for every ω (the real case). ``sides``: 1 for
+    d, r: the coefficients of D̃, R̃ (D, R over λ^m; r empty or zero for R = 0), n those of N;
+    p, rho, q those of |D(iω)|², |R(iω)|², |N(iω)|² in ω² (of D and R themselves).
+    ``real``: D(iω) conj(N(iω)) is real for every ω (the real case, R = 0). ``sides``: 1 for
     g- only, 2 for g+ only, 3 for both; a side not asked for is NaN."""
     best = [math.inf if sides & 1 else 0.0, 0.0, math.inf if sides & 2 else 0.0, 0.0]
-    if n[0] != 0.0 and d[0] != 0.0:
-        g0 = -d[0] / n[0]
+    w0 = d[0] + (r[0] if r else 0.0)
+    if m == 0 and n[0] != 0.0 and w0 != 0.0:
+        g0 = -w0 / n[0]
         _record(best, None, 1 if g0 > 0.0 else 0, abs(g0), 0.0)
-    level = _first_level(d, n, tau)
+    level = _first_level(d, n, m, tau)
     lo = hi = -1.0
     used = 0
     for _ in range(_EXPANSIONS):
-        window = _window(p, q, level)
+        window = _window(p, q, level, rho)
         if window is not None:
             a, b = window
             if lo < 0.0:
@@ -307,7 +346,7 @@ def _nearest_gains(d, n, p, q, tau, real, sides):
                     if real:
                         used = _scan_real(d, n, tau, a_, b_, best, used, None)
                     else:
-                        used = _scan(d, n, tau, a_, b_, best, used, None)
+                        used = _scan(d, r, n, m, tau, a_, b_, best, used, None)
             if used < 0:
                 return math.nan, math.nan, math.nan, math.nan, _LIMIT
         if best[0] <= level and best[2] <= level:
@@ -381,22 +420,66 @@ def _positive_roots(r, roots):
     return len(previous)
 
 
-def _hurwitz(c):
-    """Whether every root of the polynomial c (ascending coefficients) has Re < 0: the
-    first column of Routh's array nonzero and of one sign (a zero pivot counts as not)."""
+def _routh_count(c):
+    """The number of roots of the polynomial c (ascending coefficients) with Re > 0: the
+    sign changes of the first column of Routh's array; −1 on a zero pivot (a root on the
+    imaginary axis or a singular array: not decided here) or for the zero polynomial."""
     m = _degree(c)
     if m < 0:
-        return False
+        return -1
     row0 = [c[m - 2 * i] for i in range(m // 2 + 1)]
     row1 = [c[m - 1 - 2 * i] for i in range((m + 1) // 2)] or [0.0]
     sign = c[m] > 0.0
+    changes = 0
     for _ in range(m):
-        if row1[0] == 0.0 or (row1[0] > 0.0) != sign:
-            return False
+        if row1[0] == 0.0:
+            return -1
+        if (row1[0] > 0.0) != sign:
+            changes += 1
+            sign = not sign
         nxt = [row0[i + 1] - row0[0] * (row1[i + 1] if i + 1 < len(row1) else 0.0) / row1[0]
                for i in range(len(row0) - 1)] or [0.0]
         row0, row1 = row1, nxt
-    return True
+    return changes
+
+
+def _hurwitz(c):
+    """Whether every root of the polynomial c (ascending coefficients) has Re < 0 (Routh;
+    a zero pivot counts as not)."""
+    return _routh_count(c) == 0
+
+
+def _lower_stable(d, r, n, m, p, rho, tau):
+    """Whether D + e^{−λτ} (R + g N) is stable for g → 0+ at the delay tau (module docstring):
+    1 stable, 0 unstable, −1 undecided (a crossing delay within rounding of tau, a tangency,
+    a zero pivot, or m > 1). d, r, n: D̃, R̃, N; p, rho: |D|², |R|² in ω² (of D, R)."""
+    if m > 1:
+        return -1
+    c = [d[i] + (r[i] if i < len(r) else 0.0) for i in range(len(d))]
+    count = _routh_count(c)
+    if count < 0:
+        return -1
+    if m == 1:
+        if c[0] == 0.0 or n[0] == 0.0:
+            return -1
+        if (n[0] > 0.0) != (c[0] > 0.0):
+            count += 1
+    e = [p[i + m] - (rho[i + m] if i + m < len(rho) else 0.0) for i in range(len(p) - m)]
+    roots = []
+    _positive_roots(e, roots)
+    for x in roots:
+        slope = _derivative(e, _degree(e), 1, x)
+        if slope == 0.0:
+            return -1
+        w, tau0 = _crossing_frequency(d, r, 1.0, x)
+        turns = (tau - tau0) * w / (2.0 * math.pi)
+        if abs(turns - math.floor(turns + 0.5)) <= 1e-9 * max(1.0, abs(turns)):
+            return -1
+        if turns > 0.0:
+            count += (2 if slope > 0.0 else -2) * int(math.floor(turns) + 1.0)
+    if count < 0:
+        return -1
+    return 1 if count == 0 else 0
 
 
 def _crossing_frequency(d, n, g, x):
@@ -429,10 +512,42 @@ def _delay_margin(d, n, p, q, g):
     return margin, omega, _OK
 
 
+def _nearest_factors(factors, tau, sides, lower):
+    """(g-, ω-, g+, ω+, status) of a product of forms, each factor (d, r, n, m, p, rho, q,
+    real) as :func:`_nearest_gains` takes it: the nearest crossing of any factor on each
+    side (the product has a root on the axis iff a factor has). With ``lower``, first every
+    factor's stability for g → 0+ (:func:`_lower_stable`): if one is unstable there, no
+    stable interval starts at 0+ and the edges are 0 (ω = 0); if one is undecided, status
+    LIMIT. A side not asked for is NaN."""
+    if lower:
+        for d, r, n, m, p, rho, q, real in factors:
+            verdict = _lower_stable(d, r, n, m, p, rho, tau)
+            if verdict < 0:
+                return math.nan, math.nan, math.nan, math.nan, _LIMIT
+            if verdict == 0:
+                return (0.0 if sides & 1 else math.nan), (0.0 if sides & 1 else math.nan), \
+                    (0.0 if sides & 2 else math.nan), (0.0 if sides & 2 else math.nan), _OK
+    best = [-math.inf, 0.0, math.inf, 0.0]
+    for d, r, n, m, p, rho, q, real in factors:
+        g_minus, w_minus, g_plus, w_plus, status = _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides)
+        if status != _OK:
+            return math.nan, math.nan, math.nan, math.nan, status
+        if sides & 1 and g_minus > best[0]:
+            best[0], best[1] = g_minus, w_minus
+        if sides & 2 and g_plus < best[2]:
+            best[2], best[3] = g_plus, w_plus
+    if not sides & 1:
+        best[0] = best[1] = math.nan
+    if not sides & 2:
+        best[2] = best[3] = math.nan
+    return best[0], best[1], best[2], best[3], _OK
+
+
 GENERATED = ("_EXPANSIONS", "_ITERATIONS", "_CELLS", "_PHASE", "_RESOLUTION", "_OK", "_LIMIT", "_UNSTABLE",
              "_axis", "_slope", "_degree", "_root_bound", "_window", "_point", "_record", "_refine",
              "_step", "_scan", "_scan_real", "_first_level", "_nearest_gains", "_derivative", "_bisect_monotone",
-             "_positive_roots", "_hurwitz", "_crossing_frequency", "_delay_margin")
+             "_positive_roots", "_routh_count", "_hurwitz", "_crossing_frequency", "_delay_margin", "_lower_stable",
+             "_nearest_factors")
 """The constants and helpers a generated standalone Python module embeds (by value, by source)."""
 
 
@@ -442,28 +557,48 @@ def _floats(c) -> list[float]:
     return [float(v) for v in c]
 
 
-def nearest_gains(d, n, p, q, tau: float, real: bool = False) -> tuple[float, float, float, float]:
+def nearest_gains(d, n, p, q, tau: float, real: bool = False, *, r=(0.0,), rho=(0.0,),
+                  m: int = 0) -> tuple[float, float, float, float]:
     """(g-, ω-, g+, ω+): the nearest crossing gains on both sides of g = 0 at the delay
-    ``tau`` (see the module docstring). ValueError if the search runs out of budget."""
-    g_minus, w_minus, g_plus, w_plus, status = _nearest_gains(_floats(d), _floats(n), _floats(p), _floats(q),
-                                                              float(tau), real, 3)
+    ``tau`` (see the module docstring; ``r``, ``rho``, ``m`` for an affine form, ``d`` then
+    holds D̃). ValueError if the search runs out of budget."""
+    g_minus, w_minus, g_plus, w_plus, status = _nearest_gains(_floats(d), _floats(r), _floats(n), int(m), _floats(p),
+                                                              _floats(rho), _floats(q), float(tau), real, 3)
     if status != OK:
         raise ValueError(f"crossing search at tau = {tau!r}: not resolved within {CELLS} evaluations")
     return g_minus, w_minus, g_plus, w_plus
 
 
-def crossing_gains(d, n, p, q, tau: float, level: float, real: bool = False) -> list[tuple[float, float]]:
-    """Every crossing (g, ω) with |g| <= ``level`` at the delay ``tau`` (the static
-    crossing with ω = 0), sorted by g. ValueError if the search runs out of budget."""
-    d, n, p, q = _floats(d), _floats(n), _floats(p), _floats(q)
+def nearest_factors(factors, tau: float, lower: bool = False) -> tuple[float, float, float, float]:
+    """:func:`_nearest_factors` on both sides for factors given as dicts (d, r, n, m, p,
+    rho, q, real) or :class:`derive.boundaries.Form`-like objects. ValueError if the search
+    runs out of budget or the stability next to g = 0 is undecided."""
+    rows = tuple((_floats(f.d), _floats(f.r), _floats(f.n), int(f.m), _floats(f.p), _floats(f.rho), _floats(f.q),
+                  bool(f.real)) for f in factors)
+    g_minus, w_minus, g_plus, w_plus, status = _nearest_factors(rows, float(tau), 3, lower)
+    if status != OK:
+        raise ValueError(f"crossing search at tau = {tau!r}: not resolved within {CELLS} evaluations, or the "
+                         "stability next to g = 0 undecided")
+    return g_minus, w_minus, g_plus, w_plus
+
+
+def crossing_gains(d, n, p, q, tau: float, level: float, real: bool = False, *, r=(0.0,), rho=(0.0,),
+                   m: int = 0) -> list[tuple[float, float]]:
+    """Every crossing (g, ω) with |g| <= ``level`` at the delay ``tau`` (the static crossing
+    with ω = 0), sorted by g. ValueError if the search runs out of budget."""
+    d, r, n, p, rho, q = _floats(d), _floats(r), _floats(n), _floats(p), _floats(rho), _floats(q)
     found = []
-    if n[0] != 0.0 and d[0] != 0.0 and abs(d[0] / n[0]) <= level:
-        found.append((-d[0] / n[0], 0.0))
-    window = _window(p, q, level)
+    w0 = d[0] + (r[0] if r else 0.0)
+    if m == 0 and n[0] != 0.0 and w0 != 0.0 and abs(w0 / n[0]) <= level:
+        found.append((-w0 / n[0], 0.0))
+    window = _window(p, q, level, rho)
     if window is not None:
         best = [level, math.nan, level, math.nan]
-        scan = _scan_real if real else _scan
-        if scan(d, n, float(tau), window[0], window[1], best, 0, found) < 0:
+        if real:
+            used = _scan_real(d, n, float(tau), window[0], window[1], best, 0, found)
+        else:
+            used = _scan(d, r, n, int(m), float(tau), window[0], window[1], best, 0, found)
+        if used < 0:
             raise ValueError(f"crossing search at tau = {tau!r}: not resolved within {CELLS} evaluations")
     return sorted((g, w) for g, w in found if 0.0 < abs(g) <= level)
 

@@ -228,6 +228,35 @@ def gain_delay(form: GainDelayForm, gain: str, offset, delay: str, parameters: t
     return GainDelay(gain, sp.sympify(offset), delay, tuple(parameters), d, n, p, q, bool(real)), certificates
 
 
+def affine_gain_delay(form: AffineGainDelayForm, gain: str, offset, delay: str, parameters: tuple[str, ...],
+                      equation: str = "(16)", lam=LAMBDA) -> tuple[GainDelay, list[Certificate]]:
+    """The declaration of an affine gain–delay form D + e^{−λτ} (R + g N) for the exact
+    crossing searches, and the certificates they rest on: deg R < deg D and deg N < deg D
+    with a nonzero leading coefficient of D (retarded: every crossing with |g| <= G lies in
+    the bounded window where |D|² <= 2 |R|² + 2 G² |N|², see :mod:`derive.gain_delay`). No
+    certificate gives the stability next to g = 0 (it depends on the delay): the searches
+    check it at run time (``lower``). D and R are divided by the power of λ they share;
+    ``equation`` is the source's number of the characteristic function."""
+    w = sp.Symbol("omega_", positive=True)
+    d, r, n = (_coefficients(e, lam) if e != 0 else (sp.Integer(0),) for e in (form.D, form.R, form.N))
+    p, rho, q = (_squared_magnitude(c, w, None) if any(x != 0 for x in c) else (sp.Integer(0),) for c in (d, r, n))
+    zeros = 0
+    while len(d) > 1 and d[0] == 0 and r[0] == 0:
+        d, r, zeros = d[1:], (r[1:] or (sp.Integer(0),)), zeros + 1
+    degree_d = sp.degree(form.D, lam)
+    degree_r = sp.degree(form.R, lam) if form.R != 0 else -1
+    degree_n = sp.degree(form.N, lam)
+    lead = sp.Poly(form.D, lam).LC()
+    certificates = [Certificate(equation, "deg R < deg D and deg N < deg D with a nonzero leading coefficient of D: "
+                                "retarded; a crossing with abs(g) <= G has abs D <= abs R + G abs N, so it lies in the "
+                                "bounded window of omega where abs D^2 <= 2 abs R^2 + 2 G^2 abs N^2",
+                                degree_r < degree_d and degree_n < degree_d
+                                and bool(sp.ask(sp.Q.nonzero(lead)) or lead.is_nonzero),
+                                f"deg D = {degree_d}, deg R = {degree_r}, deg N = {degree_n}, leading coefficient {lead}")]
+    return GainDelay(gain, sp.sympify(offset), delay, tuple(parameters), d, n, p, q, False, r, rho, zeros,
+                     True), certificates
+
+
 FORM_FUNCTION = "gain_delay_form"
 """The generated function holding a model's gain–delay form (the run time's margins read it)."""
 

@@ -279,12 +279,16 @@ the nearest crossing gains g- < 0 < g+ of the form at the delay and their freque
 @dataclass(frozen=True)
 class GainDelay:
     """A model's characteristic function in the D-subdivision form
-    Q(λ) = λ^z (D(λ) + g e^{−λτ} N(λ)) with g = ``gain`` − ``offset`` and τ = ``delay``
-    (model parameters), D and N in the model parameters ``parameters``: ``D``, ``N``
-    the coefficients in ascending powers of λ, ``p``, ``q`` those of |D(iω)|², |N(iω)|²
-    in ascending powers of ω² (the gain window of :mod:`derive.gain_delay`); ``real``
-    when D(iω) conj(N(iω)) is real for every ω. Built by
-    :func:`derive.build.dsubdivision.gain_delay`, which proves what the searches need."""
+    Q(λ) = λ^z (D(λ) + e^{−λτ} (R(λ) + g N(λ))) with g = ``gain`` − ``offset`` and τ = ``delay``
+    (model parameters), D, R and N in the model parameters ``parameters``: ``D``, ``R``, ``N``
+    the coefficients in ascending powers of λ of D̃ = D/λ^``zeros``, R̃ = R/λ^``zeros`` and N
+    (``zeros``: the order of λ that D and R share, R = (0,) for the form D + g e^{−λτ} N),
+    ``p``, ``rho``, ``q`` those of |D(iω)|², |R(iω)|², |N(iω)|² in ascending powers of ω²
+    (the gain window of :mod:`derive.gain_delay`); ``real`` when R = 0 and D(iω) conj(N(iω))
+    is real for every ω; ``lower``: the stability for g → 0+ is checked at run time
+    (:func:`derive.gain_delay._lower_stable`; where no certificate proves it, R ≠ 0). Built by
+    :func:`derive.build.dsubdivision.gain_delay`, which proves what the searches need. A
+    model whose characteristic function is a product of such factors declares a tuple of them."""
 
     gain: str
     offset: sp.Expr
@@ -295,6 +299,10 @@ class GainDelay:
     p: tuple[sp.Expr, ...]
     q: tuple[sp.Expr, ...]
     real: bool
+    R: tuple[sp.Expr, ...] = (sp.Integer(0),)
+    rho: tuple[sp.Expr, ...] = (sp.Integer(0),)
+    zeros: int = 0
+    lower: bool = False
 
 
 @dataclass(frozen=True)
@@ -414,9 +422,15 @@ class Derivation:
     stability: list[StabilityMethod]
     notation: dict = field(default_factory=dict)
     searches: list[Search] = field(default_factory=list)
-    gain_delay: GainDelay | None = None
+    gain_delay: GainDelay | tuple[GainDelay, ...] | None = None
     crossings: list[Crossing] = field(default_factory=list)
     scaling: Scaling | None = None
+
+    def factors(self) -> tuple[GainDelay, ...]:
+        """The factors of the gain–delay form (one for a single form, none without)."""
+        if self.gain_delay is None:
+            return ()
+        return self.gain_delay if isinstance(self.gain_delay, tuple) else (self.gain_delay,)
 
     def function(self, name: str) -> Function:
         for f in self.functions:

@@ -75,16 +75,18 @@ def manifest_entry(derivation: Derivation) -> dict:
                        "unstable_status": "FORCESTAB_EUNSTABLE (-2) in C, ValueError in Python",
                        "undecided_status": "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"},
         }
-    form = derivation.gain_delay
+    forms = derivation.factors()
+    form = forms[0] if len(forms) == 1 and not forms[0].lower else None
     for crossing in derivation.crossings:
-        backends = ("c", "python") + (("casadi",) if codegen.casadi_guess(crossing) and not form.real else ())
+        casadi = codegen.casadi_guess(crossing) and not forms[0].real and not forms[0].lower
+        backends = ("c", "python") + (("casadi",) if casadi else ())
         outputs = [{"name": o.name, "shape": [], "unit": o.unit, "description": o.description}
                    for o in crossing.outputs]
         guess = codegen.casadi_guess(crossing) if "casadi" in backends else None
         functions[crossing.name] = {
             **_entry(spec.name, codegen.crossing_shell(crossing), "crossing", backends, outputs, parameters),
             "crossing": {"solve": crossing.solve, "edges": crossing.edges, "accuracy": crossing.accuracy,
-                         "method": codegen.crossing_method(crossing, form),
+                         "method": codegen.crossing_method(crossing, forms),
                          **({"casadi_guess": {"input": guess[0], "from": crossing.casadi_guess}} if guess else {})},
         }
     extra = {}

@@ -176,8 +176,14 @@ def search_outputs(search: Search, test: Function, unit: str) -> list[dict]:
                                               "unstable", "unit": unit, "shape": [], "size": 1}]
 
 
-ARRAYS = ("d_", "n_", "p_", "q_")
-"""Local names of the coefficient arrays of D, N, p, q in a generated crossing search."""
+ARRAYS = ("d", "r", "n", "p", "rho", "q")
+"""Stems of the local names of the coefficient arrays of D, R, N, p, rho, q of a factor in a
+generated crossing search: ``d_``, ``r_``, … for the first factor, ``d1_``, … for the next."""
+
+
+def array_names(factor: int) -> tuple[str, ...]:
+    """The local names of the coefficient arrays of one factor."""
+    return tuple(f"{stem}{factor if factor else ''}_" for stem in ARRAYS)
 AT = "at_"
 """Local name of the delay (``solve="gain"``) or the gain g (``solve="delay"``)."""
 
@@ -188,7 +194,7 @@ class CrossingKernel:
     delay or gain before the search; temporaries and outputs after it."""
 
     before: tuple[tuple[sp.Symbol, sp.Expr], ...]
-    arrays: tuple[tuple[sp.Expr, ...], ...]
+    arrays: tuple[tuple[tuple[sp.Expr, ...], ...], ...]
     at: sp.Expr
     after: tuple[tuple[sp.Symbol, sp.Expr], ...]
     outputs: tuple[tuple[sp.Expr, ...], ...]
@@ -200,32 +206,40 @@ def crossing_shell(crossing: Crossing) -> Function:
                     crossing.domains, crossing.constraints)
 
 
-def crossing_arrays(crossing: Crossing, form: GainDelay, spec) -> tuple[tuple[tuple[sp.Expr, ...], ...], sp.Expr]:
-    """The coefficients of D, N, p, q and the delay (or gain) in the crossing's inputs."""
+def crossing_arrays(crossing: Crossing, forms: tuple[GainDelay, ...], spec):
+    """Per factor the coefficients of D, R, N, p, rho, q, and the delay (or gain), in the
+    crossing's inputs (the factors share their parameters)."""
+    form = forms[0]
     if len(crossing.values) != len(form.parameters) + 1:
         raise ValueError(f"crossing {crossing.name}: values give {', '.join(form.parameters)} and the "
                          f"{'delay' if crossing.solve == 'gain' else 'gain'}")
+    if crossing.solve == "delay" and (len(forms) > 1 or form.lower):
+        raise ValueError(f"crossing {crossing.name}: a delay margin needs one form D + g e^(-lambda tau) N")
     at = dict(zip(spec.symbols(*form.parameters), crossing.values[:-1]))
-    arrays = tuple(tuple(sp.expand(c.subs(at, simultaneous=True)) for c in coeffs)
-                   for coeffs in (form.D, form.N, form.p, form.q))
+    arrays = tuple(tuple(tuple(sp.expand(sp.sympify(c).subs(at, simultaneous=True)) for c in coeffs)
+                         for coeffs in (f.D, f.R, f.N, f.p, f.rho, f.q)) for f in forms)
     return arrays, crossing.values[-1]
 
 
-def crossing_kernel(crossing: Crossing, form: GainDelay, spec) -> CrossingKernel:
+def crossing_kernel(crossing: Crossing, forms: tuple[GainDelay, ...], spec) -> CrossingKernel:
     """One CSE pass over the arrays and the delay (or gain), one over the outputs."""
     names = set(crossing.inputs) | {o.name for o in crossing.outputs}
-    clash = names & (set(ARRAYS) | {AT} | {str(s) for s in crossing.symbols()})
+    arrays_named = {n for k in range(len(forms)) for n in array_names(k)}
+    clash = names & (arrays_named | {AT} | {str(s) for s in crossing.symbols()})
     if clash or any(n.startswith(TEMP_PREFIX) for n in crossing.inputs):
         raise ValueError(f"{crossing.name}: inputs and outputs must not be named {sorted(clash)}, inputs not start "
                          f"with {TEMP_PREFIX!r}")
-    arrays, at = crossing_arrays(crossing, form, spec)
+    arrays, at = crossing_arrays(crossing, forms, spec)
     numbered = sp.numbered_symbols(TEMP_PREFIX)
-    flat = [c for coeffs in arrays for c in coeffs] + [at]
+    flat = [c for factor in arrays for coeffs in factor for c in coeffs] + [at]
     before, reduced = sp.cse(flat, symbols=numbered, order="canonical")
     split, i = [], 0
-    for coeffs in arrays:
-        split.append(tuple(reduced[i:i + len(coeffs)]))
-        i += len(coeffs)
+    for factor in arrays:
+        part = []
+        for coeffs in factor:
+            part.append(tuple(reduced[i:i + len(coeffs)]))
+            i += len(coeffs)
+        split.append(tuple(part))
     allowed = set(spec.symbols(*crossing.inputs)) | set(crossing.symbols())
     for o in crossing.outputs:
         if not o.expr.free_symbols <= allowed:
@@ -234,8 +248,19 @@ def crossing_kernel(crossing: Crossing, form: GainDelay, spec) -> CrossingKernel
     return CrossingKernel(tuple(before), tuple(split), reduced[-1], tuple(after), tuple((e,) for e in outputs))
 
 
-def crossing_method(crossing: Crossing, form: GainDelay) -> str:
+def crossing_method(crossing: Crossing, forms: tuple[GainDelay, ...]) -> str:
     """How a crossing search finds its edge, in words (C header, docstrings, manifest)."""
+    form = forms[0]
+    if form.lower:
+        product = (f"over the {len(forms)} factors of the characteristic function (the nearest crossing of any), "
+                   if len(forms) > 1 else "")
+        return ("the nearest gains g- < 0 < g+ of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) with a root "
+                "on the imaginary axis at the delay, " + product + "over every branch k: a scan of the phase of "
+                "(D(i omega) e^(i omega tau) + R(i omega)) conj N(i omega) in cells with a bounded turn, each crossing "
+                "refined by the Illinois method, in the window of omega outside of which abs D > abs R + G abs N "
+                "(Kioustelidis' bound on abs D^2 - 2 abs R^2 - 2 G^2 abs N^2), G doubled until the nearest crossing "
+                "of each sign lies below it; first the stability for g -> 0+ by Routh's array at zero delay and the "
+                "crossing delays of D + e^(-lambda tau) R (0 if it is unstable there).")
     if crossing.solve == "delay":
         return ("the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary "
                 "axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the "
@@ -267,8 +292,8 @@ def casadi_guess(crossing: Crossing) -> tuple[str, sp.Symbol, sp.Expr] | None:
     return guess.name, omega, solution
 
 
-def _crossing_view(model: str, crossing: Crossing, form: GainDelay, spec, parameters: dict, backend: Backend,
-                   kern: CrossingKernel) -> dict:
+def _crossing_view(model: str, crossing: Crossing, forms: tuple[GainDelay, ...], spec, parameters: dict,
+                   backend: Backend, kern: CrossingKernel) -> dict:
     """What the templates need of one crossing search in one backend."""
     printer = backend.printer
     view = _view(model, crossing_shell(crossing), parameters, backend, Kernel((), ()))
@@ -280,19 +305,22 @@ def _crossing_view(model: str, crossing: Crossing, form: GainDelay, spec, parame
     referenced = set().union(*[e.free_symbols for _, e in kern.after], *[v[0].free_symbols for v in kern.outputs])
     used = [(str(s), i) for i, s in enumerate(crossing.symbols()) if s in referenced]
     mask = sum(bit for side, bit in (("minus", 1), ("plus", 2)) if side in sides)
+    form = forms[0]
     view.update({"solve": crossing.solve, "real": form.real, "symbols": symbols, "sides": sides, "used": used,
                  "side_mask": mask,
-                 "method_text": backend.text(crossing_method(crossing, form)),
+                 "method_text": backend.text(crossing_method(crossing, forms)),
                  "edges_text": backend.text(edges_text(crossing)),
                  "before": [(str(a), printer.doprint(e)) for a, e in kern.before],
-                 "arrays": [{"name": name, "size": len(c), "code": [printer.doprint(e) for e in c]}
-                            for name, c in zip(ARRAYS, kern.arrays)],
+                 "factors": [{"arrays": [_array_view(backend, stem, name, c, crossing.solve)
+                                         for stem, name, c in zip(ARRAYS, array_names(k), factor)],
+                              "zeros": f.zeros, "real": f.real, "lower": f.lower}
+                             for k, (f, factor) in enumerate(zip(forms, kern.arrays))],
                  "at": printer.doprint(kern.at), "at_name": AT,
                  "after": [(str(a), printer.doprint(e)) for a, e in kern.after],
                  "accuracy": repr(crossing.accuracy), "edges": crossing.edges,
                  "delay": form.delay, "gain": form.gain,
                  "casadi": None})
-    guess = casadi_guess(crossing) if not form.real else None
+    guess = casadi_guess(crossing) if not form.real and not form.lower else None
     if guess is not None and backend.name == "casadi":
         name, omega, solution = guess
         side = "plus" if crossing.solve == "gain" and "plus" in sides else "minus"
@@ -300,6 +328,16 @@ def _crossing_view(model: str, crossing: Crossing, form: GainDelay, spec, parame
         view["casadi"] = {"guess": name, "omega_code": printer.doprint(solution), "side": side,
                           "unknowns": [str(u) for u in unknowns]}
     return view
+
+
+def _array_view(backend: Backend, stem: str, name: str, coeffs: tuple[sp.Expr, ...], solve: str) -> dict:
+    """One coefficient array of a crossing search: declared (``used``) unless it is R or
+    rho of a form without R (then passed empty: ``()`` in Python, a null pointer of length 0 in C, which
+    the helpers read as the zero polynomial) or not needed by a delay margin."""
+    absent = stem in ("r", "rho") and (solve == "delay" or all(c == 0 for c in coeffs))
+    empty = "()" if backend.name == "python" else "(const forcestab_real *)0"
+    return {"name": name, "size": 0 if absent else len(coeffs), "used": not absent, "arg": empty if absent else name,
+            "code": [backend.printer.doprint(e) for e in coeffs]}
 
 
 def _helper_names(entries: tuple[str, ...]) -> list[str]:
@@ -345,11 +383,13 @@ def crossing_code(derivation: Derivation, model: str) -> dict | None:
     epsilon to float's, 2^29, so that a cell still advances the frequency)."""
     if not derivation.crossings:
         return None
-    form = derivation.gain_delay
+    forms = derivation.factors()
     solves = {c.solve for c in derivation.crossings}
-    entries = tuple(e for solve, e in (("gain", "_nearest_gains"), ("delay", "_delay_margin")) if solve in solves)
-    return {"prefix": f"forcestab_{model}_crossing_", "maxlen": max(len(form.D), len(form.p)) + 1,
-            "gain": "gain" in solves, "delay": "delay" in solves,
+    lower = any(f.lower for f in forms)
+    entries = tuple(e for solve, e in (("gain", "_nearest_factors"), ("delay", "_delay_margin")) if solve in solves)
+    return {"prefix": f"forcestab_{model}_crossing_",
+            "maxlen": max(max(len(f.D), len(f.R), len(f.p), len(f.rho)) for f in forms) + 1,
+            "gain": "gain" in solves, "delay": "delay" in solves, "lower": lower,
             "expansions": gain_delay.EXPANSIONS, "iterations": gain_delay.ITERATIONS, "cells": gain_delay.CELLS,
             "phase": repr(gain_delay.PHASE), "resolution": repr(gain_delay.RESOLUTION),
             "resolution_float": repr(gain_delay.RESOLUTION * 2.0**29),
@@ -492,14 +532,14 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
     spec = derivation.spec
     parameters = {p.name: p for p in spec.parameters}
     kernels = [kernel(fn) for fn in derivation.functions]
-    crossing_kernels = [crossing_kernel(c, derivation.gain_delay, spec) for c in derivation.crossings]
+    crossing_kernels = [crossing_kernel(c, derivation.factors(), spec) for c in derivation.crossings]
     crossing_helpers = crossing_code(derivation, spec.name)
     files = {}
     for backend in BACKENDS.values():
         views = [_view(spec.name, fn, parameters, backend, k) for fn, k in zip(derivation.functions, kernels)]
         searches = [_search_view(spec.name, s, derivation.function(s.test), parameters, backend)
                     for s in derivation.searches] if backend.searches else []
-        crossings = [_crossing_view(spec.name, c, derivation.gain_delay, spec, parameters, backend, k)
+        crossings = [_crossing_view(spec.name, c, derivation.factors(), spec, parameters, backend, k)
                      for c, k in zip(derivation.crossings, crossing_kernels)]
         if backend.name == "casadi":
             crossings = [c for c in crossings if c["casadi"]]
