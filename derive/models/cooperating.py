@@ -19,8 +19,9 @@ import sympy as sp
 
 from ..build import charpoly, criteria, dsubdivision, extrema, mechanics, statespace, symmetry, units
 from ..build.delay import LAG
-from ..build.model import (Accuracy, Certificate, Derivation, Formula, Function, ModelSpec, Output, Parameter,
-                           Printed, Scaling, Search, StabilityMethod, TestPoints, linear_pairs, parameter_symbol)
+from ..build.model import (CROSSING_SYMBOLS, Accuracy, Certificate, Crossing, Derivation, Formula, Function, ModelSpec,
+                           Output, Parameter, Printed, Scaling, Search, StabilityMethod, TestPoints, linear_pairs,
+                           parameter_symbol)
 from ..domains import Range
 
 MODEL = ModelSpec(
@@ -659,12 +660,43 @@ def derive() -> Derivation:
                     for i, (m_, d_) in enumerate(exact_u.delayed))),
                  "(7), (11)", "Exact delay system of two different manipulators, delays T1 and T2."),
     ]
+    # The exact edge as generated functions (no eigenvalue solver): the nearest crossing gain s > 0 of
+    # either factor of (18) with the exact delay, after the stability next to s = 0+ is checked.
+    exact_forms = [dsubdivision.affine_gain_delay(forms[key], "s", 0, "tau", ("alpha", "beta", "mu", "f", "v"),
+                                                  "(7), (18)")
+                   for key in ("antisymmetric", "symmetric")]
+    _, _, g_plus, omega_plus = CROSSING_SYMBOLS["gain"]
+    exact_text = ("the exact delay U_i(t) = law_i(t - tau) of (7), by D-subdivision of both factors of (18): no "
+                  "eigenvalue solver, every branch tau_k(omega), lobes included")
+    dimensional = {g: e for g, e in groups.items()}
+    scale_kp = sp.simplify(kp_of / s)
+    rate = sp.simplify(groups[tau] / T)
+    crossings = [
+        Crossing("sstar_exact", ("alpha", "beta", "mu", "f", "v", "tau"), "gain", (alpha, beta, mu, f, v, tau),
+                 (Output("sstar_exact", g_plus, "upper edge of the stable interval from s = 0+ (exact delay): the "
+                                               "smallest s > 0 at which a root reaches the imaginary axis; 0: no "
+                                               "stable s next to 0"),
+                  Output("omega_exact", omega_plus, "dimensionless frequency omega of the critical root i omega "
+                                                    "(0 if none)")),
+                 "(7), (18)", "Upper edge of the stable interval of s from s = 0+ under " + exact_text + ".",
+                 {"parameter": "s", "upper": "sstar_exact"}, domains={"tau": "positive"}),
+        Crossing("kp_star_exact", ("C1", "C2", "rho", "J", "k", "M0", "b", "kV", "kF", "T"), "gain",
+                 tuple(dimensional[g] for g in (alpha, beta, mu, f, v, tau)),
+                 (Output("kp_star_exact", g_plus * scale_kp, "critical position gain: stable for 0 < kp < "
+                                                             "kp_star_exact (exact delay); 0: no stable kp next to 0",
+                         "V/m"),
+                  Output("omega_star", omega_plus * rate, "angular frequency of the critical vibration (0 if none)",
+                         "rad/s")),
+                 "(7), (18), (16)", "Critical position gain k_p* in the table's quantities under " + exact_text + ".",
+                 {"parameter": "kp", "upper": "kp_star_exact"}, domains={"T": "positive"}),
+    ]
     searches = [Search("max_stable_s", "stable", "s", 1e-9, 1e-3, "(19)",
                        "Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing "
                        "and bisection on the Liénard–Chipart verdict of F3 and F5 (any beta).")]
     holds_all = lambda checks: all(h for h, _ in checks)  # noqa: E731
     evidence_all = lambda checks: "; ".join(e for _, e in checks)  # noqa: E731
     certificates = [
+        *(c_ for _, cs in exact_forms for c_ in cs),
         Certificate("2.2", "the stationary regime with F1 = F_p has F2 = -F_p", f2_stationary == -Fp,
                     f"F2 = {f2_stationary}; U = ({motion[u1]}, {motion[u2]})"),
         Certificate("(9)", "the first-order model (9) is the lag 1/(1 + lambda T_i) of the exact delay e^(-lambda T_i)",
@@ -731,4 +763,4 @@ def derive() -> Derivation:
                      "l1": l1, "l2": l2, "l": l1, "Fp": Fp, "xp1": xp1, "xp2": xp2, "M": J / rho**2, "d1": C1 / rho,
                      "d2": C2 / rho**2, "D": d_sym, "D0": d0_sym})
     return Derivation(MODEL, formulas, functions, list(PRINTED), certificates, stability, notation, searches,
-                      scaling=SCALING)
+                      scaling=SCALING, gain_delay=tuple(f_ for f_, _ in exact_forms), crossings=crossings)
