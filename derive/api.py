@@ -533,7 +533,12 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
     decided-unstable gain follows an undecided one (``partial`` holds what was decided).
     """
     m, spec, call, domain = _sweep(model, gain, method, params)
-    result = _critical(model, m, spec, call, gain, domain)
+    try:
+        result = _critical(model, m, spec, call, gain, domain)
+    except Undecided:
+        result = _crossing_critical(model, m, spec, call, gain, domain, params) if m["kind"] == "delay" else None
+        if result is None:
+            raise
     if m.get("approximates"):
         try:
             exact = _exact_edge(model, m, call, gain, domain, params)
@@ -584,10 +589,10 @@ def _critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, doma
     return {**partial, "type": kind, "critical_root": [float(critical.real), float(critical.imag)], **extra}
 
 
-def _exact_edge(model: str, m: dict, call: units.Call, gain: str, domain: str, params: dict) -> float:
-    """The exact counterpart of an approximate critical gain: the generated exact crossing
-    function of ``gain`` where the model has one (no eigenvalue solver), else the
-    critical gain by the exact method's verdicts."""
+def _crossing_edge(model: str, m: dict, call: units.Call, gain: str, domain: str) -> tuple[str, float] | None:
+    """(function, edge): the upper edge of the stable interval of ``gain`` from small gains
+    by the model's generated exact crossing function of ``gain``, if it has one whose
+    inputs the call gives; else None."""
     start = 0.0 if domain in ("real", "nonnegative") else 1e-12
     available = call.dimensional if call.dimensional is not None else \
         _checked(model, _method_spec(model, m), call.values(start))
@@ -598,7 +603,60 @@ def _exact_edge(model: str, m: dict, call: units.Call, gain: str, domain: str, p
         names = [i["name"] for i in spec["inputs"] if i["name"] != gain]
         if set(names) <= set(available) and "upper" in crossing["edges"]:
             out = runtime.call(model, spec, "python", {n: available[n] for n in names})
-            return out[crossing["edges"]["upper"]]
+            return spec["name"], out[crossing["edges"]["upper"]]
+    return None
+
+
+CONFIRM = (1e-6, 1e-4)
+"""Relative distances from a generated exact edge at which the exact engine confirms it
+(stable below, unstable above) when the search from small gains is undecided: the first
+at which both verdicts are decided."""
+
+
+def _crossing_critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str,
+                       params: dict) -> dict | None:
+    """:func:`critical_gain` by the generated exact crossing function where the search's
+    first probe is undecided (e.g. a free translation puts a root at 0 as the gain → 0+):
+    the edge, confirmed by the exact method's verdicts at (1 ∓ δ) times it, δ of :data:`CONFIRM`.
+    None without such a function; ValueError if no stable interval starts at small gains;
+    :class:`~derive.decide.Undecided` if a confirmation is undecided or contradicts."""
+    found = _crossing_edge(model, m, call, gain, domain)
+    if found is None:
+        return None
+    name, edge = found
+    result = {"model": model, "method": m["name"], **({"unit": units.unit(model, gain)} if call.dimensional else {})}
+    if not edge > 0.0:
+        raise ValueError(f"{model} is unstable at small {gain} > 0 ({name}): no stable interval starts there")
+    if math.isinf(edge):
+        return {gain: math.inf, "unstable_at": math.inf, **result, "type": None, "edge": name}
+    roots = _verdict(model, m, spec, call, gain, domain)
+    reasons = []
+    labels = _labels(gain, roots, reasons)
+    for band in CONFIRM:
+        below, above = edge * (1.0 - band), edge * (1.0 + band)
+        verdicts = labels(below), labels(above)
+        if None not in verdicts:
+            break
+    if verdicts != (True, False):
+        raise Undecided(f"{m['name']}: the exact engine does not confirm the edge {edge!r} of {name} within "
+                        f"{CONFIRM[-1]:g} relative (verdicts {verdicts})", {gain: edge, **result})
+    values, _ = roots(above)
+    critical = classify.critical_root(values)
+    rate = call.rate if call.dimensional is not None and call.rate is not None else 1.0
+    critical = critical * rate
+    extra = {"frequency": float(abs(critical.imag)) / (2 * math.pi), **({"frequency_unit": "Hz"} if rate != 1.0 else {})}
+    return {gain: edge, "unstable_at": above, "accuracy": above - edge, **result, "edge": name,
+            "confirmed_stable_at": below, "type": classify.root_kind(critical),
+            "critical_root": [float(critical.real), float(critical.imag)], **extra}
+
+
+def _exact_edge(model: str, m: dict, call: units.Call, gain: str, domain: str, params: dict) -> float:
+    """The exact counterpart of an approximate critical gain: the generated exact crossing
+    function of ``gain`` where the model has one (no eigenvalue solver), else the
+    critical gain by the exact method's verdicts."""
+    found = _crossing_edge(model, m, call, gain, domain)
+    if found is not None:
+        return found[1]
     exact = _method(model, m["approximates"])
     return _critical(model, exact, _method_spec(model, exact), _call(model, _method_spec(model, exact), params,
                                                                       sweep=gain), gain, domain)[gain]
