@@ -12,15 +12,14 @@ import math
 import numpy as np
 import sympy as sp
 
-from .. import crossings, quasipolynomial
+from .. import gain_delay
 from ..build import comparison, errata
 from ..build.model import Derivation
 from ..build.study import Figure, Study, Table
 from ..models.cooperating import PRINTED, READING, TABLE
 
-# Frequency grid of the D-subdivision crossings; gains beyond CAP times the first-order S*
-# (or beyond CAP itself) are not searched; the exact delay is evaluated up to TAU_EXACT.
-OMEGAS = np.geomspace(1e-3, 1e5, 12001)
+# Exact edges beyond CAP times the first-order S* (or beyond CAP itself) count as +inf; the
+# exact delay is evaluated up to TAU_EXACT.
 CAP = 1e2
 TAU_EXACT = 20.0
 FIG2_T = (0.01, 0.02, 0.03, 0.05, 0.07, 0.1)
@@ -48,8 +47,9 @@ def _function(derivation: Derivation, name: str, module: str = "math"):
 
 class Numerics:
     """Numeric callables of the derived expressions: S* and k_p* of the first-order
-    model, the exact critical gain from the D-subdivision curves of both factors checked
-    by the exact delay engine, the dimensionless groups and the printed formulas."""
+    model, the exact critical gain from the exact crossings of both factors (the
+    algorithm of the generated sstar_exact), the dimensionless groups and the printed
+    formulas."""
 
     def __init__(self, derivation: Derivation):
         self.sstar = _function(derivation, "sstar")
@@ -57,24 +57,11 @@ class Numerics:
         self.groups = _function(derivation, "dimensionless")
         self.small = _function(derivation, "kp_star_small_T")
         self.limits = _function(derivation, "kp_star_limits")
-        self.branches = []
-        self.factors = []
-        for key in ("antisymmetric", "symmetric"):
-            fn = derivation.function(f"dsubdivision_{key}")
-            symbols = derivation.spec.symbols(*fn.inputs)
-            outputs = {o.name: o.expr for o in fn.outputs}
-            for side in ("plus", "minus"):
-                self.branches.append((fn.inputs[:-1], *(sp.lambdify(symbols, outputs[f"{name}_{side}"], "numpy",
-                                                                    cse=True) for name in ("s", "theta"))))
-            d, r, n = derivation.formula(f"dsub_form_{key}").expr
-            lam = sp.Symbol("lambda")
-            names = tuple(p_.name for p_ in derivation.spec.parameters if p_.symbol in sp.Tuple(d, r, n).free_symbols)
-            args = (*derivation.spec.symbols(*names), lam)
-            lead = sp.Poly(d, lam)
-            self.factors.append((names, lead.degree(), sp.lambdify(args[:-1], lead.LC(), "math"),
-                                 *(sp.lambdify(args, e, "numpy") for e in (d, r, n)),
-                                 *(sp.lambdify(args[:-1], sum(sp.Abs(c) for c in sp.Poly(e, lam).all_coeffs()), "math")
-                                   for e in (d, r, n))))
+        self.forms = []
+        for form in derivation.factors():
+            symbols = derivation.spec.symbols(*form.parameters)
+            arrays = [sp.lambdify(symbols, list(c), "math") for c in (form.D, form.R, form.N, form.p, form.rho, form.q)]
+            self.forms.append((form.parameters, form.zeros, form.real, arrays))
         printed = {p.key: errata.parse(p.text, derivation.notation) for p in PRINTED}
         notation = derivation.notation
         self.printed = {}
@@ -88,47 +75,24 @@ class Numerics:
         return float(fn(*[values[n] for n in names]))
 
     def exact_s(self, point: dict, tau: float, cap: float) -> float:
-        """Upper edge of the exact stable interval of s from s = 0+ at delay ``tau``:
-        the first crossing on the D-subdivision curves of both factors and both branches
-        (gains up to ``cap``), NaN if s = 0+ is unstable (checked by the argument principle
-        at a gain below the crossing, where no root has crossed: the smaller of half of it
-        and (1 + alpha + v)/2, which keeps the grid short); +inf without a crossing
-        below ``cap``; None beyond TAU_EXACT (not computed)."""
+        """Upper edge of the exact stable interval of s from s = 0+ at delay ``tau``: the
+        nearest crossing gain s > 0 of either factor of the model's gain–delay form, after
+        the stability next to s = 0+ (:func:`derive.gain_delay._nearest_factors`, the
+        algorithm of the generated ``sstar_exact``); NaN if s = 0+ is unstable; +inf if the
+        edge lies beyond ``cap``; None beyond TAU_EXACT (not computed) or where the search
+        did not resolve."""
         if tau > TAU_EXACT:
             return None
-        best = cap
-        for inputs, gain_of, theta_of in self.branches:
-            args = [point[n] for n in inputs]
-
-            def gain(w, gain_of=gain_of, args=args):
-                value = np.broadcast_to(np.asarray(gain_of(*args, w), float), np.shape(w))
-                return np.where(value > 0, value, np.inf)
-
-            def theta(w, theta_of=theta_of, args=args):
-                return np.broadcast_to(np.asarray(theta_of(*args, w), float), np.shape(w))
-
-            with np.errstate(all="ignore"):
-                best = min(best, float(crossings.first_crossing(gain, theta, [tau], OMEGAS, static_gain=best)[0]))
-        if self.exact_unstable(point, 0.5 * min(best, 1.0 + point["alpha"] + point["v"]), tau):
+        rows = []
+        for names, zeros, real, arrays in self.forms:
+            d, r, n, p, rho, q = (tuple(float(x) for x in a(*[point[k] for k in names])) for a in arrays)
+            rows.append((d, r, n, zeros, p, rho, q, real))
+        _, _, edge, _, status = gain_delay._nearest_factors(tuple(rows), tau, 2, True)
+        if status != gain_delay.OK:
+            return None
+        if edge == 0.0:
             return math.nan
-        return math.inf if best == cap else best
-
-    def exact_unstable(self, point: dict, s: float, tau: float) -> int:
-        """Roots of the exact quasi-polynomial in the right half-plane at ``s``, both factors,
-        by the argument principle (:mod:`derive.quasipolynomial`) on a grid that resolves
-        the phase of e^(-i omega tau) and reaches the frequency beyond which the leading
-        term dominates: there |D - lead lambda^n| + |R + s N| <= (sum of the moduli of their
-        coefficients) omega^(n-1) < |lead| omega^n / 2."""
-        total = 0
-        for names, degree, lead_of, d_of, r_of, n_of, d_size, r_size, n_size in self.factors:
-            args = [{**point, "s": s, "tau": tau}[n] for n in names]
-            lead = lead_of(*args)
-            w_max = max(1.0, 2 * (d_size(*args) - abs(lead) + r_size(*args) + s * n_size(*args)) / abs(lead))
-            w = np.linspace(0.0, w_max, int(min(2e6, max(4001, 8 * w_max * max(tau, 1.0)))))
-            lam = 1j * w
-            values = d_of(*args, lam) + np.exp(-lam * tau) * (r_of(*args, lam) + s * n_of(*args, lam))
-            total += int(quasipolynomial.unstable_count(values, degree, lead))
-        return total
+        return math.inf if edge > cap else edge
 
     def dimensionless(self, values: dict, T: float, kp: float = 1.0) -> dict:
         return self.groups(**{**values, "b": 0.0, "kp": kp, "T": T})
