@@ -71,6 +71,487 @@
 #define FORCESTAB_INF ((forcestab_real)INFINITY)
 #define FORCESTAB_IS_ZERO(x) ((x) <= FORCESTAB_R(0.0) && (x) >= FORCESTAB_R(0.0))  /* x == 0 without -Wfloat-equal */
 
+/* ---- exact crossings of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) (derive/gain_delay.py) ---- */
+
+#define forcestab_cooperating_crossing_EXPANSIONS 64
+#define forcestab_cooperating_crossing_ITERATIONS 64
+#define forcestab_cooperating_crossing_CELLS 262144L
+#define forcestab_cooperating_crossing_PHASE FORCESTAB_R(1.0)
+/* The smallest scan cell relative to its frequency: 256 machine epsilons of the scalar type. */
+#if FORCESTAB_REAL_IS_FLOAT
+#define forcestab_cooperating_crossing_RESOLUTION FORCESTAB_R(3.0517578125e-05)
+#else
+#define forcestab_cooperating_crossing_RESOLUTION FORCESTAB_R(5.684341886080802e-14)
+#endif
+#define forcestab_cooperating_crossing_PI FORCESTAB_R(3.14159265358979323846)
+
+/* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme. */
+static void forcestab_cooperating_crossing_axis(const forcestab_real *c, int len, forcestab_real w, forcestab_real *v)
+{
+    forcestab_real re = FORCESTAB_R(0.0), im = FORCESTAB_R(0.0), dre = FORCESTAB_R(0.0), dim = FORCESTAB_R(0.0);
+    for (int k = len - 1; k >= 0; --k) {
+        const forcestab_real dre1 = re - dim * w, dim1 = im + dre * w;
+        const forcestab_real re1 = c[k] - im * w, im1 = re * w;
+        dre = dre1; dim = dim1; re = re1; im = im1;
+    }
+    v[0] = re; v[1] = im; v[2] = dre; v[3] = dim;
+}
+
+/* The index of the last nonzero coefficient (-1 for the zero polynomial). */
+static int forcestab_cooperating_crossing_degree(const forcestab_real *c, int len)
+{
+    int m = len - 1;
+    while (m >= 0 && FORCESTAB_IS_ZERO(c[m])) --m;
+    return m;
+}
+
+/* Kioustelidis' bound on the positive roots of r of degree m (r[m] > 0), or of its reversal (r[0] > 0). */
+static forcestab_real forcestab_cooperating_crossing_root_bound(const forcestab_real *r, int m, int reverse)
+{
+    const forcestab_real lead = reverse ? r[0] : r[m];
+    forcestab_real bound = FORCESTAB_R(0.0);
+    for (int i = 0; i < m; ++i) {
+        const forcestab_real c = reverse ? r[m - i] : r[i];
+        if (c < FORCESTAB_R(0.0)) bound = FORCESTAB_FMAX(bound, FORCESTAB_POW(-c / lead, FORCESTAB_R(1.0) / (forcestab_real)(m - i)));
+    }
+    return FORCESTAB_R(2.0) * bound;
+}
+
+/* Sum k |c_k| w^(k-1): a bound of |c'(i omega)| for 0 <= omega <= w. */
+static forcestab_real forcestab_cooperating_crossing_slope(const forcestab_real *c, int len, forcestab_real w)
+{
+    forcestab_real s = FORCESTAB_R(0.0);
+    for (int k = len - 1; k > 0; --k) s = s * w + (forcestab_real)k * FORCESTAB_FABS(c[k]);
+    return s;
+}
+
+/* [lo, hi] holding every omega > 0 with |D(i omega)| <= |R(i omega)| + level |N(i omega)|; 0 if there is none. */
+static int forcestab_cooperating_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq, const forcestab_real *rho, int nrho,
+                         forcestab_real level, forcestab_real *lo, forcestab_real *hi)
+{
+    forcestab_real r[6];
+    const int affine = forcestab_cooperating_crossing_degree(rho, nrho) >= 0;
+    const forcestab_real g2 = affine ? FORCESTAB_R(2.0) * level * level : level * level;
+    for (int i = 0; i < np; ++i) {
+        r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0)) - ((affine && i < nrho) ? FORCESTAB_R(2.0) * rho[i] : FORCESTAB_R(0.0));
+    }
+    const int m = forcestab_cooperating_crossing_degree(r, np);
+    if (m < 1 || r[m] <= FORCESTAB_R(0.0)) return 0;
+    const forcestab_real top = forcestab_cooperating_crossing_root_bound(r, m, 0);
+    if (top <= FORCESTAB_R(0.0)) return 0;
+    forcestab_real bottom = FORCESTAB_R(0.0);
+    if (r[0] > FORCESTAB_R(0.0)) {
+        const forcestab_real y = forcestab_cooperating_crossing_root_bound(r, m, 1);
+        if (y <= FORCESTAB_R(0.0)) return 0;
+        bottom = FORCESTAB_R(1.0) / y;
+    }
+    *lo = FORCESTAB_SQRT(bottom);
+    *hi = FORCESTAB_SQRT(top);
+    return 1;
+}
+
+/* w^m for a small integer m >= 0. */
+static forcestab_real forcestab_cooperating_crossing_power(forcestab_real w, int m)
+{
+    forcestab_real v = FORCESTAB_R(1.0);
+    for (int i = 0; i < m; ++i) v *= w;
+    return v;
+}
+
+/* At omega = w: the phase carrier i^m (D e^(i w tau) + R) conj(N) (re, im), |D e^(i w tau) + R|, |N|, the phase
+   speed, |D|, |R| (D, R: the form's D and R over lambda^m). */
+static void forcestab_cooperating_crossing_point(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
+                         forcestab_real tau, forcestab_real w, forcestab_real *out)
+{
+    forcestab_real dv[4], rv[4], nv[4];
+    forcestab_cooperating_crossing_axis(d, nd, w, dv);
+    forcestab_cooperating_crossing_axis(r, nr, w, rv);
+    forcestab_cooperating_crossing_axis(n, nn, w, nv);
+    const forcestab_real c = FORCESTAB_COS(w * tau), s = FORCESTAB_SIN(w * tau);
+    const forcestab_real wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
+    const forcestab_real vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
+    const forcestab_real dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
+    const forcestab_real aw2 = wr * wr + wi * wi, an2 = nv[0] * nv[0] + nv[1] * nv[1];
+    forcestab_real zr = wr * nv[0] + wi * nv[1], zi = wi * nv[0] - wr * nv[1];
+    for (int i = 0; i < m % 4; ++i) {
+        const forcestab_real t = zr;
+        zr = -zi;
+        zi = t;
+    }
+    forcestab_real speed = FORCESTAB_R(0.0);
+    if (aw2 > FORCESTAB_R(0.0)) speed = (dwr * wr + dwi * wi) / aw2;
+    if (an2 > FORCESTAB_R(0.0)) speed -= (nv[2] * nv[0] + nv[3] * nv[1]) / an2;
+    out[0] = zr;
+    out[1] = zi;
+    out[2] = FORCESTAB_SQRT(aw2);
+    out[3] = FORCESTAB_SQRT(an2);
+    out[4] = speed;
+    out[5] = FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1]);
+    out[6] = FORCESTAB_SQRT(rv[0] * rv[0] + rv[1] * rv[1]);
+}
+
+/* Note a crossing of |gain| on side (0: g < 0, 1: g > 0) at omega = w if it is nearer. */
+static void forcestab_cooperating_crossing_record(forcestab_real *best, int side, forcestab_real gain, forcestab_real w)
+{
+    if (gain < best[2 * side]) {
+        best[2 * side] = gain;
+        best[2 * side + 1] = w;
+    }
+}
+
+/* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
+static forcestab_real forcestab_cooperating_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
+                            forcestab_real tau, forcestab_real a, forcestab_real fa, forcestab_real b, forcestab_real fb)
+{
+    forcestab_real v[7];
+    for (int it = 0; it < forcestab_cooperating_crossing_ITERATIONS; ++it) {
+        forcestab_real c = b - fb * (b - a) / (fb - fa);
+        if (!(FORCESTAB_FMIN(a, b) < c && c < FORCESTAB_FMAX(a, b))) c = a + FORCESTAB_R(0.5) * (b - a);
+        forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, c, v);
+        const forcestab_real fc = v[1] / (v[2] * v[3]);
+        if (FORCESTAB_IS_ZERO(fc)) return c;
+        if ((fc > FORCESTAB_R(0.0)) == (fb > FORCESTAB_R(0.0))) {
+            fa *= FORCESTAB_R(0.5);
+        } else {
+            a = b;
+            fa = fb;
+        }
+        b = c;
+        fb = fc;
+        if (FORCESTAB_FABS(b - a) <= FORCESTAB_R(4.0) * FORCESTAB_EPSILON * FORCESTAB_FABS(b)) break;
+    }
+    return b;
+}
+
+/* The next cell width from omega = w (PHASE at the local speed, or past the next multiple of pi). */
+static forcestab_real forcestab_cooperating_crossing_step(forcestab_real zr, forcestab_real zi, forcestab_real speed, forcestab_real hmin)
+{
+    if (FORCESTAB_IS_ZERO(speed)) return FORCESTAB_INF;
+    const forcestab_real u = FORCESTAB_ATAN2(zi, zr);
+    const forcestab_real dist = speed > FORCESTAB_R(0.0) ? forcestab_cooperating_crossing_PI * (FORCESTAB_FLOOR(u / forcestab_cooperating_crossing_PI) + FORCESTAB_R(1.0)) - u
+                                    : u - forcestab_cooperating_crossing_PI * (FORCESTAB_CEIL(u / forcestab_cooperating_crossing_PI) - FORCESTAB_R(1.0));
+    const forcestab_real turn = FORCESTAB_FMIN(forcestab_cooperating_crossing_PHASE, FORCESTAB_R(1.25) * dist);
+    return FORCESTAB_FMAX(turn / FORCESTAB_FABS(speed), hmin);
+}
+
+/* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); -1 past the budget. */
+static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
+                        forcestab_real tau, forcestab_real a, forcestab_real b, forcestab_real *best, long used)
+{
+    forcestab_real buffers[2][7];
+    forcestab_real *v = buffers[0], *v2 = buffers[1];
+    const int affine = forcestab_cooperating_crossing_degree(r, nr) >= 0;
+    forcestab_real w = a;
+    forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
+    forcestab_real h = forcestab_cooperating_crossing_step(v[0], v[1], v[4], forcestab_cooperating_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_cooperating_crossing_RESOLUTION * b));
+    while (w < b) {
+        if (++used > forcestab_cooperating_crossing_CELLS) return -1;
+        const forcestab_real hmin = forcestab_cooperating_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_cooperating_crossing_RESOLUTION * b);
+        const forcestab_real x = FORCESTAB_FMIN(w + h, b);
+        h = x - w;
+        const forcestab_real sd = forcestab_cooperating_crossing_slope(d, nd, x), sr = forcestab_cooperating_crossing_slope(r, nr, x), sn = forcestab_cooperating_crossing_slope(n, nn, x);
+        const forcestab_real ur = v[6] + h * sr;
+        const forcestab_real lw = v[2] - h * (sd + sr + (affine ? tau * (v[5] + h * sd) : FORCESTAB_R(0.0)));
+        const forcestab_real ln = v[3] - h * sn;
+        const forcestab_real glb = forcestab_cooperating_crossing_power(w, m) * FORCESTAB_FMAX(lw, FORCESTAB_R(0.0)) / (v[3] + h * sn);
+        if (glb >= FORCESTAB_FMAX(best[0], best[2])) {
+            w = x;
+            forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
+            h = forcestab_cooperating_crossing_step(v[0], v[1], v[4], hmin);
+            continue;
+        }
+        const forcestab_real bound = (lw > FORCESTAB_R(0.0) && ln > FORCESTAB_R(0.0))
+                                     ? tau * (FORCESTAB_R(1.0) + ur / lw) + (sd + sr) / lw + sn / ln : FORCESTAB_INF;
+        if (bound * h > forcestab_cooperating_crossing_PHASE) {
+            if (h > hmin) {
+                h *= FORCESTAB_R(0.5);
+                continue;
+            }
+            if (lw <= FORCESTAB_R(0.0) || ln <= FORCESTAB_R(0.0)) return -1;
+            forcestab_cooperating_crossing_record(best, 0, glb, w);
+            forcestab_cooperating_crossing_record(best, 1, glb, w);
+        } else {
+            const int side = v[0] < FORCESTAB_R(0.0) ? 1 : 0;
+            forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, x, v2);
+            if (FORCESTAB_IS_ZERO(v2[1])) {
+                forcestab_cooperating_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0, forcestab_cooperating_crossing_power(x, m) * v2[2] / v2[3], x);
+            } else if (!FORCESTAB_IS_ZERO(v[1]) && (v[1] > FORCESTAB_R(0.0)) != (v2[1] > FORCESTAB_R(0.0))) {
+                if (glb < best[2 * side]) {
+                    forcestab_real vc[7];
+                    const forcestab_real c = forcestab_cooperating_crossing_refine(d, nd, r, nr, n, nn, m, tau, w, v[1] / (v[2] * v[3]), x,
+                                                   v2[1] / (v2[2] * v2[3]));
+                    forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, c, vc);
+                    forcestab_cooperating_crossing_record(best, side, forcestab_cooperating_crossing_power(c, m) * vc[2] / vc[3], c);
+                }
+            } else if (!FORCESTAB_IS_ZERO(v[1]) && glb < best[2 * side]) {
+                const forcestab_real u = FORCESTAB_ATAN2(v[1], v[0]);
+                forcestab_real turn = FORCESTAB_ATAN2(v2[1], v2[0]) - u;
+                turn -= FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI * FORCESTAB_FLOOR((turn + forcestab_cooperating_crossing_PI) / (FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI));
+                const forcestab_real mid = u + FORCESTAB_R(0.5) * turn, half = FORCESTAB_R(0.5) * bound * h;
+                if (FORCESTAB_CEIL((mid - half) / forcestab_cooperating_crossing_PI) <= FORCESTAB_FLOOR((mid + half) / forcestab_cooperating_crossing_PI)) {
+                    if (h > hmin) {
+                        h *= FORCESTAB_R(0.5);
+                        continue;
+                    }
+                    forcestab_cooperating_crossing_record(best, side, glb, w);
+                }
+            }
+            forcestab_real *spare = v;
+            v = v2;
+            v2 = spare;
+            w = x;
+            h = forcestab_cooperating_crossing_step(v[0], v[1], v[4], hmin);
+            continue;
+        }
+        w = x;
+        forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
+        h = forcestab_cooperating_crossing_step(v[0], v[1], v[4], hmin);
+    }
+    return used;
+}
+
+/* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2. */
+static long forcestab_cooperating_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real a, forcestab_real b,
+                             forcestab_real *best, long used)
+{
+    const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0), FORCESTAB_CEIL(a * tau / forcestab_cooperating_crossing_PI)), k1 = FORCESTAB_CEIL(b * tau / forcestab_cooperating_crossing_PI) - FORCESTAB_R(1.0);
+    if (k1 - k0 + (forcestab_real)used > (forcestab_real)forcestab_cooperating_crossing_CELLS) return -1;
+    for (forcestab_real k = k0; k <= k1; k += FORCESTAB_R(1.0)) {
+        forcestab_real dv[4], nv[4];
+        const forcestab_real w = k * forcestab_cooperating_crossing_PI / tau;
+        forcestab_cooperating_crossing_axis(d, nd, w, dv);
+        forcestab_cooperating_crossing_axis(n, nn, w, nv);
+        const forcestab_real den = nv[0] * nv[0] + nv[1] * nv[1];
+        if (den > FORCESTAB_R(0.0)) {
+            forcestab_real g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
+            if (FORCESTAB_FMOD(k, FORCESTAB_R(2.0)) < FORCESTAB_R(0.5)) g = -g;
+            if (!FORCESTAB_IS_ZERO(g)) forcestab_cooperating_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g), w);
+        }
+        ++used;
+    }
+    return used;
+}
+
+/* A first gain level for the window: |D/N| = w^m |D~/N| at omega = pi/tau (1 where that is not finite and positive). */
+static forcestab_real forcestab_cooperating_crossing_first_level(const forcestab_real *d, int nd, const forcestab_real *n, int nn, int m, forcestab_real tau)
+{
+    forcestab_real dv[4], nv[4];
+    const forcestab_real w = tau > FORCESTAB_R(0.0) ? forcestab_cooperating_crossing_PI / tau : FORCESTAB_R(1.0);
+    forcestab_cooperating_crossing_axis(d, nd, w, dv);
+    forcestab_cooperating_crossing_axis(n, nn, w, nv);
+    const forcestab_real level = (!FORCESTAB_IS_ZERO(nv[0]) || !FORCESTAB_IS_ZERO(nv[1]))
+                         ? forcestab_cooperating_crossing_power(w, m) * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1]) / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1])
+                         : FORCESTAB_INF;
+    return (level > FORCESTAB_R(0.0) && level < FORCESTAB_INF) ? level : FORCESTAB_R(1.0);
+}
+
+/* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
+   2 for g+, 3 for both; NaN for a side not asked). Returns 0, or 1 (LIMIT) past the budget. */
+static int forcestab_cooperating_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
+                                const forcestab_real *p, int np, const forcestab_real *rho, int nrho, const forcestab_real *q, int nq,
+                                forcestab_real tau, int real, int sides, forcestab_real *out)
+{
+    forcestab_real best[4] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0), (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0)};
+    const forcestab_real w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_R(0.0));
+    if (m == 0 && !FORCESTAB_IS_ZERO(n[0]) && !FORCESTAB_IS_ZERO(w0)) {
+        const forcestab_real g0 = -w0 / n[0];
+        forcestab_cooperating_crossing_record(best, g0 > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g0), FORCESTAB_R(0.0));
+    }
+    forcestab_real level = forcestab_cooperating_crossing_first_level(d, nd, n, nn, m, tau);
+    forcestab_real lo = -FORCESTAB_R(1.0), hi = -FORCESTAB_R(1.0);
+    long used = 0;
+    for (int e = 0; e < forcestab_cooperating_crossing_EXPANSIONS; ++e) {
+        forcestab_real a, b;
+        if (forcestab_cooperating_crossing_window(p, np, q, nq, rho, nrho, level, &a, &b)) {
+            forcestab_real pieces[4];
+            int count;
+            if (lo < FORCESTAB_R(0.0)) {
+                pieces[0] = a; pieces[1] = b; count = 1;
+                lo = a; hi = b;
+            } else {
+                pieces[0] = a; pieces[1] = lo; pieces[2] = hi; pieces[3] = b; count = 2;
+                lo = FORCESTAB_FMIN(lo, a); hi = FORCESTAB_FMAX(hi, b);
+            }
+            for (int i = 0; i < count; ++i) {
+                if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
+                    used = real ? forcestab_cooperating_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i], pieces[2 * i + 1], best, used)
+                                : forcestab_cooperating_crossing_scan(d, nd, r, nr, n, nn, m, tau, pieces[2 * i], pieces[2 * i + 1], best, used);
+                }
+            }
+            if (used < 0) return 1;
+        }
+        if (best[0] <= level && best[2] <= level) break;
+        level = (best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF) ? FORCESTAB_FMAX(FORCESTAB_R(2.0) * level, FORCESTAB_FMAX(best[0], best[2])) : FORCESTAB_R(2.0) * level;
+        if (!(level < FORCESTAB_INF)) return 1;
+    }
+    if (tau > FORCESTAB_R(0.0) && !(best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)) return 1;
+    if (!(sides & 1)) best[0] = best[1] = FORCESTAB_NAN;
+    if (!(sides & 2)) best[2] = best[3] = FORCESTAB_NAN;
+    out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
+    return 0;
+}
+
+/* The level-th derivative at x of the polynomial c of degree m (ascending). */
+static forcestab_real forcestab_cooperating_crossing_derivative(const forcestab_real *c, int m, int level, forcestab_real x)
+{
+    forcestab_real s = FORCESTAB_R(0.0);
+    for (int i = m; i >= level; --i) {
+        forcestab_real factor = FORCESTAB_R(1.0);
+        for (int j = i - level + 1; j <= i; ++j) factor *= (forcestab_real)j;
+        s = s * x + factor * c[i];
+    }
+    return s;
+}
+
+/* The root of the level-th derivative of c on [a, b] (monotone, value fa at a, sign change), to adjacent doubles. */
+static forcestab_real forcestab_cooperating_crossing_bisect_monotone(const forcestab_real *c, int m, int level, forcestab_real a, forcestab_real fa, forcestab_real b)
+{
+    for (int it = 0; it < forcestab_cooperating_crossing_ITERATIONS; ++it) {
+        const forcestab_real mid = a + FORCESTAB_R(0.5) * (b - a);
+        if (!(a < mid && mid < b)) break;
+        const forcestab_real fm = forcestab_cooperating_crossing_derivative(c, m, level, mid);
+        if (FORCESTAB_IS_ZERO(fm)) return mid;
+        if ((fm > FORCESTAB_R(0.0)) == (fa > FORCESTAB_R(0.0))) {
+            a = mid;
+            fa = fm;
+        } else {
+            b = mid;
+        }
+    }
+    return a + FORCESTAB_R(0.5) * (b - a);
+}
+
+/* The positive roots of r (ascending coefficients), increasing, into roots: each between consecutive roots of
+   its derivative, from the linear derivative up (level 0 writes roots itself: buffers alternate, no copies). */
+static int forcestab_cooperating_crossing_positive_roots(const forcestab_real *r, int len, forcestab_real *roots)
+{
+    const int m = forcestab_cooperating_crossing_degree(r, len);
+    if (m < 1) return 0;
+    forcestab_real top[6], other[6];
+    const forcestab_real sign = r[m] > FORCESTAB_R(0.0) ? FORCESTAB_R(1.0) : -FORCESTAB_R(1.0);
+    for (int i = 0; i <= m; ++i) top[i] = sign * r[i];
+    const forcestab_real hi = forcestab_cooperating_crossing_root_bound(top, m, 0);
+    if (hi <= FORCESTAB_R(0.0)) return 0;
+    int count = 0;
+    for (int level = m - 1; level >= 0; --level) {
+        const forcestab_real *previous = (level % 2) ? roots : other;
+        forcestab_real *found = (level % 2) ? other : roots;
+        int nfound = 0;
+        for (int i = 0; i <= count; ++i) {
+            const forcestab_real a = i > 0 ? previous[i - 1] : FORCESTAB_R(0.0), b = i < count ? previous[i] : hi;
+            const forcestab_real fa = forcestab_cooperating_crossing_derivative(top, m, level, a), fb = forcestab_cooperating_crossing_derivative(top, m, level, b);
+            if (FORCESTAB_IS_ZERO(fa) && a > FORCESTAB_R(0.0)) {
+                found[nfound++] = a;
+            } else if (!FORCESTAB_IS_ZERO(fa) && !FORCESTAB_IS_ZERO(fb) && (fa > FORCESTAB_R(0.0)) != (fb > FORCESTAB_R(0.0))) {
+                found[nfound++] = forcestab_cooperating_crossing_bisect_monotone(top, m, level, a, fa, b);
+            }
+        }
+        count = nfound;
+    }
+    return count;
+}
+
+/* The number of roots of c (ascending coefficients) with Re > 0: sign changes of Routh's first column; -1 on a
+   zero pivot or for the zero polynomial. */
+static int forcestab_cooperating_crossing_routh_count(const forcestab_real *c, int len)
+{
+    const int m = forcestab_cooperating_crossing_degree(c, len);
+    if (m < 0) return -1;
+    forcestab_real rows[3][6];
+    forcestab_real *row0 = rows[0], *row1 = rows[1], *next = rows[2];
+    int n0 = m / 2 + 1, n1 = (m + 1) / 2;
+    for (int i = 0; i < n0; ++i) row0[i] = c[m - 2 * i];
+    for (int i = 0; i < n1; ++i) row1[i] = c[m - 1 - 2 * i];
+    if (n1 == 0) row1[n1++] = FORCESTAB_R(0.0);
+    int sign = c[m] > FORCESTAB_R(0.0);
+    int changes = 0;
+    for (int it = 0; it < m; ++it) {
+        if (FORCESTAB_IS_ZERO(row1[0])) return -1;
+        if ((row1[0] > FORCESTAB_R(0.0)) != sign) {
+            ++changes;
+            sign = !sign;
+        }
+        int nn = n0 - 1;
+        for (int i = 0; i < nn; ++i) next[i] = row0[i + 1] - row0[0] * (i + 1 < n1 ? row1[i + 1] : FORCESTAB_R(0.0)) / row1[0];
+        if (nn == 0) next[nn++] = FORCESTAB_R(0.0);
+        forcestab_real *spare = row0;
+        row0 = row1;
+        n0 = n1;
+        row1 = next;
+        n1 = nn;
+        next = spare;
+    }
+    return changes;
+}
+
+/* At x = omega^2 (a root of |D|^2 - g^2 |N|^2): out = (omega, the smallest delay theta/omega >= 0 of the crossing). */
+static void forcestab_cooperating_crossing_crossing_frequency(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real g, forcestab_real x,
+                                      forcestab_real *out)
+{
+    forcestab_real dv[4], nv[4];
+    const forcestab_real w = FORCESTAB_SQRT(x);
+    forcestab_cooperating_crossing_axis(d, nd, w, dv);
+    forcestab_cooperating_crossing_axis(n, nn, w, nv);
+    forcestab_real theta = -FORCESTAB_ATAN2(-(dv[1] * nv[0] - dv[0] * nv[1]) / g, -(dv[0] * nv[0] + dv[1] * nv[1]) / g);
+    if (theta < FORCESTAB_R(0.0)) theta += FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI;
+    out[0] = w;
+    out[1] = FORCESTAB_FABS(theta) / w;
+}
+
+/* Whether D + e^(-lambda tau) (R + g N) is stable for g -> 0+ at the delay tau: 1 stable, 0 unstable, -1 undecided
+   (d, r, n: D~, R~, N; p, rho: |D|^2, |R|^2 in omega^2). */
+static int forcestab_cooperating_crossing_lower_stable(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int m,
+                               const forcestab_real *p, int np, const forcestab_real *rho, int nrho, forcestab_real tau)
+{
+    forcestab_real c[6], e[6], roots[6];
+    if (m > 1) return -1;
+    for (int i = 0; i < nd; ++i) c[i] = d[i] + (i < nr ? r[i] : FORCESTAB_R(0.0));
+    int count = forcestab_cooperating_crossing_routh_count(c, nd);
+    if (count < 0) return -1;
+    if (m == 1) {
+        if (FORCESTAB_IS_ZERO(c[0]) || FORCESTAB_IS_ZERO(n[0])) return -1;
+        if ((n[0] > FORCESTAB_R(0.0)) != (c[0] > FORCESTAB_R(0.0))) ++count;
+    }
+    const int ne = np - m;
+    for (int i = 0; i < ne; ++i) e[i] = p[i + m] - (i + m < nrho ? rho[i + m] : FORCESTAB_R(0.0));
+    const int found = forcestab_cooperating_crossing_positive_roots(e, ne, roots);
+    const int de = forcestab_cooperating_crossing_degree(e, ne);
+    for (int i = 0; i < found; ++i) {
+        forcestab_real wt[2];
+        const forcestab_real slope = forcestab_cooperating_crossing_derivative(e, de, 1, roots[i]);
+        if (FORCESTAB_IS_ZERO(slope)) return -1;
+        forcestab_cooperating_crossing_crossing_frequency(d, nd, r, nr, FORCESTAB_R(1.0), roots[i], wt);
+        const forcestab_real turns = (tau - wt[1]) * wt[0] / (FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI);
+        if (FORCESTAB_FABS(turns - FORCESTAB_FLOOR(turns + FORCESTAB_R(0.5))) <= FORCESTAB_R(1e-9) * FORCESTAB_FMAX(FORCESTAB_R(1.0), FORCESTAB_FABS(turns))) return -1;
+        if (turns > FORCESTAB_R(0.0)) {
+            const int k = (int)FORCESTAB_FLOOR(turns) + 1;
+            count += slope > FORCESTAB_R(0.0) ? 2 * k : -2 * k;
+        }
+    }
+    if (count < 0) return -1;
+    return count == 0 ? 1 : 0;
+}
+
+/* One factor of a product into best (g-, w-, g+, w+, running: the nearest crossing of any factor on each side).
+   Returns 0, or 1 (LIMIT) past the budget. */
+static int forcestab_cooperating_crossing_nearest_factor(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
+                                 const forcestab_real *p, int np, const forcestab_real *rho, int nrho, const forcestab_real *q, int nq,
+                                 forcestab_real tau, int real, int sides, forcestab_real *best)
+{
+    forcestab_real found[4];
+    if (forcestab_cooperating_crossing_nearest_gains(d, nd, r, nr, n, nn, m, p, np, rho, nrho, q, nq, tau, real, sides, found) != 0) return 1;
+    if ((sides & 1) && found[0] > best[0]) {
+        best[0] = found[0];
+        best[1] = found[1];
+    }
+    if ((sides & 2) && found[2] < best[2]) {
+        best[2] = found[2];
+        best[3] = found[3];
+    }
+    return 0;
+}
+
+
 /* Characteristic polynomial F8 = F3 F5 of (17) with the first-order delay model (9). Eq. (18). */
 int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8)
 {
@@ -3135,6 +3616,214 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
     }
     *s_max = lo;
     *s_unstable = top;
+    return FORCESTAB_OK;
+}
+
+/* Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7), (18). */
+int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *sstar_exact, forcestab_real *omega_exact)
+{
+    int status = FORCESTAB_OK;
+    if (!sstar_exact || !omega_exact) {
+        if (sstar_exact) *sstar_exact = FORCESTAB_NAN;
+        if (omega_exact) *omega_exact = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(v) && v >= 0)) status = 5;
+    else if (!(isfinite(tau) && tau > 0)) status = 6;
+
+    if (status != FORCESTAB_OK) {
+        *sstar_exact = FORCESTAB_NAN;
+        *omega_exact = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = beta*f;
+        const forcestab_real w1 = (alpha*alpha);
+        const forcestab_real w2 = (beta*beta);
+        const forcestab_real w3 = 2*alpha;
+        const forcestab_real w4 = beta*w3;
+        const forcestab_real w5 = (f*f);
+        const forcestab_real w6 = (v*v);
+        const forcestab_real w7 = 2*v;
+        const forcestab_real w8 = w0*w7;
+        const forcestab_real w9 = w2*w5;
+        const forcestab_real w10 = 2*beta;
+        const forcestab_real w11 = 4*w1;
+        const forcestab_real w12 = 4*mu;
+        const forcestab_real w13 = (mu*mu);
+        const forcestab_real w14 = 4*w2;
+        const forcestab_real w15 = -w12 + w14;
+
+        const forcestab_real d_[3] = {1, alpha + beta, 1};
+        const forcestab_real r_[2] = {f, v + w0};
+        const forcestab_real n_[1] = {1};
+        const forcestab_real p_[3] = {1, w1 + w2 + w4 - 2, 1};
+        const forcestab_real rho_[2] = {w5, w6 + w8 + w9};
+        const forcestab_real q_[1] = {1};
+        const forcestab_real d1_[4] = {w3, mu + w4 + 2, alpha*mu + beta*mu + w10, mu};
+        const forcestab_real r1_[3] = {w7, f*mu + v*w10, mu*v + mu*w0};
+        const forcestab_real n1_[3] = {2, w10, mu};
+        const forcestab_real p1_[5] = {0, w11, -mu*w11 + w11*w2 + w12 + w13 + 4, w1*w13 + w12*w2 + w13*w2 + w13*w4 - 2*w13 + w15, w13};
+        const forcestab_real rho1_[4] = {0, 4*w6, -w12*w6 + w13*w5 + w14*w6, w13*w6 + w13*w8 + w13*w9};
+        const forcestab_real q1_[3] = {4, w15, w13};
+        const forcestab_real at_ = tau;
+        forcestab_real found_[4];
+        int lower_ = 1;
+        if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d_, 3, r_, 2, n_, 0, p_, 3, rho_, 2, at_);
+        if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4, at_);
+        if (lower_ < 0) {
+            *sstar_exact = FORCESTAB_NAN;
+            *omega_exact = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_R(0.0);
+        if (lower_ == 1) {
+        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF; found_[3] = FORCESTAB_R(0.0);
+        if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2, found_) != 0) {
+            *sstar_exact = FORCESTAB_NAN;
+            *omega_exact = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2, found_) != 0) {
+            *sstar_exact = FORCESTAB_NAN;
+            *omega_exact = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        }
+        {
+            const forcestab_real g_plus_ = found_[2];
+            const forcestab_real omega_plus_ = found_[3];
+            *sstar_exact = g_plus_;
+            *omega_exact = omega_plus_;
+        }
+    }
+    return FORCESTAB_OK;
+}
+
+/* Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7), (18), (16). */
+int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_star_exact, forcestab_real *omega_star)
+{
+    int status = FORCESTAB_OK;
+    if (!kp_star_exact || !omega_star) {
+        if (kp_star_exact) *kp_star_exact = FORCESTAB_NAN;
+        if (omega_star) *omega_star = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(C1) && C1 > 0)) status = 1;
+    else if (!(isfinite(C2) && C2 > 0)) status = 2;
+    else if (!(isfinite(rho) && rho > 0)) status = 3;
+    else if (!(isfinite(J) && J > 0)) status = 4;
+    else if (!(isfinite(k) && k > 0)) status = 5;
+    else if (!(isfinite(M0) && M0 > 0)) status = 6;
+    else if (!(isfinite(b) && b >= 0)) status = 7;
+    else if (!(isfinite(kV) && kV >= 0)) status = 8;
+    else if (!(isfinite(kF) && kF >= 0)) status = 9;
+    else if (!(isfinite(T) && T > 0)) status = 10;
+
+    if (status != FORCESTAB_OK) {
+        *kp_star_exact = FORCESTAB_NAN;
+        *omega_star = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(J));
+        const forcestab_real w1 = FORCESTAB_SQRT(k);
+        const forcestab_real w2 = (FORCESTAB_R(1.0)/w1);
+        const forcestab_real w3 = w0*w2;
+        const forcestab_real w4 = b*rho;
+        const forcestab_real w5 = w3*w4;
+        const forcestab_real w6 = (FORCESTAB_R(1.0)/rho);
+        const forcestab_real w7 = C2*w3*w6;
+        const forcestab_real w8 = C1*kF;
+        const forcestab_real w9 = C1*kV;
+        const forcestab_real w10 = w3*w9;
+        const forcestab_real w11 = b*w8;
+        const forcestab_real w12 = (FORCESTAB_R(1.0)/J);
+        const forcestab_real w13 = (FORCESTAB_R(1.0)/k);
+        const forcestab_real w14 = w12*w13;
+        const forcestab_real w15 = 2*w14;
+        const forcestab_real w16 = b*w15;
+        const forcestab_real w17 = C2*w16;
+        const forcestab_real w18 = (rho*rho);
+        const forcestab_real w19 = (FORCESTAB_R(1.0)/w18);
+        const forcestab_real w20 = (C2*C2);
+        const forcestab_real w21 = w14*w19*w20;
+        const forcestab_real w22 = w12*w18;
+        const forcestab_real w23 = (b*b);
+        const forcestab_real w24 = w13*w23;
+        const forcestab_real w25 = w22*w24;
+        const forcestab_real w26 = (C1*C1);
+        const forcestab_real w27 = (kF*kF)*w26;
+        const forcestab_real w28 = (kV*kV)*w26;
+        const forcestab_real w29 = w14*w28;
+        const forcestab_real w30 = kF*kV*w26;
+        const forcestab_real w31 = w24*w27;
+        const forcestab_real w32 = M0*w22;
+        const forcestab_real w33 = 2*w5;
+        const forcestab_real w34 = M0*w2/(J*FORCESTAB_SQRT(J));
+        const forcestab_real w35 = w18*w34;
+        const forcestab_real w36 = 4*w32;
+        const forcestab_real w37 = (rho*rho*rho*rho);
+        const forcestab_real w38 = (FORCESTAB_R(1.0)/(J*J));
+        const forcestab_real w39 = (M0*M0);
+        const forcestab_real w40 = w38*w39;
+        const forcestab_real w41 = w37*w40;
+        const forcestab_real w42 = w13*w20;
+        const forcestab_real w43 = 4*w38;
+        const forcestab_real w44 = M0*w43;
+        const forcestab_real w45 = w23*w43/(k*k);
+        const forcestab_real w46 = w39/(J*J*J);
+        const forcestab_real w47 = w37*w46;
+        const forcestab_real w48 = 2*b*w13*w47;
+        const forcestab_real w49 = w13*w28;
+
+        const forcestab_real d_[3] = {1, w5 + w7, 1};
+        const forcestab_real r_[2] = {w6*w8, w10 + w11*w3};
+        const forcestab_real n_[1] = {1};
+        const forcestab_real p_[3] = {1, w17 + w21 + w25 - 2, 1};
+        const forcestab_real rho_[2] = {w19*w27, w12*w31 + w16*w30 + w29};
+        const forcestab_real q_[1] = {1};
+        const forcestab_real d1_[4] = {2*w7, w17 + w32 + 2, C2*rho*w34 + b*(rho*rho*rho)*w34 + w33, w32};
+        const forcestab_real r1_[3] = {2*w10, M0*rho*w12*w8 + w15*w4*w9, w11*w35 + w35*w9};
+        const forcestab_real n1_[3] = {2, w33, w32};
+        const forcestab_real p1_[5] = {0, 4*w21, w20*w45 + w36 + w41 - w42*w44 + 4, C2*w48 + (rho*rho*rho*rho*rho*rho)*w24*w46 + w18*w42*w46 + w24*w37*w44 + 4*w25 - w36 - 2*w41, w41};
+        const forcestab_real rho1_[4] = {0, 4*w29, w18*w27*w40 + w18*w28*w45 - w18*w44*w49, w30*w48 + w31*w47 + w47*w49};
+        const forcestab_real q1_[3] = {4, 4*w12*w13*w18*w23 - w36, w41};
+        const forcestab_real at_ = T*rho*w0*w1;
+        forcestab_real found_[4];
+        int lower_ = 1;
+        if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d_, 3, r_, 2, n_, 0, p_, 3, rho_, 2, at_);
+        if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4, at_);
+        if (lower_ < 0) {
+            *kp_star_exact = FORCESTAB_NAN;
+            *omega_star = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_R(0.0);
+        if (lower_ == 1) {
+        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF; found_[3] = FORCESTAB_R(0.0);
+        if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2, found_) != 0) {
+            *kp_star_exact = FORCESTAB_NAN;
+            *omega_star = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2, found_) != 0) {
+            *kp_star_exact = FORCESTAB_NAN;
+            *omega_star = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        }
+        {
+            const forcestab_real g_plus_ = found_[2];
+            const forcestab_real omega_plus_ = found_[3];
+            *kp_star_exact = g_plus_*k*rho/C1;
+            *omega_star = FORCESTAB_SQRT(k)*omega_plus_*rho/FORCESTAB_SQRT(J);
+        }
+    }
     return FORCESTAB_OK;
 }
 

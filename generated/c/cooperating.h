@@ -10,6 +10,10 @@
  * No floating-point exception (invalid, division by zero, overflow) and no errno
  * at inputs inside the accurate domain (in double; the float build states per function
  * where it was measured to overflow).
+ *
+ * Exact (the true delay, by D-subdivision, no eigenvalue solver):
+ *   forcestab_cooperating_sstar_exact: upper edge sstar_exact of the stable interval of s
+ *   forcestab_cooperating_kp_star_exact: upper edge kp_star_exact of the stable interval of kp
  */
 #ifndef FORCESTAB_COOPERATING_H
 #define FORCESTAB_COOPERATING_H
@@ -944,6 +948,70 @@ int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real
  *         output is NaN.
  */
 int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable);
+
+/**
+ * Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
+ * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
+ *
+ * Exact: the nearest gains g- < 0 < g+ of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) with a root
+ * on the imaginary axis at the delay, over the 2 factors of the characteristic function (the nearest
+ * crossing of any), over every branch k: a scan of the phase of (D(i omega) e^(i omega tau) + R(i
+ * omega)) conj N(i omega) in cells with a bounded turn, each crossing refined by the Illinois method,
+ * in the window of omega outside of which abs D > abs R + G abs N (Kioustelidis' bound on abs D^2 - 2
+ * abs R^2 - 2 G^2 abs N^2), G doubled until the nearest crossing of each sign lies below it; first the
+ * stability for g -> 0+ by Routh's array at zero delay and the crossing delays of D + e^(-lambda tau)
+ * R (0 if it is unstable there). Relative accuracy of the result: 1e-09.
+ *
+ * @param alpha motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
+ * @param beta sensor damping, b/sqrt(M k) = b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu load mass ratio, M0/M = M0 rho^2/J (M0 -> 0 is a singular limit) [1]; domain: mu > 0
+ * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
+ * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
+ * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
+ * @param[out] sstar_exact upper edge of the stable interval from s = 0+ (exact delay): the smallest s > 0 at which a root reaches the imaginary axis; 0: no stable s next to 0 [1]
+ * @param[out] omega_exact dimensionless frequency omega of the critical root i omega (0 if none) [1]
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_EUNDECIDED if the search needed more than 262144 evaluations
+ *         (it refuses rather than guesses);
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *sstar_exact, forcestab_real *omega_exact);
+
+/**
+ * Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
+ * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18), (16).
+ *
+ * Exact: the nearest gains g- < 0 < g+ of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) with a root
+ * on the imaginary axis at the delay, over the 2 factors of the characteristic function (the nearest
+ * crossing of any), over every branch k: a scan of the phase of (D(i omega) e^(i omega tau) + R(i
+ * omega)) conj N(i omega) in cells with a bounded turn, each crossing refined by the Illinois method,
+ * in the window of omega outside of which abs D > abs R + G abs N (Kioustelidis' bound on abs D^2 - 2
+ * abs R^2 - 2 G^2 abs N^2), G doubled until the nearest crossing of each sign lies below it; first the
+ * stability for g -> 0+ by Routh's array at zero delay and the crossing delays of D + e^(-lambda tau)
+ * R (0 if it is unstable there). Relative accuracy of the result: 1e-09.
+ *
+ * @param C1 motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
+ * @param C2 motor damping, (Mp - Mn)/phi_n [N m s]; domain: C2 > 0
+ * @param rho pinion radius over gear reduction, r/j [m]; domain: rho > 0
+ * @param J reduced moment of inertia of arm and rotor, M rho^2 [kg m^2]; domain: J > 0
+ * @param k stiffness of each force sensor [N/m]; domain: k > 0
+ * @param M0 mass of the load [kg]; domain: M0 > 0
+ * @param b damping of each force sensor [N s/m]; domain: b >= 0
+ * @param kV velocity feedback gain [V s/m]; domain: kV >= 0
+ * @param kF force feedback gain [V/N]; domain: kF >= 0
+ * @param T time delay in the control loop [s]; domain: T > 0
+ * @param[out] kp_star_exact critical position gain: stable for 0 < kp < kp_star_exact (exact delay); 0: no stable kp next to 0 [V/m]
+ * @param[out] omega_star angular frequency of the critical vibration (0 if none) [rad/s]
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain, with NaN in every output;
+ *         FORCESTAB_EUNDECIDED if the search needed more than 262144 evaluations
+ *         (it refuses rather than guesses);
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_star_exact, forcestab_real *omega_star);
 
 #ifdef __cplusplus
 }

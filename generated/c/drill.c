@@ -71,7 +71,7 @@
 #define FORCESTAB_INF ((forcestab_real)INFINITY)
 #define FORCESTAB_IS_ZERO(x) ((x) <= FORCESTAB_R(0.0) && (x) >= FORCESTAB_R(0.0))  /* x == 0 without -Wfloat-equal */
 
-/* ---- exact crossings of D(lambda) + g e^(-lambda tau) N(lambda) (derive/gain_delay.py) ---- */
+/* ---- exact crossings of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) (derive/gain_delay.py) ---- */
 
 #define forcestab_drill_crossing_EXPANSIONS 64
 #define forcestab_drill_crossing_ITERATIONS 64
@@ -125,12 +125,16 @@ static forcestab_real forcestab_drill_crossing_slope(const forcestab_real *c, in
     return s;
 }
 
-/* [lo, hi] holding every omega > 0 with |D(i omega)| <= level |N(i omega)|; 0 if there is none. */
-static int forcestab_drill_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq, forcestab_real level, forcestab_real *lo, forcestab_real *hi)
+/* [lo, hi] holding every omega > 0 with |D(i omega)| <= |R(i omega)| + level |N(i omega)|; 0 if there is none. */
+static int forcestab_drill_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq, const forcestab_real *rho, int nrho,
+                         forcestab_real level, forcestab_real *lo, forcestab_real *hi)
 {
     forcestab_real r[5];
-    const forcestab_real g2 = level * level;
-    for (int i = 0; i < np; ++i) r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0));
+    const int affine = forcestab_drill_crossing_degree(rho, nrho) >= 0;
+    const forcestab_real g2 = affine ? FORCESTAB_R(2.0) * level * level : level * level;
+    for (int i = 0; i < np; ++i) {
+        r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0)) - ((affine && i < nrho) ? FORCESTAB_R(2.0) * rho[i] : FORCESTAB_R(0.0));
+    }
     const int m = forcestab_drill_crossing_degree(r, np);
     if (m < 1 || r[m] <= FORCESTAB_R(0.0)) return 0;
     const forcestab_real top = forcestab_drill_crossing_root_bound(r, m, 0);
@@ -146,23 +150,44 @@ static int forcestab_drill_crossing_window(const forcestab_real *p, int np, cons
     return 1;
 }
 
-/* At omega = w: z = D conj(N) e^(i w tau) (re, im), |D|, |N| and the phase speed. */
-static void forcestab_drill_crossing_point(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real w, forcestab_real *out)
+/* w^m for a small integer m >= 0. */
+static forcestab_real forcestab_drill_crossing_power(forcestab_real w, int m)
 {
-    forcestab_real dv[4], nv[4];
+    forcestab_real v = FORCESTAB_R(1.0);
+    for (int i = 0; i < m; ++i) v *= w;
+    return v;
+}
+
+/* At omega = w: the phase carrier i^m (D e^(i w tau) + R) conj(N) (re, im), |D e^(i w tau) + R|, |N|, the phase
+   speed, |D|, |R| (D, R: the form's D and R over lambda^m). */
+static void forcestab_drill_crossing_point(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
+                         forcestab_real tau, forcestab_real w, forcestab_real *out)
+{
+    forcestab_real dv[4], rv[4], nv[4];
     forcestab_drill_crossing_axis(d, nd, w, dv);
+    forcestab_drill_crossing_axis(r, nr, w, rv);
     forcestab_drill_crossing_axis(n, nn, w, nv);
-    const forcestab_real ad2 = dv[0] * dv[0] + dv[1] * dv[1], an2 = nv[0] * nv[0] + nv[1] * nv[1];
-    const forcestab_real ar = dv[0] * nv[0] + dv[1] * nv[1], ai = dv[1] * nv[0] - dv[0] * nv[1];
     const forcestab_real c = FORCESTAB_COS(w * tau), s = FORCESTAB_SIN(w * tau);
-    forcestab_real speed = tau;
-    if (ad2 > FORCESTAB_R(0.0)) speed += (dv[2] * dv[0] + dv[3] * dv[1]) / ad2;
+    const forcestab_real wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
+    const forcestab_real vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
+    const forcestab_real dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
+    const forcestab_real aw2 = wr * wr + wi * wi, an2 = nv[0] * nv[0] + nv[1] * nv[1];
+    forcestab_real zr = wr * nv[0] + wi * nv[1], zi = wi * nv[0] - wr * nv[1];
+    for (int i = 0; i < m % 4; ++i) {
+        const forcestab_real t = zr;
+        zr = -zi;
+        zi = t;
+    }
+    forcestab_real speed = FORCESTAB_R(0.0);
+    if (aw2 > FORCESTAB_R(0.0)) speed = (dwr * wr + dwi * wi) / aw2;
     if (an2 > FORCESTAB_R(0.0)) speed -= (nv[2] * nv[0] + nv[3] * nv[1]) / an2;
-    out[0] = ar * c - ai * s;
-    out[1] = ar * s + ai * c;
-    out[2] = FORCESTAB_SQRT(ad2);
+    out[0] = zr;
+    out[1] = zi;
+    out[2] = FORCESTAB_SQRT(aw2);
     out[3] = FORCESTAB_SQRT(an2);
     out[4] = speed;
+    out[5] = FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1]);
+    out[6] = FORCESTAB_SQRT(rv[0] * rv[0] + rv[1] * rv[1]);
 }
 
 /* Note a crossing of |gain| on side (0: g < 0, 1: g > 0) at omega = w if it is nearer. */
@@ -175,14 +200,14 @@ static void forcestab_drill_crossing_record(forcestab_real *best, int side, forc
 }
 
 /* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
-static forcestab_real forcestab_drill_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real a, forcestab_real fa,
-                            forcestab_real b, forcestab_real fb)
+static forcestab_real forcestab_drill_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
+                            forcestab_real tau, forcestab_real a, forcestab_real fa, forcestab_real b, forcestab_real fb)
 {
-    forcestab_real v[5];
+    forcestab_real v[7];
     for (int it = 0; it < forcestab_drill_crossing_ITERATIONS; ++it) {
         forcestab_real c = b - fb * (b - a) / (fb - fa);
         if (!(FORCESTAB_FMIN(a, b) < c && c < FORCESTAB_FMAX(a, b))) c = a + FORCESTAB_R(0.5) * (b - a);
-        forcestab_drill_crossing_point(d, nd, n, nn, tau, c, v);
+        forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, c, v);
         const forcestab_real fc = v[1] / (v[2] * v[3]);
         if (FORCESTAB_IS_ZERO(fc)) return c;
         if ((fc > FORCESTAB_R(0.0)) == (fb > FORCESTAB_R(0.0))) {
@@ -210,43 +235,53 @@ static forcestab_real forcestab_drill_crossing_step(forcestab_real zr, forcestab
 }
 
 /* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); -1 past the budget. */
-static long forcestab_drill_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real a, forcestab_real b,
-                        forcestab_real *best, long used)
+static long forcestab_drill_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
+                        forcestab_real tau, forcestab_real a, forcestab_real b, forcestab_real *best, long used)
 {
-    forcestab_real buffers[2][5];
+    forcestab_real buffers[2][7];
     forcestab_real *v = buffers[0], *v2 = buffers[1];
+    const int affine = forcestab_drill_crossing_degree(r, nr) >= 0;
     forcestab_real w = a;
-    forcestab_drill_crossing_point(d, nd, n, nn, tau, w, v);
+    forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
     forcestab_real h = forcestab_drill_crossing_step(v[0], v[1], v[4], forcestab_drill_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_drill_crossing_RESOLUTION * b));
     while (w < b) {
         if (++used > forcestab_drill_crossing_CELLS) return -1;
         const forcestab_real hmin = forcestab_drill_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_drill_crossing_RESOLUTION * b);
         const forcestab_real x = FORCESTAB_FMIN(w + h, b);
         h = x - w;
-        const forcestab_real sd = forcestab_drill_crossing_slope(d, nd, x), sn = forcestab_drill_crossing_slope(n, nn, x);
-        const forcestab_real ld = v[2] - h * sd, ln = v[3] - h * sn;
-        const forcestab_real glb = FORCESTAB_FMAX(ld, FORCESTAB_R(0.0)) / (v[3] + h * sn);
-        const forcestab_real bound = (ld > FORCESTAB_R(0.0) && ln > FORCESTAB_R(0.0)) ? tau + sd / ld + sn / ln : FORCESTAB_INF;
+        const forcestab_real sd = forcestab_drill_crossing_slope(d, nd, x), sr = forcestab_drill_crossing_slope(r, nr, x), sn = forcestab_drill_crossing_slope(n, nn, x);
+        const forcestab_real ur = v[6] + h * sr;
+        const forcestab_real lw = v[2] - h * (sd + sr + (affine ? tau * (v[5] + h * sd) : FORCESTAB_R(0.0)));
+        const forcestab_real ln = v[3] - h * sn;
+        const forcestab_real glb = forcestab_drill_crossing_power(w, m) * FORCESTAB_FMAX(lw, FORCESTAB_R(0.0)) / (v[3] + h * sn);
+        if (glb >= FORCESTAB_FMAX(best[0], best[2])) {
+            w = x;
+            forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
+            h = forcestab_drill_crossing_step(v[0], v[1], v[4], hmin);
+            continue;
+        }
+        const forcestab_real bound = (lw > FORCESTAB_R(0.0) && ln > FORCESTAB_R(0.0))
+                                     ? tau * (FORCESTAB_R(1.0) + ur / lw) + (sd + sr) / lw + sn / ln : FORCESTAB_INF;
         if (bound * h > forcestab_drill_crossing_PHASE) {
             if (h > hmin) {
                 h *= FORCESTAB_R(0.5);
                 continue;
             }
-            if (ld <= FORCESTAB_R(0.0) || ln <= FORCESTAB_R(0.0)) return -1;
+            if (lw <= FORCESTAB_R(0.0) || ln <= FORCESTAB_R(0.0)) return -1;
             forcestab_drill_crossing_record(best, 0, glb, w);
             forcestab_drill_crossing_record(best, 1, glb, w);
-        } else if (glb < FORCESTAB_FMAX(best[0], best[2])) {
+        } else {
             const int side = v[0] < FORCESTAB_R(0.0) ? 1 : 0;
-            forcestab_drill_crossing_point(d, nd, n, nn, tau, x, v2);
+            forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, x, v2);
             if (FORCESTAB_IS_ZERO(v2[1])) {
-                forcestab_drill_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0, v2[2] / v2[3], x);
+                forcestab_drill_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0, forcestab_drill_crossing_power(x, m) * v2[2] / v2[3], x);
             } else if (!FORCESTAB_IS_ZERO(v[1]) && (v[1] > FORCESTAB_R(0.0)) != (v2[1] > FORCESTAB_R(0.0))) {
                 if (glb < best[2 * side]) {
-                    forcestab_real vc[5];
-                    const forcestab_real c = forcestab_drill_crossing_refine(d, nd, n, nn, tau, w, v[1] / (v[2] * v[3]), x,
+                    forcestab_real vc[7];
+                    const forcestab_real c = forcestab_drill_crossing_refine(d, nd, r, nr, n, nn, m, tau, w, v[1] / (v[2] * v[3]), x,
                                                    v2[1] / (v2[2] * v2[3]));
-                    forcestab_drill_crossing_point(d, nd, n, nn, tau, c, vc);
-                    forcestab_drill_crossing_record(best, side, vc[2] / vc[3], c);
+                    forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, c, vc);
+                    forcestab_drill_crossing_record(best, side, forcestab_drill_crossing_power(c, m) * vc[2] / vc[3], c);
                 }
             } else if (!FORCESTAB_IS_ZERO(v[1]) && glb < best[2 * side]) {
                 const forcestab_real u = FORCESTAB_ATAN2(v[1], v[0]);
@@ -269,7 +304,7 @@ static long forcestab_drill_crossing_scan(const forcestab_real *d, int nd, const
             continue;
         }
         w = x;
-        forcestab_drill_crossing_point(d, nd, n, nn, tau, w, v);
+        forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
         h = forcestab_drill_crossing_step(v[0], v[1], v[4], hmin);
     }
     return used;
@@ -297,34 +332,37 @@ static long forcestab_drill_crossing_scan_real(const forcestab_real *d, int nd, 
     return used;
 }
 
-/* A first gain level for the window: |D/N| at omega = pi/tau (1 where that is not finite and positive). */
-static forcestab_real forcestab_drill_crossing_first_level(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau)
+/* A first gain level for the window: |D/N| = w^m |D~/N| at omega = pi/tau (1 where that is not finite and positive). */
+static forcestab_real forcestab_drill_crossing_first_level(const forcestab_real *d, int nd, const forcestab_real *n, int nn, int m, forcestab_real tau)
 {
     forcestab_real dv[4], nv[4];
     const forcestab_real w = tau > FORCESTAB_R(0.0) ? forcestab_drill_crossing_PI / tau : FORCESTAB_R(1.0);
     forcestab_drill_crossing_axis(d, nd, w, dv);
     forcestab_drill_crossing_axis(n, nn, w, nv);
     const forcestab_real level = (!FORCESTAB_IS_ZERO(nv[0]) || !FORCESTAB_IS_ZERO(nv[1]))
-                         ? FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1]) / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1]) : FORCESTAB_INF;
+                         ? forcestab_drill_crossing_power(w, m) * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1]) / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1])
+                         : FORCESTAB_INF;
     return (level > FORCESTAB_R(0.0) && level < FORCESTAB_INF) ? level : FORCESTAB_R(1.0);
 }
 
 /* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
    2 for g+, 3 for both; NaN for a side not asked). Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_drill_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *n, int nn, const forcestab_real *p, int np,
-                                const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *out)
+static int forcestab_drill_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
+                                const forcestab_real *p, int np, const forcestab_real *rho, int nrho, const forcestab_real *q, int nq,
+                                forcestab_real tau, int real, int sides, forcestab_real *out)
 {
     forcestab_real best[4] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0), (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0)};
-    if (!FORCESTAB_IS_ZERO(n[0]) && !FORCESTAB_IS_ZERO(d[0])) {
-        const forcestab_real g0 = -d[0] / n[0];
+    const forcestab_real w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_R(0.0));
+    if (m == 0 && !FORCESTAB_IS_ZERO(n[0]) && !FORCESTAB_IS_ZERO(w0)) {
+        const forcestab_real g0 = -w0 / n[0];
         forcestab_drill_crossing_record(best, g0 > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g0), FORCESTAB_R(0.0));
     }
-    forcestab_real level = forcestab_drill_crossing_first_level(d, nd, n, nn, tau);
+    forcestab_real level = forcestab_drill_crossing_first_level(d, nd, n, nn, m, tau);
     forcestab_real lo = -FORCESTAB_R(1.0), hi = -FORCESTAB_R(1.0);
     long used = 0;
     for (int e = 0; e < forcestab_drill_crossing_EXPANSIONS; ++e) {
         forcestab_real a, b;
-        if (forcestab_drill_crossing_window(p, np, q, nq, level, &a, &b)) {
+        if (forcestab_drill_crossing_window(p, np, q, nq, rho, nrho, level, &a, &b)) {
             forcestab_real pieces[4];
             int count;
             if (lo < FORCESTAB_R(0.0)) {
@@ -337,7 +375,7 @@ static int forcestab_drill_crossing_nearest_gains(const forcestab_real *d, int n
             for (int i = 0; i < count; ++i) {
                 if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
                     used = real ? forcestab_drill_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i], pieces[2 * i + 1], best, used)
-                                : forcestab_drill_crossing_scan(d, nd, n, nn, tau, pieces[2 * i], pieces[2 * i + 1], best, used);
+                                : forcestab_drill_crossing_scan(d, nd, r, nr, n, nn, m, tau, pieces[2 * i], pieces[2 * i + 1], best, used);
                 }
             }
             if (used < 0) return 1;
@@ -413,20 +451,26 @@ static int forcestab_drill_crossing_positive_roots(const forcestab_real *r, int 
     return count;
 }
 
-/* Whether every root of c (ascending coefficients) has Re < 0: Routh's first column of one sign, nonzero. */
-static int forcestab_drill_crossing_hurwitz(const forcestab_real *c, int len)
+/* The number of roots of c (ascending coefficients) with Re > 0: sign changes of Routh's first column; -1 on a
+   zero pivot or for the zero polynomial. */
+static int forcestab_drill_crossing_routh_count(const forcestab_real *c, int len)
 {
     const int m = forcestab_drill_crossing_degree(c, len);
-    if (m < 0) return 0;
+    if (m < 0) return -1;
     forcestab_real rows[3][5];
     forcestab_real *row0 = rows[0], *row1 = rows[1], *next = rows[2];
     int n0 = m / 2 + 1, n1 = (m + 1) / 2;
     for (int i = 0; i < n0; ++i) row0[i] = c[m - 2 * i];
     for (int i = 0; i < n1; ++i) row1[i] = c[m - 1 - 2 * i];
     if (n1 == 0) row1[n1++] = FORCESTAB_R(0.0);
-    const int sign = c[m] > FORCESTAB_R(0.0);
+    int sign = c[m] > FORCESTAB_R(0.0);
+    int changes = 0;
     for (int it = 0; it < m; ++it) {
-        if (FORCESTAB_IS_ZERO(row1[0]) || (row1[0] > FORCESTAB_R(0.0)) != sign) return 0;
+        if (FORCESTAB_IS_ZERO(row1[0])) return -1;
+        if ((row1[0] > FORCESTAB_R(0.0)) != sign) {
+            ++changes;
+            sign = !sign;
+        }
         int nn = n0 - 1;
         for (int i = 0; i < nn; ++i) next[i] = row0[i + 1] - row0[0] * (i + 1 < n1 ? row1[i + 1] : FORCESTAB_R(0.0)) / row1[0];
         if (nn == 0) next[nn++] = FORCESTAB_R(0.0);
@@ -437,7 +481,21 @@ static int forcestab_drill_crossing_hurwitz(const forcestab_real *c, int len)
         n1 = nn;
         next = spare;
     }
-    return 1;
+    return changes;
+}
+
+/* At x = omega^2 (a root of |D|^2 - g^2 |N|^2): out = (omega, the smallest delay theta/omega >= 0 of the crossing). */
+static void forcestab_drill_crossing_crossing_frequency(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real g, forcestab_real x,
+                                      forcestab_real *out)
+{
+    forcestab_real dv[4], nv[4];
+    const forcestab_real w = FORCESTAB_SQRT(x);
+    forcestab_drill_crossing_axis(d, nd, w, dv);
+    forcestab_drill_crossing_axis(n, nn, w, nv);
+    forcestab_real theta = -FORCESTAB_ATAN2(-(dv[1] * nv[0] - dv[0] * nv[1]) / g, -(dv[0] * nv[0] + dv[1] * nv[1]) / g);
+    if (theta < FORCESTAB_R(0.0)) theta += FORCESTAB_R(2.0) * forcestab_drill_crossing_PI;
+    out[0] = w;
+    out[1] = FORCESTAB_FABS(theta) / w;
 }
 
 /* out = (tau_m, w_m): stable for 0 <= tau < tau_m at the gain g; (inf, 0) if no root ever reaches the axis.
@@ -447,24 +505,39 @@ static int forcestab_drill_crossing_delay_margin(const forcestab_real *d, int nd
 {
     forcestab_real c[5], r[5], roots[5];
     for (int i = 0; i < nd; ++i) c[i] = d[i] + g * (i < nn ? n[i] : FORCESTAB_R(0.0));
-    if (!forcestab_drill_crossing_hurwitz(c, nd)) return 2;
+    if (forcestab_drill_crossing_routh_count(c, nd) != 0) return 2;
     for (int i = 0; i < np; ++i) r[i] = p[i] - g * g * (i < nq ? q[i] : FORCESTAB_R(0.0));
     const int count = forcestab_drill_crossing_positive_roots(r, np, roots);
     forcestab_real margin = FORCESTAB_INF, omega = FORCESTAB_R(0.0);
     for (int i = 0; i < count; ++i) {
-        forcestab_real dv[4], nv[4];
-        const forcestab_real w = FORCESTAB_SQRT(roots[i]);
-        forcestab_drill_crossing_axis(d, nd, w, dv);
-        forcestab_drill_crossing_axis(n, nn, w, nv);
-        forcestab_real theta = -FORCESTAB_ATAN2(-(dv[1] * nv[0] - dv[0] * nv[1]) / g, -(dv[0] * nv[0] + dv[1] * nv[1]) / g);
-        if (theta < FORCESTAB_R(0.0)) theta += FORCESTAB_R(2.0) * forcestab_drill_crossing_PI;
-        if (FORCESTAB_FABS(theta) / w < margin) {
-            margin = FORCESTAB_FABS(theta) / w;
-            omega = w;
+        forcestab_real wt[2];
+        forcestab_drill_crossing_crossing_frequency(d, nd, n, nn, g, roots[i], wt);
+        if (wt[1] < margin) {
+            margin = wt[1];
+            omega = wt[0];
         }
     }
     out[0] = margin;
     out[1] = omega;
+    return 0;
+}
+
+/* One factor of a product into best (g-, w-, g+, w+, running: the nearest crossing of any factor on each side).
+   Returns 0, or 1 (LIMIT) past the budget. */
+static int forcestab_drill_crossing_nearest_factor(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
+                                 const forcestab_real *p, int np, const forcestab_real *rho, int nrho, const forcestab_real *q, int nq,
+                                 forcestab_real tau, int real, int sides, forcestab_real *best)
+{
+    forcestab_real found[4];
+    if (forcestab_drill_crossing_nearest_gains(d, nd, r, nr, n, nn, m, p, np, rho, nrho, q, nq, tau, real, sides, found) != 0) return 1;
+    if ((sides & 1) && found[0] > best[0]) {
+        best[0] = found[0];
+        best[1] = found[1];
+    }
+    if ((sides & 2) && found[2] < best[2]) {
+        best[2] = found[2];
+        best[3] = found[3];
+    }
     return 0;
 }
 
@@ -1443,7 +1516,8 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
         const forcestab_real q_[3] = {0, w4, w7};
         const forcestab_real at_ = tau;
         forcestab_real found_[4];
-        if (forcestab_drill_crossing_nearest_gains(d_, 4, n_, 3, p_, 4, q_, 3, at_, 0, 2, found_) != 0) {
+        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF; found_[3] = FORCESTAB_R(0.0);
+        if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_real *)0, 0, n_, 3, 0, p_, 4, (const forcestab_real *)0, 0, q_, 3, at_, 0, 2, found_) != 0) {
             *fstar_exact = FORCESTAB_NAN;
             *omega_exact = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
@@ -1554,7 +1628,8 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
         const forcestab_real q_[3] = {0, w40, w57};
         const forcestab_real at_ = T*w11*w5;
         forcestab_real found_[4];
-        if (forcestab_drill_crossing_nearest_gains(d_, 4, n_, 3, p_, 4, q_, 3, at_, 0, 2, found_) != 0) {
+        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF; found_[3] = FORCESTAB_R(0.0);
+        if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_real *)0, 0, n_, 3, 0, p_, 4, (const forcestab_real *)0, 0, q_, 3, at_, 0, 2, found_) != 0) {
             *kF_star_exact = FORCESTAB_NAN;
             *omega_star = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;

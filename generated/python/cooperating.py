@@ -50,6 +50,446 @@ def _pow(x, y):
 
 
 
+
+# ---- exact crossings of D(lambda) + g e^(-lambda tau) N(lambda): derive/gain_delay.py, verbatim
+_EXPANSIONS = 64
+_ITERATIONS = 64
+_CELLS = 262144
+_PHASE = 1.0
+_RESOLUTION = 5.684341886080802e-14
+_OK = 0
+_LIMIT = 1
+_UNSTABLE = 2
+
+
+def _axis(c, w):
+    """c(iω) and c′(iω) for the real coefficients c (ascending powers of λ):
+    (re c, im c, re c′, im c′), by Horner's scheme in real arithmetic."""
+    re = im = dre = dim = 0.0
+    for k in range(len(c) - 1, -1, -1):
+        dre, dim = re - dim * w, im + dre * w
+        re, im = c[k] - im * w, re * w
+    return re, im, dre, dim
+
+
+def _slope(c, w):
+    """Σ k |c_k| w^(k−1): a bound of |c′(iω)| for 0 <= ω <= w."""
+    s = 0.0
+    for k in range(len(c) - 1, 0, -1):
+        s = s * w + k * abs(c[k])
+    return s
+
+
+def _degree(c):
+    """The index of the last nonzero coefficient (−1 for the zero polynomial)."""
+    m = len(c) - 1
+    while m >= 0 and c[m] == 0.0:
+        m -= 1
+    return m
+
+
+def _root_bound(r, m, reverse):
+    """Kioustelidis' bound on the positive roots of r of degree m (r[m] > 0), or of
+    its reversal x^m r(1/x) (r[0] > 0) when ``reverse``: 0 if no coefficient is
+    negative (no positive root)."""
+    lead = r[0] if reverse else r[m]
+    bound = 0.0
+    for i in range(m):
+        c = r[m - i] if reverse else r[i]
+        if c < 0.0:
+            bound = max(bound, (-c / lead) ** (1.0 / (m - i)))
+    return 2.0 * bound
+
+
+def _window(p, q, level, rho=(0.0,)):
+    """[ω_lo, ω_hi] holding every ω > 0 with |D(iω)| <= |R(iω)| + level |N(iω)|, from
+    r(x) = p(x) − level² q(x) (R = 0) or p(x) − 2 ρ(x) − 2 level² q(x); None if there is none."""
+    affine = _degree(rho) >= 0
+    g2 = 2.0 * level * level if affine else level * level
+    r = [p[i] - g2 * (q[i] if i < len(q) else 0.0) - (2.0 * rho[i] if affine and i < len(rho) else 0.0)
+         for i in range(len(p))]
+    m = _degree(r)
+    if m < 1 or r[m] <= 0.0:
+        return None
+    hi = _root_bound(r, m, False)
+    if hi <= 0.0:
+        return None
+    lo = 0.0
+    if r[0] > 0.0:
+        y = _root_bound(r, m, True)
+        if y <= 0.0:
+            return None
+        lo = 1.0 / y
+    return math.sqrt(lo), math.sqrt(hi)
+
+
+def _point(d, r, n, m, tau, w):
+    """At ω = w: the phase carrier i^m W̃ conj(N) (re, im), |W̃|, |N|, the phase speed
+    du/dω = Re(W̃′/W̃) − Re(N′/N) with W̃′ = (D̃′ + τ D̃) e^{iωτ} + R̃′, and |D̃|, |R̃|."""
+    dr, di, ddr, ddi = _axis(d, w)
+    rr, ri, drr, dri = _axis(r, w)
+    nr, ni, dnr, dni = _axis(n, w)
+    c, s = math.cos(w * tau), math.sin(w * tau)
+    wr, wi = dr * c - di * s + rr, dr * s + di * c + ri
+    vr, vi = ddr + tau * dr, ddi + tau * di
+    dwr, dwi = vr * c - vi * s + drr, vr * s + vi * c + dri
+    aw2, an2 = wr * wr + wi * wi, nr * nr + ni * ni
+    zr, zi = wr * nr + wi * ni, wi * nr - wr * ni
+    for _ in range(m % 4):
+        zr, zi = -zi, zr
+    speed = 0.0
+    if aw2 > 0.0:
+        speed = (dwr * wr + dwi * wi) / aw2
+    if an2 > 0.0:
+        speed -= (dnr * nr + dni * ni) / an2
+    return zr, zi, math.sqrt(aw2), math.sqrt(an2), speed, math.sqrt(dr * dr + di * di), math.sqrt(rr * rr + ri * ri)
+
+
+def _record(best, found, side, gain, w):
+    """Note a crossing of |gain| on ``side`` (0: g < 0, 1: g > 0) at ω = w: into the
+    list ``found`` (as (signed gain, ω)), else into ``best`` if it is nearer."""
+    if found is not None:
+        found.append((gain if side == 1 else -gain, w))
+    elif gain < best[2 * side]:
+        best[2 * side] = gain
+        best[2 * side + 1] = w
+
+
+def _refine(d, r, n, m, tau, a, fa, b, fb):
+    """A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method."""
+    for _ in range(_ITERATIONS):
+        c = b - fb * (b - a) / (fb - fa)
+        if not (min(a, b) < c < max(a, b)):
+            c = a + 0.5 * (b - a)
+        zr, zi, aw, an, _, _, _ = _point(d, r, n, m, tau, c)
+        fc = zi / (aw * an)
+        if fc == 0.0:
+            return c
+        if (fc > 0.0) == (fb > 0.0):
+            fa *= 0.5
+        else:
+            a, fa = b, fb
+        b, fb = c, fc
+        if abs(b - a) <= 4.0 * 2.0**-52 * abs(b):
+            break
+    return b
+
+
+def _step(zr, zi, speed, hmin):
+    """The next cell width: the phase turn PHASE at the local speed, or a little past
+    the next multiple of π in the direction of motion if that is nearer."""
+    if speed == 0.0:
+        return math.inf
+    u = math.atan2(zi, zr)
+    if speed > 0.0:
+        dist = math.pi * (math.floor(u / math.pi) + 1.0) - u
+    else:
+        dist = u - math.pi * (math.ceil(u / math.pi) - 1.0)
+    turn = min(_PHASE, 1.25 * dist)
+    return max(turn / abs(speed), hmin)
+
+
+def _scan(d, r, n, m, tau, a, b, best, used, found):
+    """Every crossing in [a, b] that can be nearer than ``best`` (|g-|, ω-, |g+|, ω+),
+    or, with a list ``found``, every crossing with |g| below the entries of ``best``,
+    by the cells of the module docstring. Returns the evaluations used so far, −1
+    once more than CELLS."""
+    affine = _degree(r) >= 0
+    w = a
+    zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
+    h = _step(zr, zi, speed, _RESOLUTION * max(w, _RESOLUTION * b))
+    while w < b:
+        used += 1
+        if used > _CELLS:
+            return -1
+        hmin = _RESOLUTION * max(w, _RESOLUTION * b)
+        x = min(w + h, b)
+        h = x - w
+        sd, sr, sn = _slope(d, x), _slope(r, x), _slope(n, x)
+        ur = ar + h * sr
+        lw = aw - h * (sd + sr + (tau * (ad + h * sd) if affine else 0.0))
+        ln = an - h * sn
+        glb = w**m * max(lw, 0.0) / (an + h * sn)
+        if glb >= max(best[0], best[2]):
+            w = x
+            zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
+            h = _step(zr, zi, speed, hmin)
+            continue
+        bound = tau * (1.0 + ur / lw) + (sd + sr) / lw + sn / ln if lw > 0.0 and ln > 0.0 else math.inf
+        if bound * h > _PHASE:
+            if h > hmin:
+                h *= 0.5
+                continue
+            if lw <= 0.0 or ln <= 0.0:
+                return -1
+            _record(best, found, 0, glb, w)
+            _record(best, found, 1, glb, w)
+        else:
+            side = 1 if zr < 0.0 else 0
+            zr2, zi2, aw2, an2, speed2, ad2, ar2 = _point(d, r, n, m, tau, x)
+            if zi2 == 0.0:
+                _record(best, found, 1 if zr2 < 0.0 else 0, x**m * aw2 / an2, x)
+            elif zi != 0.0 and (zi > 0.0) != (zi2 > 0.0):
+                if glb < best[2 * side]:
+                    c = _refine(d, r, n, m, tau, w, zi / (aw * an), x, zi2 / (aw2 * an2))
+                    _, _, awc, anc, _, _, _ = _point(d, r, n, m, tau, c)
+                    _record(best, found, side, c**m * awc / anc, c)
+            elif zi != 0.0 and glb < best[2 * side]:
+                u = math.atan2(zi, zr)
+                turn = math.atan2(zi2, zr2) - u
+                turn -= 2.0 * math.pi * math.floor((turn + math.pi) / (2.0 * math.pi))
+                mid, half = u + 0.5 * turn, 0.5 * bound * h
+                if math.ceil((mid - half) / math.pi) <= math.floor((mid + half) / math.pi):
+                    if h > hmin:
+                        h *= 0.5
+                        continue
+                    _record(best, found, side, glb, w)
+            zr, zi, aw, an, speed, ad, ar = zr2, zi2, aw2, an2, speed2, ad2, ar2
+            w = x
+            h = _step(zr, zi, speed, hmin)
+            continue
+        w = x
+        zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
+        h = _step(zr, zi, speed, hmin)
+    return used
+
+
+def _scan_real(d, n, tau, a, b, best, used, found):
+    """The real case: the crossings ω = kπ/τ in [a, b) with g = −(−1)^k D N̄/|N|²."""
+    k0, k1 = max(1.0, math.ceil(a * tau / math.pi)), math.ceil(b * tau / math.pi) - 1.0
+    if k1 - k0 + used > _CELLS:
+        return -1
+    k = k0
+    while k <= k1:
+        w = k * math.pi / tau
+        dr, di, _, _ = _axis(d, w)
+        nr, ni, _, _ = _axis(n, w)
+        den = nr * nr + ni * ni
+        if den > 0.0:
+            g = (dr * nr + di * ni) / den
+            g = g if k % 2.0 == 1.0 else -g
+            if g != 0.0:
+                _record(best, found, 1 if g > 0.0 else 0, abs(g), w)
+        used += 1
+        k += 1.0
+    return used
+
+
+def _first_level(d, n, m, tau):
+    """A first gain level for the window: |D/N| = ω^m |D̃/N| at ω = π/τ (1 where that is not
+    finite and positive)."""
+    w = math.pi / tau if tau > 0.0 else 1.0
+    dr, di, _, _ = _axis(d, w)
+    nr, ni, _, _ = _axis(n, w)
+    level = w**m * math.sqrt(dr * dr + di * di) / math.sqrt(nr * nr + ni * ni) if nr != 0.0 or ni != 0.0 else math.inf
+    return level if 0.0 < level < math.inf else 1.0
+
+
+def _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides):
+    """(g-, ω-, g+, ω+, status): the largest negative and the smallest positive gain at
+    which Q has a root on the imaginary axis at the delay tau >= 0 (the static
+    crossing included, with ω = 0), ∓inf with ω = 0 where there is none within the
+    last window (only at tau = 0: for tau > 0 both exist, and status LIMIT says that the
+    search did not reach them, or that a cell could not be resolved at RESOLUTION).
+    d, r: the coefficients of D̃, R̃ (D, R over λ^m; r empty or zero for R = 0), n those of N;
+    p, rho, q those of |D(iω)|², |R(iω)|², |N(iω)|² in ω² (of D and R themselves).
+    ``real``: D(iω) conj(N(iω)) is real for every ω (the real case, R = 0). ``sides``: 1 for
+    g- only, 2 for g+ only, 3 for both; a side not asked for is NaN."""
+    best = [math.inf if sides & 1 else 0.0, 0.0, math.inf if sides & 2 else 0.0, 0.0]
+    w0 = d[0] + (r[0] if r else 0.0)
+    if m == 0 and n[0] != 0.0 and w0 != 0.0:
+        g0 = -w0 / n[0]
+        _record(best, None, 1 if g0 > 0.0 else 0, abs(g0), 0.0)
+    level = _first_level(d, n, m, tau)
+    lo = hi = -1.0
+    used = 0
+    for _ in range(_EXPANSIONS):
+        window = _window(p, q, level, rho)
+        if window is not None:
+            a, b = window
+            if lo < 0.0:
+                pieces = ((a, b),)
+                lo, hi = a, b
+            else:
+                pieces = ((a, lo), (hi, b))
+                lo, hi = min(lo, a), max(hi, b)
+            for a_, b_ in pieces:
+                if a_ < b_ and used >= 0:
+                    if real:
+                        used = _scan_real(d, n, tau, a_, b_, best, used, None)
+                    else:
+                        used = _scan(d, r, n, m, tau, a_, b_, best, used, None)
+            if used < 0:
+                return math.nan, math.nan, math.nan, math.nan, _LIMIT
+        if best[0] <= level and best[2] <= level:
+            break
+        level = max(2.0 * level, best[0], best[2]) if best[0] < math.inf and best[2] < math.inf else 2.0 * level
+        if not level < math.inf:
+            return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    if tau > 0.0 and not (best[0] < math.inf and best[2] < math.inf):
+        return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    if not sides & 1:
+        best[0] = best[1] = math.nan
+    if not sides & 2:
+        best[2] = best[3] = math.nan
+    return -best[0], best[1], best[2], best[3], _OK
+
+
+def _derivative(c, m, level, x):
+    """The level-th derivative at x of the polynomial c of degree m (ascending)."""
+    s = 0.0
+    for i in range(m, level - 1, -1):
+        factor = 1.0
+        for j in range(i - level + 1, i + 1):
+            factor *= j
+        s = s * x + factor * c[i]
+    return s
+
+
+def _bisect_monotone(c, m, level, a, fa, b):
+    """The root of the level-th derivative of c on [a, b], where it is monotone and
+    changes sign (value fa at a), to adjacent doubles."""
+    for _ in range(_ITERATIONS):
+        mid = a + 0.5 * (b - a)
+        if not (a < mid < b):
+            break
+        fm = _derivative(c, m, level, mid)
+        if fm == 0.0:
+            return mid
+        if (fm > 0.0) == (fa > 0.0):
+            a, fa = mid, fm
+        else:
+            b = mid
+    return a + 0.5 * (b - a)
+
+
+def _positive_roots(r, roots):
+    """The positive roots of the polynomial r (ascending coefficients), increasing,
+    appended to ``roots``: each between consecutive roots of its derivative (where it
+    is monotone), from the linear derivative up, in (0, Kioustelidis' bound]. Returns
+    the number of roots."""
+    m = _degree(r)
+    if m < 1:
+        return 0
+    sign = 1.0 if r[m] > 0.0 else -1.0
+    top = [sign * r[i] for i in range(m + 1)]
+    hi = _root_bound(top, m, False)
+    if hi <= 0.0:
+        return 0
+    previous = []
+    for level in range(m - 1, -1, -1):
+        found = []
+        for i in range(len(previous) + 1):
+            a = previous[i - 1] if i > 0 else 0.0
+            b = previous[i] if i < len(previous) else hi
+            fa, fb = _derivative(top, m, level, a), _derivative(top, m, level, b)
+            if fa == 0.0 and a > 0.0:
+                found.append(a)
+            elif fa != 0.0 and fb != 0.0 and (fa > 0.0) != (fb > 0.0):
+                found.append(_bisect_monotone(top, m, level, a, fa, b))
+        previous = found
+    roots.extend(previous)
+    return len(previous)
+
+
+def _routh_count(c):
+    """The number of roots of the polynomial c (ascending coefficients) with Re > 0: the
+    sign changes of the first column of Routh's array; −1 on a zero pivot (a root on the
+    imaginary axis or a singular array: not decided here) or for the zero polynomial."""
+    m = _degree(c)
+    if m < 0:
+        return -1
+    row0 = [c[m - 2 * i] for i in range(m // 2 + 1)]
+    row1 = [c[m - 1 - 2 * i] for i in range((m + 1) // 2)] or [0.0]
+    sign = c[m] > 0.0
+    changes = 0
+    for _ in range(m):
+        if row1[0] == 0.0:
+            return -1
+        if (row1[0] > 0.0) != sign:
+            changes += 1
+            sign = not sign
+        nxt = [row0[i + 1] - row0[0] * (row1[i + 1] if i + 1 < len(row1) else 0.0) / row1[0]
+               for i in range(len(row0) - 1)] or [0.0]
+        row0, row1 = row1, nxt
+    return changes
+
+
+def _crossing_frequency(d, n, g, x):
+    """At x = ω² (a root of p − g² q): ω and the smallest delay θ/ω >= 0 of the crossing."""
+    w = math.sqrt(x)
+    dr, di, _, _ = _axis(d, w)
+    nr, ni, _, _ = _axis(n, w)
+    # e^{-iωτ} = −D conj(N)/(g |N|²); θ = −arg of it, in [0, 2π).
+    theta = -math.atan2(-(di * nr - dr * ni) / g, -(dr * nr + di * ni) / g)
+    if theta < 0.0:
+        theta += 2.0 * math.pi
+    return w, abs(theta) / w
+
+
+def _lower_stable(d, r, n, m, p, rho, tau):
+    """Whether D + e^{−λτ} (R + g N) is stable for g → 0+ at the delay tau (module docstring):
+    1 stable, 0 unstable, −1 undecided (a crossing delay within rounding of tau, a tangency,
+    a zero pivot, or m > 1). d, r, n: D̃, R̃, N; p, rho: |D|², |R|² in ω² (of D, R)."""
+    if m > 1:
+        return -1
+    c = [d[i] + (r[i] if i < len(r) else 0.0) for i in range(len(d))]
+    count = _routh_count(c)
+    if count < 0:
+        return -1
+    if m == 1:
+        if c[0] == 0.0 or n[0] == 0.0:
+            return -1
+        if (n[0] > 0.0) != (c[0] > 0.0):
+            count += 1
+    e = [p[i + m] - (rho[i + m] if i + m < len(rho) else 0.0) for i in range(len(p) - m)]
+    roots = []
+    _positive_roots(e, roots)
+    for x in roots:
+        slope = _derivative(e, _degree(e), 1, x)
+        if slope == 0.0:
+            return -1
+        w, tau0 = _crossing_frequency(d, r, 1.0, x)
+        turns = (tau - tau0) * w / (2.0 * math.pi)
+        if abs(turns - math.floor(turns + 0.5)) <= 1e-9 * max(1.0, abs(turns)):
+            return -1
+        if turns > 0.0:
+            count += (2 if slope > 0.0 else -2) * int(math.floor(turns) + 1.0)
+    if count < 0:
+        return -1
+    return 1 if count == 0 else 0
+
+
+def _nearest_factors(factors, tau, sides, lower):
+    """(g-, ω-, g+, ω+, status) of a product of forms, each factor (d, r, n, m, p, rho, q,
+    real) as :func:`_nearest_gains` takes it: the nearest crossing of any factor on each
+    side (the product has a root on the axis iff a factor has). With ``lower``, first every
+    factor's stability for g → 0+ (:func:`_lower_stable`): if one is unstable there, no
+    stable interval starts at 0+ and the edges are 0 (ω = 0); if one is undecided, status
+    LIMIT. A side not asked for is NaN."""
+    if lower:
+        for d, r, n, m, p, rho, q, real in factors:
+            verdict = _lower_stable(d, r, n, m, p, rho, tau)
+            if verdict < 0:
+                return math.nan, math.nan, math.nan, math.nan, _LIMIT
+            if verdict == 0:
+                return (0.0 if sides & 1 else math.nan), (0.0 if sides & 1 else math.nan), \
+                    (0.0 if sides & 2 else math.nan), (0.0 if sides & 2 else math.nan), _OK
+    best = [-math.inf, 0.0, math.inf, 0.0]
+    for d, r, n, m, p, rho, q, real in factors:
+        g_minus, w_minus, g_plus, w_plus, status = _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides)
+        if status != _OK:
+            return math.nan, math.nan, math.nan, math.nan, status
+        if sides & 1 and g_minus > best[0]:
+            best[0], best[1] = g_minus, w_minus
+        if sides & 2 and g_plus < best[2]:
+            best[2], best[3] = g_plus, w_plus
+    if not sides & 1:
+        best[0] = best[1] = math.nan
+    if not sides & 2:
+        best[2] = best[3] = math.nan
+    return best[0], best[1], best[2], best[3], _OK
+
 def charpoly(alpha, beta, mu, f, v, tau, s):
     """Characteristic polynomial F8 = F3 F5 of (17) with the first-order delay model (9).
 
@@ -2672,3 +3112,199 @@ Raises:
             else:
                 hi = mid
     return {"s_max": lo, "s_unstable": top}
+
+
+def sstar_exact(alpha, beta, mu, f, v, tau):
+    """Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
+
+    Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
+    Exact: the nearest gains g- < 0 < g+ of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) with a
+    root on the imaginary axis at the delay, over the 2 factors of the characteristic function (the
+    nearest crossing of any), over every branch k: a scan of the phase of (D(i omega) e^(i omega
+    tau) + R(i omega)) conj N(i omega) in cells with a bounded turn, each crossing refined by the
+    Illinois method, in the window of omega outside of which abs D > abs R + G abs N (Kioustelidis'
+    bound on abs D^2 - 2 abs R^2 - 2 G^2 abs N^2), G doubled until the nearest crossing of each sign
+    lies below it; first the stability for g -> 0+ by Routh's array at zero delay and the crossing
+    delays of D + e^(-lambda tau) R (0 if it is unstable there). Relative accuracy of the result:
+    1e-09.
+
+    Args:
+        alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
+        beta: sensor damping, b/sqrt(M k) = b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: load mass ratio, M0/M = M0 rho^2/J (M0 -> 0 is a singular limit) [1]; domain: mu > 0
+        f: force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
+        v: velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
+        tau: delay, T rho sqrt(k/J) [1]; domain: tau > 0
+
+    Returns:
+        dict with
+        sstar_exact: upper edge of the stable interval from s = 0+ (exact delay): the smallest s > 0 at which a root reaches the imaginary axis; 0: no stable s next to 0 [1]
+        omega_exact: dimensionless frequency omega of the critical root i omega (0 if none) [1]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain;
+            Undecided if the search needs more than 262144 evaluations.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    f = _check("f", f, "nonnegative")
+    v = _check("v", v, "nonnegative")
+    tau = _check("tau", tau, "positive")
+
+    w0 = beta*f
+    w1 = (alpha*alpha)
+    w2 = (beta*beta)
+    w3 = 2*alpha
+    w4 = beta*w3
+    w5 = (f*f)
+    w6 = (v*v)
+    w7 = 2*v
+    w8 = w0*w7
+    w9 = w2*w5
+    w10 = 2*beta
+    w11 = 4*w1
+    w12 = 4*mu
+    w13 = (mu*mu)
+    w14 = 4*w2
+    w15 = -w12 + w14
+    d_ = (1, alpha + beta, 1,)
+    r_ = (f, v + w0,)
+    n_ = (1,)
+    p_ = (1, w1 + w2 + w4 - 2, 1,)
+    rho_ = (w5, w6 + w8 + w9,)
+    q_ = (1,)
+    d1_ = (w3, mu + w4 + 2, alpha*mu + beta*mu + w10, mu,)
+    r1_ = (w7, f*mu + v*w10, mu*v + mu*w0,)
+    n1_ = (2, w10, mu,)
+    p1_ = (0, w11, -mu*w11 + w11*w2 + w12 + w13 + 4, w1*w13 + w12*w2 + w13*w2 + w13*w4 - 2*w13 + w15, w13,)
+    rho1_ = (0, 4*w6, -w12*w6 + w13*w5 + w14*w6, w13*w6 + w13*w8 + w13*w9,)
+    q1_ = (4, w15, w13,)
+    at_ = tau
+    factors_ = ((d_, r_, n_, 0, p_, rho_, q_, False), (d1_, r1_, n1_, 1, p1_, rho1_, q1_, False),)
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_factors(factors_, at_, 2, True)
+    if status_ != _OK:
+        raise Undecided("sstar_exact: the crossing search did not resolve within 262144 evaluations")
+    return {
+        "sstar_exact": g_plus_,
+        "omega_exact": omega_plus_,
+    }
+
+
+def kp_star_exact(C1, C2, rho, J, k, M0, b, kV, kF, T):
+    """Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
+
+    Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18), (16).
+    Exact: the nearest gains g- < 0 < g+ of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) with a
+    root on the imaginary axis at the delay, over the 2 factors of the characteristic function (the
+    nearest crossing of any), over every branch k: a scan of the phase of (D(i omega) e^(i omega
+    tau) + R(i omega)) conj N(i omega) in cells with a bounded turn, each crossing refined by the
+    Illinois method, in the window of omega outside of which abs D > abs R + G abs N (Kioustelidis'
+    bound on abs D^2 - 2 abs R^2 - 2 G^2 abs N^2), G doubled until the nearest crossing of each sign
+    lies below it; first the stability for g -> 0+ by Routh's array at zero delay and the crossing
+    delays of D + e^(-lambda tau) R (0 if it is unstable there). Relative accuracy of the result:
+    1e-09.
+
+    Args:
+        C1: motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
+        C2: motor damping, (Mp - Mn)/phi_n [N m s]; domain: C2 > 0
+        rho: pinion radius over gear reduction, r/j [m]; domain: rho > 0
+        J: reduced moment of inertia of arm and rotor, M rho^2 [kg m^2]; domain: J > 0
+        k: stiffness of each force sensor [N/m]; domain: k > 0
+        M0: mass of the load [kg]; domain: M0 > 0
+        b: damping of each force sensor [N s/m]; domain: b >= 0
+        kV: velocity feedback gain [V s/m]; domain: kV >= 0
+        kF: force feedback gain [V/N]; domain: kF >= 0
+        T: time delay in the control loop [s]; domain: T > 0
+
+    Returns:
+        dict with
+        kp_star_exact: critical position gain: stable for 0 < kp < kp_star_exact (exact delay); 0: no stable kp next to 0 [V/m]
+        omega_star: angular frequency of the critical vibration (0 if none) [rad/s]
+
+    Raises:
+        ValueError: naming the parameter that is not a finite number in its domain;
+            Undecided if the search needs more than 262144 evaluations.
+    """
+    C1 = _check("C1", C1, "positive")
+    C2 = _check("C2", C2, "positive")
+    rho = _check("rho", rho, "positive")
+    J = _check("J", J, "positive")
+    k = _check("k", k, "positive")
+    M0 = _check("M0", M0, "positive")
+    b = _check("b", b, "nonnegative")
+    kV = _check("kV", kV, "nonnegative")
+    kF = _check("kF", kF, "nonnegative")
+    T = _check("T", T, "positive")
+
+    w0 = _div(1, _sqrt(J))
+    w1 = _sqrt(k)
+    w2 = _div(1, w1)
+    w3 = w0*w2
+    w4 = b*rho
+    w5 = w3*w4
+    w6 = _div(1, rho)
+    w7 = C2*w3*w6
+    w8 = C1*kF
+    w9 = C1*kV
+    w10 = w3*w9
+    w11 = b*w8
+    w12 = _div(1, J)
+    w13 = _div(1, k)
+    w14 = w12*w13
+    w15 = 2*w14
+    w16 = b*w15
+    w17 = C2*w16
+    w18 = (rho*rho)
+    w19 = _div(1, w18)
+    w20 = (C2*C2)
+    w21 = w14*w19*w20
+    w22 = w12*w18
+    w23 = (b*b)
+    w24 = w13*w23
+    w25 = w22*w24
+    w26 = (C1*C1)
+    w27 = (kF*kF)*w26
+    w28 = (kV*kV)*w26
+    w29 = w14*w28
+    w30 = kF*kV*w26
+    w31 = w24*w27
+    w32 = M0*w22
+    w33 = 2*w5
+    w34 = _div(M0*w2, _pow(J, 1.5))
+    w35 = w18*w34
+    w36 = 4*w32
+    w37 = (rho*rho*rho*rho)
+    w38 = _div(1, (J*J))
+    w39 = (M0*M0)
+    w40 = w38*w39
+    w41 = w37*w40
+    w42 = w13*w20
+    w43 = 4*w38
+    w44 = M0*w43
+    w45 = _div(w23*w43, (k*k))
+    w46 = _div(w39, (J*J*J))
+    w47 = w37*w46
+    w48 = 2*b*w13*w47
+    w49 = w13*w28
+    d_ = (1, w5 + w7, 1,)
+    r_ = (w6*w8, w10 + w11*w3,)
+    n_ = (1,)
+    p_ = (1, w17 + w21 + w25 - 2, 1,)
+    rho_ = (w19*w27, w12*w31 + w16*w30 + w29,)
+    q_ = (1,)
+    d1_ = (2*w7, w17 + w32 + 2, C2*rho*w34 + b*(rho*rho*rho)*w34 + w33, w32,)
+    r1_ = (2*w10, M0*rho*w12*w8 + w15*w4*w9, w11*w35 + w35*w9,)
+    n1_ = (2, w33, w32,)
+    p1_ = (0, 4*w21, w20*w45 + w36 + w41 - w42*w44 + 4, C2*w48 + _pow(rho, 6)*w24*w46 + w18*w42*w46 + w24*w37*w44 + 4*w25 - w36 - 2*w41, w41,)
+    rho1_ = (0, 4*w29, w18*w27*w40 + w18*w28*w45 - w18*w44*w49, w30*w48 + w31*w47 + w47*w49,)
+    q1_ = (4, 4*w12*w13*w18*w23 - w36, w41,)
+    at_ = T*rho*w0*w1
+    factors_ = ((d_, r_, n_, 0, p_, rho_, q_, False), (d1_, r1_, n1_, 1, p1_, rho1_, q1_, False),)
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_factors(factors_, at_, 2, True)
+    if status_ != _OK:
+        raise Undecided("kp_star_exact: the crossing search did not resolve within 262144 evaluations")
+    return {
+        "kp_star_exact": _div(g_plus_*k*rho, C1),
+        "omega_star": _div(_sqrt(k)*omega_plus_*rho, _sqrt(J)),
+    }

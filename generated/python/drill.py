@@ -101,11 +101,13 @@ def _root_bound(r, m, reverse):
     return 2.0 * bound
 
 
-def _window(p, q, level):
-    """[ω_lo, ω_hi] holding every ω > 0 with |D(iω)| <= level |N(iω)|, from
-    r(x) = p(x) − level² q(x); None if there is none."""
-    g2 = level * level
-    r = [p[i] - g2 * (q[i] if i < len(q) else 0.0) for i in range(len(p))]
+def _window(p, q, level, rho=(0.0,)):
+    """[ω_lo, ω_hi] holding every ω > 0 with |D(iω)| <= |R(iω)| + level |N(iω)|, from
+    r(x) = p(x) − level² q(x) (R = 0) or p(x) − 2 ρ(x) − 2 level² q(x); None if there is none."""
+    affine = _degree(rho) >= 0
+    g2 = 2.0 * level * level if affine else level * level
+    r = [p[i] - g2 * (q[i] if i < len(q) else 0.0) - (2.0 * rho[i] if affine and i < len(rho) else 0.0)
+         for i in range(len(p))]
     m = _degree(r)
     if m < 1 or r[m] <= 0.0:
         return None
@@ -121,20 +123,26 @@ def _window(p, q, level):
     return math.sqrt(lo), math.sqrt(hi)
 
 
-def _point(d, n, tau, w):
-    """At ω = w: z = D conj(N) e^{iωτ} (re, im), |D|, |N| and the phase speed
-    du/dω = τ + Re(D′/D) − Re(N′/N)."""
+def _point(d, r, n, m, tau, w):
+    """At ω = w: the phase carrier i^m W̃ conj(N) (re, im), |W̃|, |N|, the phase speed
+    du/dω = Re(W̃′/W̃) − Re(N′/N) with W̃′ = (D̃′ + τ D̃) e^{iωτ} + R̃′, and |D̃|, |R̃|."""
     dr, di, ddr, ddi = _axis(d, w)
+    rr, ri, drr, dri = _axis(r, w)
     nr, ni, dnr, dni = _axis(n, w)
-    ad2, an2 = dr * dr + di * di, nr * nr + ni * ni
-    ar, ai = dr * nr + di * ni, di * nr - dr * ni
     c, s = math.cos(w * tau), math.sin(w * tau)
-    speed = tau
-    if ad2 > 0.0:
-        speed += (ddr * dr + ddi * di) / ad2
+    wr, wi = dr * c - di * s + rr, dr * s + di * c + ri
+    vr, vi = ddr + tau * dr, ddi + tau * di
+    dwr, dwi = vr * c - vi * s + drr, vr * s + vi * c + dri
+    aw2, an2 = wr * wr + wi * wi, nr * nr + ni * ni
+    zr, zi = wr * nr + wi * ni, wi * nr - wr * ni
+    for _ in range(m % 4):
+        zr, zi = -zi, zr
+    speed = 0.0
+    if aw2 > 0.0:
+        speed = (dwr * wr + dwi * wi) / aw2
     if an2 > 0.0:
         speed -= (dnr * nr + dni * ni) / an2
-    return ar * c - ai * s, ar * s + ai * c, math.sqrt(ad2), math.sqrt(an2), speed
+    return zr, zi, math.sqrt(aw2), math.sqrt(an2), speed, math.sqrt(dr * dr + di * di), math.sqrt(rr * rr + ri * ri)
 
 
 def _record(best, found, side, gain, w):
@@ -147,14 +155,14 @@ def _record(best, found, side, gain, w):
         best[2 * side + 1] = w
 
 
-def _refine(d, n, tau, a, fa, b, fb):
+def _refine(d, r, n, m, tau, a, fa, b, fb):
     """A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method."""
     for _ in range(_ITERATIONS):
         c = b - fb * (b - a) / (fb - fa)
         if not (min(a, b) < c < max(a, b)):
             c = a + 0.5 * (b - a)
-        zr, zi, ad, an, _ = _point(d, n, tau, c)
-        fc = zi / (ad * an)
+        zr, zi, aw, an, _, _, _ = _point(d, r, n, m, tau, c)
+        fc = zi / (aw * an)
         if fc == 0.0:
             return c
         if (fc > 0.0) == (fb > 0.0):
@@ -181,13 +189,14 @@ def _step(zr, zi, speed, hmin):
     return max(turn / abs(speed), hmin)
 
 
-def _scan(d, n, tau, a, b, best, used, found):
+def _scan(d, r, n, m, tau, a, b, best, used, found):
     """Every crossing in [a, b] that can be nearer than ``best`` (|g-|, ω-, |g+|, ω+),
     or, with a list ``found``, every crossing with |g| below the entries of ``best``,
     by the cells of the module docstring. Returns the evaluations used so far, −1
     once more than CELLS."""
+    affine = _degree(r) >= 0
     w = a
-    zr, zi, ad, an, speed = _point(d, n, tau, w)
+    zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
     h = _step(zr, zi, speed, _RESOLUTION * max(w, _RESOLUTION * b))
     while w < b:
         used += 1
@@ -196,28 +205,35 @@ def _scan(d, n, tau, a, b, best, used, found):
         hmin = _RESOLUTION * max(w, _RESOLUTION * b)
         x = min(w + h, b)
         h = x - w
-        sd, sn = _slope(d, x), _slope(n, x)
-        ld, ln = ad - h * sd, an - h * sn
-        glb = max(ld, 0.0) / (an + h * sn)
-        bound = tau + sd / ld + sn / ln if ld > 0.0 and ln > 0.0 else math.inf
+        sd, sr, sn = _slope(d, x), _slope(r, x), _slope(n, x)
+        ur = ar + h * sr
+        lw = aw - h * (sd + sr + (tau * (ad + h * sd) if affine else 0.0))
+        ln = an - h * sn
+        glb = w**m * max(lw, 0.0) / (an + h * sn)
+        if glb >= max(best[0], best[2]):
+            w = x
+            zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
+            h = _step(zr, zi, speed, hmin)
+            continue
+        bound = tau * (1.0 + ur / lw) + (sd + sr) / lw + sn / ln if lw > 0.0 and ln > 0.0 else math.inf
         if bound * h > _PHASE:
             if h > hmin:
                 h *= 0.5
                 continue
-            if ld <= 0.0 or ln <= 0.0:
+            if lw <= 0.0 or ln <= 0.0:
                 return -1
             _record(best, found, 0, glb, w)
             _record(best, found, 1, glb, w)
-        elif glb < max(best[0], best[2]):
+        else:
             side = 1 if zr < 0.0 else 0
-            zr2, zi2, ad2, an2, speed2 = _point(d, n, tau, x)
+            zr2, zi2, aw2, an2, speed2, ad2, ar2 = _point(d, r, n, m, tau, x)
             if zi2 == 0.0:
-                _record(best, found, 1 if zr2 < 0.0 else 0, ad2 / an2, x)
+                _record(best, found, 1 if zr2 < 0.0 else 0, x**m * aw2 / an2, x)
             elif zi != 0.0 and (zi > 0.0) != (zi2 > 0.0):
                 if glb < best[2 * side]:
-                    c = _refine(d, n, tau, w, zi / (ad * an), x, zi2 / (ad2 * an2))
-                    _, _, adc, anc, _ = _point(d, n, tau, c)
-                    _record(best, found, side, adc / anc, c)
+                    c = _refine(d, r, n, m, tau, w, zi / (aw * an), x, zi2 / (aw2 * an2))
+                    _, _, awc, anc, _, _, _ = _point(d, r, n, m, tau, c)
+                    _record(best, found, side, c**m * awc / anc, c)
             elif zi != 0.0 and glb < best[2 * side]:
                 u = math.atan2(zi, zr)
                 turn = math.atan2(zi2, zr2) - u
@@ -228,12 +244,12 @@ def _scan(d, n, tau, a, b, best, used, found):
                         h *= 0.5
                         continue
                     _record(best, found, side, glb, w)
-            zr, zi, ad, an, speed = zr2, zi2, ad2, an2, speed2
+            zr, zi, aw, an, speed, ad, ar = zr2, zi2, aw2, an2, speed2, ad2, ar2
             w = x
             h = _step(zr, zi, speed, hmin)
             continue
         w = x
-        zr, zi, ad, an, speed = _point(d, n, tau, w)
+        zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
         h = _step(zr, zi, speed, hmin)
     return used
 
@@ -259,32 +275,36 @@ def _scan_real(d, n, tau, a, b, best, used, found):
     return used
 
 
-def _first_level(d, n, tau):
-    """A first gain level for the window: |D/N| at ω = π/τ (1 where that is not finite and positive)."""
+def _first_level(d, n, m, tau):
+    """A first gain level for the window: |D/N| = ω^m |D̃/N| at ω = π/τ (1 where that is not
+    finite and positive)."""
     w = math.pi / tau if tau > 0.0 else 1.0
     dr, di, _, _ = _axis(d, w)
     nr, ni, _, _ = _axis(n, w)
-    level = math.sqrt(dr * dr + di * di) / math.sqrt(nr * nr + ni * ni) if nr != 0.0 or ni != 0.0 else math.inf
+    level = w**m * math.sqrt(dr * dr + di * di) / math.sqrt(nr * nr + ni * ni) if nr != 0.0 or ni != 0.0 else math.inf
     return level if 0.0 < level < math.inf else 1.0
 
 
-def _nearest_gains(d, n, p, q, tau, real, sides):
+def _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides):
     """(g-, ω-, g+, ω+, status): the largest negative and the smallest positive gain at
     which Q has a root on the imaginary axis at the delay tau >= 0 (the static
     crossing included, with ω = 0), ∓inf with ω = 0 where there is none within the
     last window (only at tau = 0: for tau > 0 both exist, and status LIMIT says that the
     search did not reach them, or that a cell could not be resolved at RESOLUTION).
-    ``real``: D(iω) conj(N(iω)) is real for every ω (the real case). ``sides``: 1 for
+    d, r: the coefficients of D̃, R̃ (D, R over λ^m; r empty or zero for R = 0), n those of N;
+    p, rho, q those of |D(iω)|², |R(iω)|², |N(iω)|² in ω² (of D and R themselves).
+    ``real``: D(iω) conj(N(iω)) is real for every ω (the real case, R = 0). ``sides``: 1 for
     g- only, 2 for g+ only, 3 for both; a side not asked for is NaN."""
     best = [math.inf if sides & 1 else 0.0, 0.0, math.inf if sides & 2 else 0.0, 0.0]
-    if n[0] != 0.0 and d[0] != 0.0:
-        g0 = -d[0] / n[0]
+    w0 = d[0] + (r[0] if r else 0.0)
+    if m == 0 and n[0] != 0.0 and w0 != 0.0:
+        g0 = -w0 / n[0]
         _record(best, None, 1 if g0 > 0.0 else 0, abs(g0), 0.0)
-    level = _first_level(d, n, tau)
+    level = _first_level(d, n, m, tau)
     lo = hi = -1.0
     used = 0
     for _ in range(_EXPANSIONS):
-        window = _window(p, q, level)
+        window = _window(p, q, level, rho)
         if window is not None:
             a, b = window
             if lo < 0.0:
@@ -298,7 +318,7 @@ def _nearest_gains(d, n, p, q, tau, real, sides):
                     if real:
                         used = _scan_real(d, n, tau, a_, b_, best, used, None)
                     else:
-                        used = _scan(d, n, tau, a_, b_, best, used, None)
+                        used = _scan(d, r, n, m, tau, a_, b_, best, used, None)
             if used < 0:
                 return math.nan, math.nan, math.nan, math.nan, _LIMIT
         if best[0] <= level and best[2] <= level:
@@ -372,22 +392,33 @@ def _positive_roots(r, roots):
     return len(previous)
 
 
-def _hurwitz(c):
-    """Whether every root of the polynomial c (ascending coefficients) has Re < 0: the
-    first column of Routh's array nonzero and of one sign (a zero pivot counts as not)."""
+def _routh_count(c):
+    """The number of roots of the polynomial c (ascending coefficients) with Re > 0: the
+    sign changes of the first column of Routh's array; −1 on a zero pivot (a root on the
+    imaginary axis or a singular array: not decided here) or for the zero polynomial."""
     m = _degree(c)
     if m < 0:
-        return False
+        return -1
     row0 = [c[m - 2 * i] for i in range(m // 2 + 1)]
     row1 = [c[m - 1 - 2 * i] for i in range((m + 1) // 2)] or [0.0]
     sign = c[m] > 0.0
+    changes = 0
     for _ in range(m):
-        if row1[0] == 0.0 or (row1[0] > 0.0) != sign:
-            return False
+        if row1[0] == 0.0:
+            return -1
+        if (row1[0] > 0.0) != sign:
+            changes += 1
+            sign = not sign
         nxt = [row0[i + 1] - row0[0] * (row1[i + 1] if i + 1 < len(row1) else 0.0) / row1[0]
                for i in range(len(row0) - 1)] or [0.0]
         row0, row1 = row1, nxt
-    return True
+    return changes
+
+
+def _hurwitz(c):
+    """Whether every root of the polynomial c (ascending coefficients) has Re < 0 (Routh;
+    a zero pivot counts as not)."""
+    return _routh_count(c) == 0
 
 
 def _crossing_frequency(d, n, g, x):
@@ -418,6 +449,70 @@ def _delay_margin(d, n, p, q, g):
         if tau0 < margin:
             margin, omega = tau0, w
     return margin, omega, _OK
+
+
+def _lower_stable(d, r, n, m, p, rho, tau):
+    """Whether D + e^{−λτ} (R + g N) is stable for g → 0+ at the delay tau (module docstring):
+    1 stable, 0 unstable, −1 undecided (a crossing delay within rounding of tau, a tangency,
+    a zero pivot, or m > 1). d, r, n: D̃, R̃, N; p, rho: |D|², |R|² in ω² (of D, R)."""
+    if m > 1:
+        return -1
+    c = [d[i] + (r[i] if i < len(r) else 0.0) for i in range(len(d))]
+    count = _routh_count(c)
+    if count < 0:
+        return -1
+    if m == 1:
+        if c[0] == 0.0 or n[0] == 0.0:
+            return -1
+        if (n[0] > 0.0) != (c[0] > 0.0):
+            count += 1
+    e = [p[i + m] - (rho[i + m] if i + m < len(rho) else 0.0) for i in range(len(p) - m)]
+    roots = []
+    _positive_roots(e, roots)
+    for x in roots:
+        slope = _derivative(e, _degree(e), 1, x)
+        if slope == 0.0:
+            return -1
+        w, tau0 = _crossing_frequency(d, r, 1.0, x)
+        turns = (tau - tau0) * w / (2.0 * math.pi)
+        if abs(turns - math.floor(turns + 0.5)) <= 1e-9 * max(1.0, abs(turns)):
+            return -1
+        if turns > 0.0:
+            count += (2 if slope > 0.0 else -2) * int(math.floor(turns) + 1.0)
+    if count < 0:
+        return -1
+    return 1 if count == 0 else 0
+
+
+def _nearest_factors(factors, tau, sides, lower):
+    """(g-, ω-, g+, ω+, status) of a product of forms, each factor (d, r, n, m, p, rho, q,
+    real) as :func:`_nearest_gains` takes it: the nearest crossing of any factor on each
+    side (the product has a root on the axis iff a factor has). With ``lower``, first every
+    factor's stability for g → 0+ (:func:`_lower_stable`): if one is unstable there, no
+    stable interval starts at 0+ and the edges are 0 (ω = 0); if one is undecided, status
+    LIMIT. A side not asked for is NaN."""
+    if lower:
+        for d, r, n, m, p, rho, q, real in factors:
+            verdict = _lower_stable(d, r, n, m, p, rho, tau)
+            if verdict < 0:
+                return math.nan, math.nan, math.nan, math.nan, _LIMIT
+            if verdict == 0:
+                return (0.0 if sides & 1 else math.nan), (0.0 if sides & 1 else math.nan), \
+                    (0.0 if sides & 2 else math.nan), (0.0 if sides & 2 else math.nan), _OK
+    best = [-math.inf, 0.0, math.inf, 0.0]
+    for d, r, n, m, p, rho, q, real in factors:
+        g_minus, w_minus, g_plus, w_plus, status = _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides)
+        if status != _OK:
+            return math.nan, math.nan, math.nan, math.nan, status
+        if sides & 1 and g_minus > best[0]:
+            best[0], best[1] = g_minus, w_minus
+        if sides & 2 and g_plus < best[2]:
+            best[2], best[3] = g_plus, w_plus
+    if not sides & 1:
+        best[0] = best[1] = math.nan
+    if not sides & 2:
+        best[2] = best[3] = math.nan
+    return best[0], best[1], best[2], best[3], _OK
 
 def charpoly(alpha, beta, mu, f, tau):
     """Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay).
@@ -1580,7 +1675,8 @@ def fstar_exact(alpha, beta, mu, tau):
     p_ = (w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4,)
     q_ = (0, w4, w7,)
     at_ = tau
-    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, False, 2)
+    factors_ = ((d_, (), n_, 0, p_, (), q_, False),)
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_factors(factors_, at_, 2, False)
     if status_ != _OK:
         raise Undecided("fstar_exact: the crossing search did not resolve within 262144 evaluations")
     return {
@@ -1704,7 +1800,8 @@ def kF_star_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     p_ = (w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + _div(w46*w49, k*w38 + w16*w39 + w42) + w48*w59 + _div(w49, k*w8 + w16) - w52*w59 + w57, w40,)
     q_ = (0, w40, w57,)
     at_ = T*w11*w5
-    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_gains(d_, n_, p_, q_, at_, False, 2)
+    factors_ = ((d_, (), n_, 0, p_, (), q_, False),)
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_factors(factors_, at_, 2, False)
     if status_ != _OK:
         raise Undecided("kF_star_exact: the crossing search did not resolve within 262144 evaluations")
     return {
