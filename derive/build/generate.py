@@ -1,7 +1,9 @@
 """``forcestab generate`` and ``forcestab check``: derive every model, render its
 files and write them atomically into an output folder, or compare them byte for byte
 (content, line endings, no executable bit, no file or folder besides the rendered
-ones) with what is there. Knows no model."""
+ones) with what is there. A file's content is text (``str``, written as UTF-8) or
+binary (``bytes``, e.g. a PNG, written as is); both are compared by their bytes.
+Knows no model."""
 from __future__ import annotations
 
 import ctypes
@@ -19,31 +21,38 @@ from .. import locations, runtime
 from . import outputs, toolchain
 
 
+Content = str | bytes
+"""A generated file: text (written as UTF-8) or binary (written as is)."""
+
+
+def encoded(content: Content) -> bytes:
+    """The bytes a file of ``content`` holds."""
+    return content.encode("utf-8") if isinstance(content, str) else content
+
+
 @functools.lru_cache(maxsize=None)
-def _rendered(templates: str, model_file: str | None) -> tuple[tuple[str, str], ...]:
+def _rendered(templates: str, model_file: str | None) -> tuple[tuple[str, Content], ...]:
     sources = outputs.file_sources(model_file) if model_file else None
     return tuple(outputs.render_all(Path(templates), sources).items())
 
 
-def render(templates: Path | None = None, model_file: Path | None = None) -> dict[str, str]:
+def render(templates: Path | None = None, model_file: Path | None = None) -> dict[str, Content]:
     """Every file of ``generated/`` as derived now (or, with ``model_file``, of the folder
-    of that one model file): relative path -> text (rendered once per process, template
-    folder and model file)."""
+    of that one model file): relative path -> text or bytes (rendered once per process,
+    template folder and model file)."""
     return dict(_rendered(str(Path(templates or locations.templates()).resolve()),
                           str(Path(model_file).resolve()) if model_file else None))
 
 
-def current(folder: Path) -> dict[str, str]:
-    """Every file under ``folder``, caches included: relative path -> its bytes as text
-    (UTF-8, line endings kept, undecodable bytes escaped)."""
+def current(folder: Path) -> dict[str, bytes]:
+    """Every file under ``folder``, caches included: relative path -> its bytes."""
     folder = Path(folder)
     if not folder.is_dir():
         return {}
-    return {p.relative_to(folder).as_posix(): p.read_bytes().decode("utf-8", errors="surrogateescape")
-            for p in sorted(folder.rglob("*")) if p.is_file()}
+    return {p.relative_to(folder).as_posix(): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
 
 
-def _irregular(files: dict[str, str], folder: Path) -> dict[str, str]:
+def _irregular(files: dict[str, Content], folder: Path) -> dict[str, str]:
     """What a byte comparison of contents does not show: rendered files with an
     executable bit, and folders (e.g. empty caches) that hold no rendered file."""
     folder = Path(folder)
@@ -61,21 +70,55 @@ def _irregular(files: dict[str, str], folder: Path) -> dict[str, str]:
     return found
 
 
-def differing(files: dict[str, str], old: dict[str, str], folder: Path | None = None) -> list[str]:
-    """Relative paths that are added, changed or removed from ``old`` to ``files``
-    (and, with ``folder``, those of :func:`_irregular`)."""
-    changed = {rel for rel in set(files) | set(old) if old.get(rel) != files.get(rel)}
+def _same(a: Content | None, b: Content | None) -> bool:
+    """Whether two files (None: absent) hold the same bytes."""
+    return a is b is None or (a is not None and b is not None and encoded(a) == encoded(b))
+
+
+def differing(files: dict[str, Content], old: dict[str, Content], folder: Path | None = None) -> list[str]:
+    """Relative paths that are added, changed or removed from ``old`` to ``files``,
+    compared by bytes (and, with ``folder``, those of :func:`_irregular`)."""
+    changed = {rel for rel in set(files) | set(old) if not _same(old.get(rel), files.get(rel))}
     return sorted(changed | (set(_irregular(files, folder)) if folder is not None else set()))
 
 
-def stale(files: dict[str, str], folder: Path) -> str:
+def _is_text(content: Content) -> bool:
+    """Whether a diff shows ``content`` as text: a str, or bytes that are UTF-8."""
+    if isinstance(content, str):
+        return True
+    try:
+        content.decode("utf-8")
+    except UnicodeDecodeError:
+        return False
+    return True
+
+
+def _text(content: Content | None) -> str | None:
+    """``content`` as text for a diff (undecodable bytes escaped)."""
+    return content.decode("utf-8", errors="surrogateescape") if isinstance(content, bytes) else content
+
+
+def _binary_note(rel: str, a: Content | None, b: Content | None) -> str:
+    if a is None:
+        return f"generated/{rel}: binary file missing (derived: {len(encoded(b))} bytes)\n"
+    if b is None:
+        return f"generated/{rel}: binary file not derived ({len(encoded(a))} bytes)\n"
+    return f"generated/{rel}: binary file differs ({len(encoded(a))} bytes, derived: {len(encoded(b))} bytes)\n"
+
+
+def stale(files: dict[str, Content], folder: Path) -> str:
     """What differs between the files in ``folder`` and ``files``, byte for byte: a
-    unified diff per file (a note where only line endings differ), and a line per
-    wrong mode or unexpected folder; empty if equal."""
+    unified diff per text file (a note where only line endings differ), a line per
+    binary file (the derived one decides, else the one in the folder: not UTF-8), and a
+    line per wrong mode or unexpected folder; empty if equal."""
     old = current(folder)
     chunks = []
     for rel in differing(files, old):
         a, b = old.get(rel), files.get(rel)
+        if not _is_text(b if b is not None else a):
+            chunks.append(_binary_note(rel, a, b))
+            continue
+        a, b = _text(a), _text(b)
         if a is not None and b is not None and a.replace("\r\n", "\n") == b:
             chunks.append(f"generated/{rel}: line endings differ (CRLF where the derivation writes LF)\n")
             continue
@@ -159,17 +202,17 @@ def generate(out: Path | None = None, model_file: Path | None = None) -> dict[st
         shutil.rmtree(staging, ignore_errors=True)
     runtime.clear()
     return {"added": sorted(set(files) - set(old)),
-            "changed": sorted(p for p in files if p in old and old[p] != files[p]),
+            "changed": sorted(p for p in files if p in old and not _same(old[p], files[p])),
             "removed": sorted(set(old) - set(files)),
-            "unchanged": sorted(p for p in files if old.get(p) == files[p])}
+            "unchanged": sorted(p for p in files if _same(old.get(p), files[p]))}
 
 
-def _write(folder: Path, files: dict[str, str]) -> None:
+def _write(folder: Path, files: dict[str, Content]) -> None:
     os.chmod(folder, 0o755)
-    for rel, text in files.items():
+    for rel, content in files.items():
         path = folder / rel
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_bytes(text.encode("utf-8"))
+        path.write_bytes(encoded(content))
         os.chmod(path, 0o644)
 
 
