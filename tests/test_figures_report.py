@@ -1,5 +1,5 @@
 """Figures that explain themselves and a report one can navigate: every generated SVG
-under 500 kB, adaptive sampling that resolves jumps and lobes, ``forcestab reproduce``
+under 500 kB with a PNG beside it under 150 kB (no date or tool in it), adaptive sampling that resolves jumps and lobes, ``forcestab reproduce``
 (SVG and PNG beside each, tables as CSV and Markdown), and REPORT.md as an index of one
 report per model with its contents."""
 from __future__ import annotations
@@ -9,7 +9,7 @@ import re
 import numpy as np
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, png_chunks
 from derive.build import outputs
 from derive.build.study import adaptive
 
@@ -19,6 +19,28 @@ GENERATED = ROOT / "generated"
 @pytest.mark.parametrize("path", sorted((GENERATED / "figures").glob("*.svg")), ids=lambda p: p.name)
 def test_every_figure_is_small(path):
     assert path.stat().st_size < 500_000
+
+
+@pytest.mark.parametrize("path", sorted((GENERATED / "figures").glob("*.svg")), ids=lambda p: p.name)
+def test_every_figure_has_a_small_png_beside_it_without_date_or_tool(path):
+    """The README's image: a PNG of 768 px per 6.4 in (120 dpi), under 150 kB, whose only
+    text chunk is the generated-file marker (no Software, no tIME)."""
+    data = path.with_suffix(".png").read_bytes()
+    assert len(data) < 150_000
+    kinds = [kind for kind, _ in png_chunks(data)]
+    assert kinds[0] == b"IHDR" and kinds[-1] == b"IEND" and b"tIME" not in kinds
+    assert [kind for kind in kinds if kind in (b"tEXt", b"zTXt", b"iTXt")] == [b"iTXt"]
+
+
+def test_the_readme_shows_the_generated_pngs():
+    shown = re.findall(r"!\[[^\]]*\]\((generated/figures/[^)]+)\)", (ROOT / "README.md").read_text(encoding="utf-8"))
+    assert shown and all(path.endswith(".png") and (ROOT / path).is_file() for path in shown), shown
+
+
+def test_figures_are_pairs_of_svg_and_png():
+    folder = GENERATED / "figures"
+    assert sorted(p.stem for p in folder.glob("*.svg")) == sorted(p.stem for p in folder.glob("*.png"))
+    assert {p.suffix for p in folder.iterdir()} == {".svg", ".png"}
 
 
 def test_adaptive_sampling_resolves_a_jump_and_keeps_smooth_parts_coarse():
@@ -60,7 +82,8 @@ def test_reproduce_writes_svg_png_and_tables(tmp_path, capsys):
     assert cli.main(["reproduce", "two_dof_sampled", "-o", str(tmp_path)]) == 0
     names = sorted(p.name for p in tmp_path.iterdir())
     assert "two_dof_sampled_chart.svg" in names and "two_dof_sampled_chart.png" in names
-    assert (tmp_path / "two_dof_sampled_chart.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    for name in ("two_dof_sampled_chart.svg", "two_dof_sampled_chart.png"):
+        assert (tmp_path / name).read_bytes() == (GENERATED / "figures" / name).read_bytes(), name
     assert capsys.readouterr().out.count("wrote ") == len(names)
     assert cli.main(["reproduce", "two_dof_samplde", "-o", str(tmp_path)]) == 2
     assert "did you mean two_dof_sampled" in capsys.readouterr().err

@@ -2,7 +2,6 @@
 atomically, proven current by ``check``. Exactly one subprocess runs ``generate`` and
 one runs ``check`` (each re-derives every model, under a hash seed of its own); the
 other tests reuse the session's derivation."""
-import hashlib
 import os
 import shutil
 import subprocess
@@ -15,10 +14,6 @@ from derive import cli
 from derive.build import generate, outputs, toolchain
 
 GENERATED = ROOT / "generated"
-
-
-def digest(files):
-    return hashlib.sha256("".join(f"{k}\0{v}\0" for k, v in sorted(files.items())).encode()).hexdigest()
 
 
 def snapshot(directory):
@@ -40,10 +35,17 @@ def test_generated_is_current(rendered):
 
 
 def test_one_character_edit_of_any_generated_file_is_detected(rendered, tmp_path):
+    """One character of a text file, one byte of a binary one (a PNG: named, not diffed)."""
     for rel in sorted(rendered):
         copy = tmp_path / rel.replace("/", "_")
         shutil.copytree(GENERATED, copy)
         path = copy / rel
+        if isinstance(rendered[rel], bytes):
+            data = bytearray(path.read_bytes())
+            data[len(data) // 2] ^= 1
+            path.write_bytes(bytes(data))
+            assert generate.stale(rendered, copy).startswith(f"generated/{rel}: binary file differs ("), rel
+            continue
         text = path.read_text(encoding="utf-8")
         middle = len(text) // 2
         path.write_text(text[:middle] + ("X" if text[middle] != "X" else "Y") + text[middle + 1:], encoding="utf-8")
@@ -55,8 +57,14 @@ def test_missing_and_extra_files_are_detected(rendered, tmp_path):
     copy = copy_of_generated(tmp_path)
     (copy / "c" / "drill.h").unlink()
     (copy / "stray.txt").write_text("x\n")
+    png = sorted(rel for rel, content in rendered.items() if isinstance(content, bytes))[0]
+    (copy / png).unlink()
+    (copy / "stray.png").write_bytes(b"\x89PNG\r\n\x1a\n")
     diff = generate.stale(rendered, copy)
     assert "generated/c/drill.h (derived)" in diff and "generated/stray.txt" in diff
+    assert f"generated/{png}: binary file missing (derived: {len(rendered[png])} bytes)" in diff
+    assert "generated/stray.png: binary file not derived (8 bytes)" in diff
+    assert generate.differing(rendered, generate.current(copy)) == sorted(["c/drill.h", "stray.txt", png, "stray.png"])
 
 
 def test_generate_in_a_fresh_process_repairs_a_copy_and_is_byte_identical(tmp_path):

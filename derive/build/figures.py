@@ -1,7 +1,8 @@
 """Figures under ``generated/figures/``: a study declares a
 :class:`~derive.build.study.Figure` whose ``draw`` fills a Matplotlib figure from its
 data; :func:`svg` renders it byte-identically on every run (fixed hash salt, text as
-paths, no date, no tool version). Knows no model."""
+paths, no date, no tool version), :func:`png` the image beside it for the README.
+Knows no model."""
 from __future__ import annotations
 
 import io
@@ -18,14 +19,20 @@ STYLE = {"svg.hashsalt": "forcestab", "svg.fonttype": "path", "font.family": "De
 METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
 
 
-def png(figure: Figure, dpi: int = 150) -> bytes:
-    """The PNG image of ``figure`` (for READMEs and slides; not checked in)."""
+PNG_DPI = 120
+"""Pixels per inch of the PNGs: a 6.4 in figure is 768 px wide (a README column)."""
+
+
+def png(figure: Figure, header: str, dpi: int = PNG_DPI) -> bytes:
+    """The PNG image of ``figure`` (for the README; beside each SVG), deterministic
+    (Agg, no Software or date chunk), with ``header`` as its ``Comment`` text chunk
+    (an iTXt chunk: the header is UTF-8)."""
     with matplotlib.rc_context(STYLE):
         fig = MplFigure(figsize=figure.size)
         FigureCanvasAgg(fig)
         figure.draw(fig, figure.data)
         buffer = io.BytesIO()
-        fig.savefig(buffer, format="png", dpi=dpi, metadata={"Software": None})
+        fig.savefig(buffer, format="png", dpi=dpi, metadata={"Software": None, "Comment": header})
     return buffer.getvalue()
 
 

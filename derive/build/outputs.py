@@ -180,8 +180,15 @@ def markdown_text(text) -> str:
     return "`".join(parts)
 
 
-def figure_path(model: str, name: str) -> str:
-    return f"figures/{model}_{name}.svg"
+def figure_path(model: str, name: str, kind: str = "svg") -> str:
+    """Where the figure ``name`` of ``model`` is, as ``kind`` (svg, or png beside it)."""
+    return f"figures/{model}_{name}.{kind}"
+
+
+def figure_files(model: str, figure) -> dict[str, str | bytes]:
+    """The files of one figure: its SVG (the report's) and the PNG beside it (the README's)."""
+    return {figure_path(model, figure.name): figures.svg(figure, HEADER),
+            figure_path(model, figure.name, "png"): figures.png(figure, HEADER)}
 
 
 def unproven(derivation: Derivation) -> list[str]:
@@ -210,11 +217,11 @@ def file_sources(path) -> list[tuple]:
     return [(name, module.derive, getattr(module, "study", lambda _d: Study()))]
 
 
-def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str, str]:
-    """Relative path under generated/ -> text, for every model of ``sources`` (default:
-    every registered model, :func:`builtin_sources`). ValueError if a certificate does
-    not hold (:func:`unproven`). A progress bar on stderr (a terminal only) shows the
-    model and stage."""
+def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str, str | bytes]:
+    """Relative path under generated/ -> text (bytes for a binary file: the PNGs), for
+    every model of ``sources`` (default: every registered model, :func:`builtin_sources`).
+    ValueError if a certificate does not hold (:func:`unproven`). A progress bar on
+    stderr (a terminal only) shows the model and stage."""
     sources = builtin_sources() if sources is None else sources
     advance = progress.bar(2 * len(sources), "generate", unit="stages")
     try:
@@ -235,7 +242,7 @@ def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str,
             study = study_(derivation)
             files.update(codegen.render_model(derivation, env))
             for figure in study.figures:
-                files[figure_path(name, figure.name)] = figures.svg(figure, HEADER)
+                files.update(figure_files(name, figure))
             manifest["models"][name] = manifest_entry(derivation)
             entries = errata.errata(derivation)
             all_errata.extend(entries)

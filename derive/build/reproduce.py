@@ -11,8 +11,8 @@ import tempfile
 from pathlib import Path
 
 from .. import models, studies
-from . import figures
-from .outputs import HEADER, _cell
+from .generate import encoded
+from .outputs import _cell, figure_files
 
 
 def _table_csv(table) -> str:
@@ -36,8 +36,7 @@ def files(paper: str) -> dict[str, bytes]:
     study = studies.study(paper)
     out = {}
     for figure in study.figures:
-        out[f"{paper}_{figure.name}.svg"] = figures.svg(figure, HEADER).encode()
-        out[f"{paper}_{figure.name}.png"] = figures.png(figure)
+        out.update({Path(rel).name: encoded(content) for rel, content in figure_files(paper, figure).items()})
     for table in study.tables:
         out[f"{paper}_{table.key}.csv"] = _table_csv(table).encode()
         out[f"{paper}_{table.key}.md"] = _table_md(table).encode()
