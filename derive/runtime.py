@@ -157,12 +157,15 @@ def _c_buffers(spec: dict, real: str = "double") -> list:
     return [(REALS[real] * max(1, _size(o)))() for o in spec["outputs"]]
 
 
-def _c_status(spec: dict, status: int) -> None:
-    """ValueError naming the bad input or requirement of a nonzero C status."""
+def _c_status(spec: dict, status: int, real: str = "double") -> None:
+    """ValueError naming the bad input or requirement of a nonzero C status (of the C
+    compiled for the scalar type ``real``, whose accurate domain may be narrower)."""
     n = len(spec["inputs"])
     if status != 0:
         conditions = {c["c_status"]: c for c in spec["constraints"]}
-        accurate = {c["c_status"]: c for c in (spec["accuracy"] or {}).get("conditions", [])}
+        accuracy = spec["accuracy"] or {}
+        accurate = {c["c_status"]: c for c in accuracy.get("float_conditions" if real == "float" else "conditions",
+                                                           accuracy.get("conditions", []))}
         if 1 <= status <= n:
             raise ValueError(f"parameter {spec['inputs'][status - 1]['name']} is outside its domain (C status {status})")
         if status in conditions:
@@ -189,7 +192,7 @@ def _c_call(model: str, spec: dict, values: dict, real: str = "double") -> dict:
     the float build: inputs rounded to float, outputs widened back)."""
     fn = _c_function(model, spec["backends"]["c"], len(spec["inputs"]), len(spec["outputs"]), real=real)
     buffers = _c_buffers(spec, real)
-    _c_status(spec, fn(*[values[i["name"]] for i in spec["inputs"]], *buffers))
+    _c_status(spec, fn(*[values[i["name"]] for i in spec["inputs"]], *buffers), real)
     out = {}
     for o, buf in zip(spec["outputs"], buffers):
         if o["shape"]:

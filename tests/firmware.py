@@ -301,8 +301,8 @@ def object_size(model: str, target: str, real: str, folder: Path, cc: str) -> di
 
 def domain_vectors(model: str, real: str, points: int, seed: int) -> dict[str, list[list[float]]]:
     """Per generated function with an accurate domain: ``points`` seeded points of that
-    domain for the scalar type ``real`` (derive.build.reference.sample; rounded to float
-    for float), inputs in order."""
+    domain in the scalar type ``real`` (in float the float build's narrower one where
+    declared; derive.build.reference.sample; rounded to float), inputs in order."""
     import numpy as np
 
     from derive import models

@@ -2,7 +2,8 @@
 
 * host (gcc, strict warnings, double and float): no FE_INVALID, FE_DIVBYZERO or
   FE_OVERFLOW and no errno at the valid point and seeded random points of every function
-  (tests/valid_points.py), and the prepare/evaluate split equals the one-call function;
+  (tests/valid_points.py) and, with -m slow, over every accurate domain (in float the float
+  build's, where narrower), and the prepare/evaluate split equals the one-call function;
 * every generated .c cross-compiles for Cortex-M4F and M7 under the strict warnings, and
   the float build needs no double arithmetic (no __aeabi_d* helper, only the f-suffixed
   libm functions);
@@ -88,13 +89,18 @@ def test_no_floating_point_exception_at_many_valid_points(model, real, folder):
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("real", REALS)
 @pytest.mark.parametrize("model", MODELS)
-def test_no_floating_point_exception_over_the_accurate_domain_in_double(model, tmp_path):
-    """Seeded points of every function's accurate domain (derive.build.reference.sample),
-    double: the header's promise. (Float at the far ends of those domains may overflow:
-    measured by benchmarks/firmware.py and stated in each header.)"""
-    source = fw.harness_source(model, fw.domain_vectors(model, "double", SLOW_POINTS * 5, 7), MANIFEST)
-    _assert_no_exception(fw.host_run(model, source, "double", tmp_path))
+def test_no_floating_point_exception_over_the_accurate_domain(model, real, tmp_path):
+    """Seeded points of every function's accurate domain in the scalar type (the float
+    build's narrower one where declared; derive.build.reference.sample), each returning
+    OK or undecided, never an exception: the header's promise. (A point rounded to float
+    may leave the domain by an ulp: a few refusals are allowed.)"""
+    source = fw.harness_source(model, fw.domain_vectors(model, real, SLOW_POINTS * 5, 7), MANIFEST)
+    calls = fw.host_run(model, source, real, tmp_path)
+    _assert_no_exception(calls)
+    refused = [(c.name, c.vector, c.status) for c in calls if c.status > 0]
+    assert len(refused) <= 0.02 * len(calls), refused[:10]
 
 
 @pytest.mark.parametrize("real", REALS)

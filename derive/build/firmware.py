@@ -51,7 +51,7 @@ def _rate(count: int, points: int) -> str:
 
 def float_text(model: str, name: str, kind: str, accuracy: dict, firmware: dict) -> str:
     """What the header says of the float build of one function: its worst relative error
-    against the 50-digit references over the accurate domain (``accuracy``, the record of
+    against the 50-digit references over its float accurate domain (``accuracy``, the record of
     benchmarks/accuracy.py --float; ``kind`` value, verdict (the share undecided and the
     wrong verdicts) or search (the widest bracket and the wrong sides)), and its
     deviation from the double build at the test vectors (``firmware``)."""
@@ -61,25 +61,25 @@ def float_text(model: str, name: str, kind: str, accuracy: dict, firmware: dict)
     if row and row["points"]:
         worst = row["worst"]
         if kind == "search":
-            parts.append(f"at {row['points']} points of the accurate domain the bracket is at most {_short(worst)} "
-                         f"wide relative to its upper end, {row['wrong']} wrong sides against 50-digit references, "
+            parts.append(f"at {row['points']} points of its float accurate domain the bracket is at most "
+                         f"{_short(worst)} wide relative to its upper end, {row['wrong']} wrong sides against 50-digit references, "
                          f"{_rate(row['undecided'], row['points'])} undecided")
         elif kind == "verdict":
-            parts.append(f"against 50-digit references at {row['points']} points of the accurate domain: "
+            parts.append(f"against 50-digit references at {row['points']} points of its float accurate domain: "
                          f"{_rate(row['undecided'], row['points'])} undecided, {row['wrong']} wrong verdicts")
         else:
             text = _short(worst) if math.isfinite(worst) else "unbounded"
             parts.append(f"worst relative error {text} against 50-digit references at {row['points']} points of "
-                         "the accurate domain" + (" (not accurate in float over all of it: use double there)"
-                                                   if not worst < 1e-2 else ""))
+                         "its float accurate domain" + (" (not accurate in float over all of it: use double there)"
+                                                        if not worst < 1e-2 else ""))
     dev = firmware.get("float_vs_double", {}).get(model, {}).get(name)
     if dev:
         parts.append(f"{_short(dev['worst'])} from the double build at {dev['points']} test points"
                      + (f", a different status at {dev['status_differs']}" if dev["status_differs"] else ""))
     raised = firmware.get("exceptions", {}).get(model, {}).get("float", {})
     if raised.get("raised", {}).get(name):
-        parts.append(f"overflow or invalid at {raised['raised'][name]} of {raised['points']} points of the accurate "
-                     "domain (its far ends exceed float's range)")
+        parts.append(f"overflow or invalid at {raised['raised'][name]} of {raised['points']} points of its float "
+                     "accurate domain (its far ends exceed float's range)")
     return ("Float build (-DFORCESTAB_REAL=float): " + "; ".join(parts) + ".") if parts else ""
 
 

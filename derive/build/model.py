@@ -7,7 +7,7 @@ and ``derive() -> Derivation``; nothing in the generic machinery knows a model.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
@@ -81,7 +81,13 @@ class Accuracy:
     inside ``ranges`` (input name -> :class:`~derive.domains.Range`) that satisfy
     ``bounds``. Outside it the generated function refuses: C returns the status of
     the failed condition, Python raises ValueError naming it. The differential tests
-    (tests/test_differential.py) check the statement against 50-digit references."""
+    (tests/test_differential.py) check the statement against 50-digit references.
+
+    The C compiled with -DFORCESTAB_REAL=float checks a narrower domain where one is
+    declared (``float_ranges``, ``float_bounds``): where float's range (about 1e±38)
+    would overflow, or its precision would not carry the result. Python and the double
+    C never see it. Its accuracy is measured (benchmarks/accuracy.py --float), not
+    declared, and stated in the C header."""
 
     rtol: float
     ranges: dict = field(default_factory=dict)
@@ -96,19 +102,54 @@ class Accuracy:
     beyond: float = math.inf
     """An output whose exact modulus exceeds this carries no digits: it only says that
     the modulus exceeds beyond/10 (e.g. a boundary gain far outside the range of the gain)."""
+    float_ranges: dict = field(default_factory=dict)
+    """Input -> :class:`~derive.domains.Range` of the float build where it is narrower
+    than ``ranges`` (within it); it replaces that range's check in float."""
+    float_bounds: tuple[Constraint, ...] = ()
+    """Further bounds of the float build (checked after every other condition)."""
 
     def __post_init__(self):
         if not 0 < self.rtol < 1:
             raise ValueError("rtol must lie in (0, 1)")
-        for name, r in self.ranges.items():
+        for name, r in {**self.ranges, **self.float_ranges}.items():
             if not isinstance(r, Range):
                 raise ValueError(f"accurate range of {name} must be a derive.domains.Range")
+        for name, r in self.float_ranges.items():
+            wide = self.ranges.get(name)
+            if wide is not None and not (wide.lo <= r.lo and r.hi <= wide.hi and r != wide):
+                raise ValueError(f"float range {r.text(name)} must be narrower than {wide.text(name)}")
 
-    def conditions(self, inputs: tuple[str, ...], symbols: dict) -> tuple[Constraint, ...]:
-        """The checks of the accurate domain in input order, then the bounds."""
-        ranged = tuple(Constraint(self.ranges[n].relation(symbols[n]), self.ranges[n].text(n))
-                       for n in inputs if n in self.ranges)
-        return ranged + self.bounds
+    def range(self, name: str, real: str = "double") -> Range | None:
+        """The accurate range of input ``name`` in the scalar type ``real`` (None: none)."""
+        return (self.float_ranges.get(name) if real == "float" else None) or self.ranges.get(name)
+
+    def typed_conditions(self, inputs: tuple[str, ...], symbols: dict) -> tuple[tuple, ...]:
+        """Every condition of the accurate domain as (double, float) constraints, in status
+        order: the ranges in input order and the bounds (one condition each, in float
+        with its ``float_ranges`` entry where there is one), then the float build's own
+        conditions (double None): its ranges of inputs without a double one, its bounds."""
+        def ranged(n, real):
+            r = self.range(n, real)
+            return Constraint(r.relation(symbols[n]), r.text(n)) if r is not None else None
+
+        shared = tuple((ranged(n, "double"), ranged(n, "float")) for n in inputs if n in self.ranges)
+        alone = tuple((None, ranged(n, "float")) for n in inputs if n in self.float_ranges and n not in self.ranges)
+        return shared + tuple((c, c) for c in self.bounds) + alone + tuple((None, c) for c in self.float_bounds)
+
+    def conditions(self, inputs: tuple[str, ...], symbols: dict, real: str = "double") -> tuple[Constraint, ...]:
+        """The checks of the accurate domain in the scalar type ``real`` (double or float)
+        in status order (:meth:`typed_conditions`)."""
+        column = ("double", "float").index(real)
+        return tuple(pair[column] for pair in self.typed_conditions(inputs, symbols) if pair[column] is not None)
+
+    def without(self, name: str) -> "Accuracy":
+        """This accuracy without input ``name``: its ranges and the bounds that involve it
+        dropped (the accurate domain of a search over ``name``)."""
+        free = lambda c: name not in {s.name for s in c.relation.free_symbols}  # noqa: E731
+        return replace(self, ranges={n: r for n, r in self.ranges.items() if n != name},
+                       bounds=tuple(filter(free, self.bounds)),
+                       float_ranges={n: r for n, r in self.float_ranges.items() if n != name},
+                       float_bounds=tuple(filter(free, self.float_bounds)))
 
 
 @dataclass(frozen=True)
@@ -145,8 +186,9 @@ class Function:
             raise ValueError(f"{self.name}: gain {self.gain!r} is not an input")
         if self.verdict and self.verdict not in [o.name for o in self.outputs]:
             raise ValueError(f"{self.name}: verdict {self.verdict!r} is not an output")
-        if self.accuracy is not None and set(self.accuracy.ranges) - set(self.inputs):
-            raise ValueError(f"{self.name}: accurate ranges for non-inputs {set(self.accuracy.ranges) - set(self.inputs)}")
+        ranged = set(self.accuracy.ranges) | set(self.accuracy.float_ranges) if self.accuracy is not None else set()
+        if ranged - set(self.inputs):
+            raise ValueError(f"{self.name}: accurate ranges for non-inputs {ranged - set(self.inputs)}")
 
 
 @dataclass(frozen=True)

@@ -26,12 +26,17 @@ def _dump(data) -> str:
 def _entry(model: str, fn, kind: str, backends, outputs, parameters) -> dict:
     """The manifest entry of one function (or the shell of a search) in ``backends``:
     its requirements (``constraints``) and the conditions of its accurate domain
-    (``accuracy``), each with the Python test and the C status."""
+    (``accuracy``), each with the Python test and the C status, and where the float
+    build's domain is narrower every condition of it (``float_conditions``: text and C status)."""
     found = codegen.checks(fn, parameters)
     python = BACKENDS["python"].printer
     conditions = lambda kind_: [{"text": c["text"], "python": python.doprint(c["relation"]),  # noqa: E731
-                                 "c_status": c["status"]} for c in found if c["kind"] == kind_]
-    accuracy = ({"rtol": fn.accuracy.rtol, "statement": codegen.accuracy_text(fn), "conditions": conditions("accuracy")}
+                                 "c_status": c["status"]} for c in found if c["kind"] == kind_ and c["text"]]
+    accuracy = ({"rtol": fn.accuracy.rtol, "statement": codegen.accuracy_text(fn), "conditions": conditions("accuracy"),
+                 **({"float_statement": codegen.float_domain_text(fn),
+                     "float_conditions": [{"text": c["float_text"], "c_status": c["status"]} for c in found
+                                          if c["kind"] == "accuracy" and c["float_text"]]}
+                    if fn.accuracy.float_ranges or fn.accuracy.float_bounds else {})}
                 if fn.accuracy is not None else None)
     return {
         "name": fn.name, "kind": kind, "equation": fn.equation, "description": fn.description,

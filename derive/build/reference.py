@@ -79,18 +79,20 @@ def _holds(relation: sp.Basic, point: dict, real: str = "double") -> bool:
 
 
 def sample(derivation: Derivation, fn: Function, n: int, seed: int, real: str = "double") -> list[dict[str, float]]:
-    """``n`` seeded points in the accurate domain of ``fn`` (for the scalar type ``real``)
-    that meet its requirements."""
+    """``n`` seeded points in the accurate domain of ``fn`` for the scalar type ``real``
+    (in float the narrower one where declared, :class:`~.model.Accuracy`) that meet its
+    requirements."""
     rng = np.random.default_rng(seed)
     parameters = {p.name: p for p in derivation.spec.parameters}
     acc = fn.accuracy
-    checks = [c.relation for c in fn.constraints] + [c.relation for c in acc.bounds]
+    bounds = acc.bounds + (acc.float_bounds if real == "float" else ())
+    checks = [c.relation for c in fn.constraints] + [c.relation for c in bounds]
     points = []
     for _ in range(200 * n):
         point = {}
         for name in fn.inputs:
             dom = fn.domains.get(name, parameters[name].domain)
-            r = acc.ranges.get(name)
+            r = acc.range(name, real)
             lo = r.lo if r else (0.0 if dom in ("nonnegative", "real") else 1e-3)
             hi = r.hi if r else 1e3
             lo = -1e3 if (r is None and dom == "real") else lo

@@ -102,10 +102,25 @@ of the gain–delay form are products of the groups, accurate normwise over six 
 as the exact crossing searches are tested."""
 
 
+_GROUPS_FLOAT = {"alpha": Range(1e-3, 1e4), "beta": Range(0.0, 100.0), "mu": Range(1e-3, 100.0),
+                 "tau": Range(0.0, 100.0)}
+FLOAT = {"fstar": _GROUPS_FLOAT, "abc": _GROUPS_FLOAT,
+         "kF_star": {n: Range(0.1 * v, 10.0 * v) for n, v in _DESIGN.items()
+                     if n in DESIGN + ("M2", "k")}}
+"""The float build's narrower ranges: A, B, C of (19)-(20) are polynomials of degree up to 8 in
+the groups, and (25) squares B, which overflows float beyond these (kF_star, (25) in the
+dimensional inputs, also divides by M1^(9/2)); none of 1000 seeded points and of every
+corner of these ranges raises an exception in float, each output within 6e-6 relative of the
+50-digit value (measured by calling the float build over candidate ranges; a factor 30 on
+the design data instead of 10 overflows at 384 of 3072 corners)."""
+
+
 def _accurate(fn: Function) -> Function:
-    """``fn`` with its accurate domain: :data:`RTOL` within :data:`RANGES` (:data:`WIDER`)."""
+    """``fn`` with its accurate domain: :data:`RTOL` within :data:`RANGES` (:data:`WIDER`),
+    in float within :data:`FLOAT`."""
     ranges = {n: WIDER.get(fn.name, {}).get(n, RANGES[n]) for n in fn.inputs}
-    return replace(fn, accuracy=Accuracy(RTOL[fn.name], ranges, joint=fn.name in JOINT))
+    return replace(fn, accuracy=Accuracy(RTOL[fn.name], ranges, joint=fn.name in JOINT,
+                                         float_ranges=FLOAT.get(fn.name, {})))
 
 
 PRINTED = (

@@ -43,10 +43,21 @@ MAP_RTOL = 1e-11
 PHASES = 1000
 
 
-def _accuracy(omega_n2, joint: bool = False, note: str = "", rtol: float = RTOL) -> Accuracy:
+FLOAT_P = Range(-10.0, 10.0)
+FLOAT_PHASES = 10
+"""The verdict's float domain: the error bounds of the Schur-Cohn recursion grow by 1/(1 - k^2)
+per step and overflow float at larger gains or phases (at 21 of 300 seeded points of the double
+domain); none of 2000 seeded points and of 339 corners of |P| <= 10, omega_n2 tau <= 10 raises
+an exception (measured by calling the float build over candidate domains)."""
+
+
+def _accuracy(omega_n2, joint: bool = False, note: str = "", rtol: float = RTOL, single: bool = False) -> Accuracy:
+    """The accurate domain; ``single``: with the float build's narrower one (:data:`FLOAT_P`)."""
     tau = MODEL.parameter("tau").symbol
     bound = Constraint(omega_n2 * tau <= PHASES, f"omega_n2 tau <= {PHASES} (omega_n2 of (13) in m, M, k, ks)")
-    return Accuracy(rtol, RANGES, (bound,), note, joint)
+    narrow = Constraint(omega_n2 * tau <= FLOAT_PHASES, f"omega_n2 tau <= {FLOAT_PHASES}")
+    return Accuracy(rtol, RANGES, (bound,), note, joint, float_ranges={"P": FLOAT_P} if single else {},
+                    float_bounds=(narrow,) if single else ())
 
 _ROWS = (
     "[0, 0, (P - 1)*omega_n1**2/d1**2, (P - 1)*omega_n2**2/(d1*d2), 0, 0]",
@@ -154,7 +165,7 @@ def derive() -> Derivation:
                     for i, m_ in enumerate(margins)]),
                  "(26)", "Stable/unstable test of the map without an eigenvalue solver: the normalized "
                  "Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its "
-                 "error bound.", definitions=tuple(zip(c_sym, coeffs_tau)) + recursion, accuracy=_accuracy(omega_n2, note="the verdict is decided correctly or undecided"),
+                 "error bound.", definitions=tuple(zip(c_sym, coeffs_tau)) + recursion, accuracy=_accuracy(omega_n2, note="the verdict is decided correctly or undecided", single=True),
                  verdict="stable", gain="P"),
     ]
     formulas = list(ph.formulas) + [

@@ -69,7 +69,7 @@ typedef enum forcestab_status {
  * @param[out] zeta damping ratio [1]
  * Accurate to 1e-10 relative for 0.001 <= mb <= 1e6; 0.001 <= k <= 1e9; 0.001 <= b <= 1e9; 1e-6 <= dt <= 10; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.2e-07 against 50-digit references at
- * 300 points of the accurate domain; 1.6e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.6e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= mb <= 1e6 (status 5 otherwise).
  * Accurate domain: 0.001 <= k <= 1e9 (status 6 otherwise).
  * Accurate domain: 0.001 <= b <= 1e9 (status 7 otherwise).
@@ -94,7 +94,7 @@ int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, fo
  * @param[out] B B = integral of e^(Ahat s) ds Bhat [1]; FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE (2) values, row-major 2x1
  * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.0029 against 50-digit references at 300
- * points of the accurate domain; 5.2e-07 from the double build at 21 test points.
+ * points of its float accurate domain; 5.2e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 10 (status 3 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 4 otherwise).
  * Accurate domain: 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat) (status 5 otherwise).
@@ -117,7 +117,7 @@ int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta, forces
  * @param[out] Psi Psi on z = (x, x', u(j-1)) [1]; FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE (9) values, row-major 3x3
  * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.9e-05 against 50-digit references at
- * 300 points of the accurate domain; 1.3e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.3e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 10 (status 4 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 5 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
@@ -143,7 +143,7 @@ int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real z
  * @param[out] M M = A^K + A^(K-R-1) B D [1]; FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE (4) values, row-major 2x2
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.00092 against 50-digit references at
- * 300 points of the accurate domain; 9.4e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 9.4e-07 from the double build at 21 test points.
  * Requires K >= R + 1 (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
@@ -172,7 +172,7 @@ int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real
  * @param[out] Phi Psi for K = 1; diag(M, 0) for K >= R + 1 [1]; FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE (9) values, row-major 3x3
  * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.00087 against 50-digit references at
- * 300 points of the accurate domain; 1.2e-06 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.2e-06 from the double build at 21 test points.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
@@ -203,7 +203,7 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
  * @param[out] a3 coefficient of mu^0 [1]
  * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 4.4e-05 against 50-digit references at
- * 300 points of the accurate domain; 1.3e-06 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.3e-06 from the double build at 21 test points.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
@@ -230,9 +230,9 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] stable 1 if every multiplier lies inside the unit circle, 0 if not [1]
  * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
- * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of the accurate
- * domain: 35 % undecided, 0 wrong verdicts; 0 from the double build at 21 test points, a different
- * status at 1.
+ * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of its float
+ * accurate domain: 35 % undecided, 0 wrong verdicts; 0 from the double build at 21 test points, a
+ * different status at 1.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
@@ -311,7 +311,7 @@ int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_p
  * @param[out] P_crit smallest positive of them: the upper edge of the stable interval from P = 0; +inf if none [1]
  * Accurate to 1e-8 relative, for values up to 10000 in modulus (a larger one only says |value| > 1000) for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.0013 against 50-digit references at 300
- * points of the accurate domain; 1.2e-05 from the double build at 21 test points.
+ * points of its float accurate domain; 1.2e-05 from the double build at 21 test points.
  * Requires K >= R + 1 (status 5 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).
@@ -334,7 +334,7 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
  * @param[out] ratio F_e^max / C = 1/(1 + P) [1]
  * Accurate to 1e-15 relative; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 8.5e-08 against 50-digit references at
- * 300 points of the accurate domain; 6.8e-08 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 6.8e-08 from the double build at 21 test points.
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain;
@@ -362,9 +362,9 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
  * @param[out] P_max largest probed P that stable decides stable [1]; +INFINITY if no unstable gain was found
  * @param[out] P_unstable smallest probed P above P_max that stable decides unstable [1]; +INFINITY if no unstable gain was found
  * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
- * Float build (-DFORCESTAB_REAL=float): at 300 points of the accurate domain the bracket is at most
- * 0.93 wide relative to its upper end, 0 wrong sides against 50-digit references, 50 % undecided; 0.11
- * from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): at 300 points of its float accurate domain the bracket is at
+ * most 0.93 wide relative to its upper end, 0 wrong sides against 50-digit references, 50 % undecided;
+ * 0.11 from the double build at 21 test points.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 5 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).

@@ -659,10 +659,26 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
     else if (!(isfinite(beta) && beta >= 0)) status = 2;
     else if (!(isfinite(mu) && mu > 0)) status = 3;
     else if (!(isfinite(tau) && tau >= 0)) status = 4;
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10000))) status = 5;
+#else
     else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= FORCESTAB_R(1000000000.0)))) status = 5;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!(beta <= 100)) status = 6;
+#else
     else if (!(beta <= 1000)) status = 6;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 100))) status = 7;
+#else
     else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!(tau <= 100)) status = 8;
+#else
     else if (!(tau <= 1000)) status = 8;
+#endif
 
     if (status != FORCESTAB_OK) {
         *A = FORCESTAB_NAN;
@@ -732,10 +748,26 @@ int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_r
     else if (!(isfinite(beta) && beta >= 0)) status = 2;
     else if (!(isfinite(mu) && mu > 0)) status = 3;
     else if (!(isfinite(tau) && tau >= 0)) status = 4;
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10000))) status = 5;
+#else
     else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= FORCESTAB_R(1000000000.0)))) status = 5;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!(beta <= 100)) status = 6;
+#else
     else if (!(beta <= 1000)) status = 6;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 100))) status = 7;
+#else
     else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!(tau <= 100)) status = 8;
+#else
     else if (!(tau <= 1000)) status = 8;
+#endif
 
     if (status != FORCESTAB_OK) {
         *fstar = FORCESTAB_NAN;
@@ -845,16 +877,56 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
     else if (!(isfinite(b) && b >= 0)) status = 11;
     else if (!(isfinite(T) && T >= 0)) status = 12;
     else if (!(Mp > Mn)) status = 13;
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (m1 <= 10))) status = 14;
+#else
     else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 14;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(500000000.0))) && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(5000000.0))))) status = 15;
+#else
     else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0))) && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 15;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(10000.0))) && (r <= (FORCESTAB_R(57.0)/FORCESTAB_R(100.0))))) status = 16;
+#else
     else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 16;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((j >= 35) && (j <= 3500))) status = 17;
+#else
     else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 17;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(100000.0))) && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(1000.0))))) status = 18;
+#else
     else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0))) && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 18;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(100000.0))) && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(1000.0))))) status = 19;
+#else
     else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0))) && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 19;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((phi_n >= (FORCESTAB_R(314.0)/FORCESTAB_R(5.0))) && (phi_n <= 6280))) status = 20;
+#else
     else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 20;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(10.0))) && (Un <= 270))) status = 21;
+#else
     else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 21;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(20.0))) && (M2 <= 5))) status = 22;
+#else
     else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(2000.0))) && (M2 <= 500))) status = 22;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((k >= 500) && (k <= 50000))) status = 23;
+#else
     else if (!((k >= 5) && (k <= 5000000))) status = 23;
+#endif
     else if (!(b <= 1000)) status = 24;
     else if (!(T <= 20)) status = 25;
 

@@ -103,7 +103,7 @@ typedef enum forcestab_status {
  * @param[out] a4 coefficient of lambda^0 in P4 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.6e-07 against 50-digit references at
- * 300 points of the accurate domain; 1.7e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.7e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -135,7 +135,7 @@ int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcesta
  * @param[out] Delta4 Hurwitz minor Delta4 of P4 [1]
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 9.2e-07 against 50-digit references at
- * 300 points of the accurate domain; 1.4e-06 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.4e-06 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -164,12 +164,14 @@ int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, fo
  * @param[out] B coefficient of f [1]
  * @param[out] C constant term [1]
  * Accurate to 1e-10 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.001 <= alpha <= 10000; 0 <= beta <=
+ * 100; 0.001 <= mu <= 100; 0 <= tau <= 100.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.6e-07 against 50-digit references at
- * 300 points of the accurate domain; 1.9e-07 from the double build at 21 test points.
- * Accurate domain: 0.001 <= alpha <= 1e9 (status 5 otherwise).
- * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
- * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
- * Accurate domain: 0 <= tau <= 1000 (status 8 otherwise).
+ * 300 points of its float accurate domain; 1.9e-07 from the double build at 21 test points.
+ * Accurate domain: 0.001 <= alpha <= 1e9, in float 0.001 <= alpha <= 10000 (status 5 otherwise).
+ * Accurate domain: 0 <= beta <= 1000, in float 0 <= beta <= 100 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000, in float 0.001 <= mu <= 100 (status 7 otherwise).
+ * Accurate domain: 0 <= tau <= 1000, in float 0 <= tau <= 100 (status 8 otherwise).
 
  * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
  *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
@@ -191,14 +193,16 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
  * @param[out] fstar critical dimensionless gain; +inf if every f >= 0 is stable [1]
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.001 <= alpha <= 10000; 0 <= beta <=
+ * 100; 0.001 <= mu <= 100; 0 <= tau <= 100.
  * Float build (-DFORCESTAB_REAL=float): worst relative error unbounded against 50-digit references at
- * 300 points of the accurate domain (not accurate in float over all of it: use double there); 1.8e-07
- * from the double build at 21 test points; overflow or invalid at 28 of 300 points of the accurate
- * domain (its far ends exceed float's range).
- * Accurate domain: 0.001 <= alpha <= 1e9 (status 5 otherwise).
- * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
- * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
- * Accurate domain: 0 <= tau <= 1000 (status 8 otherwise).
+ * 300 points of its float accurate domain (not accurate in float over all of it: use double there);
+ * 1.8e-07 from the double build at 21 test points; overflow or invalid at 28 of 300 points of its
+ * float accurate domain (its far ends exceed float's range).
+ * Accurate domain: 0.001 <= alpha <= 1e9, in float 0.001 <= alpha <= 10000 (status 5 otherwise).
+ * Accurate domain: 0 <= beta <= 1000, in float 0 <= beta <= 100 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000, in float 0.001 <= mu <= 100 (status 7 otherwise).
+ * Accurate domain: 0 <= tau <= 1000, in float 0 <= tau <= 100 (status 8 otherwise).
 
  * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
  *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
@@ -220,7 +224,7 @@ int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_r
  * @param[out] fstar_asym small-tau expansion of f* at beta = 0 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 1e-6 <= tau <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 3.1e-07 against 50-digit references at
- * 300 points of the accurate domain; 2.5e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 2.5e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 4 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 5 otherwise).
  * Accurate domain: 1e-6 <= tau <= 1000 (status 6 otherwise).
@@ -251,21 +255,24 @@ int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, fo
  * @param T time delay in the control loop [s]; domain: T >= 0
  * @param[out] kF_star critical force feedback factor; +inf if every kF >= 0 is stable [V/N]
  * Accurate to 1e-9 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; refuses outside.
+ * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.1 <= m1 <= 10; 1.14e-7 <= JG <=
+ * 1.14e-5; 0.0057 <= r <= 0.57; 35 <= j <= 3500; 0.00147 <= Mp <= 0.147; 0.00049 <= Mn <= 0.049; 62.8
+ * <= phi_n <= 6280; 2.7 <= Un <= 270; 0.05 <= M2 <= 5; 500 <= k <= 50000.
  * Float build (-DFORCESTAB_REAL=float): worst relative error unbounded against 50-digit references at
- * 300 points of the accurate domain (not accurate in float over all of it: use double there); 4.4e-07
- * from the double build at 21 test points; overflow or invalid at 21 of 300 points of the accurate
- * domain (its far ends exceed float's range).
+ * 300 points of its float accurate domain (not accurate in float over all of it: use double there);
+ * 4.4e-07 from the double build at 21 test points; overflow or invalid at 21 of 300 points of its
+ * float accurate domain (its far ends exceed float's range).
  * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
- * Accurate domain: 0.001 <= m1 <= 1000 (status 14 otherwise).
- * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 15 otherwise).
- * Accurate domain: 5.7e-5 <= r <= 57 (status 16 otherwise).
- * Accurate domain: 0.35 <= j <= 350000 (status 17 otherwise).
- * Accurate domain: 1.47e-5 <= Mp <= 14.7 (status 18 otherwise).
- * Accurate domain: 4.9e-6 <= Mn <= 4.9 (status 19 otherwise).
- * Accurate domain: 0.628 <= phi_n <= 628000 (status 20 otherwise).
- * Accurate domain: 0.027 <= Un <= 27000 (status 21 otherwise).
- * Accurate domain: 0.0005 <= M2 <= 500 (status 22 otherwise).
- * Accurate domain: 5 <= k <= 5e6 (status 23 otherwise).
+ * Accurate domain: 0.001 <= m1 <= 1000, in float 0.1 <= m1 <= 10 (status 14 otherwise).
+ * Accurate domain: 1.14e-9 <= JG <= 0.00114, in float 1.14e-7 <= JG <= 1.14e-5 (status 15 otherwise).
+ * Accurate domain: 5.7e-5 <= r <= 57, in float 0.0057 <= r <= 0.57 (status 16 otherwise).
+ * Accurate domain: 0.35 <= j <= 350000, in float 35 <= j <= 3500 (status 17 otherwise).
+ * Accurate domain: 1.47e-5 <= Mp <= 14.7, in float 0.00147 <= Mp <= 0.147 (status 18 otherwise).
+ * Accurate domain: 4.9e-6 <= Mn <= 4.9, in float 0.00049 <= Mn <= 0.049 (status 19 otherwise).
+ * Accurate domain: 0.628 <= phi_n <= 628000, in float 62.8 <= phi_n <= 6280 (status 20 otherwise).
+ * Accurate domain: 0.027 <= Un <= 27000, in float 2.7 <= Un <= 270 (status 21 otherwise).
+ * Accurate domain: 0.0005 <= M2 <= 500, in float 0.05 <= M2 <= 5 (status 22 otherwise).
+ * Accurate domain: 5 <= k <= 5e6, in float 500 <= k <= 50000 (status 23 otherwise).
  * Accurate domain: 0 <= b <= 1000 (status 24 otherwise).
  * Accurate domain: 0 <= T <= 20 (status 25 otherwise).
 
@@ -297,7 +304,7 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
  * @param[out] kF_star_asym small-T expansion of kF* at b = 0 [V/N]
  * Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 1e-6 <= T <= 20; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 4.1e-06 against 50-digit references at
- * 300 points of the accurate domain; 3.3e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 3.3e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 12 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 13 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 14 otherwise).
@@ -337,7 +344,7 @@ int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, for
  * @param[out] M1 reduced mass of arm and rotor [kg]
  * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.5e-07 against 50-digit references at
- * 300 points of the accurate domain; 3e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 3e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 9 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 10 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 11 otherwise).
@@ -379,7 +386,7 @@ int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, for
  * @param[out] tau dimensionless tau [1]
  * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; 0 <= kF <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.1e-07 against 50-digit references at
- * 300 points of the accurate domain; 1.6e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.6e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 14 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000 (status 15 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114 (status 16 otherwise).
@@ -415,7 +422,7 @@ int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcesta
  * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; FORCESTAB_DRILL_STATE_MATRIX_A_SIZE (16) values, row-major 4x4
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1e-07 against 50-digit references at 300
- * points of the accurate domain; 1.3e-07 from the double build at 21 test points.
+ * points of its float accurate domain; 1.3e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -448,7 +455,7 @@ int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forc
  * @param[out] a4 coefficient of lambda^0 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.3e-07 against 50-digit references at
- * 300 points of the accurate domain; 1.4e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.4e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -481,7 +488,7 @@ int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, f
  * @param[out] a5 coefficient of lambda^0 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.1e-07 against 50-digit references at
- * 300 points of the accurate domain; 1.4e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.4e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -511,7 +518,7 @@ int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, f
  * @param[out] A1 matrix of the states delayed by tau [1]; FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE (9) values, row-major 3x3
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 7.7e-08 against 50-digit references at
- * 300 points of the accurate domain; 4.8e-08 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 4.8e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
@@ -537,8 +544,8 @@ int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forc
  * @param[out] tau0 smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega [1]
  * Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.0001 <= omega <= 100000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.059 against 50-digit references at 300
- * points of the accurate domain (not accurate in float over all of it: use double there); 2e-07 from
- * the double build at 21 test points.
+ * points of its float accurate domain (not accurate in float over all of it: use double there); 2e-07
+ * from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
@@ -568,7 +575,7 @@ int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forc
  * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE (3) values, row-major 3x1
  * Accurate to 1e-12 relative for 1e-6 <= alpha <= 1e6; 0 <= beta <= 1000; 1e-6 <= mu <= 1e6; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.8e-07 against 50-digit references at
- * 300 points of the accurate domain; 2.6e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 2.6e-07 from the double build at 21 test points.
  * Accurate domain: 1e-6 <= alpha <= 1e6 (status 4 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 5 otherwise).
  * Accurate domain: 1e-6 <= mu <= 1e6 (status 6 otherwise).

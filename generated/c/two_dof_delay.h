@@ -76,7 +76,7 @@ typedef enum forcestab_status {
  * @param[out] R modal feedback matrix R of (13)-(14) [1/s^2]; FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE (4) values, row-major 2x2
  * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 3.7e-07 against 50-digit references at
- * 300 points of the accurate domain; 1.2e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.2e-07 from the double build at 21 test points.
  * Accurate domain: 0.005 <= m <= 5000 (status 5 otherwise).
  * Accurate domain: 0.1 <= M <= 100000 (status 6 otherwise).
  * Accurate domain: 500 <= k <= 5e8 (status 7 otherwise).
@@ -107,7 +107,7 @@ int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M,
  * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE (3) values, row-major 3x1
  * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.6e-07 against 50-digit references at
- * 300 points of the accurate domain; 1.9e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.9e-07 from the double build at 21 test points.
  * Accurate domain: 0.005 <= m <= 5000 (status 5 otherwise).
  * Accurate domain: 0.1 <= M <= 100000 (status 6 otherwise).
  * Accurate domain: 500 <= k <= 5e8 (status 7 otherwise).
@@ -134,7 +134,7 @@ int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, 
  * @param[out] P gain of the n-th D-subdivision curve (20) [1]
  * Accurate to 1e-9 relative to max(1, |value|) for 0 <= n <= 1000; 0.001 <= omega <= 1e6; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 9.8e-07 against 50-digit references at
- * 300 points of the accurate domain; 3.1e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 3.1e-07 from the double build at 21 test points.
  * Requires omega != sqrt(k/m) (asymptote of (20)) (status 7 otherwise).
  * Requires n integer (status 8 otherwise).
  * Accurate domain: 0 <= n <= 1000 (status 9 otherwise).
@@ -166,7 +166,7 @@ int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega
  * @param[out] A1 delayed state matrix: x' = A0 x + A1 x(t - tau) [1/s]; FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE (16) values, row-major 4x4
  * Accurate to 1e-12 relative for -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 3.4e-07 against 50-digit references at
- * 300 points of the accurate domain; 1.4e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.4e-07 from the double build at 21 test points.
  * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 7 otherwise).
  * Accurate domain: 0.1 <= M <= 100000 (status 8 otherwise).

@@ -339,6 +339,9 @@ int forcestab_two_dof_sampled_map_stable_prepare(forcestab_real tau, forcestab_r
     else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 11;
     else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 12;
     else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 10)) status = 14;
+#endif
 
     prepared->status = status;
     if (status != FORCESTAB_OK) return status;
@@ -437,7 +440,11 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
     }
     if (!(prepared->status == FORCESTAB_OK)) status = prepared->status;
     else if (!(isfinite(P))) status = 2;
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((P >= -10) && (P <= 10))) status = 8;
+#else
     else if (!((P >= -1000) && (P <= 1000))) status = 8;
+#endif
 
     if (status != FORCESTAB_OK) {
         *stable = FORCESTAB_NAN;
@@ -687,12 +694,19 @@ int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, f
     else if (!(isfinite(k) && k > 0)) status = 5;
     else if (!(isfinite(ks) && ks > 0)) status = 6;
     else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 10))) status = 7;
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((P >= -10) && (P <= 10))) status = 8;
+#else
     else if (!((P >= -1000) && (P <= 1000))) status = 8;
+#endif
     else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 9;
     else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 10;
     else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 11;
     else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 12;
     else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 10)) status = 14;
+#endif
 
     if (status != FORCESTAB_OK) {
         *stable = FORCESTAB_NAN;

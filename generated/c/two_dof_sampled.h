@@ -73,7 +73,7 @@ typedef enum forcestab_status {
  * @param[out] R modal feedback matrix R of (13)-(14) [1/s^2]; FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE (4) values, row-major 2x2
  * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 3.7e-07 against 50-digit references at
- * 300 points of the accurate domain; 1.2e-07 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.2e-07 from the double build at 21 test points.
  * Accurate domain: 0.005 <= m <= 5000 (status 5 otherwise).
  * Accurate domain: 0.1 <= M <= 100000 (status 6 otherwise).
  * Accurate domain: 500 <= k <= 5e8 (status 7 otherwise).
@@ -100,7 +100,7 @@ int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real 
  * @param[out] A map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples [1]; FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE (36) values, row-major 6x6
  * Accurate to 1e-11 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 6.3e-05 against 50-digit references at
- * 300 points of the accurate domain; 1.9e-06 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.9e-06 from the double build at 21 test points.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).
@@ -134,7 +134,7 @@ int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, f
  * @param[out] c5 coefficient of z^0 [1]
  * Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.00014 against 50-digit references at
- * 300 points of the accurate domain; 1.9e-06 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 1.9e-06 from the double build at 21 test points.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).
@@ -167,17 +167,19 @@ int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P,
  * @param[out] margin4 Schur-Cohn margin 1 - k4^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
  * @param[out] margin5 Schur-Cohn margin 1 - k5^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
  * Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided correctly or undecided); refuses outside.
- * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of the accurate
- * domain: 69 % undecided, 0 wrong verdicts; 3.8e-06 from the double build at 21 test points, a
- * different status at 7; overflow or invalid at 24 of 300 points of the accurate domain (its far ends
- * exceed float's range).
+ * The float build (-DFORCESTAB_REAL=float) refuses unless also -10 <= P <= 10; omega_n2 tau <= 10.
+ * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of its float
+ * accurate domain: 69 % undecided, 0 wrong verdicts; 3.8e-06 from the double build at 21 test points,
+ * a different status at 7; overflow or invalid at 24 of 300 points of its float accurate domain (its
+ * far ends exceed float's range).
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
- * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
+ * Accurate domain: -1000 <= P <= 1000, in float -10 <= P <= 10 (status 8 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).
  * Accurate domain: 0.1 <= M <= 100000 (status 10 otherwise).
  * Accurate domain: 500 <= k <= 5e8 (status 11 otherwise).
  * Accurate domain: 1000 <= ks <= 1e9 (status 12 otherwise).
  * Accurate domain: omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (status 13 otherwise).
+ * Accurate domain in float: omega_n2 tau <= 10 (status 14 otherwise).
 
  * The verdict stable is 1 (stable) or 0 (unstable); where a deciding quantity lies
  * within its error bound the function returns FORCESTAB_EUNDECIDED (NaN in every output).

@@ -133,10 +133,7 @@ def search_shell(search: Search, test: Function) -> Function:
     if search.gain not in test.inputs:
         raise ValueError(f"search {search.name}: {search.gain} is not an input of {test.name}")
     free = lambda c: search.gain not in {s.name for s in c.relation.free_symbols}  # noqa: E731
-    accuracy = None
-    if test.accuracy is not None:
-        accuracy = Accuracy(test.accuracy.rtol, {n: r for n, r in test.accuracy.ranges.items() if n != search.gain},
-                            tuple(c for c in test.accuracy.bounds if free(c)), test.accuracy.note)
+    accuracy = test.accuracy.without(search.gain) if test.accuracy is not None else None
     return Function(search.name, tuple(n for n in test.inputs if n != search.gain), (), search.equation,
                     search.description, {n: d for n, d in test.domains.items() if n != search.gain},
                     tuple(c for c in test.constraints if free(c)), accuracy=accuracy)
@@ -144,13 +141,17 @@ def search_shell(search: Search, test: Function) -> Function:
 
 def checks(function: Function, parameters: dict) -> list[dict]:
     """The requirements and then the accurate-domain conditions of a function, in
-    status order (after the inputs): kind, SymPy relation, text and C status."""
-    found = [("requirement", c) for c in function.constraints]
+    status order (after the inputs): kind, C status, SymPy relation and text in double
+    (None for a condition of the float build alone) and in float (``float_relation``,
+    ``float_text``; None for one of the double build alone, :meth:`~..model.Accuracy.typed_conditions`)."""
+    found = [("requirement", c, c) for c in function.constraints]
     if function.accuracy is not None:
         symbols = {n: parameters[n].symbol for n in function.inputs}
-        found += [("accuracy", c) for c in function.accuracy.conditions(function.inputs, symbols)]
-    return [{"kind": kind, "relation": c.relation, "text": c.text, "status": len(function.inputs) + k + 1}
-            for k, (kind, c) in enumerate(found)]
+        found += [("accuracy", d, f) for d, f in function.accuracy.typed_conditions(function.inputs, symbols)]
+    return [{"kind": kind, "status": len(function.inputs) + k + 1,
+             "relation": d.relation if d else None, "text": d.text if d else None,
+             "float_relation": f.relation if f else None, "float_text": f.text if f else None}
+            for k, (kind, d, f) in enumerate(found)]
 
 
 def accuracy_text(function: Function) -> str:
@@ -165,6 +166,16 @@ def accuracy_text(function: Function) -> str:
              f"{number(acc.beyond / 10)})" if math.isfinite(acc.beyond) else ""
     return (f"Accurate to {number(acc.rtol)} {relative}{beyond}" + (f" for {where}" if where else "")
             + (f" ({acc.note})" if acc.note else "") + "; refuses outside.")
+
+
+def float_domain_text(function: Function) -> str:
+    """Where the float build's accurate domain is narrower (a sentence, or empty)."""
+    acc = function.accuracy
+    if acc is None or not (acc.float_ranges or acc.float_bounds):
+        return ""
+    names = [n for n in function.inputs if n in acc.float_ranges]
+    where = "; ".join([acc.float_ranges[n].text(n) for n in names] + [c.text for c in acc.float_bounds])
+    return f"The float build (-DFORCESTAB_REAL=float) refuses unless also {where}."
 
 
 def search_outputs(search: Search, test: Function, unit: str) -> list[dict]:
@@ -379,18 +390,26 @@ def _view(model: str, function: Function, parameters: dict, backend: Backend, ke
                         "shape": list(out.shape), "size": len(values),
                         "size_macro": f"{BACKENDS['c'].function_symbol(model, function.name)}_{out.name}_size".upper(),
                         "code": [printer.doprint(v) for v in values]})
-    found = checks(function, parameters)
-    constraints = [{"code": printer.doprint(c["relation"]), "text": backend.text(c["text"]), "status": c["status"],
-                    "kind": c["kind"], "symbols": {s.name for s in c["relation"].free_symbols}} for c in found]
+    constraints = []
+    for c in checks(function, parameters):
+        both = [r for r in (c["relation"], c["float_relation"]) if r is not None]
+        constraints.append({"code": printer.doprint(c["relation"]) if c["relation"] is not None else None,
+                            "text": backend.text(c["text"]) if c["text"] else None, "status": c["status"],
+                            "float_code": (printer.doprint(c["float_relation"])
+                                           if c["float_relation"] is not None else None),
+                            "float_text": backend.text(c["float_text"]) if c["float_text"] else None,
+                            "kind": c["kind"], "symbols": {s.name for r in both for s in r.free_symbols}})
+    double = [c for c in constraints if c["code"] is not None]
     view = {"name": function.name, "symbol": BACKENDS["c"].function_symbol(model, function.name),
             "equation": function.equation, "description": backend.text(function.description),
-            "accuracy": backend.text(accuracy_text(function)),
+            "accuracy": backend.text(accuracy_text(function)), "float_domain": backend.text(float_domain_text(function)),
             "approximation": backend.text(function.approximation),
-            "inputs": inputs, "outputs": outputs, "constraints": constraints, "verdict": function.verdict,
+            "inputs": inputs, "outputs": outputs, "constraints": double, "typed_constraints": constraints,
+            "verdict": function.verdict,
             "temporaries": [(str(s), printer.doprint(e)) for s, e in kern.temporaries],
             "ints": _booleans(kern.temporaries), "prepared": None,
             "float_accuracy": backend.text(firmware.float_text(model, function.name, "verdict" if function.verdict else "value", *_measured()))}
-    view["checks"] = [_input_check(i) for i in inputs] + constraints
+    view["checks"] = _chain([_input_check(i) for i in inputs] + constraints)
     if function.gain:
         view["prepared"] = _prepared(view, function, kern, printer)
     return view
@@ -420,10 +439,11 @@ def _prepared(view: dict, function: Function, kern: Kernel, printer) -> dict:
             "gain": next(i for i in view["inputs"] if i["name"] == gain), "inputs": fixed,
             "stored": stored, "before": before, "after": after,
             "ints": view["ints"],
-            "checks_before": [_input_check(i) for i in fixed] + [c for c in view["constraints"]
-                                                                  if gain not in c["symbols"]],
-            "checks_after": [_input_check(i) for i in view["inputs"] if i["name"] == gain]
-                            + [c for c in view["constraints"] if gain in c["symbols"]]}
+            "checks_before": _chain([_input_check(i) for i in fixed] + [c for c in view["typed_constraints"]
+                                                                         if gain not in c["symbols"]]),
+            "checks_after": _chain([{"code": "prepared->status == FORCESTAB_OK", "status": "prepared->status"}]
+                                   + [_input_check(i) for i in view["inputs"] if i["name"] == gain]
+                                   + [c for c in view["typed_constraints"] if gain in c["symbols"]])}
 
 
 def _booleans(temporaries) -> list[str]:
@@ -439,6 +459,22 @@ def _booleans(temporaries) -> list[str]:
 def _input_check(i: dict) -> dict:
     """The C check of one input: finite and inside its domain."""
     return {"code": f"isfinite({i['name']})" + (f" && {i['check']}" if i["check"] else ""), "status": i["status"]}
+
+
+def _chain(found: list[dict]) -> list[dict]:
+    """The C checks in order as one if/else-if chain in each scalar type: per check the
+    code in double and in float (``float_code``; the same where the check has none;
+    None where a type has no such check) and whether it opens the chain there
+    (``first``, ``float_first``), so that the first failing condition sets the status
+    and none after it is evaluated."""
+    chained, opened = [], {"double": False, "float": False}
+    for c in found:
+        entry = {"status": c["status"], "code": c["code"], "float_code": c.get("float_code", c["code"])}
+        for real, key in (("double", "code"), ("float", "float_code")):
+            entry[f"{real}_first"] = entry[key] is not None and not opened[real]
+            opened[real] = opened[real] or entry[key] is not None
+        chained.append(entry)
+    return chained
 
 
 def _search_view(model: str, search: Search, test: Function, parameters: dict, backend: Backend) -> dict:
