@@ -4,11 +4,12 @@ REPORT.md shows (worst relative error per function and backend, share undecided,
 wrong verdicts). Not part of the test suite; the slow tests run >= 1e5 points per model.
 
     python benchmarks/accuracy.py [--points 1000] [--seed 0]
-    python benchmarks/accuracy.py --float [--points 300]   # the float build of the C alone
+    python benchmarks/accuracy.py --float [--points 300]   # the float build of the C alone, over its domain
 
 With --float the rows of the float build (backend c_float: the generated C compiled with
--DFORCESTAB_REAL=float, at points rounded to float) replace those of the record, the
-other rows stay; the C headers state them.
+-DFORCESTAB_REAL=float, at points of its accurate domain, the narrower float one where a
+function declares it, rounded to float) replace those of the record, the other rows stay;
+the C headers state them.
 """
 from __future__ import annotations
 

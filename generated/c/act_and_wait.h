@@ -363,7 +363,7 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
  * @param[out] P_unstable smallest probed P above P_max that stable decides unstable [1]; +INFINITY if no unstable gain was found
  * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): at 300 points of its float accurate domain the bracket is at
- * most 0.93 wide relative to its upper end, 0 wrong sides against 50-digit references, 50 % undecided;
+ * most 0.93 wide relative to its upper end, 0 wrong sides against 50-digit references, 51 % undecided;
  * 0.11 from the double build at 21 test points.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 5 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).

@@ -166,7 +166,7 @@ int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, fo
  * Accurate to 1e-10 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
  * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.001 <= alpha <= 10000; 0 <= beta <=
  * 100; 0.001 <= mu <= 100; 0 <= tau <= 100.
- * Float build (-DFORCESTAB_REAL=float): worst relative error 2.6e-07 against 50-digit references at
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 3.5e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.9e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1e9, in float 0.001 <= alpha <= 10000 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000, in float 0 <= beta <= 100 (status 6 otherwise).
@@ -195,10 +195,8 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
  * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.001 <= alpha <= 10000; 0 <= beta <=
  * 100; 0.001 <= mu <= 100; 0 <= tau <= 100.
- * Float build (-DFORCESTAB_REAL=float): worst relative error unbounded against 50-digit references at
- * 300 points of its float accurate domain (not accurate in float over all of it: use double there);
- * 1.8e-07 from the double build at 21 test points; overflow or invalid at 28 of 300 points of its
- * float accurate domain (its far ends exceed float's range).
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.9e-07 against 50-digit references at
+ * 300 points of its float accurate domain; 1.8e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1e9, in float 0.001 <= alpha <= 10000 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000, in float 0 <= beta <= 100 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000, in float 0.001 <= mu <= 100 (status 7 otherwise).
@@ -258,10 +256,8 @@ int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, fo
  * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.1 <= m1 <= 10; 1.14e-7 <= JG <=
  * 1.14e-5; 0.0057 <= r <= 0.57; 35 <= j <= 3500; 0.00147 <= Mp <= 0.147; 0.00049 <= Mn <= 0.049; 62.8
  * <= phi_n <= 6280; 2.7 <= Un <= 270; 0.05 <= M2 <= 5; 500 <= k <= 50000.
- * Float build (-DFORCESTAB_REAL=float): worst relative error unbounded against 50-digit references at
- * 300 points of its float accurate domain (not accurate in float over all of it: use double there);
- * 4.4e-07 from the double build at 21 test points; overflow or invalid at 21 of 300 points of its
- * float accurate domain (its far ends exceed float's range).
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 3.8e-06 against 50-digit references at
+ * 300 points of its float accurate domain; 4.4e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
  * Accurate domain: 0.001 <= m1 <= 1000, in float 0.1 <= m1 <= 10 (status 14 otherwise).
  * Accurate domain: 1.14e-9 <= JG <= 0.00114, in float 1.14e-7 <= JG <= 1.14e-5 (status 15 otherwise).
