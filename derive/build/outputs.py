@@ -26,12 +26,17 @@ def _dump(data) -> str:
 def _entry(model: str, fn, kind: str, backends, outputs, parameters) -> dict:
     """The manifest entry of one function (or the shell of a search) in ``backends``:
     its requirements (``constraints``) and the conditions of its accurate domain
-    (``accuracy``), each with the Python test and the C status."""
+    (``accuracy``), each with the Python test and the C status, and where the float
+    build's domain is narrower every condition of it (``float_conditions``: text and C status)."""
     found = codegen.checks(fn, parameters)
     python = BACKENDS["python"].printer
     conditions = lambda kind_: [{"text": c["text"], "python": python.doprint(c["relation"]),  # noqa: E731
-                                 "c_status": c["status"]} for c in found if c["kind"] == kind_]
-    accuracy = ({"rtol": fn.accuracy.rtol, "statement": codegen.accuracy_text(fn), "conditions": conditions("accuracy")}
+                                 "c_status": c["status"]} for c in found if c["kind"] == kind_ and c["text"]]
+    accuracy = ({"rtol": fn.accuracy.rtol, "statement": codegen.accuracy_text(fn), "conditions": conditions("accuracy"),
+                 **({"float_statement": codegen.float_domain_text(fn),
+                     "float_conditions": [{"text": c["float_text"], "c_status": c["status"]} for c in found
+                                          if c["kind"] == "accuracy" and c["float_text"]]}
+                    if fn.accuracy.float_ranges or fn.accuracy.float_bounds else {})}
                 if fn.accuracy is not None else None)
     return {
         "name": fn.name, "kind": kind, "equation": fn.equation, "description": fn.description,
@@ -194,8 +199,15 @@ def markdown_text(text) -> str:
     return "`".join(parts)
 
 
-def figure_path(model: str, name: str) -> str:
-    return f"figures/{model}_{name}.svg"
+def figure_path(model: str, name: str, kind: str = "svg") -> str:
+    """Where the figure ``name`` of ``model`` is, as ``kind`` (svg, or png beside it)."""
+    return f"figures/{model}_{name}.{kind}"
+
+
+def figure_files(model: str, figure) -> dict[str, str | bytes]:
+    """The files of one figure: its SVG (the report's) and the PNG beside it (the README's)."""
+    return {figure_path(model, figure.name): figures.svg(figure, HEADER),
+            figure_path(model, figure.name, "png"): figures.png(figure, HEADER)}
 
 
 def unproven(derivation: Derivation) -> list[str]:
@@ -224,11 +236,11 @@ def file_sources(path) -> list[tuple]:
     return [(name, module.derive, getattr(module, "study", lambda _d: Study()))]
 
 
-def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str, str]:
-    """Relative path under generated/ -> text, for every model of ``sources`` (default:
-    every registered model, :func:`builtin_sources`). ValueError if a certificate does
-    not hold (:func:`unproven`). A progress bar on stderr (a terminal only) shows the
-    model and stage."""
+def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str, str | bytes]:
+    """Relative path under generated/ -> text (bytes for a binary file: the PNGs), for
+    every model of ``sources`` (default: every registered model, :func:`builtin_sources`).
+    ValueError if a certificate does not hold (:func:`unproven`). A progress bar on
+    stderr (a terminal only) shows the model and stage."""
     sources = builtin_sources() if sources is None else sources
     advance = progress.bar(2 * len(sources), "generate", unit="stages")
     try:
@@ -249,7 +261,7 @@ def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str,
             study = study_(derivation)
             files.update(codegen.render_model(derivation, env))
             for figure in study.figures:
-                files[figure_path(name, figure.name)] = figures.svg(figure, HEADER)
+                files.update(figure_files(name, figure))
             manifest["models"][name] = manifest_entry(derivation)
             entries = errata.errata(derivation)
             all_errata.extend(entries)

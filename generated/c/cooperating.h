@@ -432,7 +432,7 @@ int forcestab_cooperating_stable_evaluate(const forcestab_cooperating_stable_pre
  * @param[out] sstar_delta4 S* of (20): the smaller positive root of Delta4 of F5; <= 0: Delta4 <= 0 at s = 0+; +inf: Delta4 > 0 for every s > 0 [1]
  * @param[out] s_delta2 the root of Delta2 of F3 (Delta2 of F5 over mu^2): (alpha + v)/tau + alpha (alpha + v + tau) - f [1]
  * @param[out] D D of (20) [1]
- * Accurate to 1e-11 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 8 otherwise).
@@ -455,7 +455,7 @@ int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcest
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] sstar_small_tau S* to O(1) for tau -> 0 at fixed f > 0 [1]
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 1e-6 <= f <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= v <= 1000 (status 7 otherwise).

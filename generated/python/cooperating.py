@@ -1549,7 +1549,7 @@ def sstar(alpha, mu, f, v, tau):
     """Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper assumes); S* without a quotient by q2.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19)-(20).
-    Accurate to 1e-11 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -1687,7 +1687,7 @@ def sstar_small_tau(alpha, f, v, tau):
     """Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead.
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (21).
-    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+    Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
