@@ -194,13 +194,14 @@ def _squared_magnitude(coeffs, w, x) -> tuple[sp.Expr, ...]:
     return tuple(sp.expand(poly.coeff_monomial(w**(2 * k))) for k in range(degree + 1))
 
 
-def gain_delay(form: GainDelayForm, gain: str, offset, delay: str, parameters: tuple[str, ...],
+def gain_delay(form: GainDelayForm, gain: str, offset, delay: str, parameters: tuple[str, ...], equation: str,
                lam=LAMBDA) -> tuple[GainDelay, list[Certificate]]:
     """The declaration of a gain–delay form for the exact crossing searches, and the
     certificates they rest on: deg N < deg D (retarded: |g(ω)| grows without bound, so
     the gain window is bounded); D(iω) conj(N(iω)) real for every ω (the real case), or
     else D Hurwitz for every admissible parameter (no root of D on the imaginary axis,
-    which the scan needs, and g = 0 stable)."""
+    which the scan needs, and g = 0 stable). ``equation`` is the source's number of the
+    characteristic function."""
     w, x = sp.Symbol("omega_", positive=True), sp.Symbol("x_", positive=True)
     d, n = _coefficients(form.D, lam), _coefficients(form.N, lam)
     p, q = _squared_magnitude(d, w, x), _squared_magnitude(n, w, x)
@@ -210,18 +211,18 @@ def gain_delay(form: GainDelayForm, gain: str, offset, delay: str, parameters: t
     real = sp.simplify(cross) == 0
     degree_d, degree_n = sp.degree(form.D, lam), sp.degree(form.N, lam)
     lead = sp.Poly(form.D, lam).LC()
-    certificates = [Certificate("(16)", "deg N < deg D with a nonzero leading coefficient of D: retarded, the crossing "
+    certificates = [Certificate(equation, "deg N < deg D with a nonzero leading coefficient of D: retarded, the crossing "
                                 "gain abs D(i omega) / abs N(i omega) grows without bound, so every crossing "
                                 "with a gain of at most G lies in a bounded window of omega",
                                 degree_n < degree_d and bool(sp.ask(sp.Q.nonzero(lead)) or lead.is_nonzero),
                                 f"deg D = {degree_d}, deg N = {degree_n}, leading coefficient {lead}")]
     if real:
-        certificates.append(Certificate("(16)", "D(i omega) conj N(i omega) is real for every omega: crossings only at "
+        certificates.append(Certificate(equation, "D(i omega) conj N(i omega) is real for every omega: crossings only at "
                                         "omega tau = k pi", True, "imaginary part expands to 0"))
     else:
         minors = criteria.hurwitz_minors(list(reversed(d)))
         proofs = [criteria.positive_where_nonnegative(m_) for m_ in minors]
-        certificates.append(Certificate("(16)", "D(lambda) is Hurwitz wherever the parameters are admissible (positive "
+        certificates.append(Certificate(equation, "D(lambda) is Hurwitz wherever the parameters are admissible (positive "
                                         "Hurwitz minors): no root of D on the imaginary axis, g = 0 is stable",
                                         all(ok for ok, _ in proofs) and bool(lead.is_positive),
                                         "; ".join(f"Delta{k + 1}: {e}" for k, (_, e) in enumerate(proofs))))
@@ -229,7 +230,7 @@ def gain_delay(form: GainDelayForm, gain: str, offset, delay: str, parameters: t
 
 
 def affine_gain_delay(form: AffineGainDelayForm, gain: str, offset, delay: str, parameters: tuple[str, ...],
-                      equation: str = "(16)", lam=LAMBDA) -> tuple[GainDelay, list[Certificate]]:
+                      equation: str, lam=LAMBDA) -> tuple[GainDelay, list[Certificate]]:
     """The declaration of an affine gain–delay form D + e^{−λτ} (R + g N) for the exact
     crossing searches, and the certificates they rest on: deg R < deg D and deg N < deg D
     with a nonzero leading coefficient of D (retarded: every crossing with |g| <= G lies in
@@ -261,7 +262,7 @@ FORM_FUNCTION = "gain_delay_form"
 """The generated function holding a model's gain–delay form (the run time's margins read it)."""
 
 
-def form_function(form: GainDelay, spec, accuracy=None, equation: str = "(16)") -> Function:
+def form_function(form: GainDelay, spec, equation: str, accuracy=None) -> Function:
     """The generated function of the coefficients of D, N, |D(iω)|², |N(iω)|² of a form,
     accurate as ``accuracy`` (a :class:`~derive.build.model.Accuracy`) states; ``equation``
     is the source's number of the characteristic function."""

@@ -143,7 +143,8 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
     if unknown:
         raise ValueError(f"the characteristic function uses {', '.join(sorted(map(str, unknown)))}, which are not "
                          f"parameters of {spec.name} (or are the gain {gain} or delay {delay} outside e^(-lambda {delay}))")
-    declaration, form_certificates = dsubdivision.gain_delay(form, gain, 0, delay, parameters, lam)
+    source = equation or "loop"
+    declaration, form_certificates = dsubdivision.gain_delay(form, gain, 0, delay, parameters, source, lam)
     d, nn = declaration.D, declaration.N
     order = len(d) - 1
     lead = d[-1]
@@ -166,9 +167,8 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
     rate_unit = "1/" + unit(delay) if unit(delay) != "1" else "1"
     _, _, g_plus, omega_plus = CROSSING_SYMBOLS["gain"]
     tau_margin, omega_margin = CROSSING_SYMBOLS["delay"]
-    source = equation or "loop"
     functions = [
-        dsubdivision.form_function(declaration, spec, accurate(parameters), source),
+        dsubdivision.form_function(declaration, spec, source, accurate(parameters)),
         Function("dde_matrices", inputs,
                  (Output("A0", a0, "undelayed state matrix (controllable canonical form of N/D)", rate_unit),
                   Output("A1", a1, f"delayed state matrix: x' = A0 x + A1 x(t - {delay})", rate_unit)),

@@ -138,11 +138,25 @@ JOINT = ("charpoly", "factors", "minors", "charpoly_unequal")
 """Functions whose outputs are accurate together (coefficients of one polynomial, its minors)."""
 
 
+FLOAT = {"kp_star": {**{n: Range(x / 3, 3 * x) for n, x in _TABLE_VALUES.items() if n in ("C1", "C2", "rho", "J", "k")},
+                     "kV": Range(0.0, 1.5e5), "kF": Range(0.0, 3.0), "M0": Range(1.0, 1e2), "T": Range(1e-3, 0.1)},
+         "dsubdivision_symmetric": {"omega": Range(1e-4, 1e2), "mu": Range(1e-3, 1e2), "f": Range(0.0, 1e2),
+                                    "v": Range(0.0, 1e2)}}
+"""The float build's narrower ranges (measured by calling the float build over candidate ranges
+at 300 seeded points and every corner): k_p* of (20) expanded in the dimensional quantities
+divides by J^6 and overflows float beyond a factor 3 about the table's data (at a factor 10 20 of
+300 points raise; in float, take ``dimensionless`` and ``sstar``, whose groups stay in range, and
+k_p* = S* rho k / C1); the symmetric D-curve has powers of omega up to 8 times mu^2 (none of 4096
+corners raises within these, 16 do with f, v up to 1e3)."""
+
+
 def _accurate(fn: Function) -> Function:
-    """``fn`` with its accurate domain: :data:`RTOL` within :data:`RANGES` (:data:`WIDER`)."""
+    """``fn`` with its accurate domain: :data:`RTOL` within :data:`RANGES` (:data:`WIDER`),
+    in float within :data:`FLOAT`."""
     ranges = {n: WIDER.get(fn.name, {}).get(n, RANGES[n]) for n in fn.inputs}
     note = "the verdict is decided correctly or undecided" if fn.verdict else ""
-    return replace(fn, accuracy=Accuracy(RTOL[fn.name], ranges, joint=fn.name in JOINT, note=note))
+    return replace(fn, accuracy=Accuracy(RTOL[fn.name], ranges, joint=fn.name in JOINT, note=note,
+                                         float_ranges=FLOAT.get(fn.name, {})))
 
 
 PRINTED = (

@@ -278,7 +278,7 @@ def derive() -> Derivation:
     omega = MODEL.parameter("omega").symbol
     form = dsubdivision.gain_delay_form(quasi, f)
     curves = dsubdivision.crossing_curves(form, omega=omega)
-    exact_form, form_certificates = dsubdivision.gain_delay(form, "f", 0, "tau", ("alpha", "beta", "mu"))
+    exact_form, form_certificates = dsubdivision.gain_delay(form, "f", 0, "tau", ("alpha", "beta", "mu"), "(16)")
 
     formulas = [
         Formula("eom", "(9)", "Equations of motion from Lagrange's equations (1)", sp.Matrix(eom)),
@@ -389,7 +389,7 @@ def derive() -> Derivation:
                  "(16)", "Exact stability boundary in the (tau, f) plane: the D-subdivision curves "
                  "(tau_k(omega), f(omega)) of det K(i omega) = 0."),
     ]
-    functions.append(dsubdivision.form_function(exact_form, MODEL))
+    functions.append(dsubdivision.form_function(exact_form, MODEL, "(16)"))
 
     # The exact boundary as generated functions (no eigenvalue solver): the nearest crossing
     # gain at a delay and the delay margin at a gain, dimensionless and dimensional.

@@ -166,7 +166,7 @@ def derive() -> Derivation:
     # sensitivities) and ends at the nearest crossing gain on that side (P = 0 is the static one).
     g = sp.Symbol("g", real=True)
     exact_form, form_certificates = dsubdivision.gain_delay(
-        dsubdivision.gain_delay_form(sp.expand(k_phys.det()).subs(P, g + 1), g), "P", 1, "tau", physical)
+        dsubdivision.gain_delay_form(sp.expand(k_phys.det()).subs(P, g + 1), g), "P", 1, "tau", physical, "(18)")
     g_minus, _, g_plus, _ = CROSSING_SYMBOLS["gain"]
     s1, s2 = (ph.modal_values(e) for e in sensitivity)
     below, above = sp.And(s1 > 0, s2 > 0), sp.And(s1 < 0, s2 < 0)
@@ -185,7 +185,7 @@ def derive() -> Derivation:
                      Constraint(sp.Eq(sp.Mod(n, 1), 0), "n integer"))
     functions = [
         two_dof.modal_function(ph),
-        dsubdivision.form_function(exact_form, MODEL, _accurate(1e-12, exact_form.parameters)),
+        dsubdivision.form_function(exact_form, MODEL, "(18)", _accurate(1e-12, exact_form.parameters)),
         Function("d_subdivision", ("n", "omega") + physical,
                  (Output("tau", tau_n, "delay of the n-th D-subdivision curve (19)", "s"),
                   Output("P", p_n_value, "gain of the n-th D-subdivision curve (20)")),

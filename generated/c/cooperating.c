@@ -2247,15 +2247,51 @@ int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcesta
     else if (!(isfinite(kV) && kV >= 0)) status = 7;
     else if (!(isfinite(kF) && kF >= 0)) status = 8;
     else if (!(isfinite(T) && T >= 0)) status = 9;
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((C1 >= (FORCESTAB_R(11.0)/FORCESTAB_R(12500.0))) && (C1 <= (FORCESTAB_R(99.0)/FORCESTAB_R(12500.0))))) status = 10;
+#else
     else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0))) && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 10;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((C2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(50000.0))) && (C2 <= (FORCESTAB_R(9.0)/FORCESTAB_R(50000.0))))) status = 11;
+#else
     else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0))) && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 11;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((rho >= (FORCESTAB_R(49.0)/FORCESTAB_R(500000.0))) && (rho <= (FORCESTAB_R(441.0)/FORCESTAB_R(500000.0))))) status = 12;
+#else
     else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0))) && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 12;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((J >= (FORCESTAB_R(29.0)/FORCESTAB_R(12500000.0))) && (J <= (FORCESTAB_R(261.0)/FORCESTAB_R(12500000.0))))) status = 13;
+#else
     else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0))) && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 13;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((k >= (FORCESTAB_R(333333.0)/FORCESTAB_R(10.0))) && (k <= 300000))) status = 14;
+#else
     else if (!((k >= 1000) && (k <= 10000000))) status = 14;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((M0 >= 1) && (M0 <= 100))) status = 15;
+#else
     else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000000.0))) && (M0 <= FORCESTAB_R(10000000000.0)))) status = 15;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!(kV <= 150000)) status = 16;
+#else
     else if (!(kV <= 5000000)) status = 16;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!(kF <= 3)) status = 17;
+#else
     else if (!(kF <= 100)) status = 17;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (T <= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))))) status = 18;
+#else
     else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (T <= 1000000))) status = 18;
+#endif
 
     if (status != FORCESTAB_OK) {
         *kp_star = FORCESTAB_NAN;
@@ -2863,10 +2899,26 @@ int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab
     else if (!(isfinite(omega) && omega > 0)) status = 6;
     else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 7;
     else if (!(beta <= 1000)) status = 8;
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 100))) status = 9;
+#else
     else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 9;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!(f <= 100)) status = 10;
+#else
     else if (!(f <= 1000)) status = 10;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!(v <= 100)) status = 11;
+#else
     else if (!(v <= 1000)) status = 11;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((omega >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (omega <= 100))) status = 12;
+#else
     else if (!((omega >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (omega <= 10000))) status = 12;
+#endif
 
     if (status != FORCESTAB_OK) {
         *s_plus = FORCESTAB_NAN;

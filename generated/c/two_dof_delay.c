@@ -473,7 +473,7 @@ int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M,
     }
 }
 
-/* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches. Eq. (16). */
+/* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches. Eq. (18). */
 int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real D[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE], forcestab_real N[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE], forcestab_real p[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE], forcestab_real q[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE])
 {
     int status = FORCESTAB_OK;

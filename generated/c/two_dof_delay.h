@@ -95,7 +95,7 @@ int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M,
 #define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE 3  /* q: row-major 3x1 */
 /**
  * The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches.
- * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (16).
+ * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (18).
  *
  * @param m modal mass of the workpiece [kg]; domain: m > 0
  * @param M inertia of the actuator [kg]; domain: M > 0

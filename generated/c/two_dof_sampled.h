@@ -169,8 +169,8 @@ int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P,
  * Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided correctly or undecided); refuses outside.
  * The float build (-DFORCESTAB_REAL=float) refuses unless also -10 <= P <= 10; omega_n2 tau <= 10.
  * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of its float
- * accurate domain: 94 % undecided, 0 wrong verdicts; 3.8e-06 from the double build at 21 test points,
- * a different status at 7.
+ * accurate domain: 94 % undecided, 0 wrong verdicts; 1.4e-06 from the double build at 21 test points,
+ * a different status at 14.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
  * Accurate domain: -1000 <= P <= 1000, in float -10 <= P <= 10 (status 8 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).

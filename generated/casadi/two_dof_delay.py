@@ -46,7 +46,7 @@ def _modal_parameters():
 
 
 def _gain_delay_form():
-    """The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches. Eq. (16)."""
+    """The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches. Eq. (18)."""
     m = ca.SX.sym("m")
     M = ca.SX.sym("M")
     k = ca.SX.sym("k")

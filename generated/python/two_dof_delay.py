@@ -558,7 +558,7 @@ Raises:
 def gain_delay_form(m, M, k, ks):
     """The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches.
 
-    Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (16).
+    Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (18).
     Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
 
     Args:
