@@ -387,7 +387,11 @@ def test_unequal_methods_critical_position_gain_of_one_manipulator(n):
             except decide.Undecided as error:  # eigenvalue bounds at large gains; never a wrong edge
                 assert "decided stable up to" in str(error)
                 continue
-            assert found["kp1"] <= edge * (1 + 1e-9) and math.isclose(found["kp1"], edge, rel_tol=1e-3), found
+            # the bracket holds the edge (the physics' own edge, from numpy eigenvalues, to 1e-7); it is wider
+            # than the bisection's 1e-3 where verdicts near the edge are undecided (seed 14, 12 points:
+            # [10815.7, 10949.8] around 10882.6)
+            assert found["kp1"] <= edge * (1 + 1e-7) and edge <= found["unstable_at"] * (1 + 1e-7), found
+            assert math.isclose(found["kp1"], edge, rel_tol=2e-2), found
     p = next(unequal_points(1, seed=15))
     a0, delayed = ph.delay_system(p)
     found = spectral.rightmost(a0, delayed, right_of=0.0)

@@ -82,7 +82,8 @@ typedef enum forcestab_status {
  * @param[out] a7 coefficient of lambda^1 of F8 = F3 F5 [1]
  * @param[out] a8 coefficient of lambda^0 of F8 = F3 F5 [1]
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 1.9e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 3.7e-07 against 50-digit references at
+ * 300 points of its float accurate domain; 1.9e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
  * Accurate domain: 1e-9 <= mu <= 1000 (status 10 otherwise).
@@ -120,7 +121,8 @@ int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, fo
  * @param[out] F5_4 coefficient of lambda^1 of F5 [1]
  * @param[out] F5_5 coefficient of lambda^0 of F5 [1]
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 7.8e-08 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.6e-07 against 50-digit references at
+ * 300 points of its float accurate domain; 7.8e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
  * Accurate domain: 1e-9 <= mu <= 1000 (status 10 otherwise).
@@ -156,7 +158,9 @@ int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, for
  * @param[out] Delta5_4 Hurwitz minor Delta4 of F5 [1]
  * @param[out] Delta5_5 Hurwitz minor Delta5 of F5 [1]
  * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 4.9e-06 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error unbounded against 50-digit references at
+ * 300 points of its float accurate domain (not accurate in float over all of it: use double there);
+ * 4.9e-06 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
  * Accurate domain: 1e-9 <= mu <= 1000 (status 10 otherwise).
@@ -185,7 +189,8 @@ int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forc
  * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
  * @param[out] stable 1 if every coefficient and Liénard–Chipart minor of F3 and F5 exceeds its rounding bound, 0 if one is below minus its bound, NaN (undecided) otherwise [1]
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8 (the verdict is decided correctly or undecided); refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 0 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of its float
+ * accurate domain: none undecided, 0 wrong verdicts; 0 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
  * Accurate domain: 1e-9 <= mu <= 1000 (status 10 otherwise).
@@ -437,7 +442,8 @@ int forcestab_cooperating_stable_evaluate(const forcestab_cooperating_stable_pre
  * @param[out] s_delta2 the root of Delta2 of F3 (Delta2 of F5 over mu^2): (alpha + v)/tau + alpha (alpha + v + tau) - f [1]
  * @param[out] D D of (20) [1]
  * Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 3.1e-06 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 3.2e-05 against 50-digit references at
+ * 300 points of its float accurate domain; 3.1e-06 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 8 otherwise).
@@ -461,7 +467,8 @@ int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcest
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] sstar_small_tau S* to O(1) for tau -> 0 at fixed f > 0 [1]
  * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 2.9e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2.3e-07 against 50-digit references at
+ * 300 points of its float accurate domain; 2.9e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 1e-6 <= f <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= v <= 1000 (status 7 otherwise).
@@ -486,7 +493,8 @@ int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f
  * @param[out] sstar_delta4 S* of (23) [1]
  * @param[out] D D of (23) [1]
  * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 3.2e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2.5e-06 against 50-digit references at
+ * 300 points of its float accurate domain; 3.2e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= v <= 1000 (status 7 otherwise).
@@ -517,8 +525,9 @@ int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, for
  * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.00088 <= C1 <= 0.00792; 2e-5 <= C2 <=
  * 0.00018; 9.8e-5 <= rho <= 0.000882; 2.32e-6 <= J <= 2.088e-5; 33333.3 <= k <= 300000; 1 <= M0 <=
  * 100; 0 <= kV <= 150000; 0 <= kF <= 3; 0.001 <= T <= 0.1.
- * Float build (-DFORCESTAB_REAL=float): 6.5e-07 from the double build at 21 test points; overflow or
- * invalid at 158 of 300 points of its float accurate domain (its far ends exceed float's range).
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.7e-05 against 50-digit references at
+ * 300 points of its float accurate domain; 6.5e-07 from the double build at 21 test points, a
+ * different status at 1.
  * Accurate domain: 2.64e-5 <= C1 <= 0.264, in float 0.00088 <= C1 <= 0.00792 (status 10 otherwise).
  * Accurate domain: 6e-7 <= C2 <= 0.006, in float 2e-5 <= C2 <= 0.00018 (status 11 otherwise).
  * Accurate domain: 2.94e-6 <= rho <= 0.0294, in float 9.8e-5 <= rho <= 0.000882 (status 12 otherwise).
@@ -551,7 +560,8 @@ int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcesta
  * @param[out] kp_small_T kp* to O(1) for T -> 0 at fixed kF > 0 [V/m]
  * @param[out] kp_large_kV the same without the motor damping C2 (22) [V/m]
  * Accurate to 1e-12 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 100; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 1.6e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.7e-05 against 50-digit references at
+ * 300 points of its float accurate domain; 1.6e-07 from the double build at 21 test points.
  * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 9 otherwise).
  * Accurate domain: 6e-7 <= C2 <= 0.006 (status 10 otherwise).
  * Accurate domain: 2.94e-6 <= rho <= 0.0294 (status 11 otherwise).
@@ -583,7 +593,8 @@ int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, 
  * @param[out] M0_infinite lim M0 -> oo of kp* (kF -> 0) [V/m]
  * @param[out] M0_zero lim M0 -> 0 of kp* (kF -> 0) [V/m]
  * Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0.0001 <= T <= 100; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 1.2e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2.4e-07 against 50-digit references at
+ * 300 points of its float accurate domain; 1.2e-07 from the double build at 21 test points.
  * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 8 otherwise).
  * Accurate domain: 6e-7 <= C2 <= 0.006 (status 9 otherwise).
  * Accurate domain: 2.94e-6 <= rho <= 0.0294 (status 10 otherwise).
@@ -622,7 +633,8 @@ int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, f
  * @param[out] tau dimensionless tau [1]
  * @param[out] s dimensionless s [1]
  * Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 1e-8 <= M0 <= 1e10; 0 <= b <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 1e-6 <= kp <= 1e12; 1e-8 <= T <= 1e6; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 2.4e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2e-07 against 50-digit references at 300
+ * points of its float accurate domain; 2.4e-07 from the double build at 21 test points.
  * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 12 otherwise).
  * Accurate domain: 6e-7 <= C2 <= 0.006 (status 13 otherwise).
  * Accurate domain: 2.94e-6 <= rho <= 0.0294 (status 14 otherwise).
@@ -656,7 +668,8 @@ int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, fo
  * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
  * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE (64) values, row-major 8x8
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 9.6e-08 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.2e-07 against 50-digit references at
+ * 300 points of its float accurate domain; 9.6e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 9 otherwise).
  * Accurate domain: 1e-9 <= mu <= 1000 (status 10 otherwise).
@@ -687,7 +700,8 @@ int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta
  * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE (36) values, row-major 6x6
  * @param[out] A1 matrix of the states delayed by tau [1]; FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE (36) values, row-major 6x6
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 7.5e-08 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 8.2e-08 against 50-digit references at
+ * 300 points of its float accurate domain; 7.5e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
  * Accurate domain: 1e-9 <= mu <= 1000 (status 9 otherwise).
@@ -718,7 +732,8 @@ int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta
  * @param[out] theta_minus omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
  * @param[out] tau0_minus smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 3.4e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 0.0025 against 50-digit references at 300
+ * points of its float accurate domain; 3.4e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= f <= 1000 (status 8 otherwise).
@@ -751,8 +766,8 @@ int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, force
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
  * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.001 <= mu <= 100; 0 <= f <= 100; 0 <=
  * v <= 100; 0.0001 <= omega <= 100.
- * Float build (-DFORCESTAB_REAL=float): 2.6e-07 from the double build at 21 test points; overflow or
- * invalid at 26 of 300 points of its float accurate domain (its far ends exceed float's range).
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 0.00042 against 50-digit references at
+ * 300 points of its float accurate domain; 2.6e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000, in float 0.001 <= mu <= 100 (status 9 otherwise).
@@ -800,7 +815,8 @@ int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab
  * @param[out] a7 coefficient of lambda^1 of F8 [1]
  * @param[out] a8 coefficient of lambda^0 of F8 [1]
  * Accurate to 1e-13 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 1.3e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 2.4e-07 against 50-digit references at
+ * 300 points of its float accurate domain; 1.3e-07 from the double build at 21 test points.
  * Accurate domain: 0.01 <= M0 <= 10000 (status 20 otherwise).
  * Accurate domain: 0.1 <= M1 <= 10000 (status 21 otherwise).
  * Accurate domain: 0.1 <= M2 <= 10000 (status 22 otherwise).
@@ -854,7 +870,8 @@ int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1,
  * @param T2 time delay in the loop of manipulator 2 [s]; domain: T2 > 0
  * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE (64) values, row-major 8x8
  * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 1.1e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.5e-07 against 50-digit references at
+ * 300 points of its float accurate domain; 1.1e-07 from the double build at 21 test points.
  * Accurate domain: 0.01 <= M0 <= 10000 (status 20 otherwise).
  * Accurate domain: 0.1 <= M1 <= 10000 (status 21 otherwise).
  * Accurate domain: 0.1 <= M2 <= 10000 (status 22 otherwise).
@@ -910,7 +927,8 @@ int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real
  * @param[out] A1 matrix of the states delayed by T1 [1]; FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE (36) values, row-major 6x6
  * @param[out] A2 matrix of the states delayed by T2 [1]; FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE (36) values, row-major 6x6
  * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 8.8e-08 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): worst relative error 1.5e-07 against 50-digit references at
+ * 300 points of its float accurate domain; 8.8e-08 from the double build at 21 test points.
  * Accurate domain: 0.01 <= M0 <= 10000 (status 18 otherwise).
  * Accurate domain: 0.1 <= M1 <= 10000 (status 19 otherwise).
  * Accurate domain: 0.1 <= M2 <= 10000 (status 20 otherwise).
@@ -957,7 +975,9 @@ int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real
  * @param[out] s_max largest probed s that stable decides stable [1]; +INFINITY if no unstable gain was found
  * @param[out] s_unstable smallest probed s above s_max that stable decides unstable [1]; +INFINITY if no unstable gain was found
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided); refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 0.00077 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): at 279 points of its float accurate domain the bracket is at
+ * most 0.028 wide relative to its upper end, 0 wrong sides against 50-digit references, 3 % undecided;
+ * 0.00077 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
  * Accurate domain: 1e-9 <= mu <= 1000 (status 9 otherwise).
