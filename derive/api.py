@@ -427,11 +427,17 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     result = [(float(r.start), float(r.stop)) for r in runs if r.verdict is True]
     undecided = [(float(r.start), float(r.stop)) for i, r in enumerate(runs)
                  if r.verdict is None and not _edge_band(runs, i)]
+    certified = _certified_from_zero(model, m, spec, call, gain, domain, params) if undecided else None
+    if certified is not None:  # undecided verdicts inside (0, edge) of a generated crossing function are stable
+        result = _merged(result + [(a, min(b, certified)) for a, b in undecided if a < certified])
+        undecided = [(max(a, certified), b) for a, b in undecided if b > certified]
     if undecided:
         where = ", ".join(f"[{a!r}, {b!r}]" for a, b in undecided)
         raise Undecided(f"{m['name']}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
                         {"intervals": result, "undecided": undecided})
-    details = {"method": m["name"], "edges": f"verdict sampled at {samples} points, changes bisected"}
+    details = {"method": m["name"], "edges": f"verdict sampled at {samples} points, changes bisected",
+               **({"certified": f"({gain} = 0, {certified!r}) stable by the generated exact crossing function, "
+                                "confirmed by the exact engine"} if certified is not None else {})}
     if m.get("approximates"):
         exact = _method(model, m["approximates"])
         try:
@@ -441,6 +447,30 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
         else:
             details.update(trust.intervals(result, lo, reference))
     return Intervals(result, details)
+
+
+def _certified_from_zero(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str,
+                         params: dict) -> float | None:
+    """The edge e of the stable interval (0, e) of ``gain`` that the model's generated exact
+    crossing function gives and the exact engine confirms (:func:`_crossing_critical`), or None."""
+    if m["kind"] != "delay":
+        return None
+    try:
+        found = _crossing_critical(model, m, spec, call, gain, domain, params)
+    except (ValueError, Undecided):
+        return None
+    return None if found is None else found[gain]
+
+
+def _merged(pieces: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """Intervals that touch or overlap joined, in order."""
+    joined: list[tuple[float, float]] = []
+    for a, b in sorted(pieces):
+        if joined and a <= joined[-1][1]:
+            joined[-1] = (joined[-1][0], max(joined[-1][1], b))
+        else:
+            joined.append((a, b))
+    return joined
 
 
 def _first_exact_edge(model: str, exact: dict, call: units.Call, gain: str, lo: float, hi: float, domain: str):

@@ -103,6 +103,15 @@ def test_critical_gain_exact_on_s_uses_the_exact_edge():
     assert lag["exact"] == edge
 
 
+def test_stable_intervals_exact_from_next_to_zero_use_the_exact_edge():
+    """Down to s = 1e-9 the engine's verdicts are undecided (a root near 0: the free translation);
+    the generated exact edge, confirmed by the engine, certifies (0, s*) stable."""
+    point = dict(alpha=0.5, beta=0.0, mu=0.5, f=0.5, v=0.5, tau=0.2)
+    edge = runtime.call("cooperating", FUNCTIONS["sstar_exact"], "python", point)["sstar_exact"]
+    (interval,) = api.stable_intervals("cooperating", "s", 1e-9, 10.0, method="exact", samples=201, **point)
+    assert interval[0] == 1e-9 and math.isclose(interval[1], edge, rel_tol=1e-6)
+
+
 def test_no_stable_s_next_to_zero_is_an_error():
     point = dict(alpha=0.1276, beta=0.7772, mu=0.0567, f=0.0, v=6.5682, tau=0.5018)
     assert runtime.call("cooperating", FUNCTIONS["sstar_exact"], "python", point)["sstar_exact"] == 0.0

@@ -67,9 +67,12 @@ def test_missing_and_extra_files_are_detected(rendered, tmp_path):
     assert generate.differing(rendered, generate.current(copy)) == sorted(["c/drill.h", "stray.txt", png, "stray.png"])
 
 
+@pytest.mark.slow
 def test_generate_in_a_fresh_process_repairs_a_copy_and_is_byte_identical(tmp_path):
     """`forcestab generate --out` under PYTHONHASHSEED=0 rewrites a damaged copy into
-    exactly the checked-in generated/ and says what it changed."""
+    exactly the checked-in generated/ and says what it changed. Slow (a minute of
+    derivation in a fresh process): the default run generates and checks in process, under
+    the session's own hash seed (test_generate_twice_changes_nothing, test_cli.py)."""
     copy = copy_of_generated(tmp_path)
     (copy / "REPORT.md").write_text("stale\n")
     (copy / "stray.txt").write_text("x\n")
@@ -81,9 +84,12 @@ def test_generate_in_a_fresh_process_repairs_a_copy_and_is_byte_identical(tmp_pa
     assert sorted(p.name for p in tmp_path.iterdir()) == ["generated"]
 
 
+@pytest.mark.slow
 def test_check_in_a_fresh_process_reports_current(tmp_path):
     """`forcestab check` under PYTHONHASHSEED=4242 finds the checked-in generated/ current
-    (so the derivation does not depend on the hash seed) and writes nothing."""
+    (so the derivation does not depend on the hash seed) and writes nothing. Slow (a minute
+    of derivation): the default run checks the same under the session's own hash seed
+    (test_cli.py::test_check_reports_current)."""
     before = snapshot(GENERATED)
     done = subprocess.run([sys.executable, "-m", "derive.cli", "check"], capture_output=True, text=True,
                           env=_env("4242"), cwd=tmp_path)

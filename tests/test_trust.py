@@ -162,6 +162,7 @@ def test_exact_undecided_exits_3_with_the_reason():
     assert "Traceback" not in done.stderr
 
 
+@pytest.mark.slow
 def test_critical_gain_does_not_rest_on_an_undecided_verdict():
     """At tau = 1e6 the engine cannot resolve the roots near the origin for f > 0 (at f = 0
     the delayed term vanishes and the roots are the eigenvalues of A0, decided): critical_gain
