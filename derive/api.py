@@ -429,8 +429,9 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
                  if r.verdict is None and not _edge_band(runs, i)]
     certified = _certified_from_zero(model, m, spec, call, gain, domain, params) if undecided else None
     if certified is not None:  # undecided verdicts inside (0, edge) of a generated crossing function are stable
-        result = _merged(result + [(a, min(b, certified)) for a, b in undecided if a < certified])
-        undecided = [(max(a, certified), b) for a, b in undecided if b > certified]
+        result = _merged(result + [(max(a, 0.0), min(b, certified)) for a, b in undecided if a < certified and b > 0])
+        undecided = [piece for a, b in undecided
+                     for piece in ((a, min(b, 0.0)), (max(a, certified), b)) if piece[0] < piece[1]]
     if undecided:
         where = ", ".join(f"[{a!r}, {b!r}]" for a, b in undecided)
         raise Undecided(f"{m['name']}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
