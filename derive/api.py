@@ -427,7 +427,7 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     result = [(float(r.start), float(r.stop)) for r in runs if r.verdict is True]
     undecided = [(float(r.start), float(r.stop)) for i, r in enumerate(runs)
                  if r.verdict is None and not _edge_band(runs, i)]
-    certified = _certified_from_zero(model, m, spec, call, gain, domain, params) if undecided else None
+    certified = _certified_from_zero(model, m, spec, call, gain, domain) if undecided else None
     if certified is not None:  # undecided verdicts inside (0, edge) of a generated crossing function are stable
         result = _merged(result + [(max(a, 0.0), min(b, certified)) for a, b in undecided if a < certified and b > 0])
         undecided = [piece for a, b in undecided
@@ -450,14 +450,11 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     return Intervals(result, details)
 
 
-def _certified_from_zero(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str,
-                         params: dict) -> float | None:
+def _certified_from_zero(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str) -> float | None:
     """The edge e of the stable interval (0, e) of ``gain`` that the model's generated exact
     crossing function gives and the exact engine confirms (:func:`_crossing_critical`), or None."""
-    if m["kind"] != "delay":
-        return None
     try:
-        found = _crossing_critical(model, m, spec, call, gain, domain, params)
+        found = _crossing_critical(model, m, spec, call, gain, domain)
     except (ValueError, Undecided):
         return None
     return None if found is None else found[gain]
@@ -567,7 +564,7 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
     try:
         result = _critical(model, m, spec, call, gain, domain)
     except Undecided:
-        result = _crossing_critical(model, m, spec, call, gain, domain, params) if m["kind"] == "delay" else None
+        result = _crossing_critical(model, m, spec, call, gain, domain)
         if result is None:
             raise
     if m.get("approximates"):
@@ -644,14 +641,14 @@ CONFIRM = (1e-6, 1e-4)
 at which both verdicts are decided."""
 
 
-def _crossing_critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str,
-                       params: dict) -> dict | None:
+def _crossing_critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str) -> dict | None:
     """:func:`critical_gain` by the generated exact crossing function where the search's
     first probe is undecided (e.g. a free translation puts a root at 0 as the gain → 0+):
     the edge, confirmed by the exact method's verdicts at (1 ∓ δ) times it, δ of :data:`CONFIRM`.
-    None without such a function; ValueError if no stable interval starts at small gains;
-    :class:`~derive.decide.Undecided` if a confirmation is undecided or contradicts."""
-    found = _crossing_edge(model, m, call, gain, domain)
+    None for a method other than the exact delay one or without such a function; ValueError
+    if no stable interval starts at small gains; :class:`~derive.decide.Undecided` if a
+    confirmation is undecided or contradicts."""
+    found = _crossing_edge(model, m, call, gain, domain) if m["kind"] == "delay" else None
     if found is None:
         return None
     name, edge = found

@@ -83,11 +83,10 @@ def manifest_entry(derivation: Derivation) -> dict:
     forms = derivation.factors()
     form = forms[0] if len(forms) == 1 and not forms[0].lower else None
     for crossing in derivation.crossings:
-        casadi = codegen.casadi_guess(crossing) and not forms[0].real and not forms[0].lower
-        backends = ("c", "python") + (("casadi",) if casadi else ())
+        guess = codegen.crossing_guess(crossing, forms)
+        backends = ("c", "python") + (("casadi",) if guess else ())
         outputs = [{"name": o.name, "shape": [], "unit": o.unit, "description": o.description}
                    for o in crossing.outputs]
-        guess = codegen.casadi_guess(crossing) if "casadi" in backends else None
         functions[crossing.name] = {
             **_entry(spec.name, codegen.crossing_shell(crossing), "crossing", backends, outputs, parameters),
             "crossing": {"solve": crossing.solve, "edges": crossing.edges, "accuracy": crossing.accuracy,

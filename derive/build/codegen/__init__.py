@@ -303,6 +303,12 @@ def casadi_guess(crossing: Crossing) -> tuple[str, sp.Symbol, sp.Expr] | None:
     return guess.name, omega, solution
 
 
+def crossing_guess(crossing: Crossing, forms: tuple[GainDelay, ...]) -> tuple[str, sp.Symbol, sp.Expr] | None:
+    """:func:`casadi_guess` where the crossing has a CasADi form (an implicit function of one
+    form D + g e^(-lambda tau) N that is not in the real case), else None."""
+    return casadi_guess(crossing) if not forms[0].real and not forms[0].lower else None
+
+
 def _crossing_view(model: str, crossing: Crossing, forms: tuple[GainDelay, ...], spec, parameters: dict,
                    backend: Backend, kern: CrossingKernel) -> dict:
     """What the templates need of one crossing search in one backend."""
@@ -331,7 +337,7 @@ def _crossing_view(model: str, crossing: Crossing, forms: tuple[GainDelay, ...],
                  "accuracy": repr(crossing.accuracy), "edges": crossing.edges,
                  "delay": form.delay, "gain": form.gain,
                  "casadi": None})
-    guess = casadi_guess(crossing) if not form.real and not form.lower else None
+    guess = crossing_guess(crossing, forms)
     if guess is not None and backend.name == "casadi":
         name, omega, solution = guess
         side = "plus" if crossing.solve == "gain" and "plus" in sides else "minus"
