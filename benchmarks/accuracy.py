@@ -1,5 +1,5 @@
-"""The differential run against 50-digit references (derive.build.reference) for every
-model, with its figures written to derive/build/measured_accuracy.json, which
+"""The differential run against 50-digit references (derive.pipeline.reference) for every
+model, with its figures written to derive/codegen/measured/accuracy.json, which
 REPORT.md shows (worst relative error per function and backend, share undecided,
 wrong verdicts). Not part of the test suite; the slow tests run >= 1e5 points per model.
 
@@ -19,7 +19,7 @@ import sys
 import time
 
 from derive import models
-from derive.build import reference
+from derive.pipeline import reference
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,6 +1,6 @@
 """Code size, peak stack and instruction counts of the generated C on Cortex-M4F and M7
 (QEMU mps2-an386 / mps2-an500), and the float build's deviation from the double build,
-written to derive/build/measured_firmware.json (REPORT.md and the C headers show it;
+written to derive/codegen/measured/firmware.json (REPORT.md and the C headers show it;
 tests/test_firmware.py checks size and stack against it).
 
 Per model, target (m4f, m7) and scalar type (double, float): the text bytes of the
@@ -11,7 +11,7 @@ relative deviation of the float build from the double build on the host (normwis
 over each output vector, at points where both return FORCESTAB_OK), and how often the
 float build returns a status the double build does not. Per function and scalar type:
 at how many of --domain-points seeded points of its accurate domain
-(derive.build.reference.sample) a call raised FE_INVALID, FE_DIVBYZERO or FE_OVERFLOW
+(derive.pipeline.reference.sample) a call raised FE_INVALID, FE_DIVBYZERO or FE_OVERFLOW
 or set errno (only nonzero counts are listed).
 
     python benchmarks/firmware.py [--points 20] [--domain-points 300]
@@ -30,7 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
 import firmware as fw  # noqa: E402
 import valid_points as vp  # noqa: E402
 
-OUT = fw.ROOT / "derive" / "build" / "measured_firmware.json"
+OUT = fw.ROOT / "derive" / "codegen" / "measured" / "firmware.json"
 
 
 def _vectors(model: str, points: int) -> dict:

@@ -80,7 +80,7 @@ def harness(model: str, entry: dict) -> str:
         nan_ok = [1 if o["name"].startswith("margin") else 0 for o in fn["outputs"] for _ in range(max(1, _size(o)))]
         conditions = len(fn["constraints"]) + len((fn.get("accuracy") or {}).get("conditions", []))
         verdicts = int(fn["kind"] == "search" or "verdict" in fn)
-        args = [f"pick(data, size, &at)" for _ in fn["inputs"]]
+        args = ["pick(data, size, &at)" for _ in fn["inputs"]]
         pointers, offset = [], 0
         for s in sizes:
             pointers.append(f"out + {offset}")

@@ -10,8 +10,8 @@ import time
 import numpy as np
 
 from derive import api, studies
-from derive.build import figures
 from derive.models import two_dof_delay, two_dof_sampled
+from derive.pipeline import figures
 
 
 def timed(fn, *args):

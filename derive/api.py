@@ -2,7 +2,7 @@
 generated function, decide stability, find stable intervals, critical gains and
 delay margins. It reads ``generated/manifest.json`` and the generated evaluators
 only (numpy, and scipy or CasADi where a method or backend needs them); deriving and
-writing ``generated/`` is the build layer's (:mod:`derive.build.generate`).
+writing ``generated/`` is the build layer's (:mod:`derive.pipeline.generate`).
 
 Every call takes a model's dimensional parameters as well as its dimensionless ones
 (:mod:`derive.units`); the default method is the model's first exact one; an answer

@@ -48,7 +48,7 @@ class Axis:
     points: int
 
     @classmethod
-    def parse(cls, text: str) -> "Axis":
+    def parse(cls, text: str) -> Axis:
         """``NAME:LO:HI:N``, e.g. ``tau:0.01:3:200``; ValueError otherwise."""
         parts = text.split(":")
         if len(parts) != 4 or not parts[0]:

@@ -296,7 +296,7 @@ def _bench(args) -> None:
 def _build(args) -> int:
     """``generate`` and ``check`` (and ``reproduce``): the only commands that load the build layer."""
     try:
-        from .build import generate
+        from .pipeline import generate
     except ImportError as error:
         raise ValueError(f"{args.command} needs the build dependencies ({error.name} is not installed): "
                          "pip install 'forcestab[generate]'") from None
@@ -337,7 +337,7 @@ def _builtin(args, generate, out) -> int:
     result = generate.check(out, model_file=args.model)
     if result.toolchain:
         print(f"forcestab: the installed generator toolchain differs from the one that wrote {out}: "
-              + "; ".join(result.toolchain) + " (install it with pip -c derive/build/toolchain.txt)", file=sys.stderr)
+              + "; ".join(result.toolchain) + " (install it with pip -c derive/pipeline/toolchain.txt)", file=sys.stderr)
     if not result.current:
         if result.toolchain:
             print("\n".join(f"stale: {out.name}/{rel}" for rel in result.files))
@@ -352,7 +352,7 @@ def _builtin(args, generate, out) -> int:
 
 def _reproduce(args) -> int:
     try:
-        from .build import reproduce
+        from .pipeline import reproduce
     except ImportError as error:
         raise ValueError(f"reproduce needs the build dependencies ({error.name} is not installed): "
                          "pip install 'forcestab[generate]'") from None

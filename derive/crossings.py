@@ -1,6 +1,6 @@
 """Crossings of characteristic roots over the imaginary axis, numerically, on the
 D-subdivision curves (τ_k(ω), g(ω)), τ_k = (θ(ω) + 2πk)/ω, of a quasi-polynomial
-D(λ) + g e^{−λτ} N(λ) (derived by :mod:`derive.build.dsubdivision`): the number of
+D(λ) + g e^{−λτ} N(λ) (derived by :mod:`derive.symbolic.dsubdivision`): the number of
 unstable roots per region of a chart, and numeric continuation of a curve where no
 closed form exists. The nearest crossing gain at a delay, with its derived bounds,
 is :mod:`derive.gain_delay`'s. Knows no model."""

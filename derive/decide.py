@@ -21,8 +21,8 @@ engine that did not converge or an input outside the function's accurate domain.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 import scipy.linalg

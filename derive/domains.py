@@ -6,8 +6,8 @@ Knows no model."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 
 @dataclass(frozen=True)
@@ -54,7 +54,7 @@ def number(x: float) -> str:
 @dataclass(frozen=True)
 class Range:
     """The accurate range lo <= x <= hi of one input of a generated function (an end
-    may be infinite: no bound on that side); see :class:`derive.build.model.Accuracy`."""
+    may be infinite: no bound on that side); see :class:`derive.symbolic.declarations.Accuracy`."""
 
     lo: float = -math.inf
     hi: float = math.inf

@@ -6,7 +6,7 @@ Q(λ) = D(λ) + e^{−λτ} (R(λ) + g N(λ)), D, R and N real polynomials with 
 (retarded; R = 0 is the form D + g e^{−λτ} N), has a root λ = iω (ω > 0) iff
 z(ω) = W(iω) conj(N(iω)), W = D e^{iωτ} + R, is real; then g = −z/|N(iω)|², so
 |g| = |W(iω)|/|N(iω)|, g > 0 where Re z < 0 and g < 0 where Re z > 0 (the D-subdivision
-curves of :mod:`derive.build.dsubdivision`). A real root λ = 0 needs g = −(D(0) + R(0))/N(0)
+curves of :mod:`derive.symbolic.dsubdivision`). A real root λ = 0 needs g = −(D(0) + R(0))/N(0)
 at every delay (the static crossing). Where D and R share the factor λ^m (e.g. a free
 translation, D(0) = R(0) = 0), the searches take D̃ = D/λ^m, R̃ = R/λ^m: then
 z = (iω)^m W̃ conj(N), W̃ = D̃ e^{iωτ} + R̃, whose phase is that of i^m W̃ conj(N), and

@@ -1,7 +1,7 @@
 """Padé approximants of the delay factor e^{−s} (s = λτ), numerically: their exact
 coefficients, the method names ``padeMN`` and the state-space realization of a delay
 system with every delay replaced by its approximant. Knows no model; the symbolic
-approximant is :func:`derive.build.delay.pade`."""
+approximant is :func:`derive.symbolic.delay.pade`."""
 from __future__ import annotations
 
 from fractions import Fraction

@@ -1,5 +1,5 @@
 """Plausibility of dimensional values: a value far outside the range a model declares
-as typical for a machine of its kind (:class:`derive.build.model.Parameter` ``typical``,
+as typical for a machine of its kind (:class:`derive.symbolic.declarations.Parameter` ``typical``,
 manifest ``typical``) is most likely a unit slip (15 for a delay of 15 ms given in s).
 It draws a :class:`PlausibilityWarning`, never an error: the value is still used."""
 from __future__ import annotations

@@ -7,15 +7,15 @@ verdict is undecided (``None``). Knows no model.
 The Schur–Cohn recursion is written once, generically over the arithmetic
 (:class:`Ops`): on floats for the run-time deciders, on numpy arrays for charts and
 on SymPy expressions for the generated verdict functions
-(:func:`derive.build.criteria.schur_cohn_conditions`).
+(:func:`derive.symbolic.criteria.schur_cohn_conditions`).
 """
 from __future__ import annotations
 
 import functools
 import itertools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 
@@ -42,7 +42,7 @@ def _hurwitz(coeffs) -> np.ndarray:
     return np.array([[coefficient(coeffs, 2 * j - i) for j in range(1, n + 1)] for i in range(1, n + 1)])
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _permutations(k: int) -> tuple[np.ndarray, np.ndarray]:
     perms = np.array(list(itertools.permutations(range(k))), dtype=int).reshape(-1, k)
     signs = np.array([_sign(p) for p in perms], dtype=float)

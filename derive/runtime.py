@@ -51,7 +51,7 @@ def _read(path: Path) -> dict:
     return json.loads(path.read_text(encoding="utf-8"))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _manifest_and_folders() -> tuple[dict, dict]:
     found = _read(_generated() / "manifest.json")
     folders = {name: _generated() for name in found["models"]}
@@ -76,7 +76,7 @@ def folder(model: str) -> Path:
     return _manifest_and_folders()[1].get(model, _generated())
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _module(backend: str, model: str):
     """The generated module, executed from its source so that no bytecode is
     written into generated/."""
@@ -87,7 +87,7 @@ def _module(backend: str, model: str):
     return module
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _casadi_functions(model: str) -> dict:
     return _module("casadi", model).functions()
 
@@ -116,7 +116,7 @@ def compile_c(model: str, real: str = "double") -> Path:
     return library
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _library(model: str, real: str = "double"):
     return ctypes.CDLL(str(compile_c(model, real)))
 
@@ -142,7 +142,7 @@ def _flatten(spec: dict, out: dict) -> dict[str, float]:
     return result
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _c_function(model: str, name: str, inputs: int, outputs: int, addresses: bool = False, real: str = "double"):
     """The C function with its argument types declared once (outputs as ctypes
     arrays, or with ``addresses`` as plain integer addresses)."""
@@ -252,7 +252,7 @@ def _python_call(model: str, spec: dict, values: dict) -> dict:
 
 CALLERS = {"python": _python_call, "c": _c_call, "casadi": _casadi_call}
 """How the run time calls a generated function of each backend (the backends the
-build layer renders, :data:`derive.build.codegen.backends.BACKENDS`)."""
+build layer renders, :data:`derive.codegen.backends.BACKENDS`)."""
 BACKENDS = tuple(CALLERS)
 
 

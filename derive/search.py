@@ -1,7 +1,7 @@
 """One search policy for every edge of a stable set in one parameter (a gain or a
 delay): bracketing from a stable start, an optional scan of the bracket, bisection.
 Scalar and vectorized forms share the policy, and the generated C and Python
-searches (:class:`derive.build.model.Search`) are rendered from it. Knows no model.
+searches (:class:`derive.symbolic.declarations.Search`) are rendered from it. Knows no model.
 
 A verdict is three-valued: True (stable), False (unstable) or None (undecided: the
 deciding quantity within its error bound, an engine not converged, or the point
@@ -23,8 +23,8 @@ next k): the edge then lies in the reported gap, which holds the undecided gains
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, replace
-from typing import Callable
 
 import numpy as np
 
@@ -44,7 +44,7 @@ class Policy:
     scan: int = 0
     limit: float = math.inf
 
-    def with_(self, **changes) -> "Policy":
+    def with_(self, **changes) -> Policy:
         return replace(self, **changes)
 
 

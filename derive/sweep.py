@@ -12,8 +12,8 @@ installed. A progress bar goes to stderr when it is a terminal.
 from __future__ import annotations
 
 import os
+from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from typing import Callable, Sequence
 
 from . import progress
 
@@ -62,7 +62,8 @@ def run(function: Callable, tasks: Sequence, executor: str = "local", scheduler:
 
 def _dask(function, tasks, scheduler, weights, bar) -> list:
     try:
-        from dask.distributed import Client, LocalCluster, as_completed as dask_completed
+        from dask.distributed import Client, LocalCluster
+        from dask.distributed import as_completed as dask_completed
     except ImportError:
         raise ValueError("the dask executor needs dask.distributed: pip install 'forcestab[dask]'") from None
     cluster = None if scheduler else LocalCluster(processes=True, dashboard_address=None)

@@ -1,6 +1,6 @@
 """Physical units at run time: how the parameters of a call reach the inputs of a
 stability method. A model may declare a scaling (manifest ``scaling``, from
-:class:`derive.build.model.Scaling`): the generated function that maps its
+:class:`derive.symbolic.declarations.Scaling`): the generated function that maps its
 dimensional parameters to the dimensionless inputs of its methods, the linear pairs
 among them (e.g. kF -> f = d1 kF, T -> tau = rate T) and the pair of the delay, whose
 factor is the time scale. Knows no model: everything comes from the manifest.

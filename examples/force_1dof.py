@@ -10,8 +10,18 @@ Generate it anywhere:  forcestab generate --model examples/force_1dof.py --out b
 """
 import sympy as sp
 
-from derive.build import charpoly, mechanics, transfer
-from derive.build.model import ModelSpec, Parameter, Printed, TestPoints
+from derive.modeling import (
+    TIME,
+    ModelSpec,
+    Parameter,
+    Printed,
+    TestPoints,
+    characteristic_matrix,
+    coordinates,
+    delay_model,
+    delayed,
+    lagrange_equations,
+)
 
 MODEL = ModelSpec(
     name="force_1dof",
@@ -40,14 +50,14 @@ TEST_POINTS = TestPoints(values=dict(kp=0.5, T=0.002), ranges=dict(kp=(0.0, 5.0)
 
 def derive():
     m, c, k, kp, T = MODEL.symbols("m", "c", "k", "kp", "T")
-    t = mechanics.TIME
-    x = mechanics.coordinates("x")
+    t = TIME
+    x = coordinates("x")
     u = sp.Symbol("u", real=True)
     kinetic = m * x.diff(t)**2 / 2
     potential = k * x**2 / 2
     rayleigh = c * x.diff(t)**2 / 2
-    (eom,) = mechanics.lagrange_equations(kinetic, [x], potential, rayleigh, forces=[u])
+    (eom,) = lagrange_equations(kinetic, [x], potential, rayleigh, forces=[u])
     # u = kp (F_d - F(t - T)) with F = k x; the deviation from the equilibrium drops F_d.
-    closed = eom.subs(u, -kp * k * mechanics.delayed(x, T))
-    quasi = charpoly.characteristic_matrix([closed], [x]).det()
-    return transfer.delay_model(MODEL, quasi, "kp", "T", equation="(1)", printed=PRINTED)
+    closed = eom.subs(u, -kp * k * delayed(x, T))
+    quasi = characteristic_matrix([closed], [x]).det()
+    return delay_model(MODEL, quasi, "kp", "T", equation="(1)", printed=PRINTED)

@@ -3,13 +3,11 @@
 
 Plant: actuator force u to contact force F = k x of m x'' + c x' + k x = u,
 P(s) = k / (m s^2 + c s + k). Controller: C(s) = kp. The loop delay T closes
-u = −C e^{−sT} F. ``transfer.ss`` takes state-space matrices instead (shown below).
+u = −C e^{−sT} F. ``ss`` takes state-space matrices instead (shown below).
 
 Generate it anywhere:  forcestab generate --model examples/force_1dof_tf.py --out build/force_1dof_tf
 """
-from derive.build import transfer
-from derive.build.model import Certificate, ModelSpec, Parameter, TestPoints
-from derive.build.transfer import ss, tf
+from derive.modeling import Certificate, ModelSpec, Parameter, TestPoints, feedback_model, ss, tf
 
 MODEL = ModelSpec(
     name="force_1dof_tf",
@@ -35,5 +33,5 @@ def derive():
     as_ss = ss([[0, 1], [-k / m, -c / m]], [[0], [1 / m]], [[k, 0]])
     same = (as_ss.expr() - plant.expr()).simplify() == 0
     controller = tf([kp], [1])
-    return transfer.feedback_model(MODEL, plant, controller, "kp", "T", equation="(1)", certificates=[
+    return feedback_model(MODEL, plant, controller, "kp", "T", equation="(1)", certificates=[
         Certificate("(1)", "ss(A, B, C) of the states (x, x') is the plant tf", same, "simplified difference")])

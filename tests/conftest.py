@@ -14,7 +14,7 @@ def manifest():
 @pytest.fixture(scope="session")
 def rendered():
     """generated/ as derived now (derived once per session, by the build layer's cache)."""
-    from derive.build import generate
+    from derive.pipeline import generate
     return generate.render()
 
 

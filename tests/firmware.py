@@ -24,7 +24,7 @@ import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
-from derive.build import firmware as firmware_build
+from derive.codegen.backends.c import firmware as firmware_build
 
 ROOT = Path(__file__).resolve().parent.parent
 C_DIR = ROOT / "generated" / "c"
@@ -34,7 +34,7 @@ STRICT = list(firmware_build.STRICT)
 """The warnings every generated .c (and the harness and the example) compiles under."""
 
 TARGETS = {name: {"cpu": list(t["cpu"]), "machine": t["machine"]} for name, t in firmware_build.TARGETS.items()}
-"""The Cortex-M targets: compiler flags and the QEMU machine (derive/build/firmware.py)."""
+"""The Cortex-M targets: compiler flags and the QEMU machine (derive/codegen/backends/c/firmware.py)."""
 
 INSTRUCTIONS_PER_TICK = 40
 """Instructions per SysTick tick under ``qemu -icount shift=0`` (1 ns each, 25 MHz clock)."""
@@ -302,11 +302,11 @@ def object_size(model: str, target: str, real: str, folder: Path, cc: str) -> di
 def domain_vectors(model: str, real: str, points: int, seed: int) -> dict[str, list[list[float]]]:
     """Per generated function with an accurate domain: ``points`` seeded points of that
     domain in the scalar type ``real`` (in float the float build's narrower one where
-    declared; derive.build.reference.sample; rounded to float), inputs in order."""
+    declared; derive.pipeline.reference.sample; rounded to float), inputs in order."""
     import numpy as np
 
     from derive import models
-    from derive.build import reference
+    from derive.pipeline import reference
     derivation = models.derivation(model)
     found = {}
     for i, fn in enumerate(derivation.functions):

@@ -1,11 +1,11 @@
-"""The report's form of long derived formulas (derive.build.abbreviate): the named parts
+"""The report's form of long derived formulas (derive.pipeline.abbreviate): the named parts
 put back give the formula exactly, and no line of a broken sum is much longer than LINE."""
 from __future__ import annotations
 
 import sympy as sp
 
 from derive import models
-from derive.build import abbreviate, outputs
+from derive.pipeline import abbreviate, outputs
 
 
 def _restore(expr, definitions):

@@ -17,10 +17,10 @@ import numpy as np
 EDGE_GAP = 2e-8
 """Relative width of the undecided band at an edge of the Schur–Cohn verdict (measured: <= 1.3e-8)."""
 import pytest
+from conftest import ROOT
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
-from conftest import ROOT
 from derive import api, models, runtime, studies
 from derive.studies import act_and_wait as study
 
@@ -389,7 +389,8 @@ def test_critical_gain_of_a_continuous_time_model():
                                           ([[-1, 4], [-1, -1]], [[1], [2]], -1)])    # -1 +- 2i
 def test_generic_zoh_2x2_equals_scipy_expm(a_c, b_c, sign):
     import sympy as sp
-    from derive.build import discrete
+
+    from derive.symbolic import discrete
     ac, bc = sp.Matrix(a_c), sp.Matrix(b_c)
     ad, bd = discrete.zoh_2x2(ac, bc, sign, sp.Rational(7, 10))
     big = np.zeros((3, 3))

@@ -23,7 +23,6 @@ import sys
 from pathlib import Path
 
 import pytest
-
 import valid_points as vp
 from firmware import STRICT
 from valid_points import FUNCTIONS, MANIFEST, MODELS
@@ -443,7 +442,6 @@ def test_c_backend_equals_python_backend(model, name):
 @pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
 def test_each_compiler_build_equals_python_backend(load, model, name, compiler):
     """The gcc and the clang build (-O2) agree with the Python backend too."""
-    from derive import api
     spec = vp.spec(model, name)
     mismatches = []
     for point in vp.random_points(model, name, RANDOM_POINTS, seed=1000 + _seed(model, name)):

@@ -9,10 +9,10 @@ import subprocess
 import sys
 
 import numpy as np
-import pytest
-
 import physics
+import pytest
 from conftest import ROOT
+
 from derive import chart, continuation, crossings, models, robustness, spectral
 
 PAPER = dict(alpha=1.2546658229829983, beta=0.0, mu=0.011368169126445952)

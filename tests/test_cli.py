@@ -45,7 +45,7 @@ def _no_bytecode_in_generated():
     sys.dont_write_bytecode = old
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _command() -> tuple[str, ...]:
     """``python -m derive.cli`` if it works, else the ``forcestab`` console script."""
     probe = subprocess.run([sys.executable, "-m", "derive.cli", "--help"], capture_output=True, text=True,
@@ -258,7 +258,7 @@ def test_check_reports_current(rendered, capsys):
 
 
 def test_check_stays_current_after_an_evaluation_that_may_write_bytecode(tmp_path, rendered):
-    from derive.build import generate
+    from derive.pipeline import generate
     copy = tmp_path / "generated"
     shutil.copytree(ROOT / "generated", copy, ignore=shutil.ignore_patterns("__pycache__"))
     env = _env(FORCESTAB_GENERATED=str(copy), PYTHONDONTWRITEBYTECODE=None)

@@ -6,14 +6,14 @@ their constants. Points are drawn log-uniformly over the whole domain (seeded), 
 thin bands around every edge of the stable set."""
 import math
 
+import cooperating_physics as ph
 import numpy as np
+import physics
 import pytest
 
-import cooperating_physics as ph
-import physics
 from derive import api, decide, models, quasipolynomial, runtime, spectral
-from derive.build import errata
 from derive.models import cooperating
+from derive.pipeline import errata
 
 BACKENDS = ("python", "c", "casadi")
 MODEL = "cooperating"

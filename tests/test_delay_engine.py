@@ -5,11 +5,11 @@ independent physics, bisection and a time-domain DDE simulation."""
 import math
 
 import numpy as np
+import physics
 import pytest
 from scipy.optimize import brentq
 from scipy.special import lambertw
 
-import physics
 from derive import api, spectral
 
 PAPER = dict(alpha=1.2546658229829983, beta=0.0, mu=0.011368169126445952)
@@ -371,8 +371,8 @@ def test_chart_labels_from_crossing_directions_equal_root_counts():
 def test_symbolic_dsubdivision_of_the_delayed_oscillator_is_the_closed_form():
     import sympy as sp
 
-    from derive.build import dsubdivision
-    from derive.build.charpoly import LAMBDA
+    from derive.symbolic import dsubdivision
+    from derive.symbolic.charpoly import LAMBDA
     zeta, gain, tau = sp.symbols("zeta P tau", positive=True)
     form = dsubdivision.gain_delay_form(LAMBDA**2 + 2 * zeta * LAMBDA + 1 + gain * sp.exp(-LAMBDA * tau), gain)
     curves = dsubdivision.crossing_curves(form)

@@ -1,5 +1,5 @@
 """Differential tests of every generated function, search and polynomial or matrix
-decider against 50-digit references (derive.build.reference): seeded log-uniform
+decider against 50-digit references (derive.pipeline.reference): seeded log-uniform
 points over the whole declared accurate domain of every input; the C, Python and
 CasADi backends. Every output lies within its declared tolerance of the 50-digit
 evaluation of the same SymPy expressions; every decided verdict equals the verdict of
@@ -12,10 +12,10 @@ import json
 import math
 
 import pytest
-
 from conftest import ROOT
+
 from derive import models
-from derive.build import reference
+from derive.pipeline import reference
 
 MANIFEST = json.loads((ROOT / "generated" / "manifest.json").read_text(encoding="utf-8"))["models"]
 MODELS = sorted(MANIFEST)

@@ -11,10 +11,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pytest
-
 import physics
+import pytest
 import two_dof_physics as tdp
+
 from derive import api, gain_delay, spectral
 from derive.decide import Undecided
 
@@ -501,6 +501,7 @@ def test_mixed_and_incomplete_physical_calls_are_refused():
 def _cli(*args):
     import subprocess
     import sys
+
     from conftest import ROOT
     return subprocess.run([sys.executable, "-m", "derive.cli", *map(str, args)], capture_output=True, text=True,
                           cwd=ROOT, env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(ROOT),

@@ -8,10 +8,10 @@ import re
 
 import numpy as np
 import pytest
-
 from conftest import ROOT, png_chunks
-from derive.build import outputs
-from derive.build.study import adaptive
+
+from derive.pipeline import outputs
+from derive.studies.tables import adaptive
 
 GENERATED = ROOT / "generated"
 

@@ -9,7 +9,7 @@
   libm functions);
 * under QEMU (mps2-an386 / mps2-an500, semihosting) every function returns the host's
   status and outputs (to a tolerance for libm's last bits), in double and float;
-* code size and peak stack stay within 10 % of derive/build/measured_firmware.json.
+* code size and peak stack stay within 10 % of derive/codegen/measured/firmware.json.
 
 The cross tools are skipped when absent, but fail the test when ``CI`` is set (.ci/run
 installs them). The default run covers M4F float and M7 double with a few points; ``-m
@@ -23,17 +23,17 @@ import math
 import re
 from pathlib import Path
 
-import pytest
-
 import firmware as fw
-from derive.build import firmware as firmware_build
+import pytest
 import valid_points as vp
 from valid_points import MANIFEST, MODELS
+
+from derive.codegen.backends.c import firmware as firmware_build
 
 POINTS = 3
 SLOW_POINTS = 40
 REALS = ("double", "float")
-MEASURED = fw.ROOT / "derive" / "build" / "measured_firmware.json"
+MEASURED = fw.ROOT / "derive" / "codegen" / "measured" / "firmware.json"
 TOLERANCE = {"double": 1e-9, "float": 2e-3}
 """Host against target, relative to the larger magnitude of an output vector: libm's last
 bits (glibc against newlib) may move a result by a few ulps, amplified by cancellation."""
@@ -48,7 +48,7 @@ def _need(name: str) -> str:
     return path
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def vectors(model: str, points: int) -> dict[str, list[list[float]]]:
     """Per function: the valid point and ``points`` seeded random points."""
     found = {}
@@ -58,7 +58,7 @@ def vectors(model: str, points: int) -> dict[str, list[list[float]]]:
     return found
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def host(model: str, real: str, points: int, folder: str) -> list[fw.Call]:
     return fw.host_run(model, fw.harness_source(model, vectors(model, points), MANIFEST), real, Path(folder))
 
@@ -93,7 +93,7 @@ def test_no_floating_point_exception_at_many_valid_points(model, real, folder):
 @pytest.mark.parametrize("model", MODELS)
 def test_no_floating_point_exception_over_the_accurate_domain(model, real, tmp_path):
     """Seeded points of every function's accurate domain in the scalar type (the float
-    build's narrower one where declared; derive.build.reference.sample), each returning
+    build's narrower one where declared; derive.pipeline.reference.sample), each returning
     OK or undecided, never an exception: the header's promise. (A point rounded to float
     may leave the domain by an ulp: a few refusals are allowed.)"""
     source = fw.harness_source(model, fw.domain_vectors(model, real, SLOW_POINTS * 5, 7), MANIFEST)
@@ -147,7 +147,7 @@ DOUBLE_LIBM = {"sqrt", "fabs", "exp", "log", "sin", "cos", "tan", "sinh", "cosh"
 
 # ---------------------------------------------------------------- QEMU
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def target(model: str, board: str, real: str, points: int, folder: str) -> list[fw.Call]:
     source = fw.harness_source(model, vectors(model, points), MANIFEST)
     elf = fw.target_elf(model, source, board, real, Path(folder), fw.tool("arm-none-eabi-gcc"))
@@ -237,7 +237,7 @@ def test_example_controller_runs_under_qemu(board, real, tmp_path):
 def test_readme_firmware_table_is_current():
     readme = (fw.ROOT / "README.md").read_text(encoding="utf-8")
     assert firmware_build.table(firmware_build.read_measured()) in readme, \
-        "README.md: paste derive.build.firmware.table(read_measured()) after python benchmarks/firmware.py"
+        "README.md: paste derive.codegen.backends.c.firmware.table(read_measured()) after python benchmarks/firmware.py"
 
 
 def test_generated_build_files_list_every_model():

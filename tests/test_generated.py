@@ -8,10 +8,10 @@ import subprocess
 import sys
 
 import pytest
-
 from conftest import ROOT
+
 from derive import cli
-from derive.build import generate, outputs, toolchain
+from derive.pipeline import generate, outputs, toolchain
 
 GENERATED = ROOT / "generated"
 

@@ -14,12 +14,13 @@ import sys
 import numpy as np
 import pytest
 import sympy as sp
-
 from conftest import ROOT
+
 from derive import api, runtime, spectral
-from derive.build import generate, transfer
-from derive.build.model import ModelSpec, Parameter
-from derive.build.transfer import pade, ss, tf
+from derive.pipeline import generate
+from derive.symbolic import transfer
+from derive.symbolic.declarations import ModelSpec, Parameter
+from derive.symbolic.transfer import pade, ss, tf
 
 EXAMPLES = ROOT / "examples"
 PLANT = dict(m=2.0, c=40.0, k=1e5)  # the defaults of the example files
@@ -125,14 +126,14 @@ def test_two_folders_with_one_model_name_are_refused(folders, tmp_path):
 def test_a_model_file_with_an_error_is_one_line(tmp_path, capsys):
     from derive import cli as command
     bad = tmp_path / "bad.py"
-    bad.write_text("from derive.build.model import ModelSpec\nMODEL = ModelSpec('bad', 'x', 'x', ())\n"
+    bad.write_text("from derive.modeling import ModelSpec\nMODEL = ModelSpec('bad', 'x', 'x', ())\n"
                    "def derive():\n    return 1 / 0\n")
     assert command.main(["generate", "--model", str(bad), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "ZeroDivisionError" in err and "line 4" in err
     assert not (tmp_path / "out").exists()
     clash = tmp_path / "clash.py"
-    clash.write_text("from derive.build.model import ModelSpec\nMODEL = ModelSpec('drill', 'x', 'x', ())\n"
+    clash.write_text("from derive.modeling import ModelSpec\nMODEL = ModelSpec('drill', 'x', 'x', ())\n"
                      "def derive():\n    pass\n")
     assert command.main(["generate", "--model", str(clash), "--out", str(tmp_path / "out")]) == 2
     assert "built-in model" in capsys.readouterr().err
@@ -186,7 +187,7 @@ def test_the_declared_accuracy_of_a_user_model_holds_against_50_digits(folders, 
     """The accurate domain transfer.delay_model states (three decades beyond the typical
     ranges) checked like a built-in model's: seeded points against 50-digit references."""
     from derive import models
-    from derive.build import reference
+    from derive.pipeline import reference
     runtime.use(*folders.values())
     derivation = models.from_file(EXAMPLES / f"{name}.py").derive()
     for seed, fn in enumerate(derivation.functions):

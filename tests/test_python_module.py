@@ -15,7 +15,6 @@ import sys
 from pathlib import Path
 
 import pytest
-
 import valid_points as vp
 from conftest import png_text
 from valid_points import FUNCTIONS, MANIFEST, MODELS

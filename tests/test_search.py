@@ -11,11 +11,10 @@ import types
 import numpy as np
 import pytest
 import sympy as sp
-
 from conftest import ROOT
-from derive import search
-from derive.build import codegen
-from derive.build.model import Derivation, Function, ModelSpec, Output, Parameter, Search
+
+from derive import codegen, search
+from derive.symbolic.declarations import Derivation, Function, ModelSpec, Output, Parameter, Search
 
 SPEC = ModelSpec("toy", "none.txt", "toy", (Parameter("g", "gain", domain="real"), Parameter("c", "edge")))
 G, C = SPEC.symbols("g", "c")

@@ -12,11 +12,11 @@ import sys
 import mpmath
 import numpy as np
 import pytest
-
 from conftest import ROOT
+
 from derive import api, decide, models, runtime
-from derive.build import reference
 from derive.decide import Undecided
+from derive.pipeline import reference
 
 # ---------------------------------------------------------------- class 1: Schur–Cohn in double
 

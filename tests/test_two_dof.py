@@ -8,14 +8,13 @@ import math
 
 import numpy as np
 import pytest
+import two_dof_physics as tp
 from scipy.optimize import fsolve
 
-import two_dof_physics as tp
-from derive import api
-from derive import models, studies
+from derive import api, models, studies
 from derive.decide import Undecided
-from derive.build import errata
 from derive.models import two_dof_sampled
+from derive.pipeline import errata
 from derive.studies import two_dof_delay as delay_study
 from derive.studies import two_dof_sampled as sampled_study
 

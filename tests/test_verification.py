@@ -4,15 +4,15 @@ bisection on eigenvalue verdicts and a time-domain simulation."""
 import math
 
 import numpy as np
+import physics
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
-import physics
 from derive import api, models, polynomials
-from derive.build import errata
 from derive.models import drill
+from derive.pipeline import errata
 
 BACKENDS = ("python", "c", "casadi")
 RNG_SEED = 20261214

@@ -11,8 +11,8 @@ import sys
 import warnings
 
 import pytest
-
 from conftest import ROOT
+
 from derive import api, cli, describe, plausible, progress, suggest
 from derive.plausible import PlausibilityWarning
 
@@ -160,7 +160,7 @@ def test_implausible_is_a_factor_beyond_the_typical_range(value, warned):
 
 
 def test_a_closed_pipe_exits_quietly():
-    script = (f"import subprocess, sys; p = subprocess.Popen([sys.executable, '-m', 'derive.cli', 'models', 'drill'], "
+    script = ("import subprocess, sys; p = subprocess.Popen([sys.executable, '-m', 'derive.cli', 'models', 'drill'], "
               "stdout=subprocess.PIPE, stderr=subprocess.PIPE); p.stdout.readline(); p.stdout.close(); "
               "err = p.stderr.read(); print(p.wait()); print(repr(err))")
     # models drill prints ~60 lines: make the pipe buffer small by reading one line and closing
@@ -186,7 +186,7 @@ def test_broken_pipe_and_interrupt_exit_codes(monkeypatch):
 
 
 def test_an_interrupted_generate_leaves_the_folder_as_it_was(tmp_path, monkeypatch):
-    from derive.build import generate
+    from derive.pipeline import generate
     out = tmp_path / "generated"
     out.mkdir()
     (out / "keep.txt").write_text("old\n")

@@ -1,6 +1,6 @@
 """Valid points and sampling ranges of every generated model, for the generic tests of
 the generated C and Python (test_c_embedded.py, test_python_module.py): a thin accessor
-of the ``TEST_POINTS`` (:class:`derive.build.model.TestPoints`) each model file declares.
+of the ``TEST_POINTS`` (:class:`derive.symbolic.declarations.TestPoints`) each model file declares.
 
 A parameter takes its manifest default where it has one, otherwise its value in the
 model's ``TEST_POINTS.values``; every value lies inside the parameter's documented
@@ -13,8 +13,8 @@ import json
 import math
 
 import numpy as np
-
 from conftest import ROOT
+
 from derive import models, runtime
 from derive.domains import DOMAINS
 
@@ -25,7 +25,7 @@ FUNCTIONS = [(model, name) for model in MODELS for name in MANIFEST["models"][mo
 
 def _points(model: str):
     """The model file's declared test points (empty if it declares none)."""
-    from derive.build.model import TestPoints
+    from derive.symbolic.declarations import TestPoints
     return getattr(models.load(model), "TEST_POINTS", TestPoints())
 
 

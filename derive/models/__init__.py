@@ -23,14 +23,14 @@ def load(name: str):
     return importlib.import_module(f"{__name__}.{name}")
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def derivation(name: str):
     """``load(name).derive()``, once per process (a derivation depends on the source only)."""
     return load(name).derive()
 
 
 def from_file(path) -> object:
-    """The model module in the file ``path`` (anywhere: it imports ``derive.build``
+    """The model module in the file ``path`` (anywhere: it imports ``derive.modeling``
     like a built-in model, but no relative imports); ValueError if it is missing or
     lacks ``MODEL`` and ``derive()``. Its folder is importable while it loads, so that
     it may import helpers beside it."""

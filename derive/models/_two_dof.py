@@ -22,9 +22,18 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..build import mechanics
-from ..build.model import Accuracy, Certificate, Formula, Function, Output, Parameter, Printed, parameter_symbol
 from ..domains import Range
+from ..symbolic import mechanics
+from ..symbolic.declarations import (
+    Accuracy,
+    Certificate,
+    Formula,
+    Function,
+    Output,
+    Parameter,
+    Printed,
+    parameter_symbol,
+)
 
 PAPER = "toth-stepan-actuator-dynamics-force-control.txt"
 
@@ -77,7 +86,7 @@ class Physics:
         return expr.subs(self.modal) if hasattr(expr, "subs") else expr
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def physics() -> Physics:
     """Derive (1)–(16) from the energies and the control law (2)."""
     m, M, k, ks = (p.symbol for p in PHYSICAL)

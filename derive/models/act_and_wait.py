@@ -27,12 +27,27 @@ import sympy as sp
 from scipy.optimize import brentq
 
 from .. import classify, polynomials, search
-from ..build import criteria, discrete
-from ..build.codegen.printers import real_constant, real_text
-from ..build.model import (Accuracy, Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output,
-                           Parameter, Printed, Scaling, Search, StabilityMethod, TestPoints, linear_pairs, parameter_symbol)
 from ..domains import Range
-
+from ..symbolic import criteria, discrete
+from ..symbolic.declarations import (
+    Accuracy,
+    Certificate,
+    Constraint,
+    Derivation,
+    Formula,
+    Function,
+    ModelSpec,
+    Output,
+    Parameter,
+    Printed,
+    Scaling,
+    Search,
+    StabilityMethod,
+    TestPoints,
+    linear_pairs,
+    parameter_symbol,
+)
+from ..symbolic.scalar import real_constant, real_text
 
 MODEL = ModelSpec(
     name="act_and_wait",

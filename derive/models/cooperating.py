@@ -17,12 +17,28 @@ from dataclasses import replace
 
 import sympy as sp
 
-from ..build import charpoly, criteria, dsubdivision, extrema, mechanics, statespace, symmetry, units
-from ..build.delay import LAG
-from ..build.model import (CROSSING_SYMBOLS, Accuracy, Certificate, Crossing, Derivation, Formula, Function, ModelSpec,
-                           Output, Parameter, Printed, Scaling, Search, StabilityMethod, TestPoints, linear_pairs,
-                           parameter_symbol)
 from ..domains import Range
+from ..symbolic import charpoly, criteria, dsubdivision, extrema, mechanics, statespace, symmetry, units
+from ..symbolic.declarations import (
+    CROSSING_SYMBOLS,
+    Accuracy,
+    Certificate,
+    Crossing,
+    Derivation,
+    Formula,
+    Function,
+    ModelSpec,
+    Output,
+    Parameter,
+    Printed,
+    Scaling,
+    Search,
+    StabilityMethod,
+    TestPoints,
+    linear_pairs,
+    parameter_symbol,
+)
+from ..symbolic.delay import LAG
 
 MODEL = ModelSpec(
     name="cooperating",

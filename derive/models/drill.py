@@ -13,12 +13,28 @@ from dataclasses import replace
 
 import sympy as sp
 
-from ..build import charpoly, criteria, dsubdivision, mechanics, statespace
-from ..build.delay import LAG, pade
-from ..build.model import (CROSSING_SYMBOLS, Accuracy, Certificate, Constraint, Crossing, Derivation, Formula,
-                           Function, ModelSpec, Output, Parameter, Printed, Scaling, StabilityMethod, TestPoints, linear_pairs,
-                           parameter_symbol)
 from ..domains import Range
+from ..symbolic import charpoly, criteria, dsubdivision, mechanics, statespace
+from ..symbolic.declarations import (
+    CROSSING_SYMBOLS,
+    Accuracy,
+    Certificate,
+    Constraint,
+    Crossing,
+    Derivation,
+    Formula,
+    Function,
+    ModelSpec,
+    Output,
+    Parameter,
+    Printed,
+    Scaling,
+    StabilityMethod,
+    TestPoints,
+    linear_pairs,
+    parameter_symbol,
+)
+from ..symbolic.delay import LAG, pade
 
 MODEL = ModelSpec(
     name="drill",

@@ -11,10 +11,24 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..build import charpoly, dsubdivision, mechanics
-from ..build.model import (CROSSING_SYMBOLS, Accuracy, Certificate, Constraint, Crossing, Derivation, Formula, Function,
-                           ModelSpec, Output, Parameter, Printed, StabilityMethod, TestPoints)
 from ..domains import Range
+from ..symbolic import charpoly, dsubdivision, mechanics
+from ..symbolic.declarations import (
+    CROSSING_SYMBOLS,
+    Accuracy,
+    Certificate,
+    Constraint,
+    Crossing,
+    Derivation,
+    Formula,
+    Function,
+    ModelSpec,
+    Output,
+    Parameter,
+    Printed,
+    StabilityMethod,
+    TestPoints,
+)
 from . import _two_dof as two_dof
 
 MODEL = ModelSpec(

@@ -13,10 +13,22 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..build import criteria
-from ..build.model import (Accuracy, Certificate, Constraint, Derivation, Formula, Function, ModelSpec, Output, Parameter, Printed,
-                           StabilityMethod, TestPoints)
 from ..domains import Range
+from ..symbolic import criteria
+from ..symbolic.declarations import (
+    Accuracy,
+    Certificate,
+    Constraint,
+    Derivation,
+    Formula,
+    Function,
+    ModelSpec,
+    Output,
+    Parameter,
+    Printed,
+    StabilityMethod,
+    TestPoints,
+)
 from . import _two_dof as two_dof
 
 MODEL = ModelSpec(

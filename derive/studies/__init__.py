@@ -8,16 +8,18 @@ import functools
 import importlib
 import pkgutil
 
-from ..build.study import Study
+from .. import models
 from ..models import derivation
+from .tables import Study
 
 
 def names() -> list[str]:
-    """Models that have a study, sorted."""
-    return sorted(m.name for m in pkgutil.iter_modules(__path__) if not m.name.startswith("_"))
+    """Models that have a study (a module of this package named after the model), sorted;
+    the other modules (:mod:`.tables`, :mod:`.comparison`) are what studies share."""
+    return sorted(m.name for m in pkgutil.iter_modules(__path__) if m.name in models.names())
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def study(name: str) -> Study:
     """The study of the model ``name`` on its derivation (empty if it has none), once per process."""
     if name not in names():

@@ -8,10 +8,18 @@ from __future__ import annotations
 import numpy as np
 
 from .. import classify
-from ..build.model import Derivation
-from ..build.study import Figure, Study, Table
-from ..models.act_and_wait import (CONTROLLERS, DT_MS, FREQ_PRINTED, MEASURED, TESTS, controllers, predictions,
-                                   transition)
+from ..models.act_and_wait import (
+    CONTROLLERS,
+    DT_MS,
+    FREQ_PRINTED,
+    MEASURED,
+    TESTS,
+    controllers,
+    predictions,
+    transition,
+)
+from ..symbolic.declarations import Derivation
+from .tables import Figure, Study, Table
 
 # Fig. 2: the (alpha, P) chart, 200 x 200 grid; the finer boundary curves use FINE alpha values.
 ALPHA_RANGE = (0.25 / 200, 0.25)

@@ -13,10 +13,11 @@ import numpy as np
 import sympy as sp
 
 from .. import gain_delay
-from ..build import comparison, errata
-from ..build.model import Derivation
-from ..build.study import Figure, Study, Table
 from ..models.cooperating import PRINTED, READING, TABLE
+from ..symbolic import errata
+from ..symbolic.declarations import Derivation
+from . import comparison
+from .tables import Figure, Study, Table
 
 # Exact edges beyond CAP times the first-order S* (or beyond CAP itself) count as +inf; the
 # exact delay is evaluated up to TAU_EXACT.
@@ -97,7 +98,7 @@ class Numerics:
     def dimensionless(self, values: dict, T: float, kp: float = 1.0) -> dict:
         return self.groups(**{**values, "b": 0.0, "kp": kp, "T": T})
 
-    @functools.lru_cache(maxsize=None)
+    @functools.cache
     def kp(self, items: tuple, T: float) -> tuple[float, float]:
         """k_p* [V/m] by the first-order model (20) and by the exact delay (NaN: no stable
         k_p) at the table values ``items`` and delay T."""

@@ -12,11 +12,12 @@ import numpy as np
 import sympy as sp
 
 from .. import crossings, gain_delay, spectral
-from ..build import comparison, dsubdivision
-from ..build.charpoly import LAMBDA
-from ..build.model import Derivation
-from ..build.study import Figure, Study, Table, adaptive
 from ..models.drill import TABLE
+from ..symbolic import dsubdivision
+from ..symbolic.charpoly import LAMBDA
+from ..symbolic.declarations import Derivation
+from . import comparison
+from .tables import Figure, Study, Table, adaptive
 
 TAUS = (1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0)
 T_MS = (1, 2, 5, 10, 20, 50, 100)
@@ -73,7 +74,7 @@ class Numerics:
         d, n, p, q = self.form(alpha, beta, mu)
         return np.array([gain_delay.nearest_gains(d, n, p, q, tau)[2] for tau in taus])
 
-    @functools.lru_cache(maxsize=None)
+    @functools.cache
     def methods(self, alpha, beta, mu, tau) -> dict:
         return {"lag": float(self.lag(alpha, beta, mu, tau)),
                 **{name: self.fstar_pade(name, alpha, beta, mu, tau) for name in self.pade_methods},

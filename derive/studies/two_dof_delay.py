@@ -9,11 +9,11 @@ import numpy as np
 import sympy as sp
 
 from .. import quasipolynomial
-from ..build import dsubdivision
-from ..build.charpoly import LAMBDA
-from ..build.model import Derivation
-from ..build.study import Figure, Study, Table
 from ..models import _two_dof as two_dof
+from ..symbolic import dsubdivision
+from ..symbolic.charpoly import LAMBDA
+from ..symbolic.declarations import Derivation
+from .tables import Figure, Study, Table
 
 # The chart of Fig. 2: delay range, gain range, raster resolution; the band table's ranges.
 TAU_MAX, P_RANGE = 0.12, (-0.5, 2.5)

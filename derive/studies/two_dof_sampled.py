@@ -10,9 +10,9 @@ import numpy as np
 import sympy as sp
 
 from .. import polynomials
-from ..build.model import Derivation
-from ..build.study import Figure, Study
 from ..models import _two_dof as two_dof
+from ..symbolic.declarations import Derivation
+from .tables import Figure, Study
 
 TAU_MAX, P_RANGE = 0.12, (-0.5, 2.5)
 COLUMNS, ROWS = 480, 360

@@ -20,7 +20,6 @@ from pathlib import Path
 from .. import locations, runtime
 from . import outputs, toolchain
 
-
 Content = str | bytes
 """A generated file: text (written as UTF-8) or binary (written as is)."""
 
@@ -30,7 +29,7 @@ def encoded(content: Content) -> bytes:
     return content.encode("utf-8") if isinstance(content, str) else content
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _rendered(templates: str, model_file: str | None) -> tuple[tuple[str, Content], ...]:
     sources = outputs.file_sources(model_file) if model_file else None
     return tuple(outputs.render_all(Path(templates), sources).items())

@@ -15,18 +15,17 @@ REPORT.md (:data:`MEASURED`).
 from __future__ import annotations
 
 import functools
-import json
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import mpmath
 import numpy as np
 import sympy as sp
 
+from ..codegen import records
 from ..domains import domain
-from .codegen.printers import double_values, real_values
-from .model import Derivation, Function
+from ..symbolic.declarations import Derivation, Function
+from ..symbolic.scalar import double_values, real_values
 
 DIGITS = 50
 BAND = 1e-6
@@ -36,7 +35,7 @@ DATA_BAND = 1e-6
 """... the problem is that close to the boundary in the data the verdict rests on: a
 perturbation of the coefficients (or the matrix) by DATA_BAND, relative, puts a root on
 the boundary (:func:`ambiguity`)."""
-MEASURED = Path(__file__).with_name("measured_accuracy.json")
+MEASURED = records.ACCURACY
 """The figures of the last full differential run (benchmarks/accuracy.py), shown in REPORT.md."""
 
 
@@ -66,7 +65,7 @@ def _draw(rng: np.random.Generator, name: str, dom: str, lo: float, hi: float) -
     return value if domain(dom).holds(value) else (lo if domain(dom).holds(lo) else hi)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _relation(relation: sp.Basic, real: str):
     relation = real_values(relation, real)
     names = sorted(relation.free_symbols, key=str)
@@ -278,7 +277,7 @@ class Figures:
 
 def read_measured() -> dict:
     """The checked-in figures of the last full run ({} if there are none)."""
-    return json.loads(MEASURED.read_text(encoding="utf-8")) if MEASURED.is_file() else {}
+    return records.read(MEASURED)
 
 
 # ---------------------------------------------------------------- differential runs

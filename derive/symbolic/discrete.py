@@ -52,7 +52,7 @@ def _companion_modes():
     return sigma, w, h, f0, f1
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _case_modes():
     """(f0, f1, g0, g1) of the companion in each damping case, as functions of σ, the
     case's frequency symbol and h: oscillatory (w = i v), overdamped, critical (w → 0)."""

@@ -13,8 +13,8 @@ import os
 import sympy as sp
 
 from .. import locations
-from . import errata as errata_
-from .model import Derivation
+from ..symbolic import errata as errata_
+from ..symbolic.declarations import Derivation
 
 HEADLESS = "FORCESTAB_HEADLESS"
 """Environment variable: set to 1 to run the exploration cells once, without widgets."""

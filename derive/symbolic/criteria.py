@@ -9,8 +9,7 @@ import itertools
 import sympy as sp
 
 from ..polynomials import SAFETY, UNIT_ROUNDOFF, Ops, coefficient, schur_cohn_steps, schur_cohn_verdict
-from .codegen.printers import real_constant
-
+from .scalar import real_constant
 
 
 class _Named:

@@ -6,7 +6,7 @@ import math
 
 import sympy as sp
 
-from .model import Derivation, Printed
+from ..symbolic.declarations import Derivation, Printed
 
 VERDICTS = ("matches", "differs_by_factor", "differs")
 

@@ -27,7 +27,7 @@ def _table_md(table) -> str:
     lines = [f"# {table.title}", "", "| " + " | ".join(table.columns) + " |",
              "|" + "---|" * len(table.columns)]
     lines += ["| " + " | ".join(_cell(v) for v in row) + " |" for row in table.rows]
-    return "\n".join(lines + ([f"", table.note] if table.note else [])) + "\n"
+    return "\n".join(lines + (["", table.note] if table.note else [])) + "\n"
 
 
 def files(paper: str) -> dict[str, bytes]:

@@ -142,7 +142,7 @@ class Accuracy:
         column = ("double", "float").index(real)
         return tuple(pair[column] for pair in self.typed_conditions(inputs, symbols) if pair[column] is not None)
 
-    def without(self, name: str) -> "Accuracy":
+    def without(self, name: str) -> Accuracy:
         """This accuracy without input ``name``: its ranges and the bounds that involve it
         dropped (the accurate domain of a search over ``name``)."""
         free = lambda c: name not in {s.name for s in c.relation.free_symbols}  # noqa: E731
@@ -329,7 +329,7 @@ class GainDelay:
     (the gain window of :mod:`derive.gain_delay`); ``real`` when R = 0 and D(iω) conj(N(iω))
     is real for every ω; ``lower``: the stability for g → 0+ is checked at run time
     (:func:`derive.gain_delay._lower_stable`; where no certificate proves it, R ≠ 0). Built by
-    :func:`derive.build.dsubdivision.gain_delay`, which proves what the searches need. A
+    :func:`derive.symbolic.dsubdivision.gain_delay`, which proves what the searches need. A
     model whose characteristic function is a product of such factors declares a tuple of them."""
 
     gain: str
@@ -400,7 +400,7 @@ class Scaling:
     time: tuple[str, str] | None = None
 
 
-def linear_pairs(scaling: Scaling, function: Function, spec: "ModelSpec") -> Certificate:
+def linear_pairs(scaling: Scaling, function: Function, spec: ModelSpec) -> Certificate:
     """The certificate that every pair of ``scaling.linear`` is linear and homogeneous:
     the output is its dimensional input times an expression free of it."""
     outputs = {o.name: o.expr for o in function.outputs}

@@ -1,6 +1,6 @@
 """Code generation: one CSE pass per function over all its outputs, the views the
 Jinja2 templates render for each backend (:mod:`.backends`), the shell of a
-generated search and of an exact crossing search (:class:`~derive.build.model.Crossing`),
+generated search and of an exact crossing search (:class:`~derive.symbolic.declarations.Crossing`),
 whose Python helpers are embedded from :mod:`derive.gain_delay`. Knows no model."""
 from __future__ import annotations
 
@@ -15,12 +15,16 @@ import jinja2
 import sympy as sp
 from sympy.logic.boolalg import Boolean
 
-from ... import gain_delay
-from ...domains import DOMAINS, domain, number
-from ..model import Accuracy, Crossing, Derivation, Function, GainDelay, Search
-from .. import firmware
+from .. import gain_delay
+from ..domains import DOMAINS, domain, number
+from ..symbolic.declarations import Accuracy, Crossing, Derivation, Function, GainDelay, Search
+from ..symbolic.scalar import REAL_CONSTANTS
+from . import records
 from .backends import BACKENDS, Backend
-from .printers import C_MATH, PYTHON_HELPERS, REAL_CONSTANTS, Guarded
+from .backends.c import firmware
+from .backends.c.printer import C_MATH
+from .backends.python.printer import PYTHON_HELPERS
+from .printing import Guarded
 
 TEMP_PREFIX = "w"
 
@@ -413,11 +417,10 @@ def crossing_code(derivation: Derivation, model: str) -> dict | None:
             "python": python_helpers(entries)}
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _measured() -> tuple[dict, dict]:
-    """The measured accuracy (:mod:`..reference`) and firmware (:mod:`..firmware`) records."""
-    from .. import reference
-    return reference.read_measured(), firmware.read_measured()
+    """The measured accuracy and firmware records (:mod:`.records`)."""
+    return records.read(records.ACCURACY), firmware.read_measured()
 
 
 def _view(model: str, function: Function, parameters: dict, backend: Backend, kern: Kernel) -> dict:
@@ -543,8 +546,8 @@ def _search_view(model: str, search: Search, test: Function, parameters: dict, b
 SCALAR = {"math": sorted(C_MATH),
           "constants": [{"name": n, "double": repr(d), "float": repr(f), "meaning": meaning}
                         for n, (d, f, meaning) in REAL_CONSTANTS.items()]}
-"""What the C source needs to define its scalar macros (:data:`~.printers.C_MATH`,
-:data:`~.printers.REAL_CONSTANTS`)."""
+"""What the C source needs to define its scalar macros (:data:`~.backends.c.printer.C_MATH`,
+:data:`~derive.symbolic.scalar.REAL_CONSTANTS`)."""
 
 
 def python_domains(width: int = 100) -> str:
@@ -598,7 +601,7 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
 
 
 def used_helpers(views: list[dict]) -> list[str]:
-    """The Python helpers (:data:`~.printers.PYTHON_HELPERS`) that the printed code of
+    """The Python helpers (:data:`~.backends.python.printer.PYTHON_HELPERS`) that the printed code of
     functions and crossing searches calls."""
     def printed(v: dict) -> list[str]:
         steps = v["temporaries"] + v.get("before", []) + v.get("after", [])

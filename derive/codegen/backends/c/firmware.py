@@ -4,10 +4,9 @@ Makefile and toolchain file, the tests' harness (tests/firmware.py) and the READ
 read them."""
 from __future__ import annotations
 
-import json
 import math
-from pathlib import Path
 
+from ... import records
 
 STRICT = ("-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wdouble-promotion", "-Wconversion", "-Wfloat-equal",
           "-Wshadow", "-Werror")
@@ -31,14 +30,14 @@ def build_files(env, models: list[str]) -> dict[str, str]:
             for path, template in BUILD_FILES.items()}
 
 
-MEASURED = Path(__file__).with_name("measured_firmware.json")
+MEASURED = records.FIRMWARE
 """Sizes, stack, instruction counts and float-against-double deviations on the targets
 (written by benchmarks/firmware.py)."""
 
 
 def read_measured() -> dict:
     """The record of benchmarks/firmware.py (empty if there is none yet)."""
-    return json.loads(MEASURED.read_text(encoding="utf-8")) if MEASURED.is_file() else {}
+    return records.read(MEASURED)
 
 
 def _short(x: float) -> str:

@@ -20,8 +20,18 @@ import sympy as sp
 from ..domains import Range
 from . import dsubdivision
 from .charpoly import LAMBDA
-from .model import (CROSSING_SYMBOLS, Accuracy, Certificate, Crossing, Derivation, Formula, Function, ModelSpec,
-                    Output, StabilityMethod)
+from .declarations import (
+    CROSSING_SYMBOLS,
+    Accuracy,
+    Certificate,
+    Crossing,
+    Derivation,
+    Formula,
+    Function,
+    ModelSpec,
+    Output,
+    StabilityMethod,
+)
 
 S = sp.Symbol("s")
 """The Laplace variable of transfer functions written as expressions (python-control's ``s``)."""
@@ -50,7 +60,7 @@ class TransferFunction:
             if not sp.sympify(part).is_polynomial(S):
                 raise ValueError(f"{part} is not a polynomial in s")
 
-    def __mul__(self, other: "TransferFunction") -> "TransferFunction":
+    def __mul__(self, other: TransferFunction) -> TransferFunction:
         other = other if isinstance(other, TransferFunction) else tf([other], [1])
         return TransferFunction(sp.expand(self.num * other.num), sp.expand(self.den * other.den))
 
@@ -116,13 +126,13 @@ def _ranges(spec: ModelSpec, names) -> dict:
 
 
 ACCURACY_NOTE = ("stated for the coefficient products of a small loop; checked for the examples against 50-digit "
-                 "references (tests/test_own_model.py); check yours with derive.build.reference.run_function")
+                 "references (tests/test_own_model.py); check yours with derive.pipeline.reference.run_function")
 
 
 def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equation: str = "",
                 formulas=(), printed=(), certificates=(), notation=None, rtol: float = 1e-10) -> Derivation:
     """The derivation of a model whose characteristic function ``quasi`` (in
-    :data:`~derive.build.charpoly.LAMBDA`) is D(λ) + g e^{−λT} N(λ) with g the parameter
+    :data:`~derive.symbolic.charpoly.LAMBDA`) is D(λ) + g e^{−λT} N(λ) with g the parameter
     ``gain`` and T the parameter ``delay``: the generated gain–delay form, the exact
     delay system x' = A0 x + A1 x(t − T) (controllable canonical realization of N/D
     closed by u = −g y(t − T)), the exact method (default; ``padeMN`` follow from it),

@@ -5,7 +5,7 @@ tolerance. Works on numeric callables; knows no model."""
 from __future__ import annotations
 
 import math
-from typing import Callable
+from collections.abc import Callable
 
 from .. import polynomials, search
 

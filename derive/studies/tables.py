@@ -4,8 +4,8 @@ declarations here hold plain data only, so a study's result can be compared, cac
 and drawn without the derivation. Knows no model."""
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import Callable, Mapping
 
 import numpy as np
 

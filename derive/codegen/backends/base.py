@@ -1,14 +1,11 @@
-"""One descriptor per backend: its printer, the files it renders from which
-templates, how it names a generated function, and whether it renders searches (a
-loop over a verdict). The code generator and the manifest both read these. Knows no
-model."""
+"""What a backend is: its printer, the files it renders from which templates, how it
+names a generated function, and whether it renders searches (a loop over a verdict).
+Each backend's folder beside this module declares one. Knows no model."""
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 from sympy.printing.codeprinter import CodePrinter
-
-from .printers import CasadiPrinter, CPrinter, PyPrinter
 
 
 @dataclass(frozen=True)
@@ -16,7 +13,7 @@ class Backend:
     """A backend: ``files`` maps an output path pattern (``{model}`` is the model's
     name) to the template that renders it; ``symbol`` is the pattern of a function's
     name (``{model}``, ``{function}``); ``searches``: whether it renders
-    :class:`~derive.build.model.Search` declarations; ``comment`` says how prose is
+    :class:`~derive.symbolic.declarations.Search` declarations; ``comment`` says how prose is
     made safe for the backend's comments or docstrings."""
 
     name: str
@@ -38,13 +35,3 @@ class Backend:
         if self.comment == "c":
             return text.replace("*/", "* /")
         return text.replace("\\", "/").replace('"' * 3, "'" * 3)
-
-
-BACKENDS = {b.name: b for b in (
-    Backend("c", CPrinter(), (("c/{model}.h", "c/header.h.j2"), ("c/{model}.c", "c/source.c.j2")),
-            "forcestab_{model}_{function}", True, "c"),
-    Backend("python", PyPrinter(), (("python/{model}.py", "python/module.py.j2"),), "{model}.{function}", True,
-            "python"),
-    Backend("casadi", CasadiPrinter(), (("casadi/{model}.py", "casadi/module.py.j2"),),
-            "forcestab_{model}_{function}", False, "python"),
-)}

@@ -1,5 +1,5 @@
 """Figures under ``generated/figures/``: a study declares a
-:class:`~derive.build.study.Figure` whose ``draw`` fills a Matplotlib figure from its
+:class:`~derive.studies.tables.Figure` whose ``draw`` fills a Matplotlib figure from its
 data; :func:`svg` renders it byte-identically on every run (fixed hash salt, text as
 paths, no date, no tool version), :func:`png` the image beside it for the README.
 Knows no model."""
@@ -12,7 +12,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure as MplFigure
 
-from .study import Figure
+from ..studies.tables import Figure
 
 STYLE = {"svg.hashsalt": "forcestab", "svg.fonttype": "path", "font.family": "DejaVu Sans", "font.size": 9,
          "axes.grid": True, "grid.alpha": 0.3, "path.simplify": False}

@@ -19,7 +19,7 @@ import sympy as sp
 
 from . import criteria
 from .charpoly import LAMBDA, delays_in
-from .model import Certificate, Function, GainDelay, Output
+from .declarations import Certificate, Function, GainDelay, Output
 
 
 @dataclass(frozen=True)
@@ -264,7 +264,7 @@ FORM_FUNCTION = "gain_delay_form"
 
 def form_function(form: GainDelay, spec, equation: str, accuracy=None) -> Function:
     """The generated function of the coefficients of D, N, |D(iω)|², |N(iω)|² of a form,
-    accurate as ``accuracy`` (a :class:`~derive.build.model.Accuracy`) states; ``equation``
+    accurate as ``accuracy`` (a :class:`~derive.symbolic.declarations.Accuracy`) states; ``equation``
     is the source's number of the characteristic function."""
     gain = f"{form.gain} - {form.offset}" if form.offset != 0 else form.gain
     return Function(FORM_FUNCTION, form.parameters,

@@ -1,0 +1,59 @@
+"""What the printers of every backend (:mod:`derive.codegen.backends`) share: the
+guarded argument of a Piecewise branch, nested choices, and the constants of the
+scalar type (:mod:`derive.symbolic.scalar`) printed at their double values. Knows no
+model."""
+from __future__ import annotations
+
+import sympy as sp
+
+from ..symbolic.scalar import REAL_CONSTANTS
+
+
+class Guarded(sp.Function):
+    """``arg`` where ``condition`` holds, ``safe`` elsewhere: the argument of a function in
+    a branch of a Piecewise, made harmless where the branch is not chosen
+    (:func:`derive.codegen.guarded`). A function of its own so that SymPy does not
+    move it outside the function it guards (as it does a Piecewise under a power)."""
+
+    nargs = 3
+
+    @classmethod
+    def eval(cls, arg, condition, safe):
+        if condition == sp.true:
+            return arg
+        if condition == sp.false:
+            return safe
+        return None
+
+    def _eval_is_real(self):
+        return self.args[0].is_real and self.args[2].is_real
+
+
+def nested_choice(printer, expr: sp.Piecewise, pattern: str) -> str:
+    """A Piecewise as nested choices ``pattern.format(c=condition, a=value, b=otherwise)``."""
+    *cases, (last, cond) = expr.args
+    if cond != sp.true:
+        raise ValueError("Piecewise needs a final True branch")
+    code = printer._print(last)
+    for value, condition in reversed(cases):
+        code = pattern.format(c=printer._print(condition), a=printer._print(value), b=code)
+    return code
+
+
+def positive_power(base, exp):
+    """base**exp unevaluated, or base itself for exp = 1."""
+    return base if exp == 1 else sp.Pow(base, exp, evaluate=False)
+
+
+class DoubleConstants:
+    """Constants of the scalar type (:data:`REAL_CONSTANTS`) at their double values, and
+    :class:`Guarded` as a conditional expression."""
+
+    def _print_Guarded(self, expr):
+        arg, condition, safe = (self._print(a) for a in expr.args)
+        return f"({arg} if {condition} else {safe})"
+
+    def _print_Symbol(self, expr):
+        if expr.name in REAL_CONSTANTS:
+            return repr(REAL_CONSTANTS[expr.name][0])
+        return super()._print_Symbol(expr)
