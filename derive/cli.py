@@ -9,7 +9,7 @@ import signal
 import sys
 import warnings
 
-from . import api, describe
+from . import __version__, api, describe
 from .decide import Undecided
 from .plausible import PlausibilityWarning
 
@@ -142,6 +142,7 @@ PARAMS_HELP = ("the model's parameters, dimensionless or in physical units (forc
 def _parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="forcestab", description=DESCRIPTION, epilog=EXIT_CODES,
                      formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"forcestab {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser, metavar="COMMAND")
     for name, text, details in (
             ("generate", "derive every model and rewrite the generated folder atomically",
