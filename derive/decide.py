@@ -154,10 +154,12 @@ def _margins(roots: np.ndarray, discrete: bool) -> np.ndarray:
 
 def _eigen_decision(roots: np.ndarray, bounds: np.ndarray, discrete: bool) -> Decision:
     """Every root strictly inside (left half-plane or unit disk) by more than its bound:
-    stable; one outside by more than its bound: unstable; else undecided."""
+    stable; one outside by more than its bound: unstable; else undecided. Each root is
+    its own condition, named by its index (roots that print alike stay apart)."""
     margins = _margins(roots, discrete)
     what = "1 - |mu|" if discrete else "-Re lambda"
-    conditions = {f"{what} at {complex(z):.6g}": (float(m), float(b)) for z, m, b in zip(roots, margins, bounds)}
+    conditions = {f"{what} of root {i + 1} at {complex(z):.6g}": (float(m), float(b))
+                  for i, (z, m, b) in enumerate(zip(roots, margins, bounds))}
     stable, reason = polynomials.verdict(conditions)
     return Decision(stable, roots, {"error_bounds": [float(b) for b in bounds]}, reason)
 
