@@ -8,14 +8,12 @@ import functools
 import hashlib
 import json
 import os
-import subprocess
-import tempfile
 import types
 from pathlib import Path
 
 import numpy as np
 
-from . import locations
+from . import cache, locations
 from .decide import Undecided
 
 UNSTABLE, UNDECIDED = -2, -3
@@ -98,22 +96,19 @@ REALS = {"double": ctypes.c_double, "float": ctypes.c_float}
 
 def compile_c(model: str, real: str = "double") -> Path:
     """Shared library built from ``generated/c/<model>.c`` with $CC (default cc) for the
-    scalar type ``real`` (:data:`REALS`), cached by the content of the source and header."""
+    scalar type ``real`` (:data:`REALS`), cached by the content of the source and header
+    in the user's private, verified cache (:mod:`derive.cache`)."""
     source = folder(model) / "c" / f"{model}.c"
     header = source.with_suffix(".h")
-    digest = hashlib.sha256(source.read_bytes() + header.read_bytes() + real.encode()).hexdigest()[:16]
-    cache = Path(tempfile.gettempdir()) / f"forcestab-{digest}"
-    library = cache / f"lib{model}.so"
-    if not library.is_file():
-        cache.mkdir(parents=True, exist_ok=True)
-        partial = cache / f".lib{model}.{os.getpid()}.so"
-        command = [os.environ.get("CC", "cc"), "-std=c99", "-O2", f"-DFORCESTAB_REAL={real}", "-shared", "-fPIC",
-                   str(source), "-o", str(partial), "-lm"]
-        done = subprocess.run(command, capture_output=True, text=True)
-        if done.returncode != 0:
-            raise RuntimeError(f"compiling {source} failed:\n{done.stderr}")
-        partial.replace(library)
-    return library
+    compiler = os.environ.get("CC", "cc")
+    digest = hashlib.sha256(source.read_bytes() + header.read_bytes() + real.encode()
+                            + compiler.encode()).hexdigest()[:16]
+
+    def build(partial: Path) -> None:
+        cache.compile_shared([compiler, "-std=c99", "-O2", f"-DFORCESTAB_REAL={real}", "-shared", "-fPIC",
+                              str(source), "-o", str(partial), "-lm"], str(source))
+
+    return cache.library(digest, f"lib{model}.so", build)
 
 
 @functools.cache
