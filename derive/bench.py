@@ -41,7 +41,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import api, chart, decide, locations, runtime, spectral
+from . import api, chart, decide, files, locations, runtime, spectral
 
 DDEBIFTOOL_ENV = "FORCESTAB_DDEBIFTOOL"
 """Environment variable naming a DDE-BIFTOOL checkout (the folder holding ``ddebiftool/``)."""
@@ -170,7 +170,7 @@ def _matrices(model: str, method: dict, point: dict) -> tuple[np.ndarray, list[t
 def _quasi_polynomial(a0, a1, tau) -> tuple[np.ndarray, np.ndarray]:
     """QPmR's layout of det(λI − A0 − A1 e^{−λτ}) = Σ_j P_j(λ) e^{−jλτ}: rows of
     coefficients ascending in λ, one per delay jτ (j ≤ rank A1), by interpolation in z."""
-    n, rank = a0.shape[0], int(np.linalg.matrix_rank(a1))
+    rank = int(np.linalg.matrix_rank(a1))
     zs = np.arange(rank + 1, dtype=float)
     values = np.array([np.poly(a0 + z * a1) for z in zs])             # descending in λ, one row per z
     per_power = np.linalg.solve(np.vander(zs, increasing=True), values)  # rows: z^j
@@ -340,7 +340,7 @@ def run(models: list[str] | None, count: int, output: str | None) -> Path:
         results[model] = entry
     path = Path(output) if output else locations.checkout() / "benchmarks" / "results.md"
     text = report(results, machine())
-    chart._atomic(path, text.encode())
+    files.write_atomic(path, text.encode())
     return path
 
 

@@ -25,11 +25,10 @@ import os
 import tempfile
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
-from . import api, continuation, decide, runtime, sweep
+from . import api, continuation, decide, files, runtime, sweep
 from .domains import check_value
 
 STABLE, UNSTABLE, UNDECIDED, OUTSIDE = 1, 0, -1, -2
@@ -270,17 +269,18 @@ def _boundary(model: str, name: str, x: Axis, y: Axis, fixed: dict) -> tuple[str
     return name, [(o, x.values, curves[o]) for o in outputs]
 
 
-def write_csv(found: Chart, path) -> None:
-    """The chart as CSV, one line per point (y outer, x inner), written atomically."""
+def write_csv(found: Chart, path, create_folders: bool = False) -> None:
+    """The chart as CSV, one line per point (y outer, x inner), written atomically
+    (its folder must exist unless ``create_folders``)."""
     lines = [f"{found.x.name},{found.y.name},verdict,{found.margin_name},wrong_side"]
     for i, yv in enumerate(found.y.values):
         for j, xv in enumerate(found.x.values):
             lines.append(f"{float(xv)!r},{float(yv)!r},{LABELS[int(found.verdict[i, j])]},"
                          f"{float(found.margin[i, j])!r},{int(found.wrong_side[i, j])}")
-    _atomic(path, ("\n".join(lines) + "\n").encode())
+    files.write_atomic(path, ("\n".join(lines) + "\n").encode(), create_folders)
 
 
-def write_png(found: Chart, path, dpi: int = 150) -> None:
+def write_png(found: Chart, path, dpi: int = 150, create_folders: bool = False) -> None:
     """The chart as a PNG image (Matplotlib, imported here), written atomically:
     stable white, unstable grey by the number of roots on the wrong side, undecided
     red, outside hatched; the boundary margin = level in black; closed forms dashed."""
@@ -322,21 +322,8 @@ def write_png(found: Chart, path, dpi: int = 150) -> None:
     buffer = tempfile.SpooledTemporaryFile()
     fig.savefig(buffer, format="png", dpi=dpi, metadata={"Software": None})
     buffer.seek(0)
-    _atomic(path, buffer.read())
+    files.write_atomic(path, buffer.read(), create_folders)
 
 
 def _label(name: str, unit: str) -> str:
     return name if unit == "1" else f"{name} [{unit}]"
-
-
-def _atomic(path, data: bytes) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, partial = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(data)
-        os.replace(partial, path)
-    except BaseException:
-        Path(partial).unlink(missing_ok=True)
-        raise

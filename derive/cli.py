@@ -2,12 +2,14 @@
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import math
 import os
 import signal
 import sys
 import warnings
+from pathlib import Path
 
 from . import __version__, api, describe
 from .decide import Undecided
@@ -204,6 +206,7 @@ def _parser() -> argparse.ArgumentParser:
     _method_option(ch)
     ch.add_argument("-o", "--output", default=None, metavar="chart.png", help="write the chart as PNG")
     ch.add_argument("--csv", default=None, metavar="chart.csv", help="write every point as CSV")
+    ch.add_argument("--mkdir", action="store_true", help="create missing folders of -o and --csv (else an error)")
     ch.add_argument("--boundary", action="append", default=[], metavar="FUNCTION",
                     help="draw the outputs of a generated closed form named after the y parameter")
     _sweep_options(ch)
@@ -256,13 +259,19 @@ def _chart(args) -> None:
         raise ValueError("nothing to write: give -o chart.png and/or --csv chart.csv")
     if args.workers is not None and args.workers < 1:
         raise ValueError("--workers must be at least 1")
+    for path in (args.output, args.csv):
+        folder = Path(path).parent if path else None
+        if folder is not None and not folder.is_dir() and not (args.mkdir and not folder.exists()):
+            raise ValueError(f"the folder {folder} of {Path(path).name} does not exist: create it first (or --mkdir)")
+    if args.output and importlib.util.find_spec("matplotlib") is None:
+        raise ValueError("-o chart.png needs Matplotlib: pip install matplotlib (or write --csv alone)")
     found = chart.chart(args.model, chart.Axis.parse(args.x), chart.Axis.parse(args.y), method=args.method,
                         executor=args.executor, scheduler=args.scheduler, workers=args.workers,
                         boundaries=tuple(args.boundary), **_params(args.params))
     if args.output:
-        chart.write_png(found, args.output)
+        chart.write_png(found, args.output, create_folders=args.mkdir)
     if args.csv:
-        chart.write_csv(found, args.csv)
+        chart.write_csv(found, args.csv, create_folders=args.mkdir)
     _show({**found.summary(), **{k: v for k, v in (("png", args.output), ("csv", args.csv)) if v}}, args.json)
 
 
@@ -313,7 +322,6 @@ def _user_model(args, generate, out) -> int:
     """``generate``/``check`` of a user's model file: an exception raised by the file's
     own code is a bad input (exit 2), told as one line with its place in the file."""
     import traceback
-    from pathlib import Path
     try:
         return _builtin(args, generate, out)
     except (ValueError, KeyboardInterrupt):

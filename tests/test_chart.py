@@ -120,7 +120,7 @@ def _cli(*args):
 def test_chart_command_writes_png_and_csv(tmp_path):
     png, csv = tmp_path / "c.png", tmp_path / "sub" / "c.csv"
     done = _cli("chart", "drill", "alpha=1.0", "beta=0.1", "mu=1.0", "--x", "tau:0.1:2:12", "--y", "f:0.3:12:10",
-                "--method", "exact", "-o", str(png), "--csv", str(csv), "--workers", "1", "--json")
+                "--method", "exact", "-o", str(png), "--csv", str(csv), "--mkdir", "--workers", "1", "--json")
     assert done.returncode == 0, done.stderr
     summary = json.loads(done.stdout)
     assert summary["points"] == 120 and summary["stable"] + summary["unstable"] == 120

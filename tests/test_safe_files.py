@@ -1,4 +1,4 @@
-"""The compiled-code cache is private and verified: never a predictable path in the
+"""Files and compiled code stay the user's: the compiled-code cache is private and verified (never a
 shared temporary folder, refused when another user could write it, and a library
 whose content no longer matches its recorded hash is rebuilt, not loaded."""
 import os
@@ -83,3 +83,25 @@ def test_a_missing_compiler_is_a_one_line_error():
         cache.compile_shared(["/nonexistent/cc", "x.c"], "x.c")
     with pytest.raises(ValueError, match="compiling x.c with '/bin/false' failed"):
         cache.compile_shared(["/bin/false", "x.c"], "x.c")
+
+
+def test_outputs_get_the_umask_mode_and_need_an_existing_folder(tmp_path):
+    from derive import files
+    old = os.umask(0o022)
+    try:
+        written = files.write_atomic(tmp_path / "x.csv", b"a\n")
+    finally:
+        os.umask(old)
+    assert written.stat().st_mode & 0o777 == 0o644
+    with pytest.raises(ValueError, match="does not exist"):
+        files.write_atomic(tmp_path / "missing" / "x.csv", b"a\n")
+    assert not (tmp_path / "missing").exists()
+    assert files.write_atomic(tmp_path / "made" / "x.csv", b"a\n", create_folders=True).read_bytes() == b"a\n"
+
+
+def test_chart_refuses_a_missing_folder_before_computing(tmp_path, capsys):
+    from derive import cli
+    code = cli.main(["chart", "drill", "alpha=1.0", "beta=0.1", "mu=1.0", "--x", "tau:0.1:2:3", "--y", "f:0.3:12:3",
+                     "--csv", str(tmp_path / "nowhere" / "c.csv")])
+    assert code == 2 and "does not exist" in capsys.readouterr().err
+    assert not (tmp_path / "nowhere").exists()
