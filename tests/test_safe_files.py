@@ -1,6 +1,7 @@
-"""Files and compiled code stay the user's: the compiled-code cache is private and verified (never a
-shared temporary folder, refused when another user could write it, and a library
-whose content no longer matches its recorded hash is rebuilt, not loaded."""
+"""Files and compiled code stay the user's: the compiled-code cache is private and
+verified (never a predictable path in the shared temporary folder, refused when another
+user could write it, a library whose content no longer matches its recorded hash is
+rebuilt, not loaded); outputs get the umask's mode and need an existing folder."""
 import os
 import tempfile
 
