@@ -8,8 +8,10 @@ wheel carries copies of both inside the package (``derive/generated``,
 """
 from __future__ import annotations
 
+import functools
 import os
 import sysconfig
+import warnings
 from importlib import resources
 from pathlib import Path
 
@@ -52,8 +54,26 @@ def generated() -> Path:
 
 
 def model_folders() -> list[Path]:
-    """The folders of ``$FORCESTAB_MODELS`` (empty entries skipped)."""
-    return [Path(p).resolve() for p in os.environ.get(MODELS_ENV, "").split(os.pathsep) if p.strip()]
+    """The folders of ``$FORCESTAB_MODELS`` as absolute paths (a relative entry is taken
+    from the current folder); an entry that holds no generated manifest (stale, or
+    relative to another folder) is skipped with a warning (once per entry and process),
+    so that the built-in models keep working."""
+    found = []
+    for entry in os.environ.get(MODELS_ENV, "").split(os.pathsep):
+        if not entry.strip():
+            continue
+        folder = Path(entry).expanduser().resolve()
+        if (folder / "manifest.json").is_file():
+            found.append(folder)
+        else:
+            _stale(entry, folder)
+    return found
+
+
+@functools.cache
+def _stale(entry: str, folder: Path) -> None:
+    relative = "" if Path(entry).is_absolute() else " (a relative entry: use an absolute path)"
+    warnings.warn(f"${MODELS_ENV} entry {entry} ({folder}) holds no manifest.json{relative}: skipped", stacklevel=3)
 
 
 def templates() -> Path:
