@@ -3,15 +3,18 @@ and deviation equations. Knows no model."""
 from __future__ import annotations
 
 import sympy as sp
-from sympy.physics.mechanics import dynamicsymbols
 
 TIME = sp.Symbol("t", real=True)
 
 
 def coordinates(names: str):
-    """Generalized coordinates as functions of :data:`TIME`."""
-    dynamicsymbols._t = TIME
-    return dynamicsymbols(names)
+    """Generalized coordinates as functions of :data:`TIME` (one for one name, a list for
+    several, as ``sympy.physics.mechanics.dynamicsymbols`` gives them), without changing
+    SymPy's global time symbol of ``dynamicsymbols``."""
+    functions = sp.symbols(names, cls=sp.Function)
+    if isinstance(functions, (tuple, list)):
+        return [f(TIME) for f in functions]
+    return functions(TIME)
 
 
 def generalized_forces(virtual_work: sp.Expr, variations: list[sp.Symbol]) -> list[sp.Expr]:
