@@ -21,7 +21,7 @@ delay margins, and regenerate the evaluators (C, Python, CasADi) from the models
 
 Start with `forcestab models` (the models) and `forcestab models MODEL` (its parameters,
 functions and methods); `forcestab COMMAND --help` shows examples."""
-EXIT_CODES = """exit codes:
+EXIT_CODES = f"""exit codes:
   0  done: the answer is decided
   1  check: generated/ is stale
   2  bad input (one line on stderr naming the parameter)
@@ -33,8 +33,10 @@ EXIT_CODES = """exit codes:
 
 environment:
   FORCESTAB_MODELS     folders written by `forcestab generate --model FILE --out DIR`
-                       (separated by '%s'), used beside the built-in models
-  FORCESTAB_GENERATED  a generated folder used instead of the packaged one""" % os.pathsep
+                       (separated by '{os.pathsep}'), used beside the built-in models
+  FORCESTAB_GENERATED  a generated folder used instead of the packaged one
+  FORCESTAB_CACHE      the private folder of compiled C (default $XDG_CACHE_HOME/forcestab
+                       or ~/.cache/forcestab; refused unless only you may write it)"""
 OPTIONS = ("method", "backend", "samples", "range", "lo", "hi", "json", "sensitivities", "out", "models", "model")
 """Names that are options of the command line, never model parameters."""
 DRILL = "m1=2 k=8e3 T=0.015 b=0 JG=1.14e-6 r=0.057 j=350 Mp=0.0147 Mn=0.0049 phi_n=628 Un=27 M2=0.5"
@@ -141,6 +143,19 @@ PARAMS_HELP = ("the model's parameters, dimensionless or in physical units (forc
                "them); a parameter with a default may be left out")
 
 
+def _count(lo: int, hi: int):
+    """An argparse type: an integer from ``lo`` to ``hi`` (a bounded amount of work)."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"{value} is not from {lo} to {hi:,}")
+        return value
+    return parse
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="forcestab", description=DESCRIPTION, epilog=EXIT_CODES,
                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -186,8 +201,8 @@ def _parser() -> argparse.ArgumentParser:
     it.add_argument("gain", help="the swept parameter (dimensionless or physical)")
     it.add_argument("params", nargs="*", metavar="NAME=VALUE", help=PARAMS_HELP)
     it.add_argument("--range", required=True, metavar="LO:HI", help="the range of the gain")
-    it.add_argument("--samples", type=int, default=2001, metavar="N",
-                    help="verdicts sampled on N equidistant points before bisection (default 2001)")
+    it.add_argument("--samples", type=_count(2, 10**6), default=2001, metavar="N",
+                    help="verdicts sampled on N equidistant points before bisection (2 to 1e6, default 2001)")
     _method_option(it)
     it.add_argument("--json", action="store_true", help="strict JSON")
     cr = _command(sub, "critical", "upper edge of the stable interval of a gain from small positive gains",
@@ -216,13 +231,14 @@ def _parser() -> argparse.ArgumentParser:
     rb.add_argument("--tolerance", action="append", default=[], metavar="NAME=PCT%", required=True,
                     help="relative tolerance of a parameter (uniform), repeatable")
     rb.add_argument("--gain", default=None, metavar="NAME:LO:HI:N", help="a share for each value of a gain")
-    rb.add_argument("--samples", type=int, default=1000, help="Monte Carlo samples (default 1000)")
+    rb.add_argument("--samples", type=_count(1, 10**7), default=1000,
+                    help="Monte Carlo samples (1 to 1e7, default 1000)")
     rb.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     _method_option(rb)
     _sweep_options(rb)
     bn = _command(sub, "bench", "points per second of every evaluation path, as ratios, into a Markdown file")
     bn.add_argument("models", nargs="*", metavar="MODEL", help="default: every model")
-    bn.add_argument("--points", type=int, default=2000, help="random valid points per model")
+    bn.add_argument("--points", type=_count(1, 10**7), default=2000, help="random valid points per model (1 to 1e7)")
     bn.add_argument("-o", "--output", default=None, metavar="results.md",
                     help="default: the checkout's benchmarks/results.md")
     mg = _command(sub, "margin", "delay margin and stable delay intervals at a given gain",
@@ -247,7 +263,8 @@ def _method_option(cmd, text: str = "a stability method of the model (default: i
 
 def _sweep_options(cmd) -> None:
     cmd.add_argument("--executor", default="local", help="local (processes, default) or dask")
-    cmd.add_argument("--scheduler", default=None, metavar="ADDRESS", help="the Dask scheduler (default: a local cluster)")
+    cmd.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                     help="the Dask scheduler (default: a local cluster)")
     cmd.add_argument("--workers", type=int, default=None, help="local processes (default: every core)")
     cmd.add_argument("--json", action="store_true")
 
@@ -346,7 +363,8 @@ def _builtin(args, generate, out) -> int:
     result = generate.check(out, model_file=args.model)
     if result.toolchain:
         print(f"forcestab: the installed generator toolchain differs from the one that wrote {out}: "
-              + "; ".join(result.toolchain) + " (install it with pip -c derive/pipeline/toolchain.txt)", file=sys.stderr)
+              + "; ".join(result.toolchain) + " (install it with pip -c derive/pipeline/toolchain.txt)",
+              file=sys.stderr)
     if not result.current:
         if result.toolchain:
             print("\n".join(f"stale: {out.name}/{rel}" for rel in result.files))

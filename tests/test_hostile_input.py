@@ -41,3 +41,15 @@ def test_a_missing_compiler_is_one_line_with_exit_2(capsys, monkeypatch, tmp_pat
         runtime.clear()
     assert code == 2 and "cannot run the C compiler '/nonexistent/cc'" in err
     assert len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("args", [["intervals", "drill", "f", "alpha=0.5", "beta=0", "mu=0.3", "tau=0.1",
+                                   "--range", "0:3", "--samples", "100000000"],
+                                  ["robustness", "drill", "alpha=0.5", "beta=0", "mu=0.3", "f=2", "tau=0.2",
+                                   "--tolerance", "mu=10%", "--samples", "0"]])
+def test_unbounded_work_is_refused_in_one_line(args, capsys):
+    with pytest.raises(SystemExit) as done:
+        cli.main(args)
+    assert done.value.code == 2
+    err = capsys.readouterr().err
+    assert "--samples" in err and "is not from" in err and len(err.strip().splitlines()) == 1
