@@ -708,6 +708,10 @@ def delay_margin(model: str, delay: str, /, *, method: str | None = None, **para
     error against the exact margin.
     """
     m, spec, call, domain = _sweep(model, delay, method, params)
+    delays = _delays(model)
+    if call.target not in delays:
+        raise ValueError(f"{delay} is not a delay of {model}"
+                         + (f" (its delays: {', '.join(delays)})" if delays else " (it declares no delay)"))
     entry = _model(model).get("gain_delay")
     values = _checked(model, spec, call.values(1.0)) if entry else {}
     form = _form(model, values) if entry else None
@@ -726,6 +730,14 @@ def delay_margin(model: str, delay: str, /, *, method: str | None = None, **para
         else:
             result.update(trust.edge(result[delay], reference))
     return result
+
+
+def _delays(model: str) -> list[str]:
+    """The delays a model declares: those of its exact delay methods and of its gain–delay form."""
+    entry = _model(model)
+    found = [d for method in entry["stability"].values() for d in method.get("delays", [])]
+    found += [entry["gain_delay"]["delay"]] if entry.get("gain_delay") else []
+    return sorted(set(found))
 
 
 def _exact_margin(model, m, spec, call, delay, domain, form, gain) -> dict:

@@ -53,3 +53,8 @@ def test_unbounded_work_is_refused_in_one_line(args, capsys):
     assert done.value.code == 2
     err = capsys.readouterr().err
     assert "--samples" in err and "is not from" in err and len(err.strip().splitlines()) == 1
+
+
+def test_margin_accepts_only_a_declared_delay(capsys):
+    code, _, err = _run(capsys, "margin", "drill", "f", "tau=0.1", "alpha=0.5", "beta=0", "mu=0.3")
+    assert code == 2 and "f is not a delay of drill (its delays: tau)" in err
