@@ -592,11 +592,12 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
                  "verdicts": any(fn.verdict for fn in derivation.functions)}
         approximations = [v for v in views if v["approximation"]]
         for (pattern, template), path in zip(backend.files, backend.paths(spec.name)):
-            files[path] = env.get_template(template).render(model=model, functions=views, searches=searches,
-                                                            crossings=crossings, crossing_helpers=crossing_helpers,
-                                                            helpers=used_helpers(views + crossings),
-                                                            approximations=approximations,
-                                                            domains=python_domains(), scalar=SCALAR)
+            text = env.get_template(template).render(model=model, functions=views, searches=searches,
+                                                     crossings=crossings, crossing_helpers=crossing_helpers,
+                                                     helpers=used_helpers(views + crossings),
+                                                     approximations=approximations, domains=python_domains(),
+                                                     scalar=SCALAR)
+            files[path] = backend.laid_out(text)
     return files
 
 

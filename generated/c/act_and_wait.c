@@ -32,8 +32,10 @@
 #define FORCESTAB_TAN tanf
 #define FORCESTAB_TANH tanhf
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(5.960464477539063e-08)  /* the unit roundoff of the scalar type */
-#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
-#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(8.0)  /* x with products of seven factors e^x (and the gain's powers) finite */
+#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit
+                                                                  roundoff) */
+#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(8.0)  /* x with products of seven factors e^x (and the gain's powers)
+                                                   finite */
 #define FORCESTAB_EXP_RANGE FORCESTAB_R(40.0)  /* x with e^(+-2x) and products of two such factors normal */
 #else
 #define FORCESTAB_R(x) x
@@ -63,8 +65,10 @@
 #define FORCESTAB_TAN tan
 #define FORCESTAB_TANH tanh
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(1.1102230246251565e-16)  /* the unit roundoff of the scalar type */
-#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
-#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(80.0)  /* x with products of seven factors e^x (and the gain's powers) finite */
+#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit
+                                                                 roundoff) */
+#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(80.0)  /* x with products of seven factors e^x (and the gain's powers)
+                                                    finite */
 #define FORCESTAB_EXP_RANGE FORCESTAB_R(350.0)  /* x with e^(+-2x) and products of two such factors normal */
 #endif
 #define FORCESTAB_NAN ((forcestab_real)NAN)
@@ -72,7 +76,8 @@
 #define FORCESTAB_IS_ZERO(x) ((x) <= FORCESTAB_R(0.0) && (x) >= FORCESTAB_R(0.0))  /* x == 0 without -Wfloat-equal */
 
 /* Dimensionless parameters of (17) from the physical ones. Eq. (15)-(16). */
-int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, forcestab_real b, forcestab_real dt, forcestab_real *alpha, forcestab_real *zeta)
+int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, forcestab_real b, forcestab_real dt,
+        forcestab_real *alpha, forcestab_real *zeta)
 {
     int status = FORCESTAB_OK;
     if (!alpha || !zeta) {
@@ -105,7 +110,8 @@ int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, fo
 }
 
 /* Exact zero-order-hold matrices of (18) over one sampling period, every damping case. Eq. (19). */
-int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta, forcestab_real A[FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE], forcestab_real B[FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE])
+int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta,
+        forcestab_real A[FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE], forcestab_real B[FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A || !B) {
@@ -165,14 +171,17 @@ int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta, forces
         const forcestab_real w37 = (FORCESTAB_R(0.25))/(w33*w34);
         const forcestab_real w38 = w17*FORCESTAB_EXP(((w16) ? (w11) : (0)));
         const forcestab_real w39 = -FORCESTAB_EXP(((w24) ? (w11) : (0)));
-        const forcestab_real w40 = ((w2) ? (w13*w37*(w3*w36 - w9)) : (((w15) ? (-w22*w37*(w21 - w38)) : (w25*w37*(-w23 - w39)/w0))));
+        const forcestab_real w40 = ((w2) ? (w13*w37*(w3*w36 - w9))
+                : (((w15) ? (-w22*w37*(w21 - w38)) : (w25*w37*(-w23 - w39)/w0))));
         const forcestab_real w41 = 4*w35;
         const forcestab_real a11 = w26;
         const forcestab_real a12 = w31;
         const forcestab_real a21 = -w32*w35;
         const forcestab_real a22 = -w10*w32 + w26;
         const forcestab_real b1 = -w40*w41;
-        const forcestab_real b2 = -w41*(-4*w10*w40 + ((w2) ? (w28*(-w0*w7 + w3*w36*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta)) : (((w15) ? (-w30*(w0*w19 + w20*zeta - w29 - w38*zeta)) : (w25*w27*(-w10 - w39 - 1)/zeta)))));
+        const forcestab_real b2 = -w41*(-4*w10*w40 + ((w2) ? (w28
+                *(-w0*w7 + w3*w36*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta))
+                : (((w15) ? (-w30*(w0*w19 + w20*zeta - w29 - w38*zeta)) : (w25*w27*(-w10 - w39 - 1)/zeta)))));
 
         A[0] = a11;
         A[1] = a12;
@@ -185,7 +194,8 @@ int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta, forces
 }
 
 /* Map of the continuous controller over one sampling period (R = 1). Eq. (3)-(4), (19). */
-int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real Psi[FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE])
+int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P,
+        forcestab_real Psi[FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!Psi) {
@@ -245,14 +255,17 @@ int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real z
         const forcestab_real w37 = (FORCESTAB_R(0.25))/(w33*w34);
         const forcestab_real w38 = w17*FORCESTAB_EXP(((w16) ? (w11) : (0)));
         const forcestab_real w39 = -FORCESTAB_EXP(((w24) ? (w11) : (0)));
-        const forcestab_real w40 = ((w2) ? (w13*w37*(w3*w36 - w9)) : (((w15) ? (-w22*w37*(w21 - w38)) : (w25*w37*(-w23 - w39)/w0))));
+        const forcestab_real w40 = ((w2) ? (w13*w37*(w3*w36 - w9))
+                : (((w15) ? (-w22*w37*(w21 - w38)) : (w25*w37*(-w23 - w39)/w0))));
         const forcestab_real w41 = 4*w35;
         const forcestab_real a11 = w26;
         const forcestab_real a12 = w31;
         const forcestab_real a21 = -w32*w35;
         const forcestab_real a22 = -w10*w32 + w26;
         const forcestab_real b1 = -w40*w41;
-        const forcestab_real b2 = -w41*(-4*w10*w40 + ((w2) ? (w28*(-w0*w7 + w3*w36*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta)) : (((w15) ? (-w30*(w0*w19 + w20*zeta - w29 - w38*zeta)) : (w25*w27*(-w10 - w39 - 1)/zeta)))));
+        const forcestab_real b2 = -w41*(-4*w10*w40 + ((w2) ? (w28
+                *(-w0*w7 + w3*w36*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta))
+                : (((w15) ? (-w30*(w0*w19 + w20*zeta - w29 - w38*zeta)) : (w25*w27*(-w10 - w39 - 1)/zeta)))));
 
         Psi[0] = a11;
         Psi[1] = a12;
@@ -267,8 +280,10 @@ int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real z
     }
 }
 
-/* Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8). Eq. (9), (19). */
-int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real M[FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE])
+/* Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8).
+   Eq. (9), (19). */
+int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P,
+        forcestab_real K, forcestab_real R, forcestab_real M[FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!M) {
@@ -319,7 +334,8 @@ int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real
         const forcestab_real w23 = w22*FORCESTAB_EXP(((w17) ? (w13) : (0)));
         const int w24 = (w15) && (zeta <= 1);
         const forcestab_real w25 = FORCESTAB_EXP(((w24) ? (w13) : (0)));
-        const forcestab_real w26 = ((w2) ? (w14*(w3*FORCESTAB_COS(w7) + w8*zeta)) : (((w16) ? (w23*(w18*FORCESTAB_COSH(w20) + w21*zeta)) : (w25*(w12 + 1)))));
+        const forcestab_real w26 = ((w2) ? (w14*(w3*FORCESTAB_COS(w7) + w8*zeta))
+                : (((w16) ? (w23*(w18*FORCESTAB_COSH(w20) + w21*zeta)) : (w25*(w12 + 1)))));
         const forcestab_real w27 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
         const forcestab_real w28 = (FORCESTAB_R(0.5))*w27;
         const forcestab_real w29 = ((w2) ? (w14*w28*w8) : (((w16) ? (w21*w23*w28) : (K*w25))));
@@ -337,7 +353,8 @@ int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real
         const forcestab_real w41 = FORCESTAB_SINH(w40);
         const forcestab_real w42 = w22*FORCESTAB_EXP(((w17) ? (w38) : (0)));
         const forcestab_real w43 = FORCESTAB_EXP(((w24) ? (w38) : (0)));
-        const forcestab_real w44 = ((w2) ? (w39*(w3*FORCESTAB_COS(w35) + w36*zeta)) : (((w16) ? (w42*(w18*FORCESTAB_COSH(w40) + w41*zeta)) : (w43*(w37 + 1)))));
+        const forcestab_real w44 = ((w2) ? (w39*(w3*FORCESTAB_COS(w35) + w36*zeta))
+                : (((w16) ? (w42*(w18*FORCESTAB_COSH(w40) + w41*zeta)) : (w43*(w37 + 1)))));
         const forcestab_real w45 = FORCESTAB_SIN(w6);
         const forcestab_real w46 = FORCESTAB_EXP(((w2) ? (w11) : (0)));
         const forcestab_real w47 = w3*FORCESTAB_COS(w6);
@@ -351,17 +368,23 @@ int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real
         const forcestab_real w55 = w22*FORCESTAB_EXP(((w17) ? (w48) : (0)));
         const forcestab_real w56 = FORCESTAB_EXP(((w24) ? (w48) : (0)));
         const forcestab_real w57 = 1 - FORCESTAB_EXP(((w24) ? (w11) : (0)));
-        const forcestab_real w58 = ((w2) ? (w49*w50*(w3*w46 - w45*zeta - w47)) : (((w16) ? (-w50*w55*(w52*zeta - w53 + w54)) : (w50*w56*(-w11 - w57)/w0))));
+        const forcestab_real w58 = ((w2) ? (w49*w50*(w3*w46 - w45*zeta - w47))
+                : (((w16) ? (-w50*w55*(w52*zeta - w53 + w54)) : (w50*w56*(-w11 - w57)/w0))));
         const forcestab_real w59 = 4*w58;
         const forcestab_real w60 = ((w2) ? (w28*w36*w39) : (((w16) ? (w28*w41*w42) : (w34*w43))));
         const forcestab_real w61 = 4*w60;
-        const forcestab_real w62 = w33*(-w10*w59 + ((w2) ? (w27*w49*(-w0*w45 + w3*w46*zeta + (FORCESTAB_R(0.5))*w45 - w47*zeta)) : (((w16) ? (-w27*w55*(w0*w52 - FORCESTAB_R(0.5)*w52 - w53*zeta + w54*zeta)) : (w27*w56*(-w10 - w57)/zeta)))));
+        const forcestab_real w62 = w33*(-w10*w59 + ((w2) ? (w27*w49
+                *(-w0*w45 + w3*w46*zeta + (FORCESTAB_R(0.5))*w45 - w47*zeta))
+                : (((w16) ? (-w27*w55*(w0*w52 - FORCESTAB_R(0.5)*w52 - w53*zeta + w54*zeta))
+                : (w27*w56*(-w10 - w57)/zeta)))));
         const forcestab_real p11 = w26;
         const forcestab_real p12 = w29;
         const forcestab_real p21 = -w30*w33;
         const forcestab_real p22 = -w10*w30 + w26;
         const forcestab_real q1 = -w33*w44*w59 - w61*w62;
-        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w58*w60 - 4*w62*(-w10*w61 + w44);
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
+                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w58
+                *w60 - 4*w62*(-w10*w61 + w44);
 
         M[0] = P*q1 + p11;
         M[1] = p12;
@@ -371,8 +394,10 @@ int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real
     }
 }
 
-/* A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps). Eq. (4), (9). */
-int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real Phi[FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE])
+/* A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero
+   multiplier (K >= R + 1, one period of K steps). Eq. (4), (9). */
+int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
+        forcestab_real R, forcestab_real Phi[FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!Phi) {
@@ -440,11 +465,14 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
         const forcestab_real w40 = (FORCESTAB_R(0.25))/(w36*w37);
         const forcestab_real w41 = w18*FORCESTAB_EXP(((w17) ? (w12) : (0)));
         const forcestab_real w42 = -FORCESTAB_EXP(((w27) ? (w12) : (0)));
-        const forcestab_real w43 = ((w2) ? (w14*w40*(w3*w39 - w9)) : (((w16) ? (-w25*w40*(w23 - w41)) : (w28*w40*(-w26 - w42)/w0))));
+        const forcestab_real w43 = ((w2) ? (w14*w40*(w3*w39 - w9))
+                : (((w16) ? (-w25*w40*(w23 - w41)) : (w28*w40*(-w26 - w42)/w0))));
         const forcestab_real w44 = 4*w38;
         const forcestab_real w45 = w43*w44;
         const forcestab_real w46 = 4*w11;
-        const forcestab_real w47 = w44*(-w43*w46 + ((w2) ? (w31*(-w0*w7 + w3*w39*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta)) : (((w16) ? (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) : (w28*w30*(-w11 - w42 - 1)/zeta)))));
+        const forcestab_real w47 = w44*(-w43*w46 + ((w2) ? (w31
+                *(-w0*w7 + w3*w39*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta))
+                : (((w16) ? (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) : (w28*w30*(-w11 - w42 - 1)/zeta)))));
         const forcestab_real w48 = K*w6;
         const forcestab_real w49 = FORCESTAB_SIN(w48);
         const forcestab_real w50 = K*w12;
@@ -454,7 +482,8 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
         const forcestab_real w54 = FORCESTAB_SINH(w53);
         const forcestab_real w55 = w24*FORCESTAB_EXP(((w17) ? (w51) : (0)));
         const forcestab_real w56 = FORCESTAB_EXP(((w27) ? (w51) : (0)));
-        const forcestab_real w57 = ((w2) ? (w52*(w3*FORCESTAB_COS(w48) + w49*zeta)) : (((w16) ? (w55*(w18*FORCESTAB_COSH(w53) + w54*zeta)) : (w56*(w50 + 1)))));
+        const forcestab_real w57 = ((w2) ? (w52*(w3*FORCESTAB_COS(w48) + w49*zeta))
+                : (((w16) ? (w55*(w18*FORCESTAB_COSH(w53) + w54*zeta)) : (w56*(w50 + 1)))));
         const forcestab_real w58 = (FORCESTAB_R(0.5))*w30;
         const forcestab_real w59 = ((w2) ? (w49*w52*w58) : (((w16) ? (w54*w55*w58) : (K*w56))));
         const forcestab_real w60 = K - R - 1;
@@ -467,7 +496,8 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
         const forcestab_real w67 = FORCESTAB_SINH(w66);
         const forcestab_real w68 = w24*FORCESTAB_EXP(((w17) ? (w64) : (0)));
         const forcestab_real w69 = FORCESTAB_EXP(((w27) ? (w64) : (0)));
-        const forcestab_real w70 = ((w2) ? (w65*(w3*FORCESTAB_COS(w61) + w62*zeta)) : (((w16) ? (w68*(w18*FORCESTAB_COSH(w66) + w67*zeta)) : (w69*(w63 + 1)))));
+        const forcestab_real w70 = ((w2) ? (w65*(w3*FORCESTAB_COS(w61) + w62*zeta))
+                : (((w16) ? (w68*(w18*FORCESTAB_COSH(w66) + w67*zeta)) : (w69*(w63 + 1)))));
         const forcestab_real w71 = ((w2) ? (w58*w62*w65) : (((w16) ? (w58*w67*w68) : (w60*w69))));
         const forcestab_real a11 = w29;
         const forcestab_real a12 = w34;
@@ -480,7 +510,9 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
         const forcestab_real p21 = -w44*w59;
         const forcestab_real p22 = -w46*w59 + w57;
         const forcestab_real q1 = -w45*w70 - w47*w71;
-        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w43*w71 - w47*(-w46*w71 + w70);
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
+                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w43
+                *w71 - w47*(-w46*w71 + w70);
         const int w72 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
 
         Phi[0] = ((w72) ? (a11) : (P*q1 + p11));
@@ -496,8 +528,10 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
     }
 }
 
-/* Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Eq. (4), (9). */
-int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3)
+/* Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Eq. (4),
+   (9). */
+int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
+        forcestab_real R, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3)
 {
     int status = FORCESTAB_OK;
     if (!a0 || !a1 || !a2 || !a3) {
@@ -571,11 +605,14 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
         const forcestab_real w40 = (FORCESTAB_R(0.25))/(w36*w37);
         const forcestab_real w41 = w18*FORCESTAB_EXP(((w17) ? (w12) : (0)));
         const forcestab_real w42 = -FORCESTAB_EXP(((w27) ? (w12) : (0)));
-        const forcestab_real w43 = ((w2) ? (w14*w40*(w3*w39 - w9)) : (((w16) ? (-w25*w40*(w23 - w41)) : (w28*w40*(-w26 - w42)/w0))));
+        const forcestab_real w43 = ((w2) ? (w14*w40*(w3*w39 - w9))
+                : (((w16) ? (-w25*w40*(w23 - w41)) : (w28*w40*(-w26 - w42)/w0))));
         const forcestab_real w44 = 4*w38;
         const forcestab_real w45 = w43*w44;
         const forcestab_real w46 = 4*w11;
-        const forcestab_real w47 = w44*(-w43*w46 + ((w2) ? (w31*(-w0*w7 + w3*w39*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta)) : (((w16) ? (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) : (w28*w30*(-w11 - w42 - 1)/zeta)))));
+        const forcestab_real w47 = w44*(-w43*w46 + ((w2) ? (w31
+                *(-w0*w7 + w3*w39*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta))
+                : (((w16) ? (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) : (w28*w30*(-w11 - w42 - 1)/zeta)))));
         const forcestab_real w48 = K*w6;
         const forcestab_real w49 = FORCESTAB_SIN(w48);
         const forcestab_real w50 = K*w12;
@@ -585,7 +622,8 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
         const forcestab_real w54 = FORCESTAB_SINH(w53);
         const forcestab_real w55 = w24*FORCESTAB_EXP(((w17) ? (w51) : (0)));
         const forcestab_real w56 = FORCESTAB_EXP(((w27) ? (w51) : (0)));
-        const forcestab_real w57 = ((w2) ? (w52*(w3*FORCESTAB_COS(w48) + w49*zeta)) : (((w16) ? (w55*(w18*FORCESTAB_COSH(w53) + w54*zeta)) : (w56*(w50 + 1)))));
+        const forcestab_real w57 = ((w2) ? (w52*(w3*FORCESTAB_COS(w48) + w49*zeta))
+                : (((w16) ? (w55*(w18*FORCESTAB_COSH(w53) + w54*zeta)) : (w56*(w50 + 1)))));
         const forcestab_real w58 = (FORCESTAB_R(0.5))*w30;
         const forcestab_real w59 = ((w2) ? (w49*w52*w58) : (((w16) ? (w54*w55*w58) : (K*w56))));
         const forcestab_real w60 = K - R - 1;
@@ -598,7 +636,8 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
         const forcestab_real w67 = FORCESTAB_SINH(w66);
         const forcestab_real w68 = w24*FORCESTAB_EXP(((w17) ? (w64) : (0)));
         const forcestab_real w69 = FORCESTAB_EXP(((w27) ? (w64) : (0)));
-        const forcestab_real w70 = ((w2) ? (w65*(w3*FORCESTAB_COS(w61) + w62*zeta)) : (((w16) ? (w68*(w18*FORCESTAB_COSH(w66) + w67*zeta)) : (w69*(w63 + 1)))));
+        const forcestab_real w70 = ((w2) ? (w65*(w3*FORCESTAB_COS(w61) + w62*zeta))
+                : (((w16) ? (w68*(w18*FORCESTAB_COSH(w66) + w67*zeta)) : (w69*(w63 + 1)))));
         const forcestab_real w71 = ((w2) ? (w58*w62*w65) : (((w16) ? (w58*w67*w68) : (w60*w69))));
         const forcestab_real a11 = w29;
         const forcestab_real a12 = w34;
@@ -611,7 +650,9 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
         const forcestab_real p21 = -w44*w59;
         const forcestab_real p22 = -w46*w59 + w57;
         const forcestab_real q1 = -w45*w70 - w47*w71;
-        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w43*w71 - w47*(-w46*w71 + w70);
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
+                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w43
+                *w71 - w47*(-w46*w71 + w70);
         const int w72 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
 
         *a0 = ((w72) ? (1) : (0));
@@ -622,8 +663,10 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
     }
 }
 
-/* Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver. Eq. (4), (9): the terms free of P, then any P. */
-int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R, forcestab_act_and_wait_stable_prepared *prepared)
+/* Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no
+   eigenvalue solver. Eq. (4), (9): the terms free of P, then any P. */
+int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
+        forcestab_act_and_wait_stable_prepared *prepared)
 {
     int status = FORCESTAB_OK;
     if (!prepared) return FORCESTAB_ENULL;
@@ -685,11 +728,14 @@ int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real z
         const forcestab_real w40 = (FORCESTAB_R(0.25))/(w36*w37);
         const forcestab_real w41 = w18*FORCESTAB_EXP(((w17) ? (w12) : (0)));
         const forcestab_real w42 = -FORCESTAB_EXP(((w27) ? (w12) : (0)));
-        const forcestab_real w43 = ((w2) ? (w14*w40*(w3*w39 - w9)) : (((w16) ? (-w25*w40*(w23 - w41)) : (w28*w40*(-w26 - w42)/w0))));
+        const forcestab_real w43 = ((w2) ? (w14*w40*(w3*w39 - w9))
+                : (((w16) ? (-w25*w40*(w23 - w41)) : (w28*w40*(-w26 - w42)/w0))));
         const forcestab_real w44 = 4*w38;
         const forcestab_real w45 = w43*w44;
         const forcestab_real w46 = 4*w11;
-        const forcestab_real w47 = w44*(-w43*w46 + ((w2) ? (w31*(-w0*w7 + w3*w39*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta)) : (((w16) ? (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) : (w28*w30*(-w11 - w42 - 1)/zeta)))));
+        const forcestab_real w47 = w44*(-w43*w46 + ((w2) ? (w31
+                *(-w0*w7 + w3*w39*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta))
+                : (((w16) ? (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) : (w28*w30*(-w11 - w42 - 1)/zeta)))));
         const forcestab_real w48 = K*w6;
         const forcestab_real w49 = FORCESTAB_SIN(w48);
         const forcestab_real w50 = K*w12;
@@ -699,7 +745,8 @@ int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real z
         const forcestab_real w54 = FORCESTAB_SINH(w53);
         const forcestab_real w55 = w24*FORCESTAB_EXP(((w17) ? (w51) : (0)));
         const forcestab_real w56 = FORCESTAB_EXP(((w27) ? (w51) : (0)));
-        const forcestab_real w57 = ((w2) ? (w52*(w3*FORCESTAB_COS(w48) + w49*zeta)) : (((w16) ? (w55*(w18*FORCESTAB_COSH(w53) + w54*zeta)) : (w56*(w50 + 1)))));
+        const forcestab_real w57 = ((w2) ? (w52*(w3*FORCESTAB_COS(w48) + w49*zeta))
+                : (((w16) ? (w55*(w18*FORCESTAB_COSH(w53) + w54*zeta)) : (w56*(w50 + 1)))));
         const forcestab_real w58 = (FORCESTAB_R(0.5))*w30;
         const forcestab_real w59 = ((w2) ? (w49*w52*w58) : (((w16) ? (w54*w55*w58) : (K*w56))));
         const forcestab_real w60 = K - R - 1;
@@ -712,7 +759,8 @@ int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real z
         const forcestab_real w67 = FORCESTAB_SINH(w66);
         const forcestab_real w68 = w24*FORCESTAB_EXP(((w17) ? (w64) : (0)));
         const forcestab_real w69 = FORCESTAB_EXP(((w27) ? (w64) : (0)));
-        const forcestab_real w70 = ((w2) ? (w65*(w3*FORCESTAB_COS(w61) + w62*zeta)) : (((w16) ? (w68*(w18*FORCESTAB_COSH(w66) + w67*zeta)) : (w69*(w63 + 1)))));
+        const forcestab_real w70 = ((w2) ? (w65*(w3*FORCESTAB_COS(w61) + w62*zeta))
+                : (((w16) ? (w68*(w18*FORCESTAB_COSH(w66) + w67*zeta)) : (w69*(w63 + 1)))));
         const forcestab_real w71 = ((w2) ? (w58*w62*w65) : (((w16) ? (w58*w67*w68) : (w60*w69))));
         const forcestab_real a11 = w29;
         const forcestab_real a12 = w34;
@@ -727,7 +775,9 @@ int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real z
         const forcestab_real p21 = -w44*w59;
         const forcestab_real p22 = -w46*w59 + w57;
         const forcestab_real q1 = -w45*w70 - w47*w71;
-        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w43*w71 - w47*(-w46*w71 + w70);
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
+                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w43
+                *w71 - w47*(-w46*w71 + w70);
         const forcestab_real scc0 = -w72;
         const forcestab_real w76 = FORCESTAB_FABS(scc0);
         const forcestab_real w79 = FORCESTAB_R(4.0)*FORCESTAB_UNIT_ROUNDOFF;
@@ -761,7 +811,8 @@ int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real z
     return FORCESTAB_OK;
 }
 
-int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_prepared *prepared, forcestab_real P, forcestab_real *stable)
+int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_prepared *prepared, forcestab_real P,
+        forcestab_real *stable)
 {
     int status = FORCESTAB_OK;
     if (!prepared || !stable) {
@@ -805,7 +856,8 @@ int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_p
         const forcestab_real w77 = FORCESTAB_FABS(scc1);
         const forcestab_real scc2 = -w74;
         const forcestab_real w78 = FORCESTAB_FABS(scc2);
-        const forcestab_real scc3 = w75*FORCESTAB_FMAX(1, FORCESTAB_FMAX(FORCESTAB_FABS(w72), FORCESTAB_FMAX(FORCESTAB_FABS(w73), FORCESTAB_FABS(w74))));
+        const forcestab_real scc3 = w75*FORCESTAB_FMAX(1, FORCESTAB_FMAX(FORCESTAB_FABS(w72),
+                FORCESTAB_FMAX(FORCESTAB_FABS(w73), FORCESTAB_FABS(w74))));
         const forcestab_real scc5 = w73;
         const forcestab_real scc6 = w74;
         const forcestab_real scc8 = FORCESTAB_UNIT_ROUNDOFF*w77;
@@ -822,19 +874,22 @@ int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_p
         const forcestab_real w85 = FORCESTAB_UNIT_ROUNDOFF + 2*scc9*w78;
         const forcestab_real w86 = -scc2*w81;
         const forcestab_real w87 = scc0*scc2;
-        const forcestab_real scc15 = FORCESTAB_UNIT_ROUNDOFF*w83 + w81*(scc7 + scc8*w78 + scc9*w77 + w83*w85 + w84*(w76 + FORCESTAB_FABS(w82)));
+        const forcestab_real scc15 = FORCESTAB_UNIT_ROUNDOFF*w83
+                + w81*(scc7 + scc8*w78 + scc9*w77 + w83*w85 + w84*(w76 + FORCESTAB_FABS(w82)));
         const forcestab_real scc16 = w81*(-scc1*scc6 + 2*scc14*scc2*scc6 - scc2*scc5 + scc4);
         const forcestab_real scc17 = w81;
         const forcestab_real scc18 = w86;
         const forcestab_real scc19 = w81*(-scc1 + 2*scc14*scc2);
         const forcestab_real scc20 = w81*(scc1 - w87);
         const forcestab_real w88 = FORCESTAB_FABS(scc20);
-        const forcestab_real scc21 = FORCESTAB_UNIT_ROUNDOFF*w88 + w81*(scc7*w78 + scc8 + scc9*w76 + w84*(w77 + FORCESTAB_FABS(w87)) + w85*w88);
+        const forcestab_real scc21 = FORCESTAB_UNIT_ROUNDOFF*w88
+                + w81*(scc7*w78 + scc8 + scc9*w76 + w84*(w77 + FORCESTAB_FABS(w87)) + w85*w88);
         const forcestab_real scc22 = w81*(-scc0*scc6 + 2*scc2*scc20*scc6 - scc2*scc4 + scc5);
         const forcestab_real scc23 = w86;
         const forcestab_real scc24 = w81;
         const forcestab_real scc25 = w81*(-scc0 + 2*scc2*scc20);
-        const forcestab_real scc26 = scc21 + scc3*(FORCESTAB_FABS(scc22) + FORCESTAB_FABS(scc23) + FORCESTAB_FABS(scc24) + FORCESTAB_FABS(scc25));
+        const forcestab_real scc26 = scc21 + scc3*(FORCESTAB_FABS(scc22) + FORCESTAB_FABS(scc23) + FORCESTAB_FABS(scc24)
+                + FORCESTAB_FABS(scc25));
         const forcestab_real scc27 = 1 - (scc20*scc20);
         const forcestab_real scc28 = FORCESTAB_R(2.0)*(scc26*scc26) + FORCESTAB_R(4.0)*scc26*w88 + w79;
         const int w89 = scc27 > scc28;
@@ -845,12 +900,15 @@ int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_p
         const forcestab_real w92 = FORCESTAB_FABS(scc31);
         const forcestab_real w93 = P*q1 + p11 + p22;
         const forcestab_real w94 = P*p12*q2 - P*p22*q1 - p11*p22 + p12*p21;
-        const forcestab_real scc32 = FORCESTAB_UNIT_ROUNDOFF*w92 + w90*(scc15*w88 + scc15 + scc21*w83 + w84*(w83 + FORCESTAB_FABS(w91)) + w92*(FORCESTAB_UNIT_ROUNDOFF + 2*scc21*w88));
+        const forcestab_real scc32 = FORCESTAB_UNIT_ROUNDOFF*w92
+                + w90*(scc15*w88 + scc15 + scc21*w83 + w84*(w83 + FORCESTAB_FABS(w91))
+                + w92*(FORCESTAB_UNIT_ROUNDOFF + 2*scc21*w88));
         const forcestab_real scc33 = w90*(-scc14*scc22 - scc16*scc20 + scc16 + 2*scc20*scc22*scc31);
         const forcestab_real scc34 = w90*(-scc14*scc23 - scc17*scc20 + scc17 + 2*scc20*scc23*scc31);
         const forcestab_real scc35 = w90*(-scc14*scc24 - scc18*scc20 + scc18 + 2*scc20*scc24*scc31);
         const forcestab_real scc36 = w90*(-scc14*scc25 - scc19*scc20 + scc19 + 2*scc20*scc25*scc31);
-        const forcestab_real scc37 = scc3*(FORCESTAB_FABS(scc33) + FORCESTAB_FABS(scc34) + FORCESTAB_FABS(scc35) + FORCESTAB_FABS(scc36)) + scc32;
+        const forcestab_real scc37 = scc3*(FORCESTAB_FABS(scc33) + FORCESTAB_FABS(scc34) + FORCESTAB_FABS(scc35)
+                + FORCESTAB_FABS(scc36)) + scc32;
         const forcestab_real scc38 = 1 - (scc31*scc31);
         const forcestab_real scc39 = FORCESTAB_R(2.0)*(scc37*scc37) + FORCESTAB_R(4.0)*scc37*w92 + w79;
         const forcestab_real scq0 = -w93;
@@ -871,15 +929,23 @@ int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_p
         const forcestab_real w99 = scq0*scq1;
         const forcestab_real scq11 = w98*(scq0 - w99);
         const forcestab_real w100 = FORCESTAB_FABS(scq11);
-        const forcestab_real scq12 = FORCESTAB_UNIT_ROUNDOFF*w100 + w98*(scq5*w96 + scq5 + scq6*w95 + w100*(FORCESTAB_UNIT_ROUNDOFF + 2*scq6*w96) + w84*(w95 + FORCESTAB_FABS(w99)));
+        const forcestab_real scq12 = FORCESTAB_UNIT_ROUNDOFF*w100
+                + w98*(scq5*w96 + scq5 + scq6*w95 + w100*(FORCESTAB_UNIT_ROUNDOFF + 2*scq6*w96)
+                + w84*(w95 + FORCESTAB_FABS(w99)));
         const forcestab_real scq13 = w98*(-scq0*scq4 + 2*scq1*scq11*scq4 - scq1*scq3 + scq3);
         const forcestab_real scq14 = w98*(1 - scq1);
         const forcestab_real scq15 = w98*(-scq0 + 2*scq1*scq11);
-        const forcestab_real scq16 = scq12 + scq2*(FORCESTAB_FABS(scq13) + FORCESTAB_FABS(scq14) + FORCESTAB_FABS(scq15));
+        const forcestab_real scq16 = scq12 + scq2*(FORCESTAB_FABS(scq13) + FORCESTAB_FABS(scq14)
+                + FORCESTAB_FABS(scq15));
         const forcestab_real scq17 = 1 - (scq11*scq11);
         const forcestab_real scq18 = FORCESTAB_R(2.0)*(scq16*scq16) + FORCESTAB_R(4.0)*scq16*w100 + w79;
 
-        *stable = (((((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)))) ? (((scc11 < -scc12) ? (0) : (((scc11 <= scc12) ? (FORCESTAB_NAN) : (((scc27 < -scc28) ? (0) : (((scc27 <= scc28) ? (FORCESTAB_NAN) : (((scc38 < -scc39) ? (0) : (((scc38 <= scc39) ? (FORCESTAB_NAN) : (1))))))))))))) : (((scq8 < -scq9) ? (0) : (((scq8 <= scq9) ? (FORCESTAB_NAN) : (((scq17 < -scq18) ? (0) : (((scq17 <= scq18) ? (FORCESTAB_NAN) : (1))))))))));
+        *stable = (((((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1))))
+                ? (((scc11 < -scc12) ? (0) : (((scc11 <= scc12) ? (FORCESTAB_NAN)
+                : (((scc27 < -scc28) ? (0) : (((scc27 <= scc28) ? (FORCESTAB_NAN)
+                : (((scc38 < -scc39) ? (0) : (((scc38 <= scc39) ? (FORCESTAB_NAN) : (1)))))))))))))
+                : (((scq8 < -scq9) ? (0) : (((scq8 <= scq9) ? (FORCESTAB_NAN)
+                : (((scq17 < -scq18) ? (0) : (((scq17 <= scq18) ? (FORCESTAB_NAN) : (1))))))))));
         if (isnan(*stable)) {
             *stable = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
@@ -888,8 +954,10 @@ int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_p
     }
 }
 
-/* Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver. Eq. (4), (9). */
-int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real *stable)
+/* Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no
+   eigenvalue solver. Eq. (4), (9). */
+int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
+        forcestab_real R, forcestab_real *stable)
 {
     int status = FORCESTAB_OK;
     if (!stable) {
@@ -921,8 +989,10 @@ int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, for
     }
 }
 
-/* Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1). Eq. (9). */
-int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R, forcestab_real *P_fold, forcestab_real *P_flip, forcestab_real *P_hopf, forcestab_real *P_crit)
+/* Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1,
+   flip: -1, hopf: det M = 1). Eq. (9). */
+int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
+        forcestab_real *P_fold, forcestab_real *P_flip, forcestab_real *P_hopf, forcestab_real *P_crit)
 {
     int status = FORCESTAB_OK;
     if (!P_fold || !P_flip || !P_hopf || !P_crit) {
@@ -977,7 +1047,8 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
         const forcestab_real w23 = w22*FORCESTAB_EXP(((w17) ? (w13) : (0)));
         const int w24 = (w15) && (zeta <= 1);
         const forcestab_real w25 = FORCESTAB_EXP(((w24) ? (w13) : (0)));
-        const forcestab_real w26 = ((w2) ? (w14*(w3*FORCESTAB_COS(w7) + w8*zeta)) : (((w16) ? (w23*(w18*FORCESTAB_COSH(w20) + w21*zeta)) : (w25*(w12 + 1)))));
+        const forcestab_real w26 = ((w2) ? (w14*(w3*FORCESTAB_COS(w7) + w8*zeta))
+                : (((w16) ? (w23*(w18*FORCESTAB_COSH(w20) + w21*zeta)) : (w25*(w12 + 1)))));
         const forcestab_real w27 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
         const forcestab_real w28 = (FORCESTAB_R(0.5))*w27;
         const forcestab_real w29 = ((w2) ? (w14*w28*w8) : (((w16) ? (w21*w23*w28) : (K*w25))));
@@ -995,7 +1066,8 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
         const forcestab_real w41 = FORCESTAB_SINH(w40);
         const forcestab_real w42 = w22*FORCESTAB_EXP(((w17) ? (w38) : (0)));
         const forcestab_real w43 = FORCESTAB_EXP(((w24) ? (w38) : (0)));
-        const forcestab_real w44 = ((w2) ? (w39*(w3*FORCESTAB_COS(w35) + w36*zeta)) : (((w16) ? (w42*(w18*FORCESTAB_COSH(w40) + w41*zeta)) : (w43*(w37 + 1)))));
+        const forcestab_real w44 = ((w2) ? (w39*(w3*FORCESTAB_COS(w35) + w36*zeta))
+                : (((w16) ? (w42*(w18*FORCESTAB_COSH(w40) + w41*zeta)) : (w43*(w37 + 1)))));
         const forcestab_real w45 = FORCESTAB_SIN(w6);
         const forcestab_real w46 = FORCESTAB_EXP(((w2) ? (w11) : (0)));
         const forcestab_real w47 = w3*FORCESTAB_COS(w6);
@@ -1009,17 +1081,23 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
         const forcestab_real w55 = w22*FORCESTAB_EXP(((w17) ? (w48) : (0)));
         const forcestab_real w56 = FORCESTAB_EXP(((w24) ? (w48) : (0)));
         const forcestab_real w57 = 1 - FORCESTAB_EXP(((w24) ? (w11) : (0)));
-        const forcestab_real w58 = ((w2) ? (w49*w50*(w3*w46 - w45*zeta - w47)) : (((w16) ? (-w50*w55*(w52*zeta - w53 + w54)) : (w50*w56*(-w11 - w57)/w0))));
+        const forcestab_real w58 = ((w2) ? (w49*w50*(w3*w46 - w45*zeta - w47))
+                : (((w16) ? (-w50*w55*(w52*zeta - w53 + w54)) : (w50*w56*(-w11 - w57)/w0))));
         const forcestab_real w59 = 4*w58;
         const forcestab_real w60 = ((w2) ? (w28*w36*w39) : (((w16) ? (w28*w41*w42) : (w34*w43))));
         const forcestab_real w61 = 4*w60;
-        const forcestab_real w62 = w33*(-w10*w59 + ((w2) ? (w27*w49*(-w0*w45 + w3*w46*zeta + (FORCESTAB_R(0.5))*w45 - w47*zeta)) : (((w16) ? (-w27*w55*(w0*w52 - FORCESTAB_R(0.5)*w52 - w53*zeta + w54*zeta)) : (w27*w56*(-w10 - w57)/zeta)))));
+        const forcestab_real w62 = w33*(-w10*w59 + ((w2) ? (w27*w49
+                *(-w0*w45 + w3*w46*zeta + (FORCESTAB_R(0.5))*w45 - w47*zeta))
+                : (((w16) ? (-w27*w55*(w0*w52 - FORCESTAB_R(0.5)*w52 - w53*zeta + w54*zeta))
+                : (w27*w56*(-w10 - w57)/zeta)))));
         const forcestab_real p11 = w26;
         const forcestab_real p12 = w29;
         const forcestab_real p21 = -w30*w33;
         const forcestab_real p22 = -w10*w30 + w26;
         const forcestab_real q1 = -w33*w44*w59 - w61*w62;
-        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w58*w60 - 4*w62*(-w10*w61 + w44);
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
+                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w58
+                *w60 - 4*w62*(-w10*w61 + w44);
         const forcestab_real w63 = p12*q2;
         const forcestab_real w64 = p22*q1;
         const forcestab_real w65 = w63 - w64;
@@ -1042,7 +1120,9 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
         *P_fold = w72;
         *P_flip = w75;
         *P_hopf = w77;
-        *P_crit = FORCESTAB_FMIN(((w80) ? (w71/((w80) ? (w66) : (1))) : (FORCESTAB_INF)), FORCESTAB_FMIN(((w79) ? (w74/((w79) ? (w73) : (1))) : (FORCESTAB_INF)), ((w78) ? (w76/((w78) ? (w65) : (1))) : (FORCESTAB_INF))));
+        *P_crit = FORCESTAB_FMIN(((w80) ? (w71/((w80) ? (w66) : (1))) : (FORCESTAB_INF)),
+                FORCESTAB_FMIN(((w79) ? (w74/((w79) ? (w73) : (1))) : (FORCESTAB_INF)),
+                ((w78) ? (w76/((w78) ? (w65) : (1))) : (FORCESTAB_INF))));
         return FORCESTAB_OK;
     }
 }
@@ -1069,7 +1149,8 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
 }
 
 /* forcestab_act_and_wait_stable at P: 1 decided stable, 0 decided unstable, -1 undecided (or refused). */
-static int forcestab_act_and_wait_max_stable_P_verdict(const forcestab_act_and_wait_stable_prepared *prepared, forcestab_real P)
+static int forcestab_act_and_wait_max_stable_P_verdict(const forcestab_act_and_wait_stable_prepared *prepared,
+        forcestab_real P)
 {
     forcestab_real stable[1];
     const int status = forcestab_act_and_wait_stable_evaluate(prepared, P, stable);
@@ -1077,8 +1158,10 @@ static int forcestab_act_and_wait_max_stable_P_verdict(const forcestab_act_and_w
     return stable[0] > FORCESTAB_R(0.5) ? 1 : 0;
 }
 
-/* Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the Schur–Cohn verdict. Eq. (4), (9), (12). */
-int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R, forcestab_real *P_max, forcestab_real *P_unstable)
+/* Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the
+   Schur–Cohn verdict. Eq. (4), (9), (12). */
+int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
+        forcestab_real *P_max, forcestab_real *P_unstable)
 {
     int status = FORCESTAB_OK;
     forcestab_act_and_wait_stable_prepared prepared;

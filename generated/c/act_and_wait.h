@@ -67,7 +67,8 @@ typedef enum forcestab_status {
  * @param dt sampling time [s]; domain: dt > 0
  * @param[out] alpha frequency ratio f_n dt [1]
  * @param[out] zeta damping ratio [1]
- * Accurate to 1e-10 relative for 0.001 <= mb <= 1e6; 0.001 <= k <= 1e9; 0.001 <= b <= 1e9; 1e-6 <= dt <= 10; refuses outside.
+ * Accurate to 1e-10 relative for 0.001 <= mb <= 1e6; 0.001 <= k <= 1e9; 0.001 <= b <= 1e9; 1e-6 <= dt <= 10; refuses
+ *   outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.2e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.6e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= mb <= 1e6 (status 5 otherwise).
@@ -80,7 +81,8 @@ typedef enum forcestab_status {
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, forcestab_real b, forcestab_real dt, forcestab_real *alpha, forcestab_real *zeta);
+int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, forcestab_real b, forcestab_real dt,
+        forcestab_real *alpha, forcestab_real *zeta);
 
 #define FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE 4  /* A: row-major 2x2 */
 #define FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE 2  /* B: row-major 2x1 */
@@ -92,19 +94,22 @@ int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, fo
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param[out] A A = e^Ahat [1]; FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE (4) values, row-major 2x2
  * @param[out] B B = integral of e^(Ahat s) ds Bhat [1]; FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE (2) values, row-major 2x1
- * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 2 pi alpha zeta < 350 (float: 40) (no
+ *   overflow or underflow in products of the entries of e^Ahat); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.0029 against 50-digit references at 300
  * points of its float accurate domain; 5.2e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 10 (status 3 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 4 otherwise).
- * Accurate domain: 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat) (status 5 otherwise).
+ * Accurate domain: 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat)
+ *   (status 5 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta, forcestab_real A[FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE], forcestab_real B[FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE]);
+int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta,
+        forcestab_real A[FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE], forcestab_real B[FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE]);
 
 #define FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE 9  /* Psi: row-major 3x3 */
 /**
@@ -114,21 +119,25 @@ int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta, forces
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param P proportional force feedback gain [1]; domain: P finite
- * @param[out] Psi Psi on z = (x, x', u(j-1)) [1]; FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE (9) values, row-major 3x3
- * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
+ * @param[out] Psi Psi on z = (x, x', u(j-1)) [1]; FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE (9) values, row-major
+ *   3x3
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 2 pi alpha zeta < 350
+ *   (float: 40) (no overflow or underflow in products of the entries of e^Ahat); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.9e-05 against 50-digit references at
  * 300 points of its float accurate domain; 1.3e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 10 (status 4 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 5 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
- * Accurate domain: 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat) (status 7 otherwise).
+ * Accurate domain: 2 pi alpha zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^Ahat)
+ *   (status 7 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real Psi[FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE]);
+int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P,
+        forcestab_real Psi[FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE]);
 
 #define FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE 4  /* M: row-major 2x2 */
 /**
@@ -141,7 +150,9 @@ int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real z
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] M M = A^K + A^(K-R-1) B D [1]; FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE (4) values, row-major 2x2
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R
+ *   <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K));
+ *   refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.00092 against 50-digit references at
  * 300 points of its float accurate domain; 9.4e-07 from the double build at 21 test points.
  * Requires K >= R + 1 (status 6 otherwise).
@@ -150,18 +161,21 @@ int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real z
  * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat
+ *   K)) (status 12 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real M[FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE]);
+int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P,
+        forcestab_real K, forcestab_real R, forcestab_real M[FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE]);
 
 #define FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE 9  /* Phi: row-major 3x3 */
 /**
- * A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).
+ * A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero
+ *   multiplier (K >= R + 1, one period of K steps).
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -169,8 +183,11 @@ int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real
  * @param P proportional force feedback gain [1]; domain: P finite
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
- * @param[out] Phi Psi for K = 1; diag(M, 0) for K >= R + 1 [1]; FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE (9) values, row-major 3x3
- * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * @param[out] Phi Psi for K = 1; diag(M, 0) for K >= R + 1 [1]; FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE (9) values,
+ *   row-major 3x3
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R
+ *   <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K));
+ *   refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.00087 against 50-digit references at
  * 300 points of its float accurate domain; 1.2e-06 from the double build at 21 test points.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
@@ -179,14 +196,16 @@ int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real
  * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat
+ *   K)) (status 12 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real Phi[FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE]);
+int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
+        forcestab_real R, forcestab_real Phi[FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE]);
 
 /**
  * Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1).
@@ -201,7 +220,9 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
  * @param[out] a1 coefficient of mu^2 [1]
  * @param[out] a2 coefficient of mu^1 [1]
  * @param[out] a3 coefficient of mu^0 [1]
- * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R
+ *   <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K));
+ *   refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 4.4e-05 against 50-digit references at
  * 300 points of its float accurate domain; 1.3e-06 from the double build at 21 test points.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
@@ -210,17 +231,20 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
  * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat
+ *   K)) (status 12 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3);
+int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
+        forcestab_real R, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3);
 
 /**
- * Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no eigenvalue solver.
+ * Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no
+ *   eigenvalue solver.
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -229,7 +253,10 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] stable 1 if every multiplier lies inside the unit circle, 0 if not [1]
- * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R
+ *   <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K
+ *   >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which
+ *   multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of its float
  * accurate domain: 35 % undecided, 0 wrong verdicts; 0 from the double build at 21 test points, a
  * different status at 1.
@@ -239,8 +266,10 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
  * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 12 otherwise).
- * Accurate domain: K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (status 13 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat
+ *   K)) (status 12 otherwise).
+ * Accurate domain: K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury
+ *   recursion of Psi, which multiply up to seven entries of e^Ahat) (status 13 otherwise).
 
  * The verdict stable is 1 (stable) or 0 (unstable); where a deciding quantity lies
  * within its error bound the function returns FORCESTAB_EUNDECIDED (NaN in every output).
@@ -250,7 +279,8 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K, forcestab_real R, forcestab_real *stable);
+int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
+        forcestab_real R, forcestab_real *stable);
 
 /**
  * The terms of forcestab_act_and_wait_stable that do not depend on P, computed once by
@@ -289,16 +319,19 @@ typedef struct forcestab_act_and_wait_stable_prepared {
  * P (with the statuses of forcestab_act_and_wait_stable) and fills *prepared.
  * @return that status (also kept in *prepared); FORCESTAB_ENULL if prepared is NULL.
  */
-int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R, forcestab_act_and_wait_stable_prepared *prepared);
+int forcestab_act_and_wait_stable_prepare(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
+        forcestab_act_and_wait_stable_prepared *prepared);
 
 /**
  * forcestab_act_and_wait_stable at P from a struct filled by forcestab_act_and_wait_stable_prepare: the same
  * outputs and statuses (that of a failed forcestab_act_and_wait_stable_prepare first, then those of P).
  */
-int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_prepared *prepared, forcestab_real P, forcestab_real *stable);
+int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_prepared *prepared, forcestab_real P,
+        forcestab_real *stable);
 
 /**
- * Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1, flip: -1, hopf: det M = 1).
+ * Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1,
+ *   flip: -1, hopf: det M = 1).
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -309,7 +342,9 @@ int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_p
  * @param[out] P_flip P where the flip condition of M holds with equality [1]
  * @param[out] P_hopf P where the hopf condition of M holds with equality [1]
  * @param[out] P_crit smallest positive of them: the upper edge of the stable interval from P = 0; +inf if none [1]
- * Accurate to 1e-8 relative, for values up to 10000 in modulus (a larger one only says |value| > 1000) for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * Accurate to 1e-8 relative, for values up to 10000 in modulus (a larger one only says |value| > 1000) for 0.001 <=
+ *   alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow
+ *   or underflow in products of the entries of e^(Ahat K)); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.0013 against 50-digit references at 300
  * points of its float accurate domain; 1.2e-05 from the double build at 21 test points.
  * Requires K >= R + 1 (status 5 otherwise).
@@ -317,14 +352,16 @@ int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_p
  * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 8 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 9 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 10 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat
+ *   K)) (status 10 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R, forcestab_real *P_fold, forcestab_real *P_flip, forcestab_real *P_hopf, forcestab_real *P_crit);
+int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
+        forcestab_real *P_fold, forcestab_real *P_flip, forcestab_real *P_hopf, forcestab_real *P_crit);
 
 /**
  * Maximum steady-state force error relative to the Coulomb friction.
@@ -344,7 +381,8 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
 int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *ratio);
 
 /**
- * Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the Schur–Cohn verdict.
+ * Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the
+ *   Schur–Cohn verdict.
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9), (12).
  *
  * Search on forcestab_act_and_wait_stable: from P = 0.0 (must be decided stable) the
@@ -360,8 +398,12 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] P_max largest probed P that stable decides stable [1]; +INFINITY if no unstable gain was found
- * @param[out] P_unstable smallest probed P above P_max that stable decides unstable [1]; +INFINITY if no unstable gain was found
- * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
+ * @param[out] P_unstable smallest probed P above P_max that stable decides unstable [1]; +INFINITY if no unstable gain
+ *   was found
+ * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha
+ *   K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha
+ *   zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to
+ *   seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): at 300 points of its float accurate domain the bracket is at
  * most 0.93 wide relative to its upper end, 0 wrong sides against 50-digit references, 51 % undecided;
  * 0.11 from the double build at 21 test points.
@@ -370,8 +412,10 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
  * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).
  * Accurate domain: 1 <= K <= 1000 (status 8 otherwise).
  * Accurate domain: 1 <= R <= 999 (status 9 otherwise).
- * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)) (status 10 otherwise).
- * Accurate domain: K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (status 11 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat
+ *   K)) (status 10 otherwise).
+ * Accurate domain: K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury
+ *   recursion of Psi, which multiply up to seven entries of e^Ahat) (status 11 otherwise).
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
  *         NaN, infinite or outside its domain, or a condition fails;
@@ -381,7 +425,8 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R, forcestab_real *P_max, forcestab_real *P_unstable);
+int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
+        forcestab_real *P_max, forcestab_real *P_unstable);
 
 #ifdef __cplusplus
 }

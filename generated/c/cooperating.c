@@ -32,8 +32,10 @@
 #define FORCESTAB_TAN tanf
 #define FORCESTAB_TANH tanhf
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(5.960464477539063e-08)  /* the unit roundoff of the scalar type */
-#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
-#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(8.0)  /* x with products of seven factors e^x (and the gain's powers) finite */
+#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit
+                                                                  roundoff) */
+#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(8.0)  /* x with products of seven factors e^x (and the gain's powers)
+                                                   finite */
 #define FORCESTAB_EXP_RANGE FORCESTAB_R(40.0)  /* x with e^(+-2x) and products of two such factors normal */
 #else
 #define FORCESTAB_R(x) x
@@ -63,8 +65,10 @@
 #define FORCESTAB_TAN tan
 #define FORCESTAB_TANH tanh
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(1.1102230246251565e-16)  /* the unit roundoff of the scalar type */
-#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
-#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(80.0)  /* x with products of seven factors e^x (and the gain's powers) finite */
+#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit
+                                                                 roundoff) */
+#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(80.0)  /* x with products of seven factors e^x (and the gain's powers)
+                                                    finite */
 #define FORCESTAB_EXP_RANGE FORCESTAB_R(350.0)  /* x with e^(+-2x) and products of two such factors normal */
 #endif
 #define FORCESTAB_NAN ((forcestab_real)NAN)
@@ -112,7 +116,8 @@ static forcestab_real forcestab_cooperating_crossing_root_bound(const forcestab_
     forcestab_real bound = FORCESTAB_R(0.0);
     for (int i = 0; i < m; ++i) {
         const forcestab_real c = reverse ? r[m - i] : r[i];
-        if (c < FORCESTAB_R(0.0)) bound = FORCESTAB_FMAX(bound, FORCESTAB_POW(-c / lead, FORCESTAB_R(1.0) / (forcestab_real)(m - i)));
+        if (c < FORCESTAB_R(0.0)) bound = FORCESTAB_FMAX(bound,
+                FORCESTAB_POW(-c / lead, FORCESTAB_R(1.0) / (forcestab_real)(m - i)));
     }
     return FORCESTAB_R(2.0) * bound;
 }
@@ -126,14 +131,15 @@ static forcestab_real forcestab_cooperating_crossing_slope(const forcestab_real 
 }
 
 /* [lo, hi] holding every omega > 0 with |D(i omega)| <= |R(i omega)| + level |N(i omega)|; 0 if there is none. */
-static int forcestab_cooperating_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq, const forcestab_real *rho, int nrho,
-                         forcestab_real level, forcestab_real *lo, forcestab_real *hi)
+static int forcestab_cooperating_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq,
+        const forcestab_real *rho, int nrho, forcestab_real level, forcestab_real *lo, forcestab_real *hi)
 {
     forcestab_real r[6];
     const int affine = forcestab_cooperating_crossing_degree(rho, nrho) >= 0;
     const forcestab_real g2 = affine ? FORCESTAB_R(2.0) * level * level : level * level;
     for (int i = 0; i < np; ++i) {
-        r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0)) - ((affine && i < nrho) ? FORCESTAB_R(2.0) * rho[i] : FORCESTAB_R(0.0));
+        r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0))
+                - ((affine && i < nrho) ? FORCESTAB_R(2.0) * rho[i] : FORCESTAB_R(0.0));
     }
     const int m = forcestab_cooperating_crossing_degree(r, np);
     if (m < 1 || r[m] <= FORCESTAB_R(0.0)) return 0;
@@ -160,8 +166,8 @@ static forcestab_real forcestab_cooperating_crossing_power(forcestab_real w, int
 
 /* At omega = w: the phase carrier i^m (D e^(i w tau) + R) conj(N) (re, im), |D e^(i w tau) + R|, |N|, the phase
    speed, |D|, |R| (D, R: the form's D and R over lambda^m). */
-static void forcestab_cooperating_crossing_point(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                         forcestab_real tau, forcestab_real w, forcestab_real *out)
+static void forcestab_cooperating_crossing_point(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
+        const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real w, forcestab_real *out)
 {
     forcestab_real dv[4], rv[4], nv[4];
     forcestab_cooperating_crossing_axis(d, nd, w, dv);
@@ -200,8 +206,9 @@ static void forcestab_cooperating_crossing_record(forcestab_real *best, int side
 }
 
 /* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
-static forcestab_real forcestab_cooperating_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                            forcestab_real tau, forcestab_real a, forcestab_real fa, forcestab_real b, forcestab_real fb)
+static forcestab_real forcestab_cooperating_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *r,
+        int nr, const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real fa,
+        forcestab_real b, forcestab_real fb)
 {
     forcestab_real v[7];
     for (int it = 0; it < forcestab_cooperating_crossing_ITERATIONS; ++it) {
@@ -224,36 +231,46 @@ static forcestab_real forcestab_cooperating_crossing_refine(const forcestab_real
 }
 
 /* The next cell width from omega = w (PHASE at the local speed, or past the next multiple of pi). */
-static forcestab_real forcestab_cooperating_crossing_step(forcestab_real zr, forcestab_real zi, forcestab_real speed, forcestab_real hmin)
+static forcestab_real forcestab_cooperating_crossing_step(forcestab_real zr, forcestab_real zi, forcestab_real speed,
+        forcestab_real hmin)
 {
     if (FORCESTAB_IS_ZERO(speed)) return FORCESTAB_INF;
     const forcestab_real u = FORCESTAB_ATAN2(zi, zr);
-    const forcestab_real dist = speed > FORCESTAB_R(0.0) ? forcestab_cooperating_crossing_PI * (FORCESTAB_FLOOR(u / forcestab_cooperating_crossing_PI) + FORCESTAB_R(1.0)) - u
-                                    : u - forcestab_cooperating_crossing_PI * (FORCESTAB_CEIL(u / forcestab_cooperating_crossing_PI) - FORCESTAB_R(1.0));
+    const forcestab_real dist = speed > FORCESTAB_R(0.0) ? forcestab_cooperating_crossing_PI
+            * (FORCESTAB_FLOOR(u / forcestab_cooperating_crossing_PI) + FORCESTAB_R(1.0)) - u
+            : u - forcestab_cooperating_crossing_PI * (FORCESTAB_CEIL(u / forcestab_cooperating_crossing_PI)
+            - FORCESTAB_R(1.0));
     const forcestab_real turn = FORCESTAB_FMIN(forcestab_cooperating_crossing_PHASE, FORCESTAB_R(1.25) * dist);
     return FORCESTAB_FMAX(turn / FORCESTAB_FABS(speed), hmin);
 }
 
 /* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); -1 past the budget. */
-static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                        forcestab_real tau, forcestab_real a, forcestab_real b, forcestab_real *best, long used)
+static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
+        const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real b,
+        forcestab_real *best, long used)
 {
     forcestab_real buffers[2][7];
     forcestab_real *v = buffers[0], *v2 = buffers[1];
     const int affine = forcestab_cooperating_crossing_degree(r, nr) >= 0;
     forcestab_real w = a;
     forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
-    forcestab_real h = forcestab_cooperating_crossing_step(v[0], v[1], v[4], forcestab_cooperating_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_cooperating_crossing_RESOLUTION * b));
+    forcestab_real h = forcestab_cooperating_crossing_step(v[0], v[1], v[4],
+            forcestab_cooperating_crossing_RESOLUTION * FORCESTAB_FMAX(w,
+            forcestab_cooperating_crossing_RESOLUTION * b));
     while (w < b) {
         if (++used > forcestab_cooperating_crossing_CELLS) return -1;
-        const forcestab_real hmin = forcestab_cooperating_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_cooperating_crossing_RESOLUTION * b);
+        const forcestab_real hmin = forcestab_cooperating_crossing_RESOLUTION
+                * FORCESTAB_FMAX(w, forcestab_cooperating_crossing_RESOLUTION * b);
         const forcestab_real x = FORCESTAB_FMIN(w + h, b);
         h = x - w;
-        const forcestab_real sd = forcestab_cooperating_crossing_slope(d, nd, x), sr = forcestab_cooperating_crossing_slope(r, nr, x), sn = forcestab_cooperating_crossing_slope(n, nn, x);
+        const forcestab_real sd = forcestab_cooperating_crossing_slope(d, nd, x),
+                sr = forcestab_cooperating_crossing_slope(r, nr, x),
+                sn = forcestab_cooperating_crossing_slope(n, nn, x);
         const forcestab_real ur = v[6] + h * sr;
         const forcestab_real lw = v[2] - h * (sd + sr + (affine ? tau * (v[5] + h * sd) : FORCESTAB_R(0.0)));
         const forcestab_real ln = v[3] - h * sn;
-        const forcestab_real glb = forcestab_cooperating_crossing_power(w, m) * FORCESTAB_FMAX(lw, FORCESTAB_R(0.0)) / (v[3] + h * sn);
+        const forcestab_real glb = forcestab_cooperating_crossing_power(w, m) * FORCESTAB_FMAX(lw, FORCESTAB_R(0.0))
+                / (v[3] + h * sn);
         if (glb >= FORCESTAB_FMAX(best[0], best[2])) {
             w = x;
             forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
@@ -261,7 +278,7 @@ static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd,
             continue;
         }
         const forcestab_real bound = (lw > FORCESTAB_R(0.0) && ln > FORCESTAB_R(0.0))
-                                     ? tau * (FORCESTAB_R(1.0) + ur / lw) + (sd + sr) / lw + sn / ln : FORCESTAB_INF;
+                ? tau * (FORCESTAB_R(1.0) + ur / lw) + (sd + sr) / lw + sn / ln : FORCESTAB_INF;
         if (bound * h > forcestab_cooperating_crossing_PHASE) {
             if (h > hmin) {
                 h *= FORCESTAB_R(0.5);
@@ -274,21 +291,26 @@ static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd,
             const int side = v[0] < FORCESTAB_R(0.0) ? 1 : 0;
             forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, x, v2);
             if (FORCESTAB_IS_ZERO(v2[1])) {
-                forcestab_cooperating_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0, forcestab_cooperating_crossing_power(x, m) * v2[2] / v2[3], x);
+                forcestab_cooperating_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0,
+                        forcestab_cooperating_crossing_power(x, m) * v2[2] / v2[3], x);
             } else if (!FORCESTAB_IS_ZERO(v[1]) && (v[1] > FORCESTAB_R(0.0)) != (v2[1] > FORCESTAB_R(0.0))) {
                 if (glb < best[2 * side]) {
                     forcestab_real vc[7];
-                    const forcestab_real c = forcestab_cooperating_crossing_refine(d, nd, r, nr, n, nn, m, tau, w, v[1] / (v[2] * v[3]), x,
-                                                   v2[1] / (v2[2] * v2[3]));
+                    const forcestab_real c = forcestab_cooperating_crossing_refine(d, nd, r, nr, n, nn, m, tau, w,
+                            v[1] / (v[2] * v[3]), x, v2[1] / (v2[2] * v2[3]));
                     forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, c, vc);
-                    forcestab_cooperating_crossing_record(best, side, forcestab_cooperating_crossing_power(c, m) * vc[2] / vc[3], c);
+                    forcestab_cooperating_crossing_record(best, side,
+                            forcestab_cooperating_crossing_power(c, m) * vc[2] / vc[3], c);
                 }
             } else if (!FORCESTAB_IS_ZERO(v[1]) && glb < best[2 * side]) {
                 const forcestab_real u = FORCESTAB_ATAN2(v[1], v[0]);
                 forcestab_real turn = FORCESTAB_ATAN2(v2[1], v2[0]) - u;
-                turn -= FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI * FORCESTAB_FLOOR((turn + forcestab_cooperating_crossing_PI) / (FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI));
+                turn -= FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI
+                        * FORCESTAB_FLOOR((turn + forcestab_cooperating_crossing_PI)
+                        / (FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI));
                 const forcestab_real mid = u + FORCESTAB_R(0.5) * turn, half = FORCESTAB_R(0.5) * bound * h;
-                if (FORCESTAB_CEIL((mid - half) / forcestab_cooperating_crossing_PI) <= FORCESTAB_FLOOR((mid + half) / forcestab_cooperating_crossing_PI)) {
+                if (FORCESTAB_CEIL((mid - half) / forcestab_cooperating_crossing_PI)
+                        <= FORCESTAB_FLOOR((mid + half) / forcestab_cooperating_crossing_PI)) {
                     if (h > hmin) {
                         h *= FORCESTAB_R(0.5);
                         continue;
@@ -311,10 +333,12 @@ static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd,
 }
 
 /* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2. */
-static long forcestab_cooperating_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real a, forcestab_real b,
-                             forcestab_real *best, long used)
+static long forcestab_cooperating_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn,
+        forcestab_real tau, forcestab_real a, forcestab_real b, forcestab_real *best, long used)
 {
-    const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0), FORCESTAB_CEIL(a * tau / forcestab_cooperating_crossing_PI)), k1 = FORCESTAB_CEIL(b * tau / forcestab_cooperating_crossing_PI) - FORCESTAB_R(1.0);
+    const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0),
+            FORCESTAB_CEIL(a * tau / forcestab_cooperating_crossing_PI)),
+            k1 = FORCESTAB_CEIL(b * tau / forcestab_cooperating_crossing_PI) - FORCESTAB_R(1.0);
     if (k1 - k0 + (forcestab_real)used > (forcestab_real)forcestab_cooperating_crossing_CELLS) return -1;
     for (forcestab_real k = k0; k <= k1; k += FORCESTAB_R(1.0)) {
         forcestab_real dv[4], nv[4];
@@ -325,7 +349,8 @@ static long forcestab_cooperating_crossing_scan_real(const forcestab_real *d, in
         if (den > FORCESTAB_R(0.0)) {
             forcestab_real g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
             if (FORCESTAB_FMOD(k, FORCESTAB_R(2.0)) < FORCESTAB_R(0.5)) g = -g;
-            if (!FORCESTAB_IS_ZERO(g)) forcestab_cooperating_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g), w);
+            if (!FORCESTAB_IS_ZERO(g)) forcestab_cooperating_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0,
+                    FORCESTAB_FABS(g), w);
         }
         ++used;
     }
@@ -333,29 +358,32 @@ static long forcestab_cooperating_crossing_scan_real(const forcestab_real *d, in
 }
 
 /* A first gain level for the window: |D/N| = w^m |D~/N| at omega = pi/tau (1 where that is not finite and positive). */
-static forcestab_real forcestab_cooperating_crossing_first_level(const forcestab_real *d, int nd, const forcestab_real *n, int nn, int m, forcestab_real tau)
+static forcestab_real forcestab_cooperating_crossing_first_level(const forcestab_real *d, int nd,
+        const forcestab_real *n, int nn, int m, forcestab_real tau)
 {
     forcestab_real dv[4], nv[4];
     const forcestab_real w = tau > FORCESTAB_R(0.0) ? forcestab_cooperating_crossing_PI / tau : FORCESTAB_R(1.0);
     forcestab_cooperating_crossing_axis(d, nd, w, dv);
     forcestab_cooperating_crossing_axis(n, nn, w, nv);
     const forcestab_real level = (!FORCESTAB_IS_ZERO(nv[0]) || !FORCESTAB_IS_ZERO(nv[1]))
-                         ? forcestab_cooperating_crossing_power(w, m) * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1]) / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1])
-                         : FORCESTAB_INF;
+            ? forcestab_cooperating_crossing_power(w, m) * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1])
+            / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1]) : FORCESTAB_INF;
     return (level > FORCESTAB_R(0.0) && level < FORCESTAB_INF) ? level : FORCESTAB_R(1.0);
 }
 
 /* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
    2 for g+, 3 for both; NaN for a side not asked). Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_cooperating_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                                const forcestab_real *p, int np, const forcestab_real *rho, int nrho, const forcestab_real *q, int nq,
-                                forcestab_real tau, int real, int sides, forcestab_real *out)
+static int forcestab_cooperating_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *r,
+        int nr, const forcestab_real *n, int nn, int m, const forcestab_real *p, int np, const forcestab_real *rho,
+        int nrho, const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *out)
 {
-    forcestab_real best[4] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0), (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0)};
+    forcestab_real best[4] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0),
+            (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0)};
     const forcestab_real w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_R(0.0));
     if (m == 0 && !FORCESTAB_IS_ZERO(n[0]) && !FORCESTAB_IS_ZERO(w0)) {
         const forcestab_real g0 = -w0 / n[0];
-        forcestab_cooperating_crossing_record(best, g0 > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g0), FORCESTAB_R(0.0));
+        forcestab_cooperating_crossing_record(best, g0 > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g0),
+                FORCESTAB_R(0.0));
     }
     forcestab_real level = forcestab_cooperating_crossing_first_level(d, nd, n, nn, m, tau);
     forcestab_real lo = -FORCESTAB_R(1.0), hi = -FORCESTAB_R(1.0);
@@ -374,14 +402,16 @@ static int forcestab_cooperating_crossing_nearest_gains(const forcestab_real *d,
             }
             for (int i = 0; i < count; ++i) {
                 if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
-                    used = real ? forcestab_cooperating_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i], pieces[2 * i + 1], best, used)
-                                : forcestab_cooperating_crossing_scan(d, nd, r, nr, n, nn, m, tau, pieces[2 * i], pieces[2 * i + 1], best, used);
+                    used = real ? forcestab_cooperating_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i],
+                            pieces[2 * i + 1], best, used) : forcestab_cooperating_crossing_scan(d, nd, r, nr, n, nn, m,
+                            tau, pieces[2 * i], pieces[2 * i + 1], best, used);
                 }
             }
             if (used < 0) return 1;
         }
         if (best[0] <= level && best[2] <= level) break;
-        level = (best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF) ? FORCESTAB_FMAX(FORCESTAB_R(2.0) * level, FORCESTAB_FMAX(best[0], best[2])) : FORCESTAB_R(2.0) * level;
+        level = (best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)
+                ? FORCESTAB_FMAX(FORCESTAB_R(2.0) * level, FORCESTAB_FMAX(best[0], best[2])) : FORCESTAB_R(2.0) * level;
         if (!(level < FORCESTAB_INF)) return 1;
     }
     if (tau > FORCESTAB_R(0.0) && !(best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)) return 1;
@@ -392,7 +422,8 @@ static int forcestab_cooperating_crossing_nearest_gains(const forcestab_real *d,
 }
 
 /* The level-th derivative at x of the polynomial c of degree m (ascending). */
-static forcestab_real forcestab_cooperating_crossing_derivative(const forcestab_real *c, int m, int level, forcestab_real x)
+static forcestab_real forcestab_cooperating_crossing_derivative(const forcestab_real *c, int m, int level,
+        forcestab_real x)
 {
     forcestab_real s = FORCESTAB_R(0.0);
     for (int i = m; i >= level; --i) {
@@ -404,7 +435,8 @@ static forcestab_real forcestab_cooperating_crossing_derivative(const forcestab_
 }
 
 /* The root of the level-th derivative of c on [a, b] (monotone, value fa at a, sign change), to adjacent doubles. */
-static forcestab_real forcestab_cooperating_crossing_bisect_monotone(const forcestab_real *c, int m, int level, forcestab_real a, forcestab_real fa, forcestab_real b)
+static forcestab_real forcestab_cooperating_crossing_bisect_monotone(const forcestab_real *c, int m, int level,
+        forcestab_real a, forcestab_real fa, forcestab_real b)
 {
     for (int it = 0; it < forcestab_cooperating_crossing_ITERATIONS; ++it) {
         const forcestab_real mid = a + FORCESTAB_R(0.5) * (b - a);
@@ -439,10 +471,12 @@ static int forcestab_cooperating_crossing_positive_roots(const forcestab_real *r
         int nfound = 0;
         for (int i = 0; i <= count; ++i) {
             const forcestab_real a = i > 0 ? previous[i - 1] : FORCESTAB_R(0.0), b = i < count ? previous[i] : hi;
-            const forcestab_real fa = forcestab_cooperating_crossing_derivative(top, m, level, a), fb = forcestab_cooperating_crossing_derivative(top, m, level, b);
+            const forcestab_real fa = forcestab_cooperating_crossing_derivative(top, m, level, a),
+                    fb = forcestab_cooperating_crossing_derivative(top, m, level, b);
             if (FORCESTAB_IS_ZERO(fa) && a > FORCESTAB_R(0.0)) {
                 found[nfound++] = a;
-            } else if (!FORCESTAB_IS_ZERO(fa) && !FORCESTAB_IS_ZERO(fb) && (fa > FORCESTAB_R(0.0)) != (fb > FORCESTAB_R(0.0))) {
+            } else if (!FORCESTAB_IS_ZERO(fa) && !FORCESTAB_IS_ZERO(fb)
+                    && (fa > FORCESTAB_R(0.0)) != (fb > FORCESTAB_R(0.0))) {
                 found[nfound++] = forcestab_cooperating_crossing_bisect_monotone(top, m, level, a, fa, b);
             }
         }
@@ -472,7 +506,8 @@ static int forcestab_cooperating_crossing_routh_count(const forcestab_real *c, i
             sign = !sign;
         }
         int nn = n0 - 1;
-        for (int i = 0; i < nn; ++i) next[i] = row0[i + 1] - row0[0] * (i + 1 < n1 ? row1[i + 1] : FORCESTAB_R(0.0)) / row1[0];
+        for (int i = 0; i < nn; ++i) next[i] = row0[i + 1] - row0[0] * (i + 1 < n1 ? row1[i + 1] : FORCESTAB_R(0.0))
+                / row1[0];
         if (nn == 0) next[nn++] = FORCESTAB_R(0.0);
         forcestab_real *spare = row0;
         row0 = row1;
@@ -485,8 +520,8 @@ static int forcestab_cooperating_crossing_routh_count(const forcestab_real *c, i
 }
 
 /* At x = omega^2 (a root of |D|^2 - g^2 |N|^2): out = (omega, the smallest delay theta/omega >= 0 of the crossing). */
-static void forcestab_cooperating_crossing_crossing_frequency(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real g, forcestab_real x,
-                                      forcestab_real *out)
+static void forcestab_cooperating_crossing_crossing_frequency(const forcestab_real *d, int nd, const forcestab_real *n,
+        int nn, forcestab_real g, forcestab_real x, forcestab_real *out)
 {
     forcestab_real dv[4], nv[4];
     const forcestab_real w = FORCESTAB_SQRT(x);
@@ -500,8 +535,9 @@ static void forcestab_cooperating_crossing_crossing_frequency(const forcestab_re
 
 /* Whether D + e^(-lambda tau) (R + g N) is stable for g -> 0+ at the delay tau: 1 stable, 0 unstable, -1 undecided
    (d, r, n: D~, R~, N; p, rho: |D|^2, |R|^2 in omega^2). */
-static int forcestab_cooperating_crossing_lower_stable(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int m,
-                               const forcestab_real *p, int np, const forcestab_real *rho, int nrho, forcestab_real tau)
+static int forcestab_cooperating_crossing_lower_stable(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
+        const forcestab_real *n, int m, const forcestab_real *p, int np, const forcestab_real *rho, int nrho,
+        forcestab_real tau)
 {
     forcestab_real c[6], e[6], roots[6];
     if (m > 1) return -1;
@@ -522,7 +558,8 @@ static int forcestab_cooperating_crossing_lower_stable(const forcestab_real *d, 
         if (FORCESTAB_IS_ZERO(slope)) return -1;
         forcestab_cooperating_crossing_crossing_frequency(d, nd, r, nr, FORCESTAB_R(1.0), roots[i], wt);
         const forcestab_real turns = (tau - wt[1]) * wt[0] / (FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI);
-        if (FORCESTAB_FABS(turns - FORCESTAB_FLOOR(turns + FORCESTAB_R(0.5))) <= FORCESTAB_R(1e-9) * FORCESTAB_FMAX(FORCESTAB_R(1.0), FORCESTAB_FABS(turns))) return -1;
+        if (FORCESTAB_FABS(turns - FORCESTAB_FLOOR(turns + FORCESTAB_R(0.5)))
+                <= FORCESTAB_R(1e-9) * FORCESTAB_FMAX(FORCESTAB_R(1.0), FORCESTAB_FABS(turns))) return -1;
         if (turns > FORCESTAB_R(0.0)) {
             const int k = (int)FORCESTAB_FLOOR(turns) + 1;
             count += slope > FORCESTAB_R(0.0) ? 2 * k : -2 * k;
@@ -534,12 +571,13 @@ static int forcestab_cooperating_crossing_lower_stable(const forcestab_real *d, 
 
 /* One factor of a product into best (g-, w-, g+, w+, running: the nearest crossing of any factor on each side).
    Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_cooperating_crossing_nearest_factor(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                                 const forcestab_real *p, int np, const forcestab_real *rho, int nrho, const forcestab_real *q, int nq,
-                                 forcestab_real tau, int real, int sides, forcestab_real *best)
+static int forcestab_cooperating_crossing_nearest_factor(const forcestab_real *d, int nd, const forcestab_real *r,
+        int nr, const forcestab_real *n, int nn, int m, const forcestab_real *p, int np, const forcestab_real *rho,
+        int nrho, const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *best)
 {
     forcestab_real found[4];
-    if (forcestab_cooperating_crossing_nearest_gains(d, nd, r, nr, n, nn, m, p, np, rho, nrho, q, nq, tau, real, sides, found) != 0) return 1;
+    if (forcestab_cooperating_crossing_nearest_gains(d, nd, r, nr, n, nn, m, p, np, rho, nrho, q, nq, tau, real, sides,
+            found) != 0) return 1;
     if ((sides & 1) && found[0] > best[0]) {
         best[0] = found[0];
         best[1] = found[1];
@@ -553,7 +591,10 @@ static int forcestab_cooperating_crossing_nearest_factor(const forcestab_real *d
 
 
 /* Characteristic polynomial F8 = F3 F5 of (17) with the first-order delay model (9). Eq. (18). */
-int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8)
+int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *a0, forcestab_real *a1,
+        forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5, forcestab_real *a6,
+        forcestab_real *a7, forcestab_real *a8)
 {
     int status = FORCESTAB_OK;
     if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !a6 || !a7 || !a8) {
@@ -661,10 +702,16 @@ int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, fo
         *a0 = w1;
         *a1 = w3 + w5 + w9;
         *a2 = alpha*w7 + mu + w1*w10 + w1*w14 + 2*w1 + w11 + w13 + w17 + w23;
-        *a3 = alpha*w11 + alpha*w17 + alpha*w18 + alpha*w19 + tau*w29 + w0*w25 + w10*w30 + w10*w5 + w14*w3 + w14*w5 + w16 + w21 + w22 + w24 + w28 + w37 + w6 + w9;
-        *a4 = alpha*w15 + alpha*w16 + alpha*w24 + alpha*w28 + alpha*w30 + alpha*w31 + alpha*w33 + alpha*w34 + alpha*w35 + f*w19 + mu*w14 + mu*w39 + tau*w43 + tau*w45 + v*w16 + w1 + w10*w42 + w13*w14 + w14*w2 + w23 + w26 + w27 + w29 + w36 + w38*w41 + w38 + w4 + w40 + w44 + w49;
-        *a5 = alpha*w2 + alpha*w26 + alpha*w27 + alpha*w40 + alpha*w44 + alpha*w46 + alpha*w48 + f*w31 + f*w32 + mu*w54 + s*w16 + s*w31 + s*w32 + tau*w57 + v*w27 + w12*w14 + w14*w6 + w20 + w25 + w37 + w39*w6 + w43 + w45 + w5 + w50 + w51 + w53 + w54 + w55 + w56*w6;
-        *a6 = alpha*w12 + alpha*w51 + alpha*w53 + alpha*w55 + f*w46 + f*w47 + mu*w58 + mu + s*w27 + s*w42 + s*w46 + s*w47 + 4*s + tau*w59 + 2*w14 + 2*w39 + w49 + w52 + w56 + w57;
+        *a3 = alpha*w11 + alpha*w17 + alpha*w18 + alpha*w19 + tau*w29 + w0*w25 + w10*w30 + w10*w5 + w14*w3 + w14*w5
+                + w16 + w21 + w22 + w24 + w28 + w37 + w6 + w9;
+        *a4 = alpha*w15 + alpha*w16 + alpha*w24 + alpha*w28 + alpha*w30 + alpha*w31 + alpha*w33 + alpha*w34 + alpha*w35
+                + f*w19 + mu*w14 + mu*w39 + tau*w43 + tau*w45 + v*w16 + w1 + w10*w42 + w13*w14 + w14*w2 + w23 + w26
+                + w27 + w29 + w36 + w38*w41 + w38 + w4 + w40 + w44 + w49;
+        *a5 = alpha*w2 + alpha*w26 + alpha*w27 + alpha*w40 + alpha*w44 + alpha*w46 + alpha*w48 + f*w31 + f*w32 + mu*w54
+                + s*w16 + s*w31 + s*w32 + tau*w57 + v*w27 + w12*w14 + w14*w6 + w20 + w25 + w37 + w39*w6 + w43 + w45 + w5
+                + w50 + w51 + w53 + w54 + w55 + w56*w6;
+        *a6 = alpha*w12 + alpha*w51 + alpha*w53 + alpha*w55 + f*w46 + f*w47 + mu*w58 + mu + s*w27 + s*w42 + s*w46
+                + s*w47 + 4*s + tau*w59 + 2*w14 + 2*w39 + w49 + w52 + w56 + w57;
         *a7 = alpha*w52 + s*w25 + s*w51 + s*w54 + tau*w60 + v*w52 + w50 + w58*w6 + w59 + w8;
         *a8 = s*w52 + 2*w58 + w60;
         return FORCESTAB_OK;
@@ -672,7 +719,10 @@ int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, fo
 }
 
 /* Coefficients of the antisymmetric factor F3 and the symmetric factor F5. Eq. (18). */
-int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *F3_0, forcestab_real *F3_1, forcestab_real *F3_2, forcestab_real *F3_3, forcestab_real *F5_0, forcestab_real *F5_1, forcestab_real *F5_2, forcestab_real *F5_3, forcestab_real *F5_4, forcestab_real *F5_5)
+int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *F3_0, forcestab_real *F3_1,
+        forcestab_real *F3_2, forcestab_real *F3_3, forcestab_real *F5_0, forcestab_real *F5_1, forcestab_real *F5_2,
+        forcestab_real *F5_3, forcestab_real *F5_4, forcestab_real *F5_5)
 {
     int status = FORCESTAB_OK;
     if (!F3_0 || !F3_1 || !F3_2 || !F3_3 || !F5_0 || !F5_1 || !F5_2 || !F5_3 || !F5_4 || !F5_5) {
@@ -738,8 +788,12 @@ int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, for
     }
 }
 
-/* Every Hurwitz minor of F3 and F5; Liénard–Chipart needs Delta3_2, Delta5_2, Delta5_4 > 0 besides positive coefficients. Eq. (19). */
-int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *Delta3_1, forcestab_real *Delta3_2, forcestab_real *Delta3_3, forcestab_real *Delta5_1, forcestab_real *Delta5_2, forcestab_real *Delta5_3, forcestab_real *Delta5_4, forcestab_real *Delta5_5)
+/* Every Hurwitz minor of F3 and F5; Liénard–Chipart needs Delta3_2, Delta5_2, Delta5_4 > 0 besides positive
+   coefficients. Eq. (19). */
+int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *Delta3_1, forcestab_real *Delta3_2,
+        forcestab_real *Delta3_3, forcestab_real *Delta5_1, forcestab_real *Delta5_2, forcestab_real *Delta5_3,
+        forcestab_real *Delta5_4, forcestab_real *Delta5_5)
 {
     int status = FORCESTAB_OK;
     if (!Delta3_1 || !Delta3_2 || !Delta3_3 || !Delta5_1 || !Delta5_2 || !Delta5_3 || !Delta5_4 || !Delta5_5) {
@@ -1202,18 +1256,99 @@ int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forc
 
         *Delta3_1 = w0 + w1 + 1;
         *Delta3_2 = w19 + w2 + w5 + w7;
-        *Delta3_3 = alpha*w43 + s*w7 - w13*w39 + w19 + w20 + w22 + w23 + w24 + w25 - w26 - w28 + w29 + w30 + w31 + w32 + w33 + w34 + w35 + w36 + w37 + w38 + w40 + w41 + w42 + w44 + w45 + w46 + w47 + w6 + 3*w7;
+        *Delta3_3 = alpha*w43 + s*w7 - w13*w39 + w19 + w20 + w22 + w23 + w24 + w25 - w26 - w28 + w29 + w30 + w31 + w32
+                + w33 + w34 + w35 + w36 + w37 + w38 + w40 + w41 + w42 + w44 + w45 + w46 + w47 + w6 + 3*w7;
         *Delta5_1 = mu + w17 + w48 + w49;
-        *Delta5_2 = mu*w40 + mu*w56 + w12*w71 + 2*w50 + w52 + w53 + w54 + w55 + w56 + w57 + w59 + w60 - w61 - w62 + w63 + w64 + w65 + w66 + w67 + w68 + w69 + w70 + w72 + w73*w74 + w75*w76;
-        *Delta5_3 = alpha*w94 + f*w131 + mu*w101 + s*w120 + tau*w140 + v*w111*w13*w95 + w0*w81 + w0*w88 + w0*w89 + w0*w96 + w1*w89 + w10*w115 + w10*w136 + w10*w60 + 4*w10*w64 + w100*w12 + w101 - w102*w39 - w102 - w103 + w104 + w105 + w106 + w107 + w108*w92 + 6*w109 + w110*w82 + w111*w147 + w111*w31 - w111*w35 + w112 + w114 + w115*w116 + w115*w127 + 2*w116*w68 + w116*w69 - w118 - w119 + 3*w120 - w121*w83 + w123*w16 + w123*w34 + w124*w125 + w124*w145 - w126*w23 - w126*w24 + w128*w23 - w128*w38 + w128*w44 + w128*w6 + w129 + w13*w140 + w130*w141 - w130*w34 + w130*w37 + w131 + w133*w77 + w134*w17 + w136 + w137*w5 - w138 + w141*w94 + w142 + w143*w99 + w144 + w146*w40 + w146*w55 + w146*w56 + w148*w94 - w149*w39*w51 - w15*w90 + w150*w34 - w17*w54 + w17*w79 + w17*w86 + w22*w78 - w26*w78 + 6*w3*w63 + w30*w78 + w31*w78 + 6*w32*w51 + w32*w78 + w32*w90 + w33*w78 + w34*w78 + w35*w78 + w36*w78 + w37*w78 + w38*w78 - w38*w94 + w39*w72 + w4*w78 + w4*w98 + w43*w79 + w45*w78 - w47*w51 + w48*w96 + w5*w90 + w52*w73 + w54*w73 + 4*w57 + w59 - 2*w61 + w65*w71 + 2*w65 + 6*w67 + 6*w68 + 6*w70 + 8*w72 + w75*w84 + w77 + w79 + w80 + w81 + w82 + w83 + w84 + w85 + w86 + w87 + w88 + w89 + w9*w98 + w91*w93 + w97 + w99;
-        *Delta5_4 = 6*alpha*w104 + alpha*w116*w220 + alpha*w162*w93 + alpha*w168 + beta*w197 + f*w143*w171 - f*w190 + f*w235 - f*w244 + f*w247 + f*w257 - f*w259 + f*w261 + f*w262 + f*w269 + 6*f*w276 - f*w282 - f*w293 + f*w320 - mu*w15*w91 + mu*w174 + mu*w193 + mu*w199 + mu*w205 - mu*w217 - mu*w227 - mu*w230 - mu*w252 + mu*w258 - mu*w264 + s*w175*w179 - s*w180 + s*w257 - s*w269 + s*w310 + tau*w132*w137 + v*w10*w220 + v*w113*w141 + v*w127*w82 + v*w148*w171 + v*w156 + v*w168 + v*w286 - v*w75*w83 - w0*w150*w27 + w0*w164 + w0*w206 + w0*w225 + w0*w291 + w10*w123 + w10*w189*w21 + w10*w282 + w102*w139*w27 + w105*w29 - 2*w107*w24 + w108 + 4*w109*w201 + w11*w185 + w11*w280 + w110*w171 + w113*w116*w48 + w113*w125 + w116*w12*w198 + w116*w13*w172 - w116*w186 + w116*w235 + w116*w269 - w117*w163 + w119*w139 + w12*w122*w54 + w12*w194 + w12*w195 - w12*w218 + w12*w228 + 2*w12*w88 + w122*w23*w65 + w123*w133 + w123*w240*w8 - w123*w253 + w124*w66 + w125*w153*w175 + w127*w162*w50 + w129*w23 - w13*w194 - w13*w195 - w13*w218 + w13*w256*w90 + w132*w138 + w132*w301 + 12*w132*w64 + w132*w82 + w133*w135 + w133*w152 - w135*w149*w24 - w135*w226 + w135*w253 - w135*w277 - w137*w231 + w137*w253 + w137*w263 + w14*w175*w194 + w141*w194 + w141*w82 + w142*w308 + w143*w202 + w144*w213 - 12*w146*w248 + w148*w172 + w148*w198 - w150*w226 + w150*w231 - w150*w295 + w151*w210 + w151*w53 + w152 - w153*w49 + w155*w27 + w155 + w156*w213 - w157*w266 + w157 + w158 + w159*w27 + w159 - w160*w167 - w160*w222 - w161 + w162*w4 + w163*w8 + w163 + w164 + w165*w52 + w165*w54 + w165*w74 + w166*w2 + w166*w23 + w167*w191 - w167*w248 + w167*w290 - w169*w52 - w169*w54 - w17*w246 + w170*w48 + w172*w24 + w172*w25 - w172*w28 + w172*w33 + w174 + w176*w177 + w176*w209 + w176*w274 + w176*w287 + w177*w273 + w178*w261 + w178*w262 + w178*w271 - w179 + w18*w21*w81 + w18*w294 - w180 - w183 - w184*w24*w67 + w184*w281 + w184*w323 + w184*w324 + w184*w49 + w185*w2 - w188 - w190 + 32*w191*w75 + w193 + w194*w37 + w195*w22 - w195*w26 + w195*w37 - w196 + w198*w23*w48 + w199 + w200*w8 + w200 + w201*w82 + w202 - w203 + w204*w229 + w205 + w206 - w207*w307 - w208*w48 - w211*w212 + w211*w240 - w211*w283 + w214*w215 + w214*w238 + w219*w52 + w219*w54 + 2*w22*w79 + w221*w27 + w221 + w222*w223 - w222*w248 + w222*w298 + w224*w91 + w225*w231 + w225*w263 - w227 + w228*w74 + w229*w24 + w229*w25 - w229*w38 + w23*w270 + w23*w272 - w23*w275 + w23*w285 - w23*w301 - w230 - w232*w86 - w232*w87 + w233 + w235 + w237 + w238*w83 + 2*w239 + w24*w270 - w24*w285 - 12*w24*w3*w65 + 8*w240*w241 + w243 - w244 + w247 + 12*w249 + w250*w27 + w250 + w251*w48 - w252 - w253*w316 + w254*w52 + w254*w79 - 24*w255 + 4*w256*w61 + w257 + w258 + w259 + w260 + w261 + w262 - w263*w273 - w264 + 8*w265 - w267*w67 - w268 + w27*w303*w71 + w272*w44 + w272*w6 - w275*w30 - w277*w90 - 20*w278 + w279*w36 + 8*w281 + w284*w55 + w288*w67 + w289 + w29*w8*w81 + w291 + w292*w56 - w293 - w296*w74 + w297*w44 + w299*w300 + w299*w307 + w302*w83 - w304*w74 + w305*w74 + w306*w83 + 20*w309 + w31*w314 + w310 + w312 + w313 - w314*w32 + w315*w72 - w317*w56 + w318*w61 - w318*w65 + w319*w61 + w319*w62 + w320 + w322 - w38*w97 + w53*w91 + w56*w88 + w58*w81 + w63*w96 + w64*w91 + w76*w81;
-        *Delta5_5 = -alpha*w186*w24 + alpha*w340 - alpha*w349*w64 - f*w236*w245 - f*w243 - f*w322 + f*w333 - f*w350 + f*w364 + f*w374 + f*w386 + f*w389 - f*w414 + f*w418 + mu*s*w260 + mu*w13*w401 - mu*w191*w369 + mu*w348 + mu*w355 + mu*w357 - mu*w366 - mu*w381 - mu*w390 - (s*s*s*s)*w236 + s*w10*w186 + s*w113*w75 + 4*s*w239 + v*w12*w346 + v*w161*w238 + v*w245*w351 + w0*w122*w246 - w0*w245*w316 + w0*w335 + w0*w346 + w0*w412 + w1*w335 + w1*w358 - w10*w156*w317 + w10*w181*w253 + w10*w24*w416 + 40*w10*w324 + w10*w387 + w102*w124*w245 + w103*w315 + w104*w344 + w106*w331 + w11*w397 + w110*w339 + w112*w379 + w113*w25*w395 + w113*w345*w54 + w113*w398 + w116*w203*w75 - w116*w243 + w116*w28*w297 + w116*w368*w52 + w117*w132*w173 + w117*w388 + w117*w407 - 24*w12*w224*w27 + w12*w342 - w12*w378 - w12*w382 + w121*w339 - w122*w27*w383 + w122*w295*w78 + w125*w176*w27 + w125*w208 + w13*w279*w283 - w13*w342 + w13*w347*w409 - w13*w378 - w132*w27*w416 + w133*w208 + w133*w341 + w134*w169 + w134*w375 + w134*w406 + 24*w134*w42 + w141*w171*w24 + w141*w296 + 32*w141*w326 - 8*w141*w343 + w143*w346 - w145*w370 + w146*w23*w406 + w146*w31*w362 + w147*w361 + w148*w340 + w148*w360*w51 + w153*w276 - w156*w24*w75 + w156*w245*w52 - w156*w302 + w16*w397 + w160*w54*w91 + w161*w376 + w162*w326 - w162*w343 + w165*w86 + w165*w89 + w166*w21*w42 - w166*w384 + w169*w292 + w169*w405 - w170*w321 - w170*w410*w51 + w171*w283 - w171*w392 + w173*w209*w23 + w176*w417 + w177*w207 + w177*w271 - w178*w181*w27 - w178*w182 + w178*w335 - w178*w341 + w178*w364 + w178*w389 - w178*w411 + w181*w287 + w181*w353*w95 + w181*w365 + w181*w392 - w181*w410 - w183*w21 - w186*w27 + w187*w201*w267 + 16*w187*w245 + w188*w240 - w196*w21 - w198*w245*w74 + w198*w27*w66 + w198*w371*w44 + w198*w46*w51 - w2*w27*w393 + w203*w376 + w207*w215*w38 + w207*w253*w75 - w207*w263 + w207*w413 + w208*w394 + 48*w209*w3 + w21*w328 + w21*w332 + w210*w362 + 12*w212*w276 + w213*w286 + w215*w363 + w216*w337 + 64*w216*w75 + w217 + 24*w223*w371 + w23*w403 + w230*w266 - w233*w27 - 40*w234*w27 + 24*w234*w283 + w237*w245 + w238*w363 + w238*w375 + w24*w329 + w24*w336 + w24*w338 + w24*w367 - w241*w349 - 16*w242 - w245*w54*w84 + w245*w55*w79 + w245*w56*w81 - w249*w334 + w25*w336 + w25*w338 + w25*w367 - w253*w388 + 16*w255 + w263*w407 - w263*w54*w96 - w265*w347 - w266*w330 + w267*w88 + w268 + w27*w289 + 16*w27*w309 + w27*w312 + w27*w385 - w27*w79*w83 + w271*w365 + w271*w415 + w274*w373 + 32*w277 + w279*w345 - w279*w353 + w279*w399 + w280*w38 - 32*w283*w49 + w283*w61*w96 + 16*w284*w31 - w290*w337 + w292*w400 - w294*w55 + w297*w399 + 64*w298 - w299*w413 + w3*w337*w365 + w30*w393 + w300*w373 - w303*w347 + w304*w52 + w304*w54 - w304*w65 + w305*w62 + w306*w368 + w308*w334*w9 + w31*w342 + w311*w352 + w313 + w314*w45 + w316*w415 + w317*w83 + w321*w391 - w323*w347 + 24*w324 + w325*w326 - w325*w343 + w327*w52 + w327*w54 + w328 + w33*w403 + w330 + w331*w37*w51 + w331*w405 - w331*w61 + w331*w65 + w331*w79 + w332 + w333*w43 + w333 - w334*w93 + w335 + w342*w37 - 24*w343*w92 + w344*w80 + w346*w48 - w347*w383 + w348 - w350 - w351*w384 + 24*w352*w63 + w354*w38 + w355 + w357 + w358 + w359*w409 - w359*w81 + 8*w36*w88 + w360*w65 + w360*w74 + w361*w48*w95 + w363*w395 + w364 - w366 - w370*w48 + w372*w52 + w372*w65 - w373*w417 + w374 - w377*w391 - 8*w377 + w379*w41*w51 - w380*w402 - w381 - w382*w74 + w386 + w387*w75 + w389 - w390 + w394*w404 + w396*w402 + w396*w48 - 8*w398 + w400*w88 + w401*w74 + w402*w404 + w403*w44 + w403*w6 + w408*w61 - w408*w65 + w412 - w414 + w418 + 12*w42*w79 + w55*w89 + w56*w89;
+        *Delta5_2 = mu*w40 + mu*w56 + w12*w71 + 2*w50 + w52 + w53 + w54 + w55 + w56 + w57 + w59 + w60 - w61 - w62 + w63
+                + w64 + w65 + w66 + w67 + w68 + w69 + w70 + w72 + w73*w74 + w75*w76;
+        *Delta5_3 = alpha*w94 + f*w131 + mu*w101 + s*w120 + tau*w140 + v*w111*w13*w95 + w0*w81 + w0*w88 + w0*w89
+                + w0*w96 + w1*w89 + w10*w115 + w10*w136 + w10*w60 + 4*w10*w64 + w100*w12 + w101 - w102*w39 - w102 - w103
+                + w104 + w105 + w106 + w107 + w108*w92 + 6*w109 + w110*w82 + w111*w147 + w111*w31 - w111*w35 + w112
+                + w114 + w115*w116 + w115*w127 + 2*w116*w68 + w116*w69 - w118 - w119 + 3*w120 - w121*w83 + w123*w16
+                + w123*w34 + w124*w125 + w124*w145 - w126*w23 - w126*w24 + w128*w23 - w128*w38 + w128*w44 + w128*w6
+                + w129 + w13*w140 + w130*w141 - w130*w34 + w130*w37 + w131 + w133*w77 + w134*w17 + w136 + w137*w5 - w138
+                + w141*w94 + w142 + w143*w99 + w144 + w146*w40 + w146*w55 + w146*w56 + w148*w94 - w149*w39*w51 - w15*w90
+                + w150*w34 - w17*w54 + w17*w79 + w17*w86 + w22*w78 - w26*w78 + 6*w3*w63 + w30*w78 + w31*w78 + 6*w32*w51
+                + w32*w78 + w32*w90 + w33*w78 + w34*w78 + w35*w78 + w36*w78 + w37*w78 + w38*w78 - w38*w94 + w39*w72
+                + w4*w78 + w4*w98 + w43*w79 + w45*w78 - w47*w51 + w48*w96 + w5*w90 + w52*w73 + w54*w73 + 4*w57 + w59
+                - 2*w61 + w65*w71 + 2*w65 + 6*w67 + 6*w68 + 6*w70 + 8*w72 + w75*w84 + w77 + w79 + w80 + w81 + w82 + w83
+                + w84 + w85 + w86 + w87 + w88 + w89 + w9*w98 + w91*w93 + w97 + w99;
+        *Delta5_4 = 6*alpha*w104 + alpha*w116*w220 + alpha*w162*w93 + alpha*w168 + beta*w197 + f*w143*w171 - f*w190
+                + f*w235 - f*w244 + f*w247 + f*w257 - f*w259 + f*w261 + f*w262 + f*w269 + 6*f*w276 - f*w282 - f*w293
+                + f*w320 - mu*w15*w91 + mu*w174 + mu*w193 + mu*w199 + mu*w205 - mu*w217 - mu*w227 - mu*w230 - mu*w252
+                + mu*w258 - mu*w264 + s*w175*w179 - s*w180 + s*w257 - s*w269 + s*w310 + tau*w132*w137 + v*w10*w220
+                + v*w113*w141 + v*w127*w82 + v*w148*w171 + v*w156 + v*w168 + v*w286 - v*w75*w83 - w0*w150*w27 + w0*w164
+                + w0*w206 + w0*w225 + w0*w291 + w10*w123 + w10*w189*w21 + w10*w282 + w102*w139*w27 + w105*w29
+                - 2*w107*w24 + w108 + 4*w109*w201 + w11*w185 + w11*w280 + w110*w171 + w113*w116*w48 + w113*w125
+                + w116*w12*w198 + w116*w13*w172 - w116*w186 + w116*w235 + w116*w269 - w117*w163 + w119*w139
+                + w12*w122*w54 + w12*w194 + w12*w195 - w12*w218 + w12*w228 + 2*w12*w88 + w122*w23*w65 + w123*w133
+                + w123*w240*w8 - w123*w253 + w124*w66 + w125*w153*w175 + w127*w162*w50 + w129*w23 - w13*w194 - w13*w195
+                - w13*w218 + w13*w256*w90 + w132*w138 + w132*w301 + 12*w132*w64 + w132*w82 + w133*w135 + w133*w152
+                - w135*w149*w24 - w135*w226 + w135*w253 - w135*w277 - w137*w231 + w137*w253 + w137*w263 + w14*w175*w194
+                + w141*w194 + w141*w82 + w142*w308 + w143*w202 + w144*w213 - 12*w146*w248 + w148*w172 + w148*w198
+                - w150*w226 + w150*w231 - w150*w295 + w151*w210 + w151*w53 + w152 - w153*w49 + w155*w27 + w155
+                + w156*w213 - w157*w266 + w157 + w158 + w159*w27 + w159 - w160*w167 - w160*w222 - w161 + w162*w4
+                + w163*w8 + w163 + w164 + w165*w52 + w165*w54 + w165*w74 + w166*w2 + w166*w23 + w167*w191 - w167*w248
+                + w167*w290 - w169*w52 - w169*w54 - w17*w246 + w170*w48 + w172*w24 + w172*w25 - w172*w28 + w172*w33
+                + w174 + w176*w177 + w176*w209 + w176*w274 + w176*w287 + w177*w273 + w178*w261 + w178*w262 + w178*w271
+                - w179 + w18*w21*w81 + w18*w294 - w180 - w183 - w184*w24*w67 + w184*w281 + w184*w323 + w184*w324
+                + w184*w49 + w185*w2 - w188 - w190 + 32*w191*w75 + w193 + w194*w37 + w195*w22 - w195*w26 + w195*w37
+                - w196 + w198*w23*w48 + w199 + w200*w8 + w200 + w201*w82 + w202 - w203 + w204*w229 + w205 + w206
+                - w207*w307 - w208*w48 - w211*w212 + w211*w240 - w211*w283 + w214*w215 + w214*w238 + w219*w52 + w219*w54
+                + 2*w22*w79 + w221*w27 + w221 + w222*w223 - w222*w248 + w222*w298 + w224*w91 + w225*w231 + w225*w263
+                - w227 + w228*w74 + w229*w24 + w229*w25 - w229*w38 + w23*w270 + w23*w272 - w23*w275 + w23*w285
+                - w23*w301 - w230 - w232*w86 - w232*w87 + w233 + w235 + w237 + w238*w83 + 2*w239 + w24*w270 - w24*w285
+                - 12*w24*w3*w65 + 8*w240*w241 + w243 - w244 + w247 + 12*w249 + w250*w27 + w250 + w251*w48 - w252
+                - w253*w316 + w254*w52 + w254*w79 - 24*w255 + 4*w256*w61 + w257 + w258 + w259 + w260 + w261 + w262
+                - w263*w273 - w264 + 8*w265 - w267*w67 - w268 + w27*w303*w71 + w272*w44 + w272*w6 - w275*w30 - w277*w90
+                - 20*w278 + w279*w36 + 8*w281 + w284*w55 + w288*w67 + w289 + w29*w8*w81 + w291 + w292*w56 - w293
+                - w296*w74 + w297*w44 + w299*w300 + w299*w307 + w302*w83 - w304*w74 + w305*w74 + w306*w83 + 20*w309
+                + w31*w314 + w310 + w312 + w313 - w314*w32 + w315*w72 - w317*w56 + w318*w61 - w318*w65 + w319*w61
+                + w319*w62 + w320 + w322 - w38*w97 + w53*w91 + w56*w88 + w58*w81 + w63*w96 + w64*w91 + w76*w81;
+        *Delta5_5 = -alpha*w186*w24 + alpha*w340 - alpha*w349*w64 - f*w236*w245 - f*w243 - f*w322 + f*w333 - f*w350
+                + f*w364 + f*w374 + f*w386 + f*w389 - f*w414 + f*w418 + mu*s*w260 + mu*w13*w401 - mu*w191*w369 + mu*w348
+                + mu*w355 + mu*w357 - mu*w366 - mu*w381 - mu*w390 - (s*s*s*s)*w236 + s*w10*w186 + s*w113*w75 + 4*s*w239
+                + v*w12*w346 + v*w161*w238 + v*w245*w351 + w0*w122*w246 - w0*w245*w316 + w0*w335 + w0*w346 + w0*w412
+                + w1*w335 + w1*w358 - w10*w156*w317 + w10*w181*w253 + w10*w24*w416 + 40*w10*w324 + w10*w387
+                + w102*w124*w245 + w103*w315 + w104*w344 + w106*w331 + w11*w397 + w110*w339 + w112*w379 + w113*w25*w395
+                + w113*w345*w54 + w113*w398 + w116*w203*w75 - w116*w243 + w116*w28*w297 + w116*w368*w52 + w117*w132*w173
+                + w117*w388 + w117*w407 - 24*w12*w224*w27 + w12*w342 - w12*w378 - w12*w382 + w121*w339 - w122*w27*w383
+                + w122*w295*w78 + w125*w176*w27 + w125*w208 + w13*w279*w283 - w13*w342 + w13*w347*w409 - w13*w378
+                - w132*w27*w416 + w133*w208 + w133*w341 + w134*w169 + w134*w375 + w134*w406 + 24*w134*w42
+                + w141*w171*w24 + w141*w296 + 32*w141*w326 - 8*w141*w343 + w143*w346 - w145*w370 + w146*w23*w406
+                + w146*w31*w362 + w147*w361 + w148*w340 + w148*w360*w51 + w153*w276 - w156*w24*w75 + w156*w245*w52
+                - w156*w302 + w16*w397 + w160*w54*w91 + w161*w376 + w162*w326 - w162*w343 + w165*w86 + w165*w89
+                + w166*w21*w42 - w166*w384 + w169*w292 + w169*w405 - w170*w321 - w170*w410*w51 + w171*w283 - w171*w392
+                + w173*w209*w23 + w176*w417 + w177*w207 + w177*w271 - w178*w181*w27 - w178*w182 + w178*w335 - w178*w341
+                + w178*w364 + w178*w389 - w178*w411 + w181*w287 + w181*w353*w95 + w181*w365 + w181*w392 - w181*w410
+                - w183*w21 - w186*w27 + w187*w201*w267 + 16*w187*w245 + w188*w240 - w196*w21 - w198*w245*w74
+                + w198*w27*w66 + w198*w371*w44 + w198*w46*w51 - w2*w27*w393 + w203*w376 + w207*w215*w38 + w207*w253*w75
+                - w207*w263 + w207*w413 + w208*w394 + 48*w209*w3 + w21*w328 + w21*w332 + w210*w362 + 12*w212*w276
+                + w213*w286 + w215*w363 + w216*w337 + 64*w216*w75 + w217 + 24*w223*w371 + w23*w403 + w230*w266
+                - w233*w27 - 40*w234*w27 + 24*w234*w283 + w237*w245 + w238*w363 + w238*w375 + w24*w329 + w24*w336
+                + w24*w338 + w24*w367 - w241*w349 - 16*w242 - w245*w54*w84 + w245*w55*w79 + w245*w56*w81 - w249*w334
+                + w25*w336 + w25*w338 + w25*w367 - w253*w388 + 16*w255 + w263*w407 - w263*w54*w96 - w265*w347
+                - w266*w330 + w267*w88 + w268 + w27*w289 + 16*w27*w309 + w27*w312 + w27*w385 - w27*w79*w83 + w271*w365
+                + w271*w415 + w274*w373 + 32*w277 + w279*w345 - w279*w353 + w279*w399 + w280*w38 - 32*w283*w49
+                + w283*w61*w96 + 16*w284*w31 - w290*w337 + w292*w400 - w294*w55 + w297*w399 + 64*w298 - w299*w413
+                + w3*w337*w365 + w30*w393 + w300*w373 - w303*w347 + w304*w52 + w304*w54 - w304*w65 + w305*w62
+                + w306*w368 + w308*w334*w9 + w31*w342 + w311*w352 + w313 + w314*w45 + w316*w415 + w317*w83 + w321*w391
+                - w323*w347 + 24*w324 + w325*w326 - w325*w343 + w327*w52 + w327*w54 + w328 + w33*w403 + w330
+                + w331*w37*w51 + w331*w405 - w331*w61 + w331*w65 + w331*w79 + w332 + w333*w43 + w333 - w334*w93 + w335
+                + w342*w37 - 24*w343*w92 + w344*w80 + w346*w48 - w347*w383 + w348 - w350 - w351*w384 + 24*w352*w63
+                + w354*w38 + w355 + w357 + w358 + w359*w409 - w359*w81 + 8*w36*w88 + w360*w65 + w360*w74 + w361*w48*w95
+                + w363*w395 + w364 - w366 - w370*w48 + w372*w52 + w372*w65 - w373*w417 + w374 - w377*w391 - 8*w377
+                + w379*w41*w51 - w380*w402 - w381 - w382*w74 + w386 + w387*w75 + w389 - w390 + w394*w404 + w396*w402
+                + w396*w48 - 8*w398 + w400*w88 + w401*w74 + w402*w404 + w403*w44 + w403*w6 + w408*w61 - w408*w65 + w412
+                - w414 + w418 + 12*w42*w79 + w55*w89 + w56*w89;
         return FORCESTAB_OK;
     }
 }
 
-/* Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder. Eq. (19): the terms free of s, then any s. */
-int forcestab_cooperating_stable_prepare(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_cooperating_stable_prepared *prepared)
+/* Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder. Eq. (19): the terms free of
+   s, then any s. */
+int forcestab_cooperating_stable_prepare(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_cooperating_stable_prepared *prepared)
 {
     int status = FORCESTAB_OK;
     if (!prepared) return FORCESTAB_ENULL;
@@ -1278,7 +1413,8 @@ int forcestab_cooperating_stable_prepare(forcestab_real alpha, forcestab_real be
         const forcestab_real w46 = beta*w45;
         const forcestab_real w47 = 4*alpha;
         const forcestab_real w48 = w16*w27;
-        const forcestab_real w49 = mu*w28 + mu*w29 + mu*w30 + tau*w48 + w11*w36 + 2*w11*w44 + w25*w41 + w25 + w26 + w27 + w29 + w30 + w31 + w32 + w33 + w34 + w35 + w38 + w39 + w40 + 2*w42*w9 + 2*w43*w8 + w46*w47;
+        const forcestab_real w49 = mu*w28 + mu*w29 + mu*w30 + tau*w48 + w11*w36 + 2*w11*w44 + w25*w41 + w25 + w26 + w27
+                + w29 + w30 + w31 + w32 + w33 + w34 + w35 + w38 + w39 + w40 + 2*w42*w9 + 2*w43*w8 + w46*w47;
         const forcestab_real w53 = (tau*tau*tau);
         const forcestab_real w54 = beta*w53;
         const forcestab_real w56 = w5*w7;
@@ -1637,7 +1773,8 @@ int forcestab_cooperating_stable_prepare(forcestab_real alpha, forcestab_real be
     return FORCESTAB_OK;
 }
 
-int forcestab_cooperating_stable_evaluate(const forcestab_cooperating_stable_prepared *prepared, forcestab_real s, forcestab_real *stable)
+int forcestab_cooperating_stable_evaluate(const forcestab_cooperating_stable_prepared *prepared, forcestab_real s,
+        forcestab_real *stable)
 {
     int status = FORCESTAB_OK;
     if (!prepared || !stable) {
@@ -1957,14 +2094,54 @@ int forcestab_cooperating_stable_evaluate(const forcestab_cooperating_stable_pre
         const forcestab_real w289 = w1*w60;
         const forcestab_real w300 = s*w60;
         const forcestab_real w301 = w134*w60;
-        const forcestab_real w304 = alpha*w143 + alpha*w217*w286 + alpha*w270*w67 + alpha*w275 + alpha*w82 + 4*beta*w255 + f*w192 + f*w209 + f*w226 + f*w233 + f*w236 + f*w238 + f*w239 + f*w258 + f*w262 + f*w264 + f*w269 + f*w295 + 8*mu*w139*w67 + mu*w140 + mu*w168*w245 + mu*w248 + s*w168*w259 + s*w218*w8 + s*w238 + s*w239 + s*w251*w99 + s*w264 + s*w288 + s*w297*w30 + tau*w256*w93 + tau*w58*w84 + v*w11*w52*w60 + v*w212 + v*w275 + w0*w114*w168 + w0*w26*w261*w47 + w0*w294 + w0*w303 + w1*w303 + w10*w265*w43 + 12*w10*w31 + w10*w82 + w100*w150*w161 + w100*w263 + w100*w266 + w100*w283 + w101 + 8*w103*w15*w16 + w105*w13 + w105*w16 + w11*w198 + w11*w276 + w11*w278*w43 + w11*w294 + w110*w13*w67 + w110*w289 + w114*w59 + 6*w12*w181 + w121*w67 + w122*w228 + w122*w230 + w122*w253 + w122*w285 + w123*w284 + w123*w299*w58 + w124*w299 + w124*w8 + w127*w13*w58 + w129*w251 + w13*w218 + w13*w254 + w131 + w132 + w135*w162 + w137*w265 + w137*w302*w60 + 16*w139*w43 + w14*w226 + w14*w235 + w140 + w144*w275 + w144*w280 + w144*w281 + w145*w245 + w15*w282 + w15*w84 + w150*w249 + w150*w94 + w153*w240 + w153*w277 + w158*w244 + w158*w274*w53 + w16*w254 + 6*w16*w255 + 16*w161*w168*w56 + w161*w212 + w161*w275 + w161*w280 + w161*w281 + w164*w58 + w166*w279 + w168*w201 + 12*w168*w38 + 4*w168*w39 + w168*w93 + w169*w33 + w169*w42 + w17*w217 + w170 + w180*w26 + w181*w187 + w184*w257 + w184*w289 + w185 + w192 + w196*w23 + w2*w226 + w201*w90 + w202*w67 + w204 + w209 + 12*w214*w26*w69 + w219 + w226 + w228*w58 + w228 + w23*w287 + w230*w58 + w230 + w231*w5 + w231 + w232*w286 + w232*w56 + w233 + w234*w259 + w235 + w236 + w238 + w239 + w24*w287 + w240*w241 + w240*w242 + w240*w99 + w241 + w242*w67 + w242*w9 + w243*w63 + w243 + w244*w9 + w245*w297 + w246*w43 + w246 + w247*w43 + w247 + w248*w63 + w248 + w249*w265*w63 + w249*w268 + 8*w249*w31 + w250*w58 + w250 + w252*w58 + w252 + w253 + 8*w256*w267 + w256*w53*w82 + w257*w274 + w257*w278 + w257*w291*w7 + w257*w93 + w258 + w26*w272 + w26*w273 + w26*w290 + w26*w296 + 20*w26*w8*w9 + w260 + 8*w261*w34 + w262 + w263*w5 + w263 + w264 + w265*w40 + w266 + 24*w267*w58 + w269 + w27*w272 + w27*w273 + w27*w290 + w27*w296 + w271*w67 + w271 + w276*w45 + w279*w52 + w283*w298 + w284*w291 + w285*w58 + w288 + w292*w293 + w293*w301 + w293*w31 + w295 + w300*w97 + w300*w98 + w301*w302 + w37*w47*w53 + 12*w37*w9 + 8*w48 + 16*w58*w79 + w69*w94*w99 + w86 + w88;
-        const forcestab_real w305 = -w102 - w106 - w108 - w111 - w112 - w113 - w115 - w117 - w120 - w121 - w125 - w126 - w128 - w130 - w133 - w136 - w138 - w141 - w142 - w146 - w148 - w149 - w152 - w154 - w155 - w157 - w159 - w163 - w165 - w167 - w171 - w173 - w174 - w175 - w177 - w178 - w179 - w182 - w183 - w186 - w188 - w189 - w193 - w194 - w195 - w197 - w199 - w203 - w205 - w206 - w207 - w208 - w210 - w213 - w215 - w216 - w220 - w221 - w223 - w224 - w225 + w304 - w55 - w57 - w62 - w65 - w66 - w68 - w72 - w74 - w75 - w76 - w78 - w80 - w83 - w85 - w87 - w89 - w92 - w95 - w97 - w98;
-        const forcestab_real w306 = FORCESTAB_R(608.0)*FORCESTAB_UNIT_ROUNDOFF*(w102 + w106 + w108 + w111 + w112 + w113 + w115 + w117 + w120 + w121 + w125 + w126 + w128 + w130 + w133 + w136 + w138 + w141 + w142 + w146 + w148 + w149 + w152 + w154 + w155 + w157 + w159 + w163 + w165 + w167 + w171 + w173 + w174 + w175 + w177 + w178 + w179 + w182 + w183 + w186 + w188 + w189 + w193 + w194 + w195 + w197 + w199 + w203 + w205 + w206 + w207 + w208 + w210 + w213 + w215 + w216 + w220 + w221 + w223 + w224 + w225 + w304 + w55 + w57 + w62 + w65 + w66 + w68 + w72 + w74 + w75 + w76 + w78 + w80 + w83 + w85 + w87 + w89 + w92 + w95 + w97 + w98);
+        const forcestab_real w304 = alpha*w143 + alpha*w217*w286 + alpha*w270*w67 + alpha*w275 + alpha*w82 + 4*beta*w255
+                + f*w192 + f*w209 + f*w226 + f*w233 + f*w236 + f*w238 + f*w239 + f*w258 + f*w262 + f*w264 + f*w269
+                + f*w295 + 8*mu*w139*w67 + mu*w140 + mu*w168*w245 + mu*w248 + s*w168*w259 + s*w218*w8 + s*w238 + s*w239
+                + s*w251*w99 + s*w264 + s*w288 + s*w297*w30 + tau*w256*w93 + tau*w58*w84 + v*w11*w52*w60 + v*w212
+                + v*w275 + w0*w114*w168 + w0*w26*w261*w47 + w0*w294 + w0*w303 + w1*w303 + w10*w265*w43 + 12*w10*w31
+                + w10*w82 + w100*w150*w161 + w100*w263 + w100*w266 + w100*w283 + w101 + 8*w103*w15*w16 + w105*w13
+                + w105*w16 + w11*w198 + w11*w276 + w11*w278*w43 + w11*w294 + w110*w13*w67 + w110*w289 + w114*w59
+                + 6*w12*w181 + w121*w67 + w122*w228 + w122*w230 + w122*w253 + w122*w285 + w123*w284 + w123*w299*w58
+                + w124*w299 + w124*w8 + w127*w13*w58 + w129*w251 + w13*w218 + w13*w254 + w131 + w132 + w135*w162
+                + w137*w265 + w137*w302*w60 + 16*w139*w43 + w14*w226 + w14*w235 + w140 + w144*w275 + w144*w280
+                + w144*w281 + w145*w245 + w15*w282 + w15*w84 + w150*w249 + w150*w94 + w153*w240 + w153*w277 + w158*w244
+                + w158*w274*w53 + w16*w254 + 6*w16*w255 + 16*w161*w168*w56 + w161*w212 + w161*w275 + w161*w280
+                + w161*w281 + w164*w58 + w166*w279 + w168*w201 + 12*w168*w38 + 4*w168*w39 + w168*w93 + w169*w33
+                + w169*w42 + w17*w217 + w170 + w180*w26 + w181*w187 + w184*w257 + w184*w289 + w185 + w192 + w196*w23
+                + w2*w226 + w201*w90 + w202*w67 + w204 + w209 + 12*w214*w26*w69 + w219 + w226 + w228*w58 + w228
+                + w23*w287 + w230*w58 + w230 + w231*w5 + w231 + w232*w286 + w232*w56 + w233 + w234*w259 + w235 + w236
+                + w238 + w239 + w24*w287 + w240*w241 + w240*w242 + w240*w99 + w241 + w242*w67 + w242*w9 + w243*w63
+                + w243 + w244*w9 + w245*w297 + w246*w43 + w246 + w247*w43 + w247 + w248*w63 + w248 + w249*w265*w63
+                + w249*w268 + 8*w249*w31 + w250*w58 + w250 + w252*w58 + w252 + w253 + 8*w256*w267 + w256*w53*w82
+                + w257*w274 + w257*w278 + w257*w291*w7 + w257*w93 + w258 + w26*w272 + w26*w273 + w26*w290 + w26*w296
+                + 20*w26*w8*w9 + w260 + 8*w261*w34 + w262 + w263*w5 + w263 + w264 + w265*w40 + w266 + 24*w267*w58 + w269
+                + w27*w272 + w27*w273 + w27*w290 + w27*w296 + w271*w67 + w271 + w276*w45 + w279*w52 + w283*w298
+                + w284*w291 + w285*w58 + w288 + w292*w293 + w293*w301 + w293*w31 + w295 + w300*w97 + w300*w98
+                + w301*w302 + w37*w47*w53 + 12*w37*w9 + 8*w48 + 16*w58*w79 + w69*w94*w99 + w86 + w88;
+        const forcestab_real w305 = -w102 - w106 - w108 - w111 - w112 - w113 - w115 - w117 - w120 - w121 - w125 - w126
+                - w128 - w130 - w133 - w136 - w138 - w141 - w142 - w146 - w148 - w149 - w152 - w154 - w155 - w157 - w159
+                - w163 - w165 - w167 - w171 - w173 - w174 - w175 - w177 - w178 - w179 - w182 - w183 - w186 - w188 - w189
+                - w193 - w194 - w195 - w197 - w199 - w203 - w205 - w206 - w207 - w208 - w210 - w213 - w215 - w216 - w220
+                - w221 - w223 - w224 - w225 + w304 - w55 - w57 - w62 - w65 - w66 - w68 - w72 - w74 - w75 - w76 - w78
+                - w80 - w83 - w85 - w87 - w89 - w92 - w95 - w97 - w98;
+        const forcestab_real w306 = FORCESTAB_R(608.0)*FORCESTAB_UNIT_ROUNDOFF
+                *(w102 + w106 + w108 + w111 + w112 + w113 + w115 + w117 + w120 + w121 + w125 + w126 + w128 + w130 + w133
+                + w136 + w138 + w141 + w142 + w146 + w148 + w149 + w152 + w154 + w155 + w157 + w159 + w163 + w165 + w167
+                + w171 + w173 + w174 + w175 + w177 + w178 + w179 + w182 + w183 + w186 + w188 + w189 + w193 + w194 + w195
+                + w197 + w199 + w203 + w205 + w206 + w207 + w208 + w210 + w213 + w215 + w216 + w220 + w221 + w223 + w224
+                + w225 + w304 + w55 + w57 + w62 + w65 + w66 + w68 + w72 + w74 + w75 + w76 + w78 + w80 + w83 + w85 + w87
+                + w89 + w92 + w95 + w97 + w98);
         const forcestab_real w308 = f + s;
         const forcestab_real w313 = w116 + w118 + w3;
         const forcestab_real w315 = mu + w227 + w229 + w41 + w43 + w63;
 
-        *stable = (((w20 < -w21) || (w305 < -w306) || (w50 < -w51)) ? (0) : ((((w20 > w21) && (w305 > w306) && (w50 > w51) && (s > s*w307) && (tau > tau*w307) && (w309 > w309*w310) && (w313 > w312*w313) && (w314 > w310*w314) && (w316 > FORCESTAB_R(22.0)*FORCESTAB_UNIT_ROUNDOFF*w316) && (w45 > FORCESTAB_R(6.0)*FORCESTAB_UNIT_ROUNDOFF*w45) && (w311 > w312*(w311 + 1) - 1) && (w308 > FORCESTAB_R(8.0)*FORCESTAB_UNIT_ROUNDOFF*(w308 + 1) - 1) && (w315 > FORCESTAB_R(18.0)*FORCESTAB_UNIT_ROUNDOFF*(w315 + 2) - 2)) ? (1) : (FORCESTAB_NAN))));
+        *stable = (((w20 < -w21) || (w305 < -w306) || (w50 < -w51)) ? (0)
+                : ((((w20 > w21) && (w305 > w306) && (w50 > w51) && (s > s*w307) && (tau > tau*w307)
+                && (w309 > w309*w310) && (w313 > w312*w313) && (w314 > w310*w314)
+                && (w316 > FORCESTAB_R(22.0)*FORCESTAB_UNIT_ROUNDOFF*w316)
+                && (w45 > FORCESTAB_R(6.0)*FORCESTAB_UNIT_ROUNDOFF*w45) && (w311 > w312*(w311 + 1) - 1)
+                && (w308 > FORCESTAB_R(8.0)*FORCESTAB_UNIT_ROUNDOFF*(w308 + 1) - 1)
+                && (w315 > FORCESTAB_R(18.0)*FORCESTAB_UNIT_ROUNDOFF*(w315 + 2) - 2)) ? (1) : (FORCESTAB_NAN))));
         if (isnan(*stable)) {
             *stable = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
@@ -1974,7 +2151,8 @@ int forcestab_cooperating_stable_evaluate(const forcestab_cooperating_stable_pre
 }
 
 /* Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder. Eq. (19). */
-int forcestab_cooperating_stable(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *stable)
+int forcestab_cooperating_stable(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *stable)
 {
     int status = FORCESTAB_OK;
     if (!stable) {
@@ -2007,8 +2185,12 @@ int forcestab_cooperating_stable(forcestab_real alpha, forcestab_real beta, forc
     }
 }
 
-/* Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper assumes); S* without a quotient by q2. Eq. (19)-(20). */
-int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *s_delta2, forcestab_real *D)
+/* Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of
+   the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper
+   assumes); S* without a quotient by q2. Eq. (19)-(20). */
+int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcestab_real f, forcestab_real v,
+        forcestab_real tau, forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *s_delta2,
+        forcestab_real *D)
 {
     int status = FORCESTAB_OK;
     if (!sstar || !sstar_delta4 || !s_delta2 || !D) {
@@ -2105,7 +2287,10 @@ int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcest
         const forcestab_real w65 = w0*w12;
         const forcestab_real w66 = w19*w59;
         const forcestab_real w67 = 2*w2;
-        const forcestab_real w68 = mu*w2*w41*w47 - mu*w37*w55 - mu*w44 + mu*w49 - v*w34*w42 + v*w57*w61 - w12*w58*w63 + w12*w66 - w17*w52 + 8*w21*w47 - w23*w42*w8 + w28*w59 + w34*w45 - w35*w43*w50 - w37*w50*w60 + 2*w37*w59 - w44 + w46*w50 + 4*w46 + w48*w50 + w49 + w51*w52 - w52*w60 + w52*w64 + w52*w65 - w54*w55 + w56*w57 + w58*w59 - w62*w63 + w66*w67;
+        const forcestab_real w68 = mu*w2*w41*w47 - mu*w37*w55 - mu*w44 + mu*w49 - v*w34*w42 + v*w57*w61 - w12*w58*w63
+                + w12*w66 - w17*w52 + 8*w21*w47 - w23*w42*w8 + w28*w59 + w34*w45 - w35*w43*w50 - w37*w50*w60 + 2*w37*w59
+                - w44 + w46*w50 + 4*w46 + w48*w50 + w49 + w51*w52 - w52*w60 + w52*w64 + w52*w65 - w54*w55 + w56*w57
+                + w58*w59 - w62*w63 + w66*w67;
         const forcestab_real w69 = mu*w32;
         const forcestab_real w70 = f*mu;
         const forcestab_real w71 = w70*w9;
@@ -2117,10 +2302,16 @@ int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcest
         const forcestab_real w77 = -w1*w35;
         const forcestab_real w78 = w15*w2;
         const forcestab_real w79 = mu*w33;
-        const int w80 = f*w25 - f*w76 + f*w78 + w1*w13 + w1*w26 - w1*w79 + w10*w32 + w10 + w11*w9 + w13 + w2*w69 + 2*w20 + w21 + w22*w9 + w25 + w26 - w35*w9 + w37*w61 - w40 + w62 - w71 - w72 + w73 + w76 + w77 + w78 - w79*w9 > 0;
+        const int w80 = f*w25 - f*w76 + f*w78 + w1*w13 + w1*w26 - w1*w79 + w10*w32 + w10 + w11*w9 + w13 + w2*w69 + 2*w20
+                + w21 + w22*w9 + w25 + w26 - w35*w9 + w37*w61 - w40 + w62 - w71 - w72 + w73 + w76 + w77 + w78 - w79*w9
+                > 0;
         const int w81 = w68 >= 0;
         const int w82 = (w75) && (w80) && (w81);
-        const forcestab_real w83 = ((w80) ? ((((w75) && (w81)) ? ((-f*w16 - f*w18 - f*w29 + mu*w17 + mu*w40 + w1*w14 + w1*w27 - w1*w7 + w10*w39 + w11 + w14 + w15*w20 - w16*w33 - w18*w33 - 4*w2*w32 + w2*w8 + 4*w20 + 4*w21*w9 + w22 + w25*w35 + 2*w25 + w27 + w29 + 4*w31 + w34*w9 + 2*w36 + w37*w38 - w7*w9)/((w82) ? (w74 + FORCESTAB_SQRT(((w82) ? (w68) : (1)))) : (1))) : (FORCESTAB_INF))) : (0));
+        const forcestab_real w83 = ((w80) ? ((((w75) && (w81))
+                ? ((-f*w16 - f*w18 - f*w29 + mu*w17 + mu*w40 + w1*w14 + w1*w27 - w1*w7 + w10*w39 + w11 + w14 + w15*w20
+                - w16*w33 - w18*w33 - 4*w2*w32 + w2*w8 + 4*w20 + 4*w21*w9 + w22 + w25*w35 + 2*w25 + w27 + w29 + 4*w31
+                + w34*w9 + 2*w36 + w37*w38 - w7*w9)/((w82) ? (w74 + FORCESTAB_SQRT(((w82) ? (w68) : (1)))) : (1)))
+                : (FORCESTAB_INF))) : (0));
         const forcestab_real w84 = (FORCESTAB_R(1.0)/w50);
         const forcestab_real w85 = (FORCESTAB_R(1.0)/mu);
         const forcestab_real w86 = w55*w85;
@@ -2131,13 +2322,16 @@ int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcest
         *sstar = FORCESTAB_FMIN(w6, w83);
         *sstar_delta4 = w83;
         *s_delta2 = w6;
-        *D = -f*w3*w56 + w0*w87 + w0*w89 - w1*w41*w84 - w1*w87 - w12*w35*w4 + w12*w89 - w17 + w2*w87 - 4*w24*w85 + 2*w24 + w28 + w29*w84 + w29*w85 + w33 - w38*w85*w9 - w4*w86 + w4*w88 - w5*w60 - w5*w86 + w5*w88 + w51 + w55*w84 - w60 + w61*w9 + w64 + w65 + w67*w89 + w77 + w86;
+        *D = -f*w3*w56 + w0*w87 + w0*w89 - w1*w41*w84 - w1*w87 - w12*w35*w4 + w12*w89 - w17 + w2*w87 - 4*w24*w85 + 2*w24
+                + w28 + w29*w84 + w29*w85 + w33 - w38*w85*w9 - w4*w86 + w4*w88 - w5*w60 - w5*w86 + w5*w88 + w51
+                + w55*w84 - w60 + w61*w9 + w64 + w65 + w67*w89 + w77 + w86;
         return FORCESTAB_OK;
     }
 }
 
 /* Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead. Eq. (21). */
-int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *sstar_small_tau)
+int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f, forcestab_real v, forcestab_real tau,
+        forcestab_real *sstar_small_tau)
 {
     int status = FORCESTAB_OK;
     if (!sstar_small_tau) {
@@ -2166,7 +2360,8 @@ int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f
 }
 
 /* Limit gain S* and D for kF -> 0 (beta = 0). Eq. (23). */
-int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, forcestab_real v, forcestab_real tau, forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *D)
+int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, forcestab_real v, forcestab_real tau,
+        forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *D)
 {
     int status = FORCESTAB_OK;
     if (!sstar || !sstar_delta4 || !D) {
@@ -2216,11 +2411,14 @@ int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, for
         const forcestab_real w22 = (tau*tau*tau*tau)*w21;
         const forcestab_real w23 = 2*w11;
         const forcestab_real w24 = w20*w21;
-        const forcestab_real w25 = (alpha*alpha*alpha*alpha)*w22 - mu*w14*w20 + mu*w19 + 2*v*w0*w24 + v*w22*w23 + w0*w22*w6 - w16*w20 + w18*w21 + w19 + w23*w24;
+        const forcestab_real w25 = (alpha*alpha*alpha*alpha)*w22 - mu*w14*w20 + mu*w19 + 2*v*w0*w24 + v*w22*w23
+                + w0*w22*w6 - w16*w20 + w18*w21 + w19 + w23*w24;
         const forcestab_real w26 = alpha*w13;
         const forcestab_real w27 = mu*w26 + v*w12 + w1*w7 + w17 + 2*w26 + w4*w9;
         const int w28 = (w25 >= 0) && (w27 > 0);
-        const forcestab_real w29 = ((w28) ? ((tau*w16 + w0*w10 + w0*w13*w15 + w1*w8 + w10*w2 + w11*w12 + w13*w14 + 2*w17 + w2*w7*w9 + 4*w4 + 2*w5 + w8)/((w28) ? (w27 + FORCESTAB_SQRT(((w28) ? (w25) : (1)))) : (1))) : (FORCESTAB_INF));
+        const forcestab_real w29 = ((w28) ? ((tau*w16 + w0*w10 + w0*w13*w15 + w1*w8 + w10*w2 + w11*w12 + w13*w14 + 2*w17
+                + w2*w7*w9 + 4*w4 + 2*w5 + w8)/((w28) ? (w27 + FORCESTAB_SQRT(((w28) ? (w25) : (1)))) : (1)))
+                : (FORCESTAB_INF));
         const forcestab_real w30 = alpha + v;
 
         *sstar = FORCESTAB_FMIN(w29, alpha*w3 + v*w3 + w0 + w1 + w2);
@@ -2231,7 +2429,9 @@ int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, for
 }
 
 /* Critical position gain k_p*(T) in the table's quantities (first-order delay model, b = 0). Eq. (20), (16). */
-int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real M0, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_star)
+int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real k, forcestab_real M0, forcestab_real kV, forcestab_real kF, forcestab_real T,
+        forcestab_real *kp_star)
 {
     int status = FORCESTAB_OK;
     if (!kp_star) {
@@ -2248,24 +2448,32 @@ int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcesta
     else if (!(isfinite(kF) && kF >= 0)) status = 8;
     else if (!(isfinite(T) && T >= 0)) status = 9;
 #if FORCESTAB_REAL_IS_FLOAT
-    else if (!((C1 >= (FORCESTAB_R(11.0)/FORCESTAB_R(12500.0))) && (C1 <= (FORCESTAB_R(99.0)/FORCESTAB_R(12500.0))))) status = 10;
+    else if (!((C1 >= (FORCESTAB_R(11.0)/FORCESTAB_R(12500.0)))
+            && (C1 <= (FORCESTAB_R(99.0)/FORCESTAB_R(12500.0))))) status = 10;
 #else
-    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0))) && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 10;
+    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 10;
 #endif
 #if FORCESTAB_REAL_IS_FLOAT
-    else if (!((C2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(50000.0))) && (C2 <= (FORCESTAB_R(9.0)/FORCESTAB_R(50000.0))))) status = 11;
+    else if (!((C2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(50000.0)))
+            && (C2 <= (FORCESTAB_R(9.0)/FORCESTAB_R(50000.0))))) status = 11;
 #else
-    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0))) && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 11;
+    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
+            && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 11;
 #endif
 #if FORCESTAB_REAL_IS_FLOAT
-    else if (!((rho >= (FORCESTAB_R(49.0)/FORCESTAB_R(500000.0))) && (rho <= (FORCESTAB_R(441.0)/FORCESTAB_R(500000.0))))) status = 12;
+    else if (!((rho >= (FORCESTAB_R(49.0)/FORCESTAB_R(500000.0)))
+            && (rho <= (FORCESTAB_R(441.0)/FORCESTAB_R(500000.0))))) status = 12;
 #else
-    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0))) && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 12;
+    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 12;
 #endif
 #if FORCESTAB_REAL_IS_FLOAT
-    else if (!((J >= (FORCESTAB_R(29.0)/FORCESTAB_R(12500000.0))) && (J <= (FORCESTAB_R(261.0)/FORCESTAB_R(12500000.0))))) status = 13;
+    else if (!((J >= (FORCESTAB_R(29.0)/FORCESTAB_R(12500000.0)))
+            && (J <= (FORCESTAB_R(261.0)/FORCESTAB_R(12500000.0))))) status = 13;
 #else
-    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0))) && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 13;
+    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
+            && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 13;
 #endif
 #if FORCESTAB_REAL_IS_FLOAT
     else if (!((k >= (FORCESTAB_R(333333.0)/FORCESTAB_R(10.0))) && (k <= 300000))) status = 14;
@@ -2288,7 +2496,8 @@ int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcesta
     else if (!(kF <= 100)) status = 17;
 #endif
 #if FORCESTAB_REAL_IS_FLOAT
-    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (T <= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))))) status = 18;
+    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (T <= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))))) status =
+            18;
 #else
     else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (T <= 1000000))) status = 18;
 #endif
@@ -2426,7 +2635,13 @@ int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcesta
         const forcestab_real w125 = w78*w89;
         const forcestab_real w126 = w125*w81;
         const forcestab_real w127 = k*w112;
-        const forcestab_real w128 = (C1*C1*C1*C1)*w124*w126*w65 + (C2*C2*C2*C2)*w79*w82 - C2*w111*w117*w118*w95 + C2*w126*w127*w45 - k*w20*w45*w49*w53 + kV*w102*w107*w117*w79*w84 + (rho*rho*rho*rho*rho*rho*rho*rho)*w79*w97 - 4*w100*w115*w119*w73*w78 + w100*w97*w98 + w101*w102*w85 + w101*w123*w65*w80 - w104*w108*w113*w119 - w105*w114*w61*w65 - w105*w28*w89*w96 - w106*w108*w84*w88 + w106*w111*w16*w79*w80 + w106*w121*w125*w127 + w109*w110*w80*w90 + w110*w115*w21*w82*w87*w89 - w114*w16*w94 + w115*w122*w125*w48 + w116*w125*w45*w99 + 4*w116*w44*w70 - w118*w120*w123*w81 - w120*w122*w17*w87 + w124*w69*w78*w90 + w17*w45*w82*w91*w98 - w53*w94*w96 - w83*w85*w88 + w83*w90*w92;
+        const forcestab_real w128 = (C1*C1*C1*C1)*w124*w126*w65 + (C2*C2*C2*C2)*w79*w82 - C2*w111*w117*w118*w95
+                + C2*w126*w127*w45 - k*w20*w45*w49*w53 + kV*w102*w107*w117*w79*w84
+                + (rho*rho*rho*rho*rho*rho*rho*rho)*w79*w97 - 4*w100*w115*w119*w73*w78 + w100*w97*w98 + w101*w102*w85
+                + w101*w123*w65*w80 - w104*w108*w113*w119 - w105*w114*w61*w65 - w105*w28*w89*w96 - w106*w108*w84*w88
+                + w106*w111*w16*w79*w80 + w106*w121*w125*w127 + w109*w110*w80*w90 + w110*w115*w21*w82*w87*w89
+                - w114*w16*w94 + w115*w122*w125*w48 + w116*w125*w45*w99 + 4*w116*w44*w70 - w118*w120*w123*w81
+                - w120*w122*w17*w87 + w124*w69*w78*w90 + w17*w45*w82*w91*w98 - w53*w94*w96 - w83*w85*w88 + w83*w90*w92;
         const forcestab_real w129 = k*rho;
         const forcestab_real w130 = w28*w51;
         const forcestab_real w131 = w24*w59*w67;
@@ -2434,22 +2649,32 @@ int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcesta
         const forcestab_real w133 = kF*w132*w33;
         const forcestab_real w134 = w13*w54;
         const forcestab_real w135 = w13*w50 + w130*w134;
-        const forcestab_real w136 = -w109*w13*w67 + w127*w25*w7 - w129*w22*w52 + w130*w58 + w131 + w133 + w135 + w19*w53*w81*w87 + w27*w49;
+        const forcestab_real w136 = -w109*w13*w67 + w127*w25*w7 - w129*w22*w52 + w130*w58 + w131 + w133 + w135
+                + w19*w53*w81*w87 + w27*w49;
         const int w137 = w136 > 0;
         const forcestab_real w138 = w12*w48;
         const forcestab_real w139 = 2*w30;
         const forcestab_real w140 = 2*w37;
-        const int w141 = -w11*w24*w63 + w112*w18 + w112*w43 + w13*w29*w56 - w131 - w132*w45 - w133 + w134*w60 + w135 - w138*w4 + w138 + w139*w35 + w139*w47 + w140*w43 + w140*w74 - w23*w57 + w31*w4 + w31 + w34*w55 - 2*w36 + w38*w4 + w38 - w46*w72 + w68 + w71 + w76 + w77 > 0;
+        const int w141 = -w11*w24*w63 + w112*w18 + w112*w43 + w13*w29*w56 - w131 - w132*w45 - w133 + w134*w60 + w135
+                - w138*w4 + w138 + w139*w35 + w139*w47 + w140*w43 + w140*w74 - w23*w57 + w31*w4 + w31 + w34*w55 - 2*w36
+                + w38*w4 + w38 - w46*w72 + w68 + w71 + w76 + w77 > 0;
         const int w142 = w128 >= 0;
         const int w143 = (w137) && (w141) && (w142);
 
-        *kp_star = w129*FORCESTAB_FMIN(C2*w5*w8 + w0*w10*w8 + w1*w9 + w2 - w4 + w5*w9, ((w141) ? ((((w137) && (w142)) ? ((-M0*w27*w45 + M0*w51*w52*w54 + M0*w55*w56 - kF*w27*w29 + w14*w35 - w14*w47 - w15*w4 + w15 + w18*w20 + w20*w43 - 4*w23*w24 + w32*w4 + w32 + w35*w40 - 4*w36 + w39*w4 + w39 + w40*w47 + w43*w64 + w48*w50 + w54*w59*w72 - w58*w60 - w58*w63 + w64*w74 + 2*w68 + 2*w71 + 2*w76 + 2*w77)/((w143) ? (w136 + FORCESTAB_SQRT(((w143) ? (w128) : (1)))) : (1))) : (FORCESTAB_INF))) : (0)))/C1;
+        *kp_star = w129*FORCESTAB_FMIN(C2*w5*w8 + w0*w10*w8 + w1*w9 + w2 - w4 + w5*w9,
+                ((w141) ? ((((w137) && (w142)) ? ((-M0*w27*w45 + M0*w51*w52*w54 + M0*w55*w56 - kF*w27*w29 + w14*w35
+                - w14*w47 - w15*w4 + w15 + w18*w20 + w20*w43 - 4*w23*w24 + w32*w4 + w32 + w35*w40 - 4*w36 + w39*w4 + w39
+                + w40*w47 + w43*w64 + w48*w50 + w54*w59*w72 - w58*w60 - w58*w63 + w64*w74 + 2*w68 + 2*w71 + 2*w76
+                + 2*w77)/((w143) ? (w136 + FORCESTAB_SQRT(((w143) ? (w128) : (1)))) : (1))) : (FORCESTAB_INF))) : (0)))
+                /C1;
         return FORCESTAB_OK;
     }
 }
 
 /* Small-delay bounds on k_p in dimensional form. Eq. (21)-(22). */
-int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_small_T, forcestab_real *kp_large_kV)
+int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real k, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_small_T,
+        forcestab_real *kp_large_kV)
 {
     int status = FORCESTAB_OK;
     if (!kp_small_T || !kp_large_kV) {
@@ -2465,10 +2690,14 @@ int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, 
     else if (!(isfinite(kV) && kV >= 0)) status = 6;
     else if (!(isfinite(kF) && kF > 0)) status = 7;
     else if (!(isfinite(T) && T > 0)) status = 8;
-    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0))) && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 9;
-    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0))) && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 10;
-    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0))) && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 11;
-    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0))) && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 12;
+    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 9;
+    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
+            && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 10;
+    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 11;
+    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
+            && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 12;
     else if (!((k >= 1000) && (k <= 10000000))) status = 13;
     else if (!(kV <= 5000000)) status = 14;
     else if (!(kF <= 100)) status = 15;
@@ -2492,7 +2721,9 @@ int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, 
 }
 
 /* Limits of k_p*(T) for kF -> 0. Eq. 3.2. */
-int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real M0, forcestab_real kV, forcestab_real T, forcestab_real *asymptote, forcestab_real *M0_infinite, forcestab_real *M0_zero)
+int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real M0, forcestab_real kV, forcestab_real T, forcestab_real *asymptote, forcestab_real *M0_infinite,
+        forcestab_real *M0_zero)
 {
     int status = FORCESTAB_OK;
     if (!asymptote || !M0_infinite || !M0_zero) {
@@ -2508,10 +2739,14 @@ int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, f
     else if (!(isfinite(M0) && M0 > 0)) status = 5;
     else if (!(isfinite(kV) && kV >= 0)) status = 6;
     else if (!(isfinite(T) && T > 0)) status = 7;
-    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0))) && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 8;
-    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0))) && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 9;
-    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0))) && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 10;
-    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0))) && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 11;
+    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 8;
+    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
+            && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 9;
+    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 10;
+    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
+            && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 11;
     else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100.0))) && (M0 <= 10000))) status = 12;
     else if (!(kV <= 5000000)) status = 13;
     else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (T <= 100))) status = 14;
@@ -2534,7 +2769,10 @@ int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, f
 }
 
 /* Dimensionless parameters of (17) from the table's quantities. Eq. (16)-(17). */
-int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real kp, forcestab_real T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *v, forcestab_real *tau, forcestab_real *s)
+int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real kp,
+        forcestab_real T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f,
+        forcestab_real *v, forcestab_real *tau, forcestab_real *s)
 {
     int status = FORCESTAB_OK;
     if (!alpha || !beta || !mu || !f || !v || !tau || !s) {
@@ -2558,10 +2796,14 @@ int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, fo
     else if (!(isfinite(kF) && kF >= 0)) status = 9;
     else if (!(isfinite(kp) && kp > 0)) status = 10;
     else if (!(isfinite(T) && T >= 0)) status = 11;
-    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0))) && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 12;
-    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0))) && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 13;
-    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0))) && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 14;
-    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0))) && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 15;
+    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 12;
+    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
+            && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 13;
+    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 14;
+    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
+            && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 15;
     else if (!((k >= 1000) && (k <= 10000000))) status = 16;
     else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000000.0))) && (M0 <= FORCESTAB_R(10000000000.0)))) status = 17;
     else if (!(b <= 10000)) status = 18;
@@ -2599,7 +2841,9 @@ int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, fo
 }
 
 /* State matrix of (17) with the first-order delay model: U1, U2 are states. Eq. (17). */
-int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE])
+int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real s,
+        forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A) {
@@ -2706,7 +2950,9 @@ int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta
 }
 
 /* Exact delay system x' = A0 x + A1 x(t - tau) of (17): U_i(t) = law_i(t - tau). Eq. (7), (17). */
-int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real s, forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE])
+int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real s, forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE],
+        forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A0 || !A1) {
@@ -2817,8 +3063,11 @@ int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta
     }
 }
 
-/* Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two branches. Eq. (7), (18). */
-int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, forcestab_real beta, forcestab_real f, forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus)
+/* Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two
+   branches. Eq. (7), (18). */
+int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, forcestab_real beta, forcestab_real f,
+        forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus,
+        forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus)
 {
     int status = FORCESTAB_OK;
     if (!s_plus || !theta_plus || !tau0_plus || !s_minus || !theta_minus || !tau0_minus) {
@@ -2864,9 +3113,11 @@ int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, force
         const forcestab_real w10 = w3*w7;
         const forcestab_real w11 = w1*w3;
         const forcestab_real w12 = w2*w7;
-        const forcestab_real w13 = FORCESTAB_ATAN2(-w8*(w10 - w9), -w8*(-w11 - w12)) + FORCESTAB_R(3.14159265358979323846);
+        const forcestab_real w13 = FORCESTAB_ATAN2(-w8*(w10 - w9), -w8*(-w11 - w12))
+                + FORCESTAB_R(3.14159265358979323846);
         const forcestab_real w14 = (FORCESTAB_R(1.0)/omega);
-        const forcestab_real w15 = FORCESTAB_ATAN2(-w8*(-w10 - w9), -w8*(-w11 + w12)) + FORCESTAB_R(3.14159265358979323846);
+        const forcestab_real w15 = FORCESTAB_ATAN2(-w8*(-w10 - w9), -w8*(-w11 + w12))
+                + FORCESTAB_R(3.14159265358979323846);
 
         *s_plus = ((w6) ? (-f + w7) : (FORCESTAB_INF));
         *theta_plus = ((w6) ? (w13) : (FORCESTAB_INF));
@@ -2878,8 +3129,11 @@ int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, force
     }
 }
 
-/* Crossing curves (tau_k(omega), s(omega)) of the exact symmetric factor D + e^(-lambda tau) (R + s N): two branches. Eq. (7), (18). */
-int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus)
+/* Crossing curves (tau_k(omega), s(omega)) of the exact symmetric factor D + e^(-lambda tau) (R + s N): two branches.
+   Eq. (7), (18). */
+int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real f, forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus,
+        forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus)
 {
     int status = FORCESTAB_OK;
     if (!s_plus || !theta_plus || !tau0_plus || !s_minus || !theta_minus || !tau0_minus) {
@@ -2956,12 +3210,14 @@ int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab
         const forcestab_real w23 = (FORCESTAB_R(1.0)/(((w19) ? (w15 + w17) : (1))));
         const forcestab_real w24 = w2*w20*w22 - w6;
         const forcestab_real w25 = 2*beta*omega*w20*w22 - w11;
-        const forcestab_real w26 = FORCESTAB_ATAN2(-w23*(-w14*w25 + w16*w24), -w23*(-w14*w24 - w16*w25)) + FORCESTAB_R(3.14159265358979323846);
+        const forcestab_real w26 = FORCESTAB_ATAN2(-w23*(-w14*w25 + w16*w24), -w23*(-w14*w24 - w16*w25))
+                + FORCESTAB_R(3.14159265358979323846);
         const forcestab_real w27 = (FORCESTAB_R(1.0)/omega);
         const forcestab_real w28 = -w13 - w21;
         const forcestab_real w29 = w2*w20*w28 - w6;
         const forcestab_real w30 = 2*beta*omega*w20*w28 - w11;
-        const forcestab_real w31 = FORCESTAB_ATAN2(-w23*(-w14*w30 + w16*w29), -w23*(-w14*w29 - w16*w30)) + FORCESTAB_R(3.14159265358979323846);
+        const forcestab_real w31 = FORCESTAB_ATAN2(-w23*(-w14*w30 + w16*w29), -w23*(-w14*w29 - w16*w30))
+                + FORCESTAB_R(3.14159265358979323846);
 
         *s_plus = ((w19) ? (w20*w22) : (FORCESTAB_INF));
         *theta_plus = ((w19) ? (w26) : (FORCESTAB_INF));
@@ -2974,7 +3230,12 @@ int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab
 }
 
 /* Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model). Eq. (11)-(12). */
-int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1, forcestab_real T2, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8)
+int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1,
+        forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12,
+        forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1,
+        forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1, forcestab_real T2,
+        forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4,
+        forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8)
 {
     int status = FORCESTAB_OK;
     if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !a6 || !a7 || !a8) {
@@ -3260,19 +3521,55 @@ int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1,
 
         *a0 = T2*w2;
         *a1 = T2*w1 + T2*w11 + T2*w14 + T2*w16 + T2*w5 + T2*w7 + T2*w9 + w2;
-        *a2 = T1*w21 + T2*w10 + T2*w13 + T2*w15 + T2*w19 + T2*w23 + T2*w25 + T2*w28 + T2*w31 + T2*w34 + T2*w36 + T2*w38 + T2*w4 + T2*w40 + T2*w42 + T2*w44 + T2*w47 + T2*w49 + T2*w52 + T2*w54 + T2*w6 + w1 + w11 + w14 + w16 + w17*w56 + w17 + w5*w55 + w5 + w7 + w9;
-        *a3 = T1*w62 + T1*w77 + T1*w78 + T1*w91 + T1*w92 + T2*w100 + T2*w102 + T2*w103 + T2*w105 + T2*w107 + T2*w109 + T2*w112 + T2*w18 + T2*w33 + T2*w35 + T2*w37 + T2*w39 + T2*w41 + T2*w43 + T2*w46 + T2*w51 + T2*w53 + T2*w64 + T2*w67 + T2*w70 + T2*w72 + T2*w75 + T2*w80 + T2*w81 + T2*w83 + T2*w85 + T2*w87 + T2*w90 + T2*w94 + T2*w96 + T2*w98 + w10 + w13 + w15 + w19*w55 + w19 + w21 + w23 + w25 + w28*w55 + w28 + w31 + w34*w55 + w34 + w36 + w38 + w4*w55 + w4 + w40 + w42*w55 + w42 + w44 + w47 + w49 + w52 + w54 + w56*w57 + w56*w58 + w56*w59 + w56*w60 + w56*w8 + w57 + w58 + w59 + w6 + w60 + w8;
-        *a4 = T1*w123 + T1*w124 + T1*w126 + T1*w134 + T1*w135 + T1*w136 + T1*w137 + T1*w157 + T1*w158 + T1*w160 + T2*w104 + T2*w108 + T2*w111 + T2*w121 + T2*w128 + T2*w129 + T2*w130 + T2*w133 + T2*w139 + T2*w141 + T2*w142 + T2*w143 + T2*w144 + T2*w146 + T2*w148 + T2*w150 + T2*w152 + T2*w154 + T2*w156 + T2*w161 + T2*w162 + T2*w164 + T2*w71 + T2*w82 + T2*w84 + T2*w86 + T2*w89 + T2*w97 + T2*w99 + w100 + w102 + w103 + w105*w55 + w105 + w107 + w109 + w112 + w113*w56 + w113 + w114*w56 + w114 + w115*w56 + w115 + w116*w56 + w116 + w117*w56 + w117 + w118*w56 + w118 + w131*w55 + w131 + w18*w55 + w18 + w20*w79 + w22*w56 + w22 + w27*w55 + w27 + w30*w56 + w30 + w33*w55 + w33 + w35 + w37 + w39 + w41*w55 + w41 + w43 + w46 + w48*w56 + w48 + w51 + w53 + w55*w67 + w55*w70 + w55*w72 + w55*w80 + w55*w83 + w55*w85 + w56*w77 + w62 + w64 + w67 + w70 + w72 + w75 + w77 + w78 + w80 + w81 + w83 + w85 + w87 + w90 + w91 + w92 + w94 + w96 + w98;
-        *a5 = T1*w170 + T1*w174 + T1*w175 + T1*w182 + T1*w183 + T1*w184 + T1*w185 + T1*w186 + T1*w187 + T1*w189 + T2*w132 + T2*w145 + T2*w149 + T2*w153 + T2*w155 + T2*w171 + T2*w176 + T2*w177 + T2*w179 + T2*w181 + T2*w190 + T2*w191 + T2*w192 + T2*w193 + T2*w194 + T2*w195 + T2*w197 + w104*w55 + w104 + w106*w56 + w106 + w108 + w111 + w121*w55 + w121 + w123*w56 + w123 + w124 + w126*w56 + w126 + w127*w20 + w128*w55 + w128 + w129 + w130*w55 + w130 + w133*w55 + w133 + w134 + w135 + w136 + w137 + w139 + w141 + w142 + w143 + w144 + w146*w55 + w146 + w148 + w150*w55 + w150 + w152 + w154 + w156 + w157*w56 + w157 + w158 + w160 + w161*w55 + w161 + w162 + w164 + w165*w56 + w165 + w166*w56 + w166 + w167*w56 + w167 + w168*w56 + w168 + w172*w55 + w172 + w173*w55 + w173 + w198*w20 + w24*w76 + w55*w66 + w55*w69 + w55*w71 + w55*w82 + w55*w84 + w56*w74 + w56*w93 + w56*w95 + w61*w79 + w66 + w69 + w71 + w74 + w82 + w84 + w86 + w89 + w93 + w95 + w97 + w99;
-        *a6 = T1*w201 + T1*w202 + T1*w203 + T1*w204 + T1*w205 + T2*w178 + T2*w206 + T2*w207 + T2*w208 + T2*w209 + T2*w210 + w120*w55 + w120 + w122*w24 + w125*w24 + w127*w61 + w132*w55 + w132 + w138*w56 + w138 + w145*w55 + w145 + w147*w56 + w147 + w149*w55 + w149 + w151*w56 + w151 + w153 + w155 + w170*w56 + w170 + w171*w55 + w171 + w174 + w175 + w176 + w177 + w179*w55 + w179 + w181 + w182*w56 + w182 + w183 + w184*w56 + w184 + w185 + w186*w56 + w186 + w187 + w189 + w190*w55 + w190 + w191 + w192*w55 + w192 + w193 + w194*w55 + w194 + w195 + w197 + w198*w61 + w199*w56 + w199 + w20*w211 + w20*w212 + w200*w55 + w200 + w63*w76;
-        *a7 = T1*w213 + T2*w214 + w122*w63 + w125*w63 + w169*w24 + w178*w55 + w178 + w180*w56 + w180 + w20*w215 + w201*w56 + w201 + w202*w56 + w202 + w203 + w204 + w205*w56 + w205 + w206*w55 + w206 + w207*w55 + w207 + w208 + w209 + w210*w55 + w210 + w211*w61 + w212*w61;
+        *a2 = T1*w21 + T2*w10 + T2*w13 + T2*w15 + T2*w19 + T2*w23 + T2*w25 + T2*w28 + T2*w31 + T2*w34 + T2*w36 + T2*w38
+                + T2*w4 + T2*w40 + T2*w42 + T2*w44 + T2*w47 + T2*w49 + T2*w52 + T2*w54 + T2*w6 + w1 + w11 + w14 + w16
+                + w17*w56 + w17 + w5*w55 + w5 + w7 + w9;
+        *a3 = T1*w62 + T1*w77 + T1*w78 + T1*w91 + T1*w92 + T2*w100 + T2*w102 + T2*w103 + T2*w105 + T2*w107 + T2*w109
+                + T2*w112 + T2*w18 + T2*w33 + T2*w35 + T2*w37 + T2*w39 + T2*w41 + T2*w43 + T2*w46 + T2*w51 + T2*w53
+                + T2*w64 + T2*w67 + T2*w70 + T2*w72 + T2*w75 + T2*w80 + T2*w81 + T2*w83 + T2*w85 + T2*w87 + T2*w90
+                + T2*w94 + T2*w96 + T2*w98 + w10 + w13 + w15 + w19*w55 + w19 + w21 + w23 + w25 + w28*w55 + w28 + w31
+                + w34*w55 + w34 + w36 + w38 + w4*w55 + w4 + w40 + w42*w55 + w42 + w44 + w47 + w49 + w52 + w54 + w56*w57
+                + w56*w58 + w56*w59 + w56*w60 + w56*w8 + w57 + w58 + w59 + w6 + w60 + w8;
+        *a4 = T1*w123 + T1*w124 + T1*w126 + T1*w134 + T1*w135 + T1*w136 + T1*w137 + T1*w157 + T1*w158 + T1*w160
+                + T2*w104 + T2*w108 + T2*w111 + T2*w121 + T2*w128 + T2*w129 + T2*w130 + T2*w133 + T2*w139 + T2*w141
+                + T2*w142 + T2*w143 + T2*w144 + T2*w146 + T2*w148 + T2*w150 + T2*w152 + T2*w154 + T2*w156 + T2*w161
+                + T2*w162 + T2*w164 + T2*w71 + T2*w82 + T2*w84 + T2*w86 + T2*w89 + T2*w97 + T2*w99 + w100 + w102 + w103
+                + w105*w55 + w105 + w107 + w109 + w112 + w113*w56 + w113 + w114*w56 + w114 + w115*w56 + w115 + w116*w56
+                + w116 + w117*w56 + w117 + w118*w56 + w118 + w131*w55 + w131 + w18*w55 + w18 + w20*w79 + w22*w56 + w22
+                + w27*w55 + w27 + w30*w56 + w30 + w33*w55 + w33 + w35 + w37 + w39 + w41*w55 + w41 + w43 + w46 + w48*w56
+                + w48 + w51 + w53 + w55*w67 + w55*w70 + w55*w72 + w55*w80 + w55*w83 + w55*w85 + w56*w77 + w62 + w64
+                + w67 + w70 + w72 + w75 + w77 + w78 + w80 + w81 + w83 + w85 + w87 + w90 + w91 + w92 + w94 + w96 + w98;
+        *a5 = T1*w170 + T1*w174 + T1*w175 + T1*w182 + T1*w183 + T1*w184 + T1*w185 + T1*w186 + T1*w187 + T1*w189
+                + T2*w132 + T2*w145 + T2*w149 + T2*w153 + T2*w155 + T2*w171 + T2*w176 + T2*w177 + T2*w179 + T2*w181
+                + T2*w190 + T2*w191 + T2*w192 + T2*w193 + T2*w194 + T2*w195 + T2*w197 + w104*w55 + w104 + w106*w56
+                + w106 + w108 + w111 + w121*w55 + w121 + w123*w56 + w123 + w124 + w126*w56 + w126 + w127*w20 + w128*w55
+                + w128 + w129 + w130*w55 + w130 + w133*w55 + w133 + w134 + w135 + w136 + w137 + w139 + w141 + w142
+                + w143 + w144 + w146*w55 + w146 + w148 + w150*w55 + w150 + w152 + w154 + w156 + w157*w56 + w157 + w158
+                + w160 + w161*w55 + w161 + w162 + w164 + w165*w56 + w165 + w166*w56 + w166 + w167*w56 + w167 + w168*w56
+                + w168 + w172*w55 + w172 + w173*w55 + w173 + w198*w20 + w24*w76 + w55*w66 + w55*w69 + w55*w71 + w55*w82
+                + w55*w84 + w56*w74 + w56*w93 + w56*w95 + w61*w79 + w66 + w69 + w71 + w74 + w82 + w84 + w86 + w89 + w93
+                + w95 + w97 + w99;
+        *a6 = T1*w201 + T1*w202 + T1*w203 + T1*w204 + T1*w205 + T2*w178 + T2*w206 + T2*w207 + T2*w208 + T2*w209
+                + T2*w210 + w120*w55 + w120 + w122*w24 + w125*w24 + w127*w61 + w132*w55 + w132 + w138*w56 + w138
+                + w145*w55 + w145 + w147*w56 + w147 + w149*w55 + w149 + w151*w56 + w151 + w153 + w155 + w170*w56 + w170
+                + w171*w55 + w171 + w174 + w175 + w176 + w177 + w179*w55 + w179 + w181 + w182*w56 + w182 + w183
+                + w184*w56 + w184 + w185 + w186*w56 + w186 + w187 + w189 + w190*w55 + w190 + w191 + w192*w55 + w192
+                + w193 + w194*w55 + w194 + w195 + w197 + w198*w61 + w199*w56 + w199 + w20*w211 + w20*w212 + w200*w55
+                + w200 + w63*w76;
+        *a7 = T1*w213 + T2*w214 + w122*w63 + w125*w63 + w169*w24 + w178*w55 + w178 + w180*w56 + w180 + w20*w215
+                + w201*w56 + w201 + w202*w56 + w202 + w203 + w204 + w205*w56 + w205 + w206*w55 + w206 + w207*w55 + w207
+                + w208 + w209 + w210*w55 + w210 + w211*w61 + w212*w61;
         *a8 = w169*w63 + w213*w56 + w213 + w214*w55 + w214 + w215*w61;
         return FORCESTAB_OK;
     }
 }
 
 /* State matrix of (11)-(12) for two different manipulators; U1, U2 are states. Eq. (11)-(12). */
-int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1, forcestab_real T2, forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE])
+int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2,
+        forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11,
+        forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2,
+        forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1,
+        forcestab_real T2, forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A) {
@@ -3404,7 +3701,13 @@ int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real
 }
 
 /* Exact delay system of two different manipulators, delays T1 and T2. Eq. (7), (11). */
-int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE], forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE], forcestab_real A2[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE])
+int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2,
+        forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11,
+        forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2,
+        forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2,
+        forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE],
+        forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE],
+        forcestab_real A2[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A0 || !A1 || !A2) {
@@ -3578,7 +3881,8 @@ int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real
 }
 
 /* forcestab_cooperating_stable at s: 1 decided stable, 0 decided unstable, -1 undecided (or refused). */
-static int forcestab_cooperating_max_stable_s_verdict(const forcestab_cooperating_stable_prepared *prepared, forcestab_real s)
+static int forcestab_cooperating_max_stable_s_verdict(const forcestab_cooperating_stable_prepared *prepared,
+        forcestab_real s)
 {
     forcestab_real stable[1];
     const int status = forcestab_cooperating_stable_evaluate(prepared, s, stable);
@@ -3586,8 +3890,10 @@ static int forcestab_cooperating_max_stable_s_verdict(const forcestab_cooperatin
     return stable[0] > FORCESTAB_R(0.5) ? 1 : 0;
 }
 
-/* Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19). */
-int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable)
+/* Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the
+   Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19). */
+int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable)
 {
     int status = FORCESTAB_OK;
     forcestab_cooperating_stable_prepared prepared;
@@ -3671,8 +3977,11 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
     return FORCESTAB_OK;
 }
 
-/* Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7), (18). */
-int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *sstar_exact, forcestab_real *omega_exact)
+/* Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by
+   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
+   (18). */
+int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real *sstar_exact, forcestab_real *omega_exact)
 {
     int status = FORCESTAB_OK;
     if (!sstar_exact || !omega_exact) {
@@ -3719,14 +4028,16 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
         const forcestab_real d1_[4] = {w3, mu + w4 + 2, alpha*mu + beta*mu + w10, mu};
         const forcestab_real r1_[3] = {w7, f*mu + v*w10, mu*v + mu*w0};
         const forcestab_real n1_[3] = {2, w10, mu};
-        const forcestab_real p1_[5] = {0, w11, -mu*w11 + w11*w2 + w12 + w13 + 4, w1*w13 + w12*w2 + w13*w2 + w13*w4 - 2*w13 + w15, w13};
+        const forcestab_real p1_[5] = {0, w11, -mu*w11 + w11*w2 + w12 + w13 + 4,
+                w1*w13 + w12*w2 + w13*w2 + w13*w4 - 2*w13 + w15, w13};
         const forcestab_real rho1_[4] = {0, 4*w6, -w12*w6 + w13*w5 + w14*w6, w13*w6 + w13*w8 + w13*w9};
         const forcestab_real q1_[3] = {4, w15, w13};
         const forcestab_real at_ = tau;
         forcestab_real found_[4];
         int lower_ = 1;
         if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d_, 3, r_, 2, n_, 0, p_, 3, rho_, 2, at_);
-        if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4, at_);
+        if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4,
+                at_);
         if (lower_ < 0) {
             *sstar_exact = FORCESTAB_NAN;
             *omega_exact = FORCESTAB_NAN;
@@ -3734,13 +4045,16 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
         }
         found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_R(0.0);
         if (lower_ == 1) {
-        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF; found_[3] = FORCESTAB_R(0.0);
-        if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2, found_) != 0) {
+        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF;
+                found_[3] = FORCESTAB_R(0.0);
+        if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2,
+                found_) != 0) {
             *sstar_exact = FORCESTAB_NAN;
             *omega_exact = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
         }
-        if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2, found_) != 0) {
+        if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0,
+                2, found_) != 0) {
             *sstar_exact = FORCESTAB_NAN;
             *omega_exact = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
@@ -3756,8 +4070,12 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
     return FORCESTAB_OK;
 }
 
-/* Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7), (18), (16). */
-int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_star_exact, forcestab_real *omega_star)
+/* Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by
+   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
+   (18), (16). */
+int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real T,
+        forcestab_real *kp_star_exact, forcestab_real *omega_star)
 {
     int status = FORCESTAB_OK;
     if (!kp_star_exact || !omega_star) {
@@ -3842,14 +4160,17 @@ int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, fo
         const forcestab_real d1_[4] = {2*w7, w17 + w32 + 2, C2*rho*w34 + b*(rho*rho*rho)*w34 + w33, w32};
         const forcestab_real r1_[3] = {2*w10, M0*rho*w12*w8 + w15*w4*w9, w11*w35 + w35*w9};
         const forcestab_real n1_[3] = {2, w33, w32};
-        const forcestab_real p1_[5] = {0, 4*w21, w20*w45 + w36 + w41 - w42*w44 + 4, C2*w48 + (rho*rho*rho*rho*rho*rho)*w24*w46 + w18*w42*w46 + w24*w37*w44 + 4*w25 - w36 - 2*w41, w41};
-        const forcestab_real rho1_[4] = {0, 4*w29, w18*w27*w40 + w18*w28*w45 - w18*w44*w49, w30*w48 + w31*w47 + w47*w49};
+        const forcestab_real p1_[5] = {0, 4*w21, w20*w45 + w36 + w41 - w42*w44 + 4,
+                C2*w48 + (rho*rho*rho*rho*rho*rho)*w24*w46 + w18*w42*w46 + w24*w37*w44 + 4*w25 - w36 - 2*w41, w41};
+        const forcestab_real rho1_[4] = {0, 4*w29, w18*w27*w40 + w18*w28*w45 - w18*w44*w49,
+                w30*w48 + w31*w47 + w47*w49};
         const forcestab_real q1_[3] = {4, 4*w12*w13*w18*w23 - w36, w41};
         const forcestab_real at_ = T*rho*w0*w1;
         forcestab_real found_[4];
         int lower_ = 1;
         if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d_, 3, r_, 2, n_, 0, p_, 3, rho_, 2, at_);
-        if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4, at_);
+        if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4,
+                at_);
         if (lower_ < 0) {
             *kp_star_exact = FORCESTAB_NAN;
             *omega_star = FORCESTAB_NAN;
@@ -3857,13 +4178,16 @@ int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, fo
         }
         found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_R(0.0);
         if (lower_ == 1) {
-        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF; found_[3] = FORCESTAB_R(0.0);
-        if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2, found_) != 0) {
+        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF;
+                found_[3] = FORCESTAB_R(0.0);
+        if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2,
+                found_) != 0) {
             *kp_star_exact = FORCESTAB_NAN;
             *omega_star = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
         }
-        if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2, found_) != 0) {
+        if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0,
+                2, found_) != 0) {
             *kp_star_exact = FORCESTAB_NAN;
             *omega_star = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;

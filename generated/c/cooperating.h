@@ -71,7 +71,8 @@ typedef enum forcestab_status {
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
- * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
+ * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1];
+ *   domain: s > 0
  * @param[out] a0 coefficient of lambda^8 of F8 = F3 F5 [1]
  * @param[out] a1 coefficient of lambda^7 of F8 = F3 F5 [1]
  * @param[out] a2 coefficient of lambda^6 of F8 = F3 F5 [1]
@@ -81,7 +82,8 @@ typedef enum forcestab_status {
  * @param[out] a6 coefficient of lambda^2 of F8 = F3 F5 [1]
  * @param[out] a7 coefficient of lambda^1 of F8 = F3 F5 [1]
  * @param[out] a8 coefficient of lambda^0 of F8 = F3 F5 [1]
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v
+ *   <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 3.7e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.9e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
@@ -97,7 +99,10 @@ typedef enum forcestab_status {
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8);
+int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *a0, forcestab_real *a1,
+        forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5, forcestab_real *a6,
+        forcestab_real *a7, forcestab_real *a8);
 
 /**
  * Coefficients of the antisymmetric factor F3 and the symmetric factor F5.
@@ -109,7 +114,8 @@ int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, fo
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
- * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
+ * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1];
+ *   domain: s > 0
  * @param[out] F3_0 coefficient of lambda^3 of F3 [1]
  * @param[out] F3_1 coefficient of lambda^2 of F3 [1]
  * @param[out] F3_2 coefficient of lambda^1 of F3 [1]
@@ -120,7 +126,8 @@ int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, fo
  * @param[out] F5_3 coefficient of lambda^2 of F5 [1]
  * @param[out] F5_4 coefficient of lambda^1 of F5 [1]
  * @param[out] F5_5 coefficient of lambda^0 of F5 [1]
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v
+ *   <= 1000; 0 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.6e-07 against 50-digit references at
  * 300 points of its float accurate domain; 7.8e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
@@ -136,10 +143,14 @@ int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, fo
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *F3_0, forcestab_real *F3_1, forcestab_real *F3_2, forcestab_real *F3_3, forcestab_real *F5_0, forcestab_real *F5_1, forcestab_real *F5_2, forcestab_real *F5_3, forcestab_real *F5_4, forcestab_real *F5_5);
+int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *F3_0, forcestab_real *F3_1,
+        forcestab_real *F3_2, forcestab_real *F3_3, forcestab_real *F5_0, forcestab_real *F5_1, forcestab_real *F5_2,
+        forcestab_real *F5_3, forcestab_real *F5_4, forcestab_real *F5_5);
 
 /**
- * Every Hurwitz minor of F3 and F5; Liénard–Chipart needs Delta3_2, Delta5_2, Delta5_4 > 0 besides positive coefficients.
+ * Every Hurwitz minor of F3 and F5; Liénard–Chipart needs Delta3_2, Delta5_2, Delta5_4 > 0 besides positive
+ *   coefficients.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19).
  *
  * @param alpha motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -148,7 +159,8 @@ int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, for
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
- * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
+ * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1];
+ *   domain: s > 0
  * @param[out] Delta3_1 Hurwitz minor Delta1 of F3 [1]
  * @param[out] Delta3_2 Hurwitz minor Delta2 of F3 [1]
  * @param[out] Delta3_3 Hurwitz minor Delta3 of F3 [1]
@@ -157,7 +169,8 @@ int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, for
  * @param[out] Delta5_3 Hurwitz minor Delta3 of F5 [1]
  * @param[out] Delta5_4 Hurwitz minor Delta4 of F5 [1]
  * @param[out] Delta5_5 Hurwitz minor Delta5 of F5 [1]
- * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v
+ *   <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error unbounded against 50-digit references at
  * 300 points of its float accurate domain (not accurate in float over all of it: use double there);
  * 4.9e-06 from the double build at 21 test points.
@@ -174,7 +187,10 @@ int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, for
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *Delta3_1, forcestab_real *Delta3_2, forcestab_real *Delta3_3, forcestab_real *Delta5_1, forcestab_real *Delta5_2, forcestab_real *Delta5_3, forcestab_real *Delta5_4, forcestab_real *Delta5_5);
+int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *Delta3_1, forcestab_real *Delta3_2,
+        forcestab_real *Delta3_3, forcestab_real *Delta5_1, forcestab_real *Delta5_2, forcestab_real *Delta5_3,
+        forcestab_real *Delta5_4, forcestab_real *Delta5_5);
 
 /**
  * Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder.
@@ -186,9 +202,12 @@ int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forc
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
- * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
- * @param[out] stable 1 if every coefficient and Liénard–Chipart minor of F3 and F5 exceeds its rounding bound, 0 if one is below minus its bound, NaN (undecided) otherwise [1]
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8 (the verdict is decided correctly or undecided); refuses outside.
+ * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1];
+ *   domain: s > 0
+ * @param[out] stable 1 if every coefficient and Liénard–Chipart minor of F3 and F5 exceeds its rounding bound, 0 if one
+ *   is below minus its bound, NaN (undecided) otherwise [1]
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v
+ *   <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8 (the verdict is decided correctly or undecided); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of its float
  * accurate domain: none undecided, 0 wrong verdicts; 0 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
@@ -207,7 +226,8 @@ int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forc
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_stable(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *stable);
+int forcestab_cooperating_stable(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *stable);
 
 /**
  * The terms of forcestab_cooperating_stable that do not depend on s, computed once by
@@ -420,16 +440,20 @@ typedef struct forcestab_cooperating_stable_prepared {
  * s (with the statuses of forcestab_cooperating_stable) and fills *prepared.
  * @return that status (also kept in *prepared); FORCESTAB_ENULL if prepared is NULL.
  */
-int forcestab_cooperating_stable_prepare(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_cooperating_stable_prepared *prepared);
+int forcestab_cooperating_stable_prepare(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_cooperating_stable_prepared *prepared);
 
 /**
  * forcestab_cooperating_stable at s from a struct filled by forcestab_cooperating_stable_prepare: the same
  * outputs and statuses (that of a failed forcestab_cooperating_stable_prepare first, then those of s).
  */
-int forcestab_cooperating_stable_evaluate(const forcestab_cooperating_stable_prepared *prepared, forcestab_real s, forcestab_real *stable);
+int forcestab_cooperating_stable_evaluate(const forcestab_cooperating_stable_prepared *prepared, forcestab_real s,
+        forcestab_real *stable);
 
 /**
- * Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper assumes); S* without a quotient by q2.
+ * Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of
+ *   the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper
+ *   assumes); S* without a quotient by q2.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19)-(20).
  *
  * @param alpha motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -437,11 +461,15 @@ int forcestab_cooperating_stable_evaluate(const forcestab_cooperating_stable_pre
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
- * @param[out] sstar upper edge of the stable interval from s = 0+ (beta = 0): the root of the minor that binds, the smaller of the two below; stable for 0 < s < sstar; <= 0: no stable s [1]
- * @param[out] sstar_delta4 S* of (20): the smaller positive root of Delta4 of F5; <= 0: Delta4 <= 0 at s = 0+; +inf: Delta4 > 0 for every s > 0 [1]
- * @param[out] s_delta2 the root of Delta2 of F3 (Delta2 of F5 over mu^2): (alpha + v)/tau + alpha (alpha + v + tau) - f [1]
+ * @param[out] sstar upper edge of the stable interval from s = 0+ (beta = 0): the root of the minor that binds, the
+ *   smaller of the two below; stable for 0 < s < sstar; <= 0: no stable s [1]
+ * @param[out] sstar_delta4 S* of (20): the smaller positive root of Delta4 of F5; <= 0: Delta4 <= 0 at s = 0+; +inf:
+ *   Delta4 > 0 for every s > 0 [1]
+ * @param[out] s_delta2 the root of Delta2 of F3 (Delta2 of F5 over mu^2): (alpha + v)/tau + alpha (alpha + v + tau) - f
+ *   [1]
  * @param[out] D D of (20) [1]
- * Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <=
+ *   tau <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 3.2e-05 against 50-digit references at
  * 300 points of its float accurate domain; 3.1e-06 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
@@ -455,7 +483,9 @@ int forcestab_cooperating_stable_evaluate(const forcestab_cooperating_stable_pre
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *s_delta2, forcestab_real *D);
+int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcestab_real f, forcestab_real v,
+        forcestab_real tau, forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *s_delta2,
+        forcestab_real *D);
 
 /**
  * Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead.
@@ -466,7 +496,8 @@ int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcest
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] sstar_small_tau S* to O(1) for tau -> 0 at fixed f > 0 [1]
- * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 1e-6 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000;
+ *   refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.3e-07 against 50-digit references at
  * 300 points of its float accurate domain; 2.9e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
@@ -479,7 +510,8 @@ int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcest
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *sstar_small_tau);
+int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f, forcestab_real v, forcestab_real tau,
+        forcestab_real *sstar_small_tau);
 
 /**
  * Limit gain S* and D for kF -> 0 (beta = 0).
@@ -492,7 +524,8 @@ int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f
  * @param[out] sstar upper edge of the stable interval from s = 0+: the smaller of S* of (23) and the root of Delta2 [1]
  * @param[out] sstar_delta4 S* of (23) [1]
  * @param[out] D D of (23) [1]
- * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-12 relative for 0.001 <= alpha <= 1000; 0.001 <= mu <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000;
+ *   refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.5e-06 against 50-digit references at
  * 300 points of its float accurate domain; 3.2e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
@@ -505,7 +538,8 @@ int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, forcestab_real v, forcestab_real tau, forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *D);
+int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, forcestab_real v, forcestab_real tau,
+        forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *D);
 
 /**
  * Critical position gain k_p*(T) in the table's quantities (first-order delay model, b = 0).
@@ -520,8 +554,11 @@ int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, for
  * @param kV velocity feedback gain [V s/m]; domain: kV >= 0
  * @param kF force feedback gain [V/N]; domain: kF >= 0
  * @param T time delay in the control loop [s]; domain: T >= 0
- * @param[out] kp_star critical position gain; stable for 0 < kp < kp_star; <= 0: no stable kp (the edge of the binding minor, Delta4 or Delta2) [V/m]
- * Accurate to 1e-11 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 1e-8 <= M0 <= 1e10; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 1e6; refuses outside.
+ * @param[out] kp_star critical position gain; stable for 0 < kp < kp_star; <= 0: no stable kp (the edge of the binding
+ *   minor, Delta4 or Delta2) [V/m]
+ * Accurate to 1e-11 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <=
+ *   0.000696; 1000 <= k <= 1e7; 1e-8 <= M0 <= 1e10; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 1e6; refuses
+ *   outside.
  * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.00088 <= C1 <= 0.00792; 2e-5 <= C2 <=
  * 0.00018; 9.8e-5 <= rho <= 0.000882; 2.32e-6 <= J <= 2.088e-5; 33333.3 <= k <= 300000; 1 <= M0 <=
  * 100; 0 <= kV <= 150000; 0 <= kF <= 3; 0.001 <= T <= 0.1.
@@ -543,7 +580,9 @@ int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, for
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real M0, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_star);
+int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real k, forcestab_real M0, forcestab_real kV, forcestab_real kF, forcestab_real T,
+        forcestab_real *kp_star);
 
 /**
  * Small-delay bounds on k_p in dimensional form.
@@ -559,7 +598,8 @@ int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcesta
  * @param T time delay in the control loop [s]; domain: T > 0
  * @param[out] kp_small_T kp* to O(1) for T -> 0 at fixed kF > 0 [V/m]
  * @param[out] kp_large_kV the same without the motor damping C2 (22) [V/m]
- * Accurate to 1e-12 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 100; refuses outside.
+ * Accurate to 1e-12 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <=
+ *   0.000696; 1000 <= k <= 1e7; 0 <= kV <= 5e6; 0 <= kF <= 100; 0.0001 <= T <= 100; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.7e-05 against 50-digit references at
  * 300 points of its float accurate domain; 1.6e-07 from the double build at 21 test points.
  * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 9 otherwise).
@@ -576,7 +616,9 @@ int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcesta
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_small_T, forcestab_real *kp_large_kV);
+int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real k, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_small_T,
+        forcestab_real *kp_large_kV);
 
 /**
  * Limits of k_p*(T) for kF -> 0.
@@ -592,7 +634,8 @@ int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, 
  * @param[out] asymptote lim T -> oo of kp* (kF -> 0) [V/m]
  * @param[out] M0_infinite lim M0 -> oo of kp* (kF -> 0) [V/m]
  * @param[out] M0_zero lim M0 -> 0 of kp* (kF -> 0) [V/m]
- * Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0.0001 <= T <= 100; refuses outside.
+ * Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <=
+ *   0.000696; 0.01 <= M0 <= 10000; 0 <= kV <= 5e6; 0.0001 <= T <= 100; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.4e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.2e-07 from the double build at 21 test points.
  * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 8 otherwise).
@@ -608,7 +651,9 @@ int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, 
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real M0, forcestab_real kV, forcestab_real T, forcestab_real *asymptote, forcestab_real *M0_infinite, forcestab_real *M0_zero);
+int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real M0, forcestab_real kV, forcestab_real T, forcestab_real *asymptote, forcestab_real *M0_infinite,
+        forcestab_real *M0_zero);
 
 /**
  * Dimensionless parameters of (17) from the table's quantities.
@@ -632,7 +677,9 @@ int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, f
  * @param[out] v dimensionless v [1]
  * @param[out] tau dimensionless tau [1]
  * @param[out] s dimensionless s [1]
- * Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <= 0.000696; 1000 <= k <= 1e7; 1e-8 <= M0 <= 1e10; 0 <= b <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 1e-6 <= kp <= 1e12; 1e-8 <= T <= 1e6; refuses outside.
+ * Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 6e-7 <= C2 <= 0.006; 2.94e-6 <= rho <= 0.0294; 6.96e-8 <= J <=
+ *   0.000696; 1000 <= k <= 1e7; 1e-8 <= M0 <= 1e10; 0 <= b <= 10000; 0 <= kV <= 5e6; 0 <= kF <= 100; 1e-6 <= kp <=
+ *   1e12; 1e-8 <= T <= 1e6; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2e-07 against 50-digit references at 300
  * points of its float accurate domain; 2.4e-07 from the double build at 21 test points.
  * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 12 otherwise).
@@ -652,7 +699,10 @@ int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, f
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real kp, forcestab_real T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *v, forcestab_real *tau, forcestab_real *s);
+int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real kp,
+        forcestab_real T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f,
+        forcestab_real *v, forcestab_real *tau, forcestab_real *s);
 
 #define FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE 64  /* A: row-major 8x8 */
 /**
@@ -665,9 +715,12 @@ int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, fo
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
- * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
- * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE (64) values, row-major 8x8
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1];
+ *   domain: s > 0
+ * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE (64)
+ *   values, row-major 8x8
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v
+ *   <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.2e-07 against 50-digit references at
  * 300 points of its float accurate domain; 9.6e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
@@ -683,7 +736,9 @@ int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, fo
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE]);
+int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real s,
+        forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE]);
 
 #define FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE 36  /* A0: row-major 6x6 */
 #define FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE 36  /* A1: row-major 6x6 */
@@ -696,10 +751,14 @@ int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta
  * @param mu load mass ratio, M0/M = M0 rho^2/J (M0 -> 0 is a singular limit) [1]; domain: mu > 0
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
- * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
- * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE (36) values, row-major 6x6
- * @param[out] A1 matrix of the states delayed by tau [1]; FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE (36) values, row-major 6x6
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1];
+ *   domain: s > 0
+ * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE (36)
+ *   values, row-major 6x6
+ * @param[out] A1 matrix of the states delayed by tau [1]; FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE (36) values,
+ *   row-major 6x6
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v
+ *   <= 1000; 1e-12 <= s <= 1e8; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 8.2e-08 against 50-digit references at
  * 300 points of its float accurate domain; 7.5e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
@@ -714,10 +773,13 @@ int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real s, forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE]);
+int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real s, forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE],
+        forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE]);
 
 /**
- * Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two branches.
+ * Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two
+ *   branches.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
  *
  * @param alpha motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -725,13 +787,16 @@ int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param omega dimensionless frequency of a root i omega on the imaginary axis [1]; domain: omega > 0
- * @param[out] s_plus gain s of the plus branch at which lambda = i omega is a root; +inf where the branch is not real [1]
+ * @param[out] s_plus gain s of the plus branch at which lambda = i omega is a root; +inf where the branch is not real
+ *   [1]
  * @param[out] theta_plus omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
  * @param[out] tau0_plus smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
- * @param[out] s_minus gain s of the minus branch at which lambda = i omega is a root; +inf where the branch is not real [1]
+ * @param[out] s_minus gain s of the minus branch at which lambda = i omega is a root; +inf where the branch is not real
+ *   [1]
  * @param[out] theta_minus omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
  * @param[out] tau0_minus smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <=
+ *   omega <= 10000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.0025 against 50-digit references at 300
  * points of its float accurate domain; 3.4e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
@@ -745,7 +810,9 @@ int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, forcestab_real beta, forcestab_real f, forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus);
+int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, forcestab_real beta, forcestab_real f,
+        forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus,
+        forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus);
 
 /**
  * Crossing curves (tau_k(omega), s(omega)) of the exact symmetric factor D + e^(-lambda tau) (R + s N): two branches.
@@ -757,13 +824,16 @@ int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, force
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param omega dimensionless frequency of a root i omega on the imaginary axis [1]; domain: omega > 0
- * @param[out] s_plus gain s of the plus branch at which lambda = i omega is a root; +inf where the branch is not real [1]
+ * @param[out] s_plus gain s of the plus branch at which lambda = i omega is a root; +inf where the branch is not real
+ *   [1]
  * @param[out] theta_plus omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
  * @param[out] tau0_plus smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
- * @param[out] s_minus gain s of the minus branch at which lambda = i omega is a root; +inf where the branch is not real [1]
+ * @param[out] s_minus gain s of the minus branch at which lambda = i omega is a root; +inf where the branch is not real
+ *   [1]
  * @param[out] theta_minus omega tau modulo 2 pi, in (0, 2 pi]; +inf likewise [1]
  * @param[out] tau0_minus smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega; +inf likewise [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 0.0001 <= omega <= 10000; refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v
+ *   <= 1000; 0.0001 <= omega <= 10000; refuses outside.
  * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.001 <= mu <= 100; 0 <= f <= 100; 0 <=
  * v <= 100; 0.0001 <= omega <= 100.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.00042 against 50-digit references at
@@ -780,7 +850,9 @@ int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, force
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus);
+int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real f, forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus,
+        forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus);
 
 /**
  * Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model).
@@ -814,7 +886,10 @@ int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab
  * @param[out] a6 coefficient of lambda^2 of F8 [1]
  * @param[out] a7 coefficient of lambda^1 of F8 [1]
  * @param[out] a8 coefficient of lambda^0 of F8 [1]
- * Accurate to 1e-13 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
+ * Accurate to 1e-13 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <=
+ *   k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22
+ *   <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10;
+ *   1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.4e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.3e-07 from the double build at 21 test points.
  * Accurate domain: 0.01 <= M0 <= 10000 (status 20 otherwise).
@@ -842,7 +917,12 @@ int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1, forcestab_real T2, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8);
+int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1,
+        forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12,
+        forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1,
+        forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1, forcestab_real T2,
+        forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4,
+        forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8);
 
 #define FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE 64  /* A: row-major 8x8 */
 /**
@@ -868,8 +948,12 @@ int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1,
  * @param kF2 force feedback gain of manipulator 2 [V/N]; domain: kF2 >= 0
  * @param T1 time delay in the loop of manipulator 1 [s]; domain: T1 > 0
  * @param T2 time delay in the loop of manipulator 2 [s]; domain: T2 > 0
- * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1]; FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE (64) values, row-major 8x8
- * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; 1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
+ * @param[out] A state matrix on (x, x', x1, x1', x2, x2', U1, U2) [1];
+ *   FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE (64) values, row-major 8x8
+ * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <=
+ *   k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22
+ *   <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10;
+ *   1e-5 <= T1 <= 1; 1e-5 <= T2 <= 1; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.5e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.1e-07 from the double build at 21 test points.
  * Accurate domain: 0.01 <= M0 <= 10000 (status 20 otherwise).
@@ -897,7 +981,11 @@ int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1, forcestab_real T2, forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE]);
+int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2,
+        forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11,
+        forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2,
+        forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1,
+        forcestab_real T2, forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE]);
 
 #define FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE 36  /* A0: row-major 6x6 */
 #define FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE 36  /* A1: row-major 6x6 */
@@ -923,10 +1011,16 @@ int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real
  * @param kV2 velocity feedback gain of manipulator 2 [V s/m]; domain: kV2 >= 0
  * @param kF1 force feedback gain of manipulator 1 [V/N]; domain: kF1 >= 0
  * @param kF2 force feedback gain of manipulator 2 [V/N]; domain: kF2 >= 0
- * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE (36) values, row-major 6x6
- * @param[out] A1 matrix of the states delayed by T1 [1]; FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE (36) values, row-major 6x6
- * @param[out] A2 matrix of the states delayed by T2 [1]; FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE (36) values, row-major 6x6
- * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <= k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22 <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10; refuses outside.
+ * @param[out] A0 undelayed matrix on (x, x', x1, x1', x2, x2') [1]; FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE
+ *   (36) values, row-major 6x6
+ * @param[out] A1 matrix of the states delayed by T1 [1]; FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE (36)
+ *   values, row-major 6x6
+ * @param[out] A2 matrix of the states delayed by T2 [1]; FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE (36)
+ *   values, row-major 6x6
+ * Accurate to 1e-14 relative for 0.01 <= M0 <= 10000; 0.1 <= M1 <= 10000; 0.1 <= M2 <= 10000; 100 <= k1 <= 1e7; 100 <=
+ *   k2 <= 1e7; 0 <= b1 <= 10000; 0 <= b2 <= 10000; 0.1 <= d11 <= 1000; 0.1 <= d12 <= 1000; 1 <= d21 <= 10000; 1 <= d22
+ *   <= 10000; 0 <= kp1 <= 1e9; 0 <= kp2 <= 1e9; 0 <= kV1 <= 10000; 0 <= kV2 <= 10000; 0 <= kF1 <= 10; 0 <= kF2 <= 10;
+ *   refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.5e-07 against 50-digit references at
  * 300 points of its float accurate domain; 8.8e-08 from the double build at 21 test points.
  * Accurate domain: 0.01 <= M0 <= 10000 (status 18 otherwise).
@@ -952,10 +1046,17 @@ int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE], forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE], forcestab_real A2[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE]);
+int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2,
+        forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11,
+        forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2,
+        forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2,
+        forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE],
+        forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE],
+        forcestab_real A2[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE]);
 
 /**
- * Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the Liénard–Chipart verdict of F3 and F5 (any beta).
+ * Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the
+ *   Liénard–Chipart verdict of F3 and F5 (any beta).
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19).
  *
  * Search on forcestab_cooperating_stable: from s = 1e-09 (must be decided stable) the
@@ -973,8 +1074,10 @@ int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
  * @param[out] s_max largest probed s that stable decides stable [1]; +INFINITY if no unstable gain was found
- * @param[out] s_unstable smallest probed s above s_max that stable decides unstable [1]; +INFINITY if no unstable gain was found
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided); refuses outside.
+ * @param[out] s_unstable smallest probed s above s_max that stable decides unstable [1]; +INFINITY if no unstable gain
+ *   was found
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v
+ *   <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): at 279 points of its float accurate domain the bracket is at
  * most 0.028 wide relative to its upper end, 0 wrong sides against 50-digit references, 3 % undecided;
  * 0.00077 from the double build at 21 test points.
@@ -993,10 +1096,12 @@ int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable);
+int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable);
 
 /**
- * Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
+ * Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by
+ *   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
  *
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) with a root
@@ -1015,7 +1120,8 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
  * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
  * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
- * @param[out] sstar_exact upper edge of the stable interval from s = 0+ (exact delay): the smallest s > 0 at which a root reaches the imaginary axis; 0: no stable s next to 0 [1]
+ * @param[out] sstar_exact upper edge of the stable interval from s = 0+ (exact delay): the smallest s > 0 at which a
+ *   root reaches the imaginary axis; 0: no stable s next to 0 [1]
  * @param[out] omega_exact dimensionless frequency omega of the critical root i omega (0 if none) [1]
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
@@ -1024,10 +1130,12 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_real *sstar_exact, forcestab_real *omega_exact);
+int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real *sstar_exact, forcestab_real *omega_exact);
 
 /**
- * Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
+ * Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by
+ *   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18), (16).
  *
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) with a root
@@ -1050,7 +1158,8 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
  * @param kV velocity feedback gain [V s/m]; domain: kV >= 0
  * @param kF force feedback gain [V/N]; domain: kF >= 0
  * @param T time delay in the control loop [s]; domain: T > 0
- * @param[out] kp_star_exact critical position gain: stable for 0 < kp < kp_star_exact (exact delay); 0: no stable kp next to 0 [V/m]
+ * @param[out] kp_star_exact critical position gain: stable for 0 < kp < kp_star_exact (exact delay); 0: no stable kp
+ *   next to 0 [V/m]
  * @param[out] omega_star angular frequency of the critical vibration (0 if none) [rad/s]
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
@@ -1059,7 +1168,9 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J, forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_star_exact, forcestab_real *omega_star);
+int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real T,
+        forcestab_real *kp_star_exact, forcestab_real *omega_star);
 
 #ifdef __cplusplus
 }

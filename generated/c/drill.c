@@ -32,8 +32,10 @@
 #define FORCESTAB_TAN tanf
 #define FORCESTAB_TANH tanhf
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(5.960464477539063e-08)  /* the unit roundoff of the scalar type */
-#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
-#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(8.0)  /* x with products of seven factors e^x (and the gain's powers) finite */
+#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit
+                                                                  roundoff) */
+#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(8.0)  /* x with products of seven factors e^x (and the gain's powers)
+                                                   finite */
 #define FORCESTAB_EXP_RANGE FORCESTAB_R(40.0)  /* x with e^(+-2x) and products of two such factors normal */
 #else
 #define FORCESTAB_R(x) x
@@ -63,8 +65,10 @@
 #define FORCESTAB_TAN tan
 #define FORCESTAB_TANH tanh
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(1.1102230246251565e-16)  /* the unit roundoff of the scalar type */
-#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
-#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(80.0)  /* x with products of seven factors e^x (and the gain's powers) finite */
+#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit
+                                                                 roundoff) */
+#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(80.0)  /* x with products of seven factors e^x (and the gain's powers)
+                                                    finite */
 #define FORCESTAB_EXP_RANGE FORCESTAB_R(350.0)  /* x with e^(+-2x) and products of two such factors normal */
 #endif
 #define FORCESTAB_NAN ((forcestab_real)NAN)
@@ -112,7 +116,8 @@ static forcestab_real forcestab_drill_crossing_root_bound(const forcestab_real *
     forcestab_real bound = FORCESTAB_R(0.0);
     for (int i = 0; i < m; ++i) {
         const forcestab_real c = reverse ? r[m - i] : r[i];
-        if (c < FORCESTAB_R(0.0)) bound = FORCESTAB_FMAX(bound, FORCESTAB_POW(-c / lead, FORCESTAB_R(1.0) / (forcestab_real)(m - i)));
+        if (c < FORCESTAB_R(0.0)) bound = FORCESTAB_FMAX(bound,
+                FORCESTAB_POW(-c / lead, FORCESTAB_R(1.0) / (forcestab_real)(m - i)));
     }
     return FORCESTAB_R(2.0) * bound;
 }
@@ -126,14 +131,15 @@ static forcestab_real forcestab_drill_crossing_slope(const forcestab_real *c, in
 }
 
 /* [lo, hi] holding every omega > 0 with |D(i omega)| <= |R(i omega)| + level |N(i omega)|; 0 if there is none. */
-static int forcestab_drill_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq, const forcestab_real *rho, int nrho,
-                         forcestab_real level, forcestab_real *lo, forcestab_real *hi)
+static int forcestab_drill_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq,
+        const forcestab_real *rho, int nrho, forcestab_real level, forcestab_real *lo, forcestab_real *hi)
 {
     forcestab_real r[5];
     const int affine = forcestab_drill_crossing_degree(rho, nrho) >= 0;
     const forcestab_real g2 = affine ? FORCESTAB_R(2.0) * level * level : level * level;
     for (int i = 0; i < np; ++i) {
-        r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0)) - ((affine && i < nrho) ? FORCESTAB_R(2.0) * rho[i] : FORCESTAB_R(0.0));
+        r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0))
+                - ((affine && i < nrho) ? FORCESTAB_R(2.0) * rho[i] : FORCESTAB_R(0.0));
     }
     const int m = forcestab_drill_crossing_degree(r, np);
     if (m < 1 || r[m] <= FORCESTAB_R(0.0)) return 0;
@@ -160,8 +166,8 @@ static forcestab_real forcestab_drill_crossing_power(forcestab_real w, int m)
 
 /* At omega = w: the phase carrier i^m (D e^(i w tau) + R) conj(N) (re, im), |D e^(i w tau) + R|, |N|, the phase
    speed, |D|, |R| (D, R: the form's D and R over lambda^m). */
-static void forcestab_drill_crossing_point(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                         forcestab_real tau, forcestab_real w, forcestab_real *out)
+static void forcestab_drill_crossing_point(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
+        const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real w, forcestab_real *out)
 {
     forcestab_real dv[4], rv[4], nv[4];
     forcestab_drill_crossing_axis(d, nd, w, dv);
@@ -200,8 +206,9 @@ static void forcestab_drill_crossing_record(forcestab_real *best, int side, forc
 }
 
 /* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
-static forcestab_real forcestab_drill_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                            forcestab_real tau, forcestab_real a, forcestab_real fa, forcestab_real b, forcestab_real fb)
+static forcestab_real forcestab_drill_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
+        const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real fa,
+        forcestab_real b, forcestab_real fb)
 {
     forcestab_real v[7];
     for (int it = 0; it < forcestab_drill_crossing_ITERATIONS; ++it) {
@@ -224,36 +231,43 @@ static forcestab_real forcestab_drill_crossing_refine(const forcestab_real *d, i
 }
 
 /* The next cell width from omega = w (PHASE at the local speed, or past the next multiple of pi). */
-static forcestab_real forcestab_drill_crossing_step(forcestab_real zr, forcestab_real zi, forcestab_real speed, forcestab_real hmin)
+static forcestab_real forcestab_drill_crossing_step(forcestab_real zr, forcestab_real zi, forcestab_real speed,
+        forcestab_real hmin)
 {
     if (FORCESTAB_IS_ZERO(speed)) return FORCESTAB_INF;
     const forcestab_real u = FORCESTAB_ATAN2(zi, zr);
-    const forcestab_real dist = speed > FORCESTAB_R(0.0) ? forcestab_drill_crossing_PI * (FORCESTAB_FLOOR(u / forcestab_drill_crossing_PI) + FORCESTAB_R(1.0)) - u
-                                    : u - forcestab_drill_crossing_PI * (FORCESTAB_CEIL(u / forcestab_drill_crossing_PI) - FORCESTAB_R(1.0));
+    const forcestab_real dist = speed > FORCESTAB_R(0.0) ? forcestab_drill_crossing_PI
+            * (FORCESTAB_FLOOR(u / forcestab_drill_crossing_PI) + FORCESTAB_R(1.0)) - u
+            : u - forcestab_drill_crossing_PI * (FORCESTAB_CEIL(u / forcestab_drill_crossing_PI) - FORCESTAB_R(1.0));
     const forcestab_real turn = FORCESTAB_FMIN(forcestab_drill_crossing_PHASE, FORCESTAB_R(1.25) * dist);
     return FORCESTAB_FMAX(turn / FORCESTAB_FABS(speed), hmin);
 }
 
 /* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); -1 past the budget. */
-static long forcestab_drill_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                        forcestab_real tau, forcestab_real a, forcestab_real b, forcestab_real *best, long used)
+static long forcestab_drill_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
+        const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real b,
+        forcestab_real *best, long used)
 {
     forcestab_real buffers[2][7];
     forcestab_real *v = buffers[0], *v2 = buffers[1];
     const int affine = forcestab_drill_crossing_degree(r, nr) >= 0;
     forcestab_real w = a;
     forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
-    forcestab_real h = forcestab_drill_crossing_step(v[0], v[1], v[4], forcestab_drill_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_drill_crossing_RESOLUTION * b));
+    forcestab_real h = forcestab_drill_crossing_step(v[0], v[1], v[4],
+            forcestab_drill_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_drill_crossing_RESOLUTION * b));
     while (w < b) {
         if (++used > forcestab_drill_crossing_CELLS) return -1;
-        const forcestab_real hmin = forcestab_drill_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_drill_crossing_RESOLUTION * b);
+        const forcestab_real hmin = forcestab_drill_crossing_RESOLUTION
+                * FORCESTAB_FMAX(w, forcestab_drill_crossing_RESOLUTION * b);
         const forcestab_real x = FORCESTAB_FMIN(w + h, b);
         h = x - w;
-        const forcestab_real sd = forcestab_drill_crossing_slope(d, nd, x), sr = forcestab_drill_crossing_slope(r, nr, x), sn = forcestab_drill_crossing_slope(n, nn, x);
+        const forcestab_real sd = forcestab_drill_crossing_slope(d, nd, x),
+                sr = forcestab_drill_crossing_slope(r, nr, x), sn = forcestab_drill_crossing_slope(n, nn, x);
         const forcestab_real ur = v[6] + h * sr;
         const forcestab_real lw = v[2] - h * (sd + sr + (affine ? tau * (v[5] + h * sd) : FORCESTAB_R(0.0)));
         const forcestab_real ln = v[3] - h * sn;
-        const forcestab_real glb = forcestab_drill_crossing_power(w, m) * FORCESTAB_FMAX(lw, FORCESTAB_R(0.0)) / (v[3] + h * sn);
+        const forcestab_real glb = forcestab_drill_crossing_power(w, m) * FORCESTAB_FMAX(lw, FORCESTAB_R(0.0))
+                / (v[3] + h * sn);
         if (glb >= FORCESTAB_FMAX(best[0], best[2])) {
             w = x;
             forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
@@ -261,7 +275,7 @@ static long forcestab_drill_crossing_scan(const forcestab_real *d, int nd, const
             continue;
         }
         const forcestab_real bound = (lw > FORCESTAB_R(0.0) && ln > FORCESTAB_R(0.0))
-                                     ? tau * (FORCESTAB_R(1.0) + ur / lw) + (sd + sr) / lw + sn / ln : FORCESTAB_INF;
+                ? tau * (FORCESTAB_R(1.0) + ur / lw) + (sd + sr) / lw + sn / ln : FORCESTAB_INF;
         if (bound * h > forcestab_drill_crossing_PHASE) {
             if (h > hmin) {
                 h *= FORCESTAB_R(0.5);
@@ -274,21 +288,26 @@ static long forcestab_drill_crossing_scan(const forcestab_real *d, int nd, const
             const int side = v[0] < FORCESTAB_R(0.0) ? 1 : 0;
             forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, x, v2);
             if (FORCESTAB_IS_ZERO(v2[1])) {
-                forcestab_drill_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0, forcestab_drill_crossing_power(x, m) * v2[2] / v2[3], x);
+                forcestab_drill_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0,
+                        forcestab_drill_crossing_power(x, m) * v2[2] / v2[3], x);
             } else if (!FORCESTAB_IS_ZERO(v[1]) && (v[1] > FORCESTAB_R(0.0)) != (v2[1] > FORCESTAB_R(0.0))) {
                 if (glb < best[2 * side]) {
                     forcestab_real vc[7];
-                    const forcestab_real c = forcestab_drill_crossing_refine(d, nd, r, nr, n, nn, m, tau, w, v[1] / (v[2] * v[3]), x,
-                                                   v2[1] / (v2[2] * v2[3]));
+                    const forcestab_real c = forcestab_drill_crossing_refine(d, nd, r, nr, n, nn, m, tau, w,
+                            v[1] / (v[2] * v[3]), x, v2[1] / (v2[2] * v2[3]));
                     forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, c, vc);
-                    forcestab_drill_crossing_record(best, side, forcestab_drill_crossing_power(c, m) * vc[2] / vc[3], c);
+                    forcestab_drill_crossing_record(best, side, forcestab_drill_crossing_power(c, m) * vc[2] / vc[3],
+                            c);
                 }
             } else if (!FORCESTAB_IS_ZERO(v[1]) && glb < best[2 * side]) {
                 const forcestab_real u = FORCESTAB_ATAN2(v[1], v[0]);
                 forcestab_real turn = FORCESTAB_ATAN2(v2[1], v2[0]) - u;
-                turn -= FORCESTAB_R(2.0) * forcestab_drill_crossing_PI * FORCESTAB_FLOOR((turn + forcestab_drill_crossing_PI) / (FORCESTAB_R(2.0) * forcestab_drill_crossing_PI));
+                turn -= FORCESTAB_R(2.0) * forcestab_drill_crossing_PI
+                        * FORCESTAB_FLOOR((turn + forcestab_drill_crossing_PI)
+                        / (FORCESTAB_R(2.0) * forcestab_drill_crossing_PI));
                 const forcestab_real mid = u + FORCESTAB_R(0.5) * turn, half = FORCESTAB_R(0.5) * bound * h;
-                if (FORCESTAB_CEIL((mid - half) / forcestab_drill_crossing_PI) <= FORCESTAB_FLOOR((mid + half) / forcestab_drill_crossing_PI)) {
+                if (FORCESTAB_CEIL((mid - half) / forcestab_drill_crossing_PI)
+                        <= FORCESTAB_FLOOR((mid + half) / forcestab_drill_crossing_PI)) {
                     if (h > hmin) {
                         h *= FORCESTAB_R(0.5);
                         continue;
@@ -311,10 +330,11 @@ static long forcestab_drill_crossing_scan(const forcestab_real *d, int nd, const
 }
 
 /* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2. */
-static long forcestab_drill_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real a, forcestab_real b,
-                             forcestab_real *best, long used)
+static long forcestab_drill_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn,
+        forcestab_real tau, forcestab_real a, forcestab_real b, forcestab_real *best, long used)
 {
-    const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0), FORCESTAB_CEIL(a * tau / forcestab_drill_crossing_PI)), k1 = FORCESTAB_CEIL(b * tau / forcestab_drill_crossing_PI) - FORCESTAB_R(1.0);
+    const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0), FORCESTAB_CEIL(a * tau / forcestab_drill_crossing_PI)),
+            k1 = FORCESTAB_CEIL(b * tau / forcestab_drill_crossing_PI) - FORCESTAB_R(1.0);
     if (k1 - k0 + (forcestab_real)used > (forcestab_real)forcestab_drill_crossing_CELLS) return -1;
     for (forcestab_real k = k0; k <= k1; k += FORCESTAB_R(1.0)) {
         forcestab_real dv[4], nv[4];
@@ -325,7 +345,8 @@ static long forcestab_drill_crossing_scan_real(const forcestab_real *d, int nd, 
         if (den > FORCESTAB_R(0.0)) {
             forcestab_real g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
             if (FORCESTAB_FMOD(k, FORCESTAB_R(2.0)) < FORCESTAB_R(0.5)) g = -g;
-            if (!FORCESTAB_IS_ZERO(g)) forcestab_drill_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g), w);
+            if (!FORCESTAB_IS_ZERO(g)) forcestab_drill_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0,
+                    FORCESTAB_FABS(g), w);
         }
         ++used;
     }
@@ -333,25 +354,27 @@ static long forcestab_drill_crossing_scan_real(const forcestab_real *d, int nd, 
 }
 
 /* A first gain level for the window: |D/N| = w^m |D~/N| at omega = pi/tau (1 where that is not finite and positive). */
-static forcestab_real forcestab_drill_crossing_first_level(const forcestab_real *d, int nd, const forcestab_real *n, int nn, int m, forcestab_real tau)
+static forcestab_real forcestab_drill_crossing_first_level(const forcestab_real *d, int nd, const forcestab_real *n,
+        int nn, int m, forcestab_real tau)
 {
     forcestab_real dv[4], nv[4];
     const forcestab_real w = tau > FORCESTAB_R(0.0) ? forcestab_drill_crossing_PI / tau : FORCESTAB_R(1.0);
     forcestab_drill_crossing_axis(d, nd, w, dv);
     forcestab_drill_crossing_axis(n, nn, w, nv);
     const forcestab_real level = (!FORCESTAB_IS_ZERO(nv[0]) || !FORCESTAB_IS_ZERO(nv[1]))
-                         ? forcestab_drill_crossing_power(w, m) * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1]) / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1])
-                         : FORCESTAB_INF;
+            ? forcestab_drill_crossing_power(w, m) * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1])
+            / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1]) : FORCESTAB_INF;
     return (level > FORCESTAB_R(0.0) && level < FORCESTAB_INF) ? level : FORCESTAB_R(1.0);
 }
 
 /* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
    2 for g+, 3 for both; NaN for a side not asked). Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_drill_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                                const forcestab_real *p, int np, const forcestab_real *rho, int nrho, const forcestab_real *q, int nq,
-                                forcestab_real tau, int real, int sides, forcestab_real *out)
+static int forcestab_drill_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
+        const forcestab_real *n, int nn, int m, const forcestab_real *p, int np, const forcestab_real *rho, int nrho,
+        const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *out)
 {
-    forcestab_real best[4] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0), (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0)};
+    forcestab_real best[4] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0),
+            (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0)};
     const forcestab_real w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_R(0.0));
     if (m == 0 && !FORCESTAB_IS_ZERO(n[0]) && !FORCESTAB_IS_ZERO(w0)) {
         const forcestab_real g0 = -w0 / n[0];
@@ -374,14 +397,16 @@ static int forcestab_drill_crossing_nearest_gains(const forcestab_real *d, int n
             }
             for (int i = 0; i < count; ++i) {
                 if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
-                    used = real ? forcestab_drill_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i], pieces[2 * i + 1], best, used)
-                                : forcestab_drill_crossing_scan(d, nd, r, nr, n, nn, m, tau, pieces[2 * i], pieces[2 * i + 1], best, used);
+                    used = real ? forcestab_drill_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i],
+                            pieces[2 * i + 1], best, used) : forcestab_drill_crossing_scan(d, nd, r, nr, n, nn, m, tau,
+                            pieces[2 * i], pieces[2 * i + 1], best, used);
                 }
             }
             if (used < 0) return 1;
         }
         if (best[0] <= level && best[2] <= level) break;
-        level = (best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF) ? FORCESTAB_FMAX(FORCESTAB_R(2.0) * level, FORCESTAB_FMAX(best[0], best[2])) : FORCESTAB_R(2.0) * level;
+        level = (best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)
+                ? FORCESTAB_FMAX(FORCESTAB_R(2.0) * level, FORCESTAB_FMAX(best[0], best[2])) : FORCESTAB_R(2.0) * level;
         if (!(level < FORCESTAB_INF)) return 1;
     }
     if (tau > FORCESTAB_R(0.0) && !(best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)) return 1;
@@ -404,7 +429,8 @@ static forcestab_real forcestab_drill_crossing_derivative(const forcestab_real *
 }
 
 /* The root of the level-th derivative of c on [a, b] (monotone, value fa at a, sign change), to adjacent doubles. */
-static forcestab_real forcestab_drill_crossing_bisect_monotone(const forcestab_real *c, int m, int level, forcestab_real a, forcestab_real fa, forcestab_real b)
+static forcestab_real forcestab_drill_crossing_bisect_monotone(const forcestab_real *c, int m, int level,
+        forcestab_real a, forcestab_real fa, forcestab_real b)
 {
     for (int it = 0; it < forcestab_drill_crossing_ITERATIONS; ++it) {
         const forcestab_real mid = a + FORCESTAB_R(0.5) * (b - a);
@@ -439,10 +465,12 @@ static int forcestab_drill_crossing_positive_roots(const forcestab_real *r, int 
         int nfound = 0;
         for (int i = 0; i <= count; ++i) {
             const forcestab_real a = i > 0 ? previous[i - 1] : FORCESTAB_R(0.0), b = i < count ? previous[i] : hi;
-            const forcestab_real fa = forcestab_drill_crossing_derivative(top, m, level, a), fb = forcestab_drill_crossing_derivative(top, m, level, b);
+            const forcestab_real fa = forcestab_drill_crossing_derivative(top, m, level, a),
+                    fb = forcestab_drill_crossing_derivative(top, m, level, b);
             if (FORCESTAB_IS_ZERO(fa) && a > FORCESTAB_R(0.0)) {
                 found[nfound++] = a;
-            } else if (!FORCESTAB_IS_ZERO(fa) && !FORCESTAB_IS_ZERO(fb) && (fa > FORCESTAB_R(0.0)) != (fb > FORCESTAB_R(0.0))) {
+            } else if (!FORCESTAB_IS_ZERO(fa) && !FORCESTAB_IS_ZERO(fb)
+                    && (fa > FORCESTAB_R(0.0)) != (fb > FORCESTAB_R(0.0))) {
                 found[nfound++] = forcestab_drill_crossing_bisect_monotone(top, m, level, a, fa, b);
             }
         }
@@ -472,7 +500,8 @@ static int forcestab_drill_crossing_routh_count(const forcestab_real *c, int len
             sign = !sign;
         }
         int nn = n0 - 1;
-        for (int i = 0; i < nn; ++i) next[i] = row0[i + 1] - row0[0] * (i + 1 < n1 ? row1[i + 1] : FORCESTAB_R(0.0)) / row1[0];
+        for (int i = 0; i < nn; ++i) next[i] = row0[i + 1] - row0[0] * (i + 1 < n1 ? row1[i + 1] : FORCESTAB_R(0.0))
+                / row1[0];
         if (nn == 0) next[nn++] = FORCESTAB_R(0.0);
         forcestab_real *spare = row0;
         row0 = row1;
@@ -485,8 +514,8 @@ static int forcestab_drill_crossing_routh_count(const forcestab_real *c, int len
 }
 
 /* At x = omega^2 (a root of |D|^2 - g^2 |N|^2): out = (omega, the smallest delay theta/omega >= 0 of the crossing). */
-static void forcestab_drill_crossing_crossing_frequency(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real g, forcestab_real x,
-                                      forcestab_real *out)
+static void forcestab_drill_crossing_crossing_frequency(const forcestab_real *d, int nd, const forcestab_real *n,
+        int nn, forcestab_real g, forcestab_real x, forcestab_real *out)
 {
     forcestab_real dv[4], nv[4];
     const forcestab_real w = FORCESTAB_SQRT(x);
@@ -500,8 +529,8 @@ static void forcestab_drill_crossing_crossing_frequency(const forcestab_real *d,
 
 /* out = (tau_m, w_m): stable for 0 <= tau < tau_m at the gain g; (inf, 0) if no root ever reaches the axis.
    Returns 0, or 2 (UNSTABLE) if D + g N is not Hurwitz. */
-static int forcestab_drill_crossing_delay_margin(const forcestab_real *d, int nd, const forcestab_real *n, int nn, const forcestab_real *p, int np,
-                               const forcestab_real *q, int nq, forcestab_real g, forcestab_real *out)
+static int forcestab_drill_crossing_delay_margin(const forcestab_real *d, int nd, const forcestab_real *n, int nn,
+        const forcestab_real *p, int np, const forcestab_real *q, int nq, forcestab_real g, forcestab_real *out)
 {
     forcestab_real c[5], r[5], roots[5];
     for (int i = 0; i < nd; ++i) c[i] = d[i] + g * (i < nn ? n[i] : FORCESTAB_R(0.0));
@@ -524,12 +553,13 @@ static int forcestab_drill_crossing_delay_margin(const forcestab_real *d, int nd
 
 /* One factor of a product into best (g-, w-, g+, w+, running: the nearest crossing of any factor on each side).
    Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_drill_crossing_nearest_factor(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                                 const forcestab_real *p, int np, const forcestab_real *rho, int nrho, const forcestab_real *q, int nq,
-                                 forcestab_real tau, int real, int sides, forcestab_real *best)
+static int forcestab_drill_crossing_nearest_factor(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
+        const forcestab_real *n, int nn, int m, const forcestab_real *p, int np, const forcestab_real *rho, int nrho,
+        const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *best)
 {
     forcestab_real found[4];
-    if (forcestab_drill_crossing_nearest_gains(d, nd, r, nr, n, nn, m, p, np, rho, nrho, q, nq, tau, real, sides, found) != 0) return 1;
+    if (forcestab_drill_crossing_nearest_gains(d, nd, r, nr, n, nn, m, p, np, rho, nrho, q, nq, tau, real, sides, found)
+            != 0) return 1;
     if ((sides & 1) && found[0] > best[0]) {
         best[0] = found[0];
         best[1] = found[1];
@@ -543,7 +573,9 @@ static int forcestab_drill_crossing_nearest_factor(const forcestab_real *d, int 
 
 
 /* Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay). Eq. (17). */
-int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4)
+int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
+        forcestab_real *a4)
 {
     int status = FORCESTAB_OK;
     if (!a0 || !a1 || !a2 || !a3 || !a4) {
@@ -588,7 +620,9 @@ int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcesta
 }
 
 /* Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the Liénard–Chipart condition. Eq. (18). */
-int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *Delta1, forcestab_real *Delta2, forcestab_real *Delta3, forcestab_real *Delta4)
+int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real *Delta1, forcestab_real *Delta2, forcestab_real *Delta3,
+        forcestab_real *Delta4)
 {
     int status = FORCESTAB_OK;
     if (!Delta1 || !Delta2 || !Delta3 || !Delta4) {
@@ -712,14 +746,26 @@ int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, fo
 
         *Delta1 = mu + w0 + w2 + w3;
         *Delta2 = f*w21 + w10 + w13 + w16 + w18 + 2*w20 + w22 + w23 + w24 + 2*w25 + 2*w26 + w27 + w30 + w5 + w6 + w7;
-        *Delta3 = alpha*w35*w5 + alpha*w36 + f*w20 + f*w22 - f*w28 + f*w39 + f*w45 + f*w46 + f*w59 + f*w66 + mu*w17 + mu*w48 + mu*w50 + w0*w68 + w1*w42 + w10*w65 + 3*w10 + w13*w37 + w13*w65 + 3*w13 + w14*w22 + w14*w23 + w14*w62 + 2*w18 + w19*w57 + 3*w20 + 3*w21 + 4*w23 + w24*w54 + 4*w24 + w25 + 3*w26 + 3*w27 + w30 + w32*w54 + w32 + w33*w63 + w33*w8 + w33 + w34 + 2*w35*w64 + w37*w43 - w37*w51 + w38 + w39 + w4*w47 + w40 + w41*w69 + w41*w8 + w41 + w43*w54 + w43 + w45 + w46 + w48 + w50 - w52 + w53 + w54*w67 + w55*w56 + w59 + w60*w61 + w62 + 2*w66 + 2*w67;
-        *Delta4 = alpha*w34 + alpha*w38 + alpha*w53 + alpha*w9 - f*w58 + f*w76 + f*w80 - f*w81 + f*w85 + f*w86 + f*w88 + 4*f*w89 + mu*w82 + mu*w83 - tau*w41 - tau*w68 + w0*w37*w44 + w10*w91 + 2*w12*w41 + w12*w84 + w13*w91 + w14*w3 + w14*w36 + w19*w35*w79 + 2*w19*w47 + w19*w60 + w22*w55 + w23*w55 + w33*w9 + w35*w40 + w37*w78 + w37*w89 + w4*w57 + w41*w9 + w44*w63 + w44*w8 + w44 + w5*w55 + w51*w55 + w52*w55 + w54*w6*w9 + w54*w70 + w54*w77 + w54*w8*w80 + w54*w90 + w55*w62 + w56*w79 + w61*w79*w8 + w64 + w69*w75 + w70 + w71 + w72*w87 + w73 + w74 + w75*w8 + w75 + 3*w76 + 3*w77 + w78 + w80*w87 + w80 + w81 + w82 + w83 + w84*w9 + w85 + 2*w86 + w88 + 4*w90;
+        *Delta3 = alpha*w35*w5 + alpha*w36 + f*w20 + f*w22 - f*w28 + f*w39 + f*w45 + f*w46 + f*w59 + f*w66 + mu*w17
+                + mu*w48 + mu*w50 + w0*w68 + w1*w42 + w10*w65 + 3*w10 + w13*w37 + w13*w65 + 3*w13 + w14*w22 + w14*w23
+                + w14*w62 + 2*w18 + w19*w57 + 3*w20 + 3*w21 + 4*w23 + w24*w54 + 4*w24 + w25 + 3*w26 + 3*w27 + w30
+                + w32*w54 + w32 + w33*w63 + w33*w8 + w33 + w34 + 2*w35*w64 + w37*w43 - w37*w51 + w38 + w39 + w4*w47
+                + w40 + w41*w69 + w41*w8 + w41 + w43*w54 + w43 + w45 + w46 + w48 + w50 - w52 + w53 + w54*w67 + w55*w56
+                + w59 + w60*w61 + w62 + 2*w66 + 2*w67;
+        *Delta4 = alpha*w34 + alpha*w38 + alpha*w53 + alpha*w9 - f*w58 + f*w76 + f*w80 - f*w81 + f*w85 + f*w86 + f*w88
+                + 4*f*w89 + mu*w82 + mu*w83 - tau*w41 - tau*w68 + w0*w37*w44 + w10*w91 + 2*w12*w41 + w12*w84 + w13*w91
+                + w14*w3 + w14*w36 + w19*w35*w79 + 2*w19*w47 + w19*w60 + w22*w55 + w23*w55 + w33*w9 + w35*w40 + w37*w78
+                + w37*w89 + w4*w57 + w41*w9 + w44*w63 + w44*w8 + w44 + w5*w55 + w51*w55 + w52*w55 + w54*w6*w9 + w54*w70
+                + w54*w77 + w54*w8*w80 + w54*w90 + w55*w62 + w56*w79 + w61*w79*w8 + w64 + w69*w75 + w70 + w71 + w72*w87
+                + w73 + w74 + w75*w8 + w75 + 3*w76 + 3*w77 + w78 + w80*w87 + w80 + w81 + w82 + w83 + w84*w9 + w85
+                + 2*w86 + w88 + 4*w90;
         return FORCESTAB_OK;
     }
 }
 
 /* Coefficients of the stability condition A f^2 + B f + C < 0. Eq. (19)-(20). */
-int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *A, forcestab_real *B, forcestab_real *C)
+int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
+        forcestab_real *A, forcestab_real *B, forcestab_real *C)
 {
     int status = FORCESTAB_OK;
     if (!A || !B || !C) {
@@ -794,7 +840,8 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
         const forcestab_real w31 = 2*w12;
         const forcestab_real w32 = alpha*w0;
         const forcestab_real w33 = beta*w3;
-        const forcestab_real w34 = w12*w32 + w12*w9 + w15*w2 + 2*w16*w2 + w19*w27 + w24*w4 + w27*w6 + w32 + 2*w33 + 3*w4*w7;
+        const forcestab_real w34 = w12*w32 + w12*w9 + w15*w2 + 2*w16*w2 + w19*w27 + w24*w4 + w27*w6 + w32 + 2*w33
+                + 3*w4*w7;
         const forcestab_real w35 = (tau*tau*tau);
         const forcestab_real w36 = w27*w35;
         const forcestab_real w37 = w2*w36;
@@ -804,13 +851,16 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
 
         *A = -w1 - w11 - w5 - w8;
         *B = tau*w3 - w1 - 2*w10 - w14 + w16 - w19 - w22 - w26 - w28 - w30*w31 - w34 - 4*w5 - 3*w8 - 2*w9;
-        *C = -alpha*w33*w35 - beta*w4*w40 - mu*w12*w2*w40 - mu*w37 - mu*w38 - tau*w39 - w11 - 4*w12*w30 - w13*w35*w40 - w13 - w14*w27 - 3*w14 - w16 - w17 - 3*w18 - w20 - 3*w21 - w22*w27 - w25 - 2*w26 - w27*w33 - 2*w28 - w29*w31 - w3*w36 - w30 - w34 - 2*w35*w39 - w35*w7 - w37 - w38 - 3*w5 - 2*w8;
+        *C = -alpha*w33*w35 - beta*w4*w40 - mu*w12*w2*w40 - mu*w37 - mu*w38 - tau*w39 - w11 - 4*w12*w30 - w13*w35*w40
+                - w13 - w14*w27 - 3*w14 - w16 - w17 - 3*w18 - w20 - 3*w21 - w22*w27 - w25 - 2*w26 - w27*w33 - 2*w28
+                - w29*w31 - w3*w36 - w30 - w34 - 2*w35*w39 - w35*w7 - w37 - w38 - 3*w5 - 2*w8;
         return FORCESTAB_OK;
     }
 }
 
 /* Upper edge of the stable gain interval [0, f*) under the lag approximation. Eq. (25). */
-int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *fstar)
+int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
+        forcestab_real *fstar)
 {
     int status = FORCESTAB_OK;
     if (!fstar) {
@@ -886,10 +936,14 @@ int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_r
         const forcestab_real w36 = w34 + w35;
         const forcestab_real w37 = alpha*w28;
         const forcestab_real w38 = 2*w22;
-        const forcestab_real w39 = w1*w34 + w1*w37 + w11*w24 + w15*w3 + 2*w16*w3 + 3*w24*w6 + w29*w7 + w37 + w38*w7 + 2*w9;
-        const forcestab_real w40 = -alpha*w5*w9 - beta*w24*w27 - mu*w1*w27*w3 - mu*w18 - mu*w19 - tau*w26 - w0*w27*w5 - w0 - 4*w1*w14 - w12 - w13*w20 - w14 - w16 - w17*w8 - w18 - w19 - w2 - w21*w7 - 3*w21 - 3*w22 - 3*w23 - 3*w25 - 2*w26*w5 - 2*w30 - 2*w31 - w32*w7 - 2*w33 - w36 - w39 - w4 - w5*w6 - w7*w9;
+        const forcestab_real w39 = w1*w34 + w1*w37 + w11*w24 + w15*w3 + 2*w16*w3 + 3*w24*w6 + w29*w7 + w37 + w38*w7
+                + 2*w9;
+        const forcestab_real w40 = -alpha*w5*w9 - beta*w24*w27 - mu*w1*w27*w3 - mu*w18 - mu*w19 - tau*w26 - w0*w27*w5
+                - w0 - 4*w1*w14 - w12 - w13*w20 - w14 - w16 - w17*w8 - w18 - w19 - w2 - w21*w7 - 3*w21 - 3*w22 - 3*w23
+                - 3*w25 - 2*w26*w5 - 2*w30 - 2*w31 - w32*w7 - 2*w33 - w36 - w39 - w4 - w5*w6 - w7*w9;
         const forcestab_real w41 = -w29;
-        const forcestab_real w42 = w14*w20 - w16 + w21 - w24 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38 + w39 + w41;
+        const forcestab_real w42 = w14*w20 - w16 + w21 - w24 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38
+                + w39 + w41;
         const forcestab_real w43 = w25 + w30 + w36 + w41;
         const forcestab_real w44 = -w43;
         const forcestab_real w45 = 4*w40*w44 - (w42*w42);
@@ -898,13 +952,16 @@ int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_r
         const int w48 = w43 < 0;
         const int w49 = (w48) && (!(w47));
 
-        *fstar = ((w47) ? (-2*w40/((w47) ? (-w42 + FORCESTAB_SQRT(((w47) ? (w46) : (1)))) : (1))) : (((w48) ? ((FORCESTAB_R(0.5))*(w42 + FORCESTAB_SQRT(((w49) ? (w46) : (1))))/((w49) ? (w44) : (1))) : (FORCESTAB_INF))));
+        *fstar = ((w47) ? (-2*w40/((w47) ? (-w42 + FORCESTAB_SQRT(((w47) ? (w46) : (1)))) : (1)))
+                : (((w48) ? ((FORCESTAB_R(0.5))*(w42 + FORCESTAB_SQRT(((w49) ? (w46) : (1))))/((w49) ? (w44) : (1)))
+                : (FORCESTAB_INF))));
         return FORCESTAB_OK;
     }
 }
 
 /* Small-delay expansion of f* for an undamped sensor (beta = 0). Eq. (26). */
-int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, forcestab_real tau, forcestab_real *fstar_asym)
+int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, forcestab_real tau,
+        forcestab_real *fstar_asym)
 {
     int status = FORCESTAB_OK;
     if (!fstar_asym) {
@@ -930,7 +987,9 @@ int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, fo
 }
 
 /* Critical force feedback factor k_F* = f* /d1 in dimensional variables. Eq. (25), (14). */
-int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star)
+int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp,
+        forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k,
+        forcestab_real b, forcestab_real T, forcestab_real *kF_star)
 {
     int status = FORCESTAB_OK;
     if (!kF_star) {
@@ -956,12 +1015,15 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
     else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 14;
 #endif
 #if FORCESTAB_REAL_IS_FLOAT
-    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(500000000.0))) && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(5000000.0))))) status = 15;
+    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(500000000.0)))
+            && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(5000000.0))))) status = 15;
 #else
-    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0))) && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 15;
+    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0)))
+            && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 15;
 #endif
 #if FORCESTAB_REAL_IS_FLOAT
-    else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(10000.0))) && (r <= (FORCESTAB_R(57.0)/FORCESTAB_R(100.0))))) status = 16;
+    else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(10000.0)))
+            && (r <= (FORCESTAB_R(57.0)/FORCESTAB_R(100.0))))) status = 16;
 #else
     else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 16;
 #endif
@@ -971,14 +1033,18 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
     else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 17;
 #endif
 #if FORCESTAB_REAL_IS_FLOAT
-    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(100000.0))) && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(1000.0))))) status = 18;
+    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(100000.0)))
+            && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(1000.0))))) status = 18;
 #else
-    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0))) && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 18;
+    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0)))
+            && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 18;
 #endif
 #if FORCESTAB_REAL_IS_FLOAT
-    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(100000.0))) && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(1000.0))))) status = 19;
+    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(100000.0)))
+            && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(1000.0))))) status = 19;
 #else
-    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0))) && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 19;
+    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
+            && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 19;
 #endif
 #if FORCESTAB_REAL_IS_FLOAT
     else if (!((phi_n >= (FORCESTAB_R(314.0)/FORCESTAB_R(5.0))) && (phi_n <= 6280))) status = 20;
@@ -1074,12 +1140,17 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
         const forcestab_real w63 = w61 + w62;
         const forcestab_real w64 = w13*w16;
         const forcestab_real w65 = T*w26*w8;
-        const forcestab_real w66 = w10*w43*w52 + w12*w54 + w18*w34 + 3*w18*w65 + w32*w54*w6 + w37*w54 + w42*w47 + w42*w55 + w45*w60 + w52*w64;
-        const forcestab_real w67 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2 - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28 - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40 - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w66;
+        const forcestab_real w66 = w10*w43*w52 + w12*w54 + w18*w34 + 3*w18*w65 + w32*w54*w6 + w37*w54 + w42*w47
+                + w42*w55 + w45*w60 + w52*w64;
+        const forcestab_real w67 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2
+                - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28
+                - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40
+                - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w66;
         const forcestab_real w68 = T*w4;
         const forcestab_real w69 = -w60*w68;
         const forcestab_real w70 = w54*w65;
-        const forcestab_real w71 = 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 - w64*w68 + w66 + w69 + 3*w70;
+        const forcestab_real w71 = 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 - w64*w68
+                + w66 + w69 + 3*w70;
         const forcestab_real w72 = w19 + w63 + w69 + w70;
         const forcestab_real w73 = -w72;
         const forcestab_real w74 = 4*w67*w73 - (w71*w71);
@@ -1088,13 +1159,17 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
         const int w77 = w72 < 0;
         const int w78 = (w77) && (!(w76));
 
-        *kF_star = Un*r*((w76) ? (-2*w67/((w76) ? (-w71 + FORCESTAB_SQRT(((w76) ? (w75) : (1)))) : (1))) : (((w77) ? ((FORCESTAB_R(0.5))*(w71 + FORCESTAB_SQRT(((w78) ? (w75) : (1))))/((w78) ? (w73) : (1))) : (FORCESTAB_INF))))/(Mn*j);
+        *kF_star = Un*r*((w76) ? (-2*w67/((w76) ? (-w71 + FORCESTAB_SQRT(((w76) ? (w75) : (1)))) : (1)))
+                : (((w77) ? ((FORCESTAB_R(0.5))*(w71 + FORCESTAB_SQRT(((w78) ? (w75) : (1))))/((w78) ? (w73) : (1)))
+                : (FORCESTAB_INF))))/(Mn*j);
         return FORCESTAB_OK;
     }
 }
 
 /* Small-delay expansion of k_F* for an undamped sensor, derived from (26). Eq. (27). */
-int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real T, forcestab_real *kF_star_asym)
+int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
+        forcestab_real k, forcestab_real T, forcestab_real *kF_star_asym)
 {
     int status = FORCESTAB_OK;
     if (!kF_star_asym) {
@@ -1114,11 +1189,14 @@ int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, for
     else if (!(isfinite(T) && T > 0)) status = 11;
     else if (!(Mp > Mn)) status = 12;
     else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 13;
-    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0))) && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 14;
+    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0)))
+            && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 14;
     else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 15;
     else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 16;
-    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0))) && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 17;
-    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0))) && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 18;
+    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0)))
+            && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 17;
+    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
+            && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 18;
     else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 19;
     else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 20;
     else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(2000.0))) && (M2 <= 500))) status = 21;
@@ -1141,7 +1219,9 @@ int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, for
 }
 
 /* Derived drive quantities of section 3.2. Eq. (3), (8), (9). */
-int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real *rho, forcestab_real *d1, forcestab_real *d2, forcestab_real *M1)
+int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real *rho,
+        forcestab_real *d1, forcestab_real *d2, forcestab_real *M1)
 {
     int status = FORCESTAB_OK;
     if (!rho || !d1 || !d2 || !M1) {
@@ -1161,11 +1241,14 @@ int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, for
     else if (!(isfinite(Un) && Un > 0)) status = 8;
     else if (!(Mp > Mn)) status = 9;
     else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 10;
-    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0))) && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 11;
+    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0)))
+            && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 11;
     else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 12;
     else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 13;
-    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0))) && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 14;
-    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0))) && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 15;
+    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0)))
+            && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 14;
+    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
+            && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 15;
     else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 16;
     else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 17;
 
@@ -1188,7 +1271,10 @@ int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, for
 }
 
 /* Dimensionless parameters of (15) from the dimensional ones. Eq. (14)-(15). */
-int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real kF, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *tau)
+int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
+        forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real kF, forcestab_real *alpha,
+        forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *tau)
 {
     int status = FORCESTAB_OK;
     if (!alpha || !beta || !mu || !f || !tau) {
@@ -1214,11 +1300,14 @@ int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcesta
     else if (!(isfinite(kF) && kF >= 0)) status = 13;
     else if (!(Mp > Mn)) status = 14;
     else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 15;
-    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0))) && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 16;
+    else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0)))
+            && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 16;
     else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 17;
     else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 18;
-    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0))) && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 19;
-    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0))) && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 20;
+    else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0)))
+            && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 19;
+    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
+            && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 20;
     else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 21;
     else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 22;
     else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(2000.0))) && (M2 <= 500))) status = 23;
@@ -1251,8 +1340,10 @@ int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcesta
     }
 }
 
-/* State matrix of (15) with the delayed feedback through a first-order lag state, the cyclic coordinate removed. Eq. (15). */
-int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real A[FORCESTAB_DRILL_STATE_MATRIX_A_SIZE])
+/* State matrix of (15) with the delayed feedback through a first-order lag state, the cyclic coordinate removed. Eq.
+   (15). */
+int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real A[FORCESTAB_DRILL_STATE_MATRIX_A_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A) {
@@ -1301,8 +1392,11 @@ int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forc
     }
 }
 
-/* Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root removed. Eq. (17). */
-int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4)
+/* Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root
+   removed. Eq. (17). */
+int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
+        forcestab_real *a4)
 {
     int status = FORCESTAB_OK;
     if (!a0 || !a1 || !a2 || !a3 || !a4) {
@@ -1349,8 +1443,11 @@ int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, f
     }
 }
 
-/* Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root removed. Eq. (17). */
-int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5)
+/* Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root
+   removed. Eq. (17). */
+int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
+        forcestab_real *a4, forcestab_real *a5)
 {
     int status = FORCESTAB_OK;
     if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5) {
@@ -1405,8 +1502,11 @@ int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, f
     }
 }
 
-/* Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from derive.spectral. Eq. (15). */
-int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real A0[FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE])
+/* Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from
+   derive.spectral. Eq. (15). */
+int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real A0[FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE],
+        forcestab_real A1[FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A0 || !A1) {
@@ -1455,8 +1555,10 @@ int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forc
     }
 }
 
-/* Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) = 0. Eq. (16). */
-int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real omega, forcestab_real *f, forcestab_real *theta, forcestab_real *tau0)
+/* Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) =
+   0. Eq. (16). */
+int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real omega,
+        forcestab_real *f, forcestab_real *theta, forcestab_real *tau0)
 {
     int status = FORCESTAB_OK;
     if (!f || !theta || !tau0) {
@@ -1491,7 +1593,8 @@ int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forc
         const forcestab_real w7 = -alpha*mu*w1 + alpha - w5 - w6;
         const forcestab_real w8 = FORCESTAB_SQRT((w4*w4) + (w7*w7));
         const forcestab_real w9 = w2/w8;
-        const forcestab_real w10 = FORCESTAB_ATAN2(-w9*(-w3*w7 - w4*w6), -w9*(-w3*w4 + w6*w7)) + FORCESTAB_R(3.14159265358979323846);
+        const forcestab_real w10 = FORCESTAB_ATAN2(-w9*(-w3*w7 - w4*w6), -w9*(-w3*w4 + w6*w7))
+                + FORCESTAB_R(3.14159265358979323846);
 
         *f = w2*w8;
         *theta = w10;
@@ -1500,8 +1603,13 @@ int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forc
     }
 }
 
-/* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact crossing searches. Eq. (16). */
-int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real D[FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE], forcestab_real N[FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE], forcestab_real p[FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE], forcestab_real q[FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE])
+/* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact
+   crossing searches. Eq. (16). */
+int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real D[FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE],
+        forcestab_real N[FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE],
+        forcestab_real p[FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE],
+        forcestab_real q[FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!D || !N || !p || !q) {
@@ -1553,8 +1661,10 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
     }
 }
 
-/* Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16). */
-int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *fstar_exact, forcestab_real *omega_exact)
+/* Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no
+   eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16). */
+int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
+        forcestab_real *fstar_exact, forcestab_real *omega_exact)
 {
     int status = FORCESTAB_OK;
     if (!fstar_exact || !omega_exact) {
@@ -1588,8 +1698,10 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
         const forcestab_real q_[3] = {0, w4, w7};
         const forcestab_real at_ = tau;
         forcestab_real found_[4];
-        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF; found_[3] = FORCESTAB_R(0.0);
-        if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_real *)0, 0, n_, 3, 0, p_, 4, (const forcestab_real *)0, 0, q_, 3, at_, 0, 2, found_) != 0) {
+        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF;
+                found_[3] = FORCESTAB_R(0.0);
+        if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_real *)0, 0, n_, 3, 0, p_, 4,
+                (const forcestab_real *)0, 0, q_, 3, at_, 0, 2, found_) != 0) {
             *fstar_exact = FORCESTAB_NAN;
             *omega_exact = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
@@ -1604,8 +1716,12 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
     return FORCESTAB_OK;
 }
 
-/* Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16), (14). */
-int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star_exact, forcestab_real *omega_star)
+/* Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16),
+   by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16),
+   (14). */
+int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
+        forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star_exact, forcestab_real *omega_star)
 {
     int status = FORCESTAB_OK;
     if (!kF_star_exact || !omega_star) {
@@ -1694,14 +1810,20 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
         const forcestab_real w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
         const forcestab_real w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
 
-        const forcestab_real d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13};
+        const forcestab_real d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1,
+                b*w12 - w1*w22 + w14*w22 + w21, w13};
         const forcestab_real n_[3] = {0, w13, w21};
-        const forcestab_real p_[4] = {w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16) - w52*w59 + w57, w40};
+        const forcestab_real p_[4] = {w23*w29 + w29*w30 - w29*w32,
+                4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1,
+                -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16)
+                - w52*w59 + w57, w40};
         const forcestab_real q_[3] = {0, w40, w57};
         const forcestab_real at_ = T*w11*w5;
         forcestab_real found_[4];
-        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF; found_[3] = FORCESTAB_R(0.0);
-        if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_real *)0, 0, n_, 3, 0, p_, 4, (const forcestab_real *)0, 0, q_, 3, at_, 0, 2, found_) != 0) {
+        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF;
+                found_[3] = FORCESTAB_R(0.0);
+        if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_real *)0, 0, n_, 3, 0, p_, 4,
+                (const forcestab_real *)0, 0, q_, 3, at_, 0, 2, found_) != 0) {
             *kF_star_exact = FORCESTAB_NAN;
             *omega_star = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
@@ -1716,8 +1838,10 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
     return FORCESTAB_OK;
 }
 
-/* Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16). */
-int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real *tau_margin, forcestab_real *omega_margin)
+/* Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver,
+   every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16). */
+int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real *tau_margin, forcestab_real *omega_margin)
 {
     int status = FORCESTAB_OK;
     if (!tau_margin || !omega_margin) {
@@ -1766,8 +1890,12 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
     return FORCESTAB_OK;
 }
 
-/* Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16), (14). */
-int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real kF, forcestab_real *T_margin, forcestab_real *omega_margin)
+/* Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16),
+   by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16),
+   (14). */
+int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
+        forcestab_real k, forcestab_real b, forcestab_real kF, forcestab_real *T_margin, forcestab_real *omega_margin)
 {
     int status = FORCESTAB_OK;
     if (!T_margin || !omega_margin) {
@@ -1856,9 +1984,13 @@ int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcest
         const forcestab_real w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
         const forcestab_real w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
 
-        const forcestab_real d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1, b*w12 - w1*w22 + w14*w22 + w21, w13};
+        const forcestab_real d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1,
+                b*w12 - w1*w22 + w14*w22 + w21, w13};
         const forcestab_real n_[3] = {0, w13, w21};
-        const forcestab_real p_[4] = {w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16) - w52*w59 + w57, w40};
+        const forcestab_real p_[4] = {w23*w29 + w29*w30 - w29*w32,
+                4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1,
+                -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16)
+                - w52*w59 + w57, w40};
         const forcestab_real q_[3] = {0, w40, w57};
         const forcestab_real at_ = Mn*j*kF/(Un*r);
         forcestab_real found_[4];

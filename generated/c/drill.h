@@ -101,7 +101,8 @@ typedef enum forcestab_status {
  * @param[out] a2 coefficient of lambda^2 in P4 [1]
  * @param[out] a3 coefficient of lambda^1 in P4 [1]
  * @param[out] a4 coefficient of lambda^0 in P4 [1]
- * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <=
+ *   tau <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.6e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.7e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
@@ -118,7 +119,9 @@ typedef enum forcestab_status {
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4);
+int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
+        forcestab_real *a4);
 
 /**
  * Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the Liénard–Chipart condition.
@@ -133,7 +136,8 @@ int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcesta
  * @param[out] Delta2 Hurwitz minor Delta2 of P4 [1]
  * @param[out] Delta3 Hurwitz minor Delta3 of P4 [1]
  * @param[out] Delta4 Hurwitz minor Delta4 of P4 [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau
+ *   <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 9.2e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.4e-06 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
@@ -150,7 +154,9 @@ int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcesta
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *Delta1, forcestab_real *Delta2, forcestab_real *Delta3, forcestab_real *Delta4);
+int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real *Delta1, forcestab_real *Delta2, forcestab_real *Delta3,
+        forcestab_real *Delta4);
 
 /**
  * Coefficients of the stability condition A f^2 + B f + C < 0.
@@ -163,7 +169,8 @@ int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, fo
  * @param[out] A coefficient of f^2 [1]
  * @param[out] B coefficient of f [1]
  * @param[out] C constant term [1]
- * Accurate to 1e-10 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000;
+ *   refuses outside.
  * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.001 <= alpha <= 10000; 0 <= beta <=
  * 100; 0.001 <= mu <= 100; 0 <= tau <= 100.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 3.5e-07 against 50-digit references at
@@ -181,7 +188,8 @@ int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, fo
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *A, forcestab_real *B, forcestab_real *C);
+int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
+        forcestab_real *A, forcestab_real *B, forcestab_real *C);
 
 /**
  * Upper edge of the stable gain interval [0, f*) under the lag approximation.
@@ -192,7 +200,8 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
  * @param[out] fstar critical dimensionless gain; +inf if every f >= 0 is stable [1]
- * Accurate to 1e-9 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 1e9; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= tau <= 1000;
+ *   refuses outside.
  * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.001 <= alpha <= 10000; 0 <= beta <=
  * 100; 0.001 <= mu <= 100; 0 <= tau <= 100.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.9e-07 against 50-digit references at
@@ -210,7 +219,8 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *fstar);
+int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
+        forcestab_real *fstar);
 
 /**
  * Small-delay expansion of f* for an undamped sensor (beta = 0).
@@ -233,7 +243,8 @@ int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_r
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, forcestab_real tau, forcestab_real *fstar_asym);
+int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, forcestab_real tau,
+        forcestab_real *fstar_asym);
 
 /**
  * Critical force feedback factor k_F* = f* /d1 in dimensional variables.
@@ -252,7 +263,9 @@ int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, fo
  * @param b damping of the force sensor [N s/m]; domain: b >= 0
  * @param T time delay in the control loop [s]; domain: T >= 0
  * @param[out] kF_star critical force feedback factor; +inf if every kF >= 0 is stable [V/N]
- * Accurate to 1e-9 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; refuses outside.
+ * Accurate to 1e-9 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000;
+ *   1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5
+ *   <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; refuses outside.
  * The float build (-DFORCESTAB_REAL=float) refuses unless also 0.1 <= m1 <= 10; 1.14e-7 <= JG <=
  * 1.14e-5; 0.0057 <= r <= 0.57; 35 <= j <= 3500; 0.00147 <= Mp <= 0.147; 0.00049 <= Mn <= 0.049; 62.8
  * <= phi_n <= 6280; 2.7 <= Un <= 270; 0.05 <= M2 <= 5; 500 <= k <= 50000.
@@ -280,7 +293,9 @@ int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, fo
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star);
+int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp,
+        forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k,
+        forcestab_real b, forcestab_real T, forcestab_real *kF_star);
 
 /**
  * Small-delay expansion of k_F* for an undamped sensor, derived from (26).
@@ -298,7 +313,9 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
  * @param k stiffness of the force sensor [N/m]; domain: k > 0
  * @param T time delay in the control loop [s]; domain: T > 0
  * @param[out] kF_star_asym small-T expansion of kF* at b = 0 [V/N]
- * Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 1e-6 <= T <= 20; refuses outside.
+ * Accurate to 1e-12 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000;
+ *   1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5
+ *   <= k <= 5e6; 1e-6 <= T <= 20; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 4.1e-06 against 50-digit references at
  * 300 points of its float accurate domain; 3.3e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 12 otherwise).
@@ -320,7 +337,9 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real T, forcestab_real *kF_star_asym);
+int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
+        forcestab_real k, forcestab_real T, forcestab_real *kF_star_asym);
 
 /**
  * Derived drive quantities of section 3.2.
@@ -338,7 +357,8 @@ int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, for
  * @param[out] d1 motor force per volt [N/V]
  * @param[out] d2 motor damping [N s/m]
  * @param[out] M1 reduced mass of arm and rotor [kg]
- * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000;
+ *   1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.5e-07 against 50-digit references at
  * 300 points of its float accurate domain; 3e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 9 otherwise).
@@ -356,7 +376,9 @@ int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, for
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real *rho, forcestab_real *d1, forcestab_real *d2, forcestab_real *M1);
+int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real *rho,
+        forcestab_real *d1, forcestab_real *d2, forcestab_real *M1);
 
 /**
  * Dimensionless parameters of (15) from the dimensional ones.
@@ -380,7 +402,9 @@ int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, for
  * @param[out] mu dimensionless mu [1]
  * @param[out] f dimensionless f [1]
  * @param[out] tau dimensionless tau [1]
- * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5 <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; 0 <= kF <= 1000; refuses outside.
+ * Accurate to 1e-14 relative for 0.001 <= m1 <= 1000; 1.14e-9 <= JG <= 0.00114; 5.7e-5 <= r <= 57; 0.35 <= j <= 350000;
+ *   1.47e-5 <= Mp <= 14.7; 4.9e-6 <= Mn <= 4.9; 0.628 <= phi_n <= 628000; 0.027 <= Un <= 27000; 0.0005 <= M2 <= 500; 5
+ *   <= k <= 5e6; 0 <= b <= 1000; 0 <= T <= 20; 0 <= kF <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.1e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.6e-07 from the double build at 21 test points.
  * Requires Mp > Mn (d2 > 0) (status 14 otherwise).
@@ -403,7 +427,10 @@ int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, for
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real kF, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *tau);
+int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
+        forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real kF, forcestab_real *alpha,
+        forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *tau);
 
 #define FORCESTAB_DRILL_STATE_MATRIX_A_SIZE 16  /* A: row-major 4x4 */
 /**
@@ -415,8 +442,10 @@ int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcesta
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
- * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; FORCESTAB_DRILL_STATE_MATRIX_A_SIZE (16) values, row-major 4x4
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000; refuses outside.
+ * @param[out] A state matrix on the states (x1', - x1 + x2, x2', z1) [1]; FORCESTAB_DRILL_STATE_MATRIX_A_SIZE (16)
+ *   values, row-major 4x4
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <=
+ *   tau <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1e-07 against 50-digit references at 300
  * points of its float accurate domain; 1.3e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
@@ -433,10 +462,12 @@ int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcesta
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real A[FORCESTAB_DRILL_STATE_MATRIX_A_SIZE]);
+int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real A[FORCESTAB_DRILL_STATE_MATRIX_A_SIZE]);
 
 /**
- * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root removed.
+ * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root
+ *   removed.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -449,7 +480,8 @@ int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forc
  * @param[out] a2 coefficient of lambda^2 [1]
  * @param[out] a3 coefficient of lambda^1 [1]
  * @param[out] a4 coefficient of lambda^0 [1]
- * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <=
+ *   tau <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.3e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.4e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
@@ -465,10 +497,13 @@ int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forc
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4);
+int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
+        forcestab_real *a4);
 
 /**
- * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root removed.
+ * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root
+ *   removed.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -482,7 +517,8 @@ int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, f
  * @param[out] a3 coefficient of lambda^2 [1]
  * @param[out] a4 coefficient of lambda^1 [1]
  * @param[out] a5 coefficient of lambda^0 [1]
- * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <= tau <= 1000; refuses outside.
+ * Accurate to 1e-13 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 0 <=
+ *   tau <= 1000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 2.1e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.4e-07 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
@@ -498,21 +534,27 @@ int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, f
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5);
+int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
+        forcestab_real *a4, forcestab_real *a5);
 
 #define FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE 9  /* A0: row-major 3x3 */
 #define FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE 9  /* A1: row-major 3x3 */
 /**
- * Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from derive.spectral.
+ * Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from
+ *   derive.spectral.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (15).
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param f force feedback gain, kF d1 [1]; domain: f >= 0
- * @param[out] A0 undelayed matrix on the states (x1', - x1 + x2, x2') [1]; FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE (9) values, row-major 3x3
- * @param[out] A1 matrix of the states delayed by tau [1]; FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE (9) values, row-major 3x3
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses outside.
+ * @param[out] A0 undelayed matrix on the states (x1', - x1 + x2, x2') [1]; FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE (9)
+ *   values, row-major 3x3
+ * @param[out] A1 matrix of the states delayed by tau [1]; FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE (9) values, row-major
+ *   3x3
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses
+ *   outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 7.7e-08 against 50-digit references at
  * 300 points of its float accurate domain; 4.8e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
@@ -525,10 +567,13 @@ int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, f
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real A0[FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE]);
+int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real A0[FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE],
+        forcestab_real A1[FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE]);
 
 /**
- * Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) = 0.
+ * Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) =
+ *   0.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -538,7 +583,8 @@ int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forc
  * @param[out] f gain at which lambda = i omega is a root [1]
  * @param[out] theta omega tau modulo 2 pi, in (0, 2 pi] [1]
  * @param[out] tau0 smallest delay of the crossing; tau_k = tau0 + 2 pi k / omega [1]
- * Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.0001 <= omega <= 100000; refuses outside.
+ * Accurate to 1e-8 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0.0001 <= omega <=
+ *   100000; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.059 against 50-digit references at 300
  * points of its float accurate domain (not accurate in float over all of it: use double there); 2e-07
  * from the double build at 21 test points.
@@ -552,23 +598,29 @@ int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forc
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real omega, forcestab_real *f, forcestab_real *theta, forcestab_real *tau0);
+int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real omega,
+        forcestab_real *f, forcestab_real *theta, forcestab_real *tau0);
 
 #define FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE 4  /* D: row-major 4x1 */
 #define FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE 3  /* N: row-major 3x1 */
 #define FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE 4  /* p: row-major 4x1 */
 #define FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE 3  /* q: row-major 3x1 */
 /**
- * The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact crossing searches.
+ * The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact
+ *   crossing searches.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
- * @param[out] D coefficients of D(lambda), ascending powers [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE (4) values, row-major 4x1
- * @param[out] N coefficients of N(lambda), ascending powers [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE (3) values, row-major 3x1
- * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE (4) values, row-major 4x1
- * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE (3) values, row-major 3x1
+ * @param[out] D coefficients of D(lambda), ascending powers [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE (4) values,
+ *   row-major 4x1
+ * @param[out] N coefficients of N(lambda), ascending powers [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE (3) values,
+ *   row-major 3x1
+ * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE
+ *   (4) values, row-major 4x1
+ * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE
+ *   (3) values, row-major 3x1
  * Accurate to 1e-12 relative for 1e-6 <= alpha <= 1e6; 0 <= beta <= 1000; 1e-6 <= mu <= 1e6; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.8e-07 against 50-digit references at
  * 300 points of its float accurate domain; 2.6e-07 from the double build at 21 test points.
@@ -581,10 +633,15 @@ int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forc
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real D[FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE], forcestab_real N[FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE], forcestab_real p[FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE], forcestab_real q[FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE]);
+int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real D[FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE],
+        forcestab_real N[FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE],
+        forcestab_real p[FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE],
+        forcestab_real q[FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE]);
 
 /**
- * Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+ * Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no
+ *   eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
  *
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
@@ -599,7 +656,8 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
  * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
  * @param tau delay, T rho sqrt(k/J) [1]; domain: tau >= 0
- * @param[out] fstar_exact critical dimensionless gain: the smallest f > 0 at which a root reaches the imaginary axis; +inf if none (tau = 0) [1]
+ * @param[out] fstar_exact critical dimensionless gain: the smallest f > 0 at which a root reaches the imaginary axis;
+ *   +inf if none (tau = 0) [1]
  * @param[out] omega_exact dimensionless frequency omega of the critical root i omega (0 if none) [1]
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
@@ -608,10 +666,12 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau, forcestab_real *fstar_exact, forcestab_real *omega_exact);
+int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
+        forcestab_real *fstar_exact, forcestab_real *omega_exact);
 
 /**
- * Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+ * Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16),
+ *   by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
  *
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
@@ -634,7 +694,8 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
  * @param k stiffness of the force sensor [N/m]; domain: k > 0
  * @param b damping of the force sensor [N s/m]; domain: b >= 0
  * @param T time delay in the control loop [s]; domain: T >= 0
- * @param[out] kF_star_exact critical force feedback factor: the smallest kF > 0 at which a root reaches the imaginary axis; +inf if none (T = 0) [V/N]
+ * @param[out] kF_star_exact critical force feedback factor: the smallest kF > 0 at which a root reaches the imaginary
+ *   axis; +inf if none (T = 0) [V/N]
  * @param[out] omega_star angular frequency of the critical vibration (0 if none) [rad/s]
  * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
@@ -644,10 +705,14 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star_exact, forcestab_real *omega_star);
+int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
+        forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star_exact,
+        forcestab_real *omega_star);
 
 /**
- * Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+ * Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver,
+ *   every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
  *
  * Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary
@@ -670,10 +735,12 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f, forcestab_real *tau_margin, forcestab_real *omega_margin);
+int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real *tau_margin, forcestab_real *omega_margin);
 
 /**
- * Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
+ * Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16),
+ *   by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
  *
  * Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary
@@ -705,7 +772,9 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j, forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k, forcestab_real b, forcestab_real kF, forcestab_real *T_margin, forcestab_real *omega_margin);
+int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
+        forcestab_real k, forcestab_real b, forcestab_real kF, forcestab_real *T_margin, forcestab_real *omega_margin);
 
 #ifdef __cplusplus
 }

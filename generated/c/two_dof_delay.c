@@ -32,8 +32,10 @@
 #define FORCESTAB_TAN tanf
 #define FORCESTAB_TANH tanhf
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(5.960464477539063e-08)  /* the unit roundoff of the scalar type */
-#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
-#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(8.0)  /* x with products of seven factors e^x (and the gain's powers) finite */
+#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit
+                                                                  roundoff) */
+#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(8.0)  /* x with products of seven factors e^x (and the gain's powers)
+                                                   finite */
 #define FORCESTAB_EXP_RANGE FORCESTAB_R(40.0)  /* x with e^(+-2x) and products of two such factors normal */
 #else
 #define FORCESTAB_R(x) x
@@ -63,8 +65,10 @@
 #define FORCESTAB_TAN tan
 #define FORCESTAB_TANH tanh
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(1.1102230246251565e-16)  /* the unit roundoff of the scalar type */
-#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
-#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(80.0)  /* x with products of seven factors e^x (and the gain's powers) finite */
+#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit
+                                                                 roundoff) */
+#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(80.0)  /* x with products of seven factors e^x (and the gain's powers)
+                                                    finite */
 #define FORCESTAB_EXP_RANGE FORCESTAB_R(350.0)  /* x with e^(+-2x) and products of two such factors normal */
 #endif
 #define FORCESTAB_NAN ((forcestab_real)NAN)
@@ -112,7 +116,8 @@ static forcestab_real forcestab_two_dof_delay_crossing_root_bound(const forcesta
     forcestab_real bound = FORCESTAB_R(0.0);
     for (int i = 0; i < m; ++i) {
         const forcestab_real c = reverse ? r[m - i] : r[i];
-        if (c < FORCESTAB_R(0.0)) bound = FORCESTAB_FMAX(bound, FORCESTAB_POW(-c / lead, FORCESTAB_R(1.0) / (forcestab_real)(m - i)));
+        if (c < FORCESTAB_R(0.0)) bound = FORCESTAB_FMAX(bound,
+                FORCESTAB_POW(-c / lead, FORCESTAB_R(1.0) / (forcestab_real)(m - i)));
     }
     return FORCESTAB_R(2.0) * bound;
 }
@@ -126,14 +131,15 @@ static forcestab_real forcestab_two_dof_delay_crossing_slope(const forcestab_rea
 }
 
 /* [lo, hi] holding every omega > 0 with |D(i omega)| <= |R(i omega)| + level |N(i omega)|; 0 if there is none. */
-static int forcestab_two_dof_delay_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq, const forcestab_real *rho, int nrho,
-                         forcestab_real level, forcestab_real *lo, forcestab_real *hi)
+static int forcestab_two_dof_delay_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq,
+        const forcestab_real *rho, int nrho, forcestab_real level, forcestab_real *lo, forcestab_real *hi)
 {
     forcestab_real r[6];
     const int affine = forcestab_two_dof_delay_crossing_degree(rho, nrho) >= 0;
     const forcestab_real g2 = affine ? FORCESTAB_R(2.0) * level * level : level * level;
     for (int i = 0; i < np; ++i) {
-        r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0)) - ((affine && i < nrho) ? FORCESTAB_R(2.0) * rho[i] : FORCESTAB_R(0.0));
+        r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0))
+                - ((affine && i < nrho) ? FORCESTAB_R(2.0) * rho[i] : FORCESTAB_R(0.0));
     }
     const int m = forcestab_two_dof_delay_crossing_degree(r, np);
     if (m < 1 || r[m] <= FORCESTAB_R(0.0)) return 0;
@@ -160,8 +166,8 @@ static forcestab_real forcestab_two_dof_delay_crossing_power(forcestab_real w, i
 
 /* At omega = w: the phase carrier i^m (D e^(i w tau) + R) conj(N) (re, im), |D e^(i w tau) + R|, |N|, the phase
    speed, |D|, |R| (D, R: the form's D and R over lambda^m). */
-static void forcestab_two_dof_delay_crossing_point(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                         forcestab_real tau, forcestab_real w, forcestab_real *out)
+static void forcestab_two_dof_delay_crossing_point(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
+        const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real w, forcestab_real *out)
 {
     forcestab_real dv[4], rv[4], nv[4];
     forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
@@ -191,7 +197,8 @@ static void forcestab_two_dof_delay_crossing_point(const forcestab_real *d, int 
 }
 
 /* Note a crossing of |gain| on side (0: g < 0, 1: g > 0) at omega = w if it is nearer. */
-static void forcestab_two_dof_delay_crossing_record(forcestab_real *best, int side, forcestab_real gain, forcestab_real w)
+static void forcestab_two_dof_delay_crossing_record(forcestab_real *best, int side, forcestab_real gain,
+        forcestab_real w)
 {
     if (gain < best[2 * side]) {
         best[2 * side] = gain;
@@ -200,8 +207,9 @@ static void forcestab_two_dof_delay_crossing_record(forcestab_real *best, int si
 }
 
 /* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
-static forcestab_real forcestab_two_dof_delay_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                            forcestab_real tau, forcestab_real a, forcestab_real fa, forcestab_real b, forcestab_real fb)
+static forcestab_real forcestab_two_dof_delay_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *r,
+        int nr, const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real fa,
+        forcestab_real b, forcestab_real fb)
 {
     forcestab_real v[7];
     for (int it = 0; it < forcestab_two_dof_delay_crossing_ITERATIONS; ++it) {
@@ -224,36 +232,46 @@ static forcestab_real forcestab_two_dof_delay_crossing_refine(const forcestab_re
 }
 
 /* The next cell width from omega = w (PHASE at the local speed, or past the next multiple of pi). */
-static forcestab_real forcestab_two_dof_delay_crossing_step(forcestab_real zr, forcestab_real zi, forcestab_real speed, forcestab_real hmin)
+static forcestab_real forcestab_two_dof_delay_crossing_step(forcestab_real zr, forcestab_real zi, forcestab_real speed,
+        forcestab_real hmin)
 {
     if (FORCESTAB_IS_ZERO(speed)) return FORCESTAB_INF;
     const forcestab_real u = FORCESTAB_ATAN2(zi, zr);
-    const forcestab_real dist = speed > FORCESTAB_R(0.0) ? forcestab_two_dof_delay_crossing_PI * (FORCESTAB_FLOOR(u / forcestab_two_dof_delay_crossing_PI) + FORCESTAB_R(1.0)) - u
-                                    : u - forcestab_two_dof_delay_crossing_PI * (FORCESTAB_CEIL(u / forcestab_two_dof_delay_crossing_PI) - FORCESTAB_R(1.0));
+    const forcestab_real dist = speed > FORCESTAB_R(0.0) ? forcestab_two_dof_delay_crossing_PI
+            * (FORCESTAB_FLOOR(u / forcestab_two_dof_delay_crossing_PI) + FORCESTAB_R(1.0)) - u
+            : u - forcestab_two_dof_delay_crossing_PI * (FORCESTAB_CEIL(u / forcestab_two_dof_delay_crossing_PI)
+            - FORCESTAB_R(1.0));
     const forcestab_real turn = FORCESTAB_FMIN(forcestab_two_dof_delay_crossing_PHASE, FORCESTAB_R(1.25) * dist);
     return FORCESTAB_FMAX(turn / FORCESTAB_FABS(speed), hmin);
 }
 
 /* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); -1 past the budget. */
-static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                        forcestab_real tau, forcestab_real a, forcestab_real b, forcestab_real *best, long used)
+static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
+        const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real b,
+        forcestab_real *best, long used)
 {
     forcestab_real buffers[2][7];
     forcestab_real *v = buffers[0], *v2 = buffers[1];
     const int affine = forcestab_two_dof_delay_crossing_degree(r, nr) >= 0;
     forcestab_real w = a;
     forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
-    forcestab_real h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], forcestab_two_dof_delay_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_two_dof_delay_crossing_RESOLUTION * b));
+    forcestab_real h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4],
+            forcestab_two_dof_delay_crossing_RESOLUTION * FORCESTAB_FMAX(w,
+            forcestab_two_dof_delay_crossing_RESOLUTION * b));
     while (w < b) {
         if (++used > forcestab_two_dof_delay_crossing_CELLS) return -1;
-        const forcestab_real hmin = forcestab_two_dof_delay_crossing_RESOLUTION * FORCESTAB_FMAX(w, forcestab_two_dof_delay_crossing_RESOLUTION * b);
+        const forcestab_real hmin = forcestab_two_dof_delay_crossing_RESOLUTION
+                * FORCESTAB_FMAX(w, forcestab_two_dof_delay_crossing_RESOLUTION * b);
         const forcestab_real x = FORCESTAB_FMIN(w + h, b);
         h = x - w;
-        const forcestab_real sd = forcestab_two_dof_delay_crossing_slope(d, nd, x), sr = forcestab_two_dof_delay_crossing_slope(r, nr, x), sn = forcestab_two_dof_delay_crossing_slope(n, nn, x);
+        const forcestab_real sd = forcestab_two_dof_delay_crossing_slope(d, nd, x),
+                sr = forcestab_two_dof_delay_crossing_slope(r, nr, x),
+                sn = forcestab_two_dof_delay_crossing_slope(n, nn, x);
         const forcestab_real ur = v[6] + h * sr;
         const forcestab_real lw = v[2] - h * (sd + sr + (affine ? tau * (v[5] + h * sd) : FORCESTAB_R(0.0)));
         const forcestab_real ln = v[3] - h * sn;
-        const forcestab_real glb = forcestab_two_dof_delay_crossing_power(w, m) * FORCESTAB_FMAX(lw, FORCESTAB_R(0.0)) / (v[3] + h * sn);
+        const forcestab_real glb = forcestab_two_dof_delay_crossing_power(w, m) * FORCESTAB_FMAX(lw, FORCESTAB_R(0.0))
+                / (v[3] + h * sn);
         if (glb >= FORCESTAB_FMAX(best[0], best[2])) {
             w = x;
             forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
@@ -261,7 +279,7 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int n
             continue;
         }
         const forcestab_real bound = (lw > FORCESTAB_R(0.0) && ln > FORCESTAB_R(0.0))
-                                     ? tau * (FORCESTAB_R(1.0) + ur / lw) + (sd + sr) / lw + sn / ln : FORCESTAB_INF;
+                ? tau * (FORCESTAB_R(1.0) + ur / lw) + (sd + sr) / lw + sn / ln : FORCESTAB_INF;
         if (bound * h > forcestab_two_dof_delay_crossing_PHASE) {
             if (h > hmin) {
                 h *= FORCESTAB_R(0.5);
@@ -274,21 +292,26 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int n
             const int side = v[0] < FORCESTAB_R(0.0) ? 1 : 0;
             forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, x, v2);
             if (FORCESTAB_IS_ZERO(v2[1])) {
-                forcestab_two_dof_delay_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0, forcestab_two_dof_delay_crossing_power(x, m) * v2[2] / v2[3], x);
+                forcestab_two_dof_delay_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0,
+                        forcestab_two_dof_delay_crossing_power(x, m) * v2[2] / v2[3], x);
             } else if (!FORCESTAB_IS_ZERO(v[1]) && (v[1] > FORCESTAB_R(0.0)) != (v2[1] > FORCESTAB_R(0.0))) {
                 if (glb < best[2 * side]) {
                     forcestab_real vc[7];
-                    const forcestab_real c = forcestab_two_dof_delay_crossing_refine(d, nd, r, nr, n, nn, m, tau, w, v[1] / (v[2] * v[3]), x,
-                                                   v2[1] / (v2[2] * v2[3]));
+                    const forcestab_real c = forcestab_two_dof_delay_crossing_refine(d, nd, r, nr, n, nn, m, tau, w,
+                            v[1] / (v[2] * v[3]), x, v2[1] / (v2[2] * v2[3]));
                     forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, c, vc);
-                    forcestab_two_dof_delay_crossing_record(best, side, forcestab_two_dof_delay_crossing_power(c, m) * vc[2] / vc[3], c);
+                    forcestab_two_dof_delay_crossing_record(best, side,
+                            forcestab_two_dof_delay_crossing_power(c, m) * vc[2] / vc[3], c);
                 }
             } else if (!FORCESTAB_IS_ZERO(v[1]) && glb < best[2 * side]) {
                 const forcestab_real u = FORCESTAB_ATAN2(v[1], v[0]);
                 forcestab_real turn = FORCESTAB_ATAN2(v2[1], v2[0]) - u;
-                turn -= FORCESTAB_R(2.0) * forcestab_two_dof_delay_crossing_PI * FORCESTAB_FLOOR((turn + forcestab_two_dof_delay_crossing_PI) / (FORCESTAB_R(2.0) * forcestab_two_dof_delay_crossing_PI));
+                turn -= FORCESTAB_R(2.0) * forcestab_two_dof_delay_crossing_PI
+                        * FORCESTAB_FLOOR((turn + forcestab_two_dof_delay_crossing_PI)
+                        / (FORCESTAB_R(2.0) * forcestab_two_dof_delay_crossing_PI));
                 const forcestab_real mid = u + FORCESTAB_R(0.5) * turn, half = FORCESTAB_R(0.5) * bound * h;
-                if (FORCESTAB_CEIL((mid - half) / forcestab_two_dof_delay_crossing_PI) <= FORCESTAB_FLOOR((mid + half) / forcestab_two_dof_delay_crossing_PI)) {
+                if (FORCESTAB_CEIL((mid - half) / forcestab_two_dof_delay_crossing_PI)
+                        <= FORCESTAB_FLOOR((mid + half) / forcestab_two_dof_delay_crossing_PI)) {
                     if (h > hmin) {
                         h *= FORCESTAB_R(0.5);
                         continue;
@@ -311,10 +334,12 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int n
 }
 
 /* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2. */
-static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real tau, forcestab_real a, forcestab_real b,
-                             forcestab_real *best, long used)
+static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn,
+        forcestab_real tau, forcestab_real a, forcestab_real b, forcestab_real *best, long used)
 {
-    const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0), FORCESTAB_CEIL(a * tau / forcestab_two_dof_delay_crossing_PI)), k1 = FORCESTAB_CEIL(b * tau / forcestab_two_dof_delay_crossing_PI) - FORCESTAB_R(1.0);
+    const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0),
+            FORCESTAB_CEIL(a * tau / forcestab_two_dof_delay_crossing_PI)),
+            k1 = FORCESTAB_CEIL(b * tau / forcestab_two_dof_delay_crossing_PI) - FORCESTAB_R(1.0);
     if (k1 - k0 + (forcestab_real)used > (forcestab_real)forcestab_two_dof_delay_crossing_CELLS) return -1;
     for (forcestab_real k = k0; k <= k1; k += FORCESTAB_R(1.0)) {
         forcestab_real dv[4], nv[4];
@@ -325,7 +350,8 @@ static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_real *d, 
         if (den > FORCESTAB_R(0.0)) {
             forcestab_real g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
             if (FORCESTAB_FMOD(k, FORCESTAB_R(2.0)) < FORCESTAB_R(0.5)) g = -g;
-            if (!FORCESTAB_IS_ZERO(g)) forcestab_two_dof_delay_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g), w);
+            if (!FORCESTAB_IS_ZERO(g)) forcestab_two_dof_delay_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0,
+                    FORCESTAB_FABS(g), w);
         }
         ++used;
     }
@@ -333,29 +359,32 @@ static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_real *d, 
 }
 
 /* A first gain level for the window: |D/N| = w^m |D~/N| at omega = pi/tau (1 where that is not finite and positive). */
-static forcestab_real forcestab_two_dof_delay_crossing_first_level(const forcestab_real *d, int nd, const forcestab_real *n, int nn, int m, forcestab_real tau)
+static forcestab_real forcestab_two_dof_delay_crossing_first_level(const forcestab_real *d, int nd,
+        const forcestab_real *n, int nn, int m, forcestab_real tau)
 {
     forcestab_real dv[4], nv[4];
     const forcestab_real w = tau > FORCESTAB_R(0.0) ? forcestab_two_dof_delay_crossing_PI / tau : FORCESTAB_R(1.0);
     forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
     forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
     const forcestab_real level = (!FORCESTAB_IS_ZERO(nv[0]) || !FORCESTAB_IS_ZERO(nv[1]))
-                         ? forcestab_two_dof_delay_crossing_power(w, m) * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1]) / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1])
-                         : FORCESTAB_INF;
+            ? forcestab_two_dof_delay_crossing_power(w, m) * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1])
+            / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1]) : FORCESTAB_INF;
     return (level > FORCESTAB_R(0.0) && level < FORCESTAB_INF) ? level : FORCESTAB_R(1.0);
 }
 
 /* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
    2 for g+, 3 for both; NaN for a side not asked). Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                                const forcestab_real *p, int np, const forcestab_real *rho, int nrho, const forcestab_real *q, int nq,
-                                forcestab_real tau, int real, int sides, forcestab_real *out)
+static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *r,
+        int nr, const forcestab_real *n, int nn, int m, const forcestab_real *p, int np, const forcestab_real *rho,
+        int nrho, const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *out)
 {
-    forcestab_real best[4] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0), (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0)};
+    forcestab_real best[4] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0),
+            (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0)};
     const forcestab_real w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_R(0.0));
     if (m == 0 && !FORCESTAB_IS_ZERO(n[0]) && !FORCESTAB_IS_ZERO(w0)) {
         const forcestab_real g0 = -w0 / n[0];
-        forcestab_two_dof_delay_crossing_record(best, g0 > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g0), FORCESTAB_R(0.0));
+        forcestab_two_dof_delay_crossing_record(best, g0 > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g0),
+                FORCESTAB_R(0.0));
     }
     forcestab_real level = forcestab_two_dof_delay_crossing_first_level(d, nd, n, nn, m, tau);
     forcestab_real lo = -FORCESTAB_R(1.0), hi = -FORCESTAB_R(1.0);
@@ -374,14 +403,16 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_real *
             }
             for (int i = 0; i < count; ++i) {
                 if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
-                    used = real ? forcestab_two_dof_delay_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i], pieces[2 * i + 1], best, used)
-                                : forcestab_two_dof_delay_crossing_scan(d, nd, r, nr, n, nn, m, tau, pieces[2 * i], pieces[2 * i + 1], best, used);
+                    used = real ? forcestab_two_dof_delay_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i],
+                            pieces[2 * i + 1], best, used) : forcestab_two_dof_delay_crossing_scan(d, nd, r, nr, n, nn,
+                            m, tau, pieces[2 * i], pieces[2 * i + 1], best, used);
                 }
             }
             if (used < 0) return 1;
         }
         if (best[0] <= level && best[2] <= level) break;
-        level = (best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF) ? FORCESTAB_FMAX(FORCESTAB_R(2.0) * level, FORCESTAB_FMAX(best[0], best[2])) : FORCESTAB_R(2.0) * level;
+        level = (best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)
+                ? FORCESTAB_FMAX(FORCESTAB_R(2.0) * level, FORCESTAB_FMAX(best[0], best[2])) : FORCESTAB_R(2.0) * level;
         if (!(level < FORCESTAB_INF)) return 1;
     }
     if (tau > FORCESTAB_R(0.0) && !(best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)) return 1;
@@ -393,12 +424,13 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_real *
 
 /* One factor of a product into best (g-, w-, g+, w+, running: the nearest crossing of any factor on each side).
    Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_two_dof_delay_crossing_nearest_factor(const forcestab_real *d, int nd, const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m,
-                                 const forcestab_real *p, int np, const forcestab_real *rho, int nrho, const forcestab_real *q, int nq,
-                                 forcestab_real tau, int real, int sides, forcestab_real *best)
+static int forcestab_two_dof_delay_crossing_nearest_factor(const forcestab_real *d, int nd, const forcestab_real *r,
+        int nr, const forcestab_real *n, int nn, int m, const forcestab_real *p, int np, const forcestab_real *rho,
+        int nrho, const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *best)
 {
     forcestab_real found[4];
-    if (forcestab_two_dof_delay_crossing_nearest_gains(d, nd, r, nr, n, nn, m, p, np, rho, nrho, q, nq, tau, real, sides, found) != 0) return 1;
+    if (forcestab_two_dof_delay_crossing_nearest_gains(d, nd, r, nr, n, nn, m, p, np, rho, nrho, q, nq, tau, real,
+            sides, found) != 0) return 1;
     if ((sides & 1) && found[0] > best[0]) {
         best[0] = found[0];
         best[1] = found[1];
@@ -412,7 +444,9 @@ static int forcestab_two_dof_delay_crossing_nearest_factor(const forcestab_real 
 
 
 /* Natural angular frequencies, d1, d2 and R of the modal form (13)-(14). Eq. (13)-(16). */
-int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2, forcestab_real R[FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE])
+int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks,
+        forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2,
+        forcestab_real R[FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!omega_n1 || !omega_n2 || !d1 || !d2 || !R) {
@@ -448,7 +482,8 @@ int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M,
         const forcestab_real w4 = (M*M);
         const forcestab_real w5 = (ks*ks);
         const forcestab_real w6 = 2*k*ks;
-        const forcestab_real w7 = M*ks + w1 + w2 + FORCESTAB_SQRT(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5 + w4*w6);
+        const forcestab_real w7 = M*ks + w1 + w2 + FORCESTAB_SQRT(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5
+                + w4*w6);
         const forcestab_real w8 = (FORCESTAB_R(1.0)/w7);
         const forcestab_real w9 = (FORCESTAB_R(1.0)/M);
         const forcestab_real w10 = m*w9;
@@ -473,8 +508,13 @@ int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M,
     }
 }
 
-/* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches. Eq. (18). */
-int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real D[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE], forcestab_real N[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE], forcestab_real p[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE], forcestab_real q[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE])
+/* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the
+   exact crossing searches. Eq. (18). */
+int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks,
+        forcestab_real D[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE],
+        forcestab_real N[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE],
+        forcestab_real p[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE],
+        forcestab_real q[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!D || !N || !p || !q) {
@@ -538,8 +578,10 @@ int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, 
     }
 }
 
-/* Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P. Eq. (19)-(20). */
-int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *tau, forcestab_real *P)
+/* Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P. Eq.
+   (19)-(20). */
+int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_real *tau, forcestab_real *P)
 {
     int status = FORCESTAB_OK;
     if (!tau || !P) {
@@ -573,13 +615,16 @@ int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega
         const forcestab_real w2 = M*w0;
 
         *tau = FORCESTAB_R(3.14159265358979323846)*n/omega;
-        *P = ((n) - 2*FORCESTAB_FLOOR(FORCESTAB_R(0.5)*(n)) < FORCESTAB_R(0.5) ? 1 : -1)*(-M*m*(omega*omega*omega*omega) - k*ks + k*w2 + ks*w1 + ks*w2)/(ks*(k - w1)) + 1;
+        *P = ((n) - 2*FORCESTAB_FLOOR(FORCESTAB_R(0.5)*(n)) < FORCESTAB_R(0.5) ? 1 : -1)
+                *(-M*m*(omega*omega*omega*omega) - k*ks + k*w2 + ks*w1 + ks*w2)/(ks*(k - w1)) + 1;
         return FORCESTAB_OK;
     }
 }
 
 /* First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau). Eq. (14). */
-int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real A0[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE])
+int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k,
+        forcestab_real ks, forcestab_real A0[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE],
+        forcestab_real A1[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A0 || !A1) {
@@ -610,7 +655,8 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
         const forcestab_real w3 = (M*M);
         const forcestab_real w4 = (ks*ks);
         const forcestab_real w5 = 2*k*ks;
-        const forcestab_real w6 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4 + w3*w5);
+        const forcestab_real w6 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4
+                + w3*w5);
         const forcestab_real w7 = (FORCESTAB_R(1.0)/w6);
         const forcestab_real w8 = w5*w7;
         const forcestab_real w9 = (FORCESTAB_R(1.0)/M);
@@ -660,8 +706,11 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
     }
 }
 
-/* Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0. Eq. (18)-(20), 3.2. */
-int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *P_lo, forcestab_real *P_hi)
+/* Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i
+   omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0. Eq.
+   (18)-(20), 3.2. */
+int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k,
+        forcestab_real ks, forcestab_real *P_lo, forcestab_real *P_hi)
 {
     int status = FORCESTAB_OK;
     if (!P_lo || !P_hi) {
@@ -700,12 +749,15 @@ int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m,
 
         const forcestab_real d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
         const forcestab_real n_[3] = {w0, 0, w3};
-        const forcestab_real p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8, -w10*w15 - w13*w9 - w15*w3, w12*w13};
+        const forcestab_real p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8,
+                -w10*w15 - w13*w9 - w15*w3, w12*w13};
         const forcestab_real q_[3] = {w7, -w11, w14};
         const forcestab_real at_ = tau;
         forcestab_real found_[4];
-        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF; found_[3] = FORCESTAB_R(0.0);
-        if (forcestab_two_dof_delay_crossing_nearest_factor(d_, 5, (const forcestab_real *)0, 0, n_, 3, 0, p_, 5, (const forcestab_real *)0, 0, q_, 3, at_, 1, 3, found_) != 0) {
+        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF;
+                found_[3] = FORCESTAB_R(0.0);
+        if (forcestab_two_dof_delay_crossing_nearest_factor(d_, 5, (const forcestab_real *)0, 0, n_, 3, 0, p_, 5,
+                (const forcestab_real *)0, 0, q_, 3, at_, 1, 3, found_) != 0) {
             *P_lo = FORCESTAB_NAN;
             *P_hi = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
@@ -719,11 +771,13 @@ int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m,
             const forcestab_real w19 = 2*w17;
             const forcestab_real w20 = (M*M);
             const forcestab_real w21 = (ks*ks);
-            const forcestab_real w22 = M*ks + w17 + w18 + FORCESTAB_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20 + (m*m)*w21 - w18*w19 + w20*w21);
+            const forcestab_real w22 = M*ks + w17 + w18 + FORCESTAB_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20 + (m*m)*w21
+                    - w18*w19 + w20*w21);
             const forcestab_real w23 = m/M;
             const forcestab_real w24 = tau*w16;
             const forcestab_real w25 = FORCESTAB_SQRT(w22)/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m));
-            const forcestab_real w26 = w16*w25*FORCESTAB_SIN((FORCESTAB_R(0.5))*w24*w25)/(w23*((1 - FORCESTAB_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_R(0.5)*w22/(ks*m))) + 1);
+            const forcestab_real w26 = w16*w25*FORCESTAB_SIN((FORCESTAB_R(0.5))*w24*w25)
+                    /(w23*((1 - FORCESTAB_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_R(0.5)*w22/(ks*m))) + 1);
             const forcestab_real w27 = (FORCESTAB_R(1.0)/w22);
             const forcestab_real w28 = FORCESTAB_SQRT(k)*FORCESTAB_SQRT(ks)*FORCESTAB_SQRT(w27);
             const forcestab_real w29 = w16*w28*FORCESTAB_SIN(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);

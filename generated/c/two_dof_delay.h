@@ -73,8 +73,10 @@ typedef enum forcestab_status {
  * @param[out] omega_n2 higher natural angular frequency [rad/s]
  * @param[out] d1 modal parameter d1 of (13) [1]
  * @param[out] d2 modal parameter d2 of (13) [1]
- * @param[out] R modal feedback matrix R of (13)-(14) [1/s^2]; FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE (4) values, row-major 2x2
- * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * @param[out] R modal feedback matrix R of (13)-(14) [1/s^2]; FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE (4)
+ *   values, row-major 2x2
+ * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses
+ *   outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 3.7e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.2e-07 from the double build at 21 test points.
  * Accurate domain: 0.005 <= m <= 5000 (status 5 otherwise).
@@ -87,25 +89,33 @@ typedef enum forcestab_status {
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2, forcestab_real R[FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE]);
+int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks,
+        forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2,
+        forcestab_real R[FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE]);
 
 #define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE 5  /* D: row-major 5x1 */
 #define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE 3  /* N: row-major 3x1 */
 #define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE 5  /* p: row-major 5x1 */
 #define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE 3  /* q: row-major 3x1 */
 /**
- * The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the exact crossing searches.
+ * The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the
+ *   exact crossing searches.
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (18).
  *
  * @param m modal mass of the workpiece [kg]; domain: m > 0
  * @param M inertia of the actuator [kg]; domain: M > 0
  * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
- * @param[out] D coefficients of D(lambda), ascending powers [1]; FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE (5) values, row-major 5x1
- * @param[out] N coefficients of N(lambda), ascending powers [1]; FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE (3) values, row-major 3x1
- * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE (5) values, row-major 5x1
- * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1]; FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE (3) values, row-major 3x1
- * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * @param[out] D coefficients of D(lambda), ascending powers [1]; FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE (5)
+ *   values, row-major 5x1
+ * @param[out] N coefficients of N(lambda), ascending powers [1]; FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE (3)
+ *   values, row-major 3x1
+ * @param[out] p coefficients of |D(i omega)|^2, ascending powers of omega^2 [1];
+ *   FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE (5) values, row-major 5x1
+ * @param[out] q coefficients of |N(i omega)|^2, ascending powers of omega^2 [1];
+ *   FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE (3) values, row-major 3x1
+ * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses
+ *   outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 1.6e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.9e-07 from the double build at 21 test points.
  * Accurate domain: 0.005 <= m <= 5000 (status 5 otherwise).
@@ -118,7 +128,11 @@ int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real D[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE], forcestab_real N[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE], forcestab_real p[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE], forcestab_real q[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE]);
+int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks,
+        forcestab_real D[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE],
+        forcestab_real N[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE],
+        forcestab_real p[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE],
+        forcestab_real q[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE]);
 
 /**
  * Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P.
@@ -132,7 +146,8 @@ int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, 
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
  * @param[out] tau delay of the n-th D-subdivision curve (19) [s]
  * @param[out] P gain of the n-th D-subdivision curve (20) [1]
- * Accurate to 1e-9 relative to max(1, |value|) for 0 <= n <= 1000; 0.001 <= omega <= 1e6; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * Accurate to 1e-9 relative to max(1, |value|) for 0 <= n <= 1000; 0.001 <= omega <= 1e6; 0.005 <= m <= 5000; 0.1 <= M
+ *   <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 9.8e-07 against 50-digit references at
  * 300 points of its float accurate domain; 3.1e-07 from the double build at 21 test points.
  * Requires omega != sqrt(k/m) (asymptote of (20)) (status 7 otherwise).
@@ -149,7 +164,8 @@ int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, 
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *tau, forcestab_real *P);
+int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_real *tau, forcestab_real *P);
 
 #define FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE 16  /* A0: row-major 4x4 */
 #define FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE 16  /* A1: row-major 4x4 */
@@ -162,9 +178,12 @@ int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega
  * @param M inertia of the actuator [kg]; domain: M > 0
  * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
- * @param[out] A0 undelayed state matrix on (xi, eta, xi', eta') [1/s]; FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE (16) values, row-major 4x4
- * @param[out] A1 delayed state matrix: x' = A0 x + A1 x(t - tau) [1/s]; FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE (16) values, row-major 4x4
- * Accurate to 1e-12 relative for -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * @param[out] A0 undelayed state matrix on (xi, eta, xi', eta') [1/s]; FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE
+ *   (16) values, row-major 4x4
+ * @param[out] A1 delayed state matrix: x' = A0 x + A1 x(t - tau) [1/s]; FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE
+ *   (16) values, row-major 4x4
+ * Accurate to 1e-12 relative for -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <=
+ *   ks <= 1e9; refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 3.4e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.4e-07 from the double build at 21 test points.
  * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
@@ -178,10 +197,13 @@ int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real A0[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE], forcestab_real A1[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE]);
+int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k,
+        forcestab_real ks, forcestab_real A0[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE],
+        forcestab_real A1[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE]);
 
 /**
- * Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0.
+ * Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i
+ *   omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0.
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (18)-(20), 3.2.
  *
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
@@ -205,7 +227,8 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *P_lo, forcestab_real *P_hi);
+int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k,
+        forcestab_real ks, forcestab_real *P_lo, forcestab_real *P_hi);
 
 #ifdef __cplusplus
 }

@@ -32,8 +32,10 @@
 #define FORCESTAB_TAN tanf
 #define FORCESTAB_TANH tanhf
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(5.960464477539063e-08)  /* the unit roundoff of the scalar type */
-#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
-#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(8.0)  /* x with products of seven factors e^x (and the gain's powers) finite */
+#define FORCESTAB_EPSILON FORCESTAB_R(1.1920928955078125e-07)  /* the machine epsilon of the scalar type (twice the unit
+                                                                  roundoff) */
+#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(8.0)  /* x with products of seven factors e^x (and the gain's powers)
+                                                   finite */
 #define FORCESTAB_EXP_RANGE FORCESTAB_R(40.0)  /* x with e^(+-2x) and products of two such factors normal */
 #else
 #define FORCESTAB_R(x) x
@@ -63,8 +65,10 @@
 #define FORCESTAB_TAN tan
 #define FORCESTAB_TANH tanh
 #define FORCESTAB_UNIT_ROUNDOFF FORCESTAB_R(1.1102230246251565e-16)  /* the unit roundoff of the scalar type */
-#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit roundoff) */
-#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(80.0)  /* x with products of seven factors e^x (and the gain's powers) finite */
+#define FORCESTAB_EPSILON FORCESTAB_R(2.220446049250313e-16)  /* the machine epsilon of the scalar type (twice the unit
+                                                                 roundoff) */
+#define FORCESTAB_CUBIC_RANGE FORCESTAB_R(80.0)  /* x with products of seven factors e^x (and the gain's powers)
+                                                    finite */
 #define FORCESTAB_EXP_RANGE FORCESTAB_R(350.0)  /* x with e^(+-2x) and products of two such factors normal */
 #endif
 #define FORCESTAB_NAN ((forcestab_real)NAN)
@@ -72,7 +76,9 @@
 #define FORCESTAB_IS_ZERO(x) ((x) <= FORCESTAB_R(0.0) && (x) >= FORCESTAB_R(0.0))  /* x == 0 without -Wfloat-equal */
 
 /* Natural angular frequencies, d1, d2 and R of the modal form (13)-(14). Eq. (13)-(16). */
-int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2, forcestab_real R[FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE])
+int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks,
+        forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2,
+        forcestab_real R[FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!omega_n1 || !omega_n2 || !d1 || !d2 || !R) {
@@ -108,7 +114,8 @@ int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real 
         const forcestab_real w4 = (M*M);
         const forcestab_real w5 = (ks*ks);
         const forcestab_real w6 = 2*k*ks;
-        const forcestab_real w7 = M*ks + w1 + w2 + FORCESTAB_SQRT(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5 + w4*w6);
+        const forcestab_real w7 = M*ks + w1 + w2 + FORCESTAB_SQRT(2*M*m*w5 + (k*k)*w4 + (m*m)*w5 - w2*w3 + w4*w5
+                + w4*w6);
         const forcestab_real w8 = (FORCESTAB_R(1.0)/w7);
         const forcestab_real w9 = (FORCESTAB_R(1.0)/M);
         const forcestab_real w10 = m*w9;
@@ -134,7 +141,8 @@ int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real 
 }
 
 /* The 6x6 map of one sampling period with zero-order hold and one-step delay. Eq. (25)-(26). */
-int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real A[FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE])
+int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_real A[FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE])
 {
     int status = FORCESTAB_OK;
     if (!A) {
@@ -153,7 +161,9 @@ int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, f
     else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 10;
     else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 11;
     else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 12;
-    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m
+            + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))
+            /(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 36; ++i) A[i] = FORCESTAB_NAN;
@@ -240,7 +250,9 @@ int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, f
 }
 
 /* Characteristic polynomial of A divided by z^1 (monic, degree 5), leading coefficient first. Eq. (26). */
-int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *c0, forcestab_real *c1, forcestab_real *c2, forcestab_real *c3, forcestab_real *c4, forcestab_real *c5)
+int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_real *c0, forcestab_real *c1, forcestab_real *c2,
+        forcestab_real *c3, forcestab_real *c4, forcestab_real *c5)
 {
     int status = FORCESTAB_OK;
     if (!c0 || !c1 || !c2 || !c3 || !c4 || !c5) {
@@ -264,7 +276,9 @@ int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P,
     else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 10;
     else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 11;
     else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 12;
-    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m
+            + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))
+            /(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
 
     if (status != FORCESTAB_OK) {
         *c0 = FORCESTAB_NAN;
@@ -281,9 +295,11 @@ int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P,
         const forcestab_real w2 = 2*w0;
         const forcestab_real w3 = (M*M);
         const forcestab_real w4 = (ks*ks);
-        const forcestab_real w5 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2 + w3*w4);
+        const forcestab_real w5 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2
+                + w3*w4);
         const forcestab_real w6 = FORCESTAB_SQRT(2)*tau;
-        const forcestab_real w7 = FORCESTAB_COS((FORCESTAB_R(0.5))*FORCESTAB_SQRT(w5)*w6/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)));
+        const forcestab_real w7 = FORCESTAB_COS((FORCESTAB_R(0.5))*FORCESTAB_SQRT(w5)*w6
+                /(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)));
         const forcestab_real w8 = 2*w7;
         const forcestab_real w9 = (FORCESTAB_R(1.0)/w5);
         const forcestab_real w10 = FORCESTAB_COS(FORCESTAB_SQRT(k)*FORCESTAB_SQRT(ks)*w6*FORCESTAB_SQRT(w9));
@@ -323,8 +339,10 @@ int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P,
     }
 }
 
-/* Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound. Eq. (26): the terms free of P, then any P. */
-int forcestab_two_dof_sampled_map_stable_prepare(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_two_dof_sampled_map_stable_prepared *prepared)
+/* Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the
+   characteristic polynomial of A, each margin with its error bound. Eq. (26): the terms free of P, then any P. */
+int forcestab_two_dof_sampled_map_stable_prepare(forcestab_real tau, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_two_dof_sampled_map_stable_prepared *prepared)
 {
     int status = FORCESTAB_OK;
     if (!prepared) return FORCESTAB_ENULL;
@@ -338,9 +356,13 @@ int forcestab_two_dof_sampled_map_stable_prepare(forcestab_real tau, forcestab_r
     else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 10;
     else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 11;
     else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 12;
-    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m
+            + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))
+            /(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
 #if FORCESTAB_REAL_IS_FLOAT
-    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 10)) status = 14;
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m
+            + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))
+            /(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 10)) status = 14;
 #endif
 
     prepared->status = status;
@@ -351,9 +373,11 @@ int forcestab_two_dof_sampled_map_stable_prepare(forcestab_real tau, forcestab_r
         const forcestab_real w2 = 2*w0;
         const forcestab_real w3 = (M*M);
         const forcestab_real w4 = (ks*ks);
-        const forcestab_real w5 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2 + w3*w4);
+        const forcestab_real w5 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + 2*k*ks*w3 + (m*m)*w4 - w1*w2
+                + w3*w4);
         const forcestab_real w6 = FORCESTAB_SQRT(2)*tau;
-        const forcestab_real w7 = FORCESTAB_COS((FORCESTAB_R(0.5))*FORCESTAB_SQRT(w5)*w6/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)));
+        const forcestab_real w7 = FORCESTAB_COS((FORCESTAB_R(0.5))*FORCESTAB_SQRT(w5)*w6
+                /(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)));
         const forcestab_real w8 = 2*w7;
         const forcestab_real w9 = (FORCESTAB_R(1.0)/w5);
         const forcestab_real w10 = FORCESTAB_COS(FORCESTAB_SQRT(k)*FORCESTAB_SQRT(ks)*w6*FORCESTAB_SQRT(w9));
@@ -426,7 +450,9 @@ int forcestab_two_dof_sampled_map_stable_prepare(forcestab_real tau, forcestab_r
     return FORCESTAB_OK;
 }
 
-int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sampled_map_stable_prepared *prepared, forcestab_real P, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2, forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5)
+int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sampled_map_stable_prepared *prepared,
+        forcestab_real P, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2,
+        forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5)
 {
     int status = FORCESTAB_OK;
     if (!prepared || !stable || !margin1 || !margin2 || !margin3 || !margin4 || !margin5) {
@@ -499,7 +525,8 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
         const forcestab_real w33 = w11*w22;
         const forcestab_real w34 = w21*w31;
         const forcestab_real c2 = w25*(2*w17 + 4*w18*w19 + w24);
-        const forcestab_real c3 = -w25*(w11*w17 + w17*w8 - w20 - w21 + w22 + w23 - w26 - w27 + w28 + w29 + w30 + w32 - w33 - w34 + w35);
+        const forcestab_real c3 = -w25*(w11*w17 + w17*w8 - w20 - w21 + w22 + w23 - w26 - w27 + w28 + w29 + w30 + w32
+                - w33 - w34 + w35);
         const forcestab_real c4 = w25*(w17 + w24 + w26 + w27 - w28 - w29 - w30 - w32 + w33 + w34);
         const forcestab_real c5 = w25*w35*(P - 1);
         const forcestab_real sc1 = c2*w36;
@@ -510,7 +537,10 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
         const forcestab_real w41 = FORCESTAB_FABS(sc3);
         const forcestab_real sc4 = c5*w36;
         const forcestab_real w42 = FORCESTAB_FABS(sc4);
-        const forcestab_real sc5 = FORCESTAB_R(18014.398509481984)*FORCESTAB_UNIT_ROUNDOFF*FORCESTAB_FMAX(FORCESTAB_FABS(c0), FORCESTAB_FMAX(FORCESTAB_FABS(c1), FORCESTAB_FMAX(FORCESTAB_FABS(c2), FORCESTAB_FMAX(FORCESTAB_FABS(c3), FORCESTAB_FMAX(FORCESTAB_FABS(c4), FORCESTAB_FABS(c5))))));
+        const forcestab_real sc5 = FORCESTAB_R(18014.398509481984)*FORCESTAB_UNIT_ROUNDOFF
+                *FORCESTAB_FMAX(FORCESTAB_FABS(c0), FORCESTAB_FMAX(FORCESTAB_FABS(c1),
+                FORCESTAB_FMAX(FORCESTAB_FABS(c2), FORCESTAB_FMAX(FORCESTAB_FABS(c3),
+                FORCESTAB_FMAX(FORCESTAB_FABS(c4), FORCESTAB_FABS(c5))))));
         const forcestab_real sc8 = -c2*w37;
         const forcestab_real sc10 = -c3*w37;
         const forcestab_real sc12 = -c4*w37;
@@ -532,7 +562,8 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
         const forcestab_real w50 = sc7*w45;
         const forcestab_real w51 = sc13*w45;
         const forcestab_real w52 = sc2*sc4;
-        const forcestab_real sc26 = FORCESTAB_UNIT_ROUNDOFF*w47 + w45*(sc16 + sc19*w42 + sc20*w41 + w47*w49 + w48*(w38 + FORCESTAB_FABS(w46)));
+        const forcestab_real sc26 = FORCESTAB_UNIT_ROUNDOFF*w47
+                + w45*(sc16 + sc19*w42 + sc20*w41 + w47*w49 + w48*(w38 + FORCESTAB_FABS(w46)));
         const forcestab_real sc27 = w45*(-sc12*sc4 + 2*sc14*sc25*sc4 - sc14*sc3 + sc6);
         const forcestab_real sc28 = w50;
         const forcestab_real sc29 = -sc4*w51;
@@ -542,7 +573,8 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
         const forcestab_real w54 = sc9*w45;
         const forcestab_real w55 = sc11*w45;
         const forcestab_real w56 = sc1*sc4;
-        const forcestab_real sc32 = FORCESTAB_UNIT_ROUNDOFF*w53 + w45*(sc17 + sc18*w42 + sc20*w40 + w48*(w39 + FORCESTAB_FABS(w52)) + w49*w53);
+        const forcestab_real sc32 = FORCESTAB_UNIT_ROUNDOFF*w53
+                + w45*(sc17 + sc18*w42 + sc20*w40 + w48*(w39 + FORCESTAB_FABS(w52)) + w49*w53);
         const forcestab_real sc33 = w45*(-sc10*sc4 - sc14*sc2 + 2*sc14*sc31*sc4 + sc8);
         const forcestab_real sc34 = w54;
         const forcestab_real sc35 = -sc4*w55;
@@ -550,19 +582,22 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
         const forcestab_real sc37 = w45*(sc2 - w56);
         const forcestab_real w57 = FORCESTAB_FABS(sc37);
         const forcestab_real w58 = sc0*sc4;
-        const forcestab_real sc38 = FORCESTAB_UNIT_ROUNDOFF*w57 + w45*(sc17*w42 + sc18 + sc20*w39 + w48*(w40 + FORCESTAB_FABS(w56)) + w49*w57);
+        const forcestab_real sc38 = FORCESTAB_UNIT_ROUNDOFF*w57
+                + w45*(sc17*w42 + sc18 + sc20*w39 + w48*(w40 + FORCESTAB_FABS(w56)) + w49*w57);
         const forcestab_real sc39 = w45*(-sc1*sc14 + sc10 + 2*sc14*sc37*sc4 - sc4*sc8);
         const forcestab_real sc40 = -sc4*w54;
         const forcestab_real sc41 = w55;
         const forcestab_real sc42 = w45*(-sc1*sc15 + 2*sc15*sc37*sc4);
         const forcestab_real sc43 = w45*(sc3 - w58);
         const forcestab_real w59 = FORCESTAB_FABS(sc43);
-        const forcestab_real sc44 = FORCESTAB_UNIT_ROUNDOFF*w59 + w45*(sc16*w42 + sc19 + sc20*w38 + w48*(w41 + FORCESTAB_FABS(w58)) + w49*w59);
+        const forcestab_real sc44 = FORCESTAB_UNIT_ROUNDOFF*w59
+                + w45*(sc16*w42 + sc19 + sc20*w38 + w48*(w41 + FORCESTAB_FABS(w58)) + w49*w59);
         const forcestab_real sc45 = w45*(-sc0*sc14 + sc12 + 2*sc14*sc4*sc43 - sc4*sc6);
         const forcestab_real sc46 = -sc4*w50;
         const forcestab_real sc47 = w51;
         const forcestab_real sc48 = w45*(-sc0*sc15 + 2*sc15*sc4*sc43);
-        const forcestab_real sc49 = sc44 + sc5*(FORCESTAB_FABS(sc45) + FORCESTAB_FABS(sc46) + FORCESTAB_FABS(sc47) + FORCESTAB_FABS(sc48));
+        const forcestab_real sc49 = sc44 + sc5*(FORCESTAB_FABS(sc45) + FORCESTAB_FABS(sc46) + FORCESTAB_FABS(sc47)
+                + FORCESTAB_FABS(sc48));
         const forcestab_real sc50 = 1 - (sc43*sc43);
         const forcestab_real sc51 = FORCESTAB_R(2.0)*(sc49*sc49) + FORCESTAB_R(4.0)*sc49*w59 + w43;
         const int w60 = sc50 > sc51;
@@ -577,7 +612,8 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
         const forcestab_real w66 = sc40*w61;
         const forcestab_real w67 = sc41*w61;
         const forcestab_real w68 = sc31*sc43;
-        const forcestab_real sc55 = FORCESTAB_UNIT_ROUNDOFF*w63 + w61*(sc26 + sc38*w59 + sc44*w57 + w48*(w47 + FORCESTAB_FABS(w62)) + w63*w64);
+        const forcestab_real sc55 = FORCESTAB_UNIT_ROUNDOFF*w63
+                + w61*(sc26 + sc38*w59 + sc44*w57 + w48*(w47 + FORCESTAB_FABS(w62)) + w63*w64);
         const forcestab_real sc56 = w61*(sc27 - sc37*sc45 - sc39*sc43 + sc45*w65);
         const forcestab_real sc57 = w61*(sc28 - sc37*sc46 + sc46*w65);
         const forcestab_real sc58 = -sc43*w66;
@@ -587,7 +623,8 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
         const forcestab_real sc62 = w61*(sc31 - w68);
         const forcestab_real w69 = FORCESTAB_FABS(sc62);
         const forcestab_real w70 = sc25*sc43;
-        const forcestab_real sc63 = FORCESTAB_UNIT_ROUNDOFF*w69 + w61*(sc32*w59 + sc32 + sc44*w53 + w48*(w53 + FORCESTAB_FABS(w68)) + w64*w69);
+        const forcestab_real sc63 = FORCESTAB_UNIT_ROUNDOFF*w69
+                + w61*(sc32*w59 + sc32 + sc44*w53 + w48*(w53 + FORCESTAB_FABS(w68)) + w64*w69);
         const forcestab_real sc64 = w61*(-sc31*sc45 - sc33*sc43 + sc33 + 2*sc43*sc45*sc62);
         const forcestab_real sc65 = w61*(-sc31*sc46 + 2*sc43*sc46*sc62);
         const forcestab_real sc66 = w61*(-sc34*sc43 + sc34);
@@ -596,14 +633,16 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
         const forcestab_real sc69 = w61*(-sc31*sc48 - sc36*sc43 + sc36 + 2*sc43*sc48*sc62);
         const forcestab_real sc70 = w61*(sc37 - w70);
         const forcestab_real w71 = FORCESTAB_FABS(sc70);
-        const forcestab_real sc71 = FORCESTAB_UNIT_ROUNDOFF*w71 + w61*(sc26*w59 + sc38 + sc44*w47 + w48*(w57 + FORCESTAB_FABS(w70)) + w64*w71);
+        const forcestab_real sc71 = FORCESTAB_UNIT_ROUNDOFF*w71
+                + w61*(sc26*w59 + sc38 + sc44*w47 + w48*(w57 + FORCESTAB_FABS(w70)) + w64*w71);
         const forcestab_real sc72 = w61*(-sc25*sc45 - sc27*sc43 + sc39 + 2*sc43*sc45*sc70);
         const forcestab_real sc73 = w61*(-sc25*sc46 - sc28*sc43 + 2*sc43*sc46*sc70);
         const forcestab_real sc74 = w66;
         const forcestab_real sc75 = w67;
         const forcestab_real sc76 = w61*(-sc25*sc47 - sc29*sc43 + 2*sc43*sc47*sc70);
         const forcestab_real sc77 = w61*(-sc25*sc48 - sc30*sc43 + sc42 + 2*sc43*sc48*sc70);
-        const forcestab_real sc78 = sc5*(FORCESTAB_FABS(sc72) + FORCESTAB_FABS(sc73) + FORCESTAB_FABS(sc74) + FORCESTAB_FABS(sc75) + FORCESTAB_FABS(sc76) + FORCESTAB_FABS(sc77)) + sc71;
+        const forcestab_real sc78 = sc5*(FORCESTAB_FABS(sc72) + FORCESTAB_FABS(sc73) + FORCESTAB_FABS(sc74)
+                + FORCESTAB_FABS(sc75) + FORCESTAB_FABS(sc76) + FORCESTAB_FABS(sc77)) + sc71;
         const forcestab_real sc79 = 1 - (sc70*sc70);
         const forcestab_real sc80 = FORCESTAB_R(2.0)*(sc78*sc78) + FORCESTAB_R(4.0)*sc78*w71 + w43;
         const int w72 = sc79 > sc80;
@@ -616,7 +655,8 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
         const forcestab_real w76 = FORCESTAB_UNIT_ROUNDOFF + 2*sc71*w71;
         const forcestab_real w77 = 2*sc70*sc83;
         const forcestab_real w78 = sc54*sc70;
-        const forcestab_real sc84 = FORCESTAB_UNIT_ROUNDOFF*w75 + w73*(sc55 + sc63*w71 + sc71*w69 + w48*(w63 + FORCESTAB_FABS(w74)) + w75*w76);
+        const forcestab_real sc84 = FORCESTAB_UNIT_ROUNDOFF*w75
+                + w73*(sc55 + sc63*w71 + sc71*w69 + w48*(w63 + FORCESTAB_FABS(w74)) + w75*w76);
         const forcestab_real sc85 = w73*(sc56 - sc62*sc72 - sc64*sc70 + sc72*w77);
         const forcestab_real sc86 = w73*(sc57 - sc62*sc73 - sc65*sc70 + sc73*w77);
         const forcestab_real sc87 = w73*(sc58 - sc62*sc74 - sc66*sc70 + sc74*w77);
@@ -625,14 +665,16 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
         const forcestab_real sc90 = w73*(sc61 - sc62*sc77 - sc69*sc70 + sc77*w77);
         const forcestab_real sc91 = w73*(sc62 - w78);
         const forcestab_real w79 = FORCESTAB_FABS(sc91);
-        const forcestab_real sc92 = FORCESTAB_UNIT_ROUNDOFF*w79 + w73*(sc55*w71 + sc63 + sc71*w63 + w48*(w69 + FORCESTAB_FABS(w78)) + w76*w79);
+        const forcestab_real sc92 = FORCESTAB_UNIT_ROUNDOFF*w79
+                + w73*(sc55*w71 + sc63 + sc71*w63 + w48*(w69 + FORCESTAB_FABS(w78)) + w76*w79);
         const forcestab_real sc93 = w73*(-sc54*sc72 - sc56*sc70 + sc64 + 2*sc70*sc72*sc91);
         const forcestab_real sc94 = w73*(-sc54*sc73 - sc57*sc70 + sc65 + 2*sc70*sc73*sc91);
         const forcestab_real sc95 = w73*(-sc54*sc74 - sc58*sc70 + sc66 + 2*sc70*sc74*sc91);
         const forcestab_real sc96 = w73*(-sc54*sc75 - sc59*sc70 + sc67 + 2*sc70*sc75*sc91);
         const forcestab_real sc97 = w73*(-sc54*sc76 - sc60*sc70 + sc68 + 2*sc70*sc76*sc91);
         const forcestab_real sc98 = w73*(-sc54*sc77 - sc61*sc70 + sc69 + 2*sc70*sc77*sc91);
-        const forcestab_real sc99 = sc5*(FORCESTAB_FABS(sc93) + FORCESTAB_FABS(sc94) + FORCESTAB_FABS(sc95) + FORCESTAB_FABS(sc96) + FORCESTAB_FABS(sc97) + FORCESTAB_FABS(sc98)) + sc92;
+        const forcestab_real sc99 = sc5*(FORCESTAB_FABS(sc93) + FORCESTAB_FABS(sc94) + FORCESTAB_FABS(sc95)
+                + FORCESTAB_FABS(sc96) + FORCESTAB_FABS(sc97) + FORCESTAB_FABS(sc98)) + sc92;
         const forcestab_real sc100 = 1 - (sc91*sc91);
         const forcestab_real sc101 = FORCESTAB_R(2.0)*(sc99*sc99) + FORCESTAB_R(4.0)*sc99*w79 + w43;
         const int w80 = sc100 > sc101;
@@ -643,19 +685,26 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
         const forcestab_real sc104 = w81*(sc83 - w82);
         const forcestab_real w83 = FORCESTAB_FABS(sc104);
         const forcestab_real w84 = 2*sc104*sc91;
-        const forcestab_real sc105 = FORCESTAB_UNIT_ROUNDOFF*w83 + w81*(sc84*w79 + sc84 + sc92*w75 + w48*(w75 + FORCESTAB_FABS(w82)) + w83*(FORCESTAB_UNIT_ROUNDOFF + 2*sc92*w79));
+        const forcestab_real sc105 = FORCESTAB_UNIT_ROUNDOFF*w83
+                + w81*(sc84*w79 + sc84 + sc92*w75 + w48*(w75 + FORCESTAB_FABS(w82))
+                + w83*(FORCESTAB_UNIT_ROUNDOFF + 2*sc92*w79));
         const forcestab_real sc106 = w81*(-sc83*sc93 - sc85*sc91 + sc85 + sc93*w84);
         const forcestab_real sc107 = w81*(-sc83*sc94 - sc86*sc91 + sc86 + sc94*w84);
         const forcestab_real sc108 = w81*(-sc83*sc95 - sc87*sc91 + sc87 + sc95*w84);
         const forcestab_real sc109 = w81*(-sc83*sc96 - sc88*sc91 + sc88 + sc96*w84);
         const forcestab_real sc110 = w81*(-sc83*sc97 - sc89*sc91 + sc89 + sc97*w84);
         const forcestab_real sc111 = w81*(-sc83*sc98 - sc90*sc91 + sc90 + sc98*w84);
-        const forcestab_real sc112 = sc105 + sc5*(FORCESTAB_FABS(sc106) + FORCESTAB_FABS(sc107) + FORCESTAB_FABS(sc108) + FORCESTAB_FABS(sc109) + FORCESTAB_FABS(sc110) + FORCESTAB_FABS(sc111));
+        const forcestab_real sc112 = sc105 + sc5*(FORCESTAB_FABS(sc106) + FORCESTAB_FABS(sc107) + FORCESTAB_FABS(sc108)
+                + FORCESTAB_FABS(sc109) + FORCESTAB_FABS(sc110) + FORCESTAB_FABS(sc111));
         const forcestab_real sc113 = 1 - (sc104*sc104);
         const forcestab_real sc114 = FORCESTAB_R(2.0)*(sc112*sc112) + FORCESTAB_R(4.0)*sc112*w83 + w43;
         const forcestab_real sc115 = (((w44) && (w60) && (w72) && (w80)) ? (sc113) : (FORCESTAB_NAN));
 
-        *stable = ((sc22 < -sc23) ? (0) : (((sc22 <= sc23) ? (FORCESTAB_NAN) : (((sc50 < -sc51) ? (0) : (((sc50 <= sc51) ? (FORCESTAB_NAN) : (((sc79 < -sc80) ? (0) : (((sc79 <= sc80) ? (FORCESTAB_NAN) : (((sc100 < -sc101) ? (0) : (((sc100 <= sc101) ? (FORCESTAB_NAN) : (((sc113 < -sc114) ? (0) : (((sc113 <= sc114) ? (FORCESTAB_NAN) : (1))))))))))))))))))));
+        *stable = ((sc22 < -sc23) ? (0) : (((sc22 <= sc23) ? (FORCESTAB_NAN)
+                : (((sc50 < -sc51) ? (0) : (((sc50 <= sc51) ? (FORCESTAB_NAN)
+                : (((sc79 < -sc80) ? (0) : (((sc79 <= sc80) ? (FORCESTAB_NAN)
+                : (((sc100 < -sc101) ? (0) : (((sc100 <= sc101) ? (FORCESTAB_NAN)
+                : (((sc113 < -sc114) ? (0) : (((sc113 <= sc114) ? (FORCESTAB_NAN) : (1))))))))))))))))))));
         *margin1 = sc22;
         *margin2 = sc52;
         *margin3 = sc81;
@@ -674,8 +723,11 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
     }
 }
 
-/* Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound. Eq. (26). */
-int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2, forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5)
+/* Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the
+   characteristic polynomial of A, each margin with its error bound. Eq. (26). */
+int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2,
+        forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5)
 {
     int status = FORCESTAB_OK;
     if (!stable || !margin1 || !margin2 || !margin3 || !margin4 || !margin5) {
@@ -703,9 +755,13 @@ int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, f
     else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 10;
     else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 11;
     else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 12;
-    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m
+            + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))
+            /(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
 #if FORCESTAB_REAL_IS_FLOAT
-    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 10)) status = 14;
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m
+            + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))
+            /(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 10)) status = 14;
 #endif
 
     if (status != FORCESTAB_OK) {
@@ -720,7 +776,8 @@ int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, f
     {
         forcestab_two_dof_sampled_map_stable_prepared prepared;
         (void)forcestab_two_dof_sampled_map_stable_prepare(tau, m, M, k, ks, &prepared);
-        return forcestab_two_dof_sampled_map_stable_evaluate(&prepared, P, stable, margin1, margin2, margin3, margin4, margin5);
+        return forcestab_two_dof_sampled_map_stable_evaluate(&prepared, P, stable, margin1, margin2, margin3, margin4,
+                margin5);
     }
 }
 

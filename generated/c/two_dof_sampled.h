@@ -70,8 +70,10 @@ typedef enum forcestab_status {
  * @param[out] omega_n2 higher natural angular frequency [rad/s]
  * @param[out] d1 modal parameter d1 of (13) [1]
  * @param[out] d2 modal parameter d2 of (13) [1]
- * @param[out] R modal feedback matrix R of (13)-(14) [1/s^2]; FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE (4) values, row-major 2x2
- * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+ * @param[out] R modal feedback matrix R of (13)-(14) [1/s^2]; FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE (4)
+ *   values, row-major 2x2
+ * Accurate to 1e-12 relative for 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses
+ *   outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 3.7e-07 against 50-digit references at
  * 300 points of its float accurate domain; 1.2e-07 from the double build at 21 test points.
  * Accurate domain: 0.005 <= m <= 5000 (status 5 otherwise).
@@ -84,7 +86,9 @@ typedef enum forcestab_status {
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2, forcestab_real R[FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE]);
+int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks,
+        forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2,
+        forcestab_real R[FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE]);
 
 #define FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE 36  /* A: row-major 6x6 */
 /**
@@ -97,8 +101,10 @@ int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real 
  * @param M inertia of the actuator [kg]; domain: M > 0
  * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
  * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
- * @param[out] A map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples [1]; FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE (36) values, row-major 6x6
- * Accurate to 1e-11 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
+ * @param[out] A map z_{j+1} = A z_j on (a_1, a_2, xi, eta, xi', eta') at the samples [1];
+ *   FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE (36) values, row-major 6x6
+ * Accurate to 1e-11 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <=
+ *   k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 6.3e-05 against 50-digit references at
  * 300 points of its float accurate domain; 1.9e-06 from the double build at 21 test points.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
@@ -114,7 +120,8 @@ int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real 
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real A[FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE]);
+int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_real A[FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE]);
 
 /**
  * Characteristic polynomial of A divided by z^1 (monic, degree 5), leading coefficient first.
@@ -132,7 +139,8 @@ int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, f
  * @param[out] c3 coefficient of z^2 [1]
  * @param[out] c4 coefficient of z^1 [1]
  * @param[out] c5 coefficient of z^0 [1]
- * Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
+ * Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <=
+ *   k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.00014 against 50-digit references at
  * 300 points of its float accurate domain; 1.9e-06 from the double build at 21 test points.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
@@ -148,10 +156,13 @@ int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, f
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *c0, forcestab_real *c1, forcestab_real *c2, forcestab_real *c3, forcestab_real *c4, forcestab_real *c5);
+int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_real *c0, forcestab_real *c1, forcestab_real *c2,
+        forcestab_real *c3, forcestab_real *c4, forcestab_real *c5);
 
 /**
- * Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the characteristic polynomial of A, each margin with its error bound.
+ * Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the
+ *   characteristic polynomial of A, each margin with its error bound.
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (26).
  *
  * @param tau sampling period 1/f_s [s]; domain: tau > 0
@@ -166,7 +177,9 @@ int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P,
  * @param[out] margin3 Schur-Cohn margin 1 - k3^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
  * @param[out] margin4 Schur-Cohn margin 1 - k4^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
  * @param[out] margin5 Schur-Cohn margin 1 - k5^2 (must be > 0; NaN where an earlier margin is not decided positive) [1]
- * Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided correctly or undecided); refuses outside.
+ * Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <=
+ *   k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided
+ *   correctly or undecided); refuses outside.
  * The float build (-DFORCESTAB_REAL=float) refuses unless also -10 <= P <= 10; omega_n2 tau <= 10.
  * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of its float
  * accurate domain: 94 % undecided, 0 wrong verdicts; 1.4e-06 from the double build at 21 test points,
@@ -188,11 +201,14 @@ int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P,
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
-int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2, forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5);
+int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2,
+        forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5);
 
 /**
  * The terms of forcestab_two_dof_sampled_map_stable that do not depend on P, computed once by
- * forcestab_two_dof_sampled_map_stable_prepare for forcestab_two_dof_sampled_map_stable_evaluate at any P (a controller that varies
+ * forcestab_two_dof_sampled_map_stable_prepare for forcestab_two_dof_sampled_map_stable_evaluate at any P (a controller
+ *   that varies
  * P with the rest fixed). Caller-owned (no heap); the members are not part
  * of the interface.
  */
@@ -238,13 +254,17 @@ typedef struct forcestab_two_dof_sampled_map_stable_prepared {
  * P (with the statuses of forcestab_two_dof_sampled_map_stable) and fills *prepared.
  * @return that status (also kept in *prepared); FORCESTAB_ENULL if prepared is NULL.
  */
-int forcestab_two_dof_sampled_map_stable_prepare(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks, forcestab_two_dof_sampled_map_stable_prepared *prepared);
+int forcestab_two_dof_sampled_map_stable_prepare(forcestab_real tau, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_two_dof_sampled_map_stable_prepared *prepared);
 
 /**
- * forcestab_two_dof_sampled_map_stable at P from a struct filled by forcestab_two_dof_sampled_map_stable_prepare: the same
+ * forcestab_two_dof_sampled_map_stable at P from a struct filled by forcestab_two_dof_sampled_map_stable_prepare: the
+ *   same
  * outputs and statuses (that of a failed forcestab_two_dof_sampled_map_stable_prepare first, then those of P).
  */
-int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sampled_map_stable_prepared *prepared, forcestab_real P, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2, forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5);
+int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sampled_map_stable_prepared *prepared,
+        forcestab_real P, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2,
+        forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5);
 
 #ifdef __cplusplus
 }
