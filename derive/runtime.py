@@ -17,9 +17,10 @@ import numpy as np
 
 from . import locations
 from .decide import Undecided
+from .statuses import Status
 
-UNSTABLE, UNDECIDED = -2, -3
-"""FORCESTAB_EUNSTABLE and FORCESTAB_EUNDECIDED of the generated C."""
+UNSTABLE, UNDECIDED = Status.EUNSTABLE, Status.EUNDECIDED
+"""FORCESTAB_EUNSTABLE and FORCESTAB_EUNDECIDED of the generated C (:mod:`derive.statuses`)."""
 
 
 class OutsideAccuracy(ValueError):
@@ -177,7 +178,7 @@ def _c_status(spec: dict, status: int, real: str = "double") -> None:
             search = spec["search"]
             raise ValueError(f"{spec['name']}: unstable at {search['gain']} = {search['lower']}, "
                              "the lower end of the search")
-        if status == -2 and "crossing" in spec:
+        if status == UNSTABLE and "crossing" in spec:
             raise ValueError(f"{spec['name']}: the loop is not stable at zero delay")
         if status == UNDECIDED and "crossing" in spec:
             raise Undecided(f"{spec['name']}: the crossing search did not resolve within its bound of evaluations")

@@ -27,15 +27,13 @@ import valid_points as vp
 from firmware import STRICT
 from valid_points import FUNCTIONS, MANIFEST, MODELS
 
+from derive.statuses import Status
+
 ROOT = Path(__file__).resolve().parent.parent
 C_DIR = ROOT / "generated" / "c"
 FUNCTION_IDS = [f"{model}-{name}" for model, name in FUNCTIONS]
 CONSTRAINED = [(model, name) for model, name in FUNCTIONS if vp.spec(model, name)["constraints"]]
 
-FORCESTAB_OK = 0
-FORCESTAB_ENULL = -1
-FORCESTAB_EUNSTABLE = -2
-FORCESTAB_EUNDECIDED = -3
 SENTINEL = 12345.0
 RANDOM_POINTS = 200
 TOLERANCE = 1e-12
@@ -117,10 +115,10 @@ def _cplusplus_caller(model: str) -> str:
         for j, o in enumerate(spec["outputs"]):
             lines.append(f"    double out{i}_{j}[{vp.size(o)}];")
             args.append(f"out{i}_{j}")
-        lines.append(f"    ok = ok && {spec['backends']['c']}({', '.join(args)}) == FORCESTAB_OK;")
+        lines.append(f"    ok = ok && {spec['backends']['c']}({', '.join(args)}) == {Status.OK.c_name};")
         if i == 0:
             args[len(spec["inputs"])] = "0"
-            lines.append(f"    ok = ok && {spec['backends']['c']}({', '.join(args)}) == FORCESTAB_ENULL;")
+            lines.append(f"    ok = ok && {spec['backends']['c']}({', '.join(args)}) == {Status.ENULL.c_name};")
     return "\n".join(lines + ["    return ok ? 0 : 1;", "}", ""])
 
 
@@ -209,6 +207,14 @@ def _includes(path: Path) -> list[str]:
 def test_source_includes_only_its_header_and_math(model):
     assert sorted(_includes(_source(model))) == sorted([f'#include "{model}.h"', "#include <math.h>"])
     assert _includes(_header(model)) == [], "the header must be self-contained"
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_header_declares_the_status_codes_of_derive_statuses(model):
+    header = _header(model).read_text(encoding="utf-8")
+    enum = header[header.index("typedef enum forcestab_status {"):header.index("} forcestab_status;")]
+    assert re.findall(r"(FORCESTAB_\w+) = (-?\d+),?\s+/\* (.*) \*/", enum) == [
+        (s.c_name, str(s.value), s.meaning) for s in Status]
 
 
 @pytest.mark.parametrize("model, name", CONSTRAINED, ids=[f"{m}-{n}" for m, n in CONSTRAINED])
@@ -300,7 +306,7 @@ def test_valid_point_returns_ok_and_equals_python(load, model, name, compiler):
     from derive import api
     spec = vp.spec(model, name)
     status, outputs = _c_call(load(model, compiler), spec, vp.inputs(model, name))
-    assert status == FORCESTAB_OK
+    assert status == Status.OK
     for o, values in zip(spec["outputs"], outputs):
         assert len(values) == vp.size(o)
         assert all(v != SENTINEL and math.isfinite(v) for v in values), (o["name"], values)
@@ -375,7 +381,7 @@ def test_null_output_pointer_returns_enull(build, model, name, compiler):
                  json.dumps(vp.inputs(model, name)), json.dumps([vp.size(o) for o in spec["outputs"]])])
     assert done.returncode == 0, f"child process died (signal {-done.returncode}?):\n{done.stderr}"
     statuses, written = json.loads(done.stdout)
-    assert statuses == [FORCESTAB_ENULL] * (2 * n_out), "NULL outputs are reported first, before invalid inputs"
+    assert statuses == [Status.ENULL] * (2 * n_out), "NULL outputs are reported first, before invalid inputs"
     assert all(written), "on FORCESTAB_ENULL every non-NULL output is NaN (the documented contract)"
 
 
@@ -448,12 +454,12 @@ def test_each_compiler_build_equals_python_backend(load, model, name, compiler):
         py = _evaluate(model, name, "python", point)
         status, outputs = _c_call(load(model, compiler), spec, vp.inputs(model, name, point))
         if py is None:
-            assert status == FORCESTAB_EUNDECIDED and _all_nan(outputs), point
+            assert status == Status.EUNDECIDED and _all_nan(outputs), point
             continue
         if py == UNSTABLE_AT_LOWER:
-            assert status == FORCESTAB_EUNSTABLE and _all_nan(outputs), point
+            assert status == Status.EUNSTABLE and _all_nan(outputs), point
             continue
-        assert status == FORCESTAB_OK, point
+        assert status == Status.OK, point
         flat = [v for out in outputs for v in out]
         assert len(flat) == len(py)
         for (key, expected), got in zip(py.items(), flat):  # python keys are in output order, row-major

@@ -17,6 +17,7 @@ from sympy.logic.boolalg import Boolean
 
 from .. import gain_delay
 from ..domains import DOMAINS, domain, number
+from ..statuses import Status
 from ..symbolic.declarations import Accuracy, Crossing, Derivation, Function, GainDelay, Search
 from ..symbolic.scalar import REAL_CONSTANTS
 from . import records
@@ -490,7 +491,7 @@ def _prepared(view: dict, function: Function, kern: Kernel, printer) -> dict:
             "ints": view["ints"],
             "checks_before": _chain([_input_check(i) for i in fixed] + [c for c in view["typed_constraints"]
                                                                          if gain not in c["symbols"]]),
-            "checks_after": _chain([{"code": "prepared->status == FORCESTAB_OK", "status": "prepared->status"}]
+            "checks_after": _chain([{"code": f"prepared->status == {Status.OK.c_name}", "status": "prepared->status"}]
                                    + [_input_check(i) for i in view["inputs"] if i["name"] == gain]
                                    + [c for c in view["typed_constraints"] if gain in c["symbols"]])}
 
@@ -566,6 +567,14 @@ def python_domains(width: int = 100) -> str:
     return "\n".join(lines + [line])
 
 
+def c_statuses() -> list[dict]:
+    """The entries of the C ``forcestab_status`` enum (:class:`~derive.statuses.Status`):
+    ``NAME = value`` with the separating comma, padded to one width, and the meaning."""
+    entries = [f"{s.c_name} = {s.value}" + ("," if k < len(Status) - 1 else "") for k, s in enumerate(Status)]
+    width = max(map(len, entries))
+    return [{"entry": entry.ljust(width), "meaning": s.meaning} for entry, s in zip(entries, Status, strict=True)]
+
+
 def environment(templates: Path) -> jinja2.Environment:
     return jinja2.Environment(loader=jinja2.FileSystemLoader(str(templates)), undefined=jinja2.StrictUndefined,
                               keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
@@ -596,7 +605,7 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
                                                      crossings=crossings, crossing_helpers=crossing_helpers,
                                                      helpers=used_helpers(views + crossings),
                                                      approximations=approximations, domains=python_domains(),
-                                                     scalar=SCALAR)
+                                                     scalar=SCALAR, statuses=c_statuses())
             files[path] = backend.laid_out(text)
     return files
 

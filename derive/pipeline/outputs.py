@@ -13,6 +13,7 @@ from .. import codegen, models, progress, studies
 from ..codegen.backends import BACKENDS
 from ..codegen.backends.c import firmware
 from ..domains import domain, number
+from ..statuses import Status
 from ..studies.tables import Study
 from ..symbolic import dsubdivision, errata
 from ..symbolic.declarations import Derivation
@@ -52,7 +53,7 @@ def _entry(model: str, fn, kind: str, backends, outputs, parameters) -> dict:
         "outputs": outputs,
         "constraints": conditions("requirement"),
         "accuracy": accuracy,
-        **({"verdict": fn.verdict, "undecided_status": "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"}
+        **({"verdict": fn.verdict, "undecided_status": f"{Status.EUNDECIDED.in_c()} in C, Undecided in Python"}
            if fn.verdict else {}),
         **({"prepared": {"gain": fn.gain, **{part: f"{BACKENDS['c'].function_symbol(model, fn.name)}_{part}"
                                              for part in ("prepare", "evaluate", "prepared")}}}
@@ -79,8 +80,8 @@ def manifest_entry(derivation: Derivation) -> dict:
             **_entry(spec.name, codegen.search_shell(search, test), "search", looping, outputs, parameters),
             "search": {"test": search.test, "gain": search.gain, "lower": search.lower, "step": search.step,
                        "expansions": search.expansions, "iterations": search.iterations,
-                       "unstable_status": "FORCESTAB_EUNSTABLE (-2) in C, ValueError in Python",
-                       "undecided_status": "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"},
+                       "unstable_status": f"{Status.EUNSTABLE.in_c()} in C, ValueError in Python",
+                       "undecided_status": f"{Status.EUNDECIDED.in_c()} in C, Undecided in Python"},
         }
     forms = derivation.factors()
     form = forms[0] if len(forms) == 1 and not forms[0].lower else None
