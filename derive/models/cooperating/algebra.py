@@ -1,0 +1,47 @@
+"""Small symbolic tools of this derivation: positivity certificates, proportionality of
+two polynomials, square roots of perfect squares and limits with them taken."""
+from __future__ import annotations
+
+import sympy as sp
+
+from ...symbolic import criteria
+
+
+def positive(expr) -> tuple[bool, str]:
+    """Certificate that a polynomial in the parameters is positive on their domains:
+    every term nonnegative, and positive with the nonnegative parameters at 0."""
+    expr = sp.expand(expr)
+    nonnegative = sorted((p for p in expr.free_symbols if not p.is_positive), key=sp.default_sort_key)
+    holds, evidence = criteria.all_terms_nonnegative(expr)
+    if not holds:
+        return criteria.positive_by_am_gm(expr)
+    rest, rest_evidence = criteria.all_terms_positive(expr.subs({p: 0 for p in nonnegative}))
+    at = ", ".join(p.name for p in nonnegative)
+    return holds and rest, evidence + (f"; with {at} = 0: {rest_evidence}" if at else "")
+
+
+def proportional(p, q, variables) -> tuple[sp.Expr, bool]:
+    """The constant c with p = c q for two polynomials in ``variables`` (an exponential
+    e^{-lambda tau} after lambda: later variables are replaced first), and whether
+    p = c q holds."""
+    marks = sp.symbols(f"z0:{len(variables)}")
+
+    def marked(e):
+        e = sp.expand(e)
+        for var, mark in reversed(list(zip(variables, marks))):
+            e = e.subs(var, mark)
+        return sp.Poly(e, *marks)
+
+    p_, q_ = marked(p), marked(q)
+    c = sp.cancel(p_.LC() / q_.LC())
+    return c, sp.expand(p_.as_expr() - c * q_.as_expr()) == 0
+
+
+def square_roots(expr):
+    """``expr`` with the square root of every perfect square taken (bases factored)."""
+    return expr.replace(lambda e: e.is_Pow and e.exp == sp.Rational(1, 2), lambda e: sp.sqrt(sp.factor(e.base)))
+
+
+def limit(expr, var, point):
+    """A limit by SymPy, square roots of perfect squares taken."""
+    return sp.factor(square_roots(sp.limit(expr, var, point)))
