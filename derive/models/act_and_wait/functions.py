@@ -1,0 +1,83 @@
+"""The declarations of the generated functions: the dimensionless groups, the zero-order
+hold, both maps, the characteristic polynomial with its Schur–Cohn verdict, the closed
+act-and-wait boundaries and the force error; and the bisection search on the verdict."""
+from __future__ import annotations
+
+import sympy as sp
+
+from ...symbolic.declarations import Accuracy, Constraint, Function, Output, Search
+from .accuracy import CHARPOLY_RTOL, CUBIC, POWER_RTOL, accuracy
+from .parameters import MODEL
+from .steps import Steps
+
+
+def functions(r: Steps) -> list[Function]:
+    """The generated functions of (4)-(19), in the order of the manifest."""
+    alpha, zeta, P, K, R = MODEL.symbols("alpha", "zeta", "P", "K", "R")
+    dimensionless, a_sym, b_sym, fe12, friction_c = r.dimensionless, r.zoh.a_sym, r.zoh.b_sym, r.fe12, r.friction_c
+    psi_sym, m_sym, monodromy, charpoly, stable = r.mp.psi_sym, r.mp.m_sym, r.mp.monodromy, r.mp.charpoly, r.mp.stable
+    defs_ab, defs_m, cubic_steps, quad_steps = r.mp.defs_ab, r.mp.defs_m, r.mp.cubic_steps, r.mp.quad_steps
+    continuous, boundary_symbolic, closed_edge = r.mp.continuous, r.bd.gains, r.bd.closed_edge
+    domain_k = {"K": "positive_integer", "R": "positive_integer"}
+    structure = (Constraint(sp.Or(continuous, K >= R + 1),
+                            "K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait)"),)
+    act_only = (Constraint(K >= R + 1, "K >= R + 1"),)
+    inputs5 = ("alpha", "zeta", "P", "K", "R")
+    return [
+        Function("dimensionless", ("mb", "k", "b", "dt"),
+                 (Output("alpha", dimensionless[alpha], "frequency ratio f_n dt"),
+                  Output("zeta", dimensionless[zeta], "damping ratio")),
+                 "(15)-(16)", "Dimensionless parameters of (17) from the physical ones.",
+                 accuracy=accuracy(("mb", "k", "b", "dt"))),
+        Function("zoh", ("alpha", "zeta"),
+                 (Output("A", a_sym, "A = e^Ahat"), Output("B", b_sym, "B = integral of e^(Ahat s) ds Bhat")),
+                 "(19)", "Exact zero-order-hold matrices of (18) over one sampling period, every damping case.",
+                 definitions=defs_ab, accuracy=accuracy(("alpha", "zeta"))),
+        Function("continuous_map", ("alpha", "zeta", "P"),
+                 (Output("Psi", psi_sym, "Psi on z = (x, x', u(j-1))"),),
+                 "(3)-(4), (19)", "Map of the continuous controller over one sampling period (R = 1).",
+                 definitions=defs_ab, accuracy=accuracy(("alpha", "zeta", "P"))),
+        Function("act_and_wait_map", inputs5,
+                 (Output("M", m_sym, "M = A^K + A^(K-R-1) B D"),),
+                 "(9), (19)", "Matrix M of the act-and-wait map over one period of K steps; its eigenvalues "
+                 "are the nonzero multipliers of Phi (8).", domains=domain_k, constraints=act_only,
+                 definitions=defs_m, accuracy=accuracy(inputs5, rtol=POWER_RTOL)),
+        Function("monodromy", inputs5,
+                 (Output("Phi", monodromy, "Psi for K = 1; diag(M, 0) for K >= R + 1"),),
+                 "(4), (9)", "A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, "
+                 "one step) or M padded with a zero multiplier (K >= R + 1, one period of K steps).",
+                 domains=domain_k, constraints=structure, definitions=defs_ab + defs_m, accuracy=accuracy(inputs5)),
+        Function("charpoly", inputs5,
+                 tuple(Output(f"a{i}", c, f"coefficient of mu^{3 - i}") for i, c in enumerate(charpoly)),
+                 "(4), (9)", "Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M "
+                 "(K >= R + 1, then a0 = 0 and a1 = 1).", domains=domain_k, constraints=structure,
+                 definitions=defs_ab + defs_m, accuracy=accuracy(inputs5, joint=True, rtol=CHARPOLY_RTOL)),
+        Function("stable", inputs5,
+                 (Output("stable", stable, "1 if every multiplier lies inside the unit circle, 0 if not"),),
+                 "(4), (9)", "Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin "
+                 "with its error bound; no eigenvalue solver.",
+                 domains=domain_k, constraints=structure, definitions=defs_ab + defs_m + cubic_steps + quad_steps,
+                 accuracy=accuracy(inputs5, "the verdict is decided correctly or undecided", rtol=CHARPOLY_RTOL,
+                                    bounds=(CUBIC,)),
+                 verdict="stable", gain="P"),
+        Function("boundary_gains", ("alpha", "zeta", "K", "R"),
+                 tuple(Output(f"P_{name}", g, f"P where the {name} condition of M holds with equality")
+                       for name, g in boundary_symbolic.items())
+                 + (Output("P_crit", closed_edge, "smallest positive of them: the upper edge of the stable "
+                                                  "interval from P = 0; +inf if none"),),
+                 "(9)", "Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine "
+                 "in P (fold: multiplier +1, flip: -1, hopf: det M = 1).",
+                 domains=domain_k, constraints=act_only, definitions=defs_m,
+                 accuracy=accuracy(("alpha", "zeta", "K", "R"), rtol=1e-8, beyond=1e4)),
+        Function("force_error_ratio", ("P",),
+                 (Output("ratio", fe12 / friction_c, "F_e^max / C = 1/(1 + P)"),),
+                 "(12)", "Maximum steady-state force error relative to the Coulomb friction.",
+                 domains={"P": "nonnegative"}, accuracy=Accuracy(1e-15)),
+    ]
+
+
+def searches() -> list[Search]:
+    """(4), (9), (12): the largest stable P by bisection on the Schur–Cohn verdict."""
+    return [Search("max_stable_P", "stable", "P", 0.0, 1.0, "(4), (9), (12)",
+                       "Maximum stable proportional gain: upper edge of the stable interval of P from 0, by "
+                       "bracketing and bisection on the Schur–Cohn verdict.")]

@@ -1,0 +1,68 @@
+"""The paper's printed formulas and data, as data only: the experiment of section IV,
+Table I, the measured gains and frequencies, and every printed formula with the key of
+the derived formula it is compared with."""
+from __future__ import annotations
+
+import sympy as sp
+
+from ...symbolic.declarations import Printed
+
+# Section IV: experimental data, and Table I (sampling times of the tests a..j).
+EXPERIMENT = {"mb": sp.Rational("29.57"), "k": sp.Integer(7144), "b": sp.Integer(1447)}
+ZETA = sp.Rational("1.57")
+TESTS = tuple("abcdefghij")
+DT_MS = tuple(range(10, 101, 10))
+ALPHA_PRINTED = ("0.02474", "0.04948", "0.07422", "0.09896", "0.1237", "0.1484", "0.1732", "0.1979",
+                 "0.2227", "0.2474")
+MEASURED = {"continuous": ("13", "13.5"), "act_and_wait": ("27", "27.5")}  # stable, unstable at test a
+FREQ_PRINTED = {"continuous": ("8.4", "91.6", "108.4", "191.6"),
+                "act_and_wait": ("8.5", "41.5", "58.5", "91.5", "108.5", "141.5")}
+DAMPING_CASES = (("under", sp.Rational(1, 2)), ("critical", sp.Integer(1)), ("over", ZETA))
+
+
+PRINTED = ("0.02474", "0.04948", "0.07422", "0.09896", "0.1237", "0.1484", "0.1732", "0.1979",
+                 "0.2227", "0.2474")
+MEASURED = {"continuous": ("13", "13.5"), "act_and_wait": ("27", "27.5")}  # stable, unstable at test a
+FREQ_PRINTED = {"continuous": ("8.4", "91.6", "108.4", "191.6"),
+                "act_and_wait": ("8.5", "41.5", "58.5", "91.5", "108.5", "141.5")}
+CONTROLLERS = (("continuous", 1), ("act_and_wait", 2))
+DAMPING_CASES = (("under", sp.Rational(1, 2)), ("critical", sp.Integer(1)), ("over", ZETA))
+
+
+PRINTED = (
+    Printed("M9", "(9)", "M = A^K + A^(K-R-1) B D (blocks A, B, D; K, R symbolic)",
+            "A**K + A**(K - R - 1)*B*D", "M9"),
+    Printed("Phi8_last", "(8)", "last block of the first row of Phi (coefficient of u(-R))",
+            "A**(R - 1)*B", "Phi8_last",
+            note="the first row runs A^(K-R)B, A^(K-R+1)B, ..., so its R-th block is A^(K-1)B; "
+                 "A^(R-1)B equals it only for K = R, which (7) excludes"),
+    Printed("Fe12", "(12)", "maximum steady-state force error F_e^max", "C/(1 + P)", "Fe12"),
+    Printed("B19_under", "(19)", "B = (e^Ahat - I) Ahat^-1 Bhat, underdamped (zeta = 1/2)",
+            "(eA_under - I2)*Ahat_under**-1*Bhat", "B19_under"),
+    Printed("B19_critical", "(19)", "B = (e^Ahat - I) Ahat^-1 Bhat, critically damped (zeta = 1)",
+            "(eA_critical - I2)*Ahat_critical**-1*Bhat", "B19_critical"),
+    Printed("B19_over", "(19)", "B = (e^Ahat - I) Ahat^-1 Bhat, overdamped (zeta = 1.57, the experiment)",
+            "(eA_over - I2)*Ahat_over**-1*Bhat", "B19_over"),
+    Printed("f26", "(26)", "vibration frequency f_vib/f_s with omega_1 the phase angle phi of mu_1",
+            "phi/(2*pi) + h/T", "f26",
+            note="with mu_1 = exp(lambda_1 T) and lambda_1 = i omega_1 (24), the phase angle of mu_1 is "
+                 "omega_1 T, not omega_1; the printed form holds for T = 1 only. The paper's own "
+                 "act-and-wait frequencies (8.5, 41.5, ... Hz) follow the derived form"),
+    Printed("omega_n", "IV", "omega_n = sqrt(k/m_b) in rad/s", "15.54", "omega_n", digits=4),
+    Printed("zeta_exp", "IV", "damping ratio zeta = b/(2 m_b omega_n)", "1.57", "zeta_exp", digits=3),
+    Printed("f_n", "IV", "natural frequency f_n in Hz", "2.474", "f_n", digits=4),
+    *(Printed(f"alpha_{t}", "Table I", f"alpha of test {t} (dt = {ms} ms)", a, f"alpha_{t}", digits=4,
+              note="derived alpha = f_n dt with f_n = sqrt(k/m_b)/(2 pi); the printed values are 2.474 Hz x dt")
+      for t, ms, a in zip(TESTS, DT_MS, ALPHA_PRINTED)),
+    Printed("transition", "III.C", "alpha above which the act-and-wait boundary is a flip (K = 2)", "0.14",
+            "transition", digits=2),
+    *(Printed(f"P_{c}_{kind}", "IV, Fig. 6",
+              f"{c.replace('_', '-')} controller, test a: largest gain measured {kind}", v, f"P_{c}_a",
+              digits=len(v.replace('.', '')),
+              note="measured in the experiment; compared with the predicted critical gain")
+      for c, (st, un) in MEASURED.items() for kind, v in (("stable", st), ("unstable", un))),
+    *(Printed(f"f_{c}_{i}", "IV", f"{c.replace('_', '-')} controller, test a: vibration frequency {i + 1} in Hz",
+              v, f"f_{c}_{i}", digits=len(v.replace('.', '')),
+              note="derived at the predicted stability boundary by (26) as derived")
+      for c, vs in FREQ_PRINTED.items() for i, v in enumerate(vs)),
+)
