@@ -1,5 +1,7 @@
-"""Registered models: every module in this package with a ``MODEL`` and a ``derive()``;
-and model files of users anywhere (:func:`from_file`), with the same declarations."""
+"""Registered models: every package in this folder (one per paper, ``derive/models/<name>/``)
+whose ``__init__`` exposes ``MODEL`` and ``derive()``; a leading underscore marks physics that
+several models share (``_two_dof``), not a model. Model files of users anywhere
+(:func:`from_file`) are single modules with the same declarations."""
 from __future__ import annotations
 
 import functools
@@ -11,12 +13,12 @@ from pathlib import Path
 
 
 def names() -> list[str]:
-    """Names of the model modules, sorted."""
-    return sorted(m.name for m in pkgutil.iter_modules(__path__) if not m.name.startswith("_"))
+    """Names of the built-in models, sorted: the packages of this folder without a leading underscore."""
+    return sorted(m.name for m in pkgutil.iter_modules(__path__) if m.ispkg and not m.name.startswith("_"))
 
 
 def load(name: str):
-    """The model module ``name``; ValueError naming the known models otherwise."""
+    """The model package ``name``; ValueError naming the known models otherwise."""
     if name not in names():
         from ..suggest import unknown
         raise ValueError(unknown("model", name, names()))

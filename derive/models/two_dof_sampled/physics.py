@@ -1,0 +1,62 @@
+"""The physics of 3.3: the measured states (21) ξ_m(t) = ξ(t_{j−1}) on [t_j, t_{j+1}),
+the held input (22), the piecewise solution (23) of (14), the matrices H_j, H_{j+1}, H_0
+of (24) and the 6-dimensional map A = H_{j+1} H_j⁻¹ + H_0 of (25)–(26)."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .. import _two_dof as two_dof
+from .parameters import MODEL
+
+
+@dataclass(frozen=True)
+class Map:
+    """The map of one sampling period."""
+
+    xi_prev: sp.Matrix   # ξ(t_{j−1}), η(t_{j−1})
+    a_j: sp.Matrix       # the held input (22)
+    residual: list       # (23) substituted into ξ_i'' + ω_i² ξ_i = a_i
+    h_j: sp.Matrix       # H_j of (24)
+    h_next: sp.Matrix    # H_{j+1}
+    h_0: sp.Matrix       # H_0
+    a_map: sp.Matrix     # A of (25)-(26)
+    autonomous: bool     # A does not depend on t_j
+
+
+def sampled_map(ph: two_dof.Physics) -> Map:
+    """(21)-(25): the held input, the solution on one sampling interval and the map A."""
+    s = ph.symbols
+    P = s["P"]
+    om = (s["omega_n1"], s["omega_n2"])
+    tau = MODEL.parameter("tau").symbol
+    tj = sp.Symbol("t_j", real=True)
+    t = sp.Symbol("t", real=True)
+
+    # (22): a_j = (1 − P) R ξ(t_{j−1}), held on [t_j, t_{j+1}).
+    xi_prev = sp.Matrix(sp.symbols("xi_prev eta_prev", real=True))
+    a = sp.Matrix(sp.symbols("a1 a2", real=True))
+    a_j = (1 - P) * ph.r_modal * xi_prev
+    # (23): ξ_i(t) = a_i/ω_i² + C cos ω_i t + S sin ω_i t solves ξ_i'' + ω_i² ξ_i = a_i.
+    c = sp.symbols("C1:5", real=True)
+    modes = [a[i] / om[i]**2 + c[2 * i] * sp.cos(om[i] * t) + c[2 * i + 1] * sp.sin(om[i] * t) for i in range(2)]
+    residual = [sp.simplify(q.diff(t, 2) + om[i]**2 * q - a[i]) for i, q in enumerate(modes)]
+    unknowns = list(a) + list(c)
+
+    def states_at(time):
+        """(ξ, η, ξ', η') at ``time`` as rows over (a_1, a_2, C_1 … C_4)."""
+        exprs = [q.subs(t, time) for q in modes] + [q.diff(t).subs(t, time) for q in modes]
+        return sp.Matrix([[sp.expand(e).coeff(u) for u in unknowns] for e in exprs])
+
+    # (24): H_j keeps a_j and gives the states at t_j; H_{j+1} gives the states at t_{j+1} (a row 0);
+    # H_0 forms a_{j+1} = (1 − P) R ξ(t_j) from the state z_j.
+    h_j = sp.Matrix.vstack(sp.eye(2).row_join(sp.zeros(2, 4)), states_at(tj))
+    h_next = sp.Matrix.vstack(sp.zeros(2, 6), states_at(tj + tau))
+    h_0 = sp.zeros(6, 6)
+    h_0[0:2, 2:4] = (1 - P) * ph.r_modal
+    # (25): z_{j+1} = A z_j with A = H_{j+1} H_j^{-1} + H_0 (independent of t_j).
+    a_map = (h_next * h_j.inv() + h_0).applyfunc(lambda e: sp.simplify(sp.expand_trig(sp.expand(e))))
+    autonomous = not a_map.has(tj)
+    return Map(xi_prev=xi_prev, a_j=a_j, residual=residual, h_j=h_j, h_next=h_next, h_0=h_0, a_map=a_map,
+               autonomous=autonomous)
