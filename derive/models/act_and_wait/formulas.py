@@ -14,7 +14,7 @@ from .steps import Steps
 
 def formulas(r: Steps) -> list[Formula]:
     """The derived formulas of (4) to (26) and section IV, in the paper's order."""
-    alpha, zeta, P, K, R = MODEL.symbols("alpha", "zeta", "P", "K", "R")
+    P, K, R = MODEL.symbols("P", "K", "R")
     eq17, dimensionless, a_hat, b_hat = r.eq17, r.dimensionless, r.a_hat, r.b_hat
     a_d, b_d, m_blocks, cubic, quadratic = r.zoh.a_d, r.zoh.b_d, r.mp.m_blocks, r.mp.cubic, r.mp.quadratic
     boundary, fe12, f26 = r.bd.boundary, r.fe12, r.f26

@@ -13,7 +13,7 @@ from .steps import Steps
 
 def functions(r: Steps) -> list[Function]:
     """The generated functions of (4)-(19), in the order of the manifest."""
-    alpha, zeta, P, K, R = MODEL.symbols("alpha", "zeta", "P", "K", "R")
+    alpha, zeta, K, R = MODEL.symbols("alpha", "zeta", "K", "R")
     dimensionless, a_sym, b_sym, fe12, friction_c = r.dimensionless, r.zoh.a_sym, r.zoh.b_sym, r.fe12, r.friction_c
     psi_sym, m_sym, monodromy, charpoly, stable = r.mp.psi_sym, r.mp.m_sym, r.mp.monodromy, r.mp.charpoly, r.mp.stable
     defs_ab, defs_m, cubic_steps, quad_steps = r.mp.defs_ab, r.mp.defs_m, r.mp.cubic_steps, r.mp.quad_steps

@@ -79,7 +79,7 @@ def deviation(ph: Physics, st: Stationary) -> Deviation:
 
 def equal(ph: Physics, st: Stationary, dev: Deviation) -> Equal:
     """3.2, (14)-(15): equal manipulators in the table's quantities."""
-    (M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp2, kV1, kV2, kF1, kF2, T1, T2) = MODEL.symbols(*UNEQUAL)
+    (_, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp2, kV1, kV2, kF1, kF2, T1, T2) = MODEL.symbols(*UNEQUAL)
     C1, C2, rho, J, k, _, b, kV, kF, kp, T = MODEL.symbols(*SYMMETRIC)
     l1, l2 = ph.lengths
     same = {M1: J / rho**2, M2: J / rho**2, k1: k, k2: k, b1: b, b2: b, d11: C1 / rho, d12: C1 / rho,

@@ -41,7 +41,7 @@ def inputs_of(*exprs):
 
 def functions(r: Steps) -> list[Function]:
     """The generated functions of (17)-(23) and of (11)-(12), in the order of the manifest."""
-    alpha, beta, mu, f, v, tau, s = MODEL.symbols(*DIMENSIONLESS)
+    f = MODEL.parameter("f").symbol
     dimless, table_in, positive_tau = DIMENSIONLESS, TABLE_INPUTS, POSITIVE_TAU
     f8c, f3c, f5c, minors3, minors5, stable = r.fa.f8c, r.fa.f3c, r.fa.f5c, r.fa.minors3, r.fa.minors5, r.fa.stable
     sstar_edge, delta4_edge, delta2_edge, disc = r.lg.sstar_edge, r.lg.delta4_edge, r.lg.delta2_edge, r.lg.disc

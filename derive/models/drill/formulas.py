@@ -13,7 +13,7 @@ from .steps import Steps
 
 def formulas(r_: Steps) -> list[Formula]:
     """Every derived formula of the paper, (9) to (27) and 3.2, in the paper's order."""
-    rho, d1, d2, M1, J, l0, Fp, F0 = r_.ph.derived
+    rho, d1, d2, M1, _, _, _, F0 = r_.ph.derived
     eom, motion, (v, s, u0), k_dim = r_.ph.eom, r_.ph.motion, r_.ph.unknowns, r_.ph.k_dim
     groups, k_mat = r_.sc.groups, r_.sc.k_mat
     coeffs, (a_, b_, c_), (a0_, b0_, c0_) = r_.lg.coeffs, r_.lg.abc, r_.lg.abc0
@@ -64,7 +64,7 @@ def notation(r_: Steps) -> dict:
     alpha, beta, mu, f, tau = MODEL.symbols(*DIMENSIONLESS)
     m1, M2, JG, r, j, Mp, Mn, phi_n, Un, k, b, T, kF = MODEL.symbols(
         "m1", "M2", "JG", "r", "j", "Mp", "Mn", "phi_n", "Un", "k", "b", "T", "kF")
-    rho, d1, d2, M1, J, l0, Fp, F0 = r_.ph.derived
+    rho, d1, d2, M1, _, l0, Fp, _ = r_.ph.derived
     A_, B_, C_ = ABC
     lam = charpoly.LAMBDA
     notation = {s_.name: s_ for s_ in (alpha, beta, mu, f, tau, m1, M2, JG, r, j, Mp, Mn, phi_n, Un, k, b, T, kF,

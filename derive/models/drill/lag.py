@@ -10,7 +10,7 @@ import sympy as sp
 
 from ...symbolic import charpoly, criteria
 from ...symbolic.delay import LAG
-from .parameters import DIMENSIONLESS, MODEL
+from .parameters import MODEL
 from .physics import Physics
 from .printed import TABLE
 from .scaling import Scaled
@@ -78,7 +78,7 @@ def lag(sc: Scaled) -> Lag:
 
 def dimensional(ph: Physics, sc: Scaled, lg: Lag) -> Dimensional:
     """(14), (27), 3.2: the groups in terms of the design data, (27) from (26); the table."""
-    alpha, beta, mu, f, tau = MODEL.symbols(*DIMENSIONLESS)
+    alpha, mu, tau = MODEL.symbols("alpha", "mu", "tau")
     rho, d1, d2, M1 = ph.derived[:4]
     definitions, groups = ph.definitions, sc.groups
     raw = {q: definitions[q].subs(rho, definitions[rho]) for q in (rho, d1, d2, M1)}
