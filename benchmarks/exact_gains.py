@@ -12,7 +12,7 @@ import ctypes
 import statistics
 import time
 
-from derive import api, gain_delay, runtime
+from derive import api, gain_delay, runtime, sweeps
 
 DRIVE = dict(JG=1.14e-6, r=0.057, j=350.0, Mp=0.0147, Mn=0.0049, phi_n=628.0, Un=27.0, M2=0.5, b=0.0)
 ROBOTS = [dict(m1=1.0, k=5e3, T=0.002), dict(m1=1.0, k=5e3, T=0.02), dict(m1=2.0, k=8e3, T=0.015),
@@ -53,7 +53,7 @@ def main() -> None:
         c_time = per_call(lambda: fn(*args, *[ctypes.byref(o) for o in out]), repeat=200)
         py_time = per_call(lambda: module.kF_star_exact(*args))
         bisection = per_call(lambda: api.critical_gain("drill", "kF", method="exact", **values), repeat=3)
-        form = api._form("drill", api.evaluate("drill", "dimensionless", kF=0.0, **values))
+        form = sweeps._form("drill", api.evaluate("drill", "dimensionless", kF=0.0, **values))
         tau = api.evaluate("drill", "dimensionless", kF=0.0, **values)["tau"]
         gain_delay._point = counted
         calls[0] = 0

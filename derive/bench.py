@@ -41,7 +41,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import api, chart, decide, files, locations, runtime, spectral
+from . import api, arguments, chart, decide, files, locations, runtime, spectral
 
 DDEBIFTOOL_ENV = "FORCESTAB_DDEBIFTOOL"
 """Environment variable naming a DDE-BIFTOOL checkout (the folder holding ``ddebiftool/``)."""
@@ -161,7 +161,7 @@ def method_rates(model: str, method: dict, points: list[dict]) -> dict:
 
 def _matrices(model: str, method: dict, point: dict) -> tuple[np.ndarray, list[tuple[np.ndarray, float]]]:
     spec = api.describe(model)["functions"][method["function"]]
-    values = api._inputs(model, api._method_spec(model, method), point)
+    values = arguments._inputs(model, arguments._method_spec(model, method), point)
     out = runtime.call(model, spec, "python", {i["name"]: values[i["name"]] for i in spec["inputs"]}, flatten=False)
     mats = [np.array(out[o["name"]], dtype=float) for o in spec["outputs"]]
     return mats[0], list(zip(mats[1:], (values[d] for d in method["delays"])))

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import api, continuation, decide, files, runtime, sweep
+from . import api, arguments, continuation, decide, files, lookup, runtime, sweep
 from .domains import check_value
 
 STABLE, UNSTABLE, UNDECIDED, OUTSIDE = 1, 0, -1, -2
@@ -102,8 +102,8 @@ def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str
     its default). See the module docstring; ValueError names a bad parameter, axis,
     method, executor or boundary function."""
     sweep.check_executor(executor, scheduler)
-    m = api._method(model, method)
-    spec = api._method_spec(model, m)
+    m = lookup._method(model, method)
+    spec = arguments._method_spec(model, m)
     names = [i["name"] for i in spec["inputs"]]
     for axis in (x, y):
         if axis.name not in names:
@@ -118,7 +118,7 @@ def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str
         raise ValueError("the x and y axes need two different parameters")
     if x.points * y.points > MAX_POINTS:
         raise ValueError(f"{x.points} x {y.points} points: at most {MAX_POINTS} per chart")
-    fixed = api._inputs(model, {**spec, "constraints": []}, {**params, x.name: x.lo, y.name: y.lo})
+    fixed = arguments._inputs(model, {**spec, "constraints": []}, {**params, x.name: x.lo, y.name: y.lo})
     fixed = {k: v for k, v in fixed.items() if k not in (x.name, y.name)}
     curves = [_boundary(model, name, x, y, fixed) for name in boundaries]
     workers = workers or os.cpu_count() or 1

@@ -486,12 +486,13 @@ def _run(args) -> int:
                            **_params(args.params)), args.json)
     elif args.command == "stability":
         result = api.stability(args.model, method=args.method, **_params(args.params))
-        _show(result, args.json)
-        if result["stable"] is None:
-            print(f"forcestab: undecided: {result['reason']}", file=sys.stderr)
+        _show(result.to_dict(), args.json)
+        if result.stable is None:
+            print(f"forcestab: undecided: {result.reason}", file=sys.stderr)
             return 3
     elif args.command == "critical":
-        _show(api.critical_gain(args.model, args.gain, method=args.method, **_params(args.params)), args.json)
+        _show(api.critical_gain(args.model, args.gain, method=args.method, **_params(args.params)).to_dict(),
+              args.json)
     elif args.command == "chart":
         _chart(args)
     elif args.command == "robustness":
@@ -499,16 +500,19 @@ def _run(args) -> int:
     elif args.command == "bench":
         _bench(args)
     elif args.command == "margin":
-        _show(api.delay_margin(args.model, args.delay, method=args.method, **_params(args.params)), args.json)
+        _show(api.delay_margin(args.model, args.delay, method=args.method, **_params(args.params)).to_dict(),
+              args.json)
     elif args.command == "intervals":
         lo, hi = _range(args.range)
         found = api.stable_intervals(args.model, args.gain, lo, hi, method=args.method, samples=args.samples,
                                      **_params(args.params))
+        details = found.to_dict()
+        intervals = details.pop("intervals")
         if args.json:
-            print(json.dumps(_strict(found), allow_nan=False))
+            print(json.dumps(_strict(intervals), allow_nan=False))
         else:
-            _show([f"[{a!r}, {b!r}]" for a, b in found] or ["no stable interval"], False)
-            for key, value in found.details.items():
+            _show([f"[{a!r}, {b!r}]" for a, b in intervals] or ["no stable interval"], False)
+            for key, value in details.items():
                 print(f"# {key} = {value}")
     return 0
 

@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from . import api, chart, sweep
+from . import arguments, chart, lookup, sweep
 from .domains import check_value
 
 BATCH = 64
@@ -64,8 +64,8 @@ def stable_share(model: str, tolerances: dict, samples: int = 1000, gain: chart.
         raise ValueError("samples must be at least 1")
     if not tolerances:
         raise ValueError("give at least one tolerance (NAME=PERCENT%)")
-    m = api._method(model, method)
-    spec = api._method_spec(model, m)
+    m = lookup._method(model, method)
+    spec = arguments._method_spec(model, m)
     names = [i["name"] for i in spec["inputs"]]
     domains = {i["name"]: i["domain"] for i in spec["inputs"]}
     for name in [*tolerances, *([gain.name] if gain else [])]:
@@ -79,7 +79,7 @@ def stable_share(model: str, tolerances: dict, samples: int = 1000, gain: chart.
         for value in gain.values:
             check_value(gain.name, value, domains[gain.name])
     gains = gain.values if gain is not None else np.array([np.nan])
-    nominal = api._inputs(model, {**spec, "constraints": []}, {**params, **({gain.name: gains[0]} if gain else {})})
+    nominal = arguments._inputs(model, {**spec, "constraints": []}, {**params, **({gain.name: gains[0]} if gain else {})})
     rng = np.random.default_rng(seed)
     draws = {}
     for name, t in tolerances.items():

@@ -252,7 +252,7 @@ def simulate(alpha, zeta, p, period, steps):
 
 @pytest.mark.parametrize("alpha,period", [(0.05, 1), (0.2, 1), (0.05, 2), (0.2, 2)])
 def test_simulation_decays_below_and_grows_above_the_critical_gain(alpha, period):
-    critical = api.critical_gain(MODEL, "P", alpha=alpha, zeta=ZETA, K=period)["P"]
+    critical = api.critical_gain(MODEL, "P", alpha=alpha, zeta=ZETA, K=period).critical
     steps = 600
     for factor, grows in ((0.97, False), (1.03, True)):
         x = simulate(alpha, ZETA, factor * critical, period, steps)
@@ -270,16 +270,16 @@ def test_critical_gain_equals_eigenvalue_bisection(alpha, period, kind):
         out = api.critical_gain(MODEL, "P", method=method, alpha=alpha, zeta=ZETA, K=period)
         expected = edge(alpha, ZETA, period)
         # decided stable below, decided unstable above; the gap is the undecided band of the edge
-        assert out["P"] <= expected * (1 + 1e-9) and out["unstable_at"] >= expected * (1 - 1e-9)
-        assert out["accuracy"] <= (1e-5 if method == "eig" else EDGE_GAP) * expected
+        assert out.critical <= expected * (1 + 1e-9) and out.unstable_at >= expected * (1 - 1e-9)
+        assert out.accuracy <= (1e-5 if method == "eig" else EDGE_GAP) * expected
         mu = np.linalg.eigvals(monodromy(alpha, ZETA, expected * (1 + 1e-9), period, 1))
         critical = mu[np.abs(mu).argmax()]
         independent = "hopf" if abs(critical.imag) > 1e-6 else ("flip" if critical.real < 0 else "fold")
-        assert out["type"] == independent == (kind or independent)
+        assert out.type == independent == (kind or independent)
         base = abs(np.angle(critical)) / (2 * math.pi * period)
-        assert math.isclose(out["f_vib_over_fs"][0], min(base, 1 / period - base), abs_tol=1e-7)
-        assert all(0 <= f < 2 for f in out["f_vib_over_fs"])
-        assert out["f_vib_over_fs"] == sorted(out["f_vib_over_fs"])
+        assert math.isclose(out.f_vib_over_fs[0], min(base, 1 / period - base), abs_tol=1e-7)
+        assert all(0 <= f < 2 for f in out.f_vib_over_fs)
+        assert out.f_vib_over_fs == sorted(out.f_vib_over_fs)
 
 
 def test_frequencies_at_test_point_a():
@@ -287,9 +287,9 @@ def test_frequencies_at_test_point_a():
     controller at test a gives the paper's 8.4, 91.6, 108.4, 191.6 Hz (f_s = 100 Hz)."""
     alpha = 0.024738034583200393  # test a, alpha = f_n dt with f_n from k and m_b
     cont = api.critical_gain(MODEL, "P", alpha=alpha, zeta=ZETA, K=1)
-    assert [round(100 * f, 1) for f in cont["f_vib_over_fs"]] == [8.4, 91.6, 108.4, 191.6]
+    assert [round(100 * f, 1) for f in cont.f_vib_over_fs] == [8.4, 91.6, 108.4, 191.6]
     aw = api.critical_gain(MODEL, "P", alpha=alpha, zeta=ZETA, K=2)
-    hz = [100 * f for f in aw["f_vib_over_fs"]]
+    hz = [100 * f for f in aw.f_vib_over_fs]
     assert len(hz) == 8 and all(math.isclose(h + l, 100 * k, abs_tol=1e-6) for h, l, k in
                                 ((hz[0], hz[1], 0.5), (hz[2], hz[3], 1.5)))
 
@@ -301,7 +301,7 @@ def test_transition_from_secondary_hopf_to_flip():
     assert 0.14 < t < 0.141
     below = api.critical_gain(MODEL, "P", alpha=t - 1e-4, zeta=ZETA, K=2)
     above = api.critical_gain(MODEL, "P", alpha=t + 1e-4, zeta=ZETA, K=2)
-    assert (below["type"], above["type"]) == ("hopf", "flip")
+    assert (below.type, above.type) == ("hopf", "flip")
     table = studies.study("act_and_wait").table("table1")
     for row in table.rows:
         alpha, p_c, p_w = row[3], row[4], row[8]
@@ -316,8 +316,8 @@ def test_table_one_measured_gains_lie_below_the_predictions():
     alpha = 0.024738034583200393
     for period, gains in ((1, (13, 13.5)), (2, (27, 27.5))):
         for p in gains:
-            assert api.stability(MODEL, alpha=alpha, zeta=ZETA, P=p, K=period)["stable"]
-        assert math.isclose(api.critical_gain(MODEL, "P", alpha=alpha, zeta=ZETA, K=period)["P"],
+            assert api.stability(MODEL, alpha=alpha, zeta=ZETA, P=p, K=period).stable
+        assert math.isclose(api.critical_gain(MODEL, "P", alpha=alpha, zeta=ZETA, K=period).critical,
                             (15.16999, 30.68749)[period - 1], rel_tol=1e-5)
 
 
@@ -379,10 +379,10 @@ def test_critical_gain_of_a_continuous_time_model():
     point = dict(alpha=0.5, beta=0.0, mu=0.3, tau=0.1)
     fstar = api.evaluate("drill", "fstar", **point)["fstar"]
     out = api.critical_gain("drill", "f", method="lag", **point)
-    assert math.isclose(out["f"], fstar, rel_tol=1e-10)
-    assert out["type"] == "hopf" and out["method"] == "lag"
-    roots = api.stability("drill", method="lag", f=fstar * (1 + 1e-9), **point)["roots"]
-    assert math.isclose(out["frequency"], abs(roots[0][1]) / (2 * math.pi), rel_tol=1e-6)
+    assert math.isclose(out.critical, fstar, rel_tol=1e-10)
+    assert out.type == "hopf" and out.method == "lag"
+    roots = api.stability("drill", method="lag", f=fstar * (1 + 1e-9), **point).roots
+    assert math.isclose(out.frequency, abs(roots[0][1]) / (2 * math.pi), rel_tol=1e-6)
 
 
 @pytest.mark.parametrize("a_c,b_c,sign", [([[0, 1], [-2, -3]], [[0], [1]], 1),      # eigenvalues -1, -2

@@ -160,7 +160,7 @@ def test_robustness_share_is_reproducible_and_bracketed():
     nominal = robustness.stable_share("two_dof_delay", {"k": 0.0}, 5, gain, tau=0.087, workers=1)
     for row in nominal["rows"]:
         from derive import api
-        verdict = api.stability("two_dof_delay", method="exact", tau=0.087, P=row["P"])["stable"]
+        verdict = api.stability("two_dof_delay", method="exact", tau=0.087, P=row["P"]).stable
         assert row["share"] == (1.0 if verdict else 0.0)
 
 

@@ -170,14 +170,14 @@ def test_stability_json_for_both_methods(point):
         assert len(roots) == 4 and all(len(r) == 2 for r in roots)
         assert out["abscissa"] == max(r[0] for r in roots) == roots[0][0]
         assert out["stable"] == (out["abscissa"] < 0)
-        assert out == json.loads(json.dumps(api.stability(MODEL, method=method, **point)))
+        assert out == json.loads(json.dumps(api.stability(MODEL, method=method, **point).to_dict()))
         results[method] = out
     assert results["lag"]["stable"] == results["eig"]["stable"]
     assert math.isclose(results["lag"]["abscissa"], results["eig"]["abscissa"], rel_tol=1e-8, abs_tol=1e-9)
 
 
 def test_stability_verdicts_of_the_sample_points():
-    verdicts = [api.stability(MODEL, **p)["stable"] for p in STABILITY_POINTS]
+    verdicts = [api.stability(MODEL, **p).stable for p in STABILITY_POINTS]
     assert verdicts[0] is True and verdicts[1] is False
 
 

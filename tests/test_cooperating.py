@@ -354,8 +354,8 @@ def test_critical_gain_and_stable_intervals_of_every_method():
     lag = _critical_physics(lambda s: physics_stable({**q, "s": s}))
     for method in ("lag", "eig"):
         found = api.critical_gain(MODEL, "s", method=method, **q)
-        assert found["s"] <= lag * (1 + 1e-9) and found["unstable_at"] >= lag * (1 - 1e-9), found
-        assert math.isclose(found["s"], lag, rel_tol=1e-5)
+        assert found.critical <= lag * (1 + 1e-9) and found.unstable_at >= lag * (1 - 1e-9), found
+        assert math.isclose(found.critical, lag, rel_tol=1e-5)
         (interval,) = api.stable_intervals(MODEL, "s", 0.01, 2 * lag, method=method, samples=101, **q)
         assert math.isclose(interval[1], lag, rel_tol=1e-5)
 
@@ -390,12 +390,12 @@ def test_unequal_methods_critical_position_gain_of_one_manipulator(n):
             # the bracket holds the edge (the physics' own edge, from numpy eigenvalues, to 1e-7); it is wider
             # than the bisection's 1e-3 where verdicts near the edge are undecided (seed 14, 12 points:
             # [10815.7, 10949.8] around 10882.6)
-            assert found["kp1"] <= edge * (1 + 1e-7) and edge <= found["unstable_at"] * (1 + 1e-7), found
-            assert math.isclose(found["kp1"], edge, rel_tol=2e-2), found
+            assert found.critical <= edge * (1 + 1e-7) and edge <= found.unstable_at * (1 + 1e-7), found
+            assert math.isclose(found.critical, edge, rel_tol=2e-2), found
     p = next(unequal_points(1, seed=15))
     a0, delayed = ph.delay_system(p)
     found = spectral.rightmost(a0, delayed, right_of=0.0)
-    assert api.stability(MODEL, method="exact_unequal", **p)["stable"] == (found.abscissa < 0)
+    assert api.stability(MODEL, method="exact_unequal", **p).stable == (found.abscissa < 0)
 
 
 def test_equal_unequal_manipulators_are_the_symmetric_model():
@@ -434,9 +434,9 @@ def test_exact_verdicts_agree_with_the_argument_principle_on_the_physics(n):
         point = {**point, "tau": min(point["tau"], 5.0), "mu": max(point["mu"], 1e-2), "v": min(point["v"], 100.0),
                  "s": min(point["s"], 1e3), "alpha": min(point["alpha"], 10.0)}
         result = api.stability(MODEL, method="exact", **point)
-        if not result["converged"] or abs(result["abscissa"]) < 1e-6:
+        if not result.converged or abs(result.abscissa) < 1e-6:
             continue
-        assert result["stable"] == (_argument_principle(point) == 0), point
+        assert result.stable == (_argument_principle(point) == 0), point
         checked += 1
     assert checked > 0.6 * n
 
@@ -464,10 +464,10 @@ def test_exact_delay_at_the_table_data_has_no_stable_position_gain():
     for T in (0.001, 0.01, 0.1):
         g = api.evaluate(MODEL, "dimensionless", **ph.TABLE, b=0.0, kp=1.0, T=T)
         for s in (1e-6, 1e-3, 1.0):
-            assert not api.stability(MODEL, method="exact", **without(g, "s"), s=s)["stable"]
+            assert not api.stability(MODEL, method="exact", **without(g, "s"), s=s).stable
         assert api.evaluate(MODEL, "kp_star", **ph.TABLE, T=T)["kp_star"] > 1e5
     g = api.evaluate(MODEL, "dimensionless", **ph.TABLE, b=0.0, kp=1.0, T=1e-5)
-    assert api.stability(MODEL, method="exact", **without(g, "s"), s=1e6 * g["s"])["stable"]
+    assert api.stability(MODEL, method="exact", **without(g, "s"), s=1e6 * g["s"]).stable
 
 
 @pytest.mark.parametrize("branch", ["plus", "minus"])

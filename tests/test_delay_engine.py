@@ -280,13 +280,13 @@ def test_pade_boundaries_converge_to_the_exact_one_for_small_delays():
 @pytest.mark.parametrize("f,tau,grows", [(0.89, 0.107, True), (0.89, 0.533, False), (3.0, 0.533, False)])
 def test_exact_verdict_agrees_with_a_dde_simulation(f, tau, grows):
     result = api.stability("drill", method="exact", f=f, tau=tau, **PAPER)
-    assert result["converged"]
-    assert (not result["stable"]) == grows
+    assert result.converged
+    assert (not result.stable) == grows
     a0, a1 = physics.delay_dimensionless(**PAPER, f=f)
     dt = tau / math.ceil(tau / 0.005)
     xs = physics.simulate_dde(a0, a1, tau, 160.0, dt, [1e-3, 0.0, 0.0])
     early, late = np.abs(xs[: len(xs) // 4]).max(), np.abs(xs[-len(xs) // 4:]).max()
-    expected_ratio = math.exp(result["abscissa"] * 120.0)
+    expected_ratio = math.exp(result.abscissa * 120.0)
     assert (late > early) == grows
     assert late / early == pytest.approx(expected_ratio, rel=0.5) or expected_ratio < 1e-3
 
@@ -316,9 +316,9 @@ def test_a_discretization_that_cannot_converge_is_flagged(monkeypatch):
 
 def test_exact_result_reports_its_accuracy():
     result = api.stability("drill", method="exact", f=0.89, tau=0.533, **PAPER)
-    assert result["converged"] and result["accuracy"] < 1e-10
-    assert result["excluded_roots_at_origin"] == 1
-    assert all(abs(complex(*r)) > 1e-6 for r in result["roots"])
+    assert result.converged and result.accuracy < 1e-10
+    assert result.excluded_roots_at_origin == 1
+    assert all(abs(complex(*r)) > 1e-6 for r in result.roots)
 
 
 @pytest.mark.parametrize("order", [(1, 1), (2, 2)])

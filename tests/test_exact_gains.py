@@ -98,11 +98,11 @@ def test_fstar_exact_is_the_edge_of_the_exact_engine_over_the_domain(point):
                                                                                                            rel=1e-12)
 
 
-def assert_within_edge(found: dict, gain: str, exact: float) -> None:
+def assert_within_edge(found: api.CriticalGain, gain: str, exact: float) -> None:
     """The generated exact edge lies in the bracket of the engine's search: between the
     last gain decided stable and the first decided unstable (within RTOL), and that
     bracket is narrow."""
-    lo, hi = found[gain], found["unstable_at"]
+    lo, hi = found.to_dict()[gain], found.unstable_at
     assert lo * (1 - RTOL) <= exact <= hi * (1 + RTOL), (lo, exact, hi)
     assert hi - lo <= 1e-4 * hi
 
@@ -113,7 +113,7 @@ def test_fstar_exact_equals_the_api_bisection_of_the_exact_method(point):
     found = api.critical_gain("drill", "f", method="exact", **point)
     exact = api.evaluate("drill", "fstar_exact", **point)["fstar_exact"]
     assert_within_edge(found, "f", exact)
-    assert found["frequency"] == pytest.approx(api.evaluate("drill", "fstar_exact", **point)["omega_exact"]
+    assert found.frequency == pytest.approx(api.evaluate("drill", "fstar_exact", **point)["omega_exact"]
                                                / (2 * math.pi), rel=1e-6)
 
 
@@ -129,12 +129,12 @@ def test_kF_star_exact_equals_the_critical_gain_in_physical_units(robot):
     """`forcestab critical drill kF --method exact m1=... k=... T=...` in V/N equals the generated
     kF_star_exact in C and Python."""
     found = api.critical_gain("drill", "kF", method="exact", **robot)
-    assert found["unit"] == "V/N"
+    assert found.unit == "V/N"
     for backend in ("python", "c"):
         out = api.evaluate("drill", "kF_star_exact", backend=backend, **robot)
         assert_within_edge(found, "kF", out["kF_star_exact"])
-        assert out["omega_star"] / (2 * math.pi) == pytest.approx(found["frequency"], rel=1e-6)
-    assert found["frequency_unit"] == "Hz"
+        assert out["omega_star"] / (2 * math.pi) == pytest.approx(found.frequency, rel=1e-6)
+    assert found.frequency_unit == "Hz"
 
 
 @pytest.mark.slow
@@ -149,10 +149,10 @@ def test_the_issue_robot_lag_against_exact():
     exact = api.evaluate("drill", "kF_star_exact", backend="c", **ROBOT)["kF_star_exact"]
     assert round(lag, 3) == 0.237 and round(exact, 3) == 0.094
     found = api.critical_gain("drill", "kF", method="lag", **ROBOT)
-    assert found["kF"] == pytest.approx(lag, rel=1e-9)
-    assert found["exact"] == pytest.approx(exact, rel=1e-12)
-    assert found["error_vs_exact"] == pytest.approx(lag / exact - 1, rel=1e-9)
-    assert "warning" in found
+    assert found.critical == pytest.approx(lag, rel=1e-9)
+    assert found.exact == pytest.approx(exact, rel=1e-12)
+    assert found.error_vs_exact == pytest.approx(lag / exact - 1, rel=1e-9)
+    assert found.warning is not None
 
 
 def _simulated_growth(a0, a1, tau, rate, x0, dt_max=0.02):
@@ -304,8 +304,8 @@ def test_tau_margin_exact_is_the_first_delay_edge_of_the_exact_engine(point, bac
         assert _drill_stable(params, point["f"], tau), (point, tau, margin)
     assert not _drill_stable(params, point["f"], margin * (1 + 1e-6))
     found = api.delay_margin("drill", "tau", **point)
-    assert found["tau"] == pytest.approx(margin, rel=RTOL)
-    assert found["intervals"][0] == (0.0, found["tau"])
+    assert found.margin == pytest.approx(margin, rel=RTOL)
+    assert found.intervals[0] == (0.0, found.margin)
 
 
 @pytest.mark.slow
@@ -319,10 +319,10 @@ def test_delay_intervals_are_the_stable_set_of_the_exact_engine():
     delays, unstable, stable again, and unstable for good; sampled verdicts agree."""
     point = dict(alpha=0.5, beta=0.1, mu=0.3, f=2.0)
     found = api.delay_margin("drill", "tau", **point)
-    assert found["checked_up_to"] == math.inf and len(found["intervals"]) == 2 and all(found["verified"])
+    assert found.checked_up_to == math.inf and len(found.intervals) == 2 and all(found.verified)
     params = {k: point[k] for k in ("alpha", "beta", "mu")}
     for tau in np.linspace(0.05, 6.0, 40):
-        inside = any(a < tau < b for a, b in found["intervals"])
+        inside = any(a < tau < b for a, b in found.intervals)
         assert _drill_stable(params, 2.0, tau) == inside, tau
 
 
@@ -330,13 +330,13 @@ def test_T_margin_in_physical_units():
     """`forcestab margin drill T kF=...`: seconds, equal to the generated T_margin_exact."""
     robot = {k: v for k, v in ROBOT.items() if k != "T"}
     found = api.delay_margin("drill", "T", kF=0.2, **robot)
-    assert found["unit"] == "s"
+    assert found.unit == "s"
     for backend in ("python", "c"):
         assert api.evaluate("drill", "T_margin_exact", backend=backend, kF=0.2, **robot)["T_margin"] == \
-            pytest.approx(found["T"], rel=RTOL)
-    below = api.stability("drill", method="exact", kF=0.2, T=0.99 * found["T"], **robot)
-    above = api.stability("drill", method="exact", kF=0.2, T=1.01 * found["T"], **robot)
-    assert below["stable"] and not above["stable"]
+            pytest.approx(found.margin, rel=RTOL)
+    below = api.stability("drill", method="exact", kF=0.2, T=0.99 * found.margin, **robot)
+    above = api.stability("drill", method="exact", kF=0.2, T=1.01 * found.margin, **robot)
+    assert below.stable and not above.stable
 
 
 def test_a_dde_simulation_decays_below_and_grows_above_the_delay_margin():
@@ -353,7 +353,7 @@ def test_below_the_smallest_crossing_gain_every_delay_is_stable():
     point = dict(alpha=0.5, beta=0.1, mu=0.3, f=0.3)
     assert api.evaluate("drill", "tau_margin_exact", **point)["tau_margin"] == math.inf
     found = api.delay_margin("drill", "tau", **point)
-    assert found["tau"] == math.inf and found["intervals"] == [(0.0, math.inf)]
+    assert found.margin == math.inf and found.intervals == [(0.0, math.inf)]
 
 
 # ---------------------------------------------------------------- two-DOF
@@ -389,7 +389,7 @@ def _check_stable_P(point):
     outside = edge * (1 + 1e-6) if lo == 1.0 else edge - 1e-6 * max(1.0, abs(edge))
     assert not _two_dof_stable(outside, tau, **phys)
     intervals = api.stable_intervals("two_dof_delay", "P", -1.0, 3.0, **point)
-    assert intervals == [pytest.approx((lo, hi), rel=1e-9)]
+    assert intervals.intervals == [pytest.approx((lo, hi), rel=1e-9)]
 
 
 @pytest.mark.parametrize("point", _random_two_dof(6, seed=51) + [dict(tdp.PAPER, tau=0.0482), dict(tdp.PAPER, tau=0.0878)],
@@ -419,12 +419,12 @@ def test_a_dde_simulation_decays_inside_and_grows_outside_stable_P_exact():
 def test_two_dof_delay_margin_bands():
     """At P = 0.5 the loop is stable in bands of the delay (3.2), the first from 0; a DDE simulation agrees."""
     found = api.delay_margin("two_dof_delay", "tau", P=0.5)
-    assert found["tau"] == pytest.approx(0.005641, rel=1e-3)
-    assert found["checked_up_to"] == math.inf
-    for a, b in found["intervals"]:
+    assert found.margin == pytest.approx(0.005641, rel=1e-3)
+    assert found.checked_up_to == math.inf
+    for a, b in found.intervals:
         assert _two_dof_stable(0.5, 0.5 * (a + b), **tdp.PAPER)
     a0, a1 = tdp.first_order(0.5, **tdp.PAPER)
-    for tau, grows in ((0.7 * found["tau"], False), (1.3 * found["tau"], True)):
+    for tau, grows in ((0.7 * found.margin, False), (1.3 * found.margin, True)):
         rate = spectral.rightmost(a0, [(a1, tau)], count=2).abscissa
         assert (rate > 0) == grows
         assert (_simulated_growth(a0, a1, tau, rate, [1e-6, 0.0, 0.0, 0.0], dt_max=5e-5) > 1) == grows
@@ -460,18 +460,18 @@ def test_casadi_sensitivities_of_the_exact_boundary_equal_finite_differences_of_
 # ---------------------------------------------------------------- defaults, units, trust
 
 def test_the_default_method_is_the_exact_one():
-    assert api.stability("drill", **dict(PAPER, f=0.89, tau=0.533))["method"] == "exact"
-    assert api.stability("two_dof_delay", tau=0.087, P=1.4)["method"] == "exact"
-    assert api.stability("act_and_wait", alpha=0.05, zeta=1.57, P=3.0, K=2)["method"] == "jury"
+    assert api.stability("drill", **dict(PAPER, f=0.89, tau=0.533)).method == "exact"
+    assert api.stability("two_dof_delay", tau=0.087, P=1.4).method == "exact"
+    assert api.stability("act_and_wait", alpha=0.05, zeta=1.57, P=3.0, K=2).method == "jury"
 
 
 def test_stability_in_physical_units_equals_the_dimensionless_call():
     dimensional = api.stability("drill", kF=0.09, **ROBOT)
-    dimensionless = api.stability("drill", **dimensional["dimensionless"])
-    assert dimensional["stable"] == dimensionless["stable"] is True
-    rate = dimensional["dimensionless"]["tau"] / ROBOT["T"]
-    assert dimensional["abscissa"] == pytest.approx(dimensionless["abscissa"] * rate, rel=1e-9)
-    assert dimensional["root_unit"] == "1/s"
+    dimensionless = api.stability("drill", **dimensional.dimensionless)
+    assert dimensional.stable == dimensionless.stable is True
+    rate = dimensional.dimensionless["tau"] / ROBOT["T"]
+    assert dimensional.abscissa == pytest.approx(dimensionless.abscissa * rate, rel=1e-9)
+    assert dimensional.root_unit == "1/s"
 
 
 def test_stable_intervals_in_physical_units_end_at_kF_star_exact():
@@ -479,14 +479,14 @@ def test_stable_intervals_in_physical_units_end_at_kF_star_exact():
     exact = api.evaluate("drill", "kF_star_exact", **ROBOT)["kF_star_exact"]
     assert found[0][0] == 0.0 and found[0][1] == pytest.approx(exact, rel=RTOL)
     lag = api.stable_intervals("drill", "kF", 0.0, 0.5, method="lag", samples=201, **ROBOT)
-    assert lag.details["error_vs_exact"] == pytest.approx(lag[0][1] / exact - 1, rel=1e-6)
-    assert "warning" in lag.details
+    assert lag.error_vs_exact == pytest.approx(lag[0][1] / exact - 1, rel=1e-6)
+    assert lag.warning is not None
 
 
 def test_an_approximate_verdict_carries_the_exact_one():
     result = api.stability("drill", method="lag", kF=0.15, **ROBOT)
-    assert result["stable"] is True and result["exact"]["stable"] is False
-    assert result["agrees_with_exact"] is False and "warning" in result
+    assert result.stable is True and result.exact["stable"] is False
+    assert result.agrees_with_exact is False and result.warning is not None
 
 
 def test_mixed_and_incomplete_physical_calls_are_refused():

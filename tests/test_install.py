@@ -65,10 +65,10 @@ from derive import api
 out = {"fstar": {b: api.evaluate("drill", "fstar", backend=b, alpha=0.5, beta=0.0, mu=0.3, tau=0.1)["fstar"]
                  for b in ("python", "c", "casadi")}}
 point = dict(alpha=0.5, beta=0.0, mu=0.3, f=4.0, tau=0.1)
-out["stable"] = {m: api.stability("drill", method=m, **point)["stable"]
+out["stable"] = {m: api.stability("drill", method=m, **point).stable
                  for m in ("lag", "eig", "pade11", "pade22", "pade33", "exact")}
-out["critical"] = api.critical_gain("act_and_wait", "P", alpha=0.05, zeta=1.57, K=2)["P"]
-out["exact_delay"] = api.stability("two_dof_delay", method="exact", tau=0.087, P=1.4)["stable"]
+out["critical"] = api.critical_gain("act_and_wait", "P", alpha=0.05, zeta=1.57, K=2).critical
+out["exact_delay"] = api.stability("two_dof_delay", method="exact", tau=0.087, P=1.4).stable
 print(json.dumps(out))
 """
     done = installed(code)

@@ -90,16 +90,16 @@ def test_both_front_doors_give_the_independent_critical_gain(folders, T):
             got = api.evaluate(name, "kp_star_exact", backend=backend, T=T)["kp_star"]
             assert math.isclose(got, reference, rel_tol=1e-7), (name, backend, got, reference)
         edge = api.critical_gain(name, "kp", T=T)
-        assert edge["kp"] <= reference * (1 + 1e-7) and edge["unstable_at"] >= reference * (1 - 1e-7)
-        assert api.stability(name, kp=0.9 * reference, T=T)["stable"] is True
-        assert api.stability(name, kp=1.1 * reference, T=T)["stable"] is False
+        assert edge.critical <= reference * (1 + 1e-7) and edge.unstable_at >= reference * (1 - 1e-7)
+        assert api.stability(name, kp=0.9 * reference, T=T).stable is True
+        assert api.stability(name, kp=1.1 * reference, T=T).stable is False
 
 
 def test_the_delay_margin_is_where_the_critical_gain_is(folders):
     runtime.use(*folders.values())
     T = api.evaluate("force_1dof", "T_margin_exact", kp=0.5)["T_margin"]
     assert math.isclose(api.evaluate("force_1dof", "kp_star_exact", T=T)["kp_star"], 0.5, rel_tol=1e-8)
-    assert math.isclose(api.delay_margin("force_1dof_tf", "T", kp=0.5)["T"], T, rel_tol=1e-8)
+    assert math.isclose(api.delay_margin("force_1dof_tf", "T", kp=0.5).margin, T, rel_tol=1e-8)
 
 
 def test_the_command_line_takes_models_and_the_environment_variable(folders):

@@ -50,8 +50,8 @@ def test_schur_cohn_never_calls_an_unstable_map_stable(point):
         except Undecided:
             continue
         assert stable == 0.0 or math.isnan(stable), (backend, stable)
-    assert api.stability("two_dof_sampled", method="schur", **point)["stable"] is not True
-    assert api.stability("two_dof_sampled", method="map", **point)["stable"] is not True
+    assert api.stability("two_dof_sampled", method="schur", **point).stable is not True
+    assert api.stability("two_dof_sampled", method="map", **point).stable is not True
 
 
 def test_schur_cohn_margins_stay_of_order_one():
@@ -128,7 +128,7 @@ def test_act_and_wait_refuses_outside_its_accurate_domain():
 def test_act_and_wait_stability_outside_the_accurate_domain_is_undecided():
     for method in ("jury", "eig"):
         result = api.stability("act_and_wait", method=method, **OVERFLOW)
-        assert result["stable"] is None and "accurate domain" in result["reason"]
+        assert result.stable is None and "accurate domain" in result.reason
 
 
 def test_damped_open_loop_inside_the_accurate_domain_is_stable():
@@ -147,10 +147,10 @@ DRILL = dict(alpha=0.5, beta=0.0, mu=0.3)
 @pytest.mark.parametrize("f, tau", [(4.0, 1e6), (4.0, 30.0), (0.0, 1e6)])
 def test_exact_never_says_stable_without_converging(f, tau):
     result = api.stability("drill", method="exact", f=f, tau=tau, **DRILL)
-    if result["stable"] is True:
-        assert result["converged"]
-    if not result["converged"]:
-        assert result["stable"] is not True and result.get("reason")
+    if result.stable is True:
+        assert result.converged
+    if not result.converged:
+        assert result.stable is not True and result.reason
 
 
 def test_exact_undecided_exits_3_with_the_reason():
@@ -169,7 +169,7 @@ def test_critical_gain_does_not_rest_on_an_undecided_verdict():
     reports the decided edge f = 0 and where the verdicts became undecided instead of
     searching on "stable" verdicts that did not converge."""
     found = api.critical_gain("drill", "f", method="exact", tau=1e6, **DRILL)
-    assert found["f"] == 0.0 and 0 < found["undecided_from"] < found["unstable_at"]
+    assert found.critical == 0.0 and 0 < found.undecided_from < found.unstable_at
 
 
 # ---------------------------------------------------------------- the contract around them

@@ -314,8 +314,8 @@ def test_stability_methods_and_intervals_of_the_sampled_case():
         rho = np.abs(np.linalg.eigvals(tp.zoh_map(tau, p, **tp.PAPER))).max()
         for method in ("map", "schur"):
             verdict = api.stability("two_dof_sampled", method=method, tau=tau, P=p)
-            assert verdict["stable"] in (rho < 1, None)
-            assert verdict["spectral_radius"] == pytest.approx(rho, rel=1e-9)
+            assert verdict.stable in (rho < 1, None)
+            assert verdict.spectral_radius == pytest.approx(rho, rel=1e-9)
     # Above P = 1: the stable interval of the sampled chart at tau = 0.051 (edges known to
     # the width of their undecided bands, api.EDGE_BAND).
     found = api.stable_intervals("two_dof_sampled", "P", -1.0, 3.0, method="schur", tau=0.051)
@@ -329,7 +329,7 @@ def test_stability_methods_and_intervals_of_the_sampled_case():
         assert small[0][0] - 1e-3 <= lo < hi <= small[0][1] + 1e-3
     assert len(small) == 1 and small[0][0] == pytest.approx(0.0, abs=1e-3)
     assert small[0][1] == pytest.approx(1.0, abs=1e-3)
-    for lo, hi in found + small:
+    for lo, hi in found.intervals + small.intervals:
         for g in np.linspace(lo, hi, 7)[1:-1]:
             tau = 0.051 if (lo, hi) in found else 0.002
             assert np.abs(np.linalg.eigvals(tp.zoh_map(tau, g, **tp.PAPER))).max() < 1
@@ -376,10 +376,10 @@ def test_chart_labels_match_the_exact_delay_engine():
     counts = chart.unstable(taus, gains)
     for (tau, p), count in zip(SPECTRAL_POINTS, counts):
         verdict = api.stability("two_dof_delay", method="exact", tau=tau, P=p)
-        assert verdict["converged"]
-        assert verdict["stable"] == (count == 0), (tau, p, count, verdict["abscissa"])
-        assert sum(r[0] > 0 for r in verdict["roots"]) == count, (tau, p, count, verdict["roots"])
-        assert verdict["abscissa"] == pytest.approx(rightmost(tau, p), abs=1e-6)
+        assert verdict.converged
+        assert verdict.stable == (count == 0), (tau, p, count, verdict.abscissa)
+        assert sum(r[0] > 0 for r in verdict.roots) == count, (tau, p, count, verdict.roots)
+        assert verdict.abscissa == pytest.approx(rightmost(tau, p), abs=1e-6)
 
 
 @pytest.mark.slow

@@ -223,7 +223,7 @@ def test_no_delay_is_always_stable(alpha, beta, mu, f):
     """Section 3.1: without delay every positive parameter set is stable (independent eigenvalues)."""
     assert physics.abscissa(physics.dimensionless(alpha, beta, mu, f, 0.0)) < 0
     verdict = api.stability("drill", method="lag", alpha=alpha, beta=beta, mu=mu, f=f, tau=0.0)
-    assert verdict["stable"]
+    assert verdict.stable
 
 
 def test_stable_intervals_match_eigenvalue_bisection():

@@ -1,0 +1,69 @@
+"""The arguments of an API call checked into the input values of a generated function
+at run time: unknown, missing and out-of-domain parameters, broken requirements and
+points outside a function's accurate domain raise errors naming them (phrased for the
+call by :mod:`derive.errors`); dimensional parameters reach a method's inputs through
+the model's scaling (:mod:`derive.units`)."""
+from __future__ import annotations
+
+from . import decide, runtime, suggest, units
+from .domains import check_value
+from .errors import MissingParameter, NotAnInput, Requirement
+from .lookup import _function, _model
+
+
+def _inputs(model: str, spec: dict, params: dict) -> dict[str, float]:
+    """Checked input values of a function: unknown, missing and out-of-domain
+    parameters raise ValueError naming them; a parameter left out takes its
+    default (manifest ``default``) if the model declares one."""
+    names = [i["name"] for i in spec["inputs"]]
+    declared = _model(model)["parameters"]
+    known = set(declared)
+    unknown = sorted(set(params) - known)
+    if unknown:
+        raise ValueError(suggest.unknown("parameter", unknown[0], sorted(known, key=str.lower), f" of model {model}"))
+    unused = sorted(set(params) - set(names))
+    if unused:
+        raise NotAnInput(spec["name"], unused, names)
+    params = {**{n: declared[n]["default"] for n in names if n not in params and "default" in declared[n]}, **params}
+    missing = [n for n in names if n not in params]
+    if missing:
+        raise MissingParameter(spec["name"], missing, names)
+    values = {i["name"]: check_value(i["name"], params[i["name"]], i["domain"]) for i in spec["inputs"]}
+    for c in spec["constraints"]:
+        if not runtime.holds(c["python"], values):
+            raise Requirement(spec["name"], c["text"])
+    for c in (spec.get("accuracy") or {}).get("conditions", []):
+        if not runtime.holds(c["python"], values, model):
+            at = ", ".join(f"{k} = {values[k]!r}" for k in values if _names(k, c["text"]))
+            raise runtime.OutsideAccuracy(f"{spec['name']}: {at} is outside its accurate domain, which requires "
+                                          f"{c['text']}")
+    return values
+
+
+def _names(name: str, text: str) -> bool:
+    """Whether the condition ``text`` mentions the parameter ``name`` (as a word)."""
+    return name in text.replace("(", " ").replace(")", " ").replace("*", " ").split()
+
+
+def _call(model: str, spec: dict, params: dict, sweep: str | None = None) -> units.Call:
+    """The parameters of a call on their way to the inputs of ``spec`` (dimensional ones
+    through the model's scaling)."""
+    return units.prepare(model, [i["name"] for i in spec["inputs"]], params,
+                         lambda fn, p: _inputs(model, fn, p), sweep)
+
+
+def _method_spec(model: str, method: dict) -> dict:
+    """The function spec of a method, its inputs extended by the delays of a
+    ``delay`` method (which must be positive)."""
+    spec = _function(model, method["function"])
+    if not decide.delayed(method):
+        return spec
+    parameters = _model(model)["parameters"]
+    delays = [{"name": d, "domain": "positive", "unit": parameters[d]["unit"]} for d in method["delays"]]
+    return {**spec, "inputs": spec["inputs"] + delays}
+
+
+def _checked(model: str, spec: dict, params: dict) -> dict[str, float]:
+    """The input values of ``spec`` checked for domains and requirements; the accurate
+    domain is left to the decision (outside it the verdict is undecided)."""
+    return _inputs(model, {**spec, "accuracy": None}, params)

@@ -1,0 +1,433 @@
+"""Sweep policies at run time: the stable intervals of a swept parameter, the critical
+gain (the upper edge of the stable interval from small gains) and the delay margin,
+from one-point verdicts (:mod:`derive.verdicts`) by the search policies of
+:mod:`derive.search`, or from the exact crossings of a model's gain–delay form
+(:mod:`derive.boundaries`) and its generated exact crossing functions. Every answer
+rests on decided verdicts only; where an undecided one would change it,
+:class:`~derive.decide.Undecided` carries the decided part."""
+from __future__ import annotations
+
+import math
+import operator
+
+import numpy as np
+
+from . import boundaries, classify, decide, gain_delay, progress, runtime, search, suggest, trust, units
+from .arguments import _call, _checked, _method_spec
+from .decide import Undecided
+from .domains import check_value
+from .errors import _phrased
+from .lookup import _function, _method, _model
+from .verdicts import _root_rate, _roots
+
+INTERVAL_POLICY = search.Policy(rtol=5e-10)
+"""Edges of stable intervals: bisected to 1e-9 relative width."""
+
+
+CRITICAL_POLICY = search.Policy(scan=200, rtol=1e-12, limit=1e12)
+"""Critical gains: doubling up to 1e12, a 200-point scan, bisection to 1e-12 relative."""
+
+
+def _sweep(model: str, gain: str, method: str | None, params: dict):
+    """The method, its input spec, the call and the domain of the swept ``gain``;
+    ValueError if the method has no such parameter or ``params`` gives it a value."""
+    m = _method(model, method)
+    spec = _method_spec(model, m)
+    names = [i["name"] for i in spec["inputs"]]
+    scaled = units.scaling_inputs(model)
+    if gain not in names and gain not in scaled:
+        raise ValueError(f"unknown gain {gain!r} for method {m['name']}{suggest.hint(gain, [*names, *scaled])}; "
+                         f"parameters: {', '.join(names)}"
+                         + (f" or the dimensional {', '.join(sorted(scaled))}" if scaled else ""))
+    if gain in params:
+        raise ValueError(f"parameter {gain} is the gain: do not give it a value")
+    call = _call(model, spec, params, sweep=gain)
+    if call.dimensional is not None and gain in scaled:
+        domain = _model(model)["parameters"][gain]["domain"]
+    else:
+        domain = next(i["domain"] for i in spec["inputs"] if i["name"] == gain)
+    return m, spec, call, domain
+
+
+def _verdict(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str):
+    """``roots(g)``: roots and details of ``m`` with the swept parameter at g (checked;
+    outside the accurate domain the verdict is undecided)."""
+    def roots(g: float):
+        values = _checked(model, spec, call.values(check_value(gain, g, domain)))
+        return _roots(model, m, values)
+    return roots
+
+
+def _labels(gain: str, roots, reasons: list):
+    """``verdict(g)`` (True, False or None) from ``roots(g)``, the reasons of undecided
+    verdicts collected in ``reasons``."""
+    def verdict(g: float) -> bool | None:
+        result = roots(g)[1]
+        if result["stable"] is None:
+            reasons.append(f"at {gain} = {g!r}: {result.get('reason', 'undecided')}")
+        return result["stable"]
+    return verdict
+
+
+class _progress:
+    """``with _progress(verdict, total, label) as counted``: ``verdict`` counted on a
+    progress bar (stderr, a terminal only, :mod:`derive.progress`)."""
+
+    def __init__(self, verdict, total: int, label: str):
+        self.verdict, self.advance = verdict, progress.bar(total, label, unit="verdicts")
+
+    def __enter__(self):
+        def counted(g):
+            self.advance(1)
+            return self.verdict(g)
+        return counted
+
+    def __exit__(self, *_):
+        self.advance(None)
+
+
+def _samples(samples) -> int:
+    try:
+        count = operator.index(samples)
+    except TypeError:
+        raise ValueError(f"samples must be an integer, got {samples!r}") from None
+    if count < 2:
+        raise ValueError(f"samples must be at least 2, got {count}")
+    return count
+
+
+def _form(model: str, values: dict) -> boundaries.Form | None:
+    """The numbers of the model's gain–delay form at the method's ``values``, or None."""
+    entry = _model(model).get("gain_delay")
+    if entry is None:
+        return None
+    spec = _function(model, entry["function"])
+    names = [i["name"] for i in spec["inputs"]]
+    if not set(names) <= set(values):
+        return None
+    out = runtime.call(model, spec, "python", {n: values[n] for n in names}, flatten=False)
+    column = lambda name: tuple(float(row[0]) for row in out[name])  # noqa: E731
+    return boundaries.Form(column("D"), column("N"), column("p"), column("q"), entry["real"], entry["offset"])
+
+
+@_phrased
+def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: str | None = None,
+                     samples: int = 2001, **params) -> dict:
+    """The intervals of :func:`derive.api.stable_intervals` as a dict: ``intervals`` and how
+    they were found (the keys of :class:`derive.results.StableIntervals`), phrased for the call."""
+    samples = _samples(samples)
+    m, spec, call, domain = _sweep(model, gain, method, params)
+    lo = check_value(gain, lo, domain)
+    hi = check_value(gain, hi, domain)
+    if not lo < hi:
+        raise ValueError(f"range of {gain}: need lo < hi, got {lo}:{hi}")
+    reasons = []
+    verdict = _labels(gain, _verdict(model, m, spec, call, gain, domain), reasons)
+    found = _crossing_intervals(model, m, call, gain, lo, hi, verdict)
+    if found is not None:
+        return {"intervals": found, "method": m["name"], "edges": "exact crossings of the gain-delay form"}
+    with _progress(verdict, samples, f"{model} {gain}") as counted:
+        runs = search.segments(counted, np.linspace(lo, hi, samples), INTERVAL_POLICY)
+    result = [(float(r.start), float(r.stop)) for r in runs if r.verdict is True]
+    undecided = [(float(r.start), float(r.stop)) for i, r in enumerate(runs)
+                 if r.verdict is None and not _edge_band(runs, i)]
+    certified = _certified_from_zero(model, m, spec, call, gain, domain) if undecided else None
+    if certified is not None:  # undecided verdicts inside (0, edge) of a generated crossing function are stable
+        result = _merged(result + [(max(a, 0.0), min(b, certified)) for a, b in undecided if a < certified and b > 0])
+        undecided = [piece for a, b in undecided
+                     for piece in ((a, min(b, 0.0)), (max(a, certified), b)) if piece[0] < piece[1]]
+    if undecided:
+        where = ", ".join(f"[{a!r}, {b!r}]" for a, b in undecided)
+        raise Undecided(f"{m['name']}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
+                        {"intervals": result, "undecided": undecided})
+    details = {"method": m["name"], "edges": f"verdict sampled at {samples} points, changes bisected",
+               **({"certified": f"({gain} = 0, {certified!r}) stable by the generated exact crossing function, "
+                                "confirmed by the exact engine"} if certified is not None else {})}
+    if m.get("approximates"):
+        exact = _method(model, m["approximates"])
+        try:
+            reference = _first_exact_edge(model, exact, call, gain, lo, hi, domain)
+        except (ValueError, Undecided) as error:
+            details.update(trust.unavailable(error))
+        else:
+            details.update(trust.intervals(result, lo, reference))
+    return {"intervals": result, **details}
+
+
+def _certified_from_zero(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str) -> float | None:
+    """The edge e of the stable interval (0, e) of ``gain`` that the model's generated exact
+    crossing function gives and the exact engine confirms (:func:`_crossing_critical`), or None."""
+    try:
+        found = _crossing_critical(model, m, spec, call, gain, domain)
+    except (ValueError, Undecided):
+        return None
+    return None if found is None else found[gain]
+
+
+def _merged(pieces: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """Intervals that touch or overlap joined, in order."""
+    joined: list[tuple[float, float]] = []
+    for a, b in sorted(pieces):
+        if joined and a <= joined[-1][1]:
+            joined[-1] = (joined[-1][0], max(joined[-1][1], b))
+        else:
+            joined.append((a, b))
+    return joined
+
+
+def _first_exact_edge(model: str, exact: dict, call: units.Call, gain: str, lo: float, hi: float, domain: str):
+    """(stable at lo, upper edge of the exact stable interval from lo) by the exact method:
+    from lo (if stable) the first crossing gain of the form above it ends the interval
+    (no eigenvalue solver beyond the verdict at lo); None without a form for ``gain``."""
+    entry = _model(model).get("gain_delay")
+    if entry is None or call.target != entry["gain"] or not call.factor:
+        return None
+    spec = _method_spec(model, exact)
+    values = _checked(model, spec, call.values(lo))
+    form = _form(model, values)
+    if form is None:
+        return None
+    stable = _labels(gain, _verdict(model, exact, spec, call, gain, domain), [])(lo)
+    if stable is None:
+        raise ValueError(f"the exact method {exact['name']} is undecided at {gain} = {lo!r}")
+    scale = call.factor
+    level = max(abs(scale * lo - form.offset), abs(scale * hi - form.offset))
+    found = gain_delay.crossing_gains(form.d, form.n, form.p, form.q, values[entry["delay"]], level, form.real)
+    above = sorted(g + form.offset for g, _ in found if g + form.offset > scale * lo)
+    return stable, (above[0] / scale if above and above[0] <= scale * hi else hi)
+
+
+def _crossing_intervals(model: str, m: dict, call: units.Call, gain: str, lo: float, hi: float, stable):
+    """Stable intervals of ``gain`` from the exact crossings of the form, if ``m`` is the
+    exact delay method and ``gain`` moves the form's gain linearly; else None."""
+    entry = _model(model).get("gain_delay")
+    if m["kind"] != "delay" or entry is None or call.target != entry["gain"] or not call.factor:
+        return None
+    values = _checked(model, _method_spec(model, m), call.values(lo))
+    form = _form(model, values)
+    if form is None or entry["delay"] not in values:
+        return None
+    scale = call.factor
+
+    def back(pieces):
+        return [(lo if a == scale * lo else a / scale, hi if b == scale * hi else b / scale) for a, b in pieces]
+
+    try:
+        pieces = boundaries.gain_intervals(form, values[entry["delay"]], scale * lo, scale * hi,
+                                           lambda g: stable(g / scale))
+    except Undecided as error:
+        raise Undecided(f"{m['name']}: {error}", {"intervals": back(error.partial["intervals"]),
+                                                   "undecided": back(error.partial["undecided"])}) from None
+    return back(pieces)
+
+
+EDGE_BAND = 1e-3
+"""An undecided run between a stable and an unstable one, no wider than this relative to
+the gain (or to the range searched, near 0), is the rounding band of an edge: the stable
+interval ends where it begins (so that every reported interval is decided stable; only
+the edge is less sharp)."""
+
+
+def _edge_band(runs: list, i: int) -> bool:
+    """Whether the undecided run ``i`` is the narrow band of an edge: no wider than
+    :data:`EDGE_BAND` times the larger of the edge's modulus and the range searched."""
+    if not 0 < i < len(runs) - 1 or {runs[i - 1].verdict, runs[i + 1].verdict} != {True, False}:
+        return False
+    r = runs[i]
+    return r.stop - r.start <= EDGE_BAND * max(abs(r.start), abs(r.stop), runs[-1].stop - runs[0].start)
+
+
+@_phrased
+def critical_gain(model: str, gain: str, /, *, method: str | None = None, **params) -> dict:
+    """The critical gain of :func:`derive.api.critical_gain` as a dict (``{gain: edge, ...}``,
+    the keys of :class:`derive.results.CriticalGain`), phrased for the call."""
+    m, spec, call, domain = _sweep(model, gain, method, params)
+    try:
+        result = _critical(model, m, spec, call, gain, domain)
+    except Undecided:
+        result = _crossing_critical(model, m, spec, call, gain, domain)
+        if result is None:
+            raise
+    if m.get("approximates"):
+        try:
+            exact = _exact_edge(model, m, call, gain, domain, params)
+        except (ValueError, Undecided) as error:
+            result.update(trust.unavailable(error))
+        else:
+            result.update(trust.edge(result[gain], exact))
+    return result
+
+
+def _critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str) -> dict:
+    """:func:`critical_gain` by the search policy on the verdicts of ``m``."""
+    start = 0.0 if domain in ("real", "nonnegative") else 1e-12
+    roots = _verdict(model, m, spec, call, gain, domain)
+    reasons = []
+    with _progress(_labels(gain, roots, reasons), CRITICAL_POLICY.scan, f"{model} {gain}") as counted:
+        edge = search.first_edge(counted, start, 1.0, CRITICAL_POLICY)
+    result = {"model": model, "method": m["name"], **({"unit": units.unit(model, gain)} if call.dimensional else {})}
+    if edge.start_unstable:
+        raise ValueError(f"{model} is unstable at {gain} = {start:g}: no stable interval starts at small gains")
+    if edge.start is None:
+        raise Undecided(f"{m['name']}: the verdict at {gain} = {start:g} is undecided ({reasons[0]})", result)
+    if edge.stable == math.inf:
+        return {gain: math.inf, "unstable_at": math.inf, **result, "type": None}
+    partial = {gain: edge.stable, "unstable_at": edge.unstable, **result}
+    if math.isnan(edge.unstable):
+        raise Undecided(f"{m['name']}: no decided-unstable {gain} above the undecided {gain} = {edge.undecided!r} "
+                        f"({reasons[0]}); decided stable up to {edge.stable!r}", partial)
+    partial["accuracy"] = edge.unstable - edge.stable
+    if not math.isnan(edge.undecided):
+        partial["undecided_from"] = edge.undecided
+    values, _ = roots(edge.unstable)
+    if decide.discrete(m):
+        critical = classify.critical_multiplier(values)
+        fixed = _checked(model, spec, call.values(edge.unstable))
+        period = fixed[m["period"]] if m["period"] else 1.0
+        kind = classify.multiplier_kind(critical)
+        extra = {"f_vib_over_fs": classify.vibration_frequencies(critical, period),
+                 "multiplier_modulus": float(abs(critical))}
+    else:
+        critical = classify.critical_root(values)
+        rate = _root_rate(call)
+        critical = critical * rate
+        kind = classify.root_kind(critical)
+        extra = {"frequency": float(abs(critical.imag)) / (2 * math.pi)}
+        if rate != 1.0:
+            extra["frequency_unit"] = "Hz"
+    return {**partial, "type": kind, "critical_root": [float(critical.real), float(critical.imag)], **extra}
+
+
+def _crossing_edge(model: str, m: dict, call: units.Call, gain: str, domain: str) -> tuple[str, float] | None:
+    """(function, edge): the upper edge of the stable interval of ``gain`` from small gains
+    by the model's generated exact crossing function of ``gain``, if it has one whose
+    inputs the call gives; else None."""
+    start = 0.0 if domain in ("real", "nonnegative") else 1e-12
+    available = call.dimensional if call.dimensional is not None else \
+        _checked(model, _method_spec(model, m), call.values(start))
+    for spec in _model(model)["functions"].values():
+        crossing = spec.get("crossing")
+        if not crossing or crossing["edges"]["parameter"] != gain or "lower" in crossing["edges"]:
+            continue
+        names = [i["name"] for i in spec["inputs"] if i["name"] != gain]
+        if set(names) <= set(available) and "upper" in crossing["edges"]:
+            out = runtime.call(model, spec, "python", {n: available[n] for n in names})
+            return spec["name"], out[crossing["edges"]["upper"]]
+    return None
+
+
+CONFIRM = (1e-6, 1e-4)
+"""Relative distances from a generated exact edge at which the exact engine confirms it
+(stable below, unstable above) when the search from small gains is undecided: the first
+at which both verdicts are decided."""
+
+
+def _crossing_critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str) -> dict | None:
+    """:func:`critical_gain` by the generated exact crossing function where the search's
+    first probe is undecided (e.g. a free translation puts a root at 0 as the gain → 0+):
+    the edge, confirmed by the exact method's verdicts at (1 ∓ δ) times it, δ of :data:`CONFIRM`.
+    None for a method other than the exact delay one or without such a function; ValueError
+    if no stable interval starts at small gains; :class:`~derive.decide.Undecided` if a
+    confirmation is undecided or contradicts."""
+    found = _crossing_edge(model, m, call, gain, domain) if m["kind"] == "delay" else None
+    if found is None:
+        return None
+    name, edge = found
+    result = {"model": model, "method": m["name"], **({"unit": units.unit(model, gain)} if call.dimensional else {})}
+    if not edge > 0.0:
+        raise ValueError(f"{model} is unstable at small {gain} > 0 ({name}): no stable interval starts there")
+    if math.isinf(edge):
+        return {gain: math.inf, "unstable_at": math.inf, **result, "type": None, "edge": name}
+    roots = _verdict(model, m, spec, call, gain, domain)
+    reasons = []
+    labels = _labels(gain, roots, reasons)
+    for band in CONFIRM:
+        below, above = edge * (1.0 - band), edge * (1.0 + band)
+        verdicts = labels(below), labels(above)
+        if None not in verdicts:
+            break
+    if verdicts != (True, False):
+        raise Undecided(f"{m['name']}: the exact engine does not confirm the edge {edge!r} of {name} within "
+                        f"{CONFIRM[-1]:g} relative (verdicts {verdicts})", {gain: edge, **result})
+    values, _ = roots(above)
+    critical = classify.critical_root(values)
+    rate = _root_rate(call)
+    critical = critical * rate
+    extra = {"frequency": float(abs(critical.imag)) / (2 * math.pi),
+             **({"frequency_unit": "Hz"} if rate != 1.0 else {})}
+    return {gain: edge, "unstable_at": above, "accuracy": above - edge, **result, "edge": name,
+            "confirmed_stable_at": below, "type": classify.root_kind(critical),
+            "critical_root": [float(critical.real), float(critical.imag)], **extra}
+
+
+def _exact_edge(model: str, m: dict, call: units.Call, gain: str, domain: str, params: dict) -> float:
+    """The exact counterpart of an approximate critical gain: the generated exact crossing
+    function of ``gain`` where the model has one (no eigenvalue solver), else the
+    critical gain by the exact method's verdicts."""
+    found = _crossing_edge(model, m, call, gain, domain)
+    if found is not None:
+        return found[1]
+    exact = _method(model, m["approximates"])
+    return _critical(model, exact, _method_spec(model, exact), _call(model, _method_spec(model, exact), params,
+                                                                      sweep=gain), gain, domain)[gain]
+
+
+@_phrased
+def delay_margin(model: str, delay: str, /, *, method: str | None = None, **params) -> dict:
+    """The margin of :func:`derive.api.delay_margin` as a dict (``{delay: margin, ...}``,
+    the keys of :class:`derive.results.DelayMargin`), phrased for the call."""
+    m, spec, call, domain = _sweep(model, delay, method, params)
+    delays = _delays(model)
+    if call.target not in delays:
+        raise ValueError(f"{delay} is not a delay of {model}"
+                         + (f" (its delays: {', '.join(delays)})" if delays else " (it declares no delay)"))
+    entry = _model(model).get("gain_delay")
+    values = _checked(model, spec, call.values(1.0)) if entry else {}
+    form = _form(model, values) if entry else None
+    if m["kind"] == "delay" and form is not None and call.target == entry["delay"] and call.factor:
+        result = _exact_margin(model, m, spec, call, delay, domain, form, values[entry["gain"]])
+    else:
+        found = _critical(model, m, spec, call, delay, domain)
+        result = {delay: found[delay], "model": model, "method": m["name"],
+                  **({"unit": units.unit(model, delay)} if call.dimensional else {}),
+                  "frequency": found.get("frequency"), "edges": "critical value of the delay by the search policy"}
+    if m.get("approximates"):
+        try:
+            reference = delay_margin(model, delay, method=m["approximates"], **params)[delay]
+        except (ValueError, Undecided) as error:
+            result.update(trust.unavailable(error))
+        else:
+            result.update(trust.edge(result[delay], reference))
+    return result
+
+
+def _delays(model: str) -> list[str]:
+    """The delays a model declares: those of its exact delay methods and of its gain–delay form."""
+    entry = _model(model)
+    found = [d for method in entry["stability"].values() for d in method.get("delays", [])]
+    found += [entry["gain_delay"]["delay"]] if entry.get("gain_delay") else []
+    return sorted(set(found))
+
+
+def _exact_margin(model, m, spec, call, delay, domain, form, gain) -> dict:
+    """:func:`delay_margin` from the exact crossing delays of the form at the model's ``gain``."""
+    scale = call.factor
+    roots = _verdict(model, m, spec, call, delay, domain)
+
+    def unstable(tau: float) -> int | None:
+        found, result = roots(tau / scale)
+        return int(np.sum(np.real(found) > 0)) if result.get("converged", True) else None
+
+    found = boundaries.delay_intervals(form, gain, unstable)
+    intervals = [(a / scale, b / scale) for a, b in found.intervals]
+    margin = intervals[0][1] if intervals and intervals[0][0] == 0.0 else 0.0
+    rate = _root_rate(call)
+    at = [w for w, tau0, _ in found.frequencies if math.isclose(tau0 / scale, margin, rel_tol=1e-12)]
+    return {delay: margin, "model": model, "method": m["name"],
+            **({"unit": units.unit(model, delay)} if call.dimensional else {}),
+            "intervals": intervals, "verified": found.verified, "checked_up_to": found.checked_up_to / scale,
+            "frequency": at[0] * rate / (2 * math.pi) if at else None,
+            "crossing_frequencies": [{"omega": w * rate, "first_delay": tau0 / scale,
+                                      "direction": "destabilizing" if s > 0 else "stabilizing" if s < 0 else "tangent"}
+                                     for w, tau0, s in found.frequencies],
+            "edges": "exact crossing delays of the gain-delay form, each interval labelled by an exact verdict"}
