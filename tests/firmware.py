@@ -24,6 +24,8 @@ import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
+from conftest import CompiledC
+
 from derive.codegen.backends.c import firmware as firmware_build
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -225,13 +227,30 @@ def _built(command: list) -> None:
         raise AssertionError(f"{' '.join(map(str, command))}\n{done.stderr}")
 
 
-def host_run(model: str, source: str, real: str, folder: Path, cc: str = "gcc") -> list[Call]:
-    """Build the harness for the host (strict flags, fenv checks) and run it."""
+def host_flags(real: str) -> list[str]:
+    """Compiler flags of a generated .c for the host in the scalar type ``real`` (the strict
+    warnings, as tests/test_c_embedded.py compiles it too)."""
+    return [*STRICT, "-O2", "-ffp-contract=off", f"-DFORCESTAB_REAL={real}"]
+
+
+def _objects(compiled: CompiledC, cc: str, flags: list, sources: list, extra: list = ()) -> list[Path]:
+    """The objects of ``sources``: a generated .c under exactly ``flags`` (it includes only its
+    own header, so that its object is shared with every other build under those flags), a
+    harness or example source with ``extra`` and the generated folder on the include path."""
+    return [compiled.object(cc, flags if Path(s).parent == C_DIR else [*flags, *extra, f"-I{C_DIR}"], s)
+            for s in sources]
+
+
+def host_run(model: str, source: str, real: str, folder: Path, cc: str = "gcc",
+             compiled: CompiledC | None = None) -> list[Call]:
+    """Build the harness for the host (strict flags, fenv checks) and run it; the objects
+    come from ``compiled`` (the session's, in the tests) or are built into ``folder``."""
     harness = folder / f"harness_{model}_{real}.c"
     harness.write_text(source, encoding="utf-8")
     exe = folder / f"harness_{model}_{real}_{Path(cc).name}"
-    _built([cc, *STRICT, "-O2", "-ffp-contract=off", f"-DFORCESTAB_REAL={real}",
-            "-DFORCESTAB_HARNESS_FENV", f"-I{C_DIR}", harness, C_DIR / f"{model}.c", "-o", exe, "-lm"])
+    objects = _objects(compiled or CompiledC(folder), cc, host_flags(real), [harness, C_DIR / f"{model}.c"],
+                       ["-DFORCESTAB_HARNESS_FENV"])
+    _built([cc, *objects, "-o", exe, "-lm"])
     done = run([exe])
     assert done.returncode == 0, done.stderr
     return parse(done.stdout, real)
@@ -243,20 +262,28 @@ def target_flags(target: str, real: str) -> list[str]:
             f"-DFORCESTAB_REAL={real}"]
 
 
-def target_elf(model: str, source: str, target: str, real: str, folder: Path, cc: str) -> Path:
+def target_elf(model: str, source: str, target: str, real: str, folder: Path, cc: str,
+               compiled: CompiledC | None = None) -> Path:
     """The harness linked for a board (newlib-nano, semihosting)."""
     harness = folder / f"harness_{model}_{real}_{target}.c"
     harness.write_text(source, encoding="utf-8")
     return link(folder / f"harness_{model}_{real}_{target}.elf", [harness, C_DIR / f"{model}.c"], target, real, cc,
-                ["-DFORCESTAB_HARNESS_TARGET"])
+                ["-DFORCESTAB_HARNESS_TARGET"], compiled)
 
 
-def link(elf: Path, sources: list, target: str, real: str, cc: str, extra: list = ()) -> Path:
+BOARD_SPECS = ["--specs=nano.specs", "--specs=rdimon.specs"]
+"""newlib-nano with semihosting: at compile time (its headers) and at link time."""
+
+
+def link(elf: Path, sources: list, target: str, real: str, cc: str, extra: list = (),
+         compiled: CompiledC | None = None) -> Path:
     """``sources`` compiled under the strict flags and linked for a board with the start-up
-    code of examples/cortex-m (newlib-nano with float printf, semihosting)."""
-    _built([cc, *target_flags(target, real), *extra, f"-I{C_DIR}", *sources, BOARD_DIR / "startup.c",
-            "-T", BOARD_DIR / "mps2.ld", "--specs=nano.specs", "--specs=rdimon.specs", "-u", "_printf_float",
-            "-Wl,--gc-sections", "-o", elf, "-lm"])
+    code of examples/cortex-m (newlib-nano with float printf, semihosting); the objects come
+    from ``compiled`` (the session's, in the tests) or are built beside ``elf``."""
+    flags = [*target_flags(target, real), *BOARD_SPECS]
+    objects = _objects(compiled or CompiledC(elf.parent), cc, flags, [*sources, BOARD_DIR / "startup.c"], extra)
+    _built([cc, *flags, *objects, "-T", BOARD_DIR / "mps2.ld", "-u", "_printf_float", "-Wl,--gc-sections",
+            "-o", elf, "-lm"])
     return elf
 
 
@@ -269,10 +296,11 @@ def controller_sources() -> list[Path]:
     return [CONTROLLER / "controller.c", *[C_DIR / f"{m}.c" for m in CONTROLLER_MODELS]]
 
 
-def controller_host(real: str, folder: Path, cc: str = "gcc") -> subprocess.CompletedProcess:
+def controller_host(real: str, folder: Path, cc: str = "gcc",
+                    compiled: CompiledC | None = None) -> subprocess.CompletedProcess:
     """Build the example controller for the host (strict flags) and run it."""
     exe = folder / f"controller_{real}"
-    _built([cc, *STRICT, "-O2", f"-DFORCESTAB_REAL={real}", f"-I{C_DIR}", *controller_sources(), "-o", exe, "-lm"])
+    _built([cc, *_objects(compiled or CompiledC(folder), cc, host_flags(real), controller_sources()), "-o", exe, "-lm"])
     return run([exe])
 
 
@@ -284,10 +312,11 @@ def qemu(elf: Path, target: str, qemu_binary: str) -> str:
     return done.stdout
 
 
-def object_size(model: str, target: str, real: str, folder: Path, cc: str) -> dict[str, int]:
+def object_size(model: str, target: str, real: str, folder: Path, cc: str,
+                compiled: CompiledC | None = None) -> dict[str, int]:
     """Text bytes of the generated object for a target: total and per function symbol."""
-    obj = folder / f"{model}_{target}_{real}.o"
-    _built([cc, *target_flags(target, real), "-ffunction-sections", "-c", C_DIR / f"{model}.c", "-o", obj])
+    obj = (compiled or CompiledC(folder)).object(cc, [*target_flags(target, real), "-ffunction-sections"],
+                                                 C_DIR / f"{model}.c")
     nm = shutil.which(Path(cc).name.replace("gcc", "nm")) or "arm-none-eabi-nm"
     done = run([nm, "--size-sort", "-S", obj])
     sizes = {}

@@ -9,7 +9,6 @@ import ctypes
 import functools
 import json
 import math
-import subprocess
 import sys
 
 import numpy as np
@@ -17,7 +16,7 @@ import numpy as np
 EDGE_GAP = 2e-8
 """Relative width of the undecided band at an edge of the Schur–Cohn verdict (measured: <= 1.3e-8)."""
 import pytest
-from conftest import ROOT
+from conftest import ROOT, run_cli
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
@@ -294,6 +293,7 @@ def test_frequencies_at_test_point_a():
                                 ((hz[0], hz[1], 0.5), (hz[2], hz[3], 1.5)))
 
 
+@pytest.mark.build
 def test_transition_from_secondary_hopf_to_flip():
     derivation = models.derivation("act_and_wait")
     (transition,) = [f.expr for f in derivation.formulas if f.key == "transition"]
@@ -358,9 +358,7 @@ def test_r_defaults_to_one_and_bad_structures_are_refused():
 
 
 def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "derive.cli", *map(str, args)], capture_output=True, text=True,
-                          cwd=ROOT, env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(ROOT),
-                                         "PYTHONDONTWRITEBYTECODE": "1"})
+    return run_cli(*args, cwd=ROOT)
 
 
 def test_cli_critical_json():

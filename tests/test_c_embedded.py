@@ -24,7 +24,7 @@ from pathlib import Path
 
 import pytest
 import valid_points as vp
-from firmware import STRICT
+from firmware import host_flags
 from valid_points import FUNCTIONS, MANIFEST, MODELS
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -98,11 +98,12 @@ def _no_bytecode_in_generated():
 @pytest.mark.parametrize("real", ["double", "float"])
 @pytest.mark.parametrize("compiler", ["gcc", "clang"])
 @pytest.mark.parametrize("model", MODELS)
-def test_compiles_as_strict_c99_without_warnings(model, compiler, real, tmp_path):
+def test_compiles_as_strict_c99_without_warnings(model, compiler, real, compiled_c):
     """The firmware warnings (tests/firmware.py STRICT: -Wdouble-promotion -Wconversion
-    -Wfloat-equal -Wshadow ... -Werror), in double and in float."""
+    -Wfloat-equal -Wshadow ... -Werror), in double and in float (the host flags of the
+    firmware harness, whose objects this build shares)."""
     cc = _compiler(compiler)
-    done = _run([cc, *STRICT, "-O2", f"-DFORCESTAB_REAL={real}", "-c", _source(model), "-o", tmp_path / f"{model}.o"])
+    done = compiled_c(cc, [*host_flags(real), "-c"], [_source(model)])
     assert done.returncode == 0, f"{compiler} {real}:\n{done.stderr}"
     assert done.stderr.strip() == ""
 
@@ -125,7 +126,7 @@ def _cplusplus_caller(model: str) -> str:
 
 
 @pytest.mark.parametrize("model", MODELS)
-def test_header_is_usable_from_cplusplus(model, tmp_path):
+def test_header_is_usable_from_cplusplus(model, tmp_path, compiled_c):
     """The header compiles as C++11 and declares C linkage (extern "C" guards)."""
     cxx = _tool("g++")
     program = tmp_path / "use_header.cpp"
@@ -135,9 +136,10 @@ def test_header_is_usable_from_cplusplus(model, tmp_path):
 
     # Linking the C++ caller against the C object proves the names are not mangled.
     gcc = _compiler("gcc")
-    c_object, cxx_object, executable = tmp_path / f"{model}.o", tmp_path / "use_header.o", tmp_path / "use_header"
-    for command in ([gcc, "-std=c99", "-O2", "-c", _source(model), "-o", c_object],
-                    [cxx, "-x", "c++", "-std=c++11", "-Wall", "-Werror", "-I", C_DIR, "-c", program,
+    c_object = compiled_c(gcc, ["-std=c99", "-O2", "-c"], [_source(model)])
+    assert c_object.returncode == 0, c_object.stderr
+    c_object, cxx_object, executable = c_object.path, tmp_path / "use_header.o", tmp_path / "use_header"
+    for command in ([cxx, "-x", "c++", "-std=c++11", "-Wall", "-Werror", "-I", C_DIR, "-c", program,
                      "-o", cxx_object],
                     [cxx, cxx_object, c_object, "-lm", "-o", executable]):
         done = _run(command)
@@ -163,11 +165,11 @@ def _nm(obj: Path) -> list[tuple[str, str]]:
 @pytest.mark.parametrize("optimization", ["-O0", "-O2"])
 @pytest.mark.parametrize("compiler", ["gcc", "clang"])
 @pytest.mark.parametrize("model", MODELS)
-def test_object_has_no_globals_and_needs_only_libm(model, compiler, optimization, tmp_path):
+def test_object_has_no_globals_and_needs_only_libm(model, compiler, optimization, compiled_c):
     cc = _compiler(compiler)
-    obj = tmp_path / f"{model}.o"
-    done = _run([cc, "-std=c99", optimization, "-c", _source(model), "-o", obj])
+    done = compiled_c(cc, ["-std=c99", optimization, "-c"], [_source(model)])
     assert done.returncode == 0, done.stderr
+    obj = done.path
     symbols = _nm(obj)
 
     exported = {name for name, kind in symbols if kind == "T"}
@@ -230,18 +232,12 @@ def test_manifest_lists_requirements_for_the_dimensional_functions():
 # ---------------------------------------------------------------- calling through ctypes
 
 @pytest.fixture(scope="module")
-def build(tmp_path_factory):
-    """build(model, compiler) -> path of the shared library, built once per module."""
-    built = {}
-
+def build(compiled_c):
+    """build(model, compiler) -> path of the shared library, built once per session."""
     def shared(model: str, compiler: str) -> Path:
-        if (model, compiler) not in built:
-            cc = _compiler(compiler)
-            path = tmp_path_factory.mktemp(f"lib-{model}-{compiler}") / f"lib{model}.so"
-            done = _run([cc, "-std=c99", "-O2", "-shared", "-fPIC", _source(model), "-o", path, "-lm"])
-            assert done.returncode == 0, done.stderr
-            built[model, compiler] = path
-        return built[model, compiler]
+        done = compiled_c(_compiler(compiler), ["-std=c99", "-O2", "-shared", "-fPIC"], [_source(model)], ["-lm"])
+        assert done.returncode == 0, done.stderr
+        return done.path
     return shared
 
 

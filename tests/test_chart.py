@@ -11,7 +11,7 @@ import sys
 import numpy as np
 import physics
 import pytest
-from conftest import ROOT
+from conftest import ROOT, run_cli
 
 from derive import chart, continuation, crossings, models, robustness, spectral
 
@@ -37,6 +37,7 @@ def test_exact_chart_equals_the_root_finder_on_a_subgrid(drill_chart):
             assert (drill_chart.verdict[i, j] == chart.STABLE) == (found.abscissa < 0)
 
 
+@pytest.mark.build
 def test_exact_chart_equals_the_d_subdivision_labels(drill_chart):
     from derive.studies.drill import Numerics
     num = Numerics(models.derivation("drill"))
@@ -48,6 +49,7 @@ def test_exact_chart_equals_the_d_subdivision_labels(drill_chart):
     assert counts.max() >= 2 and (counts == 0).any()
 
 
+@pytest.mark.build
 def test_two_dof_exact_chart_equals_the_argument_principle_of_the_study():
     from derive.studies import two_dof_delay as delay_study
     taus, gains = chart.Axis("tau", 0.002, 0.12, 24), chart.Axis("P", -0.8, 2.6, 24)
@@ -114,7 +116,7 @@ def test_bad_chart_requests_name_the_problem():
 
 
 def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "derive.cli", *args], capture_output=True, text=True, cwd=ROOT)
+    return run_cli(*args, cwd=ROOT)
 
 
 def test_chart_command_writes_png_and_csv(tmp_path):
@@ -141,8 +143,7 @@ def test_chart_command_writes_png_and_csv(tmp_path):
      "boundary"),
 ])
 def test_chart_command_refuses_bad_input_in_one_line(args, message, tmp_path):
-    done = subprocess.run([sys.executable, "-m", "derive.cli", "chart", "drill", *args], capture_output=True,
-                          text=True, cwd=tmp_path)
+    done = run_cli("chart", "drill", *args, cwd=tmp_path)
     assert done.returncode == 2 and message in done.stderr and len(done.stderr.splitlines()) == 1
     assert list(tmp_path.iterdir()) == []
 

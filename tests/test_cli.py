@@ -1,5 +1,7 @@
 """The ``forcestab`` command line: eval (three backends, sensitivities), stability,
-intervals, usage errors (exit 2, one line on stderr) and ``check``."""
+intervals, usage errors (exit 2, one line on stderr) and ``check``. The commands run in
+this process (conftest.run_cli); the entry points and the bytecode check run in a fresh
+interpreter."""
 from __future__ import annotations
 
 import functools
@@ -12,6 +14,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import run_cli
 
 from derive import api
 
@@ -57,7 +60,13 @@ def _command() -> tuple[str, ...]:
     return (exe,)
 
 
-def forcestab(*args, env=None) -> subprocess.CompletedProcess:
+def forcestab(*args) -> subprocess.CompletedProcess:
+    """``forcestab ARGS`` in this process."""
+    return run_cli(*args, cwd=ROOT)
+
+
+def fresh_forcestab(*args, env=None) -> subprocess.CompletedProcess:
+    """``forcestab ARGS`` in a fresh interpreter."""
     return subprocess.run([*_command(), *map(str, args)], capture_output=True, text=True, cwd=ROOT,
                           env=env or _env())
 
@@ -84,7 +93,7 @@ def test_console_script_agrees_with_python_m():
     if exe is None:
         pytest.skip("forcestab console script not on PATH")
     script = subprocess.run([exe, "models", MODEL], capture_output=True, text=True, cwd=ROOT, env=_env())
-    module = forcestab("models", MODEL)
+    module = fresh_forcestab("models", MODEL)
     assert script.returncode == module.returncode == 0, script.stderr + module.stderr
     assert script.stdout == module.stdout
     assert "fstar(alpha, beta, mu, tau)" in module.stdout
@@ -251,17 +260,19 @@ def test_api_errors_raise_value_error(case):
 
 # ---------------------------------------------------------------- check
 
+@pytest.mark.build
 def test_check_reports_current(rendered, capsys):
     from derive import cli
     assert cli.main(["check"]) == 0
     assert "current" in capsys.readouterr().out
 
 
+@pytest.mark.build
 def test_check_stays_current_after_an_evaluation_that_may_write_bytecode(tmp_path, rendered):
     from derive.pipeline import generate
     copy = tmp_path / "generated"
     shutil.copytree(ROOT / "generated", copy, ignore=shutil.ignore_patterns("__pycache__"))
     env = _env(FORCESTAB_GENERATED=str(copy), PYTHONDONTWRITEBYTECODE=None)
-    assert forcestab("eval", MODEL, "fstar", *PAIRS, env=env).returncode == 0
+    assert fresh_forcestab("eval", MODEL, "fstar", *PAIRS, env=env).returncode == 0
     assert not list(copy.rglob("__pycache__"))
     assert generate.check(copy).current

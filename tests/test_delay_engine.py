@@ -348,6 +348,7 @@ def test_unknown_or_improper_pade_order_is_refused():
         api.stability("drill", method="pade21", f=1.0, tau=0.3, **PAPER)
 
 
+@pytest.mark.build
 def test_chart_labels_from_crossing_directions_equal_root_counts():
     from derive import crossings, models
     from derive.studies.drill import Numerics

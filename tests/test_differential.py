@@ -71,6 +71,7 @@ def _check(model: str, what: str, name: str, figures: list[reference.Figures]) -
             assert fig.worst <= rtol, f"{model}.{name} ({fig.backend}): error {fig.worst:.3g} > {rtol:g}: {fig.failures}"
 
 
+@pytest.mark.build
 @pytest.mark.parametrize("model, what, name", CASES, ids=[f"{m}-{w}-{n}" for m, w, n in CASES])
 def test_against_50_digit_references(model, what, name):
     seed = CASES.index((model, what, name))

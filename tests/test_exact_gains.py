@@ -499,13 +499,8 @@ def test_mixed_and_incomplete_physical_calls_are_refused():
 
 
 def _cli(*args):
-    import subprocess
-    import sys
-
-    from conftest import ROOT
-    return subprocess.run([sys.executable, "-m", "derive.cli", *map(str, args)], capture_output=True, text=True,
-                          cwd=ROOT, env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(ROOT),
-                                         "PYTHONDONTWRITEBYTECODE": "1"})
+    from conftest import ROOT, run_cli
+    return run_cli(*args, cwd=ROOT)
 
 
 def test_cli_critical_and_margin_in_physical_units():

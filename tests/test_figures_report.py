@@ -77,6 +77,7 @@ def test_the_report_is_an_index_of_one_report_per_model():
         assert len(text.splitlines()) < 800
 
 
+@pytest.mark.build
 def test_reproduce_writes_svg_png_and_tables(tmp_path, capsys):
     from derive import cli
     assert cli.main(["reproduce", "two_dof_sampled", "-o", str(tmp_path)]) == 0

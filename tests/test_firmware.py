@@ -59,8 +59,9 @@ def vectors(model: str, points: int) -> dict[str, list[list[float]]]:
 
 
 @functools.cache
-def host(model: str, real: str, points: int, folder: str) -> list[fw.Call]:
-    return fw.host_run(model, fw.harness_source(model, vectors(model, points), MANIFEST), real, Path(folder))
+def host(model: str, real: str, points: int, folder: str, compiled) -> list[fw.Call]:
+    return fw.host_run(model, fw.harness_source(model, vectors(model, points), MANIFEST), real, Path(folder),
+                       compiled=compiled)
 
 
 @pytest.fixture(scope="module")
@@ -77,27 +78,27 @@ def _assert_no_exception(calls) -> None:
 
 @pytest.mark.parametrize("real", REALS)
 @pytest.mark.parametrize("model", MODELS)
-def test_no_floating_point_exception_at_valid_points(model, real, folder):
-    _assert_no_exception(host(model, real, POINTS, folder))
+def test_no_floating_point_exception_at_valid_points(model, real, folder, compiled_c):
+    _assert_no_exception(host(model, real, POINTS, folder, compiled_c))
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("real", REALS)
 @pytest.mark.parametrize("model", MODELS)
-def test_no_floating_point_exception_at_many_valid_points(model, real, folder):
-    _assert_no_exception(host(model, real, SLOW_POINTS, folder))
+def test_no_floating_point_exception_at_many_valid_points(model, real, folder, compiled_c):
+    _assert_no_exception(host(model, real, SLOW_POINTS, folder, compiled_c))
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("real", REALS)
 @pytest.mark.parametrize("model", MODELS)
-def test_no_floating_point_exception_over_the_accurate_domain(model, real, tmp_path):
+def test_no_floating_point_exception_over_the_accurate_domain(model, real, tmp_path, compiled_c):
     """Seeded points of every function's accurate domain in the scalar type (the float
     build's narrower one where declared; derive.pipeline.reference.sample), each returning
     OK or undecided, never an exception: the header's promise. (A point rounded to float
     may leave the domain by an ulp: a few refusals are allowed.)"""
     source = fw.harness_source(model, fw.domain_vectors(model, real, SLOW_POINTS * 5, 7), MANIFEST)
-    calls = fw.host_run(model, source, real, tmp_path)
+    calls = fw.host_run(model, source, real, tmp_path, compiled=compiled_c)
     _assert_no_exception(calls)
     refused = [(c.name, c.vector, c.status) for c in calls if c.status > 0]
     assert len(refused) <= 0.02 * len(calls), refused[:10]
@@ -106,8 +107,8 @@ def test_no_floating_point_exception_over_the_accurate_domain(model, real, tmp_p
 @pytest.mark.parametrize("real", REALS)
 @pytest.mark.parametrize("model", [m for m in MODELS if any("prepared" in s for s in
                                                             MANIFEST["models"][m]["functions"].values())])
-def test_prepare_evaluate_equals_the_one_call_function(model, real, folder):
-    calls = {(c.name, c.vector): c for c in host(model, real, POINTS, folder)}
+def test_prepare_evaluate_equals_the_one_call_function(model, real, folder, compiled_c):
+    calls = {(c.name, c.vector): c for c in host(model, real, POINTS, folder, compiled_c)}
     split = [key for key in calls if key[0].endswith("/evaluate")]
     assert split
     for name, vector in split:
@@ -129,13 +130,13 @@ CROSS = [pytest.param(t, r, marks=() if (t, r) == ("m4f", "float") else pytest.m
 
 @pytest.mark.parametrize("target, real", CROSS)
 @pytest.mark.parametrize("model", MODELS)
-def test_cross_compiles_strict(model, target, real, tmp_path):
+def test_cross_compiles_strict(model, target, real, compiled_c):
     cc = _need("arm-none-eabi-gcc")
-    done = fw.run([cc, *fw.target_flags(target, real), "-c", fw.C_DIR / f"{model}.c", "-o", tmp_path / "x.o"])
+    done = compiled_c(cc, [*fw.target_flags(target, real), "-c"], [fw.C_DIR / f"{model}.c"])
     assert done.returncode == 0 and not done.stderr.strip(), done.stderr
     if real == "float":
         nm = _need("arm-none-eabi-nm")
-        undefined = {line.split()[-1] for line in fw.run([nm, "-u", tmp_path / "x.o"]).stdout.splitlines()}
+        undefined = {line.split()[-1] for line in fw.run([nm, "-u", done.path]).stdout.splitlines()}
         doubles = sorted(u for u in undefined if u.startswith("__aeabi_d") or u in DOUBLE_LIBM)
         assert not doubles, f"double arithmetic in the float build: {doubles}"
         assert all(u.endswith("f") for u in undefined), sorted(undefined)
@@ -148,17 +149,17 @@ DOUBLE_LIBM = {"sqrt", "fabs", "exp", "log", "sin", "cos", "tan", "sinh", "cosh"
 # ---------------------------------------------------------------- QEMU
 
 @functools.cache
-def target(model: str, board: str, real: str, points: int, folder: str) -> list[fw.Call]:
+def target(model: str, board: str, real: str, points: int, folder: str, compiled) -> list[fw.Call]:
     source = fw.harness_source(model, vectors(model, points), MANIFEST)
-    elf = fw.target_elf(model, source, board, real, Path(folder), fw.tool("arm-none-eabi-gcc"))
+    elf = fw.target_elf(model, source, board, real, Path(folder), fw.tool("arm-none-eabi-gcc"), compiled)
     return fw.parse(fw.qemu(elf, board, fw.tool("qemu-system-arm")), real)
 
 
-def _compare(model: str, board: str, real: str, points: int, folder: str) -> None:
+def _compare(model: str, board: str, real: str, points: int, folder: str, compiled) -> None:
     _need("arm-none-eabi-gcc")
     _need("qemu-system-arm")
-    here = host(model, real, points, folder)
-    there = target(model, board, real, points, folder)
+    here = host(model, real, points, folder, compiled)
+    there = target(model, board, real, points, folder, compiled)
     assert [(c.name, c.vector) for c in here] == [(c.name, c.vector) for c in there]
     for h, t in zip(here, there):
         assert h.status == t.status, (h.name, h.vector, h.status, t.status)
@@ -172,16 +173,16 @@ def _compare(model: str, board: str, real: str, points: int, folder: str) -> Non
 
 @pytest.mark.parametrize("board, real", [("m4f", "float"), ("m7", "double")])
 @pytest.mark.parametrize("model", MODELS)
-def test_qemu_equals_host(model, board, real, folder):
-    _compare(model, board, real, POINTS, folder)
+def test_qemu_equals_host(model, board, real, folder, compiled_c):
+    _compare(model, board, real, POINTS, folder, compiled_c)
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("real", REALS)
 @pytest.mark.parametrize("board", sorted(fw.TARGETS))
 @pytest.mark.parametrize("model", MODELS)
-def test_qemu_equals_host_at_many_points(model, board, real, folder):
-    _compare(model, board, real, SLOW_POINTS, folder)
+def test_qemu_equals_host_at_many_points(model, board, real, folder, compiled_c):
+    _compare(model, board, real, SLOW_POINTS, folder, compiled_c)
 
 
 # ---------------------------------------------------------------- size and stack
@@ -195,7 +196,7 @@ def _toolchain(cc: str) -> str:
 
 
 @pytest.mark.parametrize("model", MODELS)
-def test_size_and_stack_within_ten_percent_of_the_record(model, folder):
+def test_size_and_stack_within_ten_percent_of_the_record(model, folder, compiled_c):
     cc = _need("arm-none-eabi-gcc")
     _need("qemu-system-arm")
     record = _recorded()
@@ -204,9 +205,9 @@ def test_size_and_stack_within_ten_percent_of_the_record(model, folder):
     for row in record["models"][model]:
         if (row["target"], row["real"]) not in (("m4f", "float"), ("m7", "double")):
             continue
-        sizes = fw.object_size(model, row["target"], row["real"], Path(folder), cc)
+        sizes = fw.object_size(model, row["target"], row["real"], Path(folder), cc, compiled_c)
         assert sizes["total"] <= 1.1 * row["text"] + 64, (row, sizes["total"])
-        calls = target(model, row["target"], row["real"], POINTS, folder)
+        calls = target(model, row["target"], row["real"], POINTS, folder, compiled_c)
         for name, stack in row["stack"].items():
             measured = max(c.stack for c in calls if c.name == name)
             assert measured <= 1.1 * stack + 64, (model, row["target"], row["real"], name, measured, stack)
@@ -221,16 +222,16 @@ def test_record_names_its_command_and_toolchain():
 # ---------------------------------------------------------------- the example and the README
 
 @pytest.mark.parametrize("real", REALS)
-def test_example_controller_runs_on_the_host(real, tmp_path):
-    done = fw.controller_host(real, tmp_path)
+def test_example_controller_runs_on_the_host(real, tmp_path, compiled_c):
+    done = fw.controller_host(real, tmp_path, compiled=compiled_c)
     assert done.returncode == 0 and "all checks passed" in done.stdout, done.stdout + done.stderr
 
 
 @pytest.mark.parametrize("board, real", [("m4f", "float"), ("m7", "double")])
-def test_example_controller_runs_under_qemu(board, real, tmp_path):
+def test_example_controller_runs_under_qemu(board, real, tmp_path, compiled_c):
     cc = _need("arm-none-eabi-gcc")
     qemu = _need("qemu-system-arm")
-    elf = fw.link(tmp_path / "controller.elf", fw.controller_sources(), board, real, cc)
+    elf = fw.link(tmp_path / "controller.elf", fw.controller_sources(), board, real, cc, compiled=compiled_c)
     assert "all checks passed" in fw.qemu(elf, board, qemu)
 
 

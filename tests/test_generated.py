@@ -1,7 +1,8 @@
 """generated/ is a product: current, deterministic under any hash seed, written
 atomically, proven current by ``check``. Exactly one subprocess runs ``generate`` and
 one runs ``check`` (each re-derives every model, under a hash seed of its own); the
-other tests reuse the session's derivation."""
+other tests reuse the session's derivation. Every test that derives is in the ``build``
+tier (``pytest -m build``)."""
 import os
 import shutil
 import subprocess
@@ -30,10 +31,12 @@ def _env(seed: str) -> dict:
     return {**os.environ, "PYTHONHASHSEED": seed, "PYTHONDONTWRITEBYTECODE": "1"}
 
 
+@pytest.mark.build
 def test_generated_is_current(rendered):
     assert generate.stale(rendered, GENERATED) == ""
 
 
+@pytest.mark.build
 def test_one_character_edit_of_any_generated_file_is_detected(rendered, tmp_path):
     """One character of a text file, one byte of a binary one (a PNG: named, not diffed)."""
     for rel in sorted(rendered):
@@ -53,6 +56,7 @@ def test_one_character_edit_of_any_generated_file_is_detected(rendered, tmp_path
         assert f"generated/{rel}" in diff, rel
 
 
+@pytest.mark.build
 def test_missing_and_extra_files_are_detected(rendered, tmp_path):
     copy = copy_of_generated(tmp_path)
     (copy / "c" / "drill.h").unlink()
@@ -67,12 +71,12 @@ def test_missing_and_extra_files_are_detected(rendered, tmp_path):
     assert generate.differing(rendered, generate.current(copy)) == sorted(["c/drill.h", "stray.txt", png, "stray.png"])
 
 
-@pytest.mark.slow
+@pytest.mark.build
 def test_generate_in_a_fresh_process_repairs_a_copy_and_is_byte_identical(tmp_path):
     """`forcestab generate --out` under PYTHONHASHSEED=0 rewrites a damaged copy into
-    exactly the checked-in generated/ and says what it changed. Slow (a minute of
-    derivation in a fresh process): the default run generates and checks in process, under
-    the session's own hash seed (test_generate_twice_changes_nothing, test_cli.py)."""
+    exactly the checked-in generated/ and says what it changed (a minute of derivation in a
+    fresh process; the other build tests generate and check in process, under the session's
+    own hash seed: test_generate_twice_changes_nothing, test_cli.py)."""
     copy = copy_of_generated(tmp_path)
     (copy / "REPORT.md").write_text("stale\n")
     (copy / "stray.txt").write_text("x\n")
@@ -84,12 +88,12 @@ def test_generate_in_a_fresh_process_repairs_a_copy_and_is_byte_identical(tmp_pa
     assert sorted(p.name for p in tmp_path.iterdir()) == ["generated"]
 
 
-@pytest.mark.slow
+@pytest.mark.build
 def test_check_in_a_fresh_process_reports_current(tmp_path):
     """`forcestab check` under PYTHONHASHSEED=4242 finds the checked-in generated/ current
-    (so the derivation does not depend on the hash seed) and writes nothing. Slow (a minute
-    of derivation): the default run checks the same under the session's own hash seed
-    (test_cli.py::test_check_reports_current)."""
+    (so the derivation does not depend on the hash seed) and writes nothing (a minute of
+    derivation; test_cli.py::test_check_reports_current checks the same in process, under the
+    session's own hash seed)."""
     before = snapshot(GENERATED)
     done = subprocess.run([sys.executable, "-m", "derive.cli", "check"], capture_output=True, text=True,
                           env=_env("4242"), cwd=tmp_path)
@@ -98,6 +102,7 @@ def test_check_in_a_fresh_process_reports_current(tmp_path):
     assert snapshot(GENERATED) == before
 
 
+@pytest.mark.build
 def test_generate_twice_changes_nothing(tmp_path, rendered):
     copy = copy_of_generated(tmp_path)
     before = snapshot(copy)
@@ -108,6 +113,7 @@ def test_generate_twice_changes_nothing(tmp_path, rendered):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["generated"]
 
 
+@pytest.mark.build
 def test_generate_failing_half_way_leaves_generated_untouched(tmp_path, monkeypatch):
     copy = copy_of_generated(tmp_path)
     (copy / "REPORT.md").write_text("stale\n")
@@ -123,6 +129,7 @@ def test_generate_failing_half_way_leaves_generated_untouched(tmp_path, monkeypa
     assert sorted(p.name for p in tmp_path.iterdir()) == ["generated"]
 
 
+@pytest.mark.build
 def test_check_exits_1_with_a_diff_after_an_edit(tmp_path, capsys):
     copy = copy_of_generated(tmp_path)
     header = copy / "c" / "drill.h"
@@ -149,6 +156,7 @@ def test_toolchain_record_equals_the_pins():
     assert toolchain.recorded(GENERATED) == toolchain.pinned()
 
 
+@pytest.mark.build
 def test_a_failing_certificate_stops_generate_unless_it_is_expected(monkeypatch, tmp_path):
     from dataclasses import replace
 
@@ -174,6 +182,7 @@ def test_generate_refuses_the_python_installation():
 
 # ---------------------------------------------------------------- byte-exact check, atomic generate
 
+@pytest.mark.build
 def test_check_is_byte_exact(rendered, tmp_path):
     """CRLF line endings, an executable bit and a stray cache folder are all stale."""
     copy = copy_of_generated(tmp_path)
@@ -192,6 +201,7 @@ def test_check_is_byte_exact(rendered, tmp_path):
     assert not generate.check(copy).current
 
 
+@pytest.mark.build
 def test_generate_swaps_the_folder_in_one_step_and_leaves_nothing_behind(tmp_path, monkeypatch):
     copy = copy_of_generated(tmp_path)
     swaps = []
@@ -203,6 +213,7 @@ def test_generate_swaps_the_folder_in_one_step_and_leaves_nothing_behind(tmp_pat
     assert generate.check(copy).current
 
 
+@pytest.mark.build
 def test_an_interrupted_generate_is_recovered_by_the_next(tmp_path, monkeypatch):
     """The two-rename fallback killed between its renames leaves no output folder, only the
     backup and the staging folder: the next generate restores and cleans up first."""

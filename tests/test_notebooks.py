@@ -57,12 +57,12 @@ def test_notebook_is_stored_without_outputs(path: Path):
     assert "widgets" not in nb["metadata"], f"{path.name}: strip the widget state"
 
 
-DEFAULT_RUN = ("drill",)
-"""Notebooks executed in the default run; the others (half a minute each) run with
-``-m slow``, which CI runs too."""
+BUILD_RUN = ("drill",)
+"""Notebooks executed with ``-m build``; the others (half a minute each) with ``-m slow``.
+CI runs both."""
 
 
-@pytest.mark.parametrize("path", [pytest.param(p, marks=() if p.stem in DEFAULT_RUN else pytest.mark.slow)
+@pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.build if p.stem in BUILD_RUN else pytest.mark.slow)
                                   for p in NOTEBOOKS], ids=[p.name for p in NOTEBOOKS])
 def test_notebook_executes(path: Path, monkeypatch):
     nbformat = _require("nbformat")

@@ -9,12 +9,11 @@ import json
 import math
 import os
 import subprocess
-import sys
 
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import ROOT
+from conftest import ROOT, run_cli
 
 from derive import api, runtime, spectral
 from derive.pipeline import generate
@@ -33,9 +32,7 @@ def folders(tmp_path_factory):
     out = {}
     for name in ("force_1dof", "force_1dof_tf"):
         out[name] = base / name
-        done = subprocess.run([sys.executable, "-m", "derive.cli", "generate", "--model",
-                               str(EXAMPLES / f"{name}.py"), "--out", str(out[name])],
-                              capture_output=True, text=True, cwd=base)
+        done = run_cli("generate", "--model", EXAMPLES / f"{name}.py", "--out", out[name], cwd=base)
         assert done.returncode == 0, done.stderr
     yield out
     runtime._EXTRA.clear()
@@ -43,8 +40,7 @@ def folders(tmp_path_factory):
 
 
 def cli(*args, env=None):
-    return subprocess.run([sys.executable, "-m", "derive.cli", *map(str, args)], capture_output=True, text=True,
-                          cwd=ROOT, env={**os.environ, **(env or {})})
+    return run_cli(*args, env=env, cwd=ROOT)
 
 
 def test_generate_writes_c_python_casadi_manifest_errata_report(folders):

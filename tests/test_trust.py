@@ -6,13 +6,11 @@ from __future__ import annotations
 
 import ctypes
 import math
-import subprocess
-import sys
 
 import mpmath
 import numpy as np
 import pytest
-from conftest import ROOT
+from conftest import ROOT, run_cli
 
 from derive import api, decide, models, runtime
 from derive.decide import Undecided
@@ -72,6 +70,7 @@ def test_schur_cohn_margins_stay_of_order_one():
 
 # ---------------------------------------------------------------- class 2: cancellation in f*
 
+@pytest.mark.build
 @pytest.mark.parametrize("alpha", [1e5, 1e6, 1e8, 3e8, 1e9])
 def test_fstar_has_no_cancellation_for_large_alpha(alpha):
     point = dict(alpha=alpha, beta=0.0, mu=0.3, tau=0.1)
@@ -83,6 +82,7 @@ def test_fstar_has_no_cancellation_for_large_alpha(alpha):
         assert math.isfinite(value) and abs(value - exact) <= 1e-13 * abs(exact), (backend, value, float(exact))
 
 
+@pytest.mark.build
 def test_fstar_is_on_the_stable_side_at_alpha_1e5():
     """P4 at 50 digits has its roots left of the axis just below the returned f* and one
     pair right of it just above (where the old f* was already unstable)."""
@@ -154,8 +154,8 @@ def test_exact_never_says_stable_without_converging(f, tau):
 
 
 def test_exact_undecided_exits_3_with_the_reason():
-    done = subprocess.run([sys.executable, "-m", "derive.cli", "stability", "drill", "alpha=0.5", "beta=0", "mu=0.3",
-                           "f=4", "tau=1e6", "--method", "exact"], capture_output=True, text=True, cwd=ROOT)
+    done = run_cli("stability", "drill", "alpha=0.5", "beta=0", "mu=0.3", "f=4", "tau=1e6", "--method", "exact",
+                   cwd=ROOT)
     assert done.returncode == 3, done.stderr
     assert "stable = None" in done.stdout
     assert done.stderr.startswith("forcestab: undecided:") and len(done.stderr.splitlines()) == 1
@@ -175,23 +175,22 @@ def test_critical_gain_does_not_rest_on_an_undecided_verdict():
 # ---------------------------------------------------------------- the contract around them
 
 def test_cli_help_states_the_exit_codes():
-    done = subprocess.run([sys.executable, "-m", "derive.cli", "--help"], capture_output=True, text=True, cwd=ROOT)
+    done = run_cli("--help", cwd=ROOT)
     assert done.returncode == 0
     assert "3  undecided" in done.stdout and "2  bad input" in done.stdout
 
 
 @pytest.mark.parametrize("option", ["samples=100", "method=eig", "lo=0", "hi=3"])
 def test_options_given_as_parameters_are_one_line_errors(option):
-    done = subprocess.run([sys.executable, "-m", "derive.cli", "intervals", "drill", "f", "--range", "0:20",
-                           "alpha=0.5", "beta=0", "mu=0.3", "tau=0.1", option], capture_output=True, text=True, cwd=ROOT)
+    done = run_cli("intervals", "drill", "f", "--range", "0:20", "alpha=0.5", "beta=0", "mu=0.3", "tau=0.1", option,
+                   cwd=ROOT)
     assert done.returncode == 2
     assert len(done.stderr.splitlines()) == 1 and "option" in done.stderr and "Traceback" not in done.stderr
 
 
 def test_samples_flag():
-    done = subprocess.run([sys.executable, "-m", "derive.cli", "intervals", "drill", "f", "--range", "0:20",
-                           "--samples", "50", "alpha=0.5", "beta=0", "mu=0.3", "tau=0.1", "--json"],
-                          capture_output=True, text=True, cwd=ROOT)
+    done = run_cli("intervals", "drill", "f", "--range", "0:20", "--samples", "50", "alpha=0.5", "beta=0", "mu=0.3",
+                   "tau=0.1", "--json", cwd=ROOT)
     assert done.returncode == 0, done.stderr
     with pytest.raises(ValueError, match="samples"):
         api.stable_intervals("drill", "f", 0, 20, samples="100", alpha=0.5, beta=0, mu=0.3, tau=0.1)

@@ -140,6 +140,7 @@ def test_no_delay_is_marginal_for_positive_gain():
     assert rightmost(0.0, -0.2) > 1
 
 
+@pytest.mark.build
 def test_chart_labels_match_the_collocated_roots():
     """The labels of Fig. 2 (argument principle between the exact boundaries) against
     the rightmost root of an independent collocation, at seeded random points."""
@@ -196,6 +197,7 @@ DDE_POINTS = [(0.003, 0.5, True), (0.003, 1.3, False), (0.008, 0.5, False), (0.0
               (0.06, 1.2, False), (0.003, -0.2, False), (0.12, 0.5, False), (0.0048, 0.3, True)]
 
 
+@pytest.mark.build
 def test_dde_simulation_grows_where_the_chart_says_unstable():
     chart = delay_study.Chart(models.derivation("two_dof_delay"))
     taus, gains, expected = (np.array(v) for v in zip(*DDE_POINTS))
@@ -241,6 +243,7 @@ def test_map_equals_the_zoh_discretization_in_modal_coordinates():
         np.testing.assert_allclose(generated_map("python", tau, p) @ t, t @ b, atol=1e-9)
 
 
+@pytest.mark.build
 def test_printed_map_gives_wrong_multipliers():
     """The printed (26) (rows 1–2 with (P − 1) on the diagonal of R, row 5 read without
     its spurious zero) does not have the multipliers of the ZOH discretization."""
@@ -335,6 +338,7 @@ def test_stability_methods_and_intervals_of_the_sampled_case():
             assert np.abs(np.linalg.eigvals(tp.zoh_map(tau, g, **tp.PAPER))).max() < 1
 
 
+@pytest.mark.build
 def test_sampled_chart_labels_equal_the_spectral_radius():
     chart = sampled_study.Chart(models.derivation("two_dof_sampled"))
     rng = np.random.default_rng(RNG_SEED)
@@ -370,6 +374,7 @@ def test_zoh_simulation_grows_where_the_chart_says_unstable(tau, p, periods):
 SPECTRAL_POINTS = [(0.003, 0.5), (0.003, 1.3), (0.008, 0.5), (0.03, -0.2), (0.087, 1.4), (0.06, 1.2)]
 
 
+@pytest.mark.build
 def test_chart_labels_match_the_exact_delay_engine():
     chart = delay_study.Chart(models.derivation("two_dof_delay"))
     taus, gains = (np.array(v) for v in zip(*SPECTRAL_POINTS))

@@ -113,6 +113,7 @@ def test_abc_quadratic_sign_is_the_stability_verdict(backend):
             assert (quad < 0) == (a < 0), p
 
 
+@pytest.mark.build
 def test_printed_A_B_give_a_wrong_boundary_where_beta_tau_matter():
     """The erratum of (20) is real: the printed A, B move the boundary; the derived do not."""
     d = models.derivation("drill")
@@ -203,6 +204,7 @@ def simulate_stationary(F0, Fp=10.0, k=5e3, b=2.0, kF=0.8, l0=0.01):
     return y[2], y[3], k * (y[0] - y[1] + l0) + b * (y[2] - y[3]), d2
 
 
+@pytest.mark.build
 def test_stationary_motion_by_simulation():
     """The derived stationary mode (F0 = Fp, speed -Fp/d2) is where the simulation goes;
     with the printed F0 = -Fp of (10) the force does not settle at Fp."""
