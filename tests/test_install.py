@@ -14,6 +14,8 @@ import sys
 import pytest
 from conftest import ROOT
 
+pytestmark = pytest.mark.build  # a wheel built and installed: the build tier
+
 SOURCES = ("pyproject.toml", "README.md", "derive", "generated", "templates")
 
 
