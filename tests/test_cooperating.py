@@ -13,7 +13,7 @@ import pytest
 
 from derive import api, decide, models, quasipolynomial, runtime, spectral
 from derive.models import cooperating
-from derive.pipeline import errata
+from derive.symbolic import errata
 
 BACKENDS = ("python", "c", "casadi")
 MODEL = "cooperating"

@@ -14,9 +14,9 @@ from scipy.optimize import fsolve
 from derive import api, models, studies
 from derive.decide import Undecided
 from derive.models import two_dof_sampled
-from derive.pipeline import errata
 from derive.studies import two_dof_delay as delay_study
 from derive.studies import two_dof_sampled as sampled_study
+from derive.symbolic import errata
 
 BACKENDS = ("python", "c", "casadi")
 RNG_SEED = 20261214

@@ -12,7 +12,7 @@ from scipy.integrate import solve_ivp
 
 from derive import api, models, polynomials
 from derive.models import drill
-from derive.pipeline import errata
+from derive.symbolic import errata
 
 BACKENDS = ("python", "c", "casadi")
 RNG_SEED = 20261214
