@@ -19,6 +19,7 @@ parameter. The model, function and gain are positional, the options (``method``,
 """
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 import operator
@@ -27,7 +28,8 @@ import numpy as np
 
 from . import boundaries, classify, decide, gain_delay, plausible, progress, runtime, search, suggest, trust, units
 from .decide import Undecided
-from .domains import check_value
+from .domains import check_value, domain_text
+from .manifest import BACKENDS, Function, Input, Method, Model
 
 
 class MissingParameter(ValueError):
@@ -56,18 +58,18 @@ class Requirement(ValueError):
 
 
 def models() -> list[str]:
-    return sorted(runtime.manifest()["models"])
+    return sorted(runtime.manifest().models)
 
 
-def _model(model: str) -> dict:
-    entries = runtime.manifest()["models"]
+def _model(model: str) -> Model:
+    entries = runtime.manifest().models
     if model not in entries:
         raise ValueError(suggest.unknown("model", model, sorted(entries)))
     return entries[model]
 
 
-def _function(model: str, function: str) -> dict:
-    functions = _model(model)["functions"]
+def _function(model: str, function: str) -> Function:
+    functions = _model(model).functions
     if function not in functions:
         raise ValueError(suggest.unknown("function", function, functions, f" of model {model}"))
     return functions[function]
@@ -87,8 +89,8 @@ def _phrased(fn):
     @functools.wraps(fn)
     def call(model, *args, **kwargs):
         params = {k: v for k, v in kwargs.items() if k not in ("method", "backend", "sensitivities", "samples")}
-        if isinstance(model, str) and model in runtime.manifest()["models"]:
-            parameters = _model(model)["parameters"]
+        if isinstance(model, str) and model in runtime.manifest().models:
+            parameters = _model(model).parameters
             if fn.__name__ == "stable_intervals" and len(args) >= 3:
                 params = {**params, args[0]: args[2]} if args[0] not in params else params
             plausible.check(parameters, params)
@@ -105,13 +107,13 @@ def _rephrase(error: ValueError, command: str, model: str, args: tuple, kwargs: 
     where = f"{command} {model}" + (f" {args[0]}" if args and command != "stability" else "")
     if command != "eval":
         try:
-            where += f" (method {_method(model, kwargs.get('method'))['name']})"
+            where += f" (method {_method(model, kwargs.get('method')).name})"
         except ValueError:
             pass
     if isinstance(error, Requirement):
         return f"{where}: the parameters must satisfy {error.text}"
-    scaling = _model(model).get("scaling")
-    physical = scaling is not None and error.function == scaling["function"] and command != "eval"
+    scaling = _model(model).scaling
+    physical = scaling is not None and error.function == scaling.function and command != "eval"
     needs = [n for n in error.needs if n != sweep]
     text = f"in physical units it needs {', '.join(needs)}" if physical else f"it needs {', '.join(needs) or 'nothing'}"
     if not physical and scaling is not None and command != "eval":
@@ -124,32 +126,33 @@ def _rephrase(error: ValueError, command: str, model: str, args: tuple, kwargs: 
     return f"{where}: {', '.join(error.unused)} is not a parameter of this call; {text}"
 
 
-def _inputs(model: str, spec: dict, params: dict) -> dict[str, float]:
+def _inputs(model: str, spec: Function, params: dict) -> dict[str, float]:
     """Checked input values of a function: unknown, missing and out-of-domain
     parameters raise ValueError naming them; a parameter left out takes its
     default (manifest ``default``) if the model declares one."""
-    names = [i["name"] for i in spec["inputs"]]
-    declared = _model(model)["parameters"]
+    names = spec.input_names
+    declared = _model(model).parameters
     known = set(declared)
     unknown = sorted(set(params) - known)
     if unknown:
         raise ValueError(suggest.unknown("parameter", unknown[0], sorted(known, key=str.lower), f" of model {model}"))
     unused = sorted(set(params) - set(names))
     if unused:
-        raise NotAnInput(spec["name"], unused, names)
-    params = {**{n: declared[n]["default"] for n in names if n not in params and "default" in declared[n]}, **params}
+        raise NotAnInput(spec.name, unused, names)
+    params = {**{n: declared[n].default for n in names if n not in params and declared[n].default is not None},
+              **params}
     missing = [n for n in names if n not in params]
     if missing:
-        raise MissingParameter(spec["name"], missing, names)
-    values = {i["name"]: check_value(i["name"], params[i["name"]], i["domain"]) for i in spec["inputs"]}
-    for c in spec["constraints"]:
-        if not runtime.holds(c["python"], values):
-            raise Requirement(spec["name"], c["text"])
-    for c in (spec.get("accuracy") or {}).get("conditions", []):
-        if not runtime.holds(c["python"], values, model):
-            at = ", ".join(f"{k} = {values[k]!r}" for k in values if _names(k, c["text"]))
-            raise runtime.OutsideAccuracy(f"{spec['name']}: {at} is outside its accurate domain, which requires "
-                                          f"{c['text']}")
+        raise MissingParameter(spec.name, missing, names)
+    values = {i.name: check_value(i.name, params[i.name], i.domain) for i in spec.inputs}
+    for c in spec.constraints:
+        if not runtime.holds(c.python, values):
+            raise Requirement(spec.name, c.text)
+    for c in (spec.accuracy.conditions if spec.accuracy else ()):
+        if not runtime.holds(c.python, values, model):
+            at = ", ".join(f"{k} = {values[k]!r}" for k in values if _names(k, c.text))
+            raise runtime.OutsideAccuracy(f"{spec.name}: {at} is outside its accurate domain, which requires "
+                                          f"{c.text}")
     return values
 
 
@@ -167,10 +170,10 @@ def evaluate(model: str, function: str, /, *, backend: str = "python", sensitivi
     output with respect to every input are added as ``d<output>_d<input>`` (by AD).
     """
     spec = _function(model, function)
-    if backend not in runtime.BACKENDS:
-        raise ValueError(f"unknown backend {backend!r}; known: {', '.join(runtime.BACKENDS)}")
-    if backend not in spec["backends"]:
-        raise ValueError(f"{function} has no {backend} backend; it has: {', '.join(spec['backends'])}")
+    if backend not in BACKENDS:
+        raise ValueError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
+    if backend not in spec.backends:
+        raise ValueError(f"{function} has no {backend} backend; it has: {', '.join(spec.backends)}")
     if sensitivities and backend != "casadi":
         raise ValueError("sensitivities need backend casadi")
     values = _inputs(model, spec, params)
@@ -180,20 +183,20 @@ def evaluate(model: str, function: str, /, *, backend: str = "python", sensitivi
     return result
 
 
-def _method(model: str, method: str | None) -> dict:
+def _method(model: str, method: str | None) -> Method:
     """A stability method of the model (``None``: the first exact one it declares, i.e.
     the first that ``approximates`` nothing), or ``padeMN`` (digits m <= n) realized
     numerically from its exact delay method."""
-    methods = _model(model)["stability"]
+    methods = _model(model).stability
     if method is None:
-        method = next((name for name, m in methods.items() if not m.get("approximates")), None)
+        method = next((name for name, m in methods.items() if not m.approximates), None)
     return decide.resolve(model, methods, method)
 
 
-def _call(model: str, spec: dict, params: dict, sweep: str | None = None) -> units.Call:
+def _call(model: str, spec: Function, params: dict, sweep: str | None = None) -> units.Call:
     """The parameters of a call on their way to the inputs of ``spec`` (dimensional ones
     through the model's scaling)."""
-    return units.prepare(model, [i["name"] for i in spec["inputs"]], params,
+    return units.prepare(model, spec.input_names, params,
                          lambda fn, p: _inputs(model, fn, p), sweep)
 
 
@@ -203,32 +206,33 @@ def _scaled_roots(result: dict, rate: float) -> dict:
             "roots": [[re * rate, im * rate] for re, im in result["roots"]], "root_unit": "1/s"}
 
 
-def _method_spec(model: str, method: dict) -> dict:
+def _method_spec(model: str, method: Method) -> Function:
     """The function spec of a method, its inputs extended by the delays of a
     ``delay`` method (which must be positive)."""
-    spec = _function(model, method["function"])
-    if not decide.delayed(method):
+    spec = _function(model, method.function)
+    if not method.delayed:
         return spec
-    parameters = _model(model)["parameters"]
-    delays = [{"name": d, "domain": "positive", "unit": parameters[d]["unit"]} for d in method["delays"]]
-    return {**spec, "inputs": spec["inputs"] + delays}
+    parameters = _model(model).parameters
+    delays = tuple(Input(d, parameters[d].unit, parameters[d].description, "positive", domain_text(d, "positive"))
+                   for d in method.delays)
+    return dataclasses.replace(spec, inputs=spec.inputs + delays)
 
 
-def _roots(model: str, method: dict, values: dict) -> tuple[np.ndarray, dict]:
+def _roots(model: str, method: Method, values: dict) -> tuple[np.ndarray, dict]:
     """Roots (or multipliers) of ``method`` at ``values`` and the details of the
     decision, ``stable`` (True, False or None) and ``reason`` among them. A point
     outside the accurate domain of the method's function is undecided."""
-    spec = _function(model, method["function"])
-    names = {i["name"] for i in spec["inputs"]}
+    spec = _function(model, method.function)
+    names = set(spec.input_names)
     inputs = {k: v for k, v in values.items() if k in names}
     try:
         _inputs(model, spec, inputs)
     except runtime.OutsideAccuracy as error:
         return np.zeros(0, complex), {"stable": None, "reason": str(error)}
     out = runtime.call(model, spec, "python", inputs, flatten=False)
-    rtol = (spec.get("accuracy") or {}).get("rtol", 0.0)
+    rtol = spec.accuracy.rtol if spec.accuracy else 0.0
     try:
-        found = decide.decide(method, [out[o["name"]] for o in spec["outputs"]], values, rtol)
+        found = decide.decide(method, [out[o.name] for o in spec.outputs], values, rtol)
     except (ArithmeticError, np.linalg.LinAlgError, ValueError) as error:
         return np.zeros(0, complex), {"stable": None, "reason": f"the decider failed: {error}"}
     return found.roots, {"stable": found.stable, **found.details, **({"reason": found.reason} if found.reason else {})}
@@ -257,10 +261,10 @@ def stability(model: str, /, *, method: str | None = None, **params) -> dict:
     call = _call(model, spec, params)
     values = _checked(model, spec, call.values())
     result = _decided(model, m, values)
-    scale = call.rate if call.dimensional is not None and call.rate is not None and not decide.discrete(m) else None
-    if m.get("approximates"):
+    scale = call.rate if call.dimensional is not None and call.rate is not None and not m.discrete else None
+    if m.approximates:
         try:
-            exact = _decided(model, _method(model, m["approximates"]), values)
+            exact = _decided(model, _method(model, m.approximates), values)
         except (ValueError, Undecided) as error:
             result.update(trust.unavailable(error))
         else:
@@ -272,24 +276,24 @@ def stability(model: str, /, *, method: str | None = None, **params) -> dict:
     return _scaled_roots(result, scale) if scale is not None else result
 
 
-def _decided(model: str, m: dict, values: dict) -> dict:
+def _decided(model: str, m: Method, values: dict) -> dict:
     """The stability result of the method ``m`` at the method's own ``values``."""
     roots, result = _roots(model, m, values)
-    discrete = decide.discrete(m)
+    discrete = m.discrete
     order = sorted(roots, key=(lambda z: (-abs(z), -z.imag)) if discrete else (lambda z: (-z.real, -z.imag)))
     measure = ({"spectral_radius": float(np.abs(roots).max()) if roots.size else math.nan} if discrete else
                {"abscissa": float(max(r.real for r in roots)) if roots.size else math.nan})
     stable = result.pop("stable")
     reason = result.pop("reason", "")
-    return {"model": model, "method": m["name"], "stable": stable, **({"reason": reason} if stable is None else {}),
+    return {"model": model, "method": m.name, "stable": stable, **({"reason": reason} if stable is None else {}),
             **measure, "roots": [[float(z.real), float(z.imag)] for z in order],
-            "excluded_roots_at_origin": m["excluded_roots"], **result}
+            "excluded_roots_at_origin": m.excluded_roots, **result}
 
 
-def _checked(model: str, spec: dict, params: dict) -> dict[str, float]:
+def _checked(model: str, spec: Function, params: dict) -> dict[str, float]:
     """The input values of ``spec`` checked for domains and requirements; the accurate
     domain is left to the decision (outside it the verdict is undecided)."""
-    return _inputs(model, {**spec, "accuracy": None}, params)
+    return _inputs(model, dataclasses.replace(spec, accuracy=None), params)
 
 
 INTERVAL_POLICY = search.Policy(rtol=5e-10)
@@ -314,23 +318,23 @@ def _sweep(model: str, gain: str, method: str | None, params: dict):
     ValueError if the method has no such parameter or ``params`` gives it a value."""
     m = _method(model, method)
     spec = _method_spec(model, m)
-    names = [i["name"] for i in spec["inputs"]]
+    names = spec.input_names
     scaled = units.scaling_inputs(model)
     if gain not in names and gain not in scaled:
-        raise ValueError(f"unknown gain {gain!r} for method {m['name']}{suggest.hint(gain, [*names, *scaled])}; "
+        raise ValueError(f"unknown gain {gain!r} for method {m.name}{suggest.hint(gain, [*names, *scaled])}; "
                          f"parameters: {', '.join(names)}"
                          + (f" or the dimensional {', '.join(sorted(scaled))}" if scaled else ""))
     if gain in params:
         raise ValueError(f"parameter {gain} is the gain: do not give it a value")
     call = _call(model, spec, params, sweep=gain)
     if call.dimensional is not None and gain in scaled:
-        domain = _model(model)["parameters"][gain]["domain"]
+        domain = _model(model).parameters[gain].domain
     else:
-        domain = next(i["domain"] for i in spec["inputs"] if i["name"] == gain)
+        domain = next(i.domain for i in spec.inputs if i.name == gain)
     return m, spec, call, domain
 
 
-def _verdict(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str):
+def _verdict(model: str, m: Method, spec: Function, call: units.Call, gain: str, domain: str):
     """``roots(g)``: roots and details of ``m`` with the swept parameter at g (checked;
     outside the accurate domain the verdict is undecided)."""
     def roots(g: float):
@@ -379,16 +383,16 @@ def _samples(samples) -> int:
 
 def _form(model: str, values: dict) -> boundaries.Form | None:
     """The numbers of the model's gain–delay form at the method's ``values``, or None."""
-    entry = _model(model).get("gain_delay")
+    entry = _model(model).gain_delay
     if entry is None:
         return None
-    spec = _function(model, entry["function"])
-    names = [i["name"] for i in spec["inputs"]]
+    spec = _function(model, entry.function)
+    names = spec.input_names
     if not set(names) <= set(values):
         return None
     out = runtime.call(model, spec, "python", {n: values[n] for n in names}, flatten=False)
     column = lambda name: tuple(float(row[0]) for row in out[name])  # noqa: E731
-    return boundaries.Form(column("D"), column("N"), column("p"), column("q"), entry["real"], entry["offset"])
+    return boundaries.Form(column("D"), column("N"), column("p"), column("q"), entry.real, entry.offset)
 
 
 @_phrased
@@ -421,7 +425,7 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     verdict = _labels(gain, _verdict(model, m, spec, call, gain, domain), reasons)
     found = _crossing_intervals(model, m, call, gain, lo, hi, verdict)
     if found is not None:
-        return Intervals(found, {"method": m["name"], "edges": "exact crossings of the gain-delay form"})
+        return Intervals(found, {"method": m.name, "edges": "exact crossings of the gain-delay form"})
     with _progress(verdict, samples, f"{model} {gain}") as counted:
         runs = search.segments(counted, np.linspace(lo, hi, samples), INTERVAL_POLICY)
     result = [(float(r.start), float(r.stop)) for r in runs if r.verdict is True]
@@ -434,13 +438,13 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
                      for piece in ((a, min(b, 0.0)), (max(a, certified), b)) if piece[0] < piece[1]]
     if undecided:
         where = ", ".join(f"[{a!r}, {b!r}]" for a, b in undecided)
-        raise Undecided(f"{m['name']}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
+        raise Undecided(f"{m.name}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
                         {"intervals": result, "undecided": undecided})
-    details = {"method": m["name"], "edges": f"verdict sampled at {samples} points, changes bisected",
+    details = {"method": m.name, "edges": f"verdict sampled at {samples} points, changes bisected",
                **({"certified": f"({gain} = 0, {certified!r}) stable by the generated exact crossing function, "
                                 "confirmed by the exact engine"} if certified is not None else {})}
-    if m.get("approximates"):
-        exact = _method(model, m["approximates"])
+    if m.approximates:
+        exact = _method(model, m.approximates)
         try:
             reference = _first_exact_edge(model, exact, call, gain, lo, hi, domain)
         except (ValueError, Undecided) as error:
@@ -450,7 +454,8 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     return Intervals(result, details)
 
 
-def _certified_from_zero(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str) -> float | None:
+def _certified_from_zero(model: str, m: Method, spec: Function, call: units.Call, gain: str,
+                         domain: str) -> float | None:
     """The edge e of the stable interval (0, e) of ``gain`` that the model's generated exact
     crossing function gives and the exact engine confirms (:func:`_crossing_critical`), or None."""
     try:
@@ -471,12 +476,12 @@ def _merged(pieces: list[tuple[float, float]]) -> list[tuple[float, float]]:
     return joined
 
 
-def _first_exact_edge(model: str, exact: dict, call: units.Call, gain: str, lo: float, hi: float, domain: str):
+def _first_exact_edge(model: str, exact: Method, call: units.Call, gain: str, lo: float, hi: float, domain: str):
     """(stable at lo, upper edge of the exact stable interval from lo) by the exact method:
     from lo (if stable) the first crossing gain of the form above it ends the interval
     (no eigenvalue solver beyond the verdict at lo); None without a form for ``gain``."""
-    entry = _model(model).get("gain_delay")
-    if entry is None or call.target != entry["gain"] or not call.factor:
+    entry = _model(model).gain_delay
+    if entry is None or call.target != entry.gain or not call.factor:
         return None
     spec = _method_spec(model, exact)
     values = _checked(model, spec, call.values(lo))
@@ -485,23 +490,23 @@ def _first_exact_edge(model: str, exact: dict, call: units.Call, gain: str, lo: 
         return None
     stable = _labels(gain, _verdict(model, exact, spec, call, gain, domain), [])(lo)
     if stable is None:
-        raise ValueError(f"the exact method {exact['name']} is undecided at {gain} = {lo!r}")
+        raise ValueError(f"the exact method {exact.name} is undecided at {gain} = {lo!r}")
     scale = call.factor
     level = max(abs(scale * lo - form.offset), abs(scale * hi - form.offset))
-    found = gain_delay.crossing_gains(form.d, form.n, form.p, form.q, values[entry["delay"]], level, form.real)
+    found = gain_delay.crossing_gains(form.d, form.n, form.p, form.q, values[entry.delay], level, form.real)
     above = sorted(g + form.offset for g, _ in found if g + form.offset > scale * lo)
     return stable, (above[0] / scale if above and above[0] <= scale * hi else hi)
 
 
-def _crossing_intervals(model: str, m: dict, call: units.Call, gain: str, lo: float, hi: float, stable):
+def _crossing_intervals(model: str, m: Method, call: units.Call, gain: str, lo: float, hi: float, stable):
     """Stable intervals of ``gain`` from the exact crossings of the form, if ``m`` is the
     exact delay method and ``gain`` moves the form's gain linearly; else None."""
-    entry = _model(model).get("gain_delay")
-    if m["kind"] != "delay" or entry is None or call.target != entry["gain"] or not call.factor:
+    entry = _model(model).gain_delay
+    if not m.exact_delay or entry is None or call.target != entry.gain or not call.factor:
         return None
     values = _checked(model, _method_spec(model, m), call.values(lo))
     form = _form(model, values)
-    if form is None or entry["delay"] not in values:
+    if form is None or entry.delay not in values:
         return None
     scale = call.factor
 
@@ -509,10 +514,10 @@ def _crossing_intervals(model: str, m: dict, call: units.Call, gain: str, lo: fl
         return [(lo if a == scale * lo else a / scale, hi if b == scale * hi else b / scale) for a, b in pieces]
 
     try:
-        pieces = boundaries.gain_intervals(form, values[entry["delay"]], scale * lo, scale * hi,
+        pieces = boundaries.gain_intervals(form, values[entry.delay], scale * lo, scale * hi,
                                            lambda g: stable(g / scale))
     except Undecided as error:
-        raise Undecided(f"{m['name']}: {error}", {"intervals": back(error.partial["intervals"]),
+        raise Undecided(f"{m.name}: {error}", {"intervals": back(error.partial["intervals"]),
                                                    "undecided": back(error.partial["undecided"])}) from None
     return back(pieces)
 
@@ -567,7 +572,7 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
         result = _crossing_critical(model, m, spec, call, gain, domain)
         if result is None:
             raise
-    if m.get("approximates"):
+    if m.approximates:
         try:
             exact = _exact_edge(model, m, call, gain, domain, params)
         except (ValueError, Undecided) as error:
@@ -577,32 +582,32 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
     return result
 
 
-def _critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str) -> dict:
+def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str, domain: str) -> dict:
     """:func:`critical_gain` by the search policy on the verdicts of ``m``."""
     start = 0.0 if domain in ("real", "nonnegative") else 1e-12
     roots = _verdict(model, m, spec, call, gain, domain)
     reasons = []
     with _progress(_labels(gain, roots, reasons), CRITICAL_POLICY.scan, f"{model} {gain}") as counted:
         edge = search.first_edge(counted, start, 1.0, CRITICAL_POLICY)
-    result = {"model": model, "method": m["name"], **({"unit": units.unit(model, gain)} if call.dimensional else {})}
+    result = {"model": model, "method": m.name, **({"unit": units.unit(model, gain)} if call.dimensional else {})}
     if edge.start_unstable:
         raise ValueError(f"{model} is unstable at {gain} = {start:g}: no stable interval starts at small gains")
     if edge.start is None:
-        raise Undecided(f"{m['name']}: the verdict at {gain} = {start:g} is undecided ({reasons[0]})", result)
+        raise Undecided(f"{m.name}: the verdict at {gain} = {start:g} is undecided ({reasons[0]})", result)
     if edge.stable == math.inf:
         return {gain: math.inf, "unstable_at": math.inf, **result, "type": None}
     partial = {gain: edge.stable, "unstable_at": edge.unstable, **result}
     if math.isnan(edge.unstable):
-        raise Undecided(f"{m['name']}: no decided-unstable {gain} above the undecided {gain} = {edge.undecided!r} "
+        raise Undecided(f"{m.name}: no decided-unstable {gain} above the undecided {gain} = {edge.undecided!r} "
                         f"({reasons[0]}); decided stable up to {edge.stable!r}", partial)
     partial["accuracy"] = edge.unstable - edge.stable
     if not math.isnan(edge.undecided):
         partial["undecided_from"] = edge.undecided
     values, _ = roots(edge.unstable)
-    if decide.discrete(m):
+    if m.discrete:
         critical = classify.critical_multiplier(values)
         fixed = _checked(model, spec, call.values(edge.unstable))
-        period = fixed[m["period"]] if m["period"] else 1.0
+        period = fixed[m.period] if m.period else 1.0
         kind = classify.multiplier_kind(critical)
         extra = {"f_vib_over_fs": classify.vibration_frequencies(critical, period),
                  "multiplier_modulus": float(abs(critical))}
@@ -617,21 +622,21 @@ def _critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, doma
     return {**partial, "type": kind, "critical_root": [float(critical.real), float(critical.imag)], **extra}
 
 
-def _crossing_edge(model: str, m: dict, call: units.Call, gain: str, domain: str) -> tuple[str, float] | None:
+def _crossing_edge(model: str, m: Method, call: units.Call, gain: str, domain: str) -> tuple[str, float] | None:
     """(function, edge): the upper edge of the stable interval of ``gain`` from small gains
     by the model's generated exact crossing function of ``gain``, if it has one whose
     inputs the call gives; else None."""
     start = 0.0 if domain in ("real", "nonnegative") else 1e-12
     available = call.dimensional if call.dimensional is not None else \
         _checked(model, _method_spec(model, m), call.values(start))
-    for spec in _model(model)["functions"].values():
-        crossing = spec.get("crossing")
-        if not crossing or crossing["edges"]["parameter"] != gain or "lower" in crossing["edges"]:
+    for spec in _model(model).functions.values():
+        crossing = spec.crossing
+        if not crossing or crossing.edges.parameter != gain or crossing.edges.lower is not None:
             continue
-        names = [i["name"] for i in spec["inputs"] if i["name"] != gain]
-        if set(names) <= set(available) and "upper" in crossing["edges"]:
+        names = [n for n in spec.input_names if n != gain]
+        if set(names) <= set(available) and crossing.edges.upper is not None:
             out = runtime.call(model, spec, "python", {n: available[n] for n in names})
-            return spec["name"], out[crossing["edges"]["upper"]]
+            return spec.name, out[crossing.edges.upper]
     return None
 
 
@@ -641,18 +646,18 @@ CONFIRM = (1e-6, 1e-4)
 at which both verdicts are decided."""
 
 
-def _crossing_critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str) -> dict | None:
+def _crossing_critical(model: str, m: Method, spec: Function, call: units.Call, gain: str, domain: str) -> dict | None:
     """:func:`critical_gain` by the generated exact crossing function where the search's
     first probe is undecided (e.g. a free translation puts a root at 0 as the gain → 0+):
     the edge, confirmed by the exact method's verdicts at (1 ∓ δ) times it, δ of :data:`CONFIRM`.
     None for a method other than the exact delay one or without such a function; ValueError
     if no stable interval starts at small gains; :class:`~derive.decide.Undecided` if a
     confirmation is undecided or contradicts."""
-    found = _crossing_edge(model, m, call, gain, domain) if m["kind"] == "delay" else None
+    found = _crossing_edge(model, m, call, gain, domain) if m.exact_delay else None
     if found is None:
         return None
     name, edge = found
-    result = {"model": model, "method": m["name"], **({"unit": units.unit(model, gain)} if call.dimensional else {})}
+    result = {"model": model, "method": m.name, **({"unit": units.unit(model, gain)} if call.dimensional else {})}
     if not edge > 0.0:
         raise ValueError(f"{model} is unstable at small {gain} > 0 ({name}): no stable interval starts there")
     if math.isinf(edge):
@@ -666,7 +671,7 @@ def _crossing_critical(model: str, m: dict, spec: dict, call: units.Call, gain: 
         if None not in verdicts:
             break
     if verdicts != (True, False):
-        raise Undecided(f"{m['name']}: the exact engine does not confirm the edge {edge!r} of {name} within "
+        raise Undecided(f"{m.name}: the exact engine does not confirm the edge {edge!r} of {name} within "
                         f"{CONFIRM[-1]:g} relative (verdicts {verdicts})", {gain: edge, **result})
     values, _ = roots(above)
     critical = classify.critical_root(values)
@@ -678,14 +683,14 @@ def _crossing_critical(model: str, m: dict, spec: dict, call: units.Call, gain: 
             "critical_root": [float(critical.real), float(critical.imag)], **extra}
 
 
-def _exact_edge(model: str, m: dict, call: units.Call, gain: str, domain: str, params: dict) -> float:
+def _exact_edge(model: str, m: Method, call: units.Call, gain: str, domain: str, params: dict) -> float:
     """The exact counterpart of an approximate critical gain: the generated exact crossing
     function of ``gain`` where the model has one (no eigenvalue solver), else the
     critical gain by the exact method's verdicts."""
     found = _crossing_edge(model, m, call, gain, domain)
     if found is not None:
         return found[1]
-    exact = _method(model, m["approximates"])
+    exact = _method(model, m.approximates)
     return _critical(model, exact, _method_spec(model, exact), _call(model, _method_spec(model, exact), params,
                                                                       sweep=gain), gain, domain)[gain]
 
@@ -708,19 +713,19 @@ def delay_margin(model: str, delay: str, /, *, method: str | None = None, **para
     error against the exact margin.
     """
     m, spec, call, domain = _sweep(model, delay, method, params)
-    entry = _model(model).get("gain_delay")
+    entry = _model(model).gain_delay
     values = _checked(model, spec, call.values(1.0)) if entry else {}
     form = _form(model, values) if entry else None
-    if m["kind"] == "delay" and form is not None and call.target == entry["delay"] and call.factor:
-        result = _exact_margin(model, m, spec, call, delay, domain, form, values[entry["gain"]])
+    if m.exact_delay and form is not None and call.target == entry.delay and call.factor:
+        result = _exact_margin(model, m, spec, call, delay, domain, form, values[entry.gain])
     else:
         found = _critical(model, m, spec, call, delay, domain)
-        result = {delay: found[delay], "model": model, "method": m["name"],
+        result = {delay: found[delay], "model": model, "method": m.name,
                   **({"unit": units.unit(model, delay)} if call.dimensional else {}),
                   "frequency": found.get("frequency"), "edges": "critical value of the delay by the search policy"}
-    if m.get("approximates"):
+    if m.approximates:
         try:
-            reference = delay_margin(model, delay, method=m["approximates"], **params)[delay]
+            reference = delay_margin(model, delay, method=m.approximates, **params)[delay]
         except (ValueError, Undecided) as error:
             result.update(trust.unavailable(error))
         else:
@@ -742,7 +747,7 @@ def _exact_margin(model, m, spec, call, delay, domain, form, gain) -> dict:
     margin = intervals[0][1] if intervals and intervals[0][0] == 0.0 else 0.0
     rate = call.rate if call.dimensional is not None and call.rate is not None else 1.0
     at = [w for w, tau0, _ in found.frequencies if math.isclose(tau0 / scale, margin, rel_tol=1e-12)]
-    return {delay: margin, "model": model, "method": m["name"],
+    return {delay: margin, "model": model, "method": m.name,
             **({"unit": units.unit(model, delay)} if call.dimensional else {}),
             "intervals": intervals, "verified": found.verified, "checked_up_to": found.checked_up_to / scale,
             "frequency": at[0] * rate / (2 * math.pi) if at else None,
@@ -752,7 +757,7 @@ def _exact_margin(model, m, spec, call, delay, domain, form, gain) -> dict:
             "edges": "exact crossing delays of the gain-delay form, each interval labelled by an exact verdict"}
 
 
-def describe(model: str) -> dict:
+def describe(model: str) -> Model:
     """The manifest entry of a model (parameters, functions, stability methods)."""
     return _model(model)
 

@@ -41,13 +41,13 @@ from pathlib import Path
 
 import numpy as np
 
-from . import api, chart, decide, locations, runtime, spectral
+from . import api, chart, locations, runtime, spectral
+from .manifest import Function, Method
 
 DDEBIFTOOL_ENV = "FORCESTAB_DDEBIFTOOL"
 """Environment variable naming a DDE-BIFTOOL checkout (the folder holding ``ddebiftool/``)."""
 MIN_SECONDS = 0.3
 """Each measurement repeats until it has taken this much CPU time."""
-POLYNOMIAL_KINDS = ("hurwitz", "schur")
 
 
 def _cpu(fn) -> float:
@@ -67,26 +67,26 @@ def _settings() -> dict:
     return json.loads((root / "benchmarks" / "points.json").read_text(encoding="utf-8"))
 
 
-def _points(model: str, function: dict, setting: dict, count: int, seed: int = 0) -> list[dict]:
+def _points(model: str, function: Function, setting: dict, count: int, seed: int = 0) -> list[dict]:
     """Random valid points of ``function``: each input uniform in its range, else its
     nominal value or default; points that break a requirement are dropped."""
     rng = np.random.default_rng(seed)
-    parameters = api.describe(model)["parameters"]
+    parameters = api.describe(model).parameters
     points = []
     for _ in range(count):
         point = {}
-        for i in function["inputs"]:
-            name = i["name"]
+        for name in function.input_names:
             if name in setting.get("ranges", {}):
                 point[name] = float(rng.uniform(*setting["ranges"][name]))
             else:
-                point[name] = float(setting["nominal"].get(name, parameters[name].get("default", math.nan)))
-        if all(runtime.holds(c["python"], point) for c in function["constraints"]):
+                default = parameters[name].default
+                point[name] = float(setting["nominal"].get(name, math.nan if default is None else default))
+        if all(runtime.holds(c.python, point) for c in function.constraints):
             points.append(point)
     return points
 
 
-def _polynomial_verdicts(kind: str, coefficients: np.ndarray) -> np.ndarray:
+def _polynomial_verdicts(discrete: bool, coefficients: np.ndarray) -> np.ndarray:
     """Verdicts of stacked polynomials (rows: leading coefficient first) from the
     eigenvalues of their companion matrices, one stacked call per degree (leading
     zeros dropped, as the deciders do)."""
@@ -99,33 +99,32 @@ def _polynomial_verdicts(kind: str, coefficients: np.ndarray) -> np.ndarray:
         stack = np.zeros((rows.size, degree, degree))
         stack[:, 0, :] = -c[:, 1:] / c[:, :1]
         stack[:, np.arange(1, degree), np.arange(degree - 1)] = 1.0
-        verdicts[rows] = _verdicts(kind, np.linalg.eigvals(stack))
+        verdicts[rows] = _verdicts(discrete, np.linalg.eigvals(stack))
     return verdicts
 
 
-def _verdicts(kind: str, values: np.ndarray) -> np.ndarray:
+def _verdicts(discrete: bool, values: np.ndarray) -> np.ndarray:
     """Verdicts from stacked roots (continuous: Re < 0; discrete: |z| < 1)."""
-    return np.abs(values).max(axis=-1) < 1 if kind in decide.DISCRETE_KINDS else values.real.max(axis=-1) < 0
+    return np.abs(values).max(axis=-1) < 1 if discrete else values.real.max(axis=-1) < 0
 
 
-def _verdict_function(model: str, function: dict) -> dict | None:
+def _verdict_function(model: str, function: Function) -> Function | None:
     """A generated function of the same inputs whose first output is ``stable``."""
-    inputs = [i["name"] for i in function["inputs"]]
-    for spec in api.describe(model)["functions"].values():
-        if [i["name"] for i in spec["inputs"]] == inputs and spec["outputs"][0]["name"] == "stable":
+    for spec in api.describe(model).functions.values():
+        if spec.input_names == function.input_names and spec.outputs[0].name == "stable":
             return spec
     return None
 
 
-def method_rates(model: str, method: dict, points: list[dict]) -> dict:
+def method_rates(model: str, method: Method, points: list[dict]) -> dict:
     """Points per second of the paths (a)–(e) for one non-delay method."""
-    function = api.describe(model)["functions"][method["function"]]
-    names = [i["name"] for i in function["inputs"]]
+    function = api.describe(model).functions[method.function]
+    names = function.input_names
     columns = {n: np.array([p[n] for p in points]) for n in names}
     module = runtime._module("python", model)
-    generated = getattr(module, function["name"])
-    outputs = [o["name"] for o in function["outputs"]]
-    polynomial = method["kind"] in POLYNOMIAL_KINDS
+    generated = getattr(module, function.name)
+    outputs = [o.name for o in function.outputs]
+    polynomial = method.polynomial
 
     def naive():
         for p in points:
@@ -137,15 +136,15 @@ def method_rates(model: str, method: dict, points: list[dict]) -> dict:
 
     def stacked(out):
         if polynomial:
-            return _polynomial_verdicts(method["kind"], np.stack([out[o] for o in outputs], 1))
-        return _verdicts(method["kind"], np.linalg.eigvals(out[outputs[0]]))
+            return _polynomial_verdicts(method.discrete, np.stack([out[o] for o in outputs], 1))
+        return _verdicts(method.discrete, np.linalg.eigvals(out[outputs[0]]))
 
     rates = {"points": len(points), "naive": len(points) / _cpu(naive)}
     rates["batched numpy"] = len(points) / _cpu(lambda: stacked(runtime.call_many(model, function, "c", columns)))
     verdict = _verdict_function(model, function)
-    rates["verdict"] = verdict["name"] if verdict else ""
+    rates["verdict"] = verdict.name if verdict else ""
     if verdict:
-        fn = getattr(module, verdict["name"])
+        fn = getattr(module, verdict.name)
         rates["generated Python"] = len(points) / _cpu(lambda: [fn(**p) for p in points])
         rates["generated C"] = len(points) / _cpu(lambda: runtime.call_many(model, verdict, "c", columns))
     try:
@@ -159,12 +158,12 @@ def method_rates(model: str, method: dict, points: list[dict]) -> dict:
     return rates
 
 
-def _matrices(model: str, method: dict, point: dict) -> tuple[np.ndarray, list[tuple[np.ndarray, float]]]:
-    spec = api.describe(model)["functions"][method["function"]]
+def _matrices(model: str, method: Method, point: dict) -> tuple[np.ndarray, list[tuple[np.ndarray, float]]]:
+    spec = api.describe(model).functions[method.function]
     values = api._inputs(model, api._method_spec(model, method), point)
-    out = runtime.call(model, spec, "python", {i["name"]: values[i["name"]] for i in spec["inputs"]}, flatten=False)
-    mats = [np.array(out[o["name"]], dtype=float) for o in spec["outputs"]]
-    return mats[0], list(zip(mats[1:], (values[d] for d in method["delays"])))
+    out = runtime.call(model, spec, "python", {n: values[n] for n in spec.input_names}, flatten=False)
+    mats = [np.array(out[o.name], dtype=float) for o in spec.outputs]
+    return mats[0], list(zip(mats[1:], (values[d] for d in method.delays)))
 
 
 def _quasi_polynomial(a0, a1, tau) -> tuple[np.ndarray, np.ndarray]:
@@ -177,7 +176,7 @@ def _quasi_polynomial(a0, a1, tau) -> tuple[np.ndarray, np.ndarray]:
     return per_power[:, ::-1].copy(), tau * np.arange(rank + 1)
 
 
-def delay_rows(model: str, method: dict, setting: dict) -> list[dict]:
+def delay_rows(model: str, method: Method, setting: dict) -> list[dict]:
     """The exact engine against QPmR and DDE-BIFTOOL at the model's delay points."""
     rows = []
     for point in setting.get("delay_points", []):
@@ -265,12 +264,12 @@ def _ddebiftool(rows: list[dict]) -> None:
                       "abscissa": float(theirs.real.max()) if theirs.size else math.nan, "distance": float(distance)}
 
 
-def chart_row(model: str, method: dict, setting: dict) -> dict:
+def chart_row(model: str, method: Method, setting: dict) -> dict:
     """The 200 × 200 exact chart by continuation on every core and its check by the
     root finder on a 20 × 20 subgrid (disagreements in the number of unstable roots)."""
     x, y = chart.Axis.parse(setting["chart"]["x"]), chart.Axis.parse(setting["chart"]["y"])
     fixed = {k: v for k, v in setting["nominal"].items() if k not in (x.name, y.name)}
-    found = chart.chart(model, x, y, method=method["name"], progress=False, **fixed)
+    found = chart.chart(model, x, y, method=method.name, progress=False, **fixed)
     wrong, finder = 0, 0.0
     step_x, step_y = max(1, x.points // 20), max(1, y.points // 20)
     for i in range(0, y.points, step_y):
@@ -328,14 +327,13 @@ def run(models: list[str] | None, count: int, output: str | None) -> Path:
         if setting is None:
             raise ValueError(f"benchmarks/points.json has no entry for model {model}")
         entry = {"methods": {}, "delay": {}, "chart": {}}
-        for name, declared in api.describe(model)["stability"].items():
-            method = {**declared, "name": name}
-            if method["kind"] == "delay":
+        for name, method in api.describe(model).stability.items():
+            if method.exact_delay:
                 entry["delay"][name] = delay_rows(model, method, setting)
                 if "chart" in setting:
                     entry["chart"][name] = chart_row(model, method, setting)
             else:
-                function = api.describe(model)["functions"][method["function"]]
+                function = api.describe(model).functions[method.function]
                 entry["methods"][name] = method_rates(model, method, _points(model, function, setting, count))
         results[model] = entry
     path = Path(output) if output else locations.checkout() / "benchmarks" / "results.md"

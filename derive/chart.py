@@ -20,6 +20,7 @@ Matplotlib (the ``generate`` extra) is imported only to write a PNG.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import tempfile
@@ -31,6 +32,7 @@ import numpy as np
 
 from . import api, continuation, decide, runtime, sweep
 from .domains import check_value
+from .manifest import Function, Method
 
 STABLE, UNSTABLE, UNDECIDED, OUTSIDE = 1, 0, -1, -2
 LABELS = {STABLE: "stable", UNSTABLE: "unstable", UNDECIDED: "undecided", OUTSIDE: "outside"}
@@ -105,21 +107,21 @@ def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str
     sweep.check_executor(executor, scheduler)
     m = api._method(model, method)
     spec = api._method_spec(model, m)
-    names = [i["name"] for i in spec["inputs"]]
+    names = spec.input_names
     for axis in (x, y):
         if axis.name not in names:
-            raise ValueError(f"axis {axis.name!r} is not a parameter of method {m['name']}; "
+            raise ValueError(f"axis {axis.name!r} is not a parameter of method {m.name}; "
                              f"parameters: {', '.join(names)}")
         if axis.name in params:
             raise ValueError(f"parameter {axis.name} is an axis: do not give it a value")
-        domain = next(i["domain"] for i in spec["inputs"] if i["name"] == axis.name)
+        domain = next(i.domain for i in spec.inputs if i.name == axis.name)
         for value in axis.values:
             check_value(axis.name, value, domain)
     if x.name == y.name:
         raise ValueError("the x and y axes need two different parameters")
     if x.points * y.points > MAX_POINTS:
         raise ValueError(f"{x.points} x {y.points} points: at most {MAX_POINTS} per chart")
-    fixed = api._inputs(model, {**spec, "constraints": []}, {**params, x.name: x.lo, y.name: y.lo})
+    fixed = api._inputs(model, dataclasses.replace(spec, constraints=()), {**params, x.name: x.lo, y.name: y.lo})
     fixed = {k: v for k, v in fixed.items() if k not in (x.name, y.name)}
     curves = [_boundary(model, name, x, y, fixed) for name in boundaries]
     workers = workers or os.cpu_count() or 1
@@ -132,16 +134,16 @@ def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str
     blocks = sweep.run(block, tasks, executor, scheduler, workers, [y.points * len(t["xs"]) for t in tasks], progress)
     seconds = time.perf_counter() - started
     joined = {key: np.concatenate([b[key] for b in blocks], axis=1) for key in ("verdict", "margin", "wrong_side")}
-    discrete = decide.discrete(m)
-    parameters = api.describe(model)["parameters"]
-    stats = {"engine": "continuation" if m["kind"] == "delay" else "decider", "backend": task["backend"],
+    discrete = m.discrete
+    parameters = api.describe(model).parameters
+    stats = {"engine": "continuation" if m.exact_delay else "decider", "backend": task["backend"],
              "executor": executor, "workers": workers, "seconds": round(seconds, 3),
              "cpu_seconds": round(sum(b["cpu"] for b in blocks), 3)}
-    if m["kind"] == "delay":
+    if m.exact_delay:
         stats["rediscretized"] = int(sum(b["refreshed"] for b in blocks))
-    return Chart(model, m["name"], m["kind"], x, y, fixed, joined["verdict"], joined["margin"], joined["wrong_side"],
+    return Chart(model, m.name, m.kind, x, y, fixed, joined["verdict"], joined["margin"], joined["wrong_side"],
                  "spectral_radius" if discrete else "abscissa", 1.0 if discrete else 0.0,
-                 {a.name: parameters[a.name]["unit"] for a in (x, y)}, curves, stats)
+                 {a.name: parameters[a.name].unit for a in (x, y)}, curves, stats)
 
 
 def fastest_backend(model: str) -> str:
@@ -161,23 +163,23 @@ def _columns(task: dict) -> tuple[dict, tuple[int, int]]:
     return columns, grid_x.shape
 
 
-def _evaluate(model: str, method: dict, backend: str, columns: dict) -> tuple[dict, dict]:
+def _evaluate(model: str, method: Method, backend: str, columns: dict) -> tuple[dict, Function]:
     """Outputs of the method's generated function (and its spec), once per distinct input."""
-    function = api.describe(model)["functions"][method["function"]]
-    names = [i["name"] for i in function["inputs"]]
+    function = api.describe(model).functions[method.function]
+    names = function.input_names
     table = np.stack([columns[n] for n in names], axis=1)
     distinct, inverse = np.unique(table, axis=0, return_inverse=True)
     out = runtime.call_many(model, function, backend, dict(zip(names, distinct.T)))
     return {name: value[inverse.ravel()] for name, value in out.items()}, function
 
 
-def _outside(model: str, method: dict, columns: dict) -> np.ndarray:
+def _outside(model: str, method: Method, columns: dict) -> np.ndarray:
     """Points where a requirement between the parameters of the method's function fails."""
-    function = api.describe(model)["functions"][method["function"]]
+    function = api.describe(model).functions[method.function]
     bad = np.zeros(len(next(iter(columns.values()))), bool)
-    for c in function["constraints"]:
+    for c in function.constraints:
         for k in range(bad.size):
-            if not runtime.holds(c["python"], {name: float(v[k]) for name, v in columns.items()}):
+            if not runtime.holds(c.python, {name: float(v[k]) for name, v in columns.items()}):
                 bad[k] = True
     return bad
 
@@ -189,9 +191,9 @@ def block(task: dict) -> dict:
     started = time.process_time()
     columns, shape = _columns(task)
     method = task["method"]
-    if method["kind"] == "delay":
+    if method.exact_delay:
         if _outside(task["model"], method, columns).any():
-            raise ValueError(f"{task['model']}: a requirement of {method['function']} fails inside the chart")
+            raise ValueError(f"{task['model']}: a requirement of {method.function} fails inside the chart")
         out = _delay_block(task, columns, shape)
     else:
         verdict, margin, wrong = decide_points(task["model"], method, task["backend"], columns)
@@ -200,7 +202,7 @@ def block(task: dict) -> dict:
     return {**out, "cpu": time.process_time() - started}
 
 
-def decide_points(model: str, method: dict, backend: str, columns: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def decide_points(model: str, method: Method, backend: str, columns: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Verdict, margin and roots on the wrong side at each point of ``columns`` (every
     parameter of the method as an array) by the registry's decider, the generated
     function evaluated once per distinct input; OUTSIDE where a requirement fails,
@@ -212,8 +214,8 @@ def decide_points(model: str, method: dict, backend: str, columns: dict) -> tupl
     wrong = np.full(outside.size, -1)
     if inside.size:
         outputs, function = _evaluate(model, method, backend, {k: v[inside] for k, v in columns.items()})
-        discrete = decide.discrete(method)
-        names = [o["name"] for o in function["outputs"]]
+        discrete = method.discrete
+        names = [o.name for o in function.outputs]
         for k, point in enumerate(inside):
             values = {name: float(v[point]) for name, v in columns.items()}
             try:
@@ -233,10 +235,10 @@ def decide_points(model: str, method: dict, backend: str, columns: dict) -> tupl
 
 def _delay_block(task: dict, columns: dict, shape) -> dict:
     outputs, function = _evaluate(task["model"], task["method"], task["backend"], columns)
-    names = [o["name"] for o in function["outputs"]]
+    names = [o.name for o in function.outputs]
     n = outputs[names[0]].shape[-1]
     mats = [outputs[name].reshape(shape + (n, n)) for name in names]
-    taus = [columns[d].reshape(shape) for d in task["method"]["delays"]]
+    taus = [columns[d].reshape(shape) for d in task["method"].delays]
     found = continuation.track(mats[0], mats[1:], taus)
     verdict = np.where(~found.decided, UNDECIDED, np.where(found.abscissa < 0, STABLE, UNSTABLE))
     return {"verdict": verdict, "margin": found.abscissa, "wrong_side": found.unstable,
@@ -247,16 +249,16 @@ def _boundary(model: str, name: str, x: Axis, y: Axis, fixed: dict) -> tuple[str
     """A generated closed form drawn over the chart: the function ``name`` of the x
     parameter and fixed ones, each output named after the y parameter (``y_…``,
     ``ystar``, ``y_star``) a curve y(x); NaN where it is undefined."""
-    functions = api.describe(model)["functions"]
+    functions = api.describe(model).functions
     if name not in functions:
         raise ValueError(f"unknown boundary function {name!r} of model {model}; known: {', '.join(functions)}")
     function = functions[name]
-    inputs = [i["name"] for i in function["inputs"]]
+    inputs = function.input_names
     missing = [i for i in inputs if i != x.name and i not in fixed]
     if missing:
         raise ValueError(f"boundary {name} needs {', '.join(missing)}, which is neither the x axis nor fixed")
-    outputs = [o["name"] for o in function["outputs"]
-               if not o["shape"] and (o["name"].startswith(y.name + "_") or o["name"] in (y.name + "star",))]
+    outputs = [o.name for o in function.outputs
+               if not o.shape and (o.name.startswith(y.name + "_") or o.name in (y.name + "star",))]
     if not outputs:
         raise ValueError(f"boundary {name} has no output named after {y.name} ({y.name}_..., {y.name}star)")
     curves = {o: np.full(x.points, np.nan) for o in outputs}

@@ -380,9 +380,9 @@ def _models(args) -> None:
         default = next(m["name"] for m in methods if m["default"])
         others = [m["name"] for m in methods if not m["default"]]
         where = runtime.folder(name)
-        print(f"{name}: {entry['title']}" + ("" if where == locations.generated() else f"  [{where}]"))
+        print(f"{name}: {entry.title}" + ("" if where == locations.generated() else f"  [{where}]"))
         print(f"  methods: {default} (default)" + (f", {', '.join(others)}" if others else ""))
-        print(f"  {len(entry['parameters'])} parameters, {len(entry['functions'])} functions: "
+        print(f"  {len(entry.parameters)} parameters, {len(entry.functions)} functions: "
               f"forcestab models {name}")
 
 

@@ -18,9 +18,12 @@ accuracy ``rtol`` that the generated function declares for its outputs and the
 rounding of the decider itself; a quantity within its bound makes the verdict
 undecided (``stable`` is None, ``reason`` says which quantity), and so does an
 engine that did not converge or an input outside the function's accurate domain.
+The kinds and their properties (discrete or not, what the function returns, which
+are declared) are :data:`derive.manifest.KINDS`; this module holds the code that decides.
 """
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -28,10 +31,8 @@ import numpy as np
 import scipy.linalg
 
 from . import pade, polynomials, suggest
+from .manifest import Method
 
-DECLARED_KINDS = ("hurwitz", "eigenvalues", "schur", "map", "delay")
-"""Kinds a model may declare; ``pade`` is derived from ``delay``."""
-DISCRETE_KINDS = ("schur", "map")
 EIGEN_BACKWARD = 10.0
 """Backward error of the QR algorithm in units of n·u·‖A‖_F (a generous constant)."""
 DELAY_TOL = 1e-10
@@ -72,7 +73,7 @@ def _matrix(outputs: list) -> np.ndarray:
 
 
 def _polynomial(test: Callable) -> Callable:
-    def decide(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
+    def decide(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
         coeffs = polynomials.trimmed(np.ravel(outputs))
         if not all(np.isfinite(coeffs)):
             return Decision(None, np.zeros(0, complex), {"coefficients": coeffs},
@@ -177,20 +178,20 @@ def _matrix_decision(matrix: np.ndarray, rtol: float, discrete: bool) -> Decisio
     return Decision(bool(np.all(_margins(roots, discrete) > 0)), roots, {**decision.details, "pseudospectral_eps": eps})
 
 
-def _eigenvalues(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
+def _eigenvalues(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
     return _matrix_decision(_matrix(outputs), rtol, discrete=False)
 
 
-def _spectral_radius(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
+def _spectral_radius(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
     return _matrix_decision(_matrix(outputs), rtol, discrete=True)
 
 
-def _delayed(outputs: list, method: dict, values: dict):
+def _delayed(outputs: list, method: Method, values: dict):
     mats = [np.array(o, dtype=float) for o in outputs]
-    return mats[0], list(zip(mats[1:], (values[d] for d in method["delays"])))
+    return mats[0], list(zip(mats[1:], (values[d] for d in method.delays)))
 
 
-def _exact_delay(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
+def _exact_delay(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
     """Unstable if a root refined to the tolerance lies right of the band
     (:data:`DELAY_BAND`), whatever else the engine found; stable only if the engine
     converged and every root lies left of it; else undecided with the reason."""
@@ -214,14 +215,14 @@ def _exact_delay(outputs: list, method: dict, values: dict, rtol: float) -> Deci
     return Decision(bool(np.all(found.roots.real < 0)), found.roots, details)
 
 
-def _pade(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
+def _pade(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
     """Eigenvalues of the Padé realization, each refined by Newton's method on the
     characteristic function det(λI − A0 − Σ A_i R_mn(λτ_i)) itself (the realization's
     companion blocks make its eigenvalues far worse conditioned than these roots): a
     refined root is known to its last step plus :data:`DELAY_BAND`; one that does not
     refine keeps the bound of :func:`eigenvalue_bounds`."""
     a0, delayed = _delayed(outputs, method, values)
-    m, n = method["order"]
+    m, n = method.order
     roots, bounds = eigenvalue_bounds(pade.pade_realization(a0, delayed, m, n), rtol)
     refined, steps = pade.refine_roots(a0, delayed, m, n, roots, DELAY_TOL)
     good = np.isfinite(refined) & (steps <= DELAY_TOL * np.maximum(1.0, np.abs(refined)))
@@ -230,7 +231,7 @@ def _pade(outputs: list, method: dict, values: dict, rtol: float) -> Decision:
     return _eigen_decision(roots, bounds, discrete=False)
 
 
-DECIDERS: dict[str, Callable[[list, dict, dict, float], Decision]] = {
+DECIDERS: dict[str, Callable[[list, Method, dict, float], Decision]] = {
     "hurwitz": _polynomial(polynomials.lienard_chipart),
     "eigenvalues": _eigenvalues,
     "schur": _polynomial(polynomials.schur_cohn),
@@ -238,28 +239,15 @@ DECIDERS: dict[str, Callable[[list, dict, dict, float], Decision]] = {
     "delay": _exact_delay,
     "pade": _pade,
 }
+"""The code that decides, per kind of :data:`derive.manifest.KINDS`."""
 
 
-def discrete(method: dict) -> bool:
-    """Whether a method decides on multipliers of a map (else on roots in continuous time)."""
-    return method["kind"] in DISCRETE_KINDS
-
-
-DELAY_KINDS = ("delay", "pade")
-"""Kinds whose inputs include the delays τ_i of a delay system."""
-
-
-def delayed(method: dict) -> bool:
-    """Whether a method decides on a delay system (its delays are extra inputs)."""
-    return method["kind"] in DELAY_KINDS
-
-
-def derived_methods(methods: dict) -> list[str]:
+def derived_methods(methods: dict[str, Method]) -> list[str]:
     """The method families a model has beyond those it declares (``padeMN`` from a delay method)."""
-    return ["padeMN (m <= n)"] if any(m["kind"] == "delay" for m in methods.values()) else []
+    return ["padeMN (m <= n)"] if any(m.exact_delay for m in methods.values()) else []
 
 
-def resolve(model: str, methods: dict, name: str | None) -> dict:
+def resolve(model: str, methods: dict[str, Method], name: str | None) -> Method:
     """The method ``name`` of a model's manifest ``methods`` (None: the first one), or
     ``padeMN`` (digits m <= n) derived from its ``delay`` method; ValueError otherwise."""
     if name is None:
@@ -267,19 +255,18 @@ def resolve(model: str, methods: dict, name: str | None) -> dict:
     if not isinstance(name, str):
         raise ValueError(f"method must be a name, got {name!r}")
     if name in methods:
-        return {**methods[name], "name": name}
+        return methods[name]
     order = pade.pade_order(name)
-    exact = next((m for m in methods.values() if m["kind"] == "delay"), None)
+    exact = next((m for m in methods.values() if m.exact_delay), None)
     if order and exact and order[0] <= order[1]:
-        exact_name = next(n for n, m in methods.items() if m is exact)
-        return {**exact, "kind": "pade", "order": list(order), "name": name, "approximates": exact_name,
-                "description": f"Padé [{order[0]}/{order[1]}] of every delay of the exact delay system"}
+        return dataclasses.replace(exact, kind="pade", order=tuple(order), name=name, approximates=exact.name,
+                                   description=f"Padé [{order[0]}/{order[1]}] of every delay of the exact delay system")
     extra = "".join(f", or {m}" for m in derived_methods(methods))
     raise ValueError(f"unknown method {name!r} for model {model}{suggest.hint(name, methods)}; "
                      f"known: {', '.join(methods)}{extra}")
 
 
-def decide(method: dict, outputs: list, values: dict, rtol: float = 0.0) -> Decision:
+def decide(method: Method, outputs: list, values: dict, rtol: float = 0.0) -> Decision:
     """The verdict of ``method`` from the outputs of its generated function, which are
     accurate to ``rtol`` (the function's declared accuracy)."""
-    return DECIDERS[method["kind"]](outputs, method, values, rtol)
+    return DECIDERS[method.kind](outputs, method, values, rtol)

@@ -7,75 +7,69 @@ from __future__ import annotations
 
 from . import decide
 from .domains import domain_text
-
-KINDS = {"hurwitz": "Liénard–Chipart conditions on a characteristic polynomial",
-         "eigenvalues": "eigenvalues of a state matrix",
-         "schur": "Schur–Cohn conditions on the polynomial of a map",
-         "map": "spectral radius of a map",
-         "delay": "rightmost roots of the exact quasi-polynomial (spectral collocation + Newton, argument principle)",
-         "pade": "Padé approximation of the delays, eigenvalues"}
-"""What decides, per kind of stability method (the registry of :mod:`derive.decide`)."""
+from .manifest import KINDS, Model
 
 
 def _unit(unit: str) -> str:
     return "" if unit == "1" else unit
 
 
-def _parameters(entry: dict) -> list[dict]:
-    return [{"name": name, "meaning": p["description"], "unit": p["unit"],
-             "domain": domain_text(name, p["domain"]),
-             **({"default": p["default"]} if "default" in p else {}),
-             **({"typical": p["typical"]} if "typical" in p else {})}
-            for name, p in entry["parameters"].items()]
+def _parameters(entry: Model) -> list[dict]:
+    return [{"name": name, "meaning": p.description, "unit": p.unit,
+             "domain": domain_text(name, p.domain),
+             **({"default": p.default} if p.default is not None else {}),
+             **({"typical": list(p.typical)} if p.typical is not None else {})}
+            for name, p in entry.parameters.items()]
 
 
-def _functions(entry: dict) -> list[dict]:
+def _functions(entry: Model) -> list[dict]:
     found = []
-    for fn in entry["functions"].values():
-        trust = ("approximation" if "approximation" in fn else "exact")
-        found.append({"name": fn["name"], "kind": fn["kind"], "equation": fn["equation"],
-                      "description": fn["description"], "trust": trust,
-                      **({"approximation": fn["approximation"]} if "approximation" in fn else {}),
-                      "inputs": [{"name": i["name"], "unit": i["unit"]} for i in fn["inputs"]],
-                      "outputs": [{"name": o["name"], "unit": o["unit"], **({"shape": o["shape"]} if o["shape"] else {})}
-                                  for o in fn["outputs"]],
-                      "backends": sorted(fn["backends"])})
+    for fn in entry.functions.values():
+        trust = ("approximation" if fn.approximation else "exact")
+        found.append({"name": fn.name, "kind": fn.kind, "equation": fn.equation,
+                      "description": fn.description, "trust": trust,
+                      **({"approximation": fn.approximation} if fn.approximation else {}),
+                      "inputs": [{"name": i.name, "unit": i.unit} for i in fn.inputs],
+                      "outputs": [{"name": o.name, "unit": o.unit, **({"shape": list(o.shape)} if o.shape else {})}
+                                  for o in fn.outputs],
+                      "backends": sorted(fn.backends)})
     return found
 
 
-def _methods(entry: dict) -> list[dict]:
-    methods = entry["stability"]
-    default = next((n for n, m in methods.items() if not m.get("approximates")), next(iter(methods), None))
+def _methods(entry: Model) -> list[dict]:
+    methods = entry.stability
+    default = next((n for n, m in methods.items() if not m.approximates), next(iter(methods), None))
     found = []
-    defaults = {n: p["default"] for n, p in entry["parameters"].items() if "default" in p}
+    defaults = {n: p.default for n, p in entry.parameters.items() if p.default is not None}
     for name, m in methods.items():
-        inputs = [i["name"] for i in entry["functions"][m["function"]]["inputs"]]
-        needs = inputs + [d for d in m["delays"] if d not in inputs]
-        found.append({"name": name, "default": name == default, "kind": m["kind"],
-                      "exact": not m.get("approximates"),
-                      **({"approximates": m["approximates"]} if m.get("approximates") else {}),
+        inputs = entry.functions[m.function].input_names
+        needs = inputs + [d for d in m.delays if d not in inputs]
+        found.append({"name": name, "default": name == default, "kind": m.kind,
+                      "exact": not m.approximates,
+                      **({"approximates": m.approximates} if m.approximates else {}),
                       "needs": needs, "optional": {n: defaults[n] for n in needs if n in defaults},
-                      "description": m["description"], "decides_by": KINDS.get(m["kind"], m["kind"])})
+                      "description": m.description, "decides_by": KINDS[m.kind].decides_by})
     for family in decide.derived_methods(methods):
-        exact = next(n for n, m in methods.items() if m["kind"] == "delay")
-        found.append({"name": family, "default": False, "kind": "pade", "exact": False, "approximates": exact,
+        exact = next(n for n, m in methods.items() if m.exact_delay)
+        derived = next(k for k in KINDS.values() if k.approximates == methods[exact].kind)
+        found.append({"name": family, "default": False, "kind": derived.name, "exact": False, "approximates": exact,
                       "needs": found[[f["name"] for f in found].index(exact)]["needs"],
                       "optional": found[[f["name"] for f in found].index(exact)]["optional"],
                       "description": f"Padé [m/n] of every delay of the {exact} delay system, realized numerically",
-                      "decides_by": KINDS["pade"]})
+                      "decides_by": derived.decides_by})
     return sorted(found, key=lambda m: not m["default"])
 
 
-def summary(name: str, entry: dict) -> dict:
+def summary(name: str, entry: Model) -> dict:
     """The description of the model ``name`` (its manifest ``entry``) as plain data."""
-    result = {"model": name, "title": entry["title"], "paper": entry["paper"],
+    result = {"model": name, "title": entry.title, "paper": entry.paper,
               "parameters": _parameters(entry), "functions": _functions(entry), "methods": _methods(entry)}
-    scaling = entry.get("scaling")
+    scaling = entry.scaling
     if scaling:
-        fn = entry["functions"][scaling["function"]]
-        result["physical_units"] = {"through": f"{fn['name']} {fn['equation']}",
-                                    "parameters": [i["name"] for i in fn["inputs"]],
-                                    "makes": [o["name"] for o in fn["outputs"]]}
+        fn = entry.functions[scaling.function]
+        result["physical_units"] = {"through": f"{fn.name} {fn.equation}",
+                                    "parameters": fn.input_names,
+                                    "makes": [o.name for o in fn.outputs]}
     return result
 
 

@@ -7,6 +7,8 @@ from __future__ import annotations
 import math
 import warnings
 
+from .manifest import Parameter
+
 FACTOR = 10.0
 """A value is implausible when it lies more than this factor below the lower or above
 the upper end of its typical range."""
@@ -16,20 +18,20 @@ class PlausibilityWarning(UserWarning):
     """A dimensional value orders of magnitude outside its typical range."""
 
 
-def implausible(name: str, value: float, entry: dict) -> str:
+def implausible(name: str, value: float, entry: Parameter) -> str:
     """Why ``value`` of the parameter (manifest ``entry``) is implausible, or empty."""
-    typical = entry.get("typical")
+    typical = entry.typical
     if not typical or not math.isfinite(value):
         return ""
     lo, hi = typical
-    unit = "" if entry.get("unit", "1") == "1" else f" {entry['unit']}"
+    unit = "" if entry.unit == "1" else f" {entry.unit}"
     if value > FACTOR * hi or (lo > 0 and 0 < value < lo / FACTOR) or (lo > 0 and value < 0):
         return (f"{name} = {value:g}{unit} is far outside its typical range {lo:g} … {hi:g}{unit} "
-                f"({entry.get('description', name)}); check the unit")
+                f"({entry.description}); check the unit")
     return ""
 
 
-def check(parameters: dict, values: dict) -> list[str]:
+def check(parameters: dict[str, Parameter], values: dict) -> list[str]:
     """Warn (:class:`PlausibilityWarning`) for every implausible value among ``values``
     (parameter name -> number; names and values not of the model are left to the
     domain checks); returns the messages."""

@@ -12,6 +12,7 @@ share comes with its 95 % Wilson score interval.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -66,11 +67,11 @@ def stable_share(model: str, tolerances: dict, samples: int = 1000, gain: chart.
         raise ValueError("give at least one tolerance (NAME=PERCENT%)")
     m = api._method(model, method)
     spec = api._method_spec(model, m)
-    names = [i["name"] for i in spec["inputs"]]
-    domains = {i["name"]: i["domain"] for i in spec["inputs"]}
+    names = spec.input_names
+    domains = {i.name: i.domain for i in spec.inputs}
     for name in [*tolerances, *([gain.name] if gain else [])]:
         if name not in names:
-            raise ValueError(f"{name!r} is not a parameter of method {m['name']}; parameters: {', '.join(names)}")
+            raise ValueError(f"{name!r} is not a parameter of method {m.name}; parameters: {', '.join(names)}")
     if gain is not None:
         if gain.name in tolerances:
             raise ValueError(f"parameter {gain.name} is the gain: it takes no tolerance")
@@ -79,7 +80,8 @@ def stable_share(model: str, tolerances: dict, samples: int = 1000, gain: chart.
         for value in gain.values:
             check_value(gain.name, value, domains[gain.name])
     gains = gain.values if gain is not None else np.array([np.nan])
-    nominal = api._inputs(model, {**spec, "constraints": []}, {**params, **({gain.name: gains[0]} if gain else {})})
+    nominal = api._inputs(model, dataclasses.replace(spec, constraints=()),
+                          {**params, **({gain.name: gains[0]} if gain else {})})
     rng = np.random.default_rng(seed)
     draws = {}
     for name, t in tolerances.items():
@@ -106,7 +108,7 @@ def stable_share(model: str, tolerances: dict, samples: int = 1000, gain: chart.
         share = counts["stable"] / decided if decided else math.nan
         rows.append({**({gain.name: float(value)} if gain else {}), **counts,
                      "share": share, "interval": list(wilson(counts["stable"], decided))})
-    return {"model": model, "method": m["name"], "samples": samples, "seed": seed,
+    return {"model": model, "method": m.name, "samples": samples, "seed": seed,
             "tolerances": {k: float(v) for k, v in tolerances.items()},
             "nominal": {k: v for k, v in nominal.items() if not gain or k != gain.name}, "rows": rows}
 

@@ -17,6 +17,7 @@ import numpy as np
 
 from . import locations
 from .decide import Undecided
+from .manifest import Function, Manifest
 
 UNSTABLE, UNDECIDED = -2, -3
 """FORCESTAB_EUNSTABLE and FORCESTAB_EUNDECIDED of the generated C."""
@@ -52,20 +53,21 @@ def _read(path: Path) -> dict:
 
 
 @functools.cache
-def _manifest_and_folders() -> tuple[dict, dict]:
-    found = _read(_generated() / "manifest.json")
-    folders = {name: _generated() for name in found["models"]}
+def _manifest_and_folders() -> tuple[Manifest, dict]:
+    found = Manifest.from_json(_read(_generated() / "manifest.json"))
+    models = dict(found.models)
+    folders = {name: _generated() for name in models}
     for folder in [*locations.model_folders(), *_EXTRA]:
-        extra = _read(folder / "manifest.json")
-        for name, entry in extra["models"].items():
+        extra = Manifest.from_json(_read(folder / "manifest.json"))
+        for name, entry in extra.models.items():
             if name in folders and folders[name] != folder:
                 raise ValueError(f"model {name} of {folder} has the name of a model of {folders[name]}: rename it")
-            found["models"][name] = entry
+            models[name] = entry
             folders[name] = folder
-    return found, folders
+    return Manifest(found.generated_by, models), folders
 
 
-def manifest() -> dict:
+def manifest() -> Manifest:
     """The manifest of every model: the built-in ones and those of the folders of
     ``$FORCESTAB_MODELS`` and :func:`use`."""
     return _manifest_and_folders()[0]
@@ -129,16 +131,16 @@ def holds(code: str, values: dict, model: str | None = None) -> bool:
     return bool(eval(code, namespace, dict(values)))  # noqa: S307 - our own manifest
 
 
-def _flatten(spec: dict, out: dict) -> dict[str, float]:
+def _flatten(spec: Function, out: dict) -> dict[str, float]:
     result = {}
-    for o in spec["outputs"]:
-        value = out[o["name"]]
-        if o["shape"]:
+    for o in spec.outputs:
+        value = out[o.name]
+        if o.shape:
             for i, row in enumerate(value):
                 for j, x in enumerate(row):
-                    result[f"{o['name']}[{i},{j}]"] = float(x)
+                    result[f"{o.name}[{i},{j}]"] = float(x)
         else:
-            result[o["name"]] = float(value)
+            result[o.name] = float(value)
     return result
 
 
@@ -153,129 +155,118 @@ def _c_function(model: str, name: str, inputs: int, outputs: int, addresses: boo
     return fn
 
 
-def _c_buffers(spec: dict, real: str = "double") -> list:
-    return [(REALS[real] * max(1, _size(o)))() for o in spec["outputs"]]
+def _c_buffers(spec: Function, real: str = "double") -> list:
+    return [(REALS[real] * max(1, o.size))() for o in spec.outputs]
 
 
-def _c_status(spec: dict, status: int, real: str = "double") -> None:
+def _c_status(spec: Function, status: int, real: str = "double") -> None:
     """ValueError naming the bad input or requirement of a nonzero C status (of the C
     compiled for the scalar type ``real``, whose accurate domain may be narrower)."""
-    n = len(spec["inputs"])
+    n = len(spec.inputs)
     if status != 0:
-        conditions = {c["c_status"]: c for c in spec["constraints"]}
-        accuracy = spec["accuracy"] or {}
-        accurate = {c["c_status"]: c for c in accuracy.get("float_conditions" if real == "float" else "conditions",
-                                                           accuracy.get("conditions", []))}
+        conditions = {c.c_status: c for c in spec.constraints}
+        accurate = {c.c_status: c for c in (spec.accuracy.conditions_of(real) if spec.accuracy else ())}
         if 1 <= status <= n:
-            raise ValueError(f"parameter {spec['inputs'][status - 1]['name']} is outside its domain (C status {status})")
+            raise ValueError(f"parameter {spec.inputs[status - 1].name} is outside its domain (C status {status})")
         if status in conditions:
-            raise ValueError(f"{spec['name']}: requires {conditions[status]['text']}")
+            raise ValueError(f"{spec.name}: requires {conditions[status].text}")
         if status in accurate:
-            raise OutsideAccuracy(f"{spec['name']}: outside its accurate domain, which requires "
-                                  f"{accurate[status]['text']} (C status {status})")
-        if status == UNSTABLE and "search" in spec:
-            search = spec["search"]
-            raise ValueError(f"{spec['name']}: unstable at {search['gain']} = {search['lower']}, "
+            raise OutsideAccuracy(f"{spec.name}: outside its accurate domain, which requires "
+                                  f"{accurate[status].text} (C status {status})")
+        if status == UNSTABLE and spec.search is not None:
+            search = spec.search
+            raise ValueError(f"{spec.name}: unstable at {search.gain} = {search.lower}, "
                              "the lower end of the search")
-        if status == -2 and "crossing" in spec:
-            raise ValueError(f"{spec['name']}: the loop is not stable at zero delay")
-        if status == UNDECIDED and "crossing" in spec:
-            raise Undecided(f"{spec['name']}: the crossing search did not resolve within its bound of evaluations")
+        if status == -2 and spec.crossing is not None:
+            raise ValueError(f"{spec.name}: the loop is not stable at zero delay")
+        if status == UNDECIDED and spec.crossing is not None:
+            raise Undecided(f"{spec.name}: the crossing search did not resolve within its bound of evaluations")
         if status == UNDECIDED:
-            raise Undecided(f"{spec['name']}: undecided (C status {status}): a deciding quantity lies within its "
+            raise Undecided(f"{spec.name}: undecided (C status {status}): a deciding quantity lies within its "
                             "error bound")
-        raise RuntimeError(f"C function {spec['backends']['c']} returned status {status}")
+        raise RuntimeError(f"C function {spec.backends['c']} returned status {status}")
 
 
-def _c_call(model: str, spec: dict, values: dict, real: str = "double") -> dict:
+def _c_call(model: str, spec: Function, values: dict, real: str = "double") -> dict:
     """Outputs of the generated C in the scalar type ``real`` (float only for measuring
     the float build: inputs rounded to float, outputs widened back)."""
-    fn = _c_function(model, spec["backends"]["c"], len(spec["inputs"]), len(spec["outputs"]), real=real)
+    fn = _c_function(model, spec.backends["c"], len(spec.inputs), len(spec.outputs), real=real)
     buffers = _c_buffers(spec, real)
-    _c_status(spec, fn(*[values[i["name"]] for i in spec["inputs"]], *buffers), real)
+    _c_status(spec, fn(*[values[i.name] for i in spec.inputs], *buffers), real)
     out = {}
-    for o, buf in zip(spec["outputs"], buffers):
-        if o["shape"]:
-            rows, cols = o["shape"]
-            out[o["name"]] = [[buf[r * cols + c] for c in range(cols)] for r in range(rows)]
+    for o, buf in zip(spec.outputs, buffers):
+        if o.shape:
+            rows, cols = o.shape
+            out[o.name] = [[buf[r * cols + c] for c in range(cols)] for r in range(rows)]
         else:
-            out[o["name"]] = buf[0]
+            out[o.name] = buf[0]
     return out
 
 
-def call_c(model: str, spec: dict, values: dict, real: str = "double") -> dict:
+def call_c(model: str, spec: Function, values: dict, real: str = "double") -> dict:
     """Outputs (flattened) of the generated C compiled for the scalar type ``real``
     (:data:`REALS`); bad input raises as :func:`call` does."""
     return _flatten(spec, _c_call(model, spec, values, real))
 
 
-def _size(output: dict) -> int:
-    size = 1
-    for s in output["shape"]:
-        size *= s
-    return size
-
-
-def _casadi_arguments(model: str, spec: dict, values: dict) -> dict:
+def _casadi_arguments(model: str, spec: Function, values: dict) -> dict:
     """The CasADi inputs of a function: its inputs, and for an exact crossing (an implicit
     function) the guess of the crossing frequency from the Python backend."""
-    arguments = {i["name"]: values[i["name"]] for i in spec["inputs"]}
-    guess = spec.get("crossing", {}).get("casadi_guess")
+    arguments = {i.name: values[i.name] for i in spec.inputs}
+    guess = spec.crossing.casadi_guess if spec.crossing is not None else None
     if guess:
-        start = _python_call(model, spec, arguments)[guess["from"]]
+        start = _python_call(model, spec, arguments)[guess.from_]
         if not (start > 0 and start < float("inf")):
-            raise ValueError(f"{spec['name']}: no crossing here ({guess['from']} = {start}), "
+            raise ValueError(f"{spec.name}: no crossing here ({guess.from_} = {start}), "
                              "so the implicit function is not defined")
-        arguments[guess["input"]] = start
+        arguments[guess.input] = start
     return arguments
 
 
-def _casadi_call(model: str, spec: dict, values: dict) -> dict:
-    fn = _casadi_functions(model)[spec["name"]]
+def _casadi_call(model: str, spec: Function, values: dict) -> dict:
+    fn = _casadi_functions(model)[spec.name]
     res = fn(**_casadi_arguments(model, spec, values))
-    return {o["name"]: (res[o["name"]].full().tolist() if o["shape"] else float(res[o["name"]]))
-            for o in spec["outputs"]}
+    return {o.name: (res[o.name].full().tolist() if o.shape else float(res[o.name])) for o in spec.outputs}
 
 
-def _python_call(model: str, spec: dict, values: dict) -> dict:
+def _python_call(model: str, spec: Function, values: dict) -> dict:
     module = _module("python", model)
     try:
-        return getattr(module, spec["name"])(**values)
+        return getattr(module, spec.name)(**values)
     except getattr(module, "Undecided", ()) as error:
         raise Undecided(str(error)) from None
     except (ArithmeticError, ValueError) as error:
         if isinstance(error, ValueError) and "math domain error" not in str(error):
             raise
         at = ", ".join(f"{k}={v!r}" for k, v in values.items())
-        raise ValueError(f"{spec['name']}: numeric failure ({error}) at {at}") from None
+        raise ValueError(f"{spec.name}: numeric failure ({error}) at {at}") from None
 
 
-CALLERS = {"python": _python_call, "c": _c_call, "casadi": _casadi_call}
-"""How the run time calls a generated function of each backend (the backends the
-build layer renders, :data:`derive.codegen.backends.BACKENDS`)."""
-BACKENDS = tuple(CALLERS)
+CALLERS = {"c": _c_call, "python": _python_call, "casadi": _casadi_call}
+"""How the run time calls a generated function of each backend (every backend of
+:data:`derive.manifest.BACKENDS`, which the build layer renders)."""
 
 
-def call(model: str, spec: dict, backend: str, values: dict, flatten: bool = True) -> dict:
+def call(model: str, spec: Function, backend: str, values: dict, flatten: bool = True) -> dict:
     """Outputs of one generated function in one backend."""
     out = CALLERS[backend](model, spec, values)
     return _flatten(spec, out) if flatten else out
 
 
-def call_many(model: str, spec: dict, backend: str, columns: dict) -> dict[str, np.ndarray]:
+def call_many(model: str, spec: Function, backend: str, columns: dict) -> dict[str, np.ndarray]:
     """Outputs of one generated function at many points: ``columns`` maps every
     input to a 1-d array (all of one length); each output comes back as an array of
     shape (points, *shape). C: one call per point on declared argument types and
     reused buffers; Python: one call per point; CasADi: one call of
     ``Function.map`` over all points. Bad input raises as :func:`call` does."""
-    names = [i["name"] for i in spec["inputs"]]
+    names = spec.input_names
     args = [np.asarray(columns[name], dtype=float).ravel() for name in names]
     points = args[0].size if args else 1
-    shapes = [tuple(o["shape"]) for o in spec["outputs"]]
-    result = {o["name"]: np.empty((points,) + shape) for o, shape in zip(spec["outputs"], shapes)}
+    shapes = [o.shape for o in spec.outputs]
+    result = {o.name: np.empty((points,) + shape) for o, shape in zip(spec.outputs, shapes)}
     if backend == "c":
-        fn = _c_function(model, spec["backends"]["c"], len(names), len(spec["outputs"]), True)
-        flat = [np.empty((points, max(1, _size(o)))) for o in spec["outputs"]]
+        fn = _c_function(model, spec.backends["c"], len(names), len(spec.outputs), True)
+        flat = [np.empty((points, max(1, o.size))) for o in spec.outputs]
         bases = [a.ctypes.data for a in flat]
         strides = [a.strides[0] for a in flat]
         rows = np.stack(args, axis=1).tolist() if args else [[]] * points
@@ -283,32 +274,32 @@ def call_many(model: str, spec: dict, backend: str, columns: dict) -> dict[str, 
             status = fn(*row, *[b + k * st for b, st in zip(bases, strides)])
             if status:
                 _c_status(spec, status)
-        for o, shape, a in zip(spec["outputs"], shapes, flat):
-            result[o["name"]] = a[:, :max(1, _size(o))].reshape((points,) + shape)
+        for o, shape, a in zip(spec.outputs, shapes, flat):
+            result[o.name] = a[:, :max(1, o.size)].reshape((points,) + shape)
     elif backend == "casadi":
-        fn = _casadi_functions(model)[spec["name"]].map(points)
+        fn = _casadi_functions(model)[spec.name].map(points)
         out = fn(**{name: np.asarray(a)[None, :] for name, a in zip(names, args)})
-        for o, shape in zip(spec["outputs"], shapes):
-            value = np.asarray(out[o["name"]].full())
+        for o, shape in zip(spec.outputs, shapes):
+            value = np.asarray(out[o.name].full())
             rows, cols = shape if shape else (1, 1)
-            result[o["name"]][:] = value.reshape(rows, points, cols).transpose(1, 0, 2).reshape((points,) + shape)
+            result[o.name][:] = value.reshape(rows, points, cols).transpose(1, 0, 2).reshape((points,) + shape)
     else:
-        fn = getattr(_module("python", model), spec["name"])
+        fn = getattr(_module("python", model), spec.name)
         for k in range(points):
             out = fn(**{name: float(a[k]) for name, a in zip(names, args)})
-            for o in spec["outputs"]:
-                result[o["name"]][k] = out[o["name"]]
+            for o in spec.outputs:
+                result[o.name][k] = out[o.name]
     return result
 
 
-def sensitivities(model: str, spec: dict, values: dict) -> dict[str, float]:
+def sensitivities(model: str, spec: Function, values: dict) -> dict[str, float]:
     """d<output>_d<input> for every scalar output and input, by CasADi's AD."""
-    fn = _module("casadi", model).sensitivities(spec["name"])
+    fn = _module("casadi", model).sensitivities(spec.name)
     res = fn(**_casadi_arguments(model, spec, values))
-    guess = spec.get("crossing", {}).get("casadi_guess")
+    guess = spec.crossing.casadi_guess if spec.crossing is not None else None
     result = {}
     for name in fn.name_out():
-        if guess and name.endswith(f"_d{guess['input']}"):
+        if guess and name.endswith(f"_d{guess.input}"):
             continue
         value = res[name].full()
         if value.size == 1:

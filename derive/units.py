@@ -17,10 +17,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from . import runtime
+from .manifest import Function, Model, Scaling
 
 
-def _model(model: str) -> dict:
-    return runtime.manifest()["models"][model]
+def _model(model: str) -> Model:
+    return runtime.manifest().models[model]
 
 
 @dataclass(frozen=True)
@@ -55,10 +56,10 @@ class Call:
         return {**self.fixed, **{k: v for k, v in made.items() if k in self.names}}
 
 
-def _scaling(model: str) -> tuple[dict, dict] | None:
+def _scaling(model: str) -> tuple[Scaling, Function] | None:
     """The scaling entry of the model and the spec of its function, or None."""
-    scaling = _model(model).get("scaling")
-    return (scaling, _model(model)["functions"][scaling["function"]]) if scaling else None
+    scaling = _model(model).scaling
+    return (scaling, _model(model).functions[scaling.function]) if scaling else None
 
 
 def _scaled(model: str, dimensional: dict) -> dict:
@@ -69,7 +70,7 @@ def _scaled(model: str, dimensional: dict) -> dict:
 def scaling_inputs(model: str) -> set[str]:
     """The dimensional parameters of the model's scaling function (empty if it has none)."""
     found = _scaling(model)
-    return {i["name"] for i in found[1]["inputs"]} if found else set()
+    return set(found[1].input_names) if found else set()
 
 
 def is_dimensional(model: str, names, params: dict, sweep: str | None = None) -> bool:
@@ -87,11 +88,11 @@ def prepare(model: str, names, params: dict, check, sweep: str | None = None) ->
     if not is_dimensional(model, names, params, sweep):
         return Call(model, names, dict(params), sweep=sweep, target=sweep)
     scaling, spec = _scaling(model)
-    made = {o["name"] for o in spec["outputs"]}
-    inputs = {i["name"]: i for i in spec["inputs"]}
+    made = {o.name for o in spec.outputs}
+    inputs = {i.name: i for i in spec.inputs}
     mixed = sorted(set(params) & made & set(names))
     if mixed:
-        raise ValueError(f"parameter {', '.join(mixed)} is made by {scaling['function']} from the dimensional "
+        raise ValueError(f"parameter {', '.join(mixed)} is made by {scaling.function} from the dimensional "
                          f"parameters given: give either {', '.join(mixed)} or the dimensional ones "
                          f"({', '.join(inputs)})")
     own = {k: v for k, v in params.items() if k not in inputs}
@@ -100,11 +101,11 @@ def prepare(model: str, names, params: dict, check, sweep: str | None = None) ->
     if sweep in inputs:
         # a dimensional sweep: placeholder 1 for the checks; linear pairs go by their factor
         given[sweep] = 1.0
-        target = scaling["linear"].get(sweep)
+        target = scaling.linear.get(sweep)
     elif sweep in made:
-        partner = {v: k for k, v in scaling["linear"].items()}.get(sweep)
+        partner = {v: k for k, v in scaling.linear.items()}.get(sweep)
         if partner is None or partner in params:
-            raise ValueError(f"parameter {sweep} is made by {scaling['function']} from the dimensional parameters: "
+            raise ValueError(f"parameter {sweep} is made by {scaling.function} from the dimensional parameters: "
                              f"sweep {partner or 'a dimensional parameter'} instead")
         given[partner] = 0.0
     dimensional = check(spec, given)
@@ -112,8 +113,8 @@ def prepare(model: str, names, params: dict, check, sweep: str | None = None) ->
     if sweep in inputs:
         factor = values[target] if target else None
     rate = None
-    if scaling.get("time"):
-        dim_t, dimless_t = scaling["time"]
+    if scaling.time:
+        dim_t, dimless_t = scaling.time
         rate = _scaled(model, {**dimensional, dim_t: 1.0})[dimless_t]
     if sweep in inputs:
         dimensional.pop(sweep)
@@ -123,4 +124,4 @@ def prepare(model: str, names, params: dict, check, sweep: str | None = None) ->
 
 def unit(model: str, name: str) -> str:
     """The unit of a parameter of the model."""
-    return _model(model)["parameters"][name]["unit"]
+    return _model(model).parameters[name].unit

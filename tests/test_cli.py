@@ -124,9 +124,9 @@ def _central_difference(function: str, output: str, point: dict, name: str) -> f
 def test_sensitivities_match_finite_differences(function, point):
     pairs = [f"{k}={v!r}" for k, v in point.items()]
     out = _json(forcestab("eval", MODEL, function, *pairs, "--backend", "casadi", "--sensitivities", "--json"))
-    spec = api.describe(MODEL)["functions"][function]
-    outputs = [o["name"] for o in spec["outputs"]]
-    inputs = [i["name"] for i in spec["inputs"]]
+    spec = api.describe(MODEL).functions[function]
+    outputs = [o.name for o in spec.outputs]
+    inputs = [i.name for i in spec.inputs]
     assert set(out) == set(outputs) | {f"d{o}_d{i}" for o in outputs for i in inputs}
     values = api.evaluate(MODEL, function, backend="python", **point)
     for o in outputs:

@@ -82,15 +82,15 @@ def method_verdict(method, point):
     """The verdict of one polynomial or matrix method at ``point`` (its generated function and
     :func:`derive.decide.decide`), None where undecided or outside the accurate domain; unlike
     api.stability it does not also compute the exact answer an approximation is measured against."""
-    entry = runtime.manifest()["models"][MODEL]
-    m = decide.resolve(MODEL, entry["stability"], method)
-    spec = entry["functions"][m["function"]]
-    values = {i["name"]: point[i["name"]] for i in spec["inputs"]}
+    entry = runtime.manifest().models[MODEL]
+    m = decide.resolve(MODEL, entry.stability, method)
+    spec = entry.functions[m.function]
+    values = {i.name: point[i.name] for i in spec.inputs}
     try:
         out = runtime.call(MODEL, spec, "python", values, flatten=False)
     except ValueError:
         return None
-    return decide.decide(m, [out[o["name"]] for o in spec["outputs"]], values, spec["accuracy"]["rtol"]).stable
+    return decide.decide(m, [out[o.name] for o in spec.outputs], values, spec.accuracy.rtol).stable
 
 
 def physics_stable(point):
@@ -477,9 +477,8 @@ def test_dsubdivision_curves_are_roots_of_the_exact_characteristic_function(fact
     found = 0
     for point in random_points(60, seed=18):
         omega = log_uniform(rng, 1e-2, 1e2)
-        inputs = api.describe(MODEL)["functions"][f"dsubdivision_{factor}"]["inputs"]
-        out = api.evaluate(MODEL, f"dsubdivision_{factor}", **{i["name"]: point.get(i["name"], omega)
-                                                                for i in inputs})
+        inputs = api.describe(MODEL).functions[f"dsubdivision_{factor}"].inputs
+        out = api.evaluate(MODEL, f"dsubdivision_{factor}", **{i.name: point.get(i.name, omega) for i in inputs})
         s, tau = out[f"s_{branch}"], out[f"tau0_{branch}"]
         if not (math.isfinite(s) and point["mu"] > 1e-2):
             continue

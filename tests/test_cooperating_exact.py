@@ -10,7 +10,7 @@ import pytest
 
 from derive import api, gain_delay, runtime, spectral
 
-FUNCTIONS = runtime.manifest()["models"]["cooperating"]["functions"]
+FUNCTIONS = runtime.manifest().models["cooperating"].functions
 
 
 def _log_uniform(rng, lo, hi):

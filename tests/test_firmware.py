@@ -274,13 +274,13 @@ def test_float_build_refuses_outside_its_narrower_accurate_domain():
     """Where a function declares a narrower float domain (Accuracy.float_ranges), the float
     C refuses with the status of that condition, which the double C accepts."""
     from derive import runtime
-    spec = MANIFEST["models"]["two_dof_sampled"]["functions"]["map_stable"]
-    condition = next(c for c in spec["accuracy"]["float_conditions"] if c["text"].endswith("P <= 10"))
+    spec = runtime.manifest().models["two_dof_sampled"].functions["map_stable"]
+    condition = next(c for c in spec.accuracy.float_conditions if c.text.endswith("P <= 10"))
     point = {**vp.valid("two_dof_sampled"), "P": 50.0}
-    values = {i["name"]: point[i["name"]] for i in spec["inputs"]}
+    values = {i.name: point[i.name] for i in spec.inputs}
     try:
         runtime.call_c("two_dof_sampled", spec, values, "double")
     except runtime.Undecided:
         pass
-    with pytest.raises(runtime.OutsideAccuracy, match=rf"-10 <= P <= 10 \(C status {condition['c_status']}\)"):
+    with pytest.raises(runtime.OutsideAccuracy, match=rf"-10 <= P <= 10 \(C status {condition.c_status}\)"):
         runtime.call_c("two_dof_sampled", spec, values, "float")

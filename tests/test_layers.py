@@ -96,16 +96,23 @@ def test_forcestab_eval_imports_no_sympy():
 
 
 def test_backends_of_the_build_layer_are_those_the_run_time_loads():
-    from derive import runtime
+    """Every backend the manifest names is a folder of the build layer that declares
+    that name, and the run time has a caller for each, and for no other."""
+    from derive import manifest, runtime
     from derive.codegen.backends import BACKENDS
-    assert set(BACKENDS) == set(runtime.BACKENDS)
+    assert tuple(BACKENDS) == manifest.BACKENDS
+    assert all(backend.name == name for name, backend in BACKENDS.items())
+    assert set(runtime.CALLERS) == set(manifest.BACKENDS)
 
 
-def test_declared_stability_kinds_are_those_the_registry_decides():
-    from derive import decide
+def test_stability_kinds_are_those_the_registry_decides():
+    """Every kind of :data:`derive.manifest.KINDS` has its decider and no other; the
+    declarations accept the declared ones; a derived kind approximates a declared one."""
+    from derive import decide, manifest
     from derive.symbolic import declarations
-    assert set(decide.DECLARED_KINDS) <= set(decide.DECIDERS)
-    assert declarations.STABILITY_KINDS == decide.DECLARED_KINDS
+    assert set(decide.DECIDERS) == set(manifest.KINDS)
+    assert declarations.STABILITY_KINDS == manifest.DECLARED_KINDS
+    assert all(manifest.KINDS[k.approximates].declared for k in manifest.KINDS.values() if not k.declared)
 
 
 def test_generated_python_domains_are_the_domain_table():

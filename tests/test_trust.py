@@ -102,8 +102,8 @@ OVERFLOW = dict(alpha=0.2, zeta=1.57, P=0.0, K=1000.0, R=1.0)
 
 
 def test_act_and_wait_refuses_outside_its_accurate_domain():
-    spec = api.describe("act_and_wait")["functions"]["stable"]
-    bound = next(c for c in spec["accuracy"]["conditions"] if "2 pi alpha K zeta" in c["text"])
+    spec = api.describe("act_and_wait").functions["stable"]
+    bound = next(c for c in spec.accuracy.conditions if "2 pi alpha K zeta" in c.text)
     with pytest.raises(ValueError, match="accurate domain.*2 pi alpha K zeta"):
         api.evaluate("act_and_wait", "stable", **OVERFLOW)
     with pytest.raises(ValueError, match="accurate domain"):
@@ -211,14 +211,14 @@ def test_stable_intervals_report_the_undecided_part():
 
 # Finite inputs inside each function's domain, with the largest values the domain admits:
 # the generated Python gives a result or a ValueError naming the condition, never a traceback.
-@pytest.mark.parametrize("model", sorted(runtime.manifest()["models"]))
+@pytest.mark.parametrize("model", sorted(runtime.manifest().models))
 def test_no_traceback_from_finite_input(model):
     module = runtime._module("python", model)
-    for name, spec in runtime.manifest()["models"][model]["functions"].items():
+    for name, spec in runtime.manifest().models[model].functions.items():
         for scale in (1e-300, 1e-30, 1.0, 1e30, 1e300):
             args = []
-            for i in spec["inputs"]:
-                value = 2.0 if i["domain"] == "positive_integer" else scale
+            for i in spec.inputs:
+                value = 2.0 if i.domain == "positive_integer" else scale
                 args.append(value)
             try:
                 getattr(module, name)(*args)

@@ -14,6 +14,7 @@ import pytest
 from conftest import ROOT
 
 from derive import api, cli, describe, plausible, progress, suggest
+from derive.manifest import Parameter
 from derive.plausible import PlausibilityWarning
 
 DRILL = dict(m1=2, k=8e3, b=0, JG=1.14e-6, r=0.057, j=350, Mp=0.0147, Mn=0.0049, phi_n=628, Un=27, M2=0.5)
@@ -44,16 +45,16 @@ def test_models_model_describes_parameters_methods_and_functions(model):
     code, out, _ = run("models", model)
     assert code == 0
     entry = api.describe(model)
-    for name, p in entry["parameters"].items():
+    for name, p in entry.parameters.items():
         line = next(l for l in out.splitlines() if l.split()[:1] == [name])
-        assert p["description"] in line
-        if p["unit"] != "1":
-            assert p["unit"] in line
-        if "default" in p:
-            assert f"{p['default']:g}" in line
-    for name in entry["stability"]:
+        assert p.description in line
+        if p.unit != "1":
+            assert p.unit in line
+        if p.default is not None:
+            assert f"{p.default:g}" in line
+    for name in entry.stability:
         assert f"  {name}: " in out
-    for name in entry["functions"]:
+    for name in entry.functions:
         assert f"  {name}(" in out
 
 
@@ -154,9 +155,10 @@ def test_the_command_line_prints_the_warning_on_stderr_and_goes_on():
 
 @pytest.mark.parametrize("value, warned", [(0.015, False), (0.0, False), (5.0, False), (5.1, True), (-1.0, False)])
 def test_implausible_is_a_factor_beyond_the_typical_range(value, warned):
-    entry = {"typical": [0.0, 0.5], "unit": "s", "description": "delay"}
+    entry = Parameter("T", "delay", "s", "positive", typical=(0.0, 0.5))
     assert bool(plausible.implausible("T", value, entry)) == warned
-    assert bool(plausible.implausible("k", 1.0, {"typical": [1e2, 1e8], "unit": "N/m"})) is True
+    stiffness = Parameter("k", "stiffness", "N/m", "positive", typical=(1e2, 1e8))
+    assert bool(plausible.implausible("k", 1.0, stiffness)) is True
 
 
 def test_a_closed_pipe_exits_quietly():

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from .. import codegen, models, progress, studies
+from .. import codegen, manifest, models, progress, studies
 from ..codegen.backends import BACKENDS
 from ..codegen.backends.c import firmware
 from ..domains import domain, number
@@ -25,42 +25,48 @@ def _dump(data) -> str:
     return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
 
-def _entry(model: str, fn, kind: str, backends, outputs, parameters) -> dict:
-    """The manifest entry of one function (or the shell of a search) in ``backends``:
-    its requirements (``constraints``) and the conditions of its accurate domain
-    (``accuracy``), each with the Python test and the C status, and where the float
-    build's domain is narrower every condition of it (``float_conditions``: text and C status)."""
+def _entry(model: str, fn, kind: str, backends, outputs, parameters, **parts) -> manifest.Function:
+    """The manifest entry of one function (or the shell of a search or crossing, whose
+    own part comes in ``parts``) in ``backends``: its requirements (``constraints``) and
+    the conditions of its accurate domain (``accuracy``), each with the Python test and
+    the C status, and where the float build's domain is narrower every condition of it
+    (``float_conditions``: text and C status)."""
     found = codegen.checks(fn, parameters)
     python = BACKENDS["python"].printer
-    conditions = lambda kind_: [{"text": c["text"], "python": python.doprint(c["relation"]),  # noqa: E731
-                                 "c_status": c["status"]} for c in found if c["kind"] == kind_ and c["text"]]
-    accuracy = ({"rtol": fn.accuracy.rtol, "statement": codegen.accuracy_text(fn), "conditions": conditions("accuracy"),
-                 **({"float_statement": codegen.float_domain_text(fn),
-                     "float_conditions": [{"text": c["float_text"], "c_status": c["status"]} for c in found
-                                          if c["kind"] == "accuracy" and c["float_text"]]}
-                    if fn.accuracy.float_ranges or fn.accuracy.float_bounds else {})}
-                if fn.accuracy is not None else None)
-    return {
-        "name": fn.name, "kind": kind, "equation": fn.equation, "description": fn.description,
-        **({"approximation": fn.approximation} if fn.approximation else {}),
-        "backends": {b: BACKENDS[b].function_symbol(model, fn.name) for b in backends},
-        "files": {b: (paths if len(paths := BACKENDS[b].paths(model)) > 1 else paths[0]) for b in backends},
-        "inputs": [{"name": n, "unit": parameters[n].unit, "description": parameters[n].description,
-                    "domain": fn.domains.get(n, parameters[n].domain),
-                    "domain_text": domain(fn.domains.get(n, parameters[n].domain)).text(n)}
-                   for n in fn.inputs],
-        "outputs": outputs,
-        "constraints": conditions("requirement"),
-        "accuracy": accuracy,
+
+    def conditions(kind_: str) -> tuple[manifest.Condition, ...]:
+        return tuple(manifest.Condition(c["text"], c["status"], python.doprint(c["relation"]))
+                     for c in found if c["kind"] == kind_ and c["text"])
+
+    accuracy = None
+    if fn.accuracy is not None:
+        floats = bool(fn.accuracy.float_ranges or fn.accuracy.float_bounds)
+        accuracy = manifest.Accuracy(
+            fn.accuracy.rtol, codegen.accuracy_text(fn), conditions("accuracy"),
+            codegen.float_domain_text(fn) if floats else None,
+            tuple(manifest.Condition(c["float_text"], c["status"]) for c in found
+                  if c["kind"] == "accuracy" and c["float_text"]) if floats else None)
+    return manifest.Function(
+        name=fn.name, kind=kind, equation=fn.equation, description=fn.description,
+        approximation=fn.approximation or "",
+        backends={b: BACKENDS[b].function_symbol(model, fn.name) for b in backends},
+        files={b: (tuple(paths) if len(paths := BACKENDS[b].paths(model)) > 1 else paths[0]) for b in backends},
+        inputs=tuple(manifest.Input(n, parameters[n].unit, parameters[n].description,
+                                    fn.domains.get(n, parameters[n].domain),
+                                    domain(fn.domains.get(n, parameters[n].domain)).text(n))
+                     for n in fn.inputs),
+        outputs=tuple(outputs),
+        constraints=conditions("requirement"),
+        accuracy=accuracy,
         **({"verdict": fn.verdict, "undecided_status": "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"}
            if fn.verdict else {}),
-        **({"prepared": {"gain": fn.gain, **{part: f"{BACKENDS['c'].function_symbol(model, fn.name)}_{part}"
-                                             for part in ("prepare", "evaluate", "prepared")}}}
-           if getattr(fn, "gain", "") else {}),
-    }
+        prepared=(manifest.Prepared(fn.gain, *(f"{BACKENDS['c'].function_symbol(model, fn.name)}_{part}"
+                                               for part in ("prepare", "evaluate", "prepared")))
+                  if getattr(fn, "gain", "") else None),
+        **parts)
 
 
-def manifest_entry(derivation: Derivation) -> dict:
+def manifest_entry(derivation: Derivation) -> manifest.Model:
     """Manifest of one model: parameters, every function in every backend, stability methods."""
     spec = derivation.spec
     parameters = {p.name: p for p in spec.parameters}
@@ -69,51 +75,42 @@ def manifest_entry(derivation: Derivation) -> dict:
     functions = {}
     for fn in derivation.functions:
         functions[fn.name] = _entry(spec.name, fn, "function", every,
-                                    [{"name": o.name, "shape": list(o.shape), "unit": o.unit,
-                                      "description": o.description} for o in fn.outputs], parameters)
+                                    [manifest.Output(o.name, tuple(o.shape), o.unit, o.description)
+                                     for o in fn.outputs], parameters)
     for search in derivation.searches:
         test = derivation.function(search.test)
-        outputs = [{"name": o["name"], "shape": [], "unit": o["unit"], "description": o["description"]}
+        outputs = [manifest.Output(o["name"], (), o["unit"], o["description"])
                    for o in codegen.search_outputs(search, test, parameters[search.gain].unit)]
-        functions[search.name] = {
-            **_entry(spec.name, codegen.search_shell(search, test), "search", looping, outputs, parameters),
-            "search": {"test": search.test, "gain": search.gain, "lower": search.lower, "step": search.step,
-                       "expansions": search.expansions, "iterations": search.iterations,
-                       "unstable_status": "FORCESTAB_EUNSTABLE (-2) in C, ValueError in Python",
-                       "undecided_status": "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"},
-        }
+        functions[search.name] = _entry(
+            spec.name, codegen.search_shell(search, test), "search", looping, outputs, parameters,
+            search=manifest.Search(search.test, search.gain, search.lower, search.step, search.expansions,
+                                   search.iterations, "FORCESTAB_EUNSTABLE (-2) in C, ValueError in Python",
+                                   "FORCESTAB_EUNDECIDED (-3) in C, Undecided in Python"))
     forms = derivation.factors()
     form = forms[0] if len(forms) == 1 and not forms[0].lower else None
     for crossing in derivation.crossings:
         guess = codegen.crossing_guess(crossing, forms)
         backends = ("c", "python") + (("casadi",) if guess else ())
-        outputs = [{"name": o.name, "shape": [], "unit": o.unit, "description": o.description}
-                   for o in crossing.outputs]
-        functions[crossing.name] = {
-            **_entry(spec.name, codegen.crossing_shell(crossing), "crossing", backends, outputs, parameters),
-            "crossing": {"solve": crossing.solve, "edges": crossing.edges, "accuracy": crossing.accuracy,
-                         "method": codegen.crossing_method(crossing, forms),
-                         **({"casadi_guess": {"input": guess[0], "from": crossing.casadi_guess}} if guess else {})},
-        }
-    extra = {}
-    if form is not None:
-        extra["gain_delay"] = {"function": dsubdivision.FORM_FUNCTION, "gain": form.gain, "offset": float(form.offset),
-                               "delay": form.delay, "real": form.real}
-    if derivation.scaling is not None:
-        scaling = derivation.scaling
-        extra["scaling"] = {"function": scaling.function, "linear": dict(scaling.linear),
-                            **({"time": list(scaling.time)} if scaling.time else {})}
-    return {"paper": spec.paper, "title": spec.title,
-            "parameters": {p.name: {"description": p.description, "unit": p.unit, "domain": p.domain,
-                                    **({"default": p.default} if p.default is not None else {}),
-                                    **({"typical": [float(x) for x in p.typical]} if p.typical else {})}
-                           for p in spec.parameters},
-            "functions": functions,
-            "stability": {m.name: {"kind": m.kind, "function": m.function, "description": m.description,
-                                   "excluded_roots": m.excluded_roots, "delays": list(m.delays),
-                                   "period": m.period, **({"approximates": m.approximates} if m.approximates else {})}
-                          for m in derivation.stability},
-            **extra}
+        outputs = [manifest.Output(o.name, (), o.unit, o.description) for o in crossing.outputs]
+        functions[crossing.name] = _entry(
+            spec.name, codegen.crossing_shell(crossing), "crossing", backends, outputs, parameters,
+            crossing=manifest.Crossing(crossing.solve, manifest.Edges.from_json(crossing.edges), crossing.accuracy,
+                                       codegen.crossing_method(crossing, forms),
+                                       manifest.CasadiGuess(guess[0], crossing.casadi_guess) if guess else None))
+    scaling = derivation.scaling
+    return manifest.Model(
+        name=spec.name, paper=spec.paper, title=spec.title,
+        parameters={p.name: manifest.Parameter(p.name, p.description, p.unit, p.domain, p.default,
+                                               tuple(float(x) for x in p.typical) if p.typical else None)
+                    for p in spec.parameters},
+        functions=functions,
+        stability={m.name: manifest.Method(m.name, m.kind, m.function, m.description, m.excluded_roots,
+                                           tuple(m.delays), m.period, m.approximates or "")
+                   for m in derivation.stability},
+        gain_delay=(manifest.GainDelay(dsubdivision.FORM_FUNCTION, form.gain, float(form.offset), form.delay, form.real)
+                    if form is not None else None),
+        scaling=(manifest.Scaling(scaling.function, dict(scaling.linear), tuple(scaling.time) if scaling.time else None)
+                 if scaling is not None else None))
 
 
 def _latex(expr) -> str:
@@ -255,7 +252,7 @@ def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str,
             raise ValueError("certificate does not hold: " + "; ".join(failed))
         env = codegen.environment(templates)
         measured = reference.read_measured()
-        files, manifest, all_errata, views = {}, {"generated_by": HEADER, "models": {}}, [], []
+        files, models_, all_errata, views = {}, {}, [], []
         for name, _, study_ in sources:
             advance(f"{name}: study, code, figures")
             derivation = derivations[name]
@@ -263,7 +260,7 @@ def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str,
             files.update(codegen.render_model(derivation, env))
             for figure in study.figures:
                 files.update(figure_files(name, figure))
-            manifest["models"][name] = manifest_entry(derivation)
+            models_[name] = manifest_entry(derivation)
             entries = errata.errata(derivation)
             all_errata.extend(entries)
             views.append(report_view(derivation, study, entries, measured))
@@ -271,7 +268,7 @@ def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str,
         files.update(firmware.build_files(env, list(derivations)))
     finally:
         advance(None)
-    files["manifest.json"] = _dump(manifest)
+    files["manifest.json"] = _dump(manifest.Manifest(HEADER, models_).to_json())
     files["errata.json"] = _dump({"generated_by": HEADER, "verdicts": list(errata.VERDICTS),
                                   "factor_means": "printed = factor * derived", "entries": all_errata})
     env.filters["md"] = markdown_text

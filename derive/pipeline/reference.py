@@ -22,8 +22,10 @@ import mpmath
 import numpy as np
 import sympy as sp
 
+from .. import manifest
 from ..codegen import records
 from ..domains import domain
+from ..manifest import KINDS
 from ..symbolic.declarations import Derivation, Function
 from ..symbolic.scalar import double_values, real_values
 
@@ -148,7 +150,7 @@ def reference_roots(kind: str, values: list) -> list:
     """50-digit roots of a polynomial [c0, …, cn] (kinds ``hurwitz``, ``schur``) or
     eigenvalues of a square matrix given row-major (``eigenvalues``, ``map``)."""
     with mpmath.workdps(DIGITS):
-        if kind in ("hurwitz", "schur"):
+        if KINDS[kind].polynomial:
             coeffs = list(values)
             while coeffs and coeffs[0] == 0:
                 coeffs.pop(0)
@@ -175,8 +177,8 @@ def ambiguity(kind: str, values: list[float], joint: bool = True) -> float:
     ``eigenvalues``) σ_min(zI − A)/‖A‖_F; z on the unit circle (discrete) or the
     imaginary axis (continuous, ω over the scales of the roots)."""
     values = np.array([float(v) for v in values])
-    discrete = kind in ("schur", "map")
-    if kind in ("schur", "hurwitz"):
+    discrete = KINDS[kind].discrete
+    if KINDS[kind].polynomial:
         c = np.trim_zeros(values, "f")
         n = len(c) - 1
         weight = np.abs(c) if not joint else np.full(n + 1, np.abs(c).max())
@@ -221,7 +223,7 @@ def ambiguity(kind: str, values: list[float], joint: bool = True) -> float:
 def margin(kind: str, roots: list) -> float:
     """The reference's deciding quantity, negative where stable: ρ − 1 (discrete) or the
     largest Re λ over max(1, |λ|) (continuous)."""
-    if kind in ("schur", "map"):
+    if KINDS[kind].discrete:
         return float(max(abs(z) for z in roots) - 1)
     worst = max(roots, key=lambda z: mpmath.re(z))
     return float(mpmath.re(worst) / max(1, abs(worst)))
@@ -282,7 +284,8 @@ def read_measured() -> dict:
 
 # ---------------------------------------------------------------- differential runs
 
-BACKENDS = ("python", "c", "casadi")
+BACKENDS = ("python", *(b for b in manifest.BACKENDS if b != "python"))
+"""Every backend of :data:`derive.manifest.BACKENDS`, the Python first: the order of a differential run."""
 FLOAT = "c_float"
 """The generated C compiled with -DFORCESTAB_REAL=float: measured alone, at points rounded
 to float (:func:`run_function` with ``backends=(FLOAT,)``)."""
@@ -294,7 +297,7 @@ def _flat(value) -> list[float]:
     return [float(value)]
 
 
-def _call(model: str, spec: dict, backend: str, point: dict):
+def _call(model: str, spec: manifest.Function, backend: str, point: dict):
     """Outputs (flattened per output) of one backend, or None where it is undecided."""
     from .. import runtime
     from ..decide import Undecided
@@ -302,8 +305,8 @@ def _call(model: str, spec: dict, backend: str, point: dict):
         if backend == FLOAT:
             flat = runtime.call_c(model, spec, point, "float")
             out, values = {}, iter(flat.values())
-            for o in spec["outputs"]:
-                out[o["name"]] = [next(values) for _ in range(max(1, math.prod(o["shape"])))]
+            for o in spec.outputs:
+                out[o.name] = [next(values) for _ in range(o.size)]
             return out
         out = runtime.call(model, spec, backend, point, flatten=False)
     except Undecided:
@@ -325,8 +328,8 @@ def _real(backends) -> str:
     return "float" if FLOAT in backends else "double"
 
 
-def _has(spec: dict, backend: str) -> bool:
-    return (backend == FLOAT and "c" in spec["backends"]) or backend in spec["backends"]
+def _has(spec: manifest.Function, backend: str) -> bool:
+    return (backend == FLOAT and "c" in spec.backends) or backend in spec.backends
 
 
 def _polynomial_method(derivation: Derivation, fn: Function):
@@ -334,7 +337,7 @@ def _polynomial_method(derivation: Derivation, fn: Function):
     of ``fn``, as (kind, function), or None."""
     for m in derivation.stability:
         poly = derivation.function(m.function)
-        if m.kind in ("schur", "hurwitz") and poly.inputs == fn.inputs:
+        if KINDS[m.kind].polynomial and poly.inputs == fn.inputs:
             return m.kind, poly
     return None
 
@@ -344,7 +347,7 @@ def _matrix_method(derivation: Derivation, fn: Function):
     inputs of the verdict function ``fn``: its kind and function."""
     for m in derivation.stability:
         matrix = derivation.function(m.function)
-        if m.kind in ("map", "eigenvalues") and matrix.inputs == fn.inputs:
+        if KINDS[m.kind].data == manifest.MATRIX and matrix.inputs == fn.inputs:
             return m.kind, matrix
     raise ValueError(f"{fn.name}: no matrix method with the same inputs to refer its verdict to")
 
@@ -359,7 +362,7 @@ class Truth:
     formula under test."""
 
     def __init__(self, derivation: Derivation, kind: str, data: Function):
-        polynomial = kind in ("schur", "hurwitz")
+        polynomial = KINDS[kind].polynomial
         source = (kind, data) if polynomial else _polynomial_method(derivation, data) or _matrix_method(derivation, data)
         self.kind, self.ref = source[0], Reference(derivation, source[1])
         self.data_kind, self.joint = kind, data.accuracy.joint
@@ -386,7 +389,7 @@ def run_function(derivation: Derivation, fn: Function, points: int, seed: int,
     """The differential comparison of one generated function in each backend."""
     from .. import runtime
     model = derivation.spec.name
-    spec = runtime.manifest()["models"][model]["functions"][fn.name]
+    spec = runtime.manifest().models[model].functions[fn.name]
     figures = {b: Figures(fn.name, b) for b in backends if _has(spec, b)}
     sample_points = _rounded(sample(derivation, fn, points, seed, _real(backends)), backends)
     if fn.verdict:
@@ -436,12 +439,12 @@ def run_method(derivation: Derivation, method, points: int, seed: int) -> Figure
     """The run-time decider of a polynomial or matrix method (:mod:`derive.decide`) on the
     generated Python outputs against 50-digit roots or eigenvalues."""
     from .. import decide, runtime
-    if method.kind not in ("hurwitz", "schur", "eigenvalues", "map"):
+    if KINDS[method.kind].data not in (manifest.POLYNOMIAL, manifest.MATRIX):
         return None
     model = derivation.spec.name
     fn = derivation.function(method.function)
-    spec = runtime.manifest()["models"][model]["functions"][fn.name]
-    entry = {"kind": method.kind, "delays": [], "name": method.name}
+    spec = runtime.manifest().models[model].functions[fn.name]
+    entry = runtime.manifest().models[model].stability[method.name]
     truth = Truth(derivation, method.kind, fn)
     fig = Figures(f"method {method.name}", "decide")
     for point in sample(derivation, fn, points, seed):
@@ -449,7 +452,7 @@ def run_method(derivation: Derivation, method, points: int, seed: int) -> Figure
         if reference is None:
             continue
         out = runtime.call(model, spec, "python", point, flatten=False)
-        found = decide.decide(entry, [out[o["name"]] for o in spec["outputs"]], point, fn.accuracy.rtol)
+        found = decide.decide(entry, [out[o.name] for o in spec.outputs], point, fn.accuracy.rtol)
         fig.points += 1
         if found.stable is None:
             fig.undecided += 1
@@ -469,7 +472,7 @@ def run_search(derivation: Derivation, search, points: int, seed: int, backends=
     from ..decide import Undecided
     model = derivation.spec.name
     test = derivation.function(search.test)
-    spec = runtime.manifest()["models"][model]["functions"][search.name]
+    spec = runtime.manifest().models[model].functions[search.name]
     kind, data = _polynomial_method(derivation, test) or _matrix_method(derivation, test)
     truth = Truth(derivation, kind, data)
     shell = [n for n in test.inputs if n != search.gain]

@@ -12,8 +12,8 @@ from dataclasses import dataclass, field, replace
 import sympy as sp
 
 from .. import gain_delay, search
-from ..decide import DECLARED_KINDS, DISCRETE_KINDS
 from ..domains import DOMAINS, Range, check_value, domain
+from ..manifest import DECLARED_KINDS, KINDS
 
 
 @dataclass(frozen=True)
@@ -269,14 +269,14 @@ class StabilityMethod:
     def __post_init__(self):
         if self.kind not in STABILITY_KINDS:
             raise ValueError(f"stability kind of {self.name} must be one of {sorted(STABILITY_KINDS)}")
-        if (self.kind == "delay") != bool(self.delays):
+        if KINDS[self.kind].delayed != bool(self.delays):
             raise ValueError(f"stability method {self.name}: delays go with kind 'delay' and only with it")
         if self.period and not self.discrete:
             raise ValueError(f"stability method {self.name}: a period goes with a discrete kind only")
 
     @property
     def discrete(self) -> bool:
-        return self.kind in DISCRETE_KINDS
+        return KINDS[self.kind].discrete
 
 
 @dataclass(frozen=True)
