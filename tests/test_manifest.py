@@ -1,6 +1,6 @@
 """The typed manifest (:mod:`derive.manifest`): it reads and writes the checked-in
-``generated/manifest.json`` byte for byte, and no module of the package reads a
-manifest object by its old JSON keys (``spec["inputs"]``, ``m.get("approximates")``,
+``generated/manifest.json`` byte for byte, and no module of the package (nor a test)
+reads a manifest object by its old JSON keys (``spec["inputs"]``, ``m.get("approximates")``,
 ``"search" in spec``): an AST scan follows manifest objects from where they come from
 (a parameter or variable annotated with a manifest class, a call of a function
 annotated to return one) through assignments, loops, attributes and subscripts."""
@@ -9,6 +9,7 @@ from __future__ import annotations
 import ast
 import dataclasses
 import json
+import operator
 import re
 
 import pytest
@@ -19,12 +20,17 @@ from derive.manifest import Manifest
 
 PACKAGE = ROOT / "derive"
 TEXT = (ROOT / "generated" / "manifest.json").read_text(encoding="utf-8")
-CLASSES = sorted(name for name, value in vars(manifest).items() if isinstance(value, type)
-                 and dataclasses.is_dataclass(value) and value.__module__ == manifest.__name__ and name != "StabilityKind")
+CLASSES = sorted(name for name, value in vars(manifest).items()
+                 if isinstance(value, type) and dataclasses.is_dataclass(value)
+                 and value.__module__ == manifest.__name__ and name != "StabilityKind")
 """The classes of manifest objects."""
 MAPPINGS = {f.name for name in CLASSES for f in dataclasses.fields(getattr(manifest, name))
             if f.type.startswith("dict[")}
 """Fields that map names to entries (models, functions, parameters, backends, …): their keys are data."""
+
+
+PASSING = {"next", "iter", "list", "tuple", "sorted", "reversed", "min", "max", "dict"}
+"""Built-ins whose result holds what their argument holds (``next(c for c in spec.constraints ...)``)."""
 
 
 def _keys(data, mapping: bool = False) -> set[str]:
@@ -57,7 +63,7 @@ def test_the_run_time_manifest_is_typed():
         for fn in entry.functions.values():
             assert isinstance(fn, manifest.Function) and all(isinstance(i, manifest.Input) for i in fn.inputs)
         with pytest.raises(TypeError):
-            entry["functions"]  # noqa: B018 - a manifest object is no dict
+            operator.getitem(entry, "functions")  # a manifest object is no dict
 
 
 def _names(node) -> set[str]:
@@ -81,8 +87,9 @@ def _manifest_classes(tree) -> set[str]:
 
 
 def _modules() -> dict[str, ast.Module]:
+    """Every module of the package and of the tests, by path."""
     return {str(path.relative_to(ROOT)): ast.parse(path.read_text(encoding="utf-8"))
-            for path in sorted(PACKAGE.rglob("*.py"))}
+            for path in [*sorted(PACKAGE.rglob("*.py")), *sorted((ROOT / "tests").glob("*.py"))]}
 
 
 def _sources(modules: dict[str, ast.Module]) -> set[str]:
@@ -110,9 +117,14 @@ class _Reads(ast.NodeVisitor):
         if isinstance(node, ast.Call):
             func = node.func
             name = func.id if isinstance(func, ast.Name) else func.attr if isinstance(func, ast.Attribute) else ""
-            return name in self.sources or (isinstance(func, ast.Attribute) and self.manifest_object(func.value))
+            return name in self.sources or (isinstance(func, ast.Attribute) and self.manifest_object(func.value)) \
+                or (isinstance(func, ast.Name) and func.id in PASSING and any(map(self.manifest_object, node.args)))
         if isinstance(node, (ast.BoolOp, ast.Tuple, ast.List)):
             return any(self.manifest_object(v) for v in getattr(node, "values", None) or node.elts)
+        if isinstance(node, (ast.GeneratorExp, ast.ListComp, ast.SetComp)):  # (c for c in spec.constraints if …)
+            return isinstance(node.elt, ast.Name) and any(
+                isinstance(g.target, ast.Name) and g.target.id == node.elt.id and self.manifest_object(g.iter)
+                for g in node.generators)
         if isinstance(node, ast.IfExp):
             return self.manifest_object(node.body) or self.manifest_object(node.orelse)
         return False
@@ -202,7 +214,7 @@ def _reads(tree, sources: set[str]) -> list[tuple[int, str]]:
     return visitor.found
 
 
-def test_no_module_reads_a_manifest_object_by_its_old_json_keys():
+def test_no_module_or_test_reads_a_manifest_object_by_its_old_json_keys():
     modules = _modules()
     sources = _sources(modules)
     wrong = [f"{path}:{line}: {text}" for path, tree in modules.items() for line, text in _reads(tree, sources)]
@@ -223,8 +235,9 @@ def reads(spec: Function, other: dict):
     entry = _model("drill")
     for fn in entry.functions.values():
         fn["kind"]
-    other["kind"], spec.backends["c"]
+    first = next(c for c in spec.constraints)
+    first["text"], other["kind"], spec.backends["c"]
 '''
     tree = ast.parse(code)
     found = [text for _, text in _reads(tree, _sources({"snippet": tree}))]
-    assert found == ["i['name']", "'search' in spec", "spec.get('accuracy')", "fn['kind']"]
+    assert found == ["i['name']", "'search' in spec", "spec.get('accuracy')", "fn['kind']", "first['text']"]

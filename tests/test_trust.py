@@ -113,7 +113,7 @@ def test_act_and_wait_refuses_outside_its_accurate_domain():
     fn.restype = ctypes.c_int
     fn.argtypes = [ctypes.c_double] * 5 + [ctypes.POINTER(ctypes.c_double)]
     out = ctypes.c_double(0.0)
-    assert fn(*OVERFLOW.values(), ctypes.byref(out)) == bound["c_status"]
+    assert fn(*OVERFLOW.values(), ctypes.byref(out)) == bound.c_status
     assert math.isnan(out.value)
     search = lib.forcestab_act_and_wait_max_stable_P
     search.restype = ctypes.c_int
