@@ -29,6 +29,7 @@ from .arguments import _inputs
 from .decide import Undecided
 from .errors import SWEEPS, MissingParameter, NotAnInput, Requirement, _phrased
 from .lookup import _function, _model, models
+from .manifest import BACKENDS
 from .results import CriticalGain, DelayMargin, Stability, StableIntervals
 from .sweeps import CONFIRM, CRITICAL_POLICY, EDGE_BAND, INTERVAL_POLICY
 
@@ -81,10 +82,10 @@ def evaluate(model: str, function: str, /, *, backend: str = "python", sensitivi
     2.7738
     """
     spec = _function(model, function)
-    if backend not in runtime.BACKENDS:
-        raise ValueError(f"unknown backend {backend!r}; known: {', '.join(runtime.BACKENDS)}")
-    if backend not in spec["backends"]:
-        raise ValueError(f"{function} has no {backend} backend; it has: {', '.join(spec['backends'])}")
+    if backend not in BACKENDS:
+        raise ValueError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
+    if backend not in spec.backends:
+        raise ValueError(f"{function} has no {backend} backend; it has: {', '.join(spec.backends)}")
     if sensitivities and backend != "casadi":
         raise ValueError("sensitivities need backend casadi")
     values = _inputs(model, spec, params)

@@ -50,8 +50,8 @@ def _phrased(fn):
     @functools.wraps(fn)
     def call(model, *args, **kwargs):
         params = {k: v for k, v in kwargs.items() if k not in ("method", "backend", "sensitivities", "samples")}
-        if isinstance(model, str) and model in runtime.manifest()["models"]:
-            parameters = _model(model)["parameters"]
+        if isinstance(model, str) and model in runtime.manifest().models:
+            parameters = _model(model).parameters
             if fn.__name__ == "stable_intervals" and len(args) >= 3:
                 params = {**params, args[0]: args[2]} if args[0] not in params else params
             plausible.check(parameters, params)
@@ -68,13 +68,13 @@ def _rephrase(error: ValueError, command: str, model: str, args: tuple, kwargs: 
     where = f"{command} {model}" + (f" {args[0]}" if args and command != "stability" else "")
     if command != "eval":
         try:
-            where += f" (method {_method(model, kwargs.get('method'))['name']})"
+            where += f" (method {_method(model, kwargs.get('method')).name})"
         except ValueError:
             pass
     if isinstance(error, Requirement):
         return f"{where}: the parameters must satisfy {error.text}"
-    scaling = _model(model).get("scaling")
-    physical = scaling is not None and error.function == scaling["function"] and command != "eval"
+    scaling = _model(model).scaling
+    physical = scaling is not None and error.function == scaling.function and command != "eval"
     needs = [n for n in error.needs if n != sweep]
     text = f"in physical units it needs {', '.join(needs)}" if physical else f"it needs {', '.join(needs) or 'nothing'}"
     if not physical and scaling is not None and command != "eval":

@@ -4,6 +4,7 @@ nearest, :mod:`derive.suggest`)."""
 from __future__ import annotations
 
 from . import decide, runtime, suggest
+from .manifest import Function, Method, Model
 
 
 def models() -> list[str]:
@@ -16,28 +17,28 @@ def models() -> list[str]:
     >>> "drill" in api.models()
     True
     """
-    return sorted(runtime.manifest()["models"])
+    return sorted(runtime.manifest().models)
 
 
-def _model(model: str) -> dict:
-    entries = runtime.manifest()["models"]
+def _model(model: str) -> Model:
+    entries = runtime.manifest().models
     if model not in entries:
         raise ValueError(suggest.unknown("model", model, sorted(entries)))
     return entries[model]
 
 
-def _function(model: str, function: str) -> dict:
-    functions = _model(model)["functions"]
+def _function(model: str, function: str) -> Function:
+    functions = _model(model).functions
     if function not in functions:
         raise ValueError(suggest.unknown("function", function, functions, f" of model {model}"))
     return functions[function]
 
 
-def _method(model: str, method: str | None) -> dict:
+def _method(model: str, method: str | None) -> Method:
     """A stability method of the model (``None``: the first exact one it declares, i.e.
     the first that ``approximates`` nothing), or ``padeMN`` (digits m <= n) realized
     numerically from its exact delay method."""
-    methods = _model(model)["stability"]
+    methods = _model(model).stability
     if method is None:
-        method = next((name for name, m in methods.items() if not m.get("approximates")), None)
+        method = next((name for name, m in methods.items() if not m.approximates), None)
     return decide.resolve(model, methods, method)

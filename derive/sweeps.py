@@ -12,12 +12,13 @@ import operator
 
 import numpy as np
 
-from . import boundaries, classify, decide, gain_delay, progress, runtime, search, suggest, trust, units
+from . import boundaries, classify, gain_delay, progress, runtime, search, suggest, trust, units
 from .arguments import _call, _checked, _method_spec
 from .decide import Undecided
 from .domains import check_value
 from .errors import _phrased
 from .lookup import _function, _method, _model
+from .manifest import Function, Method
 from .verdicts import _root_rate, _roots
 
 INTERVAL_POLICY = search.Policy(rtol=5e-10)
@@ -33,23 +34,23 @@ def _sweep(model: str, gain: str, method: str | None, params: dict):
     ValueError if the method has no such parameter or ``params`` gives it a value."""
     m = _method(model, method)
     spec = _method_spec(model, m)
-    names = [i["name"] for i in spec["inputs"]]
+    names = spec.input_names
     scaled = units.scaling_inputs(model)
     if gain not in names and gain not in scaled:
-        raise ValueError(f"unknown gain {gain!r} for method {m['name']}{suggest.hint(gain, [*names, *scaled])}; "
+        raise ValueError(f"unknown gain {gain!r} for method {m.name}{suggest.hint(gain, [*names, *scaled])}; "
                          f"parameters: {', '.join(names)}"
                          + (f" or the dimensional {', '.join(sorted(scaled))}" if scaled else ""))
     if gain in params:
         raise ValueError(f"parameter {gain} is the gain: do not give it a value")
     call = _call(model, spec, params, sweep=gain)
     if call.dimensional is not None and gain in scaled:
-        domain = _model(model)["parameters"][gain]["domain"]
+        domain = _model(model).parameters[gain].domain
     else:
-        domain = next(i["domain"] for i in spec["inputs"] if i["name"] == gain)
+        domain = next(i.domain for i in spec.inputs if i.name == gain)
     return m, spec, call, domain
 
 
-def _verdict(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str):
+def _verdict(model: str, m: Method, spec: Function, call: units.Call, gain: str, domain: str):
     """``roots(g)``: roots and details of ``m`` with the swept parameter at g (checked;
     outside the accurate domain the verdict is undecided)."""
     def roots(g: float):
@@ -98,16 +99,16 @@ def _samples(samples) -> int:
 
 def _form(model: str, values: dict) -> boundaries.Form | None:
     """The numbers of the model's gain–delay form at the method's ``values``, or None."""
-    entry = _model(model).get("gain_delay")
+    entry = _model(model).gain_delay
     if entry is None:
         return None
-    spec = _function(model, entry["function"])
-    names = [i["name"] for i in spec["inputs"]]
+    spec = _function(model, entry.function)
+    names = spec.input_names
     if not set(names) <= set(values):
         return None
     out = runtime.call(model, spec, "python", {n: values[n] for n in names}, flatten=False)
     column = lambda name: tuple(float(row[0]) for row in out[name])  # noqa: E731
-    return boundaries.Form(column("D"), column("N"), column("p"), column("q"), entry["real"], entry["offset"])
+    return boundaries.Form(column("D"), column("N"), column("p"), column("q"), entry.real, entry.offset)
 
 
 @_phrased
@@ -125,7 +126,7 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     verdict = _labels(gain, _verdict(model, m, spec, call, gain, domain), reasons)
     found = _crossing_intervals(model, m, call, gain, lo, hi, verdict)
     if found is not None:
-        return {"intervals": found, "method": m["name"], "edges": "exact crossings of the gain-delay form"}
+        return {"intervals": found, "method": m.name, "edges": "exact crossings of the gain-delay form"}
     with _progress(verdict, samples, f"{model} {gain}") as counted:
         runs = search.segments(counted, np.linspace(lo, hi, samples), INTERVAL_POLICY)
     result = [(float(r.start), float(r.stop)) for r in runs if r.verdict is True]
@@ -138,13 +139,13 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
                      for piece in ((a, min(b, 0.0)), (max(a, certified), b)) if piece[0] < piece[1]]
     if undecided:
         where = ", ".join(f"[{a!r}, {b!r}]" for a, b in undecided)
-        raise Undecided(f"{m['name']}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
+        raise Undecided(f"{m.name}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
                         {"intervals": result, "undecided": undecided})
-    details = {"method": m["name"], "edges": f"verdict sampled at {samples} points, changes bisected",
+    details = {"method": m.name, "edges": f"verdict sampled at {samples} points, changes bisected",
                **({"certified": f"({gain} = 0, {certified!r}) stable by the generated exact crossing function, "
                                 "confirmed by the exact engine"} if certified is not None else {})}
-    if m.get("approximates"):
-        exact = _method(model, m["approximates"])
+    if m.approximates:
+        exact = _method(model, m.approximates)
         try:
             reference = _first_exact_edge(model, exact, call, gain, lo, hi, domain)
         except (ValueError, Undecided) as error:
@@ -154,7 +155,8 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     return {"intervals": result, **details}
 
 
-def _certified_from_zero(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str) -> float | None:
+def _certified_from_zero(model: str, m: Method, spec: Function, call: units.Call, gain: str,
+                         domain: str) -> float | None:
     """The edge e of the stable interval (0, e) of ``gain`` that the model's generated exact
     crossing function gives and the exact engine confirms (:func:`_crossing_critical`), or None."""
     try:
@@ -175,12 +177,12 @@ def _merged(pieces: list[tuple[float, float]]) -> list[tuple[float, float]]:
     return joined
 
 
-def _first_exact_edge(model: str, exact: dict, call: units.Call, gain: str, lo: float, hi: float, domain: str):
+def _first_exact_edge(model: str, exact: Method, call: units.Call, gain: str, lo: float, hi: float, domain: str):
     """(stable at lo, upper edge of the exact stable interval from lo) by the exact method:
     from lo (if stable) the first crossing gain of the form above it ends the interval
     (no eigenvalue solver beyond the verdict at lo); None without a form for ``gain``."""
-    entry = _model(model).get("gain_delay")
-    if entry is None or call.target != entry["gain"] or not call.factor:
+    entry = _model(model).gain_delay
+    if entry is None or call.target != entry.gain or not call.factor:
         return None
     spec = _method_spec(model, exact)
     values = _checked(model, spec, call.values(lo))
@@ -189,23 +191,23 @@ def _first_exact_edge(model: str, exact: dict, call: units.Call, gain: str, lo: 
         return None
     stable = _labels(gain, _verdict(model, exact, spec, call, gain, domain), [])(lo)
     if stable is None:
-        raise ValueError(f"the exact method {exact['name']} is undecided at {gain} = {lo!r}")
+        raise ValueError(f"the exact method {exact.name} is undecided at {gain} = {lo!r}")
     scale = call.factor
     level = max(abs(scale * lo - form.offset), abs(scale * hi - form.offset))
-    found = gain_delay.crossing_gains(form.d, form.n, form.p, form.q, values[entry["delay"]], level, form.real)
+    found = gain_delay.crossing_gains(form.d, form.n, form.p, form.q, values[entry.delay], level, form.real)
     above = sorted(g + form.offset for g, _ in found if g + form.offset > scale * lo)
     return stable, (above[0] / scale if above and above[0] <= scale * hi else hi)
 
 
-def _crossing_intervals(model: str, m: dict, call: units.Call, gain: str, lo: float, hi: float, stable):
+def _crossing_intervals(model: str, m: Method, call: units.Call, gain: str, lo: float, hi: float, stable):
     """Stable intervals of ``gain`` from the exact crossings of the form, if ``m`` is the
     exact delay method and ``gain`` moves the form's gain linearly; else None."""
-    entry = _model(model).get("gain_delay")
-    if m["kind"] != "delay" or entry is None or call.target != entry["gain"] or not call.factor:
+    entry = _model(model).gain_delay
+    if not m.exact_delay or entry is None or call.target != entry.gain or not call.factor:
         return None
     values = _checked(model, _method_spec(model, m), call.values(lo))
     form = _form(model, values)
-    if form is None or entry["delay"] not in values:
+    if form is None or entry.delay not in values:
         return None
     scale = call.factor
 
@@ -213,10 +215,10 @@ def _crossing_intervals(model: str, m: dict, call: units.Call, gain: str, lo: fl
         return [(lo if a == scale * lo else a / scale, hi if b == scale * hi else b / scale) for a, b in pieces]
 
     try:
-        pieces = boundaries.gain_intervals(form, values[entry["delay"]], scale * lo, scale * hi,
+        pieces = boundaries.gain_intervals(form, values[entry.delay], scale * lo, scale * hi,
                                            lambda g: stable(g / scale))
     except Undecided as error:
-        raise Undecided(f"{m['name']}: {error}", {"intervals": back(error.partial["intervals"]),
+        raise Undecided(f"{m.name}: {error}", {"intervals": back(error.partial["intervals"]),
                                                    "undecided": back(error.partial["undecided"])}) from None
     return back(pieces)
 
@@ -248,7 +250,7 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
         result = _crossing_critical(model, m, spec, call, gain, domain)
         if result is None:
             raise
-    if m.get("approximates"):
+    if m.approximates:
         try:
             exact = _exact_edge(model, m, call, gain, domain, params)
         except (ValueError, Undecided) as error:
@@ -258,32 +260,32 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
     return result
 
 
-def _critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str) -> dict:
+def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str, domain: str) -> dict:
     """:func:`critical_gain` by the search policy on the verdicts of ``m``."""
     start = 0.0 if domain in ("real", "nonnegative") else 1e-12
     roots = _verdict(model, m, spec, call, gain, domain)
     reasons = []
     with _progress(_labels(gain, roots, reasons), CRITICAL_POLICY.scan, f"{model} {gain}") as counted:
         edge = search.first_edge(counted, start, 1.0, CRITICAL_POLICY)
-    result = {"model": model, "method": m["name"], **({"unit": units.unit(model, gain)} if call.dimensional else {})}
+    result = {"model": model, "method": m.name, **({"unit": units.unit(model, gain)} if call.dimensional else {})}
     if edge.start_unstable:
         raise ValueError(f"{model} is unstable at {gain} = {start:g}: no stable interval starts at small gains")
     if edge.start is None:
-        raise Undecided(f"{m['name']}: the verdict at {gain} = {start:g} is undecided ({reasons[0]})", result)
+        raise Undecided(f"{m.name}: the verdict at {gain} = {start:g} is undecided ({reasons[0]})", result)
     if edge.stable == math.inf:
         return {gain: math.inf, "unstable_at": math.inf, **result, "type": None}
     partial = {gain: edge.stable, "unstable_at": edge.unstable, **result}
     if math.isnan(edge.unstable):
-        raise Undecided(f"{m['name']}: no decided-unstable {gain} above the undecided {gain} = {edge.undecided!r} "
+        raise Undecided(f"{m.name}: no decided-unstable {gain} above the undecided {gain} = {edge.undecided!r} "
                         f"({reasons[0]}); decided stable up to {edge.stable!r}", partial)
     partial["accuracy"] = edge.unstable - edge.stable
     if not math.isnan(edge.undecided):
         partial["undecided_from"] = edge.undecided
     values, _ = roots(edge.unstable)
-    if decide.discrete(m):
+    if m.discrete:
         critical = classify.critical_multiplier(values)
         fixed = _checked(model, spec, call.values(edge.unstable))
-        period = fixed[m["period"]] if m["period"] else 1.0
+        period = fixed[m.period] if m.period else 1.0
         kind = classify.multiplier_kind(critical)
         extra = {"f_vib_over_fs": classify.vibration_frequencies(critical, period),
                  "multiplier_modulus": float(abs(critical))}
@@ -298,21 +300,21 @@ def _critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, doma
     return {**partial, "type": kind, "critical_root": [float(critical.real), float(critical.imag)], **extra}
 
 
-def _crossing_edge(model: str, m: dict, call: units.Call, gain: str, domain: str) -> tuple[str, float] | None:
+def _crossing_edge(model: str, m: Method, call: units.Call, gain: str, domain: str) -> tuple[str, float] | None:
     """(function, edge): the upper edge of the stable interval of ``gain`` from small gains
     by the model's generated exact crossing function of ``gain``, if it has one whose
     inputs the call gives; else None."""
     start = 0.0 if domain in ("real", "nonnegative") else 1e-12
     available = call.dimensional if call.dimensional is not None else \
         _checked(model, _method_spec(model, m), call.values(start))
-    for spec in _model(model)["functions"].values():
-        crossing = spec.get("crossing")
-        if not crossing or crossing["edges"]["parameter"] != gain or "lower" in crossing["edges"]:
+    for spec in _model(model).functions.values():
+        crossing = spec.crossing
+        if not crossing or crossing.edges.parameter != gain or crossing.edges.lower is not None:
             continue
-        names = [i["name"] for i in spec["inputs"] if i["name"] != gain]
-        if set(names) <= set(available) and "upper" in crossing["edges"]:
+        names = [n for n in spec.input_names if n != gain]
+        if set(names) <= set(available) and crossing.edges.upper is not None:
             out = runtime.call(model, spec, "python", {n: available[n] for n in names})
-            return spec["name"], out[crossing["edges"]["upper"]]
+            return spec.name, out[crossing.edges.upper]
     return None
 
 
@@ -322,18 +324,18 @@ CONFIRM = (1e-6, 1e-4)
 at which both verdicts are decided."""
 
 
-def _crossing_critical(model: str, m: dict, spec: dict, call: units.Call, gain: str, domain: str) -> dict | None:
+def _crossing_critical(model: str, m: Method, spec: Function, call: units.Call, gain: str, domain: str) -> dict | None:
     """:func:`critical_gain` by the generated exact crossing function where the search's
     first probe is undecided (e.g. a free translation puts a root at 0 as the gain → 0+):
     the edge, confirmed by the exact method's verdicts at (1 ∓ δ) times it, δ of :data:`CONFIRM`.
     None for a method other than the exact delay one or without such a function; ValueError
     if no stable interval starts at small gains; :class:`~derive.decide.Undecided` if a
     confirmation is undecided or contradicts."""
-    found = _crossing_edge(model, m, call, gain, domain) if m["kind"] == "delay" else None
+    found = _crossing_edge(model, m, call, gain, domain) if m.exact_delay else None
     if found is None:
         return None
     name, edge = found
-    result = {"model": model, "method": m["name"], **({"unit": units.unit(model, gain)} if call.dimensional else {})}
+    result = {"model": model, "method": m.name, **({"unit": units.unit(model, gain)} if call.dimensional else {})}
     if not edge > 0.0:
         raise ValueError(f"{model} is unstable at small {gain} > 0 ({name}): no stable interval starts there")
     if math.isinf(edge):
@@ -347,7 +349,7 @@ def _crossing_critical(model: str, m: dict, spec: dict, call: units.Call, gain: 
         if None not in verdicts:
             break
     if verdicts != (True, False):
-        raise Undecided(f"{m['name']}: the exact engine does not confirm the edge {edge!r} of {name} within "
+        raise Undecided(f"{m.name}: the exact engine does not confirm the edge {edge!r} of {name} within "
                         f"{CONFIRM[-1]:g} relative (verdicts {verdicts})", {gain: edge, **result})
     values, _ = roots(above)
     critical = classify.critical_root(values)
@@ -360,14 +362,14 @@ def _crossing_critical(model: str, m: dict, spec: dict, call: units.Call, gain: 
             "critical_root": [float(critical.real), float(critical.imag)], **extra}
 
 
-def _exact_edge(model: str, m: dict, call: units.Call, gain: str, domain: str, params: dict) -> float:
+def _exact_edge(model: str, m: Method, call: units.Call, gain: str, domain: str, params: dict) -> float:
     """The exact counterpart of an approximate critical gain: the generated exact crossing
     function of ``gain`` where the model has one (no eigenvalue solver), else the
     critical gain by the exact method's verdicts."""
     found = _crossing_edge(model, m, call, gain, domain)
     if found is not None:
         return found[1]
-    exact = _method(model, m["approximates"])
+    exact = _method(model, m.approximates)
     return _critical(model, exact, _method_spec(model, exact), _call(model, _method_spec(model, exact), params,
                                                                       sweep=gain), gain, domain)[gain]
 
@@ -377,23 +379,19 @@ def delay_margin(model: str, delay: str, /, *, method: str | None = None, **para
     """The margin of :func:`derive.api.delay_margin` as a dict (``{delay: margin, ...}``,
     the keys of :class:`derive.results.DelayMargin`), phrased for the call."""
     m, spec, call, domain = _sweep(model, delay, method, params)
-    delays = _delays(model)
-    if call.target not in delays:
-        raise ValueError(f"{delay} is not a delay of {model}"
-                         + (f" (its delays: {', '.join(delays)})" if delays else " (it declares no delay)"))
-    entry = _model(model).get("gain_delay")
+    entry = _model(model).gain_delay
     values = _checked(model, spec, call.values(1.0)) if entry else {}
     form = _form(model, values) if entry else None
-    if m["kind"] == "delay" and form is not None and call.target == entry["delay"] and call.factor:
-        result = _exact_margin(model, m, spec, call, delay, domain, form, values[entry["gain"]])
+    if m.exact_delay and form is not None and call.target == entry.delay and call.factor:
+        result = _exact_margin(model, m, spec, call, delay, domain, form, values[entry.gain])
     else:
         found = _critical(model, m, spec, call, delay, domain)
-        result = {delay: found[delay], "model": model, "method": m["name"],
+        result = {delay: found[delay], "model": model, "method": m.name,
                   **({"unit": units.unit(model, delay)} if call.dimensional else {}),
                   "frequency": found.get("frequency"), "edges": "critical value of the delay by the search policy"}
-    if m.get("approximates"):
+    if m.approximates:
         try:
-            reference = delay_margin(model, delay, method=m["approximates"], **params)[delay]
+            reference = delay_margin(model, delay, method=m.approximates, **params)[delay]
         except (ValueError, Undecided) as error:
             result.update(trust.unavailable(error))
         else:
@@ -404,8 +402,8 @@ def delay_margin(model: str, delay: str, /, *, method: str | None = None, **para
 def _delays(model: str) -> list[str]:
     """The delays a model declares: those of its exact delay methods and of its gain–delay form."""
     entry = _model(model)
-    found = [d for method in entry["stability"].values() for d in method.get("delays", [])]
-    found += [entry["gain_delay"]["delay"]] if entry.get("gain_delay") else []
+    found = [d for method in entry.stability.values() for d in method.delays]
+    found += [entry.gain_delay.delay] if entry.gain_delay else []
     return sorted(set(found))
 
 
@@ -423,7 +421,7 @@ def _exact_margin(model, m, spec, call, delay, domain, form, gain) -> dict:
     margin = intervals[0][1] if intervals and intervals[0][0] == 0.0 else 0.0
     rate = _root_rate(call)
     at = [w for w, tau0, _ in found.frequencies if math.isclose(tau0 / scale, margin, rel_tol=1e-12)]
-    return {delay: margin, "model": model, "method": m["name"],
+    return {delay: margin, "model": model, "method": m.name,
             **({"unit": units.unit(model, delay)} if call.dimensional else {}),
             "intervals": intervals, "verified": found.verified, "checked_up_to": found.checked_up_to / scale,
             "frequency": at[0] * rate / (2 * math.pi) if at else None,

@@ -18,7 +18,7 @@ from sympy.logic.boolalg import Boolean
 from .. import gain_delay
 from ..domains import DOMAINS, domain, number
 from ..statuses import Status
-from ..symbolic.declarations import Accuracy, Crossing, Derivation, Function, GainDelay, Search
+from ..symbolic.declarations import Crossing, Derivation, Function, GainDelay, Search
 from ..symbolic.scalar import REAL_CONSTANTS
 from . import records
 from .backends import BACKENDS, Backend
