@@ -365,11 +365,12 @@ def report(results: dict, described: dict) -> str:
               "DDE-BIFTOOL with its defaults (residual 1e-6, at most 20 roots with Re ≥ −1, at most a 200 × 200 "
               "matrix) and with maxsize 2000; `distance` is the largest relative distance of a DDE-BIFTOOL root to "
               "the engine's nearest root (of those right of the engine's verifying line).", "",
-              "| model | point | roots | N | engine accuracy (absolute) | ÷ QPmR | QPmR agrees | ÷ DDE-BIFTOOL | its residual "
+              "| model | point | roots | N | engine accuracy (absolute) | ÷ QPmR | QPmR agrees | ÷ DDE-BIFTOOL | its "
+              "residual "
               "| its abscissa − ours | distance | ÷ DDE-BIFTOOL maxsize 2000 | its residual |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for model, entry in results.items():
-        for name, rows in entry["delay"].items():
+        for rows in entry["delay"].values():
             for r in rows:
                 point = ", ".join(f"{k} = {v:g}" for k, v in r["point"].items())
                 plain, big = r.get("DDE-BIFTOOL"), r.get("DDE-BIFTOOL maxsize 2000")
@@ -383,7 +384,8 @@ def report(results: dict, described: dict) -> str:
                     f"| {model} | {point} | {r['roots']} | {r['nodes']} | {r['accuracy']:.1e} | "
                     f"{_ratio(r['ours'], r.get('qpmr'))} | {r.get('qpmr agree', '—')} | — | — | — | — | — | — |")
     lines += ["", "## Exact charts by continuation (every core), checked by the root finder on a subgrid", "",
-              "| model | method | x | y | seconds | CPU seconds (all workers) | CPU per point ÷ root finder's | workers "
+              "| model | method | x | y | seconds | CPU seconds (all workers) | CPU per point ÷ root finder's | "
+              "workers "
               "| re-discretized points | undecided | checked points | disagreements |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for model, entry in results.items():

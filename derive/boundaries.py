@@ -102,10 +102,11 @@ def delay_intervals(form: Form, gain: float, unstable: Callable[[float], int | N
     it where it is stabilizing (:func:`derive.gain_delay.crossing_frequencies`), so the
     number of unstable roots follows from one count ``unstable(τ)`` (exact engine; None
     if it did not converge) in the first piece. The first :data:`VERIFY` stable pieces
-    are confirmed by ``unstable`` at their middle (``verified`` False beyond). The walk ends once the count exceeds twice the number
-    of crossing frequencies while the destabilizing ones cross at least as often as
-    the others (each frequency crosses ⌊Δτ ω/2π⌋ to ⌈Δτ ω/2π⌉ times in Δτ, so the count
-    cannot return to zero), else after :data:`EVENTS` crossing delays or at ``horizon``."""
+    are confirmed by ``unstable`` at their middle (``verified`` False beyond). The walk ends
+    once the count exceeds twice the number of crossing frequencies while the
+    destabilizing ones cross at least as often as the others (each frequency crosses
+    ⌊Δτ ω/2π⌋ to ⌈Δτ ω/2π⌉ times in Δτ, so the count cannot return to zero), else after
+    :data:`EVENTS` crossing delays or at ``horizon``."""
     g = gain - form.offset
     frequencies = [] if g == 0.0 else gain_delay.crossing_frequencies(form.d, form.n, form.p, form.q, g)
     if not frequencies:

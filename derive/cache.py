@@ -57,7 +57,8 @@ def root() -> Path:
         folder.mkdir(mode=0o700, parents=True, exist_ok=True)
     except OSError:
         if os.environ.get(CACHE_ENV):
-            raise UnsafeCache(f"{folder} cannot be created: set {CACHE_ENV} to a private folder you can write")
+            raise UnsafeCache(f"{folder} cannot be created: set {CACHE_ENV} to a private folder "
+                              "you can write") from None
         return Path(tempfile.mkdtemp(prefix="forcestab-"))
     _check_private(folder)
     return folder

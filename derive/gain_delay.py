@@ -38,8 +38,9 @@ the frequency, where its lower bound ω^m L_W/U_N of |g| counts as a crossing (c
 gain never above the true one; a cell on which |W| cannot be bounded from below at that
 or |N| at that resolution ends the search with status LIMIT). Cells whose lower bound of |g|
 cannot beat the best crossing of either sign are skipped before any phase bound (so a zero
-of N on the axis, whose gains are large, is passed once a crossing is known). Where D(iω) conj(N(iω)) is real for every ω (the
-real case, e.g. an undamped structure), the crossings are exactly ω = kπ/τ,
+of N on the axis, whose gains are large, is passed once a crossing is known). Where
+D(iω) conj(N(iω)) is real for every ω (the real case, e.g. an undamped structure), the
+crossings are exactly ω = kπ/τ,
 g = −(−1)^k D N̄/|N|², enumerated over the window.
 
 **The delay margin**. At a gain g the crossing frequencies are the positive roots x

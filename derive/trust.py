@@ -25,7 +25,8 @@ def edge(approximate: float, exact: float) -> dict:
     out = {"exact": exact, "error_vs_exact": error}
     if not abs(error) <= TOLERANCE:
         out["warning"] = (f"the approximation is off by {100 * error:+.1f} % from the exact edge {exact:.6g} here"
-                          if math.isfinite(error) else f"the approximation gives {approximate}, the exact edge is {exact}")
+                          if math.isfinite(error) else f"the approximation gives {approximate}, the exact edge is "
+                                                       f"{exact}")
     return out
 
 

@@ -452,13 +452,16 @@ def _view(model: str, function: Function, parameters: dict, backend: Backend, ke
     double = [c for c in constraints if c["code"] is not None]
     view = {"name": function.name, "symbol": BACKENDS["c"].function_symbol(model, function.name),
             "equation": function.equation, "description": backend.text(function.description),
-            "accuracy": backend.text(accuracy_text(function)), "float_domain": backend.text(float_domain_text(function)),
+            "accuracy": backend.text(accuracy_text(function)),
+            "float_domain": backend.text(float_domain_text(function)),
             "approximation": backend.text(function.approximation),
             "inputs": inputs, "outputs": outputs, "constraints": double, "typed_constraints": constraints,
             "verdict": function.verdict,
             "temporaries": [(str(s), printer.doprint(e)) for s, e in kern.temporaries],
             "ints": _booleans(kern.temporaries), "prepared": None,
-            "float_accuracy": backend.text(firmware.float_text(model, function.name, "verdict" if function.verdict else "value", *_measured()))}
+            "float_accuracy": backend.text(firmware.float_text(model, function.name,
+                                                               "verdict" if function.verdict else "value",
+                                                               *_measured()))}
     view["checks"] = _chain([_input_check(i) for i in inputs] + constraints)
     if function.gain:
         view["prepared"] = _prepared(view, function, kern, printer)
@@ -600,7 +603,7 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
         model = {"name": spec.name, "title": backend.text(spec.title), "paper": spec.paper,
                  "verdicts": any(fn.verdict for fn in derivation.functions)}
         approximations = [v for v in views if v["approximation"]]
-        for (pattern, template), path in zip(backend.files, backend.paths(spec.name)):
+        for (_pattern, template), path in zip(backend.files, backend.paths(spec.name)):
             text = env.get_template(template).render(model=model, functions=views, searches=searches,
                                                      crossings=crossings, crossing_helpers=crossing_helpers,
                                                      helpers=used_helpers(views + crossings),

@@ -363,7 +363,8 @@ class Truth:
 
     def __init__(self, derivation: Derivation, kind: str, data: Function):
         polynomial = KINDS[kind].polynomial
-        source = (kind, data) if polynomial else _polynomial_method(derivation, data) or _matrix_method(derivation, data)
+        source = ((kind, data) if polynomial
+                  else _polynomial_method(derivation, data) or _matrix_method(derivation, data))
         self.kind, self.ref = source[0], Reference(derivation, source[1])
         self.data_kind, self.joint = kind, data.accuracy.joint
         self.data = self.ref if source[1] is data else Reference(derivation, data)

@@ -134,7 +134,7 @@ def draw_grid(fig, numeric) -> None:
     fine = numeric["fine"]
     axes = fig.subplots(1, 2, sharey=True)
     grid_a, grid_p = numeric["grid"]
-    for ax, (name, kk) in zip(axes, CONTROLLERS):
+    for ax, (name, _kk) in zip(axes, CONTROLLERS):
         ax.contourf(grid_a, grid_p, numeric["grid_stable"][name].astype(float), levels=[0.5, 1.5],
                     colors=["0.85"])
         ax.plot(fine, numeric["upper"][name], "k", lw=0.8)

@@ -154,8 +154,8 @@ def _fig2_table(num: Numerics) -> Table:
     for T in FIG2_T:
         lag, exact = num.kp(_values(), T)
         small = num.small(**{n: base[n] for n in num.small.inputs if n != "T"}, T=T)
-        rows.append((T, _none(lag), small["kp_small_T"], num.printed_value("small_T", **base, T=T), small["kp_large_kV"],
-                     _none(exact)))
+        rows.append((T, _none(lag), small["kp_small_T"], num.printed_value("small_T", **base, T=T),
+                     small["kp_large_kV"], _none(exact)))
     return Table("fig2", "Fig. 2: k_p* [V/m] over the delay T at the table's data (kF = 1 V/N, b = 0)",
                  ("T [s]", "kp* (20)", "(21) derived", "(21) printed", "(22)", "kp* exact delay"), tuple(rows),
                  "(20), (21), (22) are the first-order delay model (9); (21) derived keeps the O(1) term "

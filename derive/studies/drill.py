@@ -141,7 +141,8 @@ def study(derivation: Derivation) -> Study:
         "experiment", f"The experiment of section 4 (k = {EXPERIMENT['k']:g} N/m, kF = {EXPERIMENT['kF']} V/N, b = 0): "
         "what each method predicts", ("T [ms]", "alpha", "mu", "f", "tau", *method_names, "exact abscissa"),
         tuple(exp_rows), "The paper reports decaying vibrations at T = 0, 10, 20 ms and growing ones at 50 ms. "
-        "The exact abscissa is the largest real part of the roots (spectral collocation + Newton; eigenvalues at T = 0)."))
+        "The exact abscissa is the largest real part of the roots (spectral collocation + Newton; "
+        "eigenvalues at T = 0)."))
     figures = (_fstar_figure(num, points, method_names), _kf_figure(num, base), _chart(num, 1.0, 0.1, 1.0))
     return Study(tuple(tables), figures)
 

@@ -27,7 +27,8 @@ def study(derivation: Derivation) -> Study:
     return Study(figures=(Figure(
         "chart", "Stability chart, sampling with zero-order hold (Fig. 3)",
         "Shaded: stable (every multiplier of A inside the unit circle, by the Schur-Cohn recursion "
-        f"of map_stable on a {COLUMNS} x {ROWS} grid; undecided cells unshaded). Solid: the boundary of the stable grid cells; dashed: the "
+        f"of map_stable on a {COLUMNS} x {ROWS} grid; undecided cells unshaded). Solid: the boundary of the stable "
+        f"grid cells; dashed: the "
         "closed-form boundaries P = 0 (multiplier 1, q(1) = 4 (1 - c1)(1 - c2) P) and P = 1 (all "
         "multipliers on the unit circle). Parameters (15).", draw_chart, data),))
 

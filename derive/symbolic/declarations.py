@@ -311,7 +311,8 @@ class Search:
         return f"{self.gain}_max", f"{self.gain}_unstable"
 
 
-CROSSING_SYMBOLS = {"gain": tuple(sp.Symbol(n, real=True) for n in ("g_minus_", "omega_minus_", "g_plus_", "omega_plus_")),
+CROSSING_SYMBOLS = {"gain": tuple(sp.Symbol(n, real=True)
+                                  for n in ("g_minus_", "omega_minus_", "g_plus_", "omega_plus_")),
                     "delay": tuple(sp.Symbol(n, real=True) for n in ("tau_margin_", "omega_margin_"))}
 """What the outputs of a :class:`Crossing` may use besides its inputs: for ``solve="gain"``
 the nearest crossing gains g- < 0 < g+ of the form at the delay and their frequencies

@@ -211,19 +211,20 @@ def gain_delay(form: GainDelayForm, gain: str, offset, delay: str, parameters: t
     real = sp.simplify(cross) == 0
     degree_d, degree_n = sp.degree(form.D, lam), sp.degree(form.N, lam)
     lead = sp.Poly(form.D, lam).LC()
-    certificates = [Certificate(equation, "deg N < deg D with a nonzero leading coefficient of D: retarded, the crossing "
-                                "gain abs D(i omega) / abs N(i omega) grows without bound, so every crossing "
-                                "with a gain of at most G lies in a bounded window of omega",
+    certificates = [Certificate(equation, "deg N < deg D with a nonzero leading coefficient of D: retarded, "
+                                "the crossing gain abs D(i omega) / abs N(i omega) grows without bound, so every "
+                                "crossing with a gain of at most G lies in a bounded window of omega",
                                 degree_n < degree_d and bool(sp.ask(sp.Q.nonzero(lead)) or lead.is_nonzero),
                                 f"deg D = {degree_d}, deg N = {degree_n}, leading coefficient {lead}")]
     if real:
-        certificates.append(Certificate(equation, "D(i omega) conj N(i omega) is real for every omega: crossings only at "
-                                        "omega tau = k pi", True, "imaginary part expands to 0"))
+        certificates.append(Certificate(equation, "D(i omega) conj N(i omega) is real for every omega: "
+                                        "crossings only at omega tau = k pi", True, "imaginary part expands to 0"))
     else:
         minors = criteria.hurwitz_minors(list(reversed(d)))
         proofs = [criteria.positive_where_nonnegative(m_) for m_ in minors]
-        certificates.append(Certificate(equation, "D(lambda) is Hurwitz wherever the parameters are admissible (positive "
-                                        "Hurwitz minors): no root of D on the imaginary axis, g = 0 is stable",
+        certificates.append(Certificate(equation, "D(lambda) is Hurwitz wherever the parameters are admissible "
+                                        "(positive Hurwitz minors): no root of D on the imaginary axis, g = 0 is "
+                                        "stable",
                                         all(ok for ok, _ in proofs) and bool(lead.is_positive),
                                         "; ".join(f"Delta{k + 1}: {e}" for k, (_, e) in enumerate(proofs))))
     return GainDelay(gain, sp.sympify(offset), delay, tuple(parameters), d, n, p, q, bool(real)), certificates
@@ -253,7 +254,8 @@ def affine_gain_delay(form: AffineGainDelayForm, gain: str, offset, delay: str, 
                                 "bounded window of omega where abs D^2 <= 2 abs R^2 + 2 G^2 abs N^2",
                                 degree_r < degree_d and degree_n < degree_d
                                 and bool(sp.ask(sp.Q.nonzero(lead)) or lead.is_nonzero),
-                                f"deg D = {degree_d}, deg R = {degree_r}, deg N = {degree_n}, leading coefficient {lead}")]
+                                f"deg D = {degree_d}, deg R = {degree_r}, deg N = {degree_n}, leading coefficient "
+                                f"{lead}")]
     return GainDelay(gain, sp.sympify(offset), delay, tuple(parameters), d, n, p, q, False, r, rho, zeros,
                      True), certificates
 

@@ -14,7 +14,8 @@ def critical_points(expr, x: sp.Symbol, low=0, digits: int = 30) -> list[float]:
     S = B C′/2); times √C it vanishes where P √C = −(Q C + S), hence where
     P² C = (Q C + S)². The real roots of the numerator of P² C − (Q C + S)² (every
     root to ``digits`` digits, the real ones kept) are the candidates; each is kept if
-    it solves the unsquared equation to ``digits`` − 5 digits. ValueError for more than one square root of an expression in x."""
+    it solves the unsquared equation to ``digits`` − 5 digits. ValueError for more than
+    one square root of an expression in x."""
     expr = sp.expand(expr)
     radicals = {p for p in expr.atoms(sp.Pow) if p.exp == sp.Rational(1, 2) and p.base.has(x)}
     if len(radicals) > 1:

@@ -152,7 +152,8 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
     unknown = used - set(spec.symbols(*parameters)) - {lam}
     if unknown:
         raise ValueError(f"the characteristic function uses {', '.join(sorted(map(str, unknown)))}, which are not "
-                         f"parameters of {spec.name} (or are the gain {gain} or delay {delay} outside e^(-lambda {delay}))")
+                         f"parameters of {spec.name} (or are the gain {gain} or delay {delay} outside e^(-lambda "
+                         f"{delay}))")
     source = equation or "loop"
     declaration, form_certificates = dsubdivision.gain_delay(form, gain, 0, delay, parameters, source, lam)
     d, nn = declaration.D, declaration.N

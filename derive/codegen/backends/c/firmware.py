@@ -61,7 +61,8 @@ def float_text(model: str, name: str, kind: str, accuracy: dict, firmware: dict)
         worst = row["worst"]
         if kind == "search":
             parts.append(f"at {row['points']} points of its float accurate domain the bracket is at most "
-                         f"{_short(worst)} wide relative to its upper end, {row['wrong']} wrong sides against 50-digit references, "
+                         f"{_short(worst)} wide relative to its upper end, {row['wrong']} wrong sides against "
+                         f"50-digit references, "
                          f"{_rate(row['undecided'], row['points'])} undecided")
         elif kind == "verdict":
             parts.append(f"against 50-digit references at {row['points']} points of its float accurate domain: "

@@ -32,7 +32,8 @@ class PyPrinter(DoubleConstants, PythonCodePrinter):
             return "(" + "*".join([self.parenthesize(base, 100)] * int(exp)) + ")"
         if base.is_number and exp.is_number:
             return super()._print_Pow(expr, rational=rational)
-        return f"_pow({self._print(base)}, {self._print(sp.Float(exp) if exp.is_Rational and not exp.is_Integer else exp)})"
+        power = sp.Float(exp) if exp.is_Rational and not exp.is_Integer else exp
+        return f"_pow({self._print(base)}, {self._print(power)})"
 
     def _print_exp(self, expr):
         return f"_exp({self._print(expr.args[0])})"
