@@ -39,18 +39,21 @@ TIERS = ("build", "slow")
 """The markers of the tiers outside the default run."""
 
 
-@pytest.fixture(autouse=True)
-def _the_default_run_derives_no_model(request, monkeypatch):
-    """A test of the default run does not derive a built-in model (SymPy, half a minute to
-    a minute and a half each): a test that needs a derivation belongs to the ``build`` tier."""
-    if any(request.node.get_closest_marker(tier) for tier in TIERS):
-        return
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    """A test of the default run (its fixtures included) does not derive a built-in model
+    (SymPy, half a minute to a minute and a half each): one that needs a derivation belongs
+    to the ``build`` tier."""
+    if any(item.get_closest_marker(tier) for tier in TIERS):
+        return (yield)
     from derive import models, studies
 
     def refused(name: str):
-        pytest.fail(f"{request.node.nodeid} derives the model {name} (SymPy): mark it @pytest.mark.build")
-    monkeypatch.setattr(models, "derivation", refused)
-    monkeypatch.setattr(studies, "derivation", refused)
+        pytest.fail(f"{item.nodeid} derives the model {name} (SymPy): mark it @pytest.mark.build")
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(models, "derivation", refused)
+        patch.setattr(studies, "derivation", refused)
+        return (yield)
 
 
 @pytest.fixture(scope="session")

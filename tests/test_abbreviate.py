@@ -2,6 +2,7 @@
 put back give the formula exactly, and no line of a broken sum is much longer than LINE."""
 from __future__ import annotations
 
+import pytest
 import sympy as sp
 
 from derive import models
@@ -14,6 +15,7 @@ def _restore(expr, definitions):
     return expr
 
 
+@pytest.mark.build
 def test_named_parts_put_back_give_every_long_formula():
     checked = 0
     for model in ("drill", "cooperating", "two_dof_sampled", "act_and_wait"):

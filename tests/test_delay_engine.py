@@ -254,7 +254,8 @@ def fstar_table():
     return studies.study("drill").table("fstar_paper")
 
 
-@pytest.mark.parametrize("tau", [0.01, 0.1, pytest.param(3.0, marks=pytest.mark.slow)])
+@pytest.mark.parametrize("tau", [pytest.param(0.01, marks=pytest.mark.build), pytest.param(0.1, marks=pytest.mark.build),
+                                 pytest.param(3.0, marks=pytest.mark.slow)])
 def test_exact_fstar_in_the_report_equals_root_finder_bisection(tau, fstar_table):
     row = next(r for r in fstar_table.rows if abs(r[0] - tau) < 1e-12)
     expected = _first_unstable(PAPER, tau)

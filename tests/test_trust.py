@@ -39,6 +39,7 @@ def _spectral_radius_50_digits(point: dict) -> float:
     return float(max(abs(z) for z in roots))
 
 
+@pytest.mark.build
 @pytest.mark.parametrize("point", SCHUR_POINTS, ids=range(len(SCHUR_POINTS)))
 def test_schur_cohn_never_calls_an_unstable_map_stable(point):
     assert _spectral_radius_50_digits(point) > 1.0001

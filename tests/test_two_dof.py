@@ -187,6 +187,7 @@ def test_band_rule_over_many_bands():
     check_band_rule(slice(0, 30), [-0.3, 0.3, 0.8, 0.995, 1.005, 1.2, 1.5, 2.5])
 
 
+@pytest.mark.build
 def test_band_table_of_the_report_agrees_with_the_rule():
     table = studies.study("two_dof_delay").table("bands")
     assert all(row[-1] for row in table.rows) and len(table.rows) > 40
