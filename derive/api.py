@@ -29,7 +29,7 @@ from .arguments import _inputs
 from .decide import Undecided
 from .errors import SWEEPS, MissingParameter, NotAnInput, Requirement, _phrased
 from .lookup import _function, _model, models
-from .manifest import BACKENDS
+from .manifest import BACKENDS, Model
 from .results import CriticalGain, DelayMargin, Stability, StableIntervals
 from .sweeps import CONFIRM, CRITICAL_POLICY, EDGE_BAND, INTERVAL_POLICY
 
@@ -318,13 +318,14 @@ def delay_margin(model: str, delay: str, /, *, method: str | None = None, **para
     return DelayMargin.from_dict(sweeps.delay_margin(model, delay, method=method, **params), delay=delay)
 
 
-def describe(model: str) -> dict:
-    """The manifest entry of a model (parameters, functions, stability methods).
+def describe(model: str) -> Model:
+    """The manifest entry of a model (parameters, functions, stability methods), typed
+    (:class:`derive.manifest.Model`).
 
     Examples
     --------
     >>> from derive import api
-    >>> api.describe("drill")["parameters"]["tau"]["domain"]
+    >>> api.describe("drill").parameters["tau"].domain
     'nonnegative'
     """
     return _model(model)

@@ -379,6 +379,10 @@ def delay_margin(model: str, delay: str, /, *, method: str | None = None, **para
     """The margin of :func:`derive.api.delay_margin` as a dict (``{delay: margin, ...}``,
     the keys of :class:`derive.results.DelayMargin`), phrased for the call."""
     m, spec, call, domain = _sweep(model, delay, method, params)
+    delays = _delays(model)
+    if call.target not in delays:
+        raise ValueError(f"{delay} is not a delay of {model}"
+                         + (f" (its delays: {', '.join(delays)})" if delays else " (it declares no delay)"))
     entry = _model(model).gain_delay
     values = _checked(model, spec, call.values(1.0)) if entry else {}
     form = _form(model, values) if entry else None

@@ -12,9 +12,6 @@ import math
 import sys
 
 import numpy as np
-
-EDGE_GAP = 2e-8
-"""Relative width of the undecided band at an edge of the Schur–Cohn verdict (measured: <= 1.3e-8)."""
 import pytest
 from conftest import ROOT, run_cli
 from scipy.integrate import solve_ivp
@@ -23,6 +20,8 @@ from scipy.linalg import expm
 from derive import api, models, runtime, studies
 from derive.studies import act_and_wait as study
 
+EDGE_GAP = 2e-8
+"""Relative width of the undecided band at an edge of the Schur–Cohn verdict (measured: <= 1.3e-8)."""
 MODEL = "act_and_wait"
 GENERATED = ROOT / "generated"
 MANIFEST = json.loads((GENERATED / "manifest.json").read_text(encoding="utf-8"))
@@ -289,7 +288,7 @@ def test_frequencies_at_test_point_a():
     assert [round(100 * f, 1) for f in cont.f_vib_over_fs] == [8.4, 91.6, 108.4, 191.6]
     aw = api.critical_gain(MODEL, "P", alpha=alpha, zeta=ZETA, K=2)
     hz = [100 * f for f in aw.f_vib_over_fs]
-    assert len(hz) == 8 and all(math.isclose(h + l, 100 * k, abs_tol=1e-6) for h, l, k in
+    assert len(hz) == 8 and all(math.isclose(h + low, 100 * k, abs_tol=1e-6) for h, low, k in
                                 ((hz[0], hz[1], 0.5), (hz[2], hz[3], 1.5)))
 
 
@@ -332,7 +331,7 @@ def test_errata_verdicts():
     entries = {e["equation"] + " " + e["quantity"]: e for e in
                json.loads((GENERATED / "errata.json").read_text(encoding="utf-8"))["entries"] if e["model"] == MODEL}
     by_eq = {}
-    for key, e in entries.items():
+    for e in entries.values():
         by_eq.setdefault(e["equation"], []).append(e["verdict"])
     assert by_eq["(9)"] == ["matches"]
     assert by_eq["(8)"] == ["differs"]

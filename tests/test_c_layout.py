@@ -87,6 +87,7 @@ def test_wrapping_at_any_width_changes_only_the_layout(path, width):
     assert_same_but_layout(text, wrapped)
 
 
+@pytest.mark.build
 def test_the_generated_c_is_the_templates_rendering_wrapped(rendered, monkeypatch):
     """The C as the templates render it (the layout off) and as generated: the same tokens,
     directives and comment words, and the rendering had lines to wrap."""

@@ -46,7 +46,7 @@ def test_models_model_describes_parameters_methods_and_functions(model):
     assert code == 0
     entry = api.describe(model)
     for name, p in entry.parameters.items():
-        line = next(l for l in out.splitlines() if l.split()[:1] == [name])
+        line = next(row for row in out.splitlines() if row.split()[:1] == [name])
         assert p.description in line
         if p.unit != "1":
             assert p.unit in line
