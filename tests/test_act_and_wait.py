@@ -186,6 +186,7 @@ def _c_function(name):
     return fn
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("period", [1, 2])
 def test_schur_cohn_verdict_equals_eigenvalues_over_the_chart_grid(grid_radii, period):
     python = runtime._module("python", MODEL)
@@ -249,6 +250,7 @@ def simulate(alpha, zeta, p, period, steps):
     return np.array(samples)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("alpha,period", [(0.05, 1), (0.2, 1), (0.05, 2), (0.2, 2)])
 def test_simulation_decays_below_and_grows_above_the_critical_gain(alpha, period):
     critical = api.critical_gain(MODEL, "P", alpha=alpha, zeta=ZETA, K=period)["P"]
@@ -383,6 +385,7 @@ def test_critical_gain_of_a_continuous_time_model():
     assert math.isclose(out["frequency"], abs(roots[0][1]) / (2 * math.pi), rel_tol=1e-6)
 
 
+@pytest.mark.build
 @pytest.mark.parametrize("a_c,b_c,sign", [([[0, 1], [-2, -3]], [[0], [1]], 1),      # eigenvalues -1, -2
                                           ([[-1, 4], [-1, -1]], [[1], [2]], -1)])    # -1 +- 2i
 def test_generic_zoh_2x2_equals_scipy_expm(a_c, b_c, sign):

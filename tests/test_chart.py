@@ -174,6 +174,7 @@ def test_robustness_refuses_bad_tolerances():
         robustness.stable_share("two_dof_delay", {"zz": 0.1}, 10, tau=0.087, P=1.4)
 
 
+@pytest.mark.slow
 def test_dask_executor_gives_the_local_results():
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,

@@ -370,6 +370,7 @@ def test_critical_gain_and_stable_intervals_of_every_method():
     assert exact < lag
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", [2, pytest.param(12, marks=pytest.mark.slow)])
 def test_unequal_methods_critical_position_gain_of_one_manipulator(n):
     for point in list(unequal_points(n, seed=14)):
@@ -458,6 +459,7 @@ def test_lag_against_exact_over_the_delay():
     assert errors[1] / errors[0] < 30
 
 
+@pytest.mark.slow
 def test_exact_delay_at_the_table_data_has_no_stable_position_gain():
     """At the printed velocity gain the delayed velocity feedback alone is unstable from T ~ 0.2 ms: at the
     delays of Figs. 2-3 no k_p is stable, where the first-order model promises k_p* ~ 5e6 V/m."""
@@ -556,6 +558,7 @@ def test_kp_star_has_no_minimum_at_the_table_data():
 
 # ---------------------------------------------------------------- time domain
 
+@pytest.mark.slow
 def test_simulation_on_both_sides_of_kp_star():
     """First-order model at the table data (T = 20 ms): decaying below k_p*, growing above."""
     data, T = dict(ph.TABLE), 0.02

@@ -164,6 +164,7 @@ def _simulated_growth(a0, a1, tau, rate, x0, dt_max=0.02):
     return np.abs(xs[-quarter:]).max() / np.abs(xs[:quarter]).max()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("point", [dict(PAPER, tau=0.2), dict(alpha=1.0, beta=0.1, mu=1.0, tau=0.8),
                                    dict(PAPER, tau=LOBES[1])], ids=["paper", "damped", "lobe"])
 def test_a_dde_simulation_decays_below_and_grows_above_fstar_exact(point):

@@ -12,8 +12,9 @@
 * code size and peak stack stay within 10 % of derive/codegen/measured/firmware.json.
 
 The cross tools are skipped when absent, but fail the test when ``CI`` is set (.ci/run
-installs them). The default run covers M4F float and M7 double with a few points; ``-m
-slow`` every target and type with more.
+installs them). The default run builds and runs the harness on the host; ``-m build``
+cross-compiles, runs M4F float and M7 double under QEMU with a few points and builds the
+library with make and CMake; ``-m slow`` every target and type with more.
 """
 from __future__ import annotations
 
@@ -123,9 +124,9 @@ def _same(a: list[float], b: list[float]) -> bool:
 
 # ---------------------------------------------------------------- cross-compilation
 
-CROSS = [pytest.param(t, r, marks=() if (t, r) == ("m4f", "float") else pytest.mark.slow)
+CROSS = [pytest.param(t, r, marks=pytest.mark.build if (t, r) == ("m4f", "float") else pytest.mark.slow)
          for t in sorted(fw.TARGETS) for r in REALS]
-"""M4F float by default (the QEMU tests build M4F float and M7 double strictly too); all with -m slow."""
+"""M4F float with -m build (the QEMU tests build M4F float and M7 double strictly too); the others with -m slow."""
 
 
 @pytest.mark.parametrize("target, real", CROSS)
@@ -171,6 +172,7 @@ def _compare(model: str, board: str, real: str, points: int, folder: str, compil
                 assert abs(x - y) <= TOLERANCE[real] * scale, (h.name, h.vector, h.outputs, t.outputs)
 
 
+@pytest.mark.build
 @pytest.mark.parametrize("board, real", [("m4f", "float"), ("m7", "double")])
 @pytest.mark.parametrize("model", MODELS)
 def test_qemu_equals_host(model, board, real, folder, compiled_c):
@@ -195,6 +197,7 @@ def _toolchain(cc: str) -> str:
     return fw.run([cc, "--version"]).stdout.splitlines()[0]
 
 
+@pytest.mark.build
 @pytest.mark.parametrize("model", MODELS)
 def test_size_and_stack_within_ten_percent_of_the_record(model, folder, compiled_c):
     cc = _need("arm-none-eabi-gcc")
@@ -227,6 +230,7 @@ def test_example_controller_runs_on_the_host(real, tmp_path, compiled_c):
     assert done.returncode == 0 and "all checks passed" in done.stdout, done.stdout + done.stderr
 
 
+@pytest.mark.build
 @pytest.mark.parametrize("board, real", [("m4f", "float"), ("m7", "double")])
 def test_example_controller_runs_under_qemu(board, real, tmp_path, compiled_c):
     cc = _need("arm-none-eabi-gcc")
@@ -248,6 +252,7 @@ def test_generated_build_files_list_every_model():
         assert f"{model}.c" in cmake and f"{model}.c" in make
 
 
+@pytest.mark.build
 def test_makefile_builds_the_library(tmp_path):
     make = _need("make")
     done = fw.run([make, "-C", fw.C_DIR, f"OUT={tmp_path}", "REAL=float", "CC=gcc", "AR=ar"])
@@ -255,6 +260,7 @@ def test_makefile_builds_the_library(tmp_path):
     assert (tmp_path / "libforcestab.a").is_file()
 
 
+@pytest.mark.build
 @pytest.mark.parametrize("toolchain", ["host", "arm-none-eabi"])
 def test_cmake_builds_the_library(toolchain, tmp_path):
     cmake = _need("cmake")

@@ -178,6 +178,7 @@ def check_band_rule(bands, probe):
             assert 1.005 in stable and all(p > 1 for p in stable), (a, b, stable)
 
 
+@pytest.mark.slow
 def test_band_rule_in_the_bands_around_the_first_omega_n1_crossing():
     check_band_rule(slice(7, 12), [-0.3, 0.5, 0.995, 1.005, 1.3])
 
@@ -271,6 +272,7 @@ def _map_stable(backend: str, **point):
     return None if math.isnan(value) else value
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_schur_cohn_test_equals_numpy_eigenvalues_on_a_grid(backend):
     """Every decided verdict is right; undecided only close to the boundary."""
@@ -313,6 +315,7 @@ def test_schur_cohn_test_is_defined_on_the_boundaries():
             assert _map_stable(backend, tau=tau, P=1.0) in (0.0, None)
 
 
+@pytest.mark.slow
 def test_stability_methods_and_intervals_of_the_sampled_case():
     for tau, p in ((0.002, 0.5), (0.002, 1.3), (0.051, 1.3), (0.006, 0.5)):
         rho = np.abs(np.linalg.eigvals(tp.zoh_map(tau, p, **tp.PAPER))).max()

@@ -228,6 +228,7 @@ def test_no_delay_is_always_stable(alpha, beta, mu, f):
     assert verdict["stable"]
 
 
+@pytest.mark.slow
 def test_stable_intervals_match_eigenvalue_bisection():
     for p in list(random_points(8, seed=8)):
         q = without_f(p)
