@@ -185,7 +185,7 @@ def _drill_quasi(alpha, beta, mu, f, tau):
 
 
 @pytest.mark.parametrize("point", [dict(f=0.89, tau=0.107), dict(f=0.89, tau=0.533), dict(f=46.0, tau=0.533),
-                                   dict(f=5.0, tau=3.0)])
+                                   pytest.param(dict(f=5.0, tau=3.0), marks=pytest.mark.slow)])
 def test_drill_roots_equal_qpmr_roots(point):
     coefs, delays = _drill_quasi(**PAPER, **point)
     theirs = _qpmr_roots(coefs, delays, (-1, 1, 0, 15))
