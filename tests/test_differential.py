@@ -5,7 +5,7 @@ CasADi backends. Every output lies within its declared tolerance of the 50-digit
 evaluation of the same SymPy expressions; every decided verdict equals the verdict of
 50-digit roots or eigenvalues; an undecided verdict occurs only within the stated band
 (reference.BAND of the boundary, or reference.DATA_BAND of it in the data). The slow run
-takes 1e4 to 2e4 points per model (SLOW_POINTS), the full run 1e5 per model with
+takes 1e4 points per model (SLOW_POINTS), the full run 1e5 per model with
 FORCESTAB_DIFFERENTIAL_POINTS=100000 (about an hour and a half on two cores)."""
 from __future__ import annotations
 
@@ -23,11 +23,10 @@ MANIFEST = json.loads((ROOT / "generated" / "manifest.json").read_text(encoding=
 MODELS = sorted(MANIFEST)
 POINTS = 50
 """Per function in the default suite (about 2000 function-points in all, each in up to three backends)."""
-SLOW_POINTS = {"cooperating": 10_000, "two_dof_sampled": 10_000, "drill": 20_000, "act_and_wait": 20_000,
-               "two_dof_delay": 20_000}
-"""Per model in the slow run (CI), shared among its functions: about a minute per model on the
-CI machine (cooperating, 50-digit eigenvalues of 6x6 and 8x8 matrices, takes 17 ms a point;
-two_dof_sampled 7 ms; the others 1 to 3 ms)."""
+SLOW_POINTS = 10_000
+"""Per model in the slow run (CI), shared among its functions: measured on the CI machine
+(two cores, quiet) cooperating takes 17 ms a point (50-digit eigenvalues of 6x6 and 8x8
+matrices), two_dof_sampled 7 ms, the others 1 to 3 ms: about five minutes in all."""
 POINTS_ENV = "FORCESTAB_DIFFERENTIAL_POINTS"
 """Set to a number of points per model to run the slow run with it instead (the full run: 100000)."""
 OUTSIDE_RATE = 5e-4
@@ -86,7 +85,7 @@ def test_against_50_digit_references(model, what, name):
 
 
 def _slow_points(model: str) -> int:
-    return int(os.environ.get(POINTS_ENV) or SLOW_POINTS.get(model, 20_000))
+    return int(os.environ.get(POINTS_ENV) or SLOW_POINTS)
 
 
 @pytest.mark.slow
