@@ -84,7 +84,7 @@ def test_against_50_digit_references(model, what, name):
     _check(model, what, name, _run(model, what, name, POINTS, seed))
 
 
-def _slow_points(model: str) -> int:
+def _slow_points() -> int:
     return int(os.environ.get(POINTS_ENV) or SLOW_POINTS)
 
 
@@ -92,6 +92,6 @@ def _slow_points(model: str) -> int:
 @pytest.mark.parametrize("model", MODELS)
 def test_against_50_digit_references_per_model(model):
     cases = [c for c in CASES if c[0] == model]
-    per_case = math.ceil(_slow_points(model) / len(cases))
+    per_case = math.ceil(_slow_points() / len(cases))
     for i, (m, what, name) in enumerate(cases):
         _check(m, what, name, _run(m, what, name, per_case, 10_000 + i))
