@@ -4,9 +4,11 @@
 import subprocess
 import sys
 
+import pytest
 from conftest import ROOT
 
 
+@pytest.mark.build
 def test_deriving_a_model_keeps_the_users_dynamicsymbols_time():
     code = ("import sympy as sp\nfrom sympy.physics.mechanics import dynamicsymbols\n"
             "from derive import models\nmodels.derivation('drill')\n"
