@@ -123,6 +123,7 @@ def _cplusplus_caller(model: str) -> str:
     return "\n".join(lines + ["    return ok ? 0 : 1;", "}", ""])
 
 
+@pytest.mark.build
 @pytest.mark.parametrize("model", MODELS)
 def test_header_is_usable_from_cplusplus(model, tmp_path, compiled_c):
     """The header compiles as C++11 and declares C linkage (extern "C" guards)."""
@@ -160,6 +161,7 @@ def _nm(obj: Path) -> list[tuple[str, str]]:
     return symbols
 
 
+@pytest.mark.build
 @pytest.mark.parametrize("optimization", ["-O0", "-O2"])
 @pytest.mark.parametrize("compiler", ["gcc", "clang"])
 @pytest.mark.parametrize("model", MODELS)

@@ -77,6 +77,7 @@ def _assert_no_exception(calls) -> None:
     assert not raised, f"FE_INVALID/FE_DIVBYZERO/FE_OVERFLOW raised or errno set (name, vector, flags): {raised}"
 
 
+@pytest.mark.build
 @pytest.mark.parametrize("real", REALS)
 @pytest.mark.parametrize("model", MODELS)
 def test_no_floating_point_exception_at_valid_points(model, real, folder, compiled_c):
