@@ -1,7 +1,7 @@
 """The differential run against 50-digit references (derive.pipeline.reference) for every
 model, with its figures written to derive/codegen/measured/accuracy.json, which
 REPORT.md shows (worst relative error per function and backend, share undecided,
-wrong verdicts). Not part of the test suite; the slow tests run 1e4 points per model
+wrong verdicts). Not part of the test suite; the slow tests run 5e3 points per model
 (1e5 with FORCESTAB_DIFFERENTIAL_POINTS=100000, see tests/test_differential.py).
 
     python benchmarks/accuracy.py [--points 1000] [--seed 0]

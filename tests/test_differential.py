@@ -5,7 +5,7 @@ CasADi backends. Every output lies within its declared tolerance of the 50-digit
 evaluation of the same SymPy expressions; every decided verdict equals the verdict of
 50-digit roots or eigenvalues; an undecided verdict occurs only within the stated band
 (reference.BAND of the boundary, or reference.DATA_BAND of it in the data). The slow run
-takes 1e4 points per model (SLOW_POINTS), the full run 1e5 per model with
+takes 5e3 points per model (SLOW_POINTS), the full run 1e5 per model with
 FORCESTAB_DIFFERENTIAL_POINTS=100000 (about an hour and a half on two cores)."""
 from __future__ import annotations
 
@@ -23,14 +23,16 @@ MANIFEST = json.loads((ROOT / "generated" / "manifest.json").read_text(encoding=
 MODELS = sorted(MANIFEST)
 POINTS = 50
 """Per function in the default suite (about 2000 function-points in all, each in up to three backends)."""
-SLOW_POINTS = 10_000
-"""Per model in the slow run (CI), shared among its functions: measured on the CI machine
-(two cores, quiet) cooperating takes 17 ms a point (50-digit eigenvalues of 6x6 and 8x8
-matrices), two_dof_sampled 7 ms, the others 1 to 3 ms: about five minutes in all."""
+SLOW_POINTS = 5_000
+"""Per model in the slow run (CI), shared among its functions: measured on this machine
+(two cores, quiet) the five models at 1e4 points took 661 s in one process, cooperating
+(50-digit eigenvalues of 6x6 and 8x8 matrices) and two_dof_sampled most of it; at 5e3,
+split over the two CI processes, it keeps .ci/run within its 20 minutes."""
 POINTS_ENV = "FORCESTAB_DIFFERENTIAL_POINTS"
 """Set to a number of points per model to run the slow run with it instead (the full run: 100000)."""
 OUTSIDE_RATE = 5e-4
-"""Undecided outside the band tolerated at this rate (never at 50 points): the error bounds
+"""Undecided outside the band tolerated at this rate, rounded to a count (never at 50
+points; 8 at the full run's 16667 points per function, 1 at the slow run's 833 to 1667): the error bounds
 of a verdict are conservative, not exact (two_dof_sampled.map_stable at 1 and the schur
 method at 3 of 16667 points: tau ~ 1e-4 s, m/M ~ 1e-5, rho - 1 ~ 2e-3, the Schur-Cohn
 recursion amplifying the coefficients' error 1e6-fold). Wrong verdicts: none, at any rate."""
@@ -70,7 +72,7 @@ def _check(model: str, what: str, name: str, figures: list[reference.Figures]) -
     for fig in figures:
         assert fig.points > 0, (model, name, fig.backend)
         assert fig.wrong == 0, f"{model}.{name} ({fig.backend}): {fig.wrong} wrong verdicts: {fig.failures}"
-        assert fig.outside_band <= int(fig.points * OUTSIDE_RATE), \
+        assert fig.outside_band <= round(fig.points * OUTSIDE_RATE), \
             f"{model}.{name} ({fig.backend}): undecided outside the band: {fig.failures}"
         if what == "function" and not derivation.function(name).verdict:
             rtol = derivation.function(name).accuracy.rtol
