@@ -367,6 +367,7 @@ print(json.dumps([result, written]))
 """
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("compiler", ["gcc", "clang"])
 @pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
 def test_null_output_pointer_returns_enull(build, model, name, compiler):

@@ -572,6 +572,7 @@ def test_simulation_on_both_sides_of_kp_star():
     assert growth[0] < 0.1 and growth[1] > 10
 
 
+@pytest.mark.slow
 def test_exact_delay_simulation_on_both_sides_of_the_exact_gain():
     q = dict(alpha=0.5, beta=0.0, mu=0.5, f=0.5, v=0.5, tau=0.2)
     ((_, edge),) = api.stable_intervals(MODEL, "s", 0.01, 10.0, method="exact", samples=21, **q)

@@ -278,6 +278,7 @@ def test_pade_boundaries_converge_to_the_exact_one_for_small_delays():
     assert errors["pade22"] < 1e-4
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("f,tau,grows", [(0.89, 0.107, True), (0.89, 0.533, False), (3.0, 0.533, False)])
 def test_exact_verdict_agrees_with_a_dde_simulation(f, tau, grows):
     result = api.stability("drill", method="exact", f=f, tau=tau, **PAPER)

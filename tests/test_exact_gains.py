@@ -223,6 +223,7 @@ EXTREMES = [(a, b, m, t) for t in (1e-12, 1e-6, 1e3) for a, b, m in ((1e-6, 0.0,
                                                                         (1.0, 10.0, 1e-3), (1e-3, 1e3, 1e3))]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("point", EXTREMES, ids=lambda p: f"a={p[0]:g},b={p[1]:g},mu={p[2]:g},tau={p[3]:g}")
 def test_extreme_parameters_give_the_edge_or_a_refusal(point):
     """Far outside the papers' values the search either returns the edge (checked by a dense scan of
@@ -407,6 +408,7 @@ def test_stable_P_exact_over_the_domain(point):
     _check_stable_P(point)
 
 
+@pytest.mark.slow
 def test_a_dde_simulation_decays_inside_and_grows_outside_stable_P_exact():
     """tau = 87.8 ms: stable for 1 < P < P_hi = 1.5916; simulated inside (P = 1.45) and beyond (1.75)."""
     edge = api.evaluate("two_dof_delay", "stable_P_exact", backend="c", tau=0.0878)["P_hi"]

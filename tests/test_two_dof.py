@@ -363,6 +363,7 @@ ZOH_POINTS = [(0.002, 0.5, 1500), (0.002, 1.3, 1500), (0.006, 0.5, 500), (0.051,
               (0.07, 1.3, 100), (0.09, 0.5, 1000), (0.01, -0.2, 100), (0.035, 0.5, 100)]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("tau, p, periods", ZOH_POINTS)
 def test_zoh_simulation_grows_where_the_chart_says_unstable(tau, p, periods):
     stable = _map_stable("python", tau=tau, P=p)
