@@ -11,7 +11,7 @@ import sys
 import warnings
 from pathlib import Path
 
-from . import __version__, api, describe
+from . import __version__, api, describe, files
 from .decide import Undecided
 from .plausible import PlausibilityWarning
 
@@ -277,9 +277,8 @@ def _chart(args) -> None:
     if args.workers is not None and args.workers < 1:
         raise ValueError("--workers must be at least 1")
     for path in (args.output, args.csv):
-        folder = Path(path).parent if path else None
-        if folder is not None and not folder.is_dir() and not (args.mkdir and not folder.exists()):
-            raise ValueError(f"the folder {folder} of {Path(path).name} does not exist: create it first (or --mkdir)")
+        if path:
+            files.check_folder(path, args.mkdir)
     if args.output and importlib.util.find_spec("matplotlib") is None:
         raise ValueError("-o chart.png needs Matplotlib: pip install matplotlib (or write --csv alone)")
     found = chart.chart(args.model, chart.Axis.parse(args.x), chart.Axis.parse(args.y), method=args.method,

@@ -15,17 +15,25 @@ def _umask() -> int:
     return mask
 
 
-def write_atomic(path, data: bytes, create_folders: bool = False) -> Path:
-    """Write ``data`` to ``path`` atomically; ValueError (one line) if its folder is
-    missing and ``create_folders`` is false, or is not a folder."""
+def check_folder(path, create_folders: bool = False) -> None:
+    """ValueError (one line) unless the folder of ``path`` exists, or is missing and
+    ``create_folders`` allows creating it; a path in the way is never a folder. Callers
+    check before long work, :func:`write_atomic` again before it writes."""
     path = Path(path)
     folder = path.parent
-    if not folder.exists():
-        if not create_folders:
-            raise ValueError(f"the folder {folder} of {path.name} does not exist: create it first")
-        folder.mkdir(parents=True, exist_ok=True)
-    if not folder.is_dir():
+    if not folder.exists() and not create_folders:
+        raise ValueError(f"the folder {folder} of {path.name} does not exist: create it first")
+    if folder.exists() and not folder.is_dir():
         raise ValueError(f"{folder} is not a folder: cannot write {path.name} there")
+
+
+def write_atomic(path, data: bytes, create_folders: bool = False) -> Path:
+    """Write ``data`` to ``path`` atomically; ValueError (one line) where
+    :func:`check_folder` refuses its folder."""
+    path = Path(path)
+    check_folder(path, create_folders)
+    folder = path.parent
+    folder.mkdir(parents=True, exist_ok=True)
     handle, partial = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.")
     try:
         with os.fdopen(handle, "wb") as stream:
