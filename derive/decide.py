@@ -18,6 +18,10 @@ accuracy ``rtol`` that the generated function declares for its outputs and the
 rounding of the decider itself; a quantity within its bound makes the verdict
 undecided (``stable`` is None, ``reason`` says which quantity), and so does an
 engine that did not converge or an input outside the function's accurate domain.
+Where the double path leaves a polynomial or matrix verdict undecided, the same
+decision is redone in ball arithmetic at increasing precision
+(:mod:`derive.certify`, python-flint imported only then): undecided remains only what
+lies within the declared accuracy of the boundary.
 The kinds and their properties (discrete or not, what the function returns, which
 are declared) are :data:`derive.manifest.KINDS`; this module holds the code that decides.
 """
@@ -72,15 +76,29 @@ def _matrix(outputs: list) -> np.ndarray:
     return matrix
 
 
-def _polynomial(test: Callable) -> Callable:
+def _certified(decision: Decision, result) -> Decision:
+    """The fast-path ``decision`` with the certified verdict ``result``
+    (:class:`derive.certify.Certified`) and its enclosures in the details."""
+    details = {**decision.details, "certified": {"bits": result.bits, "enclosures": result.enclosures}}
+    return Decision(result.stable, decision.roots, details, result.reason)
+
+
+def _polynomial(test: Callable, certified: str) -> Callable:
+    """The decider of a polynomial criterion: ``test`` in double, and where it is
+    undecided the certified test of that name in :mod:`derive.certify`."""
     def decide(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
         coeffs = polynomials.trimmed(np.ravel(outputs))
         if not all(np.isfinite(coeffs)):
             return Decision(None, np.zeros(0, complex), {"coefficients": coeffs},
                             "a coefficient is not finite at this point")
+        if len(coeffs) < 2:
+            raise ValueError("polynomial of degree < 1")
         stable, details = test(coeffs, rtol)
-        return Decision(stable, np.roots(coeffs), {"coefficients": coeffs, **details},
-                        details.pop("reason", ""))
+        decision = Decision(stable, np.roots(coeffs), {"coefficients": coeffs, **details}, details.pop("reason", ""))
+        if stable is not None:
+            return decision
+        from . import certify
+        return _certified(decision, getattr(certify, certified)(coeffs, rtol))
     return decide
 
 
@@ -168,16 +186,22 @@ def _eigen_decision(roots: np.ndarray, bounds: np.ndarray, discrete: bool) -> De
 def _matrix_decision(matrix: np.ndarray, rtol: float, discrete: bool) -> Decision:
     """:func:`_eigen_decision` on the first-order bounds; where they leave it undecided
     (ill-conditioned eigenvalues, e.g. a nearly defective one far from the boundary),
-    the pseudospectral test :func:`boundary_clear` with the same perturbation decides
-    by the computed eigenvalues."""
+    the rigorous enclosures of the spectrum of the ball matrix
+    (:func:`derive.certify.spectrum`) decide, and where they cannot, the pseudospectral
+    test :func:`boundary_clear` with the same perturbation, by the computed eigenvalues."""
     roots, bounds = eigenvalue_bounds(matrix, rtol)
     decision = _eigen_decision(roots, bounds, discrete)
     if decision.stable is not None or not np.all(np.isfinite(roots)):
         return decision
+    from . import certify
+    certified = _certified(decision, certify.spectrum(matrix, rtol, discrete))
+    if certified.stable is not None:
+        return certified
     eps = polynomials.SAFETY * _perturbation(matrix, rtol)
-    if not boundary_clear(matrix, eps, discrete):
-        return decision
-    return Decision(bool(np.all(_margins(roots, discrete) > 0)), roots, {**decision.details, "pseudospectral_eps": eps})
+    if boundary_clear(matrix, eps, discrete):
+        return Decision(bool(np.all(_margins(roots, discrete) > 0)), roots,
+                        {**decision.details, "pseudospectral_eps": eps})
+    return certified
 
 
 def _eigenvalues(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
@@ -234,9 +258,9 @@ def _pade(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
 
 
 DECIDERS: dict[str, Callable[[list, Method, dict, float], Decision]] = {
-    "hurwitz": _polynomial(polynomials.lienard_chipart),
+    "hurwitz": _polynomial(polynomials.lienard_chipart, "hurwitz"),
     "eigenvalues": _eigenvalues,
-    "schur": _polynomial(polynomials.schur_cohn),
+    "schur": _polynomial(polynomials.schur_cohn, "schur"),
     "map": _spectral_radius,
     "delay": _exact_delay,
     "pade": _pade,

@@ -148,6 +148,10 @@ class Stability(Result):
     pseudospectral_eps : float or None
         The perturbation the pseudospectral test certified the boundary clear of, where
         the eigenvalue bounds alone left the verdict undecided.
+    certified : dict or None
+        Where the double path was undecided and ball arithmetic decided (or found the
+        point on the boundary): ``bits``, the precision used, and ``enclosures``, each
+        deciding quantity as [midpoint, radius] by name (:mod:`derive.certify`).
     converged : bool or None
         Whether the exact delay engine converged (exact delay method).
     accuracy : float or None
@@ -180,6 +184,7 @@ class Stability(Result):
     bounds: dict | None = None
     error_bounds: list | None = None
     pseudospectral_eps: float | None = None
+    certified: dict | None = None
     converged: bool | None = None
     accuracy: float | None = None
     nodes: int | None = None

@@ -86,9 +86,10 @@ def test_run_time_layer_in_a_fresh_interpreter_loads_no_heavy_package():
 
 
 def test_forcestab_eval_imports_no_sympy():
+    """Nor the ball library: python-flint is imported only when a verdict escalates (derive.certify)."""
     code = ("import sys\nfrom derive import cli\n"
             "assert cli.main(['eval', 'drill', 'fstar', 'alpha=0.5', 'beta=0', 'mu=0.3', 'tau=0.1']) == 0\n"
-            f"print(sorted(k for k in sys.modules if k.split('.')[0] in {HEAVY!r}))\n")
+            f"print(sorted(k for k in sys.modules if k.split('.')[0] in {HEAVY + ('flint',)!r}))\n")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
                           env={**os.environ, "PYTHONDONTWRITEBYTECODE": "1"})
     assert done.returncode == 0, done.stderr

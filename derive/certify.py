@@ -1,0 +1,192 @@
+"""Certified verdicts by ball arithmetic with precision escalation (Arb through
+python-flint), where the double-precision deciders of :mod:`derive.decide` leave a
+verdict undecided. Knows no model.
+
+The data are the outputs of a generated function, known to its declared accuracy
+``rtol`` (:class:`derive.manifest.Accuracy`: relative to the largest entry of the
+output). Each datum becomes a ball: its double value (exact as a binary rational)
+with radius ``rtol`` times the largest entry, so that every enclosure below holds for
+every output the declared accuracy allows. The same decision is then redone in balls
+at :data:`PRECISIONS` bits until every deciding quantity has a sign; at ``rtol`` = 0
+the polynomial criteria are decided exactly in rationals (``fmpq``). A quantity whose
+ball still contains zero at the last precision is *on the boundary*: it lies within
+the declared accuracy (or, at ``rtol`` = 0, within :data:`BOUNDARY` of its scale) of
+zero, and the verdict is undecided with that enclosure.
+
+- Hurwitz (Liénard–Chipart): the coefficients and the minors Δ_{n−1}, Δ_{n−3}, …
+  of the Hurwitz matrix in balls (an ``arb_mat`` determinant).
+- Schur–Cohn: the normalized recursion q = (p − k p*)/(z(1 − k²)) in balls; every
+  margin 1 − k_i² must be positive.
+- Eigenvalues and maps: rigorous enclosures of the spectrum of the ball matrix
+  (``acb_mat.eig``, clusters with ``multiple=True``): every enclosure strictly left of
+  the imaginary axis (inside the unit circle) is stable, one strictly right (outside)
+  unstable.
+
+python-flint is imported only here, and this module only when a decision escalates:
+the fast path (and ``import derive.api``) stays without it.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+PRECISIONS = (106, 212, 424, 848)
+"""Bits of the ball arithmetic, tried in turn until the verdict is decided."""
+BOUNDARY = 1e-14
+"""At ``rtol`` = 0 (exact data), a quantity whose enclosure contains zero and is no
+wider than this fraction of its scale is on the boundary."""
+
+
+@dataclass(frozen=True)
+class Certified:
+    """A certified verdict: True stable, False unstable, None on the boundary (or not
+    decidable at the last precision), with the enclosures of the deciding quantities
+    (name -> (midpoint, radius)), the precision that decided and why it is undecided."""
+
+    stable: bool | None
+    enclosures: dict
+    bits: int
+    reason: str = ""
+
+
+def _flint():
+    import flint  # noqa: PLC0415 -- only when escalating (the fast path stays light)
+    return flint
+
+
+def _ball(flint, value: float, radius: float):
+    return flint.arb(float(value), float(radius)) if radius > 0 else flint.arb(float(value))
+
+
+def _sign(ball) -> int | None:
+    """+1, −1, or None if the ball contains zero (or is not finite)."""
+    if not ball.is_finite():
+        return None
+    if ball > 0:
+        return 1
+    if ball < 0:
+        return -1
+    return None
+
+
+def _enclosure(ball) -> tuple[float, float]:
+    return float(ball.mid()), float(ball.rad())
+
+
+def _verdict(conditions: list[tuple[str, object]], bits: int, why: str) -> Certified:
+    """All conditions must be positive: one negative ball decides unstable; one that
+    contains zero leaves the verdict undecided; all positive decide stable."""
+    enclosures = {name: _enclosure(ball) for name, ball in conditions}
+    signs = [_sign(ball) for _, ball in conditions]
+    if -1 in signs:
+        return Certified(False, enclosures, bits)
+    if None in signs:
+        name = next(n for (n, _), s in zip(conditions, signs) if s is None)
+        mid, rad = enclosures[name]
+        return Certified(None, enclosures, bits, f"{name} = {mid:.6g} +/- {rad:.3g} {why}")
+    return Certified(True, enclosures, bits)
+
+
+def _escalate(decide_at, rtol: float) -> Certified:
+    """``decide_at(bits)`` at each of :data:`PRECISIONS` until decided; the last
+    undecided result says that the quantity lies on the boundary."""
+    why = (f"contains 0 within the declared accuracy rtol = {rtol:.3g}" if rtol > 0
+           else "contains 0 (on the boundary)")
+    flint = _flint()
+    saved = flint.ctx.prec
+    try:
+        for bits in PRECISIONS:
+            flint.ctx.prec = bits
+            result = decide_at(flint, bits, why)
+            if result.stable is not None:
+                return result
+        return result
+    finally:
+        flint.ctx.prec = saved
+
+
+def _radius(values, rtol: float) -> float:
+    finite = [abs(float(v)) for v in values]
+    return rtol * max(finite, default=0.0)
+
+
+def hurwitz(coeffs, rtol: float = 0.0) -> Certified:
+    """Liénard–Chipart on [a0, …, an] (a0 ≠ 0, leading sign normalized): every a_i > 0
+    and Δ_{n−1}, Δ_{n−3}, … > 0, in balls of radius rtol·max|a_i| (exact rationals at
+    rtol = 0)."""
+    from .polynomials import coefficient, lienard_chipart_minors
+    coeffs = [float(c) for c in coeffs]
+    if coeffs[0] < 0:
+        coeffs = [-c for c in coeffs]
+    n = len(coeffs) - 1
+    radius = _radius(coeffs, rtol)
+
+    def decide_at(flint, bits, why):
+        exact = radius == 0
+        make = (lambda c: flint.fmpq(*float(c).as_integer_ratio())) if exact else (lambda c: _ball(flint, c, radius))
+        a = [make(c) for c in coeffs]
+        conditions = [(f"a{i}", c) for i, c in enumerate(a)]
+        for k in lienard_chipart_minors(n):
+            rows = [[coefficient(a, 2 * j - i) for j in range(1, k + 1)] for i in range(1, k + 1)]
+            rows = [[x if not isinstance(x, int) else make(0.0) for x in row] for row in rows]
+            det = (flint.fmpq_mat(rows) if exact else flint.arb_mat(rows)).det()
+            conditions.append((f"Delta{k}", det))
+        if exact:
+            conditions = [(name, flint.arb(value)) for name, value in conditions]
+        return _verdict(conditions, bits, why)
+
+    return _escalate(decide_at, rtol)
+
+
+def schur(coeffs, rtol: float = 0.0) -> Certified:
+    """Schur–Cohn on c0 z^n + … + cn (c0 ≠ 0): the margins 1 − k_i² of the normalized
+    recursion, in balls of radius rtol·max|c_i| (exact rationals at rtol = 0). The
+    recursion stops at the first margin that is not positive (its later steps are not
+    reached)."""
+    coeffs = [float(c) for c in coeffs]
+    radius = _radius(coeffs, rtol)
+
+    def decide_at(flint, bits, why):
+        exact = radius == 0
+        make = (lambda c: flint.fmpq(*float(c).as_integer_ratio())) if exact else (lambda c: _ball(flint, c, radius))
+        c = [make(x) for x in coeffs]
+        p = [x / c[0] for x in c]
+        conditions = []
+        while len(p) > 1:
+            n = len(p) - 1
+            k = p[n]
+            margin = 1 - k * k
+            conditions.append((f"1-k{len(conditions) + 1}^2", flint.arb(margin) if exact else margin))
+            if _sign(conditions[-1][1]) != 1:
+                break
+            p = [p[0]] + [(p[j] - k * p[n - j]) / margin for j in range(1, n)]
+        return _verdict(conditions, bits, why)
+
+    return _escalate(decide_at, rtol)
+
+
+def spectrum(matrix: np.ndarray, rtol: float, discrete: bool) -> Certified:
+    """Enclosures of the eigenvalues of the ball matrix (entries ± rtol·max|A|):
+    the margins 1 − |μ| (discrete) or −Re λ (continuous) of every enclosure."""
+    matrix = np.asarray(matrix, dtype=float)
+    radius = _radius(matrix.ravel(), rtol)
+    what = "1 - |mu|" if discrete else "-Re lambda"
+
+    def decide_at(flint, bits, why):
+        balls = flint.acb_mat([[flint.acb(_ball(flint, a, radius)) for a in row] for row in matrix])
+        try:
+            values = balls.eig()
+        except ValueError:
+            try:
+                values = balls.eig(multiple=True)
+            except ValueError:
+                spread = f" (entries +/- {radius:.3g}, the declared accuracy rtol = {rtol:.3g})" if radius else ""
+                return Certified(None, {}, bits, f"the eigenvalues of the matrix{spread} could not be enclosed "
+                                                 f"apart at {bits} bits")
+        conditions = [(f"{what} of eigenvalue {i + 1} at {complex(float(z.real.mid()), float(z.imag.mid())):.6g}",
+                       1 - abs(z) if discrete else -z.real) for i, z in enumerate(values)]
+        return _verdict(conditions, bits, why)
+
+    return _escalate(decide_at, rtol)
+
