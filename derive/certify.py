@@ -3,10 +3,11 @@ python-flint), where the double-precision deciders of :mod:`derive.decide` leave
 verdict undecided. Knows no model.
 
 The data are the outputs of a generated function, known to its declared accuracy
-``rtol`` (:class:`derive.manifest.Accuracy`: relative to the largest entry of the
-output). Each datum becomes a ball: its double value (exact as a binary rational)
-with radius ``rtol`` times the largest entry, so that every enclosure below holds for
-every output the declared accuracy allows. The same decision is then redone in balls
+``rtol`` (:class:`derive.manifest.Accuracy`: per output, relative to its largest
+entry). Each datum becomes a ball: its double value (exact as a binary rational) with
+radius ``rtol`` times that size (a polynomial's coefficients are outputs of their
+own; a matrix is one output), so that every enclosure below holds for every output
+the declared accuracy allows. The same decision is then redone in balls
 at :data:`PRECISIONS` bits until every deciding quantity has a sign; at ``rtol`` = 0
 the polynomial criteria are decided exactly in rationals (``fmpq``). A quantity whose
 ball still contains zero at the last precision is *on the boundary*: it lies within
@@ -113,43 +114,56 @@ def _radius(values, rtol: float) -> float:
 
 def hurwitz(coeffs, rtol: float = 0.0) -> Certified:
     """Liénard–Chipart on [a0, …, an] (a0 ≠ 0, leading sign normalized): every a_i > 0
-    and Δ_{n−1}, Δ_{n−3}, … > 0, in balls of radius rtol·max|a_i| (exact rationals at
-    rtol = 0)."""
-    from .polynomials import coefficient, lienard_chipart_minors
+    and Δ_{n−1}, Δ_{n−3}, … > 0, decided exactly on the double coefficients (rationals).
+    Each coefficient is known to rtol·|a_i| (its own output); a minor is then known to
+    Σ_m |∂Δ/∂a_m|·rtol·|a_m| (the gradient exact, by the cofactors) plus the higher-order
+    rest ((1 + rtol)^k − 1 − k·rtol)·perm|H_k|, times :data:`polynomials.SAFETY`; a
+    condition within that bound is on the boundary. ``bits`` is 0 (exact)."""
+    from . import polynomials
+    flint = _flint()
     coeffs = [float(c) for c in coeffs]
     if coeffs[0] < 0:
         coeffs = [-c for c in coeffs]
-    n = len(coeffs) - 1
-    radius = _radius(coeffs, rtol)
-
-    def decide_at(flint, bits, why):
-        exact = radius == 0
-        make = (lambda c: flint.fmpq(*float(c).as_integer_ratio())) if exact else (lambda c: _ball(flint, c, radius))
-        a = [make(c) for c in coeffs]
-        conditions = [(f"a{i}", c) for i, c in enumerate(a)]
-        for k in lienard_chipart_minors(n):
-            rows = [[coefficient(a, 2 * j - i) for j in range(1, k + 1)] for i in range(1, k + 1)]
-            rows = [[x if not isinstance(x, int) else make(0.0) for x in row] for row in rows]
-            det = (flint.fmpq_mat(rows) if exact else flint.arb_mat(rows)).det()
-            conditions.append((f"Delta{k}", det))
-        if exact:
-            conditions = [(name, flint.arb(value)) for name, value in conditions]
-        return _verdict(conditions, bits, why)
-
-    return _escalate(decide_at, rtol)
+    exact = [flint.fmpq(*c.as_integer_ratio()) for c in coeffs]
+    conditions = [(f"a{i}", _ball(flint, 0.0, rtol * abs(c)) + flint.arb(a))
+                  for i, (c, a) in enumerate(zip(coeffs, exact))]
+    h = polynomials._hurwitz(coeffs)
+    for k in polynomials.lienard_chipart_minors(len(coeffs) - 1):
+        index = [[2 * j - i for j in range(1, k + 1)] for i in range(1, k + 1)]
+        rows = flint.fmpq_mat([[exact[m] if 0 <= m < len(exact) else flint.fmpq(0) for m in row] for row in index])
+        det = rows.det()
+        bound = 0.0
+        if rtol > 0:
+            _, scale = polynomials._expansion(h[:k, :k])
+            if det != 0:
+                inverse = rows.inv()
+                gradient = [flint.fmpq(0)] * len(exact)
+                for r in range(k):
+                    for c in range(k):
+                        if 0 <= index[r][c] < len(exact):
+                            gradient[index[r][c]] += det * inverse[c, r]
+                first = sum(abs(float(g)) * abs(a) for g, a in zip(gradient, coeffs))
+            else:
+                first = k * scale
+            rest = ((1.0 + rtol) ** k - 1.0 - k * rtol) * scale
+            bound = polynomials.SAFETY * (rtol * first + rest)
+        conditions.append((f"Delta{k}", _ball(flint, 0.0, bound) + flint.arb(det)))
+    why = (f"lies within its error bound from the declared accuracy rtol = {rtol:.3g}" if rtol > 0
+           else "is 0 (on the boundary)")
+    return _verdict(conditions, 0, why)
 
 
 def schur(coeffs, rtol: float = 0.0) -> Certified:
     """Schur–Cohn on c0 z^n + … + cn (c0 ≠ 0): the margins 1 − k_i² of the normalized
-    recursion, in balls of radius rtol·max|c_i| (exact rationals at rtol = 0). The
+    recursion, in balls of radius rtol·|c_i| (exact rationals at rtol = 0). The
     recursion stops at the first margin that is not positive (its later steps are not
     reached)."""
     coeffs = [float(c) for c in coeffs]
-    radius = _radius(coeffs, rtol)
 
     def decide_at(flint, bits, why):
-        exact = radius == 0
-        make = (lambda c: flint.fmpq(*float(c).as_integer_ratio())) if exact else (lambda c: _ball(flint, c, radius))
+        exact = rtol == 0
+        make = (lambda c: flint.fmpq(*float(c).as_integer_ratio())) if exact else \
+            (lambda c: _ball(flint, c, rtol * abs(c)))
         c = [make(x) for x in coeffs]
         p = [x / c[0] for x in c]
         conditions = []

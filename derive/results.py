@@ -282,10 +282,12 @@ class CriticalGain(Result):
     gain : str
         The gain, as the call named it (the key of the edge in :meth:`to_dict`).
     critical : float
-        The edge: the largest probed gain decided stable (inf if every gain up to 1e12
-        is stable), or the edge of the generated exact crossing function.
+        The edge as a value: the generated exact crossing function's edge or the zero of
+        the rightmost root's margin, confirmed by decided verdicts on both sides
+        (``enclosure``); where no value is confirmed, the largest probed gain decided
+        stable (inf if every gain up to 1e12 is stable).
     unstable_at : float
-        The smallest probed gain decided unstable above the edge; the true edge lies between.
+        The smallest gain decided unstable above the edge; the true edge lies below.
     model : str
         The model.
     method : str
@@ -296,6 +298,11 @@ class CriticalGain(Result):
         ``unstable_at`` − ``critical``.
     undecided_from : float or None
         The first undecided gain above the edge, where the verdicts between could not be decided.
+    enclosure : list of float or None
+        [lo, hi]: decided stable at lo, decided unstable at hi (= ``confirmed_stable_at``,
+        ``unstable_at``), the edge between, where the edge was computed as a value (the zero
+        of the rightmost root's margin, or the generated exact crossing function's edge) and
+        confirmed by the verdicts on both sides (:mod:`derive.edges`).
     type : str or None
         The kind of the critical root at ``unstable_at``: ``hopf`` (complex pair),
         ``fold`` (real +1 or 0) or ``flip`` (real −1, discrete methods); None for an
@@ -331,6 +338,7 @@ class CriticalGain(Result):
     unit: str | None = None
     accuracy: float | None = None
     undecided_from: float | None = None
+    enclosure: list | None = None
     type: str | None = None
     critical_root: list | None = None
     f_vib_over_fs: list | None = None

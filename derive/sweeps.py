@@ -12,7 +12,7 @@ import operator
 
 import numpy as np
 
-from . import boundaries, classify, gain_delay, progress, runtime, search, suggest, trust, units
+from . import boundaries, classify, edges, gain_delay, progress, runtime, search, suggest, trust, units
 from .arguments import _call, _checked, _method_spec
 from .decide import Undecided
 from .domains import check_value
@@ -281,10 +281,14 @@ def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str
     partial["accuracy"] = edge.unstable - edge.stable
     if not math.isnan(edge.undecided):
         partial["undecided_from"] = edge.undecided
-    values, _ = roots(edge.unstable)
+    found = _refined(model, m, call, gain, domain, roots, edge.stable, edge.unstable)
+    if found is not None:
+        partial = {gain: found.value, "unstable_at": found.hi, **result, "accuracy": found.hi - found.lo,
+                   "enclosure": [found.lo, found.hi], "confirmed_stable_at": found.lo}
+    values, _ = roots(partial["unstable_at"])
     if m.discrete:
         critical = classify.critical_multiplier(values)
-        fixed = _checked(model, spec, call.values(edge.unstable))
+        fixed = _checked(model, spec, call.values(partial["unstable_at"]))
         period = fixed[m.period] if m.period else 1.0
         kind = classify.multiplier_kind(critical)
         extra = {"f_vib_over_fs": classify.vibration_frequencies(critical, period),
@@ -298,6 +302,31 @@ def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str
         if rate != 1.0:
             extra["frequency_unit"] = "Hz"
     return {**partial, "type": kind, "critical_root": [float(critical.real), float(critical.imag)], **extra}
+
+
+def _refined(model: str, m: Method, call: units.Call, gain: str, domain: str, roots, stable: float,
+             unstable: float) -> edges.Edge | None:
+    """The edge between the decided-``stable`` and decided-``unstable`` gains as a value
+    with its enclosure (:func:`derive.edges.refine`): the generated exact crossing
+    function's edge for the exact delay method where the model has one, else the zero of
+    the rightmost root's margin; None where no value is confirmed."""
+    crossing = _crossing_edge(model, m, call, gain, domain) if m.exact_delay else None
+    labels = _labels(gain, roots, [])
+
+    def verdict(g: float) -> bool | None:
+        try:
+            return labels(g)
+        except ValueError:
+            return None
+
+    def margin(g: float) -> float:
+        try:
+            return edges.margin_of(roots(g)[0], m.discrete)
+        except ValueError:
+            return math.nan
+
+    return edges.refine(verdict, margin, stable, unstable,
+                        crossing[1] if crossing else None)
 
 
 def _crossing_edge(model: str, m: Method, call: units.Call, gain: str, domain: str) -> tuple[str, float] | None:

@@ -1,0 +1,102 @@
+"""Edges as values: an edge of a stable interval, found by the search as a bracket
+(decided stable below, decided unstable above), is computed by solving its crossing
+condition and returned with an enclosure that decided verdicts prove. Knows no model.
+
+The value: the generated exact crossing function's edge where the caller has one, else
+the zero of the stability margin of the rightmost root (−max Re λ, or 1 − max|μ|)
+between the bracket's ends, by Brent's method to the last digits. The enclosure: the
+verdicts (certified where the double path is undecided, :mod:`derive.certify`) at
+value·(1 ∓ δ), δ growing from :data:`FIRST` by factors of 2 on each side separately,
+until the lower is decided stable and the upper decided unstable; the edge (a change of
+decided verdict) lies between. Where the crossing is simple and the verdicts are
+certified, the relative width is about 1e-13 (within the declared accuracy of the
+data); a ``value`` that the verdicts do not confirm within :data:`LAST` is dropped for
+the bracket's own midpoint."""
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+FIRST = 2.5e-14
+"""The first relative distance from the value at which the verdicts are asked."""
+LAST = 1e-4
+"""No confirmation beyond this relative distance: the value is not the edge."""
+
+
+@dataclass(frozen=True)
+class Edge:
+    """An edge ``value`` and its enclosure [``lo``, ``hi``]: decided stable at ``lo``
+    and decided unstable at ``hi`` (or the reverse for an upper edge)."""
+
+    value: float
+    lo: float
+    hi: float
+
+    @property
+    def width(self) -> float:
+        """The relative width of the enclosure."""
+        return (self.hi - self.lo) / abs(self.value) if self.value else math.inf
+
+
+def margin_of(roots: np.ndarray, discrete: bool) -> float:
+    """The stability margin of the rightmost root: −max Re λ, or 1 − max|μ|."""
+    roots = np.asarray(roots, dtype=complex)
+    if not roots.size:
+        return math.nan
+    return float(1.0 - np.abs(roots).max()) if discrete else float(-roots.real.max())
+
+
+def zero(margin: Callable[[float], float], a: float, b: float) -> float | None:
+    """The zero of ``margin`` between a and b (Brent's method to a few ulps), None if
+    it has no sign change there."""
+    import scipy.optimize
+    fa, fb = margin(a), margin(b)
+    if not (math.isfinite(fa) and math.isfinite(fb)) or fa * fb > 0:
+        return None
+    if fa == 0:
+        return a
+    if fb == 0:
+        return b
+    try:
+        return float(scipy.optimize.brentq(margin, a, b, xtol=1e-300, rtol=4 * np.finfo(float).eps, maxiter=200))
+    except (ValueError, RuntimeError):
+        return None
+
+
+def _side(verdict: Callable[[float], object], value: float, sign: float, want: bool, limit: float) -> float | None:
+    """The nearest of value·(1 + sign·δ), δ = FIRST·2^k up to ``limit`` (absolute
+    distance), at which the verdict is ``want``."""
+    delta = FIRST
+    while delta <= LAST:
+        g = value * (1.0 + sign * delta) if value else sign * delta
+        if abs(g - value) > limit:
+            return None
+        if verdict(g) is want:
+            return g
+        delta *= 2.0
+    return None
+
+
+def refine(verdict: Callable[[float], object], margin: Callable[[float], float] | None, stable: float,
+           unstable: float, value: float | None = None) -> Edge | None:
+    """The edge between a decided-``stable`` and a decided-``unstable`` parameter value
+    (either order): ``value`` if given and confirmed, else the zero of ``margin``;
+    the enclosure by :func:`_side`. None if neither is confirmed (the caller keeps the
+    bracket)."""
+    limit = abs(unstable - stable)
+    up = 1.0 if unstable > stable else -1.0
+
+    def confirmed(v: float | None) -> Edge | None:
+        if v is None or not math.isfinite(v):
+            return None
+        lo = _side(verdict, v, -up, True, limit)
+        hi = _side(verdict, v, up, False, limit) if lo is not None else None
+        return Edge(v, min(lo, hi), max(lo, hi)) if lo is not None and hi is not None else None
+
+    found = confirmed(value)
+    if found is None and margin is not None:
+        found = confirmed(zero(margin, min(stable, unstable), max(stable, unstable)))
+    return found

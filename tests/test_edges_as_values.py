@@ -1,0 +1,57 @@
+"""Edges as values (derive.edges): a critical gain is its crossing condition solved to
+the last digits, with an enclosure that decided verdicts prove, checked against
+50-digit roots (mpmath) of the generated characteristic polynomial on both sides; the
+exact method's edge and the generated exact crossing function print the same number."""
+import mpmath
+import pytest
+from conftest import run_cli
+
+from derive import api, edges
+
+mpmath.mp.dps = 50
+
+LAG = dict(alpha=1.356, beta=0.0, mu=1.489, f=0.563, v=2.230, tau=0.4296)
+ROBOT = dict(m1=2, k=8e3, T=0.015, b=0, JG=1.14e-6, r=0.057, j=350, Mp=0.0147, Mn=0.0049, phi_n=628, Un=27, M2=0.5)
+
+
+def _abscissa(s: float) -> mpmath.mpf:
+    """The largest real part of the 50-digit roots of the lag model's generated polynomial at s."""
+    out = api.evaluate("cooperating", "charpoly", s=s, **LAG)
+    coeffs = [mpmath.mpf(out[f"a{i}"]) for i in range(9)]
+    return max(mpmath.re(z) for z in mpmath.polyroots(coeffs, maxsteps=400, extraprec=300))
+
+
+@pytest.mark.slow  # the approximation's exact edge beside it: the exact engine's search
+def test_the_cooperating_lag_edge_is_a_value_to_1e_12():
+    found = api.critical_gain("cooperating", "s", method="lag", **LAG)
+    lo, hi = found.enclosure
+    assert lo <= found.critical <= hi
+    assert (hi - lo) / found.critical <= 1e-12
+    assert _abscissa(lo) < 0 < _abscissa(hi)
+
+
+@pytest.mark.slow  # two searches by the exact delay engine
+def test_the_exact_edge_is_the_generated_crossing_functions_number():
+    exact = api.evaluate("drill", "kF_star_exact", **ROBOT)["kF_star_exact"]
+    found = api.critical_gain("drill", "kF", method="exact", **ROBOT)
+    assert found.critical == exact
+    lo, hi = found.enclosure
+    assert lo < exact < hi
+    printed = run_cli("critical", "drill", "kF", "--method", "exact", *(f"{k}={v}" for k, v in ROBOT.items()))
+    assert printed.returncode == 0
+    assert f"kF = {exact!r}" in printed.stdout
+
+
+@pytest.mark.parametrize("stable, unstable", [(0.0, 3.0), (3.0, 0.0)])
+def test_refine_finds_the_zero_and_proves_it(stable, unstable):
+    edge = 2 ** 0.5
+    found = edges.refine(lambda g: g < edge if stable < unstable else g > edge,
+                         lambda g: (edge - g) if stable < unstable else (g - edge), stable, unstable)
+    assert found.lo < edge < found.hi and found.width <= 1e-12
+    assert abs(found.value - edge) <= 4e-16 * edge
+
+
+def test_an_unconfirmed_value_gives_way_to_the_margin_zero():
+    edge = 2 ** 0.5
+    found = edges.refine(lambda g: g < edge, lambda g: edge - g, 0.0, 3.0, value=1.3)
+    assert abs(found.value - edge) <= 4e-16 * edge
