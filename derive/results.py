@@ -222,6 +222,10 @@ class StableIntervals(Result):
     edges : str
         How the edges were found (exact crossings of the gain–delay form, or the
         verdict sampled and its changes bisected).
+    enclosures : list or None
+        [lo, hi] of every edge between a stable and an unstable range that was solved as
+        a value (:mod:`derive.edges`): decided stable on one side, decided unstable on
+        the other; the intervals' edges are those values.
     certified : str or None
         A range next to 0 certified stable by the model's generated exact crossing
         function and the exact engine, where the sampled verdicts were undecided.
@@ -244,6 +248,7 @@ class StableIntervals(Result):
     intervals: list
     method: str
     edges: str
+    enclosures: list | None = None
     certified: str | None = None
     exact: dict | None = None
     error_vs_exact: float | None = None

@@ -141,7 +141,10 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
         where = ", ".join(f"[{a!r}, {b!r}]" for a, b in undecided)
         raise Undecided(f"{m.name}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
                         {"intervals": result, "undecided": undecided})
-    details = {"method": m.name, "edges": f"verdict sampled at {samples} points, changes bisected",
+    result, enclosures = _interval_edges(model, m, call, gain, domain, runs, result)
+    details = {"method": m.name, "edges": f"verdict sampled at {samples} points, changes bisected"
+                                          + (", each edge solved and proved (enclosures)" if enclosures else ""),
+               **({"enclosures": enclosures} if enclosures else {}),
                **({"certified": f"({gain} = 0, {certified!r}) stable by the generated exact crossing function, "
                                 "confirmed by the exact engine"} if certified is not None else {})}
     if m.approximates:
@@ -153,6 +156,32 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
         else:
             details.update(trust.intervals(result, lo, reference))
     return {"intervals": result, **details}
+
+
+EDGE_BRACKET = 1e-8
+"""Relative half-width of the bracket around a bisected interval edge in which the edge
+is solved as a value (the bisection's tolerance is 5e-10)."""
+
+
+def _interval_edges(model: str, m: Method, call: units.Call, gain: str, domain: str, runs: list,
+                    intervals: list[tuple[float, float]]) -> tuple[list[tuple[float, float]], list]:
+    """The stable ``intervals`` with every edge between a decided-stable and a
+    decided-unstable run solved as a value (:func:`derive.edges.refine`), and the
+    enclosures [lo, hi] of the edges solved; edges at the range's ends stay."""
+    spec = _method_spec(model, m)
+    roots = _verdict(model, m, spec, call, gain, domain)
+    solved, enclosures = {}, []
+    for left, right in zip(runs[:-1], runs[1:]):
+        if {left.verdict, right.verdict} != {True, False}:
+            continue
+        edge = left.stop
+        width = EDGE_BRACKET * abs(edge) + 1e-300
+        stable, unstable = (edge - width, edge + width) if left.verdict else (edge + width, edge - width)
+        found = _refined(model, m, call, gain, domain, roots, stable, unstable)
+        if found is not None:
+            solved[edge] = found.value
+            enclosures.append([found.lo, found.hi])
+    return [(solved.get(a, a), solved.get(b, b)) for a, b in intervals], enclosures
 
 
 def _certified_from_zero(model: str, m: Method, spec: Function, call: units.Call, gain: str,
