@@ -395,6 +395,9 @@ class DelayMargin(Result):
     crossing_frequencies : list of dict or None
         Each crossing frequency ``omega`` with its ``first_delay`` and ``direction``
         (``destabilizing``, ``stabilizing`` or ``tangent``).
+    enclosure : list of float or None
+        [lo, hi] of a margin found by the search policy and solved as a value
+        (:mod:`derive.edges`): decided stable at lo, decided unstable at hi.
     edges : str
         How the margin was found.
     exact : float or None
@@ -415,6 +418,7 @@ class DelayMargin(Result):
     checked_up_to: float | None = None
     frequency: float | None = None
     crossing_frequencies: list | None = None
+    enclosure: list | None = None
     edges: str | None = None
     exact: float | None = None
     error_vs_exact: float | None = None

@@ -450,7 +450,10 @@ def delay_margin(model: str, delay: str, /, *, method: str | None = None, **para
         found = _critical(model, m, spec, call, delay, domain)
         result = {delay: found[delay], "model": model, "method": m.name,
                   **({"unit": units.unit(model, delay)} if call.dimensional else {}),
-                  "frequency": found.get("frequency"), "edges": "critical value of the delay by the search policy"}
+                  "frequency": found.get("frequency"),
+                  **({"enclosure": found["enclosure"]} if "enclosure" in found else {}),
+                  "edges": "critical value of the delay by the search policy"
+                  + (", solved as a value and proved (enclosure)" if "enclosure" in found else "")}
     if m.approximates:
         try:
             reference = delay_margin(model, delay, method=m.approximates, **params)[delay]
