@@ -29,3 +29,21 @@ def test_every_root_is_a_condition_of_its_own():
     roots = np.array([1.0 + 1.5e-7, 1.0 - 4.8e-7, 1.0 - 4.8e-7])
     decision = decide._eigen_decision(roots, np.full(3, 1e-12), True)
     assert decision.stable is False
+
+
+def test_the_pade_decider_keeps_clustered_roots_apart():
+    """padeMN: the refined roots of a Padé realization are decided one by one as well
+    (the delayed term is negligible: the roots are those of the block matrix A0)."""
+    from derive import api
+    method = decide.resolve("two_dof_delay", api.describe("two_dof_delay").stability, "pade22")
+    a0 = CLUSTERS[False]
+    delayed = np.zeros_like(a0)
+    delayed[0, 0] = 1e-300
+    decision = decide.DECIDERS["pade"]([a0, delayed], method, {"tau": 1.0}, 1e-15)
+    assert decision.stable is False
+
+
+@pytest.mark.parametrize("discrete", [True, False])
+def test_the_certified_spectrum_keeps_clustered_roots_apart(discrete):
+    from derive import certify
+    assert certify.spectrum(CLUSTERS[discrete], 1e-15, discrete).stable is False

@@ -55,3 +55,12 @@ def test_an_unconfirmed_value_gives_way_to_the_margin_zero():
     edge = 2 ** 0.5
     found = edges.refine(lambda g: g < edge, lambda g: edge - g, 0.0, 3.0, value=1.3)
     assert abs(found.value - edge) <= 4e-16 * edge
+
+
+@pytest.mark.slow  # the approximation's exact reference beside it
+def test_a_stable_intervals_edge_is_the_same_value_with_its_proof():
+    found = api.stable_intervals("cooperating", "s", 1e-6, 30.0, method="lag", **LAG)
+    (lo, hi), = found.enclosures
+    edge = found[0][1]
+    assert lo <= edge <= hi and (hi - lo) / edge <= 1e-12
+    assert _abscissa(lo) < 0 < _abscissa(hi)
