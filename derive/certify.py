@@ -14,15 +14,17 @@ ball still contains zero at the last precision is *on the boundary*: it lies wit
 the declared accuracy (or, at ``rtol`` = 0, within :data:`BOUNDARY` of its scale) of
 zero, and the verdict is undecided with that enclosure.
 
-- Hurwitz (Liénard–Chipart): the coefficients and the minors Δ_{n−1}, Δ_{n−3}, …
-  of the Hurwitz matrix in balls (an ``arb_mat`` determinant).
-- Schur–Cohn: the normalized recursion q = (p − k p*)/(z(1 − k²)) in balls; every
-  margin 1 − k_i² must be positive.
+- Hurwitz (Liénard–Chipart) and Schur–Cohn: the deciding quantities exactly on the
+  double coefficients (rationals, ``fmpq``), each with a first-order data bound from
+  its exact gradient with respect to the coefficients (no escalation needed: ``bits``
+  0). The minors Δ_{n−1}, Δ_{n−3}, … of the Hurwitz matrix; the margins 1 − k_i² of
+  the normalized recursion q = (p − k p*)/(z(1 − k²)).
 - Eigenvalues and maps: rigorous enclosures of the spectrum of the ball matrix
   (``acb_mat.eig``, clusters with ``multiple=True``): every enclosure strictly left of
   the imaginary axis (inside the unit circle) is stable, one strictly right (outside)
   unstable.
 
+Balls escalate in precision (eigenvalues); the polynomial criteria are exact.
 python-flint is imported only here, and this module only when a decision escalates:
 the fast path (and ``import derive.api``) stays without it.
 """
@@ -155,29 +157,38 @@ def hurwitz(coeffs, rtol: float = 0.0) -> Certified:
 
 def schur(coeffs, rtol: float = 0.0) -> Certified:
     """Schur–Cohn on c0 z^n + … + cn (c0 ≠ 0): the margins 1 − k_i² of the normalized
-    recursion, in balls of radius rtol·|c_i| (exact rationals at rtol = 0). The
-    recursion stops at the first margin that is not positive (its later steps are not
-    reached)."""
+    recursion q = (p − k p*)/(z(1 − k²)), decided exactly on the double coefficients
+    (rationals). Each coefficient is known to rtol·|c_i| (its own output); a margin is
+    then known to Σ_i |∂(1 − k²)/∂c_i|·rtol·|c_i| (the gradient carried exactly through
+    the recursion, first order) times :data:`polynomials.SAFETY`. The recursion stops
+    at the first margin that is not decided positive. ``bits`` is 0 (exact)."""
+    from . import polynomials
+    flint = _flint()
     coeffs = [float(c) for c in coeffs]
-
-    def decide_at(flint, bits, why):
-        exact = rtol == 0
-        make = (lambda c: flint.fmpq(*float(c).as_integer_ratio())) if exact else \
-            (lambda c: _ball(flint, c, rtol * abs(c)))
-        c = [make(x) for x in coeffs]
-        p = [x / c[0] for x in c]
-        conditions = []
-        while len(p) > 1:
-            n = len(p) - 1
-            k = p[n]
-            margin = 1 - k * k
-            conditions.append((f"1-k{len(conditions) + 1}^2", flint.arb(margin) if exact else margin))
-            if _sign(conditions[-1][1]) != 1:
-                break
-            p = [p[0]] + [(p[j] - k * p[n - j]) / margin for j in range(1, n)]
-        return _verdict(conditions, bits, why)
-
-    return _escalate(decide_at, rtol)
+    count = len(coeffs)
+    c = [flint.fmpq(*x.as_integer_ratio()) for x in coeffs]
+    zero = flint.fmpq(0)
+    p = [x / c[0] for x in c]
+    # d p_j / d c_i for p_j = c_j / c_0
+    grad = [[(1 / c[0] if i == j else zero) - (c[j] / (c[0] * c[0]) if i == 0 else zero) for i in range(count)]
+            for j in range(count)]
+    conditions = []
+    while len(p) > 1:
+        n = len(p) - 1
+        k, dk = p[n], grad[n]
+        margin = 1 - k * k
+        dmargin = [-2 * k * d for d in dk]
+        bound = polynomials.SAFETY * rtol * sum(abs(float(d)) * abs(x) for d, x in zip(dmargin, coeffs))
+        conditions.append((f"1-k{len(conditions) + 1}^2", _ball(flint, 0.0, bound) + flint.arb(margin)))
+        if _sign(conditions[-1][1]) != 1:
+            break
+        q = [p[0]] + [(p[j] - k * p[n - j]) / margin for j in range(1, n)]
+        grad = [[zero] * count] + [[(grad[j][i] - dk[i] * p[n - j] - k * grad[n - j][i]) / margin
+                                     - q[j] * dmargin[i] / margin for i in range(count)] for j in range(1, n)]
+        p = q
+    why = (f"lies within its error bound from the declared accuracy rtol = {rtol:.3g}" if rtol > 0
+           else "is 0 (on the boundary)")
+    return _verdict(conditions, 0, why)
 
 
 def spectrum(matrix: np.ndarray, rtol: float, discrete: bool) -> Certified:
