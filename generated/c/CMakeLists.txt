@@ -7,8 +7,13 @@
 #
 # FORCESTAB_REAL (double or float) selects the scalar type of every function; it is a
 # public definition, so that the headers declare what the library computes. For a
-# Cortex-M build pass -DCMAKE_TOOLCHAIN_FILE=arm-none-eabi.cmake (next to this file).
+# Cortex-M build pass -DCMAKE_TOOLCHAIN_FILE=arm-none-eabi.cmake (next to this file)
+# and -DFORCESTAB_CPU=m4f or m7. Without a build type the library compiles with -O2
+# (Release when this is the top-level project); never add -ffast-math (the headers refuse it).
 cmake_minimum_required(VERSION 3.13)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "build type (Release by default)" FORCE)
+endif()
 project(forcestab C)
 
 set(FORCESTAB_REAL "double" CACHE STRING "scalar type of the generated functions (double or float)")
@@ -30,9 +35,14 @@ if(FORCESTAB_STRICT AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     # no errno from libm (the functions never call it outside its domain anyway)
-    target_compile_options(forcestab PRIVATE -fno-math-errno)
+    # and no contraction into fused multiply-adds (the tested rounding on every target)
+    target_compile_options(forcestab PRIVATE -fno-math-errno -ffp-contract=off)
 endif()
-find_library(FORCESTAB_LIBM m)
-if(FORCESTAB_LIBM)
-    target_link_libraries(forcestab PUBLIC ${FORCESTAB_LIBM})
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    # optimised also when the including project sets no build type (an empty CONFIG)
+    target_compile_options(forcestab PRIVATE $<$<CONFIG:>:-O2>)
+endif()
+# the math library by name (newlib's libm.a is found by the compiler driver, not by find_library)
+if(NOT MSVC)
+    target_link_libraries(forcestab PUBLIC m)
 endif()

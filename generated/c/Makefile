@@ -2,33 +2,54 @@
 #
 # The generated C as a static library libforcestab.a, without CMake:
 #
-#   make                                  # host, double
-#   make REAL=float                       # host, float
-#   make CC=arm-none-eabi-gcc CPU=m4f REAL=float
-#   make CC=arm-none-eabi-gcc CPU=m7
+#   make                                  # host, double:  build/host-double/libforcestab.a
+#   make REAL=float                       # host, float:   build/host-float/libforcestab.a
+#   make CC=arm-none-eabi-gcc CPU=m4f REAL=float          # build/m4f-float/libforcestab.a
+#   make CC=arm-none-eabi-gcc CPU=m7                      # build/m7-double/libforcestab.a
+#
+# Each configuration (CPU and REAL) compiles into its own folder OUT, so that switching
+# never links stale objects. With CPU set, CC and AR default to arm-none-eabi-gcc and
+# arm-none-eabi-ar. CFLAGS (default -O2) is appended; never add -ffast-math (the headers
+# refuse it: it removes every NaN and infinity check).
 #
 # Or copy <model>.h and <model>.c into a firmware tree and compile them with
 # -DFORCESTAB_REAL=<double|float> (the same for every file that includes the header).
 REAL ?= double
 CPU ?=
-OUT ?= build
-CC ?= cc
-AR ?= $(if $(CPU),arm-none-eabi-ar,ar)
+OUT ?= build/$(if $(CPU),$(CPU),host)-$(REAL)
+# make predefines CC and AR (cc, ar): "?=" would never apply, so set them unless given
+ifeq ($(origin CC),default)
+CC = $(if $(CPU),arm-none-eabi-gcc,cc)
+endif
+ifeq ($(origin AR),default)
+AR = $(if $(CPU),arm-none-eabi-ar,ar)
+endif
 STRICT = -std=c99 -Wall -Wextra -Wpedantic -Wdouble-promotion -Wconversion -Wfloat-equal -Wshadow -Werror
 CPU_m4f = -mthumb -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 CPU_m7 = -mthumb -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard
+ifneq ($(CPU),)
+ifeq ($(CPU_$(CPU)),)
+$(error CPU=$(CPU): use one of m4f, m7 (or none for the host))
+endif
+endif
 CFLAGS ?= -O2
-ALL_CFLAGS = $(STRICT) $(CPU_$(CPU)) -fno-math-errno -DFORCESTAB_REAL=$(REAL) $(CFLAGS)
-SOURCES = act_and_wait.c cooperating.c drill.c two_dof_delay.c two_dof_sampled.cOBJECTS = $(SOURCES:%.c=$(OUT)/%.o)
+ALL_CFLAGS = $(STRICT) $(CPU_$(CPU)) -fno-math-errno -ffp-contract=off -DFORCESTAB_REAL=$(REAL) $(CFLAGS)
+SOURCES = act_and_wait.c cooperating.c drill.c two_dof_delay.c two_dof_sampled.c
+OBJECTS = $(SOURCES:%.c=$(OUT)/%.o)
 
 $(OUT)/libforcestab.a: $(OBJECTS)
+	rm -f $@
 	$(AR) rcs $@ $^
 
 $(OUT)/%.o: %.c %.h
 	@mkdir -p $(OUT)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
-clean:
-	rm -rf $(OUT)
+# the compiler flags of CPU (for a firmware build that compiles its own sources alike)
+cpu-flags:
+	@echo $(CPU_$(CPU))
 
-.PHONY: clean
+clean:
+	rm -rf build $(OUT)
+
+.PHONY: clean cpu-flags
