@@ -7,10 +7,10 @@ import time
 from derive import runtime
 
 lib = ctypes.CDLL(str(runtime.compile_c("act_and_wait")))
-search = lib.forcestab_act_and_wait_max_stable_P
+search = lib.forcestab_act_and_wait_max_stable_P_double
 search.restype = ctypes.c_int
 search.argtypes = [ctypes.c_double] * 4 + [ctypes.POINTER(ctypes.c_double)] * 2
-stable = lib.forcestab_act_and_wait_stable
+stable = lib.forcestab_act_and_wait_stable_double
 stable.restype = ctypes.c_int
 stable.argtypes = [ctypes.c_double] * 5 + [ctypes.POINTER(ctypes.c_double)]
 lo, hi, out = ctypes.c_double(), ctypes.c_double(), ctypes.c_double()

@@ -33,7 +33,7 @@ def main() -> None:
     spec = runtime.manifest()["models"]["drill"]["functions"]["kF_star_exact"]
     names = [i["name"] for i in spec["inputs"]]
     library = ctypes.CDLL(str(runtime.compile_c("drill")))
-    fn = getattr(library, spec["backends"]["c"])
+    fn = runtime.c_function(library, spec["backends"]["c"])
     fn.restype = ctypes.c_int
     fn.argtypes = [ctypes.c_double] * len(names) + [ctypes.POINTER(ctypes.c_double)] * 2
     out = [ctypes.c_double(), ctypes.c_double()]

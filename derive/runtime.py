@@ -140,11 +140,25 @@ def _flatten(spec: Function, out: dict) -> dict[str, float]:
     return result
 
 
+def c_symbol(name: str, real: str = "double") -> str:
+    """The link name of the generated C function ``name`` compiled for the scalar type ``real``:
+    the header maps each public name to ``<name>_double`` or ``<name>_float``."""
+    if real not in REALS:
+        raise ValueError(f"real must be one of {', '.join(REALS)}, not {real!r}")
+    return f"{name}_{real}"
+
+
+def c_function(library: ctypes.CDLL, name: str, real: str = "double"):
+    """The function of a shared library built from the generated C (:func:`compile_c`) by its
+    public name ``name``."""
+    return library[c_symbol(name, real)]
+
+
 @functools.cache
 def _c_function(model: str, name: str, inputs: int, outputs: int, addresses: bool = False, real: str = "double"):
     """The C function with its argument types declared once (outputs as ctypes
     arrays, or with ``addresses`` as plain integer addresses)."""
-    fn = _library(model, real)[name]
+    fn = c_function(_library(model, real), name, real)
     fn.restype = ctypes.c_int
     pointer = ctypes.c_void_p if addresses else ctypes.POINTER(REALS[real])
     fn.argtypes = [REALS[real]] * inputs + [pointer] * outputs

@@ -179,7 +179,7 @@ def _c_library():
 
 def _c_function(name):
     spec = FUNCTIONS[name]
-    fn = getattr(_c_library(), spec["backends"]["c"])
+    fn = runtime.c_function(_c_library(), spec["backends"]["c"])
     fn.restype = ctypes.c_int
     fn.argtypes = [ctypes.c_double] * len(spec["inputs"]) + [ctypes.POINTER(ctypes.c_double)] * len(spec["outputs"])
     return fn

@@ -262,7 +262,7 @@ def load(build):
 
 
 def _c_function(library, spec):
-    fn = getattr(library, spec["backends"]["c"])
+    fn = getattr(library, spec["backends"]["c"] + "_double")
     fn.restype = ctypes.c_int
     fn.argtypes = [ctypes.c_double] * len(spec["inputs"]) + [ctypes.POINTER(ctypes.c_double)] * len(spec["outputs"])
     return fn
@@ -354,7 +354,7 @@ _NULL_PROBE = """
 import ctypes, json, math, sys
 library, symbol, valid, sizes = sys.argv[1], sys.argv[2], json.loads(sys.argv[3]), json.loads(sys.argv[4])
 n_in, n_out = len(valid), len(sizes)
-fn = getattr(ctypes.CDLL(library), symbol)
+fn = getattr(ctypes.CDLL(library), symbol + "_double")
 fn.restype = ctypes.c_int
 fn.argtypes = [ctypes.c_double] * n_in + [ctypes.POINTER(ctypes.c_double)] * n_out
 result, written = [], []

@@ -47,7 +47,7 @@ def toy(tmp_path_factory):
 
 
 def _c(lib, name, c):
-    fn = getattr(lib, f"forcestab_toy_{name}")
+    fn = getattr(lib, f"forcestab_toy_{name}_double")
     fn.restype = ctypes.c_int
     fn.argtypes = [ctypes.c_double, ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double)]
     lo, hi = ctypes.c_double(), ctypes.c_double()
@@ -104,7 +104,7 @@ def test_search_checks_its_inputs(toy):
     assert status == 1 and math.isnan(lo) and math.isnan(hi)
     with pytest.raises(ValueError, match="parameter c"):
         module.edge(math.nan)
-    fn = lib.forcestab_toy_edge
+    fn = lib.forcestab_toy_edge_double
     fn.restype = ctypes.c_int
     fn.argtypes = [ctypes.c_double, ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double)]
     assert fn(1.0, None, None) == -1

@@ -110,13 +110,13 @@ def test_act_and_wait_refuses_outside_its_accurate_domain():
     with pytest.raises(ValueError, match="accurate domain"):
         api.evaluate("act_and_wait", "stable", backend="c", **OVERFLOW)
     lib = ctypes.CDLL(str(runtime.compile_c("act_and_wait")))
-    fn = lib.forcestab_act_and_wait_stable
+    fn = lib.forcestab_act_and_wait_stable_double
     fn.restype = ctypes.c_int
     fn.argtypes = [ctypes.c_double] * 5 + [ctypes.POINTER(ctypes.c_double)]
     out = ctypes.c_double(0.0)
     assert fn(*OVERFLOW.values(), ctypes.byref(out)) == bound.c_status
     assert math.isnan(out.value)
-    search = lib.forcestab_act_and_wait_max_stable_P
+    search = lib.forcestab_act_and_wait_max_stable_P_double
     search.restype = ctypes.c_int
     search.argtypes = [ctypes.c_double] * 4 + [ctypes.POINTER(ctypes.c_double)] * 2
     lo, hi = ctypes.c_double(0.0), ctypes.c_double(0.0)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import ast
 import functools
+import hashlib
 import inspect
 import math
 from dataclasses import dataclass
@@ -15,7 +16,7 @@ import jinja2
 import sympy as sp
 from sympy.logic.boolalg import Boolean
 
-from .. import gain_delay
+from .. import __version__, gain_delay
 from ..domains import DOMAINS, domain, number
 from ..statuses import Status
 from ..symbolic.declarations import Crossing, Derivation, Function, GainDelay, Search
@@ -608,9 +609,20 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
                                                      crossings=crossings, crossing_helpers=crossing_helpers,
                                                      helpers=used_helpers(views + crossings),
                                                      approximations=approximations, domains=python_domains(),
-                                                     scalar=SCALAR, statuses=c_statuses())
-            files[path] = backend.laid_out(text)
+                                                     scalar=SCALAR, statuses=c_statuses(),
+                                                     version=__version__)
+            files[path] = with_content_hash(backend.laid_out(text), spec.name)
     return files
+
+
+def with_content_hash(text: str, model: str) -> str:
+    """``text`` with the zeros of its ``FORCESTAB_<MODEL>_HASH`` macro (a C header) replaced by
+    the first 16 hex digits of the SHA-256 of the text holding the zeros; other text unchanged."""
+    marker = f'#define FORCESTAB_{model.upper()}_HASH "{"0" * 16}"'
+    if marker not in text:
+        return text
+    digest = hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+    return text.replace(marker, marker.replace("0" * 16, digest), 1)
 
 
 def used_helpers(views: list[dict]) -> list[str]:
