@@ -42,6 +42,24 @@ extern "C" {
 #error "FORCESTAB_REAL must be double or float"
 #endif
 typedef FORCESTAB_REAL forcestab_real;
+/*
+ * -ffast-math (and -ffinite-math-only, which defines __FAST_MATH__ with it) lets the
+ * compiler assume that no value is NaN or infinite: every input check and every NaN
+ * output would silently vanish. Compile the generated C without it.
+ */
+#ifdef __FAST_MATH__
+#error "forcestab: do not compile the generated C with -ffast-math (it removes every NaN and infinity check)"
+#endif
+/*
+ * Link names carry the scalar type: each model header maps the public name of every
+ * function to <name>_double or <name>_float, so that a caller compiled with another
+ * FORCESTAB_REAL than the library fails to link (an undefined <name>_float, say) instead
+ * of passing floats to a double function, and the float and double builds of a model can
+ * share one image (each translation unit sees one of them under the public names).
+ */
+#define FORCESTAB_LINK_NAME_(name, real) name##_##real
+#define FORCESTAB_LINK_NAME__(name, real) FORCESTAB_LINK_NAME_(name, real)
+#define FORCESTAB_LINK_NAME(name) FORCESTAB_LINK_NAME__(name, FORCESTAB_REAL)
 
 /*
  * Every function returns an int: one of these codes, or k > 0 when its k-th input is
@@ -56,6 +74,28 @@ typedef enum forcestab_status {
     FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
 } forcestab_status;
 #endif /* FORCESTAB_COMMON_H */
+
+/*
+ * The version of forcestab that generated this header, and the first 16 hex digits of the
+ * SHA-256 of this file's text with those 16 digits written as zeros (a firmware may log
+ * both, or check them against the library it was built with).
+ */
+#define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
+#define FORCESTAB_ACT_AND_WAIT_HASH "d202f58e966288d1"
+
+/* The public names and their link names (see FORCESTAB_LINK_NAME). */
+#define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
+#define forcestab_act_and_wait_zoh FORCESTAB_LINK_NAME(forcestab_act_and_wait_zoh)
+#define forcestab_act_and_wait_continuous_map FORCESTAB_LINK_NAME(forcestab_act_and_wait_continuous_map)
+#define forcestab_act_and_wait_act_and_wait_map FORCESTAB_LINK_NAME(forcestab_act_and_wait_act_and_wait_map)
+#define forcestab_act_and_wait_monodromy FORCESTAB_LINK_NAME(forcestab_act_and_wait_monodromy)
+#define forcestab_act_and_wait_charpoly FORCESTAB_LINK_NAME(forcestab_act_and_wait_charpoly)
+#define forcestab_act_and_wait_stable FORCESTAB_LINK_NAME(forcestab_act_and_wait_stable)
+#define forcestab_act_and_wait_stable_prepare FORCESTAB_LINK_NAME(forcestab_act_and_wait_stable_prepare)
+#define forcestab_act_and_wait_stable_evaluate FORCESTAB_LINK_NAME(forcestab_act_and_wait_stable_evaluate)
+#define forcestab_act_and_wait_boundary_gains FORCESTAB_LINK_NAME(forcestab_act_and_wait_boundary_gains)
+#define forcestab_act_and_wait_force_error_ratio FORCESTAB_LINK_NAME(forcestab_act_and_wait_force_error_ratio)
+#define forcestab_act_and_wait_max_stable_P FORCESTAB_LINK_NAME(forcestab_act_and_wait_max_stable_P)
 
 /**
  * Dimensionless parameters of (17) from the physical ones.

@@ -46,6 +46,24 @@ extern "C" {
 #error "FORCESTAB_REAL must be double or float"
 #endif
 typedef FORCESTAB_REAL forcestab_real;
+/*
+ * -ffast-math (and -ffinite-math-only, which defines __FAST_MATH__ with it) lets the
+ * compiler assume that no value is NaN or infinite: every input check and every NaN
+ * output would silently vanish. Compile the generated C without it.
+ */
+#ifdef __FAST_MATH__
+#error "forcestab: do not compile the generated C with -ffast-math (it removes every NaN and infinity check)"
+#endif
+/*
+ * Link names carry the scalar type: each model header maps the public name of every
+ * function to <name>_double or <name>_float, so that a caller compiled with another
+ * FORCESTAB_REAL than the library fails to link (an undefined <name>_float, say) instead
+ * of passing floats to a double function, and the float and double builds of a model can
+ * share one image (each translation unit sees one of them under the public names).
+ */
+#define FORCESTAB_LINK_NAME_(name, real) name##_##real
+#define FORCESTAB_LINK_NAME__(name, real) FORCESTAB_LINK_NAME_(name, real)
+#define FORCESTAB_LINK_NAME(name) FORCESTAB_LINK_NAME__(name, FORCESTAB_REAL)
 
 /*
  * Every function returns an int: one of these codes, or k > 0 when its k-th input is
@@ -60,6 +78,39 @@ typedef enum forcestab_status {
     FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
 } forcestab_status;
 #endif /* FORCESTAB_COMMON_H */
+
+/*
+ * The version of forcestab that generated this header, and the first 16 hex digits of the
+ * SHA-256 of this file's text with those 16 digits written as zeros (a firmware may log
+ * both, or check them against the library it was built with).
+ */
+#define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
+#define FORCESTAB_COOPERATING_HASH "8fe88211f9db9260"
+
+/* The public names and their link names (see FORCESTAB_LINK_NAME). */
+#define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
+#define forcestab_cooperating_factors FORCESTAB_LINK_NAME(forcestab_cooperating_factors)
+#define forcestab_cooperating_minors FORCESTAB_LINK_NAME(forcestab_cooperating_minors)
+#define forcestab_cooperating_stable FORCESTAB_LINK_NAME(forcestab_cooperating_stable)
+#define forcestab_cooperating_stable_prepare FORCESTAB_LINK_NAME(forcestab_cooperating_stable_prepare)
+#define forcestab_cooperating_stable_evaluate FORCESTAB_LINK_NAME(forcestab_cooperating_stable_evaluate)
+#define forcestab_cooperating_sstar FORCESTAB_LINK_NAME(forcestab_cooperating_sstar)
+#define forcestab_cooperating_sstar_small_tau FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_small_tau)
+#define forcestab_cooperating_sstar_kF0 FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_kF0)
+#define forcestab_cooperating_kp_star FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star)
+#define forcestab_cooperating_kp_star_small_T FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_small_T)
+#define forcestab_cooperating_kp_star_limits FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_limits)
+#define forcestab_cooperating_dimensionless FORCESTAB_LINK_NAME(forcestab_cooperating_dimensionless)
+#define forcestab_cooperating_state_matrix FORCESTAB_LINK_NAME(forcestab_cooperating_state_matrix)
+#define forcestab_cooperating_dde_matrices FORCESTAB_LINK_NAME(forcestab_cooperating_dde_matrices)
+#define forcestab_cooperating_dsubdivision_antisymmetric FORCESTAB_LINK_NAME(forcestab_cooperating_dsubdivision_antisymmetric)
+#define forcestab_cooperating_dsubdivision_symmetric FORCESTAB_LINK_NAME(forcestab_cooperating_dsubdivision_symmetric)
+#define forcestab_cooperating_charpoly_unequal FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly_unequal)
+#define forcestab_cooperating_state_matrix_unequal FORCESTAB_LINK_NAME(forcestab_cooperating_state_matrix_unequal)
+#define forcestab_cooperating_dde_matrices_unequal FORCESTAB_LINK_NAME(forcestab_cooperating_dde_matrices_unequal)
+#define forcestab_cooperating_max_stable_s FORCESTAB_LINK_NAME(forcestab_cooperating_max_stable_s)
+#define forcestab_cooperating_sstar_exact FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_exact)
+#define forcestab_cooperating_kp_star_exact FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_exact)
 
 /**
  * Characteristic polynomial F8 = F3 F5 of (17) with the first-order delay model (9).

@@ -72,6 +72,24 @@ extern "C" {
 #error "FORCESTAB_REAL must be double or float"
 #endif
 typedef FORCESTAB_REAL forcestab_real;
+/*
+ * -ffast-math (and -ffinite-math-only, which defines __FAST_MATH__ with it) lets the
+ * compiler assume that no value is NaN or infinite: every input check and every NaN
+ * output would silently vanish. Compile the generated C without it.
+ */
+#ifdef __FAST_MATH__
+#error "forcestab: do not compile the generated C with -ffast-math (it removes every NaN and infinity check)"
+#endif
+/*
+ * Link names carry the scalar type: each model header maps the public name of every
+ * function to <name>_double or <name>_float, so that a caller compiled with another
+ * FORCESTAB_REAL than the library fails to link (an undefined <name>_float, say) instead
+ * of passing floats to a double function, and the float and double builds of a model can
+ * share one image (each translation unit sees one of them under the public names).
+ */
+#define FORCESTAB_LINK_NAME_(name, real) name##_##real
+#define FORCESTAB_LINK_NAME__(name, real) FORCESTAB_LINK_NAME_(name, real)
+#define FORCESTAB_LINK_NAME(name) FORCESTAB_LINK_NAME__(name, FORCESTAB_REAL)
 
 /*
  * Every function returns an int: one of these codes, or k > 0 when its k-th input is
@@ -86,6 +104,35 @@ typedef enum forcestab_status {
     FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
 } forcestab_status;
 #endif /* FORCESTAB_COMMON_H */
+
+/*
+ * The version of forcestab that generated this header, and the first 16 hex digits of the
+ * SHA-256 of this file's text with those 16 digits written as zeros (a firmware may log
+ * both, or check them against the library it was built with).
+ */
+#define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
+#define FORCESTAB_DRILL_HASH "d3c5e8e2c39cbc47"
+
+/* The public names and their link names (see FORCESTAB_LINK_NAME). */
+#define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
+#define forcestab_drill_hurwitz_minors FORCESTAB_LINK_NAME(forcestab_drill_hurwitz_minors)
+#define forcestab_drill_abc FORCESTAB_LINK_NAME(forcestab_drill_abc)
+#define forcestab_drill_fstar FORCESTAB_LINK_NAME(forcestab_drill_fstar)
+#define forcestab_drill_fstar_asymptotic FORCESTAB_LINK_NAME(forcestab_drill_fstar_asymptotic)
+#define forcestab_drill_kF_star FORCESTAB_LINK_NAME(forcestab_drill_kF_star)
+#define forcestab_drill_kF_star_asymptotic FORCESTAB_LINK_NAME(forcestab_drill_kF_star_asymptotic)
+#define forcestab_drill_derived_parameters FORCESTAB_LINK_NAME(forcestab_drill_derived_parameters)
+#define forcestab_drill_dimensionless FORCESTAB_LINK_NAME(forcestab_drill_dimensionless)
+#define forcestab_drill_state_matrix FORCESTAB_LINK_NAME(forcestab_drill_state_matrix)
+#define forcestab_drill_charpoly_pade11 FORCESTAB_LINK_NAME(forcestab_drill_charpoly_pade11)
+#define forcestab_drill_charpoly_pade22 FORCESTAB_LINK_NAME(forcestab_drill_charpoly_pade22)
+#define forcestab_drill_dde_matrices FORCESTAB_LINK_NAME(forcestab_drill_dde_matrices)
+#define forcestab_drill_dsubdivision FORCESTAB_LINK_NAME(forcestab_drill_dsubdivision)
+#define forcestab_drill_gain_delay_form FORCESTAB_LINK_NAME(forcestab_drill_gain_delay_form)
+#define forcestab_drill_fstar_exact FORCESTAB_LINK_NAME(forcestab_drill_fstar_exact)
+#define forcestab_drill_kF_star_exact FORCESTAB_LINK_NAME(forcestab_drill_kF_star_exact)
+#define forcestab_drill_tau_margin_exact FORCESTAB_LINK_NAME(forcestab_drill_tau_margin_exact)
+#define forcestab_drill_T_margin_exact FORCESTAB_LINK_NAME(forcestab_drill_T_margin_exact)
 
 /**
  * Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay).

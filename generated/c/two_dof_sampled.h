@@ -42,6 +42,24 @@ extern "C" {
 #error "FORCESTAB_REAL must be double or float"
 #endif
 typedef FORCESTAB_REAL forcestab_real;
+/*
+ * -ffast-math (and -ffinite-math-only, which defines __FAST_MATH__ with it) lets the
+ * compiler assume that no value is NaN or infinite: every input check and every NaN
+ * output would silently vanish. Compile the generated C without it.
+ */
+#ifdef __FAST_MATH__
+#error "forcestab: do not compile the generated C with -ffast-math (it removes every NaN and infinity check)"
+#endif
+/*
+ * Link names carry the scalar type: each model header maps the public name of every
+ * function to <name>_double or <name>_float, so that a caller compiled with another
+ * FORCESTAB_REAL than the library fails to link (an undefined <name>_float, say) instead
+ * of passing floats to a double function, and the float and double builds of a model can
+ * share one image (each translation unit sees one of them under the public names).
+ */
+#define FORCESTAB_LINK_NAME_(name, real) name##_##real
+#define FORCESTAB_LINK_NAME__(name, real) FORCESTAB_LINK_NAME_(name, real)
+#define FORCESTAB_LINK_NAME(name) FORCESTAB_LINK_NAME__(name, FORCESTAB_REAL)
 
 /*
  * Every function returns an int: one of these codes, or k > 0 when its k-th input is
@@ -56,6 +74,22 @@ typedef enum forcestab_status {
     FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
 } forcestab_status;
 #endif /* FORCESTAB_COMMON_H */
+
+/*
+ * The version of forcestab that generated this header, and the first 16 hex digits of the
+ * SHA-256 of this file's text with those 16 digits written as zeros (a firmware may log
+ * both, or check them against the library it was built with).
+ */
+#define FORCESTAB_TWO_DOF_SAMPLED_VERSION "0.2.0.dev0"
+#define FORCESTAB_TWO_DOF_SAMPLED_HASH "c3f79b89a84526e3"
+
+/* The public names and their link names (see FORCESTAB_LINK_NAME). */
+#define forcestab_two_dof_sampled_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_modal_parameters)
+#define forcestab_two_dof_sampled_map_matrix FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_matrix)
+#define forcestab_two_dof_sampled_map_charpoly FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_charpoly)
+#define forcestab_two_dof_sampled_map_stable FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable)
+#define forcestab_two_dof_sampled_map_stable_prepare FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable_prepare)
+#define forcestab_two_dof_sampled_map_stable_evaluate FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable_evaluate)
 
 #define FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE 4  /* R: row-major 2x2 */
 /**
