@@ -194,21 +194,68 @@ def _squared_magnitude(coeffs, w, x) -> tuple[sp.Expr, ...]:
     return tuple(sp.expand(poly.coeff_monomial(w**(2 * k))) for k in range(degree + 1))
 
 
+def positivity(expr) -> tuple[bool, str]:
+    """Whether the polynomial ``expr`` in the (nonnegative or positive) parameters is proven
+    positive: by the signs of its terms (:func:`~derive.symbolic.criteria.positive_where_nonnegative`),
+    else by dominating each negative term with two positive ones
+    (:func:`~derive.symbolic.criteria.positive_by_am_gm`); a rational ``expr`` by its numerator
+    where its denominator is proven positive. The evidence names the proof, or why neither
+    applies."""
+    top, bottom = sp.fraction(sp.together(sp.expand(expr)))
+    if bottom != 1:
+        ok, signs = criteria.positive_where_nonnegative(bottom)
+        if not ok:
+            return False, f"denominator {bottom}: {signs}"
+        expr = sp.expand(top)
+    ok, signs = criteria.positive_where_nonnegative(expr)
+    if ok:
+        return True, signs
+    if sp.expand(expr).free_symbols and all(s.is_nonnegative for s in sp.expand(expr).free_symbols):
+        ok, grouped = criteria.positive_by_am_gm(expr)
+        if ok:
+            return True, f"{signs}; AM-GM: {grouped}"
+        return False, f"{signs}; AM-GM: {grouped}"
+    return False, signs
+
+
+RUN_TIME = ("not proven symbolically: a run-time requirement, checked at each point by the crossing search "
+            "(Routh's array of D at the point, and the direction of the root at lambda = 0 where D(0) = 0), which "
+            "answers 0 (no stable interval next to g = 0) where it fails and undecided on a zero pivot")
+"""What a certificate that the symbolic proofs could not give becomes where the model allows run-time checks."""
+
+
 def gain_delay(form: GainDelayForm, gain: str, offset, delay: str, parameters: tuple[str, ...], equation: str,
-               lam=LAMBDA) -> tuple[GainDelay, list[Certificate]]:
+               lam=LAMBDA, run_time: bool = False) -> tuple[GainDelay, list[Certificate]]:
     """The declaration of a gain–delay form for the exact crossing searches, and the
     certificates they rest on: deg N < deg D (retarded: |g(ω)| grows without bound, so
     the gain window is bounded); D(iω) conj(N(iω)) real for every ω (the real case), or
     else D Hurwitz for every admissible parameter (no root of D on the imaginary axis,
     which the scan needs, and g = 0 stable). ``equation`` is the source's number of the
-    characteristic function."""
+    characteristic function.
+
+    A simple root of D at λ = 0 (an integrator in the loop, D(0) = 0 ≠ N(0)): at g = 0 the
+    loop has that root; by the implicit function theorem on D(λ) + g e^{−λτ} N(λ) = 0 it
+    moves as dλ/dg = −N(0)/D′(0) = −N(0)/D̃(0) (D̃ = D/λ), into the left half-plane for small
+    g > 0 iff N(0) D̃(0) > 0; the other roots are those of D̃, which must be Hurwitz. The
+    searches then take D̃ with ``zeros`` = 1 and check both at run time (``lower``), and the
+    certificates prove what they can of them. With ``run_time``, a Hurwitz (or direction)
+    certificate that no proof gives becomes a run-time requirement (:data:`RUN_TIME`: the
+    declaration's ``lower``), shown in the report with its reason, instead of a refusal."""
     w, x = sp.Symbol("omega_", positive=True), sp.Symbol("x_", positive=True)
-    d, n = _coefficients(form.D, lam), _coefficients(form.N, lam)
-    p, q = _squared_magnitude(d, w, x), _squared_magnitude(n, w, x)
-    value_d = sum(c * (sp.I * w)**k for k, c in enumerate(d))
+    full, n = _coefficients(form.D, lam), _coefficients(form.N, lam)
+    integrators = 0
+    while integrators < len(full) - 1 and sp.expand(full[integrators]) == 0:
+        integrators += 1
+    if integrators > 1:
+        raise ValueError(f"D(lambda) has a root of order {integrators} at lambda = 0 ({integrators} integrators in "
+                         "the loop): for small gains the roots leave 0 as lambda^k = -g N(0)/..., some into the right "
+                         "half-plane or along the imaginary axis; only a single integrator is supported")
+    d = full[integrators:]
+    p, q = _squared_magnitude(full, w, x), _squared_magnitude(n, w, x)
+    value_d = sum(c * (sp.I * w)**k for k, c in enumerate(full))
     value_n = sum(c * (sp.I * w)**k for k, c in enumerate(n))
     cross = sp.expand(sp.im(sp.expand_complex(sp.expand(value_d * sp.conjugate(value_n)))))
-    real = sp.simplify(cross) == 0
+    real = sp.simplify(cross) == 0 and not integrators
     degree_d, degree_n = sp.degree(form.D, lam), sp.degree(form.N, lam)
     lead = sp.Poly(form.D, lam).LC()
     certificates = [Certificate(equation, "deg N < deg D with a nonzero leading coefficient of D: retarded, "
@@ -216,18 +263,32 @@ def gain_delay(form: GainDelayForm, gain: str, offset, delay: str, parameters: t
                                 "crossing with a gain of at most G lies in a bounded window of omega",
                                 degree_n < degree_d and bool(sp.ask(sp.Q.nonzero(lead)) or lead.is_nonzero),
                                 f"deg D = {degree_d}, deg N = {degree_n}, leading coefficient {lead}")]
+    lower = bool(integrators)
     if real:
         certificates.append(Certificate(equation, "D(i omega) conj N(i omega) is real for every omega: "
                                         "crossings only at omega tau = k pi", True, "imaginary part expands to 0"))
     else:
         minors = criteria.hurwitz_minors(list(reversed(d)))
-        proofs = [criteria.positive_where_nonnegative(m_) for m_ in minors]
-        certificates.append(Certificate(equation, "D(lambda) is Hurwitz wherever the parameters are admissible "
-                                        "(positive Hurwitz minors): no root of D on the imaginary axis, g = 0 is "
-                                        "stable",
-                                        all(ok for ok, _ in proofs) and bool(lead.is_positive),
-                                        "; ".join(f"Delta{k + 1}: {e}" for k, (_, e) in enumerate(proofs))))
-    return GainDelay(gain, sp.sympify(offset), delay, tuple(parameters), d, n, p, q, bool(real)), certificates
+        proofs = [positivity(m_) for m_ in minors]
+        name = "D(lambda)/lambda" if integrators else "D(lambda)"
+        holds = all(ok for ok, _ in proofs) and bool(lead.is_positive)
+        evidence = "; ".join(f"Delta{k + 1}: {e}" for k, (_, e) in enumerate(proofs))
+        claim = (f"{name} is Hurwitz wherever the parameters are admissible (positive Hurwitz minors): no root of it "
+                 "on the imaginary axis, " + ("the other roots of g = 0 are stable" if integrators else
+                                              "g = 0 is stable"))
+        certificates.append(Certificate(equation, claim, holds, evidence,
+                                        RUN_TIME if run_time and not holds else ""))
+        lower = lower or (run_time and not holds)
+    if integrators:
+        product = sp.expand(n[0] * d[0])
+        holds, evidence = positivity(product)
+        certificates.append(Certificate(
+            equation, "at g = 0 the loop has the root lambda = 0 (an integrator: D(0) = 0 != N(0)); it moves as "
+            "d lambda / d g = -N(0) / D'(0) (implicit function of D(lambda) + g e^(-lambda tau) N(lambda) = 0), "
+            "into the left half-plane for small g > 0: N(0) D'(0) > 0", holds,
+            f"N(0) D'(0) = {product}: {evidence}", RUN_TIME if run_time and not holds else ""))
+    return GainDelay(gain, sp.sympify(offset), delay, tuple(parameters), d, n, p, q, bool(real),
+                     zeros=integrators, lower=lower), certificates
 
 
 def affine_gain_delay(form: AffineGainDelayForm, gain: str, offset, delay: str, parameters: tuple[str, ...],
@@ -270,7 +331,8 @@ def form_function(form: GainDelay, spec, equation: str, accuracy=None) -> Functi
     is the source's number of the characteristic function."""
     gain = f"{form.gain} - {form.offset}" if form.offset != 0 else form.gain
     return Function(FORM_FUNCTION, form.parameters,
-                    (Output("D", sp.Matrix(form.D), "coefficients of D(lambda), ascending powers"),
+                    (Output("D", sp.Matrix(form.D), "coefficients of D(lambda)" + (f"/lambda^{form.zeros}" if form.zeros
+                                                                                   else "") + ", ascending powers"),
                      Output("N", sp.Matrix(form.N), "coefficients of N(lambda), ascending powers"),
                      Output("p", sp.Matrix(form.p), "coefficients of |D(i omega)|^2, ascending powers of omega^2"),
                      Output("q", sp.Matrix(form.q), "coefficients of |N(i omega)|^2, ascending powers of omega^2")),

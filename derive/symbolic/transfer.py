@@ -88,7 +88,16 @@ def ss(A, B, C, D=0) -> TransferFunction:
     resolvent = S * sp.eye(n) - A
     den = sp.expand(resolvent.det())
     num = sp.expand((C * resolvent.adjugate() * B)[0, 0] + sp.sympify(D) * den)
-    return TransferFunction(num, den)
+    return TransferFunction(*_cleared(num, den))
+
+
+def _cleared(num: sp.Expr, den: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """num and den times the least common multiple of the denominators of their
+    coefficients in s (e.g. the masses of A = M^{-1} K): polynomials in the parameters,
+    the same ratio, no factor cancelled (a hidden mode of A stays a root of den)."""
+    parts = [sp.together(c) for e in (num, den) for c in sp.Poly(e, S).all_coeffs()]
+    common = sp.lcm([sp.fraction(c)[1] for c in parts]) if parts else sp.Integer(1)
+    return sp.expand(sp.cancel(num * common)), sp.expand(sp.cancel(den * common))
 
 
 def pade(T, n: int = 1, numdeg: int | None = None) -> tuple[list, list]:
@@ -111,6 +120,11 @@ def loop_quasi_polynomial(plant: TransferFunction, controller: TransferFunction,
     u = −C e^{−sT} y, y = P u (zeros of 1 + C P e^{−λT} with the poles cleared)."""
     return sp.expand((controller.den * plant.den).subs(S, lam)
                      + sp.exp(-lam * delay) * (controller.num * plant.num).subs(S, lam))
+
+
+def _coefficients(expr, lam=LAMBDA) -> tuple[sp.Expr, ...]:
+    """Coefficients of the polynomial ``expr`` in ``lam``, ascending."""
+    return tuple(sp.expand(c) for c in reversed(sp.Poly(expr, lam).all_coeffs()))
 
 
 def _ranges(spec: ModelSpec, names) -> dict:
@@ -138,7 +152,15 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
     closed by u = −g y(t − T)), the exact method (default; ``padeMN`` follow from it),
     the exact critical gain ``<gain>_star_exact`` at a delay and the delay margin
     ``<delay>_margin_exact`` at a gain. ValueError if ``quasi`` is not of that form or
-    has a root at λ = 0 for every gain (never asymptotically stable)."""
+    has a root at λ = 0 for every gain (never asymptotically stable).
+
+    An integrator in the loop (D(0) = 0 ≠ N(0): a PI controller, a free plant) is handled by
+    the theory of :func:`~derive.symbolic.dsubdivision.gain_delay`: the root at 0 of g = 0, its
+    direction −N(0)/D′(0) for small g, then the crossings of the imaginary axis. A Hurwitz
+    certificate of D (or that direction) that neither the term signs nor AM–GM grouping prove
+    becomes a run-time requirement (the report says which and why), checked at each point by
+    the critical-gain search; such a loop has no ``<delay>_margin_exact`` (the delay margin
+    rests on the certificate) and no CasADi form of its critical gain."""
     lam = LAMBDA
     g, T = spec.symbols(gain, delay)
     form = dsubdivision.gain_delay_form(quasi, g, lam)
@@ -155,8 +177,9 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
                          f"parameters of {spec.name} (or are the gain {gain} or delay {delay} outside e^(-lambda "
                          f"{delay}))")
     source = equation or "loop"
-    declaration, form_certificates = dsubdivision.gain_delay(form, gain, 0, delay, parameters, source, lam)
-    d, nn = declaration.D, declaration.N
+    declaration, form_certificates = dsubdivision.gain_delay(form, gain, 0, delay, parameters, source, lam,
+                                                             run_time=True)
+    d, nn = _coefficients(form.D), declaration.N
     order = len(d) - 1
     lead = d[-1]
     a0 = sp.zeros(order, order)
@@ -186,23 +209,31 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
                  source, f"The loop as a delay system x' = A0 x + A1 x(t - {delay}) (u = -{gain} y(t - {delay})).",
                  accuracy=accurate(inputs)),
     ]
+    if declaration.lower:
+        start = (f"stable for small {gain} > 0 as checked at the point: Routh's array of D"
+                 + (" over lambda and the direction -N(0)/D'(0) of the root at 0 of the integrator" if declaration.zeros
+                    else "") + f"; {gain}_star = 0 where it is not")
+        lower_edge = "0 < " if declaration.zeros else "0 <= "
+    else:
+        start, lower_edge = f"stable at {gain} = 0 by the Hurwitz certificate of D", "0 <= "
     crossings = [
         Crossing(f"{gain}_star_exact", parameters + (delay,), "gain", spec.symbols(*parameters, delay),
                  (Output(f"{gain}_star", g_plus, f"critical gain: the smallest {gain} > 0 at which a root reaches the "
                          f"imaginary axis; +inf if none", unit(gain)),
                   Output("omega_star", omega_plus, "angular frequency of the critical root (0 if none)", rate_unit)),
-                 source, f"Exact critical gain at the delay {delay}: the loop is stable for 0 <= {gain} < "
-                 f"{gain}_star (by D-subdivision of the exact characteristic function; stable at {gain} = 0 by the "
-                 "Hurwitz certificate of D).",
+                 source, f"Exact critical gain at the delay {delay}: the loop is stable for {lower_edge}{gain} < "
+                 f"{gain}_star (by D-subdivision of the exact characteristic function; {start}).",
                  {"parameter": gain, "upper": f"{gain}_star"}, casadi_guess="omega_star"),
-        Crossing(f"{delay}_margin_exact", parameters + (gain,), "delay", spec.symbols(*parameters, gain),
-                 (Output(f"{delay}_margin", tau_margin, f"delay margin: stable for 0 <= {delay} < {delay}_margin; "
-                         "+inf if stable for every delay", unit(delay)),
-                  Output("omega_margin", omega_margin, f"angular frequency of the root that crosses at {delay}_margin "
-                         "(0 if none)", rate_unit)),
-                 source, f"Delay margin at the gain {gain}, by D-subdivision of the exact characteristic function.",
-                 {"parameter": delay, "upper": f"{delay}_margin"}, casadi_guess="omega_margin"),
     ]
+    if not declaration.lower:
+        crossings.append(Crossing(
+            f"{delay}_margin_exact", parameters + (gain,), "delay", spec.symbols(*parameters, gain),
+            (Output(f"{delay}_margin", tau_margin, f"delay margin: stable for 0 <= {delay} < {delay}_margin; "
+                    "+inf if stable for every delay", unit(delay)),
+             Output("omega_margin", omega_margin, f"angular frequency of the root that crosses at {delay}_margin "
+                    "(0 if none)", rate_unit)),
+            source, f"Delay margin at the gain {gain}, by D-subdivision of the exact characteristic function.",
+            {"parameter": delay, "upper": f"{delay}_margin"}, casadi_guess="omega_margin"))
     proven = list(certificates) + form_certificates + [
         Certificate(source, f"det(lambda I - A0 - A1 e^(-lambda {delay})) times the leading coefficient of D is "
                     "the characteristic function", realized, "expanded difference is 0"),
