@@ -12,7 +12,8 @@ from these names alone::
 
 Declarations (:mod:`derive.symbolic.declarations`), the transfer-function and
 state-space front door (:mod:`derive.symbolic.transfer`, python-control's
-conventions) and the Lagrangian toolkit for models derived from energies
+conventions), the sampled front door (:mod:`derive.symbolic.sampled`: a plant under a digital
+controller with zero-order hold and a computation delay) and the Lagrangian toolkit for models derived from energies
 (:mod:`derive.symbolic.mechanics`, :mod:`derive.symbolic.charpoly`). See
 ``examples/`` and ``ARCHITECTURE.md`` (adding a model).
 """
@@ -35,10 +36,12 @@ from .symbolic.declarations import (
                                     parameter_symbol,
 )
 from .symbolic.mechanics import TIME, coordinates, delayed, deviation_equations, lagrange_equations, stationary_motion
+from .symbolic.sampled import sampled_model
 from .symbolic.transfer import TransferFunction, delay_model, feedback_model, pade, ss, tf
 
 __all__ = ["Accuracy", "Certificate", "Constraint", "Derivation", "Formula", "Function", "LAMBDA", "ModelSpec",
            "Output", "Parameter", "Printed", "Range", "TIME", "TestPoints", "TransferFunction",
            "characteristic_matrix", "characteristic_polynomial", "coordinates", "delay_model", "delayed",
-           "deviation_equations", "feedback_model", "lagrange_equations", "pade", "parameter_symbol", "ss",
+           "deviation_equations", "feedback_model", "lagrange_equations", "pade", "parameter_symbol", "sampled_model",
+           "ss",
            "stationary_motion", "tf"]
