@@ -336,16 +336,20 @@ def _build(args) -> int:
 
 def _user_model(args, generate, out) -> int:
     """``generate``/``check`` of a user's model file: an exception raised by the file's
-    own code is a bad input (exit 2), told as one line with its place in the file."""
+    own code (or by the front door it calls, e.g. a misspelt delay name) is a bad input
+    (exit 2), told as one line with its place in the file; a ValueError from elsewhere
+    (the output folder, a certificate) as it is."""
     import traceback
     try:
         return _builtin(args, generate, out)
-    except (ValueError, KeyboardInterrupt):
+    except KeyboardInterrupt:
         raise
     except Exception as error:  # noqa: BLE001 - the user's code may raise anything
         path = Path(args.model).resolve()
         frames = [f for f in traceback.extract_tb(error.__traceback__) if Path(f.filename).resolve() == path]
         where = f" (line {frames[-1].lineno}: {frames[-1].line})" if frames else ""
+        if isinstance(error, ValueError) and not frames:
+            raise
         raise ValueError(f"model file {args.model}: {type(error).__name__}: {error}{where}") from None
 
 

@@ -222,3 +222,23 @@ def test_a_run_time_requirement_is_checked_at_each_point(tmp_path):
     finally:
         runtime._EXTRA.clear()
         runtime.clear()
+
+
+def test_a_wrong_name_in_a_model_file_names_the_line_and_the_field(tmp_path, capsys):
+    from derive import cli as command
+    bad = tmp_path / "typo.py"
+    bad.write_text("from derive.modeling import ModelSpec, Parameter, feedback_model, tf\n"
+                   "MODEL = ModelSpec('typo', 'x', 'x', (Parameter('k', 'k'), Parameter('kp', 'kp'),\n"
+                   "                                    Parameter('T', 'T', 's')))\n"
+                   "def derive():\n"
+                   "    k, kp = MODEL.symbols('k', 'kp')\n"
+                   "    return feedback_model(MODEL, tf([k], [1, 1, k]), tf([kp], [1]), 'kp', 'Tau')\n")
+    assert command.main(["generate", "--model", str(bad), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "line 6" in err and "typo has no parameter 'Tau'" in err, err
+    assert "its parameters: k, kp, T" in err and not (tmp_path / "out").exists()
+    double = tmp_path / "double.py"
+    double.write_text(bad.read_text().replace("'Tau'", "'T'").replace("[1, 1, k]", "[1, 0, 0]"))
+    assert command.main(["generate", "--model", str(double), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "line 6" in err and "order 2 at lambda = 0" in err, err

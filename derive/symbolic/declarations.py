@@ -219,6 +219,14 @@ class Printed:
     note: str = ""
 
 
+class UnknownParameter(KeyError):
+    """A name that is not a parameter of the model (e.g. a misspelt gain or delay in a model
+    file): a KeyError whose text is the sentence itself."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
+
+
 @dataclass(frozen=True)
 class Certificate:
     """A symbolic fact proven during the derivation (e.g. a minor is positive).
@@ -446,7 +454,8 @@ class ModelSpec:
         for p in self.parameters:
             if p.name == name:
                 return p
-        raise KeyError(name)
+        raise UnknownParameter(f"{self.name} has no parameter {name!r} (its parameters: "
+                               f"{', '.join(p.name for p in self.parameters) or 'none'})")
 
     def symbols(self, *names: str) -> tuple[sp.Symbol, ...]:
         return tuple(self.parameter(n).symbol for n in names)
