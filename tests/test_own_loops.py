@@ -242,3 +242,22 @@ def test_a_wrong_name_in_a_model_file_names_the_line_and_the_field(tmp_path, cap
     assert command.main(["generate", "--model", str(double), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "line 6" in err and "order 2 at lambda = 0" in err, err
+
+
+def test_a_mimo_plant_closes_one_force_loop():
+    """The damped two-mass plant with a second input (a force on the contact mass) and a second
+    output (the tool position): ss(..., input=0, output=1) is the SISO loop of the example."""
+    import sympy as sp
+
+    from derive import models
+    example = models.from_file(EXAMPLES / "force_2mass.py")
+    spec = example.MODEL
+    m1, m2, ks, cs, ke, ce = spec.symbols("m1", "m2", "ks", "cs", "ke", "ce")
+    a = [[0, 1, 0, 0], [-ks / m1, -cs / m1, ks / m1, cs / m1], [0, 0, 0, 1],
+         [ks / m2, cs / m2, -(ks + ke) / m2, -(cs + ce) / m2]]
+    mimo = transfer.ss(a, [[0, 0], [1 / m1, 0], [0, 0], [0, 1 / m2]], [[1, 0, 0, 0], [ks, 0, -ks, 0]],
+                       input=0, output=1)
+    siso = example.plant(spec)
+    assert sp.expand(mimo.num * siso.den - siso.num * mimo.den) == 0
+    with pytest.raises(ValueError, match="must index"):
+        transfer.ss(a, [[0], [1], [0], [0]], [[1, 0, 0, 0]], output=1)

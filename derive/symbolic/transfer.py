@@ -77,14 +77,24 @@ def tf(num, den) -> TransferFunction:
     return TransferFunction(_polynomial(num), _polynomial(den))
 
 
-def ss(A, B, C, D=0) -> TransferFunction:
-    """The transfer function C (sI − A)^{-1} B + D of a SISO state-space system (as
+def ss(A, B, C, D=0, *, input: int = 0, output: int = 0) -> TransferFunction:
+    """The transfer function C (sI − A)^{-1} B + D of a state-space system of any order (as
     ``control.ss`` then ``control.ss2tf``): numerator C adj(sI − A) B + D det(sI − A)
-    over det(sI − A)."""
+    over det(sI − A), no factor cancelled (a hidden mode stays a pole of the loop). A MIMO
+    plant (B n x m, C p x n, D p x m) closes one loop: from the input column ``input`` to
+    the output row ``output``; the other inputs are held at zero, the other outputs unused."""
     A, B, C = sp.Matrix(A), sp.Matrix(B), sp.Matrix(C)
     n = A.shape[0]
-    if A.shape != (n, n) or B.shape != (n, 1) or C.shape != (1, n):
-        raise ValueError(f"ss needs A n x n, B n x 1, C 1 x n (SISO); got {A.shape}, {B.shape}, {C.shape}")
+    if A.shape != (n, n) or B.rows != n or C.cols != n:
+        raise ValueError(f"ss needs A n x n, B n x m, C p x n; got {A.shape}, {B.shape}, {C.shape}")
+    if not (0 <= input < B.cols and 0 <= output < C.rows):
+        raise ValueError(f"ss: input {input} and output {output} must index the {B.cols} input(s) and {C.rows} "
+                         "output(s)")
+    D = sp.Matrix(D) if isinstance(D, (list, tuple, sp.MatrixBase)) else sp.Matrix([[D]])
+    D = D[output, input] if D.shape == (C.rows, B.cols) else (D[0, 0] if D.shape == (1, 1) else None)
+    if D is None:
+        raise ValueError(f"ss: D must be a scalar or {C.rows} x {B.cols}")
+    B, C = B[:, input], C[output, :]
     resolvent = S * sp.eye(n) - A
     den = sp.expand(resolvent.det())
     num = sp.expand((C * resolvent.adjugate() * B)[0, 0] + sp.sympify(D) * den)
