@@ -96,6 +96,14 @@ def test_a_pi_loop_has_the_integrator_root_and_its_direction_certified():
     assert [x.name for x in derivation.crossings] == ["g_star_exact"]  # no delay margin without the certificate of D
 
 
+def test_pd_with_a_filter_and_pid_derive_with_their_certificates():
+    spec = _spec("m", "c", "k", "Ti", "Td", "Tf", "g", "T")
+    m, c, k, Ti, Td, Tf, g = spec.symbols("m", "c", "k", "Ti", "Td", "Tf", "g")
+    pid = tf([g * Ti * (Tf + Td), g * (Ti + Tf), g], [Ti * Tf, Ti, 0])  # g (1 + 1/(Ti s) + Td s/(Tf s + 1))
+    derivation = transfer.feedback_model(spec, tf([k], [m, c, k]), pid, "g", "T")
+    assert derivation.gain_delay.zeros == 1 and all(x.holds for x in derivation.certificates)
+
+
 def test_the_damped_two_mass_hurwitz_certificate_is_proven_by_am_gm():
     from derive import models
     derivation = models.from_file(EXAMPLES / "force_2mass.py").derive()
