@@ -5,20 +5,15 @@ half-plane for small kp (the report's certificates), the crossings bound 0 < kp 
 
 Generate it anywhere:  forcestab generate --model examples/force_2mass_pi.py --out build/force_2mass_pi
 """
-import importlib.util
-from pathlib import Path
+from force_2mass import PARAMETERS, plant  # the plant file beside this one (its folder is importable)
 
 from derive.modeling import ModelSpec, Parameter, TestPoints, feedback_model, tf
-
-_SPEC = importlib.util.spec_from_file_location("force_2mass", Path(__file__).with_name("force_2mass.py"))
-_P = importlib.util.module_from_spec(_SPEC)
-_SPEC.loader.exec_module(_P)
 
 MODEL = ModelSpec(
     name="force_2mass_pi",
     paper="examples/force_2mass_pi.py",
     title="Damped two-mass force loop under PI control with delay",
-    parameters=_P.PARAMETERS + (
+    parameters=PARAMETERS + (
         Parameter("Ti", "integral time of the PI controller (ki = kp / Ti)", "s", default=0.02,
                   typical=(1e-4, 10.0)),
         Parameter("kp", "proportional force gain (actuator force per force error)", domain="nonnegative",
@@ -32,4 +27,4 @@ TEST_POINTS = TestPoints(values=dict(kp=0.1, T=0.0005), ranges=dict(kp=(0.01, 0.
 
 def derive():
     kp, Ti = MODEL.symbols("kp", "Ti")
-    return feedback_model(MODEL, _P.plant(MODEL), tf([kp * Ti, kp], [Ti, 0]), "kp", "T", equation="(1)")
+    return feedback_model(MODEL, plant(MODEL), tf([kp * Ti, kp], [Ti, 0]), "kp", "T", equation="(1)")
