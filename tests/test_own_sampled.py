@@ -95,7 +95,7 @@ def test_a_first_order_sampled_loop_matches_its_closed_form():
 # ---------------------------------------------------------------- generated (build tier)
 
 PLANTS = [dict(m=2.0, c=40.0, k=1e5, Ti=0.02), dict(m=0.5, c=5.0, k=2e6, Ti=0.005),
-          dict(m=20.0, c=4000.0, k=1e4, Ti=0.2)]
+          dict(m=1.0, c=3000.0, k=1e6, Ti=0.01)]  # the last overdamped
 PERIODS = (2.5e-4, 1e-3)
 
 
