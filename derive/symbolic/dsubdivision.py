@@ -273,9 +273,9 @@ def gain_delay(form: GainDelayForm, gain: str, offset, delay: str, parameters: t
         name = "D(lambda)/lambda" if integrators else "D(lambda)"
         holds = all(ok for ok, _ in proofs) and bool(lead.is_positive)
         evidence = "; ".join(f"Delta{k + 1}: {e}" for k, (_, e) in enumerate(proofs))
-        claim = (f"{name} is Hurwitz wherever the parameters are admissible (positive Hurwitz minors): no root of it "
-                 "on the imaginary axis, " + ("the other roots of g = 0 are stable" if integrators else
-                                              "g = 0 is stable"))
+        claim = (f"{name} is Hurwitz wherever the parameters are admissible (positive Hurwitz minors): no root of "
+                 f"{'D/lambda' if integrators else 'D'} on the imaginary axis, "
+                 + ("the other roots of g = 0 are stable" if integrators else "g = 0 is stable"))
         certificates.append(Certificate(equation, claim, holds, evidence,
                                         RUN_TIME if run_time and not holds else ""))
         lower = lower or (run_time and not holds)
