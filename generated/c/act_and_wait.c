@@ -1164,12 +1164,12 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
         forcestab_real *P_max, forcestab_real *P_unstable)
 {
     int status = FORCESTAB_OK;
-    forcestab_act_and_wait_stable_prepared prepared;
-    forcestab_real lo = FORCESTAB_R(0.0);
-    forcestab_real hi = FORCESTAB_R(0.0);
-    forcestab_real top = FORCESTAB_INF;
-    int at_hi = 1;
-    int k = 0;
+    forcestab_act_and_wait_stable_prepared prepared_;
+    forcestab_real lo_ = FORCESTAB_R(0.0);
+    forcestab_real hi_ = FORCESTAB_R(0.0);
+    forcestab_real top_ = FORCESTAB_INF;
+    int at_hi_ = 1;
+    int k_ = 0;
     if (!P_max || !P_unstable) {
         if (P_max) *P_max = FORCESTAB_NAN;
         if (P_unstable) *P_unstable = FORCESTAB_NAN;
@@ -1187,60 +1187,60 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
     else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 10;
     else if (!((K > 1) || (2*FORCESTAB_R(3.14159265358979323846)*alpha*zeta < FORCESTAB_CUBIC_RANGE))) status = 11;
 
-    if (status == FORCESTAB_OK) status = forcestab_act_and_wait_stable_prepare(alpha, zeta, K, R, &prepared);
+    if (status == FORCESTAB_OK) status = forcestab_act_and_wait_stable_prepare(alpha, zeta, K, R, &prepared_);
     if (status == FORCESTAB_OK) {
-        const int start = forcestab_act_and_wait_max_stable_P_verdict(&prepared, lo);
-        if (start == 0) status = FORCESTAB_EUNSTABLE;
-        else if (start < 0) status = FORCESTAB_EUNDECIDED;
+        const int start_ = forcestab_act_and_wait_max_stable_P_verdict(&prepared_, lo_);
+        if (start_ == 0) status = FORCESTAB_EUNSTABLE;
+        else if (start_ < 0) status = FORCESTAB_EUNDECIDED;
     }
     if (status != FORCESTAB_OK) {
         *P_max = FORCESTAB_NAN;
         *P_unstable = FORCESTAB_NAN;
         return status;
     }
-    for (; k < 64 && at_hi == 1; ++k) {
-        hi = FORCESTAB_R(0.0) + FORCESTAB_R(1.0) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k);
-        at_hi = forcestab_act_and_wait_max_stable_P_verdict(&prepared, hi);
-        if (at_hi == 1) lo = hi;
-        else if (at_hi == 0) top = hi;
+    for (; k_ < 64 && at_hi_ == 1; ++k_) {
+        hi_ = FORCESTAB_R(0.0) + FORCESTAB_R(1.0) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k_);
+        at_hi_ = forcestab_act_and_wait_max_stable_P_verdict(&prepared_, hi_);
+        if (at_hi_ == 1) lo_ = hi_;
+        else if (at_hi_ == 0) top_ = hi_;
     }
-    if (at_hi == 1) {
+    if (at_hi_ == 1) {
         *P_max = FORCESTAB_INF;
         *P_unstable = FORCESTAB_INF;
         return FORCESTAB_OK;
     }
-    for (int i = 0; i < 64; ++i) {
-        const forcestab_real mid = lo + FORCESTAB_R(0.5) * (hi - lo);
-        int at_mid;
-        if (!(mid > lo && mid < hi)) break;
-        at_mid = forcestab_act_and_wait_max_stable_P_verdict(&prepared, mid);
-        if (at_mid == 1) {
-            lo = mid;
+    for (int i_ = 0; i_ < 64; ++i_) {
+        const forcestab_real mid_ = lo_ + FORCESTAB_R(0.5) * (hi_ - lo_);
+        int at_mid_;
+        if (!(mid_ > lo_ && mid_ < hi_)) break;
+        at_mid_ = forcestab_act_and_wait_max_stable_P_verdict(&prepared_, mid_);
+        if (at_mid_ == 1) {
+            lo_ = mid_;
         } else {
-            hi = mid;
-            at_hi = at_mid;
-            if (at_mid == 0) top = mid;
+            hi_ = mid_;
+            at_hi_ = at_mid_;
+            if (at_mid_ == 0) top_ = mid_;
         }
     }
-    if (at_hi < 0) {
-        for (; k < 64 && !(top < FORCESTAB_INF); ++k) {
-            const forcestab_real probe = FORCESTAB_R(0.0) + FORCESTAB_R(1.0) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k);
-            if (forcestab_act_and_wait_max_stable_P_verdict(&prepared, probe) == 0) top = probe;
+    if (at_hi_ < 0) {
+        for (; k_ < 64 && !(top_ < FORCESTAB_INF); ++k_) {
+            const forcestab_real probe_ = FORCESTAB_R(0.0) + FORCESTAB_R(1.0) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k_);
+            if (forcestab_act_and_wait_max_stable_P_verdict(&prepared_, probe_) == 0) top_ = probe_;
         }
-        if (!(top < FORCESTAB_INF)) {
+        if (!(top_ < FORCESTAB_INF)) {
             *P_max = FORCESTAB_NAN;
             *P_unstable = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
         }
-        for (int i = 0; i < 64; ++i) {
-            const forcestab_real mid = hi + FORCESTAB_R(0.5) * (top - hi);
-            if (!(mid > hi && mid < top)) break;
-            if (forcestab_act_and_wait_max_stable_P_verdict(&prepared, mid) == 0) top = mid;
-            else hi = mid;
+        for (int i_ = 0; i_ < 64; ++i_) {
+            const forcestab_real mid_ = hi_ + FORCESTAB_R(0.5) * (top_ - hi_);
+            if (!(mid_ > hi_ && mid_ < top_)) break;
+            if (forcestab_act_and_wait_max_stable_P_verdict(&prepared_, mid_) == 0) top_ = mid_;
+            else hi_ = mid_;
         }
     }
-    *P_max = lo;
-    *P_unstable = top;
+    *P_max = lo_;
+    *P_unstable = top_;
     return FORCESTAB_OK;
 }
 

@@ -3067,51 +3067,51 @@ Raises:
         except (Undecided, ValueError):
             return None
 
-    lo = hi = 1e-09
-    start = _verdict(lo)
-    if start is False:
+    lo_ = hi_ = 1e-09
+    start_ = _verdict(lo_)
+    if start_ is False:
         raise ValueError("max_stable_s: unstable at s = 1e-09, the lower end of the search")
-    if start is None:
+    if start_ is None:
         raise Undecided("max_stable_s: the verdict at s = 1e-09, the lower end of the search, is undecided")
-    top, at_hi, k = math.inf, True, 0
-    while k < 64 and at_hi is True:
-        hi = 1e-09 + 0.001 * 2.0**k
-        k += 1
-        at_hi = _verdict(hi)
-        if at_hi is True:
-            lo = hi
-        elif at_hi is False:
-            top = hi
-    if at_hi is True:
+    top_, at_hi_, k_ = math.inf, True, 0
+    while k_ < 64 and at_hi_ is True:
+        hi_ = 1e-09 + 0.001 * 2.0**k_
+        k_ += 1
+        at_hi_ = _verdict(hi_)
+        if at_hi_ is True:
+            lo_ = hi_
+        elif at_hi_ is False:
+            top_ = hi_
+    if at_hi_ is True:
         return {"s_max": math.inf, "s_unstable": math.inf}
     for _ in range(64):
-        mid = lo + 0.5 * (hi - lo)
-        if not lo < mid < hi:
+        mid_ = lo_ + 0.5 * (hi_ - lo_)
+        if not lo_ < mid_ < hi_:
             break
-        at_mid = _verdict(mid)
-        if at_mid is True:
-            lo = mid
+        at_mid_ = _verdict(mid_)
+        if at_mid_ is True:
+            lo_ = mid_
         else:
-            hi, at_hi = mid, at_mid
-            if at_mid is False:
-                top = mid
-    if at_hi is None:
-        while k < 64 and top == math.inf:
-            probe = 1e-09 + 0.001 * 2.0**k
-            k += 1
-            if _verdict(probe) is False:
-                top = probe
-        if top == math.inf:
-            raise Undecided("max_stable_s: no decided-unstable s follows the undecided s = " + repr(hi))
+            hi_, at_hi_ = mid_, at_mid_
+            if at_mid_ is False:
+                top_ = mid_
+    if at_hi_ is None:
+        while k_ < 64 and top_ == math.inf:
+            probe_ = 1e-09 + 0.001 * 2.0**k_
+            k_ += 1
+            if _verdict(probe_) is False:
+                top_ = probe_
+        if top_ == math.inf:
+            raise Undecided("max_stable_s: no decided-unstable s follows the undecided s = " + repr(hi_))
         for _ in range(64):
-            mid = hi + 0.5 * (top - hi)
-            if not hi < mid < top:
+            mid_ = hi_ + 0.5 * (top_ - hi_)
+            if not hi_ < mid_ < top_:
                 break
-            if _verdict(mid) is False:
-                top = mid
+            if _verdict(mid_) is False:
+                top_ = mid_
             else:
-                hi = mid
-    return {"s_max": lo, "s_unstable": top}
+                hi_ = mid_
+    return {"s_max": lo_, "s_unstable": top_}
 
 
 def sstar_exact(alpha, beta, mu, f, v, tau):
