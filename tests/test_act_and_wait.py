@@ -336,10 +336,10 @@ def test_errata_verdicts():
     for e in entries.values():
         by_eq.setdefault(e["equation"], []).append(e["verdict"])
     assert by_eq["(9)"] == ["matches"]
-    assert by_eq["(8)"] == ["differs"]
+    assert by_eq["(8)"] == ["erratum"]
     assert by_eq["(12)"] == ["matches"]
     assert by_eq["(19)"] == ["matches"] * 3
-    assert by_eq["(26)"] == ["differs"]
+    assert by_eq["(26)"] == ["erratum"]
     assert by_eq["III.C"] == ["matches"]
 
 

@@ -177,6 +177,8 @@ def report_view(derivation: Derivation, study: Study, entries: list[dict], measu
             "crossings": derivation.crossings,
             "stability": derivation.stability,
             "errata": entries,
+            "tally": errata.tally(entries),
+            "numbered": errata.numbered(derivation, entries),
             "tables": [{"title": t.title, "columns": t.columns, "note": t.note,
                         "rows": [[_cell(v) for v in row] for row in t.rows]} for t in study.tables],
             "figures": [{"path": figure_path(spec.name, f.name), "title": f.title, "caption": f.caption}
@@ -271,12 +273,14 @@ def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str,
         advance(None)
     files["manifest.json"] = _dump(manifest.Manifest(HEADER, models_).to_json())
     files["errata.json"] = _dump({"generated_by": HEADER, "verdicts": list(errata.VERDICTS),
+                                  "errata_kinds": list(errata.ERRATA), "rule": "docs/errata-rule.md",
                                   "factor_means": "printed = factor * derived", "entries": all_errata})
     env.filters["md"] = markdown_text
     shown = {k: v for k, v in measured.items() if k != "models"}
-    files["REPORT.md"] = env.get_template("report/REPORT.md.j2").render(models=views, header=HEADER)
+    files["REPORT.md"] = env.get_template("report/REPORT.md.j2").render(models=views, header=HEADER,
+                                                                         kinds=errata.VERDICTS)
     for view in views:
         files[f"report/{view['name']}.md"] = env.get_template("report/model.md.j2").render(
-            model=view, header=HEADER, measured=shown, long=LONG_FORMULA)
+            model=view, header=HEADER, measured=shown, long=LONG_FORMULA, kinds=errata.VERDICTS)
     files[toolchain.RECORD] = _dump({"generated_by": HEADER, **toolchain.record()})
     return dict(sorted(files.items()))

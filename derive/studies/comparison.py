@@ -55,3 +55,33 @@ def threshold(error: Callable[[float], float], grid, limit: float = 0.05) -> flo
             return search.bisect(within, previous, x, THRESHOLD_POLICY)[1]
     return math.inf
 
+
+
+def exceedances(error: Callable[[float], float], grid, limit: float = 0.05) -> list[tuple[float, float]]:
+    """The intervals of the increasing ``grid``'s range where |error(x)| > ``limit``, each end
+    refined by bisection (:data:`THRESHOLD_POLICY`). Between two grid points outside the limit
+    with errors of opposite sign the error passes through zero, so it comes back within the
+    limit there: that window is found too (bisection on the sign, then on each side). A claim
+    "off by more than 5 % for x > a" holds only if the result is [(a, grid[-1])]."""
+    grid = list(grid)
+    within = lambda x: abs(error(x)) <= limit  # noqa: E731
+    positive = lambda x: error(x) > 0  # noqa: E731
+    edges = []   # (x, True where |error| enters the limit there, False where it leaves it)
+    for a, b in zip(grid[:-1], grid[1:]):
+        wa, wb = within(a), within(b)
+        if wa != wb:
+            edges.append((search.bisect(within, a, b, THRESHOLD_POLICY)[1], wb))
+        elif not wa and positive(a) != positive(b):
+            zero = search.bisect(positive, a, b, THRESHOLD_POLICY)[1]
+            edges += [(search.bisect(within, a, zero, THRESHOLD_POLICY)[1], True),
+                      (search.bisect(within, zero, b, THRESHOLD_POLICY)[1], False)]
+    intervals, start = [], None if within(grid[0]) else grid[0]
+    for x, entering in edges:
+        if entering:
+            intervals.append((start, x))
+            start = None
+        else:
+            start = x
+    if start is not None:
+        intervals.append((start, grid[-1]))
+    return intervals

@@ -119,7 +119,8 @@ def _values(**changes) -> tuple:
 def study(derivation: Derivation) -> Study:
     """The tables and the figures of the cooperating manipulators."""
     num = Numerics(derivation)
-    tables = (_table_of_data(num), _fig2_table(num), _fig3_table(num), _region_table(num), _methods_table(num))
+    tables = (_table_of_data(num), _fig2_table(num), _fig3_table(num), _minima_table(num), _region_table(num),
+              _methods_table(num))
     figures = (_fig2_figure(num), _fig3_figure(num), _methods_figure(num))
     return Study(tables, figures)
 
@@ -183,9 +184,49 @@ def _fig3_table(num: Numerics) -> Table:
             "asymptote"], _none(exact)))
     return Table("fig3", "Fig. 3: k_p* [V/m] over T for kF -> 0 (M0 = 10 kg)",
                  ("T [s]", "kp* (23) derived", "kp* (23) printed", "asymptote", "kp* exact delay"), tuple(rows),
-                 "The derived curve decreases monotonically to its asymptote 4.065e5 V/m (no interior critical point: "
-                 "certificate 3.2), so it has no minimum at T = 0.6 s; the printed (23) (alpha (2/mu + 1) without "
-                 "the factor tau) turns negative near T = 0.6 s.")
+                 "At M0 = 10 kg the derived curve decreases monotonically to its asymptote 4.065e5 V/m (no interior "
+                 "critical point: certificate 3.2), so it has no minimum at T = 0.6 s; heavier loads do have interior "
+                 "minima (table 'minima'). The printed (23) (alpha (2/mu + 1) without the factor tau) turns negative "
+                 "near T = 0.6 s.")
+
+
+MINIMA_LOADS = (1.0, 10.0, 20.0, 50.0, 100.0)
+MINIMA_T = np.geomspace(1e-3, 1e3, 2401)
+
+
+def _minima_table(num: Numerics) -> Table:
+    """Interior minima of the first-order k_p*(T) (kF -> 0) over the load M0: the local minima
+    on a log grid of T (1e-3 to 1e3 s, 2401 points), refined by golden-section search."""
+    rows = []
+    for m0 in MINIMA_LOADS:
+        values = dict(_values(kF=0.0, M0=m0))
+        kp = lambda T, v=values: num.kp_star(**v, T=float(T))["kp_star"]  # noqa: E731
+        ys = np.array([kp(T) for T in MINIMA_T])
+        found = [i for i in range(1, len(ys) - 1) if ys[i] < ys[i - 1] and ys[i] <= ys[i + 1]]
+        asymptote = num.limits(**{n: values[n] for n in num.limits.inputs if n != "T"}, T=1.0)["asymptote"]
+        if not found:
+            rows.append((m0, "none", "—", asymptote))
+        for i in found:
+            t = _golden(kp, float(MINIMA_T[i - 1]), float(MINIMA_T[i + 1]))
+            rows.append((m0, t, kp(t), asymptote))
+    return Table("minima", "Interior minima of k_p*(T) for kF -> 0 over the load M0 (others as read)",
+                 ("M0 [kg]", "T at the minimum [s]", "kp* there [V/m]", "asymptote T -> oo [V/m]"), tuple(rows),
+                 f"Local minima of the first-order (23) on {len(MINIMA_T)} log-spaced T from 1e-3 to 1e3 s, refined "
+                 "by golden-section search; 'none': it decreases over the whole grid. No load gives the printed "
+                 "(0.6 s, 3.94e5 V/m).")
+
+
+def _golden(f, a: float, b: float, iterations: int = 80) -> float:
+    """The minimiser of a unimodal ``f`` on [a, b] by golden-section search (in log T)."""
+    lo, hi = math.log(a), math.log(b)
+    g = (math.sqrt(5) - 1) / 2
+    for _ in range(iterations):
+        x1, x2 = hi - g * (hi - lo), lo + g * (hi - lo)
+        if f(math.exp(x1)) <= f(math.exp(x2)):
+            hi = x2
+        else:
+            lo = x1
+    return math.exp(0.5 * (lo + hi))
 
 
 def _region_table(num: Numerics) -> Table:

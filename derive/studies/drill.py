@@ -106,11 +106,12 @@ def study(derivation: Derivation) -> Study:
             v = num.methods(alpha, beta, mu, tau)
             rows.append((tau, *[v[k] for k in method_names],
                          *[100 * comparison.relative_error(v[k], v["exact"]) for k in method_names[:-1]]))
-        limits = {k: comparison.threshold(
+        limits = {k: comparison.exceedances(
             lambda t, k=k: comparison.relative_error(num.methods(alpha, beta, mu, t)[k],
                                                      num.methods(alpha, beta, mu, t)["exact"]),
             np.geomspace(1e-3, 3, 25)) for k in method_names[:-1]}
-        note = "; ".join(f"{k} is off by more than 5 % for tau > {_fmt(x)}" for k, x in limits.items())
+        note = "Checked on 25 log-spaced tau from 1e-3 to 3, edges bisected: " + "; ".join(
+            f"{k} is off by more than 5 % {_ranges(x)}" for k, x in limits.items())
         tables.append(Table(
             f"fstar_{label.split()[0]}", f"Critical gain f* by each treatment of the delay, {label}: "
             f"alpha = {alpha:.6g}, beta = {beta:.6g}, mu = {mu:.6g}",
@@ -163,8 +164,11 @@ def _robots(num: Numerics, base: dict, method_names) -> Table:
                  "paper's (25), the generated kF_star. Above the exact kF* the loop is unstable.")
 
 
-def _fmt(x: float) -> str:
-    return "never (up to 3)" if math.isinf(x) else f"{x:.3g}"
+def _ranges(intervals) -> str:
+    """Where an error exceeds its limit, as text: 'nowhere up to tau = 3', 'for tau in (a, b), ...'."""
+    if not intervals:
+        return "nowhere up to tau = 3"
+    return "for tau in " + " and ".join(f"({a:.3g}, {b:.3g})" for a, b in intervals)
 
 
 def _fstar_figure(num, points, method_names) -> Figure:

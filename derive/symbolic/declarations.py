@@ -203,11 +203,28 @@ class Formula:
 
 @dataclass(frozen=True)
 class Printed:
-    """A formula or value as printed in the paper: data to compare against.
+    """A formula or value as printed in the paper: data to compare against, classified by
+    the rule of :mod:`derive.symbolic.errata` (docs/errata-rule.md).
 
     ``text`` is SymPy syntax in the paper's notation (``lam`` for lambda); ``derived`` is the key of
     the :class:`Formula` it is compared with. For values, ``digits`` is the
-    number of significant digits printed.
+    number of significant digits printed. The rest says what the printed item is, never
+    what its verdict should be:
+
+    - ``inputs``: keys of other printed values of the paper from which the paper computed
+      this number (its provenance); it is then also recomputed from those printed, rounded
+      values by the derived relation (the derived formula holds the inputs' notation
+      symbols, or is a rational multiple of the single input's derived value).
+    - ``resolution``: a measured value or one read off a figure, with the measurement's
+      resolution in the printed unit; compared as measured against predicted, never an erratum.
+    - ``up_to_factor``: the printed statement is unchanged by a positive common factor
+      (coefficients of an equation = 0, of an inequality against 0); such a factor is a
+      normalisation.
+    - ``approximation``: the printed formula is stated as an approximation (e.g. ``tau << 1``);
+      a difference is then a truncation, its size measured at ``at`` (the paper's values,
+      notation names to exact decimals).
+    - ``evidence``: keys of derived formulas whose values the report shows as the evidence
+      of the verdict.
     """
 
     key: str
@@ -217,6 +234,23 @@ class Printed:
     derived: str
     digits: int | None = None
     note: str = ""
+    inputs: tuple[str, ...] = ()
+    resolution: str = ""
+    up_to_factor: bool = False
+    approximation: str = ""
+    at: tuple[tuple[str, str], ...] = ()
+    evidence: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Numbered:
+    """A numbered equation of the paper that no printed item compares: ``status`` is
+    ``"definition"`` (it defines a symbol or states data; nothing to derive) or
+    ``"unchecked"``; ``why`` says what it is or why it cannot be checked."""
+
+    equation: str
+    status: str
+    why: str
 
 
 @dataclass(frozen=True)
@@ -468,6 +502,7 @@ class Derivation:
     gain_delay: GainDelay | tuple[GainDelay, ...] | None = None
     crossings: list[Crossing] = field(default_factory=list)
     scaling: Scaling | None = None
+    numbered: list[Numbered] = field(default_factory=list)
 
     def factors(self) -> tuple[GainDelay, ...]:
         """The factors of the gain–delay form (one for a single form, none without)."""

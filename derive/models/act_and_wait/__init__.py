@@ -36,6 +36,7 @@ from .printed import (
     EXPERIMENT,
     FREQ_PRINTED,
     MEASURED,
+    NUMBERED,
     PRINTED,
     TESTS,
     ZETA,
@@ -62,4 +63,4 @@ def derive() -> Derivation:
     symbols = notation(r)
     shown += damping_cases(r, symbols)
     return Derivation(MODEL, shown, generated, list(PRINTED), proven, stability, symbols, scaling=SCALING,
-                      searches=bisections)
+                      searches=bisections, numbered=list(NUMBERED))

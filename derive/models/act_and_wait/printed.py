@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ...symbolic.declarations import Printed
+from ...symbolic.declarations import Numbered, Printed
 
 # Section IV: experimental data, and Table I (sampling times of the tests a..j).
 EXPERIMENT = {"mb": sp.Rational("29.57"), "k": sp.Integer(7144), "b": sp.Integer(1447)}
@@ -15,18 +15,15 @@ DT_MS = tuple(range(10, 101, 10))
 ALPHA_PRINTED = ("0.02474", "0.04948", "0.07422", "0.09896", "0.1237", "0.1484", "0.1732", "0.1979",
                  "0.2227", "0.2474")
 MEASURED = {"continuous": ("13", "13.5"), "act_and_wait": ("27", "27.5")}  # stable, unstable at test a
+# The gain was raised in steps of 0.5 (13 stable, 13.5 unstable); the frequencies were read off panel (a) of
+# Fig. 4 (continuous: to 0.1 Hz, as printed) and Fig. 5 (act-and-wait: every value on the 0.5 Hz grid).
+GAIN_RESOLUTION = "0.5"
+FREQ_RESOLUTION = {"continuous": "0.1", "act_and_wait": "0.5"}
 FREQ_PRINTED = {"continuous": ("8.4", "91.6", "108.4", "191.6"),
                 "act_and_wait": ("8.5", "41.5", "58.5", "91.5", "108.5", "141.5")}
 DAMPING_CASES = (("under", sp.Rational(1, 2)), ("critical", sp.Integer(1)), ("over", ZETA))
 
-
-PRINTED = ("0.02474", "0.04948", "0.07422", "0.09896", "0.1237", "0.1484", "0.1732", "0.1979",
-                 "0.2227", "0.2474")
-MEASURED = {"continuous": ("13", "13.5"), "act_and_wait": ("27", "27.5")}  # stable, unstable at test a
-FREQ_PRINTED = {"continuous": ("8.4", "91.6", "108.4", "191.6"),
-                "act_and_wait": ("8.5", "41.5", "58.5", "91.5", "108.5", "141.5")}
 CONTROLLERS = (("continuous", 1), ("act_and_wait", 2))
-DAMPING_CASES = (("under", sp.Rational(1, 2)), ("critical", sp.Integer(1)), ("over", ZETA))
 
 
 PRINTED = (
@@ -52,17 +49,36 @@ PRINTED = (
     Printed("zeta_exp", "IV", "damping ratio zeta = b/(2 m_b omega_n)", "1.57", "zeta_exp", digits=3),
     Printed("f_n", "IV", "natural frequency f_n in Hz", "2.474", "f_n", digits=4),
     *(Printed(f"alpha_{t}", "Table I", f"alpha of test {t} (dt = {ms} ms)", a, f"alpha_{t}", digits=4,
-              note="derived alpha = f_n dt with f_n = sqrt(k/m_b)/(2 pi); the printed values are 2.474 Hz x dt")
+              inputs=("f_n",),
+              note="derived alpha = f_n dt with f_n = sqrt(k/m_b)/(2 pi); the paper computed it from its printed "
+                   "f_n = 2.474 Hz")
       for t, ms, a in zip(TESTS, DT_MS, ALPHA_PRINTED)),
     Printed("transition", "III.C", "alpha above which the act-and-wait boundary is a flip (K = 2)", "0.14",
             "transition", digits=2),
     *(Printed(f"P_{c}_{kind}", "IV, Fig. 6",
-              f"{c.replace('_', '-')} controller, test a: largest gain measured {kind}", v, f"P_{c}_a",
-              digits=len(v.replace('.', '')),
-              note="measured in the experiment; compared with the predicted critical gain")
+              f"{c.replace('_', '-')} controller, test a: gain measured {kind}", v, f"P_{c}_a",
+              digits=len(v.replace('.', '')), resolution=GAIN_RESOLUTION,
+              note="measured in the experiment (gain raised in steps of 0.5); compared with the predicted "
+                   "critical gain")
       for c, (st, un) in MEASURED.items() for kind, v in (("stable", st), ("unstable", un))),
     *(Printed(f"f_{c}_{i}", "IV", f"{c.replace('_', '-')} controller, test a: vibration frequency {i + 1} in Hz",
-              v, f"f_{c}_{i}", digits=len(v.replace('.', '')),
-              note="derived at the predicted stability boundary by (26) as derived")
+              v, f"f_{c}_{i}", digits=len(v.replace('.', '')), resolution=FREQ_RESOLUTION[c],
+              note="read off a figure; derived at the predicted stability boundary by (26) as derived")
       for c, vs in FREQ_PRINTED.items() for i, v in enumerate(vs)),
+)
+
+NUMBERED = (
+    Numbered("(1)-(3)", "definition", "the general discrete system with feedback delay R and its augmented form"),
+    Numbered("(4)", "unchecked", "the augmented matrix Psi: the model builds the one-period map Phi (8) directly, "
+                                 "not Psi"),
+    Numbered("(5)-(7)", "definition", "act-and-wait switching g(j) and the K-step map z(K) = Phi z(0)"),
+    Numbered("(10)-(11)", "definition", "the continuous-time force control law and the 1-DOF model: model input"),
+    Numbered("(13)-(14)", "definition", "the digital control force with zero-order hold and the sampled model"),
+    Numbered("(15)", "unchecked", "(14) in the deviation x = q - q_d with omega_n, zeta: derived (state matrices of "
+                                  "(18)), not printed in a comparable form"),
+    Numbered("(16)", "definition", "alpha = f_n/f_s"),
+    Numbered("(17)-(18)", "unchecked", "the scaled system and its state-space form: derived (Ahat, Bhat), compared "
+                                       "through (19)"),
+    Numbered("(20)-(23)", "definition", "the act-and-wait control force and its models: (5) applied to (13)-(18)"),
+    Numbered("(24)-(25)", "definition", "Floquet form of the solution: the ansatz behind (26)"),
 )

@@ -25,7 +25,7 @@ from .formulas import formulas, notation
 from .functions import crossings, functions, gain_delay_forms, searches
 from .methods import methods
 from .parameters import DIMENSIONLESS, MODEL, SCALING, SYMMETRIC, UNEQUAL
-from .printed import PRINTED, READING, T_RANGE, TABLE
+from .printed import NUMBERED, PRINTED, READING, T_RANGE, TABLE
 from .steps import steps
 
 __all__ = ["DIMENSIONLESS", "FLOAT", "JOINT", "MODEL", "PRINTED", "RANGES", "READING", "RTOL", "SCALING",
@@ -47,4 +47,5 @@ def derive() -> Derivation:
     generated = [accurate(fn) for fn in generated]
     proven.append(linear_pairs(SCALING, next(fn for fn in generated if fn.name == SCALING.function), MODEL))
     return Derivation(MODEL, shown, generated, list(PRINTED), proven, stability, notation(r), bisections,
-                      scaling=SCALING, gain_delay=tuple(f_ for f_, _ in exact_forms), crossings=kernels)
+                      scaling=SCALING, gain_delay=tuple(f_ for f_, _ in exact_forms), crossings=kernels,
+                      numbered=list(NUMBERED))

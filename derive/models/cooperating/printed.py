@@ -3,7 +3,7 @@ the reading of J used, and every printed formula with the key of the derived for
 is compared with (REPORT.md's errata)."""
 from __future__ import annotations
 
-from ...symbolic.declarations import Printed
+from ...symbolic.declarations import Numbered, Printed
 
 # The manipulator data of 3.2 as printed (Gorinevsky et al., 1997), SI units, exact decimals.
 TABLE = {"C1": "2.64e-3", "C2": "6e-5", "rho": "2.94e-4", "J": "6.96e6", "k": "1e5", "M0": "10", "kV": "5e4",
@@ -13,6 +13,11 @@ TABLE = {"C1": "2.64e-3", "C2": "6e-5", "rho": "2.94e-4", "J": "6.96e6", "k": "1
 READING = {**TABLE, "J": "6.96e-6"}
 # Delays of the printed range of Fig. 2 and the position at which 3.2 reports the minimum of Fig. 3.
 T_RANGE = ("0.01", "0.1")
+# The paper's values at which the truncations of (21) are measured: the table's data as read, T = 1 ms
+# (tau = 0.035), and the dimensionless groups (16) there.
+_AT_T = (("C1", "2.64e-3"), ("C2", "6e-5"), ("rho", "2.94e-4"), ("J", "6.96e-6"), ("k", "1e5"), ("kV", "5e4"),
+         ("kF", "1.0"), ("T", "0.001"))
+_AT_TAU = (("alpha", "0.244624"), ("v", "158.223"), ("f", "8.97959"), ("tau", "0.0352406"))
 
 
 PRINTED = (
@@ -75,8 +80,10 @@ PRINTED = (
     Printed("D", "(20)", "D of S* (beta = 0)",
             "(f - alpha*tau)**2*(1/tau**2*(alpha + v)**2 + (2/mu + 1)**2)"
             " + 2*(alpha + v)*(2/mu - 1)*(alpha*(2*f - alpha*tau) - f**2/tau)", "D"),
-    Printed("small_tau", "(21)", "bound on S for tau << 1", "(alpha + v)/tau - f", "small_tau"),
-    Printed("small_T", "(21)", "bound on kp for T << 1, dimensional", "1/T*(C2/(rho*C1) + kV) - k*kF", "small_T"),
+    Printed("small_tau", "(21)", "bound on S for tau << 1", "(alpha + v)/tau - f", "small_tau",
+            approximation="tau << 1", at=_AT_TAU),
+    Printed("small_T", "(21)", "bound on kp for T << 1, dimensional", "1/T*(C2/(rho*C1) + kV) - k*kF", "small_T",
+            approximation="T << 1", at=_AT_T),
     Printed("large_kV", "(22)", "bound on kp for kV >> C2/(rho C1)", "kV/T - k*kF", "large_kV"),
     Printed("xp_relation_kF0", "3.2", "x_p2 - x_p1 for equal manipulators (kF -> 0)", "2*(l - Fp/k)",
             "xp_relation_equal", note="F read as the programmed force F_p; l = l1 = l2"),
@@ -90,12 +97,29 @@ PRINTED = (
             "limit_M0_oo"),
     Printed("limit_M0_0", "3.2", "limit of kp*(T) for M0 -> 0, kF -> 0",
             "1/(C1*rho)*(C2 + rho*C1*kV)*(C2/J + 1/T)", "limit_M0_0"),
-    Printed("J", "3.2", "J in kg m^2", "6.96e6", "table_J", digits=3,
-            note="derived: the J for which the printed asymptote equals the reported level 3.94e5 V/m; "
-                 "the study reads J = 6.96e-6 kg m^2 (reduced mass J/rho^2 = 80.5 kg instead of 8.05e13 kg)"),
+    Printed("J", "3.2", "J in kg m^2", "6.96e6", "table_J", digits=3, evidence=("table_M",),
+            note="the conclusion (J is 6.96e-6 kg m^2, the exponent's sign lost) stands on the reduced mass "
+                 "J/rho^2: 8.05e13 kg as printed against 80.5 kg with 6.96e-6, with which the k_p* levels of "
+                 "Figs. 2-3 are reproduced (the study's reading); the derived value compared here is the J at "
+                 "which the derived asymptote equals the printed level 3.94e5 V/m, 7.19e-6, within 3.4 % of "
+                 "the reading"),
     Printed("kp_min", "3.2", "minimum of kp*(T) for kF -> 0 (Fig. 3), V/m", "3.94e5", "kp_min", digits=3,
-            note="derived at the table's data with J = 6.96e-6: kp*(T) has no interior minimum; it decreases "
-                 "monotonically to the asymptote, so the infimum is the asymptote"),
-    Printed("T_min", "3.2", "delay T at the minimum of kp*(T), s", "0.6", "T_min",
-            note="derived: no interior critical point of kp*(T) for T > 0 (the infimum is at T -> oo)"),
+            note="derived at the table's data (M0 = 10 kg, J = 6.96e-6): kp*(T) has no interior minimum; it "
+                 "decreases monotonically to the asymptote, so the infimum is the asymptote. Heavier loads "
+                 "have interior minima (REPORT table 'minima'), none at (0.6 s, 3.94e5 V/m)"),
+    Printed("T_min", "3.2", "delay T at the minimum of kp*(T), s", "0.6", "T_min", digits=1,
+            note="derived at M0 = 10 kg: no interior critical point of kp*(T) for T > 0 (the infimum is at "
+                 "T -> oo)"),
+)
+
+NUMBERED = (
+    Numbered("(1)", "definition", "Lagrange's equations of the second kind: the method"),
+    Numbered("(2)-(3)", "definition", "kinetic energy of load, manipulators and motors, with x_i = rho phi_i: "
+                                      "model input"),
+    Numbered("(4)-(5)", "definition", "potential energy of the sensors and the Rayleigh function: model input"),
+    Numbered("(7)", "definition", "the control laws with the delays T_i: model input"),
+    Numbered("(8)-(9)", "definition", "the Taylor series of U(t + T) and its first-order truncation: the "
+                                      "approximation the model states (its effect: the exact-delay tables)"),
+    Numbered("(16)", "definition", "the scaling of time, coordinates and voltages (groups compared in (17))"),
+    Numbered("(19)", "definition", "the stable interval 0 <= S <= S*: defines S*"),
 )

@@ -21,7 +21,7 @@ from .formulas import formulas, notation
 from .functions import LAG_TRUST, crossings, functions
 from .methods import methods
 from .parameters import DESIGN, DIMENSIONLESS, MODEL, SCALING
-from .printed import PRINTED, TABLE
+from .printed import NUMBERED, PRINTED, TABLE
 from .realizations import PADE_ORDERS
 from .steps import steps
 
@@ -40,4 +40,5 @@ def derive() -> Derivation:
     proven = certificates(r, generated)
     stability = methods(r)
     return Derivation(MODEL, shown, [accurate(fn) for fn in generated], list(PRINTED), proven, stability,
-                      notation(r), gain_delay=r.ex.exact_form, crossings=kernels, scaling=SCALING)
+                      notation(r), gain_delay=r.ex.exact_form, crossings=kernels, scaling=SCALING,
+                      numbered=list(NUMBERED))

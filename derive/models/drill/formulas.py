@@ -8,6 +8,7 @@ from ...symbolic import charpoly
 from ...symbolic.declarations import Formula
 from .lag import ABC
 from .parameters import DIMENSIONLESS, MODEL
+from .printed import TABLE
 from .steps import Steps
 
 
@@ -22,6 +23,7 @@ def formulas(r_: Steps) -> list[Formula]:
     kf_star_asym, table = r_.dim.kf_star_asym, r_.dim.table
     exact, a_0, a_1 = r_.re.exact, r_.re.a_0, r_.re.a_1
     form, curves = r_.ex.form, r_.ex.curves
+    values = {MODEL.parameter(n).symbol: sp.Rational(v) for n, v in TABLE.items()}
     return [
         Formula("eom", "(9)", "Equations of motion from Lagrange's equations (1)", sp.Matrix(eom)),
         Formula("F0", "(10)", "Resistance force for which F = Fp is stationary", motion[F0]),
@@ -42,6 +44,7 @@ def formulas(r_: Steps) -> list[Formula]:
         Formula("A0", "(23)", "A at beta = 0", a0_),
         Formula("B0", "(23)", "B at beta = 0", b0_),
         Formula("C0", "(23)", "C at beta = 0", c0_),
+        Formula("ABC0", "(23)", "A, B, C at beta = 0, as one list", [a0_, b0_, c0_]),
         Formula("fstar_abc", "(25)", "Critical gain: smallest positive root of A f^2 + B f + C", root_branch),
         Formula("fstar_asym", "(26)", "Small-tau expansion of f* at beta = 0 (SymPy series)", fstar_asym),
         Formula("kF_star_asym", "(27)", "Dimensional form of (26)", kf_star_asym),
@@ -53,9 +56,8 @@ def formulas(r_: Steps) -> list[Formula]:
         Formula("dsub_phase", "(16)", "D-subdivision: cos(omega tau), sin(omega tau) on the curve",
                 [sp.simplify(curves.cos), sp.simplify(curves.sin)]),
         Formula("table_rho", "3.2", "rho = r/j from the table", table[rho]),
-        Formula("table_d1", "3.2", "d1 from (8)", table[d1]),
-        Formula("table_d2", "3.2", "d2 from (8)", table[d2]),
-        Formula("table_M1", "3.2", "M1 from (9)", table[M1]),
+        *(Formula(f"table_{q}", "3.2", f"{q} from ({eq}) at the table's data, in terms of rho",
+                  r_.ph.definitions[q].subs(values)) for q, eq in ((d1, 8), (d2, 8), (M1, 9))),
     ]
 
 

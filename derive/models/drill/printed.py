@@ -2,7 +2,7 @@
 every printed formula with the key of the derived formula it is compared with."""
 from __future__ import annotations
 
-from ...symbolic.declarations import Printed
+from ...symbolic.declarations import Numbered, Printed
 
 # Parameter values of section 3.2 (raw data as printed, exact decimals).
 TABLE = {"m1": "1", "M2": "0.5", "Mp": "0.0147", "Mn": "0.0049", "phi_n": "628", "Un": "27",
@@ -54,17 +54,36 @@ PRINTED = (
             "[mu, f*beta*mu + beta + alpha*mu + beta*mu, mu + 1 + alpha*beta + f*mu, alpha]", "P3"),
     Printed("Delta2", "(22)", "Hurwitz minor Delta2 of P3",
             "(f*beta*mu + beta + alpha*mu + beta*mu)*(mu + alpha*beta + f*mu) + f*beta*mu + beta + beta*mu", "Delta2"),
-    Printed("A0", "(23)", "A at beta = 0", "mu*tau", "A0"),
-    Printed("B0", "(23)", "B at beta = 0",
-            "alpha*tau**2 + tau + mu*tau - alpha**2*mu*tau - alpha*mu*tau**2 - alpha*mu", "B0"),
-    Printed("C0", "(23)", "C at beta = 0",
-            "-(alpha*mu + alpha*tau**2 + alpha**2*mu*tau + alpha*mu*tau**2 + alpha**2*tau**3)", "C0"),
+    Printed("ABC0", "(23)", "A, B, C at beta = 0 (the coefficients of A f^2 + B f + C of (19))",
+            "[mu*tau, alpha*tau**2 + tau + mu*tau - alpha**2*mu*tau - alpha*mu*tau**2 - alpha*mu,"
+            " -(alpha*mu + alpha*tau**2 + alpha**2*mu*tau + alpha*mu*tau**2 + alpha**2*tau**3)]", "ABC0",
+            up_to_factor=True),
     Printed("fstar", "(25)", "f* in terms of A, B, C", "(-B + sqrt(B**2 - 4*A*C))/(2*A)", "fstar_abc"),
     Printed("fstar_asym", "(26)", "f* for tau << 1 (beta = 0)", "alpha/tau + alpha**2 - 1/mu", "fstar_asym"),
     Printed("kF_star_asym", "(27)", "kF* for T << 1 (b = 0), dimensional",
             "d2/(k*rho)*sqrt(J/M1)/T + d2**2/(M1*k*d1) - J/(M2*rho**2*d1)", "kF_star_asym"),
     Printed("rho", "3.2", "rho in m", "1.6e-4", "table_rho", digits=2),
-    Printed("d1", "3.2", "d1 in N/V", "3.38", "table_d1", digits=3),
-    Printed("d2", "3.2", "d2 in N s/m", "6.1e2", "table_d2", digits=2),
-    Printed("M1", "3.2", "M1 in kg", "45.5", "table_M1", digits=3),
+    Printed("d1", "3.2", "d1 in N/V", "3.38", "table_d1", digits=3, inputs=("rho",)),
+    Printed("d2", "3.2", "d2 in N s/m", "6.1e2", "table_d2", digits=2, inputs=("rho",)),
+    Printed("M1", "3.2", "M1 in kg", "45.5", "table_M1", digits=3, inputs=("rho",)),
+)
+
+_DERIVED = "derived inside the model's derivation, not printed in a comparable form"
+NUMBERED = (
+    Numbered("(1)", "definition", "Lagrange's equations of the second kind: the method"),
+    Numbered("(2)", "definition", "kinetic energy of arm, tool and motor: model input"),
+    Numbered("(3)", "definition", "gear kinematics x1 = rho phi1: model input"),
+    Numbered("(4)", "unchecked", "kinetic energy with (3) substituted: " + _DERIVED + " (it enters eom (9))"),
+    Numbered("(5)", "definition", "generalised forces: the method"),
+    Numbered("(6)", "definition", "potential energy of the sensor: model input"),
+    Numbered("(7)", "definition", "Rayleigh function: model input"),
+    Numbered("(8)", "definition", "motor constants d1, d2: model input (their values are compared in 3.2)"),
+    Numbered("(9)", "unchecked", "equations of motion: derived (formula eom); the printed form is not declared as "
+                                 "a comparison (its signs of l0 and F0 depend on the reading of (6))"),
+    Numbered("(11)", "definition", "delayed force feedback: model input"),
+    Numbered("(12)", "unchecked", "(11) with the sensor force substituted: " + _DERIVED + " (it enters (13))"),
+    Numbered("(14)", "definition", "the scaling of time, coordinates and voltage (groups shown as formula groups)"),
+    Numbered("(15)", "unchecked", "the scaled equations: derived; compared through their characteristic matrix (16)"),
+    Numbered("(19)", "definition", "names A, B, C of the quadratic Delta3 = -(A f^2 + B f + C)"),
+    Numbered("(24)", "definition", "the stable interval 0 <= f < f*: defines f*"),
 )

@@ -19,7 +19,7 @@ from .formulas import formulas, notation
 from .functions import functions
 from .methods import methods
 from .parameters import MODEL
-from .printed import PRINTED
+from .printed import NUMBERED, PRINTED
 from .steps import steps
 
 __all__ = ["MODEL", "PRINTED", "RANGES", "TEST_POINTS", "derive"]
@@ -34,4 +34,4 @@ def derive() -> Derivation:
     proven = certificates(r)
     stability = methods()
     return Derivation(MODEL, shown, generated, list(PRINTED), proven, stability, notation(r),
-                      gain_delay=r.ex.exact_form, crossings=r.ex.crossings)
+                      gain_delay=r.ex.exact_form, crossings=r.ex.crossings, numbered=list(NUMBERED))

@@ -19,7 +19,7 @@ from .formulas import formulas, notation
 from .functions import functions
 from .methods import methods
 from .parameters import MODEL
-from .printed import PRINTED
+from .printed import NUMBERED, PRINTED
 from .steps import steps
 
 __all__ = ["FLOAT_P", "FLOAT_PHASES", "MAP_RTOL", "MODEL", "PHASES", "PRINTED", "RANGES", "RTOL", "TEST_POINTS",
@@ -34,4 +34,5 @@ def derive() -> Derivation:
     shown = formulas(r)
     proven = certificates(r)
     stability = methods()
-    return Derivation(MODEL, shown, generated, list(PRINTED), proven, stability, notation(r))
+    return Derivation(MODEL, shown, generated, list(PRINTED), proven, stability, notation(r),
+                      numbered=list(NUMBERED))

@@ -2,7 +2,7 @@
 formula it is compared with (section 2 and (16) are compared once, in two_dof_delay)."""
 from __future__ import annotations
 
-from ...symbolic.declarations import Printed
+from ...symbolic.declarations import Numbered, Printed
 
 _ROWS = (
     "[0, 0, (P - 1)*omega_n1**2/d1**2, (P - 1)*omega_n2**2/(d1*d2), 0, 0]",
@@ -21,3 +21,11 @@ PRINTED = (
     Printed("a_j", "(22)", "held input a_j in terms of xi(t_{j-1})", "(1 - P)*R*Matrix([xi_prev, eta_prev])", "a_j"),
 ) + tuple(Printed(f"A_row{i + 1}", "(26)", f"row {i + 1} of the map A", text, f"A_row{i + 1}", note=_NOTES.get(i, ""))
           for i, text in enumerate(_ROWS))
+
+NUMBERED = (
+    Numbered("(1)-(20)", "elsewhere", "the model and the continuous delay: compared in the report of two_dof_delay"),
+    Numbered("(21)", "definition", "the sampled measurement xi_m(t) = xi(t_{j-1}) with zero-order hold: model input"),
+    Numbered("(23)", "unchecked", "the solution on one sampling interval: derived (the map's matrix exponential), "
+                                  "compared through the rows of (26)"),
+    Numbered("(24)-(25)", "unchecked", "the map z_{j+1} = A z_j and its state: derived, compared through (26)"),
+)
