@@ -255,7 +255,7 @@ def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str,
             raise ValueError("certificate does not hold: " + "; ".join(failed))
         env = codegen.environment(templates)
         measured = reference.read_measured()
-        files, models_, all_errata, views = {}, {}, [], []
+        files, models_, all_errata, all_numbered, views = {}, {}, [], {}, []
         for name, _, study_ in sources:
             advance(f"{name}: study, code, figures")
             derivation = derivations[name]
@@ -266,6 +266,7 @@ def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str,
             models_[name] = manifest_entry(derivation)
             entries = errata.errata(derivation)
             all_errata.extend(entries)
+            all_numbered[name] = errata.numbered(derivation, entries)
             views.append(report_view(derivation, study, entries, measured))
             advance(1)
         files.update(firmware.build_files(env, list(derivations)))
@@ -274,7 +275,8 @@ def render_all(templates: Path, sources: list[tuple] | None = None) -> dict[str,
     files["manifest.json"] = _dump(manifest.Manifest(HEADER, models_).to_json())
     files["errata.json"] = _dump({"generated_by": HEADER, "verdicts": list(errata.VERDICTS),
                                   "errata_kinds": list(errata.ERRATA), "rule": "docs/errata-rule.md",
-                                  "factor_means": "printed = factor * derived", "entries": all_errata})
+                                  "factor_means": "printed = factor * derived", "entries": all_errata,
+                                  "numbered": all_numbered})
     env.filters["md"] = markdown_text
     shown = {k: v for k, v in measured.items() if k != "models"}
     files["REPORT.md"] = env.get_template("report/REPORT.md.j2").render(models=views, header=HEADER,

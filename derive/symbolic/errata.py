@@ -192,18 +192,18 @@ def classify(item: Printed, printed, derived, notation: dict) -> dict:
     listed = {"entries": [{"index": i, **r} for i, r in differing]} if len(results) > 1 else {}
     if all(r.get("factor") == "-1" for _, r in differing):
         return {"verdict": "sign", **({"factor": "-1"} if not listed or len(differing) == len(results) else listed)}
-    factors = {r.get("factor") for _, r in differing}
-    common = len(differing) == len(results) and len(factors) == 1 and None not in factors
-    if common:
-        factor = factors.pop()
-        kind = "normalisation" if item.up_to_factor and _is_positive(sp.sympify(factor)) else "erratum"
-        return {"verdict": kind, "factor": factor}
     if item.approximation:
         out = {**(results[0] if len(results) == 1 else listed), "verdict": "truncation",
                "approximation": item.approximation}
         if item.at and len(results) == 1:
             out.update(_dropped(item, printed, derived, notation))
         return out
+    factors = {r.get("factor") for _, r in differing}
+    common = len(differing) == len(results) and len(factors) == 1 and None not in factors
+    if common:
+        factor = factors.pop()
+        kind = "normalisation" if item.up_to_factor and _is_positive(sp.sympify(factor)) else "erratum"
+        return {"verdict": kind, "factor": factor}
     if len(results) == 1:
         return {**results[0], "verdict": "erratum"}
     return {"verdict": "erratum", **listed}
