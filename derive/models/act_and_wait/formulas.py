@@ -76,4 +76,5 @@ def notation(r: Steps) -> dict:
                 "Bhat": b_hat}
     notation["phi"], notation["T"], notation["h"] = phi, period, h
     notation["C"] = friction_c
+    notation["alpha"], notation["zeta"] = MODEL.symbols("alpha", "zeta")
     return notation

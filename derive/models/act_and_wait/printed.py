@@ -34,6 +34,9 @@ PRINTED = (
             note="the first row runs A^(K-R)B, A^(K-R+1)B, ..., so its R-th block is A^(K-1)B; "
                  "A^(R-1)B equals it only for K = R, which (7) excludes"),
     Printed("Fe12", "(12)", "maximum steady-state force error F_e^max", "C/(1 + P)", "Fe12"),
+    Printed("Ahat", "(18)", "state matrix Ahat of (18)", "Matrix([[0, 1], [-4*pi**2*alpha**2, -4*pi*zeta*alpha]])",
+            "Ahat"),
+    Printed("Bhat", "(18)", "input matrix Bhat of (18)", "Matrix([0, -4*pi**2*alpha**2])", "Bhat"),
     Printed("B19_under", "(19)", "B = (e^Ahat - I) Ahat^-1 Bhat, underdamped (zeta = 1/2)",
             "(eA_under - I2)*Ahat_under**-1*Bhat", "B19_under"),
     Printed("B19_critical", "(19)", "B = (e^Ahat - I) Ahat^-1 Bhat, critically damped (zeta = 1)",
@@ -77,8 +80,8 @@ NUMBERED = (
     Numbered("(15)", "unchecked", "(14) in the deviation x = q - q_d with omega_n, zeta: derived (state matrices of "
                                   "(18)), not printed in a comparable form"),
     Numbered("(16)", "definition", "alpha = f_n/f_s"),
-    Numbered("(17)-(18)", "unchecked", "the scaled system and its state-space form: derived (Ahat, Bhat), compared "
-                                       "through (19)"),
+    Numbered("(17)", "unchecked", "the scaled system: derived (formula eq17), compared through its state-space form "
+                                  "(18)"),
     Numbered("(20)-(23)", "definition", "the act-and-wait control force and its models: (5) applied to (13)-(18)"),
     Numbered("(24)-(25)", "definition", "Floquet form of the solution: the ansatz behind (26)"),
 )

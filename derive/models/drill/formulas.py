@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ...symbolic import charpoly
+from ...symbolic import charpoly, mechanics
 from ...symbolic.declarations import Formula
 from .lag import ABC
 from .parameters import DIMENSIONLESS, MODEL
@@ -33,6 +33,7 @@ def formulas(r_: Steps) -> list[Formula]:
         Formula("deviation", "(13)", "Characteristic matrix of the deviation equations (13)", k_dim),
         Formula("groups", "(15)", "Dimensionless groups from the scaling (14)",
                 [sp.Eq(g, d) for g, d in groups.items()]),
+        Formula("group_values", "(15)", "The dimensionless groups alpha, beta, mu, f, tau of (15)", list(groups.values())),
         Formula("K", "(16)", "Characteristic matrix K(lambda) of (15)", k_mat),
         Formula("P4", "(17)", "P4 coefficients, highest power first (P5 = lambda P4)", coeffs),
         Formula("Delta3", "(18)", "Liénard–Chipart minor Delta3 of P4", delta3),
@@ -71,5 +72,7 @@ def notation(r_: Steps) -> dict:
     lam = charpoly.LAMBDA
     notation = {s_.name: s_ for s_ in (alpha, beta, mu, f, tau, m1, M2, JG, r, j, Mp, Mn, phi_n, Un, k, b, T, kF,
                                        rho, d1, d2, M1, l0, Fp, A_, B_, C_)}
-    notation.update({"lam": lam, "J": M1 * rho**2})
+    x1, x2, U = mechanics.coordinates("x1 x2 U")
+    notation.update({"lam": lam, "J": M1 * rho**2, "x1": x1, "x2": x2, "U": U, "t": mechanics.TIME,
+                     "Derivative": sp.Derivative, "F0": r_.ph.derived[7]})
     return notation

@@ -10,6 +10,12 @@ TABLE = {"m1": "1", "M2": "0.5", "Mp": "0.0147", "Mn": "0.0049", "phi_n": "628",
 
 
 PRINTED = (
+    Printed("eom", "(9)", "equations of motion of arm and tool",
+            "Matrix([M1*Derivative(x1, t, 2) + d2*Derivative(x1, t) + b*(Derivative(x1, t) - Derivative(x2, t))"
+            " + k*(x1 - x2 + l0) - d1*U,"
+            " M2*Derivative(x2, t, 2) + b*(Derivative(x2, t) - Derivative(x1, t)) + k*(x2 - x1 - l0) + F0])", "eom"),
+    Printed("groups", "(15)", "dimensionless groups alpha, beta, mu, f, tau",
+            "[d2/sqrt(M1*k), b*rho/sqrt(J*k), M2*rho**2/J, kF*d1, T*rho*sqrt(k/J)]", "group_values"),
     Printed("F0", "(10)", "resistance force F0 in the stationary mode (F = Fp = -F0)", "-Fp", "F0"),
     Printed("velocity", "(10)", "stationary velocity x1' = x2'", "Fp/d2", "velocity"),
     Printed("deviation", "(13)", "characteristic matrix of the deviation equations",
@@ -78,12 +84,9 @@ NUMBERED = (
     Numbered("(6)", "definition", "potential energy of the sensor: model input"),
     Numbered("(7)", "definition", "Rayleigh function: model input"),
     Numbered("(8)", "definition", "motor constants d1, d2: model input (their values are compared in 3.2)"),
-    Numbered("(9)", "unchecked", "equations of motion: derived (formula eom); the printed form is not declared as "
-                                 "a comparison (its signs of l0 and F0 depend on the reading of (6))"),
     Numbered("(11)", "definition", "delayed force feedback: model input"),
     Numbered("(12)", "unchecked", "(11) with the sensor force substituted: " + _DERIVED + " (it enters (13))"),
     Numbered("(14)", "definition", "the scaling of time, coordinates and voltage (groups shown as formula groups)"),
-    Numbered("(15)", "unchecked", "the scaled equations: derived; compared through their characteristic matrix (16)"),
     Numbered("(19)", "definition", "names A, B, C of the quadratic Delta3 = -(A f^2 + B f + C)"),
     Numbered("(24)", "definition", "the stable interval 0 <= f < f*: defines f*"),
 )
