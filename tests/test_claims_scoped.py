@@ -30,3 +30,9 @@ def test_exceedances_find_the_windows_where_an_error_crosses_zero():
 def test_exceedances_of_a_monotone_error_and_of_none():
     assert comparison.exceedances(lambda x: x, np.linspace(0, 1, 11), 0.25) == [(pytest.approx(0.25), 1.0)]
     assert comparison.exceedances(lambda x: 0.0, np.linspace(0, 1, 11), 0.25) == []
+
+
+def test_a_sign_change_by_a_jump_is_no_window():
+    def error(x):
+        return 0.2 if x < 0.5 else -0.2
+    assert comparison.exceedances(error, np.linspace(0, 1, 11), 0.05) == [(0.0, 1.0)]

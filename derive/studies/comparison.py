@@ -61,7 +61,8 @@ def exceedances(error: Callable[[float], float], grid, limit: float = 0.05) -> l
     """The intervals of the increasing ``grid``'s range where |error(x)| > ``limit``, each end
     refined by bisection (:data:`THRESHOLD_POLICY`). Between two grid points outside the limit
     with errors of opposite sign the error passes through zero, so it comes back within the
-    limit there: that window is found too (bisection on the sign, then on each side). A claim
+    limit there: that window is found too (bisection on the sign, then on each side); a sign
+    change by a jump (no point within the limit at the change) is no window. A claim
     "off by more than 5 % for x > a" holds only if the result is [(a, grid[-1])]."""
     grid = list(grid)
     within = lambda x: abs(error(x)) <= limit  # noqa: E731
@@ -72,7 +73,10 @@ def exceedances(error: Callable[[float], float], grid, limit: float = 0.05) -> l
         if wa != wb:
             edges.append((search.bisect(within, a, b, THRESHOLD_POLICY)[1], wb))
         elif not wa and positive(a) != positive(b):
-            zero = search.bisect(positive, a, b, THRESHOLD_POLICY)[1]
+            left, right = search.bisect(positive, a, b, THRESHOLD_POLICY)
+            zero = next((x for x in (left, right) if within(x)), None)
+            if zero is None:   # the sign changes by a jump (a lobe of the exact curve), not through zero
+                continue
             edges += [(search.bisect(within, a, zero, THRESHOLD_POLICY)[1], True),
                       (search.bisect(within, zero, b, THRESHOLD_POLICY)[1], False)]
     intervals, start = [], None if within(grid[0]) else grid[0]
