@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ...symbolic import charpoly
+from ...symbolic import charpoly, mechanics
 from ...symbolic.declarations import Formula
 from .lag import ABC
 from .parameters import DIMENSIONLESS, MODEL
+from .printed import TABLE
 from .steps import Steps
 
 
@@ -22,6 +23,7 @@ def formulas(r_: Steps) -> list[Formula]:
     kf_star_asym, table = r_.dim.kf_star_asym, r_.dim.table
     exact, a_0, a_1 = r_.re.exact, r_.re.a_0, r_.re.a_1
     form, curves = r_.ex.form, r_.ex.curves
+    values = {MODEL.parameter(n).symbol: sp.Rational(v) for n, v in TABLE.items()}
     return [
         Formula("eom", "(9)", "Equations of motion from Lagrange's equations (1)", sp.Matrix(eom)),
         Formula("F0", "(10)", "Resistance force for which F = Fp is stationary", motion[F0]),
@@ -31,6 +33,8 @@ def formulas(r_: Steps) -> list[Formula]:
         Formula("deviation", "(13)", "Characteristic matrix of the deviation equations (13)", k_dim),
         Formula("groups", "(15)", "Dimensionless groups from the scaling (14)",
                 [sp.Eq(g, d) for g, d in groups.items()]),
+        Formula("group_values", "(15)", "The dimensionless groups alpha, beta, mu, f, tau of (15)",
+                list(groups.values())),
         Formula("K", "(16)", "Characteristic matrix K(lambda) of (15)", k_mat),
         Formula("P4", "(17)", "P4 coefficients, highest power first (P5 = lambda P4)", coeffs),
         Formula("Delta3", "(18)", "Liénard–Chipart minor Delta3 of P4", delta3),
@@ -42,6 +46,7 @@ def formulas(r_: Steps) -> list[Formula]:
         Formula("A0", "(23)", "A at beta = 0", a0_),
         Formula("B0", "(23)", "B at beta = 0", b0_),
         Formula("C0", "(23)", "C at beta = 0", c0_),
+        Formula("ABC0", "(23)", "A, B, C at beta = 0, as one list", [a0_, b0_, c0_]),
         Formula("fstar_abc", "(25)", "Critical gain: smallest positive root of A f^2 + B f + C", root_branch),
         Formula("fstar_asym", "(26)", "Small-tau expansion of f* at beta = 0 (SymPy series)", fstar_asym),
         Formula("kF_star_asym", "(27)", "Dimensional form of (26)", kf_star_asym),
@@ -53,9 +58,8 @@ def formulas(r_: Steps) -> list[Formula]:
         Formula("dsub_phase", "(16)", "D-subdivision: cos(omega tau), sin(omega tau) on the curve",
                 [sp.simplify(curves.cos), sp.simplify(curves.sin)]),
         Formula("table_rho", "3.2", "rho = r/j from the table", table[rho]),
-        Formula("table_d1", "3.2", "d1 from (8)", table[d1]),
-        Formula("table_d2", "3.2", "d2 from (8)", table[d2]),
-        Formula("table_M1", "3.2", "M1 from (9)", table[M1]),
+        *(Formula(f"table_{q}", "3.2", f"{q} from ({eq}) at the table's data, in terms of rho",
+                  r_.ph.definitions[q].subs(values)) for q, eq in ((d1, 8), (d2, 8), (M1, 9))),
     ]
 
 
@@ -69,5 +73,7 @@ def notation(r_: Steps) -> dict:
     lam = charpoly.LAMBDA
     notation = {s_.name: s_ for s_ in (alpha, beta, mu, f, tau, m1, M2, JG, r, j, Mp, Mn, phi_n, Un, k, b, T, kF,
                                        rho, d1, d2, M1, l0, Fp, A_, B_, C_)}
-    notation.update({"lam": lam, "J": M1 * rho**2})
+    x1, x2, U = mechanics.coordinates("x1 x2 U")
+    notation.update({"lam": lam, "J": M1 * rho**2, "x1": x1, "x2": x2, "U": U, "t": mechanics.TIME,
+                     "Derivative": sp.Derivative, "F0": r_.ph.derived[7]})
     return notation
