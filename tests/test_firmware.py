@@ -240,10 +240,10 @@ def test_example_controller_runs_under_qemu(board, real, tmp_path, compiled_c):
     assert "all checks passed" in fw.qemu(elf, board, qemu)
 
 
-def test_readme_firmware_table_is_current():
-    readme = (fw.ROOT / "README.md").read_text(encoding="utf-8")
-    assert firmware_build.table(firmware_build.read_measured()) in readme, \
-        "README.md: paste derive.codegen.backends.c.firmware.table(read_measured()) after python benchmarks/firmware.py"
+def test_the_firmware_table_of_the_embedding_page_is_current():
+    page = (fw.ROOT / "docs" / "embedding.md").read_text(encoding="utf-8")
+    assert firmware_build.table(firmware_build.read_measured()) in page, \
+        "docs/embedding.md: paste derive.codegen.backends.c.firmware.table(read_measured()) after python benchmarks/firmware.py"
 
 
 def test_generated_build_files_list_every_model():
