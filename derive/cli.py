@@ -236,6 +236,12 @@ def _parser() -> argparse.ArgumentParser:
     rb.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     _method_option(rb)
     _sweep_options(rb)
+    ex = _command(sub, "examples", "where the worked examples are, or copy them into a folder",
+                  "The own-model files (examples/force_1dof.py from energies, examples/force_1dof_tf.py from a "
+                  "plant and a controller) and the C force-control loop (examples/controller/), shipped with "
+                  "the package. Without --copy: their folder and files.")
+    ex.add_argument("--copy", default=None, metavar="DIR",
+                    help="copy them into DIR (created if missing; an existing file is never overwritten)")
     bn = _command(sub, "bench", "points per second of every evaluation path, as ratios, into a Markdown file")
     bn.add_argument("models", nargs="*", metavar="MODEL", help="default: every model")
     bn.add_argument("--points", type=_count(1, 10**7), default=2000, help="random valid points per model (1 to 1e7)")
@@ -425,6 +431,17 @@ def _warning(message, category, filename, lineno, file=None, line=None) -> None:
     print(f"forcestab: warning: {message}", file=sys.stderr)
 
 
+def _examples(args) -> None:
+    from . import example_files, locations
+    if args.copy is None:
+        print(locations.examples())
+        for name in example_files.listing():
+            print(f"  {name.as_posix()}")
+    else:
+        for path in example_files.copy(args.copy):
+            print(f"copied: {path}")
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; the exit code. Ctrl-C exits 130 (atomic writes leave
     nothing half-written), a closed pipe (``| head``) exits 141 quietly."""
@@ -478,7 +495,9 @@ def _run(args) -> int:
         return _build(args)
     if args.command == "reproduce":
         return _reproduce(args)
-    if args.command == "models":
+    if args.command == "examples":
+        _examples(args)
+    elif args.command == "models":
         _models(args)
     elif args.command == "eval":
         _show(api.evaluate(args.model, args.function, backend=args.backend, sensitivities=args.sensitivities,

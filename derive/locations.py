@@ -81,6 +81,12 @@ def templates() -> Path:
     return _data("templates")
 
 
+def examples() -> Path:
+    """The worked examples (own model files, the C controller): packaged copy, else the
+    checkout's ``examples/``."""
+    return _data("examples")
+
+
 def default_output() -> Path:
     """Where ``generate`` and ``check`` work by default: the checkout's ``generated/``.
     ValueError for an installed package, which has no checkout to write into."""

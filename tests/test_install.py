@@ -16,7 +16,7 @@ from conftest import ROOT
 
 pytestmark = pytest.mark.build  # a wheel built and installed: the build tier
 
-SOURCES = ("pyproject.toml", "README.md", "derive", "generated", "templates")
+SOURCES = ("pyproject.toml", "README.md", "derive", "generated", "templates", "examples")
 
 
 @pytest.fixture(scope="module")
