@@ -58,12 +58,16 @@ def _call(model: str, spec: Function, params: dict, sweep: str | None = None) ->
 
 def _method_spec(model: str, method: Method) -> Function:
     """The function spec of a method, its inputs extended by the delays of a
-    ``delay`` method (which must be positive)."""
+    ``delay`` method, in the domain the model declares for each (zero included where it
+    is declared nonnegative: the delay-free system; never negative)."""
     spec = _function(model, method.function)
     if not method.delayed:
         return spec
     parameters = _model(model).parameters
-    delays = tuple(Input(d, parameters[d].unit, parameters[d].description, "positive", domain_text(d, "positive"))
+
+    def domain(name: str) -> str:
+        return "nonnegative" if parameters[name].domain == "nonnegative" else "positive"
+    delays = tuple(Input(d, parameters[d].unit, parameters[d].description, domain(d), domain_text(d, domain(d)))
                    for d in method.delays)
     return dataclasses.replace(spec, inputs=spec.inputs + delays)
 

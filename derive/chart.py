@@ -25,6 +25,7 @@ import math
 import os
 import tempfile
 import time
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -98,12 +99,13 @@ class Chart:
 
 def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str = "local",
           scheduler: str | None = None, workers: int | None = None, progress: bool | None = None,
-          boundaries: tuple[str, ...] = (), **params) -> Chart:
+          boundaries: tuple[str, ...] = (), backend: str = "auto", **params) -> Chart:
     """The chart of ``model`` over the axes ``x`` and ``y`` (parameters of the
     method's function or its delays) with every other parameter in ``params`` (or
     its default). See the module docstring; ValueError names a bad parameter, axis,
-    method, executor or boundary function."""
+    method, executor, boundary function or backend (:func:`fastest_backend`)."""
     sweep.check_executor(executor, scheduler)
+    backend = fastest_backend(model, backend)
     m = lookup._method(model, method)
     spec = arguments._method_spec(model, m)
     names = spec.input_names
@@ -127,7 +129,7 @@ def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str
     width = max(8, math.ceil(x.points / (4 * workers)))
     starts = list(range(0, x.points, width))
     task = dict(model=model, method=m, spec=spec, fixed=fixed, x=x.name, y=y.name, ys=y.values,
-                backend=fastest_backend(model))
+                backend=backend)
     tasks = [{**task, "xs": x.values[s:s + width]} for s in starts]
     started = time.perf_counter()
     blocks = sweep.run(block, tasks, executor, scheduler, workers, [y.points * len(t["xs"]) for t in tasks], progress)
@@ -145,11 +147,26 @@ def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str
                  {a.name: parameters[a.name].unit for a in (x, y)}, curves, stats)
 
 
-def fastest_backend(model: str) -> str:
-    """``c`` if the generated C compiles here, else ``python``."""
+SWEEP_BACKENDS = ("auto", "c", "python")
+"""How a sweep evaluates the generated function: ``auto`` in C where it compiles here
+(else in Python, with a warning saying why), ``c`` in C or a one-line error, ``python``."""
+
+
+def fastest_backend(model: str, backend: str = "auto") -> str:
+    """The backend a sweep uses (:data:`SWEEP_BACKENDS`): ``c`` where asked for or, for
+    ``auto``, where the generated C compiles here; ValueError (one line) for ``c`` without
+    a working compiler or an unknown backend; ``auto`` falls back to ``python`` with a
+    warning that names the compiler's failure."""
+    if backend not in SWEEP_BACKENDS:
+        raise ValueError(f"unknown backend {backend!r} of a sweep; known: {', '.join(SWEEP_BACKENDS)}")
+    if backend == "python":
+        return "python"
     try:
         runtime.compile_c(model)
-    except (RuntimeError, OSError):
+    except (ValueError, RuntimeError, OSError) as error:
+        if backend == "c":
+            raise ValueError(str(error)) from None
+        warnings.warn(f"{error}; evaluating in Python instead (--backend python to ask for it)", stacklevel=2)
         return "python"
     return "c"
 
@@ -233,15 +250,30 @@ def decide_points(model: str, method: Method, backend: str, columns: dict) -> tu
 
 
 def _delay_block(task: dict, columns: dict, shape) -> dict:
+    """The exact delay by continuation; points of zero delay (the delay-free system) by
+    the decider, continuation stepping over them at the smallest positive delay."""
+    delays = task["method"].delays
+    undelayed = np.logical_or.reduce([columns[d] == 0.0 for d in delays]).reshape(-1)
+    if undelayed.all():
+        verdict, margin, wrong = decide_points(task["model"], task["method"], task["backend"], columns)
+        return {"verdict": verdict.reshape(shape), "margin": margin.reshape(shape), "wrong_side": wrong.reshape(shape),
+                "refreshed": 0}
     outputs, function = _evaluate(task["model"], task["method"], task["backend"], columns)
     names = [o.name for o in function.outputs]
     n = outputs[names[0]].shape[-1]
     mats = [outputs[name].reshape(shape + (n, n)) for name in names]
-    taus = [columns[d].reshape(shape) for d in task["method"].delays]
+    taus = [np.where(columns[d] == 0.0, np.min(columns[d][columns[d] > 0.0], initial=np.inf), columns[d]).reshape(shape)
+            for d in delays]
     found = continuation.track(mats[0], mats[1:], taus)
     verdict = np.where(~found.decided, UNDECIDED, np.where(found.abscissa < 0, STABLE, UNSTABLE))
-    return {"verdict": verdict, "margin": found.abscissa, "wrong_side": found.unstable,
-            "refreshed": int(found.refreshed.sum())}
+    margin, wrong = found.abscissa, found.unstable
+    if undelayed.any():
+        at = np.flatnonzero(undelayed)
+        v, m, w = decide_points(task["model"], task["method"], task["backend"], {k: c[at] for k, c in columns.items()})
+        verdict, margin, wrong = verdict.reshape(-1).copy(), margin.reshape(-1).copy(), wrong.reshape(-1).copy()
+        verdict[at], margin[at], wrong[at] = v, m, w
+        verdict, margin, wrong = verdict.reshape(shape), margin.reshape(shape), wrong.reshape(shape)
+    return {"verdict": verdict, "margin": margin, "wrong_side": wrong, "refreshed": int(found.refreshed.sum())}
 
 
 def _boundary(model: str, name: str, x: Axis, y: Axis, fixed: dict) -> tuple[str, list]:

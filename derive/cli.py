@@ -272,6 +272,9 @@ def _sweep_options(cmd) -> None:
     cmd.add_argument("--scheduler", default=None, metavar="ADDRESS",
                      help="the Dask scheduler (default: a local cluster)")
     cmd.add_argument("--workers", type=int, default=None, help="local processes (default: every core)")
+    cmd.add_argument("--backend", default="auto",
+                     help="the generated function in c, python, or auto (default: C where it compiles, "
+                          "else Python with a warning)")
     cmd.add_argument("--json", action="store_true")
 
 
@@ -286,10 +289,11 @@ def _chart(args) -> None:
         if path:
             files.check_folder(path, args.mkdir)
     if args.output and importlib.util.find_spec("matplotlib") is None:
-        raise ValueError("-o chart.png needs Matplotlib: pip install matplotlib (or write --csv alone)")
+        raise ValueError("-o chart.png needs Matplotlib: pip install matplotlib, or the [generate] extra "
+                         "(or write --csv alone)")
     found = chart.chart(args.model, chart.Axis.parse(args.x), chart.Axis.parse(args.y), method=args.method,
                         executor=args.executor, scheduler=args.scheduler, workers=args.workers,
-                        boundaries=tuple(args.boundary), **_params(args.params))
+                        boundaries=tuple(args.boundary), backend=args.backend, **_params(args.params))
     if args.output:
         chart.write_png(found, args.output, create_folders=args.mkdir)
     if args.csv:
@@ -304,7 +308,8 @@ def _robustness(args) -> None:
     tolerances = dict(robustness.parse_tolerance(t) for t in args.tolerance)
     found = robustness.stable_share(args.model, tolerances, args.samples,
                                     chart.Axis.parse(args.gain) if args.gain else None, args.method, args.seed,
-                                    args.executor, args.scheduler, args.workers, **_params(args.params))
+                                    args.executor, args.scheduler, args.workers, backend=args.backend,
+                                    **_params(args.params))
     if args.json:
         _show(found, True)
         return

@@ -193,12 +193,43 @@ def _delayed(outputs: list, method: Method, values: dict):
     return mats[0], list(zip(mats[1:], (values[d] for d in method.delays)))
 
 
+class DelayOutOfReach(ValueError):
+    """A delay so large that the phase of e^(−λτ) at the roots that decide has no digit
+    left in double precision: bad input (one line naming the delay), not a verdict."""
+
+
+PHASE_LIMIT = 2.0 ** 53
+"""τ·R beyond which the phase ωτ of a root of modulus up to R is not known to 1 rad."""
+
+
+def _undelayed_terms(a0, delayed, method: Method):
+    """A0 with every term of zero delay folded in (x(t − 0) = x(t)), the delayed terms
+    left; DelayOutOfReach where a delay times the root bound reaches :data:`PHASE_LIMIT`."""
+    from . import spectral
+    a0 = np.array(a0, dtype=float) + sum((np.array(a, dtype=float) for a, tau in delayed if tau == 0.0),
+                                         np.zeros_like(a0, dtype=float))
+    rest = [(a, tau) for a, tau in delayed if tau != 0.0]
+    if rest and np.all(np.isfinite(a0)) and all(np.all(np.isfinite(a)) for a, _ in rest):
+        reach = max(1.0, float(spectral.root_bound(a0, [a for a, _ in rest], [tau for _, tau in rest])))
+        for name, tau in zip(method.delays, (tau for _, tau in delayed)):
+            if tau * reach >= PHASE_LIMIT:
+                raise DelayOutOfReach(
+                    f"parameter {name} = {tau:g} is too large for the exact delay engine: {name} times the bound "
+                    f"{reach:.3g} of the roots' moduli must stay below 2^53 ≈ 9e15 (beyond it the phase of "
+                    f"e^(-lambda {name}) has no digit left in double precision)")
+    return a0, rest
+
+
 def _exact_delay(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
     """Unstable if a root refined to the tolerance lies right of the band
     (:data:`DELAY_BAND`), whatever else the engine found; stable only if the engine
-    converged and every root lies left of it; else undecided with the reason."""
+    converged and every root lies left of it; else undecided with the reason. At zero
+    delay (every delay 0) the delay-free system x' = (A0 + Σ A_i) x, decided by its
+    eigenvalues with their error bounds."""
     from . import spectral
-    a0, delayed = _delayed(outputs, method, values)
+    a0, delayed = _undelayed_terms(*_delayed(outputs, method, values), method)
+    if not delayed:
+        return _matrix_decision(a0, rtol, discrete=False)
     found = spectral.rightmost(a0, delayed, right_of=0.0, tol=DELAY_TOL)
     details = {"converged": found.converged, "accuracy": found.accuracy, "nodes": found.nodes,
                **({"reason": found.reason} if found.reason else {})}

@@ -102,5 +102,6 @@ def check_value(name: str, value, domain_name: str) -> float:
     except (TypeError, ValueError):
         raise ValueError(f"parameter {name}: {value!r} is not a number") from None
     if not domain(domain_name).holds(x):
-        raise ValueError(f"parameter {name} = {value!r} is outside its domain: {domain_text(name, domain_name)}")
+        shown = value if isinstance(value, str) else repr(x)
+        raise ValueError(f"parameter {name} = {shown} is outside its domain: {domain_text(name, domain_name)}")
     return x

@@ -54,7 +54,7 @@ def wilson(successes: int, total: int) -> tuple[float, float]:
 
 def stable_share(model: str, tolerances: dict, samples: int = 1000, gain: chart.Axis | None = None,
                  method: str | None = None, seed: int = 0, executor: str = "local", scheduler: str | None = None,
-                 workers: int | None = None, progress: bool | None = None, **params) -> dict:
+                 workers: int | None = None, progress: bool | None = None, backend: str = "auto", **params) -> dict:
     """Stable share of ``samples`` draws of the toleranced parameters (``tolerances``:
     name → relative tolerance) at the nominal ``params``, for each value of the
     ``gain`` axis if given. Returns the method, the tolerances and one row per gain
@@ -91,7 +91,7 @@ def stable_share(model: str, tolerances: dict, samples: int = 1000, gain: chart.
         for end in (lo, hi):
             check_value(name, end, domains[name])
         draws[name] = rng.uniform(min(lo, hi), max(lo, hi), samples)
-    backend = chart.fastest_backend(model)
+    backend = chart.fastest_backend(model, backend)
     tasks = []
     for start in range(0, samples, BATCH):
         columns = {n: np.full(min(BATCH, samples - start), v) for n, v in nominal.items()}

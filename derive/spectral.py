@@ -341,7 +341,12 @@ def _radius(nodes: int, taus) -> float:
 
 
 def _nodes_for(radius: float, taus) -> int:
-    return int(min(MAX_NODES, max(16, math.ceil(RESOLUTION * radius * float(taus.max())) + 12)))
+    """Nodes that resolve moduli up to ``radius`` (at most :data:`MAX_NODES`, also where
+    the product overflows, e.g. at a delay near the largest double)."""
+    need = RESOLUTION * radius * float(taus.max())
+    if not need < MAX_NODES:
+        return MAX_NODES
+    return int(max(16, math.ceil(need) + 12))
 
 
 def _first_nodes(a0, mats, taus, right_of, most, rank: int, bound: float) -> int:

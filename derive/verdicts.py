@@ -43,6 +43,8 @@ def _roots(model: str, method: Method, values: dict) -> tuple[np.ndarray, dict]:
     rtol = spec.accuracy.rtol if spec.accuracy else 0.0
     try:
         found = decide.decide(method, [out[o.name] for o in spec.outputs], values, rtol)
+    except decide.DelayOutOfReach:
+        raise
     except (ArithmeticError, np.linalg.LinAlgError, ValueError) as error:
         return np.zeros(0, complex), {"stable": None, "reason": f"the decider failed: {error}"}
     return found.roots, {"stable": found.stable, **found.details, **({"reason": found.reason} if found.reason else {})}
