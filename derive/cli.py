@@ -139,6 +139,24 @@ def _model_options(cmd, positional: bool = True) -> None:
     cmd.add_argument("--models", action="append", default=[], metavar="DIR", help=MODELS_OPTION)
 
 
+MARGIN_FIELDS = """The largest delay from 0 for which the loop is stable at the given gain, and the stable delay
+intervals after it. The fields:
+  DELAY = the margin: stable for 0 <= DELAY < margin (0: unstable at small delays; inf: at every delay)
+  model, method   the model and the stability method (default: the exact delay)
+  unit            the unit of the delay of a dimensional call (e.g. s)
+  intervals       the stable delay intervals (lo, hi), from the exact crossing delays: the first three and
+                  their count (--all or --json: every one)
+  verified        per interval: True where the exact engine confirmed it at its middle (the first eight
+                  are checked), None where the engine did not converge there, False where not checked:
+                  the later intervals follow from the crossing delays and directions alone
+  checked_up_to   the delay up to which intervals were followed (inf: no stable interval can follow)
+  frequency       the frequency of the root that crosses the axis at the margin (Hz, or omega/2pi)
+  crossing_frequencies  every crossing frequency omega with its first delay and its direction
+                  (destabilizing: roots move right as the delay grows; stabilizing: left; tangent)
+  edges           how the edges were found
+  exact, error_vs_exact, warning  an approximate method's margin against the exact one"""
+
+
 PARAMS_HELP = ("the model's parameters, dimensionless or in physical units (forcestab models MODEL lists "
                "them); a parameter with a default may be left out")
 
@@ -247,14 +265,14 @@ def _parser() -> argparse.ArgumentParser:
     bn.add_argument("--points", type=_count(1, 10**7), default=2000, help="random valid points per model (1 to 1e7)")
     bn.add_argument("-o", "--output", default=None, metavar="results.md",
                     help="default: the checkout's benchmarks/results.md")
-    mg = _command(sub, "margin", "delay margin and stable delay intervals at a given gain",
-                  "The largest delay from 0 for which the loop is stable at the given gain, and every stable "
-                  "delay interval.")
+    mg = _command(sub, "margin", "delay margin and stable delay intervals at a given gain", MARGIN_FIELDS)
     _model_options(mg)
     mg.add_argument("delay", help="the delay parameter (dimensionless, e.g. tau, or dimensional, e.g. T)")
     mg.add_argument("params", nargs="*", metavar="NAME=VALUE", help=PARAMS_HELP)
     _method_option(mg, "a stability method with a delay (default: the exact one)")
-    mg.add_argument("--json", action="store_true", help="strict JSON")
+    mg.add_argument("--all", action="store_true", help="list every stable interval (default: the first ones and "
+                                                        "their count)")
+    mg.add_argument("--json", action="store_true", help="strict JSON, every interval")
     rp = _command(sub, "reproduce", "write a paper's figures (SVG and PNG) and tables into a folder, without Jupyter",
                   "Needs the build dependencies (pip install 'forcestab[generate]').")
     rp.add_argument("paper", help="a built-in model (drill, two_dof_delay, two_dof_sampled, act_and_wait, ...)")
@@ -436,6 +454,27 @@ def _warning(message, category, filename, lineno, file=None, line=None) -> None:
     print(f"forcestab: warning: {message}", file=sys.stderr)
 
 
+SHOWN_INTERVALS = 3
+"""Stable delay intervals ``margin`` prints without --all (the count says how many follow)."""
+
+
+def _margin_summary(found: dict) -> dict:
+    """``margin``'s answer with its intervals summarised: the first :data:`SHOWN_INTERVALS`
+    and how many there are, and how many an exact verdict confirmed."""
+    intervals, verified = found.get("intervals"), found.get("verified")
+    if not intervals or len(intervals) <= SHOWN_INTERVALS:
+        return found
+    shown = ", ".join(f"({a:.6g}, {b:.6g})" for a, b in intervals[:SHOWN_INTERVALS])
+    summary = {**found, "intervals": f"{shown}, ... {len(intervals)} in all, the last up to {intervals[-1][1]:.6g} "
+                                     "(--all or --json lists every one)"}
+    if verified is not None:
+        confirmed = sum(v is True for v in verified)
+        summary["verified"] = (f"{confirmed} of {len(verified)} confirmed by the exact engine at their middle"
+                               + ("; the others follow from the crossing directions" if confirmed < len(verified)
+                                  else ""))
+    return summary
+
+
 def _examples(args) -> None:
     from . import example_files, locations
     if args.copy is None:
@@ -523,8 +562,8 @@ def _run(args) -> int:
     elif args.command == "bench":
         _bench(args)
     elif args.command == "margin":
-        _show(api.delay_margin(args.model, args.delay, method=args.method, **_params(args.params)).to_dict(),
-              args.json)
+        found = api.delay_margin(args.model, args.delay, method=args.method, **_params(args.params)).to_dict()
+        _show(found if args.json or args.all else _margin_summary(found), args.json)
     elif args.command == "intervals":
         lo, hi = _range(args.range)
         found = api.stable_intervals(args.model, args.gain, lo, hi, method=args.method, samples=args.samples,
