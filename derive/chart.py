@@ -89,6 +89,7 @@ class Chart:
     units: dict
     boundaries: list = field(default_factory=list)
     stats: dict = field(default_factory=dict)
+    descriptions: dict = field(default_factory=dict)
 
     def summary(self) -> dict:
         """Counts per verdict, what decided, and the time taken."""
@@ -144,7 +145,8 @@ def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str
         stats["rediscretized"] = int(sum(b["refreshed"] for b in blocks))
     return Chart(model, m.name, m.kind, x, y, fixed, joined["verdict"], joined["margin"], joined["wrong_side"],
                  "spectral_radius" if discrete else "abscissa", 1.0 if discrete else 0.0,
-                 {a.name: parameters[a.name].unit for a in (x, y)}, curves, stats)
+                 {a.name: parameters[a.name].unit for a in (x, y)}, curves, stats,
+                 {a.name: parameters[a.name].description for a in (x, y)})
 
 
 SWEEP_BACKENDS = ("auto", "c", "python")
@@ -315,49 +317,83 @@ def write_csv(found: Chart, path, create_folders: bool = False) -> None:
 
 
 def write_png(found: Chart, path, dpi: int = 150, create_folders: bool = False) -> None:
-    """The chart as a PNG image (Matplotlib, imported here), written atomically:
-    stable white, unstable grey by the number of roots on the wrong side, undecided
-    red, outside hatched; the boundary margin = level in black; closed forms dashed."""
-    try:
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.colors import ListedColormap
-        from matplotlib.figure import Figure
-    except ImportError:
-        raise ValueError("writing a PNG needs matplotlib: pip install 'forcestab[generate]'") from None
-    fig = Figure(figsize=(7.0, 5.2))
-    FigureCanvasAgg(fig)
-    ax = fig.add_subplot()
-    dx, dy = (found.x.hi - found.x.lo) / (found.x.points - 1), (found.y.hi - found.y.lo) / (found.y.points - 1)
-    extent = (found.x.lo - dx / 2, found.x.hi + dx / 2, found.y.lo - dy / 2, found.y.hi + dy / 2)
-    shade = np.where(found.verdict == STABLE, 0.0, np.minimum(1.0, 0.25 + 0.1 * np.maximum(found.wrong_side, 0)))
-    ax.imshow(np.ma.masked_where(found.verdict < 0, shade), origin="lower", extent=extent, aspect="auto",
-              cmap="Greys", vmin=0.0, vmax=1.0, interpolation="nearest")
-    for value, colour in ((UNDECIDED, "#d62728"), (OUTSIDE, "#9ecae1")):
-        if (found.verdict == value).any():
-            ax.imshow(np.ma.masked_where(found.verdict != value, np.ones_like(shade)), origin="lower", extent=extent,
-                      aspect="auto", cmap=ListedColormap([colour]), interpolation="nearest")
-    finite = np.isfinite(found.margin)
-    if finite.any() and np.nanmin(found.margin) < found.level < np.nanmax(found.margin):
-        ax.contour(found.x.values, found.y.values, np.where(finite, found.margin, found.level + 1.0), [found.level],
-                   colors="black", linewidths=1.0)
-    for name, curves in found.boundaries:
-        for label, xs, ys in curves:
-            inside = (ys >= found.y.lo) & (ys <= found.y.hi)
-            if inside.any():
-                ax.plot(xs, np.where(inside, ys, np.nan), "--", linewidth=1.2, label=f"{name}: {label}")
-    if found.boundaries:
-        ax.legend(loc="best", fontsize=8)
-    ax.set_xlim(found.x.lo, found.x.hi)
-    ax.set_ylim(found.y.lo, found.y.hi)
-    ax.set_xlabel(_label(found.x.name, found.units[found.x.name]))
-    ax.set_ylabel(_label(found.y.name, found.units[found.y.name]))
-    fixed = ", ".join(f"{k} = {v:g}" for k, v in found.fixed.items())
-    ax.set_title(f"{found.model}, method {found.method}: white stable, grey unstable\n{fixed}", fontsize=9)
+    """The chart as a PNG image (:func:`figure`), written atomically."""
+    fig = figure(found)
     buffer = tempfile.SpooledTemporaryFile()
     fig.savefig(buffer, format="png", dpi=dpi, metadata={"Software": None})
     buffer.seek(0)
     files.write_atomic(path, buffer.read(), create_folders)
 
 
-def _label(name: str, unit: str) -> str:
-    return name if unit == "1" else f"{name} [{unit}]"
+def figure(found: Chart):
+    """The chart as a Matplotlib figure (Matplotlib imported here; ValueError without
+    it), labelled as the studies' figures are: each axis by its meaning, symbol and unit from the
+    model's declarations; stable white, unstable grey by the number of roots on the
+    wrong side, undecided red, outside blue; the boundary margin = level in black,
+    closed forms dashed; a legend for every shade and line, beside the plot so that it
+    covers nothing."""
+    try:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.colors import ListedColormap
+        from matplotlib.figure import Figure
+        from matplotlib.lines import Line2D
+        from matplotlib.patches import Patch
+    except ImportError:
+        raise ValueError("writing a PNG needs matplotlib: pip install 'forcestab[generate]'") from None
+    fig = Figure(figsize=(9.0, 5.2), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    dx, dy = (found.x.hi - found.x.lo) / (found.x.points - 1), (found.y.hi - found.y.lo) / (found.y.points - 1)
+    extent = (found.x.lo - dx / 2, found.x.hi + dx / 2, found.y.lo - dy / 2, found.y.hi + dy / 2)
+    shade = np.where(found.verdict == STABLE, 0.0, _grey(found.wrong_side))
+    ax.imshow(np.ma.masked_where(found.verdict < 0, shade), origin="lower", extent=extent, aspect="auto",
+              cmap="Greys", vmin=0.0, vmax=1.0, interpolation="nearest")
+    cmap = _greys()
+    where = "outside the unit circle" if found.level == 1.0 else "in the right half-plane"
+    kind = "multiplier" if found.level == 1.0 else "root"
+    handles = [Patch(facecolor="white", edgecolor="0.5", label="stable")]
+    for count in sorted({int(c) for c in found.wrong_side[found.verdict == UNSTABLE].ravel() if c >= 0}):
+        handles.append(Patch(facecolor=cmap(_grey(count)), edgecolor="0.5",
+                             label=f"unstable: {count} {kind}{'' if count == 1 else 's'} {where}"))
+    for value, colour, text in ((UNDECIDED, "#d62728", "undecided"),
+                                (OUTSIDE, "#9ecae1", "outside (a requirement fails)")):
+        if (found.verdict == value).any():
+            ax.imshow(np.ma.masked_where(found.verdict != value, np.ones_like(shade)), origin="lower", extent=extent,
+                      aspect="auto", cmap=ListedColormap([colour]), interpolation="nearest")
+            handles.append(Patch(facecolor=colour, label=text))
+    finite = np.isfinite(found.margin)
+    if finite.any() and np.nanmin(found.margin) < found.level < np.nanmax(found.margin):
+        ax.contour(found.x.values, found.y.values, np.where(finite, found.margin, found.level + 1.0), [found.level],
+                   colors="black", linewidths=1.0)
+        handles.append(Line2D([], [], color="black", linewidth=1.0,
+                              label=f"boundary: {found.margin_name} = {found.level:g}"))
+    for name, curves in found.boundaries:
+        for label, xs, ys in curves:
+            inside = (ys >= found.y.lo) & (ys <= found.y.hi)
+            if inside.any():
+                (line,) = ax.plot(xs, np.where(inside, ys, np.nan), "--", linewidth=1.2, label=f"{name}: {label}")
+                handles.append(line)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
+    ax.set_xlim(found.x.lo, found.x.hi)
+    ax.set_ylim(found.y.lo, found.y.hi)
+    ax.set_xlabel(_label(found.x.name, found.units[found.x.name], found.descriptions.get(found.x.name, "")))
+    ax.set_ylabel(_label(found.y.name, found.units[found.y.name], found.descriptions.get(found.y.name, "")))
+    fixed = ", ".join(f"{k} = {v:g}" for k, v in found.fixed.items())
+    ax.set_title(f"{found.model}, method {found.method}\n{fixed}", fontsize=9)
+    return fig
+
+
+def _grey(count):
+    """The grey of a point with ``count`` roots on the wrong side (darker for more)."""
+    return np.minimum(1.0, 0.25 + 0.1 * np.maximum(count, 0))
+
+
+def _greys():
+    from matplotlib import colormaps
+    return colormaps["Greys"]
+
+
+def _label(name: str, unit: str, description: str = "") -> str:
+    """An axis label: the parameter's meaning, its name and unit (``1``: dimensionless)."""
+    unit_text = "dimensionless" if unit in ("1", "") else unit
+    return f"{description}, {name} [{unit_text}]" if description else f"{name} [{unit_text}]"
