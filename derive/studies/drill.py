@@ -199,33 +199,41 @@ def draw_fstar(fig, data) -> None:
 
 
 def _kf_figure(num, base) -> Figure:
+    """kF*(T) of the lag (25) on a fixed grid (smooth) and of the exact delay sampled
+    adaptively (:func:`tables.adaptive`: refined where it bends or jumps between
+    lobes), so that the exact curves are drawn smooth up to 100 ms, not as zigzags."""
     t_ms = np.geomspace(1, 100, 40)
     series = {}
     for k in STIFFNESS:
-        for m in ("lag", "exact"):
-            values = []
-            for t in t_ms:
-                g = num.dimensionless({**base, "k": k, "b": 0.0, "T": t * 1e-3, "kF": 0.0})
-                v = num.lag(g["alpha"], 0.0, g["mu"], g["tau"]) if m == "lag" else \
-                    num.fstar_exact(g["alpha"], 0.0, g["mu"], [g["tau"]])[0]
-                values.append(v / g["d1"])
-            series[(k, m)] = values
+        def groups(t):
+            return num.dimensionless({**base, "k": k, "b": 0.0, "T": t * 1e-3, "kF": 0.0})
+
+        def lag(ts):
+            return np.array([num.lag(g["alpha"], 0.0, g["mu"], g["tau"]) / g["d1"] for g in map(groups, ts)])
+
+        def exact(ts):
+            return np.array([num.fstar_exact(g["alpha"], 0.0, g["mu"], [g["tau"]])[0] / g["d1"]
+                             for g in map(groups, ts)])
+        series[(k, "lag")] = (t_ms, lag(t_ms))
+        series[(k, "exact")] = adaptive(exact, t_ms, tol=0.01, max_points=400)
     return Figure("kF_star", "kF*(T) for the section 3.2 data, as in Fig. 3",
-                  "Stable below each curve (b = 0); squares: the experiment's points.", draw_kf,
-                  {"t_ms": t_ms, "series": series, "stiffness": STIFFNESS, "experiment": EXPERIMENT})
+                  "Stable below each curve (b = 0); squares: the experiment's points. The exact curves are "
+                  "sampled adaptively (refined where they bend or jump between lobes).", draw_kf,
+                  {"series": series, "stiffness": STIFFNESS, "experiment": EXPERIMENT}, size=(6.4, 5.0))
 
 
 def draw_kf(fig, data) -> None:
     ax = fig.add_subplot()
     for i, k in enumerate(data["stiffness"]):
         color = f"C{i}"
-        ax.loglog(data["t_ms"], data["series"][(k, "exact")], "-", color=color, label=f"k = {k:g} N/m, exact")
-        ax.loglog(data["t_ms"], data["series"][(k, "lag")], "--", color=color, label=f"k = {k:g} N/m, lag (25)")
+        ax.loglog(*data["series"][(k, "exact")], "-", color=color, label=f"k = {k:g} N/m, exact")
+        ax.loglog(*data["series"][(k, "lag")], "--", color=color, label=f"k = {k:g} N/m, lag (25)")
     experiment = data["experiment"]
     ax.plot(experiment["T_ms"][1:], [experiment["kF"]] * 3, "ks", label=r"experiment, $k_F$ = 0.8 V/N")
     ax.set_xlabel(r"delay $T$ [ms]")
     ax.set_ylabel(r"critical force feedback factor $k_F^*$ [V/N]")
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)
+    fig.tight_layout()
 
 
 def _chart(num, alpha, beta, mu) -> Figure:
