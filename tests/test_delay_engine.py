@@ -297,7 +297,9 @@ def test_exact_verdict_agrees_with_a_dde_simulation(f, tau, grows):
 def test_bad_delays_raise(bad):
     with pytest.raises(ValueError, match="tau1"):
         spectral.rightmost([[0.1]], [([[1.0]], bad)])
-    if not (bad == bad) or bad <= 0 or math.isinf(bad):
+    if bad == 0.0:  # the engine needs a delay; the exact method answers the delay-free system there
+        assert api.stability("drill", method="exact", f=1.0, tau=bad, **PAPER).stable is not None
+    else:
         with pytest.raises(ValueError, match="tau"):
             api.stability("drill", method="exact", f=1.0, tau=bad, **PAPER)
 
