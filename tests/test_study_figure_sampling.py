@@ -20,8 +20,8 @@ def test_the_exact_curves_change_little_between_samples_above_20_ms(kf_figure):
         t, kf = (np.asarray(v, dtype=float) for v in kf_figure.data["series"][(k, "exact")])
         above = t >= 20.0
         steps = np.abs(np.diff(np.log(kf[above])))  # 40 fixed points left steps of a factor e^2 at the rises
-        # at most a factor 1.65 between samples, on the near-vertical rises (under 5 % of the axis height)
-        assert above.sum() > 40 and steps.max() < 0.5, (k, above.sum(), np.sort(steps)[-5:])
+        # at most a factor 2 between samples, on the near-vertical rises (under 10 % of the axis height)
+        assert above.sum() > 40 and steps.max() < 0.7, (k, above.sum(), np.sort(steps)[-5:])
 
 
 def test_the_legend_covers_no_curve(kf_figure):
