@@ -290,6 +290,26 @@ def crossing_method(crossing: Crossing, forms: tuple[GainDelay, ...]) -> str:
             "until the nearest crossing of each sign lies below it.")
 
 
+def refusal_text(crossing: Crossing) -> str:
+    """Where an exact crossing function refuses (its checked accurate domain, :mod:`derive.gain_delay`)."""
+    g = gain_delay
+    common = (f"a result whose first-order error bound {g.CONDITION:g} eps K exceeds {g.ACCURACY:g} (float build: "
+              f"{g.ACCURACY_FLOAT:g}, eps the machine epsilon of the scalar type), K its relative condition")
+    if crossing.solve == "delay":
+        return (f"{common} (K = (kD + kN) (1/theta + |omega theta'/theta - 1|/|s|), "
+                "kD = Sum |d_k| omega^k/|D(i omega)| and kN likewise the cancellation of D and N, "
+                "s = omega d log(|D|/|g N|)/d omega the slope that fixes the crossing frequency), "
+                "for any crossing that could be the first; a scaled input or coefficient that is not finite; "
+                "a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could overflow on the bracket of its roots")
+    return (f"{common} (K = (kW + kN) (1 + |d log g/d omega|/|du/d omega|), "
+            "kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| "
+            "the cancellation of D e^(i omega tau) + R and N, large at a sharp resonance of D where Im D cancels, "
+            "u the phase that fixes the crossing), for any crossing that could be the nearest; a scaled input or "
+            f"coefficient that is not finite; more than {g.CELLS} evaluations. At zero delay every crossing is a "
+            "real point of the polynomial D + R + g N within Fujiwara's bounds on the roots of "
+            "Im((D + R) conj N)(i omega), scanned once (+-inf where a side has none)")
+
+
 def edges_text(crossing: Crossing) -> str:
     """Which edge the outputs of a crossing search are, e.g. ``upper edge kF_star_exact of kF``."""
     parts = [f"{side} edge {crossing.edges[side]}" for side in ("lower", "upper") if side in crossing.edges]
@@ -332,6 +352,7 @@ def _crossing_view(model: str, crossing: Crossing, forms: tuple[GainDelay, ...],
                  "side_mask": mask,
                  "method_text": backend.text(crossing_method(crossing, forms)),
                  "edges_text": backend.text(edges_text(crossing)),
+                 "refusal_text": backend.text(refusal_text(crossing)),
                  "before": [(str(a), printer.doprint(e)) for a, e in kern.before],
                  "factors": [{"arrays": [_array_view(backend, stem, name, c, crossing.solve)
                                          for stem, name, c in zip(ARRAYS, array_names(k), factor)],
@@ -413,6 +434,8 @@ def crossing_code(derivation: Derivation, model: str) -> dict | None:
             "maxlen": max(max(len(f.D), len(f.R), len(f.p), len(f.rho)) for f in forms) + 1,
             "gain": "gain" in solves, "delay": "delay" in solves, "lower": lower,
             "expansions": gain_delay.EXPANSIONS, "iterations": gain_delay.ITERATIONS, "cells": gain_delay.CELLS,
+            "bisections": gain_delay.BISECTIONS, "condition": repr(gain_delay.CONDITION),
+            "accuracy": repr(gain_delay.ACCURACY), "accuracy_float": repr(gain_delay.ACCURACY_FLOAT),
             "phase": repr(gain_delay.PHASE), "resolution": repr(gain_delay.RESOLUTION),
             "resolution_float": repr(gain_delay.RESOLUTION * 2.0**29),
             "python": python_helpers(entries)}
