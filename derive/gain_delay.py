@@ -34,9 +34,11 @@ Cells are chosen with S (b − a) ≤ :data:`PHASE`: a sign change of Im z brack
 crossing (refined by the Illinois method); without one, a crossing can hide in the
 cell only if u can reach a multiple of π within its range [ū − S h/2, ū + S h/2] (ū
 the mid-cell phase), and then the cell is halved, down to :data:`RESOLUTION` times
-the frequency, where its lower bound ω^m L_W/U_N of |g| counts as a crossing (conservative: a
-gain never above the true one; a cell on which |W| cannot be bounded from below at that
-or |N| at that resolution ends the search with status LIMIT). Cells whose lower bound of |g|
+the frequency, where its lower bound ω^m L_W/U_N of |g| is a doubt: the search refuses (status
+LIMIT) unless the nearest crossing lies below it (an enumeration lists it as a crossing,
+conservative: a gain never above the true one); a cell on which |W| cannot be bounded from
+below at that or |N| at that resolution, or a scan whose first cell turns the phase τ ω
+by more than PHASE at that resolution, ends the search with status LIMIT. Cells whose lower bound of |g|
 cannot beat the best crossing of either sign are skipped before any phase bound (so a zero
 of N on the axis, whose gains are large, is passed once a crossing is known). Where
 D(iω) conj(N(iω)) is real for every ω (the real case, e.g. an undamped structure), the
@@ -218,6 +220,16 @@ def _record(best, found, side, gain, w):
         best[2 * side + 1] = w
 
 
+def _unresolved(best, found, side, glb, w):
+    """A cell not resolved at RESOLUTION, where a crossing of |g| >= glb may hide: listed as
+    a crossing of ``glb`` (``found``: conservative enumeration), else the doubt of its side
+    (best[4 + side]): the search refuses if it is not above the nearest crossing."""
+    if found is not None:
+        _record(best, found, side, glb, w)
+    elif glb < best[4 + side]:
+        best[4 + side] = glb
+
+
 def _log_slopes(c, w):
     """d log|c(iω)|/dω, d arg c(iω)/dω and the cancellation ratio Σ|c_k| ω^k / |c(iω)| at ω = w
     (inf where c(iω) = 0): from d c(iω)/dω = i c′(iω)."""
@@ -300,6 +312,8 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
     by the cells of the module docstring. Returns the evaluations used so far, −1
     once more than CELLS."""
     affine = _degree(r) >= 0
+    if tau * _RESOLUTION * max(a, _RESOLUTION * b) > _PHASE:
+        return -1
     w = a
     zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
     h = _step(zr, zi, speed, _RESOLUTION * max(w, _RESOLUTION * b))
@@ -327,8 +341,8 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
                 continue
             if lw <= 0.0 or ln <= 0.0:
                 return -1
-            _record(best, found, 0, glb, w)
-            _record(best, found, 1, glb, w)
+            _unresolved(best, found, 0, glb, w)
+            _unresolved(best, found, 1, glb, w)
         else:
             side = 1 if zr < 0.0 else 0
             zr2, zi2, aw2, an2, speed2, ad2, ar2 = _point(d, r, n, m, tau, x)
@@ -352,7 +366,7 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
                     if h > hmin:
                         h *= 0.5
                         continue
-                    _record(best, found, side, glb, w)
+                    _unresolved(best, found, side, glb, w)
             zr, zi, aw, an, speed, ad, ar = zr2, zi2, aw2, an2, speed2, ad2, ar2
             w = x
             h = _step(zr, zi, speed, hmin)
@@ -391,7 +405,8 @@ def _first_level(d, n, m, tau):
     w = math.pi / tau if tau > 0.0 else 1.0
     dr, di, _, _ = _axis(d, w)
     nr, ni, _, _ = _axis(n, w)
-    level = w**m * math.sqrt(dr * dr + di * di) / math.sqrt(nr * nr + ni * ni) if nr != 0.0 or ni != 0.0 else math.inf
+    an = math.hypot(nr, ni)
+    level = w**m * math.hypot(dr, di) / an if an > 0.0 else math.inf
     return level if 0.0 < level < math.inf else 1.0
 
 
@@ -725,7 +740,7 @@ GENERATED = ("_EXPANSIONS", "_ITERATIONS", "_CELLS", "_PHASE", "_RESOLUTION", "_
              "_axis", "_slope", "_degree", "_root_bound", "_window", "_point", "_record", "_refine",
              "_step", "_scan", "_scan_real", "_first_level", "_nearest_gains", "_derivative", "_bisect_monotone",
              "_BISECTIONS", "_TINY", "_CONDITION", "_ACCURACY", "_EPSILON", "_magnitude", "_finite", "_log_slopes",
-             "_gain_condition", "_checked", "_still_bounds", "_excess", "_value", "_margin_condition",
+             "_gain_condition", "_checked", "_unresolved", "_still_bounds", "_excess", "_value", "_margin_condition",
              "_positive_roots", "_routh_count", "_hurwitz", "_crossing_frequency", "_delay_margin", "_lower_stable",
              "_nearest_factors")
 """The constants and helpers a generated standalone Python module embeds (by value, by source)."""
