@@ -88,6 +88,42 @@
 #define forcestab_cooperating_crossing_RESOLUTION FORCESTAB_R(5.684341886080802e-14)
 #endif
 #define forcestab_cooperating_crossing_PI FORCESTAB_R(3.14159265358979323846)
+#define forcestab_cooperating_crossing_BISECTIONS 128
+#define forcestab_cooperating_crossing_CONDITION FORCESTAB_R(4.0)
+/* The checked accurate domain: a result whose error bound CONDITION eps K (K its relative condition, eps the
+   machine epsilon) exceeds ACCURACY is refused; TINY: the smallest positive normal number of the scalar type. */
+#if FORCESTAB_REAL_IS_FLOAT
+#define forcestab_cooperating_crossing_ACCURACY FORCESTAB_R(0.0001)
+#define forcestab_cooperating_crossing_TINY FORCESTAB_R(1.17549435e-38)
+#else
+#define forcestab_cooperating_crossing_ACCURACY FORCESTAB_R(1e-09)
+#define forcestab_cooperating_crossing_TINY FORCESTAB_R(2.2250738585072014e-308)
+#endif
+
+/* Sum |c_k| w^k: the scale against which Horner's scheme at omega = w errs by a few machine epsilons. */
+static forcestab_real forcestab_cooperating_crossing_magnitude(const forcestab_real *c, int len, forcestab_real w)
+{
+    forcestab_real s = FORCESTAB_R(0.0);
+    for (int k = len - 1; k >= 0; --k) s = s * w + FORCESTAB_FABS(c[k]);
+    return s;
+}
+
+/* w^m for a small integer m >= 0. */
+static forcestab_real forcestab_cooperating_crossing_power(forcestab_real w, int m)
+{
+    forcestab_real v = FORCESTAB_R(1.0);
+    for (int i = 0; i < m; ++i) v *= w;
+    return v;
+}
+
+/* Whether every coefficient is finite (an overflowed input is refused, not searched). */
+static int forcestab_cooperating_crossing_finite(const forcestab_real *c, int len)
+{
+    for (int k = 0; k < len; ++k) {
+        if (!(FORCESTAB_FABS(c[k]) < FORCESTAB_INF)) return 0;
+    }
+    return 1;
+}
 
 /* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme. */
 static void forcestab_cooperating_crossing_axis(const forcestab_real *c, int len, forcestab_real w, forcestab_real *v)
@@ -99,6 +135,23 @@ static void forcestab_cooperating_crossing_axis(const forcestab_real *c, int len
         dre = dre1; dim = dim1; re = re1; im = im1;
     }
     v[0] = re; v[1] = im; v[2] = dre; v[3] = dim;
+}
+
+/* out = (d log|c(i w)|/d omega, d arg c(i w)/d omega, Sum |c_k| w^k / |c(i w)|), (0, 0, inf) where c(i w) = 0. */
+static void forcestab_cooperating_crossing_log_slopes(const forcestab_real *c, int len, forcestab_real w,
+        forcestab_real *out)
+{
+    forcestab_real v[4];
+    forcestab_cooperating_crossing_axis(c, len, w, v);
+    const forcestab_real a2 = v[0] * v[0] + v[1] * v[1];
+    if (!(a2 > FORCESTAB_R(0.0))) {
+        out[0] = out[1] = FORCESTAB_R(0.0);
+        out[2] = FORCESTAB_INF;
+        return;
+    }
+    out[0] = (v[2] * v[1] - v[3] * v[0]) / a2;
+    out[1] = (v[2] * v[0] + v[3] * v[1]) / a2;
+    out[2] = forcestab_cooperating_crossing_magnitude(c, len, w) / FORCESTAB_SQRT(a2);
 }
 
 /* The index of the last nonzero coefficient (-1 for the zero polynomial). */
@@ -156,14 +209,6 @@ static int forcestab_cooperating_crossing_window(const forcestab_real *p, int np
     return 1;
 }
 
-/* w^m for a small integer m >= 0. */
-static forcestab_real forcestab_cooperating_crossing_power(forcestab_real w, int m)
-{
-    forcestab_real v = FORCESTAB_R(1.0);
-    for (int i = 0; i < m; ++i) v *= w;
-    return v;
-}
-
 /* At omega = w: the phase carrier i^m (D e^(i w tau) + R) conj(N) (re, im), |D e^(i w tau) + R|, |N|, the phase
    speed, |D|, |R| (D, R: the form's D and R over lambda^m). */
 static void forcestab_cooperating_crossing_point(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
@@ -205,6 +250,39 @@ static void forcestab_cooperating_crossing_record(forcestab_real *best, int side
     }
 }
 
+/* The relative condition of a crossing gain at omega = w in units of the machine epsilon (derive/gain_delay.py). */
+static forcestab_real forcestab_cooperating_crossing_gain_condition(const forcestab_real *d, int nd,
+        const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real w)
+{
+    forcestab_real dv[4], rv[4], ls[3];
+    forcestab_cooperating_crossing_axis(d, nd, w, dv);
+    forcestab_cooperating_crossing_axis(r, nr, w, rv);
+    const forcestab_real c = FORCESTAB_COS(w * tau), s = FORCESTAB_SIN(w * tau);
+    const forcestab_real wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
+    const forcestab_real vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
+    const forcestab_real dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
+    const forcestab_real aw2 = wr * wr + wi * wi;
+    forcestab_cooperating_crossing_log_slopes(n, nn, w, ls);
+    if (!(aw2 > FORCESTAB_R(0.0) && w > FORCESTAB_R(0.0) && ls[2] < FORCESTAB_INF)) return FORCESTAB_INF;
+    const forcestab_real kappa_w = (forcestab_cooperating_crossing_magnitude(d, nd, w)
+            + forcestab_cooperating_crossing_magnitude(r, nr, w) + tau * w
+            * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1])) / FORCESTAB_SQRT(aw2);
+    const forcestab_real slope = (forcestab_real)m / w + (dwi * wr - dwr * wi) / aw2 - ls[0];
+    const forcestab_real speed = (dwr * wr + dwi * wi) / aw2 - ls[1];
+    if (FORCESTAB_IS_ZERO(speed)) return FORCESTAB_INF;
+    return (kappa_w + ls[2]) * (FORCESTAB_R(1.0) + FORCESTAB_FABS(slope) / FORCESTAB_FABS(speed));
+}
+
+/* A refined crossing whose error bound CONDITION eps condition exceeds ACCURACY lowers the doubt of its side
+   (best[4 + side]) to the least gain it could truly have. */
+static void forcestab_cooperating_crossing_checked(forcestab_real *best, int side, forcestab_real gain,
+        forcestab_real condition)
+{
+    const forcestab_real bound = forcestab_cooperating_crossing_CONDITION * FORCESTAB_EPSILON * condition;
+    const forcestab_real low = gain * FORCESTAB_FMAX(FORCESTAB_R(0.0), FORCESTAB_R(1.0) - bound);
+    if (bound > forcestab_cooperating_crossing_ACCURACY && low < best[4 + side]) best[4 + side] = low;
+}
+
 /* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
 static forcestab_real forcestab_cooperating_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *r,
         int nr, const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real fa,
@@ -244,7 +322,8 @@ static forcestab_real forcestab_cooperating_crossing_step(forcestab_real zr, for
     return FORCESTAB_FMAX(turn / FORCESTAB_FABS(speed), hmin);
 }
 
-/* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); -1 past the budget. */
+/* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); a cell unresolved at RESOLUTION
+   lowers the doubt best[4 + side] to its lower bound of |g|; -1 past the budget. */
 static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
         const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real b,
         forcestab_real *best, long used)
@@ -252,6 +331,8 @@ static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd,
     forcestab_real buffers[2][7];
     forcestab_real *v = buffers[0], *v2 = buffers[1];
     const int affine = forcestab_cooperating_crossing_degree(r, nr) >= 0;
+    if (tau * forcestab_cooperating_crossing_RESOLUTION * FORCESTAB_FMAX(a,
+            forcestab_cooperating_crossing_RESOLUTION * b) > forcestab_cooperating_crossing_PHASE) return -1;
     forcestab_real w = a;
     forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
     forcestab_real h = forcestab_cooperating_crossing_step(v[0], v[1], v[4],
@@ -285,14 +366,17 @@ static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd,
                 continue;
             }
             if (lw <= FORCESTAB_R(0.0) || ln <= FORCESTAB_R(0.0)) return -1;
-            forcestab_cooperating_crossing_record(best, 0, glb, w);
-            forcestab_cooperating_crossing_record(best, 1, glb, w);
+            best[4] = FORCESTAB_FMIN(best[4], glb);
+            best[5] = FORCESTAB_FMIN(best[5], glb);
         } else {
             const int side = v[0] < FORCESTAB_R(0.0) ? 1 : 0;
             forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, x, v2);
             if (FORCESTAB_IS_ZERO(v2[1])) {
                 forcestab_cooperating_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0,
                         forcestab_cooperating_crossing_power(x, m) * v2[2] / v2[3], x);
+                forcestab_cooperating_crossing_checked(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0,
+                        forcestab_cooperating_crossing_power(x, m) * v2[2] / v2[3],
+                        forcestab_cooperating_crossing_gain_condition(d, nd, r, nr, n, nn, m, tau, x));
             } else if (!FORCESTAB_IS_ZERO(v[1]) && (v[1] > FORCESTAB_R(0.0)) != (v2[1] > FORCESTAB_R(0.0))) {
                 if (glb < best[2 * side]) {
                     forcestab_real vc[7];
@@ -301,6 +385,9 @@ static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd,
                     forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, c, vc);
                     forcestab_cooperating_crossing_record(best, side,
                             forcestab_cooperating_crossing_power(c, m) * vc[2] / vc[3], c);
+                    forcestab_cooperating_crossing_checked(best, side,
+                            forcestab_cooperating_crossing_power(c, m) * vc[2] / vc[3],
+                            forcestab_cooperating_crossing_gain_condition(d, nd, r, nr, n, nn, m, tau, c));
                 }
             } else if (!FORCESTAB_IS_ZERO(v[1]) && glb < best[2 * side]) {
                 const forcestab_real u = FORCESTAB_ATAN2(v[1], v[0]);
@@ -315,7 +402,7 @@ static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd,
                         h *= FORCESTAB_R(0.5);
                         continue;
                     }
-                    forcestab_cooperating_crossing_record(best, side, glb, w);
+                    best[4 + side] = FORCESTAB_FMIN(best[4 + side], glb);
                 }
             }
             forcestab_real *spare = v;
@@ -332,16 +419,20 @@ static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd,
     return used;
 }
 
-/* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2. */
+/* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2 (an integer counter). */
 static long forcestab_cooperating_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn,
         forcestab_real tau, forcestab_real a, forcestab_real b, forcestab_real *best, long used)
 {
     const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0),
             FORCESTAB_CEIL(a * tau / forcestab_cooperating_crossing_PI)),
             k1 = FORCESTAB_CEIL(b * tau / forcestab_cooperating_crossing_PI) - FORCESTAB_R(1.0);
-    if (k1 - k0 + (forcestab_real)used > (forcestab_real)forcestab_cooperating_crossing_CELLS) return -1;
-    for (forcestab_real k = k0; k <= k1; k += FORCESTAB_R(1.0)) {
-        forcestab_real dv[4], nv[4];
+    if (!(tau > FORCESTAB_R(0.0) && k1 - k0 + (forcestab_real)used
+            <= (forcestab_real)forcestab_cooperating_crossing_CELLS
+            && k1 < FORCESTAB_R(1.0) / FORCESTAB_EPSILON)) return -1;
+    const long count = k1 < k0 ? 0L : (long)(k1 - k0) + 1L;
+    for (long i = 0; i < count; ++i) {
+        forcestab_real dv[4], nv[4], ls[3], lsn[3];
+        const forcestab_real k = k0 + (forcestab_real)i;
         const forcestab_real w = k * forcestab_cooperating_crossing_PI / tau;
         forcestab_cooperating_crossing_axis(d, nd, w, dv);
         forcestab_cooperating_crossing_axis(n, nn, w, nv);
@@ -349,8 +440,13 @@ static long forcestab_cooperating_crossing_scan_real(const forcestab_real *d, in
         if (den > FORCESTAB_R(0.0)) {
             forcestab_real g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
             if (FORCESTAB_FMOD(k, FORCESTAB_R(2.0)) < FORCESTAB_R(0.5)) g = -g;
-            if (!FORCESTAB_IS_ZERO(g)) forcestab_cooperating_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0,
-                    FORCESTAB_FABS(g), w);
+            if (!FORCESTAB_IS_ZERO(g)) {
+                forcestab_cooperating_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g), w);
+                forcestab_cooperating_crossing_log_slopes(d, nd, w, ls);
+                forcestab_cooperating_crossing_log_slopes(n, nn, w, lsn);
+                forcestab_cooperating_crossing_checked(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g),
+                        ls[2] + lsn[2]);
+            }
         }
         ++used;
     }
@@ -365,10 +461,45 @@ static forcestab_real forcestab_cooperating_crossing_first_level(const forcestab
     const forcestab_real w = tau > FORCESTAB_R(0.0) ? forcestab_cooperating_crossing_PI / tau : FORCESTAB_R(1.0);
     forcestab_cooperating_crossing_axis(d, nd, w, dv);
     forcestab_cooperating_crossing_axis(n, nn, w, nv);
-    const forcestab_real level = (!FORCESTAB_IS_ZERO(nv[0]) || !FORCESTAB_IS_ZERO(nv[1]))
-            ? forcestab_cooperating_crossing_power(w, m) * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1])
-            / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1]) : FORCESTAB_INF;
+    const forcestab_real an = FORCESTAB_HYPOT(nv[0], nv[1]);
+    const forcestab_real level = an > FORCESTAB_R(0.0) ? forcestab_cooperating_crossing_power(w, m)
+            * FORCESTAB_HYPOT(dv[0], dv[1]) / an : FORCESTAB_INF;
     return (level > FORCESTAB_R(0.0) && level < FORCESTAB_INF) ? level : FORCESTAB_R(1.0);
+}
+
+/* At tau = 0: bounds = (lo, hi) holding every omega > 0 at which i^m (D~ + R~)(i omega) conj N(i omega) is real
+   (Fujiwara's bounds on the roots of its imaginary part; lo > hi if none). Returns 0 where that part vanishes. */
+static int forcestab_cooperating_crossing_still_bounds(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
+        const forcestab_real *n, int nn, int m, forcestab_real *bounds)
+{
+    forcestab_real c[2 * 6];
+    const int nw = nd > nr ? nd : nr, size = nw + nn - 1;
+    for (int i = 0; i < size; ++i) c[i] = FORCESTAB_R(0.0);
+    for (int k = 0; k < nw; ++k) {
+        const forcestab_real wk = (k < nd ? d[k] : FORCESTAB_R(0.0)) + (k < nr ? r[k] : FORCESTAB_R(0.0));
+        for (int j = 0; j < nn; ++j) {
+            const int turn = (m + k - j + 4 * nn) % 4;
+            if (turn == 1) c[k + j] += wk * n[j];
+            if (turn == 3) c[k + j] -= wk * n[j];
+        }
+    }
+    const int top = forcestab_cooperating_crossing_degree(c, size);
+    if (top < 0) return 0;
+    int low = 0;
+    while (FORCESTAB_IS_ZERO(c[low])) ++low;
+    forcestab_real hi = FORCESTAB_R(0.0), lo = FORCESTAB_R(0.0);
+    for (int i = low; i < top; ++i) hi = FORCESTAB_FMAX(hi, FORCESTAB_POW(FORCESTAB_FABS(c[i] / c[top]),
+            FORCESTAB_R(1.0) / (forcestab_real)(top - i)));
+    for (int i = low + 1; i <= top; ++i) lo = FORCESTAB_FMAX(lo,
+            FORCESTAB_POW(FORCESTAB_FABS(c[i] / c[low]), FORCESTAB_R(1.0) / (forcestab_real)(i - low)));
+    if (low < top) {
+        bounds[0] = FORCESTAB_R(0.5) / lo;
+        bounds[1] = FORCESTAB_R(2.0) * hi;
+    } else {
+        bounds[0] = FORCESTAB_R(1.0);
+        bounds[1] = FORCESTAB_R(0.0);
+    }
+    return 1;
 }
 
 /* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
@@ -377,8 +508,12 @@ static int forcestab_cooperating_crossing_nearest_gains(const forcestab_real *d,
         int nr, const forcestab_real *n, int nn, int m, const forcestab_real *p, int np, const forcestab_real *rho,
         int nrho, const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *out)
 {
-    forcestab_real best[4] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0),
-            (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0)};
+    forcestab_real best[6] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0),
+            (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0), FORCESTAB_INF, FORCESTAB_INF};
+    if (!(tau >= FORCESTAB_R(0.0) && tau < FORCESTAB_INF && forcestab_cooperating_crossing_finite(d, nd)
+            && forcestab_cooperating_crossing_finite(r, nr) && forcestab_cooperating_crossing_finite(n, nn)
+            && forcestab_cooperating_crossing_finite(p, np) && forcestab_cooperating_crossing_finite(rho, nrho)
+            && forcestab_cooperating_crossing_finite(q, nq))) return 1;
     const forcestab_real w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_R(0.0));
     if (m == 0 && !FORCESTAB_IS_ZERO(n[0]) && !FORCESTAB_IS_ZERO(w0)) {
         const forcestab_real g0 = -w0 / n[0];
@@ -388,7 +523,13 @@ static int forcestab_cooperating_crossing_nearest_gains(const forcestab_real *d,
     forcestab_real level = forcestab_cooperating_crossing_first_level(d, nd, n, nn, m, tau);
     forcestab_real lo = -FORCESTAB_R(1.0), hi = -FORCESTAB_R(1.0);
     long used = 0;
-    for (int e = 0; e < forcestab_cooperating_crossing_EXPANSIONS; ++e) {
+    if (FORCESTAB_IS_ZERO(tau)) {
+        forcestab_real bounds[2];
+        if (real || !forcestab_cooperating_crossing_still_bounds(d, nd, r, nr, n, nn, m, bounds)) return 1;
+        if (bounds[0] <= bounds[1] && forcestab_cooperating_crossing_scan(d, nd, r, nr, n, nn, m, tau, bounds[0],
+                bounds[1], best, 0) < 0) return 1;
+    }
+    for (int e = 0; e < (tau > FORCESTAB_R(0.0) ? forcestab_cooperating_crossing_EXPANSIONS : 0); ++e) {
         forcestab_real a, b;
         if (forcestab_cooperating_crossing_window(p, np, q, nq, rho, nrho, level, &a, &b)) {
             forcestab_real pieces[4];
@@ -415,6 +556,8 @@ static int forcestab_cooperating_crossing_nearest_gains(const forcestab_real *d,
         if (!(level < FORCESTAB_INF)) return 1;
     }
     if (tau > FORCESTAB_R(0.0) && !(best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)) return 1;
+    if (((sides & 1) && best[4] < FORCESTAB_INF && best[4] <= best[0])
+            || ((sides & 2) && best[5] < FORCESTAB_INF && best[5] <= best[2])) return 1;
     if (!(sides & 1)) best[0] = best[1] = FORCESTAB_NAN;
     if (!(sides & 2)) best[2] = best[3] = FORCESTAB_NAN;
     out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
@@ -434,14 +577,51 @@ static forcestab_real forcestab_cooperating_crossing_derivative(const forcestab_
     return s;
 }
 
-/* The root of the level-th derivative of c on [a, b] (monotone, value fa at a, sign change), to adjacent doubles. */
-static forcestab_real forcestab_cooperating_crossing_bisect_monotone(const forcestab_real *c, int m, int level,
-        forcestab_real a, forcestab_real fa, forcestab_real b)
+/* The direct last level of a root isolation: sign (|D(i omega)| - |g| |N(i omega)|) at x = omega^2, from D and N
+   themselves (no expanded |D|^2, whose coefficients cancel near a resonance of D). */
+typedef struct forcestab_cooperating_crossing_direct {
+    const forcestab_real *d;
+    int nd;
+    const forcestab_real *n;
+    int nn;
+    forcestab_real g;
+    forcestab_real sign;
+} forcestab_cooperating_crossing_direct;
+
+/* The level-th derivative of c at x; at level 0 the direct value where direct is not NULL. */
+static forcestab_real forcestab_cooperating_crossing_value(const forcestab_real *c, int m, int level, forcestab_real x,
+        const forcestab_cooperating_crossing_direct *direct)
 {
-    for (int it = 0; it < forcestab_cooperating_crossing_ITERATIONS; ++it) {
-        const forcestab_real mid = a + FORCESTAB_R(0.5) * (b - a);
+    if (level == 0 && direct != 0) {
+        forcestab_real dv[4], nv[4];
+        const forcestab_real w = FORCESTAB_SQRT(x);
+        forcestab_cooperating_crossing_axis(direct->d, direct->nd, w, dv);
+        forcestab_cooperating_crossing_axis(direct->n, direct->nn, w, nv);
+        return direct->sign * (FORCESTAB_HYPOT(dv[0], dv[1])
+                - FORCESTAB_FABS(direct->g) * FORCESTAB_HYPOT(nv[0], nv[1]));
+    }
+    return forcestab_cooperating_crossing_derivative(c, m, level, x);
+}
+
+/* The root of value() on [a, b] (monotone, value fa at a, sign change), to adjacent numbers: geometric halving
+   while b > 2a (from TINY where a = 0), arithmetic then. */
+static forcestab_real forcestab_cooperating_crossing_bisect_monotone(const forcestab_real *c, int m, int level,
+        forcestab_real a, forcestab_real fa, forcestab_real b, const forcestab_cooperating_crossing_direct *direct)
+{
+    if (FORCESTAB_IS_ZERO(a)) {
+        if (!(b > FORCESTAB_R(2.0) * forcestab_cooperating_crossing_TINY)) return FORCESTAB_R(0.5) * b;
+        const forcestab_real ft = forcestab_cooperating_crossing_value(c, m, level, forcestab_cooperating_crossing_TINY,
+                direct);
+        if (FORCESTAB_IS_ZERO(ft) || (ft > FORCESTAB_R(0.0))
+                != (fa > FORCESTAB_R(0.0))) return forcestab_cooperating_crossing_TINY;
+        a = forcestab_cooperating_crossing_TINY;
+        fa = ft;
+    }
+    for (int it = 0; it < forcestab_cooperating_crossing_BISECTIONS; ++it) {
+        const forcestab_real mid = b > FORCESTAB_R(2.0) * a ? FORCESTAB_SQRT(a) * FORCESTAB_SQRT(b)
+                : a + FORCESTAB_R(0.5) * (b - a);
         if (!(a < mid && mid < b)) break;
-        const forcestab_real fm = forcestab_cooperating_crossing_derivative(c, m, level, mid);
+        const forcestab_real fm = forcestab_cooperating_crossing_value(c, m, level, mid, direct);
         if (FORCESTAB_IS_ZERO(fm)) return mid;
         if ((fm > FORCESTAB_R(0.0)) == (fa > FORCESTAB_R(0.0))) {
             a = mid;
@@ -454,16 +634,22 @@ static forcestab_real forcestab_cooperating_crossing_bisect_monotone(const force
 }
 
 /* The positive roots of r (ascending coefficients), increasing, into roots: each between consecutive roots of
-   its derivative, from the linear derivative up (level 0 writes roots itself: buffers alternate, no copies). */
-static int forcestab_cooperating_crossing_positive_roots(const forcestab_real *r, int len, forcestab_real *roots)
+   its derivative, from the linear derivative up (level 0 writes roots itself: buffers alternate, no copies), the
+   last level direct (d, n, g) where d is not NULL. Returns the count, -1 where a value could overflow. */
+static int forcestab_cooperating_crossing_positive_roots(const forcestab_real *r, int len, forcestab_real *roots,
+        const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real g)
 {
     const int m = forcestab_cooperating_crossing_degree(r, len);
     if (m < 1) return 0;
     forcestab_real top[6], other[6];
     const forcestab_real sign = r[m] > FORCESTAB_R(0.0) ? FORCESTAB_R(1.0) : -FORCESTAB_R(1.0);
     for (int i = 0; i <= m; ++i) top[i] = sign * r[i];
+    const forcestab_cooperating_crossing_direct direct = {d, nd, n, nn, g, sign};
+    const forcestab_cooperating_crossing_direct *use = d != 0 ? &direct : 0;
     const forcestab_real hi = forcestab_cooperating_crossing_root_bound(top, m, 0);
     if (hi <= FORCESTAB_R(0.0)) return 0;
+    if (!(forcestab_cooperating_crossing_magnitude(top, m + 1, FORCESTAB_FMAX(FORCESTAB_R(1.0), hi))
+            * forcestab_cooperating_crossing_power((forcestab_real)m, m) < FORCESTAB_INF)) return -1;
     int count = 0;
     for (int level = m - 1; level >= 0; --level) {
         const forcestab_real *previous = (level % 2) ? roots : other;
@@ -471,13 +657,14 @@ static int forcestab_cooperating_crossing_positive_roots(const forcestab_real *r
         int nfound = 0;
         for (int i = 0; i <= count; ++i) {
             const forcestab_real a = i > 0 ? previous[i - 1] : FORCESTAB_R(0.0), b = i < count ? previous[i] : hi;
-            const forcestab_real fa = forcestab_cooperating_crossing_derivative(top, m, level, a),
-                    fb = forcestab_cooperating_crossing_derivative(top, m, level, b);
+            const forcestab_real fa = forcestab_cooperating_crossing_value(top, m, level, a, use),
+                    fb = forcestab_cooperating_crossing_value(top, m, level, b, use);
+            if (!(FORCESTAB_FABS(fa) < FORCESTAB_INF && FORCESTAB_FABS(fb) < FORCESTAB_INF)) return -1;
             if (FORCESTAB_IS_ZERO(fa) && a > FORCESTAB_R(0.0)) {
                 found[nfound++] = a;
             } else if (!FORCESTAB_IS_ZERO(fa) && !FORCESTAB_IS_ZERO(fb)
                     && (fa > FORCESTAB_R(0.0)) != (fb > FORCESTAB_R(0.0))) {
-                found[nfound++] = forcestab_cooperating_crossing_bisect_monotone(top, m, level, a, fa, b);
+                found[nfound++] = forcestab_cooperating_crossing_bisect_monotone(top, m, level, a, fa, b, use);
             }
         }
         count = nfound;
@@ -550,7 +737,8 @@ static int forcestab_cooperating_crossing_lower_stable(const forcestab_real *d, 
     }
     const int ne = np - m;
     for (int i = 0; i < ne; ++i) e[i] = p[i + m] - (i + m < nrho ? rho[i + m] : FORCESTAB_R(0.0));
-    const int found = forcestab_cooperating_crossing_positive_roots(e, ne, roots);
+    const int found = forcestab_cooperating_crossing_positive_roots(e, ne, roots, d, nd, r, nr, FORCESTAB_R(1.0));
+    if (found < 0) return -1;
     const int de = forcestab_cooperating_crossing_degree(e, ne);
     for (int i = 0; i < found; ++i) {
         forcestab_real wt[2];

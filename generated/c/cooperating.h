@@ -1125,8 +1125,16 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
  * @param[out] omega_exact dimensionless frequency omega of the critical root i omega (0 if none) [1]
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_EUNDECIDED if the search needed more than 262144 evaluations
- *         (it refuses rather than guesses);
+ *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
+ *         machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d log g/d
+ *         omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega |D|)/|W| and
+ *         kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N, large at a sharp
+ *         resonance of D where Im D cancels, u the phase that fixes the crossing), for any crossing
+ *         that could be the nearest; a scaled input or coefficient that is not finite; more than
+ *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
+ *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
+ *         where a side has none);
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -1163,8 +1171,16 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
  * @param[out] omega_star angular frequency of the critical vibration (0 if none) [rad/s]
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_EUNDECIDED if the search needed more than 262144 evaluations
- *         (it refuses rather than guesses);
+ *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
+ *         machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d log g/d
+ *         omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega |D|)/|W| and
+ *         kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N, large at a sharp
+ *         resonance of D where Im D cancels, u the phase that fixes the crossing), for any crossing
+ *         that could be the nearest; a scaled input or coefficient that is not finite; more than
+ *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
+ *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
+ *         where a side has none);
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */

@@ -661,8 +661,16 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  * @param[out] omega_exact dimensionless frequency omega of the critical root i omega (0 if none) [1]
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_EUNDECIDED if the search needed more than 262144 evaluations
- *         (it refuses rather than guesses);
+ *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
+ *         machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d log g/d
+ *         omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega |D|)/|W| and
+ *         kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N, large at a sharp
+ *         resonance of D where Im D cancels, u the phase that fixes the crossing), for any crossing
+ *         that could be the nearest; a scaled input or coefficient that is not finite; more than
+ *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
+ *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
+ *         where a side has none);
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -700,8 +708,16 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
  * Requires Mp > Mn (d2 > 0) (status 13 otherwise).
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
  *         NaN, infinite or outside its domain, with NaN in every output;
- *         FORCESTAB_EUNDECIDED if the search needed more than 262144 evaluations
- *         (it refuses rather than guesses);
+ *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
+ *         machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d log g/d
+ *         omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega |D|)/|W| and
+ *         kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N, large at a sharp
+ *         resonance of D where Im D cancels, u the phase that fixes the crossing), for any crossing
+ *         that could be the nearest; a scaled input or coefficient that is not finite; more than
+ *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
+ *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
+ *         where a side has none);
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -730,8 +746,14 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (NaN outputs);
- *         FORCESTAB_EUNDECIDED if the search needed more than 262144 evaluations
- *         (it refuses rather than guesses);
+ *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
+ *         machine epsilon of the scalar type), K its relative condition (K = (kD + kN) (1/theta +
+ *         |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)| and kN likewise the
+ *         cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the slope that fixes the
+ *         crossing frequency), for any crossing that could be the first; a scaled input or coefficient
+ *         that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could overflow on
+ *         the bracket of its roots;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -767,8 +789,14 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (NaN outputs);
- *         FORCESTAB_EUNDECIDED if the search needed more than 262144 evaluations
- *         (it refuses rather than guesses);
+ *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
+ *         machine epsilon of the scalar type), K its relative condition (K = (kD + kN) (1/theta +
+ *         |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)| and kN likewise the
+ *         cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the slope that fixes the
+ *         crossing frequency), for any crossing that could be the first; a scaled input or coefficient
+ *         that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could overflow on
+ *         the bracket of its roots;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */

@@ -88,6 +88,42 @@
 #define forcestab_two_dof_delay_crossing_RESOLUTION FORCESTAB_R(5.684341886080802e-14)
 #endif
 #define forcestab_two_dof_delay_crossing_PI FORCESTAB_R(3.14159265358979323846)
+#define forcestab_two_dof_delay_crossing_BISECTIONS 128
+#define forcestab_two_dof_delay_crossing_CONDITION FORCESTAB_R(4.0)
+/* The checked accurate domain: a result whose error bound CONDITION eps K (K its relative condition, eps the
+   machine epsilon) exceeds ACCURACY is refused; TINY: the smallest positive normal number of the scalar type. */
+#if FORCESTAB_REAL_IS_FLOAT
+#define forcestab_two_dof_delay_crossing_ACCURACY FORCESTAB_R(0.0001)
+#define forcestab_two_dof_delay_crossing_TINY FORCESTAB_R(1.17549435e-38)
+#else
+#define forcestab_two_dof_delay_crossing_ACCURACY FORCESTAB_R(1e-09)
+#define forcestab_two_dof_delay_crossing_TINY FORCESTAB_R(2.2250738585072014e-308)
+#endif
+
+/* Sum |c_k| w^k: the scale against which Horner's scheme at omega = w errs by a few machine epsilons. */
+static forcestab_real forcestab_two_dof_delay_crossing_magnitude(const forcestab_real *c, int len, forcestab_real w)
+{
+    forcestab_real s = FORCESTAB_R(0.0);
+    for (int k = len - 1; k >= 0; --k) s = s * w + FORCESTAB_FABS(c[k]);
+    return s;
+}
+
+/* w^m for a small integer m >= 0. */
+static forcestab_real forcestab_two_dof_delay_crossing_power(forcestab_real w, int m)
+{
+    forcestab_real v = FORCESTAB_R(1.0);
+    for (int i = 0; i < m; ++i) v *= w;
+    return v;
+}
+
+/* Whether every coefficient is finite (an overflowed input is refused, not searched). */
+static int forcestab_two_dof_delay_crossing_finite(const forcestab_real *c, int len)
+{
+    for (int k = 0; k < len; ++k) {
+        if (!(FORCESTAB_FABS(c[k]) < FORCESTAB_INF)) return 0;
+    }
+    return 1;
+}
 
 /* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme. */
 static void forcestab_two_dof_delay_crossing_axis(const forcestab_real *c, int len, forcestab_real w, forcestab_real *v)
@@ -99,6 +135,23 @@ static void forcestab_two_dof_delay_crossing_axis(const forcestab_real *c, int l
         dre = dre1; dim = dim1; re = re1; im = im1;
     }
     v[0] = re; v[1] = im; v[2] = dre; v[3] = dim;
+}
+
+/* out = (d log|c(i w)|/d omega, d arg c(i w)/d omega, Sum |c_k| w^k / |c(i w)|), (0, 0, inf) where c(i w) = 0. */
+static void forcestab_two_dof_delay_crossing_log_slopes(const forcestab_real *c, int len, forcestab_real w,
+        forcestab_real *out)
+{
+    forcestab_real v[4];
+    forcestab_two_dof_delay_crossing_axis(c, len, w, v);
+    const forcestab_real a2 = v[0] * v[0] + v[1] * v[1];
+    if (!(a2 > FORCESTAB_R(0.0))) {
+        out[0] = out[1] = FORCESTAB_R(0.0);
+        out[2] = FORCESTAB_INF;
+        return;
+    }
+    out[0] = (v[2] * v[1] - v[3] * v[0]) / a2;
+    out[1] = (v[2] * v[0] + v[3] * v[1]) / a2;
+    out[2] = forcestab_two_dof_delay_crossing_magnitude(c, len, w) / FORCESTAB_SQRT(a2);
 }
 
 /* The index of the last nonzero coefficient (-1 for the zero polynomial). */
@@ -156,14 +209,6 @@ static int forcestab_two_dof_delay_crossing_window(const forcestab_real *p, int 
     return 1;
 }
 
-/* w^m for a small integer m >= 0. */
-static forcestab_real forcestab_two_dof_delay_crossing_power(forcestab_real w, int m)
-{
-    forcestab_real v = FORCESTAB_R(1.0);
-    for (int i = 0; i < m; ++i) v *= w;
-    return v;
-}
-
 /* At omega = w: the phase carrier i^m (D e^(i w tau) + R) conj(N) (re, im), |D e^(i w tau) + R|, |N|, the phase
    speed, |D|, |R| (D, R: the form's D and R over lambda^m). */
 static void forcestab_two_dof_delay_crossing_point(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
@@ -206,6 +251,39 @@ static void forcestab_two_dof_delay_crossing_record(forcestab_real *best, int si
     }
 }
 
+/* The relative condition of a crossing gain at omega = w in units of the machine epsilon (derive/gain_delay.py). */
+static forcestab_real forcestab_two_dof_delay_crossing_gain_condition(const forcestab_real *d, int nd,
+        const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real w)
+{
+    forcestab_real dv[4], rv[4], ls[3];
+    forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
+    forcestab_two_dof_delay_crossing_axis(r, nr, w, rv);
+    const forcestab_real c = FORCESTAB_COS(w * tau), s = FORCESTAB_SIN(w * tau);
+    const forcestab_real wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
+    const forcestab_real vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
+    const forcestab_real dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
+    const forcestab_real aw2 = wr * wr + wi * wi;
+    forcestab_two_dof_delay_crossing_log_slopes(n, nn, w, ls);
+    if (!(aw2 > FORCESTAB_R(0.0) && w > FORCESTAB_R(0.0) && ls[2] < FORCESTAB_INF)) return FORCESTAB_INF;
+    const forcestab_real kappa_w = (forcestab_two_dof_delay_crossing_magnitude(d, nd, w)
+            + forcestab_two_dof_delay_crossing_magnitude(r, nr, w)
+            + tau * w * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1])) / FORCESTAB_SQRT(aw2);
+    const forcestab_real slope = (forcestab_real)m / w + (dwi * wr - dwr * wi) / aw2 - ls[0];
+    const forcestab_real speed = (dwr * wr + dwi * wi) / aw2 - ls[1];
+    if (FORCESTAB_IS_ZERO(speed)) return FORCESTAB_INF;
+    return (kappa_w + ls[2]) * (FORCESTAB_R(1.0) + FORCESTAB_FABS(slope) / FORCESTAB_FABS(speed));
+}
+
+/* A refined crossing whose error bound CONDITION eps condition exceeds ACCURACY lowers the doubt of its side
+   (best[4 + side]) to the least gain it could truly have. */
+static void forcestab_two_dof_delay_crossing_checked(forcestab_real *best, int side, forcestab_real gain,
+        forcestab_real condition)
+{
+    const forcestab_real bound = forcestab_two_dof_delay_crossing_CONDITION * FORCESTAB_EPSILON * condition;
+    const forcestab_real low = gain * FORCESTAB_FMAX(FORCESTAB_R(0.0), FORCESTAB_R(1.0) - bound);
+    if (bound > forcestab_two_dof_delay_crossing_ACCURACY && low < best[4 + side]) best[4 + side] = low;
+}
+
 /* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
 static forcestab_real forcestab_two_dof_delay_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *r,
         int nr, const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real fa,
@@ -245,7 +323,8 @@ static forcestab_real forcestab_two_dof_delay_crossing_step(forcestab_real zr, f
     return FORCESTAB_FMAX(turn / FORCESTAB_FABS(speed), hmin);
 }
 
-/* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); -1 past the budget. */
+/* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); a cell unresolved at RESOLUTION
+   lowers the doubt best[4 + side] to its lower bound of |g|; -1 past the budget. */
 static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
         const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real b,
         forcestab_real *best, long used)
@@ -253,6 +332,8 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int n
     forcestab_real buffers[2][7];
     forcestab_real *v = buffers[0], *v2 = buffers[1];
     const int affine = forcestab_two_dof_delay_crossing_degree(r, nr) >= 0;
+    if (tau * forcestab_two_dof_delay_crossing_RESOLUTION * FORCESTAB_FMAX(a,
+            forcestab_two_dof_delay_crossing_RESOLUTION * b) > forcestab_two_dof_delay_crossing_PHASE) return -1;
     forcestab_real w = a;
     forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
     forcestab_real h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4],
@@ -286,14 +367,17 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int n
                 continue;
             }
             if (lw <= FORCESTAB_R(0.0) || ln <= FORCESTAB_R(0.0)) return -1;
-            forcestab_two_dof_delay_crossing_record(best, 0, glb, w);
-            forcestab_two_dof_delay_crossing_record(best, 1, glb, w);
+            best[4] = FORCESTAB_FMIN(best[4], glb);
+            best[5] = FORCESTAB_FMIN(best[5], glb);
         } else {
             const int side = v[0] < FORCESTAB_R(0.0) ? 1 : 0;
             forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, x, v2);
             if (FORCESTAB_IS_ZERO(v2[1])) {
                 forcestab_two_dof_delay_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0,
                         forcestab_two_dof_delay_crossing_power(x, m) * v2[2] / v2[3], x);
+                forcestab_two_dof_delay_crossing_checked(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0,
+                        forcestab_two_dof_delay_crossing_power(x, m) * v2[2] / v2[3],
+                        forcestab_two_dof_delay_crossing_gain_condition(d, nd, r, nr, n, nn, m, tau, x));
             } else if (!FORCESTAB_IS_ZERO(v[1]) && (v[1] > FORCESTAB_R(0.0)) != (v2[1] > FORCESTAB_R(0.0))) {
                 if (glb < best[2 * side]) {
                     forcestab_real vc[7];
@@ -302,6 +386,9 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int n
                     forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, c, vc);
                     forcestab_two_dof_delay_crossing_record(best, side,
                             forcestab_two_dof_delay_crossing_power(c, m) * vc[2] / vc[3], c);
+                    forcestab_two_dof_delay_crossing_checked(best, side,
+                            forcestab_two_dof_delay_crossing_power(c, m) * vc[2] / vc[3],
+                            forcestab_two_dof_delay_crossing_gain_condition(d, nd, r, nr, n, nn, m, tau, c));
                 }
             } else if (!FORCESTAB_IS_ZERO(v[1]) && glb < best[2 * side]) {
                 const forcestab_real u = FORCESTAB_ATAN2(v[1], v[0]);
@@ -316,7 +403,7 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int n
                         h *= FORCESTAB_R(0.5);
                         continue;
                     }
-                    forcestab_two_dof_delay_crossing_record(best, side, glb, w);
+                    best[4 + side] = FORCESTAB_FMIN(best[4 + side], glb);
                 }
             }
             forcestab_real *spare = v;
@@ -333,16 +420,20 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int n
     return used;
 }
 
-/* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2. */
+/* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2 (an integer counter). */
 static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn,
         forcestab_real tau, forcestab_real a, forcestab_real b, forcestab_real *best, long used)
 {
     const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0),
             FORCESTAB_CEIL(a * tau / forcestab_two_dof_delay_crossing_PI)),
             k1 = FORCESTAB_CEIL(b * tau / forcestab_two_dof_delay_crossing_PI) - FORCESTAB_R(1.0);
-    if (k1 - k0 + (forcestab_real)used > (forcestab_real)forcestab_two_dof_delay_crossing_CELLS) return -1;
-    for (forcestab_real k = k0; k <= k1; k += FORCESTAB_R(1.0)) {
-        forcestab_real dv[4], nv[4];
+    if (!(tau > FORCESTAB_R(0.0) && k1 - k0 + (forcestab_real)used
+            <= (forcestab_real)forcestab_two_dof_delay_crossing_CELLS
+            && k1 < FORCESTAB_R(1.0) / FORCESTAB_EPSILON)) return -1;
+    const long count = k1 < k0 ? 0L : (long)(k1 - k0) + 1L;
+    for (long i = 0; i < count; ++i) {
+        forcestab_real dv[4], nv[4], ls[3], lsn[3];
+        const forcestab_real k = k0 + (forcestab_real)i;
         const forcestab_real w = k * forcestab_two_dof_delay_crossing_PI / tau;
         forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
         forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
@@ -350,8 +441,13 @@ static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_real *d, 
         if (den > FORCESTAB_R(0.0)) {
             forcestab_real g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
             if (FORCESTAB_FMOD(k, FORCESTAB_R(2.0)) < FORCESTAB_R(0.5)) g = -g;
-            if (!FORCESTAB_IS_ZERO(g)) forcestab_two_dof_delay_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0,
-                    FORCESTAB_FABS(g), w);
+            if (!FORCESTAB_IS_ZERO(g)) {
+                forcestab_two_dof_delay_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g), w);
+                forcestab_two_dof_delay_crossing_log_slopes(d, nd, w, ls);
+                forcestab_two_dof_delay_crossing_log_slopes(n, nn, w, lsn);
+                forcestab_two_dof_delay_crossing_checked(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g),
+                        ls[2] + lsn[2]);
+            }
         }
         ++used;
     }
@@ -366,10 +462,45 @@ static forcestab_real forcestab_two_dof_delay_crossing_first_level(const forcest
     const forcestab_real w = tau > FORCESTAB_R(0.0) ? forcestab_two_dof_delay_crossing_PI / tau : FORCESTAB_R(1.0);
     forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
     forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
-    const forcestab_real level = (!FORCESTAB_IS_ZERO(nv[0]) || !FORCESTAB_IS_ZERO(nv[1]))
-            ? forcestab_two_dof_delay_crossing_power(w, m) * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1])
-            / FORCESTAB_SQRT(nv[0] * nv[0] + nv[1] * nv[1]) : FORCESTAB_INF;
+    const forcestab_real an = FORCESTAB_HYPOT(nv[0], nv[1]);
+    const forcestab_real level = an > FORCESTAB_R(0.0) ? forcestab_two_dof_delay_crossing_power(w, m)
+            * FORCESTAB_HYPOT(dv[0], dv[1]) / an : FORCESTAB_INF;
     return (level > FORCESTAB_R(0.0) && level < FORCESTAB_INF) ? level : FORCESTAB_R(1.0);
+}
+
+/* At tau = 0: bounds = (lo, hi) holding every omega > 0 at which i^m (D~ + R~)(i omega) conj N(i omega) is real
+   (Fujiwara's bounds on the roots of its imaginary part; lo > hi if none). Returns 0 where that part vanishes. */
+static int forcestab_two_dof_delay_crossing_still_bounds(const forcestab_real *d, int nd, const forcestab_real *r,
+        int nr, const forcestab_real *n, int nn, int m, forcestab_real *bounds)
+{
+    forcestab_real c[2 * 6];
+    const int nw = nd > nr ? nd : nr, size = nw + nn - 1;
+    for (int i = 0; i < size; ++i) c[i] = FORCESTAB_R(0.0);
+    for (int k = 0; k < nw; ++k) {
+        const forcestab_real wk = (k < nd ? d[k] : FORCESTAB_R(0.0)) + (k < nr ? r[k] : FORCESTAB_R(0.0));
+        for (int j = 0; j < nn; ++j) {
+            const int turn = (m + k - j + 4 * nn) % 4;
+            if (turn == 1) c[k + j] += wk * n[j];
+            if (turn == 3) c[k + j] -= wk * n[j];
+        }
+    }
+    const int top = forcestab_two_dof_delay_crossing_degree(c, size);
+    if (top < 0) return 0;
+    int low = 0;
+    while (FORCESTAB_IS_ZERO(c[low])) ++low;
+    forcestab_real hi = FORCESTAB_R(0.0), lo = FORCESTAB_R(0.0);
+    for (int i = low; i < top; ++i) hi = FORCESTAB_FMAX(hi, FORCESTAB_POW(FORCESTAB_FABS(c[i] / c[top]),
+            FORCESTAB_R(1.0) / (forcestab_real)(top - i)));
+    for (int i = low + 1; i <= top; ++i) lo = FORCESTAB_FMAX(lo,
+            FORCESTAB_POW(FORCESTAB_FABS(c[i] / c[low]), FORCESTAB_R(1.0) / (forcestab_real)(i - low)));
+    if (low < top) {
+        bounds[0] = FORCESTAB_R(0.5) / lo;
+        bounds[1] = FORCESTAB_R(2.0) * hi;
+    } else {
+        bounds[0] = FORCESTAB_R(1.0);
+        bounds[1] = FORCESTAB_R(0.0);
+    }
+    return 1;
 }
 
 /* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
@@ -378,8 +509,12 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_real *
         int nr, const forcestab_real *n, int nn, int m, const forcestab_real *p, int np, const forcestab_real *rho,
         int nrho, const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *out)
 {
-    forcestab_real best[4] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0),
-            (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0)};
+    forcestab_real best[6] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0),
+            (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0), FORCESTAB_INF, FORCESTAB_INF};
+    if (!(tau >= FORCESTAB_R(0.0) && tau < FORCESTAB_INF && forcestab_two_dof_delay_crossing_finite(d, nd)
+            && forcestab_two_dof_delay_crossing_finite(r, nr) && forcestab_two_dof_delay_crossing_finite(n, nn)
+            && forcestab_two_dof_delay_crossing_finite(p, np) && forcestab_two_dof_delay_crossing_finite(rho, nrho)
+            && forcestab_two_dof_delay_crossing_finite(q, nq))) return 1;
     const forcestab_real w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_R(0.0));
     if (m == 0 && !FORCESTAB_IS_ZERO(n[0]) && !FORCESTAB_IS_ZERO(w0)) {
         const forcestab_real g0 = -w0 / n[0];
@@ -389,7 +524,13 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_real *
     forcestab_real level = forcestab_two_dof_delay_crossing_first_level(d, nd, n, nn, m, tau);
     forcestab_real lo = -FORCESTAB_R(1.0), hi = -FORCESTAB_R(1.0);
     long used = 0;
-    for (int e = 0; e < forcestab_two_dof_delay_crossing_EXPANSIONS; ++e) {
+    if (FORCESTAB_IS_ZERO(tau)) {
+        forcestab_real bounds[2];
+        if (real || !forcestab_two_dof_delay_crossing_still_bounds(d, nd, r, nr, n, nn, m, bounds)) return 1;
+        if (bounds[0] <= bounds[1] && forcestab_two_dof_delay_crossing_scan(d, nd, r, nr, n, nn, m, tau, bounds[0],
+                bounds[1], best, 0) < 0) return 1;
+    }
+    for (int e = 0; e < (tau > FORCESTAB_R(0.0) ? forcestab_two_dof_delay_crossing_EXPANSIONS : 0); ++e) {
         forcestab_real a, b;
         if (forcestab_two_dof_delay_crossing_window(p, np, q, nq, rho, nrho, level, &a, &b)) {
             forcestab_real pieces[4];
@@ -416,6 +557,8 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_real *
         if (!(level < FORCESTAB_INF)) return 1;
     }
     if (tau > FORCESTAB_R(0.0) && !(best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)) return 1;
+    if (((sides & 1) && best[4] < FORCESTAB_INF && best[4] <= best[0])
+            || ((sides & 2) && best[5] < FORCESTAB_INF && best[5] <= best[2])) return 1;
     if (!(sides & 1)) best[0] = best[1] = FORCESTAB_NAN;
     if (!(sides & 2)) best[2] = best[3] = FORCESTAB_NAN;
     out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];

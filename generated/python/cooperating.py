@@ -195,6 +195,8 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
     by the cells of the module docstring. Returns the evaluations used so far, −1
     once more than CELLS."""
     affine = _degree(r) >= 0
+    if tau * _RESOLUTION * max(a, _RESOLUTION * b) > _PHASE:
+        return -1
     w = a
     zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
     h = _step(zr, zi, speed, _RESOLUTION * max(w, _RESOLUTION * b))
@@ -222,18 +224,22 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
                 continue
             if lw <= 0.0 or ln <= 0.0:
                 return -1
-            _record(best, found, 0, glb, w)
-            _record(best, found, 1, glb, w)
+            _unresolved(best, found, 0, glb, w)
+            _unresolved(best, found, 1, glb, w)
         else:
             side = 1 if zr < 0.0 else 0
             zr2, zi2, aw2, an2, speed2, ad2, ar2 = _point(d, r, n, m, tau, x)
             if zi2 == 0.0:
                 _record(best, found, 1 if zr2 < 0.0 else 0, x**m * aw2 / an2, x)
+                if found is None:
+                    _checked(best, 1 if zr2 < 0.0 else 0, x**m * aw2 / an2, _gain_condition(d, r, n, m, tau, x))
             elif zi != 0.0 and (zi > 0.0) != (zi2 > 0.0):
                 if glb < best[2 * side]:
                     c = _refine(d, r, n, m, tau, w, zi / (aw * an), x, zi2 / (aw2 * an2))
                     _, _, awc, anc, _, _, _ = _point(d, r, n, m, tau, c)
                     _record(best, found, side, c**m * awc / anc, c)
+                    if found is None:
+                        _checked(best, side, c**m * awc / anc, _gain_condition(d, r, n, m, tau, c))
             elif zi != 0.0 and glb < best[2 * side]:
                 u = math.atan2(zi, zr)
                 turn = math.atan2(zi2, zr2) - u
@@ -243,7 +249,7 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
                     if h > hmin:
                         h *= 0.5
                         continue
-                    _record(best, found, side, glb, w)
+                    _unresolved(best, found, side, glb, w)
             zr, zi, aw, an, speed, ad, ar = zr2, zi2, aw2, an2, speed2, ad2, ar2
             w = x
             h = _step(zr, zi, speed, hmin)
@@ -257,10 +263,10 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
 def _scan_real(d, n, tau, a, b, best, used, found):
     """The real case: the crossings ω = kπ/τ in [a, b) with g = −(−1)^k D N̄/|N|²."""
     k0, k1 = max(1.0, math.ceil(a * tau / math.pi)), math.ceil(b * tau / math.pi) - 1.0
-    if k1 - k0 + used > _CELLS:
+    if not (tau > 0.0 and k1 - k0 + used <= _CELLS and k1 < 2.0**52):
         return -1
-    k = k0
-    while k <= k1:
+    for i in range(max(int(k1 - k0) + 1, 0)):
+        k = k0 + i
         w = k * math.pi / tau
         dr, di, _, _ = _axis(d, w)
         nr, ni, _, _ = _axis(n, w)
@@ -270,8 +276,9 @@ def _scan_real(d, n, tau, a, b, best, used, found):
             g = g if k % 2.0 == 1.0 else -g
             if g != 0.0:
                 _record(best, found, 1 if g > 0.0 else 0, abs(g), w)
+                if found is None:
+                    _checked(best, 1 if g > 0.0 else 0, abs(g), _log_slopes(d, w)[2] + _log_slopes(n, w)[2])
         used += 1
-        k += 1.0
     return used
 
 
@@ -281,21 +288,27 @@ def _first_level(d, n, m, tau):
     w = math.pi / tau if tau > 0.0 else 1.0
     dr, di, _, _ = _axis(d, w)
     nr, ni, _, _ = _axis(n, w)
-    level = w**m * math.sqrt(dr * dr + di * di) / math.sqrt(nr * nr + ni * ni) if nr != 0.0 or ni != 0.0 else math.inf
+    an = math.hypot(nr, ni)
+    level = w**m * math.hypot(dr, di) / an if an > 0.0 else math.inf
     return level if 0.0 < level < math.inf else 1.0
 
 
 def _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides):
     """(g-, ω-, g+, ω+, status): the largest negative and the smallest positive gain at
     which Q has a root on the imaginary axis at the delay tau >= 0 (the static
-    crossing included, with ω = 0), ∓inf with ω = 0 where there is none within the
-    last window (only at tau = 0: for tau > 0 both exist, and status LIMIT says that the
-    search did not reach them, or that a cell could not be resolved at RESOLUTION).
+    crossing included, with ω = 0), ∓inf with ω = 0 where there is none (only at tau = 0,
+    where every crossing is a real point of D + R + g N, all within :func:`_still_bounds`,
+    scanned once; for tau > 0 both exist). Status LIMIT where the search did not reach them,
+    a cell could not be resolved at RESOLUTION, an input is not finite, or a crossing that
+    could be the nearest is ill-conditioned beyond the checked accurate domain (:data:`CONDITION`).
     d, r: the coefficients of D̃, R̃ (D, R over λ^m; r empty or zero for R = 0), n those of N;
     p, rho, q those of |D(iω)|², |R(iω)|², |N(iω)|² in ω² (of D and R themselves).
     ``real``: D(iω) conj(N(iω)) is real for every ω (the real case, R = 0). ``sides``: 1 for
     g- only, 2 for g+ only, 3 for both; a side not asked for is NaN."""
-    best = [math.inf if sides & 1 else 0.0, 0.0, math.inf if sides & 2 else 0.0, 0.0]
+    best = [math.inf if sides & 1 else 0.0, 0.0, math.inf if sides & 2 else 0.0, 0.0, math.inf, math.inf]
+    if not (0.0 <= tau < math.inf and _finite(d) and _finite(r) and _finite(n) and _finite(p) and _finite(rho)
+            and _finite(q)):
+        return math.nan, math.nan, math.nan, math.nan, _LIMIT
     w0 = d[0] + (r[0] if r else 0.0)
     if m == 0 and n[0] != 0.0 and w0 != 0.0:
         g0 = -w0 / n[0]
@@ -303,7 +316,13 @@ def _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides):
     level = _first_level(d, n, m, tau)
     lo = hi = -1.0
     used = 0
-    for _ in range(_EXPANSIONS):
+    if tau == 0.0:
+        bounds = None if real else _still_bounds(d, r, n, m)
+        if bounds is None:
+            return math.nan, math.nan, math.nan, math.nan, _LIMIT
+        if bounds[0] <= bounds[1] and _scan(d, r, n, m, 0.0, bounds[0], bounds[1], best, 0, None) < 0:
+            return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    for _ in range(_EXPANSIONS if tau > 0.0 else 0):
         window = _window(p, q, level, rho)
         if window is not None:
             a, b = window
@@ -328,6 +347,9 @@ def _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides):
             return math.nan, math.nan, math.nan, math.nan, _LIMIT
     if tau > 0.0 and not (best[0] < math.inf and best[2] < math.inf):
         return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    if (sides & 1 and best[4] < math.inf and best[4] <= best[0]) or (sides & 2 and best[5] < math.inf
+                                                                       and best[5] <= best[2]):
+        return math.nan, math.nan, math.nan, math.nan, _LIMIT
     if not sides & 1:
         best[0] = best[1] = math.nan
     if not sides & 2:
@@ -346,14 +368,22 @@ def _derivative(c, m, level, x):
     return s
 
 
-def _bisect_monotone(c, m, level, a, fa, b):
-    """The root of the level-th derivative of c on [a, b], where it is monotone and
-    changes sign (value fa at a), to adjacent doubles."""
-    for _ in range(_ITERATIONS):
-        mid = a + 0.5 * (b - a)
+def _bisect_monotone(c, m, level, a, fa, b, direct):
+    """The root of :func:`_value` on [a, b], where it is monotone and changes sign (value fa at
+    a), to adjacent doubles: halving geometrically while b > 2a (from TINY where a = 0, so that
+    a root far below b is found to full precision), arithmetically then."""
+    if a == 0.0:
+        if not b > 2.0 * _TINY:
+            return 0.5 * b
+        ft = _value(c, m, level, _TINY, direct)
+        if ft == 0.0 or (ft > 0.0) != (fa > 0.0):
+            return _TINY
+        a, fa = _TINY, ft
+    for _ in range(_BISECTIONS):
+        mid = math.sqrt(a) * math.sqrt(b) if b > 2.0 * a else a + 0.5 * (b - a)
         if not (a < mid < b):
             break
-        fm = _derivative(c, m, level, mid)
+        fm = _value(c, m, level, mid, direct)
         if fm == 0.0:
             return mid
         if (fm > 0.0) == (fa > 0.0):
@@ -361,32 +391,157 @@ def _bisect_monotone(c, m, level, a, fa, b):
         else:
             b = mid
     return a + 0.5 * (b - a)
+_BISECTIONS = 128
+_TINY = 2.2250738585072014e-308
+_CONDITION = 4.0
+_ACCURACY = 1e-09
+_EPSILON = 2.220446049250313e-16
 
 
-def _positive_roots(r, roots):
+def _magnitude(c, w):
+    """Σ |c_k| w^k: the scale against which Horner's scheme at ω = w (and the rounding of the
+    coefficients) errs by a few machine epsilons."""
+    s = 0.0
+    for k in range(len(c) - 1, -1, -1):
+        s = s * w + abs(c[k])
+    return s
+
+
+def _finite(c):
+    """Whether every coefficient of c is finite (an overflowed input is refused, not searched)."""
+    for v in c:
+        if not math.isfinite(v):
+            return False
+    return True
+
+
+def _log_slopes(c, w):
+    """d log|c(iω)|/dω, d arg c(iω)/dω and the cancellation ratio Σ|c_k| ω^k / |c(iω)| at ω = w
+    (inf where c(iω) = 0): from d c(iω)/dω = i c′(iω)."""
+    re, im, dre, dim = _axis(c, w)
+    a2 = re * re + im * im
+    if not a2 > 0.0:
+        return 0.0, 0.0, math.inf
+    return (dre * im - dim * re) / a2, (dre * re + dim * im) / a2, _magnitude(c, w) / math.sqrt(a2)
+
+
+def _gain_condition(d, r, n, m, tau, w):
+    """The relative condition of a crossing gain at ω = w in units of the machine epsilon: the
+    cancellation ratios of D̃, R̃ (through W̃ = D̃ e^{iωτ} + R̃) and N times (1 + |d log g/dω| / |du/dω|),
+    the second term the move of the gain with the crossing frequency, which the phase u fixes
+    (a resonance of D, where Im D cancels, makes both large)."""
+    dr, di, ddr, ddi = _axis(d, w)
+    rr, ri, drr, dri = _axis(r, w)
+    c, s = math.cos(w * tau), math.sin(w * tau)
+    wr, wi = dr * c - di * s + rr, dr * s + di * c + ri
+    vr, vi = ddr + tau * dr, ddi + tau * di
+    dwr, dwi = vr * c - vi * s + drr, vr * s + vi * c + dri
+    aw2 = wr * wr + wi * wi
+    ln_slope, ln_speed, kappa_n = _log_slopes(n, w)
+    if not (aw2 > 0.0 and w > 0.0 and kappa_n < math.inf):
+        return math.inf
+    kappa_w = (_magnitude(d, w) + _magnitude(r, w) + tau * w * math.sqrt(dr * dr + di * di)) / math.sqrt(aw2)
+    slope = m / w + (dwi * wr - dwr * wi) / aw2 - ln_slope
+    speed = (dwr * wr + dwi * wi) / aw2 - ln_speed
+    if speed == 0.0:
+        return math.inf
+    return (kappa_w + kappa_n) * (1.0 + abs(slope) / abs(speed))
+
+
+def _checked(best, side, gain, condition):
+    """A refined crossing of |gain| on ``side``, relative condition ``condition``: one whose error
+    bound CONDITION ε condition exceeds ACCURACY lowers the doubt of its side (best[4 + side]) to
+    the least gain it could truly have (the search refuses if that is not above the nearest)."""
+    bound = _CONDITION * _EPSILON * condition
+    if bound > _ACCURACY and gain * max(0.0, 1.0 - bound) < best[4 + side]:
+        best[4 + side] = gain * max(0.0, 1.0 - bound)
+
+
+def _unresolved(best, found, side, glb, w):
+    """A cell not resolved at RESOLUTION, where a crossing of |g| >= glb may hide: listed as
+    a crossing of ``glb`` (``found``: conservative enumeration), else the doubt of its side
+    (best[4 + side]): the search refuses if it is not above the nearest crossing."""
+    if found is not None:
+        _record(best, found, side, glb, w)
+    elif glb < best[4 + side]:
+        best[4 + side] = glb
+
+
+def _still_bounds(d, r, n, m):
+    """At τ = 0: (lo, hi) holding every ω > 0 at which i^m W̃(iω) conj N(iω), W̃ = D̃ + R̃, is real,
+    i.e. every crossing of the polynomial D + R + g N (Fujiwara's bounds on the roots of
+    its imaginary part, a polynomial in ω; lo > hi if it has no positive root); None where
+    that part vanishes identically (every ω a crossing: not searched)."""
+    size = max(len(d), len(r)) + len(n) - 1
+    c = [0.0] * size
+    for k in range(max(len(d), len(r))):
+        wk = (d[k] if k < len(d) else 0.0) + (r[k] if k < len(r) else 0.0)
+        for j in range(len(n)):
+            turn = (m + k - j) % 4
+            if turn % 2 == 1:
+                c[k + j] += wk * n[j] if turn == 1 else -wk * n[j]
+    top = _degree(c)
+    if top < 0:
+        return None
+    low = 0
+    while c[low] == 0.0:
+        low += 1
+    hi = lo = 0.0
+    for i in range(low, top):
+        hi = max(hi, abs(c[i] / c[top]) ** (1.0 / (top - i)))
+    for i in range(low + 1, top + 1):
+        lo = max(lo, abs(c[i] / c[low]) ** (1.0 / (i - low)))
+    return (0.5 / lo, 2.0 * hi) if low < top else (1.0, 0.0)
+
+
+def _excess(d, n, g, x):
+    """|D(iω)| − |g| |N(iω)| at x = ω², by Horner's scheme on D and N themselves: the sign of
+    p(x) − g² q(x) without the expanded |D|², whose coefficients cancel near a resonance of D."""
+    w = math.sqrt(x)
+    dr, di, _, _ = _axis(d, w)
+    nr, ni, _, _ = _axis(n, w)
+    return math.hypot(dr, di) - abs(g) * math.hypot(nr, ni)
+
+
+def _value(c, m, level, x, direct):
+    """The level-th derivative of c at x; at level 0 with ``direct`` = (d, n, g, sign) the
+    sign-equal sign · :func:`_excess` instead."""
+    if level == 0 and direct is not None:
+        return direct[3] * _excess(direct[0], direct[1], direct[2], x)
+    return _derivative(c, m, level, x)
+
+
+def _positive_roots(r, roots, direct):
     """The positive roots of the polynomial r (ascending coefficients), increasing,
     appended to ``roots``: each between consecutive roots of its derivative (where it
-    is monotone), from the linear derivative up, in (0, Kioustelidis' bound]. Returns
-    the number of roots."""
+    is monotone), from the linear derivative up, in (0, Kioustelidis' bound]; the last
+    level by :func:`_excess` where ``direct`` = (d, n, g) gives r = |D|² − g² |N|² from D
+    and N. Returns the number of roots, −1 where a value could overflow on the bracket
+    (Σ |r_i| hi^i times m^m not finite) or is not finite."""
     m = _degree(r)
     if m < 1:
         return 0
     sign = 1.0 if r[m] > 0.0 else -1.0
     top = [sign * r[i] for i in range(m + 1)]
+    direct = (direct[0], direct[1], direct[2], sign) if direct is not None else None
     hi = _root_bound(top, m, False)
     if hi <= 0.0:
         return 0
+    if not (_magnitude(top, max(1.0, hi)) * float(m) ** m < math.inf):
+        return -1
     previous = []
     for level in range(m - 1, -1, -1):
         found = []
         for i in range(len(previous) + 1):
             a = previous[i - 1] if i > 0 else 0.0
             b = previous[i] if i < len(previous) else hi
-            fa, fb = _derivative(top, m, level, a), _derivative(top, m, level, b)
+            fa, fb = _value(top, m, level, a, direct), _value(top, m, level, b, direct)
+            if not (math.isfinite(fa) and math.isfinite(fb)):
+                return -1
             if fa == 0.0 and a > 0.0:
                 found.append(a)
             elif fa != 0.0 and fb != 0.0 and (fa > 0.0) != (fb > 0.0):
-                found.append(_bisect_monotone(top, m, level, a, fa, b))
+                found.append(_bisect_monotone(top, m, level, a, fa, b, direct))
         previous = found
     roots.extend(previous)
     return len(previous)
@@ -444,7 +599,8 @@ def _lower_stable(d, r, n, m, p, rho, tau):
             count += 1
     e = [p[i + m] - (rho[i + m] if i + m < len(rho) else 0.0) for i in range(len(p) - m)]
     roots = []
-    _positive_roots(e, roots)
+    if _positive_roots(e, roots, (d, r, 1.0)) < 0:
+        return -1
     for x in roots:
         slope = _derivative(e, _degree(e), 1, x)
         if slope == 0.0:
@@ -3143,7 +3299,17 @@ def sstar_exact(alpha, beta, mu, f, v, tau):
 
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain;
-            Undecided if the search needs more than 262144 evaluations.
+            
+        Undecided: outside the checked accurate domain (it refuses rather than guesses):
+            a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps
+            the machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d
+            log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega
+            |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N,
+            large at a sharp resonance of D where Im D cancels, u the phase that fixes the
+            crossing), for any crossing that could be the nearest; a scaled input or coefficient
+            that is not finite; more than 262144 evaluations. At zero delay every crossing is a real
+            point of the polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R)
+            conj N)(i omega), scanned once (+-inf where a side has none).
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -3184,7 +3350,7 @@ def sstar_exact(alpha, beta, mu, f, v, tau):
     factors_ = ((d_, r_, n_, 0, p_, rho_, q_, False), (d1_, r1_, n1_, 1, p1_, rho1_, q1_, False),)
     g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_factors(factors_, at_, 2, True)
     if status_ != _OK:
-        raise Undecided("sstar_exact: the crossing search did not resolve within 262144 evaluations")
+        raise Undecided("sstar_exact: outside the checked accurate domain (budget, overflow or conditioning)")
     return {
         "sstar_exact": g_plus_,
         "omega_exact": omega_plus_,
@@ -3224,7 +3390,17 @@ def kp_star_exact(C1, C2, rho, J, k, M0, b, kV, kF, T):
 
     Raises:
         ValueError: naming the parameter that is not a finite number in its domain;
-            Undecided if the search needs more than 262144 evaluations.
+            
+        Undecided: outside the checked accurate domain (it refuses rather than guesses):
+            a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps
+            the machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d
+            log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega
+            |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N,
+            large at a sharp resonance of D where Im D cancels, u the phase that fixes the
+            crossing), for any crossing that could be the nearest; a scaled input or coefficient
+            that is not finite; more than 262144 evaluations. At zero delay every crossing is a real
+            point of the polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R)
+            conj N)(i omega), scanned once (+-inf where a side has none).
     """
     C1 = _check("C1", C1, "positive")
     C2 = _check("C2", C2, "positive")
@@ -3303,7 +3479,7 @@ def kp_star_exact(C1, C2, rho, J, k, M0, b, kV, kF, T):
     factors_ = ((d_, r_, n_, 0, p_, rho_, q_, False), (d1_, r1_, n1_, 1, p1_, rho1_, q1_, False),)
     g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_factors(factors_, at_, 2, True)
     if status_ != _OK:
-        raise Undecided("kp_star_exact: the crossing search did not resolve within 262144 evaluations")
+        raise Undecided("kp_star_exact: outside the checked accurate domain (budget, overflow or conditioning)")
     return {
         "kp_star_exact": _div(g_plus_*k*rho, C1),
         "omega_star": _div(_sqrt(k)*omega_plus_*rho, _sqrt(J)),
