@@ -554,7 +554,7 @@ def _bisect_monotone(c, m, level, a, fa, b, direct):
     return a + 0.5 * (b - a)
 
 
-def _positive_roots(r, roots, direct):
+def _positive_roots(r, roots, direct=None):
     """The positive roots of the polynomial r (ascending coefficients), increasing,
     appended to ``roots``: each between consecutive roots of its derivative (where it
     is monotone), from the linear derivative up, in (0, Kioustelidis' bound]; the last
