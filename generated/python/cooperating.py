@@ -511,7 +511,7 @@ def _value(c, m, level, x, direct):
     return _derivative(c, m, level, x)
 
 
-def _positive_roots(r, roots, direct):
+def _positive_roots(r, roots, direct=None):
     """The positive roots of the polynomial r (ascending coefficients), increasing,
     appended to ``roots``: each between consecutive roots of its derivative (where it
     is monotone), from the linear derivative up, in (0, Kioustelidis' bound]; the last

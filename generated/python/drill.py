@@ -523,7 +523,7 @@ def _margin_condition(d, n, g, w, tau0):
     return (kd + kn) * (1.0 / theta + abs(-w * (ad - an) / theta - 1.0) / abs(s))
 
 
-def _positive_roots(r, roots, direct):
+def _positive_roots(r, roots, direct=None):
     """The positive roots of the polynomial r (ascending coefficients), increasing,
     appended to ``roots``: each between consecutive roots of its derivative (where it
     is monotone), from the linear derivative up, in (0, Kioustelidis' bound]; the last
