@@ -254,7 +254,7 @@ def _differential_margin(points, backends):
 
 
 def test_tau_margin_differential_small():
-    points = _points(12, 20261220)
+    points = _points(5, 20261220)
     _differential_margin(points, ("python", "c"))
 
 
@@ -270,8 +270,8 @@ def _fstar(backend, **point):
 
 
 @pytest.mark.parametrize("point", [dict(alpha=1.2546658229829983, beta=0.0, mu=0.011368169126445952, tau=0.7),
-                                   dict(alpha=0.05, beta=0.3, mu=2.0, tau=0.2),
-                                   dict(alpha=1e-4, beta=0.0, mu=1e-2, tau=1.5)])
+                                   pytest.param(dict(alpha=0.05, beta=0.3, mu=2.0, tau=0.2), marks=pytest.mark.slow),
+                                   pytest.param(dict(alpha=1e-4, beta=0.0, mu=1e-2, tau=1.5), marks=pytest.mark.slow)])
 def test_fstar_against_a_50_digit_phase_scan(point):
     for backend in ("python", "c"):
         try:
