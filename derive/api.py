@@ -24,21 +24,32 @@ verdicts :mod:`derive.verdicts` and the sweep policies :mod:`derive.sweeps`.
 """
 from __future__ import annotations
 
-from . import runtime, sweeps, verdicts
+from . import runtime, verdicts
 from .arguments import _inputs
 from .decide import Undecided
 from .errors import SWEEPS, MissingParameter, NotAnInput, Requirement, _phrased
 from .lookup import _function, _model, models
 from .manifest import BACKENDS, Model
 from .results import CriticalGain, DelayMargin, Stability, StableIntervals
-from .sweeps import CONFIRM, CRITICAL_POLICY, EDGE_BAND, INTERVAL_POLICY
 
-__all__ = ["CONFIRM", "CRITICAL_POLICY", "EDGE_BAND", "INTERVAL_POLICY", "SWEEPS", "CriticalGain", "DelayMargin",
-           "Intervals", "MissingParameter", "NotAnInput", "Requirement", "Stability", "StableIntervals", "Undecided",
-           "critical_gain", "delay_margin", "describe", "evaluate", "models", "stability", "stable_intervals",
-           "summary"]
+__all__ = [
+    "CONFIRM", "CRITICAL_POLICY", "EDGE_BAND", "INTERVAL_POLICY",  # noqa: F822 (the sweep policies, from __getattr__)
+    "SWEEPS", "CriticalGain", "DelayMargin", "Intervals", "MissingParameter", "NotAnInput", "Requirement",
+    "Stability", "StableIntervals", "Undecided", "critical_gain", "delay_margin", "describe", "evaluate", "models",
+    "stability", "stable_intervals", "summary"]
 
 Intervals = StableIntervals
+_SWEEP_POLICIES = ("CONFIRM", "CRITICAL_POLICY", "EDGE_BAND", "INTERVAL_POLICY")
+
+
+def __getattr__(name: str):
+    """The sweep policies of :mod:`derive.sweeps`, re-exported without importing the
+    sweeps (and their searches) at start-up: ``eval`` and ``stability`` need none."""
+    if name in _SWEEP_POLICIES:
+        from . import sweeps
+
+        return getattr(sweeps, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 """The former name of :class:`~derive.results.StableIntervals` (a list of (lo, hi) pairs
 with ``details``; the result is still a sequence of the pairs)."""
 
@@ -201,6 +212,8 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     >>> found.edges
     'exact crossings of the gain-delay form'
     """
+    from . import sweeps
+
     found = sweeps.stable_intervals(model, gain, lo, hi, method=method, samples=samples, **params)
     return StableIntervals.from_dict(found, model=model, gain=gain)
 
@@ -266,6 +279,8 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
     >>> list(edge.to_dict())[:3]
     ['kF', 'unstable_at', 'model']
     """
+    from . import sweeps
+
     return CriticalGain.from_dict(sweeps.critical_gain(model, gain, method=method, **params), gain=gain)
 
 
@@ -315,6 +330,8 @@ def delay_margin(model: str, delay: str, /, *, method: str | None = None, **para
     >>> round(margin.margin, 4), len(margin.intervals)
     (0.1183, 2)
     """
+    from . import sweeps
+
     return DelayMargin.from_dict(sweeps.delay_margin(model, delay, method=method, **params), delay=delay)
 
 

@@ -28,7 +28,6 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.linalg
 
 from . import pade, polynomials, suggest
 from .manifest import Method
@@ -98,6 +97,8 @@ def eigenvalue_bounds(matrix: np.ndarray, rtol: float) -> tuple[np.ndarray, np.n
     the condition number of λ_i (unit left and right eigenvectors; infinite if defective).
     An eigenvalue undecided by this bound is one that a relative perturbation of the
     matrix of about rtol moves onto the stability boundary."""
+    import scipy.linalg  # only here: a third of a light start-up (docs/performance.md)
+
     roots, left, right = scipy.linalg.eig(matrix, left=True, right=True)
     overlap = np.abs(np.einsum("ij,ij->j", left.conj(), right))
     with np.errstate(divide="ignore"):
