@@ -172,6 +172,9 @@ def _parser() -> argparse.ArgumentParser:
                          help="the generated folder (default: the checkout's generated/; never site-packages)")
         cmd.add_argument("--model", metavar="FILE", default=None,
                          help="a model file of your own (with --out DIR): derive only it")
+        cmd.add_argument("--no-cache", dest="cached", action="store_false",
+                         help="derive afresh instead of reusing the derivation cache of unchanged sources "
+                              "(also FORCESTAB_DERIVATION_CACHE=0)")
     md = _command(sub, "models", "list the models, or describe one",
                   "Without MODEL: one line per model. With MODEL: every parameter (meaning, unit, domain, default, "
                   "typical range), every stability method (what it needs, exact or approximation) and every "
@@ -351,7 +354,7 @@ def _user_model(args, generate, out) -> int:
 
 def _builtin(args, generate, out) -> int:
     if args.command == "generate":
-        changes = generate.generate(out, model_file=args.model)
+        changes = generate.generate(out, model_file=args.model, cached=args.cached)
         for kind in ("added", "changed", "removed"):
             for path in changes[kind]:
                 print(f"{kind}: {out.name}/{path}")
@@ -359,7 +362,7 @@ def _builtin(args, generate, out) -> int:
         if args.model is not None:
             print(f"use it with: forcestab models --models {out}   (or export FORCESTAB_MODELS={out})")
         return 0
-    result = generate.check(out, model_file=args.model)
+    result = generate.check(out, model_file=args.model, cached=args.cached)
     if result.toolchain:
         print(f"forcestab: the installed generator toolchain differs from the one that wrote {out}: "
               + "; ".join(result.toolchain) + " (install it with pip -c derive/pipeline/toolchain.txt)",

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .. import locations, runtime
-from . import outputs, toolchain
+from . import derivation_cache, toolchain
 
 Content = str | bytes
 """A generated file: text (written as UTF-8) or binary (written as is)."""
@@ -32,16 +32,31 @@ def encoded(content: Content) -> bytes:
 
 @functools.cache
 def _rendered(templates: str, model_file: str | None) -> tuple[tuple[str, Content], ...]:
+    try:
+        from . import outputs  # SymPy, Jinja2, Matplotlib: not needed where the derivation cache answers
+    except ImportError as error:
+        raise ValueError(f"generate and check need the build dependencies ({error.name} is not installed): "
+                         "pip install 'forcestab[generate]'") from None
     sources = outputs.file_sources(model_file) if model_file else None
     return tuple(outputs.render_all(Path(templates), sources).items())
 
 
-def render(templates: Path | None = None, model_file: Path | None = None) -> dict[str, Content]:
+def render(templates: Path | None = None, model_file: Path | None = None, cached: bool = True) -> dict[str, Content]:
     """Every file of ``generated/`` as derived now (or, with ``model_file``, of the folder
     of that one model file): relative path -> text or bytes (rendered once per process,
-    template folder and model file)."""
-    return dict(_rendered(str(Path(templates or locations.templates()).resolve()),
-                          str(Path(model_file).resolve()) if model_file else None))
+    template folder and model file). With ``cached`` (and the cache on), the files of an
+    unchanged source, template folder and toolchain come from the derivation cache
+    (:mod:`.derivation_cache`: the same bytes), and a fresh derivation is stored there."""
+    folder = Path(templates or locations.templates()).resolve()
+    model = Path(model_file).resolve() if model_file else None
+    if not (cached and derivation_cache.enabled() and (model is None or model.is_file())):
+        return dict(_rendered(str(folder), str(model) if model else None))
+    digest = derivation_cache.key(folder, model)
+    found = derivation_cache.load(digest)
+    if found is None:
+        found = dict(_rendered(str(folder), str(model) if model else None))
+        derivation_cache.store(digest, found)
+    return found
 
 
 def current(folder: Path) -> dict[str, bytes]:
@@ -241,7 +256,7 @@ def recover(target: Path) -> None:
         shutil.rmtree(path, ignore_errors=True)
 
 
-def generate(out: Path | None = None, model_file: Path | None = None) -> dict[str, list[str]]:
+def generate(out: Path | None = None, model_file: Path | None = None, cached: bool = True) -> dict[str, list[str]]:
     """Re-derive every model and rewrite the output folder atomically: everything is
     rendered in memory first, written to a sibling folder, and swapped with the old one
     in one atomic exchange, so that there is no moment without the folder (where the
@@ -251,11 +266,11 @@ def generate(out: Path | None = None, model_file: Path | None = None) -> dict[st
     report) and ``out`` is required. Returns the relative paths ``added``, ``changed``,
     ``removed`` and ``unchanged``. The folder is checked before anything is derived
     (:func:`writable_target`): a file forcestab did not write is never removed or
-    overwritten."""
+    overwritten. ``cached``: use the derivation cache (:func:`render`)."""
     if model_file is not None and out is None:
         raise ValueError("a model file needs an output folder (--out DIR)")
     target = writable_target(out)
-    files = render(model_file=model_file)
+    files = render(model_file=model_file, cached=cached)
     target.parent.mkdir(parents=True, exist_ok=True)
     recover(target)
     old = current(target)
@@ -301,12 +316,14 @@ class Check:
         return not self.diff
 
 
-def check(out: Path | None = None, model_file: Path | None = None) -> Check:
-    """Compare the output folder with a fresh derivation (of ``model_file`` if given); writes nothing."""
+def check(out: Path | None = None, model_file: Path | None = None, cached: bool = True) -> Check:
+    """Compare the output folder with a fresh derivation (of ``model_file`` if given;
+    with ``cached``, one from the derivation cache of the same sources); writes nothing
+    there."""
     if model_file is not None and out is None:
         raise ValueError("a model file needs an output folder (--out DIR)")
     target = checkable_target(out)
     recorded = toolchain.recorded(target)
     differs = toolchain.differences(recorded, toolchain.installed()) if recorded is not None else []
-    files = render(model_file=model_file)
+    files = render(model_file=model_file, cached=cached)
     return Check(stale(files, target), differing(files, current(target), target), differs)
