@@ -209,13 +209,31 @@ def _exact_delay(outputs: list, method: Method, values: dict, rtol: float) -> De
     if np.any(refined & (found.roots.real > band)):
         return Decision(False, found.roots, details)
     if not found.converged:
-        return Decision(None, found.roots, details, f"the exact delay engine did not converge: {found.reason}")
+        return _counted(a0, delayed, found.roots, details, f"the exact delay engine did not converge: {found.reason}")
     near = np.abs(found.roots.real) <= band
     if np.any(near):
         z = found.roots[near][0]
         return Decision(None, found.roots, details,
                         f"the root {z:.6g} lies within {band[near][0]:.3g} of the imaginary axis")
     return Decision(bool(np.all(found.roots.real < 0)), found.roots, details)
+
+
+COUNT_LINE = 1e-6
+"""Where the roots did not converge, the verdict comes from the argument principle alone:
+unstable if it counts a root right of Re λ = COUNT_LINE, stable if none right of
+Re λ = −COUNT_LINE."""
+
+
+def _counted(a0, delayed, roots, details: dict, reason: str) -> Decision:
+    """The verdict of :func:`_exact_delay` from the cheap count when the roots did not
+    converge (e.g. thousands of roots near the axis at a very large delay)."""
+    from . import spectral
+    right = spectral.count_right_of(a0, delayed, COUNT_LINE)
+    if right is not None and right > 0:
+        return Decision(False, roots, {**details, "counted_unstable": right})
+    if spectral.count_right_of(a0, delayed, -COUNT_LINE) == 0:
+        return Decision(True, roots, {**details, "counted_unstable": 0})
+    return Decision(None, roots, details, reason)
 
 
 def _pade(outputs: list, method: Method, values: dict, rtol: float) -> Decision:

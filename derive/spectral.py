@@ -501,6 +501,11 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
         reach = modulus_estimate(a0, mats, taus, line if math.isfinite(line) else 0.0)
         n1 = max(min(MAX_NODES, n1 + max(8, n1 // 2)), _nodes_for(reach, taus))
         extra = SPARE
+    if reason and np.all(taus == taus[0]):
+        chained = _chain_roots(a0, mats, taus, roots, want, right_of, most, tol, ranks)
+        if chained is not None:
+            roots, steps, split = chained
+            (keep, line), reason = split, ""
     if split is None:
         return Spectrum(roots[:0], steps[:0], np.zeros(0), False, n1, reason)
     roots, steps = roots[:keep], steps[:keep]
@@ -517,6 +522,85 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
     if not ok and not reason:
         reason = "Newton's method did not reach the tolerance for every root"
     return Spectrum(roots, steps, res, ok and not reason, n1, reason, excluded, line)
+
+
+CHAIN_FIXED_POINT = 8
+"""Fixed-point steps λ ← (Log μ(λ) + 2πim)/τ that start Newton on a root chain."""
+CHAIN_ROUNDS = 4
+"""Times the chain candidates double before a large-delay result stays unconverged."""
+CHAIN_LIMIT = 20_000
+"""At most this many Newton starts on the chains; beyond (thousands of roots right of the
+line), the result stays unconverged and a verdict comes from the count alone."""
+CHAIN_DIGITS = 8
+"""Refined roots that agree to this many decimals are one root."""
+
+
+def chain_guesses(a0, mats, taus, sigma: float) -> np.ndarray:
+    """Starting points near every root with Re λ ≥ ``sigma`` of a system with one delay
+    τ (A = Σ A_i), in the upper half-plane, sorted by decreasing real part: the
+    asymptotic root chains of retarded systems with large delay (Lichtner, Wolfrum &
+    Yanchuk, SIAM J. Math. Anal. 43 (2011) 788). A root satisfies e^{λτ} = μ(λ) for an
+    eigenvalue μ of (λI − A0)⁻¹A, so λ = (Log μ(λ) + 2πim)/τ: a fixed point for every
+    integer m and every one of the r = rank A branches of μ, reached in a few steps
+    when |dμ/dλ|/(τ|μ|) is small (large τ). m runs to R τ/2π (:func:`root_bound` at
+    ``sigma``); each fixed point also starts from its neighbours m ± 1, where the
+    principal logarithm jumps. Not a proof: the argument principle verifies."""
+    tau, a = float(taus[0]), sum(mats)
+    n, rank = a0.shape[0], max(1, int(np.linalg.matrix_rank(a)))
+    top = int(math.ceil(root_bound(a0, mats, taus, sigma) * tau / (2.0 * math.pi))) + 1
+    m = np.arange(top + 1)
+    eye = np.eye(n)
+    found = []
+    for branch in range(rank):
+        lam = 2j * math.pi * m / tau + 1.0 / tau
+        for _ in range(CHAIN_FIXED_POINT):
+            with np.errstate(all="ignore"):
+                mu = np.linalg.eigvals(np.linalg.solve(lam[:, None, None] * eye - a0,
+                                                       np.broadcast_to(a, (m.size, n, n))))
+                pick = np.take_along_axis(mu, np.argsort(-np.abs(mu), axis=1)[:, branch:branch + 1], axis=1)[:, 0]
+                lam = (np.log(pick) + 2j * math.pi * m) / tau
+        found.append(lam)
+    guesses = np.concatenate(found)
+    guesses = guesses[np.isfinite(guesses)]
+    return guesses[np.argsort(-guesses.real, kind="stable")]
+
+
+def _chain_roots(a0, mats, taus, known, want, right_of, most, tol, ranks):
+    """Rightmost roots of a one-delay system whose collocation within :data:`MAX_NODES`
+    missed some (large τ: the roots near the axis crowd at spacing 2π/τ): Newton from
+    the chain guesses (:func:`chain_guesses`) whose real parts lead, their neighbours
+    m ± 1, the eigenvalues of A0 (the strong spectrum) and the roots ``known`` already;
+    the conjugates of the refined roots join (a real system). (roots, steps, split) once
+    the argument principle counts exactly the reported roots right of the verifying
+    line, else None after :data:`CHAIN_ROUNDS` doublings of the candidates or beyond
+    :data:`CHAIN_LIMIT` of them."""
+    edge = 0.0 if right_of is None else right_of
+    guesses = chain_guesses(a0, mats, taus, edge - 1.0 / float(taus[0]))
+    shift = 2j * math.pi / float(taus[0])
+    take = max(want, int(np.count_nonzero(guesses.real > edge))) + 4 * SPARE
+    for _ in range(CHAIN_ROUNDS):
+        if 3 * take > CHAIN_LIMIT:
+            return None
+        lead = guesses[:take]
+        start = np.concatenate([lead, lead + shift, lead - shift, np.linalg.eigvals(a0), known])
+        roots, steps = newton(a0, mats, taus, start, tol)
+        keep = np.isfinite(roots) & (steps <= tol * np.maximum(1.0, np.abs(roots)))
+        roots, steps = roots[keep], steps[keep]
+        upper = roots.imag > 1e-9 * np.maximum(1.0, np.abs(roots))
+        roots, steps = np.concatenate([roots, roots[upper].conj()]), np.concatenate([steps, steps[upper]])
+        _, first = np.unique(np.round(roots, CHAIN_DIGITS), return_index=True)  # one of each repeated root
+        roots, steps = roots[first], steps[first]
+        order = np.lexsort((-roots.imag, -roots.real))
+        roots, steps = roots[order], steps[order]
+        split = verifying_line(roots, want, right_of, most)
+        if split is not None and split[0] < roots.size:
+            found = int(counts_right_of(a0, mats, list(taus), split[1], ranks))
+            if found == split[0]:
+                return roots, steps, split
+        if take >= guesses.size:
+            return None
+        take *= 2
+    return None
 
 
 def companion(coefs, delays) -> tuple[np.ndarray, list[tuple[np.ndarray, float]]]:

@@ -78,7 +78,8 @@ def _decided(model: str, m: Method, values: dict) -> dict:
     discrete = m.discrete
     order = sorted(roots, key=(lambda z: (-abs(z), -z.imag)) if discrete else (lambda z: (-z.real, -z.imag)))
     measure = ({"spectral_radius": float(np.abs(roots).max()) if roots.size else math.nan} if discrete else
-               {"abscissa": float(max(r.real for r in roots)) if roots.size else math.nan})
+               {"abscissa": float(max(r.real for r in roots)) if roots.size and result.get("converged", True)
+                else math.nan})  # an unconverged engine's rightmost root is not the abscissa
     stable = result.pop("stable")
     reason = result.pop("reason", "")
     return {"model": model, "method": m.name, "stable": stable, **({"reason": reason} if stable is None else {}),

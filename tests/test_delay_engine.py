@@ -311,6 +311,7 @@ def test_nan_in_a_matrix_raises():
 
 def test_a_discretization_that_cannot_converge_is_flagged(monkeypatch):
     monkeypatch.setattr(spectral, "MAX_NODES", 14)
+    monkeypatch.setattr(spectral, "CHAIN_ROUNDS", 0)  # nor the root chains of a large delay
     coefs, delays = np.array([[3.0, 0.0, 1.0], [0.0, 40.0, 0.0]]), np.array([0.0, 5.0])
     found = spectral.rightmost(*spectral.companion(coefs, delays), count=3)
     assert not found.converged and found.reason

@@ -1,0 +1,117 @@
+"""The exact delay engine at large delays (issue 23): at drill f = 5, τ = 100 and
+τ = 1000 the roots near the axis crowd at spacing 2π/τ, beyond what the collocation
+within its node cap resolves; the root chains start Newton there, the argument
+principle verifies. Checked against an independent discretization: the full-state
+Chebyshev collocation of x (not the engine's reduced one) with more nodes, each
+root refined on det Δ(λ) = 0 in 30-digit mpmath; and the unstable count against a
+winding number of det Δ along the imaginary axis computed here in mpmath."""
+from __future__ import annotations
+
+import math
+
+import mpmath
+import numpy as np
+import pytest
+
+from derive import api, spectral
+
+DRILL = {"alpha": 1.2546658229829983, "beta": 0.0, "mu": 0.011368169126445952, "f": 5.0}
+
+
+def _system(tau):
+    """A0, A1 of the drill's DDE at ``tau``, as the engine receives them."""
+    seen = {}
+    rightmost = spectral.rightmost
+
+    def spy(a0, delayed, **kw):
+        seen["system"] = (np.array(a0), [(np.array(a), t) for a, t in delayed])
+        return rightmost(a0, delayed, **kw)
+
+    spectral.rightmost = spy
+    try:
+        api.stability("drill", tau=tau, **DRILL)
+    finally:
+        spectral.rightmost = rightmost
+    a0, delayed = seen["system"]
+    assert len(delayed) == 1
+    return a0, delayed[0][0], float(delayed[0][1])
+
+
+def _det(a0, a1, tau):
+    m0, m1 = mpmath.matrix(a0.tolist()), mpmath.matrix(a1.tolist())
+    eye = mpmath.eye(a0.shape[0])
+    return lambda lam: mpmath.det(lam * eye - m0 - m1 * mpmath.exp(-lam * tau))
+
+
+def _full_collocation(a0, a1, tau, nodes):
+    """Breda–Maset–Vermiglio collocation of the whole state on N + 1 Chebyshev nodes of
+    [−τ, 0] (size n(N + 1)), written here from the method, not from derive.spectral."""
+    n = a0.shape[0]
+    j = np.arange(nodes + 1)
+    x = np.cos(np.pi * j / nodes)
+    c = np.where((j == 0) | (j == nodes), 2.0, 1.0) * (-1.0) ** j
+    d = np.outer(c, 1 / c) / (x[:, None] - x[None, :] + np.eye(nodes + 1))
+    d -= np.diag(d.sum(axis=1))
+    d *= 2.0 / tau  # θ = τ(x − 1)/2 ∈ [−τ, 0], θ = 0 at x = 1 (j = 0), θ = −τ at j = N
+    big = np.kron(d, np.eye(n))
+    big[:n, :] = 0.0
+    big[:n, :n] = a0
+    big[:n, -n:] = a1
+    return np.linalg.eigvals(big)
+
+
+def _refined(det, guesses):
+    mpmath.mp.dps = 30
+    return [complex(mpmath.findroot(det, mpmath.mpc(z), tol=1e-25)) for z in guesses]
+
+
+@pytest.mark.slow
+def test_drill_tau_100_converges_and_agrees_with_a_finer_full_collocation_refined_in_mpmath():
+    a0, a1, tau = _system(100.0)
+    found = api.stability("drill", tau=100.0, **DRILL)
+    assert found.stable is False and found.converged is True
+    eigs = _full_collocation(a0, a1, tau, 700)
+    eigs = eigs[(eigs.real > -0.01) & (np.abs(eigs) < 30)]
+    roots = np.array(_refined(_det(a0, a1, tau), eigs))
+    distinct = []
+    for z in sorted(roots, key=lambda z: -z.real):
+        if all(abs(z - w) > 1e-9 for w in distinct):
+            distinct.append(z)
+    unstable = [z for z in distinct if z.real > 0]
+    assert len(unstable) == 18
+    assert found.abscissa == pytest.approx(max(z.real for z in distinct), abs=1e-9)
+    engine = np.array([complex(*r) for r in found.roots])
+    assert np.count_nonzero(engine.real > 0) == 18
+    for z in unstable:
+        assert np.min(np.abs(engine - z)) < 1e-8
+
+
+def _winding_right_of_axis(det, omega_max, samples):
+    """Roots with Re λ > 0 inside the half-disc of radius ``omega_max``: the change of
+    arg det Δ along its boundary / 2π, in mpmath (no root near the contour here)."""
+    up = [1j * omega_max * (1 - 2 * k / samples) for k in range(samples + 1)]
+    arc = [omega_max * complex(math.sin(math.pi * k / samples), math.cos(math.pi * k / samples))
+           for k in range(samples + 1)]
+    turn, last = 0.0, None
+    for lam in up + arc:
+        value = complex(det(mpmath.mpc(lam)))
+        if last is not None:
+            turn += math.atan2((value / last).imag, (value / last).real)
+        last = value
+    return round(turn / (2 * math.pi))
+
+
+@pytest.mark.slow
+def test_drill_tau_1000_converges_every_unstable_root_refines_in_mpmath_and_the_count_agrees():
+    a0, a1, tau = _system(1000.0)
+    found = api.stability("drill", tau=1000.0, **DRILL)
+    assert found.stable is False and found.converged is True
+    engine = np.array([complex(*r) for r in found.roots])
+    unstable = engine[engine.real > 0]
+    det = _det(a0, a1, tau)
+    refined = np.array(_refined(det, unstable[unstable.imag >= 0][:12]))
+    assert np.max(np.abs(refined - unstable[unstable.imag >= 0][:12])) < 1e-8
+    assert found.abscissa == pytest.approx(refined.real.max(), abs=1e-9)
+    # every unstable root has |λ| below the engine-free bound ‖A0‖ + ‖A1‖ (|e^{−λτ}| < 1)
+    bound = float(np.abs(a0).sum(axis=1).max() + np.abs(a1).sum(axis=1).max())
+    assert _winding_right_of_axis(det, bound + 1.0, 40_000) == unstable.size
