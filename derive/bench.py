@@ -314,9 +314,67 @@ def machine() -> dict:
     return info
 
 
-def run(models: list[str] | None, count: int, output: str | None) -> Path:
-    """Measure every path of every model (or those named) and write the Markdown report."""
+QUICK = {"points": 200, "delay_points": 2, "chart_points": 40, "min_seconds": 0.05, "startup_repeat": 3}
+"""``forcestab bench --quick`` (under a minute on a quiet machine): at most this many random
+points, the first delay points, a 40 × 40 chart, shorter timing loops, 3 start-up runs."""
+
+
+def _quick(settings: dict) -> dict:
+    """The benchmark points of :data:`QUICK`: fewer delay points, coarser charts."""
+    shrunk = {}
+    for model, setting in settings.items():
+        if not isinstance(setting, dict):
+            shrunk[model] = setting
+            continue
+        setting = dict(setting)
+        if "delay_points" in setting:
+            setting["delay_points"] = setting["delay_points"][:QUICK["delay_points"]]
+        if "chart" in setting:
+            setting["chart"] = {k: ":".join(v.split(":")[:3] + [str(QUICK["chart_points"])])
+                                for k, v in setting["chart"].items()}
+        shrunk[model] = setting
+    return shrunk
+
+
+STARTUP_POINT = ["alpha=0.5", "beta=0", "mu=0.3", "tau=0.1"]
+STARTUP_TARGETS = {"eval": 2.0, "stability": 3.0}
+
+
+def _child_cpu(command: list[str]) -> float:
+    """CPU seconds (user + system) of one fresh process running ``command``."""
+    import resource
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    subprocess.run(command, check=True, capture_output=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime
+
+
+def startup(repeat: int = 10) -> dict:
+    """CPU time of ``forcestab eval drill fstar …`` and ``forcestab stability drill …``
+    (exact) over that of ``python -c "import numpy"``: each a fresh process, interleaved,
+    the minimum of ``repeat`` runs (targets :data:`STARTUP_TARGETS`)."""
+    import sys
+    commands = {"import numpy": [sys.executable, "-c", "import numpy"],
+                "eval": [sys.executable, "-m", "derive.cli", "eval", "drill", "fstar", *STARTUP_POINT],
+                "stability": [sys.executable, "-m", "derive.cli", "stability", "drill", *STARTUP_POINT, "f=2"]}
+    for command in commands.values():
+        _child_cpu(command)  # warm the file cache
+    times = {name: [] for name in commands}
+    for _ in range(repeat):
+        for name, command in commands.items():
+            times[name].append(_child_cpu(command))
+    best = {name: min(values) for name, values in times.items()}
+    return {"cpu_s": best, "ratio": {n: best[n] / best["import numpy"] for n in STARTUP_TARGETS},
+            "target": STARTUP_TARGETS, "repeat": repeat}
+
+
+def run(models: list[str] | None, count: int, output: str | None, quick: bool = False) -> Path:
+    """Measure every path of every model (or those named) and write the Markdown report
+    (with ``quick``, the smaller run of :data:`QUICK`)."""
+    global MIN_SECONDS
     settings = _settings()
+    if quick:
+        settings, count, MIN_SECONDS = _quick(settings), min(count, QUICK["points"]), QUICK["min_seconds"]
     models = models or api.models()
     unknown = [m for m in models if m not in api.models()]
     if unknown:
@@ -337,7 +395,8 @@ def run(models: list[str] | None, count: int, output: str | None) -> Path:
                 entry["methods"][name] = method_rates(model, method, _points(model, function, setting, count))
         results[model] = entry
     path = Path(output) if output else locations.checkout() / "benchmarks" / "results.md"
-    text = report(results, machine())
+    described = {**machine(), "run": "quick (forcestab bench --quick)" if quick else "full"}
+    text = report(results, described, startup(QUICK["startup_repeat"] if quick else 10))
     files.write_atomic(path, text.encode())
     return path
 
@@ -346,11 +405,17 @@ def _ratio(value, base) -> str:
     return f"{value / base:.3g}×" if value and base else "—"
 
 
-def report(results: dict, described: dict) -> str:
-    """The Markdown report of :func:`run`'s measurements."""
+def report(results: dict, described: dict, started: dict | None = None) -> str:
+    """The Markdown report of :func:`run`'s measurements (and of :func:`startup`)."""
     lines = ["# forcestab bench", "", "Written by `forcestab bench` (see `derive/bench.py` for what each column",
              "measures); ratios are of one run on this machine:", ""]
     lines += [f"- {k}: {v}" for k, v in described.items()]
+    if started is not None:
+        base = started["cpu_s"]["import numpy"]
+        lines += ["", f"## Start-up: CPU time over `python -c \"import numpy\"` ({1e3 * base:.0f} ms), "
+                  f"min of {started['repeat']}", "", "| command | CPU ms | ratio | target |", "|---|---|---|---|"]
+        lines += [f"| forcestab {name} | {1e3 * started['cpu_s'][name]:.0f} | {started['ratio'][name]:.2f} | "
+                  f"≤ {target:g} |" for name, target in started["target"].items()]
     paths = ("batched numpy", "generated Python", "generated C", "CasADi map")
     lines += ["", "## Stability verdicts: points per second, as multiples of the naive loop (a)", "",
               "| model | method | verdict function | (a) naive, points/s | (b) batched numpy | (c) generated Python "

@@ -244,6 +244,8 @@ def _parser() -> argparse.ArgumentParser:
     bn.add_argument("--points", type=_count(1, 10**7), default=2000, help="random valid points per model (1 to 1e7)")
     bn.add_argument("-o", "--output", default=None, metavar="results.md",
                     help="default: the checkout's benchmarks/results.md")
+    bn.add_argument("--quick", action="store_true",
+                    help="a smaller run (under a minute): 200 points, 2 delay points, 40 x 40 charts")
     mg = _command(sub, "margin", "delay margin and stable delay intervals at a given gain",
                   "The largest delay from 0 for which the loop is stable at the given gain, and every stable "
                   "delay interval.")
@@ -318,7 +320,7 @@ def _bench(args) -> None:
     from . import bench
     if args.points < 10:
         raise ValueError("--points must be at least 10")
-    path = bench.run(args.models or None, args.points, args.output)
+    path = bench.run(args.models or None, args.points, args.output, quick=args.quick)
     print(f"wrote {path}")
 
 
