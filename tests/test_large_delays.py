@@ -4,7 +4,7 @@ within its node cap resolves; the root chains start Newton there, the argument
 principle verifies. Checked against an independent discretization: the full-state
 Chebyshev collocation of x (not the engine's reduced one) with more nodes, each
 root refined on det Δ(λ) = 0 in 30-digit mpmath; and the unstable count against a
-winding number of det Δ along the imaginary axis computed here in mpmath."""
+winding number of det Δ around the right half-disc computed here in numpy."""
 from __future__ import annotations
 
 import math
@@ -86,19 +86,27 @@ def test_drill_tau_100_converges_and_agrees_with_a_finer_full_collocation_refine
         assert np.min(np.abs(engine - z)) < 1e-8
 
 
-def _winding_right_of_axis(det, omega_max, samples):
-    """Roots with Re λ > 0 inside the half-disc of radius ``omega_max``: the change of
-    arg det Δ along its boundary / 2π, in mpmath (no root near the contour here)."""
-    up = [1j * omega_max * (1 - 2 * k / samples) for k in range(samples + 1)]
-    arc = [omega_max * complex(math.sin(math.pi * k / samples), math.cos(math.pi * k / samples))
-           for k in range(samples + 1)]
-    turn, last = 0.0, None
-    for lam in up + arc:
-        value = complex(det(mpmath.mpc(lam)))
-        if last is not None:
-            turn += math.atan2((value / last).imag, (value / last).real)
-        last = value
-    return round(turn / (2 * math.pi))
+def _winding_right_of_axis(a0, a1, tau, radius, samples):
+    """Roots with Re λ > 0 inside the half-disc of ``radius``: the change of arg det Δ
+    along its boundary / 2π, det Δ evaluated here in numpy (not by derive's counting
+    code); steps that turn it by π/4 or more are subdivided."""
+    t = np.linspace(0.0, 1.0, samples)
+    path = np.concatenate([1j * radius * (1 - 2 * t), radius * np.exp(1j * np.pi * (t[1:] - 0.5))])
+    path = np.concatenate([path, path[:1]])
+    eye = np.eye(a0.shape[0])
+
+    def det(lam):
+        return np.linalg.det(lam[:, None, None] * eye - a0 - a1 * np.exp(-lam * tau)[:, None, None])
+
+    for _ in range(6):  # subdivide the steps that turn too far (a root close to the contour)
+        values = det(path)
+        turns = np.angle(values[1:] / values[:-1])
+        bad = np.flatnonzero(np.abs(turns) >= np.pi / 4)
+        if not bad.size:
+            return round(turns.sum() / (2 * math.pi))
+        fine = path[bad, None] + (path[bad + 1] - path[bad])[:, None] * np.linspace(0, 1, 200)[None, 1:-1]
+        path = np.insert(path, np.repeat(bad + 1, 198), fine.ravel())
+    raise AssertionError("the contour passes too close to a root")
 
 
 @pytest.mark.slow
@@ -114,4 +122,4 @@ def test_drill_tau_1000_converges_every_unstable_root_refines_in_mpmath_and_the_
     assert found.abscissa == pytest.approx(refined.real.max(), abs=1e-9)
     # every unstable root has |λ| below the engine-free bound ‖A0‖ + ‖A1‖ (|e^{−λτ}| < 1)
     bound = float(np.abs(a0).sum(axis=1).max() + np.abs(a1).sum(axis=1).max())
-    assert _winding_right_of_axis(det, bound + 1.0, 40_000) == unstable.size
+    assert _winding_right_of_axis(a0, a1, tau, bound + 1.0, 2_000_000) == unstable.size
