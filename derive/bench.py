@@ -299,6 +299,8 @@ def machine() -> dict:
         pass
     info = {"cpu": cpu, "cores": os.cpu_count(), "system": f"{platform.system()} {platform.release()}",
             "python": platform.python_version(), "numpy": np.__version__}
+    if hasattr(os, "getloadavg"):
+        info["load average at the start"] = " ".join(f"{x:.1f}" for x in os.getloadavg())
     try:
         import scipy
         info["scipy"] = scipy.__version__
