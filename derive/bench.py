@@ -377,7 +377,7 @@ def run(models: list[str] | None, count: int, output: str | None, quick: bool = 
     settings = _settings()
     if quick:
         settings, count, MIN_SECONDS = _quick(settings), min(count, QUICK["points"]), QUICK["min_seconds"]
-    models = models or api.models()
+    models = models or [m for m in api.models() if m in settings]  # unnamed: the models with benchmark points
     unknown = [m for m in models if m not in api.models()]
     if unknown:
         raise ValueError(f"unknown model {', '.join(unknown)}; known models: {', '.join(api.models())}")
