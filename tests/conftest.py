@@ -66,7 +66,7 @@ def rendered():
     """generated/ as derived now (derived once per session, by the build layer's cache).
     Every model's SymPy derivation: use it in ``build`` tests only."""
     from derive.pipeline import generate
-    return generate.render()
+    return generate.render(cached=False)  # a derivation, not the derivation cache (docs/performance.md)
 
 
 # ---------------------------------------------------------------- the command line in this process

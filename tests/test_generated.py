@@ -31,7 +31,8 @@ def copy_of_generated(tmp_path):
 
 
 def _env(seed: str) -> dict:
-    return {**os.environ, "PYTHONHASHSEED": seed, "PYTHONDONTWRITEBYTECODE": "1"}
+    return {**os.environ, "PYTHONHASHSEED": seed, "PYTHONDONTWRITEBYTECODE": "1",
+            "FORCESTAB_DERIVATION_CACHE": "0"}  # derive under this seed: the cache would hide a difference
 
 
 @pytest.mark.build
