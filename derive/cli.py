@@ -190,6 +190,9 @@ def _parser() -> argparse.ArgumentParser:
                          help="the generated folder (default: the checkout's generated/; never site-packages)")
         cmd.add_argument("--model", metavar="FILE", default=None,
                          help="a model file of your own (with --out DIR): derive only it")
+        cmd.add_argument("--no-cache", dest="cached", action="store_false",
+                         help="derive afresh instead of reusing the derivation cache of unchanged sources "
+                              "(also FORCESTAB_DERIVATION_CACHE=0)")
     md = _command(sub, "models", "list the models, or describe one",
                   "Without MODEL: one line per model. With MODEL: every parameter (meaning, unit, domain, default, "
                   "typical range), every stability method (what it needs, exact or approximation) and every "
@@ -265,6 +268,8 @@ def _parser() -> argparse.ArgumentParser:
     bn.add_argument("--points", type=_count(1, 10**7), default=2000, help="random valid points per model (1 to 1e7)")
     bn.add_argument("-o", "--output", default=None, metavar="results.md",
                     help="default: the checkout's benchmarks/results.md")
+    bn.add_argument("--quick", action="store_true",
+                    help="a smaller run (under a minute): 200 points, 2 delay points, 40 x 40 charts")
     mg = _command(sub, "margin", "delay margin and stable delay intervals at a given gain", MARGIN_FIELDS)
     _model_options(mg)
     mg.add_argument("delay", help="the delay parameter (dimensionless, e.g. tau, or dimensional, e.g. T)")
@@ -344,7 +349,7 @@ def _bench(args) -> None:
     from . import bench
     if args.points < 10:
         raise ValueError("--points must be at least 10")
-    path = bench.run(args.models or None, args.points, args.output)
+    path = bench.run(args.models or None, args.points, args.output, quick=args.quick)
     print(f"wrote {path}")
 
 
@@ -384,7 +389,7 @@ def _user_model(args, generate, out) -> int:
 
 def _builtin(args, generate, out) -> int:
     if args.command == "generate":
-        changes = generate.generate(out, model_file=args.model)
+        changes = generate.generate(out, model_file=args.model, cached=args.cached)
         for kind in ("added", "changed", "removed"):
             for path in changes[kind]:
                 print(f"{kind}: {out.name}/{path}")
@@ -392,7 +397,7 @@ def _builtin(args, generate, out) -> int:
         if args.model is not None:
             print(f"use it with: forcestab models --models {out}   (or export FORCESTAB_MODELS={out})")
         return 0
-    result = generate.check(out, model_file=args.model)
+    result = generate.check(out, model_file=args.model, cached=args.cached)
     if result.toolchain:
         print(f"forcestab: the installed generator toolchain differs from the one that wrote {out}: "
               + "; ".join(result.toolchain) + " (install it with pip -c derive/pipeline/toolchain.txt)",
