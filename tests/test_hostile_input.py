@@ -14,7 +14,13 @@ def _run(capsys, *args):
 def test_a_stale_or_relative_models_entry_is_skipped_with_a_warning(capsys, monkeypatch, tmp_path):
     monkeypatch.chdir(tmp_path)
     monkeypatch.setenv("FORCESTAB_MODELS", "build/force_1dof" + ":" + str(tmp_path / "gone"))
-    code, out, err = _run(capsys, "eval", "drill", "fstar", "alpha=0.5", "beta=0", "mu=0.3", "tau=0.1")
+    from derive import runtime
+    runtime.clear()  # the manifest is read once per process: an earlier test may have read it
+    try:
+        code, out, err = _run(capsys, "eval", "drill", "fstar", "alpha=0.5", "beta=0", "mu=0.3", "tau=0.1")
+    finally:
+        monkeypatch.delenv("FORCESTAB_MODELS")
+        runtime.clear()
     assert code == 0 and out.startswith("fstar = 2.7738154940938")
     assert "relative entry" in err and "gone" in err and "Traceback" not in err
 
