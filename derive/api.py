@@ -36,7 +36,7 @@ from .sweeps import CONFIRM, CRITICAL_POLICY, EDGE_BAND, INTERVAL_POLICY
 __all__ = ["CONFIRM", "CRITICAL_POLICY", "EDGE_BAND", "INTERVAL_POLICY", "SWEEPS", "CriticalGain", "DelayMargin",
            "Intervals", "MissingParameter", "NotAnInput", "Requirement", "Stability", "StableIntervals", "Undecided",
            "critical_gain", "delay_margin", "describe", "evaluate", "models", "stability", "stable_intervals",
-           "summary"]
+           "simulate", "summary", "tune"]
 
 Intervals = StableIntervals
 """The former name of :class:`~derive.results.StableIntervals` (a list of (lo, hi) pairs
@@ -345,3 +345,81 @@ def summary(model: str) -> dict:
     """
     from . import describe as describing
     return describing.summary(model, _model(model))
+
+
+def simulate(model: str, /, *, method: str | None = None, offset: dict | None = None, duration: float | None = None,
+             steps: int = 8, **params):
+    """The time response of the closed loop of ``model`` at one parameter point, from
+    its own declarations (:mod:`derive.simulate`): the deviation from the equilibrium
+    after an ``offset`` of the named states (default: 1 in the first state; a step of the
+    desired force or a constant disturbance moves the equilibrium, and the deviation from
+    the new one is this response), by the method of steps for the exact delay (``steps``
+    per delay; the error is estimated by a run with half the step), the matrix
+    exponential for a state matrix and the exact map at the samples for a sampled model.
+
+    Parameters
+    ----------
+    model : str
+        The model.
+    method : str, optional
+        A method of kind ``delay``, ``eigenvalues`` or ``map`` (default: the first exact one).
+    offset : dict of str to float, optional
+        The initial offsets by state name (the history before 0 for a delay system).
+    duration : float, optional
+        Simulated time (s for a dimensional call, samples for a map); default: the
+        rightmost mode changes by e^8 (at most 2000 delays).
+    steps : int, optional
+        Method-of-steps steps per (smallest) delay, 4 to 1000.
+    **params : float
+        The model's parameters, dimensionless or in physical units.
+
+    Returns
+    -------
+    derive.simulate.Simulation
+        ``t``, ``states``, ``x``, ``fitted_rate`` (from the response) and ``root_rate``
+        (rightmost real part, or log ρ per sample over the method's period), ``error``;
+        ``write_csv``, ``write_png``.
+
+    Examples
+    --------
+    >>> from derive import api
+    >>> run = api.simulate("drill", alpha=0.5, beta=0.0, mu=0.3, f=2.0, tau=0.1, duration=200)
+    >>> round(run.root_rate, 4), abs(run.fitted_rate - run.root_rate) < 1e-3
+    (-0.0178, True)
+    """
+    from . import simulate as simulating
+    return simulating.simulate(model, method=method, offset=offset, duration=duration, steps=steps, **params)
+
+
+def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None = None, points: int = 201,
+         **params):
+    """The gain in [lo, hi] that makes the loop decay fastest: the smallest spectral
+    abscissa (continuous time) or spectral radius (a map) of ``method`` (default: the
+    first exact one), found without derivatives (:mod:`derive.tune`: a grid of
+    ``points`` exact verdicts, then golden-section search in the best grid gain's
+    bracket to 1e-7 of the range), with the critical gain, the gain margin
+    critical/best and the delay margin at the best gain (delay methods).
+
+    Returns
+    -------
+    derive.tune.Tuning
+        ``best``, ``measure``, ``bracket``, ``spacing``, ``critical``, ``gain_margin``,
+        ``delay_margin``, the scanned ``grid`` and ``values``; ``to_dict()`` keys the
+        gain by its name.
+
+    Raises
+    ------
+    ValueError
+        For bad input (lo >= hi, a value given to the gain, ...).
+    derive.decide.Undecided
+        If no gain of the grid could be decided.
+
+    Examples
+    --------
+    >>> from derive import api
+    >>> found = api.tune("two_dof_sampled", "P", 0.0, 1.4, tau=0.01, points=41)
+    >>> round(found.best, 4), found.measure < 1
+    (0.3083, True)
+    """
+    from . import tune as tuning
+    return tuning.tune(model, gain, lo, hi, method=method, points=points, **params)

@@ -11,7 +11,7 @@ import sys
 import warnings
 from pathlib import Path
 
-from . import __version__, api, describe, files
+from . import __version__, api, cli_simulate, describe, files
 from .decide import Undecided
 from .plausible import PlausibilityWarning
 
@@ -37,7 +37,8 @@ environment:
   FORCESTAB_GENERATED  a generated folder used instead of the packaged one
   FORCESTAB_CACHE      the private folder of compiled C (default $XDG_CACHE_HOME/forcestab
                        or ~/.cache/forcestab; refused unless only you may write it)"""
-OPTIONS = ("method", "backend", "samples", "range", "lo", "hi", "json", "sensitivities", "out", "models", "model")
+OPTIONS = ("method", "backend", "samples", "range", "lo", "hi", "json", "sensitivities", "out", "models", "model",
+           "offset", "duration", "steps", "state", "points")
 """Names that are options of the command line, never model parameters."""
 DRILL = "m1=2 k=8e3 T=0.015 b=0 JG=1.14e-6 r=0.057 j=350 Mp=0.0147 Mn=0.0049 phi_n=628 Un=27 M2=0.5"
 """The drill robot of the README examples, in physical units."""
@@ -67,6 +68,7 @@ EXAMPLES = {
     "chart": ["forcestab chart drill alpha=0.5 beta=0 mu=0.3 --x tau:0.01:3:120 --y f:0:20:120 -o chart.png"],
     "robustness": ["forcestab robustness drill alpha=0.5 beta=0 mu=0.3 f=2 tau=0.2 --tolerance mu=10% --samples 500"],
     "bench": ["forcestab bench drill --points 500 -o /tmp/bench.md"],
+    **cli_simulate.EXAMPLES,
     "reproduce": ["forcestab reproduce drill -o /tmp/drill      # the paper's figures (SVG + PNG) and tables"],
 }
 """Examples shown by ``forcestab COMMAND --help``."""
@@ -249,6 +251,7 @@ def _parser() -> argparse.ArgumentParser:
     mg.add_argument("params", nargs="*", metavar="NAME=VALUE", help=PARAMS_HELP)
     _method_option(mg, "a stability method with a delay (default: the exact one)")
     mg.add_argument("--json", action="store_true", help="strict JSON")
+    cli_simulate.register(sub, _command, _model_options, _method_option, _count, PARAMS_HELP)
     rp = _command(sub, "reproduce", "write a paper's figures (SVG and PNG) and tables into a folder, without Jupyter",
                   "Needs the build dependencies (pip install 'forcestab[generate]').")
     rp.add_argument("paper", help="a built-in model (drill, two_dof_delay, two_dof_sampled, act_and_wait, ...)")
@@ -478,6 +481,8 @@ def _run(args) -> int:
         return _build(args)
     if args.command == "reproduce":
         return _reproduce(args)
+    if args.command in cli_simulate.COMMANDS:
+        return cli_simulate.run(args, _params(args.params), _show)
     if args.command == "models":
         _models(args)
     elif args.command == "eval":

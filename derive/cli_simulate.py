@@ -1,0 +1,108 @@
+"""The ``simulate`` and ``tune`` subcommands of ``forcestab``, registered by
+:mod:`derive.cli` (:func:`register`) and run by :func:`run`: a thin shell over
+:func:`derive.api.simulate` and :func:`derive.api.tune`."""
+from __future__ import annotations
+
+import importlib.util
+import math
+
+from . import files
+
+EXAMPLES = {
+    "simulate": ["forcestab simulate drill alpha=0.5 beta=0 mu=0.3 f=2 tau=0.1 -o drill.png --csv drill.csv",
+                 "forcestab simulate drill --method eig alpha=0.5 beta=0 mu=0.3 f=2 tau=0.1 --offset \"x1'=0.1\"",
+                 "forcestab simulate two_dof_sampled P=0.5 tau=0.01 --duration 400 --json"],
+    "tune": ["forcestab tune drill f --range 0:2.5 alpha=0.5 beta=0 mu=0.3 tau=0.1",
+             "forcestab tune two_dof_sampled P --range 0:1.5 tau=0.01 --json"],
+}
+COMMANDS = tuple(EXAMPLES)
+
+
+def _offsets(pairs: list[str]) -> dict[str, float]:
+    found = {}
+    for pair in pairs:
+        name, sep, value = pair.rpartition("=")
+        if not sep or not name:
+            raise ValueError(f"--offset must be STATE=VALUE, got {pair!r}")
+        try:
+            found[name] = float(value)
+        except ValueError:
+            raise ValueError(f"--offset {name}: {value!r} is not a number") from None
+    return found
+
+
+def _positive(text: str) -> float:
+    value = float(text)
+    if not (math.isfinite(value) and value > 0):
+        raise ValueError
+    return value
+
+
+def register(sub, command, model_options, method_option, count, params_help) -> None:
+    """Add the subcommands to the subparsers ``sub`` with the CLI's helpers."""
+    sm = command(sub, "simulate", "time response of the closed loop from a state offset (PNG and/or CSV)",
+                 "The deviation from the equilibrium after an offset of the named states (a step of the desired "
+                 "force or a constant disturbance moves the equilibrium; the deviation from the new one is this "
+                 "response): the exact delay by the method of steps (error estimated), a state matrix by its "
+                 "exponential, a sampled model by its exact map at the samples. Prints the decay rate fitted "
+                 "from the response beside the rightmost root's real part (log of the spectral radius per "
+                 "sample for a map).")
+    model_options(sm)
+    sm.add_argument("params", nargs="*", metavar="NAME=VALUE", help=params_help)
+    method_option(sm, "a method with a state: delay, eigenvalues or map (default: the first exact one)")
+    sm.add_argument("--offset", action="append", default=[], metavar="STATE=VALUE",
+                    help="initial offset of a state (repeatable; default: 1 in the first state)")
+    sm.add_argument("--duration", type=_positive, default=None, metavar="T",
+                    help="simulated time (s for a dimensional call, samples for a map; default: long enough "
+                         "for the rightmost mode to change by e^8)")
+    sm.add_argument("--steps", type=count(4, 1000), default=8, help="method-of-steps steps per delay (default 8)")
+    sm.add_argument("--state", action="append", default=[], metavar="NAME", help="a state to plot (repeatable)")
+    sm.add_argument("-o", "--output", default=None, metavar="response.png", help="write the response as PNG")
+    sm.add_argument("--csv", default=None, metavar="response.csv", help="write the response as CSV")
+    sm.add_argument("--mkdir", action="store_true", help="create missing folders of -o and --csv (else an error)")
+    sm.add_argument("--json", action="store_true", help="strict JSON")
+    tn = command(sub, "tune", "the gain with the fastest decay (smallest abscissa or spectral radius) in a range",
+                 "The exact engine's measure on a grid of --points gains (undecided ones skipped and counted), the "
+                 "best grid gain's bracket narrowed by golden-section search to 1e-7 of the range (no derivative: "
+                 "the optimum is where the rightmost roots change); with the critical gain, the gain margin "
+                 "critical/best and the delay margin at the best gain.")
+    model_options(tn)
+    tn.add_argument("gain", help="the tuned parameter (dimensionless or physical)")
+    tn.add_argument("params", nargs="*", metavar="NAME=VALUE", help=params_help)
+    tn.add_argument("--range", required=True, metavar="LO:HI", help="the range of the gain")
+    tn.add_argument("--points", type=count(3, 100_000), default=201, help="grid gains (default 201)")
+    method_option(tn)
+    tn.add_argument("--json", action="store_true", help="strict JSON")
+
+
+def run(args, params, show) -> int:
+    """Run ``simulate`` or ``tune``; the exit code."""
+    from . import api
+    if args.command == "simulate":
+        for path in (args.output, args.csv):
+            if path:
+                files.check_folder(path, args.mkdir)
+        if args.output and importlib.util.find_spec("matplotlib") is None:
+            raise ValueError("-o response.png needs Matplotlib: pip install matplotlib (or write --csv alone)")
+        found = api.simulate(args.model, method=args.method, offset=_offsets(args.offset) or None,
+                             duration=args.duration, steps=args.steps, **params)
+        unknown = [s for s in args.state if s not in found.states]
+        if unknown:
+            raise ValueError(f"--state {unknown[0]!r} is not a state of {args.model}; "
+                             f"states: {', '.join(found.states)}")
+        if args.output:
+            found.write_png(args.output, tuple(args.state), create_folders=args.mkdir)
+        if args.csv:
+            found.write_csv(args.csv, create_folders=args.mkdir)
+        show({**found.to_dict(), **{k: v for k, v in (("png", args.output), ("csv", args.csv)) if v}}, args.json)
+    else:
+        lo, sep, hi = args.range.partition(":")
+        if not sep:
+            raise ValueError(f"--range must be LO:HI, got {args.range!r}")
+        try:
+            lo, hi = float(lo), float(hi)
+        except ValueError:
+            raise ValueError(f"--range must be two numbers LO:HI, got {args.range!r}") from None
+        show(api.tune(args.model, args.gain, lo, hi, method=args.method, points=args.points, **params).to_dict(),
+             args.json)
+    return 0

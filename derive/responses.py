@@ -1,0 +1,159 @@
+"""Time responses of linear closed loops, knowing no model: the retarded delay system
+
+    x'(t) = A0 x(t) + Σ_i A_i x(t − τ_i),   x(θ) = x0 for θ ≤ 0,
+
+by the method of steps on a grid h = τ_min / steps, and the map z_{j+1} = Φ z_j of a
+sampled loop. On each step the delayed term w(s) = Σ_i A_i x(t_j + s − τ_i) is a cubic
+in s (the cubic Hermite interpolant of the computed past from its values and the
+derivatives x' = A0 x + Σ A_i x(· − τ_i), evaluated at four points of the step), and
+x' = A0 x + w(s) is solved exactly over the step by one matrix exponential of the
+augmented chain (x, w, w', w'', w''') (Van Loan). The only error is that of the Hermite
+interpolation of the past, O(h⁴) globally on a bounded time range; :func:`delay_response`
+estimates it by a second run with half the step (the difference of the two runs over 15,
+Richardson for a fourth-order method, is the estimate reported for the finer run).
+
+The decay rate is read from a response by :func:`fitted_rate`: a least-squares line
+through the logarithms of the largest ‖x‖ in equal windows of the last half."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.linalg import expm
+
+WINDOWS = 8
+"""Windows of the last half of a response whose maxima :func:`fitted_rate` fits."""
+MAX_BLOCKS = 2000
+"""Most delay intervals τ_min of one run: a longer duration is cut to this many."""
+
+
+def _augmented(a0: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
+    """(Φ, Γ) with x(t + h) = Φ x(t) + Γ (w, w', w'', w''')(t) for x' = A0 x + w, w a cubic."""
+    n = a0.shape[0]
+    m = np.zeros((5 * n, 5 * n))
+    m[:n, :n] = a0
+    for k in range(4):
+        m[k * n:(k + 1) * n, (k + 1) * n:(k + 2) * n] = np.eye(n)
+    e = expm(m * h)
+    return e[:n, :n], e[:n, n:]
+
+
+def _hermite(xs: np.ndarray, ds: np.ndarray, h: float, x0: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """The cubic Hermite interpolant of the computed past at the times ``t`` (x0 before 0);
+    ``xs[j]``, ``ds[j]`` are x and its right derivative at j h."""
+    out = np.empty((t.size, x0.size))
+    past = t <= 0
+    out[past] = x0
+    if (~past).any():
+        tt = t[~past]
+        i = np.minimum(np.floor(tt / h).astype(int), xs.shape[0] - 2)
+        u = (tt - i * h) / h
+        h00, h10 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u
+        h01, h11 = -2 * u**3 + 3 * u**2, u**3 - u**2
+        out[~past] = (h00[:, None] * xs[i] + h10[:, None] * h * ds[i] + h01[:, None] * xs[i + 1]
+                      + h11[:, None] * h * ds[i + 1])
+    return out
+
+
+NODE_WEIGHTS = np.array([[2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u, -2 * u**3 + 3 * u**2, u**3 - u**2]
+                         for u in np.arange(4) / 3.0])
+"""The cubic Hermite basis (x_i, h x_i', x_{i+1}, h x_{i+1}') at the four nodes of a step."""
+
+
+def _delayed(xs, ds, h, x0, j0, per_block, a, tau, lags, t) -> np.ndarray:
+    """A_i x(t − τ_i) at the nodes ``t`` (per_block × 4) of a block starting at step j0:
+    for a delay of ``lags`` whole steps from the grid values directly, else by :func:`_hermite`."""
+    if lags and j0 >= lags:
+        lo = j0 - lags
+        parts = (xs[lo:lo + per_block], h * ds[lo:lo + per_block], xs[lo + 1:lo + per_block + 1],
+                 h * ds[lo + 1:lo + per_block + 1])
+        values = np.einsum("qk,kin->iqn", NODE_WEIGHTS, np.stack(parts))
+    else:
+        n = x0.size
+        values = _hermite(xs[:j0 + 2], ds[:j0 + 2], h, x0, (t - tau).reshape(-1)).reshape(per_block, 4, n)
+    return values @ a.T
+
+
+def _run(a0, mats, taus, x0, h: float, steps: int, per_block: int) -> np.ndarray:
+    """The state at t = 0, h, …, steps·h, a block of ``per_block`` steps (h · per_block
+    = τ_min) at a time: inside a block every delayed argument lies in the computed past,
+    so its delayed terms are evaluated at once and the block is summed as
+    x_j = Φ^j x_0 + Σ_{i<j} Φ^{j−1−i} Γ g_i."""
+    n = a0.shape[0]
+    phi, gamma = _augmented(a0, h)
+    nodes = h * np.arange(4) / 3.0
+    to_derivatives = np.diag([1.0, 1.0, 2.0, 6.0]) @ np.linalg.inv(np.vander(nodes, 4, increasing=True))
+    powers = np.empty((per_block + 1, n, n))
+    powers[0] = np.eye(n)
+    for k in range(per_block):
+        powers[k + 1] = phi @ powers[k]
+    lag = np.arange(per_block)[:, None] - np.arange(per_block)[None, :]
+    toeplitz = np.where((lag >= 0)[:, :, None, None], powers[np.clip(lag, 0, None)], 0.0)
+    blocks = -(-steps // per_block)
+    total = blocks * per_block
+    xs = np.zeros((total + 1, n))
+    ds = np.zeros((total + 1, n))
+    xs[0] = x0
+    ds[0] = a0 @ x0 + sum(a @ x0 for a in mats)
+    local = h * np.arange(per_block)
+    ratios = [tau / h for tau in taus]
+    aligned = [round(r) if abs(r - round(r)) < 1e-9 * r else 0 for r in ratios]
+    for b in range(blocks):
+        j0 = b * per_block
+        t = (j0 * h + local)[:, None] + nodes[None, :]
+        known = slice(0, j0 + 2)
+        w = sum(_delayed(xs, ds, h, x0, j0, per_block, a, tau, lags, t) for a, tau, lags in zip(mats, taus, aligned))
+        g = np.einsum("kq,iqn->ikn", to_derivatives, w).reshape(per_block, 4 * n)
+        y = g @ gamma.T
+        xs[j0 + 1:j0 + per_block + 1] = (powers[1:] @ xs[j0] + np.einsum("jiab,ib->ja", toeplitz, y))
+        ends = (j0 + 1 + np.arange(per_block)) * h
+        delayed = sum((xs[j0 + 1 - lags:j0 + per_block + 1 - lags] if lags and j0 + 1 >= lags else
+                       _hermite(xs[known], ds[known], h, x0, ends - tau)) @ a.T
+                      for a, tau, lags in zip(mats, taus, aligned))
+        ds[j0 + 1:j0 + per_block + 1] = xs[j0 + 1:j0 + per_block + 1] @ a0.T + delayed
+    return xs[:steps + 1]
+
+
+def delay_response(a0, mats, taus, x0, duration: float, steps: int = 24) -> tuple[np.ndarray, np.ndarray, float]:
+    """(t, x, error): the response of the delay system from the constant history ``x0``
+    on t = 0, h, … ≤ ``duration`` with h = min τ / ``steps``, and the estimated largest
+    error of any state (the run with h/2 against this one, over 15)."""
+    a0 = np.asarray(a0, dtype=float)
+    mats = [np.asarray(a, dtype=float) for a in mats]
+    x0 = np.asarray(x0, dtype=float)
+    h = float(min(taus)) / steps
+    count = min(int(math.ceil(duration / h - 1e-9)), MAX_BLOCKS * steps)
+    coarse = _run(a0, mats, taus, x0, h, count, steps)
+    fine = _run(a0, mats, taus, x0, h / 2, 2 * count, 2 * steps)
+    error = float(np.abs(fine[::2] - coarse).max()) / 15.0
+    return h * np.arange(count + 1), fine[::2], error
+
+
+def map_response(phi, z0, samples: int) -> np.ndarray:
+    """z_0, …, z_samples of z_{j+1} = Φ z_j."""
+    phi = np.asarray(phi, dtype=float)
+    out = np.zeros((samples + 1, phi.shape[0]))
+    out[0] = z0
+    for j in range(samples):
+        out[j + 1] = phi @ out[j]
+    return out
+
+
+def fitted_rate(t: np.ndarray, x: np.ndarray) -> float:
+    """The growth rate (negative: decay) of ‖x(t)‖: the slope of a least-squares line
+    through log max ‖x‖ over :data:`WINDOWS` equal windows of the last half of ``t``
+    (NaN where the response vanished)."""
+    norm = np.linalg.norm(x, axis=1)
+    half = t >= t[-1] / 2
+    tt, nn = t[half], norm[half]
+    edges = np.linspace(tt[0], tt[-1], WINDOWS + 1)
+    centres, peaks = [], []
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        inside = (tt >= lo) & (tt <= hi)
+        if inside.any() and nn[inside].max() > 0:
+            k = np.argmax(nn[inside])
+            centres.append(tt[inside][k])
+            peaks.append(math.log(nn[inside][k]))
+    if len(peaks) < 2:
+        return math.nan
+    return float(np.polyfit(centres, peaks, 1)[0])
