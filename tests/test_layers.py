@@ -51,7 +51,7 @@ def test_run_time_module_does_not_import_the_build_layer(module):
                    or name.split(".")[0] in HEAVY)
     if module == "cli":  # generate/check load the build layer lazily, inside _build only
         wrong = [name for name in wrong if name not in ("derive.pipeline", "derive.pipeline.generate", "derive.pipeline.reproduce")]
-    if module == "chart":  # a PNG needs Matplotlib, imported inside write_png only
+    if module in ("chart", "simulate"):  # a PNG needs Matplotlib, imported inside write_png only
         wrong = [name for name in wrong if name.split(".")[0] != "matplotlib"]
     assert wrong == [], f"derive/{module}.py imports {wrong}"
 
