@@ -10,8 +10,9 @@ import math
 
 import numpy as np
 import sympy as sp
+from scipy.linalg import expm
 
-from .. import crossings, gain_delay, spectral
+from .. import crossings, gain_delay, responses, spectral
 from ..models.drill import TABLE
 from ..symbolic import dsubdivision
 from ..symbolic.charpoly import LAMBDA
@@ -46,6 +47,7 @@ class Numerics:
         self.pade = {name: sp.lambdify(*_outputs(derivation, f"charpoly_{name}"), "math")
                      for name in self.pade_methods}
         self.dde = sp.lambdify(*_outputs(derivation, "dde_matrices"), "numpy")
+        self.state_matrix = sp.lambdify(*_outputs(derivation, "state_matrix"), "numpy")
         inputs, (gain, theta, _) = _outputs(derivation, "dsubdivision")
         self.gain = sp.lambdify(inputs, gain, "numpy")
         self.theta = sp.lambdify(inputs, theta, "numpy")
@@ -143,7 +145,8 @@ def study(derivation: Derivation) -> Study:
         tuple(exp_rows), "The paper reports decaying vibrations at T = 0, 10, 20 ms and growing ones at 50 ms. "
         "The exact abscissa is the largest real part of the roots (spectral collocation + Newton; "
         "eigenvalues at T = 0)."))
-    figures = (_fstar_figure(num, points, method_names), _kf_figure(num, base), _chart(num, 1.0, 0.1, 1.0))
+    figures = (_fstar_figure(num, points, method_names), _kf_figure(num, base), _chart(num, 1.0, 0.1, 1.0),
+               _experiment_figure(num, base))
     return Study(tuple(tables), figures)
 
 
@@ -226,6 +229,39 @@ def draw_kf(fig, data) -> None:
     ax.set_xlabel(r"delay $T$ [ms]")
     ax.set_ylabel(r"critical force feedback factor $k_F^*$ [V/N]")
     ax.legend(fontsize=7, loc="best")
+
+
+def _experiment_figure(num, base, seconds: float = 8.0) -> Figure:
+    """The experiment of section 4 in time: the sensor deformation (−x1 + x2) after a unit
+    offset of the arm's velocity, exact delay (method of steps, :mod:`derive.responses`)
+    beside the paper's lag (matrix exponential), with the growth rates fitted from them."""
+    panels = []
+    for t_ms in EXPERIMENT["T_ms"][1:]:
+        g = num.dimensionless({**base, "k": EXPERIMENT["k"], "b": 0.0, "T": t_ms * 1e-3, "kF": EXPERIMENT["kF"]})
+        f, rate = EXPERIMENT["kF"] * g["d1"], g["tau"] / (t_ms * 1e-3)
+        a0, a1 = (np.array(x, dtype=float) for x in num.dde(g["alpha"], 0.0, g["mu"], f))
+        t, x, _ = responses.delay_response(a0, [a1], [g["tau"]], np.array([1.0, 0.0, 0.0]), seconds * rate)
+        lag = np.array(num.state_matrix(g["alpha"], 0.0, g["mu"], f, g["tau"])[0], dtype=float)
+        tl = np.linspace(0.0, seconds * rate, 2001)
+        zl = responses.map_response(expm(lag * (tl[1] - tl[0])), np.array([1.0, 0.0, 0.0, 0.0]), tl.size - 1)
+        panels.append((t_ms, t / rate, x[:, 1], responses.fitted_rate(t, x) * rate,
+                       tl / rate, zl[:, 1], responses.fitted_rate(tl, zl) * rate))
+    return Figure("experiment_response", f"The experiment of section 4 in time (kF = {EXPERIMENT['kF']} V/N)",
+                  "Sensor deformation after a unit offset of the arm's velocity at T = 10, 20, 50 ms: exact delay "
+                  "(method of steps) beside the paper's lag; the rates are fitted from the responses (1/s). The "
+                  "paper observed decay at 10 and 20 ms and growth at 50 ms; with the declared parameters the exact "
+                  "loop grows at 10 and 20 ms and decays at 50 ms, the lag grows at all three.",
+                  draw_experiment, {"panels": panels}, size=(6.4, 6.4))
+
+
+def draw_experiment(fig, data) -> None:
+    axes = fig.subplots(len(data["panels"]), 1, sharex=True)
+    for ax, (t_ms, t, x, rate, tl, xl, rate_lag) in zip(axes, data["panels"]):
+        ax.plot(t, x, "-", linewidth=0.8, label=f"exact delay, rate {rate:.3g} 1/s")
+        ax.plot(tl, xl, "--", linewidth=0.8, label=f"lag (paper), rate {rate_lag:.3g} 1/s")
+        ax.set_ylabel(f"T = {t_ms} ms", fontsize=8)
+        ax.legend(fontsize=7, loc="upper left")
+    axes[-1].set_xlabel("t [s]")
 
 
 def _chart(num, alpha, beta, mu) -> Figure:
