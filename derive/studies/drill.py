@@ -244,7 +244,8 @@ def _experiment_figure(num, base, seconds: float = 8.0) -> Figure:
         lag = np.array(num.state_matrix(g["alpha"], 0.0, g["mu"], f, g["tau"])[0], dtype=float)
         tl = np.linspace(0.0, seconds * rate, 2001)
         zl = responses.map_response(expm(lag * (tl[1] - tl[0])), np.array([1.0, 0.0, 0.0, 0.0]), tl.size - 1)
-        panels.append((t_ms, t / rate, x[:, 1], responses.fitted_rate(t, x) * rate,
+        every = max(1, t.size // 2000)  # a drawable figure: about 2000 points a curve
+        panels.append((t_ms, t[::every] / rate, x[::every, 1], responses.fitted_rate(t, x) * rate,
                        tl / rate, zl[:, 1], responses.fitted_rate(tl, zl) * rate))
     return Figure("experiment_response", f"The experiment of section 4 in time (kF = {EXPERIMENT['kF']} V/N)",
                   "Sensor deformation after a unit offset of the arm's velocity at T = 10, 20, 50 ms: exact delay "
