@@ -256,23 +256,31 @@ def _experiment_figure(num, base, seconds: float = 8.0) -> Figure:
         lag = np.array(num.state_matrix(g["alpha"], 0.0, g["mu"], f, g["tau"])[0], dtype=float)
         tl = np.linspace(0.0, seconds * rate, 2001)
         zl = responses.map_response(expm(lag * (tl[1] - tl[0])), np.array([1.0, 0.0, 0.0, 0.0]), tl.size - 1)
-        every = max(1, t.size // 2000)  # a drawable figure: about 2000 points a curve
-        panels.append((t_ms, t[::every] / rate, x[::every, 1], responses.fitted_rate(t, x) * rate,
-                       tl / rate, zl[:, 1], responses.fitted_rate(tl, zl) * rate))
+        panels.append((t_ms, *_peaks(t / rate, x[:, 1]), responses.fitted_rate(t, x) * rate,
+                       *_peaks(tl / rate, zl[:, 1]), responses.fitted_rate(tl, zl) * rate))
     return Figure("experiment_response", f"The experiment of section 4 in time (kF = {EXPERIMENT['kF']} V/N)",
-                  "Sensor deformation after a unit offset of the arm's velocity at T = 10, 20, 50 ms: exact delay "
+                  "Amplitude (the peaks of |sensor deformation|) after a unit offset of the arm's velocity at T = 10, "
+                  "20, 50 ms: exact delay "
                   "(method of steps) beside the paper's lag; the rates are fitted from the responses (1/s). The "
                   "paper observed decay at 10 and 20 ms and growth at 50 ms; with the declared parameters the exact "
                   "loop grows at 10 and 20 ms and decays at 50 ms, the lag grows at all three.",
                   draw_experiment, {"panels": panels}, size=(6.4, 6.4))
 
 
+def _peaks(t, x):
+    """The envelope of an oscillating response: its local maxima of |x| (the growth or
+    decay the rates describe, drawable where the oscillation itself is not)."""
+    a = np.abs(x)
+    top = np.flatnonzero((a[1:-1] >= a[:-2]) & (a[1:-1] > a[2:])) + 1
+    return t[top], a[top]
+
+
 def draw_experiment(fig, data) -> None:
     axes = fig.subplots(len(data["panels"]), 1, sharex=True)
     for ax, (t_ms, t, x, rate, tl, xl, rate_lag) in zip(axes, data["panels"]):
-        ax.plot(t, x, "-", linewidth=0.8, label=f"exact delay, rate {rate:.3g} 1/s")
-        ax.plot(tl, xl, "--", linewidth=0.8, label=f"lag (paper), rate {rate_lag:.3g} 1/s")
-        ax.set_ylabel(f"T = {t_ms} ms", fontsize=8)
+        ax.semilogy(t, x, "-", linewidth=0.8, label=f"exact delay, rate {rate:.3g} 1/s")
+        ax.semilogy(tl, xl, "--", linewidth=0.8, label=f"lag (paper), rate {rate_lag:.3g} 1/s")
+        ax.set_ylabel(f"T = {t_ms} ms\namplitude", fontsize=8)
         ax.legend(fontsize=7, loc="upper left")
     axes[-1].set_xlabel("t [s]")
 

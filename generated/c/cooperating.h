@@ -85,7 +85,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "0b48283a43df95da"
+#define FORCESTAB_COOPERATING_HASH "b1c7114e3755e89c"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
@@ -103,7 +103,8 @@ typedef enum forcestab_status {
 #define forcestab_cooperating_dimensionless FORCESTAB_LINK_NAME(forcestab_cooperating_dimensionless)
 #define forcestab_cooperating_state_matrix FORCESTAB_LINK_NAME(forcestab_cooperating_state_matrix)
 #define forcestab_cooperating_dde_matrices FORCESTAB_LINK_NAME(forcestab_cooperating_dde_matrices)
-#define forcestab_cooperating_dsubdivision_antisymmetric FORCESTAB_LINK_NAME(forcestab_cooperating_dsubdivision_antisymmetric)
+#define forcestab_cooperating_dsubdivision_antisymmetric \
+    FORCESTAB_LINK_NAME(forcestab_cooperating_dsubdivision_antisymmetric)
 #define forcestab_cooperating_dsubdivision_symmetric FORCESTAB_LINK_NAME(forcestab_cooperating_dsubdivision_symmetric)
 #define forcestab_cooperating_charpoly_unequal FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly_unequal)
 #define forcestab_cooperating_state_matrix_unequal FORCESTAB_LINK_NAME(forcestab_cooperating_state_matrix_unequal)
