@@ -24,6 +24,7 @@ class Status(enum.IntEnum):
     ENULL = -1, "an output pointer (or the prepared struct) is NULL"
     EUNSTABLE = -2, "a search: the lower end of its gain is already unstable"
     EUNDECIDED = -3, "a verdict or search: a deciding quantity lies within its error bound"
+    ETRACK = -4, "a track function: it lost the crossing it follows (run its prepare function again)"
 
     @property
     def c_name(self) -> str:
