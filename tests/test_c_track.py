@@ -17,6 +17,7 @@ from pathlib import Path
 import mpmath
 import numpy as np
 import pytest
+import valid_points as vp
 from firmware import host_flags
 
 from derive import api
@@ -27,6 +28,9 @@ ROOT = Path(__file__).resolve().parent.parent
 C_DIR = ROOT / "generated" / "c"
 REALS = {"double": ctypes.c_double, "float": ctypes.c_float}
 ACCURACY = {"double": 1e-9, "float": 1e-5}
+FLOAT_DIMENSIONAL = 1e-3
+"""The float dimensional searches (kF_star_exact, T_margin_exact) are off by up to some 3e-4 from double
+(their coefficient arrays in float), the track and the full search alike (and from each other)."""
 STATE_BYTES = 64  # larger than the state struct (four reals and an int)
 DRILL = {"alpha": 0.5, "beta": 0.3, "mu": 1.0}
 
@@ -156,3 +160,24 @@ def test_tracked_fstar_is_an_imaginary_axis_root_by_mpmath(drill, tau):
         f_ref, w_ref = mpmath.findroot(equations, (mpmath.mpf(fstar), mpmath.mpf(omega)))
     assert abs(fstar - float(f_ref)) <= ACCURACY[real] * float(f_ref)
     assert abs(omega - float(w_ref)) <= ACCURACY[real] * float(w_ref)
+
+
+@pytest.mark.parametrize("name, moving", [("kF_star_exact", "T"), ("T_margin_exact", "kF")])
+def test_dimensional_tracks_follow_the_exact_function(drill, compiled_c, name, moving):
+    """The dimensional searches: the moving input (the last) over a factor 1.5 from the valid point
+    of the model file; a T_margin exists there only above the kF where it first appears."""
+    real, library = drill
+    spec = vp.spec("drill", name)
+    fixed = [vp.valid("drill")[i["name"]] for i in spec["inputs"][:-1]]
+    exact = Crossing(ctypes.CDLL(str(compiled_c("gcc", [*host_flags("double"), "-shared", "-fPIC"],
+                                                [C_DIR / "drill.c"], ["-lm"]).path)), "double", name, 12)
+    start = vp.valid("drill")[moving]
+    while exact("", *fixed, start)[1] == math.inf:
+        start *= 2.0
+    path = [(*fixed, x) for x in np.geomspace(start, 1.5 * start, 200)]
+    worst, prepares = _walk(Crossing(library, real, name, 12), exact, path)
+    assert worst <= FLOAT_DIMENSIONAL if real == "float" else ACCURACY[real]
+    assert prepares <= 8
+    if real == "double":
+        same, _ = _walk(Crossing(library, real, name, 12), Crossing(library, real, name, 12), path)
+        assert same <= ACCURACY[real]
