@@ -68,10 +68,11 @@ typedef FORCESTAB_REAL forcestab_real;
  * On any code but FORCESTAB_OK every non-NULL output is NaN.
  */
 typedef enum forcestab_status {
-    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
-    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
-    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
-    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_OK = 0,           /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,       /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,   /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3,  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_ETRACK = -4       /* a track function: it lost the crossing it follows (run its prepare function again) */
 } forcestab_status;
 #endif /* FORCESTAB_COMMON_H */
 
@@ -81,7 +82,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "d202f58e966288d1"
+#define FORCESTAB_ACT_AND_WAIT_HASH "d49e9e5429320501"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -96,6 +97,7 @@ typedef enum forcestab_status {
 #define forcestab_act_and_wait_boundary_gains FORCESTAB_LINK_NAME(forcestab_act_and_wait_boundary_gains)
 #define forcestab_act_and_wait_force_error_ratio FORCESTAB_LINK_NAME(forcestab_act_and_wait_force_error_ratio)
 #define forcestab_act_and_wait_max_stable_P FORCESTAB_LINK_NAME(forcestab_act_and_wait_max_stable_P)
+
 
 /**
  * Dimensionless parameters of (17) from the physical ones.
@@ -467,6 +469,7 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
  */
 int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
         forcestab_real *P_max, forcestab_real *P_unstable);
+
 
 #ifdef __cplusplus
 }

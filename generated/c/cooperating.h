@@ -72,10 +72,11 @@ typedef FORCESTAB_REAL forcestab_real;
  * On any code but FORCESTAB_OK every non-NULL output is NaN.
  */
 typedef enum forcestab_status {
-    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
-    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
-    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
-    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_OK = 0,           /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,       /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,   /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3,  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_ETRACK = -4       /* a track function: it lost the crossing it follows (run its prepare function again) */
 } forcestab_status;
 #endif /* FORCESTAB_COMMON_H */
 
@@ -85,7 +86,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "8fe88211f9db9260"
+#define FORCESTAB_COOPERATING_HASH "183ae10a90e3bf80"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
@@ -111,6 +112,7 @@ typedef enum forcestab_status {
 #define forcestab_cooperating_max_stable_s FORCESTAB_LINK_NAME(forcestab_cooperating_max_stable_s)
 #define forcestab_cooperating_sstar_exact FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_exact)
 #define forcestab_cooperating_kp_star_exact FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_exact)
+
 
 /**
  * Characteristic polynomial F8 = F3 F5 of (17) with the first-order delay model (9).
@@ -1222,6 +1224,7 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
 int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
         forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real T,
         forcestab_real *kp_star_exact, forcestab_real *omega_star);
+
 
 #ifdef __cplusplus
 }

@@ -71,10 +71,11 @@ typedef FORCESTAB_REAL forcestab_real;
  * On any code but FORCESTAB_OK every non-NULL output is NaN.
  */
 typedef enum forcestab_status {
-    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
-    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
-    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
-    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_OK = 0,           /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,       /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,   /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3,  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_ETRACK = -4       /* a track function: it lost the crossing it follows (run its prepare function again) */
 } forcestab_status;
 #endif /* FORCESTAB_COMMON_H */
 
@@ -84,7 +85,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "633d7b86081198a8"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "f395790f07cfdbb1"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -92,6 +93,7 @@ typedef enum forcestab_status {
 #define forcestab_two_dof_delay_d_subdivision FORCESTAB_LINK_NAME(forcestab_two_dof_delay_d_subdivision)
 #define forcestab_two_dof_delay_dde_matrices FORCESTAB_LINK_NAME(forcestab_two_dof_delay_dde_matrices)
 #define forcestab_two_dof_delay_stable_P_exact FORCESTAB_LINK_NAME(forcestab_two_dof_delay_stable_P_exact)
+
 
 #define FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE 4  /* R: row-major 2x2 */
 /**
@@ -262,6 +264,7 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  */
 int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k,
         forcestab_real ks, forcestab_real *P_lo, forcestab_real *P_hi);
+
 
 #ifdef __cplusplus
 }

@@ -68,10 +68,11 @@ typedef FORCESTAB_REAL forcestab_real;
  * On any code but FORCESTAB_OK every non-NULL output is NaN.
  */
 typedef enum forcestab_status {
-    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
-    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
-    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
-    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_OK = 0,           /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,       /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,   /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3,  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_ETRACK = -4       /* a track function: it lost the crossing it follows (run its prepare function again) */
 } forcestab_status;
 #endif /* FORCESTAB_COMMON_H */
 
@@ -81,7 +82,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_SAMPLED_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_SAMPLED_HASH "c3f79b89a84526e3"
+#define FORCESTAB_TWO_DOF_SAMPLED_HASH "6a51cbcf41fc7d4f"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_sampled_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_modal_parameters)
@@ -90,6 +91,7 @@ typedef enum forcestab_status {
 #define forcestab_two_dof_sampled_map_stable FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable)
 #define forcestab_two_dof_sampled_map_stable_prepare FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable_prepare)
 #define forcestab_two_dof_sampled_map_stable_evaluate FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable_evaluate)
+
 
 #define FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE 4  /* R: row-major 2x2 */
 /**
@@ -299,6 +301,7 @@ int forcestab_two_dof_sampled_map_stable_prepare(forcestab_real tau, forcestab_r
 int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sampled_map_stable_prepared *prepared,
         forcestab_real P, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2,
         forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5);
+
 
 #ifdef __cplusplus
 }
