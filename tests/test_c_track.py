@@ -46,9 +46,9 @@ def drill(request, compiled_c):
 class Crossing:
     """One exact function with its prepare and track, called with ``inputs`` (floats) and a state."""
 
-    def __init__(self, library, real: str, name: str, inputs: int):
+    def __init__(self, library, real: str, name: str, inputs: int, model: str = "drill"):
         self.real, self.type = real, REALS[real]
-        self.functions = {which: c_function(library, f"forcestab_drill_{name}{which}", real)
+        self.functions = {which: c_function(library, f"forcestab_{model}_{name}{which}", real)
                           for which in ("", "_prepare", "_track")}
         for which, fn in self.functions.items():
             fn.restype = ctypes.c_int
@@ -63,8 +63,8 @@ class Crossing:
 
 
 def _walk(crossing: Crossing, exact: Crossing, path: list[tuple]) -> tuple[float, int]:
-    """The largest relative difference of track from the double exact function along ``path``,
-    and the number of prepares it needed (the first included)."""
+    """The largest relative difference of track from the double exact function along ``path`` (absolute
+    where the exact value is 0), and the number of prepares it needed (the first included)."""
     status, _, _ = crossing("_prepare", *path[0])
     assert status == Status.OK
     prepares, worst = 1, 0.0
@@ -77,7 +77,7 @@ def _walk(crossing: Crossing, exact: Crossing, path: list[tuple]) -> tuple[float
         assert status == Status.OK
         reference = exact("", *point)
         assert reference[0] == Status.OK
-        worst = max(worst, abs(edge - reference[1]) / reference[1], abs(omega - reference[2]) / reference[2])
+        worst = max(worst, *(abs(x - r) / (abs(r) or 1.0) for x, r in zip((edge, omega), reference[1:])))
     return worst, prepares
 
 
@@ -181,3 +181,34 @@ def test_dimensional_tracks_follow_the_exact_function(drill, compiled_c, name, m
     if real == "double":
         same, _ = _walk(Crossing(library, real, name, 12), Crossing(library, real, name, 12), path)
         assert same <= ACCURACY[real]
+
+
+@pytest.fixture(scope="module", params=["double", "float"])
+def two_dof_delay(request, compiled_c):
+    real = request.param
+    built = compiled_c("gcc", [*host_flags(real), "-shared", "-fPIC"], [C_DIR / "two_dof_delay.c"], ["-lm"])
+    assert built.returncode == 0, built.stderr
+    return real, ctypes.CDLL(str(built.path))
+
+
+def test_stable_P_track_follows_the_exact_function_and_reports_a_jump(two_dof_delay):
+    """The real case (both edges, branches omega tau = k pi): along tau over a factor 1.5 the track's
+    (P_lo, P_hi) agree with the full search of the same scalar type (the float search itself is the
+    crossings work of issue 20); a jump of tau by 3 is refused."""
+    real, library = two_dof_delay
+    spec = vp.spec("two_dof_delay", "stable_P_exact")
+    names = [i["name"] for i in spec["inputs"]]
+    point = vp.valid("two_dof_delay")
+    exact = Crossing(library, real, "stable_P_exact", 5, model="two_dof_delay")
+    track = Crossing(library, real, "stable_P_exact", 5, model="two_dof_delay")
+
+    def at(tau: float) -> list[float]:
+        return [tau if n == "tau" else point[n] for n in names]
+
+    path = [at(x) for x in np.geomspace(point["tau"], 1.5 * point["tau"], 200)]
+    worst, prepares = _walk(track, exact, path)
+    assert worst <= ACCURACY[real]
+    assert prepares <= 40  # the edges move fast with tau here: a branch switch or the drift limit every few cycles
+    assert track("_prepare", *at(point["tau"]))[0] == Status.OK
+    status, lo, hi = track("_track", *at(3.0 * point["tau"]))
+    assert status == Status.ETRACK and math.isnan(lo) and math.isnan(hi)
