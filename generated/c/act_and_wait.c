@@ -1159,18 +1159,18 @@ static int forcestab_act_and_wait_max_stable_P_verdict(const forcestab_act_and_w
 }
 
 /* Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the
-   Schur–Cohn verdict. Eq. (4), (9), (12). */
-int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
-        forcestab_real *P_max, forcestab_real *P_unstable)
+   Schur–Cohn verdict. Eq. (4), (9), (12), with a caller-owned workspace. */
+int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real zeta, forcestab_real K,
+        forcestab_real R, forcestab_act_and_wait_stable_prepared *work, forcestab_real *P_max,
+        forcestab_real *P_unstable)
 {
     int status = FORCESTAB_OK;
-    forcestab_act_and_wait_stable_prepared prepared;
     forcestab_real lo = FORCESTAB_R(0.0);
     forcestab_real hi = FORCESTAB_R(0.0);
     forcestab_real top = FORCESTAB_INF;
     int at_hi = 1;
     int k = 0;
-    if (!P_max || !P_unstable) {
+    if (!work || !P_max || !P_unstable) {
         if (P_max) *P_max = FORCESTAB_NAN;
         if (P_unstable) *P_unstable = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
@@ -1187,9 +1187,9 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
     else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 10;
     else if (!((K > 1) || (2*FORCESTAB_R(3.14159265358979323846)*alpha*zeta < FORCESTAB_CUBIC_RANGE))) status = 11;
 
-    if (status == FORCESTAB_OK) status = forcestab_act_and_wait_stable_prepare(alpha, zeta, K, R, &prepared);
+    if (status == FORCESTAB_OK) status = forcestab_act_and_wait_stable_prepare(alpha, zeta, K, R, work);
     if (status == FORCESTAB_OK) {
-        const int start = forcestab_act_and_wait_max_stable_P_verdict(&prepared, lo);
+        const int start = forcestab_act_and_wait_max_stable_P_verdict(work, lo);
         if (start == 0) status = FORCESTAB_EUNSTABLE;
         else if (start < 0) status = FORCESTAB_EUNDECIDED;
     }
@@ -1200,7 +1200,7 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
     }
     for (; k < 64 && at_hi == 1; ++k) {
         hi = FORCESTAB_R(0.0) + FORCESTAB_R(1.0) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k);
-        at_hi = forcestab_act_and_wait_max_stable_P_verdict(&prepared, hi);
+        at_hi = forcestab_act_and_wait_max_stable_P_verdict(work, hi);
         if (at_hi == 1) lo = hi;
         else if (at_hi == 0) top = hi;
     }
@@ -1213,7 +1213,7 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
         const forcestab_real mid = lo + FORCESTAB_R(0.5) * (hi - lo);
         int at_mid;
         if (!(mid > lo && mid < hi)) break;
-        at_mid = forcestab_act_and_wait_max_stable_P_verdict(&prepared, mid);
+        at_mid = forcestab_act_and_wait_max_stable_P_verdict(work, mid);
         if (at_mid == 1) {
             lo = mid;
         } else {
@@ -1225,7 +1225,7 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
     if (at_hi < 0) {
         for (; k < 64 && !(top < FORCESTAB_INF); ++k) {
             const forcestab_real probe = FORCESTAB_R(0.0) + FORCESTAB_R(1.0) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k);
-            if (forcestab_act_and_wait_max_stable_P_verdict(&prepared, probe) == 0) top = probe;
+            if (forcestab_act_and_wait_max_stable_P_verdict(work, probe) == 0) top = probe;
         }
         if (!(top < FORCESTAB_INF)) {
             *P_max = FORCESTAB_NAN;
@@ -1235,12 +1235,21 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
         for (int i = 0; i < 64; ++i) {
             const forcestab_real mid = hi + FORCESTAB_R(0.5) * (top - hi);
             if (!(mid > hi && mid < top)) break;
-            if (forcestab_act_and_wait_max_stable_P_verdict(&prepared, mid) == 0) top = mid;
+            if (forcestab_act_and_wait_max_stable_P_verdict(work, mid) == 0) top = mid;
             else hi = mid;
         }
     }
     *P_max = lo;
     *P_unstable = top;
     return FORCESTAB_OK;
+}
+
+/* Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the
+   Schur–Cohn verdict. Eq. (4), (9), (12). */
+int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
+        forcestab_real *P_max, forcestab_real *P_unstable)
+{
+    forcestab_act_and_wait_stable_prepared work;
+    return forcestab_act_and_wait_max_stable_P_ws(alpha, zeta, K, R, &work, P_max, P_unstable);
 }
 

@@ -3891,18 +3891,18 @@ static int forcestab_cooperating_max_stable_s_verdict(const forcestab_cooperatin
 }
 
 /* Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the
-   Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19). */
-int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
-        forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable)
+   Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19), with a caller-owned workspace. */
+int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_cooperating_stable_prepared *work,
+        forcestab_real *s_max, forcestab_real *s_unstable)
 {
     int status = FORCESTAB_OK;
-    forcestab_cooperating_stable_prepared prepared;
     forcestab_real lo = FORCESTAB_R(1e-09);
     forcestab_real hi = FORCESTAB_R(1e-09);
     forcestab_real top = FORCESTAB_INF;
     int at_hi = 1;
     int k = 0;
-    if (!s_max || !s_unstable) {
+    if (!work || !s_max || !s_unstable) {
         if (s_max) *s_max = FORCESTAB_NAN;
         if (s_unstable) *s_unstable = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
@@ -3920,9 +3920,9 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
     else if (!(v <= 1000)) status = 11;
     else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 12;
 
-    if (status == FORCESTAB_OK) status = forcestab_cooperating_stable_prepare(alpha, beta, mu, f, v, tau, &prepared);
+    if (status == FORCESTAB_OK) status = forcestab_cooperating_stable_prepare(alpha, beta, mu, f, v, tau, work);
     if (status == FORCESTAB_OK) {
-        const int start = forcestab_cooperating_max_stable_s_verdict(&prepared, lo);
+        const int start = forcestab_cooperating_max_stable_s_verdict(work, lo);
         if (start == 0) status = FORCESTAB_EUNSTABLE;
         else if (start < 0) status = FORCESTAB_EUNDECIDED;
     }
@@ -3933,7 +3933,7 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
     }
     for (; k < 64 && at_hi == 1; ++k) {
         hi = FORCESTAB_R(1e-09) + FORCESTAB_R(0.001) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k);
-        at_hi = forcestab_cooperating_max_stable_s_verdict(&prepared, hi);
+        at_hi = forcestab_cooperating_max_stable_s_verdict(work, hi);
         if (at_hi == 1) lo = hi;
         else if (at_hi == 0) top = hi;
     }
@@ -3946,7 +3946,7 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
         const forcestab_real mid = lo + FORCESTAB_R(0.5) * (hi - lo);
         int at_mid;
         if (!(mid > lo && mid < hi)) break;
-        at_mid = forcestab_cooperating_max_stable_s_verdict(&prepared, mid);
+        at_mid = forcestab_cooperating_max_stable_s_verdict(work, mid);
         if (at_mid == 1) {
             lo = mid;
         } else {
@@ -3958,7 +3958,7 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
     if (at_hi < 0) {
         for (; k < 64 && !(top < FORCESTAB_INF); ++k) {
             const forcestab_real probe = FORCESTAB_R(1e-09) + FORCESTAB_R(0.001) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k);
-            if (forcestab_cooperating_max_stable_s_verdict(&prepared, probe) == 0) top = probe;
+            if (forcestab_cooperating_max_stable_s_verdict(work, probe) == 0) top = probe;
         }
         if (!(top < FORCESTAB_INF)) {
             *s_max = FORCESTAB_NAN;
@@ -3968,13 +3968,22 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
         for (int i = 0; i < 64; ++i) {
             const forcestab_real mid = hi + FORCESTAB_R(0.5) * (top - hi);
             if (!(mid > hi && mid < top)) break;
-            if (forcestab_cooperating_max_stable_s_verdict(&prepared, mid) == 0) top = mid;
+            if (forcestab_cooperating_max_stable_s_verdict(work, mid) == 0) top = mid;
             else hi = mid;
         }
     }
     *s_max = lo;
     *s_unstable = top;
     return FORCESTAB_OK;
+}
+
+/* Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the
+   Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19). */
+int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable)
+{
+    forcestab_cooperating_stable_prepared work;
+    return forcestab_cooperating_max_stable_s_ws(alpha, beta, mu, f, v, tau, &work, s_max, s_unstable);
 }
 
 /* Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by

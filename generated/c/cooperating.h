@@ -86,7 +86,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "183ae10a90e3bf80"
+#define FORCESTAB_COOPERATING_HASH "0c4a9478ebd15df9"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
@@ -112,6 +112,7 @@ typedef enum forcestab_status {
 #define forcestab_cooperating_max_stable_s FORCESTAB_LINK_NAME(forcestab_cooperating_max_stable_s)
 #define forcestab_cooperating_sstar_exact FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_exact)
 #define forcestab_cooperating_kp_star_exact FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_exact)
+#define forcestab_cooperating_max_stable_s_ws FORCESTAB_LINK_NAME(forcestab_cooperating_max_stable_s_ws)
 
 
 /**
@@ -1151,6 +1152,17 @@ int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real
  */
 int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable);
+
+/**
+ * forcestab_cooperating_max_stable_s with a caller-owned workspace: the same inputs, outputs and statuses, the
+ * prepared terms of forcestab_cooperating_stable in *work instead of on the stack (FORCESTAB_ENULL if work
+ * is NULL), which takes FORCESTAB_COOPERATING_MAX_STABLE_S_WORK_SIZE bytes off the stack of the call. The
+ * workspace holds nothing between calls (a static or pool buffer may serve every call in turn).
+ */
+#define FORCESTAB_COOPERATING_MAX_STABLE_S_WORK_SIZE sizeof(forcestab_cooperating_stable_prepared)
+int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_cooperating_stable_prepared *work,
+        forcestab_real *s_max, forcestab_real *s_unstable);
 
 /**
  * Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by
