@@ -1159,18 +1159,18 @@ static int forcestab_act_and_wait_max_stable_P_verdict(const forcestab_act_and_w
 }
 
 /* Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the
-   Schur–Cohn verdict. Eq. (4), (9), (12). */
-int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
-        forcestab_real *P_max, forcestab_real *P_unstable)
+   Schur–Cohn verdict. Eq. (4), (9), (12), with a caller-owned workspace. */
+int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real zeta, forcestab_real K,
+        forcestab_real R, forcestab_act_and_wait_stable_prepared *work_, forcestab_real *P_max,
+        forcestab_real *P_unstable)
 {
     int status = FORCESTAB_OK;
-    forcestab_act_and_wait_stable_prepared prepared_;
     forcestab_real lo_ = FORCESTAB_R(0.0);
     forcestab_real hi_ = FORCESTAB_R(0.0);
     forcestab_real top_ = FORCESTAB_INF;
     int at_hi_ = 1;
     int k_ = 0;
-    if (!P_max || !P_unstable) {
+    if (!work_ || !P_max || !P_unstable) {
         if (P_max) *P_max = FORCESTAB_NAN;
         if (P_unstable) *P_unstable = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
@@ -1187,9 +1187,9 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
     else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 10;
     else if (!((K > 1) || (2*FORCESTAB_R(3.14159265358979323846)*alpha*zeta < FORCESTAB_CUBIC_RANGE))) status = 11;
 
-    if (status == FORCESTAB_OK) status = forcestab_act_and_wait_stable_prepare(alpha, zeta, K, R, &prepared_);
+    if (status == FORCESTAB_OK) status = forcestab_act_and_wait_stable_prepare(alpha, zeta, K, R, work_);
     if (status == FORCESTAB_OK) {
-        const int start_ = forcestab_act_and_wait_max_stable_P_verdict(&prepared_, lo_);
+        const int start_ = forcestab_act_and_wait_max_stable_P_verdict(work_, lo_);
         if (start_ == 0) status = FORCESTAB_EUNSTABLE;
         else if (start_ < 0) status = FORCESTAB_EUNDECIDED;
     }
@@ -1200,7 +1200,7 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
     }
     for (; k_ < 64 && at_hi_ == 1; ++k_) {
         hi_ = FORCESTAB_R(0.0) + FORCESTAB_R(1.0) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k_);
-        at_hi_ = forcestab_act_and_wait_max_stable_P_verdict(&prepared_, hi_);
+        at_hi_ = forcestab_act_and_wait_max_stable_P_verdict(work_, hi_);
         if (at_hi_ == 1) lo_ = hi_;
         else if (at_hi_ == 0) top_ = hi_;
     }
@@ -1213,7 +1213,7 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
         const forcestab_real mid_ = lo_ + FORCESTAB_R(0.5) * (hi_ - lo_);
         int at_mid_;
         if (!(mid_ > lo_ && mid_ < hi_)) break;
-        at_mid_ = forcestab_act_and_wait_max_stable_P_verdict(&prepared_, mid_);
+        at_mid_ = forcestab_act_and_wait_max_stable_P_verdict(work_, mid_);
         if (at_mid_ == 1) {
             lo_ = mid_;
         } else {
@@ -1225,7 +1225,7 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
     if (at_hi_ < 0) {
         for (; k_ < 64 && !(top_ < FORCESTAB_INF); ++k_) {
             const forcestab_real probe_ = FORCESTAB_R(0.0) + FORCESTAB_R(1.0) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k_);
-            if (forcestab_act_and_wait_max_stable_P_verdict(&prepared_, probe_) == 0) top_ = probe_;
+            if (forcestab_act_and_wait_max_stable_P_verdict(work_, probe_) == 0) top_ = probe_;
         }
         if (!(top_ < FORCESTAB_INF)) {
             *P_max = FORCESTAB_NAN;
@@ -1235,12 +1235,21 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
         for (int i_ = 0; i_ < 64; ++i_) {
             const forcestab_real mid_ = hi_ + FORCESTAB_R(0.5) * (top_ - hi_);
             if (!(mid_ > hi_ && mid_ < top_)) break;
-            if (forcestab_act_and_wait_max_stable_P_verdict(&prepared_, mid_) == 0) top_ = mid_;
+            if (forcestab_act_and_wait_max_stable_P_verdict(work_, mid_) == 0) top_ = mid_;
             else hi_ = mid_;
         }
     }
     *P_max = lo_;
     *P_unstable = top_;
     return FORCESTAB_OK;
+}
+
+/* Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the
+   Schur–Cohn verdict. Eq. (4), (9), (12). */
+int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
+        forcestab_real *P_max, forcestab_real *P_unstable)
+{
+    forcestab_act_and_wait_stable_prepared work_;
+    return forcestab_act_and_wait_max_stable_P_ws(alpha, zeta, K, R, &work_, P_max, P_unstable);
 }
 

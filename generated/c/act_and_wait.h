@@ -82,7 +82,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "8352b696f009a8d0"
+#define FORCESTAB_ACT_AND_WAIT_HASH "c75188306b51d6dd"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -473,13 +473,13 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
 
 /**
  * forcestab_act_and_wait_max_stable_P with a caller-owned workspace: the same inputs, outputs and statuses, the
- * prepared terms of forcestab_act_and_wait_stable in *work instead of on the stack (FORCESTAB_ENULL if work
+ * prepared terms of forcestab_act_and_wait_stable in *work_ instead of on the stack (FORCESTAB_ENULL if work_
  * is NULL), which takes FORCESTAB_ACT_AND_WAIT_MAX_STABLE_P_WORK_SIZE bytes off the stack of the call. The
  * workspace holds nothing between calls (a static or pool buffer may serve every call in turn).
  */
 #define FORCESTAB_ACT_AND_WAIT_MAX_STABLE_P_WORK_SIZE sizeof(forcestab_act_and_wait_stable_prepared)
 int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real zeta, forcestab_real K,
-        forcestab_real R, forcestab_act_and_wait_stable_prepared *work, forcestab_real *P_max,
+        forcestab_real R, forcestab_act_and_wait_stable_prepared *work_, forcestab_real *P_max,
         forcestab_real *P_unstable);
 
 

@@ -4079,18 +4079,18 @@ static int forcestab_cooperating_max_stable_s_verdict(const forcestab_cooperatin
 }
 
 /* Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the
-   Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19). */
-int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
-        forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable)
+   Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19), with a caller-owned workspace. */
+int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_cooperating_stable_prepared *work_,
+        forcestab_real *s_max, forcestab_real *s_unstable)
 {
     int status = FORCESTAB_OK;
-    forcestab_cooperating_stable_prepared prepared_;
     forcestab_real lo_ = FORCESTAB_R(1e-09);
     forcestab_real hi_ = FORCESTAB_R(1e-09);
     forcestab_real top_ = FORCESTAB_INF;
     int at_hi_ = 1;
     int k_ = 0;
-    if (!s_max || !s_unstable) {
+    if (!work_ || !s_max || !s_unstable) {
         if (s_max) *s_max = FORCESTAB_NAN;
         if (s_unstable) *s_unstable = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
@@ -4108,9 +4108,9 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
     else if (!(v <= 1000)) status = 11;
     else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 12;
 
-    if (status == FORCESTAB_OK) status = forcestab_cooperating_stable_prepare(alpha, beta, mu, f, v, tau, &prepared_);
+    if (status == FORCESTAB_OK) status = forcestab_cooperating_stable_prepare(alpha, beta, mu, f, v, tau, work_);
     if (status == FORCESTAB_OK) {
-        const int start_ = forcestab_cooperating_max_stable_s_verdict(&prepared_, lo_);
+        const int start_ = forcestab_cooperating_max_stable_s_verdict(work_, lo_);
         if (start_ == 0) status = FORCESTAB_EUNSTABLE;
         else if (start_ < 0) status = FORCESTAB_EUNDECIDED;
     }
@@ -4121,7 +4121,7 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
     }
     for (; k_ < 64 && at_hi_ == 1; ++k_) {
         hi_ = FORCESTAB_R(1e-09) + FORCESTAB_R(0.001) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k_);
-        at_hi_ = forcestab_cooperating_max_stable_s_verdict(&prepared_, hi_);
+        at_hi_ = forcestab_cooperating_max_stable_s_verdict(work_, hi_);
         if (at_hi_ == 1) lo_ = hi_;
         else if (at_hi_ == 0) top_ = hi_;
     }
@@ -4134,7 +4134,7 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
         const forcestab_real mid_ = lo_ + FORCESTAB_R(0.5) * (hi_ - lo_);
         int at_mid_;
         if (!(mid_ > lo_ && mid_ < hi_)) break;
-        at_mid_ = forcestab_cooperating_max_stable_s_verdict(&prepared_, mid_);
+        at_mid_ = forcestab_cooperating_max_stable_s_verdict(work_, mid_);
         if (at_mid_ == 1) {
             lo_ = mid_;
         } else {
@@ -4147,7 +4147,7 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
         for (; k_ < 64 && !(top_ < FORCESTAB_INF); ++k_) {
             const forcestab_real probe_ = FORCESTAB_R(1e-09)
                     + FORCESTAB_R(0.001) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k_);
-            if (forcestab_cooperating_max_stable_s_verdict(&prepared_, probe_) == 0) top_ = probe_;
+            if (forcestab_cooperating_max_stable_s_verdict(work_, probe_) == 0) top_ = probe_;
         }
         if (!(top_ < FORCESTAB_INF)) {
             *s_max = FORCESTAB_NAN;
@@ -4157,13 +4157,22 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
         for (int i_ = 0; i_ < 64; ++i_) {
             const forcestab_real mid_ = hi_ + FORCESTAB_R(0.5) * (top_ - hi_);
             if (!(mid_ > hi_ && mid_ < top_)) break;
-            if (forcestab_cooperating_max_stable_s_verdict(&prepared_, mid_) == 0) top_ = mid_;
+            if (forcestab_cooperating_max_stable_s_verdict(work_, mid_) == 0) top_ = mid_;
             else hi_ = mid_;
         }
     }
     *s_max = lo_;
     *s_unstable = top_;
     return FORCESTAB_OK;
+}
+
+/* Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the
+   Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19). */
+int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable)
+{
+    forcestab_cooperating_stable_prepared work_;
+    return forcestab_cooperating_max_stable_s_ws(alpha, beta, mu, f, v, tau, &work_, s_max, s_unstable);
 }
 
 /* Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by

@@ -72,10 +72,11 @@ typedef FORCESTAB_REAL forcestab_real;
  * On any code but FORCESTAB_OK every non-NULL output is NaN.
  */
 typedef enum forcestab_status {
-    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
-    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
-    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
-    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_OK = 0,           /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,       /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,   /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3,  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_ETRACK = -4       /* a track function: it lost the crossing it follows (run its prepare function again) */
 } forcestab_status;
 #endif /* FORCESTAB_COMMON_H */
 
@@ -85,7 +86,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "b1c7114e3755e89c"
+#define FORCESTAB_COOPERATING_HASH "13a218889e74b43b"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
@@ -112,6 +113,8 @@ typedef enum forcestab_status {
 #define forcestab_cooperating_max_stable_s FORCESTAB_LINK_NAME(forcestab_cooperating_max_stable_s)
 #define forcestab_cooperating_sstar_exact FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_exact)
 #define forcestab_cooperating_kp_star_exact FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_exact)
+#define forcestab_cooperating_max_stable_s_ws FORCESTAB_LINK_NAME(forcestab_cooperating_max_stable_s_ws)
+
 
 /**
  * Characteristic polynomial F8 = F3 F5 of (17) with the first-order delay model (9).
@@ -1152,6 +1155,17 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
         forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable);
 
 /**
+ * forcestab_cooperating_max_stable_s with a caller-owned workspace: the same inputs, outputs and statuses, the
+ * prepared terms of forcestab_cooperating_stable in *work_ instead of on the stack (FORCESTAB_ENULL if work_
+ * is NULL), which takes FORCESTAB_COOPERATING_MAX_STABLE_S_WORK_SIZE bytes off the stack of the call. The
+ * workspace holds nothing between calls (a static or pool buffer may serve every call in turn).
+ */
+#define FORCESTAB_COOPERATING_MAX_STABLE_S_WORK_SIZE sizeof(forcestab_cooperating_stable_prepared)
+int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_cooperating_stable_prepared *work_,
+        forcestab_real *s_max, forcestab_real *s_unstable);
+
+/**
  * Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by
  *   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
@@ -1239,6 +1253,7 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
 int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
         forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real T,
         forcestab_real *kp_star_exact, forcestab_real *omega_star);
+
 
 #ifdef __cplusplus
 }

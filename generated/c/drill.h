@@ -98,10 +98,11 @@ typedef FORCESTAB_REAL forcestab_real;
  * On any code but FORCESTAB_OK every non-NULL output is NaN.
  */
 typedef enum forcestab_status {
-    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
-    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
-    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
-    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_OK = 0,           /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,       /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,   /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3,  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_ETRACK = -4       /* a track function: it lost the crossing it follows (run its prepare function again) */
 } forcestab_status;
 #endif /* FORCESTAB_COMMON_H */
 
@@ -111,7 +112,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "b0b83d6b0699796a"
+#define FORCESTAB_DRILL_HASH "399683f7d259c2da"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -133,6 +134,15 @@ typedef enum forcestab_status {
 #define forcestab_drill_kF_star_exact FORCESTAB_LINK_NAME(forcestab_drill_kF_star_exact)
 #define forcestab_drill_tau_margin_exact FORCESTAB_LINK_NAME(forcestab_drill_tau_margin_exact)
 #define forcestab_drill_T_margin_exact FORCESTAB_LINK_NAME(forcestab_drill_T_margin_exact)
+#define forcestab_drill_fstar_exact_prepare FORCESTAB_LINK_NAME(forcestab_drill_fstar_exact_prepare)
+#define forcestab_drill_fstar_exact_track FORCESTAB_LINK_NAME(forcestab_drill_fstar_exact_track)
+#define forcestab_drill_kF_star_exact_prepare FORCESTAB_LINK_NAME(forcestab_drill_kF_star_exact_prepare)
+#define forcestab_drill_kF_star_exact_track FORCESTAB_LINK_NAME(forcestab_drill_kF_star_exact_track)
+#define forcestab_drill_tau_margin_exact_prepare FORCESTAB_LINK_NAME(forcestab_drill_tau_margin_exact_prepare)
+#define forcestab_drill_tau_margin_exact_track FORCESTAB_LINK_NAME(forcestab_drill_tau_margin_exact_track)
+#define forcestab_drill_T_margin_exact_prepare FORCESTAB_LINK_NAME(forcestab_drill_T_margin_exact_prepare)
+#define forcestab_drill_T_margin_exact_track FORCESTAB_LINK_NAME(forcestab_drill_T_margin_exact_track)
+
 
 /**
  * Coefficients of P4(lambda) = a0 lambda^4 + ... + a4 (lag approximation of the delay).
@@ -850,6 +860,231 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
 int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
         forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
         forcestab_real k, forcestab_real b, forcestab_real kF, forcestab_real *T_margin, forcestab_real *omega_margin);
+
+/*
+ * The real-time form of the exact crossing searches (<name>_prepare, <name>_track): the fixed number of
+ * Newton steps of a track, the contraction each step must show, the bracket of one cycle and the drift
+ * from the last prepare (both relative) beyond which a track refuses, and the tolerance of its last step
+ * (relative; FORCESTAB_TRACK_FLOOR: steps below that many units in the last place always pass).
+ */
+#ifndef FORCESTAB_TRACK_STEPS
+#define FORCESTAB_TRACK_STEPS 4
+#define FORCESTAB_TRACK_CONTRACTION FORCESTAB_R(0.5)
+#define FORCESTAB_TRACK_BRACKET FORCESTAB_R(0.1)
+#define FORCESTAB_TRACK_DRIFT FORCESTAB_R(0.25)
+#if FORCESTAB_REAL_IS_FLOAT
+#define FORCESTAB_TRACK_TOLERANCE FORCESTAB_R(1e-3)
+#else
+#define FORCESTAB_TRACK_TOLERANCE FORCESTAB_R(1e-6)
+#endif
+#define FORCESTAB_TRACK_FLOOR (FORCESTAB_R(64.0) * FORCESTAB_EPSILON)
+#endif
+
+/**
+ * Real-time form of forcestab_drill_fstar_exact, for a control loop: the state the pair keeps between cycles
+ * (caller-owned, opaque; forcestab_drill_fstar_exact_prepare fills it).
+ */
+typedef struct forcestab_drill_fstar_exact_state {
+    forcestab_real edge;    /* the gain at the edge, last cycle */
+    forcestab_real omega;   /* its crossing frequency, last cycle */
+    forcestab_real edge0;   /* both at the last prepare */
+    forcestab_real omega0;
+    int valid;              /* 1 after a prepare that found a finite edge, 0 after a lost track */
+} forcestab_drill_fstar_exact_state;
+
+/**
+ * forcestab_drill_fstar_exact (the full exact search, same inputs, outputs and statuses), and the state for
+ * forcestab_drill_fstar_exact_track: the edge found and its crossing frequency. A state left invalid (the edge is
+ * infinite or zero, or any status but FORCESTAB_OK) makes the next track return FORCESTAB_ETRACK.
+ * Cost: that of forcestab_drill_fstar_exact (not bounded for a control period; run it at start-up or in a background
+ *   task).
+ * @param state caller-owned state; FORCESTAB_ENULL if NULL
+ */
+int forcestab_drill_fstar_exact_prepare(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real tau, forcestab_drill_fstar_exact_state *state, forcestab_real *fstar_exact,
+        forcestab_real *omega_exact);
+
+/**
+ * Real-time form of forcestab_drill_fstar_exact: the edge of the previous cycle (state) refined at the present inputs
+ * by FORCESTAB_TRACK_STEPS (4) Newton steps on the crossing equation of the same crossing
+ * (the phase of the crossing carrier a multiple of pi, on the exact derivative of the phase).
+ * Constant time: the same work at every call, no loop that depends on the data. Cost (QEMU, the drill's
+ * searches, benchmarks/track_cost.py): a gain track 2.5 k instructions on Cortex-M4F in float (70 k in
+ * double, which the M4F computes in software), a delay track 1.3 k (22 k); on Cortex-M7 2.1 k / 2.6 k and
+ * 1.3 k / 1.3 k: about 1.5 % of a 1 kHz period of a 168 MHz M4F in float.
+ * Inside a slowly moving path of inputs it agrees with forcestab_drill_fstar_exact to the relative accuracy
+ * 1e-9 (double) and 1e-5 (float; in float no better than the coefficient arrays of the
+ * float search, see above: 3e-4 measured for the dimensional searches), as long as the crossing it follows stays the
+ * nearest one: it cannot see another branch overtake it, so it refuses once the edge or its frequency
+ * has moved by more than 0.25 (relative) from the last prepare, and the caller prepares again.
+ * @param state the state of the previous cycle; updated on FORCESTAB_OK, marked invalid on FORCESTAB_ETRACK
+ * @return as forcestab_drill_fstar_exact, but FORCESTAB_ETRACK (NaN outputs) where tracking is lost: the state is not
+ *         valid; a Newton step does not contract (|step| > 0.5 of the previous one); the
+ *         frequency leaves its bracket (more than 0.1 relative from the previous cycle's) or the
+ *         edge moves by more than 0.1 in one cycle; the last step is not below the tolerance;
+ *         the edge or its frequency moved by more than 0.25 from the last prepare. Then run
+ *         forcestab_drill_fstar_exact_prepare again.
+ */
+int forcestab_drill_fstar_exact_track(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
+        forcestab_drill_fstar_exact_state *state, forcestab_real *fstar_exact, forcestab_real *omega_exact);
+
+/**
+ * Real-time form of forcestab_drill_kF_star_exact, for a control loop: the state the pair keeps between cycles
+ * (caller-owned, opaque; forcestab_drill_kF_star_exact_prepare fills it).
+ */
+typedef struct forcestab_drill_kF_star_exact_state {
+    forcestab_real edge;    /* the gain at the edge, last cycle */
+    forcestab_real omega;   /* its crossing frequency, last cycle */
+    forcestab_real edge0;   /* both at the last prepare */
+    forcestab_real omega0;
+    int valid;              /* 1 after a prepare that found a finite edge, 0 after a lost track */
+} forcestab_drill_kF_star_exact_state;
+
+/**
+ * forcestab_drill_kF_star_exact (the full exact search, same inputs, outputs and statuses), and the state for
+ * forcestab_drill_kF_star_exact_track: the edge found and its crossing frequency. A state left invalid (the edge is
+ * infinite or zero, or any status but FORCESTAB_OK) makes the next track return FORCESTAB_ETRACK.
+ * Cost: that of forcestab_drill_kF_star_exact (not bounded for a control period; run it at start-up or in a background
+ *   task).
+ * @param state caller-owned state; FORCESTAB_ENULL if NULL
+ */
+int forcestab_drill_kF_star_exact_prepare(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
+        forcestab_real k, forcestab_real b, forcestab_real T, forcestab_drill_kF_star_exact_state *state,
+        forcestab_real *kF_star_exact, forcestab_real *omega_star);
+
+/**
+ * Real-time form of forcestab_drill_kF_star_exact: the edge of the previous cycle (state) refined at the present inputs
+ * by FORCESTAB_TRACK_STEPS (4) Newton steps on the crossing equation of the same crossing
+ * (the phase of the crossing carrier a multiple of pi, on the exact derivative of the phase).
+ * Constant time: the same work at every call, no loop that depends on the data. Cost (QEMU, the drill's
+ * searches, benchmarks/track_cost.py): a gain track 2.5 k instructions on Cortex-M4F in float (70 k in
+ * double, which the M4F computes in software), a delay track 1.3 k (22 k); on Cortex-M7 2.1 k / 2.6 k and
+ * 1.3 k / 1.3 k: about 1.5 % of a 1 kHz period of a 168 MHz M4F in float.
+ * Inside a slowly moving path of inputs it agrees with forcestab_drill_kF_star_exact to the relative accuracy
+ * 1e-9 (double) and 1e-5 (float; in float no better than the coefficient arrays of the
+ * float search, see above: 3e-4 measured for the dimensional searches), as long as the crossing it follows stays the
+ * nearest one: it cannot see another branch overtake it, so it refuses once the edge or its frequency
+ * has moved by more than 0.25 (relative) from the last prepare, and the caller prepares again.
+ * @param state the state of the previous cycle; updated on FORCESTAB_OK, marked invalid on FORCESTAB_ETRACK
+ * @return as forcestab_drill_kF_star_exact, but FORCESTAB_ETRACK (NaN outputs) where tracking is lost: the state is not
+ *         valid; a Newton step does not contract (|step| > 0.5 of the previous one); the
+ *         frequency leaves its bracket (more than 0.1 relative from the previous cycle's) or the
+ *         edge moves by more than 0.1 in one cycle; the last step is not below the tolerance;
+ *         the edge or its frequency moved by more than 0.25 from the last prepare. Then run
+ *         forcestab_drill_kF_star_exact_prepare again.
+ */
+int forcestab_drill_kF_star_exact_track(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
+        forcestab_real k, forcestab_real b, forcestab_real T, forcestab_drill_kF_star_exact_state *state,
+        forcestab_real *kF_star_exact, forcestab_real *omega_star);
+
+/**
+ * Real-time form of forcestab_drill_tau_margin_exact, for a control loop: the state the pair keeps between cycles
+ * (caller-owned, opaque; forcestab_drill_tau_margin_exact_prepare fills it).
+ */
+typedef struct forcestab_drill_tau_margin_exact_state {
+    forcestab_real edge;    /* the delay at the edge, last cycle */
+    forcestab_real omega;   /* its crossing frequency, last cycle */
+    forcestab_real edge0;   /* both at the last prepare */
+    forcestab_real omega0;
+    int valid;              /* 1 after a prepare that found a finite edge, 0 after a lost track */
+} forcestab_drill_tau_margin_exact_state;
+
+/**
+ * forcestab_drill_tau_margin_exact (the full exact search, same inputs, outputs and statuses), and the state for
+ * forcestab_drill_tau_margin_exact_track: the edge found and its crossing frequency. A state left invalid (the edge is
+ * infinite or zero, or any status but FORCESTAB_OK) makes the next track return FORCESTAB_ETRACK.
+ * Cost: that of forcestab_drill_tau_margin_exact (not bounded for a control period; run it at start-up or in a
+ *   background task).
+ * @param state caller-owned state; FORCESTAB_ENULL if NULL
+ */
+int forcestab_drill_tau_margin_exact_prepare(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real f, forcestab_drill_tau_margin_exact_state *state, forcestab_real *tau_margin,
+        forcestab_real *omega_margin);
+
+/**
+ * Real-time form of forcestab_drill_tau_margin_exact: the edge of the previous cycle (state) refined at the present
+ *   inputs
+ * by FORCESTAB_TRACK_STEPS (4) Newton steps on the crossing equation of the same crossing
+ * (|D(i omega)|^2 - g^2 |N(i omega)|^2 = 0 in omega^2, then its smallest delay).
+ * Constant time: the same work at every call, no loop that depends on the data. Cost (QEMU, the drill's
+ * searches, benchmarks/track_cost.py): a gain track 2.5 k instructions on Cortex-M4F in float (70 k in
+ * double, which the M4F computes in software), a delay track 1.3 k (22 k); on Cortex-M7 2.1 k / 2.6 k and
+ * 1.3 k / 1.3 k: about 1.5 % of a 1 kHz period of a 168 MHz M4F in float.
+ * Inside a slowly moving path of inputs it agrees with forcestab_drill_tau_margin_exact to the relative accuracy
+ * 1e-9 (double) and 1e-5 (float; in float no better than the coefficient arrays of the
+ * float search, see above: 3e-4 measured for the dimensional searches), as long as the crossing it follows stays the
+ * nearest one: it cannot see another branch overtake it, so it refuses once the edge or its frequency
+ * has moved by more than 0.25 (relative) from the last prepare, and the caller prepares again.
+ * @param state the state of the previous cycle; updated on FORCESTAB_OK, marked invalid on FORCESTAB_ETRACK
+ * @return as forcestab_drill_tau_margin_exact, but FORCESTAB_ETRACK (NaN outputs) where tracking is lost: the state is
+ *   not
+ *         valid; a Newton step does not contract (|step| > 0.5 of the previous one); the
+ *         frequency leaves its bracket (more than 0.1 relative from the previous cycle's) or the
+ *         edge moves by more than 0.1 in one cycle; the last step is not below the tolerance;
+ *         the edge or its frequency moved by more than 0.25 from the last prepare. Then run
+ *         forcestab_drill_tau_margin_exact_prepare again.
+ *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (Routh's array, as the full search).
+ */
+int forcestab_drill_tau_margin_exact_track(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real f, forcestab_drill_tau_margin_exact_state *state, forcestab_real *tau_margin,
+        forcestab_real *omega_margin);
+
+/**
+ * Real-time form of forcestab_drill_T_margin_exact, for a control loop: the state the pair keeps between cycles
+ * (caller-owned, opaque; forcestab_drill_T_margin_exact_prepare fills it).
+ */
+typedef struct forcestab_drill_T_margin_exact_state {
+    forcestab_real edge;    /* the delay at the edge, last cycle */
+    forcestab_real omega;   /* its crossing frequency, last cycle */
+    forcestab_real edge0;   /* both at the last prepare */
+    forcestab_real omega0;
+    int valid;              /* 1 after a prepare that found a finite edge, 0 after a lost track */
+} forcestab_drill_T_margin_exact_state;
+
+/**
+ * forcestab_drill_T_margin_exact (the full exact search, same inputs, outputs and statuses), and the state for
+ * forcestab_drill_T_margin_exact_track: the edge found and its crossing frequency. A state left invalid (the edge is
+ * infinite or zero, or any status but FORCESTAB_OK) makes the next track return FORCESTAB_ETRACK.
+ * Cost: that of forcestab_drill_T_margin_exact (not bounded for a control period; run it at start-up or in a background
+ *   task).
+ * @param state caller-owned state; FORCESTAB_ENULL if NULL
+ */
+int forcestab_drill_T_margin_exact_prepare(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
+        forcestab_real k, forcestab_real b, forcestab_real kF, forcestab_drill_T_margin_exact_state *state,
+        forcestab_real *T_margin, forcestab_real *omega_margin);
+
+/**
+ * Real-time form of forcestab_drill_T_margin_exact: the edge of the previous cycle (state) refined at the present
+ *   inputs
+ * by FORCESTAB_TRACK_STEPS (4) Newton steps on the crossing equation of the same crossing
+ * (|D(i omega)|^2 - g^2 |N(i omega)|^2 = 0 in omega^2, then its smallest delay).
+ * Constant time: the same work at every call, no loop that depends on the data. Cost (QEMU, the drill's
+ * searches, benchmarks/track_cost.py): a gain track 2.5 k instructions on Cortex-M4F in float (70 k in
+ * double, which the M4F computes in software), a delay track 1.3 k (22 k); on Cortex-M7 2.1 k / 2.6 k and
+ * 1.3 k / 1.3 k: about 1.5 % of a 1 kHz period of a 168 MHz M4F in float.
+ * Inside a slowly moving path of inputs it agrees with forcestab_drill_T_margin_exact to the relative accuracy
+ * 1e-9 (double) and 1e-5 (float; in float no better than the coefficient arrays of the
+ * float search, see above: 3e-4 measured for the dimensional searches), as long as the crossing it follows stays the
+ * nearest one: it cannot see another branch overtake it, so it refuses once the edge or its frequency
+ * has moved by more than 0.25 (relative) from the last prepare, and the caller prepares again.
+ * @param state the state of the previous cycle; updated on FORCESTAB_OK, marked invalid on FORCESTAB_ETRACK
+ * @return as forcestab_drill_T_margin_exact, but FORCESTAB_ETRACK (NaN outputs) where tracking is lost: the state is
+ *   not
+ *         valid; a Newton step does not contract (|step| > 0.5 of the previous one); the
+ *         frequency leaves its bracket (more than 0.1 relative from the previous cycle's) or the
+ *         edge moves by more than 0.1 in one cycle; the last step is not below the tolerance;
+ *         the edge or its frequency moved by more than 0.25 from the last prepare. Then run
+ *         forcestab_drill_T_margin_exact_prepare again.
+ *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (Routh's array, as the full search).
+ */
+int forcestab_drill_T_margin_exact_track(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
+        forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
+        forcestab_real k, forcestab_real b, forcestab_real kF, forcestab_drill_T_margin_exact_state *state,
+        forcestab_real *T_margin, forcestab_real *omega_margin);
+
 
 #ifdef __cplusplus
 }

@@ -71,10 +71,11 @@ typedef FORCESTAB_REAL forcestab_real;
  * On any code but FORCESTAB_OK every non-NULL output is NaN.
  */
 typedef enum forcestab_status {
-    FORCESTAB_OK = 0,          /* done: the outputs hold the result */
-    FORCESTAB_ENULL = -1,      /* an output pointer (or the prepared struct) is NULL */
-    FORCESTAB_EUNSTABLE = -2,  /* a search: the lower end of its gain is already unstable */
-    FORCESTAB_EUNDECIDED = -3  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_OK = 0,           /* done: the outputs hold the result */
+    FORCESTAB_ENULL = -1,       /* an output pointer (or the prepared struct) is NULL */
+    FORCESTAB_EUNSTABLE = -2,   /* a search: the lower end of its gain is already unstable */
+    FORCESTAB_EUNDECIDED = -3,  /* a verdict or search: a deciding quantity lies within its error bound */
+    FORCESTAB_ETRACK = -4       /* a track function: it lost the crossing it follows (run its prepare function again) */
 } forcestab_status;
 #endif /* FORCESTAB_COMMON_H */
 
@@ -84,7 +85,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "c868eb89d972ebda"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "c6ab33aafadaf594"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -92,6 +93,10 @@ typedef enum forcestab_status {
 #define forcestab_two_dof_delay_d_subdivision FORCESTAB_LINK_NAME(forcestab_two_dof_delay_d_subdivision)
 #define forcestab_two_dof_delay_dde_matrices FORCESTAB_LINK_NAME(forcestab_two_dof_delay_dde_matrices)
 #define forcestab_two_dof_delay_stable_P_exact FORCESTAB_LINK_NAME(forcestab_two_dof_delay_stable_P_exact)
+#define forcestab_two_dof_delay_stable_P_exact_prepare \
+    FORCESTAB_LINK_NAME(forcestab_two_dof_delay_stable_P_exact_prepare)
+#define forcestab_two_dof_delay_stable_P_exact_track FORCESTAB_LINK_NAME(forcestab_two_dof_delay_stable_P_exact_track)
+
 
 #define FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE 4  /* R: row-major 2x2 */
 /**
@@ -270,6 +275,68 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  */
 int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k,
         forcestab_real ks, forcestab_real *P_lo, forcestab_real *P_hi);
+
+/*
+ * The real-time form of the exact crossing searches (<name>_prepare, <name>_track): the fixed number of
+ * Newton steps of a track, the contraction each step must show, the bracket of one cycle and the drift
+ * from the last prepare (both relative) beyond which a track refuses, and the tolerance of its last step
+ * (relative; FORCESTAB_TRACK_FLOOR: steps below that many units in the last place always pass).
+ */
+#ifndef FORCESTAB_TRACK_STEPS
+#define FORCESTAB_TRACK_STEPS 4
+#define FORCESTAB_TRACK_CONTRACTION FORCESTAB_R(0.5)
+#define FORCESTAB_TRACK_BRACKET FORCESTAB_R(0.1)
+#define FORCESTAB_TRACK_DRIFT FORCESTAB_R(0.25)
+#if FORCESTAB_REAL_IS_FLOAT
+#define FORCESTAB_TRACK_TOLERANCE FORCESTAB_R(1e-3)
+#else
+#define FORCESTAB_TRACK_TOLERANCE FORCESTAB_R(1e-6)
+#endif
+#define FORCESTAB_TRACK_FLOOR (FORCESTAB_R(64.0) * FORCESTAB_EPSILON)
+#endif
+
+/**
+ * Real-time form of forcestab_two_dof_delay_stable_P_exact, for a control loop: the state the pair keeps between cycles
+ * (caller-owned, opaque; forcestab_two_dof_delay_stable_P_exact_prepare fills it).
+ */
+typedef struct forcestab_two_dof_delay_stable_P_exact_state {
+    forcestab_real edge[2];    /* |g-| and g+, last cycle */
+    forcestab_real branch[2];  /* the branch k of each (omega tau = k pi; 0: the crossing at omega = 0) */
+    forcestab_real edge0[2];   /* both edges at the last prepare */
+    int valid;                 /* 1 after a prepare that found both edges finite, 0 after a lost track */
+} forcestab_two_dof_delay_stable_P_exact_state;
+
+/**
+ * forcestab_two_dof_delay_stable_P_exact (the full exact search, same inputs, outputs and statuses), and the state for
+ * forcestab_two_dof_delay_stable_P_exact_track: the nearest crossing gain on each side and its branch k. A state left
+ *   invalid
+ * (an edge infinite, or any status but FORCESTAB_OK) makes the next track return FORCESTAB_ETRACK.
+ * Cost: that of forcestab_two_dof_delay_stable_P_exact (not bounded for a control period; run it at start-up or in a
+ *   background task).
+ * @param state caller-owned state; FORCESTAB_ENULL if NULL
+ */
+int forcestab_two_dof_delay_stable_P_exact_prepare(forcestab_real tau, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_two_dof_delay_stable_P_exact_state *state, forcestab_real *P_lo,
+        forcestab_real *P_hi);
+
+/**
+ * Real-time form of forcestab_two_dof_delay_stable_P_exact: in the real case the crossings lie at omega tau = k pi with
+ *   an explicit
+ * gain, so the track evaluates, for each side, the gain of the branch k kept in the state at the present
+ * inputs (no iteration: the full search's value on that branch, to rounding), and the same side's gains of
+ * the branches k - 2 .. k + 2 and of omega = 0. Constant time (at most 10 evaluations of D and N on the axis;
+ * QEMU, two_dof_delay, benchmarks/track_cost.py: 2.4 k instructions on Cortex-M4F in float, 50 k in double,
+ * 2.4 k / 2.6 k on Cortex-M7).
+ * @param state the state of the previous cycle; updated on FORCESTAB_OK, marked invalid on FORCESTAB_ETRACK
+ * @return as forcestab_two_dof_delay_stable_P_exact, but FORCESTAB_ETRACK (NaN outputs) where tracking is lost: the
+ *   state is not
+ *         valid; a neighbouring branch (or omega = 0) is nearer on a side (the edge switched branch); an edge
+ *         changed side or is not finite, moved by more than 0.1 (relative) in one cycle or by
+ *         more than 0.25 from the last prepare. Then run forcestab_two_dof_delay_stable_P_exact_prepare again.
+ */
+int forcestab_two_dof_delay_stable_P_exact_track(forcestab_real tau, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_two_dof_delay_stable_P_exact_state *state, forcestab_real *P_lo,
+        forcestab_real *P_hi);
 
 #ifdef __cplusplus
 }
