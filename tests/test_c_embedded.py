@@ -173,10 +173,16 @@ def test_object_has_no_globals_and_needs_only_libm(model, compiler, optimization
     symbols = _nm(obj)
 
     exported = {name for name, kind in symbols if kind == "T"}
+    assert all(name.endswith("_double") for name in exported), "link names carry the scalar type"
+    exported = {name.removesuffix("_double") for name in exported}
     functions = MANIFEST["models"][model]["functions"].values()
-    assert exported == ({spec["backends"]["c"] for spec in functions}
-                        | {spec["prepared"][part] for spec in functions if "prepared" in spec
-                           for part in ("prepare", "evaluate")})
+    public = ({spec["backends"]["c"] for spec in functions}
+              | {spec["prepared"][part] for spec in functions if "prepared" in spec for part in ("prepare", "evaluate")})
+    assert public <= exported
+    # beside them only the workspace variants of the searches and the real-time form of the crossings
+    extra = {name for name in exported - public if not any(name == f + suffix for f in public
+                                                             for suffix in ("_ws", "_prepare", "_track"))}
+    assert not extra, f"exported beyond the public functions: {sorted(extra)}"
 
     # Code (T/t) and undefined references (U) only; read-only constant pools that the
     # compiler itself emits for floating-point literals (.LC*/.LCPI*, local 'r') are code.
