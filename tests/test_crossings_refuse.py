@@ -212,11 +212,10 @@ def test_overflowed_scaled_delay_is_refused(backend):
         api.evaluate("drill", "kF_star_exact", backend=backend, **robot)
 
 
-@pytest.mark.xfail(strict=True, reason="left for later: the float build computes the coefficients of D and N in "
-                   "float, where they cancel at this point (the kernel's checks see only the rounded coefficients)")
 def test_stable_P_float_is_refused_or_right():
-    """Float at (τ, m, M, k, ks) = (0.01152, 1759.5, 0.3813, 28931.8, 7.6308e8): today OK with
-    P_lo = 0.0051 where double gives 0.9993 (a stable interval 200 times too wide)."""
+    """Float at (τ, m, M, k, ks) = (0.01152, 1759.5, 0.3813, 28931.8, 7.6308e8): once OK with
+    P_lo = 0.0051 where double gives 0.9993 (the coefficients of D and N cancelled in float);
+    the float build now computes them in double."""
     point = dict(tau=0.01152, m=1759.5, M=0.3813, k=28931.8, ks=7.6308e8)
     double = _call("two_dof_delay", "stable_P_exact", "c", **point)
     try:

@@ -24,7 +24,7 @@ from ..symbolic.scalar import REAL_CONSTANTS
 from . import records
 from .backends import BACKENDS, Backend
 from .backends.c import firmware
-from .backends.c.printer import C_MATH
+from .backends.c.printer import C_MATH, work_code
 from .backends.python.printer import PYTHON_HELPERS
 from .printing import Guarded
 
@@ -379,7 +379,7 @@ def _array_view(backend: Backend, stem: str, name: str, coeffs: tuple[sp.Expr, .
     rho of a form without R (then passed empty: ``()`` in Python, a null pointer of length 0 in C, which
     the helpers read as the zero polynomial) or not needed by a delay margin."""
     absent = stem in ("r", "rho") and (solve == "delay" or all(c == 0 for c in coeffs))
-    empty = "()" if backend.name == "python" else "(const forcestab_real *)0"
+    empty = "()" if backend.name == "python" else "(const forcestab_work *)0"
     return {"name": name, "size": 0 if absent else len(coeffs), "used": not absent, "arg": empty if absent else name,
             "code": [backend.printer.doprint(e) for e in coeffs]}
 
@@ -423,8 +423,7 @@ def python_helpers(entries: tuple[str, ...]) -> str:
 
 def crossing_code(derivation: Derivation, model: str) -> dict | None:
     """What the templates need to emit the helpers of a model's crossing searches once
-    (the float build's scan resolution is RESOLUTION scaled from double's machine
-    epsilon to float's, 2^29, so that a cell still advances the frequency)."""
+    (in the work type, double in either build: the same resolution and accuracy)."""
     if not derivation.crossings:
         return None
     forms = derivation.factors()
@@ -436,9 +435,8 @@ def crossing_code(derivation: Derivation, model: str) -> dict | None:
             "gain": "gain" in solves, "delay": "delay" in solves, "lower": lower,
             "expansions": gain_delay.EXPANSIONS, "iterations": gain_delay.ITERATIONS, "cells": gain_delay.CELLS,
             "bisections": gain_delay.BISECTIONS, "condition": repr(gain_delay.CONDITION),
-            "accuracy": repr(gain_delay.ACCURACY), "accuracy_float": repr(gain_delay.ACCURACY_FLOAT),
+            "accuracy": repr(gain_delay.ACCURACY),
             "phase": repr(gain_delay.PHASE), "resolution": repr(gain_delay.RESOLUTION),
-            "resolution_float": repr(gain_delay.RESOLUTION * 2.0**29),
             "python": python_helpers(entries)}
 
 
@@ -603,9 +601,11 @@ def c_statuses() -> list[dict]:
 
 
 def environment(templates: Path) -> jinja2.Environment:
-    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(templates)), undefined=jinja2.StrictUndefined,
-                              keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
-                              autoescape=False)
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(templates)), undefined=jinja2.StrictUndefined,
+                             keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
+                             autoescape=False)
+    env.filters["work"] = work_code
+    return env
 
 
 def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, str]:

@@ -2,6 +2,8 @@
 literals, every literal and libm call through the scalar type's macros. Knows no model."""
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
@@ -15,6 +17,17 @@ which the C source maps to the double or the float function (sqrt or sqrtf, ...)
 PRODUCT_POWERS = 8
 """Integer powers up to this exponent are printed as products (half-integer ones as
 products times a square root), never as pow."""
+
+
+WORK_MACROS = re.compile(r"\bFORCESTAB_(R|NAN|INF|IS_ZERO|" + "|".join(sorted(n.upper() for n in C_MATH)) + "|"
+                         + "|".join(sorted(n.removeprefix("FORCESTAB_") for n in REAL_CONSTANTS)) + r")\b")
+"""The scalar type's macros in printed C, which :func:`work_code` moves to the work type."""
+
+
+def work_code(code: str) -> str:
+    """Printed C in the work type ``forcestab_work`` (always double; the exact crossing
+    searches compute in it): every FORCESTAB_<X> of the scalar type as FORCESTAB_WORK_<X>."""
+    return WORK_MACROS.sub(r"FORCESTAB_WORK_\1", code)
 
 
 def _c_math(name: str) -> str:
