@@ -75,174 +75,215 @@
 #define FORCESTAB_INF ((forcestab_real)INFINITY)
 #define FORCESTAB_IS_ZERO(x) ((x) <= FORCESTAB_R(0.0) && (x) >= FORCESTAB_R(0.0))  /* x == 0 without -Wfloat-equal */
 
-/* ---- exact crossings of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) (derive/gain_delay.py) ---- */
+/*
+ * The work type of the exact crossing searches: double in either build. In the float build
+ * they convert their inputs once to double, compute the coefficients, the scan, the
+ * refinement and the conditioning check in double, and convert their outputs once back.
+ */
+typedef double forcestab_work;
+#define FORCESTAB_WORK_R(x) x
+#define FORCESTAB_WORK_ACOS acos
+#define FORCESTAB_WORK_ASIN asin
+#define FORCESTAB_WORK_ATAN atan
+#define FORCESTAB_WORK_ATAN2 atan2
+#define FORCESTAB_WORK_CBRT cbrt
+#define FORCESTAB_WORK_CEIL ceil
+#define FORCESTAB_WORK_COS cos
+#define FORCESTAB_WORK_COSH cosh
+#define FORCESTAB_WORK_EXP exp
+#define FORCESTAB_WORK_EXPM1 expm1
+#define FORCESTAB_WORK_FABS fabs
+#define FORCESTAB_WORK_FLOOR floor
+#define FORCESTAB_WORK_FMAX fmax
+#define FORCESTAB_WORK_FMIN fmin
+#define FORCESTAB_WORK_FMOD fmod
+#define FORCESTAB_WORK_HYPOT hypot
+#define FORCESTAB_WORK_LDEXP ldexp
+#define FORCESTAB_WORK_LOG log
+#define FORCESTAB_WORK_LOG1P log1p
+#define FORCESTAB_WORK_POW pow
+#define FORCESTAB_WORK_SIN sin
+#define FORCESTAB_WORK_SINH sinh
+#define FORCESTAB_WORK_SQRT sqrt
+#define FORCESTAB_WORK_TAN tan
+#define FORCESTAB_WORK_TANH tanh
+#define FORCESTAB_WORK_UNIT_ROUNDOFF FORCESTAB_WORK_R(1.1102230246251565e-16)  /* the unit roundoff of the work type */
+#define FORCESTAB_WORK_EPSILON FORCESTAB_WORK_R(2.220446049250313e-16)  /* the machine epsilon of the work type (twice
+                                                                           the unit roundoff) */
+#define FORCESTAB_WORK_CUBIC_RANGE FORCESTAB_WORK_R(80.0)  /* x with products of seven factors e^x (and the gain's
+                                                              powers) finite */
+#define FORCESTAB_WORK_EXP_RANGE FORCESTAB_WORK_R(350.0)  /* x with e^(+-2x) and products of two such factors normal */
+#define FORCESTAB_WORK_NAN ((forcestab_work)NAN)
+#define FORCESTAB_WORK_INF ((forcestab_work)INFINITY)
+#define FORCESTAB_WORK_IS_ZERO(x) ((x) <= FORCESTAB_WORK_R(0.0) && (x) >= FORCESTAB_WORK_R(0.0))
+#if FORCESTAB_REAL_IS_FLOAT
+#define FORCESTAB_WORK_FITS(x) (!(fabs(x) < FORCESTAB_WORK_INF) || FORCESTAB_WORK_IS_ZERO(x) || (fabs(x) >= 1.1754943508222875e-38 && fabs(x) <= 3.4028234663852886e+38))
+#else
+#define FORCESTAB_WORK_FITS(x) 1
+#endif
+
+/* ---- exact crossings of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) (derive/gain_delay.py) ----
+   Every helper computes in the work type forcestab_work (double in either build of FORCESTAB_REAL). */
 
 #define forcestab_cooperating_crossing_EXPANSIONS 64
 #define forcestab_cooperating_crossing_ITERATIONS 64
 #define forcestab_cooperating_crossing_CELLS 262144L
-#define forcestab_cooperating_crossing_PHASE FORCESTAB_R(1.0)
-/* The smallest scan cell relative to its frequency: 256 machine epsilons of the scalar type. */
-#if FORCESTAB_REAL_IS_FLOAT
-#define forcestab_cooperating_crossing_RESOLUTION FORCESTAB_R(3.0517578125e-05)
-#else
-#define forcestab_cooperating_crossing_RESOLUTION FORCESTAB_R(5.684341886080802e-14)
-#endif
-#define forcestab_cooperating_crossing_PI FORCESTAB_R(3.14159265358979323846)
+#define forcestab_cooperating_crossing_PHASE FORCESTAB_WORK_R(1.0)
+/* The smallest scan cell relative to its frequency: 256 machine epsilons of the work type. */
+#define forcestab_cooperating_crossing_RESOLUTION FORCESTAB_WORK_R(5.684341886080802e-14)
+#define forcestab_cooperating_crossing_PI FORCESTAB_WORK_R(3.14159265358979323846)
 #define forcestab_cooperating_crossing_BISECTIONS 128
-#define forcestab_cooperating_crossing_CONDITION FORCESTAB_R(4.0)
+#define forcestab_cooperating_crossing_CONDITION FORCESTAB_WORK_R(4.0)
 /* The checked accurate domain: a result whose error bound CONDITION eps K (K its relative condition, eps the
-   machine epsilon) exceeds ACCURACY is refused; TINY: the smallest positive normal number of the scalar type. */
-#if FORCESTAB_REAL_IS_FLOAT
-#define forcestab_cooperating_crossing_ACCURACY FORCESTAB_R(0.0001)
-#define forcestab_cooperating_crossing_TINY FORCESTAB_R(1.17549435e-38)
-#else
-#define forcestab_cooperating_crossing_ACCURACY FORCESTAB_R(1e-09)
-#define forcestab_cooperating_crossing_TINY FORCESTAB_R(2.2250738585072014e-308)
-#endif
+   machine epsilon of the work type) exceeds ACCURACY is refused; TINY: the smallest positive normal number of
+   the work type. */
+#define forcestab_cooperating_crossing_ACCURACY FORCESTAB_WORK_R(1e-09)
+#define forcestab_cooperating_crossing_TINY FORCESTAB_WORK_R(2.2250738585072014e-308)
 
 /* Sum |c_k| w^k: the scale against which Horner's scheme at omega = w errs by a few machine epsilons. */
-static forcestab_real forcestab_cooperating_crossing_magnitude(const forcestab_real *c, int len, forcestab_real w)
+static forcestab_work forcestab_cooperating_crossing_magnitude(const forcestab_work *c, int len, forcestab_work w)
 {
-    forcestab_real s = FORCESTAB_R(0.0);
-    for (int k = len - 1; k >= 0; --k) s = s * w + FORCESTAB_FABS(c[k]);
+    forcestab_work s = FORCESTAB_WORK_R(0.0);
+    for (int k = len - 1; k >= 0; --k) s = s * w + FORCESTAB_WORK_FABS(c[k]);
     return s;
 }
 
 /* w^m for a small integer m >= 0. */
-static forcestab_real forcestab_cooperating_crossing_power(forcestab_real w, int m)
+static forcestab_work forcestab_cooperating_crossing_power(forcestab_work w, int m)
 {
-    forcestab_real v = FORCESTAB_R(1.0);
+    forcestab_work v = FORCESTAB_WORK_R(1.0);
     for (int i = 0; i < m; ++i) v *= w;
     return v;
 }
 
 /* Whether every coefficient is finite (an overflowed input is refused, not searched). */
-static int forcestab_cooperating_crossing_finite(const forcestab_real *c, int len)
+static int forcestab_cooperating_crossing_finite(const forcestab_work *c, int len)
 {
     for (int k = 0; k < len; ++k) {
-        if (!(FORCESTAB_FABS(c[k]) < FORCESTAB_INF)) return 0;
+        if (!(FORCESTAB_WORK_FABS(c[k]) < FORCESTAB_WORK_INF)) return 0;
     }
     return 1;
 }
 
 /* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme. */
-static void forcestab_cooperating_crossing_axis(const forcestab_real *c, int len, forcestab_real w, forcestab_real *v)
+static void forcestab_cooperating_crossing_axis(const forcestab_work *c, int len, forcestab_work w, forcestab_work *v)
 {
-    forcestab_real re = FORCESTAB_R(0.0), im = FORCESTAB_R(0.0), dre = FORCESTAB_R(0.0), dim = FORCESTAB_R(0.0);
+    forcestab_work re = FORCESTAB_WORK_R(0.0), im = FORCESTAB_WORK_R(0.0), dre = FORCESTAB_WORK_R(0.0),
+            dim = FORCESTAB_WORK_R(0.0);
     for (int k = len - 1; k >= 0; --k) {
-        const forcestab_real dre1 = re - dim * w, dim1 = im + dre * w;
-        const forcestab_real re1 = c[k] - im * w, im1 = re * w;
+        const forcestab_work dre1 = re - dim * w, dim1 = im + dre * w;
+        const forcestab_work re1 = c[k] - im * w, im1 = re * w;
         dre = dre1; dim = dim1; re = re1; im = im1;
     }
     v[0] = re; v[1] = im; v[2] = dre; v[3] = dim;
 }
 
 /* out = (d log|c(i w)|/d omega, d arg c(i w)/d omega, Sum |c_k| w^k / |c(i w)|), (0, 0, inf) where c(i w) = 0. */
-static void forcestab_cooperating_crossing_log_slopes(const forcestab_real *c, int len, forcestab_real w,
-        forcestab_real *out)
+static void forcestab_cooperating_crossing_log_slopes(const forcestab_work *c, int len, forcestab_work w,
+        forcestab_work *out)
 {
-    forcestab_real v[4];
+    forcestab_work v[4];
     forcestab_cooperating_crossing_axis(c, len, w, v);
-    const forcestab_real a2 = v[0] * v[0] + v[1] * v[1];
-    if (!(a2 > FORCESTAB_R(0.0))) {
-        out[0] = out[1] = FORCESTAB_R(0.0);
-        out[2] = FORCESTAB_INF;
+    const forcestab_work a2 = v[0] * v[0] + v[1] * v[1];
+    if (!(a2 > FORCESTAB_WORK_R(0.0))) {
+        out[0] = out[1] = FORCESTAB_WORK_R(0.0);
+        out[2] = FORCESTAB_WORK_INF;
         return;
     }
     out[0] = (v[2] * v[1] - v[3] * v[0]) / a2;
     out[1] = (v[2] * v[0] + v[3] * v[1]) / a2;
-    out[2] = forcestab_cooperating_crossing_magnitude(c, len, w) / FORCESTAB_SQRT(a2);
+    out[2] = forcestab_cooperating_crossing_magnitude(c, len, w) / FORCESTAB_WORK_SQRT(a2);
 }
 
 /* The index of the last nonzero coefficient (-1 for the zero polynomial). */
-static int forcestab_cooperating_crossing_degree(const forcestab_real *c, int len)
+static int forcestab_cooperating_crossing_degree(const forcestab_work *c, int len)
 {
     int m = len - 1;
-    while (m >= 0 && FORCESTAB_IS_ZERO(c[m])) --m;
+    while (m >= 0 && FORCESTAB_WORK_IS_ZERO(c[m])) --m;
     return m;
 }
 
 /* Kioustelidis' bound on the positive roots of r of degree m (r[m] > 0), or of its reversal (r[0] > 0). */
-static forcestab_real forcestab_cooperating_crossing_root_bound(const forcestab_real *r, int m, int reverse)
+static forcestab_work forcestab_cooperating_crossing_root_bound(const forcestab_work *r, int m, int reverse)
 {
-    const forcestab_real lead = reverse ? r[0] : r[m];
-    forcestab_real bound = FORCESTAB_R(0.0);
+    const forcestab_work lead = reverse ? r[0] : r[m];
+    forcestab_work bound = FORCESTAB_WORK_R(0.0);
     for (int i = 0; i < m; ++i) {
-        const forcestab_real c = reverse ? r[m - i] : r[i];
-        if (c < FORCESTAB_R(0.0)) bound = FORCESTAB_FMAX(bound,
-                FORCESTAB_POW(-c / lead, FORCESTAB_R(1.0) / (forcestab_real)(m - i)));
+        const forcestab_work c = reverse ? r[m - i] : r[i];
+        if (c < FORCESTAB_WORK_R(0.0)) bound = FORCESTAB_WORK_FMAX(bound,
+                FORCESTAB_WORK_POW(-c / lead, FORCESTAB_WORK_R(1.0) / (forcestab_work)(m - i)));
     }
-    return FORCESTAB_R(2.0) * bound;
+    return FORCESTAB_WORK_R(2.0) * bound;
 }
 
 /* Sum k |c_k| w^(k-1): a bound of |c'(i omega)| for 0 <= omega <= w. */
-static forcestab_real forcestab_cooperating_crossing_slope(const forcestab_real *c, int len, forcestab_real w)
+static forcestab_work forcestab_cooperating_crossing_slope(const forcestab_work *c, int len, forcestab_work w)
 {
-    forcestab_real s = FORCESTAB_R(0.0);
-    for (int k = len - 1; k > 0; --k) s = s * w + (forcestab_real)k * FORCESTAB_FABS(c[k]);
+    forcestab_work s = FORCESTAB_WORK_R(0.0);
+    for (int k = len - 1; k > 0; --k) s = s * w + (forcestab_work)k * FORCESTAB_WORK_FABS(c[k]);
     return s;
 }
 
 /* [lo, hi] holding every omega > 0 with |D(i omega)| <= |R(i omega)| + level |N(i omega)|; 0 if there is none. */
-static int forcestab_cooperating_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq,
-        const forcestab_real *rho, int nrho, forcestab_real level, forcestab_real *lo, forcestab_real *hi)
+static int forcestab_cooperating_crossing_window(const forcestab_work *p, int np, const forcestab_work *q, int nq,
+        const forcestab_work *rho, int nrho, forcestab_work level, forcestab_work *lo, forcestab_work *hi)
 {
-    forcestab_real r[6];
+    forcestab_work r[6];
     const int affine = forcestab_cooperating_crossing_degree(rho, nrho) >= 0;
-    const forcestab_real g2 = affine ? FORCESTAB_R(2.0) * level * level : level * level;
+    const forcestab_work g2 = affine ? FORCESTAB_WORK_R(2.0) * level * level : level * level;
     for (int i = 0; i < np; ++i) {
-        r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0))
-                - ((affine && i < nrho) ? FORCESTAB_R(2.0) * rho[i] : FORCESTAB_R(0.0));
+        r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_WORK_R(0.0))
+                - ((affine && i < nrho) ? FORCESTAB_WORK_R(2.0) * rho[i] : FORCESTAB_WORK_R(0.0));
     }
     const int m = forcestab_cooperating_crossing_degree(r, np);
-    if (m < 1 || r[m] <= FORCESTAB_R(0.0)) return 0;
-    const forcestab_real top = forcestab_cooperating_crossing_root_bound(r, m, 0);
-    if (top <= FORCESTAB_R(0.0)) return 0;
-    forcestab_real bottom = FORCESTAB_R(0.0);
-    if (r[0] > FORCESTAB_R(0.0)) {
-        const forcestab_real y = forcestab_cooperating_crossing_root_bound(r, m, 1);
-        if (y <= FORCESTAB_R(0.0)) return 0;
-        bottom = FORCESTAB_R(1.0) / y;
+    if (m < 1 || r[m] <= FORCESTAB_WORK_R(0.0)) return 0;
+    const forcestab_work top = forcestab_cooperating_crossing_root_bound(r, m, 0);
+    if (top <= FORCESTAB_WORK_R(0.0)) return 0;
+    forcestab_work bottom = FORCESTAB_WORK_R(0.0);
+    if (r[0] > FORCESTAB_WORK_R(0.0)) {
+        const forcestab_work y = forcestab_cooperating_crossing_root_bound(r, m, 1);
+        if (y <= FORCESTAB_WORK_R(0.0)) return 0;
+        bottom = FORCESTAB_WORK_R(1.0) / y;
     }
-    *lo = FORCESTAB_SQRT(bottom);
-    *hi = FORCESTAB_SQRT(top);
+    *lo = FORCESTAB_WORK_SQRT(bottom);
+    *hi = FORCESTAB_WORK_SQRT(top);
     return 1;
 }
 
 /* At omega = w: the phase carrier i^m (D e^(i w tau) + R) conj(N) (re, im), |D e^(i w tau) + R|, |N|, the phase
    speed, |D|, |R| (D, R: the form's D and R over lambda^m). */
-static void forcestab_cooperating_crossing_point(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
-        const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real w, forcestab_real *out)
+static void forcestab_cooperating_crossing_point(const forcestab_work *d, int nd, const forcestab_work *r, int nr,
+        const forcestab_work *n, int nn, int m, forcestab_work tau, forcestab_work w, forcestab_work *out)
 {
-    forcestab_real dv[4], rv[4], nv[4];
+    forcestab_work dv[4], rv[4], nv[4];
     forcestab_cooperating_crossing_axis(d, nd, w, dv);
     forcestab_cooperating_crossing_axis(r, nr, w, rv);
     forcestab_cooperating_crossing_axis(n, nn, w, nv);
-    const forcestab_real c = FORCESTAB_COS(w * tau), s = FORCESTAB_SIN(w * tau);
-    const forcestab_real wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
-    const forcestab_real vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
-    const forcestab_real dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
-    const forcestab_real aw2 = wr * wr + wi * wi, an2 = nv[0] * nv[0] + nv[1] * nv[1];
-    forcestab_real zr = wr * nv[0] + wi * nv[1], zi = wi * nv[0] - wr * nv[1];
+    const forcestab_work c = FORCESTAB_WORK_COS(w * tau), s = FORCESTAB_WORK_SIN(w * tau);
+    const forcestab_work wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
+    const forcestab_work vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
+    const forcestab_work dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
+    const forcestab_work aw2 = wr * wr + wi * wi, an2 = nv[0] * nv[0] + nv[1] * nv[1];
+    forcestab_work zr = wr * nv[0] + wi * nv[1], zi = wi * nv[0] - wr * nv[1];
     for (int i = 0; i < m % 4; ++i) {
-        const forcestab_real t = zr;
+        const forcestab_work t = zr;
         zr = -zi;
         zi = t;
     }
-    forcestab_real speed = FORCESTAB_R(0.0);
-    if (aw2 > FORCESTAB_R(0.0)) speed = (dwr * wr + dwi * wi) / aw2;
-    if (an2 > FORCESTAB_R(0.0)) speed -= (nv[2] * nv[0] + nv[3] * nv[1]) / an2;
+    forcestab_work speed = FORCESTAB_WORK_R(0.0);
+    if (aw2 > FORCESTAB_WORK_R(0.0)) speed = (dwr * wr + dwi * wi) / aw2;
+    if (an2 > FORCESTAB_WORK_R(0.0)) speed -= (nv[2] * nv[0] + nv[3] * nv[1]) / an2;
     out[0] = zr;
     out[1] = zi;
-    out[2] = FORCESTAB_SQRT(aw2);
-    out[3] = FORCESTAB_SQRT(an2);
+    out[2] = FORCESTAB_WORK_SQRT(aw2);
+    out[3] = FORCESTAB_WORK_SQRT(an2);
     out[4] = speed;
-    out[5] = FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1]);
-    out[6] = FORCESTAB_SQRT(rv[0] * rv[0] + rv[1] * rv[1]);
+    out[5] = FORCESTAB_WORK_SQRT(dv[0] * dv[0] + dv[1] * dv[1]);
+    out[6] = FORCESTAB_WORK_SQRT(rv[0] * rv[0] + rv[1] * rv[1]);
 }
 
 /* Note a crossing of |gain| on side (0: g < 0, 1: g > 0) at omega = w if it is nearer. */
-static void forcestab_cooperating_crossing_record(forcestab_real *best, int side, forcestab_real gain, forcestab_real w)
+static void forcestab_cooperating_crossing_record(forcestab_work *best, int side, forcestab_work gain, forcestab_work w)
 {
     if (gain < best[2 * side]) {
         best[2 * side] = gain;
@@ -251,136 +292,140 @@ static void forcestab_cooperating_crossing_record(forcestab_real *best, int side
 }
 
 /* The relative condition of a crossing gain at omega = w in units of the machine epsilon (derive/gain_delay.py). */
-static forcestab_real forcestab_cooperating_crossing_gain_condition(const forcestab_real *d, int nd,
-        const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real w)
+static forcestab_work forcestab_cooperating_crossing_gain_condition(const forcestab_work *d, int nd,
+        const forcestab_work *r, int nr, const forcestab_work *n, int nn, int m, forcestab_work tau, forcestab_work w)
 {
-    forcestab_real dv[4], rv[4], ls[3];
+    forcestab_work dv[4], rv[4], ls[3];
     forcestab_cooperating_crossing_axis(d, nd, w, dv);
     forcestab_cooperating_crossing_axis(r, nr, w, rv);
-    const forcestab_real c = FORCESTAB_COS(w * tau), s = FORCESTAB_SIN(w * tau);
-    const forcestab_real wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
-    const forcestab_real vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
-    const forcestab_real dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
-    const forcestab_real aw2 = wr * wr + wi * wi;
+    const forcestab_work c = FORCESTAB_WORK_COS(w * tau), s = FORCESTAB_WORK_SIN(w * tau);
+    const forcestab_work wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
+    const forcestab_work vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
+    const forcestab_work dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
+    const forcestab_work aw2 = wr * wr + wi * wi;
     forcestab_cooperating_crossing_log_slopes(n, nn, w, ls);
-    if (!(aw2 > FORCESTAB_R(0.0) && w > FORCESTAB_R(0.0) && ls[2] < FORCESTAB_INF)) return FORCESTAB_INF;
-    const forcestab_real kappa_w = (forcestab_cooperating_crossing_magnitude(d, nd, w)
+    if (!(aw2 > FORCESTAB_WORK_R(0.0) && w > FORCESTAB_WORK_R(0.0)
+            && ls[2] < FORCESTAB_WORK_INF)) return FORCESTAB_WORK_INF;
+    const forcestab_work kappa_w = (forcestab_cooperating_crossing_magnitude(d, nd, w)
             + forcestab_cooperating_crossing_magnitude(r, nr, w) + tau * w
-            * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1])) / FORCESTAB_SQRT(aw2);
-    const forcestab_real slope = (forcestab_real)m / w + (dwi * wr - dwr * wi) / aw2 - ls[0];
-    const forcestab_real speed = (dwr * wr + dwi * wi) / aw2 - ls[1];
-    if (FORCESTAB_IS_ZERO(speed)) return FORCESTAB_INF;
-    return (kappa_w + ls[2]) * (FORCESTAB_R(1.0) + FORCESTAB_FABS(slope) / FORCESTAB_FABS(speed));
+            * FORCESTAB_WORK_SQRT(dv[0] * dv[0] + dv[1] * dv[1])) / FORCESTAB_WORK_SQRT(aw2);
+    const forcestab_work slope = (forcestab_work)m / w + (dwi * wr - dwr * wi) / aw2 - ls[0];
+    const forcestab_work speed = (dwr * wr + dwi * wi) / aw2 - ls[1];
+    if (FORCESTAB_WORK_IS_ZERO(speed)) return FORCESTAB_WORK_INF;
+    return (kappa_w + ls[2]) * (FORCESTAB_WORK_R(1.0) + FORCESTAB_WORK_FABS(slope) / FORCESTAB_WORK_FABS(speed));
 }
 
 /* A refined crossing whose error bound CONDITION eps condition exceeds ACCURACY lowers the doubt of its side
    (best[4 + side]) to the least gain it could truly have. */
-static void forcestab_cooperating_crossing_checked(forcestab_real *best, int side, forcestab_real gain,
-        forcestab_real condition)
+static void forcestab_cooperating_crossing_checked(forcestab_work *best, int side, forcestab_work gain,
+        forcestab_work condition)
 {
-    const forcestab_real bound = forcestab_cooperating_crossing_CONDITION * FORCESTAB_EPSILON * condition;
-    const forcestab_real low = gain * FORCESTAB_FMAX(FORCESTAB_R(0.0), FORCESTAB_R(1.0) - bound);
+    const forcestab_work bound = forcestab_cooperating_crossing_CONDITION * FORCESTAB_WORK_EPSILON * condition;
+    const forcestab_work low = gain * FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(1.0) - bound);
     if (bound > forcestab_cooperating_crossing_ACCURACY && low < best[4 + side]) best[4 + side] = low;
 }
 
 /* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
-static forcestab_real forcestab_cooperating_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *r,
-        int nr, const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real fa,
-        forcestab_real b, forcestab_real fb)
+static forcestab_work forcestab_cooperating_crossing_refine(const forcestab_work *d, int nd, const forcestab_work *r,
+        int nr, const forcestab_work *n, int nn, int m, forcestab_work tau, forcestab_work a, forcestab_work fa,
+        forcestab_work b, forcestab_work fb)
 {
-    forcestab_real v[7];
+    forcestab_work v[7];
     for (int it = 0; it < forcestab_cooperating_crossing_ITERATIONS; ++it) {
-        forcestab_real c = b - fb * (b - a) / (fb - fa);
-        if (!(FORCESTAB_FMIN(a, b) < c && c < FORCESTAB_FMAX(a, b))) c = a + FORCESTAB_R(0.5) * (b - a);
+        forcestab_work c = b - fb * (b - a) / (fb - fa);
+        if (!(FORCESTAB_WORK_FMIN(a, b) < c && c < FORCESTAB_WORK_FMAX(a, b))) c = a + FORCESTAB_WORK_R(0.5) * (b - a);
         forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, c, v);
-        const forcestab_real fc = v[1] / (v[2] * v[3]);
-        if (FORCESTAB_IS_ZERO(fc)) return c;
-        if ((fc > FORCESTAB_R(0.0)) == (fb > FORCESTAB_R(0.0))) {
-            fa *= FORCESTAB_R(0.5);
+        const forcestab_work fc = v[1] / (v[2] * v[3]);
+        if (FORCESTAB_WORK_IS_ZERO(fc)) return c;
+        if ((fc > FORCESTAB_WORK_R(0.0)) == (fb > FORCESTAB_WORK_R(0.0))) {
+            fa *= FORCESTAB_WORK_R(0.5);
         } else {
             a = b;
             fa = fb;
         }
         b = c;
         fb = fc;
-        if (FORCESTAB_FABS(b - a) <= FORCESTAB_R(4.0) * FORCESTAB_EPSILON * FORCESTAB_FABS(b)) break;
+        if (FORCESTAB_WORK_FABS(b - a) <= FORCESTAB_WORK_R(4.0) * FORCESTAB_WORK_EPSILON
+                * FORCESTAB_WORK_FABS(b)) break;
     }
     return b;
 }
 
 /* The next cell width from omega = w (PHASE at the local speed, or past the next multiple of pi). */
-static forcestab_real forcestab_cooperating_crossing_step(forcestab_real zr, forcestab_real zi, forcestab_real speed,
-        forcestab_real hmin)
+static forcestab_work forcestab_cooperating_crossing_step(forcestab_work zr, forcestab_work zi, forcestab_work speed,
+        forcestab_work hmin)
 {
-    if (FORCESTAB_IS_ZERO(speed)) return FORCESTAB_INF;
-    const forcestab_real u = FORCESTAB_ATAN2(zi, zr);
-    const forcestab_real dist = speed > FORCESTAB_R(0.0) ? forcestab_cooperating_crossing_PI
-            * (FORCESTAB_FLOOR(u / forcestab_cooperating_crossing_PI) + FORCESTAB_R(1.0)) - u
-            : u - forcestab_cooperating_crossing_PI * (FORCESTAB_CEIL(u / forcestab_cooperating_crossing_PI)
-            - FORCESTAB_R(1.0));
-    const forcestab_real turn = FORCESTAB_FMIN(forcestab_cooperating_crossing_PHASE, FORCESTAB_R(1.25) * dist);
-    return FORCESTAB_FMAX(turn / FORCESTAB_FABS(speed), hmin);
+    if (FORCESTAB_WORK_IS_ZERO(speed)) return FORCESTAB_WORK_INF;
+    const forcestab_work u = FORCESTAB_WORK_ATAN2(zi, zr);
+    const forcestab_work dist = speed > FORCESTAB_WORK_R(0.0)
+            ? forcestab_cooperating_crossing_PI * (FORCESTAB_WORK_FLOOR(u / forcestab_cooperating_crossing_PI)
+            + FORCESTAB_WORK_R(1.0)) - u : u - forcestab_cooperating_crossing_PI
+            * (FORCESTAB_WORK_CEIL(u / forcestab_cooperating_crossing_PI) - FORCESTAB_WORK_R(1.0));
+    const forcestab_work turn = FORCESTAB_WORK_FMIN(forcestab_cooperating_crossing_PHASE,
+            FORCESTAB_WORK_R(1.25) * dist);
+    return FORCESTAB_WORK_FMAX(turn / FORCESTAB_WORK_FABS(speed), hmin);
 }
 
 /* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); a cell unresolved at RESOLUTION
    lowers the doubt best[4 + side] to its lower bound of |g|; -1 past the budget. */
-static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
-        const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real b,
-        forcestab_real *best, long used)
+static long forcestab_cooperating_crossing_scan(const forcestab_work *d, int nd, const forcestab_work *r, int nr,
+        const forcestab_work *n, int nn, int m, forcestab_work tau, forcestab_work a, forcestab_work b,
+        forcestab_work *best, long used)
 {
-    forcestab_real buffers[2][7];
-    forcestab_real *v = buffers[0], *v2 = buffers[1];
+    forcestab_work buffers[2][7];
+    forcestab_work *v = buffers[0], *v2 = buffers[1];
     const int affine = forcestab_cooperating_crossing_degree(r, nr) >= 0;
-    if (tau * forcestab_cooperating_crossing_RESOLUTION * FORCESTAB_FMAX(a,
+    if (tau * forcestab_cooperating_crossing_RESOLUTION * FORCESTAB_WORK_FMAX(a,
             forcestab_cooperating_crossing_RESOLUTION * b) > forcestab_cooperating_crossing_PHASE) return -1;
-    forcestab_real w = a;
+    forcestab_work w = a;
     forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
-    forcestab_real h = forcestab_cooperating_crossing_step(v[0], v[1], v[4],
-            forcestab_cooperating_crossing_RESOLUTION * FORCESTAB_FMAX(w,
+    forcestab_work h = forcestab_cooperating_crossing_step(v[0], v[1], v[4],
+            forcestab_cooperating_crossing_RESOLUTION * FORCESTAB_WORK_FMAX(w,
             forcestab_cooperating_crossing_RESOLUTION * b));
     while (w < b) {
         if (++used > forcestab_cooperating_crossing_CELLS) return -1;
-        const forcestab_real hmin = forcestab_cooperating_crossing_RESOLUTION
-                * FORCESTAB_FMAX(w, forcestab_cooperating_crossing_RESOLUTION * b);
-        const forcestab_real x = FORCESTAB_FMIN(w + h, b);
+        const forcestab_work hmin = forcestab_cooperating_crossing_RESOLUTION
+                * FORCESTAB_WORK_FMAX(w, forcestab_cooperating_crossing_RESOLUTION * b);
+        const forcestab_work x = FORCESTAB_WORK_FMIN(w + h, b);
         h = x - w;
-        const forcestab_real sd = forcestab_cooperating_crossing_slope(d, nd, x),
+        const forcestab_work sd = forcestab_cooperating_crossing_slope(d, nd, x),
                 sr = forcestab_cooperating_crossing_slope(r, nr, x),
                 sn = forcestab_cooperating_crossing_slope(n, nn, x);
-        const forcestab_real ur = v[6] + h * sr;
-        const forcestab_real lw = v[2] - h * (sd + sr + (affine ? tau * (v[5] + h * sd) : FORCESTAB_R(0.0)));
-        const forcestab_real ln = v[3] - h * sn;
-        const forcestab_real glb = forcestab_cooperating_crossing_power(w, m) * FORCESTAB_FMAX(lw, FORCESTAB_R(0.0))
-                / (v[3] + h * sn);
-        if (glb >= FORCESTAB_FMAX(best[0], best[2])) {
+        const forcestab_work ur = v[6] + h * sr;
+        const forcestab_work lw = v[2] - h * (sd + sr + (affine ? tau * (v[5] + h * sd) : FORCESTAB_WORK_R(0.0)));
+        const forcestab_work ln = v[3] - h * sn;
+        const forcestab_work glb = forcestab_cooperating_crossing_power(w, m)
+                * FORCESTAB_WORK_FMAX(lw, FORCESTAB_WORK_R(0.0)) / (v[3] + h * sn);
+        if (glb >= FORCESTAB_WORK_FMAX(best[0], best[2])) {
             w = x;
             forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
             h = forcestab_cooperating_crossing_step(v[0], v[1], v[4], hmin);
             continue;
         }
-        const forcestab_real bound = (lw > FORCESTAB_R(0.0) && ln > FORCESTAB_R(0.0))
-                ? tau * (FORCESTAB_R(1.0) + ur / lw) + (sd + sr) / lw + sn / ln : FORCESTAB_INF;
+        const forcestab_work bound = (lw > FORCESTAB_WORK_R(0.0) && ln > FORCESTAB_WORK_R(0.0))
+                ? tau * (FORCESTAB_WORK_R(1.0) + ur / lw) + (sd + sr) / lw + sn / ln : FORCESTAB_WORK_INF;
         if (bound * h > forcestab_cooperating_crossing_PHASE) {
             if (h > hmin) {
-                h *= FORCESTAB_R(0.5);
+                h *= FORCESTAB_WORK_R(0.5);
                 continue;
             }
-            if (lw <= FORCESTAB_R(0.0) || ln <= FORCESTAB_R(0.0)) return -1;
-            best[4] = FORCESTAB_FMIN(best[4], glb);
-            best[5] = FORCESTAB_FMIN(best[5], glb);
+            if (lw <= FORCESTAB_WORK_R(0.0) || ln <= FORCESTAB_WORK_R(0.0)) return -1;
+            best[4] = FORCESTAB_WORK_FMIN(best[4], glb);
+            best[5] = FORCESTAB_WORK_FMIN(best[5], glb);
         } else {
-            const int side = v[0] < FORCESTAB_R(0.0) ? 1 : 0;
+            const int side = v[0] < FORCESTAB_WORK_R(0.0) ? 1 : 0;
             forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, x, v2);
-            if (FORCESTAB_IS_ZERO(v2[1])) {
-                forcestab_cooperating_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0,
+            if (FORCESTAB_WORK_IS_ZERO(v2[1])) {
+                forcestab_cooperating_crossing_record(best, v2[0] < FORCESTAB_WORK_R(0.0) ? 1 : 0,
                         forcestab_cooperating_crossing_power(x, m) * v2[2] / v2[3], x);
-                forcestab_cooperating_crossing_checked(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0,
+                forcestab_cooperating_crossing_checked(best, v2[0] < FORCESTAB_WORK_R(0.0) ? 1 : 0,
                         forcestab_cooperating_crossing_power(x, m) * v2[2] / v2[3],
                         forcestab_cooperating_crossing_gain_condition(d, nd, r, nr, n, nn, m, tau, x));
-            } else if (!FORCESTAB_IS_ZERO(v[1]) && (v[1] > FORCESTAB_R(0.0)) != (v2[1] > FORCESTAB_R(0.0))) {
+            } else if (!FORCESTAB_WORK_IS_ZERO(v[1]) && (v[1] > FORCESTAB_WORK_R(0.0))
+                    != (v2[1] > FORCESTAB_WORK_R(0.0))) {
                 if (glb < best[2 * side]) {
-                    forcestab_real vc[7];
-                    const forcestab_real c = forcestab_cooperating_crossing_refine(d, nd, r, nr, n, nn, m, tau, w,
+                    forcestab_work vc[7];
+                    const forcestab_work c = forcestab_cooperating_crossing_refine(d, nd, r, nr, n, nn, m, tau, w,
                             v[1] / (v[2] * v[3]), x, v2[1] / (v2[2] * v2[3]));
                     forcestab_cooperating_crossing_point(d, nd, r, nr, n, nn, m, tau, c, vc);
                     forcestab_cooperating_crossing_record(best, side,
@@ -389,23 +434,23 @@ static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd,
                             forcestab_cooperating_crossing_power(c, m) * vc[2] / vc[3],
                             forcestab_cooperating_crossing_gain_condition(d, nd, r, nr, n, nn, m, tau, c));
                 }
-            } else if (!FORCESTAB_IS_ZERO(v[1]) && glb < best[2 * side]) {
-                const forcestab_real u = FORCESTAB_ATAN2(v[1], v[0]);
-                forcestab_real turn = FORCESTAB_ATAN2(v2[1], v2[0]) - u;
-                turn -= FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI
-                        * FORCESTAB_FLOOR((turn + forcestab_cooperating_crossing_PI)
-                        / (FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI));
-                const forcestab_real mid = u + FORCESTAB_R(0.5) * turn, half = FORCESTAB_R(0.5) * bound * h;
-                if (FORCESTAB_CEIL((mid - half) / forcestab_cooperating_crossing_PI)
-                        <= FORCESTAB_FLOOR((mid + half) / forcestab_cooperating_crossing_PI)) {
+            } else if (!FORCESTAB_WORK_IS_ZERO(v[1]) && glb < best[2 * side]) {
+                const forcestab_work u = FORCESTAB_WORK_ATAN2(v[1], v[0]);
+                forcestab_work turn = FORCESTAB_WORK_ATAN2(v2[1], v2[0]) - u;
+                turn -= FORCESTAB_WORK_R(2.0) * forcestab_cooperating_crossing_PI
+                        * FORCESTAB_WORK_FLOOR((turn + forcestab_cooperating_crossing_PI)
+                        / (FORCESTAB_WORK_R(2.0) * forcestab_cooperating_crossing_PI));
+                const forcestab_work mid = u + FORCESTAB_WORK_R(0.5) * turn, half = FORCESTAB_WORK_R(0.5) * bound * h;
+                if (FORCESTAB_WORK_CEIL((mid - half) / forcestab_cooperating_crossing_PI)
+                        <= FORCESTAB_WORK_FLOOR((mid + half) / forcestab_cooperating_crossing_PI)) {
                     if (h > hmin) {
-                        h *= FORCESTAB_R(0.5);
+                        h *= FORCESTAB_WORK_R(0.5);
                         continue;
                     }
-                    best[4 + side] = FORCESTAB_FMIN(best[4 + side], glb);
+                    best[4 + side] = FORCESTAB_WORK_FMIN(best[4 + side], glb);
                 }
             }
-            forcestab_real *spare = v;
+            forcestab_work *spare = v;
             v = v2;
             v2 = spare;
             w = x;
@@ -420,31 +465,32 @@ static long forcestab_cooperating_crossing_scan(const forcestab_real *d, int nd,
 }
 
 /* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2 (an integer counter). */
-static long forcestab_cooperating_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn,
-        forcestab_real tau, forcestab_real a, forcestab_real b, forcestab_real *best, long used)
+static long forcestab_cooperating_crossing_scan_real(const forcestab_work *d, int nd, const forcestab_work *n, int nn,
+        forcestab_work tau, forcestab_work a, forcestab_work b, forcestab_work *best, long used)
 {
-    const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0),
-            FORCESTAB_CEIL(a * tau / forcestab_cooperating_crossing_PI)),
-            k1 = FORCESTAB_CEIL(b * tau / forcestab_cooperating_crossing_PI) - FORCESTAB_R(1.0);
-    if (!(tau > FORCESTAB_R(0.0) && k1 - k0 + (forcestab_real)used
-            <= (forcestab_real)forcestab_cooperating_crossing_CELLS
-            && k1 < FORCESTAB_R(1.0) / FORCESTAB_EPSILON)) return -1;
+    const forcestab_work k0 = FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(1.0),
+            FORCESTAB_WORK_CEIL(a * tau / forcestab_cooperating_crossing_PI)),
+            k1 = FORCESTAB_WORK_CEIL(b * tau / forcestab_cooperating_crossing_PI) - FORCESTAB_WORK_R(1.0);
+    if (!(tau > FORCESTAB_WORK_R(0.0) && k1 - k0 + (forcestab_work)used
+            <= (forcestab_work)forcestab_cooperating_crossing_CELLS
+            && k1 < FORCESTAB_WORK_R(1.0) / FORCESTAB_WORK_EPSILON)) return -1;
     const long count = k1 < k0 ? 0L : (long)(k1 - k0) + 1L;
     for (long i = 0; i < count; ++i) {
-        forcestab_real dv[4], nv[4], ls[3], lsn[3];
-        const forcestab_real k = k0 + (forcestab_real)i;
-        const forcestab_real w = k * forcestab_cooperating_crossing_PI / tau;
+        forcestab_work dv[4], nv[4], ls[3], lsn[3];
+        const forcestab_work k = k0 + (forcestab_work)i;
+        const forcestab_work w = k * forcestab_cooperating_crossing_PI / tau;
         forcestab_cooperating_crossing_axis(d, nd, w, dv);
         forcestab_cooperating_crossing_axis(n, nn, w, nv);
-        const forcestab_real den = nv[0] * nv[0] + nv[1] * nv[1];
-        if (den > FORCESTAB_R(0.0)) {
-            forcestab_real g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
-            if (FORCESTAB_FMOD(k, FORCESTAB_R(2.0)) < FORCESTAB_R(0.5)) g = -g;
-            if (!FORCESTAB_IS_ZERO(g)) {
-                forcestab_cooperating_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g), w);
+        const forcestab_work den = nv[0] * nv[0] + nv[1] * nv[1];
+        if (den > FORCESTAB_WORK_R(0.0)) {
+            forcestab_work g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
+            if (FORCESTAB_WORK_FMOD(k, FORCESTAB_WORK_R(2.0)) < FORCESTAB_WORK_R(0.5)) g = -g;
+            if (!FORCESTAB_WORK_IS_ZERO(g)) {
+                forcestab_cooperating_crossing_record(best, g > FORCESTAB_WORK_R(0.0) ? 1 : 0, FORCESTAB_WORK_FABS(g),
+                        w);
                 forcestab_cooperating_crossing_log_slopes(d, nd, w, ls);
                 forcestab_cooperating_crossing_log_slopes(n, nn, w, lsn);
-                forcestab_cooperating_crossing_checked(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g),
+                forcestab_cooperating_crossing_checked(best, g > FORCESTAB_WORK_R(0.0) ? 1 : 0, FORCESTAB_WORK_FABS(g),
                         ls[2] + lsn[2]);
             }
         }
@@ -454,29 +500,30 @@ static long forcestab_cooperating_crossing_scan_real(const forcestab_real *d, in
 }
 
 /* A first gain level for the window: |D/N| = w^m |D~/N| at omega = pi/tau (1 where that is not finite and positive). */
-static forcestab_real forcestab_cooperating_crossing_first_level(const forcestab_real *d, int nd,
-        const forcestab_real *n, int nn, int m, forcestab_real tau)
+static forcestab_work forcestab_cooperating_crossing_first_level(const forcestab_work *d, int nd,
+        const forcestab_work *n, int nn, int m, forcestab_work tau)
 {
-    forcestab_real dv[4], nv[4];
-    const forcestab_real w = tau > FORCESTAB_R(0.0) ? forcestab_cooperating_crossing_PI / tau : FORCESTAB_R(1.0);
+    forcestab_work dv[4], nv[4];
+    const forcestab_work w = tau > FORCESTAB_WORK_R(0.0) ? forcestab_cooperating_crossing_PI / tau
+            : FORCESTAB_WORK_R(1.0);
     forcestab_cooperating_crossing_axis(d, nd, w, dv);
     forcestab_cooperating_crossing_axis(n, nn, w, nv);
-    const forcestab_real an = FORCESTAB_HYPOT(nv[0], nv[1]);
-    const forcestab_real level = an > FORCESTAB_R(0.0) ? forcestab_cooperating_crossing_power(w, m)
-            * FORCESTAB_HYPOT(dv[0], dv[1]) / an : FORCESTAB_INF;
-    return (level > FORCESTAB_R(0.0) && level < FORCESTAB_INF) ? level : FORCESTAB_R(1.0);
+    const forcestab_work an = FORCESTAB_WORK_HYPOT(nv[0], nv[1]);
+    const forcestab_work level = an > FORCESTAB_WORK_R(0.0) ? forcestab_cooperating_crossing_power(w, m)
+            * FORCESTAB_WORK_HYPOT(dv[0], dv[1]) / an : FORCESTAB_WORK_INF;
+    return (level > FORCESTAB_WORK_R(0.0) && level < FORCESTAB_WORK_INF) ? level : FORCESTAB_WORK_R(1.0);
 }
 
 /* At tau = 0: bounds = (lo, hi) holding every omega > 0 at which i^m (D~ + R~)(i omega) conj N(i omega) is real
    (Fujiwara's bounds on the roots of its imaginary part; lo > hi if none). Returns 0 where that part vanishes. */
-static int forcestab_cooperating_crossing_still_bounds(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
-        const forcestab_real *n, int nn, int m, forcestab_real *bounds)
+static int forcestab_cooperating_crossing_still_bounds(const forcestab_work *d, int nd, const forcestab_work *r, int nr,
+        const forcestab_work *n, int nn, int m, forcestab_work *bounds)
 {
-    forcestab_real c[2 * 6];
+    forcestab_work c[2 * 6];
     const int nw = nd > nr ? nd : nr, size = nw + nn - 1;
-    for (int i = 0; i < size; ++i) c[i] = FORCESTAB_R(0.0);
+    for (int i = 0; i < size; ++i) c[i] = FORCESTAB_WORK_R(0.0);
     for (int k = 0; k < nw; ++k) {
-        const forcestab_real wk = (k < nd ? d[k] : FORCESTAB_R(0.0)) + (k < nr ? r[k] : FORCESTAB_R(0.0));
+        const forcestab_work wk = (k < nd ? d[k] : FORCESTAB_WORK_R(0.0)) + (k < nr ? r[k] : FORCESTAB_WORK_R(0.0));
         for (int j = 0; j < nn; ++j) {
             const int turn = (m + k - j + 4 * nn) % 4;
             if (turn == 1) c[k + j] += wk * n[j];
@@ -486,60 +533,61 @@ static int forcestab_cooperating_crossing_still_bounds(const forcestab_real *d, 
     const int top = forcestab_cooperating_crossing_degree(c, size);
     if (top < 0) return 0;
     int low = 0;
-    while (FORCESTAB_IS_ZERO(c[low])) ++low;
-    forcestab_real hi = FORCESTAB_R(0.0), lo = FORCESTAB_R(0.0);
-    for (int i = low; i < top; ++i) hi = FORCESTAB_FMAX(hi, FORCESTAB_POW(FORCESTAB_FABS(c[i] / c[top]),
-            FORCESTAB_R(1.0) / (forcestab_real)(top - i)));
-    for (int i = low + 1; i <= top; ++i) lo = FORCESTAB_FMAX(lo,
-            FORCESTAB_POW(FORCESTAB_FABS(c[i] / c[low]), FORCESTAB_R(1.0) / (forcestab_real)(i - low)));
+    while (FORCESTAB_WORK_IS_ZERO(c[low])) ++low;
+    forcestab_work hi = FORCESTAB_WORK_R(0.0), lo = FORCESTAB_WORK_R(0.0);
+    for (int i = low; i < top; ++i) hi = FORCESTAB_WORK_FMAX(hi,
+            FORCESTAB_WORK_POW(FORCESTAB_WORK_FABS(c[i] / c[top]), FORCESTAB_WORK_R(1.0) / (forcestab_work)(top - i)));
+    for (int i = low + 1; i <= top; ++i) lo = FORCESTAB_WORK_FMAX(lo,
+            FORCESTAB_WORK_POW(FORCESTAB_WORK_FABS(c[i] / c[low]), FORCESTAB_WORK_R(1.0) / (forcestab_work)(i - low)));
     if (low < top) {
-        bounds[0] = FORCESTAB_R(0.5) / lo;
-        bounds[1] = FORCESTAB_R(2.0) * hi;
+        bounds[0] = FORCESTAB_WORK_R(0.5) / lo;
+        bounds[1] = FORCESTAB_WORK_R(2.0) * hi;
     } else {
-        bounds[0] = FORCESTAB_R(1.0);
-        bounds[1] = FORCESTAB_R(0.0);
+        bounds[0] = FORCESTAB_WORK_R(1.0);
+        bounds[1] = FORCESTAB_WORK_R(0.0);
     }
     return 1;
 }
 
 /* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
    2 for g+, 3 for both; NaN for a side not asked). Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_cooperating_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *r,
-        int nr, const forcestab_real *n, int nn, int m, const forcestab_real *p, int np, const forcestab_real *rho,
-        int nrho, const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *out)
+static int forcestab_cooperating_crossing_nearest_gains(const forcestab_work *d, int nd, const forcestab_work *r,
+        int nr, const forcestab_work *n, int nn, int m, const forcestab_work *p, int np, const forcestab_work *rho,
+        int nrho, const forcestab_work *q, int nq, forcestab_work tau, int real, int sides, forcestab_work *out)
 {
-    forcestab_real best[6] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0),
-            (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0), FORCESTAB_INF, FORCESTAB_INF};
-    if (!(tau >= FORCESTAB_R(0.0) && tau < FORCESTAB_INF && forcestab_cooperating_crossing_finite(d, nd)
+    forcestab_work best[6] = {(sides & 1) ? FORCESTAB_WORK_INF : FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(0.0),
+            (sides & 2) ? FORCESTAB_WORK_INF : FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_INF,
+            FORCESTAB_WORK_INF};
+    if (!(tau >= FORCESTAB_WORK_R(0.0) && tau < FORCESTAB_WORK_INF && forcestab_cooperating_crossing_finite(d, nd)
             && forcestab_cooperating_crossing_finite(r, nr) && forcestab_cooperating_crossing_finite(n, nn)
             && forcestab_cooperating_crossing_finite(p, np) && forcestab_cooperating_crossing_finite(rho, nrho)
             && forcestab_cooperating_crossing_finite(q, nq))) return 1;
-    const forcestab_real w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_R(0.0));
-    if (m == 0 && !FORCESTAB_IS_ZERO(n[0]) && !FORCESTAB_IS_ZERO(w0)) {
-        const forcestab_real g0 = -w0 / n[0];
-        forcestab_cooperating_crossing_record(best, g0 > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g0),
-                FORCESTAB_R(0.0));
+    const forcestab_work w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_WORK_R(0.0));
+    if (m == 0 && !FORCESTAB_WORK_IS_ZERO(n[0]) && !FORCESTAB_WORK_IS_ZERO(w0)) {
+        const forcestab_work g0 = -w0 / n[0];
+        forcestab_cooperating_crossing_record(best, g0 > FORCESTAB_WORK_R(0.0) ? 1 : 0, FORCESTAB_WORK_FABS(g0),
+                FORCESTAB_WORK_R(0.0));
     }
-    forcestab_real level = forcestab_cooperating_crossing_first_level(d, nd, n, nn, m, tau);
-    forcestab_real lo = -FORCESTAB_R(1.0), hi = -FORCESTAB_R(1.0);
+    forcestab_work level = forcestab_cooperating_crossing_first_level(d, nd, n, nn, m, tau);
+    forcestab_work lo = -FORCESTAB_WORK_R(1.0), hi = -FORCESTAB_WORK_R(1.0);
     long used = 0;
-    if (FORCESTAB_IS_ZERO(tau)) {
-        forcestab_real bounds[2];
+    if (FORCESTAB_WORK_IS_ZERO(tau)) {
+        forcestab_work bounds[2];
         if (real || !forcestab_cooperating_crossing_still_bounds(d, nd, r, nr, n, nn, m, bounds)) return 1;
         if (bounds[0] <= bounds[1] && forcestab_cooperating_crossing_scan(d, nd, r, nr, n, nn, m, tau, bounds[0],
                 bounds[1], best, 0) < 0) return 1;
     }
-    for (int e = 0; e < (tau > FORCESTAB_R(0.0) ? forcestab_cooperating_crossing_EXPANSIONS : 0); ++e) {
-        forcestab_real a, b;
+    for (int e = 0; e < (tau > FORCESTAB_WORK_R(0.0) ? forcestab_cooperating_crossing_EXPANSIONS : 0); ++e) {
+        forcestab_work a, b;
         if (forcestab_cooperating_crossing_window(p, np, q, nq, rho, nrho, level, &a, &b)) {
-            forcestab_real pieces[4];
+            forcestab_work pieces[4];
             int count;
-            if (lo < FORCESTAB_R(0.0)) {
+            if (lo < FORCESTAB_WORK_R(0.0)) {
                 pieces[0] = a; pieces[1] = b; count = 1;
                 lo = a; hi = b;
             } else {
                 pieces[0] = a; pieces[1] = lo; pieces[2] = hi; pieces[3] = b; count = 2;
-                lo = FORCESTAB_FMIN(lo, a); hi = FORCESTAB_FMAX(hi, b);
+                lo = FORCESTAB_WORK_FMIN(lo, a); hi = FORCESTAB_WORK_FMAX(hi, b);
             }
             for (int i = 0; i < count; ++i) {
                 if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
@@ -551,27 +599,28 @@ static int forcestab_cooperating_crossing_nearest_gains(const forcestab_real *d,
             if (used < 0) return 1;
         }
         if (best[0] <= level && best[2] <= level) break;
-        level = (best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)
-                ? FORCESTAB_FMAX(FORCESTAB_R(2.0) * level, FORCESTAB_FMAX(best[0], best[2])) : FORCESTAB_R(2.0) * level;
-        if (!(level < FORCESTAB_INF)) return 1;
+        level = (best[0] < FORCESTAB_WORK_INF && best[2] < FORCESTAB_WORK_INF)
+                ? FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(2.0) * level, FORCESTAB_WORK_FMAX(best[0], best[2]))
+                : FORCESTAB_WORK_R(2.0) * level;
+        if (!(level < FORCESTAB_WORK_INF)) return 1;
     }
-    if (tau > FORCESTAB_R(0.0) && !(best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)) return 1;
-    if (((sides & 1) && best[4] < FORCESTAB_INF && best[4] <= best[0])
-            || ((sides & 2) && best[5] < FORCESTAB_INF && best[5] <= best[2])) return 1;
-    if (!(sides & 1)) best[0] = best[1] = FORCESTAB_NAN;
-    if (!(sides & 2)) best[2] = best[3] = FORCESTAB_NAN;
+    if (tau > FORCESTAB_WORK_R(0.0) && !(best[0] < FORCESTAB_WORK_INF && best[2] < FORCESTAB_WORK_INF)) return 1;
+    if (((sides & 1) && best[4] < FORCESTAB_WORK_INF && best[4] <= best[0])
+            || ((sides & 2) && best[5] < FORCESTAB_WORK_INF && best[5] <= best[2])) return 1;
+    if (!(sides & 1)) best[0] = best[1] = FORCESTAB_WORK_NAN;
+    if (!(sides & 2)) best[2] = best[3] = FORCESTAB_WORK_NAN;
     out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
     return 0;
 }
 
 /* The level-th derivative at x of the polynomial c of degree m (ascending). */
-static forcestab_real forcestab_cooperating_crossing_derivative(const forcestab_real *c, int m, int level,
-        forcestab_real x)
+static forcestab_work forcestab_cooperating_crossing_derivative(const forcestab_work *c, int m, int level,
+        forcestab_work x)
 {
-    forcestab_real s = FORCESTAB_R(0.0);
+    forcestab_work s = FORCESTAB_WORK_R(0.0);
     for (int i = m; i >= level; --i) {
-        forcestab_real factor = FORCESTAB_R(1.0);
-        for (int j = i - level + 1; j <= i; ++j) factor *= (forcestab_real)j;
+        forcestab_work factor = FORCESTAB_WORK_R(1.0);
+        for (int j = i - level + 1; j <= i; ++j) factor *= (forcestab_work)j;
         s = s * x + factor * c[i];
     }
     return s;
@@ -580,90 +629,91 @@ static forcestab_real forcestab_cooperating_crossing_derivative(const forcestab_
 /* The direct last level of a root isolation: sign (|D(i omega)| - |g| |N(i omega)|) at x = omega^2, from D and N
    themselves (no expanded |D|^2, whose coefficients cancel near a resonance of D). */
 typedef struct forcestab_cooperating_crossing_direct {
-    const forcestab_real *d;
+    const forcestab_work *d;
     int nd;
-    const forcestab_real *n;
+    const forcestab_work *n;
     int nn;
-    forcestab_real g;
-    forcestab_real sign;
+    forcestab_work g;
+    forcestab_work sign;
 } forcestab_cooperating_crossing_direct;
 
 /* The level-th derivative of c at x; at level 0 the direct value where direct is not NULL. */
-static forcestab_real forcestab_cooperating_crossing_value(const forcestab_real *c, int m, int level, forcestab_real x,
+static forcestab_work forcestab_cooperating_crossing_value(const forcestab_work *c, int m, int level, forcestab_work x,
         const forcestab_cooperating_crossing_direct *direct)
 {
     if (level == 0 && direct != 0) {
-        forcestab_real dv[4], nv[4];
-        const forcestab_real w = FORCESTAB_SQRT(x);
+        forcestab_work dv[4], nv[4];
+        const forcestab_work w = FORCESTAB_WORK_SQRT(x);
         forcestab_cooperating_crossing_axis(direct->d, direct->nd, w, dv);
         forcestab_cooperating_crossing_axis(direct->n, direct->nn, w, nv);
-        return direct->sign * (FORCESTAB_HYPOT(dv[0], dv[1])
-                - FORCESTAB_FABS(direct->g) * FORCESTAB_HYPOT(nv[0], nv[1]));
+        return direct->sign * (FORCESTAB_WORK_HYPOT(dv[0], dv[1])
+                - FORCESTAB_WORK_FABS(direct->g) * FORCESTAB_WORK_HYPOT(nv[0], nv[1]));
     }
     return forcestab_cooperating_crossing_derivative(c, m, level, x);
 }
 
 /* The root of value() on [a, b] (monotone, value fa at a, sign change), to adjacent numbers: geometric halving
    while b > 2a (from TINY where a = 0), arithmetic then. */
-static forcestab_real forcestab_cooperating_crossing_bisect_monotone(const forcestab_real *c, int m, int level,
-        forcestab_real a, forcestab_real fa, forcestab_real b, const forcestab_cooperating_crossing_direct *direct)
+static forcestab_work forcestab_cooperating_crossing_bisect_monotone(const forcestab_work *c, int m, int level,
+        forcestab_work a, forcestab_work fa, forcestab_work b, const forcestab_cooperating_crossing_direct *direct)
 {
-    if (FORCESTAB_IS_ZERO(a)) {
-        if (!(b > FORCESTAB_R(2.0) * forcestab_cooperating_crossing_TINY)) return FORCESTAB_R(0.5) * b;
-        const forcestab_real ft = forcestab_cooperating_crossing_value(c, m, level, forcestab_cooperating_crossing_TINY,
+    if (FORCESTAB_WORK_IS_ZERO(a)) {
+        if (!(b > FORCESTAB_WORK_R(2.0) * forcestab_cooperating_crossing_TINY)) return FORCESTAB_WORK_R(0.5) * b;
+        const forcestab_work ft = forcestab_cooperating_crossing_value(c, m, level, forcestab_cooperating_crossing_TINY,
                 direct);
-        if (FORCESTAB_IS_ZERO(ft) || (ft > FORCESTAB_R(0.0))
-                != (fa > FORCESTAB_R(0.0))) return forcestab_cooperating_crossing_TINY;
+        if (FORCESTAB_WORK_IS_ZERO(ft) || (ft > FORCESTAB_WORK_R(0.0))
+                != (fa > FORCESTAB_WORK_R(0.0))) return forcestab_cooperating_crossing_TINY;
         a = forcestab_cooperating_crossing_TINY;
         fa = ft;
     }
     for (int it = 0; it < forcestab_cooperating_crossing_BISECTIONS; ++it) {
-        const forcestab_real mid = b > FORCESTAB_R(2.0) * a ? FORCESTAB_SQRT(a) * FORCESTAB_SQRT(b)
-                : a + FORCESTAB_R(0.5) * (b - a);
+        const forcestab_work mid = b > FORCESTAB_WORK_R(2.0) * a ? FORCESTAB_WORK_SQRT(a) * FORCESTAB_WORK_SQRT(b)
+                : a + FORCESTAB_WORK_R(0.5) * (b - a);
         if (!(a < mid && mid < b)) break;
-        const forcestab_real fm = forcestab_cooperating_crossing_value(c, m, level, mid, direct);
-        if (FORCESTAB_IS_ZERO(fm)) return mid;
-        if ((fm > FORCESTAB_R(0.0)) == (fa > FORCESTAB_R(0.0))) {
+        const forcestab_work fm = forcestab_cooperating_crossing_value(c, m, level, mid, direct);
+        if (FORCESTAB_WORK_IS_ZERO(fm)) return mid;
+        if ((fm > FORCESTAB_WORK_R(0.0)) == (fa > FORCESTAB_WORK_R(0.0))) {
             a = mid;
             fa = fm;
         } else {
             b = mid;
         }
     }
-    return a + FORCESTAB_R(0.5) * (b - a);
+    return a + FORCESTAB_WORK_R(0.5) * (b - a);
 }
 
 /* The positive roots of r (ascending coefficients), increasing, into roots: each between consecutive roots of
    its derivative, from the linear derivative up (level 0 writes roots itself: buffers alternate, no copies), the
    last level direct (d, n, g) where d is not NULL. Returns the count, -1 where a value could overflow. */
-static int forcestab_cooperating_crossing_positive_roots(const forcestab_real *r, int len, forcestab_real *roots,
-        const forcestab_real *d, int nd, const forcestab_real *n, int nn, forcestab_real g)
+static int forcestab_cooperating_crossing_positive_roots(const forcestab_work *r, int len, forcestab_work *roots,
+        const forcestab_work *d, int nd, const forcestab_work *n, int nn, forcestab_work g)
 {
     const int m = forcestab_cooperating_crossing_degree(r, len);
     if (m < 1) return 0;
-    forcestab_real top[6], other[6];
-    const forcestab_real sign = r[m] > FORCESTAB_R(0.0) ? FORCESTAB_R(1.0) : -FORCESTAB_R(1.0);
+    forcestab_work top[6], other[6];
+    const forcestab_work sign = r[m] > FORCESTAB_WORK_R(0.0) ? FORCESTAB_WORK_R(1.0) : -FORCESTAB_WORK_R(1.0);
     for (int i = 0; i <= m; ++i) top[i] = sign * r[i];
     const forcestab_cooperating_crossing_direct direct = {d, nd, n, nn, g, sign};
     const forcestab_cooperating_crossing_direct *use = d != 0 ? &direct : 0;
-    const forcestab_real hi = forcestab_cooperating_crossing_root_bound(top, m, 0);
-    if (hi <= FORCESTAB_R(0.0)) return 0;
-    if (!(forcestab_cooperating_crossing_magnitude(top, m + 1, FORCESTAB_FMAX(FORCESTAB_R(1.0), hi))
-            * forcestab_cooperating_crossing_power((forcestab_real)m, m) < FORCESTAB_INF)) return -1;
+    const forcestab_work hi = forcestab_cooperating_crossing_root_bound(top, m, 0);
+    if (hi <= FORCESTAB_WORK_R(0.0)) return 0;
+    if (!(forcestab_cooperating_crossing_magnitude(top, m + 1, FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(1.0), hi))
+            * forcestab_cooperating_crossing_power((forcestab_work)m, m) < FORCESTAB_WORK_INF)) return -1;
     int count = 0;
     for (int level = m - 1; level >= 0; --level) {
-        const forcestab_real *previous = (level % 2) ? roots : other;
-        forcestab_real *found = (level % 2) ? other : roots;
+        const forcestab_work *previous = (level % 2) ? roots : other;
+        forcestab_work *found = (level % 2) ? other : roots;
         int nfound = 0;
         for (int i = 0; i <= count; ++i) {
-            const forcestab_real a = i > 0 ? previous[i - 1] : FORCESTAB_R(0.0), b = i < count ? previous[i] : hi;
-            const forcestab_real fa = forcestab_cooperating_crossing_value(top, m, level, a, use),
+            const forcestab_work a = i > 0 ? previous[i - 1] : FORCESTAB_WORK_R(0.0), b = i < count ? previous[i] : hi;
+            const forcestab_work fa = forcestab_cooperating_crossing_value(top, m, level, a, use),
                     fb = forcestab_cooperating_crossing_value(top, m, level, b, use);
-            if (!(FORCESTAB_FABS(fa) < FORCESTAB_INF && FORCESTAB_FABS(fb) < FORCESTAB_INF)) return -1;
-            if (FORCESTAB_IS_ZERO(fa) && a > FORCESTAB_R(0.0)) {
+            if (!(FORCESTAB_WORK_FABS(fa) < FORCESTAB_WORK_INF
+                    && FORCESTAB_WORK_FABS(fb) < FORCESTAB_WORK_INF)) return -1;
+            if (FORCESTAB_WORK_IS_ZERO(fa) && a > FORCESTAB_WORK_R(0.0)) {
                 found[nfound++] = a;
-            } else if (!FORCESTAB_IS_ZERO(fa) && !FORCESTAB_IS_ZERO(fb)
-                    && (fa > FORCESTAB_R(0.0)) != (fb > FORCESTAB_R(0.0))) {
+            } else if (!FORCESTAB_WORK_IS_ZERO(fa) && !FORCESTAB_WORK_IS_ZERO(fb)
+                    && (fa > FORCESTAB_WORK_R(0.0)) != (fb > FORCESTAB_WORK_R(0.0))) {
                 found[nfound++] = forcestab_cooperating_crossing_bisect_monotone(top, m, level, a, fa, b, use);
             }
         }
@@ -674,29 +724,29 @@ static int forcestab_cooperating_crossing_positive_roots(const forcestab_real *r
 
 /* The number of roots of c (ascending coefficients) with Re > 0: sign changes of Routh's first column; -1 on a
    zero pivot or for the zero polynomial. */
-static int forcestab_cooperating_crossing_routh_count(const forcestab_real *c, int len)
+static int forcestab_cooperating_crossing_routh_count(const forcestab_work *c, int len)
 {
     const int m = forcestab_cooperating_crossing_degree(c, len);
     if (m < 0) return -1;
-    forcestab_real rows[3][6];
-    forcestab_real *row0 = rows[0], *row1 = rows[1], *next = rows[2];
+    forcestab_work rows[3][6];
+    forcestab_work *row0 = rows[0], *row1 = rows[1], *next = rows[2];
     int n0 = m / 2 + 1, n1 = (m + 1) / 2;
     for (int i = 0; i < n0; ++i) row0[i] = c[m - 2 * i];
     for (int i = 0; i < n1; ++i) row1[i] = c[m - 1 - 2 * i];
-    if (n1 == 0) row1[n1++] = FORCESTAB_R(0.0);
-    int sign = c[m] > FORCESTAB_R(0.0);
+    if (n1 == 0) row1[n1++] = FORCESTAB_WORK_R(0.0);
+    int sign = c[m] > FORCESTAB_WORK_R(0.0);
     int changes = 0;
     for (int it = 0; it < m; ++it) {
-        if (FORCESTAB_IS_ZERO(row1[0])) return -1;
-        if ((row1[0] > FORCESTAB_R(0.0)) != sign) {
+        if (FORCESTAB_WORK_IS_ZERO(row1[0])) return -1;
+        if ((row1[0] > FORCESTAB_WORK_R(0.0)) != sign) {
             ++changes;
             sign = !sign;
         }
         int nn = n0 - 1;
-        for (int i = 0; i < nn; ++i) next[i] = row0[i + 1] - row0[0] * (i + 1 < n1 ? row1[i + 1] : FORCESTAB_R(0.0))
-                / row1[0];
-        if (nn == 0) next[nn++] = FORCESTAB_R(0.0);
-        forcestab_real *spare = row0;
+        for (int i = 0; i < nn; ++i) next[i] = row0[i + 1] - row0[0]
+                * (i + 1 < n1 ? row1[i + 1] : FORCESTAB_WORK_R(0.0)) / row1[0];
+        if (nn == 0) next[nn++] = FORCESTAB_WORK_R(0.0);
+        forcestab_work *spare = row0;
         row0 = row1;
         n0 = n1;
         row1 = next;
@@ -707,50 +757,53 @@ static int forcestab_cooperating_crossing_routh_count(const forcestab_real *c, i
 }
 
 /* At x = omega^2 (a root of |D|^2 - g^2 |N|^2): out = (omega, the smallest delay theta/omega >= 0 of the crossing). */
-static void forcestab_cooperating_crossing_crossing_frequency(const forcestab_real *d, int nd, const forcestab_real *n,
-        int nn, forcestab_real g, forcestab_real x, forcestab_real *out)
+static void forcestab_cooperating_crossing_crossing_frequency(const forcestab_work *d, int nd, const forcestab_work *n,
+        int nn, forcestab_work g, forcestab_work x, forcestab_work *out)
 {
-    forcestab_real dv[4], nv[4];
-    const forcestab_real w = FORCESTAB_SQRT(x);
+    forcestab_work dv[4], nv[4];
+    const forcestab_work w = FORCESTAB_WORK_SQRT(x);
     forcestab_cooperating_crossing_axis(d, nd, w, dv);
     forcestab_cooperating_crossing_axis(n, nn, w, nv);
-    forcestab_real theta = -FORCESTAB_ATAN2(-(dv[1] * nv[0] - dv[0] * nv[1]) / g, -(dv[0] * nv[0] + dv[1] * nv[1]) / g);
-    if (theta < FORCESTAB_R(0.0)) theta += FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI;
+    forcestab_work theta = -FORCESTAB_WORK_ATAN2(-(dv[1] * nv[0] - dv[0] * nv[1]) / g,
+            -(dv[0] * nv[0] + dv[1] * nv[1]) / g);
+    if (theta < FORCESTAB_WORK_R(0.0)) theta += FORCESTAB_WORK_R(2.0) * forcestab_cooperating_crossing_PI;
     out[0] = w;
-    out[1] = FORCESTAB_FABS(theta) / w;
+    out[1] = FORCESTAB_WORK_FABS(theta) / w;
 }
 
 /* Whether D + e^(-lambda tau) (R + g N) is stable for g -> 0+ at the delay tau: 1 stable, 0 unstable, -1 undecided
    (d, r, n: D~, R~, N; p, rho: |D|^2, |R|^2 in omega^2). */
-static int forcestab_cooperating_crossing_lower_stable(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
-        const forcestab_real *n, int m, const forcestab_real *p, int np, const forcestab_real *rho, int nrho,
-        forcestab_real tau)
+static int forcestab_cooperating_crossing_lower_stable(const forcestab_work *d, int nd, const forcestab_work *r, int nr,
+        const forcestab_work *n, int m, const forcestab_work *p, int np, const forcestab_work *rho, int nrho,
+        forcestab_work tau)
 {
-    forcestab_real c[6], e[6], roots[6];
+    forcestab_work c[6], e[6], roots[6];
     if (m > 1) return -1;
-    for (int i = 0; i < nd; ++i) c[i] = d[i] + (i < nr ? r[i] : FORCESTAB_R(0.0));
+    for (int i = 0; i < nd; ++i) c[i] = d[i] + (i < nr ? r[i] : FORCESTAB_WORK_R(0.0));
     int count = forcestab_cooperating_crossing_routh_count(c, nd);
     if (count < 0) return -1;
     if (m == 1) {
-        if (FORCESTAB_IS_ZERO(c[0]) || FORCESTAB_IS_ZERO(n[0])) return -1;
-        if ((n[0] > FORCESTAB_R(0.0)) != (c[0] > FORCESTAB_R(0.0))) ++count;
+        if (FORCESTAB_WORK_IS_ZERO(c[0]) || FORCESTAB_WORK_IS_ZERO(n[0])) return -1;
+        if ((n[0] > FORCESTAB_WORK_R(0.0)) != (c[0] > FORCESTAB_WORK_R(0.0))) ++count;
     }
     const int ne = np - m;
-    for (int i = 0; i < ne; ++i) e[i] = p[i + m] - (i + m < nrho ? rho[i + m] : FORCESTAB_R(0.0));
-    const int found = forcestab_cooperating_crossing_positive_roots(e, ne, roots, d, nd, r, nr, FORCESTAB_R(1.0));
+    for (int i = 0; i < ne; ++i) e[i] = p[i + m] - (i + m < nrho ? rho[i + m] : FORCESTAB_WORK_R(0.0));
+    const int found = forcestab_cooperating_crossing_positive_roots(e, ne, roots, d, nd, r, nr, FORCESTAB_WORK_R(1.0));
     if (found < 0) return -1;
     const int de = forcestab_cooperating_crossing_degree(e, ne);
     for (int i = 0; i < found; ++i) {
-        forcestab_real wt[2];
-        const forcestab_real slope = forcestab_cooperating_crossing_derivative(e, de, 1, roots[i]);
-        if (FORCESTAB_IS_ZERO(slope)) return -1;
-        forcestab_cooperating_crossing_crossing_frequency(d, nd, r, nr, FORCESTAB_R(1.0), roots[i], wt);
-        const forcestab_real turns = (tau - wt[1]) * wt[0] / (FORCESTAB_R(2.0) * forcestab_cooperating_crossing_PI);
-        if (FORCESTAB_FABS(turns - FORCESTAB_FLOOR(turns + FORCESTAB_R(0.5)))
-                <= FORCESTAB_R(1e-9) * FORCESTAB_FMAX(FORCESTAB_R(1.0), FORCESTAB_FABS(turns))) return -1;
-        if (turns > FORCESTAB_R(0.0)) {
-            const int k = (int)FORCESTAB_FLOOR(turns) + 1;
-            count += slope > FORCESTAB_R(0.0) ? 2 * k : -2 * k;
+        forcestab_work wt[2];
+        const forcestab_work slope = forcestab_cooperating_crossing_derivative(e, de, 1, roots[i]);
+        if (FORCESTAB_WORK_IS_ZERO(slope)) return -1;
+        forcestab_cooperating_crossing_crossing_frequency(d, nd, r, nr, FORCESTAB_WORK_R(1.0), roots[i], wt);
+        const forcestab_work turns = (tau - wt[1]) * wt[0] / (FORCESTAB_WORK_R(2.0)
+                * forcestab_cooperating_crossing_PI);
+        if (FORCESTAB_WORK_FABS(turns - FORCESTAB_WORK_FLOOR(turns + FORCESTAB_WORK_R(0.5)))
+                <= FORCESTAB_WORK_R(1e-9) * FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(1.0),
+                FORCESTAB_WORK_FABS(turns))) return -1;
+        if (turns > FORCESTAB_WORK_R(0.0)) {
+            const int k = (int)FORCESTAB_WORK_FLOOR(turns) + 1;
+            count += slope > FORCESTAB_WORK_R(0.0) ? 2 * k : -2 * k;
         }
     }
     if (count < 0) return -1;
@@ -759,11 +812,11 @@ static int forcestab_cooperating_crossing_lower_stable(const forcestab_real *d, 
 
 /* One factor of a product into best (g-, w-, g+, w+, running: the nearest crossing of any factor on each side).
    Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_cooperating_crossing_nearest_factor(const forcestab_real *d, int nd, const forcestab_real *r,
-        int nr, const forcestab_real *n, int nn, int m, const forcestab_real *p, int np, const forcestab_real *rho,
-        int nrho, const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *best)
+static int forcestab_cooperating_crossing_nearest_factor(const forcestab_work *d, int nd, const forcestab_work *r,
+        int nr, const forcestab_work *n, int nn, int m, const forcestab_work *p, int np, const forcestab_work *rho,
+        int nrho, const forcestab_work *q, int nq, forcestab_work tau, int real, int sides, forcestab_work *best)
 {
-    forcestab_real found[4];
+    forcestab_work found[4];
     if (forcestab_cooperating_crossing_nearest_gains(d, nd, r, nr, n, nn, m, p, np, rho, nrho, q, nq, tau, real, sides,
             found) != 0) return 1;
     if ((sides & 1) && found[0] > best[0]) {
@@ -4168,6 +4221,67 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
 
 /* Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by
    D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
+   (18): the search in the work type. */
+static int forcestab_cooperating_sstar_exact_work(forcestab_work alpha, forcestab_work beta, forcestab_work mu,
+        forcestab_work f, forcestab_work v, forcestab_work tau, forcestab_work *sstar_exact,
+        forcestab_work *omega_exact)
+{
+    const forcestab_work w0 = beta*f;
+    const forcestab_work w1 = (alpha*alpha);
+    const forcestab_work w2 = (beta*beta);
+    const forcestab_work w3 = 2*alpha;
+    const forcestab_work w4 = beta*w3;
+    const forcestab_work w5 = (f*f);
+    const forcestab_work w6 = (v*v);
+    const forcestab_work w7 = 2*v;
+    const forcestab_work w8 = w0*w7;
+    const forcestab_work w9 = w2*w5;
+    const forcestab_work w10 = 2*beta;
+    const forcestab_work w11 = 4*w1;
+    const forcestab_work w12 = 4*mu;
+    const forcestab_work w13 = (mu*mu);
+    const forcestab_work w14 = 4*w2;
+    const forcestab_work w15 = -w12 + w14;
+    const forcestab_work d_[3] = {1, alpha + beta, 1};
+    const forcestab_work r_[2] = {f, v + w0};
+    const forcestab_work n_[1] = {1};
+    const forcestab_work p_[3] = {1, w1 + w2 + w4 - 2, 1};
+    const forcestab_work rho_[2] = {w5, w6 + w8 + w9};
+    const forcestab_work q_[1] = {1};
+    const forcestab_work d1_[4] = {w3, mu + w4 + 2, alpha*mu + beta*mu + w10, mu};
+    const forcestab_work r1_[3] = {w7, f*mu + v*w10, mu*v + mu*w0};
+    const forcestab_work n1_[3] = {2, w10, mu};
+    const forcestab_work p1_[5] = {0, w11, -mu*w11 + w11*w2 + w12 + w13 + 4,
+            w1*w13 + w12*w2 + w13*w2 + w13*w4 - 2*w13 + w15, w13};
+    const forcestab_work rho1_[4] = {0, 4*w6, -w12*w6 + w13*w5 + w14*w6, w13*w6 + w13*w8 + w13*w9};
+    const forcestab_work q1_[3] = {4, w15, w13};
+    const forcestab_work at_ = tau;
+    forcestab_work found_[4];
+    int lower_ = 1;
+    if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d_, 3, r_, 2, n_, 0, p_, 3, rho_, 2, at_);
+    if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4,
+            at_);
+    if (lower_ < 0) return FORCESTAB_EUNDECIDED;
+    found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
+    if (lower_ == 1) {
+    found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
+            found_[3] = FORCESTAB_WORK_R(0.0);
+    if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2, found_)
+            != 0) return FORCESTAB_EUNDECIDED;
+    if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2,
+            found_) != 0) return FORCESTAB_EUNDECIDED;
+    }
+    {
+        const forcestab_work g_plus_ = found_[2];
+        const forcestab_work omega_plus_ = found_[3];
+        *sstar_exact = g_plus_;
+        *omega_exact = omega_plus_;
+    }
+    return FORCESTAB_OK;
+}
+
+/* Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by
+   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
    (18). */
 int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real v, forcestab_real tau, forcestab_real *sstar_exact, forcestab_real *omega_exact)
@@ -4190,71 +4304,112 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
         *omega_exact = FORCESTAB_NAN;
         return status;
     }
-    {
-        const forcestab_real w0 = beta*f;
-        const forcestab_real w1 = (alpha*alpha);
-        const forcestab_real w2 = (beta*beta);
-        const forcestab_real w3 = 2*alpha;
-        const forcestab_real w4 = beta*w3;
-        const forcestab_real w5 = (f*f);
-        const forcestab_real w6 = (v*v);
-        const forcestab_real w7 = 2*v;
-        const forcestab_real w8 = w0*w7;
-        const forcestab_real w9 = w2*w5;
-        const forcestab_real w10 = 2*beta;
-        const forcestab_real w11 = 4*w1;
-        const forcestab_real w12 = 4*mu;
-        const forcestab_real w13 = (mu*mu);
-        const forcestab_real w14 = 4*w2;
-        const forcestab_real w15 = -w12 + w14;
+    forcestab_work result_[2];
+    status = forcestab_cooperating_sstar_exact_work((forcestab_work)alpha, (forcestab_work)beta, (forcestab_work)mu,
+            (forcestab_work)f, (forcestab_work)v, (forcestab_work)tau, &result_[0], &result_[1]);
+    if (status == FORCESTAB_OK && !(FORCESTAB_WORK_FITS(result_[0]) && FORCESTAB_WORK_FITS(result_[1]))) status =
+            FORCESTAB_EUNDECIDED;
+    if (status != FORCESTAB_OK) {
+        *sstar_exact = FORCESTAB_NAN;
+        *omega_exact = FORCESTAB_NAN;
+        return status;
+    }
+    *sstar_exact = (forcestab_real)result_[0];
+    *omega_exact = (forcestab_real)result_[1];
+    return FORCESTAB_OK;
+}
 
-        const forcestab_real d_[3] = {1, alpha + beta, 1};
-        const forcestab_real r_[2] = {f, v + w0};
-        const forcestab_real n_[1] = {1};
-        const forcestab_real p_[3] = {1, w1 + w2 + w4 - 2, 1};
-        const forcestab_real rho_[2] = {w5, w6 + w8 + w9};
-        const forcestab_real q_[1] = {1};
-        const forcestab_real d1_[4] = {w3, mu + w4 + 2, alpha*mu + beta*mu + w10, mu};
-        const forcestab_real r1_[3] = {w7, f*mu + v*w10, mu*v + mu*w0};
-        const forcestab_real n1_[3] = {2, w10, mu};
-        const forcestab_real p1_[5] = {0, w11, -mu*w11 + w11*w2 + w12 + w13 + 4,
-                w1*w13 + w12*w2 + w13*w2 + w13*w4 - 2*w13 + w15, w13};
-        const forcestab_real rho1_[4] = {0, 4*w6, -w12*w6 + w13*w5 + w14*w6, w13*w6 + w13*w8 + w13*w9};
-        const forcestab_real q1_[3] = {4, w15, w13};
-        const forcestab_real at_ = tau;
-        forcestab_real found_[4];
-        int lower_ = 1;
-        if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d_, 3, r_, 2, n_, 0, p_, 3, rho_, 2, at_);
-        if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4,
-                at_);
-        if (lower_ < 0) {
-            *sstar_exact = FORCESTAB_NAN;
-            *omega_exact = FORCESTAB_NAN;
-            return FORCESTAB_EUNDECIDED;
-        }
-        found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_R(0.0);
-        if (lower_ == 1) {
-        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF;
-                found_[3] = FORCESTAB_R(0.0);
-        if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2,
-                found_) != 0) {
-            *sstar_exact = FORCESTAB_NAN;
-            *omega_exact = FORCESTAB_NAN;
-            return FORCESTAB_EUNDECIDED;
-        }
-        if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0,
-                2, found_) != 0) {
-            *sstar_exact = FORCESTAB_NAN;
-            *omega_exact = FORCESTAB_NAN;
-            return FORCESTAB_EUNDECIDED;
-        }
-        }
-        {
-            const forcestab_real g_plus_ = found_[2];
-            const forcestab_real omega_plus_ = found_[3];
-            *sstar_exact = g_plus_;
-            *omega_exact = omega_plus_;
-        }
+/* Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by
+   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
+   (18), (16): the search in the work type. */
+static int forcestab_cooperating_kp_star_exact_work(forcestab_work C1, forcestab_work C2, forcestab_work rho,
+        forcestab_work J, forcestab_work k, forcestab_work M0, forcestab_work b, forcestab_work kV, forcestab_work kF,
+        forcestab_work T, forcestab_work *kp_star_exact, forcestab_work *omega_star)
+{
+    const forcestab_work w0 = (FORCESTAB_WORK_R(1.0)/FORCESTAB_WORK_SQRT(J));
+    const forcestab_work w1 = FORCESTAB_WORK_SQRT(k);
+    const forcestab_work w2 = (FORCESTAB_WORK_R(1.0)/w1);
+    const forcestab_work w3 = w0*w2;
+    const forcestab_work w4 = b*rho;
+    const forcestab_work w5 = w3*w4;
+    const forcestab_work w6 = (FORCESTAB_WORK_R(1.0)/rho);
+    const forcestab_work w7 = C2*w3*w6;
+    const forcestab_work w8 = C1*kF;
+    const forcestab_work w9 = C1*kV;
+    const forcestab_work w10 = w3*w9;
+    const forcestab_work w11 = b*w8;
+    const forcestab_work w12 = (FORCESTAB_WORK_R(1.0)/J);
+    const forcestab_work w13 = (FORCESTAB_WORK_R(1.0)/k);
+    const forcestab_work w14 = w12*w13;
+    const forcestab_work w15 = 2*w14;
+    const forcestab_work w16 = b*w15;
+    const forcestab_work w17 = C2*w16;
+    const forcestab_work w18 = (rho*rho);
+    const forcestab_work w19 = (FORCESTAB_WORK_R(1.0)/w18);
+    const forcestab_work w20 = (C2*C2);
+    const forcestab_work w21 = w14*w19*w20;
+    const forcestab_work w22 = w12*w18;
+    const forcestab_work w23 = (b*b);
+    const forcestab_work w24 = w13*w23;
+    const forcestab_work w25 = w22*w24;
+    const forcestab_work w26 = (C1*C1);
+    const forcestab_work w27 = (kF*kF)*w26;
+    const forcestab_work w28 = (kV*kV)*w26;
+    const forcestab_work w29 = w14*w28;
+    const forcestab_work w30 = kF*kV*w26;
+    const forcestab_work w31 = w24*w27;
+    const forcestab_work w32 = M0*w22;
+    const forcestab_work w33 = 2*w5;
+    const forcestab_work w34 = M0*w2/(J*FORCESTAB_WORK_SQRT(J));
+    const forcestab_work w35 = w18*w34;
+    const forcestab_work w36 = 4*w32;
+    const forcestab_work w37 = (rho*rho*rho*rho);
+    const forcestab_work w38 = (FORCESTAB_WORK_R(1.0)/(J*J));
+    const forcestab_work w39 = (M0*M0);
+    const forcestab_work w40 = w38*w39;
+    const forcestab_work w41 = w37*w40;
+    const forcestab_work w42 = w13*w20;
+    const forcestab_work w43 = 4*w38;
+    const forcestab_work w44 = M0*w43;
+    const forcestab_work w45 = w23*w43/(k*k);
+    const forcestab_work w46 = w39/(J*J*J);
+    const forcestab_work w47 = w37*w46;
+    const forcestab_work w48 = 2*b*w13*w47;
+    const forcestab_work w49 = w13*w28;
+    const forcestab_work d_[3] = {1, w5 + w7, 1};
+    const forcestab_work r_[2] = {w6*w8, w10 + w11*w3};
+    const forcestab_work n_[1] = {1};
+    const forcestab_work p_[3] = {1, w17 + w21 + w25 - 2, 1};
+    const forcestab_work rho_[2] = {w19*w27, w12*w31 + w16*w30 + w29};
+    const forcestab_work q_[1] = {1};
+    const forcestab_work d1_[4] = {2*w7, w17 + w32 + 2, C2*rho*w34 + b*(rho*rho*rho)*w34 + w33, w32};
+    const forcestab_work r1_[3] = {2*w10, M0*rho*w12*w8 + w15*w4*w9, w11*w35 + w35*w9};
+    const forcestab_work n1_[3] = {2, w33, w32};
+    const forcestab_work p1_[5] = {0, 4*w21, w20*w45 + w36 + w41 - w42*w44 + 4,
+            C2*w48 + (rho*rho*rho*rho*rho*rho)*w24*w46 + w18*w42*w46 + w24*w37*w44 + 4*w25 - w36 - 2*w41, w41};
+    const forcestab_work rho1_[4] = {0, 4*w29, w18*w27*w40 + w18*w28*w45 - w18*w44*w49, w30*w48 + w31*w47 + w47*w49};
+    const forcestab_work q1_[3] = {4, 4*w12*w13*w18*w23 - w36, w41};
+    const forcestab_work at_ = T*rho*w0*w1;
+    forcestab_work found_[4];
+    int lower_ = 1;
+    if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d_, 3, r_, 2, n_, 0, p_, 3, rho_, 2, at_);
+    if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4,
+            at_);
+    if (lower_ < 0) return FORCESTAB_EUNDECIDED;
+    found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
+    if (lower_ == 1) {
+    found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
+            found_[3] = FORCESTAB_WORK_R(0.0);
+    if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2, found_)
+            != 0) return FORCESTAB_EUNDECIDED;
+    if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2,
+            found_) != 0) return FORCESTAB_EUNDECIDED;
+    }
+    {
+        const forcestab_work g_plus_ = found_[2];
+        const forcestab_work omega_plus_ = found_[3];
+        *kp_star_exact = g_plus_*k*rho/C1;
+        *omega_star = FORCESTAB_WORK_SQRT(k)*omega_plus_*rho/FORCESTAB_WORK_SQRT(J);
     }
     return FORCESTAB_OK;
 }
@@ -4288,107 +4443,19 @@ int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, fo
         *omega_star = FORCESTAB_NAN;
         return status;
     }
-    {
-        const forcestab_real w0 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(J));
-        const forcestab_real w1 = FORCESTAB_SQRT(k);
-        const forcestab_real w2 = (FORCESTAB_R(1.0)/w1);
-        const forcestab_real w3 = w0*w2;
-        const forcestab_real w4 = b*rho;
-        const forcestab_real w5 = w3*w4;
-        const forcestab_real w6 = (FORCESTAB_R(1.0)/rho);
-        const forcestab_real w7 = C2*w3*w6;
-        const forcestab_real w8 = C1*kF;
-        const forcestab_real w9 = C1*kV;
-        const forcestab_real w10 = w3*w9;
-        const forcestab_real w11 = b*w8;
-        const forcestab_real w12 = (FORCESTAB_R(1.0)/J);
-        const forcestab_real w13 = (FORCESTAB_R(1.0)/k);
-        const forcestab_real w14 = w12*w13;
-        const forcestab_real w15 = 2*w14;
-        const forcestab_real w16 = b*w15;
-        const forcestab_real w17 = C2*w16;
-        const forcestab_real w18 = (rho*rho);
-        const forcestab_real w19 = (FORCESTAB_R(1.0)/w18);
-        const forcestab_real w20 = (C2*C2);
-        const forcestab_real w21 = w14*w19*w20;
-        const forcestab_real w22 = w12*w18;
-        const forcestab_real w23 = (b*b);
-        const forcestab_real w24 = w13*w23;
-        const forcestab_real w25 = w22*w24;
-        const forcestab_real w26 = (C1*C1);
-        const forcestab_real w27 = (kF*kF)*w26;
-        const forcestab_real w28 = (kV*kV)*w26;
-        const forcestab_real w29 = w14*w28;
-        const forcestab_real w30 = kF*kV*w26;
-        const forcestab_real w31 = w24*w27;
-        const forcestab_real w32 = M0*w22;
-        const forcestab_real w33 = 2*w5;
-        const forcestab_real w34 = M0*w2/(J*FORCESTAB_SQRT(J));
-        const forcestab_real w35 = w18*w34;
-        const forcestab_real w36 = 4*w32;
-        const forcestab_real w37 = (rho*rho*rho*rho);
-        const forcestab_real w38 = (FORCESTAB_R(1.0)/(J*J));
-        const forcestab_real w39 = (M0*M0);
-        const forcestab_real w40 = w38*w39;
-        const forcestab_real w41 = w37*w40;
-        const forcestab_real w42 = w13*w20;
-        const forcestab_real w43 = 4*w38;
-        const forcestab_real w44 = M0*w43;
-        const forcestab_real w45 = w23*w43/(k*k);
-        const forcestab_real w46 = w39/(J*J*J);
-        const forcestab_real w47 = w37*w46;
-        const forcestab_real w48 = 2*b*w13*w47;
-        const forcestab_real w49 = w13*w28;
-
-        const forcestab_real d_[3] = {1, w5 + w7, 1};
-        const forcestab_real r_[2] = {w6*w8, w10 + w11*w3};
-        const forcestab_real n_[1] = {1};
-        const forcestab_real p_[3] = {1, w17 + w21 + w25 - 2, 1};
-        const forcestab_real rho_[2] = {w19*w27, w12*w31 + w16*w30 + w29};
-        const forcestab_real q_[1] = {1};
-        const forcestab_real d1_[4] = {2*w7, w17 + w32 + 2, C2*rho*w34 + b*(rho*rho*rho)*w34 + w33, w32};
-        const forcestab_real r1_[3] = {2*w10, M0*rho*w12*w8 + w15*w4*w9, w11*w35 + w35*w9};
-        const forcestab_real n1_[3] = {2, w33, w32};
-        const forcestab_real p1_[5] = {0, 4*w21, w20*w45 + w36 + w41 - w42*w44 + 4,
-                C2*w48 + (rho*rho*rho*rho*rho*rho)*w24*w46 + w18*w42*w46 + w24*w37*w44 + 4*w25 - w36 - 2*w41, w41};
-        const forcestab_real rho1_[4] = {0, 4*w29, w18*w27*w40 + w18*w28*w45 - w18*w44*w49,
-                w30*w48 + w31*w47 + w47*w49};
-        const forcestab_real q1_[3] = {4, 4*w12*w13*w18*w23 - w36, w41};
-        const forcestab_real at_ = T*rho*w0*w1;
-        forcestab_real found_[4];
-        int lower_ = 1;
-        if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d_, 3, r_, 2, n_, 0, p_, 3, rho_, 2, at_);
-        if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4,
-                at_);
-        if (lower_ < 0) {
-            *kp_star_exact = FORCESTAB_NAN;
-            *omega_star = FORCESTAB_NAN;
-            return FORCESTAB_EUNDECIDED;
-        }
-        found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_R(0.0);
-        if (lower_ == 1) {
-        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF;
-                found_[3] = FORCESTAB_R(0.0);
-        if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2,
-                found_) != 0) {
-            *kp_star_exact = FORCESTAB_NAN;
-            *omega_star = FORCESTAB_NAN;
-            return FORCESTAB_EUNDECIDED;
-        }
-        if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0,
-                2, found_) != 0) {
-            *kp_star_exact = FORCESTAB_NAN;
-            *omega_star = FORCESTAB_NAN;
-            return FORCESTAB_EUNDECIDED;
-        }
-        }
-        {
-            const forcestab_real g_plus_ = found_[2];
-            const forcestab_real omega_plus_ = found_[3];
-            *kp_star_exact = g_plus_*k*rho/C1;
-            *omega_star = FORCESTAB_SQRT(k)*omega_plus_*rho/FORCESTAB_SQRT(J);
-        }
+    forcestab_work result_[2];
+    status = forcestab_cooperating_kp_star_exact_work((forcestab_work)C1, (forcestab_work)C2, (forcestab_work)rho,
+            (forcestab_work)J, (forcestab_work)k, (forcestab_work)M0, (forcestab_work)b, (forcestab_work)kV,
+            (forcestab_work)kF, (forcestab_work)T, &result_[0], &result_[1]);
+    if (status == FORCESTAB_OK && !(FORCESTAB_WORK_FITS(result_[0]) && FORCESTAB_WORK_FITS(result_[1]))) status =
+            FORCESTAB_EUNDECIDED;
+    if (status != FORCESTAB_OK) {
+        *kp_star_exact = FORCESTAB_NAN;
+        *omega_star = FORCESTAB_NAN;
+        return status;
     }
+    *kp_star_exact = (forcestab_real)result_[0];
+    *omega_star = (forcestab_real)result_[1];
     return FORCESTAB_OK;
 }
 

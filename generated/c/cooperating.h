@@ -29,7 +29,9 @@ extern "C" {
  * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
  * every literal and libm call is single precision (no double arithmetic), the error
  * bounds of the verdicts are in float's unit roundoff, and each function's header
- * comment states its measured float accuracy.
+ * comment states its measured float accuracy. Only the exact crossing searches (*_exact)
+ * compute in double internally, with a float interface (software double on an FPU
+ * that has single precision only, such as a Cortex-M4F's).
  */
 #ifndef FORCESTAB_REAL
 #define FORCESTAB_REAL double
@@ -85,7 +87,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "0b48283a43df95da"
+#define FORCESTAB_COOPERATING_HASH "e0e5a9fab071fcbd"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
@@ -1155,6 +1157,7 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
  *   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) with a root
  * on the imaginary axis at the delay, over the 2 factors of the characteristic function (the nearest
  * crossing of any), over every branch k: a scan of the phase of (D(i omega) e^(i omega tau) + R(i
@@ -1186,6 +1189,7 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
  *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
  *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
  *         where a side has none);
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -1197,6 +1201,7 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
  *   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18), (16).
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) with a root
  * on the imaginary axis at the delay, over the 2 factors of the characteristic function (the nearest
  * crossing of any), over every branch k: a scan of the phase of (D(i omega) e^(i omega tau) + R(i
@@ -1232,6 +1237,7 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
  *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
  *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
  *         where a side has none);
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */

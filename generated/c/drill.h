@@ -55,7 +55,9 @@ extern "C" {
  * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
  * every literal and libm call is single precision (no double arithmetic), the error
  * bounds of the verdicts are in float's unit roundoff, and each function's header
- * comment states its measured float accuracy.
+ * comment states its measured float accuracy. Only the exact crossing searches (*_exact)
+ * compute in double internally, with a float interface (software double on an FPU
+ * that has single precision only, such as a Cortex-M4F's).
  */
 #ifndef FORCESTAB_REAL
 #define FORCESTAB_REAL double
@@ -111,7 +113,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "b0b83d6b0699796a"
+#define FORCESTAB_DRILL_HASH "3eeef32cd1ee4d8b"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -691,6 +693,7 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  *   eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega)
  * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the
@@ -718,6 +721,7 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
  *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
  *         where a side has none);
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -729,6 +733,7 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
  *   by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega)
  * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the
@@ -765,6 +770,7 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
  *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
  *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
  *         where a side has none);
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -778,6 +784,7 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
  *   every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit).
  * Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary
  * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
@@ -801,6 +808,7 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
  *         crossing frequency), for any crossing that could be the first; a scaled input or coefficient
  *         that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could overflow on
  *         the bracket of its roots;
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -812,6 +820,7 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
  *   by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit).
  * Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary
  * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
@@ -844,6 +853,7 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
  *         crossing frequency), for any crossing that could be the first; a scaled input or coefficient
  *         that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could overflow on
  *         the bracket of its roots;
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */

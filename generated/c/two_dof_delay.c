@@ -75,175 +75,216 @@
 #define FORCESTAB_INF ((forcestab_real)INFINITY)
 #define FORCESTAB_IS_ZERO(x) ((x) <= FORCESTAB_R(0.0) && (x) >= FORCESTAB_R(0.0))  /* x == 0 without -Wfloat-equal */
 
-/* ---- exact crossings of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) (derive/gain_delay.py) ---- */
+/*
+ * The work type of the exact crossing searches: double in either build. In the float build
+ * they convert their inputs once to double, compute the coefficients, the scan, the
+ * refinement and the conditioning check in double, and convert their outputs once back.
+ */
+typedef double forcestab_work;
+#define FORCESTAB_WORK_R(x) x
+#define FORCESTAB_WORK_ACOS acos
+#define FORCESTAB_WORK_ASIN asin
+#define FORCESTAB_WORK_ATAN atan
+#define FORCESTAB_WORK_ATAN2 atan2
+#define FORCESTAB_WORK_CBRT cbrt
+#define FORCESTAB_WORK_CEIL ceil
+#define FORCESTAB_WORK_COS cos
+#define FORCESTAB_WORK_COSH cosh
+#define FORCESTAB_WORK_EXP exp
+#define FORCESTAB_WORK_EXPM1 expm1
+#define FORCESTAB_WORK_FABS fabs
+#define FORCESTAB_WORK_FLOOR floor
+#define FORCESTAB_WORK_FMAX fmax
+#define FORCESTAB_WORK_FMIN fmin
+#define FORCESTAB_WORK_FMOD fmod
+#define FORCESTAB_WORK_HYPOT hypot
+#define FORCESTAB_WORK_LDEXP ldexp
+#define FORCESTAB_WORK_LOG log
+#define FORCESTAB_WORK_LOG1P log1p
+#define FORCESTAB_WORK_POW pow
+#define FORCESTAB_WORK_SIN sin
+#define FORCESTAB_WORK_SINH sinh
+#define FORCESTAB_WORK_SQRT sqrt
+#define FORCESTAB_WORK_TAN tan
+#define FORCESTAB_WORK_TANH tanh
+#define FORCESTAB_WORK_UNIT_ROUNDOFF FORCESTAB_WORK_R(1.1102230246251565e-16)  /* the unit roundoff of the work type */
+#define FORCESTAB_WORK_EPSILON FORCESTAB_WORK_R(2.220446049250313e-16)  /* the machine epsilon of the work type (twice
+                                                                           the unit roundoff) */
+#define FORCESTAB_WORK_CUBIC_RANGE FORCESTAB_WORK_R(80.0)  /* x with products of seven factors e^x (and the gain's
+                                                              powers) finite */
+#define FORCESTAB_WORK_EXP_RANGE FORCESTAB_WORK_R(350.0)  /* x with e^(+-2x) and products of two such factors normal */
+#define FORCESTAB_WORK_NAN ((forcestab_work)NAN)
+#define FORCESTAB_WORK_INF ((forcestab_work)INFINITY)
+#define FORCESTAB_WORK_IS_ZERO(x) ((x) <= FORCESTAB_WORK_R(0.0) && (x) >= FORCESTAB_WORK_R(0.0))
+#if FORCESTAB_REAL_IS_FLOAT
+#define FORCESTAB_WORK_FITS(x) (!(fabs(x) < FORCESTAB_WORK_INF) || FORCESTAB_WORK_IS_ZERO(x) || (fabs(x) >= 1.1754943508222875e-38 && fabs(x) <= 3.4028234663852886e+38))
+#else
+#define FORCESTAB_WORK_FITS(x) 1
+#endif
+
+/* ---- exact crossings of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) (derive/gain_delay.py) ----
+   Every helper computes in the work type forcestab_work (double in either build of FORCESTAB_REAL). */
 
 #define forcestab_two_dof_delay_crossing_EXPANSIONS 64
 #define forcestab_two_dof_delay_crossing_ITERATIONS 64
 #define forcestab_two_dof_delay_crossing_CELLS 262144L
-#define forcestab_two_dof_delay_crossing_PHASE FORCESTAB_R(1.0)
-/* The smallest scan cell relative to its frequency: 256 machine epsilons of the scalar type. */
-#if FORCESTAB_REAL_IS_FLOAT
-#define forcestab_two_dof_delay_crossing_RESOLUTION FORCESTAB_R(3.0517578125e-05)
-#else
-#define forcestab_two_dof_delay_crossing_RESOLUTION FORCESTAB_R(5.684341886080802e-14)
-#endif
-#define forcestab_two_dof_delay_crossing_PI FORCESTAB_R(3.14159265358979323846)
+#define forcestab_two_dof_delay_crossing_PHASE FORCESTAB_WORK_R(1.0)
+/* The smallest scan cell relative to its frequency: 256 machine epsilons of the work type. */
+#define forcestab_two_dof_delay_crossing_RESOLUTION FORCESTAB_WORK_R(5.684341886080802e-14)
+#define forcestab_two_dof_delay_crossing_PI FORCESTAB_WORK_R(3.14159265358979323846)
 #define forcestab_two_dof_delay_crossing_BISECTIONS 128
-#define forcestab_two_dof_delay_crossing_CONDITION FORCESTAB_R(4.0)
+#define forcestab_two_dof_delay_crossing_CONDITION FORCESTAB_WORK_R(4.0)
 /* The checked accurate domain: a result whose error bound CONDITION eps K (K its relative condition, eps the
-   machine epsilon) exceeds ACCURACY is refused; TINY: the smallest positive normal number of the scalar type. */
-#if FORCESTAB_REAL_IS_FLOAT
-#define forcestab_two_dof_delay_crossing_ACCURACY FORCESTAB_R(0.0001)
-#define forcestab_two_dof_delay_crossing_TINY FORCESTAB_R(1.17549435e-38)
-#else
-#define forcestab_two_dof_delay_crossing_ACCURACY FORCESTAB_R(1e-09)
-#define forcestab_two_dof_delay_crossing_TINY FORCESTAB_R(2.2250738585072014e-308)
-#endif
+   machine epsilon of the work type) exceeds ACCURACY is refused; TINY: the smallest positive normal number of
+   the work type. */
+#define forcestab_two_dof_delay_crossing_ACCURACY FORCESTAB_WORK_R(1e-09)
+#define forcestab_two_dof_delay_crossing_TINY FORCESTAB_WORK_R(2.2250738585072014e-308)
 
 /* Sum |c_k| w^k: the scale against which Horner's scheme at omega = w errs by a few machine epsilons. */
-static forcestab_real forcestab_two_dof_delay_crossing_magnitude(const forcestab_real *c, int len, forcestab_real w)
+static forcestab_work forcestab_two_dof_delay_crossing_magnitude(const forcestab_work *c, int len, forcestab_work w)
 {
-    forcestab_real s = FORCESTAB_R(0.0);
-    for (int k = len - 1; k >= 0; --k) s = s * w + FORCESTAB_FABS(c[k]);
+    forcestab_work s = FORCESTAB_WORK_R(0.0);
+    for (int k = len - 1; k >= 0; --k) s = s * w + FORCESTAB_WORK_FABS(c[k]);
     return s;
 }
 
 /* w^m for a small integer m >= 0. */
-static forcestab_real forcestab_two_dof_delay_crossing_power(forcestab_real w, int m)
+static forcestab_work forcestab_two_dof_delay_crossing_power(forcestab_work w, int m)
 {
-    forcestab_real v = FORCESTAB_R(1.0);
+    forcestab_work v = FORCESTAB_WORK_R(1.0);
     for (int i = 0; i < m; ++i) v *= w;
     return v;
 }
 
 /* Whether every coefficient is finite (an overflowed input is refused, not searched). */
-static int forcestab_two_dof_delay_crossing_finite(const forcestab_real *c, int len)
+static int forcestab_two_dof_delay_crossing_finite(const forcestab_work *c, int len)
 {
     for (int k = 0; k < len; ++k) {
-        if (!(FORCESTAB_FABS(c[k]) < FORCESTAB_INF)) return 0;
+        if (!(FORCESTAB_WORK_FABS(c[k]) < FORCESTAB_WORK_INF)) return 0;
     }
     return 1;
 }
 
 /* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme. */
-static void forcestab_two_dof_delay_crossing_axis(const forcestab_real *c, int len, forcestab_real w, forcestab_real *v)
+static void forcestab_two_dof_delay_crossing_axis(const forcestab_work *c, int len, forcestab_work w, forcestab_work *v)
 {
-    forcestab_real re = FORCESTAB_R(0.0), im = FORCESTAB_R(0.0), dre = FORCESTAB_R(0.0), dim = FORCESTAB_R(0.0);
+    forcestab_work re = FORCESTAB_WORK_R(0.0), im = FORCESTAB_WORK_R(0.0), dre = FORCESTAB_WORK_R(0.0),
+            dim = FORCESTAB_WORK_R(0.0);
     for (int k = len - 1; k >= 0; --k) {
-        const forcestab_real dre1 = re - dim * w, dim1 = im + dre * w;
-        const forcestab_real re1 = c[k] - im * w, im1 = re * w;
+        const forcestab_work dre1 = re - dim * w, dim1 = im + dre * w;
+        const forcestab_work re1 = c[k] - im * w, im1 = re * w;
         dre = dre1; dim = dim1; re = re1; im = im1;
     }
     v[0] = re; v[1] = im; v[2] = dre; v[3] = dim;
 }
 
 /* out = (d log|c(i w)|/d omega, d arg c(i w)/d omega, Sum |c_k| w^k / |c(i w)|), (0, 0, inf) where c(i w) = 0. */
-static void forcestab_two_dof_delay_crossing_log_slopes(const forcestab_real *c, int len, forcestab_real w,
-        forcestab_real *out)
+static void forcestab_two_dof_delay_crossing_log_slopes(const forcestab_work *c, int len, forcestab_work w,
+        forcestab_work *out)
 {
-    forcestab_real v[4];
+    forcestab_work v[4];
     forcestab_two_dof_delay_crossing_axis(c, len, w, v);
-    const forcestab_real a2 = v[0] * v[0] + v[1] * v[1];
-    if (!(a2 > FORCESTAB_R(0.0))) {
-        out[0] = out[1] = FORCESTAB_R(0.0);
-        out[2] = FORCESTAB_INF;
+    const forcestab_work a2 = v[0] * v[0] + v[1] * v[1];
+    if (!(a2 > FORCESTAB_WORK_R(0.0))) {
+        out[0] = out[1] = FORCESTAB_WORK_R(0.0);
+        out[2] = FORCESTAB_WORK_INF;
         return;
     }
     out[0] = (v[2] * v[1] - v[3] * v[0]) / a2;
     out[1] = (v[2] * v[0] + v[3] * v[1]) / a2;
-    out[2] = forcestab_two_dof_delay_crossing_magnitude(c, len, w) / FORCESTAB_SQRT(a2);
+    out[2] = forcestab_two_dof_delay_crossing_magnitude(c, len, w) / FORCESTAB_WORK_SQRT(a2);
 }
 
 /* The index of the last nonzero coefficient (-1 for the zero polynomial). */
-static int forcestab_two_dof_delay_crossing_degree(const forcestab_real *c, int len)
+static int forcestab_two_dof_delay_crossing_degree(const forcestab_work *c, int len)
 {
     int m = len - 1;
-    while (m >= 0 && FORCESTAB_IS_ZERO(c[m])) --m;
+    while (m >= 0 && FORCESTAB_WORK_IS_ZERO(c[m])) --m;
     return m;
 }
 
 /* Kioustelidis' bound on the positive roots of r of degree m (r[m] > 0), or of its reversal (r[0] > 0). */
-static forcestab_real forcestab_two_dof_delay_crossing_root_bound(const forcestab_real *r, int m, int reverse)
+static forcestab_work forcestab_two_dof_delay_crossing_root_bound(const forcestab_work *r, int m, int reverse)
 {
-    const forcestab_real lead = reverse ? r[0] : r[m];
-    forcestab_real bound = FORCESTAB_R(0.0);
+    const forcestab_work lead = reverse ? r[0] : r[m];
+    forcestab_work bound = FORCESTAB_WORK_R(0.0);
     for (int i = 0; i < m; ++i) {
-        const forcestab_real c = reverse ? r[m - i] : r[i];
-        if (c < FORCESTAB_R(0.0)) bound = FORCESTAB_FMAX(bound,
-                FORCESTAB_POW(-c / lead, FORCESTAB_R(1.0) / (forcestab_real)(m - i)));
+        const forcestab_work c = reverse ? r[m - i] : r[i];
+        if (c < FORCESTAB_WORK_R(0.0)) bound = FORCESTAB_WORK_FMAX(bound,
+                FORCESTAB_WORK_POW(-c / lead, FORCESTAB_WORK_R(1.0) / (forcestab_work)(m - i)));
     }
-    return FORCESTAB_R(2.0) * bound;
+    return FORCESTAB_WORK_R(2.0) * bound;
 }
 
 /* Sum k |c_k| w^(k-1): a bound of |c'(i omega)| for 0 <= omega <= w. */
-static forcestab_real forcestab_two_dof_delay_crossing_slope(const forcestab_real *c, int len, forcestab_real w)
+static forcestab_work forcestab_two_dof_delay_crossing_slope(const forcestab_work *c, int len, forcestab_work w)
 {
-    forcestab_real s = FORCESTAB_R(0.0);
-    for (int k = len - 1; k > 0; --k) s = s * w + (forcestab_real)k * FORCESTAB_FABS(c[k]);
+    forcestab_work s = FORCESTAB_WORK_R(0.0);
+    for (int k = len - 1; k > 0; --k) s = s * w + (forcestab_work)k * FORCESTAB_WORK_FABS(c[k]);
     return s;
 }
 
 /* [lo, hi] holding every omega > 0 with |D(i omega)| <= |R(i omega)| + level |N(i omega)|; 0 if there is none. */
-static int forcestab_two_dof_delay_crossing_window(const forcestab_real *p, int np, const forcestab_real *q, int nq,
-        const forcestab_real *rho, int nrho, forcestab_real level, forcestab_real *lo, forcestab_real *hi)
+static int forcestab_two_dof_delay_crossing_window(const forcestab_work *p, int np, const forcestab_work *q, int nq,
+        const forcestab_work *rho, int nrho, forcestab_work level, forcestab_work *lo, forcestab_work *hi)
 {
-    forcestab_real r[6];
+    forcestab_work r[6];
     const int affine = forcestab_two_dof_delay_crossing_degree(rho, nrho) >= 0;
-    const forcestab_real g2 = affine ? FORCESTAB_R(2.0) * level * level : level * level;
+    const forcestab_work g2 = affine ? FORCESTAB_WORK_R(2.0) * level * level : level * level;
     for (int i = 0; i < np; ++i) {
-        r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_R(0.0))
-                - ((affine && i < nrho) ? FORCESTAB_R(2.0) * rho[i] : FORCESTAB_R(0.0));
+        r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_WORK_R(0.0))
+                - ((affine && i < nrho) ? FORCESTAB_WORK_R(2.0) * rho[i] : FORCESTAB_WORK_R(0.0));
     }
     const int m = forcestab_two_dof_delay_crossing_degree(r, np);
-    if (m < 1 || r[m] <= FORCESTAB_R(0.0)) return 0;
-    const forcestab_real top = forcestab_two_dof_delay_crossing_root_bound(r, m, 0);
-    if (top <= FORCESTAB_R(0.0)) return 0;
-    forcestab_real bottom = FORCESTAB_R(0.0);
-    if (r[0] > FORCESTAB_R(0.0)) {
-        const forcestab_real y = forcestab_two_dof_delay_crossing_root_bound(r, m, 1);
-        if (y <= FORCESTAB_R(0.0)) return 0;
-        bottom = FORCESTAB_R(1.0) / y;
+    if (m < 1 || r[m] <= FORCESTAB_WORK_R(0.0)) return 0;
+    const forcestab_work top = forcestab_two_dof_delay_crossing_root_bound(r, m, 0);
+    if (top <= FORCESTAB_WORK_R(0.0)) return 0;
+    forcestab_work bottom = FORCESTAB_WORK_R(0.0);
+    if (r[0] > FORCESTAB_WORK_R(0.0)) {
+        const forcestab_work y = forcestab_two_dof_delay_crossing_root_bound(r, m, 1);
+        if (y <= FORCESTAB_WORK_R(0.0)) return 0;
+        bottom = FORCESTAB_WORK_R(1.0) / y;
     }
-    *lo = FORCESTAB_SQRT(bottom);
-    *hi = FORCESTAB_SQRT(top);
+    *lo = FORCESTAB_WORK_SQRT(bottom);
+    *hi = FORCESTAB_WORK_SQRT(top);
     return 1;
 }
 
 /* At omega = w: the phase carrier i^m (D e^(i w tau) + R) conj(N) (re, im), |D e^(i w tau) + R|, |N|, the phase
    speed, |D|, |R| (D, R: the form's D and R over lambda^m). */
-static void forcestab_two_dof_delay_crossing_point(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
-        const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real w, forcestab_real *out)
+static void forcestab_two_dof_delay_crossing_point(const forcestab_work *d, int nd, const forcestab_work *r, int nr,
+        const forcestab_work *n, int nn, int m, forcestab_work tau, forcestab_work w, forcestab_work *out)
 {
-    forcestab_real dv[4], rv[4], nv[4];
+    forcestab_work dv[4], rv[4], nv[4];
     forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
     forcestab_two_dof_delay_crossing_axis(r, nr, w, rv);
     forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
-    const forcestab_real c = FORCESTAB_COS(w * tau), s = FORCESTAB_SIN(w * tau);
-    const forcestab_real wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
-    const forcestab_real vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
-    const forcestab_real dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
-    const forcestab_real aw2 = wr * wr + wi * wi, an2 = nv[0] * nv[0] + nv[1] * nv[1];
-    forcestab_real zr = wr * nv[0] + wi * nv[1], zi = wi * nv[0] - wr * nv[1];
+    const forcestab_work c = FORCESTAB_WORK_COS(w * tau), s = FORCESTAB_WORK_SIN(w * tau);
+    const forcestab_work wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
+    const forcestab_work vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
+    const forcestab_work dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
+    const forcestab_work aw2 = wr * wr + wi * wi, an2 = nv[0] * nv[0] + nv[1] * nv[1];
+    forcestab_work zr = wr * nv[0] + wi * nv[1], zi = wi * nv[0] - wr * nv[1];
     for (int i = 0; i < m % 4; ++i) {
-        const forcestab_real t = zr;
+        const forcestab_work t = zr;
         zr = -zi;
         zi = t;
     }
-    forcestab_real speed = FORCESTAB_R(0.0);
-    if (aw2 > FORCESTAB_R(0.0)) speed = (dwr * wr + dwi * wi) / aw2;
-    if (an2 > FORCESTAB_R(0.0)) speed -= (nv[2] * nv[0] + nv[3] * nv[1]) / an2;
+    forcestab_work speed = FORCESTAB_WORK_R(0.0);
+    if (aw2 > FORCESTAB_WORK_R(0.0)) speed = (dwr * wr + dwi * wi) / aw2;
+    if (an2 > FORCESTAB_WORK_R(0.0)) speed -= (nv[2] * nv[0] + nv[3] * nv[1]) / an2;
     out[0] = zr;
     out[1] = zi;
-    out[2] = FORCESTAB_SQRT(aw2);
-    out[3] = FORCESTAB_SQRT(an2);
+    out[2] = FORCESTAB_WORK_SQRT(aw2);
+    out[3] = FORCESTAB_WORK_SQRT(an2);
     out[4] = speed;
-    out[5] = FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1]);
-    out[6] = FORCESTAB_SQRT(rv[0] * rv[0] + rv[1] * rv[1]);
+    out[5] = FORCESTAB_WORK_SQRT(dv[0] * dv[0] + dv[1] * dv[1]);
+    out[6] = FORCESTAB_WORK_SQRT(rv[0] * rv[0] + rv[1] * rv[1]);
 }
 
 /* Note a crossing of |gain| on side (0: g < 0, 1: g > 0) at omega = w if it is nearer. */
-static void forcestab_two_dof_delay_crossing_record(forcestab_real *best, int side, forcestab_real gain,
-        forcestab_real w)
+static void forcestab_two_dof_delay_crossing_record(forcestab_work *best, int side, forcestab_work gain,
+        forcestab_work w)
 {
     if (gain < best[2 * side]) {
         best[2 * side] = gain;
@@ -252,136 +293,140 @@ static void forcestab_two_dof_delay_crossing_record(forcestab_real *best, int si
 }
 
 /* The relative condition of a crossing gain at omega = w in units of the machine epsilon (derive/gain_delay.py). */
-static forcestab_real forcestab_two_dof_delay_crossing_gain_condition(const forcestab_real *d, int nd,
-        const forcestab_real *r, int nr, const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real w)
+static forcestab_work forcestab_two_dof_delay_crossing_gain_condition(const forcestab_work *d, int nd,
+        const forcestab_work *r, int nr, const forcestab_work *n, int nn, int m, forcestab_work tau, forcestab_work w)
 {
-    forcestab_real dv[4], rv[4], ls[3];
+    forcestab_work dv[4], rv[4], ls[3];
     forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
     forcestab_two_dof_delay_crossing_axis(r, nr, w, rv);
-    const forcestab_real c = FORCESTAB_COS(w * tau), s = FORCESTAB_SIN(w * tau);
-    const forcestab_real wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
-    const forcestab_real vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
-    const forcestab_real dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
-    const forcestab_real aw2 = wr * wr + wi * wi;
+    const forcestab_work c = FORCESTAB_WORK_COS(w * tau), s = FORCESTAB_WORK_SIN(w * tau);
+    const forcestab_work wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
+    const forcestab_work vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
+    const forcestab_work dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
+    const forcestab_work aw2 = wr * wr + wi * wi;
     forcestab_two_dof_delay_crossing_log_slopes(n, nn, w, ls);
-    if (!(aw2 > FORCESTAB_R(0.0) && w > FORCESTAB_R(0.0) && ls[2] < FORCESTAB_INF)) return FORCESTAB_INF;
-    const forcestab_real kappa_w = (forcestab_two_dof_delay_crossing_magnitude(d, nd, w)
+    if (!(aw2 > FORCESTAB_WORK_R(0.0) && w > FORCESTAB_WORK_R(0.0)
+            && ls[2] < FORCESTAB_WORK_INF)) return FORCESTAB_WORK_INF;
+    const forcestab_work kappa_w = (forcestab_two_dof_delay_crossing_magnitude(d, nd, w)
             + forcestab_two_dof_delay_crossing_magnitude(r, nr, w)
-            + tau * w * FORCESTAB_SQRT(dv[0] * dv[0] + dv[1] * dv[1])) / FORCESTAB_SQRT(aw2);
-    const forcestab_real slope = (forcestab_real)m / w + (dwi * wr - dwr * wi) / aw2 - ls[0];
-    const forcestab_real speed = (dwr * wr + dwi * wi) / aw2 - ls[1];
-    if (FORCESTAB_IS_ZERO(speed)) return FORCESTAB_INF;
-    return (kappa_w + ls[2]) * (FORCESTAB_R(1.0) + FORCESTAB_FABS(slope) / FORCESTAB_FABS(speed));
+            + tau * w * FORCESTAB_WORK_SQRT(dv[0] * dv[0] + dv[1] * dv[1])) / FORCESTAB_WORK_SQRT(aw2);
+    const forcestab_work slope = (forcestab_work)m / w + (dwi * wr - dwr * wi) / aw2 - ls[0];
+    const forcestab_work speed = (dwr * wr + dwi * wi) / aw2 - ls[1];
+    if (FORCESTAB_WORK_IS_ZERO(speed)) return FORCESTAB_WORK_INF;
+    return (kappa_w + ls[2]) * (FORCESTAB_WORK_R(1.0) + FORCESTAB_WORK_FABS(slope) / FORCESTAB_WORK_FABS(speed));
 }
 
 /* A refined crossing whose error bound CONDITION eps condition exceeds ACCURACY lowers the doubt of its side
    (best[4 + side]) to the least gain it could truly have. */
-static void forcestab_two_dof_delay_crossing_checked(forcestab_real *best, int side, forcestab_real gain,
-        forcestab_real condition)
+static void forcestab_two_dof_delay_crossing_checked(forcestab_work *best, int side, forcestab_work gain,
+        forcestab_work condition)
 {
-    const forcestab_real bound = forcestab_two_dof_delay_crossing_CONDITION * FORCESTAB_EPSILON * condition;
-    const forcestab_real low = gain * FORCESTAB_FMAX(FORCESTAB_R(0.0), FORCESTAB_R(1.0) - bound);
+    const forcestab_work bound = forcestab_two_dof_delay_crossing_CONDITION * FORCESTAB_WORK_EPSILON * condition;
+    const forcestab_work low = gain * FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(1.0) - bound);
     if (bound > forcestab_two_dof_delay_crossing_ACCURACY && low < best[4 + side]) best[4 + side] = low;
 }
 
 /* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
-static forcestab_real forcestab_two_dof_delay_crossing_refine(const forcestab_real *d, int nd, const forcestab_real *r,
-        int nr, const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real fa,
-        forcestab_real b, forcestab_real fb)
+static forcestab_work forcestab_two_dof_delay_crossing_refine(const forcestab_work *d, int nd, const forcestab_work *r,
+        int nr, const forcestab_work *n, int nn, int m, forcestab_work tau, forcestab_work a, forcestab_work fa,
+        forcestab_work b, forcestab_work fb)
 {
-    forcestab_real v[7];
+    forcestab_work v[7];
     for (int it = 0; it < forcestab_two_dof_delay_crossing_ITERATIONS; ++it) {
-        forcestab_real c = b - fb * (b - a) / (fb - fa);
-        if (!(FORCESTAB_FMIN(a, b) < c && c < FORCESTAB_FMAX(a, b))) c = a + FORCESTAB_R(0.5) * (b - a);
+        forcestab_work c = b - fb * (b - a) / (fb - fa);
+        if (!(FORCESTAB_WORK_FMIN(a, b) < c && c < FORCESTAB_WORK_FMAX(a, b))) c = a + FORCESTAB_WORK_R(0.5) * (b - a);
         forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, c, v);
-        const forcestab_real fc = v[1] / (v[2] * v[3]);
-        if (FORCESTAB_IS_ZERO(fc)) return c;
-        if ((fc > FORCESTAB_R(0.0)) == (fb > FORCESTAB_R(0.0))) {
-            fa *= FORCESTAB_R(0.5);
+        const forcestab_work fc = v[1] / (v[2] * v[3]);
+        if (FORCESTAB_WORK_IS_ZERO(fc)) return c;
+        if ((fc > FORCESTAB_WORK_R(0.0)) == (fb > FORCESTAB_WORK_R(0.0))) {
+            fa *= FORCESTAB_WORK_R(0.5);
         } else {
             a = b;
             fa = fb;
         }
         b = c;
         fb = fc;
-        if (FORCESTAB_FABS(b - a) <= FORCESTAB_R(4.0) * FORCESTAB_EPSILON * FORCESTAB_FABS(b)) break;
+        if (FORCESTAB_WORK_FABS(b - a) <= FORCESTAB_WORK_R(4.0) * FORCESTAB_WORK_EPSILON
+                * FORCESTAB_WORK_FABS(b)) break;
     }
     return b;
 }
 
 /* The next cell width from omega = w (PHASE at the local speed, or past the next multiple of pi). */
-static forcestab_real forcestab_two_dof_delay_crossing_step(forcestab_real zr, forcestab_real zi, forcestab_real speed,
-        forcestab_real hmin)
+static forcestab_work forcestab_two_dof_delay_crossing_step(forcestab_work zr, forcestab_work zi, forcestab_work speed,
+        forcestab_work hmin)
 {
-    if (FORCESTAB_IS_ZERO(speed)) return FORCESTAB_INF;
-    const forcestab_real u = FORCESTAB_ATAN2(zi, zr);
-    const forcestab_real dist = speed > FORCESTAB_R(0.0) ? forcestab_two_dof_delay_crossing_PI
-            * (FORCESTAB_FLOOR(u / forcestab_two_dof_delay_crossing_PI) + FORCESTAB_R(1.0)) - u
-            : u - forcestab_two_dof_delay_crossing_PI * (FORCESTAB_CEIL(u / forcestab_two_dof_delay_crossing_PI)
-            - FORCESTAB_R(1.0));
-    const forcestab_real turn = FORCESTAB_FMIN(forcestab_two_dof_delay_crossing_PHASE, FORCESTAB_R(1.25) * dist);
-    return FORCESTAB_FMAX(turn / FORCESTAB_FABS(speed), hmin);
+    if (FORCESTAB_WORK_IS_ZERO(speed)) return FORCESTAB_WORK_INF;
+    const forcestab_work u = FORCESTAB_WORK_ATAN2(zi, zr);
+    const forcestab_work dist = speed > FORCESTAB_WORK_R(0.0)
+            ? forcestab_two_dof_delay_crossing_PI * (FORCESTAB_WORK_FLOOR(u / forcestab_two_dof_delay_crossing_PI)
+            + FORCESTAB_WORK_R(1.0)) - u : u - forcestab_two_dof_delay_crossing_PI
+            * (FORCESTAB_WORK_CEIL(u / forcestab_two_dof_delay_crossing_PI) - FORCESTAB_WORK_R(1.0));
+    const forcestab_work turn = FORCESTAB_WORK_FMIN(forcestab_two_dof_delay_crossing_PHASE,
+            FORCESTAB_WORK_R(1.25) * dist);
+    return FORCESTAB_WORK_FMAX(turn / FORCESTAB_WORK_FABS(speed), hmin);
 }
 
 /* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); a cell unresolved at RESOLUTION
    lowers the doubt best[4 + side] to its lower bound of |g|; -1 past the budget. */
-static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int nd, const forcestab_real *r, int nr,
-        const forcestab_real *n, int nn, int m, forcestab_real tau, forcestab_real a, forcestab_real b,
-        forcestab_real *best, long used)
+static long forcestab_two_dof_delay_crossing_scan(const forcestab_work *d, int nd, const forcestab_work *r, int nr,
+        const forcestab_work *n, int nn, int m, forcestab_work tau, forcestab_work a, forcestab_work b,
+        forcestab_work *best, long used)
 {
-    forcestab_real buffers[2][7];
-    forcestab_real *v = buffers[0], *v2 = buffers[1];
+    forcestab_work buffers[2][7];
+    forcestab_work *v = buffers[0], *v2 = buffers[1];
     const int affine = forcestab_two_dof_delay_crossing_degree(r, nr) >= 0;
-    if (tau * forcestab_two_dof_delay_crossing_RESOLUTION * FORCESTAB_FMAX(a,
+    if (tau * forcestab_two_dof_delay_crossing_RESOLUTION * FORCESTAB_WORK_FMAX(a,
             forcestab_two_dof_delay_crossing_RESOLUTION * b) > forcestab_two_dof_delay_crossing_PHASE) return -1;
-    forcestab_real w = a;
+    forcestab_work w = a;
     forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
-    forcestab_real h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4],
-            forcestab_two_dof_delay_crossing_RESOLUTION * FORCESTAB_FMAX(w,
+    forcestab_work h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4],
+            forcestab_two_dof_delay_crossing_RESOLUTION * FORCESTAB_WORK_FMAX(w,
             forcestab_two_dof_delay_crossing_RESOLUTION * b));
     while (w < b) {
         if (++used > forcestab_two_dof_delay_crossing_CELLS) return -1;
-        const forcestab_real hmin = forcestab_two_dof_delay_crossing_RESOLUTION
-                * FORCESTAB_FMAX(w, forcestab_two_dof_delay_crossing_RESOLUTION * b);
-        const forcestab_real x = FORCESTAB_FMIN(w + h, b);
+        const forcestab_work hmin = forcestab_two_dof_delay_crossing_RESOLUTION
+                * FORCESTAB_WORK_FMAX(w, forcestab_two_dof_delay_crossing_RESOLUTION * b);
+        const forcestab_work x = FORCESTAB_WORK_FMIN(w + h, b);
         h = x - w;
-        const forcestab_real sd = forcestab_two_dof_delay_crossing_slope(d, nd, x),
+        const forcestab_work sd = forcestab_two_dof_delay_crossing_slope(d, nd, x),
                 sr = forcestab_two_dof_delay_crossing_slope(r, nr, x),
                 sn = forcestab_two_dof_delay_crossing_slope(n, nn, x);
-        const forcestab_real ur = v[6] + h * sr;
-        const forcestab_real lw = v[2] - h * (sd + sr + (affine ? tau * (v[5] + h * sd) : FORCESTAB_R(0.0)));
-        const forcestab_real ln = v[3] - h * sn;
-        const forcestab_real glb = forcestab_two_dof_delay_crossing_power(w, m) * FORCESTAB_FMAX(lw, FORCESTAB_R(0.0))
-                / (v[3] + h * sn);
-        if (glb >= FORCESTAB_FMAX(best[0], best[2])) {
+        const forcestab_work ur = v[6] + h * sr;
+        const forcestab_work lw = v[2] - h * (sd + sr + (affine ? tau * (v[5] + h * sd) : FORCESTAB_WORK_R(0.0)));
+        const forcestab_work ln = v[3] - h * sn;
+        const forcestab_work glb = forcestab_two_dof_delay_crossing_power(w, m)
+                * FORCESTAB_WORK_FMAX(lw, FORCESTAB_WORK_R(0.0)) / (v[3] + h * sn);
+        if (glb >= FORCESTAB_WORK_FMAX(best[0], best[2])) {
             w = x;
             forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
             h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], hmin);
             continue;
         }
-        const forcestab_real bound = (lw > FORCESTAB_R(0.0) && ln > FORCESTAB_R(0.0))
-                ? tau * (FORCESTAB_R(1.0) + ur / lw) + (sd + sr) / lw + sn / ln : FORCESTAB_INF;
+        const forcestab_work bound = (lw > FORCESTAB_WORK_R(0.0) && ln > FORCESTAB_WORK_R(0.0))
+                ? tau * (FORCESTAB_WORK_R(1.0) + ur / lw) + (sd + sr) / lw + sn / ln : FORCESTAB_WORK_INF;
         if (bound * h > forcestab_two_dof_delay_crossing_PHASE) {
             if (h > hmin) {
-                h *= FORCESTAB_R(0.5);
+                h *= FORCESTAB_WORK_R(0.5);
                 continue;
             }
-            if (lw <= FORCESTAB_R(0.0) || ln <= FORCESTAB_R(0.0)) return -1;
-            best[4] = FORCESTAB_FMIN(best[4], glb);
-            best[5] = FORCESTAB_FMIN(best[5], glb);
+            if (lw <= FORCESTAB_WORK_R(0.0) || ln <= FORCESTAB_WORK_R(0.0)) return -1;
+            best[4] = FORCESTAB_WORK_FMIN(best[4], glb);
+            best[5] = FORCESTAB_WORK_FMIN(best[5], glb);
         } else {
-            const int side = v[0] < FORCESTAB_R(0.0) ? 1 : 0;
+            const int side = v[0] < FORCESTAB_WORK_R(0.0) ? 1 : 0;
             forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, x, v2);
-            if (FORCESTAB_IS_ZERO(v2[1])) {
-                forcestab_two_dof_delay_crossing_record(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0,
+            if (FORCESTAB_WORK_IS_ZERO(v2[1])) {
+                forcestab_two_dof_delay_crossing_record(best, v2[0] < FORCESTAB_WORK_R(0.0) ? 1 : 0,
                         forcestab_two_dof_delay_crossing_power(x, m) * v2[2] / v2[3], x);
-                forcestab_two_dof_delay_crossing_checked(best, v2[0] < FORCESTAB_R(0.0) ? 1 : 0,
+                forcestab_two_dof_delay_crossing_checked(best, v2[0] < FORCESTAB_WORK_R(0.0) ? 1 : 0,
                         forcestab_two_dof_delay_crossing_power(x, m) * v2[2] / v2[3],
                         forcestab_two_dof_delay_crossing_gain_condition(d, nd, r, nr, n, nn, m, tau, x));
-            } else if (!FORCESTAB_IS_ZERO(v[1]) && (v[1] > FORCESTAB_R(0.0)) != (v2[1] > FORCESTAB_R(0.0))) {
+            } else if (!FORCESTAB_WORK_IS_ZERO(v[1]) && (v[1] > FORCESTAB_WORK_R(0.0))
+                    != (v2[1] > FORCESTAB_WORK_R(0.0))) {
                 if (glb < best[2 * side]) {
-                    forcestab_real vc[7];
-                    const forcestab_real c = forcestab_two_dof_delay_crossing_refine(d, nd, r, nr, n, nn, m, tau, w,
+                    forcestab_work vc[7];
+                    const forcestab_work c = forcestab_two_dof_delay_crossing_refine(d, nd, r, nr, n, nn, m, tau, w,
                             v[1] / (v[2] * v[3]), x, v2[1] / (v2[2] * v2[3]));
                     forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, c, vc);
                     forcestab_two_dof_delay_crossing_record(best, side,
@@ -390,23 +435,23 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int n
                             forcestab_two_dof_delay_crossing_power(c, m) * vc[2] / vc[3],
                             forcestab_two_dof_delay_crossing_gain_condition(d, nd, r, nr, n, nn, m, tau, c));
                 }
-            } else if (!FORCESTAB_IS_ZERO(v[1]) && glb < best[2 * side]) {
-                const forcestab_real u = FORCESTAB_ATAN2(v[1], v[0]);
-                forcestab_real turn = FORCESTAB_ATAN2(v2[1], v2[0]) - u;
-                turn -= FORCESTAB_R(2.0) * forcestab_two_dof_delay_crossing_PI
-                        * FORCESTAB_FLOOR((turn + forcestab_two_dof_delay_crossing_PI)
-                        / (FORCESTAB_R(2.0) * forcestab_two_dof_delay_crossing_PI));
-                const forcestab_real mid = u + FORCESTAB_R(0.5) * turn, half = FORCESTAB_R(0.5) * bound * h;
-                if (FORCESTAB_CEIL((mid - half) / forcestab_two_dof_delay_crossing_PI)
-                        <= FORCESTAB_FLOOR((mid + half) / forcestab_two_dof_delay_crossing_PI)) {
+            } else if (!FORCESTAB_WORK_IS_ZERO(v[1]) && glb < best[2 * side]) {
+                const forcestab_work u = FORCESTAB_WORK_ATAN2(v[1], v[0]);
+                forcestab_work turn = FORCESTAB_WORK_ATAN2(v2[1], v2[0]) - u;
+                turn -= FORCESTAB_WORK_R(2.0) * forcestab_two_dof_delay_crossing_PI
+                        * FORCESTAB_WORK_FLOOR((turn + forcestab_two_dof_delay_crossing_PI)
+                        / (FORCESTAB_WORK_R(2.0) * forcestab_two_dof_delay_crossing_PI));
+                const forcestab_work mid = u + FORCESTAB_WORK_R(0.5) * turn, half = FORCESTAB_WORK_R(0.5) * bound * h;
+                if (FORCESTAB_WORK_CEIL((mid - half) / forcestab_two_dof_delay_crossing_PI)
+                        <= FORCESTAB_WORK_FLOOR((mid + half) / forcestab_two_dof_delay_crossing_PI)) {
                     if (h > hmin) {
-                        h *= FORCESTAB_R(0.5);
+                        h *= FORCESTAB_WORK_R(0.5);
                         continue;
                     }
-                    best[4 + side] = FORCESTAB_FMIN(best[4 + side], glb);
+                    best[4 + side] = FORCESTAB_WORK_FMIN(best[4 + side], glb);
                 }
             }
-            forcestab_real *spare = v;
+            forcestab_work *spare = v;
             v = v2;
             v2 = spare;
             w = x;
@@ -421,32 +466,33 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_real *d, int n
 }
 
 /* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2 (an integer counter). */
-static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_real *d, int nd, const forcestab_real *n, int nn,
-        forcestab_real tau, forcestab_real a, forcestab_real b, forcestab_real *best, long used)
+static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_work *d, int nd, const forcestab_work *n, int nn,
+        forcestab_work tau, forcestab_work a, forcestab_work b, forcestab_work *best, long used)
 {
-    const forcestab_real k0 = FORCESTAB_FMAX(FORCESTAB_R(1.0),
-            FORCESTAB_CEIL(a * tau / forcestab_two_dof_delay_crossing_PI)),
-            k1 = FORCESTAB_CEIL(b * tau / forcestab_two_dof_delay_crossing_PI) - FORCESTAB_R(1.0);
-    if (!(tau > FORCESTAB_R(0.0) && k1 - k0 + (forcestab_real)used
-            <= (forcestab_real)forcestab_two_dof_delay_crossing_CELLS
-            && k1 < FORCESTAB_R(1.0) / FORCESTAB_EPSILON)) return -1;
+    const forcestab_work k0 = FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(1.0),
+            FORCESTAB_WORK_CEIL(a * tau / forcestab_two_dof_delay_crossing_PI)),
+            k1 = FORCESTAB_WORK_CEIL(b * tau / forcestab_two_dof_delay_crossing_PI) - FORCESTAB_WORK_R(1.0);
+    if (!(tau > FORCESTAB_WORK_R(0.0) && k1 - k0 + (forcestab_work)used
+            <= (forcestab_work)forcestab_two_dof_delay_crossing_CELLS
+            && k1 < FORCESTAB_WORK_R(1.0) / FORCESTAB_WORK_EPSILON)) return -1;
     const long count = k1 < k0 ? 0L : (long)(k1 - k0) + 1L;
     for (long i = 0; i < count; ++i) {
-        forcestab_real dv[4], nv[4], ls[3], lsn[3];
-        const forcestab_real k = k0 + (forcestab_real)i;
-        const forcestab_real w = k * forcestab_two_dof_delay_crossing_PI / tau;
+        forcestab_work dv[4], nv[4], ls[3], lsn[3];
+        const forcestab_work k = k0 + (forcestab_work)i;
+        const forcestab_work w = k * forcestab_two_dof_delay_crossing_PI / tau;
         forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
         forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
-        const forcestab_real den = nv[0] * nv[0] + nv[1] * nv[1];
-        if (den > FORCESTAB_R(0.0)) {
-            forcestab_real g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
-            if (FORCESTAB_FMOD(k, FORCESTAB_R(2.0)) < FORCESTAB_R(0.5)) g = -g;
-            if (!FORCESTAB_IS_ZERO(g)) {
-                forcestab_two_dof_delay_crossing_record(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g), w);
+        const forcestab_work den = nv[0] * nv[0] + nv[1] * nv[1];
+        if (den > FORCESTAB_WORK_R(0.0)) {
+            forcestab_work g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
+            if (FORCESTAB_WORK_FMOD(k, FORCESTAB_WORK_R(2.0)) < FORCESTAB_WORK_R(0.5)) g = -g;
+            if (!FORCESTAB_WORK_IS_ZERO(g)) {
+                forcestab_two_dof_delay_crossing_record(best, g > FORCESTAB_WORK_R(0.0) ? 1 : 0, FORCESTAB_WORK_FABS(g),
+                        w);
                 forcestab_two_dof_delay_crossing_log_slopes(d, nd, w, ls);
                 forcestab_two_dof_delay_crossing_log_slopes(n, nn, w, lsn);
-                forcestab_two_dof_delay_crossing_checked(best, g > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g),
-                        ls[2] + lsn[2]);
+                forcestab_two_dof_delay_crossing_checked(best, g > FORCESTAB_WORK_R(0.0) ? 1 : 0,
+                        FORCESTAB_WORK_FABS(g), ls[2] + lsn[2]);
             }
         }
         ++used;
@@ -455,29 +501,30 @@ static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_real *d, 
 }
 
 /* A first gain level for the window: |D/N| = w^m |D~/N| at omega = pi/tau (1 where that is not finite and positive). */
-static forcestab_real forcestab_two_dof_delay_crossing_first_level(const forcestab_real *d, int nd,
-        const forcestab_real *n, int nn, int m, forcestab_real tau)
+static forcestab_work forcestab_two_dof_delay_crossing_first_level(const forcestab_work *d, int nd,
+        const forcestab_work *n, int nn, int m, forcestab_work tau)
 {
-    forcestab_real dv[4], nv[4];
-    const forcestab_real w = tau > FORCESTAB_R(0.0) ? forcestab_two_dof_delay_crossing_PI / tau : FORCESTAB_R(1.0);
+    forcestab_work dv[4], nv[4];
+    const forcestab_work w = tau > FORCESTAB_WORK_R(0.0) ? forcestab_two_dof_delay_crossing_PI / tau
+            : FORCESTAB_WORK_R(1.0);
     forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
     forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
-    const forcestab_real an = FORCESTAB_HYPOT(nv[0], nv[1]);
-    const forcestab_real level = an > FORCESTAB_R(0.0) ? forcestab_two_dof_delay_crossing_power(w, m)
-            * FORCESTAB_HYPOT(dv[0], dv[1]) / an : FORCESTAB_INF;
-    return (level > FORCESTAB_R(0.0) && level < FORCESTAB_INF) ? level : FORCESTAB_R(1.0);
+    const forcestab_work an = FORCESTAB_WORK_HYPOT(nv[0], nv[1]);
+    const forcestab_work level = an > FORCESTAB_WORK_R(0.0) ? forcestab_two_dof_delay_crossing_power(w, m)
+            * FORCESTAB_WORK_HYPOT(dv[0], dv[1]) / an : FORCESTAB_WORK_INF;
+    return (level > FORCESTAB_WORK_R(0.0) && level < FORCESTAB_WORK_INF) ? level : FORCESTAB_WORK_R(1.0);
 }
 
 /* At tau = 0: bounds = (lo, hi) holding every omega > 0 at which i^m (D~ + R~)(i omega) conj N(i omega) is real
    (Fujiwara's bounds on the roots of its imaginary part; lo > hi if none). Returns 0 where that part vanishes. */
-static int forcestab_two_dof_delay_crossing_still_bounds(const forcestab_real *d, int nd, const forcestab_real *r,
-        int nr, const forcestab_real *n, int nn, int m, forcestab_real *bounds)
+static int forcestab_two_dof_delay_crossing_still_bounds(const forcestab_work *d, int nd, const forcestab_work *r,
+        int nr, const forcestab_work *n, int nn, int m, forcestab_work *bounds)
 {
-    forcestab_real c[2 * 6];
+    forcestab_work c[2 * 6];
     const int nw = nd > nr ? nd : nr, size = nw + nn - 1;
-    for (int i = 0; i < size; ++i) c[i] = FORCESTAB_R(0.0);
+    for (int i = 0; i < size; ++i) c[i] = FORCESTAB_WORK_R(0.0);
     for (int k = 0; k < nw; ++k) {
-        const forcestab_real wk = (k < nd ? d[k] : FORCESTAB_R(0.0)) + (k < nr ? r[k] : FORCESTAB_R(0.0));
+        const forcestab_work wk = (k < nd ? d[k] : FORCESTAB_WORK_R(0.0)) + (k < nr ? r[k] : FORCESTAB_WORK_R(0.0));
         for (int j = 0; j < nn; ++j) {
             const int turn = (m + k - j + 4 * nn) % 4;
             if (turn == 1) c[k + j] += wk * n[j];
@@ -487,60 +534,61 @@ static int forcestab_two_dof_delay_crossing_still_bounds(const forcestab_real *d
     const int top = forcestab_two_dof_delay_crossing_degree(c, size);
     if (top < 0) return 0;
     int low = 0;
-    while (FORCESTAB_IS_ZERO(c[low])) ++low;
-    forcestab_real hi = FORCESTAB_R(0.0), lo = FORCESTAB_R(0.0);
-    for (int i = low; i < top; ++i) hi = FORCESTAB_FMAX(hi, FORCESTAB_POW(FORCESTAB_FABS(c[i] / c[top]),
-            FORCESTAB_R(1.0) / (forcestab_real)(top - i)));
-    for (int i = low + 1; i <= top; ++i) lo = FORCESTAB_FMAX(lo,
-            FORCESTAB_POW(FORCESTAB_FABS(c[i] / c[low]), FORCESTAB_R(1.0) / (forcestab_real)(i - low)));
+    while (FORCESTAB_WORK_IS_ZERO(c[low])) ++low;
+    forcestab_work hi = FORCESTAB_WORK_R(0.0), lo = FORCESTAB_WORK_R(0.0);
+    for (int i = low; i < top; ++i) hi = FORCESTAB_WORK_FMAX(hi,
+            FORCESTAB_WORK_POW(FORCESTAB_WORK_FABS(c[i] / c[top]), FORCESTAB_WORK_R(1.0) / (forcestab_work)(top - i)));
+    for (int i = low + 1; i <= top; ++i) lo = FORCESTAB_WORK_FMAX(lo,
+            FORCESTAB_WORK_POW(FORCESTAB_WORK_FABS(c[i] / c[low]), FORCESTAB_WORK_R(1.0) / (forcestab_work)(i - low)));
     if (low < top) {
-        bounds[0] = FORCESTAB_R(0.5) / lo;
-        bounds[1] = FORCESTAB_R(2.0) * hi;
+        bounds[0] = FORCESTAB_WORK_R(0.5) / lo;
+        bounds[1] = FORCESTAB_WORK_R(2.0) * hi;
     } else {
-        bounds[0] = FORCESTAB_R(1.0);
-        bounds[1] = FORCESTAB_R(0.0);
+        bounds[0] = FORCESTAB_WORK_R(1.0);
+        bounds[1] = FORCESTAB_WORK_R(0.0);
     }
     return 1;
 }
 
 /* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
    2 for g+, 3 for both; NaN for a side not asked). Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_real *d, int nd, const forcestab_real *r,
-        int nr, const forcestab_real *n, int nn, int m, const forcestab_real *p, int np, const forcestab_real *rho,
-        int nrho, const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *out)
+static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_work *d, int nd, const forcestab_work *r,
+        int nr, const forcestab_work *n, int nn, int m, const forcestab_work *p, int np, const forcestab_work *rho,
+        int nrho, const forcestab_work *q, int nq, forcestab_work tau, int real, int sides, forcestab_work *out)
 {
-    forcestab_real best[6] = {(sides & 1) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0),
-            (sides & 2) ? FORCESTAB_INF : FORCESTAB_R(0.0), FORCESTAB_R(0.0), FORCESTAB_INF, FORCESTAB_INF};
-    if (!(tau >= FORCESTAB_R(0.0) && tau < FORCESTAB_INF && forcestab_two_dof_delay_crossing_finite(d, nd)
+    forcestab_work best[6] = {(sides & 1) ? FORCESTAB_WORK_INF : FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(0.0),
+            (sides & 2) ? FORCESTAB_WORK_INF : FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_INF,
+            FORCESTAB_WORK_INF};
+    if (!(tau >= FORCESTAB_WORK_R(0.0) && tau < FORCESTAB_WORK_INF && forcestab_two_dof_delay_crossing_finite(d, nd)
             && forcestab_two_dof_delay_crossing_finite(r, nr) && forcestab_two_dof_delay_crossing_finite(n, nn)
             && forcestab_two_dof_delay_crossing_finite(p, np) && forcestab_two_dof_delay_crossing_finite(rho, nrho)
             && forcestab_two_dof_delay_crossing_finite(q, nq))) return 1;
-    const forcestab_real w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_R(0.0));
-    if (m == 0 && !FORCESTAB_IS_ZERO(n[0]) && !FORCESTAB_IS_ZERO(w0)) {
-        const forcestab_real g0 = -w0 / n[0];
-        forcestab_two_dof_delay_crossing_record(best, g0 > FORCESTAB_R(0.0) ? 1 : 0, FORCESTAB_FABS(g0),
-                FORCESTAB_R(0.0));
+    const forcestab_work w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_WORK_R(0.0));
+    if (m == 0 && !FORCESTAB_WORK_IS_ZERO(n[0]) && !FORCESTAB_WORK_IS_ZERO(w0)) {
+        const forcestab_work g0 = -w0 / n[0];
+        forcestab_two_dof_delay_crossing_record(best, g0 > FORCESTAB_WORK_R(0.0) ? 1 : 0, FORCESTAB_WORK_FABS(g0),
+                FORCESTAB_WORK_R(0.0));
     }
-    forcestab_real level = forcestab_two_dof_delay_crossing_first_level(d, nd, n, nn, m, tau);
-    forcestab_real lo = -FORCESTAB_R(1.0), hi = -FORCESTAB_R(1.0);
+    forcestab_work level = forcestab_two_dof_delay_crossing_first_level(d, nd, n, nn, m, tau);
+    forcestab_work lo = -FORCESTAB_WORK_R(1.0), hi = -FORCESTAB_WORK_R(1.0);
     long used = 0;
-    if (FORCESTAB_IS_ZERO(tau)) {
-        forcestab_real bounds[2];
+    if (FORCESTAB_WORK_IS_ZERO(tau)) {
+        forcestab_work bounds[2];
         if (real || !forcestab_two_dof_delay_crossing_still_bounds(d, nd, r, nr, n, nn, m, bounds)) return 1;
         if (bounds[0] <= bounds[1] && forcestab_two_dof_delay_crossing_scan(d, nd, r, nr, n, nn, m, tau, bounds[0],
                 bounds[1], best, 0) < 0) return 1;
     }
-    for (int e = 0; e < (tau > FORCESTAB_R(0.0) ? forcestab_two_dof_delay_crossing_EXPANSIONS : 0); ++e) {
-        forcestab_real a, b;
+    for (int e = 0; e < (tau > FORCESTAB_WORK_R(0.0) ? forcestab_two_dof_delay_crossing_EXPANSIONS : 0); ++e) {
+        forcestab_work a, b;
         if (forcestab_two_dof_delay_crossing_window(p, np, q, nq, rho, nrho, level, &a, &b)) {
-            forcestab_real pieces[4];
+            forcestab_work pieces[4];
             int count;
-            if (lo < FORCESTAB_R(0.0)) {
+            if (lo < FORCESTAB_WORK_R(0.0)) {
                 pieces[0] = a; pieces[1] = b; count = 1;
                 lo = a; hi = b;
             } else {
                 pieces[0] = a; pieces[1] = lo; pieces[2] = hi; pieces[3] = b; count = 2;
-                lo = FORCESTAB_FMIN(lo, a); hi = FORCESTAB_FMAX(hi, b);
+                lo = FORCESTAB_WORK_FMIN(lo, a); hi = FORCESTAB_WORK_FMAX(hi, b);
             }
             for (int i = 0; i < count; ++i) {
                 if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
@@ -552,26 +600,27 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_real *
             if (used < 0) return 1;
         }
         if (best[0] <= level && best[2] <= level) break;
-        level = (best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)
-                ? FORCESTAB_FMAX(FORCESTAB_R(2.0) * level, FORCESTAB_FMAX(best[0], best[2])) : FORCESTAB_R(2.0) * level;
-        if (!(level < FORCESTAB_INF)) return 1;
+        level = (best[0] < FORCESTAB_WORK_INF && best[2] < FORCESTAB_WORK_INF)
+                ? FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(2.0) * level, FORCESTAB_WORK_FMAX(best[0], best[2]))
+                : FORCESTAB_WORK_R(2.0) * level;
+        if (!(level < FORCESTAB_WORK_INF)) return 1;
     }
-    if (tau > FORCESTAB_R(0.0) && !(best[0] < FORCESTAB_INF && best[2] < FORCESTAB_INF)) return 1;
-    if (((sides & 1) && best[4] < FORCESTAB_INF && best[4] <= best[0])
-            || ((sides & 2) && best[5] < FORCESTAB_INF && best[5] <= best[2])) return 1;
-    if (!(sides & 1)) best[0] = best[1] = FORCESTAB_NAN;
-    if (!(sides & 2)) best[2] = best[3] = FORCESTAB_NAN;
+    if (tau > FORCESTAB_WORK_R(0.0) && !(best[0] < FORCESTAB_WORK_INF && best[2] < FORCESTAB_WORK_INF)) return 1;
+    if (((sides & 1) && best[4] < FORCESTAB_WORK_INF && best[4] <= best[0])
+            || ((sides & 2) && best[5] < FORCESTAB_WORK_INF && best[5] <= best[2])) return 1;
+    if (!(sides & 1)) best[0] = best[1] = FORCESTAB_WORK_NAN;
+    if (!(sides & 2)) best[2] = best[3] = FORCESTAB_WORK_NAN;
     out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
     return 0;
 }
 
 /* One factor of a product into best (g-, w-, g+, w+, running: the nearest crossing of any factor on each side).
    Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_two_dof_delay_crossing_nearest_factor(const forcestab_real *d, int nd, const forcestab_real *r,
-        int nr, const forcestab_real *n, int nn, int m, const forcestab_real *p, int np, const forcestab_real *rho,
-        int nrho, const forcestab_real *q, int nq, forcestab_real tau, int real, int sides, forcestab_real *best)
+static int forcestab_two_dof_delay_crossing_nearest_factor(const forcestab_work *d, int nd, const forcestab_work *r,
+        int nr, const forcestab_work *n, int nn, int m, const forcestab_work *p, int np, const forcestab_work *rho,
+        int nrho, const forcestab_work *q, int nq, forcestab_work tau, int real, int sides, forcestab_work *best)
 {
-    forcestab_real found[4];
+    forcestab_work found[4];
     if (forcestab_two_dof_delay_crossing_nearest_gains(d, nd, r, nr, n, nn, m, p, np, rho, nrho, q, nq, tau, real,
             sides, found) != 0) return 1;
     if ((sides & 1) && found[0] > best[0]) {
@@ -851,6 +900,64 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
 
 /* Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i
    omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0. Eq.
+   (18)-(20), 3.2: the search in the work type. */
+static int forcestab_two_dof_delay_stable_P_exact_work(forcestab_work tau, forcestab_work m, forcestab_work M,
+        forcestab_work k, forcestab_work ks, forcestab_work *P_lo, forcestab_work *P_hi)
+{
+    const forcestab_work w0 = k*ks;
+    const forcestab_work w1 = M*k;
+    const forcestab_work w2 = M*ks;
+    const forcestab_work w3 = ks*m;
+    const forcestab_work w4 = M*m;
+    const forcestab_work w5 = (k*k);
+    const forcestab_work w6 = (ks*ks);
+    const forcestab_work w7 = w5*w6;
+    const forcestab_work w8 = 2*w6;
+    const forcestab_work w9 = 2*w2;
+    const forcestab_work w10 = k*m;
+    const forcestab_work w11 = w10*w8;
+    const forcestab_work w12 = (M*M);
+    const forcestab_work w13 = (m*m);
+    const forcestab_work w14 = w13*w6;
+    const forcestab_work w15 = 2*w12;
+    const forcestab_work d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
+    const forcestab_work n_[3] = {w0, 0, w3};
+    const forcestab_work p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8,
+            -w10*w15 - w13*w9 - w15*w3, w12*w13};
+    const forcestab_work q_[3] = {w7, -w11, w14};
+    const forcestab_work at_ = tau;
+    forcestab_work found_[4];
+    found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
+            found_[3] = FORCESTAB_WORK_R(0.0);
+    if (forcestab_two_dof_delay_crossing_nearest_factor(d_, 5, (const forcestab_work *)0, 0, n_, 3, 0, p_, 5,
+            (const forcestab_work *)0, 0, q_, 3, at_, 1, 3, found_) != 0) return FORCESTAB_EUNDECIDED;
+    {
+        const forcestab_work g_minus_ = found_[0];
+        const forcestab_work g_plus_ = found_[2];
+        const forcestab_work w16 = FORCESTAB_WORK_SQRT(2);
+        const forcestab_work w17 = M*k;
+        const forcestab_work w18 = ks*m;
+        const forcestab_work w19 = 2*w17;
+        const forcestab_work w20 = (M*M);
+        const forcestab_work w21 = (ks*ks);
+        const forcestab_work w22 = M*ks + w17 + w18 + FORCESTAB_WORK_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20 + (m*m)*w21
+                - w18*w19 + w20*w21);
+        const forcestab_work w23 = m/M;
+        const forcestab_work w24 = tau*w16;
+        const forcestab_work w25 = FORCESTAB_WORK_SQRT(w22)/(FORCESTAB_WORK_SQRT(M)*FORCESTAB_WORK_SQRT(m));
+        const forcestab_work w26 = w16*w25*FORCESTAB_WORK_SIN((FORCESTAB_WORK_R(0.5))*w24*w25)
+                /(w23*((1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))) + 1);
+        const forcestab_work w27 = (FORCESTAB_WORK_R(1.0)/w22);
+        const forcestab_work w28 = FORCESTAB_WORK_SQRT(k)*FORCESTAB_WORK_SQRT(ks)*FORCESTAB_WORK_SQRT(w27);
+        const forcestab_work w29 = w16*w28*FORCESTAB_WORK_SIN(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
+        *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (FORCESTAB_WORK_R(1.0)));
+        *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (FORCESTAB_WORK_R(1.0)));
+    }
+    return FORCESTAB_OK;
+}
+
+/* Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i
+   omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0. Eq.
    (18)-(20), 3.2. */
 int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k,
         forcestab_real ks, forcestab_real *P_lo, forcestab_real *P_hi)
@@ -872,62 +979,18 @@ int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m,
         *P_hi = FORCESTAB_NAN;
         return status;
     }
-    {
-        const forcestab_real w0 = k*ks;
-        const forcestab_real w1 = M*k;
-        const forcestab_real w2 = M*ks;
-        const forcestab_real w3 = ks*m;
-        const forcestab_real w4 = M*m;
-        const forcestab_real w5 = (k*k);
-        const forcestab_real w6 = (ks*ks);
-        const forcestab_real w7 = w5*w6;
-        const forcestab_real w8 = 2*w6;
-        const forcestab_real w9 = 2*w2;
-        const forcestab_real w10 = k*m;
-        const forcestab_real w11 = w10*w8;
-        const forcestab_real w12 = (M*M);
-        const forcestab_real w13 = (m*m);
-        const forcestab_real w14 = w13*w6;
-        const forcestab_real w15 = 2*w12;
-
-        const forcestab_real d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
-        const forcestab_real n_[3] = {w0, 0, w3};
-        const forcestab_real p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8,
-                -w10*w15 - w13*w9 - w15*w3, w12*w13};
-        const forcestab_real q_[3] = {w7, -w11, w14};
-        const forcestab_real at_ = tau;
-        forcestab_real found_[4];
-        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF;
-                found_[3] = FORCESTAB_R(0.0);
-        if (forcestab_two_dof_delay_crossing_nearest_factor(d_, 5, (const forcestab_real *)0, 0, n_, 3, 0, p_, 5,
-                (const forcestab_real *)0, 0, q_, 3, at_, 1, 3, found_) != 0) {
-            *P_lo = FORCESTAB_NAN;
-            *P_hi = FORCESTAB_NAN;
-            return FORCESTAB_EUNDECIDED;
-        }
-        {
-            const forcestab_real g_minus_ = found_[0];
-            const forcestab_real g_plus_ = found_[2];
-            const forcestab_real w16 = FORCESTAB_SQRT(2);
-            const forcestab_real w17 = M*k;
-            const forcestab_real w18 = ks*m;
-            const forcestab_real w19 = 2*w17;
-            const forcestab_real w20 = (M*M);
-            const forcestab_real w21 = (ks*ks);
-            const forcestab_real w22 = M*ks + w17 + w18 + FORCESTAB_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20 + (m*m)*w21
-                    - w18*w19 + w20*w21);
-            const forcestab_real w23 = m/M;
-            const forcestab_real w24 = tau*w16;
-            const forcestab_real w25 = FORCESTAB_SQRT(w22)/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m));
-            const forcestab_real w26 = w16*w25*FORCESTAB_SIN((FORCESTAB_R(0.5))*w24*w25)
-                    /(w23*((1 - FORCESTAB_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_R(0.5)*w22/(ks*m))) + 1);
-            const forcestab_real w27 = (FORCESTAB_R(1.0)/w22);
-            const forcestab_real w28 = FORCESTAB_SQRT(k)*FORCESTAB_SQRT(ks)*FORCESTAB_SQRT(w27);
-            const forcestab_real w29 = w16*w28*FORCESTAB_SIN(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
-            *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (FORCESTAB_R(1.0)));
-            *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (FORCESTAB_R(1.0)));
-        }
+    forcestab_work result_[2];
+    status = forcestab_two_dof_delay_stable_P_exact_work((forcestab_work)tau, (forcestab_work)m, (forcestab_work)M,
+            (forcestab_work)k, (forcestab_work)ks, &result_[0], &result_[1]);
+    if (status == FORCESTAB_OK && !(FORCESTAB_WORK_FITS(result_[0]) && FORCESTAB_WORK_FITS(result_[1]))) status =
+            FORCESTAB_EUNDECIDED;
+    if (status != FORCESTAB_OK) {
+        *P_lo = FORCESTAB_NAN;
+        *P_hi = FORCESTAB_NAN;
+        return status;
     }
+    *P_lo = (forcestab_real)result_[0];
+    *P_hi = (forcestab_real)result_[1];
     return FORCESTAB_OK;
 }
 

@@ -28,7 +28,9 @@ extern "C" {
  * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
  * every literal and libm call is single precision (no double arithmetic), the error
  * bounds of the verdicts are in float's unit roundoff, and each function's header
- * comment states its measured float accuracy.
+ * comment states its measured float accuracy. Only the exact crossing searches (*_exact)
+ * compute in double internally, with a float interface (software double on an FPU
+ * that has single precision only, such as a Cortex-M4F's).
  */
 #ifndef FORCESTAB_REAL
 #define FORCESTAB_REAL double
@@ -84,7 +86,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "c868eb89d972ebda"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "708dc29e08d237a3"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -239,6 +241,7 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  *   omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0.
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (18)-(20), 3.2.
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: the crossings omega tau = k pi (D(i omega) conj
  * N(i omega) is real), in the window of omega outside of which |D(i omega)| > G |N(i omega)|
@@ -265,6 +268,7 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
  *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
  *         where a side has none);
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
