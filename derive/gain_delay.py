@@ -85,8 +85,9 @@ RESOLUTION = 2.0**-44
 ACCURACY = 1e-9
 """Stated relative accuracy of a crossing gain or delay (tested against 50-digit references)."""
 ACCURACY_FLOAT = 1e-4
-"""The same in the float build of the generated C (its checked accurate domain: CONDITION ε K
-<= ACCURACY_FLOAT with float's ε; the kernel computes in float)."""
+"""Relative accuracy of the float build of the generated C against the truth at unrounded inputs
+(its search computes in double with the checks of ACCURACY; the float result is the double one at
+the float-rounded inputs rounded once to float, within two float ulps: tests/test_crossings_float.py)."""
 BISECTIONS = 2 * ITERATIONS
 """Bisection steps of one root at most: geometric while the bracket spans more than a factor 2
 (about 11 over the whole double range), then arithmetic to adjacent doubles (53)."""

@@ -294,8 +294,8 @@ def crossing_method(crossing: Crossing, forms: tuple[GainDelay, ...]) -> str:
 def refusal_text(crossing: Crossing) -> str:
     """Where an exact crossing function refuses (its checked accurate domain, :mod:`derive.gain_delay`)."""
     g = gain_delay
-    common = (f"a result whose first-order error bound {g.CONDITION:g} eps K exceeds {g.ACCURACY:g} (float build: "
-              f"{g.ACCURACY_FLOAT:g}, eps the machine epsilon of the scalar type), K its relative condition")
+    common = (f"a result whose first-order error bound {g.CONDITION:g} eps K exceeds {g.ACCURACY:g} (eps the machine "
+              "epsilon of double, in either build: the search computes in double), K its relative condition")
     if crossing.solve == "delay":
         return (f"{common} (K = (kD + kN) (1/theta + |omega theta'/theta - 1|/|s|), "
                 "kD = Sum |d_k| omega^k/|D(i omega)| and kN likewise the cancellation of D and N, "
