@@ -116,11 +116,20 @@ typedef double forcestab_work;
 #define FORCESTAB_WORK_NAN ((forcestab_work)NAN)
 #define FORCESTAB_WORK_INF ((forcestab_work)INFINITY)
 #define FORCESTAB_WORK_IS_ZERO(x) ((x) <= FORCESTAB_WORK_R(0.0) && (x) >= FORCESTAB_WORK_R(0.0))
+
+
+/* Whether the scalar type holds the result x: infinite, NaN, zero, or (float) finite and normal in float. */
+static int forcestab_work_fits(forcestab_work x)
+{
 #if FORCESTAB_REAL_IS_FLOAT
-#define FORCESTAB_WORK_FITS(x) (!(fabs(x) < FORCESTAB_WORK_INF) || FORCESTAB_WORK_IS_ZERO(x) || (fabs(x) >= 1.1754943508222875e-38 && fabs(x) <= 3.4028234663852886e+38))
+    const forcestab_work a = fabs(x);
+    return !(a < FORCESTAB_WORK_INF) || FORCESTAB_WORK_IS_ZERO(a)
+        || (a >= 1.1754943508222875e-38 && a <= 3.4028234663852886e+38);
 #else
-#define FORCESTAB_WORK_FITS(x) 1
+    (void)x;
+    return 1;
 #endif
+}
 
 /* ---- exact crossings of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) (derive/gain_delay.py) ----
    Every helper computes in the work type forcestab_work (double in either build of FORCESTAB_REAL). */
@@ -1979,7 +1988,7 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
     forcestab_work result_[2];
     status = forcestab_drill_fstar_exact_work((forcestab_work)alpha, (forcestab_work)beta, (forcestab_work)mu,
             (forcestab_work)tau, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(FORCESTAB_WORK_FITS(result_[0]) && FORCESTAB_WORK_FITS(result_[1]))) status =
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) status =
             FORCESTAB_EUNDECIDED;
     if (status != FORCESTAB_OK) {
         *fstar_exact = FORCESTAB_NAN;
@@ -2117,7 +2126,7 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
     status = forcestab_drill_kF_star_exact_work((forcestab_work)m1, (forcestab_work)JG, (forcestab_work)r,
             (forcestab_work)j, (forcestab_work)Mp, (forcestab_work)Mn, (forcestab_work)phi_n, (forcestab_work)Un,
             (forcestab_work)M2, (forcestab_work)k, (forcestab_work)b, (forcestab_work)T, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(FORCESTAB_WORK_FITS(result_[0]) && FORCESTAB_WORK_FITS(result_[1]))) status =
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) status =
             FORCESTAB_EUNDECIDED;
     if (status != FORCESTAB_OK) {
         *kF_star_exact = FORCESTAB_NAN;
@@ -2184,7 +2193,7 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
     forcestab_work result_[2];
     status = forcestab_drill_tau_margin_exact_work((forcestab_work)alpha, (forcestab_work)beta, (forcestab_work)mu,
             (forcestab_work)f, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(FORCESTAB_WORK_FITS(result_[0]) && FORCESTAB_WORK_FITS(result_[1]))) status =
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) status =
             FORCESTAB_EUNDECIDED;
     if (status != FORCESTAB_OK) {
         *tau_margin = FORCESTAB_NAN;
@@ -2323,7 +2332,7 @@ int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcest
     status = forcestab_drill_T_margin_exact_work((forcestab_work)m1, (forcestab_work)JG, (forcestab_work)r,
             (forcestab_work)j, (forcestab_work)Mp, (forcestab_work)Mn, (forcestab_work)phi_n, (forcestab_work)Un,
             (forcestab_work)M2, (forcestab_work)k, (forcestab_work)b, (forcestab_work)kF, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(FORCESTAB_WORK_FITS(result_[0]) && FORCESTAB_WORK_FITS(result_[1]))) status =
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) status =
             FORCESTAB_EUNDECIDED;
     if (status != FORCESTAB_OK) {
         *T_margin = FORCESTAB_NAN;

@@ -116,11 +116,20 @@ typedef double forcestab_work;
 #define FORCESTAB_WORK_NAN ((forcestab_work)NAN)
 #define FORCESTAB_WORK_INF ((forcestab_work)INFINITY)
 #define FORCESTAB_WORK_IS_ZERO(x) ((x) <= FORCESTAB_WORK_R(0.0) && (x) >= FORCESTAB_WORK_R(0.0))
+
+
+/* Whether the scalar type holds the result x: infinite, NaN, zero, or (float) finite and normal in float. */
+static int forcestab_work_fits(forcestab_work x)
+{
 #if FORCESTAB_REAL_IS_FLOAT
-#define FORCESTAB_WORK_FITS(x) (!(fabs(x) < FORCESTAB_WORK_INF) || FORCESTAB_WORK_IS_ZERO(x) || (fabs(x) >= 1.1754943508222875e-38 && fabs(x) <= 3.4028234663852886e+38))
+    const forcestab_work a = fabs(x);
+    return !(a < FORCESTAB_WORK_INF) || FORCESTAB_WORK_IS_ZERO(a)
+        || (a >= 1.1754943508222875e-38 && a <= 3.4028234663852886e+38);
 #else
-#define FORCESTAB_WORK_FITS(x) 1
+    (void)x;
+    return 1;
 #endif
+}
 
 /* ---- exact crossings of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) (derive/gain_delay.py) ----
    Every helper computes in the work type forcestab_work (double in either build of FORCESTAB_REAL). */
@@ -982,7 +991,7 @@ int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m,
     forcestab_work result_[2];
     status = forcestab_two_dof_delay_stable_P_exact_work((forcestab_work)tau, (forcestab_work)m, (forcestab_work)M,
             (forcestab_work)k, (forcestab_work)ks, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(FORCESTAB_WORK_FITS(result_[0]) && FORCESTAB_WORK_FITS(result_[1]))) status =
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) status =
             FORCESTAB_EUNDECIDED;
     if (status != FORCESTAB_OK) {
         *P_lo = FORCESTAB_NAN;

@@ -86,7 +86,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "708dc29e08d237a3"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "56c68faa5f971a8b"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -241,13 +241,14 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  *   omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0.
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (18)-(20), 3.2.
  *
- * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit).
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit;
+ * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: the crossings omega tau = k pi (D(i omega) conj
  * N(i omega) is real), in the window of omega outside of which |D(i omega)| > G |N(i omega)|
  * (Kioustelidis' bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing
  * of each sign lies below it. Relative accuracy of the result: 1e-09.
- * Float build (-DFORCESTAB_REAL=float): 1.9e-06 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): 4.6e-07 from the double build at 21 test points.
  *
  * @param tau feedback delay [s]; domain: tau > 0
  * @param m modal mass of the workpiece [kg]; domain: m > 0
@@ -259,15 +260,15 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
- *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
- *         machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d log g/d
- *         omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega |D|)/|W| and
- *         kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N, large at a sharp
- *         resonance of D where Im D cancels, u the phase that fixes the crossing), for any crossing
- *         that could be the nearest; a scaled input or coefficient that is not finite; more than
- *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
- *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
- *         where a side has none);
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
+ *         double, in either build: the search computes in double), K its relative condition (K = (kW +
+ *         kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau
+ *         omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and
+ *         N, large at a sharp resonance of D where Im D cancels, u the phase that fixes the crossing),
+ *         for any crossing that could be the nearest; a scaled input or coefficient that is not
+ *         finite; more than 262144 evaluations. At zero delay every crossing is a real point of the
+ *         polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega),
+ *         scanned once (+-inf where a side has none);
  *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.

@@ -1835,15 +1835,15 @@ def fstar_exact(alpha, beta, mu, tau):
         ValueError: naming the parameter that is not a finite number in its domain;
             
         Undecided: outside the checked accurate domain (it refuses rather than guesses):
-            a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps
-            the machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d
-            log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega
-            |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N,
-            large at a sharp resonance of D where Im D cancels, u the phase that fixes the
-            crossing), for any crossing that could be the nearest; a scaled input or coefficient
-            that is not finite; more than 262144 evaluations. At zero delay every crossing is a real
-            point of the polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R)
-            conj N)(i omega), scanned once (+-inf where a side has none).
+            a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
+            double, in either build: the search computes in double), K its relative condition (K =
+            (kW + kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k|
+            omega^k + tau omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i
+            omega tau) + R and N, large at a sharp resonance of D where Im D cancels, u the phase
+            that fixes the crossing), for any crossing that could be the nearest; a scaled input or
+            coefficient that is not finite; more than 262144 evaluations. At zero delay every
+            crossing is a real point of the polynomial D + R + g N within Fujiwara's bounds on the
+            roots of Im((D + R) conj N)(i omega), scanned once (+-inf where a side has none).
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -1908,15 +1908,15 @@ def kF_star_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
             or the requirement that fails: Mp > Mn (d2 > 0);
             
         Undecided: outside the checked accurate domain (it refuses rather than guesses):
-            a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps
-            the machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d
-            log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega
-            |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N,
-            large at a sharp resonance of D where Im D cancels, u the phase that fixes the
-            crossing), for any crossing that could be the nearest; a scaled input or coefficient
-            that is not finite; more than 262144 evaluations. At zero delay every crossing is a real
-            point of the polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R)
-            conj N)(i omega), scanned once (+-inf where a side has none).
+            a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
+            double, in either build: the search computes in double), K its relative condition (K =
+            (kW + kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k|
+            omega^k + tau omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i
+            omega tau) + R and N, large at a sharp resonance of D where Im D cancels, u the phase
+            that fixes the crossing), for any crossing that could be the nearest; a scaled input or
+            coefficient that is not finite; more than 262144 evaluations. At zero delay every
+            crossing is a real point of the polynomial D + R + g N within Fujiwara's bounds on the
+            roots of Im((D + R) conj N)(i omega), scanned once (+-inf where a side has none).
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
@@ -2032,13 +2032,13 @@ def tau_margin_exact(alpha, beta, mu, f):
         ValueError: naming the parameter that is not a finite number in its domain;
             or if the loop is not stable at zero delay.
         Undecided: outside the checked accurate domain (it refuses rather than guesses):
-            a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps
-            the machine epsilon of the scalar type), K its relative condition (K = (kD + kN)
-            (1/theta + |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)| and kN
-            likewise the cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the slope that
-            fixes the crossing frequency), for any crossing that could be the first; a scaled input
-            or coefficient that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that
-            could overflow on the bracket of its roots.
+            a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
+            double, in either build: the search computes in double), K its relative condition (K =
+            (kD + kN) (1/theta + |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)|
+            and kN likewise the cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the
+            slope that fixes the crossing frequency), for any crossing that could be the first; a
+            scaled input or coefficient that is not finite; a value of |D(i omega)|^2 - g^2 |N(i
+            omega)|^2 that could overflow on the bracket of its roots.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -2102,13 +2102,13 @@ def T_margin_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, kF):
             or the requirement that fails: Mp > Mn (d2 > 0);
             or if the loop is not stable at zero delay.
         Undecided: outside the checked accurate domain (it refuses rather than guesses):
-            a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps
-            the machine epsilon of the scalar type), K its relative condition (K = (kD + kN)
-            (1/theta + |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)| and kN
-            likewise the cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the slope that
-            fixes the crossing frequency), for any crossing that could be the first; a scaled input
-            or coefficient that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that
-            could overflow on the bracket of its roots.
+            a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
+            double, in either build: the search computes in double), K its relative condition (K =
+            (kD + kN) (1/theta + |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)|
+            and kN likewise the cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the
+            slope that fixes the crossing frequency), for any crossing that could be the first; a
+            scaled input or coefficient that is not finite; a value of |D(i omega)|^2 - g^2 |N(i
+            omega)|^2 that could overflow on the bracket of its roots.
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
