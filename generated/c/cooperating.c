@@ -530,14 +530,17 @@ static int forcestab_cooperating_crossing_still_bounds(const forcestab_work *d, 
 {
     forcestab_work c[2 * 6];
     const int nw = nd > nr ? nd : nr, size = nw + nn - 1;
-    for (int i = 0; i < size; ++i) c[i] = FORCESTAB_WORK_R(0.0);
-    for (int k = 0; k < nw; ++k) {
-        const forcestab_work wk = (k < nd ? d[k] : FORCESTAB_WORK_R(0.0)) + (k < nr ? r[k] : FORCESTAB_WORK_R(0.0));
-        for (int j = 0; j < nn; ++j) {
+    for (int i = 0; i < size; ++i) {  /* each coefficient summed in order of k (no zeroing loop: no memset) */
+        forcestab_work s = FORCESTAB_WORK_R(0.0);
+        for (int j = nn - 1; j >= 0; --j) {
+            const int k = i - j;
+            if (k < 0 || k >= nw) continue;
+            const forcestab_work wk = (k < nd ? d[k] : FORCESTAB_WORK_R(0.0)) + (k < nr ? r[k] : FORCESTAB_WORK_R(0.0));
             const int turn = (m + k - j + 4 * nn) % 4;
-            if (turn == 1) c[k + j] += wk * n[j];
-            if (turn == 3) c[k + j] -= wk * n[j];
+            if (turn == 1) s += wk * n[j];
+            if (turn == 3) s -= wk * n[j];
         }
+        c[i] = s;
     }
     const int top = forcestab_cooperating_crossing_degree(c, size);
     if (top < 0) return 0;

@@ -29,7 +29,9 @@ extern "C" {
  * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
  * every literal and libm call is single precision (no double arithmetic), the error
  * bounds of the verdicts are in float's unit roundoff, and each function's header
- * comment states its measured float accuracy.
+ * comment states its measured float accuracy. Only the exact crossing searches (*_exact)
+ * compute in double internally, with a float interface (software double on an FPU
+ * that has single precision only, such as a Cortex-M4F's).
  */
 #ifndef FORCESTAB_REAL
 #define FORCESTAB_REAL double
@@ -86,7 +88,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "13a218889e74b43b"
+#define FORCESTAB_COOPERATING_HASH "016d6f5cee0d9ea9"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
@@ -1170,6 +1172,8 @@ int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real b
  *   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit;
+ * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) with a root
  * on the imaginary axis at the delay, over the 2 factors of the characteristic function (the nearest
  * crossing of any), over every branch k: a scan of the phase of (D(i omega) e^(i omega tau) + R(i
@@ -1178,7 +1182,7 @@ int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real b
  * abs R^2 - 2 G^2 abs N^2), G doubled until the nearest crossing of each sign lies below it; first the
  * stability for g -> 0+ by Routh's array at zero delay and the crossing delays of D + e^(-lambda tau)
  * R (0 if it is unstable there). Relative accuracy of the result: 1e-09.
- * Float build (-DFORCESTAB_REAL=float): 4.6e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): 2.7e-07 from the double build at 21 test points.
  *
  * @param alpha motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
  * @param beta sensor damping, b/sqrt(M k) = b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -1192,15 +1196,16 @@ int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real b
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
- *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
- *         machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d log g/d
- *         omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega |D|)/|W| and
- *         kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N, large at a sharp
- *         resonance of D where Im D cancels, u the phase that fixes the crossing), for any crossing
- *         that could be the nearest; a scaled input or coefficient that is not finite; more than
- *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
- *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
- *         where a side has none);
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
+ *         double, in either build: the search computes in double), K its relative condition (K = (kW +
+ *         kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau
+ *         omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and
+ *         N, large at a sharp resonance of D where Im D cancels, u the phase that fixes the crossing),
+ *         for any crossing that could be the nearest; a scaled input or coefficient that is not
+ *         finite; more than 262144 evaluations. At zero delay every crossing is a real point of the
+ *         polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega),
+ *         scanned once (+-inf where a side has none);
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -1212,6 +1217,8 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
  *   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18), (16).
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit;
+ * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) with a root
  * on the imaginary axis at the delay, over the 2 factors of the characteristic function (the nearest
  * crossing of any), over every branch k: a scan of the phase of (D(i omega) e^(i omega tau) + R(i
@@ -1238,15 +1245,16 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
- *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
- *         machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d log g/d
- *         omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega |D|)/|W| and
- *         kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N, large at a sharp
- *         resonance of D where Im D cancels, u the phase that fixes the crossing), for any crossing
- *         that could be the nearest; a scaled input or coefficient that is not finite; more than
- *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
- *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
- *         where a side has none);
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
+ *         double, in either build: the search computes in double), K its relative condition (K = (kW +
+ *         kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau
+ *         omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and
+ *         N, large at a sharp resonance of D where Im D cancels, u the phase that fixes the crossing),
+ *         for any crossing that could be the nearest; a scaled input or coefficient that is not
+ *         finite; more than 262144 evaluations. At zero delay every crossing is a real point of the
+ *         polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega),
+ *         scanned once (+-inf where a side has none);
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */

@@ -55,7 +55,9 @@ extern "C" {
  * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
  * every literal and libm call is single precision (no double arithmetic), the error
  * bounds of the verdicts are in float's unit roundoff, and each function's header
- * comment states its measured float accuracy.
+ * comment states its measured float accuracy. Only the exact crossing searches (*_exact)
+ * compute in double internally, with a float interface (software double on an FPU
+ * that has single precision only, such as a Cortex-M4F's).
  */
 #ifndef FORCESTAB_REAL
 #define FORCESTAB_REAL double
@@ -112,7 +114,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "399683f7d259c2da"
+#define FORCESTAB_DRILL_HASH "b2f0bb014fae68dd"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -701,13 +703,15 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  *   eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit;
+ * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega)
  * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the
  * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
  * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
  * Relative accuracy of the result: 1e-09.
- * Float build (-DFORCESTAB_REAL=float): 7.7e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): 8.5e-08 from the double build at 21 test points.
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -719,15 +723,16 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
- *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
- *         machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d log g/d
- *         omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega |D|)/|W| and
- *         kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N, large at a sharp
- *         resonance of D where Im D cancels, u the phase that fixes the crossing), for any crossing
- *         that could be the nearest; a scaled input or coefficient that is not finite; more than
- *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
- *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
- *         where a side has none);
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
+ *         double, in either build: the search computes in double), K its relative condition (K = (kW +
+ *         kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau
+ *         omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and
+ *         N, large at a sharp resonance of D where Im D cancels, u the phase that fixes the crossing),
+ *         for any crossing that could be the nearest; a scaled input or coefficient that is not
+ *         finite; more than 262144 evaluations. At zero delay every crossing is a real point of the
+ *         polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega),
+ *         scanned once (+-inf where a side has none);
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -739,13 +744,15 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
  *   by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit;
+ * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega)
  * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the
  * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
  * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
  * Relative accuracy of the result: 1e-09.
- * Float build (-DFORCESTAB_REAL=float): 2e-06 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): 1e-07 from the double build at 21 test points.
  *
  * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
  * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
@@ -766,15 +773,16 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the requirements) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
- *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
- *         machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d log g/d
- *         omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega |D|)/|W| and
- *         kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N, large at a sharp
- *         resonance of D where Im D cancels, u the phase that fixes the crossing), for any crossing
- *         that could be the nearest; a scaled input or coefficient that is not finite; more than
- *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
- *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
- *         where a side has none);
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
+ *         double, in either build: the search computes in double), K its relative condition (K = (kW +
+ *         kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau
+ *         omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and
+ *         N, large at a sharp resonance of D where Im D cancels, u the phase that fixes the crossing),
+ *         for any crossing that could be the nearest; a scaled input or coefficient that is not
+ *         finite; more than 262144 evaluations. At zero delay every crossing is a real point of the
+ *         polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega),
+ *         scanned once (+-inf where a side has none);
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -788,11 +796,13 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
  *   every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit;
+ * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary
  * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
  * 1e-09.
- * Float build (-DFORCESTAB_REAL=float): 2.3e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): 7.7e-08 from the double build at 21 test points.
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -804,13 +814,14 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (NaN outputs);
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
- *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
- *         machine epsilon of the scalar type), K its relative condition (K = (kD + kN) (1/theta +
- *         |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)| and kN likewise the
- *         cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the slope that fixes the
- *         crossing frequency), for any crossing that could be the first; a scaled input or coefficient
- *         that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could overflow on
- *         the bracket of its roots;
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
+ *         double, in either build: the search computes in double), K its relative condition (K = (kD +
+ *         kN) (1/theta + |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)| and kN
+ *         likewise the cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the slope that
+ *         fixes the crossing frequency), for any crossing that could be the first; a scaled input or
+ *         coefficient that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could
+ *         overflow on the bracket of its roots;
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -822,11 +833,13 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
  *   by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit;
+ * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary
  * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
  * 1e-09.
- * Float build (-DFORCESTAB_REAL=float): 3.4e-05 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): 3.7e-08 from the double build at 21 test points.
  *
  * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
  * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
@@ -847,13 +860,14 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (NaN outputs);
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
- *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
- *         machine epsilon of the scalar type), K its relative condition (K = (kD + kN) (1/theta +
- *         |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)| and kN likewise the
- *         cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the slope that fixes the
- *         crossing frequency), for any crossing that could be the first; a scaled input or coefficient
- *         that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could overflow on
- *         the bracket of its roots;
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
+ *         double, in either build: the search computes in double), K its relative condition (K = (kD +
+ *         kN) (1/theta + |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)| and kN
+ *         likewise the cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the slope that
+ *         fixes the crossing frequency), for any crossing that could be the first; a scaled input or
+ *         coefficient that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could
+ *         overflow on the bracket of its roots;
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -865,19 +879,16 @@ int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcest
  * The real-time form of the exact crossing searches (<name>_prepare, <name>_track): the fixed number of
  * Newton steps of a track, the contraction each step must show, the bracket of one cycle and the drift
  * from the last prepare (both relative) beyond which a track refuses, and the tolerance of its last step
- * (relative; FORCESTAB_TRACK_FLOOR: steps below that many units in the last place always pass).
+ * (relative; FORCESTAB_TRACK_FLOOR: steps below 64 units in the last place of double always pass). A track
+ * computes in double in either build, as the full search does.
  */
 #ifndef FORCESTAB_TRACK_STEPS
 #define FORCESTAB_TRACK_STEPS 4
-#define FORCESTAB_TRACK_CONTRACTION FORCESTAB_R(0.5)
-#define FORCESTAB_TRACK_BRACKET FORCESTAB_R(0.1)
-#define FORCESTAB_TRACK_DRIFT FORCESTAB_R(0.25)
-#if FORCESTAB_REAL_IS_FLOAT
-#define FORCESTAB_TRACK_TOLERANCE FORCESTAB_R(1e-3)
-#else
-#define FORCESTAB_TRACK_TOLERANCE FORCESTAB_R(1e-6)
-#endif
-#define FORCESTAB_TRACK_FLOOR (FORCESTAB_R(64.0) * FORCESTAB_EPSILON)
+#define FORCESTAB_TRACK_CONTRACTION 0.5
+#define FORCESTAB_TRACK_BRACKET 0.1
+#define FORCESTAB_TRACK_DRIFT 0.25
+#define FORCESTAB_TRACK_TOLERANCE 1e-6
+#define FORCESTAB_TRACK_FLOOR (64.0 * 2.220446049250313e-16)
 #endif
 
 /**
@@ -885,10 +896,10 @@ int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcest
  * (caller-owned, opaque; forcestab_drill_fstar_exact_prepare fills it).
  */
 typedef struct forcestab_drill_fstar_exact_state {
-    forcestab_real edge;    /* the gain at the edge, last cycle */
-    forcestab_real omega;   /* its crossing frequency, last cycle */
-    forcestab_real edge0;   /* both at the last prepare */
-    forcestab_real omega0;
+    double edge;            /* the gain at the edge, last cycle */
+    double omega;           /* its crossing frequency, last cycle */
+    double edge0;           /* both at the last prepare */
+    double omega0;
     int valid;              /* 1 after a prepare that found a finite edge, 0 after a lost track */
 } forcestab_drill_fstar_exact_state;
 
@@ -933,10 +944,10 @@ int forcestab_drill_fstar_exact_track(forcestab_real alpha, forcestab_real beta,
  * (caller-owned, opaque; forcestab_drill_kF_star_exact_prepare fills it).
  */
 typedef struct forcestab_drill_kF_star_exact_state {
-    forcestab_real edge;    /* the gain at the edge, last cycle */
-    forcestab_real omega;   /* its crossing frequency, last cycle */
-    forcestab_real edge0;   /* both at the last prepare */
-    forcestab_real omega0;
+    double edge;            /* the gain at the edge, last cycle */
+    double omega;           /* its crossing frequency, last cycle */
+    double edge0;           /* both at the last prepare */
+    double omega0;
     int valid;              /* 1 after a prepare that found a finite edge, 0 after a lost track */
 } forcestab_drill_kF_star_exact_state;
 
@@ -984,10 +995,10 @@ int forcestab_drill_kF_star_exact_track(forcestab_real m1, forcestab_real JG, fo
  * (caller-owned, opaque; forcestab_drill_tau_margin_exact_prepare fills it).
  */
 typedef struct forcestab_drill_tau_margin_exact_state {
-    forcestab_real edge;    /* the delay at the edge, last cycle */
-    forcestab_real omega;   /* its crossing frequency, last cycle */
-    forcestab_real edge0;   /* both at the last prepare */
-    forcestab_real omega0;
+    double edge;            /* the delay at the edge, last cycle */
+    double omega;           /* its crossing frequency, last cycle */
+    double edge0;           /* both at the last prepare */
+    double omega0;
     int valid;              /* 1 after a prepare that found a finite edge, 0 after a lost track */
 } forcestab_drill_tau_margin_exact_state;
 
@@ -1036,10 +1047,10 @@ int forcestab_drill_tau_margin_exact_track(forcestab_real alpha, forcestab_real 
  * (caller-owned, opaque; forcestab_drill_T_margin_exact_prepare fills it).
  */
 typedef struct forcestab_drill_T_margin_exact_state {
-    forcestab_real edge;    /* the delay at the edge, last cycle */
-    forcestab_real omega;   /* its crossing frequency, last cycle */
-    forcestab_real edge0;   /* both at the last prepare */
-    forcestab_real omega0;
+    double edge;            /* the delay at the edge, last cycle */
+    double omega;           /* its crossing frequency, last cycle */
+    double edge0;           /* both at the last prepare */
+    double omega0;
     int valid;              /* 1 after a prepare that found a finite edge, 0 after a lost track */
 } forcestab_drill_T_margin_exact_state;
 

@@ -531,14 +531,17 @@ static int forcestab_two_dof_delay_crossing_still_bounds(const forcestab_work *d
 {
     forcestab_work c[2 * 6];
     const int nw = nd > nr ? nd : nr, size = nw + nn - 1;
-    for (int i = 0; i < size; ++i) c[i] = FORCESTAB_WORK_R(0.0);
-    for (int k = 0; k < nw; ++k) {
-        const forcestab_work wk = (k < nd ? d[k] : FORCESTAB_WORK_R(0.0)) + (k < nr ? r[k] : FORCESTAB_WORK_R(0.0));
-        for (int j = 0; j < nn; ++j) {
+    for (int i = 0; i < size; ++i) {  /* each coefficient summed in order of k (no zeroing loop: no memset) */
+        forcestab_work s = FORCESTAB_WORK_R(0.0);
+        for (int j = nn - 1; j >= 0; --j) {
+            const int k = i - j;
+            if (k < 0 || k >= nw) continue;
+            const forcestab_work wk = (k < nd ? d[k] : FORCESTAB_WORK_R(0.0)) + (k < nr ? r[k] : FORCESTAB_WORK_R(0.0));
             const int turn = (m + k - j + 4 * nn) % 4;
-            if (turn == 1) c[k + j] += wk * n[j];
-            if (turn == 3) c[k + j] -= wk * n[j];
+            if (turn == 1) s += wk * n[j];
+            if (turn == 3) s -= wk * n[j];
         }
+        c[i] = s;
     }
     const int top = forcestab_two_dof_delay_crossing_degree(c, size);
     if (top < 0) return 0;
@@ -1005,118 +1008,94 @@ int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m,
 
 /* The gain g with D(i w) + g e^(-i w tau) N(i w) = 0 on branch k (w = k pi/tau; k = 0: w = 0), NaN if N vanishes
    there. */
-static forcestab_real forcestab_two_dof_delay_stable_P_exact_branch_gain(const forcestab_real *d, int nd,
-        const forcestab_real *n, int nn, forcestab_real tau, forcestab_real k)
+static forcestab_work forcestab_two_dof_delay_stable_P_exact_branch_gain(const forcestab_work *d, int nd,
+        const forcestab_work *n, int nn, forcestab_work tau, forcestab_work k)
 {
-    forcestab_real dv[4], nv[4];
-    const forcestab_real w = k * forcestab_two_dof_delay_crossing_PI / tau;
+    forcestab_work dv[4], nv[4];
+    const forcestab_work w = k * forcestab_two_dof_delay_crossing_PI / tau;
     forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
     forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
-    const forcestab_real den = nv[0] * nv[0] + nv[1] * nv[1];
-    if (!(den > FORCESTAB_R(0.0))) return FORCESTAB_NAN;
-    const forcestab_real g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
-    return FORCESTAB_FMOD(k, FORCESTAB_R(2.0)) < FORCESTAB_R(0.5) ? -g : g;
+    const forcestab_work den = nv[0] * nv[0] + nv[1] * nv[1];
+    if (!(den > FORCESTAB_WORK_R(0.0))) return FORCESTAB_WORK_NAN;
+    const forcestab_work g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
+    return FORCESTAB_WORK_FMOD(k, FORCESTAB_WORK_R(2.0)) < FORCESTAB_WORK_R(0.5) ? -g : g;
 }
 
 /* forcestab_two_dof_delay_stable_P_exact that also fills the state of forcestab_two_dof_delay_stable_P_exact_track. */
-int forcestab_two_dof_delay_stable_P_exact_prepare(forcestab_real tau, forcestab_real m, forcestab_real M,
-        forcestab_real k, forcestab_real ks, forcestab_two_dof_delay_stable_P_exact_state *state, forcestab_real *P_lo,
-        forcestab_real *P_hi)
+static int forcestab_two_dof_delay_stable_P_exact_prepare_work(forcestab_work tau, forcestab_work m, forcestab_work M,
+        forcestab_work k, forcestab_work ks, forcestab_two_dof_delay_stable_P_exact_state *state, forcestab_work *P_lo,
+        forcestab_work *P_hi)
 {
-int status = FORCESTAB_OK;
-    if (!state || !P_lo || !P_hi) {
-        if (P_lo) *P_lo = FORCESTAB_NAN;
-        if (P_hi) *P_hi = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(tau) && tau > 0)) status = 1;
-    else if (!(isfinite(m) && m > 0)) status = 2;
-    else if (!(isfinite(M) && M > 0)) status = 3;
-    else if (!(isfinite(k) && k > 0)) status = 4;
-    else if (!(isfinite(ks) && ks > 0)) status = 5;
-
-    if (status != FORCESTAB_OK) state->valid = 0;
-    if (status != FORCESTAB_OK) {
-        *P_lo = FORCESTAB_NAN;
-        *P_hi = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = k*ks;
-        const forcestab_real w1 = M*k;
-        const forcestab_real w2 = M*ks;
-        const forcestab_real w3 = ks*m;
-        const forcestab_real w4 = M*m;
-        const forcestab_real w5 = (k*k);
-        const forcestab_real w6 = (ks*ks);
-        const forcestab_real w7 = w5*w6;
-        const forcestab_real w8 = 2*w6;
-        const forcestab_real w9 = 2*w2;
-        const forcestab_real w10 = k*m;
-        const forcestab_real w11 = w10*w8;
-        const forcestab_real w12 = (M*M);
-        const forcestab_real w13 = (m*m);
-        const forcestab_real w14 = w13*w6;
-        const forcestab_real w15 = 2*w12;
-
-        const forcestab_real d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
-        const forcestab_real n_[3] = {w0, 0, w3};
-        const forcestab_real p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8,
+{
+        const forcestab_work w0 = k*ks;
+        const forcestab_work w1 = M*k;
+        const forcestab_work w2 = M*ks;
+        const forcestab_work w3 = ks*m;
+        const forcestab_work w4 = M*m;
+        const forcestab_work w5 = (k*k);
+        const forcestab_work w6 = (ks*ks);
+        const forcestab_work w7 = w5*w6;
+        const forcestab_work w8 = 2*w6;
+        const forcestab_work w9 = 2*w2;
+        const forcestab_work w10 = k*m;
+        const forcestab_work w11 = w10*w8;
+        const forcestab_work w12 = (M*M);
+        const forcestab_work w13 = (m*m);
+        const forcestab_work w14 = w13*w6;
+        const forcestab_work w15 = 2*w12;
+        const forcestab_work d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
+        const forcestab_work n_[3] = {w0, 0, w3};
+        const forcestab_work p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8,
                 -w10*w15 - w13*w9 - w15*w3, w12*w13};
-        const forcestab_real q_[3] = {w7, -w11, w14};
-        const forcestab_real at_ = tau;
-        forcestab_real found_[4];
+        const forcestab_work q_[3] = {w7, -w11, w14};
+        const forcestab_work at_ = tau;
+        forcestab_work found_[4];
 
         state->valid = 0;
-        found_[0] = -FORCESTAB_INF; found_[1] = FORCESTAB_R(0.0); found_[2] = FORCESTAB_INF;
-                found_[3] = FORCESTAB_R(0.0);
-        if (forcestab_two_dof_delay_crossing_nearest_factor(d_, 5, (const forcestab_real *)0, 0, n_, 3, 0, p_, 5,
-                (const forcestab_real *)0, 0, q_, 3, at_, 1, 3, found_) != 0) {
-            *P_lo = FORCESTAB_NAN;
-            *P_hi = FORCESTAB_NAN;
-            return FORCESTAB_EUNDECIDED;
-        }
-        if (-found_[0] > FORCESTAB_R(0.0) && -found_[0] < FORCESTAB_INF && found_[2] > FORCESTAB_R(0.0)
-                && found_[2] < FORCESTAB_INF && at_ > FORCESTAB_R(0.0)) {
+        found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
+                found_[3] = FORCESTAB_WORK_R(0.0);
+        if (forcestab_two_dof_delay_crossing_nearest_factor(d_, 5, (const forcestab_work *)0, 0, n_, 3, 0, p_, 5,
+                (const forcestab_work *)0, 0, q_, 3, at_, 1, 3, found_) != 0) return FORCESTAB_EUNDECIDED;
+        if (-found_[0] > FORCESTAB_WORK_R(0.0) && -found_[0] < FORCESTAB_WORK_INF && found_[2] > FORCESTAB_WORK_R(0.0)
+                && found_[2] < FORCESTAB_WORK_INF && at_ > FORCESTAB_WORK_R(0.0)) {
             for (int side_ = 0; side_ < 2; ++side_) {
-                state->edge[side_] = state->edge0[side_] = FORCESTAB_FABS(found_[2 * side_]);
-                state->branch[side_] = FORCESTAB_FLOOR(found_[2 * side_ + 1] * at_ / forcestab_two_dof_delay_crossing_PI
-                        + FORCESTAB_R(0.5));
+                state->edge[side_] = state->edge0[side_] = FORCESTAB_WORK_FABS(found_[2 * side_]);
+                state->branch[side_] = FORCESTAB_WORK_FLOOR(found_[2 * side_ + 1] * at_
+                        / forcestab_two_dof_delay_crossing_PI + FORCESTAB_WORK_R(0.5));
             }
             state->valid = 1;
         }
 {
-            const forcestab_real g_minus_ = found_[0];
-            const forcestab_real g_plus_ = found_[2];
-            const forcestab_real w16 = FORCESTAB_SQRT(2);
-            const forcestab_real w17 = M*k;
-            const forcestab_real w18 = ks*m;
-            const forcestab_real w19 = 2*w17;
-            const forcestab_real w20 = (M*M);
-            const forcestab_real w21 = (ks*ks);
-            const forcestab_real w22 = M*ks + w17 + w18 + FORCESTAB_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20 + (m*m)*w21
-                    - w18*w19 + w20*w21);
-            const forcestab_real w23 = m/M;
-            const forcestab_real w24 = tau*w16;
-            const forcestab_real w25 = FORCESTAB_SQRT(w22)/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m));
-            const forcestab_real w26 = w16*w25*FORCESTAB_SIN((FORCESTAB_R(0.5))*w24*w25)
-                    /(w23*((1 - FORCESTAB_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_R(0.5)*w22/(ks*m))) + 1);
-            const forcestab_real w27 = (FORCESTAB_R(1.0)/w22);
-            const forcestab_real w28 = FORCESTAB_SQRT(k)*FORCESTAB_SQRT(ks)*FORCESTAB_SQRT(w27);
-            const forcestab_real w29 = w16*w28*FORCESTAB_SIN(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
-            *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (FORCESTAB_R(1.0)));
-            *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (FORCESTAB_R(1.0)));
+            const forcestab_work g_minus_ = found_[0];
+            const forcestab_work g_plus_ = found_[2];
+            const forcestab_work w16 = FORCESTAB_WORK_SQRT(2);
+            const forcestab_work w17 = M*k;
+            const forcestab_work w18 = ks*m;
+            const forcestab_work w19 = 2*w17;
+            const forcestab_work w20 = (M*M);
+            const forcestab_work w21 = (ks*ks);
+            const forcestab_work w22 = M*ks + w17 + w18 + FORCESTAB_WORK_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20
+                    + (m*m)*w21 - w18*w19 + w20*w21);
+            const forcestab_work w23 = m/M;
+            const forcestab_work w24 = tau*w16;
+            const forcestab_work w25 = FORCESTAB_WORK_SQRT(w22)/(FORCESTAB_WORK_SQRT(M)*FORCESTAB_WORK_SQRT(m));
+            const forcestab_work w26 = w16*w25*FORCESTAB_WORK_SIN((FORCESTAB_WORK_R(0.5))*w24*w25)
+                    /(w23*((1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))) + 1);
+            const forcestab_work w27 = (FORCESTAB_WORK_R(1.0)/w22);
+            const forcestab_work w28 = FORCESTAB_WORK_SQRT(k)*FORCESTAB_WORK_SQRT(ks)*FORCESTAB_WORK_SQRT(w27);
+            const forcestab_work w29 = w16*w28*FORCESTAB_WORK_SIN(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
+            *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (FORCESTAB_WORK_R(1.0)));
+            *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (FORCESTAB_WORK_R(1.0)));
         }
     }
     return FORCESTAB_OK;
 }
 
-/* forcestab_two_dof_delay_stable_P_exact from the branches of the previous cycle (state). */
-int forcestab_two_dof_delay_stable_P_exact_track(forcestab_real tau, forcestab_real m, forcestab_real M,
+int forcestab_two_dof_delay_stable_P_exact_prepare(forcestab_real tau, forcestab_real m, forcestab_real M,
         forcestab_real k, forcestab_real ks, forcestab_two_dof_delay_stable_P_exact_state *state, forcestab_real *P_lo,
         forcestab_real *P_hi)
 {
-int status = FORCESTAB_OK;
+    int status = FORCESTAB_OK;
     if (!state || !P_lo || !P_hi) {
         if (P_lo) *P_lo = FORCESTAB_NAN;
         if (P_hi) *P_hi = FORCESTAB_NAN;
@@ -1128,72 +1107,88 @@ int status = FORCESTAB_OK;
     else if (!(isfinite(k) && k > 0)) status = 4;
     else if (!(isfinite(ks) && ks > 0)) status = 5;
 
-    if (status != FORCESTAB_OK) state->valid = 0;
+    if (status != FORCESTAB_OK && state) state->valid = 0;
     if (status != FORCESTAB_OK) {
         *P_lo = FORCESTAB_NAN;
         *P_hi = FORCESTAB_NAN;
         return status;
     }
-    {
-        const forcestab_real w0 = k*ks;
-        const forcestab_real w1 = M*k;
-        const forcestab_real w2 = M*ks;
-        const forcestab_real w3 = ks*m;
-        const forcestab_real w4 = M*m;
-        const forcestab_real w5 = (k*k);
-        const forcestab_real w6 = (ks*ks);
-        const forcestab_real w7 = w5*w6;
-        const forcestab_real w8 = 2*w6;
-        const forcestab_real w9 = 2*w2;
-        const forcestab_real w10 = k*m;
-        const forcestab_real w11 = w10*w8;
-        const forcestab_real w12 = (M*M);
-        const forcestab_real w13 = (m*m);
-        const forcestab_real w14 = w13*w6;
-        const forcestab_real w15 = 2*w12;
+    forcestab_work result_[2];
+    status = forcestab_two_dof_delay_stable_P_exact_prepare_work((forcestab_work)tau, (forcestab_work)m,
+            (forcestab_work)M, (forcestab_work)k, (forcestab_work)ks, state, &result_[0], &result_[1]);
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
+        state->valid = 0;
+        status = FORCESTAB_EUNDECIDED;
+    }
+    if (status != FORCESTAB_OK) {
+        *P_lo = FORCESTAB_NAN;
+        *P_hi = FORCESTAB_NAN;
+        return status;
+    }
+    *P_lo = (forcestab_real)result_[0];
+    *P_hi = (forcestab_real)result_[1];
+    return FORCESTAB_OK;
+}
 
-        const forcestab_real d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
-        const forcestab_real n_[3] = {w0, 0, w3};
-        const forcestab_real p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8,
+/* forcestab_two_dof_delay_stable_P_exact from the branches of the previous cycle (state). */
+static int forcestab_two_dof_delay_stable_P_exact_track_work(forcestab_work tau, forcestab_work m, forcestab_work M,
+        forcestab_work k, forcestab_work ks, forcestab_two_dof_delay_stable_P_exact_state *state, forcestab_work *P_lo,
+        forcestab_work *P_hi)
+{
+{
+        const forcestab_work w0 = k*ks;
+        const forcestab_work w1 = M*k;
+        const forcestab_work w2 = M*ks;
+        const forcestab_work w3 = ks*m;
+        const forcestab_work w4 = M*m;
+        const forcestab_work w5 = (k*k);
+        const forcestab_work w6 = (ks*ks);
+        const forcestab_work w7 = w5*w6;
+        const forcestab_work w8 = 2*w6;
+        const forcestab_work w9 = 2*w2;
+        const forcestab_work w10 = k*m;
+        const forcestab_work w11 = w10*w8;
+        const forcestab_work w12 = (M*M);
+        const forcestab_work w13 = (m*m);
+        const forcestab_work w14 = w13*w6;
+        const forcestab_work w15 = 2*w12;
+        const forcestab_work d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
+        const forcestab_work n_[3] = {w0, 0, w3};
+        const forcestab_work p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8,
                 -w10*w15 - w13*w9 - w15*w3, w12*w13};
-        const forcestab_real q_[3] = {w7, -w11, w14};
-        const forcestab_real at_ = tau;
-        forcestab_real found_[4];
+        const forcestab_work q_[3] = {w7, -w11, w14};
+        const forcestab_work at_ = tau;
+        forcestab_work found_[4];
         (void)p_;  /* the full search's, not the track's */
         (void)q_;  /* the full search's, not the track's */
 
         const int valid_ = state->valid;
         state->valid = 0;
-        if (valid_ != 1 || !(at_ > FORCESTAB_R(0.0))) {
-            *P_lo = FORCESTAB_NAN;
-            *P_hi = FORCESTAB_NAN;
-            return FORCESTAB_ETRACK;
-        }
+        if (valid_ != 1 || !(at_ > FORCESTAB_WORK_R(0.0))) return FORCESTAB_ETRACK;
         int kept_ = 1;
-        forcestab_real edge_[2];
-        const forcestab_real zero_ = forcestab_two_dof_delay_stable_P_exact_branch_gain(d_, 5, n_, 3, at_,
-                FORCESTAB_R(0.0));
+        forcestab_work edge_[2];
+        const forcestab_work zero_ = forcestab_two_dof_delay_stable_P_exact_branch_gain(d_, 5, n_, 3, at_,
+                FORCESTAB_WORK_R(0.0));
         for (int side_ = 0; side_ < 2; ++side_) {
-            const forcestab_real k_ = state->branch[side_], sign_ = side_ ? FORCESTAB_R(1.0) : -FORCESTAB_R(1.0);
-            const forcestab_real g_ = sign_ * forcestab_two_dof_delay_stable_P_exact_branch_gain(d_, 5, n_, 3, at_, k_);
-            if (!(g_ > FORCESTAB_R(0.0) && g_ < FORCESTAB_INF)) kept_ = 0;
-            if (k_ > FORCESTAB_R(0.5) && sign_ * zero_ > FORCESTAB_R(0.0) && sign_ * zero_ < g_) kept_ = 0;
+            const forcestab_work k_ = state->branch[side_], sign_ =
+                    side_ ? FORCESTAB_WORK_R(1.0) : -FORCESTAB_WORK_R(1.0);
+            const forcestab_work g_ = sign_ * forcestab_two_dof_delay_stable_P_exact_branch_gain(d_, 5, n_, 3, at_, k_);
+            if (!(g_ > FORCESTAB_WORK_R(0.0) && g_ < FORCESTAB_WORK_INF)) kept_ = 0;
+            if (k_ > FORCESTAB_WORK_R(0.5) && sign_ * zero_ > FORCESTAB_WORK_R(0.0) && sign_ * zero_ < g_) kept_ = 0;
             for (int j_ = -2; j_ <= 2; ++j_) {
-                const forcestab_real other_ = k_ + (forcestab_real)j_;
-                if (j_ == 0 || other_ < FORCESTAB_R(0.5)) continue;
-                const forcestab_real h_ = sign_ * forcestab_two_dof_delay_stable_P_exact_branch_gain(d_, 5, n_, 3, at_,
+                const forcestab_work other_ = k_ + (forcestab_work)j_;
+                if (j_ == 0 || other_ < FORCESTAB_WORK_R(0.5)) continue;
+                const forcestab_work h_ = sign_ * forcestab_two_dof_delay_stable_P_exact_branch_gain(d_, 5, n_, 3, at_,
                         other_);
-                if (h_ > FORCESTAB_R(0.0) && h_ < g_) kept_ = 0;
+                if (h_ > FORCESTAB_WORK_R(0.0) && h_ < g_) kept_ = 0;
             }
-            if (!(FORCESTAB_FABS(g_ - state->edge[side_]) <= FORCESTAB_TRACK_BRACKET * state->edge[side_])) kept_ = 0;
-            if (!(FORCESTAB_FABS(g_ - state->edge0[side_]) <= FORCESTAB_TRACK_DRIFT * state->edge0[side_])) kept_ = 0;
+            if (!(FORCESTAB_WORK_FABS(g_ - state->edge[side_]) <= FORCESTAB_TRACK_BRACKET * state->edge[side_])) kept_ =
+                    0;
+            if (!(FORCESTAB_WORK_FABS(g_ - state->edge0[side_]) <= FORCESTAB_TRACK_DRIFT * state->edge0[side_])) kept_ =
+                    0;
             edge_[side_] = g_;
         }
-        if (!kept_) {
-            *P_lo = FORCESTAB_NAN;
-            *P_hi = FORCESTAB_NAN;
-            return FORCESTAB_ETRACK;
-        }
+        if (!kept_) return FORCESTAB_ETRACK;
         state->edge[0] = edge_[0];
         state->edge[1] = edge_[1];
         state->valid = 1;
@@ -1202,27 +1197,66 @@ int status = FORCESTAB_OK;
         found_[2] = edge_[1];
         found_[3] = state->branch[1] * forcestab_two_dof_delay_crossing_PI / at_;
 {
-            const forcestab_real g_minus_ = found_[0];
-            const forcestab_real g_plus_ = found_[2];
-            const forcestab_real w16 = FORCESTAB_SQRT(2);
-            const forcestab_real w17 = M*k;
-            const forcestab_real w18 = ks*m;
-            const forcestab_real w19 = 2*w17;
-            const forcestab_real w20 = (M*M);
-            const forcestab_real w21 = (ks*ks);
-            const forcestab_real w22 = M*ks + w17 + w18 + FORCESTAB_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20 + (m*m)*w21
-                    - w18*w19 + w20*w21);
-            const forcestab_real w23 = m/M;
-            const forcestab_real w24 = tau*w16;
-            const forcestab_real w25 = FORCESTAB_SQRT(w22)/(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m));
-            const forcestab_real w26 = w16*w25*FORCESTAB_SIN((FORCESTAB_R(0.5))*w24*w25)
-                    /(w23*((1 - FORCESTAB_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_R(0.5)*w22/(ks*m))) + 1);
-            const forcestab_real w27 = (FORCESTAB_R(1.0)/w22);
-            const forcestab_real w28 = FORCESTAB_SQRT(k)*FORCESTAB_SQRT(ks)*FORCESTAB_SQRT(w27);
-            const forcestab_real w29 = w16*w28*FORCESTAB_SIN(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
-            *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (FORCESTAB_R(1.0)));
-            *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (FORCESTAB_R(1.0)));
+            const forcestab_work g_minus_ = found_[0];
+            const forcestab_work g_plus_ = found_[2];
+            const forcestab_work w16 = FORCESTAB_WORK_SQRT(2);
+            const forcestab_work w17 = M*k;
+            const forcestab_work w18 = ks*m;
+            const forcestab_work w19 = 2*w17;
+            const forcestab_work w20 = (M*M);
+            const forcestab_work w21 = (ks*ks);
+            const forcestab_work w22 = M*ks + w17 + w18 + FORCESTAB_WORK_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20
+                    + (m*m)*w21 - w18*w19 + w20*w21);
+            const forcestab_work w23 = m/M;
+            const forcestab_work w24 = tau*w16;
+            const forcestab_work w25 = FORCESTAB_WORK_SQRT(w22)/(FORCESTAB_WORK_SQRT(M)*FORCESTAB_WORK_SQRT(m));
+            const forcestab_work w26 = w16*w25*FORCESTAB_WORK_SIN((FORCESTAB_WORK_R(0.5))*w24*w25)
+                    /(w23*((1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))) + 1);
+            const forcestab_work w27 = (FORCESTAB_WORK_R(1.0)/w22);
+            const forcestab_work w28 = FORCESTAB_WORK_SQRT(k)*FORCESTAB_WORK_SQRT(ks)*FORCESTAB_WORK_SQRT(w27);
+            const forcestab_work w29 = w16*w28*FORCESTAB_WORK_SIN(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
+            *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (FORCESTAB_WORK_R(1.0)));
+            *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (FORCESTAB_WORK_R(1.0)));
         }
     }
+    return FORCESTAB_OK;
+}
+
+int forcestab_two_dof_delay_stable_P_exact_track(forcestab_real tau, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_two_dof_delay_stable_P_exact_state *state, forcestab_real *P_lo,
+        forcestab_real *P_hi)
+{
+    int status = FORCESTAB_OK;
+    if (!state || !P_lo || !P_hi) {
+        if (P_lo) *P_lo = FORCESTAB_NAN;
+        if (P_hi) *P_hi = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(tau) && tau > 0)) status = 1;
+    else if (!(isfinite(m) && m > 0)) status = 2;
+    else if (!(isfinite(M) && M > 0)) status = 3;
+    else if (!(isfinite(k) && k > 0)) status = 4;
+    else if (!(isfinite(ks) && ks > 0)) status = 5;
+
+    if (status != FORCESTAB_OK && state) state->valid = 0;
+    if (status != FORCESTAB_OK) {
+        *P_lo = FORCESTAB_NAN;
+        *P_hi = FORCESTAB_NAN;
+        return status;
+    }
+    forcestab_work result_[2];
+    status = forcestab_two_dof_delay_stable_P_exact_track_work((forcestab_work)tau, (forcestab_work)m,
+            (forcestab_work)M, (forcestab_work)k, (forcestab_work)ks, state, &result_[0], &result_[1]);
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
+        state->valid = 0;
+        status = FORCESTAB_EUNDECIDED;
+    }
+    if (status != FORCESTAB_OK) {
+        *P_lo = FORCESTAB_NAN;
+        *P_hi = FORCESTAB_NAN;
+        return status;
+    }
+    *P_lo = (forcestab_real)result_[0];
+    *P_hi = (forcestab_real)result_[1];
     return FORCESTAB_OK;
 }

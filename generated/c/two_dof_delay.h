@@ -28,7 +28,9 @@ extern "C" {
  * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
  * every literal and libm call is single precision (no double arithmetic), the error
  * bounds of the verdicts are in float's unit roundoff, and each function's header
- * comment states its measured float accuracy.
+ * comment states its measured float accuracy. Only the exact crossing searches (*_exact)
+ * compute in double internally, with a float interface (software double on an FPU
+ * that has single precision only, such as a Cortex-M4F's).
  */
 #ifndef FORCESTAB_REAL
 #define FORCESTAB_REAL double
@@ -85,7 +87,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "c6ab33aafadaf594"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "b17884445968a862"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -244,12 +246,14 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  *   omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0.
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (18)-(20), 3.2.
  *
+ * Computed in double in either build (float: the inputs converted once at entry, the outputs once at exit;
+ * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: the crossings omega tau = k pi (D(i omega) conj
  * N(i omega) is real), in the window of omega outside of which |D(i omega)| > G |N(i omega)|
  * (Kioustelidis' bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing
  * of each sign lies below it. Relative accuracy of the result: 1e-09.
- * Float build (-DFORCESTAB_REAL=float): 1.9e-06 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): 4.6e-07 from the double build at 21 test points.
  *
  * @param tau feedback delay [s]; domain: tau > 0
  * @param m modal mass of the workpiece [kg]; domain: m > 0
@@ -261,15 +265,16 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
- *         a result whose first-order error bound 4 eps K exceeds 1e-09 (float build: 0.0001, eps the
- *         machine epsilon of the scalar type), K its relative condition (K = (kW + kN) (1 + |d log g/d
- *         omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega |D|)/|W| and
- *         kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and N, large at a sharp
- *         resonance of D where Im D cancels, u the phase that fixes the crossing), for any crossing
- *         that could be the nearest; a scaled input or coefficient that is not finite; more than
- *         262144 evaluations. At zero delay every crossing is a real point of the polynomial D + R + g
- *         N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf
- *         where a side has none);
+ *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
+ *         double, in either build: the search computes in double), K its relative condition (K = (kW +
+ *         kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau
+ *         omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and
+ *         N, large at a sharp resonance of D where Im D cancels, u the phase that fixes the crossing),
+ *         for any crossing that could be the nearest; a scaled input or coefficient that is not
+ *         finite; more than 262144 evaluations. At zero delay every crossing is a real point of the
+ *         polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega),
+ *         scanned once (+-inf where a side has none);
+ *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
@@ -280,19 +285,16 @@ int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m,
  * The real-time form of the exact crossing searches (<name>_prepare, <name>_track): the fixed number of
  * Newton steps of a track, the contraction each step must show, the bracket of one cycle and the drift
  * from the last prepare (both relative) beyond which a track refuses, and the tolerance of its last step
- * (relative; FORCESTAB_TRACK_FLOOR: steps below that many units in the last place always pass).
+ * (relative; FORCESTAB_TRACK_FLOOR: steps below 64 units in the last place of double always pass). A track
+ * computes in double in either build, as the full search does.
  */
 #ifndef FORCESTAB_TRACK_STEPS
 #define FORCESTAB_TRACK_STEPS 4
-#define FORCESTAB_TRACK_CONTRACTION FORCESTAB_R(0.5)
-#define FORCESTAB_TRACK_BRACKET FORCESTAB_R(0.1)
-#define FORCESTAB_TRACK_DRIFT FORCESTAB_R(0.25)
-#if FORCESTAB_REAL_IS_FLOAT
-#define FORCESTAB_TRACK_TOLERANCE FORCESTAB_R(1e-3)
-#else
-#define FORCESTAB_TRACK_TOLERANCE FORCESTAB_R(1e-6)
-#endif
-#define FORCESTAB_TRACK_FLOOR (FORCESTAB_R(64.0) * FORCESTAB_EPSILON)
+#define FORCESTAB_TRACK_CONTRACTION 0.5
+#define FORCESTAB_TRACK_BRACKET 0.1
+#define FORCESTAB_TRACK_DRIFT 0.25
+#define FORCESTAB_TRACK_TOLERANCE 1e-6
+#define FORCESTAB_TRACK_FLOOR (64.0 * 2.220446049250313e-16)
 #endif
 
 /**
@@ -300,9 +302,9 @@ int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m,
  * (caller-owned, opaque; forcestab_two_dof_delay_stable_P_exact_prepare fills it).
  */
 typedef struct forcestab_two_dof_delay_stable_P_exact_state {
-    forcestab_real edge[2];    /* |g-| and g+, last cycle */
-    forcestab_real branch[2];  /* the branch k of each (omega tau = k pi; 0: the crossing at omega = 0) */
-    forcestab_real edge0[2];   /* both edges at the last prepare */
+    double edge[2];            /* |g-| and g+, last cycle */
+    double branch[2];          /* the branch k of each (omega tau = k pi; 0: the crossing at omega = 0) */
+    double edge0[2];           /* both edges at the last prepare */
     int valid;                 /* 1 after a prepare that found both edges finite, 0 after a lost track */
 } forcestab_two_dof_delay_stable_P_exact_state;
 

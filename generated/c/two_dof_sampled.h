@@ -25,7 +25,9 @@ extern "C" {
  * -DFORCESTAB_REAL=float (the same definition for every file of the build). In float
  * every literal and libm call is single precision (no double arithmetic), the error
  * bounds of the verdicts are in float's unit roundoff, and each function's header
- * comment states its measured float accuracy.
+ * comment states its measured float accuracy. Only the exact crossing searches (*_exact)
+ * compute in double internally, with a float interface (software double on an FPU
+ * that has single precision only, such as a Cortex-M4F's).
  */
 #ifndef FORCESTAB_REAL
 #define FORCESTAB_REAL double
@@ -82,7 +84,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_SAMPLED_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_SAMPLED_HASH "6a51cbcf41fc7d4f"
+#define FORCESTAB_TWO_DOF_SAMPLED_HASH "ff6d5a427e6f5f85"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_sampled_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_modal_parameters)
