@@ -99,4 +99,6 @@ def test_the_generated_c_is_the_templates_rendering_wrapped(rendered, monkeypatc
         unwrapped = codegen.render_model(models.derivation(name), env)
         for path in c.paths(name):
             assert max(len(line) for line in unwrapped[path].split("\n")) > layout.WIDTH
-            assert_same_but_layout(unwrapped[path], rendered[path])
+            # the header's content hash is of its own (wrapped) text: compared without it
+            assert_same_but_layout(*(re.sub(r'(_HASH) "[0-9a-f]{16}"', r'\1 ""', text)
+                                     for text in (unwrapped[path], rendered[path])))

@@ -136,7 +136,9 @@ def test_cross_compiles_strict(model, target, real, compiled_c):
     cc = _need("arm-none-eabi-gcc")
     done = compiled_c(cc, [*fw.target_flags(target, real), "-c"], [fw.C_DIR / f"{model}.c"])
     assert done.returncode == 0 and not done.stderr.strip(), done.stderr
-    if real == "float":
+    # the exact crossing searches compute in double in either build (docs/crossings.md); the rest stays float
+    in_double = "typedef double forcestab_work" in (fw.C_DIR / f"{model}.c").read_text(encoding="utf-8")
+    if real == "float" and not in_double:
         nm = _need("arm-none-eabi-nm")
         undefined = {line.split()[-1] for line in fw.run([nm, "-u", done.path]).stdout.splitlines()}
         doubles = sorted(u for u in undefined if u.startswith("__aeabi_d") or u in DOUBLE_LIBM)

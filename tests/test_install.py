@@ -90,8 +90,8 @@ def test_installed_command_line_works_from_another_directory(installed):
 
 
 def test_generate_without_the_build_packages_says_what_to_install(installed):
-    code = ("import sys\nsys.modules['sympy'] = None\nfrom derive import cli\n"
-            "sys.exit(cli.main(['check', '--out', 'g']))")
+    code = ("import os, sys\nsys.modules['sympy'] = None\nfrom derive import cli\nos.makedirs('g', exist_ok=True)\n"
+            "sys.exit(cli.main(['generate', '--out', 'g']))")
     done = installed(code)
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert "forcestab[generate]" in done.stderr and "sympy" in done.stderr

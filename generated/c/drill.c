@@ -523,7 +523,7 @@ static int forcestab_drill_crossing_still_bounds(const forcestab_work *d, int nd
 {
     forcestab_work c[2 * 5];
     const int nw = nd > nr ? nd : nr, size = nw + nn - 1;
-    for (int i = 0; i < size; ++i) {  /* each coefficient summed in order of k (no zeroing loop: no memset) */
+    for (int i = 0; i < 2 * 5; ++i) {  /* each coefficient summed in order of k (zero from size on; no memset) */
         forcestab_work s = FORCESTAB_WORK_R(0.0);
         for (int j = nn - 1; j >= 0; --j) {
             const int k = i - j;
