@@ -538,9 +538,13 @@ CHAIN_LIMIT = 20_000
 line), the result stays unconverged and a verdict comes from the count alone."""
 CHAIN_DIGITS = 8
 """Refined roots that agree to this many decimals are one root."""
+CHAIN_SCAN_LIMIT = 200_000
+"""At most this many chain indices m (times the branches) are followed to their fixed
+points; a wider half-plane (huge τ·R) leaves the result unconverged instead of taking
+memory in proportion to τ·R."""
 
 
-def chain_guesses(a0, mats, taus, sigma: float) -> np.ndarray:
+def chain_guesses(a0, mats, taus, sigma: float) -> np.ndarray | None:
     """Starting points near every root with Re λ ≥ ``sigma`` of a system with one delay
     τ (A = Σ A_i), in the upper half-plane, sorted by decreasing real part: the
     asymptotic root chains of retarded systems with large delay (Lichtner, Wolfrum &
@@ -549,10 +553,14 @@ def chain_guesses(a0, mats, taus, sigma: float) -> np.ndarray:
     integer m and every one of the r = rank A branches of μ, reached in a few steps
     when |dμ/dλ|/(τ|μ|) is small (large τ). m runs to R τ/2π (:func:`root_bound` at
     ``sigma``); each fixed point also starts from its neighbours m ± 1, where the
-    principal logarithm jumps. Not a proof: the argument principle verifies."""
+    principal logarithm jumps. Not a proof: the argument principle verifies. None when
+    the indices exceed :data:`CHAIN_SCAN_LIMIT`."""
     tau, a = float(taus[0]), sum(mats)
     n, rank = a0.shape[0], max(1, int(np.linalg.matrix_rank(a)))
-    top = int(math.ceil(root_bound(a0, mats, taus, sigma) * tau / (2.0 * math.pi))) + 1
+    reach = root_bound(a0, mats, taus, sigma) * tau / (2.0 * math.pi)
+    if not rank * (reach + 2.0) <= CHAIN_SCAN_LIMIT:
+        return None
+    top = int(math.ceil(reach)) + 1
     m = np.arange(top + 1)
     eye = np.eye(n)
     found = []
@@ -578,9 +586,11 @@ def _chain_roots(a0, mats, taus, known, want, right_of, most, tol, ranks):
     the conjugates of the refined roots join (a real system). (roots, steps, split) once
     the argument principle counts exactly the reported roots right of the verifying
     line, else None after :data:`CHAIN_ROUNDS` doublings of the candidates or beyond
-    :data:`CHAIN_LIMIT` of them."""
+    :data:`CHAIN_LIMIT` of them (or of :data:`CHAIN_SCAN_LIMIT` chain indices)."""
     edge = 0.0 if right_of is None else right_of
     guesses = chain_guesses(a0, mats, taus, edge - 1.0 / float(taus[0]))
+    if guesses is None:
+        return None
     shift = 2j * math.pi / float(taus[0])
     take = max(want, int(np.count_nonzero(guesses.real > edge))) + 4 * SPARE
     for _ in range(CHAIN_ROUNDS):

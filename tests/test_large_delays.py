@@ -11,6 +11,7 @@ import math
 
 import mpmath
 import numpy as np
+import physics
 import pytest
 
 from derive import api, spectral
@@ -123,3 +124,11 @@ def test_drill_tau_1000_converges_every_unstable_root_refines_in_mpmath_and_the_
     # every unstable root has |λ| below the engine-free bound ‖A0‖ + ‖A1‖ (|e^{−λτ}| < 1)
     bound = float(np.abs(a0).sum(axis=1).max() + np.abs(a1).sum(axis=1).max())
     assert _winding_right_of_axis(a0, a1, tau, bound + 1.0, 2_000_000) == unstable.size
+
+
+def test_a_half_plane_too_wide_for_the_chains_stays_unconverged_in_bounded_memory():
+    """At α = μ = 1e6, τ = 1e3 the chains would need 1.6e8 indices m (22 GB of 3×3 solves):
+    the engine stops at :data:`spectral.CHAIN_SCAN_LIMIT` and reports no convergence
+    instead, so the verdict comes from the count alone."""
+    a0, a1 = physics.delay_dimensionless(alpha=1e6, beta=0.0, mu=1e6, f=1.0)
+    assert spectral.chain_guesses(np.asarray(a0, float), [np.asarray(a1, float)], [1e3], 0.0) is None
