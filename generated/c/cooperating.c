@@ -4292,7 +4292,7 @@ static int forcestab_cooperating_sstar_exact_work(forcestab_work alpha, forcesta
     if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2,
             found_) != 0) return FORCESTAB_EUNDECIDED;
     }
-    {
+{
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
         *sstar_exact = g_plus_;
@@ -4328,8 +4328,9 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
     forcestab_work result_[2];
     status = forcestab_cooperating_sstar_exact_work((forcestab_work)alpha, (forcestab_work)beta, (forcestab_work)mu,
             (forcestab_work)f, (forcestab_work)v, (forcestab_work)tau, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) status =
-            FORCESTAB_EUNDECIDED;
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
+        status = FORCESTAB_EUNDECIDED;
+    }
     if (status != FORCESTAB_OK) {
         *sstar_exact = FORCESTAB_NAN;
         *omega_exact = FORCESTAB_NAN;
@@ -4426,7 +4427,7 @@ static int forcestab_cooperating_kp_star_exact_work(forcestab_work C1, forcestab
     if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2,
             found_) != 0) return FORCESTAB_EUNDECIDED;
     }
-    {
+{
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
         *kp_star_exact = g_plus_*k*rho/C1;
@@ -4468,8 +4469,9 @@ int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, fo
     status = forcestab_cooperating_kp_star_exact_work((forcestab_work)C1, (forcestab_work)C2, (forcestab_work)rho,
             (forcestab_work)J, (forcestab_work)k, (forcestab_work)M0, (forcestab_work)b, (forcestab_work)kV,
             (forcestab_work)kF, (forcestab_work)T, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) status =
-            FORCESTAB_EUNDECIDED;
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
+        status = FORCESTAB_EUNDECIDED;
+    }
     if (status != FORCESTAB_OK) {
         *kp_star_exact = FORCESTAB_NAN;
         *omega_star = FORCESTAB_NAN;

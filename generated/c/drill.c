@@ -1958,7 +1958,7 @@ static int forcestab_drill_fstar_exact_work(forcestab_work alpha, forcestab_work
             found_[3] = FORCESTAB_WORK_R(0.0);
     if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, p_, 4,
             (const forcestab_work *)0, 0, q_, 3, at_, 0, 2, found_) != 0) return FORCESTAB_EUNDECIDED;
-    {
+{
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
         *fstar_exact = g_plus_;
@@ -1991,8 +1991,9 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
     forcestab_work result_[2];
     status = forcestab_drill_fstar_exact_work((forcestab_work)alpha, (forcestab_work)beta, (forcestab_work)mu,
             (forcestab_work)tau, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) status =
-            FORCESTAB_EUNDECIDED;
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
+        status = FORCESTAB_EUNDECIDED;
+    }
     if (status != FORCESTAB_OK) {
         *fstar_exact = FORCESTAB_NAN;
         *omega_exact = FORCESTAB_NAN;
@@ -2084,7 +2085,7 @@ static int forcestab_drill_kF_star_exact_work(forcestab_work m1, forcestab_work 
             found_[3] = FORCESTAB_WORK_R(0.0);
     if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, p_, 4,
             (const forcestab_work *)0, 0, q_, 3, at_, 0, 2, found_) != 0) return FORCESTAB_EUNDECIDED;
-    {
+{
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
         *kF_star_exact = Un*g_plus_*r/(Mn*j);
@@ -2129,8 +2130,9 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
     status = forcestab_drill_kF_star_exact_work((forcestab_work)m1, (forcestab_work)JG, (forcestab_work)r,
             (forcestab_work)j, (forcestab_work)Mp, (forcestab_work)Mn, (forcestab_work)phi_n, (forcestab_work)Un,
             (forcestab_work)M2, (forcestab_work)k, (forcestab_work)b, (forcestab_work)T, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) status =
-            FORCESTAB_EUNDECIDED;
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
+        status = FORCESTAB_EUNDECIDED;
+    }
     if (status != FORCESTAB_OK) {
         *kF_star_exact = FORCESTAB_NAN;
         *omega_star = FORCESTAB_NAN;
@@ -2163,7 +2165,7 @@ static int forcestab_drill_tau_margin_exact_work(forcestab_work alpha, forcestab
     const int margin_ = forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_);
     if (margin_ == 1) return FORCESTAB_EUNDECIDED;
     if (margin_ != 0) return FORCESTAB_EUNSTABLE;
-    {
+{
         const forcestab_work tau_margin_ = found_[0];
         const forcestab_work omega_margin_ = found_[1];
         *tau_margin = tau_margin_;
@@ -2196,8 +2198,9 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
     forcestab_work result_[2];
     status = forcestab_drill_tau_margin_exact_work((forcestab_work)alpha, (forcestab_work)beta, (forcestab_work)mu,
             (forcestab_work)f, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) status =
-            FORCESTAB_EUNDECIDED;
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
+        status = FORCESTAB_EUNDECIDED;
+    }
     if (status != FORCESTAB_OK) {
         *tau_margin = FORCESTAB_NAN;
         *omega_margin = FORCESTAB_NAN;
@@ -2288,7 +2291,7 @@ static int forcestab_drill_T_margin_exact_work(forcestab_work m1, forcestab_work
     const int margin_ = forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_);
     if (margin_ == 1) return FORCESTAB_EUNDECIDED;
     if (margin_ != 0) return FORCESTAB_EUNSTABLE;
-    {
+{
         const forcestab_work tau_margin_ = found_[0];
         const forcestab_work omega_margin_ = found_[1];
         const forcestab_work w60 = FORCESTAB_WORK_SQRT(k);
@@ -2335,8 +2338,9 @@ int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcest
     status = forcestab_drill_T_margin_exact_work((forcestab_work)m1, (forcestab_work)JG, (forcestab_work)r,
             (forcestab_work)j, (forcestab_work)Mp, (forcestab_work)Mn, (forcestab_work)phi_n, (forcestab_work)Un,
             (forcestab_work)M2, (forcestab_work)k, (forcestab_work)b, (forcestab_work)kF, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) status =
-            FORCESTAB_EUNDECIDED;
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
+        status = FORCESTAB_EUNDECIDED;
+    }
     if (status != FORCESTAB_OK) {
         *T_margin = FORCESTAB_NAN;
         *omega_margin = FORCESTAB_NAN;
@@ -2352,41 +2356,39 @@ static int forcestab_drill_fstar_exact_prepare_work(forcestab_work alpha, forces
         forcestab_work tau, forcestab_drill_fstar_exact_state *state, forcestab_work *fstar_exact,
         forcestab_work *omega_exact)
 {
-{
-        const forcestab_work w0 = alpha*beta;
-        const forcestab_work w1 = beta*mu;
-        const forcestab_work w2 = (alpha*alpha);
-        const forcestab_work w3 = 2*mu;
-        const forcestab_work w4 = (mu*mu);
-        const forcestab_work w5 = (beta*beta);
-        const forcestab_work w6 = 2*w4;
-        const forcestab_work w7 = w4*w5;
-        const forcestab_work d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
-        const forcestab_work n_[3] = {0, mu, w1};
-        const forcestab_work p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
-        const forcestab_work q_[3] = {0, w4, w7};
-        const forcestab_work at_ = tau;
-        forcestab_work found_[4];
+    const forcestab_work w0 = alpha*beta;
+    const forcestab_work w1 = beta*mu;
+    const forcestab_work w2 = (alpha*alpha);
+    const forcestab_work w3 = 2*mu;
+    const forcestab_work w4 = (mu*mu);
+    const forcestab_work w5 = (beta*beta);
+    const forcestab_work w6 = 2*w4;
+    const forcestab_work w7 = w4*w5;
+    const forcestab_work d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
+    const forcestab_work n_[3] = {0, mu, w1};
+    const forcestab_work p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
+    const forcestab_work q_[3] = {0, w4, w7};
+    const forcestab_work at_ = tau;
+    forcestab_work found_[4];
 
-        state->valid = 0;
-        found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
-                found_[3] = FORCESTAB_WORK_R(0.0);
-        if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, p_, 4,
-                (const forcestab_work *)0, 0, q_, 3, at_, 0, 2, found_) != 0) return FORCESTAB_EUNDECIDED;
-        {
-            const forcestab_work edge_ = FORCESTAB_WORK_FABS(found_[2]), omega_ = found_[3];
-            if (edge_ > FORCESTAB_WORK_R(0.0) && edge_ < FORCESTAB_WORK_INF && omega_ > FORCESTAB_WORK_R(0.0)) {
-                state->edge = state->edge0 = edge_;
-                state->omega = state->omega0 = omega_;
-                state->valid = 1;
-            }
+    state->valid = 0;
+    found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
+            found_[3] = FORCESTAB_WORK_R(0.0);
+    if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, p_, 4,
+            (const forcestab_work *)0, 0, q_, 3, at_, 0, 2, found_) != 0) return FORCESTAB_EUNDECIDED;
+    {
+        const forcestab_work edge_ = FORCESTAB_WORK_FABS(found_[2]), omega_ = found_[3];
+        if (edge_ > FORCESTAB_WORK_R(0.0) && edge_ < FORCESTAB_WORK_INF && omega_ > FORCESTAB_WORK_R(0.0)) {
+            state->edge = state->edge0 = edge_;
+            state->omega = state->omega0 = omega_;
+            state->valid = 1;
         }
+    }
 {
-            const forcestab_work g_plus_ = found_[2];
-            const forcestab_work omega_plus_ = found_[3];
-            *fstar_exact = g_plus_;
-            *omega_exact = omega_plus_;
-        }
+        const forcestab_work g_plus_ = found_[2];
+        const forcestab_work omega_plus_ = found_[3];
+        *fstar_exact = g_plus_;
+        *omega_exact = omega_plus_;
     }
     return FORCESTAB_OK;
 }
@@ -2434,62 +2436,60 @@ static int forcestab_drill_fstar_exact_track_work(forcestab_work alpha, forcesta
         forcestab_work tau, forcestab_drill_fstar_exact_state *state, forcestab_work *fstar_exact,
         forcestab_work *omega_exact)
 {
-{
-        const forcestab_work w0 = alpha*beta;
-        const forcestab_work w1 = beta*mu;
-        const forcestab_work w2 = (alpha*alpha);
-        const forcestab_work w3 = 2*mu;
-        const forcestab_work w4 = (mu*mu);
-        const forcestab_work w5 = (beta*beta);
-        const forcestab_work w6 = 2*w4;
-        const forcestab_work w7 = w4*w5;
-        const forcestab_work d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
-        const forcestab_work n_[3] = {0, mu, w1};
-        const forcestab_work p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
-        const forcestab_work q_[3] = {0, w4, w7};
-        const forcestab_work at_ = tau;
-        forcestab_work found_[4];
-        (void)p_;  /* the full search's, not the track's */
-        (void)q_;  /* the full search's, not the track's */
+    const forcestab_work w0 = alpha*beta;
+    const forcestab_work w1 = beta*mu;
+    const forcestab_work w2 = (alpha*alpha);
+    const forcestab_work w3 = 2*mu;
+    const forcestab_work w4 = (mu*mu);
+    const forcestab_work w5 = (beta*beta);
+    const forcestab_work w6 = 2*w4;
+    const forcestab_work w7 = w4*w5;
+    const forcestab_work d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
+    const forcestab_work n_[3] = {0, mu, w1};
+    const forcestab_work p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
+    const forcestab_work q_[3] = {0, w4, w7};
+    const forcestab_work at_ = tau;
+    forcestab_work found_[4];
+    (void)p_;  /* the full search's, not the track's */
+    (void)q_;  /* the full search's, not the track's */
 
-        const int valid_ = state->valid;
-        state->valid = 0;
-        if (valid_ != 1) return FORCESTAB_ETRACK;
-        forcestab_work w_ = state->omega, v_[7], last_ = FORCESTAB_WORK_INF;
-        int contracts_ = 1;
-        for (int it = 0; it < FORCESTAB_TRACK_STEPS; ++it) {
-            forcestab_drill_crossing_point(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, at_, w_, v_);
-            forcestab_work u_ = FORCESTAB_WORK_ATAN2(v_[1], v_[0]);
-            if (u_ > FORCESTAB_WORK_R(0.5) * forcestab_drill_crossing_PI) u_ -= forcestab_drill_crossing_PI;
-            if (u_ < -FORCESTAB_WORK_R(0.5) * forcestab_drill_crossing_PI) u_ += forcestab_drill_crossing_PI;
-            const forcestab_work step_ = FORCESTAB_WORK_IS_ZERO(v_[4]) ? FORCESTAB_WORK_INF : -u_ / v_[4];
-            if (!(FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_CONTRACTION * last_
-                    || FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_FLOOR * w_)) contracts_ = 0;
-            last_ = FORCESTAB_WORK_FABS(step_);
-            if (contracts_) w_ += step_;
-        }
-        if (!contracts_ || !(FORCESTAB_WORK_FABS(w_ - state->omega) <= FORCESTAB_TRACK_BRACKET * state->omega)
-                || !(last_ <= FORCESTAB_TRACK_TOLERANCE * w_)) return FORCESTAB_ETRACK;
+    const int valid_ = state->valid;
+    state->valid = 0;
+    if (valid_ != 1) return FORCESTAB_ETRACK;
+    forcestab_work w_ = state->omega, v_[7], last_ = FORCESTAB_WORK_INF;
+    int contracts_ = 1;
+    for (int it = 0; it < FORCESTAB_TRACK_STEPS; ++it) {
         forcestab_drill_crossing_point(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, at_, w_, v_);
-        const forcestab_work edge_ = forcestab_drill_crossing_power(w_, 0) * v_[2] / v_[3];
-        if ((v_[0] < FORCESTAB_WORK_R(0.0)) != 1 || !(edge_ > FORCESTAB_WORK_R(0.0)
-                && edge_ < FORCESTAB_WORK_INF)) return FORCESTAB_ETRACK;
-        if (!(FORCESTAB_WORK_FABS(edge_ - state->edge) <= FORCESTAB_TRACK_BRACKET * state->edge)
-                || !(FORCESTAB_WORK_FABS(edge_ - state->edge0) <= FORCESTAB_TRACK_DRIFT * state->edge0)
-                || !(FORCESTAB_WORK_FABS(w_ - state->omega0) <= FORCESTAB_TRACK_DRIFT
-                * state->omega0)) return FORCESTAB_ETRACK;
-        state->edge = edge_;
-        state->omega = w_;
-        state->valid = 1;
-        found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
-        found_[2] = edge_;
-        found_[3] = w_;
+        forcestab_work u_ = FORCESTAB_WORK_ATAN2(v_[1], v_[0]);
+        if (u_ > FORCESTAB_WORK_R(0.5) * forcestab_drill_crossing_PI) u_ -= forcestab_drill_crossing_PI;
+        if (u_ < -FORCESTAB_WORK_R(0.5) * forcestab_drill_crossing_PI) u_ += forcestab_drill_crossing_PI;
+        const forcestab_work step_ = FORCESTAB_WORK_IS_ZERO(v_[4]) ? FORCESTAB_WORK_INF : -u_ / v_[4];
+        if (!(FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_CONTRACTION * last_
+                || FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_FLOOR * w_)) contracts_ = 0;
+        last_ = FORCESTAB_WORK_FABS(step_);
+        if (contracts_) w_ += step_;
+    }
+    if (!contracts_ || !(FORCESTAB_WORK_FABS(w_ - state->omega) <= FORCESTAB_TRACK_BRACKET * state->omega)
+            || !(last_ <= FORCESTAB_TRACK_TOLERANCE * w_)) return FORCESTAB_ETRACK;
+    forcestab_drill_crossing_point(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, at_, w_, v_);
+    const forcestab_work edge_ = forcestab_drill_crossing_power(w_, 0) * v_[2] / v_[3];
+    if ((v_[0] < FORCESTAB_WORK_R(0.0)) != 1 || !(edge_ > FORCESTAB_WORK_R(0.0)
+            && edge_ < FORCESTAB_WORK_INF)) return FORCESTAB_ETRACK;
+    if (!(FORCESTAB_WORK_FABS(edge_ - state->edge) <= FORCESTAB_TRACK_BRACKET * state->edge)
+            || !(FORCESTAB_WORK_FABS(edge_ - state->edge0) <= FORCESTAB_TRACK_DRIFT * state->edge0)
+            || !(FORCESTAB_WORK_FABS(w_ - state->omega0) <= FORCESTAB_TRACK_DRIFT
+            * state->omega0)) return FORCESTAB_ETRACK;
+    state->edge = edge_;
+    state->omega = w_;
+    state->valid = 1;
+    found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
+    found_[2] = edge_;
+    found_[3] = w_;
 {
-            const forcestab_work g_plus_ = found_[2];
-            const forcestab_work omega_plus_ = found_[3];
-            *fstar_exact = g_plus_;
-            *omega_exact = omega_plus_;
-        }
+        const forcestab_work g_plus_ = found_[2];
+        const forcestab_work omega_plus_ = found_[3];
+        *fstar_exact = g_plus_;
+        *omega_exact = omega_plus_;
     }
     return FORCESTAB_OK;
 }
@@ -2537,97 +2537,95 @@ static int forcestab_drill_kF_star_exact_prepare_work(forcestab_work m1, forcest
         forcestab_work M2, forcestab_work k, forcestab_work b, forcestab_work T,
         forcestab_drill_kF_star_exact_state *state, forcestab_work *kF_star_exact, forcestab_work *omega_star)
 {
-{
-        const forcestab_work w0 = (j*j);
-        const forcestab_work w1 = Mn*w0;
-        const forcestab_work w2 = (r*r);
-        const forcestab_work w3 = (FORCESTAB_WORK_R(1.0)/w2);
-        const forcestab_work w4 = (FORCESTAB_WORK_R(1.0)/phi_n);
-        const forcestab_work w5 = FORCESTAB_WORK_SQRT(k);
-        const forcestab_work w6 = (FORCESTAB_WORK_R(1.0)/w5);
-        const forcestab_work w7 = JG*w0;
-        const forcestab_work w8 = w3*w7;
-        const forcestab_work w9 = m1 + w8;
-        const forcestab_work w10 = FORCESTAB_WORK_SQRT(w9);
-        const forcestab_work w11 = (FORCESTAB_WORK_R(1.0)/w10);
-        const forcestab_work w12 = w11*w6;
-        const forcestab_work w13 = M2/w9;
-        const forcestab_work w14 = Mp*w0;
-        const forcestab_work w15 = phi_n*w7;
-        const forcestab_work w16 = k*m1;
-        const forcestab_work w17 = phi_n*w2;
-        const forcestab_work w18 = b/(k*w15 + w16*w17);
-        const forcestab_work w19 = w10*w5;
-        const forcestab_work w20 = m1*w19;
-        const forcestab_work w21 = M2*b/(w19*w8 + w20);
-        const forcestab_work w22 = M2/(w15*w19 + w17*w20);
-        const forcestab_work w23 = (Mn*Mn);
-        const forcestab_work w24 = (j*j*j*j);
-        const forcestab_work w25 = (phi_n*phi_n);
-        const forcestab_work w26 = (r*r*r*r);
-        const forcestab_work w27 = w25*w26;
-        const forcestab_work w28 = w2*w25*w7;
-        const forcestab_work w29 = w24/(k*w28 + w16*w27);
-        const forcestab_work w30 = (Mp*Mp);
-        const forcestab_work w31 = Mn*Mp;
-        const forcestab_work w32 = 2*w31;
-        const forcestab_work w33 = 2*w13;
-        const forcestab_work w34 = (M2*M2);
-        const forcestab_work w35 = (m1*m1);
-        const forcestab_work w36 = (FORCESTAB_WORK_R(1.0)/w26);
-        const forcestab_work w37 = (JG*JG)*w24;
-        const forcestab_work w38 = w36*w37;
-        const forcestab_work w39 = 2*w8;
-        const forcestab_work w40 = w34/(m1*w39 + w35 + w38);
-        const forcestab_work w41 = w25*w37;
-        const forcestab_work w42 = k*w35;
-        const forcestab_work w43 = 2*w28;
-        const forcestab_work w44 = (FORCESTAB_WORK_R(1.0)/(k*w41 + w16*w43 + w27*w42));
-        const forcestab_work w45 = w23*w24;
-        const forcestab_work w46 = 2*M2;
-        const forcestab_work w47 = w44*w46;
-        const forcestab_work w48 = w24*w30;
-        const forcestab_work w49 = (b*b);
-        const forcestab_work w50 = (k*k);
-        const forcestab_work w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
-        const forcestab_work w52 = w24*w32;
-        const forcestab_work w53 = k*(m1*m1*m1);
-        const forcestab_work w54 = (JG*JG*JG)*(j*j*j*j*j*j)*k;
-        const forcestab_work w55 = 3*w42;
-        const forcestab_work w56 = 3*w16;
-        const forcestab_work w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/(r*r*r*r*r*r));
-        const forcestab_work w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
-        const forcestab_work w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
-        const forcestab_work d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1,
-                b*w12 - w1*w22 + w14*w22 + w21, w13};
-        const forcestab_work n_[3] = {0, w13, w21};
-        const forcestab_work p_[4] = {w23*w29 + w29*w30 - w29*w32,
-                4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1,
-                -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16)
-                - w52*w59 + w57, w40};
-        const forcestab_work q_[3] = {0, w40, w57};
-        const forcestab_work at_ = T*w11*w5;
-        forcestab_work found_[4];
+    const forcestab_work w0 = (j*j);
+    const forcestab_work w1 = Mn*w0;
+    const forcestab_work w2 = (r*r);
+    const forcestab_work w3 = (FORCESTAB_WORK_R(1.0)/w2);
+    const forcestab_work w4 = (FORCESTAB_WORK_R(1.0)/phi_n);
+    const forcestab_work w5 = FORCESTAB_WORK_SQRT(k);
+    const forcestab_work w6 = (FORCESTAB_WORK_R(1.0)/w5);
+    const forcestab_work w7 = JG*w0;
+    const forcestab_work w8 = w3*w7;
+    const forcestab_work w9 = m1 + w8;
+    const forcestab_work w10 = FORCESTAB_WORK_SQRT(w9);
+    const forcestab_work w11 = (FORCESTAB_WORK_R(1.0)/w10);
+    const forcestab_work w12 = w11*w6;
+    const forcestab_work w13 = M2/w9;
+    const forcestab_work w14 = Mp*w0;
+    const forcestab_work w15 = phi_n*w7;
+    const forcestab_work w16 = k*m1;
+    const forcestab_work w17 = phi_n*w2;
+    const forcestab_work w18 = b/(k*w15 + w16*w17);
+    const forcestab_work w19 = w10*w5;
+    const forcestab_work w20 = m1*w19;
+    const forcestab_work w21 = M2*b/(w19*w8 + w20);
+    const forcestab_work w22 = M2/(w15*w19 + w17*w20);
+    const forcestab_work w23 = (Mn*Mn);
+    const forcestab_work w24 = (j*j*j*j);
+    const forcestab_work w25 = (phi_n*phi_n);
+    const forcestab_work w26 = (r*r*r*r);
+    const forcestab_work w27 = w25*w26;
+    const forcestab_work w28 = w2*w25*w7;
+    const forcestab_work w29 = w24/(k*w28 + w16*w27);
+    const forcestab_work w30 = (Mp*Mp);
+    const forcestab_work w31 = Mn*Mp;
+    const forcestab_work w32 = 2*w31;
+    const forcestab_work w33 = 2*w13;
+    const forcestab_work w34 = (M2*M2);
+    const forcestab_work w35 = (m1*m1);
+    const forcestab_work w36 = (FORCESTAB_WORK_R(1.0)/w26);
+    const forcestab_work w37 = (JG*JG)*w24;
+    const forcestab_work w38 = w36*w37;
+    const forcestab_work w39 = 2*w8;
+    const forcestab_work w40 = w34/(m1*w39 + w35 + w38);
+    const forcestab_work w41 = w25*w37;
+    const forcestab_work w42 = k*w35;
+    const forcestab_work w43 = 2*w28;
+    const forcestab_work w44 = (FORCESTAB_WORK_R(1.0)/(k*w41 + w16*w43 + w27*w42));
+    const forcestab_work w45 = w23*w24;
+    const forcestab_work w46 = 2*M2;
+    const forcestab_work w47 = w44*w46;
+    const forcestab_work w48 = w24*w30;
+    const forcestab_work w49 = (b*b);
+    const forcestab_work w50 = (k*k);
+    const forcestab_work w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
+    const forcestab_work w52 = w24*w32;
+    const forcestab_work w53 = k*(m1*m1*m1);
+    const forcestab_work w54 = (JG*JG*JG)*(j*j*j*j*j*j)*k;
+    const forcestab_work w55 = 3*w42;
+    const forcestab_work w56 = 3*w16;
+    const forcestab_work w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/(r*r*r*r*r*r));
+    const forcestab_work w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
+    const forcestab_work w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
+    const forcestab_work d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1,
+            b*w12 - w1*w22 + w14*w22 + w21, w13};
+    const forcestab_work n_[3] = {0, w13, w21};
+    const forcestab_work p_[4] = {w23*w29 + w29*w30 - w29*w32,
+            4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1,
+            -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16)
+            - w52*w59 + w57, w40};
+    const forcestab_work q_[3] = {0, w40, w57};
+    const forcestab_work at_ = T*w11*w5;
+    forcestab_work found_[4];
 
-        state->valid = 0;
-        found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
-                found_[3] = FORCESTAB_WORK_R(0.0);
-        if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, p_, 4,
-                (const forcestab_work *)0, 0, q_, 3, at_, 0, 2, found_) != 0) return FORCESTAB_EUNDECIDED;
-        {
-            const forcestab_work edge_ = FORCESTAB_WORK_FABS(found_[2]), omega_ = found_[3];
-            if (edge_ > FORCESTAB_WORK_R(0.0) && edge_ < FORCESTAB_WORK_INF && omega_ > FORCESTAB_WORK_R(0.0)) {
-                state->edge = state->edge0 = edge_;
-                state->omega = state->omega0 = omega_;
-                state->valid = 1;
-            }
+    state->valid = 0;
+    found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
+            found_[3] = FORCESTAB_WORK_R(0.0);
+    if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, p_, 4,
+            (const forcestab_work *)0, 0, q_, 3, at_, 0, 2, found_) != 0) return FORCESTAB_EUNDECIDED;
+    {
+        const forcestab_work edge_ = FORCESTAB_WORK_FABS(found_[2]), omega_ = found_[3];
+        if (edge_ > FORCESTAB_WORK_R(0.0) && edge_ < FORCESTAB_WORK_INF && omega_ > FORCESTAB_WORK_R(0.0)) {
+            state->edge = state->edge0 = edge_;
+            state->omega = state->omega0 = omega_;
+            state->valid = 1;
         }
+    }
 {
-            const forcestab_work g_plus_ = found_[2];
-            const forcestab_work omega_plus_ = found_[3];
-            *kF_star_exact = Un*g_plus_*r/(Mn*j);
-            *omega_star = FORCESTAB_WORK_SQRT(k)*omega_plus_*r/FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
-        }
+        const forcestab_work g_plus_ = found_[2];
+        const forcestab_work omega_plus_ = found_[3];
+        *kF_star_exact = Un*g_plus_*r/(Mn*j);
+        *omega_star = FORCESTAB_WORK_SQRT(k)*omega_plus_*r/FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
     }
     return FORCESTAB_OK;
 }
@@ -2688,118 +2686,116 @@ static int forcestab_drill_kF_star_exact_track_work(forcestab_work m1, forcestab
         forcestab_work M2, forcestab_work k, forcestab_work b, forcestab_work T,
         forcestab_drill_kF_star_exact_state *state, forcestab_work *kF_star_exact, forcestab_work *omega_star)
 {
-{
-        const forcestab_work w0 = (j*j);
-        const forcestab_work w1 = Mn*w0;
-        const forcestab_work w2 = (r*r);
-        const forcestab_work w3 = (FORCESTAB_WORK_R(1.0)/w2);
-        const forcestab_work w4 = (FORCESTAB_WORK_R(1.0)/phi_n);
-        const forcestab_work w5 = FORCESTAB_WORK_SQRT(k);
-        const forcestab_work w6 = (FORCESTAB_WORK_R(1.0)/w5);
-        const forcestab_work w7 = JG*w0;
-        const forcestab_work w8 = w3*w7;
-        const forcestab_work w9 = m1 + w8;
-        const forcestab_work w10 = FORCESTAB_WORK_SQRT(w9);
-        const forcestab_work w11 = (FORCESTAB_WORK_R(1.0)/w10);
-        const forcestab_work w12 = w11*w6;
-        const forcestab_work w13 = M2/w9;
-        const forcestab_work w14 = Mp*w0;
-        const forcestab_work w15 = phi_n*w7;
-        const forcestab_work w16 = k*m1;
-        const forcestab_work w17 = phi_n*w2;
-        const forcestab_work w18 = b/(k*w15 + w16*w17);
-        const forcestab_work w19 = w10*w5;
-        const forcestab_work w20 = m1*w19;
-        const forcestab_work w21 = M2*b/(w19*w8 + w20);
-        const forcestab_work w22 = M2/(w15*w19 + w17*w20);
-        const forcestab_work w23 = (Mn*Mn);
-        const forcestab_work w24 = (j*j*j*j);
-        const forcestab_work w25 = (phi_n*phi_n);
-        const forcestab_work w26 = (r*r*r*r);
-        const forcestab_work w27 = w25*w26;
-        const forcestab_work w28 = w2*w25*w7;
-        const forcestab_work w29 = w24/(k*w28 + w16*w27);
-        const forcestab_work w30 = (Mp*Mp);
-        const forcestab_work w31 = Mn*Mp;
-        const forcestab_work w32 = 2*w31;
-        const forcestab_work w33 = 2*w13;
-        const forcestab_work w34 = (M2*M2);
-        const forcestab_work w35 = (m1*m1);
-        const forcestab_work w36 = (FORCESTAB_WORK_R(1.0)/w26);
-        const forcestab_work w37 = (JG*JG)*w24;
-        const forcestab_work w38 = w36*w37;
-        const forcestab_work w39 = 2*w8;
-        const forcestab_work w40 = w34/(m1*w39 + w35 + w38);
-        const forcestab_work w41 = w25*w37;
-        const forcestab_work w42 = k*w35;
-        const forcestab_work w43 = 2*w28;
-        const forcestab_work w44 = (FORCESTAB_WORK_R(1.0)/(k*w41 + w16*w43 + w27*w42));
-        const forcestab_work w45 = w23*w24;
-        const forcestab_work w46 = 2*M2;
-        const forcestab_work w47 = w44*w46;
-        const forcestab_work w48 = w24*w30;
-        const forcestab_work w49 = (b*b);
-        const forcestab_work w50 = (k*k);
-        const forcestab_work w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
-        const forcestab_work w52 = w24*w32;
-        const forcestab_work w53 = k*(m1*m1*m1);
-        const forcestab_work w54 = (JG*JG*JG)*(j*j*j*j*j*j)*k;
-        const forcestab_work w55 = 3*w42;
-        const forcestab_work w56 = 3*w16;
-        const forcestab_work w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/(r*r*r*r*r*r));
-        const forcestab_work w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
-        const forcestab_work w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
-        const forcestab_work d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1,
-                b*w12 - w1*w22 + w14*w22 + w21, w13};
-        const forcestab_work n_[3] = {0, w13, w21};
-        const forcestab_work p_[4] = {w23*w29 + w29*w30 - w29*w32,
-                4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1,
-                -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16)
-                - w52*w59 + w57, w40};
-        const forcestab_work q_[3] = {0, w40, w57};
-        const forcestab_work at_ = T*w11*w5;
-        forcestab_work found_[4];
-        (void)p_;  /* the full search's, not the track's */
-        (void)q_;  /* the full search's, not the track's */
+    const forcestab_work w0 = (j*j);
+    const forcestab_work w1 = Mn*w0;
+    const forcestab_work w2 = (r*r);
+    const forcestab_work w3 = (FORCESTAB_WORK_R(1.0)/w2);
+    const forcestab_work w4 = (FORCESTAB_WORK_R(1.0)/phi_n);
+    const forcestab_work w5 = FORCESTAB_WORK_SQRT(k);
+    const forcestab_work w6 = (FORCESTAB_WORK_R(1.0)/w5);
+    const forcestab_work w7 = JG*w0;
+    const forcestab_work w8 = w3*w7;
+    const forcestab_work w9 = m1 + w8;
+    const forcestab_work w10 = FORCESTAB_WORK_SQRT(w9);
+    const forcestab_work w11 = (FORCESTAB_WORK_R(1.0)/w10);
+    const forcestab_work w12 = w11*w6;
+    const forcestab_work w13 = M2/w9;
+    const forcestab_work w14 = Mp*w0;
+    const forcestab_work w15 = phi_n*w7;
+    const forcestab_work w16 = k*m1;
+    const forcestab_work w17 = phi_n*w2;
+    const forcestab_work w18 = b/(k*w15 + w16*w17);
+    const forcestab_work w19 = w10*w5;
+    const forcestab_work w20 = m1*w19;
+    const forcestab_work w21 = M2*b/(w19*w8 + w20);
+    const forcestab_work w22 = M2/(w15*w19 + w17*w20);
+    const forcestab_work w23 = (Mn*Mn);
+    const forcestab_work w24 = (j*j*j*j);
+    const forcestab_work w25 = (phi_n*phi_n);
+    const forcestab_work w26 = (r*r*r*r);
+    const forcestab_work w27 = w25*w26;
+    const forcestab_work w28 = w2*w25*w7;
+    const forcestab_work w29 = w24/(k*w28 + w16*w27);
+    const forcestab_work w30 = (Mp*Mp);
+    const forcestab_work w31 = Mn*Mp;
+    const forcestab_work w32 = 2*w31;
+    const forcestab_work w33 = 2*w13;
+    const forcestab_work w34 = (M2*M2);
+    const forcestab_work w35 = (m1*m1);
+    const forcestab_work w36 = (FORCESTAB_WORK_R(1.0)/w26);
+    const forcestab_work w37 = (JG*JG)*w24;
+    const forcestab_work w38 = w36*w37;
+    const forcestab_work w39 = 2*w8;
+    const forcestab_work w40 = w34/(m1*w39 + w35 + w38);
+    const forcestab_work w41 = w25*w37;
+    const forcestab_work w42 = k*w35;
+    const forcestab_work w43 = 2*w28;
+    const forcestab_work w44 = (FORCESTAB_WORK_R(1.0)/(k*w41 + w16*w43 + w27*w42));
+    const forcestab_work w45 = w23*w24;
+    const forcestab_work w46 = 2*M2;
+    const forcestab_work w47 = w44*w46;
+    const forcestab_work w48 = w24*w30;
+    const forcestab_work w49 = (b*b);
+    const forcestab_work w50 = (k*k);
+    const forcestab_work w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
+    const forcestab_work w52 = w24*w32;
+    const forcestab_work w53 = k*(m1*m1*m1);
+    const forcestab_work w54 = (JG*JG*JG)*(j*j*j*j*j*j)*k;
+    const forcestab_work w55 = 3*w42;
+    const forcestab_work w56 = 3*w16;
+    const forcestab_work w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/(r*r*r*r*r*r));
+    const forcestab_work w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
+    const forcestab_work w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
+    const forcestab_work d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1,
+            b*w12 - w1*w22 + w14*w22 + w21, w13};
+    const forcestab_work n_[3] = {0, w13, w21};
+    const forcestab_work p_[4] = {w23*w29 + w29*w30 - w29*w32,
+            4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1,
+            -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16)
+            - w52*w59 + w57, w40};
+    const forcestab_work q_[3] = {0, w40, w57};
+    const forcestab_work at_ = T*w11*w5;
+    forcestab_work found_[4];
+    (void)p_;  /* the full search's, not the track's */
+    (void)q_;  /* the full search's, not the track's */
 
-        const int valid_ = state->valid;
-        state->valid = 0;
-        if (valid_ != 1) return FORCESTAB_ETRACK;
-        forcestab_work w_ = state->omega, v_[7], last_ = FORCESTAB_WORK_INF;
-        int contracts_ = 1;
-        for (int it = 0; it < FORCESTAB_TRACK_STEPS; ++it) {
-            forcestab_drill_crossing_point(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, at_, w_, v_);
-            forcestab_work u_ = FORCESTAB_WORK_ATAN2(v_[1], v_[0]);
-            if (u_ > FORCESTAB_WORK_R(0.5) * forcestab_drill_crossing_PI) u_ -= forcestab_drill_crossing_PI;
-            if (u_ < -FORCESTAB_WORK_R(0.5) * forcestab_drill_crossing_PI) u_ += forcestab_drill_crossing_PI;
-            const forcestab_work step_ = FORCESTAB_WORK_IS_ZERO(v_[4]) ? FORCESTAB_WORK_INF : -u_ / v_[4];
-            if (!(FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_CONTRACTION * last_
-                    || FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_FLOOR * w_)) contracts_ = 0;
-            last_ = FORCESTAB_WORK_FABS(step_);
-            if (contracts_) w_ += step_;
-        }
-        if (!contracts_ || !(FORCESTAB_WORK_FABS(w_ - state->omega) <= FORCESTAB_TRACK_BRACKET * state->omega)
-                || !(last_ <= FORCESTAB_TRACK_TOLERANCE * w_)) return FORCESTAB_ETRACK;
+    const int valid_ = state->valid;
+    state->valid = 0;
+    if (valid_ != 1) return FORCESTAB_ETRACK;
+    forcestab_work w_ = state->omega, v_[7], last_ = FORCESTAB_WORK_INF;
+    int contracts_ = 1;
+    for (int it = 0; it < FORCESTAB_TRACK_STEPS; ++it) {
         forcestab_drill_crossing_point(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, at_, w_, v_);
-        const forcestab_work edge_ = forcestab_drill_crossing_power(w_, 0) * v_[2] / v_[3];
-        if ((v_[0] < FORCESTAB_WORK_R(0.0)) != 1 || !(edge_ > FORCESTAB_WORK_R(0.0)
-                && edge_ < FORCESTAB_WORK_INF)) return FORCESTAB_ETRACK;
-        if (!(FORCESTAB_WORK_FABS(edge_ - state->edge) <= FORCESTAB_TRACK_BRACKET * state->edge)
-                || !(FORCESTAB_WORK_FABS(edge_ - state->edge0) <= FORCESTAB_TRACK_DRIFT * state->edge0)
-                || !(FORCESTAB_WORK_FABS(w_ - state->omega0) <= FORCESTAB_TRACK_DRIFT
-                * state->omega0)) return FORCESTAB_ETRACK;
-        state->edge = edge_;
-        state->omega = w_;
-        state->valid = 1;
-        found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
-        found_[2] = edge_;
-        found_[3] = w_;
+        forcestab_work u_ = FORCESTAB_WORK_ATAN2(v_[1], v_[0]);
+        if (u_ > FORCESTAB_WORK_R(0.5) * forcestab_drill_crossing_PI) u_ -= forcestab_drill_crossing_PI;
+        if (u_ < -FORCESTAB_WORK_R(0.5) * forcestab_drill_crossing_PI) u_ += forcestab_drill_crossing_PI;
+        const forcestab_work step_ = FORCESTAB_WORK_IS_ZERO(v_[4]) ? FORCESTAB_WORK_INF : -u_ / v_[4];
+        if (!(FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_CONTRACTION * last_
+                || FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_FLOOR * w_)) contracts_ = 0;
+        last_ = FORCESTAB_WORK_FABS(step_);
+        if (contracts_) w_ += step_;
+    }
+    if (!contracts_ || !(FORCESTAB_WORK_FABS(w_ - state->omega) <= FORCESTAB_TRACK_BRACKET * state->omega)
+            || !(last_ <= FORCESTAB_TRACK_TOLERANCE * w_)) return FORCESTAB_ETRACK;
+    forcestab_drill_crossing_point(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, at_, w_, v_);
+    const forcestab_work edge_ = forcestab_drill_crossing_power(w_, 0) * v_[2] / v_[3];
+    if ((v_[0] < FORCESTAB_WORK_R(0.0)) != 1 || !(edge_ > FORCESTAB_WORK_R(0.0)
+            && edge_ < FORCESTAB_WORK_INF)) return FORCESTAB_ETRACK;
+    if (!(FORCESTAB_WORK_FABS(edge_ - state->edge) <= FORCESTAB_TRACK_BRACKET * state->edge)
+            || !(FORCESTAB_WORK_FABS(edge_ - state->edge0) <= FORCESTAB_TRACK_DRIFT * state->edge0)
+            || !(FORCESTAB_WORK_FABS(w_ - state->omega0) <= FORCESTAB_TRACK_DRIFT
+            * state->omega0)) return FORCESTAB_ETRACK;
+    state->edge = edge_;
+    state->omega = w_;
+    state->valid = 1;
+    found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
+    found_[2] = edge_;
+    found_[3] = w_;
 {
-            const forcestab_work g_plus_ = found_[2];
-            const forcestab_work omega_plus_ = found_[3];
-            *kF_star_exact = Un*g_plus_*r/(Mn*j);
-            *omega_star = FORCESTAB_WORK_SQRT(k)*omega_plus_*r/FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
-        }
+        const forcestab_work g_plus_ = found_[2];
+        const forcestab_work omega_plus_ = found_[3];
+        *kF_star_exact = Un*g_plus_*r/(Mn*j);
+        *omega_star = FORCESTAB_WORK_SQRT(k)*omega_plus_*r/FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
     }
     return FORCESTAB_OK;
 }
@@ -2859,39 +2855,36 @@ static int forcestab_drill_tau_margin_exact_prepare_work(forcestab_work alpha, f
         forcestab_work f, forcestab_drill_tau_margin_exact_state *state, forcestab_work *tau_margin,
         forcestab_work *omega_margin)
 {
-{
-        const forcestab_work w0 = alpha*beta;
-        const forcestab_work w1 = beta*mu;
-        const forcestab_work w2 = (alpha*alpha);
-        const forcestab_work w3 = 2*mu;
-        const forcestab_work w4 = (mu*mu);
-        const forcestab_work w5 = (beta*beta);
-        const forcestab_work w6 = 2*w4;
-        const forcestab_work w7 = w4*w5;
-        const forcestab_work d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
-        const forcestab_work n_[3] = {0, mu, w1};
-        const forcestab_work p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
-        const forcestab_work q_[3] = {0, w4, w7};
-        const forcestab_work at_ = f;
-        forcestab_work found_[4];
+    const forcestab_work w0 = alpha*beta;
+    const forcestab_work w1 = beta*mu;
+    const forcestab_work w2 = (alpha*alpha);
+    const forcestab_work w3 = 2*mu;
+    const forcestab_work w4 = (mu*mu);
+    const forcestab_work w5 = (beta*beta);
+    const forcestab_work w6 = 2*w4;
+    const forcestab_work w7 = w4*w5;
+    const forcestab_work d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
+    const forcestab_work n_[3] = {0, mu, w1};
+    const forcestab_work p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
+    const forcestab_work q_[3] = {0, w4, w7};
+    const forcestab_work at_ = f;
+    forcestab_work found_[4];
 
-        state->valid = 0;
-        if (forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_)
-                != 0) return FORCESTAB_EUNSTABLE;
-        {
-            const forcestab_work edge_ = FORCESTAB_WORK_FABS(found_[0]), omega_ = found_[1];
-            if (edge_ > FORCESTAB_WORK_R(0.0) && edge_ < FORCESTAB_WORK_INF && omega_ > FORCESTAB_WORK_R(0.0)) {
-                state->edge = state->edge0 = edge_;
-                state->omega = state->omega0 = omega_;
-                state->valid = 1;
-            }
+    state->valid = 0;
+    if (forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_) != 0) return FORCESTAB_EUNSTABLE;
+    {
+        const forcestab_work edge_ = FORCESTAB_WORK_FABS(found_[0]), omega_ = found_[1];
+        if (edge_ > FORCESTAB_WORK_R(0.0) && edge_ < FORCESTAB_WORK_INF && omega_ > FORCESTAB_WORK_R(0.0)) {
+            state->edge = state->edge0 = edge_;
+            state->omega = state->omega0 = omega_;
+            state->valid = 1;
         }
+    }
 {
-            const forcestab_work tau_margin_ = found_[0];
-            const forcestab_work omega_margin_ = found_[1];
-            *tau_margin = tau_margin_;
-            *omega_margin = omega_margin_;
-        }
+        const forcestab_work tau_margin_ = found_[0];
+        const forcestab_work omega_margin_ = found_[1];
+        *tau_margin = tau_margin_;
+        *omega_margin = omega_margin_;
     }
     return FORCESTAB_OK;
 }
@@ -2939,65 +2932,63 @@ static int forcestab_drill_tau_margin_exact_track_work(forcestab_work alpha, for
         forcestab_work f, forcestab_drill_tau_margin_exact_state *state, forcestab_work *tau_margin,
         forcestab_work *omega_margin)
 {
-{
-        const forcestab_work w0 = alpha*beta;
-        const forcestab_work w1 = beta*mu;
-        const forcestab_work w2 = (alpha*alpha);
-        const forcestab_work w3 = 2*mu;
-        const forcestab_work w4 = (mu*mu);
-        const forcestab_work w5 = (beta*beta);
-        const forcestab_work w6 = 2*w4;
-        const forcestab_work w7 = w4*w5;
-        const forcestab_work d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
-        const forcestab_work n_[3] = {0, mu, w1};
-        const forcestab_work p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
-        const forcestab_work q_[3] = {0, w4, w7};
-        const forcestab_work at_ = f;
-        forcestab_work found_[4];
+    const forcestab_work w0 = alpha*beta;
+    const forcestab_work w1 = beta*mu;
+    const forcestab_work w2 = (alpha*alpha);
+    const forcestab_work w3 = 2*mu;
+    const forcestab_work w4 = (mu*mu);
+    const forcestab_work w5 = (beta*beta);
+    const forcestab_work w6 = 2*w4;
+    const forcestab_work w7 = w4*w5;
+    const forcestab_work d_[4] = {alpha, mu + w0 + 1, alpha*mu + beta + w1, mu};
+    const forcestab_work n_[3] = {0, mu, w1};
+    const forcestab_work p_[4] = {w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4};
+    const forcestab_work q_[3] = {0, w4, w7};
+    const forcestab_work at_ = f;
+    forcestab_work found_[4];
 
-        const int valid_ = state->valid;
-        state->valid = 0;
-        if (valid_ != 1) return FORCESTAB_ETRACK;
-        forcestab_work c_[4], r_[4];
-        for (int i = 0; i < 4; ++i) c_[i] = d_[i] + at_ * (i < 3 ? n_[i] : FORCESTAB_WORK_R(0.0));
-        if (forcestab_drill_crossing_routh_count(c_, 4) != 0) return FORCESTAB_EUNSTABLE;
-        for (int i = 0; i < 4; ++i) r_[i] = p_[i] - at_ * at_ * (i < 3 ? q_[i] : FORCESTAB_WORK_R(0.0));
-        const int degree_ = forcestab_drill_crossing_degree(r_, 4);
-        forcestab_work x_ = state->omega * state->omega, last_ = FORCESTAB_WORK_INF, wt_[2];
-        int contracts_ = degree_ >= 1;
-        for (int it = 0; it < FORCESTAB_TRACK_STEPS; ++it) {
-            const forcestab_work slope_ = degree_ >= 1 ? forcestab_drill_crossing_derivative(r_, degree_, 1, x_)
-                    : FORCESTAB_WORK_R(0.0);
-            const forcestab_work step_ = FORCESTAB_WORK_IS_ZERO(slope_) ? FORCESTAB_WORK_INF
-                    : -(degree_ >= 0 ? forcestab_drill_crossing_derivative(r_, degree_, 0, x_) : FORCESTAB_WORK_R(0.0))
-                    / slope_;
-            if (!(FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_CONTRACTION * last_
-                    || FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_FLOOR * x_)) contracts_ = 0;
-            last_ = FORCESTAB_WORK_FABS(step_);
-            if (contracts_) x_ += step_;
-        }
-        if (!contracts_ || !(x_ > FORCESTAB_WORK_R(0.0)) || !(last_
-                <= FORCESTAB_TRACK_TOLERANCE * x_)) return FORCESTAB_ETRACK;
-        forcestab_drill_crossing_crossing_frequency(d_, 4, n_, 3, at_, x_, wt_);
-        const forcestab_work w_ = wt_[0], edge_ = wt_[1];
-        if (!(FORCESTAB_WORK_FABS(w_ - state->omega) <= FORCESTAB_TRACK_BRACKET * state->omega)
-                || !(edge_ > FORCESTAB_WORK_R(0.0) && edge_ < FORCESTAB_WORK_INF)) return FORCESTAB_ETRACK;
-        if (!(FORCESTAB_WORK_FABS(edge_ - state->edge) <= FORCESTAB_TRACK_BRACKET * state->edge)
-                || !(FORCESTAB_WORK_FABS(edge_ - state->edge0) <= FORCESTAB_TRACK_DRIFT * state->edge0)
-                || !(FORCESTAB_WORK_FABS(w_ - state->omega0) <= FORCESTAB_TRACK_DRIFT
-                * state->omega0)) return FORCESTAB_ETRACK;
-        state->edge = edge_;
-        state->omega = w_;
-        state->valid = 1;
-        found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
-        found_[0] = edge_;
-        found_[1] = w_;
+    const int valid_ = state->valid;
+    state->valid = 0;
+    if (valid_ != 1) return FORCESTAB_ETRACK;
+    forcestab_work c_[4], r_[4];
+    for (int i = 0; i < 4; ++i) c_[i] = d_[i] + at_ * (i < 3 ? n_[i] : FORCESTAB_WORK_R(0.0));
+    if (forcestab_drill_crossing_routh_count(c_, 4) != 0) return FORCESTAB_EUNSTABLE;
+    for (int i = 0; i < 4; ++i) r_[i] = p_[i] - at_ * at_ * (i < 3 ? q_[i] : FORCESTAB_WORK_R(0.0));
+    const int degree_ = forcestab_drill_crossing_degree(r_, 4);
+    forcestab_work x_ = state->omega * state->omega, last_ = FORCESTAB_WORK_INF, wt_[2];
+    int contracts_ = degree_ >= 1;
+    for (int it = 0; it < FORCESTAB_TRACK_STEPS; ++it) {
+        const forcestab_work slope_ = degree_ >= 1 ? forcestab_drill_crossing_derivative(r_, degree_, 1, x_)
+                : FORCESTAB_WORK_R(0.0);
+        const forcestab_work step_ = FORCESTAB_WORK_IS_ZERO(slope_) ? FORCESTAB_WORK_INF
+                : -(degree_ >= 0 ? forcestab_drill_crossing_derivative(r_, degree_, 0, x_) : FORCESTAB_WORK_R(0.0))
+                / slope_;
+        if (!(FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_CONTRACTION * last_
+                || FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_FLOOR * x_)) contracts_ = 0;
+        last_ = FORCESTAB_WORK_FABS(step_);
+        if (contracts_) x_ += step_;
+    }
+    if (!contracts_ || !(x_ > FORCESTAB_WORK_R(0.0)) || !(last_
+            <= FORCESTAB_TRACK_TOLERANCE * x_)) return FORCESTAB_ETRACK;
+    forcestab_drill_crossing_crossing_frequency(d_, 4, n_, 3, at_, x_, wt_);
+    const forcestab_work w_ = wt_[0], edge_ = wt_[1];
+    if (!(FORCESTAB_WORK_FABS(w_ - state->omega) <= FORCESTAB_TRACK_BRACKET * state->omega)
+            || !(edge_ > FORCESTAB_WORK_R(0.0) && edge_ < FORCESTAB_WORK_INF)) return FORCESTAB_ETRACK;
+    if (!(FORCESTAB_WORK_FABS(edge_ - state->edge) <= FORCESTAB_TRACK_BRACKET * state->edge)
+            || !(FORCESTAB_WORK_FABS(edge_ - state->edge0) <= FORCESTAB_TRACK_DRIFT * state->edge0)
+            || !(FORCESTAB_WORK_FABS(w_ - state->omega0) <= FORCESTAB_TRACK_DRIFT
+            * state->omega0)) return FORCESTAB_ETRACK;
+    state->edge = edge_;
+    state->omega = w_;
+    state->valid = 1;
+    found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
+    found_[0] = edge_;
+    found_[1] = w_;
 {
-            const forcestab_work tau_margin_ = found_[0];
-            const forcestab_work omega_margin_ = found_[1];
-            *tau_margin = tau_margin_;
-            *omega_margin = omega_margin_;
-        }
+        const forcestab_work tau_margin_ = found_[0];
+        const forcestab_work omega_margin_ = found_[1];
+        *tau_margin = tau_margin_;
+        *omega_margin = omega_margin_;
     }
     return FORCESTAB_OK;
 }
@@ -3046,97 +3037,94 @@ static int forcestab_drill_T_margin_exact_prepare_work(forcestab_work m1, forces
         forcestab_work M2, forcestab_work k, forcestab_work b, forcestab_work kF,
         forcestab_drill_T_margin_exact_state *state, forcestab_work *T_margin, forcestab_work *omega_margin)
 {
-{
-        const forcestab_work w0 = (j*j);
-        const forcestab_work w1 = Mn*w0;
-        const forcestab_work w2 = (r*r);
-        const forcestab_work w3 = (FORCESTAB_WORK_R(1.0)/w2);
-        const forcestab_work w4 = (FORCESTAB_WORK_R(1.0)/phi_n);
-        const forcestab_work w5 = FORCESTAB_WORK_SQRT(k);
-        const forcestab_work w6 = (FORCESTAB_WORK_R(1.0)/w5);
-        const forcestab_work w7 = JG*w0;
-        const forcestab_work w8 = w3*w7;
-        const forcestab_work w9 = m1 + w8;
-        const forcestab_work w10 = FORCESTAB_WORK_SQRT(w9);
-        const forcestab_work w11 = (FORCESTAB_WORK_R(1.0)/w10);
-        const forcestab_work w12 = w11*w6;
-        const forcestab_work w13 = M2/w9;
-        const forcestab_work w14 = Mp*w0;
-        const forcestab_work w15 = phi_n*w7;
-        const forcestab_work w16 = k*m1;
-        const forcestab_work w17 = phi_n*w2;
-        const forcestab_work w18 = b/(k*w15 + w16*w17);
-        const forcestab_work w19 = w10*w5;
-        const forcestab_work w20 = m1*w19;
-        const forcestab_work w21 = M2*b/(w19*w8 + w20);
-        const forcestab_work w22 = M2/(w15*w19 + w17*w20);
-        const forcestab_work w23 = (Mn*Mn);
-        const forcestab_work w24 = (j*j*j*j);
-        const forcestab_work w25 = (phi_n*phi_n);
-        const forcestab_work w26 = (r*r*r*r);
-        const forcestab_work w27 = w25*w26;
-        const forcestab_work w28 = w2*w25*w7;
-        const forcestab_work w29 = w24/(k*w28 + w16*w27);
-        const forcestab_work w30 = (Mp*Mp);
-        const forcestab_work w31 = Mn*Mp;
-        const forcestab_work w32 = 2*w31;
-        const forcestab_work w33 = 2*w13;
-        const forcestab_work w34 = (M2*M2);
-        const forcestab_work w35 = (m1*m1);
-        const forcestab_work w36 = (FORCESTAB_WORK_R(1.0)/w26);
-        const forcestab_work w37 = (JG*JG)*w24;
-        const forcestab_work w38 = w36*w37;
-        const forcestab_work w39 = 2*w8;
-        const forcestab_work w40 = w34/(m1*w39 + w35 + w38);
-        const forcestab_work w41 = w25*w37;
-        const forcestab_work w42 = k*w35;
-        const forcestab_work w43 = 2*w28;
-        const forcestab_work w44 = (FORCESTAB_WORK_R(1.0)/(k*w41 + w16*w43 + w27*w42));
-        const forcestab_work w45 = w23*w24;
-        const forcestab_work w46 = 2*M2;
-        const forcestab_work w47 = w44*w46;
-        const forcestab_work w48 = w24*w30;
-        const forcestab_work w49 = (b*b);
-        const forcestab_work w50 = (k*k);
-        const forcestab_work w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
-        const forcestab_work w52 = w24*w32;
-        const forcestab_work w53 = k*(m1*m1*m1);
-        const forcestab_work w54 = (JG*JG*JG)*(j*j*j*j*j*j)*k;
-        const forcestab_work w55 = 3*w42;
-        const forcestab_work w56 = 3*w16;
-        const forcestab_work w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/(r*r*r*r*r*r));
-        const forcestab_work w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
-        const forcestab_work w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
-        const forcestab_work d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1,
-                b*w12 - w1*w22 + w14*w22 + w21, w13};
-        const forcestab_work n_[3] = {0, w13, w21};
-        const forcestab_work p_[4] = {w23*w29 + w29*w30 - w29*w32,
-                4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1,
-                -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16)
-                - w52*w59 + w57, w40};
-        const forcestab_work q_[3] = {0, w40, w57};
-        const forcestab_work at_ = Mn*j*kF/(Un*r);
-        forcestab_work found_[4];
+    const forcestab_work w0 = (j*j);
+    const forcestab_work w1 = Mn*w0;
+    const forcestab_work w2 = (r*r);
+    const forcestab_work w3 = (FORCESTAB_WORK_R(1.0)/w2);
+    const forcestab_work w4 = (FORCESTAB_WORK_R(1.0)/phi_n);
+    const forcestab_work w5 = FORCESTAB_WORK_SQRT(k);
+    const forcestab_work w6 = (FORCESTAB_WORK_R(1.0)/w5);
+    const forcestab_work w7 = JG*w0;
+    const forcestab_work w8 = w3*w7;
+    const forcestab_work w9 = m1 + w8;
+    const forcestab_work w10 = FORCESTAB_WORK_SQRT(w9);
+    const forcestab_work w11 = (FORCESTAB_WORK_R(1.0)/w10);
+    const forcestab_work w12 = w11*w6;
+    const forcestab_work w13 = M2/w9;
+    const forcestab_work w14 = Mp*w0;
+    const forcestab_work w15 = phi_n*w7;
+    const forcestab_work w16 = k*m1;
+    const forcestab_work w17 = phi_n*w2;
+    const forcestab_work w18 = b/(k*w15 + w16*w17);
+    const forcestab_work w19 = w10*w5;
+    const forcestab_work w20 = m1*w19;
+    const forcestab_work w21 = M2*b/(w19*w8 + w20);
+    const forcestab_work w22 = M2/(w15*w19 + w17*w20);
+    const forcestab_work w23 = (Mn*Mn);
+    const forcestab_work w24 = (j*j*j*j);
+    const forcestab_work w25 = (phi_n*phi_n);
+    const forcestab_work w26 = (r*r*r*r);
+    const forcestab_work w27 = w25*w26;
+    const forcestab_work w28 = w2*w25*w7;
+    const forcestab_work w29 = w24/(k*w28 + w16*w27);
+    const forcestab_work w30 = (Mp*Mp);
+    const forcestab_work w31 = Mn*Mp;
+    const forcestab_work w32 = 2*w31;
+    const forcestab_work w33 = 2*w13;
+    const forcestab_work w34 = (M2*M2);
+    const forcestab_work w35 = (m1*m1);
+    const forcestab_work w36 = (FORCESTAB_WORK_R(1.0)/w26);
+    const forcestab_work w37 = (JG*JG)*w24;
+    const forcestab_work w38 = w36*w37;
+    const forcestab_work w39 = 2*w8;
+    const forcestab_work w40 = w34/(m1*w39 + w35 + w38);
+    const forcestab_work w41 = w25*w37;
+    const forcestab_work w42 = k*w35;
+    const forcestab_work w43 = 2*w28;
+    const forcestab_work w44 = (FORCESTAB_WORK_R(1.0)/(k*w41 + w16*w43 + w27*w42));
+    const forcestab_work w45 = w23*w24;
+    const forcestab_work w46 = 2*M2;
+    const forcestab_work w47 = w44*w46;
+    const forcestab_work w48 = w24*w30;
+    const forcestab_work w49 = (b*b);
+    const forcestab_work w50 = (k*k);
+    const forcestab_work w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
+    const forcestab_work w52 = w24*w32;
+    const forcestab_work w53 = k*(m1*m1*m1);
+    const forcestab_work w54 = (JG*JG*JG)*(j*j*j*j*j*j)*k;
+    const forcestab_work w55 = 3*w42;
+    const forcestab_work w56 = 3*w16;
+    const forcestab_work w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/(r*r*r*r*r*r));
+    const forcestab_work w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
+    const forcestab_work w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
+    const forcestab_work d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1,
+            b*w12 - w1*w22 + w14*w22 + w21, w13};
+    const forcestab_work n_[3] = {0, w13, w21};
+    const forcestab_work p_[4] = {w23*w29 + w29*w30 - w29*w32,
+            4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1,
+            -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16)
+            - w52*w59 + w57, w40};
+    const forcestab_work q_[3] = {0, w40, w57};
+    const forcestab_work at_ = Mn*j*kF/(Un*r);
+    forcestab_work found_[4];
 
-        state->valid = 0;
-        if (forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_)
-                != 0) return FORCESTAB_EUNSTABLE;
-        {
-            const forcestab_work edge_ = FORCESTAB_WORK_FABS(found_[0]), omega_ = found_[1];
-            if (edge_ > FORCESTAB_WORK_R(0.0) && edge_ < FORCESTAB_WORK_INF && omega_ > FORCESTAB_WORK_R(0.0)) {
-                state->edge = state->edge0 = edge_;
-                state->omega = state->omega0 = omega_;
-                state->valid = 1;
-            }
+    state->valid = 0;
+    if (forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_) != 0) return FORCESTAB_EUNSTABLE;
+    {
+        const forcestab_work edge_ = FORCESTAB_WORK_FABS(found_[0]), omega_ = found_[1];
+        if (edge_ > FORCESTAB_WORK_R(0.0) && edge_ < FORCESTAB_WORK_INF && omega_ > FORCESTAB_WORK_R(0.0)) {
+            state->edge = state->edge0 = edge_;
+            state->omega = state->omega0 = omega_;
+            state->valid = 1;
         }
+    }
 {
-            const forcestab_work tau_margin_ = found_[0];
-            const forcestab_work omega_margin_ = found_[1];
-            const forcestab_work w60 = FORCESTAB_WORK_SQRT(k);
-            const forcestab_work w61 = FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
-            *T_margin = tau_margin_*w61/(r*w60);
-            *omega_margin = omega_margin_*r*w60/w61;
-        }
+        const forcestab_work tau_margin_ = found_[0];
+        const forcestab_work omega_margin_ = found_[1];
+        const forcestab_work w60 = FORCESTAB_WORK_SQRT(k);
+        const forcestab_work w61 = FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
+        *T_margin = tau_margin_*w61/(r*w60);
+        *omega_margin = omega_margin_*r*w60/w61;
     }
     return FORCESTAB_OK;
 }
@@ -3197,123 +3185,121 @@ static int forcestab_drill_T_margin_exact_track_work(forcestab_work m1, forcesta
         forcestab_work M2, forcestab_work k, forcestab_work b, forcestab_work kF,
         forcestab_drill_T_margin_exact_state *state, forcestab_work *T_margin, forcestab_work *omega_margin)
 {
-{
-        const forcestab_work w0 = (j*j);
-        const forcestab_work w1 = Mn*w0;
-        const forcestab_work w2 = (r*r);
-        const forcestab_work w3 = (FORCESTAB_WORK_R(1.0)/w2);
-        const forcestab_work w4 = (FORCESTAB_WORK_R(1.0)/phi_n);
-        const forcestab_work w5 = FORCESTAB_WORK_SQRT(k);
-        const forcestab_work w6 = (FORCESTAB_WORK_R(1.0)/w5);
-        const forcestab_work w7 = JG*w0;
-        const forcestab_work w8 = w3*w7;
-        const forcestab_work w9 = m1 + w8;
-        const forcestab_work w10 = FORCESTAB_WORK_SQRT(w9);
-        const forcestab_work w11 = (FORCESTAB_WORK_R(1.0)/w10);
-        const forcestab_work w12 = w11*w6;
-        const forcestab_work w13 = M2/w9;
-        const forcestab_work w14 = Mp*w0;
-        const forcestab_work w15 = phi_n*w7;
-        const forcestab_work w16 = k*m1;
-        const forcestab_work w17 = phi_n*w2;
-        const forcestab_work w18 = b/(k*w15 + w16*w17);
-        const forcestab_work w19 = w10*w5;
-        const forcestab_work w20 = m1*w19;
-        const forcestab_work w21 = M2*b/(w19*w8 + w20);
-        const forcestab_work w22 = M2/(w15*w19 + w17*w20);
-        const forcestab_work w23 = (Mn*Mn);
-        const forcestab_work w24 = (j*j*j*j);
-        const forcestab_work w25 = (phi_n*phi_n);
-        const forcestab_work w26 = (r*r*r*r);
-        const forcestab_work w27 = w25*w26;
-        const forcestab_work w28 = w2*w25*w7;
-        const forcestab_work w29 = w24/(k*w28 + w16*w27);
-        const forcestab_work w30 = (Mp*Mp);
-        const forcestab_work w31 = Mn*Mp;
-        const forcestab_work w32 = 2*w31;
-        const forcestab_work w33 = 2*w13;
-        const forcestab_work w34 = (M2*M2);
-        const forcestab_work w35 = (m1*m1);
-        const forcestab_work w36 = (FORCESTAB_WORK_R(1.0)/w26);
-        const forcestab_work w37 = (JG*JG)*w24;
-        const forcestab_work w38 = w36*w37;
-        const forcestab_work w39 = 2*w8;
-        const forcestab_work w40 = w34/(m1*w39 + w35 + w38);
-        const forcestab_work w41 = w25*w37;
-        const forcestab_work w42 = k*w35;
-        const forcestab_work w43 = 2*w28;
-        const forcestab_work w44 = (FORCESTAB_WORK_R(1.0)/(k*w41 + w16*w43 + w27*w42));
-        const forcestab_work w45 = w23*w24;
-        const forcestab_work w46 = 2*M2;
-        const forcestab_work w47 = w44*w46;
-        const forcestab_work w48 = w24*w30;
-        const forcestab_work w49 = (b*b);
-        const forcestab_work w50 = (k*k);
-        const forcestab_work w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
-        const forcestab_work w52 = w24*w32;
-        const forcestab_work w53 = k*(m1*m1*m1);
-        const forcestab_work w54 = (JG*JG*JG)*(j*j*j*j*j*j)*k;
-        const forcestab_work w55 = 3*w42;
-        const forcestab_work w56 = 3*w16;
-        const forcestab_work w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/(r*r*r*r*r*r));
-        const forcestab_work w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
-        const forcestab_work w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
-        const forcestab_work d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1,
-                b*w12 - w1*w22 + w14*w22 + w21, w13};
-        const forcestab_work n_[3] = {0, w13, w21};
-        const forcestab_work p_[4] = {w23*w29 + w29*w30 - w29*w32,
-                4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1,
-                -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16)
-                - w52*w59 + w57, w40};
-        const forcestab_work q_[3] = {0, w40, w57};
-        const forcestab_work at_ = Mn*j*kF/(Un*r);
-        forcestab_work found_[4];
+    const forcestab_work w0 = (j*j);
+    const forcestab_work w1 = Mn*w0;
+    const forcestab_work w2 = (r*r);
+    const forcestab_work w3 = (FORCESTAB_WORK_R(1.0)/w2);
+    const forcestab_work w4 = (FORCESTAB_WORK_R(1.0)/phi_n);
+    const forcestab_work w5 = FORCESTAB_WORK_SQRT(k);
+    const forcestab_work w6 = (FORCESTAB_WORK_R(1.0)/w5);
+    const forcestab_work w7 = JG*w0;
+    const forcestab_work w8 = w3*w7;
+    const forcestab_work w9 = m1 + w8;
+    const forcestab_work w10 = FORCESTAB_WORK_SQRT(w9);
+    const forcestab_work w11 = (FORCESTAB_WORK_R(1.0)/w10);
+    const forcestab_work w12 = w11*w6;
+    const forcestab_work w13 = M2/w9;
+    const forcestab_work w14 = Mp*w0;
+    const forcestab_work w15 = phi_n*w7;
+    const forcestab_work w16 = k*m1;
+    const forcestab_work w17 = phi_n*w2;
+    const forcestab_work w18 = b/(k*w15 + w16*w17);
+    const forcestab_work w19 = w10*w5;
+    const forcestab_work w20 = m1*w19;
+    const forcestab_work w21 = M2*b/(w19*w8 + w20);
+    const forcestab_work w22 = M2/(w15*w19 + w17*w20);
+    const forcestab_work w23 = (Mn*Mn);
+    const forcestab_work w24 = (j*j*j*j);
+    const forcestab_work w25 = (phi_n*phi_n);
+    const forcestab_work w26 = (r*r*r*r);
+    const forcestab_work w27 = w25*w26;
+    const forcestab_work w28 = w2*w25*w7;
+    const forcestab_work w29 = w24/(k*w28 + w16*w27);
+    const forcestab_work w30 = (Mp*Mp);
+    const forcestab_work w31 = Mn*Mp;
+    const forcestab_work w32 = 2*w31;
+    const forcestab_work w33 = 2*w13;
+    const forcestab_work w34 = (M2*M2);
+    const forcestab_work w35 = (m1*m1);
+    const forcestab_work w36 = (FORCESTAB_WORK_R(1.0)/w26);
+    const forcestab_work w37 = (JG*JG)*w24;
+    const forcestab_work w38 = w36*w37;
+    const forcestab_work w39 = 2*w8;
+    const forcestab_work w40 = w34/(m1*w39 + w35 + w38);
+    const forcestab_work w41 = w25*w37;
+    const forcestab_work w42 = k*w35;
+    const forcestab_work w43 = 2*w28;
+    const forcestab_work w44 = (FORCESTAB_WORK_R(1.0)/(k*w41 + w16*w43 + w27*w42));
+    const forcestab_work w45 = w23*w24;
+    const forcestab_work w46 = 2*M2;
+    const forcestab_work w47 = w44*w46;
+    const forcestab_work w48 = w24*w30;
+    const forcestab_work w49 = (b*b);
+    const forcestab_work w50 = (k*k);
+    const forcestab_work w51 = w49/(m1*w43*w50 + w27*w35*w50 + w41*w50);
+    const forcestab_work w52 = w24*w32;
+    const forcestab_work w53 = k*(m1*m1*m1);
+    const forcestab_work w54 = (JG*JG*JG)*(j*j*j*j*j*j)*k;
+    const forcestab_work w55 = 3*w42;
+    const forcestab_work w56 = 3*w16;
+    const forcestab_work w57 = w34*w49/(w38*w56 + w53 + w55*w8 + w54/(r*r*r*r*r*r));
+    const forcestab_work w58 = 2*b*w34/(phi_n*w3*w37*w56 + phi_n*w36*w54 + w15*w55 + w17*w53);
+    const forcestab_work w59 = w34/(w25*w3*w54 + w27*w53 + w28*w55 + w41*w56);
+    const forcestab_work d_[4] = {Mp*w0*w11*w3*w4*w6 - w1*w12*w3*w4, -w1*w18 + w13 + w14*w18 + 1,
+            b*w12 - w1*w22 + w14*w22 + w21, w13};
+    const forcestab_work n_[3] = {0, w13, w21};
+    const forcestab_work p_[4] = {w23*w29 + w29*w30 - w29*w32,
+            4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1,
+            -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + w46*w49/(k*w38 + w16*w39 + w42) + w48*w59 + w49/(k*w8 + w16)
+            - w52*w59 + w57, w40};
+    const forcestab_work q_[3] = {0, w40, w57};
+    const forcestab_work at_ = Mn*j*kF/(Un*r);
+    forcestab_work found_[4];
 
-        const int valid_ = state->valid;
-        state->valid = 0;
-        if (valid_ != 1) return FORCESTAB_ETRACK;
-        forcestab_work c_[4], r_[4];
-        for (int i = 0; i < 4; ++i) c_[i] = d_[i] + at_ * (i < 3 ? n_[i] : FORCESTAB_WORK_R(0.0));
-        if (forcestab_drill_crossing_routh_count(c_, 4) != 0) return FORCESTAB_EUNSTABLE;
-        for (int i = 0; i < 4; ++i) r_[i] = p_[i] - at_ * at_ * (i < 3 ? q_[i] : FORCESTAB_WORK_R(0.0));
-        const int degree_ = forcestab_drill_crossing_degree(r_, 4);
-        forcestab_work x_ = state->omega * state->omega, last_ = FORCESTAB_WORK_INF, wt_[2];
-        int contracts_ = degree_ >= 1;
-        for (int it = 0; it < FORCESTAB_TRACK_STEPS; ++it) {
-            const forcestab_work slope_ = degree_ >= 1 ? forcestab_drill_crossing_derivative(r_, degree_, 1, x_)
-                    : FORCESTAB_WORK_R(0.0);
-            const forcestab_work step_ = FORCESTAB_WORK_IS_ZERO(slope_) ? FORCESTAB_WORK_INF
-                    : -(degree_ >= 0 ? forcestab_drill_crossing_derivative(r_, degree_, 0, x_) : FORCESTAB_WORK_R(0.0))
-                    / slope_;
-            if (!(FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_CONTRACTION * last_
-                    || FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_FLOOR * x_)) contracts_ = 0;
-            last_ = FORCESTAB_WORK_FABS(step_);
-            if (contracts_) x_ += step_;
-        }
-        if (!contracts_ || !(x_ > FORCESTAB_WORK_R(0.0)) || !(last_
-                <= FORCESTAB_TRACK_TOLERANCE * x_)) return FORCESTAB_ETRACK;
-        forcestab_drill_crossing_crossing_frequency(d_, 4, n_, 3, at_, x_, wt_);
-        const forcestab_work w_ = wt_[0], edge_ = wt_[1];
-        if (!(FORCESTAB_WORK_FABS(w_ - state->omega) <= FORCESTAB_TRACK_BRACKET * state->omega)
-                || !(edge_ > FORCESTAB_WORK_R(0.0) && edge_ < FORCESTAB_WORK_INF)) return FORCESTAB_ETRACK;
-        if (!(FORCESTAB_WORK_FABS(edge_ - state->edge) <= FORCESTAB_TRACK_BRACKET * state->edge)
-                || !(FORCESTAB_WORK_FABS(edge_ - state->edge0) <= FORCESTAB_TRACK_DRIFT * state->edge0)
-                || !(FORCESTAB_WORK_FABS(w_ - state->omega0) <= FORCESTAB_TRACK_DRIFT
-                * state->omega0)) return FORCESTAB_ETRACK;
-        state->edge = edge_;
-        state->omega = w_;
-        state->valid = 1;
-        found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
-        found_[0] = edge_;
-        found_[1] = w_;
+    const int valid_ = state->valid;
+    state->valid = 0;
+    if (valid_ != 1) return FORCESTAB_ETRACK;
+    forcestab_work c_[4], r_[4];
+    for (int i = 0; i < 4; ++i) c_[i] = d_[i] + at_ * (i < 3 ? n_[i] : FORCESTAB_WORK_R(0.0));
+    if (forcestab_drill_crossing_routh_count(c_, 4) != 0) return FORCESTAB_EUNSTABLE;
+    for (int i = 0; i < 4; ++i) r_[i] = p_[i] - at_ * at_ * (i < 3 ? q_[i] : FORCESTAB_WORK_R(0.0));
+    const int degree_ = forcestab_drill_crossing_degree(r_, 4);
+    forcestab_work x_ = state->omega * state->omega, last_ = FORCESTAB_WORK_INF, wt_[2];
+    int contracts_ = degree_ >= 1;
+    for (int it = 0; it < FORCESTAB_TRACK_STEPS; ++it) {
+        const forcestab_work slope_ = degree_ >= 1 ? forcestab_drill_crossing_derivative(r_, degree_, 1, x_)
+                : FORCESTAB_WORK_R(0.0);
+        const forcestab_work step_ = FORCESTAB_WORK_IS_ZERO(slope_) ? FORCESTAB_WORK_INF
+                : -(degree_ >= 0 ? forcestab_drill_crossing_derivative(r_, degree_, 0, x_) : FORCESTAB_WORK_R(0.0))
+                / slope_;
+        if (!(FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_CONTRACTION * last_
+                || FORCESTAB_WORK_FABS(step_) <= FORCESTAB_TRACK_FLOOR * x_)) contracts_ = 0;
+        last_ = FORCESTAB_WORK_FABS(step_);
+        if (contracts_) x_ += step_;
+    }
+    if (!contracts_ || !(x_ > FORCESTAB_WORK_R(0.0)) || !(last_
+            <= FORCESTAB_TRACK_TOLERANCE * x_)) return FORCESTAB_ETRACK;
+    forcestab_drill_crossing_crossing_frequency(d_, 4, n_, 3, at_, x_, wt_);
+    const forcestab_work w_ = wt_[0], edge_ = wt_[1];
+    if (!(FORCESTAB_WORK_FABS(w_ - state->omega) <= FORCESTAB_TRACK_BRACKET * state->omega)
+            || !(edge_ > FORCESTAB_WORK_R(0.0) && edge_ < FORCESTAB_WORK_INF)) return FORCESTAB_ETRACK;
+    if (!(FORCESTAB_WORK_FABS(edge_ - state->edge) <= FORCESTAB_TRACK_BRACKET * state->edge)
+            || !(FORCESTAB_WORK_FABS(edge_ - state->edge0) <= FORCESTAB_TRACK_DRIFT * state->edge0)
+            || !(FORCESTAB_WORK_FABS(w_ - state->omega0) <= FORCESTAB_TRACK_DRIFT
+            * state->omega0)) return FORCESTAB_ETRACK;
+    state->edge = edge_;
+    state->omega = w_;
+    state->valid = 1;
+    found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
+    found_[0] = edge_;
+    found_[1] = w_;
 {
-            const forcestab_work tau_margin_ = found_[0];
-            const forcestab_work omega_margin_ = found_[1];
-            const forcestab_work w60 = FORCESTAB_WORK_SQRT(k);
-            const forcestab_work w61 = FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
-            *T_margin = tau_margin_*w61/(r*w60);
-            *omega_margin = omega_margin_*r*w60/w61;
-        }
+        const forcestab_work tau_margin_ = found_[0];
+        const forcestab_work omega_margin_ = found_[1];
+        const forcestab_work w60 = FORCESTAB_WORK_SQRT(k);
+        const forcestab_work w61 = FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
+        *T_margin = tau_margin_*w61/(r*w60);
+        *omega_margin = omega_margin_*r*w60/w61;
     }
     return FORCESTAB_OK;
 }

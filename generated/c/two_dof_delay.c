@@ -943,7 +943,7 @@ static int forcestab_two_dof_delay_stable_P_exact_work(forcestab_work tau, force
             found_[3] = FORCESTAB_WORK_R(0.0);
     if (forcestab_two_dof_delay_crossing_nearest_factor(d_, 5, (const forcestab_work *)0, 0, n_, 3, 0, p_, 5,
             (const forcestab_work *)0, 0, q_, 3, at_, 1, 3, found_) != 0) return FORCESTAB_EUNDECIDED;
-    {
+{
         const forcestab_work g_minus_ = found_[0];
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work w16 = FORCESTAB_WORK_SQRT(2);
@@ -994,8 +994,9 @@ int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m,
     forcestab_work result_[2];
     status = forcestab_two_dof_delay_stable_P_exact_work((forcestab_work)tau, (forcestab_work)m, (forcestab_work)M,
             (forcestab_work)k, (forcestab_work)ks, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) status =
-            FORCESTAB_EUNDECIDED;
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
+        status = FORCESTAB_EUNDECIDED;
+    }
     if (status != FORCESTAB_OK) {
         *P_lo = FORCESTAB_NAN;
         *P_hi = FORCESTAB_NAN;
@@ -1026,67 +1027,65 @@ static int forcestab_two_dof_delay_stable_P_exact_prepare_work(forcestab_work ta
         forcestab_work k, forcestab_work ks, forcestab_two_dof_delay_stable_P_exact_state *state, forcestab_work *P_lo,
         forcestab_work *P_hi)
 {
-{
-        const forcestab_work w0 = k*ks;
-        const forcestab_work w1 = M*k;
-        const forcestab_work w2 = M*ks;
-        const forcestab_work w3 = ks*m;
-        const forcestab_work w4 = M*m;
-        const forcestab_work w5 = (k*k);
-        const forcestab_work w6 = (ks*ks);
-        const forcestab_work w7 = w5*w6;
-        const forcestab_work w8 = 2*w6;
-        const forcestab_work w9 = 2*w2;
-        const forcestab_work w10 = k*m;
-        const forcestab_work w11 = w10*w8;
-        const forcestab_work w12 = (M*M);
-        const forcestab_work w13 = (m*m);
-        const forcestab_work w14 = w13*w6;
-        const forcestab_work w15 = 2*w12;
-        const forcestab_work d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
-        const forcestab_work n_[3] = {w0, 0, w3};
-        const forcestab_work p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8,
-                -w10*w15 - w13*w9 - w15*w3, w12*w13};
-        const forcestab_work q_[3] = {w7, -w11, w14};
-        const forcestab_work at_ = tau;
-        forcestab_work found_[4];
+    const forcestab_work w0 = k*ks;
+    const forcestab_work w1 = M*k;
+    const forcestab_work w2 = M*ks;
+    const forcestab_work w3 = ks*m;
+    const forcestab_work w4 = M*m;
+    const forcestab_work w5 = (k*k);
+    const forcestab_work w6 = (ks*ks);
+    const forcestab_work w7 = w5*w6;
+    const forcestab_work w8 = 2*w6;
+    const forcestab_work w9 = 2*w2;
+    const forcestab_work w10 = k*m;
+    const forcestab_work w11 = w10*w8;
+    const forcestab_work w12 = (M*M);
+    const forcestab_work w13 = (m*m);
+    const forcestab_work w14 = w13*w6;
+    const forcestab_work w15 = 2*w12;
+    const forcestab_work d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
+    const forcestab_work n_[3] = {w0, 0, w3};
+    const forcestab_work p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8,
+            -w10*w15 - w13*w9 - w15*w3, w12*w13};
+    const forcestab_work q_[3] = {w7, -w11, w14};
+    const forcestab_work at_ = tau;
+    forcestab_work found_[4];
 
-        state->valid = 0;
-        found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
-                found_[3] = FORCESTAB_WORK_R(0.0);
-        if (forcestab_two_dof_delay_crossing_nearest_factor(d_, 5, (const forcestab_work *)0, 0, n_, 3, 0, p_, 5,
-                (const forcestab_work *)0, 0, q_, 3, at_, 1, 3, found_) != 0) return FORCESTAB_EUNDECIDED;
-        if (-found_[0] > FORCESTAB_WORK_R(0.0) && -found_[0] < FORCESTAB_WORK_INF && found_[2] > FORCESTAB_WORK_R(0.0)
-                && found_[2] < FORCESTAB_WORK_INF && at_ > FORCESTAB_WORK_R(0.0)) {
-            for (int side_ = 0; side_ < 2; ++side_) {
-                state->edge[side_] = state->edge0[side_] = FORCESTAB_WORK_FABS(found_[2 * side_]);
-                state->branch[side_] = FORCESTAB_WORK_FLOOR(found_[2 * side_ + 1] * at_
-                        / forcestab_two_dof_delay_crossing_PI + FORCESTAB_WORK_R(0.5));
-            }
-            state->valid = 1;
+    state->valid = 0;
+    found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
+            found_[3] = FORCESTAB_WORK_R(0.0);
+    if (forcestab_two_dof_delay_crossing_nearest_factor(d_, 5, (const forcestab_work *)0, 0, n_, 3, 0, p_, 5,
+            (const forcestab_work *)0, 0, q_, 3, at_, 1, 3, found_) != 0) return FORCESTAB_EUNDECIDED;
+    if (-found_[0] > FORCESTAB_WORK_R(0.0) && -found_[0] < FORCESTAB_WORK_INF && found_[2] > FORCESTAB_WORK_R(0.0)
+            && found_[2] < FORCESTAB_WORK_INF && at_ > FORCESTAB_WORK_R(0.0)) {
+        for (int side_ = 0; side_ < 2; ++side_) {
+            state->edge[side_] = state->edge0[side_] = FORCESTAB_WORK_FABS(found_[2 * side_]);
+            state->branch[side_] = FORCESTAB_WORK_FLOOR(found_[2 * side_ + 1] * at_
+                    / forcestab_two_dof_delay_crossing_PI + FORCESTAB_WORK_R(0.5));
         }
+        state->valid = 1;
+    }
 {
-            const forcestab_work g_minus_ = found_[0];
-            const forcestab_work g_plus_ = found_[2];
-            const forcestab_work w16 = FORCESTAB_WORK_SQRT(2);
-            const forcestab_work w17 = M*k;
-            const forcestab_work w18 = ks*m;
-            const forcestab_work w19 = 2*w17;
-            const forcestab_work w20 = (M*M);
-            const forcestab_work w21 = (ks*ks);
-            const forcestab_work w22 = M*ks + w17 + w18 + FORCESTAB_WORK_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20
-                    + (m*m)*w21 - w18*w19 + w20*w21);
-            const forcestab_work w23 = m/M;
-            const forcestab_work w24 = tau*w16;
-            const forcestab_work w25 = FORCESTAB_WORK_SQRT(w22)/(FORCESTAB_WORK_SQRT(M)*FORCESTAB_WORK_SQRT(m));
-            const forcestab_work w26 = w16*w25*FORCESTAB_WORK_SIN((FORCESTAB_WORK_R(0.5))*w24*w25)
-                    /(w23*((1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))) + 1);
-            const forcestab_work w27 = (FORCESTAB_WORK_R(1.0)/w22);
-            const forcestab_work w28 = FORCESTAB_WORK_SQRT(k)*FORCESTAB_WORK_SQRT(ks)*FORCESTAB_WORK_SQRT(w27);
-            const forcestab_work w29 = w16*w28*FORCESTAB_WORK_SIN(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
-            *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (FORCESTAB_WORK_R(1.0)));
-            *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (FORCESTAB_WORK_R(1.0)));
-        }
+        const forcestab_work g_minus_ = found_[0];
+        const forcestab_work g_plus_ = found_[2];
+        const forcestab_work w16 = FORCESTAB_WORK_SQRT(2);
+        const forcestab_work w17 = M*k;
+        const forcestab_work w18 = ks*m;
+        const forcestab_work w19 = 2*w17;
+        const forcestab_work w20 = (M*M);
+        const forcestab_work w21 = (ks*ks);
+        const forcestab_work w22 = M*ks + w17 + w18 + FORCESTAB_WORK_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20 + (m*m)*w21
+                - w18*w19 + w20*w21);
+        const forcestab_work w23 = m/M;
+        const forcestab_work w24 = tau*w16;
+        const forcestab_work w25 = FORCESTAB_WORK_SQRT(w22)/(FORCESTAB_WORK_SQRT(M)*FORCESTAB_WORK_SQRT(m));
+        const forcestab_work w26 = w16*w25*FORCESTAB_WORK_SIN((FORCESTAB_WORK_R(0.5))*w24*w25)
+                /(w23*((1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))) + 1);
+        const forcestab_work w27 = (FORCESTAB_WORK_R(1.0)/w22);
+        const forcestab_work w28 = FORCESTAB_WORK_SQRT(k)*FORCESTAB_WORK_SQRT(ks)*FORCESTAB_WORK_SQRT(w27);
+        const forcestab_work w29 = w16*w28*FORCESTAB_WORK_SIN(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
+        *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (FORCESTAB_WORK_R(1.0)));
+        *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (FORCESTAB_WORK_R(1.0)));
     }
     return FORCESTAB_OK;
 }
@@ -1135,89 +1134,84 @@ static int forcestab_two_dof_delay_stable_P_exact_track_work(forcestab_work tau,
         forcestab_work k, forcestab_work ks, forcestab_two_dof_delay_stable_P_exact_state *state, forcestab_work *P_lo,
         forcestab_work *P_hi)
 {
-{
-        const forcestab_work w0 = k*ks;
-        const forcestab_work w1 = M*k;
-        const forcestab_work w2 = M*ks;
-        const forcestab_work w3 = ks*m;
-        const forcestab_work w4 = M*m;
-        const forcestab_work w5 = (k*k);
-        const forcestab_work w6 = (ks*ks);
-        const forcestab_work w7 = w5*w6;
-        const forcestab_work w8 = 2*w6;
-        const forcestab_work w9 = 2*w2;
-        const forcestab_work w10 = k*m;
-        const forcestab_work w11 = w10*w8;
-        const forcestab_work w12 = (M*M);
-        const forcestab_work w13 = (m*m);
-        const forcestab_work w14 = w13*w6;
-        const forcestab_work w15 = 2*w12;
-        const forcestab_work d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
-        const forcestab_work n_[3] = {w0, 0, w3};
-        const forcestab_work p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8,
-                -w10*w15 - w13*w9 - w15*w3, w12*w13};
-        const forcestab_work q_[3] = {w7, -w11, w14};
-        const forcestab_work at_ = tau;
-        forcestab_work found_[4];
-        (void)p_;  /* the full search's, not the track's */
-        (void)q_;  /* the full search's, not the track's */
+    const forcestab_work w0 = k*ks;
+    const forcestab_work w1 = M*k;
+    const forcestab_work w2 = M*ks;
+    const forcestab_work w3 = ks*m;
+    const forcestab_work w4 = M*m;
+    const forcestab_work w5 = (k*k);
+    const forcestab_work w6 = (ks*ks);
+    const forcestab_work w7 = w5*w6;
+    const forcestab_work w8 = 2*w6;
+    const forcestab_work w9 = 2*w2;
+    const forcestab_work w10 = k*m;
+    const forcestab_work w11 = w10*w8;
+    const forcestab_work w12 = (M*M);
+    const forcestab_work w13 = (m*m);
+    const forcestab_work w14 = w13*w6;
+    const forcestab_work w15 = 2*w12;
+    const forcestab_work d_[5] = {w0, 0, w1 + w2 + w3, 0, w4};
+    const forcestab_work n_[3] = {w0, 0, w3};
+    const forcestab_work p_[5] = {w7, -w1*w8 - w11 - w5*w9, w0*w15 + 4*w0*w4 + w12*w5 + w12*w6 + w14 + w4*w8,
+            -w10*w15 - w13*w9 - w15*w3, w12*w13};
+    const forcestab_work q_[3] = {w7, -w11, w14};
+    const forcestab_work at_ = tau;
+    forcestab_work found_[4];
+    (void)p_;  /* the full search's, not the track's */
+    (void)q_;  /* the full search's, not the track's */
 
-        const int valid_ = state->valid;
-        state->valid = 0;
-        if (valid_ != 1 || !(at_ > FORCESTAB_WORK_R(0.0))) return FORCESTAB_ETRACK;
-        int kept_ = 1;
-        forcestab_work edge_[2];
-        const forcestab_work zero_ = forcestab_two_dof_delay_stable_P_exact_branch_gain(d_, 5, n_, 3, at_,
-                FORCESTAB_WORK_R(0.0));
-        for (int side_ = 0; side_ < 2; ++side_) {
-            const forcestab_work k_ = state->branch[side_], sign_ =
-                    side_ ? FORCESTAB_WORK_R(1.0) : -FORCESTAB_WORK_R(1.0);
-            const forcestab_work g_ = sign_ * forcestab_two_dof_delay_stable_P_exact_branch_gain(d_, 5, n_, 3, at_, k_);
-            if (!(g_ > FORCESTAB_WORK_R(0.0) && g_ < FORCESTAB_WORK_INF)) kept_ = 0;
-            if (k_ > FORCESTAB_WORK_R(0.5) && sign_ * zero_ > FORCESTAB_WORK_R(0.0) && sign_ * zero_ < g_) kept_ = 0;
-            for (int j_ = -2; j_ <= 2; ++j_) {
-                const forcestab_work other_ = k_ + (forcestab_work)j_;
-                if (j_ == 0 || other_ < FORCESTAB_WORK_R(0.5)) continue;
-                const forcestab_work h_ = sign_ * forcestab_two_dof_delay_stable_P_exact_branch_gain(d_, 5, n_, 3, at_,
-                        other_);
-                if (h_ > FORCESTAB_WORK_R(0.0) && h_ < g_) kept_ = 0;
-            }
-            if (!(FORCESTAB_WORK_FABS(g_ - state->edge[side_]) <= FORCESTAB_TRACK_BRACKET * state->edge[side_])) kept_ =
-                    0;
-            if (!(FORCESTAB_WORK_FABS(g_ - state->edge0[side_]) <= FORCESTAB_TRACK_DRIFT * state->edge0[side_])) kept_ =
-                    0;
-            edge_[side_] = g_;
+    const int valid_ = state->valid;
+    state->valid = 0;
+    if (valid_ != 1 || !(at_ > FORCESTAB_WORK_R(0.0))) return FORCESTAB_ETRACK;
+    int kept_ = 1;
+    forcestab_work edge_[2];
+    const forcestab_work zero_ = forcestab_two_dof_delay_stable_P_exact_branch_gain(d_, 5, n_, 3, at_,
+            FORCESTAB_WORK_R(0.0));
+    for (int side_ = 0; side_ < 2; ++side_) {
+        const forcestab_work k_ = state->branch[side_], sign_ = side_ ? FORCESTAB_WORK_R(1.0) : -FORCESTAB_WORK_R(1.0);
+        const forcestab_work g_ = sign_ * forcestab_two_dof_delay_stable_P_exact_branch_gain(d_, 5, n_, 3, at_, k_);
+        if (!(g_ > FORCESTAB_WORK_R(0.0) && g_ < FORCESTAB_WORK_INF)) kept_ = 0;
+        if (k_ > FORCESTAB_WORK_R(0.5) && sign_ * zero_ > FORCESTAB_WORK_R(0.0) && sign_ * zero_ < g_) kept_ = 0;
+        for (int j_ = -2; j_ <= 2; ++j_) {
+            const forcestab_work other_ = k_ + (forcestab_work)j_;
+            if (j_ == 0 || other_ < FORCESTAB_WORK_R(0.5)) continue;
+            const forcestab_work h_ = sign_ * forcestab_two_dof_delay_stable_P_exact_branch_gain(d_, 5, n_, 3, at_,
+                    other_);
+            if (h_ > FORCESTAB_WORK_R(0.0) && h_ < g_) kept_ = 0;
         }
-        if (!kept_) return FORCESTAB_ETRACK;
-        state->edge[0] = edge_[0];
-        state->edge[1] = edge_[1];
-        state->valid = 1;
-        found_[0] = -edge_[0];
-        found_[1] = state->branch[0] * forcestab_two_dof_delay_crossing_PI / at_;
-        found_[2] = edge_[1];
-        found_[3] = state->branch[1] * forcestab_two_dof_delay_crossing_PI / at_;
+        if (!(FORCESTAB_WORK_FABS(g_ - state->edge[side_]) <= FORCESTAB_TRACK_BRACKET * state->edge[side_])) kept_ = 0;
+        if (!(FORCESTAB_WORK_FABS(g_ - state->edge0[side_]) <= FORCESTAB_TRACK_DRIFT * state->edge0[side_])) kept_ = 0;
+        edge_[side_] = g_;
+    }
+    if (!kept_) return FORCESTAB_ETRACK;
+    state->edge[0] = edge_[0];
+    state->edge[1] = edge_[1];
+    state->valid = 1;
+    found_[0] = -edge_[0];
+    found_[1] = state->branch[0] * forcestab_two_dof_delay_crossing_PI / at_;
+    found_[2] = edge_[1];
+    found_[3] = state->branch[1] * forcestab_two_dof_delay_crossing_PI / at_;
 {
-            const forcestab_work g_minus_ = found_[0];
-            const forcestab_work g_plus_ = found_[2];
-            const forcestab_work w16 = FORCESTAB_WORK_SQRT(2);
-            const forcestab_work w17 = M*k;
-            const forcestab_work w18 = ks*m;
-            const forcestab_work w19 = 2*w17;
-            const forcestab_work w20 = (M*M);
-            const forcestab_work w21 = (ks*ks);
-            const forcestab_work w22 = M*ks + w17 + w18 + FORCESTAB_WORK_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20
-                    + (m*m)*w21 - w18*w19 + w20*w21);
-            const forcestab_work w23 = m/M;
-            const forcestab_work w24 = tau*w16;
-            const forcestab_work w25 = FORCESTAB_WORK_SQRT(w22)/(FORCESTAB_WORK_SQRT(M)*FORCESTAB_WORK_SQRT(m));
-            const forcestab_work w26 = w16*w25*FORCESTAB_WORK_SIN((FORCESTAB_WORK_R(0.5))*w24*w25)
-                    /(w23*((1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))) + 1);
-            const forcestab_work w27 = (FORCESTAB_WORK_R(1.0)/w22);
-            const forcestab_work w28 = FORCESTAB_WORK_SQRT(k)*FORCESTAB_WORK_SQRT(ks)*FORCESTAB_WORK_SQRT(w27);
-            const forcestab_work w29 = w16*w28*FORCESTAB_WORK_SIN(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
-            *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (FORCESTAB_WORK_R(1.0)));
-            *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (FORCESTAB_WORK_R(1.0)));
-        }
+        const forcestab_work g_minus_ = found_[0];
+        const forcestab_work g_plus_ = found_[2];
+        const forcestab_work w16 = FORCESTAB_WORK_SQRT(2);
+        const forcestab_work w17 = M*k;
+        const forcestab_work w18 = ks*m;
+        const forcestab_work w19 = 2*w17;
+        const forcestab_work w20 = (M*M);
+        const forcestab_work w21 = (ks*ks);
+        const forcestab_work w22 = M*ks + w17 + w18 + FORCESTAB_WORK_SQRT(2*M*m*w21 + (k*k)*w20 + 2*k*ks*w20 + (m*m)*w21
+                - w18*w19 + w20*w21);
+        const forcestab_work w23 = m/M;
+        const forcestab_work w24 = tau*w16;
+        const forcestab_work w25 = FORCESTAB_WORK_SQRT(w22)/(FORCESTAB_WORK_SQRT(M)*FORCESTAB_WORK_SQRT(m));
+        const forcestab_work w26 = w16*w25*FORCESTAB_WORK_SIN((FORCESTAB_WORK_R(0.5))*w24*w25)
+                /(w23*((1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))*(1 - FORCESTAB_WORK_R(0.5)*w22/(ks*m))) + 1);
+        const forcestab_work w27 = (FORCESTAB_WORK_R(1.0)/w22);
+        const forcestab_work w28 = FORCESTAB_WORK_SQRT(k)*FORCESTAB_WORK_SQRT(ks)*FORCESTAB_WORK_SQRT(w27);
+        const forcestab_work w29 = w16*w28*FORCESTAB_WORK_SIN(w24*w28)/(w23*((-w19*w27 + 1)*(-w19*w27 + 1)) + 1);
+        *P_lo = (((w26 > 0) && (w29 > 0)) ? (g_minus_ + 1) : (FORCESTAB_WORK_R(1.0)));
+        *P_hi = (((w26 < 0) && (w29 < 0)) ? (g_plus_ + 1) : (FORCESTAB_WORK_R(1.0)));
     }
     return FORCESTAB_OK;
 }
