@@ -440,3 +440,65 @@ def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None =
     """
     from . import tune as tuning
     return tuning.tune(model, gain, lo, hi, method=method, points=points, **params)
+
+
+def tune_pair(model: str, first: tuple, second: tuple, /, *, method: str | None = None, points: int = 21,
+              **params):
+    """The two gains ``first`` = (name, lo, hi) and ``second`` that make the loop decay
+    fastest (smallest abscissa or spectral radius; per sample when one is the map's
+    period), by a ``points`` × ``points`` grid of exact verdicts (every integer of an
+    integer parameter) and a compass search from its best point
+    (:func:`derive.tune_goals.tune_pair`).
+
+    Returns
+    -------
+    derive.tune_goals.Goal
+        ``gains``, ``measure``, ``accuracy``; ``to_dict()`` keys the gains by name.
+
+    Examples
+    --------
+    >>> from derive import api
+    >>> found = api.tune_pair("act_and_wait", ("P", -1, 1), ("K", 1, 4), alpha=0.05, zeta=0.02, R=1, points=9)
+    >>> found.gains["K"], found.measure < 0.95
+    (1.0, True)
+    """
+    from . import tune_goals
+    return tune_goals.tune_pair(model, first, second, method=method, points=points, **params)
+
+
+def largest_gain(model: str, gain: str, lo: float, hi: float, /, *, margin: float, delay: str | None = None,
+                 method: str | None = None, points: int = 41, **params):
+    """The largest ``gain`` in [lo, hi] that keeps the loop stable for every delay in
+    [0, ``margin``] (its exact delay margin at least ``margin``): a grid of ``points``
+    delay margins, then bisection to 1e-7 of the range (:func:`derive.tune_goals.largest_gain`).
+
+    Examples
+    --------
+    >>> from derive import api
+    >>> found = api.largest_gain("drill", "f", 0.05, 3.0, margin=0.3, alpha=0.5, beta=0.0, mu=0.3, points=11)
+    >>> round(found.gains["f"], 4)
+    0.5369
+    """
+    from . import tune_goals
+    return tune_goals.largest_gain(model, gain, lo, hi, margin=margin, delay=delay, method=method, points=points,
+                                   **params)
+
+
+def tune_robust(model: str, gain: str, lo: float, hi: float, /, *, tolerances: dict, method: str | None = None,
+                points: int = 101, samples: int = 0, **params):
+    """The gain in [lo, hi] with the best worst case over the box ``tolerances``
+    {name: (lo, hi)}: the largest abscissa or spectral radius over its corners, centre
+    and ``samples`` Halton points, minimized by grid and golden-section search; the
+    verdicts of every box point at the tuned gain tallied
+    (:func:`derive.tune_goals.tune_robust`).
+
+    Examples
+    --------
+    >>> from derive import api
+    >>> found = api.tune_robust("two_dof_sampled", "P", 0.0, 1.4, tolerances={"tau": (0.008, 0.012)}, points=41)
+    >>> found.details["verdicts_at_best"]["stable"], found.details["box_points"]
+    (3, 3)
+    """
+    from . import tune_goals
+    return tune_goals.tune_robust(model, gain, lo, hi, tolerances=tolerances, method=method, points=points,
+                                  samples=samples, **params)

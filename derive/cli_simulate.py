@@ -13,7 +13,10 @@ EXAMPLES = {
                  "forcestab simulate drill --method eig alpha=0.5 beta=0 mu=0.3 f=2 tau=0.1 --offset \"x1'=0.1\"",
                  "forcestab simulate two_dof_sampled P=0.5 tau=0.01 --duration 400 --json"],
     "tune": ["forcestab tune drill f --range 0:2.5 alpha=0.5 beta=0 mu=0.3 tau=0.1",
-             "forcestab tune two_dof_sampled P --range 0:1.5 tau=0.01 --json"],
+             "forcestab tune two_dof_sampled P --range 0:1.5 tau=0.01 --json",
+             "forcestab tune act_and_wait P --range=-1:1 --second K=1:6 alpha=0.05 zeta=0.02 R=1",
+             "forcestab tune drill f --range 0.05:3 --delay-margin 0.3 alpha=0.5 beta=0 mu=0.3",
+             "forcestab tune two_dof_sampled P --range 0:1.4 --tolerance tau=0.008:0.012"],
 }
 COMMANDS = tuple(EXAMPLES)
 
@@ -29,6 +32,23 @@ def _offsets(pairs: list[str]) -> dict[str, float]:
         except ValueError:
             raise ValueError(f"--offset {name}: {value!r} is not a number") from None
     return found
+
+
+def _span(text: str, what: str) -> tuple[float, float]:
+    lo, sep, hi = text.partition(":")
+    if not sep:
+        raise ValueError(f"{what} must be LO:HI, got {text!r}")
+    try:
+        return float(lo), float(hi)
+    except ValueError:
+        raise ValueError(f"{what} must be two numbers LO:HI, got {text!r}") from None
+
+
+def _named_span(text: str, what: str) -> tuple[str, float, float]:
+    name, sep, span = text.partition("=")
+    if not sep or not name:
+        raise ValueError(f"{what} must be NAME=LO:HI, got {text!r}")
+    return (name, *_span(span, f"{what} {name}"))
 
 
 def _positive(text: str) -> float:
@@ -70,7 +90,20 @@ def register(sub, command, model_options, method_option, count, params_help) -> 
     tn.add_argument("gain", help="the tuned parameter (dimensionless or physical)")
     tn.add_argument("params", nargs="*", metavar="NAME=VALUE", help=params_help)
     tn.add_argument("--range", required=True, metavar="LO:HI", help="the range of the gain")
-    tn.add_argument("--points", type=count(3, 100_000), default=201, help="grid gains (default 201)")
+    tn.add_argument("--points", type=count(3, 100_000), default=None,
+                    help="grid gains per gain (default 201; 21 with --second, 41 with --delay-margin, 101 with "
+                         "--tolerance)")
+    goal = tn.add_mutually_exclusive_group()
+    goal.add_argument("--second", default=None, metavar="NAME=LO:HI",
+                      help="tune a second gain too (grid and compass search; an integer parameter by every integer)")
+    goal.add_argument("--delay-margin", type=_positive, default=None, metavar="D",
+                      help="instead: the largest gain whose exact delay margin is at least D")
+    goal.add_argument("--tolerance", action="append", default=[], metavar="NAME=LO:HI",
+                      help="instead: the gain with the best worst case over this box (repeatable; corners, centre "
+                           "and --box-samples Halton points)")
+    tn.add_argument("--delay", default=None, metavar="NAME", help="the delay of --delay-margin (default the method's)")
+    tn.add_argument("--box-samples", type=count(0, 10_000), default=0, metavar="N",
+                    help="interior Halton points of the --tolerance box (default 0)")
     method_option(tn)
     tn.add_argument("--json", action="store_true", help="strict JSON")
 
@@ -96,13 +129,19 @@ def run(args, params, show) -> int:
             found.write_csv(args.csv, create_folders=args.mkdir)
         show({**found.to_dict(), **{k: v for k, v in (("png", args.output), ("csv", args.csv)) if v}}, args.json)
     else:
-        lo, sep, hi = args.range.partition(":")
-        if not sep:
-            raise ValueError(f"--range must be LO:HI, got {args.range!r}")
-        try:
-            lo, hi = float(lo), float(hi)
-        except ValueError:
-            raise ValueError(f"--range must be two numbers LO:HI, got {args.range!r}") from None
-        show(api.tune(args.model, args.gain, lo, hi, method=args.method, points=args.points, **params).to_dict(),
-             args.json)
+        lo, hi = _span(args.range, "--range")
+        points = {"points": args.points} if args.points else {}
+        if args.second:
+            found = api.tune_pair(args.model, (args.gain, lo, hi), _named_span(args.second, "--second"),
+                                  method=args.method, **points, **params)
+        elif args.delay_margin:
+            found = api.largest_gain(args.model, args.gain, lo, hi, margin=args.delay_margin, delay=args.delay,
+                                     method=args.method, **points, **params)
+        elif args.tolerance:
+            box = {name: (a, b) for name, a, b in (_named_span(t, "--tolerance") for t in args.tolerance)}
+            found = api.tune_robust(args.model, args.gain, lo, hi, tolerances=box, method=args.method,
+                                    samples=args.box_samples, **points, **params)
+        else:
+            found = api.tune(args.model, args.gain, lo, hi, method=args.method, **points, **params)
+        show(found.to_dict(), args.json)
     return 0

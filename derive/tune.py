@@ -97,17 +97,8 @@ def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None =
         raise Undecided(f"no gain of {lo!r}:{hi!r} could be decided", {})
     i = int(np.nanargmin(values))
     a, b = grid[max(i - 1, 0)], grid[min(i + 1, points - 1)]
-    c, d = b - GOLDEN * (b - a), a + GOLDEN * (b - a)
-    fc, fd = (_measure(model, m.name, gain, x, params) for x in (c, d))
-    while b - a > TOLERANCE * (hi - lo):
-        if not fd < fc:  # NaN on the right keeps the left part
-            b, d, fd = d, c, fc
-            c = b - GOLDEN * (b - a)
-            fc = _measure(model, m.name, gain, c, params)
-        else:
-            a, c, fc = c, d, fd
-            d = a + GOLDEN * (b - a)
-            fd = _measure(model, m.name, gain, d, params)
+    (a, b), (c, fc), (d, fd) = golden_section(lambda x: _measure(model, m.name, gain, x, params), a, b,
+                                              TOLERANCE * (hi - lo))
     candidates = [(values[i], grid[i]), (fc, c), (fd, d)]
     measure, best = min((v, g) for v, g in candidates if math.isfinite(v))
     critical = margin = None
@@ -129,6 +120,24 @@ def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None =
                   (float(a), float(b)), float(grid[1] - grid[0]), critical,
                   critical / best if critical is not None and best > 0 else None, delay, margin,
                   int(np.count_nonzero(~np.isfinite(values))), grid, values)
+
+
+def golden_section(fun, a: float, b: float, stop: float):
+    """Golden-section search for a minimum of ``fun`` in [a, b] until b − a ≤ ``stop``:
+    the final bracket and its two inner points with their values ((a, b), (c, f(c)),
+    (d, f(d))). NaN on the right keeps the left part."""
+    c, d = b - GOLDEN * (b - a), a + GOLDEN * (b - a)
+    fc, fd = fun(c), fun(d)
+    while b - a > stop:
+        if not fd < fc:
+            b, d, fd = d, c, fc
+            c = b - GOLDEN * (b - a)
+            fc = fun(c)
+        else:
+            a, c, fc = c, d, fd
+            d = a + GOLDEN * (b - a)
+            fd = fun(d)
+    return (a, b), (c, fc), (d, fd)
 
 
 def _dimensional_delay(model: str, delay: str, params: dict) -> str | None:
