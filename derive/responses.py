@@ -157,3 +157,33 @@ def fitted_rate(t: np.ndarray, x: np.ndarray) -> float:
     if len(peaks) < 2:
         return math.nan
     return float(np.polyfit(centres, peaks, 1)[0])
+
+
+def hold_response(a, b, d, x0, samples: int, *, period: int = 1, delay: int = 1, inside: int = 16,
+                  history=None) -> tuple[np.ndarray, np.ndarray]:
+    """(t, x): the sampled loop x' = A x + B u(t) with the zero-order hold
+    u(t) = g(j) D x(j − delay) on [j, j + 1) (time in samples; g(j) = 1 for j a multiple
+    of ``period``, else 0: the act-and-wait switching, ``period`` = 1 the continuous
+    controller), from x(0) = ``x0`` and x(j) = ``history`` (default ``x0``) for j < 0,
+    at ``inside`` equal points of every sample: the motion inside a sample is the exact
+    flow with the held input, (x, u)(j + s) = e^{[[A, B], [0, 0]] s} (x(j), u_j)."""
+    if delay < 1 or period < 1 or inside < 1:
+        raise ValueError(f"delay, period and inside must be at least 1, got {delay}, {period}, {inside}")
+    a, b, d = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (a, b, d))
+    b = b.reshape(a.shape[0], -1)
+    n, m = b.shape
+    flow = np.zeros((n + m, n + m))
+    flow[:n, :n], flow[:n, n:] = a, b
+    steps = np.stack([expm(flow * s) for s in np.arange(1, inside + 1) / inside])
+    past = [np.asarray(x0 if history is None else history, dtype=float)] * delay
+    x = np.asarray(x0, dtype=float)
+    out = np.empty((samples * inside + 1, n))
+    out[0] = x
+    for j in range(samples):
+        u = d @ past[-delay] if j % period == 0 else np.zeros(m)
+        inner = steps @ np.concatenate([x, u])
+        out[j * inside + 1:(j + 1) * inside + 1] = inner[:, :n]
+        past.append(x)
+        past = past[-delay:]
+        x = inner[-1, :n]
+    return np.arange(samples * inside + 1) / inside, out
