@@ -1,8 +1,9 @@
 """Study of act-and-wait digital force control for REPORT.md: Fig. 2 (vibration
 frequencies, stability boundaries, force error over alpha) derived, the 200 x 200
-verdict grid, Table I's predicted critical gains and the transition from secondary
-Hopf to flip. Numbers from the derived expressions (:func:`controllers` of the
-model); the physics is in :mod:`derive.models.act_and_wait`."""
+verdict grid, Table I's predicted critical gains, the transition from secondary
+Hopf to flip, and the measured cases of Fig. 6 in time (:mod:`.act_and_wait_experiment`).
+Numbers from the derived expressions (:func:`controllers` of the model); the physics is
+in :mod:`derive.models.act_and_wait`."""
 from __future__ import annotations
 
 import numpy as np
@@ -19,6 +20,7 @@ from ..models.act_and_wait import (
     transition,
 )
 from ..symbolic.declarations import Derivation
+from .act_and_wait_experiment import cases
 from .tables import Figure, Study, Table
 
 # Fig. 2: the (alpha, P) chart, 200 x 200 grid; the finer boundary curves use FINE alpha values.
@@ -49,7 +51,9 @@ def study(derivation: Derivation) -> Study:
         mu, _ = ctrl.critical(name, fine, upper_unstable)
         numeric["base"][name] = classify.base_frequency(mu, kk)
     numeric["frequencies_a"] = {name: numeric["table"][name][0]["frequencies"] for name, _ in CONTROLLERS}
-    return Study(_tables(numeric, alpha_of), _figures(numeric))
+    table, figure = cases(derivation, float(alpha_of["a"]),
+                          {name: numeric["table"][name][0]["P"] for name, _ in CONTROLLERS})
+    return Study((*_tables(numeric, alpha_of), table), (*_figures(numeric), figure))
 
 
 def _tables(numeric, alpha_of) -> tuple[Table, ...]:
