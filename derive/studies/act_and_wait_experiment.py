@@ -25,7 +25,7 @@ DT = 0.01
 SAMPLES = 150
 """1.5 s after the switch, as Fig. 6 shows."""
 INSIDE = 10
-"""Points inside each sample."""
+"""Points inside each sample (every second one drawn, to keep the figure small)."""
 
 
 def _matrices(derivation: Derivation, alpha: float) -> tuple[np.ndarray, np.ndarray]:
@@ -63,7 +63,7 @@ def cases(derivation: Derivation, alpha: float, critical: dict) -> tuple[Table, 
             observed = "unstable" if P >= unstable else "stable" + (" (at the edge)" if P == stable else "")
             rows.append((name.replace("_", "-"), P, observed, "stable" if P < critical[name] else "unstable",
                          float(rate), float(100 * (force.max() - 1.0)), float(100 * (ideal.max() - 1.0))))
-            panels[name].append((P, t * DT, force, ideal))
+            panels[name].append((P, t[::2] * DT, force[::2], ideal[::2]))
     table = Table("fig6_cases", "Fig. 6 and the measured gains of test a in time (dt = 10 ms, zeta = 1.57)",
                   ("controller", "P", "observed", "exact map", "decay rate [1/s]", "overshoot [%]",
                    "overshoot, analogue (11) [%]"), tuple(rows),
