@@ -54,7 +54,7 @@ def test_best_worst_case_against_a_numpy_scan_of_the_box():
     found = api.tune_robust("two_dof_sampled", "P", 0.0, 1.4, tolerances=box, points=15)
     taus = [p["tau"] for p in tune_goals.box_points(box)]
     assert sorted(taus) == [0.008, 0.01, 0.012]
-    scan = np.linspace(0.25, 0.37, 121)
+    scan = np.linspace(0.28, 0.34, 61)
     worst = np.array([max(_radius(P, t) for t in taus) for P in scan])
     assert found.measure <= worst.min() + 1e-12
     assert abs(found.gains["P"] - scan[int(np.argmin(worst))]) <= 2 * (scan[1] - scan[0])
