@@ -1,6 +1,7 @@
 """A sampled own loop (issue 22): the PI force loop of examples/force_pi_sampled.py on a
 digital controller with zero-order hold and a one-step computation delay, generated from
-its model file; its critical gain against an independent reference: the map of one period
+its model file; its critical gain (the bracket and the edge kp_star solved in it) against an
+independent reference: the map of one period
 written out here (state x, x', the sum of past errors, u(j−1)), the hold by mpmath.expm of
 the augmented matrix, the spectral radius at 50 digits, bisection on it. Compared with the
 continuous loop of examples/force_pi.py (how much gain the sampling costs)."""
@@ -122,8 +123,21 @@ def test_the_sampled_critical_gain_brackets_the_50_digit_reference(folders, plan
             got = api.evaluate("force_pi_sampled", "kp_max_sampled", backend=backend, **plant, h=h)
             assert got["kp_max"] <= reference <= got["kp_unstable"], (backend, h, got, reference)
             assert got["kp_unstable"] - got["kp_max"] <= 1e-4 * reference
+            assert got["kp_max"] <= got["kp_star"] <= got["kp_unstable"]
+            assert abs(got["kp_star"] / reference - 1) < 1e-12, (backend, h, got["kp_star"], reference)
         assert api.stability("force_pi_sampled", **plant, h=h, kp=0.95 * reference).stable is True
         assert api.stability("force_pi_sampled", **plant, h=h, kp=1.05 * reference).stable is False
+
+
+@pytest.mark.build
+def test_the_sampled_edge_at_the_longest_period_is_the_50_digit_reference(folders):
+    """The solved edge kp_star at the longest period of the accurate domain, h = 1e-2 (the verdict
+    at the search's lower end kp = 1e-4 is undecided at h = 1e-4 and below for this plant: no bracket)."""
+    plant, h = PLANTS[0], 1e-2
+    reference = reference_critical_gain(**plant, h=h)
+    for backend in ("python", "c"):
+        got = api.evaluate("force_pi_sampled", "kp_max_sampled", backend=backend, **plant, h=h)
+        assert abs(got["kp_star"] / reference - 1) < 1e-11, (backend, got["kp_star"], reference)
 
 
 @pytest.mark.build

@@ -16,7 +16,7 @@ import jinja2
 import sympy as sp
 from sympy.logic.boolalg import Boolean
 
-from .. import __version__, gain_delay
+from .. import __version__, gain_delay, unit_circle
 from ..domains import DOMAINS, domain, number
 from ..statuses import Status
 from ..symbolic.declarations import Crossing, Derivation, Function, GainDelay, Search
@@ -185,12 +185,18 @@ def float_domain_text(function: Function) -> str:
 
 
 def search_outputs(search: Search, test: Function, unit: str) -> list[dict]:
-    """The two outputs of a search (name, description, unit)."""
-    maximum, unstable = search.outputs
-    return [{"name": maximum, "description": f"largest probed {search.gain} that {test.name} decides stable",
-             "unit": unit, "shape": [], "size": 1},
-            {"name": unstable, "description": f"smallest probed {search.gain} above {maximum} that {test.name} decides "
-                                              "unstable", "unit": unit, "shape": [], "size": 1}]
+    """The outputs of a search (name, description, unit): the bracket, and the edge solved in it
+    where the search has one (:attr:`~derive.symbolic.declarations.Search.edge`)."""
+    maximum, unstable = search.outputs[:2]
+    found = [{"name": maximum, "description": f"largest probed {search.gain} that {test.name} decides stable",
+              "unit": unit, "shape": [], "size": 1},
+             {"name": unstable, "description": f"smallest probed {search.gain} above {maximum} that {test.name} "
+                                               "decides unstable", "unit": unit, "shape": [], "size": 1}]
+    if search.edge:
+        found.append({"name": search.outputs[2], "description": f"the edge: the {search.gain} in [{maximum}, "
+                      f"{unstable}] at which a multiplier reaches the unit circle", "unit": unit, "shape": [],
+                      "size": 1})
+    return found
 
 
 ARRAYS = ("d", "r", "n", "p", "rho", "q")
@@ -552,7 +558,8 @@ def _chain(found: list[dict]) -> list[dict]:
     return chained
 
 
-def _search_view(model: str, search: Search, test: Function, parameters: dict, backend: Backend) -> dict:
+def _search_view(model: str, search: Search, test: Function, parameters: dict, backend: Backend,
+                 functions=()) -> dict:
     """What the templates need of one search in one backend."""
     if test.gain != search.gain:
         raise ValueError(f"search {search.name}: its test {test.name} must declare gain={search.gain!r}")
@@ -565,8 +572,45 @@ def _search_view(model: str, search: Search, test: Function, parameters: dict, b
                  "fixed": ", ".join(n for n in test.inputs if n != search.gain),
                  "test_outputs": [{"name": o.name, "size": len(o.expr) if o.shape else 1} for o in test.outputs],
                  "lower": repr(float(search.lower)), "step": repr(float(search.step)),
-                 "expansions": search.expansions, "iterations": search.iterations})
+                 "expansions": search.expansions, "iterations": search.iterations, "edge": None})
+    if search.edge:
+        pencil = next(f for f in functions if f.name == search.edge)
+        view["edge"] = {"name": pencil.name, "symbol": BACKENDS["c"].function_symbol(model, pencil.name),
+                        "dim": pencil.outputs[1].expr.shape[1], "prefix": edge_prefix(model),
+                        "text": backend.text(EDGE_TEXT.format(gain=search.gain, star=search.outputs[2],
+                                                              pencil=pencil.name))}
     return view
+
+
+EDGE_TEXT = ("{star} is the {gain} at which a multiplier of the map Phi0 + {gain} c r^T ({pencil}) reaches the unit "
+             "circle, solved inside the bracket: z = 1 or z = -1 with {gain} = 1/w(z), w(z) = r^T (zI - Phi0)^-1 c by "
+             "complex elimination on the map, or z = e^(i theta) where Im w = 0, found as a sign change on "
+             f"{unit_circle.EDGE_CELLS} cells log-uniform in theta from pi*{unit_circle.EDGE_LOWEST!r} to pi and "
+             "bisected to adjacent doubles (derive/unit_circle.py); the smallest such {gain} in the bracket (widened "
+             f"by {unit_circle.EDGE_SLACK!r} relative) is the edge. Accurate to about 1e-12 relative where the map "
+             "is (checked against 50-digit spectral radii in tests/test_own_sampled.py).")
+"""How a search with an edge solves it, in words (C header, docstrings)."""
+
+
+def edge_prefix(model: str) -> str:
+    """The prefix of the C helpers of the unit-circle edge of a model's searches."""
+    return f"forcestab_{model}_edge_"
+
+
+def edge_code(derivation: Derivation, model: str) -> dict | None:
+    """What the templates need to emit the helpers of the unit-circle edge once: constants by value,
+    functions verbatim (:mod:`derive.unit_circle`)."""
+    edges = [derivation.function(s.edge) for s in derivation.searches if s.edge]
+    if not edges:
+        return None
+    chunks = []
+    for name in unit_circle.GENERATED:
+        value = getattr(unit_circle, name)
+        chunks.append("\n\n" + inspect.getsource(value).rstrip("\n") if callable(value) else f"{name} = {value!r}")
+    return {"prefix": edge_prefix(model), "dim": max(f.outputs[1].expr.shape[1] for f in edges),
+            "cells": unit_circle.EDGE_CELLS, "lowest": repr(unit_circle.EDGE_LOWEST),
+            "bisections": unit_circle.EDGE_BISECTIONS, "slack": repr(unit_circle.EDGE_SLACK),
+            "python": "\n".join(chunks)}
 
 
 SCALAR = {"math": sorted(C_MATH),
@@ -615,11 +659,12 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
     kernels = [kernel(fn) for fn in derivation.functions]
     crossing_kernels = [crossing_kernel(c, derivation.factors(), spec) for c in derivation.crossings]
     crossing_helpers = crossing_code(derivation, spec.name)
+    edge_helpers = edge_code(derivation, spec.name)
     files = {}
     for backend in BACKENDS.values():
         views = [_view(spec.name, fn, parameters, backend, k) for fn, k in zip(derivation.functions, kernels)]
-        searches = [_search_view(spec.name, s, derivation.function(s.test), parameters, backend)
-                    for s in derivation.searches] if backend.searches else []
+        searches = [_search_view(spec.name, s, derivation.function(s.test), parameters, backend,
+                                 derivation.functions) for s in derivation.searches] if backend.searches else []
         crossings = [_crossing_view(spec.name, c, derivation.factors(), spec, parameters, backend, k)
                      for c, k in zip(derivation.crossings, crossing_kernels)]
         if backend.name == "casadi":
@@ -630,6 +675,7 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
         for (_pattern, template), path in zip(backend.files, backend.paths(spec.name)):
             text = env.get_template(template).render(model=model, functions=views, searches=searches,
                                                      crossings=crossings, crossing_helpers=crossing_helpers,
+                                                     edge_helpers=edge_helpers if backend.searches else None,
                                                      helpers=used_helpers(views + crossings),
                                                      approximations=approximations, domains=python_domains(),
                                                      scalar=SCALAR, statuses=c_statuses(),

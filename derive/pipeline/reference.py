@@ -478,7 +478,7 @@ def run_search(derivation: Derivation, search, points: int, seed: int, backends=
     truth = Truth(derivation, kind, data)
     shell = [n for n in test.inputs if n != search.gain]
     figures = {b: Figures(search.name, b) for b in backends}
-    lo_name, hi_name = search.outputs
+    lo_name, hi_name = search.outputs[:2]
     for point in _rounded(sample(derivation, test, points, seed, _real(backends)), backends):
         values = {n: point[n] for n in shell}
         for backend, fig in figures.items():

@@ -336,6 +336,11 @@ class Search:
     Fixed iteration bounds, no heap.
     It assumes that the stable set has no gap between ``lower`` and the bracket found.
     Rendered in C and Python; CasADi has no loops of this kind and skips it.
+
+    With ``edge`` (a generated function of the other inputs giving ``Phi0``, ``col`` and
+    ``row`` of a map Φ0 + g·col·row that is rank-one in the gain, a sampled loop) the search
+    also solves the edge itself on the unit circle from the bracket (:mod:`derive.unit_circle`)
+    and returns it as ``<gain>_star``.
     """
 
     name: str
@@ -347,10 +352,11 @@ class Search:
     description: str
     expansions: int = search.EXPANSIONS
     iterations: int = search.ITERATIONS
+    edge: str = ""
 
     @property
-    def outputs(self) -> tuple[str, str]:
-        return f"{self.gain}_max", f"{self.gain}_unstable"
+    def outputs(self) -> tuple[str, ...]:
+        return (f"{self.gain}_max", f"{self.gain}_unstable") + ((f"{self.gain}_star",) if self.edge else ())
 
 
 CROSSING_SYMBOLS = {"gain": tuple(sp.Symbol(n, real=True)

@@ -148,6 +148,15 @@ def sampled_model(spec: ModelSpec, plant, controller: TransferFunction, gain: st
     phi[n:n + q, :n] = -gc * c
     phi[n:n + q, n:n + q] = f
     phi = phi.applyfunc(sp.expand)
+    # the pencil Φ = Φ0 + g col rowᵀ: the gain enters through u(j) alone
+    col = sp.zeros(1, dim)
+    if steps == 0:
+        col[0, :n] = entries_b.T
+    else:
+        col[0, n + q] = 1
+    row = (u_row / g).applyfunc(sp.expand)
+    phi0 = phi.subs(g, 0)
+    pencil = (phi - phi0 - g * col.T * row).applyfunc(sp.expand) == sp.zeros(dim, dim)
     charpoly = sp.Poly(phi.charpoly(Z).as_expr(), Z)
     coeffs = [sp.expand(x) for x in charpoly.all_coeffs()]
     resolvent = Z * sp.eye(n) - entries_a
@@ -192,13 +201,24 @@ def sampled_model(spec: ModelSpec, plant, controller: TransferFunction, gain: st
                  definitions=hold_definitions + tuple(zip(c_sym, coeffs)) + recursion,
                  accuracy=Accuracy(RTOL, ranges, note="the verdict is decided correctly or undecided", joint=True),
                  verdict="stable", gain=gain),
+        Function("map_pencil", tuple(i for i in inputs if i != gain),
+                 (Output("Phi0", phi0, f"map of one sampling period at {gain} = 0"),
+                  Output("col", col, f"column c of Phi = Phi0 + {gain} c r^T"),
+                  Output("row", row, f"row r of Phi = Phi0 + {gain} c r^T")),
+                 source, f"The map of one sampling period as the pencil Phi0 + {gain} c r^T, rank one in {gain} "
+                 "(the gain enters through u(j) alone).",
+                 definitions=hold_definitions, accuracy=accuracy.without(gain)),
     ]
     searches = [Search(f"{gain}_max_sampled", "map_stable", gain, lower, step, source,
                        f"Critical gain of the sampled loop: the upper edge of the stable interval of {gain} from "
-                       f"{lower!r}, by bracketing and bisection on the Schur-Cohn verdict of the exact map.")]
+                       f"{lower!r}, bracketed by bisection on the Schur-Cohn verdict of the exact map and solved "
+                       "on the unit circle inside the bracket.", edge="map_pencil")]
     proven = list(certificates) + [
         Certificate(source, "det(z I - Phi) is z^d det(z I - A_d) Kd(z) + g Kn(z) C adj(z I - A_d) B_d: the "
-                    "map is the loop of plant, hold, delay and controller", matches, "expanded difference is 0")]
+                    "map is the loop of plant, hold, delay and controller", matches, "expanded difference is 0"),
+        Certificate(source, f"Phi = Phi0 + {gain} c r^T (map_pencil): the map is rank one in {gain}, so a multiplier "
+                    f"z off the spectrum of Phi0 needs {gain} = 1/(r^T (zI - Phi0)^-1 c)", pencil,
+                    "expanded difference is 0")]
     derived = list(formulas) + [
         Formula("hold_A", source, "A_d = e^(A h)", a_d),
         Formula("hold_B", source, "B_d = integral_0^h e^(A s) ds B", b_d),
