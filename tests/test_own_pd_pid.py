@@ -18,7 +18,7 @@ from derive.symbolic import transfer
 from derive.symbolic.declarations import ModelSpec, Parameter
 from derive.symbolic.transfer import tf
 
-NAMES = ("m1", "m2", "ks", "cs", "ke", "ce", "m", "c", "k", "Ti", "Td", "Tf", "g", "T")
+NAMES = ("m", "c", "k", "Ti", "Td", "Tf", "g", "T")
 SPEC = ModelSpec("loop", "x", "x", tuple(Parameter(n, n, domain="nonnegative" if n in ("g", "T") else "positive")
                                         for n in NAMES))
 
@@ -34,20 +34,13 @@ def pid_control(Ti, Td, Tf):
 
 
 @functools.cache
-def derived(plant: str, controller: str):
-    """The D-subdivision form of the loop, derived by the front door (transfer.feedback_model):
-    the 1-DOF plant as tf, the damped two-mass plant as ss (30 s each: not in the tests)."""
+def derived(controller: str):
+    """The D-subdivision form of the loop with the 1-DOF plant, derived by the front door
+    (transfer.feedback_model)."""
     m, c, k, Ti, Td, Tf, g = SPEC.symbols("m", "c", "k", "Ti", "Td", "Tf", "g")
-    m1, m2, ks, cs, ke, ce = SPEC.symbols("m1", "m2", "ks", "cs", "ke", "ce")
-    if plant == "one":
-        model = tf([k], [m, c, k])
-    else:
-        model = transfer.ss([[0, 1, 0, 0], [-ks / m1, -cs / m1, ks / m1, cs / m1], [0, 0, 0, 1],
-                             [ks / m2, cs / m2, -(ks + ke) / m2, -(cs + ce) / m2]], [[0], [1 / m1], [0], [0]],
-                            [[ks, 0, -ks, 0]])
     controllers = {"pd": tf([g * (Tf + Td), g], [Tf, 1]),
                    "pid": tf([g * Ti * (Tf + Td), g * (Ti + Tf), g], [Ti * Tf, Ti, 0])}
-    return transfer.feedback_model(SPEC, model, controllers[controller], "g", "T").gain_delay
+    return transfer.feedback_model(SPEC, tf([k], [m, c, k]), controllers[controller], "g", "T").gain_delay
 
 
 def critical_gain(form, values: dict, T: float) -> float:
@@ -73,6 +66,6 @@ def test_pd_and_pid_on_the_one_mass_plant_give_the_independent_critical_gain(pla
                     ("pd", {**plant, **filt}, pd_control(**filt)),
                     ("pid", {**plant, **filt, "Ti": 0.01}, pid_control(0.01, **filt))):
                 reference = reference_critical_gain(one_mass(**plant), controller, T)
-                got = critical_gain(derived("one", name), values, T)
+                got = critical_gain(derived(name), values, T)
                 assert math.isclose(got, reference, rel_tol=1e-9), (name, filt, T, got, reference)
 
