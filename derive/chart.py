@@ -17,6 +17,11 @@ The region boundary is the level set margin = 0 (continuous) or 1 (maps), sub-gr
 accurate; generated closed forms of a gain (``--boundary FUNCTION``: every output
 named after the y parameter, e.g. act_and_wait ``boundary_gains``) are drawn over it.
 Matplotlib (the ``generate`` extra) is imported only to write a PNG.
+
+A parameter may be an arithmetic expression of the axes (``let``, :mod:`derive.axis_expressions`),
+and an axis then need not be a parameter itself: a PI loop written with its integral time Ti
+is charted over its two gains by ``--x kp:... --y ki:... --let Ti=kp/ki``, each point the exact
+verdict of the loop with Ti = kp/ki there.
 """
 from __future__ import annotations
 
@@ -30,7 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import api, arguments, continuation, decide, files, lookup, runtime, sweep
+from . import api, arguments, axis_expressions, continuation, decide, files, lookup, runtime, sweep
 from .domains import check_value
 from .manifest import Function, Method
 
@@ -90,47 +95,65 @@ class Chart:
     boundaries: list = field(default_factory=list)
     stats: dict = field(default_factory=dict)
     descriptions: dict = field(default_factory=dict)
+    let: dict = field(default_factory=dict)
 
     def summary(self) -> dict:
         """Counts per verdict, what decided, and the time taken."""
         counts = {LABELS[v]: int(np.count_nonzero(self.verdict == v)) for v in LABELS}
-        return {"model": self.model, "method": self.method, "x": self.x.name, "y": self.y.name,
+        let = {"let": ", ".join(f"{k}={v}" for k, v in self.let.items())} if self.let else {}
+        return {"model": self.model, "method": self.method, "x": self.x.name, "y": self.y.name, **let,
                 "points": int(self.verdict.size), **counts, **self.stats}
+
+    def let_values(self) -> dict:
+        """The ``let`` parameters on the grid (rows: y)."""
+        grid_y, grid_x = np.meshgrid(self.y.values, self.x.values, indexing="ij")
+        return {name: axis_expressions.evaluate(axis_expressions.parse(name, text, (self.x.name, self.y.name)),
+                                                {self.x.name: grid_x, self.y.name: grid_y})
+                for name, text in self.let.items()}
 
 
 def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str = "local",
           scheduler: str | None = None, workers: int | None = None, progress: bool | None = None,
-          boundaries: tuple[str, ...] = (), backend: str = "auto", **params) -> Chart:
+          boundaries: tuple[str, ...] = (), backend: str = "auto", let: dict | None = None, **params) -> Chart:
     """The chart of ``model`` over the axes ``x`` and ``y`` (parameters of the
-    method's function or its delays) with every other parameter in ``params`` (or
-    its default). See the module docstring; ValueError names a bad parameter, axis,
-    method, executor, boundary function or backend (:func:`fastest_backend`)."""
+    method's function or its delays, or names that ``let`` uses) with the parameters in
+    ``let`` (name: an arithmetic expression of the axes) computed at each point and every
+    other parameter in ``params`` (or its default). See the module docstring; ValueError
+    names a bad parameter, axis, expression, method, executor, boundary function or backend
+    (:func:`fastest_backend`)."""
     sweep.check_executor(executor, scheduler)
     backend = fastest_backend(model, backend)
     m = lookup._method(model, method)
     spec = arguments._method_spec(model, m)
     names = spec.input_names
+    let = dict(let or {})
+    if x.name == y.name:
+        raise ValueError("the x and y axes need two different parameters")
+    let_values = _let_values(spec, m.name, x, y, let, params)
+    used = {n for text in let.values() for n in axis_expressions.names(text)}
     for axis in (x, y):
-        if axis.name not in names:
-            raise ValueError(f"axis {axis.name!r} is not a parameter of method {m.name}; "
-                             f"parameters: {', '.join(names)}")
         if axis.name in params:
             raise ValueError(f"parameter {axis.name} is an axis: do not give it a value")
+        if axis.name not in names:
+            if axis.name in used:
+                continue
+            raise ValueError(f"axis {axis.name!r} is not a parameter of method {m.name} (nor used by a --let "
+                             f"expression); parameters: {', '.join(names)}")
         domain = next(i.domain for i in spec.inputs if i.name == axis.name)
         for value in axis.values:
             check_value(axis.name, value, domain)
-    if x.name == y.name:
-        raise ValueError("the x and y axes need two different parameters")
     if x.points * y.points > MAX_POINTS:
         raise ValueError(f"{x.points} x {y.points} points: at most {MAX_POINTS} per chart")
-    fixed = arguments._inputs(model, dataclasses.replace(spec, constraints=()), {**params, x.name: x.lo, y.name: y.lo})
-    fixed = {k: v for k, v in fixed.items() if k not in (x.name, y.name)}
+    corner = {a.name: a.lo for a in (x, y) if a.name in names}
+    fixed = arguments._inputs(model, dataclasses.replace(spec, constraints=()),
+                              {**params, **corner, **{n: float(v.flat[0]) for n, v in let_values.items()}})
+    fixed = {k: v for k, v in fixed.items() if k not in (x.name, y.name) and k not in let}
     curves = [_boundary(model, name, x, y, fixed) for name in boundaries]
     workers = workers or os.cpu_count() or 1
     width = max(8, math.ceil(x.points / (4 * workers)))
     starts = list(range(0, x.points, width))
     task = dict(model=model, method=m, spec=spec, fixed=fixed, x=x.name, y=y.name, ys=y.values,
-                backend=backend)
+                backend=backend, let=let)
     tasks = [{**task, "xs": x.values[s:s + width]} for s in starts]
     started = time.perf_counter()
     blocks = sweep.run(block, tasks, executor, scheduler, workers, [y.points * len(t["xs"]) for t in tasks], progress)
@@ -143,10 +166,38 @@ def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str
              "cpu_seconds": round(sum(b["cpu"] for b in blocks), 3)}
     if m.exact_delay:
         stats["rediscretized"] = int(sum(b["refreshed"] for b in blocks))
+    units = {a.name: parameters[a.name].unit if a.name in names else None for a in (x, y)}
+    described = {a.name: parameters[a.name].description if a.name in names
+                 else ", ".join(f"{k} = {v}" for k, v in let.items()) for a in (x, y)}
     return Chart(model, m.name, m.kind, x, y, fixed, joined["verdict"], joined["margin"], joined["wrong_side"],
-                 "spectral_radius" if discrete else "abscissa", 1.0 if discrete else 0.0,
-                 {a.name: parameters[a.name].unit for a in (x, y)}, curves, stats,
-                 {a.name: parameters[a.name].description for a in (x, y)})
+                 "spectral_radius" if discrete else "abscissa", 1.0 if discrete else 0.0, units, curves, stats,
+                 described, let)
+
+
+def _let_values(spec: Function, method: str, x: Axis, y: Axis, let: dict, params: dict) -> dict:
+    """The ``let`` parameters on the grid (rows: y), each checked: a parameter of the method that
+    is neither an axis nor given a value, an arithmetic expression of the axes, in its domain at
+    every point (ValueError naming it and the first point where it is not)."""
+    found = {}
+    grid_y, grid_x = np.meshgrid(y.values, x.values, indexing="ij")
+    for name, text in let.items():
+        if name not in spec.input_names:
+            raise ValueError(f"--let {name}: not a parameter of method {method}; parameters: "
+                             f"{', '.join(spec.input_names)}")
+        if name in params or name in (x.name, y.name):
+            raise ValueError(f"--let {name}: {name} is {'an axis' if name in (x.name, y.name) else 'given a value'}"
+                             " as well")
+        values = axis_expressions.evaluate(axis_expressions.parse(name, text, (x.name, y.name)),
+                                           {x.name: grid_x, y.name: grid_y})
+        domain = next(i.domain for i in spec.inputs if i.name == name)
+        for (i, j), value in np.ndenumerate(values):
+            try:
+                check_value(name, value, domain)
+            except ValueError as error:
+                at = f"{x.name} = {float(x.values[j])!r}, {y.name} = {float(y.values[i])!r}"
+                raise ValueError(f"--let {name}={text} at {at}: {error}") from None
+        found[name] = values
+    return found
 
 
 SWEEP_BACKENDS = ("auto", "c", "python")
@@ -178,6 +229,9 @@ def _columns(task: dict) -> tuple[dict, tuple[int, int]]:
     grid_y, grid_x = np.meshgrid(task["ys"], task["xs"], indexing="ij")
     columns = {name: np.full(grid_x.size, value) for name, value in task["fixed"].items()}
     columns[task["x"]], columns[task["y"]] = grid_x.ravel(), grid_y.ravel()
+    for name, text in task.get("let", {}).items():
+        tree = axis_expressions.parse(name, text, (task["x"], task["y"]))
+        columns[name] = axis_expressions.evaluate(tree, {task["x"]: columns[task["x"]], task["y"]: columns[task["y"]]})
     return columns, grid_x.shape
 
 
@@ -308,10 +362,12 @@ def _boundary(model: str, name: str, x: Axis, y: Axis, fixed: dict) -> tuple[str
 def write_csv(found: Chart, path, create_folders: bool = False) -> None:
     """The chart as CSV, one line per point (y outer, x inner), written atomically
     (its folder must exist unless ``create_folders``)."""
-    lines = [f"{found.x.name},{found.y.name},verdict,{found.margin_name},wrong_side"]
+    let = found.let_values()
+    lines = [",".join([found.x.name, found.y.name, *let, "verdict", found.margin_name, "wrong_side"])]
     for i, yv in enumerate(found.y.values):
         for j, xv in enumerate(found.x.values):
-            lines.append(f"{float(xv)!r},{float(yv)!r},{LABELS[int(found.verdict[i, j])]},"
+            lets = "".join(f"{float(v[i, j])!r}," for v in let.values())
+            lines.append(f"{float(xv)!r},{float(yv)!r},{lets}{LABELS[int(found.verdict[i, j])]},"
                          f"{float(found.margin[i, j])!r},{int(found.wrong_side[i, j])}")
     files.write_atomic(path, ("\n".join(lines) + "\n").encode(), create_folders)
 
@@ -378,7 +434,7 @@ def figure(found: Chart):
     ax.set_ylim(found.y.lo, found.y.hi)
     ax.set_xlabel(_label(found.x.name, found.units[found.x.name], found.descriptions.get(found.x.name, "")))
     ax.set_ylabel(_label(found.y.name, found.units[found.y.name], found.descriptions.get(found.y.name, "")))
-    fixed = ", ".join(f"{k} = {v:g}" for k, v in found.fixed.items())
+    fixed = ", ".join([f"{k} = {v:g}" for k, v in found.fixed.items()] + [f"{k} = {v}" for k, v in found.let.items()])
     ax.set_title(f"{found.model}, method {found.method}\n{fixed}", fontsize=9)
     return fig
 
@@ -393,7 +449,10 @@ def _greys():
     return colormaps["Greys"]
 
 
-def _label(name: str, unit: str, description: str = "") -> str:
-    """An axis label: the parameter's meaning, its name and unit (``1``: dimensionless)."""
+def _label(name: str, unit: str | None, description: str = "") -> str:
+    """An axis label: the parameter's meaning, its name and unit (``1``: dimensionless); an axis
+    that is no parameter (``unit`` None) by its name and the ``let`` expressions that use it."""
+    if unit is None:
+        return f"{name} ({description})"
     unit_text = "dimensionless" if unit in ("1", "") else unit
     return f"{description}, {name} [{unit_text}]" if description else f"{name} [{unit_text}]"

@@ -65,7 +65,9 @@ EXAMPLES = {
                  f"forcestab critical drill kF {DRILL}      # -> kF = 0.0944 V/N"],
     "margin": ["forcestab margin drill tau alpha=0.5 beta=0 mu=0.3 f=2",
                "forcestab margin drill T kF=0.1 " + DRILL.replace("T=0.015 ", "")],
-    "chart": ["forcestab chart drill alpha=0.5 beta=0 mu=0.3 --x tau:0.01:3:120 --y f:0:20:120 -o chart.png"],
+    "chart": ["forcestab chart drill alpha=0.5 beta=0 mu=0.3 --x tau:0.01:3:120 --y f:0:20:120 -o chart.png",
+              "forcestab chart force_pi --models build/force_pi T=0.002 --x kp:0.01:0.3:60 --y ki:1:100:60 "
+              "--let Ti=kp/ki --csv chart.csv"],
     "robustness": ["forcestab robustness drill alpha=0.5 beta=0 mu=0.3 f=2 tau=0.2 --tolerance mu=10% --samples 500"],
     "bench": ["forcestab bench drill --points 500 -o /tmp/bench.md"],
     **cli_simulate.EXAMPLES,
@@ -74,6 +76,19 @@ EXAMPLES = {
 """Examples shown by ``forcestab COMMAND --help``."""
 MODELS_OPTION = ("folder written by `forcestab generate --model FILE --out DIR` whose models to use beside the "
                  "built-in ones (repeatable; also $FORCESTAB_MODELS)")
+
+
+def _lets(pairs: list[str]) -> dict[str, str]:
+    """``--let NAME=EXPR`` options as a dict; ValueError for a malformed or repeated one."""
+    found = {}
+    for pair in pairs:
+        name, sep, text = pair.partition("=")
+        if not sep or not name.strip() or not text.strip():
+            raise ValueError(f"--let expects NAME=EXPR, got {pair!r}")
+        if name.strip() in found:
+            raise ValueError(f"--let {name.strip()} given twice")
+        found[name.strip()] = text.strip()
+    return found
 
 
 def _params(pairs: list[str]) -> dict[str, str]:
@@ -247,6 +262,9 @@ def _parser() -> argparse.ArgumentParser:
     ch.add_argument("--mkdir", action="store_true", help="create missing folders of -o and --csv (else an error)")
     ch.add_argument("--boundary", action="append", default=[], metavar="FUNCTION",
                     help="draw the outputs of a generated closed form named after the y parameter")
+    ch.add_argument("--let", action="append", default=[], metavar="NAME=EXPR",
+                    help="a parameter as an arithmetic expression of the axes at each point, e.g. Ti=kp/ki "
+                         "for a chart over kp and ki (an axis then need not be a parameter; repeatable)")
     _sweep_options(ch)
     rb = _command(sub, "robustness", "stable share of Monte Carlo samples under parameter tolerances")
     _model_options(rb)
@@ -319,7 +337,8 @@ def _chart(args) -> None:
                          "(or write --csv alone)")
     found = chart.chart(args.model, chart.Axis.parse(args.x), chart.Axis.parse(args.y), method=args.method,
                         executor=args.executor, scheduler=args.scheduler, workers=args.workers,
-                        boundaries=tuple(args.boundary), backend=args.backend, **_params(args.params))
+                        boundaries=tuple(args.boundary), backend=args.backend, let=_lets(args.let),
+                        **_params(args.params))
     if args.output:
         chart.write_png(found, args.output, create_folders=args.mkdir)
     if args.csv:

@@ -190,6 +190,24 @@ def test_the_damped_two_mass_loops_give_the_independent_critical_gain(folders, p
 
 
 @pytest.mark.build
+def test_a_chart_over_kp_and_ki_gives_the_independent_verdicts(folders):
+    """forcestab chart force_pi --x kp --y ki --let Ti=kp/ki: each point stable iff kp is below the
+    reference critical gain of the PI loop with Ti = kp/ki there (points within 2 % of it skipped)."""
+    from derive import chart
+    plant, T = PLANTS_1[0], 2e-3
+    kps, kis = chart.Axis("kp", 0.02, 0.2, 4), chart.Axis("ki", 1.0, 40.0, 4)
+    found = chart.chart("force_pi", kps, kis, workers=1, let={"Ti": "kp/ki"}, T=T, **plant)
+    checked = 0
+    for i, ki in enumerate(kis.values):
+        for j, kp in enumerate(kps.values):
+            edge = reference_critical_gain(one_mass(**plant), pi_control(kp / ki), T)
+            if abs(kp / edge - 1) > 0.02:
+                assert found.verdict[i, j] == (chart.STABLE if kp < edge else chart.UNSTABLE), (kp, ki, edge)
+                checked += 1
+    assert checked >= 12 and 0 < found.summary()["stable"] < 16
+
+
+@pytest.mark.build
 def test_the_reports_say_what_is_proven_and_how(folders):
     pi = (folders["force_pi"] / "report" / "force_pi.md").read_text()
     assert "-N(0) / D'(0)" in pi and "Hurwitz" in pi
