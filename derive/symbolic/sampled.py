@@ -13,6 +13,9 @@ u(j) = g (H c(j) + J e(j)). The state (x(j), c(j), u(j−1), …, u(j−d)) give
 characteristic polynomial is z^d det(zI − A_d) Kd(z) + g Kn(z) C adj(zI − A_d) B_d (checked
 as a certificate), so an integrator (Kd(1) = 0) gives the multiplier 1 at g = 0, which small
 gains move inside the unit circle where dz/dg < 0 there (the search starts just above 0).
+The gain enters through u(j) alone, so Φ = Φ0 + g c rᵀ (``map_pencil``, certified): the
+search brackets the edge on the Schur–Cohn verdict and then solves it on the unit circle
+inside the bracket (:mod:`derive.unit_circle`: g = 1/w(z), w = rᵀ (zI − Φ0)⁻¹ c).
 """
 from __future__ import annotations
 
@@ -101,7 +104,8 @@ def _hold(a, b, period):
             raise ValueError(f"the sign of the plant's discriminant {disc} is not that of its numerator")
         return discrete.zoh_2x2(a, b, sp.expand(top), period)
     raise ValueError(f"the exact zero-order hold is derived in closed form for plants of order 1 and 2; this plant "
-                     f"has {n} states")
+                     f"has {n} states (no numeric matrix exponential in the generated code: close it through a "
+                     "continuous delay with feedback_model, see docs/controllers.md)")
 
 
 def sampled_model(spec: ModelSpec, plant, controller: TransferFunction, gain: str, period: str, steps: int = 1, *,
@@ -112,8 +116,10 @@ def sampled_model(spec: ModelSpec, plant, controller: TransferFunction, gain: st
     ``controller`` a proper ``tf`` read in z with the parameter ``gain`` as a factor of its
     numerator, ``period`` the parameter of the sampling period, ``steps`` = d the computation
     delay in samples. Generated: ``map_matrix`` (Φ), ``map_charpoly`` (its characteristic
-    polynomial, leading first), ``map_stable`` (Schur–Cohn verdict with its error bounds) and
-    ``<gain>_max_sampled`` (bracketing from ``lower`` by ``step`` and bisection on the verdict);
+    polynomial, leading first), ``map_stable`` (Schur–Cohn verdict with its error bounds),
+    ``map_pencil`` (Φ0, c, r of Φ = Φ0 + g c rᵀ) and ``<gain>_max_sampled`` (bracketing from
+    ``lower`` by ``step`` and bisection on the verdict, then the edge ``<gain>_star`` solved on
+    the unit circle inside the bracket);
     stability methods ``schur`` (the default) and ``map`` (spectral radius). The search's
     ``lower`` must be decided stable: with an integrator the multiplier 1 of g = 0 moves in only
     in proportion to g, so ``lower`` must be large enough for the verdict to see it (undecided
