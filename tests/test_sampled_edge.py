@@ -1,6 +1,6 @@
 """The unit-circle edge of a sampled loop (derive/unit_circle.py, copied verbatim into the
 generated searches) against independent references: the crossing at z = -1 of a scalar map
-in closed form, and the PI loop of examples/force_pi_sampled.py against the first gain at
+and of the derived pencil of a first-order loop without delay in closed form, and the PI loop of examples/force_pi_sampled.py against the first gain at
 which the 50-digit spectral radius of the map (mpmath.expm of the hold) reaches 1."""
 from __future__ import annotations
 
@@ -8,8 +8,12 @@ import math
 
 import mpmath as mp
 import pytest
+import sympy as sp
 from test_own_sampled import reference_critical_gain, reference_map
 
+from derive.symbolic.declarations import ModelSpec, Parameter
+from derive.symbolic.sampled import sampled_model
+from derive.symbolic.transfer import tf
 from derive.unit_circle import _unit_circle_edge
 
 
@@ -40,3 +44,19 @@ def test_the_pi_loop_edge_is_the_50_digit_spectral_radius_edge():
                                        [float(row[3, j]) for j in range(4)], reference * (1 - 1e-5),
                                        reference * (1 + 1e-5))
         assert found and abs(got / reference - 1) < 1e-13, (h, got, reference)
+
+
+def test_the_derived_pencil_without_delay_gives_the_closed_form_edge():
+    """y' = −a y + u under u(j) = −g y(j), no computation delay (the pencil's column is B_d): the
+    multiplier e^{−ah} − g (1 − e^{−ah})/a reaches −1 at g = a (1 + e^{−ah})/(1 − e^{−ah})."""
+    spec = ModelSpec("loop", "x", "x", tuple(Parameter(n, n, domain="nonnegative" if n == "g" else "positive")
+                                            for n in ("a", "g", "h")))
+    a, g, h = spec.symbols("a", "g", "h")
+    derivation = sampled_model(spec, tf([1], [1, a]), tf([g], [1]), "g", "h", steps=0)
+    pencil = derivation.function("map_pencil")
+    at = {a: 2, h: sp.Rational(1, 10)}
+    phi0, col, row = (sp.Matrix(o.expr).subs(dict(pencil.definitions)).subs(at) for o in pencil.outputs)
+    edge = 2 * (1 + math.exp(-0.2)) / (1 - math.exp(-0.2))
+    got, found = _unit_circle_edge([[float(phi0[0, 0])]], [float(col[0, 0])], [float(row[0, 0])], edge * 0.999,
+                                   edge * 1.001)
+    assert found and abs(got / edge - 1) < 1e-14
