@@ -13,6 +13,9 @@ u(j) = g (H c(j) + J e(j)). The state (x(j), c(j), u(j−1), …, u(j−d)) give
 characteristic polynomial is z^d det(zI − A_d) Kd(z) + g Kn(z) C adj(zI − A_d) B_d (checked
 as a certificate), so an integrator (Kd(1) = 0) gives the multiplier 1 at g = 0, which small
 gains move inside the unit circle where dz/dg < 0 there (the search starts just above 0).
+The gain enters through u(j) alone, so Φ = Φ0 + g c rᵀ (``map_pencil``, certified): the
+search brackets the edge on the Schur–Cohn verdict and then solves it on the unit circle
+inside the bracket (:mod:`derive.unit_circle`: g = 1/w(z), w = rᵀ (zI − Φ0)⁻¹ c).
 """
 from __future__ import annotations
 
@@ -101,7 +104,8 @@ def _hold(a, b, period):
             raise ValueError(f"the sign of the plant's discriminant {disc} is not that of its numerator")
         return discrete.zoh_2x2(a, b, sp.expand(top), period)
     raise ValueError(f"the exact zero-order hold is derived in closed form for plants of order 1 and 2; this plant "
-                     f"has {n} states")
+                     f"has {n} states (no numeric matrix exponential in the generated code: close it through a "
+                     "continuous delay with feedback_model, see docs/controllers.md)")
 
 
 def sampled_model(spec: ModelSpec, plant, controller: TransferFunction, gain: str, period: str, steps: int = 1, *,
@@ -112,8 +116,10 @@ def sampled_model(spec: ModelSpec, plant, controller: TransferFunction, gain: st
     ``controller`` a proper ``tf`` read in z with the parameter ``gain`` as a factor of its
     numerator, ``period`` the parameter of the sampling period, ``steps`` = d the computation
     delay in samples. Generated: ``map_matrix`` (Φ), ``map_charpoly`` (its characteristic
-    polynomial, leading first), ``map_stable`` (Schur–Cohn verdict with its error bounds) and
-    ``<gain>_max_sampled`` (bracketing from ``lower`` by ``step`` and bisection on the verdict);
+    polynomial, leading first), ``map_stable`` (Schur–Cohn verdict with its error bounds),
+    ``map_pencil`` (Φ0, c, r of Φ = Φ0 + g c rᵀ) and ``<gain>_max_sampled`` (bracketing from
+    ``lower`` by ``step`` and bisection on the verdict, then the edge ``<gain>_star`` solved on
+    the unit circle inside the bracket);
     stability methods ``schur`` (the default) and ``map`` (spectral radius). The search's
     ``lower`` must be decided stable: with an integrator the multiplier 1 of g = 0 moves in only
     in proportion to g, so ``lower`` must be large enough for the verdict to see it (undecided
@@ -148,6 +154,15 @@ def sampled_model(spec: ModelSpec, plant, controller: TransferFunction, gain: st
     phi[n:n + q, :n] = -gc * c
     phi[n:n + q, n:n + q] = f
     phi = phi.applyfunc(sp.expand)
+    # the pencil Φ = Φ0 + g col rowᵀ: the gain enters through u(j) alone
+    col = sp.zeros(1, dim)
+    if steps == 0:
+        col[0, :n] = entries_b.T
+    else:
+        col[0, n + q] = 1
+    row = (u_row / g).applyfunc(sp.expand)
+    phi0 = phi.subs(g, 0)
+    pencil = (phi - phi0 - g * col.T * row).applyfunc(sp.expand) == sp.zeros(dim, dim)
     charpoly = sp.Poly(phi.charpoly(Z).as_expr(), Z)
     coeffs = [sp.expand(x) for x in charpoly.all_coeffs()]
     resolvent = Z * sp.eye(n) - entries_a
@@ -192,13 +207,24 @@ def sampled_model(spec: ModelSpec, plant, controller: TransferFunction, gain: st
                  definitions=hold_definitions + tuple(zip(c_sym, coeffs)) + recursion,
                  accuracy=Accuracy(RTOL, ranges, note="the verdict is decided correctly or undecided", joint=True),
                  verdict="stable", gain=gain),
+        Function("map_pencil", tuple(i for i in inputs if i != gain),
+                 (Output("Phi0", phi0, f"map of one sampling period at {gain} = 0"),
+                  Output("col", col, f"column c of Phi = Phi0 + {gain} c r^T"),
+                  Output("row", row, f"row r of Phi = Phi0 + {gain} c r^T")),
+                 source, f"The map of one sampling period as the pencil Phi0 + {gain} c r^T, rank one in {gain} "
+                 "(the gain enters through u(j) alone).",
+                 definitions=hold_definitions, accuracy=accuracy.without(gain)),
     ]
     searches = [Search(f"{gain}_max_sampled", "map_stable", gain, lower, step, source,
                        f"Critical gain of the sampled loop: the upper edge of the stable interval of {gain} from "
-                       f"{lower!r}, by bracketing and bisection on the Schur-Cohn verdict of the exact map.")]
+                       f"{lower!r}, bracketed by bisection on the Schur-Cohn verdict of the exact map and solved "
+                       "on the unit circle inside the bracket.", edge="map_pencil")]
     proven = list(certificates) + [
         Certificate(source, "det(z I - Phi) is z^d det(z I - A_d) Kd(z) + g Kn(z) C adj(z I - A_d) B_d: the "
-                    "map is the loop of plant, hold, delay and controller", matches, "expanded difference is 0")]
+                    "map is the loop of plant, hold, delay and controller", matches, "expanded difference is 0"),
+        Certificate(source, f"Phi = Phi0 + {gain} c r^T (map_pencil): the map is rank one in {gain}, so a multiplier "
+                    f"z off the spectrum of Phi0 needs {gain} = 1/(r^T (zI - Phi0)^-1 c)", pencil,
+                    "expanded difference is 0")]
     derived = list(formulas) + [
         Formula("hold_A", source, "A_d = e^(A h)", a_d),
         Formula("hold_B", source, "B_d = integral_0^h e^(A s) ds B", b_d),
