@@ -172,6 +172,13 @@ class CompiledC:
         assert built.returncode == 0 and not built.stderr.strip(), f"{' '.join(built.command)}\n{built.stderr}"
         return built.path
 
+    def library(self, cc: str, flags: list, source, libs: list = ("-lm",)) -> Path:
+        """The shared library of one source: its object under ``flags`` (shared with every other
+        build under them: each source compiled once per configuration) linked with ``libs``."""
+        built = self(cc, ["-shared"], [self.object(cc, flags, source)], libs)
+        assert built.returncode == 0, f"{' '.join(built.command)}\n{built.stderr}"
+        return built.path
+
 
 @pytest.fixture(scope="session")
 def compiled_c(tmp_path_factory) -> CompiledC:

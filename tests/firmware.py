@@ -230,7 +230,7 @@ def _built(command: list) -> None:
 def host_flags(real: str) -> list[str]:
     """Compiler flags of a generated .c for the host in the scalar type ``real`` (the strict
     warnings, as tests/test_c_embedded.py compiles it too)."""
-    return [*STRICT, "-O2", "-ffp-contract=off", f"-DFORCESTAB_REAL={real}"]
+    return [*STRICT, "-O2", "-ffp-contract=off", "-fPIC", f"-DFORCESTAB_REAL={real}"]
 
 
 def _objects(compiled: CompiledC, cc: str, flags: list, sources: list, extra: list = ()) -> list[Path]:

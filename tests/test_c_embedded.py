@@ -249,9 +249,7 @@ def test_manifest_lists_requirements_for_the_dimensional_functions():
 def build(compiled_c):
     """build(model, compiler) -> path of the shared library, built once per session."""
     def shared(model: str, compiler: str) -> Path:
-        done = compiled_c(_compiler(compiler), ["-std=c99", "-O2", "-shared", "-fPIC"], [_source(model)], ["-lm"])
-        assert done.returncode == 0, done.stderr
-        return done.path
+        return compiled_c.library(_compiler(compiler), host_flags("double"), _source(model))
     return shared
 
 

@@ -38,9 +38,7 @@ DRILL = {"alpha": 0.5, "beta": 0.3, "mu": 1.0}
 @pytest.fixture(scope="module", params=["double", "float"])
 def drill(request, compiled_c):
     real = request.param
-    built = compiled_c("gcc", [*host_flags(real), "-shared", "-fPIC"], [C_DIR / "drill.c"], ["-lm"])
-    assert built.returncode == 0, built.stderr
-    return real, ctypes.CDLL(str(built.path))
+    return real, ctypes.CDLL(str(compiled_c.library("gcc", host_flags(real), C_DIR / "drill.c")))
 
 
 class Crossing:
@@ -83,8 +81,7 @@ def _walk(crossing: Crossing, exact: Crossing, path: list[tuple]) -> tuple[float
 
 def test_fstar_track_follows_the_exact_function_along_a_slow_path(drill, compiled_c):
     real, library = drill
-    exact = Crossing(ctypes.CDLL(str(compiled_c("gcc", [*host_flags("double"), "-shared", "-fPIC"],
-                                                [C_DIR / "drill.c"], ["-lm"]).path)), "double", "fstar_exact", 4)
+    exact = Crossing(ctypes.CDLL(str(compiled_c.library("gcc", host_flags("double"), C_DIR / "drill.c"))), "double", "fstar_exact", 4)
     track = Crossing(library, real, "fstar_exact", 4)
     path = [(DRILL["alpha"], DRILL["beta"], DRILL["mu"], tau) for tau in np.geomspace(0.5, 1.5, 400)]
     worst, prepares = _walk(track, exact, path)
@@ -94,8 +91,7 @@ def test_fstar_track_follows_the_exact_function_along_a_slow_path(drill, compile
 
 def test_tau_margin_track_follows_the_exact_function_along_a_slow_path(drill, compiled_c):
     real, library = drill
-    exact = Crossing(ctypes.CDLL(str(compiled_c("gcc", [*host_flags("double"), "-shared", "-fPIC"],
-                                                [C_DIR / "drill.c"], ["-lm"]).path)), "double", "tau_margin_exact", 4)
+    exact = Crossing(ctypes.CDLL(str(compiled_c.library("gcc", host_flags("double"), C_DIR / "drill.c"))), "double", "tau_margin_exact", 4)
     track = Crossing(library, real, "tau_margin_exact", 4)
     path = [(DRILL["alpha"], DRILL["beta"], DRILL["mu"], f) for f in np.geomspace(2.0, 6.0, 400)]
     worst, prepares = _walk(track, exact, path)
@@ -169,8 +165,7 @@ def test_dimensional_tracks_follow_the_exact_function(drill, compiled_c, name, m
     real, library = drill
     spec = vp.spec("drill", name)
     fixed = [vp.valid("drill")[i["name"]] for i in spec["inputs"][:-1]]
-    exact = Crossing(ctypes.CDLL(str(compiled_c("gcc", [*host_flags("double"), "-shared", "-fPIC"],
-                                                [C_DIR / "drill.c"], ["-lm"]).path)), "double", name, 12)
+    exact = Crossing(ctypes.CDLL(str(compiled_c.library("gcc", host_flags("double"), C_DIR / "drill.c"))), "double", name, 12)
     start = vp.valid("drill")[moving]
     while exact("", *fixed, start)[1] == math.inf:
         start *= 2.0
@@ -186,9 +181,7 @@ def test_dimensional_tracks_follow_the_exact_function(drill, compiled_c, name, m
 @pytest.fixture(scope="module", params=["double", "float"])
 def two_dof_delay(request, compiled_c):
     real = request.param
-    built = compiled_c("gcc", [*host_flags(real), "-shared", "-fPIC"], [C_DIR / "two_dof_delay.c"], ["-lm"])
-    assert built.returncode == 0, built.stderr
-    return real, ctypes.CDLL(str(built.path))
+    return real, ctypes.CDLL(str(compiled_c.library("gcc", host_flags(real), C_DIR / "two_dof_delay.c")))
 
 
 def test_stable_P_track_follows_the_exact_function_and_reports_a_jump(two_dof_delay):

@@ -32,9 +32,7 @@ def test_there_are_searches_with_a_workspace():
 @pytest.mark.parametrize("real", ["double", "float"])
 @pytest.mark.parametrize("model, name", SEARCHES)
 def test_workspace_variant_equals_the_search(compiled_c, model, name, real):
-    built = compiled_c("gcc", [*host_flags(real), "-shared", "-fPIC"], [C_DIR / f"{model}.c"], ["-lm"])
-    assert built.returncode == 0, built.stderr
-    library = ctypes.CDLL(str(built.path))
+    library = ctypes.CDLL(str(compiled_c.library("gcc", host_flags(real), C_DIR / f"{model}.c")))
     kind = REALS[real]
     plain, ws = (c_function(library, f"forcestab_{model}_{name}{suffix}", real) for suffix in ("", "_ws"))
     inputs = len(vp.spec(model, name)["inputs"])

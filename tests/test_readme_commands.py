@@ -124,8 +124,9 @@ class _Pages:
     def run(self, command: Command):
         folder = self.folders.setdefault(command.page, self.factory.mktemp("page"))
         done = self.ran.setdefault(command.page, set())
-        for earlier in COMMANDS:
-            if earlier.page == command.page and earlier.index < command.index and earlier.index not in done:
+        for earlier in COMMANDS:  # a default-tier command needs no build-tier one before it
+            if (earlier.page == command.page and earlier.index < command.index and earlier.index not in done
+                    and (command.build or not earlier.build)):
                 run_cli(*earlier.argv, cwd=folder)
                 done.add(earlier.index)
         result = run_cli(*command.argv, cwd=folder)
