@@ -335,6 +335,9 @@ def test_errata_verdicts():
     by_eq = {}
     for e in entries.values():
         by_eq.setdefault(e["equation"], []).append(e["verdict"])
+    assert by_eq["(4)"] == ["matches"] * 2
+    assert by_eq["(15)"] == ["matches"]
+    assert by_eq["(17)"] == ["matches"]
     assert by_eq["(9)"] == ["matches"]
     assert by_eq["(8)"] == ["erratum"]
     assert by_eq["(12)"] == ["matches"]

@@ -160,3 +160,5 @@ def test_every_numbered_equation_is_classified():
         assert all(r["why"] for r in rows if r["status"] != "compared"), model
     last = {"act_and_wait": 26, "cooperating": 23, "drill": 27, "two_dof_delay": 26, "two_dof_sampled": 26}
     assert {m: len(numbered[m]) for m in last} == last
+    # act-and-wait: every numbered equation is compared or a definition; (4), (15), (17) are derived and compared
+    assert not [r["equation"] for r in numbered["act_and_wait"] if r["status"] not in ("compared", "definition")]

@@ -109,18 +109,34 @@ def switching(j: int, period: int) -> int:
     return 1 if j % period == 0 else 0
 
 
+def block_coefficients(ahead: list, state: list) -> sp.Matrix:
+    """The block matrix of a linear map over the ring of A, B, D: entry (i, j) is the block
+    coefficient of ``state[j]`` in ``ahead[i]``, each a sum of products that end in one
+    block variable of the state (ValueError otherwise)."""
+    out = sp.zeros(len(ahead), len(state))
+    for i, expr in enumerate(ahead):
+        for term in sp.Add.make_args(sp.expand(expr)):
+            if term == 0:
+                continue
+            commutative, factors = term.args_cnc()
+            if not factors or factors[-1] not in state:
+                raise ValueError(f"{term} is not a block times a state variable")
+            out[i, state.index(factors[-1])] += sp.Mul(*commutative) * sp.Mul(*factors[:-1])
+    return out
+
+
 def augmented_blocks(delay: int, g=1) -> sp.Matrix:
-    """Ψ of (4) as an (R+1)×(R+1) block matrix over the ring of A, B, D for the state
-    z(j) = (x(j), u(j−1), …, u(j−R)) and the input u(j) = g D x(j) of (1), (5)."""
+    """Ψ of (4) derived from (1), (2) and (5) as an (R+1)×(R+1) block matrix over the ring of
+    A, B, D: the block coefficients of z(j+1) = (x(j+1), u(j), u(j−1), …, u(j−R+1)) in the
+    state z(j) = (x(j), u(j−1), …, u(j−R)) of (3), with x(j+1) = A x(j) + B u(j−R) (1),
+    u(j) = g D x(j) (2), (5), and the older inputs carried along one place."""
     if delay < 1:
         raise ValueError("feedback delay R must be at least 1")
-    psi = sp.zeros(delay + 1, delay + 1)
-    psi[0, 0] = A
-    psi[0, delay] = B
-    psi[1, 0] = g * D
-    for i in range(1, delay):
-        psi[i + 1, i] = 1
-    return psi
+    x = sp.Symbol("x(j)", commutative=False)
+    u = {i: sp.Symbol(f"u(j-{i})", commutative=False) for i in range(1, delay + 1)}
+    state = [x, *u.values()]
+    ahead = [A * x + B * u[delay], g * D * x, *(u[i] for i in range(1, delay))]
+    return block_coefficients(ahead, state)
 
 
 def one_step_product(period: int, delay: int) -> sp.Matrix:

@@ -8,7 +8,8 @@ from ...symbolic import discrete
 from ...symbolic.declarations import Formula
 from .maps import margins
 from .parameters import MODEL
-from .printed import DAMPING_CASES
+from .physics import OMEGA_N, X1, X2, X_PREV, XDDOT, XDOT, X
+from .printed import DAMPING_CASES, PSI_DELAYS
 from .steps import Steps
 
 
@@ -20,6 +21,10 @@ def formulas(r: Steps) -> list[Formula]:
     boundary, fe12, f26 = r.bd.boundary, r.fe12, r.f26
     omega_n, zeta_exp, alpha_of = r.ex.omega_n, r.ex.zeta_exp, r.ex.alpha_of
     return [
+        *(Formula(f"Psi4_R{delay}", "(4)", f"Psi from (1)-(2) on z = (x(j), u(j-1), ..., u(j-R)), R = {delay} "
+                  "(block coefficients of z(j+1))", discrete.augmented_blocks(delay)) for delay in PSI_DELAYS),
+        Formula("eq15", "(15)", "Variational system (14) in x = q - q_d over m_b, omega_n and zeta: xddot + ... = 0",
+                r.eq15),
         Formula("eq17", "(17)", "Variational system (14) scaled to the sampling time: x'' + ... = 0", eq17),
         Formula("dimensionless", "(15)-(16)", "Dimensionless groups",
                 [sp.Eq(s_, v) for s_, v in dimensionless.items()]),
@@ -76,5 +81,8 @@ def notation(r: Steps) -> dict:
                 "Bhat": b_hat}
     notation["phi"], notation["T"], notation["h"] = phi, period, h
     notation["C"] = friction_c
+    notation["I"] = sp.Integer(1)  # the identity block of (4), in the ring of A, B, D
+    notation.update({"x": X, "x_prev": X_PREV, "xdot": XDOT, "xddot": XDDOT, "dx": X1, "ddx": X2,
+                     "omega_n": OMEGA_N})
     notation["alpha"], notation["zeta"] = MODEL.symbols("alpha", "zeta")
     return notation

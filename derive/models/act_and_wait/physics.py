@@ -1,6 +1,6 @@
 """The physics of the paper: the sampled, one-step-delayed proportional force control
-(14) of a damped oscillator, scaled to the sampling time (15)–(18), and the steady state
-of (11) with Coulomb friction, the force error (12)."""
+(14) of a damped oscillator, its variational system (15) and that scaled to the sampling
+time (17)–(18), and the steady state of (11) with Coulomb friction, the force error (12)."""
 from __future__ import annotations
 
 import sympy as sp
@@ -8,29 +8,49 @@ import sympy as sp
 from ...symbolic.declarations import parameter_symbol
 from .parameters import MODEL
 
+X, X_PREV = sp.symbols("x x_{j-1}", real=True)
+"""The deviation x = q − q_d and its sample x(t_(j−1)) fed back."""
+XDOT, XDDOT = sp.symbols("xdot xddot", real=True)
+"""dx/dt and d²x/dt² in the time t of (14)–(15)."""
+X1, X2 = sp.symbols("x' x''", real=True)
+"""dx/dt~ and d²x/dt~² in the scaled time t~ = t/dt of (17)."""
+OMEGA_N = sp.Symbol("omega_n", positive=True)
+"""The natural angular frequency omega_n = sqrt(k/m_b) of (15)."""
+
+
+def variational_system(zeta, P):
+    """(14) -> (15): (14) with q = q_d + x, friction neglected, divided by m_b (monic in the
+    acceleration), with k = m_b omega_n^2 and b = 2 zeta m_b omega_n (the definitions of
+    omega_n and zeta after (15)); the left side minus the right side."""
+    mb, k, b = MODEL.symbols("mb", "k", "b")
+    qd = sp.Symbol("q_d", real=True)
+    q, q_prev = qd + X, qd + X_PREV
+    eq14 = mb * XDDOT + b * XDOT + k * q - (k * qd - P * (k * q_prev - k * qd))
+    monic = sp.expand(eq14 / eq14.coeff(XDDOT))
+    eq15 = sp.expand(monic.subs({k: mb * OMEGA_N**2, b: 2 * zeta * mb * OMEGA_N}))
+    if eq15.free_symbols & {mb, k, b, qd}:
+        raise ValueError("(15) is not free of m_b, k, b and q_d")
+    return eq15
+
 
 def equation_of_motion(alpha, zeta, P):
-    """(14) -> (15) -> (17): the variational system of the sampled loop around q_d, scaled
-    to the sampling time; returns (Ahat, Bhat, Dhat) of (18) and the scaled equation."""
+    """(14) -> (15) -> (17): the variational system of the sampled loop around q_d in the
+    time t (15), then scaled to the sampling time (17); returns (Ahat, Bhat, Dhat) of (18),
+    (17), the dimensionless groups (15)-(16) and (15)."""
     mb, k, b, dt = MODEL.symbols("mb", "k", "b", "dt")
-    qd = sp.Symbol("q_d", real=True)
-    y0, y1, y2, yd = sp.symbols("x x' x'' x_{j-1}", real=True)
-    # (14) with q = q_d + x and time t = dt * t~: d/dt = (1/dt) d/dt~; friction neglected.
-    q, dq, ddq, q_prev = qd + y0, y1 / dt, y2 / dt**2, qd + yd
-    eq14 = mb * ddq + b * dq + k * q - (k * qd - P * (k * q_prev - k * qd))
-    omega_n = sp.sqrt(k / mb)
-    scaled = sp.expand(eq14 * dt**2 / mb)
-    # (15)-(16): omega_n = 2 pi alpha / dt, zeta = b / (2 m_b omega_n).
-    groups = {b: 2 * zeta * mb * omega_n, k: mb * (2 * sp.pi * alpha / dt)**2}
-    eq17 = sp.expand(scaled.subs(groups))
-    coeff = {v: eq17.coeff(v) for v in (y0, y1, y2, yd)}
-    if sp.simplify(coeff[y2] - 1) != 0:
-        raise ValueError("(17) is not monic in x''")
-    a_hat = sp.Matrix([[0, 1], [-coeff[y0], -coeff[y1]]])
-    b_hat = sp.Matrix([0, -sp.cancel(coeff[yd] / P)])
+    eq15 = variational_system(zeta, P)
+    # t = dt * t~: d/dt = (1/dt) d/dt~, times dt^2; (16): omega_n = 2 pi f_n = 2 pi alpha / dt.
+    scaled = sp.expand(eq15.subs({XDOT: X1 / dt, XDDOT: X2 / dt**2}) * dt**2)
+    eq17 = sp.expand(scaled.subs(OMEGA_N, 2 * sp.pi * alpha / dt))
+    coeff = {v: eq17.coeff(v) for v in (X, X1, X2, X_PREV)}
+    if sp.simplify(coeff[X2] - 1) != 0 or eq17.has(dt):
+        raise ValueError("(17) is not monic in x'' or not free of dt")
+    a_hat = sp.Matrix([[0, 1], [-coeff[X], -coeff[X1]]])
+    b_hat = sp.Matrix([0, -sp.cancel(coeff[X_PREV] / P)])
     d_hat = sp.Matrix([[P, 0]])
+    omega_n = sp.sqrt(k / mb)
     dimensionless = {alpha: sp.simplify(omega_n * dt / (2 * sp.pi)), zeta: sp.simplify(b / (2 * mb * omega_n))}
-    return a_hat, b_hat, d_hat, eq17, dimensionless
+    return a_hat, b_hat, d_hat, eq17, dimensionless, eq15
 
 
 def force_error():

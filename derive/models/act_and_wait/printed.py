@@ -24,9 +24,16 @@ FREQ_PRINTED = {"continuous": ("8.4", "91.6", "108.4", "191.6"),
 DAMPING_CASES = (("under", sp.Rational(1, 2)), ("critical", sp.Integer(1)), ("over", ZETA))
 
 CONTROLLERS = (("continuous", 1), ("act_and_wait", 2))
+PSI_DELAYS = (1, 3)
+"""(4) is printed for any R with ellipses: read at R = 1 (the force control model) and at R = 3, the
+smallest R at which every drawn block row (A, D, the first and the last I) appears on its own."""
+PSI_PRINTED = {1: "Matrix([[A, B], [D, 0]])",
+               3: "Matrix([[A, 0, 0, B], [D, 0, 0, 0], [0, I, 0, 0], [0, 0, I, 0]])"}
 
 
 PRINTED = (
+    *(Printed(f"Psi4_R{delay}", "(4)", f"Psi of the augmented state z = (x(j), u(j-1), ..., u(j-R)), R = {delay}",
+              PSI_PRINTED[delay], f"Psi4_R{delay}") for delay in PSI_DELAYS),
     Printed("M9", "(9)", "M = A^K + A^(K-R-1) B D (blocks A, B, D; K, R symbolic)",
             "A**K + A**(K - R - 1)*B*D", "M9"),
     Printed("Phi8_last", "(8)", "last block of the first row of Phi (coefficient of u(-R))",
@@ -34,6 +41,10 @@ PRINTED = (
             note="the first row runs A^(K-R)B, A^(K-R+1)B, ..., so its R-th block is A^(K-1)B; "
                  "A^(R-1)B equals it only for K = R, which (7) excludes"),
     Printed("Fe12", "(12)", "maximum steady-state force error F_e^max", "C/(1 + P)", "Fe12"),
+    Printed("eq15", "(15)", "variational system in the time t: left side minus right side",
+            "xddot + 2*zeta*omega_n*xdot + omega_n**2*x - (-omega_n**2*P*x_prev)", "eq15", up_to_factor=True),
+    Printed("eq17", "(17)", "variational system in the scaled time t~ = t/dt: left side minus right side",
+            "ddx + 4*pi*zeta*alpha*dx + 4*pi**2*alpha**2*x - (-4*pi**2*alpha**2*P*x_prev)", "eq17", up_to_factor=True),
     Printed("Ahat", "(18)", "state matrix Ahat of (18)", "Matrix([[0, 1], [-4*pi**2*alpha**2, -4*pi*zeta*alpha]])",
             "Ahat"),
     Printed("Bhat", "(18)", "input matrix Bhat of (18)", "Matrix([0, -4*pi**2*alpha**2])", "Bhat"),
@@ -72,16 +83,10 @@ PRINTED = (
 
 NUMBERED = (
     Numbered("(1)-(3)", "definition", "the general discrete system with feedback delay R and its augmented form"),
-    Numbered("(4)", "unchecked", "the augmented matrix Psi: the model builds the one-period map Phi (8) directly, "
-                                 "not Psi"),
     Numbered("(5)-(7)", "definition", "act-and-wait switching g(j) and the K-step map z(K) = Phi z(0)"),
     Numbered("(10)-(11)", "definition", "the continuous-time force control law and the 1-DOF model: model input"),
     Numbered("(13)-(14)", "definition", "the digital control force with zero-order hold and the sampled model"),
-    Numbered("(15)", "unchecked", "(14) in the deviation x = q - q_d with omega_n, zeta: derived (state matrices of "
-                                  "(18)), not printed in a comparable form"),
     Numbered("(16)", "definition", "alpha = f_n/f_s"),
-    Numbered("(17)", "unchecked", "the scaled system: derived (formula eq17), compared through its state-space form "
-                                  "(18)"),
     Numbered("(20)-(23)", "definition", "the act-and-wait control force and its models: (5) applied to (13)-(18)"),
     Numbered("(24)-(25)", "definition", "Floquet form of the solution: the ansatz behind (26)"),
 )

@@ -21,6 +21,7 @@ class Steps:
     a_hat: sp.Matrix     # Ahat of (18)
     b_hat: sp.Matrix     # Bhat of (18)
     d_hat: sp.Matrix     # Dhat of (18)
+    eq15: sp.Expr        # the variational system (15) in the time t
     eq17: sp.Expr        # the scaled variational system (17)
     dimensionless: dict  # alpha, zeta -> their expressions (15)-(16)
     zoh: Hold            # (19)
@@ -37,7 +38,7 @@ class Steps:
 def steps() -> Steps:
     """Run the derivation from (14) to the boundaries, (12), (26) and the experiment."""
     alpha, zeta, P = MODEL.symbols("alpha", "zeta", "P")
-    a_hat, b_hat, d_hat, eq17, dimensionless = equation_of_motion(alpha, zeta, P)
+    a_hat, b_hat, d_hat, eq17, dimensionless, eq15 = equation_of_motion(alpha, zeta, P)
     zoh = hold(a_hat, b_hat, zeta)
     mp = maps(zoh, d_hat)
     bd = boundaries(mp)
@@ -46,5 +47,5 @@ def steps() -> Steps:
     fe12, friction_c = force_error()
     ck = checks(a_hat, b_hat, zoh, mp)
     ex = experiment(dimensionless)
-    return Steps(a_hat, b_hat, d_hat, eq17, dimensionless, zoh, mp, bd, f26, frequency_symbols, fe12, friction_c,
+    return Steps(a_hat, b_hat, d_hat, eq15, eq17, dimensionless, zoh, mp, bd, f26, frequency_symbols, fe12, friction_c,
                  ck, ex)
