@@ -81,15 +81,21 @@ def test_psi_is_the_recursion_one_two_step_by_step(n, m):
 
 
 def test_fifteen_and_seventeen_are_fourteen_in_the_deviation_at_the_papers_values():
-    mpmath.mp.dps = 50
+    with mpmath.workdps(50):
+        _fourteen_in_the_deviation()
+
+
+def _fourteen_in_the_deviation():
+    """(14) at the paper's m_b, k, b, the sampling times of Table I and random states, gains and q_d:
+    over m_b it is (15); times dt^2/m_b, with x' = dt xdot and x'' = dt^2 xddot, it is (17)."""
     mb, k, b = (mpmath.mpf(v) for v in (MB, K, B))
     omega = mpmath.sqrt(k / mb)
     zeta = b / (2 * mb * omega)
     (e15,), (e17,) = _entries("(15)"), _entries("(17)")
     forms = {eq: [_parse(e[w]) for w in ("printed", "derived")] for eq, e in (("15", e15), ("17", e17))}
     rng = np.random.default_rng(15)
-    for dt in DT:
-        alpha = omega * mpmath.mpf(dt) / (2 * mpmath.pi)
+    for dt in (mpmath.mpf(ms) / 1000 for ms in range(10, 101, 10)):
+        alpha = omega * dt / (2 * mpmath.pi)
         for _ in range(3):
             x, xd, xdd, xp, qd, p = (mpmath.mpf(float(v)) for v in rng.normal(size=6) * [1, 10, 100, 1, 0.1, 10])
             q, q_prev = qd + x, qd + xp
@@ -97,7 +103,7 @@ def test_fifteen_and_seventeen_are_fourteen_in_the_deviation_at_the_papers_value
             values = {"x": x, "x_prev": xp, "xdot": xd, "xddot": xdd, "dx": xd * dt, "ddx": xdd * dt**2,
                       "omega_n": omega, "zeta": zeta, "alpha": alpha, "P": p}
             at = {SYMBOLS[n]: sp.Float(str(v), 50) for n, v in values.items()}
-            for eq, scale in (("15", 1 / mb), ("17", mpmath.mpf(dt)**2 / mb)):
+            for eq, scale in (("15", 1 / mb), ("17", dt**2 / mb)):
                 for form in forms[eq]:
                     got = mpmath.mpf(str(sp.N(form.subs(at), 50)))
                     assert abs(got - residual14 * scale) <= mpmath.mpf("1e-40") * (1 + abs(residual14 * scale))

@@ -33,7 +33,9 @@ PSI_PRINTED = {1: "Matrix([[A, B], [D, 0]])",
 
 PRINTED = (
     *(Printed(f"Psi4_R{delay}", "(4)", f"Psi of the augmented state z = (x(j), u(j-1), ..., u(j-R)), R = {delay}",
-              PSI_PRINTED[delay], f"Psi4_R{delay}") for delay in PSI_DELAYS),
+              PSI_PRINTED[delay], f"Psi4_R{delay}",
+              note="the printed ellipses read at this R; I is the identity block (1 in the ring of A, B, D)")
+      for delay in PSI_DELAYS),
     Printed("M9", "(9)", "M = A^K + A^(K-R-1) B D (blocks A, B, D; K, R symbolic)",
             "A**K + A**(K - R - 1)*B*D", "M9"),
     Printed("Phi8_last", "(8)", "last block of the first row of Phi (coefficient of u(-R))",
