@@ -25,6 +25,9 @@ def formulas(r_: Steps) -> list[Formula]:
     form, curves = r_.ex.form, r_.ex.curves
     values = {MODEL.parameter(n).symbol: sp.Rational(v) for n, v in TABLE.items()}
     return [
+        Formula("kinetic", "(4)", "Kinetic energy (2) with the gear kinematics (3) substituted", r_.ph.kinetic),
+        Formula("law", "(12)", "Control voltage U(t): (11) with the force of the sensor (6)-(7) on the tool",
+                r_.ph.law),
         Formula("eom", "(9)", "Equations of motion from Lagrange's equations (1)", sp.Matrix(eom)),
         Formula("F0", "(10)", "Resistance force for which F = Fp is stationary", motion[F0]),
         Formula("velocity", "(10)", "Stationary velocity", motion[v]),
@@ -74,6 +77,9 @@ def notation(r_: Steps) -> dict:
     notation = {s_.name: s_ for s_ in (alpha, beta, mu, f, tau, m1, M2, JG, r, j, Mp, Mn, phi_n, Un, k, b, T, kF,
                                        rho, d1, d2, M1, l0, Fp, A_, B_, C_)}
     x1, x2, U = mechanics.coordinates("x1 x2 U")
+    t = mechanics.TIME
+    delayed = {f"{q.func.__name__}{suffix}_T": mechanics.delayed(signal, T)
+               for q in (x1, x2) for suffix, signal in (("", q), ("dot", q.diff(t)))}
     notation.update({"lam": lam, "J": M1 * rho**2, "x1": x1, "x2": x2, "U": U, "t": mechanics.TIME,
-                     "Derivative": sp.Derivative, "F0": r_.ph.derived[7]})
+                     "Derivative": sp.Derivative, "F0": r_.ph.derived[7], **delayed})
     return notation

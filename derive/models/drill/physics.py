@@ -23,6 +23,8 @@ class Physics:
     motion: dict         # the stationary mode (10): v, s, u0, F0 -> values
     unknowns: tuple      # the symbols v, s, u0 of the stationary ansatz
     k_dim: sp.Matrix     # characteristic matrix (13) on (x1, x2, U)
+    kinetic: sp.Expr     # the kinetic energy (4): (2) with (3) substituted
+    law: sp.Expr         # the control voltage U(t) of (12): (11) with the sensor force substituted
 
 
 def physics() -> Physics:
@@ -50,6 +52,7 @@ def physics() -> Physics:
     force = -(sp.diff(potential, x2) + sp.diff(rayleigh, x2.diff(t)))
     # (11): U(t) = -kF (F(t - T) - Fp).
     control = U + kF * (mechanics.delayed(force, T) - Fp)
+    law = sp.expand(U - control)
     equations = eom + [sp.expand(control)]
 
     # (10): motion with constant speed and F = Fp.
@@ -60,4 +63,4 @@ def physics() -> Physics:
     deviation = mechanics.deviation_equations([e.subs(F0, motion[F0]) for e in equations], stationary)
     k_dim = charpoly.characteristic_matrix(deviation, [x1, x2, U])
     return Physics(derived=(rho, d1, d2, M1, J, l0, Fp, F0), definitions=definitions, eom=eom, motion=motion,
-                   unknowns=(v, s, u0), k_dim=k_dim)
+                   unknowns=(v, s, u0), k_dim=k_dim, kinetic=kinetic, law=law)

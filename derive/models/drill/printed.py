@@ -10,6 +10,10 @@ TABLE = {"m1": "1", "M2": "0.5", "Mp": "0.0147", "Mn": "0.0049", "phi_n": "628",
 
 
 PRINTED = (
+    Printed("kinetic", "(4)", "kinetic energy in x1, x2 (with (3) substituted)",
+            "(m1 + JG/rho**2)*Derivative(x1, t)**2/2 + M2*Derivative(x2, t)**2/2", "kinetic"),
+    Printed("law", "(12)", "control voltage U(t); x1_T = x1(t - T), x1dot_T = x1'(t - T), likewise for x2",
+            "-kF*(k*(x1_T - x2_T + l0) + b*(x1dot_T - x2dot_T) - Fp)", "law"),
     Printed("eom", "(9)", "equations of motion of arm and tool",
             "Matrix([M1*Derivative(x1, t, 2) + d2*Derivative(x1, t) + b*(Derivative(x1, t) - Derivative(x2, t))"
             " + k*(x1 - x2 + l0) - d1*U,"
@@ -74,18 +78,15 @@ PRINTED = (
     Printed("M1", "3.2", "M1 in kg", "45.5", "table_M1", digits=3, inputs=("rho",)),
 )
 
-_DERIVED = "derived inside the model's derivation, not printed in a comparable form"
 NUMBERED = (
     Numbered("(1)", "definition", "Lagrange's equations of the second kind: the method"),
     Numbered("(2)", "definition", "kinetic energy of arm, tool and motor: model input"),
     Numbered("(3)", "definition", "gear kinematics x1 = rho phi1: model input"),
-    Numbered("(4)", "unchecked", "kinetic energy with (3) substituted: " + _DERIVED + " (it enters eom (9))"),
     Numbered("(5)", "definition", "generalised forces: the method"),
     Numbered("(6)", "definition", "potential energy of the sensor: model input"),
     Numbered("(7)", "definition", "Rayleigh function: model input"),
     Numbered("(8)", "definition", "motor constants d1, d2: model input (their values are compared in 3.2)"),
     Numbered("(11)", "definition", "delayed force feedback: model input"),
-    Numbered("(12)", "unchecked", "(11) with the sensor force substituted: " + _DERIVED + " (it enters (13))"),
     Numbered("(14)", "definition", "the scaling of time, coordinates and voltage (groups shown as formula groups)"),
     Numbered("(19)", "definition", "names A, B, C of the quadratic Delta3 = -(A f^2 + B f + C)"),
     Numbered("(24)", "definition", "the stable interval 0 <= f < f*: defines f*"),
