@@ -49,8 +49,14 @@ def formulas(lp: Loop, md: Modes) -> list[Formula]:
         Formula("stiffness", "(1)", "Stiffness matrix", stiffness),
         Formula("equilibrium", "(3)-(4)", "Equilibrium q10, q20 of the closed loop (F_m = F_d)",
                 lp.equilibrium),
+        Formula("at_rest", "(3)", "(1) at rest with the actuator force (2) at the equilibrium: K q0 - (0, Q0)",
+                lp.at_rest),
+        Formula("open_loop", "(6)", "(1) in the deviations x, y: M x'' + K x - (0, Q - F_d)", lp.open_loop),
+        Formula("Fm_raw", "(8)", "Measured force at q10 + x_m, q20 + y_m, before (4) is substituted", lp.fm_raw),
         Formula("Fm", "(9)", "Measured force in the deviations x_m, y_m", sp.expand(fm)),
+        Formula("Q_star", "(10)", "Right side Q* of (6) with Q = (2) and F_m = (9)", lp.q_star),
         Formula("B", "(10)-(12)", "Feedback matrix B: M x'' + K x + (P - 1) B x_m = 0", feedback),
+        Formula("closed", "(12)", "Deviation equations of the closed loop, left side", lp.closed),
         Formula("omega_sq", "(13)", "Natural frequencies squared, roots of det(K - w M) = 0",
                 [sp.simplify(wr) for wr in w_roots]),
         Formula("d", "(13)", "d_i = 1/(sqrt(M) |Phi_2i|) of the mass-normalized modes", d),
@@ -99,6 +105,6 @@ def physics() -> Physics:
     proven = certificates(lp, md)
     (x_m, y_m), (om1, om2, d1, d2) = lp.measured, md.modal_symbols
     symbols = {"m": m, "M": M, "k": k, "ks": ks, "P": P, "Fd": lp.Fd, "omega_n1": om1, "omega_n2": om2,
-               "d1": d1, "d2": d2, "x_m": x_m, "y_m": y_m}
+               "d1": d1, "d2": d2, "x_m": x_m, "y_m": y_m, **lp.names}
     return Physics(symbols, lp.mass, lp.stiffness, lp.feedback, md.w_roots, tuple(md.d), md.modes, md.r_modal,
                    md.r_physical, shown, proven, md.modal)

@@ -27,6 +27,12 @@ class Loop:
     feedback_pm1: sp.Matrix  # (P - 1) B
     feedback: sp.Matrix  # B of (11), (12)
     rest: sp.Matrix      # the deviation equations minus M x'' + K x + (P - 1) B x_m
+    at_rest: sp.Matrix   # (3): K (q10, q20) - (0, Q at the equilibrium)
+    open_loop: sp.Matrix  # (6): (1) in the deviations x, y, left side minus right side, actuator force Q
+    fm_raw: sp.Expr      # (8): the measured force at q10 + x_m, q20 + y_m before (4) is substituted
+    q_star: sp.Matrix    # (10): the right side of (6) with Q = (2) and F_m = (9)
+    closed: sp.Matrix    # (12): the deviation equations of the closed loop
+    names: dict          # the symbols of (3)-(12) by the paper's names: x, y, Q, q10, q20, t
 
 
 def loop() -> Loop:
@@ -61,10 +67,17 @@ def loop() -> Loop:
     q10, q20 = sp.symbols("q10 q20")
     equilibrium = mechanics.stationary_motion(closed, {q1: q10 + 0 * t, q2: q20 + 0 * t}, [q10, q20])
     q0 = {q1: equilibrium[q10], q2: equilibrium[q20]}
+    # (3): (1) at rest, with the actuator force that (2) gives at the equilibrium.
+    q_rest = sp.simplify(control(sensor(q1, q2)).subs(q0))
+    at_rest = stiffness * sp.Matrix([q10, q20]) - sp.Matrix([0, q_rest])
 
     # (5)–(12): deviations x, y and the measured deviations x_m, y_m kept apart.
     fm = sensor(q0[q1] + x_m, q0[q2] + y_m)
     deviation = [sp.expand(e.subs(Q, control(fm)).subs({q1: q0[q1] + x, q2: q0[q2] + y}).doit()) for e in eom]
+    # (6): (1) in the deviations with the actuator force Q still open; (10): its right side closed by (2), (9).
+    open_loop = sp.Matrix([sp.expand(e.subs({q1: q0[q1] + x, q2: q0[q2] + y}).doit()) for e in eom])
+    right = mass * sp.Matrix([x.diff(t, 2), y.diff(t, 2)]) + stiffness * sp.Matrix([x, y]) - open_loop
+    q_star = right.subs(Q, control(fm)).applyfunc(sp.expand)
     feedback_pm1 = mechanics.coefficient_matrix(deviation, [x_m, y_m])
     feedback = (feedback_pm1 / (P - 1)).applyfunc(sp.cancel)
     rest = sp.Matrix(deviation) - mass * sp.Matrix([x.diff(t, 2), y.diff(t, 2)]) \
@@ -72,4 +85,6 @@ def loop() -> Loop:
     rest = rest.applyfunc(sp.expand)
     return Loop(Fd=Fd, measured=(x_m, y_m), eom=eom, mass=mass, stiffness=stiffness,
                 equilibrium=[equilibrium[q10], equilibrium[q20]], fm=fm, feedback_pm1=feedback_pm1,
-                feedback=feedback, rest=rest)
+                feedback=feedback, rest=rest, at_rest=at_rest, open_loop=open_loop,
+                fm_raw=sensor(q10 + x_m, q20 + y_m), q_star=q_star, closed=sp.Matrix(deviation),
+                names={"x": x, "y": y, "Q": Q, "q10": q10, "q20": q20, "t": t})

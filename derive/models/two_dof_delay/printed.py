@@ -33,12 +33,8 @@ PRINTED = two_dof.PRINTED + (
 
 NUMBERED = (
     Numbered("(2)", "definition", "the control force Q = -P (F_m - F_d) + F_m: model input"),
-    Numbered("(3)", "unchecked", "the equilibrium equations: solved in (4), compared there"),
     Numbered("(5)", "definition", "the deviations x, y from the equilibrium"),
-    Numbered("(6)-(7)", "unchecked", "(1) in the deviations: derived, compared through (1) and (11)"),
-    Numbered("(8)", "unchecked", "the measured force before simplification: compared in its simplified form (9)"),
-    Numbered("(10)", "unchecked", "the feedback force Q* = (1 - P) B x_m: derived, compared through B (11)"),
-    Numbered("(12)", "unchecked", "the closed loop: derived, compared through (11) and the modal form (13)"),
+    Numbered("(7)", "definition", "(6) in matrix notation: the names M, K, Q* (M and K compared in (1))"),
     Numbered("(14)", "definition", "(13) in matrix notation"),
     Numbered("(15)", "definition", "the parameter values: data (the values (16) derived from them are compared)"),
     Numbered("(21)-(26)", "elsewhere", "sampling with zero-order hold: compared in the report of two_dof_sampled"),
