@@ -17,12 +17,15 @@ class Map:
 
     xi_prev: sp.Matrix   # ξ(t_{j−1}), η(t_{j−1})
     a_j: sp.Matrix       # the held input (22)
+    modes: sp.Matrix     # the solution (23) on [t_j, t_{j+1}) with the constants C_1 … C_4
     residual: list       # (23) substituted into ξ_i'' + ω_i² ξ_i = a_i
+    step: sp.Matrix      # the map z_j -> z_{j+1} from the initial value problem on one interval, for (25)
     h_j: sp.Matrix       # H_j of (24)
     h_next: sp.Matrix    # H_{j+1}
     h_0: sp.Matrix       # H_0
     a_map: sp.Matrix     # A of (25)-(26)
     autonomous: bool     # A does not depend on t_j
+    names: dict          # the symbols of (23) by the paper's names: a1, a2, C1 … C4, t
 
 
 def sampled_map(ph: two_dof.Physics) -> Map:
@@ -38,9 +41,16 @@ def sampled_map(ph: two_dof.Physics) -> Map:
     xi_prev = sp.Matrix(sp.symbols("xi_prev eta_prev", real=True))
     a = sp.Matrix(sp.symbols("a1 a2", real=True))
     a_j = (1 - P) * ph.r_modal * xi_prev
-    # (23): ξ_i(t) = a_i/ω_i² + C cos ω_i t + S sin ω_i t solves ξ_i'' + ω_i² ξ_i = a_i.
+    # (23): the general solution of ξ_i'' + ω_i² ξ_i = a_i (14) with the held input, its two constants
+    # named C_{2i-1}, C_{2i} after the cosine and the sine they multiply.
     c = sp.symbols("C1:5", real=True)
-    modes = [a[i] / om[i]**2 + c[2 * i] * sp.cos(om[i] * t) + c[2 * i + 1] * sp.sin(om[i] * t) for i in range(2)]
+    mode = sp.Function("mode")
+    modes = []
+    for i in range(2):
+        general = sp.dsolve(mode(t).diff(t, 2) + om[i]**2 * mode(t) - a[i], mode(t)).rhs
+        constants = sorted(general.free_symbols - {t, a[i], om[i]}, key=str)
+        names = {k: c[2 * i] if general.coeff(k).has(sp.cos) else c[2 * i + 1] for k in constants}
+        modes.append(general.subs(names))
     residual = [sp.simplify(q.diff(t, 2) + om[i]**2 * q - a[i]) for i, q in enumerate(modes)]
     unknowns = list(a) + list(c)
 
@@ -48,6 +58,18 @@ def sampled_map(ph: two_dof.Physics) -> Map:
         """(ξ, η, ξ', η') at ``time`` as rows over (a_1, a_2, C_1 … C_4)."""
         exprs = [q.subs(t, time) for q in modes] + [q.diff(t).subs(t, time) for q in modes]
         return sp.Matrix([[sp.expand(e).coeff(u) for u in unknowns] for e in exprs])
+
+    # For (25): the map z_j -> z_{j+1} from the initial value problem on [t_j, t_{j+1}] with the states
+    # at t_j, without H: xi_i(t_j + tau) and its rate, and a_{j+1} = (1 - P) R xi(t_j) by (22).
+    z = sp.symbols("z1:7", real=True)
+    ends = []
+    for i in range(2):
+        ivp = sp.dsolve(mode(t).diff(t, 2) + om[i]**2 * mode(t) - z[i], mode(t),
+                        ics={mode(tj): z[2 + i], mode(t).diff(t).subs(t, tj): z[4 + i]}).rhs
+        ends.append((ivp.subs(t, tj + tau), ivp.diff(t).subs(t, tj + tau)))
+    z_next = [*((1 - P) * ph.r_modal * sp.Matrix(z[2:4])), ends[0][0], ends[1][0], ends[0][1], ends[1][1]]
+    step = sp.Matrix([[sp.simplify(e.coeff(u)) for u in z]
+                      for e in (sp.expand(sp.expand_trig(sp.expand(e))) for e in z_next)])
 
     # (24): H_j keeps a_j and gives the states at t_j; H_{j+1} gives the states at t_{j+1} (a row 0);
     # H_0 forms a_{j+1} = (1 − P) R ξ(t_j) from the state z_j.
@@ -58,5 +80,6 @@ def sampled_map(ph: two_dof.Physics) -> Map:
     # (25): z_{j+1} = A z_j with A = H_{j+1} H_j^{-1} + H_0 (independent of t_j).
     a_map = (h_next * h_j.inv() + h_0).applyfunc(lambda e: sp.simplify(sp.expand_trig(sp.expand(e))))
     autonomous = not a_map.has(tj)
-    return Map(xi_prev=xi_prev, a_j=a_j, residual=residual, h_j=h_j, h_next=h_next, h_0=h_0, a_map=a_map,
-               autonomous=autonomous)
+    return Map(xi_prev=xi_prev, a_j=a_j, modes=sp.Matrix(modes), residual=residual, step=step, h_j=h_j,
+               h_next=h_next, h_0=h_0, a_map=a_map, autonomous=autonomous,
+               names={"a1": a[0], "a2": a[1], **{str(ci): ci for ci in c}, "t": t})
