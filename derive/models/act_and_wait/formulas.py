@@ -26,6 +26,9 @@ def formulas(r: Steps) -> list[Formula]:
         Formula("eq15", "(15)", "Variational system (14) in x = q - q_d over m_b, omega_n and zeta: xddot + ... = 0",
                 r.eq15),
         Formula("eq17", "(17)", "Variational system (14) scaled to the sampling time: x'' + ... = 0", eq17),
+        Formula("eq22", "(22)", "Act-and-wait variational system: (20) through the chain (14)-(17), x'' + ... = 0",
+                r.eq22),
+        Formula("rhs23", "(23)", "State-space right side of (22) on (x, x')", r.rhs23),
         Formula("dimensionless", "(15)-(16)", "Dimensionless groups",
                 [sp.Eq(s_, v) for s_, v in dimensionless.items()]),
         Formula("Ahat", "(18)", "State matrix Ahat", a_hat),
@@ -78,9 +81,10 @@ def notation(r: Steps) -> dict:
     phi, period, h = r.frequency_symbols
     eye = sp.eye(2)
     notation = {"A": discrete.A, "B": discrete.B, "D": discrete.D, "K": K, "R": R, "P": P, "I2": eye,
-                "Bhat": b_hat}
+                "Ahat": r.a_hat, "Bhat": b_hat}
     notation["phi"], notation["T"], notation["h"] = phi, period, h
     notation["C"] = friction_c
+    notation["Dhat"], notation["g"], notation["dx_prev"] = r.d_hat, r.g, sp.Symbol("x'_{j-1}", real=True)
     notation["I"] = sp.Integer(1)  # the identity block of (4), in the ring of A, B, D
     notation.update({"x": X, "x_prev": X_PREV, "xdot": XDOT, "xddot": XDDOT, "dx": X1, "ddx": X2,
                      "omega_n": OMEGA_N})

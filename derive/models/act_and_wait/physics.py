@@ -53,6 +53,16 @@ def equation_of_motion(alpha, zeta, P):
     return a_hat, b_hat, d_hat, eq17, dimensionless, eq15
 
 
+def switched(alpha, zeta, P, g):
+    """(20) -> (22) -> (23): the act-and-wait force (20) is the digital force (13) with the gain
+    P switched by g(j); the same chain (14) -> (15) -> (17) gives the variational system (22)
+    (left side minus right side), and (22) solved for x'' gives the state-space right side (23)
+    on the state (x, x')."""
+    eq22 = equation_of_motion(alpha, zeta, g * P)[3]
+    rhs23 = sp.Matrix([X1, sp.expand(X2 - eq22)])
+    return eq22, rhs23
+
+
 def force_error():
     """(11) in the steady state (all derivatives zero, F_m = k q) with the dry friction at its
     bound C: the force error k q − F_d; maximal when the friction force is C."""

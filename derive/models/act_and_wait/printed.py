@@ -47,6 +47,11 @@ PRINTED = (
             "xddot + 2*zeta*omega_n*xdot + omega_n**2*x - (-omega_n**2*P*x_prev)", "eq15", up_to_factor=True),
     Printed("eq17", "(17)", "variational system in the scaled time t~ = t/dt: left side minus right side",
             "ddx + 4*pi*zeta*alpha*dx + 4*pi**2*alpha**2*x - (-4*pi**2*alpha**2*P*x_prev)", "eq17", up_to_factor=True),
+    Printed("eq22", "(22)", "act-and-wait variational system in the scaled time: left side minus right side",
+            "ddx + 4*pi*zeta*alpha*dx + 4*pi**2*alpha**2*x - (-g*4*pi**2*alpha**2*P*x_prev)", "eq22",
+            up_to_factor=True),
+    Printed("rhs23", "(23)", "state-space right side on (x, x'), with Ahat, Bhat, Dhat of (18) as derived",
+            "Ahat*Matrix([x, dx]) + g*Bhat*Dhat*Matrix([x_prev, dx_prev])", "rhs23"),
     Printed("Ahat", "(18)", "state matrix Ahat of (18)", "Matrix([[0, 1], [-4*pi**2*alpha**2, -4*pi*zeta*alpha]])",
             "Ahat"),
     Printed("Bhat", "(18)", "input matrix Bhat of (18)", "Matrix([0, -4*pi**2*alpha**2])", "Bhat"),
@@ -89,6 +94,7 @@ NUMBERED = (
     Numbered("(10)-(11)", "definition", "the continuous-time force control law and the 1-DOF model: model input"),
     Numbered("(13)-(14)", "definition", "the digital control force with zero-order hold and the sampled model"),
     Numbered("(16)", "definition", "alpha = f_n/f_s"),
-    Numbered("(20)-(23)", "definition", "the act-and-wait control force and its models: (5) applied to (13)-(18)"),
+    Numbered("(20)-(21)", "definition", "the act-and-wait control force: the switching (6) applied to (13), model "
+                                        "input ((22)-(23) derived from it are compared)"),
     Numbered("(24)-(25)", "definition", "Floquet form of the solution: the ansatz behind (26)"),
 )

@@ -11,7 +11,7 @@ from .checks import Checks, checks
 from .experiment import Experiment, experiment
 from .maps import Boundaries, Hold, Maps, boundaries, hold, maps
 from .parameters import MODEL
-from .physics import equation_of_motion, force_error
+from .physics import equation_of_motion, force_error, switched
 
 
 @dataclass(frozen=True)
@@ -32,7 +32,10 @@ class Steps:
     fe12: sp.Expr        # the maximum force error (12)
     friction_c: sp.Symbol  # the Coulomb friction bound C
     ck: Checks           # (6)-(9), (19)
-    ex: Experiment       # IV, Table I
+    ex: Experiment
+    g: sp.Symbol         # the switching function g(j) of (6), (20)
+    eq22: sp.Expr        # the act-and-wait variational system (22)
+    rhs23: sp.Matrix     # its state-space right side (23)       # IV, Table I
 
 
 def steps() -> Steps:
@@ -47,5 +50,7 @@ def steps() -> Steps:
     fe12, friction_c = force_error()
     ck = checks(a_hat, b_hat, zoh, mp)
     ex = experiment(dimensionless)
+    g = sp.Symbol("g", real=True)
+    eq22, rhs23 = switched(alpha, zeta, P, g)
     return Steps(a_hat, b_hat, d_hat, eq15, eq17, dimensionless, zoh, mp, bd, f26, frequency_symbols, fe12, friction_c,
-                 ck, ex)
+                 ck, ex, g, eq22, rhs23)
