@@ -11,7 +11,7 @@ from .checks import Checks, checks
 from .experiment import Experiment, experiment
 from .maps import Boundaries, Hold, Maps, boundaries, hold, maps
 from .parameters import MODEL
-from .physics import equation_of_motion, force_error
+from .physics import equation_of_motion, force_error, switched
 
 
 @dataclass(frozen=True)
@@ -21,6 +21,7 @@ class Steps:
     a_hat: sp.Matrix     # Ahat of (18)
     b_hat: sp.Matrix     # Bhat of (18)
     d_hat: sp.Matrix     # Dhat of (18)
+    eq15: sp.Expr        # the variational system (15) in the time t
     eq17: sp.Expr        # the scaled variational system (17)
     dimensionless: dict  # alpha, zeta -> their expressions (15)-(16)
     zoh: Hold            # (19)
@@ -31,13 +32,16 @@ class Steps:
     fe12: sp.Expr        # the maximum force error (12)
     friction_c: sp.Symbol  # the Coulomb friction bound C
     ck: Checks           # (6)-(9), (19)
-    ex: Experiment       # IV, Table I
+    ex: Experiment
+    g: sp.Symbol         # the switching function g(j) of (6), (20)
+    eq22: sp.Expr        # the act-and-wait variational system (22)
+    rhs23: sp.Matrix     # its state-space right side (23)       # IV, Table I
 
 
 def steps() -> Steps:
     """Run the derivation from (14) to the boundaries, (12), (26) and the experiment."""
     alpha, zeta, P = MODEL.symbols("alpha", "zeta", "P")
-    a_hat, b_hat, d_hat, eq17, dimensionless = equation_of_motion(alpha, zeta, P)
+    a_hat, b_hat, d_hat, eq17, dimensionless, eq15 = equation_of_motion(alpha, zeta, P)
     zoh = hold(a_hat, b_hat, zeta)
     mp = maps(zoh, d_hat)
     bd = boundaries(mp)
@@ -46,5 +50,7 @@ def steps() -> Steps:
     fe12, friction_c = force_error()
     ck = checks(a_hat, b_hat, zoh, mp)
     ex = experiment(dimensionless)
-    return Steps(a_hat, b_hat, d_hat, eq17, dimensionless, zoh, mp, bd, f26, frequency_symbols, fe12, friction_c,
-                 ck, ex)
+    g = sp.Symbol("g", real=True)
+    eq22, rhs23 = switched(alpha, zeta, P, g)
+    return Steps(a_hat, b_hat, d_hat, eq15, eq17, dimensionless, zoh, mp, bd, f26, frequency_symbols, fe12, friction_c,
+                 ck, ex, g, eq22, rhs23)
