@@ -24,6 +24,15 @@ def test_the_exact_curves_change_little_between_samples_above_20_ms(kf_figure):
         assert above.sum() > 40 and steps.max() < 0.7, (k, above.sum(), np.sort(steps)[-5:])
 
 
+def test_the_exact_curves_step_by_two_percent_or_less_than_the_pixel_floor(kf_figure):
+    from derive.studies.drill import PIXEL
+    for k in kf_figure.data["stiffness"]:
+        t, kf = (np.asarray(v, dtype=float) for v in kf_figure.data["series"][(k, "exact")])
+        steps, widths = np.abs(np.diff(np.log(kf))), np.diff(np.log(t))
+        wide = widths > PIXEL * np.log(t[-1] / t[0])  # the rule of before left steps of 0.56 (a factor 1.75) here
+        assert np.all(widths > 0) and np.all(steps[wide] <= 0.02), (k, np.sort(steps[wide])[-3:])
+
+
 def test_the_legend_covers_no_curve(kf_figure):
     pytest.importorskip("matplotlib")
     from matplotlib.backends.backend_agg import FigureCanvasAgg

@@ -22,6 +22,9 @@ from .tables import Figure, Study, Table, adaptive
 
 TAUS = (1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0)
 T_MS = (1, 2, 5, 10, 20, 50, 100)
+PIXEL = 1e-3
+"""The exact curves' sampling floor as a fraction of the x axis (about half a pixel of a figure's
+600 px plot): neighbouring samples differ by at most 2 % (:func:`tables.adaptive`) or lie closer."""
 STIFFNESS = (1e3, 5e3, 1e4)
 EXPERIMENT = {"k": 5e3, "kF": 0.8, "b": 0.0, "T_ms": (0, 10, 20, 50)}
 # Robots (m1 [kg], k [N/m], T [ms]) beside the paper's: the drive and tool of section 3.2, b = 0.
@@ -182,11 +185,11 @@ def _fstar_figure(num, points, method_names) -> Figure:
         for tau in taus:
             for m, v in num.methods(alpha, beta, mu, tau).items():
                 series[label][m].append(v)
-        exact[label] = adaptive(lambda ts, a=alpha, b=beta, u=mu: num.fstar_exact(a, b, u, ts), taus)
+        exact[label] = adaptive(lambda ts, a=alpha, b=beta, u=mu: num.fstar_exact(a, b, u, ts), taus, pixel=PIXEL)
     return Figure("fstar_methods", "f* by lag, Padé and exact delay",
                   "Upper edge of the stable gain interval over the dimensionless delay; "
-                  "the lag curve is the paper's (25); the exact curve is sampled adaptively (refined where it "
-                  "bends or jumps), so its lobes are drawn, not zigzags.", draw_fstar,
+                  "the lag curve is the paper's (25); the exact curve is sampled adaptively (neighbouring samples "
+                  "differ by at most 2 % or lie under a pixel apart), so its lobes are drawn, not zigzags.", draw_fstar,
                   {"taus": taus, "series": series, "exact": exact, "methods": method_names}, size=(7.6, 3.6))
 
 
@@ -208,7 +211,8 @@ def draw_fstar(fig, data) -> None:
 def _kf_figure(num, base) -> Figure:
     """kF*(T) of the lag (25) on a fixed grid (smooth) and of the exact delay sampled
     adaptively (:func:`tables.adaptive`: refined where it bends or jumps between
-    lobes), so that the exact curves are drawn smooth up to 100 ms, not as zigzags."""
+    lobes until neighbouring samples differ by at most 2 % or lie under a pixel apart,
+    :data:`PIXEL`), so that the exact curves are drawn smooth up to 100 ms, not as zigzags."""
     t_ms = np.geomspace(1, 100, 40)
     series = {}
     for k in STIFFNESS:
@@ -222,10 +226,11 @@ def _kf_figure(num, base) -> Figure:
             return np.array([num.fstar_exact(g["alpha"], 0.0, g["mu"], [g["tau"]])[0] / g["d1"]
                              for g in map(groups, ts)])
         series[(k, "lag")] = (t_ms, lag(t_ms))
-        series[(k, "exact")] = adaptive(exact, t_ms, tol=0.01, max_points=400)
+        series[(k, "exact")] = adaptive(exact, t_ms, pixel=PIXEL)
     return Figure("kF_star", "kF*(T) for the section 3.2 data, as in Fig. 3",
                   "Stable below each curve (b = 0); squares: the experiment's points. The exact curves are "
-                  "sampled adaptively (refined where they bend or jump between lobes).", draw_kf,
+                  "sampled adaptively (neighbouring samples differ by at most 2 % or lie under a pixel apart).",
+                  draw_kf,
                   {"series": series, "stiffness": STIFFNESS, "experiment": EXPERIMENT}, size=(6.4, 5.0))
 
 

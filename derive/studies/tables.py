@@ -49,17 +49,25 @@ class Study:
         raise KeyError(key)
 
 
-def adaptive(f: Callable, xs, *, log: bool = True, tol: float = 0.02, max_points: int = 600,
-             rounds: int = 12) -> tuple[np.ndarray, np.ndarray]:
-    """A curve y = f(x) sampled where it bends or jumps: from the sorted start points
-    ``xs``, every interval whose ends differ by more than ``tol`` (in log y where
-    ``log``, else relative to the range of y), or whose midpoint lies more than ``tol``
-    off the chord, or where y is not finite at one end only, is halved (geometrically
-    where ``log``), for at most ``rounds`` rounds and ``max_points`` points. ``f`` maps
-    an array of x to an array of y. Returns (x, y), sorted; so that drawn lobes and
-    jumps are resolved, not zigzags between coarse samples."""
+def adaptive(f: Callable, xs, *, log: bool = True, tol: float = 0.02, pixel: float = 1e-4, max_points: int = 4000,
+             rounds: int = 16) -> tuple[np.ndarray, np.ndarray]:
+    """A curve y = f(x) sampled finely enough to be drawn smooth: from the sorted start
+    points ``xs``, an interval is halved (geometrically where ``log``) while
+
+    - its ends differ by more than ``tol`` (in ln y where ``log``, else relative to the
+      range of y: 0.02 is about a pixel of a figure's height), or
+    - a sample lies more than ``tol`` off the chord of its two neighbours (a bend), or
+    - y is finite at one end only,
+
+    unless the interval is narrower than ``pixel`` of the x span (in ln x where ``log``):
+    a rise that steep is drawn as a vertical segment, which it is on the screen. At most
+    ``rounds`` rounds and ``max_points`` points, the steepest intervals first. ``f`` maps
+    an array of x to an array of y. Returns (x, y), sorted; deterministic (no random
+    choices, ties broken by position)."""
     x = np.asarray(xs, dtype=float)
     y = np.asarray(f(x), dtype=float)
+    along = np.log if log else np.asarray
+    floor = pixel * float(np.ptp(along(x))) if x.size > 1 else 0.0
 
     def scale(v):
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -72,16 +80,23 @@ def adaptive(f: Callable, xs, *, log: bool = True, tol: float = 0.02, max_points
         return np.sqrt(a * b) if log else 0.5 * (a + b)
 
     for _ in range(rounds):
-        sy = scale(y)
+        sy, u = scale(y), along(x)
         finite = np.isfinite(sy)
-        jump = np.abs(np.diff(sy)) > tol
-        broken = finite[:-1] != finite[1:]
-        flagged = np.flatnonzero((jump & finite[:-1] & finite[1:]) | broken)
-        flagged = flagged[(x[flagged + 1] - x[flagged]) > 1e-9 * np.abs(x[flagged + 1])]
+        both = finite[:-1] & finite[1:]
+        with np.errstate(invalid="ignore"):
+            step = np.where(both, np.abs(np.diff(sy)), np.where(finite[:-1] | finite[1:], np.inf, 0.0))
+            bend = np.zeros_like(step)
+            if x.size > 2:
+                w = (u[1:-1] - u[:-2]) / (u[2:] - u[:-2])
+                off = np.abs(sy[1:-1] - (sy[:-2] + w * (sy[2:] - sy[:-2])))
+                off = np.where(both[:-1] & both[1:], off, 0.0)
+                bend[:-1], bend[1:] = np.maximum(bend[:-1], off), np.maximum(bend[1:], off)
+        need = np.maximum(step, bend)
+        flagged = np.flatnonzero((need > tol) & (np.diff(u) > floor) & (np.diff(x) > 1e-12 * np.abs(x[1:])))
         room = max_points - x.size
         if flagged.size == 0 or room <= 0:
             break
-        flagged = flagged[np.argsort(-np.nan_to_num(np.abs(np.diff(sy))[flagged], nan=np.inf))][:room]
+        flagged = np.sort(flagged[np.argsort(-need[flagged], kind="stable")][:room])
         xm = mid(x[flagged], x[flagged + 1])
         ym = np.asarray(f(xm), dtype=float)
         order = np.argsort(np.concatenate([x, xm]), kind="stable")
