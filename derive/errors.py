@@ -6,8 +6,10 @@ and checks the call's dimensional values for plausibility."""
 from __future__ import annotations
 
 import functools
+import math
 
 from . import plausible, runtime, units
+from .decide import Undecided
 from .lookup import _method, _model
 
 
@@ -44,7 +46,9 @@ def _phrased(fn):
     """Run an API call with its parameters checked for plausibility (a
     :class:`~derive.plausible.PlausibilityWarning` per implausible dimensional value)
     and the errors of the generated functions it calls phrased in terms of the call:
-    which parameters the call needs, not which internal function does."""
+    which parameters the call needs, not which internal function does; where ``eval``
+    of a generated function refuses (undecided) or fails in its arithmetic, the message
+    names the dimensional values far outside their typical range as the likely cause."""
     command = SWEEPS.get(fn.__name__, {"evaluate": "eval"}.get(fn.__name__, fn.__name__))
 
     @functools.wraps(fn)
@@ -59,7 +63,34 @@ def _phrased(fn):
             return fn(model, *args, **kwargs)
         except (MissingParameter, NotAnInput, Requirement) as error:
             raise ValueError(_rephrase(error, command, model, args, kwargs)) from None
+        except (Undecided, runtime.NumericFailure) as error:
+            if not (command == "eval" and args and (cause := _far_outside(model, params))):
+                raise
+            text = f"{cause} outside the accurate domain of {args[0]}: {str(error).removeprefix(f'{args[0]}: ')}"
+            if isinstance(error, Undecided):  # a refusal stays undecided (exit 3), now naming its likely cause
+                raise Undecided(text, error.partial) from None
+            raise runtime.OutsideAccuracy(text) from None
     return call
+
+
+def _far_outside(model, params: dict) -> str:
+    """The dimensional values among ``params`` far outside their typical range
+    (:func:`derive.plausible.implausible`), as ``T = 1e+308 s (typical 0 … 0.1 s) is``,
+    or empty: the likely cause where a generated function refuses or fails."""
+    if not isinstance(model, str) or model not in runtime.manifest().models:
+        return ""
+    parameters, found = _model(model).parameters, []
+    for name, raw in params.items():
+        entry = parameters.get(name)
+        try:
+            value = float(raw)
+        except (TypeError, ValueError):
+            continue
+        if entry is not None and math.isfinite(value) and plausible.implausible(name, value, entry):
+            unit = "" if entry.unit == "1" else f" {entry.unit}"
+            lo, hi = entry.typical
+            found.append(f"{name} = {value:g}{unit} (typical {lo:g} … {hi:g}{unit})")
+    return f"{' and '.join(found)} {'is' if len(found) == 1 else 'are'}" if found else ""
 
 
 def _rephrase(error: ValueError, command: str, model: str, args: tuple, kwargs: dict) -> str:

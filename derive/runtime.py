@@ -26,6 +26,11 @@ class OutsideAccuracy(ValueError):
     """An input outside the domain in which a generated function is accurate."""
 
 
+class NumericFailure(ValueError):
+    """A generated function that failed in its arithmetic (an overflow, a math domain
+    error) at finite inputs in its domain: the inputs lie outside where it computes."""
+
+
 def _generated() -> Path:
     return locations.generated()
 
@@ -249,7 +254,7 @@ def _python_call(model: str, spec: Function, values: dict) -> dict:
         if isinstance(error, ValueError) and "math domain error" not in str(error):
             raise
         at = ", ".join(f"{k}={v!r}" for k, v in values.items())
-        raise ValueError(f"{spec.name}: numeric failure ({error}) at {at}") from None
+        raise NumericFailure(f"{spec.name}: numeric failure ({error}) at {at}") from None
 
 
 CALLERS = {"c": _c_call, "python": _python_call, "casadi": _casadi_call}
