@@ -69,7 +69,7 @@ EXAMPLES = {
     "robustness": ["forcestab robustness drill alpha=0.5 beta=0 mu=0.3 f=2 tau=0.2 --tolerance mu=10% --samples 500"],
     "bench": ["forcestab bench drill --points 500 -o /tmp/bench.md"],
     **cli_simulate.EXAMPLES,
-    "reproduce": ["forcestab reproduce drill -o /tmp/drill      # the paper's figures (SVG + PNG) and tables"],
+    "reproduce": ["forcestab reproduce drill -o /tmp/drill --mkdir      # the paper's figures (SVG + PNG) and tables"],
 }
 """Examples shown by ``forcestab COMMAND --help``."""
 MODELS_OPTION = ("folder written by `forcestab generate --model FILE --out DIR` whose models to use beside the "
@@ -284,7 +284,10 @@ def _parser() -> argparse.ArgumentParser:
     rp = _command(sub, "reproduce", "write a paper's figures (SVG and PNG) and tables into a folder, without Jupyter",
                   "Needs the build dependencies (pip install 'forcestab[generate]').")
     rp.add_argument("paper", help="a built-in model (drill, two_dof_delay, two_dof_sampled, act_and_wait, ...)")
-    rp.add_argument("-o", "--output", required=True, metavar="DIR", help="the folder to write")
+    rp.add_argument("-o", "--output", required=True, metavar="DIR",
+                    help="the folder to write (it must exist unless --mkdir; never the file system root, the home "
+                         "folder or the checkout)")
+    rp.add_argument("--mkdir", action="store_true", help="create the folder and missing parents (else an error)")
     return parser
 
 
@@ -423,7 +426,8 @@ def _reproduce(args) -> int:
     except ImportError as error:
         raise ValueError(f"reproduce needs the build dependencies ({error.name} is not installed): "
                          "pip install 'forcestab[generate]'") from None
-    for path in reproduce.reproduce(args.paper, args.output):
+    reproduce.check_target(args.paper, args.output, args.mkdir)  # before the derivation, which takes a while
+    for path in reproduce.reproduce(args.paper, args.output, create=args.mkdir):
         print(f"wrote {path}")
     return 0
 

@@ -11,7 +11,7 @@ import tempfile
 from pathlib import Path
 
 from .. import models, studies
-from .generate import encoded
+from .generate import _protected, encoded
 from .outputs import _cell, figure_files
 
 
@@ -43,11 +43,28 @@ def files(paper: str) -> dict[str, bytes]:
     return out
 
 
-def reproduce(paper: str, folder) -> list[Path]:
-    """Write the figures and tables of ``paper`` into ``folder`` (created; files of the
-    same names replaced); the written paths."""
+def check_target(paper: str, folder, create: bool = False) -> Path:
+    """The output folder of ``reproduce``, checked before anything is derived (ValueError,
+    one line): a built-in model, not a protected place (the file system root, the home
+    folder or above it, the checkout), not a file, and existing unless ``create``."""
+    models.load(paper)  # an unknown name: ValueError with the nearest names
+    target = Path(folder).expanduser().resolve()
+    why = _protected(target)
+    if why:
+        raise ValueError(f"refusing to reproduce into {target}: {why}")
+    if target.exists() and not target.is_dir():
+        raise ValueError(f"-o {folder} is not a folder")
+    if not target.exists() and not create:
+        raise ValueError(f"the folder {folder} does not exist: create it first, or pass --mkdir")
+    return target
+
+
+def reproduce(paper: str, folder, create: bool = False) -> list[Path]:
+    """Write the figures and tables of ``paper`` into ``folder`` (checked by
+    :func:`check_target`, created only with ``create``; files of the same names
+    replaced); the written paths."""
+    target = check_target(paper, folder, create)
     content = files(paper)
-    target = Path(folder)
     target.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{paper}-", dir=target))
     try:
