@@ -36,6 +36,11 @@ def test_every_extra_is_listed_with_what_it_brings():
     extras = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]["optional-dependencies"]
     rows = {m.group(1) for m in re.finditer(r"^\| `\.\[(\w+)\]` \|", README, flags=re.M)}
     assert set(extras) <= rows, set(extras) - rows
+    plain = next(line for line in README.splitlines() if line.startswith("| `.` |"))
+    generate = next(line for line in README.splitlines() if line.startswith("| `.[generate]` |"))
+    # "pip install . is enough" was wrong for these: they need Matplotlib
+    assert "Matplotlib" in generate and all(c in generate for c in ("chart -o", "reproduce", "notebooks")), generate
+    assert "reproduce" not in plain and "chart -o" not in plain, plain
 
 
 def test_the_papers_are_cited_by_reference_not_by_a_path():
