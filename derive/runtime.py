@@ -89,7 +89,11 @@ def _module(backend: str, model: str):
     path = folder(model) / backend / f"{model}.py"
     module = types.ModuleType(f"forcestab_generated_{backend}_{model}")
     module.__file__ = str(path)
-    exec(compile(path.read_text(encoding="utf-8"), str(path), "exec"), module.__dict__)  # noqa: S102
+    try:
+        exec(compile(path.read_text(encoding="utf-8"), str(path), "exec"), module.__dict__)  # noqa: S102
+    except ImportError as error:  # an optional package of the backend (CasADi): one line, exit 2
+        raise ValueError(f"--backend {backend} needs {error.name or 'a package'}, which is not installed: "
+                         f"pip install {error.name or backend}, or the [{backend}] extra") from None
     return module
 
 
