@@ -24,6 +24,11 @@ SEARCHES = [
     ("two_dof_delay", "stable_P_exact", "tau", dict(tau=0.01152, m=1759.5, M=0.3813, k=28931.8, ks=7.6308e8)),
     ("act_and_wait", "max_stable_P", "alpha", dict(alpha=0.1, zeta=0.05, K=5.0, R=1.0)),
 ]
+EVERY = SEARCHES + [
+    ("cooperating", "max_stable_s", "tau", dict(alpha=0.5, beta=0.0, mu=0.5, f=0.5, v=0.5, tau=0.1)),
+    ("drill", "tau_margin_exact", "f", dict(alpha=0.5, beta=0.0, mu=0.3, f=0.5)),
+    ("drill", "T_margin_exact", "kF", dict(ROBOT, kF=0.8)),
+]
 FAILURES = ("Traceback", "math domain", "cannot convert", "numeric failure", "overflow error", "np.float64")
 
 
@@ -71,3 +76,17 @@ def test_the_stability_next_to_zero_gain_is_undecided_at_an_overflowing_delay():
     d, r, n, p, rho = [1.0, 1.0], [20.0], [1.0], [1.0, 1.0], [400.0]
     assert gain_delay._lower_stable(d, r, n, 0, p, rho, 1e308) == -1
     assert gain_delay._lower_stable(d, r, n, 0, p, rho, 0.01) == 1
+
+
+@pytest.mark.slow  # 9 searches, every input, two backends: about 200 calls, some exhaust their budget
+@pytest.mark.filterwarnings("ignore::derive.plausible.PlausibilityWarning")
+@pytest.mark.parametrize("backend", ["python", "c"])
+@pytest.mark.parametrize("model, function, _, point", EVERY, ids=lambda v: v if isinstance(v, str) else None)
+def test_every_input_of_every_exact_search_at_1e308_answers_or_refuses_in_one_line(model, function, _, point,
+                                                                                   backend):
+    for name in point:
+        done = run_cli("eval", model, function, *[f"{k}={1e308 if k == name else v!r}" for k, v in point.items()],
+                       "--backend", backend)
+        if done.returncode:
+            line = _line(done.stderr)
+            assert done.returncode in (2, 3) and not any(f in line for f in FAILURES), (name, line)
