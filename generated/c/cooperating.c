@@ -810,6 +810,8 @@ static int forcestab_cooperating_crossing_lower_stable(const forcestab_work *d, 
         forcestab_cooperating_crossing_crossing_frequency(d, nd, r, nr, FORCESTAB_WORK_R(1.0), roots[i], wt);
         const forcestab_work turns = (tau - wt[1]) * wt[0] / (FORCESTAB_WORK_R(2.0)
                 * forcestab_cooperating_crossing_PI);
+        /* an overflowed delay (turns infinite or beyond 2^52): undecided, never an (int) of it below */
+        if (!(FORCESTAB_WORK_FABS(turns) < FORCESTAB_WORK_R(1.0) / FORCESTAB_WORK_EPSILON)) return -1;
         if (FORCESTAB_WORK_FABS(turns - FORCESTAB_WORK_FLOOR(turns + FORCESTAB_WORK_R(0.5)))
                 <= FORCESTAB_WORK_R(1e-9) * FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(1.0),
                 FORCESTAB_WORK_FABS(turns))) return -1;

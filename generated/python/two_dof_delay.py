@@ -262,8 +262,10 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
 
 def _scan_real(d, n, tau, a, b, best, used, found):
     """The real case: the crossings ω = kπ/τ in [a, b) with g = −(−1)^k D N̄/|N|²."""
+    if not (tau > 0.0 and b * tau / math.pi < 2.0**52):  # also a delay so large that ceil would overflow
+        return -1
     k0, k1 = max(1.0, math.ceil(a * tau / math.pi)), math.ceil(b * tau / math.pi) - 1.0
-    if not (tau > 0.0 and k1 - k0 + used <= _CELLS and k1 < 2.0**52):
+    if not (k1 - k0 + used <= _CELLS):
         return -1
     for i in range(max(int(k1 - k0) + 1, 0)):
         k = k0 + i
@@ -607,7 +609,7 @@ def _lower_stable(d, r, n, m, p, rho, tau):
             return -1
         w, tau0 = _crossing_frequency(d, r, 1.0, x)
         turns = (tau - tau0) * w / (2.0 * math.pi)
-        if abs(turns - math.floor(turns + 0.5)) <= 1e-9 * max(1.0, abs(turns)):
+        if not abs(turns) < 2.0**52 or abs(turns - math.floor(turns + 0.5)) <= 1e-9 * max(1.0, abs(turns)):
             return -1
         if turns > 0.0:
             count += (2 if slope > 0.0 else -2) * int(math.floor(turns) + 1.0)
