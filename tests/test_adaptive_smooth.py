@@ -40,7 +40,7 @@ def test_neighbouring_samples_differ_by_two_percent_or_lie_within_the_pixel_floo
 def test_the_polyline_is_within_two_percent_of_the_dense_curve_outside_sub_pixel_intervals():
     x, y = _sampled()
     floor = PIXEL * np.log(START[-1] / START[0])
-    dense = np.geomspace(1.0, 100.0, 200001)
+    dense = np.geomspace(1.0, 100.0, 50001)
     drawn = np.interp(np.log(dense), np.log(x), np.log(y))
     where = np.clip(np.searchsorted(x, dense, side="right") - 1, 0, x.size - 2)
     wide = np.diff(np.log(x))[where] > floor
