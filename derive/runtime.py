@@ -26,6 +26,11 @@ class OutsideAccuracy(ValueError):
     """An input outside the domain in which a generated function is accurate."""
 
 
+class NumericFailure(ValueError):
+    """A generated function that failed in its arithmetic (an overflow, a math domain
+    error) at finite inputs in its domain: the inputs lie outside where it computes."""
+
+
 def _generated() -> Path:
     return locations.generated()
 
@@ -84,7 +89,11 @@ def _module(backend: str, model: str):
     path = folder(model) / backend / f"{model}.py"
     module = types.ModuleType(f"forcestab_generated_{backend}_{model}")
     module.__file__ = str(path)
-    exec(compile(path.read_text(encoding="utf-8"), str(path), "exec"), module.__dict__)  # noqa: S102
+    try:
+        exec(compile(path.read_text(encoding="utf-8"), str(path), "exec"), module.__dict__)  # noqa: S102
+    except ImportError as error:  # an optional package of the backend (CasADi): one line, exit 2
+        raise ValueError(f"--backend {backend} needs {error.name or 'a package'}, which is not installed: "
+                         f"pip install {error.name or backend}, or the [{backend}] extra") from None
     return module
 
 
@@ -249,7 +258,7 @@ def _python_call(model: str, spec: Function, values: dict) -> dict:
         if isinstance(error, ValueError) and "math domain error" not in str(error):
             raise
         at = ", ".join(f"{k}={v!r}" for k, v in values.items())
-        raise ValueError(f"{spec.name}: numeric failure ({error}) at {at}") from None
+        raise NumericFailure(f"{spec.name}: numeric failure ({error}) at {at}") from None
 
 
 CALLERS = {"c": _c_call, "python": _python_call, "casadi": _casadi_call}
