@@ -45,6 +45,10 @@ STACK_PAINTED = 16384
 """Bytes below the harness's stack pointer painted before each call (the most a call may use)."""
 
 _PRELUDE = r"""
+#ifdef FORCESTAB_HARNESS_TIME
+#define _POSIX_C_SOURCE 199309L
+#include <time.h>
+#endif
 #include <stdio.h>
 #include <string.h>
 #ifdef FORCESTAB_HARNESS_FENV
@@ -85,14 +89,47 @@ static unsigned long used_(uintptr_t top)
 }
 #endif
 
-static unsigned long ticks_;
+static unsigned long long ticks_;
 static unsigned long stack_;
 static int flags_;
 #ifdef FORCESTAB_HARNESS_TARGET
+/* The SysTick counts down from RELOAD_ to 0 and interrupts there: wraps_ counts the periods, so that a
+   call of more than 2^24 ticks (671 M instructions) is counted right. */
+static volatile uint32_t wraps_;
+void forcestab_systick(void)
+{
+    wraps_ = wraps_ + 1u;
+}
+
+/* Ticks since the counter started: periods times (RELOAD_ + 1) plus the ticks into this one, read again
+   if a wrap came between the reads (at 0 the interrupt of the period that ends there has been taken). */
+static unsigned long long now_(void)
+{
+    uint32_t w, v;
+    do {
+        w = wraps_;
+        v = SYST_CVR;
+    } while (w != wraps_);
+    return v == 0u ? (unsigned long long)w * (RELOAD_ + 1ull) - 1ull
+                   : (unsigned long long)w * (RELOAD_ + 1ull) + (RELOAD_ - v);
+}
+
 static uintptr_t top_;
-static uint32_t start_;
-#define BEGIN_() do { top_ = stack_pointer_(); paint_(top_); SYST_CVR = 0u; start_ = SYST_CVR; } while (0)
-#define END_() do { ticks_ = (unsigned long)((start_ - SYST_CVR) & 0xFFFFFFu); stack_ = used_(top_); } while (0)
+static unsigned long long start_;
+#define BEGIN_() do { top_ = stack_pointer_(); paint_(top_); start_ = now_(); } while (0)
+#define END_() do { ticks_ = now_() - start_; stack_ = used_(top_); } while (0)
+#elif defined(FORCESTAB_HARNESS_TIME)
+/* Host: the thread's CPU time of the call in ns (a ranking of the costly inputs, benchmarks/worst_case.py). */
+static struct timespec start_;
+static unsigned long long ns_(void)
+{
+    struct timespec t;
+    (void)clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return (unsigned long long)t.tv_sec * 1000000000ull + (unsigned long long)t.tv_nsec;
+}
+#define BEGIN_() do { (void)clock_gettime(CLOCK_THREAD_CPUTIME_ID, &start_); } while (0)
+#define END_() do { ticks_ = ns_() - ((unsigned long long)start_.tv_sec * 1000000000ull \
+                                      + (unsigned long long)start_.tv_nsec); } while (0)
 #elif defined(FORCESTAB_HARNESS_FENV)
 #define BEGIN_() do { errno = 0; feclearexcept(FE_ALL_EXCEPT); } while (0)
 #define END_() do { flags_ = fetestexcept(CHECKED_) | (errno ? ERRNO_ : 0); } while (0)
@@ -101,10 +138,19 @@ static uint32_t start_;
 #define END_() do { } while (0)
 #endif
 
+/* A space and a count in decimal (newlib-nano's printf has no %llu). */
+static void count_(unsigned long long n)
+{
+    const unsigned long high = (unsigned long)(n / 1000000000ull), low = (unsigned long)(n % 1000000000ull);
+    if (high != 0ul) printf(" %lu%09lu", high, low);
+    else printf(" %lu", low);
+}
+
 /* One line: name, vector, status, exceptions, stack, ticks, then the bytes of each output (big-endian hex). */
 static void emit_(const char *name, int vector, int status, const forcestab_real *out, int count)
 {
-    printf("%s %d %d %d %lu %lu", name, vector, status, flags_, stack_, ticks_);
+    printf("%s %d %d %d %lu", name, vector, status, flags_, stack_);
+    count_(ticks_);
     for (int i = 0; i < count; ++i) {
         unsigned char bytes[sizeof(forcestab_real)];
         memcpy(bytes, &out[i], sizeof bytes);
@@ -158,11 +204,20 @@ def _call_block(label: str, call: str, spec: dict, vectors: list[list[float]], i
 """
 
 
-def harness_source(model: str, vectors: dict[str, list[list[float]]], manifest: dict) -> str:
+TARGET_SETUP = ("#ifdef FORCESTAB_HARNESS_TARGET\n    SYST_RVR = RELOAD_;\n    SYST_CVR = 0u;\n"
+                "    SYST_CSR = 7u; /* processor clock, interrupt at 0 (wraps_), enabled */\n#endif\n")
+"""The harness's SysTick set-up on a board."""
+
+RELOAD = 0xFFFFFF
+"""The SysTick reload value of a harness: the full 24 bits (a wrap every 2^24 ticks)."""
+
+
+def harness_source(model: str, vectors: dict[str, list[list[float]]], manifest: dict, reload: int = RELOAD) -> str:
     """The harness program of ``model``: for each function name in ``vectors`` (in that
     order) a call at each of its vectors (inputs in the manifest's order); a function
     with a prepare/evaluate split also as ``<name>/evaluate`` (prepare, then evaluate at
-    the same gain: the cost of evaluate alone, the same outputs)."""
+    the same gain: the cost of evaluate alone, the same outputs). ``reload``: the SysTick
+    reload value (a smaller one makes the wrap counter work often, tests/test_firmware_wraps.py)."""
     functions = manifest["models"][model]["functions"]
     blocks = []
     for name, rows in vectors.items():
@@ -179,11 +234,45 @@ def harness_source(model: str, vectors: dict[str, list[list[float]]], manifest: 
             call = (f"{prepared['evaluate']}(&prepared_, in_[v][{gain}], "
                     + ", ".join(f"out_ + {sum(n for _, n in outs[:i])}" for i in range(len(outs))) + ")")
             blocks.append(_call_block(f"{name}/evaluate", call, spec, rows, inputs, setup))
-    target_setup = ("#ifdef FORCESTAB_HARNESS_TARGET\n    SYST_RVR = 0xFFFFFFu;\n    SYST_CVR = 0u;\n"
-                    "    SYST_CSR = 5u;\n#endif\n")
     return (f'/* harness of {model} (tests/firmware.py) */\n#include "{model}.h"\n'
-            f"#define PAINTED_ {STACK_PAINTED}u\n" + _PRELUDE
-            + "\nint main(void)\n{\n" + target_setup + "".join(blocks) + '    printf("done\\n");\n    return 0;\n}\n')
+            f"#define PAINTED_ {STACK_PAINTED}u\n#define RELOAD_ {reload:#x}u\n" + _PRELUDE
+            + "\nint main(void)\n{\n" + TARGET_SETUP + "".join(blocks) + '    printf("done\\n");\n    return 0;\n}\n')
+
+
+LOOP_INSTRUCTIONS = 2
+"""Instructions per iteration of the calibration loop (``subs``, ``bne``)."""
+
+
+def calibration_source(iterations: list[int], reload: int = RELOAD) -> str:
+    """A board program that times, with the harness's counter (its wraps included), a loop of
+    ``subs``/``bne`` (:data:`LOOP_INSTRUCTIONS` per iteration) run each number of ``iterations``
+    times, and prints ``loop <iterations> <ticks>`` per loop, then ``done``."""
+    loops = "".join(f"    loop_({n}u);\n" for n in iterations)
+    return ("/* calibration of the harness counter (tests/firmware.py) */\ntypedef double forcestab_real;\n"
+            f"#define FORCESTAB_HARNESS_TARGET 1\n#define PAINTED_ {STACK_PAINTED}u\n#define RELOAD_ {reload:#x}u\n"
+            + _PRELUDE + r"""
+static void __attribute__((noinline)) loop_(uint32_t n)
+{
+    uint32_t k = n;
+    BEGIN_();
+    if (k != 0u) __asm__ volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(k) : : "cc");
+    END_();
+    printf("loop %lu", (unsigned long)n);
+    count_(ticks_);
+    printf("\n");
+}
+
+int main(void)
+{
+""" + TARGET_SETUP + loops + '    (void)emit_;\n    printf("done\\n");\n    return 0;\n}\n')
+
+
+def calibration(text: str) -> dict[int, int]:
+    """Ticks per iteration count from the output of :func:`calibration_source`."""
+    lines = text.strip().splitlines()
+    if not lines or lines[-1] != "done":
+        raise AssertionError(f"the calibration did not finish:\n{text[-2000:]}")
+    return {int(n): int(t) for _, n, t in (line.split() for line in lines[:-1])}
 
 
 @dataclass
@@ -242,14 +331,16 @@ def _objects(compiled: CompiledC, cc: str, flags: list, sources: list, extra: li
 
 
 def host_run(model: str, source: str, real: str, folder: Path, cc: str = "gcc",
-             compiled: CompiledC | None = None) -> list[Call]:
-    """Build the harness for the host (strict flags, fenv checks) and run it; the objects
-    come from ``compiled`` (the session's, in the tests) or are built into ``folder``."""
-    harness = folder / f"harness_{model}_{real}.c"
+             compiled: CompiledC | None = None, timed: bool = False) -> list[Call]:
+    """Build the harness for the host (strict flags, fenv checks; ``timed``: instead the
+    thread CPU time of each call in ns as its ticks) and run it; the objects come from
+    ``compiled`` (the session's, in the tests) or are built into ``folder``."""
+    harness = folder / f"harness_{model}_{real}{'_timed' if timed else ''}.c"
     harness.write_text(source, encoding="utf-8")
-    exe = folder / f"harness_{model}_{real}_{Path(cc).name}"
+    exe = harness.with_suffix("")
+    exe = exe.with_name(f"{exe.name}_{Path(cc).name}")
     objects = _objects(compiled or CompiledC(folder), cc, host_flags(real), [harness, C_DIR / f"{model}.c"],
-                       ["-DFORCESTAB_HARNESS_FENV"])
+                       ["-DFORCESTAB_HARNESS_TIME" if timed else "-DFORCESTAB_HARNESS_FENV"])
     _built([cc, *objects, "-o", exe, "-lm"])
     done = run([exe])
     assert done.returncode == 0, done.stderr

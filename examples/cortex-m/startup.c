@@ -2,7 +2,8 @@
  * Minimal start-up for the Arm MPS2 boards under QEMU (mps2-an386: Cortex-M4F,
  * mps2-an500: Cortex-M7): a vector table whose reset handler enables the FPU and
  * enters newlib's _start (which clears .bss, sets up the heap and stack over
- * semihosting, calls main and exits through semihosting). Not generated; not part of
+ * semihosting, calls main and exits through semihosting), and a SysTick handler a
+ * program may replace (the test harness counts the counter's wraps). Not generated; not part of
  * the library: only for running the tests and the example on an emulated board.
  */
 #include <stdint.h>
@@ -12,6 +13,7 @@ extern uint32_t __stack_top;
 
 void forcestab_reset(void);
 void forcestab_fault(void);
+void forcestab_systick(void);
 
 /* Reset: enable CP10/CP11 (the FPU) before any floating-point instruction, then start. */
 void forcestab_reset(void)
@@ -34,7 +36,12 @@ void forcestab_fault(void)
     }
 }
 
-/* The vector table: the initial stack pointer, then the reset and fault handlers. */
+/* SysTick: nothing, unless the program defines its own forcestab_systick (a strong definition). */
+__attribute__((weak)) void forcestab_systick(void)
+{
+}
+
+/* The vector table: the initial stack pointer, then the reset, fault and SysTick handlers. */
 struct forcestab_vectors {
     uint32_t *stack;
     void (*handlers[15])(void);
@@ -43,5 +50,5 @@ struct forcestab_vectors {
 __attribute__((section(".vectors"), used)) static const struct forcestab_vectors vectors = {
     &__stack_top,
     {forcestab_reset, forcestab_fault, forcestab_fault, forcestab_fault, forcestab_fault, forcestab_fault, 0, 0, 0,
-     0, forcestab_fault, forcestab_fault, 0, forcestab_fault, forcestab_fault},
+     0, forcestab_fault, forcestab_fault, 0, forcestab_fault, forcestab_systick},
 };
