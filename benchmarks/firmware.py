@@ -31,6 +31,8 @@ import firmware as fw  # noqa: E402
 import valid_points as vp  # noqa: E402
 
 OUT = fw.ROOT / "derive" / "codegen" / "measured" / "firmware.json"
+KEPT = ("counter", "worst_case", "track")
+"""Parts of the record that benchmarks/worst_case.py writes (kept as they are)."""
 
 
 def _vectors(model: str, points: int) -> dict:
@@ -104,6 +106,8 @@ def main(argv: list[str] | None = None) -> int:
                     print(f"{model} {target} {real}: {sizes['total']} B text, stack <= {max(stack.values())} B, "
                           f"<= {max(instructions.values())} instructions", flush=True)
             record["models"][model] = rows
+    kept = json.loads(OUT.read_text(encoding="utf-8")) if OUT.is_file() else {}
+    record.update({k: kept[k] for k in KEPT if k in kept})
     OUT.write_text(json.dumps(record, indent=1, sort_keys=True) + "\n", encoding="utf-8")
     print(f"wrote {OUT}")
     return 0
