@@ -363,6 +363,10 @@ def _crossing_view(model: str, crossing: Crossing, forms: tuple[GainDelay, ...],
                  "after": [(str(a), printer.doprint(e)) for a, e in kern.after],
                  "accuracy": repr(crossing.accuracy), "edges": crossing.edges,
                  "delay": form.delay, "gain": form.gain,
+                 "worst_case": backend.text(firmware.worst_text(model, crossing.name, _measured()[1],
+                                                                gain_delay.CELLS)),
+                 "track_cost": backend.text(firmware.track_text(("real",) if form.real else ("gain", "delay"),
+                                                                _measured()[1])),
                  "casadi": None})
     guess = crossing_guess(crossing, forms)
     if guess is not None and backend.name == "casadi":

@@ -90,6 +90,79 @@ def _count(n: int) -> str:
     return f"{n / 1e6:.2g} M" if n >= 1e6 else (f"{n / 1e3:.3g} k" if n >= 1e3 else str(n))
 
 
+def _instructions(n: int) -> str:
+    """An instruction count to three digits: 5.92 G, 198 M, 70.3 k."""
+    for scale, unit in ((1e9, " G"), (1e6, " M"), (1e3, " k")):
+        if n >= scale:
+            return f"{n / scale:.3g}{unit}"
+    return str(n)
+
+
+def _time(n: int) -> str:
+    """The time of ``n`` instructions at :data:`CLOCK`, one a cycle."""
+    t = n / CLOCK
+    return f"{t:.3g} s" if t >= 1.0 else f"{t * 1e3:.3g} ms"
+
+
+CLOCK = 168e6
+"""The clock of the Cortex-M4F the stated costs are put in time for (Hz, e.g. an STM32F4)."""
+PERIOD = 1e-3
+"""The control period the real-time form is sized for (s): a 1 kHz loop."""
+
+
+def _share(count: int, points: int) -> str:
+    return f"{100.0 * count / points:.2g} %" if count else "none"
+
+
+def _box_text(narrowed: dict) -> str:
+    return ", ".join(f"{k} in [{lo:.3g}, {hi:.3g}]" for k, (lo, hi) in sorted(narrowed.items()))
+
+
+def worst_text(model: str, name: str, record: dict, cells: int) -> str:
+    """What the header says of the worst case of one exact crossing function, from the record of
+    benchmarks/worst_case.py: the most instructions per target and type at the costliest inputs
+    found, and the share of the sampled domain where the budget of ``cells`` evaluations ran out
+    (and, where the benchmark narrows the domain, that it ran out nowhere there)."""
+    row = record.get("worst_case", {}).get("models", {}).get(model, {}).get(name)
+    if not row:
+        return ""
+    n = row["instructions"]
+    refused = any(s != 0 for by in row["statuses"].values() for v in by.values() for s in v)
+    c = _instructions
+    text = (f"Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): {c(n['m4f']['double'])} "
+            f"instructions on Cortex-M4F in double, {c(n['m4f']['float'])} in float "
+            f"({_time(n['m4f']['float'])} at {CLOCK / 1e6:.0f} MHz), {c(n['m7']['double'])} and "
+            f"{c(n['m7']['float'])} on Cortex-M7, at the costliest inputs a search found (log-uniform points "
+            "of the inputs' typical ranges, 1e-3 to 1e3 where none is declared, then local refinement"
+            + (f"; a call that ends at its budget of {cells} evaluations" if refused else "") + "). "
+            f"The budget ran out at {_share(row['budget_refused'], row['points'])} of {row['points']} such points")
+    if "budget_box" in row:
+        narrowed = {k: v for k, v in row["budget_box"].items() if v != row["box"][k]}
+        text += (f" ({_share(row['budget_box_refused'], row['budget_box_points'])} of "
+                 f"{row['budget_box_points']} with {_box_text(narrowed)})")
+    return text + ": there it refuses (FORCESTAB_EUNDECIDED), never a wrong result."
+
+
+TRACKED = {"gain": "drill_fstar_exact", "delay": "drill_tau_margin_exact", "real": "two_dof_delay_stable_P_exact"}
+"""The crossing whose real-time form benchmarks/worst_case.py measures for each kind of track."""
+
+
+def track_text(kinds: tuple[str, ...], record: dict) -> str:
+    """The cost of the real-time form (``<name>_track``) from the record of benchmarks/worst_case.py:
+    per kind of track (gain, delay, real) the most instructions of a track over its measured path on
+    each target and type, and the share of a 1 kHz period of a 168 MHz Cortex-M4F in float."""
+    found = record.get("track", {})
+    rows = [(k, found[TRACKED[k]]) for k in kinds if TRACKED[k] in found]
+    if not rows:
+        return "not measured yet"
+    parts = [f"a {k} track {_instructions(r['m4f']['float']['most'])} instructions on Cortex-M4F in float "
+             f"({_instructions(r['m4f']['double']['most'])} in double), on Cortex-M7 "
+             f"{_instructions(r['m7']['float']['most'])} ({_instructions(r['m7']['double']['most'])})" for k, r in rows]
+    most = max(r["m4f"]["float"]["most"] for _, r in rows)
+    return ("; ".join(parts) + f": at most {100.0 * most / (CLOCK * PERIOD):.2g} % of a 1 kHz period of a "
+            f"{CLOCK / 1e6:.0f} MHz M4F in float")
+
+
 def table(record: dict) -> str:
     """The size, stack and time table of the README (markdown) from a record of
     benchmarks/firmware.py: per model, target and scalar type the text bytes of the
@@ -102,5 +175,41 @@ def table(record: dict) -> str:
             costly = sorted(row["instructions"].items(), key=lambda kv: (-kv[1], kv[0]))[:3]
             lines.append(f"| {model} | {TARGET_NAMES[row['target']]} | {row['real']} | {row['text']} B "
                          f"| {max(row['stack'].values())} B | "
-                         + ", ".join(f"{name} {_count(n)}" for name, n in costly) + " |")
+                         + ", ".join(f"{name} {_instructions(n)}" for name, n in costly) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def worst_table(record: dict) -> str:
+    """The worst-case table of the embedding page (markdown) from the record of
+    benchmarks/worst_case.py: per exact crossing function the most instructions on each target and
+    type at the costliest inputs found, and the share of its sampled domain where the budget ran out."""
+    lines = ["| model | function | M4F double | M4F float | M7 double | M7 float | M4F float at 168 MHz "
+             "| budget ran out |", "|---|---|---:|---:|---:|---:|---:|---|"]
+    for model, functions in sorted(record.get("worst_case", {}).get("models", {}).items()):
+        for name, row in sorted(functions.items()):
+            n = row["instructions"]
+            budget = f"{_share(row['budget_refused'], row['points'])} of {row['points']}"
+            if "budget_box" in row:
+                narrowed = {k: v for k, v in row["budget_box"].items() if v != row["box"][k]}
+                budget += (f"; {_share(row['budget_box_refused'], row['budget_box_points'])} of "
+                           f"{row['budget_box_points']} with {_box_text(narrowed)}")
+            c = _instructions
+            lines.append(f"| {model} | {name} | {c(n['m4f']['double'])} | {c(n['m4f']['float'])} "
+                         f"| {c(n['m7']['double'])} | {c(n['m7']['float'])} "
+                         f"| {_time(n['m4f']['float'])} | {budget} |")
+    return "\n".join(lines) + "\n"
+
+
+def track_table(record: dict) -> str:
+    """The cost table of the real-time form (markdown) from the record of benchmarks/worst_case.py:
+    per target and type the most instructions of a track over its path and those of its prepare."""
+    found = record.get("track", {})
+    names = [TRACKED[k] for k in ("gain", "delay", "real") if TRACKED[k] in found]
+    lines = ["| target | scalar | gain track (fstar) | delay track (tau_margin) | real-case track (stable_P) "
+             "| prepare (fstar / tau_margin / stable_P) |", "|---|---|---:|---:|---:|---:|"]
+    for target in ("m4f", "m7"):
+        for real in ("float", "double"):
+            rows = [found[n][target][real] for n in names]
+            lines.append(f"| {TARGET_NAMES[target]} | {real} | " + " | ".join(_instructions(r["most"]) for r in rows)
+                         + " | " + " / ".join(_instructions(r["prepare"]) for r in rows) + " |")
     return "\n".join(lines) + "\n"
