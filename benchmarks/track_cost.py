@@ -5,7 +5,8 @@ and the fewest over a slow path of 200 cycles (after one prepare), and the prepa
 
     python benchmarks/track_cost.py [--targets m4f m7]
 
-The numbers are stated in docs/firmware.md and in the header comment of the track functions.
+benchmarks/worst_case.py runs the same harness and writes the numbers into derive/codegen/measured/firmware.json
+(``track``), which the header comment of the track functions and docs/worst-case.md quote.
 """
 from __future__ import annotations
 
