@@ -135,7 +135,10 @@ def worst_text(model: str, name: str, record: dict, cells: int) -> str:
             f"{c(n['m7']['float'])} on Cortex-M7, at the costliest inputs a search found (log-uniform points "
             "of the inputs' typical ranges, 1e-3 to 1e3 where none is declared, then local refinement"
             + (f"; a call that ends at its budget of {cells} evaluations" if refused else "") + "). "
-            f"The budget ran out at {_share(row['budget_refused'], row['points'])} of {row['points']} such points")
+            )
+    if not row["budget_refused"]:
+        return text + f"The budget never ran out at {row['points']} such points."
+    text += f"The budget ran out at {_share(row['budget_refused'], row['points'])} of {row['points']} such points"
     if "budget_box" in row:
         narrowed = {k: v for k, v in row["budget_box"].items() if v != row["box"][k]}
         text += (f" ({_share(row['budget_box_refused'], row['budget_box_points'])} of "
@@ -155,9 +158,10 @@ def track_text(kinds: tuple[str, ...], record: dict) -> str:
     rows = [(k, found[TRACKED[k]]) for k in kinds if TRACKED[k] in found]
     if not rows:
         return "not measured yet"
-    parts = [f"a {k} track {_instructions(r['m4f']['float']['most'])} instructions on Cortex-M4F in float "
-             f"({_instructions(r['m4f']['double']['most'])} in double), on Cortex-M7 "
-             f"{_instructions(r['m7']['float']['most'])} ({_instructions(r['m7']['double']['most'])})" for k, r in rows]
+    c = _instructions
+    parts = [f"a {k} track {c(r['m4f']['float']['most'])} instructions on Cortex-M4F in float "
+             f"({c(r['m4f']['double']['most'])} in double), on Cortex-M7 "
+             f"{c(r['m7']['float']['most'])} in float ({c(r['m7']['double']['most'])} in double)" for k, r in rows]
     most = max(r["m4f"]["float"]["most"] for _, r in rows)
     return ("; ".join(parts) + f": at most {100.0 * most / (CLOCK * PERIOD):.2g} % of a 1 kHz period of a "
             f"{CLOCK / 1e6:.0f} MHz M4F in float")
