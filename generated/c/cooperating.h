@@ -88,7 +88,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "016d6f5cee0d9ea9"
+#define FORCESTAB_COOPERATING_HASH "9eecc7c165f37eff"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
@@ -1183,6 +1183,10 @@ int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real b
  * stability for g -> 0+ by Routh's array at zero delay and the crossing delays of D + e^(-lambda tau)
  * R (0 if it is unstable there). Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 2.7e-07 from the double build at 21 test points.
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 1.55 G instructions on
+ * Cortex-M4F in double, 1.55 G in float (9.23 s at 168 MHz), 60.5 M and 60.5 M on Cortex-M7, at the
+ * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
+ * none is declared, then local refinement). The budget never ran out at 1000 such points.
  *
  * @param alpha motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
  * @param beta sensor damping, b/sqrt(M k) = b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -1228,6 +1232,12 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
  * stability for g -> 0+ by Routh's array at zero delay and the crossing delays of D + e^(-lambda tau)
  * R (0 if it is unstable there). Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 0 from the double build at 21 test points.
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 9.66 G instructions on
+ * Cortex-M4F in double, 9.66 G in float (57.5 s at 168 MHz), 330 M and 330 M on Cortex-M7, at the
+ * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
+ * none is declared, then local refinement; a call that ends at its budget of 262144 evaluations). The
+ * budget ran out at 0.5 % of 1000 such points: there it refuses (FORCESTAB_EUNDECIDED), never a wrong
+ * result.
  *
  * @param C1 motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
  * @param C2 motor damping, (Mp - Mn)/phi_n [N m s]; domain: C2 > 0

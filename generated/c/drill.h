@@ -114,7 +114,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "b2f0bb014fae68dd"
+#define FORCESTAB_DRILL_HASH "a8a39e7743ae54d0"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -712,6 +712,12 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
  * Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 8.5e-08 from the double build at 21 test points.
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 5.92 G instructions on
+ * Cortex-M4F in double, 5.92 G in float (35.3 s at 168 MHz), 198 M and 198 M on Cortex-M7, at the
+ * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
+ * none is declared, then local refinement; a call that ends at its budget of 262144 evaluations). The
+ * budget ran out at 12 % of 1000 such points (none of 1000 with tau in [0.001, 0.1]): there it refuses
+ * (FORCESTAB_EUNDECIDED), never a wrong result.
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -753,6 +759,12 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
  * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
  * Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 1e-07 from the double build at 21 test points.
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 5.13 G instructions on
+ * Cortex-M4F in double, 5.13 G in float (30.5 s at 168 MHz), 178 M and 179 M on Cortex-M7, at the
+ * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
+ * none is declared, then local refinement; a call that ends at its budget of 262144 evaluations). The
+ * budget ran out at 1.1 % of 1000 such points: there it refuses (FORCESTAB_EUNDECIDED), never a wrong
+ * result.
  *
  * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
  * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
@@ -803,6 +815,10 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
  * 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 7.7e-08 from the double build at 21 test points.
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 926 k instructions on
+ * Cortex-M4F in double, 923 k in float (5.49 ms at 168 MHz), 45.3 k and 45.4 k on Cortex-M7, at the
+ * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
+ * none is declared, then local refinement). The budget never ran out at 1000 such points.
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -840,6 +856,10 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
  * 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 3.7e-08 from the double build at 21 test points.
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 322 k instructions on
+ * Cortex-M4F in double, 325 k in float (1.93 ms at 168 MHz), 23.8 k and 24.1 k on Cortex-M7, at the
+ * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
+ * none is declared, then local refinement). The budget never ran out at 1000 such points.
  *
  * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
  * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
@@ -919,10 +939,13 @@ int forcestab_drill_fstar_exact_prepare(forcestab_real alpha, forcestab_real bet
  * Real-time form of forcestab_drill_fstar_exact: the edge of the previous cycle (state) refined at the present inputs
  * by FORCESTAB_TRACK_STEPS (4) Newton steps on the crossing equation of the same crossing
  * (the phase of the crossing carrier a multiple of pi, on the exact derivative of the phase).
- * Constant time: the same work at every call, no loop that depends on the data. Cost (QEMU, the drill's
- * searches, benchmarks/track_cost.py): a gain track 2.5 k instructions on Cortex-M4F in float (70 k in
- * double, which the M4F computes in software), a delay track 1.3 k (22 k); on Cortex-M7 2.1 k / 2.6 k and
- * 1.3 k / 1.3 k: about 1.5 % of a 1 kHz period of a 168 MHz M4F in float.
+ * Constant time: the same work at every call, no loop that depends on the data. Cost (QEMU, the most over
+ * a slow path of 200 cycles of the drill's searches, computed in double in either build, which the M4F
+ * does in software; benchmarks/worst_case.py):
+ * a gain track 70.3 k instructions on Cortex-M4F in float (70.6 k in double), on Cortex-M7 2.68 k in
+ * float (2.64 k in double); a delay track 21.7 k instructions on Cortex-M4F in float (21.6 k in
+ * double), on Cortex-M7 1.36 k in float (1.32 k in double): at most 42 % of a 1 kHz period of a 168
+ * MHz M4F in float.
  * Inside a slowly moving path of inputs it agrees with forcestab_drill_fstar_exact to the relative accuracy
  * 1e-9 (double) and 1e-5 (float; in float no better than the coefficient arrays of the
  * float search, see above: 3e-4 measured for the dimensional searches), as long as the crossing it follows stays the
@@ -968,10 +991,13 @@ int forcestab_drill_kF_star_exact_prepare(forcestab_real m1, forcestab_real JG, 
  * Real-time form of forcestab_drill_kF_star_exact: the edge of the previous cycle (state) refined at the present inputs
  * by FORCESTAB_TRACK_STEPS (4) Newton steps on the crossing equation of the same crossing
  * (the phase of the crossing carrier a multiple of pi, on the exact derivative of the phase).
- * Constant time: the same work at every call, no loop that depends on the data. Cost (QEMU, the drill's
- * searches, benchmarks/track_cost.py): a gain track 2.5 k instructions on Cortex-M4F in float (70 k in
- * double, which the M4F computes in software), a delay track 1.3 k (22 k); on Cortex-M7 2.1 k / 2.6 k and
- * 1.3 k / 1.3 k: about 1.5 % of a 1 kHz period of a 168 MHz M4F in float.
+ * Constant time: the same work at every call, no loop that depends on the data. Cost (QEMU, the most over
+ * a slow path of 200 cycles of the drill's searches, computed in double in either build, which the M4F
+ * does in software; benchmarks/worst_case.py):
+ * a gain track 70.3 k instructions on Cortex-M4F in float (70.6 k in double), on Cortex-M7 2.68 k in
+ * float (2.64 k in double); a delay track 21.7 k instructions on Cortex-M4F in float (21.6 k in
+ * double), on Cortex-M7 1.36 k in float (1.32 k in double): at most 42 % of a 1 kHz period of a 168
+ * MHz M4F in float.
  * Inside a slowly moving path of inputs it agrees with forcestab_drill_kF_star_exact to the relative accuracy
  * 1e-9 (double) and 1e-5 (float; in float no better than the coefficient arrays of the
  * float search, see above: 3e-4 measured for the dimensional searches), as long as the crossing it follows stays the
@@ -1019,10 +1045,13 @@ int forcestab_drill_tau_margin_exact_prepare(forcestab_real alpha, forcestab_rea
  *   inputs
  * by FORCESTAB_TRACK_STEPS (4) Newton steps on the crossing equation of the same crossing
  * (|D(i omega)|^2 - g^2 |N(i omega)|^2 = 0 in omega^2, then its smallest delay).
- * Constant time: the same work at every call, no loop that depends on the data. Cost (QEMU, the drill's
- * searches, benchmarks/track_cost.py): a gain track 2.5 k instructions on Cortex-M4F in float (70 k in
- * double, which the M4F computes in software), a delay track 1.3 k (22 k); on Cortex-M7 2.1 k / 2.6 k and
- * 1.3 k / 1.3 k: about 1.5 % of a 1 kHz period of a 168 MHz M4F in float.
+ * Constant time: the same work at every call, no loop that depends on the data. Cost (QEMU, the most over
+ * a slow path of 200 cycles of the drill's searches, computed in double in either build, which the M4F
+ * does in software; benchmarks/worst_case.py):
+ * a gain track 70.3 k instructions on Cortex-M4F in float (70.6 k in double), on Cortex-M7 2.68 k in
+ * float (2.64 k in double); a delay track 21.7 k instructions on Cortex-M4F in float (21.6 k in
+ * double), on Cortex-M7 1.36 k in float (1.32 k in double): at most 42 % of a 1 kHz period of a 168
+ * MHz M4F in float.
  * Inside a slowly moving path of inputs it agrees with forcestab_drill_tau_margin_exact to the relative accuracy
  * 1e-9 (double) and 1e-5 (float; in float no better than the coefficient arrays of the
  * float search, see above: 3e-4 measured for the dimensional searches), as long as the crossing it follows stays the
@@ -1072,10 +1101,13 @@ int forcestab_drill_T_margin_exact_prepare(forcestab_real m1, forcestab_real JG,
  *   inputs
  * by FORCESTAB_TRACK_STEPS (4) Newton steps on the crossing equation of the same crossing
  * (|D(i omega)|^2 - g^2 |N(i omega)|^2 = 0 in omega^2, then its smallest delay).
- * Constant time: the same work at every call, no loop that depends on the data. Cost (QEMU, the drill's
- * searches, benchmarks/track_cost.py): a gain track 2.5 k instructions on Cortex-M4F in float (70 k in
- * double, which the M4F computes in software), a delay track 1.3 k (22 k); on Cortex-M7 2.1 k / 2.6 k and
- * 1.3 k / 1.3 k: about 1.5 % of a 1 kHz period of a 168 MHz M4F in float.
+ * Constant time: the same work at every call, no loop that depends on the data. Cost (QEMU, the most over
+ * a slow path of 200 cycles of the drill's searches, computed in double in either build, which the M4F
+ * does in software; benchmarks/worst_case.py):
+ * a gain track 70.3 k instructions on Cortex-M4F in float (70.6 k in double), on Cortex-M7 2.68 k in
+ * float (2.64 k in double); a delay track 21.7 k instructions on Cortex-M4F in float (21.6 k in
+ * double), on Cortex-M7 1.36 k in float (1.32 k in double): at most 42 % of a 1 kHz period of a 168
+ * MHz M4F in float.
  * Inside a slowly moving path of inputs it agrees with forcestab_drill_T_margin_exact to the relative accuracy
  * 1e-9 (double) and 1e-5 (float; in float no better than the coefficient arrays of the
  * float search, see above: 3e-4 measured for the dimensional searches), as long as the crossing it follows stays the

@@ -87,7 +87,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "b17884445968a862"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "8e14225e136f891f"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -254,6 +254,10 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  * (Kioustelidis' bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing
  * of each sign lies below it. Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 4.6e-07 from the double build at 21 test points.
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 334 M instructions on
+ * Cortex-M4F in double, 334 M in float (1.99 s at 168 MHz), 17.9 M and 17.9 M on Cortex-M7, at the
+ * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
+ * none is declared, then local refinement). The budget never ran out at 1000 such points.
  *
  * @param tau feedback delay [s]; domain: tau > 0
  * @param m modal mass of the workpiece [kg]; domain: m > 0
@@ -327,8 +331,9 @@ int forcestab_two_dof_delay_stable_P_exact_prepare(forcestab_real tau, forcestab
  * gain, so the track evaluates, for each side, the gain of the branch k kept in the state at the present
  * inputs (no iteration: the full search's value on that branch, to rounding), and the same side's gains of
  * the branches k - 2 .. k + 2 and of omega = 0. Constant time (at most 10 evaluations of D and N on the axis;
- * QEMU, two_dof_delay, benchmarks/track_cost.py: 2.4 k instructions on Cortex-M4F in float, 50 k in double,
- * 2.4 k / 2.6 k on Cortex-M7).
+ * QEMU, two_dof_delay, the most over a slow path of 200 cycles, benchmarks/worst_case.py):
+ * a real track 50.1 k instructions on Cortex-M4F in float (50.2 k in double), on Cortex-M7 2.68 k in
+ * float (2.64 k in double): at most 30 % of a 1 kHz period of a 168 MHz M4F in float.
  * @param state the state of the previous cycle; updated on FORCESTAB_OK, marked invalid on FORCESTAB_ETRACK
  * @return as forcestab_two_dof_delay_stable_P_exact, but FORCESTAB_ETRACK (NaN outputs) where tracking is lost: the
  *   state is not
