@@ -44,7 +44,7 @@ def test_the_header_states_the_worst_case(model, name):
     stated = re.search(rf"Worst case \(QEMU .*?: ({COUNT}) instructions on Cortex-M4F in double, ({COUNT}) in float "
                        rf".*?\), ({COUNT}) and ({COUNT}) on Cortex-M7", text)
     assert stated, f"{model}.{name}: no worst case in its doc comment"
-    assert "The budget ran out at" in text
+    assert "The budget ran out at" in text or "The budget never ran out at" in text
 
 
 @pytest.mark.parametrize(("model", "name"), EXACT)

@@ -179,7 +179,7 @@ def table(record: dict) -> str:
             costly = sorted(row["instructions"].items(), key=lambda kv: (-kv[1], kv[0]))[:3]
             lines.append(f"| {model} | {TARGET_NAMES[row['target']]} | {row['real']} | {row['text']} B "
                          f"| {max(row['stack'].values())} B | "
-                         + ", ".join(f"{name} {_instructions(n)}" for name, n in costly) + " |")
+                         + ", ".join(f"{name} {_count(n)}" for name, n in costly) + " |")
     return "\n".join(lines) + "\n"
 
 
