@@ -10,7 +10,8 @@ import re
 
 import pytest
 from conftest import ROOT
-from valid_points import MANIFEST
+
+MANIFEST = json.loads((ROOT / "generated" / "manifest.json").read_text(encoding="utf-8"))
 
 RECORD = json.loads((ROOT / "derive" / "codegen" / "measured" / "firmware.json").read_text(encoding="utf-8"))
 EXACT = [(model, name) for model, m in sorted(MANIFEST["models"].items())
