@@ -4294,7 +4294,7 @@ static int forcestab_cooperating_sstar_exact_work(forcestab_work alpha, forcesta
     if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2,
             found_) != 0) return FORCESTAB_EUNDECIDED;
     }
-{
+    {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
         *sstar_exact = g_plus_;
@@ -4429,7 +4429,7 @@ static int forcestab_cooperating_kp_star_exact_work(forcestab_work C1, forcestab
     if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2,
             found_) != 0) return FORCESTAB_EUNDECIDED;
     }
-{
+    {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
         *kp_star_exact = g_plus_*k*rho/C1;

@@ -1958,7 +1958,7 @@ static int forcestab_drill_fstar_exact_work(forcestab_work alpha, forcestab_work
             found_[3] = FORCESTAB_WORK_R(0.0);
     if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, p_, 4,
             (const forcestab_work *)0, 0, q_, 3, at_, 0, 2, found_) != 0) return FORCESTAB_EUNDECIDED;
-{
+    {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
         *fstar_exact = g_plus_;
@@ -2085,7 +2085,7 @@ static int forcestab_drill_kF_star_exact_work(forcestab_work m1, forcestab_work 
             found_[3] = FORCESTAB_WORK_R(0.0);
     if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, p_, 4,
             (const forcestab_work *)0, 0, q_, 3, at_, 0, 2, found_) != 0) return FORCESTAB_EUNDECIDED;
-{
+    {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
         *kF_star_exact = Un*g_plus_*r/(Mn*j);
@@ -2165,7 +2165,7 @@ static int forcestab_drill_tau_margin_exact_work(forcestab_work alpha, forcestab
     const int margin_ = forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_);
     if (margin_ == 1) return FORCESTAB_EUNDECIDED;
     if (margin_ != 0) return FORCESTAB_EUNSTABLE;
-{
+    {
         const forcestab_work tau_margin_ = found_[0];
         const forcestab_work omega_margin_ = found_[1];
         *tau_margin = tau_margin_;
@@ -2291,7 +2291,7 @@ static int forcestab_drill_T_margin_exact_work(forcestab_work m1, forcestab_work
     const int margin_ = forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_);
     if (margin_ == 1) return FORCESTAB_EUNDECIDED;
     if (margin_ != 0) return FORCESTAB_EUNSTABLE;
-{
+    {
         const forcestab_work tau_margin_ = found_[0];
         const forcestab_work omega_margin_ = found_[1];
         const forcestab_work w60 = FORCESTAB_WORK_SQRT(k);
@@ -2384,7 +2384,7 @@ static int forcestab_drill_fstar_exact_prepare_work(forcestab_work alpha, forces
             state->valid = 1;
         }
     }
-{
+    {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
         *fstar_exact = g_plus_;
@@ -2485,7 +2485,7 @@ static int forcestab_drill_fstar_exact_track_work(forcestab_work alpha, forcesta
     found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
     found_[2] = edge_;
     found_[3] = w_;
-{
+    {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
         *fstar_exact = g_plus_;
@@ -2621,7 +2621,7 @@ static int forcestab_drill_kF_star_exact_prepare_work(forcestab_work m1, forcest
             state->valid = 1;
         }
     }
-{
+    {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
         *kF_star_exact = Un*g_plus_*r/(Mn*j);
@@ -2791,7 +2791,7 @@ static int forcestab_drill_kF_star_exact_track_work(forcestab_work m1, forcestab
     found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
     found_[2] = edge_;
     found_[3] = w_;
-{
+    {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
         *kF_star_exact = Un*g_plus_*r/(Mn*j);
@@ -2880,7 +2880,7 @@ static int forcestab_drill_tau_margin_exact_prepare_work(forcestab_work alpha, f
             state->valid = 1;
         }
     }
-{
+    {
         const forcestab_work tau_margin_ = found_[0];
         const forcestab_work omega_margin_ = found_[1];
         *tau_margin = tau_margin_;
@@ -2984,7 +2984,7 @@ static int forcestab_drill_tau_margin_exact_track_work(forcestab_work alpha, for
     found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
     found_[0] = edge_;
     found_[1] = w_;
-{
+    {
         const forcestab_work tau_margin_ = found_[0];
         const forcestab_work omega_margin_ = found_[1];
         *tau_margin = tau_margin_;
@@ -3118,7 +3118,7 @@ static int forcestab_drill_T_margin_exact_prepare_work(forcestab_work m1, forces
             state->valid = 1;
         }
     }
-{
+    {
         const forcestab_work tau_margin_ = found_[0];
         const forcestab_work omega_margin_ = found_[1];
         const forcestab_work w60 = FORCESTAB_WORK_SQRT(k);
@@ -3293,7 +3293,7 @@ static int forcestab_drill_T_margin_exact_track_work(forcestab_work m1, forcesta
     found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
     found_[0] = edge_;
     found_[1] = w_;
-{
+    {
         const forcestab_work tau_margin_ = found_[0];
         const forcestab_work omega_margin_ = found_[1];
         const forcestab_work w60 = FORCESTAB_WORK_SQRT(k);

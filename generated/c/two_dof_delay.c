@@ -943,7 +943,7 @@ static int forcestab_two_dof_delay_stable_P_exact_work(forcestab_work tau, force
             found_[3] = FORCESTAB_WORK_R(0.0);
     if (forcestab_two_dof_delay_crossing_nearest_factor(d_, 5, (const forcestab_work *)0, 0, n_, 3, 0, p_, 5,
             (const forcestab_work *)0, 0, q_, 3, at_, 1, 3, found_) != 0) return FORCESTAB_EUNDECIDED;
-{
+    {
         const forcestab_work g_minus_ = found_[0];
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work w16 = FORCESTAB_WORK_SQRT(2);
@@ -1065,7 +1065,7 @@ static int forcestab_two_dof_delay_stable_P_exact_prepare_work(forcestab_work ta
         }
         state->valid = 1;
     }
-{
+    {
         const forcestab_work g_minus_ = found_[0];
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work w16 = FORCESTAB_WORK_SQRT(2);
@@ -1191,7 +1191,7 @@ static int forcestab_two_dof_delay_stable_P_exact_track_work(forcestab_work tau,
     found_[1] = state->branch[0] * forcestab_two_dof_delay_crossing_PI / at_;
     found_[2] = edge_[1];
     found_[3] = state->branch[1] * forcestab_two_dof_delay_crossing_PI / at_;
-{
+    {
         const forcestab_work g_minus_ = found_[0];
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work w16 = FORCESTAB_WORK_SQRT(2);
