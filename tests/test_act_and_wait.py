@@ -262,9 +262,12 @@ def test_simulation_decays_below_and_grows_above_the_critical_gain(alpha, period
 
 # ---------------------------------------------------------------- critical gain, types, frequencies
 
-@pytest.mark.parametrize("alpha,period,kind", [(0.02474, 1, "hopf"), (0.2474, 1, "hopf"), (0.02474, 2, "hopf"),
-                                                (0.12, 2, "hopf"), (0.16, 2, "flip"), (0.2474, 2, "flip"),
-                                                (0.05, 3, None), (0.01, 4, None)])
+@pytest.mark.parametrize("alpha,period,kind", [(0.02474, 1, "hopf"),
+                                                pytest.param(0.2474, 1, "hopf", marks=pytest.mark.slow),
+                                                pytest.param(0.02474, 2, "hopf", marks=pytest.mark.slow),
+                                                (0.12, 2, "hopf"), (0.16, 2, "flip"),
+                                                pytest.param(0.2474, 2, "flip", marks=pytest.mark.slow),
+                                                pytest.param(0.05, 3, None, marks=pytest.mark.slow), (0.01, 4, None)])
 def test_critical_gain_equals_eigenvalue_bisection(alpha, period, kind):
     for method in ("jury", "eig"):
         out = api.critical_gain(MODEL, "P", method=method, alpha=alpha, zeta=ZETA, K=period)

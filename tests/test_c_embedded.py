@@ -93,13 +93,14 @@ def _no_bytecode_in_generated():
 
 # ---------------------------------------------------------------- compilation
 
-@pytest.mark.parametrize("real", ["double", "float"])
-@pytest.mark.parametrize("compiler", ["gcc", "clang"])
+@pytest.mark.parametrize("compiler, real", [("gcc", "double"), ("gcc", "float"), ("clang", "double"),
+                                            pytest.param("clang", "float", marks=pytest.mark.build)])
 @pytest.mark.parametrize("model", MODELS)
 def test_compiles_as_strict_c99_without_warnings(model, compiler, real, compiled_c):
     """The firmware warnings (tests/firmware.py STRICT: -Wdouble-promotion -Wconversion
     -Wfloat-equal -Wshadow ... -Werror), in double and in float (the host flags of the
-    firmware harness, whose objects this build shares)."""
+    firmware harness, whose objects this build shares; clang in float, which no other default
+    test builds, in the build tier)."""
     cc = _compiler(compiler)
     done = compiled_c(cc, [*host_flags(real), "-c"], [_source(model)])
     assert done.returncode == 0, f"{compiler} {real}:\n{done.stderr}"

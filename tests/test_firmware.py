@@ -263,21 +263,6 @@ def test_makefile_builds_the_library(tmp_path):
     assert (tmp_path / "libforcestab.a").is_file()
 
 
-@pytest.mark.build
-@pytest.mark.parametrize("toolchain", ["host", "arm-none-eabi"])
-def test_cmake_builds_the_library(toolchain, tmp_path):
-    cmake = _need("cmake")
-    options = ["-DFORCESTAB_REAL=float"]
-    if toolchain != "host":
-        _need("arm-none-eabi-gcc")
-        options += [f"-DCMAKE_TOOLCHAIN_FILE={fw.C_DIR / 'arm-none-eabi.cmake'}", "-DFORCESTAB_CPU=m4f"]
-    done = fw.run([cmake, "-S", fw.C_DIR, "-B", tmp_path, *options])
-    assert done.returncode == 0, done.stdout + done.stderr
-    done = fw.run([cmake, "--build", tmp_path])
-    assert done.returncode == 0, done.stdout + done.stderr
-    assert (tmp_path / "libforcestab.a").is_file()
-
-
 # ---------------------------------------------------------------- the float build's accurate domain
 
 def test_float_build_refuses_outside_its_narrower_accurate_domain():

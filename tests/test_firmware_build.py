@@ -104,9 +104,10 @@ def test_makefile_builds_every_documented_configuration(clone):
 
 
 @pytest.mark.build
-@pytest.mark.parametrize("cpu, real", [(None, "double"), (None, "float"), ("m4f", "float"), ("m7", "double"),
-                                       ("m7", "float")])
+@pytest.mark.parametrize("cpu, real", [(None, "double"), ("m4f", "float"), ("m7", "float")])
 def test_example_controller_through_the_makefile(cpu, real, clone):
+    """Double and float, on the host and both Cortex-M targets (the library alone in every
+    documented configuration above; host float and M7 double through CMake below)."""
     make = _need("make")
     options = [f"REAL={real}"] + ([f"CPU={cpu}"] if cpu else [])
     if cpu:
@@ -131,19 +132,19 @@ def _passes(program: Path, cpu: str | None) -> None:
 
 @pytest.mark.build
 def test_cmake_host_library_builds_release(clone, tmp_path):
+    """Configured alone, the library's build type is Release; the build itself (host, -O2) is
+    that of the including project below."""
     cmake = _need("cmake")
     build = tmp_path / "host"
     _ok(fw.run([cmake, "-S", clone / "generated" / "c", "-B", build]))
     assert re.search(r"^CMAKE_BUILD_TYPE:STRING=Release$", (build / "CMakeCache.txt").read_text(), re.M)
-    _ok(fw.run([cmake, "--build", build]))
-    assert (build / "libforcestab.a").is_file()
 
 
 @pytest.mark.build
-@pytest.mark.parametrize("cpu, real", [(None, "double"), (None, "float"), ("m4f", "float"), ("m7", "double"),
-                                       ("m7", "float")])
+@pytest.mark.parametrize("cpu, real", [(None, "float"), ("m4f", "float"), ("m7", "double")])
 def test_example_controller_through_cmake(cpu, real, clone, tmp_path):
-    """add_subdirectory(generated/c) + target_link_libraries(controller PRIVATE forcestab)."""
+    """add_subdirectory(generated/c) + target_link_libraries(controller PRIVATE forcestab): double and
+    float, a linked Cortex-M4F and M7 image with the shipped toolchain file (libm linked)."""
     cmake = _need("cmake")
     options = [f"-DFORCESTAB_REAL={real}"]
     if cpu:
@@ -172,3 +173,4 @@ def test_cmake_subdirectory_without_build_type_optimises(clone, tmp_path):
     done = fw.run([cmake, "--build", build, "--verbose"])
     _ok(done)
     assert re.search(r"-O2\b.*drill\.c", done.stdout), done.stdout[-3000:]
+    assert (build / "forcestab" / "libforcestab.a").is_file()

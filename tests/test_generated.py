@@ -1,12 +1,13 @@
 """generated/ is a product: current, deterministic under any hash seed, written
-atomically, proven current by ``check``. Exactly one subprocess runs ``generate`` and
-one runs ``check`` (each re-derives every model, under a hash seed of its own); the
-other tests reuse the session's derivation. Every test that derives is in the ``build``
+atomically, proven current by ``check``. Exactly one subprocess runs ``generate`` (it
+re-derives every model under hash seed 0 into an empty derivation cache) and one runs
+``check`` (from that cache); the other tests reuse the session's derivation. Every test that derives is in the ``build``
 tier (``pytest -m build``)."""
 import os
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from conftest import ROOT
@@ -30,9 +31,22 @@ def copy_of_generated(tmp_path):
     return copy
 
 
-def _env(seed: str) -> dict:
-    return {**os.environ, "PYTHONHASHSEED": seed, "PYTHONDONTWRITEBYTECODE": "1",
-            "FORCESTAB_DERIVATION_CACHE": "0"}  # derive under this seed: the cache would hide a difference
+def _env(seed: str, cache: Path) -> dict:
+    """A fresh process under the hash seed ``seed`` whose derivation cache is ``cache`` (a private
+    folder of this session, empty before the first of the two fresh-process tests derives)."""
+    return {**os.environ, "PYTHONHASHSEED": seed, "PYTHONDONTWRITEBYTECODE": "1", "FORCESTAB_CACHE": str(cache),
+            "FORCESTAB_DERIVATION_CACHE": "1"}
+
+
+@pytest.fixture(scope="module")
+def fresh_cache(tmp_path_factory):
+    """The derivation cache the fresh processes share: the generate below derives from nothing
+    under PYTHONHASHSEED=0 and fills it; the check reads it. The in-process ``rendered``
+    (cached=False, under the session's own hash seed) derives once more, so two derivations
+    under two seeds are compared with the checked-in files."""
+    folder = tmp_path_factory.mktemp("derivation-cache")
+    folder.chmod(0o700)
+    return folder
 
 
 @pytest.mark.build
@@ -76,7 +90,7 @@ def test_missing_and_extra_files_are_detected(rendered, tmp_path):
 
 
 @pytest.mark.build
-def test_generate_in_a_fresh_process_repairs_a_copy_and_is_byte_identical(tmp_path):
+def test_generate_in_a_fresh_process_repairs_a_copy_and_is_byte_identical(tmp_path, fresh_cache):
     """`forcestab generate --out` under PYTHONHASHSEED=0 rewrites a damaged copy into
     exactly the checked-in generated/ and says what it changed (a minute of derivation in a
     fresh process; the other build tests generate and check in process, under the session's
@@ -85,7 +99,7 @@ def test_generate_in_a_fresh_process_repairs_a_copy_and_is_byte_identical(tmp_pa
     (copy / "REPORT.md").write_text(f"<!-- {MARK} -->\nstale\n")  # damaged, but forcestab's
     (copy / "stray.txt").write_text(f"{MARK}\nx\n")  # written by an earlier generate, no longer rendered
     done = subprocess.run([sys.executable, "-m", "derive.cli", "generate", "--out", str(copy)], capture_output=True,
-                          text=True, env=_env("0"), cwd=tmp_path)
+                          text=True, env=_env("0", fresh_cache), cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert "changed: generated/REPORT.md" in done.stdout and "removed: generated/stray.txt" in done.stdout
     assert snapshot(copy) == snapshot(GENERATED)
@@ -93,14 +107,14 @@ def test_generate_in_a_fresh_process_repairs_a_copy_and_is_byte_identical(tmp_pa
 
 
 @pytest.mark.build
-def test_check_in_a_fresh_process_reports_current(tmp_path):
-    """`forcestab check` under PYTHONHASHSEED=4242 finds the checked-in generated/ current
-    (so the derivation does not depend on the hash seed) and writes nothing (a minute of
-    derivation; test_cli.py::test_check_reports_current checks the same in process, under the
-    session's own hash seed)."""
+def test_check_in_a_fresh_process_reports_current(tmp_path, fresh_cache):
+    """`forcestab check` in a fresh process under PYTHONHASHSEED=4242 finds the checked-in
+    generated/ current and writes nothing (from the derivation cache the fresh generate above
+    filled, else a derivation of its own; that the derivation does not depend on the hash seed
+    is shown by that generate under seed 0 and ``rendered`` under the session's seed)."""
     before = snapshot(GENERATED)
     done = subprocess.run([sys.executable, "-m", "derive.cli", "check"], capture_output=True, text=True,
-                          env=_env("4242"), cwd=tmp_path)
+                          env=_env("4242", fresh_cache), cwd=tmp_path)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr
     assert "current" in done.stdout
     assert snapshot(GENERATED) == before

@@ -77,7 +77,8 @@ def _independent_critical_gain(T: float) -> float:
     return lo
 
 
-@pytest.mark.parametrize("T", [0.0005, 0.002, 0.02])
+@pytest.mark.parametrize("T", [pytest.param(0.0005, marks=pytest.mark.slow), 0.002,
+                               pytest.param(0.02, marks=pytest.mark.slow)])
 def test_both_front_doors_give_the_independent_critical_gain(folders, T):
     runtime.use(*folders.values())
     reference = _independent_critical_gain(T)
