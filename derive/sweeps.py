@@ -361,7 +361,8 @@ def _refined(model: str, m: Method, call: units.Call, gain: str, domain: str, ro
 def _crossing_edge(model: str, m: Method, call: units.Call, gain: str, domain: str) -> tuple[str, float] | None:
     """(function, edge): the upper edge of the stable interval of ``gain`` from small gains
     by the model's generated exact crossing function of ``gain``, if it has one whose
-    inputs the call gives; else None."""
+    inputs the call gives and it answers; else None (the search decides: a crossing
+    function that refuses, e.g. past its budget at a huge delay, leaves the edge to it)."""
     start = 0.0 if domain in ("real", "nonnegative") else 1e-12
     available = call.dimensional if call.dimensional is not None else \
         _checked(model, _method_spec(model, m), call.values(start))
@@ -371,7 +372,10 @@ def _crossing_edge(model: str, m: Method, call: units.Call, gain: str, domain: s
             continue
         names = [n for n in spec.input_names if n != gain]
         if set(names) <= set(available) and crossing.edges.upper is not None:
-            out = runtime.call(model, spec, "python", {n: available[n] for n in names})
+            try:
+                out = runtime.call(model, spec, "python", {n: available[n] for n in names})
+            except Undecided:
+                return None
             return spec.name, out[crossing.edges.upper]
     return None
 
