@@ -24,6 +24,7 @@ import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
+import pytest
 from conftest import CompiledC
 
 from derive.codegen.backends.c import firmware as firmware_build
@@ -445,3 +446,13 @@ def tool(name: str) -> str | None:
 
 def in_ci() -> bool:
     return os.environ.get("CI", "").strip().lower() not in ("", "0", "false", "no")
+
+
+def need(name: str) -> str:
+    """The path of the tool ``name``: a test without it is skipped, or fails in CI."""
+    path = tool(name)
+    if path is None:
+        if in_ci():
+            pytest.fail(f"{name} is required in CI but not found on PATH")
+        pytest.skip(f"{name} not found on PATH (set CI=true to make this a failure)")
+    return path

@@ -30,7 +30,8 @@ def test_there_are_searches_with_a_workspace():
 
 
 @pytest.mark.parametrize("real", ["double", "float"])
-@pytest.mark.parametrize("model, name", SEARCHES)
+@pytest.mark.parametrize("model, name", [pytest.param(*case, marks=pytest.mark.slow) if case[0] == "cooperating" else case
+                                         for case in SEARCHES])  # cooperating's 8x8 searches: slow tier
 def test_workspace_variant_equals_the_search(compiled_c, model, name, real):
     library = ctypes.CDLL(str(compiled_c.library("gcc", host_flags(real), C_DIR / f"{model}.c")))
     kind = REALS[real]

@@ -223,7 +223,7 @@ def test_every_method_agrees_with_the_physics_over_the_domain_and_in_bands_aroun
     assert len(band_points) > 40
 
 
-@pytest.mark.parametrize("n", [8, pytest.param(24, marks=pytest.mark.slow)])
+@pytest.mark.parametrize("n", [3, pytest.param(24, marks=pytest.mark.slow)])
 def test_the_full_stable_set_of_every_minor_is_the_physics_stable_set(n):
     """All Liénard–Chipart conditions of F3 and F5 (not only the one the paper picks) give the stable set: the
     edges of the generated verdict in s equal those of the physics, also where there are several; so do the

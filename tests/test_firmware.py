@@ -40,15 +40,6 @@ TOLERANCE = {"double": 1e-9, "float": 2e-3}
 bits (glibc against newlib) may move a result by a few ulps, amplified by cancellation."""
 
 
-def _need(name: str) -> str:
-    path = fw.tool(name)
-    if path is None:
-        if fw.in_ci():
-            pytest.fail(f"{name} is required in CI but not found on PATH")
-        pytest.skip(f"{name} not found on PATH (set CI=true to make this a failure)")
-    return path
-
-
 @functools.cache
 def vectors(model: str, points: int) -> dict[str, list[list[float]]]:
     """Per function: the valid point and ``points`` seeded random points."""
@@ -133,13 +124,13 @@ CROSS = [pytest.param(t, r, marks=pytest.mark.build if (t, r) == ("m4f", "float"
 @pytest.mark.parametrize("target, real", CROSS)
 @pytest.mark.parametrize("model", MODELS)
 def test_cross_compiles_strict(model, target, real, compiled_c):
-    cc = _need("arm-none-eabi-gcc")
+    cc = fw.need("arm-none-eabi-gcc")
     done = compiled_c(cc, [*fw.target_flags(target, real), "-c"], [fw.C_DIR / f"{model}.c"])
     assert done.returncode == 0 and not done.stderr.strip(), done.stderr
     # the exact crossing searches compute in double in either build (docs/crossings.md); the rest stays float
     in_double = "typedef double forcestab_work" in (fw.C_DIR / f"{model}.c").read_text(encoding="utf-8")
     if real == "float" and not in_double:
-        nm = _need("arm-none-eabi-nm")
+        nm = fw.need("arm-none-eabi-nm")
         undefined = {line.split()[-1] for line in fw.run([nm, "-u", done.path]).stdout.splitlines()}
         doubles = sorted(u for u in undefined if u.startswith("__aeabi_d") or u in DOUBLE_LIBM)
         assert not doubles, f"double arithmetic in the float build: {doubles}"
@@ -160,8 +151,8 @@ def target(model: str, board: str, real: str, points: int, folder: str, compiled
 
 
 def _compare(model: str, board: str, real: str, points: int, folder: str, compiled) -> None:
-    _need("arm-none-eabi-gcc")
-    _need("qemu-system-arm")
+    fw.need("arm-none-eabi-gcc")
+    fw.need("qemu-system-arm")
     here = host(model, real, points, folder, compiled)
     there = target(model, board, real, points, folder, compiled)
     assert [(c.name, c.vector) for c in here] == [(c.name, c.vector) for c in there]
@@ -203,8 +194,8 @@ def _toolchain(cc: str) -> str:
 @pytest.mark.build
 @pytest.mark.parametrize("model", MODELS)
 def test_size_and_stack_within_ten_percent_of_the_record(model, folder, compiled_c):
-    cc = _need("arm-none-eabi-gcc")
-    _need("qemu-system-arm")
+    cc = fw.need("arm-none-eabi-gcc")
+    fw.need("qemu-system-arm")
     record = _recorded()
     if record["toolchain"] != _toolchain(cc) and not fw.in_ci():
         pytest.skip(f"recorded with {record['toolchain']!r}, not {_toolchain(cc)!r}")
@@ -236,8 +227,8 @@ def test_example_controller_runs_on_the_host(real, tmp_path, compiled_c):
 @pytest.mark.build
 @pytest.mark.parametrize("board, real", [("m4f", "float"), ("m7", "double")])
 def test_example_controller_runs_under_qemu(board, real, tmp_path, compiled_c):
-    cc = _need("arm-none-eabi-gcc")
-    qemu = _need("qemu-system-arm")
+    cc = fw.need("arm-none-eabi-gcc")
+    qemu = fw.need("qemu-system-arm")
     elf = fw.link(tmp_path / "controller.elf", fw.controller_sources(), board, real, cc, compiled=compiled_c)
     assert "all checks passed" in fw.qemu(elf, board, qemu)
 
@@ -257,7 +248,7 @@ def test_generated_build_files_list_every_model():
 
 @pytest.mark.build
 def test_makefile_builds_the_library(tmp_path):
-    make = _need("make")
+    make = fw.need("make")
     done = fw.run([make, "-C", fw.C_DIR, f"OUT={tmp_path}", "REAL=float", "CC=gcc", "AR=ar"])
     assert done.returncode == 0, done.stdout + done.stderr
     assert (tmp_path / "libforcestab.a").is_file()

@@ -26,15 +26,6 @@ import pytest
 BOARDS = {name: t["machine"] for name, t in fw.TARGETS.items()}
 
 
-def _need(name: str) -> str:
-    path = fw.tool(name)
-    if path is None:
-        if fw.in_ci():
-            pytest.fail(f"{name} is required in CI but not found on PATH")
-        pytest.skip(f"{name} not found on PATH (set CI=true to make this a failure)")
-    return path
-
-
 @pytest.fixture
 def clone(tmp_path) -> Path:
     """generated/c and the examples copied as in a clean clone (no build folders)."""
@@ -64,7 +55,7 @@ def test_makefile_lists_sources_and_objects_on_their_own_lines():
     (["CPU=m7"], "arm-none-eabi-gcc", "arm-none-eabi-ar", "build/m7-double"),
 ])
 def test_makefile_dry_run_uses_the_target_tools_and_folder(command, cc, ar, out, clone):
-    make = _need("make")
+    make = fw.need("make")
     done = fw.run([make, "-n", "-C", clone / "generated" / "c", *command])
     _ok(done)
     lines = done.stdout.splitlines()
@@ -74,7 +65,7 @@ def test_makefile_dry_run_uses_the_target_tools_and_folder(command, cc, ar, out,
 
 
 def test_makefile_refuses_an_unknown_cpu(clone):
-    make = _need("make")
+    make = fw.need("make")
     done = fw.run([make, "-n", "-C", clone / "generated" / "c", "CPU=m9"])
     assert done.returncode != 0 and "CPU=m9: use one of m4f, m7" in done.stderr
 
@@ -90,14 +81,14 @@ def test_cmake_links_libm_by_name_and_defaults_to_release():
 
 @pytest.mark.build
 def test_makefile_builds_every_documented_configuration(clone):
-    make = _need("make")
-    _need("arm-none-eabi-gcc")
+    make = fw.need("make")
+    fw.need("arm-none-eabi-gcc")
     folder = clone / "generated" / "c"
     for command, out in ([[], "host-double"], [["REAL=float"], "host-float"],
                          [["CC=arm-none-eabi-gcc", "CPU=m4f", "REAL=float"], "m4f-float"], [["CPU=m7"], "m7-double"]):
         _ok(fw.run([make, "-C", folder, *command]))
         assert (folder / "build" / out / "libforcestab.a").is_file(), out
-    objdump = _need("arm-none-eabi-objdump")
+    objdump = fw.need("arm-none-eabi-objdump")
     header = fw.run([objdump, "-f", folder / "build" / "m4f-float" / "drill.o"]).stdout
     assert "elf32-littlearm" in header
     assert "elf32-littlearm" not in fw.run(["objdump", "-f", folder / "build" / "host-float" / "drill.o"]).stdout
@@ -108,10 +99,10 @@ def test_makefile_builds_every_documented_configuration(clone):
 def test_example_controller_through_the_makefile(cpu, real, clone):
     """Double and float, on the host and both Cortex-M targets (the library alone in every
     documented configuration above; host float and M7 double through CMake below)."""
-    make = _need("make")
+    make = fw.need("make")
     options = [f"REAL={real}"] + ([f"CPU={cpu}"] if cpu else [])
     if cpu:
-        _need("arm-none-eabi-gcc")
+        fw.need("arm-none-eabi-gcc")
     example = clone / "examples" / "controller"
     _ok(fw.run([make, "-C", example, *options]))
     out = example / "build" / f"{cpu or 'host'}-{real}"
@@ -125,7 +116,7 @@ def _passes(program: Path, cpu: str | None) -> None:
         _ok(done)
         assert "all checks passed" in done.stdout, done.stdout
     else:
-        assert "all checks passed" in fw.qemu(program, cpu, _need("qemu-system-arm"))
+        assert "all checks passed" in fw.qemu(program, cpu, fw.need("qemu-system-arm"))
 
 
 # ---------------------------------------------------------------- the CMake route
@@ -134,7 +125,7 @@ def _passes(program: Path, cpu: str | None) -> None:
 def test_cmake_host_library_builds_release(clone, tmp_path):
     """Configured alone, the library's build type is Release; the build itself (host, -O2) is
     that of the including project below."""
-    cmake = _need("cmake")
+    cmake = fw.need("cmake")
     build = tmp_path / "host"
     _ok(fw.run([cmake, "-S", clone / "generated" / "c", "-B", build]))
     assert re.search(r"^CMAKE_BUILD_TYPE:STRING=Release$", (build / "CMakeCache.txt").read_text(), re.M)
@@ -145,10 +136,10 @@ def test_cmake_host_library_builds_release(clone, tmp_path):
 def test_example_controller_through_cmake(cpu, real, clone, tmp_path):
     """add_subdirectory(generated/c) + target_link_libraries(controller PRIVATE forcestab): double and
     float, a linked Cortex-M4F and M7 image with the shipped toolchain file (libm linked)."""
-    cmake = _need("cmake")
+    cmake = fw.need("cmake")
     options = [f"-DFORCESTAB_REAL={real}"]
     if cpu:
-        _need("arm-none-eabi-gcc")
+        fw.need("arm-none-eabi-gcc")
         options += [f"-DCMAKE_TOOLCHAIN_FILE={clone / 'generated' / 'c' / 'arm-none-eabi.cmake'}",
                     f"-DFORCESTAB_CPU={cpu}"]
     build = tmp_path / "controller"
@@ -160,7 +151,7 @@ def test_example_controller_through_cmake(cpu, real, clone, tmp_path):
 @pytest.mark.build
 def test_cmake_subdirectory_without_build_type_optimises(clone, tmp_path):
     """A including project with no build type still compiles the library with -O2."""
-    cmake = _need("cmake")
+    cmake = fw.need("cmake")
     project = tmp_path / "app"
     project.mkdir()
     (project / "main.c").write_text('#include "drill.h"\nint main(void) { return 0; }\n', encoding="utf-8")

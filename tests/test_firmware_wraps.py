@@ -14,17 +14,8 @@ ITERATIONS = [0, 1000, 300_000, 2_000_000]
 RELOAD = 0xFFF
 
 
-def _need(name: str) -> str:
-    path = fw.tool(name)
-    if path is None:
-        if fw.in_ci():
-            pytest.fail(f"{name} is required in CI but not found on PATH")
-        pytest.skip(f"{name} not found on PATH (set CI=true to make this a failure)")
-    return path
-
-
 def test_the_counter_counts_a_loop_of_known_length_across_wraps(tmp_path):
-    cc, qemu = _need("arm-none-eabi-gcc"), _need("qemu-system-arm")
+    cc, qemu = fw.need("arm-none-eabi-gcc"), fw.need("qemu-system-arm")
     source = tmp_path / "calibration.c"
     source.write_text(fw.calibration_source(ITERATIONS, RELOAD), encoding="utf-8")
     ticks = fw.calibration(fw.qemu(fw.link(tmp_path / "calibration.elf", [source], "m4f", "double", cc), "m4f", qemu))

@@ -214,7 +214,9 @@ def _reads(tree, sources: set[str]) -> list[tuple[int, str]]:
     return visitor.found
 
 
+@pytest.mark.slow
 def test_no_module_or_test_reads_a_manifest_object_by_its_old_json_keys():
+    """A scan of every module and test (a few seconds of AST walking: slow tier)."""
     modules = _modules()
     sources = _sources(modules)
     wrong = [f"{path}:{line}: {text}" for path, tree in modules.items() for line, text in _reads(tree, sources)]
