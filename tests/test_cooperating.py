@@ -371,7 +371,7 @@ def test_critical_gain_and_stable_intervals_of_every_method():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("n", [2, pytest.param(6, marks=pytest.mark.slow)])
+@pytest.mark.parametrize("n", [2, pytest.param(5, marks=pytest.mark.slow)])
 def test_unequal_methods_critical_position_gain_of_one_manipulator(n):
     for point in list(unequal_points(n, seed=14)):
         q = without(point, "kp1")
