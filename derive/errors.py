@@ -79,14 +79,9 @@ def _far_outside(model, params: dict) -> str:
     or empty: the likely cause where a generated function refuses or fails."""
     if not isinstance(model, str) or model not in runtime.manifest().models:
         return ""
-    parameters, found = _model(model).parameters, []
-    for name, raw in params.items():
-        entry = parameters.get(name)
-        try:
-            value = float(raw)
-        except (TypeError, ValueError):
-            continue
-        if entry is not None and math.isfinite(value) and plausible.implausible(name, value, entry):
+    found = []
+    for name, value, entry, _ in plausible.implausible_values(_model(model).parameters, params):
+        if math.isfinite(value):
             unit = "" if entry.unit == "1" else f" {entry.unit}"
             lo, hi = entry.typical
             found.append(f"{name} = {value:g}{unit} (typical {lo:g} … {hi:g}{unit})")

@@ -31,10 +31,10 @@ def implausible(name: str, value: float, entry: Parameter) -> str:
     return ""
 
 
-def check(parameters: dict[str, Parameter], values: dict) -> list[str]:
-    """Warn (:class:`PlausibilityWarning`) for every implausible value among ``values``
+def implausible_values(parameters: dict[str, Parameter], values: dict) -> list[tuple[str, float, Parameter, str]]:
+    """(name, value, parameter, message) for every implausible value among ``values``
     (parameter name -> number; names and values not of the model are left to the
-    domain checks); returns the messages."""
+    domain checks)."""
     found = []
     for name, raw in values.items():
         entry = parameters.get(name)
@@ -43,6 +43,14 @@ def check(parameters: dict[str, Parameter], values: dict) -> list[str]:
         except (TypeError, ValueError):
             continue
         if entry is not None and (message := implausible(name, value, entry)):
-            found.append(message)
-            warnings.warn(message, PlausibilityWarning, stacklevel=3)
+            found.append((name, value, entry, message))
+    return found
+
+
+def check(parameters: dict[str, Parameter], values: dict) -> list[str]:
+    """Warn (:class:`PlausibilityWarning`) for every implausible value among ``values``
+    (:func:`implausible_values`); returns the messages."""
+    found = [message for *_, message in implausible_values(parameters, values)]
+    for message in found:
+        warnings.warn(message, PlausibilityWarning, stacklevel=3)
     return found

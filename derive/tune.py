@@ -83,9 +83,7 @@ def _measure(model: str, method: str, gain: str, value: float, params: dict) -> 
 def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None = None, points: int = 201,
          **params) -> Tuning:
     """The gain in [lo, hi] with the smallest abscissa or spectral radius (see the module)."""
-    lo, hi = float(lo), float(hi)
-    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-        raise ValueError(f"the range of {gain} must be finite with lo < hi, got {lo!r}:{hi!r}")
+    lo, hi = checked_range(gain, lo, hi)
     if gain in params:
         raise ValueError(f"{gain} is the tuned gain: give its range, not a value")
     if not 3 <= points <= 100_000:
@@ -120,6 +118,14 @@ def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None =
                   (float(a), float(b)), float(grid[1] - grid[0]), critical,
                   critical / best if critical is not None and best > 0 else None, delay, margin,
                   int(np.count_nonzero(~np.isfinite(values))), grid, values)
+
+
+def checked_range(name: str, lo: float, hi: float) -> tuple[float, float]:
+    """``lo``, ``hi`` as floats; ValueError naming ``name`` unless both are finite with lo < hi."""
+    lo, hi = float(lo), float(hi)
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise ValueError(f"the range of {name} must be finite with lo < hi, got {lo!r}:{hi!r}")
+    return lo, hi
 
 
 def golden_section(fun, a: float, b: float, stop: float):

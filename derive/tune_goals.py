@@ -30,7 +30,7 @@ import numpy as np
 from . import sweeps, verdicts
 from .decide import Undecided
 from .lookup import _method, _model
-from .tune import TOLERANCE, _measure, golden_section
+from .tune import TOLERANCE, _measure, checked_range, golden_section
 
 MAX_EVALUATIONS = 4000
 """Most measures of the compass search of :func:`tune_pair`."""
@@ -67,13 +67,6 @@ class Goal:
         return f"<table>{rows}</table>"
 
 
-def _range(name: str, lo: float, hi: float) -> tuple[float, float]:
-    lo, hi = float(lo), float(hi)
-    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-        raise ValueError(f"the range of {name} must be finite with lo < hi, got {lo!r}:{hi!r}")
-    return lo, hi
-
-
 def _integer(model: str, name: str) -> bool:
     parameter = _model(model).parameters.get(name)
     return parameter is not None and "integer" in parameter.domain
@@ -100,7 +93,7 @@ def tune_pair(model: str, first: tuple, second: tuple, /, *, method: str | None 
     (g1, lo1, hi1), (g2, lo2, hi2) = first, second
     if g1 == g2:
         raise ValueError(f"the two tuned gains must differ, got {g1} twice")
-    ranges = [_range(g1, lo1, hi1), _range(g2, lo2, hi2)]
+    ranges = [checked_range(g1, lo1, hi1), checked_range(g2, lo2, hi2)]
     for name in (g1, g2):
         if name in params:
             raise ValueError(f"{name} is a tuned gain: give its range, not a value")
@@ -152,7 +145,7 @@ def largest_gain(model: str, gain: str, lo: float, hi: float, /, *, margin: floa
                  method: str | None = None, points: int = 41, **params) -> Goal:
     """The largest ``gain`` in [lo, hi] whose delay margin (of ``delay``, default the
     method's own) is at least ``margin`` (see the module)."""
-    lo, hi = _range(gain, lo, hi)
+    lo, hi = checked_range(gain, lo, hi)
     if not (math.isfinite(margin) and margin > 0):
         raise ValueError(f"the delay margin = {margin!r} must be positive and finite")
     if gain in params:
@@ -229,13 +222,13 @@ def tune_robust(model: str, gain: str, lo: float, hi: float, /, *, tolerances: d
                 points: int = 101, samples: int = 0, **params) -> Goal:
     """The gain in [lo, hi] with the smallest worst abscissa or spectral radius over the
     box ``tolerances`` {name: (lo, hi)} (see the module)."""
-    lo, hi = _range(gain, lo, hi)
+    lo, hi = checked_range(gain, lo, hi)
     if gain in params or gain in tolerances:
         raise ValueError(f"{gain} is the tuned gain: give its range, not a value or a tolerance")
     if not tolerances or len(tolerances) > MAX_BOX_PARAMETERS:
         raise ValueError(f"give 1 to {MAX_BOX_PARAMETERS} toleranced parameters, got {len(tolerances)}")
     for name, (a, b) in tolerances.items():
-        _range(name, a, b)
+        checked_range(name, a, b)
     if not 3 <= points <= 10_000:
         raise ValueError(f"points = {points!r} must be from 3 to 10000")
     if not 0 <= samples <= 10_000:
