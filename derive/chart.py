@@ -106,10 +106,7 @@ class Chart:
 
     def let_values(self) -> dict:
         """The ``let`` parameters on the grid (rows: y)."""
-        grid_y, grid_x = np.meshgrid(self.y.values, self.x.values, indexing="ij")
-        return {name: axis_expressions.evaluate(axis_expressions.parse(name, text, (self.x.name, self.y.name)),
-                                                {self.x.name: grid_x, self.y.name: grid_y})
-                for name, text in self.let.items()}
+        return {name: _let_grid(name, text, self.x, self.y) for name, text in self.let.items()}
 
 
 def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str = "local",
@@ -179,7 +176,6 @@ def _let_values(spec: Function, method: str, x: Axis, y: Axis, let: dict, params
     is neither an axis nor given a value, an arithmetic expression of the axes, in its domain at
     every point (ValueError naming it and the first point where it is not)."""
     found = {}
-    grid_y, grid_x = np.meshgrid(y.values, x.values, indexing="ij")
     for name, text in let.items():
         if name not in spec.input_names:
             raise ValueError(f"--let {name}: not a parameter of method {method}; parameters: "
@@ -187,8 +183,7 @@ def _let_values(spec: Function, method: str, x: Axis, y: Axis, let: dict, params
         if name in params or name in (x.name, y.name):
             raise ValueError(f"--let {name}: {name} is {'an axis' if name in (x.name, y.name) else 'given a value'}"
                              " as well")
-        values = axis_expressions.evaluate(axis_expressions.parse(name, text, (x.name, y.name)),
-                                           {x.name: grid_x, y.name: grid_y})
+        values = _let_grid(name, text, x, y)
         domain = next(i.domain for i in spec.inputs if i.name == name)
         for (i, j), value in np.ndenumerate(values):
             try:
@@ -198,6 +193,13 @@ def _let_values(spec: Function, method: str, x: Axis, y: Axis, let: dict, params
                 raise ValueError(f"--let {name}={text} at {at}: {error}") from None
         found[name] = values
     return found
+
+
+def _let_grid(name: str, text: str, x: Axis, y: Axis) -> np.ndarray:
+    """The ``let`` parameter ``name`` = ``text`` on the grid of the axes (rows: y)."""
+    grid_y, grid_x = np.meshgrid(y.values, x.values, indexing="ij")
+    return axis_expressions.evaluate(axis_expressions.parse(name, text, (x.name, y.name)),
+                                     {x.name: grid_x, y.name: grid_y})
 
 
 SWEEP_BACKENDS = ("auto", "c", "python")
