@@ -114,8 +114,11 @@ def _share(count: int, points: int) -> str:
     return f"{100.0 * count / points:.2g} %" if count else "none"
 
 
-def _box_text(narrowed: dict) -> str:
-    return ", ".join(f"{k} in [{lo:.3g}, {hi:.3g}]" for k, (lo, hi) in sorted(narrowed.items()))
+def _budget_box(row: dict) -> str:
+    """Where the budget ran out inside the box the benchmark narrowed: ``none of 1000 with tau in [...]``."""
+    narrowed = {k: v for k, v in row["budget_box"].items() if v != row["box"][k]}
+    box = ", ".join(f"{k} in [{lo:.3g}, {hi:.3g}]" for k, (lo, hi) in sorted(narrowed.items()))
+    return f"{_share(row['budget_box_refused'], row['budget_box_points'])} of {row['budget_box_points']} with {box}"
 
 
 def worst_text(model: str, name: str, record: dict, cells: int) -> str:
@@ -140,9 +143,7 @@ def worst_text(model: str, name: str, record: dict, cells: int) -> str:
         return text + f"The budget never ran out at {row['points']} such points."
     text += f"The budget ran out at {_share(row['budget_refused'], row['points'])} of {row['points']} such points"
     if "budget_box" in row:
-        narrowed = {k: v for k, v in row["budget_box"].items() if v != row["box"][k]}
-        text += (f" ({_share(row['budget_box_refused'], row['budget_box_points'])} of "
-                 f"{row['budget_box_points']} with {_box_text(narrowed)})")
+        text += f" ({_budget_box(row)})"
     return text + ": there it refuses (FORCESTAB_EUNDECIDED), never a wrong result."
 
 
@@ -194,9 +195,7 @@ def worst_table(record: dict) -> str:
             n = row["instructions"]
             budget = f"{_share(row['budget_refused'], row['points'])} of {row['points']}"
             if "budget_box" in row:
-                narrowed = {k: v for k, v in row["budget_box"].items() if v != row["box"][k]}
-                budget += (f"; {_share(row['budget_box_refused'], row['budget_box_points'])} of "
-                           f"{row['budget_box_points']} with {_box_text(narrowed)}")
+                budget += f"; {_budget_box(row)}"
             c = _instructions
             lines.append(f"| {model} | {name} | {c(n['m4f']['double'])} | {c(n['m4f']['float'])} "
                          f"| {c(n['m7']['double'])} | {c(n['m7']['float'])} "
