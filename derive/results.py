@@ -158,6 +158,9 @@ class Stability(Result):
         The exact delay engine's achieved accuracy (largest last Newton step or relative residual).
     nodes : int or None
         The exact delay engine's collocation size.
+    counted_unstable : int or None
+        Where the exact delay engine did not converge and the argument principle alone
+        decided: the number of roots it counted right of the imaginary axis (0: stable).
     exact : dict or None
         For an approximate method: the exact method's ``method``, ``stable``, ``abscissa``
         (and ``converged``) at the same point; None where it could not be compared.
@@ -188,6 +191,7 @@ class Stability(Result):
     converged: bool | None = None
     accuracy: float | None = None
     nodes: int | None = None
+    counted_unstable: int | None = None
     exact: dict | None = None
     agrees_with_exact: bool | None = None
     warning: str | None = None

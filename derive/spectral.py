@@ -349,6 +349,61 @@ def _nodes_for(radius: float, taus) -> int:
     return int(max(16, math.ceil(need) + 12))
 
 
+FUTILE = 64
+"""A half-plane whose roots need more than FUTILE · :data:`MAX_NODES` collocation nodes
+(:func:`modulus_estimate`) is out of reach: at the cap the collocation resolves moduli
+below 1/FUTILE of those the roots right of the line can have."""
+
+
+def _beyond_reach(a0, mats, taus, edge: float, bound: float) -> str:
+    """Why neither the collocation (within :data:`MAX_NODES`) nor the root chains (within
+    :data:`CHAIN_SCAN_LIMIT`) can resolve the roots right of Re λ = ``edge`` (e.g. a drill
+    loop at τ = 10⁶: about 10⁶ roots near the axis), else "". Decided before any
+    collocation, so that such a result costs one estimate instead of a discretization at the
+    cap (0.6 s); the verdict then comes from the count alone."""
+    if _nodes_for(bound, taus) < MAX_NODES:
+        return ""
+    need = RESOLUTION * modulus_estimate(a0, mats, taus, edge) * float(taus.max())
+    if not need > FUTILE * MAX_NODES:
+        return ""
+    if np.all(taus == taus[0]) and _chain_indices(a0, mats, taus, edge - 1.0 / float(taus[0])) <= CHAIN_SCAN_LIMIT:
+        return ""
+    return (f"the delay times the roots' moduli is beyond the engine's reach (about {need:.3g} collocation nodes "
+            f"needed, at most {MAX_NODES}; more root chains than {CHAIN_SCAN_LIMIT})")
+
+
+FAR_LEFT = 600.0
+"""Roots with Re λ · τ_max below −FAR_LEFT (e^{−λτ} beyond about 1e260) are left out of a
+result beyond reach: they decide nothing, and their characteristic matrix overflows."""
+NEAR_ORIGIN = 128
+"""Chain indices m = 0 … NEAR_ORIGIN that :func:`_near_origin` follows: about the moduli
+the collocation at :data:`MAX_NODES` resolves ((MAX_NODES − 12)/(RESOLUTION τ), i.e. m up to
+(MAX_NODES − 12)/(2π RESOLUTION) ≈ 124)."""
+
+
+def _near_origin(a0, mats, taus, tol: float, reason: str) -> Spectrum:
+    """An unconverged result beyond reach (:func:`_beyond_reach`) holding the roots
+    nearest the origin that are cheap to refine: Newton from the first
+    :data:`NEAR_ORIGIN` chain guesses (one delay) and the eigenvalues of A0, each
+    reported only if it refined, so that a root found right of the axis still decides
+    "unstable"."""
+    chains = chain_guesses(a0, mats, taus, 0.0, top=NEAR_ORIGIN) if np.all(taus == taus[0]) else None
+    guesses = np.concatenate([chains if chains is not None else np.zeros(0, complex), np.linalg.eigvals(a0)])
+    reachable = lambda z: np.isfinite(z) & (z.real * float(taus.max()) > -FAR_LEFT)  # noqa: E731
+    with np.errstate(all="ignore"):
+        roots, steps = newton(a0, mats, taus, guesses[reachable(guesses)], tol)
+    keep = reachable(roots) & (steps <= tol * np.maximum(1.0, np.abs(roots)))
+    roots, steps = roots[keep], steps[keep]
+    roots = np.concatenate([roots, roots.conj()])
+    steps = np.concatenate([steps, steps])
+    order = np.argsort(-roots.real, kind="stable")
+    roots, steps = roots[order], steps[order]
+    close = np.abs(roots[:, None] - roots[None, :]) <= 1e-7 * np.maximum(1.0, np.abs(roots))[None, :]
+    distinct = ~np.triu(close, 1).any(axis=0)
+    roots, steps = roots[distinct], steps[distinct]
+    return Spectrum(roots, steps, residual(a0, mats, taus, roots) if roots.size else np.zeros(0), False, 0, reason)
+
+
 def _first_nodes(a0, mats, taus, right_of, most, rank: int, bound: float) -> int:
     """The first discretization size: one that resolves every root right of
     ``right_of`` (or of the imaginary axis) by :func:`modulus_estimate`; with ``most``,
@@ -433,7 +488,10 @@ def rightmost(a0, delayed, count: int = 3, right_of: float | None = None, tol: f
     root met the tolerance and the argument principle counts exactly the reported
     roots right of a line just left of them (``line``); otherwise N grows (by half, or
     to resolve the moduli at that line) up to :data:`MAX_NODES`, and the result is
-    flagged not converged with the reason.
+    flagged not converged with the reason. Where neither the collocation within
+    :data:`MAX_NODES` nor the root chains can resolve that half-plane (:func:`_beyond_reach`,
+    e.g. τ = 10⁶), the result is unconverged at once, with the roots nearest the origin
+    (:func:`_near_origin`).
     ``exclude_origin`` removes that many roots at λ = 0 (structural roots of a cyclic
     coordinate) and fails if they are not there.
     """
@@ -480,6 +538,10 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
     ranks = [int(np.linalg.matrix_rank(a)) for a in mats] if len(mats) > 1 else [basis.shape[1]]
     edge = 0.0 if right_of is None else right_of
     bounds = {edge: root_bound(a0, mats, taus, edge)}
+    if nodes is None and most is None:
+        beyond = _beyond_reach(a0, mats, taus, edge, bounds[edge])
+        if beyond:
+            return _near_origin(a0, mats, taus, tol, beyond)
     n1 = nodes or _first_nodes(a0, mats, taus, right_of, most, basis.shape[1], bounds[edge])
     extra = SPARE
     while True:
@@ -544,7 +606,17 @@ points; a wider half-plane (huge τ·R) leaves the result unconverged instead of
 memory in proportion to τ·R."""
 
 
-def chain_guesses(a0, mats, taus, sigma: float) -> np.ndarray | None:
+def _chain_indices(a0, mats, taus, sigma: float, rank: int | None = None, reach: float | None = None) -> float:
+    """The chain indices (times the branches) :func:`chain_guesses` follows for roots with
+    Re λ ≥ ``sigma``: rank A · (R τ/2π + 2), R the :func:`root_bound` at ``sigma``."""
+    if rank is None:
+        rank = max(1, int(np.linalg.matrix_rank(sum(mats))))
+    if reach is None:
+        reach = root_bound(a0, mats, taus, sigma) * float(taus[0]) / (2.0 * math.pi)
+    return rank * (reach + 2.0)
+
+
+def chain_guesses(a0, mats, taus, sigma: float, top: int | None = None) -> np.ndarray | None:
     """Starting points near every root with Re λ ≥ ``sigma`` of a system with one delay
     τ (A = Σ A_i), in the upper half-plane, sorted by decreasing real part: the
     asymptotic root chains of retarded systems with large delay (Lichtner, Wolfrum &
@@ -554,13 +626,15 @@ def chain_guesses(a0, mats, taus, sigma: float) -> np.ndarray | None:
     when |dμ/dλ|/(τ|μ|) is small (large τ). m runs to R τ/2π (:func:`root_bound` at
     ``sigma``); each fixed point also starts from its neighbours m ± 1, where the
     principal logarithm jumps. Not a proof: the argument principle verifies. None when
-    the indices exceed :data:`CHAIN_SCAN_LIMIT`."""
+    the indices exceed :data:`CHAIN_SCAN_LIMIT`; with ``top``, only m = 0 … top
+    (``sigma`` then unused)."""
     tau, a = float(taus[0]), sum(mats)
     n, rank = a0.shape[0], max(1, int(np.linalg.matrix_rank(a)))
-    reach = root_bound(a0, mats, taus, sigma) * tau / (2.0 * math.pi)
-    if not rank * (reach + 2.0) <= CHAIN_SCAN_LIMIT:
-        return None
-    top = int(math.ceil(reach)) + 1
+    if top is None:
+        reach = root_bound(a0, mats, taus, sigma) * tau / (2.0 * math.pi)
+        if not _chain_indices(a0, mats, taus, sigma, rank, reach) <= CHAIN_SCAN_LIMIT:
+            return None
+        top = int(math.ceil(reach)) + 1
     m = np.arange(top + 1)
     eye = np.eye(n)
     found = []
