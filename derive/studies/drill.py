@@ -14,6 +14,7 @@ from scipy.linalg import expm
 
 from .. import crossings, gain_delay, responses, spectral
 from ..models.drill import TABLE
+from ..models.drill.printed import PRINTED
 from ..symbolic import dsubdivision
 from ..symbolic.charpoly import LAMBDA
 from ..symbolic.declarations import Derivation
@@ -149,9 +150,55 @@ def study(derivation: Derivation) -> Study:
         tuple(exp_rows), "The paper reports decaying vibrations at T = 0, 10, 20 ms and growing ones at 50 ms. "
         "The exact abscissa is the largest real part of the roots (spectral collocation + Newton; "
         "eigenvalues at T = 0)."))
+    tables.append(_experiment_readings(num, base))
     figures = (_fstar_figure(num, points, method_names), _kf_figure(num, base), _chart(num, 1.0, 0.1, 1.0),
                _experiment_figure(num, base))
     return Study(tuple(tables), figures)
+
+
+OBSERVED = {10: "decays", 20: "decays", 50: "grows"}
+"""What section 4 reports at each delay [ms] (Fig. 4 (b)-(d))."""
+
+
+def _experiment_readings(num: Numerics, base: dict) -> Table:
+    """Whether any reading of the experiment's gain reproduces what section 4 observed:
+    kF = 0.8 in V/N (the unit of (11), U = −kF (F − Fp)) or its reciprocal (the unit
+    printed, N/V), times d1 from (8) or the printed d1 = 3.38 N/V (which is Mp/(Un ρ), not
+    the Mn/(Un ρ) of (8)). Each verdict is the sign of the exact abscissa (spectral
+    collocation + Newton) and of the lag's Hurwitz edge; the note gives the range of f
+    that would reproduce the observations, from the exact edges f* (the stable interval
+    containing f = 0)."""
+    printed_d1 = float(next(p.text for p in PRINTED if p.key == "d1"))
+    kf = EXPERIMENT["kF"]
+    rows, edges = [], {}
+    for gain, gain_label in ((kf, f"{kf} V/N"), (1.0 / kf, f"1/{kf} V/N (the printed N/V)")):
+        for d1_label in ("(8)", "printed"):
+            verdicts = []
+            for t_ms in OBSERVED:
+                g = num.dimensionless({**base, "k": EXPERIMENT["k"], "b": 0.0, "T": t_ms * 1e-3, "kF": gain})
+                f = gain * (g["d1"] if d1_label == "(8)" else printed_d1)
+                edges[t_ms] = num.methods(g["alpha"], 0.0, g["mu"], g["tau"])
+                exact = num.exact_abscissa(g["alpha"], 0.0, g["mu"], f, g["tau"])
+                verdicts += ["decays" if exact < 0 else "grows", "decays" if f < edges[t_ms]["lag"] else "grows"]
+            rows.append((gain_label, d1_label, f, *verdicts))
+    low = min(edges[t]["exact"] for t in OBSERVED if OBSERVED[t] == "decays")
+    high = max(edges[t]["exact"] for t in OBSERVED if OBSERVED[t] == "grows")
+    lag_low = min(edges[t]["lag"] for t in OBSERVED if OBSERVED[t] == "decays")
+    lag_high = max(edges[t]["lag"] for t in OBSERVED if OBSERVED[t] == "grows")
+    columns = [f"{what} {t} ms" for t in OBSERVED for what in ("exact", "lag")]
+    return Table(
+        "experiment_readings", "Which reading of the experiment's gain reproduces section 4 (k = "
+        f"{EXPERIMENT['k']:g} N/m, b = 0; observed: " + ", ".join(f"{v} at {t} ms" for t, v in OBSERVED.items())
+        + ")", ("kF", "d1", "f", *columns), tuple(rows),
+        f"None does. The observations need f below the exact edge at 10 and 20 ms (f* = {edges[10]['exact']:.4g}, "
+        f"{edges[20]['exact']:.4g}) and above it at 50 ms (f* = {edges[50]['exact']:.4g}): f < {low:.4g} and "
+        f"f > {high:.4g} {'cannot hold together' if low <= high else 'hold for f in between'}; by the lag edges "
+        f"f < {lag_low:.4g} and f > {lag_high:.4g} {'cannot either' if lag_low <= lag_high else 'hold in between'}. "
+        "The paper places the 10 and 20 ms points below its curve and the 50 ms point above it, which needs an "
+        f"edge that falls between 20 and 50 ms; at these alpha, mu both rise: the lag edge (25) from "
+        f"{edges[20]['lag']:.4g} to {edges[50]['lag']:.4g}, the exact one (its lobes) from {edges[20]['exact']:.4g} "
+        f"to {edges[50]['exact']:.4g}. The model with the paper's data does not explain its experiment, in any of "
+        "these readings; the cutting process (not in the model) or other drive data may.")
 
 
 def _robots(num: Numerics, base: dict, method_names) -> Table:
