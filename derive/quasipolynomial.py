@@ -85,6 +85,7 @@ def count_right_of(evaluate, degree: int, lines, omega_max, step) -> np.ndarray:
     with np.errstate(all="ignore"):
         wanted = np.ceil(omega_max / step) + 1
     failed = ~(wanted <= MAX_SAMPLES)
+    omega_max = np.where(failed, 1.0, omega_max)  # a failed system (e.g. an infinite bound) samples harmless points
     sizes = np.where(failed, 16, np.maximum(16, np.nan_to_num(wanted))).astype(int)
     system = np.repeat(np.arange(lines.size), sizes)
     start = np.concatenate([[0], np.cumsum(sizes)[:-1]])

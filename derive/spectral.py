@@ -121,21 +121,23 @@ def root_bound(a0, mats, taus, sigma=0.0):
     ``sigma`` broadcastable to (...); a float for a single system."""
     a0 = np.asarray(a0, dtype=float)
     sigma = np.asarray(sigma, dtype=float)
-    weights = [np.exp(np.minimum(-sigma * np.asarray(tau, dtype=float), 700.0)) for tau in taus]
-    total = np.abs(a0) + sum(w[..., None, None] * np.abs(a) for w, a in zip(weights, mats))
-    off = total * (1.0 - np.eye(a0.shape[-1]))
-    scale = np.ones(total.shape[:-1])
-    for _ in range(BALANCING):
-        b = off * scale[..., None, :] / scale[..., :, None]
-        row, col = b.sum(axis=-1), b.sum(axis=-2)
-        ok = (row > 0) & (col > 0)
-        scale = scale * (np.where(ok, row, 1.0) / np.where(ok, col, 1.0)) ** 0.25
+    with np.errstate(all="ignore"):  # a line far left at a long delay: the weights overflow, the bound is inf
+        weights = [np.exp(np.minimum(-sigma * np.asarray(tau, dtype=float), 700.0)) for tau in taus]
+        total = np.abs(a0) + sum(w[..., None, None] * np.abs(a) for w, a in zip(weights, mats))
+        off = total * (1.0 - np.eye(a0.shape[-1]))
+        scale = np.ones(total.shape[:-1])
+        for _ in range(BALANCING):
+            b = off * scale[..., None, :] / scale[..., :, None]
+            row, col = b.sum(axis=-1), b.sum(axis=-2)
+            ok = (row > 0) & (col > 0)
+            scale = scale * (np.where(ok, row, 1.0) / np.where(ok, col, 1.0)) ** 0.25
 
-    def norm(a):
-        similar = np.abs(a * scale[..., None, :] / scale[..., :, None])
-        return np.sqrt(similar.sum(axis=-2).max(axis=-1) * similar.sum(axis=-1).max(axis=-1))
+        def norm(a):
+            similar = np.abs(a * scale[..., None, :] / scale[..., :, None])
+            return np.sqrt(similar.sum(axis=-2).max(axis=-1) * similar.sum(axis=-1).max(axis=-1))
 
-    bound = norm(a0) + sum(w * norm(a) for w, a in zip(weights, mats))
+        bound = norm(a0) + sum(w * norm(a) for w, a in zip(weights, mats))
+    bound = np.where(np.isfinite(bound), bound, np.inf)
     return float(bound) if np.ndim(bound) == 0 else bound
 
 

@@ -47,3 +47,14 @@ def test_a_verdict_decided_by_the_count_alone_reaches_the_result():
     assert result.stable is False and not result.converged
     assert result.counted_unstable > 0
     assert result.to_dict()["counted_unstable"] == result.counted_unstable
+
+
+def test_a_line_far_left_at_a_long_delay_warns_of_nothing(recwarn):
+    """Two-DOF at τ = 1000: a verifying line near Re = −1 makes e^{−cτ} overflow in the
+    root bound (stiff entries): the bound is +inf and the count refuses (−1), with no
+    RuntimeWarning."""
+    a0 = np.array([[0.0, 1.0], [-1e8, -0.1]])
+    a1 = np.array([[0.0, 0.0], [-1e8, 0.0]])
+    assert spectral.root_bound(a0, [a1], [1000.0], -1.0) == np.inf
+    assert spectral.counts_right_of(a0, [a1], [1000.0], -1.0) == -1
+    assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]
