@@ -572,9 +572,12 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
         extra = SPARE
     if reason and np.all(taus == taus[0]):
         chained = _chain_roots(a0, mats, taus, roots, want, right_of, most, tol, ranks)
-        if chained is not None:
+        if chained is not None and chained[2] is not None:
             roots, steps, split = chained
             (keep, line), reason = split, ""
+        elif chained is not None and chained[0].size > roots.size:
+            roots, steps = chained[0], chained[1]  # unconverged, but more roots refined: a verdict may use them
+            split = verifying_line(roots, want, right_of, most)
     if split is None:
         return Spectrum(roots[:0], steps[:0], np.zeros(0), False, n1, reason)
     roots, steps = roots[:keep], steps[:keep]
@@ -661,7 +664,9 @@ def _chain_roots(a0, mats, taus, known, want, right_of, most, tol, ranks):
     m ± 1, the eigenvalues of A0 (the strong spectrum) and the roots ``known`` already;
     the conjugates of the refined roots join (a real system). (roots, steps, split) once
     the argument principle counts exactly the reported roots right of the verifying
-    line, else None after :data:`CHAIN_ROUNDS` doublings of the candidates or beyond
+    line; (roots, steps, None) with the roots refined in the last round when the count
+    never matched after :data:`CHAIN_ROUNDS` doublings of the candidates (unconverged:
+    a root refined right of the axis still proves instability); None beyond
     :data:`CHAIN_LIMIT` of them (or of :data:`CHAIN_SCAN_LIMIT` chain indices)."""
     edge = 0.0 if right_of is None else right_of
     guesses = chain_guesses(a0, mats, taus, edge - 1.0 / float(taus[0]))
@@ -669,9 +674,10 @@ def _chain_roots(a0, mats, taus, known, want, right_of, most, tol, ranks):
         return None
     shift = 2j * math.pi / float(taus[0])
     take = max(want, int(np.count_nonzero(guesses.real > edge))) + 4 * SPARE
+    roots = steps = None
     for _ in range(CHAIN_ROUNDS):
         if 3 * take > CHAIN_LIMIT:
-            return None
+            break
         lead = guesses[:take]
         start = np.concatenate([lead, lead + shift, lead - shift, np.linalg.eigvals(a0), known])
         roots, steps = newton(a0, mats, taus, start, tol)
@@ -689,9 +695,9 @@ def _chain_roots(a0, mats, taus, known, want, right_of, most, tol, ranks):
             if found == split[0]:
                 return roots, steps, split
         if take >= guesses.size:
-            return None
+            break
         take *= 2
-    return None
+    return None if roots is None else (roots, steps, None)
 
 
 def companion(coefs, delays) -> tuple[np.ndarray, list[tuple[np.ndarray, float]]]:

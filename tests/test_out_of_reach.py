@@ -42,7 +42,10 @@ def test_an_exact_verdict_beyond_reach_is_undecided_with_the_reason():
     assert "beyond the engine's reach" in result.reason
 
 
-def test_a_verdict_decided_by_the_count_alone_reaches_the_result():
+def test_a_verdict_decided_by_the_count_alone_reaches_the_result(monkeypatch):
+    """With the root chains off (no Newton starts allowed), drill at τ = 1000 does not
+    converge and the count decides."""
+    monkeypatch.setattr(spectral, "CHAIN_LIMIT", 0)
     result = api.stability("drill", method="exact", f=4.0, tau=1000.0, **DRILL)
     assert result.stable is False and not result.converged
     assert result.counted_unstable > 0

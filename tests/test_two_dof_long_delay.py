@@ -1,0 +1,50 @@
+"""Two-DOF at τ = 1000 s (issue 23): the roots near the axis are too many for the engine
+to converge (thousands right of any line it can count along), but the root chains refine
+unstable roots, and one refined root right of the axis decides "unstable". The root the
+result reports is checked here on det Δ(λ) in 30-digit mpmath (not by the engine's own
+residual), from the DDE matrices the engine received."""
+from __future__ import annotations
+
+import warnings
+
+import mpmath
+import numpy as np
+import pytest
+
+from derive import api, spectral
+
+
+def _system(**point):
+    seen = {}
+    rightmost = spectral.rightmost
+
+    def spy(a0, delayed, **kw):
+        seen["system"] = (np.array(a0), [(np.array(a), t) for a, t in delayed])
+        return rightmost(a0, delayed, **kw)
+
+    spectral.rightmost = spy
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # tau = 1000 s is far outside its typical range
+            found = api.stability("two_dof_delay", **point)
+    finally:
+        spectral.rightmost = rightmost
+    return found, seen["system"]
+
+
+@pytest.mark.slow
+def test_two_dof_at_tau_1000_is_decided_unstable_by_a_root_that_is_one():
+    found, (a0, delayed) = _system(P=1.4, tau=1000.0)
+    assert found.stable is False and not found.converged
+    z = complex(*found.roots[0])
+    assert z.real > 0
+    mpmath.mp.dps = 30
+    m0 = mpmath.matrix(a0.tolist())
+    eye = mpmath.eye(a0.shape[0])
+
+    def det(lam):
+        return mpmath.det(lam * eye - m0 - sum((mpmath.matrix(a.tolist()) * mpmath.exp(-lam * t)
+                                                for a, t in delayed), mpmath.zeros(a0.shape[0])))
+
+    root = complex(mpmath.findroot(det, mpmath.mpc(z), tol=1e-25))
+    assert abs(root - z) <= 1e-8 * abs(z) and root.real > 0
