@@ -215,3 +215,155 @@ def spectrum(matrix: np.ndarray, rtol: float, discrete: bool) -> Certified:
 
     return _escalate(decide_at, rtol)
 
+
+
+BOUNDARY_RELATIVE = 1e-12
+"""Exact data (the generated function evaluated in balls, :mod:`derive.balls`): a deciding
+quantity whose enclosure contains zero and is no wider than this fraction of its scale
+is on the boundary; the escalation stops there and the verdict is undecided."""
+
+
+def _flat(values) -> list:
+    """The balls of nested outputs in order (a polynomial's coefficients)."""
+    return [b for v in values for b in (_flat(v) if isinstance(v, list) else [v])]
+
+
+def _ball_verdict(conditions: list[tuple[str, object, object]], bits: int) -> tuple[Certified, bool]:
+    """The verdict of conditions (name, ball, scale) that must all be positive, and
+    whether it is final: decided, or every undecided quantity is on the boundary (its
+    enclosure contains zero and is at most :data:`BOUNDARY_RELATIVE` of its scale)."""
+    result = _verdict([(name, ball) for name, ball, _ in conditions], bits,
+                      "contains 0 with the generated function evaluated exactly in balls")
+    if result.stable is not None:
+        return result, True
+    open_ = [(name, ball, scale) for name, ball, scale in conditions if _sign(ball) is None]
+    on_boundary = all(ball.is_finite() and ball.rad() <= BOUNDARY_RELATIVE * scale for _, ball, scale in open_)
+    if on_boundary:
+        name, ball, _ = open_[0]
+        mid, rad = _enclosure(ball)
+        reason = (f"{name} = {mid:.6g} +/- {rad:.3g} is within {BOUNDARY_RELATIVE:g} of its scale of 0 "
+                  f"(on the boundary; the generated function evaluated exactly in balls at {bits} bits)")
+        return Certified(None, result.enclosures, bits, reason), True
+    return result, False
+
+
+def _escalate_exact(evaluate, decide_at) -> Certified | None:
+    """``decide_at(outputs, bits)`` on the balls ``evaluate(bits)`` of the generated
+    function at each of :data:`PRECISIONS` until it is final (:func:`_ball_verdict`);
+    None where no precision gave an answer (a case of the function the balls do not
+    decide) or the function is not straight-line code."""
+    from . import balls
+    flint = _flint()
+    saved = flint.ctx.prec
+    result = None
+    try:
+        for bits in PRECISIONS:
+            try:
+                outputs = evaluate(bits)
+            except balls.Ambiguous:
+                continue
+            except balls.NotStraightLine:
+                return None
+            flint.ctx.prec = bits
+            result, final = decide_at(flint, outputs, bits)
+            if final:
+                return result
+        return result
+    finally:
+        flint.ctx.prec = saved
+
+
+def _scale(flint, values) -> object:
+    """The largest magnitude of the balls (an upper bound)."""
+    return max((abs(v).upper() for v in values), default=flint.arb(0))
+
+
+def _trimmed(flint, coeffs: list, degree: int) -> list | None:
+    """The ball coefficients without the leading ones the double path dropped (each of
+    them exactly 0 in balls, else None: the degree is not the double's)."""
+    lead = len(coeffs) - degree - 1
+    if lead < 0 or any(not (c == 0) for c in coeffs[:lead]):
+        return None
+    return coeffs[lead:]
+
+
+def hurwitz_exact(evaluate, degree: int) -> Certified | None:
+    """Liénard–Chipart on the generated coefficients in balls (``evaluate`` from
+    :func:`derive.balls.evaluator`, ``degree`` the double path's): every a_i > 0 (scale
+    max |a_j|) and Δ_{n−1}, Δ_{n−3}, … > 0 (scale the Hadamard bound of the minor),
+    escalating in precision. None where the balls give no answer."""
+    from . import polynomials
+
+    def decide_at(flint, outputs, bits):
+        coeffs = _trimmed(flint, _flat(outputs), degree)
+        if coeffs is None:
+            return Certified(None, {}, bits, "the balls do not confirm the degree"), True
+        if _sign(coeffs[0]) is None:
+            return _ball_verdict([("a0", coeffs[0], _scale(flint, coeffs))], bits)
+        if coeffs[0] < 0:
+            coeffs = [-c for c in coeffs]
+        size = _scale(flint, coeffs)
+        conditions = [(f"a{i}", c, size) for i, c in enumerate(coeffs)]
+        zero = flint.arb(0)
+        for k in polynomials.lienard_chipart_minors(len(coeffs) - 1):
+            rows = [[coeffs[2 * j - i] if 0 <= 2 * j - i < len(coeffs) else zero for j in range(1, k + 1)]
+                    for i in range(1, k + 1)]
+            hadamard = flint.arb(1)
+            for row in rows:
+                hadamard *= sum((abs(x) * abs(x) for x in row), zero).sqrt()
+            conditions.append((f"Delta{k}", flint.arb_mat(rows).det(), hadamard.upper()))
+        return _ball_verdict(conditions, bits)
+
+    return _escalate_exact(evaluate, decide_at)
+
+
+def schur_exact(evaluate, degree: int) -> Certified | None:
+    """Schur–Cohn on the generated coefficients c0 z^n + … + cn in balls: the margins
+    1 − k_i² (scale 1) of the normalized recursion q = (p − k p*)/(z(1 − k²)), stopping
+    at the first margin not decided positive, escalating in precision."""
+
+    def decide_at(flint, outputs, bits):
+        coeffs = _trimmed(flint, _flat(outputs), degree)
+        if coeffs is None:
+            return Certified(None, {}, bits, "the balls do not confirm the degree"), True
+        if _sign(coeffs[0]) is None:
+            return _ball_verdict([("c0", coeffs[0], _scale(flint, coeffs))], bits)
+        p = [c / coeffs[0] for c in coeffs]
+        conditions = []
+        one = flint.arb(1)
+        while len(p) > 1:
+            n = len(p) - 1
+            k = p[n]
+            margin = 1 - k * k
+            conditions.append((f"1-k{len(conditions) + 1}^2", margin, one))
+            if _sign(margin) != 1:
+                break
+            p = [p[0]] + [(p[j] - k * p[n - j]) / margin for j in range(1, n)]
+        return _ball_verdict(conditions, bits)
+
+    return _escalate_exact(evaluate, decide_at)
+
+
+def spectrum_exact(evaluate, discrete: bool) -> Certified | None:
+    """Enclosures of the eigenvalues of the generated matrix (the first output) in
+    balls: the margins 1 − |μ| (scale 1) or −Re λ (scale |λ|) of every enclosure,
+    escalating in precision. None where the balls give no answer."""
+    what = "1 - |mu|" if discrete else "-Re lambda"
+
+    def decide_at(flint, outputs, bits):
+        matrix = flint.acb_mat([[flint.acb(a) for a in row] for row in outputs[0]])
+        values = None
+        for multiple in (False, True):
+            try:
+                values = matrix.eig(multiple=multiple)
+                break
+            except ValueError:
+                continue
+        if values is None:
+            return Certified(None, {}, bits, f"the eigenvalues could not be enclosed apart at {bits} bits"), False
+        conditions = [(f"{what} of eigenvalue {i + 1} at {complex(float(z.real.mid()), float(z.imag.mid())):.6g}",
+                       1 - abs(z) if discrete else -z.real, flint.arb(1) if discrete else abs(z).upper())
+                      for i, z in enumerate(values)]
+        return _ball_verdict(conditions, bits)
+
+    return _escalate_exact(evaluate, decide_at)

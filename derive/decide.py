@@ -83,9 +83,12 @@ def _certified(decision: Decision, result) -> Decision:
 
 
 def _polynomial(test: Callable, certified: str) -> Callable:
-    """The decider of a polynomial criterion: ``test`` in double, and where it is
-    undecided the certified test of that name in :mod:`derive.certify`."""
-    def decide(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
+    """The decider of a polynomial criterion: ``test`` in double; where it is undecided,
+    the same criterion on the generated coefficients evaluated in balls (``enclose``,
+    :func:`derive.balls.evaluator`: certified test ``<name>_exact`` of :mod:`derive.certify`,
+    escalating in precision), and where that gives no decision, the certified test of
+    that name on the double coefficients with the declared accuracy."""
+    def decide(outputs: list, method: Method, values: dict, rtol: float, enclose=None) -> Decision:
         coeffs = polynomials.trimmed(np.ravel(outputs))
         if not all(np.isfinite(coeffs)):
             return Decision(None, np.zeros(0, complex), {"coefficients": coeffs},
@@ -97,7 +100,11 @@ def _polynomial(test: Callable, certified: str) -> Callable:
         if stable is not None:
             return decision
         from . import certify
-        return _certified(decision, getattr(certify, certified)(coeffs, rtol))
+        exact = getattr(certify, f"{certified}_exact")(enclose, len(coeffs) - 1) if enclose else None
+        if exact is not None and exact.stable is not None:
+            return _certified(decision, exact)
+        declared = _certified(decision, getattr(certify, certified)(coeffs, rtol))
+        return declared if declared.stable is not None or exact is None else _certified(decision, exact)
     return decide
 
 
@@ -184,17 +191,22 @@ def _eigen_decision(roots: np.ndarray, bounds: np.ndarray, discrete: bool) -> De
     return Decision(stable, roots, {"error_bounds": [float(b) for b in bounds]}, reason)
 
 
-def _matrix_decision(matrix: np.ndarray, rtol: float, discrete: bool) -> Decision:
-    """:func:`_eigen_decision` on the first-order bounds; where they leave it undecided
-    (ill-conditioned eigenvalues, e.g. a nearly defective one far from the boundary),
-    the rigorous enclosures of the spectrum of the ball matrix
-    (:func:`derive.certify.spectrum`) decide, and where they cannot, the pseudospectral
-    test :func:`boundary_clear` with the same perturbation, by the computed eigenvalues."""
+def _matrix_decision(matrix: np.ndarray, rtol: float, discrete: bool, enclose=None) -> Decision:
+    """:func:`_eigen_decision` on the first-order bounds; where they leave it undecided,
+    the rigorous enclosures of the spectrum of the generated matrix evaluated in balls
+    (``enclose``, :func:`derive.balls.evaluator`; :func:`derive.certify.spectrum_exact`,
+    escalating in precision); where that gives no decision, the enclosures of the
+    declared-accuracy ball matrix (:func:`derive.certify.spectrum`), and where they
+    cannot, the pseudospectral test :func:`boundary_clear` with the same perturbation,
+    by the computed eigenvalues."""
     roots, bounds = eigenvalue_bounds(matrix, rtol)
     decision = _eigen_decision(roots, bounds, discrete)
     if decision.stable is not None or not np.all(np.isfinite(roots)):
         return decision
     from . import certify
+    exact = certify.spectrum_exact(enclose, discrete) if enclose else None
+    if exact is not None and exact.stable is not None:
+        return _certified(decision, exact)
     certified = _certified(decision, certify.spectrum(matrix, rtol, discrete))
     if certified.stable is not None:
         return certified
@@ -202,15 +214,15 @@ def _matrix_decision(matrix: np.ndarray, rtol: float, discrete: bool) -> Decisio
     if boundary_clear(matrix, eps, discrete):
         return Decision(bool(np.all(_margins(roots, discrete) > 0)), roots,
                         {**decision.details, "pseudospectral_eps": eps})
-    return certified
+    return certified if exact is None else _certified(decision, exact)
 
 
-def _eigenvalues(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
-    return _matrix_decision(_matrix(outputs), rtol, discrete=False)
+def _eigenvalues(outputs: list, method: Method, values: dict, rtol: float, enclose=None) -> Decision:
+    return _matrix_decision(_matrix(outputs), rtol, discrete=False, enclose=enclose)
 
 
-def _spectral_radius(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
-    return _matrix_decision(_matrix(outputs), rtol, discrete=True)
+def _spectral_radius(outputs: list, method: Method, values: dict, rtol: float, enclose=None) -> Decision:
+    return _matrix_decision(_matrix(outputs), rtol, discrete=True, enclose=enclose)
 
 
 def _delayed(outputs: list, method: Method, values: dict):
@@ -245,7 +257,7 @@ def _undelayed_terms(a0, delayed, method: Method):
     return a0, rest
 
 
-def _exact_delay(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
+def _exact_delay(outputs: list, method: Method, values: dict, rtol: float, enclose=None) -> Decision:
     """Unstable if a root refined to the tolerance lies right of the band
     (:data:`DELAY_BAND`), whatever else the engine found; stable only if the engine
     converged and every root lies left of it; else undecided with the reason. At zero
@@ -291,7 +303,7 @@ def _counted(a0, delayed, roots, details: dict, reason: str) -> Decision:
     return Decision(None, roots, details, reason)
 
 
-def _pade(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
+def _pade(outputs: list, method: Method, values: dict, rtol: float, enclose=None) -> Decision:
     """Eigenvalues of the Padé realization, each refined by Newton's method on the
     characteristic function det(λI − A0 − Σ A_i R_mn(λτ_i)) itself (the realization's
     companion blocks make its eigenvalues far worse conditioned than these roots): a
@@ -307,7 +319,7 @@ def _pade(outputs: list, method: Method, values: dict, rtol: float) -> Decision:
     return _eigen_decision(roots, bounds, discrete=False)
 
 
-DECIDERS: dict[str, Callable[[list, Method, dict, float], Decision]] = {
+DECIDERS: dict[str, Callable[..., Decision]] = {
     "hurwitz": _polynomial(polynomials.lienard_chipart, "hurwitz"),
     "eigenvalues": _eigenvalues,
     "schur": _polynomial(polynomials.schur_cohn, "schur"),
@@ -342,7 +354,9 @@ def resolve(model: str, methods: dict[str, Method], name: str | None) -> Method:
                      f"known: {', '.join(methods)}{extra}")
 
 
-def decide(method: Method, outputs: list, values: dict, rtol: float = 0.0) -> Decision:
+def decide(method: Method, outputs: list, values: dict, rtol: float = 0.0, enclose=None) -> Decision:
     """The verdict of ``method`` from the outputs of its generated function, which are
-    accurate to ``rtol`` (the function's declared accuracy)."""
-    return DECIDERS[method.kind](outputs, method, values, rtol)
+    accurate to ``rtol`` (the function's declared accuracy); ``enclose`` (optional,
+    :func:`derive.balls.evaluator`) evaluates the same function in balls at a given
+    precision, for the polynomial and matrix kinds where the double path is undecided."""
+    return DECIDERS[method.kind](outputs, method, values, rtol, enclose)

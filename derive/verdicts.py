@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from . import decide, runtime, trust, units
+from . import balls, decide, runtime, trust, units
 from .arguments import _call, _checked, _inputs, _method_spec
 from .decide import Undecided
 from .errors import _phrased
@@ -42,7 +42,8 @@ def _roots(model: str, method: Method, values: dict) -> tuple[np.ndarray, dict]:
     out = runtime.call(model, spec, "python", inputs, flatten=False)
     rtol = spec.accuracy.rtol if spec.accuracy else 0.0
     try:
-        found = decide.decide(method, [out[o.name] for o in spec.outputs], values, rtol)
+        found = decide.decide(method, [out[o.name] for o in spec.outputs], values, rtol,
+                              balls.evaluator(model, spec, inputs))
     except decide.DelayOutOfReach:
         raise
     except (ArithmeticError, np.linalg.LinAlgError, ValueError) as error:

@@ -439,7 +439,7 @@ def run_function(derivation: Derivation, fn: Function, points: int, seed: int,
 def run_method(derivation: Derivation, method, points: int, seed: int) -> Figures | None:
     """The run-time decider of a polynomial or matrix method (:mod:`derive.decide`) on the
     generated Python outputs against 50-digit roots or eigenvalues."""
-    from .. import decide, runtime
+    from .. import balls, decide, runtime
     if KINDS[method.kind].data not in (manifest.POLYNOMIAL, manifest.MATRIX):
         return None
     model = derivation.spec.name
@@ -453,7 +453,8 @@ def run_method(derivation: Derivation, method, points: int, seed: int) -> Figure
         if reference is None:
             continue
         out = runtime.call(model, spec, "python", point, flatten=False)
-        found = decide.decide(entry, [out[o.name] for o in spec.outputs], point, fn.accuracy.rtol)
+        found = decide.decide(entry, [out[o.name] for o in spec.outputs], point, fn.accuracy.rtol,
+                              balls.evaluator(model, spec, point))
         fig.points += 1
         if found.stable is None:
             fig.undecided += 1
