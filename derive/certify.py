@@ -45,12 +45,15 @@ wider than this fraction of its scale is on the boundary."""
 class Certified:
     """A certified verdict: True stable, False unstable, None on the boundary (or not
     decidable at the last precision), with the enclosures of the deciding quantities
-    (name -> (midpoint, radius)), the precision that decided and why it is undecided."""
+    (name -> (midpoint, radius)), the precision that decided and why it is undecided;
+    ``boundary`` where exact data prove a deciding quantity within
+    :data:`BOUNDARY_RELATIVE` of its scale of zero (no other path can do better)."""
 
     stable: bool | None
     enclosures: dict
     bits: int
     reason: str = ""
+    boundary: bool = False
 
 
 def _flint():
@@ -233,7 +236,7 @@ def _ball_verdict(conditions: list[tuple[str, object, object]], bits: int) -> tu
     whether it is final: decided, or every undecided quantity is on the boundary (its
     enclosure contains zero and is at most :data:`BOUNDARY_RELATIVE` of its scale)."""
     result = _verdict([(name, ball) for name, ball, _ in conditions], bits,
-                      "contains 0 with the generated function evaluated exactly in balls")
+                      f"contains 0 with the generated function evaluated exactly in balls at {bits} bits")
     if result.stable is not None:
         return result, True
     open_ = [(name, ball, scale) for name, ball, scale in conditions if _sign(ball) is None]
@@ -243,7 +246,7 @@ def _ball_verdict(conditions: list[tuple[str, object, object]], bits: int) -> tu
         mid, rad = _enclosure(ball)
         reason = (f"{name} = {mid:.6g} +/- {rad:.3g} is within {BOUNDARY_RELATIVE:g} of its scale of 0 "
                   f"(on the boundary; the generated function evaluated exactly in balls at {bits} bits)")
-        return Certified(None, result.enclosures, bits, reason), True
+        return Certified(None, result.enclosures, bits, reason, boundary=True), True
     return result, False
 
 
@@ -346,8 +349,9 @@ def schur_exact(evaluate, degree: int) -> Certified | None:
 
 def spectrum_exact(evaluate, discrete: bool) -> Certified | None:
     """Enclosures of the eigenvalues of the generated matrix (the first output) in
-    balls: the margins 1 − |μ| (scale 1) or −Re λ (scale |λ|) of every enclosure,
-    escalating in precision. None where the balls give no answer."""
+    balls: the margins 1 − |μ| (scale 1) or −Re λ (scale |λ|, or the largest entry of
+    the matrix where the enclosure of λ contains 0) of every enclosure, escalating in
+    precision. None where the balls give no answer."""
     what = "1 - |mu|" if discrete else "-Re lambda"
 
     def decide_at(flint, outputs, bits):
@@ -361,8 +365,10 @@ def spectrum_exact(evaluate, discrete: bool) -> Certified | None:
                 continue
         if values is None:
             return Certified(None, {}, bits, f"the eigenvalues could not be enclosed apart at {bits} bits"), False
+        size = _scale(flint, [a for row in outputs[0] for a in row])
         conditions = [(f"{what} of eigenvalue {i + 1} at {complex(float(z.real.mid()), float(z.imag.mid())):.6g}",
-                       1 - abs(z) if discrete else -z.real, flint.arb(1) if discrete else abs(z).upper())
+                       1 - abs(z) if discrete else -z.real,
+                       flint.arb(1) if discrete else abs(z).upper() if abs(z) > 0 else size)
                       for i, z in enumerate(values)]
         return _ball_verdict(conditions, bits)
 

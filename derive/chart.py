@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import api, arguments, axis_expressions, continuation, decide, files, lookup, runtime, sweep
+from . import api, arguments, axis_expressions, balls, continuation, decide, files, lookup, runtime, sweep
 from .domains import check_value
 from .manifest import Function, Method
 
@@ -293,7 +293,8 @@ def decide_points(model: str, method: Method, backend: str, columns: dict) -> tu
         for k, point in enumerate(inside):
             values = {name: float(v[point]) for name, v in columns.items()}
             try:
-                found = decide.decide(method, [outputs[n][k] for n in names], values)
+                found = decide.decide(method, [outputs[n][k] for n in names], values,
+                                      enclose=balls.evaluator(model, function, values))
             except ValueError:
                 verdict[point] = UNDECIDED
                 continue

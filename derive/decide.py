@@ -101,7 +101,7 @@ def _polynomial(test: Callable, certified: str) -> Callable:
             return decision
         from . import certify
         exact = getattr(certify, f"{certified}_exact")(enclose, len(coeffs) - 1) if enclose else None
-        if exact is not None and exact.stable is not None:
+        if exact is not None and (exact.stable is not None or exact.boundary):
             return _certified(decision, exact)
         declared = _certified(decision, getattr(certify, certified)(coeffs, rtol))
         return declared if declared.stable is not None or exact is None else _certified(decision, exact)
@@ -205,7 +205,7 @@ def _matrix_decision(matrix: np.ndarray, rtol: float, discrete: bool, enclose=No
         return decision
     from . import certify
     exact = certify.spectrum_exact(enclose, discrete) if enclose else None
-    if exact is not None and exact.stable is not None:
+    if exact is not None and (exact.stable is not None or exact.boundary):
         return _certified(decision, exact)
     certified = _certified(decision, certify.spectrum(matrix, rtol, discrete))
     if certified.stable is not None:
