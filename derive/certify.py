@@ -25,8 +25,19 @@ zero, and the verdict is undecided with that enclosure.
   unstable.
 
 Balls escalate in precision (eigenvalues); the polynomial criteria are exact.
-python-flint is imported only here, and this module only when a decision escalates:
-the fast path (and ``import derive.api``) stays without it.
+
+Where the data are the model itself (``*_exact``: the generated function evaluated in
+balls by :mod:`derive.balls`, every output entry enclosing the exact value of the
+model's expression at the double inputs), the same criteria (Liénard–Chipart,
+Schur–Cohn, spectrum enclosures) are decided on those balls, each at
+:data:`PRECISIONS` bits with the function re-evaluated at that precision, until every
+deciding quantity has a sign or one is proven within :data:`BOUNDARY_RELATIVE` of its
+scale of zero (on the boundary: undecided, with the enclosure). The deciders of
+:mod:`derive.decide` try these first and keep the declared-accuracy balls above as the
+fallback (a function that is not straight-line, a case the balls cannot decide).
+
+python-flint is imported only here and in :mod:`derive.balls`, and only when a decision
+escalates: the fast path (and ``import derive.api``) stays without it.
 """
 from __future__ import annotations
 

@@ -19,9 +19,11 @@ rounding of the decider itself; a quantity within its bound makes the verdict
 undecided (``stable`` is None, ``reason`` says which quantity), and so does an
 engine that did not converge or an input outside the function's accurate domain.
 Where the double path leaves a polynomial or matrix verdict undecided, the same
-decision is redone in ball arithmetic at increasing precision
-(:mod:`derive.certify`, python-flint imported only then): undecided remains only what
-lies within the declared accuracy of the boundary.
+decision is redone in ball arithmetic at increasing precision on the generated
+function itself evaluated in balls (:mod:`derive.balls`, :mod:`derive.certify`,
+python-flint imported only then): undecided remains only what is proven within 1e-12
+of its scale of the boundary. Where the function cannot be evaluated in balls, the
+balls of its declared accuracy decide as before.
 The kinds and their properties (discrete or not, what the function returns, which
 are declared) are :data:`derive.manifest.KINDS`; this module holds the code that decides.
 """
@@ -86,8 +88,9 @@ def _polynomial(test: Callable, certified: str) -> Callable:
     """The decider of a polynomial criterion: ``test`` in double; where it is undecided,
     the same criterion on the generated coefficients evaluated in balls (``enclose``,
     :func:`derive.balls.evaluator`: certified test ``<name>_exact`` of :mod:`derive.certify`,
-    escalating in precision), and where that gives no decision, the certified test of
-    that name on the double coefficients with the declared accuracy."""
+    escalating in precision; final where it decides or proves the boundary), and
+    otherwise the certified test of that name on the double coefficients with the
+    declared accuracy."""
     def decide(outputs: list, method: Method, values: dict, rtol: float, enclose=None) -> Decision:
         coeffs = polynomials.trimmed(np.ravel(outputs))
         if not all(np.isfinite(coeffs)):
@@ -195,10 +198,10 @@ def _matrix_decision(matrix: np.ndarray, rtol: float, discrete: bool, enclose=No
     """:func:`_eigen_decision` on the first-order bounds; where they leave it undecided,
     the rigorous enclosures of the spectrum of the generated matrix evaluated in balls
     (``enclose``, :func:`derive.balls.evaluator`; :func:`derive.certify.spectrum_exact`,
-    escalating in precision); where that gives no decision, the enclosures of the
-    declared-accuracy ball matrix (:func:`derive.certify.spectrum`), and where they
-    cannot, the pseudospectral test :func:`boundary_clear` with the same perturbation,
-    by the computed eigenvalues."""
+    escalating in precision; final where it decides or proves the boundary); otherwise
+    the enclosures of the declared-accuracy ball matrix (:func:`derive.certify.spectrum`),
+    and where they cannot, the pseudospectral test :func:`boundary_clear` with the same
+    perturbation, by the computed eigenvalues."""
     roots, bounds = eigenvalue_bounds(matrix, rtol)
     decision = _eigen_decision(roots, bounds, discrete)
     if decision.stable is not None or not np.all(np.isfinite(roots)):
