@@ -81,9 +81,8 @@ class _Rewrite(ast.NodeTransformer):
         return ast.Call(ast.Name("_ball", ast.Load()), [node], [])
 
     def visit_BinOp(self, node):
-        if (isinstance(node.op, ast.Pow) and isinstance(node.right, ast.Constant)
-                and isinstance(node.right.value, int) and not isinstance(node.right.value, bool)):
-            return ast.BinOp(self.visit(node.left), node.op, node.right)  # x**2 stays a power of an integer
+        if isinstance(node.op, ast.Pow) and _integer(node.right):
+            return ast.BinOp(self.visit(node.left), node.op, node.right)  # x**2, x**-1 stay integer powers
         return self.generic_visit(node)
 
     def visit_Compare(self, node):
@@ -107,6 +106,13 @@ class _Rewrite(ast.NodeTransformer):
             raise NotStraightLine(f"call of {ast.unparse(name)}")
         func = self.visit(name) if isinstance(name, ast.Attribute) else name
         return ast.Call(func, [self.visit(a) for a in node.args], [])
+
+
+def _integer(node: ast.expr) -> bool:
+    """An integer literal, or its negation."""
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+        node = node.operand
+    return isinstance(node, ast.Constant) and isinstance(node.value, int) and not isinstance(node.value, bool)
 
 
 def _rewritten(function: ast.FunctionDef) -> ast.FunctionDef:

@@ -34,7 +34,7 @@ def toy(x, y):
     w2 = ((math.sin(w0) + _sqrt(y)) if w1 else _div(math.pi, y))
     return {
         "v": w2,
-        "A": ((w0, 2, ), (-w2, y**2, ), ),
+        "A": ((w0, 2, ), (-w2, y**2, ), (x**-1, -y**3, ), ),
     }
 
 
@@ -78,6 +78,7 @@ def test_the_rewrite_encloses_the_exact_expression(tmp_path, x, y):
     w2 = mpmath.sin(w0) + mpmath.sqrt(y) if x < 1 else mpmath.pi / y
     assert _contains(out["v"], w2)
     assert _contains(out["A"][0][0], w0) and _contains(out["A"][1][1], mp(y) ** 2)
+    assert _contains(out["A"][2][0], 1 / mp(x)) and _contains(out["A"][2][1], -mp(y) ** 3)
     assert out["A"][0][1] == 2 and out["v"].rad() < 1e-60
 
 
