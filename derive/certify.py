@@ -360,9 +360,9 @@ def schur_exact(evaluate, degree: int) -> Certified | None:
 
 def spectrum_exact(evaluate, discrete: bool) -> Certified | None:
     """Enclosures of the eigenvalues of the generated matrix (the first output) in
-    balls: the margins 1 − |μ| (scale 1) or −Re λ (scale |λ|, or the largest entry of
-    the matrix where the enclosure of λ contains 0) of every enclosure, escalating in
-    precision. None where the balls give no answer."""
+    balls: the margins 1 − |μ| (scale 1) or −Re λ (scale |λ|; where the enclosure of
+    λ contains 0, the largest entry of the matrix at the last precision) of every
+    enclosure, escalating in precision. None where the balls give no answer."""
     what = "1 - |mu|" if discrete else "-Re lambda"
 
     def decide_at(flint, outputs, bits):
@@ -376,7 +376,8 @@ def spectrum_exact(evaluate, discrete: bool) -> Certified | None:
                 continue
         if values is None:
             return Certified(None, {}, bits, f"the eigenvalues could not be enclosed apart at {bits} bits"), False
-        size = _scale(flint, [a for row in outputs[0] for a in row])
+        # an eigenvalue whose enclosure contains 0 escalates to the last precision (a tiny one separates from 0)
+        size = _scale(flint, [a for row in outputs[0] for a in row]) if bits == PRECISIONS[-1] else flint.arb(0)
         conditions = [(f"{what} of eigenvalue {i + 1} at {complex(float(z.real.mid()), float(z.imag.mid())):.6g}",
                        1 - abs(z) if discrete else -z.real,
                        flint.arb(1) if discrete else abs(z).upper() if abs(z) > 0 else size)

@@ -162,3 +162,28 @@ def test_an_exact_multiplier_on_the_circle_is_undecided_on_the_boundary():
     # P = 0: no force feedback, the rigid-body multiplier is exactly 1
     result = api.stability("two_dof_sampled", method="map", **{**CLUSTER, "P": 0.0})
     assert result.stable is None and "on the boundary" in result.reason
+
+
+TINY = dict(alpha=19.468457613235547, beta=2.2086695175515736, mu=4.11298838986884e-08, f=409.21735092093127,
+            v=200.67934551132782, tau=0.00031600098379558643, s=1.1200652885472747e-11)
+"""cooperating: an eigenvalue −5.1e-14 beside one of −1.1e8 (entries up to 1.1e8); at 106 bits its
+enclosure still contains 0, at 212 bits it is decided."""
+
+
+def test_a_tiny_eigenvalue_escalates_instead_of_stopping_on_the_boundary():
+    spec = runtime.manifest().models["cooperating"].functions["state_matrix"]
+    space = {}
+    exec((runtime.folder("cooperating") / "python" / "cooperating.py").read_text(encoding="utf-8"), space)  # noqa: S102
+    space.update(_div=lambda a, b: mp(a) / b, _check=lambda n, v, d: mp(v))
+    matrix = mpmath.matrix([list(row) for row in space[spec.name](**{k: mp(v) for k, v in TINY.items()})["A"]])
+    values = sorted(mpmath.re(z) for z in mpmath.eig(matrix, left=False, right=False))
+    assert values[-1] < 0 and abs(values[-1] + mp("5.08779e-14")) < mp("1e-18")
+    found = {}
+    for name in ("eig", "lag"):  # the decider alone (api.stability also runs the exact delay engine here)
+        method = runtime.manifest().models["cooperating"].stability[name]
+        function = runtime.manifest().models["cooperating"].functions[method.function]
+        out = runtime.call("cooperating", function, "python", TINY, flatten=False)
+        found[name] = decide.decide(method, [out[o.name] for o in function.outputs], TINY, function.accuracy.rtol,
+                                    balls.evaluator("cooperating", function, TINY))
+    assert found["eig"].stable is True and found["eig"].details["certified"]["bits"] >= 212
+    assert found["lag"].stable is True
