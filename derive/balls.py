@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import ast
 import functools
+import re
 from collections.abc import Callable
 
 from . import runtime
@@ -170,10 +171,33 @@ def _namespace() -> dict:
 
 
 @functools.cache
+def _source(path: str) -> str:
+    return open(path, encoding="utf-8").read()  # noqa: PTH123
+
+
+def _definition(path: str, name: str) -> ast.FunctionDef | None:
+    """The top-level definition of ``name`` in the generated module at ``path``: only its
+    own lines are parsed where they stand apart (from ``def name(`` to the next two blank
+    lines before a top-level statement), else the whole module."""
+    text = _source(path)
+    start = re.search(rf"^def {re.escape(name)}\(", text, re.MULTILINE)
+    if start is None:
+        return None
+    end = re.compile(r"\n\n\n(?=\S)").search(text, start.end())
+    try:
+        tree = ast.parse(text[start.start():end.start() if end else len(text)], path)
+    except SyntaxError:
+        tree = None
+    if tree is None or len(tree.body) != 1:
+        tree = ast.parse(text, path)
+    found = [n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == name]
+    return found[0] if found else None
+
+
+@functools.cache
 def _compiled(model: str, name: str, path: str) -> Callable | None:
     """The rewritten function ``name`` of the generated module at ``path`` as code, or None."""
-    tree = ast.parse(open(path, encoding="utf-8").read(), path)  # noqa: PTH123
-    found = [n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == name]
+    found = [d for d in (_definition(path, name),) if d is not None]
     if not found:
         return None
     try:
