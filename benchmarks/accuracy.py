@@ -6,11 +6,14 @@ wrong verdicts). Not part of the test suite; the slow tests run 5e3 points per m
 
     python benchmarks/accuracy.py [--points 1000] [--seed 0]
     python benchmarks/accuracy.py --float [--points 300]   # the float build of the C alone, over its domain
+    python benchmarks/accuracy.py --methods [--points 300]  # the run-time deciders of the methods alone
 
 With --float the rows of the float build (backend c_float: the generated C compiled with
 -DFORCESTAB_REAL=float, at points of its accurate domain, the narrower float one where a
 function declares it, rounded to float) replace those of the record, the other rows stay;
-the C headers state them.
+the C headers state them. With --methods the rows of the run-time deciders (backend
+decide: the polynomial and matrix methods, at the seeds a full run uses) replace those
+of the record, the other rows stay.
 """
 from __future__ import annotations
 
@@ -28,9 +31,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--points", type=int, default=1000, help="points per function (default 1000)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--float", action="store_true", help="measure the float build of the C alone")
+    parser.add_argument("--methods", action="store_true", help="measure the run-time deciders of the methods alone")
     args = parser.parse_args(argv)
     if args.float:
         return _float(args)
+    if args.methods:
+        return _methods(args)
     found, bad = {}, 0
     for model in models.names():
         start = time.process_time()
@@ -62,6 +68,31 @@ def _float(args) -> int:
         bad += sum(f.wrong for f in figures)
         print(f"{model}: float build, {sum(f.wrong for f in figures)} wrong verdicts")
     record["float_command"] = f"python benchmarks/accuracy.py --float --points {args.points} --seed {args.seed}"
+    reference.MEASURED.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
+    print(f"wrote {reference.MEASURED}")
+    return 1 if bad else 0
+
+
+def _methods(args) -> int:
+    """The decide rows: measured at the seeds of :func:`derive.pipeline.reference.run_model`,
+    then merged into the record (wrong verdicts or undecided ones outside the band fail)."""
+    record = reference.read_measured()
+    bad = 0
+    for model in models.names():
+        derivation = models.derivation(model)
+        figures = [f for i, method in enumerate(derivation.stability)
+                   if (f := reference.run_method(derivation, method, args.points, args.seed + 100 + i)) is not None]
+        measured = {f.function: {"function": f.function, "backend": f.backend, "points": f.points, "worst": f.worst,
+                                 "undecided": f.undecided, "wrong": f.wrong, "outside_band": f.outside_band}
+                    for f in figures}
+        rows = [measured.pop(r["function"]) if r["backend"] == "decide" and r["function"] in measured else r
+                for r in record["models"].get(model, [])]
+        record["models"][model] = rows + list(measured.values())  # in place; a new method last
+        bad += sum(f.wrong + f.outside_band for f in figures)
+        for f in figures:
+            print(f"{model} {f.function}: {f.undecided} of {f.points} undecided, {f.wrong} wrong, "
+                  f"{f.outside_band} undecided outside the band", flush=True)
+    record["methods_command"] = f"python benchmarks/accuracy.py --methods --points {args.points} --seed {args.seed}"
     reference.MEASURED.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
     print(f"wrote {reference.MEASURED}")
     return 1 if bad else 0
