@@ -187,3 +187,15 @@ def test_a_tiny_eigenvalue_escalates_instead_of_stopping_on_the_boundary():
                                     balls.evaluator("cooperating", function, TINY))
     assert found["eig"].stable is True and found["eig"].details["certified"]["bits"] >= 212
     assert found["lag"].stable is True
+
+
+def test_a_function_that_is_not_straight_line_keeps_the_declared_accuracy_path():
+    def not_rewritable(bits):
+        raise balls.NotStraightLine("a loop")
+
+    spec = runtime.manifest().models["two_dof_sampled"].functions["map_matrix"]
+    method = runtime.manifest().models["two_dof_sampled"].stability["map"]
+    values = {k: CLUSTER[k] for k in spec.input_names}
+    matrix = runtime.call("two_dof_sampled", spec, "python", values, flatten=False)["A"]
+    fallback = decide.decide(method, [matrix], values, spec.accuracy.rtol, not_rewritable)
+    assert fallback.stable is decide.decide(method, [matrix], values, spec.accuracy.rtol).stable is None
