@@ -10,12 +10,15 @@ points (``benchmarks/points.json``) of
   (b) batched numpy: the generated C function at every point, then one stacked
       ``eigvals`` (companion matrices for polynomials);
   (c) the generated Python verdict (a generated function of the method's inputs whose
-      first output is ``stable``), per point; without one, as (a);
-  (d) the same in generated C, per point through ctypes;
+      first output is its verdict, :func:`derive.lookup.verdict_function`), per point;
+      without one, as (a);
+  (d) the same in generated C, one call of its batch entry point ``<name>_many``;
   (e) CasADi ``Function.map`` of the verdict (or of the method's function, then (b)'s
       batched eigvals) over all points in one call,
 
-as ratios to (a). For each delay method, at the benchmark points: the exact engine
+as ratios to (a); and for a polynomial method with a verdict function, the chart's decision
+(:func:`derive.chart.decide_points`) with the Python decider at every point against the C
+verdict (the decider only where it is undecided). For each delay method, at the benchmark points: the exact engine
 (:func:`derive.spectral.rightmost`, roots right of Re = −1, at most 20, to 1e-10)
 against QPmR (``qpmr``, the test extra, on the box that the engine's result covers)
 and, when ``$FORCESTAB_DDEBIFTOOL`` names a DDE-BIFTOOL checkout and ``octave`` is on
@@ -41,7 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import api, arguments, chart, files, locations, runtime, spectral
+from . import api, arguments, chart, files, locations, lookup, runtime, spectral
 from .manifest import Function, Method
 
 DDEBIFTOOL_ENV = "FORCESTAB_DDEBIFTOOL"
@@ -108,14 +111,6 @@ def _verdicts(discrete: bool, values: np.ndarray) -> np.ndarray:
     return np.abs(values).max(axis=-1) < 1 if discrete else values.real.max(axis=-1) < 0
 
 
-def _verdict_function(model: str, function: Function) -> Function | None:
-    """A generated function of the same inputs whose first output is ``stable``."""
-    for spec in api.describe(model).functions.values():
-        if spec.input_names == function.input_names and spec.outputs[0].name == "stable":
-            return spec
-    return None
-
-
 def method_rates(model: str, method: Method, points: list[dict]) -> dict:
     """Points per second of the paths (a)–(e) for one non-delay method."""
     function = api.describe(model).functions[method.function]
@@ -141,12 +136,15 @@ def method_rates(model: str, method: Method, points: list[dict]) -> dict:
 
     rates = {"points": len(points), "naive": len(points) / _cpu(naive)}
     rates["batched numpy"] = len(points) / _cpu(lambda: stacked(runtime.call_many(model, function, "c", columns)))
-    verdict = _verdict_function(model, function)
+    verdict = lookup.verdict_function(model, function)
     rates["verdict"] = verdict.name if verdict else ""
     if verdict:
         fn = getattr(module, verdict.name)
         rates["generated Python"] = len(points) / _cpu(lambda: [fn(**p) for p in points])
         rates["generated C"] = len(points) / _cpu(lambda: runtime.call_many(model, verdict, "c", columns))
+    if verdict and polynomial:
+        for label, compiled in (("chart decider", False), ("chart C verdict", True)):
+            rates[label] = len(points) / _cpu(lambda: chart.decide_points(model, method, "c", columns, compiled))
     try:
         target = verdict or function
         runtime.call_many(model, target, "casadi", columns)
@@ -426,6 +424,14 @@ def report(results: dict, described: dict, started: dict | None = None) -> str:
         for name, r in entry["methods"].items():
             lines.append(f"| {model} | {name} | {r['verdict'] or '—'} | {r['naive']:.3g} | "
                          + " | ".join(_ratio(r.get(p), r["naive"]) for p in paths) + " |")
+    lines += ["", "## Charts of polynomial criteria: points per second of the chart's decision", "",
+              "| model | method | verdict function | decider at every point | C verdict (`_many`), decider where "
+              "undecided | ratio |", "|---|---|---|---|---|---|"]
+    for model, entry in results.items():
+        for name, r in entry["methods"].items():
+            if r.get("chart C verdict"):
+                lines.append(f"| {model} | {name} | {r['verdict']} | {r['chart decider']:.3g} | "
+                             f"{r['chart C verdict']:.3g} | {_ratio(r['chart C verdict'], r['chart decider'])} |")
     lines += ["", "## Exact delay engine: rightmost roots (Re > −1, at most 20) to 1e-10",
               "", "Time of the engine as a fraction of each peer's time on the same matrices (< 1: the engine is "
               "faster); QPmR on the box [line, abscissa + 1] × [0, max Im + 1] that the engine's result covers; "

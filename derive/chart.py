@@ -10,7 +10,12 @@ compiler is at hand (else the generated Python), once per distinct input; then
 * kind ``delay`` (the exact delay system): the rightmost roots are tracked from row
   to row by Newton's method and verified at every point by the argument principle,
   re-discretized only where tracking fails (:mod:`derive.continuation`);
-* every other kind: the registry's decider at each point (:func:`derive.decide.decide`),
+* a polynomial criterion (``hurwitz``, ``schur``) with a generated verdict function of the same
+  inputs (act_and_wait ``stable``, two_dof_sampled ``map_stable``, cooperating ``stable``): that
+  verdict in C for every point by one call of its batch entry point ``<name>_many``, the margins
+  from the stacked roots, and the decider only where the C verdict is undecided;
+* every other kind, every point that is left, and the Python backend: the registry's decider at
+  each point (:func:`derive.decide.decide`),
 
 in blocks of columns spread over the cores or a Dask cluster (:mod:`derive.sweep`).
 The region boundary is the level set margin = 0 (continuous) or 1 (maps), sub-grid
@@ -237,14 +242,63 @@ def _columns(task: dict) -> tuple[dict, tuple[int, int]]:
     return columns, grid_x.shape
 
 
+def _distinct(names: list[str], columns: dict) -> tuple[dict, np.ndarray]:
+    """The distinct points of the inputs ``names`` (as columns) and, for each point of ``columns``,
+    the index of its distinct point."""
+    table = np.stack([columns[n] for n in names], axis=1)
+    distinct, inverse = np.unique(table, axis=0, return_inverse=True)
+    return dict(zip(names, distinct.T)), inverse.ravel()
+
+
 def _evaluate(model: str, method: Method, backend: str, columns: dict) -> tuple[dict, Function]:
     """Outputs of the method's generated function (and its spec), once per distinct input."""
     function = api.describe(model).functions[method.function]
-    names = function.input_names
-    table = np.stack([columns[n] for n in names], axis=1)
-    distinct, inverse = np.unique(table, axis=0, return_inverse=True)
-    out = runtime.call_many(model, function, backend, dict(zip(names, distinct.T)))
-    return {name: value[inverse.ravel()] for name, value in out.items()}, function
+    distinct, inverse = _distinct(function.input_names, columns)
+    out = runtime.call_many(model, function, backend, distinct)
+    return {name: value[inverse] for name, value in out.items()}, function
+
+
+def _compiled_verdicts(model: str, method: Method, backend: str, columns: dict) -> np.ndarray:
+    """STABLE or UNSTABLE where the generated verdict function of a polynomial criterion
+    (:func:`derive.lookup.verdict_function`, e.g. act_and_wait ``stable`` for ``jury``), called in C
+    once per distinct input by its batch entry point, decides a point; UNDECIDED where it does not
+    (a status, e.g. a margin within its error bound), for every point without such a function, and
+    for every point of another backend or kind."""
+    found = np.full(len(next(iter(columns.values()))), UNDECIDED)
+    if backend != "c" or not method.polynomial:
+        return found
+    verdict = lookup.verdict_function(model, api.describe(model).functions[method.function])
+    if verdict is None:
+        return found
+    distinct, inverse = _distinct(verdict.input_names, columns)
+    out, statuses = runtime.c_many(model, verdict, distinct)
+    decided = np.where(statuses == 0, np.where(out[verdict.verdict] > 0.5, STABLE, UNSTABLE), UNDECIDED)
+    return decided[inverse]
+
+
+def _root_margins(coefficients: np.ndarray, discrete: bool) -> tuple[np.ndarray, np.ndarray]:
+    """Margin and roots on the wrong side of each row of polynomial coefficients (leading first), from
+    the roots as :func:`numpy.roots` finds them (the eigenvalues of the companion matrix of the
+    coefficients without leading and trailing zeros, and a root 0 per trailing zero), stacked per
+    degree; NaN and -1 for a row that is not finite or of degree < 1."""
+    rows, width = coefficients.shape
+    margin, wrong = np.full(rows, np.nan), np.full(rows, -1)
+    nonzero = coefficients != 0.0
+    lead = np.where(nonzero.any(axis=1), nonzero.argmax(axis=1), width)
+    trail = np.where(nonzero.any(axis=1), nonzero[:, ::-1].argmax(axis=1), 0)
+    usable = np.isfinite(coefficients).all(axis=1) & (width - lead >= 2)
+    for first, zeros in sorted(set(zip(lead[usable].tolist(), trail[usable].tolist()))):
+        at = np.flatnonzero(usable & (lead == first) & (trail == zeros))
+        c = coefficients[at, first:width - zeros]
+        degree = c.shape[1] - 1
+        companion = np.zeros((at.size, degree, degree))
+        companion[:, np.arange(1, degree), np.arange(degree - 1)] = 1.0
+        companion[:, 0, :] = -c[:, 1:] / c[:, :1]
+        roots = np.concatenate([np.linalg.eigvals(companion) if degree else np.zeros((at.size, 0)),
+                                np.zeros((at.size, zeros))], axis=1)
+        margin[at] = np.abs(roots).max(axis=1) if discrete else roots.real.max(axis=1)
+        wrong[at] = np.count_nonzero(np.abs(roots) >= 1 if discrete else roots.real >= 0, axis=1)
+    return margin, wrong
 
 
 def _outside(model: str, method: Method, columns: dict) -> np.ndarray:
@@ -276,21 +330,35 @@ def block(task: dict) -> dict:
     return {**out, "cpu": time.process_time() - started}
 
 
-def decide_points(model: str, method: Method, backend: str, columns: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def decide_points(model: str, method: Method, backend: str, columns: dict,
+                  compiled: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Verdict, margin and roots on the wrong side at each point of ``columns`` (every
-    parameter of the method as an array) by the registry's decider, the generated
-    function evaluated once per distinct input; OUTSIDE where a requirement fails,
-    UNDECIDED where the decider raises or did not converge."""
+    parameter of the method as an array), the generated function evaluated once per distinct
+    input: where the method is a polynomial criterion with a generated verdict function, that
+    verdict in C (:func:`_compiled_verdicts`, margins from the stacked roots), else and wherever it
+    leaves a point undecided the registry's decider (at every point without ``compiled``, which only
+    a benchmark asks for); OUTSIDE where a requirement fails, UNDECIDED where the decider raises or
+    did not converge."""
     outside = _outside(model, method, columns)
     inside = np.flatnonzero(~outside)
     verdict = np.full(outside.size, OUTSIDE)
     margin = np.full(outside.size, np.nan)
     wrong = np.full(outside.size, -1)
     if inside.size:
-        outputs, function = _evaluate(model, method, backend, {k: v[inside] for k, v in columns.items()})
+        at = {k: v[inside] for k, v in columns.items()}
+        outputs, function = _evaluate(model, method, backend, at)
         discrete = method.discrete
         names = [o.name for o in function.outputs]
-        for k, point in enumerate(inside):
+        in_c = _compiled_verdicts(model, method, backend, at) if compiled else np.full(inside.size, UNDECIDED)
+        if (in_c != UNDECIDED).any():
+            coefficients = np.stack([np.asarray(outputs[n], dtype=float).reshape(inside.size) for n in names], axis=1)
+            found_margin, found_wrong = _root_margins(coefficients, discrete)
+            in_c[found_wrong < 0] = UNDECIDED
+            done = in_c != UNDECIDED
+            verdict[inside[done]], margin[inside[done]], wrong[inside[done]] = \
+                in_c[done], found_margin[done], found_wrong[done]
+        for k in np.flatnonzero(in_c == UNDECIDED):
+            point = inside[k]
             values = {name: float(v[point]) for name, v in columns.items()}
             try:
                 found = decide.decide(method, [outputs[n][k] for n in names], values)

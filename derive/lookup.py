@@ -42,3 +42,12 @@ def _method(model: str, method: str | None) -> Method:
     if method is None:
         method = next((name for name, m in methods.items() if not m.approximates), None)
     return decide.resolve(model, methods, method)
+
+
+def verdict_function(model: str, function: Function) -> Function | None:
+    """The generated verdict function of the inputs of ``function`` (one of the same inputs whose
+    first output is its verdict, e.g. act_and_wait ``stable`` beside ``charpoly``), or None."""
+    for spec in _model(model).functions.values():
+        if spec.verdict and spec.verdict == spec.outputs[0].name and spec.input_names == function.input_names:
+            return spec
+    return None

@@ -164,13 +164,11 @@ def c_function(library: ctypes.CDLL, name: str, real: str = "double"):
 
 
 @functools.cache
-def _c_function(model: str, name: str, inputs: int, outputs: int, addresses: bool = False, real: str = "double"):
-    """The C function with its argument types declared once (outputs as ctypes
-    arrays, or with ``addresses`` as plain integer addresses)."""
+def _c_function(model: str, name: str, inputs: int, outputs: int, real: str = "double"):
+    """The C function with its argument types declared once (outputs as ctypes arrays)."""
     fn = c_function(_library(model, real), name, real)
     fn.restype = ctypes.c_int
-    pointer = ctypes.c_void_p if addresses else ctypes.POINTER(REALS[real])
-    fn.argtypes = [REALS[real]] * inputs + [pointer] * outputs
+    fn.argtypes = [REALS[real]] * inputs + [ctypes.POINTER(REALS[real])] * outputs
     return fn
 
 
@@ -272,30 +270,60 @@ def call(model: str, spec: Function, backend: str, values: dict, flatten: bool =
     return _flatten(spec, out) if flatten else out
 
 
+@functools.cache
+def _c_many_function(model: str, name: str, arrays: int, real: str = "double"):
+    """The batch entry point ``<name>_many`` of the C (:func:`c_symbol` naming) with its argument
+    types declared once: the count, then every input and output array and the statuses by address."""
+    try:
+        fn = c_function(_library(model, real), f"{name}_many", real)
+    except AttributeError:
+        raise ValueError(f"the generated C of model {model} has no {name}_many: regenerate it (forcestab generate"
+                         + ("" if folder(model) == _generated() else " --model FILE --out DIR") + ")") from None
+    fn.restype = ctypes.c_int
+    fn.argtypes = [ctypes.c_size_t] + [ctypes.c_void_p] * (arrays + 1)
+    return fn
+
+
+def c_many(model: str, spec: Function, columns: dict, real: str = "double") -> tuple[dict[str, np.ndarray], np.ndarray]:
+    """Outputs and statuses of the generated C (for the scalar type ``real``) at many points by one
+    call of its batch entry point ``<name>_many``: ``columns`` maps every input to a 1-d array (all of
+    one length); each output comes back as an array of shape (points, *shape), NaN at a point whose
+    status (the C status of the scalar call there, in the int array returned) is not 0. Raises nothing
+    for a bad point (:func:`call_many` does)."""
+    dtype = np.float64 if real == "double" else np.float32
+    args = [np.ascontiguousarray(np.asarray(columns[name], dtype=float).ravel(), dtype=dtype)
+            for name in spec.input_names]
+    points = args[0].size if args else 1
+    if any(a.size != points for a in args):
+        raise ValueError(f"{spec.name}: every input needs the same number of points")
+    flat = [np.empty((points, max(1, o.size)), dtype=dtype) for o in spec.outputs]
+    statuses = np.zeros(points, dtype=np.intc)
+    if points:
+        fn = _c_many_function(model, spec.backends["c"], len(args) + len(flat), real)
+        fn(points, *[a.ctypes.data for a in args], *[a.ctypes.data for a in flat], statuses.ctypes.data)
+    outputs = {o.name: a.reshape((points,) + o.shape) for o, a in zip(spec.outputs, flat)}
+    return outputs, statuses
+
+
 def call_many(model: str, spec: Function, backend: str, columns: dict) -> dict[str, np.ndarray]:
     """Outputs of one generated function at many points: ``columns`` maps every
     input to a 1-d array (all of one length); each output comes back as an array of
-    shape (points, *shape). C: one call per point on declared argument types and
-    reused buffers; Python: one call per point; CasADi: one call of
-    ``Function.map`` over all points. Bad input raises as :func:`call` does."""
+    shape (points, *shape). C: one call of the batch entry point ``<name>_many``
+    (:func:`c_many`); Python: one call per point; CasADi: one call of
+    ``Function.map`` over all points. Bad input raises as :func:`call` does (for the
+    first bad point)."""
     names = spec.input_names
+    if backend == "c":
+        outputs, statuses = c_many(model, spec, columns)
+        bad = np.flatnonzero(statuses)
+        if bad.size:
+            _c_status(spec, int(statuses[bad[0]]))
+        return outputs
     args = [np.asarray(columns[name], dtype=float).ravel() for name in names]
     points = args[0].size if args else 1
     shapes = [o.shape for o in spec.outputs]
     result = {o.name: np.empty((points,) + shape) for o, shape in zip(spec.outputs, shapes)}
-    if backend == "c":
-        fn = _c_function(model, spec.backends["c"], len(names), len(spec.outputs), True)
-        flat = [np.empty((points, max(1, o.size))) for o in spec.outputs]
-        bases = [a.ctypes.data for a in flat]
-        strides = [a.strides[0] for a in flat]
-        rows = np.stack(args, axis=1).tolist() if args else [[]] * points
-        for k, row in enumerate(rows):
-            status = fn(*row, *[b + k * st for b, st in zip(bases, strides)])
-            if status:
-                _c_status(spec, status)
-        for o, shape, a in zip(spec.outputs, shapes, flat):
-            result[o.name] = a[:, :max(1, o.size)].reshape((points,) + shape)
-    elif backend == "casadi":
+    if backend == "casadi":
         fn = _casadi_functions(model)[spec.name].map(points)
         out = fn(**{name: np.asarray(a)[None, :] for name, a in zip(names, args)})
         for o, shape in zip(spec.outputs, shapes):
@@ -331,5 +359,5 @@ def sensitivities(model: str, spec: Function, values: dict) -> dict[str, float]:
 
 def clear() -> None:
     """Forget loaded manifests and modules (after ``generate``)."""
-    for cached in (_manifest_and_folders, _module, _casadi_functions, _library, _c_function):
+    for cached in (_manifest_and_folders, _module, _casadi_functions, _library, _c_function, _c_many_function):
         cached.cache_clear()

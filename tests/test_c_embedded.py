@@ -217,7 +217,8 @@ def _includes(path: Path) -> list[str]:
 @pytest.mark.parametrize("model", MODELS)
 def test_source_includes_only_its_header_and_math(model):
     assert sorted(_includes(_source(model))) == sorted([f'#include "{model}.h"', "#include <math.h>"])
-    assert _includes(_header(model)) == [], "the header must be self-contained"
+    assert _includes(_header(model)) == ["#include <stddef.h>"], \
+        "the header must be self-contained: only the freestanding <stddef.h> (size_t of the batch entry points)"
 
 
 @pytest.mark.parametrize("model", MODELS)
