@@ -109,6 +109,28 @@ int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, fo
     }
 }
 
+/* forcestab_act_and_wait_dimensionless at many points. */
+int forcestab_act_and_wait_dimensionless_many(size_t n_, const forcestab_real *mb, const forcestab_real *k,
+        const forcestab_real *b, const forcestab_real *dt, forcestab_real *alpha, forcestab_real *zeta, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!mb || !k || !b || !dt || !alpha || !zeta || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (alpha) alpha[k_] = FORCESTAB_NAN;
+            if (zeta) zeta[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_dimensionless(mb[k_], k[k_], b[k_], dt[k_], &alpha[k_], &zeta[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Exact zero-order-hold matrices of (18) over one sampling period, every damping case. Eq. (19). */
 int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta,
         forcestab_real A[FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE], forcestab_real B[FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE])
@@ -191,6 +213,31 @@ int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta,
         B[1] = b2;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_act_and_wait_zoh at many points. */
+int forcestab_act_and_wait_zoh_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        forcestab_real *A, forcestab_real *B, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !A || !B || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE;
+                    ++i_) A[k_ * FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE + i_] = FORCESTAB_NAN;
+            if (B) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE;
+                    ++i_) B[k_ * FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_zoh(alpha[k_], zeta[k_], A + k_ * FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE,
+                B + k_ * FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Map of the continuous controller over one sampling period (R = 1). Eq. (3)-(4), (19). */
@@ -278,6 +325,29 @@ int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real z
         Psi[8] = 0;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_act_and_wait_continuous_map at many points. */
+int forcestab_act_and_wait_continuous_map_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, forcestab_real *Psi, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !Psi || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (Psi) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE;
+                    ++i_) Psi[k_ * FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_continuous_map(alpha[k_], zeta[k_], P[k_],
+                Psi + k_ * FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8).
@@ -392,6 +462,29 @@ int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real
         M[3] = p22;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_act_and_wait_act_and_wait_map at many points. */
+int forcestab_act_and_wait_act_and_wait_map_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *M, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !K || !R || !M || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (M) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE;
+                    ++i_) M[k_ * FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_act_and_wait_map(alpha[k_], zeta[k_], P[k_], K[k_], R[k_],
+                M + k_ * FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero
@@ -528,6 +621,29 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
     }
 }
 
+/* forcestab_act_and_wait_monodromy at many points. */
+int forcestab_act_and_wait_monodromy_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *Phi, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !K || !R || !Phi || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (Phi) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE;
+                    ++i_) Phi[k_ * FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_monodromy(alpha[k_], zeta[k_], P[k_], K[k_], R[k_],
+                Phi + k_ * FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Eq. (4),
    (9). */
 int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
@@ -661,6 +777,32 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
         *a3 = ((w72) ? (-P*a12*b2 + P*a22*b1) : (-P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21));
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_act_and_wait_charpoly at many points. */
+int forcestab_act_and_wait_charpoly_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *a0,
+        forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !K || !R || !a0 || !a1 || !a2 || !a3 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (a0) a0[k_] = FORCESTAB_NAN;
+            if (a1) a1[k_] = FORCESTAB_NAN;
+            if (a2) a2[k_] = FORCESTAB_NAN;
+            if (a3) a3[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_charpoly(alpha[k_], zeta[k_], P[k_], K[k_], R[k_], &a0[k_], &a1[k_],
+                &a2[k_], &a3[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no
@@ -989,6 +1131,27 @@ int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, for
     }
 }
 
+/* forcestab_act_and_wait_stable at many points. */
+int forcestab_act_and_wait_stable_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *stable, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !K || !R || !stable || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (stable) stable[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_stable(alpha[k_], zeta[k_], P[k_], K[k_], R[k_], &stable[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1,
    flip: -1, hopf: det M = 1). Eq. (9). */
 int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
@@ -1127,6 +1290,32 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
     }
 }
 
+/* forcestab_act_and_wait_boundary_gains at many points. */
+int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *P_fold, forcestab_real *P_flip,
+        forcestab_real *P_hopf, forcestab_real *P_crit, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !K || !R || !P_fold || !P_flip || !P_hopf || !P_crit || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (P_fold) P_fold[k_] = FORCESTAB_NAN;
+            if (P_flip) P_flip[k_] = FORCESTAB_NAN;
+            if (P_hopf) P_hopf[k_] = FORCESTAB_NAN;
+            if (P_crit) P_crit[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_boundary_gains(alpha[k_], zeta[k_], K[k_], R[k_], &P_fold[k_],
+                &P_flip[k_], &P_hopf[k_], &P_crit[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Maximum steady-state force error relative to the Coulomb friction. Eq. (12). */
 int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *ratio)
 {
@@ -1146,6 +1335,27 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
         *ratio = (FORCESTAB_R(1.0)/(P + 1));
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_act_and_wait_force_error_ratio at many points. */
+int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_real *P, forcestab_real *ratio,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!P || !ratio || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (ratio) ratio[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_force_error_ratio(P[k_], &ratio[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* forcestab_act_and_wait_stable at P: 1 decided stable, 0 decided unstable, -1 undecided (or refused). */
@@ -1251,5 +1461,29 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
 {
     forcestab_act_and_wait_stable_prepared work_;
     return forcestab_act_and_wait_max_stable_P_ws(alpha, zeta, K, R, &work_, P_max, P_unstable);
+}
+
+/* forcestab_act_and_wait_max_stable_P at many points. */
+int forcestab_act_and_wait_max_stable_P_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *P_max, forcestab_real *P_unstable,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !K || !R || !P_max || !P_unstable || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (P_max) P_max[k_] = FORCESTAB_NAN;
+            if (P_unstable) P_unstable[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_max_stable_P(alpha[k_], zeta[k_], K[k_], R[k_], &P_max[k_],
+                &P_unstable[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 

@@ -14,6 +14,9 @@
 #ifndef FORCESTAB_ACT_AND_WAIT_H
 #define FORCESTAB_ACT_AND_WAIT_H
 
+/* size_t of the batch entry points (<name>_many): a freestanding header, the only one included. */
+#include <stddef.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -84,21 +87,31 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "db1a7c1b50687b4c"
+#define FORCESTAB_ACT_AND_WAIT_HASH "47084e68c159c632"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
+#define forcestab_act_and_wait_dimensionless_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless_many)
 #define forcestab_act_and_wait_zoh FORCESTAB_LINK_NAME(forcestab_act_and_wait_zoh)
+#define forcestab_act_and_wait_zoh_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_zoh_many)
 #define forcestab_act_and_wait_continuous_map FORCESTAB_LINK_NAME(forcestab_act_and_wait_continuous_map)
+#define forcestab_act_and_wait_continuous_map_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_continuous_map_many)
 #define forcestab_act_and_wait_act_and_wait_map FORCESTAB_LINK_NAME(forcestab_act_and_wait_act_and_wait_map)
+#define forcestab_act_and_wait_act_and_wait_map_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_act_and_wait_map_many)
 #define forcestab_act_and_wait_monodromy FORCESTAB_LINK_NAME(forcestab_act_and_wait_monodromy)
+#define forcestab_act_and_wait_monodromy_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_monodromy_many)
 #define forcestab_act_and_wait_charpoly FORCESTAB_LINK_NAME(forcestab_act_and_wait_charpoly)
+#define forcestab_act_and_wait_charpoly_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_charpoly_many)
 #define forcestab_act_and_wait_stable FORCESTAB_LINK_NAME(forcestab_act_and_wait_stable)
+#define forcestab_act_and_wait_stable_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_stable_many)
 #define forcestab_act_and_wait_stable_prepare FORCESTAB_LINK_NAME(forcestab_act_and_wait_stable_prepare)
 #define forcestab_act_and_wait_stable_evaluate FORCESTAB_LINK_NAME(forcestab_act_and_wait_stable_evaluate)
 #define forcestab_act_and_wait_boundary_gains FORCESTAB_LINK_NAME(forcestab_act_and_wait_boundary_gains)
+#define forcestab_act_and_wait_boundary_gains_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_boundary_gains_many)
 #define forcestab_act_and_wait_force_error_ratio FORCESTAB_LINK_NAME(forcestab_act_and_wait_force_error_ratio)
+#define forcestab_act_and_wait_force_error_ratio_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_force_error_ratio_many)
 #define forcestab_act_and_wait_max_stable_P FORCESTAB_LINK_NAME(forcestab_act_and_wait_max_stable_P)
+#define forcestab_act_and_wait_max_stable_P_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_max_stable_P_many)
 #define forcestab_act_and_wait_max_stable_P_ws FORCESTAB_LINK_NAME(forcestab_act_and_wait_max_stable_P_ws)
 
 
@@ -129,6 +142,18 @@ typedef enum forcestab_status {
 int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, forcestab_real b, forcestab_real dt,
         forcestab_real *alpha, forcestab_real *zeta);
 
+/**
+ * forcestab_act_and_wait_dimensionless at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_act_and_wait_dimensionless returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_dimensionless_many(size_t n_, const forcestab_real *mb, const forcestab_real *k,
+        const forcestab_real *b, const forcestab_real *dt, forcestab_real *alpha, forcestab_real *zeta, int *status_);
+
 #define FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE 4  /* A: row-major 2x2 */
 #define FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE 2  /* B: row-major 2x1 */
 /**
@@ -155,6 +180,20 @@ int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, fo
  */
 int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta,
         forcestab_real A[FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE], forcestab_real B[FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE]);
+
+/**
+ * forcestab_act_and_wait_zoh at n_ points, structure of arrays: every input and scalar output of point
+ * k at [k], A (row-major 2x2) at [k * FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE], B (row-major 2x1) at [k *
+ * FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE]; each array holds n_ (A n_ * FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE, B
+ * n_ * FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE) values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_act_and_wait_zoh returns there and the outputs it writes
+ * (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_zoh_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        forcestab_real *A, forcestab_real *B, int *status_);
 
 #define FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE 9  /* Psi: row-major 3x3 */
 /**
@@ -183,6 +222,20 @@ int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta,
  */
 int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P,
         forcestab_real Psi[FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE]);
+
+/**
+ * forcestab_act_and_wait_continuous_map at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k], Psi (row-major 3x3) at [k *
+ * FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE]; each array holds n_ (Psi n_ *
+ * FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE) values, no output overlapping an input. status_[k]
+ * and the outputs of point k are the status forcestab_act_and_wait_continuous_map returns there and
+ * the outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_continuous_map_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, forcestab_real *Psi, int *status_);
 
 #define FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE 4  /* M: row-major 2x2 */
 /**
@@ -216,6 +269,20 @@ int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real z
  */
 int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P,
         forcestab_real K, forcestab_real R, forcestab_real M[FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE]);
+
+/**
+ * forcestab_act_and_wait_act_and_wait_map at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k], M (row-major 2x2) at [k * FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE];
+ * each array holds n_ (M n_ * FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE) values, no output
+ * overlapping an input. status_[k] and the outputs of point k are the status
+ * forcestab_act_and_wait_act_and_wait_map returns there and the outputs it writes (NaN where
+ * status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_act_and_wait_map_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *M, int *status_);
 
 #define FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE 9  /* Phi: row-major 3x3 */
 /**
@@ -253,6 +320,19 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
         forcestab_real R, forcestab_real Phi[FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE]);
 
 /**
+ * forcestab_act_and_wait_monodromy at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k], Phi (row-major 3x3) at [k * FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE]; each array
+ * holds n_ (Phi n_ * FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE) values, no output overlapping an
+ * input. status_[k] and the outputs of point k are the status forcestab_act_and_wait_monodromy returns
+ * there and the outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_monodromy_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *Phi, int *status_);
+
+/**
  * Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1).
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
  *
@@ -286,6 +366,19 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
  */
 int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
         forcestab_real R, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3);
+
+/**
+ * forcestab_act_and_wait_charpoly at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_act_and_wait_charpoly returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_charpoly_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *a0,
+        forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, int *status_);
 
 /**
  * Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no
@@ -326,6 +419,19 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
  */
 int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
         forcestab_real R, forcestab_real *stable);
+
+/**
+ * forcestab_act_and_wait_stable at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_act_and_wait_stable returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_stable_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *stable,
+        int *status_);
 
 /**
  * The terms of forcestab_act_and_wait_stable that do not depend on P, computed once by
@@ -409,6 +515,19 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
         forcestab_real *P_fold, forcestab_real *P_flip, forcestab_real *P_hopf, forcestab_real *P_crit);
 
 /**
+ * forcestab_act_and_wait_boundary_gains at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_act_and_wait_boundary_gains returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *P_fold, forcestab_real *P_flip,
+        forcestab_real *P_hopf, forcestab_real *P_crit, int *status_);
+
+/**
  * Maximum steady-state force error relative to the Coulomb friction.
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (12).
  *
@@ -424,6 +543,18 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
  *         output is NaN.
  */
 int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *ratio);
+
+/**
+ * forcestab_act_and_wait_force_error_ratio at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_act_and_wait_force_error_ratio returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_real *P, forcestab_real *ratio,
+        int *status_);
 
 /**
  * Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the
@@ -472,6 +603,19 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
  */
 int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
         forcestab_real *P_max, forcestab_real *P_unstable);
+
+/**
+ * forcestab_act_and_wait_max_stable_P at n_ points, structure of arrays: every input and scalar output
+ * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_act_and_wait_max_stable_P returns there and the outputs
+ * it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_max_stable_P_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *P_max, forcestab_real *P_unstable,
+        int *status_);
 
 /**
  * forcestab_act_and_wait_max_stable_P with a caller-owned workspace: the same inputs, outputs and statuses, the

@@ -973,6 +973,40 @@ int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, fo
     }
 }
 
+/* forcestab_cooperating_charpoly at many points. */
+int forcestab_cooperating_charpoly_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        const forcestab_real *s, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
+        forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !v || !tau || !s || !a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !a6 || !a7 || !a8
+            || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (a0) a0[k_] = FORCESTAB_NAN;
+            if (a1) a1[k_] = FORCESTAB_NAN;
+            if (a2) a2[k_] = FORCESTAB_NAN;
+            if (a3) a3[k_] = FORCESTAB_NAN;
+            if (a4) a4[k_] = FORCESTAB_NAN;
+            if (a5) a5[k_] = FORCESTAB_NAN;
+            if (a6) a6[k_] = FORCESTAB_NAN;
+            if (a7) a7[k_] = FORCESTAB_NAN;
+            if (a8) a8[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_charpoly(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], tau[k_], s[k_],
+                &a0[k_], &a1[k_], &a2[k_], &a3[k_], &a4[k_], &a5[k_], &a6[k_], &a7[k_], &a8[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Coefficients of the antisymmetric factor F3 and the symmetric factor F5. Eq. (18). */
 int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *F3_0, forcestab_real *F3_1,
@@ -1041,6 +1075,42 @@ int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, for
         *F5_5 = 2*s;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_cooperating_factors at many points. */
+int forcestab_cooperating_factors_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        const forcestab_real *s, forcestab_real *F3_0, forcestab_real *F3_1, forcestab_real *F3_2, forcestab_real *F3_3,
+        forcestab_real *F5_0, forcestab_real *F5_1, forcestab_real *F5_2, forcestab_real *F5_3, forcestab_real *F5_4,
+        forcestab_real *F5_5, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !v || !tau || !s || !F3_0 || !F3_1 || !F3_2 || !F3_3 || !F5_0 || !F5_1 || !F5_2
+            || !F5_3 || !F5_4 || !F5_5 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (F3_0) F3_0[k_] = FORCESTAB_NAN;
+            if (F3_1) F3_1[k_] = FORCESTAB_NAN;
+            if (F3_2) F3_2[k_] = FORCESTAB_NAN;
+            if (F3_3) F3_3[k_] = FORCESTAB_NAN;
+            if (F5_0) F5_0[k_] = FORCESTAB_NAN;
+            if (F5_1) F5_1[k_] = FORCESTAB_NAN;
+            if (F5_2) F5_2[k_] = FORCESTAB_NAN;
+            if (F5_3) F5_3[k_] = FORCESTAB_NAN;
+            if (F5_4) F5_4[k_] = FORCESTAB_NAN;
+            if (F5_5) F5_5[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_factors(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], tau[k_], s[k_],
+                &F3_0[k_], &F3_1[k_], &F3_2[k_], &F3_3[k_], &F5_0[k_], &F5_1[k_], &F5_2[k_], &F5_3[k_], &F5_4[k_],
+                &F5_5[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Every Hurwitz minor of F3 and F5; Liénard–Chipart needs Delta3_2, Delta5_2, Delta5_4 > 0 besides positive
@@ -1598,6 +1668,40 @@ int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forc
                 - w414 + w418 + 12*w42*w79 + w55*w89 + w56*w89;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_cooperating_minors at many points. */
+int forcestab_cooperating_minors_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        const forcestab_real *s, forcestab_real *Delta3_1, forcestab_real *Delta3_2, forcestab_real *Delta3_3,
+        forcestab_real *Delta5_1, forcestab_real *Delta5_2, forcestab_real *Delta5_3, forcestab_real *Delta5_4,
+        forcestab_real *Delta5_5, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !v || !tau || !s || !Delta3_1 || !Delta3_2 || !Delta3_3 || !Delta5_1
+            || !Delta5_2 || !Delta5_3 || !Delta5_4 || !Delta5_5 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (Delta3_1) Delta3_1[k_] = FORCESTAB_NAN;
+            if (Delta3_2) Delta3_2[k_] = FORCESTAB_NAN;
+            if (Delta3_3) Delta3_3[k_] = FORCESTAB_NAN;
+            if (Delta5_1) Delta5_1[k_] = FORCESTAB_NAN;
+            if (Delta5_2) Delta5_2[k_] = FORCESTAB_NAN;
+            if (Delta5_3) Delta5_3[k_] = FORCESTAB_NAN;
+            if (Delta5_4) Delta5_4[k_] = FORCESTAB_NAN;
+            if (Delta5_5) Delta5_5[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_minors(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], tau[k_], s[k_],
+                &Delta3_1[k_], &Delta3_2[k_], &Delta3_3[k_], &Delta5_1[k_], &Delta5_2[k_], &Delta5_3[k_], &Delta5_4[k_],
+                &Delta5_5[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder. Eq. (19): the terms free of
@@ -2440,6 +2544,29 @@ int forcestab_cooperating_stable(forcestab_real alpha, forcestab_real beta, forc
     }
 }
 
+/* forcestab_cooperating_stable at many points. */
+int forcestab_cooperating_stable_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        const forcestab_real *s, forcestab_real *stable, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !v || !tau || !s || !stable || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (stable) stable[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_stable(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], tau[k_], s[k_],
+                &stable[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of
    the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper
    assumes); S* without a quotient by q2. Eq. (19)-(20). */
@@ -2584,6 +2711,32 @@ int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcest
     }
 }
 
+/* forcestab_cooperating_sstar at many points. */
+int forcestab_cooperating_sstar_many(size_t n_, const forcestab_real *alpha, const forcestab_real *mu,
+        const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau, forcestab_real *sstar,
+        forcestab_real *sstar_delta4, forcestab_real *s_delta2, forcestab_real *D, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !mu || !f || !v || !tau || !sstar || !sstar_delta4 || !s_delta2 || !D || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (sstar) sstar[k_] = FORCESTAB_NAN;
+            if (sstar_delta4) sstar_delta4[k_] = FORCESTAB_NAN;
+            if (s_delta2) s_delta2[k_] = FORCESTAB_NAN;
+            if (D) D[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_sstar(alpha[k_], mu[k_], f[k_], v[k_], tau[k_], &sstar[k_],
+                &sstar_delta4[k_], &s_delta2[k_], &D[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead. Eq. (21). */
 int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f, forcestab_real v, forcestab_real tau,
         forcestab_real *sstar_small_tau)
@@ -2612,6 +2765,27 @@ int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f
         *sstar_small_tau = (alpha*alpha) + alpha*v + alpha*w0 - f + v*w0;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_cooperating_sstar_small_tau at many points. */
+int forcestab_cooperating_sstar_small_tau_many(size_t n_, const forcestab_real *alpha, const forcestab_real *f,
+        const forcestab_real *v, const forcestab_real *tau, forcestab_real *sstar_small_tau, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !f || !v || !tau || !sstar_small_tau || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (sstar_small_tau) sstar_small_tau[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_sstar_small_tau(alpha[k_], f[k_], v[k_], tau[k_], &sstar_small_tau[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Limit gain S* and D for kF -> 0 (beta = 0). Eq. (23). */
@@ -2681,6 +2855,31 @@ int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, for
         *D = (w30*w30) + w9*((mu + 2)*(mu + 2))/w21 + 2*tau*w30*(mu - 2)/mu;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_cooperating_sstar_kF0 at many points. */
+int forcestab_cooperating_sstar_kF0_many(size_t n_, const forcestab_real *alpha, const forcestab_real *mu,
+        const forcestab_real *v, const forcestab_real *tau, forcestab_real *sstar, forcestab_real *sstar_delta4,
+        forcestab_real *D, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !mu || !v || !tau || !sstar || !sstar_delta4 || !D || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (sstar) sstar[k_] = FORCESTAB_NAN;
+            if (sstar_delta4) sstar_delta4[k_] = FORCESTAB_NAN;
+            if (D) D[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_sstar_kF0(alpha[k_], mu[k_], v[k_], tau[k_], &sstar[k_], &sstar_delta4[k_],
+                &D[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Critical position gain k_p*(T) in the table's quantities (first-order delay model, b = 0). Eq. (20), (16). */
@@ -2926,6 +3125,30 @@ int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcesta
     }
 }
 
+/* forcestab_cooperating_kp_star at many points. */
+int forcestab_cooperating_kp_star_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
+        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *M0,
+        const forcestab_real *kV, const forcestab_real *kF, const forcestab_real *T, forcestab_real *kp_star,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!C1 || !C2 || !rho || !J || !k || !M0 || !kV || !kF || !T || !kp_star || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (kp_star) kp_star[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_kp_star(C1[k_], C2[k_], rho[k_], J[k_], k[k_], M0[k_], kV[k_], kF[k_],
+                T[k_], &kp_star[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Small-delay bounds on k_p in dimensional form. Eq. (21)-(22). */
 int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
         forcestab_real k, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_small_T,
@@ -2975,6 +3198,31 @@ int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, 
     }
 }
 
+/* forcestab_cooperating_kp_star_small_T at many points. */
+int forcestab_cooperating_kp_star_small_T_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
+        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *kV,
+        const forcestab_real *kF, const forcestab_real *T, forcestab_real *kp_small_T, forcestab_real *kp_large_kV,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!C1 || !C2 || !rho || !J || !k || !kV || !kF || !T || !kp_small_T || !kp_large_kV || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (kp_small_T) kp_small_T[k_] = FORCESTAB_NAN;
+            if (kp_large_kV) kp_large_kV[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_kp_star_small_T(C1[k_], C2[k_], rho[k_], J[k_], k[k_], kV[k_], kF[k_],
+                T[k_], &kp_small_T[k_], &kp_large_kV[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Limits of k_p*(T) for kF -> 0. Eq. 3.2. */
 int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
         forcestab_real M0, forcestab_real kV, forcestab_real T, forcestab_real *asymptote, forcestab_real *M0_infinite,
@@ -3021,6 +3269,32 @@ int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, f
         *M0_zero = w1*(C2*T + J)/J;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_cooperating_kp_star_limits at many points. */
+int forcestab_cooperating_kp_star_limits_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
+        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *M0, const forcestab_real *kV,
+        const forcestab_real *T, forcestab_real *asymptote, forcestab_real *M0_infinite, forcestab_real *M0_zero,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!C1 || !C2 || !rho || !J || !M0 || !kV || !T || !asymptote || !M0_infinite || !M0_zero || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (asymptote) asymptote[k_] = FORCESTAB_NAN;
+            if (M0_infinite) M0_infinite[k_] = FORCESTAB_NAN;
+            if (M0_zero) M0_zero[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_kp_star_limits(C1[k_], C2[k_], rho[k_], J[k_], M0[k_], kV[k_], T[k_],
+                &asymptote[k_], &M0_infinite[k_], &M0_zero[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Dimensionless parameters of (17) from the table's quantities. Eq. (16)-(17). */
@@ -3093,6 +3367,38 @@ int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, fo
         *s = kp*w4/k;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_cooperating_dimensionless at many points. */
+int forcestab_cooperating_dimensionless_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
+        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *M0,
+        const forcestab_real *b, const forcestab_real *kV, const forcestab_real *kF, const forcestab_real *kp,
+        const forcestab_real *T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f,
+        forcestab_real *v, forcestab_real *tau, forcestab_real *s, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!C1 || !C2 || !rho || !J || !k || !M0 || !b || !kV || !kF || !kp || !T || !alpha || !beta || !mu || !f || !v
+            || !tau || !s || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (alpha) alpha[k_] = FORCESTAB_NAN;
+            if (beta) beta[k_] = FORCESTAB_NAN;
+            if (mu) mu[k_] = FORCESTAB_NAN;
+            if (f) f[k_] = FORCESTAB_NAN;
+            if (v) v[k_] = FORCESTAB_NAN;
+            if (tau) tau[k_] = FORCESTAB_NAN;
+            if (s) s[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_dimensionless(C1[k_], C2[k_], rho[k_], J[k_], k[k_], M0[k_], b[k_], kV[k_],
+                kF[k_], kp[k_], T[k_], &alpha[k_], &beta[k_], &mu[k_], &f[k_], &v[k_], &tau[k_], &s[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* State matrix of (17) with the first-order delay model: U1, U2 are states. Eq. (17). */
@@ -3202,6 +3508,30 @@ int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta
         A[63] = w9;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_cooperating_state_matrix at many points. */
+int forcestab_cooperating_state_matrix_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        const forcestab_real *s, forcestab_real *A, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !v || !tau || !s || !A || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A) for (size_t i_ = 0; i_ < FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE;
+                    ++i_) A[k_ * FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_state_matrix(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], tau[k_], s[k_],
+                A + k_ * FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Exact delay system x' = A0 x + A1 x(t - tau) of (17): U_i(t) = law_i(t - tau). Eq. (7), (17). */
@@ -3318,6 +3648,33 @@ int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta
     }
 }
 
+/* forcestab_cooperating_dde_matrices at many points. */
+int forcestab_cooperating_dde_matrices_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *s,
+        forcestab_real *A0, forcestab_real *A1, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !v || !s || !A0 || !A1 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A0) for (size_t i_ = 0; i_ < FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE;
+                    ++i_) A0[k_ * FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE + i_] = FORCESTAB_NAN;
+            if (A1) for (size_t i_ = 0; i_ < FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE;
+                    ++i_) A1[k_ * FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_dde_matrices(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], s[k_],
+                A0 + k_ * FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE,
+                A1 + k_ * FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two
    branches. Eq. (7), (18). */
 int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, forcestab_real beta, forcestab_real f,
@@ -3382,6 +3739,36 @@ int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, force
         *tau0_minus = ((w6) ? (w14*w15) : (FORCESTAB_INF));
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_cooperating_dsubdivision_antisymmetric at many points. */
+int forcestab_cooperating_dsubdivision_antisymmetric_many(size_t n_, const forcestab_real *alpha,
+        const forcestab_real *beta, const forcestab_real *f, const forcestab_real *v, const forcestab_real *omega,
+        forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus, forcestab_real *s_minus,
+        forcestab_real *theta_minus, forcestab_real *tau0_minus, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !f || !v || !omega || !s_plus || !theta_plus || !tau0_plus || !s_minus || !theta_minus
+            || !tau0_minus || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (s_plus) s_plus[k_] = FORCESTAB_NAN;
+            if (theta_plus) theta_plus[k_] = FORCESTAB_NAN;
+            if (tau0_plus) tau0_plus[k_] = FORCESTAB_NAN;
+            if (s_minus) s_minus[k_] = FORCESTAB_NAN;
+            if (theta_minus) theta_minus[k_] = FORCESTAB_NAN;
+            if (tau0_minus) tau0_minus[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_dsubdivision_antisymmetric(alpha[k_], beta[k_], f[k_], v[k_], omega[k_],
+                &s_plus[k_], &theta_plus[k_], &tau0_plus[k_], &s_minus[k_], &theta_minus[k_], &tau0_minus[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Crossing curves (tau_k(omega), s(omega)) of the exact symmetric factor D + e^(-lambda tau) (R + s N): two branches.
@@ -3482,6 +3869,37 @@ int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab
         *tau0_minus = ((w19) ? (w27*w31) : (FORCESTAB_INF));
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_cooperating_dsubdivision_symmetric at many points. */
+int forcestab_cooperating_dsubdivision_symmetric_many(size_t n_, const forcestab_real *alpha,
+        const forcestab_real *beta, const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v,
+        const forcestab_real *omega, forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus,
+        forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !v || !omega || !s_plus || !theta_plus || !tau0_plus || !s_minus || !theta_minus
+            || !tau0_minus || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (s_plus) s_plus[k_] = FORCESTAB_NAN;
+            if (theta_plus) theta_plus[k_] = FORCESTAB_NAN;
+            if (tau0_plus) tau0_plus[k_] = FORCESTAB_NAN;
+            if (s_minus) s_minus[k_] = FORCESTAB_NAN;
+            if (theta_minus) theta_minus[k_] = FORCESTAB_NAN;
+            if (tau0_minus) tau0_minus[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_dsubdivision_symmetric(alpha[k_], beta[k_], mu[k_], f[k_], v[k_],
+                omega[k_], &s_plus[k_], &theta_plus[k_], &tau0_plus[k_], &s_minus[k_], &theta_minus[k_],
+                &tau0_minus[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model). Eq. (11)-(12). */
@@ -3819,6 +4237,44 @@ int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1,
     }
 }
 
+/* forcestab_cooperating_charpoly_unequal at many points. */
+int forcestab_cooperating_charpoly_unequal_many(size_t n_, const forcestab_real *M0, const forcestab_real *M1,
+        const forcestab_real *M2, const forcestab_real *k1, const forcestab_real *k2, const forcestab_real *b1,
+        const forcestab_real *b2, const forcestab_real *d11, const forcestab_real *d12, const forcestab_real *d21,
+        const forcestab_real *d22, const forcestab_real *kp1, const forcestab_real *kp2, const forcestab_real *kV1,
+        const forcestab_real *kV2, const forcestab_real *kF1, const forcestab_real *kF2, const forcestab_real *T1,
+        const forcestab_real *T2, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
+        forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!M0 || !M1 || !M2 || !k1 || !k2 || !b1 || !b2 || !d11 || !d12 || !d21 || !d22 || !kp1 || !kp2 || !kV1 || !kV2
+            || !kF1 || !kF2 || !T1 || !T2 || !a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !a6 || !a7 || !a8 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (a0) a0[k_] = FORCESTAB_NAN;
+            if (a1) a1[k_] = FORCESTAB_NAN;
+            if (a2) a2[k_] = FORCESTAB_NAN;
+            if (a3) a3[k_] = FORCESTAB_NAN;
+            if (a4) a4[k_] = FORCESTAB_NAN;
+            if (a5) a5[k_] = FORCESTAB_NAN;
+            if (a6) a6[k_] = FORCESTAB_NAN;
+            if (a7) a7[k_] = FORCESTAB_NAN;
+            if (a8) a8[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_charpoly_unequal(M0[k_], M1[k_], M2[k_], k1[k_], k2[k_], b1[k_], b2[k_],
+                d11[k_], d12[k_], d21[k_], d22[k_], kp1[k_], kp2[k_], kV1[k_], kV2[k_], kF1[k_], kF2[k_], T1[k_],
+                T2[k_], &a0[k_], &a1[k_], &a2[k_], &a3[k_], &a4[k_], &a5[k_], &a6[k_], &a7[k_], &a8[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* State matrix of (11)-(12) for two different manipulators; U1, U2 are states. Eq. (11)-(12). */
 int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2,
         forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11,
@@ -3953,6 +4409,35 @@ int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real
         A[63] = -w8;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_cooperating_state_matrix_unequal at many points. */
+int forcestab_cooperating_state_matrix_unequal_many(size_t n_, const forcestab_real *M0, const forcestab_real *M1,
+        const forcestab_real *M2, const forcestab_real *k1, const forcestab_real *k2, const forcestab_real *b1,
+        const forcestab_real *b2, const forcestab_real *d11, const forcestab_real *d12, const forcestab_real *d21,
+        const forcestab_real *d22, const forcestab_real *kp1, const forcestab_real *kp2, const forcestab_real *kV1,
+        const forcestab_real *kV2, const forcestab_real *kF1, const forcestab_real *kF2, const forcestab_real *T1,
+        const forcestab_real *T2, forcestab_real *A, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!M0 || !M1 || !M2 || !k1 || !k2 || !b1 || !b2 || !d11 || !d12 || !d21 || !d22 || !kp1 || !kp2 || !kV1 || !kV2
+            || !kF1 || !kF2 || !T1 || !T2 || !A || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A) for (size_t i_ = 0; i_ < FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE;
+                    ++i_) A[k_ * FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_state_matrix_unequal(M0[k_], M1[k_], M2[k_], k1[k_], k2[k_], b1[k_],
+                b2[k_], d11[k_], d12[k_], d21[k_], d22[k_], kp1[k_], kp2[k_], kV1[k_], kV2[k_], kF1[k_], kF2[k_],
+                T1[k_], T2[k_], A + k_ * FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Exact delay system of two different manipulators, delays T1 and T2. Eq. (7), (11). */
@@ -4135,6 +4620,41 @@ int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real
     }
 }
 
+/* forcestab_cooperating_dde_matrices_unequal at many points. */
+int forcestab_cooperating_dde_matrices_unequal_many(size_t n_, const forcestab_real *M0, const forcestab_real *M1,
+        const forcestab_real *M2, const forcestab_real *k1, const forcestab_real *k2, const forcestab_real *b1,
+        const forcestab_real *b2, const forcestab_real *d11, const forcestab_real *d12, const forcestab_real *d21,
+        const forcestab_real *d22, const forcestab_real *kp1, const forcestab_real *kp2, const forcestab_real *kV1,
+        const forcestab_real *kV2, const forcestab_real *kF1, const forcestab_real *kF2, forcestab_real *A0,
+        forcestab_real *A1, forcestab_real *A2, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!M0 || !M1 || !M2 || !k1 || !k2 || !b1 || !b2 || !d11 || !d12 || !d21 || !d22 || !kp1 || !kp2 || !kV1 || !kV2
+            || !kF1 || !kF2 || !A0 || !A1 || !A2 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A0) for (size_t i_ = 0; i_ < FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE;
+                    ++i_) A0[k_ * FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE + i_] = FORCESTAB_NAN;
+            if (A1) for (size_t i_ = 0; i_ < FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE;
+                    ++i_) A1[k_ * FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE + i_] = FORCESTAB_NAN;
+            if (A2) for (size_t i_ = 0; i_ < FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE;
+                    ++i_) A2[k_ * FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_dde_matrices_unequal(M0[k_], M1[k_], M2[k_], k1[k_], k2[k_], b1[k_],
+                b2[k_], d11[k_], d12[k_], d21[k_], d22[k_], kp1[k_], kp2[k_], kV1[k_], kV2[k_], kF1[k_], kF2[k_],
+                A0 + k_ * FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE,
+                A1 + k_ * FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE,
+                A2 + k_ * FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* forcestab_cooperating_stable at s: 1 decided stable, 0 decided unstable, -1 undecided (or refused). */
 static int forcestab_cooperating_max_stable_s_verdict(const forcestab_cooperating_stable_prepared *prepared,
         forcestab_real s)
@@ -4242,6 +4762,30 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
     return forcestab_cooperating_max_stable_s_ws(alpha, beta, mu, f, v, tau, &work_, s_max, s_unstable);
 }
 
+/* forcestab_cooperating_max_stable_s at many points. */
+int forcestab_cooperating_max_stable_s_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        forcestab_real *s_max, forcestab_real *s_unstable, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !v || !tau || !s_max || !s_unstable || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (s_max) s_max[k_] = FORCESTAB_NAN;
+            if (s_unstable) s_unstable[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_max_stable_s(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], tau[k_],
+                &s_max[k_], &s_unstable[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by
    D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
    (18): the search in the work type. */
@@ -4341,6 +4885,30 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
     *sstar_exact = (forcestab_real)result_[0];
     *omega_exact = (forcestab_real)result_[1];
     return FORCESTAB_OK;
+}
+
+/* forcestab_cooperating_sstar_exact at many points. */
+int forcestab_cooperating_sstar_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        forcestab_real *sstar_exact, forcestab_real *omega_exact, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !v || !tau || !sstar_exact || !omega_exact || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (sstar_exact) sstar_exact[k_] = FORCESTAB_NAN;
+            if (omega_exact) omega_exact[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_sstar_exact(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], tau[k_],
+                &sstar_exact[k_], &omega_exact[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by
@@ -4482,5 +5050,30 @@ int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, fo
     *kp_star_exact = (forcestab_real)result_[0];
     *omega_star = (forcestab_real)result_[1];
     return FORCESTAB_OK;
+}
+
+/* forcestab_cooperating_kp_star_exact at many points. */
+int forcestab_cooperating_kp_star_exact_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
+        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *M0,
+        const forcestab_real *b, const forcestab_real *kV, const forcestab_real *kF, const forcestab_real *T,
+        forcestab_real *kp_star_exact, forcestab_real *omega_star, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!C1 || !C2 || !rho || !J || !k || !M0 || !b || !kV || !kF || !T || !kp_star_exact || !omega_star || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (kp_star_exact) kp_star_exact[k_] = FORCESTAB_NAN;
+            if (omega_star) omega_star[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_kp_star_exact(C1[k_], C2[k_], rho[k_], J[k_], k[k_], M0[k_], b[k_], kV[k_],
+                kF[k_], T[k_], &kp_star_exact[k_], &omega_star[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 

@@ -18,6 +18,9 @@
 #ifndef FORCESTAB_COOPERATING_H
 #define FORCESTAB_COOPERATING_H
 
+/* size_t of the batch entry points (<name>_many): a freestanding header, the only one included. */
+#include <stddef.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -88,33 +91,58 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "9eecc7c165f37eff"
+#define FORCESTAB_COOPERATING_HASH "c55f20d387c0f739"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
+#define forcestab_cooperating_charpoly_many FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly_many)
 #define forcestab_cooperating_factors FORCESTAB_LINK_NAME(forcestab_cooperating_factors)
+#define forcestab_cooperating_factors_many FORCESTAB_LINK_NAME(forcestab_cooperating_factors_many)
 #define forcestab_cooperating_minors FORCESTAB_LINK_NAME(forcestab_cooperating_minors)
+#define forcestab_cooperating_minors_many FORCESTAB_LINK_NAME(forcestab_cooperating_minors_many)
 #define forcestab_cooperating_stable FORCESTAB_LINK_NAME(forcestab_cooperating_stable)
+#define forcestab_cooperating_stable_many FORCESTAB_LINK_NAME(forcestab_cooperating_stable_many)
 #define forcestab_cooperating_stable_prepare FORCESTAB_LINK_NAME(forcestab_cooperating_stable_prepare)
 #define forcestab_cooperating_stable_evaluate FORCESTAB_LINK_NAME(forcestab_cooperating_stable_evaluate)
 #define forcestab_cooperating_sstar FORCESTAB_LINK_NAME(forcestab_cooperating_sstar)
+#define forcestab_cooperating_sstar_many FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_many)
 #define forcestab_cooperating_sstar_small_tau FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_small_tau)
+#define forcestab_cooperating_sstar_small_tau_many FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_small_tau_many)
 #define forcestab_cooperating_sstar_kF0 FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_kF0)
+#define forcestab_cooperating_sstar_kF0_many FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_kF0_many)
 #define forcestab_cooperating_kp_star FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star)
+#define forcestab_cooperating_kp_star_many FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_many)
 #define forcestab_cooperating_kp_star_small_T FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_small_T)
+#define forcestab_cooperating_kp_star_small_T_many FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_small_T_many)
 #define forcestab_cooperating_kp_star_limits FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_limits)
+#define forcestab_cooperating_kp_star_limits_many FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_limits_many)
 #define forcestab_cooperating_dimensionless FORCESTAB_LINK_NAME(forcestab_cooperating_dimensionless)
+#define forcestab_cooperating_dimensionless_many FORCESTAB_LINK_NAME(forcestab_cooperating_dimensionless_many)
 #define forcestab_cooperating_state_matrix FORCESTAB_LINK_NAME(forcestab_cooperating_state_matrix)
+#define forcestab_cooperating_state_matrix_many FORCESTAB_LINK_NAME(forcestab_cooperating_state_matrix_many)
 #define forcestab_cooperating_dde_matrices FORCESTAB_LINK_NAME(forcestab_cooperating_dde_matrices)
+#define forcestab_cooperating_dde_matrices_many FORCESTAB_LINK_NAME(forcestab_cooperating_dde_matrices_many)
 #define forcestab_cooperating_dsubdivision_antisymmetric \
     FORCESTAB_LINK_NAME(forcestab_cooperating_dsubdivision_antisymmetric)
+#define forcestab_cooperating_dsubdivision_antisymmetric_many \
+    FORCESTAB_LINK_NAME(forcestab_cooperating_dsubdivision_antisymmetric_many)
 #define forcestab_cooperating_dsubdivision_symmetric FORCESTAB_LINK_NAME(forcestab_cooperating_dsubdivision_symmetric)
+#define forcestab_cooperating_dsubdivision_symmetric_many \
+    FORCESTAB_LINK_NAME(forcestab_cooperating_dsubdivision_symmetric_many)
 #define forcestab_cooperating_charpoly_unequal FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly_unequal)
+#define forcestab_cooperating_charpoly_unequal_many FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly_unequal_many)
 #define forcestab_cooperating_state_matrix_unequal FORCESTAB_LINK_NAME(forcestab_cooperating_state_matrix_unequal)
+#define forcestab_cooperating_state_matrix_unequal_many \
+    FORCESTAB_LINK_NAME(forcestab_cooperating_state_matrix_unequal_many)
 #define forcestab_cooperating_dde_matrices_unequal FORCESTAB_LINK_NAME(forcestab_cooperating_dde_matrices_unequal)
+#define forcestab_cooperating_dde_matrices_unequal_many \
+    FORCESTAB_LINK_NAME(forcestab_cooperating_dde_matrices_unequal_many)
 #define forcestab_cooperating_max_stable_s FORCESTAB_LINK_NAME(forcestab_cooperating_max_stable_s)
+#define forcestab_cooperating_max_stable_s_many FORCESTAB_LINK_NAME(forcestab_cooperating_max_stable_s_many)
 #define forcestab_cooperating_sstar_exact FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_exact)
+#define forcestab_cooperating_sstar_exact_many FORCESTAB_LINK_NAME(forcestab_cooperating_sstar_exact_many)
 #define forcestab_cooperating_kp_star_exact FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_exact)
+#define forcestab_cooperating_kp_star_exact_many FORCESTAB_LINK_NAME(forcestab_cooperating_kp_star_exact_many)
 #define forcestab_cooperating_max_stable_s_ws FORCESTAB_LINK_NAME(forcestab_cooperating_max_stable_s_ws)
 
 
@@ -162,6 +190,21 @@ int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, fo
         forcestab_real *a7, forcestab_real *a8);
 
 /**
+ * forcestab_cooperating_charpoly at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_cooperating_charpoly returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_charpoly_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        const forcestab_real *s, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
+        forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8,
+        int *status_);
+
+/**
  * Coefficients of the antisymmetric factor F3 and the symmetric factor F5.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (18).
  *
@@ -204,6 +247,21 @@ int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, for
         forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *F3_0, forcestab_real *F3_1,
         forcestab_real *F3_2, forcestab_real *F3_3, forcestab_real *F5_0, forcestab_real *F5_1, forcestab_real *F5_2,
         forcestab_real *F5_3, forcestab_real *F5_4, forcestab_real *F5_5);
+
+/**
+ * forcestab_cooperating_factors at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_cooperating_factors returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_factors_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        const forcestab_real *s, forcestab_real *F3_0, forcestab_real *F3_1, forcestab_real *F3_2, forcestab_real *F3_3,
+        forcestab_real *F5_0, forcestab_real *F5_1, forcestab_real *F5_2, forcestab_real *F5_3, forcestab_real *F5_4,
+        forcestab_real *F5_5, int *status_);
 
 /**
  * Every Hurwitz minor of F3 and F5; Liénard–Chipart needs Delta3_2, Delta5_2, Delta5_4 > 0 besides positive
@@ -250,6 +308,21 @@ int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forc
         forcestab_real *Delta5_4, forcestab_real *Delta5_5);
 
 /**
+ * forcestab_cooperating_minors at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_cooperating_minors returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_minors_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        const forcestab_real *s, forcestab_real *Delta3_1, forcestab_real *Delta3_2, forcestab_real *Delta3_3,
+        forcestab_real *Delta5_1, forcestab_real *Delta5_2, forcestab_real *Delta5_3, forcestab_real *Delta5_4,
+        forcestab_real *Delta5_5, int *status_);
+
+/**
  * Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19).
  *
@@ -285,6 +358,19 @@ int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forc
  */
 int forcestab_cooperating_stable(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *stable);
+
+/**
+ * forcestab_cooperating_stable at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_cooperating_stable returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_stable_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        const forcestab_real *s, forcestab_real *stable, int *status_);
 
 /**
  * The terms of forcestab_cooperating_stable that do not depend on s, computed once by
@@ -545,6 +631,19 @@ int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcest
         forcestab_real *D);
 
 /**
+ * forcestab_cooperating_sstar at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_cooperating_sstar returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_sstar_many(size_t n_, const forcestab_real *alpha, const forcestab_real *mu,
+        const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau, forcestab_real *sstar,
+        forcestab_real *sstar_delta4, forcestab_real *s_delta2, forcestab_real *D, int *status_);
+
+/**
  * Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (21).
  *
@@ -569,6 +668,18 @@ int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcest
  */
 int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f, forcestab_real v, forcestab_real tau,
         forcestab_real *sstar_small_tau);
+
+/**
+ * forcestab_cooperating_sstar_small_tau at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_cooperating_sstar_small_tau returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_sstar_small_tau_many(size_t n_, const forcestab_real *alpha, const forcestab_real *f,
+        const forcestab_real *v, const forcestab_real *tau, forcestab_real *sstar_small_tau, int *status_);
 
 /**
  * Limit gain S* and D for kF -> 0 (beta = 0).
@@ -597,6 +708,19 @@ int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f
  */
 int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, forcestab_real v, forcestab_real tau,
         forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *D);
+
+/**
+ * forcestab_cooperating_sstar_kF0 at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_cooperating_sstar_kF0 returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_sstar_kF0_many(size_t n_, const forcestab_real *alpha, const forcestab_real *mu,
+        const forcestab_real *v, const forcestab_real *tau, forcestab_real *sstar, forcestab_real *sstar_delta4,
+        forcestab_real *D, int *status_);
 
 /**
  * Critical position gain k_p*(T) in the table's quantities (first-order delay model, b = 0).
@@ -642,6 +766,20 @@ int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcesta
         forcestab_real *kp_star);
 
 /**
+ * forcestab_cooperating_kp_star at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_cooperating_kp_star returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_kp_star_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
+        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *M0,
+        const forcestab_real *kV, const forcestab_real *kF, const forcestab_real *T, forcestab_real *kp_star,
+        int *status_);
+
+/**
  * Small-delay bounds on k_p in dimensional form.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (21)-(22).
  *
@@ -678,6 +816,20 @@ int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, 
         forcestab_real *kp_large_kV);
 
 /**
+ * forcestab_cooperating_kp_star_small_T at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_cooperating_kp_star_small_T returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_kp_star_small_T_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
+        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *kV,
+        const forcestab_real *kF, const forcestab_real *T, forcestab_real *kp_small_T, forcestab_real *kp_large_kV,
+        int *status_);
+
+/**
  * Limits of k_p*(T) for kF -> 0.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. 3.2.
  *
@@ -711,6 +863,20 @@ int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, 
 int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
         forcestab_real M0, forcestab_real kV, forcestab_real T, forcestab_real *asymptote, forcestab_real *M0_infinite,
         forcestab_real *M0_zero);
+
+/**
+ * forcestab_cooperating_kp_star_limits at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_cooperating_kp_star_limits returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_kp_star_limits_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
+        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *M0, const forcestab_real *kV,
+        const forcestab_real *T, forcestab_real *asymptote, forcestab_real *M0_infinite, forcestab_real *M0_zero,
+        int *status_);
 
 /**
  * Dimensionless parameters of (17) from the table's quantities.
@@ -761,6 +927,21 @@ int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, fo
         forcestab_real T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f,
         forcestab_real *v, forcestab_real *tau, forcestab_real *s);
 
+/**
+ * forcestab_cooperating_dimensionless at n_ points, structure of arrays: every input and scalar output
+ * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_cooperating_dimensionless returns there and the outputs
+ * it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_dimensionless_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
+        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *M0,
+        const forcestab_real *b, const forcestab_real *kV, const forcestab_real *kF, const forcestab_real *kp,
+        const forcestab_real *T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f,
+        forcestab_real *v, forcestab_real *tau, forcestab_real *s, int *status_);
+
 #define FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE 64  /* A: row-major 8x8 */
 /**
  * State matrix of (17) with the first-order delay model: U1, U2 are states.
@@ -796,6 +977,20 @@ int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, fo
 int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real v, forcestab_real tau, forcestab_real s,
         forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE]);
+
+/**
+ * forcestab_cooperating_state_matrix at n_ points, structure of arrays: every input and scalar output
+ * of point k at [k], A (row-major 8x8) at [k * FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE]; each array
+ * holds n_ (A n_ * FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE) values, no output overlapping an input.
+ * status_[k] and the outputs of point k are the status forcestab_cooperating_state_matrix returns
+ * there and the outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_state_matrix_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        const forcestab_real *s, forcestab_real *A, int *status_);
 
 #define FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE 36  /* A0: row-major 6x6 */
 #define FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE 36  /* A1: row-major 6x6 */
@@ -835,6 +1030,22 @@ int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta
         forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE]);
 
 /**
+ * forcestab_cooperating_dde_matrices at n_ points, structure of arrays: every input and scalar output
+ * of point k at [k], A0 (row-major 6x6) at [k * FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE], A1 (row-
+ * major 6x6) at [k * FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE]; each array holds n_ (A0 n_ *
+ * FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE, A1 n_ * FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE)
+ * values, no output overlapping an input. status_[k] and the outputs of point k are the status
+ * forcestab_cooperating_dde_matrices returns there and the outputs it writes (NaN where status_[k] !=
+ * FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_dde_matrices_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *s,
+        forcestab_real *A0, forcestab_real *A1, int *status_);
+
+/**
  * Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two
  *   branches.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18).
@@ -870,6 +1081,21 @@ int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta
 int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, forcestab_real beta, forcestab_real f,
         forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus,
         forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus);
+
+/**
+ * forcestab_cooperating_dsubdivision_antisymmetric at n_ points, structure of arrays: every input and
+ * scalar output of point k at [k]; each array holds n_ values, no output overlapping an input.
+ * status_[k] and the outputs of point k are the status
+ * forcestab_cooperating_dsubdivision_antisymmetric returns there and the outputs it writes (NaN where
+ * status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_dsubdivision_antisymmetric_many(size_t n_, const forcestab_real *alpha,
+        const forcestab_real *beta, const forcestab_real *f, const forcestab_real *v, const forcestab_real *omega,
+        forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus, forcestab_real *s_minus,
+        forcestab_real *theta_minus, forcestab_real *tau0_minus, int *status_);
 
 /**
  * Crossing curves (tau_k(omega), s(omega)) of the exact symmetric factor D + e^(-lambda tau) (R + s N): two branches.
@@ -910,6 +1136,20 @@ int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, force
 int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
         forcestab_real f, forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus,
         forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus);
+
+/**
+ * forcestab_cooperating_dsubdivision_symmetric at n_ points, structure of arrays: every input and
+ * scalar output of point k at [k]; each array holds n_ values, no output overlapping an input.
+ * status_[k] and the outputs of point k are the status forcestab_cooperating_dsubdivision_symmetric
+ * returns there and the outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_dsubdivision_symmetric_many(size_t n_, const forcestab_real *alpha,
+        const forcestab_real *beta, const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v,
+        const forcestab_real *omega, forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus,
+        forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus, int *status_);
 
 /**
  * Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model).
@@ -981,6 +1221,24 @@ int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1,
         forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4,
         forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8);
 
+/**
+ * forcestab_cooperating_charpoly_unequal at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_cooperating_charpoly_unequal returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_charpoly_unequal_many(size_t n_, const forcestab_real *M0, const forcestab_real *M1,
+        const forcestab_real *M2, const forcestab_real *k1, const forcestab_real *k2, const forcestab_real *b1,
+        const forcestab_real *b2, const forcestab_real *d11, const forcestab_real *d12, const forcestab_real *d21,
+        const forcestab_real *d22, const forcestab_real *kp1, const forcestab_real *kp2, const forcestab_real *kV1,
+        const forcestab_real *kV2, const forcestab_real *kF1, const forcestab_real *kF2, const forcestab_real *T1,
+        const forcestab_real *T2, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
+        forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8,
+        int *status_);
+
 #define FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE 64  /* A: row-major 8x8 */
 /**
  * State matrix of (11)-(12) for two different manipulators; U1, U2 are states.
@@ -1043,6 +1301,24 @@ int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real
         forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2,
         forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1,
         forcestab_real T2, forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE]);
+
+/**
+ * forcestab_cooperating_state_matrix_unequal at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k], A (row-major 8x8) at [k *
+ * FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE]; each array holds n_ (A n_ *
+ * FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE) values, no output overlapping an input.
+ * status_[k] and the outputs of point k are the status forcestab_cooperating_state_matrix_unequal
+ * returns there and the outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_state_matrix_unequal_many(size_t n_, const forcestab_real *M0, const forcestab_real *M1,
+        const forcestab_real *M2, const forcestab_real *k1, const forcestab_real *k2, const forcestab_real *b1,
+        const forcestab_real *b2, const forcestab_real *d11, const forcestab_real *d12, const forcestab_real *d21,
+        const forcestab_real *d22, const forcestab_real *kp1, const forcestab_real *kp2, const forcestab_real *kV1,
+        const forcestab_real *kV2, const forcestab_real *kF1, const forcestab_real *kF2, const forcestab_real *T1,
+        const forcestab_real *T2, forcestab_real *A, int *status_);
 
 #define FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE 36  /* A0: row-major 6x6 */
 #define FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE 36  /* A1: row-major 6x6 */
@@ -1112,6 +1388,28 @@ int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real
         forcestab_real A2[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE]);
 
 /**
+ * forcestab_cooperating_dde_matrices_unequal at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k], A0 (row-major 6x6) at [k *
+ * FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE], A1 (row-major 6x6) at [k *
+ * FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE], A2 (row-major 6x6) at [k *
+ * FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE]; each array holds n_ (A0 n_ *
+ * FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE, A1 n_ *
+ * FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE, A2 n_ *
+ * FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE) values, no output overlapping an input.
+ * status_[k] and the outputs of point k are the status forcestab_cooperating_dde_matrices_unequal
+ * returns there and the outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_dde_matrices_unequal_many(size_t n_, const forcestab_real *M0, const forcestab_real *M1,
+        const forcestab_real *M2, const forcestab_real *k1, const forcestab_real *k2, const forcestab_real *b1,
+        const forcestab_real *b2, const forcestab_real *d11, const forcestab_real *d12, const forcestab_real *d21,
+        const forcestab_real *d22, const forcestab_real *kp1, const forcestab_real *kp2, const forcestab_real *kV1,
+        const forcestab_real *kV2, const forcestab_real *kF1, const forcestab_real *kF2, forcestab_real *A0,
+        forcestab_real *A1, forcestab_real *A2, int *status_);
+
+/**
  * Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the
  *   Liénard–Chipart verdict of F3 and F5 (any beta).
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19).
@@ -1155,6 +1453,19 @@ int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real
  */
 int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable);
+
+/**
+ * forcestab_cooperating_max_stable_s at n_ points, structure of arrays: every input and scalar output
+ * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_cooperating_max_stable_s returns there and the outputs
+ * it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_max_stable_s_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        forcestab_real *s_max, forcestab_real *s_unstable, int *status_);
 
 /**
  * forcestab_cooperating_max_stable_s with a caller-owned workspace: the same inputs, outputs and statuses, the
@@ -1217,6 +1528,19 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
         forcestab_real v, forcestab_real tau, forcestab_real *sstar_exact, forcestab_real *omega_exact);
 
 /**
+ * forcestab_cooperating_sstar_exact at n_ points, structure of arrays: every input and scalar output
+ * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_cooperating_sstar_exact returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_sstar_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
+        forcestab_real *sstar_exact, forcestab_real *omega_exact, int *status_);
+
+/**
  * Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by
  *   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included.
  * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (18), (16).
@@ -1271,6 +1595,20 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
 int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
         forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real T,
         forcestab_real *kp_star_exact, forcestab_real *omega_star);
+
+/**
+ * forcestab_cooperating_kp_star_exact at n_ points, structure of arrays: every input and scalar output
+ * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_cooperating_kp_star_exact returns there and the outputs
+ * it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_kp_star_exact_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
+        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *M0,
+        const forcestab_real *b, const forcestab_real *kV, const forcestab_real *kF, const forcestab_real *T,
+        forcestab_real *kp_star_exact, forcestab_real *omega_star, int *status_);
 
 
 #ifdef __cplusplus

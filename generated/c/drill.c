@@ -892,6 +892,33 @@ int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcesta
     }
 }
 
+/* forcestab_drill_charpoly at many points. */
+int forcestab_drill_charpoly_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *a0,
+        forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !tau || !a0 || !a1 || !a2 || !a3 || !a4 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (a0) a0[k_] = FORCESTAB_NAN;
+            if (a1) a1[k_] = FORCESTAB_NAN;
+            if (a2) a2[k_] = FORCESTAB_NAN;
+            if (a3) a3[k_] = FORCESTAB_NAN;
+            if (a4) a4[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_charpoly(alpha[k_], beta[k_], mu[k_], f[k_], tau[k_], &a0[k_], &a1[k_], &a2[k_],
+                &a3[k_], &a4[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the Liénard–Chipart condition. Eq. (18). */
 int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real tau, forcestab_real *Delta1, forcestab_real *Delta2, forcestab_real *Delta3,
@@ -1036,6 +1063,32 @@ int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, fo
     }
 }
 
+/* forcestab_drill_hurwitz_minors at many points. */
+int forcestab_drill_hurwitz_minors_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *Delta1,
+        forcestab_real *Delta2, forcestab_real *Delta3, forcestab_real *Delta4, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !tau || !Delta1 || !Delta2 || !Delta3 || !Delta4 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (Delta1) Delta1[k_] = FORCESTAB_NAN;
+            if (Delta2) Delta2[k_] = FORCESTAB_NAN;
+            if (Delta3) Delta3[k_] = FORCESTAB_NAN;
+            if (Delta4) Delta4[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_hurwitz_minors(alpha[k_], beta[k_], mu[k_], f[k_], tau[k_], &Delta1[k_],
+                &Delta2[k_], &Delta3[k_], &Delta4[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Coefficients of the stability condition A f^2 + B f + C < 0. Eq. (19)-(20). */
 int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
         forcestab_real *A, forcestab_real *B, forcestab_real *C)
@@ -1129,6 +1182,30 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
                 - w29*w31 - w3*w36 - w30 - w34 - 2*w35*w39 - w35*w7 - w37 - w38 - 3*w5 - 2*w8;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_drill_abc at many points. */
+int forcestab_drill_abc_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *tau, forcestab_real *A, forcestab_real *B, forcestab_real *C,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !tau || !A || !B || !C || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A) A[k_] = FORCESTAB_NAN;
+            if (B) B[k_] = FORCESTAB_NAN;
+            if (C) C[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_abc(alpha[k_], beta[k_], mu[k_], tau[k_], &A[k_], &B[k_], &C[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Upper edge of the stable gain interval [0, f*) under the lag approximation. Eq. (25). */
@@ -1232,6 +1309,27 @@ int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_r
     }
 }
 
+/* forcestab_drill_fstar at many points. */
+int forcestab_drill_fstar_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *tau, forcestab_real *fstar, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !tau || !fstar || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (fstar) fstar[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_fstar(alpha[k_], beta[k_], mu[k_], tau[k_], &fstar[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Small-delay expansion of f* for an undamped sensor (beta = 0). Eq. (26). */
 int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, forcestab_real tau,
         forcestab_real *fstar_asym)
@@ -1257,6 +1355,27 @@ int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, fo
         *fstar_asym = (alpha*alpha) + alpha/tau - 1/mu;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_drill_fstar_asymptotic at many points. */
+int forcestab_drill_fstar_asymptotic_many(size_t n_, const forcestab_real *alpha, const forcestab_real *mu,
+        const forcestab_real *tau, forcestab_real *fstar_asym, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !mu || !tau || !fstar_asym || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (fstar_asym) fstar_asym[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_fstar_asymptotic(alpha[k_], mu[k_], tau[k_], &fstar_asym[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Critical force feedback factor k_F* = f* /d1 in dimensional variables. Eq. (25), (14). */
@@ -1439,6 +1558,30 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
     }
 }
 
+/* forcestab_drill_kF_star at many points. */
+int forcestab_drill_kF_star_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG, const forcestab_real *r,
+        const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn, const forcestab_real *phi_n,
+        const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k, const forcestab_real *b,
+        const forcestab_real *T, forcestab_real *kF_star, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!m1 || !JG || !r || !j || !Mp || !Mn || !phi_n || !Un || !M2 || !k || !b || !T || !kF_star || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (kF_star) kF_star[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_kF_star(m1[k_], JG[k_], r[k_], j[k_], Mp[k_], Mn[k_], phi_n[k_], Un[k_], M2[k_],
+                k[k_], b[k_], T[k_], &kF_star[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Small-delay expansion of k_F* for an undamped sensor, derived from (26). Eq. (27). */
 int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
         forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
@@ -1491,6 +1634,30 @@ int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, for
     }
 }
 
+/* forcestab_drill_kF_star_asymptotic at many points. */
+int forcestab_drill_kF_star_asymptotic_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
+        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
+        const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
+        const forcestab_real *T, forcestab_real *kF_star_asym, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!m1 || !JG || !r || !j || !Mp || !Mn || !phi_n || !Un || !M2 || !k || !T || !kF_star_asym || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (kF_star_asym) kF_star_asym[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_kF_star_asymptotic(m1[k_], JG[k_], r[k_], j[k_], Mp[k_], Mn[k_], phi_n[k_],
+                Un[k_], M2[k_], k[k_], T[k_], &kF_star_asym[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Derived drive quantities of section 3.2. Eq. (3), (8), (9). */
 int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
         forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real *rho,
@@ -1541,6 +1708,33 @@ int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, for
         *M1 = JG*w0 + m1;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_drill_derived_parameters at many points. */
+int forcestab_drill_derived_parameters_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
+        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
+        const forcestab_real *phi_n, const forcestab_real *Un, forcestab_real *rho, forcestab_real *d1,
+        forcestab_real *d2, forcestab_real *M1, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!m1 || !JG || !r || !j || !Mp || !Mn || !phi_n || !Un || !rho || !d1 || !d2 || !M1 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (rho) rho[k_] = FORCESTAB_NAN;
+            if (d1) d1[k_] = FORCESTAB_NAN;
+            if (d2) d2[k_] = FORCESTAB_NAN;
+            if (M1) M1[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_derived_parameters(m1[k_], JG[k_], r[k_], j[k_], Mp[k_], Mn[k_], phi_n[k_],
+                Un[k_], &rho[k_], &d1[k_], &d2[k_], &M1[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Dimensionless parameters of (15) from the dimensional ones. Eq. (14)-(15). */
@@ -1613,6 +1807,36 @@ int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcesta
     }
 }
 
+/* forcestab_drill_dimensionless at many points. */
+int forcestab_drill_dimensionless_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
+        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
+        const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
+        const forcestab_real *b, const forcestab_real *T, const forcestab_real *kF, forcestab_real *alpha,
+        forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *tau, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!m1 || !JG || !r || !j || !Mp || !Mn || !phi_n || !Un || !M2 || !k || !b || !T || !kF || !alpha || !beta || !mu
+            || !f || !tau || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (alpha) alpha[k_] = FORCESTAB_NAN;
+            if (beta) beta[k_] = FORCESTAB_NAN;
+            if (mu) mu[k_] = FORCESTAB_NAN;
+            if (f) f[k_] = FORCESTAB_NAN;
+            if (tau) tau[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_dimensionless(m1[k_], JG[k_], r[k_], j[k_], Mp[k_], Mn[k_], phi_n[k_], Un[k_],
+                M2[k_], k[k_], b[k_], T[k_], kF[k_], &alpha[k_], &beta[k_], &mu[k_], &f[k_], &tau[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* State matrix of (15) with the delayed feedback through a first-order lag state, the cyclic coordinate removed. Eq.
    (15). */
 int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
@@ -1665,6 +1889,29 @@ int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forc
     }
 }
 
+/* forcestab_drill_state_matrix at many points. */
+int forcestab_drill_state_matrix_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *A, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !tau || !A || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_STATE_MATRIX_A_SIZE;
+                    ++i_) A[k_ * FORCESTAB_DRILL_STATE_MATRIX_A_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_state_matrix(alpha[k_], beta[k_], mu[k_], f[k_], tau[k_],
+                A + k_ * FORCESTAB_DRILL_STATE_MATRIX_A_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root
    removed. Eq. (17). */
 int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
@@ -1714,6 +1961,33 @@ int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, f
         *a4 = 2*alpha;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_drill_charpoly_pade11 at many points. */
+int forcestab_drill_charpoly_pade11_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *a0,
+        forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !tau || !a0 || !a1 || !a2 || !a3 || !a4 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (a0) a0[k_] = FORCESTAB_NAN;
+            if (a1) a1[k_] = FORCESTAB_NAN;
+            if (a2) a2[k_] = FORCESTAB_NAN;
+            if (a3) a3[k_] = FORCESTAB_NAN;
+            if (a4) a4[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_charpoly_pade11(alpha[k_], beta[k_], mu[k_], f[k_], tau[k_], &a0[k_], &a1[k_],
+                &a2[k_], &a3[k_], &a4[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root
@@ -1775,6 +2049,35 @@ int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, f
     }
 }
 
+/* forcestab_drill_charpoly_pade22 at many points. */
+int forcestab_drill_charpoly_pade22_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *a0,
+        forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !tau || !a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (a0) a0[k_] = FORCESTAB_NAN;
+            if (a1) a1[k_] = FORCESTAB_NAN;
+            if (a2) a2[k_] = FORCESTAB_NAN;
+            if (a3) a3[k_] = FORCESTAB_NAN;
+            if (a4) a4[k_] = FORCESTAB_NAN;
+            if (a5) a5[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_charpoly_pade22(alpha[k_], beta[k_], mu[k_], f[k_], tau[k_], &a0[k_], &a1[k_],
+                &a2[k_], &a3[k_], &a4[k_], &a5[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from
    derive.spectral. Eq. (15). */
 int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
@@ -1828,6 +2131,31 @@ int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forc
     }
 }
 
+/* forcestab_drill_dde_matrices at many points. */
+int forcestab_drill_dde_matrices_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, forcestab_real *A0, forcestab_real *A1, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !A0 || !A1 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A0) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE;
+                    ++i_) A0[k_ * FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE + i_] = FORCESTAB_NAN;
+            if (A1) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE;
+                    ++i_) A1[k_ * FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_dde_matrices(alpha[k_], beta[k_], mu[k_], f[k_],
+                A0 + k_ * FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE, A1 + k_ * FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) =
    0. Eq. (16). */
 int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real omega,
@@ -1874,6 +2202,31 @@ int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forc
         *tau0 = w10/omega;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_drill_dsubdivision at many points. */
+int forcestab_drill_dsubdivision_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *omega, forcestab_real *f, forcestab_real *theta,
+        forcestab_real *tau0, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !omega || !f || !theta || !tau0 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (f) f[k_] = FORCESTAB_NAN;
+            if (theta) theta[k_] = FORCESTAB_NAN;
+            if (tau0) tau0[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_dsubdivision(alpha[k_], beta[k_], mu[k_], omega[k_], &f[k_], &theta[k_],
+                &tau0[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact
@@ -1932,6 +2285,37 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
         q[2] = w7;
         return FORCESTAB_OK;
     }
+}
+
+/* forcestab_drill_gain_delay_form at many points. */
+int forcestab_drill_gain_delay_form_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, forcestab_real *D, forcestab_real *N, forcestab_real *p, forcestab_real *q,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !D || !N || !p || !q || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (D) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE;
+                    ++i_) D[k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE + i_] = FORCESTAB_NAN;
+            if (N) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE;
+                    ++i_) N[k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE + i_] = FORCESTAB_NAN;
+            if (p) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE;
+                    ++i_) p[k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE + i_] = FORCESTAB_NAN;
+            if (q) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE;
+                    ++i_) q[k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_gain_delay_form(alpha[k_], beta[k_], mu[k_],
+                D + k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE, N + k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE,
+                p + k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE, q + k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no
@@ -2002,6 +2386,30 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
     *fstar_exact = (forcestab_real)result_[0];
     *omega_exact = (forcestab_real)result_[1];
     return FORCESTAB_OK;
+}
+
+/* forcestab_drill_fstar_exact at many points. */
+int forcestab_drill_fstar_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *tau, forcestab_real *fstar_exact, forcestab_real *omega_exact,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !tau || !fstar_exact || !omega_exact || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (fstar_exact) fstar_exact[k_] = FORCESTAB_NAN;
+            if (omega_exact) omega_exact[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_fstar_exact(alpha[k_], beta[k_], mu[k_], tau[k_], &fstar_exact[k_],
+                &omega_exact[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16),
@@ -2143,6 +2551,33 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
     return FORCESTAB_OK;
 }
 
+/* forcestab_drill_kF_star_exact at many points. */
+int forcestab_drill_kF_star_exact_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
+        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
+        const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
+        const forcestab_real *b, const forcestab_real *T, forcestab_real *kF_star_exact, forcestab_real *omega_star,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!m1 || !JG || !r || !j || !Mp || !Mn || !phi_n || !Un || !M2 || !k || !b || !T || !kF_star_exact || !omega_star
+            || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (kF_star_exact) kF_star_exact[k_] = FORCESTAB_NAN;
+            if (omega_star) omega_star[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_kF_star_exact(m1[k_], JG[k_], r[k_], j[k_], Mp[k_], Mn[k_], phi_n[k_], Un[k_],
+                M2[k_], k[k_], b[k_], T[k_], &kF_star_exact[k_], &omega_star[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver,
    every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16): the search in the work type. */
 static int forcestab_drill_tau_margin_exact_work(forcestab_work alpha, forcestab_work beta, forcestab_work mu,
@@ -2209,6 +2644,30 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
     *tau_margin = (forcestab_real)result_[0];
     *omega_margin = (forcestab_real)result_[1];
     return FORCESTAB_OK;
+}
+
+/* forcestab_drill_tau_margin_exact at many points. */
+int forcestab_drill_tau_margin_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, forcestab_real *tau_margin, forcestab_real *omega_margin,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !tau_margin || !omega_margin || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (tau_margin) tau_margin[k_] = FORCESTAB_NAN;
+            if (omega_margin) omega_margin[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_tau_margin_exact(alpha[k_], beta[k_], mu[k_], f[k_], &tau_margin[k_],
+                &omega_margin[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16),
@@ -2349,6 +2808,33 @@ int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcest
     *T_margin = (forcestab_real)result_[0];
     *omega_margin = (forcestab_real)result_[1];
     return FORCESTAB_OK;
+}
+
+/* forcestab_drill_T_margin_exact at many points. */
+int forcestab_drill_T_margin_exact_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
+        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
+        const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
+        const forcestab_real *b, const forcestab_real *kF, forcestab_real *T_margin, forcestab_real *omega_margin,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!m1 || !JG || !r || !j || !Mp || !Mn || !phi_n || !Un || !M2 || !k || !b || !kF || !T_margin || !omega_margin
+            || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (T_margin) T_margin[k_] = FORCESTAB_NAN;
+            if (omega_margin) omega_margin[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_T_margin_exact(m1[k_], JG[k_], r[k_], j[k_], Mp[k_], Mn[k_], phi_n[k_], Un[k_],
+                M2[k_], k[k_], b[k_], kF[k_], &T_margin[k_], &omega_margin[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
 }
 
 /* forcestab_drill_fstar_exact that also fills the state of forcestab_drill_fstar_exact_track. */

@@ -44,6 +44,9 @@
 #ifndef FORCESTAB_DRILL_H
 #define FORCESTAB_DRILL_H
 
+/* size_t of the batch entry points (<name>_many): a freestanding header, the only one included. */
+#include <stddef.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -114,28 +117,47 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "a8a39e7743ae54d0"
+#define FORCESTAB_DRILL_HASH "327c58999a33b574"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
+#define forcestab_drill_charpoly_many FORCESTAB_LINK_NAME(forcestab_drill_charpoly_many)
 #define forcestab_drill_hurwitz_minors FORCESTAB_LINK_NAME(forcestab_drill_hurwitz_minors)
+#define forcestab_drill_hurwitz_minors_many FORCESTAB_LINK_NAME(forcestab_drill_hurwitz_minors_many)
 #define forcestab_drill_abc FORCESTAB_LINK_NAME(forcestab_drill_abc)
+#define forcestab_drill_abc_many FORCESTAB_LINK_NAME(forcestab_drill_abc_many)
 #define forcestab_drill_fstar FORCESTAB_LINK_NAME(forcestab_drill_fstar)
+#define forcestab_drill_fstar_many FORCESTAB_LINK_NAME(forcestab_drill_fstar_many)
 #define forcestab_drill_fstar_asymptotic FORCESTAB_LINK_NAME(forcestab_drill_fstar_asymptotic)
+#define forcestab_drill_fstar_asymptotic_many FORCESTAB_LINK_NAME(forcestab_drill_fstar_asymptotic_many)
 #define forcestab_drill_kF_star FORCESTAB_LINK_NAME(forcestab_drill_kF_star)
+#define forcestab_drill_kF_star_many FORCESTAB_LINK_NAME(forcestab_drill_kF_star_many)
 #define forcestab_drill_kF_star_asymptotic FORCESTAB_LINK_NAME(forcestab_drill_kF_star_asymptotic)
+#define forcestab_drill_kF_star_asymptotic_many FORCESTAB_LINK_NAME(forcestab_drill_kF_star_asymptotic_many)
 #define forcestab_drill_derived_parameters FORCESTAB_LINK_NAME(forcestab_drill_derived_parameters)
+#define forcestab_drill_derived_parameters_many FORCESTAB_LINK_NAME(forcestab_drill_derived_parameters_many)
 #define forcestab_drill_dimensionless FORCESTAB_LINK_NAME(forcestab_drill_dimensionless)
+#define forcestab_drill_dimensionless_many FORCESTAB_LINK_NAME(forcestab_drill_dimensionless_many)
 #define forcestab_drill_state_matrix FORCESTAB_LINK_NAME(forcestab_drill_state_matrix)
+#define forcestab_drill_state_matrix_many FORCESTAB_LINK_NAME(forcestab_drill_state_matrix_many)
 #define forcestab_drill_charpoly_pade11 FORCESTAB_LINK_NAME(forcestab_drill_charpoly_pade11)
+#define forcestab_drill_charpoly_pade11_many FORCESTAB_LINK_NAME(forcestab_drill_charpoly_pade11_many)
 #define forcestab_drill_charpoly_pade22 FORCESTAB_LINK_NAME(forcestab_drill_charpoly_pade22)
+#define forcestab_drill_charpoly_pade22_many FORCESTAB_LINK_NAME(forcestab_drill_charpoly_pade22_many)
 #define forcestab_drill_dde_matrices FORCESTAB_LINK_NAME(forcestab_drill_dde_matrices)
+#define forcestab_drill_dde_matrices_many FORCESTAB_LINK_NAME(forcestab_drill_dde_matrices_many)
 #define forcestab_drill_dsubdivision FORCESTAB_LINK_NAME(forcestab_drill_dsubdivision)
+#define forcestab_drill_dsubdivision_many FORCESTAB_LINK_NAME(forcestab_drill_dsubdivision_many)
 #define forcestab_drill_gain_delay_form FORCESTAB_LINK_NAME(forcestab_drill_gain_delay_form)
+#define forcestab_drill_gain_delay_form_many FORCESTAB_LINK_NAME(forcestab_drill_gain_delay_form_many)
 #define forcestab_drill_fstar_exact FORCESTAB_LINK_NAME(forcestab_drill_fstar_exact)
+#define forcestab_drill_fstar_exact_many FORCESTAB_LINK_NAME(forcestab_drill_fstar_exact_many)
 #define forcestab_drill_kF_star_exact FORCESTAB_LINK_NAME(forcestab_drill_kF_star_exact)
+#define forcestab_drill_kF_star_exact_many FORCESTAB_LINK_NAME(forcestab_drill_kF_star_exact_many)
 #define forcestab_drill_tau_margin_exact FORCESTAB_LINK_NAME(forcestab_drill_tau_margin_exact)
+#define forcestab_drill_tau_margin_exact_many FORCESTAB_LINK_NAME(forcestab_drill_tau_margin_exact_many)
 #define forcestab_drill_T_margin_exact FORCESTAB_LINK_NAME(forcestab_drill_T_margin_exact)
+#define forcestab_drill_T_margin_exact_many FORCESTAB_LINK_NAME(forcestab_drill_T_margin_exact_many)
 #define forcestab_drill_fstar_exact_prepare FORCESTAB_LINK_NAME(forcestab_drill_fstar_exact_prepare)
 #define forcestab_drill_fstar_exact_track FORCESTAB_LINK_NAME(forcestab_drill_fstar_exact_track)
 #define forcestab_drill_kF_star_exact_prepare FORCESTAB_LINK_NAME(forcestab_drill_kF_star_exact_prepare)
@@ -183,6 +205,19 @@ int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcesta
         forcestab_real *a4);
 
 /**
+ * forcestab_drill_charpoly at n_ points, structure of arrays: every input and scalar output of point k
+ * at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the outputs of
+ * point k are the status forcestab_drill_charpoly returns there and the outputs it writes (NaN where
+ * status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_charpoly_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *a0,
+        forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, int *status_);
+
+/**
  * Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the Liénard–Chipart condition.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (18).
  *
@@ -218,6 +253,19 @@ int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, fo
         forcestab_real *Delta4);
 
 /**
+ * forcestab_drill_hurwitz_minors at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_hurwitz_minors returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_hurwitz_minors_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *Delta1,
+        forcestab_real *Delta2, forcestab_real *Delta3, forcestab_real *Delta4, int *status_);
+
+/**
  * Coefficients of the stability condition A f^2 + B f + C < 0.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (19)-(20).
  *
@@ -251,6 +299,19 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
         forcestab_real *A, forcestab_real *B, forcestab_real *C);
 
 /**
+ * forcestab_drill_abc at n_ points, structure of arrays: every input and scalar output of point k at
+ * [k]; each array holds n_ values, no output overlapping an input. status_[k] and the outputs of point
+ * k are the status forcestab_drill_abc returns there and the outputs it writes (NaN where status_[k]
+ * != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_abc_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *tau, forcestab_real *A, forcestab_real *B, forcestab_real *C,
+        int *status_);
+
+/**
  * Upper edge of the stable gain interval [0, f*) under the lag approximation.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (25).
  *
@@ -282,6 +343,18 @@ int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_r
         forcestab_real *fstar);
 
 /**
+ * forcestab_drill_fstar at n_ points, structure of arrays: every input and scalar output of point k at
+ * [k]; each array holds n_ values, no output overlapping an input. status_[k] and the outputs of point
+ * k are the status forcestab_drill_fstar returns there and the outputs it writes (NaN where status_[k]
+ * != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_fstar_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *tau, forcestab_real *fstar, int *status_);
+
+/**
  * Small-delay expansion of f* for an undamped sensor (beta = 0).
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (26).
  *
@@ -304,6 +377,18 @@ int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_r
  */
 int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, forcestab_real tau,
         forcestab_real *fstar_asym);
+
+/**
+ * forcestab_drill_fstar_asymptotic at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_fstar_asymptotic returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_fstar_asymptotic_many(size_t n_, const forcestab_real *alpha, const forcestab_real *mu,
+        const forcestab_real *tau, forcestab_real *fstar_asym, int *status_);
 
 /**
  * Critical force feedback factor k_F* = f* /d1 in dimensional variables.
@@ -357,6 +442,20 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
         forcestab_real b, forcestab_real T, forcestab_real *kF_star);
 
 /**
+ * forcestab_drill_kF_star at n_ points, structure of arrays: every input and scalar output of point k
+ * at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the outputs of
+ * point k are the status forcestab_drill_kF_star returns there and the outputs it writes (NaN where
+ * status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_kF_star_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG, const forcestab_real *r,
+        const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn, const forcestab_real *phi_n,
+        const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k, const forcestab_real *b,
+        const forcestab_real *T, forcestab_real *kF_star, int *status_);
+
+/**
  * Small-delay expansion of k_F* for an undamped sensor, derived from (26).
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (27).
  *
@@ -401,6 +500,20 @@ int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, for
         forcestab_real k, forcestab_real T, forcestab_real *kF_star_asym);
 
 /**
+ * forcestab_drill_kF_star_asymptotic at n_ points, structure of arrays: every input and scalar output
+ * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_kF_star_asymptotic returns there and the outputs
+ * it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_kF_star_asymptotic_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
+        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
+        const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
+        const forcestab_real *T, forcestab_real *kF_star_asym, int *status_);
+
+/**
  * Derived drive quantities of section 3.2.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (3), (8), (9).
  *
@@ -438,6 +551,20 @@ int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, for
 int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
         forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real *rho,
         forcestab_real *d1, forcestab_real *d2, forcestab_real *M1);
+
+/**
+ * forcestab_drill_derived_parameters at n_ points, structure of arrays: every input and scalar output
+ * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_derived_parameters returns there and the outputs
+ * it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_derived_parameters_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
+        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
+        const forcestab_real *phi_n, const forcestab_real *Un, forcestab_real *rho, forcestab_real *d1,
+        forcestab_real *d2, forcestab_real *M1, int *status_);
 
 /**
  * Dimensionless parameters of (15) from the dimensional ones.
@@ -491,6 +618,21 @@ int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcesta
         forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real kF, forcestab_real *alpha,
         forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *tau);
 
+/**
+ * forcestab_drill_dimensionless at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_dimensionless returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_dimensionless_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
+        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
+        const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
+        const forcestab_real *b, const forcestab_real *T, const forcestab_real *kF, forcestab_real *alpha,
+        forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *tau, int *status_);
+
 #define FORCESTAB_DRILL_STATE_MATRIX_A_SIZE 16  /* A: row-major 4x4 */
 /**
  * State matrix of (15) with the delayed feedback through a first-order lag state, the cyclic coordinate removed.
@@ -523,6 +665,19 @@ int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcesta
  */
 int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real tau, forcestab_real A[FORCESTAB_DRILL_STATE_MATRIX_A_SIZE]);
+
+/**
+ * forcestab_drill_state_matrix at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k], A (row-major 4x4) at [k * FORCESTAB_DRILL_STATE_MATRIX_A_SIZE]; each array holds n_
+ * (A n_ * FORCESTAB_DRILL_STATE_MATRIX_A_SIZE) values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_drill_state_matrix returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_state_matrix_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *A, int *status_);
 
 /**
  * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root
@@ -561,6 +716,19 @@ int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, f
         forcestab_real *a4);
 
 /**
+ * forcestab_drill_charpoly_pade11 at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_charpoly_pade11 returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_charpoly_pade11_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *a0,
+        forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, int *status_);
+
+/**
  * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root
  *   removed.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (17).
@@ -597,6 +765,20 @@ int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, f
         forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
         forcestab_real *a4, forcestab_real *a5);
 
+/**
+ * forcestab_drill_charpoly_pade22 at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_charpoly_pade22 returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_charpoly_pade22_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *a0,
+        forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5,
+        int *status_);
+
 #define FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE 9  /* A0: row-major 3x3 */
 #define FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE 9  /* A1: row-major 3x3 */
 /**
@@ -631,6 +813,21 @@ int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forc
         forcestab_real A1[FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE]);
 
 /**
+ * forcestab_drill_dde_matrices at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k], A0 (row-major 3x3) at [k * FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE], A1 (row-major 3x3)
+ * at [k * FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE]; each array holds n_ (A0 n_ *
+ * FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE, A1 n_ * FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE) values, no
+ * output overlapping an input. status_[k] and the outputs of point k are the status
+ * forcestab_drill_dde_matrices returns there and the outputs it writes (NaN where status_[k] !=
+ * FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_dde_matrices_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, forcestab_real *A0, forcestab_real *A1, int *status_);
+
+/**
  * Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) =
  *   0.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
@@ -659,6 +856,19 @@ int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forc
  */
 int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real omega,
         forcestab_real *f, forcestab_real *theta, forcestab_real *tau0);
+
+/**
+ * forcestab_drill_dsubdivision at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_dsubdivision returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_dsubdivision_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *omega, forcestab_real *f, forcestab_real *theta,
+        forcestab_real *tau0, int *status_);
 
 #define FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE 4  /* D: row-major 4x1 */
 #define FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE 3  /* N: row-major 3x1 */
@@ -697,6 +907,25 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
         forcestab_real N[FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE],
         forcestab_real p[FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE],
         forcestab_real q[FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE]);
+
+/**
+ * forcestab_drill_gain_delay_form at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k], D (row-major 4x1) at [k * FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE], N (row-major 3x1)
+ * at [k * FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE], p (row-major 4x1) at [k *
+ * FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE], q (row-major 3x1) at [k *
+ * FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE]; each array holds n_ (D n_ *
+ * FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE, N n_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE, p n_ *
+ * FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE, q n_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE) values, no
+ * output overlapping an input. status_[k] and the outputs of point k are the status
+ * forcestab_drill_gain_delay_form returns there and the outputs it writes (NaN where status_[k] !=
+ * FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_gain_delay_form_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, forcestab_real *D, forcestab_real *N, forcestab_real *p, forcestab_real *q,
+        int *status_);
 
 /**
  * Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no
@@ -744,6 +973,19 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  */
 int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
         forcestab_real *fstar_exact, forcestab_real *omega_exact);
+
+/**
+ * forcestab_drill_fstar_exact at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_fstar_exact returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_fstar_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *tau, forcestab_real *fstar_exact, forcestab_real *omega_exact,
+        int *status_);
 
 /**
  * Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16),
@@ -804,6 +1046,21 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
         forcestab_real *omega_star);
 
 /**
+ * forcestab_drill_kF_star_exact at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_kF_star_exact returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_kF_star_exact_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
+        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
+        const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
+        const forcestab_real *b, const forcestab_real *T, forcestab_real *kF_star_exact, forcestab_real *omega_star,
+        int *status_);
+
+/**
  * Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver,
  *   every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
@@ -843,6 +1100,19 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
  */
 int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real *tau_margin, forcestab_real *omega_margin);
+
+/**
+ * forcestab_drill_tau_margin_exact at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_tau_margin_exact returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_tau_margin_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, forcestab_real *tau_margin, forcestab_real *omega_margin,
+        int *status_);
 
 /**
  * Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16),
@@ -894,6 +1164,21 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
 int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
         forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
         forcestab_real k, forcestab_real b, forcestab_real kF, forcestab_real *T_margin, forcestab_real *omega_margin);
+
+/**
+ * forcestab_drill_T_margin_exact at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_T_margin_exact returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_T_margin_exact_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
+        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
+        const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
+        const forcestab_real *b, const forcestab_real *kF, forcestab_real *T_margin, forcestab_real *omega_margin,
+        int *status_);
 
 /*
  * The real-time form of the exact crossing searches (<name>_prepare, <name>_track): the fixed number of

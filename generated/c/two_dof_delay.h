@@ -17,6 +17,9 @@
 #ifndef FORCESTAB_TWO_DOF_DELAY_H
 #define FORCESTAB_TWO_DOF_DELAY_H
 
+/* size_t of the batch entry points (<name>_many): a freestanding header, the only one included. */
+#include <stddef.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -87,14 +90,19 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "8e14225e136f891f"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "4c6d039a21a82e8e"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
+#define forcestab_two_dof_delay_modal_parameters_many FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters_many)
 #define forcestab_two_dof_delay_gain_delay_form FORCESTAB_LINK_NAME(forcestab_two_dof_delay_gain_delay_form)
+#define forcestab_two_dof_delay_gain_delay_form_many FORCESTAB_LINK_NAME(forcestab_two_dof_delay_gain_delay_form_many)
 #define forcestab_two_dof_delay_d_subdivision FORCESTAB_LINK_NAME(forcestab_two_dof_delay_d_subdivision)
+#define forcestab_two_dof_delay_d_subdivision_many FORCESTAB_LINK_NAME(forcestab_two_dof_delay_d_subdivision_many)
 #define forcestab_two_dof_delay_dde_matrices FORCESTAB_LINK_NAME(forcestab_two_dof_delay_dde_matrices)
+#define forcestab_two_dof_delay_dde_matrices_many FORCESTAB_LINK_NAME(forcestab_two_dof_delay_dde_matrices_many)
 #define forcestab_two_dof_delay_stable_P_exact FORCESTAB_LINK_NAME(forcestab_two_dof_delay_stable_P_exact)
+#define forcestab_two_dof_delay_stable_P_exact_many FORCESTAB_LINK_NAME(forcestab_two_dof_delay_stable_P_exact_many)
 #define forcestab_two_dof_delay_stable_P_exact_prepare \
     FORCESTAB_LINK_NAME(forcestab_two_dof_delay_stable_P_exact_prepare)
 #define forcestab_two_dof_delay_stable_P_exact_track FORCESTAB_LINK_NAME(forcestab_two_dof_delay_stable_P_exact_track)
@@ -132,6 +140,21 @@ typedef enum forcestab_status {
 int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks,
         forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2,
         forcestab_real R[FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE]);
+
+/**
+ * forcestab_two_dof_delay_modal_parameters at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k], R (row-major 2x2) at [k *
+ * FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE]; each array holds n_ (R n_ *
+ * FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE) values, no output overlapping an input. status_[k]
+ * and the outputs of point k are the status forcestab_two_dof_delay_modal_parameters returns there and
+ * the outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_two_dof_delay_modal_parameters_many(size_t n_, const forcestab_real *m, const forcestab_real *M,
+        const forcestab_real *k, const forcestab_real *ks, forcestab_real *omega_n1, forcestab_real *omega_n2,
+        forcestab_real *d1, forcestab_real *d2, forcestab_real *R, int *status_);
 
 #define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE 5  /* D: row-major 5x1 */
 #define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE 3  /* N: row-major 3x1 */
@@ -175,6 +198,26 @@ int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, 
         forcestab_real q[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE]);
 
 /**
+ * forcestab_two_dof_delay_gain_delay_form at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k], D (row-major 5x1) at [k * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE],
+ * N (row-major 3x1) at [k * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE], p (row-major 5x1) at [k *
+ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE], q (row-major 3x1) at [k *
+ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE]; each array holds n_ (D n_ *
+ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE, N n_ *
+ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE, p n_ *
+ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE, q n_ *
+ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE) values, no output overlapping an input. status_[k]
+ * and the outputs of point k are the status forcestab_two_dof_delay_gain_delay_form returns there and
+ * the outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_two_dof_delay_gain_delay_form_many(size_t n_, const forcestab_real *m, const forcestab_real *M,
+        const forcestab_real *k, const forcestab_real *ks, forcestab_real *D, forcestab_real *N, forcestab_real *p,
+        forcestab_real *q, int *status_);
+
+/**
  * Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P.
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (19)-(20).
  *
@@ -206,6 +249,19 @@ int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, 
  */
 int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega, forcestab_real m, forcestab_real M,
         forcestab_real k, forcestab_real ks, forcestab_real *tau, forcestab_real *P);
+
+/**
+ * forcestab_two_dof_delay_d_subdivision at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_two_dof_delay_d_subdivision returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_two_dof_delay_d_subdivision_many(size_t n_, const forcestab_real *n, const forcestab_real *omega,
+        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
+        forcestab_real *tau, forcestab_real *P, int *status_);
 
 #define FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE 16  /* A0: row-major 4x4 */
 #define FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE 16  /* A1: row-major 4x4 */
@@ -240,6 +296,22 @@ int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega
 int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k,
         forcestab_real ks, forcestab_real A0[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE],
         forcestab_real A1[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE]);
+
+/**
+ * forcestab_two_dof_delay_dde_matrices at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k], A0 (row-major 4x4) at [k * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE],
+ * A1 (row-major 4x4) at [k * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE]; each array holds n_ (A0 n_
+ * * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE, A1 n_ *
+ * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE) values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_two_dof_delay_dde_matrices returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_two_dof_delay_dde_matrices_many(size_t n_, const forcestab_real *P, const forcestab_real *m,
+        const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *A0,
+        forcestab_real *A1, int *status_);
 
 /**
  * Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i
@@ -284,6 +356,19 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  */
 int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k,
         forcestab_real ks, forcestab_real *P_lo, forcestab_real *P_hi);
+
+/**
+ * forcestab_two_dof_delay_stable_P_exact at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_two_dof_delay_stable_P_exact returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_two_dof_delay_stable_P_exact_many(size_t n_, const forcestab_real *tau, const forcestab_real *m,
+        const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *P_lo,
+        forcestab_real *P_hi, int *status_);
 
 /*
  * The real-time form of the exact crossing searches (<name>_prepare, <name>_track): the fixed number of

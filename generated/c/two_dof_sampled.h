@@ -14,6 +14,9 @@
 #ifndef FORCESTAB_TWO_DOF_SAMPLED_H
 #define FORCESTAB_TWO_DOF_SAMPLED_H
 
+/* size_t of the batch entry points (<name>_many): a freestanding header, the only one included. */
+#include <stddef.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -84,13 +87,18 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_SAMPLED_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_SAMPLED_HASH "ff6d5a427e6f5f85"
+#define FORCESTAB_TWO_DOF_SAMPLED_HASH "067bfa57b6d7bc13"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_sampled_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_modal_parameters)
+#define forcestab_two_dof_sampled_modal_parameters_many \
+    FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_modal_parameters_many)
 #define forcestab_two_dof_sampled_map_matrix FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_matrix)
+#define forcestab_two_dof_sampled_map_matrix_many FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_matrix_many)
 #define forcestab_two_dof_sampled_map_charpoly FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_charpoly)
+#define forcestab_two_dof_sampled_map_charpoly_many FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_charpoly_many)
 #define forcestab_two_dof_sampled_map_stable FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable)
+#define forcestab_two_dof_sampled_map_stable_many FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable_many)
 #define forcestab_two_dof_sampled_map_stable_prepare FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable_prepare)
 #define forcestab_two_dof_sampled_map_stable_evaluate FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable_evaluate)
 
@@ -128,6 +136,21 @@ int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real 
         forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2,
         forcestab_real R[FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE]);
 
+/**
+ * forcestab_two_dof_sampled_modal_parameters at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k], R (row-major 2x2) at [k *
+ * FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE]; each array holds n_ (R n_ *
+ * FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE) values, no output overlapping an input.
+ * status_[k] and the outputs of point k are the status forcestab_two_dof_sampled_modal_parameters
+ * returns there and the outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_two_dof_sampled_modal_parameters_many(size_t n_, const forcestab_real *m, const forcestab_real *M,
+        const forcestab_real *k, const forcestab_real *ks, forcestab_real *omega_n1, forcestab_real *omega_n2,
+        forcestab_real *d1, forcestab_real *d2, forcestab_real *R, int *status_);
+
 #define FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE 36  /* A: row-major 6x6 */
 /**
  * The 6x6 map of one sampling period with zero-order hold and one-step delay.
@@ -160,6 +183,21 @@ int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real 
  */
 int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
         forcestab_real k, forcestab_real ks, forcestab_real A[FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE]);
+
+/**
+ * forcestab_two_dof_sampled_map_matrix at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k], A (row-major 6x6) at [k * FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE];
+ * each array holds n_ (A n_ * FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE) values, no output
+ * overlapping an input. status_[k] and the outputs of point k are the status
+ * forcestab_two_dof_sampled_map_matrix returns there and the outputs it writes (NaN where status_[k]
+ * != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_two_dof_sampled_map_matrix_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
+        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
+        forcestab_real *A, int *status_);
 
 /**
  * Characteristic polynomial of A divided by z^1 (monic, degree 5), leading coefficient first.
@@ -197,6 +235,20 @@ int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, f
 int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
         forcestab_real k, forcestab_real ks, forcestab_real *c0, forcestab_real *c1, forcestab_real *c2,
         forcestab_real *c3, forcestab_real *c4, forcestab_real *c5);
+
+/**
+ * forcestab_two_dof_sampled_map_charpoly at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_two_dof_sampled_map_charpoly returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_two_dof_sampled_map_charpoly_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
+        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
+        forcestab_real *c0, forcestab_real *c1, forcestab_real *c2, forcestab_real *c3, forcestab_real *c4,
+        forcestab_real *c5, int *status_);
 
 /**
  * Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the
@@ -242,6 +294,20 @@ int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P,
 int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
         forcestab_real k, forcestab_real ks, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2,
         forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5);
+
+/**
+ * forcestab_two_dof_sampled_map_stable at n_ points, structure of arrays: every input and scalar
+ * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
+ * the outputs of point k are the status forcestab_two_dof_sampled_map_stable returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_two_dof_sampled_map_stable_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
+        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
+        forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2, forcestab_real *margin3,
+        forcestab_real *margin4, forcestab_real *margin5, int *status_);
 
 /**
  * The terms of forcestab_two_dof_sampled_map_stable that do not depend on P, computed once by
