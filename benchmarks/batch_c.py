@@ -78,9 +78,9 @@ def _driver(model: str, name: str, points: list[dict], folder: Path, optimizatio
                        for i in spec.inputs)
     scalar = f"{symbol}({', '.join(f'in_{i.name}[k]' for i in spec.inputs)}, out_a + k * SIZE)"
     many = f"{symbol}_many(N, {', '.join(f'in_{i.name}' for i in spec.inputs)}, out_b, st_b)"
-    text = (DRIVER.replace("MODEL", model).replace("NPOINTS", str(len(points))).replace("REPEATS", "20")
-            .replace("INPUTS", inputs).replace("SIZE", str(size)).replace("SCALAR_CALL", scalar)
-            .replace("MANY_CALL", many))
+    text = (DRIVER.replace("SCALAR_CALL", scalar).replace("MANY_CALL", many).replace("MODEL", model)
+            .replace("NPOINTS", str(len(points))).replace("REPEATS", "20").replace("SIZE", str(size))
+            .replace("INPUTS", inputs))
     source = folder / f"{model}_{name}_bench.c"
     source.write_text(text)
     program = folder / f"{model}_{name}{optimization}"

@@ -128,12 +128,18 @@ def _library(model: str, real: str = "double"):
     return ctypes.CDLL(str(compile_c(model, real)))
 
 
+@functools.cache
+def _condition(code: str):
+    """A condition of the manifest compiled once (a chart evaluates it at every point)."""
+    return compile(code, "<condition>", "eval")
+
+
 def holds(code: str, values: dict, model: str | None = None) -> bool:
     """Evaluate a condition written by the Python printer (a comparison of inputs; with
     ``model``, in the namespace of its generated module, whose helpers it may call)."""
     namespace = dict(_module("python", model).__dict__) if model else {}
     namespace["__builtins__"] = {}
-    return bool(eval(code, namespace, dict(values)))  # noqa: S307 - our own manifest
+    return bool(eval(_condition(code), namespace, dict(values)))  # noqa: S307 - our own manifest
 
 
 def _flatten(spec: Function, out: dict) -> dict[str, float]:
