@@ -168,6 +168,10 @@ def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str
              "cpu_seconds": round(sum(b["cpu"] for b in blocks), 3)}
     if m.exact_delay:
         stats["rediscretized"] = int(sum(b["refreshed"] for b in blocks))
+    compiled = (lookup.verdict_function(model, api.describe(model).functions[m.function])
+                if backend == "c" and m.polynomial else None)
+    if compiled is not None:
+        stats["verdict in C"] = compiled.name  # the decider only where it is undecided (decide_points)
     units = {a.name: parameters[a.name].unit if a.name in names else None for a in (x, y)}
     described = {a.name: parameters[a.name].description if a.name in names
                  else ", ".join(f"{k} = {v}" for k, v in let.items()) for a in (x, y)}
