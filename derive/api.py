@@ -365,14 +365,16 @@ def summary(model: str) -> dict:
 
 
 def simulate(model: str, /, *, method: str | None = None, offset: dict | None = None, duration: float | None = None,
-             steps: int = 8, **params):
+             steps: int = 8, input: str | None = None, amplitude: float = 1.0, disturbance: float = 0.0,
+             inside: int = 16, **params):
     """The time response of the closed loop of ``model`` at one parameter point, from
     its own declarations (:mod:`derive.simulate`): the deviation from the equilibrium
-    after an ``offset`` of the named states (default: 1 in the first state; a step of the
-    desired force or a constant disturbance moves the equilibrium, and the deviation from
-    the new one is this response), by the method of steps for the exact delay (``steps``
-    per delay; the error is estimated by a run with half the step), the matrix
-    exponential for a state matrix and the exact map at the samples for a sampled model.
+    before t = 0 after an ``offset`` of the named states (default: 1 in the first state
+    without an input, none with one), a step or ramp of the desired force and a constant
+    disturbance where the method declares them, with the contact force as output; by the
+    method of steps for the exact delay (``steps`` per delay; the error is estimated by a
+    run with half the step), the matrix exponential for a state matrix and the exact map
+    at the samples for a sampled model, with the exact motion between the samples.
 
     Parameters
     ----------
@@ -387,6 +389,16 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
         rightmost mode changes by e^8 (at most 2000 delays).
     steps : int, optional
         Method-of-steps steps per (smallest) delay, 4 to 1000.
+    input : {"step", "ramp"}, optional
+        A step of the desired force of ``amplitude``, or a ramp of slope ``amplitude``
+        per time unit, from t = 0 (N, N/s for a dimensional call or a physical model;
+        the model's force unit otherwise). ValueError where the method declares no input.
+    amplitude : float, optional
+        The step or the slope (default 1).
+    disturbance : float, optional
+        A constant disturbance force from t = 0, where the model's physics puts it (default 0).
+    inside : int, optional
+        Points per sample of a sampled model's motion between the samples (1: the samples only).
     **params : float
         The model's parameters, dimensionless or in physical units.
 
@@ -395,6 +407,8 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
     derive.simulate.Simulation
         ``t``, ``states``, ``x``, ``fitted_rate`` (from the response) and ``root_rate``
         (rightmost real part, or log ρ per sample over the method's period), ``error``;
+        ``force`` (the contact force, in ``force_unit``; None where not declared),
+        ``equilibrium_force`` (of a step), ``sample_t`` (a map's samples);
         ``write_csv``, ``write_png``.
 
     Examples
@@ -405,7 +419,8 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
     (-0.0178, True)
     """
     from . import simulate as simulating
-    return simulating.simulate(model, method=method, offset=offset, duration=duration, steps=steps, **params)
+    return simulating.simulate(model, method=method, offset=offset, duration=duration, steps=steps, input=input,
+                               amplitude=amplitude, disturbance=disturbance, inside=inside, **params)
 
 
 def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None = None, points: int = 201,

@@ -11,7 +11,10 @@ from . import files
 EXAMPLES = {
     "simulate": ["forcestab simulate drill alpha=0.5 beta=0 mu=0.3 f=2 tau=0.1 -o drill.png --csv drill.csv",
                  "forcestab simulate drill --method eig alpha=0.5 beta=0 mu=0.3 f=2 tau=0.1 --offset \"x1'=0.1\"",
-                 "forcestab simulate two_dof_sampled P=0.5 tau=0.01 --duration 400 --json"],
+                 "forcestab simulate two_dof_sampled P=0.5 tau=0.01 --duration 400 --json",
+                 "forcestab simulate two_dof_delay P=0.5 tau=0.002 --input step --amplitude 10 -o step.png",
+                 "forcestab simulate two_dof_sampled P=0.5 tau=0.01 --input step --disturbance 2 --inside 16 "
+                 "--csv step.csv"],
     "tune": ["forcestab tune drill f --range 0:2.5 alpha=0.5 beta=0 mu=0.3 tau=0.1",
              "forcestab tune two_dof_sampled P --range 0:1.5 tau=0.01 --json",
              "forcestab tune act_and_wait P --range=-1:1 --second K=1:6 alpha=0.05 zeta=0.02 R=1",
@@ -51,6 +54,13 @@ def _named_span(text: str, what: str) -> tuple[str, float, float]:
     return (name, *_span(span, f"{what} {name}"))
 
 
+def _finite(text: str) -> float:
+    value = float(text)
+    if not math.isfinite(value):
+        raise ValueError
+    return value
+
+
 def _positive(text: str) -> float:
     value = float(text)
     if not (math.isfinite(value) and value > 0):
@@ -60,23 +70,35 @@ def _positive(text: str) -> float:
 
 def register(sub, command, model_options, method_option, count, params_help) -> None:
     """Add the subcommands to the subparsers ``sub`` with the CLI's helpers."""
-    sm = command(sub, "simulate", "time response of the closed loop from a state offset (PNG and/or CSV)",
-                 "The deviation from the equilibrium after an offset of the named states (a step of the desired "
-                 "force or a constant disturbance moves the equilibrium; the deviation from the new one is this "
-                 "response): the exact delay by the method of steps (error estimated), a state matrix by its "
-                 "exponential, a sampled model by its exact map at the samples. Prints the decay rate fitted "
-                 "from the response beside the rightmost root's real part (log of the spectral radius per "
-                 "sample for a map).")
+    sm = command(sub, "simulate", "time response of the closed loop: offset, desired-force step or ramp, "
+                 "disturbance; the contact force (PNG and/or CSV)",
+                 "The deviation from the equilibrium before t = 0 after an offset of the named states, a step or "
+                 "ramp of the desired force (--input) and a constant disturbance force, where the method declares "
+                 "them (with the contact force as output): the exact delay by the method of steps (error "
+                 "estimated), a state matrix by its exponential, a sampled model by its exact map at the samples "
+                 "and the exact flow between them (--inside). Prints the decay rate fitted from the response "
+                 "beside the rightmost root's real part (log of the spectral radius per sample for a map).")
     model_options(sm)
     sm.add_argument("params", nargs="*", metavar="NAME=VALUE", help=params_help)
     method_option(sm, "a method with a state: delay, eigenvalues or map (default: the first exact one)")
     sm.add_argument("--offset", action="append", default=[], metavar="STATE=VALUE",
                     help="initial offset of a state (repeatable; default: 1 in the first state)")
+    sm.add_argument("--input", choices=("step", "ramp"), default=None,
+                    help="a step (or ramp) of the desired force from t = 0 (default: none)")
+    sm.add_argument("--amplitude", type=_finite, default=1.0, metavar="A",
+                    help="the step, or the ramp's slope per time unit: N (N/s) for a dimensional call or a physical "
+                         "model, else in the model's force unit (default 1)")
+    sm.add_argument("--disturbance", type=_finite, default=0.0, metavar="D",
+                    help="a constant disturbance force from t = 0, where the model puts it (same unit; default 0)")
+    sm.add_argument("--inside", type=count(1, 1000), default=16, metavar="N",
+                    help="points per sample of a sampled model's motion between the samples (default 16; 1: the "
+                         "samples only)")
     sm.add_argument("--duration", type=_positive, default=None, metavar="T",
                     help="simulated time (s for a dimensional call, samples for a map; default: long enough "
                          "for the rightmost mode to change by e^8)")
     sm.add_argument("--steps", type=count(4, 1000), default=8, help="method-of-steps steps per delay (default 8)")
-    sm.add_argument("--state", action="append", default=[], metavar="NAME", help="a state to plot (repeatable)")
+    sm.add_argument("--state", action="append", default=[], metavar="NAME",
+                    help="a state to plot instead of the contact force (repeatable)")
     sm.add_argument("-o", "--output", default=None, metavar="response.png", help="write the response as PNG")
     sm.add_argument("--csv", default=None, metavar="response.csv", help="write the response as CSV")
     sm.add_argument("--mkdir", action="store_true", help="create missing folders of -o and --csv (else an error)")
@@ -118,7 +140,8 @@ def run(args, params, show) -> int:
         if args.output and importlib.util.find_spec("matplotlib") is None:
             raise ValueError("-o response.png needs Matplotlib: pip install matplotlib (or write --csv alone)")
         found = api.simulate(args.model, method=args.method, offset=_offsets(args.offset) or None,
-                             duration=args.duration, steps=args.steps, **params)
+                             duration=args.duration, steps=args.steps, input=args.input, amplitude=args.amplitude,
+                             disturbance=args.disturbance, inside=args.inside, **params)
         unknown = [s for s in args.state if s not in found.states]
         if unknown:
             raise ValueError(f"--state {unknown[0]!r} is not a state of {args.model}; "

@@ -329,7 +329,10 @@ class Method:
     """A stability method: its ``kind`` (:data:`KINDS`), the generated ``function``
     whose outputs it decides on, the roots at the origin it excludes, the delays of a
     delay system, the ``period`` parameter of a discrete one (empty if none) and the
-    method it ``approximates`` (empty if exact). ``name`` is its key in the model's
+    method it ``approximates`` (empty if exact), the generated function of its inputs and
+    contact force (``forcing``, see :class:`derive.symbolic.declarations.StabilityMethod`)
+    and of a dimensionless method's force unit in N (``force_unit``); empty if none.
+    ``name`` is its key in the model's
     ``stability``; ``order`` (m, n) is set for a Padé method derived at run time
     (:func:`derive.decide.resolve`), which the manifest does not hold."""
 
@@ -342,6 +345,8 @@ class Method:
     period: str
     approximates: str = ""
     order: tuple[int, int] | None = None
+    forcing: str = ""
+    force_unit: str = ""
 
     @property
     def discrete(self) -> bool:
@@ -365,12 +370,15 @@ class Method:
     @classmethod
     def from_json(cls, name: str, data: dict) -> Method:
         return cls(name, data["kind"], data["function"], data["description"], data["excluded_roots"],
-                   tuple(data["delays"]), data["period"], data.get("approximates", ""))
+                   tuple(data["delays"]), data["period"], data.get("approximates", ""),
+                   forcing=data.get("forcing", ""), force_unit=data.get("force_unit", ""))
 
     def to_json(self) -> dict:
         return {"kind": self.kind, "function": self.function, "description": self.description,
                 "excluded_roots": self.excluded_roots, "delays": list(self.delays), "period": self.period,
-                **({"approximates": self.approximates} if self.approximates else {})}
+                **({"approximates": self.approximates} if self.approximates else {}),
+                **{key: value for key, value in (("forcing", self.forcing), ("force_unit", self.force_unit))
+                   if value}}
 
 
 @dataclass(frozen=True)

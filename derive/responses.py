@@ -10,7 +10,13 @@ x' = A0 x + w(s) is solved exactly over the step by one matrix exponential of th
 augmented chain (x, w, w', w'', w''') (Van Loan). The only error is that of the Hermite
 interpolation of the past, O(h⁴) globally on a bounded time range; :func:`delay_response`
 estimates it by a second run with half the step (the difference of the two runs over 15,
-Richardson for a fourth-order method, is the estimate reported for the finer run).
+Richardson for a fourth-order method, is the estimate reported for the finer run). An
+affine input b0 + b1 t (a step or ramp of the desired force, a constant disturbance) is
+added to the delayed term: still a cubic on every step, so the chain stays exact.
+
+The forced exponential :func:`flow_response`, the map with inputs :func:`map_response`
+and the motion between the samples of a sampled loop :func:`inside_response` are exact
+up to rounding.
 
 The decay rate is read from a response by :func:`fitted_rate`: a least-squares line
 through the logarithms of the largest ‖x‖ in equal windows of the last half."""
@@ -74,11 +80,14 @@ def _delayed(xs, ds, h, x0, j0, per_block, a, tau, lags, t) -> np.ndarray:
     return values @ a.T
 
 
-def _run(a0, mats, taus, x0, h: float, steps: int, per_block: int) -> np.ndarray:
+def _run(a0, mats, taus, x0, h: float, steps: int, per_block: int, forcing=None) -> np.ndarray:
     """The state at t = 0, h, …, steps·h, a block of ``per_block`` steps (h · per_block
     = τ_min) at a time: inside a block every delayed argument lies in the computed past,
     so its delayed terms are evaluated at once and the block is summed as
-    x_j = Φ^j x_0 + Σ_{i<j} Φ^{j−1−i} Γ g_i."""
+    x_j = Φ^j x_0 + Σ_{i<j} Φ^{j−1−i} Γ g_i. ``forcing`` (b0, b1) adds b0 + b1 t for
+    t ≥ 0 to the right side (an affine term is a cubic: exact in the chain)."""
+    n = a0.shape[0]
+    b0, b1 = (np.zeros(n), np.zeros(n)) if forcing is None else (np.asarray(f, dtype=float) for f in forcing)
     n = a0.shape[0]
     phi, gamma = _augmented(a0, h)
     nodes = h * np.arange(4) / 3.0
@@ -94,7 +103,7 @@ def _run(a0, mats, taus, x0, h: float, steps: int, per_block: int) -> np.ndarray
     xs = np.zeros((total + 1, n))
     ds = np.zeros((total + 1, n))
     xs[0] = x0
-    ds[0] = a0 @ x0 + sum(a @ x0 for a in mats)
+    ds[0] = a0 @ x0 + sum(a @ x0 for a in mats) + b0
     local = h * np.arange(per_block)
     ratios = [tau / h for tau in taus]
     aligned = [round(r) if abs(r - round(r)) < 1e-9 * r else 0 for r in ratios]
@@ -103,6 +112,7 @@ def _run(a0, mats, taus, x0, h: float, steps: int, per_block: int) -> np.ndarray
         t = (j0 * h + local)[:, None] + nodes[None, :]
         known = slice(0, j0 + 2)
         w = sum(_delayed(xs, ds, h, x0, j0, per_block, a, tau, lags, t) for a, tau, lags in zip(mats, taus, aligned))
+        w = w + b0 + t[:, :, None] * b1
         g = np.einsum("kq,iqn->ikn", to_derivatives, w).reshape(per_block, 4 * n)
         y = g @ gamma.T
         xs[j0 + 1:j0 + per_block + 1] = (powers[1:] @ xs[j0] + np.einsum("jiab,ib->ja", toeplitz, y))
@@ -110,33 +120,76 @@ def _run(a0, mats, taus, x0, h: float, steps: int, per_block: int) -> np.ndarray
         delayed = sum((xs[j0 + 1 - lags:j0 + per_block + 1 - lags] if lags and j0 + 1 >= lags else
                        _hermite(xs[known], ds[known], h, x0, ends - tau)) @ a.T
                       for a, tau, lags in zip(mats, taus, aligned))
-        ds[j0 + 1:j0 + per_block + 1] = xs[j0 + 1:j0 + per_block + 1] @ a0.T + delayed
+        ds[j0 + 1:j0 + per_block + 1] = xs[j0 + 1:j0 + per_block + 1] @ a0.T + delayed + b0 + ends[:, None] * b1
     return xs[:steps + 1]
 
 
-def delay_response(a0, mats, taus, x0, duration: float, steps: int = 24) -> tuple[np.ndarray, np.ndarray, float]:
+def delay_response(a0, mats, taus, x0, duration: float, steps: int = 24,
+                   forcing=None) -> tuple[np.ndarray, np.ndarray, float]:
     """(t, x, error): the response of the delay system from the constant history ``x0``
     on t = 0, h, … ≤ ``duration`` with h = min τ / ``steps``, and the estimated largest
-    error of any state (the run with h/2 against this one, over 15)."""
+    error of any state (the run with h/2 against this one, over 15); ``forcing``
+    (b0, b1): the term b0 + b1 t added to the right side for t ≥ 0."""
     a0 = np.asarray(a0, dtype=float)
     mats = [np.asarray(a, dtype=float) for a in mats]
     x0 = np.asarray(x0, dtype=float)
     h = float(min(taus)) / steps
     count = min(int(math.ceil(duration / h - 1e-9)), MAX_BLOCKS * steps)
-    coarse = _run(a0, mats, taus, x0, h, count, steps)
-    fine = _run(a0, mats, taus, x0, h / 2, 2 * count, 2 * steps)
+    coarse = _run(a0, mats, taus, x0, h, count, steps, forcing)
+    fine = _run(a0, mats, taus, x0, h / 2, 2 * count, 2 * steps, forcing)
     error = float(np.abs(fine[::2] - coarse).max()) / 15.0
     return h * np.arange(count + 1), fine[::2], error
 
 
-def map_response(phi, z0, samples: int) -> np.ndarray:
-    """z_0, …, z_samples of z_{j+1} = Φ z_j."""
+def map_response(phi, z0, samples: int, forcing=None) -> np.ndarray:
+    """z_0, …, z_samples of z_{j+1} = Φ z_j (+ g0 + g1 j with ``forcing`` (g0, g1))."""
     phi = np.asarray(phi, dtype=float)
+    g0, g1 = (np.zeros(phi.shape[0]),) * 2 if forcing is None else (np.asarray(g, dtype=float) for g in forcing)
     out = np.zeros((samples + 1, phi.shape[0]))
     out[0] = z0
     for j in range(samples):
-        out[j + 1] = phi @ out[j]
+        out[j + 1] = phi @ out[j] + g0 + g1 * j
     return out
+
+
+def flow_response(a, x0, span: float, points: int, forcing=None) -> tuple[np.ndarray, np.ndarray]:
+    """(t, x) of x' = A x + b0 + b1 t on ``points`` equal steps of [0, span], exactly: the
+    matrix exponential of the chain (x, σ1, σ0) with σ1' = σ0 = 1 (σ1 = t) over one step."""
+    a = np.asarray(a, dtype=float)
+    n = a.shape[0]
+    b0, b1 = (np.zeros(n),) * 2 if forcing is None else (np.asarray(f, dtype=float) for f in forcing)
+    m = np.zeros((n + 2, n + 2))
+    m[:n, :n], m[:n, n], m[:n, n + 1], m[n, n + 1] = a, b1, b0, 1.0
+    t = np.linspace(0.0, span, points + 1)
+    z = map_response(expm(m * (t[1] - t[0])), np.concatenate([x0, [0.0, 1.0]]), points)
+    return t, z[:, :n]
+
+
+def disturbance_step(flow, column) -> np.ndarray:
+    """∫_0^1 e^{F (1 − s)} ds g: the state a constant input d = 1 entering z' = F z + g d
+    adds over one unit of time (the exponential of the augmented [[F, g], [0, 0]])."""
+    flow = np.asarray(flow, dtype=float)
+    n = flow.shape[0]
+    m = np.zeros((n + 1, n + 1))
+    m[:n, :n], m[:n, n] = flow, np.ravel(column)
+    return expm(m)[:n, n]
+
+
+def inside_response(flow, column, d: float, z: np.ndarray, inside: int) -> tuple[np.ndarray, np.ndarray]:
+    """(t, x): the motion between the samples z_0, …, z_N of a sampled loop, the exact
+    flow z(j + s) = e^{F s} z_j + ∫_0^s e^{F (s − σ)} dσ g d (time in samples; the held
+    rows of F zero, so they keep the held values) at ``inside`` equal points of every
+    sample, the samples themselves included (the held values jump at the sample)."""
+    flow = np.asarray(flow, dtype=float)
+    n = flow.shape[0]
+    m = np.zeros((n + 1, n + 1))
+    m[:n, :n], m[:n, n] = flow, np.ravel(column)
+    steps = np.stack([expm(m * s) for s in np.arange(inside) / inside])
+    start = np.concatenate([z[:-1], np.full((z.shape[0] - 1, 1), float(d))], axis=1)
+    inner = np.einsum("kab,jb->jka", steps, start)[:, :, :n].reshape(-1, n)
+    t = np.concatenate([(np.arange(z.shape[0] - 1)[:, None] + np.arange(inside)[None, :] / inside).ravel(),
+                        [z.shape[0] - 1.0]])
+    return t, np.vstack([inner, z[-1:]])
 
 
 def fitted_rate(t: np.ndarray, x: np.ndarray) -> float:

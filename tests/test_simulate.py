@@ -101,7 +101,7 @@ def test_the_command_line_writes_csv(tmp_path):
     done = run_cli("simulate", "two_dof_sampled", "P=0.5", "tau=0.01", "--duration", "50", "--csv", tmp_path / "r.csv")
     assert done.returncode == 0, done.stderr
     assert "fitted_rate = " in done.stdout and "root_rate = " in done.stdout
-    assert len((tmp_path / "r.csv").read_text().splitlines()) == 52
+    assert len((tmp_path / "r.csv").read_text().splitlines()) == 50 * 16 + 2  # 16 points per sample (--inside)
 
 
 @pytest.mark.slow
@@ -110,5 +110,5 @@ def test_the_command_line_writes_csv_and_png(tmp_path):
                    "--csv", tmp_path / "r.csv", "-o", tmp_path / "r.png", "--state", "xi", "--json")
     assert done.returncode == 0, done.stderr
     lines = (tmp_path / "r.csv").read_text().splitlines()
-    assert lines[0] == "t [samples],a_1,a_2,xi,eta,xi',eta'" and len(lines) == 202
+    assert lines[0] == "t [samples],F_contact [N],a_1,a_2,xi,eta,xi',eta'" and len(lines) == 200 * 16 + 2
     assert (tmp_path / "r.png").read_bytes()[:4] == b"\x89PNG"

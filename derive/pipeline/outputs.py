@@ -106,7 +106,8 @@ def manifest_entry(derivation: Derivation) -> manifest.Model:
                     for p in spec.parameters},
         functions=functions,
         stability={m.name: manifest.Method(m.name, m.kind, m.function, m.description, m.excluded_roots,
-                                           tuple(m.delays), m.period, m.approximates or "")
+                                           tuple(m.delays), m.period, m.approximates or "",
+                                           forcing=m.forcing, force_unit=m.force_unit)
                    for m in derivation.stability},
         gain_delay=(manifest.GainDelay(dsubdivision.FORM_FUNCTION, form.gain, float(form.offset), form.delay, form.real)
                     if form is not None else None),

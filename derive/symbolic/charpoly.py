@@ -36,17 +36,19 @@ def nondimensional_matrix(matrix, time_scale, unknown_scales, groups, eliminate,
     ``row_scales[i]``, the scale of the terms of equation i, where given). ``groups``
     maps each dimensionless symbol to its definition and ``eliminate`` names the
     dimensional symbol each group replaces; every dimensional symbol must
-    disappear, or ValueError is raised.
+    disappear, or ValueError is raised. The matrix may have more columns than rows: the
+    columns of input signals (forces, set-points) beside the unknowns, each with its
+    scale in ``unknown_scales``.
     """
-    n = matrix.shape[0]
-    scaled = sp.Matrix(n, n, lambda i, j: matrix[i, j].subs(lam, time_scale * lam) * unknown_scales[j])
+    n, columns = matrix.shape
+    scaled = sp.Matrix(n, columns, lambda i, j: matrix[i, j].subs(lam, time_scale * lam) * unknown_scales[j])
     rows = []
     for i in range(n):
         pivot = scaled[i, i].subs(lam, 0) if row_scales is None else row_scales[i]
         pivot = pivot.subs({e: 1 for e in pivot.atoms(sp.exp)})
         if pivot == 0:
             raise ValueError(f"row {i}: diagonal entry has no constant part to normalize by")
-        rows.append([scaled[i, j] / pivot for j in range(n)])
+        rows.append([scaled[i, j] / pivot for j in range(columns)])
     scaled = sp.Matrix(rows)
     elimination = solve_groups(groups, eliminate)
     dimensional = set().union(*(d.free_symbols for d in groups.values()))

@@ -307,6 +307,18 @@ class StabilityMethod:
     approximates: str = ""
     """The method this one approximates (e.g. ``exact``), empty for an exact method; the
     default method of a model is its first exact one."""
+    forcing: str = ""
+    """The generated function of the loop's inputs and output on the method's states
+    (empty: none declared; ``simulate`` then gives the free response only). Its outputs:
+    ``bF`` (column: a unit change of the desired force), ``bd`` (column: a unit
+    disturbance force), ``c`` (row: the contact force); for a continuous method they
+    enter x' = … + bF u + bd d, for a map z_{j+1} = Φ z_j + bF u_j (the controller's
+    held value) while ``bd`` enters the flow ``flow`` inside a sample,
+    z' = flow z + bd d in the time of one sample (the held rows of ``flow`` zero), which
+    also gives the motion between the samples."""
+    force_unit: str = ""
+    """For a dimensionless method: the generated function of the dimensional parameters
+    whose first output is the force of one dimensionless unit, in N."""
 
     def __post_init__(self):
         if self.kind not in STABILITY_KINDS:

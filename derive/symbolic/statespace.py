@@ -45,15 +45,10 @@ def _split_row(poly_row, order, states, lam, unknowns, delayed=False):
     return top, state
 
 
-def delay_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Realization:
-    """The retarded delay system x' = A0 x + Σ A_i x(t − τ_i) whose solutions are
-    those of K(λ) q = 0, K holding factors e^{−λτ_i}.
-
-    A signal whose highest undelayed derivative is of order d ≥ 1 contributes the
-    states q, q', …, q^(d−1); a signal of order 0 is algebraic and is eliminated.
-    Delayed terms may hold only states (lower derivatives), else ValueError (the
-    system would be neutral). det(λI − A0 − Σ A_i e^{−λτ_i}) is det K(λ) over a
-    constant factor."""
+def _delay_structure(matrix: sp.Matrix, unknowns: list[str], lam):
+    """The parts of :func:`delay_realization`: the delays, the coefficient matrices of
+    their factors, the derivative orders, the states (j, k), the matrix of the top
+    derivatives and the rows of the undelayed terms on the states."""
     n = matrix.shape[0]
     entries = matrix.applyfunc(sp.expand)
     delays = delays_in(entries, lam)
@@ -64,7 +59,20 @@ def delay_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Rea
     order = _orders(undelayed, lam)
     states = [(j, k) for j in range(n) for k in range(order[j])]
     tops, now = zip(*[_split_row(list(undelayed[i, :]), order, states, lam, unknowns) for i in range(n)])
-    jac = sp.Matrix(tops)
+    return delays, parts, order, states, sp.Matrix(tops), now
+
+
+def delay_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Realization:
+    """The retarded delay system x' = A0 x + Σ A_i x(t − τ_i) whose solutions are
+    those of K(λ) q = 0, K holding factors e^{−λτ_i}.
+
+    A signal whose highest undelayed derivative is of order d ≥ 1 contributes the
+    states q, q', …, q^(d−1); a signal of order 0 is algebraic and is eliminated.
+    Delayed terms may hold only states (lower derivatives), else ValueError (the
+    system would be neutral). det(λI − A0 − Σ A_i e^{−λτ_i}) is det K(λ) over a
+    constant factor."""
+    n = matrix.shape[0]
+    delays, parts, order, states, jac, now = _delay_structure(matrix, unknowns, lam)
     solved = [-jac.LUsolve(sp.Matrix(now))]
     for part in parts:
         rows = [_split_row(list(part[i, :]), order, states, lam, unknowns, delayed=True)[1] for i in range(n)]
@@ -80,6 +88,44 @@ def delay_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Rea
     mats = [m.applyfunc(sp.cancel) for m in mats]
     names = tuple(unknowns[j] + "'" * k for j, k in states)
     return Realization(mats[0], names, tuple(zip(mats[1:], delays)))
+
+
+def input_matrix(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> sp.Matrix:
+    """B of x' = A0 x + Σ A_i x(t − τ_i) + B w, the realization :func:`delay_realization`
+    gives for the first n columns of ``matrix`` (n × (n + m)), whose last m columns are
+    the constant coefficients G of input signals w in K(λ) q + G w = 0: each top
+    derivative (and each eliminated algebraic signal) solved with −G w, the input rows
+    placed where the state matrix takes them. An input under a delay or a derivative is
+    refused (ValueError): it would need its own state."""
+    n = matrix.shape[0]
+    square, inputs = matrix[:, :n], matrix[:, n:]
+    if any(sp.expand(g).has(lam) or sp.expand(g).has(sp.exp) for g in inputs):
+        raise ValueError("an input enters under a derivative or a delay; only a direct force is realized")
+    _, _, order, states, jac, _ = _delay_structure(square, unknowns, lam)
+    solved = -jac.LUsolve(inputs)
+    b = sp.zeros(len(states), inputs.shape[1])
+    for s, (j, k) in enumerate(states):
+        if k + 1 == order[j]:
+            b[s, :] = solved[j, :]
+    return b.applyfunc(sp.cancel)
+
+
+def output_matrix(rows: sp.Matrix, matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> sp.Matrix:
+    """C with y = C x on the states of :func:`delay_realization` of ``matrix`` for the
+    outputs y_r = Σ_j rows[r, j](λ) q_j (polynomials in λ = d/dt): each term q_j^(k)
+    must be a state (k below the order of q_j), else ValueError."""
+    n = matrix.shape[0]
+    _, _, order, states, _, _ = _delay_structure(matrix[:, :n], unknowns, lam)
+    c = sp.zeros(rows.shape[0], len(states))
+    for r in range(rows.shape[0]):
+        for j in range(n):
+            for (k,), coeff in sp.Poly(sp.expand(rows[r, j]), lam).terms():
+                if coeff == 0:
+                    continue
+                if k >= order[j]:
+                    raise ValueError(f"output {r}: derivative {k} of {unknowns[j]} is not a state")
+                c[r, states.index((j, k))] += coeff
+    return c
 
 
 def lag_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Realization:
@@ -142,6 +188,24 @@ def lag_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Reali
     return Realization(a.applyfunc(sp.cancel), tuple(names))
 
 
+def _quotients(mats: list[sp.Matrix]) -> tuple[list[sp.Matrix], list[tuple]]:
+    """The matrices with every common kernel quotiented out, and the steps (L, E, v) taken
+    (see :func:`remove_structural_zeros`)."""
+    steps = []
+    while True:
+        kernel = sp.Matrix.vstack(*mats).nullspace(simplify=True)
+        if not kernel:
+            return mats, steps
+        v = kernel[0]
+        size = v.shape[0]
+        p = next(i for i in range(size) if v[i] != 0)
+        keep = [i for i in range(size) if i != p]
+        e = sp.eye(size)[keep, :]
+        l_map = e - (e * v / v[p]) * sp.eye(size)[p, :]
+        mats = [(l_map * a * e.T).applyfunc(sp.cancel) for a in mats]
+        steps.append((l_map, e, v))
+
+
 def remove_structural_zeros(real: Realization) -> tuple[Realization, int]:
     """Quotient out the common kernel of A and every A_i that exists for every
     parameter value (a cyclic coordinate: a constant x = v solves the system for all
@@ -150,22 +214,24 @@ def remove_structural_zeros(real: Realization) -> tuple[Realization, int]:
     y' = L A Eᵀ y + Σ L A_i Eᵀ y(t − τ_i), and the characteristic roots are those of
     the full system without one zero. Returns the reduced realization and the
     number of zeros removed."""
-    mats, names = [real.matrix] + [a for a, _ in real.delayed], list(real.states)
+    mats, steps = _quotients([real.matrix] + [a for a, _ in real.delayed])
+    names = list(real.states)
+    for l_map, _, _ in steps:
+        names = [_combination(l_map[r, :], names) for r in range(l_map.shape[0])]
     delays = [tau for _, tau in real.delayed]
-    removed = 0
-    while True:
-        kernel = sp.Matrix.vstack(*mats).nullspace(simplify=True)
-        if not kernel:
-            return Realization(mats[0], tuple(names), tuple(zip(mats[1:], delays))), removed
-        v = kernel[0]
-        size = v.shape[0]
-        p = next(i for i in range(size) if v[i] != 0)
-        keep = [i for i in range(size) if i != p]
-        e = sp.eye(size)[keep, :]
-        l_map = e - (e * v / v[p]) * sp.eye(size)[p, :]
-        mats = [(l_map * a * e.T).applyfunc(sp.cancel) for a in mats]
-        names = [_combination(l_map[r, :], names) for r in range(len(keep))]
-        removed += 1
+    return Realization(mats[0], tuple(names), tuple(zip(mats[1:], delays))), len(steps)
+
+
+def reduce_inputs_outputs(real: Realization, b: sp.Matrix, c: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:
+    """B and C of ``real`` in the coordinates y = L x of :func:`remove_structural_zeros`:
+    y' = … + L B w and, with x = Eᵀ y + s v, C x = C Eᵀ y, which needs C v = 0 (an
+    output that sees the cyclic coordinate has no value in the quotient: ValueError)."""
+    _, steps = _quotients([real.matrix] + [a for a, _ in real.delayed])
+    for l_map, e, v in steps:
+        if any(sp.simplify(x) != 0 for x in c * v):
+            raise ValueError("an output depends on the cyclic coordinate that the realization removes")
+        b, c = (l_map * b).applyfunc(sp.cancel), (c * e.T).applyfunc(sp.cancel)
+    return b, c
 
 
 def _combination(row, names) -> str:

@@ -10,7 +10,7 @@ import sympy as sp
 from ...symbolic.declarations import Certificate, Formula
 from .modes import Modes, modal_form
 from .parameters import GAIN, PHYSICAL
-from .physics import Loop, loop
+from .physics import Loop, loop, loop_inputs
 
 
 @dataclass(frozen=True)
@@ -29,6 +29,9 @@ class Physics:
     formulas: list
     certificates: list
     modal: dict              # modal symbol -> expression in m, M, k, k_s
+    inputs: sp.Matrix        # Φᵀ f: modal forces of a unit change of F_d (column 0), a unit disturbance (1)
+    contact: sp.Matrix       # the sensor force k_s (q2 − q1) as a row on the modal positions (ξ, η)
+    # (both in the modal symbols; modal_values gives them in m, M, k, k_s)
 
     def modal_values(self, expr):
         """``expr`` (in ω_n1, ω_n2, d_1, d_2 and the parameters) in m, M, k, k_s only."""
@@ -106,5 +109,7 @@ def physics() -> Physics:
     (x_m, y_m), (om1, om2, d1, d2) = lp.measured, md.modal_symbols
     symbols = {"m": m, "M": M, "k": k, "ks": ks, "P": P, "Fd": lp.Fd, "omega_n1": om1, "omega_n2": om2,
                "d1": d1, "d2": d2, "x_m": x_m, "y_m": y_m, **lp.names}
+    forces, contact = loop_inputs(lp)
     return Physics(symbols, lp.mass, lp.stiffness, lp.feedback, md.w_roots, tuple(md.d), md.modes, md.r_modal,
-                   md.r_physical, shown, proven, md.modal)
+                   md.r_physical, shown, proven, md.modal, (md.modes_modal.T * forces).applyfunc(sp.cancel),
+                   (contact * md.modes_modal).applyfunc(sp.cancel))

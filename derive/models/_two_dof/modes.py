@@ -29,6 +29,7 @@ class Modes:
     modes: sp.Matrix     # Φ, mass-normalized, columns oriented with workpiece component > 0
     r_physical: sp.Matrix  # R = Φᵀ B Φ in m, M, k, k_s
     modal: dict          # modal symbol -> expression in m, M, k, k_s
+    modes_modal: sp.Matrix  # Φ in ω_n1, ω_n2, d_1, d_2, M, k_s
 
 
 def modal_form(lp: Loop) -> Modes:
@@ -82,6 +83,9 @@ def modal_form(lp: Loop) -> Modes:
     modes = modes_sym.subs(explicit)
     r_physical = r_sym.subs(explicit)
     modal = {om1: sp.sqrt(w_roots[0]), om2: sp.sqrt(w_roots[1]), d1: d[0], d2: d[1]}
+    # The same modes in the modal parameters: a_j = 1 − M ω_nj²/k_s, d_j for the normalization.
+    modes_modal = sp.Matrix.hstack(*[sigma * sp.Matrix([1 - M * om**2 / ks, 1]) / (sp.sqrt(M) * dj)
+                                     for om, dj, sigma in zip((om1, om2), (d1, d2), orientation)])
     return Modes(w_roots=w_roots, disc=disc, sum_of_squares=sum_of_squares, between=between, unit_modes=unit_modes,
                  modal_symbols=(om1, om2, d1, d2), r_modal=r_modal, r_exact=r_exact, d_sum_ok=d_sum_ok, d=d,
-                 modes=modes, r_physical=r_physical, modal=modal)
+                 modes=modes, r_physical=r_physical, modal=modal, modes_modal=modes_modal)

@@ -88,3 +88,24 @@ def loop() -> Loop:
                 feedback=feedback, rest=rest, at_rest=at_rest, open_loop=open_loop,
                 fm_raw=sensor(q10 + x_m, q20 + y_m), q_star=q_star, closed=sp.Matrix(deviation),
                 names={"x": x, "y": y, "Q": Q, "q10": q10, "q20": q20, "t": t})
+
+
+def loop_inputs(lp: Loop) -> tuple[sp.Matrix, sp.Matrix]:
+    """The generalized forces on (q1, q2) of a unit change w_F of the desired force in (2)
+    and of a unit disturbance force w_d on the workpiece (virtual work w_d δq1), from (1)
+    closed by (2): M q'' + … = f_F w_F + f_d w_d (the columns of the 2 × 2 result); and the
+    sensor force k_s (q2 − q1) of (8) as a row on (q1, q2)."""
+    m, M, k, ks = (p.symbol for p in PHYSICAL)
+    P = GAIN.symbol
+    t = mechanics.TIME
+    q1, q2 = mechanics.coordinates("q1 q2")
+    w_f, w_d, Q = sp.symbols("w_F w_d Q", real=True)
+    dq1, dq2 = sp.symbols("delta_q1 delta_q2")
+    kinetic = sp.Rational(1, 2) * (m * q1.diff(t)**2 + M * q2.diff(t)**2)
+    potential = sp.Rational(1, 2) * (k * q1**2 + ks * (q2 - q1)**2)
+    forces = mechanics.generalized_forces(Q * dq2 + w_d * dq1, [dq1, dq2])
+    eom = mechanics.lagrange_equations(kinetic, [q1, q2], potential, forces=forces)
+    sensor = ks * (q2 - q1)
+    closed = [sp.expand(e.subs(Q, -P * (sensor - (lp.Fd + w_f)) + sensor)) for e in eom]
+    columns = sp.Matrix([[-sp.diff(e, w) for w in (w_f, w_d)] for e in closed])
+    return columns, sp.Matrix([[sp.diff(sensor, q) for q in (q1, q2)]])

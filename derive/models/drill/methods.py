@@ -22,5 +22,5 @@ def methods(r_: Steps) -> list[StabilityMethod]:
                           excluded_roots=z_, approximates="exact") for (m_, n_), (_, z_) in pade_polys.items()],
         StabilityMethod("exact", "delay", "dde_matrices",
                         "exact delay: rightmost roots of (15) by spectral collocation and Newton refinement",
-                        excluded_roots=removed_exact, delays=("tau",)),
+                        excluded_roots=removed_exact, delays=("tau",), forcing="forcing", force_unit="force_unit"),
     ]

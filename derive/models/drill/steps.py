@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .exact import Exact, exact
+from .inputs import Inputs, inputs
 from .lag import Dimensional, Lag, dimensional, lag
 from .physics import Physics, physics
 from .realizations import Realizations, realizations
@@ -21,6 +22,7 @@ class Steps:
     dim: Dimensional     # (27), 3.2
     re: Realizations     # (15) in state space, exact, Padé
     ex: Exact            # (16), D-subdivision
+    io: Inputs           # (9), (11): desired force, disturbance and contact force on the states of (15)
 
 
 def steps() -> Steps:
@@ -31,4 +33,4 @@ def steps() -> Steps:
     dim = dimensional(ph, sc, lg)
     re = realizations(sc)
     ex = exact(sc)
-    return Steps(ph, sc, lg, dim, re, ex)
+    return Steps(ph, sc, lg, dim, re, ex, inputs(ph, sc, re))

@@ -35,4 +35,14 @@ def functions(r: Steps) -> list[Function]:
                   Output("A1", a1_phys, "delayed state matrix: x' = A0 x + A1 x(t - tau)", "1/s")),
                  "(14)", "First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau).",
                  accuracy=accurate(1e-12, ("P",) + physical)),
+        Function("forcing", ("P",) + physical,
+                 (Output("bF", ph.modal_values(sp.zeros(2, 1).col_join(ph.inputs[:, 0])),
+                         "input of a change of the desired force F_d (N) on (xi, eta, xi', eta')", "1/(kg^(1/2) s)"),
+                  Output("bd", ph.modal_values(sp.zeros(2, 1).col_join(ph.inputs[:, 1])),
+                         "input of a disturbance force on the workpiece (N)", "1/(kg^(1/2) s)"),
+                  Output("c", ph.modal_values(ph.contact.row_join(sp.zeros(1, 2))),
+                         "contact force k_s (q2 - q1) on the states", "N/(kg^(1/2) m)")),
+                 "(1), (2), (14)", "Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the "
+                 "modal forces Phi^T f of a change w_F of F_d in (2) and a force w_d on the workpiece; the contact "
+                 "force F = c x.", accuracy=accurate(1e-12, ("P",) + physical)),
     ]

@@ -9,5 +9,5 @@ def methods() -> list[StabilityMethod]:
     return [
         StabilityMethod("exact", "delay", "dde_matrices",
                         "characteristic roots of the DDE (14) with xi_m(t) = xi(t - tau) (derive.spectral)",
-                        delays=("tau",)),
+                        delays=("tau",), forcing="forcing"),
     ]

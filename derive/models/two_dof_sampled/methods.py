@@ -13,5 +13,6 @@ def methods() -> list[StabilityMethod]:
         StabilityMethod("schur", "schur", "map_charpoly",
                         "Schur-Cohn test of the characteristic polynomial of A (the structural multiplier 0 "
                         "factored out)"),
-        StabilityMethod("map", "map", "map_matrix", "spectral radius of the 6x6 map A of (25)-(26)"),
+        StabilityMethod("map", "map", "map_matrix", "spectral radius of the 6x6 map A of (25)-(26)",
+                        forcing="forcing"),
     ]
