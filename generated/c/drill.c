@@ -1934,6 +1934,76 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
     }
 }
 
+/* Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = c x, from (9) and
+   (11) with F_p + w_F and F_0 + w_d. Eq. (9), (11), (15). */
+int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real bF[FORCESTAB_DRILL_FORCING_BF_SIZE], forcestab_real bd[FORCESTAB_DRILL_FORCING_BD_SIZE],
+        forcestab_real c[FORCESTAB_DRILL_FORCING_C_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!bF || !bd || !c) {
+        if (bF) for (int i = 0; i < 3; ++i) bF[i] = FORCESTAB_NAN;
+        if (bd) for (int i = 0; i < 3; ++i) bd[i] = FORCESTAB_NAN;
+        if (c) for (int i = 0; i < 3; ++i) c[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 5;
+    else if (!(beta <= 1000)) status = 6;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
+    else if (!(f <= 1000000)) status = 8;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 3; ++i) bF[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) bd[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) c[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+
+        bF[0] = f;
+        bF[1] = 0;
+        bF[2] = 0;
+        bd[0] = 0;
+        bd[1] = 0;
+        bd[2] = -1/mu;
+        c[0] = beta;
+        c[1] = -1;
+        c[2] = -beta;
+        return FORCESTAB_OK;
+    }
+}
+
+/* The force unit d1 Un of the scaling (14): forces of (15) times it are in N. Eq. (8), (14). */
+int forcestab_drill_force_unit(forcestab_real r, forcestab_real j, forcestab_real Mn, forcestab_real *F_unit)
+{
+    int status = FORCESTAB_OK;
+    if (!F_unit) {
+        if (F_unit) *F_unit = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(r) && r > 0)) status = 1;
+    else if (!(isfinite(j) && j > 0)) status = 2;
+    else if (!(isfinite(Mn) && Mn > 0)) status = 3;
+    else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 4;
+    else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 5;
+    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
+            && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 6;
+
+    if (status != FORCESTAB_OK) {
+        *F_unit = FORCESTAB_NAN;
+        return status;
+    }
+    {
+
+        *F_unit = Mn*j/r;
+        return FORCESTAB_OK;
+    }
+}
+
 /* Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no
    eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16): the search in the
    work type. */

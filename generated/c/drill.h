@@ -114,7 +114,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "a8a39e7743ae54d0"
+#define FORCESTAB_DRILL_HASH "cc3354c23e09d4a7"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -132,6 +132,8 @@ typedef enum forcestab_status {
 #define forcestab_drill_dde_matrices FORCESTAB_LINK_NAME(forcestab_drill_dde_matrices)
 #define forcestab_drill_dsubdivision FORCESTAB_LINK_NAME(forcestab_drill_dsubdivision)
 #define forcestab_drill_gain_delay_form FORCESTAB_LINK_NAME(forcestab_drill_gain_delay_form)
+#define forcestab_drill_forcing FORCESTAB_LINK_NAME(forcestab_drill_forcing)
+#define forcestab_drill_force_unit FORCESTAB_LINK_NAME(forcestab_drill_force_unit)
 #define forcestab_drill_fstar_exact FORCESTAB_LINK_NAME(forcestab_drill_fstar_exact)
 #define forcestab_drill_kF_star_exact FORCESTAB_LINK_NAME(forcestab_drill_kF_star_exact)
 #define forcestab_drill_tau_margin_exact FORCESTAB_LINK_NAME(forcestab_drill_tau_margin_exact)
@@ -697,6 +699,60 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
         forcestab_real N[FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE],
         forcestab_real p[FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE],
         forcestab_real q[FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE]);
+
+#define FORCESTAB_DRILL_FORCING_BF_SIZE 3  /* bF: row-major 3x1 */
+#define FORCESTAB_DRILL_FORCING_BD_SIZE 3  /* bd: row-major 3x1 */
+#define FORCESTAB_DRILL_FORCING_C_SIZE 3  /* c: row-major 1x3 */
+/**
+ * Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = c x, from (9) and
+ *   (11) with F_p + w_F and F_0 + w_d.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (9), (11), (15).
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param f force feedback gain, kF d1 [1]; domain: f >= 0
+ * @param[out] bF input of a change of the desired force F_p (in d1 Un) on (x1', - x1 + x2, x2') [1];
+ *   FORCESTAB_DRILL_FORCING_BF_SIZE (3) values, row-major 3x1
+ * @param[out] bd input of a change of the resisting force F_0 on the tool (in d1 Un) [1];
+ *   FORCESTAB_DRILL_FORCING_BD_SIZE (3) values, row-major 3x1
+ * @param[out] c contact force (sensor force on the tool, in d1 Un) on the states [1]; FORCESTAB_DRILL_FORCING_C_SIZE
+ *   (3) values, row-major 1x3
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses
+ *   outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real bF[FORCESTAB_DRILL_FORCING_BF_SIZE], forcestab_real bd[FORCESTAB_DRILL_FORCING_BD_SIZE],
+        forcestab_real c[FORCESTAB_DRILL_FORCING_C_SIZE]);
+
+/**
+ * The force unit d1 Un of the scaling (14): forces of (15) times it are in N.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (8), (14).
+ *
+ * @param r radius of the output gear wheel [m]; domain: r > 0
+ * @param j gear reduction factor [1]; domain: j > 0
+ * @param Mn nominal moment of the motor [N m]; domain: Mn > 0
+ * @param[out] F_unit force of one dimensionless unit of (14), d1 Un = Mn j / r [N]
+ * Accurate to 1e-14 relative for 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 4.9e-6 <= Mn <= 4.9; refuses outside.
+ * Accurate domain: 5.7e-5 <= r <= 57 (status 4 otherwise).
+ * Accurate domain: 0.35 <= j <= 350000 (status 5 otherwise).
+ * Accurate domain: 4.9e-6 <= Mn <= 4.9 (status 6 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_drill_force_unit(forcestab_real r, forcestab_real j, forcestab_real Mn, forcestab_real *F_unit);
 
 /**
  * Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no

@@ -910,6 +910,75 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
     }
 }
 
+/* Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F
+   of F_d in (2) and a force w_d on the workpiece; the contact force F = c x. Eq. (1), (2), (14). */
+int forcestab_two_dof_delay_forcing(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k,
+        forcestab_real ks, forcestab_real bF[FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE],
+        forcestab_real bd[FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE],
+        forcestab_real c[FORCESTAB_TWO_DOF_DELAY_FORCING_C_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!bF || !bd || !c) {
+        if (bF) for (int i = 0; i < 4; ++i) bF[i] = FORCESTAB_NAN;
+        if (bd) for (int i = 0; i < 4; ++i) bd[i] = FORCESTAB_NAN;
+        if (c) for (int i = 0; i < 4; ++i) c[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(P))) status = 1;
+    else if (!(isfinite(m) && m > 0)) status = 2;
+    else if (!(isfinite(M) && M > 0)) status = 3;
+    else if (!(isfinite(k) && k > 0)) status = 4;
+    else if (!(isfinite(ks) && ks > 0)) status = 5;
+    else if (!((P >= -1000) && (P <= 1000))) status = 6;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 7;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 8;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 9;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 10;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 4; ++i) bF[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) bd[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) c[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = M*k;
+        const forcestab_real w1 = ks*m;
+        const forcestab_real w2 = 2*w0;
+        const forcestab_real w3 = (M*M);
+        const forcestab_real w4 = (ks*ks);
+        const forcestab_real w5 = 2*ks;
+        const forcestab_real w6 = k*w5;
+        const forcestab_real w7 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4
+                + w3*w6);
+        const forcestab_real w8 = (FORCESTAB_R(1.0)/w7);
+        const forcestab_real w9 = m/M;
+        const forcestab_real w10 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(w9*((-w2*w8 + 1)*(-w2*w8 + 1)) + 1));
+        const forcestab_real w11 = FORCESTAB_SQRT(M);
+        const forcestab_real w12 = (FORCESTAB_R(1.0)/w11);
+        const forcestab_real w13 = P*w12;
+        const forcestab_real w14 = (FORCESTAB_R(1.0)/ks);
+        const forcestab_real w15 = (FORCESTAB_R(1.0)/m);
+        const forcestab_real w16 = (FORCESTAB_R(0.5))*w15*w7;
+        const forcestab_real w17 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(w9*((-w14*w16 + 1)*(-w14*w16 + 1)) + 1));
+        const forcestab_real w18 = w12*w14;
+
+        bF[0] = 0;
+        bF[1] = 0;
+        bF[2] = w10*w13;
+        bF[3] = -w13*w17;
+        bd[0] = 0;
+        bd[1] = 0;
+        bd[2] = w10*w18*(ks - w0*w5*w8);
+        bd[3] = w17*w18*(-ks + (FORCESTAB_R(0.5))*w15*w7);
+        c[0] = w10*w11*w6*w8;
+        c[1] = -w12*w16*w17;
+        c[2] = 0;
+        c[3] = 0;
+        return FORCESTAB_OK;
+    }
+}
+
 /* Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i
    omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0. Eq.
    (18)-(20), 3.2: the search in the work type. */

@@ -87,13 +87,14 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "8e14225e136f891f"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "5820d8f714251f05"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
 #define forcestab_two_dof_delay_gain_delay_form FORCESTAB_LINK_NAME(forcestab_two_dof_delay_gain_delay_form)
 #define forcestab_two_dof_delay_d_subdivision FORCESTAB_LINK_NAME(forcestab_two_dof_delay_d_subdivision)
 #define forcestab_two_dof_delay_dde_matrices FORCESTAB_LINK_NAME(forcestab_two_dof_delay_dde_matrices)
+#define forcestab_two_dof_delay_forcing FORCESTAB_LINK_NAME(forcestab_two_dof_delay_forcing)
 #define forcestab_two_dof_delay_stable_P_exact FORCESTAB_LINK_NAME(forcestab_two_dof_delay_stable_P_exact)
 #define forcestab_two_dof_delay_stable_P_exact_prepare \
     FORCESTAB_LINK_NAME(forcestab_two_dof_delay_stable_P_exact_prepare)
@@ -240,6 +241,43 @@ int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega
 int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k,
         forcestab_real ks, forcestab_real A0[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE],
         forcestab_real A1[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE]);
+
+#define FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE 4  /* bF: row-major 4x1 */
+#define FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE 4  /* bd: row-major 4x1 */
+#define FORCESTAB_TWO_DOF_DELAY_FORCING_C_SIZE 4  /* c: row-major 1x4 */
+/**
+ * Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F
+ *   of F_d in (2) and a force w_d on the workpiece; the contact force F = c x.
+ * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (1), (2), (14).
+ *
+ * @param P proportional control gain of (2) [1]; domain: P finite
+ * @param m modal mass of the workpiece [kg]; domain: m > 0
+ * @param M inertia of the actuator [kg]; domain: M > 0
+ * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
+ * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
+ * @param[out] bF input of a change of the desired force F_d (N) on (xi, eta, xi', eta') [1/(kg^(1/2) s)];
+ *   FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE (4) values, row-major 4x1
+ * @param[out] bd input of a disturbance force on the workpiece (N) [1/(kg^(1/2) s)];
+ *   FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE (4) values, row-major 4x1
+ * @param[out] c contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)]; FORCESTAB_TWO_DOF_DELAY_FORCING_C_SIZE (4)
+ *   values, row-major 1x4
+ * Accurate to 1e-12 relative for -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <=
+ *   ks <= 1e9; refuses outside.
+ * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.005 <= m <= 5000 (status 7 otherwise).
+ * Accurate domain: 0.1 <= M <= 100000 (status 8 otherwise).
+ * Accurate domain: 500 <= k <= 5e8 (status 9 otherwise).
+ * Accurate domain: 1000 <= ks <= 1e9 (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_two_dof_delay_forcing(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k,
+        forcestab_real ks, forcestab_real bF[FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE],
+        forcestab_real bd[FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE],
+        forcestab_real c[FORCESTAB_TWO_DOF_DELAY_FORCING_C_SIZE]);
 
 /**
  * Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i

@@ -603,6 +603,35 @@ def _gain_delay_form():
                        ["D", "N", "p", "q"])
 
 
+def _forcing():
+    """Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = c x, from (9) and (11) with F_p + w_F and F_0 + w_d. Eq. (9), (11), (15)."""
+    alpha = ca.SX.sym("alpha")
+    beta = ca.SX.sym("beta")
+    mu = ca.SX.sym("mu")
+    f = ca.SX.sym("f")
+    outputs = [
+        ca.reshape(ca.vertcat(f, 0, 0), 1, 3).T,
+        ca.reshape(ca.vertcat(0, 0, -1/mu), 1, 3).T,
+        ca.reshape(ca.vertcat(beta, -1, -beta), 3, 1).T,
+    ]
+    return ca.Function("forcestab_drill_forcing", [alpha, beta, mu, f], outputs,
+                       ["alpha", "beta", "mu", "f"],
+                       ["bF", "bd", "c"])
+
+
+def _force_unit():
+    """The force unit d1 Un of the scaling (14): forces of (15) times it are in N. Eq. (8), (14)."""
+    r = ca.SX.sym("r")
+    j = ca.SX.sym("j")
+    Mn = ca.SX.sym("Mn")
+    outputs = [
+        ca.SX(Mn*j/r),
+    ]
+    return ca.Function("forcestab_drill_force_unit", [r, j, Mn], outputs,
+                       ["r", "j", "Mn"],
+                       ["F_unit"])
+
+
 def _axis(c, w):
     """c(i w) and c'(i w) for the coefficients c (ascending powers of lambda)."""
     re = im = dre = dim = 0.0
@@ -900,6 +929,8 @@ _BUILDERS = {
     "dde_matrices": _dde_matrices,
     "dsubdivision": _dsubdivision,
     "gain_delay_form": _gain_delay_form,
+    "forcing": _forcing,
+    "force_unit": _force_unit,
     "fstar_exact": _fstar_exact,
     "kF_star_exact": _kF_star_exact,
     "tau_margin_exact": _tau_margin_exact,

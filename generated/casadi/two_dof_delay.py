@@ -133,11 +133,48 @@ def _dde_matrices():
                        ["A0", "A1"])
 
 
+def _forcing():
+    """Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F of F_d in (2) and a force w_d on the workpiece; the contact force F = c x. Eq. (1), (2), (14)."""
+    P = ca.SX.sym("P")
+    m = ca.SX.sym("m")
+    M = ca.SX.sym("M")
+    k = ca.SX.sym("k")
+    ks = ca.SX.sym("ks")
+    w0 = M*k
+    w1 = ks*m
+    w2 = 2*w0
+    w3 = M**2
+    w4 = ks**2
+    w5 = 2*ks
+    w6 = k*w5
+    w7 = M*ks + w0 + w1 + ca.sqrt(2*M*m*w4 + k**2*w3 + m**2*w4 - w1*w2 + w3*w4 + w3*w6)
+    w8 = w7**(-1)
+    w9 = m/M
+    w10 = (1/ca.sqrt(w9*(-w2*w8 + 1)**2 + 1))
+    w11 = ca.sqrt(M)
+    w12 = w11**(-1)
+    w13 = P*w12
+    w14 = ks**(-1)
+    w15 = m**(-1)
+    w16 = (1/2)*w15*w7
+    w17 = (1/ca.sqrt(w9*(-w14*w16 + 1)**2 + 1))
+    w18 = w12*w14
+    outputs = [
+        ca.reshape(ca.vertcat(0, 0, w10*w13, -w13*w17), 1, 4).T,
+        ca.reshape(ca.vertcat(0, 0, w10*w18*(ks - w0*w5*w8), w17*w18*(-ks + (1/2)*w15*w7)), 1, 4).T,
+        ca.reshape(ca.vertcat(w10*w11*w6*w8, -w12*w16*w17, 0, 0), 4, 1).T,
+    ]
+    return ca.Function("forcestab_two_dof_delay_forcing", [P, m, M, k, ks], outputs,
+                       ["P", "m", "M", "k", "ks"],
+                       ["bF", "bd", "c"])
+
+
 _BUILDERS = {
     "modal_parameters": _modal_parameters,
     "gain_delay_form": _gain_delay_form,
     "d_subdivision": _d_subdivision,
     "dde_matrices": _dde_matrices,
+    "forcing": _forcing,
 }
 
 

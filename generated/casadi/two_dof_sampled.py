@@ -384,11 +384,52 @@ def _map_stable():
                        ["stable", "margin1", "margin2", "margin3", "margin4", "margin5"])
 
 
+def _forcing():
+    """Inputs, contact force and the flow inside a sample of the map (25): z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow (1 - s)} ds bd w_d, F = c z. Eq. (2), (14), (22)-(23)."""
+    tau = ca.SX.sym("tau")
+    P = ca.SX.sym("P")
+    m = ca.SX.sym("m")
+    M = ca.SX.sym("M")
+    k = ca.SX.sym("k")
+    ks = ca.SX.sym("ks")
+    w0 = M*k
+    w1 = ks*m
+    w2 = 2*w0
+    w3 = M**2
+    w4 = ks**2
+    w5 = 2*ks
+    w6 = k*w5
+    w7 = M*ks + w0 + w1 + ca.sqrt(2*M*m*w4 + k**2*w3 + m**2*w4 - w1*w2 + w3*w4 + w3*w6)
+    w8 = w7**(-1)
+    w9 = M**(-1)
+    w10 = m*w9
+    w11 = (1/ca.sqrt(w10*(-w2*w8 + 1)**2 + 1))
+    w12 = ca.sqrt(M)
+    w13 = w12**(-1)
+    w14 = P*w13
+    w15 = ks**(-1)
+    w16 = m**(-1)
+    w17 = (1/2)*w16*w7
+    w18 = (1/ca.sqrt(w10*(-w15*w17 + 1)**2 + 1))
+    w19 = w6*w8
+    w20 = tau*w13*w15
+    outputs = [
+        ca.reshape(ca.vertcat(w11*w14, -w14*w18, 0, 0, 0, 0), 1, 6).T,
+        ca.reshape(ca.vertcat(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, tau, 0, 0, 0, 0, 0, 0, tau, tau, 0, -tau*w19, 0, 0, 0, 0, tau, 0, -tau*w17*w9, 0, 0), 6, 6).T,
+        ca.reshape(ca.vertcat(0, 0, 0, 0, w11*w20*(ks - w0*w5*w8), w18*w20*(-ks + (1/2)*w16*w7)), 1, 6).T,
+        ca.reshape(ca.vertcat(0, 0, w11*w12*w19, -w13*w17*w18, 0, 0), 6, 1).T,
+    ]
+    return ca.Function("forcestab_two_dof_sampled_forcing", [tau, P, m, M, k, ks], outputs,
+                       ["tau", "P", "m", "M", "k", "ks"],
+                       ["bF", "flow", "bd", "c"])
+
+
 _BUILDERS = {
     "modal_parameters": _modal_parameters,
     "map_matrix": _map_matrix,
     "map_charpoly": _map_charpoly,
     "map_stable": _map_stable,
+    "forcing": _forcing,
 }
 
 

@@ -1811,6 +1811,82 @@ Raises:
     }
 
 
+def forcing(alpha, beta, mu, f):
+    """Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = c x, from (9) and (11) with F_p + w_F and F_0 + w_d.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (9), (11), (15).
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses outside.
+
+    Args:
+        alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+        beta: sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: mass ratio, M2 rho^2/J [1]; domain: mu > 0
+        f: force feedback gain, kF d1 [1]; domain: f >= 0
+
+    Returns:
+        dict with
+        bF: input of a change of the desired force F_p (in d1 Un) on (x1', - x1 + x2, x2') [1], 3x1 tuple of rows
+        bd: input of a change of the resisting force F_0 on the tool (in d1 Un) [1], 3x1 tuple of rows
+        c: contact force (sensor force on the tool, in d1 Un) on the states [1], 1x3 tuple of rows
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    f = _check("f", f, "nonnegative")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0 <= f <= 1e6")
+
+    return {
+        "bF": ((f, ), (0, ), (0, ), ),
+        "bd": ((0, ), (0, ), (_div(-1, mu), ), ),
+        "c": ((beta, -1, -beta, ), ),
+    }
+
+
+def force_unit(r, j, Mn):
+    """The force unit d1 Un of the scaling (14): forces of (15) times it are in N.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (8), (14).
+    Accurate to 1e-14 relative for 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 4.9e-6 <= Mn <= 4.9; refuses outside.
+
+    Args:
+        r: radius of the output gear wheel [m]; domain: r > 0
+        j: gear reduction factor [1]; domain: j > 0
+        Mn: nominal moment of the motor [N m]; domain: Mn > 0
+
+    Returns:
+        dict with
+        F_unit: force of one dimensionless unit of (14), d1 Un = Mn j / r [N]
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 4.9e-6 <= Mn <= 4.9.
+    """
+    r = _check("r", r, "positive")
+    j = _check("j", j, "positive")
+    Mn = _check("Mn", Mn, "positive")
+    if not ((r >= 57/1000000) and (r <= 57)):
+        raise ValueError("force_unit: outside its accurate domain, which requires 5.7e-5 <= r <= 57")
+    if not ((j >= 7/20) and (j <= 350000)):
+        raise ValueError("force_unit: outside its accurate domain, which requires 0.35 <= j <= 350000")
+    if not ((Mn >= 49/10000000) and (Mn <= 49/10)):
+        raise ValueError("force_unit: outside its accurate domain, which requires 4.9e-6 <= Mn <= 4.9")
+
+    return {
+        "F_unit": _div(Mn*j, r),
+    }
+
+
 def fstar_exact(alpha, beta, mu, tau):
     """Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
 

@@ -891,6 +891,71 @@ Raises:
     }
 
 
+def forcing(P, m, M, k, ks):
+    """Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F of F_d in (2) and a force w_d on the workpiece; the contact force F = c x.
+
+    Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (1), (2), (14).
+    Accurate to 1e-12 relative for -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
+
+    Args:
+        P: proportional control gain of (2) [1]; domain: P finite
+        m: modal mass of the workpiece [kg]; domain: m > 0
+        M: inertia of the actuator [kg]; domain: M > 0
+        k: modal stiffness of the workpiece [N/m]; domain: k > 0
+        ks: stiffness of the force sensor [N/m]; domain: ks > 0
+
+    Returns:
+        dict with
+        bF: input of a change of the desired force F_d (N) on (xi, eta, xi', eta') [1/(kg^(1/2) s)], 4x1 tuple of rows
+        bd: input of a disturbance force on the workpiece (N) [1/(kg^(1/2) s)], 4x1 tuple of rows
+        c: contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)], 1x4 tuple of rows
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9.
+    """
+    P = _check("P", P, "real")
+    m = _check("m", m, "positive")
+    M = _check("M", M, "positive")
+    k = _check("k", k, "positive")
+    ks = _check("ks", ks, "positive")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 1000 <= ks <= 1e9")
+
+    w0 = M*k
+    w1 = ks*m
+    w2 = 2*w0
+    w3 = (M*M)
+    w4 = (ks*ks)
+    w5 = 2*ks
+    w6 = k*w5
+    w7 = M*ks + w0 + w1 + _sqrt(2*M*m*w4 + (k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4 + w3*w6)
+    w8 = _div(1, w7)
+    w9 = _div(m, M)
+    w10 = _div(1, _sqrt(w9*((-w2*w8 + 1)*(-w2*w8 + 1)) + 1))
+    w11 = _sqrt(M)
+    w12 = _div(1, w11)
+    w13 = P*w12
+    w14 = _div(1, ks)
+    w15 = _div(1, m)
+    w16 = (1/2)*w15*w7
+    w17 = _div(1, _sqrt(w9*((-w14*w16 + 1)*(-w14*w16 + 1)) + 1))
+    w18 = w12*w14
+    return {
+        "bF": ((0, ), (0, ), (w10*w13, ), (-w13*w17, ), ),
+        "bd": ((0, ), (0, ), (w10*w18*(ks - w0*w5*w8), ), (w17*w18*(-ks + (1/2)*w15*w7), ), ),
+        "c": ((w10*w11*w6*w8, -w12*w16*w17, 0, 0, ), ),
+    }
+
+
 def stable_P_exact(tau, m, M, k, ks):
     """Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0.
 

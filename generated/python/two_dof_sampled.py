@@ -550,3 +550,78 @@ Raises:
     if math.isnan(result["stable"]):
         raise Undecided("map_stable: undecided: a deciding quantity lies within its error bound")
     return result
+
+
+def forcing(tau, P, m, M, k, ks):
+    """Inputs, contact force and the flow inside a sample of the map (25): z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow (1 - s)} ds bd w_d, F = c z.
+
+    Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (2), (14), (22)-(23).
+    Accurate to 1e-11 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
+
+    Args:
+        tau: sampling period 1/f_s [s]; domain: tau > 0
+        P: proportional control gain of (2) [1]; domain: P finite
+        m: modal mass of the workpiece [kg]; domain: m > 0
+        M: inertia of the actuator [kg]; domain: M > 0
+        k: modal stiffness of the workpiece [N/m]; domain: k > 0
+        ks: stiffness of the force sensor [N/m]; domain: ks > 0
+
+    Returns:
+        dict with
+        bF: jump of the held inputs (a_1, a_2) at a sample per N of change of the desired force F_d [1/(kg^(1/2) s^2)], 6x1 tuple of rows
+        flow: flow z' = flow z + bd w_d inside a sample on (a_1, a_2, xi, eta, xi', eta'), time in samples [1], 6x6 tuple of rows
+        bd: input of a disturbance force on the workpiece (N) in the flow [1/(kg^(1/2) s)], 6x1 tuple of rows
+        c: contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)], 1x6 tuple of rows
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks).
+    """
+    tau = _check("tau", tau, "positive")
+    P = _check("P", P, "real")
+    m = _check("m", m, "positive")
+    M = _check("M", M, "positive")
+    k = _check("k", k, "positive")
+    ks = _check("ks", ks, "positive")
+    if not ((tau >= 1/1000000) and (tau <= 10)):
+        raise ValueError("forcing: outside its accurate domain, which requires 1e-6 <= tau <= 10")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((m >= 1/200) and (m <= 5000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0.005 <= m <= 5000")
+    if not ((M >= 1/10) and (M <= 100000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0.1 <= M <= 100000")
+    if not ((k >= 500) and (k <= 500000000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 500 <= k <= 5e8")
+    if not ((ks >= 1000) and (ks <= 1000000000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 1000 <= ks <= 1e9")
+    if not ((_div((1/2)*_sqrt(2)*tau*_sqrt(M*k + M*ks + ks*m + _sqrt((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m))), _sqrt(M)*_sqrt(m)) <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks)")
+
+    w0 = M*k
+    w1 = ks*m
+    w2 = 2*w0
+    w3 = (M*M)
+    w4 = (ks*ks)
+    w5 = 2*ks
+    w6 = k*w5
+    w7 = M*ks + w0 + w1 + _sqrt(2*M*m*w4 + (k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4 + w3*w6)
+    w8 = _div(1, w7)
+    w9 = _div(1, M)
+    w10 = m*w9
+    w11 = _div(1, _sqrt(w10*((-w2*w8 + 1)*(-w2*w8 + 1)) + 1))
+    w12 = _sqrt(M)
+    w13 = _div(1, w12)
+    w14 = P*w13
+    w15 = _div(1, ks)
+    w16 = _div(1, m)
+    w17 = (1/2)*w16*w7
+    w18 = _div(1, _sqrt(w10*((-w15*w17 + 1)*(-w15*w17 + 1)) + 1))
+    w19 = w6*w8
+    w20 = tau*w13*w15
+    return {
+        "bF": ((w11*w14, ), (-w14*w18, ), (0, ), (0, ), (0, ), (0, ), ),
+        "flow": ((0, 0, 0, 0, 0, 0, ), (0, 0, 0, 0, 0, 0, ), (0, 0, 0, 0, tau, 0, ), (0, 0, 0, 0, 0, tau, ), (tau, 0, -tau*w19, 0, 0, 0, ), (0, tau, 0, -tau*w17*w9, 0, 0, ), ),
+        "bd": ((0, ), (0, ), (0, ), (0, ), (w11*w20*(ks - w0*w5*w8), ), (w18*w20*(-ks + (1/2)*w16*w7), ), ),
+        "c": ((0, 0, w11*w12*w19, -w13*w17*w18, 0, 0, ), ),
+    }
