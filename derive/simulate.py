@@ -222,6 +222,8 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
         with_io = [n for n, x in _model(model).stability.items() if x.kind in SIMULATED and x.forcing]
         raise ValueError(f"method {m.name} of {model} declares no input (desired force, disturbance); "
                          + (f"use method {', '.join(with_io)}" if with_io else "only the free response from --offset"))
+    if disturbance != 0.0 and m.forcing and all(o.name != "bd" for o in _function(model, m.forcing).outputs):
+        raise ValueError(f"method {m.name} of {model} declares no disturbance input (only the desired force)")
     if not 1 <= inside <= 1000:
         raise ValueError(f"inside = {inside!r} must be between 1 and 1000")
     spec = _method_spec(model, m)
@@ -252,7 +254,7 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
     slope = amplitude / unit / (rate if dimensional else 1.0) if input == "ramp" else 0.0
     n = len(names)
     zero = np.zeros(n)
-    b_f, b_d = (io["bF"], io["bd"]) if io else (zero, zero)
+    b_f, b_d = (io["bF"], io.get("bd", zero)) if io else (zero, zero)
     sample_t, fine = None, None
     if m.discrete:
         radius = decided["spectral_radius"]

@@ -149,6 +149,24 @@ def _ranges(spec: ModelSpec, names) -> dict:
     return found
 
 
+def _reference_input(order: int, lead, g, nn, inputs, delay: str, source: str, accuracy) -> Function | None:
+    """The desired force r of the loop closed as u = g (r − y(t − T)) with the fed-back
+    output y = N(d/dt) v of the canonical state v (D(d/dt) v = u): bF = g e_n / lead and
+    the output row c = (N_0, …, N_{n−1}); None for a loop whose N has the degree of D
+    (the output would need the top derivative: no state row)."""
+    if len(nn) > order:
+        return None
+    b_f = sp.zeros(order, 1)
+    b_f[order - 1] = sp.cancel(g / lead)
+    c = sp.Matrix([[*nn, *([0] * (order - len(nn)))]])
+    return Function("forcing", inputs,
+                    (Output("bF", b_f, "input of the desired value r of the fed-back output: u = g (r - y(t - "
+                            f"{delay}))"),
+                     Output("c", c, "the fed-back output y = N(d/dt) v (the measured force) on the states")),
+                    source, "The reference and the fed-back output of the delay system: x' = A0 x + A1 x(t - "
+                    f"{delay}) + bF r, y = c x.", accuracy=accuracy)
+
+
 ACCURACY_NOTE = ("stated for the coefficient products of a small loop; checked for the examples against 50-digit "
                  "references (tests/test_own_model.py); check yours with derive.pipeline.reference.run_function")
 
@@ -219,6 +237,8 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
                  source, f"The loop as a delay system x' = A0 x + A1 x(t - {delay}) (u = -{gain} y(t - {delay})).",
                  accuracy=accurate(inputs)),
     ]
+    forcing = _reference_input(order, lead, g, nn, inputs, delay, source, accurate(inputs))
+    functions += [forcing] if forcing else []
     if declaration.lower:
         start = (f"stable for small {gain} > 0 as checked at the point: Routh's array of D"
                  + (" over lambda and the direction -N(0)/D'(0) of the root at 0 of the integrator" if declaration.zeros
@@ -256,7 +276,7 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
     ]
     stability = [StabilityMethod("exact", "delay", "dde_matrices",
                                  "exact delay: rightmost roots of the loop by spectral collocation and Newton "
-                                 "refinement", delays=(delay,))]
+                                 "refinement", delays=(delay,), forcing="forcing" if forcing else "")]
     symbols = {p.name: p.symbol for p in spec.parameters}
     return Derivation(spec, derived, functions, list(printed), proven, stability,
                       {**symbols, "lam": lam, "s": lam, **(notation or {})},

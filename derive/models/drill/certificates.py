@@ -17,8 +17,13 @@ def certificates(r_: Steps, functions: list[Function]) -> list[Certificate]:
     holds, evidence = r_.lg.delta2_positive
     zero_roots, multiplier = r_.lg.zero_roots, r_.lg.multiplier
     removed, removed_exact, dde_factor = r_.re.removed, r_.re.removed_exact, r_.re.dde_factor
+    io, k_mat = r_.io, r_.sc.k_mat
     return [
         *form_certificates,
+        Certificate("(9), (11), (16)", "the equations with the inputs w_F, w_d give K(lambda) of (16) on the "
+                    "unknowns: the input columns are the only addition",
+                    (io.k_forced[:, :3] - k_mat).applyfunc(sp.expand) == sp.zeros(3, 3),
+                    "the first three columns of the forced matrix minus K expand to zero"),
         linear_pairs(SCALING, next(fn for fn in functions if fn.name == SCALING.function), MODEL),
         Certificate("(22)", "Delta2 > 0 for all positive alpha, beta, mu, f (tau = 0 is always stable)",
                     holds, evidence),
