@@ -120,8 +120,14 @@ class Simulation:
         FigureCanvasAgg(fig)
         ax = fig.add_subplot()
         style = "-" if self.kind != "map" or self.sample_t is not None else ".-"
-        curves = ([(f"{CONTACT} [{self.force_unit}]", self.force)] if self.force is not None and not shown else
-                  [(name, self.x[:, self.states.index(name)]) for name in shown or self.states])
+        driven = ", ".join(f"{k} {v:g}" for k, v in (self.inputs or {}).items() if k != "input" and v) \
+            if self.inputs and (self.inputs["input"] or self.inputs["disturbance"]) else ""
+        what = f" ({self.inputs['input'] or 'disturbance'}: {driven})" if driven else ""
+        curves = ([(f"{CONTACT} [{self.force_unit}]{what}", self.force)] if self.force is not None and not shown
+                  else [(name, self.x[:, self.states.index(name)]) for name in shown or self.states])
+        if self.force is not None and not shown and self.equilibrium_force is not None:
+            ax.axhline(self.equilibrium_force, linestyle="--", linewidth=0.8, color="0.4",
+                       label=f"equilibrium {self.equilibrium_force:.4g}")
         for label, values in curves:
             line, = ax.plot(self.t, values, style, linewidth=1.0, markersize=2, label=label)
             if self.sample_t is not None:
