@@ -198,9 +198,15 @@ def _particular(singular: np.ndarray, weight: np.ndarray, g0: np.ndarray, g1: np
     return solve(weight @ p1 - g0), p1
 
 
-def _finite(name: str, value) -> float:
-    if not math.isfinite(float(value)):
-        raise ValueError(f"{name} = {value!r} must be finite")
+LARGEST_INPUT = 1e100
+"""The largest |amplitude| and |disturbance|: the response of a linear loop scales with them, and
+beyond this its states and their squares would overflow before the response decays."""
+
+
+def _finite(name: str, value, largest: float = math.inf) -> float:
+    if not (math.isfinite(float(value)) and abs(float(value)) <= largest):
+        raise ValueError(f"{name} = {value!r} must be finite" + (f" and at most {largest:g} in magnitude"
+                                                                 if largest < math.inf else ""))
     return float(value)
 
 
@@ -222,7 +228,8 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
                          + (", ".join(usable) or "another model"))
     if input is not None and input not in INPUTS:
         raise ValueError(f"input = {input!r} must be one of {', '.join(INPUTS)}")
-    amplitude, disturbance = _finite("amplitude", amplitude), _finite("disturbance", disturbance)
+    amplitude, disturbance = (_finite(k, v, LARGEST_INPUT) for k, v in (("amplitude", amplitude),
+                                                                          ("disturbance", disturbance)))
     forced = input is not None or disturbance != 0.0
     if forced and not m.forcing:
         with_io = [n for n, x in _model(model).stability.items() if x.kind in SIMULATED and x.forcing]

@@ -152,8 +152,9 @@ def test_no_declared_input_is_a_one_line_error(tmp_path):
     done = run_cli("simulate", "act_and_wait", "alpha=0.05", "zeta=0.1", "P=0.5", "K=3", "R=1", "--input", "step")
     assert done.returncode == 2 and "declares no input" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
-    done = run_cli("simulate", "two_dof_sampled", "P=0.5", "tau=0.01", "--disturbance", "nan")
-    assert done.returncode == 2 and len(done.stderr.strip().splitlines()) == 1
+    for bad in (["--disturbance", "nan"], ["--input", "step", "--amplitude", "1e308"]):
+        done = run_cli("simulate", "two_dof_sampled", "P=0.5", "tau=0.01", *bad)
+        assert done.returncode == 2 and len(done.stderr.strip().splitlines()) == 1, done.stderr
 
 
 def test_the_command_line_writes_the_contact_force(tmp_path):
