@@ -172,7 +172,7 @@ def _constant_part(singular: np.ndarray, weight: np.ndarray, x0: np.ndarray) -> 
 
 def _io(model: str, m, values: dict, call) -> dict | None:
     """The declared inputs and contact force of method ``m`` (None if it declares none):
-    ``bF``, ``bd``, ``c`` as flat arrays, a map's ``flow``, and the force ``unit`` (N per
+    ``bF``, ``bd``, ``cF`` as flat arrays, a map's ``flow``, and the force ``unit`` (N per
     method unit) with its ``label``."""
     if not m.forcing:
         return None
@@ -180,7 +180,7 @@ def _io(model: str, m, values: dict, call) -> dict | None:
     out = runtime.call(model, fn, "python", {k: values[k] for k in fn.input_names}, flatten=False)
     io = {o.name: np.asarray(out[o.name], dtype=float) for o in fn.outputs}
     io = {k: (v if k == "flow" else v.ravel()) for k, v in io.items()}
-    unit, label = 1.0, "N" if next(o.unit for o in fn.outputs if o.name == "c").startswith("N") else "1"
+    unit, label = 1.0, "N" if next(o.unit for o in fn.outputs if o.name == "cF").startswith("N") else "1"
     if m.force_unit and call.dimensional is not None:
         scale = _function(model, m.force_unit)
         found = runtime.call(model, scale, "python", {k: call.dimensional[k] for k in scale.input_names},
@@ -316,9 +316,9 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
     force = equilibrium = None
     if io:
         states = fine if fine is not None else z
-        force = states @ io["c"] * unit
+        force = states @ io["cF"] * unit
         if input != "ramp" and np.linalg.matrix_rank(singular) == n:
-            equilibrium = float(io["c"] @ p0 * unit)
+            equilibrium = float(io["cF"] @ p0 * unit)
     if fine is not None:
         t, z = t_fine, fine
     return Simulation(model, m.name, m.kind, t, names, z, time_unit, fitted, root, error,

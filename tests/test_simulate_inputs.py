@@ -41,7 +41,7 @@ def test_drill_step_and_disturbance_settle_at_the_static_balance():
     m = _matrices("drill", "dde_matrices", **DRILL)
     io = _matrices("drill", "forcing", **DRILL)
     x = np.linalg.solve(m["A0"] + m["A1"], -(io["bF"].ravel() * 2.0 + io["bd"].ravel() * 0.3))
-    assert float(io["c"].ravel() @ x) == pytest.approx(0.3, rel=1e-12)
+    assert float(io["cF"].ravel() @ x) == pytest.approx(0.3, rel=1e-12)
     speed = (0.5 * 2.0 - 1.5 * 0.3) / 0.5
     assert x[0] == pytest.approx(speed, rel=1e-12) and x[2] == pytest.approx(speed, rel=1e-12)
     assert run.equilibrium_force == pytest.approx(0.3, rel=1e-9)
@@ -90,7 +90,7 @@ def test_drill_ramp_grows_at_the_static_slope():
     late = run.t > 0.8 * run.t[-1]
     slope = np.polyfit(run.t[late], run.x[late], 1)[0]
     assert np.allclose(slope, p1, rtol=0, atol=1e-3 * np.abs(p1).max())
-    assert abs(float(io["c"].ravel() @ p1)) < 1e-12
+    assert abs(float(io["cF"].ravel() @ p1)) < 1e-12
 
 
 def test_dimensional_drill_force_in_newton():
@@ -114,7 +114,7 @@ def test_two_dof_delay_contact_force_follows_the_desired_force():
     m = _matrices("two_dof_delay", "dde_matrices", **TWO_DOF, **physical)
     io = _matrices("two_dof_delay", "forcing", **TWO_DOF, **physical)
     x = np.linalg.solve(m["A0"] + m["A1"], -(io["bF"].ravel() * 10.0 + io["bd"].ravel() * 3.0))
-    assert float(io["c"].ravel() @ x) == pytest.approx(10.0, rel=1e-9)
+    assert float(io["cF"].ravel() @ x) == pytest.approx(10.0, rel=1e-9)
     assert run.force_unit == "N"
     assert run.equilibrium_force == pytest.approx(10.0, rel=1e-9)
     assert run.force[-1] == pytest.approx(10.0, rel=1e-3)
@@ -144,7 +144,7 @@ def test_the_sampled_motion_between_the_samples_meets_the_map():
         z = phi @ z + bf * 4.0 + gamma * 1.0
     still = np.linalg.solve(np.eye(6) - phi, bf * 4.0 + gamma * 1.0)
     # I − Φ is ill-conditioned (ρ = 0.998, Φ accurate to 1e-11 of its largest entry): 1e-7
-    assert float(io["c"].ravel() @ still) == pytest.approx(4.0, rel=1e-7)
+    assert float(io["cF"].ravel() @ still) == pytest.approx(4.0, rel=1e-7)
     assert run.equilibrium_force == pytest.approx(4.0, rel=1e-7)
 
 

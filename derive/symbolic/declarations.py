@@ -311,7 +311,7 @@ class StabilityMethod:
     """The generated function of the loop's inputs and output on the method's states
     (empty: none declared; ``simulate`` then gives the free response only). Its outputs:
     ``bF`` (column: a unit change of the desired force), ``bd`` (column: a unit
-    disturbance force), ``c`` (row: the contact force); for a continuous method they
+    disturbance force), ``cF`` (row: the contact force); for a continuous method they
     enter x' = … + bF u + bd d, for a map z_{j+1} = Φ z_j + bF u_j (the controller's
     held value) while ``bd`` enters the flow ``flow`` inside a sample,
     z' = flow z + bd d in the time of one sample (the held rows of ``flow`` zero), which

@@ -153,8 +153,9 @@ def _reference_input(order: int, lead, g, nn, inputs, delay: str, source: str, a
     """The desired force r of the loop closed as u = g (r − y(t − T)) with the fed-back
     output y = N(d/dt) v of the canonical state v (D(d/dt) v = u): bF = g e_n / lead and
     the output row c = (N_0, …, N_{n−1}); None for a loop whose N has the degree of D
-    (the output would need the top derivative: no state row)."""
-    if len(nn) > order:
+    (the output would need the top derivative: no state row) or one with a parameter named
+    like an output."""
+    if len(nn) > order or {"bF", "cF"} & set(inputs):
         return None
     b_f = sp.zeros(order, 1)
     b_f[order - 1] = sp.cancel(g / lead)
@@ -162,9 +163,9 @@ def _reference_input(order: int, lead, g, nn, inputs, delay: str, source: str, a
     return Function("forcing", inputs,
                     (Output("bF", b_f, "input of the desired value r of the fed-back output: u = g (r - y(t - "
                             f"{delay}))"),
-                     Output("c", c, "the fed-back output y = N(d/dt) v (the measured force) on the states")),
+                     Output("cF", c, "the fed-back output y = N(d/dt) v (the measured force) on the states")),
                     source, "The reference and the fed-back output of the delay system: x' = A0 x + A1 x(t - "
-                    f"{delay}) + bF r, y = c x.", accuracy=accuracy)
+                    f"{delay}) + bF r, y = cF x.", accuracy=accuracy)
 
 
 ACCURACY_NOTE = ("stated for the coefficient products of a small loop; checked for the examples against 50-digit "

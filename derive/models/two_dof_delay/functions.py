@@ -40,9 +40,9 @@ def functions(r: Steps) -> list[Function]:
                          "input of a change of the desired force F_d (N) on (xi, eta, xi', eta')", "1/(kg^(1/2) s)"),
                   Output("bd", ph.modal_values(sp.zeros(2, 1).col_join(ph.inputs[:, 1])),
                          "input of a disturbance force on the workpiece (N)", "1/(kg^(1/2) s)"),
-                  Output("c", ph.modal_values(ph.contact.row_join(sp.zeros(1, 2))),
+                  Output("cF", ph.modal_values(ph.contact.row_join(sp.zeros(1, 2))),
                          "contact force k_s (q2 - q1) on the states", "N/(kg^(1/2) m)")),
                  "(1), (2), (14)", "Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the "
                  "modal forces Phi^T f of a change w_F of F_d in (2) and a force w_d on the workpiece; the contact "
-                 "force F = c x.", accuracy=accurate(1e-12, ("P",) + physical)),
+                 "force F = cF x.", accuracy=accurate(1e-12, ("P",) + physical)),
     ]

@@ -60,8 +60,8 @@ def forcing(ph: two_dof.Physics, omega_n2) -> Function:
                 "flow z' = flow z + bd w_d inside a sample on (a_1, a_2, xi, eta, xi', eta'), time in samples"),
          Output("bd", ph.modal_values(tau * sp.zeros(4, 1).col_join(ph.inputs[:, 1])),
                 "input of a disturbance force on the workpiece (N) in the flow", "1/(kg^(1/2) s)"),
-         Output("c", ph.modal_values(sp.zeros(1, 2).row_join(ph.contact).row_join(sp.zeros(1, 2))),
+         Output("cF", ph.modal_values(sp.zeros(1, 2).row_join(ph.contact).row_join(sp.zeros(1, 2))),
                 "contact force k_s (q2 - q1) on the states", "N/(kg^(1/2) m)")),
         "(2), (14), (22)-(23)", "Inputs, contact force and the flow inside a sample of the map (25): "
-        "z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow (1 - s)} ds bd w_d, F = c z.",
+        "z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow (1 - s)} ds bd w_d, F = cF z.",
         accuracy=accuracy(omega_n2, rtol=MAP_RTOL))
