@@ -1934,17 +1934,17 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
     }
 }
 
-/* Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = c x, from (9) and
+/* Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = cF x, from (9) and
    (11) with F_p + w_F and F_0 + w_d. Eq. (9), (11), (15). */
 int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real bF[FORCESTAB_DRILL_FORCING_BF_SIZE], forcestab_real bd[FORCESTAB_DRILL_FORCING_BD_SIZE],
-        forcestab_real c[FORCESTAB_DRILL_FORCING_C_SIZE])
+        forcestab_real cF[FORCESTAB_DRILL_FORCING_CF_SIZE])
 {
     int status = FORCESTAB_OK;
-    if (!bF || !bd || !c) {
+    if (!bF || !bd || !cF) {
         if (bF) for (int i = 0; i < 3; ++i) bF[i] = FORCESTAB_NAN;
         if (bd) for (int i = 0; i < 3; ++i) bd[i] = FORCESTAB_NAN;
-        if (c) for (int i = 0; i < 3; ++i) c[i] = FORCESTAB_NAN;
+        if (cF) for (int i = 0; i < 3; ++i) cF[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
     if (!(isfinite(alpha) && alpha > 0)) status = 1;
@@ -1959,7 +1959,7 @@ int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 3; ++i) bF[i] = FORCESTAB_NAN;
         for (int i = 0; i < 3; ++i) bd[i] = FORCESTAB_NAN;
-        for (int i = 0; i < 3; ++i) c[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) cF[i] = FORCESTAB_NAN;
         return status;
     }
     {
@@ -1970,9 +1970,9 @@ int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab
         bd[0] = 0;
         bd[1] = 0;
         bd[2] = -1/mu;
-        c[0] = beta;
-        c[1] = -1;
-        c[2] = -beta;
+        cF[0] = beta;
+        cF[1] = -1;
+        cF[2] = -beta;
         return FORCESTAB_OK;
     }
 }

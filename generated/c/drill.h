@@ -114,7 +114,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "cc3354c23e09d4a7"
+#define FORCESTAB_DRILL_HASH "30a957538dead7e5"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -702,9 +702,9 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
 
 #define FORCESTAB_DRILL_FORCING_BF_SIZE 3  /* bF: row-major 3x1 */
 #define FORCESTAB_DRILL_FORCING_BD_SIZE 3  /* bd: row-major 3x1 */
-#define FORCESTAB_DRILL_FORCING_C_SIZE 3  /* c: row-major 1x3 */
+#define FORCESTAB_DRILL_FORCING_CF_SIZE 3  /* cF: row-major 1x3 */
 /**
- * Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = c x, from (9) and
+ * Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = cF x, from (9) and
  *   (11) with F_p + w_F and F_0 + w_d.
  * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (9), (11), (15).
  *
@@ -716,7 +716,7 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  *   FORCESTAB_DRILL_FORCING_BF_SIZE (3) values, row-major 3x1
  * @param[out] bd input of a change of the resisting force F_0 on the tool (in d1 Un) [1];
  *   FORCESTAB_DRILL_FORCING_BD_SIZE (3) values, row-major 3x1
- * @param[out] c contact force (sensor force on the tool, in d1 Un) on the states [1]; FORCESTAB_DRILL_FORCING_C_SIZE
+ * @param[out] cF contact force (sensor force on the tool, in d1 Un) on the states [1]; FORCESTAB_DRILL_FORCING_CF_SIZE
  *   (3) values, row-major 1x3
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses
  *   outside.
@@ -732,7 +732,7 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  */
 int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real bF[FORCESTAB_DRILL_FORCING_BF_SIZE], forcestab_real bd[FORCESTAB_DRILL_FORCING_BD_SIZE],
-        forcestab_real c[FORCESTAB_DRILL_FORCING_C_SIZE]);
+        forcestab_real cF[FORCESTAB_DRILL_FORCING_CF_SIZE]);
 
 /**
  * The force unit d1 Un of the scaling (14): forces of (15) times it are in N.

@@ -911,17 +911,17 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
 }
 
 /* Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F
-   of F_d in (2) and a force w_d on the workpiece; the contact force F = c x. Eq. (1), (2), (14). */
+   of F_d in (2) and a force w_d on the workpiece; the contact force F = cF x. Eq. (1), (2), (14). */
 int forcestab_two_dof_delay_forcing(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k,
         forcestab_real ks, forcestab_real bF[FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE],
         forcestab_real bd[FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE],
-        forcestab_real c[FORCESTAB_TWO_DOF_DELAY_FORCING_C_SIZE])
+        forcestab_real cF[FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE])
 {
     int status = FORCESTAB_OK;
-    if (!bF || !bd || !c) {
+    if (!bF || !bd || !cF) {
         if (bF) for (int i = 0; i < 4; ++i) bF[i] = FORCESTAB_NAN;
         if (bd) for (int i = 0; i < 4; ++i) bd[i] = FORCESTAB_NAN;
-        if (c) for (int i = 0; i < 4; ++i) c[i] = FORCESTAB_NAN;
+        if (cF) for (int i = 0; i < 4; ++i) cF[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
     if (!(isfinite(P))) status = 1;
@@ -938,7 +938,7 @@ int forcestab_two_dof_delay_forcing(forcestab_real P, forcestab_real m, forcesta
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 4; ++i) bF[i] = FORCESTAB_NAN;
         for (int i = 0; i < 4; ++i) bd[i] = FORCESTAB_NAN;
-        for (int i = 0; i < 4; ++i) c[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) cF[i] = FORCESTAB_NAN;
         return status;
     }
     {
@@ -971,10 +971,10 @@ int forcestab_two_dof_delay_forcing(forcestab_real P, forcestab_real m, forcesta
         bd[1] = 0;
         bd[2] = w10*w18*(ks - w0*w5*w8);
         bd[3] = w17*w18*(-ks + (FORCESTAB_R(0.5))*w15*w7);
-        c[0] = w10*w11*w6*w8;
-        c[1] = -w12*w16*w17;
-        c[2] = 0;
-        c[3] = 0;
+        cF[0] = w10*w11*w6*w8;
+        cF[1] = -w12*w16*w17;
+        cF[2] = 0;
+        cF[3] = 0;
         return FORCESTAB_OK;
     }
 }

@@ -87,7 +87,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "5820d8f714251f05"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "c6bb095ae039368a"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -244,10 +244,10 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
 
 #define FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE 4  /* bF: row-major 4x1 */
 #define FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE 4  /* bd: row-major 4x1 */
-#define FORCESTAB_TWO_DOF_DELAY_FORCING_C_SIZE 4  /* c: row-major 1x4 */
+#define FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE 4  /* cF: row-major 1x4 */
 /**
  * Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F
- *   of F_d in (2) and a force w_d on the workpiece; the contact force F = c x.
+ *   of F_d in (2) and a force w_d on the workpiece; the contact force F = cF x.
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (1), (2), (14).
  *
  * @param P proportional control gain of (2) [1]; domain: P finite
@@ -259,8 +259,8 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  *   FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE (4) values, row-major 4x1
  * @param[out] bd input of a disturbance force on the workpiece (N) [1/(kg^(1/2) s)];
  *   FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE (4) values, row-major 4x1
- * @param[out] c contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)]; FORCESTAB_TWO_DOF_DELAY_FORCING_C_SIZE (4)
- *   values, row-major 1x4
+ * @param[out] cF contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)]; FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE
+ *   (4) values, row-major 1x4
  * Accurate to 1e-12 relative for -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <=
  *   ks <= 1e9; refuses outside.
  * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
@@ -277,7 +277,7 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
 int forcestab_two_dof_delay_forcing(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k,
         forcestab_real ks, forcestab_real bF[FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE],
         forcestab_real bd[FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE],
-        forcestab_real c[FORCESTAB_TWO_DOF_DELAY_FORCING_C_SIZE]);
+        forcestab_real cF[FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE]);
 
 /**
  * Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i

@@ -782,19 +782,19 @@ int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, f
 }
 
 /* Inputs, contact force and the flow inside a sample of the map (25): z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow
-   (1 - s)} ds bd w_d, F = c z. Eq. (2), (14), (22)-(23). */
+   (1 - s)} ds bd w_d, F = cF z. Eq. (2), (14), (22)-(23). */
 int forcestab_two_dof_sampled_forcing(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
         forcestab_real k, forcestab_real ks, forcestab_real bF[FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE],
         forcestab_real flow[FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE],
         forcestab_real bd[FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE],
-        forcestab_real c[FORCESTAB_TWO_DOF_SAMPLED_FORCING_C_SIZE])
+        forcestab_real cF[FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE])
 {
     int status = FORCESTAB_OK;
-    if (!bF || !flow || !bd || !c) {
+    if (!bF || !flow || !bd || !cF) {
         if (bF) for (int i = 0; i < 6; ++i) bF[i] = FORCESTAB_NAN;
         if (flow) for (int i = 0; i < 36; ++i) flow[i] = FORCESTAB_NAN;
         if (bd) for (int i = 0; i < 6; ++i) bd[i] = FORCESTAB_NAN;
-        if (c) for (int i = 0; i < 6; ++i) c[i] = FORCESTAB_NAN;
+        if (cF) for (int i = 0; i < 6; ++i) cF[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
     if (!(isfinite(tau) && tau > 0)) status = 1;
@@ -817,7 +817,7 @@ int forcestab_two_dof_sampled_forcing(forcestab_real tau, forcestab_real P, forc
         for (int i = 0; i < 6; ++i) bF[i] = FORCESTAB_NAN;
         for (int i = 0; i < 36; ++i) flow[i] = FORCESTAB_NAN;
         for (int i = 0; i < 6; ++i) bd[i] = FORCESTAB_NAN;
-        for (int i = 0; i < 6; ++i) c[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 6; ++i) cF[i] = FORCESTAB_NAN;
         return status;
     }
     {
@@ -892,12 +892,12 @@ int forcestab_two_dof_sampled_forcing(forcestab_real tau, forcestab_real P, forc
         bd[3] = 0;
         bd[4] = w11*w20*(ks - w0*w5*w8);
         bd[5] = w18*w20*(-ks + (FORCESTAB_R(0.5))*w16*w7);
-        c[0] = 0;
-        c[1] = 0;
-        c[2] = w11*w12*w19;
-        c[3] = -w13*w17*w18;
-        c[4] = 0;
-        c[5] = 0;
+        cF[0] = 0;
+        cF[1] = 0;
+        cF[2] = w11*w12*w19;
+        cF[3] = -w13*w17*w18;
+        cF[4] = 0;
+        cF[5] = 0;
         return FORCESTAB_OK;
     }
 }

@@ -84,7 +84,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_SAMPLED_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_SAMPLED_HASH "0491613e9671962b"
+#define FORCESTAB_TWO_DOF_SAMPLED_HASH "094e4f2b200d2e34"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_sampled_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_modal_parameters)
@@ -308,10 +308,10 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
 #define FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE 6  /* bF: row-major 6x1 */
 #define FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE 36  /* flow: row-major 6x6 */
 #define FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE 6  /* bd: row-major 6x1 */
-#define FORCESTAB_TWO_DOF_SAMPLED_FORCING_C_SIZE 6  /* c: row-major 1x6 */
+#define FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE 6  /* cF: row-major 1x6 */
 /**
  * Inputs, contact force and the flow inside a sample of the map (25): z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow
- *   (1 - s)} ds bd w_d, F = c z.
+ *   (1 - s)} ds bd w_d, F = cF z.
  * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (2), (14), (22)-(23).
  *
  * @param tau sampling period 1/f_s [s]; domain: tau > 0
@@ -326,7 +326,7 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
  *   FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE (36) values, row-major 6x6
  * @param[out] bd input of a disturbance force on the workpiece (N) in the flow [1/(kg^(1/2) s)];
  *   FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE (6) values, row-major 6x1
- * @param[out] c contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)]; FORCESTAB_TWO_DOF_SAMPLED_FORCING_C_SIZE
+ * @param[out] cF contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)]; FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE
  *   (6) values, row-major 1x6
  * Accurate to 1e-11 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <=
  *   k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
@@ -347,7 +347,7 @@ int forcestab_two_dof_sampled_forcing(forcestab_real tau, forcestab_real P, forc
         forcestab_real k, forcestab_real ks, forcestab_real bF[FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE],
         forcestab_real flow[FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE],
         forcestab_real bd[FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE],
-        forcestab_real c[FORCESTAB_TWO_DOF_SAMPLED_FORCING_C_SIZE]);
+        forcestab_real cF[FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE]);
 
 
 #ifdef __cplusplus

@@ -604,7 +604,7 @@ def _gain_delay_form():
 
 
 def _forcing():
-    """Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = c x, from (9) and (11) with F_p + w_F and F_0 + w_d. Eq. (9), (11), (15)."""
+    """Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = cF x, from (9) and (11) with F_p + w_F and F_0 + w_d. Eq. (9), (11), (15)."""
     alpha = ca.SX.sym("alpha")
     beta = ca.SX.sym("beta")
     mu = ca.SX.sym("mu")
@@ -616,7 +616,7 @@ def _forcing():
     ]
     return ca.Function("forcestab_drill_forcing", [alpha, beta, mu, f], outputs,
                        ["alpha", "beta", "mu", "f"],
-                       ["bF", "bd", "c"])
+                       ["bF", "bd", "cF"])
 
 
 def _force_unit():

@@ -134,7 +134,7 @@ def _dde_matrices():
 
 
 def _forcing():
-    """Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F of F_d in (2) and a force w_d on the workpiece; the contact force F = c x. Eq. (1), (2), (14)."""
+    """Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F of F_d in (2) and a force w_d on the workpiece; the contact force F = cF x. Eq. (1), (2), (14)."""
     P = ca.SX.sym("P")
     m = ca.SX.sym("m")
     M = ca.SX.sym("M")
@@ -166,7 +166,7 @@ def _forcing():
     ]
     return ca.Function("forcestab_two_dof_delay_forcing", [P, m, M, k, ks], outputs,
                        ["P", "m", "M", "k", "ks"],
-                       ["bF", "bd", "c"])
+                       ["bF", "bd", "cF"])
 
 
 _BUILDERS = {

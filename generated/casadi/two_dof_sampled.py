@@ -385,7 +385,7 @@ def _map_stable():
 
 
 def _forcing():
-    """Inputs, contact force and the flow inside a sample of the map (25): z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow (1 - s)} ds bd w_d, F = c z. Eq. (2), (14), (22)-(23)."""
+    """Inputs, contact force and the flow inside a sample of the map (25): z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow (1 - s)} ds bd w_d, F = cF z. Eq. (2), (14), (22)-(23)."""
     tau = ca.SX.sym("tau")
     P = ca.SX.sym("P")
     m = ca.SX.sym("m")
@@ -421,7 +421,7 @@ def _forcing():
     ]
     return ca.Function("forcestab_two_dof_sampled_forcing", [tau, P, m, M, k, ks], outputs,
                        ["tau", "P", "m", "M", "k", "ks"],
-                       ["bF", "flow", "bd", "c"])
+                       ["bF", "flow", "bd", "cF"])
 
 
 _BUILDERS = {

@@ -1812,7 +1812,7 @@ Raises:
 
 
 def forcing(alpha, beta, mu, f):
-    """Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = c x, from (9) and (11) with F_p + w_F and F_0 + w_d.
+    """Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = cF x, from (9) and (11) with F_p + w_F and F_0 + w_d.
 
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (9), (11), (15).
     Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses outside.
@@ -1827,7 +1827,7 @@ def forcing(alpha, beta, mu, f):
         dict with
         bF: input of a change of the desired force F_p (in d1 Un) on (x1', - x1 + x2, x2') [1], 3x1 tuple of rows
         bd: input of a change of the resisting force F_0 on the tool (in d1 Un) [1], 3x1 tuple of rows
-        c: contact force (sensor force on the tool, in d1 Un) on the states [1], 1x3 tuple of rows
+        cF: contact force (sensor force on the tool, in d1 Un) on the states [1], 1x3 tuple of rows
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
@@ -1849,7 +1849,7 @@ Raises:
     return {
         "bF": ((f, ), (0, ), (0, ), ),
         "bd": ((0, ), (0, ), (_div(-1, mu), ), ),
-        "c": ((beta, -1, -beta, ), ),
+        "cF": ((beta, -1, -beta, ), ),
     }
 
 

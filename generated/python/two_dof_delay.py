@@ -892,7 +892,7 @@ Raises:
 
 
 def forcing(P, m, M, k, ks):
-    """Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F of F_d in (2) and a force w_d on the workpiece; the contact force F = c x.
+    """Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F of F_d in (2) and a force w_d on the workpiece; the contact force F = cF x.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (1), (2), (14).
     Accurate to 1e-12 relative for -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; refuses outside.
@@ -908,7 +908,7 @@ def forcing(P, m, M, k, ks):
         dict with
         bF: input of a change of the desired force F_d (N) on (xi, eta, xi', eta') [1/(kg^(1/2) s)], 4x1 tuple of rows
         bd: input of a disturbance force on the workpiece (N) [1/(kg^(1/2) s)], 4x1 tuple of rows
-        c: contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)], 1x4 tuple of rows
+        cF: contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)], 1x4 tuple of rows
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
@@ -952,7 +952,7 @@ Raises:
     return {
         "bF": ((0, ), (0, ), (w10*w13, ), (-w13*w17, ), ),
         "bd": ((0, ), (0, ), (w10*w18*(ks - w0*w5*w8), ), (w17*w18*(-ks + (1/2)*w15*w7), ), ),
-        "c": ((w10*w11*w6*w8, -w12*w16*w17, 0, 0, ), ),
+        "cF": ((w10*w11*w6*w8, -w12*w16*w17, 0, 0, ), ),
     }
 
 

@@ -553,7 +553,7 @@ Raises:
 
 
 def forcing(tau, P, m, M, k, ks):
-    """Inputs, contact force and the flow inside a sample of the map (25): z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow (1 - s)} ds bd w_d, F = c z.
+    """Inputs, contact force and the flow inside a sample of the map (25): z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow (1 - s)} ds bd w_d, F = cF z.
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (2), (14), (22)-(23).
     Accurate to 1e-11 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
@@ -571,7 +571,7 @@ def forcing(tau, P, m, M, k, ks):
         bF: jump of the held inputs (a_1, a_2) at a sample per N of change of the desired force F_d [1/(kg^(1/2) s^2)], 6x1 tuple of rows
         flow: flow z' = flow z + bd w_d inside a sample on (a_1, a_2, xi, eta, xi', eta'), time in samples [1], 6x6 tuple of rows
         bd: input of a disturbance force on the workpiece (N) in the flow [1/(kg^(1/2) s)], 6x1 tuple of rows
-        c: contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)], 1x6 tuple of rows
+        cF: contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)], 1x6 tuple of rows
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
@@ -623,5 +623,5 @@ Raises:
         "bF": ((w11*w14, ), (-w14*w18, ), (0, ), (0, ), (0, ), (0, ), ),
         "flow": ((0, 0, 0, 0, 0, 0, ), (0, 0, 0, 0, 0, 0, ), (0, 0, 0, 0, tau, 0, ), (0, 0, 0, 0, 0, tau, ), (tau, 0, -tau*w19, 0, 0, 0, ), (0, tau, 0, -tau*w17*w9, 0, 0, ), ),
         "bd": ((0, ), (0, ), (0, ), (0, ), (w11*w20*(ks - w0*w5*w8), ), (w18*w20*(-ks + (1/2)*w16*w7), ), ),
-        "c": ((0, 0, w11*w12*w19, -w13*w17*w18, 0, 0, ), ),
+        "cF": ((0, 0, w11*w12*w19, -w13*w17*w18, 0, 0, ), ),
     }
