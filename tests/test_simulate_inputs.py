@@ -164,3 +164,15 @@ def test_the_command_line_writes_the_contact_force(tmp_path):
     lines = (tmp_path / "r.csv").read_text().splitlines()
     assert lines[0] == "t [samples],F_contact [N],a_1,a_2,xi,eta,xi',eta'" and len(lines) == 20 * 4 + 2
     assert '"equilibrium_force"' in done.stdout
+
+
+def test_drill_lag_model_has_the_same_static_balance():
+    """The paper's lag approximation changes the dynamics, not the rest: F = w_d again,
+    against the numpy solution of A x = −(bF w_F + bd w_d) of its realization."""
+    run = api.simulate("drill", method="eig", input="step", amplitude=2.0, disturbance=0.3, **DRILL)
+    a = _matrices("drill", "state_matrix", **DRILL)["A"]
+    io = _matrices("drill", "forcing_lag", **DRILL)
+    x = np.linalg.solve(a, -(io["bF"].ravel() * 2.0 + io["bd"].ravel() * 0.3))
+    assert float(io["cF"].ravel() @ x) == pytest.approx(0.3, rel=1e-12)
+    assert run.method == "eig" and run.equilibrium_force == pytest.approx(0.3, rel=1e-9)
+    assert run.force[-1] == pytest.approx(0.3, rel=1e-3)

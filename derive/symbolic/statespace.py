@@ -128,13 +128,10 @@ def output_matrix(rows: sp.Matrix, matrix: sp.Matrix, unknowns: list[str], lam=L
     return c
 
 
-def lag_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Realization:
-    """State matrix of the equations K(λ) q = 0 with each delayed signal
-    w(t − τ) = e^{−λτ} w replaced by a lag state z, τ z' + z = w.
-
-    Signals whose highest derivative is of order d ≥ 1 contribute d states
-    (q, q', …); signals of order 0 are algebraic and are eliminated.
-    """
+def _lag_structure(matrix: sp.Matrix, unknowns: list[str], lam):
+    """The parts of :func:`lag_realization`: the derivative orders, the states (j, k), the
+    delayed parts (row, τ, coefficients), the top derivatives, the state names, and the
+    matrix of the top derivatives and lag rates with the rows on the states."""
     n = matrix.shape[0]
     undelayed = sp.zeros(n, n)
     lagged = []  # (row, tau, [q_ij(λ)])
@@ -151,7 +148,6 @@ def lag_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Reali
     lags = list(range(len(lagged)))
     tops = [(j, order[j]) for j in range(n)]
     names = [unknowns[j] + "'" * k for j, k in states] + [f"z{m + 1}" for m in lags]
-    dim = len(states) + len(lags)
 
     def split(poly_row):
         """Coefficients on the tops and the states, with zeros for the lag states."""
@@ -175,7 +171,19 @@ def lag_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Reali
         state[len(states) + m] += 1
         top_rows.append(top)
         state_rows.append(state)
-    jac = sp.Matrix(top_rows)
+    return order, states, lags, tops, names, sp.Matrix(top_rows), state_rows
+
+
+def lag_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Realization:
+    """State matrix of the equations K(λ) q = 0 with each delayed signal
+    w(t − τ) = e^{−λτ} w replaced by a lag state z, τ z' + z = w.
+
+    Signals whose highest derivative is of order d ≥ 1 contribute d states
+    (q, q', …); signals of order 0 are algebraic and are eliminated.
+    """
+    n = matrix.shape[0]
+    order, states, lags, tops, names, jac, state_rows = _lag_structure(matrix, unknowns, lam)
+    dim = len(states) + len(lags)
     solved = -jac.LUsolve(sp.Matrix(state_rows))
     a = sp.zeros(dim, dim)
     for s, (j, k) in enumerate(states):
@@ -186,6 +194,27 @@ def lag_realization(matrix: sp.Matrix, unknowns: list[str], lam=LAMBDA) -> Reali
     for m in lags:
         a[len(states) + m, :] = solved[n + m, :]
     return Realization(a.applyfunc(sp.cancel), tuple(names))
+
+
+def lag_input_output(matrix: sp.Matrix, rows: sp.Matrix, unknowns: list[str],
+                     lam=LAMBDA) -> tuple[sp.Matrix, sp.Matrix]:
+    """B and C of :func:`lag_realization` of the first n columns of ``matrix`` for the
+    undelayed input columns G beside them (K q + G w = 0, as :func:`input_matrix`) and
+    the outputs ``rows`` (as :func:`output_matrix`; the lag states do not enter)."""
+    n = matrix.shape[0]
+    square, inputs = matrix[:, :n], matrix[:, n:]
+    if any(sp.expand(g).has(lam) or sp.expand(g).has(sp.exp) for g in inputs):
+        raise ValueError("an input enters under a derivative or a delay; only a direct force is realized")
+    order, states, lags, tops, _, jac, _ = _lag_structure(square, unknowns, lam)
+    solved = -jac.LUsolve(inputs.col_join(sp.zeros(len(lags), inputs.shape[1])))
+    b = sp.zeros(len(states) + len(lags), inputs.shape[1])
+    for s, (j, k) in enumerate(states):
+        if k + 1 == order[j]:
+            b[s, :] = solved[tops.index((j, order[j])), :]
+    for m in lags:
+        b[len(states) + m, :] = solved[n + m, :]
+    c = output_matrix(rows, square, unknowns, lam).row_join(sp.zeros(rows.shape[0], len(lags)))
+    return b.applyfunc(sp.cancel), c
 
 
 def _quotients(mats: list[sp.Matrix]) -> tuple[list[sp.Matrix], list[tuple]]:

@@ -33,7 +33,8 @@ RANGES = {"alpha": _WIDE, "beta": _FROM_ZERO, "mu": _WIDE, "f": Range(0.0, 1e6),
 RTOL = {"charpoly": 1e-13, "hurwitz_minors": 1e-9, "abc": 1e-10, "fstar": 1e-9, "fstar_asymptotic": 1e-13,
         "kF_star": 1e-9, "kF_star_asymptotic": 1e-12, "derived_parameters": 1e-14, "dimensionless": 1e-14,
         "state_matrix": 1e-14, "charpoly_pade11": 1e-13, "charpoly_pade22": 1e-13, "dde_matrices": 1e-14,
-        "dsubdivision": 1e-8, "gain_delay_form": 1e-12, "forcing": 1e-14, "force_unit": 1e-14}
+        "dsubdivision": 1e-8, "gain_delay_form": 1e-12, "forcing": 1e-14, "forcing_lag": 1e-14,
+        "force_unit": 1e-14}
 
 
 JOINT = ("charpoly", "hurwitz_minors", "abc", "charpoly_pade11", "charpoly_pade22", "gain_delay_form")
@@ -41,7 +42,8 @@ JOINT = ("charpoly", "hurwitz_minors", "abc", "charpoly_pade11", "charpoly_pade2
 
 
 WIDER = {"fstar": {"alpha": Range(1e-3, 1e9)}, "abc": {"alpha": Range(1e-3, 1e9)},
-         "state_matrix": {"tau": Range(1e-6, 1e3)}, "fstar_asymptotic": {"tau": Range(1e-6, 1e3)},
+         "state_matrix": {"tau": Range(1e-6, 1e3)}, "forcing_lag": {"tau": Range(1e-6, 1e3)},
+         "fstar_asymptotic": {"tau": Range(1e-6, 1e3)},
          "kF_star_asymptotic": {"T": Range(1e-6, 20.0)},
          "gain_delay_form": {"alpha": Range(1e-6, 1e6), "mu": Range(1e-6, 1e6)}}
 """Inputs whose accurate range differs from :data:`RANGES`: f* is the cancellation-free root of

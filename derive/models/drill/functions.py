@@ -115,6 +115,13 @@ def functions(r_: Steps) -> list[Function]:
                   Output("cF", io.c, "contact force (sensor force on the tool, in d1 Un) on the states")),
                  "(9), (11), (15)", "Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) "
                  "+ bF w_F + bd w_d, F = cF x, from (9) and (11) with F_p + w_F and F_0 + w_d."),
+        Function("forcing_lag", dimensionless_in,
+                 (Output("bF", io.lag[0], "input of a change of the desired force F_p (in d1 Un) on ("
+                         + ", ".join(realization.states) + ")"),
+                  Output("bd", io.lag[1], "input of a change of the resisting force F_0 on the tool (in d1 Un)"),
+                  Output("cF", io.lag[2], "contact force (sensor force on the tool, in d1 Un) on the states")),
+                 "(9), (11), (15)", "Inputs and output of the state-space realization of (15) with the lag: "
+                 "x' = A x + bF w_F + bd w_d, F = cF x.", domains={"tau": "positive"}, approximation=LAG_TRUST),
         Function("force_unit", ("r", "j", "Mn"),
                  (Output("F_unit", io.force_unit, "force of one dimensionless unit of (14), d1 Un = Mn j / r", "N"),),
                  "(8), (14)", "The force unit d1 Un of the scaling (14): forces of (15) times it are in N."),

@@ -25,6 +25,7 @@ class Inputs:
     b_f: sp.Matrix       # the state input of a unit (dimensionless) change of the desired force
     b_d: sp.Matrix       # the state input of a unit change of the resisting force on the tool
     c: sp.Matrix         # the contact force (dimensionless, in d1 Un) on the states
+    lag: tuple           # (b_F, b_d, c) on the states of the lag realization (the paper's approximation)
     k_forced: sp.Matrix  # K(λ) of (16) with the input columns (w_F, w_d) beside it
     force_unit: sp.Expr  # d1 Un in the data of 3.2, N
 
@@ -57,5 +58,7 @@ def inputs(ph: Physics, sc: Scaled, re: Realizations) -> Inputs:
     b_full = statespace.input_matrix(k_forced, STATES)
     c_full = statespace.output_matrix(c_row, sc.k_mat, STATES)
     b_red, c_red = statespace.reduce_inputs_outputs(full, b_full, c_full)
-    return Inputs(b_f=b_red[:, 0], b_d=b_red[:, 1], c=c_red, k_forced=k_forced,
+    b_lag, c_lag = statespace.reduce_inputs_outputs(statespace.lag_realization(sc.k_mat, STATES),
+                                                    *statespace.lag_input_output(k_forced, c_row, STATES))
+    return Inputs(b_f=b_red[:, 0], b_d=b_red[:, 1], c=c_red, lag=(b_lag[:, 0], b_lag[:, 1], c_lag), k_forced=k_forced,
                   force_unit=(d1 * Un).subs(d1, ph.definitions[d1]).subs(rho, ph.definitions[rho]))

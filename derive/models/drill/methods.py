@@ -16,7 +16,7 @@ def methods(r_: Steps) -> list[StabilityMethod]:
                         excluded_roots=zero_roots, approximates="exact"),
         StabilityMethod("eig", "eigenvalues", "state_matrix",
                         "eigenvalues of a state-space realization of (15) with a first-order lag state",
-                        excluded_roots=removed, approximates="exact"),
+                        excluded_roots=removed, approximates="exact", forcing="forcing_lag", force_unit="force_unit"),
         *[StabilityMethod(f"pade{m_}{n_}", "hurwitz", f"charpoly_pade{m_}{n_}",
                           f"e^(-lambda tau) -> Padé [{m_}/{n_}]; Liénard–Chipart conditions",
                           excluded_roots=z_, approximates="exact") for (m_, n_), (_, z_) in pade_polys.items()],
