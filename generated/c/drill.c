@@ -1977,6 +1977,54 @@ int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab
     }
 }
 
+/* Inputs and output of the state-space realization of (15) with the lag: x' = A x + bF w_F + bd w_d, F = cF x. Eq. (9),
+   (11), (15). */
+int forcestab_drill_forcing_lag(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real bF[FORCESTAB_DRILL_FORCING_LAG_BF_SIZE],
+        forcestab_real bd[FORCESTAB_DRILL_FORCING_LAG_BD_SIZE], forcestab_real cF[FORCESTAB_DRILL_FORCING_LAG_CF_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!bF || !bd || !cF) {
+        if (bF) for (int i = 0; i < 4; ++i) bF[i] = FORCESTAB_NAN;
+        if (bd) for (int i = 0; i < 4; ++i) bd[i] = FORCESTAB_NAN;
+        if (cF) for (int i = 0; i < 4; ++i) cF[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(tau) && tau > 0)) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
+    else if (!(beta <= 1000)) status = 7;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
+    else if (!(f <= 1000000)) status = 9;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 10;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 4; ++i) bF[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) bd[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) cF[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+
+        bF[0] = f;
+        bF[1] = 0;
+        bF[2] = 0;
+        bF[3] = 0;
+        bd[0] = 0;
+        bd[1] = 0;
+        bd[2] = -1/mu;
+        bd[3] = 0;
+        cF[0] = beta;
+        cF[1] = -1;
+        cF[2] = -beta;
+        cF[3] = 0;
+        return FORCESTAB_OK;
+    }
+}
+
 /* The force unit d1 Un of the scaling (14): forces of (15) times it are in N. Eq. (8), (14). */
 int forcestab_drill_force_unit(forcestab_real r, forcestab_real j, forcestab_real Mn, forcestab_real *F_unit)
 {

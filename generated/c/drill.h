@@ -18,7 +18,7 @@
  *   forcestab_drill_T_margin_exact: upper edge T_margin of the stable interval of T
  * Approximations (see each function; prefer the exact functions above where they exist):
  *   forcestab_drill_charpoly, forcestab_drill_hurwitz_minors, forcestab_drill_abc,
- *   forcestab_drill_state_matrix:
+ *   forcestab_drill_state_matrix, forcestab_drill_forcing_lag:
  *     lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only
  *     at small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables
  *     fstar_*, robots)
@@ -114,7 +114,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "30a957538dead7e5"
+#define FORCESTAB_DRILL_HASH "0b76bf69dd3b8b41"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -133,6 +133,7 @@ typedef enum forcestab_status {
 #define forcestab_drill_dsubdivision FORCESTAB_LINK_NAME(forcestab_drill_dsubdivision)
 #define forcestab_drill_gain_delay_form FORCESTAB_LINK_NAME(forcestab_drill_gain_delay_form)
 #define forcestab_drill_forcing FORCESTAB_LINK_NAME(forcestab_drill_forcing)
+#define forcestab_drill_forcing_lag FORCESTAB_LINK_NAME(forcestab_drill_forcing_lag)
 #define forcestab_drill_force_unit FORCESTAB_LINK_NAME(forcestab_drill_force_unit)
 #define forcestab_drill_fstar_exact FORCESTAB_LINK_NAME(forcestab_drill_fstar_exact)
 #define forcestab_drill_kF_star_exact FORCESTAB_LINK_NAME(forcestab_drill_kF_star_exact)
@@ -733,6 +734,44 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
 int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real bF[FORCESTAB_DRILL_FORCING_BF_SIZE], forcestab_real bd[FORCESTAB_DRILL_FORCING_BD_SIZE],
         forcestab_real cF[FORCESTAB_DRILL_FORCING_CF_SIZE]);
+
+#define FORCESTAB_DRILL_FORCING_LAG_BF_SIZE 4  /* bF: row-major 4x1 */
+#define FORCESTAB_DRILL_FORCING_LAG_BD_SIZE 4  /* bd: row-major 4x1 */
+#define FORCESTAB_DRILL_FORCING_LAG_CF_SIZE 4  /* cF: row-major 1x4 */
+/**
+ * Inputs and output of the state-space realization of (15) with the lag: x' = A x + bF w_F + bd w_d, F = cF x.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (9), (11), (15).
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param f force feedback gain, kF d1 [1]; domain: f >= 0
+ * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
+ * @param[out] bF input of a change of the desired force F_p (in d1 Un) on (x1', - x1 + x2, x2', z1) [1];
+ *   FORCESTAB_DRILL_FORCING_LAG_BF_SIZE (4) values, row-major 4x1
+ * @param[out] bd input of a change of the resisting force F_0 on the tool (in d1 Un) [1];
+ *   FORCESTAB_DRILL_FORCING_LAG_BD_SIZE (4) values, row-major 4x1
+ * @param[out] cF contact force (sensor force on the tool, in d1 Un) on the states [1];
+ *   FORCESTAB_DRILL_FORCING_LAG_CF_SIZE (4) values, row-major 1x4
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <=
+ *   tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 9 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 10 otherwise).
+
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots)
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_drill_forcing_lag(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real bF[FORCESTAB_DRILL_FORCING_LAG_BF_SIZE],
+        forcestab_real bd[FORCESTAB_DRILL_FORCING_LAG_BD_SIZE], forcestab_real cF[FORCESTAB_DRILL_FORCING_LAG_CF_SIZE]);
 
 /**
  * The force unit d1 Un of the scaling (14): forces of (15) times it are in N.

@@ -619,6 +619,23 @@ def _forcing():
                        ["bF", "bd", "cF"])
 
 
+def _forcing_lag():
+    """Inputs and output of the state-space realization of (15) with the lag: x' = A x + bF w_F + bd w_d, F = cF x. Eq. (9), (11), (15)."""
+    alpha = ca.SX.sym("alpha")
+    beta = ca.SX.sym("beta")
+    mu = ca.SX.sym("mu")
+    f = ca.SX.sym("f")
+    tau = ca.SX.sym("tau")
+    outputs = [
+        ca.reshape(ca.vertcat(f, 0, 0, 0), 1, 4).T,
+        ca.reshape(ca.vertcat(0, 0, -1/mu, 0), 1, 4).T,
+        ca.reshape(ca.vertcat(beta, -1, -beta, 0), 4, 1).T,
+    ]
+    return ca.Function("forcestab_drill_forcing_lag", [alpha, beta, mu, f, tau], outputs,
+                       ["alpha", "beta", "mu", "f", "tau"],
+                       ["bF", "bd", "cF"])
+
+
 def _force_unit():
     """The force unit d1 Un of the scaling (14): forces of (15) times it are in N. Eq. (8), (14)."""
     r = ca.SX.sym("r")
@@ -930,6 +947,7 @@ _BUILDERS = {
     "dsubdivision": _dsubdivision,
     "gain_delay_form": _gain_delay_form,
     "forcing": _forcing,
+    "forcing_lag": _forcing_lag,
     "force_unit": _force_unit,
     "fstar_exact": _fstar_exact,
     "kF_star_exact": _kF_star_exact,

@@ -1853,6 +1853,56 @@ Raises:
     }
 
 
+def forcing_lag(alpha, beta, mu, f, tau):
+    """Inputs and output of the state-space realization of (15) with the lag: x' = A x + bF w_F + bd w_d, F = cF x.
+
+    Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (9), (11), (15).
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000; refuses outside.
+
+    Args:
+        alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+        beta: sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: mass ratio, M2 rho^2/J [1]; domain: mu > 0
+        f: force feedback gain, kF d1 [1]; domain: f >= 0
+        tau: delay, T rho sqrt(k/J) [1]; domain: tau > 0
+
+    Returns:
+        dict with
+        bF: input of a change of the desired force F_p (in d1 Un) on (x1', - x1 + x2, x2', z1) [1], 4x1 tuple of rows
+        bd: input of a change of the resisting force F_0 on the tool (in d1 Un) [1], 4x1 tuple of rows
+        cF: contact force (sensor force on the tool, in d1 Un) on the states [1], 1x4 tuple of rows
+
+    Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+        small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+        robots)
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <= tau <= 1000.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    f = _check("f", f, "nonnegative")
+    tau = _check("tau", tau, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("forcing_lag: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("forcing_lag: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("forcing_lag: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000000)):
+        raise ValueError("forcing_lag: outside its accurate domain, which requires 0 <= f <= 1e6")
+    if not ((tau >= 1/1000000) and (tau <= 1000)):
+        raise ValueError("forcing_lag: outside its accurate domain, which requires 1e-6 <= tau <= 1000")
+
+    return {
+        "bF": ((f, ), (0, ), (0, ), (0, ), ),
+        "bd": ((0, ), (0, ), (_div(-1, mu), ), (0, ), ),
+        "cF": ((beta, -1, -beta, 0, ), ),
+    }
+
+
 def force_unit(r, j, Mn):
     """The force unit d1 Un of the scaling (14): forces of (15) times it are in N.
 
