@@ -13,6 +13,7 @@ import mpmath
 import numpy as np
 import physics
 import pytest
+from engine_spy import received
 
 from derive import api, spectral
 
@@ -21,19 +22,7 @@ DRILL = {"alpha": 1.2546658229829983, "beta": 0.0, "mu": 0.011368169126445952, "
 
 def _system(tau):
     """A0, A1 of the drill's DDE at ``tau``, as the engine receives them."""
-    seen = {}
-    rightmost = spectral.rightmost
-
-    def spy(a0, delayed, **kw):
-        seen["system"] = (np.array(a0), [(np.array(a), t) for a, t in delayed])
-        return rightmost(a0, delayed, **kw)
-
-    spectral.rightmost = spy
-    try:
-        api.stability("drill", tau=tau, **DRILL)
-    finally:
-        spectral.rightmost = rightmost
-    a0, delayed = seen["system"]
+    _, (a0, delayed) = received("drill", tau=tau, **DRILL)
     assert len(delayed) == 1
     return a0, delayed[0][0], float(delayed[0][1])
 

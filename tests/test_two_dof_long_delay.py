@@ -5,36 +5,14 @@ result reports is checked here on det Δ(λ) in 30-digit mpmath (not by the engi
 residual), from the DDE matrices the engine received."""
 from __future__ import annotations
 
-import warnings
-
 import mpmath
-import numpy as np
 import pytest
-
-from derive import api, spectral
-
-
-def _system(**point):
-    seen = {}
-    rightmost = spectral.rightmost
-
-    def spy(a0, delayed, **kw):
-        seen["system"] = (np.array(a0), [(np.array(a), t) for a, t in delayed])
-        return rightmost(a0, delayed, **kw)
-
-    spectral.rightmost = spy
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # tau = 1000 s is far outside its typical range
-            found = api.stability("two_dof_delay", **point)
-    finally:
-        spectral.rightmost = rightmost
-    return found, seen["system"]
+from engine_spy import received
 
 
 @pytest.mark.slow
 def test_two_dof_at_tau_1000_is_decided_unstable_by_a_root_that_is_one():
-    found, (a0, delayed) = _system(P=1.4, tau=1000.0)
+    found, (a0, delayed) = received("two_dof_delay", P=1.4, tau=1000.0)
     assert found.stable is False and not found.converged
     z = complex(*found.roots[0])
     assert z.real > 0
