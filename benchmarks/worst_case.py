@@ -17,7 +17,10 @@ derive/codegen/measured/firmware.json (``counter``, ``worst_case``, ``track``): 
    are run again in the generated Python module (the same algorithm) with the budget raised to
    ``--cells``: where they then answer, the budget was what refused them.
 
-    python benchmarks/worst_case.py [--points 300] [--rounds 3] [--top 1] [--confirm 0] [--seed 0]
+    python benchmarks/worst_case.py [--points 300] [--rounds 3] [--top 1] [--confirm 0] [--seed 0] [--host]
+
+``--host`` stops after the host search (no QEMU, nothing written): the refusals at the budget and the
+costliest points per function.
 """
 from __future__ import annotations
 
@@ -213,9 +216,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--cells", type=int, default=1 << 22,
                         help="the raised budget a refused point is tried again with (default 2^22)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--host", action="store_true", help="the host search only: print, measure nothing on QEMU")
     args = parser.parse_args(argv)
     cc, qemu = fw.tool("arm-none-eabi-gcc"), fw.tool("qemu-system-arm")
-    if not (cc and qemu):
+    if not args.host and not (cc and qemu):
         print("needs arm-none-eabi-gcc and qemu-system-arm", file=sys.stderr)
         return 2
     rng = np.random.default_rng(args.seed)
@@ -223,7 +227,7 @@ def main(argv: list[str] | None = None) -> int:
     worst = {}
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        counter = counter_check(folder, cc, qemu)
+        counter = None if args.host else counter_check(folder, cc, qemu)
         chosen = {}
         for model, name in exact_functions():
             sampled, top = search(model, name, args, rng, folder)
@@ -246,6 +250,10 @@ def main(argv: list[str] | None = None) -> int:
                                                               else ""), flush=True)
             chosen.setdefault(model, {})[name] = [p for _, _, p in top]
             worst.setdefault(model, {})[name] = row
+            if args.host:
+                print(f"  costliest: {top[0][1]} at {top[0][2]}", flush=True)
+        if args.host:
+            return 0
         for model, functions in chosen.items():
             counts = qemu_counts(model, functions, folder, cc, qemu)
             for name, points in functions.items():

@@ -19,10 +19,21 @@ r = p − 2ρ − 2G² q otherwise ((a + b)² ≤ 2a² + 2b²); deg ρ, deg q < 
 coefficient of p is positive, so r has p's leading coefficient and every such x lies below
 Kioustelidis' bound on the positive roots of r,
 2 max_{r_i < 0} (−r_i/r_n)^{1/(n−i)}, and, when r(0) > 0, above the reciprocal of the
-same bound for the reversed polynomial. The search for the nearest gains scans the
-window of a level G and doubles G until the best crossing of each sign lies below it
-(:data:`EXPANSIONS` levels at most): every crossing with a smaller gain is inside the
-scanned window, so no branch τ_k(ω) = (θ(ω) + 2πk)/ω is missed and lobes are handled.
+same bound for the reversed polynomial (:func:`_window`, the enumeration's window). The search for
+the nearest gains scans the level set {x : r(x) ≤ 0} itself, not its hull: the intervals between
+the positive roots of r (isolated as for the delay margin, the last step on |D| − G|N| or
+|D| − √2 hypot(|R|, G|N|) from D, R, N themselves; an edge whose rounding could move it by
+:data:`LEVEL_MARGIN`, or a root that cannot be isolated, takes the window's hull instead), each new
+level scanning only what its set adds to the last. The
+level G starts at |D/N|(π/τ) and is lowered (×¼) while its set would hold more than
+:data:`LEVEL_CELLS` cells of the delay's turn (τ times the width over PHASE), then raised by
+G ← G (1 + s) up to the nearest crossing found, s cut to a quarter (down to :data:`LEVEL_STEP`)
+while a raise would add more than LEVEL_CELLS such cells and grown ×4 (up to :data:`LEVEL_GROWTH`)
+after one that scanned no more than LEVEL_CELLS: long delays and sharp resonances, where |D/N| is
+near its minimum on a narrow set, scan that set and not the window around it. The search ends once
+the nearest crossing of each sign lies below G/(1 + LEVEL_MARGIN) (:data:`EXPANSIONS` levels at
+most, else status LIMIT): every crossing with a smaller gain is inside the scanned set, so no
+branch τ_k(ω) = (θ(ω) + 2πk)/ω is missed and lobes are handled.
 
 **The scan** (general case). On a cell [a, b] of width h the phase u = arg z turns at most
 S h, S = τ (1 + U_R/L_W) + (D̂′(b) + R̂′(b))/L_W + N̂′(b)/L_N, where D̂′(ω) = Σ k |d_k| ω^{k−1}
@@ -39,8 +50,9 @@ LIMIT) unless the nearest crossing lies below it (an enumeration lists it as a c
 conservative: a gain never above the true one); a cell on which |W| cannot be bounded from
 below at that or |N| at that resolution, or a scan whose first cell turns the phase τ ω
 by more than PHASE at that resolution, ends the search with status LIMIT. Cells whose lower bound of |g|
-cannot beat the best crossing of either sign are skipped before any phase bound (so a zero
-of N on the axis, whose gains are large, is passed once a crossing is known). Where
+cannot beat the best crossing of either sign are skipped before any phase bound, the next cell
+twice as wide (so a zero of N on the axis, whose gains are large, is passed once a crossing is
+known). Where
 D(iω) conj(N(iω)) is real for every ω (the real case, e.g. an undamped structure), the
 crossings are exactly ω = kπ/τ,
 g = −(−1)^k D N̄/|N|², enumerated over the window.
@@ -74,6 +86,19 @@ from . import search
 
 EXPANSIONS = search.EXPANSIONS
 """Doublings of the gain level at most (the window of the last one bounds the search)."""
+RETRIES = 16
+"""Smaller raises of one gain level tried at most (each a quarter of the last) before the smallest is taken."""
+LEVEL_CELLS = 1 << 12
+"""Cells one raise of the gain level may add, predicted as τ times the new width over PHASE (the turn of
+e^{iωτ}): a raise that would add more is cut to a quarter, down to :data:`LEVEL_STEP`."""
+LEVEL_STEP = 2.0**-20
+"""The smallest relative raise of the gain level."""
+LEVEL_GROWTH = 64.0
+"""The largest relative raise of the gain level (×65); a raise grows ×4 after one that scanned at most
+:data:`LEVEL_CELLS` cells."""
+LEVEL_MARGIN = 2.0**-20
+"""Relative margin of the level sets: the search ends once the nearest crossings lie below the level over
+1 + LEVEL_MARGIN, and an edge of a level set whose rounding could move it by that much is refused."""
 ITERATIONS = search.ITERATIONS
 """Refinement steps of one crossing (Illinois) or one root (bisection) at most."""
 CELLS = 1 << 18
@@ -107,6 +132,8 @@ value overflowed, or the result is ill-conditioned beyond :data:`CONDITION`); un
 zero delay (delay margin only)."""
 
 _EXPANSIONS, _ITERATIONS, _CELLS, _PHASE, _RESOLUTION = EXPANSIONS, ITERATIONS, CELLS, PHASE, RESOLUTION
+_RETRIES, _LEVEL_CELLS, _LEVEL_STEP, _LEVEL_GROWTH, _LEVEL_MARGIN = RETRIES, LEVEL_CELLS, LEVEL_STEP, LEVEL_GROWTH, \
+    LEVEL_MARGIN
 _BISECTIONS, _TINY, _CONDITION, _ACCURACY, _EPSILON = BISECTIONS, TINY, CONDITION, ACCURACY, 2.0**-52
 _OK, _LIMIT, _UNSTABLE = OK, LIMIT, UNSTABLE
 
@@ -167,13 +194,19 @@ def _root_bound(r, m, reverse):
     return 2.0 * bound
 
 
-def _window(p, q, level, rho=(0.0,)):
-    """[ω_lo, ω_hi] holding every ω > 0 with |D(iω)| <= |R(iω)| + level |N(iω)|, from
-    r(x) = p(x) − level² q(x) (R = 0) or p(x) − 2 ρ(x) − 2 level² q(x); None if there is none."""
+def _level_poly(p, q, rho, level):
+    """r(x) = p(x) − level² q(x) (R = 0) or p(x) − 2 ρ(x) − 2 level² q(x) (affine): every ω > 0 with
+    |D(iω)| <= |R(iω)| + level |N(iω)| has r(ω²) <= 0 (the module docstring)."""
     affine = _degree(rho) >= 0
     g2 = 2.0 * level * level if affine else level * level
-    r = [p[i] - g2 * (q[i] if i < len(q) else 0.0) - (2.0 * rho[i] if affine and i < len(rho) else 0.0)
-         for i in range(len(p))]
+    return [p[i] - g2 * (q[i] if i < len(q) else 0.0) - (2.0 * rho[i] if affine and i < len(rho) else 0.0)
+            for i in range(len(p))]
+
+
+def _window(p, q, level, rho=(0.0,)):
+    """[ω_lo, ω_hi] holding every ω > 0 with |D(iω)| <= |R(iω)| + level |N(iω)|, from Kioustelidis'
+    bounds on the positive roots of :func:`_level_poly`; None if there is none."""
+    r = _level_poly(p, q, rho, level)
     m = _degree(r)
     if m < 1 or r[m] <= 0.0:
         return None
@@ -333,7 +366,7 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
         if glb >= max(best[0], best[2]):
             w = x
             zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
-            h = _step(zr, zi, speed, hmin)
+            h = max(_step(zr, zi, speed, hmin), 2.0 * h)
             continue
         bound = tau * (1.0 + ur / lw) + (sd + sr) / lw + sn / ln if lw > 0.0 and ln > 0.0 else math.inf
         if bound * h > _PHASE:
@@ -440,6 +473,66 @@ def _still_bounds(d, r, n, m):
     return (0.5 / lo, 2.0 * hi) if low < top else (1.0, 0.0)
 
 
+def _level_set(d, r, n, m, p, rho, q, level, out):
+    """The ω-intervals (ascending, disjoint, flat in ``out``: a0, b0, a1, b1, ...) where
+    :func:`_level_poly` at ``level`` is <= 0: between its positive roots (:func:`_positive_roots`, the last
+    level by :func:`_excess` from D̃, R̃, N), each segment's sign at its middle. Where a root could not be
+    isolated or an edge's rounding (CONDITION ε times Σ|d̃_k|ω^{k+m} + √2 (Σ|r̃_k|ω^{k+m} + level Σ|n_k|ω^k))
+    could exceed LEVEL_MARGIN |D(iω)|, the hull of :func:`_window` instead. Returns the number of intervals."""
+    c = _level_poly(p, q, rho, level)
+    roots = []
+    sound = _finite(c) and _positive_roots(c, roots, (d, r, n, m, level)) >= 0
+    for x in roots:
+        w = math.sqrt(x)
+        dr, di, _, _ = _axis(d, w)
+        scale = w**m
+        error = scale * _magnitude(d, w) + math.sqrt(2.0) * (scale * _magnitude(r, w) + level * _magnitude(n, w))
+        sound = sound and _CONDITION * _EPSILON * error <= _LEVEL_MARGIN * scale * math.hypot(dr, di)
+    count, a, inside = 0, 0.0, False
+    for i in range(len(roots) + 1 if sound else 0):
+        b = roots[i] if i < len(roots) else math.inf
+        x = (2.0 * a or 1.0) if b == math.inf else (0.5 * b if a == 0.0 else a + 0.5 * (b - a))
+        if x > 0.0 and _excess(d, r, n, m, level, x) <= 0.0:
+            if b == math.inf:
+                sound = False
+                break
+            if inside:
+                out[-1] = math.sqrt(b)
+            else:
+                out.extend((math.sqrt(a), math.sqrt(b)))
+                count += 1
+            inside = True
+        else:
+            inside = False
+        a = b
+    if sound:
+        return count
+    out.clear()
+    window = _window(p, q, level, rho)
+    if window is None:
+        return 0
+    out.extend(window)
+    return 1
+
+
+def _difference(new, old, out):
+    """The intervals of ``new`` less those of ``old`` (both flat, ascending, disjoint), flat into ``out``;
+    returns their total width."""
+    width = 0.0
+    for i in range(0, len(new), 2):
+        cursor, b = new[i], new[i + 1]
+        for j in range(0, len(old), 2):
+            if old[j + 1] > cursor and old[j] < b:
+                if old[j] > cursor:
+                    out.extend((cursor, old[j]))
+                    width += old[j] - cursor
+                cursor = max(cursor, old[j + 1])
+        if cursor < b:
+            out.extend((cursor, b))
+            width += b - cursor
+    return width
+
+
 def _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides):
     """(g-, ω-, g+, ω+, status): the largest negative and the smallest positive gain at
     which Q has a root on the imaginary axis at the delay tau >= 0 (the static
@@ -460,8 +553,6 @@ def _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides):
     if m == 0 and n[0] != 0.0 and w0 != 0.0:
         g0 = -w0 / n[0]
         _record(best, None, 1 if g0 > 0.0 else 0, abs(g0), 0.0)
-    level = _first_level(d, n, m, tau)
-    lo = hi = -1.0
     used = 0
     if tau == 0.0:
         bounds = None if real else _still_bounds(d, r, n, m)
@@ -469,30 +560,38 @@ def _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides):
             return math.nan, math.nan, math.nan, math.nan, _LIMIT
         if bounds[0] <= bounds[1] and _scan(d, r, n, m, 0.0, bounds[0], bounds[1], best, 0, None) < 0:
             return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    level, step = _first_level(d, n, m, tau), 1.0
+    scanned, done, complete = [], -1.0, tau == 0.0
     for _ in range(_EXPANSIONS if tau > 0.0 else 0):
-        window = _window(p, q, level, rho)
-        if window is not None:
-            a, b = window
-            if lo < 0.0:
-                pieces = ((a, b),)
-                lo, hi = a, b
-            else:
-                pieces = ((a, lo), (hi, b))
-                lo, hi = min(lo, a), max(hi, b)
-            for a_, b_ in pieces:
-                if a_ < b_ and used >= 0:
-                    if real:
-                        used = _scan_real(d, n, tau, a_, b_, best, used, None)
-                    else:
-                        used = _scan(d, r, n, m, tau, a_, b_, best, used, None)
-            if used < 0:
+        for attempt in range(_RETRIES):
+            if not level < math.inf:
                 return math.nan, math.nan, math.nan, math.nan, _LIMIT
-        if best[0] <= level and best[2] <= level:
-            break
-        level = max(2.0 * level, best[0], best[2]) if best[0] < math.inf and best[2] < math.inf else 2.0 * level
-        if not level < math.inf:
+            new, pieces = [], []
+            _level_set(d, r, n, m, p, rho, q, level, new)
+            if (tau * _difference(new, scanned, pieces) <= _LEVEL_CELLS * _PHASE or attempt == _RETRIES - 1
+                    or (done >= 0.0 and step <= _LEVEL_STEP)):
+                break
+            step = max(0.25 * step, _LEVEL_STEP)
+            level = min(level, done * (1.0 + step)) if done >= 0.0 else 0.25 * level
+        before = used
+        for i in range(0, len(pieces), 2):
+            if used >= 0:
+                if real:
+                    used = _scan_real(d, n, tau, pieces[i], pieces[i + 1], best, used, None)
+                else:
+                    used = _scan(d, r, n, m, tau, pieces[i], pieces[i + 1], best, used, None)
+        if used < 0:
             return math.nan, math.nan, math.nan, math.nan, _LIMIT
-    if tau > 0.0 and not (best[0] < math.inf and best[2] < math.inf):
+        scanned, done = new, level
+        if best[0] * (1.0 + _LEVEL_MARGIN) <= level and best[2] * (1.0 + _LEVEL_MARGIN) <= level:
+            complete = True
+            break
+        if used - before <= _LEVEL_CELLS:
+            step = min(4.0 * step, _LEVEL_GROWTH)
+        nearest = max(best[0], best[2])
+        level = min(done * (1.0 + step), nearest * (1.0 + 2.0 * _LEVEL_MARGIN)) if nearest < math.inf else \
+            done * (1.0 + step)
+    if not complete or (tau > 0.0 and not (best[0] < math.inf and best[2] < math.inf)):
         return math.nan, math.nan, math.nan, math.nan, _LIMIT
     if (sides & 1 and best[4] < math.inf and best[4] <= best[0]) or (sides & 2 and best[5] < math.inf
                                                                        and best[5] <= best[2]):
@@ -515,20 +614,27 @@ def _derivative(c, m, level, x):
     return s
 
 
-def _excess(d, n, g, x):
-    """|D(iω)| − |g| |N(iω)| at x = ω², by Horner's scheme on D and N themselves: the sign of
-    p(x) − g² q(x) without the expanded |D|², whose coefficients cancel near a resonance of D."""
+def _excess(d, r, n, m, g, x):
+    """At x = ω², by Horner's scheme on D̃, R̃ and N themselves (without the expanded |D|², whose
+    coefficients cancel near a resonance of D): |D(iω)| − |g| |N(iω)| (R̃ empty or zero), the sign of
+    p(x) − g² q(x); or |D(iω)| − √2 hypot(|R(iω)|, g |N(iω)|), the sign of p(x) − 2 ρ(x) − 2 g² q(x)
+    (:func:`_level_poly`); D = λ^m D̃, R = λ^m R̃."""
     w = math.sqrt(x)
     dr, di, _, _ = _axis(d, w)
     nr, ni, _, _ = _axis(n, w)
-    return math.hypot(dr, di) - abs(g) * math.hypot(nr, ni)
+    scale = w**m
+    if _degree(r) >= 0:
+        rr, ri, _, _ = _axis(r, w)
+        return scale * math.hypot(dr, di) - math.sqrt(2.0) * math.hypot(scale * math.hypot(rr, ri),
+                                                                      g * math.hypot(nr, ni))
+    return scale * math.hypot(dr, di) - abs(g) * math.hypot(nr, ni)
 
 
 def _value(c, m, level, x, direct):
-    """The level-th derivative of c at x; at level 0 with ``direct`` = (d, n, g, sign) the
+    """The level-th derivative of c at x; at level 0 with ``direct`` = (d, r, n, m, g, sign) the
     sign-equal sign · :func:`_excess` instead."""
     if level == 0 and direct is not None:
-        return direct[3] * _excess(direct[0], direct[1], direct[2], x)
+        return direct[5] * _excess(direct[0], direct[1], direct[2], direct[3], direct[4], x)
     return _derivative(c, m, level, x)
 
 
@@ -561,15 +667,15 @@ def _positive_roots(r, roots, direct=None):
     """The positive roots of the polynomial r (ascending coefficients), increasing,
     appended to ``roots``: each between consecutive roots of its derivative (where it
     is monotone), from the linear derivative up, in (0, Kioustelidis' bound]; the last
-    level by :func:`_excess` where ``direct`` = (d, n, g) gives r = |D|² − g² |N|² from D
-    and N. Returns the number of roots, −1 where a value could overflow on the bracket
+    level by :func:`_excess` where ``direct`` = (d, r, n, m, g) gives r from D̃, R̃ and N (r = |D|² − g² |N|²
+    for an empty R̃). Returns the number of roots, −1 where a value could overflow on the bracket
     (Σ |r_i| hi^i times m^m not finite) or is not finite."""
     m = _degree(r)
     if m < 1:
         return 0
     sign = 1.0 if r[m] > 0.0 else -1.0
     top = [sign * r[i] for i in range(m + 1)]
-    direct = (direct[0], direct[1], direct[2], sign) if direct is not None else None
+    direct = (direct[0], direct[1], direct[2], direct[3], direct[4], sign) if direct is not None else None
     hi = _root_bound(top, m, False)
     if hi <= 0.0:
         return 0
@@ -639,7 +745,7 @@ def _lower_stable(d, r, n, m, p, rho, tau):
             count += 1
     e = [p[i + m] - (rho[i + m] if i + m < len(rho) else 0.0) for i in range(len(p) - m)]
     roots = []
-    if _positive_roots(e, roots, (d, r, 1.0)) < 0:
+    if _positive_roots(e, roots, (d, (), r, 0, 1.0)) < 0:
         return -1
     for x in roots:
         slope = _derivative(e, _degree(e), 1, x)
@@ -693,7 +799,7 @@ def _delay_margin(d, n, p, q, g):
         return math.nan, math.nan, _UNSTABLE
     r = [p[i] - g * g * (q[i] if i < len(q) else 0.0) for i in range(len(p))]
     roots = []
-    if not _finite(r) or _positive_roots(r, roots, (d, n, g)) < 0:
+    if not _finite(r) or _positive_roots(r, roots, (d, (), n, 0, g)) < 0:
         return math.nan, math.nan, _LIMIT
     margin, omega, doubt = math.inf, 0.0, math.inf
     for x in roots:
@@ -745,7 +851,8 @@ GENERATED = ("_EXPANSIONS", "_ITERATIONS", "_CELLS", "_PHASE", "_RESOLUTION", "_
              "_BISECTIONS", "_TINY", "_CONDITION", "_ACCURACY", "_EPSILON", "_magnitude", "_finite", "_log_slopes",
              "_gain_condition", "_checked", "_unresolved", "_still_bounds", "_excess", "_value", "_margin_condition",
              "_positive_roots", "_routh_count", "_hurwitz", "_crossing_frequency", "_delay_margin", "_lower_stable",
-             "_nearest_factors")
+             "_nearest_factors", "_RETRIES", "_LEVEL_CELLS", "_LEVEL_STEP", "_LEVEL_GROWTH", "_LEVEL_MARGIN",
+             "_level_poly", "_level_set", "_difference")
 """The constants and helpers a generated standalone Python module embeds (by value, by source)."""
 
 
@@ -809,7 +916,7 @@ def crossing_frequencies(d, n, p, q, gain: float) -> list[tuple[float, float, in
     g = float(gain)
     r = [p[i] - g * g * (q[i] if i < len(q) else 0.0) for i in range(len(p))]
     roots = []
-    if _positive_roots(r, roots, (d, n, g)) < 0:
+    if _positive_roots(r, roots, (d, (), n, 0, g)) < 0:
         raise ValueError(f"crossing frequencies at the gain {gain!r}: a value overflows")
     result = []
     for x in roots:

@@ -447,7 +447,9 @@ def crossing_code(derivation: Derivation, model: str) -> dict | None:
             "bisections": gain_delay.BISECTIONS, "condition": repr(gain_delay.CONDITION),
             "accuracy": repr(gain_delay.ACCURACY),
             "phase": repr(gain_delay.PHASE), "resolution": repr(gain_delay.RESOLUTION),
-            "python": python_helpers(entries)}
+            "retries": gain_delay.RETRIES, "level_cells": gain_delay.LEVEL_CELLS,
+            "level_step": repr(gain_delay.LEVEL_STEP), "level_growth": repr(gain_delay.LEVEL_GROWTH),
+            "level_margin": repr(gain_delay.LEVEL_MARGIN), "python": python_helpers(entries)}
 
 
 @functools.cache
