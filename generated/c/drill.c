@@ -148,6 +148,15 @@ static int forcestab_work_fits(forcestab_work x)
    the work type. */
 #define forcestab_drill_crossing_ACCURACY FORCESTAB_WORK_R(1e-09)
 #define forcestab_drill_crossing_TINY FORCESTAB_WORK_R(2.2250738585072014e-308)
+/* The gain levels (derive/gain_delay.py): at most RETRIES smaller raises of one level, each a quarter of the last
+   down to LEVEL_STEP, while the new cells predicted (tau times the new width over PHASE) exceed LEVEL_CELLS; a raise
+   grows x4 up to LEVEL_GROWTH after one that scanned at most LEVEL_CELLS cells; LEVEL_MARGIN: the relative margin
+   of the level sets (the search ends once the nearest crossings lie below level / (1 + LEVEL_MARGIN)). */
+#define forcestab_drill_crossing_RETRIES 16
+#define forcestab_drill_crossing_LEVEL_CELLS 4096L
+#define forcestab_drill_crossing_LEVEL_STEP FORCESTAB_WORK_R(9.5367431640625e-07)
+#define forcestab_drill_crossing_LEVEL_GROWTH FORCESTAB_WORK_R(64.0)
+#define forcestab_drill_crossing_LEVEL_MARGIN FORCESTAB_WORK_R(9.5367431640625e-07)
 
 /* Sum |c_k| w^k: the scale against which Horner's scheme at omega = w errs by a few machine epsilons. */
 static forcestab_work forcestab_drill_crossing_magnitude(const forcestab_work *c, int len, forcestab_work w)
@@ -232,17 +241,26 @@ static forcestab_work forcestab_drill_crossing_slope(const forcestab_work *c, in
     return s;
 }
 
-/* [lo, hi] holding every omega > 0 with |D(i omega)| <= |R(i omega)| + level |N(i omega)|; 0 if there is none. */
-static int forcestab_drill_crossing_window(const forcestab_work *p, int np, const forcestab_work *q, int nq,
-        const forcestab_work *rho, int nrho, forcestab_work level, forcestab_work *lo, forcestab_work *hi)
+/* r = p - level^2 q (R = 0) or p - 2 rho - 2 level^2 q (affine): every omega > 0 with |D(i omega)| <= |R(i omega)|
+   + level |N(i omega)| has r(omega^2) <= 0. */
+static void forcestab_drill_crossing_level_poly(const forcestab_work *p, int np, const forcestab_work *q, int nq,
+        const forcestab_work *rho, int nrho, forcestab_work level, forcestab_work *r)
 {
-    forcestab_work r[5];
     const int affine = forcestab_drill_crossing_degree(rho, nrho) >= 0;
     const forcestab_work g2 = affine ? FORCESTAB_WORK_R(2.0) * level * level : level * level;
     for (int i = 0; i < np; ++i) {
         r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_WORK_R(0.0))
                 - ((affine && i < nrho) ? FORCESTAB_WORK_R(2.0) * rho[i] : FORCESTAB_WORK_R(0.0));
     }
+}
+
+/* [lo, hi] holding every omega > 0 with |D(i omega)| <= |R(i omega)| + level |N(i omega)|, from Kioustelidis' bounds
+   on the positive roots of level_poly; 0 if there is none. */
+static int forcestab_drill_crossing_window(const forcestab_work *p, int np, const forcestab_work *q, int nq,
+        const forcestab_work *rho, int nrho, forcestab_work level, forcestab_work *lo, forcestab_work *hi)
+{
+    forcestab_work r[5];
+    forcestab_drill_crossing_level_poly(p, np, q, nq, rho, nrho, level, r);
     const int m = forcestab_drill_crossing_degree(r, np);
     if (m < 1 || r[m] <= FORCESTAB_WORK_R(0.0)) return 0;
     const forcestab_work top = forcestab_drill_crossing_root_bound(r, m, 0);
@@ -404,7 +422,7 @@ static long forcestab_drill_crossing_scan(const forcestab_work *d, int nd, const
         if (glb >= FORCESTAB_WORK_FMAX(best[0], best[2])) {
             w = x;
             forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
-            h = forcestab_drill_crossing_step(v[0], v[1], v[4], hmin);
+            h = FORCESTAB_WORK_FMAX(forcestab_drill_crossing_step(v[0], v[1], v[4], hmin), FORCESTAB_WORK_R(2.0) * h);
             continue;
         }
         const forcestab_work bound = (lw > FORCESTAB_WORK_R(0.0) && ln > FORCESTAB_WORK_R(0.0))
@@ -554,69 +572,6 @@ static int forcestab_drill_crossing_still_bounds(const forcestab_work *d, int nd
     return 1;
 }
 
-/* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
-   2 for g+, 3 for both; NaN for a side not asked). Returns 0, or 1 (LIMIT) past the budget. */
-static int forcestab_drill_crossing_nearest_gains(const forcestab_work *d, int nd, const forcestab_work *r, int nr,
-        const forcestab_work *n, int nn, int m, const forcestab_work *p, int np, const forcestab_work *rho, int nrho,
-        const forcestab_work *q, int nq, forcestab_work tau, int real, int sides, forcestab_work *out)
-{
-    forcestab_work best[6] = {(sides & 1) ? FORCESTAB_WORK_INF : FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(0.0),
-            (sides & 2) ? FORCESTAB_WORK_INF : FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_INF,
-            FORCESTAB_WORK_INF};
-    if (!(tau >= FORCESTAB_WORK_R(0.0) && tau < FORCESTAB_WORK_INF && forcestab_drill_crossing_finite(d, nd)
-            && forcestab_drill_crossing_finite(r, nr) && forcestab_drill_crossing_finite(n, nn)
-            && forcestab_drill_crossing_finite(p, np) && forcestab_drill_crossing_finite(rho, nrho)
-            && forcestab_drill_crossing_finite(q, nq))) return 1;
-    const forcestab_work w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_WORK_R(0.0));
-    if (m == 0 && !FORCESTAB_WORK_IS_ZERO(n[0]) && !FORCESTAB_WORK_IS_ZERO(w0)) {
-        const forcestab_work g0 = -w0 / n[0];
-        forcestab_drill_crossing_record(best, g0 > FORCESTAB_WORK_R(0.0) ? 1 : 0, FORCESTAB_WORK_FABS(g0),
-                FORCESTAB_WORK_R(0.0));
-    }
-    forcestab_work level = forcestab_drill_crossing_first_level(d, nd, n, nn, m, tau);
-    forcestab_work lo = -FORCESTAB_WORK_R(1.0), hi = -FORCESTAB_WORK_R(1.0);
-    long used = 0;
-    if (FORCESTAB_WORK_IS_ZERO(tau)) {
-        forcestab_work bounds[2];
-        if (real || !forcestab_drill_crossing_still_bounds(d, nd, r, nr, n, nn, m, bounds)) return 1;
-        if (bounds[0] <= bounds[1] && forcestab_drill_crossing_scan(d, nd, r, nr, n, nn, m, tau, bounds[0], bounds[1],
-                best, 0) < 0) return 1;
-    }
-    for (int e = 0; e < (tau > FORCESTAB_WORK_R(0.0) ? forcestab_drill_crossing_EXPANSIONS : 0); ++e) {
-        forcestab_work a, b;
-        if (forcestab_drill_crossing_window(p, np, q, nq, rho, nrho, level, &a, &b)) {
-            forcestab_work pieces[4];
-            int count;
-            if (lo < FORCESTAB_WORK_R(0.0)) {
-                pieces[0] = a; pieces[1] = b; count = 1;
-                lo = a; hi = b;
-            } else {
-                pieces[0] = a; pieces[1] = lo; pieces[2] = hi; pieces[3] = b; count = 2;
-                lo = FORCESTAB_WORK_FMIN(lo, a); hi = FORCESTAB_WORK_FMAX(hi, b);
-            }
-            for (int i = 0; i < count; ++i) {
-                if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
-                    used = real ? forcestab_drill_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i],
-                            pieces[2 * i + 1], best, used) : forcestab_drill_crossing_scan(d, nd, r, nr, n, nn, m, tau,
-                            pieces[2 * i], pieces[2 * i + 1], best, used);
-                }
-            }
-            if (used < 0) return 1;
-        }
-        if (best[0] <= level && best[2] <= level) break;
-        level = (best[0] < FORCESTAB_WORK_INF && best[2] < FORCESTAB_WORK_INF)
-                ? FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(2.0) * level, FORCESTAB_WORK_FMAX(best[0], best[2]))
-                : FORCESTAB_WORK_R(2.0) * level;
-        if (!(level < FORCESTAB_WORK_INF)) return 1;
-    }
-    if (tau > FORCESTAB_WORK_R(0.0) && !(best[0] < FORCESTAB_WORK_INF && best[2] < FORCESTAB_WORK_INF)) return 1;
-    if (((sides & 1) && best[4] < FORCESTAB_WORK_INF && best[4] <= best[0])
-            || ((sides & 2) && best[5] < FORCESTAB_WORK_INF && best[5] <= best[2])) return 1;
-    if (!(sides & 1)) best[0] = best[1] = FORCESTAB_WORK_NAN;
-    if (!(sides & 2)) best[2] = best[3] = FORCESTAB_WORK_NAN;
-    out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
-    return 0;
-}
 
 /* The level-th derivative at x of the polynomial c of degree m (ascending). */
 static forcestab_work forcestab_drill_crossing_derivative(const forcestab_work *c, int m, int level, forcestab_work x)
@@ -630,29 +585,43 @@ static forcestab_work forcestab_drill_crossing_derivative(const forcestab_work *
     return s;
 }
 
-/* The direct last level of a root isolation: sign (|D(i omega)| - |g| |N(i omega)|) at x = omega^2, from D and N
-   themselves (no expanded |D|^2, whose coefficients cancel near a resonance of D). */
+/* The direct last level of a root isolation, by Horner's scheme on D~, R~ and N themselves (no expanded |D|^2, whose
+   coefficients cancel near a resonance of D): sign (|D(i omega)| - |g| |N(i omega)|) at x = omega^2 (R~ empty or zero),
+   or sign (|D| - sqrt(2) hypot(|R|, g |N|)) (the window of an affine form); D = lambda^m D~, R = lambda^m R~. */
 typedef struct forcestab_drill_crossing_direct {
     const forcestab_work *d;
     int nd;
+    const forcestab_work *r;
+    int nr;
     const forcestab_work *n;
     int nn;
+    int m;
     forcestab_work g;
     forcestab_work sign;
 } forcestab_drill_crossing_direct;
 
-/* The level-th derivative of c at x; at level 0 the direct value where direct is not NULL. */
+/* The direct value (unsigned) at x = omega^2 (derive/gain_delay.py _excess). */
+static forcestab_work forcestab_drill_crossing_excess(const forcestab_drill_crossing_direct *e, forcestab_work x)
+{
+    forcestab_work dv[4], nv[4], rv[4];
+    const forcestab_work w = FORCESTAB_WORK_SQRT(x);
+    forcestab_drill_crossing_axis(e->d, e->nd, w, dv);
+    forcestab_drill_crossing_axis(e->n, e->nn, w, nv);
+    const forcestab_work scale = forcestab_drill_crossing_power(w, e->m);
+    if (forcestab_drill_crossing_degree(e->r, e->nr) >= 0) {
+        forcestab_drill_crossing_axis(e->r, e->nr, w, rv);
+        return scale * FORCESTAB_WORK_HYPOT(dv[0], dv[1]) - FORCESTAB_WORK_SQRT(FORCESTAB_WORK_R(2.0))
+                * FORCESTAB_WORK_HYPOT(scale * FORCESTAB_WORK_HYPOT(rv[0], rv[1]),
+                e->g * FORCESTAB_WORK_HYPOT(nv[0], nv[1]));
+    }
+    return scale * FORCESTAB_WORK_HYPOT(dv[0], dv[1]) - FORCESTAB_WORK_FABS(e->g) * FORCESTAB_WORK_HYPOT(nv[0], nv[1]);
+}
+
+/* The level-th derivative of c at x; at level 0 the signed direct value where direct is not NULL. */
 static forcestab_work forcestab_drill_crossing_value(const forcestab_work *c, int m, int level, forcestab_work x,
         const forcestab_drill_crossing_direct *direct)
 {
-    if (level == 0 && direct != 0) {
-        forcestab_work dv[4], nv[4];
-        const forcestab_work w = FORCESTAB_WORK_SQRT(x);
-        forcestab_drill_crossing_axis(direct->d, direct->nd, w, dv);
-        forcestab_drill_crossing_axis(direct->n, direct->nn, w, nv);
-        return direct->sign * (FORCESTAB_WORK_HYPOT(dv[0], dv[1])
-                - FORCESTAB_WORK_FABS(direct->g) * FORCESTAB_WORK_HYPOT(nv[0], nv[1]));
-    }
+    if (level == 0 && direct != 0) return direct->sign * forcestab_drill_crossing_excess(direct, x);
     return forcestab_drill_crossing_derivative(c, m, level, x);
 }
 
@@ -687,16 +656,17 @@ static forcestab_work forcestab_drill_crossing_bisect_monotone(const forcestab_w
 
 /* The positive roots of r (ascending coefficients), increasing, into roots: each between consecutive roots of
    its derivative, from the linear derivative up (level 0 writes roots itself: buffers alternate, no copies), the
-   last level direct (d, n, g) where d is not NULL. Returns the count, -1 where a value could overflow. */
+   last level direct (d, rr, n, m, g) where d is not NULL. Returns the count, -1 where a value could overflow. */
 static int forcestab_drill_crossing_positive_roots(const forcestab_work *r, int len, forcestab_work *roots,
-        const forcestab_work *d, int nd, const forcestab_work *n, int nn, forcestab_work g)
+        const forcestab_work *d, int nd, const forcestab_work *rr, int nrr, const forcestab_work *n, int nn, int mm,
+        forcestab_work g)
 {
     const int m = forcestab_drill_crossing_degree(r, len);
     if (m < 1) return 0;
     forcestab_work top[5], other[5];
     const forcestab_work sign = r[m] > FORCESTAB_WORK_R(0.0) ? FORCESTAB_WORK_R(1.0) : -FORCESTAB_WORK_R(1.0);
     for (int i = 0; i <= m; ++i) top[i] = sign * r[i];
-    const forcestab_drill_crossing_direct direct = {d, nd, n, nn, g, sign};
+    const forcestab_drill_crossing_direct direct = {d, nd, rr, nrr, n, nn, mm, g, sign};
     const forcestab_drill_crossing_direct *use = d != 0 ? &direct : 0;
     const forcestab_work hi = forcestab_drill_crossing_root_bound(top, m, 0);
     if (hi <= FORCESTAB_WORK_R(0.0)) return 0;
@@ -724,6 +694,7 @@ static int forcestab_drill_crossing_positive_roots(const forcestab_work *r, int 
     }
     return count;
 }
+
 
 /* The number of roots of c (ascending coefficients) with Re > 0: sign changes of Routh's first column; -1 on a
    zero pivot or for the zero polynomial. */
@@ -802,7 +773,7 @@ static int forcestab_drill_crossing_delay_margin(const forcestab_work *d, int nd
     if (forcestab_drill_crossing_routh_count(c, nd) != 0) return 2;
     for (int i = 0; i < np; ++i) r[i] = p[i] - g * g * (i < nq ? q[i] : FORCESTAB_WORK_R(0.0));
     if (!forcestab_drill_crossing_finite(r, np)) return 1;
-    const int count = forcestab_drill_crossing_positive_roots(r, np, roots, d, nd, n, nn, g);
+    const int count = forcestab_drill_crossing_positive_roots(r, np, roots, d, nd, 0, 0, n, nn, 0, g);
     if (count < 0) return 1;
     forcestab_work margin = FORCESTAB_WORK_INF, omega = FORCESTAB_WORK_R(0.0), doubt = FORCESTAB_WORK_INF;
     for (int i = 0; i < count; ++i) {
@@ -821,6 +792,174 @@ static int forcestab_drill_crossing_delay_margin(const forcestab_work *d, int nd
     if (doubt < FORCESTAB_WORK_INF && doubt <= margin) return 1;
     out[0] = margin;
     out[1] = omega;
+    return 0;
+}
+
+/* The omega-intervals (ascending, disjoint: a0, b0, a1, b1, ... in out, at most L of them) where level_poly at level
+   is <= 0: between its positive roots (the last level direct from D~, R~, N), each segment's sign at its middle.
+   Where a root could not be isolated or an edge's rounding (CONDITION eps times Sum |d~_k| w^(k+m) + sqrt(2)
+   (Sum |r~_k| w^(k+m) + level Sum |n_k| w^k)) could exceed LEVEL_MARGIN |D(i w)|, the hull of window() instead.
+   Returns the number of intervals. */
+static int forcestab_drill_crossing_level_set(const forcestab_work *d, int nd, const forcestab_work *r, int nr,
+        const forcestab_work *n, int nn, int m, const forcestab_work *p, int np, const forcestab_work *rho, int nrho,
+        const forcestab_work *q, int nq, forcestab_work level, forcestab_work *out)
+{
+    forcestab_work c[5], roots[5];
+    forcestab_drill_crossing_level_poly(p, np, q, nq, rho, nrho, level, c);
+    const int found = forcestab_drill_crossing_finite(c, np)
+            ? forcestab_drill_crossing_positive_roots(c, np, roots, d, nd, r, nr, n, nn, m, level) : -1;
+    int sound = found >= 0;
+    for (int i = 0; i < found; ++i) {
+        forcestab_work dv[4];
+        const forcestab_work w = FORCESTAB_WORK_SQRT(roots[i]), scale = forcestab_drill_crossing_power(w, m);
+        forcestab_drill_crossing_axis(d, nd, w, dv);
+        const forcestab_work error = scale * forcestab_drill_crossing_magnitude(d, nd, w)
+                + FORCESTAB_WORK_SQRT(FORCESTAB_WORK_R(2.0)) * (scale * forcestab_drill_crossing_magnitude(r, nr, w)
+                + level * forcestab_drill_crossing_magnitude(n, nn, w));
+        if (!(forcestab_drill_crossing_CONDITION * FORCESTAB_WORK_EPSILON * error
+                <= forcestab_drill_crossing_LEVEL_MARGIN * scale * FORCESTAB_WORK_HYPOT(dv[0], dv[1]))) sound = 0;
+    }
+    const forcestab_drill_crossing_direct direct = {d, nd, r, nr, n, nn, m, level, FORCESTAB_WORK_R(1.0)};
+    int count = 0, open = 0;
+    forcestab_work a = FORCESTAB_WORK_R(0.0);
+    for (int i = 0; sound && i <= found; ++i) {
+        const int last = i == found;
+        const forcestab_work b = last ? FORCESTAB_WORK_INF : roots[i];
+        const forcestab_work x = last ? (FORCESTAB_WORK_IS_ZERO(a) ? FORCESTAB_WORK_R(1.0) : FORCESTAB_WORK_R(2.0) * a)
+                : (FORCESTAB_WORK_IS_ZERO(a) ? FORCESTAB_WORK_R(0.5) * b : a + FORCESTAB_WORK_R(0.5) * (b - a));
+        if (x > FORCESTAB_WORK_R(0.0) && forcestab_drill_crossing_excess(&direct, x) <= FORCESTAB_WORK_R(0.0)) {
+            if (last) {
+                sound = 0;
+                break;
+            }
+            if (open) {
+                out[2 * count - 1] = FORCESTAB_WORK_SQRT(b);
+            } else {
+                out[2 * count] = FORCESTAB_WORK_SQRT(a);
+                out[2 * count + 1] = FORCESTAB_WORK_SQRT(b);
+                ++count;
+            }
+            open = 1;
+        } else {
+            open = 0;
+        }
+        a = b;
+    }
+    if (sound) return count;
+    return forcestab_drill_crossing_window(p, np, q, nq, rho, nrho, level, &out[0], &out[1]);
+}
+
+/* The intervals of next (count nnext) less those of old (nold), into out (their number in *nout); returns their total
+   width. */
+static forcestab_work forcestab_drill_crossing_difference(const forcestab_work *next, int nnext,
+        const forcestab_work *old, int nold, forcestab_work *out, int *nout)
+{
+    forcestab_work width = FORCESTAB_WORK_R(0.0);
+    int k = 0;
+    for (int i = 0; i < nnext; ++i) {
+        forcestab_work cursor = next[2 * i];
+        const forcestab_work b = next[2 * i + 1];
+        for (int j = 0; j < nold; ++j) {
+            if (old[2 * j + 1] > cursor && old[2 * j] < b) {
+                if (old[2 * j] > cursor) {
+                    out[2 * k] = cursor;
+                    out[2 * k + 1] = old[2 * j];
+                    width += old[2 * j] - cursor;
+                    ++k;
+                }
+                cursor = FORCESTAB_WORK_FMAX(cursor, old[2 * j + 1]);
+            }
+        }
+        if (cursor < b) {
+            out[2 * k] = cursor;
+            out[2 * k + 1] = b;
+            width += b - cursor;
+            ++k;
+        }
+    }
+    *nout = k;
+    return width;
+}
+
+/* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
+   2 for g+, 3 for both; NaN for a side not asked), the gain level raised in steps that bound the cells each adds
+   (derive/gain_delay.py). Returns 0, or 1 (LIMIT). */
+static int forcestab_drill_crossing_nearest_gains(const forcestab_work *d, int nd, const forcestab_work *r, int nr,
+        const forcestab_work *n, int nn, int m, const forcestab_work *p, int np, const forcestab_work *rho, int nrho,
+        const forcestab_work *q, int nq, forcestab_work tau, int real, int sides, forcestab_work *out)
+{
+    forcestab_work best[6] = {(sides & 1) ? FORCESTAB_WORK_INF : FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(0.0),
+            (sides & 2) ? FORCESTAB_WORK_INF : FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_INF,
+            FORCESTAB_WORK_INF};
+    forcestab_work sets[2][2 * 5], pieces[4 * 5];
+    if (!(tau >= FORCESTAB_WORK_R(0.0) && tau < FORCESTAB_WORK_INF && forcestab_drill_crossing_finite(d, nd)
+            && forcestab_drill_crossing_finite(r, nr) && forcestab_drill_crossing_finite(n, nn)
+            && forcestab_drill_crossing_finite(p, np) && forcestab_drill_crossing_finite(rho, nrho)
+            && forcestab_drill_crossing_finite(q, nq))) return 1;
+    const forcestab_work w0 = d[0] + (nr > 0 ? r[0] : FORCESTAB_WORK_R(0.0));
+    if (m == 0 && !FORCESTAB_WORK_IS_ZERO(n[0]) && !FORCESTAB_WORK_IS_ZERO(w0)) {
+        const forcestab_work g0 = -w0 / n[0];
+        forcestab_drill_crossing_record(best, g0 > FORCESTAB_WORK_R(0.0) ? 1 : 0, FORCESTAB_WORK_FABS(g0),
+                FORCESTAB_WORK_R(0.0));
+    }
+    long used = 0;
+    if (FORCESTAB_WORK_IS_ZERO(tau)) {
+        forcestab_work bounds[2];
+        if (real || !forcestab_drill_crossing_still_bounds(d, nd, r, nr, n, nn, m, bounds)) return 1;
+        if (bounds[0] <= bounds[1] && forcestab_drill_crossing_scan(d, nd, r, nr, n, nn, m, tau, bounds[0], bounds[1],
+                best, 0) < 0) return 1;
+    }
+    forcestab_work level = forcestab_drill_crossing_first_level(d, nd, n, nn, m, tau), step = FORCESTAB_WORK_R(1.0),
+            done = -FORCESTAB_WORK_R(1.0);
+    forcestab_work *scanned = sets[0], *next = sets[1];
+    int nscanned = 0, complete = FORCESTAB_WORK_IS_ZERO(tau);
+    for (int e = 0; e < (tau > FORCESTAB_WORK_R(0.0) ? forcestab_drill_crossing_EXPANSIONS : 0); ++e) {
+        int nnext = 0, npieces = 0;
+        for (int attempt = 0; attempt < forcestab_drill_crossing_RETRIES; ++attempt) {
+            if (!(level < FORCESTAB_WORK_INF)) return 1;
+            nnext = forcestab_drill_crossing_level_set(d, nd, r, nr, n, nn, m, p, np, rho, nrho, q, nq, level, next);
+            const forcestab_work width = forcestab_drill_crossing_difference(next, nnext, scanned, nscanned, pieces,
+                    &npieces);
+            if (tau * width <= (forcestab_work)forcestab_drill_crossing_LEVEL_CELLS * forcestab_drill_crossing_PHASE
+                    || attempt == forcestab_drill_crossing_RETRIES - 1
+                    || (done >= FORCESTAB_WORK_R(0.0) && step <= forcestab_drill_crossing_LEVEL_STEP)) break;
+            step = FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(0.25) * step, forcestab_drill_crossing_LEVEL_STEP);
+            level = done >= FORCESTAB_WORK_R(0.0) ? FORCESTAB_WORK_FMIN(level, done * (FORCESTAB_WORK_R(1.0) + step))
+                    : FORCESTAB_WORK_R(0.25) * level;
+        }
+        const long before = used;
+        for (int i = 0; i < npieces; ++i) {
+            if (used >= 0) {
+                used = real ? forcestab_drill_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i], pieces[2 * i + 1],
+                        best, used) : forcestab_drill_crossing_scan(d, nd, r, nr, n, nn, m, tau, pieces[2 * i],
+                        pieces[2 * i + 1], best, used);
+            }
+        }
+        if (used < 0) return 1;
+        forcestab_work *spare = scanned;
+        scanned = next;
+        next = spare;
+        nscanned = nnext;
+        done = level;
+        if (best[0] * (FORCESTAB_WORK_R(1.0) + forcestab_drill_crossing_LEVEL_MARGIN) <= level
+                && best[2] * (FORCESTAB_WORK_R(1.0) + forcestab_drill_crossing_LEVEL_MARGIN) <= level) {
+            complete = 1;
+            break;
+        }
+        if (used - before <= forcestab_drill_crossing_LEVEL_CELLS) step =
+                FORCESTAB_WORK_FMIN(FORCESTAB_WORK_R(4.0) * step, forcestab_drill_crossing_LEVEL_GROWTH);
+        const forcestab_work nearest = FORCESTAB_WORK_FMAX(best[0], best[2]);
+        level = nearest < FORCESTAB_WORK_INF ? FORCESTAB_WORK_FMIN(done * (FORCESTAB_WORK_R(1.0) + step),
+                nearest * (FORCESTAB_WORK_R(1.0) + FORCESTAB_WORK_R(2.0) * forcestab_drill_crossing_LEVEL_MARGIN))
+                : done * (FORCESTAB_WORK_R(1.0) + step);
+    }
+    if (!complete || (tau > FORCESTAB_WORK_R(0.0) && !(best[0] < FORCESTAB_WORK_INF
+            && best[2] < FORCESTAB_WORK_INF))) return 1;
+    if (((sides & 1) && best[4] < FORCESTAB_WORK_INF && best[4] <= best[0])
+            || ((sides & 2) && best[5] < FORCESTAB_WORK_INF && best[5] <= best[2])) return 1;
+    if (!(sides & 1)) best[0] = best[1] = FORCESTAB_WORK_NAN;
+    if (!(sides & 2)) best[2] = best[3] = FORCESTAB_WORK_NAN;
+    out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
     return 0;
 }
 

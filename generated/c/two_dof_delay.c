@@ -148,6 +148,15 @@ static int forcestab_work_fits(forcestab_work x)
    the work type. */
 #define forcestab_two_dof_delay_crossing_ACCURACY FORCESTAB_WORK_R(1e-09)
 #define forcestab_two_dof_delay_crossing_TINY FORCESTAB_WORK_R(2.2250738585072014e-308)
+/* The gain levels (derive/gain_delay.py): at most RETRIES smaller raises of one level, each a quarter of the last
+   down to LEVEL_STEP, while the new cells predicted (tau times the new width over PHASE) exceed LEVEL_CELLS; a raise
+   grows x4 up to LEVEL_GROWTH after one that scanned at most LEVEL_CELLS cells; LEVEL_MARGIN: the relative margin
+   of the level sets (the search ends once the nearest crossings lie below level / (1 + LEVEL_MARGIN)). */
+#define forcestab_two_dof_delay_crossing_RETRIES 16
+#define forcestab_two_dof_delay_crossing_LEVEL_CELLS 4096L
+#define forcestab_two_dof_delay_crossing_LEVEL_STEP FORCESTAB_WORK_R(9.5367431640625e-07)
+#define forcestab_two_dof_delay_crossing_LEVEL_GROWTH FORCESTAB_WORK_R(64.0)
+#define forcestab_two_dof_delay_crossing_LEVEL_MARGIN FORCESTAB_WORK_R(9.5367431640625e-07)
 
 /* Sum |c_k| w^k: the scale against which Horner's scheme at omega = w errs by a few machine epsilons. */
 static forcestab_work forcestab_two_dof_delay_crossing_magnitude(const forcestab_work *c, int len, forcestab_work w)
@@ -233,17 +242,26 @@ static forcestab_work forcestab_two_dof_delay_crossing_slope(const forcestab_wor
     return s;
 }
 
-/* [lo, hi] holding every omega > 0 with |D(i omega)| <= |R(i omega)| + level |N(i omega)|; 0 if there is none. */
-static int forcestab_two_dof_delay_crossing_window(const forcestab_work *p, int np, const forcestab_work *q, int nq,
-        const forcestab_work *rho, int nrho, forcestab_work level, forcestab_work *lo, forcestab_work *hi)
+/* r = p - level^2 q (R = 0) or p - 2 rho - 2 level^2 q (affine): every omega > 0 with |D(i omega)| <= |R(i omega)|
+   + level |N(i omega)| has r(omega^2) <= 0. */
+static void forcestab_two_dof_delay_crossing_level_poly(const forcestab_work *p, int np, const forcestab_work *q,
+        int nq, const forcestab_work *rho, int nrho, forcestab_work level, forcestab_work *r)
 {
-    forcestab_work r[6];
     const int affine = forcestab_two_dof_delay_crossing_degree(rho, nrho) >= 0;
     const forcestab_work g2 = affine ? FORCESTAB_WORK_R(2.0) * level * level : level * level;
     for (int i = 0; i < np; ++i) {
         r[i] = p[i] - g2 * (i < nq ? q[i] : FORCESTAB_WORK_R(0.0))
                 - ((affine && i < nrho) ? FORCESTAB_WORK_R(2.0) * rho[i] : FORCESTAB_WORK_R(0.0));
     }
+}
+
+/* [lo, hi] holding every omega > 0 with |D(i omega)| <= |R(i omega)| + level |N(i omega)|, from Kioustelidis' bounds
+   on the positive roots of level_poly; 0 if there is none. */
+static int forcestab_two_dof_delay_crossing_window(const forcestab_work *p, int np, const forcestab_work *q, int nq,
+        const forcestab_work *rho, int nrho, forcestab_work level, forcestab_work *lo, forcestab_work *hi)
+{
+    forcestab_work r[6];
+    forcestab_two_dof_delay_crossing_level_poly(p, np, q, nq, rho, nrho, level, r);
     const int m = forcestab_two_dof_delay_crossing_degree(r, np);
     if (m < 1 || r[m] <= FORCESTAB_WORK_R(0.0)) return 0;
     const forcestab_work top = forcestab_two_dof_delay_crossing_root_bound(r, m, 0);
@@ -409,7 +427,8 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_work *d, int n
         if (glb >= FORCESTAB_WORK_FMAX(best[0], best[2])) {
             w = x;
             forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
-            h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], hmin);
+            h = FORCESTAB_WORK_FMAX(forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], hmin),
+                    FORCESTAB_WORK_R(2.0) * h);
             continue;
         }
         const forcestab_work bound = (lw > FORCESTAB_WORK_R(0.0) && ln > FORCESTAB_WORK_R(0.0))
@@ -562,8 +581,224 @@ static int forcestab_two_dof_delay_crossing_still_bounds(const forcestab_work *d
     return 1;
 }
 
+
+/* The level-th derivative at x of the polynomial c of degree m (ascending). */
+static forcestab_work forcestab_two_dof_delay_crossing_derivative(const forcestab_work *c, int m, int level,
+        forcestab_work x)
+{
+    forcestab_work s = FORCESTAB_WORK_R(0.0);
+    for (int i = m; i >= level; --i) {
+        forcestab_work factor = FORCESTAB_WORK_R(1.0);
+        for (int j = i - level + 1; j <= i; ++j) factor *= (forcestab_work)j;
+        s = s * x + factor * c[i];
+    }
+    return s;
+}
+
+/* The direct last level of a root isolation, by Horner's scheme on D~, R~ and N themselves (no expanded |D|^2, whose
+   coefficients cancel near a resonance of D): sign (|D(i omega)| - |g| |N(i omega)|) at x = omega^2 (R~ empty or zero),
+   or sign (|D| - sqrt(2) hypot(|R|, g |N|)) (the window of an affine form); D = lambda^m D~, R = lambda^m R~. */
+typedef struct forcestab_two_dof_delay_crossing_direct {
+    const forcestab_work *d;
+    int nd;
+    const forcestab_work *r;
+    int nr;
+    const forcestab_work *n;
+    int nn;
+    int m;
+    forcestab_work g;
+    forcestab_work sign;
+} forcestab_two_dof_delay_crossing_direct;
+
+/* The direct value (unsigned) at x = omega^2 (derive/gain_delay.py _excess). */
+static forcestab_work forcestab_two_dof_delay_crossing_excess(const forcestab_two_dof_delay_crossing_direct *e,
+        forcestab_work x)
+{
+    forcestab_work dv[4], nv[4], rv[4];
+    const forcestab_work w = FORCESTAB_WORK_SQRT(x);
+    forcestab_two_dof_delay_crossing_axis(e->d, e->nd, w, dv);
+    forcestab_two_dof_delay_crossing_axis(e->n, e->nn, w, nv);
+    const forcestab_work scale = forcestab_two_dof_delay_crossing_power(w, e->m);
+    if (forcestab_two_dof_delay_crossing_degree(e->r, e->nr) >= 0) {
+        forcestab_two_dof_delay_crossing_axis(e->r, e->nr, w, rv);
+        return scale * FORCESTAB_WORK_HYPOT(dv[0], dv[1]) - FORCESTAB_WORK_SQRT(FORCESTAB_WORK_R(2.0))
+                * FORCESTAB_WORK_HYPOT(scale * FORCESTAB_WORK_HYPOT(rv[0], rv[1]),
+                e->g * FORCESTAB_WORK_HYPOT(nv[0], nv[1]));
+    }
+    return scale * FORCESTAB_WORK_HYPOT(dv[0], dv[1]) - FORCESTAB_WORK_FABS(e->g) * FORCESTAB_WORK_HYPOT(nv[0], nv[1]);
+}
+
+/* The level-th derivative of c at x; at level 0 the signed direct value where direct is not NULL. */
+static forcestab_work forcestab_two_dof_delay_crossing_value(const forcestab_work *c, int m, int level,
+        forcestab_work x, const forcestab_two_dof_delay_crossing_direct *direct)
+{
+    if (level == 0 && direct != 0) return direct->sign * forcestab_two_dof_delay_crossing_excess(direct, x);
+    return forcestab_two_dof_delay_crossing_derivative(c, m, level, x);
+}
+
+/* The root of value() on [a, b] (monotone, value fa at a, sign change), to adjacent numbers: geometric halving
+   while b > 2a (from TINY where a = 0), arithmetic then. */
+static forcestab_work forcestab_two_dof_delay_crossing_bisect_monotone(const forcestab_work *c, int m, int level,
+        forcestab_work a, forcestab_work fa, forcestab_work b, const forcestab_two_dof_delay_crossing_direct *direct)
+{
+    if (FORCESTAB_WORK_IS_ZERO(a)) {
+        if (!(b > FORCESTAB_WORK_R(2.0) * forcestab_two_dof_delay_crossing_TINY)) return FORCESTAB_WORK_R(0.5) * b;
+        const forcestab_work ft = forcestab_two_dof_delay_crossing_value(c, m, level,
+                forcestab_two_dof_delay_crossing_TINY, direct);
+        if (FORCESTAB_WORK_IS_ZERO(ft) || (ft > FORCESTAB_WORK_R(0.0))
+                != (fa > FORCESTAB_WORK_R(0.0))) return forcestab_two_dof_delay_crossing_TINY;
+        a = forcestab_two_dof_delay_crossing_TINY;
+        fa = ft;
+    }
+    for (int it = 0; it < forcestab_two_dof_delay_crossing_BISECTIONS; ++it) {
+        const forcestab_work mid = b > FORCESTAB_WORK_R(2.0) * a ? FORCESTAB_WORK_SQRT(a) * FORCESTAB_WORK_SQRT(b)
+                : a + FORCESTAB_WORK_R(0.5) * (b - a);
+        if (!(a < mid && mid < b)) break;
+        const forcestab_work fm = forcestab_two_dof_delay_crossing_value(c, m, level, mid, direct);
+        if (FORCESTAB_WORK_IS_ZERO(fm)) return mid;
+        if ((fm > FORCESTAB_WORK_R(0.0)) == (fa > FORCESTAB_WORK_R(0.0))) {
+            a = mid;
+            fa = fm;
+        } else {
+            b = mid;
+        }
+    }
+    return a + FORCESTAB_WORK_R(0.5) * (b - a);
+}
+
+/* The positive roots of r (ascending coefficients), increasing, into roots: each between consecutive roots of
+   its derivative, from the linear derivative up (level 0 writes roots itself: buffers alternate, no copies), the
+   last level direct (d, rr, n, m, g) where d is not NULL. Returns the count, -1 where a value could overflow. */
+static int forcestab_two_dof_delay_crossing_positive_roots(const forcestab_work *r, int len, forcestab_work *roots,
+        const forcestab_work *d, int nd, const forcestab_work *rr, int nrr, const forcestab_work *n, int nn, int mm,
+        forcestab_work g)
+{
+    const int m = forcestab_two_dof_delay_crossing_degree(r, len);
+    if (m < 1) return 0;
+    forcestab_work top[6], other[6];
+    const forcestab_work sign = r[m] > FORCESTAB_WORK_R(0.0) ? FORCESTAB_WORK_R(1.0) : -FORCESTAB_WORK_R(1.0);
+    for (int i = 0; i <= m; ++i) top[i] = sign * r[i];
+    const forcestab_two_dof_delay_crossing_direct direct = {d, nd, rr, nrr, n, nn, mm, g, sign};
+    const forcestab_two_dof_delay_crossing_direct *use = d != 0 ? &direct : 0;
+    const forcestab_work hi = forcestab_two_dof_delay_crossing_root_bound(top, m, 0);
+    if (hi <= FORCESTAB_WORK_R(0.0)) return 0;
+    if (!(forcestab_two_dof_delay_crossing_magnitude(top, m + 1, FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(1.0), hi))
+            * forcestab_two_dof_delay_crossing_power((forcestab_work)m, m) < FORCESTAB_WORK_INF)) return -1;
+    int count = 0;
+    for (int level = m - 1; level >= 0; --level) {
+        const forcestab_work *previous = (level % 2) ? roots : other;
+        forcestab_work *found = (level % 2) ? other : roots;
+        int nfound = 0;
+        for (int i = 0; i <= count; ++i) {
+            const forcestab_work a = i > 0 ? previous[i - 1] : FORCESTAB_WORK_R(0.0), b = i < count ? previous[i] : hi;
+            const forcestab_work fa = forcestab_two_dof_delay_crossing_value(top, m, level, a, use),
+                    fb = forcestab_two_dof_delay_crossing_value(top, m, level, b, use);
+            if (!(FORCESTAB_WORK_FABS(fa) < FORCESTAB_WORK_INF
+                    && FORCESTAB_WORK_FABS(fb) < FORCESTAB_WORK_INF)) return -1;
+            if (FORCESTAB_WORK_IS_ZERO(fa) && a > FORCESTAB_WORK_R(0.0)) {
+                found[nfound++] = a;
+            } else if (!FORCESTAB_WORK_IS_ZERO(fa) && !FORCESTAB_WORK_IS_ZERO(fb)
+                    && (fa > FORCESTAB_WORK_R(0.0)) != (fb > FORCESTAB_WORK_R(0.0))) {
+                found[nfound++] = forcestab_two_dof_delay_crossing_bisect_monotone(top, m, level, a, fa, b, use);
+            }
+        }
+        count = nfound;
+    }
+    return count;
+}
+
+
+/* The omega-intervals (ascending, disjoint: a0, b0, a1, b1, ... in out, at most L of them) where level_poly at level
+   is <= 0: between its positive roots (the last level direct from D~, R~, N), each segment's sign at its middle.
+   Where a root could not be isolated or an edge's rounding (CONDITION eps times Sum |d~_k| w^(k+m) + sqrt(2)
+   (Sum |r~_k| w^(k+m) + level Sum |n_k| w^k)) could exceed LEVEL_MARGIN |D(i w)|, the hull of window() instead.
+   Returns the number of intervals. */
+static int forcestab_two_dof_delay_crossing_level_set(const forcestab_work *d, int nd, const forcestab_work *r, int nr,
+        const forcestab_work *n, int nn, int m, const forcestab_work *p, int np, const forcestab_work *rho, int nrho,
+        const forcestab_work *q, int nq, forcestab_work level, forcestab_work *out)
+{
+    forcestab_work c[6], roots[6];
+    forcestab_two_dof_delay_crossing_level_poly(p, np, q, nq, rho, nrho, level, c);
+    const int found = forcestab_two_dof_delay_crossing_finite(c, np)
+            ? forcestab_two_dof_delay_crossing_positive_roots(c, np, roots, d, nd, r, nr, n, nn, m, level) : -1;
+    int sound = found >= 0;
+    for (int i = 0; i < found; ++i) {
+        forcestab_work dv[4];
+        const forcestab_work w = FORCESTAB_WORK_SQRT(roots[i]), scale = forcestab_two_dof_delay_crossing_power(w, m);
+        forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
+        const forcestab_work error = scale * forcestab_two_dof_delay_crossing_magnitude(d, nd, w)
+                + FORCESTAB_WORK_SQRT(FORCESTAB_WORK_R(2.0)) * (scale
+                * forcestab_two_dof_delay_crossing_magnitude(r, nr, w)
+                + level * forcestab_two_dof_delay_crossing_magnitude(n, nn, w));
+        if (!(forcestab_two_dof_delay_crossing_CONDITION * FORCESTAB_WORK_EPSILON * error
+                <= forcestab_two_dof_delay_crossing_LEVEL_MARGIN * scale * FORCESTAB_WORK_HYPOT(dv[0], dv[1]))) sound =
+                0;
+    }
+    const forcestab_two_dof_delay_crossing_direct direct = {d, nd, r, nr, n, nn, m, level, FORCESTAB_WORK_R(1.0)};
+    int count = 0, open = 0;
+    forcestab_work a = FORCESTAB_WORK_R(0.0);
+    for (int i = 0; sound && i <= found; ++i) {
+        const int last = i == found;
+        const forcestab_work b = last ? FORCESTAB_WORK_INF : roots[i];
+        const forcestab_work x = last ? (FORCESTAB_WORK_IS_ZERO(a) ? FORCESTAB_WORK_R(1.0) : FORCESTAB_WORK_R(2.0) * a)
+                : (FORCESTAB_WORK_IS_ZERO(a) ? FORCESTAB_WORK_R(0.5) * b : a + FORCESTAB_WORK_R(0.5) * (b - a));
+        if (x > FORCESTAB_WORK_R(0.0) && forcestab_two_dof_delay_crossing_excess(&direct, x) <= FORCESTAB_WORK_R(0.0)) {
+            if (last) {
+                sound = 0;
+                break;
+            }
+            if (open) {
+                out[2 * count - 1] = FORCESTAB_WORK_SQRT(b);
+            } else {
+                out[2 * count] = FORCESTAB_WORK_SQRT(a);
+                out[2 * count + 1] = FORCESTAB_WORK_SQRT(b);
+                ++count;
+            }
+            open = 1;
+        } else {
+            open = 0;
+        }
+        a = b;
+    }
+    if (sound) return count;
+    return forcestab_two_dof_delay_crossing_window(p, np, q, nq, rho, nrho, level, &out[0], &out[1]);
+}
+
+/* The intervals of next (count nnext) less those of old (nold), into out (their number in *nout); returns their total
+   width. */
+static forcestab_work forcestab_two_dof_delay_crossing_difference(const forcestab_work *next, int nnext,
+        const forcestab_work *old, int nold, forcestab_work *out, int *nout)
+{
+    forcestab_work width = FORCESTAB_WORK_R(0.0);
+    int k = 0;
+    for (int i = 0; i < nnext; ++i) {
+        forcestab_work cursor = next[2 * i];
+        const forcestab_work b = next[2 * i + 1];
+        for (int j = 0; j < nold; ++j) {
+            if (old[2 * j + 1] > cursor && old[2 * j] < b) {
+                if (old[2 * j] > cursor) {
+                    out[2 * k] = cursor;
+                    out[2 * k + 1] = old[2 * j];
+                    width += old[2 * j] - cursor;
+                    ++k;
+                }
+                cursor = FORCESTAB_WORK_FMAX(cursor, old[2 * j + 1]);
+            }
+        }
+        if (cursor < b) {
+            out[2 * k] = cursor;
+            out[2 * k + 1] = b;
+            width += b - cursor;
+            ++k;
+        }
+    }
+    *nout = k;
+    return width;
+}
+
 /* out = (g-, w-, g+, w+): the nearest crossing gains on both sides of g = 0 at the delay tau (sides: 1 for g-,
-   2 for g+, 3 for both; NaN for a side not asked). Returns 0, or 1 (LIMIT) past the budget. */
+   2 for g+, 3 for both; NaN for a side not asked), the gain level raised in steps that bound the cells each adds
+   (derive/gain_delay.py). Returns 0, or 1 (LIMIT). */
 static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_work *d, int nd, const forcestab_work *r,
         int nr, const forcestab_work *n, int nn, int m, const forcestab_work *p, int np, const forcestab_work *rho,
         int nrho, const forcestab_work *q, int nq, forcestab_work tau, int real, int sides, forcestab_work *out)
@@ -571,6 +806,7 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_work *
     forcestab_work best[6] = {(sides & 1) ? FORCESTAB_WORK_INF : FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(0.0),
             (sides & 2) ? FORCESTAB_WORK_INF : FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_INF,
             FORCESTAB_WORK_INF};
+    forcestab_work sets[2][2 * 6], pieces[4 * 6];
     if (!(tau >= FORCESTAB_WORK_R(0.0) && tau < FORCESTAB_WORK_INF && forcestab_two_dof_delay_crossing_finite(d, nd)
             && forcestab_two_dof_delay_crossing_finite(r, nr) && forcestab_two_dof_delay_crossing_finite(n, nn)
             && forcestab_two_dof_delay_crossing_finite(p, np) && forcestab_two_dof_delay_crossing_finite(rho, nrho)
@@ -581,8 +817,6 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_work *
         forcestab_two_dof_delay_crossing_record(best, g0 > FORCESTAB_WORK_R(0.0) ? 1 : 0, FORCESTAB_WORK_FABS(g0),
                 FORCESTAB_WORK_R(0.0));
     }
-    forcestab_work level = forcestab_two_dof_delay_crossing_first_level(d, nd, n, nn, m, tau);
-    forcestab_work lo = -FORCESTAB_WORK_R(1.0), hi = -FORCESTAB_WORK_R(1.0);
     long used = 0;
     if (FORCESTAB_WORK_IS_ZERO(tau)) {
         forcestab_work bounds[2];
@@ -590,34 +824,53 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_work *
         if (bounds[0] <= bounds[1] && forcestab_two_dof_delay_crossing_scan(d, nd, r, nr, n, nn, m, tau, bounds[0],
                 bounds[1], best, 0) < 0) return 1;
     }
+    forcestab_work level = forcestab_two_dof_delay_crossing_first_level(d, nd, n, nn, m, tau),
+            step = FORCESTAB_WORK_R(1.0), done = -FORCESTAB_WORK_R(1.0);
+    forcestab_work *scanned = sets[0], *next = sets[1];
+    int nscanned = 0, complete = FORCESTAB_WORK_IS_ZERO(tau);
     for (int e = 0; e < (tau > FORCESTAB_WORK_R(0.0) ? forcestab_two_dof_delay_crossing_EXPANSIONS : 0); ++e) {
-        forcestab_work a, b;
-        if (forcestab_two_dof_delay_crossing_window(p, np, q, nq, rho, nrho, level, &a, &b)) {
-            forcestab_work pieces[4];
-            int count;
-            if (lo < FORCESTAB_WORK_R(0.0)) {
-                pieces[0] = a; pieces[1] = b; count = 1;
-                lo = a; hi = b;
-            } else {
-                pieces[0] = a; pieces[1] = lo; pieces[2] = hi; pieces[3] = b; count = 2;
-                lo = FORCESTAB_WORK_FMIN(lo, a); hi = FORCESTAB_WORK_FMAX(hi, b);
-            }
-            for (int i = 0; i < count; ++i) {
-                if (pieces[2 * i] < pieces[2 * i + 1] && used >= 0) {
-                    used = real ? forcestab_two_dof_delay_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i],
-                            pieces[2 * i + 1], best, used) : forcestab_two_dof_delay_crossing_scan(d, nd, r, nr, n, nn,
-                            m, tau, pieces[2 * i], pieces[2 * i + 1], best, used);
-                }
-            }
-            if (used < 0) return 1;
+        int nnext = 0, npieces = 0;
+        for (int attempt = 0; attempt < forcestab_two_dof_delay_crossing_RETRIES; ++attempt) {
+            if (!(level < FORCESTAB_WORK_INF)) return 1;
+            nnext = forcestab_two_dof_delay_crossing_level_set(d, nd, r, nr, n, nn, m, p, np, rho, nrho, q, nq, level,
+                    next);
+            const forcestab_work width = forcestab_two_dof_delay_crossing_difference(next, nnext, scanned, nscanned,
+                    pieces, &npieces);
+            if (tau * width <= (forcestab_work)forcestab_two_dof_delay_crossing_LEVEL_CELLS
+                    * forcestab_two_dof_delay_crossing_PHASE || attempt == forcestab_two_dof_delay_crossing_RETRIES - 1
+                    || (done >= FORCESTAB_WORK_R(0.0) && step <= forcestab_two_dof_delay_crossing_LEVEL_STEP)) break;
+            step = FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(0.25) * step, forcestab_two_dof_delay_crossing_LEVEL_STEP);
+            level = done >= FORCESTAB_WORK_R(0.0) ? FORCESTAB_WORK_FMIN(level, done * (FORCESTAB_WORK_R(1.0) + step))
+                    : FORCESTAB_WORK_R(0.25) * level;
         }
-        if (best[0] <= level && best[2] <= level) break;
-        level = (best[0] < FORCESTAB_WORK_INF && best[2] < FORCESTAB_WORK_INF)
-                ? FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(2.0) * level, FORCESTAB_WORK_FMAX(best[0], best[2]))
-                : FORCESTAB_WORK_R(2.0) * level;
-        if (!(level < FORCESTAB_WORK_INF)) return 1;
+        const long before = used;
+        for (int i = 0; i < npieces; ++i) {
+            if (used >= 0) {
+                used = real ? forcestab_two_dof_delay_crossing_scan_real(d, nd, n, nn, tau, pieces[2 * i],
+                        pieces[2 * i + 1], best, used) : forcestab_two_dof_delay_crossing_scan(d, nd, r, nr, n, nn, m,
+                        tau, pieces[2 * i], pieces[2 * i + 1], best, used);
+            }
+        }
+        if (used < 0) return 1;
+        forcestab_work *spare = scanned;
+        scanned = next;
+        next = spare;
+        nscanned = nnext;
+        done = level;
+        if (best[0] * (FORCESTAB_WORK_R(1.0) + forcestab_two_dof_delay_crossing_LEVEL_MARGIN) <= level
+                && best[2] * (FORCESTAB_WORK_R(1.0) + forcestab_two_dof_delay_crossing_LEVEL_MARGIN) <= level) {
+            complete = 1;
+            break;
+        }
+        if (used - before <= forcestab_two_dof_delay_crossing_LEVEL_CELLS) step =
+                FORCESTAB_WORK_FMIN(FORCESTAB_WORK_R(4.0) * step, forcestab_two_dof_delay_crossing_LEVEL_GROWTH);
+        const forcestab_work nearest = FORCESTAB_WORK_FMAX(best[0], best[2]);
+        level = nearest < FORCESTAB_WORK_INF ? FORCESTAB_WORK_FMIN(done * (FORCESTAB_WORK_R(1.0) + step),
+                nearest * (FORCESTAB_WORK_R(1.0) + FORCESTAB_WORK_R(2.0)
+                * forcestab_two_dof_delay_crossing_LEVEL_MARGIN)) : done * (FORCESTAB_WORK_R(1.0) + step);
     }
-    if (tau > FORCESTAB_WORK_R(0.0) && !(best[0] < FORCESTAB_WORK_INF && best[2] < FORCESTAB_WORK_INF)) return 1;
+    if (!complete || (tau > FORCESTAB_WORK_R(0.0) && !(best[0] < FORCESTAB_WORK_INF
+            && best[2] < FORCESTAB_WORK_INF))) return 1;
     if (((sides & 1) && best[4] < FORCESTAB_WORK_INF && best[4] <= best[0])
             || ((sides & 2) && best[5] < FORCESTAB_WORK_INF && best[5] <= best[2])) return 1;
     if (!(sides & 1)) best[0] = best[1] = FORCESTAB_WORK_NAN;

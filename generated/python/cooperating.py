@@ -102,12 +102,9 @@ def _root_bound(r, m, reverse):
 
 
 def _window(p, q, level, rho=(0.0,)):
-    """[ω_lo, ω_hi] holding every ω > 0 with |D(iω)| <= |R(iω)| + level |N(iω)|, from
-    r(x) = p(x) − level² q(x) (R = 0) or p(x) − 2 ρ(x) − 2 level² q(x); None if there is none."""
-    affine = _degree(rho) >= 0
-    g2 = 2.0 * level * level if affine else level * level
-    r = [p[i] - g2 * (q[i] if i < len(q) else 0.0) - (2.0 * rho[i] if affine and i < len(rho) else 0.0)
-         for i in range(len(p))]
+    """[ω_lo, ω_hi] holding every ω > 0 with |D(iω)| <= |R(iω)| + level |N(iω)|, from Kioustelidis'
+    bounds on the positive roots of :func:`_level_poly`; None if there is none."""
+    r = _level_poly(p, q, rho, level)
     m = _degree(r)
     if m < 1 or r[m] <= 0.0:
         return None
@@ -215,7 +212,7 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
         if glb >= max(best[0], best[2]):
             w = x
             zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
-            h = _step(zr, zi, speed, hmin)
+            h = max(_step(zr, zi, speed, hmin), 2.0 * h)
             continue
         bound = tau * (1.0 + ur / lw) + (sd + sr) / lw + sn / ln if lw > 0.0 and ln > 0.0 else math.inf
         if bound * h > _PHASE:
@@ -315,8 +312,6 @@ def _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides):
     if m == 0 and n[0] != 0.0 and w0 != 0.0:
         g0 = -w0 / n[0]
         _record(best, None, 1 if g0 > 0.0 else 0, abs(g0), 0.0)
-    level = _first_level(d, n, m, tau)
-    lo = hi = -1.0
     used = 0
     if tau == 0.0:
         bounds = None if real else _still_bounds(d, r, n, m)
@@ -324,30 +319,38 @@ def _nearest_gains(d, r, n, m, p, rho, q, tau, real, sides):
             return math.nan, math.nan, math.nan, math.nan, _LIMIT
         if bounds[0] <= bounds[1] and _scan(d, r, n, m, 0.0, bounds[0], bounds[1], best, 0, None) < 0:
             return math.nan, math.nan, math.nan, math.nan, _LIMIT
+    level, step = _first_level(d, n, m, tau), 1.0
+    scanned, done, complete = [], -1.0, tau == 0.0
     for _ in range(_EXPANSIONS if tau > 0.0 else 0):
-        window = _window(p, q, level, rho)
-        if window is not None:
-            a, b = window
-            if lo < 0.0:
-                pieces = ((a, b),)
-                lo, hi = a, b
-            else:
-                pieces = ((a, lo), (hi, b))
-                lo, hi = min(lo, a), max(hi, b)
-            for a_, b_ in pieces:
-                if a_ < b_ and used >= 0:
-                    if real:
-                        used = _scan_real(d, n, tau, a_, b_, best, used, None)
-                    else:
-                        used = _scan(d, r, n, m, tau, a_, b_, best, used, None)
-            if used < 0:
+        for attempt in range(_RETRIES):
+            if not level < math.inf:
                 return math.nan, math.nan, math.nan, math.nan, _LIMIT
-        if best[0] <= level and best[2] <= level:
-            break
-        level = max(2.0 * level, best[0], best[2]) if best[0] < math.inf and best[2] < math.inf else 2.0 * level
-        if not level < math.inf:
+            new, pieces = [], []
+            _level_set(d, r, n, m, p, rho, q, level, new)
+            if (tau * _difference(new, scanned, pieces) <= _LEVEL_CELLS * _PHASE or attempt == _RETRIES - 1
+                    or (done >= 0.0 and step <= _LEVEL_STEP)):
+                break
+            step = max(0.25 * step, _LEVEL_STEP)
+            level = min(level, done * (1.0 + step)) if done >= 0.0 else 0.25 * level
+        before = used
+        for i in range(0, len(pieces), 2):
+            if used >= 0:
+                if real:
+                    used = _scan_real(d, n, tau, pieces[i], pieces[i + 1], best, used, None)
+                else:
+                    used = _scan(d, r, n, m, tau, pieces[i], pieces[i + 1], best, used, None)
+        if used < 0:
             return math.nan, math.nan, math.nan, math.nan, _LIMIT
-    if tau > 0.0 and not (best[0] < math.inf and best[2] < math.inf):
+        scanned, done = new, level
+        if best[0] * (1.0 + _LEVEL_MARGIN) <= level and best[2] * (1.0 + _LEVEL_MARGIN) <= level:
+            complete = True
+            break
+        if used - before <= _LEVEL_CELLS:
+            step = min(4.0 * step, _LEVEL_GROWTH)
+        nearest = max(best[0], best[2])
+        level = min(done * (1.0 + step), nearest * (1.0 + 2.0 * _LEVEL_MARGIN)) if nearest < math.inf else \
+            done * (1.0 + step)
+    if not complete or (tau > 0.0 and not (best[0] < math.inf and best[2] < math.inf)):
         return math.nan, math.nan, math.nan, math.nan, _LIMIT
     if (sides & 1 and best[4] < math.inf and best[4] <= best[0]) or (sides & 2 and best[5] < math.inf
                                                                        and best[5] <= best[2]):
@@ -496,20 +499,27 @@ def _still_bounds(d, r, n, m):
     return (0.5 / lo, 2.0 * hi) if low < top else (1.0, 0.0)
 
 
-def _excess(d, n, g, x):
-    """|D(iω)| − |g| |N(iω)| at x = ω², by Horner's scheme on D and N themselves: the sign of
-    p(x) − g² q(x) without the expanded |D|², whose coefficients cancel near a resonance of D."""
+def _excess(d, r, n, m, g, x):
+    """At x = ω², by Horner's scheme on D̃, R̃ and N themselves (without the expanded |D|², whose
+    coefficients cancel near a resonance of D): |D(iω)| − |g| |N(iω)| (R̃ empty or zero), the sign of
+    p(x) − g² q(x); or |D(iω)| − √2 hypot(|R(iω)|, g |N(iω)|), the sign of p(x) − 2 ρ(x) − 2 g² q(x)
+    (:func:`_level_poly`); D = λ^m D̃, R = λ^m R̃."""
     w = math.sqrt(x)
     dr, di, _, _ = _axis(d, w)
     nr, ni, _, _ = _axis(n, w)
-    return math.hypot(dr, di) - abs(g) * math.hypot(nr, ni)
+    scale = w**m
+    if _degree(r) >= 0:
+        rr, ri, _, _ = _axis(r, w)
+        return scale * math.hypot(dr, di) - math.sqrt(2.0) * math.hypot(scale * math.hypot(rr, ri),
+                                                                      g * math.hypot(nr, ni))
+    return scale * math.hypot(dr, di) - abs(g) * math.hypot(nr, ni)
 
 
 def _value(c, m, level, x, direct):
-    """The level-th derivative of c at x; at level 0 with ``direct`` = (d, n, g, sign) the
+    """The level-th derivative of c at x; at level 0 with ``direct`` = (d, r, n, m, g, sign) the
     sign-equal sign · :func:`_excess` instead."""
     if level == 0 and direct is not None:
-        return direct[3] * _excess(direct[0], direct[1], direct[2], x)
+        return direct[5] * _excess(direct[0], direct[1], direct[2], direct[3], direct[4], x)
     return _derivative(c, m, level, x)
 
 
@@ -517,15 +527,15 @@ def _positive_roots(r, roots, direct=None):
     """The positive roots of the polynomial r (ascending coefficients), increasing,
     appended to ``roots``: each between consecutive roots of its derivative (where it
     is monotone), from the linear derivative up, in (0, Kioustelidis' bound]; the last
-    level by :func:`_excess` where ``direct`` = (d, n, g) gives r = |D|² − g² |N|² from D
-    and N. Returns the number of roots, −1 where a value could overflow on the bracket
+    level by :func:`_excess` where ``direct`` = (d, r, n, m, g) gives r from D̃, R̃ and N (r = |D|² − g² |N|²
+    for an empty R̃). Returns the number of roots, −1 where a value could overflow on the bracket
     (Σ |r_i| hi^i times m^m not finite) or is not finite."""
     m = _degree(r)
     if m < 1:
         return 0
     sign = 1.0 if r[m] > 0.0 else -1.0
     top = [sign * r[i] for i in range(m + 1)]
-    direct = (direct[0], direct[1], direct[2], sign) if direct is not None else None
+    direct = (direct[0], direct[1], direct[2], direct[3], direct[4], sign) if direct is not None else None
     hi = _root_bound(top, m, False)
     if hi <= 0.0:
         return 0
@@ -601,7 +611,7 @@ def _lower_stable(d, r, n, m, p, rho, tau):
             count += 1
     e = [p[i + m] - (rho[i + m] if i + m < len(rho) else 0.0) for i in range(len(p) - m)]
     roots = []
-    if _positive_roots(e, roots, (d, r, 1.0)) < 0:
+    if _positive_roots(e, roots, (d, (), r, 0, 1.0)) < 0:
         return -1
     for x in roots:
         slope = _derivative(e, _degree(e), 1, x)
@@ -647,6 +657,80 @@ def _nearest_factors(factors, tau, sides, lower):
     if not sides & 2:
         best[2] = best[3] = math.nan
     return best[0], best[1], best[2], best[3], _OK
+_RETRIES = 16
+_LEVEL_CELLS = 4096
+_LEVEL_STEP = 9.5367431640625e-07
+_LEVEL_GROWTH = 64.0
+_LEVEL_MARGIN = 9.5367431640625e-07
+
+
+def _level_poly(p, q, rho, level):
+    """r(x) = p(x) − level² q(x) (R = 0) or p(x) − 2 ρ(x) − 2 level² q(x) (affine): every ω > 0 with
+    |D(iω)| <= |R(iω)| + level |N(iω)| has r(ω²) <= 0 (the module docstring)."""
+    affine = _degree(rho) >= 0
+    g2 = 2.0 * level * level if affine else level * level
+    return [p[i] - g2 * (q[i] if i < len(q) else 0.0) - (2.0 * rho[i] if affine and i < len(rho) else 0.0)
+            for i in range(len(p))]
+
+
+def _level_set(d, r, n, m, p, rho, q, level, out):
+    """The ω-intervals (ascending, disjoint, flat in ``out``: a0, b0, a1, b1, ...) where
+    :func:`_level_poly` at ``level`` is <= 0: between its positive roots (:func:`_positive_roots`, the last
+    level by :func:`_excess` from D̃, R̃, N), each segment's sign at its middle. Where a root could not be
+    isolated or an edge's rounding (CONDITION ε times Σ|d̃_k|ω^{k+m} + √2 (Σ|r̃_k|ω^{k+m} + level Σ|n_k|ω^k))
+    could exceed LEVEL_MARGIN |D(iω)|, the hull of :func:`_window` instead. Returns the number of intervals."""
+    c = _level_poly(p, q, rho, level)
+    roots = []
+    sound = _finite(c) and _positive_roots(c, roots, (d, r, n, m, level)) >= 0
+    for x in roots:
+        w = math.sqrt(x)
+        dr, di, _, _ = _axis(d, w)
+        scale = w**m
+        error = scale * _magnitude(d, w) + math.sqrt(2.0) * (scale * _magnitude(r, w) + level * _magnitude(n, w))
+        sound = sound and _CONDITION * _EPSILON * error <= _LEVEL_MARGIN * scale * math.hypot(dr, di)
+    count, a, inside = 0, 0.0, False
+    for i in range(len(roots) + 1 if sound else 0):
+        b = roots[i] if i < len(roots) else math.inf
+        x = (2.0 * a or 1.0) if b == math.inf else (0.5 * b if a == 0.0 else a + 0.5 * (b - a))
+        if x > 0.0 and _excess(d, r, n, m, level, x) <= 0.0:
+            if b == math.inf:
+                sound = False
+                break
+            if inside:
+                out[-1] = math.sqrt(b)
+            else:
+                out.extend((math.sqrt(a), math.sqrt(b)))
+                count += 1
+            inside = True
+        else:
+            inside = False
+        a = b
+    if sound:
+        return count
+    out.clear()
+    window = _window(p, q, level, rho)
+    if window is None:
+        return 0
+    out.extend(window)
+    return 1
+
+
+def _difference(new, old, out):
+    """The intervals of ``new`` less those of ``old`` (both flat, ascending, disjoint), flat into ``out``;
+    returns their total width."""
+    width = 0.0
+    for i in range(0, len(new), 2):
+        cursor, b = new[i], new[i + 1]
+        for j in range(0, len(old), 2):
+            if old[j + 1] > cursor and old[j] < b:
+                if old[j] > cursor:
+                    out.extend((cursor, old[j]))
+                    width += old[j] - cursor
+                cursor = max(cursor, old[j + 1])
+        if cursor < b:
+            out.extend((cursor, b))
+            width += b - cursor
+    return width
 
 def charpoly(alpha, beta, mu, f, v, tau, s):
     """Characteristic polynomial F8 = F3 F5 of (17) with the first-order delay model (9).
