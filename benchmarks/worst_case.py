@@ -49,9 +49,13 @@ UNDECIDED = -3
 BUDGET_SHARE = 0.25
 """A refusal that took at least this share of the costliest call's host time is counted as one at the
 budget (a refusal by conditioning or overflow returns early; --confirm reruns some in Python)."""
-BUDGET_BOXES = {("drill", "fstar_exact"): {"tau": (1e-3, 0.1)}}
+BUDGET_BOXES = {("drill", "fstar_exact"): {"tau": (1e-3, 100.0)}, ("drill", "kF_star_exact"): {"T": (1e-4, 0.5)},
+                ("cooperating", "kp_star_exact"): {"T": (1e-5, 0.5)}}
 """Where the sampled domain is narrowed to one in which no call exhausts the budget: per function, the
-inputs whose range is narrower there."""
+inputs whose range is narrower there (docs/worst-case.md): the dimensionless delay of fstar_exact to
+100 (beyond, a plateau |D/N| ≈ 1/mu over a wide band of omega holds thousands of crossings of nearly
+equal gain), the delays of kF_star_exact and kp_star_exact from 0.1 ms and 10 µs (below, the phase of a
+nearly delay-free loop hovers by a multiple of pi over decades of omega, and its cells shrink)."""
 
 
 def exact_functions() -> list[tuple[str, str]]:
