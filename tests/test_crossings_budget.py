@@ -89,8 +89,8 @@ def _inside(spec, point: dict) -> bool:
     return all(runtime.holds(c.python, point) for c in spec.constraints)
 
 
-POINTS = 120
-"""Seeded log-uniform points per function (the C double build; about 30 s in all here)."""
+POINTS = 1000
+"""Seeded log-uniform points per function (the C double build; about 20 s in all here)."""
 
 
 @pytest.mark.slow
