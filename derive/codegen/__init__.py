@@ -280,9 +280,10 @@ def crossing_method(crossing: Crossing, forms: tuple[GainDelay, ...]) -> str:
         return ("the nearest gains g- < 0 < g+ of D(lambda) + e^(-lambda tau) (R(lambda) + g N(lambda)) with a root "
                 "on the imaginary axis at the delay, " + product + "over every branch k: a scan of the phase of "
                 "(D(i omega) e^(i omega tau) + R(i omega)) conj N(i omega) in cells with a bounded turn, each crossing "
-                "refined by the Illinois method, in the window of omega outside of which abs D > abs R + G abs N "
-                "(Kioustelidis' bound on abs D^2 - 2 abs R^2 - 2 G^2 abs N^2), G doubled until the nearest crossing "
-                "of each sign lies below it; first the stability for g -> 0+ by Routh's array at zero delay and the "
+                "refined by the Illinois method, over the set of omega where abs D^2 - 2 abs R^2 - 2 G^2 abs N^2 <= 0 "
+                "(between the positive roots of that polynomial in omega^2; it holds every omega with abs D <= abs R + "
+                "G abs N), G raised in steps that bound the cells each adds until the nearest crossing of each sign "
+                "lies below it; first the stability for g -> 0+ by Routh's array at zero delay and the "
                 "crossing delays of D + e^(-lambda tau) R (0 if it is unstable there).")
     if crossing.solve == "delay":
         return ("the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary "
@@ -292,9 +293,10 @@ def crossing_method(crossing: Crossing, forms: tuple[GainDelay, ...]) -> str:
            "a scan of the phase of D(i omega) conj N(i omega) e^(i omega tau) in cells with a bounded turn, each "
            "crossing refined by the Illinois method")
     return ("the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the imaginary "
-            "axis at the delay, over every branch k: " + how + ", in the window of omega outside of which "
-            "|D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled "
-            "until the nearest crossing of each sign lies below it.")
+            "axis at the delay, over every branch k: " + how + ", over the set of omega where "
+            "|D(i omega)| <= G |N(i omega)| (between the positive roots of |D(i omega)|^2 - G^2 |N(i omega)|^2 in "
+            "omega^2), G raised in steps that bound the cells each adds until the nearest crossing of each sign lies "
+            "below it.")
 
 
 def refusal_text(crossing: Crossing) -> str:
