@@ -114,7 +114,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "a8a39e7743ae54d0"
+#define FORCESTAB_DRILL_HASH "5ea251446dd66243"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -707,17 +707,17 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
  * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega)
- * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the
- * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
- * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
- * Relative accuracy of the result: 1e-09.
+ * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, over the
+ * set of omega where |D(i omega)| <= G |N(i omega)| (between the positive roots of |D(i omega)|^2 -
+ * G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the cells each adds until the nearest
+ * crossing of each sign lies below it. Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 8.5e-08 from the double build at 21 test points.
- * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 5.92 G instructions on
- * Cortex-M4F in double, 5.92 G in float (35.3 s at 168 MHz), 198 M and 198 M on Cortex-M7, at the
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 7.21 G instructions on
+ * Cortex-M4F in double, 7.14 G in float (42.5 s at 168 MHz), 243 M and 241 M on Cortex-M7, at the
  * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
  * none is declared, then local refinement; a call that ends at its budget of 262144 evaluations). The
- * budget ran out at 12 % of 1000 such points (none of 1000 with tau in [0.001, 0.1]): there it refuses
- * (FORCESTAB_EUNDECIDED), never a wrong result.
+ * budget ran out at 0.2 % of 1000 such points (none of 1000 with tau in [0.001, 100]): there it
+ * refuses (FORCESTAB_EUNDECIDED), never a wrong result.
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -754,17 +754,17 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
  * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega)
- * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the
- * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
- * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
- * Relative accuracy of the result: 1e-09.
+ * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, over the
+ * set of omega where |D(i omega)| <= G |N(i omega)| (between the positive roots of |D(i omega)|^2 -
+ * G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the cells each adds until the nearest
+ * crossing of each sign lies below it. Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 1e-07 from the double build at 21 test points.
- * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 5.13 G instructions on
- * Cortex-M4F in double, 5.13 G in float (30.5 s at 168 MHz), 178 M and 179 M on Cortex-M7, at the
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 4.86 G instructions on
+ * Cortex-M4F in double, 4.86 G in float (28.9 s at 168 MHz), 152 M and 152 M on Cortex-M7, at the
  * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
  * none is declared, then local refinement; a call that ends at its budget of 262144 evaluations). The
- * budget ran out at 1.1 % of 1000 such points: there it refuses (FORCESTAB_EUNDECIDED), never a wrong
- * result.
+ * budget ran out at 0.4 % of 1000 such points (none of 1000 with T in [0.0001, 0.5]): there it refuses
+ * (FORCESTAB_EUNDECIDED), never a wrong result.
  *
  * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
  * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
@@ -815,8 +815,8 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
  * 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 7.7e-08 from the double build at 21 test points.
- * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 926 k instructions on
- * Cortex-M4F in double, 923 k in float (5.49 ms at 168 MHz), 45.3 k and 45.4 k on Cortex-M7, at the
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 931 k instructions on
+ * Cortex-M4F in double, 901 k in float (5.37 ms at 168 MHz), 48.9 k and 47.4 k on Cortex-M7, at the
  * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
  * none is declared, then local refinement). The budget never ran out at 1000 such points.
  *
@@ -856,8 +856,8 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
  * 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 3.7e-08 from the double build at 21 test points.
- * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 322 k instructions on
- * Cortex-M4F in double, 325 k in float (1.93 ms at 168 MHz), 23.8 k and 24.1 k on Cortex-M7, at the
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 326 k instructions on
+ * Cortex-M4F in double, 321 k in float (1.91 ms at 168 MHz), 23.9 k and 23.7 k on Cortex-M7, at the
  * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
  * none is declared, then local refinement). The budget never ran out at 1000 such points.
  *

@@ -87,7 +87,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "8e14225e136f891f"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "b6e3592465de4e63"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -250,12 +250,13 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
  * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: the crossings omega tau = k pi (D(i omega) conj
- * N(i omega) is real), in the window of omega outside of which |D(i omega)| > G |N(i omega)|
- * (Kioustelidis' bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing
- * of each sign lies below it. Relative accuracy of the result: 1e-09.
+ * N(i omega) is real), over the set of omega where |D(i omega)| <= G |N(i omega)| (between the
+ * positive roots of |D(i omega)|^2 - G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the
+ * cells each adds until the nearest crossing of each sign lies below it. Relative accuracy of the
+ * result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 4.6e-07 from the double build at 21 test points.
- * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 334 M instructions on
- * Cortex-M4F in double, 334 M in float (1.99 s at 168 MHz), 17.9 M and 17.9 M on Cortex-M7, at the
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 267 M instructions on
+ * Cortex-M4F in double, 264 M in float (1.57 s at 168 MHz), 16.7 M and 16.5 M on Cortex-M7, at the
  * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
  * none is declared, then local refinement). The budget never ran out at 1000 such points.
  *
@@ -332,8 +333,8 @@ int forcestab_two_dof_delay_stable_P_exact_prepare(forcestab_real tau, forcestab
  * inputs (no iteration: the full search's value on that branch, to rounding), and the same side's gains of
  * the branches k - 2 .. k + 2 and of omega = 0. Constant time (at most 10 evaluations of D and N on the axis;
  * QEMU, two_dof_delay, the most over a slow path of 200 cycles, benchmarks/worst_case.py):
- * a real track 50.1 k instructions on Cortex-M4F in float (50.2 k in double), on Cortex-M7 2.68 k in
- * float (2.64 k in double): at most 30 % of a 1 kHz period of a 168 MHz M4F in float.
+ * a real track 50.3 k instructions on Cortex-M4F in float (50.5 k in double), on Cortex-M7 2.76 k in
+ * float (2.72 k in double): at most 30 % of a 1 kHz period of a 168 MHz M4F in float.
  * @param state the state of the previous cycle; updated on FORCESTAB_OK, marked invalid on FORCESTAB_ETRACK
  * @return as forcestab_two_dof_delay_stable_P_exact, but FORCESTAB_ETRACK (NaN outputs) where tracking is lost: the
  *   state is not

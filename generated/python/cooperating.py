@@ -3364,8 +3364,9 @@ def sstar_exact(alpha, beta, mu, f, v, tau):
     root on the imaginary axis at the delay, over the 2 factors of the characteristic function (the
     nearest crossing of any), over every branch k: a scan of the phase of (D(i omega) e^(i omega
     tau) + R(i omega)) conj N(i omega) in cells with a bounded turn, each crossing refined by the
-    Illinois method, in the window of omega outside of which abs D > abs R + G abs N (Kioustelidis'
-    bound on abs D^2 - 2 abs R^2 - 2 G^2 abs N^2), G doubled until the nearest crossing of each sign
+    Illinois method, over the set of omega where abs D^2 - 2 abs R^2 - 2 G^2 abs N^2 <= 0 (between
+    the positive roots of that polynomial in omega^2; it holds every omega with abs D <= abs R + G
+    abs N), G raised in steps that bound the cells each adds until the nearest crossing of each sign
     lies below it; first the stability for g -> 0+ by Routh's array at zero delay and the crossing
     delays of D + e^(-lambda tau) R (0 if it is unstable there). Relative accuracy of the result:
     1e-09.
@@ -3451,8 +3452,9 @@ def kp_star_exact(C1, C2, rho, J, k, M0, b, kV, kF, T):
     root on the imaginary axis at the delay, over the 2 factors of the characteristic function (the
     nearest crossing of any), over every branch k: a scan of the phase of (D(i omega) e^(i omega
     tau) + R(i omega)) conj N(i omega) in cells with a bounded turn, each crossing refined by the
-    Illinois method, in the window of omega outside of which abs D > abs R + G abs N (Kioustelidis'
-    bound on abs D^2 - 2 abs R^2 - 2 G^2 abs N^2), G doubled until the nearest crossing of each sign
+    Illinois method, over the set of omega where abs D^2 - 2 abs R^2 - 2 G^2 abs N^2 <= 0 (between
+    the positive roots of that polynomial in omega^2; it holds every omega with abs D <= abs R + G
+    abs N), G raised in steps that bound the cells each adds until the nearest crossing of each sign
     lies below it; first the stability for g -> 0+ by Routh's array at zero delay and the crossing
     delays of D + e^(-lambda tau) R (0 if it is unstable there). Relative accuracy of the result:
     1e-09.

@@ -1902,9 +1902,10 @@ def fstar_exact(alpha, beta, mu, tau):
     Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
     imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i
     omega) e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois
-    method, in the window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis'
-    bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign
-    lies below it. Relative accuracy of the result: 1e-09.
+    method, over the set of omega where |D(i omega)| <= G |N(i omega)| (between the positive roots
+    of |D(i omega)|^2 - G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the cells each
+    adds until the nearest crossing of each sign lies below it. Relative accuracy of the result:
+    1e-09.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -1966,9 +1967,10 @@ def kF_star_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
     imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i
     omega) e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois
-    method, in the window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis'
-    bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign
-    lies below it. Relative accuracy of the result: 1e-09.
+    method, over the set of omega where |D(i omega)| <= G |N(i omega)| (between the positive roots
+    of |D(i omega)|^2 - G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the cells each
+    adds until the nearest crossing of each sign lies below it. Relative accuracy of the result:
+    1e-09.
 
     Args:
         m1: mass of the manipulator's bar [kg]; domain: m1 > 0

@@ -981,9 +981,10 @@ def stable_P_exact(tau, m, M, k, ks):
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (18)-(20), 3.2.
     Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
     imaginary axis at the delay, over every branch k: the crossings omega tau = k pi (D(i omega)
-    conj N(i omega) is real), in the window of omega outside of which |D(i omega)| > G |N(i omega)|
-    (Kioustelidis' bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest
-    crossing of each sign lies below it. Relative accuracy of the result: 1e-09.
+    conj N(i omega) is real), over the set of omega where |D(i omega)| <= G |N(i omega)| (between
+    the positive roots of |D(i omega)|^2 - G^2 |N(i omega)|^2 in omega^2), G raised in steps that
+    bound the cells each adds until the nearest crossing of each sign lies below it. Relative
+    accuracy of the result: 1e-09.
 
     Args:
         tau: feedback delay [s]; domain: tau > 0
