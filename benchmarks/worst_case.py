@@ -17,7 +17,10 @@ derive/codegen/measured/firmware.json (``counter``, ``worst_case``, ``track``): 
    are run again in the generated Python module (the same algorithm) with the budget raised to
    ``--cells``: where they then answer, the budget was what refused them.
 
-    python benchmarks/worst_case.py [--points 300] [--rounds 3] [--top 1] [--confirm 0] [--seed 0]
+    python benchmarks/worst_case.py [--points 300] [--rounds 3] [--top 1] [--confirm 0] [--seed 0] [--host]
+
+``--host`` stops after the host search (no QEMU, nothing written): the refusals at the budget and the
+costliest points per function.
 """
 from __future__ import annotations
 
@@ -46,9 +49,13 @@ UNDECIDED = -3
 BUDGET_SHARE = 0.25
 """A refusal that took at least this share of the costliest call's host time is counted as one at the
 budget (a refusal by conditioning or overflow returns early; --confirm reruns some in Python)."""
-BUDGET_BOXES = {("drill", "fstar_exact"): {"tau": (1e-3, 0.1)}}
+BUDGET_BOXES = {("drill", "fstar_exact"): {"tau": (1e-3, 100.0)}, ("drill", "kF_star_exact"): {"T": (1e-4, 0.5)},
+                ("cooperating", "kp_star_exact"): {"T": (1e-5, 0.5)}}
 """Where the sampled domain is narrowed to one in which no call exhausts the budget: per function, the
-inputs whose range is narrower there."""
+inputs whose range is narrower there (docs/worst-case.md): the dimensionless delay of fstar_exact to
+100 (beyond, a plateau |D/N| ≈ 1/mu over a wide band of omega holds thousands of crossings of nearly
+equal gain), the delays of kF_star_exact and kp_star_exact from 0.1 ms and 10 µs (below, the phase of a
+nearly delay-free loop hovers by a multiple of pi over decades of omega, and its cells shrink)."""
 
 
 def exact_functions() -> list[tuple[str, str]]:
@@ -213,9 +220,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--cells", type=int, default=1 << 22,
                         help="the raised budget a refused point is tried again with (default 2^22)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--host", action="store_true", help="the host search only: print, measure nothing on QEMU")
     args = parser.parse_args(argv)
     cc, qemu = fw.tool("arm-none-eabi-gcc"), fw.tool("qemu-system-arm")
-    if not (cc and qemu):
+    if not args.host and not (cc and qemu):
         print("needs arm-none-eabi-gcc and qemu-system-arm", file=sys.stderr)
         return 2
     rng = np.random.default_rng(args.seed)
@@ -223,7 +231,7 @@ def main(argv: list[str] | None = None) -> int:
     worst = {}
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        counter = counter_check(folder, cc, qemu)
+        counter = None if args.host else counter_check(folder, cc, qemu)
         chosen = {}
         for model, name in exact_functions():
             sampled, top = search(model, name, args, rng, folder)
@@ -246,6 +254,10 @@ def main(argv: list[str] | None = None) -> int:
                                                               else ""), flush=True)
             chosen.setdefault(model, {})[name] = [p for _, _, p in top]
             worst.setdefault(model, {})[name] = row
+            if args.host:
+                print(f"  costliest: {top[0][1]} at {top[0][2]}", flush=True)
+        if args.host:
+            return 0
         for model, functions in chosen.items():
             counts = qemu_counts(model, functions, folder, cc, qemu)
             for name, points in functions.items():
