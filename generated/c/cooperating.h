@@ -91,7 +91,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "c55f20d387c0f739"
+#define FORCESTAB_COOPERATING_HASH "fc7e6f8ccfb82d50"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
@@ -1489,13 +1489,14 @@ int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real b
  * on the imaginary axis at the delay, over the 2 factors of the characteristic function (the nearest
  * crossing of any), over every branch k: a scan of the phase of (D(i omega) e^(i omega tau) + R(i
  * omega)) conj N(i omega) in cells with a bounded turn, each crossing refined by the Illinois method,
- * in the window of omega outside of which abs D > abs R + G abs N (Kioustelidis' bound on abs D^2 - 2
- * abs R^2 - 2 G^2 abs N^2), G doubled until the nearest crossing of each sign lies below it; first the
+ * over the set of omega where abs D^2 - 2 abs R^2 - 2 G^2 abs N^2 <= 0 (between the positive roots of
+ * that polynomial in omega^2; it holds every omega with abs D <= abs R + G abs N), G raised in steps
+ * that bound the cells each adds until the nearest crossing of each sign lies below it; first the
  * stability for g -> 0+ by Routh's array at zero delay and the crossing delays of D + e^(-lambda tau)
  * R (0 if it is unstable there). Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 2.7e-07 from the double build at 21 test points.
- * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 1.55 G instructions on
- * Cortex-M4F in double, 1.55 G in float (9.23 s at 168 MHz), 60.5 M and 60.5 M on Cortex-M7, at the
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 1.08 G instructions on
+ * Cortex-M4F in double, 1.08 G in float (6.42 s at 168 MHz), 36.5 M and 36.5 M on Cortex-M7, at the
  * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
  * none is declared, then local refinement). The budget never ran out at 1000 such points.
  *
@@ -1551,17 +1552,18 @@ int forcestab_cooperating_sstar_exact_many(size_t n_, const forcestab_real *alph
  * on the imaginary axis at the delay, over the 2 factors of the characteristic function (the nearest
  * crossing of any), over every branch k: a scan of the phase of (D(i omega) e^(i omega tau) + R(i
  * omega)) conj N(i omega) in cells with a bounded turn, each crossing refined by the Illinois method,
- * in the window of omega outside of which abs D > abs R + G abs N (Kioustelidis' bound on abs D^2 - 2
- * abs R^2 - 2 G^2 abs N^2), G doubled until the nearest crossing of each sign lies below it; first the
+ * over the set of omega where abs D^2 - 2 abs R^2 - 2 G^2 abs N^2 <= 0 (between the positive roots of
+ * that polynomial in omega^2; it holds every omega with abs D <= abs R + G abs N), G raised in steps
+ * that bound the cells each adds until the nearest crossing of each sign lies below it; first the
  * stability for g -> 0+ by Routh's array at zero delay and the crossing delays of D + e^(-lambda tau)
  * R (0 if it is unstable there). Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 0 from the double build at 21 test points.
- * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 9.66 G instructions on
- * Cortex-M4F in double, 9.66 G in float (57.5 s at 168 MHz), 330 M and 330 M on Cortex-M7, at the
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 8.56 G instructions on
+ * Cortex-M4F in double, 8.56 G in float (50.9 s at 168 MHz), 290 M and 290 M on Cortex-M7, at the
  * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
  * none is declared, then local refinement; a call that ends at its budget of 262144 evaluations). The
- * budget ran out at 0.5 % of 1000 such points: there it refuses (FORCESTAB_EUNDECIDED), never a wrong
- * result.
+ * budget ran out at 0.5 % of 1000 such points (none of 1000 with T in [1e-05, 0.5]): there it refuses
+ * (FORCESTAB_EUNDECIDED), never a wrong result.
  *
  * @param C1 motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
  * @param C2 motor damping, (Mp - Mn)/phi_n [N m s]; domain: C2 > 0

@@ -2457,6 +2457,203 @@ int forcestab_drill_gain_delay_form_many(size_t n_, const forcestab_real *alpha,
     return first_;
 }
 
+/* Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = cF x, from (9) and
+   (11) with F_p + w_F and F_0 + w_d. Eq. (9), (11), (15). */
+int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real bF[FORCESTAB_DRILL_FORCING_BF_SIZE], forcestab_real bd[FORCESTAB_DRILL_FORCING_BD_SIZE],
+        forcestab_real cF[FORCESTAB_DRILL_FORCING_CF_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!bF || !bd || !cF) {
+        if (bF) for (int i = 0; i < 3; ++i) bF[i] = FORCESTAB_NAN;
+        if (bd) for (int i = 0; i < 3; ++i) bd[i] = FORCESTAB_NAN;
+        if (cF) for (int i = 0; i < 3; ++i) cF[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 5;
+    else if (!(beta <= 1000)) status = 6;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
+    else if (!(f <= 1000000)) status = 8;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 3; ++i) bF[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) bd[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) cF[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+
+        bF[0] = f;
+        bF[1] = 0;
+        bF[2] = 0;
+        bd[0] = 0;
+        bd[1] = 0;
+        bd[2] = -1/mu;
+        cF[0] = beta;
+        cF[1] = -1;
+        cF[2] = -beta;
+        return FORCESTAB_OK;
+    }
+}
+
+/* forcestab_drill_forcing at many points. */
+int forcestab_drill_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, forcestab_real *bF, forcestab_real *bd, forcestab_real *cF,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !bF || !bd || !cF || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_BF_SIZE;
+                    ++i_) bF[k_ * FORCESTAB_DRILL_FORCING_BF_SIZE + i_] = FORCESTAB_NAN;
+            if (bd) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_BD_SIZE;
+                    ++i_) bd[k_ * FORCESTAB_DRILL_FORCING_BD_SIZE + i_] = FORCESTAB_NAN;
+            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_CF_SIZE;
+                    ++i_) cF[k_ * FORCESTAB_DRILL_FORCING_CF_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_forcing(alpha[k_], beta[k_], mu[k_], f[k_],
+                bF + k_ * FORCESTAB_DRILL_FORCING_BF_SIZE, bd + k_ * FORCESTAB_DRILL_FORCING_BD_SIZE,
+                cF + k_ * FORCESTAB_DRILL_FORCING_CF_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* Inputs and output of the state-space realization of (15) with the lag: x' = A x + bF w_F + bd w_d, F = cF x. Eq. (9),
+   (11), (15). */
+int forcestab_drill_forcing_lag(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real bF[FORCESTAB_DRILL_FORCING_LAG_BF_SIZE],
+        forcestab_real bd[FORCESTAB_DRILL_FORCING_LAG_BD_SIZE], forcestab_real cF[FORCESTAB_DRILL_FORCING_LAG_CF_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!bF || !bd || !cF) {
+        if (bF) for (int i = 0; i < 4; ++i) bF[i] = FORCESTAB_NAN;
+        if (bd) for (int i = 0; i < 4; ++i) bd[i] = FORCESTAB_NAN;
+        if (cF) for (int i = 0; i < 4; ++i) cF[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(tau) && tau > 0)) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
+    else if (!(beta <= 1000)) status = 7;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
+    else if (!(f <= 1000000)) status = 9;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 10;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 4; ++i) bF[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) bd[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) cF[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+
+        bF[0] = f;
+        bF[1] = 0;
+        bF[2] = 0;
+        bF[3] = 0;
+        bd[0] = 0;
+        bd[1] = 0;
+        bd[2] = -1/mu;
+        bd[3] = 0;
+        cF[0] = beta;
+        cF[1] = -1;
+        cF[2] = -beta;
+        cF[3] = 0;
+        return FORCESTAB_OK;
+    }
+}
+
+/* forcestab_drill_forcing_lag at many points. */
+int forcestab_drill_forcing_lag_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *bF,
+        forcestab_real *bd, forcestab_real *cF, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !tau || !bF || !bd || !cF || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_LAG_BF_SIZE;
+                    ++i_) bF[k_ * FORCESTAB_DRILL_FORCING_LAG_BF_SIZE + i_] = FORCESTAB_NAN;
+            if (bd) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_LAG_BD_SIZE;
+                    ++i_) bd[k_ * FORCESTAB_DRILL_FORCING_LAG_BD_SIZE + i_] = FORCESTAB_NAN;
+            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_LAG_CF_SIZE;
+                    ++i_) cF[k_ * FORCESTAB_DRILL_FORCING_LAG_CF_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_forcing_lag(alpha[k_], beta[k_], mu[k_], f[k_], tau[k_],
+                bF + k_ * FORCESTAB_DRILL_FORCING_LAG_BF_SIZE, bd + k_ * FORCESTAB_DRILL_FORCING_LAG_BD_SIZE,
+                cF + k_ * FORCESTAB_DRILL_FORCING_LAG_CF_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* The force unit d1 Un of the scaling (14): forces of (15) times it are in N. Eq. (8), (14). */
+int forcestab_drill_force_unit(forcestab_real r, forcestab_real j, forcestab_real Mn, forcestab_real *F_unit)
+{
+    int status = FORCESTAB_OK;
+    if (!F_unit) {
+        if (F_unit) *F_unit = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(r) && r > 0)) status = 1;
+    else if (!(isfinite(j) && j > 0)) status = 2;
+    else if (!(isfinite(Mn) && Mn > 0)) status = 3;
+    else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 4;
+    else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 5;
+    else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
+            && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 6;
+
+    if (status != FORCESTAB_OK) {
+        *F_unit = FORCESTAB_NAN;
+        return status;
+    }
+    {
+
+        *F_unit = Mn*j/r;
+        return FORCESTAB_OK;
+    }
+}
+
+/* forcestab_drill_force_unit at many points. */
+int forcestab_drill_force_unit_many(size_t n_, const forcestab_real *r, const forcestab_real *j,
+        const forcestab_real *Mn, forcestab_real *F_unit, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!r || !j || !Mn || !F_unit || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (F_unit) F_unit[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_force_unit(r[k_], j[k_], Mn[k_], &F_unit[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no
    eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16): the search in the
    work type. */

@@ -18,7 +18,7 @@
  *   forcestab_drill_T_margin_exact: upper edge T_margin of the stable interval of T
  * Approximations (see each function; prefer the exact functions above where they exist):
  *   forcestab_drill_charpoly, forcestab_drill_hurwitz_minors, forcestab_drill_abc,
- *   forcestab_drill_state_matrix:
+ *   forcestab_drill_state_matrix, forcestab_drill_forcing_lag:
  *     lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only
  *     at small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables
  *     fstar_*, robots)
@@ -117,7 +117,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "327c58999a33b574"
+#define FORCESTAB_DRILL_HASH "9a81143044b427b6"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -150,6 +150,12 @@ typedef enum forcestab_status {
 #define forcestab_drill_dsubdivision_many FORCESTAB_LINK_NAME(forcestab_drill_dsubdivision_many)
 #define forcestab_drill_gain_delay_form FORCESTAB_LINK_NAME(forcestab_drill_gain_delay_form)
 #define forcestab_drill_gain_delay_form_many FORCESTAB_LINK_NAME(forcestab_drill_gain_delay_form_many)
+#define forcestab_drill_forcing FORCESTAB_LINK_NAME(forcestab_drill_forcing)
+#define forcestab_drill_forcing_many FORCESTAB_LINK_NAME(forcestab_drill_forcing_many)
+#define forcestab_drill_forcing_lag FORCESTAB_LINK_NAME(forcestab_drill_forcing_lag)
+#define forcestab_drill_forcing_lag_many FORCESTAB_LINK_NAME(forcestab_drill_forcing_lag_many)
+#define forcestab_drill_force_unit FORCESTAB_LINK_NAME(forcestab_drill_force_unit)
+#define forcestab_drill_force_unit_many FORCESTAB_LINK_NAME(forcestab_drill_force_unit_many)
 #define forcestab_drill_fstar_exact FORCESTAB_LINK_NAME(forcestab_drill_fstar_exact)
 #define forcestab_drill_fstar_exact_many FORCESTAB_LINK_NAME(forcestab_drill_fstar_exact_many)
 #define forcestab_drill_kF_star_exact FORCESTAB_LINK_NAME(forcestab_drill_kF_star_exact)
@@ -927,6 +933,143 @@ int forcestab_drill_gain_delay_form_many(size_t n_, const forcestab_real *alpha,
         const forcestab_real *mu, forcestab_real *D, forcestab_real *N, forcestab_real *p, forcestab_real *q,
         int *status_);
 
+#define FORCESTAB_DRILL_FORCING_BF_SIZE 3  /* bF: row-major 3x1 */
+#define FORCESTAB_DRILL_FORCING_BD_SIZE 3  /* bd: row-major 3x1 */
+#define FORCESTAB_DRILL_FORCING_CF_SIZE 3  /* cF: row-major 1x3 */
+/**
+ * Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = cF x, from (9) and
+ *   (11) with F_p + w_F and F_0 + w_d.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (9), (11), (15).
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param f force feedback gain, kF d1 [1]; domain: f >= 0
+ * @param[out] bF input of a change of the desired force F_p (in d1 Un) on (x1', - x1 + x2, x2') [1];
+ *   FORCESTAB_DRILL_FORCING_BF_SIZE (3) values, row-major 3x1
+ * @param[out] bd input of a change of the resisting force F_0 on the tool (in d1 Un) [1];
+ *   FORCESTAB_DRILL_FORCING_BD_SIZE (3) values, row-major 3x1
+ * @param[out] cF contact force (sensor force on the tool, in d1 Un) on the states [1]; FORCESTAB_DRILL_FORCING_CF_SIZE
+ *   (3) values, row-major 1x3
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses
+ *   outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 8 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real bF[FORCESTAB_DRILL_FORCING_BF_SIZE], forcestab_real bd[FORCESTAB_DRILL_FORCING_BD_SIZE],
+        forcestab_real cF[FORCESTAB_DRILL_FORCING_CF_SIZE]);
+
+/**
+ * forcestab_drill_forcing at n_ points, structure of arrays: every input and scalar output of point k
+ * at [k], bF (row-major 3x1) at [k * FORCESTAB_DRILL_FORCING_BF_SIZE], bd (row-major 3x1) at [k *
+ * FORCESTAB_DRILL_FORCING_BD_SIZE], cF (row-major 1x3) at [k * FORCESTAB_DRILL_FORCING_CF_SIZE]; each
+ * array holds n_ (bF n_ * FORCESTAB_DRILL_FORCING_BF_SIZE, bd n_ * FORCESTAB_DRILL_FORCING_BD_SIZE, cF
+ * n_ * FORCESTAB_DRILL_FORCING_CF_SIZE) values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_forcing returns there and the outputs it writes
+ * (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, forcestab_real *bF, forcestab_real *bd, forcestab_real *cF,
+        int *status_);
+
+#define FORCESTAB_DRILL_FORCING_LAG_BF_SIZE 4  /* bF: row-major 4x1 */
+#define FORCESTAB_DRILL_FORCING_LAG_BD_SIZE 4  /* bd: row-major 4x1 */
+#define FORCESTAB_DRILL_FORCING_LAG_CF_SIZE 4  /* cF: row-major 1x4 */
+/**
+ * Inputs and output of the state-space realization of (15) with the lag: x' = A x + bF w_F + bd w_d, F = cF x.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (9), (11), (15).
+ *
+ * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
+ * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu mass ratio, M2 rho^2/J [1]; domain: mu > 0
+ * @param f force feedback gain, kF d1 [1]; domain: f >= 0
+ * @param tau delay, T rho sqrt(k/J) [1]; domain: tau > 0
+ * @param[out] bF input of a change of the desired force F_p (in d1 Un) on (x1', - x1 + x2, x2', z1) [1];
+ *   FORCESTAB_DRILL_FORCING_LAG_BF_SIZE (4) values, row-major 4x1
+ * @param[out] bd input of a change of the resisting force F_0 on the tool (in d1 Un) [1];
+ *   FORCESTAB_DRILL_FORCING_LAG_BD_SIZE (4) values, row-major 4x1
+ * @param[out] cF contact force (sensor force on the tool, in d1 Un) on the states [1];
+ *   FORCESTAB_DRILL_FORCING_LAG_CF_SIZE (4) values, row-major 1x4
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <=
+ *   tau <= 1000; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
+ * Accurate domain: 0 <= f <= 1e6 (status 9 otherwise).
+ * Accurate domain: 1e-6 <= tau <= 1000 (status 10 otherwise).
+
+ * Approximation: lag e^(-lambda tau) -> 1/(1 + lambda tau) of the paper; within 5 % of the exact edge only at
+ *   small delays (at the paper's alpha, mu for tau < 0.017, T < 1.6 ms; REPORT tables fstar_*,
+ *   robots)
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_drill_forcing_lag(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real tau, forcestab_real bF[FORCESTAB_DRILL_FORCING_LAG_BF_SIZE],
+        forcestab_real bd[FORCESTAB_DRILL_FORCING_LAG_BD_SIZE], forcestab_real cF[FORCESTAB_DRILL_FORCING_LAG_CF_SIZE]);
+
+/**
+ * forcestab_drill_forcing_lag at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k], bF (row-major 4x1) at [k * FORCESTAB_DRILL_FORCING_LAG_BF_SIZE], bd (row-major 4x1)
+ * at [k * FORCESTAB_DRILL_FORCING_LAG_BD_SIZE], cF (row-major 1x4) at [k *
+ * FORCESTAB_DRILL_FORCING_LAG_CF_SIZE]; each array holds n_ (bF n_ *
+ * FORCESTAB_DRILL_FORCING_LAG_BF_SIZE, bd n_ * FORCESTAB_DRILL_FORCING_LAG_BD_SIZE, cF n_ *
+ * FORCESTAB_DRILL_FORCING_LAG_CF_SIZE) values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_drill_forcing_lag returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_forcing_lag_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *bF,
+        forcestab_real *bd, forcestab_real *cF, int *status_);
+
+/**
+ * The force unit d1 Un of the scaling (14): forces of (15) times it are in N.
+ * Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (8), (14).
+ *
+ * @param r radius of the output gear wheel [m]; domain: r > 0
+ * @param j gear reduction factor [1]; domain: j > 0
+ * @param Mn nominal moment of the motor [N m]; domain: Mn > 0
+ * @param[out] F_unit force of one dimensionless unit of (14), d1 Un = Mn j / r [N]
+ * Accurate to 1e-14 relative for 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 4.9e-6 <= Mn <= 4.9; refuses outside.
+ * Accurate domain: 5.7e-5 <= r <= 57 (status 4 otherwise).
+ * Accurate domain: 0.35 <= j <= 350000 (status 5 otherwise).
+ * Accurate domain: 4.9e-6 <= Mn <= 4.9 (status 6 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_drill_force_unit(forcestab_real r, forcestab_real j, forcestab_real Mn, forcestab_real *F_unit);
+
+/**
+ * forcestab_drill_force_unit at n_ points, structure of arrays: every input and scalar output of point
+ * k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the outputs of
+ * point k are the status forcestab_drill_force_unit returns there and the outputs it writes (NaN where
+ * status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_drill_force_unit_many(size_t n_, const forcestab_real *r, const forcestab_real *j,
+        const forcestab_real *Mn, forcestab_real *F_unit, int *status_);
+
 /**
  * Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no
  *   eigenvalue solver, every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included.
@@ -936,17 +1079,17 @@ int forcestab_drill_gain_delay_form_many(size_t n_, const forcestab_real *alpha,
  * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega)
- * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the
- * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
- * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
- * Relative accuracy of the result: 1e-09.
+ * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, over the
+ * set of omega where |D(i omega)| <= G |N(i omega)| (between the positive roots of |D(i omega)|^2 -
+ * G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the cells each adds until the nearest
+ * crossing of each sign lies below it. Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 8.5e-08 from the double build at 21 test points.
- * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 5.92 G instructions on
- * Cortex-M4F in double, 5.92 G in float (35.3 s at 168 MHz), 198 M and 198 M on Cortex-M7, at the
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 7.21 G instructions on
+ * Cortex-M4F in double, 7.14 G in float (42.5 s at 168 MHz), 243 M and 241 M on Cortex-M7, at the
  * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
  * none is declared, then local refinement; a call that ends at its budget of 262144 evaluations). The
- * budget ran out at 12 % of 1000 such points (none of 1000 with tau in [0.001, 0.1]): there it refuses
- * (FORCESTAB_EUNDECIDED), never a wrong result.
+ * budget ran out at 0.2 % of 1000 such points (none of 1000 with tau in [0.001, 100]): there it
+ * refuses (FORCESTAB_EUNDECIDED), never a wrong result.
  *
  * @param alpha motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
  * @param beta sensor damping, b rho/sqrt(J k) [1]; domain: beta >= 0
@@ -996,17 +1139,17 @@ int forcestab_drill_fstar_exact_many(size_t n_, const forcestab_real *alpha, con
  * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: a scan of the phase of D(i omega) conj N(i omega)
- * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, in the
- * window of omega outside of which |D(i omega)| > G |N(i omega)| (Kioustelidis' bound on |D(i
- * omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing of each sign lies below it.
- * Relative accuracy of the result: 1e-09.
+ * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, over the
+ * set of omega where |D(i omega)| <= G |N(i omega)| (between the positive roots of |D(i omega)|^2 -
+ * G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the cells each adds until the nearest
+ * crossing of each sign lies below it. Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 1e-07 from the double build at 21 test points.
- * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 5.13 G instructions on
- * Cortex-M4F in double, 5.13 G in float (30.5 s at 168 MHz), 178 M and 179 M on Cortex-M7, at the
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 4.86 G instructions on
+ * Cortex-M4F in double, 4.86 G in float (28.9 s at 168 MHz), 152 M and 152 M on Cortex-M7, at the
  * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
  * none is declared, then local refinement; a call that ends at its budget of 262144 evaluations). The
- * budget ran out at 1.1 % of 1000 such points: there it refuses (FORCESTAB_EUNDECIDED), never a wrong
- * result.
+ * budget ran out at 0.4 % of 1000 such points (none of 1000 with T in [0.0001, 0.5]): there it refuses
+ * (FORCESTAB_EUNDECIDED), never a wrong result.
  *
  * @param m1 mass of the manipulator's bar [kg]; domain: m1 > 0
  * @param JG moment of inertia of the motor rotor [kg m^2]; domain: JG > 0
@@ -1072,8 +1215,8 @@ int forcestab_drill_kF_star_exact_many(size_t n_, const forcestab_real *m1, cons
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
  * 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 7.7e-08 from the double build at 21 test points.
- * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 926 k instructions on
- * Cortex-M4F in double, 923 k in float (5.49 ms at 168 MHz), 45.3 k and 45.4 k on Cortex-M7, at the
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 931 k instructions on
+ * Cortex-M4F in double, 901 k in float (5.37 ms at 168 MHz), 48.9 k and 47.4 k on Cortex-M7, at the
  * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
  * none is declared, then local refinement). The budget never ran out at 1000 such points.
  *
@@ -1126,8 +1269,8 @@ int forcestab_drill_tau_margin_exact_many(size_t n_, const forcestab_real *alpha
  * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
  * 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 3.7e-08 from the double build at 21 test points.
- * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 322 k instructions on
- * Cortex-M4F in double, 325 k in float (1.93 ms at 168 MHz), 23.8 k and 24.1 k on Cortex-M7, at the
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 326 k instructions on
+ * Cortex-M4F in double, 321 k in float (1.91 ms at 168 MHz), 23.9 k and 23.7 k on Cortex-M7, at the
  * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
  * none is declared, then local refinement). The budget never ran out at 1000 such points.
  *

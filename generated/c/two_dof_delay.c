@@ -1275,6 +1275,104 @@ int forcestab_two_dof_delay_dde_matrices_many(size_t n_, const forcestab_real *P
     return first_;
 }
 
+/* Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F
+   of F_d in (2) and a force w_d on the workpiece; the contact force F = cF x. Eq. (1), (2), (14). */
+int forcestab_two_dof_delay_forcing(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k,
+        forcestab_real ks, forcestab_real bF[FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE],
+        forcestab_real bd[FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE],
+        forcestab_real cF[FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!bF || !bd || !cF) {
+        if (bF) for (int i = 0; i < 4; ++i) bF[i] = FORCESTAB_NAN;
+        if (bd) for (int i = 0; i < 4; ++i) bd[i] = FORCESTAB_NAN;
+        if (cF) for (int i = 0; i < 4; ++i) cF[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(P))) status = 1;
+    else if (!(isfinite(m) && m > 0)) status = 2;
+    else if (!(isfinite(M) && M > 0)) status = 3;
+    else if (!(isfinite(k) && k > 0)) status = 4;
+    else if (!(isfinite(ks) && ks > 0)) status = 5;
+    else if (!((P >= -1000) && (P <= 1000))) status = 6;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 7;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 8;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 9;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 10;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 4; ++i) bF[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) bd[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 4; ++i) cF[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = M*k;
+        const forcestab_real w1 = ks*m;
+        const forcestab_real w2 = 2*w0;
+        const forcestab_real w3 = (M*M);
+        const forcestab_real w4 = (ks*ks);
+        const forcestab_real w5 = 2*ks;
+        const forcestab_real w6 = k*w5;
+        const forcestab_real w7 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4
+                + w3*w6);
+        const forcestab_real w8 = (FORCESTAB_R(1.0)/w7);
+        const forcestab_real w9 = m/M;
+        const forcestab_real w10 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(w9*((-w2*w8 + 1)*(-w2*w8 + 1)) + 1));
+        const forcestab_real w11 = FORCESTAB_SQRT(M);
+        const forcestab_real w12 = (FORCESTAB_R(1.0)/w11);
+        const forcestab_real w13 = P*w12;
+        const forcestab_real w14 = (FORCESTAB_R(1.0)/ks);
+        const forcestab_real w15 = (FORCESTAB_R(1.0)/m);
+        const forcestab_real w16 = (FORCESTAB_R(0.5))*w15*w7;
+        const forcestab_real w17 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(w9*((-w14*w16 + 1)*(-w14*w16 + 1)) + 1));
+        const forcestab_real w18 = w12*w14;
+
+        bF[0] = 0;
+        bF[1] = 0;
+        bF[2] = w10*w13;
+        bF[3] = -w13*w17;
+        bd[0] = 0;
+        bd[1] = 0;
+        bd[2] = w10*w18*(ks - w0*w5*w8);
+        bd[3] = w17*w18*(-ks + (FORCESTAB_R(0.5))*w15*w7);
+        cF[0] = w10*w11*w6*w8;
+        cF[1] = -w12*w16*w17;
+        cF[2] = 0;
+        cF[3] = 0;
+        return FORCESTAB_OK;
+    }
+}
+
+/* forcestab_two_dof_delay_forcing at many points. */
+int forcestab_two_dof_delay_forcing_many(size_t n_, const forcestab_real *P, const forcestab_real *m,
+        const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *bF,
+        forcestab_real *bd, forcestab_real *cF, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!P || !m || !M || !k || !ks || !bF || !bd || !cF || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE;
+                    ++i_) bF[k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE + i_] = FORCESTAB_NAN;
+            if (bd) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE;
+                    ++i_) bd[k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE + i_] = FORCESTAB_NAN;
+            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE;
+                    ++i_) cF[k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_two_dof_delay_forcing(P[k_], m[k_], M[k_], k[k_], ks[k_],
+                bF + k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE, bd + k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE,
+                cF + k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i
    omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0. Eq.
    (18)-(20), 3.2: the search in the work type. */

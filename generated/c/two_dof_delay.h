@@ -90,7 +90,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "4c6d039a21a82e8e"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "ff1513b6a030ae2d"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -101,6 +101,8 @@ typedef enum forcestab_status {
 #define forcestab_two_dof_delay_d_subdivision_many FORCESTAB_LINK_NAME(forcestab_two_dof_delay_d_subdivision_many)
 #define forcestab_two_dof_delay_dde_matrices FORCESTAB_LINK_NAME(forcestab_two_dof_delay_dde_matrices)
 #define forcestab_two_dof_delay_dde_matrices_many FORCESTAB_LINK_NAME(forcestab_two_dof_delay_dde_matrices_many)
+#define forcestab_two_dof_delay_forcing FORCESTAB_LINK_NAME(forcestab_two_dof_delay_forcing)
+#define forcestab_two_dof_delay_forcing_many FORCESTAB_LINK_NAME(forcestab_two_dof_delay_forcing_many)
 #define forcestab_two_dof_delay_stable_P_exact FORCESTAB_LINK_NAME(forcestab_two_dof_delay_stable_P_exact)
 #define forcestab_two_dof_delay_stable_P_exact_many FORCESTAB_LINK_NAME(forcestab_two_dof_delay_stable_P_exact_many)
 #define forcestab_two_dof_delay_stable_P_exact_prepare \
@@ -313,6 +315,60 @@ int forcestab_two_dof_delay_dde_matrices_many(size_t n_, const forcestab_real *P
         const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *A0,
         forcestab_real *A1, int *status_);
 
+#define FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE 4  /* bF: row-major 4x1 */
+#define FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE 4  /* bd: row-major 4x1 */
+#define FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE 4  /* cF: row-major 1x4 */
+/**
+ * Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F
+ *   of F_d in (2) and a force w_d on the workpiece; the contact force F = cF x.
+ * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (1), (2), (14).
+ *
+ * @param P proportional control gain of (2) [1]; domain: P finite
+ * @param m modal mass of the workpiece [kg]; domain: m > 0
+ * @param M inertia of the actuator [kg]; domain: M > 0
+ * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
+ * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
+ * @param[out] bF input of a change of the desired force F_d (N) on (xi, eta, xi', eta') [1/(kg^(1/2) s)];
+ *   FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE (4) values, row-major 4x1
+ * @param[out] bd input of a disturbance force on the workpiece (N) [1/(kg^(1/2) s)];
+ *   FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE (4) values, row-major 4x1
+ * @param[out] cF contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)]; FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE
+ *   (4) values, row-major 1x4
+ * Accurate to 1e-12 relative for -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <=
+ *   ks <= 1e9; refuses outside.
+ * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
+ * Accurate domain: 0.005 <= m <= 5000 (status 7 otherwise).
+ * Accurate domain: 0.1 <= M <= 100000 (status 8 otherwise).
+ * Accurate domain: 500 <= k <= 5e8 (status 9 otherwise).
+ * Accurate domain: 1000 <= ks <= 1e9 (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_two_dof_delay_forcing(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k,
+        forcestab_real ks, forcestab_real bF[FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE],
+        forcestab_real bd[FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE],
+        forcestab_real cF[FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE]);
+
+/**
+ * forcestab_two_dof_delay_forcing at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k], bF (row-major 4x1) at [k * FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE], bd (row-major
+ * 4x1) at [k * FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE], cF (row-major 1x4) at [k *
+ * FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE]; each array holds n_ (bF n_ *
+ * FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE, bd n_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE, cF n_ *
+ * FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE) values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_two_dof_delay_forcing returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_two_dof_delay_forcing_many(size_t n_, const forcestab_real *P, const forcestab_real *m,
+        const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *bF,
+        forcestab_real *bd, forcestab_real *cF, int *status_);
+
 /**
  * Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i
  *   omega_n1 and i omega_n2 (band rule), up to the nearest crossing of (19)-(20) or the static boundary P = 0.
@@ -322,12 +378,13 @@ int forcestab_two_dof_delay_dde_matrices_many(size_t n_, const forcestab_real *P
  * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the nearest gains g- < 0 < g+ of D(lambda) + g e^(-lambda tau) N(lambda) with a root on the
  * imaginary axis at the delay, over every branch k: the crossings omega tau = k pi (D(i omega) conj
- * N(i omega) is real), in the window of omega outside of which |D(i omega)| > G |N(i omega)|
- * (Kioustelidis' bound on |D(i omega)|^2 - G^2 |N(i omega)|^2), G doubled until the nearest crossing
- * of each sign lies below it. Relative accuracy of the result: 1e-09.
+ * N(i omega) is real), over the set of omega where |D(i omega)| <= G |N(i omega)| (between the
+ * positive roots of |D(i omega)|^2 - G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the
+ * cells each adds until the nearest crossing of each sign lies below it. Relative accuracy of the
+ * result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 4.6e-07 from the double build at 21 test points.
- * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 334 M instructions on
- * Cortex-M4F in double, 334 M in float (1.99 s at 168 MHz), 17.9 M and 17.9 M on Cortex-M7, at the
+ * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 267 M instructions on
+ * Cortex-M4F in double, 264 M in float (1.57 s at 168 MHz), 16.7 M and 16.5 M on Cortex-M7, at the
  * costliest inputs a search found (log-uniform points of the inputs' typical ranges, 1e-3 to 1e3 where
  * none is declared, then local refinement). The budget never ran out at 1000 such points.
  *
@@ -417,8 +474,8 @@ int forcestab_two_dof_delay_stable_P_exact_prepare(forcestab_real tau, forcestab
  * inputs (no iteration: the full search's value on that branch, to rounding), and the same side's gains of
  * the branches k - 2 .. k + 2 and of omega = 0. Constant time (at most 10 evaluations of D and N on the axis;
  * QEMU, two_dof_delay, the most over a slow path of 200 cycles, benchmarks/worst_case.py):
- * a real track 50.1 k instructions on Cortex-M4F in float (50.2 k in double), on Cortex-M7 2.68 k in
- * float (2.64 k in double): at most 30 % of a 1 kHz period of a 168 MHz M4F in float.
+ * a real track 50.3 k instructions on Cortex-M4F in float (50.5 k in double), on Cortex-M7 2.76 k in
+ * float (2.72 k in double): at most 30 % of a 1 kHz period of a 168 MHz M4F in float.
  * @param state the state of the previous cycle; updated on FORCESTAB_OK, marked invalid on FORCESTAB_ETRACK
  * @return as forcestab_two_dof_delay_stable_P_exact, but FORCESTAB_ETRACK (NaN outputs) where tracking is lost: the
  *   state is not

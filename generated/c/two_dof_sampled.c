@@ -892,3 +892,157 @@ int forcestab_two_dof_sampled_map_stable_many(size_t n_, const forcestab_real *t
     return first_;
 }
 
+/* Inputs, contact force and the flow inside a sample of the map (25): z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow
+   (1 - s)} ds bd w_d, F = cF z. Eq. (2), (14), (22)-(23). */
+int forcestab_two_dof_sampled_forcing(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_real bF[FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE],
+        forcestab_real flow[FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE],
+        forcestab_real bd[FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE],
+        forcestab_real cF[FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!bF || !flow || !bd || !cF) {
+        if (bF) for (int i = 0; i < 6; ++i) bF[i] = FORCESTAB_NAN;
+        if (flow) for (int i = 0; i < 36; ++i) flow[i] = FORCESTAB_NAN;
+        if (bd) for (int i = 0; i < 6; ++i) bd[i] = FORCESTAB_NAN;
+        if (cF) for (int i = 0; i < 6; ++i) cF[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(tau) && tau > 0)) status = 1;
+    else if (!(isfinite(P))) status = 2;
+    else if (!(isfinite(m) && m > 0)) status = 3;
+    else if (!(isfinite(M) && M > 0)) status = 4;
+    else if (!(isfinite(k) && k > 0)) status = 5;
+    else if (!(isfinite(ks) && ks > 0)) status = 6;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 10))) status = 7;
+    else if (!((P >= -1000) && (P <= 1000))) status = 8;
+    else if (!((m >= (FORCESTAB_R(1.0)/FORCESTAB_R(200.0))) && (m <= 5000))) status = 9;
+    else if (!((M >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M <= 100000))) status = 10;
+    else if (!((k >= 500) && (k <= FORCESTAB_R(500000000.0)))) status = 11;
+    else if (!((ks >= 1000) && (ks <= FORCESTAB_R(1000000000.0)))) status = 12;
+    else if (!((FORCESTAB_R(0.5))*FORCESTAB_SQRT(2)*tau*FORCESTAB_SQRT(M*k + M*ks + ks*m
+            + FORCESTAB_SQRT((M*M)*(k*k) + 2*(M*M)*k*ks + (M*M)*(ks*ks) - 2*M*k*ks*m + 2*M*(ks*ks)*m + (ks*ks)*(m*m)))
+            /(FORCESTAB_SQRT(M)*FORCESTAB_SQRT(m)) <= 1000)) status = 13;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 6; ++i) bF[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 36; ++i) flow[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 6; ++i) bd[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 6; ++i) cF[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = M*k;
+        const forcestab_real w1 = ks*m;
+        const forcestab_real w2 = 2*w0;
+        const forcestab_real w3 = (M*M);
+        const forcestab_real w4 = (ks*ks);
+        const forcestab_real w5 = 2*ks;
+        const forcestab_real w6 = k*w5;
+        const forcestab_real w7 = M*ks + w0 + w1 + FORCESTAB_SQRT(2*M*m*w4 + (k*k)*w3 + (m*m)*w4 - w1*w2 + w3*w4
+                + w3*w6);
+        const forcestab_real w8 = (FORCESTAB_R(1.0)/w7);
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/M);
+        const forcestab_real w10 = m*w9;
+        const forcestab_real w11 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(w10*((-w2*w8 + 1)*(-w2*w8 + 1)) + 1));
+        const forcestab_real w12 = FORCESTAB_SQRT(M);
+        const forcestab_real w13 = (FORCESTAB_R(1.0)/w12);
+        const forcestab_real w14 = P*w13;
+        const forcestab_real w15 = (FORCESTAB_R(1.0)/ks);
+        const forcestab_real w16 = (FORCESTAB_R(1.0)/m);
+        const forcestab_real w17 = (FORCESTAB_R(0.5))*w16*w7;
+        const forcestab_real w18 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(w10*((-w15*w17 + 1)*(-w15*w17 + 1)) + 1));
+        const forcestab_real w19 = w6*w8;
+        const forcestab_real w20 = tau*w13*w15;
+
+        bF[0] = w11*w14;
+        bF[1] = -w14*w18;
+        bF[2] = 0;
+        bF[3] = 0;
+        bF[4] = 0;
+        bF[5] = 0;
+        flow[0] = 0;
+        flow[1] = 0;
+        flow[2] = 0;
+        flow[3] = 0;
+        flow[4] = 0;
+        flow[5] = 0;
+        flow[6] = 0;
+        flow[7] = 0;
+        flow[8] = 0;
+        flow[9] = 0;
+        flow[10] = 0;
+        flow[11] = 0;
+        flow[12] = 0;
+        flow[13] = 0;
+        flow[14] = 0;
+        flow[15] = 0;
+        flow[16] = tau;
+        flow[17] = 0;
+        flow[18] = 0;
+        flow[19] = 0;
+        flow[20] = 0;
+        flow[21] = 0;
+        flow[22] = 0;
+        flow[23] = tau;
+        flow[24] = tau;
+        flow[25] = 0;
+        flow[26] = -tau*w19;
+        flow[27] = 0;
+        flow[28] = 0;
+        flow[29] = 0;
+        flow[30] = 0;
+        flow[31] = tau;
+        flow[32] = 0;
+        flow[33] = -tau*w17*w9;
+        flow[34] = 0;
+        flow[35] = 0;
+        bd[0] = 0;
+        bd[1] = 0;
+        bd[2] = 0;
+        bd[3] = 0;
+        bd[4] = w11*w20*(ks - w0*w5*w8);
+        bd[5] = w18*w20*(-ks + (FORCESTAB_R(0.5))*w16*w7);
+        cF[0] = 0;
+        cF[1] = 0;
+        cF[2] = w11*w12*w19;
+        cF[3] = -w13*w17*w18;
+        cF[4] = 0;
+        cF[5] = 0;
+        return FORCESTAB_OK;
+    }
+}
+
+/* forcestab_two_dof_sampled_forcing at many points. */
+int forcestab_two_dof_sampled_forcing_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
+        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
+        forcestab_real *bF, forcestab_real *flow, forcestab_real *bd, forcestab_real *cF, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!tau || !P || !m || !M || !k || !ks || !bF || !flow || !bd || !cF || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE;
+                    ++i_) bF[k_ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE + i_] = FORCESTAB_NAN;
+            if (flow) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE;
+                    ++i_) flow[k_ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE + i_] = FORCESTAB_NAN;
+            if (bd) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE;
+                    ++i_) bd[k_ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE + i_] = FORCESTAB_NAN;
+            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE;
+                    ++i_) cF[k_ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_two_dof_sampled_forcing(tau[k_], P[k_], m[k_], M[k_], k[k_], ks[k_],
+                bF + k_ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE,
+                flow + k_ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE,
+                bd + k_ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE,
+                cF + k_ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+

@@ -87,7 +87,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_SAMPLED_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_SAMPLED_HASH "067bfa57b6d7bc13"
+#define FORCESTAB_TWO_DOF_SAMPLED_HASH "fff3d4ded42baf3b"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_sampled_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_modal_parameters)
@@ -101,6 +101,8 @@ typedef enum forcestab_status {
 #define forcestab_two_dof_sampled_map_stable_many FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable_many)
 #define forcestab_two_dof_sampled_map_stable_prepare FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable_prepare)
 #define forcestab_two_dof_sampled_map_stable_evaluate FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_map_stable_evaluate)
+#define forcestab_two_dof_sampled_forcing FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_forcing)
+#define forcestab_two_dof_sampled_forcing_many FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_forcing_many)
 
 
 #define FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE 4  /* R: row-major 2x2 */
@@ -369,6 +371,69 @@ int forcestab_two_dof_sampled_map_stable_prepare(forcestab_real tau, forcestab_r
 int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sampled_map_stable_prepared *prepared,
         forcestab_real P, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2,
         forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5);
+
+#define FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE 6  /* bF: row-major 6x1 */
+#define FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE 36  /* flow: row-major 6x6 */
+#define FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE 6  /* bd: row-major 6x1 */
+#define FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE 6  /* cF: row-major 1x6 */
+/**
+ * Inputs, contact force and the flow inside a sample of the map (25): z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow
+ *   (1 - s)} ds bd w_d, F = cF z.
+ * Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (2), (14), (22)-(23).
+ *
+ * @param tau sampling period 1/f_s [s]; domain: tau > 0
+ * @param P proportional control gain of (2) [1]; domain: P finite
+ * @param m modal mass of the workpiece [kg]; domain: m > 0
+ * @param M inertia of the actuator [kg]; domain: M > 0
+ * @param k modal stiffness of the workpiece [N/m]; domain: k > 0
+ * @param ks stiffness of the force sensor [N/m]; domain: ks > 0
+ * @param[out] bF jump of the held inputs (a_1, a_2) at a sample per N of change of the desired force F_d [1/(kg^(1/2)
+ *   s^2)]; FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE (6) values, row-major 6x1
+ * @param[out] flow flow z' = flow z + bd w_d inside a sample on (a_1, a_2, xi, eta, xi', eta'), time in samples [1];
+ *   FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE (36) values, row-major 6x6
+ * @param[out] bd input of a disturbance force on the workpiece (N) in the flow [1/(kg^(1/2) s)];
+ *   FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE (6) values, row-major 6x1
+ * @param[out] cF contact force k_s (q2 - q1) on the states [N/(kg^(1/2) m)]; FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE
+ *   (6) values, row-major 1x6
+ * Accurate to 1e-11 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <=
+ *   k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
+ * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
+ * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
+ * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).
+ * Accurate domain: 0.1 <= M <= 100000 (status 10 otherwise).
+ * Accurate domain: 500 <= k <= 5e8 (status 11 otherwise).
+ * Accurate domain: 1000 <= ks <= 1e9 (status 12 otherwise).
+ * Accurate domain: omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (status 13 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_two_dof_sampled_forcing(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
+        forcestab_real k, forcestab_real ks, forcestab_real bF[FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE],
+        forcestab_real flow[FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE],
+        forcestab_real bd[FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE],
+        forcestab_real cF[FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE]);
+
+/**
+ * forcestab_two_dof_sampled_forcing at n_ points, structure of arrays: every input and scalar output
+ * of point k at [k], bF (row-major 6x1) at [k * FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE], flow (row-
+ * major 6x6) at [k * FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE], bd (row-major 6x1) at [k *
+ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE], cF (row-major 1x6) at [k *
+ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE]; each array holds n_ (bF n_ *
+ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE, flow n_ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_FLOW_SIZE, bd
+ * n_ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE, cF n_ * FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE)
+ * values, no output overlapping an input. status_[k] and the outputs of point k are the status
+ * forcestab_two_dof_sampled_forcing returns there and the outputs it writes (NaN where status_[k] !=
+ * FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_two_dof_sampled_forcing_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
+        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
+        forcestab_real *bF, forcestab_real *flow, forcestab_real *bd, forcestab_real *cF, int *status_);
 
 
 #ifdef __cplusplus
