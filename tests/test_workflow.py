@@ -62,7 +62,8 @@ def test_models_model_json_is_one_small_model():
     code, out, _ = run("models", "drill", "--json")
     assert code == 0
     data = json.loads(out)
-    assert data["model"] == "drill" and len(out) < 30_000
+    # one model's entry, not the whole manifest (about 300 kB)
+    assert data["model"] == "drill" and len(out) < 0.15 * len((ROOT / "generated" / "manifest.json").read_text())
     t = next(p for p in data["parameters"] if p["name"] == "T")
     assert t["unit"] == "s" and t["domain"] == "T >= 0" and t["typical"] == [0.0, 0.5]
     exact = next(m for m in data["methods"] if m["name"] == "exact")

@@ -117,7 +117,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "9a81143044b427b6"
+#define FORCESTAB_DRILL_HASH "1d2787f6dea4de6d"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -953,6 +953,7 @@ int forcestab_drill_gain_delay_form_many(size_t n_, const forcestab_real *alpha,
  *   (3) values, row-major 1x3
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; refuses
  *   outside.
+ * Float build (-DFORCESTAB_REAL=float): 4.2e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 5 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 6 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 7 otherwise).
@@ -1003,6 +1004,7 @@ int forcestab_drill_forcing_many(size_t n_, const forcestab_real *alpha, const f
  *   FORCESTAB_DRILL_FORCING_LAG_CF_SIZE (4) values, row-major 1x4
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1e6; 1e-6 <=
  *   tau <= 1000; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): 4.5e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 6 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 7 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 8 otherwise).
@@ -1047,6 +1049,7 @@ int forcestab_drill_forcing_lag_many(size_t n_, const forcestab_real *alpha, con
  * @param Mn nominal moment of the motor [N m]; domain: Mn > 0
  * @param[out] F_unit force of one dimensionless unit of (14), d1 Un = Mn j / r [N]
  * Accurate to 1e-14 relative for 5.7e-5 <= r <= 57; 0.35 <= j <= 350000; 4.9e-6 <= Mn <= 4.9; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): 8.2e-08 from the double build at 21 test points.
  * Accurate domain: 5.7e-5 <= r <= 57 (status 4 otherwise).
  * Accurate domain: 0.35 <= j <= 350000 (status 5 otherwise).
  * Accurate domain: 4.9e-6 <= Mn <= 4.9 (status 6 otherwise).

@@ -90,7 +90,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "ff1513b6a030ae2d"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "5054fa78dd7a009a"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -336,6 +336,7 @@ int forcestab_two_dof_delay_dde_matrices_many(size_t n_, const forcestab_real *P
  *   (4) values, row-major 1x4
  * Accurate to 1e-12 relative for -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <=
  *   ks <= 1e9; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): 1.8e-07 from the double build at 21 test points.
  * Accurate domain: -1000 <= P <= 1000 (status 6 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 7 otherwise).
  * Accurate domain: 0.1 <= M <= 100000 (status 8 otherwise).

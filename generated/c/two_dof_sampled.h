@@ -87,7 +87,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_SAMPLED_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_SAMPLED_HASH "fff3d4ded42baf3b"
+#define FORCESTAB_TWO_DOF_SAMPLED_HASH "14e4dcf86d534cbd"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_sampled_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_modal_parameters)
@@ -397,6 +397,7 @@ int forcestab_two_dof_sampled_map_stable_evaluate(const forcestab_two_dof_sample
  *   (6) values, row-major 1x6
  * Accurate to 1e-11 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <=
  *   k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks); refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): 7.3e-08 from the double build at 21 test points.
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
  * Accurate domain: -1000 <= P <= 1000 (status 8 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).
