@@ -328,12 +328,11 @@ def test_stability_methods_and_intervals_of_the_sampled_case():
     found = api.stable_intervals("two_dof_sampled", "P", -1.0, 3.0, method="schur", tau=0.051)
     assert len(found) == 1 and found[0][0] == pytest.approx(1.0, abs=1e-3) and 1.3 < found[0][1] < 1.6
     small = api.stable_intervals("two_dof_sampled", "P", -1.0, 3.0, method="schur", tau=0.002)
-    # the eigenvalue method bounds its eigenvalues from the normwise accuracy of the map:
-    # what it decides is right, the rest is reported undecided
-    with pytest.raises(Undecided) as caught:
-        api.stable_intervals("two_dof_sampled", "P", -1.0, 3.0, method="map", tau=0.002)
-    for lo, hi in caught.value.partial["intervals"]:
-        assert small[0][0] - 1e-3 <= lo < hi <= small[0][1] + 1e-3
+    # the eigenvalue method decides where its double bounds cannot on the generated map evaluated
+    # in ball arithmetic (issue 26; it was undecided over most of the range): the interval of schur
+    by_map = api.stable_intervals("two_dof_sampled", "P", -1.0, 3.0, method="map", tau=0.002)
+    assert len(by_map) == 1
+    assert by_map[0][0] == pytest.approx(small[0][0], abs=1e-3) and by_map[0][1] == pytest.approx(small[0][1], abs=1e-3)
     assert len(small) == 1 and small[0][0] == pytest.approx(0.0, abs=1e-3)
     assert small[0][1] == pytest.approx(1.0, abs=1e-3)
     for lo, hi in found.intervals + small.intervals:
