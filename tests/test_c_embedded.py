@@ -180,9 +180,10 @@ def test_object_has_no_globals_and_needs_only_libm(model, compiler, optimization
     public = ({spec["backends"]["c"] for spec in functions}
               | {spec["prepared"][part] for spec in functions if "prepared" in spec for part in ("prepare", "evaluate")})
     assert public <= exported
-    # beside them only the workspace variants of the searches and the real-time form of the crossings
+    # beside them only the batch entry points, the workspace variants of the searches and the
+    # real-time form of the crossings
     extra = {name for name in exported - public if not any(name == f + suffix for f in public
-                                                             for suffix in ("_ws", "_prepare", "_track"))}
+                                                             for suffix in ("_many", "_ws", "_prepare", "_track"))}
     assert not extra, f"exported beyond the public functions: {sorted(extra)}"
 
     # Code (T/t) and undefined references (U) only; read-only constant pools that the
