@@ -387,22 +387,15 @@ def _near_origin(a0, mats, taus, tol: float, reason: str) -> Spectrum:
     """An unconverged result beyond reach (:func:`_beyond_reach`) holding the roots
     nearest the origin that are cheap to refine: Newton from the first
     :data:`NEAR_ORIGIN` chain guesses (one delay) and the eigenvalues of A0, each
-    reported only if it refined, so that a root found right of the axis still decides
+    reported only if it refined (:func:`_refined_pairs`), so that a root found right of the axis still decides
     "unstable"."""
     chains = chain_guesses(a0, mats, taus, 0.0, top=NEAR_ORIGIN) if np.all(taus == taus[0]) else None
     guesses = np.concatenate([chains if chains is not None else np.zeros(0, complex), np.linalg.eigvals(a0)])
     reachable = lambda z: np.isfinite(z) & (z.real * float(taus.max()) > -FAR_LEFT)  # noqa: E731
     with np.errstate(all="ignore"):
-        roots, steps = newton(a0, mats, taus, guesses[reachable(guesses)], tol)
-    keep = reachable(roots) & (steps <= tol * np.maximum(1.0, np.abs(roots)))
+        roots, steps = _refined_pairs(a0, mats, taus, guesses[reachable(guesses)], tol)
+    keep = reachable(roots)
     roots, steps = roots[keep], steps[keep]
-    roots = np.concatenate([roots, roots.conj()])
-    steps = np.concatenate([steps, steps])
-    order = np.argsort(-roots.real, kind="stable")
-    roots, steps = roots[order], steps[order]
-    close = np.abs(roots[:, None] - roots[None, :]) <= 1e-7 * np.maximum(1.0, np.abs(roots))[None, :]
-    distinct = ~np.triu(close, 1).any(axis=0)
-    roots, steps = roots[distinct], steps[distinct]
     return Spectrum(roots, steps, residual(a0, mats, taus, roots) if roots.size else np.zeros(0), False, 0, reason)
 
 
@@ -657,6 +650,22 @@ def chain_guesses(a0, mats, taus, sigma: float, top: int | None = None) -> np.nd
     return guesses[np.argsort(-guesses.real, kind="stable")]
 
 
+def _refined_pairs(a0, mats, taus, start, tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Newton from ``start``: the roots refined to ``tol`` with the conjugates of those in
+    the upper half-plane (a real system), one of each repeated root (equal to
+    :data:`CHAIN_DIGITS` decimals), sorted by decreasing real part, then imaginary part;
+    with their last steps."""
+    roots, steps = newton(a0, mats, taus, start, tol)
+    keep = np.isfinite(roots) & (steps <= tol * np.maximum(1.0, np.abs(roots)))
+    roots, steps = roots[keep], steps[keep]
+    upper = roots.imag > 1e-9 * np.maximum(1.0, np.abs(roots))
+    roots, steps = np.concatenate([roots, roots[upper].conj()]), np.concatenate([steps, steps[upper]])
+    _, first = np.unique(np.round(roots, CHAIN_DIGITS), return_index=True)  # one of each repeated root
+    roots, steps = roots[first], steps[first]
+    order = np.lexsort((-roots.imag, -roots.real))
+    return roots[order], steps[order]
+
+
 def _chain_roots(a0, mats, taus, known, want, right_of, most, tol, ranks):
     """Rightmost roots of a one-delay system whose collocation within :data:`MAX_NODES`
     missed some (large τ: the roots near the axis crowd at spacing 2π/τ): Newton from
@@ -680,15 +689,7 @@ def _chain_roots(a0, mats, taus, known, want, right_of, most, tol, ranks):
             break
         lead = guesses[:take]
         start = np.concatenate([lead, lead + shift, lead - shift, np.linalg.eigvals(a0), known])
-        roots, steps = newton(a0, mats, taus, start, tol)
-        keep = np.isfinite(roots) & (steps <= tol * np.maximum(1.0, np.abs(roots)))
-        roots, steps = roots[keep], steps[keep]
-        upper = roots.imag > 1e-9 * np.maximum(1.0, np.abs(roots))
-        roots, steps = np.concatenate([roots, roots[upper].conj()]), np.concatenate([steps, steps[upper]])
-        _, first = np.unique(np.round(roots, CHAIN_DIGITS), return_index=True)  # one of each repeated root
-        roots, steps = roots[first], steps[first]
-        order = np.lexsort((-roots.imag, -roots.real))
-        roots, steps = roots[order], steps[order]
+        roots, steps = _refined_pairs(a0, mats, taus, start, tol)
         split = verifying_line(roots, want, right_of, most)
         if split is not None and split[0] < roots.size:
             found = int(counts_right_of(a0, mats, list(taus), split[1], ranks))
