@@ -87,8 +87,7 @@ def _run(a0, mats, taus, x0, h: float, steps: int, per_block: int, forcing=None)
     x_j = Φ^j x_0 + Σ_{i<j} Φ^{j−1−i} Γ g_i. ``forcing`` (b0, b1) adds b0 + b1 t for
     t ≥ 0 to the right side (an affine term is a cubic: exact in the chain)."""
     n = a0.shape[0]
-    b0, b1 = (np.zeros(n), np.zeros(n)) if forcing is None else (np.asarray(f, dtype=float) for f in forcing)
-    n = a0.shape[0]
+    b0, b1 = _affine(forcing, n)
     phi, gamma = _augmented(a0, h)
     nodes = h * np.arange(4) / 3.0
     to_derivatives = np.diag([1.0, 1.0, 2.0, 6.0]) @ np.linalg.inv(np.vander(nodes, 4, increasing=True))
@@ -144,7 +143,7 @@ def delay_response(a0, mats, taus, x0, duration: float, steps: int = 24,
 def map_response(phi, z0, samples: int, forcing=None) -> np.ndarray:
     """z_0, …, z_samples of z_{j+1} = Φ z_j (+ g0 + g1 j with ``forcing`` (g0, g1))."""
     phi = np.asarray(phi, dtype=float)
-    g0, g1 = (np.zeros(phi.shape[0]),) * 2 if forcing is None else (np.asarray(g, dtype=float) for g in forcing)
+    g0, g1 = _affine(forcing, phi.shape[0])
     out = np.zeros((samples + 1, phi.shape[0]))
     out[0] = z0
     for j in range(samples):
@@ -157,7 +156,7 @@ def flow_response(a, x0, span: float, points: int, forcing=None) -> tuple[np.nda
     matrix exponential of the chain (x, σ1, σ0) with σ1' = σ0 = 1 (σ1 = t) over one step."""
     a = np.asarray(a, dtype=float)
     n = a.shape[0]
-    b0, b1 = (np.zeros(n),) * 2 if forcing is None else (np.asarray(f, dtype=float) for f in forcing)
+    b0, b1 = _affine(forcing, n)
     m = np.zeros((n + 2, n + 2))
     m[:n, :n], m[:n, n], m[:n, n + 1], m[n, n + 1] = a, b1, b0, 1.0
     t = np.linspace(0.0, span, points + 1)
@@ -165,14 +164,27 @@ def flow_response(a, x0, span: float, points: int, forcing=None) -> tuple[np.nda
     return t, z[:, :n]
 
 
+def _affine(forcing, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """The pair (constant, slope) of an affine input term ``forcing``; zeros of size n for None."""
+    if forcing is None:
+        return np.zeros(n), np.zeros(n)
+    constant, slope = forcing
+    return np.asarray(constant, dtype=float), np.asarray(slope, dtype=float)
+
+
+def _with_input(flow: np.ndarray, column) -> np.ndarray:
+    """[[F, g], [0, 0]]: the system z' = F z + g d with the constant input d as a last state."""
+    n = flow.shape[0]
+    m = np.zeros((n + 1, n + 1))
+    m[:n, :n], m[:n, n] = flow, np.ravel(column)
+    return m
+
+
 def disturbance_step(flow, column) -> np.ndarray:
     """∫_0^1 e^{F (1 − s)} ds g: the state a constant input d = 1 entering z' = F z + g d
     adds over one unit of time (the exponential of the augmented [[F, g], [0, 0]])."""
     flow = np.asarray(flow, dtype=float)
-    n = flow.shape[0]
-    m = np.zeros((n + 1, n + 1))
-    m[:n, :n], m[:n, n] = flow, np.ravel(column)
-    return expm(m)[:n, n]
+    return expm(_with_input(flow, column))[:flow.shape[0], -1]
 
 
 def inside_response(flow, column, d: float, z: np.ndarray, inside: int) -> tuple[np.ndarray, np.ndarray]:
@@ -182,8 +194,7 @@ def inside_response(flow, column, d: float, z: np.ndarray, inside: int) -> tuple
     sample, the samples themselves included (the held values jump at the sample)."""
     flow = np.asarray(flow, dtype=float)
     n = flow.shape[0]
-    m = np.zeros((n + 1, n + 1))
-    m[:n, :n], m[:n, n] = flow, np.ravel(column)
+    m = _with_input(flow, column)
     steps = np.stack([expm(m * s) for s in np.arange(inside) / inside])
     start = np.concatenate([z[:-1], np.full((z.shape[0] - 1, 1), float(d))], axis=1)
     inner = np.einsum("kab,jb->jka", steps, start)[:, :, :n].reshape(-1, n)
