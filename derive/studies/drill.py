@@ -170,14 +170,15 @@ def _experiment_readings(num: Numerics, base: dict) -> Table:
     containing f = 0)."""
     printed_d1 = float(next(p.text for p in PRINTED if p.key == "d1"))
     kf = EXPERIMENT["kF"]
-    rows, edges = [], {}
+    groups = {t_ms: num.dimensionless({**base, "k": EXPERIMENT["k"], "b": 0.0, "T": t_ms * 1e-3, "kF": 0.0})
+              for t_ms in OBSERVED}
+    edges = {t_ms: num.methods(g["alpha"], 0.0, g["mu"], g["tau"]) for t_ms, g in groups.items()}
+    rows = []
     for gain, gain_label in ((kf, f"{kf} V/N"), (1.0 / kf, f"1/{kf} V/N (the printed N/V)")):
         for d1_label in ("(8)", "printed"):
             verdicts = []
-            for t_ms in OBSERVED:
-                g = num.dimensionless({**base, "k": EXPERIMENT["k"], "b": 0.0, "T": t_ms * 1e-3, "kF": gain})
+            for t_ms, g in groups.items():
                 f = gain * (g["d1"] if d1_label == "(8)" else printed_d1)
-                edges[t_ms] = num.methods(g["alpha"], 0.0, g["mu"], g["tau"])
                 exact = num.exact_abscissa(g["alpha"], 0.0, g["mu"], f, g["tau"])
                 verdicts += ["decays" if exact < 0 else "grows", "decays" if f < edges[t_ms]["lag"] else "grows"]
             rows.append((gain_label, d1_label, f, *verdicts))
