@@ -276,7 +276,7 @@ def chart_row(model: str, method: Method, setting: dict) -> dict:
             started = time.process_time()
             exact = spectral.rightmost(a0, delayed, count=1, right_of=0.0)
             finder += time.process_time() - started
-            wrong += int(not exact.converged or exact.unstable() != found.wrong_side[i, j])
+            wrong += int(not (exact.converged and exact.complete) or exact.unstable() != found.wrong_side[i, j])
     checked = len(range(0, y.points, step_y)) * len(range(0, x.points, step_x))
     return {"x": setting["chart"]["x"], "y": setting["chart"]["y"], "seconds": found.stats["seconds"],
             "cpu seconds": found.stats["cpu_seconds"],

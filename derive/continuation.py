@@ -143,7 +143,7 @@ def _refresh(a0, mats, taus, out: Spectra, row, part, b) -> np.ndarray:
     j = np.arange(out.abscissa.shape[1])[part][b]
     found = spectral.rightmost(a0, list(zip(mats, taus)), count=TRACKED, right_of=0.0, tol=TOL)
     out.refreshed[row, j] = True
-    if not found.converged:
+    if not (found.converged and found.complete):  # an incomplete result does not count the unstable roots
         return np.zeros(0, complex)
     out.abscissa[row, j] = found.abscissa
     out.unstable[row, j] = found.unstable()

@@ -272,7 +272,7 @@ def _exact_delay(outputs: list, method: Method, values: dict, rtol: float, enclo
         return _matrix_decision(a0, rtol, discrete=False)
     found = spectral.rightmost(a0, delayed, right_of=0.0, tol=DELAY_TOL)
     details = {"converged": found.converged, "accuracy": found.accuracy, "nodes": found.nodes,
-               **({"reason": found.reason} if found.reason else {})}
+               **({"reason": found.reason} if found.reason else {}), **({} if found.complete else {"complete": False})}
     size = np.maximum(1.0, np.abs(found.roots))
     band = DELAY_BAND * size + found.steps
     refined = (found.steps <= DELAY_TOL * size) & (found.residuals <= 1e3 * DELAY_TOL)

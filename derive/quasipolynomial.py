@@ -55,8 +55,9 @@ SLOPE_MISMATCH = np.pi / 8
 the phase slope Re D'/D at the two samples (a turn hidden between samples shows here)."""
 ROUNDS = 60
 """Rounds of splitting at most; an interval that still fails lies on a root."""
-MAX_SAMPLES = 1 << 20
-"""Samples per line at most: a line with more roots right of it than this resolves is not counted."""
+MAX_SAMPLES = 1 << 22
+"""Samples per line at most: a line with more roots right of it than this resolves is not
+counted (about 4 · 10⁶: a one-delay system at τ = 1000 with roots up to |λ| ≈ 600 needs 1.1 · 10⁶)."""
 
 
 def count_right_of(evaluate, degree: int, lines, omega_max, step) -> np.ndarray:

@@ -158,6 +158,11 @@ class Stability(Result):
         The exact delay engine's achieved accuracy (largest last Newton step or relative residual).
     nodes : int or None
         The exact delay engine's collocation size.
+    complete : bool or None
+        False where more roots lie right of the imaginary axis than the exact delay engine
+        resolves (thousands at a very large delay): ``roots`` are then the rightmost ones,
+        every root right of a line the argument principle verified, and the abscissa is
+        theirs (converged); the number of unstable roots is not counted.
     counted_unstable : int or None
         Where the exact delay engine did not converge and the argument principle alone
         decided: the number of roots it counted right of the imaginary axis (0: stable).
@@ -191,6 +196,7 @@ class Stability(Result):
     converged: bool | None = None
     accuracy: float | None = None
     nodes: int | None = None
+    complete: bool | None = None
     counted_unstable: int | None = None
     exact: dict | None = None
     agrees_with_exact: bool | None = None

@@ -42,6 +42,9 @@ relative error 3e-5 or better at this ratio, 1e-12 at 0.6 of it); a root missed 
 resolution shows in the count, and N grows."""
 SMALL_NODES = 40
 """Discretizations this small are cheaper than a sharper estimate of their size."""
+CHUNK = 1 << 15
+"""Points of a count evaluated at a time (the characteristic matrices of a chunk and their
+solves take a few MB for small n)."""
 GAP = 1e-5
 """The verifying line keeps this relative distance (1 + |c|) from the nearest root on either side."""
 TAIL = 0.9
@@ -57,7 +60,10 @@ class Spectrum:
     failed the tolerance or the argument principle counts another number of roots right
     of the verifying line, and ``reason`` says why. ``excluded`` are the roots at the
     origin removed on request; ``line`` is the abscissa c of the verifying line (every
-    root with Re λ > c is in ``roots`` or ``excluded`` when converged)."""
+    root with Re λ > c is in ``roots`` or ``excluded`` when converged). ``complete`` is
+    False where the line lies right of the ``right_of`` asked for: more roots lie there than
+    the result holds (at most ``most``, or :data:`LEADING` where the root chains could resolve
+    only the rightmost ones), so the roots are the rightmost ones, not all of them."""
 
     roots: np.ndarray
     steps: np.ndarray
@@ -67,6 +73,7 @@ class Spectrum:
     reason: str = ""
     excluded: np.ndarray = field(default_factory=lambda: np.zeros(0, complex))
     line: float = math.nan
+    complete: bool = True
 
     @property
     def abscissa(self) -> float:
@@ -316,9 +323,14 @@ def counts_right_of(a0, mats, taus, lines, ranks=None, bound=None) -> np.ndarray
     step = np.pi / (4.0 * np.maximum(rate, 1e-300))
 
     def evaluate(index, lam):
-        delta, slope = characteristic(a0f[index], [a[index] for a in matf], [t[index] for t in tauf], lam)
-        with np.errstate(all="ignore"):
-            return np.linalg.det(delta), _log_derivative(delta, slope)
+        value, slope = np.empty(lam.shape, complex), np.empty(lam.shape, complex)
+        for at in range(0, lam.size, CHUNK):  # a long line in chunks: the n × n stacks stay small
+            part = slice(at, at + CHUNK)
+            delta, change = characteristic(a0f[index[part]], [a[index[part]] for a in matf],
+                                           [t[index[part]] for t in tauf], lam[part])
+            with np.errstate(all="ignore"):
+                value[part], slope[part] = np.linalg.det(delta), _log_derivative(delta, change)
+        return value, slope
 
     counts = quasipolynomial.count_right_of(evaluate, n, linef, omega_max, step)
     return counts.reshape(shape)
@@ -486,7 +498,9 @@ def rightmost(a0, delayed, count: int = 3, right_of: float | None = None, tol: f
     flagged not converged with the reason. Where neither the collocation within
     :data:`MAX_NODES` nor the root chains can resolve that half-plane (:func:`_beyond_reach`,
     e.g. τ = 10⁶), the result is unconverged at once, with the roots nearest the origin
-    (:func:`_near_origin`).
+    (:func:`_near_origin`). Where the chains (one delay) resolve the rightmost roots but
+    not every root right of ``right_of`` (thousands), the result holds the :data:`LEADING`
+    rightmost, converged but not ``complete``.
     ``exclude_origin`` removes that many roots at λ = 0 (structural roots of a cyclic
     coordinate) and fails if they are not there.
     """
@@ -564,7 +578,13 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
         n1 = max(min(MAX_NODES, n1 + max(8, n1 // 2)), _nodes_for(reach, taus))
         extra = SPARE
     if reason and np.all(taus == taus[0]):
-        chained = _chain_roots(a0, mats, taus, roots, want, right_of, most, tol, ranks)
+        guesses = chain_guesses(a0, mats, taus, edge - 1.0 / float(taus[0]))
+        crowded = most is None and guesses is not None and np.count_nonzero(guesses.real > edge) > CROWDED
+        chained = _chain_roots(a0, mats, taus, guesses, roots, want, right_of, LEADING if crowded else most, tol,
+                               ranks)
+        if chained is not None and chained[2] is None and most is None and not crowded:
+            leading = _chain_roots(a0, mats, taus, guesses, chained[0], want, right_of, LEADING, tol, ranks)
+            chained = leading if leading is not None and leading[2] is not None else chained
         if chained is not None and chained[2] is not None:
             roots, steps, split = chained
             (keep, line), reason = split, ""
@@ -586,7 +606,8 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
     ok = bool(np.all(steps <= tol * np.maximum(1.0, np.abs(roots))) and np.all(res <= max(1e3 * tol, 1e-12)))
     if not ok and not reason:
         reason = "Newton's method did not reach the tolerance for every root"
-    return Spectrum(roots, steps, res, ok and not reason, n1, reason, excluded, line)
+    return Spectrum(roots, steps, res, ok and not reason, n1, reason, excluded, line,
+                    right_of is None or not line > right_of)
 
 
 CHAIN_FIXED_POINT = 8
@@ -596,6 +617,14 @@ CHAIN_ROUNDS = 4
 CHAIN_LIMIT = 20_000
 """At most this many Newton starts on the chains; beyond (thousands of roots right of the
 line), the result stays unconverged and a verdict comes from the count alone."""
+CROWDED = 1024
+"""Chain guesses right of the line asked for beyond which the chains go for the
+:data:`LEADING` rightmost roots at once (a count of thousands of roots costs seconds and
+cannot match what the chains refine)."""
+LEADING = 32
+"""Where more roots lie right of the line asked for than the chains resolve (thousands right
+of the axis at τ = 1000), the result holds the LEADING rightmost (every root right of a line
+the count verifies), flagged not ``complete``."""
 CHAIN_DIGITS = 8
 """Refined roots that agree to this many decimals are one root."""
 CHAIN_SCAN_LIMIT = 200_000
@@ -619,7 +648,8 @@ def chain_guesses(a0, mats, taus, sigma: float, top: int | None = None) -> np.nd
     τ (A = Σ A_i), in the upper half-plane, sorted by decreasing real part: the
     asymptotic root chains of retarded systems with large delay (Lichtner, Wolfrum &
     Yanchuk, SIAM J. Math. Anal. 43 (2011) 788). A root satisfies e^{λτ} = μ(λ) for an
-    eigenvalue μ of (λI − A0)⁻¹A, so λ = (Log μ(λ) + 2πim)/τ: a fixed point for every
+    eigenvalue μ of (λI − A0)⁻¹A (the r nonzero ones: those of the r × r matrix
+    Vᵀ(λI − A0)⁻¹U for A = UVᵀ), so λ = (Log μ(λ) + 2πim)/τ: a fixed point for every
     integer m and every one of the r = rank A branches of μ, reached in a few steps
     when |dμ/dλ|/(τ|μ|) is small (large τ). m runs to R τ/2π (:func:`root_bound` at
     ``sigma``); each fixed point also starts from its neighbours m ± 1, where the
@@ -628,6 +658,8 @@ def chain_guesses(a0, mats, taus, sigma: float, top: int | None = None) -> np.nd
     (``sigma`` then unused)."""
     tau, a = float(taus[0]), sum(mats)
     n, rank = a0.shape[0], max(1, int(np.linalg.matrix_rank(a)))
+    left, size, right = np.linalg.svd(a)
+    u, vt = left[:, :rank] * size[:rank], right[:rank]  # A = U Vᵀ: the nonzero μ are those of Vᵀ(λI − A0)⁻¹U
     if top is None:
         reach = root_bound(a0, mats, taus, sigma) * tau / (2.0 * math.pi)
         if not _chain_indices(a0, mats, taus, sigma, rank, reach) <= CHAIN_SCAN_LIMIT:
@@ -640,8 +672,8 @@ def chain_guesses(a0, mats, taus, sigma: float, top: int | None = None) -> np.nd
         lam = 2j * math.pi * m / tau + 1.0 / tau
         for _ in range(CHAIN_FIXED_POINT):
             with np.errstate(all="ignore"):
-                mu = np.linalg.eigvals(np.linalg.solve(lam[:, None, None] * eye - a0,
-                                                       np.broadcast_to(a, (m.size, n, n))))
+                small = vt @ np.linalg.solve(lam[:, None, None] * eye - a0, np.broadcast_to(u, (m.size, n, rank)))
+                mu = small[:, :, 0] if rank == 1 else np.linalg.eigvals(small)
                 pick = np.take_along_axis(mu, np.argsort(-np.abs(mu), axis=1)[:, branch:branch + 1], axis=1)[:, 0]
                 lam = (np.log(pick) + 2j * math.pi * m) / tau
         found.append(lam)
@@ -666,23 +698,24 @@ def _refined_pairs(a0, mats, taus, start, tol: float) -> tuple[np.ndarray, np.nd
     return roots[order], steps[order]
 
 
-def _chain_roots(a0, mats, taus, known, want, right_of, most, tol, ranks):
+def _chain_roots(a0, mats, taus, guesses, known, want, right_of, most, tol, ranks):
     """Rightmost roots of a one-delay system whose collocation within :data:`MAX_NODES`
     missed some (large τ: the roots near the axis crowd at spacing 2π/τ): Newton from
-    the chain guesses (:func:`chain_guesses`) whose real parts lead, their neighbours
+    the chain ``guesses`` (:func:`chain_guesses`) whose real parts lead, their neighbours
     m ± 1, the eigenvalues of A0 (the strong spectrum) and the roots ``known`` already;
     the conjugates of the refined roots join (a real system). (roots, steps, split) once
     the argument principle counts exactly the reported roots right of the verifying
     line; (roots, steps, None) with the roots refined in the last round when the count
     never matched after :data:`CHAIN_ROUNDS` doublings of the candidates (unconverged:
     a root refined right of the axis still proves instability); None beyond
-    :data:`CHAIN_LIMIT` of them (or of :data:`CHAIN_SCAN_LIMIT` chain indices)."""
-    edge = 0.0 if right_of is None else right_of
-    guesses = chain_guesses(a0, mats, taus, edge - 1.0 / float(taus[0]))
+    :data:`CHAIN_LIMIT` of them (or of :data:`CHAIN_SCAN_LIMIT` chain indices, ``guesses`` None)."""
     if guesses is None:
         return None
+    edge = 0.0 if right_of is None else right_of
     shift = 2j * math.pi / float(taus[0])
     take = max(want, int(np.count_nonzero(guesses.real > edge))) + 4 * SPARE
+    if most is not None:
+        take = min(take, max(want, most) + 4 * SPARE)
     roots = steps = None
     for _ in range(CHAIN_ROUNDS):
         if 3 * take > CHAIN_LIMIT:

@@ -8,6 +8,9 @@ import numpy as np
 
 from derive import api, spectral
 
+last: dict = {}
+"""The system and the :class:`derive.spectral.Spectrum` of the last :func:`received` call."""
+
 
 def received(model: str, **point):
     """(the Stability result, (A0, [(A_i, τ_i), ...])) of ``api.stability(model, **point)``,
@@ -18,7 +21,8 @@ def received(model: str, **point):
 
     def spy(a0, delayed, **kw):
         seen["system"] = (np.array(a0), [(np.array(a), t) for a, t in delayed])
-        return rightmost(a0, delayed, **kw)
+        seen["spectrum"] = rightmost(a0, delayed, **kw)
+        return seen["spectrum"]
 
     spectral.rightmost = spy
     try:
@@ -27,4 +31,5 @@ def received(model: str, **point):
             found = api.stability(model, **point)
     finally:
         spectral.rightmost = rightmost
+    last.update(seen)
     return found, seen["system"]
