@@ -41,7 +41,7 @@ escalates: the fast path (and ``import derive.api``) stays without it.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -58,13 +58,17 @@ class Certified:
     decidable at the last precision), with the enclosures of the deciding quantities
     (name -> (midpoint, radius)), the precision that decided and why it is undecided;
     ``boundary`` where exact data prove a deciding quantity within
-    :data:`BOUNDARY_RELATIVE` of its scale of zero (no other path can do better)."""
+    :data:`BOUNDARY_RELATIVE` of its scale of zero (no other path can do better);
+    ``roots`` the enclosures of the roots (eigenvalues, multipliers) the balls decided on,
+    as (midpoint, radius) with a complex midpoint and a radius bounding |z − midpoint|, or
+    None where the balls enclosed no roots."""
 
     stable: bool | None
     enclosures: dict
     bits: int
     reason: str = ""
     boundary: bool = False
+    roots: tuple | None = None
 
 
 def _flint():
@@ -89,6 +93,28 @@ def _sign(ball) -> int | None:
 
 def _enclosure(ball) -> tuple[float, float]:
     return float(ball.mid()), float(ball.rad())
+
+
+def _root_enclosures(values) -> tuple:
+    """(midpoint, radius) of acb enclosures: the complex midpoint and a radius bounding the distance of
+    every point of the box from it (the hypotenuse of its two radii, rounded up)."""
+    out = []
+    for z in values:
+        re, im = float(z.real.mid()), float(z.imag.mid())
+        out.append((complex(re, im), float((z.real.rad() ** 2 + z.imag.rad() ** 2).sqrt().upper()) * (1 + 2**-50)))
+    return tuple(out)
+
+
+def _polynomial_roots(flint, coeffs: list, bits: int) -> tuple | None:
+    """Enclosures of the roots of the ball polynomial coeffs (highest power first) at ``bits``
+    (:func:`_root_enclosures`), each refined to a width of about 2^(−bits/2) of its scale; None where
+    the roots cannot be isolated (a multiple root, or coefficients too wide)."""
+    try:
+        values = flint.acb_poly([flint.acb(c) for c in reversed(coeffs)]).roots(
+            tol=flint.arb(2) ** (-(bits // 2)), maxprec=2 * bits)
+    except (ValueError, ZeroDivisionError):
+        return None
+    return _root_enclosures(values)
 
 
 def _verdict(conditions: list[tuple[str, object]], bits: int, why: str) -> Certified:
@@ -225,7 +251,7 @@ def spectrum(matrix: np.ndarray, rtol: float, discrete: bool) -> Certified:
                                                  f"apart at {bits} bits")
         conditions = [(f"{what} of eigenvalue {i + 1} at {complex(float(z.real.mid()), float(z.imag.mid())):.6g}",
                        1 - abs(z) if discrete else -z.real) for i, z in enumerate(values)]
-        return _verdict(conditions, bits, why)
+        return replace(_verdict(conditions, bits, why), roots=_root_enclosures(values))
 
     return _escalate(decide_at, rtol)
 
@@ -301,6 +327,12 @@ def _trimmed(flint, coeffs: list, degree: int) -> list | None:
     return coeffs[lead:]
 
 
+def _with_roots(flint, verdict: tuple[Certified, bool], coeffs: list, bits: int) -> tuple[Certified, bool]:
+    """A final ball verdict with the enclosures of the roots of its polynomial (highest power first)."""
+    result, final = verdict
+    return (replace(result, roots=_polynomial_roots(flint, coeffs, bits)) if final else result), final
+
+
 def hurwitz_exact(evaluate, degree: int) -> Certified | None:
     """Liénard–Chipart on the generated coefficients in balls (``evaluate`` from
     :func:`derive.balls.evaluator`, ``degree`` the double path's): every a_i > 0 (scale
@@ -326,7 +358,7 @@ def hurwitz_exact(evaluate, degree: int) -> Certified | None:
             for row in rows:
                 hadamard *= sum((abs(x) * abs(x) for x in row), zero).sqrt()
             conditions.append((f"Delta{k}", flint.arb_mat(rows).det(), hadamard.upper()))
-        return _ball_verdict(conditions, bits)
+        return _with_roots(flint, _ball_verdict(conditions, bits), coeffs, bits)
 
     return _escalate_exact(evaluate, decide_at)
 
@@ -353,7 +385,7 @@ def schur_exact(evaluate, degree: int) -> Certified | None:
             if _sign(margin) != 1:
                 break
             p = [p[0]] + [(p[j] - k * p[n - j]) / margin for j in range(1, n)]
-        return _ball_verdict(conditions, bits)
+        return _with_roots(flint, _ball_verdict(conditions, bits), coeffs, bits)
 
     return _escalate_exact(evaluate, decide_at)
 
@@ -382,6 +414,7 @@ def spectrum_exact(evaluate, discrete: bool) -> Certified | None:
                        1 - abs(z) if discrete else -z.real,
                        flint.arb(1) if discrete else abs(z).upper() if abs(z) > 0 else size)
                       for i, z in enumerate(values)]
-        return _ball_verdict(conditions, bits)
+        result, final = _ball_verdict(conditions, bits)
+        return replace(result, roots=_root_enclosures(values)), final
 
     return _escalate_exact(evaluate, decide_at)

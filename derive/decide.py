@@ -79,9 +79,15 @@ def _matrix(outputs: list) -> np.ndarray:
 
 def _certified(decision: Decision, result) -> Decision:
     """The fast-path ``decision`` with the certified verdict ``result``
-    (:class:`derive.certify.Certified`) and its enclosures in the details."""
+    (:class:`derive.certify.Certified`) and its enclosures in the details; where the balls
+    enclosed the roots, the roots are the enclosures' midpoints (not the double roots the
+    balls overruled) and ``root_radii`` their radii."""
     details = {**decision.details, "certified": {"bits": result.bits, "enclosures": result.enclosures}}
-    return Decision(result.stable, decision.roots, details, result.reason)
+    if result.roots is None:
+        return Decision(result.stable, decision.roots, details, result.reason)
+    roots = np.array([mid for mid, _ in result.roots], dtype=complex)
+    details["root_radii"] = [radius for _, radius in result.roots]
+    return Decision(result.stable, roots, details, result.reason)
 
 
 def _polynomial(test: Callable, certified: str) -> Callable:

@@ -152,6 +152,11 @@ class Stability(Result):
         Where the double path was undecided and ball arithmetic decided (or found the
         point on the boundary): ``bits``, the precision used, and ``enclosures``, each
         deciding quantity as [midpoint, radius] by name (:mod:`derive.certify`).
+    root_radii : list of float or None
+        Where ball arithmetic decided and enclosed the roots (multipliers): the radius of
+        each root's enclosure, in the order of ``roots``, whose entries (and the abscissa or
+        spectral radius) are then the enclosures' midpoints, not the double roots the balls
+        overruled.
     converged : bool or None
         Whether the exact delay engine converged (exact delay method).
     accuracy : float or None
@@ -188,6 +193,7 @@ class Stability(Result):
     error_bounds: list | None = None
     pseudospectral_eps: float | None = None
     certified: dict | None = None
+    root_radii: list | None = None
     converged: bool | None = None
     accuracy: float | None = None
     nodes: int | None = None

@@ -24,8 +24,9 @@ def _root_rate(call: units.Call, otherwise: float | None = 1.0) -> float | None:
 
 def _scaled_roots(result: dict, rate: float) -> dict:
     """Roots and abscissa of a continuous-time result in 1/s (times the time scale)."""
+    radii = {"root_radii": [r * rate for r in result["root_radii"]]} if result.get("root_radii") is not None else {}
     return {**result, "abscissa": result["abscissa"] * rate,
-            "roots": [[re * rate, im * rate] for re, im in result["roots"]], "root_unit": "1/s"}
+            "roots": [[re * rate, im * rate] for re, im in result["roots"]], **radii, "root_unit": "1/s"}
 
 
 def _roots(model: str, method: Method, values: dict) -> tuple[np.ndarray, dict]:
@@ -79,7 +80,11 @@ def _decided(model: str, m: Method, values: dict) -> dict:
     """The stability result of the method ``m`` at the method's own ``values``."""
     roots, result = _roots(model, m, values)
     discrete = m.discrete
-    order = sorted(roots, key=(lambda z: (-abs(z), -z.imag)) if discrete else (lambda z: (-z.real, -z.imag)))
+    key = (lambda i: (-abs(roots[i]), -roots[i].imag)) if discrete else (lambda i: (-roots[i].real, -roots[i].imag))
+    ranks = sorted(range(len(roots)), key=key)
+    order = [roots[i] for i in ranks]
+    if result.get("root_radii") is not None:
+        result["root_radii"] = [result["root_radii"][i] for i in ranks]
     measure = ({"spectral_radius": float(np.abs(roots).max()) if roots.size else math.nan} if discrete else
                {"abscissa": float(max(r.real for r in roots)) if roots.size and result.get("converged", True)
                 else math.nan})  # an unconverged engine's rightmost root is not the abscissa
