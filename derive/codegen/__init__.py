@@ -21,7 +21,7 @@ from ..domains import DOMAINS, domain, number
 from ..statuses import Status
 from ..symbolic.declarations import Crossing, Derivation, Function, GainDelay, Search
 from ..symbolic.scalar import REAL_CONSTANTS
-from . import records
+from . import records, shares
 from .backends import BACKENDS, Backend
 from .backends.c import firmware
 from .backends.c.printer import C_MATH, work_code
@@ -160,8 +160,9 @@ def checks(function: Function, parameters: dict) -> list[dict]:
             for k, (kind, d, f) in enumerate(found)]
 
 
-def accuracy_text(function: Function) -> str:
-    """One sentence on where the function is accurate, for comments and docstrings."""
+def accuracy_text(function: Function, subject: str = "Accurate") -> str:
+    """One sentence on where the function is accurate, for comments and docstrings (``subject`` opens
+    it: a search states the accuracy of the verdict it probes)."""
     acc = function.accuracy
     if acc is None:
         return ""
@@ -170,7 +171,7 @@ def accuracy_text(function: Function) -> str:
     relative = f"relative to max({number(acc.scale)}, |value|)" if acc.scale else "relative"
     beyond = f", for values up to {number(acc.beyond)} in modulus (a larger one only says |value| > " \
              f"{number(acc.beyond / 10)})" if math.isfinite(acc.beyond) else ""
-    return (f"Accurate to {number(acc.rtol)} {relative}{beyond}" + (f" for {where}" if where else "")
+    return (f"{subject} to {number(acc.rtol)} {relative}{beyond}" + (f" for {where}" if where else "")
             + (f" ({acc.note})" if acc.note else "") + "; refuses outside.")
 
 
@@ -497,7 +498,9 @@ def _view(model: str, function: Function, parameters: dict, backend: Backend, ke
             "ints": _booleans(kern.temporaries), "prepared": None,
             "float_accuracy": backend.text(firmware.float_text(model, function.name,
                                                                "verdict" if function.verdict else "value",
-                                                               *_measured()))}
+                                                               *_measured())),
+            "measured": backend.text(shares.double_text(model, function.name,
+                                                        "verdict" if function.verdict else "value", _measured()[0]))}
     view["checks"] = _chain([_input_check(i) for i in inputs] + constraints)
     if function.gain:
         view["prepared"] = _prepared(view, function, kern, printer)
@@ -571,9 +574,13 @@ def _search_view(model: str, search: Search, test: Function, parameters: dict, b
     """What the templates need of one search in one backend."""
     if test.gain != search.gain:
         raise ValueError(f"search {search.name}: its test {test.name} must declare gain={search.gain!r}")
-    view = _view(model, search_shell(search, test), parameters, backend, Kernel((), ()))
+    shell = search_shell(search, test)
+    view = _view(model, shell, parameters, backend, Kernel((), ()))
+    view["accuracy"] = backend.text(accuracy_text(shell, f"The verdict {test.name} it probes is accurate"))
     view["float_accuracy"] = backend.text(firmware.float_text(model, search.name, "search", *_measured()))
     view["outputs"] = search_outputs(search, test, parameters[search.gain].unit)
+    view["measured"] = backend.text(shares.double_text(model, search.name, "search", _measured()[0], search.gain,
+                                                       tuple(o["name"] for o in view["outputs"][:2])))
     view.update({"test": test.name, "test_symbol": BACKENDS["c"].function_symbol(model, test.name),
                  "test_output": test.outputs[0].name, "gain": search.gain,
                  "call": ", ".join("@" if n == search.gain else n for n in test.inputs),

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import math
 
-from ... import records
+from ... import records, shares
 
 STRICT = ("-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wdouble-promotion", "-Wconversion", "-Wfloat-equal",
           "-Wshadow", "-Werror")
@@ -80,7 +80,10 @@ def float_text(model: str, name: str, kind: str, accuracy: dict, firmware: dict)
     if raised.get("raised", {}).get(name):
         parts.append(f"overflow or invalid at {raised['raised'][name]} of {raised['points']} points of its float "
                      "accurate domain (its far ends exceed float's range)")
-    return ("Float build (-DFORCESTAB_REAL=float): " + "; ".join(parts) + ".") if parts else ""
+    if not parts:
+        return ""
+    note = shares.float_too_little(model, name, accuracy) if kind in ("verdict", "search") else ""
+    return "Float build (-DFORCESTAB_REAL=float): " + "; ".join(parts) + "." + (f" {note}" if note else "")
 
 
 TARGET_NAMES = {"m4f": "Cortex-M4F", "m7": "Cortex-M7"}
