@@ -42,6 +42,11 @@ Z = sp.Symbol("z")
 RTOL = 1e-11
 """Stated relative accuracy of the map and its characteristic polynomial (checked by the tests against
 50-digit references)."""
+FLOAT_NOTE = ("in the float build the coefficients are taken as known to RTOL u_float/u_double (about "
+              f"{RTOL * 2.0**29:.1g} of the largest), which rarely decides the clustered multipliers of a sampled "
+              "loop: there the verdict, and the search on it, refuse with FORCESTAB_EUNDECIDED rather than guess "
+              "(measured in docs/accuracy.md); decide in the double build")
+"""What the headers of the verdict and the search say of the float build."""
 
 
 def _realization(controller: TransferFunction, gain: sp.Symbol):
@@ -205,7 +210,8 @@ def sampled_model(spec: ModelSpec, plant, controller: TransferFunction, gain: st
                  source, "Normalized Schur-Cohn (Jury) verdict on the characteristic polynomial of the map, each "
                  "margin with its error bound; no eigenvalue solver.",
                  definitions=hold_definitions + tuple(zip(c_sym, coeffs)) + recursion,
-                 accuracy=Accuracy(RTOL, ranges, note="the verdict is decided correctly or undecided", joint=True),
+                 accuracy=Accuracy(RTOL, ranges, note="the verdict is decided correctly or undecided; " + FLOAT_NOTE,
+                                   joint=True),
                  verdict="stable", gain=gain),
         Function("map_pencil", tuple(i for i in inputs if i != gain),
                  (Output("Phi0", phi0, f"map of one sampling period at {gain} = 0"),
