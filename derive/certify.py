@@ -96,12 +96,13 @@ def _enclosure(ball) -> tuple[float, float]:
 
 
 def _root_enclosures(values) -> tuple:
-    """(midpoint, radius) of acb enclosures: the complex midpoint and a radius bounding the distance of
-    every point of the box from it (the hypotenuse of its two radii, rounded up)."""
+    """(midpoint, radius) of acb enclosures: the box's midpoint rounded to a complex double and a
+    radius bounding the distance of every point of the box from that double (rounded up)."""
     out = []
     for z in values:
         re, im = float(z.real.mid()), float(z.imag.mid())
-        out.append((complex(re, im), float((z.real.rad() ** 2 + z.imag.rad() ** 2).sqrt().upper()) * (1 + 2**-50)))
+        far = (abs(z.real - re).upper() ** 2 + abs(z.imag - im).upper() ** 2).sqrt().upper()
+        out.append((complex(re, im), float(far) * (1 + 2**-50)))
     return tuple(out)
 
 

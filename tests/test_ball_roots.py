@@ -31,7 +31,7 @@ def test_the_clustered_spectral_radius_is_the_enclosures(method):
     assert 5e-13 < excess < 7e-13
     assert abs((found.spectral_radius - 1) - excess) <= 1e-3 * excess, found.spectral_radius
     assert found.root_radii is not None and len(found.root_radii) == len(found.roots)
-    assert max(found.root_radii) < 1e-20
+    assert max(found.root_radii) < 1e-15  # the enclosures, and the rounding of their midpoints to double
     assert abs(complex(*found.roots[0])) == pytest.approx(found.spectral_radius, rel=1e-15)
 
 
@@ -49,5 +49,5 @@ def test_polynomial_root_enclosures_hold_the_50_digit_roots():
         truth = mp.polyroots([mp.mpf(c) for c in coeffs], maxsteps=500, extraprec=500)
         for z in truth:
             mid, radius = min(found, key=lambda e: abs(e[0] - complex(z)))
-            assert abs(mp.mpc(mid) - z) <= radius + 1e-16 * abs(z)
-            assert radius < 1e-30
+            assert abs(mp.mpc(mid) - z) <= radius
+            assert radius < 1e-15
