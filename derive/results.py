@@ -153,10 +153,10 @@ class Stability(Result):
         point on the boundary): ``bits``, the precision used, and ``enclosures``, each
         deciding quantity as [midpoint, radius] by name (:mod:`derive.certify`).
     root_radii : list of float or None
-        Where ball arithmetic decided and enclosed the roots (multipliers): the radius of
-        each root's enclosure, in the order of ``roots``, whose entries (and the abscissa or
-        spectral radius) are then the enclosures' midpoints, not the double roots the balls
-        overruled.
+        Where ball arithmetic decided and enclosed the roots (multipliers): for each entry of
+        ``roots``, a bound on the distance of every point of its enclosure from it; the
+        entries (and the abscissa or spectral radius) are then the enclosures' midpoints, not
+        the double roots the balls overruled.
     converged : bool or None
         Whether the exact delay engine converged (exact delay method).
     accuracy : float or None
