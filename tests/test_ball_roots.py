@@ -23,7 +23,7 @@ def _reference_radius() -> mp.mpf:
         return max(abs(e) for e in mp.eig(a, left=False, right=False))
 
 
-@pytest.mark.parametrize("method", ["schur", "map"])
+@pytest.mark.parametrize("method", ["schur", pytest.param("map", marks=pytest.mark.slow)])  # map: a 6x6 ball eig
 def test_the_clustered_spectral_radius_is_the_enclosures(method):
     found = api.stability("two_dof_sampled", method=method, **CLUSTER)
     assert found.stable is False

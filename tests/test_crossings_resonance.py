@@ -118,6 +118,7 @@ def test_gains_next_to_sharp_resonances_are_right_or_refused():
     assert answered >= 2
 
 
+@pytest.mark.slow
 def test_a_gain_of_a_well_damped_drill_at_a_tiny_delay_is_right():
     """α = 1.2, μ = 0.5, τ = 1e-3 (D + f N is Hurwitz for every f > 0: the gain is large)."""
     point = dict(alpha=1.2, beta=0.0, mu=0.5, tau=1e-3)
