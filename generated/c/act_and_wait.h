@@ -87,7 +87,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "47084e68c159c632"
+#define FORCESTAB_ACT_AND_WAIT_HASH "757bef7e82cd1371"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -395,6 +395,8 @@ int forcestab_act_and_wait_charpoly_many(size_t n_, const forcestab_real *alpha,
  *   <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K
  *   >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which
  *   multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
+ * Measured in double (C and Python, python benchmarks/accuracy.py --points 300 --seed 0) at 300 seeded
+ * points of its accurate domain against 50-digit references: none undecided, 0 wrong verdicts.
  * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of its float
  * accurate domain: 35 % undecided, 0 wrong verdicts; 0 from the double build at 21 test points, a
  * different status at 1.
@@ -576,13 +578,21 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
  * @param[out] P_max largest probed P that stable decides stable [1]; +INFINITY if no unstable gain was found
  * @param[out] P_unstable smallest probed P above P_max that stable decides unstable [1]; +INFINITY if no unstable gain
  *   was found
- * Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha
- *   K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha
- *   zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to
- *   seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
+ * The verdict stable it probes is accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <=
+ *   1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of
+ *   e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion
+ *   of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses
+ *   outside.
+ * The edge is known only to its bracket [P_max, P_unstable], which ends where the verdict's double
+ * error bounds leave P undecided (the accuracy above is the verdict's, not the edge's): measured in
+ * double (C and Python) at 300 seeded points of its accurate domain against 50-digit references, the
+ * bracket is at most 3.1e-06 wide relative to max(1, P_unstable), 0 wrong sides, 28 % undecided
+ * (status undecided).
  * Float build (-DFORCESTAB_REAL=float): at 300 points of its float accurate domain the bracket is at
  * most 0.93 wide relative to its upper end, 0 wrong sides against 50-digit references, 51 % undecided;
- * 0.11 from the double build at 21 test points.
+ * 0.11 from the double build at 21 test points. Float decides too little here: use the double build
+ * (28 % undecided there), or decide on the host, where forcestab redoes what double leaves undecided
+ * in ball arithmetic (forcestab stability).
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 5 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).

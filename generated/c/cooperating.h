@@ -91,7 +91,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "fc7e6f8ccfb82d50"
+#define FORCESTAB_COOPERATING_HASH "52e8c45b6623df08"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
@@ -338,6 +338,8 @@ int forcestab_cooperating_minors_many(size_t n_, const forcestab_real *alpha, co
  *   is below minus its bound, NaN (undecided) otherwise [1]
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v
  *   <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8 (the verdict is decided correctly or undecided); refuses outside.
+ * Measured in double (C and Python, python benchmarks/accuracy.py --points 300 --seed 0) at 300 seeded
+ * points of its accurate domain against 50-digit references: none undecided, 0 wrong verdicts.
  * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of its float
  * accurate domain: none undecided, 0 wrong verdicts; 0 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 8 otherwise).
@@ -1431,8 +1433,14 @@ int forcestab_cooperating_dde_matrices_unequal_many(size_t n_, const forcestab_r
  * @param[out] s_max largest probed s that stable decides stable [1]; +INFINITY if no unstable gain was found
  * @param[out] s_unstable smallest probed s above s_max that stable decides unstable [1]; +INFINITY if no unstable gain
  *   was found
- * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v
- *   <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided); refuses outside.
+ * The verdict stable it probes is accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu
+ *   <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided);
+ *   refuses outside.
+ * The edge is known only to its bracket [s_max, s_unstable], which ends where the verdict's double
+ * error bounds leave s undecided (the accuracy above is the verdict's, not the edge's): measured in
+ * double (C and Python) at 279 seeded points of its accurate domain against 50-digit references, the
+ * bracket is at most 2.4e-09 wide relative to max(1, s_unstable), 0 wrong sides, 2.9 % undecided
+ * (status undecided).
  * Float build (-DFORCESTAB_REAL=float): at 279 points of its float accurate domain the bracket is at
  * most 0.028 wide relative to its upper end, 0 wrong sides against 50-digit references, 3 % undecided;
  * 0.00077 from the double build at 21 test points.

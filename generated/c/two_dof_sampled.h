@@ -87,7 +87,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_SAMPLED_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_SAMPLED_HASH "14e4dcf86d534cbd"
+#define FORCESTAB_TWO_DOF_SAMPLED_HASH "7e489f976e130da3"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_sampled_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_modal_parameters)
@@ -272,10 +272,14 @@ int forcestab_two_dof_sampled_map_charpoly_many(size_t n_, const forcestab_real 
  * Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <=
  *   k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided
  *   correctly or undecided); refuses outside.
+ * Measured in double (C and Python, python benchmarks/accuracy.py --points 300 --seed 0) at 300 seeded
+ * points of its accurate domain against 50-digit references: 33 % undecided, 0 wrong verdicts.
  * The float build (-DFORCESTAB_REAL=float) refuses unless also -10 <= P <= 10; omega_n2 tau <= 10.
  * Float build (-DFORCESTAB_REAL=float): against 50-digit references at 300 points of its float
  * accurate domain: 94 % undecided, 0 wrong verdicts; 1.4e-06 from the double build at 21 test points,
- * a different status at 14.
+ * a different status at 14. Float decides too little here: use the double build (33 % undecided
+ * there), or decide on the host, where forcestab redoes what double leaves undecided in ball
+ * arithmetic (forcestab stability).
  * Accurate domain: 1e-6 <= tau <= 10 (status 7 otherwise).
  * Accurate domain: -1000 <= P <= 1000, in float -10 <= P <= 10 (status 8 otherwise).
  * Accurate domain: 0.005 <= m <= 5000 (status 9 otherwise).

@@ -655,6 +655,9 @@ def stable(alpha, zeta, P, K, R):
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
     Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
+    Measured in double (C and Python, python benchmarks/accuracy.py --points 300 --seed 0) at 300
+    seeded points of its accurate domain against 50-digit references: none undecided, 0 wrong
+    verdicts.
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -1041,7 +1044,12 @@ def max_stable_P(alpha, zeta, K, R):
     first decided-unstable probe above it (policy of derive.search). Both outputs are
     decided verdicts; the edge lies between them. Assumes no unstable gap below the
     bracket found.
-    Accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
+    The verdict stable it probes is accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
+    The edge is known only to its bracket [P_max, P_unstable], which ends where the verdict's double
+    error bounds leave P undecided (the accuracy above is the verdict's, not the edge's): measured
+    in double (C and Python) at 300 seeded points of its accurate domain against 50-digit
+    references, the bracket is at most 3.1e-06 wide relative to max(1, P_unstable), 0 wrong sides,
+    28 % undecided (status undecided).
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0

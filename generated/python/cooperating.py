@@ -1421,6 +1421,9 @@ def stable(alpha, beta, mu, f, v, tau, s):
 
     Source: zeidis-schneider-cooperating-manipulators.txt, eq. (19).
     Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000; 1e-12 <= s <= 1e8 (the verdict is decided correctly or undecided); refuses outside.
+    Measured in double (C and Python, python benchmarks/accuracy.py --points 300 --seed 0) at 300
+    seeded points of its accurate domain against 50-digit references: none undecided, 0 wrong
+    verdicts.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -3261,7 +3264,12 @@ def max_stable_s(alpha, beta, mu, f, v, tau):
     first decided-unstable probe above it (policy of derive.search). Both outputs are
     decided verdicts; the edge lies between them. Assumes no unstable gap below the
     bracket found.
-    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided); refuses outside.
+    The verdict stable it probes is accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 1e-9 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-6 <= tau <= 1000 (the verdict is decided correctly or undecided); refuses outside.
+    The edge is known only to its bracket [s_max, s_unstable], which ends where the verdict's double
+    error bounds leave s undecided (the accuracy above is the verdict's, not the edge's): measured
+    in double (C and Python) at 279 seeded points of its accurate domain against 50-digit
+    references, the bracket is at most 2.4e-09 wide relative to max(1, s_unstable), 0 wrong sides,
+    2.9 % undecided (status undecided).
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0

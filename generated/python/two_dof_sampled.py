@@ -288,6 +288,9 @@ def map_stable(tau, P, m, M, k, ks):
 
     Source: toth-stepan-actuator-dynamics-force-control.txt, eq. (26).
     Accurate to 2e-12 relative for 1e-6 <= tau <= 10; -1000 <= P <= 1000; 0.005 <= m <= 5000; 0.1 <= M <= 100000; 500 <= k <= 5e8; 1000 <= ks <= 1e9; omega_n2 tau <= 1000 (omega_n2 of (13) in m, M, k, ks) (the verdict is decided correctly or undecided); refuses outside.
+    Measured in double (C and Python, python benchmarks/accuracy.py --points 300 --seed 0) at 300
+    seeded points of its accurate domain against 50-digit references: 33 % undecided, 0 wrong
+    verdicts.
 
     Args:
         tau: sampling period 1/f_s [s]; domain: tau > 0
