@@ -2,19 +2,22 @@
 
 1. ns per point of ``<name>_many`` against a C loop of the scalar call, in a C driver (the same
    seeded valid points, both results checked bit for bit), for drill ``fstar`` (a closed form) and
-   two_dof_sampled ``map_matrix`` (a 6x6 matrix), at ``-O2`` and ``-O3``;
+   drill ``state_matrix`` (a 3x3 matrix) and two_dof_sampled ``map_matrix`` (a 6x6 matrix of libm calls), at
+   ``-O2`` (no vectorization) and with the run time's flags :data:`derive.runtime.C_FLAGS` (the closed-form
+   ``_many`` loops vectorize), also for this CPU (``-march=native``);
 2. through ctypes: a Python loop of the scalar call (the run time's ``call_many`` before) against
    one ``_many`` call (``runtime.call_many`` now);
 3. CPU µs per point of ``chart.decide_points`` with the Python decider at every point (before)
    and with the generated verdict in C (now), act_and_wait ``jury`` and two_dof_sampled ``schur``.
 
-    python benchmarks/batch_c.py [--points 20000]
+    python benchmarks/batch_c.py [--points 20000] [--generated DIR]
 
 Prints a Markdown section (benchmarks/results.md, "Batch C").
 """
 from __future__ import annotations
 
 import argparse
+import re
 import subprocess
 import sys
 import tempfile
@@ -30,7 +33,9 @@ import valid_points as vp  # noqa: E402
 
 from derive import api, bench, chart, runtime  # noqa: E402
 
-CASES = [("drill", "fstar"), ("two_dof_sampled", "map_matrix")]
+CASES = [("drill", "fstar"), ("drill", "state_matrix"), ("two_dof_sampled", "map_matrix")]
+NOT_WORD = re.compile(r"\W")
+FLAGS = ["-O2", " ".join(runtime.C_FLAGS), " ".join(runtime.C_FLAGS) + " -march=native"]
 CHARTS = [("act_and_wait", "jury", "P", "zeta"), ("two_dof_sampled", "schur", "P", "tau")]
 
 DRIVER = r"""
@@ -69,7 +74,8 @@ int main(void)
 """
 
 
-def _driver(model: str, name: str, points: list[dict], folder: Path, optimization: str) -> tuple[float, float]:
+def _driver(model: str, name: str, points: list[dict], folder: Path, flags: str,
+            c_dir: Path) -> tuple[float, float]:
     spec = api.describe(model).functions[name]
     symbol = spec.backends["c"]
     size = max(1, spec.outputs[0].size) if len(spec.outputs) == 1 else None
@@ -83,9 +89,8 @@ def _driver(model: str, name: str, points: list[dict], folder: Path, optimizatio
             .replace("INPUTS", inputs))
     source = folder / f"{model}_{name}_bench.c"
     source.write_text(text)
-    program = folder / f"{model}_{name}{optimization}"
-    c_dir = ROOT / "generated" / "c"
-    subprocess.run(["gcc", "-std=c99", optimization, "-ffp-contract=off", f"-I{c_dir}", str(source),
+    program = folder / f"{model}_{name}_{re.sub(NOT_WORD, '_', flags)}"
+    subprocess.run(["gcc", "-std=c99", *flags.split(), "-ffp-contract=off", f"-I{c_dir}", str(source),
                     str(c_dir / f"{model}.c"), "-o", str(program), "-lm"], check=True)
     done = subprocess.run([str(program)], check=True, capture_output=True, text=True)
     a, b = done.stdout.split()
@@ -131,6 +136,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=20000)
     parser.add_argument("--side", type=int, default=60, help="chart grid side (points: side^2)")
+    parser.add_argument("--generated", type=Path, default=ROOT / "generated", help="the generated folder")
     args = parser.parse_args()
     lines = ["## Batch C (`benchmarks/batch_c.py`)", "", *(f"- {k}: {v}" for k, v in bench.machine().items()), "",
              "| function | points | C loop of the scalar call, ns/point | `_many`, ns/point | ratio | flags |",
@@ -138,10 +144,10 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for model, name in CASES:
             points = vp.random_points(model, name, args.points, seed=1)
-            for optimization in ("-O2", "-O3"):
-                a, b = _driver(model, name, points, Path(tmp), optimization)
+            for flags in FLAGS:
+                a, b = _driver(model, name, points, Path(tmp), flags, args.generated / "c")
                 lines.append(f"| {model} {name} | {len(points)} | {a:.1f} | {b:.1f} | {a / b:.2f}× | "
-                             f"gcc {optimization} |")
+                             f"gcc `{flags}` |")
     lines += ["", "| function | points | ctypes loop of the scalar call, ns/point | one `_many` call "
               "(`runtime.call_many`), ns/point | ratio |", "|---|---|---|---|---|"]
     for model, name in CASES:

@@ -104,6 +104,11 @@ def _casadi_functions(model: str) -> dict:
 
 REALS = {"double": ctypes.c_double, "float": ctypes.c_float}
 """The scalar types the generated C compiles for (``-DFORCESTAB_REAL=...``), as ctypes."""
+C_FLAGS = ("-std=c99", "-O3", "-fno-math-errno", "-fno-trapping-math", "-ffp-contract=off")
+"""How the run time compiles the generated C on the host: bit for bit the results of ``-O2`` (no
+``-ffast-math``, no contraction into fused multiply-adds), but ``sqrt`` without ``errno`` and arithmetic
+free to be computed unconditionally, so that the branch-free loops of the closed forms' ``<name>_many``
+vectorize (docs/vector-c.md)."""
 
 
 def compile_c(model: str, real: str = "double") -> Path:
@@ -114,10 +119,10 @@ def compile_c(model: str, real: str = "double") -> Path:
     header = source.with_suffix(".h")
     compiler = os.environ.get("CC", "cc")
     digest = hashlib.sha256(source.read_bytes() + header.read_bytes() + real.encode()
-                            + compiler.encode()).hexdigest()[:16]
+                            + compiler.encode() + " ".join(C_FLAGS).encode()).hexdigest()[:16]
 
     def build(partial: Path) -> None:
-        cache.compile_shared([compiler, "-std=c99", "-O2", f"-DFORCESTAB_REAL={real}", "-shared", "-fPIC",
+        cache.compile_shared([compiler, *C_FLAGS, f"-DFORCESTAB_REAL={real}", "-shared", "-fPIC",
                               str(source), "-o", str(partial), "-lm"], str(source))
 
     return cache.library(digest, f"lib{model}.so", build)

@@ -9,6 +9,7 @@ import functools
 import hashlib
 import inspect
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -499,6 +500,7 @@ def _view(model: str, function: Function, parameters: dict, backend: Backend, ke
                                                                "verdict" if function.verdict else "value",
                                                                *_measured()))}
     view["checks"] = _chain([_input_check(i) for i in inputs] + constraints)
+    view["vector"] = _vectorizable(view)
     if function.gain:
         view["prepared"] = _prepared(view, function, kern, printer)
     return view
@@ -533,6 +535,20 @@ def _prepared(view: dict, function: Function, kern: Kernel, printer) -> dict:
             "checks_after": _chain([{"code": f"prepared->status == {Status.OK.c_name}", "status": "prepared->status"}]
                                    + [_input_check(i) for i in view["inputs"] if i["name"] == gain]
                                    + [c for c in view["typed_constraints"] if gain in c["symbols"]])}
+
+
+VECTOR_MATH = frozenset({"sqrt", "fabs"})
+"""The libm functions a compiler computes in vector registers bit for bit as the scalar call (correctly
+rounded or exact); any other call (``exp``, ``cos``, ...) stays a scalar library call."""
+
+
+def _vectorizable(view: dict) -> bool:
+    """Whether the batch entry point of a closed form gains by the branch-free loop (templates/c/many.j2,
+    ``vector_definition``): scalar outputs only (a matrix's strided stores cost more than they save) and no
+    libm call but :data:`VECTOR_MATH`."""
+    code = " ".join([c for _, c in view["temporaries"]] + [c for o in view["outputs"] for c in o["code"]])
+    calls = set(re.findall(r"FORCESTAB_([A-Z0-9]+)\(", code)) - {"R", "IS_ZERO"}
+    return not any(o["shape"] for o in view["outputs"]) and calls <= {n.upper() for n in VECTOR_MATH}
 
 
 def _booleans(temporaries) -> list[str]:
