@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import api, arguments, axis_expressions, balls, continuation, decide, files, lookup, runtime, sweep
+from . import api, arguments, axis_expressions, balls, c_verdicts, continuation, decide, files, lookup, runtime, sweep
 from .domains import check_value
 from .manifest import Function, Method
 
@@ -168,8 +168,7 @@ def chart(model: str, x: Axis, y: Axis, method: str | None = None, executor: str
              "cpu_seconds": round(sum(b["cpu"] for b in blocks), 3)}
     if m.exact_delay:
         stats["rediscretized"] = int(sum(b["refreshed"] for b in blocks))
-    compiled = (lookup.verdict_function(model, api.describe(model).functions[m.function])
-                if backend == "c" and m.polynomial else None)
+    compiled = c_verdicts.verdict_function(model, m) if backend == "c" else None
     if compiled is not None:
         stats["verdict in C"] = compiled.name  # the decider only where it is undecided (decide_points)
     units = {a.name: parameters[a.name].unit if a.name in names else None for a in (x, y)}
@@ -262,22 +261,16 @@ def _evaluate(model: str, method: Method, backend: str, columns: dict) -> tuple[
     return {name: value[inverse] for name, value in out.items()}, function
 
 
-def _compiled_verdicts(model: str, method: Method, backend: str, columns: dict) -> np.ndarray:
+def _c_verdicts(model: str, method: Method, backend: str, columns: dict) -> np.ndarray:
     """STABLE or UNSTABLE where the generated verdict function of a polynomial criterion
-    (:func:`derive.lookup.verdict_function`, e.g. act_and_wait ``stable`` for ``jury``), called in C
+    (:mod:`derive.c_verdicts`, e.g. act_and_wait ``stable`` for ``jury``), called in C
     once per distinct input by its batch entry point, decides a point; UNDECIDED where it does not
     (a status, e.g. a margin within its error bound), for every point without such a function, and
     for every point of another backend or kind."""
-    found = np.full(len(next(iter(columns.values()))), UNDECIDED)
-    if backend != "c" or not method.polynomial:
-        return found
-    verdict = lookup.verdict_function(model, api.describe(model).functions[method.function])
+    verdict = c_verdicts.verdict_function(model, method) if backend == "c" else None
     if verdict is None:
-        return found
-    distinct, inverse = _distinct(verdict.input_names, columns)
-    out, statuses = runtime.c_many(model, verdict, distinct)
-    decided = np.where(statuses == 0, np.where(out[verdict.verdict] > 0.5, STABLE, UNSTABLE), UNDECIDED)
-    return decided[inverse]
+        return np.full(len(next(iter(columns.values()))), UNDECIDED)
+    return c_verdicts.decided(model, verdict, columns)
 
 
 def _root_margins(coefficients: np.ndarray, discrete: bool) -> tuple[np.ndarray, np.ndarray]:
@@ -339,7 +332,7 @@ def decide_points(model: str, method: Method, backend: str, columns: dict,
     """Verdict, margin and roots on the wrong side at each point of ``columns`` (every
     parameter of the method as an array), the generated function evaluated once per distinct
     input: where the method is a polynomial criterion with a generated verdict function, that
-    verdict in C (:func:`_compiled_verdicts`, margins from the stacked roots), else and wherever it
+    verdict in C (:func:`_c_verdicts`, margins from the stacked roots), else and wherever it
     leaves a point undecided the registry's decider (at every point without ``compiled``, which only
     a benchmark asks for); OUTSIDE where a requirement fails, UNDECIDED where the decider raises or
     did not converge."""
@@ -353,7 +346,7 @@ def decide_points(model: str, method: Method, backend: str, columns: dict,
         outputs, function = _evaluate(model, method, backend, at)
         discrete = method.discrete
         names = [o.name for o in function.outputs]
-        in_c = _compiled_verdicts(model, method, backend, at) if compiled else np.full(inside.size, UNDECIDED)
+        in_c = _c_verdicts(model, method, backend, at) if compiled else np.full(inside.size, UNDECIDED)
         if (in_c != UNDECIDED).any():
             coefficients = np.stack([np.asarray(outputs[n], dtype=float).reshape(inside.size) for n in names], axis=1)
             found_margin, found_wrong = _root_margins(coefficients, discrete)

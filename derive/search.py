@@ -110,9 +110,11 @@ def bisect(verdict: Callable[[float], object], inside: float, outside: float, po
     return inside, outside
 
 
-def first_edge(verdict: Verdict, lower: float, step: float, policy: Policy = GENERATED) -> Edge:
+def first_edge(verdict: Verdict, lower: float, step: float, policy: Policy = GENERATED,
+               prefetch: Callable[[list[float]], None] | None = None) -> Edge:
     """The edge of the stable set that contains ``lower``, in the direction of the
-    sign of ``step`` (see the module docstring)."""
+    sign of ``step`` (see the module docstring). ``prefetch``, if given, is told the
+    probes of the scan before they are asked for (a batch evaluator computes them at once)."""
     start = verdict(lower)
     if start is not True:
         return Edge(math.nan, math.nan, start=start)
@@ -137,6 +139,8 @@ def first_edge(verdict: Verdict, lower: float, step: float, policy: Policy = GEN
         return Edge(edge, edge)
     if policy.scan:
         previous = lower
+        if prefetch is not None:
+            prefetch([lower + (hi - lower) * j / policy.scan for j in range(1, policy.scan + 1)])
         for j in range(1, policy.scan + 1):
             g = lower + (hi - lower) * j / policy.scan
             if probe(g) is not True:

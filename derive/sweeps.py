@@ -12,7 +12,7 @@ import operator
 
 import numpy as np
 
-from . import boundaries, classify, edges, gain_delay, progress, runtime, search, suggest, trust, units
+from . import boundaries, c_verdicts, classify, edges, gain_delay, progress, runtime, search, suggest, trust, units
 from .arguments import _call, _checked, _method_spec
 from .decide import Undecided
 from .domains import check_value
@@ -59,10 +59,58 @@ def _verdict(model: str, m: Method, spec: Function, call: units.Call, gain: str,
     return roots
 
 
-def _labels(gain: str, roots, reasons: list):
-    """``verdict(g)`` (True, False or None) from ``roots(g)``, the reasons of undecided
-    verdicts collected in ``reasons``."""
+USE_C = True
+"""Whether a sweep of a polynomial criterion asks the model's generated verdict function in C first
+(:class:`_InC`); False only to measure or compare the Python path."""
+
+
+class _InC:
+    """The verdicts of a polynomial criterion at gains of a sweep from the generated verdict function in C
+    (:mod:`derive.c_verdicts`): ``prefetch(gains)`` decides a grid in one batch call, ``in_c(g)``
+    answers True or False where C decides g, None where it leaves g undecided or g is no valid input (there
+    the certified Python decider answers, raising or undecided as before)."""
+
+    def __init__(self, model: str, verdict: Function, values):
+        self.model, self.verdict, self.values, self.known = model, verdict, values, {}
+
+    def prefetch(self, gains) -> None:
+        rows = {}
+        for g in gains:
+            g = float(g)
+            if g in self.known:
+                continue
+            try:
+                rows[g] = self.values(g)
+            except ValueError:
+                self.known[g] = None
+        if rows:
+            columns = {n: np.array([r[n] for r in rows.values()]) for n in self.verdict.input_names}
+            found = c_verdicts.decided(self.model, self.verdict, columns)
+            self.known.update({g: {1: True, 0: False}.get(int(v)) for g, v in zip(rows, found)})
+
+    def __call__(self, g: float) -> bool | None:
+        if g not in self.known:
+            self.prefetch([g])
+        return self.known[g]
+
+
+def _in_c(model: str, m: Method, spec: Function, call: units.Call, gain: str, domain: str) -> _InC | None:
+    """The C verdicts of ``m`` along the sweep (:class:`_InC`), or None: no generated verdict function
+    of the method, no working compiler, or :data:`USE_C` off."""
+    verdict = c_verdicts.verdict_function(model, m) if USE_C else None
+    if verdict is None or not c_verdicts.compiler_works(model):
+        return None
+    return _InC(model, verdict, lambda g: _checked(model, spec, call.values(check_value(gain, g, domain))))
+
+
+def _labels(gain: str, roots, reasons: list, in_c: _InC | None = None):
+    """``verdict(g)`` (True, False or None): the C verdict ``in_c(g)`` where it decides, else from
+    ``roots(g)``, the reasons of undecided verdicts collected in ``reasons``."""
     def verdict(g: float) -> bool | None:
+        if in_c is not None:
+            found = in_c(g)
+            if found is not None:
+                return found
         result = roots(g)[1]
         if result["stable"] is None:
             reasons.append(f"at {gain} = {g!r}: {result.get('reason', 'undecided')}")
@@ -123,12 +171,16 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     if not lo < hi:
         raise ValueError(f"range of {gain}: need lo < hi, got {lo}:{hi}")
     reasons = []
-    verdict = _labels(gain, _verdict(model, m, spec, call, gain, domain), reasons)
+    in_c = _in_c(model, m, spec, call, gain, domain)
+    verdict = _labels(gain, _verdict(model, m, spec, call, gain, domain), reasons, in_c)
     found = _crossing_intervals(model, m, call, gain, lo, hi, verdict)
     if found is not None:
         return {"intervals": found, "method": m.name, "edges": "exact crossings of the gain-delay form"}
+    grid = np.linspace(lo, hi, samples)
+    if in_c is not None:
+        in_c.prefetch(grid)  # the grid stage in one C call; bisection and undecided points per point
     with _progress(verdict, samples, f"{model} {gain}") as counted:
-        runs = search.segments(counted, np.linspace(lo, hi, samples), INTERVAL_POLICY)
+        runs = search.segments(counted, grid, INTERVAL_POLICY)
     result = [(float(r.start), float(r.stop)) for r in runs if r.verdict is True]
     undecided = [(float(r.start), float(r.stop)) for i, r in enumerate(runs)
                  if r.verdict is None and not _edge_band(runs, i)]
@@ -141,7 +193,7 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
         where = ", ".join(f"[{a!r}, {b!r}]" for a, b in undecided)
         raise Undecided(f"{m.name}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
                         {"intervals": result, "undecided": undecided})
-    result, enclosures = _interval_edges(model, m, call, gain, domain, runs, result)
+    result, enclosures = _interval_edges(model, m, call, gain, domain, runs, result, in_c)
     details = {"method": m.name, "edges": f"verdict sampled at {samples} points, changes bisected"
                                           + (", each edge solved and proved (enclosures)" if enclosures else ""),
                **({"enclosures": enclosures} if enclosures else {}),
@@ -164,7 +216,8 @@ is solved as a value (the bisection's tolerance is 5e-10)."""
 
 
 def _interval_edges(model: str, m: Method, call: units.Call, gain: str, domain: str, runs: list,
-                    intervals: list[tuple[float, float]]) -> tuple[list[tuple[float, float]], list]:
+                    intervals: list[tuple[float, float]],
+                    in_c: _InC | None = None) -> tuple[list[tuple[float, float]], list]:
     """The stable ``intervals`` with every edge between a decided-stable and a
     decided-unstable run solved as a value (:func:`derive.edges.refine`), and the
     enclosures [lo, hi] of the edges solved; edges at the range's ends stay."""
@@ -177,7 +230,7 @@ def _interval_edges(model: str, m: Method, call: units.Call, gain: str, domain: 
         edge = left.stop
         width = EDGE_BRACKET * abs(edge) + 1e-300
         stable, unstable = (edge - width, edge + width) if left.verdict else (edge + width, edge - width)
-        found = _refined(model, m, call, gain, domain, roots, stable, unstable)
+        found = _refined(model, m, call, gain, domain, roots, stable, unstable, in_c)
         if found is not None:
             solved[edge] = found.value
             enclosures.append([found.lo, found.hi])
@@ -294,8 +347,9 @@ def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str
     start = 0.0 if domain in ("real", "nonnegative") else 1e-12
     roots = _verdict(model, m, spec, call, gain, domain)
     reasons = []
-    with _progress(_labels(gain, roots, reasons), CRITICAL_POLICY.scan, f"{model} {gain}") as counted:
-        edge = search.first_edge(counted, start, 1.0, CRITICAL_POLICY)
+    in_c = _in_c(model, m, spec, call, gain, domain)
+    with _progress(_labels(gain, roots, reasons, in_c), CRITICAL_POLICY.scan, f"{model} {gain}") as counted:
+        edge = search.first_edge(counted, start, 1.0, CRITICAL_POLICY, in_c.prefetch if in_c else None)
     result = {"model": model, "method": m.name, **({"unit": units.unit(model, gain)} if call.dimensional else {})}
     if edge.start_unstable:
         raise ValueError(f"{model} is unstable at {gain} = {start:g}: no stable interval starts at small gains")
@@ -310,7 +364,7 @@ def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str
     partial["accuracy"] = edge.unstable - edge.stable
     if not math.isnan(edge.undecided):
         partial["undecided_from"] = edge.undecided
-    found = _refined(model, m, call, gain, domain, roots, edge.stable, edge.unstable)
+    found = _refined(model, m, call, gain, domain, roots, edge.stable, edge.unstable, in_c)
     if found is not None:
         partial = {gain: found.value, "unstable_at": found.hi, **result, "accuracy": found.hi - found.lo,
                    "enclosure": [found.lo, found.hi], "confirmed_stable_at": found.lo}
@@ -334,13 +388,13 @@ def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str
 
 
 def _refined(model: str, m: Method, call: units.Call, gain: str, domain: str, roots, stable: float,
-             unstable: float) -> edges.Edge | None:
+             unstable: float, in_c: _InC | None = None) -> edges.Edge | None:
     """The edge between the decided-``stable`` and decided-``unstable`` gains as a value
     with its enclosure (:func:`derive.edges.refine`): the generated exact crossing
     function's edge for the exact delay method where the model has one, else the zero of
     the rightmost root's margin; None where no value is confirmed."""
     crossing = _crossing_edge(model, m, call, gain, domain) if m.exact_delay else None
-    labels = _labels(gain, roots, [])
+    labels = _labels(gain, roots, [], in_c)
 
     def verdict(g: float) -> bool | None:
         try:
