@@ -1,7 +1,8 @@
 """Batch C entry points and compiled chart verdicts, measured on this machine (CPU time, one process).
 
 1. ns per point of ``<name>_many`` against a C loop of the scalar call, in a C driver (the same
-   seeded valid points, both results checked bit for bit), for drill ``fstar`` (a closed form) and
+   seeded valid points, both results checked bit for bit; :func:`derive.bench.c_loop_vs_many`), for drill
+   ``fstar`` (a closed form),
    drill ``state_matrix`` (a 3x3 matrix) and two_dof_sampled ``map_matrix`` (a 6x6 matrix of libm calls), at
    ``-O2`` (no vectorization) and with the run time's flags :data:`derive.runtime.C_FLAGS` (the closed-form
    ``_many`` loops vectorize), also for this CPU (``-march=native``);
@@ -17,8 +18,6 @@ Prints a Markdown section (benchmarks/results.md, "Batch C").
 from __future__ import annotations
 
 import argparse
-import re
-import subprocess
 import sys
 import tempfile
 import time
@@ -34,67 +33,9 @@ import valid_points as vp  # noqa: E402
 from derive import api, bench, chart, runtime  # noqa: E402
 
 CASES = [("drill", "fstar"), ("drill", "state_matrix"), ("two_dof_sampled", "map_matrix")]
-NOT_WORD = re.compile(r"\W")
-FLAGS = ["-O2", " ".join(runtime.C_FLAGS), " ".join(runtime.C_FLAGS) + " -march=native"]
+FLAGS = ["-std=c99 -O2 -ffp-contract=off", " ".join(runtime.C_FLAGS), " ".join(runtime.C_FLAGS) + " -march=native"]
 CHARTS = [("act_and_wait", "jury", "P", "zeta"), ("two_dof_sampled", "schur", "P", "tau")]
 
-DRIVER = r"""
-#define _POSIX_C_SOURCE 199309L
-#include <stdio.h>
-#include <string.h>
-#include <time.h>
-#include "MODEL.h"
-#define N NPOINTS
-#define REPEAT REPEATS
-static double cpu(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-INPUTS
-static double out_a[N * SIZE], out_b[N * SIZE];
-static int st_a[N], st_b[N];
-int main(void)
-{
-    double scalar = 1e30, many = 1e30;
-    for (int r = 0; r < REPEAT; ++r) {
-        double t0 = cpu();
-        for (int k = 0; k < N; ++k) st_a[k] = SCALAR_CALL;
-        double t1 = cpu();
-        (void)MANY_CALL;
-        double t2 = cpu();
-        if (t1 - t0 < scalar) scalar = t1 - t0;
-        if (t2 - t1 < many) many = t2 - t1;
-    }
-    if (memcmp(out_a, out_b, sizeof out_a) || memcmp(st_a, st_b, sizeof st_a)) { puts("DIFFERENT"); return 1; }
-    printf("%.3f %.3f\n", 1e9 * scalar / N, 1e9 * many / N);
-    return 0;
-}
-"""
-
-
-def _driver(model: str, name: str, points: list[dict], folder: Path, flags: str,
-            c_dir: Path) -> tuple[float, float]:
-    spec = api.describe(model).functions[name]
-    symbol = spec.backends["c"]
-    size = max(1, spec.outputs[0].size) if len(spec.outputs) == 1 else None
-    assert size is not None, "one output"
-    inputs = "\n".join(f"static const double in_{i.name}[N] = {{{', '.join(repr(p[i.name]) for p in points)}}};"
-                       for i in spec.inputs)
-    scalar = f"{symbol}({', '.join(f'in_{i.name}[k]' for i in spec.inputs)}, out_a + k * SIZE)"
-    many = f"{symbol}_many(N, {', '.join(f'in_{i.name}' for i in spec.inputs)}, out_b, st_b)"
-    text = (DRIVER.replace("SCALAR_CALL", scalar).replace("MANY_CALL", many).replace("MODEL", model)
-            .replace("NPOINTS", str(len(points))).replace("REPEATS", "20").replace("SIZE", str(size))
-            .replace("INPUTS", inputs))
-    source = folder / f"{model}_{name}_bench.c"
-    source.write_text(text)
-    program = folder / f"{model}_{name}_{re.sub(NOT_WORD, '_', flags)}"
-    subprocess.run(["gcc", "-std=c99", *flags.split(), "-ffp-contract=off", f"-I{c_dir}", str(source),
-                    str(c_dir / f"{model}.c"), "-o", str(program), "-lm"], check=True)
-    done = subprocess.run([str(program)], check=True, capture_output=True, text=True)
-    a, b = done.stdout.split()
-    return float(a), float(b)
 
 
 def _ctypes(model: str, name: str, points: list[dict]) -> tuple[float, float]:
@@ -145,7 +86,7 @@ def main() -> None:
         for model, name in CASES:
             points = vp.random_points(model, name, args.points, seed=1)
             for flags in FLAGS:
-                a, b = _driver(model, name, points, Path(tmp), flags, args.generated / "c")
+                a, b = bench.c_loop_vs_many(model, name, points, Path(tmp), tuple(flags.split()), args.generated)
                 lines.append(f"| {model} {name} | {len(points)} | {a:.1f} | {b:.1f} | {a / b:.2f}× | "
                              f"gcc `{flags}` |")
     lines += ["", "| function | points | ctypes loop of the scalar call, ns/point | one `_many` call "

@@ -156,6 +156,110 @@ def method_rates(model: str, method: Method, points: list[dict]) -> dict:
     return rates
 
 
+DRIVER = r"""
+#define _POSIX_C_SOURCE 199309L
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include "MODEL.h"
+#define N NPOINTS
+#define REPEAT REPEATS
+static double cpu(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+INPUTS
+static double out_a[N * SIZE], out_b[N * SIZE];
+static int st_a[N], st_b[N];
+int main(void)
+{
+    double scalar = 1e30, many = 1e30;
+    for (int r = 0; r < REPEAT; ++r) {
+        double t0 = cpu();
+        for (int k = 0; k < N; ++k) st_a[k] = SCALAR_CALL;
+        double t1 = cpu();
+        (void)MANY_CALL;
+        double t2 = cpu();
+        if (t1 - t0 < scalar) scalar = t1 - t0;
+        if (t2 - t1 < many) many = t2 - t1;
+    }
+    if (memcmp(out_a, out_b, sizeof out_a) || memcmp(st_a, st_b, sizeof st_a)) { puts("DIFFERENT"); return 1; }
+    printf("%.3f %.3f\n", 1e9 * scalar / N, 1e9 * many / N);
+    return 0;
+}
+"""
+
+
+def c_loop_vs_many(model: str, name: str, points: list[dict], folder: Path,
+                   flags: tuple = runtime.C_FLAGS, generated: Path | None = None) -> tuple[float, float]:
+    """CPU ns per point of a C loop of the scalar call and of one ``<name>_many`` call (one output),
+    compiled with ``flags`` in a C driver at ``points`` (the minimum of 20 runs; the two results checked
+    bit for bit, ValueError if they differ)."""
+    spec = api.describe(model).functions[name]
+    if len(spec.outputs) != 1:
+        raise ValueError(f"{name}: the driver times functions of one output")
+    symbol, size = spec.backends["c"], max(1, spec.outputs[0].size)
+    inputs = "\n".join(f"static const double in_{i.name}[N] = {{{', '.join(repr(p[i.name]) for p in points)}}};"
+                       for i in spec.inputs)
+    scalar = f"{symbol}({', '.join(f'in_{i.name}[k]' for i in spec.inputs)}, out_a + k * SIZE)"
+    many = f"{symbol}_many(N, {', '.join(f'in_{i.name}' for i in spec.inputs)}, out_b, st_b)"
+    text = (DRIVER.replace("SCALAR_CALL", scalar).replace("MANY_CALL", many).replace("MODEL", model)
+            .replace("NPOINTS", str(len(points))).replace("REPEATS", "20").replace("SIZE", str(size))
+            .replace("INPUTS", inputs))
+    source = folder / f"{model}_{name}_bench.c"
+    source.write_text(text)
+    program = folder / f"{model}_{name}_{len(list(folder.iterdir()))}"
+    c_dir = (generated or runtime.folder(model)) / "c"
+    subprocess.run([os.environ.get("CC", "cc"), *flags, f"-I{c_dir}", str(source), str(c_dir / f"{model}.c"),
+                    "-o", str(program), "-lm"], check=True, capture_output=True)
+    done = subprocess.run([str(program)], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise ValueError(f"{model} {name}: _many and the scalar call differ")
+    a, b = done.stdout.split()
+    return float(a), float(b)
+
+
+VECTOR_CASE = ("drill", "fstar")
+"""The closed form whose ``_many`` the summary times against the C loop of its scalar call."""
+SWEEP_CASE = ("act_and_wait", "jury", "P")
+"""The polynomial criterion whose critical gain the summary times in C and in Python."""
+
+
+def vector_rate(settings: dict) -> dict:
+    """ns per point of :data:`VECTOR_CASE` by the C loop of the scalar call and by ``_many``, with the run
+    time's flags and for this CPU (``-march=native``); {} without a C compiler."""
+    model, name = VECTOR_CASE
+    function = api.describe(model).functions[name]
+    points = _points(model, function, settings[model], 20000, seed=1)
+    found = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        native = (*runtime.C_FLAGS, "-march=native")
+        for label, flags in (("run-time flags", runtime.C_FLAGS), ("-march=native", native)):
+            try:
+                found[label] = c_loop_vs_many(model, name, points, Path(tmp), flags)
+            except (OSError, subprocess.CalledProcessError):
+                return found
+    return found
+
+
+def sweep_rate(settings: dict) -> dict:
+    """CPU seconds of ``critical_gain`` of :data:`SWEEP_CASE` with its verdicts in C and in Python."""
+    from . import sweeps
+    model, method, gain = SWEEP_CASE
+    function = api.describe(model).functions[api.describe(model).stability[method].function]
+    fixed = {n: settings[model]["nominal"][n] for n in function.input_names if n != gain}
+    times = {}
+    for label, use_c in (("C", True), ("Python", False)):
+        sweeps.USE_C = use_c
+        try:
+            times[label] = _cpu(lambda: api.critical_gain(model, gain, method=method, **fixed))
+        finally:
+            sweeps.USE_C = True
+    return times
+
+
 def _matrices(model: str, method: Method, point: dict) -> tuple[np.ndarray, list[tuple[np.ndarray, float]]]:
     spec = api.describe(model).functions[method.function]
     values = arguments._inputs(model, arguments._method_spec(model, method), point)
@@ -396,20 +500,69 @@ def run(models: list[str] | None, count: int, output: str | None, quick: bool = 
         results[model] = entry
     path = Path(output) if output else locations.checkout() / "benchmarks" / "results.md"
     described = {**machine(), "run": "quick (forcestab bench --quick)" if quick else "full"}
-    text = report(results, described, startup(QUICK["startup_repeat"] if quick else 10))
+    extra = {"vector": vector_rate(settings), "sweep": sweep_rate(settings),
+             "generate": None if quick else generate_cpu()}
+    text = report(results, described, startup(QUICK["startup_repeat"] if quick else 10), extra)
     files.write_atomic(path, text.encode())
     return path
+
+
+def generate_cpu() -> float:
+    """CPU seconds of ``forcestab generate --out <temporary folder>`` with an unchanged derivation cache
+    (the second of two runs)."""
+    import sys
+    with tempfile.TemporaryDirectory() as tmp:
+        command = [sys.executable, "-m", "derive.cli", "generate", "--out", str(Path(tmp) / "generated")]
+        _child_cpu(command)
+        return _child_cpu(command)
+
+
+def summary(results: dict, started: dict | None, extra: dict) -> list[str]:
+    """The ratios of issue 23 in one table: start-up, generate with a warm cache, the exact engine against
+    DDE-BIFTOOL, ``_many`` against the C loop of the scalar call, charts and a sweep in C against Python."""
+    lines = ["", "## Summary", "", "| measured | value | ratio | target |", "|---|---|---|---|"]
+    if started is not None:
+        base = started["cpu_s"]["import numpy"]
+        lines += [f"| `forcestab {name}` ÷ `python -c \"import numpy\"` (CPU) | {1e3 * started['cpu_s'][name]:.0f} ms "
+                  f"÷ {1e3 * base:.0f} ms | {started['ratio'][name]:.2f} | ≤ {target:g} |"
+                  for name, target in started["target"].items()]
+    generate = extra.get("generate")
+    lines.append(f"| `forcestab generate`, derivation cache unchanged | "
+                 f"{f'{generate:.1f} CPU s' if generate is not None else 'full run only'} | — | ≤ 5 CPU s |")
+    shares = [r["ours"] / r["DDE-BIFTOOL"]["seconds"] for entry in results.values() for rows in entry["delay"].values()
+              for r in rows if r.get("DDE-BIFTOOL")]
+    lines.append(f"| exact engine ÷ DDE-BIFTOOL (CPU, median of {len(shares)} points) | — | "
+                 f"{f'{float(np.median(shares)):.2g}' if shares else f'not run (${DDEBIFTOOL_ENV})'} | < 1 |")
+    model, name = VECTOR_CASE
+    for label, (scalar, many) in extra.get("vector", {}).items():
+        lines.append(f"| {model} `{name}_many` ÷ C loop of the scalar call ({label}) | {many:.1f} ÷ {scalar:.1f} ns "
+                     f"| {scalar / many:.2f}× faster | vectorized |")
+    for model, entry in results.items():
+        for method, r in entry["methods"].items():
+            if r.get("chart C verdict"):
+                lines.append(f"| chart {model} {method}: C verdict ÷ decider (points/s) | {r['chart C verdict']:.3g} "
+                             f"÷ {r['chart decider']:.3g} | {_ratio(r['chart C verdict'], r['chart decider'])} | "
+                             f"compiled |")
+    sweep = extra.get("sweep", {})
+    if sweep:
+        model, method, gain = SWEEP_CASE
+        lines.append(f"| `critical_gain` {model} {method} {gain}: Python ÷ C verdicts (CPU) | "
+                     f"{1e3 * sweep['Python']:.0f} ÷ {1e3 * sweep['C']:.0f} ms | "
+                     f"{_ratio(sweep['Python'], sweep['C'])} | compiled |")
+    return lines
 
 
 def _ratio(value, base) -> str:
     return f"{value / base:.3g}×" if value and base else "—"
 
 
-def report(results: dict, described: dict, started: dict | None = None) -> str:
-    """The Markdown report of :func:`run`'s measurements (and of :func:`startup`)."""
+def report(results: dict, described: dict, started: dict | None = None, extra: dict | None = None) -> str:
+    """The Markdown report of :func:`run`'s measurements (and of :func:`startup` and the summary's)."""
     lines = ["# forcestab bench", "", "Written by `forcestab bench` (see `derive/bench.py` for what each column",
              "measures); ratios are of one run on this machine:", ""]
     lines += [f"- {k}: {v}" for k, v in described.items()]
+    if extra is not None:
+        lines += summary(results, started, extra)
     if started is not None:
         base = started["cpu_s"]["import numpy"]
         lines += ["", f"## Start-up: CPU time over `python -c \"import numpy\"` ({1e3 * base:.0f} ms), "
