@@ -249,7 +249,9 @@ def sweep_rate(settings: dict) -> dict:
     from . import sweeps
     model, method, gain = SWEEP_CASE
     function = api.describe(model).functions[api.describe(model).stability[method].function]
-    fixed = {n: settings[model]["nominal"][n] for n in function.input_names if n != gain}
+    parameters = api.describe(model).parameters
+    fixed = {n: float(settings[model]["nominal"].get(n, parameters[n].default)) for n in function.input_names
+             if n != gain}
     times = {}
     for label, use_c in (("C", True), ("Python", False)):
         sweeps.USE_C = use_c
