@@ -261,7 +261,7 @@ def _evaluate(model: str, method: Method, backend: str, columns: dict) -> tuple[
     return {name: value[inverse] for name, value in out.items()}, function
 
 
-def _c_verdicts(model: str, method: Method, backend: str, columns: dict) -> np.ndarray:
+def _compiled_verdicts(model: str, method: Method, backend: str, columns: dict) -> np.ndarray:
     """STABLE or UNSTABLE where the generated verdict function of a polynomial criterion
     (:mod:`derive.c_verdicts`, e.g. act_and_wait ``stable`` for ``jury``), called in C
     once per distinct input by its batch entry point, decides a point; UNDECIDED where it does not
@@ -332,7 +332,7 @@ def decide_points(model: str, method: Method, backend: str, columns: dict,
     """Verdict, margin and roots on the wrong side at each point of ``columns`` (every
     parameter of the method as an array), the generated function evaluated once per distinct
     input: where the method is a polynomial criterion with a generated verdict function, that
-    verdict in C (:func:`_c_verdicts`, margins from the stacked roots), else and wherever it
+    verdict in C (:func:`_compiled_verdicts`, margins from the stacked roots), else and wherever it
     leaves a point undecided the registry's decider (at every point without ``compiled``, which only
     a benchmark asks for); OUTSIDE where a requirement fails, UNDECIDED where the decider raises or
     did not converge."""
@@ -346,7 +346,7 @@ def decide_points(model: str, method: Method, backend: str, columns: dict,
         outputs, function = _evaluate(model, method, backend, at)
         discrete = method.discrete
         names = [o.name for o in function.outputs]
-        in_c = _c_verdicts(model, method, backend, at) if compiled else np.full(inside.size, UNDECIDED)
+        in_c = _compiled_verdicts(model, method, backend, at) if compiled else np.full(inside.size, UNDECIDED)
         if (in_c != UNDECIDED).any():
             coefficients = np.stack([np.asarray(outputs[n], dtype=float).reshape(inside.size) for n in names], axis=1)
             found_margin, found_wrong = _root_margins(coefficients, discrete)

@@ -36,7 +36,7 @@ CASES = [(m, n) for m in MODELS for n in _vector_functions(m)]
 def test_closed_forms_are_rendered_branch_free():
     names = {m: {n for mm, n in CASES if mm == m} for m in MODELS}
     assert {"fstar", "charpoly"} <= names["drill"]
-    assert "stable" in names["cooperating"] and "map_charpoly" in names["two_dof_sampled"]
+    assert {"stable", "charpoly"} <= names["cooperating"]
     assert "state_matrix" not in names["drill"], "a matrix output keeps the loop of scalar calls"
     assert "map_matrix" not in names["two_dof_sampled"], "libm calls (exp, cos) keep the loop of scalar calls"
 
