@@ -109,13 +109,15 @@ int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, fo
     }
 }
 
-/* forcestab_act_and_wait_dimensionless at many points. */
-int forcestab_act_and_wait_dimensionless_many(size_t n_, const forcestab_real *mb, const forcestab_real *k,
-        const forcestab_real *b, const forcestab_real *dt, forcestab_real *alpha, forcestab_real *zeta, int *status_)
+/* forcestab_act_and_wait_dimensionless at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_act_and_wait_dimensionless_many(size_t n_, const forcestab_real *in_mb, const forcestab_real *in_k,
+        const forcestab_real *in_b, const forcestab_real *in_dt, forcestab_real *restrict alpha,
+        forcestab_real *restrict zeta, int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!mb || !k || !b || !dt || !alpha || !zeta || !status_) {
+    if (!in_mb || !in_k || !in_b || !in_dt || !alpha || !zeta || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (alpha) alpha[k_] = FORCESTAB_NAN;
             if (zeta) zeta[k_] = FORCESTAB_NAN;
@@ -124,9 +126,36 @@ int forcestab_act_and_wait_dimensionless_many(size_t n_, const forcestab_real *m
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_act_and_wait_dimensionless(mb[k_], k[k_], b[k_], dt[k_], &alpha[k_], &zeta[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real mb = in_mb[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real b = in_b[k_];
+        const forcestab_real dt = in_dt[k_];
+
+        if (!(isfinite(mb) && mb > 0)) status = 1;
+        else if (!(isfinite(k) && k > 0)) status = 2;
+        else if (!(isfinite(b) && b > 0)) status = 3;
+        else if (!(isfinite(dt) && dt > 0)) status = 4;
+        else if (!((mb >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mb <= 1000000))) status = 5;
+        else if (!((k >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (k <= FORCESTAB_R(1000000000.0)))) status = 6;
+        else if (!((b >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (b <= FORCESTAB_R(1000000000.0)))) status = 7;
+        else if (!((dt >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (dt <= 10))) status = 8;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real mb = in_mb[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real b = in_b[k_];
+        const forcestab_real dt = in_dt[k_];
+
+        const forcestab_real w0 = FORCESTAB_SQRT(k);
+        const forcestab_real w1 = (FORCESTAB_R(0.5))/FORCESTAB_SQRT(mb);
+
+        alpha[k_] = bad_ ? FORCESTAB_NAN : (dt*w0*w1/FORCESTAB_R(3.14159265358979323846));
+        zeta[k_] = bad_ ? FORCESTAB_NAN : (b*w1/w0);
     }
     return first_;
 }
@@ -1337,13 +1366,14 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
     }
 }
 
-/* forcestab_act_and_wait_force_error_ratio at many points. */
-int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_real *P, forcestab_real *ratio,
-        int *status_)
+/* forcestab_act_and_wait_force_error_ratio at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_real *in_P, forcestab_real *restrict ratio,
+        int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!P || !ratio || !status_) {
+    if (!in_P || !ratio || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (ratio) ratio[k_] = FORCESTAB_NAN;
             if (status_) status_[k_] = FORCESTAB_ENULL;
@@ -1351,9 +1381,20 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_act_and_wait_force_error_ratio(P[k_], &ratio[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real P = in_P[k_];
+
+        if (!(isfinite(P) && P >= 0)) status = 1;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real P = in_P[k_];
+
+
+        ratio[k_] = bad_ ? FORCESTAB_NAN : ((FORCESTAB_R(1.0)/(P + 1)));
     }
     return first_;
 }

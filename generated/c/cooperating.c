@@ -1117,17 +1117,18 @@ int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, fo
     }
 }
 
-/* forcestab_cooperating_charpoly at many points. */
-int forcestab_cooperating_charpoly_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
-        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
-        const forcestab_real *s, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
-        forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8,
-        int *status_)
+/* forcestab_cooperating_charpoly at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_cooperating_charpoly_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_v,
+        const forcestab_real *in_tau, const forcestab_real *in_s, forcestab_real *restrict a0,
+        forcestab_real *restrict a1, forcestab_real *restrict a2, forcestab_real *restrict a3,
+        forcestab_real *restrict a4, forcestab_real *restrict a5, forcestab_real *restrict a6,
+        forcestab_real *restrict a7, forcestab_real *restrict a8, int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !f || !v || !tau || !s || !a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !a6 || !a7 || !a8
-            || !status_) {
+    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_v || !in_tau || !in_s || !a0 || !a1 || !a2 || !a3 || !a4 || !a5
+            || !a6 || !a7 || !a8 || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (a0) a0[k_] = FORCESTAB_NAN;
             if (a1) a1[k_] = FORCESTAB_NAN;
@@ -1143,10 +1144,121 @@ int forcestab_cooperating_charpoly_many(size_t n_, const forcestab_real *alpha, 
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_cooperating_charpoly(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], tau[k_], s[k_],
-                &a0[k_], &a1[k_], &a2[k_], &a3[k_], &a4[k_], &a5[k_], &a6[k_], &a7[k_], &a8[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(f) && f >= 0)) status = 4;
+        else if (!(isfinite(v) && v >= 0)) status = 5;
+        else if (!(isfinite(tau) && tau >= 0)) status = 6;
+        else if (!(isfinite(s) && s > 0)) status = 7;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 8;
+        else if (!(beta <= 1000)) status = 9;
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 10;
+        else if (!(f <= 1000)) status = 11;
+        else if (!(v <= 1000)) status = 12;
+        else if (!(tau <= 1000)) status = 13;
+        else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status =
+                14;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        const forcestab_real w0 = (tau*tau);
+        const forcestab_real w1 = mu*w0;
+        const forcestab_real w2 = 2*w0;
+        const forcestab_real w3 = beta*w2;
+        const forcestab_real w4 = 2*mu;
+        const forcestab_real w5 = tau*w4;
+        const forcestab_real w6 = 2*beta;
+        const forcestab_real w7 = w1*w6;
+        const forcestab_real w8 = 2*alpha;
+        const forcestab_real w9 = w1*w8 + w7;
+        const forcestab_real w10 = (beta*beta);
+        const forcestab_real w11 = w10*w2;
+        const forcestab_real w12 = 4*tau;
+        const forcestab_real w13 = beta*w12;
+        const forcestab_real w14 = (alpha*alpha);
+        const forcestab_real w15 = mu*w6;
+        const forcestab_real w16 = f*w15;
+        const forcestab_real w17 = tau*w16;
+        const forcestab_real w18 = v*w5;
+        const forcestab_real w19 = mu*w13;
+        const forcestab_real w20 = 4*beta;
+        const forcestab_real w21 = w0*w20;
+        const forcestab_real w22 = mu*w12;
+        const forcestab_real w23 = alpha*w21 + alpha*w22 + w18 + w19 + w2;
+        const forcestab_real w24 = w10*w12;
+        const forcestab_real w25 = 4*alpha;
+        const forcestab_real w26 = 2*w10;
+        const forcestab_real w27 = f*w26;
+        const forcestab_real w28 = tau*w27;
+        const forcestab_real w29 = v*w15;
+        const forcestab_real w30 = f*w5;
+        const forcestab_real w31 = v*w4;
+        const forcestab_real w32 = alpha*w4;
+        const forcestab_real w33 = s*w5;
+        const forcestab_real w34 = v*w13;
+        const forcestab_real w35 = 8*tau;
+        const forcestab_real w36 = beta*w35;
+        const forcestab_real w37 = alpha*w36 + w12 + w15 + w30 + w31 + w32 + w33 + w34;
+        const forcestab_real w38 = mu*w10;
+        const forcestab_real w39 = (v*v);
+        const forcestab_real w40 = v*w12;
+        const forcestab_real w41 = (f*f);
+        const forcestab_real w42 = f*w4;
+        const forcestab_real w43 = v*w26;
+        const forcestab_real w44 = f*w13;
+        const forcestab_real w45 = s*w15;
+        const forcestab_real w46 = v*w20;
+        const forcestab_real w47 = alpha*w20;
+        const forcestab_real w48 = s*w13;
+        const forcestab_real w49 = s*w4 + w42 + w46 + w47 + w48 + 2;
+        const forcestab_real w50 = s*w20;
+        const forcestab_real w51 = 4*v;
+        const forcestab_real w52 = 2*f;
+        const forcestab_real w53 = tau*w52;
+        const forcestab_real w54 = f*w20;
+        const forcestab_real w55 = s*w12;
+        const forcestab_real w56 = mu*w41;
+        const forcestab_real w57 = s*w26;
+        const forcestab_real w58 = (s*s);
+        const forcestab_real w59 = 2*v;
+        const forcestab_real w60 = 2*s;
+
+        a0[k_] = bad_ ? FORCESTAB_NAN : (w1);
+        a1[k_] = bad_ ? FORCESTAB_NAN : (w3 + w5 + w9);
+        a2[k_] = bad_ ? FORCESTAB_NAN : (alpha*w7 + mu + w1*w10 + w1*w14 + 2*w1 + w11 + w13 + w17 + w23);
+        a3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w11 + alpha*w17 + alpha*w18 + alpha*w19 + tau*w29 + w0*w25 + w10*w30
+                + w10*w5 + w14*w3 + w14*w5 + w16 + w21 + w22 + w24 + w28 + w37 + w6 + w9);
+        a4[k_] = bad_ ? FORCESTAB_NAN : (alpha*w15 + alpha*w16 + alpha*w24 + alpha*w28 + alpha*w30 + alpha*w31
+                + alpha*w33 + alpha*w34 + alpha*w35 + f*w19 + mu*w14 + mu*w39 + tau*w43 + tau*w45 + v*w16 + w1 + w10*w42
+                + w13*w14 + w14*w2 + w23 + w26 + w27 + w29 + w36 + w38*w41 + w38 + w4 + w40 + w44 + w49);
+        a5[k_] = bad_ ? FORCESTAB_NAN : (alpha*w2 + alpha*w26 + alpha*w27 + alpha*w40 + alpha*w44 + alpha*w46
+                + alpha*w48 + f*w31 + f*w32 + mu*w54 + s*w16 + s*w31 + s*w32 + tau*w57 + v*w27 + w12*w14 + w14*w6 + w20
+                + w25 + w37 + w39*w6 + w43 + w45 + w5 + w50 + w51 + w53 + w54 + w55 + w56*w6);
+        a6[k_] = bad_ ? FORCESTAB_NAN : (alpha*w12 + alpha*w51 + alpha*w53 + alpha*w55 + f*w46 + f*w47 + mu*w58 + mu
+                + s*w27 + s*w42 + s*w46 + s*w47 + 4*s + tau*w59 + 2*w14 + 2*w39 + w49 + w52 + w56 + w57);
+        a7[k_] = bad_ ? FORCESTAB_NAN : (alpha*w52 + s*w25 + s*w51 + s*w54 + tau*w60 + v*w52 + w50 + w58*w6 + w59 + w8);
+        a8[k_] = bad_ ? FORCESTAB_NAN : (s*w52 + 2*w58 + w60);
     }
     return first_;
 }
@@ -1221,17 +1333,19 @@ int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, for
     }
 }
 
-/* forcestab_cooperating_factors at many points. */
-int forcestab_cooperating_factors_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
-        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
-        const forcestab_real *s, forcestab_real *F3_0, forcestab_real *F3_1, forcestab_real *F3_2, forcestab_real *F3_3,
-        forcestab_real *F5_0, forcestab_real *F5_1, forcestab_real *F5_2, forcestab_real *F5_3, forcestab_real *F5_4,
-        forcestab_real *F5_5, int *status_)
+/* forcestab_cooperating_factors at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_cooperating_factors_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_v,
+        const forcestab_real *in_tau, const forcestab_real *in_s, forcestab_real *restrict F3_0,
+        forcestab_real *restrict F3_1, forcestab_real *restrict F3_2, forcestab_real *restrict F3_3,
+        forcestab_real *restrict F5_0, forcestab_real *restrict F5_1, forcestab_real *restrict F5_2,
+        forcestab_real *restrict F5_3, forcestab_real *restrict F5_4, forcestab_real *restrict F5_5,
+        int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !f || !v || !tau || !s || !F3_0 || !F3_1 || !F3_2 || !F3_3 || !F5_0 || !F5_1 || !F5_2
-            || !F5_3 || !F5_4 || !F5_5 || !status_) {
+    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_v || !in_tau || !in_s || !F3_0 || !F3_1 || !F3_2 || !F3_3
+            || !F5_0 || !F5_1 || !F5_2 || !F5_3 || !F5_4 || !F5_5 || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (F3_0) F3_0[k_] = FORCESTAB_NAN;
             if (F3_1) F3_1[k_] = FORCESTAB_NAN;
@@ -1248,11 +1362,61 @@ int forcestab_cooperating_factors_many(size_t n_, const forcestab_real *alpha, c
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_cooperating_factors(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], tau[k_], s[k_],
-                &F3_0[k_], &F3_1[k_], &F3_2[k_], &F3_3[k_], &F5_0[k_], &F5_1[k_], &F5_2[k_], &F5_3[k_], &F5_4[k_],
-                &F5_5[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(f) && f >= 0)) status = 4;
+        else if (!(isfinite(v) && v >= 0)) status = 5;
+        else if (!(isfinite(tau) && tau >= 0)) status = 6;
+        else if (!(isfinite(s) && s > 0)) status = 7;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 8;
+        else if (!(beta <= 1000)) status = 9;
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 10;
+        else if (!(f <= 1000)) status = 11;
+        else if (!(v <= 1000)) status = 12;
+        else if (!(tau <= 1000)) status = 13;
+        else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status =
+                14;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        const forcestab_real w0 = alpha*tau;
+        const forcestab_real w1 = beta*tau;
+        const forcestab_real w2 = beta*f;
+        const forcestab_real w3 = mu*tau;
+        const forcestab_real w4 = 2*beta;
+        const forcestab_real w5 = 2*alpha;
+
+        F3_0[k_] = bad_ ? FORCESTAB_NAN : (tau);
+        F3_1[k_] = bad_ ? FORCESTAB_NAN : (w0 + w1 + 1);
+        F3_2[k_] = bad_ ? FORCESTAB_NAN : (alpha + beta + tau + v + w2);
+        F3_3[k_] = bad_ ? FORCESTAB_NAN : (f + s + 1);
+        F5_0[k_] = bad_ ? FORCESTAB_NAN : (w3);
+        F5_1[k_] = bad_ ? FORCESTAB_NAN : (mu*w0 + mu*w1 + mu + 2*w1);
+        F5_2[k_] = bad_ ? FORCESTAB_NAN : (alpha*mu + beta*mu + mu*v + mu*w2 + 2*tau + w1*w5 + w3 + w4);
+        F5_3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w4 + f*mu + mu*s + mu + v*w4 + 2*w0 + 2);
+        F5_4[k_] = bad_ ? FORCESTAB_NAN : (s*w4 + 2*v + w5);
+        F5_5[k_] = bad_ ? FORCESTAB_NAN : (2*s);
     }
     return first_;
 }
@@ -1814,17 +1978,18 @@ int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forc
     }
 }
 
-/* forcestab_cooperating_minors at many points. */
-int forcestab_cooperating_minors_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
-        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
-        const forcestab_real *s, forcestab_real *Delta3_1, forcestab_real *Delta3_2, forcestab_real *Delta3_3,
-        forcestab_real *Delta5_1, forcestab_real *Delta5_2, forcestab_real *Delta5_3, forcestab_real *Delta5_4,
-        forcestab_real *Delta5_5, int *status_)
+/* forcestab_cooperating_minors at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_cooperating_minors_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_v,
+        const forcestab_real *in_tau, const forcestab_real *in_s, forcestab_real *restrict Delta3_1,
+        forcestab_real *restrict Delta3_2, forcestab_real *restrict Delta3_3, forcestab_real *restrict Delta5_1,
+        forcestab_real *restrict Delta5_2, forcestab_real *restrict Delta5_3, forcestab_real *restrict Delta5_4,
+        forcestab_real *restrict Delta5_5, int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !f || !v || !tau || !s || !Delta3_1 || !Delta3_2 || !Delta3_3 || !Delta5_1
-            || !Delta5_2 || !Delta5_3 || !Delta5_4 || !Delta5_5 || !status_) {
+    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_v || !in_tau || !in_s || !Delta3_1 || !Delta3_2 || !Delta3_3
+            || !Delta5_1 || !Delta5_2 || !Delta5_3 || !Delta5_4 || !Delta5_5 || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (Delta3_1) Delta3_1[k_] = FORCESTAB_NAN;
             if (Delta3_2) Delta3_2[k_] = FORCESTAB_NAN;
@@ -1839,11 +2004,555 @@ int forcestab_cooperating_minors_many(size_t n_, const forcestab_real *alpha, co
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_cooperating_minors(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], tau[k_], s[k_],
-                &Delta3_1[k_], &Delta3_2[k_], &Delta3_3[k_], &Delta5_1[k_], &Delta5_2[k_], &Delta5_3[k_], &Delta5_4[k_],
-                &Delta5_5[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(f) && f >= 0)) status = 4;
+        else if (!(isfinite(v) && v >= 0)) status = 5;
+        else if (!(isfinite(tau) && tau > 0)) status = 6;
+        else if (!(isfinite(s) && s > 0)) status = 7;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 8;
+        else if (!(beta <= 1000)) status = 9;
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 10;
+        else if (!(f <= 1000)) status = 11;
+        else if (!(v <= 1000)) status = 12;
+        else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 13;
+        else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status =
+                14;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        const forcestab_real w0 = alpha*tau;
+        const forcestab_real w1 = beta*tau;
+        const forcestab_real w2 = beta*f;
+        const forcestab_real w3 = (beta*beta);
+        const forcestab_real w4 = tau*w3;
+        const forcestab_real w5 = f*w4;
+        const forcestab_real w6 = alpha*f;
+        const forcestab_real w7 = w1*w6;
+        const forcestab_real w8 = (tau*tau);
+        const forcestab_real w9 = beta*w8;
+        const forcestab_real w10 = (alpha*alpha);
+        const forcestab_real w11 = tau*w10;
+        const forcestab_real w12 = alpha*w8;
+        const forcestab_real w13 = f*tau;
+        const forcestab_real w14 = s*tau;
+        const forcestab_real w15 = v*w1;
+        const forcestab_real w16 = v*w0;
+        const forcestab_real w17 = 2*w1;
+        const forcestab_real w18 = alpha*w17;
+        const forcestab_real w19 = alpha + beta + v + w11 + w12 - w13 - w14 + w15 + w16 + w18 + w4 + w9;
+        const forcestab_real w20 = beta*s;
+        const forcestab_real w21 = (f*f);
+        const forcestab_real w22 = beta*w21;
+        const forcestab_real w23 = f*v;
+        const forcestab_real w24 = s*v;
+        const forcestab_real w25 = alpha*s;
+        const forcestab_real w26 = tau*w21;
+        const forcestab_real w27 = (s*s);
+        const forcestab_real w28 = tau*w27;
+        const forcestab_real w29 = 2*w2;
+        const forcestab_real w30 = s*w2;
+        const forcestab_real w31 = w2*w8;
+        const forcestab_real w32 = s*w9;
+        const forcestab_real w33 = f*w11;
+        const forcestab_real w34 = f*w12;
+        const forcestab_real w35 = s*w4;
+        const forcestab_real w36 = s*w11;
+        const forcestab_real w37 = w21*w4;
+        const forcestab_real w38 = s*w12;
+        const forcestab_real w39 = 2*s;
+        const forcestab_real w40 = 2*w5;
+        const forcestab_real w41 = w1*w23;
+        const forcestab_real w42 = w1*w24;
+        const forcestab_real w43 = w1*w21;
+        const forcestab_real w44 = w0*w23;
+        const forcestab_real w45 = s*w5;
+        const forcestab_real w46 = w0*w24;
+        const forcestab_real w47 = w17*w25;
+        const forcestab_real w48 = mu*w0;
+        const forcestab_real w49 = mu*w1;
+        const forcestab_real w50 = beta*mu;
+        const forcestab_real w51 = (mu*mu);
+        const forcestab_real w52 = alpha*w51;
+        const forcestab_real w53 = beta*w51;
+        const forcestab_real w54 = v*w51;
+        const forcestab_real w55 = 4*w9;
+        const forcestab_real w56 = 4*w4;
+        const forcestab_real w57 = w2*w51;
+        const forcestab_real w58 = 4*alpha;
+        const forcestab_real w59 = w49*w58;
+        const forcestab_real w60 = mu*w55;
+        const forcestab_real w61 = w13*w51;
+        const forcestab_real w62 = w14*w51;
+        const forcestab_real w63 = w0*w54;
+        const forcestab_real w64 = w1*w54;
+        const forcestab_real w65 = w12*w51;
+        const forcestab_real w66 = w11*w51;
+        const forcestab_real w67 = w51*w9;
+        const forcestab_real w68 = w4*w51;
+        const forcestab_real w69 = w17*w52;
+        const forcestab_real w70 = w51*w7;
+        const forcestab_real w71 = 4*w3;
+        const forcestab_real w72 = w5*w51;
+        const forcestab_real w73 = 2*w3;
+        const forcestab_real w74 = mu*w12;
+        const forcestab_real w75 = mu*w10;
+        const forcestab_real w76 = 2*w9;
+        const forcestab_real w77 = 4*w50;
+        const forcestab_real w78 = (mu*mu*mu);
+        const forcestab_real w79 = alpha*w78;
+        const forcestab_real w80 = beta*w78;
+        const forcestab_real w81 = v*w78;
+        const forcestab_real w82 = 4*w53;
+        const forcestab_real w83 = 8*w9;
+        const forcestab_real w84 = 8*w4;
+        const forcestab_real w85 = w6*w78;
+        const forcestab_real w86 = w25*w78;
+        const forcestab_real w87 = w20*w78;
+        const forcestab_real w88 = w23*w78;
+        const forcestab_real w89 = w24*w78;
+        const forcestab_real w90 = 8*mu;
+        const forcestab_real w91 = 8*alpha;
+        const forcestab_real w92 = (tau*tau*tau);
+        const forcestab_real w93 = beta*w92;
+        const forcestab_real w94 = mu*w71;
+        const forcestab_real w95 = (beta*beta*beta);
+        const forcestab_real w96 = 8*w95;
+        const forcestab_real w97 = w29*w78;
+        const forcestab_real w98 = 12*mu;
+        const forcestab_real w99 = v*w94;
+        const forcestab_real w100 = v*w96;
+        const forcestab_real w101 = tau*w100;
+        const forcestab_real w102 = w13*w78;
+        const forcestab_real w103 = w14*w78;
+        const forcestab_real w104 = w1*w81;
+        const forcestab_real w105 = w12*w78;
+        const forcestab_real w106 = w11*w78;
+        const forcestab_real w107 = w78*w9;
+        const forcestab_real w108 = w50*w91;
+        const forcestab_real w109 = w1*w52;
+        const forcestab_real w110 = alpha*v;
+        const forcestab_real w111 = 4*mu;
+        const forcestab_real w112 = w1*w88;
+        const forcestab_real w113 = 16*w3;
+        const forcestab_real w114 = w113*w12;
+        const forcestab_real w115 = 2*w53;
+        const forcestab_real w116 = (v*v);
+        const forcestab_real w117 = s*w8;
+        const forcestab_real w118 = w117*w96;
+        const forcestab_real w119 = w28*w78;
+        const forcestab_real w120 = w1*w85;
+        const forcestab_real w121 = mu*w110;
+        const forcestab_real w122 = 8*w3;
+        const forcestab_real w123 = mu*w122;
+        const forcestab_real w124 = 4*w95;
+        const forcestab_real w125 = f*w48;
+        const forcestab_real w126 = w17*w51;
+        const forcestab_real w127 = alpha*w92;
+        const forcestab_real w128 = w51*w73;
+        const forcestab_real w129 = mu*w114;
+        const forcestab_real w130 = 2*w51;
+        const forcestab_real w131 = w0*w130*w95;
+        const forcestab_real w132 = (alpha*alpha*alpha);
+        const forcestab_real w133 = w132*w92;
+        const forcestab_real w134 = w132*w51;
+        const forcestab_real w135 = 4*w51;
+        const forcestab_real w136 = w135*w31;
+        const forcestab_real w137 = 2*w78;
+        const forcestab_real w138 = mu*w118;
+        const forcestab_real w139 = 2*w95;
+        const forcestab_real w140 = w139*w54;
+        const forcestab_real w141 = w10*w92;
+        const forcestab_real w142 = w122*w141;
+        const forcestab_real w143 = w10*w8;
+        const forcestab_real w144 = w143*w96;
+        const forcestab_real w145 = v*w74;
+        const forcestab_real w146 = w10*w51;
+        const forcestab_real w147 = w143*w95;
+        const forcestab_real w148 = w132*w8;
+        const forcestab_real w149 = w8*w95;
+        const forcestab_real w150 = w51*w71;
+        const forcestab_real w151 = 8*v;
+        const forcestab_real w152 = w151*w50;
+        const forcestab_real w153 = 8*s;
+        const forcestab_real w154 = 2*w80;
+        const forcestab_real w155 = alpha*w154;
+        const forcestab_real w156 = 16*w9;
+        const forcestab_real w157 = alpha*w156;
+        const forcestab_real w158 = w0*w113;
+        const forcestab_real w159 = v*w154;
+        const forcestab_real w160 = w20*w92;
+        const forcestab_real w161 = 16*w160;
+        const forcestab_real w162 = 16*v;
+        const forcestab_real w163 = w10*w137;
+        const forcestab_real w164 = w116*w137;
+        const forcestab_real w165 = 8*w2;
+        const forcestab_real w166 = 4*w79;
+        const forcestab_real w167 = 24*mu;
+        const forcestab_real w168 = w167*w9;
+        const forcestab_real w169 = 8*w20;
+        const forcestab_real w170 = 24*w3;
+        const forcestab_real w171 = mu*w113;
+        const forcestab_real w172 = mu*w96;
+        const forcestab_real w173 = 32*w95;
+        const forcestab_real w174 = w16*w173;
+        const forcestab_real w175 = (beta*beta*beta*beta);
+        const forcestab_real w176 = 16*w175;
+        const forcestab_real w177 = s*w0;
+        const forcestab_real w178 = f*w0;
+        const forcestab_real w179 = w135*w178;
+        const forcestab_real w180 = w137*w178;
+        const forcestab_real w181 = 4*w78;
+        const forcestab_real w182 = s*w181;
+        const forcestab_real w183 = w0*w182;
+        const forcestab_real w184 = 8*w10;
+        const forcestab_real w185 = 4*w81;
+        const forcestab_real w186 = 16*w49;
+        const forcestab_real w187 = w1*w51;
+        const forcestab_real w188 = w153*w187;
+        const forcestab_real w189 = w17*w78;
+        const forcestab_real w190 = s*w189;
+        const forcestab_real w191 = v*w4;
+        const forcestab_real w192 = v*w176;
+        const forcestab_real w193 = w14*w192;
+        const forcestab_real w194 = 4*w54;
+        const forcestab_real w195 = 2*w81;
+        const forcestab_real w196 = w14*w185;
+        const forcestab_real w197 = 16*w141;
+        const forcestab_real w198 = 16*w95;
+        const forcestab_real w199 = w11*w198;
+        const forcestab_real w200 = f*w163;
+        const forcestab_real w201 = (v*v*v);
+        const forcestab_real w202 = w116*w123;
+        const forcestab_real w203 = w113*w117;
+        const forcestab_real w204 = tau*w116;
+        const forcestab_real w205 = w198*w204;
+        const forcestab_real w206 = f*w164;
+        const forcestab_real w207 = 32*w3;
+        const forcestab_real w208 = s*w207;
+        const forcestab_real w209 = s*w48;
+        const forcestab_real w210 = mu*w31;
+        const forcestab_real w211 = w1*w135;
+        const forcestab_real w212 = f*s;
+        const forcestab_real w213 = mu*w24;
+        const forcestab_real w214 = 16*w4;
+        const forcestab_real w215 = mu*w23;
+        const forcestab_real w216 = w24*w4;
+        const forcestab_real w217 = 32*w216;
+        const forcestab_real w218 = 2*w89;
+        const forcestab_real w219 = 12*w9;
+        const forcestab_real w220 = 12*w53;
+        const forcestab_real w221 = w76*w79;
+        const forcestab_real w222 = 12*w51;
+        const forcestab_real w223 = w0*w3;
+        const forcestab_real w224 = w3*w54;
+        const forcestab_real w225 = w137*w3;
+        const forcestab_real w226 = w25*w92;
+        const forcestab_real w227 = w113*w226;
+        const forcestab_real w228 = v*w207;
+        const forcestab_real w229 = w135*w95;
+        const forcestab_real w230 = w198*w38;
+        const forcestab_real w231 = w0*w21;
+        const forcestab_real w232 = 2*w92;
+        const forcestab_real w233 = w197*w50;
+        const forcestab_real w234 = w1*w146;
+        const forcestab_real w235 = 12*w234;
+        const forcestab_real w236 = w1*w181;
+        const forcestab_real w237 = w10*w236;
+        const forcestab_real w238 = mu*w132;
+        const forcestab_real w239 = w102*w132;
+        const forcestab_real w240 = (alpha*alpha*alpha*alpha);
+        const forcestab_real w241 = w50*w92;
+        const forcestab_real w242 = w187*w27;
+        const forcestab_real w243 = 8*w242;
+        const forcestab_real w244 = w116*w211;
+        const forcestab_real w245 = (s*s*s);
+        const forcestab_real w246 = w245*w78;
+        const forcestab_real w247 = w116*w189;
+        const forcestab_real w248 = w117*w3;
+        const forcestab_real w249 = w4*w54;
+        const forcestab_real w250 = w195*w4;
+        const forcestab_real w251 = w198*w24;
+        const forcestab_real w252 = w251*w8;
+        const forcestab_real w253 = f*w117;
+        const forcestab_real w254 = 8*w41;
+        const forcestab_real w255 = w42*w52;
+        const forcestab_real w256 = w175*w24;
+        const forcestab_real w257 = w10*w150;
+        const forcestab_real w258 = w143*w207;
+        const forcestab_real w259 = w135*w143;
+        const forcestab_real w260 = w113*w133;
+        const forcestab_real w261 = w116*w150;
+        const forcestab_real w262 = w225*w27;
+        const forcestab_real w263 = w27*w8;
+        const forcestab_real w264 = w176*w263;
+        const forcestab_real w265 = w12*w57;
+        const forcestab_real w266 = mu*w116;
+        const forcestab_real w267 = 8*w25;
+        const forcestab_real w268 = w55*w86;
+        const forcestab_real w269 = w158*w51;
+        const forcestab_real w270 = w122*w52;
+        const forcestab_real w271 = w71*w78;
+        const forcestab_real w272 = s*w229;
+        const forcestab_real w273 = w135*w175;
+        const forcestab_real w274 = w12*w24;
+        const forcestab_real w275 = 4*w65;
+        const forcestab_real w276 = w1*w10*w78;
+        const forcestab_real w277 = w141*w20;
+        const forcestab_real w278 = s*w234;
+        const forcestab_real w279 = mu*w198;
+        const forcestab_real w280 = 4*w88;
+        const forcestab_real w281 = w31*w54;
+        const forcestab_real w282 = w189*w27;
+        const forcestab_real w283 = s*w116;
+        const forcestab_real w284 = w24*w51;
+        const forcestab_real w285 = 16*w68;
+        const forcestab_real w286 = 32*w147;
+        const forcestab_real w287 = w10*w117;
+        const forcestab_real w288 = 8*w132;
+        const forcestab_real w289 = w288*w68;
+        const forcestab_real w290 = w263*w3;
+        const forcestab_real w291 = s*w261;
+        const forcestab_real w292 = w201*w51;
+        const forcestab_real w293 = w117*w225;
+        const forcestab_real w294 = w27*w81;
+        const forcestab_real w295 = s*w178;
+        const forcestab_real w296 = w207*w24;
+        const forcestab_real w297 = w51*w96;
+        const forcestab_real w298 = w46*w95;
+        const forcestab_real w299 = 8*w175;
+        const forcestab_real w300 = w24*w74;
+        const forcestab_real w301 = w135*w35;
+        const forcestab_real w302 = w27*w52;
+        const forcestab_real w303 = w0*w78;
+        const forcestab_real w304 = w27*w96;
+        const forcestab_real w305 = w116*w96;
+        const forcestab_real w306 = w10*w54;
+        const forcestab_real w307 = w117*w75;
+        const forcestab_real w308 = mu*v;
+        const forcestab_real w309 = w10*w249;
+        const forcestab_real w310 = w229*w33;
+        const forcestab_real w311 = mu*w162;
+        const forcestab_real w312 = w147*w311;
+        const forcestab_real w313 = w297*w36;
+        const forcestab_real w314 = 8*w134;
+        const forcestab_real w315 = 4*w132;
+        const forcestab_real w316 = w122*w51;
+        const forcestab_real w317 = w27*w54;
+        const forcestab_real w318 = w124*w27;
+        const forcestab_real w319 = w116*w124;
+        const forcestab_real w320 = w143*w316;
+        const forcestab_real w321 = w263*w51;
+        const forcestab_real w322 = w113*w321;
+        const forcestab_real w323 = w23*w68;
+        const forcestab_real w324 = w24*w68;
+        const forcestab_real w325 = 16*alpha;
+        const forcestab_real w326 = mu*w20;
+        const forcestab_real w327 = 16*w20;
+        const forcestab_real w328 = w166*w20;
+        const forcestab_real w329 = 32*w9;
+        const forcestab_real w330 = w25*w329;
+        const forcestab_real w331 = 8*w24;
+        const forcestab_real w332 = w185*w20;
+        const forcestab_real w333 = w10*w182;
+        const forcestab_real w334 = 32*w27;
+        const forcestab_real w335 = w181*w283;
+        const forcestab_real w336 = 16*w57;
+        const forcestab_real w337 = 48*mu;
+        const forcestab_real w338 = w337*w9;
+        const forcestab_real w339 = 32*w160;
+        const forcestab_real w340 = w207*w213;
+        const forcestab_real w341 = w153*w51;
+        const forcestab_real w342 = 4*w89;
+        const forcestab_real w343 = w27*w53;
+        const forcestab_real w344 = w245*w58;
+        const forcestab_real w345 = alpha*w27;
+        const forcestab_real w346 = w175*w334;
+        const forcestab_real w347 = 8*w27;
+        const forcestab_real w348 = w173*w36;
+        const forcestab_real w349 = 48*w27;
+        const forcestab_real w350 = w236*w27;
+        const forcestab_real w351 = 4*w80;
+        const forcestab_real w352 = w27*w95;
+        const forcestab_real w353 = tau*w245;
+        const forcestab_real w354 = w116*w173;
+        const forcestab_real w355 = w14*w354;
+        const forcestab_real w356 = 32*w175;
+        const forcestab_real w357 = v*w28*w356;
+        const forcestab_real w358 = f*w335;
+        const forcestab_real w359 = 8*w28;
+        const forcestab_real w360 = 16*w30;
+        const forcestab_real w361 = 64*w24;
+        const forcestab_real w362 = 16*w24;
+        const forcestab_real w363 = 32*w35;
+        const forcestab_real w364 = w246*w71;
+        const forcestab_real w365 = w245*w8;
+        const forcestab_real w366 = w356*w365;
+        const forcestab_real w367 = 24*w67;
+        const forcestab_real w368 = 24*w20;
+        const forcestab_real w369 = 64*w27;
+        const forcestab_real w370 = w3*w369;
+        const forcestab_real w371 = s*w51;
+        const forcestab_real w372 = w113*w24;
+        const forcestab_real w373 = 64*w3;
+        const forcestab_real w374 = 24*w278;
+        const forcestab_real w375 = 16*w32;
+        const forcestab_real w376 = mu*w240;
+        const forcestab_real w377 = w187*w283;
+        const forcestab_real w378 = w185*w27;
+        const forcestab_real w379 = 16*w25;
+        const forcestab_real w380 = w207*w27;
+        const forcestab_real w381 = w127*w380;
+        const forcestab_real w382 = w334*w95;
+        const forcestab_real w383 = w52*w92;
+        const forcestab_real w384 = w27*w92;
+        const forcestab_real w385 = w122*w146;
+        const forcestab_real w386 = s*w385;
+        const forcestab_real w387 = 64*w248;
+        const forcestab_real w388 = 8*w146;
+        const forcestab_real w389 = w283*w316;
+        const forcestab_real w390 = v*w173*w263;
+        const forcestab_real w391 = 8*f;
+        const forcestab_real w392 = f*w263;
+        const forcestab_real w393 = 4*w105;
+        const forcestab_real w394 = w178*w51;
+        const forcestab_real w395 = w23*w51;
+        const forcestab_real w396 = w207*w283;
+        const forcestab_real w397 = mu*w382;
+        const forcestab_real w398 = w38*w395;
+        const forcestab_real w399 = s*w33;
+        const forcestab_real w400 = 8*w35;
+        const forcestab_real w401 = w192*w27;
+        const forcestab_real w402 = w0*w51;
+        const forcestab_real w403 = w304*w51;
+        const forcestab_real w404 = w175*w347;
+        const forcestab_real w405 = w141*w51;
+        const forcestab_real w406 = 16*w35;
+        const forcestab_real w407 = w198*w238;
+        const forcestab_real w408 = w245*w96;
+        const forcestab_real w409 = w175*w54;
+        const forcestab_real w410 = w143*w27;
+        const forcestab_real w411 = w27*w316;
+        const forcestab_real w412 = w116*w411;
+        const forcestab_real w413 = w365*w51;
+        const forcestab_real w414 = w263*w271;
+        const forcestab_real w415 = s*w231;
+        const forcestab_real w416 = 16*w67;
+        const forcestab_real w417 = mu*w410;
+        const forcestab_real w418 = w146*w203;
+
+        Delta3_1[k_] = bad_ ? FORCESTAB_NAN : (w0 + w1 + 1);
+        Delta3_2[k_] = bad_ ? FORCESTAB_NAN : (w19 + w2 + w5 + w7);
+        Delta3_3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w43 + s*w7 - w13*w39 + w19 + w20 + w22 + w23 + w24 + w25 - w26
+                - w28 + w29 + w30 + w31 + w32 + w33 + w34 + w35 + w36 + w37 + w38 + w40 + w41 + w42 + w44 + w45 + w46
+                + w47 + w6 + 3*w7);
+        Delta5_1[k_] = bad_ ? FORCESTAB_NAN : (mu + w17 + w48 + w49);
+        Delta5_2[k_] = bad_ ? FORCESTAB_NAN : (mu*w40 + mu*w56 + w12*w71 + 2*w50 + w52 + w53 + w54 + w55 + w56 + w57
+                + w59 + w60 - w61 - w62 + w63 + w64 + w65 + w66 + w67 + w68 + w69 + w70 + w72 + w73*w74 + w75*w76);
+        Delta5_3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w94 + f*w131 + mu*w101 + s*w120 + tau*w140 + v*w111*w13*w95
+                + w0*w81 + w0*w88 + w0*w89 + w0*w96 + w1*w89 + w10*w115 + w10*w136 + w10*w60 + 4*w10*w64 + w100*w12
+                + w101 - w102*w39 - w102 - w103 + w104 + w105 + w106 + w107 + w108*w92 + 6*w109 + w110*w82 + w111*w147
+                + w111*w31 - w111*w35 + w112 + w114 + w115*w116 + w115*w127 + 2*w116*w68 + w116*w69 - w118 - w119
+                + 3*w120 - w121*w83 + w123*w16 + w123*w34 + w124*w125 + w124*w145 - w126*w23 - w126*w24 + w128*w23
+                - w128*w38 + w128*w44 + w128*w6 + w129 + w13*w140 + w130*w141 - w130*w34 + w130*w37 + w131 + w133*w77
+                + w134*w17 + w136 + w137*w5 - w138 + w141*w94 + w142 + w143*w99 + w144 + w146*w40 + w146*w55 + w146*w56
+                + w148*w94 - w149*w39*w51 - w15*w90 + w150*w34 - w17*w54 + w17*w79 + w17*w86 + w22*w78 - w26*w78
+                + 6*w3*w63 + w30*w78 + w31*w78 + 6*w32*w51 + w32*w78 + w32*w90 + w33*w78 + w34*w78 + w35*w78 + w36*w78
+                + w37*w78 + w38*w78 - w38*w94 + w39*w72 + w4*w78 + w4*w98 + w43*w79 + w45*w78 - w47*w51 + w48*w96
+                + w5*w90 + w52*w73 + w54*w73 + 4*w57 + w59 - 2*w61 + w65*w71 + 2*w65 + 6*w67 + 6*w68 + 6*w70 + 8*w72
+                + w75*w84 + w77 + w79 + w80 + w81 + w82 + w83 + w84 + w85 + w86 + w87 + w88 + w89 + w9*w98 + w91*w93
+                + w97 + w99);
+        Delta5_4[k_] = bad_ ? FORCESTAB_NAN : (6*alpha*w104 + alpha*w116*w220 + alpha*w162*w93 + alpha*w168 + beta*w197
+                + f*w143*w171 - f*w190 + f*w235 - f*w244 + f*w247 + f*w257 - f*w259 + f*w261 + f*w262 + f*w269
+                + 6*f*w276 - f*w282 - f*w293 + f*w320 - mu*w15*w91 + mu*w174 + mu*w193 + mu*w199 + mu*w205 - mu*w217
+                - mu*w227 - mu*w230 - mu*w252 + mu*w258 - mu*w264 + s*w175*w179 - s*w180 + s*w257 - s*w269 + s*w310
+                + tau*w132*w137 + v*w10*w220 + v*w113*w141 + v*w127*w82 + v*w148*w171 + v*w156 + v*w168 + v*w286
+                - v*w75*w83 - w0*w150*w27 + w0*w164 + w0*w206 + w0*w225 + w0*w291 + w10*w123 + w10*w189*w21 + w10*w282
+                + w102*w139*w27 + w105*w29 - 2*w107*w24 + w108 + 4*w109*w201 + w11*w185 + w11*w280 + w110*w171
+                + w113*w116*w48 + w113*w125 + w116*w12*w198 + w116*w13*w172 - w116*w186 + w116*w235 + w116*w269
+                - w117*w163 + w119*w139 + w12*w122*w54 + w12*w194 + w12*w195 - w12*w218 + w12*w228 + 2*w12*w88
+                + w122*w23*w65 + w123*w133 + w123*w240*w8 - w123*w253 + w124*w66 + w125*w153*w175 + w127*w162*w50
+                + w129*w23 - w13*w194 - w13*w195 - w13*w218 + w13*w256*w90 + w132*w138 + w132*w301 + 12*w132*w64
+                + w132*w82 + w133*w135 + w133*w152 - w135*w149*w24 - w135*w226 + w135*w253 - w135*w277 - w137*w231
+                + w137*w253 + w137*w263 + w14*w175*w194 + w141*w194 + w141*w82 + w142*w308 + w143*w202 + w144*w213
+                - 12*w146*w248 + w148*w172 + w148*w198 - w150*w226 + w150*w231 - w150*w295 + w151*w210 + w151*w53 + w152
+                - w153*w49 + w155*w27 + w155 + w156*w213 - w157*w266 + w157 + w158 + w159*w27 + w159 - w160*w167
+                - w160*w222 - w161 + w162*w4 + w163*w8 + w163 + w164 + w165*w52 + w165*w54 + w165*w74 + w166*w2
+                + w166*w23 + w167*w191 - w167*w248 + w167*w290 - w169*w52 - w169*w54 - w17*w246 + w170*w48 + w172*w24
+                + w172*w25 - w172*w28 + w172*w33 + w174 + w176*w177 + w176*w209 + w176*w274 + w176*w287 + w177*w273
+                + w178*w261 + w178*w262 + w178*w271 - w179 + w18*w21*w81 + w18*w294 - w180 - w183 - w184*w24*w67
+                + w184*w281 + w184*w323 + w184*w324 + w184*w49 + w185*w2 - w188 - w190 + 32*w191*w75 + w193 + w194*w37
+                + w195*w22 - w195*w26 + w195*w37 - w196 + w198*w23*w48 + w199 + w200*w8 + w200 + w201*w82 + w202 - w203
+                + w204*w229 + w205 + w206 - w207*w307 - w208*w48 - w211*w212 + w211*w240 - w211*w283 + w214*w215
+                + w214*w238 + w219*w52 + w219*w54 + 2*w22*w79 + w221*w27 + w221 + w222*w223 - w222*w248 + w222*w298
+                + w224*w91 + w225*w231 + w225*w263 - w227 + w228*w74 + w229*w24 + w229*w25 - w229*w38 + w23*w270
+                + w23*w272 - w23*w275 + w23*w285 - w23*w301 - w230 - w232*w86 - w232*w87 + w233 + w235 + w237 + w238*w83
+                + 2*w239 + w24*w270 - w24*w285 - 12*w24*w3*w65 + 8*w240*w241 + w243 - w244 + w247 + 12*w249 + w250*w27
+                + w250 + w251*w48 - w252 - w253*w316 + w254*w52 + w254*w79 - 24*w255 + 4*w256*w61 + w257 + w258 + w259
+                + w260 + w261 + w262 - w263*w273 - w264 + 8*w265 - w267*w67 - w268 + w27*w303*w71 + w272*w44 + w272*w6
+                - w275*w30 - w277*w90 - 20*w278 + w279*w36 + 8*w281 + w284*w55 + w288*w67 + w289 + w29*w8*w81 + w291
+                + w292*w56 - w293 - w296*w74 + w297*w44 + w299*w300 + w299*w307 + w302*w83 - w304*w74 + w305*w74
+                + w306*w83 + 20*w309 + w31*w314 + w310 + w312 + w313 - w314*w32 + w315*w72 - w317*w56 + w318*w61
+                - w318*w65 + w319*w61 + w319*w62 + w320 + w322 - w38*w97 + w53*w91 + w56*w88 + w58*w81 + w63*w96
+                + w64*w91 + w76*w81);
+        Delta5_5[k_] = bad_ ? FORCESTAB_NAN : (-alpha*w186*w24 + alpha*w340 - alpha*w349*w64 - f*w236*w245 - f*w243
+                - f*w322 + f*w333 - f*w350 + f*w364 + f*w374 + f*w386 + f*w389 - f*w414 + f*w418 + mu*s*w260
+                + mu*w13*w401 - mu*w191*w369 + mu*w348 + mu*w355 + mu*w357 - mu*w366 - mu*w381 - mu*w390
+                - (s*s*s*s)*w236 + s*w10*w186 + s*w113*w75 + 4*s*w239 + v*w12*w346 + v*w161*w238 + v*w245*w351
+                + w0*w122*w246 - w0*w245*w316 + w0*w335 + w0*w346 + w0*w412 + w1*w335 + w1*w358 - w10*w156*w317
+                + w10*w181*w253 + w10*w24*w416 + 40*w10*w324 + w10*w387 + w102*w124*w245 + w103*w315 + w104*w344
+                + w106*w331 + w11*w397 + w110*w339 + w112*w379 + w113*w25*w395 + w113*w345*w54 + w113*w398
+                + w116*w203*w75 - w116*w243 + w116*w28*w297 + w116*w368*w52 + w117*w132*w173 + w117*w388 + w117*w407
+                - 24*w12*w224*w27 + w12*w342 - w12*w378 - w12*w382 + w121*w339 - w122*w27*w383 + w122*w295*w78
+                + w125*w176*w27 + w125*w208 + w13*w279*w283 - w13*w342 + w13*w347*w409 - w13*w378 - w132*w27*w416
+                + w133*w208 + w133*w341 + w134*w169 + w134*w375 + w134*w406 + 24*w134*w42 + w141*w171*w24 + w141*w296
+                + 32*w141*w326 - 8*w141*w343 + w143*w346 - w145*w370 + w146*w23*w406 + w146*w31*w362 + w147*w361
+                + w148*w340 + w148*w360*w51 + w153*w276 - w156*w24*w75 + w156*w245*w52 - w156*w302 + w16*w397
+                + w160*w54*w91 + w161*w376 + w162*w326 - w162*w343 + w165*w86 + w165*w89 + w166*w21*w42 - w166*w384
+                + w169*w292 + w169*w405 - w170*w321 - w170*w410*w51 + w171*w283 - w171*w392 + w173*w209*w23 + w176*w417
+                + w177*w207 + w177*w271 - w178*w181*w27 - w178*w182 + w178*w335 - w178*w341 + w178*w364 + w178*w389
+                - w178*w411 + w181*w287 + w181*w353*w95 + w181*w365 + w181*w392 - w181*w410 - w183*w21 - w186*w27
+                + w187*w201*w267 + 16*w187*w245 + w188*w240 - w196*w21 - w198*w245*w74 + w198*w27*w66 + w198*w371*w44
+                + w198*w46*w51 - w2*w27*w393 + w203*w376 + w207*w215*w38 + w207*w253*w75 - w207*w263 + w207*w413
+                + w208*w394 + 48*w209*w3 + w21*w328 + w21*w332 + w210*w362 + 12*w212*w276 + w213*w286 + w215*w363
+                + w216*w337 + 64*w216*w75 + w217 + 24*w223*w371 + w23*w403 + w230*w266 - w233*w27 - 40*w234*w27
+                + 24*w234*w283 + w237*w245 + w238*w363 + w238*w375 + w24*w329 + w24*w336 + w24*w338 + w24*w367
+                - w241*w349 - 16*w242 - w245*w54*w84 + w245*w55*w79 + w245*w56*w81 - w249*w334 + w25*w336 + w25*w338
+                + w25*w367 - w253*w388 + 16*w255 + w263*w407 - w263*w54*w96 - w265*w347 - w266*w330 + w267*w88 + w268
+                + w27*w289 + 16*w27*w309 + w27*w312 + w27*w385 - w27*w79*w83 + w271*w365 + w271*w415 + w274*w373
+                + 32*w277 + w279*w345 - w279*w353 + w279*w399 + w280*w38 - 32*w283*w49 + w283*w61*w96 + 16*w284*w31
+                - w290*w337 + w292*w400 - w294*w55 + w297*w399 + 64*w298 - w299*w413 + w3*w337*w365 + w30*w393
+                + w300*w373 - w303*w347 + w304*w52 + w304*w54 - w304*w65 + w305*w62 + w306*w368 + w308*w334*w9
+                + w31*w342 + w311*w352 + w313 + w314*w45 + w316*w415 + w317*w83 + w321*w391 - w323*w347 + 24*w324
+                + w325*w326 - w325*w343 + w327*w52 + w327*w54 + w328 + w33*w403 + w330 + w331*w37*w51 + w331*w405
+                - w331*w61 + w331*w65 + w331*w79 + w332 + w333*w43 + w333 - w334*w93 + w335 + w342*w37 - 24*w343*w92
+                + w344*w80 + w346*w48 - w347*w383 + w348 - w350 - w351*w384 + 24*w352*w63 + w354*w38 + w355 + w357
+                + w358 + w359*w409 - w359*w81 + 8*w36*w88 + w360*w65 + w360*w74 + w361*w48*w95 + w363*w395 + w364 - w366
+                - w370*w48 + w372*w52 + w372*w65 - w373*w417 + w374 - w377*w391 - 8*w377 + w379*w41*w51 - w380*w402
+                - w381 - w382*w74 + w386 + w387*w75 + w389 - w390 + w394*w404 + w396*w402 + w396*w48 - 8*w398 + w400*w88
+                + w401*w74 + w402*w404 + w403*w44 + w403*w6 + w408*w61 - w408*w65 + w412 - w414 + w418 + 12*w42*w79
+                + w55*w89 + w56*w89);
     }
     return first_;
 }
@@ -2688,14 +3397,15 @@ int forcestab_cooperating_stable(forcestab_real alpha, forcestab_real beta, forc
     }
 }
 
-/* forcestab_cooperating_stable at many points. */
-int forcestab_cooperating_stable_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
-        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
-        const forcestab_real *s, forcestab_real *stable, int *status_)
+/* forcestab_cooperating_stable at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_cooperating_stable_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_v,
+        const forcestab_real *in_tau, const forcestab_real *in_s, forcestab_real *restrict stable,
+        int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !f || !v || !tau || !s || !stable || !status_) {
+    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_v || !in_tau || !in_s || !stable || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (stable) stable[k_] = FORCESTAB_NAN;
             if (status_) status_[k_] = FORCESTAB_ENULL;
@@ -2703,10 +3413,410 @@ int forcestab_cooperating_stable_many(size_t n_, const forcestab_real *alpha, co
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_cooperating_stable(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], tau[k_], s[k_],
-                &stable[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(f) && f >= 0)) status = 4;
+        else if (!(isfinite(v) && v >= 0)) status = 5;
+        else if (!(isfinite(tau) && tau > 0)) status = 6;
+        else if (!(isfinite(s) && s > 0)) status = 7;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 8;
+        else if (!(beta <= 1000)) status = 9;
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 10;
+        else if (!(f <= 1000)) status = 11;
+        else if (!(v <= 1000)) status = 12;
+        else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 13;
+        else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status =
+                14;
+
+        status_[k_] = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        const forcestab_real w0 = f*tau;
+        const forcestab_real w1 = s*tau;
+        const forcestab_real w2 = beta*tau;
+        const forcestab_real w3 = 2*alpha;
+        const forcestab_real w4 = w2*w3;
+        const forcestab_real w5 = (tau*tau);
+        const forcestab_real w6 = beta*w5;
+        const forcestab_real w7 = (beta*beta);
+        const forcestab_real w8 = tau*w7;
+        const forcestab_real w9 = (alpha*alpha);
+        const forcestab_real w10 = tau*w9;
+        const forcestab_real w11 = alpha*w5;
+        const forcestab_real w12 = v*w2;
+        const forcestab_real w13 = f*w8;
+        const forcestab_real w14 = alpha*tau;
+        const forcestab_real w15 = v*w14;
+        const forcestab_real w16 = beta*f;
+        const forcestab_real w17 = w14*w16;
+        const forcestab_real w18 = alpha + beta + v + w16;
+        const forcestab_real w19 = w10 + w11 + w12 + w13 + w15 + w17 + w18 + w4 + w6 + w8;
+        const forcestab_real w20 = -w0 - w1 + w19;
+        const forcestab_real w21 = FORCESTAB_R(38.0)*FORCESTAB_UNIT_ROUNDOFF*(w0 + w1 + w19);
+        const forcestab_real w22 = (mu*mu);
+        const forcestab_real w23 = w0*w22;
+        const forcestab_real w24 = w1*w22;
+        const forcestab_real w25 = beta*w22;
+        const forcestab_real w26 = v*w22;
+        const forcestab_real w27 = alpha*w22;
+        const forcestab_real w28 = 2*beta;
+        const forcestab_real w29 = 4*w6;
+        const forcestab_real w30 = 4*w8;
+        const forcestab_real w31 = w16*w22;
+        const forcestab_real w32 = w22*w6;
+        const forcestab_real w33 = w22*w8;
+        const forcestab_real w34 = w10*w22;
+        const forcestab_real w35 = w11*w22;
+        const forcestab_real w36 = 4*w7;
+        const forcestab_real w37 = v*w25;
+        const forcestab_real w38 = tau*w37;
+        const forcestab_real w39 = w13*w22;
+        const forcestab_real w40 = w14*w26;
+        const forcestab_real w41 = 2*w14;
+        const forcestab_real w42 = mu*w6;
+        const forcestab_real w43 = f*mu;
+        const forcestab_real w44 = mu*w7;
+        const forcestab_real w45 = mu*tau;
+        const forcestab_real w46 = beta*w45;
+        const forcestab_real w47 = 4*alpha;
+        const forcestab_real w48 = w16*w27;
+        const forcestab_real w49 = mu*w28 + mu*w29 + mu*w30 + tau*w48 + w11*w36 + 2*w11*w44 + w25*w41 + w25 + w26 + w27
+                + w29 + w30 + w31 + w32 + w33 + w34 + w35 + w38 + w39 + w40 + 2*w42*w9 + 2*w43*w8 + w46*w47;
+        const forcestab_real w50 = -w23 - w24 + w49;
+        const forcestab_real w51 = FORCESTAB_R(62.0)*FORCESTAB_UNIT_ROUNDOFF*(w23 + w24 + w49);
+        const forcestab_real w52 = 16*s;
+        const forcestab_real w53 = (tau*tau*tau);
+        const forcestab_real w54 = beta*w53;
+        const forcestab_real w55 = w52*w54;
+        const forcestab_real w56 = w5*w7;
+        const forcestab_real w57 = w52*w56;
+        const forcestab_real w58 = (s*s);
+        const forcestab_real w59 = w5*w58;
+        const forcestab_real w60 = (beta*beta*beta*beta);
+        const forcestab_real w61 = 16*w60;
+        const forcestab_real w62 = w59*w61;
+        const forcestab_real w63 = mu*s;
+        const forcestab_real w64 = 24*w63;
+        const forcestab_real w65 = w54*w64;
+        const forcestab_real w66 = w56*w64;
+        const forcestab_real w67 = (v*v);
+        const forcestab_real w68 = 16*w46*w67;
+        const forcestab_real w69 = (beta*beta*beta);
+        const forcestab_real w70 = w52*w69;
+        const forcestab_real w71 = v*w5;
+        const forcestab_real w72 = w70*w71;
+        const forcestab_real w73 = alpha*w7;
+        const forcestab_real w74 = w52*w53*w73;
+        const forcestab_real w75 = w11*w70;
+        const forcestab_real w76 = mu*w62;
+        const forcestab_real w77 = 12*s;
+        const forcestab_real w78 = w25*w53*w77;
+        const forcestab_real w79 = w22*w56;
+        const forcestab_real w80 = w77*w79;
+        const forcestab_real w81 = beta*mu;
+        const forcestab_real w82 = 8*w81;
+        const forcestab_real w83 = w1*w82;
+        const forcestab_real w84 = 8*w25;
+        const forcestab_real w85 = w1*w84;
+        const forcestab_real w86 = 8*w37;
+        const forcestab_real w87 = s*w86;
+        const forcestab_real w88 = alpha*w84;
+        const forcestab_real w89 = s*w88;
+        const forcestab_real w90 = w58*w69;
+        const forcestab_real w91 = 8*w90;
+        const forcestab_real w92 = w45*w91;
+        const forcestab_real w93 = 4*w25;
+        const forcestab_real w94 = tau*w67;
+        const forcestab_real w95 = w93*w94;
+        const forcestab_real w96 = 4*w0;
+        const forcestab_real w97 = w26*w96;
+        const forcestab_real w98 = w27*w96;
+        const forcestab_real w99 = 4*w22;
+        const forcestab_real w100 = w5*w9;
+        const forcestab_real w101 = w100*w99;
+        const forcestab_real w102 = f*w101;
+        const forcestab_real w103 = (mu*mu*mu);
+        const forcestab_real w104 = v*w103;
+        const forcestab_real w105 = 4*w104;
+        const forcestab_real w106 = w1*w105;
+        const forcestab_real w107 = w1*w103;
+        const forcestab_real w108 = w107*w47;
+        const forcestab_real w109 = s*w53;
+        const forcestab_real w110 = 4*w27;
+        const forcestab_real w111 = w109*w110;
+        const forcestab_real w112 = w59*w60*w99;
+        const forcestab_real w113 = w107*w28;
+        const forcestab_real w114 = 2*w103;
+        const forcestab_real w115 = (s*s*s)*w114*w2;
+        const forcestab_real w116 = s*w28;
+        const forcestab_real w117 = w103*w116*w53;
+        const forcestab_real w118 = 2*v;
+        const forcestab_real w119 = w0*w103;
+        const forcestab_real w120 = w118*w119;
+        const forcestab_real w121 = w119*w3;
+        const forcestab_real w122 = (f*f);
+        const forcestab_real w123 = w103*w118;
+        const forcestab_real w124 = w122*w123;
+        const forcestab_real w125 = tau*w124;
+        const forcestab_real w126 = w114*w122*w14;
+        const forcestab_real w127 = w103*w3;
+        const forcestab_real w128 = w109*w127;
+        const forcestab_real w129 = s*w114;
+        const forcestab_real w130 = w129*w56;
+        const forcestab_real w131 = w114*w9;
+        const forcestab_real w132 = w131*w5;
+        const forcestab_real w133 = s*w132;
+        const forcestab_real w134 = v*w63;
+        const forcestab_real w135 = 32*w8;
+        const forcestab_real w136 = w134*w135;
+        const forcestab_real w137 = alpha*w63;
+        const forcestab_real w138 = w135*w137;
+        const forcestab_real w139 = w56*w9;
+        const forcestab_real w140 = 32*w139;
+        const forcestab_real w141 = w140*w63;
+        const forcestab_real w142 = 20*s*w10*w25;
+        const forcestab_real w143 = 16*w6;
+        const forcestab_real w144 = alpha*mu;
+        const forcestab_real w145 = w144*w67;
+        const forcestab_real w146 = w143*w145;
+        const forcestab_real w147 = w52*w8;
+        const forcestab_real w148 = w147*w26;
+        const forcestab_real w149 = w147*w27;
+        const forcestab_real w150 = 16*w69;
+        const forcestab_real w151 = w150*w63;
+        const forcestab_real w152 = w151*w71;
+        const forcestab_real w153 = 16*w7;
+        const forcestab_real w154 = w137*w153*w53;
+        const forcestab_real w155 = w11*w151;
+        const forcestab_real w156 = w139*w22;
+        const forcestab_real w157 = w156*w77;
+        const forcestab_real w158 = alpha*v;
+        const forcestab_real w159 = 8*w158*w46;
+        const forcestab_real w160 = 8*w6;
+        const forcestab_real w161 = mu*v;
+        const forcestab_real w162 = w161*w9;
+        const forcestab_real w163 = w160*w162;
+        const forcestab_real w164 = w160*w27;
+        const forcestab_real w165 = s*w164;
+        const forcestab_real w166 = 8*w63;
+        const forcestab_real w167 = w166*w54*w9;
+        const forcestab_real w168 = (alpha*alpha*alpha);
+        const forcestab_real w169 = 8*w168;
+        const forcestab_real w170 = w169*w32;
+        const forcestab_real w171 = s*w170;
+        const forcestab_real w172 = 8*s;
+        const forcestab_real w173 = w172*w43*w56;
+        const forcestab_real w174 = f*w172*w79;
+        const forcestab_real w175 = mu*w11*w91;
+        const forcestab_real w176 = 4*w31;
+        const forcestab_real w177 = w1*w176;
+        const forcestab_real w178 = w176*w94;
+        const forcestab_real w179 = w1*w67*w93;
+        const forcestab_real w180 = s*w29;
+        const forcestab_real w181 = alpha*w103;
+        const forcestab_real w182 = w180*w181;
+        const forcestab_real w183 = w109*w9*w93;
+        const forcestab_real w184 = 4*w26;
+        const forcestab_real w185 = w11*w184;
+        const forcestab_real w186 = f*w185;
+        const forcestab_real w187 = w30*w58;
+        const forcestab_real w188 = w187*w26;
+        const forcestab_real w189 = w187*w27;
+        const forcestab_real w190 = 4*w69;
+        const forcestab_real w191 = s*w190;
+        const forcestab_real w192 = w191*w26;
+        const forcestab_real w193 = w192*w5;
+        const forcestab_real w194 = w109*w27*w36;
+        const forcestab_real w195 = w191*w35;
+        const forcestab_real w196 = 4*w90;
+        const forcestab_real w197 = w196*w35;
+        const forcestab_real w198 = w114*w16;
+        const forcestab_real w199 = w1*w198;
+        const forcestab_real w200 = 2*tau;
+        const forcestab_real w201 = w103*w200;
+        const forcestab_real w202 = w16*w201;
+        const forcestab_real w203 = w202*w58;
+        const forcestab_real w204 = w123*w6;
+        const forcestab_real w205 = s*w204;
+        const forcestab_real w206 = s*w120;
+        const forcestab_real w207 = s*w121;
+        const forcestab_real w208 = f*w130;
+        const forcestab_real w209 = w11*w123;
+        const forcestab_real w210 = s*w209;
+        const forcestab_real w211 = w11*w7;
+        const forcestab_real w212 = 32*w211;
+        const forcestab_real w213 = w134*w212;
+        const forcestab_real w214 = alpha*w1;
+        const forcestab_real w215 = 24*w214*w37;
+        const forcestab_real w216 = w211*w26*w77;
+        const forcestab_real w217 = 8*w26;
+        const forcestab_real w218 = w217*w9;
+        const forcestab_real w219 = w218*w6;
+        const forcestab_real w220 = s*w219;
+        const forcestab_real w221 = s*w11*w176;
+        const forcestab_real w222 = s*w13;
+        const forcestab_real w223 = w184*w222;
+        const forcestab_real w224 = w110*w222;
+        const forcestab_real w225 = w11*w129*w16;
+        const forcestab_real w226 = w114*w67;
+        const forcestab_real w227 = beta*w118;
+        const forcestab_real w228 = w103*w227;
+        const forcestab_real w229 = beta*w3;
+        const forcestab_real w230 = w103*w229;
+        const forcestab_real w231 = f*w131;
+        const forcestab_real w232 = w114*w58;
+        const forcestab_real w233 = w232*w7;
+        const forcestab_real w234 = (v*v*v);
+        const forcestab_real w235 = w234*w93;
+        const forcestab_real w236 = w104*w47;
+        const forcestab_real w237 = w22*w36;
+        const forcestab_real w238 = w237*w67;
+        const forcestab_real w239 = w237*w9;
+        const forcestab_real w240 = w168*w53;
+        const forcestab_real w241 = v*w82;
+        const forcestab_real w242 = 8*w44;
+        const forcestab_real w243 = v*w143;
+        const forcestab_real w244 = 16*w54;
+        const forcestab_real w245 = 16*w8;
+        const forcestab_real w246 = v*w245;
+        const forcestab_real w247 = alpha*w245;
+        const forcestab_real w248 = w10*w150;
+        const forcestab_real w249 = w168*w5;
+        const forcestab_real w250 = w127*w6;
+        const forcestab_real w251 = f*w5;
+        const forcestab_real w252 = w123*w8;
+        const forcestab_real w253 = w127*w8;
+        const forcestab_real w254 = w103*w47;
+        const forcestab_real w255 = w10*w103;
+        const forcestab_real w256 = (alpha*alpha*alpha*alpha);
+        const forcestab_real w257 = w53*w9;
+        const forcestab_real w258 = w10*w105;
+        const forcestab_real w259 = w22*w30;
+        const forcestab_real w260 = w190*w34;
+        const forcestab_real w261 = s*w69;
+        const forcestab_real w262 = w110*w261;
+        const forcestab_real w263 = w16*w217;
+        const forcestab_real w264 = w217*w73;
+        const forcestab_real w265 = 8*w69;
+        const forcestab_real w266 = w134*w265;
+        const forcestab_real w267 = mu*w56;
+        const forcestab_real w268 = mu*w265;
+        const forcestab_real w269 = 8*w156;
+        const forcestab_real w270 = 12*w25;
+        const forcestab_real w271 = w10*w270;
+        const forcestab_real w272 = 12*w6;
+        const forcestab_real w273 = 12*w8;
+        const forcestab_real w274 = 16*w81;
+        const forcestab_real w275 = w1*w61;
+        const forcestab_real w276 = w150*w67;
+        const forcestab_real w277 = alpha*w161;
+        const forcestab_real w278 = v*w153;
+        const forcestab_real w279 = w100*w60;
+        const forcestab_real w280 = 24*w6;
+        const forcestab_real w281 = 24*w8;
+        const forcestab_real w282 = 32*w69;
+        const forcestab_real w283 = v*w282;
+        const forcestab_real w284 = w16*w5;
+        const forcestab_real w285 = w255*w28;
+        const forcestab_real w286 = w0*w69;
+        const forcestab_real w287 = w190*w67;
+        const forcestab_real w288 = f*w260;
+        const forcestab_real w289 = w1*w60;
+        const forcestab_real w290 = w122*w30;
+        const forcestab_real w291 = 8*w161;
+        const forcestab_real w292 = mu*w16;
+        const forcestab_real w293 = 8*w11;
+        const forcestab_real w294 = w268*w67;
+        const forcestab_real w295 = w211*w217;
+        const forcestab_real w296 = 16*w13;
+        const forcestab_real w297 = w27*w67;
+        const forcestab_real w298 = alpha*w45;
+        const forcestab_real w299 = alpha*w2;
+        const forcestab_real w300 = s*w60;
+        const forcestab_real w301 = w134*w60;
+        const forcestab_real w302 = 8*w0;
+        const forcestab_real w303 = w150*w277;
+        const forcestab_real w304 = alpha*w143 + alpha*w217*w286 + alpha*w270*w67 + alpha*w275 + alpha*w82 + 4*beta*w255
+                + f*w192 + f*w209 + f*w226 + f*w233 + f*w236 + f*w238 + f*w239 + f*w258 + f*w262 + f*w264 + f*w269
+                + f*w295 + 8*mu*w139*w67 + mu*w140 + mu*w168*w245 + mu*w248 + s*w168*w259 + s*w218*w8 + s*w238 + s*w239
+                + s*w251*w99 + s*w264 + s*w288 + s*w297*w30 + tau*w256*w93 + tau*w58*w84 + v*w11*w52*w60 + v*w212
+                + v*w275 + w0*w114*w168 + w0*w26*w261*w47 + w0*w294 + w0*w303 + w1*w303 + w10*w265*w43 + 12*w10*w31
+                + w10*w82 + w100*w150*w161 + w100*w263 + w100*w266 + w100*w283 + w101 + 8*w103*w15*w16 + w105*w13
+                + w105*w16 + w11*w198 + w11*w276 + w11*w278*w43 + w11*w294 + w110*w13*w67 + w110*w289 + w114*w59
+                + 6*w12*w181 + w121*w67 + w122*w228 + w122*w230 + w122*w253 + w122*w285 + w123*w284 + w123*w299*w58
+                + w124*w299 + w124*w8 + w127*w13*w58 + w129*w251 + w13*w218 + w13*w254 + w131 + w132 + w135*w162
+                + w137*w265 + w137*w302*w60 + 16*w139*w43 + w14*w226 + w14*w235 + w140 + w144*w275 + w144*w280
+                + w144*w281 + w145*w245 + w15*w282 + w15*w84 + w150*w249 + w150*w94 + w153*w240 + w153*w277 + w158*w244
+                + w158*w274*w53 + w16*w254 + 6*w16*w255 + 16*w161*w168*w56 + w161*w212 + w161*w275 + w161*w280
+                + w161*w281 + w164*w58 + w166*w279 + w168*w201 + 12*w168*w38 + 4*w168*w39 + w168*w93 + w169*w33
+                + w169*w42 + w17*w217 + w170 + w180*w26 + w181*w187 + w184*w257 + w184*w289 + w185 + w192 + w196*w23
+                + w2*w226 + w201*w90 + w202*w67 + w204 + w209 + 12*w214*w26*w69 + w219 + w226 + w228*w58 + w228
+                + w23*w287 + w230*w58 + w230 + w231*w5 + w231 + w232*w286 + w232*w56 + w233 + w234*w259 + w235 + w236
+                + w238 + w239 + w24*w287 + w240*w241 + w240*w242 + w240*w99 + w241 + w242*w67 + w242*w9 + w243*w63
+                + w243 + w244*w9 + w245*w297 + w246*w43 + w246 + w247*w43 + w247 + w248*w63 + w248 + w249*w265*w63
+                + w249*w268 + 8*w249*w31 + w250*w58 + w250 + w252*w58 + w252 + w253 + 8*w256*w267 + w256*w53*w82
+                + w257*w274 + w257*w278 + w257*w291*w7 + w257*w93 + w258 + w26*w272 + w26*w273 + w26*w290 + w26*w296
+                + 20*w26*w8*w9 + w260 + 8*w261*w34 + w262 + w263*w5 + w263 + w264 + w265*w40 + w266 + 24*w267*w58 + w269
+                + w27*w272 + w27*w273 + w27*w290 + w27*w296 + w271*w67 + w271 + w276*w45 + w279*w52 + w283*w298
+                + w284*w291 + w285*w58 + w288 + w292*w293 + w293*w301 + w293*w31 + w295 + w300*w97 + w300*w98
+                + w301*w302 + w37*w47*w53 + 12*w37*w9 + 8*w48 + 16*w58*w79 + w69*w94*w99 + w86 + w88;
+        const forcestab_real w305 = -w102 - w106 - w108 - w111 - w112 - w113 - w115 - w117 - w120 - w121 - w125 - w126
+                - w128 - w130 - w133 - w136 - w138 - w141 - w142 - w146 - w148 - w149 - w152 - w154 - w155 - w157 - w159
+                - w163 - w165 - w167 - w171 - w173 - w174 - w175 - w177 - w178 - w179 - w182 - w183 - w186 - w188 - w189
+                - w193 - w194 - w195 - w197 - w199 - w203 - w205 - w206 - w207 - w208 - w210 - w213 - w215 - w216 - w220
+                - w221 - w223 - w224 - w225 + w304 - w55 - w57 - w62 - w65 - w66 - w68 - w72 - w74 - w75 - w76 - w78
+                - w80 - w83 - w85 - w87 - w89 - w92 - w95 - w97 - w98;
+        const forcestab_real w306 = FORCESTAB_R(608.0)*FORCESTAB_UNIT_ROUNDOFF
+                *(w102 + w106 + w108 + w111 + w112 + w113 + w115 + w117 + w120 + w121 + w125 + w126 + w128 + w130 + w133
+                + w136 + w138 + w141 + w142 + w146 + w148 + w149 + w152 + w154 + w155 + w157 + w159 + w163 + w165 + w167
+                + w171 + w173 + w174 + w175 + w177 + w178 + w179 + w182 + w183 + w186 + w188 + w189 + w193 + w194 + w195
+                + w197 + w199 + w203 + w205 + w206 + w207 + w208 + w210 + w213 + w215 + w216 + w220 + w221 + w223 + w224
+                + w225 + w304 + w55 + w57 + w62 + w65 + w66 + w68 + w72 + w74 + w75 + w76 + w78 + w80 + w83 + w85 + w87
+                + w89 + w92 + w95 + w97 + w98);
+        const forcestab_real w307 = FORCESTAB_R(4.0)*FORCESTAB_UNIT_ROUNDOFF;
+        const forcestab_real w308 = f + s;
+        const forcestab_real w309 = tau + w18;
+        const forcestab_real w310 = FORCESTAB_R(14.0)*FORCESTAB_UNIT_ROUNDOFF;
+        const forcestab_real w311 = w14 + w2;
+        const forcestab_real w312 = FORCESTAB_R(10.0)*FORCESTAB_UNIT_ROUNDOFF;
+        const forcestab_real w313 = w116 + w118 + w3;
+        const forcestab_real w314 = mu + 2*w2 + w298 + w46;
+        const forcestab_real w315 = mu + w227 + w229 + w41 + w43 + w63;
+        const forcestab_real w316 = w144 + w161 + w200 + w28 + w292 + w4 + w45 + w81;
+
+        stable[k_] = bad_ ? FORCESTAB_NAN : ((((w20 < -w21) || (w305 < -w306) || (w50 < -w51)) ? (0)
+                : ((((w20 > w21) && (w305 > w306) && (w50 > w51) && (s > s*w307) && (tau > tau*w307)
+                && (w309 > w309*w310) && (w313 > w312*w313) && (w314 > w310*w314)
+                && (w316 > FORCESTAB_R(22.0)*FORCESTAB_UNIT_ROUNDOFF*w316)
+                && (w45 > FORCESTAB_R(6.0)*FORCESTAB_UNIT_ROUNDOFF*w45) && (w311 > w312*(w311 + 1) - 1)
+                && (w308 > FORCESTAB_R(8.0)*FORCESTAB_UNIT_ROUNDOFF*(w308 + 1) - 1)
+                && (w315 > FORCESTAB_R(18.0)*FORCESTAB_UNIT_ROUNDOFF*(w315 + 2) - 2)) ? (1) : (FORCESTAB_NAN)))));
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        if (status_[k_] == FORCESTAB_OK && isnan(stable[k_])) {
+            status_[k_] = FORCESTAB_EUNDECIDED;
+            stable[k_] = FORCESTAB_NAN;
+        }
+        if (first_ == FORCESTAB_OK) first_ = status_[k_];
     }
     return first_;
 }
@@ -2911,13 +4021,15 @@ int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f
     }
 }
 
-/* forcestab_cooperating_sstar_small_tau at many points. */
-int forcestab_cooperating_sstar_small_tau_many(size_t n_, const forcestab_real *alpha, const forcestab_real *f,
-        const forcestab_real *v, const forcestab_real *tau, forcestab_real *sstar_small_tau, int *status_)
+/* forcestab_cooperating_sstar_small_tau at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_cooperating_sstar_small_tau_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_f,
+        const forcestab_real *in_v, const forcestab_real *in_tau, forcestab_real *restrict sstar_small_tau,
+        int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !f || !v || !tau || !sstar_small_tau || !status_) {
+    if (!in_alpha || !in_f || !in_v || !in_tau || !sstar_small_tau || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (sstar_small_tau) sstar_small_tau[k_] = FORCESTAB_NAN;
             if (status_) status_[k_] = FORCESTAB_ENULL;
@@ -2925,9 +4037,34 @@ int forcestab_cooperating_sstar_small_tau_many(size_t n_, const forcestab_real *
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_cooperating_sstar_small_tau(alpha[k_], f[k_], v[k_], tau[k_], &sstar_small_tau[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(f) && f > 0)) status = 2;
+        else if (!(isfinite(v) && v >= 0)) status = 3;
+        else if (!(isfinite(tau) && tau > 0)) status = 4;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 5;
+        else if (!((f >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (f <= 1000))) status = 6;
+        else if (!(v <= 1000)) status = 7;
+        else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 8;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        const forcestab_real w0 = (FORCESTAB_R(1.0)/tau);
+
+        sstar_small_tau[k_] = bad_ ? FORCESTAB_NAN : ((alpha*alpha) + alpha*v + alpha*w0 - f + v*w0);
     }
     return first_;
 }
@@ -3342,15 +4479,17 @@ int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, 
     }
 }
 
-/* forcestab_cooperating_kp_star_small_T at many points. */
-int forcestab_cooperating_kp_star_small_T_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
-        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *kV,
-        const forcestab_real *kF, const forcestab_real *T, forcestab_real *kp_small_T, forcestab_real *kp_large_kV,
-        int *status_)
+/* forcestab_cooperating_kp_star_small_T at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_cooperating_kp_star_small_T_many(size_t n_, const forcestab_real *in_C1, const forcestab_real *in_C2,
+        const forcestab_real *in_rho, const forcestab_real *in_J, const forcestab_real *in_k,
+        const forcestab_real *in_kV, const forcestab_real *in_kF, const forcestab_real *in_T,
+        forcestab_real *restrict kp_small_T, forcestab_real *restrict kp_large_kV, int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!C1 || !C2 || !rho || !J || !k || !kV || !kF || !T || !kp_small_T || !kp_large_kV || !status_) {
+    if (!in_C1 || !in_C2 || !in_rho || !in_J || !in_k || !in_kV || !in_kF || !in_T || !kp_small_T || !kp_large_kV
+            || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (kp_small_T) kp_small_T[k_] = FORCESTAB_NAN;
             if (kp_large_kV) kp_large_kV[k_] = FORCESTAB_NAN;
@@ -3359,10 +4498,58 @@ int forcestab_cooperating_kp_star_small_T_many(size_t n_, const forcestab_real *
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_cooperating_kp_star_small_T(C1[k_], C2[k_], rho[k_], J[k_], k[k_], kV[k_], kF[k_],
-                T[k_], &kp_small_T[k_], &kp_large_kV[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real C1 = in_C1[k_];
+        const forcestab_real C2 = in_C2[k_];
+        const forcestab_real rho = in_rho[k_];
+        const forcestab_real J = in_J[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real kV = in_kV[k_];
+        const forcestab_real kF = in_kF[k_];
+        const forcestab_real T = in_T[k_];
+
+        if (!(isfinite(C1) && C1 > 0)) status = 1;
+        else if (!(isfinite(C2) && C2 > 0)) status = 2;
+        else if (!(isfinite(rho) && rho > 0)) status = 3;
+        else if (!(isfinite(J) && J > 0)) status = 4;
+        else if (!(isfinite(k) && k > 0)) status = 5;
+        else if (!(isfinite(kV) && kV >= 0)) status = 6;
+        else if (!(isfinite(kF) && kF > 0)) status = 7;
+        else if (!(isfinite(T) && T > 0)) status = 8;
+        else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+                && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 9;
+        else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
+                && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 10;
+        else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+                && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 11;
+        else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
+                && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 12;
+        else if (!((k >= 1000) && (k <= 10000000))) status = 13;
+        else if (!(kV <= 5000000)) status = 14;
+        else if (!(kF <= 100)) status = 15;
+        else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (T <= 100))) status = 16;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real C1 = in_C1[k_];
+        const forcestab_real C2 = in_C2[k_];
+        const forcestab_real rho = in_rho[k_];
+        const forcestab_real J = in_J[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real kV = in_kV[k_];
+        const forcestab_real kF = in_kF[k_];
+        const forcestab_real T = in_T[k_];
+
+        const forcestab_real w0 = k*kF;
+        const forcestab_real w1 = (FORCESTAB_R(1.0)/T);
+        const forcestab_real w2 = (FORCESTAB_R(1.0)/J);
+        const forcestab_real w3 = 1/(C1*rho);
+
+        kp_small_T[k_] = bad_ ? FORCESTAB_NAN : ((C2*C2)*w2*w3 + C2*kV*w2 + C2*w1*w3 + kV*w1 - w0);
+        kp_large_kV[k_] = bad_ ? FORCESTAB_NAN : (kV*w1 - w0);
     }
     return first_;
 }
@@ -3415,15 +4602,17 @@ int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, f
     }
 }
 
-/* forcestab_cooperating_kp_star_limits at many points. */
-int forcestab_cooperating_kp_star_limits_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
-        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *M0, const forcestab_real *kV,
-        const forcestab_real *T, forcestab_real *asymptote, forcestab_real *M0_infinite, forcestab_real *M0_zero,
-        int *status_)
+/* forcestab_cooperating_kp_star_limits at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_cooperating_kp_star_limits_many(size_t n_, const forcestab_real *in_C1, const forcestab_real *in_C2,
+        const forcestab_real *in_rho, const forcestab_real *in_J, const forcestab_real *in_M0,
+        const forcestab_real *in_kV, const forcestab_real *in_T, forcestab_real *restrict asymptote,
+        forcestab_real *restrict M0_infinite, forcestab_real *restrict M0_zero, int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!C1 || !C2 || !rho || !J || !M0 || !kV || !T || !asymptote || !M0_infinite || !M0_zero || !status_) {
+    if (!in_C1 || !in_C2 || !in_rho || !in_J || !in_M0 || !in_kV || !in_T || !asymptote || !M0_infinite || !M0_zero
+            || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (asymptote) asymptote[k_] = FORCESTAB_NAN;
             if (M0_infinite) M0_infinite[k_] = FORCESTAB_NAN;
@@ -3433,10 +4622,53 @@ int forcestab_cooperating_kp_star_limits_many(size_t n_, const forcestab_real *C
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_cooperating_kp_star_limits(C1[k_], C2[k_], rho[k_], J[k_], M0[k_], kV[k_], T[k_],
-                &asymptote[k_], &M0_infinite[k_], &M0_zero[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real C1 = in_C1[k_];
+        const forcestab_real C2 = in_C2[k_];
+        const forcestab_real rho = in_rho[k_];
+        const forcestab_real J = in_J[k_];
+        const forcestab_real M0 = in_M0[k_];
+        const forcestab_real kV = in_kV[k_];
+        const forcestab_real T = in_T[k_];
+
+        if (!(isfinite(C1) && C1 > 0)) status = 1;
+        else if (!(isfinite(C2) && C2 > 0)) status = 2;
+        else if (!(isfinite(rho) && rho > 0)) status = 3;
+        else if (!(isfinite(J) && J > 0)) status = 4;
+        else if (!(isfinite(M0) && M0 > 0)) status = 5;
+        else if (!(isfinite(kV) && kV >= 0)) status = 6;
+        else if (!(isfinite(T) && T > 0)) status = 7;
+        else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+                && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 8;
+        else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
+                && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 9;
+        else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+                && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 10;
+        else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
+                && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 11;
+        else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100.0))) && (M0 <= 10000))) status = 12;
+        else if (!(kV <= 5000000)) status = 13;
+        else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (T <= 100))) status = 14;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real C1 = in_C1[k_];
+        const forcestab_real C2 = in_C2[k_];
+        const forcestab_real rho = in_rho[k_];
+        const forcestab_real J = in_J[k_];
+        const forcestab_real M0 = in_M0[k_];
+        const forcestab_real kV = in_kV[k_];
+        const forcestab_real T = in_T[k_];
+
+        const forcestab_real w0 = (C1*kV*rho + C2)/(C1*rho);
+        const forcestab_real w1 = w0/T;
+
+        asymptote[k_] = bad_ ? FORCESTAB_NAN : (2*C2*w0/(2*J + M0*(rho*rho)));
+        M0_infinite[k_] = bad_ ? FORCESTAB_NAN : (w1);
+        M0_zero[k_] = bad_ ? FORCESTAB_NAN : (w1*(C2*T + J)/J);
     }
     return first_;
 }
@@ -3513,17 +4745,20 @@ int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, fo
     }
 }
 
-/* forcestab_cooperating_dimensionless at many points. */
-int forcestab_cooperating_dimensionless_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
-        const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *M0,
-        const forcestab_real *b, const forcestab_real *kV, const forcestab_real *kF, const forcestab_real *kp,
-        const forcestab_real *T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f,
-        forcestab_real *v, forcestab_real *tau, forcestab_real *s, int *status_)
+/* forcestab_cooperating_dimensionless at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_cooperating_dimensionless_many(size_t n_, const forcestab_real *in_C1, const forcestab_real *in_C2,
+        const forcestab_real *in_rho, const forcestab_real *in_J, const forcestab_real *in_k,
+        const forcestab_real *in_M0, const forcestab_real *in_b, const forcestab_real *in_kV,
+        const forcestab_real *in_kF, const forcestab_real *in_kp, const forcestab_real *in_T,
+        forcestab_real *restrict alpha, forcestab_real *restrict beta, forcestab_real *restrict mu,
+        forcestab_real *restrict f, forcestab_real *restrict v, forcestab_real *restrict tau,
+        forcestab_real *restrict s, int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!C1 || !C2 || !rho || !J || !k || !M0 || !b || !kV || !kF || !kp || !T || !alpha || !beta || !mu || !f || !v
-            || !tau || !s || !status_) {
+    if (!in_C1 || !in_C2 || !in_rho || !in_J || !in_k || !in_M0 || !in_b || !in_kV || !in_kF || !in_kp || !in_T
+            || !alpha || !beta || !mu || !f || !v || !tau || !s || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (alpha) alpha[k_] = FORCESTAB_NAN;
             if (beta) beta[k_] = FORCESTAB_NAN;
@@ -3537,10 +4772,78 @@ int forcestab_cooperating_dimensionless_many(size_t n_, const forcestab_real *C1
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_cooperating_dimensionless(C1[k_], C2[k_], rho[k_], J[k_], k[k_], M0[k_], b[k_], kV[k_],
-                kF[k_], kp[k_], T[k_], &alpha[k_], &beta[k_], &mu[k_], &f[k_], &v[k_], &tau[k_], &s[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real C1 = in_C1[k_];
+        const forcestab_real C2 = in_C2[k_];
+        const forcestab_real rho = in_rho[k_];
+        const forcestab_real J = in_J[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real M0 = in_M0[k_];
+        const forcestab_real b = in_b[k_];
+        const forcestab_real kV = in_kV[k_];
+        const forcestab_real kF = in_kF[k_];
+        const forcestab_real kp = in_kp[k_];
+        const forcestab_real T = in_T[k_];
+
+        if (!(isfinite(C1) && C1 > 0)) status = 1;
+        else if (!(isfinite(C2) && C2 > 0)) status = 2;
+        else if (!(isfinite(rho) && rho > 0)) status = 3;
+        else if (!(isfinite(J) && J > 0)) status = 4;
+        else if (!(isfinite(k) && k > 0)) status = 5;
+        else if (!(isfinite(M0) && M0 > 0)) status = 6;
+        else if (!(isfinite(b) && b >= 0)) status = 7;
+        else if (!(isfinite(kV) && kV >= 0)) status = 8;
+        else if (!(isfinite(kF) && kF >= 0)) status = 9;
+        else if (!(isfinite(kp) && kp > 0)) status = 10;
+        else if (!(isfinite(T) && T >= 0)) status = 11;
+        else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+                && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 12;
+        else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
+                && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 13;
+        else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+                && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 14;
+        else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
+                && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 15;
+        else if (!((k >= 1000) && (k <= 10000000))) status = 16;
+        else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000000.0))) && (M0 <= FORCESTAB_R(10000000000.0)))) status =
+                17;
+        else if (!(b <= 10000)) status = 18;
+        else if (!(kV <= 5000000)) status = 19;
+        else if (!(kF <= 100)) status = 20;
+        else if (!((kp >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (kp <= FORCESTAB_R(1000000000000.0)))) status =
+                21;
+        else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000000.0))) && (T <= 1000000))) status = 22;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real C1 = in_C1[k_];
+        const forcestab_real C2 = in_C2[k_];
+        const forcestab_real rho = in_rho[k_];
+        const forcestab_real J = in_J[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real M0 = in_M0[k_];
+        const forcestab_real b = in_b[k_];
+        const forcestab_real kV = in_kV[k_];
+        const forcestab_real kF = in_kF[k_];
+        const forcestab_real kp = in_kp[k_];
+        const forcestab_real T = in_T[k_];
+
+        const forcestab_real w0 = (FORCESTAB_R(1.0)/rho);
+        const forcestab_real w1 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(J));
+        const forcestab_real w2 = FORCESTAB_SQRT(k);
+        const forcestab_real w3 = w1/w2;
+        const forcestab_real w4 = C1*w0;
+
+        alpha[k_] = bad_ ? FORCESTAB_NAN : (C2*w0*w3);
+        beta[k_] = bad_ ? FORCESTAB_NAN : (b*rho*w3);
+        mu[k_] = bad_ ? FORCESTAB_NAN : (M0*(rho*rho)/J);
+        f[k_] = bad_ ? FORCESTAB_NAN : (kF*w4);
+        v[k_] = bad_ ? FORCESTAB_NAN : (C1*kV*w3);
+        tau[k_] = bad_ ? FORCESTAB_NAN : (T*rho*w1*w2);
+        s[k_] = bad_ ? FORCESTAB_NAN : (kp*w4/k);
     }
     return first_;
 }
@@ -4381,20 +5684,24 @@ int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1,
     }
 }
 
-/* forcestab_cooperating_charpoly_unequal at many points. */
-int forcestab_cooperating_charpoly_unequal_many(size_t n_, const forcestab_real *M0, const forcestab_real *M1,
-        const forcestab_real *M2, const forcestab_real *k1, const forcestab_real *k2, const forcestab_real *b1,
-        const forcestab_real *b2, const forcestab_real *d11, const forcestab_real *d12, const forcestab_real *d21,
-        const forcestab_real *d22, const forcestab_real *kp1, const forcestab_real *kp2, const forcestab_real *kV1,
-        const forcestab_real *kV2, const forcestab_real *kF1, const forcestab_real *kF2, const forcestab_real *T1,
-        const forcestab_real *T2, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
-        forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8,
-        int *status_)
+/* forcestab_cooperating_charpoly_unequal at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_cooperating_charpoly_unequal_many(size_t n_, const forcestab_real *in_M0, const forcestab_real *in_M1,
+        const forcestab_real *in_M2, const forcestab_real *in_k1, const forcestab_real *in_k2,
+        const forcestab_real *in_b1, const forcestab_real *in_b2, const forcestab_real *in_d11,
+        const forcestab_real *in_d12, const forcestab_real *in_d21, const forcestab_real *in_d22,
+        const forcestab_real *in_kp1, const forcestab_real *in_kp2, const forcestab_real *in_kV1,
+        const forcestab_real *in_kV2, const forcestab_real *in_kF1, const forcestab_real *in_kF2,
+        const forcestab_real *in_T1, const forcestab_real *in_T2, forcestab_real *restrict a0,
+        forcestab_real *restrict a1, forcestab_real *restrict a2, forcestab_real *restrict a3,
+        forcestab_real *restrict a4, forcestab_real *restrict a5, forcestab_real *restrict a6,
+        forcestab_real *restrict a7, forcestab_real *restrict a8, int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!M0 || !M1 || !M2 || !k1 || !k2 || !b1 || !b2 || !d11 || !d12 || !d21 || !d22 || !kp1 || !kp2 || !kV1 || !kV2
-            || !kF1 || !kF2 || !T1 || !T2 || !a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !a6 || !a7 || !a8 || !status_) {
+    if (!in_M0 || !in_M1 || !in_M2 || !in_k1 || !in_k2 || !in_b1 || !in_b2 || !in_d11 || !in_d12 || !in_d21 || !in_d22
+            || !in_kp1 || !in_kp2 || !in_kV1 || !in_kV2 || !in_kF1 || !in_kF2 || !in_T1 || !in_T2 || !a0 || !a1 || !a2
+            || !a3 || !a4 || !a5 || !a6 || !a7 || !a8 || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (a0) a0[k_] = FORCESTAB_NAN;
             if (a1) a1[k_] = FORCESTAB_NAN;
@@ -4410,11 +5717,350 @@ int forcestab_cooperating_charpoly_unequal_many(size_t n_, const forcestab_real 
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_cooperating_charpoly_unequal(M0[k_], M1[k_], M2[k_], k1[k_], k2[k_], b1[k_], b2[k_],
-                d11[k_], d12[k_], d21[k_], d22[k_], kp1[k_], kp2[k_], kV1[k_], kV2[k_], kF1[k_], kF2[k_], T1[k_],
-                T2[k_], &a0[k_], &a1[k_], &a2[k_], &a3[k_], &a4[k_], &a5[k_], &a6[k_], &a7[k_], &a8[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real M0 = in_M0[k_];
+        const forcestab_real M1 = in_M1[k_];
+        const forcestab_real M2 = in_M2[k_];
+        const forcestab_real k1 = in_k1[k_];
+        const forcestab_real k2 = in_k2[k_];
+        const forcestab_real b1 = in_b1[k_];
+        const forcestab_real b2 = in_b2[k_];
+        const forcestab_real d11 = in_d11[k_];
+        const forcestab_real d12 = in_d12[k_];
+        const forcestab_real d21 = in_d21[k_];
+        const forcestab_real d22 = in_d22[k_];
+        const forcestab_real kp1 = in_kp1[k_];
+        const forcestab_real kp2 = in_kp2[k_];
+        const forcestab_real kV1 = in_kV1[k_];
+        const forcestab_real kV2 = in_kV2[k_];
+        const forcestab_real kF1 = in_kF1[k_];
+        const forcestab_real kF2 = in_kF2[k_];
+        const forcestab_real T1 = in_T1[k_];
+        const forcestab_real T2 = in_T2[k_];
+
+        if (!(isfinite(M0) && M0 > 0)) status = 1;
+        else if (!(isfinite(M1) && M1 > 0)) status = 2;
+        else if (!(isfinite(M2) && M2 > 0)) status = 3;
+        else if (!(isfinite(k1) && k1 > 0)) status = 4;
+        else if (!(isfinite(k2) && k2 > 0)) status = 5;
+        else if (!(isfinite(b1) && b1 >= 0)) status = 6;
+        else if (!(isfinite(b2) && b2 >= 0)) status = 7;
+        else if (!(isfinite(d11) && d11 > 0)) status = 8;
+        else if (!(isfinite(d12) && d12 > 0)) status = 9;
+        else if (!(isfinite(d21) && d21 > 0)) status = 10;
+        else if (!(isfinite(d22) && d22 > 0)) status = 11;
+        else if (!(isfinite(kp1) && kp1 >= 0)) status = 12;
+        else if (!(isfinite(kp2) && kp2 >= 0)) status = 13;
+        else if (!(isfinite(kV1) && kV1 >= 0)) status = 14;
+        else if (!(isfinite(kV2) && kV2 >= 0)) status = 15;
+        else if (!(isfinite(kF1) && kF1 >= 0)) status = 16;
+        else if (!(isfinite(kF2) && kF2 >= 0)) status = 17;
+        else if (!(isfinite(T1) && T1 >= 0)) status = 18;
+        else if (!(isfinite(T2) && T2 >= 0)) status = 19;
+        else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100.0))) && (M0 <= 10000))) status = 20;
+        else if (!((M1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M1 <= 10000))) status = 21;
+        else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M2 <= 10000))) status = 22;
+        else if (!((k1 >= 100) && (k1 <= 10000000))) status = 23;
+        else if (!((k2 >= 100) && (k2 <= 10000000))) status = 24;
+        else if (!(b1 <= 10000)) status = 25;
+        else if (!(b2 <= 10000)) status = 26;
+        else if (!((d11 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d11 <= 1000))) status = 27;
+        else if (!((d12 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d12 <= 1000))) status = 28;
+        else if (!((d21 >= 1) && (d21 <= 10000))) status = 29;
+        else if (!((d22 >= 1) && (d22 <= 10000))) status = 30;
+        else if (!(kp1 <= FORCESTAB_R(1000000000.0))) status = 31;
+        else if (!(kp2 <= FORCESTAB_R(1000000000.0))) status = 32;
+        else if (!(kV1 <= 10000)) status = 33;
+        else if (!(kV2 <= 10000)) status = 34;
+        else if (!(kF1 <= 10)) status = 35;
+        else if (!(kF2 <= 10)) status = 36;
+        else if (!((T1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000.0))) && (T1 <= 1))) status = 37;
+        else if (!((T2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000.0))) && (T2 <= 1))) status = 38;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real M0 = in_M0[k_];
+        const forcestab_real M1 = in_M1[k_];
+        const forcestab_real M2 = in_M2[k_];
+        const forcestab_real k1 = in_k1[k_];
+        const forcestab_real k2 = in_k2[k_];
+        const forcestab_real b1 = in_b1[k_];
+        const forcestab_real b2 = in_b2[k_];
+        const forcestab_real d11 = in_d11[k_];
+        const forcestab_real d12 = in_d12[k_];
+        const forcestab_real d21 = in_d21[k_];
+        const forcestab_real d22 = in_d22[k_];
+        const forcestab_real kp1 = in_kp1[k_];
+        const forcestab_real kp2 = in_kp2[k_];
+        const forcestab_real kV1 = in_kV1[k_];
+        const forcestab_real kV2 = in_kV2[k_];
+        const forcestab_real kF1 = in_kF1[k_];
+        const forcestab_real kF2 = in_kF2[k_];
+        const forcestab_real T1 = in_T1[k_];
+        const forcestab_real T2 = in_T2[k_];
+
+        const forcestab_real w0 = M0*M2;
+        const forcestab_real w1 = M1*w0;
+        const forcestab_real w2 = T1*w1;
+        const forcestab_real w3 = M0*M1;
+        const forcestab_real w4 = b2*w3;
+        const forcestab_real w5 = T1*w4;
+        const forcestab_real w6 = d22*w3;
+        const forcestab_real w7 = T1*w6;
+        const forcestab_real w8 = b1*w0;
+        const forcestab_real w9 = T1*w8;
+        const forcestab_real w10 = d21*w0;
+        const forcestab_real w11 = T1*w10;
+        const forcestab_real w12 = M1*M2;
+        const forcestab_real w13 = b1*w12;
+        const forcestab_real w14 = T1*w13;
+        const forcestab_real w15 = b2*w12;
+        const forcestab_real w16 = T1*w15;
+        const forcestab_real w17 = T2*w8;
+        const forcestab_real w18 = k2*w3;
+        const forcestab_real w19 = T1*w18;
+        const forcestab_real w20 = d12*kV2;
+        const forcestab_real w21 = w20*w3;
+        const forcestab_real w22 = k1*w0;
+        const forcestab_real w23 = T1*w22;
+        const forcestab_real w24 = d11*kV1;
+        const forcestab_real w25 = w0*w24;
+        const forcestab_real w26 = b1*b2;
+        const forcestab_real w27 = M0*w26;
+        const forcestab_real w28 = T1*w27;
+        const forcestab_real w29 = b1*d22;
+        const forcestab_real w30 = M0*w29;
+        const forcestab_real w31 = T1*w30;
+        const forcestab_real w32 = M0*d21;
+        const forcestab_real w33 = b2*w32;
+        const forcestab_real w34 = T1*w33;
+        const forcestab_real w35 = d22*w32;
+        const forcestab_real w36 = T1*w35;
+        const forcestab_real w37 = k1*w12;
+        const forcestab_real w38 = T1*w37;
+        const forcestab_real w39 = k2*w12;
+        const forcestab_real w40 = T1*w39;
+        const forcestab_real w41 = M1*w26;
+        const forcestab_real w42 = T1*w41;
+        const forcestab_real w43 = M1*w29;
+        const forcestab_real w44 = T1*w43;
+        const forcestab_real w45 = M1*b2;
+        const forcestab_real w46 = d22*w45;
+        const forcestab_real w47 = T1*w46;
+        const forcestab_real w48 = M2*w26;
+        const forcestab_real w49 = T1*w48;
+        const forcestab_real w50 = M2*d21;
+        const forcestab_real w51 = b1*w50;
+        const forcestab_real w52 = T1*w51;
+        const forcestab_real w53 = b2*w50;
+        const forcestab_real w54 = T1*w53;
+        const forcestab_real w55 = d12*kF2;
+        const forcestab_real w56 = d11*kF1;
+        const forcestab_real w57 = T2*w22;
+        const forcestab_real w58 = T2*w27;
+        const forcestab_real w59 = T2*w30;
+        const forcestab_real w60 = T2*w48;
+        const forcestab_real w61 = d12*kp2;
+        const forcestab_real w62 = w3*w61;
+        const forcestab_real w63 = d11*kp1;
+        const forcestab_real w64 = w0*w63;
+        const forcestab_real w65 = b1*k2;
+        const forcestab_real w66 = M0*w65;
+        const forcestab_real w67 = T1*w66;
+        const forcestab_real w68 = b2*k1;
+        const forcestab_real w69 = M0*w68;
+        const forcestab_real w70 = T1*w69;
+        const forcestab_real w71 = k2*w32;
+        const forcestab_real w72 = T1*w71;
+        const forcestab_real w73 = d22*k1;
+        const forcestab_real w74 = M0*w73;
+        const forcestab_real w75 = T1*w74;
+        const forcestab_real w76 = b1*w20;
+        const forcestab_real w77 = M0*w76;
+        const forcestab_real w78 = w20*w32;
+        const forcestab_real w79 = M0*w24;
+        const forcestab_real w80 = b2*w79;
+        const forcestab_real w81 = d22*w79;
+        const forcestab_real w82 = M1*w65;
+        const forcestab_real w83 = T1*w82;
+        const forcestab_real w84 = k1*w45;
+        const forcestab_real w85 = T1*w84;
+        const forcestab_real w86 = M1*w73;
+        const forcestab_real w87 = T1*w86;
+        const forcestab_real w88 = M1*k2;
+        const forcestab_real w89 = d22*w88;
+        const forcestab_real w90 = T1*w89;
+        const forcestab_real w91 = M1*w76;
+        const forcestab_real w92 = w20*w45;
+        const forcestab_real w93 = M2*w65;
+        const forcestab_real w94 = T1*w93;
+        const forcestab_real w95 = M2*w68;
+        const forcestab_real w96 = T1*w95;
+        const forcestab_real w97 = k1*w50;
+        const forcestab_real w98 = T1*w97;
+        const forcestab_real w99 = k2*w50;
+        const forcestab_real w100 = T1*w99;
+        const forcestab_real w101 = M2*w24;
+        const forcestab_real w102 = b1*w101;
+        const forcestab_real w103 = b2*w101;
+        const forcestab_real w104 = d21*w26;
+        const forcestab_real w105 = T1*w104;
+        const forcestab_real w106 = d22*w26;
+        const forcestab_real w107 = T1*w106;
+        const forcestab_real w108 = d21*w29;
+        const forcestab_real w109 = T1*w108;
+        const forcestab_real w110 = d21*d22;
+        const forcestab_real w111 = b2*w110;
+        const forcestab_real w112 = T1*w111;
+        const forcestab_real w113 = T2*w66;
+        const forcestab_real w114 = T2*w69;
+        const forcestab_real w115 = T2*w74;
+        const forcestab_real w116 = T2*w93;
+        const forcestab_real w117 = T2*w95;
+        const forcestab_real w118 = T2*w106;
+        const forcestab_real w119 = k1*k2;
+        const forcestab_real w120 = M0*w119;
+        const forcestab_real w121 = T1*w120;
+        const forcestab_real w122 = b1*w61;
+        const forcestab_real w123 = M0*w122;
+        const forcestab_real w124 = w32*w61;
+        const forcestab_real w125 = k1*w20;
+        const forcestab_real w126 = M0*w125;
+        const forcestab_real w127 = M0*w63;
+        const forcestab_real w128 = b2*w127;
+        const forcestab_real w129 = d22*w127;
+        const forcestab_real w130 = k2*w79;
+        const forcestab_real w131 = w27*w56;
+        const forcestab_real w132 = k1*w88;
+        const forcestab_real w133 = T1*w132;
+        const forcestab_real w134 = M1*w122;
+        const forcestab_real w135 = w45*w61;
+        const forcestab_real w136 = M1*w125;
+        const forcestab_real w137 = w20*w88;
+        const forcestab_real w138 = M2*w119;
+        const forcestab_real w139 = T1*w138;
+        const forcestab_real w140 = M2*w63;
+        const forcestab_real w141 = b1*w140;
+        const forcestab_real w142 = b2*w140;
+        const forcestab_real w143 = k1*w101;
+        const forcestab_real w144 = k2*w101;
+        const forcestab_real w145 = d21*w65;
+        const forcestab_real w146 = T1*w145;
+        const forcestab_real w147 = k2*w29;
+        const forcestab_real w148 = T1*w147;
+        const forcestab_real w149 = d21*w68;
+        const forcestab_real w150 = T1*w149;
+        const forcestab_real w151 = d22*w68;
+        const forcestab_real w152 = T1*w151;
+        const forcestab_real w153 = k1*w110;
+        const forcestab_real w154 = T1*w153;
+        const forcestab_real w155 = k2*w110;
+        const forcestab_real w156 = T1*w155;
+        const forcestab_real w157 = w20*w26;
+        const forcestab_real w158 = d21*w76;
+        const forcestab_real w159 = b2*d21;
+        const forcestab_real w160 = w159*w20;
+        const forcestab_real w161 = w24*w26;
+        const forcestab_real w162 = w24*w29;
+        const forcestab_real w163 = b2*d22;
+        const forcestab_real w164 = w163*w24;
+        const forcestab_real w165 = T2*w120;
+        const forcestab_real w166 = T2*w138;
+        const forcestab_real w167 = T2*w147;
+        const forcestab_real w168 = T2*w151;
+        const forcestab_real w169 = k1*w61;
+        const forcestab_real w170 = M0*w169;
+        const forcestab_real w171 = k2*w127;
+        const forcestab_real w172 = w56*w66;
+        const forcestab_real w173 = w56*w69;
+        const forcestab_real w174 = M1*w169;
+        const forcestab_real w175 = w61*w88;
+        const forcestab_real w176 = k1*w140;
+        const forcestab_real w177 = k2*w140;
+        const forcestab_real w178 = d21*w119;
+        const forcestab_real w179 = T1*w178;
+        const forcestab_real w180 = k2*w73;
+        const forcestab_real w181 = T1*w180;
+        const forcestab_real w182 = w26*w61;
+        const forcestab_real w183 = d21*w122;
+        const forcestab_real w184 = w20*w65;
+        const forcestab_real w185 = w159*w61;
+        const forcestab_real w186 = w20*w68;
+        const forcestab_real w187 = d21*w125;
+        const forcestab_real w188 = d21*k2;
+        const forcestab_real w189 = w188*w20;
+        const forcestab_real w190 = w26*w63;
+        const forcestab_real w191 = w29*w63;
+        const forcestab_real w192 = w24*w65;
+        const forcestab_real w193 = w163*w63;
+        const forcestab_real w194 = w24*w68;
+        const forcestab_real w195 = w24*w73;
+        const forcestab_real w196 = d22*k2;
+        const forcestab_real w197 = w196*w24;
+        const forcestab_real w198 = b2*w24;
+        const forcestab_real w199 = T2*w180;
+        const forcestab_real w200 = w120*w56;
+        const forcestab_real w201 = w61*w65;
+        const forcestab_real w202 = w61*w68;
+        const forcestab_real w203 = d21*w169;
+        const forcestab_real w204 = w188*w61;
+        const forcestab_real w205 = w119*w20;
+        const forcestab_real w206 = w63*w65;
+        const forcestab_real w207 = w63*w68;
+        const forcestab_real w208 = w63*w73;
+        const forcestab_real w209 = w196*w63;
+        const forcestab_real w210 = w119*w24;
+        const forcestab_real w211 = b2*w63;
+        const forcestab_real w212 = k2*w24;
+        const forcestab_real w213 = w119*w61;
+        const forcestab_real w214 = w119*w63;
+        const forcestab_real w215 = k2*w63;
+
+        a0[k_] = bad_ ? FORCESTAB_NAN : (T2*w2);
+        a1[k_] = bad_ ? FORCESTAB_NAN : (T2*w1 + T2*w11 + T2*w14 + T2*w16 + T2*w5 + T2*w7 + T2*w9 + w2);
+        a2[k_] = bad_ ? FORCESTAB_NAN : (T1*w21 + T2*w10 + T2*w13 + T2*w15 + T2*w19 + T2*w23 + T2*w25 + T2*w28 + T2*w31
+                + T2*w34 + T2*w36 + T2*w38 + T2*w4 + T2*w40 + T2*w42 + T2*w44 + T2*w47 + T2*w49 + T2*w52 + T2*w54
+                + T2*w6 + w1 + w11 + w14 + w16 + w17*w56 + w17 + w5*w55 + w5 + w7 + w9);
+        a3[k_] = bad_ ? FORCESTAB_NAN : (T1*w62 + T1*w77 + T1*w78 + T1*w91 + T1*w92 + T2*w100 + T2*w102 + T2*w103
+                + T2*w105 + T2*w107 + T2*w109 + T2*w112 + T2*w18 + T2*w33 + T2*w35 + T2*w37 + T2*w39 + T2*w41 + T2*w43
+                + T2*w46 + T2*w51 + T2*w53 + T2*w64 + T2*w67 + T2*w70 + T2*w72 + T2*w75 + T2*w80 + T2*w81 + T2*w83
+                + T2*w85 + T2*w87 + T2*w90 + T2*w94 + T2*w96 + T2*w98 + w10 + w13 + w15 + w19*w55 + w19 + w21 + w23
+                + w25 + w28*w55 + w28 + w31 + w34*w55 + w34 + w36 + w38 + w4*w55 + w4 + w40 + w42*w55 + w42 + w44 + w47
+                + w49 + w52 + w54 + w56*w57 + w56*w58 + w56*w59 + w56*w60 + w56*w8 + w57 + w58 + w59 + w6 + w60 + w8);
+        a4[k_] = bad_ ? FORCESTAB_NAN : (T1*w123 + T1*w124 + T1*w126 + T1*w134 + T1*w135 + T1*w136 + T1*w137 + T1*w157
+                + T1*w158 + T1*w160 + T2*w104 + T2*w108 + T2*w111 + T2*w121 + T2*w128 + T2*w129 + T2*w130 + T2*w133
+                + T2*w139 + T2*w141 + T2*w142 + T2*w143 + T2*w144 + T2*w146 + T2*w148 + T2*w150 + T2*w152 + T2*w154
+                + T2*w156 + T2*w161 + T2*w162 + T2*w164 + T2*w71 + T2*w82 + T2*w84 + T2*w86 + T2*w89 + T2*w97 + T2*w99
+                + w100 + w102 + w103 + w105*w55 + w105 + w107 + w109 + w112 + w113*w56 + w113 + w114*w56 + w114
+                + w115*w56 + w115 + w116*w56 + w116 + w117*w56 + w117 + w118*w56 + w118 + w131*w55 + w131 + w18*w55
+                + w18 + w20*w79 + w22*w56 + w22 + w27*w55 + w27 + w30*w56 + w30 + w33*w55 + w33 + w35 + w37 + w39
+                + w41*w55 + w41 + w43 + w46 + w48*w56 + w48 + w51 + w53 + w55*w67 + w55*w70 + w55*w72 + w55*w80
+                + w55*w83 + w55*w85 + w56*w77 + w62 + w64 + w67 + w70 + w72 + w75 + w77 + w78 + w80 + w81 + w83 + w85
+                + w87 + w90 + w91 + w92 + w94 + w96 + w98);
+        a5[k_] = bad_ ? FORCESTAB_NAN : (T1*w170 + T1*w174 + T1*w175 + T1*w182 + T1*w183 + T1*w184 + T1*w185 + T1*w186
+                + T1*w187 + T1*w189 + T2*w132 + T2*w145 + T2*w149 + T2*w153 + T2*w155 + T2*w171 + T2*w176 + T2*w177
+                + T2*w179 + T2*w181 + T2*w190 + T2*w191 + T2*w192 + T2*w193 + T2*w194 + T2*w195 + T2*w197 + w104*w55
+                + w104 + w106*w56 + w106 + w108 + w111 + w121*w55 + w121 + w123*w56 + w123 + w124 + w126*w56 + w126
+                + w127*w20 + w128*w55 + w128 + w129 + w130*w55 + w130 + w133*w55 + w133 + w134 + w135 + w136 + w137
+                + w139 + w141 + w142 + w143 + w144 + w146*w55 + w146 + w148 + w150*w55 + w150 + w152 + w154 + w156
+                + w157*w56 + w157 + w158 + w160 + w161*w55 + w161 + w162 + w164 + w165*w56 + w165 + w166*w56 + w166
+                + w167*w56 + w167 + w168*w56 + w168 + w172*w55 + w172 + w173*w55 + w173 + w198*w20 + w24*w76 + w55*w66
+                + w55*w69 + w55*w71 + w55*w82 + w55*w84 + w56*w74 + w56*w93 + w56*w95 + w61*w79 + w66 + w69 + w71 + w74
+                + w82 + w84 + w86 + w89 + w93 + w95 + w97 + w99);
+        a6[k_] = bad_ ? FORCESTAB_NAN : (T1*w201 + T1*w202 + T1*w203 + T1*w204 + T1*w205 + T2*w178 + T2*w206 + T2*w207
+                + T2*w208 + T2*w209 + T2*w210 + w120*w55 + w120 + w122*w24 + w125*w24 + w127*w61 + w132*w55 + w132
+                + w138*w56 + w138 + w145*w55 + w145 + w147*w56 + w147 + w149*w55 + w149 + w151*w56 + w151 + w153 + w155
+                + w170*w56 + w170 + w171*w55 + w171 + w174 + w175 + w176 + w177 + w179*w55 + w179 + w181 + w182*w56
+                + w182 + w183 + w184*w56 + w184 + w185 + w186*w56 + w186 + w187 + w189 + w190*w55 + w190 + w191
+                + w192*w55 + w192 + w193 + w194*w55 + w194 + w195 + w197 + w198*w61 + w199*w56 + w199 + w20*w211
+                + w20*w212 + w200*w55 + w200 + w63*w76);
+        a7[k_] = bad_ ? FORCESTAB_NAN : (T1*w213 + T2*w214 + w122*w63 + w125*w63 + w169*w24 + w178*w55 + w178 + w180*w56
+                + w180 + w20*w215 + w201*w56 + w201 + w202*w56 + w202 + w203 + w204 + w205*w56 + w205 + w206*w55 + w206
+                + w207*w55 + w207 + w208 + w209 + w210*w55 + w210 + w211*w61 + w212*w61);
+        a8[k_] = bad_ ? FORCESTAB_NAN : (w169*w63 + w213*w56 + w213 + w214*w55 + w214 + w215*w61);
     }
     return first_;
 }
