@@ -501,6 +501,7 @@ def _view(model: str, function: Function, parameters: dict, backend: Backend, ke
                                                                *_measured()))}
     view["checks"] = _chain([_input_check(i) for i in inputs] + constraints)
     view["vector"] = _vectorizable(view)
+    view["used_inputs"] = _used_inputs(view)
     if function.gain:
         view["prepared"] = _prepared(view, function, kern, printer)
     return view
@@ -549,6 +550,13 @@ def _vectorizable(view: dict) -> bool:
     code = " ".join([c for _, c in view["temporaries"]] + [c for o in view["outputs"] for c in o["code"]])
     calls = set(re.findall(r"FORCESTAB_([A-Z0-9]+)\(", code)) - {"R", "IS_ZERO"}
     return not any(o["shape"] for o in view["outputs"]) and calls <= {n.upper() for n in VECTOR_MATH}
+
+
+def _used_inputs(view: dict) -> list[str]:
+    """The inputs that the temporaries or the outputs of a function name (the others are only checked)."""
+    code = " ".join([c for _, c in view["temporaries"]] + [c for o in view["outputs"] for c in o["code"]])
+    names = set(re.findall(r"[A-Za-z_]\w*", code))
+    return [i["name"] for i in view["inputs"] if i["name"] in names]
 
 
 def _booleans(temporaries) -> list[str]:
