@@ -264,7 +264,8 @@ def sweep_rate(settings: dict) -> dict:
 
 def _matrices(model: str, method: Method, point: dict) -> tuple[np.ndarray, list[tuple[np.ndarray, float]]]:
     spec = api.describe(model).functions[method.function]
-    values = arguments._inputs(model, arguments._method_spec(model, method), point)
+    inputs = arguments._method_spec(model, method)
+    values = arguments._inputs(model, inputs, {k: v for k, v in point.items() if k in inputs.input_names})
     out = runtime.call(model, spec, "python", {n: values[n] for n in spec.input_names}, flatten=False)
     mats = [np.array(out[o.name], dtype=float) for o in spec.outputs]
     return mats[0], list(zip(mats[1:], (values[d] for d in method.delays)))
