@@ -261,15 +261,37 @@ def _undelayed_terms(a0, delayed, method: Method):
 
 
 def _exact_delay(outputs: list, method: Method, values: dict, rtol: float, enclose=None) -> Decision:
+    """:func:`_engine_delay` in double; where it is undecided, the certified verdict in
+    balls (:func:`derive.certify_delay.exact_delay` on the generated matrices evaluated
+    by ``enclose``: a Krawczyk-proven root right of the axis, or an argument-principle
+    count on a half-disk beyond which no root lies), escalating in precision. At zero
+    delay (every delay 0) the delay-free system x' = (A0 + Σ A_i) x, decided by its
+    eigenvalues (in balls where the double bounds leave it undecided)."""
+    a0, delayed = _undelayed_terms(*_delayed(outputs, method, values), method)
+    taus = [values[d] for d in method.delays]
+    if not delayed:
+        from . import certify_delay
+        return _matrix_decision(a0, rtol, discrete=False,
+                                enclose=certify_delay.folded(enclose, taus) if enclose else None)
+    decision = _engine_delay(a0, delayed)
+    if decision.stable is not None or enclose is None:
+        return decision
+    from . import certify_delay
+    rank = int(np.linalg.matrix_rank(np.vstack([a for a, _ in delayed])))
+    result = certify_delay.exact_delay(enclose, taus, decision.roots, rank)
+    if result is None:
+        return decision
+    certified = _certified(decision, result)
+    if result.stable is None and not result.boundary:
+        return dataclasses.replace(certified, reason=f"{decision.reason}; in balls: {result.reason}")
+    return certified
+
+
+def _engine_delay(a0, delayed) -> Decision:
     """Unstable if a root refined to the tolerance lies right of the band
     (:data:`DELAY_BAND`), whatever else the engine found; stable only if the engine
-    converged and every root lies left of it; else undecided with the reason. At zero
-    delay (every delay 0) the delay-free system x' = (A0 + Σ A_i) x, decided by its
-    eigenvalues with their error bounds."""
+    converged and every root lies left of it; else undecided with the reason."""
     from . import spectral
-    a0, delayed = _undelayed_terms(*_delayed(outputs, method, values), method)
-    if not delayed:
-        return _matrix_decision(a0, rtol, discrete=False)
     found = spectral.rightmost(a0, delayed, right_of=0.0, tol=DELAY_TOL)
     details = {"converged": found.converged, "accuracy": found.accuracy, "nodes": found.nodes,
                **({"reason": found.reason} if found.reason else {})}
@@ -311,7 +333,9 @@ def _pade(outputs: list, method: Method, values: dict, rtol: float, enclose=None
     characteristic function det(λI − A0 − Σ A_i R_mn(λτ_i)) itself (the realization's
     companion blocks make its eigenvalues far worse conditioned than these roots): a
     refined root is known to its last step plus :data:`DELAY_BAND`; one that does not
-    refine keeps the bound of :func:`eigenvalue_bounds`."""
+    refine keeps the bound of :func:`eigenvalue_bounds`. Where that is undecided,
+    Liénard–Chipart on the characteristic polynomial of the realization built in balls
+    from the generated matrices (:func:`derive.certify_delay.pade_exact`)."""
     a0, delayed = _delayed(outputs, method, values)
     m, n = method.order
     roots, bounds = eigenvalue_bounds(pade.pade_realization(a0, delayed, m, n), rtol)
@@ -319,7 +343,12 @@ def _pade(outputs: list, method: Method, values: dict, rtol: float, enclose=None
     good = np.isfinite(refined) & (steps <= DELAY_TOL * np.maximum(1.0, np.abs(refined)))
     roots = np.where(good, refined, roots)
     bounds = np.where(good, DELAY_BAND * np.maximum(1.0, np.abs(roots)) + steps, bounds)
-    return _eigen_decision(roots, bounds, discrete=False)
+    decision = _eigen_decision(roots, bounds, discrete=False)
+    if decision.stable is not None or enclose is None:
+        return decision
+    from . import certify_delay
+    exact = certify_delay.pade_exact(enclose, [values[d] for d in method.delays], m, n, a0.shape[0])
+    return decision if exact is None or (exact.stable is None and not exact.boundary) else _certified(decision, exact)
 
 
 DECIDERS: dict[str, Callable[..., Decision]] = {

@@ -108,6 +108,23 @@ def system(a0, delayed) -> tuple[np.ndarray, list[np.ndarray], np.ndarray]:
 BALANCING = 4
 
 
+def balancing(total) -> np.ndarray:
+    """The diagonal S (its entries, shape (..., n)) that about balances the row and column
+    sums of the non-negative matrices ``total`` off the diagonal: :data:`BALANCING` damped
+    simultaneous steps s_i ← s_i (row_i/col_i)^{1/4} from S = I. Any positive S serves a
+    bound ‖S⁻¹AS‖; this one makes it small (:func:`root_bound`, :mod:`derive.certify_delay`)."""
+    total = np.asarray(total, dtype=float)
+    off = total * (1.0 - np.eye(total.shape[-1]))
+    scale = np.ones(total.shape[:-1])
+    with np.errstate(all="ignore"):
+        for _ in range(BALANCING):
+            b = off * scale[..., None, :] / scale[..., :, None]
+            row, col = b.sum(axis=-1), b.sum(axis=-2)
+            ok = (row > 0) & (col > 0)
+            scale = scale * (np.where(ok, row, 1.0) / np.where(ok, col, 1.0)) ** 0.25
+    return scale
+
+
 def root_bound(a0, mats, taus, sigma=0.0):
     """R with |λ| ≤ R for every root with Re λ ≥ σ: λ is an eigenvalue of
     A0 + Σ A_i e^{−λτ_i} and |e^{−λτ_i}| ≤ e^{−στ_i}, so
@@ -124,13 +141,7 @@ def root_bound(a0, mats, taus, sigma=0.0):
     with np.errstate(all="ignore"):  # a line far left at a long delay: the weights overflow, the bound is inf
         weights = [np.exp(np.minimum(-sigma * np.asarray(tau, dtype=float), 700.0)) for tau in taus]
         total = np.abs(a0) + sum(w[..., None, None] * np.abs(a) for w, a in zip(weights, mats))
-        off = total * (1.0 - np.eye(a0.shape[-1]))
-        scale = np.ones(total.shape[:-1])
-        for _ in range(BALANCING):
-            b = off * scale[..., None, :] / scale[..., :, None]
-            row, col = b.sum(axis=-1), b.sum(axis=-2)
-            ok = (row > 0) & (col > 0)
-            scale = scale * (np.where(ok, row, 1.0) / np.where(ok, col, 1.0)) ** 0.25
+        scale = balancing(total)
 
         def norm(a):
             similar = np.abs(a * scale[..., None, :] / scale[..., :, None])

@@ -1,0 +1,345 @@
+"""Certified verdicts of retarded delay systems x' = A0 x + Σ_i A_i x(t − τ_i) in ball
+arithmetic (Arb through python-flint), where the double engine of :mod:`derive.spectral`
+leaves the exact-delay verdict undecided, and of their Padé approximations. Knows no
+model.
+
+The data are the matrices of the generated function evaluated in balls
+(:mod:`derive.balls`: every entry encloses the exact value of the model's expression at
+the double inputs) and the delays, exact as the doubles they are. With
+f(λ) = det Δ(λ), Δ(λ) = λI − A0 − Σ A_i e^{−λτ_i} (real A_i: f(λ̄) = f(λ)‾):
+
+- **Unstable**: a root in the open right half-plane, proven by the Krawczyk test on a
+  box X around a root the engine refined (first improved by Newton at the working
+  precision): K = z − y f(z) + (1 − y f'(X))(X − z) ⊂ interior(X), y ≈ 1/f'(z), proves
+  exactly one zero of f in X (Krawczyk's operator for an analytic scalar function: f'
+  over the convex box X encloses every difference quotient of f in X), and X lies
+  right of the axis. Or the certified count below is positive.
+- **Stable**: no root in the closed right half-plane, proven by the argument principle
+  on the boundary of the half-disk {Re λ ≥ 0, |λ| ≤ R} (:func:`root_radius`: no root
+  with Re λ ≥ 0 has |λ| ≥ R). By the symmetry f(λ̄) = f(λ)‾ the count N of roots inside
+  is the change of arg f along its upper half divided by π, i.e. Stépán's formula
+  N = n/2 + (Arg g(iR) − Δ_[0,R] arg f(iω))/π, g(λ) = f(λ)/λⁿ (on the arc g lies in the
+  open right half-plane, so its change there is the principal-argument difference; g(R)
+  is real positive). The segment [0, R] is split into pieces [a, b] on each of which the
+  ball image of f over the whole box i[a, b] excludes 0: then f(iω) stays in that convex
+  set, an open half-plane through 0 holds it, f has no zero on the piece and its arg
+  changes there by Arg(f(ib)/f(ia)) exactly. Pieces whose image contains 0 are halved
+  (adaptively); the sum is a ball, and N is the one integer in it.
+
+Each decision escalates in precision (:data:`PRECISIONS`), the generated function
+re-evaluated each time, with at most :data:`MAX_PIECES` box evaluations per precision.
+A piece no wider than :data:`AXIS_WIDTH` (relative) whose image still contains 0 means a
+root on, or within about that width of, the imaginary axis: the verdict is undecided
+and says so. python-flint is imported only here, and only when a decision escalates.
+"""
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import numpy as np
+
+from . import certify, pade, spectral
+from .certify import Certified
+
+PRECISIONS = (53, 106, 212, 424)
+"""Bits of the ball arithmetic, tried in turn until the verdict is decided."""
+MAX_PIECES = 40_000
+"""Box evaluations of det Δ along the imaginary axis per precision at most; a contour
+that needs more (a long delay times a large root bound) leaves the verdict undecided."""
+AXIS_WIDTH = 1e-12
+"""A piece of the axis no wider than this times max(1, ω) whose image still contains 0
+is not split further: a root lies on or within about that width of the axis."""
+ARC = 0.8
+"""R = R0 / (ARC · sin(π/2n)): on the arc the eigenvalues of M(λ)/λ stay below ARC · sin(π/2n)."""
+KRAWCZYK_CANDIDATES = 4
+"""The rightmost engine roots right of the axis tried by the Krawczyk test."""
+
+
+def _flint():
+    import flint  # noqa: PLC0415 -- only when escalating (the fast path stays light)
+    return flint
+
+
+def _up(x: float) -> float:
+    return math.nextafter(x, math.inf)
+
+
+def _folded(flint, matrices: list, taus: list[float]) -> tuple[list, list, list[float]]:
+    """A0 with every zero-delay term folded in (x(t − 0) = x(t)), as in the double engine,
+    and the delayed terms (ball matrices as lists of rows of arb)."""
+    a0 = [list(row) for row in matrices[0]]
+    mats, delays = [], []
+    for a, tau in zip(matrices[1:], taus):
+        if tau == 0.0:
+            a0 = [[x + y for x, y in zip(r, s)] for r, s in zip(a0, a)]
+        else:
+            mats.append(a)
+            delays.append(float(tau))
+    return a0, mats, delays
+
+
+def folded(evaluate, taus):
+    """``evaluate`` (the ball matrices A0, A1, … at a precision) with every delay 0: the
+    single matrix A0 + Σ A_i of the delay-free system, as the first output."""
+    def evaluate_folded(bits):
+        outputs = evaluate(bits)
+        a0, _, _ = _folded(_flint(), outputs, [0.0] * len(taus))
+        return [a0]
+    return evaluate_folded
+
+
+def root_radius(flint, a0, mats) -> float:
+    """A double R such that det Δ(λ) ≠ 0 for Re λ ≥ 0, |λ| ≥ R, and g(λ) = f(λ)/λⁿ has
+    Re g > 0 there.
+
+    Proof: with M(λ) = A0 + Σ A_i e^{−λτ_i}, Δ(λ) = λ(I − M(λ)/λ). For Re λ ≥ 0,
+    |e^{−λτ_i}| = e^{−τ_i Re λ} ≤ 1, so for any positive diagonal S
+    ‖S⁻¹M(λ)S‖∞ ≤ R0 = ‖S⁻¹A0S‖∞ + Σ ‖S⁻¹A_iS‖∞ (S from :func:`spectral.balancing`,
+    the norms computed as upper bounds in balls). Every eigenvalue μ of M(λ)/λ then has
+    |μ| ≤ ρ = R0/|λ| ≤ ARC·sin(π/2n) < sin(π/2n) for |λ| ≥ R = R0/(ARC·sin(π/2n)); so
+    I − M/λ is invertible (no root), and each eigenvalue 1 − μ of it has
+    |arg(1 − μ)| ≤ arcsin ρ < π/2n, whence |arg g| < n·π/2n = π/2."""
+    n = len(a0)
+    total = np.abs(np.array([[float(x.mid()) for x in row] for row in a0]))
+    for a in mats:
+        total = total + np.abs(np.array([[float(x.mid()) for x in row] for row in a]))
+    scale = [flint.arb(float(s)) if np.isfinite(s) and s > 0 else flint.arb(1) for s in spectral.balancing(total)]
+
+    def norm(a):
+        return max(sum((abs(a[i][j]) * scale[j] / scale[i] for j in range(n)), flint.arb(0)) for i in range(n))
+
+    r0 = norm(a0)
+    for a in mats:
+        r0 += norm(a)
+    radius = r0 / (ARC * flint.arb(math.pi / (2 * n)).sin())
+    upper = float(radius.upper())
+    return _up(max(upper, 1e-300)) if math.isfinite(upper) else math.inf
+
+
+class _System:
+    """det Δ and its derivative in balls at a precision."""
+
+    def __init__(self, flint, a0, mats, taus):
+        self.flint = flint
+        self.n = len(a0)
+        self.a0 = flint.acb_mat([[flint.acb(x) for x in row] for row in a0])
+        self.mats = [flint.acb_mat([[flint.acb(x) for x in row] for row in a]) for a in mats]
+        self.taus = [flint.arb(t) for t in taus]
+        self.eye = flint.acb_mat([[flint.acb(int(i == j)) for j in range(self.n)] for i in range(self.n)])
+
+    def delta(self, lam):
+        d = self.eye * lam - self.a0
+        for a, tau in zip(self.mats, self.taus):
+            d = d - a * (-lam * tau).exp()
+        return d
+
+    def value(self, lam):
+        return self.delta(lam).det()
+
+    def slope(self, lam):
+        """f'(λ) = Σ_j det(Δ with column j replaced by column j of Δ'), Δ' = I + Σ τ_i A_i e^{−λτ_i}."""
+        d = self.delta(lam).tolist()
+        dd = self.eye
+        for a, tau in zip(self.mats, self.taus):
+            dd = dd + a * (tau * (-lam * tau).exp())
+        dd = dd.tolist()
+        total = self.flint.acb(0)
+        for j in range(self.n):
+            rows = [[dd[i][k] if k == j else d[i][k] for k in range(self.n)] for i in range(self.n)]
+            total += self.flint.acb_mat(rows).det()
+        return total
+
+
+def _krawczyk(system: _System, guess: complex):
+    """The enclosure (a box right of the axis) of a root of f near ``guess`` proven by
+    the Krawczyk test, or None."""
+    flint = system.flint
+    z = flint.acb(guess.real, guess.imag)
+    for _ in range(8):  # Newton at the working precision, on the midpoints
+        step = system.value(z) / system.slope(z)
+        if not step.is_finite():
+            return None
+        z = flint.acb(z.mid() - step.mid())
+    z = z.mid()
+    size = max(1.0, abs(complex(float(z.real), float(z.imag))))
+    radius = min(0.5 * float(z.real), 1e-6 * size)
+    if not radius > 0:
+        return None
+    for _ in range(12):
+        box = flint.acb(flint.arb(z.real, radius), flint.arb(z.imag, radius))
+        inner = flint.acb(flint.arb(z.real, 0.9 * radius), flint.arb(z.imag, 0.9 * radius))
+        fz, dz = system.value(z), system.slope(z)
+        if fz.is_finite() and dz.is_finite() and not dz.contains(0):
+            y = 1 / dz.mid()  # any fixed y: K = z − y f(z) + (1 − y f'(X))(X − z)
+            k = z - y * fz + (1 - y * system.slope(box)) * (box - z)
+            if inner.contains(k) and box.real > 0:
+                return k
+        radius *= 0.25
+        if radius < 1e-3 * 2.0 ** -system.flint.ctx.prec * size:
+            return None
+    return None
+
+
+def _count(system: _System, taus: list[float], radius: float, ranks: int):
+    """The certified count of roots in the closed right half-disk of radius ``radius``:
+    (N, "") with N an integer, or (None, why)."""
+    flint = system.flint
+    n = system.n
+    rate = max(sum(t for t in taus) * max(ranks, 1), 1e-300)
+    step = math.pi / (4.0 * rate)
+    first = max(8, math.ceil(radius / step)) if math.isfinite(radius) else MAX_PIECES + 1
+    if first > MAX_PIECES:
+        return None, (f"the certified contour needs more than {MAX_PIECES} pieces (root bound {radius:.3g} "
+                      f"times the delays)")
+    points: dict[float, object] = {}
+
+    def at(omega: float):
+        if omega not in points:
+            points[omega] = system.value(flint.acb(0, omega))
+        return points[omega]
+
+    ends = [radius * k / first for k in range(first)] + [radius]
+    stack = list(zip(ends[-2::-1], ends[:0:-1]))  # pieces, the first one on top
+    total = flint.arb(0)
+    used = 0
+    while stack:
+        a, b = stack.pop()
+        used += 1
+        if used > MAX_PIECES:
+            return None, f"the certified contour needs more than {MAX_PIECES} pieces at {flint.ctx.prec} bits"
+        image = system.value(flint.acb(0, flint.arb((a + b) / 2, _up((b - a) / 2))))
+        change = None
+        if image.is_finite() and not image.contains(0):
+            change = (at(b) / at(a)).arg()
+            if not (change.is_finite() and change.rad() < 0.1):
+                change = None
+        if change is not None:
+            total += change
+            continue
+        mid = 0.5 * (a + b)
+        if b - a <= AXIS_WIDTH * max(1.0, b) or not a < mid < b:
+            return None, (f"a root lies on or within {b - a:.3g} of the imaginary axis near {mid:.6g}j "
+                          f"(det Delta(i omega) is not separated from 0 there at {flint.ctx.prec} bits)")
+        stack.extend([(mid, b), (a, mid)])
+    end = flint.acb(0, radius)
+    g = at(radius) / end ** n
+    if not (g.real > 0):
+        return None, f"det Delta(i R)/(i R)^n is not proven right of 0 at R = {radius:.6g}"
+    count = flint.arb(n) / 2 + (g.arg() - total) / flint.arb.pi()
+    found = count.unique_fmpz() if count.rad() < 0.25 else None
+    if found is None:
+        return None, f"the winding count {count.str(5)} holds no unique integer at {flint.ctx.prec} bits"
+    return int(found), ""
+
+
+def exact_delay(evaluate, taus, roots, ranks: int) -> Certified | None:
+    """The certified verdict of the delay system whose matrices A0, A1, … are the outputs
+    of ``evaluate`` (:func:`derive.balls.evaluator`) with delays ``taus`` (one per
+    delayed matrix): unstable by a Krawczyk-proven root right of the axis (candidates the
+    engine's ``roots``) or a positive certified count, stable by a certified count of 0 in
+    the closed right half-disk beyond which no root lies (:func:`root_radius`), escalating
+    in precision; ``ranks`` (the joint rank of the A_i in double) sizes the first pieces.
+    None where the generated function cannot be evaluated in balls."""
+    from . import balls
+    flint = _flint()
+    saved = flint.ctx.prec
+    candidates = sorted((complex(z) for z in np.asarray(roots).ravel() if z.real > 0 and np.isfinite(z)),
+                        key=lambda z: -z.real)[:KRAWCZYK_CANDIDATES]
+    result = None
+    try:
+        for bits in PRECISIONS:
+            try:
+                outputs = evaluate(bits)
+            except balls.Ambiguous:
+                continue
+            except balls.NotStraightLine:
+                return None
+            flint.ctx.prec = bits
+            a0, mats, delays = _folded(flint, outputs, list(taus))
+            system = _System(flint, a0, mats, delays)
+            for z in candidates:
+                box = _krawczyk(system, z)
+                if box is not None:
+                    enclosure = {"root (Krawczyk)": (complex(float(box.real.mid()), float(box.imag.mid())),
+                                                     max(float(box.real.rad()), float(box.imag.rad())))}
+                    return Certified(False, enclosure, bits)
+            radius = root_radius(flint, a0, mats)
+            found, why = _count(system, delays, radius, ranks)
+            if found is not None:
+                return Certified(found == 0, {"roots in the closed right half-disk": (found, 0.0),
+                                              "root bound R": (radius, 0.0)}, bits)
+            result = Certified(None, {"root bound R": (radius, 0.0)}, bits, why,
+                               boundary=why.startswith("a root lies on"))
+        return result
+    finally:
+        flint.ctx.prec = saved
+
+
+def _realization(flint, a0, mats, taus, m: int, n: int):
+    """The state matrix (arb_mat) of the system with every delay replaced by its Padé
+    [m/n] approximant R(λτ_i) = N/D, each delayed signal A_i x(t − τ_i) through n states
+    per component of x (a controllable canonical realization of R(λτ_i)·I): its
+    characteristic polynomial is det(λI − A0 − Σ A_i R(λτ_i)) · Π_i D̂(λτ_i)ⁿ (D̂ monic),
+    i.e. that of :func:`derive.pade.pade_realization` times D̂(λτ_i)^{n − rank A_i}."""
+    size = len(a0)
+    num, den = pade.coefficients(m, n)
+    num = num + [Fraction(0)] * (n - m)
+    rows = size + n * size * len(mats)
+    big = [[flint.arb(0) for _ in range(rows)] for _ in range(rows)]
+    for i in range(size):
+        for j in range(size):
+            big[i][j] = a0[i][j]
+    start = size
+    for a, tau in zip(mats, taus):
+        t = flint.arb(tau)
+        den_l = [flint.arb(flint.fmpq(c.numerator, c.denominator)) * t ** k for k, c in enumerate(den)]
+        num_l = [flint.arb(flint.fmpq(c.numerator, c.denominator)) * t ** k for k, c in enumerate(num)]
+        alpha = [c / den_l[n] for c in den_l]
+        beta = [c / den_l[n] for c in num_l]
+        d = beta[n]
+        c_out = [beta[k] - d * alpha[k] for k in range(n)]
+        for i in range(size):
+            for j in range(size):
+                big[i][j] += d * a[i][j]
+        for k in range(n):  # states z_k (each a copy of x's size): z_k' = z_{k+1}, z_{n-1}' = -Σ alpha z + x
+            block = start + k * size
+            for i in range(size):
+                if k < n - 1:
+                    big[block + i][block + size + i] = flint.arb(1)
+                else:
+                    big[block + i][i] = flint.arb(1)
+                    for q in range(n):
+                        big[block + i][start + q * size + i] = -alpha[q]
+                for j in range(size):
+                    big[i][block + j] += a[i][j] * c_out[k]
+        start += n * size
+    return flint.arb_mat(big)
+
+
+def pade_exact(evaluate, taus, m: int, n: int, size: int) -> Certified | None:
+    """Liénard–Chipart (:func:`derive.certify.hurwitz_exact`) on the characteristic
+    polynomial of the ball realization :func:`_realization` (``size`` the states of x),
+    escalating in precision. Its extra factors D̂(λτ_i)^{n − rank A_i} have every root in
+    the open left half-plane for m ≤ n ≤ m + 2 (the Padé approximants of e^{−s} are
+    A-acceptable there: Wanner, Hairer & Nørsett, BIT 18 (1978) 475), so the product is
+    Hurwitz exactly where the Padé characteristic function's roots all lie left; None
+    beyond (n > m + 2), or where the function cannot be evaluated in balls."""
+    if not 0 <= m <= n <= m + 2 or n < 1:
+        return None
+    flint = _flint()
+    delayed = sum(1 for tau in taus if tau != 0.0)
+
+    def coefficients(bits):
+        outputs = evaluate(bits)
+        saved = flint.ctx.prec
+        flint.ctx.prec = bits
+        try:
+            a0, mats, delays = _folded(flint, outputs, list(taus))
+            matrix = _realization(flint, a0, mats, delays, m, n) if mats else flint.arb_mat([list(r) for r in a0])
+            poly = matrix.charpoly()
+            return [[poly[k] for k in range(poly.degree(), -1, -1)]]
+        finally:
+            flint.ctx.prec = saved
+
+    return certify.hurwitz_exact(coefficients, size * (1 + n * delayed))
