@@ -251,7 +251,8 @@ def _ball_verdict(conditions: list[tuple[str, object, object]], bits: int) -> tu
     if result.stable is not None:
         return result, True
     open_ = [(name, ball, scale) for name, ball, scale in conditions if _sign(ball) is None]
-    on_boundary = all(ball.is_finite() and ball.rad() <= BOUNDARY_RELATIVE * scale for _, ball, scale in open_)
+    on_boundary = all(ball.is_finite() and scale.is_finite() and ball.rad() <= BOUNDARY_RELATIVE * scale
+                      for _, ball, scale in open_)
     if on_boundary:
         name, ball, _ = open_[0]
         mid, rad = _enclosure(ball)

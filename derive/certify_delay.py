@@ -318,28 +318,45 @@ def _realization(flint, a0, mats, taus, m: int, n: int):
 
 
 def pade_exact(evaluate, taus, m: int, n: int, size: int) -> Certified | None:
-    """Liénard–Chipart (:func:`derive.certify.hurwitz_exact`) on the characteristic
-    polynomial of the ball realization :func:`_realization` (``size`` the states of x),
-    escalating in precision. Its extra factors D̂(λτ_i)^{n − rank A_i} have every root in
-    the open left half-plane for m ≤ n ≤ m + 2 (the Padé approximants of e^{−s} are
-    A-acceptable there: Wanner, Hairer & Nørsett, BIT 18 (1978) 475), so the product is
-    Hurwitz exactly where the Padé characteristic function's roots all lie left; None
-    beyond (n > m + 2), or where the function cannot be evaluated in balls."""
+    """The Padé verdict in balls from the realization :func:`_realization` (``size`` the
+    states of x) built of the generated matrices in balls, escalating in precision:
+    Liénard–Chipart on its characteristic polynomial (:func:`derive.certify.hurwitz_exact`),
+    and where that does not decide, rigorous enclosures of its eigenvalues
+    (:func:`derive.certify.spectrum_exact`). Its roots are those of the Padé
+    characteristic function and the extra roots of D̂(λτ_i)^{n − rank A_i}, which all lie
+    in the open left half-plane for m ≤ n ≤ m + 2 (the Padé approximants of e^{−s} are
+    A-acceptable there, so D has no root with Re s ≥ 0: Wanner, Hairer & Nørsett, BIT 18
+    (1978) 475): a root right of the axis is one of the Padé characteristic function, and
+    all left prove it stable. None beyond (n > m + 2), or where the function cannot be
+    evaluated in balls. Undecided results are never "on the boundary" here: the Hadamard
+    scales of the minors at degree 20–50 are too loose to prove it."""
     if not 0 <= m <= n <= m + 2 or n < 1:
         return None
     flint = _flint()
     delayed = sum(1 for tau in taus if tau != 0.0)
 
-    def coefficients(bits):
+    def realization(bits, then):
         outputs = evaluate(bits)
         saved = flint.ctx.prec
         flint.ctx.prec = bits
         try:
             a0, mats, delays = _folded(flint, outputs, list(taus))
-            matrix = _realization(flint, a0, mats, delays, m, n) if mats else flint.arb_mat([list(r) for r in a0])
-            poly = matrix.charpoly()
-            return [[poly[k] for k in range(poly.degree(), -1, -1)]]
+            return then(_realization(flint, a0, mats, delays, m, n) if mats else flint.arb_mat([list(r) for r in a0]))
         finally:
             flint.ctx.prec = saved
 
-    return certify.hurwitz_exact(coefficients, size * (1 + n * delayed))
+    def coefficients(bits):
+        poly = realization(bits, lambda matrix: matrix.charpoly())
+        return [[poly[k] for k in range(poly.degree(), -1, -1)]]
+
+    def entries(bits):
+        return [realization(bits, lambda matrix: [[matrix[i, j] for j in range(matrix.ncols())]
+                                                  for i in range(matrix.nrows())])]
+
+    tried = None
+    for result in (certify.hurwitz_exact(coefficients, size * (1 + n * delayed)),
+                   certify.spectrum_exact(entries, discrete=False)):
+        if result is not None and result.stable is not None:
+            return result
+        tried = result or tried
+    return None if tried is None else Certified(None, tried.enclosures, tried.bits, tried.reason)

@@ -334,8 +334,8 @@ def _pade(outputs: list, method: Method, values: dict, rtol: float, enclose=None
     companion blocks make its eigenvalues far worse conditioned than these roots): a
     refined root is known to its last step plus :data:`DELAY_BAND`; one that does not
     refine keeps the bound of :func:`eigenvalue_bounds`. Where that is undecided,
-    Liénard–Chipart on the characteristic polynomial of the realization built in balls
-    from the generated matrices (:func:`derive.certify_delay.pade_exact`)."""
+    Liénard–Chipart, then eigenvalue enclosures, on the realization built in balls from
+    the generated matrices (:func:`derive.certify_delay.pade_exact`)."""
     a0, delayed = _delayed(outputs, method, values)
     m, n = method.order
     roots, bounds = eigenvalue_bounds(pade.pade_realization(a0, delayed, m, n), rtol)
