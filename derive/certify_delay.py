@@ -52,6 +52,8 @@ AXIS_WIDTH = 1e-12
 is not split further: a root lies on or within about that width of the axis."""
 ARC = 0.8
 """R = R0 / (ARC · sin(π/2n)): on the arc the eigenvalues of M(λ)/λ stay below ARC · sin(π/2n)."""
+TOO_LONG = "the certified contour needs more than"
+"""How the reason of a contour that exceeds :data:`MAX_PIECES` from its first pieces begins."""
 KRAWCZYK_CANDIDATES = 4
 """The rightmost engine roots right of the axis tried by the Krawczyk test."""
 
@@ -190,8 +192,7 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int):
     step = math.pi / (4.0 * rate)
     first = max(8, math.ceil(radius / step)) if math.isfinite(radius) else MAX_PIECES + 1
     if first > MAX_PIECES:
-        return None, (f"the certified contour needs more than {MAX_PIECES} pieces (root bound {radius:.3g} "
-                      f"times the delays)")
+        return None, f"{TOO_LONG} {MAX_PIECES} pieces (root bound {radius:.3g} times the delays)"
     points: dict[float, object] = {}
 
     def at(omega: float):
@@ -207,7 +208,7 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int):
         a, b = stack.pop()
         used += 1
         if used > MAX_PIECES:
-            return None, f"the certified contour needs more than {MAX_PIECES} pieces at {flint.ctx.prec} bits"
+            return None, f"the certified contour used up its {MAX_PIECES} box evaluations at {flint.ctx.prec} bits"
         image = system.value(flint.acb(0, flint.arb((a + b) / 2, _up((b - a) / 2))))
         change = None
         if image.is_finite() and not image.contains(0):
@@ -271,6 +272,8 @@ def exact_delay(evaluate, taus, roots, ranks: int) -> Certified | None:
                                               "root bound R": (radius, 0.0)}, bits)
             result = Certified(None, {"root bound R": (radius, 0.0)}, bits, why,
                                boundary=why.startswith("a root lies on"))
+            if why.startswith(TOO_LONG):
+                break  # the first pieces alone exceed the budget: no precision shortens the contour
         return result
     finally:
         flint.ctx.prec = saved
