@@ -134,3 +134,11 @@ def test_double_undecided_now_decided(values, expected):
     near = complex(double.roots[np.argmin(np.abs(double.roots.real))])
     margin = _mp_rightmost_real(outputs, values["tau"], near)
     assert (margin < 0) is expected
+
+
+def test_purely_imaginary_roots_are_undecided_where_they_lie():
+    """x'' = −x with a vanishing delayed term: the roots ±i lie exactly on the axis; the
+    contour cannot exclude 0 at ω = 1 at any precision, and the reason says near 1j."""
+    result = certify_delay.exact_delay(_constant([[[0.0, 1.0], [-1.0, 0.0]], [[0.0, 0.0], [0.0, 0.0]]]), [1.0], [], 1)
+    assert result.stable is None and result.boundary
+    assert "near 1j" in result.reason
