@@ -209,7 +209,7 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int):
         used += 1
         if used > MAX_PIECES:
             return None, f"the certified contour used up its {MAX_PIECES} box evaluations at {flint.ctx.prec} bits"
-        image = system.value(flint.acb(0, flint.arb((a + b) / 2, _up((b - a) / 2))))
+        image = system.value(flint.acb(0, flint.arb(a).union(flint.arb(b))))  # the whole box i[a, b], exactly
         change = None
         if image.is_finite() and not image.contains(0):
             change = (at(b) / at(a)).arg()
