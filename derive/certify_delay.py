@@ -262,9 +262,8 @@ def exact_delay(evaluate, taus, roots, ranks: int) -> Certified | None:
             for z in candidates:
                 box = _krawczyk(system, z)
                 if box is not None:
-                    enclosure = {"root (Krawczyk)": (complex(float(box.real.mid()), float(box.imag.mid())),
-                                                     max(float(box.real.rad()), float(box.imag.rad())))}
-                    return Certified(False, enclosure, bits)
+                    return Certified(False, {"Re of the root (Krawczyk)": certify._enclosure(box.real),
+                                             "Im of the root (Krawczyk)": certify._enclosure(box.imag)}, bits)
             radius = root_radius(flint, a0, mats)
             found, why = _count(system, delays, radius, ranks)
             if found is not None:

@@ -71,10 +71,10 @@ def test_unstable_root_proven_by_krawczyk():
     guess = complex(decide._engine_delay(np.array([[0.1]]), [(np.array([[-1.0]]), 2.0)]).roots[0])
     result = certify_delay.exact_delay(_constant([[[0.1]], [[-1.0]]]), [2.0], [guess], 1)
     assert result.stable is False
-    (centre, radius), = result.enclosures.values()
+    (re, re_radius), (im, im_radius) = result.enclosures.values()
     with mpmath.workdps(50):
         root = mpmath.findroot(lambda z: z - 0.1 + mpmath.exp(-2 * z), mpmath.mpc(guess))
-    assert abs(complex(root) - centre) <= radius + 1e-15
+    assert abs(float(root.real) - re) <= re_radius + 1e-15 and abs(float(root.imag) - im) <= im_radius + 1e-15
     assert root.real > 0
 
 
