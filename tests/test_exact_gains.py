@@ -513,7 +513,8 @@ def test_cli_critical_and_margin_in_physical_units():
     done = _cli("critical", "drill", "kF", "--method", "exact", *pairs)
     assert done.returncode == 0, done.stderr
     lines = dict(line.split(" = ", 1) for line in done.stdout.splitlines())
-    assert lines["unit"] == "V/N" and float(lines["kF"]) <= 0.0943942 * (1 + 1e-6) <= float(lines["unstable_at"])
+    edge = 0.09439415539675  # the crossing condition solved independently (issue 26), right to 1e-10
+    assert lines["unit"] == "V/N" and float(lines["kF"]) <= edge * (1 + 1e-9) <= float(lines["unstable_at"]) * (1 + 2e-9)
     import json
     done = _cli("margin", "drill", "T", "kF=0.1", *[p for p in pairs if not p.startswith("T=")], "--json")
     assert done.returncode == 0, done.stderr
