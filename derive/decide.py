@@ -23,7 +23,10 @@ decision is redone in ball arithmetic at increasing precision on the generated
 function itself evaluated in balls (:mod:`derive.balls`, :mod:`derive.certify`,
 python-flint imported only then): undecided remains only what is proven within 1e-12
 of its scale of the boundary. Where the function cannot be evaluated in balls, the
-balls of its declared accuracy decide as before.
+balls of its declared accuracy decide as before. An exact-delay or Padé verdict the
+double path leaves undecided is decided again on the generated matrices in balls
+(:mod:`derive.certify_delay`: Krawczyk-proven roots, a certified argument-principle
+count; the Padé realization's polynomial and eigenvalues).
 The kinds and their properties (discrete or not, what the function returns, which
 are declared) are :data:`derive.manifest.KINDS`; this module holds the code that decides.
 """
@@ -390,5 +393,5 @@ def decide(method: Method, outputs: list, values: dict, rtol: float = 0.0, enclo
     """The verdict of ``method`` from the outputs of its generated function, which are
     accurate to ``rtol`` (the function's declared accuracy); ``enclose`` (optional,
     :func:`derive.balls.evaluator`) evaluates the same function in balls at a given
-    precision, for the polynomial and matrix kinds where the double path is undecided."""
+    precision, for every kind where the double path is undecided."""
     return DECIDERS[method.kind](outputs, method, values, rtol, enclose)
