@@ -15,8 +15,8 @@ affine input b0 + b1 t (a step or ramp of the desired force, a constant disturba
 added to the delayed term: still a cubic on every step, so the chain stays exact.
 
 The forced exponential :func:`flow_response`, the map with inputs :func:`map_response`
-and the motion between the samples of a sampled loop :func:`inside_response` are exact
-up to rounding.
+and the motion between the samples of a sampled loop :func:`inside_response` (of an
+act-and-wait loop over its period, :func:`period_inside`) are exact up to rounding.
 
 The decay rate is read from a response by :func:`fitted_rate`: a least-squares line
 through the logarithms of the largest ‖x‖ in equal windows of the last half."""
@@ -124,18 +124,30 @@ def _run(a0, mats, taus, x0, h: float, steps: int, per_block: int, forcing=None)
 
 
 def delay_response(a0, mats, taus, x0, duration: float, steps: int = 24,
-                   forcing=None) -> tuple[np.ndarray, np.ndarray, float]:
+                   forcing=None, delayed=None) -> tuple[np.ndarray, np.ndarray, float]:
     """(t, x, error): the response of the delay system from the constant history ``x0``
     on t = 0, h, … ≤ ``duration`` with h = min τ / ``steps``, and the estimated largest
     error of any state (the run with h/2 against this one, over 15); ``forcing``
-    (b0, b1): the term b0 + b1 t added to the right side for t ≥ 0."""
+    (b0, b1): the term b0 + b1 t added to the right side for t ≥ 0; ``delayed``
+    (c0, c1, T): c0 + c1 (t − T) added for t ≥ T, T a whole number of steps h (an input
+    under a delay, zero before 0): by superposition the response to it from zero history,
+    shifted by T (a linear time-invariant loop), so the order of the method is kept."""
     a0 = np.asarray(a0, dtype=float)
     mats = [np.asarray(a, dtype=float) for a in mats]
     x0 = np.asarray(x0, dtype=float)
     h = float(min(taus)) / steps
     count = min(int(math.ceil(duration / h - 1e-9)), MAX_BLOCKS * steps)
+    if delayed is not None and abs(delayed[2] / h - round(delayed[2] / h)) > 1e-9 * max(delayed[2] / h, 1.0):
+        raise ValueError(f"the input delay {delayed[2]!r} is not a whole number of steps h = {h!r}")
     coarse = _run(a0, mats, taus, x0, h, count, steps, forcing)
     fine = _run(a0, mats, taus, x0, h / 2, 2 * count, 2 * steps, forcing)
+    if delayed is not None:
+        shift = int(round(delayed[2] / h))
+        for run, factor in ((coarse, 1), (fine, 2)):
+            late = run.shape[0] - shift * factor
+            if late > 0:
+                run[shift * factor:] += _run(a0, mats, taus, np.zeros_like(x0), h / factor, late - 1,
+                                             steps * factor, delayed[:2])
     error = float(np.abs(fine[::2] - coarse).max()) / 15.0
     return h * np.arange(count + 1), fine[::2], error
 
@@ -201,6 +213,31 @@ def inside_response(flow, column, d: float, z: np.ndarray, inside: int) -> tuple
     t = np.concatenate([(np.arange(z.shape[0] - 1)[:, None] + np.arange(inside)[None, :] / inside).ravel(),
                         [z.shape[0] - 1.0]])
     return t, np.vstack([inner, z[-1:]])
+
+
+def period_inside(flows, columns, entry, act: int, period: int, z: np.ndarray, level: float,
+                  inside: int) -> tuple[np.ndarray, np.ndarray]:
+    """(t, y): the motion inside the ``period`` samples of each step z_h → z_{h+1} of a map
+    over a period (an act-and-wait loop), time in samples: from y = ``entry`` z_h, each
+    sample i is the exact flow y' = F y + g ``level`` with (F, g) = ``flows[1]``,
+    ``columns[1]`` in the acting sample i = ``act`` and ``flows[0]``, ``columns[0]`` in
+    the others, at ``inside`` equal points of every sample; the last point is ``entry`` z_N."""
+    mats = [_with_input(np.asarray(f, dtype=float), c) for f, c in zip(flows, columns)]
+    fractions = np.arange(inside) / inside
+    steps = [np.stack([expm(m * s) for s in fractions]) for m in mats]
+    ends = [expm(m) for m in mats]
+    entry = np.asarray(entry, dtype=float)
+    times, rows = [], []
+    for h in range(z.shape[0] - 1):
+        y = np.append(entry @ z[h], float(level))
+        for i in range(period):
+            k = 1 if i == act else 0
+            rows.append((steps[k] @ y)[:, :-1])
+            times.append(h * period + i + fractions)
+            y = ends[k] @ y
+    rows.append((entry @ z[-1])[None, :])
+    times.append(np.array([float((z.shape[0] - 1) * period)]))
+    return np.concatenate(times), np.vstack(rows)
 
 
 def fitted_rate(t: np.ndarray, x: np.ndarray) -> float:

@@ -40,6 +40,8 @@ SETTLE = 8.0
 """The default duration lets the rightmost mode change by e^SETTLE."""
 INPUTS = ("step", "ramp")
 """The shapes of the desired force: a step of ``amplitude``, or a ramp of slope ``amplitude`` from t = 0."""
+SQUARE = ("flow", "flow_act", "entry")
+"""The matrix outputs of a ``forcing`` function (the others are columns and rows)."""
 CONTACT = "F_contact"
 """The name of the contact force output (CSV column, plot label)."""
 
@@ -179,7 +181,7 @@ def _io(model: str, m, values: dict, call) -> dict | None:
     fn = _function(model, m.forcing)
     out = runtime.call(model, fn, "python", {k: values[k] for k in fn.input_names}, flatten=False)
     io = {o.name: np.asarray(out[o.name], dtype=float) for o in fn.outputs}
-    io = {k: (v if k == "flow" else v.ravel()) for k, v in io.items()}
+    io = {k: (v if k in SQUARE else v.ravel()) for k, v in io.items()}
     unit, label = 1.0, "N" if next(o.unit for o in fn.outputs if o.name == "cF").startswith("N") else "1"
     if m.force_unit and call.dimensional is not None:
         scale = _function(model, m.force_unit)
@@ -267,7 +269,7 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
     slope = amplitude / unit / (rate if dimensional else 1.0) if input == "ramp" else 0.0
     n = len(names)
     zero = np.zeros(n)
-    b_f, b_d = (io["bF"], io.get("bd", zero)) if io else (zero, zero)
+    b_f, b_d = (io.get("bF", zero), io.get("bd", zero)) if io else (zero, zero)
     sample_t, fine = None, None
     if m.discrete:
         radius = decided["spectral_radius"]
@@ -275,7 +277,11 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
         samples = int(duration / period) if duration else int(min(max(SETTLE / max(abs(root) * period, 1e-9), 40),
                                                                    20000))
         taus, flow = [], io.get("flow") if io else None
-        gamma = responses.disturbance_step(flow, b_d) if flow is not None else b_d
+        acting = flow is not None and "flow_act" in io
+        if input == "ramp" and period > 1:
+            raise ValueError(f"method {m.name} of {model} spans {period:g} samples: a ramp of the desired force "
+                             "inside its period is not declared (use --input step)")
+        gamma = responses.disturbance_step(flow, b_d) if flow is not None and not acting else b_d
         g0, g1 = b_f * level + gamma * disturbance / unit, b_f * slope * period
         z = responses.map_response(mats[0], x0, max(samples, 2), (g0, g1))
         t = period * np.arange(z.shape[0], dtype=float)
@@ -283,8 +289,15 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
         error = 0.0
         if flow is not None and inside > 1:
             sample_t = t
-            t_fine, fine = responses.inside_response(flow, b_d, disturbance / unit, z, inside)
-            t_fine = t_fine * period
+            if acting:
+                t_fine, fine = responses.period_inside((flow, io["flow_act"]), (io["g"], io["g_act"]), io["entry"],
+                                                       int(round(float(io["act"][0]))), int(round(period)), z,
+                                                       level, inside)
+                names = state_names(next(o.description for o in _function(model, m.forcing).outputs
+                                         if o.name == "flow"), fine.shape[1])
+            else:
+                t_fine, fine = responses.inside_response(flow, b_d, disturbance / unit, z, inside)
+                t_fine = t_fine * period
     else:
         root = decided["abscissa"]
         omega = max((abs(im) for re_, im in decided["roots"] if re_ >= root - 1e-9 * (1 + abs(root))), default=0.0)
@@ -293,8 +306,12 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
                       10 * max(taus, default=0.0))
         span = duration * rate if duration and dimensional else (duration or natural)
         g0, g1 = b_f * level + b_d * disturbance / unit, b_f * slope
+        late = io.get("bFT") if io else None
         if m.delayed:
-            t, z, error = responses.delay_response(mats[0], mats[1:], taus, x0, span, steps, (g0, g1))
+            delayed = None if late is None else (late * level, late * slope, taus[0])
+            t, z, error = responses.delay_response(mats[0], mats[1:], taus, x0, span, steps, (g0, g1), delayed)
+            if late is not None:
+                g0, g1 = g0 + late * (level - slope * taus[0]), g1 + late * slope
             error /= max(float(np.abs(z).max()), 1e-300)
             singular = sum(mats)
             weight = np.eye(n) + sum(a * tau for a, tau in zip(mats[1:], taus))

@@ -69,6 +69,12 @@ def functions(r: Steps) -> list[Function]:
                  "in P (fold: multiplier +1, flip: -1, hopf: det M = 1).",
                  domains=domain_k, constraints=act_only, definitions=defs_m,
                  accuracy=accuracy(("alpha", "zeta", "K", "R"), rtol=1e-8, beyond=1e4)),
+        forcing(r, inputs5, domain_k, structure),
+        Function("force_unit", ("k",),
+                 (Output("F_unit", MODEL.parameter("k").symbol, "force of one unit of the contact force of "
+                         "forcing: the stiffness k times 1 m", "N"),),
+                 "(13)", "The force unit of the contact force and the desired force of forcing (states in m).",
+                 accuracy=Accuracy(1e-15)),
         Function("force_error_ratio", ("P",),
                  (Output("ratio", fe12 / friction_c, "F_e^max / C = 1/(1 + P)"),),
                  "(12)", "Maximum steady-state force error relative to the Coulomb friction.",
@@ -81,3 +87,26 @@ def searches() -> list[Search]:
     return [Search("max_stable_P", "stable", "P", 0.0, 1.0, "(4), (9), (12)",
                        "Maximum stable proportional gain: upper edge of the stable interval of P from 0, by "
                        "bracketing and bisection on the Schur–Cohn verdict.")]
+
+
+def forcing(r: Steps, inputs5: tuple, domain_k: dict, structure: tuple) -> Function:
+    """The desired force into the monodromy and the contact force out (13), (20), with the
+    flows inside a sample (:mod:`.inputs`)."""
+    io = r.io
+    return Function(
+        "forcing", inputs5,
+        (Output("bF", io.b_f, "input of the monodromy over its period per unit of the desired position change "
+                "w_F/k, the desired force held at every sample"),
+         Output("cF", io.c_f, "contact force k x on the states, in units of k times the length unit"),
+         Output("flow", io.flow, "flow of a waiting step on (x, x', u), time in samples (u held: D x of the "
+                "period's start)"),
+         Output("flow_act", io.flow_act, "flow of the acting step on (x, x', u)"),
+         Output("g", io.g, "input of w_F/k in the flow of a waiting step"),
+         Output("g_act", io.g_act, "input of w_F/k in the flow of the acting step"),
+         Output("entry", io.entry, "(x, x', u) at the start of a period from the state of the monodromy"),
+         Output("act", io.act, "the acting step of the period (0 for K = 1)")),
+        "(13), (19), (20)", "Inputs, contact force and the flows inside the samples of the monodromy: "
+        "z(K) = Phi z(0) + bF w_F/k, F = k cF z; inside step i of a period y' = flow y + g w_F/k from "
+        "y = entry z(0) (flow_act, g_act in step act).",
+        domains=domain_k, constraints=structure, definitions=r.mp.defs_ab + r.mp.defs_m + io.defs,
+        accuracy=accuracy(inputs5, rtol=POWER_RTOL))

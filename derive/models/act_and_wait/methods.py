@@ -13,5 +13,5 @@ def methods() -> list[StabilityMethod]:
                         period="K"),
         StabilityMethod("eig", "map", "monodromy",
                         "eigenvalues of Psi (K = 1) or of M padded with a zero multiplier (K >= R + 1)",
-                        period="K"),
+                        period="K", forcing="forcing", force_unit="force_unit"),
     ]

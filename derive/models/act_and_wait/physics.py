@@ -72,3 +72,29 @@ def force_error():
     static = sp.Eq(k * q, fd - P * (k * q - fd) + friction)
     error = sp.simplify((k * q - fd).subs(q, sp.solve(static, q)[0]))
     return error.subs(friction, c), c
+
+
+def desired_force_feed(alpha, zeta, P):
+    """(13), (20) with the desired force F_d → F_d + w (held at the sample, entering the
+    feedforward and the force error alike): the chain (14) -> (15) -> (17) of
+    :func:`equation_of_motion` with w beside x(t_{j-1}); returns e such that w enters
+    the state-space form (18) as Bhat e (w / k), the desired position change w / k as the
+    input: e = −(1 + P) for the gain ``P`` (a symbol, or the switched g P of (20); g = 0
+    leaves −1, the feedforward alone)."""
+    mb, k, b, dt = MODEL.symbols("mb", "k", "b", "dt")
+    v = sp.Symbol("v", real=True)  # the desired position change w / k
+    qd = sp.Symbol("q_d", real=True)
+    fd = k * (qd + v)
+    q, q_prev = qd + X, qd + X_PREV
+    eq14 = mb * XDDOT + b * XDOT + k * q - (fd - P * (k * q_prev - fd))
+    monic = sp.expand(eq14 / eq14.coeff(XDDOT))
+    eq15 = sp.expand(monic.subs({k: mb * OMEGA_N**2, b: 2 * zeta * mb * OMEGA_N}))
+    scaled = sp.expand(eq15.subs({XDOT: X1 / dt, XDDOT: X2 / dt**2}) * dt**2)
+    eq17 = sp.expand(scaled.subs(OMEGA_N, 2 * sp.pi * alpha / dt))
+    if eq17.has(qd) or eq17.has(dt):
+        raise ValueError("the forced (17) is not free of q_d and dt")
+    bhat = -sp.cancel(eq17.coeff(X_PREV) / P)
+    feed = sp.cancel(-eq17.coeff(v) / bhat)
+    if feed.free_symbols - P.free_symbols:
+        raise ValueError(f"the desired force does not enter through Bhat alone: {feed}")
+    return feed

@@ -9,6 +9,7 @@ import sympy as sp
 from ...symbolic import discrete
 from .checks import Checks, checks
 from .experiment import Experiment, experiment
+from .inputs import Inputs, inputs
 from .maps import Boundaries, Hold, Maps, boundaries, hold, maps
 from .parameters import MODEL
 from .physics import equation_of_motion, force_error, switched
@@ -36,6 +37,7 @@ class Steps:
     g: sp.Symbol         # the switching function g(j) of (6), (20)
     eq22: sp.Expr        # the act-and-wait variational system (22)
     rhs23: sp.Matrix     # its state-space right side (23)       # IV, Table I
+    io: Inputs           # the desired force in and the contact force out (13), (20)
 
 
 def steps() -> Steps:
@@ -52,5 +54,6 @@ def steps() -> Steps:
     ex = experiment(dimensionless)
     g = sp.Symbol("g", real=True)
     eq22, rhs23 = switched(alpha, zeta, P, g)
+    io = inputs(a_hat, b_hat, zeta, zoh, mp)
     return Steps(a_hat, b_hat, d_hat, eq15, eq17, dimensionless, zoh, mp, bd, f26, frequency_symbols, fe12, friction_c,
-                 ck, ex, g, eq22, rhs23)
+                 ck, ex, g, eq22, rhs23, io)
