@@ -1316,6 +1316,286 @@ int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *
     return first_;
 }
 
+/* Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k, F = k cF z;
+   inside step i of a period y' = flow y + g w_F/k from y = entry z(0) (flow_act, g_act in step act). Eq. (13), (19),
+   (20). */
+int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
+        forcestab_real R, forcestab_real bF[FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE],
+        forcestab_real cF[FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE],
+        forcestab_real flow[FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE],
+        forcestab_real flow_act[FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE],
+        forcestab_real g[FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE],
+        forcestab_real g_act[FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE],
+        forcestab_real entry[FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE], forcestab_real *act)
+{
+    int status = FORCESTAB_OK;
+    if (!bF || !cF || !flow || !flow_act || !g || !g_act || !entry || !act) {
+        if (bF) for (int i = 0; i < 3; ++i) bF[i] = FORCESTAB_NAN;
+        if (cF) for (int i = 0; i < 3; ++i) cF[i] = FORCESTAB_NAN;
+        if (flow) for (int i = 0; i < 9; ++i) flow[i] = FORCESTAB_NAN;
+        if (flow_act) for (int i = 0; i < 9; ++i) flow_act[i] = FORCESTAB_NAN;
+        if (g) for (int i = 0; i < 3; ++i) g[i] = FORCESTAB_NAN;
+        if (g_act) for (int i = 0; i < 3; ++i) g_act[i] = FORCESTAB_NAN;
+        if (entry) for (int i = 0; i < 9; ++i) entry[i] = FORCESTAB_NAN;
+        if (act) *act = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0)) status = 2;
+    else if (!(isfinite(P))) status = 3;
+    else if (!(isfinite(K) && K >= 1 && FORCESTAB_FLOOR(K) >= K)) status = 4;
+    else if (!(isfinite(R) && R >= 1 && FORCESTAB_FLOOR(R) >= R)) status = 5;
+    else if (!((K >= R + 1) || ((((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)))))) status = 6;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 7;
+    else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 8;
+    else if (!((P >= -1000) && (P <= 1000))) status = 9;
+    else if (!((K >= 1) && (K <= 1000))) status = 10;
+    else if (!((R >= 1) && (R <= 999))) status = 11;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 12;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 3; ++i) bF[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) cF[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 9; ++i) flow[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 9; ++i) flow_act[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) g[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) g_act[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 9; ++i) entry[i] = FORCESTAB_NAN;
+        *act = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (zeta*zeta);
+        const forcestab_real w1 = w0 - 1;
+        const int w2 = zeta < 1;
+        const forcestab_real w3 = FORCESTAB_SQRT(((w2) ? (-w1) : (1)));
+        const forcestab_real w4 = FORCESTAB_R(3.14159265358979323846)*alpha;
+        const forcestab_real w5 = 2*w4;
+        const forcestab_real w6 = w3*w5;
+        const forcestab_real w7 = FORCESTAB_SIN(w6);
+        const forcestab_real w8 = w3*FORCESTAB_COS(w6);
+        const forcestab_real w9 = w7*zeta + w8;
+        const forcestab_real w10 = (FORCESTAB_R(1.0)/w3);
+        const forcestab_real w11 = w4*zeta;
+        const forcestab_real w12 = 2*w11;
+        const forcestab_real w13 = -w12;
+        const forcestab_real w14 = w10*FORCESTAB_EXP(((w2) ? (w13) : (0)));
+        const int w15 = zeta >= 1;
+        const int w16 = zeta > 1;
+        const int w17 = (w15) && (w16);
+        const forcestab_real w18 = FORCESTAB_SQRT(((w17) ? (w1) : (1)));
+        const forcestab_real w19 = w18*w5;
+        const forcestab_real w20 = ((w17) ? (w19) : (0));
+        const forcestab_real w21 = FORCESTAB_SINH(w20);
+        const forcestab_real w22 = w18*FORCESTAB_COSH(w20);
+        const forcestab_real w23 = w21*zeta + w22;
+        const forcestab_real w24 = (FORCESTAB_R(1.0)/w18);
+        const forcestab_real w25 = w24*FORCESTAB_EXP(((w17) ? (w13) : (0)));
+        const forcestab_real w26 = w12 + 1;
+        const int w27 = (w15) && (zeta <= 1);
+        const forcestab_real w28 = FORCESTAB_EXP(((w27) ? (w13) : (0)));
+        const forcestab_real w30 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w31 = w14*w30;
+        const forcestab_real w32 = (FORCESTAB_R(0.5))*w21;
+        const forcestab_real w33 = w25*w30;
+        const forcestab_real w36 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w37 = (alpha*alpha);
+        const forcestab_real w38 = w36*w37;
+        const forcestab_real w39 = FORCESTAB_EXP(((w2) ? (w12) : (0)));
+        const forcestab_real w40 = (FORCESTAB_R(0.25))/(w36*w37);
+        const forcestab_real w41 = w18*FORCESTAB_EXP(((w17) ? (w12) : (0)));
+        const forcestab_real w42 = -FORCESTAB_EXP(((w27) ? (w12) : (0)));
+        const forcestab_real w43 = w40/w0;
+        const forcestab_real w44 = ((w2) ? (w14*w40*(w3*w39 - w9))
+                : (((w16) ? (-w25*w40*(w23 - w41)) : (w28*w43*(-w26 - w42)))));
+        const forcestab_real w45 = 4*w38;
+        const forcestab_real w46 = w44*w45;
+        const forcestab_real w47 = 4*w11;
+        const forcestab_real w48 = w30/zeta;
+        const forcestab_real w49 = w45*(-w44*w47 + ((w2) ? (w31
+                *(-w0*w7 + w3*w39*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta))
+                : (((w16) ? (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) : (w28*w48*(-w11 - w42 - 1))))));
+        const forcestab_real w50 = K*w6;
+        const forcestab_real w51 = FORCESTAB_SIN(w50);
+        const forcestab_real w52 = w3*FORCESTAB_COS(w50);
+        const forcestab_real w53 = w51*zeta + w52;
+        const forcestab_real w54 = K*w12;
+        const forcestab_real w55 = -w54;
+        const forcestab_real w56 = w10*FORCESTAB_EXP(((w2) ? (w55) : (0)));
+        const forcestab_real w57 = ((w17) ? (K*w19) : (0));
+        const forcestab_real w58 = FORCESTAB_SINH(w57);
+        const forcestab_real w59 = w18*FORCESTAB_COSH(w57);
+        const forcestab_real w60 = w58*zeta + w59;
+        const forcestab_real w61 = w24*FORCESTAB_EXP(((w17) ? (w55) : (0)));
+        const forcestab_real w62 = w54 + 1;
+        const forcestab_real w63 = FORCESTAB_EXP(((w27) ? (w55) : (0)));
+        const forcestab_real w65 = w30*w56;
+        const forcestab_real w66 = (FORCESTAB_R(0.5))*w58;
+        const forcestab_real w67 = w30*w61;
+        const forcestab_real w69 = K - R - 1;
+        const forcestab_real w70 = w6*w69;
+        const forcestab_real w71 = FORCESTAB_SIN(w70);
+        const forcestab_real w72 = w12*w69;
+        const forcestab_real w73 = -w72;
+        const forcestab_real w74 = w10*FORCESTAB_EXP(((w2) ? (w73) : (0)));
+        const forcestab_real w75 = ((w17) ? (w19*w69) : (0));
+        const forcestab_real w76 = FORCESTAB_SINH(w75);
+        const forcestab_real w77 = w24*FORCESTAB_EXP(((w17) ? (w73) : (0)));
+        const forcestab_real w78 = FORCESTAB_EXP(((w27) ? (w73) : (0)));
+        const forcestab_real w79 = ((w2) ? (w74*(w3*FORCESTAB_COS(w70) + w71*zeta))
+                : (((w16) ? (w77*(w18*FORCESTAB_COSH(w75) + w76*zeta)) : (w78*(w72 + 1)))));
+        const forcestab_real w80 = (FORCESTAB_R(0.5))*w30;
+        const forcestab_real w81 = ((w2) ? (w71*w74*w80) : (((w16) ? (w76*w77*w80) : (w69*w78))));
+        const forcestab_real w82 = FORCESTAB_EXP(((w2) ? (w54) : (0)));
+        const forcestab_real w83 = w18*FORCESTAB_EXP(((w17) ? (w54) : (0)));
+        const forcestab_real w84 = -FORCESTAB_EXP(((w27) ? (w54) : (0)));
+        const forcestab_real w85 = ((w2) ? (w40*w56*(w3*w82 - w53))
+                : (((w16) ? (-w40*w61*(w60 - w83)) : (w43*w63*(-w62 - w84)))));
+        const forcestab_real b1 = -w46;
+        const forcestab_real b2 = -w49;
+        const forcestab_real q1 = -w46*w79 - w49*w81;
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
+                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w44
+                *w81 - w49*(-w47*w81 + w79);
+        const forcestab_real s1 = -w45*w85;
+        const forcestab_real s2 = -w45*(-w47*w85 + ((w2) ? (w65
+                *(-w0*w51 + w3*w82*zeta + (FORCESTAB_R(0.5))*w51 - w52*zeta))
+                : (((w16) ? (-w67*(w0*w58 + w59*zeta - w66 - w83*zeta)) : (w48*w63*(-K*w11 - w84 - 1))))));
+        const forcestab_real w86 = -P - 1;
+        const int w87 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
+        const forcestab_real w88 = 4*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))
+                *(alpha*alpha);
+        const forcestab_real w89 = -w88;
+        const forcestab_real w90 = -4*FORCESTAB_R(3.14159265358979323846)*alpha*zeta;
+
+        bF[0] = ((w87) ? (b1*w86) : (-P*q1 - s1));
+        bF[1] = ((w87) ? (b2*w86) : (-P*q2 - s2));
+        bF[2] = 0;
+        cF[0] = 1;
+        cF[1] = 0;
+        cF[2] = 0;
+        flow[0] = 0;
+        flow[1] = 1;
+        flow[2] = 0;
+        flow[3] = w89;
+        flow[4] = w90;
+        flow[5] = 0;
+        flow[6] = 0;
+        flow[7] = 0;
+        flow[8] = 0;
+        flow_act[0] = 0;
+        flow_act[1] = 1;
+        flow_act[2] = 0;
+        flow_act[3] = w89;
+        flow_act[4] = w90;
+        flow_act[5] = w89;
+        flow_act[6] = 0;
+        flow_act[7] = 0;
+        flow_act[8] = 0;
+        g[0] = 0;
+        g[1] = w88;
+        g[2] = 0;
+        g_act[0] = 0;
+        g_act[1] = -w86*w88;
+        g_act[2] = 0;
+        entry[0] = 1;
+        entry[1] = 0;
+        entry[2] = 0;
+        entry[3] = 0;
+        entry[4] = 1;
+        entry[5] = 0;
+        entry[6] = ((w87) ? (0) : (P));
+        entry[7] = 0;
+        entry[8] = ((w87) ? (1) : (0));
+        *act = ((w87) ? (0) : (R));
+        return FORCESTAB_OK;
+    }
+}
+
+/* forcestab_act_and_wait_forcing at many points. */
+int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *bF,
+        forcestab_real *cF, forcestab_real *flow, forcestab_real *flow_act, forcestab_real *g, forcestab_real *g_act,
+        forcestab_real *entry, forcestab_real *act, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !K || !R || !bF || !cF || !flow || !flow_act || !g || !g_act || !entry || !act
+            || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE;
+                    ++i_) bF[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE + i_] = FORCESTAB_NAN;
+            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE;
+                    ++i_) cF[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE + i_] = FORCESTAB_NAN;
+            if (flow) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE;
+                    ++i_) flow[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE + i_] = FORCESTAB_NAN;
+            if (flow_act) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE;
+                    ++i_) flow_act[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE + i_] = FORCESTAB_NAN;
+            if (g) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE;
+                    ++i_) g[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE + i_] = FORCESTAB_NAN;
+            if (g_act) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE;
+                    ++i_) g_act[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE + i_] = FORCESTAB_NAN;
+            if (entry) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE;
+                    ++i_) entry[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE + i_] = FORCESTAB_NAN;
+            if (act) act[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_forcing(alpha[k_], zeta[k_], P[k_], K[k_], R[k_],
+                bF + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE, cF + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE,
+                flow + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE,
+                flow_act + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE,
+                g + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE, g_act + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE,
+                entry + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE, &act[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* The force unit of the contact force and the desired force of forcing (states in m). Eq. (13). */
+int forcestab_act_and_wait_force_unit(forcestab_real k, forcestab_real *F_unit)
+{
+    int status = FORCESTAB_OK;
+    if (!F_unit) {
+        if (F_unit) *F_unit = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(k) && k > 0)) status = 1;
+
+    if (status != FORCESTAB_OK) {
+        *F_unit = FORCESTAB_NAN;
+        return status;
+    }
+    {
+
+        *F_unit = k;
+        return FORCESTAB_OK;
+    }
+}
+
+/* forcestab_act_and_wait_force_unit at many points. */
+int forcestab_act_and_wait_force_unit_many(size_t n_, const forcestab_real *k, forcestab_real *F_unit, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!k || !F_unit || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (F_unit) F_unit[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_force_unit(k[k_], &F_unit[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Maximum steady-state force error relative to the Coulomb friction. Eq. (12). */
 int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *ratio)
 {

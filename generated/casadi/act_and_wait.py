@@ -724,6 +724,131 @@ def _boundary_gains():
                        ["P_fold", "P_flip", "P_hopf", "P_crit"])
 
 
+def _forcing():
+    """Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k, F = k cF z; inside step i of a period y' = flow y + g w_F/k from y = entry z(0) (flow_act, g_act in step act). Eq. (13), (19), (20)."""
+    alpha = ca.SX.sym("alpha")
+    zeta = ca.SX.sym("zeta")
+    P = ca.SX.sym("P")
+    K = ca.SX.sym("K")
+    R = ca.SX.sym("R")
+    w0 = zeta**2
+    w1 = w0 - 1
+    w2 = (zeta < 1)
+    w3 = ca.sqrt(ca.if_else(w2, -w1, 1))
+    w4 = ca.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = ca.sin(w6)
+    w8 = w3*ca.cos(w6)
+    w9 = w7*zeta + w8
+    w10 = w3**(-1)
+    w11 = w4*zeta
+    w12 = 2*w11
+    w13 = -w12
+    w14 = w10*ca.exp(ca.if_else(w2, w13, 0))
+    w15 = (zeta >= 1)
+    w16 = (zeta > 1)
+    w17 = ca.logic_and(w15, w16)
+    w18 = ca.sqrt(ca.if_else(w17, w1, 1))
+    w19 = w18*w5
+    w20 = ca.if_else(w17, w19, 0)
+    w21 = ca.sinh(w20)
+    w22 = w18*ca.cosh(w20)
+    w23 = w21*zeta + w22
+    w24 = w18**(-1)
+    w25 = w24*ca.exp(ca.if_else(w17, w13, 0))
+    w26 = w12 + 1
+    w27 = ca.logic_and(w15, (zeta <= 1))
+    w28 = ca.exp(ca.if_else(w27, w13, 0))
+    w30 = 1/(ca.pi*alpha)
+    w31 = w14*w30
+    w32 = (1/2)*w21
+    w33 = w25*w30
+    w36 = ca.pi**2
+    w37 = alpha**2
+    w38 = w36*w37
+    w39 = ca.exp(ca.if_else(w2, w12, 0))
+    w40 = (1/4)/(w36*w37)
+    w41 = w18*ca.exp(ca.if_else(w17, w12, 0))
+    w42 = -ca.exp(ca.if_else(w27, w12, 0))
+    w43 = w40/w0
+    w44 = ca.if_else(w2, w14*w40*(w3*w39 - w9), ca.if_else(w16, -w25*w40*(w23 - w41), w28*w43*(-w26 - w42)))
+    w45 = 4*w38
+    w46 = w44*w45
+    w47 = 4*w11
+    w48 = w30/zeta
+    w49 = w45*(-w44*w47 + ca.if_else(w2, w31*(-w0*w7 + w3*w39*zeta + (1/2)*w7 - w8*zeta), ca.if_else(w16, -w33*(w0*w21 + w22*zeta - w32 - w41*zeta), w28*w48*(-w11 - w42 - 1))))
+    w50 = K*w6
+    w51 = ca.sin(w50)
+    w52 = w3*ca.cos(w50)
+    w53 = w51*zeta + w52
+    w54 = K*w12
+    w55 = -w54
+    w56 = w10*ca.exp(ca.if_else(w2, w55, 0))
+    w57 = ca.if_else(w17, K*w19, 0)
+    w58 = ca.sinh(w57)
+    w59 = w18*ca.cosh(w57)
+    w60 = w58*zeta + w59
+    w61 = w24*ca.exp(ca.if_else(w17, w55, 0))
+    w62 = w54 + 1
+    w63 = ca.exp(ca.if_else(w27, w55, 0))
+    w65 = w30*w56
+    w66 = (1/2)*w58
+    w67 = w30*w61
+    w69 = K - R - 1
+    w70 = w6*w69
+    w71 = ca.sin(w70)
+    w72 = w12*w69
+    w73 = -w72
+    w74 = w10*ca.exp(ca.if_else(w2, w73, 0))
+    w75 = ca.if_else(w17, w19*w69, 0)
+    w76 = ca.sinh(w75)
+    w77 = w24*ca.exp(ca.if_else(w17, w73, 0))
+    w78 = ca.exp(ca.if_else(w27, w73, 0))
+    w79 = ca.if_else(w2, w74*(w3*ca.cos(w70) + w71*zeta), ca.if_else(w16, w77*(w18*ca.cosh(w75) + w76*zeta), w78*(w72 + 1)))
+    w80 = (1/2)*w30
+    w81 = ca.if_else(w2, w71*w74*w80, ca.if_else(w16, w76*w77*w80, w69*w78))
+    w82 = ca.exp(ca.if_else(w2, w54, 0))
+    w83 = w18*ca.exp(ca.if_else(w17, w54, 0))
+    w84 = -ca.exp(ca.if_else(w27, w54, 0))
+    w85 = ca.if_else(w2, w40*w56*(w3*w82 - w53), ca.if_else(w16, -w40*w61*(w60 - w83), w43*w63*(-w62 - w84)))
+    b1 = -w46
+    b2 = -w49
+    q1 = -w46*w79 - w49*w81
+    q2 = 16*ca.pi**4*alpha**4*w44*w81 - w49*(-w47*w81 + w79)
+    s1 = -w45*w85
+    s2 = -w45*(-w47*w85 + ca.if_else(w2, w65*(-w0*w51 + w3*w82*zeta + (1/2)*w51 - w52*zeta), ca.if_else(w16, -w67*(w0*w58 + w59*zeta - w66 - w83*zeta), w48*w63*(-K*w11 - w84 - 1))))
+    w86 = -P - 1
+    w87 = ca.logic_and((K == 1), (R == 1))
+    w88 = 4*ca.pi**2*alpha**2
+    w89 = -w88
+    w90 = -4*ca.pi*alpha*zeta
+    outputs = [
+        ca.reshape(ca.vertcat(ca.if_else(w87, b1*w86, -P*q1 - s1), ca.if_else(w87, b2*w86, -P*q2 - s2), 0), 1, 3).T,
+        ca.reshape(ca.vertcat(1, 0, 0), 3, 1).T,
+        ca.reshape(ca.vertcat(0, 1, 0, w89, w90, 0, 0, 0, 0), 3, 3).T,
+        ca.reshape(ca.vertcat(0, 1, 0, w89, w90, w89, 0, 0, 0), 3, 3).T,
+        ca.reshape(ca.vertcat(0, w88, 0), 1, 3).T,
+        ca.reshape(ca.vertcat(0, -w86*w88, 0), 1, 3).T,
+        ca.reshape(ca.vertcat(1, 0, 0, 0, 1, 0, ca.if_else(w87, 0, P), 0, ca.if_else(w87, 1, 0)), 3, 3).T,
+        ca.SX(ca.if_else(w87, 0, R)),
+    ]
+    return ca.Function("forcestab_act_and_wait_forcing", [alpha, zeta, P, K, R], outputs,
+                       ["alpha", "zeta", "P", "K", "R"],
+                       ["bF", "cF", "flow", "flow_act", "g", "g_act", "entry", "act"])
+
+
+def _force_unit():
+    """The force unit of the contact force and the desired force of forcing (states in m). Eq. (13)."""
+    k = ca.SX.sym("k")
+    outputs = [
+        ca.SX(k),
+    ]
+    return ca.Function("forcestab_act_and_wait_force_unit", [k], outputs,
+                       ["k"],
+                       ["F_unit"])
+
+
 def _force_error_ratio():
     """Maximum steady-state force error relative to the Coulomb friction. Eq. (12)."""
     P = ca.SX.sym("P")
@@ -744,6 +869,8 @@ _BUILDERS = {
     "charpoly": _charpoly,
     "stable": _stable,
     "boundary_gains": _boundary_gains,
+    "forcing": _forcing,
+    "force_unit": _force_unit,
     "force_error_ratio": _force_error_ratio,
 }
 

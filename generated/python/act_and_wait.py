@@ -1008,6 +1008,181 @@ Raises:
     }
 
 
+def forcing(alpha, zeta, P, K, R):
+    """Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k, F = k cF z; inside step i of a period y' = flow y + g w_F/k from y = entry z(0) (flow_act, g_act in step act).
+
+    Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (13), (19), (20).
+    Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+
+    Args:
+        alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
+        zeta: damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
+        P: proportional force feedback gain [1]; domain: P finite
+        K: period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
+        R: feedback delay in sampling steps [1]; domain: R integer >= 1
+
+    Returns:
+        dict with
+        bF: input of the monodromy over its period per unit of the desired position change w_F/k, the desired force held at every sample [1], 3x1 tuple of rows
+        cF: contact force k x on the states, in units of k times the length unit [1], 1x3 tuple of rows
+        flow: flow of a waiting step on (x, x', u), time in samples (u held: D x of the period's start) [1], 3x3 tuple of rows
+        flow_act: flow of the acting step on (x, x', u) [1], 3x3 tuple of rows
+        g: input of w_F/k in the flow of a waiting step [1], 3x1 tuple of rows
+        g_act: input of w_F/k in the flow of the acting step [1], 3x1 tuple of rows
+        entry: (x, x', u) at the start of a period from the state of the monodromy [1], 3x3 tuple of rows
+        act: the acting step of the period (0 for K = 1) [1]
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
+    """
+    alpha = _check("alpha", alpha, "positive")
+    zeta = _check("zeta", zeta, "positive")
+    P = _check("P", P, "real")
+    K = _check("K", K, "positive_integer")
+    R = _check("R", R, "positive_integer")
+    if not ((K == 1) and (R == 1) or (K >= R + 1)):
+        raise ValueError("forcing: requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait)")
+    if not ((alpha >= 1/1000) and (alpha <= 10)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0.001 <= alpha <= 10")
+    if not ((zeta >= 1/1000) and (zeta <= 100)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0.001 <= zeta <= 100")
+    if not ((P >= -1000) and (P <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires -1000 <= P <= 1000")
+    if not ((K >= 1) and (K <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 1 <= K <= 1000")
+    if not ((R >= 1) and (R <= 999)):
+        raise ValueError("forcing: outside its accurate domain, which requires 1 <= R <= 999")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("forcing: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
+
+    w0 = (zeta*zeta)
+    w1 = w0 - 1
+    w2 = (zeta < 1)
+    w3 = _sqrt((-w1 if w2 else 1))
+    w4 = math.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = math.sin(w6)
+    w8 = w3*math.cos(w6)
+    w9 = w7*zeta + w8
+    w10 = _div(1, w3)
+    w11 = w4*zeta
+    w12 = 2*w11
+    w13 = -w12
+    w14 = w10*_exp((w13 if w2 else 0))
+    w15 = (zeta >= 1)
+    w16 = (zeta > 1)
+    w17 = w15 and w16
+    w18 = _sqrt((w1 if w17 else 1))
+    w19 = w18*w5
+    w20 = (w19 if w17 else 0)
+    w21 = _sinh(w20)
+    w22 = w18*_cosh(w20)
+    w23 = w21*zeta + w22
+    w24 = _div(1, w18)
+    w25 = w24*_exp((w13 if w17 else 0))
+    w26 = w12 + 1
+    w27 = w15 and (zeta <= 1)
+    w28 = _exp((w13 if w27 else 0))
+    w30 = _div(1/math.pi, alpha)
+    w31 = w14*w30
+    w32 = (1/2)*w21
+    w33 = w25*w30
+    w36 = (math.pi*math.pi)
+    w37 = (alpha*alpha)
+    w38 = w36*w37
+    w39 = _exp((w12 if w2 else 0))
+    w40 = _div(1/4, w36*w37)
+    w41 = w18*_exp((w12 if w17 else 0))
+    w42 = -_exp((w12 if w27 else 0))
+    w43 = _div(w40, w0)
+    w44 = ((w14*w40*(w3*w39 - w9)) if w2 else (-w25*w40*(w23 - w41)) if w16 else (w28*w43*(-w26 - w42)))
+    w45 = 4*w38
+    w46 = w44*w45
+    w47 = 4*w11
+    w48 = _div(w30, zeta)
+    w49 = w45*(-w44*w47 + ((w31*(-w0*w7 + w3*w39*zeta + (1/2)*w7 - w8*zeta)) if w2 else (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) if w16 else (w28*w48*(-w11 - w42 - 1))))
+    w50 = K*w6
+    w51 = math.sin(w50)
+    w52 = w3*math.cos(w50)
+    w53 = w51*zeta + w52
+    w54 = K*w12
+    w55 = -w54
+    w56 = w10*_exp((w55 if w2 else 0))
+    w57 = (K*w19 if w17 else 0)
+    w58 = _sinh(w57)
+    w59 = w18*_cosh(w57)
+    w60 = w58*zeta + w59
+    w61 = w24*_exp((w55 if w17 else 0))
+    w62 = w54 + 1
+    w63 = _exp((w55 if w27 else 0))
+    w65 = w30*w56
+    w66 = (1/2)*w58
+    w67 = w30*w61
+    w69 = K - R - 1
+    w70 = w6*w69
+    w71 = math.sin(w70)
+    w72 = w12*w69
+    w73 = -w72
+    w74 = w10*_exp((w73 if w2 else 0))
+    w75 = (w19*w69 if w17 else 0)
+    w76 = _sinh(w75)
+    w77 = w24*_exp((w73 if w17 else 0))
+    w78 = _exp((w73 if w27 else 0))
+    w79 = ((w74*(w3*math.cos(w70) + w71*zeta)) if w2 else (w77*(w18*_cosh(w75) + w76*zeta)) if w16 else (w78*(w72 + 1)))
+    w80 = (1/2)*w30
+    w81 = ((w71*w74*w80) if w2 else (w76*w77*w80) if w16 else (w69*w78))
+    w82 = _exp((w54 if w2 else 0))
+    w83 = w18*_exp((w54 if w17 else 0))
+    w84 = -_exp((w54 if w27 else 0))
+    w85 = ((w40*w56*(w3*w82 - w53)) if w2 else (-w40*w61*(w60 - w83)) if w16 else (w43*w63*(-w62 - w84)))
+    b1 = -w46
+    b2 = -w49
+    q1 = -w46*w79 - w49*w81
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w44*w81 - w49*(-w47*w81 + w79)
+    s1 = -w45*w85
+    s2 = -w45*(-w47*w85 + ((w65*(-w0*w51 + w3*w82*zeta + (1/2)*w51 - w52*zeta)) if w2 else (-w67*(w0*w58 + w59*zeta - w66 - w83*zeta)) if w16 else (w48*w63*(-K*w11 - w84 - 1))))
+    w86 = -P - 1
+    w87 = (K == 1) and (R == 1)
+    w88 = 4*(math.pi*math.pi)*(alpha*alpha)
+    w89 = -w88
+    w90 = -4*math.pi*alpha*zeta
+    return {
+        "bF": ((((b1*w86) if w87 else (-P*q1 - s1)), ), (((b2*w86) if w87 else (-P*q2 - s2)), ), (0, ), ),
+        "cF": ((1, 0, 0, ), ),
+        "flow": ((0, 1, 0, ), (w89, w90, 0, ), (0, 0, 0, ), ),
+        "flow_act": ((0, 1, 0, ), (w89, w90, w89, ), (0, 0, 0, ), ),
+        "g": ((0, ), (w88, ), (0, ), ),
+        "g_act": ((0, ), (-w86*w88, ), (0, ), ),
+        "entry": ((1, 0, 0, ), (0, 1, 0, ), (((0) if w87 else (P)), 0, ((1) if w87 else (0)), ), ),
+        "act": ((0) if w87 else (R)),
+    }
+
+
+def force_unit(k):
+    """The force unit of the contact force and the desired force of forcing (states in m).
+
+    Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (13).
+    Accurate to 1e-15 relative; refuses outside.
+
+    Args:
+        k: equivalent stiffness [N/m]; domain: k > 0
+
+    Returns:
+        dict with
+        F_unit: force of one unit of the contact force of forcing: the stiffness k times 1 m [N]
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain.
+    """
+    k = _check("k", k, "positive")
+
+    return {
+        "F_unit": k,
+    }
+
+
 def force_error_ratio(P):
     """Maximum steady-state force error relative to the Coulomb friction.
 
