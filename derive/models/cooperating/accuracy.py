@@ -50,7 +50,7 @@ RTOL = {"charpoly": 1e-14, "factors": 1e-14, "minors": 1e-12, "stable": 1e-14, "
         "sstar_small_tau": 1e-13, "sstar_kF0": 1e-12, "kp_star": 1e-11, "kp_star_small_T": 1e-12,
         "kp_star_limits": 1e-14, "dimensionless": 1e-14, "state_matrix": 1e-14, "dde_matrices": 1e-14,
         "dsubdivision_antisymmetric": 1e-9, "dsubdivision_symmetric": 1e-9, "charpoly_unequal": 1e-13,
-        "state_matrix_unequal": 1e-14, "dde_matrices_unequal": 1e-14}
+        "state_matrix_unequal": 1e-14, "dde_matrices_unequal": 1e-14, "forcing": 1e-14, "force_unit": 1e-14}
 """Declared with a margin of 3 to 1000 over the worst errors of ``python benchmarks/accuracy.py --points 300``
 and of the 1e5-point slow run (``pytest -m slow``; sstar 1.04e-11, sstar_small_tau 2.2e-14 there;
 REPORT.md shows the measured figures)."""

@@ -42,6 +42,7 @@ class Equal:
     k14: sp.Matrix       # characteristic matrix (14)-(15), first-order model
     k14_exact: sp.Matrix  # the same with the exact delay
     xp_relation: sp.Expr  # x_p2 - x_p1 with l = l1 = l2
+    same: dict           # the unequal parameters -> the table's quantities
 
 
 def stationary(ph: Physics) -> Stationary:
@@ -85,4 +86,4 @@ def equal(ph: Physics, st: Stationary, dev: Deviation) -> Equal:
     same = {M1: J / rho**2, M2: J / rho**2, k1: k, k2: k, b1: b, b2: b, d11: C1 / rho, d12: C1 / rho,
             d21: C2 / rho**2, d22: C2 / rho**2, kp1: kp, kp2: kp, kV1: kV, kV2: kV, kF1: kF, kF2: kF, T1: T, T2: T}
     return Equal(k14=dev.k_lag.subs(same), k14_exact=dev.k_exact.subs(same),
-                 xp_relation=sp.expand(st.relation.subs(same).subs(l2, l1)))
+                 xp_relation=sp.expand(st.relation.subs(same).subs(l2, l1)), same=same)

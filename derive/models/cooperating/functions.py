@@ -118,6 +118,16 @@ def functions(r: Steps) -> list[Function]:
         *(Function(f"dsubdivision_{key}", inputs_of(c.plus.gain, c.plus.theta), branch_outputs(c),
                    "(7), (18)", f"Crossing curves (tau_k(omega), s(omega)) of the exact {key} factor "
                    "D + e^(-lambda tau) (R + s N): two branches.") for key, c in curves.items()),
+        Function("forcing", inputs_of(a0, a1, r.io.b_delayed, r.io.c),
+                 (Output("bFT", r.io.b_delayed, "input of the programmed force delayed by tau, w_F(t - tau), on the "
+                         "states of dde_matrices (forces in C1 U0/rho)"),
+                  Output("cF", r.io.c, "force F1 of sensor 1 on the load on the states (in C1 U0/rho)")),
+                 "(7), (17)", "Inputs and contact force of the exact delay system (17): x' = A0 x + A1 x(t - tau) "
+                 "+ bFT w_F(t - tau), F1 = cF x; law (7) delays the programmed force with the whole control output."),
+        Function("force_unit", ("C1", "rho"),
+                 (Output("F_unit", r.io.force_unit, "force of one dimensionless unit of (16), C1 U0/rho at U0 = 1 V",
+                         "N"),),
+                 "(16)", "The force unit of the dimensionless forces of forcing (U0 = 1 V)."),
         Function("charpoly_unequal", UNEQUAL, vector("a", [sp.expand(c) for c in f8_unequal.all_coeffs()], "F8"),
                  "(11)-(12)", "Characteristic polynomial of (11)-(12) for two different manipulators (first-order "
                  "delay model)."),

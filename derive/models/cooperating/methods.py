@@ -12,7 +12,7 @@ def methods(r: Steps) -> list[StabilityMethod]:
     return [
         StabilityMethod("exact", "delay", "dde_matrices",
                         "exact delay U_i(t) = law_i(t - tau): rightmost roots by spectral collocation and Newton",
-                        delays=("tau",)),
+                        delays=("tau",), forcing="forcing", force_unit="force_unit"),
         StabilityMethod("lag", "hurwitz", "charpoly",
                         "the paper's first-order model (9); Liénard–Chipart conditions on F8 = F3 F5 (18)",
                         approximates="exact"),

@@ -21,6 +21,9 @@ class Scaled:
     k17: sp.Matrix       # characteristic matrix of (17), first-order model
     k17_exact: sp.Matrix  # the same with the exact delay
     dimension_checks: dict  # group name -> (dimensionless, unit found)
+    scales: list         # the scale of each signal (x, x1, x2, U1, U2)
+    row_scales: list     # the scale of the terms of each equation
+    eliminate: dict      # group -> the dimensional symbol it replaces
 
 
 def scaled(eq: Equal) -> Scaled:
@@ -52,4 +55,4 @@ def scaled(eq: Equal) -> Scaled:
     unit_of = {p.symbol: p.unit for p in MODEL.parameters}
     dimension_checks = {g.name: units.dimensionless(e, unit_of) for g, e in groups.items()}
     return Scaled(time_scale=time_scale, groups=groups, k17=k17, k17_exact=k17_exact,
-                  dimension_checks=dimension_checks)
+                  dimension_checks=dimension_checks, scales=scales, row_scales=row_scales, eliminate=eliminate)

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 from .deviation import Deviation, Equal, Stationary, deviation, equal, stationary
 from .factors import ExactFactors, Factors, exact_factors, factors
+from .inputs import Inputs, inputs
 from .limit_gain import (
     CriticalGain,
     LimitGain,
@@ -39,6 +40,7 @@ class Steps:
     cg: CriticalGain     # 3.2
     ss: StateSpace       # (17), (11)-(12) in state space
     ex: ExactFactors     # (7), (18)
+    io: Inputs           # the programmed force in (delayed) and the sensor force out, (7), (17)
 
 
 def steps() -> Steps:
@@ -56,4 +58,5 @@ def steps() -> Steps:
     cg = critical_gain(sc, lg, sd, nf)
     ss = state_space(dev, sc, fa)
     ex = exact_factors(sc, ss.quasi)
-    return Steps(ph, st, dev, ly, eq, sc, fa, lg, sd, nf, cg, ss, ex)
+    io = inputs(ph, st, eq, sc)
+    return Steps(ph, st, dev, ly, eq, sc, fa, lg, sd, nf, cg, ss, ex, io)
