@@ -4046,6 +4046,127 @@ int forcestab_cooperating_dsubdivision_symmetric_many(size_t n_, const forcestab
     return first_;
 }
 
+/* Inputs and contact force of the exact delay system (17): x' = A0 x + A1 x(t - tau) + bFT w_F(t - tau), F1 = cF x; law
+   (7) delays the programmed force with the whole control output. Eq. (7), (17). */
+int forcestab_cooperating_forcing(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real s, forcestab_real bFT[FORCESTAB_COOPERATING_FORCING_BFT_SIZE],
+        forcestab_real cF[FORCESTAB_COOPERATING_FORCING_CF_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!bFT || !cF) {
+        if (bFT) for (int i = 0; i < 6; ++i) bFT[i] = FORCESTAB_NAN;
+        if (cF) for (int i = 0; i < 6; ++i) cF[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(v) && v >= 0)) status = 5;
+    else if (!(isfinite(s) && s > 0)) status = 6;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 7;
+    else if (!(beta <= 1000)) status = 8;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 9;
+    else if (!(f <= 1000)) status = 10;
+    else if (!(v <= 1000)) status = 11;
+    else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status = 12;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 6; ++i) bFT[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 6; ++i) cF[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+
+        bFT[0] = 0;
+        bFT[1] = 0;
+        bFT[2] = 0;
+        bFT[3] = f;
+        bFT[4] = 0;
+        bFT[5] = -f;
+        cF[0] = -1;
+        cF[1] = -beta;
+        cF[2] = 1;
+        cF[3] = beta;
+        cF[4] = 0;
+        cF[5] = 0;
+        return FORCESTAB_OK;
+    }
+}
+
+/* forcestab_cooperating_forcing at many points. */
+int forcestab_cooperating_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *s,
+        forcestab_real *bFT, forcestab_real *cF, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !v || !s || !bFT || !cF || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (bFT) for (size_t i_ = 0; i_ < FORCESTAB_COOPERATING_FORCING_BFT_SIZE;
+                    ++i_) bFT[k_ * FORCESTAB_COOPERATING_FORCING_BFT_SIZE + i_] = FORCESTAB_NAN;
+            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_COOPERATING_FORCING_CF_SIZE;
+                    ++i_) cF[k_ * FORCESTAB_COOPERATING_FORCING_CF_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_forcing(alpha[k_], beta[k_], mu[k_], f[k_], v[k_], s[k_],
+                bFT + k_ * FORCESTAB_COOPERATING_FORCING_BFT_SIZE, cF + k_ * FORCESTAB_COOPERATING_FORCING_CF_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* The force unit of the dimensionless forces of forcing (U0 = 1 V). Eq. (16). */
+int forcestab_cooperating_force_unit(forcestab_real C1, forcestab_real rho, forcestab_real *F_unit)
+{
+    int status = FORCESTAB_OK;
+    if (!F_unit) {
+        if (F_unit) *F_unit = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(C1) && C1 > 0)) status = 1;
+    else if (!(isfinite(rho) && rho > 0)) status = 2;
+    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 3;
+    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 4;
+
+    if (status != FORCESTAB_OK) {
+        *F_unit = FORCESTAB_NAN;
+        return status;
+    }
+    {
+
+        *F_unit = C1/rho;
+        return FORCESTAB_OK;
+    }
+}
+
+/* forcestab_cooperating_force_unit at many points. */
+int forcestab_cooperating_force_unit_many(size_t n_, const forcestab_real *C1, const forcestab_real *rho,
+        forcestab_real *F_unit, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!C1 || !rho || !F_unit || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (F_unit) F_unit[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_cooperating_force_unit(C1[k_], rho[k_], &F_unit[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model). Eq. (11)-(12). */
 int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1,
         forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12,

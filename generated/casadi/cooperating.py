@@ -1452,6 +1452,35 @@ def _dsubdivision_symmetric():
                        ["s_plus", "theta_plus", "tau0_plus", "s_minus", "theta_minus", "tau0_minus"])
 
 
+def _forcing():
+    """Inputs and contact force of the exact delay system (17): x' = A0 x + A1 x(t - tau) + bFT w_F(t - tau), F1 = cF x; law (7) delays the programmed force with the whole control output. Eq. (7), (17)."""
+    alpha = ca.SX.sym("alpha")
+    beta = ca.SX.sym("beta")
+    mu = ca.SX.sym("mu")
+    f = ca.SX.sym("f")
+    v = ca.SX.sym("v")
+    s = ca.SX.sym("s")
+    outputs = [
+        ca.reshape(ca.vertcat(0, 0, 0, f, 0, -f), 1, 6).T,
+        ca.reshape(ca.vertcat(-1, -beta, 1, beta, 0, 0), 6, 1).T,
+    ]
+    return ca.Function("forcestab_cooperating_forcing", [alpha, beta, mu, f, v, s], outputs,
+                       ["alpha", "beta", "mu", "f", "v", "s"],
+                       ["bFT", "cF"])
+
+
+def _force_unit():
+    """The force unit of the dimensionless forces of forcing (U0 = 1 V). Eq. (16)."""
+    C1 = ca.SX.sym("C1")
+    rho = ca.SX.sym("rho")
+    outputs = [
+        ca.SX(C1/rho),
+    ]
+    return ca.Function("forcestab_cooperating_force_unit", [C1, rho], outputs,
+                       ["C1", "rho"],
+                       ["F_unit"])
+
+
 def _charpoly_unequal():
     """Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model). Eq. (11)-(12)."""
     M0 = ca.SX.sym("M0")
@@ -1799,6 +1828,8 @@ _BUILDERS = {
     "dde_matrices": _dde_matrices,
     "dsubdivision_antisymmetric": _dsubdivision_antisymmetric,
     "dsubdivision_symmetric": _dsubdivision_symmetric,
+    "forcing": _forcing,
+    "force_unit": _force_unit,
     "charpoly_unequal": _charpoly_unequal,
     "state_matrix_unequal": _state_matrix_unequal,
     "dde_matrices_unequal": _dde_matrices_unequal,

@@ -2709,6 +2709,84 @@ Raises:
     }
 
 
+def forcing(alpha, beta, mu, f, v, s):
+    """Inputs and contact force of the exact delay system (17): x' = A0 x + A1 x(t - tau) + bFT w_F(t - tau), F1 = cF x; law (7) delays the programmed force with the whole control output.
+
+    Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (17).
+    Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+
+    Args:
+        alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
+        beta: sensor damping, b/sqrt(M k) = b rho/sqrt(J k) [1]; domain: beta >= 0
+        mu: load mass ratio, M0/M = M0 rho^2/J (M0 -> 0 is a singular limit) [1]; domain: mu > 0
+        f: force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
+        v: velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
+        s: position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1]; domain: s > 0
+
+    Returns:
+        dict with
+        bFT: input of the programmed force delayed by tau, w_F(t - tau), on the states of dde_matrices (forces in C1 U0/rho) [1], 6x1 tuple of rows
+        cF: force F1 of sensor 1 on the load on the states (in C1 U0/rho) [1], 1x6 tuple of rows
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v <= 1000; 1e-12 <= s <= 1e8.
+    """
+    alpha = _check("alpha", alpha, "positive")
+    beta = _check("beta", beta, "nonnegative")
+    mu = _check("mu", mu, "positive")
+    f = _check("f", f, "nonnegative")
+    v = _check("v", v, "nonnegative")
+    s = _check("s", s, "positive")
+    if not ((alpha >= 1/1000) and (alpha <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0.001 <= alpha <= 1000")
+    if not ((beta <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0 <= beta <= 1000")
+    if not ((mu >= 1/1000) and (mu <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0.001 <= mu <= 1000")
+    if not ((f <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0 <= f <= 1000")
+    if not ((v <= 1000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 0 <= v <= 1000")
+    if not ((s >= 1/1000000000000) and (s <= 100000000)):
+        raise ValueError("forcing: outside its accurate domain, which requires 1e-12 <= s <= 1e8")
+
+    return {
+        "bFT": ((0, ), (0, ), (0, ), (f, ), (0, ), (-f, ), ),
+        "cF": ((-1, -beta, 1, beta, 0, 0, ), ),
+    }
+
+
+def force_unit(C1, rho):
+    """The force unit of the dimensionless forces of forcing (U0 = 1 V).
+
+    Source: zeidis-schneider-cooperating-manipulators.txt, eq. (16).
+    Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 2.94e-6 <= rho <= 0.0294; refuses outside.
+
+    Args:
+        C1: motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
+        rho: pinion radius over gear reduction, r/j [m]; domain: rho > 0
+
+    Returns:
+        dict with
+        F_unit: force of one dimensionless unit of (16), C1 U0/rho at U0 = 1 V [N]
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: 2.64e-5 <= C1 <= 0.264; 2.94e-6 <= rho <= 0.0294.
+    """
+    C1 = _check("C1", C1, "positive")
+    rho = _check("rho", rho, "positive")
+    if not ((C1 >= 33/1250000) and (C1 <= 33/125)):
+        raise ValueError("force_unit: outside its accurate domain, which requires 2.64e-5 <= C1 <= 0.264")
+    if not ((rho >= 147/50000000) and (rho <= 147/5000)):
+        raise ValueError("force_unit: outside its accurate domain, which requires 2.94e-6 <= rho <= 0.0294")
+
+    return {
+        "F_unit": _div(C1, rho),
+    }
+
+
 def charpoly_unequal(M0, M1, M2, k1, k2, b1, b2, d11, d12, d21, d22, kp1, kp2, kV1, kV2, kF1, kF2, T1, T2):
     """Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model).
 
