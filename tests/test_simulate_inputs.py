@@ -149,8 +149,9 @@ def test_the_sampled_motion_between_the_samples_meets_the_map():
 
 
 def test_no_declared_input_is_a_one_line_error(tmp_path):
-    done = run_cli("simulate", "act_and_wait", "alpha=0.05", "zeta=0.1", "P=0.5", "K=3", "R=1", "--input", "step")
-    assert done.returncode == 2 and "declares no input" in done.stderr
+    done = run_cli("simulate", "cooperating", "--method", "eig", "alpha=0.5", "beta=0.1", "mu=0.5", "f=0.5",
+                   "v=0.5", "tau=0.2", "s=1", "--input", "step")
+    assert done.returncode == 2 and "declares no input" in done.stderr and "use method exact" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
     for bad in (["--disturbance", "nan"], ["--input", "step", "--amplitude", "1e308"]):
         done = run_cli("simulate", "two_dof_sampled", "P=0.5", "tau=0.01", *bad)
