@@ -19,8 +19,10 @@ from ..models.act_and_wait import (
     predictions,
     transition,
 )
+from ..models.act_and_wait import ZETA as MEASURED_ZETA
 from ..symbolic.declarations import Derivation
 from .act_and_wait_experiment import cases
+from .forced import step_figure
 from .tables import Figure, Study, Table
 
 # Fig. 2: the (alpha, P) chart, 200 x 200 grid; the finer boundary curves use FINE alpha values.
@@ -53,7 +55,19 @@ def study(derivation: Derivation) -> Study:
     numeric["frequencies_a"] = {name: numeric["table"][name][0]["frequencies"] for name, _ in CONTROLLERS}
     table, figure = cases(derivation, float(alpha_of["a"]),
                           {name: numeric["table"][name][0]["P"] for name, _ in CONTROLLERS})
-    return Study((*_tables(numeric, alpha_of), table), (*_figures(numeric), figure))
+    return Study((*_tables(numeric, alpha_of), table), (*_figures(numeric), figure, _step(derivation, alpha_of["a"])))
+
+
+def _step(derivation: Derivation, alpha: float) -> Figure:
+    """A 50 N step of the desired force, act-and-wait K = 2 at test a (k = 7144 N/m, dt = 10 ms)
+    below (P = 20) and above (P = 33) the predicted critical gain."""
+    k, dt = 7144.0, 0.01
+    base = dict(alpha=alpha, zeta=MEASURED_ZETA, K=2, R=1)
+    return step_figure(derivation, "eig", {"P = 20": {**base, "P": 20.0}, "P = 33": {**base, "P": 33.0}},
+                       level=50.0 / k, unit=k, duration=240, time=(dt, "s"),
+                       what="Act-and-wait (K = 2, R = 1) at test a (k = 7144 N/m, dt = 10 ms, zeta = 1.57), below "
+                       "and above the predicted critical gain (about 30.8). Friction neglected; the force follows "
+                       "the held samples with the motion inside them.")
 
 
 def _tables(numeric, alpha_of) -> tuple[Table, ...]:

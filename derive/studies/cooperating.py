@@ -17,6 +17,7 @@ from ..models.cooperating import PRINTED, READING, TABLE
 from ..symbolic import errata
 from ..symbolic.declarations import Derivation
 from . import comparison
+from .forced import step_figure
 from .tables import Figure, Study, Table
 
 # Exact edges beyond CAP times the first-order S* (or beyond CAP itself) count as +inf; the
@@ -121,8 +122,22 @@ def study(derivation: Derivation) -> Study:
     num = Numerics(derivation)
     tables = (_table_of_data(num), _fig2_table(num), _fig3_table(num), _minima_table(num), _region_table(num),
               _methods_table(num))
-    figures = (_fig2_figure(num), _fig3_figure(num), _methods_figure(num))
+    figures = (_fig2_figure(num), _fig3_figure(num), _methods_figure(num), _step(derivation))
     return Study(tables, figures)
+
+
+def _step(derivation: Derivation) -> Figure:
+    """A step of the programmed force through the delayed law (7) at the model's test point
+    (tau = 0.2), at a stable (s = 1) and an unstable (s = 10) position gain; forces in N with
+    the table's C1/rho (U0 = 1 V)."""
+    base = dict(alpha=0.5, beta=0.1, mu=0.5, f=0.5, v=0.5, tau=0.2)
+    return step_figure(derivation, "exact", {"s = 1": {**base, "s": 1.0}, "s = 10": {**base, "s": 10.0}},
+                       level=1.0, unit=float(TABLE["C1"]) / float(TABLE["rho"]), duration=30.0, time=(1.0, "1"),
+                       what="Equal manipulators at alpha = 0.5, beta = 0.1, mu = 0.5, f = 0.5, v = 0.5, tau = 0.2 "
+                       "(dimensionless time), the force F1 of sensor 1 on the load; nothing moves before the "
+                       "programmed force arrives at t = tau. At s = 1 the response decays faster than the rightmost "
+                       "root: the step (+w_F on manipulator 1, -w_F on 2) excites the rightmost mode only weakly, so "
+                       "the fitted rate is that of the modes it does excite.")
 
 
 def _table_of_data(num: Numerics) -> Table:
