@@ -1605,12 +1605,14 @@ int forcestab_act_and_wait_force_unit(forcestab_real k, forcestab_real *F_unit)
     }
 }
 
-/* forcestab_act_and_wait_force_unit at many points. */
-int forcestab_act_and_wait_force_unit_many(size_t n_, const forcestab_real *k, forcestab_real *F_unit, int *status_)
+/* forcestab_act_and_wait_force_unit at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_act_and_wait_force_unit_many(size_t n_, const forcestab_real *in_k, forcestab_real *restrict F_unit,
+        int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!k || !F_unit || !status_) {
+    if (!in_k || !F_unit || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (F_unit) F_unit[k_] = FORCESTAB_NAN;
             if (status_) status_[k_] = FORCESTAB_ENULL;
@@ -1618,9 +1620,20 @@ int forcestab_act_and_wait_force_unit_many(size_t n_, const forcestab_real *k, f
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_act_and_wait_force_unit(k[k_], &F_unit[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real k = in_k[k_];
+
+        if (!(isfinite(k) && k > 0)) status = 1;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real k = in_k[k_];
+
+
+        F_unit[k_] = bad_ ? FORCESTAB_NAN : (k);
     }
     return first_;
 }

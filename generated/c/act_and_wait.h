@@ -87,7 +87,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "757bef7e82cd1371"
+#define FORCESTAB_ACT_AND_WAIT_HASH "ac0a9af904588767"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -108,6 +108,10 @@ typedef enum forcestab_status {
 #define forcestab_act_and_wait_stable_evaluate FORCESTAB_LINK_NAME(forcestab_act_and_wait_stable_evaluate)
 #define forcestab_act_and_wait_boundary_gains FORCESTAB_LINK_NAME(forcestab_act_and_wait_boundary_gains)
 #define forcestab_act_and_wait_boundary_gains_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_boundary_gains_many)
+#define forcestab_act_and_wait_forcing FORCESTAB_LINK_NAME(forcestab_act_and_wait_forcing)
+#define forcestab_act_and_wait_forcing_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_forcing_many)
+#define forcestab_act_and_wait_force_unit FORCESTAB_LINK_NAME(forcestab_act_and_wait_force_unit)
+#define forcestab_act_and_wait_force_unit_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_force_unit_many)
 #define forcestab_act_and_wait_force_error_ratio FORCESTAB_LINK_NAME(forcestab_act_and_wait_force_error_ratio)
 #define forcestab_act_and_wait_force_error_ratio_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_force_error_ratio_many)
 #define forcestab_act_and_wait_max_stable_P FORCESTAB_LINK_NAME(forcestab_act_and_wait_max_stable_P)
@@ -528,6 +532,115 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
 int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *K, const forcestab_real *R, forcestab_real *P_fold, forcestab_real *P_flip,
         forcestab_real *P_hopf, forcestab_real *P_crit, int *status_);
+
+#define FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE 3  /* bF: row-major 3x1 */
+#define FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE 3  /* cF: row-major 1x3 */
+#define FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE 9  /* flow: row-major 3x3 */
+#define FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE 9  /* flow_act: row-major 3x3 */
+#define FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE 3  /* g: row-major 3x1 */
+#define FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE 3  /* g_act: row-major 3x1 */
+#define FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE 9  /* entry: row-major 3x3 */
+/**
+ * Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k, F = k cF z;
+ *   inside step i of a period y' = flow y + g w_F/k from y = entry z(0) (flow_act, g_act in step act).
+ * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (13), (19), (20).
+ *
+ * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
+ * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
+ * @param P proportional force feedback gain [1]; domain: P finite
+ * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
+ * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
+ * @param[out] bF input of the monodromy over its period per unit of the desired position change w_F/k, the desired
+ *   force held at every sample [1]; FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE (3) values, row-major 3x1
+ * @param[out] cF contact force k x on the states, in units of k times the length unit [1];
+ *   FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE (3) values, row-major 1x3
+ * @param[out] flow flow of a waiting step on (x, x', u), time in samples (u held: D x of the period's start) [1];
+ *   FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE (9) values, row-major 3x3
+ * @param[out] flow_act flow of the acting step on (x, x', u) [1]; FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE (9)
+ *   values, row-major 3x3
+ * @param[out] g input of w_F/k in the flow of a waiting step [1]; FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE (3) values,
+ *   row-major 3x1
+ * @param[out] g_act input of w_F/k in the flow of the acting step [1]; FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE (3)
+ *   values, row-major 3x1
+ * @param[out] entry (x, x', u) at the start of a period from the state of the monodromy [1];
+ *   FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE (9) values, row-major 3x3
+ * @param[out] act the acting step of the period (0 for K = 1) [1]
+ * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R
+ *   <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K));
+ *   refuses outside.
+ * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
+ * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
+ * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
+ * Accurate domain: -1000 <= P <= 1000 (status 9 otherwise).
+ * Accurate domain: 1 <= K <= 1000 (status 10 otherwise).
+ * Accurate domain: 1 <= R <= 999 (status 11 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat
+ *   K)) (status 12 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
+        forcestab_real R, forcestab_real bF[FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE],
+        forcestab_real cF[FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE],
+        forcestab_real flow[FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE],
+        forcestab_real flow_act[FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE],
+        forcestab_real g[FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE],
+        forcestab_real g_act[FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE],
+        forcestab_real entry[FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE], forcestab_real *act);
+
+/**
+ * forcestab_act_and_wait_forcing at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k], bF (row-major 3x1) at [k * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE], cF (row-major
+ * 1x3) at [k * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE], flow (row-major 3x3) at [k *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE], flow_act (row-major 3x3) at [k *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE], g (row-major 3x1) at [k *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE], g_act (row-major 3x1) at [k *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE], entry (row-major 3x3) at [k *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE]; each array holds n_ (bF n_ *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE, cF n_ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE, flow n_ *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE, flow_act n_ *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE, g n_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE, g_act n_
+ * * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE, entry n_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE)
+ * values, no output overlapping an input. status_[k] and the outputs of point k are the status
+ * forcestab_act_and_wait_forcing returns there and the outputs it writes (NaN where status_[k] !=
+ * FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *bF,
+        forcestab_real *cF, forcestab_real *flow, forcestab_real *flow_act, forcestab_real *g, forcestab_real *g_act,
+        forcestab_real *entry, forcestab_real *act, int *status_);
+
+/**
+ * The force unit of the contact force and the desired force of forcing (states in m).
+ * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (13).
+ *
+ * @param k equivalent stiffness [N/m]; domain: k > 0
+ * @param[out] F_unit force of one unit of the contact force of forcing: the stiffness k times 1 m [N]
+ * Accurate to 1e-15 relative; refuses outside.
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
+ *         NaN, infinite or outside its domain;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_act_and_wait_force_unit(forcestab_real k, forcestab_real *F_unit);
+
+/**
+ * forcestab_act_and_wait_force_unit at n_ points, structure of arrays: every input and scalar output
+ * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_act_and_wait_force_unit returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_force_unit_many(size_t n_, const forcestab_real *k, forcestab_real *F_unit, int *status_);
 
 /**
  * Maximum steady-state force error relative to the Coulomb friction.

@@ -5449,13 +5449,14 @@ int forcestab_cooperating_force_unit(forcestab_real C1, forcestab_real rho, forc
     }
 }
 
-/* forcestab_cooperating_force_unit at many points. */
-int forcestab_cooperating_force_unit_many(size_t n_, const forcestab_real *C1, const forcestab_real *rho,
-        forcestab_real *F_unit, int *status_)
+/* forcestab_cooperating_force_unit at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_cooperating_force_unit_many(size_t n_, const forcestab_real *in_C1, const forcestab_real *in_rho,
+        forcestab_real *restrict F_unit, int *restrict status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!C1 || !rho || !F_unit || !status_) {
+    if (!in_C1 || !in_rho || !F_unit || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (F_unit) F_unit[k_] = FORCESTAB_NAN;
             if (status_) status_[k_] = FORCESTAB_ENULL;
@@ -5463,9 +5464,27 @@ int forcestab_cooperating_force_unit_many(size_t n_, const forcestab_real *C1, c
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_cooperating_force_unit(C1[k_], rho[k_], &F_unit[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
+        int status = FORCESTAB_OK;
+        const forcestab_real C1 = in_C1[k_];
+        const forcestab_real rho = in_rho[k_];
+
+        if (!(isfinite(C1) && C1 > 0)) status = 1;
+        else if (!(isfinite(rho) && rho > 0)) status = 2;
+        else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+                && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 3;
+        else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+                && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 4;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real C1 = in_C1[k_];
+        const forcestab_real rho = in_rho[k_];
+
+
+        F_unit[k_] = bad_ ? FORCESTAB_NAN : (C1/rho);
     }
     return first_;
 }

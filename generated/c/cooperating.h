@@ -91,7 +91,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "52e8c45b6623df08"
+#define FORCESTAB_COOPERATING_HASH "5db76cae46a526f3"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
@@ -129,6 +129,10 @@ typedef enum forcestab_status {
 #define forcestab_cooperating_dsubdivision_symmetric FORCESTAB_LINK_NAME(forcestab_cooperating_dsubdivision_symmetric)
 #define forcestab_cooperating_dsubdivision_symmetric_many \
     FORCESTAB_LINK_NAME(forcestab_cooperating_dsubdivision_symmetric_many)
+#define forcestab_cooperating_forcing FORCESTAB_LINK_NAME(forcestab_cooperating_forcing)
+#define forcestab_cooperating_forcing_many FORCESTAB_LINK_NAME(forcestab_cooperating_forcing_many)
+#define forcestab_cooperating_force_unit FORCESTAB_LINK_NAME(forcestab_cooperating_force_unit)
+#define forcestab_cooperating_force_unit_many FORCESTAB_LINK_NAME(forcestab_cooperating_force_unit_many)
 #define forcestab_cooperating_charpoly_unequal FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly_unequal)
 #define forcestab_cooperating_charpoly_unequal_many FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly_unequal_many)
 #define forcestab_cooperating_state_matrix_unequal FORCESTAB_LINK_NAME(forcestab_cooperating_state_matrix_unequal)
@@ -1152,6 +1156,88 @@ int forcestab_cooperating_dsubdivision_symmetric_many(size_t n_, const forcestab
         const forcestab_real *beta, const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v,
         const forcestab_real *omega, forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus,
         forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus, int *status_);
+
+#define FORCESTAB_COOPERATING_FORCING_BFT_SIZE 6  /* bFT: row-major 6x1 */
+#define FORCESTAB_COOPERATING_FORCING_CF_SIZE 6  /* cF: row-major 1x6 */
+/**
+ * Inputs and contact force of the exact delay system (17): x' = A0 x + A1 x(t - tau) + bFT w_F(t - tau), F1 = cF x; law
+ *   (7) delays the programmed force with the whole control output.
+ * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (7), (17).
+ *
+ * @param alpha motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
+ * @param beta sensor damping, b/sqrt(M k) = b rho/sqrt(J k) [1]; domain: beta >= 0
+ * @param mu load mass ratio, M0/M = M0 rho^2/J (M0 -> 0 is a singular limit) [1]; domain: mu > 0
+ * @param f force feedback gain, kF d1 = kF C1/rho [1]; domain: f >= 0
+ * @param v velocity feedback gain, kV d1/sqrt(M k) = kV C1/sqrt(J k) [1]; domain: v >= 0
+ * @param s position feedback gain, kp d1/k = kp C1/(rho k) (s = 0 leaves the common translation free: a root at 0) [1];
+ *   domain: s > 0
+ * @param[out] bFT input of the programmed force delayed by tau, w_F(t - tau), on the states of dde_matrices (forces in
+ *   C1 U0/rho) [1]; FORCESTAB_COOPERATING_FORCING_BFT_SIZE (6) values, row-major 6x1
+ * @param[out] cF force F1 of sensor 1 on the load on the states (in C1 U0/rho) [1];
+ *   FORCESTAB_COOPERATING_FORCING_CF_SIZE (6) values, row-major 1x6
+ * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v
+ *   <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
+ * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
+ * Accurate domain: 0.001 <= mu <= 1000 (status 9 otherwise).
+ * Accurate domain: 0 <= f <= 1000 (status 10 otherwise).
+ * Accurate domain: 0 <= v <= 1000 (status 11 otherwise).
+ * Accurate domain: 1e-12 <= s <= 1e8 (status 12 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_cooperating_forcing(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real s, forcestab_real bFT[FORCESTAB_COOPERATING_FORCING_BFT_SIZE],
+        forcestab_real cF[FORCESTAB_COOPERATING_FORCING_CF_SIZE]);
+
+/**
+ * forcestab_cooperating_forcing at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k], bFT (row-major 6x1) at [k * FORCESTAB_COOPERATING_FORCING_BFT_SIZE], cF (row-major
+ * 1x6) at [k * FORCESTAB_COOPERATING_FORCING_CF_SIZE]; each array holds n_ (bFT n_ *
+ * FORCESTAB_COOPERATING_FORCING_BFT_SIZE, cF n_ * FORCESTAB_COOPERATING_FORCING_CF_SIZE) values, no
+ * output overlapping an input. status_[k] and the outputs of point k are the status
+ * forcestab_cooperating_forcing returns there and the outputs it writes (NaN where status_[k] !=
+ * FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *s,
+        forcestab_real *bFT, forcestab_real *cF, int *status_);
+
+/**
+ * The force unit of the dimensionless forces of forcing (U0 = 1 V).
+ * Source: zeidis-schneider-cooperating-manipulators.txt, eq. (16).
+ *
+ * @param C1 motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
+ * @param rho pinion radius over gear reduction, r/j [m]; domain: rho > 0
+ * @param[out] F_unit force of one dimensionless unit of (16), C1 U0/rho at U0 = 1 V [N]
+ * Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 2.94e-6 <= rho <= 0.0294; refuses outside.
+ * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 3 otherwise).
+ * Accurate domain: 2.94e-6 <= rho <= 0.0294 (status 4 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_cooperating_force_unit(forcestab_real C1, forcestab_real rho, forcestab_real *F_unit);
+
+/**
+ * forcestab_cooperating_force_unit at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_cooperating_force_unit returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_cooperating_force_unit_many(size_t n_, const forcestab_real *C1, const forcestab_real *rho,
+        forcestab_real *F_unit, int *status_);
 
 /**
  * Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model).
