@@ -77,14 +77,25 @@ class Numerics:
 
     def fstar_exact(self, alpha, beta, mu, taus) -> np.ndarray:
         """The exact f* at each delay: the nearest positive crossing gain of the form."""
-        d, n, p, q = self.form(alpha, beta, mu)
-        return np.array([gain_delay.nearest_gains(d, n, p, q, tau)[2] for tau in taus])
+        return np.array([self.method("exact", alpha, beta, mu, float(tau)) for tau in taus])
 
     @functools.cache
+    def _form(self, alpha, beta, mu) -> tuple:
+        return tuple(self.form(alpha, beta, mu))
+
+    @functools.cache
+    def method(self, name, alpha, beta, mu, tau) -> float:
+        """f* by one method at one point, computed once (the tables, the bisections of
+        :func:`comparison.exceedances` and the adaptive curves meet the same points, and an
+        error of one approximation needs only it and the exact value)."""
+        if name == "lag":
+            return float(self.lag(alpha, beta, mu, tau))
+        if name == "exact":
+            return float(gain_delay.nearest_gains(*self._form(alpha, beta, mu), tau)[2])
+        return self.fstar_pade(name, alpha, beta, mu, tau)
+
     def methods(self, alpha, beta, mu, tau) -> dict:
-        return {"lag": float(self.lag(alpha, beta, mu, tau)),
-                **{name: self.fstar_pade(name, alpha, beta, mu, tau) for name in self.pade_methods},
-                "exact": float(self.fstar_exact(alpha, beta, mu, [tau])[0])}
+        return {name: self.method(name, alpha, beta, mu, tau) for name in ["lag", *self.pade_methods, "exact"]}
 
     def dimensionless(self, values: dict) -> dict:
         args = [values[n] for n in self.names]
@@ -113,8 +124,8 @@ def study(derivation: Derivation) -> Study:
             rows.append((tau, *[v[k] for k in method_names],
                          *[100 * comparison.relative_error(v[k], v["exact"]) for k in method_names[:-1]]))
         limits = {k: comparison.exceedances(
-            lambda t, k=k: comparison.relative_error(num.methods(alpha, beta, mu, t)[k],
-                                                     num.methods(alpha, beta, mu, t)["exact"]),
+            lambda t, k=k: comparison.relative_error(num.method(k, alpha, beta, mu, t),
+                                                     num.method("exact", alpha, beta, mu, t)),
             np.geomspace(1e-3, 3, 25)) for k in method_names[:-1]}
         note = "Checked on 25 log-spaced tau from 1e-3 to 3, edges bisected: " + "; ".join(
             f"{k} is off by more than 5 % {_ranges(x)}" for k, x in limits.items())
