@@ -54,11 +54,44 @@ def _is_positive(factor) -> bool:
     return bool(sp.sympify(factor).subs(positive).is_positive)
 
 
+def _probe_point(symbols) -> dict | None:
+    """Distinct positive non-integer rationals for ``symbols`` (sorted), or None where a
+    symbol's assumptions (integer, not positive, not rational) would not hold there."""
+    point = {}
+    for i, s in enumerate(symbols):
+        if not isinstance(s, sp.Symbol) or s.is_integer or s.is_nonpositive or s.is_rational is False:
+            return None
+        point[s] = sp.Rational(10 + 3 * i, 7 + 2 * i)  # increasing in i, between 10/7 and 3/2
+    return point
+
+
+def nonzero_somewhere(expr) -> bool:
+    """Whether ``expr`` is certainly not identically zero: at a point of its symbols'
+    domains (:func:`_probe_point`) its value, evaluated to 30 and to 60 digits, is the same
+    clearly nonzero number. A cheap proof that :func:`sympy.simplify` cannot reduce it to 0
+    (False says nothing)."""
+    symbols = sorted(expr.free_symbols, key=sp.default_sort_key)
+    point = _probe_point(symbols)
+    if point is None:
+        return False
+    try:
+        at = expr.subs(point)
+        low, high = sp.N(at, 30), sp.N(at, 60)
+    except (TypeError, ValueError, ZeroDivisionError, ArithmeticError):
+        return False
+    if not (low.is_number and high.is_number) or any(v.has(sp.nan, sp.zoo, sp.oo, -sp.oo) for v in (low, high)):
+        return False
+    size = abs(high)
+    return bool(size > 1e-25 and abs(low - high) <= 1e-12 * size)
+
+
 def compare_scalar(printed, derived) -> dict:
     """One printed expression against the derived one: ``matches``, a common ``factor``
-    (printed = factor × derived), or the terms each side has alone."""
+    (printed = factor × derived), or the terms each side has alone. The difference is 0
+    if it expands to 0 or simplifies to 0; one that is nonzero at a point
+    (:func:`nonzero_somewhere`) is not simplified."""
     difference = sp.expand(printed - derived)
-    if difference == 0 or sp.simplify(difference) == 0:
+    if difference == 0 or (not nonzero_somewhere(difference) and sp.simplify(difference) == 0):
         return {"verdict": "matches"}
     if derived != 0 and derived.is_commutative and printed.is_commutative:
         ratio = sp.factor(sp.cancel(sp.together(printed / derived)))
