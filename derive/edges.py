@@ -66,25 +66,31 @@ def zero(margin: Callable[[float], float], a: float, b: float) -> float | None:
         return None
 
 
-def _side(verdict: Callable[[float], object], value: float, sign: float, want: bool, limit: float) -> float | None:
+def _side(verdict: Callable[[float], object], value: float, sign: float, want: bool,
+          limit: float) -> tuple[float | None, bool]:
     """The nearest of value·(1 + sign·δ), δ = FIRST·2^k up to ``limit`` (absolute
-    distance), at which the verdict is ``want``."""
-    delta = FIRST
+    distance), at which the verdict is ``want`` (None if none), and whether every verdict
+    asked before it was undecided (none contradicted the value)."""
+    delta, clear = FIRST, True
     while delta <= LAST:
         g = value * (1.0 + sign * delta) if value else sign * delta
         if abs(g - value) > limit:
-            return None
-        if verdict(g) is want:
-            return g
+            return None, clear
+        found = verdict(g)
+        if found is want:
+            return g, clear
+        clear = clear and found is None
         delta *= 2.0
-    return None
+    return None, clear
 
 
 def refine(verdict: Callable[[float], object], margin: Callable[[float], float] | None, stable: float,
            unstable: float, value: float | None = None) -> Edge | None:
     """The edge between a decided-``stable`` and a decided-``unstable`` parameter value
     (either order): ``value`` if given and confirmed, else the zero of ``margin``;
-    the enclosure by :func:`_side`. None if neither is confirmed (the caller keeps the
+    the enclosure by :func:`_side`, or the bracket's own end on a side where the verdicts
+    between it and a value inside the bracket stay undecided (the edge itself: a root
+    within 1e-12 of the axis). None if neither is confirmed (the caller keeps the
     bracket)."""
     limit = abs(unstable - stable)
     up = 1.0 if unstable > stable else -1.0
@@ -92,8 +98,11 @@ def refine(verdict: Callable[[float], object], margin: Callable[[float], float] 
     def confirmed(v: float | None) -> Edge | None:
         if v is None or not math.isfinite(v):
             return None
-        lo = _side(verdict, v, -up, True, limit)
-        hi = _side(verdict, v, up, False, limit) if lo is not None else None
+        inside = min(stable, unstable) <= v <= max(stable, unstable)  # then the bracket's ends enclose it
+        lo, clear = _side(verdict, v, -up, True, limit)
+        lo = stable if lo is None and inside and clear else lo
+        hi, clear = _side(verdict, v, up, False, limit) if lo is not None else (None, False)
+        hi = unstable if hi is None and inside and clear else hi
         return Edge(v, min(lo, hi), max(lo, hi)) if lo is not None and hi is not None else None
 
     found = confirmed(value)

@@ -339,8 +339,8 @@ class CriticalGain(Result):
     frequency_unit : str or None
         ``Hz`` for a dimensional call.
     edge : str or None
-        The generated exact crossing function that gave the edge, where the search from
-        small gains was undecided.
+        The generated exact crossing function whose value is the edge (confirmed by the
+        exact engine's verdicts on both sides, or the search's own bracket around it).
     confirmed_stable_at : float or None
         The gain below that edge at which the exact engine confirmed stability.
     exact : float or None

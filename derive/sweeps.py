@@ -224,13 +224,14 @@ def _interval_edges(model: str, m: Method, call: units.Call, gain: str, domain: 
     spec = _method_spec(model, m)
     roots = _verdict(model, m, spec, call, gain, domain)
     solved, enclosures = {}, []
+    crossing = _crossing_edge(model, m, call, gain, domain) if m.exact_delay else None
     for left, right in zip(runs[:-1], runs[1:]):
         if {left.verdict, right.verdict} != {True, False}:
             continue
         edge = left.stop
         width = EDGE_BRACKET * abs(edge) + 1e-300
         stable, unstable = (edge - width, edge + width) if left.verdict else (edge + width, edge - width)
-        found = _refined(model, m, call, gain, domain, roots, stable, unstable, in_c)
+        found = _refined(model, m, call, gain, domain, roots, stable, unstable, in_c, crossing)
         if found is not None:
             solved[edge] = found.value
             enclosures.append([found.lo, found.hi])
@@ -364,10 +365,12 @@ def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str
     partial["accuracy"] = edge.unstable - edge.stable
     if not math.isnan(edge.undecided):
         partial["undecided_from"] = edge.undecided
-    found = _refined(model, m, call, gain, domain, roots, edge.stable, edge.unstable, in_c)
+    crossing = _crossing_edge(model, m, call, gain, domain) if m.exact_delay else None
+    found = _refined(model, m, call, gain, domain, roots, edge.stable, edge.unstable, in_c, crossing)
     if found is not None:
+        by = {"edge": crossing[0]} if crossing and found.value == crossing[1] else {}
         partial = {gain: found.value, "unstable_at": found.hi, **result, "accuracy": found.hi - found.lo,
-                   "enclosure": [found.lo, found.hi], "confirmed_stable_at": found.lo}
+                   "enclosure": [found.lo, found.hi], "confirmed_stable_at": found.lo, **by}
     values, _ = roots(partial["unstable_at"])
     if m.discrete:
         critical = classify.critical_multiplier(values)
@@ -388,12 +391,11 @@ def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str
 
 
 def _refined(model: str, m: Method, call: units.Call, gain: str, domain: str, roots, stable: float,
-             unstable: float, in_c: _InC | None = None) -> edges.Edge | None:
+             unstable: float, in_c: _InC | None = None, crossing: tuple[str, float] | None = None) -> edges.Edge | None:
     """The edge between the decided-``stable`` and decided-``unstable`` gains as a value
     with its enclosure (:func:`derive.edges.refine`): the generated exact crossing
-    function's edge for the exact delay method where the model has one, else the zero of
-    the rightmost root's margin; None where no value is confirmed."""
-    crossing = _crossing_edge(model, m, call, gain, domain) if m.exact_delay else None
+    function's edge ``crossing`` (:func:`_crossing_edge`) where the caller has one, else
+    the zero of the rightmost root's margin; None where no value is confirmed."""
     labels = _labels(gain, roots, [], in_c)
 
     def verdict(g: float) -> bool | None:
