@@ -109,57 +109,6 @@ int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, fo
     }
 }
 
-/* forcestab_act_and_wait_dimensionless at many points: the statuses, then the closed form without a branch
-   (vectorizable). */
-int forcestab_act_and_wait_dimensionless_many(size_t n_, const forcestab_real *in_mb, const forcestab_real *in_k,
-        const forcestab_real *in_b, const forcestab_real *in_dt, forcestab_real *restrict alpha,
-        forcestab_real *restrict zeta, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_mb || !in_k || !in_b || !in_dt || !alpha || !zeta || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (alpha) alpha[k_] = FORCESTAB_NAN;
-            if (zeta) zeta[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real mb = in_mb[k_];
-        const forcestab_real k = in_k[k_];
-        const forcestab_real b = in_b[k_];
-        const forcestab_real dt = in_dt[k_];
-
-        if (!(isfinite(mb) && mb > 0)) status = 1;
-        else if (!(isfinite(k) && k > 0)) status = 2;
-        else if (!(isfinite(b) && b > 0)) status = 3;
-        else if (!(isfinite(dt) && dt > 0)) status = 4;
-        else if (!((mb >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mb <= 1000000))) status = 5;
-        else if (!((k >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (k <= FORCESTAB_R(1000000000.0)))) status = 6;
-        else if (!((b >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (b <= FORCESTAB_R(1000000000.0)))) status = 7;
-        else if (!((dt >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (dt <= 10))) status = 8;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real mb = in_mb[k_];
-        const forcestab_real k = in_k[k_];
-        const forcestab_real b = in_b[k_];
-        const forcestab_real dt = in_dt[k_];
-
-        const forcestab_real w0 = FORCESTAB_SQRT(k);
-        const forcestab_real w1 = (FORCESTAB_R(0.5))/FORCESTAB_SQRT(mb);
-
-        alpha[k_] = bad_ ? FORCESTAB_NAN : (dt*w0*w1/FORCESTAB_R(3.14159265358979323846));
-        zeta[k_] = bad_ ? FORCESTAB_NAN : (b*w1/w0);
-    }
-    return first_;
-}
-
 /* Exact zero-order-hold matrices of (18) over one sampling period, every damping case. Eq. (19). */
 int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta,
         forcestab_real A[FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE], forcestab_real B[FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE])
@@ -242,31 +191,6 @@ int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta,
         B[1] = b2;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_act_and_wait_zoh at many points. */
-int forcestab_act_and_wait_zoh_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        forcestab_real *A, forcestab_real *B, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !zeta || !A || !B || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (A) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE;
-                    ++i_) A[k_ * FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE + i_] = FORCESTAB_NAN;
-            if (B) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE;
-                    ++i_) B[k_ * FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_act_and_wait_zoh(alpha[k_], zeta[k_], A + k_ * FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE,
-                B + k_ * FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* Map of the continuous controller over one sampling period (R = 1). Eq. (3)-(4), (19). */
@@ -354,29 +278,6 @@ int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real z
         Psi[8] = 0;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_act_and_wait_continuous_map at many points. */
-int forcestab_act_and_wait_continuous_map_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        const forcestab_real *P, forcestab_real *Psi, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !zeta || !P || !Psi || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (Psi) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE;
-                    ++i_) Psi[k_ * FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_act_and_wait_continuous_map(alpha[k_], zeta[k_], P[k_],
-                Psi + k_ * FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* Matrix M of the act-and-wait map over one period of K steps; its eigenvalues are the nonzero multipliers of Phi (8).
@@ -491,29 +392,6 @@ int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real
         M[3] = p22;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_act_and_wait_act_and_wait_map at many points. */
-int forcestab_act_and_wait_act_and_wait_map_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *M, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !zeta || !P || !K || !R || !M || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (M) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE;
-                    ++i_) M[k_ * FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_act_and_wait_act_and_wait_map(alpha[k_], zeta[k_], P[k_], K[k_], R[k_],
-                M + k_ * FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* A 3x3 matrix with the critical multipliers of the controller: Psi (K = 1, R = 1, one step) or M padded with a zero
@@ -650,29 +528,6 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
     }
 }
 
-/* forcestab_act_and_wait_monodromy at many points. */
-int forcestab_act_and_wait_monodromy_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *Phi, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !zeta || !P || !K || !R || !Phi || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (Phi) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE;
-                    ++i_) Phi[k_ * FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_act_and_wait_monodromy(alpha[k_], zeta[k_], P[k_], K[k_], R[k_],
-                Phi + k_ * FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1). Eq. (4),
    (9). */
 int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
@@ -806,32 +661,6 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
         *a3 = ((w72) ? (-P*a12*b2 + P*a22*b1) : (-P*p12*q2 + P*p22*q1 + p11*p22 - p12*p21));
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_act_and_wait_charpoly at many points. */
-int forcestab_act_and_wait_charpoly_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *a0,
-        forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !zeta || !P || !K || !R || !a0 || !a1 || !a2 || !a3 || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (a0) a0[k_] = FORCESTAB_NAN;
-            if (a1) a1[k_] = FORCESTAB_NAN;
-            if (a2) a2[k_] = FORCESTAB_NAN;
-            if (a3) a3[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_act_and_wait_charpoly(alpha[k_], zeta[k_], P[k_], K[k_], R[k_], &a0[k_], &a1[k_],
-                &a2[k_], &a3[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no
@@ -1160,27 +989,6 @@ int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, for
     }
 }
 
-/* forcestab_act_and_wait_stable at many points. */
-int forcestab_act_and_wait_stable_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *stable, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !zeta || !P || !K || !R || !stable || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (stable) stable[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_act_and_wait_stable(alpha[k_], zeta[k_], P[k_], K[k_], R[k_], &stable[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* Act-and-wait critical gains in closed form: the Schur–Cohn conditions of M are affine in P (fold: multiplier +1,
    flip: -1, hopf: det M = 1). Eq. (9). */
 int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
@@ -1317,32 +1125,6 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
                 ((w78) ? (w76/((w78) ? (w65) : (1))) : (FORCESTAB_INF))));
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_act_and_wait_boundary_gains at many points. */
-int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        const forcestab_real *K, const forcestab_real *R, forcestab_real *P_fold, forcestab_real *P_flip,
-        forcestab_real *P_hopf, forcestab_real *P_crit, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !zeta || !K || !R || !P_fold || !P_flip || !P_hopf || !P_crit || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (P_fold) P_fold[k_] = FORCESTAB_NAN;
-            if (P_flip) P_flip[k_] = FORCESTAB_NAN;
-            if (P_hopf) P_hopf[k_] = FORCESTAB_NAN;
-            if (P_crit) P_crit[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_act_and_wait_boundary_gains(alpha[k_], zeta[k_], K[k_], R[k_], &P_fold[k_],
-                &P_flip[k_], &P_hopf[k_], &P_crit[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k, F = k cF z;
@@ -1541,49 +1323,6 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
     }
 }
 
-/* forcestab_act_and_wait_forcing at many points. */
-int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *bF,
-        forcestab_real *cF, forcestab_real *flow, forcestab_real *flow_act, forcestab_real *g, forcestab_real *g_act,
-        forcestab_real *entry, forcestab_real *act, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !zeta || !P || !K || !R || !bF || !cF || !flow || !flow_act || !g || !g_act || !entry || !act
-            || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE;
-                    ++i_) bF[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE + i_] = FORCESTAB_NAN;
-            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE;
-                    ++i_) cF[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE + i_] = FORCESTAB_NAN;
-            if (flow) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE;
-                    ++i_) flow[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE + i_] = FORCESTAB_NAN;
-            if (flow_act) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE;
-                    ++i_) flow_act[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE + i_] = FORCESTAB_NAN;
-            if (g) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE;
-                    ++i_) g[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE + i_] = FORCESTAB_NAN;
-            if (g_act) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE;
-                    ++i_) g_act[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE + i_] = FORCESTAB_NAN;
-            if (entry) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE;
-                    ++i_) entry[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE + i_] = FORCESTAB_NAN;
-            if (act) act[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_act_and_wait_forcing(alpha[k_], zeta[k_], P[k_], K[k_], R[k_],
-                bF + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE, cF + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE,
-                flow + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE,
-                flow_act + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE,
-                g + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE, g_act + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE,
-                entry + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE, &act[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* The force unit of the contact force and the desired force of forcing (states in m). Eq. (13). */
 int forcestab_act_and_wait_force_unit(forcestab_real k, forcestab_real *F_unit)
 {
@@ -1605,39 +1344,6 @@ int forcestab_act_and_wait_force_unit(forcestab_real k, forcestab_real *F_unit)
     }
 }
 
-/* forcestab_act_and_wait_force_unit at many points: the statuses, then the closed form without a branch
-   (vectorizable). */
-int forcestab_act_and_wait_force_unit_many(size_t n_, const forcestab_real *in_k, forcestab_real *restrict F_unit,
-        int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_k || !F_unit || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (F_unit) F_unit[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real k = in_k[k_];
-
-        if (!(isfinite(k) && k > 0)) status = 1;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real k = in_k[k_];
-
-
-        F_unit[k_] = bad_ ? FORCESTAB_NAN : (k);
-    }
-    return first_;
-}
-
 /* Maximum steady-state force error relative to the Coulomb friction. Eq. (12). */
 int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *ratio)
 {
@@ -1657,39 +1363,6 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
         *ratio = (FORCESTAB_R(1.0)/(P + 1));
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_act_and_wait_force_error_ratio at many points: the statuses, then the closed form without a branch
-   (vectorizable). */
-int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_real *in_P, forcestab_real *restrict ratio,
-        int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_P || !ratio || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (ratio) ratio[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real P = in_P[k_];
-
-        if (!(isfinite(P) && P >= 0)) status = 1;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real P = in_P[k_];
-
-
-        ratio[k_] = bad_ ? FORCESTAB_NAN : ((FORCESTAB_R(1.0)/(P + 1)));
-    }
-    return first_;
 }
 
 /* forcestab_act_and_wait_stable at P: 1 decided stable, 0 decided unstable, -1 undecided (or refused). */
@@ -1797,6 +1470,335 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
     return forcestab_act_and_wait_max_stable_P_ws(alpha, zeta, K, R, &work_, P_max, P_unstable);
 }
 
+
+#ifndef FORCESTAB_NO_MANY
+/* forcestab_act_and_wait_dimensionless at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_act_and_wait_dimensionless_many(size_t n_, const forcestab_real *in_mb, const forcestab_real *in_k,
+        const forcestab_real *in_b, const forcestab_real *in_dt, forcestab_real *restrict alpha,
+        forcestab_real *restrict zeta, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_mb || !in_k || !in_b || !in_dt || !alpha || !zeta || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (alpha) alpha[k_] = FORCESTAB_NAN;
+            if (zeta) zeta[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real mb = in_mb[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real b = in_b[k_];
+        const forcestab_real dt = in_dt[k_];
+
+        if (!(isfinite(mb) && mb > 0)) status = 1;
+        else if (!(isfinite(k) && k > 0)) status = 2;
+        else if (!(isfinite(b) && b > 0)) status = 3;
+        else if (!(isfinite(dt) && dt > 0)) status = 4;
+        else if (!((mb >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mb <= 1000000))) status = 5;
+        else if (!((k >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (k <= FORCESTAB_R(1000000000.0)))) status = 6;
+        else if (!((b >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (b <= FORCESTAB_R(1000000000.0)))) status = 7;
+        else if (!((dt >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (dt <= 10))) status = 8;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real mb = in_mb[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real b = in_b[k_];
+        const forcestab_real dt = in_dt[k_];
+
+        const forcestab_real w0 = FORCESTAB_SQRT(k);
+        const forcestab_real w1 = (FORCESTAB_R(0.5))/FORCESTAB_SQRT(mb);
+
+        alpha[k_] = bad_ ? FORCESTAB_NAN : (dt*w0*w1/FORCESTAB_R(3.14159265358979323846));
+        zeta[k_] = bad_ ? FORCESTAB_NAN : (b*w1/w0);
+    }
+    return first_;
+}
+
+/* forcestab_act_and_wait_zoh at many points. */
+int forcestab_act_and_wait_zoh_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        forcestab_real *A, forcestab_real *B, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !A || !B || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE;
+                    ++i_) A[k_ * FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE + i_] = FORCESTAB_NAN;
+            if (B) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE;
+                    ++i_) B[k_ * FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_zoh(alpha[k_], zeta[k_], A + k_ * FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE,
+                B + k_ * FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_act_and_wait_continuous_map at many points. */
+int forcestab_act_and_wait_continuous_map_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, forcestab_real *Psi, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !Psi || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (Psi) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE;
+                    ++i_) Psi[k_ * FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_continuous_map(alpha[k_], zeta[k_], P[k_],
+                Psi + k_ * FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_act_and_wait_act_and_wait_map at many points. */
+int forcestab_act_and_wait_act_and_wait_map_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *M, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !K || !R || !M || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (M) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE;
+                    ++i_) M[k_ * FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_act_and_wait_map(alpha[k_], zeta[k_], P[k_], K[k_], R[k_],
+                M + k_ * FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_act_and_wait_monodromy at many points. */
+int forcestab_act_and_wait_monodromy_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *Phi, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !K || !R || !Phi || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (Phi) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE;
+                    ++i_) Phi[k_ * FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_monodromy(alpha[k_], zeta[k_], P[k_], K[k_], R[k_],
+                Phi + k_ * FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_act_and_wait_charpoly at many points. */
+int forcestab_act_and_wait_charpoly_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *a0,
+        forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !K || !R || !a0 || !a1 || !a2 || !a3 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (a0) a0[k_] = FORCESTAB_NAN;
+            if (a1) a1[k_] = FORCESTAB_NAN;
+            if (a2) a2[k_] = FORCESTAB_NAN;
+            if (a3) a3[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_charpoly(alpha[k_], zeta[k_], P[k_], K[k_], R[k_], &a0[k_], &a1[k_],
+                &a2[k_], &a3[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_act_and_wait_stable at many points. */
+int forcestab_act_and_wait_stable_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *stable, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !K || !R || !stable || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (stable) stable[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_stable(alpha[k_], zeta[k_], P[k_], K[k_], R[k_], &stable[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_act_and_wait_boundary_gains at many points. */
+int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *P_fold, forcestab_real *P_flip,
+        forcestab_real *P_hopf, forcestab_real *P_crit, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !K || !R || !P_fold || !P_flip || !P_hopf || !P_crit || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (P_fold) P_fold[k_] = FORCESTAB_NAN;
+            if (P_flip) P_flip[k_] = FORCESTAB_NAN;
+            if (P_hopf) P_hopf[k_] = FORCESTAB_NAN;
+            if (P_crit) P_crit[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_boundary_gains(alpha[k_], zeta[k_], K[k_], R[k_], &P_fold[k_],
+                &P_flip[k_], &P_hopf[k_], &P_crit[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_act_and_wait_forcing at many points. */
+int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *bF,
+        forcestab_real *cF, forcestab_real *flow, forcestab_real *flow_act, forcestab_real *g, forcestab_real *g_act,
+        forcestab_real *entry, forcestab_real *act, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !K || !R || !bF || !cF || !flow || !flow_act || !g || !g_act || !entry || !act
+            || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE;
+                    ++i_) bF[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE + i_] = FORCESTAB_NAN;
+            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE;
+                    ++i_) cF[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE + i_] = FORCESTAB_NAN;
+            if (flow) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE;
+                    ++i_) flow[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE + i_] = FORCESTAB_NAN;
+            if (flow_act) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE;
+                    ++i_) flow_act[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE + i_] = FORCESTAB_NAN;
+            if (g) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE;
+                    ++i_) g[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE + i_] = FORCESTAB_NAN;
+            if (g_act) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE;
+                    ++i_) g_act[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE + i_] = FORCESTAB_NAN;
+            if (entry) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE;
+                    ++i_) entry[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE + i_] = FORCESTAB_NAN;
+            if (act) act[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_forcing(alpha[k_], zeta[k_], P[k_], K[k_], R[k_],
+                bF + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE, cF + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE,
+                flow + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE,
+                flow_act + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE,
+                g + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE, g_act + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE,
+                entry + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE, &act[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_act_and_wait_force_unit at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_act_and_wait_force_unit_many(size_t n_, const forcestab_real *in_k, forcestab_real *restrict F_unit,
+        int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_k || !F_unit || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (F_unit) F_unit[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real k = in_k[k_];
+
+        if (!(isfinite(k) && k > 0)) status = 1;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real k = in_k[k_];
+
+
+        F_unit[k_] = bad_ ? FORCESTAB_NAN : (k);
+    }
+    return first_;
+}
+
+/* forcestab_act_and_wait_force_error_ratio at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_real *in_P, forcestab_real *restrict ratio,
+        int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_P || !ratio || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (ratio) ratio[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real P = in_P[k_];
+
+        if (!(isfinite(P) && P >= 0)) status = 1;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real P = in_P[k_];
+
+
+        ratio[k_] = bad_ ? FORCESTAB_NAN : ((FORCESTAB_R(1.0)/(P + 1)));
+    }
+    return first_;
+}
+
 /* forcestab_act_and_wait_max_stable_P at many points. */
 int forcestab_act_and_wait_max_stable_P_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *K, const forcestab_real *R, forcestab_real *P_max, forcestab_real *P_unstable,
@@ -1821,3 +1823,4 @@ int forcestab_act_and_wait_max_stable_P_many(size_t n_, const forcestab_real *al
     return first_;
 }
 
+#endif /* FORCESTAB_NO_MANY */

@@ -65,6 +65,14 @@ typedef FORCESTAB_REAL forcestab_real;
 #define FORCESTAB_LINK_NAME_(name, real) name##_##real
 #define FORCESTAB_LINK_NAME__(name, real) FORCESTAB_LINK_NAME_(name, real)
 #define FORCESTAB_LINK_NAME(name) FORCESTAB_LINK_NAME__(name, FORCESTAB_REAL)
+/*
+ * The batch entry points <name>_many (structure of arrays, one status per point) are
+ * compiled and declared unless FORCESTAB_NO_MANY is defined (the same definition for every
+ * file of the build): a controller that calls only the scalar functions may leave them out.
+ * The branch-free batch bodies repeat their closed forms, up to 40 % of a model's code
+ * (cooperating on a Cortex-M4F in double: 85 of 216 kB); linking with -ffunction-sections
+ * -Wl,--gc-sections drops the unused ones as well.
+ */
 
 /*
  * Every function returns an int: one of these codes, or k > 0 when its k-th input is
@@ -87,7 +95,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "ac0a9af904588767"
+#define FORCESTAB_ACT_AND_WAIT_HASH "3286a19cff3be897"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -146,6 +154,7 @@ typedef enum forcestab_status {
 int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, forcestab_real b, forcestab_real dt,
         forcestab_real *alpha, forcestab_real *zeta);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_dimensionless at n_ points, structure of arrays: every input and scalar
  * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
@@ -157,6 +166,7 @@ int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, fo
  */
 int forcestab_act_and_wait_dimensionless_many(size_t n_, const forcestab_real *mb, const forcestab_real *k,
         const forcestab_real *b, const forcestab_real *dt, forcestab_real *alpha, forcestab_real *zeta, int *status_);
+#endif
 
 #define FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE 4  /* A: row-major 2x2 */
 #define FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE 2  /* B: row-major 2x1 */
@@ -185,6 +195,7 @@ int forcestab_act_and_wait_dimensionless_many(size_t n_, const forcestab_real *m
 int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta,
         forcestab_real A[FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE], forcestab_real B[FORCESTAB_ACT_AND_WAIT_ZOH_B_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_zoh at n_ points, structure of arrays: every input and scalar output of point
  * k at [k], A (row-major 2x2) at [k * FORCESTAB_ACT_AND_WAIT_ZOH_A_SIZE], B (row-major 2x1) at [k *
@@ -198,6 +209,7 @@ int forcestab_act_and_wait_zoh(forcestab_real alpha, forcestab_real zeta,
  */
 int forcestab_act_and_wait_zoh_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         forcestab_real *A, forcestab_real *B, int *status_);
+#endif
 
 #define FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE 9  /* Psi: row-major 3x3 */
 /**
@@ -227,6 +239,7 @@ int forcestab_act_and_wait_zoh_many(size_t n_, const forcestab_real *alpha, cons
 int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P,
         forcestab_real Psi[FORCESTAB_ACT_AND_WAIT_CONTINUOUS_MAP_PSI_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_continuous_map at n_ points, structure of arrays: every input and scalar
  * output of point k at [k], Psi (row-major 3x3) at [k *
@@ -240,6 +253,7 @@ int forcestab_act_and_wait_continuous_map(forcestab_real alpha, forcestab_real z
  */
 int forcestab_act_and_wait_continuous_map_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *P, forcestab_real *Psi, int *status_);
+#endif
 
 #define FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE 4  /* M: row-major 2x2 */
 /**
@@ -274,6 +288,7 @@ int forcestab_act_and_wait_continuous_map_many(size_t n_, const forcestab_real *
 int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real zeta, forcestab_real P,
         forcestab_real K, forcestab_real R, forcestab_real M[FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_act_and_wait_map at n_ points, structure of arrays: every input and scalar
  * output of point k at [k], M (row-major 2x2) at [k * FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE];
@@ -287,6 +302,7 @@ int forcestab_act_and_wait_act_and_wait_map(forcestab_real alpha, forcestab_real
  */
 int forcestab_act_and_wait_act_and_wait_map_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *M, int *status_);
+#endif
 
 #define FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE 9  /* Phi: row-major 3x3 */
 /**
@@ -323,6 +339,7 @@ int forcestab_act_and_wait_act_and_wait_map_many(size_t n_, const forcestab_real
 int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
         forcestab_real R, forcestab_real Phi[FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_monodromy at n_ points, structure of arrays: every input and scalar output of
  * point k at [k], Phi (row-major 3x3) at [k * FORCESTAB_ACT_AND_WAIT_MONODROMY_PHI_SIZE]; each array
@@ -335,6 +352,7 @@ int forcestab_act_and_wait_monodromy(forcestab_real alpha, forcestab_real zeta, 
  */
 int forcestab_act_and_wait_monodromy_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *Phi, int *status_);
+#endif
 
 /**
  * Characteristic polynomial a0 mu^3 + ... + a3 of Psi (K = 1) or of M (K >= R + 1, then a0 = 0 and a1 = 1).
@@ -371,6 +389,7 @@ int forcestab_act_and_wait_monodromy_many(size_t n_, const forcestab_real *alpha
 int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
         forcestab_real R, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_charpoly at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -383,6 +402,7 @@ int forcestab_act_and_wait_charpoly(forcestab_real alpha, forcestab_real zeta, f
 int forcestab_act_and_wait_charpoly_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *a0,
         forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, int *status_);
+#endif
 
 /**
  * Normalized Schur–Cohn (Jury) verdict on the characteristic polynomial, each margin with its error bound; no
@@ -426,6 +446,7 @@ int forcestab_act_and_wait_charpoly_many(size_t n_, const forcestab_real *alpha,
 int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
         forcestab_real R, forcestab_real *stable);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_stable at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -438,6 +459,7 @@ int forcestab_act_and_wait_stable(forcestab_real alpha, forcestab_real zeta, for
 int forcestab_act_and_wait_stable_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *stable,
         int *status_);
+#endif
 
 /**
  * The terms of forcestab_act_and_wait_stable that do not depend on P, computed once by
@@ -520,6 +542,7 @@ int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_p
 int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
         forcestab_real *P_fold, forcestab_real *P_flip, forcestab_real *P_hopf, forcestab_real *P_crit);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_boundary_gains at n_ points, structure of arrays: every input and scalar
  * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
@@ -532,6 +555,7 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
 int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *K, const forcestab_real *R, forcestab_real *P_fold, forcestab_real *P_flip,
         forcestab_real *P_hopf, forcestab_real *P_crit, int *status_);
+#endif
 
 #define FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE 3  /* bF: row-major 3x1 */
 #define FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE 3  /* cF: row-major 1x3 */
@@ -568,6 +592,7 @@ int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R
  *   <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K));
  *   refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): 4.8e-07 from the double build at 21 test points.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
@@ -591,6 +616,7 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
         forcestab_real g_act[FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE],
         forcestab_real entry[FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE], forcestab_real *act);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_forcing at n_ points, structure of arrays: every input and scalar output of
  * point k at [k], bF (row-major 3x1) at [k * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE], cF (row-major
@@ -615,6 +641,7 @@ int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, 
         const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *bF,
         forcestab_real *cF, forcestab_real *flow, forcestab_real *flow_act, forcestab_real *g, forcestab_real *g_act,
         forcestab_real *entry, forcestab_real *act, int *status_);
+#endif
 
 /**
  * The force unit of the contact force and the desired force of forcing (states in m).
@@ -623,6 +650,7 @@ int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, 
  * @param k equivalent stiffness [N/m]; domain: k > 0
  * @param[out] F_unit force of one unit of the contact force of forcing: the stiffness k times 1 m [N]
  * Accurate to 1e-15 relative; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): 4.7e-08 from the double build at 21 test points.
 
  * @return FORCESTAB_OK (0); k > 0 if input k (1-based) is
  *         NaN, infinite or outside its domain;
@@ -631,6 +659,7 @@ int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, 
  */
 int forcestab_act_and_wait_force_unit(forcestab_real k, forcestab_real *F_unit);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_force_unit at n_ points, structure of arrays: every input and scalar output
  * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -641,6 +670,7 @@ int forcestab_act_and_wait_force_unit(forcestab_real k, forcestab_real *F_unit);
  *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
  */
 int forcestab_act_and_wait_force_unit_many(size_t n_, const forcestab_real *k, forcestab_real *F_unit, int *status_);
+#endif
 
 /**
  * Maximum steady-state force error relative to the Coulomb friction.
@@ -659,6 +689,7 @@ int forcestab_act_and_wait_force_unit_many(size_t n_, const forcestab_real *k, f
  */
 int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *ratio);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_force_error_ratio at n_ points, structure of arrays: every input and scalar
  * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
@@ -670,6 +701,7 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
  */
 int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_real *P, forcestab_real *ratio,
         int *status_);
+#endif
 
 /**
  * Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the
@@ -727,6 +759,7 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
 int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
         forcestab_real *P_max, forcestab_real *P_unstable);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_max_stable_P at n_ points, structure of arrays: every input and scalar output
  * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -739,6 +772,7 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
 int forcestab_act_and_wait_max_stable_P_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *K, const forcestab_real *R, forcestab_real *P_max, forcestab_real *P_unstable,
         int *status_);
+#endif
 
 /**
  * forcestab_act_and_wait_max_stable_P with a caller-owned workspace: the same inputs, outputs and statuses, the

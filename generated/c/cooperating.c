@@ -1117,152 +1117,6 @@ int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, fo
     }
 }
 
-/* forcestab_cooperating_charpoly at many points: the statuses, then the closed form without a branch (vectorizable). */
-int forcestab_cooperating_charpoly_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
-        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_v,
-        const forcestab_real *in_tau, const forcestab_real *in_s, forcestab_real *restrict a0,
-        forcestab_real *restrict a1, forcestab_real *restrict a2, forcestab_real *restrict a3,
-        forcestab_real *restrict a4, forcestab_real *restrict a5, forcestab_real *restrict a6,
-        forcestab_real *restrict a7, forcestab_real *restrict a8, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_v || !in_tau || !in_s || !a0 || !a1 || !a2 || !a3 || !a4 || !a5
-            || !a6 || !a7 || !a8 || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (a0) a0[k_] = FORCESTAB_NAN;
-            if (a1) a1[k_] = FORCESTAB_NAN;
-            if (a2) a2[k_] = FORCESTAB_NAN;
-            if (a3) a3[k_] = FORCESTAB_NAN;
-            if (a4) a4[k_] = FORCESTAB_NAN;
-            if (a5) a5[k_] = FORCESTAB_NAN;
-            if (a6) a6[k_] = FORCESTAB_NAN;
-            if (a7) a7[k_] = FORCESTAB_NAN;
-            if (a8) a8[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real v = in_v[k_];
-        const forcestab_real tau = in_tau[k_];
-        const forcestab_real s = in_s[k_];
-
-        if (!(isfinite(alpha) && alpha > 0)) status = 1;
-        else if (!(isfinite(beta) && beta >= 0)) status = 2;
-        else if (!(isfinite(mu) && mu > 0)) status = 3;
-        else if (!(isfinite(f) && f >= 0)) status = 4;
-        else if (!(isfinite(v) && v >= 0)) status = 5;
-        else if (!(isfinite(tau) && tau >= 0)) status = 6;
-        else if (!(isfinite(s) && s > 0)) status = 7;
-        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 8;
-        else if (!(beta <= 1000)) status = 9;
-        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 10;
-        else if (!(f <= 1000)) status = 11;
-        else if (!(v <= 1000)) status = 12;
-        else if (!(tau <= 1000)) status = 13;
-        else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status =
-                14;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real v = in_v[k_];
-        const forcestab_real tau = in_tau[k_];
-        const forcestab_real s = in_s[k_];
-
-        const forcestab_real w0 = (tau*tau);
-        const forcestab_real w1 = mu*w0;
-        const forcestab_real w2 = 2*w0;
-        const forcestab_real w3 = beta*w2;
-        const forcestab_real w4 = 2*mu;
-        const forcestab_real w5 = tau*w4;
-        const forcestab_real w6 = 2*beta;
-        const forcestab_real w7 = w1*w6;
-        const forcestab_real w8 = 2*alpha;
-        const forcestab_real w9 = w1*w8 + w7;
-        const forcestab_real w10 = (beta*beta);
-        const forcestab_real w11 = w10*w2;
-        const forcestab_real w12 = 4*tau;
-        const forcestab_real w13 = beta*w12;
-        const forcestab_real w14 = (alpha*alpha);
-        const forcestab_real w15 = mu*w6;
-        const forcestab_real w16 = f*w15;
-        const forcestab_real w17 = tau*w16;
-        const forcestab_real w18 = v*w5;
-        const forcestab_real w19 = mu*w13;
-        const forcestab_real w20 = 4*beta;
-        const forcestab_real w21 = w0*w20;
-        const forcestab_real w22 = mu*w12;
-        const forcestab_real w23 = alpha*w21 + alpha*w22 + w18 + w19 + w2;
-        const forcestab_real w24 = w10*w12;
-        const forcestab_real w25 = 4*alpha;
-        const forcestab_real w26 = 2*w10;
-        const forcestab_real w27 = f*w26;
-        const forcestab_real w28 = tau*w27;
-        const forcestab_real w29 = v*w15;
-        const forcestab_real w30 = f*w5;
-        const forcestab_real w31 = v*w4;
-        const forcestab_real w32 = alpha*w4;
-        const forcestab_real w33 = s*w5;
-        const forcestab_real w34 = v*w13;
-        const forcestab_real w35 = 8*tau;
-        const forcestab_real w36 = beta*w35;
-        const forcestab_real w37 = alpha*w36 + w12 + w15 + w30 + w31 + w32 + w33 + w34;
-        const forcestab_real w38 = mu*w10;
-        const forcestab_real w39 = (v*v);
-        const forcestab_real w40 = v*w12;
-        const forcestab_real w41 = (f*f);
-        const forcestab_real w42 = f*w4;
-        const forcestab_real w43 = v*w26;
-        const forcestab_real w44 = f*w13;
-        const forcestab_real w45 = s*w15;
-        const forcestab_real w46 = v*w20;
-        const forcestab_real w47 = alpha*w20;
-        const forcestab_real w48 = s*w13;
-        const forcestab_real w49 = s*w4 + w42 + w46 + w47 + w48 + 2;
-        const forcestab_real w50 = s*w20;
-        const forcestab_real w51 = 4*v;
-        const forcestab_real w52 = 2*f;
-        const forcestab_real w53 = tau*w52;
-        const forcestab_real w54 = f*w20;
-        const forcestab_real w55 = s*w12;
-        const forcestab_real w56 = mu*w41;
-        const forcestab_real w57 = s*w26;
-        const forcestab_real w58 = (s*s);
-        const forcestab_real w59 = 2*v;
-        const forcestab_real w60 = 2*s;
-
-        a0[k_] = bad_ ? FORCESTAB_NAN : (w1);
-        a1[k_] = bad_ ? FORCESTAB_NAN : (w3 + w5 + w9);
-        a2[k_] = bad_ ? FORCESTAB_NAN : (alpha*w7 + mu + w1*w10 + w1*w14 + 2*w1 + w11 + w13 + w17 + w23);
-        a3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w11 + alpha*w17 + alpha*w18 + alpha*w19 + tau*w29 + w0*w25 + w10*w30
-                + w10*w5 + w14*w3 + w14*w5 + w16 + w21 + w22 + w24 + w28 + w37 + w6 + w9);
-        a4[k_] = bad_ ? FORCESTAB_NAN : (alpha*w15 + alpha*w16 + alpha*w24 + alpha*w28 + alpha*w30 + alpha*w31
-                + alpha*w33 + alpha*w34 + alpha*w35 + f*w19 + mu*w14 + mu*w39 + tau*w43 + tau*w45 + v*w16 + w1 + w10*w42
-                + w13*w14 + w14*w2 + w23 + w26 + w27 + w29 + w36 + w38*w41 + w38 + w4 + w40 + w44 + w49);
-        a5[k_] = bad_ ? FORCESTAB_NAN : (alpha*w2 + alpha*w26 + alpha*w27 + alpha*w40 + alpha*w44 + alpha*w46
-                + alpha*w48 + f*w31 + f*w32 + mu*w54 + s*w16 + s*w31 + s*w32 + tau*w57 + v*w27 + w12*w14 + w14*w6 + w20
-                + w25 + w37 + w39*w6 + w43 + w45 + w5 + w50 + w51 + w53 + w54 + w55 + w56*w6);
-        a6[k_] = bad_ ? FORCESTAB_NAN : (alpha*w12 + alpha*w51 + alpha*w53 + alpha*w55 + f*w46 + f*w47 + mu*w58 + mu
-                + s*w27 + s*w42 + s*w46 + s*w47 + 4*s + tau*w59 + 2*w14 + 2*w39 + w49 + w52 + w56 + w57);
-        a7[k_] = bad_ ? FORCESTAB_NAN : (alpha*w52 + s*w25 + s*w51 + s*w54 + tau*w60 + v*w52 + w50 + w58*w6 + w59 + w8);
-        a8[k_] = bad_ ? FORCESTAB_NAN : (s*w52 + 2*w58 + w60);
-    }
-    return first_;
-}
-
 /* Coefficients of the antisymmetric factor F3 and the symmetric factor F5. Eq. (18). */
 int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *F3_0, forcestab_real *F3_1,
@@ -1331,94 +1185,6 @@ int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, for
         *F5_5 = 2*s;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_cooperating_factors at many points: the statuses, then the closed form without a branch (vectorizable). */
-int forcestab_cooperating_factors_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
-        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_v,
-        const forcestab_real *in_tau, const forcestab_real *in_s, forcestab_real *restrict F3_0,
-        forcestab_real *restrict F3_1, forcestab_real *restrict F3_2, forcestab_real *restrict F3_3,
-        forcestab_real *restrict F5_0, forcestab_real *restrict F5_1, forcestab_real *restrict F5_2,
-        forcestab_real *restrict F5_3, forcestab_real *restrict F5_4, forcestab_real *restrict F5_5,
-        int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_v || !in_tau || !in_s || !F3_0 || !F3_1 || !F3_2 || !F3_3
-            || !F5_0 || !F5_1 || !F5_2 || !F5_3 || !F5_4 || !F5_5 || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (F3_0) F3_0[k_] = FORCESTAB_NAN;
-            if (F3_1) F3_1[k_] = FORCESTAB_NAN;
-            if (F3_2) F3_2[k_] = FORCESTAB_NAN;
-            if (F3_3) F3_3[k_] = FORCESTAB_NAN;
-            if (F5_0) F5_0[k_] = FORCESTAB_NAN;
-            if (F5_1) F5_1[k_] = FORCESTAB_NAN;
-            if (F5_2) F5_2[k_] = FORCESTAB_NAN;
-            if (F5_3) F5_3[k_] = FORCESTAB_NAN;
-            if (F5_4) F5_4[k_] = FORCESTAB_NAN;
-            if (F5_5) F5_5[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real v = in_v[k_];
-        const forcestab_real tau = in_tau[k_];
-        const forcestab_real s = in_s[k_];
-
-        if (!(isfinite(alpha) && alpha > 0)) status = 1;
-        else if (!(isfinite(beta) && beta >= 0)) status = 2;
-        else if (!(isfinite(mu) && mu > 0)) status = 3;
-        else if (!(isfinite(f) && f >= 0)) status = 4;
-        else if (!(isfinite(v) && v >= 0)) status = 5;
-        else if (!(isfinite(tau) && tau >= 0)) status = 6;
-        else if (!(isfinite(s) && s > 0)) status = 7;
-        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 8;
-        else if (!(beta <= 1000)) status = 9;
-        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 10;
-        else if (!(f <= 1000)) status = 11;
-        else if (!(v <= 1000)) status = 12;
-        else if (!(tau <= 1000)) status = 13;
-        else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status =
-                14;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real v = in_v[k_];
-        const forcestab_real tau = in_tau[k_];
-        const forcestab_real s = in_s[k_];
-
-        const forcestab_real w0 = alpha*tau;
-        const forcestab_real w1 = beta*tau;
-        const forcestab_real w2 = beta*f;
-        const forcestab_real w3 = mu*tau;
-        const forcestab_real w4 = 2*beta;
-        const forcestab_real w5 = 2*alpha;
-
-        F3_0[k_] = bad_ ? FORCESTAB_NAN : (tau);
-        F3_1[k_] = bad_ ? FORCESTAB_NAN : (w0 + w1 + 1);
-        F3_2[k_] = bad_ ? FORCESTAB_NAN : (alpha + beta + tau + v + w2);
-        F3_3[k_] = bad_ ? FORCESTAB_NAN : (f + s + 1);
-        F5_0[k_] = bad_ ? FORCESTAB_NAN : (w3);
-        F5_1[k_] = bad_ ? FORCESTAB_NAN : (mu*w0 + mu*w1 + mu + 2*w1);
-        F5_2[k_] = bad_ ? FORCESTAB_NAN : (alpha*mu + beta*mu + mu*v + mu*w2 + 2*tau + w1*w5 + w3 + w4);
-        F5_3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w4 + f*mu + mu*s + mu + v*w4 + 2*w0 + 2);
-        F5_4[k_] = bad_ ? FORCESTAB_NAN : (s*w4 + 2*v + w5);
-        F5_5[k_] = bad_ ? FORCESTAB_NAN : (2*s);
-    }
-    return first_;
 }
 
 /* Every Hurwitz minor of F3 and F5; Liénard–Chipart needs Delta3_2, Delta5_2, Delta5_4 > 0 besides positive
@@ -1976,585 +1742,6 @@ int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forc
                 - w414 + w418 + 12*w42*w79 + w55*w89 + w56*w89;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_cooperating_minors at many points: the statuses, then the closed form without a branch (vectorizable). */
-int forcestab_cooperating_minors_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
-        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_v,
-        const forcestab_real *in_tau, const forcestab_real *in_s, forcestab_real *restrict Delta3_1,
-        forcestab_real *restrict Delta3_2, forcestab_real *restrict Delta3_3, forcestab_real *restrict Delta5_1,
-        forcestab_real *restrict Delta5_2, forcestab_real *restrict Delta5_3, forcestab_real *restrict Delta5_4,
-        forcestab_real *restrict Delta5_5, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_v || !in_tau || !in_s || !Delta3_1 || !Delta3_2 || !Delta3_3
-            || !Delta5_1 || !Delta5_2 || !Delta5_3 || !Delta5_4 || !Delta5_5 || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (Delta3_1) Delta3_1[k_] = FORCESTAB_NAN;
-            if (Delta3_2) Delta3_2[k_] = FORCESTAB_NAN;
-            if (Delta3_3) Delta3_3[k_] = FORCESTAB_NAN;
-            if (Delta5_1) Delta5_1[k_] = FORCESTAB_NAN;
-            if (Delta5_2) Delta5_2[k_] = FORCESTAB_NAN;
-            if (Delta5_3) Delta5_3[k_] = FORCESTAB_NAN;
-            if (Delta5_4) Delta5_4[k_] = FORCESTAB_NAN;
-            if (Delta5_5) Delta5_5[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real v = in_v[k_];
-        const forcestab_real tau = in_tau[k_];
-        const forcestab_real s = in_s[k_];
-
-        if (!(isfinite(alpha) && alpha > 0)) status = 1;
-        else if (!(isfinite(beta) && beta >= 0)) status = 2;
-        else if (!(isfinite(mu) && mu > 0)) status = 3;
-        else if (!(isfinite(f) && f >= 0)) status = 4;
-        else if (!(isfinite(v) && v >= 0)) status = 5;
-        else if (!(isfinite(tau) && tau > 0)) status = 6;
-        else if (!(isfinite(s) && s > 0)) status = 7;
-        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 8;
-        else if (!(beta <= 1000)) status = 9;
-        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 10;
-        else if (!(f <= 1000)) status = 11;
-        else if (!(v <= 1000)) status = 12;
-        else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 13;
-        else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status =
-                14;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real v = in_v[k_];
-        const forcestab_real tau = in_tau[k_];
-        const forcestab_real s = in_s[k_];
-
-        const forcestab_real w0 = alpha*tau;
-        const forcestab_real w1 = beta*tau;
-        const forcestab_real w2 = beta*f;
-        const forcestab_real w3 = (beta*beta);
-        const forcestab_real w4 = tau*w3;
-        const forcestab_real w5 = f*w4;
-        const forcestab_real w6 = alpha*f;
-        const forcestab_real w7 = w1*w6;
-        const forcestab_real w8 = (tau*tau);
-        const forcestab_real w9 = beta*w8;
-        const forcestab_real w10 = (alpha*alpha);
-        const forcestab_real w11 = tau*w10;
-        const forcestab_real w12 = alpha*w8;
-        const forcestab_real w13 = f*tau;
-        const forcestab_real w14 = s*tau;
-        const forcestab_real w15 = v*w1;
-        const forcestab_real w16 = v*w0;
-        const forcestab_real w17 = 2*w1;
-        const forcestab_real w18 = alpha*w17;
-        const forcestab_real w19 = alpha + beta + v + w11 + w12 - w13 - w14 + w15 + w16 + w18 + w4 + w9;
-        const forcestab_real w20 = beta*s;
-        const forcestab_real w21 = (f*f);
-        const forcestab_real w22 = beta*w21;
-        const forcestab_real w23 = f*v;
-        const forcestab_real w24 = s*v;
-        const forcestab_real w25 = alpha*s;
-        const forcestab_real w26 = tau*w21;
-        const forcestab_real w27 = (s*s);
-        const forcestab_real w28 = tau*w27;
-        const forcestab_real w29 = 2*w2;
-        const forcestab_real w30 = s*w2;
-        const forcestab_real w31 = w2*w8;
-        const forcestab_real w32 = s*w9;
-        const forcestab_real w33 = f*w11;
-        const forcestab_real w34 = f*w12;
-        const forcestab_real w35 = s*w4;
-        const forcestab_real w36 = s*w11;
-        const forcestab_real w37 = w21*w4;
-        const forcestab_real w38 = s*w12;
-        const forcestab_real w39 = 2*s;
-        const forcestab_real w40 = 2*w5;
-        const forcestab_real w41 = w1*w23;
-        const forcestab_real w42 = w1*w24;
-        const forcestab_real w43 = w1*w21;
-        const forcestab_real w44 = w0*w23;
-        const forcestab_real w45 = s*w5;
-        const forcestab_real w46 = w0*w24;
-        const forcestab_real w47 = w17*w25;
-        const forcestab_real w48 = mu*w0;
-        const forcestab_real w49 = mu*w1;
-        const forcestab_real w50 = beta*mu;
-        const forcestab_real w51 = (mu*mu);
-        const forcestab_real w52 = alpha*w51;
-        const forcestab_real w53 = beta*w51;
-        const forcestab_real w54 = v*w51;
-        const forcestab_real w55 = 4*w9;
-        const forcestab_real w56 = 4*w4;
-        const forcestab_real w57 = w2*w51;
-        const forcestab_real w58 = 4*alpha;
-        const forcestab_real w59 = w49*w58;
-        const forcestab_real w60 = mu*w55;
-        const forcestab_real w61 = w13*w51;
-        const forcestab_real w62 = w14*w51;
-        const forcestab_real w63 = w0*w54;
-        const forcestab_real w64 = w1*w54;
-        const forcestab_real w65 = w12*w51;
-        const forcestab_real w66 = w11*w51;
-        const forcestab_real w67 = w51*w9;
-        const forcestab_real w68 = w4*w51;
-        const forcestab_real w69 = w17*w52;
-        const forcestab_real w70 = w51*w7;
-        const forcestab_real w71 = 4*w3;
-        const forcestab_real w72 = w5*w51;
-        const forcestab_real w73 = 2*w3;
-        const forcestab_real w74 = mu*w12;
-        const forcestab_real w75 = mu*w10;
-        const forcestab_real w76 = 2*w9;
-        const forcestab_real w77 = 4*w50;
-        const forcestab_real w78 = (mu*mu*mu);
-        const forcestab_real w79 = alpha*w78;
-        const forcestab_real w80 = beta*w78;
-        const forcestab_real w81 = v*w78;
-        const forcestab_real w82 = 4*w53;
-        const forcestab_real w83 = 8*w9;
-        const forcestab_real w84 = 8*w4;
-        const forcestab_real w85 = w6*w78;
-        const forcestab_real w86 = w25*w78;
-        const forcestab_real w87 = w20*w78;
-        const forcestab_real w88 = w23*w78;
-        const forcestab_real w89 = w24*w78;
-        const forcestab_real w90 = 8*mu;
-        const forcestab_real w91 = 8*alpha;
-        const forcestab_real w92 = (tau*tau*tau);
-        const forcestab_real w93 = beta*w92;
-        const forcestab_real w94 = mu*w71;
-        const forcestab_real w95 = (beta*beta*beta);
-        const forcestab_real w96 = 8*w95;
-        const forcestab_real w97 = w29*w78;
-        const forcestab_real w98 = 12*mu;
-        const forcestab_real w99 = v*w94;
-        const forcestab_real w100 = v*w96;
-        const forcestab_real w101 = tau*w100;
-        const forcestab_real w102 = w13*w78;
-        const forcestab_real w103 = w14*w78;
-        const forcestab_real w104 = w1*w81;
-        const forcestab_real w105 = w12*w78;
-        const forcestab_real w106 = w11*w78;
-        const forcestab_real w107 = w78*w9;
-        const forcestab_real w108 = w50*w91;
-        const forcestab_real w109 = w1*w52;
-        const forcestab_real w110 = alpha*v;
-        const forcestab_real w111 = 4*mu;
-        const forcestab_real w112 = w1*w88;
-        const forcestab_real w113 = 16*w3;
-        const forcestab_real w114 = w113*w12;
-        const forcestab_real w115 = 2*w53;
-        const forcestab_real w116 = (v*v);
-        const forcestab_real w117 = s*w8;
-        const forcestab_real w118 = w117*w96;
-        const forcestab_real w119 = w28*w78;
-        const forcestab_real w120 = w1*w85;
-        const forcestab_real w121 = mu*w110;
-        const forcestab_real w122 = 8*w3;
-        const forcestab_real w123 = mu*w122;
-        const forcestab_real w124 = 4*w95;
-        const forcestab_real w125 = f*w48;
-        const forcestab_real w126 = w17*w51;
-        const forcestab_real w127 = alpha*w92;
-        const forcestab_real w128 = w51*w73;
-        const forcestab_real w129 = mu*w114;
-        const forcestab_real w130 = 2*w51;
-        const forcestab_real w131 = w0*w130*w95;
-        const forcestab_real w132 = (alpha*alpha*alpha);
-        const forcestab_real w133 = w132*w92;
-        const forcestab_real w134 = w132*w51;
-        const forcestab_real w135 = 4*w51;
-        const forcestab_real w136 = w135*w31;
-        const forcestab_real w137 = 2*w78;
-        const forcestab_real w138 = mu*w118;
-        const forcestab_real w139 = 2*w95;
-        const forcestab_real w140 = w139*w54;
-        const forcestab_real w141 = w10*w92;
-        const forcestab_real w142 = w122*w141;
-        const forcestab_real w143 = w10*w8;
-        const forcestab_real w144 = w143*w96;
-        const forcestab_real w145 = v*w74;
-        const forcestab_real w146 = w10*w51;
-        const forcestab_real w147 = w143*w95;
-        const forcestab_real w148 = w132*w8;
-        const forcestab_real w149 = w8*w95;
-        const forcestab_real w150 = w51*w71;
-        const forcestab_real w151 = 8*v;
-        const forcestab_real w152 = w151*w50;
-        const forcestab_real w153 = 8*s;
-        const forcestab_real w154 = 2*w80;
-        const forcestab_real w155 = alpha*w154;
-        const forcestab_real w156 = 16*w9;
-        const forcestab_real w157 = alpha*w156;
-        const forcestab_real w158 = w0*w113;
-        const forcestab_real w159 = v*w154;
-        const forcestab_real w160 = w20*w92;
-        const forcestab_real w161 = 16*w160;
-        const forcestab_real w162 = 16*v;
-        const forcestab_real w163 = w10*w137;
-        const forcestab_real w164 = w116*w137;
-        const forcestab_real w165 = 8*w2;
-        const forcestab_real w166 = 4*w79;
-        const forcestab_real w167 = 24*mu;
-        const forcestab_real w168 = w167*w9;
-        const forcestab_real w169 = 8*w20;
-        const forcestab_real w170 = 24*w3;
-        const forcestab_real w171 = mu*w113;
-        const forcestab_real w172 = mu*w96;
-        const forcestab_real w173 = 32*w95;
-        const forcestab_real w174 = w16*w173;
-        const forcestab_real w175 = (beta*beta*beta*beta);
-        const forcestab_real w176 = 16*w175;
-        const forcestab_real w177 = s*w0;
-        const forcestab_real w178 = f*w0;
-        const forcestab_real w179 = w135*w178;
-        const forcestab_real w180 = w137*w178;
-        const forcestab_real w181 = 4*w78;
-        const forcestab_real w182 = s*w181;
-        const forcestab_real w183 = w0*w182;
-        const forcestab_real w184 = 8*w10;
-        const forcestab_real w185 = 4*w81;
-        const forcestab_real w186 = 16*w49;
-        const forcestab_real w187 = w1*w51;
-        const forcestab_real w188 = w153*w187;
-        const forcestab_real w189 = w17*w78;
-        const forcestab_real w190 = s*w189;
-        const forcestab_real w191 = v*w4;
-        const forcestab_real w192 = v*w176;
-        const forcestab_real w193 = w14*w192;
-        const forcestab_real w194 = 4*w54;
-        const forcestab_real w195 = 2*w81;
-        const forcestab_real w196 = w14*w185;
-        const forcestab_real w197 = 16*w141;
-        const forcestab_real w198 = 16*w95;
-        const forcestab_real w199 = w11*w198;
-        const forcestab_real w200 = f*w163;
-        const forcestab_real w201 = (v*v*v);
-        const forcestab_real w202 = w116*w123;
-        const forcestab_real w203 = w113*w117;
-        const forcestab_real w204 = tau*w116;
-        const forcestab_real w205 = w198*w204;
-        const forcestab_real w206 = f*w164;
-        const forcestab_real w207 = 32*w3;
-        const forcestab_real w208 = s*w207;
-        const forcestab_real w209 = s*w48;
-        const forcestab_real w210 = mu*w31;
-        const forcestab_real w211 = w1*w135;
-        const forcestab_real w212 = f*s;
-        const forcestab_real w213 = mu*w24;
-        const forcestab_real w214 = 16*w4;
-        const forcestab_real w215 = mu*w23;
-        const forcestab_real w216 = w24*w4;
-        const forcestab_real w217 = 32*w216;
-        const forcestab_real w218 = 2*w89;
-        const forcestab_real w219 = 12*w9;
-        const forcestab_real w220 = 12*w53;
-        const forcestab_real w221 = w76*w79;
-        const forcestab_real w222 = 12*w51;
-        const forcestab_real w223 = w0*w3;
-        const forcestab_real w224 = w3*w54;
-        const forcestab_real w225 = w137*w3;
-        const forcestab_real w226 = w25*w92;
-        const forcestab_real w227 = w113*w226;
-        const forcestab_real w228 = v*w207;
-        const forcestab_real w229 = w135*w95;
-        const forcestab_real w230 = w198*w38;
-        const forcestab_real w231 = w0*w21;
-        const forcestab_real w232 = 2*w92;
-        const forcestab_real w233 = w197*w50;
-        const forcestab_real w234 = w1*w146;
-        const forcestab_real w235 = 12*w234;
-        const forcestab_real w236 = w1*w181;
-        const forcestab_real w237 = w10*w236;
-        const forcestab_real w238 = mu*w132;
-        const forcestab_real w239 = w102*w132;
-        const forcestab_real w240 = (alpha*alpha*alpha*alpha);
-        const forcestab_real w241 = w50*w92;
-        const forcestab_real w242 = w187*w27;
-        const forcestab_real w243 = 8*w242;
-        const forcestab_real w244 = w116*w211;
-        const forcestab_real w245 = (s*s*s);
-        const forcestab_real w246 = w245*w78;
-        const forcestab_real w247 = w116*w189;
-        const forcestab_real w248 = w117*w3;
-        const forcestab_real w249 = w4*w54;
-        const forcestab_real w250 = w195*w4;
-        const forcestab_real w251 = w198*w24;
-        const forcestab_real w252 = w251*w8;
-        const forcestab_real w253 = f*w117;
-        const forcestab_real w254 = 8*w41;
-        const forcestab_real w255 = w42*w52;
-        const forcestab_real w256 = w175*w24;
-        const forcestab_real w257 = w10*w150;
-        const forcestab_real w258 = w143*w207;
-        const forcestab_real w259 = w135*w143;
-        const forcestab_real w260 = w113*w133;
-        const forcestab_real w261 = w116*w150;
-        const forcestab_real w262 = w225*w27;
-        const forcestab_real w263 = w27*w8;
-        const forcestab_real w264 = w176*w263;
-        const forcestab_real w265 = w12*w57;
-        const forcestab_real w266 = mu*w116;
-        const forcestab_real w267 = 8*w25;
-        const forcestab_real w268 = w55*w86;
-        const forcestab_real w269 = w158*w51;
-        const forcestab_real w270 = w122*w52;
-        const forcestab_real w271 = w71*w78;
-        const forcestab_real w272 = s*w229;
-        const forcestab_real w273 = w135*w175;
-        const forcestab_real w274 = w12*w24;
-        const forcestab_real w275 = 4*w65;
-        const forcestab_real w276 = w1*w10*w78;
-        const forcestab_real w277 = w141*w20;
-        const forcestab_real w278 = s*w234;
-        const forcestab_real w279 = mu*w198;
-        const forcestab_real w280 = 4*w88;
-        const forcestab_real w281 = w31*w54;
-        const forcestab_real w282 = w189*w27;
-        const forcestab_real w283 = s*w116;
-        const forcestab_real w284 = w24*w51;
-        const forcestab_real w285 = 16*w68;
-        const forcestab_real w286 = 32*w147;
-        const forcestab_real w287 = w10*w117;
-        const forcestab_real w288 = 8*w132;
-        const forcestab_real w289 = w288*w68;
-        const forcestab_real w290 = w263*w3;
-        const forcestab_real w291 = s*w261;
-        const forcestab_real w292 = w201*w51;
-        const forcestab_real w293 = w117*w225;
-        const forcestab_real w294 = w27*w81;
-        const forcestab_real w295 = s*w178;
-        const forcestab_real w296 = w207*w24;
-        const forcestab_real w297 = w51*w96;
-        const forcestab_real w298 = w46*w95;
-        const forcestab_real w299 = 8*w175;
-        const forcestab_real w300 = w24*w74;
-        const forcestab_real w301 = w135*w35;
-        const forcestab_real w302 = w27*w52;
-        const forcestab_real w303 = w0*w78;
-        const forcestab_real w304 = w27*w96;
-        const forcestab_real w305 = w116*w96;
-        const forcestab_real w306 = w10*w54;
-        const forcestab_real w307 = w117*w75;
-        const forcestab_real w308 = mu*v;
-        const forcestab_real w309 = w10*w249;
-        const forcestab_real w310 = w229*w33;
-        const forcestab_real w311 = mu*w162;
-        const forcestab_real w312 = w147*w311;
-        const forcestab_real w313 = w297*w36;
-        const forcestab_real w314 = 8*w134;
-        const forcestab_real w315 = 4*w132;
-        const forcestab_real w316 = w122*w51;
-        const forcestab_real w317 = w27*w54;
-        const forcestab_real w318 = w124*w27;
-        const forcestab_real w319 = w116*w124;
-        const forcestab_real w320 = w143*w316;
-        const forcestab_real w321 = w263*w51;
-        const forcestab_real w322 = w113*w321;
-        const forcestab_real w323 = w23*w68;
-        const forcestab_real w324 = w24*w68;
-        const forcestab_real w325 = 16*alpha;
-        const forcestab_real w326 = mu*w20;
-        const forcestab_real w327 = 16*w20;
-        const forcestab_real w328 = w166*w20;
-        const forcestab_real w329 = 32*w9;
-        const forcestab_real w330 = w25*w329;
-        const forcestab_real w331 = 8*w24;
-        const forcestab_real w332 = w185*w20;
-        const forcestab_real w333 = w10*w182;
-        const forcestab_real w334 = 32*w27;
-        const forcestab_real w335 = w181*w283;
-        const forcestab_real w336 = 16*w57;
-        const forcestab_real w337 = 48*mu;
-        const forcestab_real w338 = w337*w9;
-        const forcestab_real w339 = 32*w160;
-        const forcestab_real w340 = w207*w213;
-        const forcestab_real w341 = w153*w51;
-        const forcestab_real w342 = 4*w89;
-        const forcestab_real w343 = w27*w53;
-        const forcestab_real w344 = w245*w58;
-        const forcestab_real w345 = alpha*w27;
-        const forcestab_real w346 = w175*w334;
-        const forcestab_real w347 = 8*w27;
-        const forcestab_real w348 = w173*w36;
-        const forcestab_real w349 = 48*w27;
-        const forcestab_real w350 = w236*w27;
-        const forcestab_real w351 = 4*w80;
-        const forcestab_real w352 = w27*w95;
-        const forcestab_real w353 = tau*w245;
-        const forcestab_real w354 = w116*w173;
-        const forcestab_real w355 = w14*w354;
-        const forcestab_real w356 = 32*w175;
-        const forcestab_real w357 = v*w28*w356;
-        const forcestab_real w358 = f*w335;
-        const forcestab_real w359 = 8*w28;
-        const forcestab_real w360 = 16*w30;
-        const forcestab_real w361 = 64*w24;
-        const forcestab_real w362 = 16*w24;
-        const forcestab_real w363 = 32*w35;
-        const forcestab_real w364 = w246*w71;
-        const forcestab_real w365 = w245*w8;
-        const forcestab_real w366 = w356*w365;
-        const forcestab_real w367 = 24*w67;
-        const forcestab_real w368 = 24*w20;
-        const forcestab_real w369 = 64*w27;
-        const forcestab_real w370 = w3*w369;
-        const forcestab_real w371 = s*w51;
-        const forcestab_real w372 = w113*w24;
-        const forcestab_real w373 = 64*w3;
-        const forcestab_real w374 = 24*w278;
-        const forcestab_real w375 = 16*w32;
-        const forcestab_real w376 = mu*w240;
-        const forcestab_real w377 = w187*w283;
-        const forcestab_real w378 = w185*w27;
-        const forcestab_real w379 = 16*w25;
-        const forcestab_real w380 = w207*w27;
-        const forcestab_real w381 = w127*w380;
-        const forcestab_real w382 = w334*w95;
-        const forcestab_real w383 = w52*w92;
-        const forcestab_real w384 = w27*w92;
-        const forcestab_real w385 = w122*w146;
-        const forcestab_real w386 = s*w385;
-        const forcestab_real w387 = 64*w248;
-        const forcestab_real w388 = 8*w146;
-        const forcestab_real w389 = w283*w316;
-        const forcestab_real w390 = v*w173*w263;
-        const forcestab_real w391 = 8*f;
-        const forcestab_real w392 = f*w263;
-        const forcestab_real w393 = 4*w105;
-        const forcestab_real w394 = w178*w51;
-        const forcestab_real w395 = w23*w51;
-        const forcestab_real w396 = w207*w283;
-        const forcestab_real w397 = mu*w382;
-        const forcestab_real w398 = w38*w395;
-        const forcestab_real w399 = s*w33;
-        const forcestab_real w400 = 8*w35;
-        const forcestab_real w401 = w192*w27;
-        const forcestab_real w402 = w0*w51;
-        const forcestab_real w403 = w304*w51;
-        const forcestab_real w404 = w175*w347;
-        const forcestab_real w405 = w141*w51;
-        const forcestab_real w406 = 16*w35;
-        const forcestab_real w407 = w198*w238;
-        const forcestab_real w408 = w245*w96;
-        const forcestab_real w409 = w175*w54;
-        const forcestab_real w410 = w143*w27;
-        const forcestab_real w411 = w27*w316;
-        const forcestab_real w412 = w116*w411;
-        const forcestab_real w413 = w365*w51;
-        const forcestab_real w414 = w263*w271;
-        const forcestab_real w415 = s*w231;
-        const forcestab_real w416 = 16*w67;
-        const forcestab_real w417 = mu*w410;
-        const forcestab_real w418 = w146*w203;
-
-        Delta3_1[k_] = bad_ ? FORCESTAB_NAN : (w0 + w1 + 1);
-        Delta3_2[k_] = bad_ ? FORCESTAB_NAN : (w19 + w2 + w5 + w7);
-        Delta3_3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w43 + s*w7 - w13*w39 + w19 + w20 + w22 + w23 + w24 + w25 - w26
-                - w28 + w29 + w30 + w31 + w32 + w33 + w34 + w35 + w36 + w37 + w38 + w40 + w41 + w42 + w44 + w45 + w46
-                + w47 + w6 + 3*w7);
-        Delta5_1[k_] = bad_ ? FORCESTAB_NAN : (mu + w17 + w48 + w49);
-        Delta5_2[k_] = bad_ ? FORCESTAB_NAN : (mu*w40 + mu*w56 + w12*w71 + 2*w50 + w52 + w53 + w54 + w55 + w56 + w57
-                + w59 + w60 - w61 - w62 + w63 + w64 + w65 + w66 + w67 + w68 + w69 + w70 + w72 + w73*w74 + w75*w76);
-        Delta5_3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w94 + f*w131 + mu*w101 + s*w120 + tau*w140 + v*w111*w13*w95
-                + w0*w81 + w0*w88 + w0*w89 + w0*w96 + w1*w89 + w10*w115 + w10*w136 + w10*w60 + 4*w10*w64 + w100*w12
-                + w101 - w102*w39 - w102 - w103 + w104 + w105 + w106 + w107 + w108*w92 + 6*w109 + w110*w82 + w111*w147
-                + w111*w31 - w111*w35 + w112 + w114 + w115*w116 + w115*w127 + 2*w116*w68 + w116*w69 - w118 - w119
-                + 3*w120 - w121*w83 + w123*w16 + w123*w34 + w124*w125 + w124*w145 - w126*w23 - w126*w24 + w128*w23
-                - w128*w38 + w128*w44 + w128*w6 + w129 + w13*w140 + w130*w141 - w130*w34 + w130*w37 + w131 + w133*w77
-                + w134*w17 + w136 + w137*w5 - w138 + w141*w94 + w142 + w143*w99 + w144 + w146*w40 + w146*w55 + w146*w56
-                + w148*w94 - w149*w39*w51 - w15*w90 + w150*w34 - w17*w54 + w17*w79 + w17*w86 + w22*w78 - w26*w78
-                + 6*w3*w63 + w30*w78 + w31*w78 + 6*w32*w51 + w32*w78 + w32*w90 + w33*w78 + w34*w78 + w35*w78 + w36*w78
-                + w37*w78 + w38*w78 - w38*w94 + w39*w72 + w4*w78 + w4*w98 + w43*w79 + w45*w78 - w47*w51 + w48*w96
-                + w5*w90 + w52*w73 + w54*w73 + 4*w57 + w59 - 2*w61 + w65*w71 + 2*w65 + 6*w67 + 6*w68 + 6*w70 + 8*w72
-                + w75*w84 + w77 + w79 + w80 + w81 + w82 + w83 + w84 + w85 + w86 + w87 + w88 + w89 + w9*w98 + w91*w93
-                + w97 + w99);
-        Delta5_4[k_] = bad_ ? FORCESTAB_NAN : (6*alpha*w104 + alpha*w116*w220 + alpha*w162*w93 + alpha*w168 + beta*w197
-                + f*w143*w171 - f*w190 + f*w235 - f*w244 + f*w247 + f*w257 - f*w259 + f*w261 + f*w262 + f*w269
-                + 6*f*w276 - f*w282 - f*w293 + f*w320 - mu*w15*w91 + mu*w174 + mu*w193 + mu*w199 + mu*w205 - mu*w217
-                - mu*w227 - mu*w230 - mu*w252 + mu*w258 - mu*w264 + s*w175*w179 - s*w180 + s*w257 - s*w269 + s*w310
-                + tau*w132*w137 + v*w10*w220 + v*w113*w141 + v*w127*w82 + v*w148*w171 + v*w156 + v*w168 + v*w286
-                - v*w75*w83 - w0*w150*w27 + w0*w164 + w0*w206 + w0*w225 + w0*w291 + w10*w123 + w10*w189*w21 + w10*w282
-                + w102*w139*w27 + w105*w29 - 2*w107*w24 + w108 + 4*w109*w201 + w11*w185 + w11*w280 + w110*w171
-                + w113*w116*w48 + w113*w125 + w116*w12*w198 + w116*w13*w172 - w116*w186 + w116*w235 + w116*w269
-                - w117*w163 + w119*w139 + w12*w122*w54 + w12*w194 + w12*w195 - w12*w218 + w12*w228 + 2*w12*w88
-                + w122*w23*w65 + w123*w133 + w123*w240*w8 - w123*w253 + w124*w66 + w125*w153*w175 + w127*w162*w50
-                + w129*w23 - w13*w194 - w13*w195 - w13*w218 + w13*w256*w90 + w132*w138 + w132*w301 + 12*w132*w64
-                + w132*w82 + w133*w135 + w133*w152 - w135*w149*w24 - w135*w226 + w135*w253 - w135*w277 - w137*w231
-                + w137*w253 + w137*w263 + w14*w175*w194 + w141*w194 + w141*w82 + w142*w308 + w143*w202 + w144*w213
-                - 12*w146*w248 + w148*w172 + w148*w198 - w150*w226 + w150*w231 - w150*w295 + w151*w210 + w151*w53 + w152
-                - w153*w49 + w155*w27 + w155 + w156*w213 - w157*w266 + w157 + w158 + w159*w27 + w159 - w160*w167
-                - w160*w222 - w161 + w162*w4 + w163*w8 + w163 + w164 + w165*w52 + w165*w54 + w165*w74 + w166*w2
-                + w166*w23 + w167*w191 - w167*w248 + w167*w290 - w169*w52 - w169*w54 - w17*w246 + w170*w48 + w172*w24
-                + w172*w25 - w172*w28 + w172*w33 + w174 + w176*w177 + w176*w209 + w176*w274 + w176*w287 + w177*w273
-                + w178*w261 + w178*w262 + w178*w271 - w179 + w18*w21*w81 + w18*w294 - w180 - w183 - w184*w24*w67
-                + w184*w281 + w184*w323 + w184*w324 + w184*w49 + w185*w2 - w188 - w190 + 32*w191*w75 + w193 + w194*w37
-                + w195*w22 - w195*w26 + w195*w37 - w196 + w198*w23*w48 + w199 + w200*w8 + w200 + w201*w82 + w202 - w203
-                + w204*w229 + w205 + w206 - w207*w307 - w208*w48 - w211*w212 + w211*w240 - w211*w283 + w214*w215
-                + w214*w238 + w219*w52 + w219*w54 + 2*w22*w79 + w221*w27 + w221 + w222*w223 - w222*w248 + w222*w298
-                + w224*w91 + w225*w231 + w225*w263 - w227 + w228*w74 + w229*w24 + w229*w25 - w229*w38 + w23*w270
-                + w23*w272 - w23*w275 + w23*w285 - w23*w301 - w230 - w232*w86 - w232*w87 + w233 + w235 + w237 + w238*w83
-                + 2*w239 + w24*w270 - w24*w285 - 12*w24*w3*w65 + 8*w240*w241 + w243 - w244 + w247 + 12*w249 + w250*w27
-                + w250 + w251*w48 - w252 - w253*w316 + w254*w52 + w254*w79 - 24*w255 + 4*w256*w61 + w257 + w258 + w259
-                + w260 + w261 + w262 - w263*w273 - w264 + 8*w265 - w267*w67 - w268 + w27*w303*w71 + w272*w44 + w272*w6
-                - w275*w30 - w277*w90 - 20*w278 + w279*w36 + 8*w281 + w284*w55 + w288*w67 + w289 + w29*w8*w81 + w291
-                + w292*w56 - w293 - w296*w74 + w297*w44 + w299*w300 + w299*w307 + w302*w83 - w304*w74 + w305*w74
-                + w306*w83 + 20*w309 + w31*w314 + w310 + w312 + w313 - w314*w32 + w315*w72 - w317*w56 + w318*w61
-                - w318*w65 + w319*w61 + w319*w62 + w320 + w322 - w38*w97 + w53*w91 + w56*w88 + w58*w81 + w63*w96
-                + w64*w91 + w76*w81);
-        Delta5_5[k_] = bad_ ? FORCESTAB_NAN : (-alpha*w186*w24 + alpha*w340 - alpha*w349*w64 - f*w236*w245 - f*w243
-                - f*w322 + f*w333 - f*w350 + f*w364 + f*w374 + f*w386 + f*w389 - f*w414 + f*w418 + mu*s*w260
-                + mu*w13*w401 - mu*w191*w369 + mu*w348 + mu*w355 + mu*w357 - mu*w366 - mu*w381 - mu*w390
-                - (s*s*s*s)*w236 + s*w10*w186 + s*w113*w75 + 4*s*w239 + v*w12*w346 + v*w161*w238 + v*w245*w351
-                + w0*w122*w246 - w0*w245*w316 + w0*w335 + w0*w346 + w0*w412 + w1*w335 + w1*w358 - w10*w156*w317
-                + w10*w181*w253 + w10*w24*w416 + 40*w10*w324 + w10*w387 + w102*w124*w245 + w103*w315 + w104*w344
-                + w106*w331 + w11*w397 + w110*w339 + w112*w379 + w113*w25*w395 + w113*w345*w54 + w113*w398
-                + w116*w203*w75 - w116*w243 + w116*w28*w297 + w116*w368*w52 + w117*w132*w173 + w117*w388 + w117*w407
-                - 24*w12*w224*w27 + w12*w342 - w12*w378 - w12*w382 + w121*w339 - w122*w27*w383 + w122*w295*w78
-                + w125*w176*w27 + w125*w208 + w13*w279*w283 - w13*w342 + w13*w347*w409 - w13*w378 - w132*w27*w416
-                + w133*w208 + w133*w341 + w134*w169 + w134*w375 + w134*w406 + 24*w134*w42 + w141*w171*w24 + w141*w296
-                + 32*w141*w326 - 8*w141*w343 + w143*w346 - w145*w370 + w146*w23*w406 + w146*w31*w362 + w147*w361
-                + w148*w340 + w148*w360*w51 + w153*w276 - w156*w24*w75 + w156*w245*w52 - w156*w302 + w16*w397
-                + w160*w54*w91 + w161*w376 + w162*w326 - w162*w343 + w165*w86 + w165*w89 + w166*w21*w42 - w166*w384
-                + w169*w292 + w169*w405 - w170*w321 - w170*w410*w51 + w171*w283 - w171*w392 + w173*w209*w23 + w176*w417
-                + w177*w207 + w177*w271 - w178*w181*w27 - w178*w182 + w178*w335 - w178*w341 + w178*w364 + w178*w389
-                - w178*w411 + w181*w287 + w181*w353*w95 + w181*w365 + w181*w392 - w181*w410 - w183*w21 - w186*w27
-                + w187*w201*w267 + 16*w187*w245 + w188*w240 - w196*w21 - w198*w245*w74 + w198*w27*w66 + w198*w371*w44
-                + w198*w46*w51 - w2*w27*w393 + w203*w376 + w207*w215*w38 + w207*w253*w75 - w207*w263 + w207*w413
-                + w208*w394 + 48*w209*w3 + w21*w328 + w21*w332 + w210*w362 + 12*w212*w276 + w213*w286 + w215*w363
-                + w216*w337 + 64*w216*w75 + w217 + 24*w223*w371 + w23*w403 + w230*w266 - w233*w27 - 40*w234*w27
-                + 24*w234*w283 + w237*w245 + w238*w363 + w238*w375 + w24*w329 + w24*w336 + w24*w338 + w24*w367
-                - w241*w349 - 16*w242 - w245*w54*w84 + w245*w55*w79 + w245*w56*w81 - w249*w334 + w25*w336 + w25*w338
-                + w25*w367 - w253*w388 + 16*w255 + w263*w407 - w263*w54*w96 - w265*w347 - w266*w330 + w267*w88 + w268
-                + w27*w289 + 16*w27*w309 + w27*w312 + w27*w385 - w27*w79*w83 + w271*w365 + w271*w415 + w274*w373
-                + 32*w277 + w279*w345 - w279*w353 + w279*w399 + w280*w38 - 32*w283*w49 + w283*w61*w96 + 16*w284*w31
-                - w290*w337 + w292*w400 - w294*w55 + w297*w399 + 64*w298 - w299*w413 + w3*w337*w365 + w30*w393
-                + w300*w373 - w303*w347 + w304*w52 + w304*w54 - w304*w65 + w305*w62 + w306*w368 + w308*w334*w9
-                + w31*w342 + w311*w352 + w313 + w314*w45 + w316*w415 + w317*w83 + w321*w391 - w323*w347 + 24*w324
-                + w325*w326 - w325*w343 + w327*w52 + w327*w54 + w328 + w33*w403 + w330 + w331*w37*w51 + w331*w405
-                - w331*w61 + w331*w65 + w331*w79 + w332 + w333*w43 + w333 - w334*w93 + w335 + w342*w37 - 24*w343*w92
-                + w344*w80 + w346*w48 - w347*w383 + w348 - w350 - w351*w384 + 24*w352*w63 + w354*w38 + w355 + w357
-                + w358 + w359*w409 - w359*w81 + 8*w36*w88 + w360*w65 + w360*w74 + w361*w48*w95 + w363*w395 + w364 - w366
-                - w370*w48 + w372*w52 + w372*w65 - w373*w417 + w374 - w377*w391 - 8*w377 + w379*w41*w51 - w380*w402
-                - w381 - w382*w74 + w386 + w387*w75 + w389 - w390 + w394*w404 + w396*w402 + w396*w48 - 8*w398 + w400*w88
-                + w401*w74 + w402*w404 + w403*w44 + w403*w6 + w408*w61 - w408*w65 + w412 - w414 + w418 + 12*w42*w79
-                + w55*w89 + w56*w89);
-    }
-    return first_;
 }
 
 /* Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder. Eq. (19): the terms free of
@@ -3397,6 +2584,2939 @@ int forcestab_cooperating_stable(forcestab_real alpha, forcestab_real beta, forc
     }
 }
 
+/* Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of
+   the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper
+   assumes); S* without a quotient by q2. Eq. (19)-(20). */
+int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcestab_real f, forcestab_real v,
+        forcestab_real tau, forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *s_delta2,
+        forcestab_real *D)
+{
+    int status = FORCESTAB_OK;
+    if (!sstar || !sstar_delta4 || !s_delta2 || !D) {
+        if (sstar) *sstar = FORCESTAB_NAN;
+        if (sstar_delta4) *sstar_delta4 = FORCESTAB_NAN;
+        if (s_delta2) *s_delta2 = FORCESTAB_NAN;
+        if (D) *D = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(mu) && mu > 0)) status = 2;
+    else if (!(isfinite(f) && f >= 0)) status = 3;
+    else if (!(isfinite(v) && v >= 0)) status = 4;
+    else if (!(isfinite(tau) && tau > 0)) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
+    else if (!(f <= 1000)) status = 8;
+    else if (!(v <= 1000)) status = 9;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 10;
+
+    if (status != FORCESTAB_OK) {
+        *sstar = FORCESTAB_NAN;
+        *sstar_delta4 = FORCESTAB_NAN;
+        *s_delta2 = FORCESTAB_NAN;
+        *D = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (alpha*alpha);
+        const forcestab_real w1 = alpha*tau;
+        const forcestab_real w2 = alpha*v;
+        const forcestab_real w3 = (FORCESTAB_R(1.0)/tau);
+        const forcestab_real w4 = alpha*w3;
+        const forcestab_real w5 = v*w3;
+        const forcestab_real w6 = -f + w0 + w1 + w2 + w4 + w5;
+        const forcestab_real w7 = 4*f;
+        const forcestab_real w8 = 4*mu;
+        const forcestab_real w9 = tau*v;
+        const forcestab_real w10 = mu*w0;
+        const forcestab_real w11 = 2*w10;
+        const forcestab_real w12 = (v*v);
+        const forcestab_real w13 = mu*w12;
+        const forcestab_real w14 = 2*w13;
+        const forcestab_real w15 = 2*mu;
+        const forcestab_real w16 = w1*w15;
+        const forcestab_real w17 = w2*w7;
+        const forcestab_real w18 = w15*w9;
+        const forcestab_real w19 = (tau*tau);
+        const forcestab_real w20 = w19*w2;
+        const forcestab_real w21 = f*w10;
+        const forcestab_real w22 = 2*w21;
+        const forcestab_real w23 = (alpha*alpha*alpha);
+        const forcestab_real w24 = tau*w23;
+        const forcestab_real w25 = mu*w24;
+        const forcestab_real w26 = f*w13;
+        const forcestab_real w27 = 2*w26;
+        const forcestab_real w28 = w0*w19;
+        const forcestab_real w29 = 4*w28;
+        const forcestab_real w30 = (tau*tau*tau);
+        const forcestab_real w31 = w23*w30;
+        const forcestab_real w32 = f*w19;
+        const forcestab_real w33 = (f*f);
+        const forcestab_real w34 = 4*w10;
+        const forcestab_real w35 = 2*f;
+        const forcestab_real w36 = w10*w19;
+        const forcestab_real w37 = v*w30;
+        const forcestab_real w38 = 4*w0;
+        const forcestab_real w39 = 2*w32;
+        const forcestab_real w40 = w2*w39;
+        const forcestab_real w41 = 8*f;
+        const forcestab_real w42 = (tau*tau*tau*tau*tau);
+        const forcestab_real w43 = alpha*w42;
+        const forcestab_real w44 = w41*w43;
+        const forcestab_real w45 = (tau*tau*tau*tau*tau*tau);
+        const forcestab_real w46 = w0*w45;
+        const forcestab_real w47 = (tau*tau*tau*tau);
+        const forcestab_real w48 = w33*w47;
+        const forcestab_real w49 = 4*w48;
+        const forcestab_real w50 = (mu*mu);
+        const forcestab_real w51 = (alpha*alpha*alpha*alpha);
+        const forcestab_real w52 = w47*w50;
+        const forcestab_real w53 = alpha*w30;
+        const forcestab_real w54 = mu*w53;
+        const forcestab_real w55 = 4*w33;
+        const forcestab_real w56 = 2*w23;
+        const forcestab_real w57 = w42*w50;
+        const forcestab_real w58 = 2*w53;
+        const forcestab_real w59 = w33*w50;
+        const forcestab_real w60 = w0*w7;
+        const forcestab_real w61 = 2*w0;
+        const forcestab_real w62 = 2*w31;
+        const forcestab_real w63 = f*w50;
+        const forcestab_real w64 = v*w56;
+        const forcestab_real w65 = w0*w12;
+        const forcestab_real w66 = w19*w59;
+        const forcestab_real w67 = 2*w2;
+        const forcestab_real w68 = mu*w2*w41*w47 - mu*w37*w55 - mu*w44 + mu*w49 - v*w34*w42 + v*w57*w61 - w12*w58*w63
+                + w12*w66 - w17*w52 + 8*w21*w47 - w23*w42*w8 + w28*w59 + w34*w45 - w35*w43*w50 - w37*w50*w60 + 2*w37*w59
+                - w44 + w46*w50 + 4*w46 + w48*w50 + w49 + w51*w52 - w52*w60 + w52*w64 + w52*w65 - w54*w55 + w56*w57
+                + w58*w59 - w62*w63 + w66*w67;
+        const forcestab_real w69 = mu*w32;
+        const forcestab_real w70 = f*mu;
+        const forcestab_real w71 = w70*w9;
+        const forcestab_real w72 = w1*w70;
+        const forcestab_real w73 = mu*w20 + w36;
+        const forcestab_real w74 = w16 + w18 - w39 + w54 + w58 - w69 + w71 + w72 + w73;
+        const int w75 = w74 > 0;
+        const forcestab_real w76 = 2*w28;
+        const forcestab_real w77 = -w1*w35;
+        const forcestab_real w78 = w15*w2;
+        const forcestab_real w79 = mu*w33;
+        const int w80 = f*w25 - f*w76 + f*w78 + w1*w13 + w1*w26 - w1*w79 + w10*w32 + w10 + w11*w9 + w13 + w2*w69 + 2*w20
+                + w21 + w22*w9 + w25 + w26 - w35*w9 + w37*w61 - w40 + w62 - w71 - w72 + w73 + w76 + w77 + w78 - w79*w9
+                > 0;
+        const int w81 = w68 >= 0;
+        const int w82 = (w75) && (w80) && (w81);
+        const forcestab_real w83 = ((w80) ? ((((w75) && (w81))
+                ? ((-f*w16 - f*w18 - f*w29 + mu*w17 + mu*w40 + w1*w14 + w1*w27 - w1*w7 + w10*w39 + w11 + w14 + w15*w20
+                - w16*w33 - w18*w33 - 4*w2*w32 + w2*w8 + 4*w20 + 4*w21*w9 + w22 + w25*w35 + 2*w25 + w27 + w29 + 4*w31
+                + w34*w9 + 2*w36 + w37*w38 - w7*w9)/((w82) ? (w74 + FORCESTAB_SQRT(((w82) ? (w68) : (1)))) : (1)))
+                : (FORCESTAB_INF))) : (0));
+        const forcestab_real w84 = (FORCESTAB_R(1.0)/w50);
+        const forcestab_real w85 = (FORCESTAB_R(1.0)/mu);
+        const forcestab_real w86 = w55*w85;
+        const forcestab_real w87 = w41*w85;
+        const forcestab_real w88 = 2*w33;
+        const forcestab_real w89 = w33/w19;
+
+        *sstar = FORCESTAB_FMIN(w6, w83);
+        *sstar_delta4 = w83;
+        *s_delta2 = w6;
+        *D = -f*w3*w56 + w0*w87 + w0*w89 - w1*w41*w84 - w1*w87 - w12*w35*w4 + w12*w89 - w17 + w2*w87 - 4*w24*w85 + 2*w24
+                + w28 + w29*w84 + w29*w85 + w33 - w38*w85*w9 - w4*w86 + w4*w88 - w5*w60 - w5*w86 + w5*w88 + w51
+                + w55*w84 - w60 + w61*w9 + w64 + w65 + w67*w89 + w77 + w86;
+        return FORCESTAB_OK;
+    }
+}
+
+/* Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead. Eq. (21). */
+int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f, forcestab_real v, forcestab_real tau,
+        forcestab_real *sstar_small_tau)
+{
+    int status = FORCESTAB_OK;
+    if (!sstar_small_tau) {
+        if (sstar_small_tau) *sstar_small_tau = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(f) && f > 0)) status = 2;
+    else if (!(isfinite(v) && v >= 0)) status = 3;
+    else if (!(isfinite(tau) && tau > 0)) status = 4;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 5;
+    else if (!((f >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (f <= 1000))) status = 6;
+    else if (!(v <= 1000)) status = 7;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 8;
+
+    if (status != FORCESTAB_OK) {
+        *sstar_small_tau = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (FORCESTAB_R(1.0)/tau);
+
+        *sstar_small_tau = (alpha*alpha) + alpha*v + alpha*w0 - f + v*w0;
+        return FORCESTAB_OK;
+    }
+}
+
+/* Limit gain S* and D for kF -> 0 (beta = 0). Eq. (23). */
+int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, forcestab_real v, forcestab_real tau,
+        forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *D)
+{
+    int status = FORCESTAB_OK;
+    if (!sstar || !sstar_delta4 || !D) {
+        if (sstar) *sstar = FORCESTAB_NAN;
+        if (sstar_delta4) *sstar_delta4 = FORCESTAB_NAN;
+        if (D) *D = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(mu) && mu > 0)) status = 2;
+    else if (!(isfinite(v) && v >= 0)) status = 3;
+    else if (!(isfinite(tau) && tau > 0)) status = 4;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 5;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 6;
+    else if (!(v <= 1000)) status = 7;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 8;
+
+    if (status != FORCESTAB_OK) {
+        *sstar = FORCESTAB_NAN;
+        *sstar_delta4 = FORCESTAB_NAN;
+        *D = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (alpha*alpha);
+        const forcestab_real w1 = alpha*tau;
+        const forcestab_real w2 = alpha*v;
+        const forcestab_real w3 = (FORCESTAB_R(1.0)/tau);
+        const forcestab_real w4 = mu*w2;
+        const forcestab_real w5 = mu*w0;
+        const forcestab_real w6 = (v*v);
+        const forcestab_real w7 = 2*mu;
+        const forcestab_real w8 = w6*w7;
+        const forcestab_real w9 = (tau*tau);
+        const forcestab_real w10 = 4*w9;
+        const forcestab_real w11 = (alpha*alpha*alpha);
+        const forcestab_real w12 = tau*w7;
+        const forcestab_real w13 = (tau*tau*tau);
+        const forcestab_real w14 = 4*w11;
+        const forcestab_real w15 = 4*v;
+        const forcestab_real w16 = w15*w5;
+        const forcestab_real w17 = w5*w9;
+        const forcestab_real w18 = (tau*tau*tau*tau*tau*tau)*w0;
+        const forcestab_real w19 = 4*w18;
+        const forcestab_real w20 = (tau*tau*tau*tau*tau);
+        const forcestab_real w21 = (mu*mu);
+        const forcestab_real w22 = (tau*tau*tau*tau)*w21;
+        const forcestab_real w23 = 2*w11;
+        const forcestab_real w24 = w20*w21;
+        const forcestab_real w25 = (alpha*alpha*alpha*alpha)*w22 - mu*w14*w20 + mu*w19 + 2*v*w0*w24 + v*w22*w23
+                + w0*w22*w6 - w16*w20 + w18*w21 + w19 + w23*w24;
+        const forcestab_real w26 = alpha*w13;
+        const forcestab_real w27 = mu*w26 + v*w12 + w1*w7 + w17 + 2*w26 + w4*w9;
+        const int w28 = (w25 >= 0) && (w27 > 0);
+        const forcestab_real w29 = ((w28) ? ((tau*w16 + w0*w10 + w0*w13*w15 + w1*w8 + w10*w2 + w11*w12 + w13*w14 + 2*w17
+                + w2*w7*w9 + 4*w4 + 2*w5 + w8)/((w28) ? (w27 + FORCESTAB_SQRT(((w28) ? (w25) : (1)))) : (1)))
+                : (FORCESTAB_INF));
+        const forcestab_real w30 = alpha + v;
+
+        *sstar = FORCESTAB_FMIN(w29, alpha*w3 + v*w3 + w0 + w1 + w2);
+        *sstar_delta4 = w29;
+        *D = (w30*w30) + w9*((mu + 2)*(mu + 2))/w21 + 2*tau*w30*(mu - 2)/mu;
+        return FORCESTAB_OK;
+    }
+}
+
+/* Critical position gain k_p*(T) in the table's quantities (first-order delay model, b = 0). Eq. (20), (16). */
+int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real k, forcestab_real M0, forcestab_real kV, forcestab_real kF, forcestab_real T,
+        forcestab_real *kp_star)
+{
+    int status = FORCESTAB_OK;
+    if (!kp_star) {
+        if (kp_star) *kp_star = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(C1) && C1 > 0)) status = 1;
+    else if (!(isfinite(C2) && C2 > 0)) status = 2;
+    else if (!(isfinite(rho) && rho > 0)) status = 3;
+    else if (!(isfinite(J) && J > 0)) status = 4;
+    else if (!(isfinite(k) && k > 0)) status = 5;
+    else if (!(isfinite(M0) && M0 > 0)) status = 6;
+    else if (!(isfinite(kV) && kV >= 0)) status = 7;
+    else if (!(isfinite(kF) && kF >= 0)) status = 8;
+    else if (!(isfinite(T) && T >= 0)) status = 9;
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((C1 >= (FORCESTAB_R(11.0)/FORCESTAB_R(12500.0)))
+            && (C1 <= (FORCESTAB_R(99.0)/FORCESTAB_R(12500.0))))) status = 10;
+#else
+    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 10;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((C2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(50000.0)))
+            && (C2 <= (FORCESTAB_R(9.0)/FORCESTAB_R(50000.0))))) status = 11;
+#else
+    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
+            && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 11;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((rho >= (FORCESTAB_R(49.0)/FORCESTAB_R(500000.0)))
+            && (rho <= (FORCESTAB_R(441.0)/FORCESTAB_R(500000.0))))) status = 12;
+#else
+    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 12;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((J >= (FORCESTAB_R(29.0)/FORCESTAB_R(12500000.0)))
+            && (J <= (FORCESTAB_R(261.0)/FORCESTAB_R(12500000.0))))) status = 13;
+#else
+    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
+            && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 13;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((k >= (FORCESTAB_R(333333.0)/FORCESTAB_R(10.0))) && (k <= 300000))) status = 14;
+#else
+    else if (!((k >= 1000) && (k <= 10000000))) status = 14;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((M0 >= 1) && (M0 <= 100))) status = 15;
+#else
+    else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000000.0))) && (M0 <= FORCESTAB_R(10000000000.0)))) status = 15;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!(kV <= 150000)) status = 16;
+#else
+    else if (!(kV <= 5000000)) status = 16;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!(kF <= 3)) status = 17;
+#else
+    else if (!(kF <= 100)) status = 17;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (T <= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))))) status =
+            18;
+#else
+    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (T <= 1000000))) status = 18;
+#endif
+
+    if (status != FORCESTAB_OK) {
+        *kp_star = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (FORCESTAB_R(1.0)/J);
+        const forcestab_real w1 = C2*w0;
+        const forcestab_real w2 = T*w1;
+        const forcestab_real w3 = C1/rho;
+        const forcestab_real w4 = kF*w3;
+        const forcestab_real w5 = (FORCESTAB_R(1.0)/T);
+        const forcestab_real w6 = (FORCESTAB_R(1.0)/k);
+        const forcestab_real w7 = (rho*rho);
+        const forcestab_real w8 = w6/w7;
+        const forcestab_real w9 = kV*w3*w6;
+        const forcestab_real w10 = (C2*C2);
+        const forcestab_real w11 = (FORCESTAB_R(1.0)/(J*J));
+        const forcestab_real w12 = w10*w11;
+        const forcestab_real w13 = (T*T);
+        const forcestab_real w14 = 4*w13;
+        const forcestab_real w15 = w12*w14;
+        const forcestab_real w16 = (C2*C2*C2);
+        const forcestab_real w17 = (FORCESTAB_R(1.0)/(J*J*J));
+        const forcestab_real w18 = w16*w17;
+        const forcestab_real w19 = (T*T*T);
+        const forcestab_real w20 = 4*w19;
+        const forcestab_real w21 = (C1*C1);
+        const forcestab_real w22 = kF*w0;
+        const forcestab_real w23 = w21*w22;
+        const forcestab_real w24 = T*kV;
+        const forcestab_real w25 = C2*w11;
+        const forcestab_real w26 = 2*T;
+        const forcestab_real w27 = w25*w26;
+        const forcestab_real w28 = C1*M0;
+        const forcestab_real w29 = rho*w28;
+        const forcestab_real w30 = M0*w6;
+        const forcestab_real w31 = w12*w30;
+        const forcestab_real w32 = 2*w31;
+        const forcestab_real w33 = C1*rho;
+        const forcestab_real w34 = kV*w25;
+        const forcestab_real w35 = w33*w34;
+        const forcestab_real w36 = w2*w4;
+        const forcestab_real w37 = T*w30;
+        const forcestab_real w38 = w18*w37;
+        const forcestab_real w39 = 2*w38;
+        const forcestab_real w40 = 4*w30;
+        const forcestab_real w41 = w10*w17;
+        const forcestab_real w42 = kV*w41;
+        const forcestab_real w43 = w33*w42;
+        const forcestab_real w44 = (kF*kF);
+        const forcestab_real w45 = w21*w44;
+        const forcestab_real w46 = w21*w34;
+        const forcestab_real w47 = kF*w46;
+        const forcestab_real w48 = 2*w13;
+        const forcestab_real w49 = M0*w7;
+        const forcestab_real w50 = w41*w49;
+        const forcestab_real w51 = (rho*rho*rho);
+        const forcestab_real w52 = C1*w48;
+        const forcestab_real w53 = C2*w17;
+        const forcestab_real w54 = kV*w53;
+        const forcestab_real w55 = rho*w52;
+        const forcestab_real w56 = kF*w41;
+        const forcestab_real w57 = kV*w26;
+        const forcestab_real w58 = w11*w57;
+        const forcestab_real w59 = w21*w49;
+        const forcestab_real w60 = kF*w59;
+        const forcestab_real w61 = (C1*C1*C1);
+        const forcestab_real w62 = rho*w61;
+        const forcestab_real w63 = M0*w44*w62;
+        const forcestab_real w64 = 4*w37;
+        const forcestab_real w65 = (kV*kV);
+        const forcestab_real w66 = w30*w65;
+        const forcestab_real w67 = kF*w11;
+        const forcestab_real w68 = w62*w66*w67;
+        const forcestab_real w69 = w21*w7;
+        const forcestab_real w70 = w11*w69;
+        const forcestab_real w71 = w66*w70;
+        const forcestab_real w72 = kF*w48;
+        const forcestab_real w73 = kF*w21;
+        const forcestab_real w74 = w42*w73;
+        const forcestab_real w75 = w37*w53*w65;
+        const forcestab_real w76 = kF*w62*w75;
+        const forcestab_real w77 = w69*w75;
+        const forcestab_real w78 = (M0*M0);
+        const forcestab_real w79 = w78/(J*J*J*J*J*J);
+        const forcestab_real w80 = (T*T*T*T);
+        const forcestab_real w81 = (rho*rho*rho*rho);
+        const forcestab_real w82 = w80*w81;
+        const forcestab_real w83 = 4*w81;
+        const forcestab_real w84 = (T*T*T*T*T);
+        const forcestab_real w85 = w16*w84;
+        const forcestab_real w86 = (FORCESTAB_R(1.0)/(J*J*J*J*J));
+        const forcestab_real w87 = M0*k;
+        const forcestab_real w88 = w86*w87;
+        const forcestab_real w89 = (FORCESTAB_R(1.0)/(J*J*J*J));
+        const forcestab_real w90 = w10*w89;
+        const forcestab_real w91 = (k*k);
+        const forcestab_real w92 = (T*T*T*T*T*T)*w91;
+        const forcestab_real w93 = C1*w51;
+        const forcestab_real w94 = kF*w93;
+        const forcestab_real w95 = w84*w91;
+        const forcestab_real w96 = 8*w95;
+        const forcestab_real w97 = w10*w92;
+        const forcestab_real w98 = 4*M0;
+        const forcestab_real w99 = (rho*rho*rho*rho*rho*rho);
+        const forcestab_real w100 = w86*w99;
+        const forcestab_real w101 = w79*w99;
+        const forcestab_real w102 = 2*k;
+        const forcestab_real w103 = (rho*rho*rho*rho*rho);
+        const forcestab_real w104 = kF*w103;
+        const forcestab_real w105 = C2*w104;
+        const forcestab_real w106 = kV*w103;
+        const forcestab_real w107 = C1*w10;
+        const forcestab_real w108 = 4*w107;
+        const forcestab_real w109 = w87*w93;
+        const forcestab_real w110 = 8*kF;
+        const forcestab_real w111 = 2*C1;
+        const forcestab_real w112 = 2*w19;
+        const forcestab_real w113 = w78*w86;
+        const forcestab_real w114 = w112*w113;
+        const forcestab_real w115 = C2*kV;
+        const forcestab_real w116 = w80*w91;
+        const forcestab_real w117 = (rho*rho*rho*rho*rho*rho*rho);
+        const forcestab_real w118 = kF*w113;
+        const forcestab_real w119 = k*w80;
+        const forcestab_real w120 = kV*w20;
+        const forcestab_real w121 = w44*w61;
+        const forcestab_real w122 = w121*w51;
+        const forcestab_real w123 = w10*w21;
+        const forcestab_real w124 = w13*w44;
+        const forcestab_real w125 = w78*w89;
+        const forcestab_real w126 = w125*w81;
+        const forcestab_real w127 = k*w112;
+        const forcestab_real w128 = (C1*C1*C1*C1)*w124*w126*w65 + (C2*C2*C2*C2)*w79*w82 - C2*w111*w117*w118*w95
+                + C2*w126*w127*w45 - k*w20*w45*w49*w53 + kV*w102*w107*w117*w79*w84
+                + (rho*rho*rho*rho*rho*rho*rho*rho)*w79*w97 - 4*w100*w115*w119*w73*w78 + w100*w97*w98 + w101*w102*w85
+                + w101*w123*w65*w80 - w104*w108*w113*w119 - w105*w114*w61*w65 - w105*w28*w89*w96 - w106*w108*w84*w88
+                + w106*w111*w16*w79*w80 + w106*w121*w125*w127 + w109*w110*w80*w90 + w110*w115*w21*w82*w87*w89
+                - w114*w16*w94 + w115*w122*w125*w48 + w116*w125*w45*w99 + 4*w116*w44*w70 - w118*w120*w123*w81
+                - w120*w122*w17*w87 + w124*w69*w78*w90 + w17*w45*w82*w91*w98 - w53*w94*w96 - w83*w85*w88 + w83*w90*w92;
+        const forcestab_real w129 = k*rho;
+        const forcestab_real w130 = w28*w51;
+        const forcestab_real w131 = w24*w59*w67;
+        const forcestab_real w132 = M0*T*w25;
+        const forcestab_real w133 = kF*w132*w33;
+        const forcestab_real w134 = w13*w54;
+        const forcestab_real w135 = w13*w50 + w130*w134;
+        const forcestab_real w136 = -w109*w13*w67 + w127*w25*w7 - w129*w22*w52 + w130*w58 + w131 + w133 + w135
+                + w19*w53*w81*w87 + w27*w49;
+        const int w137 = w136 > 0;
+        const forcestab_real w138 = w12*w48;
+        const forcestab_real w139 = 2*w30;
+        const forcestab_real w140 = 2*w37;
+        const int w141 = -w11*w24*w63 + w112*w18 + w112*w43 + w13*w29*w56 - w131 - w132*w45 - w133 + w134*w60 + w135
+                - w138*w4 + w138 + w139*w35 + w139*w47 + w140*w43 + w140*w74 - w23*w57 + w31*w4 + w31 + w34*w55 - 2*w36
+                + w38*w4 + w38 - w46*w72 + w68 + w71 + w76 + w77 > 0;
+        const int w142 = w128 >= 0;
+        const int w143 = (w137) && (w141) && (w142);
+
+        *kp_star = w129*FORCESTAB_FMIN(C2*w5*w8 + w0*w10*w8 + w1*w9 + w2 - w4 + w5*w9,
+                ((w141) ? ((((w137) && (w142)) ? ((-M0*w27*w45 + M0*w51*w52*w54 + M0*w55*w56 - kF*w27*w29 + w14*w35
+                - w14*w47 - w15*w4 + w15 + w18*w20 + w20*w43 - 4*w23*w24 + w32*w4 + w32 + w35*w40 - 4*w36 + w39*w4 + w39
+                + w40*w47 + w43*w64 + w48*w50 + w54*w59*w72 - w58*w60 - w58*w63 + w64*w74 + 2*w68 + 2*w71 + 2*w76
+                + 2*w77)/((w143) ? (w136 + FORCESTAB_SQRT(((w143) ? (w128) : (1)))) : (1))) : (FORCESTAB_INF))) : (0)))
+                /C1;
+        return FORCESTAB_OK;
+    }
+}
+
+/* Small-delay bounds on k_p in dimensional form. Eq. (21)-(22). */
+int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real k, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_small_T,
+        forcestab_real *kp_large_kV)
+{
+    int status = FORCESTAB_OK;
+    if (!kp_small_T || !kp_large_kV) {
+        if (kp_small_T) *kp_small_T = FORCESTAB_NAN;
+        if (kp_large_kV) *kp_large_kV = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(C1) && C1 > 0)) status = 1;
+    else if (!(isfinite(C2) && C2 > 0)) status = 2;
+    else if (!(isfinite(rho) && rho > 0)) status = 3;
+    else if (!(isfinite(J) && J > 0)) status = 4;
+    else if (!(isfinite(k) && k > 0)) status = 5;
+    else if (!(isfinite(kV) && kV >= 0)) status = 6;
+    else if (!(isfinite(kF) && kF > 0)) status = 7;
+    else if (!(isfinite(T) && T > 0)) status = 8;
+    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 9;
+    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
+            && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 10;
+    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 11;
+    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
+            && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 12;
+    else if (!((k >= 1000) && (k <= 10000000))) status = 13;
+    else if (!(kV <= 5000000)) status = 14;
+    else if (!(kF <= 100)) status = 15;
+    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (T <= 100))) status = 16;
+
+    if (status != FORCESTAB_OK) {
+        *kp_small_T = FORCESTAB_NAN;
+        *kp_large_kV = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = k*kF;
+        const forcestab_real w1 = (FORCESTAB_R(1.0)/T);
+        const forcestab_real w2 = (FORCESTAB_R(1.0)/J);
+        const forcestab_real w3 = 1/(C1*rho);
+
+        *kp_small_T = (C2*C2)*w2*w3 + C2*kV*w2 + C2*w1*w3 + kV*w1 - w0;
+        *kp_large_kV = kV*w1 - w0;
+        return FORCESTAB_OK;
+    }
+}
+
+/* Limits of k_p*(T) for kF -> 0. Eq. 3.2. */
+int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real M0, forcestab_real kV, forcestab_real T, forcestab_real *asymptote, forcestab_real *M0_infinite,
+        forcestab_real *M0_zero)
+{
+    int status = FORCESTAB_OK;
+    if (!asymptote || !M0_infinite || !M0_zero) {
+        if (asymptote) *asymptote = FORCESTAB_NAN;
+        if (M0_infinite) *M0_infinite = FORCESTAB_NAN;
+        if (M0_zero) *M0_zero = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(C1) && C1 > 0)) status = 1;
+    else if (!(isfinite(C2) && C2 > 0)) status = 2;
+    else if (!(isfinite(rho) && rho > 0)) status = 3;
+    else if (!(isfinite(J) && J > 0)) status = 4;
+    else if (!(isfinite(M0) && M0 > 0)) status = 5;
+    else if (!(isfinite(kV) && kV >= 0)) status = 6;
+    else if (!(isfinite(T) && T > 0)) status = 7;
+    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 8;
+    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
+            && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 9;
+    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 10;
+    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
+            && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 11;
+    else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100.0))) && (M0 <= 10000))) status = 12;
+    else if (!(kV <= 5000000)) status = 13;
+    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (T <= 100))) status = 14;
+
+    if (status != FORCESTAB_OK) {
+        *asymptote = FORCESTAB_NAN;
+        *M0_infinite = FORCESTAB_NAN;
+        *M0_zero = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (C1*kV*rho + C2)/(C1*rho);
+        const forcestab_real w1 = w0/T;
+
+        *asymptote = 2*C2*w0/(2*J + M0*(rho*rho));
+        *M0_infinite = w1;
+        *M0_zero = w1*(C2*T + J)/J;
+        return FORCESTAB_OK;
+    }
+}
+
+/* Dimensionless parameters of (17) from the table's quantities. Eq. (16)-(17). */
+int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real kp,
+        forcestab_real T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f,
+        forcestab_real *v, forcestab_real *tau, forcestab_real *s)
+{
+    int status = FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !v || !tau || !s) {
+        if (alpha) *alpha = FORCESTAB_NAN;
+        if (beta) *beta = FORCESTAB_NAN;
+        if (mu) *mu = FORCESTAB_NAN;
+        if (f) *f = FORCESTAB_NAN;
+        if (v) *v = FORCESTAB_NAN;
+        if (tau) *tau = FORCESTAB_NAN;
+        if (s) *s = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(C1) && C1 > 0)) status = 1;
+    else if (!(isfinite(C2) && C2 > 0)) status = 2;
+    else if (!(isfinite(rho) && rho > 0)) status = 3;
+    else if (!(isfinite(J) && J > 0)) status = 4;
+    else if (!(isfinite(k) && k > 0)) status = 5;
+    else if (!(isfinite(M0) && M0 > 0)) status = 6;
+    else if (!(isfinite(b) && b >= 0)) status = 7;
+    else if (!(isfinite(kV) && kV >= 0)) status = 8;
+    else if (!(isfinite(kF) && kF >= 0)) status = 9;
+    else if (!(isfinite(kp) && kp > 0)) status = 10;
+    else if (!(isfinite(T) && T >= 0)) status = 11;
+    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 12;
+    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
+            && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 13;
+    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 14;
+    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
+            && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 15;
+    else if (!((k >= 1000) && (k <= 10000000))) status = 16;
+    else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000000.0))) && (M0 <= FORCESTAB_R(10000000000.0)))) status = 17;
+    else if (!(b <= 10000)) status = 18;
+    else if (!(kV <= 5000000)) status = 19;
+    else if (!(kF <= 100)) status = 20;
+    else if (!((kp >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (kp <= FORCESTAB_R(1000000000000.0)))) status = 21;
+    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000000.0))) && (T <= 1000000))) status = 22;
+
+    if (status != FORCESTAB_OK) {
+        *alpha = FORCESTAB_NAN;
+        *beta = FORCESTAB_NAN;
+        *mu = FORCESTAB_NAN;
+        *f = FORCESTAB_NAN;
+        *v = FORCESTAB_NAN;
+        *tau = FORCESTAB_NAN;
+        *s = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (FORCESTAB_R(1.0)/rho);
+        const forcestab_real w1 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(J));
+        const forcestab_real w2 = FORCESTAB_SQRT(k);
+        const forcestab_real w3 = w1/w2;
+        const forcestab_real w4 = C1*w0;
+
+        *alpha = C2*w0*w3;
+        *beta = b*rho*w3;
+        *mu = M0*(rho*rho)/J;
+        *f = kF*w4;
+        *v = C1*kV*w3;
+        *tau = T*rho*w1*w2;
+        *s = kp*w4/k;
+        return FORCESTAB_OK;
+    }
+}
+
+/* State matrix of (17) with the first-order delay model: U1, U2 are states. Eq. (17). */
+int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real s,
+        forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!A) {
+        if (A) for (int i = 0; i < 64; ++i) A[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(v) && v >= 0)) status = 5;
+    else if (!(isfinite(tau) && tau > 0)) status = 6;
+    else if (!(isfinite(s) && s > 0)) status = 7;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 8;
+    else if (!(beta <= 1000)) status = 9;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 10;
+    else if (!(f <= 1000)) status = 11;
+    else if (!(v <= 1000)) status = 12;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 13;
+    else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status = 14;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 64; ++i) A[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (FORCESTAB_R(1.0)/mu);
+        const forcestab_real w1 = 2*w0;
+        const forcestab_real w2 = beta*w0;
+        const forcestab_real w3 = -alpha - beta;
+        const forcestab_real w4 = (FORCESTAB_R(1.0)/tau);
+        const forcestab_real w5 = f*w4;
+        const forcestab_real w6 = beta*w5;
+        const forcestab_real w7 = w4*(-f - s);
+        const forcestab_real w8 = w4*(-beta*f - v);
+        const forcestab_real w9 = -w4;
+
+        A[0] = 0;
+        A[1] = 1;
+        A[2] = 0;
+        A[3] = 0;
+        A[4] = 0;
+        A[5] = 0;
+        A[6] = 0;
+        A[7] = 0;
+        A[8] = -w1;
+        A[9] = -beta*w1;
+        A[10] = w0;
+        A[11] = w2;
+        A[12] = w0;
+        A[13] = w2;
+        A[14] = 0;
+        A[15] = 0;
+        A[16] = 0;
+        A[17] = 0;
+        A[18] = 0;
+        A[19] = 1;
+        A[20] = 0;
+        A[21] = 0;
+        A[22] = 0;
+        A[23] = 0;
+        A[24] = 1;
+        A[25] = beta;
+        A[26] = -1;
+        A[27] = w3;
+        A[28] = 0;
+        A[29] = 0;
+        A[30] = 1;
+        A[31] = 0;
+        A[32] = 0;
+        A[33] = 0;
+        A[34] = 0;
+        A[35] = 0;
+        A[36] = 0;
+        A[37] = 1;
+        A[38] = 0;
+        A[39] = 0;
+        A[40] = 1;
+        A[41] = beta;
+        A[42] = 0;
+        A[43] = 0;
+        A[44] = -1;
+        A[45] = w3;
+        A[46] = 0;
+        A[47] = 1;
+        A[48] = w5;
+        A[49] = w6;
+        A[50] = w7;
+        A[51] = w8;
+        A[52] = 0;
+        A[53] = 0;
+        A[54] = w9;
+        A[55] = 0;
+        A[56] = w5;
+        A[57] = w6;
+        A[58] = 0;
+        A[59] = 0;
+        A[60] = w7;
+        A[61] = w8;
+        A[62] = 0;
+        A[63] = w9;
+        return FORCESTAB_OK;
+    }
+}
+
+/* Exact delay system x' = A0 x + A1 x(t - tau) of (17): U_i(t) = law_i(t - tau). Eq. (7), (17). */
+int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real s, forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE],
+        forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!A0 || !A1) {
+        if (A0) for (int i = 0; i < 36; ++i) A0[i] = FORCESTAB_NAN;
+        if (A1) for (int i = 0; i < 36; ++i) A1[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(v) && v >= 0)) status = 5;
+    else if (!(isfinite(s) && s > 0)) status = 6;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 7;
+    else if (!(beta <= 1000)) status = 8;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 9;
+    else if (!(f <= 1000)) status = 10;
+    else if (!(v <= 1000)) status = 11;
+    else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status = 12;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 36; ++i) A0[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 36; ++i) A1[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (FORCESTAB_R(1.0)/mu);
+        const forcestab_real w1 = 2*w0;
+        const forcestab_real w2 = beta*w0;
+        const forcestab_real w3 = -alpha - beta;
+        const forcestab_real w4 = beta*f;
+        const forcestab_real w5 = -f - s;
+        const forcestab_real w6 = -v - w4;
+
+        A0[0] = 0;
+        A0[1] = 1;
+        A0[2] = 0;
+        A0[3] = 0;
+        A0[4] = 0;
+        A0[5] = 0;
+        A0[6] = -w1;
+        A0[7] = -beta*w1;
+        A0[8] = w0;
+        A0[9] = w2;
+        A0[10] = w0;
+        A0[11] = w2;
+        A0[12] = 0;
+        A0[13] = 0;
+        A0[14] = 0;
+        A0[15] = 1;
+        A0[16] = 0;
+        A0[17] = 0;
+        A0[18] = 1;
+        A0[19] = beta;
+        A0[20] = -1;
+        A0[21] = w3;
+        A0[22] = 0;
+        A0[23] = 0;
+        A0[24] = 0;
+        A0[25] = 0;
+        A0[26] = 0;
+        A0[27] = 0;
+        A0[28] = 0;
+        A0[29] = 1;
+        A0[30] = 1;
+        A0[31] = beta;
+        A0[32] = 0;
+        A0[33] = 0;
+        A0[34] = -1;
+        A0[35] = w3;
+        A1[0] = 0;
+        A1[1] = 0;
+        A1[2] = 0;
+        A1[3] = 0;
+        A1[4] = 0;
+        A1[5] = 0;
+        A1[6] = 0;
+        A1[7] = 0;
+        A1[8] = 0;
+        A1[9] = 0;
+        A1[10] = 0;
+        A1[11] = 0;
+        A1[12] = 0;
+        A1[13] = 0;
+        A1[14] = 0;
+        A1[15] = 0;
+        A1[16] = 0;
+        A1[17] = 0;
+        A1[18] = f;
+        A1[19] = w4;
+        A1[20] = w5;
+        A1[21] = w6;
+        A1[22] = 0;
+        A1[23] = 0;
+        A1[24] = 0;
+        A1[25] = 0;
+        A1[26] = 0;
+        A1[27] = 0;
+        A1[28] = 0;
+        A1[29] = 0;
+        A1[30] = f;
+        A1[31] = w4;
+        A1[32] = 0;
+        A1[33] = 0;
+        A1[34] = w5;
+        A1[35] = w6;
+        return FORCESTAB_OK;
+    }
+}
+
+/* Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two
+   branches. Eq. (7), (18). */
+int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, forcestab_real beta, forcestab_real f,
+        forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus,
+        forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus)
+{
+    int status = FORCESTAB_OK;
+    if (!s_plus || !theta_plus || !tau0_plus || !s_minus || !theta_minus || !tau0_minus) {
+        if (s_plus) *s_plus = FORCESTAB_NAN;
+        if (theta_plus) *theta_plus = FORCESTAB_NAN;
+        if (tau0_plus) *tau0_plus = FORCESTAB_NAN;
+        if (s_minus) *s_minus = FORCESTAB_NAN;
+        if (theta_minus) *theta_minus = FORCESTAB_NAN;
+        if (tau0_minus) *tau0_minus = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(f) && f >= 0)) status = 3;
+    else if (!(isfinite(v) && v >= 0)) status = 4;
+    else if (!(isfinite(omega) && omega > 0)) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
+    else if (!(beta <= 1000)) status = 7;
+    else if (!(f <= 1000)) status = 8;
+    else if (!(v <= 1000)) status = 9;
+    else if (!((omega >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (omega <= 10000))) status = 10;
+
+    if (status != FORCESTAB_OK) {
+        *s_plus = FORCESTAB_NAN;
+        *theta_plus = FORCESTAB_NAN;
+        *tau0_plus = FORCESTAB_NAN;
+        *s_minus = FORCESTAB_NAN;
+        *theta_minus = FORCESTAB_NAN;
+        *tau0_minus = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = beta*omega;
+        const forcestab_real w1 = f*w0 + omega*v;
+        const forcestab_real w2 = 1 - (omega*omega);
+        const forcestab_real w3 = alpha*omega + w0;
+        const forcestab_real w4 = (w2*w2) + (w3*w3);
+        const forcestab_real w5 = -(w1*w1) + w4;
+        const int w6 = w5 >= 0;
+        const forcestab_real w7 = FORCESTAB_SQRT(((w6) ? (FORCESTAB_FMAX(0, w5)) : (1)));
+        const forcestab_real w8 = (FORCESTAB_R(1.0)/w4);
+        const forcestab_real w9 = w1*w2;
+        const forcestab_real w10 = w3*w7;
+        const forcestab_real w11 = w1*w3;
+        const forcestab_real w12 = w2*w7;
+        const forcestab_real w13 = FORCESTAB_ATAN2(-w8*(w10 - w9), -w8*(-w11 - w12))
+                + FORCESTAB_R(3.14159265358979323846);
+        const forcestab_real w14 = (FORCESTAB_R(1.0)/omega);
+        const forcestab_real w15 = FORCESTAB_ATAN2(-w8*(-w10 - w9), -w8*(-w11 + w12))
+                + FORCESTAB_R(3.14159265358979323846);
+
+        *s_plus = ((w6) ? (-f + w7) : (FORCESTAB_INF));
+        *theta_plus = ((w6) ? (w13) : (FORCESTAB_INF));
+        *tau0_plus = ((w6) ? (w13*w14) : (FORCESTAB_INF));
+        *s_minus = ((w6) ? (-f - w7) : (FORCESTAB_INF));
+        *theta_minus = ((w6) ? (w15) : (FORCESTAB_INF));
+        *tau0_minus = ((w6) ? (w14*w15) : (FORCESTAB_INF));
+        return FORCESTAB_OK;
+    }
+}
+
+/* Crossing curves (tau_k(omega), s(omega)) of the exact symmetric factor D + e^(-lambda tau) (R + s N): two branches.
+   Eq. (7), (18). */
+int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real f, forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus,
+        forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus)
+{
+    int status = FORCESTAB_OK;
+    if (!s_plus || !theta_plus || !tau0_plus || !s_minus || !theta_minus || !tau0_minus) {
+        if (s_plus) *s_plus = FORCESTAB_NAN;
+        if (theta_plus) *theta_plus = FORCESTAB_NAN;
+        if (tau0_plus) *tau0_plus = FORCESTAB_NAN;
+        if (s_minus) *s_minus = FORCESTAB_NAN;
+        if (theta_minus) *theta_minus = FORCESTAB_NAN;
+        if (tau0_minus) *tau0_minus = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(v) && v >= 0)) status = 5;
+    else if (!(isfinite(omega) && omega > 0)) status = 6;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 7;
+    else if (!(beta <= 1000)) status = 8;
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 100))) status = 9;
+#else
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 9;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!(f <= 100)) status = 10;
+#else
+    else if (!(f <= 1000)) status = 10;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!(v <= 100)) status = 11;
+#else
+    else if (!(v <= 1000)) status = 11;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+    else if (!((omega >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (omega <= 100))) status = 12;
+#else
+    else if (!((omega >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (omega <= 10000))) status = 12;
+#endif
+
+    if (status != FORCESTAB_OK) {
+        *s_plus = FORCESTAB_NAN;
+        *theta_plus = FORCESTAB_NAN;
+        *tau0_plus = FORCESTAB_NAN;
+        *s_minus = FORCESTAB_NAN;
+        *theta_minus = FORCESTAB_NAN;
+        *tau0_minus = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (omega*omega);
+        const forcestab_real w1 = mu*w0;
+        const forcestab_real w2 = 2 - w1;
+        const forcestab_real w3 = 4*(beta*beta)*w0 + (w2*w2);
+        const forcestab_real w4 = 2*w0;
+        const forcestab_real w5 = beta*w4;
+        const forcestab_real w6 = f*w1 + v*w5;
+        const forcestab_real w7 = -w6;
+        const forcestab_real w8 = (omega*omega*omega);
+        const forcestab_real w9 = mu*w8;
+        const forcestab_real w10 = beta*w9;
+        const forcestab_real w11 = f*w10 - 2*omega*v + v*w9;
+        const forcestab_real w12 = -w11;
+        const forcestab_real w13 = 2*beta*omega*w12 + w2*w7;
+        const forcestab_real w14 = -alpha*w5 + mu*(omega*omega*omega*omega) - w1 - w4;
+        const forcestab_real w15 = (w14*w14);
+        const forcestab_real w16 = 2*alpha*omega - alpha*w9 - 2*beta*w8 - w10;
+        const forcestab_real w17 = (w16*w16);
+        const forcestab_real w18 = -(w13*w13) + w3*((w12*w12) - w15 - w17 + (w7*w7));
+        const int w19 = w18 <= 0;
+        const forcestab_real w20 = (FORCESTAB_R(1.0)/(((w19) ? (w3) : (1))));
+        const forcestab_real w21 = FORCESTAB_SQRT(((w19) ? (FORCESTAB_FMAX(0, -w18)) : (1)));
+        const forcestab_real w22 = -w13 + w21;
+        const forcestab_real w23 = (FORCESTAB_R(1.0)/(((w19) ? (w15 + w17) : (1))));
+        const forcestab_real w24 = w2*w20*w22 - w6;
+        const forcestab_real w25 = 2*beta*omega*w20*w22 - w11;
+        const forcestab_real w26 = FORCESTAB_ATAN2(-w23*(-w14*w25 + w16*w24), -w23*(-w14*w24 - w16*w25))
+                + FORCESTAB_R(3.14159265358979323846);
+        const forcestab_real w27 = (FORCESTAB_R(1.0)/omega);
+        const forcestab_real w28 = -w13 - w21;
+        const forcestab_real w29 = w2*w20*w28 - w6;
+        const forcestab_real w30 = 2*beta*omega*w20*w28 - w11;
+        const forcestab_real w31 = FORCESTAB_ATAN2(-w23*(-w14*w30 + w16*w29), -w23*(-w14*w29 - w16*w30))
+                + FORCESTAB_R(3.14159265358979323846);
+
+        *s_plus = ((w19) ? (w20*w22) : (FORCESTAB_INF));
+        *theta_plus = ((w19) ? (w26) : (FORCESTAB_INF));
+        *tau0_plus = ((w19) ? (w26*w27) : (FORCESTAB_INF));
+        *s_minus = ((w19) ? (w20*w28) : (FORCESTAB_INF));
+        *theta_minus = ((w19) ? (w31) : (FORCESTAB_INF));
+        *tau0_minus = ((w19) ? (w27*w31) : (FORCESTAB_INF));
+        return FORCESTAB_OK;
+    }
+}
+
+/* Inputs and contact force of the exact delay system (17): x' = A0 x + A1 x(t - tau) + bFT w_F(t - tau), F1 = cF x; law
+   (7) delays the programmed force with the whole control output. Eq. (7), (17). */
+int forcestab_cooperating_forcing(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real s, forcestab_real bFT[FORCESTAB_COOPERATING_FORCING_BFT_SIZE],
+        forcestab_real cF[FORCESTAB_COOPERATING_FORCING_CF_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!bFT || !cF) {
+        if (bFT) for (int i = 0; i < 6; ++i) bFT[i] = FORCESTAB_NAN;
+        if (cF) for (int i = 0; i < 6; ++i) cF[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(v) && v >= 0)) status = 5;
+    else if (!(isfinite(s) && s > 0)) status = 6;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 7;
+    else if (!(beta <= 1000)) status = 8;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 9;
+    else if (!(f <= 1000)) status = 10;
+    else if (!(v <= 1000)) status = 11;
+    else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status = 12;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 6; ++i) bFT[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 6; ++i) cF[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+
+        bFT[0] = 0;
+        bFT[1] = 0;
+        bFT[2] = 0;
+        bFT[3] = f;
+        bFT[4] = 0;
+        bFT[5] = -f;
+        cF[0] = -1;
+        cF[1] = -beta;
+        cF[2] = 1;
+        cF[3] = beta;
+        cF[4] = 0;
+        cF[5] = 0;
+        return FORCESTAB_OK;
+    }
+}
+
+/* The force unit of the dimensionless forces of forcing (U0 = 1 V). Eq. (16). */
+int forcestab_cooperating_force_unit(forcestab_real C1, forcestab_real rho, forcestab_real *F_unit)
+{
+    int status = FORCESTAB_OK;
+    if (!F_unit) {
+        if (F_unit) *F_unit = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(C1) && C1 > 0)) status = 1;
+    else if (!(isfinite(rho) && rho > 0)) status = 2;
+    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
+            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 3;
+    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
+            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 4;
+
+    if (status != FORCESTAB_OK) {
+        *F_unit = FORCESTAB_NAN;
+        return status;
+    }
+    {
+
+        *F_unit = C1/rho;
+        return FORCESTAB_OK;
+    }
+}
+
+/* Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model). Eq. (11)-(12). */
+int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1,
+        forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12,
+        forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1,
+        forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1, forcestab_real T2,
+        forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4,
+        forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8)
+{
+    int status = FORCESTAB_OK;
+    if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !a6 || !a7 || !a8) {
+        if (a0) *a0 = FORCESTAB_NAN;
+        if (a1) *a1 = FORCESTAB_NAN;
+        if (a2) *a2 = FORCESTAB_NAN;
+        if (a3) *a3 = FORCESTAB_NAN;
+        if (a4) *a4 = FORCESTAB_NAN;
+        if (a5) *a5 = FORCESTAB_NAN;
+        if (a6) *a6 = FORCESTAB_NAN;
+        if (a7) *a7 = FORCESTAB_NAN;
+        if (a8) *a8 = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(M0) && M0 > 0)) status = 1;
+    else if (!(isfinite(M1) && M1 > 0)) status = 2;
+    else if (!(isfinite(M2) && M2 > 0)) status = 3;
+    else if (!(isfinite(k1) && k1 > 0)) status = 4;
+    else if (!(isfinite(k2) && k2 > 0)) status = 5;
+    else if (!(isfinite(b1) && b1 >= 0)) status = 6;
+    else if (!(isfinite(b2) && b2 >= 0)) status = 7;
+    else if (!(isfinite(d11) && d11 > 0)) status = 8;
+    else if (!(isfinite(d12) && d12 > 0)) status = 9;
+    else if (!(isfinite(d21) && d21 > 0)) status = 10;
+    else if (!(isfinite(d22) && d22 > 0)) status = 11;
+    else if (!(isfinite(kp1) && kp1 >= 0)) status = 12;
+    else if (!(isfinite(kp2) && kp2 >= 0)) status = 13;
+    else if (!(isfinite(kV1) && kV1 >= 0)) status = 14;
+    else if (!(isfinite(kV2) && kV2 >= 0)) status = 15;
+    else if (!(isfinite(kF1) && kF1 >= 0)) status = 16;
+    else if (!(isfinite(kF2) && kF2 >= 0)) status = 17;
+    else if (!(isfinite(T1) && T1 >= 0)) status = 18;
+    else if (!(isfinite(T2) && T2 >= 0)) status = 19;
+    else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100.0))) && (M0 <= 10000))) status = 20;
+    else if (!((M1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M1 <= 10000))) status = 21;
+    else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M2 <= 10000))) status = 22;
+    else if (!((k1 >= 100) && (k1 <= 10000000))) status = 23;
+    else if (!((k2 >= 100) && (k2 <= 10000000))) status = 24;
+    else if (!(b1 <= 10000)) status = 25;
+    else if (!(b2 <= 10000)) status = 26;
+    else if (!((d11 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d11 <= 1000))) status = 27;
+    else if (!((d12 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d12 <= 1000))) status = 28;
+    else if (!((d21 >= 1) && (d21 <= 10000))) status = 29;
+    else if (!((d22 >= 1) && (d22 <= 10000))) status = 30;
+    else if (!(kp1 <= FORCESTAB_R(1000000000.0))) status = 31;
+    else if (!(kp2 <= FORCESTAB_R(1000000000.0))) status = 32;
+    else if (!(kV1 <= 10000)) status = 33;
+    else if (!(kV2 <= 10000)) status = 34;
+    else if (!(kF1 <= 10)) status = 35;
+    else if (!(kF2 <= 10)) status = 36;
+    else if (!((T1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000.0))) && (T1 <= 1))) status = 37;
+    else if (!((T2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000.0))) && (T2 <= 1))) status = 38;
+
+    if (status != FORCESTAB_OK) {
+        *a0 = FORCESTAB_NAN;
+        *a1 = FORCESTAB_NAN;
+        *a2 = FORCESTAB_NAN;
+        *a3 = FORCESTAB_NAN;
+        *a4 = FORCESTAB_NAN;
+        *a5 = FORCESTAB_NAN;
+        *a6 = FORCESTAB_NAN;
+        *a7 = FORCESTAB_NAN;
+        *a8 = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = M0*M2;
+        const forcestab_real w1 = M1*w0;
+        const forcestab_real w2 = T1*w1;
+        const forcestab_real w3 = M0*M1;
+        const forcestab_real w4 = b2*w3;
+        const forcestab_real w5 = T1*w4;
+        const forcestab_real w6 = d22*w3;
+        const forcestab_real w7 = T1*w6;
+        const forcestab_real w8 = b1*w0;
+        const forcestab_real w9 = T1*w8;
+        const forcestab_real w10 = d21*w0;
+        const forcestab_real w11 = T1*w10;
+        const forcestab_real w12 = M1*M2;
+        const forcestab_real w13 = b1*w12;
+        const forcestab_real w14 = T1*w13;
+        const forcestab_real w15 = b2*w12;
+        const forcestab_real w16 = T1*w15;
+        const forcestab_real w17 = T2*w8;
+        const forcestab_real w18 = k2*w3;
+        const forcestab_real w19 = T1*w18;
+        const forcestab_real w20 = d12*kV2;
+        const forcestab_real w21 = w20*w3;
+        const forcestab_real w22 = k1*w0;
+        const forcestab_real w23 = T1*w22;
+        const forcestab_real w24 = d11*kV1;
+        const forcestab_real w25 = w0*w24;
+        const forcestab_real w26 = b1*b2;
+        const forcestab_real w27 = M0*w26;
+        const forcestab_real w28 = T1*w27;
+        const forcestab_real w29 = b1*d22;
+        const forcestab_real w30 = M0*w29;
+        const forcestab_real w31 = T1*w30;
+        const forcestab_real w32 = M0*d21;
+        const forcestab_real w33 = b2*w32;
+        const forcestab_real w34 = T1*w33;
+        const forcestab_real w35 = d22*w32;
+        const forcestab_real w36 = T1*w35;
+        const forcestab_real w37 = k1*w12;
+        const forcestab_real w38 = T1*w37;
+        const forcestab_real w39 = k2*w12;
+        const forcestab_real w40 = T1*w39;
+        const forcestab_real w41 = M1*w26;
+        const forcestab_real w42 = T1*w41;
+        const forcestab_real w43 = M1*w29;
+        const forcestab_real w44 = T1*w43;
+        const forcestab_real w45 = M1*b2;
+        const forcestab_real w46 = d22*w45;
+        const forcestab_real w47 = T1*w46;
+        const forcestab_real w48 = M2*w26;
+        const forcestab_real w49 = T1*w48;
+        const forcestab_real w50 = M2*d21;
+        const forcestab_real w51 = b1*w50;
+        const forcestab_real w52 = T1*w51;
+        const forcestab_real w53 = b2*w50;
+        const forcestab_real w54 = T1*w53;
+        const forcestab_real w55 = d12*kF2;
+        const forcestab_real w56 = d11*kF1;
+        const forcestab_real w57 = T2*w22;
+        const forcestab_real w58 = T2*w27;
+        const forcestab_real w59 = T2*w30;
+        const forcestab_real w60 = T2*w48;
+        const forcestab_real w61 = d12*kp2;
+        const forcestab_real w62 = w3*w61;
+        const forcestab_real w63 = d11*kp1;
+        const forcestab_real w64 = w0*w63;
+        const forcestab_real w65 = b1*k2;
+        const forcestab_real w66 = M0*w65;
+        const forcestab_real w67 = T1*w66;
+        const forcestab_real w68 = b2*k1;
+        const forcestab_real w69 = M0*w68;
+        const forcestab_real w70 = T1*w69;
+        const forcestab_real w71 = k2*w32;
+        const forcestab_real w72 = T1*w71;
+        const forcestab_real w73 = d22*k1;
+        const forcestab_real w74 = M0*w73;
+        const forcestab_real w75 = T1*w74;
+        const forcestab_real w76 = b1*w20;
+        const forcestab_real w77 = M0*w76;
+        const forcestab_real w78 = w20*w32;
+        const forcestab_real w79 = M0*w24;
+        const forcestab_real w80 = b2*w79;
+        const forcestab_real w81 = d22*w79;
+        const forcestab_real w82 = M1*w65;
+        const forcestab_real w83 = T1*w82;
+        const forcestab_real w84 = k1*w45;
+        const forcestab_real w85 = T1*w84;
+        const forcestab_real w86 = M1*w73;
+        const forcestab_real w87 = T1*w86;
+        const forcestab_real w88 = M1*k2;
+        const forcestab_real w89 = d22*w88;
+        const forcestab_real w90 = T1*w89;
+        const forcestab_real w91 = M1*w76;
+        const forcestab_real w92 = w20*w45;
+        const forcestab_real w93 = M2*w65;
+        const forcestab_real w94 = T1*w93;
+        const forcestab_real w95 = M2*w68;
+        const forcestab_real w96 = T1*w95;
+        const forcestab_real w97 = k1*w50;
+        const forcestab_real w98 = T1*w97;
+        const forcestab_real w99 = k2*w50;
+        const forcestab_real w100 = T1*w99;
+        const forcestab_real w101 = M2*w24;
+        const forcestab_real w102 = b1*w101;
+        const forcestab_real w103 = b2*w101;
+        const forcestab_real w104 = d21*w26;
+        const forcestab_real w105 = T1*w104;
+        const forcestab_real w106 = d22*w26;
+        const forcestab_real w107 = T1*w106;
+        const forcestab_real w108 = d21*w29;
+        const forcestab_real w109 = T1*w108;
+        const forcestab_real w110 = d21*d22;
+        const forcestab_real w111 = b2*w110;
+        const forcestab_real w112 = T1*w111;
+        const forcestab_real w113 = T2*w66;
+        const forcestab_real w114 = T2*w69;
+        const forcestab_real w115 = T2*w74;
+        const forcestab_real w116 = T2*w93;
+        const forcestab_real w117 = T2*w95;
+        const forcestab_real w118 = T2*w106;
+        const forcestab_real w119 = k1*k2;
+        const forcestab_real w120 = M0*w119;
+        const forcestab_real w121 = T1*w120;
+        const forcestab_real w122 = b1*w61;
+        const forcestab_real w123 = M0*w122;
+        const forcestab_real w124 = w32*w61;
+        const forcestab_real w125 = k1*w20;
+        const forcestab_real w126 = M0*w125;
+        const forcestab_real w127 = M0*w63;
+        const forcestab_real w128 = b2*w127;
+        const forcestab_real w129 = d22*w127;
+        const forcestab_real w130 = k2*w79;
+        const forcestab_real w131 = w27*w56;
+        const forcestab_real w132 = k1*w88;
+        const forcestab_real w133 = T1*w132;
+        const forcestab_real w134 = M1*w122;
+        const forcestab_real w135 = w45*w61;
+        const forcestab_real w136 = M1*w125;
+        const forcestab_real w137 = w20*w88;
+        const forcestab_real w138 = M2*w119;
+        const forcestab_real w139 = T1*w138;
+        const forcestab_real w140 = M2*w63;
+        const forcestab_real w141 = b1*w140;
+        const forcestab_real w142 = b2*w140;
+        const forcestab_real w143 = k1*w101;
+        const forcestab_real w144 = k2*w101;
+        const forcestab_real w145 = d21*w65;
+        const forcestab_real w146 = T1*w145;
+        const forcestab_real w147 = k2*w29;
+        const forcestab_real w148 = T1*w147;
+        const forcestab_real w149 = d21*w68;
+        const forcestab_real w150 = T1*w149;
+        const forcestab_real w151 = d22*w68;
+        const forcestab_real w152 = T1*w151;
+        const forcestab_real w153 = k1*w110;
+        const forcestab_real w154 = T1*w153;
+        const forcestab_real w155 = k2*w110;
+        const forcestab_real w156 = T1*w155;
+        const forcestab_real w157 = w20*w26;
+        const forcestab_real w158 = d21*w76;
+        const forcestab_real w159 = b2*d21;
+        const forcestab_real w160 = w159*w20;
+        const forcestab_real w161 = w24*w26;
+        const forcestab_real w162 = w24*w29;
+        const forcestab_real w163 = b2*d22;
+        const forcestab_real w164 = w163*w24;
+        const forcestab_real w165 = T2*w120;
+        const forcestab_real w166 = T2*w138;
+        const forcestab_real w167 = T2*w147;
+        const forcestab_real w168 = T2*w151;
+        const forcestab_real w169 = k1*w61;
+        const forcestab_real w170 = M0*w169;
+        const forcestab_real w171 = k2*w127;
+        const forcestab_real w172 = w56*w66;
+        const forcestab_real w173 = w56*w69;
+        const forcestab_real w174 = M1*w169;
+        const forcestab_real w175 = w61*w88;
+        const forcestab_real w176 = k1*w140;
+        const forcestab_real w177 = k2*w140;
+        const forcestab_real w178 = d21*w119;
+        const forcestab_real w179 = T1*w178;
+        const forcestab_real w180 = k2*w73;
+        const forcestab_real w181 = T1*w180;
+        const forcestab_real w182 = w26*w61;
+        const forcestab_real w183 = d21*w122;
+        const forcestab_real w184 = w20*w65;
+        const forcestab_real w185 = w159*w61;
+        const forcestab_real w186 = w20*w68;
+        const forcestab_real w187 = d21*w125;
+        const forcestab_real w188 = d21*k2;
+        const forcestab_real w189 = w188*w20;
+        const forcestab_real w190 = w26*w63;
+        const forcestab_real w191 = w29*w63;
+        const forcestab_real w192 = w24*w65;
+        const forcestab_real w193 = w163*w63;
+        const forcestab_real w194 = w24*w68;
+        const forcestab_real w195 = w24*w73;
+        const forcestab_real w196 = d22*k2;
+        const forcestab_real w197 = w196*w24;
+        const forcestab_real w198 = b2*w24;
+        const forcestab_real w199 = T2*w180;
+        const forcestab_real w200 = w120*w56;
+        const forcestab_real w201 = w61*w65;
+        const forcestab_real w202 = w61*w68;
+        const forcestab_real w203 = d21*w169;
+        const forcestab_real w204 = w188*w61;
+        const forcestab_real w205 = w119*w20;
+        const forcestab_real w206 = w63*w65;
+        const forcestab_real w207 = w63*w68;
+        const forcestab_real w208 = w63*w73;
+        const forcestab_real w209 = w196*w63;
+        const forcestab_real w210 = w119*w24;
+        const forcestab_real w211 = b2*w63;
+        const forcestab_real w212 = k2*w24;
+        const forcestab_real w213 = w119*w61;
+        const forcestab_real w214 = w119*w63;
+        const forcestab_real w215 = k2*w63;
+
+        *a0 = T2*w2;
+        *a1 = T2*w1 + T2*w11 + T2*w14 + T2*w16 + T2*w5 + T2*w7 + T2*w9 + w2;
+        *a2 = T1*w21 + T2*w10 + T2*w13 + T2*w15 + T2*w19 + T2*w23 + T2*w25 + T2*w28 + T2*w31 + T2*w34 + T2*w36 + T2*w38
+                + T2*w4 + T2*w40 + T2*w42 + T2*w44 + T2*w47 + T2*w49 + T2*w52 + T2*w54 + T2*w6 + w1 + w11 + w14 + w16
+                + w17*w56 + w17 + w5*w55 + w5 + w7 + w9;
+        *a3 = T1*w62 + T1*w77 + T1*w78 + T1*w91 + T1*w92 + T2*w100 + T2*w102 + T2*w103 + T2*w105 + T2*w107 + T2*w109
+                + T2*w112 + T2*w18 + T2*w33 + T2*w35 + T2*w37 + T2*w39 + T2*w41 + T2*w43 + T2*w46 + T2*w51 + T2*w53
+                + T2*w64 + T2*w67 + T2*w70 + T2*w72 + T2*w75 + T2*w80 + T2*w81 + T2*w83 + T2*w85 + T2*w87 + T2*w90
+                + T2*w94 + T2*w96 + T2*w98 + w10 + w13 + w15 + w19*w55 + w19 + w21 + w23 + w25 + w28*w55 + w28 + w31
+                + w34*w55 + w34 + w36 + w38 + w4*w55 + w4 + w40 + w42*w55 + w42 + w44 + w47 + w49 + w52 + w54 + w56*w57
+                + w56*w58 + w56*w59 + w56*w60 + w56*w8 + w57 + w58 + w59 + w6 + w60 + w8;
+        *a4 = T1*w123 + T1*w124 + T1*w126 + T1*w134 + T1*w135 + T1*w136 + T1*w137 + T1*w157 + T1*w158 + T1*w160
+                + T2*w104 + T2*w108 + T2*w111 + T2*w121 + T2*w128 + T2*w129 + T2*w130 + T2*w133 + T2*w139 + T2*w141
+                + T2*w142 + T2*w143 + T2*w144 + T2*w146 + T2*w148 + T2*w150 + T2*w152 + T2*w154 + T2*w156 + T2*w161
+                + T2*w162 + T2*w164 + T2*w71 + T2*w82 + T2*w84 + T2*w86 + T2*w89 + T2*w97 + T2*w99 + w100 + w102 + w103
+                + w105*w55 + w105 + w107 + w109 + w112 + w113*w56 + w113 + w114*w56 + w114 + w115*w56 + w115 + w116*w56
+                + w116 + w117*w56 + w117 + w118*w56 + w118 + w131*w55 + w131 + w18*w55 + w18 + w20*w79 + w22*w56 + w22
+                + w27*w55 + w27 + w30*w56 + w30 + w33*w55 + w33 + w35 + w37 + w39 + w41*w55 + w41 + w43 + w46 + w48*w56
+                + w48 + w51 + w53 + w55*w67 + w55*w70 + w55*w72 + w55*w80 + w55*w83 + w55*w85 + w56*w77 + w62 + w64
+                + w67 + w70 + w72 + w75 + w77 + w78 + w80 + w81 + w83 + w85 + w87 + w90 + w91 + w92 + w94 + w96 + w98;
+        *a5 = T1*w170 + T1*w174 + T1*w175 + T1*w182 + T1*w183 + T1*w184 + T1*w185 + T1*w186 + T1*w187 + T1*w189
+                + T2*w132 + T2*w145 + T2*w149 + T2*w153 + T2*w155 + T2*w171 + T2*w176 + T2*w177 + T2*w179 + T2*w181
+                + T2*w190 + T2*w191 + T2*w192 + T2*w193 + T2*w194 + T2*w195 + T2*w197 + w104*w55 + w104 + w106*w56
+                + w106 + w108 + w111 + w121*w55 + w121 + w123*w56 + w123 + w124 + w126*w56 + w126 + w127*w20 + w128*w55
+                + w128 + w129 + w130*w55 + w130 + w133*w55 + w133 + w134 + w135 + w136 + w137 + w139 + w141 + w142
+                + w143 + w144 + w146*w55 + w146 + w148 + w150*w55 + w150 + w152 + w154 + w156 + w157*w56 + w157 + w158
+                + w160 + w161*w55 + w161 + w162 + w164 + w165*w56 + w165 + w166*w56 + w166 + w167*w56 + w167 + w168*w56
+                + w168 + w172*w55 + w172 + w173*w55 + w173 + w198*w20 + w24*w76 + w55*w66 + w55*w69 + w55*w71 + w55*w82
+                + w55*w84 + w56*w74 + w56*w93 + w56*w95 + w61*w79 + w66 + w69 + w71 + w74 + w82 + w84 + w86 + w89 + w93
+                + w95 + w97 + w99;
+        *a6 = T1*w201 + T1*w202 + T1*w203 + T1*w204 + T1*w205 + T2*w178 + T2*w206 + T2*w207 + T2*w208 + T2*w209
+                + T2*w210 + w120*w55 + w120 + w122*w24 + w125*w24 + w127*w61 + w132*w55 + w132 + w138*w56 + w138
+                + w145*w55 + w145 + w147*w56 + w147 + w149*w55 + w149 + w151*w56 + w151 + w153 + w155 + w170*w56 + w170
+                + w171*w55 + w171 + w174 + w175 + w176 + w177 + w179*w55 + w179 + w181 + w182*w56 + w182 + w183
+                + w184*w56 + w184 + w185 + w186*w56 + w186 + w187 + w189 + w190*w55 + w190 + w191 + w192*w55 + w192
+                + w193 + w194*w55 + w194 + w195 + w197 + w198*w61 + w199*w56 + w199 + w20*w211 + w20*w212 + w200*w55
+                + w200 + w63*w76;
+        *a7 = T1*w213 + T2*w214 + w122*w63 + w125*w63 + w169*w24 + w178*w55 + w178 + w180*w56 + w180 + w20*w215
+                + w201*w56 + w201 + w202*w56 + w202 + w203 + w204 + w205*w56 + w205 + w206*w55 + w206 + w207*w55 + w207
+                + w208 + w209 + w210*w55 + w210 + w211*w61 + w212*w61;
+        *a8 = w169*w63 + w213*w56 + w213 + w214*w55 + w214 + w215*w61;
+        return FORCESTAB_OK;
+    }
+}
+
+/* State matrix of (11)-(12) for two different manipulators; U1, U2 are states. Eq. (11)-(12). */
+int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2,
+        forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11,
+        forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2,
+        forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1,
+        forcestab_real T2, forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!A) {
+        if (A) for (int i = 0; i < 64; ++i) A[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(M0) && M0 > 0)) status = 1;
+    else if (!(isfinite(M1) && M1 > 0)) status = 2;
+    else if (!(isfinite(M2) && M2 > 0)) status = 3;
+    else if (!(isfinite(k1) && k1 > 0)) status = 4;
+    else if (!(isfinite(k2) && k2 > 0)) status = 5;
+    else if (!(isfinite(b1) && b1 >= 0)) status = 6;
+    else if (!(isfinite(b2) && b2 >= 0)) status = 7;
+    else if (!(isfinite(d11) && d11 > 0)) status = 8;
+    else if (!(isfinite(d12) && d12 > 0)) status = 9;
+    else if (!(isfinite(d21) && d21 > 0)) status = 10;
+    else if (!(isfinite(d22) && d22 > 0)) status = 11;
+    else if (!(isfinite(kp1) && kp1 >= 0)) status = 12;
+    else if (!(isfinite(kp2) && kp2 >= 0)) status = 13;
+    else if (!(isfinite(kV1) && kV1 >= 0)) status = 14;
+    else if (!(isfinite(kV2) && kV2 >= 0)) status = 15;
+    else if (!(isfinite(kF1) && kF1 >= 0)) status = 16;
+    else if (!(isfinite(kF2) && kF2 >= 0)) status = 17;
+    else if (!(isfinite(T1) && T1 > 0)) status = 18;
+    else if (!(isfinite(T2) && T2 > 0)) status = 19;
+    else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100.0))) && (M0 <= 10000))) status = 20;
+    else if (!((M1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M1 <= 10000))) status = 21;
+    else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M2 <= 10000))) status = 22;
+    else if (!((k1 >= 100) && (k1 <= 10000000))) status = 23;
+    else if (!((k2 >= 100) && (k2 <= 10000000))) status = 24;
+    else if (!(b1 <= 10000)) status = 25;
+    else if (!(b2 <= 10000)) status = 26;
+    else if (!((d11 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d11 <= 1000))) status = 27;
+    else if (!((d12 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d12 <= 1000))) status = 28;
+    else if (!((d21 >= 1) && (d21 <= 10000))) status = 29;
+    else if (!((d22 >= 1) && (d22 <= 10000))) status = 30;
+    else if (!(kp1 <= FORCESTAB_R(1000000000.0))) status = 31;
+    else if (!(kp2 <= FORCESTAB_R(1000000000.0))) status = 32;
+    else if (!(kV1 <= 10000)) status = 33;
+    else if (!(kV2 <= 10000)) status = 34;
+    else if (!(kF1 <= 10)) status = 35;
+    else if (!(kF2 <= 10)) status = 36;
+    else if (!((T1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000.0))) && (T1 <= 1))) status = 37;
+    else if (!((T2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000.0))) && (T2 <= 1))) status = 38;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 64; ++i) A[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (FORCESTAB_R(1.0)/M0);
+        const forcestab_real w1 = (FORCESTAB_R(1.0)/M1);
+        const forcestab_real w2 = k1*w1;
+        const forcestab_real w3 = (FORCESTAB_R(1.0)/M2);
+        const forcestab_real w4 = k2*w3;
+        const forcestab_real w5 = (FORCESTAB_R(1.0)/T1);
+        const forcestab_real w6 = k1*kF1;
+        const forcestab_real w7 = b1*kF1;
+        const forcestab_real w8 = (FORCESTAB_R(1.0)/T2);
+        const forcestab_real w9 = k2*kF2;
+        const forcestab_real w10 = b2*kF2;
+
+        A[0] = 0;
+        A[1] = 1;
+        A[2] = 0;
+        A[3] = 0;
+        A[4] = 0;
+        A[5] = 0;
+        A[6] = 0;
+        A[7] = 0;
+        A[8] = w0*(-k1 - k2);
+        A[9] = w0*(-b1 - b2);
+        A[10] = k1*w0;
+        A[11] = b1*w0;
+        A[12] = k2*w0;
+        A[13] = b2*w0;
+        A[14] = 0;
+        A[15] = 0;
+        A[16] = 0;
+        A[17] = 0;
+        A[18] = 0;
+        A[19] = 1;
+        A[20] = 0;
+        A[21] = 0;
+        A[22] = 0;
+        A[23] = 0;
+        A[24] = w2;
+        A[25] = b1*w1;
+        A[26] = -w2;
+        A[27] = w1*(-b1 - d21);
+        A[28] = 0;
+        A[29] = 0;
+        A[30] = d11*w1;
+        A[31] = 0;
+        A[32] = 0;
+        A[33] = 0;
+        A[34] = 0;
+        A[35] = 0;
+        A[36] = 0;
+        A[37] = 1;
+        A[38] = 0;
+        A[39] = 0;
+        A[40] = w4;
+        A[41] = b2*w3;
+        A[42] = 0;
+        A[43] = 0;
+        A[44] = -w4;
+        A[45] = w3*(-b2 - d22);
+        A[46] = 0;
+        A[47] = d12*w3;
+        A[48] = w5*w6;
+        A[49] = w5*w7;
+        A[50] = w5*(-kp1 - w6);
+        A[51] = w5*(-kV1 - w7);
+        A[52] = 0;
+        A[53] = 0;
+        A[54] = -w5;
+        A[55] = 0;
+        A[56] = w8*w9;
+        A[57] = w10*w8;
+        A[58] = 0;
+        A[59] = 0;
+        A[60] = w8*(-kp2 - w9);
+        A[61] = w8*(-kV2 - w10);
+        A[62] = 0;
+        A[63] = -w8;
+        return FORCESTAB_OK;
+    }
+}
+
+/* Exact delay system of two different manipulators, delays T1 and T2. Eq. (7), (11). */
+int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2,
+        forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11,
+        forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2,
+        forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2,
+        forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE],
+        forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE],
+        forcestab_real A2[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!A0 || !A1 || !A2) {
+        if (A0) for (int i = 0; i < 36; ++i) A0[i] = FORCESTAB_NAN;
+        if (A1) for (int i = 0; i < 36; ++i) A1[i] = FORCESTAB_NAN;
+        if (A2) for (int i = 0; i < 36; ++i) A2[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(M0) && M0 > 0)) status = 1;
+    else if (!(isfinite(M1) && M1 > 0)) status = 2;
+    else if (!(isfinite(M2) && M2 > 0)) status = 3;
+    else if (!(isfinite(k1) && k1 > 0)) status = 4;
+    else if (!(isfinite(k2) && k2 > 0)) status = 5;
+    else if (!(isfinite(b1) && b1 >= 0)) status = 6;
+    else if (!(isfinite(b2) && b2 >= 0)) status = 7;
+    else if (!(isfinite(d11) && d11 > 0)) status = 8;
+    else if (!(isfinite(d12) && d12 > 0)) status = 9;
+    else if (!(isfinite(d21) && d21 > 0)) status = 10;
+    else if (!(isfinite(d22) && d22 > 0)) status = 11;
+    else if (!(isfinite(kp1) && kp1 >= 0)) status = 12;
+    else if (!(isfinite(kp2) && kp2 >= 0)) status = 13;
+    else if (!(isfinite(kV1) && kV1 >= 0)) status = 14;
+    else if (!(isfinite(kV2) && kV2 >= 0)) status = 15;
+    else if (!(isfinite(kF1) && kF1 >= 0)) status = 16;
+    else if (!(isfinite(kF2) && kF2 >= 0)) status = 17;
+    else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100.0))) && (M0 <= 10000))) status = 18;
+    else if (!((M1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M1 <= 10000))) status = 19;
+    else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M2 <= 10000))) status = 20;
+    else if (!((k1 >= 100) && (k1 <= 10000000))) status = 21;
+    else if (!((k2 >= 100) && (k2 <= 10000000))) status = 22;
+    else if (!(b1 <= 10000)) status = 23;
+    else if (!(b2 <= 10000)) status = 24;
+    else if (!((d11 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d11 <= 1000))) status = 25;
+    else if (!((d12 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d12 <= 1000))) status = 26;
+    else if (!((d21 >= 1) && (d21 <= 10000))) status = 27;
+    else if (!((d22 >= 1) && (d22 <= 10000))) status = 28;
+    else if (!(kp1 <= FORCESTAB_R(1000000000.0))) status = 29;
+    else if (!(kp2 <= FORCESTAB_R(1000000000.0))) status = 30;
+    else if (!(kV1 <= 10000)) status = 31;
+    else if (!(kV2 <= 10000)) status = 32;
+    else if (!(kF1 <= 10)) status = 33;
+    else if (!(kF2 <= 10)) status = 34;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 36; ++i) A0[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 36; ++i) A1[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 36; ++i) A2[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (FORCESTAB_R(1.0)/M0);
+        const forcestab_real w1 = (FORCESTAB_R(1.0)/M1);
+        const forcestab_real w2 = k1*w1;
+        const forcestab_real w3 = b1*w1;
+        const forcestab_real w4 = (FORCESTAB_R(1.0)/M2);
+        const forcestab_real w5 = k2*w4;
+        const forcestab_real w6 = b2*w4;
+        const forcestab_real w7 = d11*kF1;
+        const forcestab_real w8 = d12*kF2;
+
+        A0[0] = 0;
+        A0[1] = 1;
+        A0[2] = 0;
+        A0[3] = 0;
+        A0[4] = 0;
+        A0[5] = 0;
+        A0[6] = w0*(-k1 - k2);
+        A0[7] = w0*(-b1 - b2);
+        A0[8] = k1*w0;
+        A0[9] = b1*w0;
+        A0[10] = k2*w0;
+        A0[11] = b2*w0;
+        A0[12] = 0;
+        A0[13] = 0;
+        A0[14] = 0;
+        A0[15] = 1;
+        A0[16] = 0;
+        A0[17] = 0;
+        A0[18] = w2;
+        A0[19] = w3;
+        A0[20] = -w2;
+        A0[21] = w1*(-b1 - d21);
+        A0[22] = 0;
+        A0[23] = 0;
+        A0[24] = 0;
+        A0[25] = 0;
+        A0[26] = 0;
+        A0[27] = 0;
+        A0[28] = 0;
+        A0[29] = 1;
+        A0[30] = w5;
+        A0[31] = w6;
+        A0[32] = 0;
+        A0[33] = 0;
+        A0[34] = -w5;
+        A0[35] = w4*(-b2 - d22);
+        A1[0] = 0;
+        A1[1] = 0;
+        A1[2] = 0;
+        A1[3] = 0;
+        A1[4] = 0;
+        A1[5] = 0;
+        A1[6] = 0;
+        A1[7] = 0;
+        A1[8] = 0;
+        A1[9] = 0;
+        A1[10] = 0;
+        A1[11] = 0;
+        A1[12] = 0;
+        A1[13] = 0;
+        A1[14] = 0;
+        A1[15] = 0;
+        A1[16] = 0;
+        A1[17] = 0;
+        A1[18] = w2*w7;
+        A1[19] = w3*w7;
+        A1[20] = w1*(-d11*kp1 - k1*w7);
+        A1[21] = w1*(-b1*w7 - d11*kV1);
+        A1[22] = 0;
+        A1[23] = 0;
+        A1[24] = 0;
+        A1[25] = 0;
+        A1[26] = 0;
+        A1[27] = 0;
+        A1[28] = 0;
+        A1[29] = 0;
+        A1[30] = 0;
+        A1[31] = 0;
+        A1[32] = 0;
+        A1[33] = 0;
+        A1[34] = 0;
+        A1[35] = 0;
+        A2[0] = 0;
+        A2[1] = 0;
+        A2[2] = 0;
+        A2[3] = 0;
+        A2[4] = 0;
+        A2[5] = 0;
+        A2[6] = 0;
+        A2[7] = 0;
+        A2[8] = 0;
+        A2[9] = 0;
+        A2[10] = 0;
+        A2[11] = 0;
+        A2[12] = 0;
+        A2[13] = 0;
+        A2[14] = 0;
+        A2[15] = 0;
+        A2[16] = 0;
+        A2[17] = 0;
+        A2[18] = 0;
+        A2[19] = 0;
+        A2[20] = 0;
+        A2[21] = 0;
+        A2[22] = 0;
+        A2[23] = 0;
+        A2[24] = 0;
+        A2[25] = 0;
+        A2[26] = 0;
+        A2[27] = 0;
+        A2[28] = 0;
+        A2[29] = 0;
+        A2[30] = w5*w8;
+        A2[31] = w6*w8;
+        A2[32] = 0;
+        A2[33] = 0;
+        A2[34] = w4*(-d12*kp2 - k2*w8);
+        A2[35] = w4*(-b2*w8 - d12*kV2);
+        return FORCESTAB_OK;
+    }
+}
+
+/* forcestab_cooperating_stable at s: 1 decided stable, 0 decided unstable, -1 undecided (or refused). */
+static int forcestab_cooperating_max_stable_s_verdict(const forcestab_cooperating_stable_prepared *prepared,
+        forcestab_real s)
+{
+    forcestab_real stable[1];
+    const int status = forcestab_cooperating_stable_evaluate(prepared, s, stable);
+    if (status != FORCESTAB_OK) return -1;
+    return stable[0] > FORCESTAB_R(0.5) ? 1 : 0;
+}
+
+/* Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the
+   Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19), with a caller-owned workspace. */
+int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
+        forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_cooperating_stable_prepared *work_,
+        forcestab_real *s_max, forcestab_real *s_unstable)
+{
+    int status = FORCESTAB_OK;
+    forcestab_real lo_ = FORCESTAB_R(1e-09);
+    forcestab_real hi_ = FORCESTAB_R(1e-09);
+    forcestab_real top_ = FORCESTAB_INF;
+    int at_hi_ = 1;
+    int k_ = 0;
+    if (!work_ || !s_max || !s_unstable) {
+        if (s_max) *s_max = FORCESTAB_NAN;
+        if (s_unstable) *s_unstable = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(v) && v >= 0)) status = 5;
+    else if (!(isfinite(tau) && tau > 0)) status = 6;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 7;
+    else if (!(beta <= 1000)) status = 8;
+    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 9;
+    else if (!(f <= 1000)) status = 10;
+    else if (!(v <= 1000)) status = 11;
+    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 12;
+
+    if (status == FORCESTAB_OK) status = forcestab_cooperating_stable_prepare(alpha, beta, mu, f, v, tau, work_);
+    if (status == FORCESTAB_OK) {
+        const int start_ = forcestab_cooperating_max_stable_s_verdict(work_, lo_);
+        if (start_ == 0) status = FORCESTAB_EUNSTABLE;
+        else if (start_ < 0) status = FORCESTAB_EUNDECIDED;
+    }
+    if (status != FORCESTAB_OK) {
+        *s_max = FORCESTAB_NAN;
+        *s_unstable = FORCESTAB_NAN;
+        return status;
+    }
+    for (; k_ < 64 && at_hi_ == 1; ++k_) {
+        hi_ = FORCESTAB_R(1e-09) + FORCESTAB_R(0.001) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k_);
+        at_hi_ = forcestab_cooperating_max_stable_s_verdict(work_, hi_);
+        if (at_hi_ == 1) lo_ = hi_;
+        else if (at_hi_ == 0) top_ = hi_;
+    }
+    if (at_hi_ == 1) {
+        *s_max = FORCESTAB_INF;
+        *s_unstable = FORCESTAB_INF;
+        return FORCESTAB_OK;
+    }
+    for (int i_ = 0; i_ < 64; ++i_) {
+        const forcestab_real mid_ = lo_ + FORCESTAB_R(0.5) * (hi_ - lo_);
+        int at_mid_;
+        if (!(mid_ > lo_ && mid_ < hi_)) break;
+        at_mid_ = forcestab_cooperating_max_stable_s_verdict(work_, mid_);
+        if (at_mid_ == 1) {
+            lo_ = mid_;
+        } else {
+            hi_ = mid_;
+            at_hi_ = at_mid_;
+            if (at_mid_ == 0) top_ = mid_;
+        }
+    }
+    if (at_hi_ < 0) {
+        for (; k_ < 64 && !(top_ < FORCESTAB_INF); ++k_) {
+            const forcestab_real probe_ = FORCESTAB_R(1e-09)
+                    + FORCESTAB_R(0.001) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k_);
+            if (forcestab_cooperating_max_stable_s_verdict(work_, probe_) == 0) top_ = probe_;
+        }
+        if (!(top_ < FORCESTAB_INF)) {
+            *s_max = FORCESTAB_NAN;
+            *s_unstable = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        for (int i_ = 0; i_ < 64; ++i_) {
+            const forcestab_real mid_ = hi_ + FORCESTAB_R(0.5) * (top_ - hi_);
+            if (!(mid_ > hi_ && mid_ < top_)) break;
+            if (forcestab_cooperating_max_stable_s_verdict(work_, mid_) == 0) top_ = mid_;
+            else hi_ = mid_;
+        }
+    }
+    *s_max = lo_;
+    *s_unstable = top_;
+    return FORCESTAB_OK;
+}
+
+/* Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the
+   Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19). */
+int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable)
+{
+    forcestab_cooperating_stable_prepared work_;
+    return forcestab_cooperating_max_stable_s_ws(alpha, beta, mu, f, v, tau, &work_, s_max, s_unstable);
+}
+
+/* Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by
+   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
+   (18): the search in the work type. */
+static int forcestab_cooperating_sstar_exact_work(forcestab_work alpha, forcestab_work beta, forcestab_work mu,
+        forcestab_work f, forcestab_work v, forcestab_work tau, forcestab_work *sstar_exact,
+        forcestab_work *omega_exact)
+{
+    const forcestab_work w0 = beta*f;
+    const forcestab_work w1 = (alpha*alpha);
+    const forcestab_work w2 = (beta*beta);
+    const forcestab_work w3 = 2*alpha;
+    const forcestab_work w4 = beta*w3;
+    const forcestab_work w5 = (f*f);
+    const forcestab_work w6 = (v*v);
+    const forcestab_work w7 = 2*v;
+    const forcestab_work w8 = w0*w7;
+    const forcestab_work w9 = w2*w5;
+    const forcestab_work w10 = 2*beta;
+    const forcestab_work w11 = 4*w1;
+    const forcestab_work w12 = 4*mu;
+    const forcestab_work w13 = (mu*mu);
+    const forcestab_work w14 = 4*w2;
+    const forcestab_work w15 = -w12 + w14;
+    const forcestab_work d_[3] = {1, alpha + beta, 1};
+    const forcestab_work r_[2] = {f, v + w0};
+    const forcestab_work n_[1] = {1};
+    const forcestab_work p_[3] = {1, w1 + w2 + w4 - 2, 1};
+    const forcestab_work rho_[2] = {w5, w6 + w8 + w9};
+    const forcestab_work q_[1] = {1};
+    const forcestab_work d1_[4] = {w3, mu + w4 + 2, alpha*mu + beta*mu + w10, mu};
+    const forcestab_work r1_[3] = {w7, f*mu + v*w10, mu*v + mu*w0};
+    const forcestab_work n1_[3] = {2, w10, mu};
+    const forcestab_work p1_[5] = {0, w11, -mu*w11 + w11*w2 + w12 + w13 + 4,
+            w1*w13 + w12*w2 + w13*w2 + w13*w4 - 2*w13 + w15, w13};
+    const forcestab_work rho1_[4] = {0, 4*w6, -w12*w6 + w13*w5 + w14*w6, w13*w6 + w13*w8 + w13*w9};
+    const forcestab_work q1_[3] = {4, w15, w13};
+    const forcestab_work at_ = tau;
+    forcestab_work found_[4];
+    int lower_ = 1;
+    if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d_, 3, r_, 2, n_, 0, p_, 3, rho_, 2, at_);
+    if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4,
+            at_);
+    if (lower_ < 0) return FORCESTAB_EUNDECIDED;
+    found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
+    if (lower_ == 1) {
+    found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
+            found_[3] = FORCESTAB_WORK_R(0.0);
+    if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2, found_)
+            != 0) return FORCESTAB_EUNDECIDED;
+    if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2,
+            found_) != 0) return FORCESTAB_EUNDECIDED;
+    }
+    {
+        const forcestab_work g_plus_ = found_[2];
+        const forcestab_work omega_plus_ = found_[3];
+        *sstar_exact = g_plus_;
+        *omega_exact = omega_plus_;
+    }
+    return FORCESTAB_OK;
+}
+
+/* Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by
+   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
+   (18). */
+int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
+        forcestab_real v, forcestab_real tau, forcestab_real *sstar_exact, forcestab_real *omega_exact)
+{
+    int status = FORCESTAB_OK;
+    if (!sstar_exact || !omega_exact) {
+        if (sstar_exact) *sstar_exact = FORCESTAB_NAN;
+        if (omega_exact) *omega_exact = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(beta) && beta >= 0)) status = 2;
+    else if (!(isfinite(mu) && mu > 0)) status = 3;
+    else if (!(isfinite(f) && f >= 0)) status = 4;
+    else if (!(isfinite(v) && v >= 0)) status = 5;
+    else if (!(isfinite(tau) && tau > 0)) status = 6;
+
+    if (status != FORCESTAB_OK) {
+        *sstar_exact = FORCESTAB_NAN;
+        *omega_exact = FORCESTAB_NAN;
+        return status;
+    }
+    forcestab_work result_[2];
+    status = forcestab_cooperating_sstar_exact_work((forcestab_work)alpha, (forcestab_work)beta, (forcestab_work)mu,
+            (forcestab_work)f, (forcestab_work)v, (forcestab_work)tau, &result_[0], &result_[1]);
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
+        status = FORCESTAB_EUNDECIDED;
+    }
+    if (status != FORCESTAB_OK) {
+        *sstar_exact = FORCESTAB_NAN;
+        *omega_exact = FORCESTAB_NAN;
+        return status;
+    }
+    *sstar_exact = (forcestab_real)result_[0];
+    *omega_exact = (forcestab_real)result_[1];
+    return FORCESTAB_OK;
+}
+
+/* Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by
+   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
+   (18), (16): the search in the work type. */
+static int forcestab_cooperating_kp_star_exact_work(forcestab_work C1, forcestab_work C2, forcestab_work rho,
+        forcestab_work J, forcestab_work k, forcestab_work M0, forcestab_work b, forcestab_work kV, forcestab_work kF,
+        forcestab_work T, forcestab_work *kp_star_exact, forcestab_work *omega_star)
+{
+    const forcestab_work w0 = (FORCESTAB_WORK_R(1.0)/FORCESTAB_WORK_SQRT(J));
+    const forcestab_work w1 = FORCESTAB_WORK_SQRT(k);
+    const forcestab_work w2 = (FORCESTAB_WORK_R(1.0)/w1);
+    const forcestab_work w3 = w0*w2;
+    const forcestab_work w4 = b*rho;
+    const forcestab_work w5 = w3*w4;
+    const forcestab_work w6 = (FORCESTAB_WORK_R(1.0)/rho);
+    const forcestab_work w7 = C2*w3*w6;
+    const forcestab_work w8 = C1*kF;
+    const forcestab_work w9 = C1*kV;
+    const forcestab_work w10 = w3*w9;
+    const forcestab_work w11 = b*w8;
+    const forcestab_work w12 = (FORCESTAB_WORK_R(1.0)/J);
+    const forcestab_work w13 = (FORCESTAB_WORK_R(1.0)/k);
+    const forcestab_work w14 = w12*w13;
+    const forcestab_work w15 = 2*w14;
+    const forcestab_work w16 = b*w15;
+    const forcestab_work w17 = C2*w16;
+    const forcestab_work w18 = (rho*rho);
+    const forcestab_work w19 = (FORCESTAB_WORK_R(1.0)/w18);
+    const forcestab_work w20 = (C2*C2);
+    const forcestab_work w21 = w14*w19*w20;
+    const forcestab_work w22 = w12*w18;
+    const forcestab_work w23 = (b*b);
+    const forcestab_work w24 = w13*w23;
+    const forcestab_work w25 = w22*w24;
+    const forcestab_work w26 = (C1*C1);
+    const forcestab_work w27 = (kF*kF)*w26;
+    const forcestab_work w28 = (kV*kV)*w26;
+    const forcestab_work w29 = w14*w28;
+    const forcestab_work w30 = kF*kV*w26;
+    const forcestab_work w31 = w24*w27;
+    const forcestab_work w32 = M0*w22;
+    const forcestab_work w33 = 2*w5;
+    const forcestab_work w34 = M0*w2/(J*FORCESTAB_WORK_SQRT(J));
+    const forcestab_work w35 = w18*w34;
+    const forcestab_work w36 = 4*w32;
+    const forcestab_work w37 = (rho*rho*rho*rho);
+    const forcestab_work w38 = (FORCESTAB_WORK_R(1.0)/(J*J));
+    const forcestab_work w39 = (M0*M0);
+    const forcestab_work w40 = w38*w39;
+    const forcestab_work w41 = w37*w40;
+    const forcestab_work w42 = w13*w20;
+    const forcestab_work w43 = 4*w38;
+    const forcestab_work w44 = M0*w43;
+    const forcestab_work w45 = w23*w43/(k*k);
+    const forcestab_work w46 = w39/(J*J*J);
+    const forcestab_work w47 = w37*w46;
+    const forcestab_work w48 = 2*b*w13*w47;
+    const forcestab_work w49 = w13*w28;
+    const forcestab_work d_[3] = {1, w5 + w7, 1};
+    const forcestab_work r_[2] = {w6*w8, w10 + w11*w3};
+    const forcestab_work n_[1] = {1};
+    const forcestab_work p_[3] = {1, w17 + w21 + w25 - 2, 1};
+    const forcestab_work rho_[2] = {w19*w27, w12*w31 + w16*w30 + w29};
+    const forcestab_work q_[1] = {1};
+    const forcestab_work d1_[4] = {2*w7, w17 + w32 + 2, C2*rho*w34 + b*(rho*rho*rho)*w34 + w33, w32};
+    const forcestab_work r1_[3] = {2*w10, M0*rho*w12*w8 + w15*w4*w9, w11*w35 + w35*w9};
+    const forcestab_work n1_[3] = {2, w33, w32};
+    const forcestab_work p1_[5] = {0, 4*w21, w20*w45 + w36 + w41 - w42*w44 + 4,
+            C2*w48 + (rho*rho*rho*rho*rho*rho)*w24*w46 + w18*w42*w46 + w24*w37*w44 + 4*w25 - w36 - 2*w41, w41};
+    const forcestab_work rho1_[4] = {0, 4*w29, w18*w27*w40 + w18*w28*w45 - w18*w44*w49, w30*w48 + w31*w47 + w47*w49};
+    const forcestab_work q1_[3] = {4, 4*w12*w13*w18*w23 - w36, w41};
+    const forcestab_work at_ = T*rho*w0*w1;
+    forcestab_work found_[4];
+    int lower_ = 1;
+    if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d_, 3, r_, 2, n_, 0, p_, 3, rho_, 2, at_);
+    if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4,
+            at_);
+    if (lower_ < 0) return FORCESTAB_EUNDECIDED;
+    found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
+    if (lower_ == 1) {
+    found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
+            found_[3] = FORCESTAB_WORK_R(0.0);
+    if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2, found_)
+            != 0) return FORCESTAB_EUNDECIDED;
+    if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2,
+            found_) != 0) return FORCESTAB_EUNDECIDED;
+    }
+    {
+        const forcestab_work g_plus_ = found_[2];
+        const forcestab_work omega_plus_ = found_[3];
+        *kp_star_exact = g_plus_*k*rho/C1;
+        *omega_star = FORCESTAB_WORK_SQRT(k)*omega_plus_*rho/FORCESTAB_WORK_SQRT(J);
+    }
+    return FORCESTAB_OK;
+}
+
+/* Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by
+   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
+   (18), (16). */
+int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
+        forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real T,
+        forcestab_real *kp_star_exact, forcestab_real *omega_star)
+{
+    int status = FORCESTAB_OK;
+    if (!kp_star_exact || !omega_star) {
+        if (kp_star_exact) *kp_star_exact = FORCESTAB_NAN;
+        if (omega_star) *omega_star = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(C1) && C1 > 0)) status = 1;
+    else if (!(isfinite(C2) && C2 > 0)) status = 2;
+    else if (!(isfinite(rho) && rho > 0)) status = 3;
+    else if (!(isfinite(J) && J > 0)) status = 4;
+    else if (!(isfinite(k) && k > 0)) status = 5;
+    else if (!(isfinite(M0) && M0 > 0)) status = 6;
+    else if (!(isfinite(b) && b >= 0)) status = 7;
+    else if (!(isfinite(kV) && kV >= 0)) status = 8;
+    else if (!(isfinite(kF) && kF >= 0)) status = 9;
+    else if (!(isfinite(T) && T > 0)) status = 10;
+
+    if (status != FORCESTAB_OK) {
+        *kp_star_exact = FORCESTAB_NAN;
+        *omega_star = FORCESTAB_NAN;
+        return status;
+    }
+    forcestab_work result_[2];
+    status = forcestab_cooperating_kp_star_exact_work((forcestab_work)C1, (forcestab_work)C2, (forcestab_work)rho,
+            (forcestab_work)J, (forcestab_work)k, (forcestab_work)M0, (forcestab_work)b, (forcestab_work)kV,
+            (forcestab_work)kF, (forcestab_work)T, &result_[0], &result_[1]);
+    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
+        status = FORCESTAB_EUNDECIDED;
+    }
+    if (status != FORCESTAB_OK) {
+        *kp_star_exact = FORCESTAB_NAN;
+        *omega_star = FORCESTAB_NAN;
+        return status;
+    }
+    *kp_star_exact = (forcestab_real)result_[0];
+    *omega_star = (forcestab_real)result_[1];
+    return FORCESTAB_OK;
+}
+
+
+#ifndef FORCESTAB_NO_MANY
+/* forcestab_cooperating_charpoly at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_cooperating_charpoly_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_v,
+        const forcestab_real *in_tau, const forcestab_real *in_s, forcestab_real *restrict a0,
+        forcestab_real *restrict a1, forcestab_real *restrict a2, forcestab_real *restrict a3,
+        forcestab_real *restrict a4, forcestab_real *restrict a5, forcestab_real *restrict a6,
+        forcestab_real *restrict a7, forcestab_real *restrict a8, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_v || !in_tau || !in_s || !a0 || !a1 || !a2 || !a3 || !a4 || !a5
+            || !a6 || !a7 || !a8 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (a0) a0[k_] = FORCESTAB_NAN;
+            if (a1) a1[k_] = FORCESTAB_NAN;
+            if (a2) a2[k_] = FORCESTAB_NAN;
+            if (a3) a3[k_] = FORCESTAB_NAN;
+            if (a4) a4[k_] = FORCESTAB_NAN;
+            if (a5) a5[k_] = FORCESTAB_NAN;
+            if (a6) a6[k_] = FORCESTAB_NAN;
+            if (a7) a7[k_] = FORCESTAB_NAN;
+            if (a8) a8[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(f) && f >= 0)) status = 4;
+        else if (!(isfinite(v) && v >= 0)) status = 5;
+        else if (!(isfinite(tau) && tau >= 0)) status = 6;
+        else if (!(isfinite(s) && s > 0)) status = 7;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 8;
+        else if (!(beta <= 1000)) status = 9;
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 10;
+        else if (!(f <= 1000)) status = 11;
+        else if (!(v <= 1000)) status = 12;
+        else if (!(tau <= 1000)) status = 13;
+        else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status =
+                14;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        const forcestab_real w0 = (tau*tau);
+        const forcestab_real w1 = mu*w0;
+        const forcestab_real w2 = 2*w0;
+        const forcestab_real w3 = beta*w2;
+        const forcestab_real w4 = 2*mu;
+        const forcestab_real w5 = tau*w4;
+        const forcestab_real w6 = 2*beta;
+        const forcestab_real w7 = w1*w6;
+        const forcestab_real w8 = 2*alpha;
+        const forcestab_real w9 = w1*w8 + w7;
+        const forcestab_real w10 = (beta*beta);
+        const forcestab_real w11 = w10*w2;
+        const forcestab_real w12 = 4*tau;
+        const forcestab_real w13 = beta*w12;
+        const forcestab_real w14 = (alpha*alpha);
+        const forcestab_real w15 = mu*w6;
+        const forcestab_real w16 = f*w15;
+        const forcestab_real w17 = tau*w16;
+        const forcestab_real w18 = v*w5;
+        const forcestab_real w19 = mu*w13;
+        const forcestab_real w20 = 4*beta;
+        const forcestab_real w21 = w0*w20;
+        const forcestab_real w22 = mu*w12;
+        const forcestab_real w23 = alpha*w21 + alpha*w22 + w18 + w19 + w2;
+        const forcestab_real w24 = w10*w12;
+        const forcestab_real w25 = 4*alpha;
+        const forcestab_real w26 = 2*w10;
+        const forcestab_real w27 = f*w26;
+        const forcestab_real w28 = tau*w27;
+        const forcestab_real w29 = v*w15;
+        const forcestab_real w30 = f*w5;
+        const forcestab_real w31 = v*w4;
+        const forcestab_real w32 = alpha*w4;
+        const forcestab_real w33 = s*w5;
+        const forcestab_real w34 = v*w13;
+        const forcestab_real w35 = 8*tau;
+        const forcestab_real w36 = beta*w35;
+        const forcestab_real w37 = alpha*w36 + w12 + w15 + w30 + w31 + w32 + w33 + w34;
+        const forcestab_real w38 = mu*w10;
+        const forcestab_real w39 = (v*v);
+        const forcestab_real w40 = v*w12;
+        const forcestab_real w41 = (f*f);
+        const forcestab_real w42 = f*w4;
+        const forcestab_real w43 = v*w26;
+        const forcestab_real w44 = f*w13;
+        const forcestab_real w45 = s*w15;
+        const forcestab_real w46 = v*w20;
+        const forcestab_real w47 = alpha*w20;
+        const forcestab_real w48 = s*w13;
+        const forcestab_real w49 = s*w4 + w42 + w46 + w47 + w48 + 2;
+        const forcestab_real w50 = s*w20;
+        const forcestab_real w51 = 4*v;
+        const forcestab_real w52 = 2*f;
+        const forcestab_real w53 = tau*w52;
+        const forcestab_real w54 = f*w20;
+        const forcestab_real w55 = s*w12;
+        const forcestab_real w56 = mu*w41;
+        const forcestab_real w57 = s*w26;
+        const forcestab_real w58 = (s*s);
+        const forcestab_real w59 = 2*v;
+        const forcestab_real w60 = 2*s;
+
+        a0[k_] = bad_ ? FORCESTAB_NAN : (w1);
+        a1[k_] = bad_ ? FORCESTAB_NAN : (w3 + w5 + w9);
+        a2[k_] = bad_ ? FORCESTAB_NAN : (alpha*w7 + mu + w1*w10 + w1*w14 + 2*w1 + w11 + w13 + w17 + w23);
+        a3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w11 + alpha*w17 + alpha*w18 + alpha*w19 + tau*w29 + w0*w25 + w10*w30
+                + w10*w5 + w14*w3 + w14*w5 + w16 + w21 + w22 + w24 + w28 + w37 + w6 + w9);
+        a4[k_] = bad_ ? FORCESTAB_NAN : (alpha*w15 + alpha*w16 + alpha*w24 + alpha*w28 + alpha*w30 + alpha*w31
+                + alpha*w33 + alpha*w34 + alpha*w35 + f*w19 + mu*w14 + mu*w39 + tau*w43 + tau*w45 + v*w16 + w1 + w10*w42
+                + w13*w14 + w14*w2 + w23 + w26 + w27 + w29 + w36 + w38*w41 + w38 + w4 + w40 + w44 + w49);
+        a5[k_] = bad_ ? FORCESTAB_NAN : (alpha*w2 + alpha*w26 + alpha*w27 + alpha*w40 + alpha*w44 + alpha*w46
+                + alpha*w48 + f*w31 + f*w32 + mu*w54 + s*w16 + s*w31 + s*w32 + tau*w57 + v*w27 + w12*w14 + w14*w6 + w20
+                + w25 + w37 + w39*w6 + w43 + w45 + w5 + w50 + w51 + w53 + w54 + w55 + w56*w6);
+        a6[k_] = bad_ ? FORCESTAB_NAN : (alpha*w12 + alpha*w51 + alpha*w53 + alpha*w55 + f*w46 + f*w47 + mu*w58 + mu
+                + s*w27 + s*w42 + s*w46 + s*w47 + 4*s + tau*w59 + 2*w14 + 2*w39 + w49 + w52 + w56 + w57);
+        a7[k_] = bad_ ? FORCESTAB_NAN : (alpha*w52 + s*w25 + s*w51 + s*w54 + tau*w60 + v*w52 + w50 + w58*w6 + w59 + w8);
+        a8[k_] = bad_ ? FORCESTAB_NAN : (s*w52 + 2*w58 + w60);
+    }
+    return first_;
+}
+
+/* forcestab_cooperating_factors at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_cooperating_factors_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_v,
+        const forcestab_real *in_tau, const forcestab_real *in_s, forcestab_real *restrict F3_0,
+        forcestab_real *restrict F3_1, forcestab_real *restrict F3_2, forcestab_real *restrict F3_3,
+        forcestab_real *restrict F5_0, forcestab_real *restrict F5_1, forcestab_real *restrict F5_2,
+        forcestab_real *restrict F5_3, forcestab_real *restrict F5_4, forcestab_real *restrict F5_5,
+        int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_v || !in_tau || !in_s || !F3_0 || !F3_1 || !F3_2 || !F3_3
+            || !F5_0 || !F5_1 || !F5_2 || !F5_3 || !F5_4 || !F5_5 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (F3_0) F3_0[k_] = FORCESTAB_NAN;
+            if (F3_1) F3_1[k_] = FORCESTAB_NAN;
+            if (F3_2) F3_2[k_] = FORCESTAB_NAN;
+            if (F3_3) F3_3[k_] = FORCESTAB_NAN;
+            if (F5_0) F5_0[k_] = FORCESTAB_NAN;
+            if (F5_1) F5_1[k_] = FORCESTAB_NAN;
+            if (F5_2) F5_2[k_] = FORCESTAB_NAN;
+            if (F5_3) F5_3[k_] = FORCESTAB_NAN;
+            if (F5_4) F5_4[k_] = FORCESTAB_NAN;
+            if (F5_5) F5_5[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(f) && f >= 0)) status = 4;
+        else if (!(isfinite(v) && v >= 0)) status = 5;
+        else if (!(isfinite(tau) && tau >= 0)) status = 6;
+        else if (!(isfinite(s) && s > 0)) status = 7;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 8;
+        else if (!(beta <= 1000)) status = 9;
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 10;
+        else if (!(f <= 1000)) status = 11;
+        else if (!(v <= 1000)) status = 12;
+        else if (!(tau <= 1000)) status = 13;
+        else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status =
+                14;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        const forcestab_real w0 = alpha*tau;
+        const forcestab_real w1 = beta*tau;
+        const forcestab_real w2 = beta*f;
+        const forcestab_real w3 = mu*tau;
+        const forcestab_real w4 = 2*beta;
+        const forcestab_real w5 = 2*alpha;
+
+        F3_0[k_] = bad_ ? FORCESTAB_NAN : (tau);
+        F3_1[k_] = bad_ ? FORCESTAB_NAN : (w0 + w1 + 1);
+        F3_2[k_] = bad_ ? FORCESTAB_NAN : (alpha + beta + tau + v + w2);
+        F3_3[k_] = bad_ ? FORCESTAB_NAN : (f + s + 1);
+        F5_0[k_] = bad_ ? FORCESTAB_NAN : (w3);
+        F5_1[k_] = bad_ ? FORCESTAB_NAN : (mu*w0 + mu*w1 + mu + 2*w1);
+        F5_2[k_] = bad_ ? FORCESTAB_NAN : (alpha*mu + beta*mu + mu*v + mu*w2 + 2*tau + w1*w5 + w3 + w4);
+        F5_3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w4 + f*mu + mu*s + mu + v*w4 + 2*w0 + 2);
+        F5_4[k_] = bad_ ? FORCESTAB_NAN : (s*w4 + 2*v + w5);
+        F5_5[k_] = bad_ ? FORCESTAB_NAN : (2*s);
+    }
+    return first_;
+}
+
+/* forcestab_cooperating_minors at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_cooperating_minors_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_v,
+        const forcestab_real *in_tau, const forcestab_real *in_s, forcestab_real *restrict Delta3_1,
+        forcestab_real *restrict Delta3_2, forcestab_real *restrict Delta3_3, forcestab_real *restrict Delta5_1,
+        forcestab_real *restrict Delta5_2, forcestab_real *restrict Delta5_3, forcestab_real *restrict Delta5_4,
+        forcestab_real *restrict Delta5_5, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_v || !in_tau || !in_s || !Delta3_1 || !Delta3_2 || !Delta3_3
+            || !Delta5_1 || !Delta5_2 || !Delta5_3 || !Delta5_4 || !Delta5_5 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (Delta3_1) Delta3_1[k_] = FORCESTAB_NAN;
+            if (Delta3_2) Delta3_2[k_] = FORCESTAB_NAN;
+            if (Delta3_3) Delta3_3[k_] = FORCESTAB_NAN;
+            if (Delta5_1) Delta5_1[k_] = FORCESTAB_NAN;
+            if (Delta5_2) Delta5_2[k_] = FORCESTAB_NAN;
+            if (Delta5_3) Delta5_3[k_] = FORCESTAB_NAN;
+            if (Delta5_4) Delta5_4[k_] = FORCESTAB_NAN;
+            if (Delta5_5) Delta5_5[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(f) && f >= 0)) status = 4;
+        else if (!(isfinite(v) && v >= 0)) status = 5;
+        else if (!(isfinite(tau) && tau > 0)) status = 6;
+        else if (!(isfinite(s) && s > 0)) status = 7;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 8;
+        else if (!(beta <= 1000)) status = 9;
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 10;
+        else if (!(f <= 1000)) status = 11;
+        else if (!(v <= 1000)) status = 12;
+        else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 13;
+        else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status =
+                14;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real v = in_v[k_];
+        const forcestab_real tau = in_tau[k_];
+        const forcestab_real s = in_s[k_];
+
+        const forcestab_real w0 = alpha*tau;
+        const forcestab_real w1 = beta*tau;
+        const forcestab_real w2 = beta*f;
+        const forcestab_real w3 = (beta*beta);
+        const forcestab_real w4 = tau*w3;
+        const forcestab_real w5 = f*w4;
+        const forcestab_real w6 = alpha*f;
+        const forcestab_real w7 = w1*w6;
+        const forcestab_real w8 = (tau*tau);
+        const forcestab_real w9 = beta*w8;
+        const forcestab_real w10 = (alpha*alpha);
+        const forcestab_real w11 = tau*w10;
+        const forcestab_real w12 = alpha*w8;
+        const forcestab_real w13 = f*tau;
+        const forcestab_real w14 = s*tau;
+        const forcestab_real w15 = v*w1;
+        const forcestab_real w16 = v*w0;
+        const forcestab_real w17 = 2*w1;
+        const forcestab_real w18 = alpha*w17;
+        const forcestab_real w19 = alpha + beta + v + w11 + w12 - w13 - w14 + w15 + w16 + w18 + w4 + w9;
+        const forcestab_real w20 = beta*s;
+        const forcestab_real w21 = (f*f);
+        const forcestab_real w22 = beta*w21;
+        const forcestab_real w23 = f*v;
+        const forcestab_real w24 = s*v;
+        const forcestab_real w25 = alpha*s;
+        const forcestab_real w26 = tau*w21;
+        const forcestab_real w27 = (s*s);
+        const forcestab_real w28 = tau*w27;
+        const forcestab_real w29 = 2*w2;
+        const forcestab_real w30 = s*w2;
+        const forcestab_real w31 = w2*w8;
+        const forcestab_real w32 = s*w9;
+        const forcestab_real w33 = f*w11;
+        const forcestab_real w34 = f*w12;
+        const forcestab_real w35 = s*w4;
+        const forcestab_real w36 = s*w11;
+        const forcestab_real w37 = w21*w4;
+        const forcestab_real w38 = s*w12;
+        const forcestab_real w39 = 2*s;
+        const forcestab_real w40 = 2*w5;
+        const forcestab_real w41 = w1*w23;
+        const forcestab_real w42 = w1*w24;
+        const forcestab_real w43 = w1*w21;
+        const forcestab_real w44 = w0*w23;
+        const forcestab_real w45 = s*w5;
+        const forcestab_real w46 = w0*w24;
+        const forcestab_real w47 = w17*w25;
+        const forcestab_real w48 = mu*w0;
+        const forcestab_real w49 = mu*w1;
+        const forcestab_real w50 = beta*mu;
+        const forcestab_real w51 = (mu*mu);
+        const forcestab_real w52 = alpha*w51;
+        const forcestab_real w53 = beta*w51;
+        const forcestab_real w54 = v*w51;
+        const forcestab_real w55 = 4*w9;
+        const forcestab_real w56 = 4*w4;
+        const forcestab_real w57 = w2*w51;
+        const forcestab_real w58 = 4*alpha;
+        const forcestab_real w59 = w49*w58;
+        const forcestab_real w60 = mu*w55;
+        const forcestab_real w61 = w13*w51;
+        const forcestab_real w62 = w14*w51;
+        const forcestab_real w63 = w0*w54;
+        const forcestab_real w64 = w1*w54;
+        const forcestab_real w65 = w12*w51;
+        const forcestab_real w66 = w11*w51;
+        const forcestab_real w67 = w51*w9;
+        const forcestab_real w68 = w4*w51;
+        const forcestab_real w69 = w17*w52;
+        const forcestab_real w70 = w51*w7;
+        const forcestab_real w71 = 4*w3;
+        const forcestab_real w72 = w5*w51;
+        const forcestab_real w73 = 2*w3;
+        const forcestab_real w74 = mu*w12;
+        const forcestab_real w75 = mu*w10;
+        const forcestab_real w76 = 2*w9;
+        const forcestab_real w77 = 4*w50;
+        const forcestab_real w78 = (mu*mu*mu);
+        const forcestab_real w79 = alpha*w78;
+        const forcestab_real w80 = beta*w78;
+        const forcestab_real w81 = v*w78;
+        const forcestab_real w82 = 4*w53;
+        const forcestab_real w83 = 8*w9;
+        const forcestab_real w84 = 8*w4;
+        const forcestab_real w85 = w6*w78;
+        const forcestab_real w86 = w25*w78;
+        const forcestab_real w87 = w20*w78;
+        const forcestab_real w88 = w23*w78;
+        const forcestab_real w89 = w24*w78;
+        const forcestab_real w90 = 8*mu;
+        const forcestab_real w91 = 8*alpha;
+        const forcestab_real w92 = (tau*tau*tau);
+        const forcestab_real w93 = beta*w92;
+        const forcestab_real w94 = mu*w71;
+        const forcestab_real w95 = (beta*beta*beta);
+        const forcestab_real w96 = 8*w95;
+        const forcestab_real w97 = w29*w78;
+        const forcestab_real w98 = 12*mu;
+        const forcestab_real w99 = v*w94;
+        const forcestab_real w100 = v*w96;
+        const forcestab_real w101 = tau*w100;
+        const forcestab_real w102 = w13*w78;
+        const forcestab_real w103 = w14*w78;
+        const forcestab_real w104 = w1*w81;
+        const forcestab_real w105 = w12*w78;
+        const forcestab_real w106 = w11*w78;
+        const forcestab_real w107 = w78*w9;
+        const forcestab_real w108 = w50*w91;
+        const forcestab_real w109 = w1*w52;
+        const forcestab_real w110 = alpha*v;
+        const forcestab_real w111 = 4*mu;
+        const forcestab_real w112 = w1*w88;
+        const forcestab_real w113 = 16*w3;
+        const forcestab_real w114 = w113*w12;
+        const forcestab_real w115 = 2*w53;
+        const forcestab_real w116 = (v*v);
+        const forcestab_real w117 = s*w8;
+        const forcestab_real w118 = w117*w96;
+        const forcestab_real w119 = w28*w78;
+        const forcestab_real w120 = w1*w85;
+        const forcestab_real w121 = mu*w110;
+        const forcestab_real w122 = 8*w3;
+        const forcestab_real w123 = mu*w122;
+        const forcestab_real w124 = 4*w95;
+        const forcestab_real w125 = f*w48;
+        const forcestab_real w126 = w17*w51;
+        const forcestab_real w127 = alpha*w92;
+        const forcestab_real w128 = w51*w73;
+        const forcestab_real w129 = mu*w114;
+        const forcestab_real w130 = 2*w51;
+        const forcestab_real w131 = w0*w130*w95;
+        const forcestab_real w132 = (alpha*alpha*alpha);
+        const forcestab_real w133 = w132*w92;
+        const forcestab_real w134 = w132*w51;
+        const forcestab_real w135 = 4*w51;
+        const forcestab_real w136 = w135*w31;
+        const forcestab_real w137 = 2*w78;
+        const forcestab_real w138 = mu*w118;
+        const forcestab_real w139 = 2*w95;
+        const forcestab_real w140 = w139*w54;
+        const forcestab_real w141 = w10*w92;
+        const forcestab_real w142 = w122*w141;
+        const forcestab_real w143 = w10*w8;
+        const forcestab_real w144 = w143*w96;
+        const forcestab_real w145 = v*w74;
+        const forcestab_real w146 = w10*w51;
+        const forcestab_real w147 = w143*w95;
+        const forcestab_real w148 = w132*w8;
+        const forcestab_real w149 = w8*w95;
+        const forcestab_real w150 = w51*w71;
+        const forcestab_real w151 = 8*v;
+        const forcestab_real w152 = w151*w50;
+        const forcestab_real w153 = 8*s;
+        const forcestab_real w154 = 2*w80;
+        const forcestab_real w155 = alpha*w154;
+        const forcestab_real w156 = 16*w9;
+        const forcestab_real w157 = alpha*w156;
+        const forcestab_real w158 = w0*w113;
+        const forcestab_real w159 = v*w154;
+        const forcestab_real w160 = w20*w92;
+        const forcestab_real w161 = 16*w160;
+        const forcestab_real w162 = 16*v;
+        const forcestab_real w163 = w10*w137;
+        const forcestab_real w164 = w116*w137;
+        const forcestab_real w165 = 8*w2;
+        const forcestab_real w166 = 4*w79;
+        const forcestab_real w167 = 24*mu;
+        const forcestab_real w168 = w167*w9;
+        const forcestab_real w169 = 8*w20;
+        const forcestab_real w170 = 24*w3;
+        const forcestab_real w171 = mu*w113;
+        const forcestab_real w172 = mu*w96;
+        const forcestab_real w173 = 32*w95;
+        const forcestab_real w174 = w16*w173;
+        const forcestab_real w175 = (beta*beta*beta*beta);
+        const forcestab_real w176 = 16*w175;
+        const forcestab_real w177 = s*w0;
+        const forcestab_real w178 = f*w0;
+        const forcestab_real w179 = w135*w178;
+        const forcestab_real w180 = w137*w178;
+        const forcestab_real w181 = 4*w78;
+        const forcestab_real w182 = s*w181;
+        const forcestab_real w183 = w0*w182;
+        const forcestab_real w184 = 8*w10;
+        const forcestab_real w185 = 4*w81;
+        const forcestab_real w186 = 16*w49;
+        const forcestab_real w187 = w1*w51;
+        const forcestab_real w188 = w153*w187;
+        const forcestab_real w189 = w17*w78;
+        const forcestab_real w190 = s*w189;
+        const forcestab_real w191 = v*w4;
+        const forcestab_real w192 = v*w176;
+        const forcestab_real w193 = w14*w192;
+        const forcestab_real w194 = 4*w54;
+        const forcestab_real w195 = 2*w81;
+        const forcestab_real w196 = w14*w185;
+        const forcestab_real w197 = 16*w141;
+        const forcestab_real w198 = 16*w95;
+        const forcestab_real w199 = w11*w198;
+        const forcestab_real w200 = f*w163;
+        const forcestab_real w201 = (v*v*v);
+        const forcestab_real w202 = w116*w123;
+        const forcestab_real w203 = w113*w117;
+        const forcestab_real w204 = tau*w116;
+        const forcestab_real w205 = w198*w204;
+        const forcestab_real w206 = f*w164;
+        const forcestab_real w207 = 32*w3;
+        const forcestab_real w208 = s*w207;
+        const forcestab_real w209 = s*w48;
+        const forcestab_real w210 = mu*w31;
+        const forcestab_real w211 = w1*w135;
+        const forcestab_real w212 = f*s;
+        const forcestab_real w213 = mu*w24;
+        const forcestab_real w214 = 16*w4;
+        const forcestab_real w215 = mu*w23;
+        const forcestab_real w216 = w24*w4;
+        const forcestab_real w217 = 32*w216;
+        const forcestab_real w218 = 2*w89;
+        const forcestab_real w219 = 12*w9;
+        const forcestab_real w220 = 12*w53;
+        const forcestab_real w221 = w76*w79;
+        const forcestab_real w222 = 12*w51;
+        const forcestab_real w223 = w0*w3;
+        const forcestab_real w224 = w3*w54;
+        const forcestab_real w225 = w137*w3;
+        const forcestab_real w226 = w25*w92;
+        const forcestab_real w227 = w113*w226;
+        const forcestab_real w228 = v*w207;
+        const forcestab_real w229 = w135*w95;
+        const forcestab_real w230 = w198*w38;
+        const forcestab_real w231 = w0*w21;
+        const forcestab_real w232 = 2*w92;
+        const forcestab_real w233 = w197*w50;
+        const forcestab_real w234 = w1*w146;
+        const forcestab_real w235 = 12*w234;
+        const forcestab_real w236 = w1*w181;
+        const forcestab_real w237 = w10*w236;
+        const forcestab_real w238 = mu*w132;
+        const forcestab_real w239 = w102*w132;
+        const forcestab_real w240 = (alpha*alpha*alpha*alpha);
+        const forcestab_real w241 = w50*w92;
+        const forcestab_real w242 = w187*w27;
+        const forcestab_real w243 = 8*w242;
+        const forcestab_real w244 = w116*w211;
+        const forcestab_real w245 = (s*s*s);
+        const forcestab_real w246 = w245*w78;
+        const forcestab_real w247 = w116*w189;
+        const forcestab_real w248 = w117*w3;
+        const forcestab_real w249 = w4*w54;
+        const forcestab_real w250 = w195*w4;
+        const forcestab_real w251 = w198*w24;
+        const forcestab_real w252 = w251*w8;
+        const forcestab_real w253 = f*w117;
+        const forcestab_real w254 = 8*w41;
+        const forcestab_real w255 = w42*w52;
+        const forcestab_real w256 = w175*w24;
+        const forcestab_real w257 = w10*w150;
+        const forcestab_real w258 = w143*w207;
+        const forcestab_real w259 = w135*w143;
+        const forcestab_real w260 = w113*w133;
+        const forcestab_real w261 = w116*w150;
+        const forcestab_real w262 = w225*w27;
+        const forcestab_real w263 = w27*w8;
+        const forcestab_real w264 = w176*w263;
+        const forcestab_real w265 = w12*w57;
+        const forcestab_real w266 = mu*w116;
+        const forcestab_real w267 = 8*w25;
+        const forcestab_real w268 = w55*w86;
+        const forcestab_real w269 = w158*w51;
+        const forcestab_real w270 = w122*w52;
+        const forcestab_real w271 = w71*w78;
+        const forcestab_real w272 = s*w229;
+        const forcestab_real w273 = w135*w175;
+        const forcestab_real w274 = w12*w24;
+        const forcestab_real w275 = 4*w65;
+        const forcestab_real w276 = w1*w10*w78;
+        const forcestab_real w277 = w141*w20;
+        const forcestab_real w278 = s*w234;
+        const forcestab_real w279 = mu*w198;
+        const forcestab_real w280 = 4*w88;
+        const forcestab_real w281 = w31*w54;
+        const forcestab_real w282 = w189*w27;
+        const forcestab_real w283 = s*w116;
+        const forcestab_real w284 = w24*w51;
+        const forcestab_real w285 = 16*w68;
+        const forcestab_real w286 = 32*w147;
+        const forcestab_real w287 = w10*w117;
+        const forcestab_real w288 = 8*w132;
+        const forcestab_real w289 = w288*w68;
+        const forcestab_real w290 = w263*w3;
+        const forcestab_real w291 = s*w261;
+        const forcestab_real w292 = w201*w51;
+        const forcestab_real w293 = w117*w225;
+        const forcestab_real w294 = w27*w81;
+        const forcestab_real w295 = s*w178;
+        const forcestab_real w296 = w207*w24;
+        const forcestab_real w297 = w51*w96;
+        const forcestab_real w298 = w46*w95;
+        const forcestab_real w299 = 8*w175;
+        const forcestab_real w300 = w24*w74;
+        const forcestab_real w301 = w135*w35;
+        const forcestab_real w302 = w27*w52;
+        const forcestab_real w303 = w0*w78;
+        const forcestab_real w304 = w27*w96;
+        const forcestab_real w305 = w116*w96;
+        const forcestab_real w306 = w10*w54;
+        const forcestab_real w307 = w117*w75;
+        const forcestab_real w308 = mu*v;
+        const forcestab_real w309 = w10*w249;
+        const forcestab_real w310 = w229*w33;
+        const forcestab_real w311 = mu*w162;
+        const forcestab_real w312 = w147*w311;
+        const forcestab_real w313 = w297*w36;
+        const forcestab_real w314 = 8*w134;
+        const forcestab_real w315 = 4*w132;
+        const forcestab_real w316 = w122*w51;
+        const forcestab_real w317 = w27*w54;
+        const forcestab_real w318 = w124*w27;
+        const forcestab_real w319 = w116*w124;
+        const forcestab_real w320 = w143*w316;
+        const forcestab_real w321 = w263*w51;
+        const forcestab_real w322 = w113*w321;
+        const forcestab_real w323 = w23*w68;
+        const forcestab_real w324 = w24*w68;
+        const forcestab_real w325 = 16*alpha;
+        const forcestab_real w326 = mu*w20;
+        const forcestab_real w327 = 16*w20;
+        const forcestab_real w328 = w166*w20;
+        const forcestab_real w329 = 32*w9;
+        const forcestab_real w330 = w25*w329;
+        const forcestab_real w331 = 8*w24;
+        const forcestab_real w332 = w185*w20;
+        const forcestab_real w333 = w10*w182;
+        const forcestab_real w334 = 32*w27;
+        const forcestab_real w335 = w181*w283;
+        const forcestab_real w336 = 16*w57;
+        const forcestab_real w337 = 48*mu;
+        const forcestab_real w338 = w337*w9;
+        const forcestab_real w339 = 32*w160;
+        const forcestab_real w340 = w207*w213;
+        const forcestab_real w341 = w153*w51;
+        const forcestab_real w342 = 4*w89;
+        const forcestab_real w343 = w27*w53;
+        const forcestab_real w344 = w245*w58;
+        const forcestab_real w345 = alpha*w27;
+        const forcestab_real w346 = w175*w334;
+        const forcestab_real w347 = 8*w27;
+        const forcestab_real w348 = w173*w36;
+        const forcestab_real w349 = 48*w27;
+        const forcestab_real w350 = w236*w27;
+        const forcestab_real w351 = 4*w80;
+        const forcestab_real w352 = w27*w95;
+        const forcestab_real w353 = tau*w245;
+        const forcestab_real w354 = w116*w173;
+        const forcestab_real w355 = w14*w354;
+        const forcestab_real w356 = 32*w175;
+        const forcestab_real w357 = v*w28*w356;
+        const forcestab_real w358 = f*w335;
+        const forcestab_real w359 = 8*w28;
+        const forcestab_real w360 = 16*w30;
+        const forcestab_real w361 = 64*w24;
+        const forcestab_real w362 = 16*w24;
+        const forcestab_real w363 = 32*w35;
+        const forcestab_real w364 = w246*w71;
+        const forcestab_real w365 = w245*w8;
+        const forcestab_real w366 = w356*w365;
+        const forcestab_real w367 = 24*w67;
+        const forcestab_real w368 = 24*w20;
+        const forcestab_real w369 = 64*w27;
+        const forcestab_real w370 = w3*w369;
+        const forcestab_real w371 = s*w51;
+        const forcestab_real w372 = w113*w24;
+        const forcestab_real w373 = 64*w3;
+        const forcestab_real w374 = 24*w278;
+        const forcestab_real w375 = 16*w32;
+        const forcestab_real w376 = mu*w240;
+        const forcestab_real w377 = w187*w283;
+        const forcestab_real w378 = w185*w27;
+        const forcestab_real w379 = 16*w25;
+        const forcestab_real w380 = w207*w27;
+        const forcestab_real w381 = w127*w380;
+        const forcestab_real w382 = w334*w95;
+        const forcestab_real w383 = w52*w92;
+        const forcestab_real w384 = w27*w92;
+        const forcestab_real w385 = w122*w146;
+        const forcestab_real w386 = s*w385;
+        const forcestab_real w387 = 64*w248;
+        const forcestab_real w388 = 8*w146;
+        const forcestab_real w389 = w283*w316;
+        const forcestab_real w390 = v*w173*w263;
+        const forcestab_real w391 = 8*f;
+        const forcestab_real w392 = f*w263;
+        const forcestab_real w393 = 4*w105;
+        const forcestab_real w394 = w178*w51;
+        const forcestab_real w395 = w23*w51;
+        const forcestab_real w396 = w207*w283;
+        const forcestab_real w397 = mu*w382;
+        const forcestab_real w398 = w38*w395;
+        const forcestab_real w399 = s*w33;
+        const forcestab_real w400 = 8*w35;
+        const forcestab_real w401 = w192*w27;
+        const forcestab_real w402 = w0*w51;
+        const forcestab_real w403 = w304*w51;
+        const forcestab_real w404 = w175*w347;
+        const forcestab_real w405 = w141*w51;
+        const forcestab_real w406 = 16*w35;
+        const forcestab_real w407 = w198*w238;
+        const forcestab_real w408 = w245*w96;
+        const forcestab_real w409 = w175*w54;
+        const forcestab_real w410 = w143*w27;
+        const forcestab_real w411 = w27*w316;
+        const forcestab_real w412 = w116*w411;
+        const forcestab_real w413 = w365*w51;
+        const forcestab_real w414 = w263*w271;
+        const forcestab_real w415 = s*w231;
+        const forcestab_real w416 = 16*w67;
+        const forcestab_real w417 = mu*w410;
+        const forcestab_real w418 = w146*w203;
+
+        Delta3_1[k_] = bad_ ? FORCESTAB_NAN : (w0 + w1 + 1);
+        Delta3_2[k_] = bad_ ? FORCESTAB_NAN : (w19 + w2 + w5 + w7);
+        Delta3_3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w43 + s*w7 - w13*w39 + w19 + w20 + w22 + w23 + w24 + w25 - w26
+                - w28 + w29 + w30 + w31 + w32 + w33 + w34 + w35 + w36 + w37 + w38 + w40 + w41 + w42 + w44 + w45 + w46
+                + w47 + w6 + 3*w7);
+        Delta5_1[k_] = bad_ ? FORCESTAB_NAN : (mu + w17 + w48 + w49);
+        Delta5_2[k_] = bad_ ? FORCESTAB_NAN : (mu*w40 + mu*w56 + w12*w71 + 2*w50 + w52 + w53 + w54 + w55 + w56 + w57
+                + w59 + w60 - w61 - w62 + w63 + w64 + w65 + w66 + w67 + w68 + w69 + w70 + w72 + w73*w74 + w75*w76);
+        Delta5_3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w94 + f*w131 + mu*w101 + s*w120 + tau*w140 + v*w111*w13*w95
+                + w0*w81 + w0*w88 + w0*w89 + w0*w96 + w1*w89 + w10*w115 + w10*w136 + w10*w60 + 4*w10*w64 + w100*w12
+                + w101 - w102*w39 - w102 - w103 + w104 + w105 + w106 + w107 + w108*w92 + 6*w109 + w110*w82 + w111*w147
+                + w111*w31 - w111*w35 + w112 + w114 + w115*w116 + w115*w127 + 2*w116*w68 + w116*w69 - w118 - w119
+                + 3*w120 - w121*w83 + w123*w16 + w123*w34 + w124*w125 + w124*w145 - w126*w23 - w126*w24 + w128*w23
+                - w128*w38 + w128*w44 + w128*w6 + w129 + w13*w140 + w130*w141 - w130*w34 + w130*w37 + w131 + w133*w77
+                + w134*w17 + w136 + w137*w5 - w138 + w141*w94 + w142 + w143*w99 + w144 + w146*w40 + w146*w55 + w146*w56
+                + w148*w94 - w149*w39*w51 - w15*w90 + w150*w34 - w17*w54 + w17*w79 + w17*w86 + w22*w78 - w26*w78
+                + 6*w3*w63 + w30*w78 + w31*w78 + 6*w32*w51 + w32*w78 + w32*w90 + w33*w78 + w34*w78 + w35*w78 + w36*w78
+                + w37*w78 + w38*w78 - w38*w94 + w39*w72 + w4*w78 + w4*w98 + w43*w79 + w45*w78 - w47*w51 + w48*w96
+                + w5*w90 + w52*w73 + w54*w73 + 4*w57 + w59 - 2*w61 + w65*w71 + 2*w65 + 6*w67 + 6*w68 + 6*w70 + 8*w72
+                + w75*w84 + w77 + w79 + w80 + w81 + w82 + w83 + w84 + w85 + w86 + w87 + w88 + w89 + w9*w98 + w91*w93
+                + w97 + w99);
+        Delta5_4[k_] = bad_ ? FORCESTAB_NAN : (6*alpha*w104 + alpha*w116*w220 + alpha*w162*w93 + alpha*w168 + beta*w197
+                + f*w143*w171 - f*w190 + f*w235 - f*w244 + f*w247 + f*w257 - f*w259 + f*w261 + f*w262 + f*w269
+                + 6*f*w276 - f*w282 - f*w293 + f*w320 - mu*w15*w91 + mu*w174 + mu*w193 + mu*w199 + mu*w205 - mu*w217
+                - mu*w227 - mu*w230 - mu*w252 + mu*w258 - mu*w264 + s*w175*w179 - s*w180 + s*w257 - s*w269 + s*w310
+                + tau*w132*w137 + v*w10*w220 + v*w113*w141 + v*w127*w82 + v*w148*w171 + v*w156 + v*w168 + v*w286
+                - v*w75*w83 - w0*w150*w27 + w0*w164 + w0*w206 + w0*w225 + w0*w291 + w10*w123 + w10*w189*w21 + w10*w282
+                + w102*w139*w27 + w105*w29 - 2*w107*w24 + w108 + 4*w109*w201 + w11*w185 + w11*w280 + w110*w171
+                + w113*w116*w48 + w113*w125 + w116*w12*w198 + w116*w13*w172 - w116*w186 + w116*w235 + w116*w269
+                - w117*w163 + w119*w139 + w12*w122*w54 + w12*w194 + w12*w195 - w12*w218 + w12*w228 + 2*w12*w88
+                + w122*w23*w65 + w123*w133 + w123*w240*w8 - w123*w253 + w124*w66 + w125*w153*w175 + w127*w162*w50
+                + w129*w23 - w13*w194 - w13*w195 - w13*w218 + w13*w256*w90 + w132*w138 + w132*w301 + 12*w132*w64
+                + w132*w82 + w133*w135 + w133*w152 - w135*w149*w24 - w135*w226 + w135*w253 - w135*w277 - w137*w231
+                + w137*w253 + w137*w263 + w14*w175*w194 + w141*w194 + w141*w82 + w142*w308 + w143*w202 + w144*w213
+                - 12*w146*w248 + w148*w172 + w148*w198 - w150*w226 + w150*w231 - w150*w295 + w151*w210 + w151*w53 + w152
+                - w153*w49 + w155*w27 + w155 + w156*w213 - w157*w266 + w157 + w158 + w159*w27 + w159 - w160*w167
+                - w160*w222 - w161 + w162*w4 + w163*w8 + w163 + w164 + w165*w52 + w165*w54 + w165*w74 + w166*w2
+                + w166*w23 + w167*w191 - w167*w248 + w167*w290 - w169*w52 - w169*w54 - w17*w246 + w170*w48 + w172*w24
+                + w172*w25 - w172*w28 + w172*w33 + w174 + w176*w177 + w176*w209 + w176*w274 + w176*w287 + w177*w273
+                + w178*w261 + w178*w262 + w178*w271 - w179 + w18*w21*w81 + w18*w294 - w180 - w183 - w184*w24*w67
+                + w184*w281 + w184*w323 + w184*w324 + w184*w49 + w185*w2 - w188 - w190 + 32*w191*w75 + w193 + w194*w37
+                + w195*w22 - w195*w26 + w195*w37 - w196 + w198*w23*w48 + w199 + w200*w8 + w200 + w201*w82 + w202 - w203
+                + w204*w229 + w205 + w206 - w207*w307 - w208*w48 - w211*w212 + w211*w240 - w211*w283 + w214*w215
+                + w214*w238 + w219*w52 + w219*w54 + 2*w22*w79 + w221*w27 + w221 + w222*w223 - w222*w248 + w222*w298
+                + w224*w91 + w225*w231 + w225*w263 - w227 + w228*w74 + w229*w24 + w229*w25 - w229*w38 + w23*w270
+                + w23*w272 - w23*w275 + w23*w285 - w23*w301 - w230 - w232*w86 - w232*w87 + w233 + w235 + w237 + w238*w83
+                + 2*w239 + w24*w270 - w24*w285 - 12*w24*w3*w65 + 8*w240*w241 + w243 - w244 + w247 + 12*w249 + w250*w27
+                + w250 + w251*w48 - w252 - w253*w316 + w254*w52 + w254*w79 - 24*w255 + 4*w256*w61 + w257 + w258 + w259
+                + w260 + w261 + w262 - w263*w273 - w264 + 8*w265 - w267*w67 - w268 + w27*w303*w71 + w272*w44 + w272*w6
+                - w275*w30 - w277*w90 - 20*w278 + w279*w36 + 8*w281 + w284*w55 + w288*w67 + w289 + w29*w8*w81 + w291
+                + w292*w56 - w293 - w296*w74 + w297*w44 + w299*w300 + w299*w307 + w302*w83 - w304*w74 + w305*w74
+                + w306*w83 + 20*w309 + w31*w314 + w310 + w312 + w313 - w314*w32 + w315*w72 - w317*w56 + w318*w61
+                - w318*w65 + w319*w61 + w319*w62 + w320 + w322 - w38*w97 + w53*w91 + w56*w88 + w58*w81 + w63*w96
+                + w64*w91 + w76*w81);
+        Delta5_5[k_] = bad_ ? FORCESTAB_NAN : (-alpha*w186*w24 + alpha*w340 - alpha*w349*w64 - f*w236*w245 - f*w243
+                - f*w322 + f*w333 - f*w350 + f*w364 + f*w374 + f*w386 + f*w389 - f*w414 + f*w418 + mu*s*w260
+                + mu*w13*w401 - mu*w191*w369 + mu*w348 + mu*w355 + mu*w357 - mu*w366 - mu*w381 - mu*w390
+                - (s*s*s*s)*w236 + s*w10*w186 + s*w113*w75 + 4*s*w239 + v*w12*w346 + v*w161*w238 + v*w245*w351
+                + w0*w122*w246 - w0*w245*w316 + w0*w335 + w0*w346 + w0*w412 + w1*w335 + w1*w358 - w10*w156*w317
+                + w10*w181*w253 + w10*w24*w416 + 40*w10*w324 + w10*w387 + w102*w124*w245 + w103*w315 + w104*w344
+                + w106*w331 + w11*w397 + w110*w339 + w112*w379 + w113*w25*w395 + w113*w345*w54 + w113*w398
+                + w116*w203*w75 - w116*w243 + w116*w28*w297 + w116*w368*w52 + w117*w132*w173 + w117*w388 + w117*w407
+                - 24*w12*w224*w27 + w12*w342 - w12*w378 - w12*w382 + w121*w339 - w122*w27*w383 + w122*w295*w78
+                + w125*w176*w27 + w125*w208 + w13*w279*w283 - w13*w342 + w13*w347*w409 - w13*w378 - w132*w27*w416
+                + w133*w208 + w133*w341 + w134*w169 + w134*w375 + w134*w406 + 24*w134*w42 + w141*w171*w24 + w141*w296
+                + 32*w141*w326 - 8*w141*w343 + w143*w346 - w145*w370 + w146*w23*w406 + w146*w31*w362 + w147*w361
+                + w148*w340 + w148*w360*w51 + w153*w276 - w156*w24*w75 + w156*w245*w52 - w156*w302 + w16*w397
+                + w160*w54*w91 + w161*w376 + w162*w326 - w162*w343 + w165*w86 + w165*w89 + w166*w21*w42 - w166*w384
+                + w169*w292 + w169*w405 - w170*w321 - w170*w410*w51 + w171*w283 - w171*w392 + w173*w209*w23 + w176*w417
+                + w177*w207 + w177*w271 - w178*w181*w27 - w178*w182 + w178*w335 - w178*w341 + w178*w364 + w178*w389
+                - w178*w411 + w181*w287 + w181*w353*w95 + w181*w365 + w181*w392 - w181*w410 - w183*w21 - w186*w27
+                + w187*w201*w267 + 16*w187*w245 + w188*w240 - w196*w21 - w198*w245*w74 + w198*w27*w66 + w198*w371*w44
+                + w198*w46*w51 - w2*w27*w393 + w203*w376 + w207*w215*w38 + w207*w253*w75 - w207*w263 + w207*w413
+                + w208*w394 + 48*w209*w3 + w21*w328 + w21*w332 + w210*w362 + 12*w212*w276 + w213*w286 + w215*w363
+                + w216*w337 + 64*w216*w75 + w217 + 24*w223*w371 + w23*w403 + w230*w266 - w233*w27 - 40*w234*w27
+                + 24*w234*w283 + w237*w245 + w238*w363 + w238*w375 + w24*w329 + w24*w336 + w24*w338 + w24*w367
+                - w241*w349 - 16*w242 - w245*w54*w84 + w245*w55*w79 + w245*w56*w81 - w249*w334 + w25*w336 + w25*w338
+                + w25*w367 - w253*w388 + 16*w255 + w263*w407 - w263*w54*w96 - w265*w347 - w266*w330 + w267*w88 + w268
+                + w27*w289 + 16*w27*w309 + w27*w312 + w27*w385 - w27*w79*w83 + w271*w365 + w271*w415 + w274*w373
+                + 32*w277 + w279*w345 - w279*w353 + w279*w399 + w280*w38 - 32*w283*w49 + w283*w61*w96 + 16*w284*w31
+                - w290*w337 + w292*w400 - w294*w55 + w297*w399 + 64*w298 - w299*w413 + w3*w337*w365 + w30*w393
+                + w300*w373 - w303*w347 + w304*w52 + w304*w54 - w304*w65 + w305*w62 + w306*w368 + w308*w334*w9
+                + w31*w342 + w311*w352 + w313 + w314*w45 + w316*w415 + w317*w83 + w321*w391 - w323*w347 + 24*w324
+                + w325*w326 - w325*w343 + w327*w52 + w327*w54 + w328 + w33*w403 + w330 + w331*w37*w51 + w331*w405
+                - w331*w61 + w331*w65 + w331*w79 + w332 + w333*w43 + w333 - w334*w93 + w335 + w342*w37 - 24*w343*w92
+                + w344*w80 + w346*w48 - w347*w383 + w348 - w350 - w351*w384 + 24*w352*w63 + w354*w38 + w355 + w357
+                + w358 + w359*w409 - w359*w81 + 8*w36*w88 + w360*w65 + w360*w74 + w361*w48*w95 + w363*w395 + w364 - w366
+                - w370*w48 + w372*w52 + w372*w65 - w373*w417 + w374 - w377*w391 - 8*w377 + w379*w41*w51 - w380*w402
+                - w381 - w382*w74 + w386 + w387*w75 + w389 - w390 + w394*w404 + w396*w402 + w396*w48 - 8*w398 + w400*w88
+                + w401*w74 + w402*w404 + w403*w44 + w403*w6 + w408*w61 - w408*w65 + w412 - w414 + w418 + 12*w42*w79
+                + w55*w89 + w56*w89);
+    }
+    return first_;
+}
+
 /* forcestab_cooperating_stable at many points: the statuses, then the closed form without a branch (vectorizable). */
 int forcestab_cooperating_stable_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
         const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_v,
@@ -3821,150 +5941,6 @@ int forcestab_cooperating_stable_many(size_t n_, const forcestab_real *in_alpha,
     return first_;
 }
 
-/* Limit gain of the first-order model (elastic sensors, beta = 0): S* of (20), the root of Delta2 and the smaller of
-   the two, the edge of the stable set by construction (the tests find Delta2 never binding first, as the paper
-   assumes); S* without a quotient by q2. Eq. (19)-(20). */
-int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcestab_real f, forcestab_real v,
-        forcestab_real tau, forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *s_delta2,
-        forcestab_real *D)
-{
-    int status = FORCESTAB_OK;
-    if (!sstar || !sstar_delta4 || !s_delta2 || !D) {
-        if (sstar) *sstar = FORCESTAB_NAN;
-        if (sstar_delta4) *sstar_delta4 = FORCESTAB_NAN;
-        if (s_delta2) *s_delta2 = FORCESTAB_NAN;
-        if (D) *D = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(alpha) && alpha > 0)) status = 1;
-    else if (!(isfinite(mu) && mu > 0)) status = 2;
-    else if (!(isfinite(f) && f >= 0)) status = 3;
-    else if (!(isfinite(v) && v >= 0)) status = 4;
-    else if (!(isfinite(tau) && tau > 0)) status = 5;
-    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
-    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
-    else if (!(f <= 1000)) status = 8;
-    else if (!(v <= 1000)) status = 9;
-    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 10;
-
-    if (status != FORCESTAB_OK) {
-        *sstar = FORCESTAB_NAN;
-        *sstar_delta4 = FORCESTAB_NAN;
-        *s_delta2 = FORCESTAB_NAN;
-        *D = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = (alpha*alpha);
-        const forcestab_real w1 = alpha*tau;
-        const forcestab_real w2 = alpha*v;
-        const forcestab_real w3 = (FORCESTAB_R(1.0)/tau);
-        const forcestab_real w4 = alpha*w3;
-        const forcestab_real w5 = v*w3;
-        const forcestab_real w6 = -f + w0 + w1 + w2 + w4 + w5;
-        const forcestab_real w7 = 4*f;
-        const forcestab_real w8 = 4*mu;
-        const forcestab_real w9 = tau*v;
-        const forcestab_real w10 = mu*w0;
-        const forcestab_real w11 = 2*w10;
-        const forcestab_real w12 = (v*v);
-        const forcestab_real w13 = mu*w12;
-        const forcestab_real w14 = 2*w13;
-        const forcestab_real w15 = 2*mu;
-        const forcestab_real w16 = w1*w15;
-        const forcestab_real w17 = w2*w7;
-        const forcestab_real w18 = w15*w9;
-        const forcestab_real w19 = (tau*tau);
-        const forcestab_real w20 = w19*w2;
-        const forcestab_real w21 = f*w10;
-        const forcestab_real w22 = 2*w21;
-        const forcestab_real w23 = (alpha*alpha*alpha);
-        const forcestab_real w24 = tau*w23;
-        const forcestab_real w25 = mu*w24;
-        const forcestab_real w26 = f*w13;
-        const forcestab_real w27 = 2*w26;
-        const forcestab_real w28 = w0*w19;
-        const forcestab_real w29 = 4*w28;
-        const forcestab_real w30 = (tau*tau*tau);
-        const forcestab_real w31 = w23*w30;
-        const forcestab_real w32 = f*w19;
-        const forcestab_real w33 = (f*f);
-        const forcestab_real w34 = 4*w10;
-        const forcestab_real w35 = 2*f;
-        const forcestab_real w36 = w10*w19;
-        const forcestab_real w37 = v*w30;
-        const forcestab_real w38 = 4*w0;
-        const forcestab_real w39 = 2*w32;
-        const forcestab_real w40 = w2*w39;
-        const forcestab_real w41 = 8*f;
-        const forcestab_real w42 = (tau*tau*tau*tau*tau);
-        const forcestab_real w43 = alpha*w42;
-        const forcestab_real w44 = w41*w43;
-        const forcestab_real w45 = (tau*tau*tau*tau*tau*tau);
-        const forcestab_real w46 = w0*w45;
-        const forcestab_real w47 = (tau*tau*tau*tau);
-        const forcestab_real w48 = w33*w47;
-        const forcestab_real w49 = 4*w48;
-        const forcestab_real w50 = (mu*mu);
-        const forcestab_real w51 = (alpha*alpha*alpha*alpha);
-        const forcestab_real w52 = w47*w50;
-        const forcestab_real w53 = alpha*w30;
-        const forcestab_real w54 = mu*w53;
-        const forcestab_real w55 = 4*w33;
-        const forcestab_real w56 = 2*w23;
-        const forcestab_real w57 = w42*w50;
-        const forcestab_real w58 = 2*w53;
-        const forcestab_real w59 = w33*w50;
-        const forcestab_real w60 = w0*w7;
-        const forcestab_real w61 = 2*w0;
-        const forcestab_real w62 = 2*w31;
-        const forcestab_real w63 = f*w50;
-        const forcestab_real w64 = v*w56;
-        const forcestab_real w65 = w0*w12;
-        const forcestab_real w66 = w19*w59;
-        const forcestab_real w67 = 2*w2;
-        const forcestab_real w68 = mu*w2*w41*w47 - mu*w37*w55 - mu*w44 + mu*w49 - v*w34*w42 + v*w57*w61 - w12*w58*w63
-                + w12*w66 - w17*w52 + 8*w21*w47 - w23*w42*w8 + w28*w59 + w34*w45 - w35*w43*w50 - w37*w50*w60 + 2*w37*w59
-                - w44 + w46*w50 + 4*w46 + w48*w50 + w49 + w51*w52 - w52*w60 + w52*w64 + w52*w65 - w54*w55 + w56*w57
-                + w58*w59 - w62*w63 + w66*w67;
-        const forcestab_real w69 = mu*w32;
-        const forcestab_real w70 = f*mu;
-        const forcestab_real w71 = w70*w9;
-        const forcestab_real w72 = w1*w70;
-        const forcestab_real w73 = mu*w20 + w36;
-        const forcestab_real w74 = w16 + w18 - w39 + w54 + w58 - w69 + w71 + w72 + w73;
-        const int w75 = w74 > 0;
-        const forcestab_real w76 = 2*w28;
-        const forcestab_real w77 = -w1*w35;
-        const forcestab_real w78 = w15*w2;
-        const forcestab_real w79 = mu*w33;
-        const int w80 = f*w25 - f*w76 + f*w78 + w1*w13 + w1*w26 - w1*w79 + w10*w32 + w10 + w11*w9 + w13 + w2*w69 + 2*w20
-                + w21 + w22*w9 + w25 + w26 - w35*w9 + w37*w61 - w40 + w62 - w71 - w72 + w73 + w76 + w77 + w78 - w79*w9
-                > 0;
-        const int w81 = w68 >= 0;
-        const int w82 = (w75) && (w80) && (w81);
-        const forcestab_real w83 = ((w80) ? ((((w75) && (w81))
-                ? ((-f*w16 - f*w18 - f*w29 + mu*w17 + mu*w40 + w1*w14 + w1*w27 - w1*w7 + w10*w39 + w11 + w14 + w15*w20
-                - w16*w33 - w18*w33 - 4*w2*w32 + w2*w8 + 4*w20 + 4*w21*w9 + w22 + w25*w35 + 2*w25 + w27 + w29 + 4*w31
-                + w34*w9 + 2*w36 + w37*w38 - w7*w9)/((w82) ? (w74 + FORCESTAB_SQRT(((w82) ? (w68) : (1)))) : (1)))
-                : (FORCESTAB_INF))) : (0));
-        const forcestab_real w84 = (FORCESTAB_R(1.0)/w50);
-        const forcestab_real w85 = (FORCESTAB_R(1.0)/mu);
-        const forcestab_real w86 = w55*w85;
-        const forcestab_real w87 = w41*w85;
-        const forcestab_real w88 = 2*w33;
-        const forcestab_real w89 = w33/w19;
-
-        *sstar = FORCESTAB_FMIN(w6, w83);
-        *sstar_delta4 = w83;
-        *s_delta2 = w6;
-        *D = -f*w3*w56 + w0*w87 + w0*w89 - w1*w41*w84 - w1*w87 - w12*w35*w4 + w12*w89 - w17 + w2*w87 - 4*w24*w85 + 2*w24
-                + w28 + w29*w84 + w29*w85 + w33 - w38*w85*w9 - w4*w86 + w4*w88 - w5*w60 - w5*w86 + w5*w88 + w51
-                + w55*w84 - w60 + w61*w9 + w64 + w65 + w67*w89 + w77 + w86;
-        return FORCESTAB_OK;
-    }
-}
-
 /* forcestab_cooperating_sstar at many points. */
 int forcestab_cooperating_sstar_many(size_t n_, const forcestab_real *alpha, const forcestab_real *mu,
         const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau, forcestab_real *sstar,
@@ -3989,36 +5965,6 @@ int forcestab_cooperating_sstar_many(size_t n_, const forcestab_real *alpha, con
         if (first_ == FORCESTAB_OK) first_ = s_;
     }
     return first_;
-}
-
-/* Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead. Eq. (21). */
-int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f, forcestab_real v, forcestab_real tau,
-        forcestab_real *sstar_small_tau)
-{
-    int status = FORCESTAB_OK;
-    if (!sstar_small_tau) {
-        if (sstar_small_tau) *sstar_small_tau = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(alpha) && alpha > 0)) status = 1;
-    else if (!(isfinite(f) && f > 0)) status = 2;
-    else if (!(isfinite(v) && v >= 0)) status = 3;
-    else if (!(isfinite(tau) && tau > 0)) status = 4;
-    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 5;
-    else if (!((f >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (f <= 1000))) status = 6;
-    else if (!(v <= 1000)) status = 7;
-    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 8;
-
-    if (status != FORCESTAB_OK) {
-        *sstar_small_tau = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = (FORCESTAB_R(1.0)/tau);
-
-        *sstar_small_tau = (alpha*alpha) + alpha*v + alpha*w0 - f + v*w0;
-        return FORCESTAB_OK;
-    }
 }
 
 /* forcestab_cooperating_sstar_small_tau at many points: the statuses, then the closed form without a branch
@@ -4069,75 +6015,6 @@ int forcestab_cooperating_sstar_small_tau_many(size_t n_, const forcestab_real *
     return first_;
 }
 
-/* Limit gain S* and D for kF -> 0 (beta = 0). Eq. (23). */
-int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, forcestab_real v, forcestab_real tau,
-        forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *D)
-{
-    int status = FORCESTAB_OK;
-    if (!sstar || !sstar_delta4 || !D) {
-        if (sstar) *sstar = FORCESTAB_NAN;
-        if (sstar_delta4) *sstar_delta4 = FORCESTAB_NAN;
-        if (D) *D = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(alpha) && alpha > 0)) status = 1;
-    else if (!(isfinite(mu) && mu > 0)) status = 2;
-    else if (!(isfinite(v) && v >= 0)) status = 3;
-    else if (!(isfinite(tau) && tau > 0)) status = 4;
-    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 5;
-    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 6;
-    else if (!(v <= 1000)) status = 7;
-    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 8;
-
-    if (status != FORCESTAB_OK) {
-        *sstar = FORCESTAB_NAN;
-        *sstar_delta4 = FORCESTAB_NAN;
-        *D = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = (alpha*alpha);
-        const forcestab_real w1 = alpha*tau;
-        const forcestab_real w2 = alpha*v;
-        const forcestab_real w3 = (FORCESTAB_R(1.0)/tau);
-        const forcestab_real w4 = mu*w2;
-        const forcestab_real w5 = mu*w0;
-        const forcestab_real w6 = (v*v);
-        const forcestab_real w7 = 2*mu;
-        const forcestab_real w8 = w6*w7;
-        const forcestab_real w9 = (tau*tau);
-        const forcestab_real w10 = 4*w9;
-        const forcestab_real w11 = (alpha*alpha*alpha);
-        const forcestab_real w12 = tau*w7;
-        const forcestab_real w13 = (tau*tau*tau);
-        const forcestab_real w14 = 4*w11;
-        const forcestab_real w15 = 4*v;
-        const forcestab_real w16 = w15*w5;
-        const forcestab_real w17 = w5*w9;
-        const forcestab_real w18 = (tau*tau*tau*tau*tau*tau)*w0;
-        const forcestab_real w19 = 4*w18;
-        const forcestab_real w20 = (tau*tau*tau*tau*tau);
-        const forcestab_real w21 = (mu*mu);
-        const forcestab_real w22 = (tau*tau*tau*tau)*w21;
-        const forcestab_real w23 = 2*w11;
-        const forcestab_real w24 = w20*w21;
-        const forcestab_real w25 = (alpha*alpha*alpha*alpha)*w22 - mu*w14*w20 + mu*w19 + 2*v*w0*w24 + v*w22*w23
-                + w0*w22*w6 - w16*w20 + w18*w21 + w19 + w23*w24;
-        const forcestab_real w26 = alpha*w13;
-        const forcestab_real w27 = mu*w26 + v*w12 + w1*w7 + w17 + 2*w26 + w4*w9;
-        const int w28 = (w25 >= 0) && (w27 > 0);
-        const forcestab_real w29 = ((w28) ? ((tau*w16 + w0*w10 + w0*w13*w15 + w1*w8 + w10*w2 + w11*w12 + w13*w14 + 2*w17
-                + w2*w7*w9 + 4*w4 + 2*w5 + w8)/((w28) ? (w27 + FORCESTAB_SQRT(((w28) ? (w25) : (1)))) : (1)))
-                : (FORCESTAB_INF));
-        const forcestab_real w30 = alpha + v;
-
-        *sstar = FORCESTAB_FMIN(w29, alpha*w3 + v*w3 + w0 + w1 + w2);
-        *sstar_delta4 = w29;
-        *D = (w30*w30) + w9*((mu + 2)*(mu + 2))/w21 + 2*tau*w30*(mu - 2)/mu;
-        return FORCESTAB_OK;
-    }
-}
-
 /* forcestab_cooperating_sstar_kF0 at many points. */
 int forcestab_cooperating_sstar_kF0_many(size_t n_, const forcestab_real *alpha, const forcestab_real *mu,
         const forcestab_real *v, const forcestab_real *tau, forcestab_real *sstar, forcestab_real *sstar_delta4,
@@ -4163,249 +6040,6 @@ int forcestab_cooperating_sstar_kF0_many(size_t n_, const forcestab_real *alpha,
     return first_;
 }
 
-/* Critical position gain k_p*(T) in the table's quantities (first-order delay model, b = 0). Eq. (20), (16). */
-int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
-        forcestab_real k, forcestab_real M0, forcestab_real kV, forcestab_real kF, forcestab_real T,
-        forcestab_real *kp_star)
-{
-    int status = FORCESTAB_OK;
-    if (!kp_star) {
-        if (kp_star) *kp_star = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(C1) && C1 > 0)) status = 1;
-    else if (!(isfinite(C2) && C2 > 0)) status = 2;
-    else if (!(isfinite(rho) && rho > 0)) status = 3;
-    else if (!(isfinite(J) && J > 0)) status = 4;
-    else if (!(isfinite(k) && k > 0)) status = 5;
-    else if (!(isfinite(M0) && M0 > 0)) status = 6;
-    else if (!(isfinite(kV) && kV >= 0)) status = 7;
-    else if (!(isfinite(kF) && kF >= 0)) status = 8;
-    else if (!(isfinite(T) && T >= 0)) status = 9;
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!((C1 >= (FORCESTAB_R(11.0)/FORCESTAB_R(12500.0)))
-            && (C1 <= (FORCESTAB_R(99.0)/FORCESTAB_R(12500.0))))) status = 10;
-#else
-    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
-            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 10;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!((C2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(50000.0)))
-            && (C2 <= (FORCESTAB_R(9.0)/FORCESTAB_R(50000.0))))) status = 11;
-#else
-    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
-            && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 11;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!((rho >= (FORCESTAB_R(49.0)/FORCESTAB_R(500000.0)))
-            && (rho <= (FORCESTAB_R(441.0)/FORCESTAB_R(500000.0))))) status = 12;
-#else
-    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
-            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 12;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!((J >= (FORCESTAB_R(29.0)/FORCESTAB_R(12500000.0)))
-            && (J <= (FORCESTAB_R(261.0)/FORCESTAB_R(12500000.0))))) status = 13;
-#else
-    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
-            && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 13;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!((k >= (FORCESTAB_R(333333.0)/FORCESTAB_R(10.0))) && (k <= 300000))) status = 14;
-#else
-    else if (!((k >= 1000) && (k <= 10000000))) status = 14;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!((M0 >= 1) && (M0 <= 100))) status = 15;
-#else
-    else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000000.0))) && (M0 <= FORCESTAB_R(10000000000.0)))) status = 15;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!(kV <= 150000)) status = 16;
-#else
-    else if (!(kV <= 5000000)) status = 16;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!(kF <= 3)) status = 17;
-#else
-    else if (!(kF <= 100)) status = 17;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (T <= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))))) status =
-            18;
-#else
-    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (T <= 1000000))) status = 18;
-#endif
-
-    if (status != FORCESTAB_OK) {
-        *kp_star = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = (FORCESTAB_R(1.0)/J);
-        const forcestab_real w1 = C2*w0;
-        const forcestab_real w2 = T*w1;
-        const forcestab_real w3 = C1/rho;
-        const forcestab_real w4 = kF*w3;
-        const forcestab_real w5 = (FORCESTAB_R(1.0)/T);
-        const forcestab_real w6 = (FORCESTAB_R(1.0)/k);
-        const forcestab_real w7 = (rho*rho);
-        const forcestab_real w8 = w6/w7;
-        const forcestab_real w9 = kV*w3*w6;
-        const forcestab_real w10 = (C2*C2);
-        const forcestab_real w11 = (FORCESTAB_R(1.0)/(J*J));
-        const forcestab_real w12 = w10*w11;
-        const forcestab_real w13 = (T*T);
-        const forcestab_real w14 = 4*w13;
-        const forcestab_real w15 = w12*w14;
-        const forcestab_real w16 = (C2*C2*C2);
-        const forcestab_real w17 = (FORCESTAB_R(1.0)/(J*J*J));
-        const forcestab_real w18 = w16*w17;
-        const forcestab_real w19 = (T*T*T);
-        const forcestab_real w20 = 4*w19;
-        const forcestab_real w21 = (C1*C1);
-        const forcestab_real w22 = kF*w0;
-        const forcestab_real w23 = w21*w22;
-        const forcestab_real w24 = T*kV;
-        const forcestab_real w25 = C2*w11;
-        const forcestab_real w26 = 2*T;
-        const forcestab_real w27 = w25*w26;
-        const forcestab_real w28 = C1*M0;
-        const forcestab_real w29 = rho*w28;
-        const forcestab_real w30 = M0*w6;
-        const forcestab_real w31 = w12*w30;
-        const forcestab_real w32 = 2*w31;
-        const forcestab_real w33 = C1*rho;
-        const forcestab_real w34 = kV*w25;
-        const forcestab_real w35 = w33*w34;
-        const forcestab_real w36 = w2*w4;
-        const forcestab_real w37 = T*w30;
-        const forcestab_real w38 = w18*w37;
-        const forcestab_real w39 = 2*w38;
-        const forcestab_real w40 = 4*w30;
-        const forcestab_real w41 = w10*w17;
-        const forcestab_real w42 = kV*w41;
-        const forcestab_real w43 = w33*w42;
-        const forcestab_real w44 = (kF*kF);
-        const forcestab_real w45 = w21*w44;
-        const forcestab_real w46 = w21*w34;
-        const forcestab_real w47 = kF*w46;
-        const forcestab_real w48 = 2*w13;
-        const forcestab_real w49 = M0*w7;
-        const forcestab_real w50 = w41*w49;
-        const forcestab_real w51 = (rho*rho*rho);
-        const forcestab_real w52 = C1*w48;
-        const forcestab_real w53 = C2*w17;
-        const forcestab_real w54 = kV*w53;
-        const forcestab_real w55 = rho*w52;
-        const forcestab_real w56 = kF*w41;
-        const forcestab_real w57 = kV*w26;
-        const forcestab_real w58 = w11*w57;
-        const forcestab_real w59 = w21*w49;
-        const forcestab_real w60 = kF*w59;
-        const forcestab_real w61 = (C1*C1*C1);
-        const forcestab_real w62 = rho*w61;
-        const forcestab_real w63 = M0*w44*w62;
-        const forcestab_real w64 = 4*w37;
-        const forcestab_real w65 = (kV*kV);
-        const forcestab_real w66 = w30*w65;
-        const forcestab_real w67 = kF*w11;
-        const forcestab_real w68 = w62*w66*w67;
-        const forcestab_real w69 = w21*w7;
-        const forcestab_real w70 = w11*w69;
-        const forcestab_real w71 = w66*w70;
-        const forcestab_real w72 = kF*w48;
-        const forcestab_real w73 = kF*w21;
-        const forcestab_real w74 = w42*w73;
-        const forcestab_real w75 = w37*w53*w65;
-        const forcestab_real w76 = kF*w62*w75;
-        const forcestab_real w77 = w69*w75;
-        const forcestab_real w78 = (M0*M0);
-        const forcestab_real w79 = w78/(J*J*J*J*J*J);
-        const forcestab_real w80 = (T*T*T*T);
-        const forcestab_real w81 = (rho*rho*rho*rho);
-        const forcestab_real w82 = w80*w81;
-        const forcestab_real w83 = 4*w81;
-        const forcestab_real w84 = (T*T*T*T*T);
-        const forcestab_real w85 = w16*w84;
-        const forcestab_real w86 = (FORCESTAB_R(1.0)/(J*J*J*J*J));
-        const forcestab_real w87 = M0*k;
-        const forcestab_real w88 = w86*w87;
-        const forcestab_real w89 = (FORCESTAB_R(1.0)/(J*J*J*J));
-        const forcestab_real w90 = w10*w89;
-        const forcestab_real w91 = (k*k);
-        const forcestab_real w92 = (T*T*T*T*T*T)*w91;
-        const forcestab_real w93 = C1*w51;
-        const forcestab_real w94 = kF*w93;
-        const forcestab_real w95 = w84*w91;
-        const forcestab_real w96 = 8*w95;
-        const forcestab_real w97 = w10*w92;
-        const forcestab_real w98 = 4*M0;
-        const forcestab_real w99 = (rho*rho*rho*rho*rho*rho);
-        const forcestab_real w100 = w86*w99;
-        const forcestab_real w101 = w79*w99;
-        const forcestab_real w102 = 2*k;
-        const forcestab_real w103 = (rho*rho*rho*rho*rho);
-        const forcestab_real w104 = kF*w103;
-        const forcestab_real w105 = C2*w104;
-        const forcestab_real w106 = kV*w103;
-        const forcestab_real w107 = C1*w10;
-        const forcestab_real w108 = 4*w107;
-        const forcestab_real w109 = w87*w93;
-        const forcestab_real w110 = 8*kF;
-        const forcestab_real w111 = 2*C1;
-        const forcestab_real w112 = 2*w19;
-        const forcestab_real w113 = w78*w86;
-        const forcestab_real w114 = w112*w113;
-        const forcestab_real w115 = C2*kV;
-        const forcestab_real w116 = w80*w91;
-        const forcestab_real w117 = (rho*rho*rho*rho*rho*rho*rho);
-        const forcestab_real w118 = kF*w113;
-        const forcestab_real w119 = k*w80;
-        const forcestab_real w120 = kV*w20;
-        const forcestab_real w121 = w44*w61;
-        const forcestab_real w122 = w121*w51;
-        const forcestab_real w123 = w10*w21;
-        const forcestab_real w124 = w13*w44;
-        const forcestab_real w125 = w78*w89;
-        const forcestab_real w126 = w125*w81;
-        const forcestab_real w127 = k*w112;
-        const forcestab_real w128 = (C1*C1*C1*C1)*w124*w126*w65 + (C2*C2*C2*C2)*w79*w82 - C2*w111*w117*w118*w95
-                + C2*w126*w127*w45 - k*w20*w45*w49*w53 + kV*w102*w107*w117*w79*w84
-                + (rho*rho*rho*rho*rho*rho*rho*rho)*w79*w97 - 4*w100*w115*w119*w73*w78 + w100*w97*w98 + w101*w102*w85
-                + w101*w123*w65*w80 - w104*w108*w113*w119 - w105*w114*w61*w65 - w105*w28*w89*w96 - w106*w108*w84*w88
-                + w106*w111*w16*w79*w80 + w106*w121*w125*w127 + w109*w110*w80*w90 + w110*w115*w21*w82*w87*w89
-                - w114*w16*w94 + w115*w122*w125*w48 + w116*w125*w45*w99 + 4*w116*w44*w70 - w118*w120*w123*w81
-                - w120*w122*w17*w87 + w124*w69*w78*w90 + w17*w45*w82*w91*w98 - w53*w94*w96 - w83*w85*w88 + w83*w90*w92;
-        const forcestab_real w129 = k*rho;
-        const forcestab_real w130 = w28*w51;
-        const forcestab_real w131 = w24*w59*w67;
-        const forcestab_real w132 = M0*T*w25;
-        const forcestab_real w133 = kF*w132*w33;
-        const forcestab_real w134 = w13*w54;
-        const forcestab_real w135 = w13*w50 + w130*w134;
-        const forcestab_real w136 = -w109*w13*w67 + w127*w25*w7 - w129*w22*w52 + w130*w58 + w131 + w133 + w135
-                + w19*w53*w81*w87 + w27*w49;
-        const int w137 = w136 > 0;
-        const forcestab_real w138 = w12*w48;
-        const forcestab_real w139 = 2*w30;
-        const forcestab_real w140 = 2*w37;
-        const int w141 = -w11*w24*w63 + w112*w18 + w112*w43 + w13*w29*w56 - w131 - w132*w45 - w133 + w134*w60 + w135
-                - w138*w4 + w138 + w139*w35 + w139*w47 + w140*w43 + w140*w74 - w23*w57 + w31*w4 + w31 + w34*w55 - 2*w36
-                + w38*w4 + w38 - w46*w72 + w68 + w71 + w76 + w77 > 0;
-        const int w142 = w128 >= 0;
-        const int w143 = (w137) && (w141) && (w142);
-
-        *kp_star = w129*FORCESTAB_FMIN(C2*w5*w8 + w0*w10*w8 + w1*w9 + w2 - w4 + w5*w9,
-                ((w141) ? ((((w137) && (w142)) ? ((-M0*w27*w45 + M0*w51*w52*w54 + M0*w55*w56 - kF*w27*w29 + w14*w35
-                - w14*w47 - w15*w4 + w15 + w18*w20 + w20*w43 - 4*w23*w24 + w32*w4 + w32 + w35*w40 - 4*w36 + w39*w4 + w39
-                + w40*w47 + w43*w64 + w48*w50 + w54*w59*w72 - w58*w60 - w58*w63 + w64*w74 + 2*w68 + 2*w71 + 2*w76
-                + 2*w77)/((w143) ? (w136 + FORCESTAB_SQRT(((w143) ? (w128) : (1)))) : (1))) : (FORCESTAB_INF))) : (0)))
-                /C1;
-        return FORCESTAB_OK;
-    }
-}
-
 /* forcestab_cooperating_kp_star at many points. */
 int forcestab_cooperating_kp_star_many(size_t n_, const forcestab_real *C1, const forcestab_real *C2,
         const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *M0,
@@ -4428,55 +6062,6 @@ int forcestab_cooperating_kp_star_many(size_t n_, const forcestab_real *C1, cons
         if (first_ == FORCESTAB_OK) first_ = s_;
     }
     return first_;
-}
-
-/* Small-delay bounds on k_p in dimensional form. Eq. (21)-(22). */
-int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
-        forcestab_real k, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_small_T,
-        forcestab_real *kp_large_kV)
-{
-    int status = FORCESTAB_OK;
-    if (!kp_small_T || !kp_large_kV) {
-        if (kp_small_T) *kp_small_T = FORCESTAB_NAN;
-        if (kp_large_kV) *kp_large_kV = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(C1) && C1 > 0)) status = 1;
-    else if (!(isfinite(C2) && C2 > 0)) status = 2;
-    else if (!(isfinite(rho) && rho > 0)) status = 3;
-    else if (!(isfinite(J) && J > 0)) status = 4;
-    else if (!(isfinite(k) && k > 0)) status = 5;
-    else if (!(isfinite(kV) && kV >= 0)) status = 6;
-    else if (!(isfinite(kF) && kF > 0)) status = 7;
-    else if (!(isfinite(T) && T > 0)) status = 8;
-    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
-            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 9;
-    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
-            && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 10;
-    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
-            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 11;
-    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
-            && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 12;
-    else if (!((k >= 1000) && (k <= 10000000))) status = 13;
-    else if (!(kV <= 5000000)) status = 14;
-    else if (!(kF <= 100)) status = 15;
-    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (T <= 100))) status = 16;
-
-    if (status != FORCESTAB_OK) {
-        *kp_small_T = FORCESTAB_NAN;
-        *kp_large_kV = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = k*kF;
-        const forcestab_real w1 = (FORCESTAB_R(1.0)/T);
-        const forcestab_real w2 = (FORCESTAB_R(1.0)/J);
-        const forcestab_real w3 = 1/(C1*rho);
-
-        *kp_small_T = (C2*C2)*w2*w3 + C2*kV*w2 + C2*w1*w3 + kV*w1 - w0;
-        *kp_large_kV = kV*w1 - w0;
-        return FORCESTAB_OK;
-    }
 }
 
 /* forcestab_cooperating_kp_star_small_T at many points: the statuses, then the closed form without a branch
@@ -4554,54 +6139,6 @@ int forcestab_cooperating_kp_star_small_T_many(size_t n_, const forcestab_real *
     return first_;
 }
 
-/* Limits of k_p*(T) for kF -> 0. Eq. 3.2. */
-int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
-        forcestab_real M0, forcestab_real kV, forcestab_real T, forcestab_real *asymptote, forcestab_real *M0_infinite,
-        forcestab_real *M0_zero)
-{
-    int status = FORCESTAB_OK;
-    if (!asymptote || !M0_infinite || !M0_zero) {
-        if (asymptote) *asymptote = FORCESTAB_NAN;
-        if (M0_infinite) *M0_infinite = FORCESTAB_NAN;
-        if (M0_zero) *M0_zero = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(C1) && C1 > 0)) status = 1;
-    else if (!(isfinite(C2) && C2 > 0)) status = 2;
-    else if (!(isfinite(rho) && rho > 0)) status = 3;
-    else if (!(isfinite(J) && J > 0)) status = 4;
-    else if (!(isfinite(M0) && M0 > 0)) status = 5;
-    else if (!(isfinite(kV) && kV >= 0)) status = 6;
-    else if (!(isfinite(T) && T > 0)) status = 7;
-    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
-            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 8;
-    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
-            && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 9;
-    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
-            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 10;
-    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
-            && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 11;
-    else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100.0))) && (M0 <= 10000))) status = 12;
-    else if (!(kV <= 5000000)) status = 13;
-    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (T <= 100))) status = 14;
-
-    if (status != FORCESTAB_OK) {
-        *asymptote = FORCESTAB_NAN;
-        *M0_infinite = FORCESTAB_NAN;
-        *M0_zero = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = (C1*kV*rho + C2)/(C1*rho);
-        const forcestab_real w1 = w0/T;
-
-        *asymptote = 2*C2*w0/(2*J + M0*(rho*rho));
-        *M0_infinite = w1;
-        *M0_zero = w1*(C2*T + J)/J;
-        return FORCESTAB_OK;
-    }
-}
-
 /* forcestab_cooperating_kp_star_limits at many points: the statuses, then the closed form without a branch
    (vectorizable). */
 int forcestab_cooperating_kp_star_limits_many(size_t n_, const forcestab_real *in_C1, const forcestab_real *in_C2,
@@ -4671,78 +6208,6 @@ int forcestab_cooperating_kp_star_limits_many(size_t n_, const forcestab_real *i
         M0_zero[k_] = bad_ ? FORCESTAB_NAN : (w1*(C2*T + J)/J);
     }
     return first_;
-}
-
-/* Dimensionless parameters of (17) from the table's quantities. Eq. (16)-(17). */
-int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
-        forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real kp,
-        forcestab_real T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f,
-        forcestab_real *v, forcestab_real *tau, forcestab_real *s)
-{
-    int status = FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !f || !v || !tau || !s) {
-        if (alpha) *alpha = FORCESTAB_NAN;
-        if (beta) *beta = FORCESTAB_NAN;
-        if (mu) *mu = FORCESTAB_NAN;
-        if (f) *f = FORCESTAB_NAN;
-        if (v) *v = FORCESTAB_NAN;
-        if (tau) *tau = FORCESTAB_NAN;
-        if (s) *s = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(C1) && C1 > 0)) status = 1;
-    else if (!(isfinite(C2) && C2 > 0)) status = 2;
-    else if (!(isfinite(rho) && rho > 0)) status = 3;
-    else if (!(isfinite(J) && J > 0)) status = 4;
-    else if (!(isfinite(k) && k > 0)) status = 5;
-    else if (!(isfinite(M0) && M0 > 0)) status = 6;
-    else if (!(isfinite(b) && b >= 0)) status = 7;
-    else if (!(isfinite(kV) && kV >= 0)) status = 8;
-    else if (!(isfinite(kF) && kF >= 0)) status = 9;
-    else if (!(isfinite(kp) && kp > 0)) status = 10;
-    else if (!(isfinite(T) && T >= 0)) status = 11;
-    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
-            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 12;
-    else if (!((C2 >= (FORCESTAB_R(3.0)/FORCESTAB_R(5000000.0)))
-            && (C2 <= (FORCESTAB_R(3.0)/FORCESTAB_R(500.0))))) status = 13;
-    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
-            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 14;
-    else if (!((J >= (FORCESTAB_R(87.0)/FORCESTAB_R(1250000000.0)))
-            && (J <= (FORCESTAB_R(87.0)/FORCESTAB_R(125000.0))))) status = 15;
-    else if (!((k >= 1000) && (k <= 10000000))) status = 16;
-    else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000000.0))) && (M0 <= FORCESTAB_R(10000000000.0)))) status = 17;
-    else if (!(b <= 10000)) status = 18;
-    else if (!(kV <= 5000000)) status = 19;
-    else if (!(kF <= 100)) status = 20;
-    else if (!((kp >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (kp <= FORCESTAB_R(1000000000000.0)))) status = 21;
-    else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000000.0))) && (T <= 1000000))) status = 22;
-
-    if (status != FORCESTAB_OK) {
-        *alpha = FORCESTAB_NAN;
-        *beta = FORCESTAB_NAN;
-        *mu = FORCESTAB_NAN;
-        *f = FORCESTAB_NAN;
-        *v = FORCESTAB_NAN;
-        *tau = FORCESTAB_NAN;
-        *s = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = (FORCESTAB_R(1.0)/rho);
-        const forcestab_real w1 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(J));
-        const forcestab_real w2 = FORCESTAB_SQRT(k);
-        const forcestab_real w3 = w1/w2;
-        const forcestab_real w4 = C1*w0;
-
-        *alpha = C2*w0*w3;
-        *beta = b*rho*w3;
-        *mu = M0*(rho*rho)/J;
-        *f = kF*w4;
-        *v = C1*kV*w3;
-        *tau = T*rho*w1*w2;
-        *s = kp*w4/k;
-        return FORCESTAB_OK;
-    }
 }
 
 /* forcestab_cooperating_dimensionless at many points: the statuses, then the closed form without a branch
@@ -4848,115 +6313,6 @@ int forcestab_cooperating_dimensionless_many(size_t n_, const forcestab_real *in
     return first_;
 }
 
-/* State matrix of (17) with the first-order delay model: U1, U2 are states. Eq. (17). */
-int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
-        forcestab_real v, forcestab_real tau, forcestab_real s,
-        forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE])
-{
-    int status = FORCESTAB_OK;
-    if (!A) {
-        if (A) for (int i = 0; i < 64; ++i) A[i] = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(alpha) && alpha > 0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0)) status = 3;
-    else if (!(isfinite(f) && f >= 0)) status = 4;
-    else if (!(isfinite(v) && v >= 0)) status = 5;
-    else if (!(isfinite(tau) && tau > 0)) status = 6;
-    else if (!(isfinite(s) && s > 0)) status = 7;
-    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 8;
-    else if (!(beta <= 1000)) status = 9;
-    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 10;
-    else if (!(f <= 1000)) status = 11;
-    else if (!(v <= 1000)) status = 12;
-    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 13;
-    else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status = 14;
-
-    if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 64; ++i) A[i] = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = (FORCESTAB_R(1.0)/mu);
-        const forcestab_real w1 = 2*w0;
-        const forcestab_real w2 = beta*w0;
-        const forcestab_real w3 = -alpha - beta;
-        const forcestab_real w4 = (FORCESTAB_R(1.0)/tau);
-        const forcestab_real w5 = f*w4;
-        const forcestab_real w6 = beta*w5;
-        const forcestab_real w7 = w4*(-f - s);
-        const forcestab_real w8 = w4*(-beta*f - v);
-        const forcestab_real w9 = -w4;
-
-        A[0] = 0;
-        A[1] = 1;
-        A[2] = 0;
-        A[3] = 0;
-        A[4] = 0;
-        A[5] = 0;
-        A[6] = 0;
-        A[7] = 0;
-        A[8] = -w1;
-        A[9] = -beta*w1;
-        A[10] = w0;
-        A[11] = w2;
-        A[12] = w0;
-        A[13] = w2;
-        A[14] = 0;
-        A[15] = 0;
-        A[16] = 0;
-        A[17] = 0;
-        A[18] = 0;
-        A[19] = 1;
-        A[20] = 0;
-        A[21] = 0;
-        A[22] = 0;
-        A[23] = 0;
-        A[24] = 1;
-        A[25] = beta;
-        A[26] = -1;
-        A[27] = w3;
-        A[28] = 0;
-        A[29] = 0;
-        A[30] = 1;
-        A[31] = 0;
-        A[32] = 0;
-        A[33] = 0;
-        A[34] = 0;
-        A[35] = 0;
-        A[36] = 0;
-        A[37] = 1;
-        A[38] = 0;
-        A[39] = 0;
-        A[40] = 1;
-        A[41] = beta;
-        A[42] = 0;
-        A[43] = 0;
-        A[44] = -1;
-        A[45] = w3;
-        A[46] = 0;
-        A[47] = 1;
-        A[48] = w5;
-        A[49] = w6;
-        A[50] = w7;
-        A[51] = w8;
-        A[52] = 0;
-        A[53] = 0;
-        A[54] = w9;
-        A[55] = 0;
-        A[56] = w5;
-        A[57] = w6;
-        A[58] = 0;
-        A[59] = 0;
-        A[60] = w7;
-        A[61] = w8;
-        A[62] = 0;
-        A[63] = w9;
-        return FORCESTAB_OK;
-    }
-}
-
 /* forcestab_cooperating_state_matrix at many points. */
 int forcestab_cooperating_state_matrix_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
@@ -4979,120 +6335,6 @@ int forcestab_cooperating_state_matrix_many(size_t n_, const forcestab_real *alp
         if (first_ == FORCESTAB_OK) first_ = s_;
     }
     return first_;
-}
-
-/* Exact delay system x' = A0 x + A1 x(t - tau) of (17): U_i(t) = law_i(t - tau). Eq. (7), (17). */
-int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
-        forcestab_real v, forcestab_real s, forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE],
-        forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE])
-{
-    int status = FORCESTAB_OK;
-    if (!A0 || !A1) {
-        if (A0) for (int i = 0; i < 36; ++i) A0[i] = FORCESTAB_NAN;
-        if (A1) for (int i = 0; i < 36; ++i) A1[i] = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(alpha) && alpha > 0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0)) status = 3;
-    else if (!(isfinite(f) && f >= 0)) status = 4;
-    else if (!(isfinite(v) && v >= 0)) status = 5;
-    else if (!(isfinite(s) && s > 0)) status = 6;
-    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 7;
-    else if (!(beta <= 1000)) status = 8;
-    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 9;
-    else if (!(f <= 1000)) status = 10;
-    else if (!(v <= 1000)) status = 11;
-    else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status = 12;
-
-    if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 36; ++i) A0[i] = FORCESTAB_NAN;
-        for (int i = 0; i < 36; ++i) A1[i] = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = (FORCESTAB_R(1.0)/mu);
-        const forcestab_real w1 = 2*w0;
-        const forcestab_real w2 = beta*w0;
-        const forcestab_real w3 = -alpha - beta;
-        const forcestab_real w4 = beta*f;
-        const forcestab_real w5 = -f - s;
-        const forcestab_real w6 = -v - w4;
-
-        A0[0] = 0;
-        A0[1] = 1;
-        A0[2] = 0;
-        A0[3] = 0;
-        A0[4] = 0;
-        A0[5] = 0;
-        A0[6] = -w1;
-        A0[7] = -beta*w1;
-        A0[8] = w0;
-        A0[9] = w2;
-        A0[10] = w0;
-        A0[11] = w2;
-        A0[12] = 0;
-        A0[13] = 0;
-        A0[14] = 0;
-        A0[15] = 1;
-        A0[16] = 0;
-        A0[17] = 0;
-        A0[18] = 1;
-        A0[19] = beta;
-        A0[20] = -1;
-        A0[21] = w3;
-        A0[22] = 0;
-        A0[23] = 0;
-        A0[24] = 0;
-        A0[25] = 0;
-        A0[26] = 0;
-        A0[27] = 0;
-        A0[28] = 0;
-        A0[29] = 1;
-        A0[30] = 1;
-        A0[31] = beta;
-        A0[32] = 0;
-        A0[33] = 0;
-        A0[34] = -1;
-        A0[35] = w3;
-        A1[0] = 0;
-        A1[1] = 0;
-        A1[2] = 0;
-        A1[3] = 0;
-        A1[4] = 0;
-        A1[5] = 0;
-        A1[6] = 0;
-        A1[7] = 0;
-        A1[8] = 0;
-        A1[9] = 0;
-        A1[10] = 0;
-        A1[11] = 0;
-        A1[12] = 0;
-        A1[13] = 0;
-        A1[14] = 0;
-        A1[15] = 0;
-        A1[16] = 0;
-        A1[17] = 0;
-        A1[18] = f;
-        A1[19] = w4;
-        A1[20] = w5;
-        A1[21] = w6;
-        A1[22] = 0;
-        A1[23] = 0;
-        A1[24] = 0;
-        A1[25] = 0;
-        A1[26] = 0;
-        A1[27] = 0;
-        A1[28] = 0;
-        A1[29] = 0;
-        A1[30] = f;
-        A1[31] = w4;
-        A1[32] = 0;
-        A1[33] = 0;
-        A1[34] = w5;
-        A1[35] = w6;
-        return FORCESTAB_OK;
-    }
 }
 
 /* forcestab_cooperating_dde_matrices at many points. */
@@ -5120,72 +6362,6 @@ int forcestab_cooperating_dde_matrices_many(size_t n_, const forcestab_real *alp
         if (first_ == FORCESTAB_OK) first_ = s_;
     }
     return first_;
-}
-
-/* Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two
-   branches. Eq. (7), (18). */
-int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, forcestab_real beta, forcestab_real f,
-        forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus,
-        forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus)
-{
-    int status = FORCESTAB_OK;
-    if (!s_plus || !theta_plus || !tau0_plus || !s_minus || !theta_minus || !tau0_minus) {
-        if (s_plus) *s_plus = FORCESTAB_NAN;
-        if (theta_plus) *theta_plus = FORCESTAB_NAN;
-        if (tau0_plus) *tau0_plus = FORCESTAB_NAN;
-        if (s_minus) *s_minus = FORCESTAB_NAN;
-        if (theta_minus) *theta_minus = FORCESTAB_NAN;
-        if (tau0_minus) *tau0_minus = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(alpha) && alpha > 0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0)) status = 2;
-    else if (!(isfinite(f) && f >= 0)) status = 3;
-    else if (!(isfinite(v) && v >= 0)) status = 4;
-    else if (!(isfinite(omega) && omega > 0)) status = 5;
-    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
-    else if (!(beta <= 1000)) status = 7;
-    else if (!(f <= 1000)) status = 8;
-    else if (!(v <= 1000)) status = 9;
-    else if (!((omega >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (omega <= 10000))) status = 10;
-
-    if (status != FORCESTAB_OK) {
-        *s_plus = FORCESTAB_NAN;
-        *theta_plus = FORCESTAB_NAN;
-        *tau0_plus = FORCESTAB_NAN;
-        *s_minus = FORCESTAB_NAN;
-        *theta_minus = FORCESTAB_NAN;
-        *tau0_minus = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = beta*omega;
-        const forcestab_real w1 = f*w0 + omega*v;
-        const forcestab_real w2 = 1 - (omega*omega);
-        const forcestab_real w3 = alpha*omega + w0;
-        const forcestab_real w4 = (w2*w2) + (w3*w3);
-        const forcestab_real w5 = -(w1*w1) + w4;
-        const int w6 = w5 >= 0;
-        const forcestab_real w7 = FORCESTAB_SQRT(((w6) ? (FORCESTAB_FMAX(0, w5)) : (1)));
-        const forcestab_real w8 = (FORCESTAB_R(1.0)/w4);
-        const forcestab_real w9 = w1*w2;
-        const forcestab_real w10 = w3*w7;
-        const forcestab_real w11 = w1*w3;
-        const forcestab_real w12 = w2*w7;
-        const forcestab_real w13 = FORCESTAB_ATAN2(-w8*(w10 - w9), -w8*(-w11 - w12))
-                + FORCESTAB_R(3.14159265358979323846);
-        const forcestab_real w14 = (FORCESTAB_R(1.0)/omega);
-        const forcestab_real w15 = FORCESTAB_ATAN2(-w8*(-w10 - w9), -w8*(-w11 + w12))
-                + FORCESTAB_R(3.14159265358979323846);
-
-        *s_plus = ((w6) ? (-f + w7) : (FORCESTAB_INF));
-        *theta_plus = ((w6) ? (w13) : (FORCESTAB_INF));
-        *tau0_plus = ((w6) ? (w13*w14) : (FORCESTAB_INF));
-        *s_minus = ((w6) ? (-f - w7) : (FORCESTAB_INF));
-        *theta_minus = ((w6) ? (w15) : (FORCESTAB_INF));
-        *tau0_minus = ((w6) ? (w14*w15) : (FORCESTAB_INF));
-        return FORCESTAB_OK;
-    }
 }
 
 /* forcestab_cooperating_dsubdivision_antisymmetric at many points. */
@@ -5216,106 +6392,6 @@ int forcestab_cooperating_dsubdivision_antisymmetric_many(size_t n_, const force
         if (first_ == FORCESTAB_OK) first_ = s_;
     }
     return first_;
-}
-
-/* Crossing curves (tau_k(omega), s(omega)) of the exact symmetric factor D + e^(-lambda tau) (R + s N): two branches.
-   Eq. (7), (18). */
-int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
-        forcestab_real f, forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus,
-        forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus)
-{
-    int status = FORCESTAB_OK;
-    if (!s_plus || !theta_plus || !tau0_plus || !s_minus || !theta_minus || !tau0_minus) {
-        if (s_plus) *s_plus = FORCESTAB_NAN;
-        if (theta_plus) *theta_plus = FORCESTAB_NAN;
-        if (tau0_plus) *tau0_plus = FORCESTAB_NAN;
-        if (s_minus) *s_minus = FORCESTAB_NAN;
-        if (theta_minus) *theta_minus = FORCESTAB_NAN;
-        if (tau0_minus) *tau0_minus = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(alpha) && alpha > 0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0)) status = 3;
-    else if (!(isfinite(f) && f >= 0)) status = 4;
-    else if (!(isfinite(v) && v >= 0)) status = 5;
-    else if (!(isfinite(omega) && omega > 0)) status = 6;
-    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 7;
-    else if (!(beta <= 1000)) status = 8;
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 100))) status = 9;
-#else
-    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 9;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!(f <= 100)) status = 10;
-#else
-    else if (!(f <= 1000)) status = 10;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!(v <= 100)) status = 11;
-#else
-    else if (!(v <= 1000)) status = 11;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-    else if (!((omega >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (omega <= 100))) status = 12;
-#else
-    else if (!((omega >= (FORCESTAB_R(1.0)/FORCESTAB_R(10000.0))) && (omega <= 10000))) status = 12;
-#endif
-
-    if (status != FORCESTAB_OK) {
-        *s_plus = FORCESTAB_NAN;
-        *theta_plus = FORCESTAB_NAN;
-        *tau0_plus = FORCESTAB_NAN;
-        *s_minus = FORCESTAB_NAN;
-        *theta_minus = FORCESTAB_NAN;
-        *tau0_minus = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = (omega*omega);
-        const forcestab_real w1 = mu*w0;
-        const forcestab_real w2 = 2 - w1;
-        const forcestab_real w3 = 4*(beta*beta)*w0 + (w2*w2);
-        const forcestab_real w4 = 2*w0;
-        const forcestab_real w5 = beta*w4;
-        const forcestab_real w6 = f*w1 + v*w5;
-        const forcestab_real w7 = -w6;
-        const forcestab_real w8 = (omega*omega*omega);
-        const forcestab_real w9 = mu*w8;
-        const forcestab_real w10 = beta*w9;
-        const forcestab_real w11 = f*w10 - 2*omega*v + v*w9;
-        const forcestab_real w12 = -w11;
-        const forcestab_real w13 = 2*beta*omega*w12 + w2*w7;
-        const forcestab_real w14 = -alpha*w5 + mu*(omega*omega*omega*omega) - w1 - w4;
-        const forcestab_real w15 = (w14*w14);
-        const forcestab_real w16 = 2*alpha*omega - alpha*w9 - 2*beta*w8 - w10;
-        const forcestab_real w17 = (w16*w16);
-        const forcestab_real w18 = -(w13*w13) + w3*((w12*w12) - w15 - w17 + (w7*w7));
-        const int w19 = w18 <= 0;
-        const forcestab_real w20 = (FORCESTAB_R(1.0)/(((w19) ? (w3) : (1))));
-        const forcestab_real w21 = FORCESTAB_SQRT(((w19) ? (FORCESTAB_FMAX(0, -w18)) : (1)));
-        const forcestab_real w22 = -w13 + w21;
-        const forcestab_real w23 = (FORCESTAB_R(1.0)/(((w19) ? (w15 + w17) : (1))));
-        const forcestab_real w24 = w2*w20*w22 - w6;
-        const forcestab_real w25 = 2*beta*omega*w20*w22 - w11;
-        const forcestab_real w26 = FORCESTAB_ATAN2(-w23*(-w14*w25 + w16*w24), -w23*(-w14*w24 - w16*w25))
-                + FORCESTAB_R(3.14159265358979323846);
-        const forcestab_real w27 = (FORCESTAB_R(1.0)/omega);
-        const forcestab_real w28 = -w13 - w21;
-        const forcestab_real w29 = w2*w20*w28 - w6;
-        const forcestab_real w30 = 2*beta*omega*w20*w28 - w11;
-        const forcestab_real w31 = FORCESTAB_ATAN2(-w23*(-w14*w30 + w16*w29), -w23*(-w14*w29 - w16*w30))
-                + FORCESTAB_R(3.14159265358979323846);
-
-        *s_plus = ((w19) ? (w20*w22) : (FORCESTAB_INF));
-        *theta_plus = ((w19) ? (w26) : (FORCESTAB_INF));
-        *tau0_plus = ((w19) ? (w26*w27) : (FORCESTAB_INF));
-        *s_minus = ((w19) ? (w20*w28) : (FORCESTAB_INF));
-        *theta_minus = ((w19) ? (w31) : (FORCESTAB_INF));
-        *tau0_minus = ((w19) ? (w27*w31) : (FORCESTAB_INF));
-        return FORCESTAB_OK;
-    }
 }
 
 /* forcestab_cooperating_dsubdivision_symmetric at many points. */
@@ -5349,54 +6425,6 @@ int forcestab_cooperating_dsubdivision_symmetric_many(size_t n_, const forcestab
     return first_;
 }
 
-/* Inputs and contact force of the exact delay system (17): x' = A0 x + A1 x(t - tau) + bFT w_F(t - tau), F1 = cF x; law
-   (7) delays the programmed force with the whole control output. Eq. (7), (17). */
-int forcestab_cooperating_forcing(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
-        forcestab_real v, forcestab_real s, forcestab_real bFT[FORCESTAB_COOPERATING_FORCING_BFT_SIZE],
-        forcestab_real cF[FORCESTAB_COOPERATING_FORCING_CF_SIZE])
-{
-    int status = FORCESTAB_OK;
-    if (!bFT || !cF) {
-        if (bFT) for (int i = 0; i < 6; ++i) bFT[i] = FORCESTAB_NAN;
-        if (cF) for (int i = 0; i < 6; ++i) cF[i] = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(alpha) && alpha > 0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0)) status = 3;
-    else if (!(isfinite(f) && f >= 0)) status = 4;
-    else if (!(isfinite(v) && v >= 0)) status = 5;
-    else if (!(isfinite(s) && s > 0)) status = 6;
-    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 7;
-    else if (!(beta <= 1000)) status = 8;
-    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 9;
-    else if (!(f <= 1000)) status = 10;
-    else if (!(v <= 1000)) status = 11;
-    else if (!((s >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000000.0))) && (s <= FORCESTAB_R(100000000.0)))) status = 12;
-
-    if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 6; ++i) bFT[i] = FORCESTAB_NAN;
-        for (int i = 0; i < 6; ++i) cF[i] = FORCESTAB_NAN;
-        return status;
-    }
-    {
-
-        bFT[0] = 0;
-        bFT[1] = 0;
-        bFT[2] = 0;
-        bFT[3] = f;
-        bFT[4] = 0;
-        bFT[5] = -f;
-        cF[0] = -1;
-        cF[1] = -beta;
-        cF[2] = 1;
-        cF[3] = beta;
-        cF[4] = 0;
-        cF[5] = 0;
-        return FORCESTAB_OK;
-    }
-}
-
 /* forcestab_cooperating_forcing at many points. */
 int forcestab_cooperating_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *s,
@@ -5421,32 +6449,6 @@ int forcestab_cooperating_forcing_many(size_t n_, const forcestab_real *alpha, c
         if (first_ == FORCESTAB_OK) first_ = s_;
     }
     return first_;
-}
-
-/* The force unit of the dimensionless forces of forcing (U0 = 1 V). Eq. (16). */
-int forcestab_cooperating_force_unit(forcestab_real C1, forcestab_real rho, forcestab_real *F_unit)
-{
-    int status = FORCESTAB_OK;
-    if (!F_unit) {
-        if (F_unit) *F_unit = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(C1) && C1 > 0)) status = 1;
-    else if (!(isfinite(rho) && rho > 0)) status = 2;
-    else if (!((C1 >= (FORCESTAB_R(33.0)/FORCESTAB_R(1250000.0)))
-            && (C1 <= (FORCESTAB_R(33.0)/FORCESTAB_R(125.0))))) status = 3;
-    else if (!((rho >= (FORCESTAB_R(147.0)/FORCESTAB_R(50000000.0)))
-            && (rho <= (FORCESTAB_R(147.0)/FORCESTAB_R(5000.0))))) status = 4;
-
-    if (status != FORCESTAB_OK) {
-        *F_unit = FORCESTAB_NAN;
-        return status;
-    }
-    {
-
-        *F_unit = C1/rho;
-        return FORCESTAB_OK;
-    }
 }
 
 /* forcestab_cooperating_force_unit at many points: the statuses, then the closed form without a branch
@@ -5487,341 +6489,6 @@ int forcestab_cooperating_force_unit_many(size_t n_, const forcestab_real *in_C1
         F_unit[k_] = bad_ ? FORCESTAB_NAN : (C1/rho);
     }
     return first_;
-}
-
-/* Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model). Eq. (11)-(12). */
-int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2, forcestab_real k1,
-        forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11, forcestab_real d12,
-        forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2, forcestab_real kV1,
-        forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1, forcestab_real T2,
-        forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4,
-        forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8)
-{
-    int status = FORCESTAB_OK;
-    if (!a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !a6 || !a7 || !a8) {
-        if (a0) *a0 = FORCESTAB_NAN;
-        if (a1) *a1 = FORCESTAB_NAN;
-        if (a2) *a2 = FORCESTAB_NAN;
-        if (a3) *a3 = FORCESTAB_NAN;
-        if (a4) *a4 = FORCESTAB_NAN;
-        if (a5) *a5 = FORCESTAB_NAN;
-        if (a6) *a6 = FORCESTAB_NAN;
-        if (a7) *a7 = FORCESTAB_NAN;
-        if (a8) *a8 = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(M0) && M0 > 0)) status = 1;
-    else if (!(isfinite(M1) && M1 > 0)) status = 2;
-    else if (!(isfinite(M2) && M2 > 0)) status = 3;
-    else if (!(isfinite(k1) && k1 > 0)) status = 4;
-    else if (!(isfinite(k2) && k2 > 0)) status = 5;
-    else if (!(isfinite(b1) && b1 >= 0)) status = 6;
-    else if (!(isfinite(b2) && b2 >= 0)) status = 7;
-    else if (!(isfinite(d11) && d11 > 0)) status = 8;
-    else if (!(isfinite(d12) && d12 > 0)) status = 9;
-    else if (!(isfinite(d21) && d21 > 0)) status = 10;
-    else if (!(isfinite(d22) && d22 > 0)) status = 11;
-    else if (!(isfinite(kp1) && kp1 >= 0)) status = 12;
-    else if (!(isfinite(kp2) && kp2 >= 0)) status = 13;
-    else if (!(isfinite(kV1) && kV1 >= 0)) status = 14;
-    else if (!(isfinite(kV2) && kV2 >= 0)) status = 15;
-    else if (!(isfinite(kF1) && kF1 >= 0)) status = 16;
-    else if (!(isfinite(kF2) && kF2 >= 0)) status = 17;
-    else if (!(isfinite(T1) && T1 >= 0)) status = 18;
-    else if (!(isfinite(T2) && T2 >= 0)) status = 19;
-    else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100.0))) && (M0 <= 10000))) status = 20;
-    else if (!((M1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M1 <= 10000))) status = 21;
-    else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M2 <= 10000))) status = 22;
-    else if (!((k1 >= 100) && (k1 <= 10000000))) status = 23;
-    else if (!((k2 >= 100) && (k2 <= 10000000))) status = 24;
-    else if (!(b1 <= 10000)) status = 25;
-    else if (!(b2 <= 10000)) status = 26;
-    else if (!((d11 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d11 <= 1000))) status = 27;
-    else if (!((d12 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d12 <= 1000))) status = 28;
-    else if (!((d21 >= 1) && (d21 <= 10000))) status = 29;
-    else if (!((d22 >= 1) && (d22 <= 10000))) status = 30;
-    else if (!(kp1 <= FORCESTAB_R(1000000000.0))) status = 31;
-    else if (!(kp2 <= FORCESTAB_R(1000000000.0))) status = 32;
-    else if (!(kV1 <= 10000)) status = 33;
-    else if (!(kV2 <= 10000)) status = 34;
-    else if (!(kF1 <= 10)) status = 35;
-    else if (!(kF2 <= 10)) status = 36;
-    else if (!((T1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000.0))) && (T1 <= 1))) status = 37;
-    else if (!((T2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000.0))) && (T2 <= 1))) status = 38;
-
-    if (status != FORCESTAB_OK) {
-        *a0 = FORCESTAB_NAN;
-        *a1 = FORCESTAB_NAN;
-        *a2 = FORCESTAB_NAN;
-        *a3 = FORCESTAB_NAN;
-        *a4 = FORCESTAB_NAN;
-        *a5 = FORCESTAB_NAN;
-        *a6 = FORCESTAB_NAN;
-        *a7 = FORCESTAB_NAN;
-        *a8 = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = M0*M2;
-        const forcestab_real w1 = M1*w0;
-        const forcestab_real w2 = T1*w1;
-        const forcestab_real w3 = M0*M1;
-        const forcestab_real w4 = b2*w3;
-        const forcestab_real w5 = T1*w4;
-        const forcestab_real w6 = d22*w3;
-        const forcestab_real w7 = T1*w6;
-        const forcestab_real w8 = b1*w0;
-        const forcestab_real w9 = T1*w8;
-        const forcestab_real w10 = d21*w0;
-        const forcestab_real w11 = T1*w10;
-        const forcestab_real w12 = M1*M2;
-        const forcestab_real w13 = b1*w12;
-        const forcestab_real w14 = T1*w13;
-        const forcestab_real w15 = b2*w12;
-        const forcestab_real w16 = T1*w15;
-        const forcestab_real w17 = T2*w8;
-        const forcestab_real w18 = k2*w3;
-        const forcestab_real w19 = T1*w18;
-        const forcestab_real w20 = d12*kV2;
-        const forcestab_real w21 = w20*w3;
-        const forcestab_real w22 = k1*w0;
-        const forcestab_real w23 = T1*w22;
-        const forcestab_real w24 = d11*kV1;
-        const forcestab_real w25 = w0*w24;
-        const forcestab_real w26 = b1*b2;
-        const forcestab_real w27 = M0*w26;
-        const forcestab_real w28 = T1*w27;
-        const forcestab_real w29 = b1*d22;
-        const forcestab_real w30 = M0*w29;
-        const forcestab_real w31 = T1*w30;
-        const forcestab_real w32 = M0*d21;
-        const forcestab_real w33 = b2*w32;
-        const forcestab_real w34 = T1*w33;
-        const forcestab_real w35 = d22*w32;
-        const forcestab_real w36 = T1*w35;
-        const forcestab_real w37 = k1*w12;
-        const forcestab_real w38 = T1*w37;
-        const forcestab_real w39 = k2*w12;
-        const forcestab_real w40 = T1*w39;
-        const forcestab_real w41 = M1*w26;
-        const forcestab_real w42 = T1*w41;
-        const forcestab_real w43 = M1*w29;
-        const forcestab_real w44 = T1*w43;
-        const forcestab_real w45 = M1*b2;
-        const forcestab_real w46 = d22*w45;
-        const forcestab_real w47 = T1*w46;
-        const forcestab_real w48 = M2*w26;
-        const forcestab_real w49 = T1*w48;
-        const forcestab_real w50 = M2*d21;
-        const forcestab_real w51 = b1*w50;
-        const forcestab_real w52 = T1*w51;
-        const forcestab_real w53 = b2*w50;
-        const forcestab_real w54 = T1*w53;
-        const forcestab_real w55 = d12*kF2;
-        const forcestab_real w56 = d11*kF1;
-        const forcestab_real w57 = T2*w22;
-        const forcestab_real w58 = T2*w27;
-        const forcestab_real w59 = T2*w30;
-        const forcestab_real w60 = T2*w48;
-        const forcestab_real w61 = d12*kp2;
-        const forcestab_real w62 = w3*w61;
-        const forcestab_real w63 = d11*kp1;
-        const forcestab_real w64 = w0*w63;
-        const forcestab_real w65 = b1*k2;
-        const forcestab_real w66 = M0*w65;
-        const forcestab_real w67 = T1*w66;
-        const forcestab_real w68 = b2*k1;
-        const forcestab_real w69 = M0*w68;
-        const forcestab_real w70 = T1*w69;
-        const forcestab_real w71 = k2*w32;
-        const forcestab_real w72 = T1*w71;
-        const forcestab_real w73 = d22*k1;
-        const forcestab_real w74 = M0*w73;
-        const forcestab_real w75 = T1*w74;
-        const forcestab_real w76 = b1*w20;
-        const forcestab_real w77 = M0*w76;
-        const forcestab_real w78 = w20*w32;
-        const forcestab_real w79 = M0*w24;
-        const forcestab_real w80 = b2*w79;
-        const forcestab_real w81 = d22*w79;
-        const forcestab_real w82 = M1*w65;
-        const forcestab_real w83 = T1*w82;
-        const forcestab_real w84 = k1*w45;
-        const forcestab_real w85 = T1*w84;
-        const forcestab_real w86 = M1*w73;
-        const forcestab_real w87 = T1*w86;
-        const forcestab_real w88 = M1*k2;
-        const forcestab_real w89 = d22*w88;
-        const forcestab_real w90 = T1*w89;
-        const forcestab_real w91 = M1*w76;
-        const forcestab_real w92 = w20*w45;
-        const forcestab_real w93 = M2*w65;
-        const forcestab_real w94 = T1*w93;
-        const forcestab_real w95 = M2*w68;
-        const forcestab_real w96 = T1*w95;
-        const forcestab_real w97 = k1*w50;
-        const forcestab_real w98 = T1*w97;
-        const forcestab_real w99 = k2*w50;
-        const forcestab_real w100 = T1*w99;
-        const forcestab_real w101 = M2*w24;
-        const forcestab_real w102 = b1*w101;
-        const forcestab_real w103 = b2*w101;
-        const forcestab_real w104 = d21*w26;
-        const forcestab_real w105 = T1*w104;
-        const forcestab_real w106 = d22*w26;
-        const forcestab_real w107 = T1*w106;
-        const forcestab_real w108 = d21*w29;
-        const forcestab_real w109 = T1*w108;
-        const forcestab_real w110 = d21*d22;
-        const forcestab_real w111 = b2*w110;
-        const forcestab_real w112 = T1*w111;
-        const forcestab_real w113 = T2*w66;
-        const forcestab_real w114 = T2*w69;
-        const forcestab_real w115 = T2*w74;
-        const forcestab_real w116 = T2*w93;
-        const forcestab_real w117 = T2*w95;
-        const forcestab_real w118 = T2*w106;
-        const forcestab_real w119 = k1*k2;
-        const forcestab_real w120 = M0*w119;
-        const forcestab_real w121 = T1*w120;
-        const forcestab_real w122 = b1*w61;
-        const forcestab_real w123 = M0*w122;
-        const forcestab_real w124 = w32*w61;
-        const forcestab_real w125 = k1*w20;
-        const forcestab_real w126 = M0*w125;
-        const forcestab_real w127 = M0*w63;
-        const forcestab_real w128 = b2*w127;
-        const forcestab_real w129 = d22*w127;
-        const forcestab_real w130 = k2*w79;
-        const forcestab_real w131 = w27*w56;
-        const forcestab_real w132 = k1*w88;
-        const forcestab_real w133 = T1*w132;
-        const forcestab_real w134 = M1*w122;
-        const forcestab_real w135 = w45*w61;
-        const forcestab_real w136 = M1*w125;
-        const forcestab_real w137 = w20*w88;
-        const forcestab_real w138 = M2*w119;
-        const forcestab_real w139 = T1*w138;
-        const forcestab_real w140 = M2*w63;
-        const forcestab_real w141 = b1*w140;
-        const forcestab_real w142 = b2*w140;
-        const forcestab_real w143 = k1*w101;
-        const forcestab_real w144 = k2*w101;
-        const forcestab_real w145 = d21*w65;
-        const forcestab_real w146 = T1*w145;
-        const forcestab_real w147 = k2*w29;
-        const forcestab_real w148 = T1*w147;
-        const forcestab_real w149 = d21*w68;
-        const forcestab_real w150 = T1*w149;
-        const forcestab_real w151 = d22*w68;
-        const forcestab_real w152 = T1*w151;
-        const forcestab_real w153 = k1*w110;
-        const forcestab_real w154 = T1*w153;
-        const forcestab_real w155 = k2*w110;
-        const forcestab_real w156 = T1*w155;
-        const forcestab_real w157 = w20*w26;
-        const forcestab_real w158 = d21*w76;
-        const forcestab_real w159 = b2*d21;
-        const forcestab_real w160 = w159*w20;
-        const forcestab_real w161 = w24*w26;
-        const forcestab_real w162 = w24*w29;
-        const forcestab_real w163 = b2*d22;
-        const forcestab_real w164 = w163*w24;
-        const forcestab_real w165 = T2*w120;
-        const forcestab_real w166 = T2*w138;
-        const forcestab_real w167 = T2*w147;
-        const forcestab_real w168 = T2*w151;
-        const forcestab_real w169 = k1*w61;
-        const forcestab_real w170 = M0*w169;
-        const forcestab_real w171 = k2*w127;
-        const forcestab_real w172 = w56*w66;
-        const forcestab_real w173 = w56*w69;
-        const forcestab_real w174 = M1*w169;
-        const forcestab_real w175 = w61*w88;
-        const forcestab_real w176 = k1*w140;
-        const forcestab_real w177 = k2*w140;
-        const forcestab_real w178 = d21*w119;
-        const forcestab_real w179 = T1*w178;
-        const forcestab_real w180 = k2*w73;
-        const forcestab_real w181 = T1*w180;
-        const forcestab_real w182 = w26*w61;
-        const forcestab_real w183 = d21*w122;
-        const forcestab_real w184 = w20*w65;
-        const forcestab_real w185 = w159*w61;
-        const forcestab_real w186 = w20*w68;
-        const forcestab_real w187 = d21*w125;
-        const forcestab_real w188 = d21*k2;
-        const forcestab_real w189 = w188*w20;
-        const forcestab_real w190 = w26*w63;
-        const forcestab_real w191 = w29*w63;
-        const forcestab_real w192 = w24*w65;
-        const forcestab_real w193 = w163*w63;
-        const forcestab_real w194 = w24*w68;
-        const forcestab_real w195 = w24*w73;
-        const forcestab_real w196 = d22*k2;
-        const forcestab_real w197 = w196*w24;
-        const forcestab_real w198 = b2*w24;
-        const forcestab_real w199 = T2*w180;
-        const forcestab_real w200 = w120*w56;
-        const forcestab_real w201 = w61*w65;
-        const forcestab_real w202 = w61*w68;
-        const forcestab_real w203 = d21*w169;
-        const forcestab_real w204 = w188*w61;
-        const forcestab_real w205 = w119*w20;
-        const forcestab_real w206 = w63*w65;
-        const forcestab_real w207 = w63*w68;
-        const forcestab_real w208 = w63*w73;
-        const forcestab_real w209 = w196*w63;
-        const forcestab_real w210 = w119*w24;
-        const forcestab_real w211 = b2*w63;
-        const forcestab_real w212 = k2*w24;
-        const forcestab_real w213 = w119*w61;
-        const forcestab_real w214 = w119*w63;
-        const forcestab_real w215 = k2*w63;
-
-        *a0 = T2*w2;
-        *a1 = T2*w1 + T2*w11 + T2*w14 + T2*w16 + T2*w5 + T2*w7 + T2*w9 + w2;
-        *a2 = T1*w21 + T2*w10 + T2*w13 + T2*w15 + T2*w19 + T2*w23 + T2*w25 + T2*w28 + T2*w31 + T2*w34 + T2*w36 + T2*w38
-                + T2*w4 + T2*w40 + T2*w42 + T2*w44 + T2*w47 + T2*w49 + T2*w52 + T2*w54 + T2*w6 + w1 + w11 + w14 + w16
-                + w17*w56 + w17 + w5*w55 + w5 + w7 + w9;
-        *a3 = T1*w62 + T1*w77 + T1*w78 + T1*w91 + T1*w92 + T2*w100 + T2*w102 + T2*w103 + T2*w105 + T2*w107 + T2*w109
-                + T2*w112 + T2*w18 + T2*w33 + T2*w35 + T2*w37 + T2*w39 + T2*w41 + T2*w43 + T2*w46 + T2*w51 + T2*w53
-                + T2*w64 + T2*w67 + T2*w70 + T2*w72 + T2*w75 + T2*w80 + T2*w81 + T2*w83 + T2*w85 + T2*w87 + T2*w90
-                + T2*w94 + T2*w96 + T2*w98 + w10 + w13 + w15 + w19*w55 + w19 + w21 + w23 + w25 + w28*w55 + w28 + w31
-                + w34*w55 + w34 + w36 + w38 + w4*w55 + w4 + w40 + w42*w55 + w42 + w44 + w47 + w49 + w52 + w54 + w56*w57
-                + w56*w58 + w56*w59 + w56*w60 + w56*w8 + w57 + w58 + w59 + w6 + w60 + w8;
-        *a4 = T1*w123 + T1*w124 + T1*w126 + T1*w134 + T1*w135 + T1*w136 + T1*w137 + T1*w157 + T1*w158 + T1*w160
-                + T2*w104 + T2*w108 + T2*w111 + T2*w121 + T2*w128 + T2*w129 + T2*w130 + T2*w133 + T2*w139 + T2*w141
-                + T2*w142 + T2*w143 + T2*w144 + T2*w146 + T2*w148 + T2*w150 + T2*w152 + T2*w154 + T2*w156 + T2*w161
-                + T2*w162 + T2*w164 + T2*w71 + T2*w82 + T2*w84 + T2*w86 + T2*w89 + T2*w97 + T2*w99 + w100 + w102 + w103
-                + w105*w55 + w105 + w107 + w109 + w112 + w113*w56 + w113 + w114*w56 + w114 + w115*w56 + w115 + w116*w56
-                + w116 + w117*w56 + w117 + w118*w56 + w118 + w131*w55 + w131 + w18*w55 + w18 + w20*w79 + w22*w56 + w22
-                + w27*w55 + w27 + w30*w56 + w30 + w33*w55 + w33 + w35 + w37 + w39 + w41*w55 + w41 + w43 + w46 + w48*w56
-                + w48 + w51 + w53 + w55*w67 + w55*w70 + w55*w72 + w55*w80 + w55*w83 + w55*w85 + w56*w77 + w62 + w64
-                + w67 + w70 + w72 + w75 + w77 + w78 + w80 + w81 + w83 + w85 + w87 + w90 + w91 + w92 + w94 + w96 + w98;
-        *a5 = T1*w170 + T1*w174 + T1*w175 + T1*w182 + T1*w183 + T1*w184 + T1*w185 + T1*w186 + T1*w187 + T1*w189
-                + T2*w132 + T2*w145 + T2*w149 + T2*w153 + T2*w155 + T2*w171 + T2*w176 + T2*w177 + T2*w179 + T2*w181
-                + T2*w190 + T2*w191 + T2*w192 + T2*w193 + T2*w194 + T2*w195 + T2*w197 + w104*w55 + w104 + w106*w56
-                + w106 + w108 + w111 + w121*w55 + w121 + w123*w56 + w123 + w124 + w126*w56 + w126 + w127*w20 + w128*w55
-                + w128 + w129 + w130*w55 + w130 + w133*w55 + w133 + w134 + w135 + w136 + w137 + w139 + w141 + w142
-                + w143 + w144 + w146*w55 + w146 + w148 + w150*w55 + w150 + w152 + w154 + w156 + w157*w56 + w157 + w158
-                + w160 + w161*w55 + w161 + w162 + w164 + w165*w56 + w165 + w166*w56 + w166 + w167*w56 + w167 + w168*w56
-                + w168 + w172*w55 + w172 + w173*w55 + w173 + w198*w20 + w24*w76 + w55*w66 + w55*w69 + w55*w71 + w55*w82
-                + w55*w84 + w56*w74 + w56*w93 + w56*w95 + w61*w79 + w66 + w69 + w71 + w74 + w82 + w84 + w86 + w89 + w93
-                + w95 + w97 + w99;
-        *a6 = T1*w201 + T1*w202 + T1*w203 + T1*w204 + T1*w205 + T2*w178 + T2*w206 + T2*w207 + T2*w208 + T2*w209
-                + T2*w210 + w120*w55 + w120 + w122*w24 + w125*w24 + w127*w61 + w132*w55 + w132 + w138*w56 + w138
-                + w145*w55 + w145 + w147*w56 + w147 + w149*w55 + w149 + w151*w56 + w151 + w153 + w155 + w170*w56 + w170
-                + w171*w55 + w171 + w174 + w175 + w176 + w177 + w179*w55 + w179 + w181 + w182*w56 + w182 + w183
-                + w184*w56 + w184 + w185 + w186*w56 + w186 + w187 + w189 + w190*w55 + w190 + w191 + w192*w55 + w192
-                + w193 + w194*w55 + w194 + w195 + w197 + w198*w61 + w199*w56 + w199 + w20*w211 + w20*w212 + w200*w55
-                + w200 + w63*w76;
-        *a7 = T1*w213 + T2*w214 + w122*w63 + w125*w63 + w169*w24 + w178*w55 + w178 + w180*w56 + w180 + w20*w215
-                + w201*w56 + w201 + w202*w56 + w202 + w203 + w204 + w205*w56 + w205 + w206*w55 + w206 + w207*w55 + w207
-                + w208 + w209 + w210*w55 + w210 + w211*w61 + w212*w61;
-        *a8 = w169*w63 + w213*w56 + w213 + w214*w55 + w214 + w215*w61;
-        return FORCESTAB_OK;
-    }
 }
 
 /* forcestab_cooperating_charpoly_unequal at many points: the statuses, then the closed form without a branch
@@ -6205,142 +6872,6 @@ int forcestab_cooperating_charpoly_unequal_many(size_t n_, const forcestab_real 
     return first_;
 }
 
-/* State matrix of (11)-(12) for two different manipulators; U1, U2 are states. Eq. (11)-(12). */
-int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2,
-        forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11,
-        forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2,
-        forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1,
-        forcestab_real T2, forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE])
-{
-    int status = FORCESTAB_OK;
-    if (!A) {
-        if (A) for (int i = 0; i < 64; ++i) A[i] = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(M0) && M0 > 0)) status = 1;
-    else if (!(isfinite(M1) && M1 > 0)) status = 2;
-    else if (!(isfinite(M2) && M2 > 0)) status = 3;
-    else if (!(isfinite(k1) && k1 > 0)) status = 4;
-    else if (!(isfinite(k2) && k2 > 0)) status = 5;
-    else if (!(isfinite(b1) && b1 >= 0)) status = 6;
-    else if (!(isfinite(b2) && b2 >= 0)) status = 7;
-    else if (!(isfinite(d11) && d11 > 0)) status = 8;
-    else if (!(isfinite(d12) && d12 > 0)) status = 9;
-    else if (!(isfinite(d21) && d21 > 0)) status = 10;
-    else if (!(isfinite(d22) && d22 > 0)) status = 11;
-    else if (!(isfinite(kp1) && kp1 >= 0)) status = 12;
-    else if (!(isfinite(kp2) && kp2 >= 0)) status = 13;
-    else if (!(isfinite(kV1) && kV1 >= 0)) status = 14;
-    else if (!(isfinite(kV2) && kV2 >= 0)) status = 15;
-    else if (!(isfinite(kF1) && kF1 >= 0)) status = 16;
-    else if (!(isfinite(kF2) && kF2 >= 0)) status = 17;
-    else if (!(isfinite(T1) && T1 > 0)) status = 18;
-    else if (!(isfinite(T2) && T2 > 0)) status = 19;
-    else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100.0))) && (M0 <= 10000))) status = 20;
-    else if (!((M1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M1 <= 10000))) status = 21;
-    else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M2 <= 10000))) status = 22;
-    else if (!((k1 >= 100) && (k1 <= 10000000))) status = 23;
-    else if (!((k2 >= 100) && (k2 <= 10000000))) status = 24;
-    else if (!(b1 <= 10000)) status = 25;
-    else if (!(b2 <= 10000)) status = 26;
-    else if (!((d11 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d11 <= 1000))) status = 27;
-    else if (!((d12 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d12 <= 1000))) status = 28;
-    else if (!((d21 >= 1) && (d21 <= 10000))) status = 29;
-    else if (!((d22 >= 1) && (d22 <= 10000))) status = 30;
-    else if (!(kp1 <= FORCESTAB_R(1000000000.0))) status = 31;
-    else if (!(kp2 <= FORCESTAB_R(1000000000.0))) status = 32;
-    else if (!(kV1 <= 10000)) status = 33;
-    else if (!(kV2 <= 10000)) status = 34;
-    else if (!(kF1 <= 10)) status = 35;
-    else if (!(kF2 <= 10)) status = 36;
-    else if (!((T1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000.0))) && (T1 <= 1))) status = 37;
-    else if (!((T2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100000.0))) && (T2 <= 1))) status = 38;
-
-    if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 64; ++i) A[i] = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = (FORCESTAB_R(1.0)/M0);
-        const forcestab_real w1 = (FORCESTAB_R(1.0)/M1);
-        const forcestab_real w2 = k1*w1;
-        const forcestab_real w3 = (FORCESTAB_R(1.0)/M2);
-        const forcestab_real w4 = k2*w3;
-        const forcestab_real w5 = (FORCESTAB_R(1.0)/T1);
-        const forcestab_real w6 = k1*kF1;
-        const forcestab_real w7 = b1*kF1;
-        const forcestab_real w8 = (FORCESTAB_R(1.0)/T2);
-        const forcestab_real w9 = k2*kF2;
-        const forcestab_real w10 = b2*kF2;
-
-        A[0] = 0;
-        A[1] = 1;
-        A[2] = 0;
-        A[3] = 0;
-        A[4] = 0;
-        A[5] = 0;
-        A[6] = 0;
-        A[7] = 0;
-        A[8] = w0*(-k1 - k2);
-        A[9] = w0*(-b1 - b2);
-        A[10] = k1*w0;
-        A[11] = b1*w0;
-        A[12] = k2*w0;
-        A[13] = b2*w0;
-        A[14] = 0;
-        A[15] = 0;
-        A[16] = 0;
-        A[17] = 0;
-        A[18] = 0;
-        A[19] = 1;
-        A[20] = 0;
-        A[21] = 0;
-        A[22] = 0;
-        A[23] = 0;
-        A[24] = w2;
-        A[25] = b1*w1;
-        A[26] = -w2;
-        A[27] = w1*(-b1 - d21);
-        A[28] = 0;
-        A[29] = 0;
-        A[30] = d11*w1;
-        A[31] = 0;
-        A[32] = 0;
-        A[33] = 0;
-        A[34] = 0;
-        A[35] = 0;
-        A[36] = 0;
-        A[37] = 1;
-        A[38] = 0;
-        A[39] = 0;
-        A[40] = w4;
-        A[41] = b2*w3;
-        A[42] = 0;
-        A[43] = 0;
-        A[44] = -w4;
-        A[45] = w3*(-b2 - d22);
-        A[46] = 0;
-        A[47] = d12*w3;
-        A[48] = w5*w6;
-        A[49] = w5*w7;
-        A[50] = w5*(-kp1 - w6);
-        A[51] = w5*(-kV1 - w7);
-        A[52] = 0;
-        A[53] = 0;
-        A[54] = -w5;
-        A[55] = 0;
-        A[56] = w8*w9;
-        A[57] = w10*w8;
-        A[58] = 0;
-        A[59] = 0;
-        A[60] = w8*(-kp2 - w9);
-        A[61] = w8*(-kV2 - w10);
-        A[62] = 0;
-        A[63] = -w8;
-        return FORCESTAB_OK;
-    }
-}
-
 /* forcestab_cooperating_state_matrix_unequal at many points. */
 int forcestab_cooperating_state_matrix_unequal_many(size_t n_, const forcestab_real *M0, const forcestab_real *M1,
         const forcestab_real *M2, const forcestab_real *k1, const forcestab_real *k2, const forcestab_real *b1,
@@ -6368,186 +6899,6 @@ int forcestab_cooperating_state_matrix_unequal_many(size_t n_, const forcestab_r
         if (first_ == FORCESTAB_OK) first_ = s_;
     }
     return first_;
-}
-
-/* Exact delay system of two different manipulators, delays T1 and T2. Eq. (7), (11). */
-int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real M1, forcestab_real M2,
-        forcestab_real k1, forcestab_real k2, forcestab_real b1, forcestab_real b2, forcestab_real d11,
-        forcestab_real d12, forcestab_real d21, forcestab_real d22, forcestab_real kp1, forcestab_real kp2,
-        forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2,
-        forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE],
-        forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE],
-        forcestab_real A2[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE])
-{
-    int status = FORCESTAB_OK;
-    if (!A0 || !A1 || !A2) {
-        if (A0) for (int i = 0; i < 36; ++i) A0[i] = FORCESTAB_NAN;
-        if (A1) for (int i = 0; i < 36; ++i) A1[i] = FORCESTAB_NAN;
-        if (A2) for (int i = 0; i < 36; ++i) A2[i] = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(M0) && M0 > 0)) status = 1;
-    else if (!(isfinite(M1) && M1 > 0)) status = 2;
-    else if (!(isfinite(M2) && M2 > 0)) status = 3;
-    else if (!(isfinite(k1) && k1 > 0)) status = 4;
-    else if (!(isfinite(k2) && k2 > 0)) status = 5;
-    else if (!(isfinite(b1) && b1 >= 0)) status = 6;
-    else if (!(isfinite(b2) && b2 >= 0)) status = 7;
-    else if (!(isfinite(d11) && d11 > 0)) status = 8;
-    else if (!(isfinite(d12) && d12 > 0)) status = 9;
-    else if (!(isfinite(d21) && d21 > 0)) status = 10;
-    else if (!(isfinite(d22) && d22 > 0)) status = 11;
-    else if (!(isfinite(kp1) && kp1 >= 0)) status = 12;
-    else if (!(isfinite(kp2) && kp2 >= 0)) status = 13;
-    else if (!(isfinite(kV1) && kV1 >= 0)) status = 14;
-    else if (!(isfinite(kV2) && kV2 >= 0)) status = 15;
-    else if (!(isfinite(kF1) && kF1 >= 0)) status = 16;
-    else if (!(isfinite(kF2) && kF2 >= 0)) status = 17;
-    else if (!((M0 >= (FORCESTAB_R(1.0)/FORCESTAB_R(100.0))) && (M0 <= 10000))) status = 18;
-    else if (!((M1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M1 <= 10000))) status = 19;
-    else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (M2 <= 10000))) status = 20;
-    else if (!((k1 >= 100) && (k1 <= 10000000))) status = 21;
-    else if (!((k2 >= 100) && (k2 <= 10000000))) status = 22;
-    else if (!(b1 <= 10000)) status = 23;
-    else if (!(b2 <= 10000)) status = 24;
-    else if (!((d11 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d11 <= 1000))) status = 25;
-    else if (!((d12 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (d12 <= 1000))) status = 26;
-    else if (!((d21 >= 1) && (d21 <= 10000))) status = 27;
-    else if (!((d22 >= 1) && (d22 <= 10000))) status = 28;
-    else if (!(kp1 <= FORCESTAB_R(1000000000.0))) status = 29;
-    else if (!(kp2 <= FORCESTAB_R(1000000000.0))) status = 30;
-    else if (!(kV1 <= 10000)) status = 31;
-    else if (!(kV2 <= 10000)) status = 32;
-    else if (!(kF1 <= 10)) status = 33;
-    else if (!(kF2 <= 10)) status = 34;
-
-    if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 36; ++i) A0[i] = FORCESTAB_NAN;
-        for (int i = 0; i < 36; ++i) A1[i] = FORCESTAB_NAN;
-        for (int i = 0; i < 36; ++i) A2[i] = FORCESTAB_NAN;
-        return status;
-    }
-    {
-        const forcestab_real w0 = (FORCESTAB_R(1.0)/M0);
-        const forcestab_real w1 = (FORCESTAB_R(1.0)/M1);
-        const forcestab_real w2 = k1*w1;
-        const forcestab_real w3 = b1*w1;
-        const forcestab_real w4 = (FORCESTAB_R(1.0)/M2);
-        const forcestab_real w5 = k2*w4;
-        const forcestab_real w6 = b2*w4;
-        const forcestab_real w7 = d11*kF1;
-        const forcestab_real w8 = d12*kF2;
-
-        A0[0] = 0;
-        A0[1] = 1;
-        A0[2] = 0;
-        A0[3] = 0;
-        A0[4] = 0;
-        A0[5] = 0;
-        A0[6] = w0*(-k1 - k2);
-        A0[7] = w0*(-b1 - b2);
-        A0[8] = k1*w0;
-        A0[9] = b1*w0;
-        A0[10] = k2*w0;
-        A0[11] = b2*w0;
-        A0[12] = 0;
-        A0[13] = 0;
-        A0[14] = 0;
-        A0[15] = 1;
-        A0[16] = 0;
-        A0[17] = 0;
-        A0[18] = w2;
-        A0[19] = w3;
-        A0[20] = -w2;
-        A0[21] = w1*(-b1 - d21);
-        A0[22] = 0;
-        A0[23] = 0;
-        A0[24] = 0;
-        A0[25] = 0;
-        A0[26] = 0;
-        A0[27] = 0;
-        A0[28] = 0;
-        A0[29] = 1;
-        A0[30] = w5;
-        A0[31] = w6;
-        A0[32] = 0;
-        A0[33] = 0;
-        A0[34] = -w5;
-        A0[35] = w4*(-b2 - d22);
-        A1[0] = 0;
-        A1[1] = 0;
-        A1[2] = 0;
-        A1[3] = 0;
-        A1[4] = 0;
-        A1[5] = 0;
-        A1[6] = 0;
-        A1[7] = 0;
-        A1[8] = 0;
-        A1[9] = 0;
-        A1[10] = 0;
-        A1[11] = 0;
-        A1[12] = 0;
-        A1[13] = 0;
-        A1[14] = 0;
-        A1[15] = 0;
-        A1[16] = 0;
-        A1[17] = 0;
-        A1[18] = w2*w7;
-        A1[19] = w3*w7;
-        A1[20] = w1*(-d11*kp1 - k1*w7);
-        A1[21] = w1*(-b1*w7 - d11*kV1);
-        A1[22] = 0;
-        A1[23] = 0;
-        A1[24] = 0;
-        A1[25] = 0;
-        A1[26] = 0;
-        A1[27] = 0;
-        A1[28] = 0;
-        A1[29] = 0;
-        A1[30] = 0;
-        A1[31] = 0;
-        A1[32] = 0;
-        A1[33] = 0;
-        A1[34] = 0;
-        A1[35] = 0;
-        A2[0] = 0;
-        A2[1] = 0;
-        A2[2] = 0;
-        A2[3] = 0;
-        A2[4] = 0;
-        A2[5] = 0;
-        A2[6] = 0;
-        A2[7] = 0;
-        A2[8] = 0;
-        A2[9] = 0;
-        A2[10] = 0;
-        A2[11] = 0;
-        A2[12] = 0;
-        A2[13] = 0;
-        A2[14] = 0;
-        A2[15] = 0;
-        A2[16] = 0;
-        A2[17] = 0;
-        A2[18] = 0;
-        A2[19] = 0;
-        A2[20] = 0;
-        A2[21] = 0;
-        A2[22] = 0;
-        A2[23] = 0;
-        A2[24] = 0;
-        A2[25] = 0;
-        A2[26] = 0;
-        A2[27] = 0;
-        A2[28] = 0;
-        A2[29] = 0;
-        A2[30] = w5*w8;
-        A2[31] = w6*w8;
-        A2[32] = 0;
-        A2[33] = 0;
-        A2[34] = w4*(-d12*kp2 - k2*w8);
-        A2[35] = w4*(-b2*w8 - d12*kV2);
-        return FORCESTAB_OK;
-    }
 }
 
 /* forcestab_cooperating_dde_matrices_unequal at many points. */
@@ -6585,113 +6936,6 @@ int forcestab_cooperating_dde_matrices_unequal_many(size_t n_, const forcestab_r
     return first_;
 }
 
-/* forcestab_cooperating_stable at s: 1 decided stable, 0 decided unstable, -1 undecided (or refused). */
-static int forcestab_cooperating_max_stable_s_verdict(const forcestab_cooperating_stable_prepared *prepared,
-        forcestab_real s)
-{
-    forcestab_real stable[1];
-    const int status = forcestab_cooperating_stable_evaluate(prepared, s, stable);
-    if (status != FORCESTAB_OK) return -1;
-    return stable[0] > FORCESTAB_R(0.5) ? 1 : 0;
-}
-
-/* Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the
-   Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19), with a caller-owned workspace. */
-int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real beta, forcestab_real mu,
-        forcestab_real f, forcestab_real v, forcestab_real tau, forcestab_cooperating_stable_prepared *work_,
-        forcestab_real *s_max, forcestab_real *s_unstable)
-{
-    int status = FORCESTAB_OK;
-    forcestab_real lo_ = FORCESTAB_R(1e-09);
-    forcestab_real hi_ = FORCESTAB_R(1e-09);
-    forcestab_real top_ = FORCESTAB_INF;
-    int at_hi_ = 1;
-    int k_ = 0;
-    if (!work_ || !s_max || !s_unstable) {
-        if (s_max) *s_max = FORCESTAB_NAN;
-        if (s_unstable) *s_unstable = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(alpha) && alpha > 0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0)) status = 3;
-    else if (!(isfinite(f) && f >= 0)) status = 4;
-    else if (!(isfinite(v) && v >= 0)) status = 5;
-    else if (!(isfinite(tau) && tau > 0)) status = 6;
-    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 7;
-    else if (!(beta <= 1000)) status = 8;
-    else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000000.0))) && (mu <= 1000))) status = 9;
-    else if (!(f <= 1000)) status = 10;
-    else if (!(v <= 1000)) status = 11;
-    else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 12;
-
-    if (status == FORCESTAB_OK) status = forcestab_cooperating_stable_prepare(alpha, beta, mu, f, v, tau, work_);
-    if (status == FORCESTAB_OK) {
-        const int start_ = forcestab_cooperating_max_stable_s_verdict(work_, lo_);
-        if (start_ == 0) status = FORCESTAB_EUNSTABLE;
-        else if (start_ < 0) status = FORCESTAB_EUNDECIDED;
-    }
-    if (status != FORCESTAB_OK) {
-        *s_max = FORCESTAB_NAN;
-        *s_unstable = FORCESTAB_NAN;
-        return status;
-    }
-    for (; k_ < 64 && at_hi_ == 1; ++k_) {
-        hi_ = FORCESTAB_R(1e-09) + FORCESTAB_R(0.001) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k_);
-        at_hi_ = forcestab_cooperating_max_stable_s_verdict(work_, hi_);
-        if (at_hi_ == 1) lo_ = hi_;
-        else if (at_hi_ == 0) top_ = hi_;
-    }
-    if (at_hi_ == 1) {
-        *s_max = FORCESTAB_INF;
-        *s_unstable = FORCESTAB_INF;
-        return FORCESTAB_OK;
-    }
-    for (int i_ = 0; i_ < 64; ++i_) {
-        const forcestab_real mid_ = lo_ + FORCESTAB_R(0.5) * (hi_ - lo_);
-        int at_mid_;
-        if (!(mid_ > lo_ && mid_ < hi_)) break;
-        at_mid_ = forcestab_cooperating_max_stable_s_verdict(work_, mid_);
-        if (at_mid_ == 1) {
-            lo_ = mid_;
-        } else {
-            hi_ = mid_;
-            at_hi_ = at_mid_;
-            if (at_mid_ == 0) top_ = mid_;
-        }
-    }
-    if (at_hi_ < 0) {
-        for (; k_ < 64 && !(top_ < FORCESTAB_INF); ++k_) {
-            const forcestab_real probe_ = FORCESTAB_R(1e-09)
-                    + FORCESTAB_R(0.001) * FORCESTAB_LDEXP(FORCESTAB_R(1.0), k_);
-            if (forcestab_cooperating_max_stable_s_verdict(work_, probe_) == 0) top_ = probe_;
-        }
-        if (!(top_ < FORCESTAB_INF)) {
-            *s_max = FORCESTAB_NAN;
-            *s_unstable = FORCESTAB_NAN;
-            return FORCESTAB_EUNDECIDED;
-        }
-        for (int i_ = 0; i_ < 64; ++i_) {
-            const forcestab_real mid_ = hi_ + FORCESTAB_R(0.5) * (top_ - hi_);
-            if (!(mid_ > hi_ && mid_ < top_)) break;
-            if (forcestab_cooperating_max_stable_s_verdict(work_, mid_) == 0) top_ = mid_;
-            else hi_ = mid_;
-        }
-    }
-    *s_max = lo_;
-    *s_unstable = top_;
-    return FORCESTAB_OK;
-}
-
-/* Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the
-   Liénard–Chipart verdict of F3 and F5 (any beta). Eq. (19). */
-int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
-        forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable)
-{
-    forcestab_cooperating_stable_prepared work_;
-    return forcestab_cooperating_max_stable_s_ws(alpha, beta, mu, f, v, tau, &work_, s_max, s_unstable);
-}
-
 /* forcestab_cooperating_max_stable_s at many points. */
 int forcestab_cooperating_max_stable_s_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
@@ -6716,107 +6960,6 @@ int forcestab_cooperating_max_stable_s_many(size_t n_, const forcestab_real *alp
     return first_;
 }
 
-/* Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by
-   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
-   (18): the search in the work type. */
-static int forcestab_cooperating_sstar_exact_work(forcestab_work alpha, forcestab_work beta, forcestab_work mu,
-        forcestab_work f, forcestab_work v, forcestab_work tau, forcestab_work *sstar_exact,
-        forcestab_work *omega_exact)
-{
-    const forcestab_work w0 = beta*f;
-    const forcestab_work w1 = (alpha*alpha);
-    const forcestab_work w2 = (beta*beta);
-    const forcestab_work w3 = 2*alpha;
-    const forcestab_work w4 = beta*w3;
-    const forcestab_work w5 = (f*f);
-    const forcestab_work w6 = (v*v);
-    const forcestab_work w7 = 2*v;
-    const forcestab_work w8 = w0*w7;
-    const forcestab_work w9 = w2*w5;
-    const forcestab_work w10 = 2*beta;
-    const forcestab_work w11 = 4*w1;
-    const forcestab_work w12 = 4*mu;
-    const forcestab_work w13 = (mu*mu);
-    const forcestab_work w14 = 4*w2;
-    const forcestab_work w15 = -w12 + w14;
-    const forcestab_work d_[3] = {1, alpha + beta, 1};
-    const forcestab_work r_[2] = {f, v + w0};
-    const forcestab_work n_[1] = {1};
-    const forcestab_work p_[3] = {1, w1 + w2 + w4 - 2, 1};
-    const forcestab_work rho_[2] = {w5, w6 + w8 + w9};
-    const forcestab_work q_[1] = {1};
-    const forcestab_work d1_[4] = {w3, mu + w4 + 2, alpha*mu + beta*mu + w10, mu};
-    const forcestab_work r1_[3] = {w7, f*mu + v*w10, mu*v + mu*w0};
-    const forcestab_work n1_[3] = {2, w10, mu};
-    const forcestab_work p1_[5] = {0, w11, -mu*w11 + w11*w2 + w12 + w13 + 4,
-            w1*w13 + w12*w2 + w13*w2 + w13*w4 - 2*w13 + w15, w13};
-    const forcestab_work rho1_[4] = {0, 4*w6, -w12*w6 + w13*w5 + w14*w6, w13*w6 + w13*w8 + w13*w9};
-    const forcestab_work q1_[3] = {4, w15, w13};
-    const forcestab_work at_ = tau;
-    forcestab_work found_[4];
-    int lower_ = 1;
-    if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d_, 3, r_, 2, n_, 0, p_, 3, rho_, 2, at_);
-    if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4,
-            at_);
-    if (lower_ < 0) return FORCESTAB_EUNDECIDED;
-    found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
-    if (lower_ == 1) {
-    found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
-            found_[3] = FORCESTAB_WORK_R(0.0);
-    if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2, found_)
-            != 0) return FORCESTAB_EUNDECIDED;
-    if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2,
-            found_) != 0) return FORCESTAB_EUNDECIDED;
-    }
-    {
-        const forcestab_work g_plus_ = found_[2];
-        const forcestab_work omega_plus_ = found_[3];
-        *sstar_exact = g_plus_;
-        *omega_exact = omega_plus_;
-    }
-    return FORCESTAB_OK;
-}
-
-/* Upper edge of the stable interval of s from s = 0+ under the exact delay U_i(t) = law_i(t - tau) of (7), by
-   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
-   (18). */
-int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
-        forcestab_real v, forcestab_real tau, forcestab_real *sstar_exact, forcestab_real *omega_exact)
-{
-    int status = FORCESTAB_OK;
-    if (!sstar_exact || !omega_exact) {
-        if (sstar_exact) *sstar_exact = FORCESTAB_NAN;
-        if (omega_exact) *omega_exact = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(alpha) && alpha > 0)) status = 1;
-    else if (!(isfinite(beta) && beta >= 0)) status = 2;
-    else if (!(isfinite(mu) && mu > 0)) status = 3;
-    else if (!(isfinite(f) && f >= 0)) status = 4;
-    else if (!(isfinite(v) && v >= 0)) status = 5;
-    else if (!(isfinite(tau) && tau > 0)) status = 6;
-
-    if (status != FORCESTAB_OK) {
-        *sstar_exact = FORCESTAB_NAN;
-        *omega_exact = FORCESTAB_NAN;
-        return status;
-    }
-    forcestab_work result_[2];
-    status = forcestab_cooperating_sstar_exact_work((forcestab_work)alpha, (forcestab_work)beta, (forcestab_work)mu,
-            (forcestab_work)f, (forcestab_work)v, (forcestab_work)tau, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
-        status = FORCESTAB_EUNDECIDED;
-    }
-    if (status != FORCESTAB_OK) {
-        *sstar_exact = FORCESTAB_NAN;
-        *omega_exact = FORCESTAB_NAN;
-        return status;
-    }
-    *sstar_exact = (forcestab_real)result_[0];
-    *omega_exact = (forcestab_real)result_[1];
-    return FORCESTAB_OK;
-}
-
 /* forcestab_cooperating_sstar_exact at many points. */
 int forcestab_cooperating_sstar_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
@@ -6839,147 +6982,6 @@ int forcestab_cooperating_sstar_exact_many(size_t n_, const forcestab_real *alph
         if (first_ == FORCESTAB_OK) first_ = s_;
     }
     return first_;
-}
-
-/* Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by
-   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
-   (18), (16): the search in the work type. */
-static int forcestab_cooperating_kp_star_exact_work(forcestab_work C1, forcestab_work C2, forcestab_work rho,
-        forcestab_work J, forcestab_work k, forcestab_work M0, forcestab_work b, forcestab_work kV, forcestab_work kF,
-        forcestab_work T, forcestab_work *kp_star_exact, forcestab_work *omega_star)
-{
-    const forcestab_work w0 = (FORCESTAB_WORK_R(1.0)/FORCESTAB_WORK_SQRT(J));
-    const forcestab_work w1 = FORCESTAB_WORK_SQRT(k);
-    const forcestab_work w2 = (FORCESTAB_WORK_R(1.0)/w1);
-    const forcestab_work w3 = w0*w2;
-    const forcestab_work w4 = b*rho;
-    const forcestab_work w5 = w3*w4;
-    const forcestab_work w6 = (FORCESTAB_WORK_R(1.0)/rho);
-    const forcestab_work w7 = C2*w3*w6;
-    const forcestab_work w8 = C1*kF;
-    const forcestab_work w9 = C1*kV;
-    const forcestab_work w10 = w3*w9;
-    const forcestab_work w11 = b*w8;
-    const forcestab_work w12 = (FORCESTAB_WORK_R(1.0)/J);
-    const forcestab_work w13 = (FORCESTAB_WORK_R(1.0)/k);
-    const forcestab_work w14 = w12*w13;
-    const forcestab_work w15 = 2*w14;
-    const forcestab_work w16 = b*w15;
-    const forcestab_work w17 = C2*w16;
-    const forcestab_work w18 = (rho*rho);
-    const forcestab_work w19 = (FORCESTAB_WORK_R(1.0)/w18);
-    const forcestab_work w20 = (C2*C2);
-    const forcestab_work w21 = w14*w19*w20;
-    const forcestab_work w22 = w12*w18;
-    const forcestab_work w23 = (b*b);
-    const forcestab_work w24 = w13*w23;
-    const forcestab_work w25 = w22*w24;
-    const forcestab_work w26 = (C1*C1);
-    const forcestab_work w27 = (kF*kF)*w26;
-    const forcestab_work w28 = (kV*kV)*w26;
-    const forcestab_work w29 = w14*w28;
-    const forcestab_work w30 = kF*kV*w26;
-    const forcestab_work w31 = w24*w27;
-    const forcestab_work w32 = M0*w22;
-    const forcestab_work w33 = 2*w5;
-    const forcestab_work w34 = M0*w2/(J*FORCESTAB_WORK_SQRT(J));
-    const forcestab_work w35 = w18*w34;
-    const forcestab_work w36 = 4*w32;
-    const forcestab_work w37 = (rho*rho*rho*rho);
-    const forcestab_work w38 = (FORCESTAB_WORK_R(1.0)/(J*J));
-    const forcestab_work w39 = (M0*M0);
-    const forcestab_work w40 = w38*w39;
-    const forcestab_work w41 = w37*w40;
-    const forcestab_work w42 = w13*w20;
-    const forcestab_work w43 = 4*w38;
-    const forcestab_work w44 = M0*w43;
-    const forcestab_work w45 = w23*w43/(k*k);
-    const forcestab_work w46 = w39/(J*J*J);
-    const forcestab_work w47 = w37*w46;
-    const forcestab_work w48 = 2*b*w13*w47;
-    const forcestab_work w49 = w13*w28;
-    const forcestab_work d_[3] = {1, w5 + w7, 1};
-    const forcestab_work r_[2] = {w6*w8, w10 + w11*w3};
-    const forcestab_work n_[1] = {1};
-    const forcestab_work p_[3] = {1, w17 + w21 + w25 - 2, 1};
-    const forcestab_work rho_[2] = {w19*w27, w12*w31 + w16*w30 + w29};
-    const forcestab_work q_[1] = {1};
-    const forcestab_work d1_[4] = {2*w7, w17 + w32 + 2, C2*rho*w34 + b*(rho*rho*rho)*w34 + w33, w32};
-    const forcestab_work r1_[3] = {2*w10, M0*rho*w12*w8 + w15*w4*w9, w11*w35 + w35*w9};
-    const forcestab_work n1_[3] = {2, w33, w32};
-    const forcestab_work p1_[5] = {0, 4*w21, w20*w45 + w36 + w41 - w42*w44 + 4,
-            C2*w48 + (rho*rho*rho*rho*rho*rho)*w24*w46 + w18*w42*w46 + w24*w37*w44 + 4*w25 - w36 - 2*w41, w41};
-    const forcestab_work rho1_[4] = {0, 4*w29, w18*w27*w40 + w18*w28*w45 - w18*w44*w49, w30*w48 + w31*w47 + w47*w49};
-    const forcestab_work q1_[3] = {4, 4*w12*w13*w18*w23 - w36, w41};
-    const forcestab_work at_ = T*rho*w0*w1;
-    forcestab_work found_[4];
-    int lower_ = 1;
-    if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d_, 3, r_, 2, n_, 0, p_, 3, rho_, 2, at_);
-    if (lower_ == 1) lower_ = forcestab_cooperating_crossing_lower_stable(d1_, 4, r1_, 3, n1_, 1, p1_, 5, rho1_, 4,
-            at_);
-    if (lower_ < 0) return FORCESTAB_EUNDECIDED;
-    found_[0] = found_[1] = found_[2] = found_[3] = FORCESTAB_WORK_R(0.0);
-    if (lower_ == 1) {
-    found_[0] = -FORCESTAB_WORK_INF; found_[1] = FORCESTAB_WORK_R(0.0); found_[2] = FORCESTAB_WORK_INF;
-            found_[3] = FORCESTAB_WORK_R(0.0);
-    if (forcestab_cooperating_crossing_nearest_factor(d_, 3, r_, 2, n_, 1, 0, p_, 3, rho_, 2, q_, 1, at_, 0, 2, found_)
-            != 0) return FORCESTAB_EUNDECIDED;
-    if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2,
-            found_) != 0) return FORCESTAB_EUNDECIDED;
-    }
-    {
-        const forcestab_work g_plus_ = found_[2];
-        const forcestab_work omega_plus_ = found_[3];
-        *kp_star_exact = g_plus_*k*rho/C1;
-        *omega_star = FORCESTAB_WORK_SQRT(k)*omega_plus_*rho/FORCESTAB_WORK_SQRT(J);
-    }
-    return FORCESTAB_OK;
-}
-
-/* Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by
-   D-subdivision of both factors of (18): no eigenvalue solver, every branch tau_k(omega), lobes included. Eq. (7),
-   (18), (16). */
-int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, forcestab_real rho, forcestab_real J,
-        forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real T,
-        forcestab_real *kp_star_exact, forcestab_real *omega_star)
-{
-    int status = FORCESTAB_OK;
-    if (!kp_star_exact || !omega_star) {
-        if (kp_star_exact) *kp_star_exact = FORCESTAB_NAN;
-        if (omega_star) *omega_star = FORCESTAB_NAN;
-        return FORCESTAB_ENULL;
-    }
-    if (!(isfinite(C1) && C1 > 0)) status = 1;
-    else if (!(isfinite(C2) && C2 > 0)) status = 2;
-    else if (!(isfinite(rho) && rho > 0)) status = 3;
-    else if (!(isfinite(J) && J > 0)) status = 4;
-    else if (!(isfinite(k) && k > 0)) status = 5;
-    else if (!(isfinite(M0) && M0 > 0)) status = 6;
-    else if (!(isfinite(b) && b >= 0)) status = 7;
-    else if (!(isfinite(kV) && kV >= 0)) status = 8;
-    else if (!(isfinite(kF) && kF >= 0)) status = 9;
-    else if (!(isfinite(T) && T > 0)) status = 10;
-
-    if (status != FORCESTAB_OK) {
-        *kp_star_exact = FORCESTAB_NAN;
-        *omega_star = FORCESTAB_NAN;
-        return status;
-    }
-    forcestab_work result_[2];
-    status = forcestab_cooperating_kp_star_exact_work((forcestab_work)C1, (forcestab_work)C2, (forcestab_work)rho,
-            (forcestab_work)J, (forcestab_work)k, (forcestab_work)M0, (forcestab_work)b, (forcestab_work)kV,
-            (forcestab_work)kF, (forcestab_work)T, &result_[0], &result_[1]);
-    if (status == FORCESTAB_OK && !(forcestab_work_fits(result_[0]) && forcestab_work_fits(result_[1]))) {
-        status = FORCESTAB_EUNDECIDED;
-    }
-    if (status != FORCESTAB_OK) {
-        *kp_star_exact = FORCESTAB_NAN;
-        *omega_star = FORCESTAB_NAN;
-        return status;
-    }
-    *kp_star_exact = (forcestab_real)result_[0];
-    *omega_star = (forcestab_real)result_[1];
-    return FORCESTAB_OK;
 }
 
 /* forcestab_cooperating_kp_star_exact at many points. */
@@ -7007,3 +7009,4 @@ int forcestab_cooperating_kp_star_exact_many(size_t n_, const forcestab_real *C1
     return first_;
 }
 
+#endif /* FORCESTAB_NO_MANY */

@@ -69,6 +69,14 @@ typedef FORCESTAB_REAL forcestab_real;
 #define FORCESTAB_LINK_NAME_(name, real) name##_##real
 #define FORCESTAB_LINK_NAME__(name, real) FORCESTAB_LINK_NAME_(name, real)
 #define FORCESTAB_LINK_NAME(name) FORCESTAB_LINK_NAME__(name, FORCESTAB_REAL)
+/*
+ * The batch entry points <name>_many (structure of arrays, one status per point) are
+ * compiled and declared unless FORCESTAB_NO_MANY is defined (the same definition for every
+ * file of the build): a controller that calls only the scalar functions may leave them out.
+ * The branch-free batch bodies repeat their closed forms, up to 40 % of a model's code
+ * (cooperating on a Cortex-M4F in double: 85 of 216 kB); linking with -ffunction-sections
+ * -Wl,--gc-sections drops the unused ones as well.
+ */
 
 /*
  * Every function returns an int: one of these codes, or k > 0 when its k-th input is
@@ -91,7 +99,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "5db76cae46a526f3"
+#define FORCESTAB_COOPERATING_HASH "88e0c84321423f3a"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
@@ -193,6 +201,7 @@ int forcestab_cooperating_charpoly(forcestab_real alpha, forcestab_real beta, fo
         forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5, forcestab_real *a6,
         forcestab_real *a7, forcestab_real *a8);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_charpoly at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -207,6 +216,7 @@ int forcestab_cooperating_charpoly_many(size_t n_, const forcestab_real *alpha, 
         const forcestab_real *s, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
         forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8,
         int *status_);
+#endif
 
 /**
  * Coefficients of the antisymmetric factor F3 and the symmetric factor F5.
@@ -252,6 +262,7 @@ int forcestab_cooperating_factors(forcestab_real alpha, forcestab_real beta, for
         forcestab_real *F3_2, forcestab_real *F3_3, forcestab_real *F5_0, forcestab_real *F5_1, forcestab_real *F5_2,
         forcestab_real *F5_3, forcestab_real *F5_4, forcestab_real *F5_5);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_factors at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -266,6 +277,7 @@ int forcestab_cooperating_factors_many(size_t n_, const forcestab_real *alpha, c
         const forcestab_real *s, forcestab_real *F3_0, forcestab_real *F3_1, forcestab_real *F3_2, forcestab_real *F3_3,
         forcestab_real *F5_0, forcestab_real *F5_1, forcestab_real *F5_2, forcestab_real *F5_3, forcestab_real *F5_4,
         forcestab_real *F5_5, int *status_);
+#endif
 
 /**
  * Every Hurwitz minor of F3 and F5; Liénard–Chipart needs Delta3_2, Delta5_2, Delta5_4 > 0 besides positive
@@ -311,6 +323,7 @@ int forcestab_cooperating_minors(forcestab_real alpha, forcestab_real beta, forc
         forcestab_real *Delta3_3, forcestab_real *Delta5_1, forcestab_real *Delta5_2, forcestab_real *Delta5_3,
         forcestab_real *Delta5_4, forcestab_real *Delta5_5);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_minors at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -325,6 +338,7 @@ int forcestab_cooperating_minors_many(size_t n_, const forcestab_real *alpha, co
         const forcestab_real *s, forcestab_real *Delta3_1, forcestab_real *Delta3_2, forcestab_real *Delta3_3,
         forcestab_real *Delta5_1, forcestab_real *Delta5_2, forcestab_real *Delta5_3, forcestab_real *Delta5_4,
         forcestab_real *Delta5_5, int *status_);
+#endif
 
 /**
  * Liénard–Chipart verdict on F3 and F5 (first-order delay model, any beta), no root finder.
@@ -365,6 +379,7 @@ int forcestab_cooperating_minors_many(size_t n_, const forcestab_real *alpha, co
 int forcestab_cooperating_stable(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real v, forcestab_real tau, forcestab_real s, forcestab_real *stable);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_stable at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -377,6 +392,7 @@ int forcestab_cooperating_stable(forcestab_real alpha, forcestab_real beta, forc
 int forcestab_cooperating_stable_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
         const forcestab_real *s, forcestab_real *stable, int *status_);
+#endif
 
 /**
  * The terms of forcestab_cooperating_stable that do not depend on s, computed once by
@@ -636,6 +652,7 @@ int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcest
         forcestab_real tau, forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *s_delta2,
         forcestab_real *D);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_sstar at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -648,6 +665,7 @@ int forcestab_cooperating_sstar(forcestab_real alpha, forcestab_real mu, forcest
 int forcestab_cooperating_sstar_many(size_t n_, const forcestab_real *alpha, const forcestab_real *mu,
         const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau, forcestab_real *sstar,
         forcestab_real *sstar_delta4, forcestab_real *s_delta2, forcestab_real *D, int *status_);
+#endif
 
 /**
  * Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead.
@@ -675,6 +693,7 @@ int forcestab_cooperating_sstar_many(size_t n_, const forcestab_real *alpha, con
 int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f, forcestab_real v, forcestab_real tau,
         forcestab_real *sstar_small_tau);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_sstar_small_tau at n_ points, structure of arrays: every input and scalar
  * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
@@ -686,6 +705,7 @@ int forcestab_cooperating_sstar_small_tau(forcestab_real alpha, forcestab_real f
  */
 int forcestab_cooperating_sstar_small_tau_many(size_t n_, const forcestab_real *alpha, const forcestab_real *f,
         const forcestab_real *v, const forcestab_real *tau, forcestab_real *sstar_small_tau, int *status_);
+#endif
 
 /**
  * Limit gain S* and D for kF -> 0 (beta = 0).
@@ -715,6 +735,7 @@ int forcestab_cooperating_sstar_small_tau_many(size_t n_, const forcestab_real *
 int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, forcestab_real v, forcestab_real tau,
         forcestab_real *sstar, forcestab_real *sstar_delta4, forcestab_real *D);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_sstar_kF0 at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -727,6 +748,7 @@ int forcestab_cooperating_sstar_kF0(forcestab_real alpha, forcestab_real mu, for
 int forcestab_cooperating_sstar_kF0_many(size_t n_, const forcestab_real *alpha, const forcestab_real *mu,
         const forcestab_real *v, const forcestab_real *tau, forcestab_real *sstar, forcestab_real *sstar_delta4,
         forcestab_real *D, int *status_);
+#endif
 
 /**
  * Critical position gain k_p*(T) in the table's quantities (first-order delay model, b = 0).
@@ -771,6 +793,7 @@ int forcestab_cooperating_kp_star(forcestab_real C1, forcestab_real C2, forcesta
         forcestab_real k, forcestab_real M0, forcestab_real kV, forcestab_real kF, forcestab_real T,
         forcestab_real *kp_star);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_kp_star at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -784,6 +807,7 @@ int forcestab_cooperating_kp_star_many(size_t n_, const forcestab_real *C1, cons
         const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *M0,
         const forcestab_real *kV, const forcestab_real *kF, const forcestab_real *T, forcestab_real *kp_star,
         int *status_);
+#endif
 
 /**
  * Small-delay bounds on k_p in dimensional form.
@@ -821,6 +845,7 @@ int forcestab_cooperating_kp_star_small_T(forcestab_real C1, forcestab_real C2, 
         forcestab_real k, forcestab_real kV, forcestab_real kF, forcestab_real T, forcestab_real *kp_small_T,
         forcestab_real *kp_large_kV);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_kp_star_small_T at n_ points, structure of arrays: every input and scalar
  * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
@@ -834,6 +859,7 @@ int forcestab_cooperating_kp_star_small_T_many(size_t n_, const forcestab_real *
         const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *kV,
         const forcestab_real *kF, const forcestab_real *T, forcestab_real *kp_small_T, forcestab_real *kp_large_kV,
         int *status_);
+#endif
 
 /**
  * Limits of k_p*(T) for kF -> 0.
@@ -870,6 +896,7 @@ int forcestab_cooperating_kp_star_limits(forcestab_real C1, forcestab_real C2, f
         forcestab_real M0, forcestab_real kV, forcestab_real T, forcestab_real *asymptote, forcestab_real *M0_infinite,
         forcestab_real *M0_zero);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_kp_star_limits at n_ points, structure of arrays: every input and scalar
  * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
@@ -883,6 +910,7 @@ int forcestab_cooperating_kp_star_limits_many(size_t n_, const forcestab_real *C
         const forcestab_real *rho, const forcestab_real *J, const forcestab_real *M0, const forcestab_real *kV,
         const forcestab_real *T, forcestab_real *asymptote, forcestab_real *M0_infinite, forcestab_real *M0_zero,
         int *status_);
+#endif
 
 /**
  * Dimensionless parameters of (17) from the table's quantities.
@@ -933,6 +961,7 @@ int forcestab_cooperating_dimensionless(forcestab_real C1, forcestab_real C2, fo
         forcestab_real T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f,
         forcestab_real *v, forcestab_real *tau, forcestab_real *s);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_dimensionless at n_ points, structure of arrays: every input and scalar output
  * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -947,6 +976,7 @@ int forcestab_cooperating_dimensionless_many(size_t n_, const forcestab_real *C1
         const forcestab_real *b, const forcestab_real *kV, const forcestab_real *kF, const forcestab_real *kp,
         const forcestab_real *T, forcestab_real *alpha, forcestab_real *beta, forcestab_real *mu, forcestab_real *f,
         forcestab_real *v, forcestab_real *tau, forcestab_real *s, int *status_);
+#endif
 
 #define FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE 64  /* A: row-major 8x8 */
 /**
@@ -984,6 +1014,7 @@ int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta
         forcestab_real v, forcestab_real tau, forcestab_real s,
         forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_state_matrix at n_ points, structure of arrays: every input and scalar output
  * of point k at [k], A (row-major 8x8) at [k * FORCESTAB_COOPERATING_STATE_MATRIX_A_SIZE]; each array
@@ -997,6 +1028,7 @@ int forcestab_cooperating_state_matrix(forcestab_real alpha, forcestab_real beta
 int forcestab_cooperating_state_matrix_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
         const forcestab_real *s, forcestab_real *A, int *status_);
+#endif
 
 #define FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE 36  /* A0: row-major 6x6 */
 #define FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE 36  /* A1: row-major 6x6 */
@@ -1035,6 +1067,7 @@ int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta
         forcestab_real v, forcestab_real s, forcestab_real A0[FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE],
         forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_A1_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_dde_matrices at n_ points, structure of arrays: every input and scalar output
  * of point k at [k], A0 (row-major 6x6) at [k * FORCESTAB_COOPERATING_DDE_MATRICES_A0_SIZE], A1 (row-
@@ -1050,6 +1083,7 @@ int forcestab_cooperating_dde_matrices(forcestab_real alpha, forcestab_real beta
 int forcestab_cooperating_dde_matrices_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *s,
         forcestab_real *A0, forcestab_real *A1, int *status_);
+#endif
 
 /**
  * Crossing curves (tau_k(omega), s(omega)) of the exact antisymmetric factor D + e^(-lambda tau) (R + s N): two
@@ -1088,6 +1122,7 @@ int forcestab_cooperating_dsubdivision_antisymmetric(forcestab_real alpha, force
         forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus,
         forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_dsubdivision_antisymmetric at n_ points, structure of arrays: every input and
  * scalar output of point k at [k]; each array holds n_ values, no output overlapping an input.
@@ -1102,6 +1137,7 @@ int forcestab_cooperating_dsubdivision_antisymmetric_many(size_t n_, const force
         const forcestab_real *beta, const forcestab_real *f, const forcestab_real *v, const forcestab_real *omega,
         forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus, forcestab_real *s_minus,
         forcestab_real *theta_minus, forcestab_real *tau0_minus, int *status_);
+#endif
 
 /**
  * Crossing curves (tau_k(omega), s(omega)) of the exact symmetric factor D + e^(-lambda tau) (R + s N): two branches.
@@ -1143,6 +1179,7 @@ int forcestab_cooperating_dsubdivision_symmetric(forcestab_real alpha, forcestab
         forcestab_real f, forcestab_real v, forcestab_real omega, forcestab_real *s_plus, forcestab_real *theta_plus,
         forcestab_real *tau0_plus, forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_dsubdivision_symmetric at n_ points, structure of arrays: every input and
  * scalar output of point k at [k]; each array holds n_ values, no output overlapping an input.
@@ -1156,6 +1193,7 @@ int forcestab_cooperating_dsubdivision_symmetric_many(size_t n_, const forcestab
         const forcestab_real *beta, const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v,
         const forcestab_real *omega, forcestab_real *s_plus, forcestab_real *theta_plus, forcestab_real *tau0_plus,
         forcestab_real *s_minus, forcestab_real *theta_minus, forcestab_real *tau0_minus, int *status_);
+#endif
 
 #define FORCESTAB_COOPERATING_FORCING_BFT_SIZE 6  /* bFT: row-major 6x1 */
 #define FORCESTAB_COOPERATING_FORCING_CF_SIZE 6  /* cF: row-major 1x6 */
@@ -1177,6 +1215,7 @@ int forcestab_cooperating_dsubdivision_symmetric_many(size_t n_, const forcestab
  *   FORCESTAB_COOPERATING_FORCING_CF_SIZE (6) values, row-major 1x6
  * Accurate to 1e-14 relative for 0.001 <= alpha <= 1000; 0 <= beta <= 1000; 0.001 <= mu <= 1000; 0 <= f <= 1000; 0 <= v
  *   <= 1000; 1e-12 <= s <= 1e8; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): 4.6e-08 from the double build at 21 test points.
  * Accurate domain: 0.001 <= alpha <= 1000 (status 7 otherwise).
  * Accurate domain: 0 <= beta <= 1000 (status 8 otherwise).
  * Accurate domain: 0.001 <= mu <= 1000 (status 9 otherwise).
@@ -1193,6 +1232,7 @@ int forcestab_cooperating_forcing(forcestab_real alpha, forcestab_real beta, for
         forcestab_real v, forcestab_real s, forcestab_real bFT[FORCESTAB_COOPERATING_FORCING_BFT_SIZE],
         forcestab_real cF[FORCESTAB_COOPERATING_FORCING_CF_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_forcing at n_ points, structure of arrays: every input and scalar output of
  * point k at [k], bFT (row-major 6x1) at [k * FORCESTAB_COOPERATING_FORCING_BFT_SIZE], cF (row-major
@@ -1208,6 +1248,7 @@ int forcestab_cooperating_forcing(forcestab_real alpha, forcestab_real beta, for
 int forcestab_cooperating_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *s,
         forcestab_real *bFT, forcestab_real *cF, int *status_);
+#endif
 
 /**
  * The force unit of the dimensionless forces of forcing (U0 = 1 V).
@@ -1217,6 +1258,7 @@ int forcestab_cooperating_forcing_many(size_t n_, const forcestab_real *alpha, c
  * @param rho pinion radius over gear reduction, r/j [m]; domain: rho > 0
  * @param[out] F_unit force of one dimensionless unit of (16), C1 U0/rho at U0 = 1 V [N]
  * Accurate to 1e-14 relative for 2.64e-5 <= C1 <= 0.264; 2.94e-6 <= rho <= 0.0294; refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): 1.2e-07 from the double build at 21 test points.
  * Accurate domain: 2.64e-5 <= C1 <= 0.264 (status 3 otherwise).
  * Accurate domain: 2.94e-6 <= rho <= 0.0294 (status 4 otherwise).
 
@@ -1227,6 +1269,7 @@ int forcestab_cooperating_forcing_many(size_t n_, const forcestab_real *alpha, c
  */
 int forcestab_cooperating_force_unit(forcestab_real C1, forcestab_real rho, forcestab_real *F_unit);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_force_unit at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -1238,6 +1281,7 @@ int forcestab_cooperating_force_unit(forcestab_real C1, forcestab_real rho, forc
  */
 int forcestab_cooperating_force_unit_many(size_t n_, const forcestab_real *C1, const forcestab_real *rho,
         forcestab_real *F_unit, int *status_);
+#endif
 
 /**
  * Characteristic polynomial of (11)-(12) for two different manipulators (first-order delay model).
@@ -1309,6 +1353,7 @@ int forcestab_cooperating_charpoly_unequal(forcestab_real M0, forcestab_real M1,
         forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4,
         forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_charpoly_unequal at n_ points, structure of arrays: every input and scalar
  * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
@@ -1326,6 +1371,7 @@ int forcestab_cooperating_charpoly_unequal_many(size_t n_, const forcestab_real 
         const forcestab_real *T2, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
         forcestab_real *a4, forcestab_real *a5, forcestab_real *a6, forcestab_real *a7, forcestab_real *a8,
         int *status_);
+#endif
 
 #define FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE 64  /* A: row-major 8x8 */
 /**
@@ -1390,6 +1436,7 @@ int forcestab_cooperating_state_matrix_unequal(forcestab_real M0, forcestab_real
         forcestab_real kV1, forcestab_real kV2, forcestab_real kF1, forcestab_real kF2, forcestab_real T1,
         forcestab_real T2, forcestab_real A[FORCESTAB_COOPERATING_STATE_MATRIX_UNEQUAL_A_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_state_matrix_unequal at n_ points, structure of arrays: every input and scalar
  * output of point k at [k], A (row-major 8x8) at [k *
@@ -1407,6 +1454,7 @@ int forcestab_cooperating_state_matrix_unequal_many(size_t n_, const forcestab_r
         const forcestab_real *d22, const forcestab_real *kp1, const forcestab_real *kp2, const forcestab_real *kV1,
         const forcestab_real *kV2, const forcestab_real *kF1, const forcestab_real *kF2, const forcestab_real *T1,
         const forcestab_real *T2, forcestab_real *A, int *status_);
+#endif
 
 #define FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A0_SIZE 36  /* A0: row-major 6x6 */
 #define FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE 36  /* A1: row-major 6x6 */
@@ -1475,6 +1523,7 @@ int forcestab_cooperating_dde_matrices_unequal(forcestab_real M0, forcestab_real
         forcestab_real A1[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A1_SIZE],
         forcestab_real A2[FORCESTAB_COOPERATING_DDE_MATRICES_UNEQUAL_A2_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_dde_matrices_unequal at n_ points, structure of arrays: every input and scalar
  * output of point k at [k], A0 (row-major 6x6) at [k *
@@ -1496,6 +1545,7 @@ int forcestab_cooperating_dde_matrices_unequal_many(size_t n_, const forcestab_r
         const forcestab_real *d22, const forcestab_real *kp1, const forcestab_real *kp2, const forcestab_real *kV1,
         const forcestab_real *kV2, const forcestab_real *kF1, const forcestab_real *kF2, forcestab_real *A0,
         forcestab_real *A1, forcestab_real *A2, int *status_);
+#endif
 
 /**
  * Largest stable position gain s: upper edge of the stable interval from s = 0+, by bracketing and bisection on the
@@ -1548,6 +1598,7 @@ int forcestab_cooperating_dde_matrices_unequal_many(size_t n_, const forcestab_r
 int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real v, forcestab_real tau, forcestab_real *s_max, forcestab_real *s_unstable);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_max_stable_s at n_ points, structure of arrays: every input and scalar output
  * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -1560,6 +1611,7 @@ int forcestab_cooperating_max_stable_s(forcestab_real alpha, forcestab_real beta
 int forcestab_cooperating_max_stable_s_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
         forcestab_real *s_max, forcestab_real *s_unstable, int *status_);
+#endif
 
 /**
  * forcestab_cooperating_max_stable_s with a caller-owned workspace: the same inputs, outputs and statuses, the
@@ -1622,6 +1674,7 @@ int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real b
 int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real v, forcestab_real tau, forcestab_real *sstar_exact, forcestab_real *omega_exact);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_sstar_exact at n_ points, structure of arrays: every input and scalar output
  * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -1634,6 +1687,7 @@ int forcestab_cooperating_sstar_exact(forcestab_real alpha, forcestab_real beta,
 int forcestab_cooperating_sstar_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *v, const forcestab_real *tau,
         forcestab_real *sstar_exact, forcestab_real *omega_exact, int *status_);
+#endif
 
 /**
  * Critical position gain k_p* in the table's quantities under the exact delay U_i(t) = law_i(t - tau) of (7), by
@@ -1692,6 +1746,7 @@ int forcestab_cooperating_kp_star_exact(forcestab_real C1, forcestab_real C2, fo
         forcestab_real k, forcestab_real M0, forcestab_real b, forcestab_real kV, forcestab_real kF, forcestab_real T,
         forcestab_real *kp_star_exact, forcestab_real *omega_star);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_cooperating_kp_star_exact at n_ points, structure of arrays: every input and scalar output
  * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -1705,6 +1760,7 @@ int forcestab_cooperating_kp_star_exact_many(size_t n_, const forcestab_real *C1
         const forcestab_real *rho, const forcestab_real *J, const forcestab_real *k, const forcestab_real *M0,
         const forcestab_real *b, const forcestab_real *kV, const forcestab_real *kF, const forcestab_real *T,
         forcestab_real *kp_star_exact, forcestab_real *omega_star, int *status_);
+#endif
 
 
 #ifdef __cplusplus

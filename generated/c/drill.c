@@ -1031,68 +1031,6 @@ int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcesta
     }
 }
 
-/* forcestab_drill_charpoly at many points: the statuses, then the closed form without a branch (vectorizable). */
-int forcestab_drill_charpoly_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
-        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_tau,
-        forcestab_real *restrict a0, forcestab_real *restrict a1, forcestab_real *restrict a2,
-        forcestab_real *restrict a3, forcestab_real *restrict a4, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_tau || !a0 || !a1 || !a2 || !a3 || !a4 || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (a0) a0[k_] = FORCESTAB_NAN;
-            if (a1) a1[k_] = FORCESTAB_NAN;
-            if (a2) a2[k_] = FORCESTAB_NAN;
-            if (a3) a3[k_] = FORCESTAB_NAN;
-            if (a4) a4[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        if (!(isfinite(alpha) && alpha > 0)) status = 1;
-        else if (!(isfinite(beta) && beta >= 0)) status = 2;
-        else if (!(isfinite(mu) && mu > 0)) status = 3;
-        else if (!(isfinite(f) && f >= 0)) status = 4;
-        else if (!(isfinite(tau) && tau >= 0)) status = 5;
-        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
-        else if (!(beta <= 1000)) status = 7;
-        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
-        else if (!(f <= 1000000)) status = 9;
-        else if (!(tau <= 1000)) status = 10;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        const forcestab_real w0 = mu*tau;
-        const forcestab_real w1 = beta*tau;
-        const forcestab_real w2 = beta*mu;
-
-        a0[k_] = bad_ ? FORCESTAB_NAN : (w0);
-        a1[k_] = bad_ ? FORCESTAB_NAN : (alpha*w0 + beta*w0 + mu + w1);
-        a2[k_] = bad_ ? FORCESTAB_NAN : (alpha*mu + alpha*w1 + beta + f*w2 + tau + w0 + w2);
-        a3[k_] = bad_ ? FORCESTAB_NAN : (alpha*beta + alpha*tau + f*mu + mu + 1);
-        a4[k_] = bad_ ? FORCESTAB_NAN : (alpha);
-    }
-    return first_;
-}
-
 /* Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the Liénard–Chipart condition. Eq. (18). */
 int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real tau, forcestab_real *Delta1, forcestab_real *Delta2, forcestab_real *Delta3,
@@ -1237,167 +1175,6 @@ int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, fo
     }
 }
 
-/* forcestab_drill_hurwitz_minors at many points: the statuses, then the closed form without a branch (vectorizable). */
-int forcestab_drill_hurwitz_minors_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
-        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_tau,
-        forcestab_real *restrict Delta1, forcestab_real *restrict Delta2, forcestab_real *restrict Delta3,
-        forcestab_real *restrict Delta4, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_tau || !Delta1 || !Delta2 || !Delta3 || !Delta4 || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (Delta1) Delta1[k_] = FORCESTAB_NAN;
-            if (Delta2) Delta2[k_] = FORCESTAB_NAN;
-            if (Delta3) Delta3[k_] = FORCESTAB_NAN;
-            if (Delta4) Delta4[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        if (!(isfinite(alpha) && alpha > 0)) status = 1;
-        else if (!(isfinite(beta) && beta >= 0)) status = 2;
-        else if (!(isfinite(mu) && mu > 0)) status = 3;
-        else if (!(isfinite(f) && f >= 0)) status = 4;
-        else if (!(isfinite(tau) && tau >= 0)) status = 5;
-        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
-        else if (!(beta <= 1000)) status = 7;
-        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
-        else if (!(f <= 1000000)) status = 9;
-        else if (!(tau <= 1000)) status = 10;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        const forcestab_real w0 = beta*tau;
-        const forcestab_real w1 = alpha*tau;
-        const forcestab_real w2 = mu*w1;
-        const forcestab_real w3 = mu*w0;
-        const forcestab_real w4 = (mu*mu);
-        const forcestab_real w5 = beta*w4;
-        const forcestab_real w6 = alpha*w4;
-        const forcestab_real w7 = f*w5;
-        const forcestab_real w8 = (tau*tau);
-        const forcestab_real w9 = beta*w8;
-        const forcestab_real w10 = w4*w9;
-        const forcestab_real w11 = (beta*beta);
-        const forcestab_real w12 = tau*w11;
-        const forcestab_real w13 = w12*w4;
-        const forcestab_real w14 = (alpha*alpha);
-        const forcestab_real w15 = tau*w4;
-        const forcestab_real w16 = w14*w15;
-        const forcestab_real w17 = alpha*w11;
-        const forcestab_real w18 = w17*w8;
-        const forcestab_real w19 = beta*mu;
-        const forcestab_real w20 = w19*w8;
-        const forcestab_real w21 = mu*w12;
-        const forcestab_real w22 = 2*w21;
-        const forcestab_real w23 = f*w13;
-        const forcestab_real w24 = mu*w18;
-        const forcestab_real w25 = alpha*w3;
-        const forcestab_real w26 = w0*w6;
-        const forcestab_real w27 = f*w26;
-        const forcestab_real w28 = w6*w8;
-        const forcestab_real w29 = w14*w8;
-        const forcestab_real w30 = -f*w15 + w12 + w19*w29 + w19 + w28 + w9;
-        const forcestab_real w31 = (mu*mu*mu);
-        const forcestab_real w32 = beta*w31;
-        const forcestab_real w33 = alpha*w31;
-        const forcestab_real w34 = 2*w5;
-        const forcestab_real w35 = (tau*tau*tau);
-        const forcestab_real w36 = beta*w35;
-        const forcestab_real w37 = (f*f);
-        const forcestab_real w38 = w32*w37;
-        const forcestab_real w39 = w31*w9;
-        const forcestab_real w40 = w14*w5;
-        const forcestab_real w41 = f*w33;
-        const forcestab_real w42 = (beta*beta*beta);
-        const forcestab_real w43 = w12*w31;
-        const forcestab_real w44 = w14*w31;
-        const forcestab_real w45 = tau*w44;
-        const forcestab_real w46 = w11*w6;
-        const forcestab_real w47 = w14*w35;
-        const forcestab_real w48 = w11*w47;
-        const forcestab_real w49 = w14*w42;
-        const forcestab_real w50 = w49*w8;
-        const forcestab_real w51 = tau*w31;
-        const forcestab_real w52 = f*w51;
-        const forcestab_real w53 = 2*w7;
-        const forcestab_real w54 = 2*f;
-        const forcestab_real w55 = (alpha*alpha*alpha);
-        const forcestab_real w56 = w0*w4;
-        const forcestab_real w57 = w35*w55;
-        const forcestab_real w58 = tau*w6;
-        const forcestab_real w59 = w42*w58;
-        const forcestab_real w60 = w55*w8;
-        const forcestab_real w61 = mu*w11;
-        const forcestab_real w62 = w10*w54;
-        const forcestab_real w63 = 2*w0;
-        const forcestab_real w64 = alpha*w19;
-        const forcestab_real w65 = 2*w14;
-        const forcestab_real w66 = w2*w42;
-        const forcestab_real w67 = w11*w28;
-        const forcestab_real w68 = w33*w37;
-        const forcestab_real w69 = 3*w0;
-        const forcestab_real w70 = alpha*w32;
-        const forcestab_real w71 = alpha*w12;
-        const forcestab_real w72 = w11*w14;
-        const forcestab_real w73 = mu*w72;
-        const forcestab_real w74 = tau*w49;
-        const forcestab_real w75 = f*w44;
-        const forcestab_real w76 = w64*w8;
-        const forcestab_real w77 = mu*w71;
-        const forcestab_real w78 = w12*w33;
-        const forcestab_real w79 = (alpha*alpha*alpha*alpha);
-        const forcestab_real w80 = w4*w72;
-        const forcestab_real w81 = w29*w4;
-        const forcestab_real w82 = w11*w57;
-        const forcestab_real w83 = w42*w60;
-        const forcestab_real w84 = 3*w6;
-        const forcestab_real w85 = 3*w14*w56;
-        const forcestab_real w86 = mu*w74;
-        const forcestab_real w87 = 2*w8;
-        const forcestab_real w88 = w16*w42;
-        const forcestab_real w89 = w12*w6;
-        const forcestab_real w90 = w73*w8;
-        const forcestab_real w91 = 2*w55;
-
-        Delta1[k_] = bad_ ? FORCESTAB_NAN : (mu + w0 + w2 + w3);
-        Delta2[k_] = bad_ ? FORCESTAB_NAN : (f*w21 + w10 + w13 + w16 + w18 + 2*w20 + w22 + w23 + w24 + 2*w25 + 2*w26
-                + w27 + w30 + w5 + w6 + w7);
-        Delta3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w35*w5 + alpha*w36 + f*w20 + f*w22 - f*w28 + f*w39 + f*w45 + f*w46
-                + f*w59 + f*w66 + mu*w17 + mu*w48 + mu*w50 + w0*w68 + w1*w42 + w10*w65 + 3*w10 + w13*w37 + w13*w65
-                + 3*w13 + w14*w22 + w14*w23 + w14*w62 + 2*w18 + w19*w57 + 3*w20 + 3*w21 + 4*w23 + w24*w54 + 4*w24 + w25
-                + 3*w26 + 3*w27 + w30 + w32*w54 + w32 + w33*w63 + w33*w8 + w33 + w34 + 2*w35*w64 + w37*w43 - w37*w51
-                + w38 + w39 + w4*w47 + w40 + w41*w69 + w41*w8 + w41 + w43*w54 + w43 + w45 + w46 + w48 + w50 - w52 + w53
-                + w54*w67 + w55*w56 + w59 + w60*w61 + w62 + 2*w66 + 2*w67);
-        Delta4[k_] = bad_ ? FORCESTAB_NAN : (alpha*w34 + alpha*w38 + alpha*w53 + alpha*w9 - f*w58 + f*w76 + f*w80
-                - f*w81 + f*w85 + f*w86 + f*w88 + 4*f*w89 + mu*w82 + mu*w83 - tau*w41 - tau*w68 + w0*w37*w44 + w10*w91
-                + 2*w12*w41 + w12*w84 + w13*w91 + w14*w3 + w14*w36 + w19*w35*w79 + 2*w19*w47 + w19*w60 + w22*w55
-                + w23*w55 + w33*w9 + w35*w40 + w37*w78 + w37*w89 + w4*w57 + w41*w9 + w44*w63 + w44*w8 + w44 + w5*w55
-                + w51*w55 + w52*w55 + w54*w6*w9 + w54*w70 + w54*w77 + w54*w8*w80 + w54*w90 + w55*w62 + w56*w79
-                + w61*w79*w8 + w64 + w69*w75 + w70 + w71 + w72*w87 + w73 + w74 + w75*w8 + w75 + 3*w76 + 3*w77 + w78
-                + w80*w87 + w80 + w81 + w82 + w83 + w84*w9 + w85 + 2*w86 + w88 + 4*w90);
-    }
-    return first_;
-}
-
 /* Coefficients of the stability condition A f^2 + B f + C < 0. Eq. (19)-(20). */
 int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
         forcestab_real *A, forcestab_real *B, forcestab_real *C)
@@ -1491,119 +1268,6 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
                 - w29*w31 - w3*w36 - w30 - w34 - 2*w35*w39 - w35*w7 - w37 - w38 - 3*w5 - 2*w8;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_drill_abc at many points: the statuses, then the closed form without a branch (vectorizable). */
-int forcestab_drill_abc_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
-        const forcestab_real *in_mu, const forcestab_real *in_tau, forcestab_real *restrict A,
-        forcestab_real *restrict B, forcestab_real *restrict C, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_alpha || !in_beta || !in_mu || !in_tau || !A || !B || !C || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (A) A[k_] = FORCESTAB_NAN;
-            if (B) B[k_] = FORCESTAB_NAN;
-            if (C) C[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        if (!(isfinite(alpha) && alpha > 0)) status = 1;
-        else if (!(isfinite(beta) && beta >= 0)) status = 2;
-        else if (!(isfinite(mu) && mu > 0)) status = 3;
-        else if (!(isfinite(tau) && tau >= 0)) status = 4;
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10000))) status = 5;
-#else
-        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= FORCESTAB_R(1000000000.0)))) status =
-                5;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!(beta <= 100)) status = 6;
-#else
-        else if (!(beta <= 1000)) status = 6;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 100))) status = 7;
-#else
-        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!(tau <= 100)) status = 8;
-#else
-        else if (!(tau <= 1000)) status = 8;
-#endif
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        const forcestab_real w0 = (mu*mu*mu);
-        const forcestab_real w1 = -tau*w0;
-        const forcestab_real w2 = (beta*beta);
-        const forcestab_real w3 = (mu*mu);
-        const forcestab_real w4 = tau*w3;
-        const forcestab_real w5 = w2*w4;
-        const forcestab_real w6 = tau*w0;
-        const forcestab_real w7 = alpha*beta;
-        const forcestab_real w8 = w6*w7;
-        const forcestab_real w9 = beta*w0;
-        const forcestab_real w10 = w2*w6;
-        const forcestab_real w11 = w10 + w9;
-        const forcestab_real w12 = (tau*tau);
-        const forcestab_real w13 = beta*mu;
-        const forcestab_real w14 = w12*w13;
-        const forcestab_real w15 = alpha*w3;
-        const forcestab_real w16 = w12*w15;
-        const forcestab_real w17 = beta*w12;
-        const forcestab_real w18 = w17*w3;
-        const forcestab_real w19 = 2*w18;
-        const forcestab_real w20 = tau*w2;
-        const forcestab_real w21 = mu*w20;
-        const forcestab_real w22 = 2*w21;
-        const forcestab_real w23 = (beta*beta*beta);
-        const forcestab_real w24 = alpha*w23;
-        const forcestab_real w25 = tau*w24;
-        const forcestab_real w26 = mu*w25;
-        const forcestab_real w27 = (alpha*alpha);
-        const forcestab_real w28 = w27*w5;
-        const forcestab_real w29 = alpha*w2;
-        const forcestab_real w30 = mu*w29;
-        const forcestab_real w31 = 2*w12;
-        const forcestab_real w32 = alpha*w0;
-        const forcestab_real w33 = beta*w3;
-        const forcestab_real w34 = w12*w32 + w12*w9 + w15*w2 + 2*w16*w2 + w19*w27 + w24*w4 + w27*w6 + w32 + 2*w33
-                + 3*w4*w7;
-        const forcestab_real w35 = (tau*tau*tau);
-        const forcestab_real w36 = w27*w35;
-        const forcestab_real w37 = w2*w36;
-        const forcestab_real w38 = w12*w23*w27;
-        const forcestab_real w39 = alpha*w13;
-        const forcestab_real w40 = (alpha*alpha*alpha);
-
-        A[k_] = bad_ ? FORCESTAB_NAN : (-w1 - w11 - w5 - w8);
-        B[k_] = bad_ ? FORCESTAB_NAN : (tau*w3 - w1 - 2*w10 - w14 + w16 - w19 - w22 - w26 - w28 - w30*w31 - w34 - 4*w5
-                - 3*w8 - 2*w9);
-        C[k_] = bad_ ? FORCESTAB_NAN : (-alpha*w33*w35 - beta*w4*w40 - mu*w12*w2*w40 - mu*w37 - mu*w38 - tau*w39 - w11
-                - 4*w12*w30 - w13*w35*w40 - w13 - w14*w27 - 3*w14 - w16 - w17 - 3*w18 - w20 - 3*w21 - w22*w27 - w25
-                - 2*w26 - w27*w33 - 2*w28 - w29*w31 - w3*w36 - w30 - w34 - 2*w35*w39 - w35*w7 - w37 - w38 - 3*w5
-                - 2*w8);
-    }
-    return first_;
 }
 
 /* Upper edge of the stable gain interval [0, f*) under the lag approximation. Eq. (25). */
@@ -1707,126 +1371,6 @@ int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_r
     }
 }
 
-/* forcestab_drill_fstar at many points: the statuses, then the closed form without a branch (vectorizable). */
-int forcestab_drill_fstar_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
-        const forcestab_real *in_mu, const forcestab_real *in_tau, forcestab_real *restrict fstar,
-        int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_alpha || !in_beta || !in_mu || !in_tau || !fstar || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (fstar) fstar[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        if (!(isfinite(alpha) && alpha > 0)) status = 1;
-        else if (!(isfinite(beta) && beta >= 0)) status = 2;
-        else if (!(isfinite(mu) && mu > 0)) status = 3;
-        else if (!(isfinite(tau) && tau >= 0)) status = 4;
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10000))) status = 5;
-#else
-        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= FORCESTAB_R(1000000000.0)))) status =
-                5;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!(beta <= 100)) status = 6;
-#else
-        else if (!(beta <= 1000)) status = 6;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 100))) status = 7;
-#else
-        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!(tau <= 100)) status = 8;
-#else
-        else if (!(tau <= 1000)) status = 8;
-#endif
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        const forcestab_real w0 = beta*mu;
-        const forcestab_real w1 = (tau*tau);
-        const forcestab_real w2 = beta*w1;
-        const forcestab_real w3 = (beta*beta);
-        const forcestab_real w4 = tau*w3;
-        const forcestab_real w5 = (tau*tau*tau);
-        const forcestab_real w6 = alpha*beta;
-        const forcestab_real w7 = (alpha*alpha);
-        const forcestab_real w8 = (mu*mu);
-        const forcestab_real w9 = beta*w8;
-        const forcestab_real w10 = (beta*beta*beta);
-        const forcestab_real w11 = alpha*w10;
-        const forcestab_real w12 = tau*w11;
-        const forcestab_real w13 = alpha*w3;
-        const forcestab_real w14 = mu*w13;
-        const forcestab_real w15 = alpha*w8;
-        const forcestab_real w16 = w1*w15;
-        const forcestab_real w17 = w5*w7;
-        const forcestab_real w18 = w17*w3;
-        const forcestab_real w19 = w1*w10*w7;
-        const forcestab_real w20 = 2*w1;
-        const forcestab_real w21 = w0*w1;
-        const forcestab_real w22 = w2*w8;
-        const forcestab_real w23 = mu*w4;
-        const forcestab_real w24 = tau*w8;
-        const forcestab_real w25 = w24*w3;
-        const forcestab_real w26 = alpha*w0;
-        const forcestab_real w27 = (alpha*alpha*alpha);
-        const forcestab_real w28 = (mu*mu*mu);
-        const forcestab_real w29 = tau*w28;
-        const forcestab_real w30 = w29*w6;
-        const forcestab_real w31 = mu*w12;
-        const forcestab_real w32 = 2*w23;
-        const forcestab_real w33 = w25*w7;
-        const forcestab_real w34 = beta*w28;
-        const forcestab_real w35 = w29*w3;
-        const forcestab_real w36 = w34 + w35;
-        const forcestab_real w37 = alpha*w28;
-        const forcestab_real w38 = 2*w22;
-        const forcestab_real w39 = w1*w34 + w1*w37 + w11*w24 + w15*w3 + 2*w16*w3 + 3*w24*w6 + w29*w7 + w37 + w38*w7
-                + 2*w9;
-        const forcestab_real w40 = -alpha*w5*w9 - beta*w24*w27 - mu*w1*w27*w3 - mu*w18 - mu*w19 - tau*w26 - w0*w27*w5
-                - w0 - 4*w1*w14 - w12 - w13*w20 - w14 - w16 - w17*w8 - w18 - w19 - w2 - w21*w7 - 3*w21 - 3*w22 - 3*w23
-                - 3*w25 - 2*w26*w5 - 2*w30 - 2*w31 - w32*w7 - 2*w33 - w36 - w39 - w4 - w5*w6 - w7*w9;
-        const forcestab_real w41 = -w29;
-        const forcestab_real w42 = w14*w20 - w16 + w21 - w24 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38
-                + w39 + w41;
-        const forcestab_real w43 = w25 + w30 + w36 + w41;
-        const forcestab_real w44 = -w43;
-        const forcestab_real w45 = 4*w40*w44 - (w42*w42);
-        const forcestab_real w46 = -w45;
-        const int w47 = (w45 <= 0) && (w42 < 0);
-        const int w48 = w43 < 0;
-        const int w49 = (w48) && (!(w47));
-
-        fstar[k_] = bad_ ? FORCESTAB_NAN : (((w47) ? (-2*w40
-                /((w47) ? (-w42 + FORCESTAB_SQRT(((w47) ? (w46) : (1)))) : (1)))
-                : (((w48) ? ((FORCESTAB_R(0.5))*(w42 + FORCESTAB_SQRT(((w49) ? (w46) : (1))))/((w49) ? (w44) : (1)))
-                : (FORCESTAB_INF)))));
-    }
-    return first_;
-}
-
 /* Small-delay expansion of f* for an undamped sensor (beta = 0). Eq. (26). */
 int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, forcestab_real tau,
         forcestab_real *fstar_asym)
@@ -1852,48 +1396,6 @@ int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, fo
         *fstar_asym = (alpha*alpha) + alpha/tau - 1/mu;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_drill_fstar_asymptotic at many points: the statuses, then the closed form without a branch
-   (vectorizable). */
-int forcestab_drill_fstar_asymptotic_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_mu,
-        const forcestab_real *in_tau, forcestab_real *restrict fstar_asym, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_alpha || !in_mu || !in_tau || !fstar_asym || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (fstar_asym) fstar_asym[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        if (!(isfinite(alpha) && alpha > 0)) status = 1;
-        else if (!(isfinite(mu) && mu > 0)) status = 2;
-        else if (!(isfinite(tau) && tau > 0)) status = 3;
-        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 4;
-        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 5;
-        else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 6;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real tau = in_tau[k_];
-
-
-        fstar_asym[k_] = bad_ ? FORCESTAB_NAN : ((alpha*alpha) + alpha/tau - 1/mu);
-    }
-    return first_;
 }
 
 /* Critical force feedback factor k_F* = f* /d1 in dimensional variables. Eq. (25), (14). */
@@ -2076,222 +1578,6 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
     }
 }
 
-/* forcestab_drill_kF_star at many points: the statuses, then the closed form without a branch (vectorizable). */
-int forcestab_drill_kF_star_many(size_t n_, const forcestab_real *in_m1, const forcestab_real *in_JG,
-        const forcestab_real *in_r, const forcestab_real *in_j, const forcestab_real *in_Mp,
-        const forcestab_real *in_Mn, const forcestab_real *in_phi_n, const forcestab_real *in_Un,
-        const forcestab_real *in_M2, const forcestab_real *in_k, const forcestab_real *in_b, const forcestab_real *in_T,
-        forcestab_real *restrict kF_star, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_m1 || !in_JG || !in_r || !in_j || !in_Mp || !in_Mn || !in_phi_n || !in_Un || !in_M2 || !in_k || !in_b
-            || !in_T || !kF_star || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (kF_star) kF_star[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real m1 = in_m1[k_];
-        const forcestab_real JG = in_JG[k_];
-        const forcestab_real r = in_r[k_];
-        const forcestab_real j = in_j[k_];
-        const forcestab_real Mp = in_Mp[k_];
-        const forcestab_real Mn = in_Mn[k_];
-        const forcestab_real phi_n = in_phi_n[k_];
-        const forcestab_real Un = in_Un[k_];
-        const forcestab_real M2 = in_M2[k_];
-        const forcestab_real k = in_k[k_];
-        const forcestab_real b = in_b[k_];
-        const forcestab_real T = in_T[k_];
-
-        if (!(isfinite(m1) && m1 > 0)) status = 1;
-        else if (!(isfinite(JG) && JG > 0)) status = 2;
-        else if (!(isfinite(r) && r > 0)) status = 3;
-        else if (!(isfinite(j) && j > 0)) status = 4;
-        else if (!(isfinite(Mp) && Mp > 0)) status = 5;
-        else if (!(isfinite(Mn) && Mn > 0)) status = 6;
-        else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
-        else if (!(isfinite(Un) && Un > 0)) status = 8;
-        else if (!(isfinite(M2) && M2 > 0)) status = 9;
-        else if (!(isfinite(k) && k > 0)) status = 10;
-        else if (!(isfinite(b) && b >= 0)) status = 11;
-        else if (!(isfinite(T) && T >= 0)) status = 12;
-        else if (!(Mp > Mn)) status = 13;
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (m1 <= 10))) status = 14;
-#else
-        else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 14;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(500000000.0)))
-                && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(5000000.0))))) status = 15;
-#else
-        else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0)))
-                && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 15;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(10000.0)))
-                && (r <= (FORCESTAB_R(57.0)/FORCESTAB_R(100.0))))) status = 16;
-#else
-        else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 16;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((j >= 35) && (j <= 3500))) status = 17;
-#else
-        else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 17;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(100000.0)))
-                && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(1000.0))))) status = 18;
-#else
-        else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0)))
-                && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 18;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(100000.0)))
-                && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(1000.0))))) status = 19;
-#else
-        else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
-                && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 19;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((phi_n >= (FORCESTAB_R(314.0)/FORCESTAB_R(5.0))) && (phi_n <= 6280))) status = 20;
-#else
-        else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 20;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(10.0))) && (Un <= 270))) status = 21;
-#else
-        else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 21;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(20.0))) && (M2 <= 5))) status = 22;
-#else
-        else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(2000.0))) && (M2 <= 500))) status = 22;
-#endif
-#if FORCESTAB_REAL_IS_FLOAT
-        else if (!((k >= 500) && (k <= 50000))) status = 23;
-#else
-        else if (!((k >= 5) && (k <= 5000000))) status = 23;
-#endif
-        else if (!(b <= 1000)) status = 24;
-        else if (!(T <= 20)) status = 25;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real m1 = in_m1[k_];
-        const forcestab_real JG = in_JG[k_];
-        const forcestab_real r = in_r[k_];
-        const forcestab_real j = in_j[k_];
-        const forcestab_real Mp = in_Mp[k_];
-        const forcestab_real Mn = in_Mn[k_];
-        const forcestab_real phi_n = in_phi_n[k_];
-        const forcestab_real Un = in_Un[k_];
-        const forcestab_real M2 = in_M2[k_];
-        const forcestab_real k = in_k[k_];
-        const forcestab_real b = in_b[k_];
-        const forcestab_real T = in_T[k_];
-
-        const forcestab_real w0 = (j*j)/(r*r);
-        const forcestab_real w1 = JG*w0 + m1;
-        const forcestab_real w2 = (FORCESTAB_R(1.0)/(w1*FORCESTAB_SQRT(w1)));
-        const forcestab_real w3 = (b*b);
-        const forcestab_real w4 = FORCESTAB_SQRT(k);
-        const forcestab_real w5 = (FORCESTAB_R(1.0)/w4);
-        const forcestab_real w6 = T*w5;
-        const forcestab_real w7 = w3*w6;
-        const forcestab_real w8 = b*w5;
-        const forcestab_real w9 = M2*w8;
-        const forcestab_real w10 = (T*T);
-        const forcestab_real w11 = w10*w4;
-        const forcestab_real w12 = b*w11;
-        const forcestab_real w13 = (FORCESTAB_R(1.0)/(w1*w1*FORCESTAB_SQRT(w1)));
-        const forcestab_real w14 = M2*w13;
-        const forcestab_real w15 = w14*w7;
-        const forcestab_real w16 = (M2*M2);
-        const forcestab_real w17 = (FORCESTAB_R(1.0)/(w1*w1*w1*FORCESTAB_SQRT(w1)));
-        const forcestab_real w18 = w16*w17;
-        const forcestab_real w19 = w18*w7;
-        const forcestab_real w20 = w12*w14;
-        const forcestab_real w21 = w12*w18;
-        const forcestab_real w22 = T*w13;
-        const forcestab_real w23 = (b*b*b);
-        const forcestab_real w24 = (FORCESTAB_R(1.0)/(k*FORCESTAB_SQRT(k)));
-        const forcestab_real w25 = -Mn + Mp;
-        const forcestab_real w26 = w0*w25/phi_n;
-        const forcestab_real w27 = w24*w26;
-        const forcestab_real w28 = w23*w27;
-        const forcestab_real w29 = (T*T*T);
-        const forcestab_real w30 = w29*w4;
-        const forcestab_real w31 = b*w26*w30;
-        const forcestab_real w32 = (j*j*j*j)*(w25*w25)/((phi_n*phi_n)*(r*r*r*r));
-        const forcestab_real w33 = w24*w32;
-        const forcestab_real w34 = w27*w3;
-        const forcestab_real w35 = w10*w17;
-        const forcestab_real w36 = w23*w33;
-        const forcestab_real w37 = w11*w26;
-        const forcestab_real w38 = w18*w37;
-        const forcestab_real w39 = w17*w3;
-        const forcestab_real w40 = w29*w32*w5;
-        const forcestab_real w41 = (FORCESTAB_R(1.0)/(w1*w1*w1*w1*FORCESTAB_SQRT(w1)));
-        const forcestab_real w42 = w16*w41;
-        const forcestab_real w43 = w32*w42;
-        const forcestab_real w44 = w10*w3;
-        const forcestab_real w45 = w26*w5;
-        const forcestab_real w46 = 2*w45;
-        const forcestab_real w47 = w44*w46;
-        const forcestab_real w48 = T*w42;
-        const forcestab_real w49 = (j*j*j*j*j*j)*(w25*w25*w25)/((phi_n*phi_n*phi_n)*(r*r*r*r*r*r));
-        const forcestab_real w50 = w24*w49;
-        const forcestab_real w51 = M2*w41;
-        const forcestab_real w52 = 2*w8;
-        const forcestab_real w53 = (M2*M2*M2);
-        const forcestab_real w54 = w41*w53;
-        const forcestab_real w55 = T*w28;
-        const forcestab_real w56 = M2*w17;
-        const forcestab_real w57 = w55*w56;
-        const forcestab_real w58 = w3*w33*w48;
-        const forcestab_real w59 = M2*w3*w35;
-        const forcestab_real w60 = w17*w53;
-        const forcestab_real w61 = w60*w8;
-        const forcestab_real w62 = w54*w7;
-        const forcestab_real w63 = w61 + w62;
-        const forcestab_real w64 = w13*w16;
-        const forcestab_real w65 = T*w26*w8;
-        const forcestab_real w66 = w10*w43*w52 + w12*w54 + w18*w34 + 3*w18*w65 + w32*w54*w6 + w37*w54 + w42*w47
-                + w42*w55 + w45*w60 + w52*w64;
-        const forcestab_real w67 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2
-                - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28
-                - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40
-                - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w66;
-        const forcestab_real w68 = T*w4;
-        const forcestab_real w69 = -w60*w68;
-        const forcestab_real w70 = w54*w65;
-        const forcestab_real w71 = 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 - w64*w68
-                + w66 + w69 + 3*w70;
-        const forcestab_real w72 = w19 + w63 + w69 + w70;
-        const forcestab_real w73 = -w72;
-        const forcestab_real w74 = 4*w67*w73 - (w71*w71);
-        const forcestab_real w75 = -w74;
-        const int w76 = (w74 <= 0) && (w71 < 0);
-        const int w77 = w72 < 0;
-        const int w78 = (w77) && (!(w76));
-
-        kF_star[k_] = bad_ ? FORCESTAB_NAN : (Un*r*((w76) ? (-2*w67
-                /((w76) ? (-w71 + FORCESTAB_SQRT(((w76) ? (w75) : (1)))) : (1)))
-                : (((w77) ? ((FORCESTAB_R(0.5))*(w71 + FORCESTAB_SQRT(((w78) ? (w75) : (1))))/((w78) ? (w73) : (1)))
-                : (FORCESTAB_INF))))/(Mn*j));
-    }
-    return first_;
-}
-
 /* Small-delay expansion of k_F* for an undamped sensor, derived from (26). Eq. (27). */
 int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
         forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
@@ -2344,93 +1630,6 @@ int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, for
     }
 }
 
-/* forcestab_drill_kF_star_asymptotic at many points: the statuses, then the closed form without a branch
-   (vectorizable). */
-int forcestab_drill_kF_star_asymptotic_many(size_t n_, const forcestab_real *in_m1, const forcestab_real *in_JG,
-        const forcestab_real *in_r, const forcestab_real *in_j, const forcestab_real *in_Mp,
-        const forcestab_real *in_Mn, const forcestab_real *in_phi_n, const forcestab_real *in_Un,
-        const forcestab_real *in_M2, const forcestab_real *in_k, const forcestab_real *in_T,
-        forcestab_real *restrict kF_star_asym, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_m1 || !in_JG || !in_r || !in_j || !in_Mp || !in_Mn || !in_phi_n || !in_Un || !in_M2 || !in_k || !in_T
-            || !kF_star_asym || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (kF_star_asym) kF_star_asym[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real m1 = in_m1[k_];
-        const forcestab_real JG = in_JG[k_];
-        const forcestab_real r = in_r[k_];
-        const forcestab_real j = in_j[k_];
-        const forcestab_real Mp = in_Mp[k_];
-        const forcestab_real Mn = in_Mn[k_];
-        const forcestab_real phi_n = in_phi_n[k_];
-        const forcestab_real Un = in_Un[k_];
-        const forcestab_real M2 = in_M2[k_];
-        const forcestab_real k = in_k[k_];
-        const forcestab_real T = in_T[k_];
-
-        if (!(isfinite(m1) && m1 > 0)) status = 1;
-        else if (!(isfinite(JG) && JG > 0)) status = 2;
-        else if (!(isfinite(r) && r > 0)) status = 3;
-        else if (!(isfinite(j) && j > 0)) status = 4;
-        else if (!(isfinite(Mp) && Mp > 0)) status = 5;
-        else if (!(isfinite(Mn) && Mn > 0)) status = 6;
-        else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
-        else if (!(isfinite(Un) && Un > 0)) status = 8;
-        else if (!(isfinite(M2) && M2 > 0)) status = 9;
-        else if (!(isfinite(k) && k > 0)) status = 10;
-        else if (!(isfinite(T) && T > 0)) status = 11;
-        else if (!(Mp > Mn)) status = 12;
-        else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 13;
-        else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0)))
-                && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 14;
-        else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 15;
-        else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 16;
-        else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0)))
-                && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 17;
-        else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
-                && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 18;
-        else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 19;
-        else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 20;
-        else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(2000.0))) && (M2 <= 500))) status = 21;
-        else if (!((k >= 5) && (k <= 5000000))) status = 22;
-        else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (T <= 20))) status = 23;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real m1 = in_m1[k_];
-        const forcestab_real JG = in_JG[k_];
-        const forcestab_real r = in_r[k_];
-        const forcestab_real j = in_j[k_];
-        const forcestab_real Mp = in_Mp[k_];
-        const forcestab_real Mn = in_Mn[k_];
-        const forcestab_real phi_n = in_phi_n[k_];
-        const forcestab_real Un = in_Un[k_];
-        const forcestab_real M2 = in_M2[k_];
-        const forcestab_real k = in_k[k_];
-        const forcestab_real T = in_T[k_];
-
-        const forcestab_real w0 = JG*(j*j)/(r*r) + m1;
-        const forcestab_real w1 = Un/Mn;
-        const forcestab_real w2 = -Mn + Mp;
-        const forcestab_real w3 = w1/k;
-
-        kF_star_asym[k_] = bad_ ? FORCESTAB_NAN : ((j*j*j)*(w2*w2)*w3/((phi_n*phi_n)*(r*r*r)*w0) + j*w2*w3/(T*phi_n*r)
-                - r*w0*w1/(M2*j));
-    }
-    return first_;
-}
-
 /* Derived drive quantities of section 3.2. Eq. (3), (8), (9). */
 int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, forcestab_real r, forcestab_real j,
         forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real *rho,
@@ -2481,83 +1680,6 @@ int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, for
         *M1 = JG*w0 + m1;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_drill_derived_parameters at many points: the statuses, then the closed form without a branch
-   (vectorizable). */
-int forcestab_drill_derived_parameters_many(size_t n_, const forcestab_real *in_m1, const forcestab_real *in_JG,
-        const forcestab_real *in_r, const forcestab_real *in_j, const forcestab_real *in_Mp,
-        const forcestab_real *in_Mn, const forcestab_real *in_phi_n, const forcestab_real *in_Un,
-        forcestab_real *restrict rho, forcestab_real *restrict d1, forcestab_real *restrict d2,
-        forcestab_real *restrict M1, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_m1 || !in_JG || !in_r || !in_j || !in_Mp || !in_Mn || !in_phi_n || !in_Un || !rho || !d1 || !d2 || !M1
-            || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (rho) rho[k_] = FORCESTAB_NAN;
-            if (d1) d1[k_] = FORCESTAB_NAN;
-            if (d2) d2[k_] = FORCESTAB_NAN;
-            if (M1) M1[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real m1 = in_m1[k_];
-        const forcestab_real JG = in_JG[k_];
-        const forcestab_real r = in_r[k_];
-        const forcestab_real j = in_j[k_];
-        const forcestab_real Mp = in_Mp[k_];
-        const forcestab_real Mn = in_Mn[k_];
-        const forcestab_real phi_n = in_phi_n[k_];
-        const forcestab_real Un = in_Un[k_];
-
-        if (!(isfinite(m1) && m1 > 0)) status = 1;
-        else if (!(isfinite(JG) && JG > 0)) status = 2;
-        else if (!(isfinite(r) && r > 0)) status = 3;
-        else if (!(isfinite(j) && j > 0)) status = 4;
-        else if (!(isfinite(Mp) && Mp > 0)) status = 5;
-        else if (!(isfinite(Mn) && Mn > 0)) status = 6;
-        else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
-        else if (!(isfinite(Un) && Un > 0)) status = 8;
-        else if (!(Mp > Mn)) status = 9;
-        else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 10;
-        else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0)))
-                && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 11;
-        else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 12;
-        else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 13;
-        else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0)))
-                && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 14;
-        else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
-                && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 15;
-        else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 16;
-        else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 17;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real m1 = in_m1[k_];
-        const forcestab_real JG = in_JG[k_];
-        const forcestab_real r = in_r[k_];
-        const forcestab_real j = in_j[k_];
-        const forcestab_real Mp = in_Mp[k_];
-        const forcestab_real Mn = in_Mn[k_];
-        const forcestab_real phi_n = in_phi_n[k_];
-        const forcestab_real Un = in_Un[k_];
-
-        const forcestab_real w0 = (j*j)/(r*r);
-
-        rho[k_] = bad_ ? FORCESTAB_NAN : (r/j);
-        d1[k_] = bad_ ? FORCESTAB_NAN : (Mn*j/(Un*r));
-        d2[k_] = bad_ ? FORCESTAB_NAN : (w0*(-Mn + Mp)/phi_n);
-        M1[k_] = bad_ ? FORCESTAB_NAN : (JG*w0 + m1);
-    }
-    return first_;
 }
 
 /* Dimensionless parameters of (15) from the dimensional ones. Eq. (14)-(15). */
@@ -2630,109 +1752,6 @@ int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcesta
     }
 }
 
-/* forcestab_drill_dimensionless at many points: the statuses, then the closed form without a branch (vectorizable). */
-int forcestab_drill_dimensionless_many(size_t n_, const forcestab_real *in_m1, const forcestab_real *in_JG,
-        const forcestab_real *in_r, const forcestab_real *in_j, const forcestab_real *in_Mp,
-        const forcestab_real *in_Mn, const forcestab_real *in_phi_n, const forcestab_real *in_Un,
-        const forcestab_real *in_M2, const forcestab_real *in_k, const forcestab_real *in_b, const forcestab_real *in_T,
-        const forcestab_real *in_kF, forcestab_real *restrict alpha, forcestab_real *restrict beta,
-        forcestab_real *restrict mu, forcestab_real *restrict f, forcestab_real *restrict tau, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_m1 || !in_JG || !in_r || !in_j || !in_Mp || !in_Mn || !in_phi_n || !in_Un || !in_M2 || !in_k || !in_b
-            || !in_T || !in_kF || !alpha || !beta || !mu || !f || !tau || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (alpha) alpha[k_] = FORCESTAB_NAN;
-            if (beta) beta[k_] = FORCESTAB_NAN;
-            if (mu) mu[k_] = FORCESTAB_NAN;
-            if (f) f[k_] = FORCESTAB_NAN;
-            if (tau) tau[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real m1 = in_m1[k_];
-        const forcestab_real JG = in_JG[k_];
-        const forcestab_real r = in_r[k_];
-        const forcestab_real j = in_j[k_];
-        const forcestab_real Mp = in_Mp[k_];
-        const forcestab_real Mn = in_Mn[k_];
-        const forcestab_real phi_n = in_phi_n[k_];
-        const forcestab_real Un = in_Un[k_];
-        const forcestab_real M2 = in_M2[k_];
-        const forcestab_real k = in_k[k_];
-        const forcestab_real b = in_b[k_];
-        const forcestab_real T = in_T[k_];
-        const forcestab_real kF = in_kF[k_];
-
-        if (!(isfinite(m1) && m1 > 0)) status = 1;
-        else if (!(isfinite(JG) && JG > 0)) status = 2;
-        else if (!(isfinite(r) && r > 0)) status = 3;
-        else if (!(isfinite(j) && j > 0)) status = 4;
-        else if (!(isfinite(Mp) && Mp > 0)) status = 5;
-        else if (!(isfinite(Mn) && Mn > 0)) status = 6;
-        else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
-        else if (!(isfinite(Un) && Un > 0)) status = 8;
-        else if (!(isfinite(M2) && M2 > 0)) status = 9;
-        else if (!(isfinite(k) && k > 0)) status = 10;
-        else if (!(isfinite(b) && b >= 0)) status = 11;
-        else if (!(isfinite(T) && T >= 0)) status = 12;
-        else if (!(isfinite(kF) && kF >= 0)) status = 13;
-        else if (!(Mp > Mn)) status = 14;
-        else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 15;
-        else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0)))
-                && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 16;
-        else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 17;
-        else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 18;
-        else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0)))
-                && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 19;
-        else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
-                && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 20;
-        else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 21;
-        else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 22;
-        else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(2000.0))) && (M2 <= 500))) status = 23;
-        else if (!((k >= 5) && (k <= 5000000))) status = 24;
-        else if (!(b <= 1000)) status = 25;
-        else if (!(T <= 20)) status = 26;
-        else if (!(kF <= 1000)) status = 27;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real m1 = in_m1[k_];
-        const forcestab_real JG = in_JG[k_];
-        const forcestab_real r = in_r[k_];
-        const forcestab_real j = in_j[k_];
-        const forcestab_real Mp = in_Mp[k_];
-        const forcestab_real Mn = in_Mn[k_];
-        const forcestab_real phi_n = in_phi_n[k_];
-        const forcestab_real Un = in_Un[k_];
-        const forcestab_real M2 = in_M2[k_];
-        const forcestab_real k = in_k[k_];
-        const forcestab_real b = in_b[k_];
-        const forcestab_real T = in_T[k_];
-        const forcestab_real kF = in_kF[k_];
-
-        const forcestab_real w0 = (j*j)/(r*r);
-        const forcestab_real w1 = FORCESTAB_SQRT(k);
-        const forcestab_real w2 = JG*w0 + m1;
-        const forcestab_real w3 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(w2));
-        const forcestab_real w4 = w3/w1;
-
-        alpha[k_] = bad_ ? FORCESTAB_NAN : (w0*w4*(-Mn + Mp)/phi_n);
-        beta[k_] = bad_ ? FORCESTAB_NAN : (b*w4);
-        mu[k_] = bad_ ? FORCESTAB_NAN : (M2/w2);
-        f[k_] = bad_ ? FORCESTAB_NAN : (Mn*j*kF/(Un*r));
-        tau[k_] = bad_ ? FORCESTAB_NAN : (T*w1*w3);
-    }
-    return first_;
-}
-
 /* State matrix of (15) with the delayed feedback through a first-order lag state, the cyclic coordinate removed. Eq.
    (15). */
 int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
@@ -2785,29 +1804,6 @@ int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forc
     }
 }
 
-/* forcestab_drill_state_matrix at many points. */
-int forcestab_drill_state_matrix_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
-        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *A, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !f || !tau || !A || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (A) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_STATE_MATRIX_A_SIZE;
-                    ++i_) A[k_ * FORCESTAB_DRILL_STATE_MATRIX_A_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_drill_state_matrix(alpha[k_], beta[k_], mu[k_], f[k_], tau[k_],
-                A + k_ * FORCESTAB_DRILL_STATE_MATRIX_A_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root
    removed. Eq. (17). */
 int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
@@ -2857,72 +1853,6 @@ int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, f
         *a4 = 2*alpha;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_drill_charpoly_pade11 at many points: the statuses, then the closed form without a branch
-   (vectorizable). */
-int forcestab_drill_charpoly_pade11_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
-        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_tau,
-        forcestab_real *restrict a0, forcestab_real *restrict a1, forcestab_real *restrict a2,
-        forcestab_real *restrict a3, forcestab_real *restrict a4, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_tau || !a0 || !a1 || !a2 || !a3 || !a4 || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (a0) a0[k_] = FORCESTAB_NAN;
-            if (a1) a1[k_] = FORCESTAB_NAN;
-            if (a2) a2[k_] = FORCESTAB_NAN;
-            if (a3) a3[k_] = FORCESTAB_NAN;
-            if (a4) a4[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        if (!(isfinite(alpha) && alpha > 0)) status = 1;
-        else if (!(isfinite(beta) && beta >= 0)) status = 2;
-        else if (!(isfinite(mu) && mu > 0)) status = 3;
-        else if (!(isfinite(f) && f >= 0)) status = 4;
-        else if (!(isfinite(tau) && tau >= 0)) status = 5;
-        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
-        else if (!(beta <= 1000)) status = 7;
-        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
-        else if (!(f <= 1000000)) status = 9;
-        else if (!(tau <= 1000)) status = 10;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        const forcestab_real w0 = mu*tau;
-        const forcestab_real w1 = 2*mu;
-        const forcestab_real w2 = beta*tau;
-        const forcestab_real w3 = beta*w0;
-        const forcestab_real w4 = 2*beta;
-        const forcestab_real w5 = beta*w1;
-
-        a0[k_] = bad_ ? FORCESTAB_NAN : (w0);
-        a1[k_] = bad_ ? FORCESTAB_NAN : (alpha*w0 - f*w3 + w1 + w2 + w3);
-        a2[k_] = bad_ ? FORCESTAB_NAN : (alpha*w1 + alpha*w2 - f*w0 + f*w5 + tau + w0 + w4 + w5);
-        a3[k_] = bad_ ? FORCESTAB_NAN : (alpha*tau + alpha*w4 + f*w1 + w1 + 2);
-        a4[k_] = bad_ ? FORCESTAB_NAN : (2*alpha);
-    }
-    return first_;
 }
 
 /* Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root
@@ -2984,79 +1914,6 @@ int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, f
     }
 }
 
-/* forcestab_drill_charpoly_pade22 at many points: the statuses, then the closed form without a branch
-   (vectorizable). */
-int forcestab_drill_charpoly_pade22_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
-        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_tau,
-        forcestab_real *restrict a0, forcestab_real *restrict a1, forcestab_real *restrict a2,
-        forcestab_real *restrict a3, forcestab_real *restrict a4, forcestab_real *restrict a5, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_tau || !a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (a0) a0[k_] = FORCESTAB_NAN;
-            if (a1) a1[k_] = FORCESTAB_NAN;
-            if (a2) a2[k_] = FORCESTAB_NAN;
-            if (a3) a3[k_] = FORCESTAB_NAN;
-            if (a4) a4[k_] = FORCESTAB_NAN;
-            if (a5) a5[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        if (!(isfinite(alpha) && alpha > 0)) status = 1;
-        else if (!(isfinite(beta) && beta >= 0)) status = 2;
-        else if (!(isfinite(mu) && mu > 0)) status = 3;
-        else if (!(isfinite(f) && f >= 0)) status = 4;
-        else if (!(isfinite(tau) && tau >= 0)) status = 5;
-        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
-        else if (!(beta <= 1000)) status = 7;
-        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
-        else if (!(f <= 1000000)) status = 9;
-        else if (!(tau <= 1000)) status = 10;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real alpha = in_alpha[k_];
-        const forcestab_real beta = in_beta[k_];
-        const forcestab_real mu = in_mu[k_];
-        const forcestab_real f = in_f[k_];
-        const forcestab_real tau = in_tau[k_];
-
-        const forcestab_real w0 = (tau*tau);
-        const forcestab_real w1 = mu*w0;
-        const forcestab_real w2 = 6*tau;
-        const forcestab_real w3 = mu*w2;
-        const forcestab_real w4 = beta*w0;
-        const forcestab_real w5 = beta*w1;
-        const forcestab_real w6 = 12*mu;
-        const forcestab_real w7 = beta*w2;
-        const forcestab_real w8 = beta*w3;
-        const forcestab_real w9 = 12*beta;
-        const forcestab_real w10 = beta*w6;
-
-        a0[k_] = bad_ ? FORCESTAB_NAN : (w1);
-        a1[k_] = bad_ ? FORCESTAB_NAN : (alpha*w1 + f*w5 + w3 + w4 + w5);
-        a2[k_] = bad_ ? FORCESTAB_NAN : (alpha*w3 + alpha*w4 + f*w1 - f*w8 + w0 + w1 + w6 + w7 + w8);
-        a3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w0 + alpha*w6 + alpha*w7 + f*w10 - f*w3 + w10 + w2 + w3 + w9);
-        a4[k_] = bad_ ? FORCESTAB_NAN : (alpha*w2 + alpha*w9 + f*w6 + w6 + 12);
-        a5[k_] = bad_ ? FORCESTAB_NAN : (12*alpha);
-    }
-    return first_;
-}
-
 /* Exact delay system x' = A0 x + A1 x(t - tau) of (15), cyclic coordinate removed; its rightmost roots come from
    derive.spectral. Eq. (15). */
 int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
@@ -3110,31 +1967,6 @@ int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forc
     }
 }
 
-/* forcestab_drill_dde_matrices at many points. */
-int forcestab_drill_dde_matrices_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
-        const forcestab_real *mu, const forcestab_real *f, forcestab_real *A0, forcestab_real *A1, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !f || !A0 || !A1 || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (A0) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE;
-                    ++i_) A0[k_ * FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE + i_] = FORCESTAB_NAN;
-            if (A1) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE;
-                    ++i_) A1[k_ * FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_drill_dde_matrices(alpha[k_], beta[k_], mu[k_], f[k_],
-                A0 + k_ * FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE, A1 + k_ * FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) =
    0. Eq. (16). */
 int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real omega,
@@ -3181,31 +2013,6 @@ int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forc
         *tau0 = w10/omega;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_drill_dsubdivision at many points. */
-int forcestab_drill_dsubdivision_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
-        const forcestab_real *mu, const forcestab_real *omega, forcestab_real *f, forcestab_real *theta,
-        forcestab_real *tau0, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !omega || !f || !theta || !tau0 || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (f) f[k_] = FORCESTAB_NAN;
-            if (theta) theta[k_] = FORCESTAB_NAN;
-            if (tau0) tau0[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_drill_dsubdivision(alpha[k_], beta[k_], mu[k_], omega[k_], &f[k_], &theta[k_],
-                &tau0[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = f: the D-subdivision form of the exact
@@ -3266,37 +2073,6 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
     }
 }
 
-/* forcestab_drill_gain_delay_form at many points. */
-int forcestab_drill_gain_delay_form_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
-        const forcestab_real *mu, forcestab_real *D, forcestab_real *N, forcestab_real *p, forcestab_real *q,
-        int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !D || !N || !p || !q || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (D) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE;
-                    ++i_) D[k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE + i_] = FORCESTAB_NAN;
-            if (N) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE;
-                    ++i_) N[k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE + i_] = FORCESTAB_NAN;
-            if (p) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE;
-                    ++i_) p[k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE + i_] = FORCESTAB_NAN;
-            if (q) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE;
-                    ++i_) q[k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_drill_gain_delay_form(alpha[k_], beta[k_], mu[k_],
-                D + k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE, N + k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE,
-                p + k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE, q + k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* Inputs and output of the exact delay system (15): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d, F = cF x, from (9) and
    (11) with F_p + w_F and F_0 + w_d. Eq. (9), (11), (15). */
 int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
@@ -3338,35 +2114,6 @@ int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab
         cF[2] = -beta;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_drill_forcing at many points. */
-int forcestab_drill_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
-        const forcestab_real *mu, const forcestab_real *f, forcestab_real *bF, forcestab_real *bd, forcestab_real *cF,
-        int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !f || !bF || !bd || !cF || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_BF_SIZE;
-                    ++i_) bF[k_ * FORCESTAB_DRILL_FORCING_BF_SIZE + i_] = FORCESTAB_NAN;
-            if (bd) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_BD_SIZE;
-                    ++i_) bd[k_ * FORCESTAB_DRILL_FORCING_BD_SIZE + i_] = FORCESTAB_NAN;
-            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_CF_SIZE;
-                    ++i_) cF[k_ * FORCESTAB_DRILL_FORCING_CF_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_drill_forcing(alpha[k_], beta[k_], mu[k_], f[k_],
-                bF + k_ * FORCESTAB_DRILL_FORCING_BF_SIZE, bd + k_ * FORCESTAB_DRILL_FORCING_BD_SIZE,
-                cF + k_ * FORCESTAB_DRILL_FORCING_CF_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* Inputs and output of the state-space realization of (15) with the lag: x' = A x + bF w_F + bd w_d, F = cF x. Eq. (9),
@@ -3417,35 +2164,6 @@ int forcestab_drill_forcing_lag(forcestab_real alpha, forcestab_real beta, force
     }
 }
 
-/* forcestab_drill_forcing_lag at many points. */
-int forcestab_drill_forcing_lag_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
-        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *bF,
-        forcestab_real *bd, forcestab_real *cF, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !f || !tau || !bF || !bd || !cF || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_LAG_BF_SIZE;
-                    ++i_) bF[k_ * FORCESTAB_DRILL_FORCING_LAG_BF_SIZE + i_] = FORCESTAB_NAN;
-            if (bd) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_LAG_BD_SIZE;
-                    ++i_) bd[k_ * FORCESTAB_DRILL_FORCING_LAG_BD_SIZE + i_] = FORCESTAB_NAN;
-            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_LAG_CF_SIZE;
-                    ++i_) cF[k_ * FORCESTAB_DRILL_FORCING_LAG_CF_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_drill_forcing_lag(alpha[k_], beta[k_], mu[k_], f[k_], tau[k_],
-                bF + k_ * FORCESTAB_DRILL_FORCING_LAG_BF_SIZE, bd + k_ * FORCESTAB_DRILL_FORCING_LAG_BD_SIZE,
-                cF + k_ * FORCESTAB_DRILL_FORCING_LAG_CF_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* The force unit d1 Un of the scaling (14): forces of (15) times it are in N. Eq. (8), (14). */
 int forcestab_drill_force_unit(forcestab_real r, forcestab_real j, forcestab_real Mn, forcestab_real *F_unit)
 {
@@ -3471,48 +2189,6 @@ int forcestab_drill_force_unit(forcestab_real r, forcestab_real j, forcestab_rea
         *F_unit = Mn*j/r;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_drill_force_unit at many points: the statuses, then the closed form without a branch (vectorizable). */
-int forcestab_drill_force_unit_many(size_t n_, const forcestab_real *in_r, const forcestab_real *in_j,
-        const forcestab_real *in_Mn, forcestab_real *restrict F_unit, int *restrict status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!in_r || !in_j || !in_Mn || !F_unit || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (F_unit) F_unit[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        int status = FORCESTAB_OK;
-        const forcestab_real r = in_r[k_];
-        const forcestab_real j = in_j[k_];
-        const forcestab_real Mn = in_Mn[k_];
-
-        if (!(isfinite(r) && r > 0)) status = 1;
-        else if (!(isfinite(j) && j > 0)) status = 2;
-        else if (!(isfinite(Mn) && Mn > 0)) status = 3;
-        else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 4;
-        else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 5;
-        else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
-                && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 6;
-
-        status_[k_] = status;
-        if (first_ == FORCESTAB_OK) first_ = status;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int bad_ = status_[k_] != FORCESTAB_OK;
-        const forcestab_real r = in_r[k_];
-        const forcestab_real j = in_j[k_];
-        const forcestab_real Mn = in_Mn[k_];
-
-
-        F_unit[k_] = bad_ ? FORCESTAB_NAN : (Mn*j/r);
-    }
-    return first_;
 }
 
 /* Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no
@@ -3583,30 +2259,6 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
     *fstar_exact = (forcestab_real)result_[0];
     *omega_exact = (forcestab_real)result_[1];
     return FORCESTAB_OK;
-}
-
-/* forcestab_drill_fstar_exact at many points. */
-int forcestab_drill_fstar_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
-        const forcestab_real *mu, const forcestab_real *tau, forcestab_real *fstar_exact, forcestab_real *omega_exact,
-        int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !tau || !fstar_exact || !omega_exact || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (fstar_exact) fstar_exact[k_] = FORCESTAB_NAN;
-            if (omega_exact) omega_exact[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_drill_fstar_exact(alpha[k_], beta[k_], mu[k_], tau[k_], &fstar_exact[k_],
-                &omega_exact[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16),
@@ -3748,33 +2400,6 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
     return FORCESTAB_OK;
 }
 
-/* forcestab_drill_kF_star_exact at many points. */
-int forcestab_drill_kF_star_exact_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
-        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
-        const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
-        const forcestab_real *b, const forcestab_real *T, forcestab_real *kF_star_exact, forcestab_real *omega_star,
-        int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!m1 || !JG || !r || !j || !Mp || !Mn || !phi_n || !Un || !M2 || !k || !b || !T || !kF_star_exact || !omega_star
-            || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (kF_star_exact) kF_star_exact[k_] = FORCESTAB_NAN;
-            if (omega_star) omega_star[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_drill_kF_star_exact(m1[k_], JG[k_], r[k_], j[k_], Mp[k_], Mn[k_], phi_n[k_], Un[k_],
-                M2[k_], k[k_], b[k_], T[k_], &kF_star_exact[k_], &omega_star[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver,
    every branch tau_k(omega) = (theta + 2 pi k)/omega, lobes included. Eq. (16): the search in the work type. */
 static int forcestab_drill_tau_margin_exact_work(forcestab_work alpha, forcestab_work beta, forcestab_work mu,
@@ -3841,30 +2466,6 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
     *tau_margin = (forcestab_real)result_[0];
     *omega_margin = (forcestab_real)result_[1];
     return FORCESTAB_OK;
-}
-
-/* forcestab_drill_tau_margin_exact at many points. */
-int forcestab_drill_tau_margin_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
-        const forcestab_real *mu, const forcestab_real *f, forcestab_real *tau_margin, forcestab_real *omega_margin,
-        int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !beta || !mu || !f || !tau_margin || !omega_margin || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (tau_margin) tau_margin[k_] = FORCESTAB_NAN;
-            if (omega_margin) omega_margin[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_drill_tau_margin_exact(alpha[k_], beta[k_], mu[k_], f[k_], &tau_margin[k_],
-                &omega_margin[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16),
@@ -4005,33 +2606,6 @@ int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcest
     *T_margin = (forcestab_real)result_[0];
     *omega_margin = (forcestab_real)result_[1];
     return FORCESTAB_OK;
-}
-
-/* forcestab_drill_T_margin_exact at many points. */
-int forcestab_drill_T_margin_exact_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
-        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
-        const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
-        const forcestab_real *b, const forcestab_real *kF, forcestab_real *T_margin, forcestab_real *omega_margin,
-        int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!m1 || !JG || !r || !j || !Mp || !Mn || !phi_n || !Un || !M2 || !k || !b || !kF || !T_margin || !omega_margin
-            || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (T_margin) T_margin[k_] = FORCESTAB_NAN;
-            if (omega_margin) omega_margin[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_drill_T_margin_exact(m1[k_], JG[k_], r[k_], j[k_], Mp[k_], Mn[k_], phi_n[k_], Un[k_],
-                M2[k_], k[k_], b[k_], kF[k_], &T_margin[k_], &omega_margin[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* forcestab_drill_fstar_exact that also fills the state of forcestab_drill_fstar_exact_track. */
@@ -5037,3 +3611,1432 @@ int forcestab_drill_T_margin_exact_track(forcestab_real m1, forcestab_real JG, f
     return FORCESTAB_OK;
 }
 
+
+#ifndef FORCESTAB_NO_MANY
+/* forcestab_drill_charpoly at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_drill_charpoly_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_tau,
+        forcestab_real *restrict a0, forcestab_real *restrict a1, forcestab_real *restrict a2,
+        forcestab_real *restrict a3, forcestab_real *restrict a4, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_tau || !a0 || !a1 || !a2 || !a3 || !a4 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (a0) a0[k_] = FORCESTAB_NAN;
+            if (a1) a1[k_] = FORCESTAB_NAN;
+            if (a2) a2[k_] = FORCESTAB_NAN;
+            if (a3) a3[k_] = FORCESTAB_NAN;
+            if (a4) a4[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(f) && f >= 0)) status = 4;
+        else if (!(isfinite(tau) && tau >= 0)) status = 5;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
+        else if (!(beta <= 1000)) status = 7;
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
+        else if (!(f <= 1000000)) status = 9;
+        else if (!(tau <= 1000)) status = 10;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        const forcestab_real w0 = mu*tau;
+        const forcestab_real w1 = beta*tau;
+        const forcestab_real w2 = beta*mu;
+
+        a0[k_] = bad_ ? FORCESTAB_NAN : (w0);
+        a1[k_] = bad_ ? FORCESTAB_NAN : (alpha*w0 + beta*w0 + mu + w1);
+        a2[k_] = bad_ ? FORCESTAB_NAN : (alpha*mu + alpha*w1 + beta + f*w2 + tau + w0 + w2);
+        a3[k_] = bad_ ? FORCESTAB_NAN : (alpha*beta + alpha*tau + f*mu + mu + 1);
+        a4[k_] = bad_ ? FORCESTAB_NAN : (alpha);
+    }
+    return first_;
+}
+
+/* forcestab_drill_hurwitz_minors at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_drill_hurwitz_minors_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_tau,
+        forcestab_real *restrict Delta1, forcestab_real *restrict Delta2, forcestab_real *restrict Delta3,
+        forcestab_real *restrict Delta4, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_tau || !Delta1 || !Delta2 || !Delta3 || !Delta4 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (Delta1) Delta1[k_] = FORCESTAB_NAN;
+            if (Delta2) Delta2[k_] = FORCESTAB_NAN;
+            if (Delta3) Delta3[k_] = FORCESTAB_NAN;
+            if (Delta4) Delta4[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(f) && f >= 0)) status = 4;
+        else if (!(isfinite(tau) && tau >= 0)) status = 5;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
+        else if (!(beta <= 1000)) status = 7;
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
+        else if (!(f <= 1000000)) status = 9;
+        else if (!(tau <= 1000)) status = 10;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        const forcestab_real w0 = beta*tau;
+        const forcestab_real w1 = alpha*tau;
+        const forcestab_real w2 = mu*w1;
+        const forcestab_real w3 = mu*w0;
+        const forcestab_real w4 = (mu*mu);
+        const forcestab_real w5 = beta*w4;
+        const forcestab_real w6 = alpha*w4;
+        const forcestab_real w7 = f*w5;
+        const forcestab_real w8 = (tau*tau);
+        const forcestab_real w9 = beta*w8;
+        const forcestab_real w10 = w4*w9;
+        const forcestab_real w11 = (beta*beta);
+        const forcestab_real w12 = tau*w11;
+        const forcestab_real w13 = w12*w4;
+        const forcestab_real w14 = (alpha*alpha);
+        const forcestab_real w15 = tau*w4;
+        const forcestab_real w16 = w14*w15;
+        const forcestab_real w17 = alpha*w11;
+        const forcestab_real w18 = w17*w8;
+        const forcestab_real w19 = beta*mu;
+        const forcestab_real w20 = w19*w8;
+        const forcestab_real w21 = mu*w12;
+        const forcestab_real w22 = 2*w21;
+        const forcestab_real w23 = f*w13;
+        const forcestab_real w24 = mu*w18;
+        const forcestab_real w25 = alpha*w3;
+        const forcestab_real w26 = w0*w6;
+        const forcestab_real w27 = f*w26;
+        const forcestab_real w28 = w6*w8;
+        const forcestab_real w29 = w14*w8;
+        const forcestab_real w30 = -f*w15 + w12 + w19*w29 + w19 + w28 + w9;
+        const forcestab_real w31 = (mu*mu*mu);
+        const forcestab_real w32 = beta*w31;
+        const forcestab_real w33 = alpha*w31;
+        const forcestab_real w34 = 2*w5;
+        const forcestab_real w35 = (tau*tau*tau);
+        const forcestab_real w36 = beta*w35;
+        const forcestab_real w37 = (f*f);
+        const forcestab_real w38 = w32*w37;
+        const forcestab_real w39 = w31*w9;
+        const forcestab_real w40 = w14*w5;
+        const forcestab_real w41 = f*w33;
+        const forcestab_real w42 = (beta*beta*beta);
+        const forcestab_real w43 = w12*w31;
+        const forcestab_real w44 = w14*w31;
+        const forcestab_real w45 = tau*w44;
+        const forcestab_real w46 = w11*w6;
+        const forcestab_real w47 = w14*w35;
+        const forcestab_real w48 = w11*w47;
+        const forcestab_real w49 = w14*w42;
+        const forcestab_real w50 = w49*w8;
+        const forcestab_real w51 = tau*w31;
+        const forcestab_real w52 = f*w51;
+        const forcestab_real w53 = 2*w7;
+        const forcestab_real w54 = 2*f;
+        const forcestab_real w55 = (alpha*alpha*alpha);
+        const forcestab_real w56 = w0*w4;
+        const forcestab_real w57 = w35*w55;
+        const forcestab_real w58 = tau*w6;
+        const forcestab_real w59 = w42*w58;
+        const forcestab_real w60 = w55*w8;
+        const forcestab_real w61 = mu*w11;
+        const forcestab_real w62 = w10*w54;
+        const forcestab_real w63 = 2*w0;
+        const forcestab_real w64 = alpha*w19;
+        const forcestab_real w65 = 2*w14;
+        const forcestab_real w66 = w2*w42;
+        const forcestab_real w67 = w11*w28;
+        const forcestab_real w68 = w33*w37;
+        const forcestab_real w69 = 3*w0;
+        const forcestab_real w70 = alpha*w32;
+        const forcestab_real w71 = alpha*w12;
+        const forcestab_real w72 = w11*w14;
+        const forcestab_real w73 = mu*w72;
+        const forcestab_real w74 = tau*w49;
+        const forcestab_real w75 = f*w44;
+        const forcestab_real w76 = w64*w8;
+        const forcestab_real w77 = mu*w71;
+        const forcestab_real w78 = w12*w33;
+        const forcestab_real w79 = (alpha*alpha*alpha*alpha);
+        const forcestab_real w80 = w4*w72;
+        const forcestab_real w81 = w29*w4;
+        const forcestab_real w82 = w11*w57;
+        const forcestab_real w83 = w42*w60;
+        const forcestab_real w84 = 3*w6;
+        const forcestab_real w85 = 3*w14*w56;
+        const forcestab_real w86 = mu*w74;
+        const forcestab_real w87 = 2*w8;
+        const forcestab_real w88 = w16*w42;
+        const forcestab_real w89 = w12*w6;
+        const forcestab_real w90 = w73*w8;
+        const forcestab_real w91 = 2*w55;
+
+        Delta1[k_] = bad_ ? FORCESTAB_NAN : (mu + w0 + w2 + w3);
+        Delta2[k_] = bad_ ? FORCESTAB_NAN : (f*w21 + w10 + w13 + w16 + w18 + 2*w20 + w22 + w23 + w24 + 2*w25 + 2*w26
+                + w27 + w30 + w5 + w6 + w7);
+        Delta3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w35*w5 + alpha*w36 + f*w20 + f*w22 - f*w28 + f*w39 + f*w45 + f*w46
+                + f*w59 + f*w66 + mu*w17 + mu*w48 + mu*w50 + w0*w68 + w1*w42 + w10*w65 + 3*w10 + w13*w37 + w13*w65
+                + 3*w13 + w14*w22 + w14*w23 + w14*w62 + 2*w18 + w19*w57 + 3*w20 + 3*w21 + 4*w23 + w24*w54 + 4*w24 + w25
+                + 3*w26 + 3*w27 + w30 + w32*w54 + w32 + w33*w63 + w33*w8 + w33 + w34 + 2*w35*w64 + w37*w43 - w37*w51
+                + w38 + w39 + w4*w47 + w40 + w41*w69 + w41*w8 + w41 + w43*w54 + w43 + w45 + w46 + w48 + w50 - w52 + w53
+                + w54*w67 + w55*w56 + w59 + w60*w61 + w62 + 2*w66 + 2*w67);
+        Delta4[k_] = bad_ ? FORCESTAB_NAN : (alpha*w34 + alpha*w38 + alpha*w53 + alpha*w9 - f*w58 + f*w76 + f*w80
+                - f*w81 + f*w85 + f*w86 + f*w88 + 4*f*w89 + mu*w82 + mu*w83 - tau*w41 - tau*w68 + w0*w37*w44 + w10*w91
+                + 2*w12*w41 + w12*w84 + w13*w91 + w14*w3 + w14*w36 + w19*w35*w79 + 2*w19*w47 + w19*w60 + w22*w55
+                + w23*w55 + w33*w9 + w35*w40 + w37*w78 + w37*w89 + w4*w57 + w41*w9 + w44*w63 + w44*w8 + w44 + w5*w55
+                + w51*w55 + w52*w55 + w54*w6*w9 + w54*w70 + w54*w77 + w54*w8*w80 + w54*w90 + w55*w62 + w56*w79
+                + w61*w79*w8 + w64 + w69*w75 + w70 + w71 + w72*w87 + w73 + w74 + w75*w8 + w75 + 3*w76 + 3*w77 + w78
+                + w80*w87 + w80 + w81 + w82 + w83 + w84*w9 + w85 + 2*w86 + w88 + 4*w90);
+    }
+    return first_;
+}
+
+/* forcestab_drill_abc at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_drill_abc_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_tau, forcestab_real *restrict A,
+        forcestab_real *restrict B, forcestab_real *restrict C, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_alpha || !in_beta || !in_mu || !in_tau || !A || !B || !C || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A) A[k_] = FORCESTAB_NAN;
+            if (B) B[k_] = FORCESTAB_NAN;
+            if (C) C[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(tau) && tau >= 0)) status = 4;
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10000))) status = 5;
+#else
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= FORCESTAB_R(1000000000.0)))) status =
+                5;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!(beta <= 100)) status = 6;
+#else
+        else if (!(beta <= 1000)) status = 6;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 100))) status = 7;
+#else
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!(tau <= 100)) status = 8;
+#else
+        else if (!(tau <= 1000)) status = 8;
+#endif
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        const forcestab_real w0 = (mu*mu*mu);
+        const forcestab_real w1 = -tau*w0;
+        const forcestab_real w2 = (beta*beta);
+        const forcestab_real w3 = (mu*mu);
+        const forcestab_real w4 = tau*w3;
+        const forcestab_real w5 = w2*w4;
+        const forcestab_real w6 = tau*w0;
+        const forcestab_real w7 = alpha*beta;
+        const forcestab_real w8 = w6*w7;
+        const forcestab_real w9 = beta*w0;
+        const forcestab_real w10 = w2*w6;
+        const forcestab_real w11 = w10 + w9;
+        const forcestab_real w12 = (tau*tau);
+        const forcestab_real w13 = beta*mu;
+        const forcestab_real w14 = w12*w13;
+        const forcestab_real w15 = alpha*w3;
+        const forcestab_real w16 = w12*w15;
+        const forcestab_real w17 = beta*w12;
+        const forcestab_real w18 = w17*w3;
+        const forcestab_real w19 = 2*w18;
+        const forcestab_real w20 = tau*w2;
+        const forcestab_real w21 = mu*w20;
+        const forcestab_real w22 = 2*w21;
+        const forcestab_real w23 = (beta*beta*beta);
+        const forcestab_real w24 = alpha*w23;
+        const forcestab_real w25 = tau*w24;
+        const forcestab_real w26 = mu*w25;
+        const forcestab_real w27 = (alpha*alpha);
+        const forcestab_real w28 = w27*w5;
+        const forcestab_real w29 = alpha*w2;
+        const forcestab_real w30 = mu*w29;
+        const forcestab_real w31 = 2*w12;
+        const forcestab_real w32 = alpha*w0;
+        const forcestab_real w33 = beta*w3;
+        const forcestab_real w34 = w12*w32 + w12*w9 + w15*w2 + 2*w16*w2 + w19*w27 + w24*w4 + w27*w6 + w32 + 2*w33
+                + 3*w4*w7;
+        const forcestab_real w35 = (tau*tau*tau);
+        const forcestab_real w36 = w27*w35;
+        const forcestab_real w37 = w2*w36;
+        const forcestab_real w38 = w12*w23*w27;
+        const forcestab_real w39 = alpha*w13;
+        const forcestab_real w40 = (alpha*alpha*alpha);
+
+        A[k_] = bad_ ? FORCESTAB_NAN : (-w1 - w11 - w5 - w8);
+        B[k_] = bad_ ? FORCESTAB_NAN : (tau*w3 - w1 - 2*w10 - w14 + w16 - w19 - w22 - w26 - w28 - w30*w31 - w34 - 4*w5
+                - 3*w8 - 2*w9);
+        C[k_] = bad_ ? FORCESTAB_NAN : (-alpha*w33*w35 - beta*w4*w40 - mu*w12*w2*w40 - mu*w37 - mu*w38 - tau*w39 - w11
+                - 4*w12*w30 - w13*w35*w40 - w13 - w14*w27 - 3*w14 - w16 - w17 - 3*w18 - w20 - 3*w21 - w22*w27 - w25
+                - 2*w26 - w27*w33 - 2*w28 - w29*w31 - w3*w36 - w30 - w34 - 2*w35*w39 - w35*w7 - w37 - w38 - 3*w5
+                - 2*w8);
+    }
+    return first_;
+}
+
+/* forcestab_drill_fstar at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_drill_fstar_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_tau, forcestab_real *restrict fstar,
+        int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_alpha || !in_beta || !in_mu || !in_tau || !fstar || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (fstar) fstar[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(tau) && tau >= 0)) status = 4;
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10000))) status = 5;
+#else
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= FORCESTAB_R(1000000000.0)))) status =
+                5;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!(beta <= 100)) status = 6;
+#else
+        else if (!(beta <= 1000)) status = 6;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 100))) status = 7;
+#else
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 7;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!(tau <= 100)) status = 8;
+#else
+        else if (!(tau <= 1000)) status = 8;
+#endif
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        const forcestab_real w0 = beta*mu;
+        const forcestab_real w1 = (tau*tau);
+        const forcestab_real w2 = beta*w1;
+        const forcestab_real w3 = (beta*beta);
+        const forcestab_real w4 = tau*w3;
+        const forcestab_real w5 = (tau*tau*tau);
+        const forcestab_real w6 = alpha*beta;
+        const forcestab_real w7 = (alpha*alpha);
+        const forcestab_real w8 = (mu*mu);
+        const forcestab_real w9 = beta*w8;
+        const forcestab_real w10 = (beta*beta*beta);
+        const forcestab_real w11 = alpha*w10;
+        const forcestab_real w12 = tau*w11;
+        const forcestab_real w13 = alpha*w3;
+        const forcestab_real w14 = mu*w13;
+        const forcestab_real w15 = alpha*w8;
+        const forcestab_real w16 = w1*w15;
+        const forcestab_real w17 = w5*w7;
+        const forcestab_real w18 = w17*w3;
+        const forcestab_real w19 = w1*w10*w7;
+        const forcestab_real w20 = 2*w1;
+        const forcestab_real w21 = w0*w1;
+        const forcestab_real w22 = w2*w8;
+        const forcestab_real w23 = mu*w4;
+        const forcestab_real w24 = tau*w8;
+        const forcestab_real w25 = w24*w3;
+        const forcestab_real w26 = alpha*w0;
+        const forcestab_real w27 = (alpha*alpha*alpha);
+        const forcestab_real w28 = (mu*mu*mu);
+        const forcestab_real w29 = tau*w28;
+        const forcestab_real w30 = w29*w6;
+        const forcestab_real w31 = mu*w12;
+        const forcestab_real w32 = 2*w23;
+        const forcestab_real w33 = w25*w7;
+        const forcestab_real w34 = beta*w28;
+        const forcestab_real w35 = w29*w3;
+        const forcestab_real w36 = w34 + w35;
+        const forcestab_real w37 = alpha*w28;
+        const forcestab_real w38 = 2*w22;
+        const forcestab_real w39 = w1*w34 + w1*w37 + w11*w24 + w15*w3 + 2*w16*w3 + 3*w24*w6 + w29*w7 + w37 + w38*w7
+                + 2*w9;
+        const forcestab_real w40 = -alpha*w5*w9 - beta*w24*w27 - mu*w1*w27*w3 - mu*w18 - mu*w19 - tau*w26 - w0*w27*w5
+                - w0 - 4*w1*w14 - w12 - w13*w20 - w14 - w16 - w17*w8 - w18 - w19 - w2 - w21*w7 - 3*w21 - 3*w22 - 3*w23
+                - 3*w25 - 2*w26*w5 - 2*w30 - 2*w31 - w32*w7 - 2*w33 - w36 - w39 - w4 - w5*w6 - w7*w9;
+        const forcestab_real w41 = -w29;
+        const forcestab_real w42 = w14*w20 - w16 + w21 - w24 + 4*w25 + 3*w30 + w31 + w32 + w33 + 2*w34 + 2*w35 + w38
+                + w39 + w41;
+        const forcestab_real w43 = w25 + w30 + w36 + w41;
+        const forcestab_real w44 = -w43;
+        const forcestab_real w45 = 4*w40*w44 - (w42*w42);
+        const forcestab_real w46 = -w45;
+        const int w47 = (w45 <= 0) && (w42 < 0);
+        const int w48 = w43 < 0;
+        const int w49 = (w48) && (!(w47));
+
+        fstar[k_] = bad_ ? FORCESTAB_NAN : (((w47) ? (-2*w40
+                /((w47) ? (-w42 + FORCESTAB_SQRT(((w47) ? (w46) : (1)))) : (1)))
+                : (((w48) ? ((FORCESTAB_R(0.5))*(w42 + FORCESTAB_SQRT(((w49) ? (w46) : (1))))/((w49) ? (w44) : (1)))
+                : (FORCESTAB_INF)))));
+    }
+    return first_;
+}
+
+/* forcestab_drill_fstar_asymptotic at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_drill_fstar_asymptotic_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_mu,
+        const forcestab_real *in_tau, forcestab_real *restrict fstar_asym, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_alpha || !in_mu || !in_tau || !fstar_asym || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (fstar_asym) fstar_asym[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(mu) && mu > 0)) status = 2;
+        else if (!(isfinite(tau) && tau > 0)) status = 3;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 4;
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 5;
+        else if (!((tau >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (tau <= 1000))) status = 6;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real tau = in_tau[k_];
+
+
+        fstar_asym[k_] = bad_ ? FORCESTAB_NAN : ((alpha*alpha) + alpha/tau - 1/mu);
+    }
+    return first_;
+}
+
+/* forcestab_drill_kF_star at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_drill_kF_star_many(size_t n_, const forcestab_real *in_m1, const forcestab_real *in_JG,
+        const forcestab_real *in_r, const forcestab_real *in_j, const forcestab_real *in_Mp,
+        const forcestab_real *in_Mn, const forcestab_real *in_phi_n, const forcestab_real *in_Un,
+        const forcestab_real *in_M2, const forcestab_real *in_k, const forcestab_real *in_b, const forcestab_real *in_T,
+        forcestab_real *restrict kF_star, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_m1 || !in_JG || !in_r || !in_j || !in_Mp || !in_Mn || !in_phi_n || !in_Un || !in_M2 || !in_k || !in_b
+            || !in_T || !kF_star || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (kF_star) kF_star[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real m1 = in_m1[k_];
+        const forcestab_real JG = in_JG[k_];
+        const forcestab_real r = in_r[k_];
+        const forcestab_real j = in_j[k_];
+        const forcestab_real Mp = in_Mp[k_];
+        const forcestab_real Mn = in_Mn[k_];
+        const forcestab_real phi_n = in_phi_n[k_];
+        const forcestab_real Un = in_Un[k_];
+        const forcestab_real M2 = in_M2[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real b = in_b[k_];
+        const forcestab_real T = in_T[k_];
+
+        if (!(isfinite(m1) && m1 > 0)) status = 1;
+        else if (!(isfinite(JG) && JG > 0)) status = 2;
+        else if (!(isfinite(r) && r > 0)) status = 3;
+        else if (!(isfinite(j) && j > 0)) status = 4;
+        else if (!(isfinite(Mp) && Mp > 0)) status = 5;
+        else if (!(isfinite(Mn) && Mn > 0)) status = 6;
+        else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
+        else if (!(isfinite(Un) && Un > 0)) status = 8;
+        else if (!(isfinite(M2) && M2 > 0)) status = 9;
+        else if (!(isfinite(k) && k > 0)) status = 10;
+        else if (!(isfinite(b) && b >= 0)) status = 11;
+        else if (!(isfinite(T) && T >= 0)) status = 12;
+        else if (!(Mp > Mn)) status = 13;
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(10.0))) && (m1 <= 10))) status = 14;
+#else
+        else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 14;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(500000000.0)))
+                && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(5000000.0))))) status = 15;
+#else
+        else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0)))
+                && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 15;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(10000.0)))
+                && (r <= (FORCESTAB_R(57.0)/FORCESTAB_R(100.0))))) status = 16;
+#else
+        else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 16;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((j >= 35) && (j <= 3500))) status = 17;
+#else
+        else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 17;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(100000.0)))
+                && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(1000.0))))) status = 18;
+#else
+        else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0)))
+                && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 18;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(100000.0)))
+                && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(1000.0))))) status = 19;
+#else
+        else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
+                && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 19;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((phi_n >= (FORCESTAB_R(314.0)/FORCESTAB_R(5.0))) && (phi_n <= 6280))) status = 20;
+#else
+        else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 20;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(10.0))) && (Un <= 270))) status = 21;
+#else
+        else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 21;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(20.0))) && (M2 <= 5))) status = 22;
+#else
+        else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(2000.0))) && (M2 <= 500))) status = 22;
+#endif
+#if FORCESTAB_REAL_IS_FLOAT
+        else if (!((k >= 500) && (k <= 50000))) status = 23;
+#else
+        else if (!((k >= 5) && (k <= 5000000))) status = 23;
+#endif
+        else if (!(b <= 1000)) status = 24;
+        else if (!(T <= 20)) status = 25;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real m1 = in_m1[k_];
+        const forcestab_real JG = in_JG[k_];
+        const forcestab_real r = in_r[k_];
+        const forcestab_real j = in_j[k_];
+        const forcestab_real Mp = in_Mp[k_];
+        const forcestab_real Mn = in_Mn[k_];
+        const forcestab_real phi_n = in_phi_n[k_];
+        const forcestab_real Un = in_Un[k_];
+        const forcestab_real M2 = in_M2[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real b = in_b[k_];
+        const forcestab_real T = in_T[k_];
+
+        const forcestab_real w0 = (j*j)/(r*r);
+        const forcestab_real w1 = JG*w0 + m1;
+        const forcestab_real w2 = (FORCESTAB_R(1.0)/(w1*FORCESTAB_SQRT(w1)));
+        const forcestab_real w3 = (b*b);
+        const forcestab_real w4 = FORCESTAB_SQRT(k);
+        const forcestab_real w5 = (FORCESTAB_R(1.0)/w4);
+        const forcestab_real w6 = T*w5;
+        const forcestab_real w7 = w3*w6;
+        const forcestab_real w8 = b*w5;
+        const forcestab_real w9 = M2*w8;
+        const forcestab_real w10 = (T*T);
+        const forcestab_real w11 = w10*w4;
+        const forcestab_real w12 = b*w11;
+        const forcestab_real w13 = (FORCESTAB_R(1.0)/(w1*w1*FORCESTAB_SQRT(w1)));
+        const forcestab_real w14 = M2*w13;
+        const forcestab_real w15 = w14*w7;
+        const forcestab_real w16 = (M2*M2);
+        const forcestab_real w17 = (FORCESTAB_R(1.0)/(w1*w1*w1*FORCESTAB_SQRT(w1)));
+        const forcestab_real w18 = w16*w17;
+        const forcestab_real w19 = w18*w7;
+        const forcestab_real w20 = w12*w14;
+        const forcestab_real w21 = w12*w18;
+        const forcestab_real w22 = T*w13;
+        const forcestab_real w23 = (b*b*b);
+        const forcestab_real w24 = (FORCESTAB_R(1.0)/(k*FORCESTAB_SQRT(k)));
+        const forcestab_real w25 = -Mn + Mp;
+        const forcestab_real w26 = w0*w25/phi_n;
+        const forcestab_real w27 = w24*w26;
+        const forcestab_real w28 = w23*w27;
+        const forcestab_real w29 = (T*T*T);
+        const forcestab_real w30 = w29*w4;
+        const forcestab_real w31 = b*w26*w30;
+        const forcestab_real w32 = (j*j*j*j)*(w25*w25)/((phi_n*phi_n)*(r*r*r*r));
+        const forcestab_real w33 = w24*w32;
+        const forcestab_real w34 = w27*w3;
+        const forcestab_real w35 = w10*w17;
+        const forcestab_real w36 = w23*w33;
+        const forcestab_real w37 = w11*w26;
+        const forcestab_real w38 = w18*w37;
+        const forcestab_real w39 = w17*w3;
+        const forcestab_real w40 = w29*w32*w5;
+        const forcestab_real w41 = (FORCESTAB_R(1.0)/(w1*w1*w1*w1*FORCESTAB_SQRT(w1)));
+        const forcestab_real w42 = w16*w41;
+        const forcestab_real w43 = w32*w42;
+        const forcestab_real w44 = w10*w3;
+        const forcestab_real w45 = w26*w5;
+        const forcestab_real w46 = 2*w45;
+        const forcestab_real w47 = w44*w46;
+        const forcestab_real w48 = T*w42;
+        const forcestab_real w49 = (j*j*j*j*j*j)*(w25*w25*w25)/((phi_n*phi_n*phi_n)*(r*r*r*r*r*r));
+        const forcestab_real w50 = w24*w49;
+        const forcestab_real w51 = M2*w41;
+        const forcestab_real w52 = 2*w8;
+        const forcestab_real w53 = (M2*M2*M2);
+        const forcestab_real w54 = w41*w53;
+        const forcestab_real w55 = T*w28;
+        const forcestab_real w56 = M2*w17;
+        const forcestab_real w57 = w55*w56;
+        const forcestab_real w58 = w3*w33*w48;
+        const forcestab_real w59 = M2*w3*w35;
+        const forcestab_real w60 = w17*w53;
+        const forcestab_real w61 = w60*w8;
+        const forcestab_real w62 = w54*w7;
+        const forcestab_real w63 = w61 + w62;
+        const forcestab_real w64 = w13*w16;
+        const forcestab_real w65 = T*w26*w8;
+        const forcestab_real w66 = w10*w43*w52 + w12*w54 + w18*w34 + 3*w18*w65 + w32*w54*w6 + w37*w54 + w42*w47
+                + w42*w55 + w45*w60 + w52*w64;
+        const forcestab_real w67 = -2*M2*T*w33*w39 - T*w26*w52*w54 - b*w18*w33 - b*w48*w50 - w10*w36*w51 - w12*w2
+                - w13*w31 - w13*w47 - w14*w34 - 3*w15 - 3*w19 - w2*w7 - w2*w9 - 3*w20 - 3*w21 - w22*w26*w9 - w22*w28
+                - w29*w41*w49*w9 - w3*w40*w51 - w30*w43 - w31*w42 - 2*w31*w56 - w32*w35*w9 - w35*w36 - w38 - w39*w40
+                - w44*w50*w51 - 4*w45*w59 - 2*w57 - 2*w58 - w63 - w66;
+        const forcestab_real w68 = T*w4;
+        const forcestab_real w69 = -w60*w68;
+        const forcestab_real w70 = w54*w65;
+        const forcestab_real w71 = 2*w15 + 4*w19 + w20 + 2*w21 - w38 + w46*w59 + w57 + w58 + 2*w61 + 2*w62 - w64*w68
+                + w66 + w69 + 3*w70;
+        const forcestab_real w72 = w19 + w63 + w69 + w70;
+        const forcestab_real w73 = -w72;
+        const forcestab_real w74 = 4*w67*w73 - (w71*w71);
+        const forcestab_real w75 = -w74;
+        const int w76 = (w74 <= 0) && (w71 < 0);
+        const int w77 = w72 < 0;
+        const int w78 = (w77) && (!(w76));
+
+        kF_star[k_] = bad_ ? FORCESTAB_NAN : (Un*r*((w76) ? (-2*w67
+                /((w76) ? (-w71 + FORCESTAB_SQRT(((w76) ? (w75) : (1)))) : (1)))
+                : (((w77) ? ((FORCESTAB_R(0.5))*(w71 + FORCESTAB_SQRT(((w78) ? (w75) : (1))))/((w78) ? (w73) : (1)))
+                : (FORCESTAB_INF))))/(Mn*j));
+    }
+    return first_;
+}
+
+/* forcestab_drill_kF_star_asymptotic at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_drill_kF_star_asymptotic_many(size_t n_, const forcestab_real *in_m1, const forcestab_real *in_JG,
+        const forcestab_real *in_r, const forcestab_real *in_j, const forcestab_real *in_Mp,
+        const forcestab_real *in_Mn, const forcestab_real *in_phi_n, const forcestab_real *in_Un,
+        const forcestab_real *in_M2, const forcestab_real *in_k, const forcestab_real *in_T,
+        forcestab_real *restrict kF_star_asym, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_m1 || !in_JG || !in_r || !in_j || !in_Mp || !in_Mn || !in_phi_n || !in_Un || !in_M2 || !in_k || !in_T
+            || !kF_star_asym || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (kF_star_asym) kF_star_asym[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real m1 = in_m1[k_];
+        const forcestab_real JG = in_JG[k_];
+        const forcestab_real r = in_r[k_];
+        const forcestab_real j = in_j[k_];
+        const forcestab_real Mp = in_Mp[k_];
+        const forcestab_real Mn = in_Mn[k_];
+        const forcestab_real phi_n = in_phi_n[k_];
+        const forcestab_real Un = in_Un[k_];
+        const forcestab_real M2 = in_M2[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real T = in_T[k_];
+
+        if (!(isfinite(m1) && m1 > 0)) status = 1;
+        else if (!(isfinite(JG) && JG > 0)) status = 2;
+        else if (!(isfinite(r) && r > 0)) status = 3;
+        else if (!(isfinite(j) && j > 0)) status = 4;
+        else if (!(isfinite(Mp) && Mp > 0)) status = 5;
+        else if (!(isfinite(Mn) && Mn > 0)) status = 6;
+        else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
+        else if (!(isfinite(Un) && Un > 0)) status = 8;
+        else if (!(isfinite(M2) && M2 > 0)) status = 9;
+        else if (!(isfinite(k) && k > 0)) status = 10;
+        else if (!(isfinite(T) && T > 0)) status = 11;
+        else if (!(Mp > Mn)) status = 12;
+        else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 13;
+        else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0)))
+                && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 14;
+        else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 15;
+        else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 16;
+        else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0)))
+                && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 17;
+        else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
+                && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 18;
+        else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 19;
+        else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 20;
+        else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(2000.0))) && (M2 <= 500))) status = 21;
+        else if (!((k >= 5) && (k <= 5000000))) status = 22;
+        else if (!((T >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000000.0))) && (T <= 20))) status = 23;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real m1 = in_m1[k_];
+        const forcestab_real JG = in_JG[k_];
+        const forcestab_real r = in_r[k_];
+        const forcestab_real j = in_j[k_];
+        const forcestab_real Mp = in_Mp[k_];
+        const forcestab_real Mn = in_Mn[k_];
+        const forcestab_real phi_n = in_phi_n[k_];
+        const forcestab_real Un = in_Un[k_];
+        const forcestab_real M2 = in_M2[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real T = in_T[k_];
+
+        const forcestab_real w0 = JG*(j*j)/(r*r) + m1;
+        const forcestab_real w1 = Un/Mn;
+        const forcestab_real w2 = -Mn + Mp;
+        const forcestab_real w3 = w1/k;
+
+        kF_star_asym[k_] = bad_ ? FORCESTAB_NAN : ((j*j*j)*(w2*w2)*w3/((phi_n*phi_n)*(r*r*r)*w0) + j*w2*w3/(T*phi_n*r)
+                - r*w0*w1/(M2*j));
+    }
+    return first_;
+}
+
+/* forcestab_drill_derived_parameters at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_drill_derived_parameters_many(size_t n_, const forcestab_real *in_m1, const forcestab_real *in_JG,
+        const forcestab_real *in_r, const forcestab_real *in_j, const forcestab_real *in_Mp,
+        const forcestab_real *in_Mn, const forcestab_real *in_phi_n, const forcestab_real *in_Un,
+        forcestab_real *restrict rho, forcestab_real *restrict d1, forcestab_real *restrict d2,
+        forcestab_real *restrict M1, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_m1 || !in_JG || !in_r || !in_j || !in_Mp || !in_Mn || !in_phi_n || !in_Un || !rho || !d1 || !d2 || !M1
+            || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (rho) rho[k_] = FORCESTAB_NAN;
+            if (d1) d1[k_] = FORCESTAB_NAN;
+            if (d2) d2[k_] = FORCESTAB_NAN;
+            if (M1) M1[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real m1 = in_m1[k_];
+        const forcestab_real JG = in_JG[k_];
+        const forcestab_real r = in_r[k_];
+        const forcestab_real j = in_j[k_];
+        const forcestab_real Mp = in_Mp[k_];
+        const forcestab_real Mn = in_Mn[k_];
+        const forcestab_real phi_n = in_phi_n[k_];
+        const forcestab_real Un = in_Un[k_];
+
+        if (!(isfinite(m1) && m1 > 0)) status = 1;
+        else if (!(isfinite(JG) && JG > 0)) status = 2;
+        else if (!(isfinite(r) && r > 0)) status = 3;
+        else if (!(isfinite(j) && j > 0)) status = 4;
+        else if (!(isfinite(Mp) && Mp > 0)) status = 5;
+        else if (!(isfinite(Mn) && Mn > 0)) status = 6;
+        else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
+        else if (!(isfinite(Un) && Un > 0)) status = 8;
+        else if (!(Mp > Mn)) status = 9;
+        else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 10;
+        else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0)))
+                && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 11;
+        else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 12;
+        else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 13;
+        else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0)))
+                && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 14;
+        else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
+                && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 15;
+        else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 16;
+        else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 17;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real m1 = in_m1[k_];
+        const forcestab_real JG = in_JG[k_];
+        const forcestab_real r = in_r[k_];
+        const forcestab_real j = in_j[k_];
+        const forcestab_real Mp = in_Mp[k_];
+        const forcestab_real Mn = in_Mn[k_];
+        const forcestab_real phi_n = in_phi_n[k_];
+        const forcestab_real Un = in_Un[k_];
+
+        const forcestab_real w0 = (j*j)/(r*r);
+
+        rho[k_] = bad_ ? FORCESTAB_NAN : (r/j);
+        d1[k_] = bad_ ? FORCESTAB_NAN : (Mn*j/(Un*r));
+        d2[k_] = bad_ ? FORCESTAB_NAN : (w0*(-Mn + Mp)/phi_n);
+        M1[k_] = bad_ ? FORCESTAB_NAN : (JG*w0 + m1);
+    }
+    return first_;
+}
+
+/* forcestab_drill_dimensionless at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_drill_dimensionless_many(size_t n_, const forcestab_real *in_m1, const forcestab_real *in_JG,
+        const forcestab_real *in_r, const forcestab_real *in_j, const forcestab_real *in_Mp,
+        const forcestab_real *in_Mn, const forcestab_real *in_phi_n, const forcestab_real *in_Un,
+        const forcestab_real *in_M2, const forcestab_real *in_k, const forcestab_real *in_b, const forcestab_real *in_T,
+        const forcestab_real *in_kF, forcestab_real *restrict alpha, forcestab_real *restrict beta,
+        forcestab_real *restrict mu, forcestab_real *restrict f, forcestab_real *restrict tau, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_m1 || !in_JG || !in_r || !in_j || !in_Mp || !in_Mn || !in_phi_n || !in_Un || !in_M2 || !in_k || !in_b
+            || !in_T || !in_kF || !alpha || !beta || !mu || !f || !tau || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (alpha) alpha[k_] = FORCESTAB_NAN;
+            if (beta) beta[k_] = FORCESTAB_NAN;
+            if (mu) mu[k_] = FORCESTAB_NAN;
+            if (f) f[k_] = FORCESTAB_NAN;
+            if (tau) tau[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real m1 = in_m1[k_];
+        const forcestab_real JG = in_JG[k_];
+        const forcestab_real r = in_r[k_];
+        const forcestab_real j = in_j[k_];
+        const forcestab_real Mp = in_Mp[k_];
+        const forcestab_real Mn = in_Mn[k_];
+        const forcestab_real phi_n = in_phi_n[k_];
+        const forcestab_real Un = in_Un[k_];
+        const forcestab_real M2 = in_M2[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real b = in_b[k_];
+        const forcestab_real T = in_T[k_];
+        const forcestab_real kF = in_kF[k_];
+
+        if (!(isfinite(m1) && m1 > 0)) status = 1;
+        else if (!(isfinite(JG) && JG > 0)) status = 2;
+        else if (!(isfinite(r) && r > 0)) status = 3;
+        else if (!(isfinite(j) && j > 0)) status = 4;
+        else if (!(isfinite(Mp) && Mp > 0)) status = 5;
+        else if (!(isfinite(Mn) && Mn > 0)) status = 6;
+        else if (!(isfinite(phi_n) && phi_n > 0)) status = 7;
+        else if (!(isfinite(Un) && Un > 0)) status = 8;
+        else if (!(isfinite(M2) && M2 > 0)) status = 9;
+        else if (!(isfinite(k) && k > 0)) status = 10;
+        else if (!(isfinite(b) && b >= 0)) status = 11;
+        else if (!(isfinite(T) && T >= 0)) status = 12;
+        else if (!(isfinite(kF) && kF >= 0)) status = 13;
+        else if (!(Mp > Mn)) status = 14;
+        else if (!((m1 >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (m1 <= 1000))) status = 15;
+        else if (!((JG >= (FORCESTAB_R(57.0)/FORCESTAB_R(50000000000.0)))
+                && (JG <= (FORCESTAB_R(57.0)/FORCESTAB_R(50000.0))))) status = 16;
+        else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 17;
+        else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 18;
+        else if (!((Mp >= (FORCESTAB_R(147.0)/FORCESTAB_R(10000000.0)))
+                && (Mp <= (FORCESTAB_R(147.0)/FORCESTAB_R(10.0))))) status = 19;
+        else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
+                && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 20;
+        else if (!((phi_n >= (FORCESTAB_R(157.0)/FORCESTAB_R(250.0))) && (phi_n <= 628000))) status = 21;
+        else if (!((Un >= (FORCESTAB_R(27.0)/FORCESTAB_R(1000.0))) && (Un <= 27000))) status = 22;
+        else if (!((M2 >= (FORCESTAB_R(1.0)/FORCESTAB_R(2000.0))) && (M2 <= 500))) status = 23;
+        else if (!((k >= 5) && (k <= 5000000))) status = 24;
+        else if (!(b <= 1000)) status = 25;
+        else if (!(T <= 20)) status = 26;
+        else if (!(kF <= 1000)) status = 27;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real m1 = in_m1[k_];
+        const forcestab_real JG = in_JG[k_];
+        const forcestab_real r = in_r[k_];
+        const forcestab_real j = in_j[k_];
+        const forcestab_real Mp = in_Mp[k_];
+        const forcestab_real Mn = in_Mn[k_];
+        const forcestab_real phi_n = in_phi_n[k_];
+        const forcestab_real Un = in_Un[k_];
+        const forcestab_real M2 = in_M2[k_];
+        const forcestab_real k = in_k[k_];
+        const forcestab_real b = in_b[k_];
+        const forcestab_real T = in_T[k_];
+        const forcestab_real kF = in_kF[k_];
+
+        const forcestab_real w0 = (j*j)/(r*r);
+        const forcestab_real w1 = FORCESTAB_SQRT(k);
+        const forcestab_real w2 = JG*w0 + m1;
+        const forcestab_real w3 = (FORCESTAB_R(1.0)/FORCESTAB_SQRT(w2));
+        const forcestab_real w4 = w3/w1;
+
+        alpha[k_] = bad_ ? FORCESTAB_NAN : (w0*w4*(-Mn + Mp)/phi_n);
+        beta[k_] = bad_ ? FORCESTAB_NAN : (b*w4);
+        mu[k_] = bad_ ? FORCESTAB_NAN : (M2/w2);
+        f[k_] = bad_ ? FORCESTAB_NAN : (Mn*j*kF/(Un*r));
+        tau[k_] = bad_ ? FORCESTAB_NAN : (T*w1*w3);
+    }
+    return first_;
+}
+
+/* forcestab_drill_state_matrix at many points. */
+int forcestab_drill_state_matrix_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *A, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !tau || !A || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_STATE_MATRIX_A_SIZE;
+                    ++i_) A[k_ * FORCESTAB_DRILL_STATE_MATRIX_A_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_state_matrix(alpha[k_], beta[k_], mu[k_], f[k_], tau[k_],
+                A + k_ * FORCESTAB_DRILL_STATE_MATRIX_A_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_drill_charpoly_pade11 at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_drill_charpoly_pade11_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_tau,
+        forcestab_real *restrict a0, forcestab_real *restrict a1, forcestab_real *restrict a2,
+        forcestab_real *restrict a3, forcestab_real *restrict a4, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_tau || !a0 || !a1 || !a2 || !a3 || !a4 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (a0) a0[k_] = FORCESTAB_NAN;
+            if (a1) a1[k_] = FORCESTAB_NAN;
+            if (a2) a2[k_] = FORCESTAB_NAN;
+            if (a3) a3[k_] = FORCESTAB_NAN;
+            if (a4) a4[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(f) && f >= 0)) status = 4;
+        else if (!(isfinite(tau) && tau >= 0)) status = 5;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
+        else if (!(beta <= 1000)) status = 7;
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
+        else if (!(f <= 1000000)) status = 9;
+        else if (!(tau <= 1000)) status = 10;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        const forcestab_real w0 = mu*tau;
+        const forcestab_real w1 = 2*mu;
+        const forcestab_real w2 = beta*tau;
+        const forcestab_real w3 = beta*w0;
+        const forcestab_real w4 = 2*beta;
+        const forcestab_real w5 = beta*w1;
+
+        a0[k_] = bad_ ? FORCESTAB_NAN : (w0);
+        a1[k_] = bad_ ? FORCESTAB_NAN : (alpha*w0 - f*w3 + w1 + w2 + w3);
+        a2[k_] = bad_ ? FORCESTAB_NAN : (alpha*w1 + alpha*w2 - f*w0 + f*w5 + tau + w0 + w4 + w5);
+        a3[k_] = bad_ ? FORCESTAB_NAN : (alpha*tau + alpha*w4 + f*w1 + w1 + 2);
+        a4[k_] = bad_ ? FORCESTAB_NAN : (2*alpha);
+    }
+    return first_;
+}
+
+/* forcestab_drill_charpoly_pade22 at many points: the statuses, then the closed form without a branch
+   (vectorizable). */
+int forcestab_drill_charpoly_pade22_many(size_t n_, const forcestab_real *in_alpha, const forcestab_real *in_beta,
+        const forcestab_real *in_mu, const forcestab_real *in_f, const forcestab_real *in_tau,
+        forcestab_real *restrict a0, forcestab_real *restrict a1, forcestab_real *restrict a2,
+        forcestab_real *restrict a3, forcestab_real *restrict a4, forcestab_real *restrict a5, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_alpha || !in_beta || !in_mu || !in_f || !in_tau || !a0 || !a1 || !a2 || !a3 || !a4 || !a5 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (a0) a0[k_] = FORCESTAB_NAN;
+            if (a1) a1[k_] = FORCESTAB_NAN;
+            if (a2) a2[k_] = FORCESTAB_NAN;
+            if (a3) a3[k_] = FORCESTAB_NAN;
+            if (a4) a4[k_] = FORCESTAB_NAN;
+            if (a5) a5[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        if (!(isfinite(alpha) && alpha > 0)) status = 1;
+        else if (!(isfinite(beta) && beta >= 0)) status = 2;
+        else if (!(isfinite(mu) && mu > 0)) status = 3;
+        else if (!(isfinite(f) && f >= 0)) status = 4;
+        else if (!(isfinite(tau) && tau >= 0)) status = 5;
+        else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 1000))) status = 6;
+        else if (!(beta <= 1000)) status = 7;
+        else if (!((mu >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (mu <= 1000))) status = 8;
+        else if (!(f <= 1000000)) status = 9;
+        else if (!(tau <= 1000)) status = 10;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real alpha = in_alpha[k_];
+        const forcestab_real beta = in_beta[k_];
+        const forcestab_real mu = in_mu[k_];
+        const forcestab_real f = in_f[k_];
+        const forcestab_real tau = in_tau[k_];
+
+        const forcestab_real w0 = (tau*tau);
+        const forcestab_real w1 = mu*w0;
+        const forcestab_real w2 = 6*tau;
+        const forcestab_real w3 = mu*w2;
+        const forcestab_real w4 = beta*w0;
+        const forcestab_real w5 = beta*w1;
+        const forcestab_real w6 = 12*mu;
+        const forcestab_real w7 = beta*w2;
+        const forcestab_real w8 = beta*w3;
+        const forcestab_real w9 = 12*beta;
+        const forcestab_real w10 = beta*w6;
+
+        a0[k_] = bad_ ? FORCESTAB_NAN : (w1);
+        a1[k_] = bad_ ? FORCESTAB_NAN : (alpha*w1 + f*w5 + w3 + w4 + w5);
+        a2[k_] = bad_ ? FORCESTAB_NAN : (alpha*w3 + alpha*w4 + f*w1 - f*w8 + w0 + w1 + w6 + w7 + w8);
+        a3[k_] = bad_ ? FORCESTAB_NAN : (alpha*w0 + alpha*w6 + alpha*w7 + f*w10 - f*w3 + w10 + w2 + w3 + w9);
+        a4[k_] = bad_ ? FORCESTAB_NAN : (alpha*w2 + alpha*w9 + f*w6 + w6 + 12);
+        a5[k_] = bad_ ? FORCESTAB_NAN : (12*alpha);
+    }
+    return first_;
+}
+
+/* forcestab_drill_dde_matrices at many points. */
+int forcestab_drill_dde_matrices_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, forcestab_real *A0, forcestab_real *A1, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !A0 || !A1 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A0) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE;
+                    ++i_) A0[k_ * FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE + i_] = FORCESTAB_NAN;
+            if (A1) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE;
+                    ++i_) A1[k_ * FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_dde_matrices(alpha[k_], beta[k_], mu[k_], f[k_],
+                A0 + k_ * FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE, A1 + k_ * FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_drill_dsubdivision at many points. */
+int forcestab_drill_dsubdivision_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *omega, forcestab_real *f, forcestab_real *theta,
+        forcestab_real *tau0, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !omega || !f || !theta || !tau0 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (f) f[k_] = FORCESTAB_NAN;
+            if (theta) theta[k_] = FORCESTAB_NAN;
+            if (tau0) tau0[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_dsubdivision(alpha[k_], beta[k_], mu[k_], omega[k_], &f[k_], &theta[k_],
+                &tau0[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_drill_gain_delay_form at many points. */
+int forcestab_drill_gain_delay_form_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, forcestab_real *D, forcestab_real *N, forcestab_real *p, forcestab_real *q,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !D || !N || !p || !q || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (D) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE;
+                    ++i_) D[k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE + i_] = FORCESTAB_NAN;
+            if (N) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE;
+                    ++i_) N[k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE + i_] = FORCESTAB_NAN;
+            if (p) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE;
+                    ++i_) p[k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE + i_] = FORCESTAB_NAN;
+            if (q) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE;
+                    ++i_) q[k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_gain_delay_form(alpha[k_], beta[k_], mu[k_],
+                D + k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE, N + k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE,
+                p + k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE, q + k_ * FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_drill_forcing at many points. */
+int forcestab_drill_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, forcestab_real *bF, forcestab_real *bd, forcestab_real *cF,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !bF || !bd || !cF || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_BF_SIZE;
+                    ++i_) bF[k_ * FORCESTAB_DRILL_FORCING_BF_SIZE + i_] = FORCESTAB_NAN;
+            if (bd) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_BD_SIZE;
+                    ++i_) bd[k_ * FORCESTAB_DRILL_FORCING_BD_SIZE + i_] = FORCESTAB_NAN;
+            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_CF_SIZE;
+                    ++i_) cF[k_ * FORCESTAB_DRILL_FORCING_CF_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_forcing(alpha[k_], beta[k_], mu[k_], f[k_],
+                bF + k_ * FORCESTAB_DRILL_FORCING_BF_SIZE, bd + k_ * FORCESTAB_DRILL_FORCING_BD_SIZE,
+                cF + k_ * FORCESTAB_DRILL_FORCING_CF_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_drill_forcing_lag at many points. */
+int forcestab_drill_forcing_lag_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *bF,
+        forcestab_real *bd, forcestab_real *cF, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !tau || !bF || !bd || !cF || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_LAG_BF_SIZE;
+                    ++i_) bF[k_ * FORCESTAB_DRILL_FORCING_LAG_BF_SIZE + i_] = FORCESTAB_NAN;
+            if (bd) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_LAG_BD_SIZE;
+                    ++i_) bd[k_ * FORCESTAB_DRILL_FORCING_LAG_BD_SIZE + i_] = FORCESTAB_NAN;
+            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_DRILL_FORCING_LAG_CF_SIZE;
+                    ++i_) cF[k_ * FORCESTAB_DRILL_FORCING_LAG_CF_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_forcing_lag(alpha[k_], beta[k_], mu[k_], f[k_], tau[k_],
+                bF + k_ * FORCESTAB_DRILL_FORCING_LAG_BF_SIZE, bd + k_ * FORCESTAB_DRILL_FORCING_LAG_BD_SIZE,
+                cF + k_ * FORCESTAB_DRILL_FORCING_LAG_CF_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_drill_force_unit at many points: the statuses, then the closed form without a branch (vectorizable). */
+int forcestab_drill_force_unit_many(size_t n_, const forcestab_real *in_r, const forcestab_real *in_j,
+        const forcestab_real *in_Mn, forcestab_real *restrict F_unit, int *restrict status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!in_r || !in_j || !in_Mn || !F_unit || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (F_unit) F_unit[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        int status = FORCESTAB_OK;
+        const forcestab_real r = in_r[k_];
+        const forcestab_real j = in_j[k_];
+        const forcestab_real Mn = in_Mn[k_];
+
+        if (!(isfinite(r) && r > 0)) status = 1;
+        else if (!(isfinite(j) && j > 0)) status = 2;
+        else if (!(isfinite(Mn) && Mn > 0)) status = 3;
+        else if (!((r >= (FORCESTAB_R(57.0)/FORCESTAB_R(1000000.0))) && (r <= 57))) status = 4;
+        else if (!((j >= (FORCESTAB_R(7.0)/FORCESTAB_R(20.0))) && (j <= 350000))) status = 5;
+        else if (!((Mn >= (FORCESTAB_R(49.0)/FORCESTAB_R(10000000.0)))
+                && (Mn <= (FORCESTAB_R(49.0)/FORCESTAB_R(10.0))))) status = 6;
+
+        status_[k_] = status;
+        if (first_ == FORCESTAB_OK) first_ = status;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int bad_ = status_[k_] != FORCESTAB_OK;
+        const forcestab_real r = in_r[k_];
+        const forcestab_real j = in_j[k_];
+        const forcestab_real Mn = in_Mn[k_];
+
+
+        F_unit[k_] = bad_ ? FORCESTAB_NAN : (Mn*j/r);
+    }
+    return first_;
+}
+
+/* forcestab_drill_fstar_exact at many points. */
+int forcestab_drill_fstar_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *tau, forcestab_real *fstar_exact, forcestab_real *omega_exact,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !tau || !fstar_exact || !omega_exact || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (fstar_exact) fstar_exact[k_] = FORCESTAB_NAN;
+            if (omega_exact) omega_exact[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_fstar_exact(alpha[k_], beta[k_], mu[k_], tau[k_], &fstar_exact[k_],
+                &omega_exact[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_drill_kF_star_exact at many points. */
+int forcestab_drill_kF_star_exact_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
+        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
+        const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
+        const forcestab_real *b, const forcestab_real *T, forcestab_real *kF_star_exact, forcestab_real *omega_star,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!m1 || !JG || !r || !j || !Mp || !Mn || !phi_n || !Un || !M2 || !k || !b || !T || !kF_star_exact || !omega_star
+            || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (kF_star_exact) kF_star_exact[k_] = FORCESTAB_NAN;
+            if (omega_star) omega_star[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_kF_star_exact(m1[k_], JG[k_], r[k_], j[k_], Mp[k_], Mn[k_], phi_n[k_], Un[k_],
+                M2[k_], k[k_], b[k_], T[k_], &kF_star_exact[k_], &omega_star[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_drill_tau_margin_exact at many points. */
+int forcestab_drill_tau_margin_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
+        const forcestab_real *mu, const forcestab_real *f, forcestab_real *tau_margin, forcestab_real *omega_margin,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !beta || !mu || !f || !tau_margin || !omega_margin || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (tau_margin) tau_margin[k_] = FORCESTAB_NAN;
+            if (omega_margin) omega_margin[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_tau_margin_exact(alpha[k_], beta[k_], mu[k_], f[k_], &tau_margin[k_],
+                &omega_margin[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_drill_T_margin_exact at many points. */
+int forcestab_drill_T_margin_exact_many(size_t n_, const forcestab_real *m1, const forcestab_real *JG,
+        const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
+        const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
+        const forcestab_real *b, const forcestab_real *kF, forcestab_real *T_margin, forcestab_real *omega_margin,
+        int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!m1 || !JG || !r || !j || !Mp || !Mn || !phi_n || !Un || !M2 || !k || !b || !kF || !T_margin || !omega_margin
+            || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (T_margin) T_margin[k_] = FORCESTAB_NAN;
+            if (omega_margin) omega_margin[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_drill_T_margin_exact(m1[k_], JG[k_], r[k_], j[k_], Mp[k_], Mn[k_], phi_n[k_], Un[k_],
+                M2[k_], k[k_], b[k_], kF[k_], &T_margin[k_], &omega_margin[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+#endif /* FORCESTAB_NO_MANY */

@@ -95,6 +95,14 @@ typedef FORCESTAB_REAL forcestab_real;
 #define FORCESTAB_LINK_NAME_(name, real) name##_##real
 #define FORCESTAB_LINK_NAME__(name, real) FORCESTAB_LINK_NAME_(name, real)
 #define FORCESTAB_LINK_NAME(name) FORCESTAB_LINK_NAME__(name, FORCESTAB_REAL)
+/*
+ * The batch entry points <name>_many (structure of arrays, one status per point) are
+ * compiled and declared unless FORCESTAB_NO_MANY is defined (the same definition for every
+ * file of the build): a controller that calls only the scalar functions may leave them out.
+ * The branch-free batch bodies repeat their closed forms, up to 40 % of a model's code
+ * (cooperating on a Cortex-M4F in double: 85 of 216 kB); linking with -ffunction-sections
+ * -Wl,--gc-sections drops the unused ones as well.
+ */
 
 /*
  * Every function returns an int: one of these codes, or k > 0 when its k-th input is
@@ -117,7 +125,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "1d2787f6dea4de6d"
+#define FORCESTAB_DRILL_HASH "c5638c163447f5f4"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -210,6 +218,7 @@ int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcesta
         forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
         forcestab_real *a4);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_charpoly at n_ points, structure of arrays: every input and scalar output of point k
  * at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the outputs of
@@ -222,6 +231,7 @@ int forcestab_drill_charpoly(forcestab_real alpha, forcestab_real beta, forcesta
 int forcestab_drill_charpoly_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *a0,
         forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, int *status_);
+#endif
 
 /**
  * Leading principal minors of the Hurwitz matrix of P4; Delta3 > 0 is the Liénard–Chipart condition.
@@ -258,6 +268,7 @@ int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, fo
         forcestab_real tau, forcestab_real *Delta1, forcestab_real *Delta2, forcestab_real *Delta3,
         forcestab_real *Delta4);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_hurwitz_minors at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -270,6 +281,7 @@ int forcestab_drill_hurwitz_minors(forcestab_real alpha, forcestab_real beta, fo
 int forcestab_drill_hurwitz_minors_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *Delta1,
         forcestab_real *Delta2, forcestab_real *Delta3, forcestab_real *Delta4, int *status_);
+#endif
 
 /**
  * Coefficients of the stability condition A f^2 + B f + C < 0.
@@ -304,6 +316,7 @@ int forcestab_drill_hurwitz_minors_many(size_t n_, const forcestab_real *alpha, 
 int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
         forcestab_real *A, forcestab_real *B, forcestab_real *C);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_abc at n_ points, structure of arrays: every input and scalar output of point k at
  * [k]; each array holds n_ values, no output overlapping an input. status_[k] and the outputs of point
@@ -316,6 +329,7 @@ int forcestab_drill_abc(forcestab_real alpha, forcestab_real beta, forcestab_rea
 int forcestab_drill_abc_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *tau, forcestab_real *A, forcestab_real *B, forcestab_real *C,
         int *status_);
+#endif
 
 /**
  * Upper edge of the stable gain interval [0, f*) under the lag approximation.
@@ -348,6 +362,7 @@ int forcestab_drill_abc_many(size_t n_, const forcestab_real *alpha, const force
 int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
         forcestab_real *fstar);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_fstar at n_ points, structure of arrays: every input and scalar output of point k at
  * [k]; each array holds n_ values, no output overlapping an input. status_[k] and the outputs of point
@@ -359,6 +374,7 @@ int forcestab_drill_fstar(forcestab_real alpha, forcestab_real beta, forcestab_r
  */
 int forcestab_drill_fstar_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *tau, forcestab_real *fstar, int *status_);
+#endif
 
 /**
  * Small-delay expansion of f* for an undamped sensor (beta = 0).
@@ -384,6 +400,7 @@ int forcestab_drill_fstar_many(size_t n_, const forcestab_real *alpha, const for
 int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, forcestab_real tau,
         forcestab_real *fstar_asym);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_fstar_asymptotic at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -395,6 +412,7 @@ int forcestab_drill_fstar_asymptotic(forcestab_real alpha, forcestab_real mu, fo
  */
 int forcestab_drill_fstar_asymptotic_many(size_t n_, const forcestab_real *alpha, const forcestab_real *mu,
         const forcestab_real *tau, forcestab_real *fstar_asym, int *status_);
+#endif
 
 /**
  * Critical force feedback factor k_F* = f* /d1 in dimensional variables.
@@ -447,6 +465,7 @@ int forcestab_drill_kF_star(forcestab_real m1, forcestab_real JG, forcestab_real
         forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2, forcestab_real k,
         forcestab_real b, forcestab_real T, forcestab_real *kF_star);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_kF_star at n_ points, structure of arrays: every input and scalar output of point k
  * at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the outputs of
@@ -460,6 +479,7 @@ int forcestab_drill_kF_star_many(size_t n_, const forcestab_real *m1, const forc
         const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn, const forcestab_real *phi_n,
         const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k, const forcestab_real *b,
         const forcestab_real *T, forcestab_real *kF_star, int *status_);
+#endif
 
 /**
  * Small-delay expansion of k_F* for an undamped sensor, derived from (26).
@@ -505,6 +525,7 @@ int forcestab_drill_kF_star_asymptotic(forcestab_real m1, forcestab_real JG, for
         forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
         forcestab_real k, forcestab_real T, forcestab_real *kF_star_asym);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_kF_star_asymptotic at n_ points, structure of arrays: every input and scalar output
  * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -518,6 +539,7 @@ int forcestab_drill_kF_star_asymptotic_many(size_t n_, const forcestab_real *m1,
         const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
         const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
         const forcestab_real *T, forcestab_real *kF_star_asym, int *status_);
+#endif
 
 /**
  * Derived drive quantities of section 3.2.
@@ -558,6 +580,7 @@ int forcestab_drill_derived_parameters(forcestab_real m1, forcestab_real JG, for
         forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real *rho,
         forcestab_real *d1, forcestab_real *d2, forcestab_real *M1);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_derived_parameters at n_ points, structure of arrays: every input and scalar output
  * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -571,6 +594,7 @@ int forcestab_drill_derived_parameters_many(size_t n_, const forcestab_real *m1,
         const forcestab_real *r, const forcestab_real *j, const forcestab_real *Mp, const forcestab_real *Mn,
         const forcestab_real *phi_n, const forcestab_real *Un, forcestab_real *rho, forcestab_real *d1,
         forcestab_real *d2, forcestab_real *M1, int *status_);
+#endif
 
 /**
  * Dimensionless parameters of (15) from the dimensional ones.
@@ -624,6 +648,7 @@ int forcestab_drill_dimensionless(forcestab_real m1, forcestab_real JG, forcesta
         forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real kF, forcestab_real *alpha,
         forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *tau);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_dimensionless at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -638,6 +663,7 @@ int forcestab_drill_dimensionless_many(size_t n_, const forcestab_real *m1, cons
         const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
         const forcestab_real *b, const forcestab_real *T, const forcestab_real *kF, forcestab_real *alpha,
         forcestab_real *beta, forcestab_real *mu, forcestab_real *f, forcestab_real *tau, int *status_);
+#endif
 
 #define FORCESTAB_DRILL_STATE_MATRIX_A_SIZE 16  /* A: row-major 4x4 */
 /**
@@ -672,6 +698,7 @@ int forcestab_drill_dimensionless_many(size_t n_, const forcestab_real *m1, cons
 int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real tau, forcestab_real A[FORCESTAB_DRILL_STATE_MATRIX_A_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_state_matrix at n_ points, structure of arrays: every input and scalar output of
  * point k at [k], A (row-major 4x4) at [k * FORCESTAB_DRILL_STATE_MATRIX_A_SIZE]; each array holds n_
@@ -684,6 +711,7 @@ int forcestab_drill_state_matrix(forcestab_real alpha, forcestab_real beta, forc
  */
 int forcestab_drill_state_matrix_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *A, int *status_);
+#endif
 
 /**
  * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [1/1] approximant, the structural root
@@ -721,6 +749,7 @@ int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, f
         forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
         forcestab_real *a4);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_charpoly_pade11 at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -733,6 +762,7 @@ int forcestab_drill_charpoly_pade11(forcestab_real alpha, forcestab_real beta, f
 int forcestab_drill_charpoly_pade11_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *a0,
         forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, int *status_);
+#endif
 
 /**
  * Characteristic polynomial of (15) with e^(-lambda tau) replaced by its Padé [2/2] approximant, the structural root
@@ -771,6 +801,7 @@ int forcestab_drill_charpoly_pade22(forcestab_real alpha, forcestab_real beta, f
         forcestab_real tau, forcestab_real *a0, forcestab_real *a1, forcestab_real *a2, forcestab_real *a3,
         forcestab_real *a4, forcestab_real *a5);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_charpoly_pade22 at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -784,6 +815,7 @@ int forcestab_drill_charpoly_pade22_many(size_t n_, const forcestab_real *alpha,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *a0,
         forcestab_real *a1, forcestab_real *a2, forcestab_real *a3, forcestab_real *a4, forcestab_real *a5,
         int *status_);
+#endif
 
 #define FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE 9  /* A0: row-major 3x3 */
 #define FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE 9  /* A1: row-major 3x3 */
@@ -818,6 +850,7 @@ int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forc
         forcestab_real A0[FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE],
         forcestab_real A1[FORCESTAB_DRILL_DDE_MATRICES_A1_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_dde_matrices at n_ points, structure of arrays: every input and scalar output of
  * point k at [k], A0 (row-major 3x3) at [k * FORCESTAB_DRILL_DDE_MATRICES_A0_SIZE], A1 (row-major 3x3)
@@ -832,6 +865,7 @@ int forcestab_drill_dde_matrices(forcestab_real alpha, forcestab_real beta, forc
  */
 int forcestab_drill_dde_matrices_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, forcestab_real *A0, forcestab_real *A1, int *status_);
+#endif
 
 /**
  * Exact stability boundary in the (tau, f) plane: the D-subdivision curves (tau_k(omega), f(omega)) of det K(i omega) =
@@ -863,6 +897,7 @@ int forcestab_drill_dde_matrices_many(size_t n_, const forcestab_real *alpha, co
 int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real omega,
         forcestab_real *f, forcestab_real *theta, forcestab_real *tau0);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_dsubdivision at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -875,6 +910,7 @@ int forcestab_drill_dsubdivision(forcestab_real alpha, forcestab_real beta, forc
 int forcestab_drill_dsubdivision_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *omega, forcestab_real *f, forcestab_real *theta,
         forcestab_real *tau0, int *status_);
+#endif
 
 #define FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE 4  /* D: row-major 4x1 */
 #define FORCESTAB_DRILL_GAIN_DELAY_FORM_N_SIZE 3  /* N: row-major 3x1 */
@@ -914,6 +950,7 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
         forcestab_real p[FORCESTAB_DRILL_GAIN_DELAY_FORM_P_SIZE],
         forcestab_real q[FORCESTAB_DRILL_GAIN_DELAY_FORM_Q_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_gain_delay_form at n_ points, structure of arrays: every input and scalar output of
  * point k at [k], D (row-major 4x1) at [k * FORCESTAB_DRILL_GAIN_DELAY_FORM_D_SIZE], N (row-major 3x1)
@@ -932,6 +969,7 @@ int forcestab_drill_gain_delay_form(forcestab_real alpha, forcestab_real beta, f
 int forcestab_drill_gain_delay_form_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, forcestab_real *D, forcestab_real *N, forcestab_real *p, forcestab_real *q,
         int *status_);
+#endif
 
 #define FORCESTAB_DRILL_FORCING_BF_SIZE 3  /* bF: row-major 3x1 */
 #define FORCESTAB_DRILL_FORCING_BD_SIZE 3  /* bd: row-major 3x1 */
@@ -968,6 +1006,7 @@ int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab
         forcestab_real bF[FORCESTAB_DRILL_FORCING_BF_SIZE], forcestab_real bd[FORCESTAB_DRILL_FORCING_BD_SIZE],
         forcestab_real cF[FORCESTAB_DRILL_FORCING_CF_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_forcing at n_ points, structure of arrays: every input and scalar output of point k
  * at [k], bF (row-major 3x1) at [k * FORCESTAB_DRILL_FORCING_BF_SIZE], bd (row-major 3x1) at [k *
@@ -983,6 +1022,7 @@ int forcestab_drill_forcing(forcestab_real alpha, forcestab_real beta, forcestab
 int forcestab_drill_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, forcestab_real *bF, forcestab_real *bd, forcestab_real *cF,
         int *status_);
+#endif
 
 #define FORCESTAB_DRILL_FORCING_LAG_BF_SIZE 4  /* bF: row-major 4x1 */
 #define FORCESTAB_DRILL_FORCING_LAG_BD_SIZE 4  /* bd: row-major 4x1 */
@@ -1023,6 +1063,7 @@ int forcestab_drill_forcing_lag(forcestab_real alpha, forcestab_real beta, force
         forcestab_real tau, forcestab_real bF[FORCESTAB_DRILL_FORCING_LAG_BF_SIZE],
         forcestab_real bd[FORCESTAB_DRILL_FORCING_LAG_BD_SIZE], forcestab_real cF[FORCESTAB_DRILL_FORCING_LAG_CF_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_forcing_lag at n_ points, structure of arrays: every input and scalar output of
  * point k at [k], bF (row-major 4x1) at [k * FORCESTAB_DRILL_FORCING_LAG_BF_SIZE], bd (row-major 4x1)
@@ -1039,6 +1080,7 @@ int forcestab_drill_forcing_lag(forcestab_real alpha, forcestab_real beta, force
 int forcestab_drill_forcing_lag_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, const forcestab_real *tau, forcestab_real *bF,
         forcestab_real *bd, forcestab_real *cF, int *status_);
+#endif
 
 /**
  * The force unit d1 Un of the scaling (14): forces of (15) times it are in N.
@@ -1061,6 +1103,7 @@ int forcestab_drill_forcing_lag_many(size_t n_, const forcestab_real *alpha, con
  */
 int forcestab_drill_force_unit(forcestab_real r, forcestab_real j, forcestab_real Mn, forcestab_real *F_unit);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_force_unit at n_ points, structure of arrays: every input and scalar output of point
  * k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the outputs of
@@ -1072,6 +1115,7 @@ int forcestab_drill_force_unit(forcestab_real r, forcestab_real j, forcestab_rea
  */
 int forcestab_drill_force_unit_many(size_t n_, const forcestab_real *r, const forcestab_real *j,
         const forcestab_real *Mn, forcestab_real *F_unit, int *status_);
+#endif
 
 /**
  * Upper edge of the stable gain interval [0, f*) under the exact delay e^(-lambda tau) of (16), by D-subdivision: no
@@ -1120,6 +1164,7 @@ int forcestab_drill_force_unit_many(size_t n_, const forcestab_real *r, const fo
 int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real tau,
         forcestab_real *fstar_exact, forcestab_real *omega_exact);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_fstar_exact at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -1132,6 +1177,7 @@ int forcestab_drill_fstar_exact(forcestab_real alpha, forcestab_real beta, force
 int forcestab_drill_fstar_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *tau, forcestab_real *fstar_exact, forcestab_real *omega_exact,
         int *status_);
+#endif
 
 /**
  * Critical force feedback factor k_F* = f* /d1 in dimensional variables under the exact delay e^(-lambda tau) of (16),
@@ -1191,6 +1237,7 @@ int forcestab_drill_kF_star_exact(forcestab_real m1, forcestab_real JG, forcesta
         forcestab_real k, forcestab_real b, forcestab_real T, forcestab_real *kF_star_exact,
         forcestab_real *omega_star);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_kF_star_exact at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -1205,6 +1252,7 @@ int forcestab_drill_kF_star_exact_many(size_t n_, const forcestab_real *m1, cons
         const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
         const forcestab_real *b, const forcestab_real *T, forcestab_real *kF_star_exact, forcestab_real *omega_star,
         int *status_);
+#endif
 
 /**
  * Delay margin at the gain f under the exact delay e^(-lambda tau) of (16), by D-subdivision: no eigenvalue solver,
@@ -1247,6 +1295,7 @@ int forcestab_drill_kF_star_exact_many(size_t n_, const forcestab_real *m1, cons
 int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, forcestab_real mu, forcestab_real f,
         forcestab_real *tau_margin, forcestab_real *omega_margin);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_tau_margin_exact at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -1259,6 +1308,7 @@ int forcestab_drill_tau_margin_exact(forcestab_real alpha, forcestab_real beta, 
 int forcestab_drill_tau_margin_exact_many(size_t n_, const forcestab_real *alpha, const forcestab_real *beta,
         const forcestab_real *mu, const forcestab_real *f, forcestab_real *tau_margin, forcestab_real *omega_margin,
         int *status_);
+#endif
 
 /**
  * Delay margin at the force feedback factor kF in dimensional variables under the exact delay e^(-lambda tau) of (16),
@@ -1311,6 +1361,7 @@ int forcestab_drill_T_margin_exact(forcestab_real m1, forcestab_real JG, forcest
         forcestab_real Mp, forcestab_real Mn, forcestab_real phi_n, forcestab_real Un, forcestab_real M2,
         forcestab_real k, forcestab_real b, forcestab_real kF, forcestab_real *T_margin, forcestab_real *omega_margin);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_drill_T_margin_exact at n_ points, structure of arrays: every input and scalar output of
  * point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
@@ -1325,6 +1376,7 @@ int forcestab_drill_T_margin_exact_many(size_t n_, const forcestab_real *m1, con
         const forcestab_real *phi_n, const forcestab_real *Un, const forcestab_real *M2, const forcestab_real *k,
         const forcestab_real *b, const forcestab_real *kF, forcestab_real *T_margin, forcestab_real *omega_margin,
         int *status_);
+#endif
 
 /*
  * The real-time form of the exact crossing searches (<name>_prepare, <name>_track): the fixed number of

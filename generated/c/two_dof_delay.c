@@ -965,34 +965,6 @@ int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M,
     }
 }
 
-/* forcestab_two_dof_delay_modal_parameters at many points. */
-int forcestab_two_dof_delay_modal_parameters_many(size_t n_, const forcestab_real *m, const forcestab_real *M,
-        const forcestab_real *k, const forcestab_real *ks, forcestab_real *omega_n1, forcestab_real *omega_n2,
-        forcestab_real *d1, forcestab_real *d2, forcestab_real *R, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!m || !M || !k || !ks || !omega_n1 || !omega_n2 || !d1 || !d2 || !R || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (omega_n1) omega_n1[k_] = FORCESTAB_NAN;
-            if (omega_n2) omega_n2[k_] = FORCESTAB_NAN;
-            if (d1) d1[k_] = FORCESTAB_NAN;
-            if (d2) d2[k_] = FORCESTAB_NAN;
-            if (R) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE;
-                    ++i_) R[k_ * FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_two_dof_delay_modal_parameters(m[k_], M[k_], k[k_], ks[k_], &omega_n1[k_],
-                &omega_n2[k_], &d1[k_], &d2[k_], R + k_ * FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* The characteristic function as D(lambda) + g e^(-lambda tau) N(lambda), g = P - 1: the D-subdivision form of the
    exact crossing searches. Eq. (18). */
 int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, forcestab_real k, forcestab_real ks,
@@ -1063,39 +1035,6 @@ int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, 
     }
 }
 
-/* forcestab_two_dof_delay_gain_delay_form at many points. */
-int forcestab_two_dof_delay_gain_delay_form_many(size_t n_, const forcestab_real *m, const forcestab_real *M,
-        const forcestab_real *k, const forcestab_real *ks, forcestab_real *D, forcestab_real *N, forcestab_real *p,
-        forcestab_real *q, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!m || !M || !k || !ks || !D || !N || !p || !q || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (D) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE;
-                    ++i_) D[k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE + i_] = FORCESTAB_NAN;
-            if (N) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE;
-                    ++i_) N[k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE + i_] = FORCESTAB_NAN;
-            if (p) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE;
-                    ++i_) p[k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE + i_] = FORCESTAB_NAN;
-            if (q) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE;
-                    ++i_) q[k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_two_dof_delay_gain_delay_form(m[k_], M[k_], k[k_], ks[k_],
-                D + k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE,
-                N + k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE,
-                p + k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE,
-                q + k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P. Eq.
    (19)-(20). */
 int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega, forcestab_real m, forcestab_real M,
@@ -1137,30 +1076,6 @@ int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega
                 *(-M*m*(omega*omega*omega*omega) - k*ks + k*w2 + ks*w1 + ks*w2)/(ks*(k - w1)) + 1;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_two_dof_delay_d_subdivision at many points. */
-int forcestab_two_dof_delay_d_subdivision_many(size_t n_, const forcestab_real *n, const forcestab_real *omega,
-        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
-        forcestab_real *tau, forcestab_real *P, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!n || !omega || !m || !M || !k || !ks || !tau || !P || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (tau) tau[k_] = FORCESTAB_NAN;
-            if (P) P[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_two_dof_delay_d_subdivision(n[k_], omega[k_], m[k_], M[k_], k[k_], ks[k_], &tau[k_],
-                &P[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* First-order form of (14) with xi_m(t) = xi(t - tau): x' = A0 x + A1 x(t - tau). Eq. (14). */
@@ -1248,33 +1163,6 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
     }
 }
 
-/* forcestab_two_dof_delay_dde_matrices at many points. */
-int forcestab_two_dof_delay_dde_matrices_many(size_t n_, const forcestab_real *P, const forcestab_real *m,
-        const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *A0,
-        forcestab_real *A1, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!P || !m || !M || !k || !ks || !A0 || !A1 || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (A0) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE;
-                    ++i_) A0[k_ * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE + i_] = FORCESTAB_NAN;
-            if (A1) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE;
-                    ++i_) A1[k_ * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_two_dof_delay_dde_matrices(P[k_], m[k_], M[k_], k[k_], ks[k_],
-                A0 + k_ * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE,
-                A1 + k_ * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* Inputs and output of (14): x' = A0 x + A1 x(t - tau) + bF w_F + bd w_d with the modal forces Phi^T f of a change w_F
    of F_d in (2) and a force w_d on the workpiece; the contact force F = cF x. Eq. (1), (2), (14). */
 int forcestab_two_dof_delay_forcing(forcestab_real P, forcestab_real m, forcestab_real M, forcestab_real k,
@@ -1342,35 +1230,6 @@ int forcestab_two_dof_delay_forcing(forcestab_real P, forcestab_real m, forcesta
         cF[3] = 0;
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_two_dof_delay_forcing at many points. */
-int forcestab_two_dof_delay_forcing_many(size_t n_, const forcestab_real *P, const forcestab_real *m,
-        const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *bF,
-        forcestab_real *bd, forcestab_real *cF, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!P || !m || !M || !k || !ks || !bF || !bd || !cF || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE;
-                    ++i_) bF[k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE + i_] = FORCESTAB_NAN;
-            if (bd) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE;
-                    ++i_) bd[k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE + i_] = FORCESTAB_NAN;
-            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE;
-                    ++i_) cF[k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_two_dof_delay_forcing(P[k_], m[k_], M[k_], k[k_], ks[k_],
-                bF + k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE, bd + k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE,
-                cF + k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i
@@ -1468,30 +1327,6 @@ int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m,
     *P_lo = (forcestab_real)result_[0];
     *P_hi = (forcestab_real)result_[1];
     return FORCESTAB_OK;
-}
-
-/* forcestab_two_dof_delay_stable_P_exact at many points. */
-int forcestab_two_dof_delay_stable_P_exact_many(size_t n_, const forcestab_real *tau, const forcestab_real *m,
-        const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *P_lo,
-        forcestab_real *P_hi, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!tau || !m || !M || !k || !ks || !P_lo || !P_hi || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (P_lo) P_lo[k_] = FORCESTAB_NAN;
-            if (P_hi) P_hi[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_two_dof_delay_stable_P_exact(tau[k_], m[k_], M[k_], k[k_], ks[k_], &P_lo[k_],
-                &P_hi[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* The gain g with D(i w) + g e^(-i w tau) N(i w) = 0 on branch k (w = k pi/tau; k = 0: w = 0), NaN if N vanishes
@@ -1741,3 +1576,171 @@ int forcestab_two_dof_delay_stable_P_exact_track(forcestab_real tau, forcestab_r
     *P_hi = (forcestab_real)result_[1];
     return FORCESTAB_OK;
 }
+
+#ifndef FORCESTAB_NO_MANY
+/* forcestab_two_dof_delay_modal_parameters at many points. */
+int forcestab_two_dof_delay_modal_parameters_many(size_t n_, const forcestab_real *m, const forcestab_real *M,
+        const forcestab_real *k, const forcestab_real *ks, forcestab_real *omega_n1, forcestab_real *omega_n2,
+        forcestab_real *d1, forcestab_real *d2, forcestab_real *R, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!m || !M || !k || !ks || !omega_n1 || !omega_n2 || !d1 || !d2 || !R || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (omega_n1) omega_n1[k_] = FORCESTAB_NAN;
+            if (omega_n2) omega_n2[k_] = FORCESTAB_NAN;
+            if (d1) d1[k_] = FORCESTAB_NAN;
+            if (d2) d2[k_] = FORCESTAB_NAN;
+            if (R) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE;
+                    ++i_) R[k_ * FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_two_dof_delay_modal_parameters(m[k_], M[k_], k[k_], ks[k_], &omega_n1[k_],
+                &omega_n2[k_], &d1[k_], &d2[k_], R + k_ * FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_two_dof_delay_gain_delay_form at many points. */
+int forcestab_two_dof_delay_gain_delay_form_many(size_t n_, const forcestab_real *m, const forcestab_real *M,
+        const forcestab_real *k, const forcestab_real *ks, forcestab_real *D, forcestab_real *N, forcestab_real *p,
+        forcestab_real *q, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!m || !M || !k || !ks || !D || !N || !p || !q || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (D) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE;
+                    ++i_) D[k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE + i_] = FORCESTAB_NAN;
+            if (N) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE;
+                    ++i_) N[k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE + i_] = FORCESTAB_NAN;
+            if (p) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE;
+                    ++i_) p[k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE + i_] = FORCESTAB_NAN;
+            if (q) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE;
+                    ++i_) q[k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_two_dof_delay_gain_delay_form(m[k_], M[k_], k[k_], ks[k_],
+                D + k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE,
+                N + k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE,
+                p + k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE,
+                q + k_ * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_two_dof_delay_d_subdivision at many points. */
+int forcestab_two_dof_delay_d_subdivision_many(size_t n_, const forcestab_real *n, const forcestab_real *omega,
+        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
+        forcestab_real *tau, forcestab_real *P, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!n || !omega || !m || !M || !k || !ks || !tau || !P || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (tau) tau[k_] = FORCESTAB_NAN;
+            if (P) P[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_two_dof_delay_d_subdivision(n[k_], omega[k_], m[k_], M[k_], k[k_], ks[k_], &tau[k_],
+                &P[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_two_dof_delay_dde_matrices at many points. */
+int forcestab_two_dof_delay_dde_matrices_many(size_t n_, const forcestab_real *P, const forcestab_real *m,
+        const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *A0,
+        forcestab_real *A1, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!P || !m || !M || !k || !ks || !A0 || !A1 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A0) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE;
+                    ++i_) A0[k_ * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE + i_] = FORCESTAB_NAN;
+            if (A1) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE;
+                    ++i_) A1[k_ * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_two_dof_delay_dde_matrices(P[k_], m[k_], M[k_], k[k_], ks[k_],
+                A0 + k_ * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE,
+                A1 + k_ * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_two_dof_delay_forcing at many points. */
+int forcestab_two_dof_delay_forcing_many(size_t n_, const forcestab_real *P, const forcestab_real *m,
+        const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *bF,
+        forcestab_real *bd, forcestab_real *cF, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!P || !m || !M || !k || !ks || !bF || !bd || !cF || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (bF) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE;
+                    ++i_) bF[k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE + i_] = FORCESTAB_NAN;
+            if (bd) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE;
+                    ++i_) bd[k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE + i_] = FORCESTAB_NAN;
+            if (cF) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE;
+                    ++i_) cF[k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_two_dof_delay_forcing(P[k_], m[k_], M[k_], k[k_], ks[k_],
+                bF + k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE, bd + k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE,
+                cF + k_ * FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_two_dof_delay_stable_P_exact at many points. */
+int forcestab_two_dof_delay_stable_P_exact_many(size_t n_, const forcestab_real *tau, const forcestab_real *m,
+        const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *P_lo,
+        forcestab_real *P_hi, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!tau || !m || !M || !k || !ks || !P_lo || !P_hi || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (P_lo) P_lo[k_] = FORCESTAB_NAN;
+            if (P_hi) P_hi[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_two_dof_delay_stable_P_exact(tau[k_], m[k_], M[k_], k[k_], ks[k_], &P_lo[k_],
+                &P_hi[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+#endif /* FORCESTAB_NO_MANY */

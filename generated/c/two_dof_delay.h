@@ -68,6 +68,14 @@ typedef FORCESTAB_REAL forcestab_real;
 #define FORCESTAB_LINK_NAME_(name, real) name##_##real
 #define FORCESTAB_LINK_NAME__(name, real) FORCESTAB_LINK_NAME_(name, real)
 #define FORCESTAB_LINK_NAME(name) FORCESTAB_LINK_NAME__(name, FORCESTAB_REAL)
+/*
+ * The batch entry points <name>_many (structure of arrays, one status per point) are
+ * compiled and declared unless FORCESTAB_NO_MANY is defined (the same definition for every
+ * file of the build): a controller that calls only the scalar functions may leave them out.
+ * The branch-free batch bodies repeat their closed forms, up to 40 % of a model's code
+ * (cooperating on a Cortex-M4F in double: 85 of 216 kB); linking with -ffunction-sections
+ * -Wl,--gc-sections drops the unused ones as well.
+ */
 
 /*
  * Every function returns an int: one of these codes, or k > 0 when its k-th input is
@@ -90,7 +98,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "5054fa78dd7a009a"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "5e2edf6fe7cb7253"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -143,6 +151,7 @@ int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M,
         forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2,
         forcestab_real R[FORCESTAB_TWO_DOF_DELAY_MODAL_PARAMETERS_R_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_two_dof_delay_modal_parameters at n_ points, structure of arrays: every input and scalar
  * output of point k at [k], R (row-major 2x2) at [k *
@@ -157,6 +166,7 @@ int forcestab_two_dof_delay_modal_parameters(forcestab_real m, forcestab_real M,
 int forcestab_two_dof_delay_modal_parameters_many(size_t n_, const forcestab_real *m, const forcestab_real *M,
         const forcestab_real *k, const forcestab_real *ks, forcestab_real *omega_n1, forcestab_real *omega_n2,
         forcestab_real *d1, forcestab_real *d2, forcestab_real *R, int *status_);
+#endif
 
 #define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE 5  /* D: row-major 5x1 */
 #define FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_N_SIZE 3  /* N: row-major 3x1 */
@@ -199,6 +209,7 @@ int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, 
         forcestab_real p[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_P_SIZE],
         forcestab_real q[FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_Q_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_two_dof_delay_gain_delay_form at n_ points, structure of arrays: every input and scalar
  * output of point k at [k], D (row-major 5x1) at [k * FORCESTAB_TWO_DOF_DELAY_GAIN_DELAY_FORM_D_SIZE],
@@ -218,6 +229,7 @@ int forcestab_two_dof_delay_gain_delay_form(forcestab_real m, forcestab_real M, 
 int forcestab_two_dof_delay_gain_delay_form_many(size_t n_, const forcestab_real *m, const forcestab_real *M,
         const forcestab_real *k, const forcestab_real *ks, forcestab_real *D, forcestab_real *N, forcestab_real *p,
         forcestab_real *q, int *status_);
+#endif
 
 /**
  * Point of the n-th D-subdivision curve at frequency omega: a root i omega of (18) at delay tau and gain P.
@@ -252,6 +264,7 @@ int forcestab_two_dof_delay_gain_delay_form_many(size_t n_, const forcestab_real
 int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega, forcestab_real m, forcestab_real M,
         forcestab_real k, forcestab_real ks, forcestab_real *tau, forcestab_real *P);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_two_dof_delay_d_subdivision at n_ points, structure of arrays: every input and scalar
  * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
@@ -264,6 +277,7 @@ int forcestab_two_dof_delay_d_subdivision(forcestab_real n, forcestab_real omega
 int forcestab_two_dof_delay_d_subdivision_many(size_t n_, const forcestab_real *n, const forcestab_real *omega,
         const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
         forcestab_real *tau, forcestab_real *P, int *status_);
+#endif
 
 #define FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE 16  /* A0: row-major 4x4 */
 #define FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE 16  /* A1: row-major 4x4 */
@@ -299,6 +313,7 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
         forcestab_real ks, forcestab_real A0[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE],
         forcestab_real A1[FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A1_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_two_dof_delay_dde_matrices at n_ points, structure of arrays: every input and scalar
  * output of point k at [k], A0 (row-major 4x4) at [k * FORCESTAB_TWO_DOF_DELAY_DDE_MATRICES_A0_SIZE],
@@ -314,6 +329,7 @@ int forcestab_two_dof_delay_dde_matrices(forcestab_real P, forcestab_real m, for
 int forcestab_two_dof_delay_dde_matrices_many(size_t n_, const forcestab_real *P, const forcestab_real *m,
         const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *A0,
         forcestab_real *A1, int *status_);
+#endif
 
 #define FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE 4  /* bF: row-major 4x1 */
 #define FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE 4  /* bd: row-major 4x1 */
@@ -353,6 +369,7 @@ int forcestab_two_dof_delay_forcing(forcestab_real P, forcestab_real m, forcesta
         forcestab_real bd[FORCESTAB_TWO_DOF_DELAY_FORCING_BD_SIZE],
         forcestab_real cF[FORCESTAB_TWO_DOF_DELAY_FORCING_CF_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_two_dof_delay_forcing at n_ points, structure of arrays: every input and scalar output of
  * point k at [k], bF (row-major 4x1) at [k * FORCESTAB_TWO_DOF_DELAY_FORCING_BF_SIZE], bd (row-major
@@ -369,6 +386,7 @@ int forcestab_two_dof_delay_forcing(forcestab_real P, forcestab_real m, forcesta
 int forcestab_two_dof_delay_forcing_many(size_t n_, const forcestab_real *P, const forcestab_real *m,
         const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *bF,
         forcestab_real *bd, forcestab_real *cF, int *status_);
+#endif
 
 /**
  * Exact stable interval of the gain P at the delay tau: on the side of P = 1 where Re d lambda/dP < 0 at both i
@@ -415,6 +433,7 @@ int forcestab_two_dof_delay_forcing_many(size_t n_, const forcestab_real *P, con
 int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m, forcestab_real M, forcestab_real k,
         forcestab_real ks, forcestab_real *P_lo, forcestab_real *P_hi);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_two_dof_delay_stable_P_exact at n_ points, structure of arrays: every input and scalar
  * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
@@ -427,6 +446,7 @@ int forcestab_two_dof_delay_stable_P_exact(forcestab_real tau, forcestab_real m,
 int forcestab_two_dof_delay_stable_P_exact_many(size_t n_, const forcestab_real *tau, const forcestab_real *m,
         const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks, forcestab_real *P_lo,
         forcestab_real *P_hi, int *status_);
+#endif
 
 /*
  * The real-time form of the exact crossing searches (<name>_prepare, <name>_track): the fixed number of

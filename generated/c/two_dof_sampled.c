@@ -140,34 +140,6 @@ int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real 
     }
 }
 
-/* forcestab_two_dof_sampled_modal_parameters at many points. */
-int forcestab_two_dof_sampled_modal_parameters_many(size_t n_, const forcestab_real *m, const forcestab_real *M,
-        const forcestab_real *k, const forcestab_real *ks, forcestab_real *omega_n1, forcestab_real *omega_n2,
-        forcestab_real *d1, forcestab_real *d2, forcestab_real *R, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!m || !M || !k || !ks || !omega_n1 || !omega_n2 || !d1 || !d2 || !R || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (omega_n1) omega_n1[k_] = FORCESTAB_NAN;
-            if (omega_n2) omega_n2[k_] = FORCESTAB_NAN;
-            if (d1) d1[k_] = FORCESTAB_NAN;
-            if (d2) d2[k_] = FORCESTAB_NAN;
-            if (R) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE;
-                    ++i_) R[k_ * FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_two_dof_sampled_modal_parameters(m[k_], M[k_], k[k_], ks[k_], &omega_n1[k_],
-                &omega_n2[k_], &d1[k_], &d2[k_], R + k_ * FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* The 6x6 map of one sampling period with zero-order hold and one-step delay. Eq. (25)-(26). */
 int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
         forcestab_real k, forcestab_real ks, forcestab_real A[FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE])
@@ -277,30 +249,6 @@ int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, f
     }
 }
 
-/* forcestab_two_dof_sampled_map_matrix at many points. */
-int forcestab_two_dof_sampled_map_matrix_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
-        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
-        forcestab_real *A, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!tau || !P || !m || !M || !k || !ks || !A || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (A) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE;
-                    ++i_) A[k_ * FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE + i_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_two_dof_sampled_map_matrix(tau[k_], P[k_], m[k_], M[k_], k[k_], ks[k_],
-                A + k_ * FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* Characteristic polynomial of A divided by z^1 (monic, degree 5), leading coefficient first. Eq. (26). */
 int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
         forcestab_real k, forcestab_real ks, forcestab_real *c0, forcestab_real *c1, forcestab_real *c2,
@@ -389,35 +337,6 @@ int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P,
         *c5 = w25*w35*(P - 1);
         return FORCESTAB_OK;
     }
-}
-
-/* forcestab_two_dof_sampled_map_charpoly at many points. */
-int forcestab_two_dof_sampled_map_charpoly_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
-        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
-        forcestab_real *c0, forcestab_real *c1, forcestab_real *c2, forcestab_real *c3, forcestab_real *c4,
-        forcestab_real *c5, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!tau || !P || !m || !M || !k || !ks || !c0 || !c1 || !c2 || !c3 || !c4 || !c5 || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (c0) c0[k_] = FORCESTAB_NAN;
-            if (c1) c1[k_] = FORCESTAB_NAN;
-            if (c2) c2[k_] = FORCESTAB_NAN;
-            if (c3) c3[k_] = FORCESTAB_NAN;
-            if (c4) c4[k_] = FORCESTAB_NAN;
-            if (c5) c5[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_two_dof_sampled_map_charpoly(tau[k_], P[k_], m[k_], M[k_], k[k_], ks[k_], &c0[k_],
-                &c1[k_], &c2[k_], &c3[k_], &c4[k_], &c5[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
 }
 
 /* Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the
@@ -862,36 +781,6 @@ int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, f
     }
 }
 
-/* forcestab_two_dof_sampled_map_stable at many points. */
-int forcestab_two_dof_sampled_map_stable_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
-        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
-        forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2, forcestab_real *margin3,
-        forcestab_real *margin4, forcestab_real *margin5, int *status_)
-{
-    int first_ = FORCESTAB_OK;
-    if (n_ == 0) return FORCESTAB_OK;
-    if (!tau || !P || !m || !M || !k || !ks || !stable || !margin1 || !margin2 || !margin3 || !margin4 || !margin5
-            || !status_) {
-        for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (stable) stable[k_] = FORCESTAB_NAN;
-            if (margin1) margin1[k_] = FORCESTAB_NAN;
-            if (margin2) margin2[k_] = FORCESTAB_NAN;
-            if (margin3) margin3[k_] = FORCESTAB_NAN;
-            if (margin4) margin4[k_] = FORCESTAB_NAN;
-            if (margin5) margin5[k_] = FORCESTAB_NAN;
-            if (status_) status_[k_] = FORCESTAB_ENULL;
-        }
-        return FORCESTAB_ENULL;
-    }
-    for (size_t k_ = 0; k_ < n_; ++k_) {
-        const int s_ = forcestab_two_dof_sampled_map_stable(tau[k_], P[k_], m[k_], M[k_], k[k_], ks[k_], &stable[k_],
-                &margin1[k_], &margin2[k_], &margin3[k_], &margin4[k_], &margin5[k_]);
-        status_[k_] = s_;
-        if (first_ == FORCESTAB_OK) first_ = s_;
-    }
-    return first_;
-}
-
 /* Inputs, contact force and the flow inside a sample of the map (25): z_{j+1} = A z_j + bF w_F(t_j) + int_0^1 e^{flow
    (1 - s)} ds bd w_d, F = cF z. Eq. (2), (14), (22)-(23). */
 int forcestab_two_dof_sampled_forcing(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
@@ -1013,6 +902,119 @@ int forcestab_two_dof_sampled_forcing(forcestab_real tau, forcestab_real P, forc
     }
 }
 
+
+#ifndef FORCESTAB_NO_MANY
+/* forcestab_two_dof_sampled_modal_parameters at many points. */
+int forcestab_two_dof_sampled_modal_parameters_many(size_t n_, const forcestab_real *m, const forcestab_real *M,
+        const forcestab_real *k, const forcestab_real *ks, forcestab_real *omega_n1, forcestab_real *omega_n2,
+        forcestab_real *d1, forcestab_real *d2, forcestab_real *R, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!m || !M || !k || !ks || !omega_n1 || !omega_n2 || !d1 || !d2 || !R || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (omega_n1) omega_n1[k_] = FORCESTAB_NAN;
+            if (omega_n2) omega_n2[k_] = FORCESTAB_NAN;
+            if (d1) d1[k_] = FORCESTAB_NAN;
+            if (d2) d2[k_] = FORCESTAB_NAN;
+            if (R) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE;
+                    ++i_) R[k_ * FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_two_dof_sampled_modal_parameters(m[k_], M[k_], k[k_], ks[k_], &omega_n1[k_],
+                &omega_n2[k_], &d1[k_], &d2[k_], R + k_ * FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_two_dof_sampled_map_matrix at many points. */
+int forcestab_two_dof_sampled_map_matrix_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
+        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
+        forcestab_real *A, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!tau || !P || !m || !M || !k || !ks || !A || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (A) for (size_t i_ = 0; i_ < FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE;
+                    ++i_) A[k_ * FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_two_dof_sampled_map_matrix(tau[k_], P[k_], m[k_], M[k_], k[k_], ks[k_],
+                A + k_ * FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_two_dof_sampled_map_charpoly at many points. */
+int forcestab_two_dof_sampled_map_charpoly_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
+        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
+        forcestab_real *c0, forcestab_real *c1, forcestab_real *c2, forcestab_real *c3, forcestab_real *c4,
+        forcestab_real *c5, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!tau || !P || !m || !M || !k || !ks || !c0 || !c1 || !c2 || !c3 || !c4 || !c5 || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (c0) c0[k_] = FORCESTAB_NAN;
+            if (c1) c1[k_] = FORCESTAB_NAN;
+            if (c2) c2[k_] = FORCESTAB_NAN;
+            if (c3) c3[k_] = FORCESTAB_NAN;
+            if (c4) c4[k_] = FORCESTAB_NAN;
+            if (c5) c5[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_two_dof_sampled_map_charpoly(tau[k_], P[k_], m[k_], M[k_], k[k_], ks[k_], &c0[k_],
+                &c1[k_], &c2[k_], &c3[k_], &c4[k_], &c5[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_two_dof_sampled_map_stable at many points. */
+int forcestab_two_dof_sampled_map_stable_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
+        const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
+        forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2, forcestab_real *margin3,
+        forcestab_real *margin4, forcestab_real *margin5, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!tau || !P || !m || !M || !k || !ks || !stable || !margin1 || !margin2 || !margin3 || !margin4 || !margin5
+            || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (stable) stable[k_] = FORCESTAB_NAN;
+            if (margin1) margin1[k_] = FORCESTAB_NAN;
+            if (margin2) margin2[k_] = FORCESTAB_NAN;
+            if (margin3) margin3[k_] = FORCESTAB_NAN;
+            if (margin4) margin4[k_] = FORCESTAB_NAN;
+            if (margin5) margin5[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_two_dof_sampled_map_stable(tau[k_], P[k_], m[k_], M[k_], k[k_], ks[k_], &stable[k_],
+                &margin1[k_], &margin2[k_], &margin3[k_], &margin4[k_], &margin5[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
 /* forcestab_two_dof_sampled_forcing at many points. */
 int forcestab_two_dof_sampled_forcing_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
         const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
@@ -1046,3 +1048,4 @@ int forcestab_two_dof_sampled_forcing_many(size_t n_, const forcestab_real *tau,
     return first_;
 }
 
+#endif /* FORCESTAB_NO_MANY */

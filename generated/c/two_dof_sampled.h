@@ -65,6 +65,14 @@ typedef FORCESTAB_REAL forcestab_real;
 #define FORCESTAB_LINK_NAME_(name, real) name##_##real
 #define FORCESTAB_LINK_NAME__(name, real) FORCESTAB_LINK_NAME_(name, real)
 #define FORCESTAB_LINK_NAME(name) FORCESTAB_LINK_NAME__(name, FORCESTAB_REAL)
+/*
+ * The batch entry points <name>_many (structure of arrays, one status per point) are
+ * compiled and declared unless FORCESTAB_NO_MANY is defined (the same definition for every
+ * file of the build): a controller that calls only the scalar functions may leave them out.
+ * The branch-free batch bodies repeat their closed forms, up to 40 % of a model's code
+ * (cooperating on a Cortex-M4F in double: 85 of 216 kB); linking with -ffunction-sections
+ * -Wl,--gc-sections drops the unused ones as well.
+ */
 
 /*
  * Every function returns an int: one of these codes, or k > 0 when its k-th input is
@@ -87,7 +95,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_SAMPLED_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_SAMPLED_HASH "7e489f976e130da3"
+#define FORCESTAB_TWO_DOF_SAMPLED_HASH "9796195b916b68d9"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_sampled_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_sampled_modal_parameters)
@@ -138,6 +146,7 @@ int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real 
         forcestab_real *omega_n1, forcestab_real *omega_n2, forcestab_real *d1, forcestab_real *d2,
         forcestab_real R[FORCESTAB_TWO_DOF_SAMPLED_MODAL_PARAMETERS_R_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_two_dof_sampled_modal_parameters at n_ points, structure of arrays: every input and scalar
  * output of point k at [k], R (row-major 2x2) at [k *
@@ -152,6 +161,7 @@ int forcestab_two_dof_sampled_modal_parameters(forcestab_real m, forcestab_real 
 int forcestab_two_dof_sampled_modal_parameters_many(size_t n_, const forcestab_real *m, const forcestab_real *M,
         const forcestab_real *k, const forcestab_real *ks, forcestab_real *omega_n1, forcestab_real *omega_n2,
         forcestab_real *d1, forcestab_real *d2, forcestab_real *R, int *status_);
+#endif
 
 #define FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE 36  /* A: row-major 6x6 */
 /**
@@ -186,6 +196,7 @@ int forcestab_two_dof_sampled_modal_parameters_many(size_t n_, const forcestab_r
 int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, forcestab_real m, forcestab_real M,
         forcestab_real k, forcestab_real ks, forcestab_real A[FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_two_dof_sampled_map_matrix at n_ points, structure of arrays: every input and scalar
  * output of point k at [k], A (row-major 6x6) at [k * FORCESTAB_TWO_DOF_SAMPLED_MAP_MATRIX_A_SIZE];
@@ -200,6 +211,7 @@ int forcestab_two_dof_sampled_map_matrix(forcestab_real tau, forcestab_real P, f
 int forcestab_two_dof_sampled_map_matrix_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
         const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
         forcestab_real *A, int *status_);
+#endif
 
 /**
  * Characteristic polynomial of A divided by z^1 (monic, degree 5), leading coefficient first.
@@ -238,6 +250,7 @@ int forcestab_two_dof_sampled_map_charpoly(forcestab_real tau, forcestab_real P,
         forcestab_real k, forcestab_real ks, forcestab_real *c0, forcestab_real *c1, forcestab_real *c2,
         forcestab_real *c3, forcestab_real *c4, forcestab_real *c5);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_two_dof_sampled_map_charpoly at n_ points, structure of arrays: every input and scalar
  * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
@@ -251,6 +264,7 @@ int forcestab_two_dof_sampled_map_charpoly_many(size_t n_, const forcestab_real 
         const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
         forcestab_real *c0, forcestab_real *c1, forcestab_real *c2, forcestab_real *c3, forcestab_real *c4,
         forcestab_real *c5, int *status_);
+#endif
 
 /**
  * Stable/unstable test of the map without an eigenvalue solver: the normalized Schur-Cohn (Jury) recursion on the
@@ -301,6 +315,7 @@ int forcestab_two_dof_sampled_map_stable(forcestab_real tau, forcestab_real P, f
         forcestab_real k, forcestab_real ks, forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2,
         forcestab_real *margin3, forcestab_real *margin4, forcestab_real *margin5);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_two_dof_sampled_map_stable at n_ points, structure of arrays: every input and scalar
  * output of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and
@@ -314,6 +329,7 @@ int forcestab_two_dof_sampled_map_stable_many(size_t n_, const forcestab_real *t
         const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
         forcestab_real *stable, forcestab_real *margin1, forcestab_real *margin2, forcestab_real *margin3,
         forcestab_real *margin4, forcestab_real *margin5, int *status_);
+#endif
 
 /**
  * The terms of forcestab_two_dof_sampled_map_stable that do not depend on P, computed once by
@@ -421,6 +437,7 @@ int forcestab_two_dof_sampled_forcing(forcestab_real tau, forcestab_real P, forc
         forcestab_real bd[FORCESTAB_TWO_DOF_SAMPLED_FORCING_BD_SIZE],
         forcestab_real cF[FORCESTAB_TWO_DOF_SAMPLED_FORCING_CF_SIZE]);
 
+#ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_two_dof_sampled_forcing at n_ points, structure of arrays: every input and scalar output
  * of point k at [k], bF (row-major 6x1) at [k * FORCESTAB_TWO_DOF_SAMPLED_FORCING_BF_SIZE], flow (row-
@@ -439,6 +456,7 @@ int forcestab_two_dof_sampled_forcing(forcestab_real tau, forcestab_real P, forc
 int forcestab_two_dof_sampled_forcing_many(size_t n_, const forcestab_real *tau, const forcestab_real *P,
         const forcestab_real *m, const forcestab_real *M, const forcestab_real *k, const forcestab_real *ks,
         forcestab_real *bF, forcestab_real *flow, forcestab_real *bd, forcestab_real *cF, int *status_);
+#endif
 
 
 #ifdef __cplusplus
