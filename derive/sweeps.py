@@ -55,7 +55,7 @@ def _verdict(model: str, m: Method, spec: Function, call: units.Call, gain: str,
     outside the accurate domain the verdict is undecided)."""
     def roots(g: float):
         values = _checked(model, spec, call.values(check_value(gain, g, domain)))
-        return _roots(model, m, values)
+        return _roots(model, m, values, in_sweep=True)
     return roots
 
 

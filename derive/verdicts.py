@@ -29,10 +29,18 @@ def _scaled_roots(result: dict, rate: float) -> dict:
             "roots": [[re * rate, im * rate] for re, im in result["roots"]], **radii, "root_unit": "1/s"}
 
 
-def _roots(model: str, method: Method, values: dict) -> tuple[np.ndarray, dict]:
+SWEPT_IN_DOUBLE = ("delay", "pade")
+"""Kinds whose verdicts a sweep takes from the double engine alone (``in_sweep``): their
+certification in balls (an argument-principle contour, :mod:`derive.certify_delay`) costs
+about a second at a point next to an edge, where a sweep asks dozens of verdicts; the edge
+itself is solved as a value (:mod:`derive.edges`)."""
+
+
+def _roots(model: str, method: Method, values: dict, in_sweep: bool = False) -> tuple[np.ndarray, dict]:
     """Roots (or multipliers) of ``method`` at ``values`` and the details of the
     decision, ``stable`` (True, False or None) and ``reason`` among them. A point
-    outside the accurate domain of the method's function is undecided."""
+    outside the accurate domain of the method's function is undecided. ``in_sweep``:
+    the kinds of :data:`SWEPT_IN_DOUBLE` are decided without balls."""
     spec = _function(model, method.function)
     names = set(spec.input_names)
     inputs = {k: v for k, v in values.items() if k in names}
@@ -43,8 +51,8 @@ def _roots(model: str, method: Method, values: dict) -> tuple[np.ndarray, dict]:
     out = runtime.call(model, spec, "python", inputs, flatten=False)
     rtol = spec.accuracy.rtol if spec.accuracy else 0.0
     try:
-        found = decide.decide(method, [out[o.name] for o in spec.outputs], values, rtol,
-                              balls.evaluator(model, spec, inputs))
+        enclose = None if in_sweep and method.kind in SWEPT_IN_DOUBLE else balls.evaluator(model, spec, inputs)
+        found = decide.decide(method, [out[o.name] for o in spec.outputs], values, rtol, enclose)
     except decide.DelayOutOfReach:
         raise
     except (ArithmeticError, np.linalg.LinAlgError, ValueError) as error:
