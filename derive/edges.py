@@ -90,15 +90,16 @@ def refine(verdict: Callable[[float], object], margin: Callable[[float], float] 
     (either order): ``value`` if given and confirmed, else the zero of ``margin``;
     the enclosure by :func:`_side`, or the bracket's own end on a side where the verdicts
     between it and a value inside the bracket stay undecided (the edge itself: a root
-    within 1e-12 of the axis). None if neither is confirmed (the caller keeps the
-    bracket)."""
+    within the engine's band of the axis), where both ends lie within :data:`LAST` of the
+    value. None if neither is confirmed (the caller keeps the bracket)."""
     limit = abs(unstable - stable)
     up = 1.0 if unstable > stable else -1.0
 
     def confirmed(v: float | None) -> Edge | None:
         if v is None or not math.isfinite(v):
             return None
-        inside = min(stable, unstable) <= v <= max(stable, unstable)  # then the bracket's ends enclose it
+        inside = (min(stable, unstable) <= v <= max(stable, unstable)  # then the bracket's ends enclose it,
+                  and max(abs(v - stable), abs(v - unstable)) <= LAST * abs(v))  # if they are near enough
         lo, clear = _side(verdict, v, -up, True, limit)
         lo = stable if lo is None and inside and clear else lo
         hi, clear = _side(verdict, v, up, False, limit) if lo is not None else (None, False)

@@ -38,3 +38,10 @@ def test_a_value_the_verdicts_contradict_is_not_kept():
 def test_the_undecided_band_still_asks_the_near_verdicts_first():
     found = edges.refine(_verdict(1e-13, 1e-13), None, 1.0, 2.0, value=EDGE)
     assert found.value == EDGE and found.hi - found.lo <= 1e-12 * EDGE
+
+
+def test_a_wide_bracket_does_not_enclose_an_unconfirmed_value():
+    """Undecided all the way from a decided end far away (an engine that could not converge)
+    proves nothing about the value: no edge, the caller keeps its bracket."""
+    found = edges.refine(lambda g: True if g == 0.0 else None, None, 0.0, 2 * EDGE, value=EDGE)
+    assert found is None
