@@ -53,10 +53,16 @@ def _sweep(model: str, gain: str, method: str | None, params: dict):
 def _verdict(model: str, m: Method, spec: Function, call: units.Call, gain: str, domain: str):
     """``roots(g)``: roots and details of ``m`` with the swept parameter at g (checked;
     outside the accurate domain the verdict is undecided)."""
+    values = _values_at(model, spec, call, gain, domain)
+
     def roots(g: float):
-        values = _checked(model, spec, call.values(check_value(gain, g, domain)))
-        return _roots(model, m, values, in_sweep=True)
+        return _roots(model, m, values(g), in_sweep=True)
     return roots
+
+
+def _values_at(model: str, spec: Function, call: units.Call, gain: str, domain: str):
+    """``values(g)``: the checked inputs of ``spec`` with the swept parameter at g."""
+    return lambda g: _checked(model, spec, call.values(check_value(gain, g, domain)))
 
 
 USE_C = True
@@ -100,7 +106,7 @@ def _in_c(model: str, m: Method, spec: Function, call: units.Call, gain: str, do
     verdict = c_verdicts.verdict_function(model, m) if USE_C else None
     if verdict is None or not c_verdicts.compiler_works(model):
         return None
-    return _InC(model, verdict, lambda g: _checked(model, spec, call.values(check_value(gain, g, domain))))
+    return _InC(model, verdict, _values_at(model, spec, call, gain, domain))
 
 
 def _labels(gain: str, roots, reasons: list, in_c: _InC | None = None):
