@@ -447,11 +447,11 @@ STARTUP_POINT = ["alpha=0.5", "beta=0", "mu=0.3", "tau=0.1"]
 STARTUP_TARGETS = {"eval": 2.0, "stability": 3.0}
 
 
-def _child_cpu(command: list[str]) -> float:
+def _child_cpu(command: list[str], env: dict | None = None) -> float:
     """CPU seconds (user + system) of one fresh process running ``command``."""
     import resource
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    subprocess.run(command, check=True, capture_output=True)
+    subprocess.run(command, check=True, capture_output=True, env=env)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime
 
@@ -459,17 +459,20 @@ def _child_cpu(command: list[str]) -> float:
 def startup(repeat: int = 10) -> dict:
     """CPU time of ``forcestab eval drill fstar …`` and ``forcestab stability drill …``
     (exact) over that of ``python -c "import numpy"``: each a fresh process, interleaved,
-    the minimum of ``repeat`` runs (targets :data:`STARTUP_TARGETS`)."""
+    the minimum of ``repeat`` runs (targets :data:`STARTUP_TARGETS`). The children run as
+    an installed package does, with its bytecode (``PYTHONDONTWRITEBYTECODE`` unset) and the
+    generated modules' code cached after the first run."""
     import sys
     commands = {"import numpy": [sys.executable, "-c", "import numpy"],
                 "eval": [sys.executable, "-m", "derive.cli", "eval", "drill", "fstar", *STARTUP_POINT],
                 "stability": [sys.executable, "-m", "derive.cli", "stability", "drill", *STARTUP_POINT, "f=2"]}
+    installed = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}  # as pip leaves a package
     for command in commands.values():
-        _child_cpu(command)  # warm the file cache
+        _child_cpu(command, installed)  # warm the file cache, the bytecode and the cached generated code
     times = {name: [] for name in commands}
     for _ in range(repeat):
         for name, command in commands.items():
-            times[name].append(_child_cpu(command))
+            times[name].append(_child_cpu(command, installed))
     best = {name: min(values) for name, values in times.items()}
     return {"cpu_s": best, "ratio": {n: best[n] / best["import numpy"] for n in STARTUP_TARGETS},
             "target": STARTUP_TARGETS, "repeat": repeat}

@@ -6,7 +6,9 @@ from __future__ import annotations
 import ctypes
 import functools
 import hashlib
+import importlib.util
 import json
+import marshal
 import os
 import types
 from pathlib import Path
@@ -82,15 +84,29 @@ def folder(model: str) -> Path:
     return _manifest_and_folders()[1].get(model, _generated())
 
 
+def _code(path: Path):
+    """The code object of the generated source ``path``, compiled once per content and
+    Python version into the user's private, verified cache (:mod:`derive.cache`), never
+    into generated/: compiling the drill module (107 kB) costs about a quarter of
+    ``import numpy``, loading its bytecode a hundredth of that."""
+    source = path.read_bytes()
+    key = hashlib.sha256(source + importlib.util.MAGIC_NUMBER + str(path).encode()).hexdigest()[:16]
+
+    def build(partial: Path) -> None:
+        partial.write_bytes(marshal.dumps(compile(source, str(path), "exec")))
+
+    return marshal.loads(cache.library(key, f"{path.stem}.code", build).read_bytes())
+
+
 @functools.cache
 def _module(backend: str, model: str):
-    """The generated module, executed from its source so that no bytecode is
-    written into generated/."""
+    """The generated module, executed from its source (by way of its cached bytecode,
+    :func:`_code`) so that no bytecode is written into generated/."""
     path = folder(model) / backend / f"{model}.py"
     module = types.ModuleType(f"forcestab_generated_{backend}_{model}")
     module.__file__ = str(path)
     try:
-        exec(compile(path.read_text(encoding="utf-8"), str(path), "exec"), module.__dict__)  # noqa: S102
+        exec(_code(path), module.__dict__)  # noqa: S102
     except ImportError as error:  # an optional package of the backend (CasADi): one line, exit 2
         raise ValueError(f"--backend {backend} needs {error.name or 'a package'}, which is not installed: "
                          f"pip install {error.name or backend}, or the [{backend}] extra") from None
