@@ -393,8 +393,10 @@ def _beyond_reach(a0, mats, taus, edge: float, bound: float) -> str:
         return ""
     if np.all(taus == taus[0]) and _chain_indices(a0, mats, taus, edge - 1.0 / float(taus[0])) <= CHAIN_SCAN_LIMIT:
         return ""
+    if not np.all(taus == taus[0]) and _grid(a0, mats, taus, edge - 1.0 / float(taus.max())) is not None:
+        return ""
     return (f"the delay times the roots' moduli is beyond the engine's reach (about {need:.3g} collocation nodes "
-            f"needed, at most {MAX_NODES}; more root chains than {CHAIN_SCAN_LIMIT})")
+            f"needed, at most {MAX_NODES}; more root chains than {CHAIN_SCAN_LIMIT} or grid points than {GRID_LIMIT})")
 
 
 FAR_LEFT = 600.0
@@ -588,6 +590,14 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
         reach = modulus_estimate(a0, mats, taus, line if math.isfinite(line) else 0.0)
         n1 = max(min(MAX_NODES, n1 + max(8, n1 // 2)), _nodes_for(reach, taus))
         extra = SPARE
+    if reason and not np.all(taus == taus[0]):
+        gridded = _grid_roots(a0, mats, taus, edge - 1.0 / float(taus.max()), roots, want, right_of, most, tol, ranks)
+        if gridded is not None and gridded[2] is not None:
+            roots, steps, split = gridded
+            (keep, line), reason = split, ""
+        elif gridded is not None and gridded[0].size > roots.size:
+            roots, steps = gridded[0], gridded[1]  # unconverged, but more roots refined: a verdict may use them
+            split = verifying_line(roots, want, right_of, most)
     if reason and np.all(taus == taus[0]):
         guesses = chain_guesses(a0, mats, taus, edge - 1.0 / float(taus[0]))
         crowded = most is None and guesses is not None and np.count_nonzero(guesses.real > edge) > CROWDED
@@ -727,22 +737,145 @@ def _chain_roots(a0, mats, taus, guesses, known, want, right_of, most, tol, rank
     take = max(want, int(np.count_nonzero(guesses.real > edge))) + 4 * SPARE
     if most is not None:
         take = min(take, max(want, most) + 4 * SPARE)
-    roots = steps = None
+    found = None
     for _ in range(CHAIN_ROUNDS):
         if 3 * take > CHAIN_LIMIT:
             break
         lead = guesses[:take]
-        start = np.concatenate([lead, lead + shift, lead - shift, np.linalg.eigvals(a0), known])
-        roots, steps = _refined_pairs(a0, mats, taus, start, tol)
-        split = verifying_line(roots, want, right_of, most)
-        if split is not None and split[0] < roots.size:
-            found = int(counts_right_of(a0, mats, list(taus), split[1], ranks))
-            if found == split[0]:
-                return roots, steps, split
+        found = _verified(a0, mats, taus, np.concatenate([lead, lead + shift, lead - shift, known]), want, right_of,
+                          most, tol, ranks)
+        if found[2] is not None:
+            return found
         if take >= guesses.size:
             break
         take *= 2
-    return None if roots is None else (roots, steps, None)
+    return found
+
+
+def _verified(a0, mats, taus, start, want, right_of, most, tol, ranks):
+    """Newton from ``start`` and the eigenvalues of A0 (the strong spectrum), the
+    conjugates joining (:func:`_refined_pairs`): (roots, steps, split) where the argument
+    principle counts exactly the roots reported right of the verifying line, else
+    (roots, steps, None)."""
+    roots, steps = _refined_pairs(a0, mats, taus, np.concatenate([start, np.linalg.eigvals(a0)]), tol)
+    split = verifying_line(roots, want, right_of, most)
+    if split is not None and split[0] < roots.size:
+        if int(counts_right_of(a0, mats, list(taus), split[1], ranks)) == split[0]:
+            return roots, steps, split
+    return roots, steps, None
+
+
+GRID_TURN = 0.2
+"""Grid step of :func:`grid_guesses` in units of 1/τ_max: e^{−λτ_max} turns by 0.2 rad
+from one point to the next."""
+GRID_LIMIT = 4_000_000
+"""At most this many grid points (about 8 s of 8 × 8 determinants); a wider region leaves
+a result with several delays unconverged."""
+
+
+def real_part_bound(a0, mats, taus) -> float:
+    """X with Re λ ≤ X for every root: for a root, λv = (A0 + Σ A_i e^{−λτ_i})v with
+    ‖v‖ = 1 in the coordinates of a diagonal S, so Re λ = Re v*(S⁻¹A0S)v + Σ Re
+    e^{−λτ_i} v*(S⁻¹A_iS)v ≤ μ + Σ c_i e^{−Re λ τ_i}, μ the logarithmic norm (the largest
+    eigenvalue of the symmetric part) of S⁻¹A0S and c_i ≥ ‖S⁻¹A_iS‖₂ (:func:`root_bound`'s
+    norms); the right side falls as Re λ grows, so Re λ ≤ X, its fixed point (bisection)."""
+    scale = balancing(np.abs(a0) + sum(np.abs(a) for a in mats))
+    similar = lambda a: a * scale[None, :] / scale[:, None]  # noqa: E731
+    b = similar(a0)
+    mu = float(np.linalg.eigvalsh(0.5 * (b + b.T)).max())
+    c = [float(np.sqrt(np.abs(similar(a)).sum(0).max() * np.abs(similar(a)).sum(1).max())) for a in mats]
+    excess = lambda x: mu + sum(ci * math.exp(min(-x * tau, 700.0)) for ci, tau in zip(c, taus)) - x  # noqa: E731
+    lo, hi = mu, mu + sum(c) + 1.0  # excess(lo) ≥ 0 for every delay ≥ 0 and excess(hi) < 0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if excess(mid) >= 0 else (lo, mid)
+    return hi
+
+
+def _weak_reach(a0, mats, taus, sigma: float, ws: np.ndarray) -> float:
+    """The largest real part a root at a height ω of ``ws`` away from the eigenvalues of
+    A0 can have, estimated: there Δ(λ) = (λI − A0)(I − Σ (λI − A0)⁻¹A_i e^{−λτ_i}) is
+    singular only if Σ_i c_i e^{−Re λ τ_i} ≥ 1, c_i = ‖(σ + iω − A0)⁻¹A_i‖₂ (the resolvent
+    taken on the line Re λ = σ); the largest such Re λ over the rows (bisection). Not a
+    bound (near an eigenvalue of A0 the resolvent grows: Newton starts there as well), and
+    the argument principle verifies."""
+    n = a0.shape[0]
+    lam = sigma + 1j * ws
+    with np.errstate(all="ignore"):
+        solved = np.linalg.solve(lam[:, None, None] * np.eye(n) - a0,
+                                 np.broadcast_to(np.concatenate(mats, axis=1), (ws.size, n, n * len(mats))))
+        c = np.stack([np.linalg.norm(solved[:, :, i * n:(i + 1) * n], 2, axis=(1, 2)) for i in range(len(mats))], 1)
+    c = np.where(np.isfinite(c), c, 0.0)
+    delays = np.asarray(taus, dtype=float)[None, :]
+    total = lambda x: (c * np.exp(np.minimum(-delays * x[:, None], 700.0))).sum(axis=1)  # noqa: E731
+    lo, hi = np.full(ws.size, sigma), np.full(ws.size, sigma + 1.0)
+    while np.any(total(hi) >= 1.0) and float(hi.max() - sigma) < 1e6:
+        hi = np.where(total(hi) >= 1.0, sigma + 2.0 * (hi - sigma), hi)
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        big = total(mid) >= 1.0
+        lo, hi = np.where(big, mid, lo), np.where(big, hi, mid)
+    return float(np.where(total(np.full(ws.size, sigma)) >= 1.0, hi, sigma).max())
+
+
+def _grid(a0, mats, taus, sigma: float):
+    """The rectangle [σ, X] × [0, R] that holds the roots with Re λ ≥ σ in the upper
+    half-plane that the grid looks for (R: :func:`root_bound` at σ; X: the reach of the
+    weak spectrum (:func:`_weak_reach`), within the proven :func:`real_part_bound`), as
+    its two axes at the step :data:`GRID_TURN`/τ_max; None beyond :data:`GRID_LIMIT` points."""
+    step = GRID_TURN / float(taus.max())
+    top = root_bound(a0, mats, taus, sigma)
+    if not (math.isfinite(top) and top / step < GRID_LIMIT):
+        return None
+    ws = step * np.arange(math.ceil(top / step) + 2)
+    right = min(real_part_bound(a0, mats, taus), top, _weak_reach(a0, mats, taus, sigma, ws) + 2.0 * step)
+    columns = math.ceil(max(0.0, right - sigma) / step) + 2
+    if columns * ws.size > GRID_LIMIT:
+        return None
+    return sigma + step * np.arange(columns), ws
+
+
+def grid_guesses(a0, mats, taus, sigma: float) -> np.ndarray | None:
+    """Starting points near every root with Re λ ≥ ``sigma`` in the upper half-plane of a
+    system with several delays, where no root chains serve (QPmR's idea, Vyhlídal &
+    Zítek 2009): the cells of the :func:`_grid` over which both the real and the imaginary
+    part of the scaled characteristic function det(λI − A0 − Σ A_i e^{−λτ_i})/(λ − c)ⁿ
+    (c real, left of the region, so that nothing overflows and no zero is added) change
+    sign, at their centres. Not a proof: the argument principle verifies. None beyond the
+    grid's limit."""
+    grid = _grid(a0, mats, taus, sigma)
+    if grid is None:
+        return None
+    xs, ws = grid
+    n = a0.shape[0]
+    c = sigma - 1.0 - float(np.abs(np.linalg.eigvals(a0)).max())
+    eye = np.eye(n)
+    block = max(1, CHUNK // xs.size)
+    signs = np.empty((2, ws.size, xs.size), dtype=np.int8)
+    with np.errstate(all="ignore"):
+        for start in range(0, ws.size, block):
+            lam = xs[None, :] + 1j * ws[start:start + block, None]
+            delayed = sum(np.exp(-lam * tau)[..., None, None] * a for a, tau in zip(mats, taus))
+            m = lam[..., None, None] * eye - a0 - delayed
+            value = np.linalg.det(m / (lam - c)[..., None, None])
+            signs[0, start:start + block], signs[1, start:start + block] = np.sign(value.real), np.sign(value.imag)
+    corners = np.stack([signs[:, :-1, :-1], signs[:, 1:, :-1], signs[:, :-1, 1:], signs[:, 1:, 1:]])
+    both = np.all(corners.min(axis=0) != corners.max(axis=0), axis=0)
+    rows, columns = np.nonzero(both)
+    half = 0.5 * (xs[1] - xs[0]) if xs.size > 1 else 0.0
+    guesses = xs[columns] + half + 1j * (ws[rows] + half)
+    return guesses[np.argsort(-guesses.real, kind="stable")]
+
+
+def _grid_roots(a0, mats, taus, sigma, known, want, right_of, most, tol, ranks):
+    """Rightmost roots of a system with several delays whose collocation within
+    :data:`MAX_NODES` missed some: Newton from :func:`grid_guesses` at ``sigma``, the
+    eigenvalues of A0 and the roots ``known``, verified as the chains are
+    (:func:`_verified`); None where the grid exceeds its limit."""
+    guesses = grid_guesses(a0, mats, taus, sigma)
+    if guesses is None:
+        return None
+    return _verified(a0, mats, taus, np.concatenate([guesses, known]), want, right_of, most, tol, ranks)
 
 
 def companion(coefs, delays) -> tuple[np.ndarray, list[tuple[np.ndarray, float]]]:
