@@ -235,6 +235,64 @@ def evaluator(model: str, spec, values: dict) -> Callable[[int], list]:
     return evaluate
 
 
+def _dual_namespace() -> dict:
+    """The dual-number (:mod:`derive.duals`) versions of what a generated function calls."""
+    from . import duals
+    flint = _flint()
+    arb = flint.arb
+    rules = duals.functions()
+
+    def power(x, y):
+        if not isinstance(y, duals.Dual):
+            y = arb(y)
+            if y.is_exact() and y.is_integer():
+                return duals.lift(x) ** int(y.unique_fmpz())
+        return duals.lift(x) ** duals.lift(y)
+
+    space = {f"_math_{name}": rules[name] for name in MATH_FUNCTIONS}
+    space.update({"_math_pi": arb.pi(), "_ball": arb, "_sqrt": rules["sqrt"], "_exp": rules["exp"],
+                  "_sinh": rules["sinh"], "_cosh": rules["cosh"], "_pow": power,
+                  "_div": lambda a, b: duals.lift(a) / b,
+                  "_compare": lambda op, a, b: _compare(op, duals.value_of(a), duals.value_of(b))})
+    return space
+
+
+def slope_evaluator(model: str, spec, values: dict, name: str) -> Callable[[int, object], list]:
+    """The outputs of ``spec`` with their derivatives in the input ``name``:
+    ``evaluate(bits, at)``, ``at`` a ball for ``name`` (the other inputs the doubles of
+    ``values``, exact), returns one entry per output, a :class:`derive.duals.Dual` or a
+    nested list of them, each enclosing the value and the derivative over the whole ball.
+    NotStraightLine and Ambiguous as for :func:`evaluator`."""
+    path = runtime.folder(model) / "python" / f"{model}.py"
+    inputs = {n: float(values[n]) for n in spec.input_names if n != name}
+
+    def evaluate(bits: int, at) -> list:
+        from . import duals
+        code = _compiled(model, spec.name, str(path)) if path.is_file() else None
+        if code is None:
+            raise NotStraightLine(f"{model}.{spec.name} is not straight-line code")
+        flint = _flint()
+        saved = flint.ctx.prec
+        flint.ctx.prec = bits
+        try:
+            space = _dual_namespace()
+            exec(code, space)  # noqa: S102 -- the rewritten generated function
+            given = {**{n: flint.arb(x) for n, x in inputs.items()}, name: duals.Dual(at, 1)}
+            out = space[spec.name](**given)
+        finally:
+            flint.ctx.prec = saved
+        return [_dual_nested(out[o.name]) for o in spec.outputs]
+
+    return evaluate
+
+
+def _dual_nested(value):
+    from . import duals
+    if isinstance(value, tuple | list):
+        return [_dual_nested(v) for v in value]
+    return duals.lift(value)
+
+
 def _nested(value):
     flint = _flint()
     if isinstance(value, tuple | list):
