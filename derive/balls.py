@@ -260,7 +260,7 @@ def _dual_namespace() -> dict:
 def slope_evaluator(model: str, spec, values: dict, name: str) -> Callable[[int, object], list]:
     """The outputs of ``spec`` with their derivatives in the input ``name``:
     ``evaluate(bits, at)``, ``at`` a ball for ``name`` (the other inputs the doubles of
-    ``values``, exact), returns one entry per output, a :class:`derive.duals.Dual` or a
+    ``values``, exact; every slope 0 where ``name`` is no input of ``spec``), returns one entry per output, a :class:`derive.duals.Dual` or a
     nested list of them, each enclosing the value and the derivative over the whole ball.
     NotStraightLine and Ambiguous as for :func:`evaluator`."""
     path = runtime.folder(model) / "python" / f"{model}.py"
@@ -277,7 +277,8 @@ def slope_evaluator(model: str, spec, values: dict, name: str) -> Callable[[int,
         try:
             space = _dual_namespace()
             exec(code, space)  # noqa: S102 -- the rewritten generated function
-            given = {**{n: flint.arb(x) for n, x in inputs.items()}, name: duals.Dual(at, 1)}
+            given = {**{n: flint.arb(x) for n, x in inputs.items()},
+                     **({name: duals.Dual(at, 1)} if name in spec.input_names else {})}
             out = space[spec.name](**given)
         finally:
             flint.ctx.prec = saved

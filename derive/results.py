@@ -242,6 +242,11 @@ class StableIntervals(Result):
         [lo, hi] of every edge between a stable and an unstable range that was solved as
         a value (:mod:`derive.edges`): decided stable on one side, decided unstable on
         the other; the intervals' edges are those values.
+    proofs : list of str or None
+        For an exact delay method, one per entry of ``enclosures``: how that edge was
+        proven (the crossing pair solved and proven unique in a Krawczyk box, transversal,
+        between the bracket's decided verdicts; :mod:`derive.edge_proof`), or why it was not
+        (then the enclosure is the verdicts', as for other methods).
     certified : str or None
         A range next to 0 certified stable by the model's generated exact crossing
         function and the exact engine, where the sampled verdicts were undecided.
@@ -265,6 +270,7 @@ class StableIntervals(Result):
     method: str
     edges: str
     enclosures: list | None = None
+    proofs: list | None = None
     certified: str | None = None
     exact: dict | None = None
     error_vs_exact: float | None = None
@@ -316,14 +322,16 @@ class CriticalGain(Result):
     unit : str or None
         The unit of the gain (and the edge) of a dimensional call.
     accuracy : float or None
-        ``unstable_at`` − ``critical``.
+        The width of ``enclosure`` where there is one, else ``unstable_at`` − ``critical``.
     undecided_from : float or None
         The first undecided gain above the edge, where the verdicts between could not be decided.
     enclosure : list of float or None
-        [lo, hi]: decided stable at lo, decided unstable at hi (= ``confirmed_stable_at``,
-        ``unstable_at``), the edge between, where the edge was computed as a value (the zero
-        of the rightmost root's margin, or the generated exact crossing function's edge) and
-        confirmed by the verdicts on both sides (:mod:`derive.edges`).
+        [lo, hi], the edge between: for an exact delay method whose edge was proven
+        (``proof``), the g-interval of the Krawczyk box (relative width about 1e-15 to
+        1e-12 where the crossing is simple); otherwise decided stable at lo, decided
+        unstable at hi (= ``confirmed_stable_at``, ``unstable_at``), where the edge was
+        computed as a value (the zero of the rightmost root's margin, or the generated exact
+        crossing function's edge) and confirmed by the verdicts on both sides (:mod:`derive.edges`).
     type : str or None
         The kind of the critical root at ``unstable_at``: ``hopf`` (complex pair),
         ``fold`` (real +1 or 0) or ``flip`` (real −1, discrete methods); None for an
@@ -343,6 +351,12 @@ class CriticalGain(Result):
         exact engine's verdicts on both sides, or the search's own bracket around it).
     confirmed_stable_at : float or None
         The gain below that edge at which the exact engine confirmed stability.
+    proof : str or None
+        For an exact delay method: how the edge was proven (the crossing pair
+        det Δ(iω; g) = 0 solved and proven unique in a Krawczyk box whose g-interval is
+        ``enclosure``, transversal in the direction of the verdict change, between the
+        decided verdicts at ``confirmed_stable_at`` and ``unstable_at``;
+        :mod:`derive.edge_proof`), or why it was not (then ``enclosure`` is the verdicts').
     exact : float or None
         For an approximate method: the exact edge (None where it could not be compared).
     error_vs_exact : float or None
@@ -368,6 +382,7 @@ class CriticalGain(Result):
     frequency_unit: str | None = None
     edge: str | None = None
     confirmed_stable_at: float | None = None
+    proof: str | None = None
     exact: float | None = None
     error_vs_exact: float | None = None
     warning: str | None = None
@@ -412,8 +427,11 @@ class DelayMargin(Result):
         Each crossing frequency ``omega`` with its ``first_delay`` and ``direction``
         (``destabilizing``, ``stabilizing`` or ``tangent``).
     enclosure : list of float or None
-        [lo, hi] of a margin found by the search policy and solved as a value
-        (:mod:`derive.edges`): decided stable at lo, decided unstable at hi.
+        [lo, hi] of a margin found by the search policy and solved as a value: for an
+        exact delay method the proven enclosure of the crossing (``proof``), else decided
+        stable at lo, decided unstable at hi (:mod:`derive.edges`).
+    proof : str or None
+        How the margin was proven, or why it was not (as for :class:`CriticalGain`).
     edges : str
         How the margin was found.
     exact : float or None
@@ -435,6 +453,7 @@ class DelayMargin(Result):
     frequency: float | None = None
     crossing_frequencies: list | None = None
     enclosure: list | None = None
+    proof: str | None = None
     edges: str | None = None
     exact: float | None = None
     error_vs_exact: float | None = None

@@ -199,10 +199,10 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
         where = ", ".join(f"[{a!r}, {b!r}]" for a, b in undecided)
         raise Undecided(f"{m.name}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
                         {"intervals": result, "undecided": undecided})
-    result, enclosures = _interval_edges(model, m, call, gain, domain, runs, result, in_c)
+    result, enclosures, proofs = _interval_edges(model, m, call, gain, domain, runs, result, in_c)
     details = {"method": m.name, "edges": f"verdict sampled at {samples} points, changes bisected"
                                           + (", each edge solved and proved (enclosures)" if enclosures else ""),
-               **({"enclosures": enclosures} if enclosures else {}),
+               **({"enclosures": enclosures} if enclosures else {}), **({"proofs": proofs} if proofs else {}),
                **({"certified": f"({gain} = 0, {certified!r}) stable by the generated exact crossing function, "
                                 "confirmed by the exact engine"} if certified is not None else {})}
     if m.approximates:
@@ -223,13 +223,15 @@ is solved as a value (the bisection's tolerance is 5e-10)."""
 
 def _interval_edges(model: str, m: Method, call: units.Call, gain: str, domain: str, runs: list,
                     intervals: list[tuple[float, float]],
-                    in_c: _InC | None = None) -> tuple[list[tuple[float, float]], list]:
+                    in_c: _InC | None = None) -> tuple[list[tuple[float, float]], list, list]:
     """The stable ``intervals`` with every edge between a decided-stable and a
-    decided-unstable run solved as a value (:func:`derive.edges.refine`), and the
-    enclosures [lo, hi] of the edges solved; edges at the range's ends stay."""
+    decided-unstable run solved as a value (proven on its crossing condition,
+    :func:`_proven`, else :func:`derive.edges.refine`), the enclosures [lo, hi] of the
+    edges solved and, for an exact delay method, how each was proven; edges at the
+    range's ends stay."""
     spec = _method_spec(model, m)
     roots = _verdict(model, m, spec, call, gain, domain)
-    solved, enclosures = {}, []
+    solved, enclosures, proofs = {}, [], []
     crossing = _crossing_edge(model, m, call, gain, domain) if m.exact_delay else None
     for left, right in zip(runs[:-1], runs[1:]):
         if {left.verdict, right.verdict} != {True, False}:
@@ -237,11 +239,14 @@ def _interval_edges(model: str, m: Method, call: units.Call, gain: str, domain: 
         edge = left.stop
         width = EDGE_BRACKET * abs(edge) + 1e-300
         stable, unstable = (edge - width, edge + width) if left.verdict else (edge + width, edge - width)
-        found = _refined(model, m, call, gain, domain, roots, stable, unstable, in_c, crossing)
+        proven, why = _proven(model, m, call, gain, roots, stable, unstable, crossing)
+        found = proven or _refined(model, m, call, gain, domain, roots, stable, unstable, in_c, crossing)
         if found is not None:
             solved[edge] = found.value
             enclosures.append([found.lo, found.hi])
-    return [(solved.get(a, a), solved.get(b, b)) for a, b in intervals], enclosures
+            if m.exact_delay:
+                proofs.append(why)
+    return [(solved.get(a, a), solved.get(b, b)) for a, b in intervals], enclosures, proofs
 
 
 def _certified_from_zero(model: str, m: Method, spec: Function, call: units.Call, gain: str,
@@ -372,11 +377,15 @@ def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str
     if not math.isnan(edge.undecided):
         partial["undecided_from"] = edge.undecided
     crossing = _crossing_edge(model, m, call, gain, domain) if m.exact_delay else None
-    found = _refined(model, m, call, gain, domain, roots, edge.stable, edge.unstable, in_c, crossing)
+    proven, why = _proven(model, m, call, gain, roots, edge.stable, edge.unstable, crossing)
+    found = proven or _refined(model, m, call, gain, domain, roots, edge.stable, edge.unstable, in_c, crossing)
     if found is not None:
         by = {"edge": crossing[0]} if crossing and found.value == crossing[1] else {}
-        partial = {gain: found.value, "unstable_at": found.hi, **result, "accuracy": found.hi - found.lo,
-                   "enclosure": [found.lo, found.hi], "confirmed_stable_at": found.lo, **by}
+        ends = (edge.unstable, edge.stable) if proven else (found.hi, found.lo)
+        partial = {gain: found.value, "unstable_at": ends[0], **result, "accuracy": found.hi - found.lo,
+                   "enclosure": [found.lo, found.hi], "confirmed_stable_at": ends[1], **by}
+    if found is not None or why:
+        partial["proof"] = why
     values, _ = roots(partial["unstable_at"])
     if m.discrete:
         critical = classify.critical_multiplier(values)
@@ -481,9 +490,63 @@ def _crossing_critical(model: str, m: Method, spec: Function, call: units.Call, 
     critical = critical * rate
     extra = {"frequency": float(abs(critical.imag)) / (2 * math.pi),
              **({"frequency_unit": "Hz"} if rate != 1.0 else {})}
-    return {gain: edge, "unstable_at": above, "accuracy": above - edge, **result, "edge": name,
+    proven, why = _proven(model, m, call, gain, roots, below, above, found)
+    value = {gain: proven.value, "unstable_at": above, "accuracy": proven.hi - proven.lo,
+             "enclosure": [proven.lo, proven.hi]} if proven else {gain: edge, "unstable_at": above,
+                                                                    "accuracy": above - edge}
+    return {**value, **result, **({"edge": name} if value[gain] == edge else {}),
             "confirmed_stable_at": below, "type": classify.root_kind(critical),
-            "critical_root": [float(critical.real), float(critical.imag)], **extra}
+            "critical_root": [float(critical.real), float(critical.imag)], **extra,
+            "proof": why}
+
+
+def _proven(model: str, m: Method, call: units.Call, gain: str, roots, stable: float, unstable: float,
+            crossing: tuple[str, float] | None = None) -> tuple[edges.Edge | None, str]:
+    """The edge between the decided-``stable`` and decided-``unstable`` gains of an exact
+    delay method solved on its crossing condition and proven (:func:`derive.edge_proof.prove`:
+    a unique crossing in a Krawczyk box, transversal in the direction of the verdict change),
+    started from the crossing function's value (where it lies in the bracket) or the bracket's
+    middle and the engine's rightmost root there: (the edge, how it was proven), or (None, why not);
+    (None, "") for a method that is not an exact delay one. The value is the crossing
+    function's where the proven enclosure holds it, else the proven crossing's middle."""
+    if not m.exact_delay:
+        return None, ""
+    if not call.factor:
+        return None, ("edge not proven: the swept parameter reaches the method's inputs through the scaling "
+                      "function (the enclosure is the verdicts')")
+    from . import balls, edge_proof
+    low, high = min(stable, unstable), max(stable, unstable)
+    value = crossing[1] if crossing and low <= crossing[1] <= high else 0.5 * (low + high)
+    target, scale = call.target or gain, call.factor
+    try:
+        found, _ = roots(value)
+        inputs = call.values(value)
+    except ValueError as error:
+        return None, f"edge not proven: {error}"
+    found = [complex(z) for z in found if math.isfinite(abs(complex(z)))]
+    if not found:
+        return None, "edge not proven: the engine found no root at the edge"
+    omega = abs(max(found, key=lambda z: (z.real, abs(z.imag))).imag)
+    spec = _function(model, m.function)
+    delays = [(None, True) if d == target else (float(inputs[d]), False) for d in m.delays]
+    evaluate = balls.slope_evaluator(model, spec, inputs, target)
+    proof, why = edge_proof.prove(evaluate, delays, omega, scale * value)
+    if proof is None:
+        return None, f"edge not proven ({why}): the enclosure is the verdicts'"
+    lo, hi = sorted((proof.lo / scale, proof.hi / scale))
+    lo, hi = math.nextafter(lo, -math.inf), math.nextafter(hi, math.inf)
+    toward = (1.0 if unstable > stable else -1.0) * (1.0 if scale > 0 else -1.0)
+    if not low <= lo <= hi <= high:
+        return None, (f"edge not proven: the proven crossing [{lo!r}, {hi!r}] lies outside the bracket "
+                      f"[{low!r}, {high!r}] (another crossing): the enclosure is the verdicts'")
+    if not proof.transversal or (proof.rate_lo > 0) != (toward > 0):
+        return None, ("edge not proven: the crossing is not proven transversal in the direction of the verdict change "
+                      "(a tangency or a double crossing): the enclosure is the verdicts'")
+    edge_value = value if crossing and lo <= crossing[1] <= hi else 0.5 * (lo + hi)
+    text = (f"crossing det Delta(i omega; {target}) = 0 proven unique in a box (Krawczyk, {proof.bits} bits), "
+            f"omega in [{proof.omega_lo!r}, {proof.omega_hi!r}]; transversal, d Re lambda/d{target} in "
+            f"[{proof.rate_lo:.6g}, {proof.rate_hi:.6g}]; decided stable at {stable!r} and unstable at {unstable!r}")
+    return edges.Edge(edge_value, lo, hi), text
 
 
 def _exact_edge(model: str, m: Method, call: units.Call, gain: str, domain: str, params: dict) -> float:
@@ -518,6 +581,7 @@ def delay_margin(model: str, delay: str, /, *, method: str | None = None, **para
                   **({"unit": units.unit(model, delay)} if call.dimensional else {}),
                   "frequency": found.get("frequency"),
                   **({"enclosure": found["enclosure"]} if "enclosure" in found else {}),
+                  **({"proof": found["proof"]} if "proof" in found else {}),
                   "edges": "critical value of the delay by the search policy"
                   + (", solved as a value and proved (enclosure)" if "enclosure" in found else "")}
     if m.approximates:
