@@ -8,7 +8,7 @@ The matrices and their derivatives in t are the generated function evaluated on 
 numbers of balls (:func:`derive.balls.slope_evaluator`), so every entry encloses the exact
 value of the model's expression at the double inputs over the whole ball of t. The
 Jacobian columns come from Jacobi's formula, ∂F = Σ_j det(Δ with column j replaced by
-column j of ∂Δ), with ∂Δ/∂ω = i(I + Σ τ_i A_i e^{−iωτ_i}) and
+column j of ∂Δ; a column of ∂Δ that is exactly zero adds nothing), with ∂Δ/∂ω = i(I + Σ τ_i A_i e^{−iωτ_i}) and
 ∂Δ/∂t = −A0′ − Σ (A_i′ − iω τ_i′ A_i) e^{−iωτ_i}.
 
 **Krawczyk** (real 2 × 2): with x̃ the Newton point, X = x̃ + [−r, r]², Y ≈ J(x̃)⁻¹,
@@ -93,6 +93,8 @@ class _Condition:
         def replaced(other):
             total = acb(0)
             for j in range(n):
+                if all(other[i][j].is_zero() for i in range(n)):
+                    continue  # an exact zero column adds 0 (and Arb's det of a singular ball matrix is loose)
                 total += mat([[other[i][k] if k == j else rows[i][k] for k in range(n)] for i in range(n)]).det()
             return total
 
@@ -127,7 +129,7 @@ def _newton(condition: _Condition, omega: float, t: float):
         step = _solve(jac, (float(f[0].mid()), float(f[1].mid())))
         if step is None:
             return None
-        w, g = flint.arb(w.mid() - step[0]), flint.arb(g.mid() - step[1])
+        w, g = flint.arb((w.mid() - step[0]).mid()), flint.arb((g.mid() - step[1]).mid())
         if abs(step[0]) <= 1e-25 * abs(float(w)) and abs(step[1]) <= 1e-25 * abs(float(g)):
             break
     return (w, g) if float(w) > 0 and float(g) != 0 else None
