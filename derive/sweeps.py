@@ -181,7 +181,10 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     verdict = _labels(gain, _verdict(model, m, spec, call, gain, domain), reasons, in_c)
     found = _crossing_intervals(model, m, call, gain, lo, hi, verdict)
     if found is not None:
-        return {"intervals": found, "method": m.name, "edges": "exact crossings of the gain-delay form"}
+        found, enclosures, proofs = _form_edges(model, m, call, gain, domain, found, lo, hi)
+        return {"intervals": found, "method": m.name, "edges": "exact crossings of the gain-delay form"
+                + (", each edge solved and proved (enclosures)" if enclosures else ""),
+                **({"enclosures": enclosures, "proofs": proofs} if enclosures else {})}
     grid = np.linspace(lo, hi, samples)
     if in_c is not None:
         in_c.prefetch(grid)  # the grid stage in one C call; bisection and undecided points per point
@@ -245,6 +248,29 @@ def _interval_edges(model: str, m: Method, call: units.Call, gain: str, domain: 
             solved[edge] = found.value
             enclosures.append([found.lo, found.hi])
             if m.exact_delay:
+                proofs.append(why)
+    return [(solved.get(a, a), solved.get(b, b)) for a, b in intervals], enclosures, proofs
+
+
+def _form_edges(model: str, m: Method, call: units.Call, gain: str, domain: str, intervals: list, lo: float,
+                hi: float) -> tuple[list, list, list]:
+    """The stable ``intervals`` from the form's exact crossings with every edge inside the
+    range proven on its crossing condition (:func:`_proven`, started from the form's value,
+    the stable side the interval that an exact verdict labelled), the enclosures and the
+    proofs of the edges that were; an edge not proven keeps the form's value."""
+    roots = _verdict(model, m, _method_spec(model, m), call, gain, domain)
+    solved, enclosures, proofs = {}, [], []
+    for a, b in intervals:
+        for edge, inward in ((a, 1.0), (b, -1.0)):
+            if edge in (lo, hi) or edge in solved:
+                continue
+            width = EDGE_BRACKET * abs(edge) + 1e-300
+            proven, why = _proven(model, m, call, gain, roots, edge + inward * width, edge - inward * width,
+                                  ("form", edge), sides="the stable side labelled by an exact verdict inside "
+                                                        f"the interval [{a!r}, {b!r}]")
+            if proven is not None:
+                solved[edge] = proven.value
+                enclosures.append([proven.lo, proven.hi])
                 proofs.append(why)
     return [(solved.get(a, a), solved.get(b, b)) for a, b in intervals], enclosures, proofs
 
@@ -501,14 +527,15 @@ def _crossing_critical(model: str, m: Method, spec: Function, call: units.Call, 
 
 
 def _proven(model: str, m: Method, call: units.Call, gain: str, roots, stable: float, unstable: float,
-            crossing: tuple[str, float] | None = None) -> tuple[edges.Edge | None, str]:
+            crossing: tuple[str, float] | None = None, sides: str = "") -> tuple[edges.Edge | None, str]:
     """The edge between the decided-``stable`` and decided-``unstable`` gains of an exact
     delay method solved on its crossing condition and proven (:func:`derive.edge_proof.prove`:
     a unique crossing in a Krawczyk box, transversal in the direction of the verdict change),
     started from the crossing function's value (where it lies in the bracket) or the bracket's
     middle and the engine's rightmost root there: (the edge, how it was proven), or (None, why not);
     (None, "") for a method that is not an exact delay one. The value is the crossing
-    function's where the proven enclosure holds it, else the proven crossing's middle."""
+    function's where the proven enclosure holds it, else the proven crossing's middle.
+    ``sides``: what decided the two sides (default: the verdicts at ``stable`` and ``unstable``)."""
     if not m.exact_delay:
         return None, ""
     if not call.factor:
@@ -545,7 +572,8 @@ def _proven(model: str, m: Method, call: units.Call, gain: str, roots, stable: f
     edge_value = value if crossing and lo <= crossing[1] <= hi else 0.5 * (lo + hi)
     text = (f"crossing det Delta(i omega; {target}) = 0 proven unique in a box (Krawczyk, {proof.bits} bits), "
             f"omega in [{proof.omega_lo!r}, {proof.omega_hi!r}]; transversal, d Re lambda/d{target} in "
-            f"[{proof.rate_lo:.6g}, {proof.rate_hi:.6g}]; decided stable at {stable!r} and unstable at {unstable!r}")
+            f"[{proof.rate_lo:.6g}, {proof.rate_hi:.6g}]; "
+            + (sides or f"decided stable at {stable!r} and unstable at {unstable!r}"))
     return edges.Edge(edge_value, lo, hi), text
 
 
