@@ -260,8 +260,9 @@ def _dual_namespace() -> dict:
 def slope_evaluator(model: str, spec, values: dict, name: str) -> Callable[[int, object], list]:
     """The outputs of ``spec`` with their derivatives in the input ``name``:
     ``evaluate(bits, at)``, ``at`` a ball for ``name`` (the other inputs the doubles of
-    ``values``, exact; every slope 0 where ``name`` is no input of ``spec``), returns one entry per output, a :class:`derive.duals.Dual` or a
-    nested list of them, each enclosing the value and the derivative over the whole ball.
+    ``values``, exact; every slope 0 where ``name`` is no input of ``spec``), returns one
+    entry per output, a :class:`derive.duals.Dual` or a nested list of them, each
+    enclosing the value and the derivative over the whole ball.
     NotStraightLine and Ambiguous as for :func:`evaluator`."""
     path = runtime.folder(model) / "python" / f"{model}.py"
     inputs = {n: float(values[n]) for n in spec.input_names if n != name}

@@ -182,8 +182,7 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     found = _crossing_intervals(model, m, call, gain, lo, hi, verdict)
     if found is not None:
         found, enclosures, proofs = _form_edges(model, m, call, gain, domain, found, lo, hi)
-        return {"intervals": found, "method": m.name, "edges": "exact crossings of the gain-delay form"
-                + (", each edge solved and proved (enclosures)" if enclosures else ""),
+        return {"intervals": found, "method": m.name, "edges": "exact crossings of the gain-delay form",
                 **({"enclosures": enclosures, "proofs": proofs} if enclosures else {})}
     grid = np.linspace(lo, hi, samples)
     if in_c is not None:
@@ -543,6 +542,9 @@ def _proven(model: str, m: Method, call: units.Call, gain: str, roots, stable: f
                       "function (the enclosure is the verdicts')")
     from . import balls, edge_proof
     low, high = min(stable, unstable), max(stable, unstable)
+    if high - low > edges.LAST * max(abs(low), abs(high)):
+        return None, (f"edge not proven: the decided bracket [{low!r}, {high!r}] is wider than {edges.LAST:g} "
+                      "relative (a crossing inside it need not be the edge)")
     value = crossing[1] if crossing and low <= crossing[1] <= high else 0.5 * (low + high)
     target, scale = call.target or gain, call.factor
     try:
@@ -555,6 +557,8 @@ def _proven(model: str, m: Method, call: units.Call, gain: str, roots, stable: f
         return None, "edge not proven: the engine found no root at the edge"
     omega = abs(max(found, key=lambda z: (z.real, abs(z.imag))).imag)
     spec = _function(model, m.function)
+    if not set(spec.input_names) - {target} <= set(inputs) or not set(m.delays) - {target} <= set(inputs):
+        return None, "edge not proven: the method's inputs do not give every input of its matrices"
     delays = [(None, True) if d == target else (float(inputs[d]), False) for d in m.delays]
     evaluate = balls.slope_evaluator(model, spec, inputs, target)
     proof, why = edge_proof.prove(evaluate, delays, omega, scale * value)

@@ -97,7 +97,8 @@ def test_critical_gain_exact_on_s_uses_the_exact_edge():
     point = dict(alpha=0.5, beta=0.1, mu=0.5, f=0.5, v=0.5, tau=0.2)
     result = api.critical_gain("cooperating", "s", method="exact", **point)
     edge = runtime.call("cooperating", FUNCTIONS["sstar_exact"], "python", point)["sstar_exact"]
-    assert result.critical == edge and result.edge == "sstar_exact"
+    assert abs(result.critical - edge) <= 1e-9 * edge  # the proven crossing (derive.edge_proof); sstar_exact to 1e-9
+    assert result.proof.startswith("crossing det Delta")
     assert result.unstable_at > edge > result.confirmed_stable_at
     lag = api.critical_gain("cooperating", "s", method="lag", **point)
     assert lag.exact == edge
