@@ -648,7 +648,16 @@ def _exact_margin(model, m, spec, call, delay, domain, form, gain) -> dict:
     margin = intervals[0][1] if intervals and intervals[0][0] == 0.0 else 0.0
     rate = _root_rate(call)
     at = [w for w, tau0, _ in found.frequencies if math.isclose(tau0 / scale, margin, rel_tol=1e-12)]
-    return {delay: margin, "model": model, "method": m.name,
+    proven, why = (None, "")
+    if 0.0 < margin < math.inf:
+        width = EDGE_BRACKET * margin
+        proven, why = _proven(model, m, call, delay, roots, margin - width, margin + width, ("form", margin),
+                              sides=f"the stable side labelled by an exact verdict inside (0, {margin!r})")
+    proof = {"enclosure": [proven.lo, proven.hi]} if proven else {}
+    if proven:
+        margin = proven.value
+        intervals[0] = (0.0, margin)
+    return {delay: margin, "model": model, "method": m.name, **proof, **({"proof": why} if why else {}),
             **({"unit": units.unit(model, delay)} if call.dimensional else {}),
             "intervals": intervals, "verified": found.verified, "checked_up_to": found.checked_up_to / scale,
             "frequency": at[0] * rate / (2 * math.pi) if at else None,

@@ -149,3 +149,24 @@ def test_seeded_two_dof_delay_interval_edges_hold_the_50_digit_crossing(seed):
         omega = abs(api.stability("two_dof_delay", method="exact", P=hi, **params).roots[0][1])
         _, truth = _crossing("two_dof_delay", "dde_matrices", params, "P", ["tau"], omega, edge)
         _assert_holds(lo, hi, truth)
+
+
+def test_the_drill_delay_margin_holds_the_50_digit_crossing():
+    params = dict(alpha=0.5, beta=0.1, mu=0.3, f=3.0)
+    found = api.delay_margin("drill", "tau", method="exact", **params)
+    assert found.proof.startswith("crossing det Delta")
+    lo, hi = found.enclosure
+    assert lo <= found.margin <= hi and found.intervals[0] == (0.0, found.margin)
+    omega = 2 * math.pi * found.frequency
+    _, truth = _crossing("drill", "dde_matrices", params, "tau", ["tau"], omega, found.margin)
+    _assert_holds(lo, hi, truth)
+
+
+@pytest.mark.slow  # the cooperating delay margin by the exact engine's search
+def test_the_cooperating_delay_margin_by_the_search_holds_the_50_digit_crossing():
+    params = dict(alpha=1.356, beta=0.0, mu=1.489, f=0.563, v=2.230, s=5.0)
+    found = api.delay_margin("cooperating", "tau", method="exact", **params)
+    assert found.proof.startswith("crossing det Delta")
+    omega = 2 * math.pi * found.frequency
+    _, truth = _crossing("cooperating", "dde_matrices", params, "tau", ["tau"], omega, found.margin)
+    _assert_holds(*found.enclosure, truth)
