@@ -170,3 +170,19 @@ def test_the_cooperating_delay_margin_by_the_search_holds_the_50_digit_crossing(
     omega = 2 * math.pi * found.frequency
     _, truth = _crossing("cooperating", "dde_matrices", params, "tau", ["tau"], omega, found.margin)
     _assert_holds(*found.enclosure, truth)
+
+
+@pytest.mark.slow  # critical kp1 and the delay margin T1 of two different manipulators by the exact engine
+def test_cooperating_unequal_edges_hold_the_50_digit_crossing():
+    from test_cooperating import unequal_points, without
+    point = next(unequal_points(1, seed=15))
+    found = api.critical_gain("cooperating", "kp1", method="exact_unequal", **without(point, "kp1"))
+    assert found.proof.startswith("crossing det Delta"), found.proof
+    _, truth = _crossing("cooperating", "dde_matrices_unequal", without(point, "kp1"), "kp1", ["T1", "T2"],
+                         2 * math.pi * found.frequency, found.critical)
+    _assert_holds(*found.enclosure, truth)
+    margin = api.delay_margin("cooperating", "T1", method="exact_unequal", **without(point, "T1"))
+    assert margin.proof.startswith("crossing det Delta"), margin.proof
+    _, truth = _crossing("cooperating", "dde_matrices_unequal", without(point, "T1"), "T1", ["T1", "T2"],
+                         2 * math.pi * margin.frequency, margin.margin)
+    _assert_holds(*margin.enclosure, truth)
