@@ -549,7 +549,7 @@ def _proven(model: str, m: Method, call: units.Call, gain: str, roots, stable: f
     target, scale = call.target or gain, call.factor
     try:
         found, _ = roots(value)
-        inputs = call.values(value)
+        inputs = _checked(model, _method_spec(model, m), call.values(value))
     except ValueError as error:
         return None, f"edge not proven: {error}"
     found = [complex(z) for z in found if math.isfinite(abs(complex(z)))]
