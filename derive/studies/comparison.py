@@ -32,6 +32,41 @@ def gain_edge(stable: Callable[[float], bool], start: float) -> float:
     return 0.5 * (edge.stable + edge.unstable) if edge.found else math.inf
 
 
+def hurwitz_gain_edge(coefficients: Callable[[float], list], start: float) -> float:
+    """:func:`gain_edge` of :func:`hurwitz_stable` on ``coefficients(gain)``, the same number to the bit
+    with fewer scalar tests: the doubling probes and the scan's probes are decided together
+    (:func:`polynomials.lienard_chipart_known`), each verdict that batch cannot vouch for (and every
+    bisection probe) by :func:`polynomials.lienard_chipart` itself, each probe once."""
+    single = hurwitz_stable(coefficients)
+    verdicts: dict[float, bool | None] = {}
+
+    def prefetch(gains) -> None:
+        gains = [g for g in gains if g not in verdicts]
+        if not gains:
+            return
+        rows = [[float(c) for c in coefficients(g)] for g in gains]
+        if len({len(row) for row in rows}) != 1:
+            return
+        known, stable = polynomials.lienard_chipart_known(rows)
+        verdicts.update((g, bool(s)) for g, k, s in zip(gains, known, stable) if k)
+
+    def stable(gain: float) -> bool | None:
+        if gain not in verdicts:
+            verdicts[gain] = single(gain)
+        return verdicts[gain]
+
+    prefetch([start, *(start + start * 2.0**k for k in range(DOUBLINGS))])
+    edge = search.first_edge(stable, start, start, EDGE_POLICY, prefetch=prefetch)
+    if edge.start_unstable:
+        return math.nan
+    return 0.5 * (edge.stable + edge.unstable) if edge.found else math.inf
+
+
+DOUBLINGS = 32
+"""Doubling probes of :func:`hurwitz_gain_edge` decided in one batch (from 1e-6, up to about 2e3: the report's
+edges; probes beyond are tested one by one)."""
+
+
 def relative_error(approximate, exact) -> float:
     """(approximate − exact)/exact; NaN where the exact value is not finite."""
     if not (math.isfinite(exact) and math.isfinite(approximate)) or exact == 0:

@@ -73,7 +73,7 @@ class Numerics:
 
     def fstar_pade(self, name, alpha, beta, mu, tau) -> float:
         coeffs = self.pade[name]
-        return comparison.gain_edge(comparison.hurwitz_stable(lambda f: coeffs(alpha, beta, mu, f, tau)), 1e-6)
+        return comparison.hurwitz_gain_edge(lambda f: coeffs(alpha, beta, mu, f, tau), 1e-6)
 
     def fstar_exact(self, alpha, beta, mu, taus) -> np.ndarray:
         """The exact f* at each delay: the nearest positive crossing gain of the form."""
