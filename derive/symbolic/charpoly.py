@@ -3,6 +3,8 @@ their non-dimensional form, and the removal of structural zero roots. Knows no m
 from __future__ import annotations
 
 import sympy as sp
+from sympy.polys.constructor import construct_domain
+from sympy.polys.matrices import DomainMatrix
 
 from .mechanics import TIME, apply_signals
 
@@ -105,3 +107,14 @@ def characteristic_polynomial(expr, lam=LAMBDA):
         coeffs.pop()
         zeros += 1
     return sp.Poly(coeffs, lam), zeros, den
+
+
+def is_characteristic_polynomial(matrix: sp.Matrix, coefficients) -> bool:
+    """Whether the polynomial with ``coefficients`` (highest power first) is c0 det(λI − A) for the
+    square ``matrix`` A, c0 its leading coefficient: exactly, in the field of rational functions of
+    the symbols of both (DomainMatrix's Berkowitz characteristic polynomial, no expression expanded)."""
+    size = matrix.shape[0]
+    domain, values = construct_domain(list(matrix) + list(coefficients), field=True)
+    monic = DomainMatrix([values[i * size:(i + 1) * size] for i in range(size)], (size, size), domain).charpoly()
+    given = values[size * size:]
+    return len(monic) == len(given) and all(given[0] * a == b for a, b in zip(monic, given))

@@ -41,9 +41,7 @@ def state_space(dev: Deviation, sc: Scaled, fa: Factors) -> StateSpace:
     realization_u = statespace.delay_realization(dev.k_lag, NAMES)
     exact_u = statespace.delay_realization(dev.k_exact, NAMES)
     a0, (a1, _) = exact.matrix, exact.delayed[0]
-    size = realization.matrix.shape[0]
-    eig_det = sp.expand((lam * sp.eye(size) - realization.matrix).det(method="berkowitz"))
-    eig_ok = sp.expand(eig_det * fa.f8c[0] - fa.f8.as_expr()) == 0
+    eig_ok = charpoly.is_characteristic_polynomial(realization.matrix, fa.f8c)
     quasi = sp.expand(sc.k17_exact.det(method="berkowitz"))
     dde_det = sp.expand((lam * sp.eye(a0.shape[0]) - a0 - a1 * sp.exp(-lam * tau)).det(method="berkowitz"))
     dde_factor, dde_ok = proportional(quasi, dde_det, [lam, sp.exp(-lam * tau)])
