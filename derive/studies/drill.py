@@ -19,6 +19,7 @@ from ..symbolic import dsubdivision
 from ..symbolic.charpoly import LAMBDA
 from ..symbolic.declarations import Derivation
 from . import comparison
+from .forced import step_figure
 from .tables import Figure, Study, Table, adaptive
 
 TAUS = (1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0)
@@ -163,8 +164,25 @@ def study(derivation: Derivation) -> Study:
         "eigenvalues at T = 0)."))
     tables.append(_experiment_readings(num, base))
     figures = (_fstar_figure(num, points, method_names), _kf_figure(num, base), _chart(num, 1.0, 0.1, 1.0),
-               _experiment_figure(num, base))
+               _experiment_figure(num, base), _step(derivation, base))
     return Study(tuple(tables), figures)
+
+
+def _step(derivation: Derivation, base: dict) -> Figure:
+    """A step of the resisting force F_0 (the disturbance w_d of (5), (8)) at the damped point
+    of the chart (alpha = mu = 1, beta = 0.1, tau = 1), below (f = 0.5) and above (f = 2) the
+    exact critical gain; forces in N with the force unit d1 Un = Mn j / r of the section 3.2
+    drive. A step of the desired force is not drawn: at rest it changes the feed speed, not
+    the contact force (F = w_d)."""
+    unit_fn = derivation.function("force_unit")
+    symbols = derivation.spec.symbols(*unit_fn.inputs)
+    unit = float(unit_fn.outputs[0].expr.subs({s: base[s.name] for s in symbols}))
+    point = dict(alpha=1.0, beta=0.1, mu=1.0, tau=1.0)
+    return step_figure(derivation, "exact", {"f = 0.5": {**point, "f": 0.5}, "f = 2": {**point, "f": 2.0}},
+                       level=1.0, unit=unit, duration=40.0, time=(1.0, "1"), disturbance=True,
+                       what="The drill at alpha = mu = 1, beta = 0.1, tau = 1 (dimensionless time (14)), a step "
+                       "of the resisting force on the tool; at rest the contact force equals it (the feed speed "
+                       "takes up the change). Forces in N for the drive of section 3.2 (d1 Un = Mn j / r).")
 
 
 OBSERVED = {10: "decays", 20: "decays", 50: "grows"}

@@ -13,6 +13,7 @@ from ..models import _two_dof as two_dof
 from ..symbolic import dsubdivision
 from ..symbolic.charpoly import LAMBDA
 from ..symbolic.declarations import Derivation
+from .forced import step_figure
 from .tables import Figure, Study, Table
 
 # The chart of Fig. 2: delay range, gain range, raster resolution; the band table's ranges.
@@ -30,7 +31,18 @@ def study(derivation: Derivation) -> Study:
                     "principle between the exact boundaries. Curves: D-subdivision (19)-(20) for n = 1, 2, ...; "
                     "dashed: the static boundary P = 0 and the line P = 1; dotted: n pi/omega_n1. Parameters (15).",
                     draw_chart, data)
-    return Study((chart.band_table(),), (figure,))
+    return Study((chart.band_table(),), (figure, _step(derivation)))
+
+
+def _step(derivation: Derivation) -> Figure:
+    """A 10 N step of the desired force at the parameters (15) with tau = 5 ms, inside the
+    stable band (P = 0.5) and above it (P = 1.2)."""
+    base = {p.name: p.default for p in two_dof.PHYSICAL} | {"tau": 0.005}
+    return step_figure(derivation, "exact", {"P = 0.5": {**base, "P": 0.5}, "P = 1.2": {**base, "P": 1.2}},
+                       level=10.0, unit=1.0, duration=5.0, time=(1.0, "s"),
+                       what="The actuator and workpiece of (15) under the continuous delay tau = 5 ms, the "
+                       "sensor force k_s (q2 - q1); the desired force enters the law (2) undelayed. At rest the "
+                       "contact force equals the desired force (the actuator has no spring to ground).")
 
 
 class Chart:

@@ -12,6 +12,7 @@ import sympy as sp
 from .. import polynomials
 from ..models import _two_dof as two_dof
 from ..symbolic.declarations import Derivation
+from .forced import step_figure
 from .tables import Figure, Study
 
 TAU_MAX, P_RANGE = 0.12, (-0.5, 2.5)
@@ -30,7 +31,20 @@ def study(derivation: Derivation) -> Study:
         f"of map_stable on a {COLUMNS} x {ROWS} grid; undecided cells unshaded). Solid: the boundary of the stable "
         f"grid cells; dashed: the "
         "closed-form boundaries P = 0 (multiplier 1, q(1) = 4 (1 - c1)(1 - c2) P) and P = 1 (all "
-        "multipliers on the unit circle). Parameters (15).", draw_chart, data),))
+        "multipliers on the unit circle). Parameters (15).", draw_chart, data), _step(derivation)))
+
+
+def _step(derivation: Derivation) -> Figure:
+    """A 10 N step of the desired force at the parameters (15) sampled every tau = 20 ms,
+    inside the stable region (P = 0.5) and above it (P = 1.2), with the motion inside the samples."""
+    tau = 0.02
+    base = {p.name: p.default for p in two_dof.PHYSICAL} | {"tau": tau}
+    return step_figure(derivation, "map", {"P = 0.5": {**base, "P": 0.5}, "P = 1.2": {**base, "P": 1.2}},
+                       level=10.0, unit=1.0, duration=300, time=(tau, "s"),
+                       what="The actuator and workpiece of (15) sampled with a zero-order hold every tau = 20 ms, "
+                       "the sensor force k_s (q2 - q1); the step enters the held controller output (22) at the "
+                       "first sample, the force moves inside the samples by the exact flow. At rest the contact "
+                       "force equals the desired force.")
 
 
 class Chart:
