@@ -237,9 +237,62 @@ def sampled_model(spec: ModelSpec, plant, controller: TransferFunction, gain: st
         Formula("charpoly", source, "Characteristic polynomial of the map in the entries of A_d, B_d",
                 sp.collect(charpoly.as_expr(), Z)),
     ]
+    forcing = _inputs(n, q, steps, (entries_a, entries_b, a, b, c), (gc, jc), g, h, inputs, source,
+                      hold_definitions, accuracy)
+    functions += [forcing] if forcing else []
     stability = [StabilityMethod("schur", "schur", "map_charpoly", "Schur-Cohn test of the characteristic "
                                  "polynomial of the map"),
-                 StabilityMethod("map", "map", "map_matrix", "spectral radius of the exact map of one period")]
+                 StabilityMethod("map", "map", "map_matrix", "spectral radius of the exact map of one period",
+                                 forcing="forcing" if forcing else "")]
     symbols = {p.name: p.symbol for p in spec.parameters}
     return Derivation(spec, derived, functions, list(printed), proven, stability, {**symbols, "z": Z},
                       searches=searches)
+
+
+def _inputs(n: int, q: int, steps: int, plant, controller, g, h, inputs, source, definitions,
+            accuracy) -> Function | None:
+    """The inputs and the output of the map: the set point r of the fed-back output, sampled
+    with it (e(j) = r(j) − y(j), so r enters the controller state by G and u(j) by g J), a
+    disturbance d at the plant input (x' = A x + B (u + d), continuous in time) and the output
+    row C on x. With a computation delay (d ≥ 1) the held input u(j − d) is a state, so the
+    flow inside a sample is z' = h (A x + B u(j − d)) on the plant rows (the others held;
+    time in samples) with the disturbance column h B, and the map's disturbance column
+    ∫_0^1 e^{flow (1 − s)} ds bd follows at run time; without one (d = 0: u(j) depends on
+    x(j), not a state) no flow is declared and bd is the column B_d of the map itself (a
+    constant d over a sample is held exactly). None where a parameter is named like an output."""
+    entries_a, entries_b, a, b, c = plant
+    gc, jc = controller
+    names = {"bF", "bd", "cF", "flow"}
+    if names & set(inputs):
+        return None
+    dim = n + q + steps
+    b_f = sp.zeros(dim, 1)
+    b_f[n:n + q, 0] = gc
+    if steps == 0:
+        b_f[:n, 0] = g * jc[0, 0] * entries_b
+    else:
+        b_f[n + q, 0] = g * jc[0, 0]
+    c_f = sp.zeros(1, dim)
+    c_f[0, :n] = c
+    outputs = [Output("bF", b_f.applyfunc(sp.expand), "input of the set point r(j) of the fed-back output, sampled "
+                      "with it: e(j) = r(j) - y(j)")]
+    if steps == 0:
+        b_d = sp.zeros(dim, 1)
+        b_d[:n, 0] = entries_b
+        outputs.append(Output("bd", b_d, "input of a constant disturbance d at the plant input over one period "
+                              "(B_d on x)"))
+    else:
+        flow = sp.zeros(dim, dim)
+        flow[:n, :n] = h * a
+        flow[:n, dim - 1] = h * b
+        b_d = sp.zeros(dim, 1)
+        b_d[:n, 0] = h * b
+        outputs += [Output("flow", flow, "flow z' = flow z + bd d inside a sample on the states of the map, time in "
+                           "samples (the plant driven by the held u(j-d); the other rows held)"),
+                    Output("bd", b_d, "input of a disturbance d at the plant input in the flow")]
+    outputs.append(Output("cF", c_f, "the fed-back output y = C x on the states of the map"))
+    return Function("forcing", inputs, tuple(outputs), source,
+                    "Inputs and output of the map: z(j+1) = Phi z(j) + bF r(j) (+ the disturbance d at the plant "
+                    "input), y = cF z; the motion inside a sample by the flow where the held input is a state.",
+                    definitions=definitions if steps == 0 else (), accuracy=accuracy)
+
