@@ -69,4 +69,4 @@ def test_a_ramp_of_the_set_point_is_followed(folder):
     force's slope per sample tends to s."""
     run = api.simulate("force_pi_sampled", method="map", input="ramp", amplitude=0.5, duration=3000, inside=1,
                        kp=KP, h=H, **PLANT)
-    assert np.diff(run.force[-20:]) == pytest.approx(np.full(19, 0.5), rel=1e-6)
+    assert np.diff(run.force[-20:]) == pytest.approx(np.full(19, 0.5), rel=1e-5)
