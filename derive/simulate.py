@@ -290,9 +290,11 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
         if flow is not None and inside > 1:
             sample_t = t
             if acting:
-                t_fine, fine = responses.period_inside((flow, io["flow_act"]), (io["g"], io["g_act"]), io["entry"],
-                                                       int(round(float(io["act"][0]))), int(round(period)), z,
-                                                       level, inside)
+                pushed = io.get("gd", np.zeros_like(io["g"])) * disturbance / unit
+                t_fine, fine = responses.period_inside((flow, io["flow_act"]),
+                                                       (io["g"] * level + pushed, io["g_act"] * level + pushed),
+                                                       io["entry"], int(round(float(io["act"][0]))),
+                                                       int(round(period)), z, 1.0, inside)
                 names = state_names(next(o.description for o in _function(model, m.forcing).outputs
                                          if o.name == "flow"), fine.shape[1])
             else:

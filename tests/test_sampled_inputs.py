@@ -44,6 +44,7 @@ def test_first_order_loop_inputs_and_rest_against_the_hold_by_hand():
     assert float(io["cF"].ravel() @ rest) == pytest.approx((3 * r + d) / (2 + 3), rel=1e-13)
 
 
+@pytest.mark.slow
 def test_with_a_computation_delay_the_flow_reproduces_the_plant_rows_of_the_map():
     """steps = 1: the held u(j − 1) is the last state; e^{flow} gives the map's plant row
     (e^{−ah}, …, (1 − e^{−ah})/a) and the set point enters u(j) by g (the delay line)."""

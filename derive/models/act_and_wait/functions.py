@@ -97,16 +97,19 @@ def forcing(r: Steps, inputs5: tuple, domain_k: dict, structure: tuple) -> Funct
         "forcing", inputs5,
         (Output("bF", io.b_f, "input of the monodromy over its period per unit of the desired position change "
                 "w_F/k, the desired force held at every sample"),
+         Output("bd", io.b_d, "input of the monodromy over its period per unit of a constant disturbance force "
+                "on the mass d/k"),
          Output("cF", io.c_f, "contact force k x on the states, in units of k times the length unit"),
          Output("flow", io.flow, "flow of a waiting step on (x, x', u), time in samples (u held: D x of the "
                 "period's start)"),
          Output("flow_act", io.flow_act, "flow of the acting step on (x, x', u)"),
          Output("g", io.g, "input of w_F/k in the flow of a waiting step"),
          Output("g_act", io.g_act, "input of w_F/k in the flow of the acting step"),
+         Output("gd", io.g_d, "input of d/k in the flow of every step"),
          Output("entry", io.entry, "(x, x', u) at the start of a period from the state of the monodromy"),
          Output("act", io.act, "the acting step of the period (0 for K = 1)")),
         "(13), (19), (20)", "Inputs, contact force and the flows inside the samples of the monodromy: "
-        "z(K) = Phi z(0) + bF w_F/k, F = k cF z; inside step i of a period y' = flow y + g w_F/k from "
-        "y = entry z(0) (flow_act, g_act in step act).",
+        "z(K) = Phi z(0) + bF w_F/k + bd d/k, F = k cF z; inside step i of a period y' = flow y + g w_F/k "
+        "+ gd d/k from y = entry z(0) (flow_act, g_act in step act).",
         domains=domain_k, constraints=structure, definitions=r.mp.defs_ab + r.mp.defs_m + io.defs,
         accuracy=accuracy(inputs5, rtol=POWER_RTOL))

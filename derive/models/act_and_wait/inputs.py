@@ -11,6 +11,11 @@ u(0) = D x(0) acts in step R only, so with a constant w,
 and Σ_{i<K} A^{K−1−i} B = ∫_0^K e^{Ahat s} ds Bhat (K unit holds of a constant input are
 the continuous integral), which is closed in K like A^K. K = 1 (the continuous
 controller Psi on (x, x', u(j−1))): the held input of every step is the active one.
+A disturbance force d on the mass (:func:`.physics.disturbance_feed`) enters (18) as
+Bhat e_d d/k with e_d independent of the gain (it acts at every instant, the controller
+sees it only through x), so a constant d gives e_d ∫_0^K e^{Ahat s} ds Bhat d/k over the
+period (e_d B d/k for K = 1, where the held u(j−1) does not see it) and e_d Bhat d/k in the
+flow of every sample, acting or waiting.
 The contact force is k x: in units of k times the length unit, the output row picks x."""
 from __future__ import annotations
 
@@ -21,7 +26,7 @@ import sympy as sp
 from ...symbolic import discrete
 from .maps import Hold, Maps
 from .parameters import MODEL
-from .physics import desired_force_feed
+from .physics import desired_force_feed, disturbance_feed
 
 
 @dataclass(frozen=True)
@@ -30,11 +35,13 @@ class Inputs:
     period's start, the flow ``flow_act`` in step ``act`` of the period, ``flow`` in the others."""
 
     b_f: sp.Matrix       # the period map's input column (on the states of the monodromy)
+    b_d: sp.Matrix       # the period map's column of a constant disturbance force d/k on the mass
     c_f: sp.Matrix       # the contact force row, in units of k times the length unit
     flow: sp.Matrix      # the flow of a waiting step on (x, x', u_held), time in samples
     flow_act: sp.Matrix  # the flow of the acting step
     g: sp.Matrix         # the input column of a waiting step
     g_act: sp.Matrix     # the input column of the acting step
+    g_d: sp.Matrix       # the disturbance column of the flow in every step
     entry: sp.Matrix     # y at the start of a period from the monodromy's state z
     act: sp.Expr         # the acting step in the period: R (K >= R + 1), 0 (K = 1)
     feed: tuple          # e(g = 0), e(g = 1)
@@ -55,13 +62,19 @@ def inputs(a_hat: sp.Matrix, b_hat: sp.Matrix, zeta, zoh: Hold, mp: Maps) -> Inp
     act_and_wait = wait * sp.Matrix([s1, s2]) + (active - wait) * q
     continuous = active * zoh.b_sym
     b_f = sp.Matrix([sp.Piecewise((c, mp.continuous), (a, True)) for c, a in zip(continuous, act_and_wait)] + [0])
+    e_d = disturbance_feed(alpha, zeta, g * P)
+    if e_d.has(g):
+        raise ValueError(f"the disturbance enters through the switched gain: {e_d}")
+    b_d = sp.Matrix([sp.Piecewise((e_d * c, mp.continuous), (e_d * a, True))
+                     for c, a in zip(zoh.b_sym, sp.Matrix([s1, s2]))] + [0])
     held = sp.zeros(3, 3)
     held[:2, :2] = a_hat
     flow_act = held.copy()
     flow_act[:2, 2] = b_hat
     entry = sp.Matrix([[1, 0, 0], [0, 1, 0], [sp.Piecewise((0, mp.continuous), (P, True)), 0,
                                               sp.Piecewise((1, mp.continuous), (0, True))]])
-    return Inputs(b_f=b_f, c_f=sp.Matrix([[1, 0, 0]]), flow=held, flow_act=flow_act,
+    return Inputs(b_f=b_f, b_d=b_d, c_f=sp.Matrix([[1, 0, 0]]), flow=held, flow_act=flow_act,
                   g=(wait * b_hat).col_join(sp.zeros(1, 1)), g_act=(active * b_hat).col_join(sp.zeros(1, 1)),
+                  g_d=(e_d * b_hat).col_join(sp.zeros(1, 1)),
                   entry=entry, act=sp.Piecewise((0, mp.continuous), (R, True)), feed=(wait, active),
                   defs=tuple(zip((s1, s2), period_integral)))

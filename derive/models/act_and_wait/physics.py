@@ -81,12 +81,27 @@ def desired_force_feed(alpha, zeta, P):
     the state-space form (18) as Bhat e (w / k), the desired position change w / k as the
     input: e = −(1 + P) for the gain ``P`` (a symbol, or the switched g P of (20); g = 0
     leaves −1, the feedforward alone)."""
+    return _feed(alpha, zeta, P, disturbance=False)
+
+
+def disturbance_feed(alpha, zeta, P):
+    """(14) with a disturbance force d on the mass beside the control force (continuous in
+    time, not sampled: a constant d is the same at every instant of a sample), through the
+    chain (14) -> (15) -> (17) of :func:`equation_of_motion`; returns e_d such that d enters
+    (18) as Bhat e_d (d / k) (no dependence on the gain: the controller does not see d
+    until it moves x)."""
+    return _feed(alpha, zeta, P, disturbance=True)
+
+
+def _feed(alpha, zeta, P, disturbance: bool):
+    """The factor e of Bhat of an input v (a length: w / k or d / k) in (17): the desired
+    force F_d = k (q_d + v) (``disturbance`` False) or a force k v on the mass (True)."""
     mb, k, b, dt = MODEL.symbols("mb", "k", "b", "dt")
-    v = sp.Symbol("v", real=True)  # the desired position change w / k
+    v = sp.Symbol("v", real=True)  # the desired position change w / k, or the disturbance d / k
     qd = sp.Symbol("q_d", real=True)
-    fd = k * (qd + v)
+    fd = k * qd if disturbance else k * (qd + v)
     q, q_prev = qd + X, qd + X_PREV
-    eq14 = mb * XDDOT + b * XDOT + k * q - (fd - P * (k * q_prev - fd))
+    eq14 = mb * XDDOT + b * XDOT + k * q - (fd - P * (k * q_prev - fd)) - (k * v if disturbance else 0)
     monic = sp.expand(eq14 / eq14.coeff(XDDOT))
     eq15 = sp.expand(monic.subs({k: mb * OMEGA_N**2, b: 2 * zeta * mb * OMEGA_N}))
     scaled = sp.expand(eq15.subs({XDOT: X1 / dt, XDDOT: X2 / dt**2}) * dt**2)
@@ -96,5 +111,5 @@ def desired_force_feed(alpha, zeta, P):
     bhat = -sp.cancel(eq17.coeff(X_PREV) / P)
     feed = sp.cancel(-eq17.coeff(v) / bhat)
     if feed.free_symbols - P.free_symbols:
-        raise ValueError(f"the desired force does not enter through Bhat alone: {feed}")
+        raise ValueError(f"the input does not enter through Bhat alone: {feed}")
     return feed
