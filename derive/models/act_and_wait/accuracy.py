@@ -30,6 +30,10 @@ RANGES = {"alpha": Range(1e-3, 10.0), "zeta": Range(1e-3, 100.0), "P": Range(-1e
           "R": Range(1, 999), "mb": Range(1e-3, 1e6), "k": Range(1e-3, 1e9), "b": Range(1e-3, 1e9),
           "dt": Range(1e-6, 10.0)}
 CHARPOLY_RTOL = 1e-11
+TUNED_RTOL = 1e-8
+TUNED_RANGES = {"alpha": Range(1e-3, 0.5), "zeta": Range(1e-2, 10.0), "K": Range(2, 100), "R": Range(1, 99)}
+"""The tuned gain's closed form (:mod:`.tuned`): the charts' alpha and beyond, up to 100 samples per period
+(the double root's quadratic loses digits where the entries of A^K are far apart)."""
 POWER_RTOL = 1e-9
 """The matrix M = A^K + A^(K-R-1) B D: worst 1.1e-10 relative at 1e5 log-uniform points (pytest -m slow)."""
 """The characteristic polynomial is accurate to 1e-11 relative to its largest coefficient."""

@@ -6,7 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ...symbolic.declarations import Accuracy, Constraint, Function, Output, Search
-from .accuracy import CHARPOLY_RTOL, CUBIC, POWER_RTOL, accuracy
+from .accuracy import CHARPOLY_RTOL, CUBIC, EXPONENT, POWER_RTOL, TUNED_RANGES, TUNED_RTOL, accuracy
 from .parameters import MODEL
 from .steps import Steps
 
@@ -69,6 +69,19 @@ def functions(r: Steps) -> list[Function]:
                  "in P (fold: multiplier +1, flip: -1, hopf: det M = 1).",
                  domains=domain_k, constraints=act_only, definitions=defs_m,
                  accuracy=accuracy(("alpha", "zeta", "K", "R"), rtol=1e-8, beyond=1e4)),
+        Function("tuned_gain", ("alpha", "zeta", "K", "R"),
+                 (Output("P_opt", r.tn.gain, "the gain P of the smallest spectral radius of M over all real P: "
+                         "the two multipliers coincide"),
+                  Output("rho_opt", r.tn.radius, "the spectral radius of M at P_opt (the double multiplier's "
+                         "modulus); stable at P_opt iff rho_opt < 1")),
+                 "(9)", "Model act_and_wait, method eig (the act-and-wait map M of one period, K >= R + 1): the "
+                 "proportional gain that minimizes the spectral radius of M (the fastest decay per period), in "
+                 "closed form from the double-root condition of its characteristic polynomial (tr M and det M are "
+                 "affine in P). Not for the continuous controller (K = 1).",
+                 domains=domain_k, constraints=act_only, definitions=defs_m + r.tn.definitions,
+                 accuracy=Accuracy(TUNED_RTOL, {n: TUNED_RANGES[n] for n in ("alpha", "zeta", "K", "R")},
+                                   (EXPONENT,), "checked against a brute-force scan of the spectral radius "
+                                   "(tests/test_tuned_gain.py)")),
         forcing(r, inputs5, domain_k, structure),
         Function("force_unit", ("k",),
                  (Output("F_unit", MODEL.parameter("k").symbol, "force of one unit of the contact force of "

@@ -13,6 +13,7 @@ from .inputs import Inputs, inputs
 from .maps import Boundaries, Hold, Maps, boundaries, hold, maps
 from .parameters import MODEL
 from .physics import equation_of_motion, force_error, switched
+from .tuned import Tuned, tuned
 
 
 @dataclass(frozen=True)
@@ -38,6 +39,7 @@ class Steps:
     eq22: sp.Expr        # the act-and-wait variational system (22)
     rhs23: sp.Matrix     # its state-space right side (23)       # IV, Table I
     io: Inputs           # the desired force in and the contact force out (13), (20)
+    tn: Tuned            # the gain of the smallest spectral radius of M (9)
 
 
 def steps() -> Steps:
@@ -56,4 +58,4 @@ def steps() -> Steps:
     eq22, rhs23 = switched(alpha, zeta, P, g)
     io = inputs(a_hat, b_hat, zeta, zoh, mp)
     return Steps(a_hat, b_hat, d_hat, eq15, eq17, dimensionless, zoh, mp, bd, f26, frequency_symbols, fe12, friction_c,
-                 ck, ex, g, eq22, rhs23, io)
+                 ck, ex, g, eq22, rhs23, io, tuned(mp.m_sym))
