@@ -42,7 +42,7 @@ def _tuned(alpha, zeta, K, R):
 
 SLOW = pytest.mark.slow
 POINTS = [(0.05, 1.57, 2, 1), (0.1, 0.3, 3, 1), pytest.param(0.02474, 1.57, 2, 1, marks=SLOW),
-          pytest.param(0.01, 0.05, 4, 2, marks=SLOW), pytest.param(0.3, 2.0, 5, 3, marks=SLOW),
+          pytest.param(0.01, 0.05, 4, 2, marks=SLOW), pytest.param(0.3, 0.4, 5, 3, marks=SLOW),
           pytest.param(0.004, 5.0, 3, 2, marks=SLOW), pytest.param(0.2, 0.02, 2, 1, marks=SLOW),
           pytest.param(0.0015, 0.5, 10, 4, marks=SLOW)]
 
@@ -66,7 +66,8 @@ def test_tuned_gain_is_the_minimum_of_a_brute_force_scan(alpha, zeta, K, R):
 @pytest.mark.slow
 def test_tuned_gain_agrees_with_tune_and_refuses_outside_its_domain():
     """At test a (alpha = 0.02474, zeta = 1.57, K = 2) the bracketing search of ``api.tune``
-    over P finds the same gain; K = 1 (the continuous controller) is refused in one line."""
+    over P finds the same gain; K = 1 (the continuous controller) and a point beyond the accurate
+bound 2 pi alpha K zeta < 4 are refused."""
     p_opt, rho_opt = _tuned(0.02474, 1.57, 2, 1)
     found = api.tune("act_and_wait", "P", p_opt - 5.0, p_opt + 5.0, method="eig", alpha=0.02474, zeta=1.57,
                      K=2, R=1)
@@ -74,3 +75,5 @@ def test_tuned_gain_agrees_with_tune_and_refuses_outside_its_domain():
     assert found.measure == pytest.approx(rho_opt, rel=1e-6)
     with pytest.raises(ValueError, match="K >= R \\+ 1"):
         _tuned(0.05, 1.57, 1, 1)
+    with pytest.raises(ValueError, match="2 pi alpha K zeta < 4"):
+        _tuned(0.13, 2.44, 12, 1)

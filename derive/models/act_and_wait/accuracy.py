@@ -32,8 +32,8 @@ RANGES = {"alpha": Range(1e-3, 10.0), "zeta": Range(1e-3, 100.0), "P": Range(-1e
 CHARPOLY_RTOL = 1e-11
 TUNED_RTOL = 1e-8
 TUNED_RANGES = {"alpha": Range(1e-3, 0.5), "zeta": Range(1e-2, 10.0), "K": Range(2, 100), "R": Range(1, 99)}
-"""The tuned gain's closed form (:mod:`.tuned`): the charts' alpha and beyond, up to 100 samples per period
-(the double root's quadratic loses digits where the entries of A^K are far apart)."""
+"""The tuned gain's closed form (:mod:`.tuned`): the charts' alpha and beyond, up to 100 samples per period,
+with :data:`TUNED_BOUND`; its error is relative to max(1, |output|) (P_opt passes through 0)."""
 POWER_RTOL = 1e-9
 """The matrix M = A^K + A^(K-R-1) B D: worst 1.1e-10 relative at 1e5 log-uniform points (pytest -m slow)."""
 """The characteristic polynomial is accurate to 1e-11 relative to its largest coefficient."""
@@ -44,6 +44,9 @@ EXPONENT = Constraint(2 * sp.pi * _ALPHA * _K * _ZETA < _RANGE, f"2 pi alpha K z
                       "overflow or underflow in products of the entries of e^(Ahat K))")
 EXPONENT_ONE = Constraint(2 * sp.pi * _ALPHA * _ZETA < _RANGE, f"2 pi alpha zeta < {real_text(_RANGE.name)} (no "
                           "overflow or underflow in products of the entries of e^Ahat)")
+TUNED_BOUND = Constraint(2 * sp.pi * _ALPHA * _K * _ZETA < 4, "2 pi alpha K zeta < 4 (the entries of A^K within "
+                         "e^8 of each other: beyond, det M and the double root's quadratic cancel, 1e-2 relative "
+                         "error at 2 pi alpha K zeta = 19 measured)")
 _CUBIC = real_constant("FORCESTAB_CUBIC_RANGE")
 CUBIC = Constraint(sp.Or(_K > 1, 2 * sp.pi * _ALPHA * _ZETA < _CUBIC),
                    f"K >= 2 or 2 pi alpha zeta < {real_text(_CUBIC.name)} (no overflow in the error bounds of the "

@@ -6,7 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ...symbolic.declarations import Accuracy, Constraint, Function, Output, Search
-from .accuracy import CHARPOLY_RTOL, CUBIC, EXPONENT, POWER_RTOL, TUNED_RANGES, TUNED_RTOL, accuracy
+from .accuracy import CHARPOLY_RTOL, CUBIC, EXPONENT, POWER_RTOL, TUNED_BOUND, TUNED_RANGES, TUNED_RTOL, accuracy
 from .parameters import MODEL
 from .steps import Steps
 
@@ -80,8 +80,8 @@ def functions(r: Steps) -> list[Function]:
                  "affine in P). Not for the continuous controller (K = 1).",
                  domains=domain_k, constraints=act_only, definitions=defs_m + r.tn.definitions,
                  accuracy=Accuracy(TUNED_RTOL, {n: TUNED_RANGES[n] for n in ("alpha", "zeta", "K", "R")},
-                                   (EXPONENT,), "checked against a brute-force scan of the spectral radius "
-                                   "(tests/test_tuned_gain.py)")),
+                                   (EXPONENT, TUNED_BOUND), "checked against a brute-force scan of the spectral "
+                                   "radius (tests/test_tuned_gain.py)", scale=1.0)),
         forcing(r, inputs5, domain_k, structure),
         Function("force_unit", ("k",),
                  (Output("F_unit", MODEL.parameter("k").symbol, "force of one unit of the contact force of "
