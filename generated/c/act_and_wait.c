@@ -1127,26 +1127,153 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
     }
 }
 
-/* Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k, F = k cF z;
-   inside step i of a period y' = flow y + g w_F/k from y = entry z(0) (flow_act, g_act in step act). Eq. (13), (19),
-   (20). */
+/* Model act_and_wait, method eig (the act-and-wait map M of one period, K >= R + 1): the proportional gain that
+   minimizes the spectral radius of M (the fastest decay per period), in closed form from the double-root condition of
+   its characteristic polynomial (tr M and det M are affine in P). Not for the continuous controller (K = 1). Eq.
+   (9). */
+int forcestab_act_and_wait_tuned_gain(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
+        forcestab_real *P_opt, forcestab_real *rho_opt)
+{
+    int status = FORCESTAB_OK;
+    if (!P_opt || !rho_opt) {
+        if (P_opt) *P_opt = FORCESTAB_NAN;
+        if (rho_opt) *rho_opt = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0)) status = 2;
+    else if (!(isfinite(K) && K >= 1 && FORCESTAB_FLOOR(K) >= K)) status = 3;
+    else if (!(isfinite(R) && R >= 1 && FORCESTAB_FLOOR(R) >= R)) status = 4;
+    else if (!(K >= R + 1)) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= FORCESTAB_R(0.5)))) status = 6;
+    else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(100.0))) && (zeta <= 10))) status = 7;
+    else if (!((K >= 2) && (K <= 100))) status = 8;
+    else if (!((R >= 1) && (R <= 99))) status = 9;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 10;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < 4)) status = 11;
+
+    if (status != FORCESTAB_OK) {
+        *P_opt = FORCESTAB_NAN;
+        *rho_opt = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (zeta*zeta);
+        const forcestab_real w1 = w0 - 1;
+        const int w2 = zeta < 1;
+        const forcestab_real w3 = FORCESTAB_SQRT(((w2) ? (-w1) : (1)));
+        const forcestab_real w4 = FORCESTAB_R(3.14159265358979323846)*alpha;
+        const forcestab_real w5 = 2*w4;
+        const forcestab_real w6 = w3*w5;
+        const forcestab_real w7 = K*w6;
+        const forcestab_real w8 = FORCESTAB_SIN(w7);
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/w3);
+        const forcestab_real w10 = w4*zeta;
+        const forcestab_real w11 = 2*w10;
+        const forcestab_real w12 = K*w11;
+        const forcestab_real w13 = -w12;
+        const forcestab_real w14 = w9*FORCESTAB_EXP(((w2) ? (w13) : (0)));
+        const int w15 = zeta >= 1;
+        const int w16 = zeta > 1;
+        const int w17 = (w15) && (w16);
+        const forcestab_real w18 = FORCESTAB_SQRT(((w17) ? (w1) : (1)));
+        const forcestab_real w19 = w18*w5;
+        const forcestab_real w20 = ((w17) ? (K*w19) : (0));
+        const forcestab_real w21 = FORCESTAB_SINH(w20);
+        const forcestab_real w22 = (FORCESTAB_R(1.0)/w18);
+        const forcestab_real w23 = w22*FORCESTAB_EXP(((w17) ? (w13) : (0)));
+        const int w24 = (w15) && (zeta <= 1);
+        const forcestab_real w25 = FORCESTAB_EXP(((w24) ? (w13) : (0)));
+        const forcestab_real w26 = ((w2) ? (w14*(w3*FORCESTAB_COS(w7) + w8*zeta))
+                : (((w16) ? (w23*(w18*FORCESTAB_COSH(w20) + w21*zeta)) : (w25*(w12 + 1)))));
+        const forcestab_real w27 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w28 = (FORCESTAB_R(0.5))*w27;
+        const forcestab_real w29 = ((w2) ? (w14*w28*w8) : (((w16) ? (w21*w23*w28) : (K*w25))));
+        const forcestab_real w30 = 4*w29;
+        const forcestab_real w31 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w32 = (alpha*alpha);
+        const forcestab_real w33 = w31*w32;
+        const forcestab_real w34 = K - R - 1;
+        const forcestab_real w35 = w34*w6;
+        const forcestab_real w36 = FORCESTAB_SIN(w35);
+        const forcestab_real w37 = w11*w34;
+        const forcestab_real w38 = -w37;
+        const forcestab_real w39 = w9*FORCESTAB_EXP(((w2) ? (w38) : (0)));
+        const forcestab_real w40 = ((w17) ? (w19*w34) : (0));
+        const forcestab_real w41 = FORCESTAB_SINH(w40);
+        const forcestab_real w42 = w22*FORCESTAB_EXP(((w17) ? (w38) : (0)));
+        const forcestab_real w43 = FORCESTAB_EXP(((w24) ? (w38) : (0)));
+        const forcestab_real w44 = ((w2) ? (w39*(w3*FORCESTAB_COS(w35) + w36*zeta))
+                : (((w16) ? (w42*(w18*FORCESTAB_COSH(w40) + w41*zeta)) : (w43*(w37 + 1)))));
+        const forcestab_real w45 = FORCESTAB_SIN(w6);
+        const forcestab_real w46 = FORCESTAB_EXP(((w2) ? (w11) : (0)));
+        const forcestab_real w47 = w3*FORCESTAB_COS(w6);
+        const forcestab_real w48 = -w11;
+        const forcestab_real w49 = w9*FORCESTAB_EXP(((w2) ? (w48) : (0)));
+        const forcestab_real w50 = (FORCESTAB_R(0.25))/(w31*w32);
+        const forcestab_real w51 = ((w17) ? (w19) : (0));
+        const forcestab_real w52 = FORCESTAB_SINH(w51);
+        const forcestab_real w53 = w18*FORCESTAB_EXP(((w17) ? (w11) : (0)));
+        const forcestab_real w54 = w18*FORCESTAB_COSH(w51);
+        const forcestab_real w55 = w22*FORCESTAB_EXP(((w17) ? (w48) : (0)));
+        const forcestab_real w56 = FORCESTAB_EXP(((w24) ? (w48) : (0)));
+        const forcestab_real w57 = 1 - FORCESTAB_EXP(((w24) ? (w11) : (0)));
+        const forcestab_real w58 = ((w2) ? (w49*w50*(w3*w46 - w45*zeta - w47))
+                : (((w16) ? (-w50*w55*(w52*zeta - w53 + w54)) : (w50*w56*(-w11 - w57)/w0))));
+        const forcestab_real w59 = 4*w58;
+        const forcestab_real w60 = ((w2) ? (w28*w36*w39) : (((w16) ? (w28*w41*w42) : (w34*w43))));
+        const forcestab_real w61 = 4*w60;
+        const forcestab_real w62 = w33*(-w10*w59 + ((w2) ? (w27*w49
+                *(-w0*w45 + w3*w46*zeta + (FORCESTAB_R(0.5))*w45 - w47*zeta))
+                : (((w16) ? (-w27*w55*(w0*w52 - FORCESTAB_R(0.5)*w52 - w53*zeta + w54*zeta))
+                : (w27*w56*(-w10 - w57)/zeta)))));
+        const forcestab_real p11 = w26;
+        const forcestab_real p12 = w29;
+        const forcestab_real p21 = -w30*w33;
+        const forcestab_real p22 = -w10*w30 + w26;
+        const forcestab_real q1 = -w33*w44*w59 - w61*w62;
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
+                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w58
+                *w60 - 4*w62*(-w10*w61 + w44);
+        const forcestab_real w63 = p12*q2;
+        const forcestab_real w64 = p11*w63;
+        const forcestab_real w65 = p22*q1;
+        const forcestab_real w66 = p12*p21;
+        const forcestab_real tuned_delta = FORCESTAB_FMAX(0, (p12*p12)*(q2*q2) - (q1*q1)*w66 + q1*w64 - w63*w65);
+        const forcestab_real tuned_sign = ((w63 - w65 <= 0) ? (1) : (-1));
+        const forcestab_real mu_opt = (-(p22*p22)*q1 + p22*w63 - q1*w66 + w64)
+                /(p12*q2 - FORCESTAB_SQRT(tuned_delta)*tuned_sign - w65);
+
+        *P_opt = (2*mu_opt - p11 - p22)/q1;
+        *rho_opt = FORCESTAB_FABS(mu_opt);
+        return FORCESTAB_OK;
+    }
+}
+
+/* Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k + bd d/k, F = k
+   cF z; inside step i of a period y' = flow y + g w_F/k + gd d/k from y = entry z(0) (flow_act, g_act in step act). Eq.
+   (13), (19), (20). */
 int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
         forcestab_real R, forcestab_real bF[FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE],
+        forcestab_real bd[FORCESTAB_ACT_AND_WAIT_FORCING_BD_SIZE],
         forcestab_real cF[FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE],
         forcestab_real flow[FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE],
         forcestab_real flow_act[FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE],
         forcestab_real g[FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE],
         forcestab_real g_act[FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE],
+        forcestab_real gd[FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE],
         forcestab_real entry[FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE], forcestab_real *act)
 {
     int status = FORCESTAB_OK;
-    if (!bF || !cF || !flow || !flow_act || !g || !g_act || !entry || !act) {
+    if (!bF || !bd || !cF || !flow || !flow_act || !g || !g_act || !gd || !entry || !act) {
         if (bF) for (int i = 0; i < 3; ++i) bF[i] = FORCESTAB_NAN;
+        if (bd) for (int i = 0; i < 3; ++i) bd[i] = FORCESTAB_NAN;
         if (cF) for (int i = 0; i < 3; ++i) cF[i] = FORCESTAB_NAN;
         if (flow) for (int i = 0; i < 9; ++i) flow[i] = FORCESTAB_NAN;
         if (flow_act) for (int i = 0; i < 9; ++i) flow_act[i] = FORCESTAB_NAN;
         if (g) for (int i = 0; i < 3; ++i) g[i] = FORCESTAB_NAN;
         if (g_act) for (int i = 0; i < 3; ++i) g_act[i] = FORCESTAB_NAN;
+        if (gd) for (int i = 0; i < 3; ++i) gd[i] = FORCESTAB_NAN;
         if (entry) for (int i = 0; i < 9; ++i) entry[i] = FORCESTAB_NAN;
         if (act) *act = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
@@ -1166,11 +1293,13 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
 
     if (status != FORCESTAB_OK) {
         for (int i = 0; i < 3; ++i) bF[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) bd[i] = FORCESTAB_NAN;
         for (int i = 0; i < 3; ++i) cF[i] = FORCESTAB_NAN;
         for (int i = 0; i < 9; ++i) flow[i] = FORCESTAB_NAN;
         for (int i = 0; i < 9; ++i) flow_act[i] = FORCESTAB_NAN;
         for (int i = 0; i < 3; ++i) g[i] = FORCESTAB_NAN;
         for (int i = 0; i < 3; ++i) g_act[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) gd[i] = FORCESTAB_NAN;
         for (int i = 0; i < 9; ++i) entry[i] = FORCESTAB_NAN;
         *act = FORCESTAB_NAN;
         return status;
@@ -1282,6 +1411,9 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
         bF[0] = ((w87) ? (b1*w86) : (-P*q1 - s1));
         bF[1] = ((w87) ? (b2*w86) : (-P*q2 - s2));
         bF[2] = 0;
+        bd[0] = ((w87) ? (-b1) : (-s1));
+        bd[1] = ((w87) ? (-b2) : (-s2));
+        bd[2] = 0;
         cF[0] = 1;
         cF[1] = 0;
         cF[2] = 0;
@@ -1309,6 +1441,9 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
         g_act[0] = 0;
         g_act[1] = -w86*w88;
         g_act[2] = 0;
+        gd[0] = 0;
+        gd[1] = w88;
+        gd[2] = 0;
         entry[0] = 1;
         entry[1] = 0;
         entry[2] = 0;
@@ -1690,19 +1825,43 @@ int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *
     return first_;
 }
 
-/* forcestab_act_and_wait_forcing at many points. */
-int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *bF,
-        forcestab_real *cF, forcestab_real *flow, forcestab_real *flow_act, forcestab_real *g, forcestab_real *g_act,
-        forcestab_real *entry, forcestab_real *act, int *status_)
+/* forcestab_act_and_wait_tuned_gain at many points. */
+int forcestab_act_and_wait_tuned_gain_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *P_opt, forcestab_real *rho_opt, int *status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !zeta || !P || !K || !R || !bF || !cF || !flow || !flow_act || !g || !g_act || !entry || !act
-            || !status_) {
+    if (!alpha || !zeta || !K || !R || !P_opt || !rho_opt || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (P_opt) P_opt[k_] = FORCESTAB_NAN;
+            if (rho_opt) rho_opt[k_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_tuned_gain(alpha[k_], zeta[k_], K[k_], R[k_], &P_opt[k_], &rho_opt[k_]);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_act_and_wait_forcing at many points. */
+int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *bF,
+        forcestab_real *bd, forcestab_real *cF, forcestab_real *flow, forcestab_real *flow_act, forcestab_real *g,
+        forcestab_real *g_act, forcestab_real *gd, forcestab_real *entry, forcestab_real *act, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !P || !K || !R || !bF || !bd || !cF || !flow || !flow_act || !g || !g_act || !gd || !entry
+            || !act || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (bF) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE;
                     ++i_) bF[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE + i_] = FORCESTAB_NAN;
+            if (bd) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_BD_SIZE;
+                    ++i_) bd[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_BD_SIZE + i_] = FORCESTAB_NAN;
             if (cF) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE;
                     ++i_) cF[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE + i_] = FORCESTAB_NAN;
             if (flow) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE;
@@ -1713,6 +1872,8 @@ int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, 
                     ++i_) g[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE + i_] = FORCESTAB_NAN;
             if (g_act) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE;
                     ++i_) g_act[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE + i_] = FORCESTAB_NAN;
+            if (gd) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE;
+                    ++i_) gd[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE + i_] = FORCESTAB_NAN;
             if (entry) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE;
                     ++i_) entry[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE + i_] = FORCESTAB_NAN;
             if (act) act[k_] = FORCESTAB_NAN;
@@ -1722,11 +1883,12 @@ int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, 
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
         const int s_ = forcestab_act_and_wait_forcing(alpha[k_], zeta[k_], P[k_], K[k_], R[k_],
-                bF + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE, cF + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE,
-                flow + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE,
+                bF + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE, bd + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_BD_SIZE,
+                cF + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE, flow + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE,
                 flow_act + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE,
                 g + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE, g_act + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE,
-                entry + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE, &act[k_]);
+                gd + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE, entry
+                + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE, &act[k_]);
         status_[k_] = s_;
         if (first_ == FORCESTAB_OK) first_ = s_;
     }

@@ -95,7 +95,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "3286a19cff3be897"
+#define FORCESTAB_ACT_AND_WAIT_HASH "d66e9bc10ee3e695"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -116,6 +116,8 @@ typedef enum forcestab_status {
 #define forcestab_act_and_wait_stable_evaluate FORCESTAB_LINK_NAME(forcestab_act_and_wait_stable_evaluate)
 #define forcestab_act_and_wait_boundary_gains FORCESTAB_LINK_NAME(forcestab_act_and_wait_boundary_gains)
 #define forcestab_act_and_wait_boundary_gains_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_boundary_gains_many)
+#define forcestab_act_and_wait_tuned_gain FORCESTAB_LINK_NAME(forcestab_act_and_wait_tuned_gain)
+#define forcestab_act_and_wait_tuned_gain_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_tuned_gain_many)
 #define forcestab_act_and_wait_forcing FORCESTAB_LINK_NAME(forcestab_act_and_wait_forcing)
 #define forcestab_act_and_wait_forcing_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_forcing_many)
 #define forcestab_act_and_wait_force_unit FORCESTAB_LINK_NAME(forcestab_act_and_wait_force_unit)
@@ -557,16 +559,68 @@ int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *
         forcestab_real *P_hopf, forcestab_real *P_crit, int *status_);
 #endif
 
+/**
+ * Model act_and_wait, method eig (the act-and-wait map M of one period, K >= R + 1): the proportional gain that
+ *   minimizes the spectral radius of M (the fastest decay per period), in closed form from the double-root condition of
+ *   its characteristic polynomial (tr M and det M are affine in P). Not for the continuous controller (K = 1).
+ * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9).
+ *
+ * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
+ * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
+ * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
+ * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
+ * @param[out] P_opt the gain P of the smallest spectral radius of M over all real P: the two multipliers coincide [1]
+ * @param[out] rho_opt the spectral radius of M at P_opt (the double multiplier's modulus); stable at P_opt iff rho_opt
+ *   < 1 [1]
+ * Accurate to 1e-8 relative to max(1, |value|) for 0.001 <= alpha <= 0.5; 0.01 <= zeta <= 10; 2 <= K <= 100; 1 <= R <=
+ *   99; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); 2 pi
+ *   alpha K zeta < 4 (the entries of A^K within e^8 of each other: beyond, det M and the double root's quadratic
+ *   cancel, 1e-2 relative error at 2 pi alpha K zeta = 19 measured) (checked against a brute-force scan of the spectral
+ *   radius (tests/test_tuned_gain.py)); refuses outside.
+ * Requires K >= R + 1 (status 5 otherwise).
+ * Accurate domain: 0.001 <= alpha <= 0.5 (status 6 otherwise).
+ * Accurate domain: 0.01 <= zeta <= 10 (status 7 otherwise).
+ * Accurate domain: 2 <= K <= 100 (status 8 otherwise).
+ * Accurate domain: 1 <= R <= 99 (status 9 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat
+ *   K)) (status 10 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 4 (the entries of A^K within e^8 of each other: beyond, det M and the double
+ *   root's quadratic cancel, 1e-2 relative error at 2 pi alpha K zeta = 19 measured) (status 11 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_act_and_wait_tuned_gain(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
+        forcestab_real *P_opt, forcestab_real *rho_opt);
+
+#ifndef FORCESTAB_NO_MANY
+/**
+ * forcestab_act_and_wait_tuned_gain at n_ points, structure of arrays: every input and scalar output
+ * of point k at [k]; each array holds n_ values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_act_and_wait_tuned_gain returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_tuned_gain_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *P_opt, forcestab_real *rho_opt, int *status_);
+#endif
+
 #define FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE 3  /* bF: row-major 3x1 */
+#define FORCESTAB_ACT_AND_WAIT_FORCING_BD_SIZE 3  /* bd: row-major 3x1 */
 #define FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE 3  /* cF: row-major 1x3 */
 #define FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE 9  /* flow: row-major 3x3 */
 #define FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE 9  /* flow_act: row-major 3x3 */
 #define FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE 3  /* g: row-major 3x1 */
 #define FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE 3  /* g_act: row-major 3x1 */
+#define FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE 3  /* gd: row-major 3x1 */
 #define FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE 9  /* entry: row-major 3x3 */
 /**
- * Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k, F = k cF z;
- *   inside step i of a period y' = flow y + g w_F/k from y = entry z(0) (flow_act, g_act in step act).
+ * Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k + bd d/k, F = k
+ *   cF z; inside step i of a period y' = flow y + g w_F/k + gd d/k from y = entry z(0) (flow_act, g_act in step act).
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (13), (19), (20).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -576,6 +630,8 @@ int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
  * @param[out] bF input of the monodromy over its period per unit of the desired position change w_F/k, the desired
  *   force held at every sample [1]; FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE (3) values, row-major 3x1
+ * @param[out] bd input of the monodromy over its period per unit of a constant disturbance force on the mass d/k [1];
+ *   FORCESTAB_ACT_AND_WAIT_FORCING_BD_SIZE (3) values, row-major 3x1
  * @param[out] cF contact force k x on the states, in units of k times the length unit [1];
  *   FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE (3) values, row-major 1x3
  * @param[out] flow flow of a waiting step on (x, x', u), time in samples (u held: D x of the period's start) [1];
@@ -586,6 +642,8 @@ int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *
  *   row-major 3x1
  * @param[out] g_act input of w_F/k in the flow of the acting step [1]; FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE (3)
  *   values, row-major 3x1
+ * @param[out] gd input of d/k in the flow of every step [1]; FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE (3) values,
+ *   row-major 3x1
  * @param[out] entry (x, x', u) at the start of a period from the state of the monodromy [1];
  *   FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE (9) values, row-major 3x3
  * @param[out] act the acting step of the period (0 for K = 1) [1]
@@ -609,27 +667,32 @@ int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *
  */
 int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, forcestab_real P, forcestab_real K,
         forcestab_real R, forcestab_real bF[FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE],
+        forcestab_real bd[FORCESTAB_ACT_AND_WAIT_FORCING_BD_SIZE],
         forcestab_real cF[FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE],
         forcestab_real flow[FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE],
         forcestab_real flow_act[FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE],
         forcestab_real g[FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE],
         forcestab_real g_act[FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE],
+        forcestab_real gd[FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE],
         forcestab_real entry[FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE], forcestab_real *act);
 
 #ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_forcing at n_ points, structure of arrays: every input and scalar output of
- * point k at [k], bF (row-major 3x1) at [k * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE], cF (row-major
- * 1x3) at [k * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE], flow (row-major 3x3) at [k *
+ * point k at [k], bF (row-major 3x1) at [k * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE], bd (row-major
+ * 3x1) at [k * FORCESTAB_ACT_AND_WAIT_FORCING_BD_SIZE], cF (row-major 1x3) at [k *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE], flow (row-major 3x3) at [k *
  * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE], flow_act (row-major 3x3) at [k *
  * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE], g (row-major 3x1) at [k *
  * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE], g_act (row-major 3x1) at [k *
- * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE], entry (row-major 3x3) at [k *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE], gd (row-major 3x1) at [k *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE], entry (row-major 3x3) at [k *
  * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE]; each array holds n_ (bF n_ *
- * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE, cF n_ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE, flow n_ *
- * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE, flow_act n_ *
- * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE, g n_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE, g_act n_
- * * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE, entry n_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE)
+ * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE, bd n_ * FORCESTAB_ACT_AND_WAIT_FORCING_BD_SIZE, cF n_ *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE, flow n_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE, flow_act
+ * n_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE, g n_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE,
+ * g_act n_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE, gd n_ *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE, entry n_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE)
  * values, no output overlapping an input. status_[k] and the outputs of point k are the status
  * forcestab_act_and_wait_forcing returns there and the outputs it writes (NaN where status_[k] !=
  * FORCESTAB_OK).
@@ -639,8 +702,8 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
  */
 int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *bF,
-        forcestab_real *cF, forcestab_real *flow, forcestab_real *flow_act, forcestab_real *g, forcestab_real *g_act,
-        forcestab_real *entry, forcestab_real *act, int *status_);
+        forcestab_real *bd, forcestab_real *cF, forcestab_real *flow, forcestab_real *flow_act, forcestab_real *g,
+        forcestab_real *g_act, forcestab_real *gd, forcestab_real *entry, forcestab_real *act, int *status_);
 #endif
 
 /**

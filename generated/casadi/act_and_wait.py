@@ -724,8 +724,99 @@ def _boundary_gains():
                        ["P_fold", "P_flip", "P_hopf", "P_crit"])
 
 
+def _tuned_gain():
+    """Model act_and_wait, method eig (the act-and-wait map M of one period, K >= R + 1): the proportional gain that minimizes the spectral radius of M (the fastest decay per period), in closed form from the double-root condition of its characteristic polynomial (tr M and det M are affine in P). Not for the continuous controller (K = 1). Eq. (9)."""
+    alpha = ca.SX.sym("alpha")
+    zeta = ca.SX.sym("zeta")
+    K = ca.SX.sym("K")
+    R = ca.SX.sym("R")
+    w0 = zeta**2
+    w1 = w0 - 1
+    w2 = (zeta < 1)
+    w3 = ca.sqrt(ca.if_else(w2, -w1, 1))
+    w4 = ca.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = K*w6
+    w8 = ca.sin(w7)
+    w9 = w3**(-1)
+    w10 = w4*zeta
+    w11 = 2*w10
+    w12 = K*w11
+    w13 = -w12
+    w14 = w9*ca.exp(ca.if_else(w2, w13, 0))
+    w15 = (zeta >= 1)
+    w16 = (zeta > 1)
+    w17 = ca.logic_and(w15, w16)
+    w18 = ca.sqrt(ca.if_else(w17, w1, 1))
+    w19 = w18*w5
+    w20 = ca.if_else(w17, K*w19, 0)
+    w21 = ca.sinh(w20)
+    w22 = w18**(-1)
+    w23 = w22*ca.exp(ca.if_else(w17, w13, 0))
+    w24 = ca.logic_and(w15, (zeta <= 1))
+    w25 = ca.exp(ca.if_else(w24, w13, 0))
+    w26 = ca.if_else(w2, w14*(w3*ca.cos(w7) + w8*zeta), ca.if_else(w16, w23*(w18*ca.cosh(w20) + w21*zeta), w25*(w12 + 1)))
+    w27 = 1/(ca.pi*alpha)
+    w28 = (1/2)*w27
+    w29 = ca.if_else(w2, w14*w28*w8, ca.if_else(w16, w21*w23*w28, K*w25))
+    w30 = 4*w29
+    w31 = ca.pi**2
+    w32 = alpha**2
+    w33 = w31*w32
+    w34 = K - R - 1
+    w35 = w34*w6
+    w36 = ca.sin(w35)
+    w37 = w11*w34
+    w38 = -w37
+    w39 = w9*ca.exp(ca.if_else(w2, w38, 0))
+    w40 = ca.if_else(w17, w19*w34, 0)
+    w41 = ca.sinh(w40)
+    w42 = w22*ca.exp(ca.if_else(w17, w38, 0))
+    w43 = ca.exp(ca.if_else(w24, w38, 0))
+    w44 = ca.if_else(w2, w39*(w3*ca.cos(w35) + w36*zeta), ca.if_else(w16, w42*(w18*ca.cosh(w40) + w41*zeta), w43*(w37 + 1)))
+    w45 = ca.sin(w6)
+    w46 = ca.exp(ca.if_else(w2, w11, 0))
+    w47 = w3*ca.cos(w6)
+    w48 = -w11
+    w49 = w9*ca.exp(ca.if_else(w2, w48, 0))
+    w50 = (1/4)/(w31*w32)
+    w51 = ca.if_else(w17, w19, 0)
+    w52 = ca.sinh(w51)
+    w53 = w18*ca.exp(ca.if_else(w17, w11, 0))
+    w54 = w18*ca.cosh(w51)
+    w55 = w22*ca.exp(ca.if_else(w17, w48, 0))
+    w56 = ca.exp(ca.if_else(w24, w48, 0))
+    w57 = 1 - ca.exp(ca.if_else(w24, w11, 0))
+    w58 = ca.if_else(w2, w49*w50*(w3*w46 - w45*zeta - w47), ca.if_else(w16, -w50*w55*(w52*zeta - w53 + w54), w50*w56*(-w11 - w57)/w0))
+    w59 = 4*w58
+    w60 = ca.if_else(w2, w28*w36*w39, ca.if_else(w16, w28*w41*w42, w34*w43))
+    w61 = 4*w60
+    w62 = w33*(-w10*w59 + ca.if_else(w2, w27*w49*(-w0*w45 + w3*w46*zeta + (1/2)*w45 - w47*zeta), ca.if_else(w16, -w27*w55*(w0*w52 - 1/2*w52 - w53*zeta + w54*zeta), w27*w56*(-w10 - w57)/zeta)))
+    p11 = w26
+    p12 = w29
+    p21 = -w30*w33
+    p22 = -w10*w30 + w26
+    q1 = -w33*w44*w59 - w61*w62
+    q2 = 16*ca.pi**4*alpha**4*w58*w60 - 4*w62*(-w10*w61 + w44)
+    w63 = p12*q2
+    w64 = p11*w63
+    w65 = p22*q1
+    w66 = p12*p21
+    tuned_delta = ca.fmax(0, p12**2*q2**2 - q1**2*w66 + q1*w64 - w63*w65)
+    tuned_sign = ca.if_else((w63 - w65 <= 0), 1, -1)
+    mu_opt = (-p22**2*q1 + p22*w63 - q1*w66 + w64)/(p12*q2 - ca.sqrt(tuned_delta)*tuned_sign - w65)
+    outputs = [
+        ca.SX((2*mu_opt - p11 - p22)/q1),
+        ca.SX(abs(mu_opt)),
+    ]
+    return ca.Function("forcestab_act_and_wait_tuned_gain", [alpha, zeta, K, R], outputs,
+                       ["alpha", "zeta", "K", "R"],
+                       ["P_opt", "rho_opt"])
+
+
 def _forcing():
-    """Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k, F = k cF z; inside step i of a period y' = flow y + g w_F/k from y = entry z(0) (flow_act, g_act in step act). Eq. (13), (19), (20)."""
+    """Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k + bd d/k, F = k cF z; inside step i of a period y' = flow y + g w_F/k + gd d/k from y = entry z(0) (flow_act, g_act in step act). Eq. (13), (19), (20)."""
     alpha = ca.SX.sym("alpha")
     zeta = ca.SX.sym("zeta")
     P = ca.SX.sym("P")
@@ -825,17 +916,19 @@ def _forcing():
     w90 = -4*ca.pi*alpha*zeta
     outputs = [
         ca.reshape(ca.vertcat(ca.if_else(w87, b1*w86, -P*q1 - s1), ca.if_else(w87, b2*w86, -P*q2 - s2), 0), 1, 3).T,
+        ca.reshape(ca.vertcat(ca.if_else(w87, -b1, -s1), ca.if_else(w87, -b2, -s2), 0), 1, 3).T,
         ca.reshape(ca.vertcat(1, 0, 0), 3, 1).T,
         ca.reshape(ca.vertcat(0, 1, 0, w89, w90, 0, 0, 0, 0), 3, 3).T,
         ca.reshape(ca.vertcat(0, 1, 0, w89, w90, w89, 0, 0, 0), 3, 3).T,
         ca.reshape(ca.vertcat(0, w88, 0), 1, 3).T,
         ca.reshape(ca.vertcat(0, -w86*w88, 0), 1, 3).T,
+        ca.reshape(ca.vertcat(0, w88, 0), 1, 3).T,
         ca.reshape(ca.vertcat(1, 0, 0, 0, 1, 0, ca.if_else(w87, 0, P), 0, ca.if_else(w87, 1, 0)), 3, 3).T,
         ca.SX(ca.if_else(w87, 0, R)),
     ]
     return ca.Function("forcestab_act_and_wait_forcing", [alpha, zeta, P, K, R], outputs,
                        ["alpha", "zeta", "P", "K", "R"],
-                       ["bF", "cF", "flow", "flow_act", "g", "g_act", "entry", "act"])
+                       ["bF", "bd", "cF", "flow", "flow_act", "g", "g_act", "gd", "entry", "act"])
 
 
 def _force_unit():
@@ -869,6 +962,7 @@ _BUILDERS = {
     "charpoly": _charpoly,
     "stable": _stable,
     "boundary_gains": _boundary_gains,
+    "tuned_gain": _tuned_gain,
     "forcing": _forcing,
     "force_unit": _force_unit,
     "force_error_ratio": _force_error_ratio,

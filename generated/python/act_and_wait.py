@@ -1011,8 +1011,130 @@ Raises:
     }
 
 
+def tuned_gain(alpha, zeta, K, R):
+    """Model act_and_wait, method eig (the act-and-wait map M of one period, K >= R + 1): the proportional gain that minimizes the spectral radius of M (the fastest decay per period), in closed form from the double-root condition of its characteristic polynomial (tr M and det M are affine in P). Not for the continuous controller (K = 1).
+
+    Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (9).
+    Accurate to 1e-8 relative to max(1, |value|) for 0.001 <= alpha <= 0.5; 0.01 <= zeta <= 10; 2 <= K <= 100; 1 <= R <= 99; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); 2 pi alpha K zeta < 4 (the entries of A^K within e^8 of each other: beyond, det M and the double root's quadratic cancel, 1e-2 relative error at 2 pi alpha K zeta = 19 measured) (checked against a brute-force scan of the spectral radius (tests/test_tuned_gain.py)); refuses outside.
+
+    Args:
+        alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
+        zeta: damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
+        K: period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
+        R: feedback delay in sampling steps [1]; domain: R integer >= 1
+
+    Returns:
+        dict with
+        P_opt: the gain P of the smallest spectral radius of M over all real P: the two multipliers coincide [1]
+        rho_opt: the spectral radius of M at P_opt (the double multiplier's modulus); stable at P_opt iff rho_opt < 1 [1]
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: K >= R + 1; 0.001 <= alpha <= 0.5; 0.01 <= zeta <= 10; 2 <= K <= 100; 1 <= R <= 99; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); 2 pi alpha K zeta < 4 (the entries of A^K within e^8 of each other: beyond, det M and the double root's quadratic cancel, 1e-2 relative error at 2 pi alpha K zeta = 19 measured).
+    """
+    alpha = _check("alpha", alpha, "positive")
+    zeta = _check("zeta", zeta, "positive")
+    K = _check("K", K, "positive_integer")
+    R = _check("R", R, "positive_integer")
+    if not ((K >= R + 1)):
+        raise ValueError("tuned_gain: requires K >= R + 1")
+    if not ((alpha >= 1/1000) and (alpha <= 1/2)):
+        raise ValueError("tuned_gain: outside its accurate domain, which requires 0.001 <= alpha <= 0.5")
+    if not ((zeta >= 1/100) and (zeta <= 10)):
+        raise ValueError("tuned_gain: outside its accurate domain, which requires 0.01 <= zeta <= 10")
+    if not ((K >= 2) and (K <= 100)):
+        raise ValueError("tuned_gain: outside its accurate domain, which requires 2 <= K <= 100")
+    if not ((R >= 1) and (R <= 99)):
+        raise ValueError("tuned_gain: outside its accurate domain, which requires 1 <= R <= 99")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("tuned_gain: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
+    if not ((2*math.pi*K*alpha*zeta < 4)):
+        raise ValueError("tuned_gain: outside its accurate domain, which requires 2 pi alpha K zeta < 4 (the entries of A^K within e^8 of each other: beyond, det M and the double root's quadratic cancel, 1e-2 relative error at 2 pi alpha K zeta = 19 measured)")
+
+    w0 = (zeta*zeta)
+    w1 = w0 - 1
+    w2 = (zeta < 1)
+    w3 = _sqrt((-w1 if w2 else 1))
+    w4 = math.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = K*w6
+    w8 = math.sin(w7)
+    w9 = _div(1, w3)
+    w10 = w4*zeta
+    w11 = 2*w10
+    w12 = K*w11
+    w13 = -w12
+    w14 = w9*_exp((w13 if w2 else 0))
+    w15 = (zeta >= 1)
+    w16 = (zeta > 1)
+    w17 = w15 and w16
+    w18 = _sqrt((w1 if w17 else 1))
+    w19 = w18*w5
+    w20 = (K*w19 if w17 else 0)
+    w21 = _sinh(w20)
+    w22 = _div(1, w18)
+    w23 = w22*_exp((w13 if w17 else 0))
+    w24 = w15 and (zeta <= 1)
+    w25 = _exp((w13 if w24 else 0))
+    w26 = ((w14*(w3*math.cos(w7) + w8*zeta)) if w2 else (w23*(w18*_cosh(w20) + w21*zeta)) if w16 else (w25*(w12 + 1)))
+    w27 = _div(1/math.pi, alpha)
+    w28 = (1/2)*w27
+    w29 = ((w14*w28*w8) if w2 else (w21*w23*w28) if w16 else (K*w25))
+    w30 = 4*w29
+    w31 = (math.pi*math.pi)
+    w32 = (alpha*alpha)
+    w33 = w31*w32
+    w34 = K - R - 1
+    w35 = w34*w6
+    w36 = math.sin(w35)
+    w37 = w11*w34
+    w38 = -w37
+    w39 = w9*_exp((w38 if w2 else 0))
+    w40 = (w19*w34 if w17 else 0)
+    w41 = _sinh(w40)
+    w42 = w22*_exp((w38 if w17 else 0))
+    w43 = _exp((w38 if w24 else 0))
+    w44 = ((w39*(w3*math.cos(w35) + w36*zeta)) if w2 else (w42*(w18*_cosh(w40) + w41*zeta)) if w16 else (w43*(w37 + 1)))
+    w45 = math.sin(w6)
+    w46 = _exp((w11 if w2 else 0))
+    w47 = w3*math.cos(w6)
+    w48 = -w11
+    w49 = w9*_exp((w48 if w2 else 0))
+    w50 = _div(1/4, w31*w32)
+    w51 = (w19 if w17 else 0)
+    w52 = _sinh(w51)
+    w53 = w18*_exp((w11 if w17 else 0))
+    w54 = w18*_cosh(w51)
+    w55 = w22*_exp((w48 if w17 else 0))
+    w56 = _exp((w48 if w24 else 0))
+    w57 = 1 - _exp((w11 if w24 else 0))
+    w58 = ((w49*w50*(w3*w46 - w45*zeta - w47)) if w2 else (-w50*w55*(w52*zeta - w53 + w54)) if w16 else (_div(w50*w56*(-w11 - w57), w0)))
+    w59 = 4*w58
+    w60 = ((w28*w36*w39) if w2 else (w28*w41*w42) if w16 else (w34*w43))
+    w61 = 4*w60
+    w62 = w33*(-w10*w59 + ((w27*w49*(-w0*w45 + w3*w46*zeta + (1/2)*w45 - w47*zeta)) if w2 else (-w27*w55*(w0*w52 - 1/2*w52 - w53*zeta + w54*zeta)) if w16 else (_div(w27*w56*(-w10 - w57), zeta))))
+    p11 = w26
+    p12 = w29
+    p21 = -w30*w33
+    p22 = -w10*w30 + w26
+    q1 = -w33*w44*w59 - w61*w62
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w58*w60 - 4*w62*(-w10*w61 + w44)
+    w63 = p12*q2
+    w64 = p11*w63
+    w65 = p22*q1
+    w66 = p12*p21
+    tuned_delta = max(0, (p12*p12)*(q2*q2) - (q1*q1)*w66 + q1*w64 - w63*w65)
+    tuned_sign = ((1) if (w63 - w65 <= 0) else (-1))
+    mu_opt = _div(-(p22*p22)*q1 + p22*w63 - q1*w66 + w64, p12*q2 - _sqrt(tuned_delta)*tuned_sign - w65)
+    return {
+        "P_opt": _div(2*mu_opt - p11 - p22, q1),
+        "rho_opt": abs(mu_opt),
+    }
+
+
 def forcing(alpha, zeta, P, K, R):
-    """Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k, F = k cF z; inside step i of a period y' = flow y + g w_F/k from y = entry z(0) (flow_act, g_act in step act).
+    """Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k + bd d/k, F = k cF z; inside step i of a period y' = flow y + g w_F/k + gd d/k from y = entry z(0) (flow_act, g_act in step act).
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (13), (19), (20).
     Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
@@ -1027,11 +1149,13 @@ def forcing(alpha, zeta, P, K, R):
     Returns:
         dict with
         bF: input of the monodromy over its period per unit of the desired position change w_F/k, the desired force held at every sample [1], 3x1 tuple of rows
+        bd: input of the monodromy over its period per unit of a constant disturbance force on the mass d/k [1], 3x1 tuple of rows
         cF: contact force k x on the states, in units of k times the length unit [1], 1x3 tuple of rows
         flow: flow of a waiting step on (x, x', u), time in samples (u held: D x of the period's start) [1], 3x3 tuple of rows
         flow_act: flow of the acting step on (x, x', u) [1], 3x3 tuple of rows
         g: input of w_F/k in the flow of a waiting step [1], 3x1 tuple of rows
         g_act: input of w_F/k in the flow of the acting step [1], 3x1 tuple of rows
+        gd: input of d/k in the flow of every step [1], 3x1 tuple of rows
         entry: (x, x', u) at the start of a period from the state of the monodromy [1], 3x3 tuple of rows
         act: the acting step of the period (0 for K = 1) [1]
 
@@ -1153,11 +1277,13 @@ Raises:
     w90 = -4*math.pi*alpha*zeta
     return {
         "bF": ((((b1*w86) if w87 else (-P*q1 - s1)), ), (((b2*w86) if w87 else (-P*q2 - s2)), ), (0, ), ),
+        "bd": ((((-b1) if w87 else (-s1)), ), (((-b2) if w87 else (-s2)), ), (0, ), ),
         "cF": ((1, 0, 0, ), ),
         "flow": ((0, 1, 0, ), (w89, w90, 0, ), (0, 0, 0, ), ),
         "flow_act": ((0, 1, 0, ), (w89, w90, w89, ), (0, 0, 0, ), ),
         "g": ((0, ), (w88, ), (0, ), ),
         "g_act": ((0, ), (-w86*w88, ), (0, ), ),
+        "gd": ((0, ), (w88, ), (0, ), ),
         "entry": ((1, 0, 0, ), (0, 1, 0, ), (((0) if w87 else (P)), 0, ((1) if w87 else (0)), ), ),
         "act": ((0) if w87 else (R)),
     }
