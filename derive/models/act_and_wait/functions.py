@@ -6,7 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ...symbolic.declarations import Accuracy, Constraint, Function, Output, Search
-from .accuracy import CHARPOLY_RTOL, CUBIC, POWER_RTOL, accuracy
+from .accuracy import CHARPOLY_RTOL, CUBIC, EXPONENT, POWER_RTOL, TUNED_BOUND, TUNED_RANGES, TUNED_RTOL, accuracy
 from .parameters import MODEL
 from .steps import Steps
 
@@ -69,6 +69,19 @@ def functions(r: Steps) -> list[Function]:
                  "in P (fold: multiplier +1, flip: -1, hopf: det M = 1).",
                  domains=domain_k, constraints=act_only, definitions=defs_m,
                  accuracy=accuracy(("alpha", "zeta", "K", "R"), rtol=1e-8, beyond=1e4)),
+        Function("tuned_gain", ("alpha", "zeta", "K", "R"),
+                 (Output("P_opt", r.tn.gain, "the gain P of the smallest spectral radius of M over all real P: "
+                         "the two multipliers coincide"),
+                  Output("rho_opt", r.tn.radius, "the spectral radius of M at P_opt (the double multiplier's "
+                         "modulus); stable at P_opt iff rho_opt < 1")),
+                 "(9)", "Model act_and_wait, method eig (the act-and-wait map M of one period, K >= R + 1): the "
+                 "proportional gain that minimizes the spectral radius of M (the fastest decay per period), in "
+                 "closed form from the double-root condition of its characteristic polynomial (tr M and det M are "
+                 "affine in P). Not for the continuous controller (K = 1).",
+                 domains=domain_k, constraints=act_only, definitions=defs_m + r.tn.definitions,
+                 accuracy=Accuracy(TUNED_RTOL, {n: TUNED_RANGES[n] for n in ("alpha", "zeta", "K", "R")},
+                                   (EXPONENT, TUNED_BOUND), "checked against a brute-force scan of the spectral "
+                                   "radius (tests/test_tuned_gain.py)", scale=1.0)),
         forcing(r, inputs5, domain_k, structure),
         Function("force_unit", ("k",),
                  (Output("F_unit", MODEL.parameter("k").symbol, "force of one unit of the contact force of "
@@ -97,16 +110,19 @@ def forcing(r: Steps, inputs5: tuple, domain_k: dict, structure: tuple) -> Funct
         "forcing", inputs5,
         (Output("bF", io.b_f, "input of the monodromy over its period per unit of the desired position change "
                 "w_F/k, the desired force held at every sample"),
+         Output("bd", io.b_d, "input of the monodromy over its period per unit of a constant disturbance force "
+                "on the mass d/k"),
          Output("cF", io.c_f, "contact force k x on the states, in units of k times the length unit"),
          Output("flow", io.flow, "flow of a waiting step on (x, x', u), time in samples (u held: D x of the "
                 "period's start)"),
          Output("flow_act", io.flow_act, "flow of the acting step on (x, x', u)"),
          Output("g", io.g, "input of w_F/k in the flow of a waiting step"),
          Output("g_act", io.g_act, "input of w_F/k in the flow of the acting step"),
+         Output("gd", io.g_d, "input of d/k in the flow of every step"),
          Output("entry", io.entry, "(x, x', u) at the start of a period from the state of the monodromy"),
          Output("act", io.act, "the acting step of the period (0 for K = 1)")),
         "(13), (19), (20)", "Inputs, contact force and the flows inside the samples of the monodromy: "
-        "z(K) = Phi z(0) + bF w_F/k, F = k cF z; inside step i of a period y' = flow y + g w_F/k from "
-        "y = entry z(0) (flow_act, g_act in step act).",
+        "z(K) = Phi z(0) + bF w_F/k + bd d/k, F = k cF z; inside step i of a period y' = flow y + g w_F/k "
+        "+ gd d/k from y = entry z(0) (flow_act, g_act in step act).",
         domains=domain_k, constraints=structure, definitions=r.mp.defs_ab + r.mp.defs_m + io.defs,
         accuracy=accuracy(inputs5, rtol=POWER_RTOL))
