@@ -138,8 +138,9 @@ static int forcestab_work_fits(forcestab_work x)
 #define forcestab_drill_crossing_ITERATIONS 64
 #define forcestab_drill_crossing_CELLS 262144L
 #define forcestab_drill_crossing_PHASE FORCESTAB_WORK_R(1.0)
-/* The smallest scan cell relative to its frequency: 256 machine epsilons of the work type. */
-#define forcestab_drill_crossing_RESOLUTION FORCESTAB_WORK_R(5.684341886080802e-14)
+/* The smallest scan cell relative to its frequency: 16 machine epsilons of the work type (the compensated axis
+   resolves the phase on that scale). */
+#define forcestab_drill_crossing_RESOLUTION FORCESTAB_WORK_R(3.552713678800501e-15)
 #define forcestab_drill_crossing_PI FORCESTAB_WORK_R(3.14159265358979323846)
 #define forcestab_drill_crossing_BISECTIONS 128
 #define forcestab_drill_crossing_CONDITION FORCESTAB_WORK_R(4.0)
@@ -148,6 +149,9 @@ static int forcestab_work_fits(forcestab_work x)
    the work type. */
 #define forcestab_drill_crossing_ACCURACY FORCESTAB_WORK_R(1e-09)
 #define forcestab_drill_crossing_TINY FORCESTAB_WORK_R(2.2250738585072014e-308)
+/* Veltkamp's splitting constant 2^27 + 1 and the largest factor (and product) two_product splits. */
+#define forcestab_drill_crossing_SPLIT FORCESTAB_WORK_R(134217729.0)
+#define forcestab_drill_crossing_SPLIT_LIMIT FORCESTAB_WORK_R(3.3484643974570854e+299)
 /* The gain levels (derive/gain_delay.py): at most RETRIES smaller raises of one level, each a quarter of the last
    down to LEVEL_STEP, while the new cells predicted (tau times the new width over PHASE) exceed LEVEL_CELLS; a raise
    grows x4 up to LEVEL_GROWTH after one that scanned at most LEVEL_CELLS cells; LEVEL_MARGIN: the relative margin
@@ -183,17 +187,76 @@ static int forcestab_drill_crossing_finite(const forcestab_work *c, int len)
     return 1;
 }
 
-/* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme. */
+/* s = fl(a + b) and a + b = s + *e exactly (Knuth's TwoSum). */
+static forcestab_work forcestab_drill_crossing_two_sum(forcestab_work a, forcestab_work b, forcestab_work *e)
+{
+    const forcestab_work s = a + b, t = s - a;
+    *e = (a - (s - t)) + (b - t);
+    return s;
+}
+
+/* p = fl(a b) and a b = p + *e exactly (Dekker's TwoProduct by Veltkamp's splitting, no fused multiply-add:
+   built with -ffp-contract=off); *e = 0 where a factor or the product is beyond SPLIT_LIMIT (the splitting would
+   overflow), exact only up to the underflow of *e. */
+static forcestab_work forcestab_drill_crossing_two_product(forcestab_work a, forcestab_work b, forcestab_work *e)
+{
+    const forcestab_work p = a * b;
+    if (!(FORCESTAB_WORK_FABS(a) < forcestab_drill_crossing_SPLIT_LIMIT
+            && FORCESTAB_WORK_FABS(b) < forcestab_drill_crossing_SPLIT_LIMIT
+            && FORCESTAB_WORK_FABS(p) < forcestab_drill_crossing_SPLIT_LIMIT)) {
+        *e = FORCESTAB_WORK_R(0.0);
+        return p;
+    }
+    forcestab_work t = forcestab_drill_crossing_SPLIT * a;
+    const forcestab_work ah = t - (t - a), al = a - ah;
+    t = forcestab_drill_crossing_SPLIT * b;
+    const forcestab_work bh = t - (t - b), bl = b - bh;
+    *e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    return p;
+}
+
+/* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme; c(i w) compensated
+   (Graillat's compensated Horner: the rounding of every product and sum carried along), so that Im D, which
+   cancels at a resonance of D, keeps its digits. */
 static void forcestab_drill_crossing_axis(const forcestab_work *c, int len, forcestab_work w, forcestab_work *v)
 {
-    forcestab_work re = FORCESTAB_WORK_R(0.0), im = FORCESTAB_WORK_R(0.0), dre = FORCESTAB_WORK_R(0.0),
-            dim = FORCESTAB_WORK_R(0.0);
+    forcestab_work re = FORCESTAB_WORK_R(0.0), im = FORCESTAB_WORK_R(0.0), rel = FORCESTAB_WORK_R(0.0),
+            iml = FORCESTAB_WORK_R(0.0);
+    forcestab_work dre = FORCESTAB_WORK_R(0.0), dim = FORCESTAB_WORK_R(0.0);
     for (int k = len - 1; k >= 0; --k) {
         const forcestab_work dre1 = re - dim * w, dim1 = im + dre * w;
-        const forcestab_work re1 = c[k] - im * w, im1 = re * w;
-        dre = dre1; dim = dim1; re = re1; im = im1;
+        forcestab_work pl, ql, sl;
+        const forcestab_work ph = forcestab_drill_crossing_two_product(im, w, &pl),
+                qh = forcestab_drill_crossing_two_product(re, w, &ql);
+        const forcestab_work sh = forcestab_drill_crossing_two_sum(c[k], -ph, &sl);
+        const forcestab_work rel1 = sl - (pl + iml * w), iml1 = ql + rel * w;
+        dre = dre1; dim = dim1; re = sh; rel = rel1; im = qh; iml = iml1;
     }
-    v[0] = re; v[1] = im; v[2] = dre; v[3] = dim;
+    v[0] = re + rel; v[1] = im + iml; v[2] = dre; v[3] = dim;
+}
+
+/* The error of axis's value of c(i w), |c(i w)| = size, in units of eps: 2 size + 4 len^2 eps Sum |c_k| w^k. */
+static forcestab_work forcestab_drill_crossing_rounding(const forcestab_work *c, int len, forcestab_work w,
+        forcestab_work size)
+{
+    return FORCESTAB_WORK_R(2.0) * size + FORCESTAB_WORK_R(4.0) * (forcestab_work)(len * len) * FORCESTAB_WORK_EPSILON
+            * forcestab_drill_crossing_magnitude(c, len, w);
+}
+
+/* Sum_k |c_k| w^k |Re(i^k t) - rho Im(i^k t)|, t = tr + i ti: the first-order move of a crossing gain under relative
+   perturbations of eps of each coefficient (derive/gain_delay.py _structured). */
+static forcestab_work forcestab_drill_crossing_structured(const forcestab_work *c, int len, forcestab_work w,
+        forcestab_work tr, forcestab_work ti, forcestab_work rho)
+{
+    forcestab_work total = FORCESTAB_WORK_R(0.0), power = FORCESTAB_WORK_R(1.0);
+    for (int k = 0; k < len; ++k) {
+        const int turn = k % 4;
+        const forcestab_work a = turn == 0 ? tr : turn == 1 ? -ti : turn == 2 ? -tr : ti;
+        const forcestab_work b = turn == 0 ? ti : turn == 1 ? tr : turn == 2 ? -ti : -tr;
+        total += FORCESTAB_WORK_FABS(c[k]) * power * FORCESTAB_WORK_FABS(a - rho * b);
+        power *= w;
+    }
+    return total;
 }
 
 /* out = (d log|c(i w)|/d omega, d arg c(i w)/d omega, Sum |c_k| w^k / |c(i w)|), (0, 0, inf) where c(i w) = 0. */
@@ -317,28 +380,64 @@ static void forcestab_drill_crossing_record(forcestab_work *best, int side, forc
     }
 }
 
-/* The relative condition of a crossing gain at omega = w in units of the machine epsilon (derive/gain_delay.py). */
-static forcestab_work forcestab_drill_crossing_gain_condition(const forcestab_work *d, int nd, const forcestab_work *r,
-        int nr, const forcestab_work *n, int nn, int m, forcestab_work tau, forcestab_work w)
+/* *gain = |g| of the crossing refined to omega = w, taken at the crossing itself a fraction delta of an ulp from w
+   (solved on the linear model of W and N there); returns its relative condition K in units of eps, inf where W,
+   N or the phase's speed vanish (derive/gain_delay.py _crossing_gain). */
+static forcestab_work forcestab_drill_crossing_crossing_gain(const forcestab_work *d, int nd, const forcestab_work *r,
+        int nr, const forcestab_work *n, int nn, int m, forcestab_work tau, forcestab_work w, forcestab_work *gain)
 {
-    forcestab_work dv[4], rv[4], ls[3];
+    forcestab_work dv[4], rv[4], nv[4];
     forcestab_drill_crossing_axis(d, nd, w, dv);
     forcestab_drill_crossing_axis(r, nr, w, rv);
+    forcestab_drill_crossing_axis(n, nn, w, nv);
+    *gain = FORCESTAB_WORK_INF;
     const forcestab_work c = FORCESTAB_WORK_COS(w * tau), s = FORCESTAB_WORK_SIN(w * tau);
     const forcestab_work wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
     const forcestab_work vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
     const forcestab_work dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
-    const forcestab_work aw2 = wr * wr + wi * wi;
-    forcestab_drill_crossing_log_slopes(n, nn, w, ls);
-    if (!(aw2 > FORCESTAB_WORK_R(0.0) && w > FORCESTAB_WORK_R(0.0)
-            && ls[2] < FORCESTAB_WORK_INF)) return FORCESTAB_WORK_INF;
-    const forcestab_work kappa_w = (forcestab_drill_crossing_magnitude(d, nd, w)
-            + forcestab_drill_crossing_magnitude(r, nr, w) + tau * w
-            * FORCESTAB_WORK_SQRT(dv[0] * dv[0] + dv[1] * dv[1])) / FORCESTAB_WORK_SQRT(aw2);
-    const forcestab_work slope = (forcestab_work)m / w + (dwi * wr - dwr * wi) / aw2 - ls[0];
-    const forcestab_work speed = (dwr * wr + dwi * wi) / aw2 - ls[1];
+    const forcestab_work nr_ = nv[0], ni = nv[1], dnr = nv[2], dni = nv[3];
+    const forcestab_work aw2 = wr * wr + wi * wi, an2 = nr_ * nr_ + ni * ni;
+    if (!(aw2 > FORCESTAB_WORK_R(0.0) && an2 > FORCESTAB_WORK_R(0.0)
+            && w > FORCESTAB_WORK_R(0.0))) return FORCESTAB_WORK_INF;
+    forcestab_work zr = wr * nr_ + wi * ni, zi = wi * nr_ - wr * ni;
+    forcestab_work z1r = -(dwi * nr_ - dwr * ni - (wi * dnr - wr * dni)),
+            z1i = dwr * nr_ + dwi * ni - (wr * dnr + wi * dni);
+    for (int i = 0; i < m % 4; ++i) {
+        forcestab_work t = zr;
+        zr = -zi;
+        zi = t;
+        t = z1r;
+        z1r = -z1i;
+        z1i = t;
+    }
+    const forcestab_work slope = (forcestab_work)m / w + (dwr * wi - dwi * wr) / aw2 - (dnr * ni - dni * nr_) / an2;
+    const forcestab_work speed = (dwr * wr + dwi * wi) / aw2 - (dnr * nr_ + dni * ni) / an2;
     if (FORCESTAB_WORK_IS_ZERO(speed)) return FORCESTAB_WORK_INF;
-    return (kappa_w + ls[2]) * (FORCESTAB_WORK_R(1.0) + FORCESTAB_WORK_FABS(slope) / FORCESTAB_WORK_FABS(speed));
+    const forcestab_work rho = slope / speed;
+    const forcestab_work delta = FORCESTAB_WORK_IS_ZERO(z1i) ? FORCESTAB_WORK_R(0.0) : -zi / z1i;
+    const forcestab_work xr = wr - delta * dwi, xi = wi + delta * dwr, yr = nr_ - delta * dni, yi = ni + delta * dnr;
+    const forcestab_work aw = FORCESTAB_WORK_SQRT(xr * xr + xi * xi), an = FORCESTAB_WORK_SQRT(yr * yr + yi * yi);
+    const forcestab_work ad = FORCESTAB_WORK_SQRT(dv[0] * dv[0] + dv[1] * dv[1]),
+            ar = FORCESTAB_WORK_SQRT(rv[0] * rv[0] + rv[1] * rv[1]);
+    if (!(aw > FORCESTAB_WORK_R(0.0) && an > FORCESTAB_WORK_R(0.0)
+            && FORCESTAB_WORK_FABS(delta) <= FORCESTAB_WORK_R(0.5) * w)) return FORCESTAB_WORK_INF;
+    *gain = forcestab_drill_crossing_power(w, m) * aw / an;
+    /* e^(i w tau)/W, 1/W, 1/N: the factors of D(i w), R(i w), N(i w) in z (up to i^m and conj). */
+    const forcestab_work er = (c * wr + s * wi) / aw2, ei = (s * wr - c * wi) / aw2;
+    const forcestab_work qr = dv[0] * er - dv[1] * ei, qi = dv[0] * ei + dv[1] * er;
+    const forcestab_work spread_w = (forcestab_work)nd / w + tau, spread_n = (forcestab_work)nn / w;
+    const forcestab_work curvature = spread_w * spread_w * (forcestab_drill_crossing_magnitude(d, nd, w)
+            + forcestab_drill_crossing_magnitude(r, nr, w)) / aw + spread_n * spread_n
+            * forcestab_drill_crossing_magnitude(n, nn, w) / an;
+    return forcestab_drill_crossing_structured(d, nd, w, er, ei, rho)
+            + forcestab_drill_crossing_structured(r, nr, w, wr / aw2, -wi / aw2, rho)
+        + forcestab_drill_crossing_structured(n, nn, w, nr_ / an2, -ni / an2, rho)
+                + FORCESTAB_WORK_FABS(qi + rho * qr) * w * tau
+        + (FORCESTAB_WORK_R(1.0) + FORCESTAB_WORK_FABS(rho))
+                * ((forcestab_drill_crossing_rounding(d, nd, w, ad) + forcestab_drill_crossing_rounding(r, nr, w, ar)
+                + FORCESTAB_WORK_R(2.0) * ad) / aw + forcestab_drill_crossing_rounding(n, nn, w, an) / an)
+        + FORCESTAB_WORK_R(4.0) + FORCESTAB_WORK_R(16.0) * (forcestab_work)(nd + nn)
+                * FORCESTAB_WORK_FABS(slope * delta) + delta * delta * curvature / FORCESTAB_WORK_EPSILON;
 }
 
 /* A refined crossing whose error bound CONDITION eps condition exceeds ACCURACY lowers the doubt of its side
@@ -351,12 +450,13 @@ static void forcestab_drill_crossing_checked(forcestab_work *best, int side, for
     if (bound > forcestab_drill_crossing_ACCURACY && low < best[4 + side]) best[4 + side] = low;
 }
 
-/* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method. */
+/* A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method: of the last bracket
+   (4 eps wide), the end where |sin u| is smaller. */
 static forcestab_work forcestab_drill_crossing_refine(const forcestab_work *d, int nd, const forcestab_work *r, int nr,
         const forcestab_work *n, int nn, int m, forcestab_work tau, forcestab_work a, forcestab_work fa,
         forcestab_work b, forcestab_work fb)
 {
-    forcestab_work v[7];
+    forcestab_work v[7], ta = fa;
     for (int it = 0; it < forcestab_drill_crossing_ITERATIONS; ++it) {
         forcestab_work c = b - fb * (b - a) / (fb - fa);
         if (!(FORCESTAB_WORK_FMIN(a, b) < c && c < FORCESTAB_WORK_FMAX(a, b))) c = a + FORCESTAB_WORK_R(0.5) * (b - a);
@@ -368,13 +468,14 @@ static forcestab_work forcestab_drill_crossing_refine(const forcestab_work *d, i
         } else {
             a = b;
             fa = fb;
+            ta = fb;
         }
         b = c;
         fb = fc;
         if (FORCESTAB_WORK_FABS(b - a) <= FORCESTAB_WORK_R(4.0) * FORCESTAB_WORK_EPSILON
                 * FORCESTAB_WORK_FABS(b)) break;
     }
-    return b;
+    return FORCESTAB_WORK_FABS(fb) <= FORCESTAB_WORK_FABS(ta) ? b : a;
 }
 
 /* The next cell width from omega = w (PHASE at the local speed, or past the next multiple of pi). */
@@ -439,22 +540,22 @@ static long forcestab_drill_crossing_scan(const forcestab_work *d, int nd, const
             const int side = v[0] < FORCESTAB_WORK_R(0.0) ? 1 : 0;
             forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, x, v2);
             if (FORCESTAB_WORK_IS_ZERO(v2[1])) {
-                forcestab_drill_crossing_record(best, v2[0] < FORCESTAB_WORK_R(0.0) ? 1 : 0,
-                        forcestab_drill_crossing_power(x, m) * v2[2] / v2[3], x);
-                forcestab_drill_crossing_checked(best, v2[0] < FORCESTAB_WORK_R(0.0) ? 1 : 0,
-                        forcestab_drill_crossing_power(x, m) * v2[2] / v2[3],
-                        forcestab_drill_crossing_gain_condition(d, nd, r, nr, n, nn, m, tau, x));
+                const int on = v2[0] < FORCESTAB_WORK_R(0.0) ? 1 : 0;
+                forcestab_work gain;
+                const forcestab_work condition = forcestab_drill_crossing_crossing_gain(d, nd, r, nr, n, nn, m, tau, x,
+                        &gain);
+                forcestab_drill_crossing_record(best, on, gain, x);
+                forcestab_drill_crossing_checked(best, on, gain, condition);
             } else if (!FORCESTAB_WORK_IS_ZERO(v[1]) && (v[1] > FORCESTAB_WORK_R(0.0))
                     != (v2[1] > FORCESTAB_WORK_R(0.0))) {
                 if (glb < best[2 * side]) {
-                    forcestab_work vc[7];
+                    forcestab_work gain;
                     const forcestab_work c = forcestab_drill_crossing_refine(d, nd, r, nr, n, nn, m, tau, w,
                             v[1] / (v[2] * v[3]), x, v2[1] / (v2[2] * v2[3]));
-                    forcestab_drill_crossing_point(d, nd, r, nr, n, nn, m, tau, c, vc);
-                    forcestab_drill_crossing_record(best, side, forcestab_drill_crossing_power(c, m) * vc[2] / vc[3],
-                            c);
-                    forcestab_drill_crossing_checked(best, side, forcestab_drill_crossing_power(c, m) * vc[2] / vc[3],
-                            forcestab_drill_crossing_gain_condition(d, nd, r, nr, n, nn, m, tau, c));
+                    const forcestab_work condition = forcestab_drill_crossing_crossing_gain(d, nd, r, nr, n, nn, m, tau,
+                            c, &gain);
+                    forcestab_drill_crossing_record(best, side, gain, c);
+                    forcestab_drill_crossing_checked(best, side, gain, condition);
                 }
             } else if (!FORCESTAB_WORK_IS_ZERO(v[1]) && glb < best[2 * side]) {
                 const forcestab_work u = FORCESTAB_WORK_ATAN2(v[1], v[0]);

@@ -56,7 +56,7 @@ _EXPANSIONS = 64
 _ITERATIONS = 64
 _CELLS = 262144
 _PHASE = 1.0
-_RESOLUTION = 5.684341886080802e-14
+_RESOLUTION = 3.552713678800501e-15
 _OK = 0
 _LIMIT = 1
 _UNSTABLE = 2
@@ -64,12 +64,18 @@ _UNSTABLE = 2
 
 def _axis(c, w):
     """c(iω) and c′(iω) for the real coefficients c (ascending powers of λ):
-    (re c, im c, re c′, im c′), by Horner's scheme in real arithmetic."""
-    re = im = dre = dim = 0.0
+    (re c, im c, re c′, im c′), by Horner's scheme in real arithmetic; c(iω) compensated (the
+    rounding of every product and sum kept by :func:`_two_product`, :func:`_two_sum` and carried
+    along, Graillat's compensated Horner): its error is about ε |c(iω)| + (2 len c)² ε² Σ|c_k| ω^k
+    instead of len c · ε Σ|c_k| ω^k, so Im D, which cancels at a resonance of D, keeps its digits."""
+    re = im = rel = iml = dre = dim = 0.0
     for k in range(len(c) - 1, -1, -1):
         dre, dim = re - dim * w, im + dre * w
-        re, im = c[k] - im * w, re * w
-    return re, im, dre, dim
+        ph, pl = _two_product(im, w)
+        qh, ql = _two_product(re, w)
+        sh, sl = _two_sum(c[k], -ph)
+        re, rel, im, iml = sh, sl - (pl + iml * w), qh, ql + rel * w
+    return re + rel, im + iml, dre, dim
 
 
 def _slope(c, w):
@@ -153,7 +159,9 @@ def _record(best, found, side, gain, w):
 
 
 def _refine(d, r, n, m, tau, a, fa, b, fb):
-    """A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method."""
+    """A root of sin u = Im z/|z| in [a, b] (fa, fb of opposite signs), Illinois method: of the last
+    bracket (4 ε wide), the end where |sin u| is smaller."""
+    ta = fa
     for _ in range(_ITERATIONS):
         c = b - fb * (b - a) / (fb - fa)
         if not (min(a, b) < c < max(a, b)):
@@ -165,11 +173,11 @@ def _refine(d, r, n, m, tau, a, fa, b, fb):
         if (fc > 0.0) == (fb > 0.0):
             fa *= 0.5
         else:
-            a, fa = b, fb
+            a, fa, ta = b, fb, fb
         b, fb = c, fc
         if abs(b - a) <= 4.0 * 2.0**-52 * abs(b):
             break
-    return b
+    return b if abs(fb) <= abs(ta) else a
 
 
 def _step(zr, zi, speed, hmin):
@@ -227,16 +235,17 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
             side = 1 if zr < 0.0 else 0
             zr2, zi2, aw2, an2, speed2, ad2, ar2 = _point(d, r, n, m, tau, x)
             if zi2 == 0.0:
-                _record(best, found, 1 if zr2 < 0.0 else 0, x**m * aw2 / an2, x)
+                gain, condition = _crossing_gain(d, r, n, m, tau, x)
+                _record(best, found, 1 if zr2 < 0.0 else 0, gain, x)
                 if found is None:
-                    _checked(best, 1 if zr2 < 0.0 else 0, x**m * aw2 / an2, _gain_condition(d, r, n, m, tau, x))
+                    _checked(best, 1 if zr2 < 0.0 else 0, gain, condition)
             elif zi != 0.0 and (zi > 0.0) != (zi2 > 0.0):
                 if glb < best[2 * side]:
                     c = _refine(d, r, n, m, tau, w, zi / (aw * an), x, zi2 / (aw2 * an2))
-                    _, _, awc, anc, _, _, _ = _point(d, r, n, m, tau, c)
-                    _record(best, found, side, c**m * awc / anc, c)
+                    gain, condition = _crossing_gain(d, r, n, m, tau, c)
+                    _record(best, found, side, gain, c)
                     if found is None:
-                        _checked(best, side, c**m * awc / anc, _gain_condition(d, r, n, m, tau, c))
+                        _checked(best, side, gain, condition)
             elif zi != 0.0 and glb < best[2 * side]:
                 u = math.atan2(zi, zr)
                 turn = math.atan2(zi2, zr2) - u
@@ -430,27 +439,104 @@ def _log_slopes(c, w):
     return (dre * im - dim * re) / a2, (dre * re + dim * im) / a2, _magnitude(c, w) / math.sqrt(a2)
 
 
-def _gain_condition(d, r, n, m, tau, w):
-    """The relative condition of a crossing gain at ω = w in units of the machine epsilon: the
-    cancellation ratios of D̃, R̃ (through W̃ = D̃ e^{iωτ} + R̃) and N times (1 + |d log g/dω| / |du/dω|),
-    the second term the move of the gain with the crossing frequency, which the phase u fixes
-    (a resonance of D, where Im D cancels, makes both large)."""
+def _crossing_gain(d, r, n, m, tau, w):
+    """(|g|, K) of the crossing refined to ω = w: |g| = ω^m |W̃|/|N| at the
+    crossing itself, a fraction δ of an ulp from w (solved on the linear model of W̃ and N there: at a sharp
+    resonance the phase turns by up to 1e-4 over one ulp and g with it), and its relative condition K in
+    units of the machine epsilon: the rounding of the coefficients of D̃, R̃, N (:func:`_structured`) and of
+    ωτ, the compensated evaluation's error (:func:`_rounding`) through magnitude and phase (1 + |ρ|,
+    ρ = d log g/dω over du/dω), the error of δ, and the linear model's, δ² |W̃″|/|W̃| (|W̃″| bounded by
+    (len/ω + τ)² Σ|c_k| ω^k). K = inf where W̃, N or the phase's speed vanish."""
     dr, di, ddr, ddi = _axis(d, w)
     rr, ri, drr, dri = _axis(r, w)
+    nr, ni, dnr, dni = _axis(n, w)
     c, s = math.cos(w * tau), math.sin(w * tau)
     wr, wi = dr * c - di * s + rr, dr * s + di * c + ri
     vr, vi = ddr + tau * dr, ddi + tau * di
     dwr, dwi = vr * c - vi * s + drr, vr * s + vi * c + dri
-    aw2 = wr * wr + wi * wi
-    ln_slope, ln_speed, kappa_n = _log_slopes(n, w)
-    if not (aw2 > 0.0 and w > 0.0 and kappa_n < math.inf):
-        return math.inf
-    kappa_w = (_magnitude(d, w) + _magnitude(r, w) + tau * w * math.sqrt(dr * dr + di * di)) / math.sqrt(aw2)
-    slope = m / w + (dwi * wr - dwr * wi) / aw2 - ln_slope
-    speed = (dwr * wr + dwi * wi) / aw2 - ln_speed
+    aw2, an2 = wr * wr + wi * wi, nr * nr + ni * ni
+    if not (aw2 > 0.0 and an2 > 0.0 and w > 0.0):
+        return math.inf, math.inf
+    zr, zi = wr * nr + wi * ni, wi * nr - wr * ni
+    for _ in range(m % 4):
+        zr, zi = -zi, zr
+    slope = m / w + (dwr * wi - dwi * wr) / aw2 - (dnr * ni - dni * nr) / an2
+    speed = (dwr * wr + dwi * wi) / aw2 - (dnr * nr + dni * ni) / an2
     if speed == 0.0:
-        return math.inf
-    return (kappa_w + kappa_n) * (1.0 + abs(slope) / abs(speed))
+        return math.inf, math.inf
+    rho = slope / speed
+    # The crossing itself lies a fraction of an ulp from w, where the phase may turn by 1e-4 (a resonance of
+    # width 1e-9): W̃ and N are linear in ω there, W̃(ω + δ) = W̃ + iδ W̃′ (likewise N), and Im z = 0 of that
+    # model, Im(W̃ N̄) + δ Re(W̃′ N̄ − W̃ N̄′) = 0 (up to i^m), fixes δ; the gain is taken at ω + δ.
+    z1r, z1i = dwr * nr + dwi * ni - (wr * dnr + wi * dni), dwi * nr - dwr * ni - (wi * dnr - wr * dni)
+    z1r, z1i = -z1i, z1r
+    for _ in range(m % 4):
+        z1r, z1i = -z1i, z1r
+    delta = -zi / z1i if z1i != 0.0 else 0.0
+    xr, xi, yr, yi = wr - delta * dwi, wi + delta * dwr, nr - delta * dni, ni + delta * dnr
+    aw, an = math.sqrt(xr * xr + xi * xi), math.sqrt(yr * yr + yi * yi)
+    ad, ar = math.sqrt(dr * dr + di * di), math.sqrt(rr * rr + ri * ri)
+    if not (aw > 0.0 and an > 0.0 and abs(delta) <= 0.5 * w):
+        return math.inf, math.inf
+    gain = w**m * aw / an
+    # e^{iωτ}/W̃, 1/W̃, 1/N: the factors of D̃(iω), R̃(iω), N(iω) in z (up to i^m conj).
+    er, ei = (c * wr + s * wi) / aw2, (s * wr - c * wi) / aw2
+    qr, qi = (dr * er - di * ei), (dr * ei + di * er)
+    curvature = (len(d) / w + tau) ** 2 * (_magnitude(d, w) + _magnitude(r, w)) / aw + (len(n) / w) ** 2 * \
+        _magnitude(n, w) / an
+    condition = (_structured(d, w, er, ei, rho) + _structured(r, w, wr / aw2, -wi / aw2, rho)
+                 + _structured(n, w, nr / an2, -ni / an2, rho) + abs(qi + rho * qr) * w * tau
+                 + (1.0 + abs(rho)) * ((_rounding(d, w, ad) + _rounding(r, w, ar) + 2.0 * ad) / aw
+                                       + _rounding(n, w, an) / an)
+                 + 4.0 + 16.0 * (len(d) + len(n)) * abs(slope * delta) + delta * delta * curvature / _EPSILON)
+    return gain, condition
+
+
+def _structured(c, w, tr, ti, rho):
+    """Σ_k |c_k| ω^k |Re(i^k t) − ρ Im(i^k t)|, t = tr + i ti: the first-order move of a crossing
+    gain (relative, in units of ε) under relative perturbations of ε of each coefficient c_k of
+    a polynomial whose value enters z as c(iω) t, the crossing frequency moving with the phase
+    (ρ = d log g/dω over du/dω). Near a resonance of D the terms of D(iω) are large against D(iω),
+    but a perturbation of a coefficient moves the resonance rather than deepening it: these
+    sums stay small where the cancellation ratio Σ|c_k| ω^k/|c(iω)| is large."""
+    total, power = 0.0, 1.0
+    for k in range(len(c)):
+        turn = k % 4
+        a, b = (tr, ti) if turn == 0 else (-ti, tr) if turn == 1 else (-tr, -ti) if turn == 2 else (ti, -tr)
+        total += abs(c[k]) * power * abs(a - rho * b)
+        power *= w
+    return total
+
+
+def _rounding(c, w, size):
+    """The error of :func:`_axis`'s value of c(iω), |c(iω)| = ``size``, in units of ε: 2 |c(iω)| +
+    4 (len c)² ε Σ|c_k| ω^k (the compensated scheme's bound, doubled for the complex steps)."""
+    return 2.0 * size + 4.0 * len(c) * len(c) * _EPSILON * _magnitude(c, w)
+
+
+def _two_sum(a, b):
+    """(s, e) with s = fl(a + b) and a + b = s + e exactly (Knuth's TwoSum)."""
+    s = a + b
+    t = s - a
+    return s, (a - (s - t)) + (b - t)
+
+
+def _two_product(a, b):
+    """(p, e) with p = fl(a b) and a b = p + e exactly (Dekker's TwoProduct by Veltkamp's splitting, no
+    fused multiply-add); e = 0 where a factor or the product is beyond :data:`SPLIT_LIMIT` (the splitting
+    would overflow) and exact only up to the underflow of e."""
+    p = a * b
+    if not (abs(a) < _SPLIT_LIMIT and abs(b) < _SPLIT_LIMIT and abs(p) < _SPLIT_LIMIT):
+        return p, 0.0
+    t = _SPLIT * a
+    ah = t - (t - a)
+    al = a - ah
+    t = _SPLIT * b
+    bh = t - (t - b)
+    bl = b - bh
+    return p, ((ah * bh - p) + ah * bl + al * bh) + al * bl
+_SPLIT = 134217729.0
+_SPLIT_LIMIT = 3.3484643974570854e+299
 
 
 def _checked(best, side, gain, condition):
