@@ -126,7 +126,7 @@ SPLIT_LIMIT = 2.0**995
 CONDITION = 4.0
 """The checked accurate domain: a result whose error bound CONDITION ε K exceeds
 :data:`ACCURACY` is refused (status LIMIT), K its relative condition in units of the machine
-epsilon ε (:func:`_crossing_gain`, :func:`_margin_condition`): the rounding of the
+epsilon ε (:func:`_crossing_gain`, :func:`_crossing_delay`): the rounding of the
 coefficients, of Horner's scheme and of ωτ (a few ε each) amplified by the cancellation
 Σ|c_k| ω^k / |c(iω)| of D, R, N (large at a sharp resonance of D, where Im D cancels) and by the
 motion of the result with the crossing frequency. For a crossing gain the values of D, R, N are
@@ -867,16 +867,49 @@ def _crossing_frequency(d, n, g, x):
     return w, abs(theta) / w
 
 
-def _margin_condition(d, n, g, w, tau0):
-    """The relative condition of a crossing delay τ0 = θ/ω at ω = w in units of the machine
-    epsilon: the cancellation ratios of D and N times 1/θ (the phase θ's own error) plus
-    |ω θ′/θ − 1| / |s|, s = ω d log(|D|/|g N|)/dω the slope that fixes ω (small at a tangency)."""
-    ld, ad, kd = _log_slopes(d, w)
-    ln, an, kn = _log_slopes(n, w)
-    theta, s = tau0 * w, w * (ld - ln)
-    if not (theta > 0.0 and s != 0.0 and g != 0.0):
-        return math.inf
-    return (kd + kn) * (1.0 / theta + abs(-w * (ad - an) / theta - 1.0) / abs(s))
+def _crossing_delay(d, n, g, x):
+    """(ω, τ0, K) of the crossing at x = ω² (a root of p − g² q located to adjacent doubles): ω and the
+    smallest delay τ0 = θ/ω >= 0 taken at the crossing itself, a fraction δ of an ulp from √x (solved on the
+    linear model of D and N there, |D + iδD′| = |g| |N + iδN′|: next to a sharp resonance θ turns fast), and
+    the relative condition K of τ0 in units of ε, from δ log τ0 = −(Im η_D − Im η_N)/θ − σ (Re η_D − Re η_N)
+    for relative perturbations η of D(iω), N(iω), σ = (ω θ′/θ − 1)/s and s = ω d log(|D|/|g N|)/dω the
+    slope that fixes ω (small at a tangency): the coefficients' rounding by its structured effect
+    (:func:`_structured`), the compensated evaluation's error (:func:`_rounding`), the phase's rounding
+    and the linear model's. K = inf at θ = 0, s = 0 or g = 0."""
+    w = math.sqrt(x)
+    dr, di, ddr, ddi = _axis(d, w)
+    nr, ni, dnr, dni = _axis(n, w)
+    ad2, an2 = dr * dr + di * di, nr * nr + ni * ni
+    if not (ad2 > 0.0 and an2 > 0.0 and g != 0.0 and w > 0.0):
+        return w, 0.0, math.inf
+    ld, ln = (ddr * di - ddi * dr) / ad2, (dnr * ni - dni * nr) / an2
+    slope = ld - ln
+    level = (math.sqrt(ad2) - abs(g) * math.sqrt(an2)) / (abs(g) * math.sqrt(an2))  # log(|D|/|gN|) to O(ε²) at a root
+    delta = -level / slope if slope != 0.0 else 0.0
+    if not abs(delta) <= 0.5 * w:
+        return w, 0.0, math.inf
+    xr, xi, yr, yi = dr - delta * ddi, di + delta * ddr, nr - delta * dni, ni + delta * dnr
+    w += delta
+    # e^{-iωτ} = −D conj(N)/(g |N|²); θ = −arg of it, in [0, 2π).
+    theta = -math.atan2(-(xi * yr - xr * yi) / g, -(xr * yr + xi * yi) / g)
+    if theta < 0.0:
+        theta += 2.0 * math.pi
+    s = w * slope
+    if not (theta > 0.0 and s != 0.0):
+        return w, theta / w, math.inf
+    turn = -w * ((ddr * dr + ddi * di) / ad2 - (dnr * nr + dni * ni) / an2)
+    sigma = (turn / theta - 1.0) / s
+    ad, an = math.sqrt(ad2), math.sqrt(an2)
+    # Re(η (σ − i/θ)) = σ Re η + Im η/θ for η = c_k (iω)^k t, t = 1/D, 1/N.
+    tr, ti = dr / ad2, -di / ad2
+    ur, ui = nr / an2, -ni / an2
+    curvature = (len(d) / w) ** 2 * _magnitude(d, w) / ad + (len(n) / w) ** 2 * _magnitude(n, w) / an
+    condition = (_structured(d, w, sigma * tr + ti / theta, sigma * ti - tr / theta, 0.0)
+                 + _structured(n, w, sigma * ur + ui / theta, sigma * ui - ur / theta, 0.0)
+                 + (1.0 / theta + abs(sigma)) * (_rounding(d, w, ad) / ad + _rounding(n, w, an) / an + 4.0
+                                                 + delta * delta * curvature / _EPSILON)
+                 + 4.0 + 4.0 * abs(s * sigma))
+    return w, theta / w, condition
 
 
 def _delay_margin(d, n, p, q, g):
@@ -896,10 +929,10 @@ def _delay_margin(d, n, p, q, g):
         return math.nan, math.nan, _LIMIT
     margin, omega, doubt = math.inf, 0.0, math.inf
     for x in roots:
-        w, tau0 = _crossing_frequency(d, n, g, x)
+        w, tau0, condition = _crossing_delay(d, n, g, x)
         if tau0 < margin:
             margin, omega = tau0, w
-        bound = _CONDITION * _EPSILON * _margin_condition(d, n, g, w, tau0)
+        bound = _CONDITION * _EPSILON * condition
         if bound > _ACCURACY:
             doubt = min(doubt, tau0 * max(0.0, 1.0 - bound))
     if doubt < math.inf and doubt <= margin:
@@ -943,7 +976,7 @@ GENERATED = ("_EXPANSIONS", "_ITERATIONS", "_CELLS", "_PHASE", "_RESOLUTION", "_
              "_step", "_scan", "_scan_real", "_first_level", "_nearest_gains", "_derivative", "_bisect_monotone",
              "_BISECTIONS", "_TINY", "_CONDITION", "_ACCURACY", "_EPSILON", "_magnitude", "_finite", "_log_slopes",
              "_crossing_gain", "_structured", "_rounding", "_two_sum", "_two_product", "_SPLIT", "_SPLIT_LIMIT",
-             "_checked", "_unresolved", "_still_bounds", "_excess", "_value", "_margin_condition",
+             "_checked", "_unresolved", "_still_bounds", "_excess", "_value", "_crossing_delay",
              "_positive_roots", "_routh_count", "_hurwitz", "_crossing_frequency", "_delay_margin", "_lower_stable",
              "_nearest_factors", "_RETRIES", "_LEVEL_CELLS", "_LEVEL_STEP", "_LEVEL_GROWTH", "_LEVEL_MARGIN",
              "_level_poly", "_level_set", "_difference")
