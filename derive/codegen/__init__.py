@@ -307,15 +307,20 @@ def refusal_text(crossing: Crossing) -> str:
     common = (f"a result whose first-order error bound {g.CONDITION:g} eps K exceeds {g.ACCURACY:g} (eps the machine "
               "epsilon of double, in either build: the search computes in double), K its relative condition")
     if crossing.solve == "delay":
-        return (f"{common} (K = (kD + kN) (1/theta + |omega theta'/theta - 1|/|s|), "
-                "kD = Sum |d_k| omega^k/|D(i omega)| and kN likewise the cancellation of D and N, "
-                "s = omega d log(|D|/|g N|)/d omega the slope that fixes the crossing frequency), "
-                "for any crossing that could be the first; a scaled input or coefficient that is not finite; "
-                "a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could overflow on the bracket of its roots")
-    return (f"{common} (K = (kW + kN) (1 + |d log g/d omega|/|du/d omega|), "
-            "kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| "
-            "the cancellation of D e^(i omega tau) + R and N, large at a sharp resonance of D where Im D cancels, "
-            "u the phase that fixes the crossing), for any crossing that could be the nearest; a scaled input or "
+        return (f"{common} (from delta log tau0 = -(Im eta_D - Im eta_N)/theta - sigma (Re eta_D - Re eta_N) for "
+                "relative perturbations eta of D(i omega) and N(i omega), sigma = (omega theta'/theta - 1)/s and "
+                "s = omega d log(|D|/|g N|)/d omega the slope that fixes the crossing frequency: the rounding of "
+                "each coefficient of D and N by its own effect, which at a sharp resonance of D moves the resonance "
+                "rather than deepening it, and the error of the compensated evaluation of D(i omega) and N(i omega), "
+                "about eps |D| + (2 len)^2 eps^2 Sum |d_k| omega^k), for any crossing that could be the first; a "
+                "scaled input or coefficient that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 "
+                "that could overflow on the bracket of its roots")
+    return (f"{common} (from delta log g = Re eta - rho Im eta for relative perturbations eta of W = D e^(i omega "
+            "tau) + R and of N, rho = (d log g/d omega)/(du/d omega), u the phase that fixes the crossing: the "
+            "rounding of each coefficient of D, R, N and of omega tau by its own effect, which at a sharp "
+            "resonance of D, where Im D cancels, moves the resonance rather than deepening it, and the error of the "
+            "compensated evaluation of D, R, N on the axis, about eps |D| + (2 len)^2 eps^2 Sum |d_k| omega^k, "
+            "through magnitude and phase), for any crossing that could be the nearest; a scaled input or "
             f"coefficient that is not finite; more than {g.CELLS} evaluations. At zero delay every crossing is a "
             "real point of the polynomial D + R + g N within Fujiwara's bounds on the roots of "
             "Im((D + R) conj N)(i omega), scanned once (+-inf where a side has none)")
