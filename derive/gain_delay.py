@@ -186,6 +186,21 @@ def _axis(c, w):
     return re + rel, im + iml, dre, dim
 
 
+def _axis_sum(d, n, g, w):
+    """:func:`_axis` of C = D + g N with its coefficients exact to ε² (g n_k by :func:`_two_product`, the sum
+    by :func:`_two_sum`, the parts' value added): next to a root of C on the axis, C(iω) keeps the digits
+    that D(iω) + g N(iω) or rounded coefficients d_k + g n_k lose. Returns (coefficients, re, im, re′, im′)."""
+    hi, lo = [], []
+    for k in range(len(d)):
+        p, pe = _two_product(g, n[k]) if k < len(n) else (0.0, 0.0)
+        h, he = _two_sum(d[k], p)
+        hi.append(h)
+        lo.append(he + pe)
+    re, im, dre, dim = _axis(hi, w)
+    lre, lim, _, _ = _axis(lo, w)
+    return hi, re + lre, im + lim, dre, dim
+
+
 def _rounding(c, w, size):
     """The error of :func:`_axis`'s value of c(iω), |c(iω)| = ``size``, in units of ε: 2 |c(iω)| +
     4 (len c)² ε Σ|c_k| ω^k (the compensated scheme's bound, doubled for the complex steps)."""
@@ -874,11 +889,13 @@ def _crossing_delay(d, n, g, x):
     the relative condition K of τ0 in units of ε, from δ log τ0 = −(Im η_D − Im η_N)/θ − σ (Re η_D − Re η_N)
     for relative perturbations η of D(iω), N(iω), σ = (ω θ′/θ − 1)/s and s = ω d log(|D|/|g N|)/dω the
     slope that fixes ω (small at a tangency): the coefficients' rounding by its structured effect
-    (:func:`_structured`), the compensated evaluation's error (:func:`_rounding`), the phase's rounding
-    and the linear model's. K = inf at θ = 0, s = 0 or g = 0."""
+    (:func:`_structured`), the compensated evaluation's error (:func:`_rounding`), the phase's (from
+    q = (D + g N)/(g N) = 1 − e^{−iθ}, relative to θ ≈ |q|), the error of δ and the linear model's.
+    K = inf at θ = 0, s = 0 or g = 0."""
     w = math.sqrt(x)
     dr, di, ddr, ddi = _axis(d, w)
     nr, ni, dnr, dni = _axis(n, w)
+    c, cr, ci, dcr, dci = _axis_sum(d, n, g, w)
     ad2, an2 = dr * dr + di * di, nr * nr + ni * ni
     if not (ad2 > 0.0 and an2 > 0.0 and g != 0.0 and w > 0.0):
         return w, 0.0, math.inf
@@ -888,10 +905,13 @@ def _crossing_delay(d, n, g, x):
     delta = -level / slope if slope != 0.0 else 0.0
     if not abs(delta) <= 0.5 * w:
         return w, 0.0, math.inf
-    xr, xi, yr, yi = dr - delta * ddi, di + delta * ddr, nr - delta * dni, ni + delta * dnr
+    vr, vi, yr, yi = cr - delta * dci, ci + delta * dcr, nr - delta * dni, ni + delta * dnr
     w += delta
-    # e^{-iωτ} = −D conj(N)/(g |N|²); θ = −arg of it, in [0, 2π).
-    theta = -math.atan2(-(xi * yr - xr * yi) / g, -(xr * yr + xi * yi) / g)
+    # e^{-iωτ} = −D/(g N) = 1 − q, q = (D + g N)/(g N) from C = D + g N itself: θ = atan2(Im q, 1 − Re q) in
+    # [0, 2π) keeps its digits where θ is small (D + g N has a root next to iω), where −D/(g N) is next to 1.
+    ay2 = yr * yr + yi * yi
+    qr, qi = (vr * yr + vi * yi) / (g * ay2), (vi * yr - vr * yi) / (g * ay2)
+    theta = math.atan2(qi, 1.0 - qr)
     if theta < 0.0:
         theta += 2.0 * math.pi
     s = w * slope
@@ -899,16 +919,19 @@ def _crossing_delay(d, n, g, x):
         return w, theta / w, math.inf
     turn = -w * ((ddr * dr + ddi * di) / ad2 - (dnr * nr + dni * ni) / an2)
     sigma = (turn / theta - 1.0) / s
-    ad, an = math.sqrt(ad2), math.sqrt(an2)
+    ad, an, ac = math.sqrt(ad2), math.sqrt(an2), math.sqrt(cr * cr + ci * ci)
     # Re(η (σ − i/θ)) = σ Re η + Im η/θ for η = c_k (iω)^k t, t = 1/D, 1/N.
     tr, ti = dr / ad2, -di / ad2
     ur, ui = nr / an2, -ni / an2
-    curvature = (len(d) / w) ** 2 * _magnitude(d, w) / ad + (len(n) / w) ** 2 * _magnitude(n, w) / an
+    spread = (len(d) / w) ** 2 * _magnitude(d, w) / ad + (len(n) / w) ** 2 * _magnitude(n, w) / an
+    phase = (_rounding(c, w, ac) / ac if ac > 0.0 else 2.0) + _rounding(n, w, an) / an + 4.0 + delta * delta * (
+        spread + (len(c) / w) ** 2 * _magnitude(c, w) / max(ac, _TINY)) / _EPSILON
     condition = (_structured(d, w, sigma * tr + ti / theta, sigma * ti - tr / theta, 0.0)
                  + _structured(n, w, sigma * ur + ui / theta, sigma * ui - ur / theta, 0.0)
-                 + (1.0 / theta + abs(sigma)) * (_rounding(d, w, ad) / ad + _rounding(n, w, an) / an + 4.0
-                                                 + delta * delta * curvature / _EPSILON)
-                 + 4.0 + 4.0 * abs(s * sigma))
+                 + abs(sigma) * (_rounding(d, w, ad) / ad + _rounding(n, w, an) / an
+                                 + delta * delta * spread / _EPSILON)
+                 + phase * math.sqrt(qr * qr + qi * qi) / theta
+                 + 4.0 + 16.0 * (len(d) + len(n)) * abs(s * sigma * delta) / w)
     return w, theta / w, condition
 
 
@@ -976,7 +999,7 @@ GENERATED = ("_EXPANSIONS", "_ITERATIONS", "_CELLS", "_PHASE", "_RESOLUTION", "_
              "_step", "_scan", "_scan_real", "_first_level", "_nearest_gains", "_derivative", "_bisect_monotone",
              "_BISECTIONS", "_TINY", "_CONDITION", "_ACCURACY", "_EPSILON", "_magnitude", "_finite", "_log_slopes",
              "_crossing_gain", "_structured", "_rounding", "_two_sum", "_two_product", "_SPLIT", "_SPLIT_LIMIT",
-             "_checked", "_unresolved", "_still_bounds", "_excess", "_value", "_crossing_delay",
+             "_checked", "_unresolved", "_still_bounds", "_excess", "_value", "_crossing_delay", "_axis_sum",
              "_positive_roots", "_routh_count", "_hurwitz", "_crossing_frequency", "_delay_margin", "_lower_stable",
              "_nearest_factors", "_RETRIES", "_LEVEL_CELLS", "_LEVEL_STEP", "_LEVEL_GROWTH", "_LEVEL_MARGIN",
              "_level_poly", "_level_set", "_difference")
