@@ -831,33 +831,82 @@ static int forcestab_drill_crossing_routh_count(const forcestab_work *c, int len
     return changes;
 }
 
-/* At x = omega^2 (a root of |D|^2 - g^2 |N|^2): out = (omega, the smallest delay theta/omega >= 0 of the crossing). */
-static void forcestab_drill_crossing_crossing_frequency(const forcestab_work *d, int nd, const forcestab_work *n,
-        int nn, forcestab_work g, forcestab_work x, forcestab_work *out)
+
+/* axis of C = D + g N with its coefficients exact to eps^2 (g n_k by two_product, the sum by two_sum, the parts'
+   value added); c receives the high parts (derive/gain_delay.py _axis_sum). */
+static void forcestab_drill_crossing_axis_sum(const forcestab_work *d, int nd, const forcestab_work *n, int nn,
+        forcestab_work g, forcestab_work w, forcestab_work *c, forcestab_work *v)
 {
-    forcestab_work dv[4], nv[4];
-    const forcestab_work w = FORCESTAB_WORK_SQRT(x);
-    forcestab_drill_crossing_axis(d, nd, w, dv);
-    forcestab_drill_crossing_axis(n, nn, w, nv);
-    forcestab_work theta = -FORCESTAB_WORK_ATAN2(-(dv[1] * nv[0] - dv[0] * nv[1]) / g,
-            -(dv[0] * nv[0] + dv[1] * nv[1]) / g);
-    if (theta < FORCESTAB_WORK_R(0.0)) theta += FORCESTAB_WORK_R(2.0) * forcestab_drill_crossing_PI;
-    out[0] = w;
-    out[1] = FORCESTAB_WORK_FABS(theta) / w;
+    forcestab_work lo[5], lv[4];
+    for (int k = 0; k < nd; ++k) {
+        forcestab_work pe = FORCESTAB_WORK_R(0.0), he;
+        const forcestab_work p = k < nn ? forcestab_drill_crossing_two_product(g, n[k], &pe) : FORCESTAB_WORK_R(0.0);
+        c[k] = forcestab_drill_crossing_two_sum(d[k], p, &he);
+        lo[k] = he + pe;
+    }
+    forcestab_drill_crossing_axis(c, nd, w, v);
+    forcestab_drill_crossing_axis(lo, nd, w, lv);
+    v[0] += lv[0];
+    v[1] += lv[1];
 }
 
-/* The relative condition of a crossing delay tau0 = theta/omega at omega = w in units of the machine epsilon. */
-static forcestab_work forcestab_drill_crossing_margin_condition(const forcestab_work *d, int nd,
-        const forcestab_work *n, int nn, forcestab_work g, forcestab_work w, forcestab_work tau0)
+/* out = (omega, tau0) of the crossing at x = omega^2 (a root of p - g^2 q), both taken at the crossing itself a
+   fraction delta of an ulp from sqrt(x) (the linear model of D and N there); returns the relative condition K of
+   tau0 in units of eps, inf at theta = 0, s = 0 or g = 0 (derive/gain_delay.py _crossing_delay). */
+static forcestab_work forcestab_drill_crossing_crossing_delay(const forcestab_work *d, int nd, const forcestab_work *n,
+        int nn, forcestab_work g, forcestab_work x, forcestab_work *out)
 {
-    forcestab_work ld[3], ln[3];
-    forcestab_drill_crossing_log_slopes(d, nd, w, ld);
-    forcestab_drill_crossing_log_slopes(n, nn, w, ln);
-    const forcestab_work theta = tau0 * w, s = w * (ld[0] - ln[0]);
-    if (!(theta > FORCESTAB_WORK_R(0.0)) || FORCESTAB_WORK_IS_ZERO(s)
-            || FORCESTAB_WORK_IS_ZERO(g)) return FORCESTAB_WORK_INF;
-    return (ld[2] + ln[2]) * (FORCESTAB_WORK_R(1.0) / theta + FORCESTAB_WORK_FABS(-w * (ld[1] - ln[1]) / theta
-            - FORCESTAB_WORK_R(1.0)) / FORCESTAB_WORK_FABS(s));
+    forcestab_work dv[4], nv[4], cv[4], c[5];
+    forcestab_work w = FORCESTAB_WORK_SQRT(x);
+    out[0] = w;
+    out[1] = FORCESTAB_WORK_R(0.0);  /* a degenerate crossing: refused (its condition is inf) */
+    forcestab_drill_crossing_axis(d, nd, w, dv);
+    forcestab_drill_crossing_axis(n, nn, w, nv);
+    forcestab_drill_crossing_axis_sum(d, nd, n, nn, g, w, c, cv);
+    const forcestab_work dr = dv[0], di = dv[1], ddr = dv[2], ddi = dv[3], nr_ = nv[0], ni = nv[1], dnr = nv[2],
+            dni = nv[3];
+    const forcestab_work ad2 = dr * dr + di * di, an2 = nr_ * nr_ + ni * ni;
+    if (!(ad2 > FORCESTAB_WORK_R(0.0) && an2 > FORCESTAB_WORK_R(0.0) && !FORCESTAB_WORK_IS_ZERO(g)
+            && w > FORCESTAB_WORK_R(0.0))) return FORCESTAB_WORK_INF;
+    const forcestab_work slope = (ddr * di - ddi * dr) / ad2 - (dnr * ni - dni * nr_) / an2;
+    const forcestab_work ad = FORCESTAB_WORK_SQRT(ad2), an = FORCESTAB_WORK_SQRT(an2), gn = FORCESTAB_WORK_FABS(g) * an;
+    const forcestab_work level = (ad - gn) / gn;
+    const forcestab_work delta = FORCESTAB_WORK_IS_ZERO(slope) ? FORCESTAB_WORK_R(0.0) : -level / slope;
+    if (!(FORCESTAB_WORK_FABS(delta) <= FORCESTAB_WORK_R(0.5) * w)) return FORCESTAB_WORK_INF;
+    const forcestab_work vr = cv[0] - delta * cv[3], vi = cv[1] + delta * cv[2], yr = nr_ - delta * dni,
+            yi = ni + delta * dnr;
+    w += delta;
+    /* e^(-i w tau) = -D/(g N) = 1 - q, q = (D + g N)/(g N) from C = D + g N itself: theta = atan2(Im q, 1 - Re q) in
+       [0, 2 pi) keeps its digits where theta is small. */
+    const forcestab_work ay2 = yr * yr + yi * yi;
+    const forcestab_work qr = (vr * yr + vi * yi) / (g * ay2), qi = (vi * yr - vr * yi) / (g * ay2);
+    forcestab_work theta = FORCESTAB_WORK_ATAN2(qi, FORCESTAB_WORK_R(1.0) - qr);
+    if (theta < FORCESTAB_WORK_R(0.0)) theta += FORCESTAB_WORK_R(2.0) * forcestab_drill_crossing_PI;
+    out[0] = w;
+    out[1] = theta / w;
+    const forcestab_work s = w * slope;
+    if (!(theta > FORCESTAB_WORK_R(0.0)) || FORCESTAB_WORK_IS_ZERO(s)) return FORCESTAB_WORK_INF;
+    const forcestab_work turn = -w * ((ddr * dr + ddi * di) / ad2 - (dnr * nr_ + dni * ni) / an2);
+    const forcestab_work sigma = (turn / theta - FORCESTAB_WORK_R(1.0)) / s;
+    const forcestab_work tr = dr / ad2, ti = -di / ad2, ur = nr_ / an2, ui = -ni / an2;
+    const forcestab_work spread_d = (forcestab_work)nd / w, spread_n = (forcestab_work)nn / w;
+    const forcestab_work spread = spread_d * spread_d * forcestab_drill_crossing_magnitude(d, nd, w) / ad
+            + spread_n * spread_n * forcestab_drill_crossing_magnitude(n, nn, w) / an;
+    const forcestab_work ac = FORCESTAB_WORK_SQRT(cv[0] * cv[0] + cv[1] * cv[1]);
+    const forcestab_work phase = (ac > FORCESTAB_WORK_R(0.0) ? forcestab_drill_crossing_rounding(c, nd, w, ac) / ac
+            : FORCESTAB_WORK_R(2.0)) + forcestab_drill_crossing_rounding(n, nn, w, an) / an + FORCESTAB_WORK_R(4.0)
+        + delta * delta * (spread + spread_d * spread_d * forcestab_drill_crossing_magnitude(c, nd, w)
+                / FORCESTAB_WORK_FMAX(ac, forcestab_drill_crossing_TINY)) / FORCESTAB_WORK_EPSILON;
+    return forcestab_drill_crossing_structured(d, nd, w, sigma * tr + ti / theta, sigma * ti - tr / theta,
+            FORCESTAB_WORK_R(0.0))
+        + forcestab_drill_crossing_structured(n, nn, w, sigma * ur + ui / theta, sigma * ui - ur / theta,
+                FORCESTAB_WORK_R(0.0))
+        + FORCESTAB_WORK_FABS(sigma) * (forcestab_drill_crossing_rounding(d, nd, w, ad) / ad
+                + forcestab_drill_crossing_rounding(n, nn, w, an) / an
+                + delta * delta * spread / FORCESTAB_WORK_EPSILON)
+        + phase * FORCESTAB_WORK_SQRT(qr * qr + qi * qi) / theta
+        + FORCESTAB_WORK_R(4.0) + FORCESTAB_WORK_R(16.0) * (forcestab_work)(nd + nn)
+                * FORCESTAB_WORK_FABS(s * sigma * delta) / w;
 }
 
 /* out = (tau_m, w_m): stable for 0 <= tau < tau_m at the gain g; (inf, 0) if no root ever reaches the axis.
@@ -879,13 +928,12 @@ static int forcestab_drill_crossing_delay_margin(const forcestab_work *d, int nd
     forcestab_work margin = FORCESTAB_WORK_INF, omega = FORCESTAB_WORK_R(0.0), doubt = FORCESTAB_WORK_INF;
     for (int i = 0; i < count; ++i) {
         forcestab_work wt[2];
-        forcestab_drill_crossing_crossing_frequency(d, nd, n, nn, g, roots[i], wt);
+        const forcestab_work condition = forcestab_drill_crossing_crossing_delay(d, nd, n, nn, g, roots[i], wt);
         if (wt[1] < margin) {
             margin = wt[1];
             omega = wt[0];
         }
-        const forcestab_work bound = forcestab_drill_crossing_CONDITION * FORCESTAB_WORK_EPSILON
-                * forcestab_drill_crossing_margin_condition(d, nd, n, nn, g, wt[0], wt[1]);
+        const forcestab_work bound = forcestab_drill_crossing_CONDITION * FORCESTAB_WORK_EPSILON * condition;
         if (bound > forcestab_drill_crossing_ACCURACY) doubt =
                 FORCESTAB_WORK_FMIN(doubt, wt[1] * FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(0.0),
                 FORCESTAB_WORK_R(1.0) - bound));

@@ -125,7 +125,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "c5638c163447f5f4"
+#define FORCESTAB_DRILL_HASH "f34b6966fb5289b4"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -1149,14 +1149,16 @@ int forcestab_drill_force_unit_many(size_t n_, const forcestab_real *r, const fo
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
  *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
- *         double, in either build: the search computes in double), K its relative condition (K = (kW +
- *         kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau
- *         omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and
- *         N, large at a sharp resonance of D where Im D cancels, u the phase that fixes the crossing),
- *         for any crossing that could be the nearest; a scaled input or coefficient that is not
- *         finite; more than 262144 evaluations. At zero delay every crossing is a real point of the
- *         polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega),
- *         scanned once (+-inf where a side has none);
+ *         double, in either build: the search computes in double), K its relative condition (from
+ *         delta log g = Re eta - rho Im eta for relative perturbations eta of W = D e^(i omega tau) +
+ *         R and of N, rho = (d log g/d omega)/(du/d omega), u the phase that fixes the crossing: the
+ *         rounding of each coefficient of D, R, N and of omega tau by its own effect, which at a sharp
+ *         resonance of D, where Im D cancels, moves the resonance rather than deepening it, and the
+ *         error of the compensated evaluation of D, R, N on the axis, about eps |D| + (2 len)^2 eps^2
+ *         Sum |d_k| omega^k, through magnitude and phase), for any crossing that could be the nearest;
+ *         a scaled input or coefficient that is not finite; more than 262144 evaluations. At zero
+ *         delay every crossing is a real point of the polynomial D + R + g N within Fujiwara's bounds
+ *         on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf where a side has none);
  *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
@@ -1220,14 +1222,16 @@ int forcestab_drill_fstar_exact_many(size_t n_, const forcestab_real *alpha, con
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
  *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
- *         double, in either build: the search computes in double), K its relative condition (K = (kW +
- *         kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau
- *         omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and
- *         N, large at a sharp resonance of D where Im D cancels, u the phase that fixes the crossing),
- *         for any crossing that could be the nearest; a scaled input or coefficient that is not
- *         finite; more than 262144 evaluations. At zero delay every crossing is a real point of the
- *         polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega),
- *         scanned once (+-inf where a side has none);
+ *         double, in either build: the search computes in double), K its relative condition (from
+ *         delta log g = Re eta - rho Im eta for relative perturbations eta of W = D e^(i omega tau) +
+ *         R and of N, rho = (d log g/d omega)/(du/d omega), u the phase that fixes the crossing: the
+ *         rounding of each coefficient of D, R, N and of omega tau by its own effect, which at a sharp
+ *         resonance of D, where Im D cancels, moves the resonance rather than deepening it, and the
+ *         error of the compensated evaluation of D, R, N on the axis, about eps |D| + (2 len)^2 eps^2
+ *         Sum |d_k| omega^k, through magnitude and phase), for any crossing that could be the nearest;
+ *         a scaled input or coefficient that is not finite; more than 262144 evaluations. At zero
+ *         delay every crossing is a real point of the polynomial D + R + g N within Fujiwara's bounds
+ *         on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf where a side has none);
  *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
@@ -1282,12 +1286,15 @@ int forcestab_drill_kF_star_exact_many(size_t n_, const forcestab_real *m1, cons
  *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (NaN outputs);
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
  *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
- *         double, in either build: the search computes in double), K its relative condition (K = (kD +
- *         kN) (1/theta + |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)| and kN
- *         likewise the cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the slope that
- *         fixes the crossing frequency), for any crossing that could be the first; a scaled input or
- *         coefficient that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could
- *         overflow on the bracket of its roots;
+ *         double, in either build: the search computes in double), K its relative condition (from
+ *         delta log tau0 = -(Im eta_D - Im eta_N)/theta - sigma (Re eta_D - Re eta_N) for relative
+ *         perturbations eta of D(i omega) and N(i omega), sigma = (omega theta'/theta - 1)/s and s =
+ *         omega d log(|D|/|g N|)/d omega the slope that fixes the crossing frequency: the rounding of
+ *         each coefficient of D and N by its own effect, which at a sharp resonance of D moves the
+ *         resonance rather than deepening it, and the error of the compensated evaluation of D(i
+ *         omega) and N(i omega), about eps |D| + (2 len)^2 eps^2 Sum |d_k| omega^k), for any crossing
+ *         that could be the first; a scaled input or coefficient that is not finite; a value of |D(i
+ *         omega)|^2 - g^2 |N(i omega)|^2 that could overflow on the bracket of its roots;
  *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
@@ -1347,12 +1354,15 @@ int forcestab_drill_tau_margin_exact_many(size_t n_, const forcestab_real *alpha
  *         FORCESTAB_EUNSTABLE if the loop is not stable at zero delay (NaN outputs);
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
  *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
- *         double, in either build: the search computes in double), K its relative condition (K = (kD +
- *         kN) (1/theta + |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)| and kN
- *         likewise the cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the slope that
- *         fixes the crossing frequency), for any crossing that could be the first; a scaled input or
- *         coefficient that is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could
- *         overflow on the bracket of its roots;
+ *         double, in either build: the search computes in double), K its relative condition (from
+ *         delta log tau0 = -(Im eta_D - Im eta_N)/theta - sigma (Re eta_D - Re eta_N) for relative
+ *         perturbations eta of D(i omega) and N(i omega), sigma = (omega theta'/theta - 1)/s and s =
+ *         omega d log(|D|/|g N|)/d omega the slope that fixes the crossing frequency: the rounding of
+ *         each coefficient of D and N by its own effect, which at a sharp resonance of D moves the
+ *         resonance rather than deepening it, and the error of the compensated evaluation of D(i
+ *         omega) and N(i omega), about eps |D| + (2 len)^2 eps^2 Sum |d_k| omega^k), for any crossing
+ *         that could be the first; a scaled input or coefficient that is not finite; a value of |D(i
+ *         omega)|^2 - g^2 |N(i omega)|^2 that could overflow on the bracket of its roots;
  *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.

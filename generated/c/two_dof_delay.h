@@ -98,7 +98,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "5e2edf6fe7cb7253"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "9a4b83227dffa028"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -418,14 +418,16 @@ int forcestab_two_dof_delay_forcing_many(size_t n_, const forcestab_real *P, con
  *         NaN, infinite or outside its domain, with NaN in every output;
  *         FORCESTAB_EUNDECIDED outside the checked accurate domain (it refuses rather than guesses):
  *         a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
- *         double, in either build: the search computes in double), K its relative condition (K = (kW +
- *         kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k| omega^k + tau
- *         omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i omega tau) + R and
- *         N, large at a sharp resonance of D where Im D cancels, u the phase that fixes the crossing),
- *         for any crossing that could be the nearest; a scaled input or coefficient that is not
- *         finite; more than 262144 evaluations. At zero delay every crossing is a real point of the
- *         polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i omega),
- *         scanned once (+-inf where a side has none);
+ *         double, in either build: the search computes in double), K its relative condition (from
+ *         delta log g = Re eta - rho Im eta for relative perturbations eta of W = D e^(i omega tau) +
+ *         R and of N, rho = (d log g/d omega)/(du/d omega), u the phase that fixes the crossing: the
+ *         rounding of each coefficient of D, R, N and of omega tau by its own effect, which at a sharp
+ *         resonance of D, where Im D cancels, moves the resonance rather than deepening it, and the
+ *         error of the compensated evaluation of D, R, N on the axis, about eps |D| + (2 len)^2 eps^2
+ *         Sum |d_k| omega^k, through magnitude and phase), for any crossing that could be the nearest;
+ *         a scaled input or coefficient that is not finite; more than 262144 evaluations. At zero
+ *         delay every crossing is a real point of the polynomial D + R + g N within Fujiwara's bounds
+ *         on the roots of Im((D + R) conj N)(i omega), scanned once (+-inf where a side has none);
  *         in float also where the result (computed in double) overflows or underflows float;
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.

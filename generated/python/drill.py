@@ -609,16 +609,72 @@ def _value(c, m, level, x, direct):
     return _derivative(c, m, level, x)
 
 
-def _margin_condition(d, n, g, w, tau0):
-    """The relative condition of a crossing delay τ0 = θ/ω at ω = w in units of the machine
-    epsilon: the cancellation ratios of D and N times 1/θ (the phase θ's own error) plus
-    |ω θ′/θ − 1| / |s|, s = ω d log(|D|/|g N|)/dω the slope that fixes ω (small at a tangency)."""
-    ld, ad, kd = _log_slopes(d, w)
-    ln, an, kn = _log_slopes(n, w)
-    theta, s = tau0 * w, w * (ld - ln)
-    if not (theta > 0.0 and s != 0.0 and g != 0.0):
-        return math.inf
-    return (kd + kn) * (1.0 / theta + abs(-w * (ad - an) / theta - 1.0) / abs(s))
+def _crossing_delay(d, n, g, x):
+    """(ω, τ0, K) of the crossing at x = ω² (a root of p − g² q located to adjacent doubles): ω and the
+    smallest delay τ0 = θ/ω >= 0 taken at the crossing itself, a fraction δ of an ulp from √x (solved on the
+    linear model of D and N there, |D + iδD′| = |g| |N + iδN′|: next to a sharp resonance θ turns fast), and
+    the relative condition K of τ0 in units of ε, from δ log τ0 = −(Im η_D − Im η_N)/θ − σ (Re η_D − Re η_N)
+    for relative perturbations η of D(iω), N(iω), σ = (ω θ′/θ − 1)/s and s = ω d log(|D|/|g N|)/dω the
+    slope that fixes ω (small at a tangency): the coefficients' rounding by its structured effect
+    (:func:`_structured`), the compensated evaluation's error (:func:`_rounding`), the phase's (from
+    q = (D + g N)/(g N) = 1 − e^{−iθ}, relative to θ ≈ |q|), the error of δ and the linear model's.
+    K = inf at θ = 0, s = 0 or g = 0."""
+    w = math.sqrt(x)
+    dr, di, ddr, ddi = _axis(d, w)
+    nr, ni, dnr, dni = _axis(n, w)
+    c, cr, ci, dcr, dci = _axis_sum(d, n, g, w)
+    ad2, an2 = dr * dr + di * di, nr * nr + ni * ni
+    if not (ad2 > 0.0 and an2 > 0.0 and g != 0.0 and w > 0.0):
+        return w, 0.0, math.inf
+    ld, ln = (ddr * di - ddi * dr) / ad2, (dnr * ni - dni * nr) / an2
+    slope = ld - ln
+    level = (math.sqrt(ad2) - abs(g) * math.sqrt(an2)) / (abs(g) * math.sqrt(an2))  # log(|D|/|gN|) to O(ε²) at a root
+    delta = -level / slope if slope != 0.0 else 0.0
+    if not abs(delta) <= 0.5 * w:
+        return w, 0.0, math.inf
+    vr, vi, yr, yi = cr - delta * dci, ci + delta * dcr, nr - delta * dni, ni + delta * dnr
+    w += delta
+    # e^{-iωτ} = −D/(g N) = 1 − q, q = (D + g N)/(g N) from C = D + g N itself: θ = atan2(Im q, 1 − Re q) in
+    # [0, 2π) keeps its digits where θ is small (D + g N has a root next to iω), where −D/(g N) is next to 1.
+    ay2 = yr * yr + yi * yi
+    qr, qi = (vr * yr + vi * yi) / (g * ay2), (vi * yr - vr * yi) / (g * ay2)
+    theta = math.atan2(qi, 1.0 - qr)
+    if theta < 0.0:
+        theta += 2.0 * math.pi
+    s = w * slope
+    if not (theta > 0.0 and s != 0.0):
+        return w, theta / w, math.inf
+    turn = -w * ((ddr * dr + ddi * di) / ad2 - (dnr * nr + dni * ni) / an2)
+    sigma = (turn / theta - 1.0) / s
+    ad, an, ac = math.sqrt(ad2), math.sqrt(an2), math.sqrt(cr * cr + ci * ci)
+    # Re(η (σ − i/θ)) = σ Re η + Im η/θ for η = c_k (iω)^k t, t = 1/D, 1/N.
+    tr, ti = dr / ad2, -di / ad2
+    ur, ui = nr / an2, -ni / an2
+    spread = (len(d) / w) ** 2 * _magnitude(d, w) / ad + (len(n) / w) ** 2 * _magnitude(n, w) / an
+    phase = (_rounding(c, w, ac) / ac if ac > 0.0 else 2.0) + _rounding(n, w, an) / an + 4.0 + delta * delta * (
+        spread + (len(c) / w) ** 2 * _magnitude(c, w) / max(ac, _TINY)) / _EPSILON
+    condition = (_structured(d, w, sigma * tr + ti / theta, sigma * ti - tr / theta, 0.0)
+                 + _structured(n, w, sigma * ur + ui / theta, sigma * ui - ur / theta, 0.0)
+                 + abs(sigma) * (_rounding(d, w, ad) / ad + _rounding(n, w, an) / an
+                                 + delta * delta * spread / _EPSILON)
+                 + phase * math.sqrt(qr * qr + qi * qi) / theta
+                 + 4.0 + 16.0 * (len(d) + len(n)) * abs(s * sigma * delta) / w)
+    return w, theta / w, condition
+
+
+def _axis_sum(d, n, g, w):
+    """:func:`_axis` of C = D + g N with its coefficients exact to ε² (g n_k by :func:`_two_product`, the sum
+    by :func:`_two_sum`, the parts' value added): next to a root of C on the axis, C(iω) keeps the digits
+    that D(iω) + g N(iω) or rounded coefficients d_k + g n_k lose. Returns (coefficients, re, im, re′, im′)."""
+    hi, lo = [], []
+    for k in range(len(d)):
+        p, pe = _two_product(g, n[k]) if k < len(n) else (0.0, 0.0)
+        h, he = _two_sum(d[k], p)
+        hi.append(h)
+        lo.append(he + pe)
+    re, im, dre, dim = _axis(hi, w)
+    lre, lim, _, _ = _axis(lo, w)
+    return hi, re + lre, im + lim, dre, dim
 
 
 def _positive_roots(r, roots, direct=None):
@@ -715,10 +771,10 @@ def _delay_margin(d, n, p, q, g):
         return math.nan, math.nan, _LIMIT
     margin, omega, doubt = math.inf, 0.0, math.inf
     for x in roots:
-        w, tau0 = _crossing_frequency(d, n, g, x)
+        w, tau0, condition = _crossing_delay(d, n, g, x)
         if tau0 < margin:
             margin, omega = tau0, w
-        bound = _CONDITION * _EPSILON * _margin_condition(d, n, g, w, tau0)
+        bound = _CONDITION * _EPSILON * condition
         if bound > _ACCURACY:
             doubt = min(doubt, tau0 * max(0.0, 1.0 - bound))
     if doubt < math.inf and doubt <= margin:
@@ -2135,14 +2191,17 @@ def fstar_exact(alpha, beta, mu, tau):
             
         Undecided: outside the checked accurate domain (it refuses rather than guesses):
             a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
-            double, in either build: the search computes in double), K its relative condition (K =
-            (kW + kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k|
-            omega^k + tau omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i
-            omega tau) + R and N, large at a sharp resonance of D where Im D cancels, u the phase
-            that fixes the crossing), for any crossing that could be the nearest; a scaled input or
-            coefficient that is not finite; more than 262144 evaluations. At zero delay every
-            crossing is a real point of the polynomial D + R + g N within Fujiwara's bounds on the
-            roots of Im((D + R) conj N)(i omega), scanned once (+-inf where a side has none).
+            double, in either build: the search computes in double), K its relative condition (from
+            delta log g = Re eta - rho Im eta for relative perturbations eta of W = D e^(i omega
+            tau) + R and of N, rho = (d log g/d omega)/(du/d omega), u the phase that fixes the
+            crossing: the rounding of each coefficient of D, R, N and of omega tau by its own
+            effect, which at a sharp resonance of D, where Im D cancels, moves the resonance rather
+            than deepening it, and the error of the compensated evaluation of D, R, N on the axis,
+            about eps |D| + (2 len)^2 eps^2 Sum |d_k| omega^k, through magnitude and phase), for any
+            crossing that could be the nearest; a scaled input or coefficient that is not finite;
+            more than 262144 evaluations. At zero delay every crossing is a real point of the
+            polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i
+            omega), scanned once (+-inf where a side has none).
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -2209,14 +2268,17 @@ def kF_star_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
             
         Undecided: outside the checked accurate domain (it refuses rather than guesses):
             a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
-            double, in either build: the search computes in double), K its relative condition (K =
-            (kW + kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k|
-            omega^k + tau omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i
-            omega tau) + R and N, large at a sharp resonance of D where Im D cancels, u the phase
-            that fixes the crossing), for any crossing that could be the nearest; a scaled input or
-            coefficient that is not finite; more than 262144 evaluations. At zero delay every
-            crossing is a real point of the polynomial D + R + g N within Fujiwara's bounds on the
-            roots of Im((D + R) conj N)(i omega), scanned once (+-inf where a side has none).
+            double, in either build: the search computes in double), K its relative condition (from
+            delta log g = Re eta - rho Im eta for relative perturbations eta of W = D e^(i omega
+            tau) + R and of N, rho = (d log g/d omega)/(du/d omega), u the phase that fixes the
+            crossing: the rounding of each coefficient of D, R, N and of omega tau by its own
+            effect, which at a sharp resonance of D, where Im D cancels, moves the resonance rather
+            than deepening it, and the error of the compensated evaluation of D, R, N on the axis,
+            about eps |D| + (2 len)^2 eps^2 Sum |d_k| omega^k, through magnitude and phase), for any
+            crossing that could be the nearest; a scaled input or coefficient that is not finite;
+            more than 262144 evaluations. At zero delay every crossing is a real point of the
+            polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i
+            omega), scanned once (+-inf where a side has none).
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")
@@ -2333,12 +2395,16 @@ def tau_margin_exact(alpha, beta, mu, f):
             or if the loop is not stable at zero delay.
         Undecided: outside the checked accurate domain (it refuses rather than guesses):
             a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
-            double, in either build: the search computes in double), K its relative condition (K =
-            (kD + kN) (1/theta + |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)|
-            and kN likewise the cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the
-            slope that fixes the crossing frequency), for any crossing that could be the first; a
-            scaled input or coefficient that is not finite; a value of |D(i omega)|^2 - g^2 |N(i
-            omega)|^2 that could overflow on the bracket of its roots.
+            double, in either build: the search computes in double), K its relative condition (from
+            delta log tau0 = -(Im eta_D - Im eta_N)/theta - sigma (Re eta_D - Re eta_N) for relative
+            perturbations eta of D(i omega) and N(i omega), sigma = (omega theta'/theta - 1)/s and s
+            = omega d log(|D|/|g N|)/d omega the slope that fixes the crossing frequency: the
+            rounding of each coefficient of D and N by its own effect, which at a sharp resonance of
+            D moves the resonance rather than deepening it, and the error of the compensated
+            evaluation of D(i omega) and N(i omega), about eps |D| + (2 len)^2 eps^2 Sum |d_k|
+            omega^k), for any crossing that could be the first; a scaled input or coefficient that
+            is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could overflow on the
+            bracket of its roots.
     """
     alpha = _check("alpha", alpha, "positive")
     beta = _check("beta", beta, "nonnegative")
@@ -2403,12 +2469,16 @@ def T_margin_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, kF):
             or if the loop is not stable at zero delay.
         Undecided: outside the checked accurate domain (it refuses rather than guesses):
             a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
-            double, in either build: the search computes in double), K its relative condition (K =
-            (kD + kN) (1/theta + |omega theta'/theta - 1|/|s|), kD = Sum |d_k| omega^k/|D(i omega)|
-            and kN likewise the cancellation of D and N, s = omega d log(|D|/|g N|)/d omega the
-            slope that fixes the crossing frequency), for any crossing that could be the first; a
-            scaled input or coefficient that is not finite; a value of |D(i omega)|^2 - g^2 |N(i
-            omega)|^2 that could overflow on the bracket of its roots.
+            double, in either build: the search computes in double), K its relative condition (from
+            delta log tau0 = -(Im eta_D - Im eta_N)/theta - sigma (Re eta_D - Re eta_N) for relative
+            perturbations eta of D(i omega) and N(i omega), sigma = (omega theta'/theta - 1)/s and s
+            = omega d log(|D|/|g N|)/d omega the slope that fixes the crossing frequency: the
+            rounding of each coefficient of D and N by its own effect, which at a sharp resonance of
+            D moves the resonance rather than deepening it, and the error of the compensated
+            evaluation of D(i omega) and N(i omega), about eps |D| + (2 len)^2 eps^2 Sum |d_k|
+            omega^k), for any crossing that could be the first; a scaled input or coefficient that
+            is not finite; a value of |D(i omega)|^2 - g^2 |N(i omega)|^2 that could overflow on the
+            bracket of its roots.
     """
     m1 = _check("m1", m1, "positive")
     JG = _check("JG", JG, "positive")

@@ -1154,14 +1154,17 @@ def stable_P_exact(tau, m, M, k, ks):
             
         Undecided: outside the checked accurate domain (it refuses rather than guesses):
             a result whose first-order error bound 4 eps K exceeds 1e-09 (eps the machine epsilon of
-            double, in either build: the search computes in double), K its relative condition (K =
-            (kW + kN) (1 + |d log g/d omega|/|du/d omega|), kW = (Sum |d_k| omega^k + Sum |r_k|
-            omega^k + tau omega |D|)/|W| and kN = Sum |n_k| omega^k/|N| the cancellation of D e^(i
-            omega tau) + R and N, large at a sharp resonance of D where Im D cancels, u the phase
-            that fixes the crossing), for any crossing that could be the nearest; a scaled input or
-            coefficient that is not finite; more than 262144 evaluations. At zero delay every
-            crossing is a real point of the polynomial D + R + g N within Fujiwara's bounds on the
-            roots of Im((D + R) conj N)(i omega), scanned once (+-inf where a side has none).
+            double, in either build: the search computes in double), K its relative condition (from
+            delta log g = Re eta - rho Im eta for relative perturbations eta of W = D e^(i omega
+            tau) + R and of N, rho = (d log g/d omega)/(du/d omega), u the phase that fixes the
+            crossing: the rounding of each coefficient of D, R, N and of omega tau by its own
+            effect, which at a sharp resonance of D, where Im D cancels, moves the resonance rather
+            than deepening it, and the error of the compensated evaluation of D, R, N on the axis,
+            about eps |D| + (2 len)^2 eps^2 Sum |d_k| omega^k, through magnitude and phase), for any
+            crossing that could be the nearest; a scaled input or coefficient that is not finite;
+            more than 262144 evaluations. At zero delay every crossing is a real point of the
+            polynomial D + R + g N within Fujiwara's bounds on the roots of Im((D + R) conj N)(i
+            omega), scanned once (+-inf where a side has none).
     """
     tau = _check("tau", tau, "positive")
     m = _check("m", m, "positive")
