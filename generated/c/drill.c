@@ -831,6 +831,20 @@ static int forcestab_drill_crossing_routh_count(const forcestab_work *c, int len
     return changes;
 }
 
+/* At x = omega^2 (a root of |D|^2 - g^2 |N|^2): out = (omega, the smallest delay theta/omega >= 0 of the crossing). */
+static void forcestab_drill_crossing_crossing_frequency(const forcestab_work *d, int nd, const forcestab_work *n,
+        int nn, forcestab_work g, forcestab_work x, forcestab_work *out)
+{
+    forcestab_work dv[4], nv[4];
+    const forcestab_work w = FORCESTAB_WORK_SQRT(x);
+    forcestab_drill_crossing_axis(d, nd, w, dv);
+    forcestab_drill_crossing_axis(n, nn, w, nv);
+    forcestab_work theta = -FORCESTAB_WORK_ATAN2(-(dv[1] * nv[0] - dv[0] * nv[1]) / g,
+            -(dv[0] * nv[0] + dv[1] * nv[1]) / g);
+    if (theta < FORCESTAB_WORK_R(0.0)) theta += FORCESTAB_WORK_R(2.0) * forcestab_drill_crossing_PI;
+    out[0] = w;
+    out[1] = FORCESTAB_WORK_FABS(theta) / w;
+}
 
 /* axis of C = D + g N with its coefficients exact to eps^2 (g n_k by two_product, the sum by two_sum, the parts'
    value added); c receives the high parts (derive/gain_delay.py _axis_sum). */
