@@ -90,7 +90,7 @@ def _right(point, backends) -> int:
 
 @pytest.mark.parametrize("point", [dict(alpha=1e-9, beta=0.0, mu=1.0, tau=0.5),
                                    dict(alpha=4.9e-10, beta=0.0, mu=0.022, tau=0.98)])
-def test_gains_next_to_resonances_a_nanometre_wide_are_answered_and_right(point):
+def test_gains_next_to_resonances_1e9_narrow_are_answered_and_right(point):
     """On main these refused (the condition ε Σ|d_k| ω^k / |D| of the plain evaluation, α ≤ 1.3e-5);
     before, they were answered up to 4.5e-3 off."""
     assert _right(point, ("python",)) == 1
