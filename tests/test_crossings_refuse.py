@@ -14,6 +14,7 @@ import math
 import mpmath as mp
 import numpy as np
 import pytest
+from test_crossings_resonance import smallest_gain
 
 from derive import api, arguments, gain_delay, lookup, runtime
 from derive.decide import Undecided
@@ -277,5 +278,9 @@ def test_fstar_against_a_50_digit_phase_scan(point):
             value = _fstar(backend, **point)
         except Undecided:
             continue
-        truth = fstar_reference(**point, level=value)
+        # The log grid (9e-5 relative) steps over a resonance narrower than that (α = 1e-4, β = 0, μ = 1e-2:
+        # answered since the compensated evaluation, refused before); the level-set scan resolves it.
+        found = [g for g in (fstar_reference(**point, level=value), smallest_gain(**point, level=1.01 * value))
+                 if g is not None]
+        truth = min(found) if found else None
         assert truth is not None and abs(value - float(truth)) <= RTOL * float(truth), (backend, value, truth)
