@@ -260,12 +260,13 @@ def _dual_namespace() -> dict:
 def slope_evaluator(model: str, spec, values: dict, name: str) -> Callable[[int, object], list]:
     """The outputs of ``spec`` with their derivatives in the input ``name``:
     ``evaluate(bits, at)``, ``at`` a ball for ``name`` (the other inputs the doubles of
-    ``values``, exact; every slope 0 where ``name`` is no input of ``spec``), returns one
+    ``values``, exact, or balls where ``values`` holds balls; every slope 0 where ``name``
+    is no input of ``spec``), returns one
     entry per output, a :class:`derive.duals.Dual` or a nested list of them, each
     enclosing the value and the derivative over the whole ball.
     NotStraightLine and Ambiguous as for :func:`evaluator`."""
     path = runtime.folder(model) / "python" / f"{model}.py"
-    inputs = {n: float(values[n]) for n in spec.input_names if n != name}
+    inputs = {n: values[n] if _is_ball(values[n]) else float(values[n]) for n in spec.input_names if n != name}
 
     def evaluate(bits: int, at) -> list:
         from . import duals
@@ -286,6 +287,11 @@ def slope_evaluator(model: str, spec, values: dict, name: str) -> Callable[[int,
         return [_dual_nested(out[o.name]) for o in spec.outputs]
 
     return evaluate
+
+
+def _is_ball(value) -> bool:
+    """Whether ``value`` is an Arb ball (python-flint's ``arb``), without importing flint."""
+    return type(value).__module__.startswith("flint") and type(value).__name__ == "arb"
 
 
 def _dual_nested(value):

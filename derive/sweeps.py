@@ -559,13 +559,14 @@ def _proven(model: str, m: Method, call: units.Call, gain: str, roots, stable: f
     spec = _function(model, m.function)
     if not set(spec.input_names) - {target} <= set(inputs) or not set(m.delays) - {target} <= set(inputs):
         return None, "edge not proven: the method's inputs do not give every input of its matrices"
-    delays = [(None, True) if d == target else (float(inputs[d]), False) for d in m.delays]
+    exact, factor = _scaled_in_balls(model, call)
+    inputs = {**inputs, **{k: v for k, v in exact.items() if k in inputs and k != target}}
+    delays = [(None, True) if d == target else (inputs[d], False) for d in m.delays]
     evaluate = balls.slope_evaluator(model, spec, inputs, target)
     proof, why = edge_proof.prove(evaluate, delays, omega, scale * value)
     if proof is None:
         return None, f"edge not proven ({why}): the enclosure is the verdicts'"
-    lo, hi = sorted((proof.lo / scale, proof.hi / scale))
-    lo, hi = math.nextafter(lo, -math.inf), math.nextafter(hi, math.inf)
+    lo, hi = _per_factor(proof.lo, proof.hi, factor if factor is not None else scale)
     toward = (1.0 if unstable > stable else -1.0) * (1.0 if scale > 0 else -1.0)
     if not low <= lo <= hi <= high:
         return None, (f"edge not proven: the proven crossing [{lo!r}, {hi!r}] lies outside the bracket "
@@ -579,6 +580,39 @@ def _proven(model: str, m: Method, call: units.Call, gain: str, roots, stable: f
             f"[{proof.rate_lo:.6g}, {proof.rate_hi:.6g}]; "
             + (sides or f"decided stable at {stable!r} and unstable at {unstable!r}"))
     return edges.Edge(edge_value, lo, hi), text
+
+
+def _scaled_in_balls(model: str, call: units.Call) -> tuple[dict, object]:
+    """For a call in dimensional parameters: the method's inputs made by the model's scaling
+    function from the caller's own (exact) doubles, as balls (212 bits), and the ball of the
+    swept parameter's linear factor (None where the sweep is the method's own parameter), so
+    that a proven edge encloses the crossing of the parameters the caller gave, not of their
+    scaled doubles; ({}, None) for a call in the method's own parameters."""
+    if call.dimensional is None or call.sweep is None:
+        return {}, None
+    from . import balls, edge_proof
+    scaling = runtime.manifest().models[model].scaling
+    spec = _function(model, scaling.function)
+    dimensional = {**call.dimensional, **({call.sweep: 1.0} if call.sweep in spec.input_names else {})}
+    if not set(spec.input_names) <= set(dimensional):
+        return {}, None
+    made = balls.evaluator(model, spec, dimensional)(max(edge_proof.PRECISIONS))
+    out = dict(zip((o.name for o in spec.outputs), made))
+    factor = out.get(call.target) if call.sweep in spec.input_names else None
+    return out, factor
+
+
+def _per_factor(lo: float, hi: float, factor) -> tuple[float, float]:
+    """The swept parameter's enclosure from the method input's [lo, hi] and the linear factor
+    (a double, or a ball of the scaling), rounded outward."""
+    from . import balls
+    if balls._is_ball(factor):
+        import flint  # noqa: PLC0415 -- only where an edge was proven in balls
+        ends = [flint.arb(x) / factor for x in (lo, hi)]
+        low, high = min(float(e.lower()) for e in ends), max(float(e.upper()) for e in ends)
+    else:
+        low, high = sorted((lo / factor, hi / factor))
+    return math.nextafter(low, -math.inf), math.nextafter(high, math.inf)
 
 
 def _exact_edge(model: str, m: Method, call: units.Call, gain: str, domain: str, params: dict) -> float:
