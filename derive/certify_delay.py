@@ -183,25 +183,101 @@ def _krawczyk(system: _System, guess: complex):
     return None
 
 
-def _count(system: _System, taus: list[float], radius: float, ranks: int):
+def _rank_bound(mats) -> int:
+    """An upper bound of rank(Σ A_i z_i) for all z_i: the rows, or the columns, that are
+    not exactly 0 in some A_i (exact zeros of the balls), whichever are fewer."""
+    if not mats:
+        return 0
+    n = len(mats[0])
+    rows = sum(1 for i in range(n) if any(not a[i][j].is_zero() for a in mats for j in range(n)))
+    cols = sum(1 for j in range(n) if any(not a[i][j].is_zero() for a in mats for i in range(n)))
+    return min(rows, cols)
+
+
+def _tail_change(system: _System, a: float, b: float, at, free):
+    """The change of arg f(iω) over [a, b] proven by the comparison with p0(λ) = det(λI − A0)
+    (no oscillation of e^{−iωτ} to resolve), or None.
+
+    Proof: let X = i[a, b] (a box) and R(λ) = (λI − A0)⁻¹. If R(X) is finite in balls, λI − A0
+    is invertible for every λ in X, so p0 ≠ 0 there and f = p0 · q with
+    q(λ) = det(I − E), E = R(λ) Σ A_i e^{−λτ_i}. E has rank ≤ r (:func:`_rank_bound`), so at
+    most r eigenvalues ε_k ≠ 0, each |ε_k| ≤ ‖S⁻¹ES‖∞ ≤ κ = Σ_i ‖S⁻¹R(X)A_iS‖∞ (|e^{−iωτ_i}| = 1,
+    S any positive diagonal): |q − 1| = |Π(1 − ε_k) − 1| ≤ Π(1 + |ε_k|) − 1 ≤ (1 + κ)^r − 1.
+    Where that is < 1, q stays in the open disk |q − 1| < 1 ⊂ {Re q > 0} on the piece: f has
+    no zero there and arg q changes by Arg q(ib) − Arg q(ia) exactly. And
+    d/dω arg p0(iω) = Im(i tr R(iω)) = Re tr R(iω), so |Δ arg p0| ≤ (b − a)·|Re tr R(X)|; where
+    that is < π, Δ arg p0 = Arg(p0(ib)/p0(ia)) (both lie in (−π, π] and differ by a multiple
+    of 2π). Then Δ arg f = Arg(p0(ib)/p0(ia)) + Arg q(ib) − Arg q(ia)."""
+    flint = system.flint
+    if free == 0:
+        return None
+    box = flint.acb(0, flint.arb(a).union(flint.arb(b)))
+    try:
+        resolvent = (system.eye * box - system.a0).inv()
+    except ZeroDivisionError:
+        return None
+    parts = [resolvent * m for m in system.mats]
+    n = system.n
+    total = np.zeros((n, n))
+    for k in parts:
+        total = total + np.abs(np.array([[complex(float(k[i, j].real.mid()), float(k[i, j].imag.mid()))
+                                          for j in range(n)] for i in range(n)]))
+    scale = [flint.arb(float(s)) if np.isfinite(s) and s > 0 else flint.arb(1) for s in spectral.balancing(total)]
+    kappa = flint.arb(0)
+    for k in parts:
+        kappa += max(sum((abs(k[i, j]) * scale[j] / scale[i] for j in range(n)), flint.arb(0)) for i in range(n))
+    speed = (flint.arb(b) - flint.arb(a)) * abs(resolvent.trace().real)
+    if not ((1 + kappa) ** free - 1 < 1 and speed < flint.arb.pi()):
+        return None
+    (fa, pa), (fb, pb) = at(a), at(b)
+    change = (pb / pa).arg() + (fb / pb).arg() - (fa / pa).arg()
+    return change if change.is_finite() and change.rad() < 0.1 else None
+
+
+def _count(system: _System, taus: list[float], radius: float, ranks: int, free: int | None = None):
     """The certified count of roots in the closed right half-disk of radius ``radius``:
-    (N, "") with N an integer, or (None, why)."""
+    (N, "") with N an integer, or (None, why). ``free`` bounds the rank of the delayed terms
+    (:func:`_rank_bound`; None: no comparison with p0).
+
+    The segment [0, R] starts as the pieces [R/2, R], [R/4, R/2], … down to the phase step
+    π/(4 Σ τ · ranks), then [0, that]. A piece is accepted whole where its arg change is
+    proven, by the ball image of f over the box (narrow pieces first) or by the comparison
+    with p0 (:func:`_tail_change`, wide pieces first: the stretch where the delayed terms are
+    small next to λI − A0, e.g. up to a stiff mode of A0 at 1e9, becomes a few pieces);
+    otherwise it is halved."""
     flint = system.flint
     n = system.n
     rate = max(sum(t for t in taus) * max(ranks, 1), 1e-300)
     step = math.pi / (4.0 * rate)
-    first = max(8, math.ceil(radius / step)) if math.isfinite(radius) else MAX_PIECES + 1
-    if first > MAX_PIECES:
+    if not math.isfinite(radius):
+        return None, f"{TOO_LONG} {MAX_PIECES} pieces (root bound {radius:.3g} times the delays)"
+    if free is None and max(8, math.ceil(radius / step)) > MAX_PIECES:
         return None, f"{TOO_LONG} {MAX_PIECES} pieces (root bound {radius:.3g} times the delays)"
     points: dict[float, object] = {}
+    factors: dict[float, tuple] = {}
 
-    def at(omega: float):
+    def value(omega: float):
         if omega not in points:
             points[omega] = system.value(flint.acb(0, omega))
         return points[omega]
 
-    ends = [radius * k / first for k in range(first)] + [radius]
-    stack = list(zip(ends[-2::-1], ends[:0:-1]))  # pieces, the first one on top
+    def split(omega: float):
+        """f(iω) and p0(iω)."""
+        if omega not in factors:
+            factors[omega] = (value(omega), (system.eye * flint.acb(0, omega) - system.a0).det())
+        return factors[omega]
+
+    ends = [radius]
+    while ends[-1] / 2 > 8 * step and len(ends) < 2000:
+        ends.append(ends[-1] / 2)
+    if free is None:
+        first = max(8, math.ceil(radius / step))
+        ends = [radius * k / first for k in range(first, 0, -1)]
+    else:
+        first = max(8, math.ceil(ends[-1] / step))
+        ends += [ends[-1] * k / first for k in range(first - 1, 0, -1)]
+    ends.append(0.0)
+    stack = list(zip(ends[1:], ends[:-1]))[::-1]  # pieces (a, b), the one at 0 on top
     total = flint.arb(0)
     used = 0
     while stack:
@@ -209,12 +285,14 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int):
         used += 1
         if used > MAX_PIECES:
             return None, f"the certified contour used up its {MAX_PIECES} box evaluations at {flint.ctx.prec} bits"
-        image = system.value(flint.acb(0, flint.arb(a).union(flint.arb(b))))  # the whole box i[a, b], exactly
         change = None
-        if image.is_finite() and not image.contains(0):
-            change = (at(b) / at(a)).arg()
-            if not (change.is_finite() and change.rad() < 0.1):
-                change = None
+        narrow = b - a <= 4 * step
+        if narrow:
+            change = _box_change(system, a, b, value)
+        if change is None and free:
+            change = _tail_change(system, a, b, split, free)
+        if change is None and not narrow:
+            change = _box_change(system, a, b, value)
         if change is not None:
             total += change
             continue
@@ -224,7 +302,7 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int):
                           f"(det Delta(i omega) is not separated from 0 there at {flint.ctx.prec} bits)")
         stack.extend([(mid, b), (a, mid)])
     end = flint.acb(0, radius)
-    g = at(radius) / end ** n
+    g = value(radius) / end ** n
     if not (g.real > 0):
         return None, f"det Delta(i R)/(i R)^n is not proven right of 0 at R = {radius:.6g}"
     count = flint.arb(n) / 2 + (g.arg() - total) / flint.arb.pi()
@@ -232,6 +310,18 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int):
     if found is None:
         return None, f"the winding count {count.str(5)} holds no unique integer at {flint.ctx.prec} bits"
     return int(found), ""
+
+
+def _box_change(system: _System, a: float, b: float, value):
+    """The change of arg f(iω) over [a, b] where the ball image of f over the whole box i[a, b]
+    excludes 0 (f then stays in that convex set, an open half-plane through 0 holds it, and its
+    arg changes by Arg(f(ib)/f(ia)) exactly), else None."""
+    flint = system.flint
+    image = system.value(flint.acb(0, flint.arb(a).union(flint.arb(b))))
+    if not (image.is_finite() and not image.contains(0)):
+        return None
+    change = (value(b) / value(a)).arg()
+    return change if change.is_finite() and change.rad() < 0.1 else None
 
 
 def exact_delay(evaluate, taus, roots, ranks: int) -> Certified | None:
@@ -265,7 +355,7 @@ def exact_delay(evaluate, taus, roots, ranks: int) -> Certified | None:
                     return Certified(False, {"Re of the root (Krawczyk)": certify._enclosure(box.real),
                                              "Im of the root (Krawczyk)": certify._enclosure(box.imag)}, bits)
             radius = root_radius(flint, a0, mats)
-            found, why = _count(system, delays, radius, ranks)
+            found, why = _count(system, delays, radius, ranks, _rank_bound(mats))
             if found is not None:
                 return Certified(found == 0, {"roots in the closed right half-disk": (found, 0.0),
                                               "root bound R": (radius, 0.0)}, bits)
