@@ -84,14 +84,25 @@ def _unstable_confirmed(a0, rest, roots) -> bool:
 def _winding_count(a0, rest, bound: float, limit: int) -> int | None:
     """Stépán's count n/2 + (Arg g(iR) − Δ arg det Δ(iω)|_0^R)/π in mpmath: first samples
     π/(16 n Σ τ) apart (e^{−iωτ} turns by less than π/16n between them), then halved
-    until every phase step is at most π/8."""
+    until every phase step is at most π/8. Where the uniform samples would exceed half of
+    ``limit`` (a stiff system: R up to 1e10), they stop at a quarter of it and continue on
+    a geometric grid (a quarter of ``limit``, ratio at most 1 + 1/(16 n)) up to R, also halved
+    until every phase step is at most π/8: a sampled reference, not a proof, independent of the
+    balls' comparison with det(λI − A0)."""
     n = a0.rows
     radius = mpmath.mpf(bound)
     step = math.pi / (16 * n * sum(float(t) for _, t in rest))
     first = max(16, math.ceil(bound / step))
-    if first > limit:
-        return None
-    omega = [radius * k / first for k in range(first + 1)]
+    if first <= limit // 2:
+        omega = [radius * k / first for k in range(first + 1)]
+    else:
+        uniform = limit // 4
+        knee = step * uniform
+        ratio = (bound / knee) ** (1.0 / uniform)
+        if ratio > 1 + 1 / (16 * n):
+            return None
+        omega = [mpmath.mpf(knee) * k / uniform for k in range(uniform)]
+        omega += [mpmath.mpf(knee) * mpmath.mpf(ratio) ** k for k in range(uniform)] + [radius]
     values = [_det(a0, rest, mpmath.mpc(0, w)) for w in omega]
     total, i, used = mpmath.mpf(0), 0, len(omega)
     while i < len(omega) - 1:
@@ -110,7 +121,7 @@ def _winding_count(a0, rest, bound: float, limit: int) -> int | None:
     return int(mpmath.nint(mpmath.mpf(n) / 2 + (mpmath.arg(g) - total) / mpmath.pi))
 
 
-def run(model: str, name: str, points: int, seed: int, samples: int):
+def run(model: str, name: str, points: int, seed: int, samples: int, every: int = 1):
     derivation = models.derivation(model)
     method = _method(model, name)
     spec = _function(model, method.function)
@@ -118,7 +129,7 @@ def run(model: str, name: str, points: int, seed: int, samples: int):
     ref = reference.Reference(derivation, fn)
     rng = np.random.default_rng(seed)
     stats = {"points": 0, "before": 0, "after": 0, "escalated_cpu": [], "wrong": 0, "checked": 0, "unchecked": 0,
-             "notes": []}
+             "skipped": 0, "escalated_checked": 0, "notes": []}
     for point in reference.sample(derivation, fn, points, seed):
         values = {**point, **_delays(derivation, method, rng)}
         inputs = {k: values[k] for k in spec.input_names}
@@ -142,6 +153,9 @@ def run(model: str, name: str, points: int, seed: int, samples: int):
                 continue
         if method.kind != "delay":
             continue  # the Padé verdicts are checked against their own definition by the tests
+        if before.stable is not None and (stats["points"] - 1) % every:
+            stats["skipped"] += 1
+            continue  # decided in double: only every ``every``-th point is checked
         with mpmath.workdps(reference.DIGITS):
             a0, rest = _mp_system(ref, values, method, spec)
         with mpmath.workdps(COUNT_DIGITS):
@@ -154,6 +168,7 @@ def run(model: str, name: str, points: int, seed: int, samples: int):
                     continue
                 ok = (count == 0) is found.stable
         stats["checked"] += 1
+        stats["escalated_checked"] += before.stable is None
         if not ok:
             stats["wrong"] += 1
             stats["notes"].append(f"{'stable' if found.stable else 'unstable'} not confirmed at {values}")
@@ -176,19 +191,22 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--samples", type=int, default=8000, help="mpmath samples per reference count at most")
     parser.add_argument("--model", action="append", help="only these models (default: every delay model)")
+    parser.add_argument("--check-every", type=int, default=1,
+                        help="check the reference at every k-th point decided in double (every escalated one always)")
     args = parser.parse_args(argv)
     wrong = 0
     print(f"{'model':14} {'method':14} {'points':>6} {'before':>8} {'after':>8} {'ms/escalated':>12} "
-          f"{'checked':>7} {'unchecked':>9} {'wrong':>5}")
+          f"{'checked':>7} {'of them escalated':>17} {'unchecked':>9} {'not sampled':>11} {'wrong':>5}")
     for model in args.model or DELAY_MODELS:
         exact = [m.name for m in runtime.manifest().models[model].stability.values() if m.kind == "delay"]
         for i, name in enumerate([*exact, PADE]):
-            s = run(model, name, args.points, args.seed + 200 + i, args.samples)
+            s = run(model, name, args.points, args.seed + 200 + i, args.samples, args.check_every)
             cpu = 1e3 * float(np.median(s["escalated_cpu"])) if s["escalated_cpu"] else 0.0
             n = max(s["points"], 1)
             print(f"{model:14} {name:14} {s['points']:6d} {s['before'] / n:8.2%} {s['after'] / n:8.2%} {cpu:12.1f} "
-                  f"{s['checked']:7d} {s['unchecked']:9d} {s['wrong']:5d}", flush=True)
-            for note in s["notes"][:4]:
+                  f"{s['checked']:7d} {s['escalated_checked']:17d} {s['unchecked']:9d} {s['skipped']:11d} "
+                  f"{s['wrong']:5d}", flush=True)
+            for note in s["notes"]:
                 print(f"    {note}")
             wrong += s["wrong"]
     return 1 if wrong else 0
