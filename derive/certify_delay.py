@@ -108,15 +108,20 @@ def root_radius(flint, a0, mats) -> float:
         total = total + np.abs(np.array([[float(x.mid()) for x in row] for row in a]))
     scale = [flint.arb(float(s)) if np.isfinite(s) and s > 0 else flint.arb(1) for s in spectral.balancing(total)]
 
-    def norm(a):
-        return max(sum((abs(a[i][j]) * scale[j] / scale[i] for j in range(n)), flint.arb(0)) for i in range(n))
-
-    r0 = norm(a0)
+    r0 = _norm(flint, a0, scale)
     for a in mats:
-        r0 += norm(a)
+        r0 += _norm(flint, a, scale)
     radius = r0 / (ARC * flint.arb(math.pi / (2 * n)).sin())
     upper = float(radius.upper())
     return _up(max(upper, 1e-300)) if math.isfinite(upper) else math.inf
+
+
+def _norm(flint, a, scale):
+    """An upper bound (an exact arb) of ‖S⁻¹AS‖∞ for the ball matrix ``a`` (rows of arb or
+    acb), S = diag(``scale``): the largest upper end of the row sums (exact balls compare
+    exactly; the largest of overlapping balls would not be proven)."""
+    n = len(a)
+    return max(sum((abs(a[i][j]) * scale[j] / scale[i] for j in range(n)), flint.arb(0)).upper() for i in range(n))
 
 
 class _System:
@@ -225,7 +230,7 @@ def _tail_change(system: _System, a: float, b: float, at, free):
     scale = [flint.arb(float(s)) if np.isfinite(s) and s > 0 else flint.arb(1) for s in spectral.balancing(total)]
     kappa = flint.arb(0)
     for k in parts:
-        kappa += max(sum((abs(k[i, j]) * scale[j] / scale[i] for j in range(n)), flint.arb(0)) for i in range(n))
+        kappa += _norm(flint, k.tolist(), scale)
     speed = (flint.arb(b) - flint.arb(a)) * abs(resolvent.trace().real)
     if not ((1 + kappa) ** free - 1 < 1 and speed < flint.arb.pi()):
         return None
