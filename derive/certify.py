@@ -289,17 +289,18 @@ def _ball_verdict(conditions: list[tuple[str, object, object]], bits: int) -> tu
     return result, False
 
 
-def _escalate_exact(evaluate, decide_at) -> Certified | None:
-    """``decide_at(outputs, bits)`` on the balls ``evaluate(bits)`` of the generated
-    function at each of :data:`PRECISIONS` until it is final (:func:`_ball_verdict`);
-    None where no precision gave an answer (a case of the function the balls do not
+def _escalate_exact(evaluate, decide_at, precisions=PRECISIONS) -> Certified | None:
+    """``decide_at(flint, outputs, bits)`` → (verdict, final) on the balls ``evaluate(bits)``
+    of the generated function at each of ``precisions`` (:data:`PRECISIONS`; the working
+    precision set to ``bits``) until it is final (:func:`_ball_verdict`); the last verdict,
+    or None where no precision gave an answer (a case of the function the balls do not
     decide) or the function is not straight-line code."""
     from . import balls
     flint = _flint()
     saved = flint.ctx.prec
     result = None
     try:
-        for bits in PRECISIONS:
+        for bits in precisions:
             try:
                 outputs = evaluate(bits)
             except balls.Ambiguous:

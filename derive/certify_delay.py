@@ -337,40 +337,27 @@ def exact_delay(evaluate, taus, roots, ranks: int) -> Certified | None:
     the closed right half-disk beyond which no root lies (:func:`root_radius`), escalating
     in precision; ``ranks`` (the joint rank of the A_i in double) sizes the first pieces.
     None where the generated function cannot be evaluated in balls."""
-    from . import balls
-    flint = _flint()
-    saved = flint.ctx.prec
     candidates = sorted((complex(z) for z in np.asarray(roots).ravel() if z.real > 0 and np.isfinite(z)),
                         key=lambda z: -z.real)[:KRAWCZYK_CANDIDATES]
-    result = None
-    try:
-        for bits in PRECISIONS:
-            try:
-                outputs = evaluate(bits)
-            except balls.Ambiguous:
-                continue
-            except balls.NotStraightLine:
-                return None
-            flint.ctx.prec = bits
-            a0, mats, delays = _folded(flint, outputs, list(taus))
-            system = _System(flint, a0, mats, delays)
-            for z in candidates:
-                box = _krawczyk(system, z)
-                if box is not None:
-                    return Certified(False, {"Re of the root (Krawczyk)": certify._enclosure(box.real),
-                                             "Im of the root (Krawczyk)": certify._enclosure(box.imag)}, bits)
-            radius = root_radius(flint, a0, mats)
-            found, why = _count(system, delays, radius, ranks, _rank_bound(mats))
-            if found is not None:
-                return Certified(found == 0, {"roots in the closed right half-disk": (found, 0.0),
-                                              "root bound R": (radius, 0.0)}, bits)
-            result = Certified(None, {"root bound R": (radius, 0.0)}, bits, why,
-                               boundary=why.startswith("a root lies on"))
-            if why.startswith(TOO_LONG):
-                break  # the first pieces alone exceed the budget: no precision shortens the contour
-        return result
-    finally:
-        flint.ctx.prec = saved
+
+    def decide_at(flint, outputs, bits):
+        a0, mats, delays = _folded(flint, outputs, list(taus))
+        system = _System(flint, a0, mats, delays)
+        for z in candidates:
+            box = _krawczyk(system, z)
+            if box is not None:
+                return Certified(False, {"Re of the root (Krawczyk)": certify._enclosure(box.real),
+                                         "Im of the root (Krawczyk)": certify._enclosure(box.imag)}, bits), True
+        radius = root_radius(flint, a0, mats)
+        found, why = _count(system, delays, radius, ranks, _rank_bound(mats))
+        if found is not None:
+            return Certified(found == 0, {"roots in the closed right half-disk": (found, 0.0),
+                                          "root bound R": (radius, 0.0)}, bits), True
+        # the first pieces alone exceed the budget: no precision shortens the contour
+        return (Certified(None, {"root bound R": (radius, 0.0)}, bits, why, boundary=why.startswith("a root lies on")),
+                why.startswith(TOO_LONG))
+
+    return certify._escalate_exact(evaluate, decide_at, PRECISIONS)
 
 
 def _realization(flint, a0, mats, taus, m: int, n: int):
