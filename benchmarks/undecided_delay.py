@@ -191,6 +191,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--samples", type=int, default=8000, help="mpmath samples per reference count at most")
     parser.add_argument("--model", action="append", help="only these models (default: every delay model)")
+    parser.add_argument("--method", action="append", help="only these methods (default: every exact one and pade12)")
     parser.add_argument("--check-every", type=int, default=1,
                         help="check the reference at every k-th point decided in double (every escalated one always)")
     args = parser.parse_args(argv)
@@ -200,6 +201,8 @@ def main(argv: list[str] | None = None) -> int:
     for model in args.model or DELAY_MODELS:
         exact = [m.name for m in runtime.manifest().models[model].stability.values() if m.kind == "delay"]
         for i, name in enumerate([*exact, PADE]):
+            if args.method and name not in args.method:
+                continue
             s = run(model, name, args.points, args.seed + 200 + i, args.samples, args.check_every)
             cpu = 1e3 * float(np.median(s["escalated_cpu"])) if s["escalated_cpu"] else 0.0
             n = max(s["points"], 1)
