@@ -53,7 +53,8 @@ is not split further: a root lies on or within about that width of the axis."""
 ARC = 0.8
 """R = R0 / (ARC · sin(π/2n)): on the arc the eigenvalues of M(λ)/λ stay below ARC · sin(π/2n)."""
 TOO_LONG = "the certified contour needs more than"
-"""How the reason of a contour that exceeds :data:`MAX_PIECES` from its first pieces begins."""
+"""How the reason of a contour that exceeds :data:`MAX_PIECES` begins (from its first pieces, or
+having used them up); the escalation stops there."""
 KRAWCZYK_CANDIDATES = 4
 """The rightmost engine roots right of the axis tried by the Krawczyk test."""
 
@@ -289,7 +290,8 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int, free: 
         a, b = stack.pop()
         used += 1
         if used > MAX_PIECES:
-            return None, f"the certified contour used up its {MAX_PIECES} box evaluations at {flint.ctx.prec} bits"
+            return None, (f"{TOO_LONG} {MAX_PIECES} box evaluations at {flint.ctx.prec} bits (no precision shortens "
+                          "it: the verdict stays undecided)")
         change = None
         narrow = b - a <= 4 * step
         if narrow:
