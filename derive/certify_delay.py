@@ -257,8 +257,10 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int, free: 
     step = math.pi / (4.0 * rate)
     if not math.isfinite(radius):
         return None, f"{TOO_LONG} {MAX_PIECES} pieces (root bound {radius:.3g} times the delays)"
-    if free is None and max(8, math.ceil(radius / step)) > MAX_PIECES:
-        return None, f"{TOO_LONG} {MAX_PIECES} pieces (root bound {radius:.3g} times the delays)"
+    reach = radius if free is None else _comparison_reach(system, radius, free)
+    if max(8, math.ceil(reach / step)) > MAX_PIECES:
+        return None, (f"{TOO_LONG} {MAX_PIECES} pieces (root bound {radius:.3g}, the comparison with "
+                      f"det(lambda I - A0) failing up to about {reach:.3g}, times the delays)")
     points: dict[float, object] = {}
     factors: dict[float, tuple] = {}
 
@@ -317,6 +319,26 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int, free: 
     if found is None:
         return None, f"the winding count {count.str(5)} holds no unique integer at {flint.ctx.prec} bits"
     return int(found), ""
+
+
+def _comparison_reach(system: _System, radius: float, free: int, points: int = 64) -> float:
+    """An estimate in double (not a proof: it only decides when to give up early) of the ω
+    below which :func:`_tail_change` fails: the largest of ``points`` geometric samples in
+    [1e-9 R, R] where (1 + κ)^r − 1 ≥ 1 with κ from the double resolvent (unbalanced ∞-norms
+    times 0.5, so that it errs towards trying)."""
+    n = system.n
+    a0 = np.array([[complex(float(x.real.mid()), float(x.imag.mid())) for x in row] for row in system.a0.tolist()])
+    mats = [np.array([[complex(float(x.real.mid()), float(x.imag.mid())) for x in row] for row in m.tolist()])
+            for m in system.mats]
+    omega = np.geomspace(radius, 1e-9 * radius, points)
+    with np.errstate(all="ignore"):
+        try:
+            resolvent = np.linalg.inv(1j * omega[:, None, None] * np.eye(n) - a0)
+        except np.linalg.LinAlgError:
+            return radius
+        kappa = 0.5 * sum(np.abs(resolvent @ m).sum(axis=-1).max(axis=-1) for m in mats)
+    failing = ~((1 + kappa) ** free - 1 < 1)
+    return float(omega[np.argmax(failing)]) if failing.any() else 0.0
 
 
 def _box_change(system: _System, a: float, b: float, value):
