@@ -53,7 +53,8 @@ is not split further: a root lies on or within about that width of the axis."""
 ARC = 0.8
 """R = R0 / (ARC · sin(π/2n)): on the arc the eigenvalues of M(λ)/λ stay below ARC · sin(π/2n)."""
 TOO_LONG = "the certified contour needs more than"
-"""How the reason of a contour that exceeds :data:`MAX_PIECES` from its first pieces begins."""
+"""How the reason of a contour that exceeds :data:`MAX_PIECES` begins (from its first pieces, or
+having used them up); the escalation stops there."""
 KRAWCZYK_CANDIDATES = 4
 """The rightmost engine roots right of the axis tried by the Krawczyk test."""
 
@@ -108,15 +109,20 @@ def root_radius(flint, a0, mats) -> float:
         total = total + np.abs(np.array([[float(x.mid()) for x in row] for row in a]))
     scale = [flint.arb(float(s)) if np.isfinite(s) and s > 0 else flint.arb(1) for s in spectral.balancing(total)]
 
-    def norm(a):
-        return max(sum((abs(a[i][j]) * scale[j] / scale[i] for j in range(n)), flint.arb(0)) for i in range(n))
-
-    r0 = norm(a0)
+    r0 = _norm(flint, a0, scale)
     for a in mats:
-        r0 += norm(a)
+        r0 += _norm(flint, a, scale)
     radius = r0 / (ARC * flint.arb(math.pi / (2 * n)).sin())
     upper = float(radius.upper())
     return _up(max(upper, 1e-300)) if math.isfinite(upper) else math.inf
+
+
+def _norm(flint, a, scale):
+    """An upper bound (an exact arb) of ‖S⁻¹AS‖∞ for the ball matrix ``a`` (rows of arb or
+    acb), S = diag(``scale``): the largest upper end of the row sums (exact balls compare
+    exactly; the largest of overlapping balls would not be proven)."""
+    n = len(a)
+    return max(sum((abs(a[i][j]) * scale[j] / scale[i] for j in range(n)), flint.arb(0)).upper() for i in range(n))
 
 
 class _System:
@@ -183,38 +189,119 @@ def _krawczyk(system: _System, guess: complex):
     return None
 
 
-def _count(system: _System, taus: list[float], radius: float, ranks: int):
+def _rank_bound(mats) -> int:
+    """An upper bound of rank(Σ A_i z_i) for all z_i: the rows, or the columns, that are
+    not exactly 0 in some A_i (exact zeros of the balls), whichever are fewer."""
+    if not mats:
+        return 0
+    n = len(mats[0])
+    rows = sum(1 for i in range(n) if any(not a[i][j].is_zero() for a in mats for j in range(n)))
+    cols = sum(1 for j in range(n) if any(not a[i][j].is_zero() for a in mats for i in range(n)))
+    return min(rows, cols)
+
+
+def _tail_change(system: _System, a: float, b: float, at, free):
+    """The change of arg f(iω) over [a, b] proven by the comparison with p0(λ) = det(λI − A0)
+    (no oscillation of e^{−iωτ} to resolve), or None.
+
+    Proof: let X = i[a, b] (a box) and R(λ) = (λI − A0)⁻¹. If R(X) is finite in balls, λI − A0
+    is invertible for every λ in X, so p0 ≠ 0 there and f = p0 · q with
+    q(λ) = det(I − E), E = R(λ) Σ A_i e^{−λτ_i}. E has rank ≤ r (:func:`_rank_bound`), so at
+    most r eigenvalues ε_k ≠ 0, each |ε_k| ≤ ‖S⁻¹ES‖∞ ≤ κ = Σ_i ‖S⁻¹R(X)A_iS‖∞ (|e^{−iωτ_i}| = 1,
+    S any positive diagonal): |q − 1| = |Π(1 − ε_k) − 1| ≤ Π(1 + |ε_k|) − 1 ≤ (1 + κ)^r − 1.
+    Where that is < 1, q stays in the open disk |q − 1| < 1 ⊂ {Re q > 0} on the piece: f has
+    no zero there and arg q changes by Arg q(ib) − Arg q(ia) exactly. And
+    d/dω arg p0(iω) = Im(i tr R(iω)) = Re tr R(iω), so |Δ arg p0| ≤ (b − a)·|Re tr R(X)|; where
+    that is < π, Δ arg p0 = Arg(p0(ib)/p0(ia)) (both lie in (−π, π] and differ by a multiple
+    of 2π). Then Δ arg f = Arg(p0(ib)/p0(ia)) + Arg q(ib) − Arg q(ia)."""
+    flint = system.flint
+    if free == 0:
+        return None
+    box = flint.acb(0, flint.arb(a).union(flint.arb(b)))
+    try:
+        resolvent = (system.eye * box - system.a0).inv()
+    except ZeroDivisionError:
+        return None
+    parts = [resolvent * m for m in system.mats]
+    n = system.n
+    total = np.zeros((n, n))
+    for k in parts:
+        total = total + np.abs(np.array([[complex(float(k[i, j].real.mid()), float(k[i, j].imag.mid()))
+                                          for j in range(n)] for i in range(n)]))
+    scale = [flint.arb(float(s)) if np.isfinite(s) and s > 0 else flint.arb(1) for s in spectral.balancing(total)]
+    kappa = flint.arb(0)
+    for k in parts:
+        kappa += _norm(flint, k.tolist(), scale)
+    speed = (flint.arb(b) - flint.arb(a)) * abs(resolvent.trace().real)
+    if not ((1 + kappa) ** free - 1 < 1 and speed < flint.arb.pi()):
+        return None
+    (fa, pa), (fb, pb) = at(a), at(b)
+    change = (pb / pa).arg() + (fb / pb).arg() - (fa / pa).arg()
+    return change if change.is_finite() and change.rad() < 0.1 else None
+
+
+def _count(system: _System, taus: list[float], radius: float, ranks: int, free: int | None = None):
     """The certified count of roots in the closed right half-disk of radius ``radius``:
-    (N, "") with N an integer, or (None, why)."""
+    (N, "") with N an integer, or (None, why). ``free`` bounds the rank of the delayed terms
+    (:func:`_rank_bound`; None: no comparison with p0).
+
+    The segment [0, R] starts as the pieces [R/2, R], [R/4, R/2], … down to the phase step
+    π/(4 Σ τ · ranks), then [0, that]. A piece is accepted whole where its arg change is
+    proven, by the ball image of f over the box (narrow pieces first) or by the comparison
+    with p0 (:func:`_tail_change`, wide pieces first: the stretch where the delayed terms are
+    small next to λI − A0, e.g. up to a stiff mode of A0 at 1e9, becomes a few pieces);
+    otherwise it is halved."""
     flint = system.flint
     n = system.n
     rate = max(sum(t for t in taus) * max(ranks, 1), 1e-300)
     step = math.pi / (4.0 * rate)
-    first = max(8, math.ceil(radius / step)) if math.isfinite(radius) else MAX_PIECES + 1
-    if first > MAX_PIECES:
+    if not math.isfinite(radius):
         return None, f"{TOO_LONG} {MAX_PIECES} pieces (root bound {radius:.3g} times the delays)"
+    reach = radius if free is None else _comparison_reach(system, radius, free)
+    if max(8, math.ceil(reach / step)) > MAX_PIECES:
+        return None, (f"{TOO_LONG} {MAX_PIECES} pieces (root bound {radius:.3g}, the comparison with "
+                      f"det(lambda I - A0) failing up to about {reach:.3g}, times the delays)")
     points: dict[float, object] = {}
+    factors: dict[float, tuple] = {}
 
-    def at(omega: float):
+    def value(omega: float):
         if omega not in points:
             points[omega] = system.value(flint.acb(0, omega))
         return points[omega]
 
-    ends = [radius * k / first for k in range(first)] + [radius]
-    stack = list(zip(ends[-2::-1], ends[:0:-1]))  # pieces, the first one on top
+    def split(omega: float):
+        """f(iω) and p0(iω)."""
+        if omega not in factors:
+            factors[omega] = (value(omega), (system.eye * flint.acb(0, omega) - system.a0).det())
+        return factors[omega]
+
+    ends = [radius]
+    while ends[-1] / 2 > 8 * step and len(ends) < 2000:
+        ends.append(ends[-1] / 2)
+    if free is None:
+        first = max(8, math.ceil(radius / step))
+        ends = [radius * k / first for k in range(first, 0, -1)]
+    else:
+        first = max(8, math.ceil(ends[-1] / step))
+        ends += [ends[-1] * k / first for k in range(first - 1, 0, -1)]
+    ends.append(0.0)
+    stack = list(zip(ends[1:], ends[:-1]))[::-1]  # pieces (a, b), the one at 0 on top
     total = flint.arb(0)
     used = 0
     while stack:
         a, b = stack.pop()
         used += 1
         if used > MAX_PIECES:
-            return None, f"the certified contour used up its {MAX_PIECES} box evaluations at {flint.ctx.prec} bits"
-        image = system.value(flint.acb(0, flint.arb(a).union(flint.arb(b))))  # the whole box i[a, b], exactly
+            return None, (f"{TOO_LONG} {MAX_PIECES} box evaluations at {flint.ctx.prec} bits (no precision shortens "
+                          "it: the verdict stays undecided)")
         change = None
-        if image.is_finite() and not image.contains(0):
-            change = (at(b) / at(a)).arg()
-            if not (change.is_finite() and change.rad() < 0.1):
-                change = None
+        narrow = b - a <= 4 * step
+        if narrow:
+            change = _box_change(system, a, b, value)
+        if change is None and free:
+            change = _tail_change(system, a, b, split, free)
+        if change is None and not narrow:
+            change = _box_change(system, a, b, value)
         if change is not None:
             total += change
             continue
@@ -224,7 +311,7 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int):
                           f"(det Delta(i omega) is not separated from 0 there at {flint.ctx.prec} bits)")
         stack.extend([(mid, b), (a, mid)])
     end = flint.acb(0, radius)
-    g = at(radius) / end ** n
+    g = value(radius) / end ** n
     if not (g.real > 0):
         return None, f"det Delta(i R)/(i R)^n is not proven right of 0 at R = {radius:.6g}"
     count = flint.arb(n) / 2 + (g.arg() - total) / flint.arb.pi()
@@ -232,6 +319,38 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int):
     if found is None:
         return None, f"the winding count {count.str(5)} holds no unique integer at {flint.ctx.prec} bits"
     return int(found), ""
+
+
+def _comparison_reach(system: _System, radius: float, free: int, points: int = 64) -> float:
+    """An estimate in double (not a proof: it only decides when to give up early) of the ω
+    below which :func:`_tail_change` fails: the largest of ``points`` geometric samples in
+    [1e-9 R, R] where (1 + κ)^r − 1 ≥ 1 with κ from the double resolvent (unbalanced ∞-norms
+    times 0.5, so that it errs towards trying)."""
+    n = system.n
+    a0 = np.array([[complex(float(x.real.mid()), float(x.imag.mid())) for x in row] for row in system.a0.tolist()])
+    mats = [np.array([[complex(float(x.real.mid()), float(x.imag.mid())) for x in row] for row in m.tolist()])
+            for m in system.mats]
+    omega = np.geomspace(radius, 1e-9 * radius, points)
+    with np.errstate(all="ignore"):
+        try:
+            resolvent = np.linalg.inv(1j * omega[:, None, None] * np.eye(n) - a0)
+        except np.linalg.LinAlgError:
+            return radius
+        kappa = 0.5 * sum(np.abs(resolvent @ m).sum(axis=-1).max(axis=-1) for m in mats)
+    failing = ~((1 + kappa) ** free - 1 < 1)
+    return float(omega[np.argmax(failing)]) if failing.any() else 0.0
+
+
+def _box_change(system: _System, a: float, b: float, value):
+    """The change of arg f(iω) over [a, b] where the ball image of f over the whole box i[a, b]
+    excludes 0 (f then stays in that convex set, an open half-plane through 0 holds it, and its
+    arg changes by Arg(f(ib)/f(ia)) exactly), else None."""
+    flint = system.flint
+    image = system.value(flint.acb(0, flint.arb(a).union(flint.arb(b))))
+    if not (image.is_finite() and not image.contains(0)):
+        return None
+    change = (value(b) / value(a)).arg()
+    return change if change.is_finite() and change.rad() < 0.1 else None
 
 
 def exact_delay(evaluate, taus, roots, ranks: int) -> Certified | None:
@@ -242,40 +361,27 @@ def exact_delay(evaluate, taus, roots, ranks: int) -> Certified | None:
     the closed right half-disk beyond which no root lies (:func:`root_radius`), escalating
     in precision; ``ranks`` (the joint rank of the A_i in double) sizes the first pieces.
     None where the generated function cannot be evaluated in balls."""
-    from . import balls
-    flint = _flint()
-    saved = flint.ctx.prec
     candidates = sorted((complex(z) for z in np.asarray(roots).ravel() if z.real > 0 and np.isfinite(z)),
                         key=lambda z: -z.real)[:KRAWCZYK_CANDIDATES]
-    result = None
-    try:
-        for bits in PRECISIONS:
-            try:
-                outputs = evaluate(bits)
-            except balls.Ambiguous:
-                continue
-            except balls.NotStraightLine:
-                return None
-            flint.ctx.prec = bits
-            a0, mats, delays = _folded(flint, outputs, list(taus))
-            system = _System(flint, a0, mats, delays)
-            for z in candidates:
-                box = _krawczyk(system, z)
-                if box is not None:
-                    return Certified(False, {"Re of the root (Krawczyk)": certify._enclosure(box.real),
-                                             "Im of the root (Krawczyk)": certify._enclosure(box.imag)}, bits)
-            radius = root_radius(flint, a0, mats)
-            found, why = _count(system, delays, radius, ranks)
-            if found is not None:
-                return Certified(found == 0, {"roots in the closed right half-disk": (found, 0.0),
-                                              "root bound R": (radius, 0.0)}, bits)
-            result = Certified(None, {"root bound R": (radius, 0.0)}, bits, why,
-                               boundary=why.startswith("a root lies on"))
-            if why.startswith(TOO_LONG):
-                break  # the first pieces alone exceed the budget: no precision shortens the contour
-        return result
-    finally:
-        flint.ctx.prec = saved
+
+    def decide_at(flint, outputs, bits):
+        a0, mats, delays = _folded(flint, outputs, list(taus))
+        system = _System(flint, a0, mats, delays)
+        for z in candidates:
+            box = _krawczyk(system, z)
+            if box is not None:
+                return Certified(False, {"Re of the root (Krawczyk)": certify._enclosure(box.real),
+                                         "Im of the root (Krawczyk)": certify._enclosure(box.imag)}, bits), True
+        radius = root_radius(flint, a0, mats)
+        found, why = _count(system, delays, radius, ranks, _rank_bound(mats))
+        if found is not None:
+            return Certified(found == 0, {"roots in the closed right half-disk": (found, 0.0),
+                                          "root bound R": (radius, 0.0)}, bits), True
+        # the first pieces alone exceed the budget: no precision shortens the contour
+        return (Certified(None, {"root bound R": (radius, 0.0)}, bits, why, boundary=why.startswith("a root lies on")),
+                why.startswith(TOO_LONG))
+
+    return certify._escalate_exact(evaluate, decide_at, PRECISIONS)
 
 
 def _realization(flint, a0, mats, taus, m: int, n: int):
