@@ -592,12 +592,7 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
         extra = SPARE
     if reason and not np.all(taus == taus[0]):
         gridded = _grid_roots(a0, mats, taus, edge - 1.0 / float(taus.max()), roots, want, right_of, most, tol, ranks)
-        if gridded is not None and gridded[2] is not None:
-            roots, steps, split = gridded
-            (keep, line), reason = split, ""
-        elif gridded is not None and gridded[0].size > roots.size:
-            roots, steps = gridded[0], gridded[1]  # unconverged, but more roots refined: a verdict may use them
-            split = verifying_line(roots, want, right_of, most)
+        roots, steps, split, reason = _adopted(gridded, roots, steps, split, reason, want, right_of, most)
     if reason and np.all(taus == taus[0]):
         guesses = chain_guesses(a0, mats, taus, edge - 1.0 / float(taus[0]))
         crowded = most is None and guesses is not None and np.count_nonzero(guesses.real > edge) > CROWDED
@@ -606,14 +601,10 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
         if chained is not None and chained[2] is None and most is None and not crowded:
             leading = _chain_roots(a0, mats, taus, guesses, chained[0], want, right_of, LEADING, tol, ranks)
             chained = leading if leading is not None and leading[2] is not None else chained
-        if chained is not None and chained[2] is not None:
-            roots, steps, split = chained
-            (keep, line), reason = split, ""
-        elif chained is not None and chained[0].size > roots.size:
-            roots, steps = chained[0], chained[1]  # unconverged, but more roots refined: a verdict may use them
-            split = verifying_line(roots, want, right_of, most)
+        roots, steps, split, reason = _adopted(chained, roots, steps, split, reason, want, right_of, most)
     if split is None:
         return Spectrum(roots[:0], steps[:0], np.zeros(0), False, n1, reason)
+    keep, line = split
     roots, steps = roots[:keep], steps[:keep]
     excluded = np.zeros(0, complex)
     if exclude_origin:
@@ -629,6 +620,20 @@ def _rightmost(a0, delayed, count, right_of, tol, nodes, exclude_origin, most) -
         reason = "Newton's method did not reach the tolerance for every root"
     return Spectrum(roots, steps, res, ok and not reason, n1, reason, excluded, line,
                     right_of is None or not line > right_of)
+
+
+def _adopted(found, roots, steps, split, reason: str, want, right_of, most):
+    """(roots, steps, split, reason) after a second search (:func:`_chain_roots`,
+    :func:`_grid_roots`) that ``found`` (roots, steps, split or None), or None: its
+    verified roots where it converged; its roots, unconverged, where it refined more (a
+    verdict may use them); else the collocation's as they were."""
+    if found is None:
+        return roots, steps, split, reason
+    if found[2] is not None:
+        return found[0], found[1], found[2], ""
+    if found[0].size > roots.size:
+        return found[0], found[1], verifying_line(found[0], want, right_of, most), reason
+    return roots, steps, split, reason
 
 
 CHAIN_FIXED_POINT = 8

@@ -95,7 +95,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "d66e9bc10ee3e695"
+#define FORCESTAB_ACT_AND_WAIT_HASH "423475007f704071"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -577,6 +577,7 @@ int forcestab_act_and_wait_boundary_gains_many(size_t n_, const forcestab_real *
  *   alpha K zeta < 4 (the entries of A^K within e^8 of each other: beyond, det M and the double root's quadratic
  *   cancel, 1e-2 relative error at 2 pi alpha K zeta = 19 measured) (checked against a brute-force scan of the spectral
  *   radius (tests/test_tuned_gain.py)); refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): 2.3e-06 from the double build at 21 test points.
  * Requires K >= R + 1 (status 5 otherwise).
  * Accurate domain: 0.001 <= alpha <= 0.5 (status 6 otherwise).
  * Accurate domain: 0.01 <= zeta <= 10 (status 7 otherwise).
