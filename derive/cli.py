@@ -171,6 +171,9 @@ intervals after it. The fields:
   crossing_frequencies  every crossing frequency omega with its first delay and its direction
                   (destabilizing: roots move right as the delay grows; stabilizing: left; tangent)
   edges           how the edges were found
+  enclosure       the margin's proven enclosure [lo, hi]
+  proof           how the margin was proven: the crossing det Delta(i omega; DELAY) = 0 unique in a Krawczyk
+                  box in ball arithmetic, transversal, or "edge not proven" and why
   exact, error_vs_exact, warning  an approximate method's margin against the exact one"""
 
 

@@ -27,6 +27,7 @@ import valid_points as vp
 from firmware import host_flags
 from valid_points import FUNCTIONS, MANIFEST, MODELS
 
+from derive import runtime
 from derive.statuses import Status
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -408,6 +409,7 @@ def _seed(model: str, name: str) -> int:
 
 
 UNSTABLE_AT_LOWER = "unstable at the lower end of the search"
+OUTSIDE_ACCURACY = "outside the accurate domain"
 
 
 def _evaluate(model: str, name: str, backend: str, point: dict):
@@ -420,6 +422,8 @@ def _evaluate(model: str, name: str, backend: str, point: dict):
         return api.evaluate(model, name, backend=backend, **point)
     except Undecided:
         return None
+    except runtime.OutsideAccuracy:
+        return OUTSIDE_ACCURACY
     except ValueError as error:
         if "search" in vp.spec(model, name) and "the lower end of the search" in str(error):
             return UNSTABLE_AT_LOWER
@@ -438,7 +442,8 @@ def test_c_backend_equals_python_backend(model, name):
         py = _evaluate(model, name, "python", point)
         c = _evaluate(model, name, "c", point)
         assert (py is None) == (c is None) and (py == UNSTABLE_AT_LOWER) == (c == UNSTABLE_AT_LOWER), point
-        if py is None or py == UNSTABLE_AT_LOWER:
+        assert (py == OUTSIDE_ACCURACY) == (c == OUTSIDE_ACCURACY), point
+        if py is None or py in (UNSTABLE_AT_LOWER, OUTSIDE_ACCURACY):
             continue
         assert py.keys() == c.keys()
         for key in py:
@@ -464,6 +469,10 @@ def test_each_compiler_build_equals_python_backend(load, model, name, compiler):
             continue
         if py == UNSTABLE_AT_LOWER:
             assert status == Status.EUNSTABLE and _all_nan(outputs), point
+            continue
+        if py == OUTSIDE_ACCURACY:  # refused by both: the C status of an accuracy condition
+            accurate = runtime.manifest().models[model].functions[name].accuracy.conditions_of("double")
+            assert status in {c.c_status for c in accurate}, point
             continue
         assert status == Status.OK, point
         flat = [v for out in outputs for v in out]
