@@ -266,7 +266,7 @@ def slope_evaluator(model: str, spec, values: dict, name: str) -> Callable[[int,
     enclosing the value and the derivative over the whole ball.
     NotStraightLine and Ambiguous as for :func:`evaluator`."""
     path = runtime.folder(model) / "python" / f"{model}.py"
-    inputs = {n: values[n] if _is_ball(values[n]) else float(values[n]) for n in spec.input_names if n != name}
+    inputs = {n: values[n] if is_ball(values[n]) else float(values[n]) for n in spec.input_names if n != name}
 
     def evaluate(bits: int, at) -> list:
         from . import duals
@@ -289,7 +289,7 @@ def slope_evaluator(model: str, spec, values: dict, name: str) -> Callable[[int,
     return evaluate
 
 
-def _is_ball(value) -> bool:
+def is_ball(value) -> bool:
     """Whether ``value`` is an Arb ball (python-flint's ``arb``), without importing flint."""
     return type(value).__module__.startswith("flint") and type(value).__name__ == "arb"
 

@@ -606,7 +606,7 @@ def _per_factor(lo: float, hi: float, factor) -> tuple[float, float]:
     """The swept parameter's enclosure from the method input's [lo, hi] and the linear factor
     (a double, or a ball of the scaling), rounded outward."""
     from . import balls
-    if balls._is_ball(factor):
+    if balls.is_ball(factor):
         import flint  # noqa: PLC0415 -- only where an edge was proven in balls
         ends = [flint.arb(x) / factor for x in (lo, hi)]
         low, high = min(float(e.lower()) for e in ends), max(float(e.upper()) for e in ends)
