@@ -101,10 +101,17 @@ def step_figure(derivation: Derivation, method_name: str, points: dict, *, level
                                "line": "disturbance" if disturbance else "desired force"})
 
 
+DRAWN = 4000
+"""At most about this many points of a response are drawn (every k-th and the last; the rates
+are fitted on all of them): a long response at a short delay would make an SVG of megabytes."""
+
+
 def draw_steps(fig, data) -> None:
     ax = fig.add_subplot()
     for label, t, force, root, fitted in data["curves"]:
-        ax.plot(t, force, "-", linewidth=0.9, label=f"{label}: root {root:.3g}, fitted {fitted:.3g} 1/{data['time']}")
+        every = max(1, len(t) // DRAWN)
+        ax.plot(np.append(t[::every], t[-1]), np.append(force[::every], force[-1]), "-", linewidth=0.9,
+                label=f"{label}: root {root:.3g}, fitted {fitted:.3g} 1/{data['time']}")
     ax.axhline(data["level"], linestyle="--", linewidth=0.7, color="0.4", label=data.get("line", "desired force"))
     first = data["curves"][0][2]
     lo, hi = min(float(first.min()), 0.0), max(float(first.max()), data["level"])

@@ -39,7 +39,7 @@ def _step(derivation: Derivation) -> Figure:
     stable band (P = 0.5) and above it (P = 1.2)."""
     base = {p.name: p.default for p in two_dof.PHYSICAL} | {"tau": 0.005}
     return step_figure(derivation, "exact", {"P = 0.5": {**base, "P": 0.5}, "P = 1.2": {**base, "P": 1.2}},
-                       level=10.0, unit=1.0, duration=3.0, time=(1.0, "s"),
+                       level=10.0, unit=1.0, duration=5.0, time=(1.0, "s"),
                        what="The actuator and workpiece of (15) under the continuous delay tau = 5 ms, the "
                        "sensor force k_s (q2 - q1); the desired force enters the law (2) undelayed. At rest the "
                        "contact force equals the desired force (the actuator has no spring to ground).")
