@@ -214,25 +214,32 @@ def evaluator(model: str, spec, values: dict) -> Callable[[int], list]:
     imported until it is called (the fast path stays light); it raises NotStraightLine
     where the function cannot be rewritten, and Ambiguous where a case of the function
     is not decided by the balls."""
-    path = runtime.folder(model) / "python" / f"{model}.py"
     inputs = {n: float(values[n]) for n in spec.input_names}
 
     def evaluate(bits: int) -> list:
-        code = _compiled(model, spec.name, str(path)) if path.is_file() else None
-        if code is None:
-            raise NotStraightLine(f"{model}.{spec.name} is not straight-line code")
-        flint = _flint()
-        saved = flint.ctx.prec
-        flint.ctx.prec = bits
-        try:
-            space = _namespace()
-            exec(code, space)  # noqa: S102 -- the rewritten generated function
-            out = space[spec.name](**{n: flint.arb(x) for n, x in inputs.items()})
-        finally:
-            flint.ctx.prec = saved
+        out = _called(model, spec, bits, _namespace, lambda flint: {n: flint.arb(x) for n, x in inputs.items()})
         return [_nested(out[o.name]) for o in spec.outputs]
 
     return evaluate
+
+
+def _called(model: str, spec, bits: int, namespace: Callable[[], dict], given: Callable[[object], dict]) -> dict:
+    """The outputs of the rewritten generated function ``spec`` of ``model`` run at ``bits``
+    in ``namespace()`` (balls or duals of balls) on the inputs ``given(flint)``, both made
+    at that precision; NotStraightLine where the function cannot be rewritten."""
+    path = runtime.folder(model) / "python" / f"{model}.py"
+    code = _compiled(model, spec.name, str(path)) if path.is_file() else None
+    if code is None:
+        raise NotStraightLine(f"{model}.{spec.name} is not straight-line code")
+    flint = _flint()
+    saved = flint.ctx.prec
+    flint.ctx.prec = bits
+    try:
+        space = namespace()
+        exec(code, space)  # noqa: S102 -- the rewritten generated function
+        return space[spec.name](**given(flint))
+    finally:
+        flint.ctx.prec = saved
 
 
 def _dual_namespace() -> dict:
@@ -265,25 +272,13 @@ def slope_evaluator(model: str, spec, values: dict, name: str) -> Callable[[int,
     entry per output, a :class:`derive.duals.Dual` or a nested list of them, each
     enclosing the value and the derivative over the whole ball.
     NotStraightLine and Ambiguous as for :func:`evaluator`."""
-    path = runtime.folder(model) / "python" / f"{model}.py"
     inputs = {n: values[n] if is_ball(values[n]) else float(values[n]) for n in spec.input_names if n != name}
 
     def evaluate(bits: int, at) -> list:
         from . import duals
-        code = _compiled(model, spec.name, str(path)) if path.is_file() else None
-        if code is None:
-            raise NotStraightLine(f"{model}.{spec.name} is not straight-line code")
-        flint = _flint()
-        saved = flint.ctx.prec
-        flint.ctx.prec = bits
-        try:
-            space = _dual_namespace()
-            exec(code, space)  # noqa: S102 -- the rewritten generated function
-            given = {**{n: flint.arb(x) for n, x in inputs.items()},
-                     **({name: duals.Dual(at, 1)} if name in spec.input_names else {})}
-            out = space[spec.name](**given)
-        finally:
-            flint.ctx.prec = saved
+        out = _called(model, spec, bits, _dual_namespace,
+                      lambda flint: {**{n: flint.arb(x) for n, x in inputs.items()},
+                                     **({name: duals.Dual(at, 1)} if name in spec.input_names else {})})
         return [_dual_nested(out[o.name]) for o in spec.outputs]
 
     return evaluate
