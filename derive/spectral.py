@@ -805,11 +805,15 @@ def _weak_reach(a0, mats, taus, sigma: float, ws: np.ndarray) -> float:
     bound (near an eigenvalue of A0 the resolvent grows: Newton starts there as well), and
     the argument principle verifies."""
     n = a0.shape[0]
-    lam = sigma + 1j * ws
+    right = np.concatenate(mats, axis=1)
+    c = np.empty((ws.size, len(mats)))
     with np.errstate(all="ignore"):
-        solved = np.linalg.solve(lam[:, None, None] * np.eye(n) - a0,
-                                 np.broadcast_to(np.concatenate(mats, axis=1), (ws.size, n, n * len(mats))))
-        c = np.stack([np.linalg.norm(solved[:, :, i * n:(i + 1) * n], 2, axis=(1, 2)) for i in range(len(mats))], 1)
+        for start in range(0, ws.size, CHUNK):  # a chunk of rows at a time: bounded memory
+            lam = sigma + 1j * ws[start:start + CHUNK]
+            shifted = lam[:, None, None] * np.eye(n) - a0
+            solved = np.linalg.solve(shifted, np.broadcast_to(right, (lam.size, *right.shape)))
+            c[start:start + CHUNK] = np.stack([np.linalg.norm(solved[:, :, i * n:(i + 1) * n], 2, axis=(1, 2))
+                                               for i in range(len(mats))], 1)
     c = np.where(np.isfinite(c), c, 0.0)
     delays = np.asarray(taus, dtype=float)[None, :]
     total = lambda x: (c * np.exp(np.minimum(-delays * x[:, None], 700.0))).sum(axis=1)  # noqa: E731
@@ -833,6 +837,8 @@ def _grid(a0, mats, taus, sigma: float):
     if not (math.isfinite(top) and top / step < GRID_LIMIT):
         return None
     ws = step * np.arange(math.ceil(top / step) + 2)
+    if 2 * ws.size > GRID_LIMIT:  # at least two columns
+        return None
     right = min(real_part_bound(a0, mats, taus), top, _weak_reach(a0, mats, taus, sigma, ws) + 2.0 * step)
     columns = math.ceil(max(0.0, right - sigma) / step) + 2
     if columns * ws.size > GRID_LIMIT:
