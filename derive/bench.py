@@ -111,6 +111,15 @@ def _verdicts(discrete: bool, values: np.ndarray) -> np.ndarray:
     return np.abs(values).max(axis=-1) < 1 if discrete else values.real.max(axis=-1) < 0
 
 
+def _answered(fn, undecided: type, point: dict):
+    """The generated Python verdict at a point, None where it is undecided (it raises there; the C
+    path returns a status per point instead, and the rates count every point either way)."""
+    try:
+        return fn(**point)
+    except undecided:
+        return None
+
+
 def method_rates(model: str, method: Method, points: list[dict]) -> dict:
     """Points per second of the paths (a)–(e) for one non-delay method."""
     function = api.describe(model).functions[method.function]
@@ -140,8 +149,8 @@ def method_rates(model: str, method: Method, points: list[dict]) -> dict:
     rates["verdict"] = verdict.name if verdict else ""
     if verdict:
         fn = getattr(module, verdict.name)
-        rates["generated Python"] = len(points) / _cpu(lambda: [fn(**p) for p in points])
-        rates["generated C"] = len(points) / _cpu(lambda: runtime.call_many(model, verdict, "c", columns))
+        rates["generated Python"] = len(points) / _cpu(lambda: [_answered(fn, module.Undecided, p) for p in points])
+        rates["generated C"] = len(points) / _cpu(lambda: runtime.c_many(model, verdict, columns))
     if verdict and polynomial:
         for label, compiled in (("chart decider", False), ("chart C verdict", True)):
             rates[label] = len(points) / _cpu(lambda: chart.decide_points(model, method, "c", columns, compiled))

@@ -30,3 +30,13 @@ def test_summary_names_the_ratios():
     assert "| chart drill lag: C verdict ÷ decider (points/s) | 3e+03 ÷ 100 | 30× |" in text
     assert "| 150 ÷ 50 ms | 3× |" in text
     assert "not run" in "\n".join(bench.summary({}, None, {"generate": None}))
+
+
+def test_rates_count_undecided_points(monkeypatch):
+    """A point where the generated verdict is undecided (the Python raises, the C returns a status) is timed like any
+    other: ``forcestab bench`` at its default 2000 points met two such points of two_dof_sampled and stopped."""
+    monkeypatch.setattr(bench, "MIN_SECONDS", 0.0)
+    undecided = {"tau": 0.00014533237736983405, "P": -0.8322923643388647, "m": 5.0, "M": 100.0, "k": 5e5, "ks": 1e6}
+    stable = {**undecided, "P": 0.5}
+    rates = bench.method_rates("two_dof_sampled", api.describe("two_dof_sampled").stability["map"], [stable, undecided])
+    assert rates["points"] == 2 and rates["generated Python"] > 0 and rates["generated C"] > 0
