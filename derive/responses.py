@@ -184,11 +184,13 @@ def _affine(forcing, n: int) -> tuple[np.ndarray, np.ndarray]:
     return np.asarray(constant, dtype=float), np.asarray(slope, dtype=float)
 
 
-def _with_input(flow: np.ndarray, column) -> np.ndarray:
-    """[[F, g], [0, 0]]: the system z' = F z + g d with the constant input d as a last state."""
+def _with_input(flow: np.ndarray, columns) -> np.ndarray:
+    """[[F, G], [0, 0]]: the system z' = F z + G u with the constant inputs u as the last
+    states (``columns`` G: one column, or one per input)."""
     n = flow.shape[0]
-    m = np.zeros((n + 1, n + 1))
-    m[:n, :n], m[:n, n] = flow, np.ravel(column)
+    g = np.reshape(np.asarray(columns, dtype=float), (n, -1))
+    m = np.zeros((n + g.shape[1], n + g.shape[1]))
+    m[:n, :n], m[:n, n:] = flow, g
     return m
 
 
@@ -215,26 +217,63 @@ def inside_response(flow, column, d: float, z: np.ndarray, inside: int) -> tuple
     return t, np.vstack([inner, z[-1:]])
 
 
-def period_inside(flows, columns, entry, act: int, period: int, z: np.ndarray, level: float,
-                  inside: int) -> tuple[np.ndarray, np.ndarray]:
+class HeldPeriod:
+    """One period of ``period`` samples of a sampled loop whose flow switches (act-and-wait):
+    in sample i the exact flow y' = F y + G u with (F, G) = ``flows[1]``, ``columns[1]`` in
+    the acting sample i = ``act`` and ``flows[0]``, ``columns[0]`` in the others, u the
+    inputs held over the sample (time in samples), the first of them growing by ``slope``
+    from one sample to the next (a ramp of the desired force held at every sample): one
+    exponential of [[F, G], [0, 0]] per kind of sample, over the sample and at ``inside``
+    equal points of it."""
+
+    def __init__(self, flows, columns, act: int, period: int, inside: int = 1):
+        mats = [_with_input(np.asarray(f, dtype=float), c) for f, c in zip(flows, columns)]
+        self.n = np.asarray(flows[0]).shape[0]
+        self.act, self.period = act, period
+        self.fractions = np.arange(inside) / inside
+        self.steps = [np.stack([expm(m * s) for s in self.fractions]) for m in mats]
+        self.ends = [expm(m) for m in mats]
+
+    def run(self, y: np.ndarray, held, slope: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+        """(rows, end): y at the ``inside`` points of every sample of the period from y with the
+        inputs ``held`` in its first sample, and y at the period's end."""
+        state = np.concatenate([np.asarray(y, dtype=float), np.atleast_1d(np.asarray(held, dtype=float))])
+        rows = []
+        for i in range(self.period):
+            k = 1 if i == self.act else 0
+            rows.append((self.steps[k] @ state)[:, :self.n])
+            state = self.ends[k] @ state
+            state[self.n] += slope
+        return np.vstack(rows), state[:self.n]
+
+    def ramp_column(self, exit_map) -> np.ndarray:
+        """The column r of the period map z(K) = Φ z(0) + bF w(0) + r s for the held ramp
+        w(i) = w(0) + s i (zero state and w(0) = 0, s = 1, the other inputs zero), by the
+        flows (no cancellation as the flow slows: the sum Σ_{i<K} i A^{K−1−i} e_i B is
+        composed sample by sample), in the map's state by ``exit_map`` (the map's state from
+        the flow's at the period's end)."""
+        inputs = self.ends[0].shape[0] - self.n
+        _, end = self.run(np.zeros(self.n), np.zeros(inputs), 1.0)
+        return np.asarray(exit_map, dtype=float) @ end
+
+
+def period_inside(flows, columns, entry, act: int, period: int, z: np.ndarray, held,
+                  inside: int, slope: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """(t, y): the motion inside the ``period`` samples of each step z_h → z_{h+1} of a map
-    over a period (an act-and-wait loop), time in samples: from y = ``entry`` z_h, each
-    sample i is the exact flow y' = F y + g ``level`` with (F, g) = ``flows[1]``,
-    ``columns[1]`` in the acting sample i = ``act`` and ``flows[0]``, ``columns[0]`` in
-    the others, at ``inside`` equal points of every sample; the last point is ``entry`` z_N."""
-    mats = [_with_input(np.asarray(f, dtype=float), c) for f, c in zip(flows, columns)]
-    fractions = np.arange(inside) / inside
-    steps = [np.stack([expm(m * s) for s in fractions]) for m in mats]
-    ends = [expm(m) for m in mats]
+    over a period (an act-and-wait loop), time in samples: from y = ``entry`` z_h, the
+    :class:`HeldPeriod` of the flows with the inputs ``held`` at t = 0 (the first growing by
+    ``slope`` per sample), at ``inside`` equal points of every sample; the last point is
+    ``entry`` z_N."""
+    through = HeldPeriod(flows, columns, act, period, inside)
     entry = np.asarray(entry, dtype=float)
+    held = np.atleast_1d(np.asarray(held, dtype=float)).copy()
+    first = held[0]
     times, rows = [], []
     for h in range(z.shape[0] - 1):
-        y = np.append(entry @ z[h], float(level))
-        for i in range(period):
-            k = 1 if i == act else 0
-            rows.append((steps[k] @ y)[:, :-1])
-            times.append(h * period + i + fractions)
-            y = ends[k] @ y
+        held[0] = first + slope * h * period
+        inner, _ = through.run(entry @ z[h], held, slope)
+        rows.append(inner)
+        times.append((h * period + np.arange(period)[:, None] + through.fractions[None, :]).ravel())
     rows.append((entry @ z[-1])[None, :])
     times.append(np.array([float((z.shape[0] - 1) * period)]))
     return np.concatenate(times), np.vstack(rows)

@@ -40,7 +40,7 @@ SETTLE = 8.0
 """The default duration lets the rightmost mode change by e^SETTLE."""
 INPUTS = ("step", "ramp")
 """The shapes of the desired force: a step of ``amplitude``, or a ramp of slope ``amplitude`` from t = 0."""
-SQUARE = ("flow", "flow_act", "entry")
+SQUARE = ("flow", "flow_act", "entry", "exit")
 """The matrix outputs of a ``forcing`` function (the others are columns and rows)."""
 CONTACT = "F_contact"
 """The name of the contact force output (CSV column, plot label)."""
@@ -278,11 +278,18 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
                                                                    20000))
         taus, flow = [], io.get("flow") if io else None
         acting = flow is not None and "flow_act" in io
-        if input == "ramp" and period > 1:
+        through = None
+        if acting:
+            columns = [np.column_stack([io[g].ravel(), io.get("gd", np.zeros_like(io["g"])).ravel()])
+                       for g in ("g", "g_act")]
+            through = responses.HeldPeriod((flow, io["flow_act"]), columns, int(round(float(io["act"][0]))),
+                                           int(round(period)), inside)
+        if input == "ramp" and period > 1 and (through is None or "exit" not in io):
             raise ValueError(f"method {m.name} of {model} spans {period:g} samples: a ramp of the desired force "
-                             "inside its period is not declared (use --input step)")
+                             "inside its period needs the flows of its samples and their exit (use --input step)")
+        ramp = through.ramp_column(io["exit"]) if input == "ramp" and period > 1 else zero
         gamma = responses.disturbance_step(flow, b_d) if flow is not None and not acting else b_d
-        g0, g1 = b_f * level + gamma * disturbance / unit, b_f * slope * period
+        g0, g1 = b_f * level + gamma * disturbance / unit + ramp * slope, b_f * slope * period
         z = responses.map_response(mats[0], x0, max(samples, 2), (g0, g1))
         t = period * np.arange(z.shape[0], dtype=float)
         singular, weight = mats[0] - np.eye(n), np.eye(n)
@@ -290,11 +297,9 @@ def simulate(model: str, /, *, method: str | None = None, offset: dict | None = 
         if flow is not None and inside > 1:
             sample_t = t
             if acting:
-                pushed = io.get("gd", np.zeros_like(io["g"])) * disturbance / unit
-                t_fine, fine = responses.period_inside((flow, io["flow_act"]),
-                                                       (io["g"] * level + pushed, io["g_act"] * level + pushed),
-                                                       io["entry"], int(round(float(io["act"][0]))),
-                                                       int(round(period)), z, 1.0, inside)
+                t_fine, fine = responses.period_inside((flow, io["flow_act"]), columns, io["entry"], through.act,
+                                                       through.period, z, (level, disturbance / unit), inside,
+                                                       slope)
                 names = state_names(next(o.description for o in _function(model, m.forcing).outputs
                                          if o.name == "flow"), fine.shape[1])
             else:

@@ -15,7 +15,6 @@ import math
 
 import numpy as np
 import pytest
-from conftest import run_cli
 from scipy.linalg import expm
 
 from derive import api
@@ -70,10 +69,3 @@ def test_a_dimensional_step_in_newton_settles_at_the_desired_force():
     assert run.equilibrium_force == pytest.approx(50.0, rel=1e-12)
     assert run.force[-1] == pytest.approx(50.0, rel=1e-6)
     assert run.x[-1, 0] == pytest.approx(50.0 / 7144.0, rel=1e-6)
-
-
-def test_a_ramp_over_the_act_and_wait_period_is_refused_in_one_line():
-    with pytest.raises(ValueError, match="ramp"):
-        api.simulate("act_and_wait", input="ramp", alpha=ALPHA, zeta=ZETA, P=3.0, K=2, R=1)
-    done = run_cli("simulate", "act_and_wait", "alpha=0.05", "zeta=1.57", "P=3", "K=2", "--input", "ramp")
-    assert done.returncode == 2 and "ramp" in done.stderr and len(done.stderr.strip().splitlines()) == 1

@@ -120,6 +120,8 @@ def forcing(r: Steps, inputs5: tuple, domain_k: dict, structure: tuple) -> Funct
          Output("g_act", io.g_act, "input of w_F/k in the flow of the acting step"),
          Output("gd", io.g_d, "input of d/k in the flow of every step"),
          Output("entry", io.entry, "(x, x', u) at the start of a period from the state of the monodromy"),
+         Output("exit", io.exit, "the state of the monodromy at the end of a period of K >= R + 1 samples from "
+                "(x, x', u) there (K = 1: one sample, the held u(j-1) is not the flow's)"),
          Output("act", io.act, "the acting step of the period (0 for K = 1)")),
         "(13), (19), (20)", "Inputs, contact force and the flows inside the samples of the monodromy: "
         "z(K) = Phi z(0) + bF w_F/k + bd d/k, F = k cF z; inside step i of a period y' = flow y + g w_F/k "

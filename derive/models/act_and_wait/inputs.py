@@ -16,6 +16,10 @@ Bhat e_d d/k with e_d independent of the gain (it acts at every instant, the con
 sees it only through x), so a constant d gives e_d ∫_0^K e^{Ahat s} ds Bhat d/k over the
 period (e_d B d/k for K = 1, where the held u(j−1) does not see it) and e_d Bhat d/k in the
 flow of every sample, acting or waiting.
+A ramp of the desired force held at the samples, w(i) = s i, adds the column
+Σ_{i<K} i A^{K−1−i} e_i B s/k, whose closed form in K cancels as α → 0 (A → I); the run time
+composes it sample by sample from the flows instead, and ``exit`` maps the flow's state at
+the period's end back to the monodromy's ((x, x'); the held u is the next period's D x).
 The contact force is k x: in units of k times the length unit, the output row picks x."""
 from __future__ import annotations
 
@@ -43,6 +47,7 @@ class Inputs:
     g_act: sp.Matrix     # the input column of the acting step
     g_d: sp.Matrix       # the disturbance column of the flow in every step
     entry: sp.Matrix     # y at the start of a period from the monodromy's state z
+    exit: sp.Matrix      # the monodromy's state z at the end of a period from y there (K >= R + 1)
     act: sp.Expr         # the acting step in the period: R (K >= R + 1), 0 (K = 1)
     feed: tuple          # e(g = 0), e(g = 1)
     defs: tuple          # the entry symbols of the period integral and their closed forms
@@ -73,8 +78,11 @@ def inputs(a_hat: sp.Matrix, b_hat: sp.Matrix, zeta, zoh: Hold, mp: Maps) -> Inp
     flow_act[:2, 2] = b_hat
     entry = sp.Matrix([[1, 0, 0], [0, 1, 0], [sp.Piecewise((0, mp.continuous), (P, True)), 0,
                                               sp.Piecewise((1, mp.continuous), (0, True))]])
+    exit_map = sp.diag(1, 1, 0)
+    if sp.expand(exit_map * entry.subs(mp.continuous, False) - exit_map) != sp.zeros(3, 3):
+        raise ValueError("the period's exit does not keep the monodromy's state (x, x')")
     return Inputs(b_f=b_f, b_d=b_d, c_f=sp.Matrix([[1, 0, 0]]), flow=held, flow_act=flow_act,
                   g=(wait * b_hat).col_join(sp.zeros(1, 1)), g_act=(active * b_hat).col_join(sp.zeros(1, 1)),
                   g_d=(e_d * b_hat).col_join(sp.zeros(1, 1)),
-                  entry=entry, act=sp.Piecewise((0, mp.continuous), (R, True)), feed=(wait, active),
+                  entry=entry, exit=exit_map, act=sp.Piecewise((0, mp.continuous), (R, True)), feed=(wait, active),
                   defs=tuple(zip((s1, s2), period_integral)))
