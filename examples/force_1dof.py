@@ -3,8 +3,10 @@
 A tool of mass m presses on an environment of stiffness k and damping c; the force
 sensor measures the contact force F = k x; the actuator force is the P control
 u(t) = kp (F_d − F(t − T)) with the loop delay T (sensing, computation, actuation).
-Lagrange's equations give m x'' + c x' + k x = u; the deviation from the equilibrium
-closes the loop as m x'' + c x' + k x + kp k x(t − T) = 0.
+Lagrange's equations give m x'' + c x' + k x = u + d (d a disturbance force on the mass);
+the deviation from the equilibrium closes the loop as m x'' + c x' + k x + kp k x(t − T) = d,
+so the contact force answers a disturbance by F = k d / (m s² + c s + k + kp k e^{−sT})
+(``disturbance=``: the numerator k; ``forcestab simulate force_1dof ... --disturbance 2``).
 
 Generate it anywhere:  forcestab generate --model examples/force_1dof.py --out build/force_1dof
 """
@@ -52,12 +54,13 @@ def derive():
     m, c, k, kp, T = MODEL.symbols("m", "c", "k", "kp", "T")
     t = TIME
     x = coordinates("x")
-    u = sp.Symbol("u", real=True)
+    u, d = sp.symbols("u d", real=True)
     kinetic = m * x.diff(t)**2 / 2
     potential = k * x**2 / 2
     rayleigh = c * x.diff(t)**2 / 2
-    (eom,) = lagrange_equations(kinetic, [x], potential, rayleigh, forces=[u])
+    (eom,) = lagrange_equations(kinetic, [x], potential, rayleigh, forces=[u + d])
     # u = kp (F_d - F(t - T)) with F = k x; the deviation from the equilibrium drops F_d.
     closed = eom.subs(u, -kp * k * delayed(x, T))
-    quasi = characteristic_matrix([closed], [x]).det()
-    return delay_model(MODEL, quasi, "kp", "T", equation="(1)", printed=PRINTED)
+    quasi = characteristic_matrix([closed.subs(d, 0)], [x]).det()
+    # closed is quasi(d/dt) x - d, so x = d / quasi and the contact force F = k x has the numerator k of d
+    return delay_model(MODEL, quasi, "kp", "T", equation="(1)", printed=PRINTED, disturbance=-k * closed.coeff(d))

@@ -3,7 +3,9 @@
 
 Plant: actuator force u to contact force F = k x of m x'' + c x' + k x = u,
 P(s) = k / (m s^2 + c s + k). Controller: C(s) = kp. The loop delay T closes
-u = −C e^{−sT} F. ``ss`` takes state-space matrices instead (shown below).
+u = −C e^{−sT} F. ``ss`` takes state-space matrices instead (shown below). A disturbance force d
+enters at the plant input, added to the controller's (``feedback_model``'s default
+``disturbance="input"``): ``forcestab simulate force_1dof_tf ... --disturbance 2``.
 
 Generate it anywhere:  forcestab generate --model examples/force_1dof_tf.py --out build/force_1dof_tf
 """

@@ -6,7 +6,8 @@ P(s) = k / (m s^2 + c s + k). Controller: C(s) = kp (1 + 1/(Ti s)) = kp (Ti s + 
 with the swept gain kp an overall factor and the integral time Ti fixed. The loop delay T closes
 u = -C e^{-sT} F. At kp = 0 the integrator is a root at s = 0; for small kp it moves to
 s = -kp/Ti (into the left half-plane), then the usual crossings bound the
-stable interval 0 < kp < kp_star.
+stable interval 0 < kp < kp_star. A disturbance force d at the plant input (``feedback_model``'s
+default) is rejected at rest: the integrator holds F = F_d.
 
 Generate it anywhere:  forcestab generate --model examples/force_pi.py --out build/force_pi
 """

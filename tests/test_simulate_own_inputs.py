@@ -1,8 +1,7 @@
 """``simulate`` with a desired-force step on models of one's own (examples/force_1dof.py
 and examples/force_pi.py, generated into a temporary folder): the reference input and
 the fed-back output that :func:`derive.symbolic.transfer.delay_model` declares, against
-the static balance derived by hand, and the one-line error for a disturbance (these
-loops declare none)."""
+the static balance derived by hand (their disturbances: tests/test_simulate_own_disturbance.py)."""
 from __future__ import annotations
 
 import pytest
@@ -41,10 +40,3 @@ def test_pi_loop_settles_at_the_desired_force(folders):
     kp = 0.5 * api.critical_gain("force_pi", "kp", T=0.002).critical
     run = api.simulate("force_pi", kp=kp, T=0.002, input="step", amplitude=6.0)
     assert run.force[-1] == pytest.approx(6.0, rel=1e-3)
-
-
-def test_no_disturbance_input_is_one_line(folders):
-    done = run_cli("simulate", "force_1dof", "kp=0.5", "T=0.002", "--disturbance", "1", "--models",
-                   folders / "force_1dof")
-    assert done.returncode == 2 and "declares no disturbance" in done.stderr
-    assert len(done.stderr.strip().splitlines()) == 1

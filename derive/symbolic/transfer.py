@@ -149,23 +149,49 @@ def _ranges(spec: ModelSpec, names) -> dict:
     return found
 
 
-def _reference_input(order: int, lead, g, nn, inputs, delay: str, source: str, accuracy) -> Function | None:
-    """The desired force r of the loop closed as u = g (r − y(t − T)) with the fed-back
-    output y = N(d/dt) v of the canonical state v (D(d/dt) v = u): bF = g e_n / lead and
-    the output row c = (N_0, …, N_{n−1}); None for a loop whose N has the degree of D
-    (the output would need the top derivative: no state row) or one with a parameter named
-    like an output."""
-    if len(nn) > order or {"bF", "cF"} & set(inputs):
+def _column(numerator, order: int, lead) -> sp.Matrix:
+    """The input column of the observable canonical realization for the numerator
+    β(s) = Σ β_k s^k of y/u = β(s)/Δ(s): β_{n−1−i}/lead in row i."""
+    coefficients = list(numerator) + [0] * (order - len(numerator))
+    return sp.Matrix([sp.cancel(coefficients[order - 1 - i] / lead) for i in range(order)])
+
+
+def _reference_input(order: int, lead, g, nn, disturbance, inputs, delay: str, source: str,
+                     accuracy) -> Function | None:
+    """The desired force r of the loop closed as u = g (r − y(t − T)), y/r = g N/Δ, and the
+    disturbance d of numerator M, y/d = M/Δ (``disturbance``: M's coefficients ascending, or
+    None), in the observable canonical realization whose first state is the fed-back output y:
+    bF = g N, bd = M as columns (:func:`_column`), the output row e_1; None for a loop whose N
+    has the degree of D (the output would need the top derivative: no state row) or one with a
+    parameter named like an output."""
+    if len(nn) > order or {"bF", "bd", "cF"} & set(inputs):
         return None
-    b_f = sp.zeros(order, 1)
-    b_f[order - 1] = sp.cancel(g / lead)
-    c = sp.Matrix([[*nn, *([0] * (order - len(nn)))]])
-    return Function("forcing", inputs,
-                    (Output("bF", b_f, "input of the desired value r of the fed-back output: u = g (r - y(t - "
-                            f"{delay}))"),
-                     Output("cF", c, "the fed-back output y = N(d/dt) v (the measured force) on the states")),
-                    source, "The reference and the fed-back output of the delay system: x' = A0 x + A1 x(t - "
-                    f"{delay}) + bF r, y = cF x.", accuracy=accuracy)
+    c = sp.zeros(1, order)
+    c[0, 0] = 1
+    entries = [Output("bF", _column([g * x for x in nn], order, lead), "input of the desired value r of the fed-"
+                      f"back output: u = g (r - y(t - {delay}))")]
+    if disturbance is not None:
+        entries.append(Output("bd", _column(disturbance, order, lead), "input of a constant disturbance d (y/d = "
+                              "M/Delta, the declared numerator M over the characteristic function)"))
+    entries.append(Output("cF", c, "the fed-back output y (the measured force): the first state"))
+    return Function("forcing", inputs, tuple(entries), source,
+                    "The reference, the disturbance and the fed-back output of the delay system: x' = A0 x + A1 x(t - "
+                    f"{delay}) + bF r + bd d, y = cF x.", accuracy=accuracy)
+
+
+def _disturbance_numerator(disturbance, order: int, lam) -> tuple | None:
+    """M's coefficients ascending, from ``disturbance`` (None, coefficients highest power first,
+    or an expression in s); ValueError unless y/d = M/Δ is strictly proper."""
+    if disturbance is None:
+        return None
+    m = _polynomial(disturbance).subs(lam, S)
+    if not m.is_polynomial(S):
+        raise ValueError(f"the disturbance's numerator {m} is not a polynomial in s")
+    found = _coefficients(m, S) if m != 0 else ()
+    if len(found) > order:
+        raise ValueError(f"the disturbance's numerator {m} has degree {len(found) - 1}; y/d needs a degree below "
+                         f"the characteristic function's {order}")
+    return found
 
 
 ACCURACY_NOTE = ("stated for the coefficient products of a small loop; checked for the examples against 50-digit "
@@ -173,12 +199,17 @@ ACCURACY_NOTE = ("stated for the coefficient products of a small loop; checked f
 
 
 def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equation: str = "",
-                formulas=(), printed=(), certificates=(), notation=None, rtol: float = 1e-10) -> Derivation:
+                formulas=(), printed=(), certificates=(), notation=None, rtol: float = 1e-10,
+                disturbance=None) -> Derivation:
     """The derivation of a model whose characteristic function ``quasi`` (in
     :data:`~derive.symbolic.charpoly.LAMBDA`) is D(λ) + g e^{−λT} N(λ) with g the parameter
     ``gain`` and T the parameter ``delay``: the generated gain–delay form, the exact
-    delay system x' = A0 x + A1 x(t − T) (controllable canonical realization of N/D
-    closed by u = −g y(t − T)), the exact method (default; ``padeMN`` follow from it),
+    delay system x' = A0 x + A1 x(t − T) (the observable canonical realization of N/D
+    closed by u = −g y(t − T), its first state the fed-back output y), its inputs
+    (``forcing``: the desired value r of y with u = g (r − y(t − T)), and with
+    ``disturbance`` = M(s), coefficients highest power first or an expression in s, a
+    disturbance d with y/d = M/(D + g e^{−sT} N) in the normalization of ``quasi``), the
+    exact method (default; ``padeMN`` follow from it),
     the exact critical gain ``<gain>_star_exact`` at a delay and the delay margin
     ``<delay>_margin_exact`` at a gain. ValueError if ``quasi`` is not of that form or
     has a root at λ = 0 for every gain (never asymptotically stable).
@@ -214,11 +245,9 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
     a0 = sp.zeros(order, order)
     for i in range(order - 1):
         a0[i, i + 1] = 1
-    for k in range(order):
-        a0[order - 1, k] = sp.cancel(-d[k] / lead)
+    a0[:, 0] = -_column(d[:order], order, lead)
     a1 = sp.zeros(order, order)
-    for k, c in enumerate(nn):
-        a1[order - 1, k] = sp.cancel(-g * c / lead)
+    a1[:, 0] = -_column([g * c for c in nn], order, lead)
     e = sp.Symbol("E_")
     det = sp.expand((lam * sp.eye(order) - a0 - a1 * e).det() * lead)
     realized = sp.expand(det - (form.D + g * e * form.N)) == 0
@@ -233,12 +262,18 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
     functions = [
         dsubdivision.form_function(declaration, spec, source, accurate(parameters)),
         Function("dde_matrices", inputs,
-                 (Output("A0", a0, "undelayed state matrix (controllable canonical form of N/D)", rate_unit),
+                 (Output("A0", a0, "undelayed state matrix (observable canonical form of N/D: x1 is the fed-back "
+                         "output y)", rate_unit),
                   Output("A1", a1, f"delayed state matrix: x' = A0 x + A1 x(t - {delay})", rate_unit)),
                  source, f"The loop as a delay system x' = A0 x + A1 x(t - {delay}) (u = -{gain} y(t - {delay})).",
                  accuracy=accurate(inputs)),
     ]
-    forcing = _reference_input(order, lead, g, nn, inputs, delay, source, accurate(inputs))
+    numerator = _disturbance_numerator(disturbance, order, lam)
+    stray = set().union(*(sp.sympify(x).free_symbols for x in numerator or ())) - set(spec.symbols(*inputs))
+    if stray:
+        raise ValueError(f"the disturbance's numerator uses {', '.join(sorted(map(str, stray)))}, which the loop "
+                         "does not")
+    forcing = _reference_input(order, lead, g, nn, numerator, inputs, delay, source, accurate(inputs))
     functions += [forcing] if forcing else []
     if declaration.lower:
         start = (f"stable for small {gain} > 0 as checked at the point: Routh's array of D"
@@ -284,11 +319,35 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
                       gain_delay=declaration, crossings=crossings)
 
 
+DISTURBANCE = "input"
+"""Where a disturbance enters a :func:`feedback_model` loop by default: at the plant input, added to the
+controller's output (a force on the actuated mass of a force loop)."""
+
+
+def disturbance_numerator(plant: TransferFunction, controller: TransferFunction, disturbance) -> sp.Expr | None:
+    """M(s) of y/d = M/(den_C den_P + e^{−sT} num_C num_P) for a disturbance d of the loop
+    :func:`loop_quasi_polynomial`: ``"input"`` (d added to the controller's output u, y = P (u + d):
+    M = num_P den_C), a :class:`TransferFunction` P_d from d to y over the plant's denominator
+    (the plant given from (u, d): y = P u + P_d d, M = num_Pd den_C den_P/den_Pd), or None."""
+    if disturbance is None:
+        return None
+    if disturbance == "input":
+        return sp.expand(plant.num * controller.den)
+    if not isinstance(disturbance, TransferFunction):
+        raise ValueError(f"disturbance must be 'input', a tf from d to the output, or None; not {disturbance!r}")
+    ratio = sp.cancel(plant.den / disturbance.den)
+    if ratio.has(S):
+        raise ValueError(f"the disturbance's tf must share the plant's denominator {plant.den}, not "
+                         f"{disturbance.den}")
+    return sp.expand(disturbance.num * controller.den * ratio)
+
+
 def feedback_model(spec: ModelSpec, plant: TransferFunction, controller: TransferFunction, gain: str, delay: str,
-                   **options) -> Derivation:
+                   disturbance=DISTURBANCE, **options) -> Derivation:
     """:func:`delay_model` of the loop ``controller``–``plant`` closed through the delay
     e^{−s·delay} (:func:`loop_quasi_polynomial`), with the plant, controller and loop
-    transfer functions in the report."""
+    transfer functions in the report, and the ``disturbance`` of :func:`disturbance_numerator`
+    (default: at the plant input)."""
     T = spec.symbols(delay)[0]
     lam = LAMBDA
     formulas = [Formula("plant", options.get("equation", "loop"), "Plant P(s)", plant.expr(lam)),
@@ -297,4 +356,4 @@ def feedback_model(spec: ModelSpec, plant: TransferFunction, controller: Transfe
                         sp.factor(controller.expr(lam) * plant.expr(lam)) * sp.exp(-lam * T)),
                 *options.pop("formulas", ())]
     return delay_model(spec, loop_quasi_polynomial(plant, controller, T, lam), gain, delay, formulas=formulas,
-                       **options)
+                       disturbance=disturbance_numerator(plant, controller, disturbance), **options)
