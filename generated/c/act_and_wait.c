@@ -1262,10 +1262,11 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
         forcestab_real g[FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE],
         forcestab_real g_act[FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE],
         forcestab_real gd[FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE],
-        forcestab_real entry[FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE], forcestab_real *act)
+        forcestab_real entry[FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE],
+        forcestab_real exit[FORCESTAB_ACT_AND_WAIT_FORCING_EXIT_SIZE], forcestab_real *act)
 {
     int status = FORCESTAB_OK;
-    if (!bF || !bd || !cF || !flow || !flow_act || !g || !g_act || !gd || !entry || !act) {
+    if (!bF || !bd || !cF || !flow || !flow_act || !g || !g_act || !gd || !entry || !exit || !act) {
         if (bF) for (int i = 0; i < 3; ++i) bF[i] = FORCESTAB_NAN;
         if (bd) for (int i = 0; i < 3; ++i) bd[i] = FORCESTAB_NAN;
         if (cF) for (int i = 0; i < 3; ++i) cF[i] = FORCESTAB_NAN;
@@ -1275,6 +1276,7 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
         if (g_act) for (int i = 0; i < 3; ++i) g_act[i] = FORCESTAB_NAN;
         if (gd) for (int i = 0; i < 3; ++i) gd[i] = FORCESTAB_NAN;
         if (entry) for (int i = 0; i < 9; ++i) entry[i] = FORCESTAB_NAN;
+        if (exit) for (int i = 0; i < 9; ++i) exit[i] = FORCESTAB_NAN;
         if (act) *act = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
@@ -1301,6 +1303,7 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
         for (int i = 0; i < 3; ++i) g_act[i] = FORCESTAB_NAN;
         for (int i = 0; i < 3; ++i) gd[i] = FORCESTAB_NAN;
         for (int i = 0; i < 9; ++i) entry[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 9; ++i) exit[i] = FORCESTAB_NAN;
         *act = FORCESTAB_NAN;
         return status;
     }
@@ -1453,6 +1456,15 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
         entry[6] = ((w87) ? (0) : (P));
         entry[7] = 0;
         entry[8] = ((w87) ? (1) : (0));
+        exit[0] = 1;
+        exit[1] = 0;
+        exit[2] = 0;
+        exit[3] = 0;
+        exit[4] = 1;
+        exit[5] = 0;
+        exit[6] = 0;
+        exit[7] = 0;
+        exit[8] = 0;
         *act = ((w87) ? (0) : (R));
         return FORCESTAB_OK;
     }
@@ -1851,12 +1863,13 @@ int forcestab_act_and_wait_tuned_gain_many(size_t n_, const forcestab_real *alph
 int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *bF,
         forcestab_real *bd, forcestab_real *cF, forcestab_real *flow, forcestab_real *flow_act, forcestab_real *g,
-        forcestab_real *g_act, forcestab_real *gd, forcestab_real *entry, forcestab_real *act, int *status_)
+        forcestab_real *g_act, forcestab_real *gd, forcestab_real *entry, forcestab_real *exit, forcestab_real *act,
+        int *status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
     if (!alpha || !zeta || !P || !K || !R || !bF || !bd || !cF || !flow || !flow_act || !g || !g_act || !gd || !entry
-            || !act || !status_) {
+            || !exit || !act || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (bF) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE;
                     ++i_) bF[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE + i_] = FORCESTAB_NAN;
@@ -1876,6 +1889,8 @@ int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, 
                     ++i_) gd[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE + i_] = FORCESTAB_NAN;
             if (entry) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE;
                     ++i_) entry[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE + i_] = FORCESTAB_NAN;
+            if (exit) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_FORCING_EXIT_SIZE;
+                    ++i_) exit[k_ * FORCESTAB_ACT_AND_WAIT_FORCING_EXIT_SIZE + i_] = FORCESTAB_NAN;
             if (act) act[k_] = FORCESTAB_NAN;
             if (status_) status_[k_] = FORCESTAB_ENULL;
         }
@@ -1888,7 +1903,8 @@ int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, 
                 flow_act + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE,
                 g + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE, g_act + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE,
                 gd + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE, entry
-                + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE, &act[k_]);
+                + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE, exit + k_ * FORCESTAB_ACT_AND_WAIT_FORCING_EXIT_SIZE,
+                &act[k_]);
         status_[k_] = s_;
         if (first_ == FORCESTAB_OK) first_ = s_;
     }

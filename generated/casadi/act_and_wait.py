@@ -924,11 +924,12 @@ def _forcing():
         ca.reshape(ca.vertcat(0, -w86*w88, 0), 1, 3).T,
         ca.reshape(ca.vertcat(0, w88, 0), 1, 3).T,
         ca.reshape(ca.vertcat(1, 0, 0, 0, 1, 0, ca.if_else(w87, 0, P), 0, ca.if_else(w87, 1, 0)), 3, 3).T,
+        ca.reshape(ca.vertcat(1, 0, 0, 0, 1, 0, 0, 0, 0), 3, 3).T,
         ca.SX(ca.if_else(w87, 0, R)),
     ]
     return ca.Function("forcestab_act_and_wait_forcing", [alpha, zeta, P, K, R], outputs,
                        ["alpha", "zeta", "P", "K", "R"],
-                       ["bF", "bd", "cF", "flow", "flow_act", "g", "g_act", "gd", "entry", "act"])
+                       ["bF", "bd", "cF", "flow", "flow_act", "g", "g_act", "gd", "entry", "exit", "act"])
 
 
 def _force_unit():

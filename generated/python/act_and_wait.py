@@ -1157,6 +1157,7 @@ def forcing(alpha, zeta, P, K, R):
         g_act: input of w_F/k in the flow of the acting step [1], 3x1 tuple of rows
         gd: input of d/k in the flow of every step [1], 3x1 tuple of rows
         entry: (x, x', u) at the start of a period from the state of the monodromy [1], 3x3 tuple of rows
+        exit: the state of the monodromy at the end of a period of K >= R + 1 samples from (x, x', u) there (K = 1: one sample, the held u(j-1) is not the flow's) [1], 3x3 tuple of rows
         act: the acting step of the period (0 for K = 1) [1]
 
 Raises:
@@ -1285,6 +1286,7 @@ Raises:
         "g_act": ((0, ), (-w86*w88, ), (0, ), ),
         "gd": ((0, ), (w88, ), (0, ), ),
         "entry": ((1, 0, 0, ), (0, 1, 0, ), (((0) if w87 else (P)), 0, ((1) if w87 else (0)), ), ),
+        "exit": ((1, 0, 0, ), (0, 1, 0, ), (0, 0, 0, ), ),
         "act": ((0) if w87 else (R)),
     }
 
