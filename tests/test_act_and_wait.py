@@ -406,6 +406,22 @@ def test_generic_zoh_2x2_equals_scipy_expm(a_c, b_c, sign):
     np.testing.assert_allclose(np.array(bd.evalf(), dtype=float), e[:2, 2:], rtol=1e-12, atol=1e-14)
 
 
+@pytest.mark.build
+def test_modes_2x2_derives_each_matrix_once():
+    """The hold (19) and the input column of the act-and-wait map ask for the modes of the
+    same Ahat: the second call is served by the per-matrix cache (equal matrices, not the
+    same object) and gives the same Piecewise scalars."""
+    import sympy as sp
+
+    from derive.symbolic import discrete
+    discrete._matrix_modes.cache_clear()
+    first = discrete.modes_2x2(sp.Matrix([[0, 1], [-2, -3]]), 1)(sp.Rational(7, 10))
+    second = discrete.modes_2x2(sp.Matrix([[0, 1], [-2, -3]]), 1)(sp.Rational(7, 10))
+    info = discrete._matrix_modes.cache_info()
+    assert (info.misses, info.hits) == (1, 1)
+    assert first == second
+
+
 @pytest.mark.parametrize("backend", ["python", "c", "casadi"])
 def test_closed_form_critical_gain_equals_the_search_and_eigenvalues(backend):
     """boundary_gains: the Schur–Cohn conditions of M are affine in P, so the edge is the

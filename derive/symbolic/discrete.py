@@ -76,7 +76,19 @@ def modes_2x2(a_c: sp.Matrix, sign) -> tuple:
     Piecewise scalars (f0, f1, g0, g1) of e^{a_c h} = f0 I + f1 a_c (Cayley–Hamilton)
     and ∫_0^h e^{a_c s} ds = g0 I + g1 a_c. ``sign`` is an expression with the sign of
     d (checked): d < 0 oscillatory (cos, sin), d > 0 overdamped (cosh, sinh), d = 0
-    critical (the limit w → 0). The g's are SymPy integrals of the f's."""
+    critical (the limit w → 0). The g's are SymPy integrals of the f's. The simplified
+    cases are derived once per matrix and sign (a derivation asks again for the same)."""
+    h_c, conditions, per_case = _matrix_modes(sp.ImmutableMatrix(a_c), sign)
+
+    def at(h):
+        return tuple(sp.Piecewise(*[(case[k].subs(h_c, h), cond) for case, cond in zip(per_case, conditions)])
+                     for k in range(4))
+    return at
+
+
+@functools.cache
+def _matrix_modes(a_c: sp.ImmutableMatrix, sign) -> tuple:
+    """(h, conditions, per-case (f0, f1, g0, g1)) of :func:`modes_2x2`."""
     sigma_c, h_c, cases = _case_modes()
     sigma = sp.simplify(-a_c.trace() / 2)
     d = sp.factor(sigma**2 - a_c.det())
@@ -87,12 +99,8 @@ def modes_2x2(a_c: sp.Matrix, sign) -> tuple:
     per_case = []
     for (exprs, freq), value in zip(cases, values):
         subs = {sigma_c: sigma, **({freq: value} if freq is not None else {})}
-        per_case.append([sp.simplify(sp.factor_terms(e.subs(subs))) for e in exprs])
-
-    def at(h):
-        return tuple(sp.Piecewise(*[(case[k].subs(h_c, h), cond) for case, cond in zip(per_case, conditions)])
-                     for k in range(4))
-    return at
+        per_case.append(tuple(sp.simplify(sp.factor_terms(e.subs(subs))) for e in exprs))
+    return h_c, tuple(conditions), tuple(per_case)
 
 
 def zoh_2x2(a_c: sp.Matrix, b_c: sp.Matrix, sign, h=1) -> tuple[sp.Matrix, sp.Matrix]:
