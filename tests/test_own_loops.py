@@ -150,13 +150,8 @@ DELAYS = (1e-4, 5e-4, 3e-3)
 
 
 @pytest.fixture(scope="module")
-def folders(tmp_path_factory):
-    base = tmp_path_factory.mktemp("loops")
-    out = {}
-    for name in ("force_pi", "force_2mass", "force_2mass_pi"):
-        out[name] = base / name
-        done = run_cli("generate", "--model", EXAMPLES / f"{name}.py", "--out", out[name], cwd=base)
-        assert done.returncode == 0, done.stderr
+def folders(own_models):
+    out = own_models.folders("force_pi", "force_2mass", "force_2mass_pi")
     runtime.use(*out.values())
     yield out
     runtime._EXTRA.clear()

@@ -13,7 +13,7 @@ import mpmath as mp
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import ROOT, run_cli
+from conftest import ROOT
 
 from derive import api, runtime
 from derive.symbolic.declarations import ModelSpec, Parameter
@@ -101,13 +101,8 @@ PERIODS = (2.5e-4, 1e-3)
 
 
 @pytest.fixture(scope="module")
-def folders(tmp_path_factory):
-    base = tmp_path_factory.mktemp("sampled")
-    out = {}
-    for name in ("force_pi_sampled", "force_pi"):
-        out[name] = base / name
-        done = run_cli("generate", "--model", EXAMPLES / f"{name}.py", "--out", out[name], cwd=base)
-        assert done.returncode == 0, done.stderr
+def folders(own_models):
+    out = own_models.folders("force_pi_sampled", "force_pi")
     runtime.use(*out.values())
     yield out
     runtime._EXTRA.clear()

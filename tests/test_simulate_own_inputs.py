@@ -6,7 +6,7 @@ loops declare none)."""
 from __future__ import annotations
 
 import pytest
-from conftest import ROOT, run_cli
+from conftest import run_cli
 
 from derive import api, runtime
 
@@ -14,13 +14,10 @@ pytestmark = pytest.mark.build
 
 
 @pytest.fixture(scope="module")
-def folders(tmp_path_factory):
-    base = tmp_path_factory.mktemp("own_inputs")
-    for name in ("force_1dof", "force_pi"):
-        done = run_cli("generate", "--model", ROOT / "examples" / f"{name}.py", "--out", base / name, cwd=base)
-        assert done.returncode == 0, done.stderr
-        runtime.use(base / name)
-    yield base
+def folders(own_models):
+    out = own_models.folders("force_1dof", "force_pi")
+    runtime.use(*out.values())
+    yield out
     runtime._EXTRA.clear()
     runtime.clear()
 
@@ -45,6 +42,6 @@ def test_pi_loop_settles_at_the_desired_force(folders):
 
 def test_no_disturbance_input_is_one_line(folders):
     done = run_cli("simulate", "force_1dof", "kp=0.5", "T=0.002", "--disturbance", "1", "--models",
-                   folders / "force_1dof")
+                   folders["force_1dof"])
     assert done.returncode == 2 and "declares no disturbance" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1

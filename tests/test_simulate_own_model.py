@@ -4,7 +4,7 @@ both sides of its independent critical gain, and the command line with ``--model
 from __future__ import annotations
 
 import pytest
-from conftest import ROOT, run_cli
+from conftest import run_cli
 
 from derive import api, runtime
 
@@ -12,10 +12,8 @@ pytestmark = pytest.mark.build
 
 
 @pytest.fixture(scope="module")
-def folder(tmp_path_factory):
-    out = tmp_path_factory.mktemp("own") / "force_1dof"
-    done = run_cli("generate", "--model", ROOT / "examples" / "force_1dof.py", "--out", out, cwd=out.parent)
-    assert done.returncode == 0, done.stderr
+def folder(own_models):
+    out = own_models["force_1dof"]
     runtime.use(out)
     yield out
     runtime._EXTRA.clear()

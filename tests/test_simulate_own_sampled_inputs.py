@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import ROOT, run_cli
 from scipy.linalg import expm
 
 from derive import api, runtime
@@ -25,12 +24,10 @@ H, KP = 1e-3, 0.1
 
 
 @pytest.fixture(scope="module")
-def folder(tmp_path_factory):
-    base = tmp_path_factory.mktemp("own_sampled_inputs")
-    done = run_cli("generate", "--model", ROOT / "examples" / "force_pi_sampled.py", "--out", base / "m", cwd=base)
-    assert done.returncode == 0, done.stderr
-    runtime.use(base / "m")
-    yield base / "m"
+def folder(own_models):
+    out = own_models["force_pi_sampled"]
+    runtime.use(out)
+    yield out
     runtime._EXTRA.clear()
     runtime.clear()
 
