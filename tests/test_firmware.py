@@ -125,7 +125,9 @@ CROSS = [pytest.param(t, r, marks=pytest.mark.build if (t, r) == ("m4f", "float"
 @pytest.mark.parametrize("model", MODELS)
 def test_cross_compiles_strict(model, target, real, compiled_c):
     cc = fw.need("arm-none-eabi-gcc")
-    done = compiled_c(cc, [*fw.target_flags(target, real), "-c"], [fw.C_DIR / f"{model}.c"])
+    # the flags of the CMake toolchain file and of the QEMU harness (newlib-nano): the object is the one
+    # test_qemu_equals_host links (compiled once per session)
+    done = compiled_c(cc, [*fw.target_flags(target, real), *fw.BOARD_SPECS, "-c"], [fw.C_DIR / f"{model}.c"])
     assert done.returncode == 0 and not done.stderr.strip(), done.stderr
     # the exact crossing searches compute in double in either build (docs/crossings.md); the rest stays float
     in_double = "typedef double forcestab_work" in (fw.C_DIR / f"{model}.c").read_text(encoding="utf-8")
