@@ -137,7 +137,7 @@ def test_header_is_usable_from_cplusplus(model, tmp_path, compiled_c):
 
     # Linking the C++ caller against the C object proves the names are not mangled.
     gcc = _compiler("gcc")
-    c_object = compiled_c(gcc, ["-std=c99", "-O2", "-c"], [_source(model)])
+    c_object = compiled_c(gcc, [*host_flags("double"), "-c"], [_source(model)])  # the firmware harness's object
     assert c_object.returncode == 0, c_object.stderr
     c_object, cxx_object, executable = c_object.path, tmp_path / "use_header.o", tmp_path / "use_header"
     for command in ([cxx, "-x", "c++", "-std=c++11", "-Wall", "-Werror", "-I", C_DIR, "-c", program,
@@ -169,7 +169,9 @@ def _nm(obj: Path) -> list[tuple[str, str]]:
 @pytest.mark.parametrize("model", MODELS)
 def test_object_has_no_globals_and_needs_only_libm(model, compiler, optimization, compiled_c):
     cc = _compiler(compiler)
-    done = compiled_c(cc, ["-std=c99", optimization, "-c"], [_source(model)])
+    # -O2: the object of the host flags (strict, -O2), which the firmware harness and the C++ caller link too
+    flags = ["-std=c99", optimization] if optimization != "-O2" else host_flags("double")
+    done = compiled_c(cc, [*flags, "-c"], [_source(model)])
     assert done.returncode == 0, done.stderr
     obj = done.path
     symbols = _nm(obj)
