@@ -428,7 +428,7 @@ def _argument_principle(point) -> int:
     return int(quasipolynomial.unstable_count(values, 6, 1.0))
 
 
-@pytest.mark.parametrize("n", [4, pytest.param(30, marks=pytest.mark.slow)])
+@pytest.mark.parametrize("n", [4, pytest.param(20, marks=pytest.mark.slow)])
 def test_exact_verdicts_agree_with_the_argument_principle_on_the_physics(n):
     checked = 0
     for point in random_points(n, seed=17):

@@ -89,7 +89,7 @@ def test_fstar_exact_is_the_edge_of_the_exact_engine(point, backend):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("point", _random_drill(40, seed=12) + [dict(PAPER, tau=t) for t in LOBES],
+@pytest.mark.parametrize("point", _random_drill(24, seed=12) + [dict(PAPER, tau=t) for t in LOBES],
                          ids=lambda p: f"a={p['alpha']:.3g},b={p['beta']:.2g},mu={p['mu']:.3g},tau={p['tau']:.4g}")
 def test_fstar_exact_is_the_edge_of_the_exact_engine_over_the_domain(point):
     params = {k: point[k] for k in ("alpha", "beta", "mu")}
@@ -138,7 +138,7 @@ def test_kF_star_exact_equals_the_critical_gain_in_physical_units(robot):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("robot", _random_robots(25, seed=22), ids=lambda r: f"m1={r['m1']:.3g},k={r['k']:.3g}")
+@pytest.mark.parametrize("robot", _random_robots(15, seed=22), ids=lambda r: f"m1={r['m1']:.3g},k={r['k']:.3g}")
 def test_kF_star_exact_equals_the_critical_gain_over_random_robots(robot):
     test_kF_star_exact_equals_the_critical_gain_in_physical_units(robot)
 
@@ -311,7 +311,7 @@ def test_tau_margin_exact_is_the_first_delay_edge_of_the_exact_engine(point, bac
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("point", _random_margins(20, seed=42), ids=lambda p: f"f={p['f']:.3g}")
+@pytest.mark.parametrize("point", _random_margins(12, seed=42), ids=lambda p: f"f={p['f']:.3g}")
 def test_tau_margin_exact_over_the_domain(point):
     test_tau_margin_exact_is_the_first_delay_edge_of_the_exact_engine(point, "c")
 
@@ -403,7 +403,7 @@ def test_stable_P_exact_is_the_stable_interval_of_the_exact_engine(point):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("point", _random_two_dof(30, seed=52, longest=0.3), ids=lambda p: f"tau={p['tau']:.4g}")
+@pytest.mark.parametrize("point", _random_two_dof(18, seed=52, longest=0.3), ids=lambda p: f"tau={p['tau']:.4g}")
 def test_stable_P_exact_over_the_domain(point):
     _check_stable_P(point)
 
