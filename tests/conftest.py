@@ -110,12 +110,16 @@ def rendered(fresh_generate):
     under hash seed 0) stored in its derivation cache, stored in this process's cache too, so
     that the in-process ``generate`` and ``check`` of the build tests read them instead of
     deriving every model again. Use it in ``build`` tests only."""
-    from derive import locations
+    from derive import cache, locations
     from derive.pipeline import derivation_cache
     assert fresh_generate.done.returncode == 0, fresh_generate.done.stderr
     digest = derivation_cache.key(Path(locations.templates()).resolve())
     with _environment({"FORCESTAB_CACHE": fresh_generate.cache}):
-        files = derivation_cache.load(digest)
+        cache.root.cache_clear()  # the cache folder is found once per process
+        try:
+            files = derivation_cache.load(digest)
+        finally:
+            cache.root.cache_clear()
     assert files is not None, "the fresh-process generate stored no derivation under this process's key"
     if derivation_cache.enabled():
         derivation_cache.store(digest, files)
