@@ -94,6 +94,19 @@ def test_check_in_a_fresh_process_reports_current(tmp_path, fresh_generate):
 
 
 @pytest.mark.build
+def test_an_in_process_check_reads_the_fresh_derivation(rendered, tmp_path):
+    """``rendered`` is the fresh generate's derivation, kept in this process's derivation cache
+    too: a check in process after it renders nothing again (no second cold derivation)."""
+    from derive.pipeline import derivation_cache
+    if not derivation_cache.enabled():
+        pytest.skip("the derivation cache is off (FORCESTAB_DERIVATION_CACHE=0): a check derives")
+    copy = copy_of_generated(tmp_path)
+    before = generate._rendered.cache_info()
+    assert generate.check(copy).current
+    assert generate._rendered.cache_info() == before
+
+
+@pytest.mark.build
 def test_generate_twice_changes_nothing(tmp_path, rendered):
     copy = copy_of_generated(tmp_path)
     before = snapshot(copy)
