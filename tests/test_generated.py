@@ -13,6 +13,7 @@ from conftest import GENERATED_MARK, ROOT, fresh_environment
 
 from derive import cli
 from derive.pipeline import generate, outputs, toolchain
+from derive.studies.tables import Study
 
 GENERATED = ROOT / "generated"
 
@@ -169,7 +170,8 @@ def test_a_failing_certificate_stops_generate_unless_it_is_expected(monkeypatch,
     broken = replace(drill.certificates[0], holds=False)
     monkeypatch.setattr(drill, "certificates", [broken, *drill.certificates[1:]])
     assert outputs.unproven(drill) == [f"drill {broken.equation}: {broken.claim} ({broken.evidence})"]
-    only_drill = [source for source in outputs.builtin_sources() if source[0] == "drill"]  # no other model derived
+    # drill alone, without its study (a minute of scans): the certificates are what the test reads
+    only_drill = [("drill", lambda: drill, lambda _derivation: Study())]
     with pytest.raises(ValueError, match="certificate does not hold"):
         outputs.render_all(ROOT / "templates", only_drill)
     expected = replace(broken, expected_failure="known to fail for the test")
