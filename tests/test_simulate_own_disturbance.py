@@ -26,13 +26,10 @@ T = 0.002
 
 
 @pytest.fixture(scope="module")
-def folders(tmp_path_factory):
-    base = tmp_path_factory.mktemp("own_disturbance")
-    for name in ("force_1dof", "force_1dof_tf", "force_pi"):
-        done = run_cli("generate", "--model", ROOT / "examples" / f"{name}.py", "--out", base / name, cwd=base)
-        assert done.returncode == 0, done.stderr
-        runtime.use(base / name)
-    yield base
+def folders(own_models):
+    out = own_models.folders("force_1dof", "force_1dof_tf", "force_pi")
+    runtime.use(*out.values())
+    yield out
     runtime._EXTRA.clear()
     runtime.clear()
 
@@ -85,7 +82,7 @@ def test_the_disturbance_settles_at_the_final_value(folders, model, ti):
     if not ti:
         assert run.equilibrium_force == pytest.approx(final, rel=1e-9)
     done = run_cli("simulate", model, f"kp={kp!r}", "T=0.002", *([f"Ti={ti}"] if ti else []), "--disturbance",
-                   "2", "--json", "--models", folders / model)
+                   "2", "--json", "--models", folders[model])
     assert done.returncode == 0, done.stderr
 
 

@@ -5,7 +5,7 @@ the static balance derived by hand (their disturbances: tests/test_simulate_own_
 from __future__ import annotations
 
 import pytest
-from conftest import ROOT, run_cli
+from conftest import run_cli
 
 from derive import api, runtime
 
@@ -13,13 +13,10 @@ pytestmark = pytest.mark.build
 
 
 @pytest.fixture(scope="module")
-def folders(tmp_path_factory):
-    base = tmp_path_factory.mktemp("own_inputs")
-    for name in ("force_1dof", "force_pi"):
-        done = run_cli("generate", "--model", ROOT / "examples" / f"{name}.py", "--out", base / name, cwd=base)
-        assert done.returncode == 0, done.stderr
-        runtime.use(base / name)
-    yield base
+def folders(own_models):
+    out = own_models.folders("force_1dof", "force_pi")
+    runtime.use(*out.values())
+    yield out
     runtime._EXTRA.clear()
     runtime.clear()
 
