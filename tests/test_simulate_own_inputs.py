@@ -5,7 +5,6 @@ the static balance derived by hand (their disturbances: tests/test_simulate_own_
 from __future__ import annotations
 
 import pytest
-from conftest import run_cli
 
 from derive import api, runtime
 
