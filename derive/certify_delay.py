@@ -28,9 +28,12 @@ f(λ) = det Δ(λ), Δ(λ) = λI − A0 − Σ A_i e^{−λτ_i} (real A_i: f(λ
 
 Each decision escalates in precision (:data:`PRECISIONS`), the generated function
 re-evaluated each time, with at most :data:`MAX_PIECES` box evaluations per precision.
-A piece no wider than :data:`AXIS_WIDTH` (relative) whose image still contains 0 means a
-root on, or within about that width of, the imaginary axis: the verdict is undecided
-and says so. python-flint is imported only here, and only when a decision escalates.
+A piece no wider than :func:`axis_width` (relative: 16 units of the working precision, so
+each escalation narrows it) whose image still contains 0 means a root on, or within about
+that width of, the imaginary axis: the verdict is undecided at that precision and says so.
+A root next to the axis (a real root at −4e-14 where a small gain leaves the free
+translation nearly free) is thus decided once the pieces around it are narrower than its
+distance: the box image of f over such a piece excludes 0. python-flint is imported only here, and only when a decision escalates.
 """
 from __future__ import annotations
 
@@ -47,9 +50,10 @@ PRECISIONS = (53, 106, 212, 424)
 MAX_PIECES = 40_000
 """Box evaluations of det Δ along the imaginary axis per precision at most; a contour
 that needs more (a long delay times a large root bound) leaves the verdict undecided."""
-AXIS_WIDTH = 1e-12
-"""A piece of the axis no wider than this times max(1, ω) whose image still contains 0
-is not split further: a root lies on or within about that width of the axis."""
+AXIS_ULPS = 16.0
+"""A piece of the axis no wider than this many units 2^-bits of the working precision times
+max(1, ω) (:func:`axis_width`) whose image still contains 0 is not split further: a root
+lies on or within about that width of the axis (or the precision cannot tell)."""
 ARC = 0.8
 """R = R0 / (ARC · sin(π/2n)): on the arc the eigenvalues of M(λ)/λ stay below ARC · sin(π/2n)."""
 TOO_LONG = "the certified contour needs more than"
@@ -57,6 +61,16 @@ TOO_LONG = "the certified contour needs more than"
 having used them up); the escalation stops there."""
 KRAWCZYK_CANDIDATES = 4
 """The rightmost engine roots right of the axis tried by the Krawczyk test."""
+
+
+def axis_width(bits: int) -> float:
+    """The relative width below which a piece of the axis whose image contains 0 is not
+    split at ``bits`` of precision: :data:`AXIS_ULPS` · 2^-bits (1.8e-15 at 53 bits,
+    2.7e-127 at 424). Narrower than the distance of a root from the axis, the ball image
+    of det Δ over the piece excludes 0 as soon as the balls are tight enough, which the
+    escalation of precision provides; the floor only bounds the work (about ``bits``
+    halvings of the piece next to a root on the axis)."""
+    return AXIS_ULPS * 2.0 ** -bits
 
 
 def _flint():
@@ -306,7 +320,7 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int, free: 
             total += change
             continue
         mid = 0.5 * (a + b)
-        if b - a <= AXIS_WIDTH * max(1.0, b) or not a < mid < b:
+        if b - a <= axis_width(flint.ctx.prec) * max(1.0, b) or not a < mid < b:
             return None, (f"a root lies on or within {b - a:.3g} of the imaginary axis near {mid:.6g}j "
                           f"(det Delta(i omega) is not separated from 0 there at {flint.ctx.prec} bits)")
         stack.extend([(mid, b), (a, mid)])

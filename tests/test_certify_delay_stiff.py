@@ -3,7 +3,8 @@ the imaginary axis where the delayed terms are small next to λI − A0 (a stiff
 out, root bound R up to 1e10) is certified in few pieces by the comparison f = det(λI − A0)·q.
 Checked against mpmath: the proven arg changes against densely sampled phases, cooperating
 points the double engine leaves undecided (beyond its reach) against roots found by
-mpmath.findroot and a sampled winding count, and points on the boundary left undecided."""
+mpmath.findroot and a sampled winding count, a real root 3.5e-14 from the axis on either side
+decided, and a root exactly on the axis left undecided."""
 from __future__ import annotations
 
 import math
@@ -30,10 +31,10 @@ STABLE = [
      "f": 2.0276085120547798, "v": 0.175977394548451, "s": 1.6439247956054685e-11,
      "tau": 0.8719717822841443},  # a real root at -2.1e-12
 ]
-BOUNDARY = {"alpha": 49.29136916395195, "beta": 0.06837858076416885, "mu": 0.0013620102315282316,
+NEAR_AXIS = {"alpha": 49.29136916395195, "beta": 0.06837858076416885, "mu": 0.0013620102315282316,
             "f": 2.5269952980456725, "v": 0.011252295920384892, "s": 1.7270506868725455e-12,
             "tau": 5.741647707520981}
-"""A real root at about −3.5e-14: within 1e-12 of the axis, on the boundary."""
+"""A real root at about −3.5e-14: within 1e-12 of the axis, decided once the pieces next to 0 are narrower."""
 
 
 def _cooperating(values):
@@ -146,16 +147,46 @@ def test_root_exactly_at_zero_behind_a_stiff_mode_stays_undecided():
     assert "imaginary axis" in result.reason
 
 
-def test_cooperating_root_within_1e_12_of_the_axis_stays_undecided():
-    """s = 1.7e-12: a real root at about −3.5e-14 (mpmath.findroot at 50 digits, within
-    1e-12 of 0): undecided, on the boundary."""
-    method, outputs, enclose = _cooperating(BOUNDARY)
-    result = decide.decide(method, outputs, BOUNDARY, 0.0, enclose)
-    assert result.stable is None and "imaginary axis" in result.reason
+def test_cooperating_root_3e_14_left_of_the_axis_is_decided_stable():
+    """s = 1.7e-12: a real root at −3.5e-14 (the free translation nearly free). The pieces of
+    the axis next to 0 narrow with the precision (certify_delay.axis_width) below the root's
+    distance, so the balls decide stable (undecided before: the pieces stopped at 1e-12). The
+    50-digit reference on the same matrices: mpmath.findroot from 0 lands on a real root in
+    (−1e-13, 0) (the winding count to R: the slow test below)."""
+    method, outputs, enclose = _cooperating(NEAR_AXIS)
+    assert decide.decide(method, outputs, NEAR_AXIS, 0.0).stable is None
+    assert decide.decide(method, outputs, NEAR_AXIS, 0.0, enclose).stable is True
     a0, a1 = outputs
     with mpmath.workdps(50):
-        root = mpmath.findroot(lambda z: _mp_det(a0, a1, BOUNDARY["tau"], z), mpmath.mpf(0))
-    assert abs(root) < 1e-12
+        root = mpmath.findroot(lambda z: _mp_det(a0, a1, NEAR_AXIS["tau"], z), mpmath.mpf(0))
+    assert -1e-13 < root.real < 0 and root.imag == 0
+
+
+@pytest.mark.slow
+def test_cooperating_root_3e_14_left_of_the_axis_has_no_root_right_of_it():
+    """The sampled mpmath winding count to the root bound R of the stable verdict above is 0
+    (about a minute: 3.5e-14 from the origin the samples halve about 45 times)."""
+    method, outputs, enclose = _cooperating(NEAR_AXIS)
+    result = decide.decide(method, outputs, NEAR_AXIS, 0.0, enclose)
+    radius = result.details["certified"]["enclosures"]["root bound R"][0]
+    assert _mp_winding(*outputs, NEAR_AXIS["tau"], radius) == 0
+
+
+def test_real_root_3e_14_right_of_the_axis_is_counted():
+    """The same matrices with the sign of s turned (the entry −f − s of A1 made −f + s, in
+    double): a real root at +3.5e-14. The certified count alone (no engine root to enclose)
+    finds 1 root in the right half-disk (undecided before), and mpmath.findroot (50 digits)
+    from 0 lands on a real root in (0, 1e-13)."""
+    _, outputs, _ = _cooperating(NEAR_AXIS)
+    a0, a1 = (np.array(m) for m in outputs)
+    a1[3][2] = a1[5][4] = -NEAR_AXIS["f"] + NEAR_AXIS["s"]
+    evaluate = lambda bits: [[[flint.arb(float(x)) for x in row] for row in m] for m in (a0, a1)]  # noqa: E731
+    result = certify_delay.exact_delay(evaluate, [NEAR_AXIS["tau"]], [], 2)
+    assert result.stable is False
+    assert result.enclosures["roots in the closed right half-disk"][0] == 1
+    with mpmath.workdps(50):
+        root = mpmath.findroot(lambda z: _mp_det(a0, a1, NEAR_AXIS["tau"], z), mpmath.mpf(0))
+    assert 0 < root.real < 1e-13 and root.imag == 0
 
 
 @pytest.mark.slow
