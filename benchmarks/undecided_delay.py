@@ -4,7 +4,7 @@ balls (derive.certify_delay), at seeded log-uniform points over the matrices' ac
 domain and delays log-uniform over [1e-3, 1]·(the delay's typical upper end, else 10);
 the CPU time per escalated point; and every decided verdict checked against a 50-digit
 reference independent of the decider: the matrices evaluated from the SymPy expressions
-in mpmath (derive.pipeline.reference.Reference; det Δ then at 20 digits), an "unstable" confirmed by a root with
+in mpmath (derive.pipeline.reference.Reference; det Δ then at 20 digits, --count-digits), an "unstable" confirmed by a root with
 Re λ > 0 that mpmath.findroot reaches from the engine's rightmost roots, a "stable" by a
 winding count of 0 of det Δ along the imaginary axis up to a root bound (Stépán's
 formula, sampled finely, then until every phase step is below π/8; points that need more than
@@ -30,7 +30,8 @@ from derive.pipeline import reference
 DELAY_MODELS = ("drill", "two_dof_delay", "cooperating")
 PADE = "pade12"
 COUNT_DIGITS = 20
-"""Digits of the reference's root refinement and winding count (the matrices at 50)."""
+"""Digits of the reference's root refinement and winding count by default (the matrices at
+50; ``--count-digits 50`` for a 50-digit reference throughout)."""
 
 
 def _delays(derivation, method, rng) -> dict:
@@ -121,7 +122,7 @@ def _winding_count(a0, rest, bound: float, limit: int) -> int | None:
     return int(mpmath.nint(mpmath.mpf(n) / 2 + (mpmath.arg(g) - total) / mpmath.pi))
 
 
-def run(model: str, name: str, points: int, seed: int, samples: int, every: int = 1):
+def run(model: str, name: str, points: int, seed: int, samples: int, every: int = 1, digits: int = COUNT_DIGITS):
     derivation = models.derivation(model)
     method = _method(model, name)
     spec = _function(model, method.function)
@@ -158,7 +159,7 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
             continue  # decided in double: only every ``every``-th point is checked
         with mpmath.workdps(reference.DIGITS):
             a0, rest = _mp_system(ref, values, method, spec)
-        with mpmath.workdps(COUNT_DIGITS):
+        with mpmath.workdps(digits):
             if found.stable is False and _unstable_confirmed(a0, rest, found.roots):
                 ok = True
             else:
@@ -194,6 +195,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--method", action="append", help="only these methods (default: every exact one and pade12)")
     parser.add_argument("--check-every", type=int, default=1,
                         help="check the reference at every k-th point decided in double (every escalated one always)")
+    parser.add_argument("--count-digits", type=int, default=COUNT_DIGITS,
+                        help="digits of the reference's root refinement and winding count")
     args = parser.parse_args(argv)
     wrong = 0
     print(f"{'model':14} {'method':14} {'points':>6} {'before':>8} {'after':>8} {'ms/escalated':>12} "
@@ -203,7 +206,7 @@ def main(argv: list[str] | None = None) -> int:
         for i, name in enumerate([*exact, PADE]):
             if args.method and name not in args.method:
                 continue
-            s = run(model, name, args.points, args.seed + 200 + i, args.samples, args.check_every)
+            s = run(model, name, args.points, args.seed + 200 + i, args.samples, args.check_every, args.count_digits)
             cpu = 1e3 * float(np.median(s["escalated_cpu"])) if s["escalated_cpu"] else 0.0
             n = max(s["points"], 1)
             print(f"{model:14} {name:14} {s['points']:6d} {s['before'] / n:8.2%} {s['after'] / n:8.2%} {cpu:12.1f} "
