@@ -1,15 +1,16 @@
-"""The undecided share of the exact-delay methods (and one Padé method derived from each)
-of every delay model, before (double engine alone) and after the certified escalation in
-balls (derive.certify_delay), at seeded log-uniform points over the matrices' accurate
-domain and delays log-uniform over [1e-3, 1]·(the delay's typical upper end, else 10);
-the CPU time per escalated point; and every decided verdict checked against a 50-digit
-reference independent of the decider: the matrices evaluated from the SymPy expressions
-in mpmath (derive.pipeline.reference.Reference; det Δ then at 20 digits, --count-digits), an "unstable" confirmed by a root with
-Re λ > 0 that mpmath.findroot reaches from the engine's rightmost roots, a "stable" by a
-winding count of 0 of det Δ along the imaginary axis up to a root bound (Stépán's
-formula, sampled finely, then until every phase step is below π/8; points that need more than
---samples samples are left unchecked and counted). Derives every delay model (SymPy): a
-build-layer benchmark, not part of the test suite. docs/verdicts.md quotes the figures.
+"""The undecided share of the exact-delay methods (and one Padé method derived from each) of
+every delay model, before (double engine alone) and after the certified escalation in balls
+(derive.certify_delay), at seeded log-uniform points over the matrices' accurate domain and
+delays log-uniform over [1e-3, 1]·(the delay's typical upper end, else 10); the CPU time per
+escalated point; and every decided verdict checked against a 50-digit reference independent
+of the decider: the matrices evaluated from the SymPy expressions in mpmath
+(derive.pipeline.reference.Reference; det Δ then at 20 digits, or --count-digits), an
+"unstable" confirmed by a root with Re λ > 0 that mpmath.findroot reaches from the engine's
+rightmost roots, a "stable" by a winding count of 0 of det Δ along the imaginary axis up to
+a root bound (Stépán's formula, sampled finely, then until every phase step is below π/8;
+points that need more than --samples samples are left unchecked and counted). Derives every
+delay model (SymPy): a build-layer benchmark, not part of the test suite. docs/verdicts.md
+quotes the figures.
 
     python benchmarks/undecided_delay.py [--points 200] [--seed 0] [--model drill]
 """

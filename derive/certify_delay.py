@@ -33,7 +33,8 @@ each escalation narrows it) whose image still contains 0 means a root on, or wit
 that width of, the imaginary axis: the verdict is undecided at that precision and says so.
 A root next to the axis (a real root at −4e-14 where a small gain leaves the free
 translation nearly free) is thus decided once the pieces around it are narrower than its
-distance: the box image of f over such a piece excludes 0. python-flint is imported only here, and only when a decision escalates.
+distance: the box image of f over such a piece excludes 0. python-flint is imported only
+here, and only when a decision escalates.
 """
 from __future__ import annotations
 
