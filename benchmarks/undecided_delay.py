@@ -123,7 +123,8 @@ def _winding_count(a0, rest, bound: float, limit: int) -> int | None:
     return int(mpmath.nint(mpmath.mpf(n) / 2 + (mpmath.arg(g) - total) / mpmath.pi))
 
 
-def run(model: str, name: str, points: int, seed: int, samples: int, every: int = 1, digits: int = COUNT_DIGITS):
+def run(model: str, name: str, points: int, seed: int, samples: int, every: int = 1, digits: int = COUNT_DIGITS,
+        progress: bool = False):
     derivation = models.derivation(model)
     method = _method(model, name)
     spec = _function(model, method.function)
@@ -152,7 +153,12 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
             if found.stable is None:
                 stats["after"] += 1
                 stats["notes"].append(f"undecided at {values}: {found.reason[:160]}")
+                if progress:
+                    print(f"    point {stats['points']}: {stats['notes'][-1]}", flush=True)
                 continue
+            if progress:
+                print(f"    point {stats['points']}: escalated, {'stable' if found.stable else 'unstable'} in "
+                      f"{stats['escalated_cpu'][-1]:.3f} s CPU at s = {values.get('s', float('nan')):.3g}", flush=True)
         if method.kind != "delay":
             continue  # the Padé verdicts are checked against their own definition by the tests
         if before.stable is not None and (stats["points"] - 1) % every:
@@ -170,6 +176,10 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
                     continue
                 ok = (count == 0) is found.stable
         stats["checked"] += 1
+        if progress:
+            print(f"    point {stats['points']}: {'stable' if found.stable else 'unstable'}"
+                  f"{' (escalated)' if before.stable is None else ''}, reference {'agrees' if ok else 'DISAGREES'}",
+                  flush=True)
         stats["escalated_checked"] += before.stable is None
         if not ok:
             stats["wrong"] += 1
@@ -198,6 +208,7 @@ def main(argv: list[str] | None = None) -> int:
                         help="check the reference at every k-th point decided in double (every escalated one always)")
     parser.add_argument("--count-digits", type=int, default=COUNT_DIGITS,
                         help="digits of the reference's root refinement and winding count")
+    parser.add_argument("--progress", action="store_true", help="a line per checked or undecided point as it comes")
     args = parser.parse_args(argv)
     wrong = 0
     print(f"{'model':14} {'method':14} {'points':>6} {'before':>8} {'after':>8} {'ms/escalated':>12} "
@@ -207,7 +218,8 @@ def main(argv: list[str] | None = None) -> int:
         for i, name in enumerate([*exact, PADE]):
             if args.method and name not in args.method:
                 continue
-            s = run(model, name, args.points, args.seed + 200 + i, args.samples, args.check_every, args.count_digits)
+            s = run(model, name, args.points, args.seed + 200 + i, args.samples, args.check_every, args.count_digits,
+                  args.progress)
             cpu = 1e3 * float(np.median(s["escalated_cpu"])) if s["escalated_cpu"] else 0.0
             n = max(s["points"], 1)
             print(f"{model:14} {name:14} {s['points']:6d} {s['before'] / n:8.2%} {s['after'] / n:8.2%} {cpu:12.1f} "
