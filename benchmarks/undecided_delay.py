@@ -158,7 +158,8 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
                 continue
             if progress:
                 print(f"    point {stats['points']}: escalated, {'stable' if found.stable else 'unstable'} in "
-                      f"{stats['escalated_cpu'][-1]:.3f} s CPU at s = {values.get('s', float('nan')):.3g}", flush=True)
+                      f"{stats['escalated_cpu'][-1]:.3f} s CPU at "
+                      f"{', '.join(f'{k} = {x:.3g}' for k, x in values.items())}", flush=True)
         if method.kind != "delay":
             continue  # the Padé verdicts are checked against their own definition by the tests
         if before.stable is not None and (stats["points"] - 1) % every:
