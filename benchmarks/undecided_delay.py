@@ -124,7 +124,7 @@ def _winding_count(a0, rest, bound: float, limit: int) -> int | None:
 
 
 def run(model: str, name: str, points: int, seed: int, samples: int, every: int = 1, digits: int = COUNT_DIGITS,
-        progress: bool = False):
+        progress: bool = False, first: int = 0):
     derivation = models.derivation(model)
     method = _method(model, name)
     spec = _function(model, method.function)
@@ -133,8 +133,10 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
     rng = np.random.default_rng(seed)
     stats = {"points": 0, "before": 0, "after": 0, "escalated_cpu": [], "wrong": 0, "checked": 0, "unchecked": 0,
              "skipped": 0, "escalated_checked": 0, "notes": []}
-    for point in reference.sample(derivation, fn, points, seed):
+    for k, point in enumerate(reference.sample(derivation, fn, points, seed)):
         values = {**point, **_delays(derivation, method, rng)}
+        if k < first:
+            continue  # drawn and skipped: a run split into parts covers the same points
         inputs = {k: values[k] for k in spec.input_names}
         out = runtime.call(model, spec, "python", inputs, flatten=False)
         outputs = [out[o.name] for o in spec.outputs]
@@ -210,6 +212,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--count-digits", type=int, default=COUNT_DIGITS,
                         help="digits of the reference's root refinement and winding count")
     parser.add_argument("--progress", action="store_true", help="a line per checked or undecided point as it comes")
+    parser.add_argument("--first", type=int, default=0,
+                        help="skip the points before this one (a run split into parts: --first 200 --points 400)")
     args = parser.parse_args(argv)
     wrong = 0
     print(f"{'model':14} {'method':14} {'points':>6} {'before':>8} {'after':>8} {'ms/escalated':>12} "
@@ -220,7 +224,7 @@ def main(argv: list[str] | None = None) -> int:
             if args.method and name not in args.method:
                 continue
             s = run(model, name, args.points, args.seed + 200 + i, args.samples, args.check_every, args.count_digits,
-                  args.progress)
+                  args.progress, args.first)
             cpu = 1e3 * float(np.median(s["escalated_cpu"])) if s["escalated_cpu"] else 0.0
             n = max(s["points"], 1)
             print(f"{model:14} {name:14} {s['points']:6d} {s['before'] / n:8.2%} {s['after'] / n:8.2%} {cpu:12.1f} "
