@@ -1,15 +1,16 @@
-"""The undecided share of the exact-delay methods (and one Padé method derived from each)
-of every delay model, before (double engine alone) and after the certified escalation in
-balls (derive.certify_delay), at seeded log-uniform points over the matrices' accurate
-domain and delays log-uniform over [1e-3, 1]·(the delay's typical upper end, else 10);
-the CPU time per escalated point; and every decided verdict checked against a 50-digit
-reference independent of the decider: the matrices evaluated from the SymPy expressions
-in mpmath (derive.pipeline.reference.Reference; det Δ then at 20 digits), an "unstable" confirmed by a root with
-Re λ > 0 that mpmath.findroot reaches from the engine's rightmost roots, a "stable" by a
-winding count of 0 of det Δ along the imaginary axis up to a root bound (Stépán's
-formula, sampled finely, then until every phase step is below π/8; points that need more than
---samples samples are left unchecked and counted). Derives every delay model (SymPy): a
-build-layer benchmark, not part of the test suite. docs/verdicts.md quotes the figures.
+"""The undecided share of the exact-delay methods (and one Padé method derived from each) of
+every delay model, before (double engine alone) and after the certified escalation in balls
+(derive.certify_delay), at seeded log-uniform points over the matrices' accurate domain and
+delays log-uniform over [1e-3, 1]·(the delay's typical upper end, else 10); the CPU time per
+escalated point; and every decided verdict checked against a 50-digit reference independent
+of the decider: the matrices evaluated from the SymPy expressions in mpmath
+(derive.pipeline.reference.Reference; det Δ then at 20 digits, or --count-digits), an
+"unstable" confirmed by a root with Re λ > 0 that mpmath.findroot reaches from the engine's
+rightmost roots, a "stable" by a winding count of 0 of det Δ along the imaginary axis up to
+a root bound (Stépán's formula, sampled finely, then until every phase step is below π/8;
+points that need more than --samples samples are left unchecked and counted). Derives every
+delay model (SymPy): a build-layer benchmark, not part of the test suite. docs/verdicts.md
+quotes the figures.
 
     python benchmarks/undecided_delay.py [--points 200] [--seed 0] [--model drill]
 """
@@ -30,7 +31,8 @@ from derive.pipeline import reference
 DELAY_MODELS = ("drill", "two_dof_delay", "cooperating")
 PADE = "pade12"
 COUNT_DIGITS = 20
-"""Digits of the reference's root refinement and winding count (the matrices at 50)."""
+"""Digits of the reference's root refinement and winding count by default (the matrices at
+50; ``--count-digits 50`` for a 50-digit reference throughout)."""
 
 
 def _delays(derivation, method, rng) -> dict:
@@ -121,7 +123,8 @@ def _winding_count(a0, rest, bound: float, limit: int) -> int | None:
     return int(mpmath.nint(mpmath.mpf(n) / 2 + (mpmath.arg(g) - total) / mpmath.pi))
 
 
-def run(model: str, name: str, points: int, seed: int, samples: int, every: int = 1):
+def run(model: str, name: str, points: int, seed: int, samples: int, every: int = 1, digits: int = COUNT_DIGITS,
+        progress: bool = False, first: int = 0):
     derivation = models.derivation(model)
     method = _method(model, name)
     spec = _function(model, method.function)
@@ -130,8 +133,10 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
     rng = np.random.default_rng(seed)
     stats = {"points": 0, "before": 0, "after": 0, "escalated_cpu": [], "wrong": 0, "checked": 0, "unchecked": 0,
              "skipped": 0, "escalated_checked": 0, "notes": []}
-    for point in reference.sample(derivation, fn, points, seed):
+    for k, point in enumerate(reference.sample(derivation, fn, points, seed)):
         values = {**point, **_delays(derivation, method, rng)}
+        if k < first:
+            continue  # drawn and skipped: a run split into parts covers the same points
         inputs = {k: values[k] for k in spec.input_names}
         out = runtime.call(model, spec, "python", inputs, flatten=False)
         outputs = [out[o.name] for o in spec.outputs]
@@ -150,7 +155,13 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
             if found.stable is None:
                 stats["after"] += 1
                 stats["notes"].append(f"undecided at {values}: {found.reason[:160]}")
+                if progress:
+                    print(f"    point {stats['points']}: {stats['notes'][-1]}", flush=True)
                 continue
+            if progress:
+                print(f"    point {stats['points']}: escalated, {'stable' if found.stable else 'unstable'} in "
+                      f"{stats['escalated_cpu'][-1]:.3f} s CPU at "
+                      f"{', '.join(f'{k} = {x:.3g}' for k, x in values.items())}", flush=True)
         if method.kind != "delay":
             continue  # the Padé verdicts are checked against their own definition by the tests
         if before.stable is not None and (stats["points"] - 1) % every:
@@ -158,7 +169,7 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
             continue  # decided in double: only every ``every``-th point is checked
         with mpmath.workdps(reference.DIGITS):
             a0, rest = _mp_system(ref, values, method, spec)
-        with mpmath.workdps(COUNT_DIGITS):
+        with mpmath.workdps(digits):
             if found.stable is False and _unstable_confirmed(a0, rest, found.roots):
                 ok = True
             else:
@@ -168,6 +179,10 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
                     continue
                 ok = (count == 0) is found.stable
         stats["checked"] += 1
+        if progress:
+            print(f"    point {stats['points']}: {'stable' if found.stable else 'unstable'}"
+                  f"{' (escalated)' if before.stable is None else ''}, reference {'agrees' if ok else 'DISAGREES'}",
+                  flush=True)
         stats["escalated_checked"] += before.stable is None
         if not ok:
             stats["wrong"] += 1
@@ -194,6 +209,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--method", action="append", help="only these methods (default: every exact one and pade12)")
     parser.add_argument("--check-every", type=int, default=1,
                         help="check the reference at every k-th point decided in double (every escalated one always)")
+    parser.add_argument("--count-digits", type=int, default=COUNT_DIGITS,
+                        help="digits of the reference's root refinement and winding count")
+    parser.add_argument("--progress", action="store_true", help="a line per checked or undecided point as it comes")
+    parser.add_argument("--first", type=int, default=0,
+                        help="skip the points before this one (a run split into parts: --first 200 --points 400)")
     args = parser.parse_args(argv)
     wrong = 0
     print(f"{'model':14} {'method':14} {'points':>6} {'before':>8} {'after':>8} {'ms/escalated':>12} "
@@ -203,7 +223,8 @@ def main(argv: list[str] | None = None) -> int:
         for i, name in enumerate([*exact, PADE]):
             if args.method and name not in args.method:
                 continue
-            s = run(model, name, args.points, args.seed + 200 + i, args.samples, args.check_every)
+            s = run(model, name, args.points, args.seed + 200 + i, args.samples, args.check_every, args.count_digits,
+                  args.progress, args.first)
             cpu = 1e3 * float(np.median(s["escalated_cpu"])) if s["escalated_cpu"] else 0.0
             n = max(s["points"], 1)
             print(f"{model:14} {name:14} {s['points']:6d} {s['before'] / n:8.2%} {s['after'] / n:8.2%} {cpu:12.1f} "
