@@ -7,13 +7,16 @@ wrong verdicts). Not part of the test suite; the slow tests run 5e3 points per m
     python benchmarks/accuracy.py [--points 1000] [--seed 0]
     python benchmarks/accuracy.py --float [--points 300]   # the float build of the C alone, over its domain
     python benchmarks/accuracy.py --methods [--points 300]  # the run-time deciders of the methods alone
+    python benchmarks/accuracy.py --searches [--points 300]  # the generated searches alone (double)
 
 With --float the rows of the float build (backend c_float: the generated C compiled with
 -DFORCESTAB_REAL=float, at points of its accurate domain, the narrower float one where a
 function declares it, rounded to float) replace those of the record, the other rows stay;
 the C headers state them. With --methods the rows of the run-time deciders (backend
 decide: the polynomial and matrix methods, at the seeds a full run uses) replace those
-of the record, the other rows stay.
+of the record, the other rows stay; with --searches those of the generated searches in double
+(the bracket, and the edge's error against the 50-digit edge where the search solves it), at
+the seeds a full run uses.
 """
 from __future__ import annotations
 
@@ -32,7 +35,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--float", action="store_true", help="measure the float build of the C alone")
     parser.add_argument("--methods", action="store_true", help="measure the run-time deciders of the methods alone")
+    parser.add_argument("--searches", action="store_true", help="measure the generated searches alone (double)")
     args = parser.parse_args(argv)
+    if args.searches:
+        return _searches(args)
     if args.float:
         return _float(args)
     if args.methods:
@@ -41,9 +47,7 @@ def main(argv: list[str] | None = None) -> int:
     for model in models.names():
         start = time.process_time()
         figures = reference.run_model(model, args.points, args.seed)
-        found[model] = [{"function": f.function, "backend": f.backend, "points": f.points, "worst": f.worst,
-                         "undecided": f.undecided, "wrong": f.wrong, "outside_band": f.outside_band}
-                        for f in figures]
+        found[model] = [f.row() for f in figures]
         bad += sum(f.wrong + f.outside_band for f in figures)
         print(f"{model}: {sum(f.points for f in figures)} function-points in {time.process_time() - start:.0f} s CPU, "
               f"{sum(f.wrong for f in figures)} wrong verdicts, {sum(f.outside_band for f in figures)} undecided "
@@ -62,8 +66,7 @@ def _float(args) -> int:
     for model in models.names():
         figures = reference.run_model(model, args.points, args.seed, real="float")
         rows = [r for r in record["models"].get(model, []) if r["backend"] != reference.FLOAT]
-        rows += [{"function": f.function, "backend": f.backend, "points": f.points, "worst": f.worst,
-                  "undecided": f.undecided, "wrong": f.wrong, "outside_band": f.outside_band} for f in figures]
+        rows += [f.row() for f in figures]
         record["models"][model] = rows
         bad += sum(f.wrong for f in figures)
         print(f"{model}: float build, {sum(f.wrong for f in figures)} wrong verdicts")
@@ -82,9 +85,7 @@ def _methods(args) -> int:
         derivation = models.derivation(model)
         figures = [f for i, method in enumerate(derivation.stability)
                    if (f := reference.run_method(derivation, method, args.points, args.seed + 100 + i)) is not None]
-        measured = {f.function: {"function": f.function, "backend": f.backend, "points": f.points, "worst": f.worst,
-                                 "undecided": f.undecided, "wrong": f.wrong, "outside_band": f.outside_band}
-                    for f in figures}
+        measured = {f.function: f.row() for f in figures}
         rows = [measured.pop(r["function"]) if r["backend"] == "decide" and r["function"] in measured else r
                 for r in record["models"].get(model, [])]
         record["models"][model] = rows + list(measured.values())  # in place; a new method last
@@ -93,6 +94,29 @@ def _methods(args) -> int:
             print(f"{model} {f.function}: {f.undecided} of {f.points} undecided, {f.wrong} wrong, "
                   f"{f.outside_band} undecided outside the band", flush=True)
     record["methods_command"] = f"python benchmarks/accuracy.py --methods --points {args.points} --seed {args.seed}"
+    reference.MEASURED.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
+    print(f"wrote {reference.MEASURED}")
+    return 1 if bad else 0
+
+
+def _searches(args) -> int:
+    """The double rows of the generated searches: measured at the seeds of
+    :func:`derive.pipeline.reference.run_model`, then merged into the record (wrong sides fail)."""
+    record = reference.read_measured()
+    bad = 0
+    for model in models.names():
+        derivation = models.derivation(model)
+        figures = [f for i, search in enumerate(derivation.searches)
+                   for f in reference.run_search(derivation, search, args.points, args.seed + 200 + i)]
+        measured = {(f.function, f.backend): f.row() for f in figures}
+        rows = [measured.pop((r["function"], r["backend"]), r) for r in record["models"].get(model, [])]
+        record["models"][model] = rows + list(measured.values())
+        bad += sum(f.wrong for f in figures)
+        for f in figures:
+            edge = "" if f.edge is None else f", edge within {f.edge:.3g} of the 50-digit edge"
+            print(f"{model} {f.function} {f.backend}: bracket {f.worst:.3g}{edge}, {f.undecided} of {f.points} "
+                  f"undecided, {f.wrong} wrong", flush=True)
+    record["searches_command"] = f"python benchmarks/accuracy.py --searches --points {args.points} --seed {args.seed}"
     reference.MEASURED.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
     print(f"wrote {reference.MEASURED}")
     return 1 if bad else 0

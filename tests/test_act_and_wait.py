@@ -211,10 +211,11 @@ def test_schur_cohn_verdict_equals_eigenvalues_over_the_chart_grid(grid_radii, p
 def test_max_stable_p_equals_eigenvalue_bisection_over_the_grid(period):
     c_search = _c_function("max_stable_P")
     python = runtime._module("python", MODEL)
-    p_max, p_unstable = ctypes.c_double(), ctypes.c_double()
+    p_max, p_unstable, p_star = ctypes.c_double(), ctypes.c_double(), ctypes.c_double()
     for alpha in GRID_ALPHA[::5]:
         expected = edge(float(alpha), ZETA, period)
-        assert c_search(float(alpha), ZETA, float(period), 1.0, ctypes.byref(p_max), ctypes.byref(p_unstable)) == 0
+        assert c_search(float(alpha), ZETA, float(period), 1.0, ctypes.byref(p_max), ctypes.byref(p_unstable),
+                        ctypes.byref(p_star)) == 0
         py = python.max_stable_P(float(alpha), ZETA, float(period), 1.0)
         for lo, hi in ((p_max.value, p_unstable.value), (py["P_max"], py["P_unstable"])):
             # decided stable and decided unstable; between them the rounding band of the edge

@@ -118,10 +118,10 @@ def test_act_and_wait_refuses_outside_its_accurate_domain():
     assert math.isnan(out.value)
     search = lib.forcestab_act_and_wait_max_stable_P_double
     search.restype = ctypes.c_int
-    search.argtypes = [ctypes.c_double] * 4 + [ctypes.POINTER(ctypes.c_double)] * 2
-    lo, hi = ctypes.c_double(0.0), ctypes.c_double(0.0)
-    status = search(0.2, 1.57, 1000.0, 1.0, ctypes.byref(lo), ctypes.byref(hi))
-    assert status > 0 and math.isnan(lo.value) and math.isnan(hi.value)
+    search.argtypes = [ctypes.c_double] * 4 + [ctypes.POINTER(ctypes.c_double)] * 3
+    lo, hi, star = ctypes.c_double(0.0), ctypes.c_double(0.0), ctypes.c_double(0.0)
+    status = search(0.2, 1.57, 1000.0, 1.0, ctypes.byref(lo), ctypes.byref(hi), ctypes.byref(star))
+    assert status > 0 and math.isnan(lo.value) and math.isnan(hi.value) and math.isnan(star.value)
     with pytest.raises(ValueError, match="accurate domain"):
         runtime._module("python", "act_and_wait").max_stable_P(0.2, 1.57, 1000.0, 1.0)
 

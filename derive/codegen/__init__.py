@@ -609,7 +609,7 @@ def _search_view(model: str, search: Search, test: Function, parameters: dict, b
     view["float_accuracy"] = backend.text(firmware.float_text(model, search.name, "search", *_measured()))
     view["outputs"] = search_outputs(search, test, parameters[search.gain].unit)
     view["measured"] = backend.text(shares.double_text(model, search.name, "search", _measured()[0], search.gain,
-                                                       tuple(o["name"] for o in view["outputs"][:2])))
+                                                       tuple(o["name"] for o in view["outputs"])))
     view.update({"test": test.name, "test_symbol": BACKENDS["c"].function_symbol(model, test.name),
                  "test_output": test.outputs[0].name, "gain": search.gain,
                  "call": ", ".join("@" if n == search.gain else n for n in test.inputs),

@@ -27,8 +27,9 @@ def _worst(rows: list[dict]) -> dict:
 
 def double_text(model: str, name: str, kind: str, accuracy: dict, gain: str = "", outputs: tuple = ()) -> str:
     """The measured sentence of the double build for a ``verdict`` (undecided share, wrong verdicts)
-    or a ``search`` (the widest bracket relative to max(1, upper end), wrong sides, undecided share;
-    ``gain`` and the bracket's ``outputs`` name them); empty where nothing was measured."""
+    or a ``search`` (the widest bracket relative to max(1, upper end), wrong sides, undecided share, and
+    where it solves the edge the edge's worst error against the 50-digit edge; ``gain`` and the
+    search's ``outputs`` name them); empty where nothing was measured."""
     rows = _rows(accuracy, model, name, ("python", "c"))
     if not rows or kind not in ("verdict", "search"):
         return ""
@@ -38,11 +39,18 @@ def double_text(model: str, name: str, kind: str, accuracy: dict, gain: str = ""
         return (f"Measured in double (C and Python, {accuracy.get('command', 'benchmarks/accuracy.py')}) {where}: "
                 f"{_percent(row['undecided'], row['points'])} undecided, {row['wrong']} wrong verdicts.")
     lo, hi = (outputs + ("the lower end", "the upper end"))[:2]
+    counts = (f"{row['wrong']} wrong sides, {_percent(row['undecided'], row['points'])} undecided (status "
+              "undecided).")
+    if "edge" in row and len(outputs) > 2:
+        worst_edge = max(r.get("edge", 0.0) for r in rows)
+        return (f"The edge {outputs[2]} is solved inside the bracket [{lo}, {hi}] of decided verdicts: measured in "
+                f"double (C and Python, {accuracy.get('searches_command', accuracy.get('command'))}) {where}, "
+                f"{outputs[2]} is at most {worst_edge:.2g} relative from the 50-digit edge, the bracket at most "
+                f"{row['worst']:.2g} wide relative to max(1, {hi}), " + counts)
     return (f"The edge is known only to its bracket [{lo}, {hi}], which ends where the verdict's double error "
             f"bounds leave {gain} undecided (the accuracy above is the verdict's, not the edge's): measured in "
             f"double (C and Python) {where}, the bracket is at most {row['worst']:.2g} wide relative to max(1, "
-            f"{hi}), {row['wrong']} wrong sides, {_percent(row['undecided'], row['points'])} undecided "
-            "(status undecided).")
+            f"{hi}), " + counts)
 
 
 def float_too_little(model: str, name: str, accuracy: dict) -> str:

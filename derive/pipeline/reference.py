@@ -269,6 +269,13 @@ class Figures:
     wrong: int = 0
     outside_band: int = 0
     failures: list = None
+    edge: float | None = None  # a search with an edge: its worst error relative to the 50-digit edge
+
+    def row(self) -> dict:
+        """The figures as a row of the record (``edge`` only where measured)."""
+        found = {"function": self.function, "backend": self.backend, "points": self.points, "worst": self.worst,
+                 "undecided": self.undecided, "wrong": self.wrong, "outside_band": self.outside_band}
+        return found if self.edge is None else {**found, "edge": self.edge}
 
     def note(self, message: str) -> None:
         if self.failures is None:
@@ -467,9 +474,32 @@ def run_method(derivation: Derivation, method, points: int, seed: int) -> Figure
     return fig
 
 
+EDGE_HALVINGS = 80
+"""Halvings of a search's decided bracket on the sign of the 50-digit margin: the reference edge."""
+
+
+def reference_edge(truth: Truth, point: dict, gain: str, stable: float, unstable: float):
+    """The edge between a ``stable`` and an ``unstable`` gain (by the 50-digit verdict of
+    ``truth``) at :data:`DIGITS` digits: the bracket halved :data:`EDGE_HALVINGS` times on
+    the sign of the reference margin; None where its ends are not on those sides."""
+    with mpmath.workdps(DIGITS):
+        lo, hi = mpmath.mpf(stable), mpmath.mpf(unstable)
+        if not (truth.margin({**point, gain: lo}) < 0 < truth.margin({**point, gain: hi})):
+            return None
+        for _ in range(EDGE_HALVINGS):
+            mid = (lo + hi) / 2
+            if truth.margin({**point, gain: mid}) < 0:
+                lo = mid
+            else:
+                hi = mid
+        return (lo + hi) / 2
+
+
 def run_search(derivation: Derivation, search, points: int, seed: int, backends=("python", "c")) -> list[Figures]:
     """A generated search: the last decided-stable and the first decided-unstable gain
-    it returns must be stable and unstable by the 50-digit verdict of the matrix method."""
+    it returns must be stable and unstable by the 50-digit verdict of the matrix method;
+    where the search solves the edge too (``search.edge``), its error relative to the
+    50-digit edge (:func:`reference_edge`) is measured."""
     from .. import runtime
     from ..decide import Undecided
     model = derivation.spec.name
@@ -478,10 +508,11 @@ def run_search(derivation: Derivation, search, points: int, seed: int, backends=
     kind, data = _polynomial_method(derivation, test) or _matrix_method(derivation, test)
     truth = Truth(derivation, kind, data)
     shell = [n for n in test.inputs if n != search.gain]
-    figures = {b: Figures(search.name, b) for b in backends}
+    figures = {b: Figures(search.name, b, edge=0.0 if search.edge else None) for b in backends}
     lo_name, hi_name = search.outputs[:2]
     for point in _rounded(sample(derivation, test, points, seed, _real(backends)), backends):
         values = {n: point[n] for n in shell}
+        exact = {}
         for backend, fig in figures.items():
             try:
                 out = (runtime.call_c(model, spec, values, "float") if backend == FLOAT
@@ -504,6 +535,13 @@ def run_search(derivation: Derivation, search, points: int, seed: int, backends=
             if math.isfinite(out[lo_name]) and math.isfinite(out[hi_name]):
                 gap = (out[hi_name] - out[lo_name]) / max(1.0, abs(out[hi_name]))
                 fig.worst = max(fig.worst, gap)
+                if search.edge:
+                    key = (out[lo_name], out[hi_name])
+                    if key not in exact:
+                        exact[key] = reference_edge(truth, values, search.gain, *key)
+                    if exact[key] is not None:
+                        error = float(abs(out[search.outputs[2]] - exact[key]) / abs(exact[key]))
+                        fig.edge = max(fig.edge, error) if error == error else math.inf
     return list(figures.values())
 
 

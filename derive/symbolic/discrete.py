@@ -208,6 +208,21 @@ def augmented_map(a: sp.Matrix, b: sp.Matrix, d: sp.Matrix, delay: int) -> sp.Ma
     return block_map(augmented_blocks(delay), a, b, d)
 
 
+def gain_pencil(phi: sp.Matrix, gain: sp.Symbol) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, bool]:
+    """Φ = Φ0 + g c rᵀ for a map Φ affine and rank one in the gain g: Φ0 = Φ at g = 0, c the
+    first nonzero column of ∂Φ/∂g and r its row scaled by the entry of c that is its first
+    nonzero (c and r as 1×n rows), and whether the expanded difference Φ − Φ0 − g c rᵀ is 0
+    (the form of :mod:`derive.unit_circle`)."""
+    slope = phi.diff(gain).applyfunc(sp.expand)
+    phi0 = phi.subs(gain, 0).applyfunc(sp.expand)
+    j = next(j for j in range(slope.shape[1]) if any(e != 0 for e in slope[:, j]))
+    i = next(i for i in range(slope.shape[0]) if slope[i, j] != 0)
+    col = slope[:, j].T
+    row = (slope[i, :] / slope[i, j]).applyfunc(sp.cancel)
+    ok = (phi - phi0 - gain * col.T * row).applyfunc(sp.expand) == sp.zeros(*phi.shape)
+    return phi0, col, row, ok
+
+
 # ---------------------------------------------------------------- vibration frequencies
 
 def frequency_formula():

@@ -42,15 +42,15 @@ static void act_and_wait(void)
     forcestab_real P = (forcestab_real)40.0;  /* the gain the operator asked for */
     printf("act-and-wait: requested P = %g\n", (double)P);
     for (unsigned i = 0; i < sizeof periods / sizeof periods[0]; ++i) {
-        forcestab_real alpha, zeta, P_max, P_unstable, stable, M[FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE];
+        forcestab_real alpha, zeta, P_max, P_unstable, P_star, stable, M[FORCESTAB_ACT_AND_WAIT_ACT_AND_WAIT_MAP_M_SIZE];
         forcestab_act_and_wait_stable_prepared prepared;
         forcestab_real x0 = (forcestab_real)1.0, x1 = (forcestab_real)0.0;
         int status = forcestab_act_and_wait_dimensionless(mb, k, b, periods[i], &alpha, &zeta);
         printf(" dt = %g s: alpha = %g, zeta = %g\n", (double)periods[i], (double)alpha, (double)zeta);
         check(status == FORCESTAB_OK, "dimensionless: status", status);
-        status = forcestab_act_and_wait_max_stable_P(alpha, zeta, K, R, &P_max, &P_unstable);
+        status = forcestab_act_and_wait_max_stable_P(alpha, zeta, K, R, &P_max, &P_unstable, &P_star);
         check(status == FORCESTAB_OK, "max_stable_P: status", status);
-        printf("  stable up to P = %g (unstable at %g)\n", (double)P_max, (double)P_unstable);
+        printf("  stable up to P = %g (unstable at %g, edge %.17g)\n", (double)P_max, (double)P_unstable, (double)P_star);
         {
             const forcestab_real limit = FRACTION * P_max;
             const forcestab_real gain = P < limit ? P : limit;

@@ -28,6 +28,9 @@ def certificates(r: Steps, functions: list[Function]) -> list[Certificate]:
                     "closed form", all(sp.diff(e, P, 2) == 0 for e in boundary.values()) and
                     not any(P in v.free_symbols for v in m_entries.values()),
                     "entries of A^K and A^(K-R-1) B are free of P; each condition has zero second derivative in P"),
+        Certificate("(4), (9)", "pencil: Psi and M are Phi0 + P c r^T, rank one in P, so a multiplier z off the "
+                    "spectrum of Phi0 needs P = 1/(r^T (zI - Phi0)^-1 c)", r.mp.pencil_ok,
+                    "expanded differences Phi - Phi0 - P c r^T are 0 for Psi and for M padded"),
         Certificate("(9)", "tuned_gain: tr M and det M are affine in P and both roots mu of the double-root "
                     "condition t1 mu^2 - 2 d1 mu + (t0 d1 - t1 d0) = 0 are (d1 +- sqrt(Delta))/t1", r.tn.affine,
                     "second derivatives in P zero; the solved roots substituted expand to 0"),

@@ -92,14 +92,24 @@ def functions(r: Steps) -> list[Function]:
                  (Output("ratio", fe12 / friction_c, "F_e^max / C = 1/(1 + P)"),),
                  "(12)", "Maximum steady-state force error relative to the Coulomb friction.",
                  domains={"P": "nonnegative"}, accuracy=Accuracy(1e-15)),
+        Function("pencil", ("alpha", "zeta", "K", "R"),
+                 (Output("Phi0", r.mp.pencil[0], "the monodromy at P = 0"),
+                  Output("col", r.mp.pencil[1], "column c of Phi = Phi0 + P c r^T"),
+                  Output("row", r.mp.pencil[2], "row r of Phi = Phi0 + P c r^T")),
+                 "(4), (9)", "The monodromy as the pencil Phi0 + P c r^T, rank one in P (the gain enters through "
+                 "u = P x alone): Psi (K = 1) or M padded with a zero multiplier (K >= R + 1).",
+                 domains=domain_k, constraints=structure, definitions=defs_ab + defs_m,
+                 accuracy=accuracy(("alpha", "zeta", "K", "R"))),
     ]
 
 
 def searches() -> list[Search]:
-    """(4), (9), (12): the largest stable P by bisection on the Schur–Cohn verdict."""
+    """(4), (9), (12): the largest stable P by bisection on the Schur–Cohn verdict, then the
+    edge solved on the unit circle inside the bracket from the pencil of the monodromy."""
     return [Search("max_stable_P", "stable", "P", 0.0, 1.0, "(4), (9), (12)",
-                       "Maximum stable proportional gain: upper edge of the stable interval of P from 0, by "
-                       "bracketing and bisection on the Schur–Cohn verdict.")]
+                   "Maximum stable proportional gain: upper edge of the stable interval of P from 0, by "
+                   "bracketing and bisection on the Schur–Cohn verdict, then solved on the unit circle inside the "
+                   "bracket.", edge="pencil")]
 
 
 def forcing(r: Steps, inputs5: tuple, domain_k: dict, structure: tuple) -> Function:

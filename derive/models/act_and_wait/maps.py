@@ -49,6 +49,8 @@ class Maps:
     monodromy: sp.Matrix  # Psi, or M padded with a zero multiplier
     defs_ab: tuple       # the entries of A, B as definitions
     defs_m: tuple        # the entries of A^K, A^(K-R-1) B as definitions
+    pencil: tuple        # Phi0, c, r of the monodromy Phi0 + P c r^T (rank one in P), by structure
+    pencil_ok: bool      # both maps are that pencil (expanded differences 0)
 
 
 @dataclass(frozen=True)
@@ -105,10 +107,20 @@ def maps(zoh: Hold, d_hat) -> Maps:
     m_padded = sp.zeros(3, 3)
     m_padded[:2, :2] = m_sym
     monodromy = sp.Matrix(3, 3, lambda i, j: sp.Piecewise((psi_sym[i, j], continuous), (m_padded[i, j], True)))
+    psi_pencil = discrete.gain_pencil(psi_sym, MODEL.parameter("P").symbol)
+    m_pencil = discrete.gain_pencil(m_padded, MODEL.parameter("P").symbol)
+    pencil = tuple(_by_structure(a, b, continuous) for a, b in zip(psi_pencil[:3], m_pencil[:3]))
     return Maps(psi_sym=psi_sym, cubic=cubic, m_blocks=m_blocks, m_sym=m_sym, m_entries=m_entries, m_closed=m_closed,
                 quadratic=quadratic, m_mat=m_mat, cubic_steps=cubic_steps, quad_steps=quad_steps,
                 continuous=continuous, stable=stable, charpoly=charpoly, monodromy=monodromy,
-                defs_ab=tuple(zoh.entries.items()), defs_m=tuple(m_entries.items()))
+                defs_ab=tuple(zoh.entries.items()), defs_m=tuple(m_entries.items()), pencil=pencil,
+                pencil_ok=psi_pencil[3] and m_pencil[3])
+
+
+def _by_structure(psi: sp.Matrix, m: sp.Matrix, continuous: sp.Basic) -> sp.Matrix:
+    """The entries of ``psi`` (K = 1) or ``m`` (K >= R + 1), one Piecewise where they differ."""
+    return sp.Matrix(*psi.shape, lambda i, j: psi[i, j] if psi[i, j] == m[i, j]
+                     else sp.Piecewise((psi[i, j], continuous), (m[i, j], True)))
 
 
 def boundaries(mp: Maps) -> Boundaries:

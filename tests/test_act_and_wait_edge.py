@@ -1,0 +1,99 @@
+"""The act-and-wait search max_stable_P returns its edge as a value: P_star, solved on the
+unit circle inside the decided bracket [P_max, P_unstable] from the pencil of the monodromy,
+lies within 1e-12 relative of the true edge at seeded log-uniform points of the accurate
+domain (generated Python and C), and critical_gain's enclosure is as narrow. The reference
+is independent of the generated code: the monodromy as the product of the K one-step maps
+(1), (5), (6) from mpmath's 50-digit matrix exponential of (18), its spectral radius by
+mpmath's eigenvalues."""
+import functools
+import math
+
+import mpmath
+import numpy as np
+import pytest
+
+from derive import api
+
+MODEL = "act_and_wait"
+DIGITS = 50
+REL = 1e-12
+
+
+@functools.lru_cache(maxsize=64)
+def _hold(alpha: float, zeta: float):
+    """A, B of the exact zero-order hold of (18), 50 digits."""
+    with mpmath.workdps(DIGITS):
+        w = 2 * mpmath.pi * mpmath.mpf(alpha)
+        big = mpmath.matrix([[0, 1, 0], [-w * w, -2 * mpmath.mpf(zeta) * w, -w * w], [0, 0, 0]])
+        e = mpmath.expm(big)
+        return e[0:2, 0:2], e[0:2, 2]
+
+
+def _radius(alpha: float, zeta: float, p, period: int, delay: int):
+    """The spectral radius of the product of the K one-step maps on (x, x', u(j-1), ..., u(j-R))."""
+    with mpmath.workdps(DIGITS):
+        a, b = _hold(alpha, zeta)
+        size = 2 + delay
+        out = mpmath.eye(size)
+        for j in range(period):
+            step = mpmath.zeros(size, size)
+            step[0:2, 0:2] = a
+            step[0, size - 1], step[1, size - 1] = b[0], b[1]
+            if j % period == 0:
+                step[2, 0] = mpmath.mpf(p)
+            for i in range(1, delay):
+                step[2 + i, 1 + i] = 1
+            out = step * out
+        return max(abs(z) for z in mpmath.eig(out, left=False, right=False))
+
+
+def _points(n: int, seed: int) -> list[dict]:
+    """Seeded log-uniform points of the search's accurate domain (K small enough for the product)."""
+    rng = np.random.default_rng(seed)
+    found = []
+    while len(found) < n:
+        alpha, zeta = 10 ** rng.uniform(-3, 1), 10 ** rng.uniform(-3, 2)
+        period = int(rng.choice([1, 2, 3, 5, 10]))
+        delay = 1 if period == 1 else int(rng.integers(1, period))
+        if 2 * math.pi * alpha * period * zeta < 350 and (period > 1 or 2 * math.pi * alpha * zeta < 80):
+            found.append(dict(alpha=alpha, zeta=zeta, K=float(period), R=float(delay)))
+    return found
+
+
+def _is_edge(point: dict, lo: float, hi: float) -> bool:
+    """Stable at lo, unstable at hi, by the 50-digit reference."""
+    k, r = int(point["K"]), int(point["R"])
+    return _radius(point["alpha"], point["zeta"], lo, k, r) < 1 < _radius(point["alpha"], point["zeta"], hi, k, r)
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_the_generated_search_returns_the_edge_to_1e_12(backend):
+    solved = 0
+    for point in _points(14, 26):
+        try:
+            out = api.evaluate(MODEL, "max_stable_P", backend=backend, **point)
+        except api.Undecided:
+            continue  # the edge beyond P's accurate domain: no decided-unstable P
+        star, lo, hi = out["P_star"], out["P_max"], out["P_unstable"]
+        if not math.isfinite(hi):
+            continue
+        assert lo <= star <= hi, point
+        assert _is_edge(point, star * (1 - REL), star * (1 + REL)), point
+        solved += 1
+    assert solved >= 8
+
+
+def test_critical_gain_prints_the_edge_with_an_enclosure_of_1e_12():
+    checked = 0
+    for point in _points(5, 7):
+        try:
+            found = api.critical_gain(MODEL, "P", **point)
+        except api.Undecided:
+            continue  # the edge beyond P's accurate domain
+        lo, hi = found.enclosure
+        assert lo <= found.critical <= hi and hi - lo <= REL * found.critical
+        assert _is_edge(point, lo, hi)
+        star = api.evaluate(MODEL, "max_stable_P", **point)["P_star"]
+        assert abs(star - found.critical) <= REL * found.critical
+        checked += 1
+    assert checked >= 2
