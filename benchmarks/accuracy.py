@@ -7,7 +7,7 @@ wrong verdicts). Not part of the test suite; the slow tests run 5e3 points per m
     python benchmarks/accuracy.py [--points 1000] [--seed 0]
     python benchmarks/accuracy.py --float [--points 300]   # the float build of the C alone, over its domain
     python benchmarks/accuracy.py --methods [--points 300]  # the run-time deciders of the methods alone
-    python benchmarks/accuracy.py --searches [--points 300]  # the generated searches alone (double)
+    python benchmarks/accuracy.py --searches [--points 300] [--model M]  # the generated searches alone (double)
 
 With --float the rows of the float build (backend c_float: the generated C compiled with
 -DFORCESTAB_REAL=float, at points of its accurate domain, the narrower float one where a
@@ -36,6 +36,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--float", action="store_true", help="measure the float build of the C alone")
     parser.add_argument("--methods", action="store_true", help="measure the run-time deciders of the methods alone")
     parser.add_argument("--searches", action="store_true", help="measure the generated searches alone (double)")
+    parser.add_argument("--model", action="append", help="with --searches: only this model (repeatable)")
     args = parser.parse_args(argv)
     if args.searches:
         return _searches(args)
@@ -59,6 +60,14 @@ def main(argv: list[str] | None = None) -> int:
     return 1 if bad else 0
 
 
+def _written(record: dict, flag: str, args, bad: int) -> int:
+    """The record with the command of a partial run (``--flag``) written; the exit status."""
+    record[f"{flag}_command"] = f"python benchmarks/accuracy.py --{flag} --points {args.points} --seed {args.seed}"
+    reference.MEASURED.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
+    print(f"wrote {reference.MEASURED}")
+    return 1 if bad else 0
+
+
 def _float(args) -> int:
     """The float rows: measured, then merged into the record (wrong verdicts fail)."""
     record = reference.read_measured()
@@ -70,10 +79,7 @@ def _float(args) -> int:
         record["models"][model] = rows
         bad += sum(f.wrong for f in figures)
         print(f"{model}: float build, {sum(f.wrong for f in figures)} wrong verdicts")
-    record["float_command"] = f"python benchmarks/accuracy.py --float --points {args.points} --seed {args.seed}"
-    reference.MEASURED.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
-    print(f"wrote {reference.MEASURED}")
-    return 1 if bad else 0
+    return _written(record, "float", args, bad)
 
 
 def _methods(args) -> int:
@@ -93,10 +99,7 @@ def _methods(args) -> int:
         for f in figures:
             print(f"{model} {f.function}: {f.undecided} of {f.points} undecided, {f.wrong} wrong, "
                   f"{f.outside_band} undecided outside the band", flush=True)
-    record["methods_command"] = f"python benchmarks/accuracy.py --methods --points {args.points} --seed {args.seed}"
-    reference.MEASURED.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
-    print(f"wrote {reference.MEASURED}")
-    return 1 if bad else 0
+    return _written(record, "methods", args, bad)
 
 
 def _searches(args) -> int:
@@ -104,7 +107,7 @@ def _searches(args) -> int:
     :func:`derive.pipeline.reference.run_model`, then merged into the record (wrong sides fail)."""
     record = reference.read_measured()
     bad = 0
-    for model in models.names():
+    for model in args.model or models.names():
         derivation = models.derivation(model)
         figures = [f for i, search in enumerate(derivation.searches)
                    for f in reference.run_search(derivation, search, args.points, args.seed + 200 + i)]
@@ -116,10 +119,7 @@ def _searches(args) -> int:
             edge = "" if f.edge is None else f", edge within {f.edge:.3g} of the 50-digit edge"
             print(f"{model} {f.function} {f.backend}: bracket {f.worst:.3g}{edge}, {f.undecided} of {f.points} "
                   f"undecided, {f.wrong} wrong", flush=True)
-    record["searches_command"] = f"python benchmarks/accuracy.py --searches --points {args.points} --seed {args.seed}"
-    reference.MEASURED.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
-    print(f"wrote {reference.MEASURED}")
-    return 1 if bad else 0
+    return _written(record, "searches", args, bad)
 
 
 if __name__ == "__main__":

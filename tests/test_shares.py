@@ -14,7 +14,9 @@ RECORD = {"command": "python benchmarks/accuracy.py", "models": {"m": [
     {"function": "v", "backend": "c", "points": 200, "worst": 0.0, "undecided": 70, "wrong": 0},
     {"function": "v", "backend": "c_float", "points": 200, "worst": 0.0, "undecided": 188, "wrong": 0},
     {"function": "s", "backend": "python", "points": 100, "worst": 3.1e-6, "undecided": 28, "wrong": 0},
-    {"function": "s", "backend": "c_float", "points": 100, "worst": 0.9, "undecided": 20, "wrong": 0}]}}
+    {"function": "s", "backend": "c_float", "points": 100, "worst": 0.9, "undecided": 20, "wrong": 0},
+    {"function": "e", "backend": "python", "points": 100, "worst": 3.1e-6, "undecided": 28, "wrong": 0, "edge": 2e-13},
+    {"function": "e", "backend": "c", "points": 100, "worst": 3.1e-6, "undecided": 28, "wrong": 0, "edge": 3e-13}]}}
 
 
 def test_a_verdict_states_its_larger_double_share():
@@ -25,6 +27,13 @@ def test_a_verdict_states_its_larger_double_share():
 def test_a_search_states_its_bracket_not_the_verdicts_accuracy():
     text = shares.double_text("m", "s", "search", RECORD, "P", ("P_max", "P_unstable"))
     assert "at most 3.1e-06 wide relative to max(1, P_unstable)" in text and "28 % undecided" in text
+
+
+def test_a_search_that_solves_its_edge_states_the_edges_measured_error():
+    text = shares.double_text("m", "e", "search", RECORD, "P", ("P_max", "P_unstable", "P_star"))
+    assert "P_star is at most 3e-13 relative from the 50-digit edge" in text
+    assert "the bracket at most 3.1e-06 wide relative to max(1, P_unstable)" in text and "28 % undecided" in text
+    assert "known only to its bracket" not in text
 
 
 def test_float_that_decides_too_little_says_so_and_names_the_double_build():
@@ -49,5 +58,7 @@ def test_the_generated_headers_quote_the_record():
     assert "Float decides too little here: use the double build" in header
     search = rows[("act_and_wait", "max_stable_P", "python")]
     header = re.sub(r"\s*\n \* ", " ", (GENERATED / "c" / "act_and_wait.h").read_text(encoding="utf-8"))
-    assert f"the bracket is at most {search['worst']:.2g} wide relative to max(1, P_unstable)" in header
+    edge = max(rows[("act_and_wait", "max_stable_P", b)]["edge"] for b in ("python", "c"))
+    assert f"P_star is at most {edge:.2g} relative from the 50-digit edge" in header
+    assert f"the bracket at most {search['worst']:.2g} wide relative to max(1, P_unstable)" in header
     assert "The verdict stable it probes is accurate to" in header

@@ -474,25 +474,31 @@ def run_method(derivation: Derivation, method, points: int, seed: int) -> Figure
     return fig
 
 
-EDGE_HALVINGS = 80
-"""Halvings of a search's decided bracket on the sign of the 50-digit margin: the reference edge."""
+EDGE_STEPS = 60
+"""Illinois steps at most on the 50-digit margin inside a search's decided bracket: the reference edge."""
 
 
 def reference_edge(truth: Truth, point: dict, gain: str, stable: float, unstable: float):
     """The edge between a ``stable`` and an ``unstable`` gain (by the 50-digit verdict of
-    ``truth``) at :data:`DIGITS` digits: the bracket halved :data:`EDGE_HALVINGS` times on
-    the sign of the reference margin; None where its ends are not on those sides."""
+    ``truth``) at :data:`DIGITS` digits: the zero of the reference margin in the bracket by
+    the Illinois method (at most :data:`EDGE_STEPS` steps, to 1e-30 relative); None where
+    the bracket's ends are not on those sides."""
     with mpmath.workdps(DIGITS):
-        lo, hi = mpmath.mpf(stable), mpmath.mpf(unstable)
-        if not (truth.margin({**point, gain: lo}) < 0 < truth.margin({**point, gain: hi})):
+        a, b = mpmath.mpf(stable), mpmath.mpf(unstable)
+        fa, fb = truth.margin({**point, gain: a}), truth.margin({**point, gain: b})
+        if not fa < 0 < fb:
             return None
-        for _ in range(EDGE_HALVINGS):
-            mid = (lo + hi) / 2
-            if truth.margin({**point, gain: mid}) < 0:
-                lo = mid
+        for _ in range(EDGE_STEPS):
+            c = b - fb * (b - a) / (fb - fa)
+            fc = truth.margin({**point, gain: c})
+            if fc == 0 or abs(b - a) <= 1e-30 * abs(c):
+                return c
+            if (fc > 0) == (fb > 0):
+                fa *= 0.5
             else:
-                hi = mid
-        return (lo + hi) / 2
+                a, fa = b, fb
+            b, fb = c, fc
+        return b
 
 
 def run_search(derivation: Derivation, search, points: int, seed: int, backends=("python", "c")) -> list[Figures]:
