@@ -36,18 +36,18 @@ def test_workspace_variant_equals_the_search(compiled_c, model, name, real):
     library = ctypes.CDLL(str(compiled_c.library("gcc", host_flags(real), C_DIR / f"{model}.c")))
     kind = REALS[real]
     plain, ws = (c_function(library, f"forcestab_{model}_{name}{suffix}", real) for suffix in ("", "_ws"))
-    inputs = len(vp.spec(model, name)["inputs"])
-    plain.argtypes = [kind] * inputs + [ctypes.POINTER(kind)] * 2
-    ws.argtypes = [kind] * inputs + [ctypes.c_void_p] + [ctypes.POINTER(kind)] * 2
+    inputs, outputs = len(vp.spec(model, name)["inputs"]), len(vp.spec(model, name)["outputs"])
+    plain.argtypes = [kind] * inputs + [ctypes.POINTER(kind)] * outputs
+    ws.argtypes = [kind] * inputs + [ctypes.c_void_p] + [ctypes.POINTER(kind)] * outputs
     work = ctypes.create_string_buffer(b"\x5a" * WORK_BYTES)
     points = [vp.valid(model), *vp.random_points(model, name, 20, 7)]
     for point in points:
         args = vp.inputs(model, name, point)
-        a, b = (kind(), kind()), (kind(), kind())
+        a, b = tuple(kind() for _ in range(outputs)), tuple(kind() for _ in range(outputs))
         expected = plain(*args, *(ctypes.byref(o) for o in a))
         got = ws(*args, ctypes.addressof(work), *(ctypes.byref(o) for o in b))
         assert got == expected
         assert [bytes(o) for o in b] == [bytes(o) for o in a]
-    b = (kind(), kind())
+    b = tuple(kind() for _ in range(outputs))
     assert ws(*vp.inputs(model, name, points[0]), None, *(ctypes.byref(o) for o in b)) == Status.ENULL
     assert all(math.isnan(o.value) for o in b)
