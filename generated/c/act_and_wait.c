@@ -75,6 +75,150 @@
 #define FORCESTAB_INF ((forcestab_real)INFINITY)
 #define FORCESTAB_IS_ZERO(x) ((x) <= FORCESTAB_R(0.0) && (x) >= FORCESTAB_R(0.0))  /* x == 0 without -Wfloat-equal */
 
+/* ---- the edge of a sampled loop on the unit circle (derive/unit_circle.py) ----
+   A multiplier z of Phi0 + g c r^T off the spectrum of Phi0 needs g = 1/w(z), w(z) = r^T (zI - Phi0)^-1 c:
+   z = 1, z = -1, or e^(i theta) with Im w = 0 (sign changes on CELLS cells log-uniform in theta from
+   pi LOWEST to pi, bisected to adjacent doubles). Computed in double in either build. */
+
+#define forcestab_act_and_wait_edge_DIM 3
+#define forcestab_act_and_wait_edge_CELLS 1024
+#define forcestab_act_and_wait_edge_LOWEST 1e-07
+#define forcestab_act_and_wait_edge_BISECTIONS 100
+#define forcestab_act_and_wait_edge_PI 3.14159265358979323846
+/* The relative widening of the bracket within which a crossing gain is accepted (the float build's pencil
+   carries float's rounding). */
+#if FORCESTAB_REAL_IS_FLOAT
+#define forcestab_act_and_wait_edge_SLACK 1e-4
+#else
+#define forcestab_act_and_wait_edge_SLACK 1e-10
+#endif
+
+/* w(z) = r^T (zI - Phi0)^-1 c at z = zr + i zi by complex Gaussian elimination with partial pivoting:
+   1 and *wr, *wi, or 0 at a zero or non-finite pivot. */
+static int forcestab_act_and_wait_edge_w(const double *phi0, const double *col, const double *row, int n, double zr,
+        double zi,
+        double *wr, double *wi)
+{
+    double ar[forcestab_act_and_wait_edge_DIM][forcestab_act_and_wait_edge_DIM + 1],
+            ai[forcestab_act_and_wait_edge_DIM][forcestab_act_and_wait_edge_DIM + 1],
+            xr[forcestab_act_and_wait_edge_DIM], xi[forcestab_act_and_wait_edge_DIM];
+    double sr = 0.0, si = 0.0;
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+            ar[i][j] = (i == j ? zr : 0.0) - phi0[i * n + j];
+            ai[i][j] = i == j ? zi : 0.0;
+        }
+        ar[i][n] = col[i];
+        ai[i][n] = 0.0;
+    }
+    for (int k = 0; k < n; ++k) {
+        int p = k;
+        double big = hypot(ar[k][k], ai[k][k]);
+        for (int i = k + 1; i < n; ++i) {
+            const double a = hypot(ar[i][k], ai[i][k]);
+            if (a > big) {
+                big = a;
+                p = i;
+            }
+        }
+        if (!(big > 0.0) || !isfinite(big)) return 0;
+        for (int j = 0; j <= n; ++j) {
+            const double tr = ar[k][j], ti = ai[k][j];
+            ar[k][j] = ar[p][j];
+            ai[k][j] = ai[p][j];
+            ar[p][j] = tr;
+            ai[p][j] = ti;
+        }
+        {
+            const double d = ar[k][k] * ar[k][k] + ai[k][k] * ai[k][k];
+            for (int i = k + 1; i < n; ++i) {
+                const double fr = (ar[i][k] * ar[k][k] + ai[i][k] * ai[k][k]) / d;
+                const double fi = (ai[i][k] * ar[k][k] - ar[i][k] * ai[k][k]) / d;
+                for (int j = k; j <= n; ++j) {
+                    const double br = ar[k][j], bi = ai[k][j];
+                    ar[i][j] -= fr * br - fi * bi;
+                    ai[i][j] -= fr * bi + fi * br;
+                }
+            }
+        }
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        double tr = ar[i][n], ti = ai[i][n];
+        double d;
+        for (int j = i + 1; j < n; ++j) {
+            tr -= ar[i][j] * xr[j] - ai[i][j] * xi[j];
+            ti -= ar[i][j] * xi[j] + ai[i][j] * xr[j];
+        }
+        d = ar[i][i] * ar[i][i] + ai[i][i] * ai[i][i];
+        xr[i] = (tr * ar[i][i] + ti * ai[i][i]) / d;
+        xi[i] = (ti * ar[i][i] - tr * ai[i][i]) / d;
+    }
+    for (int i = 0; i < n; ++i) {
+        sr += row[i] * xr[i];
+        si += row[i] * xi[i];
+    }
+    if (!isfinite(sr) || !isfinite(si)) return 0;
+    *wr = sr;
+    *wi = si;
+    return 1;
+}
+
+/* The smaller of best and the crossing gain 1/wr where it lies in the widened bracket [lo, top]. */
+static double forcestab_act_and_wait_edge_gain(double wr, int ok, double lo, double top, double best)
+{
+    double g;
+    if (!ok || !(wr < 0.0 || wr > 0.0)) return best;
+    g = 1.0 / wr;
+    return (g >= lo - forcestab_act_and_wait_edge_SLACK * top && g <= top + forcestab_act_and_wait_edge_SLACK * top
+            && g < best) ? g : best;
+}
+
+/* The smallest gain in the widened bracket [lo, top] at which a multiplier of Phi0 + g c r^T lies on the
+   unit circle: 1 and *edge, or 0 where no crossing was found there. */
+static int forcestab_act_and_wait_edge_solve(const double *phi0, const double *col, const double *row, int n, double lo,
+        double top,
+        double *edge)
+{
+    double best = HUGE_VAL, wr = 0.0, wi = 0.0, a, fr = 0.0, fi = 0.0;
+    int ok, fok;
+    ok = forcestab_act_and_wait_edge_w(phi0, col, row, n, 1.0, 0.0, &wr, &wi);
+    best = forcestab_act_and_wait_edge_gain(wr, ok, lo, top, best);
+    ok = forcestab_act_and_wait_edge_w(phi0, col, row, n, -1.0, 0.0, &wr, &wi);
+    best = forcestab_act_and_wait_edge_gain(wr, ok, lo, top, best);
+    a = forcestab_act_and_wait_edge_PI * forcestab_act_and_wait_edge_LOWEST;
+    fok = forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(a), sin(a), &fr, &fi);
+    for (int i = 1; i <= forcestab_act_and_wait_edge_CELLS; ++i) {
+        const double b = forcestab_act_and_wait_edge_PI * pow(forcestab_act_and_wait_edge_LOWEST,
+                1.0 - (double)i / forcestab_act_and_wait_edge_CELLS);
+        double br = 0.0, bi = 0.0;
+        const int bok = forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(b), sin(b), &br, &bi);
+        if (fok && bok && ((fi < 0.0) != (bi < 0.0))) {
+            double left = a, right = b, lr = fr, li = fi;
+            for (int k = 0; k < forcestab_act_and_wait_edge_BISECTIONS; ++k) {
+                const double mid = left + 0.5 * (right - left);
+                double mr = 0.0, mi = 0.0;
+                if (!(mid > left && mid < right)) break;
+                if (!forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(mid), sin(mid), &mr, &mi)) break;
+                if ((mi < 0.0) == (li < 0.0)) {
+                    left = mid;
+                    lr = mr;
+                    li = mi;
+                } else {
+                    right = mid;
+                }
+            }
+            best = forcestab_act_and_wait_edge_gain(lr, 1, lo, top, best);
+        }
+        a = b;
+        fr = br;
+        fi = bi;
+        fok = bok;
+    }
+    if (!(best < HUGE_VAL)) return 0;
+    *edge = best;
+    return 1;
+}
+
 /* Dimensionless parameters of (17) from the physical ones. Eq. (15)-(16). */
 int forcestab_act_and_wait_dimensionless(forcestab_real mb, forcestab_real k, forcestab_real b, forcestab_real dt,
         forcestab_real *alpha, forcestab_real *zeta)
@@ -1500,6 +1644,150 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
     }
 }
 
+/* The monodromy as the pencil Phi0 + P c r^T, rank one in P (the gain enters through u = P x alone): Psi (K = 1) or M
+   padded with a zero multiplier (K >= R + 1). Eq. (4), (9). */
+int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
+        forcestab_real Phi0[FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE],
+        forcestab_real col[FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE],
+        forcestab_real row[FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE])
+{
+    int status = FORCESTAB_OK;
+    if (!Phi0 || !col || !row) {
+        if (Phi0) for (int i = 0; i < 9; ++i) Phi0[i] = FORCESTAB_NAN;
+        if (col) for (int i = 0; i < 3; ++i) col[i] = FORCESTAB_NAN;
+        if (row) for (int i = 0; i < 3; ++i) row[i] = FORCESTAB_NAN;
+        return FORCESTAB_ENULL;
+    }
+    if (!(isfinite(alpha) && alpha > 0)) status = 1;
+    else if (!(isfinite(zeta) && zeta > 0)) status = 2;
+    else if (!(isfinite(K) && K >= 1 && FORCESTAB_FLOOR(K) >= K)) status = 3;
+    else if (!(isfinite(R) && R >= 1 && FORCESTAB_FLOOR(R) >= R)) status = 4;
+    else if (!((K >= R + 1) || ((((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)))))) status = 5;
+    else if (!((alpha >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (alpha <= 10))) status = 6;
+    else if (!((zeta >= (FORCESTAB_R(1.0)/FORCESTAB_R(1000.0))) && (zeta <= 100))) status = 7;
+    else if (!((K >= 1) && (K <= 1000))) status = 8;
+    else if (!((R >= 1) && (R <= 999))) status = 9;
+    else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 10;
+
+    if (status != FORCESTAB_OK) {
+        for (int i = 0; i < 9; ++i) Phi0[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) col[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 3; ++i) row[i] = FORCESTAB_NAN;
+        return status;
+    }
+    {
+        const forcestab_real w0 = (zeta*zeta);
+        const forcestab_real w1 = w0 - 1;
+        const int w2 = zeta < 1;
+        const forcestab_real w3 = FORCESTAB_SQRT(((w2) ? (-w1) : (1)));
+        const forcestab_real w4 = FORCESTAB_R(3.14159265358979323846)*alpha;
+        const forcestab_real w5 = 2*w4;
+        const forcestab_real w6 = w3*w5;
+        const forcestab_real w7 = FORCESTAB_SIN(w6);
+        const forcestab_real w8 = w3*FORCESTAB_COS(w6);
+        const forcestab_real w9 = w7*zeta + w8;
+        const forcestab_real w10 = (FORCESTAB_R(1.0)/w3);
+        const forcestab_real w11 = w4*zeta;
+        const forcestab_real w12 = 2*w11;
+        const forcestab_real w13 = -w12;
+        const forcestab_real w14 = w10*FORCESTAB_EXP(((w2) ? (w13) : (0)));
+        const int w15 = zeta >= 1;
+        const int w16 = zeta > 1;
+        const int w17 = (w15) && (w16);
+        const forcestab_real w18 = FORCESTAB_SQRT(((w17) ? (w1) : (1)));
+        const forcestab_real w19 = w18*w5;
+        const forcestab_real w20 = ((w17) ? (w19) : (0));
+        const forcestab_real w21 = FORCESTAB_SINH(w20);
+        const forcestab_real w22 = w18*FORCESTAB_COSH(w20);
+        const forcestab_real w23 = w21*zeta + w22;
+        const forcestab_real w24 = (FORCESTAB_R(1.0)/w18);
+        const forcestab_real w25 = w24*FORCESTAB_EXP(((w17) ? (w13) : (0)));
+        const forcestab_real w26 = w12 + 1;
+        const int w27 = (w15) && (zeta <= 1);
+        const forcestab_real w28 = FORCESTAB_EXP(((w27) ? (w13) : (0)));
+        const forcestab_real w29 = ((w2) ? (w14*w9) : (((w16) ? (w23*w25) : (w26*w28))));
+        const forcestab_real w30 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w31 = w14*w30;
+        const forcestab_real w32 = (FORCESTAB_R(0.5))*w21;
+        const forcestab_real w33 = w25*w30;
+        const forcestab_real w34 = ((w2) ? ((FORCESTAB_R(0.5))*w31*w7) : (((w16) ? (w32*w33) : (w28))));
+        const forcestab_real w35 = 4*w34;
+        const forcestab_real w36 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w37 = (alpha*alpha);
+        const forcestab_real w38 = w36*w37;
+        const forcestab_real w39 = FORCESTAB_EXP(((w2) ? (w12) : (0)));
+        const forcestab_real w40 = (FORCESTAB_R(0.25))/(w36*w37);
+        const forcestab_real w41 = w18*FORCESTAB_EXP(((w17) ? (w12) : (0)));
+        const forcestab_real w42 = -FORCESTAB_EXP(((w27) ? (w12) : (0)));
+        const forcestab_real w43 = ((w2) ? (w14*w40*(w3*w39 - w9))
+                : (((w16) ? (-w25*w40*(w23 - w41)) : (w28*w40*(-w26 - w42)/w0))));
+        const forcestab_real w44 = 4*w38;
+        const forcestab_real w45 = w43*w44;
+        const forcestab_real w46 = 4*w11;
+        const forcestab_real w47 = w44*(-w43*w46 + ((w2) ? (w31
+                *(-w0*w7 + w3*w39*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta))
+                : (((w16) ? (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) : (w28*w30*(-w11 - w42 - 1)/zeta)))));
+        const forcestab_real w48 = K*w6;
+        const forcestab_real w49 = FORCESTAB_SIN(w48);
+        const forcestab_real w50 = K*w12;
+        const forcestab_real w51 = -w50;
+        const forcestab_real w52 = w10*FORCESTAB_EXP(((w2) ? (w51) : (0)));
+        const forcestab_real w53 = ((w17) ? (K*w19) : (0));
+        const forcestab_real w54 = FORCESTAB_SINH(w53);
+        const forcestab_real w55 = w24*FORCESTAB_EXP(((w17) ? (w51) : (0)));
+        const forcestab_real w56 = FORCESTAB_EXP(((w27) ? (w51) : (0)));
+        const forcestab_real w57 = ((w2) ? (w52*(w3*FORCESTAB_COS(w48) + w49*zeta))
+                : (((w16) ? (w55*(w18*FORCESTAB_COSH(w53) + w54*zeta)) : (w56*(w50 + 1)))));
+        const forcestab_real w58 = (FORCESTAB_R(0.5))*w30;
+        const forcestab_real w59 = ((w2) ? (w49*w52*w58) : (((w16) ? (w54*w55*w58) : (K*w56))));
+        const forcestab_real w60 = K - R - 1;
+        const forcestab_real w61 = w6*w60;
+        const forcestab_real w62 = FORCESTAB_SIN(w61);
+        const forcestab_real w63 = w12*w60;
+        const forcestab_real w64 = -w63;
+        const forcestab_real w65 = w10*FORCESTAB_EXP(((w2) ? (w64) : (0)));
+        const forcestab_real w66 = ((w17) ? (w19*w60) : (0));
+        const forcestab_real w67 = FORCESTAB_SINH(w66);
+        const forcestab_real w68 = w24*FORCESTAB_EXP(((w17) ? (w64) : (0)));
+        const forcestab_real w69 = FORCESTAB_EXP(((w27) ? (w64) : (0)));
+        const forcestab_real w70 = ((w2) ? (w65*(w3*FORCESTAB_COS(w61) + w62*zeta))
+                : (((w16) ? (w68*(w18*FORCESTAB_COSH(w66) + w67*zeta)) : (w69*(w63 + 1)))));
+        const forcestab_real w71 = ((w2) ? (w58*w62*w65) : (((w16) ? (w58*w67*w68) : (w60*w69))));
+        const forcestab_real a11 = w29;
+        const forcestab_real a12 = w34;
+        const forcestab_real a21 = -w35*w38;
+        const forcestab_real a22 = -w11*w35 + w29;
+        const forcestab_real b1 = -w45;
+        const forcestab_real b2 = -w47;
+        const forcestab_real p11 = w57;
+        const forcestab_real p12 = w59;
+        const forcestab_real p21 = -w44*w59;
+        const forcestab_real p22 = -w46*w59 + w57;
+        const forcestab_real q1 = -w45*w70 - w47*w71;
+        const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
+                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w43
+                *w71 - w47*(-w46*w71 + w70);
+        const int w72 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
+
+        Phi0[0] = ((w72) ? (a11) : (p11));
+        Phi0[1] = ((w72) ? (a12) : (p12));
+        Phi0[2] = ((w72) ? (b1) : (0));
+        Phi0[3] = ((w72) ? (a21) : (p21));
+        Phi0[4] = ((w72) ? (a22) : (p22));
+        Phi0[5] = ((w72) ? (b2) : (0));
+        Phi0[6] = 0;
+        Phi0[7] = 0;
+        Phi0[8] = 0;
+        col[0] = ((w72) ? (0) : (q1));
+        col[1] = ((w72) ? (0) : (q2));
+        col[2] = ((w72) ? (1) : (0));
+        row[0] = 1;
+        row[1] = 0;
+        row[2] = 0;
+        return FORCESTAB_OK;
+    }
+}
+
 /* forcestab_act_and_wait_stable at P: 1 decided stable, 0 decided unstable, -1 undecided (or refused). */
 static int forcestab_act_and_wait_max_stable_P_verdict(const forcestab_act_and_wait_stable_prepared *prepared,
         forcestab_real P)
@@ -1511,10 +1799,11 @@ static int forcestab_act_and_wait_max_stable_P_verdict(const forcestab_act_and_w
 }
 
 /* Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the
-   Schur–Cohn verdict. Eq. (4), (9), (12), with a caller-owned workspace. */
+   Schur–Cohn verdict, then solved on the unit circle inside the bracket. Eq. (4), (9), (12), with a caller-owned
+   workspace. */
 int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real zeta, forcestab_real K,
         forcestab_real R, forcestab_act_and_wait_stable_prepared *work_, forcestab_real *P_max,
-        forcestab_real *P_unstable)
+        forcestab_real *P_unstable, forcestab_real *P_star)
 {
     int status = FORCESTAB_OK;
     forcestab_real lo_ = FORCESTAB_R(0.0);
@@ -1522,9 +1811,10 @@ int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real 
     forcestab_real top_ = FORCESTAB_INF;
     int at_hi_ = 1;
     int k_ = 0;
-    if (!work_ || !P_max || !P_unstable) {
+    if (!work_ || !P_max || !P_unstable || !P_star) {
         if (P_max) *P_max = FORCESTAB_NAN;
         if (P_unstable) *P_unstable = FORCESTAB_NAN;
+        if (P_star) *P_star = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
     }
     if (!(isfinite(alpha) && alpha > 0)) status = 1;
@@ -1548,6 +1838,7 @@ int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real 
     if (status != FORCESTAB_OK) {
         *P_max = FORCESTAB_NAN;
         *P_unstable = FORCESTAB_NAN;
+        *P_star = FORCESTAB_NAN;
         return status;
     }
     for (; k_ < 64 && at_hi_ == 1; ++k_) {
@@ -1559,6 +1850,7 @@ int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real 
     if (at_hi_ == 1) {
         *P_max = FORCESTAB_INF;
         *P_unstable = FORCESTAB_INF;
+        *P_star = FORCESTAB_INF;
         return FORCESTAB_OK;
     }
     for (int i_ = 0; i_ < 64; ++i_) {
@@ -1582,6 +1874,7 @@ int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real 
         if (!(top_ < FORCESTAB_INF)) {
             *P_max = FORCESTAB_NAN;
             *P_unstable = FORCESTAB_NAN;
+            *P_star = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
         }
         for (int i_ = 0; i_ < 64; ++i_) {
@@ -1593,16 +1886,34 @@ int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real 
     }
     *P_max = lo_;
     *P_unstable = top_;
+    {
+        forcestab_real phi0_[9], col_[3], row_[3];
+        double phi0w_[9], colw_[3], roww_[3], edge_ = 0.0;
+        if (forcestab_act_and_wait_pencil(alpha, zeta, K, R, phi0_, col_, row_) != FORCESTAB_OK) {
+            *P_star = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        for (int i_ = 0; i_ < 9; ++i_) phi0w_[i_] = (double)phi0_[i_];
+        for (int i_ = 0; i_ < 3; ++i_) {
+            colw_[i_] = (double)col_[i_];
+            roww_[i_] = (double)row_[i_];
+        }
+        if (!forcestab_act_and_wait_edge_solve(phi0w_, colw_, roww_, 3, (double)lo_, (double)top_, &edge_)) {
+            *P_star = FORCESTAB_NAN;
+            return FORCESTAB_EUNDECIDED;
+        }
+        *P_star = (forcestab_real)edge_;
+    }
     return FORCESTAB_OK;
 }
 
 /* Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the
-   Schur–Cohn verdict. Eq. (4), (9), (12). */
+   Schur–Cohn verdict, then solved on the unit circle inside the bracket. Eq. (4), (9), (12). */
 int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
-        forcestab_real *P_max, forcestab_real *P_unstable)
+        forcestab_real *P_max, forcestab_real *P_unstable, forcestab_real *P_star)
 {
     forcestab_act_and_wait_stable_prepared work_;
-    return forcestab_act_and_wait_max_stable_P_ws(alpha, zeta, K, R, &work_, P_max, P_unstable);
+    return forcestab_act_and_wait_max_stable_P_ws(alpha, zeta, K, R, &work_, P_max, P_unstable, P_star);
 }
 
 
@@ -1961,24 +2272,54 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
     return first_;
 }
 
-/* forcestab_act_and_wait_max_stable_P at many points. */
-int forcestab_act_and_wait_max_stable_P_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        const forcestab_real *K, const forcestab_real *R, forcestab_real *P_max, forcestab_real *P_unstable,
-        int *status_)
+/* forcestab_act_and_wait_pencil at many points. */
+int forcestab_act_and_wait_pencil_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *Phi0, forcestab_real *col,
+        forcestab_real *row, int *status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !zeta || !K || !R || !P_max || !P_unstable || !status_) {
+    if (!alpha || !zeta || !K || !R || !Phi0 || !col || !row || !status_) {
+        for (size_t k_ = 0; k_ < n_; ++k_) {
+            if (Phi0) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE;
+                    ++i_) Phi0[k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE + i_] = FORCESTAB_NAN;
+            if (col) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE;
+                    ++i_) col[k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE + i_] = FORCESTAB_NAN;
+            if (row) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE;
+                    ++i_) row[k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE + i_] = FORCESTAB_NAN;
+            if (status_) status_[k_] = FORCESTAB_ENULL;
+        }
+        return FORCESTAB_ENULL;
+    }
+    for (size_t k_ = 0; k_ < n_; ++k_) {
+        const int s_ = forcestab_act_and_wait_pencil(alpha[k_], zeta[k_], K[k_], R[k_],
+                Phi0 + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE, col + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE,
+                row + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE);
+        status_[k_] = s_;
+        if (first_ == FORCESTAB_OK) first_ = s_;
+    }
+    return first_;
+}
+
+/* forcestab_act_and_wait_max_stable_P at many points. */
+int forcestab_act_and_wait_max_stable_P_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *P_max, forcestab_real *P_unstable,
+        forcestab_real *P_star, int *status_)
+{
+    int first_ = FORCESTAB_OK;
+    if (n_ == 0) return FORCESTAB_OK;
+    if (!alpha || !zeta || !K || !R || !P_max || !P_unstable || !P_star || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
             if (P_max) P_max[k_] = FORCESTAB_NAN;
             if (P_unstable) P_unstable[k_] = FORCESTAB_NAN;
+            if (P_star) P_star[k_] = FORCESTAB_NAN;
             if (status_) status_[k_] = FORCESTAB_ENULL;
         }
         return FORCESTAB_ENULL;
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
         const int s_ = forcestab_act_and_wait_max_stable_P(alpha[k_], zeta[k_], K[k_], R[k_], &P_max[k_],
-                &P_unstable[k_]);
+                &P_unstable[k_], &P_star[k_]);
         status_[k_] = s_;
         if (first_ == FORCESTAB_OK) first_ = s_;
     }

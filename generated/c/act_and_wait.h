@@ -95,7 +95,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "423475007f704071"
+#define FORCESTAB_ACT_AND_WAIT_HASH "7d0bd1d01c12a923"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -124,6 +124,8 @@ typedef enum forcestab_status {
 #define forcestab_act_and_wait_force_unit_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_force_unit_many)
 #define forcestab_act_and_wait_force_error_ratio FORCESTAB_LINK_NAME(forcestab_act_and_wait_force_error_ratio)
 #define forcestab_act_and_wait_force_error_ratio_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_force_error_ratio_many)
+#define forcestab_act_and_wait_pencil FORCESTAB_LINK_NAME(forcestab_act_and_wait_pencil)
+#define forcestab_act_and_wait_pencil_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_pencil_many)
 #define forcestab_act_and_wait_max_stable_P FORCESTAB_LINK_NAME(forcestab_act_and_wait_max_stable_P)
 #define forcestab_act_and_wait_max_stable_P_many FORCESTAB_LINK_NAME(forcestab_act_and_wait_max_stable_P_many)
 #define forcestab_act_and_wait_max_stable_P_ws FORCESTAB_LINK_NAME(forcestab_act_and_wait_max_stable_P_ws)
@@ -767,9 +769,64 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
         int *status_);
 #endif
 
+#define FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE 9  /* Phi0: row-major 3x3 */
+#define FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE 3  /* col: row-major 1x3 */
+#define FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE 3  /* row: row-major 1x3 */
+/**
+ * The monodromy as the pencil Phi0 + P c r^T, rank one in P (the gain enters through u = P x alone): Psi (K = 1) or M
+ *   padded with a zero multiplier (K >= R + 1).
+ * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
+ *
+ * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
+ * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
+ * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
+ * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
+ * @param[out] Phi0 the monodromy at P = 0 [1]; FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE (9) values, row-major 3x3
+ * @param[out] col column c of Phi = Phi0 + P c r^T [1]; FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE (3) values, row-major
+ *   1x3
+ * @param[out] row row r of Phi = Phi0 + P c r^T [1]; FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE (3) values, row-major 1x3
+ * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha
+ *   K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 5 otherwise).
+ * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
+ * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).
+ * Accurate domain: 1 <= K <= 1000 (status 8 otherwise).
+ * Accurate domain: 1 <= R <= 999 (status 9 otherwise).
+ * Accurate domain: 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat
+ *   K)) (status 10 otherwise).
+
+ * @return FORCESTAB_OK (0); k > 0 if input k (1-based, then the conditions above) is
+ *         NaN, infinite or outside its domain, or a condition fails;
+ *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
+ *         output is NaN.
+ */
+int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
+        forcestab_real Phi0[FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE],
+        forcestab_real col[FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE],
+        forcestab_real row[FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE]);
+
+#ifndef FORCESTAB_NO_MANY
+/**
+ * forcestab_act_and_wait_pencil at n_ points, structure of arrays: every input and scalar output of
+ * point k at [k], Phi0 (row-major 3x3) at [k * FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE], col (row-
+ * major 1x3) at [k * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE], row (row-major 1x3) at [k *
+ * FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE]; each array holds n_ (Phi0 n_ *
+ * FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE, col n_ * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE, row n_ *
+ * FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE) values, no output overlapping an input. status_[k] and the
+ * outputs of point k are the status forcestab_act_and_wait_pencil returns there and the outputs it
+ * writes (NaN where status_[k] != FORCESTAB_OK).
+ * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
+ *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
+ *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
+ */
+int forcestab_act_and_wait_pencil_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *Phi0, forcestab_real *col,
+        forcestab_real *row, int *status_);
+#endif
+
 /**
  * Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the
- *   Schur–Cohn verdict.
+ *   Schur–Cohn verdict, then solved on the unit circle inside the bracket.
  * Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9), (12).
  *
  * Search on forcestab_act_and_wait_stable: from P = 0.0 (must be decided stable) the
@@ -780,6 +837,14 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
  * no unstable gap below the bracket found. The terms free of P are computed once
  * (forcestab_act_and_wait_stable_prepare).
  *
+ * Then the edge itself: P_star is the P at which a multiplier of the map Phi0 + P c r^T (pencil) reaches the unit
+ * circle, solved inside the bracket: z = 1 or z = -1 with P = 1/w(z), w(z) = r^T (zI -
+ * Phi0)^-1 c by complex elimination on the map, or z = e^(i theta) where Im w = 0, found as
+ * a sign change on 1024 cells log-uniform in theta from pi*1e-07 to pi and bisected to
+ * adjacent doubles (derive/unit_circle.py); the smallest such P in the bracket (widened by
+ * 1e-10 relative) is the edge. Accurate to about 1e-12 relative where the map is (checked
+ * against 50-digit spectral radii in tests/test_own_sampled.py).
+ *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
@@ -787,16 +852,18 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
  * @param[out] P_max largest probed P that stable decides stable [1]; +INFINITY if no unstable gain was found
  * @param[out] P_unstable smallest probed P above P_max that stable decides unstable [1]; +INFINITY if no unstable gain
  *   was found
+ * @param[out] P_star the edge: the P in [P_max, P_unstable] at which a multiplier reaches the unit circle [1];
+ *   +INFINITY if no unstable gain was found
  * The verdict stable it probes is accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <=
  *   1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of
  *   e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion
  *   of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses
  *   outside.
- * The edge is known only to its bracket [P_max, P_unstable], which ends where the verdict's double
- * error bounds leave P undecided (the accuracy above is the verdict's, not the edge's): measured in
- * double (C and Python) at 300 seeded points of its accurate domain against 50-digit references, the
- * bracket is at most 3.1e-06 wide relative to max(1, P_unstable), 0 wrong sides, 28 % undecided
- * (status undecided).
+ * The edge P_star is solved inside the bracket [P_max, P_unstable] of decided verdicts: measured in
+ * double (C and Python, python benchmarks/accuracy.py --searches --points 300 --seed 0) at 300 seeded
+ * points of its accurate domain against 50-digit references, P_star is at most 5.9e-12 relative from
+ * the 50-digit edge, the bracket at most 3.1e-06 wide relative to max(1, P_unstable), 0 wrong sides,
+ * 28 % undecided (status undecided).
  * Float build (-DFORCESTAB_REAL=float): at 300 points of its float accurate domain the bracket is at
  * most 0.93 wide relative to its upper end, 0 wrong sides against 50-digit references, 51 % undecided;
  * 0.11 from the double build at 21 test points. Float decides too little here: use the double build
@@ -816,12 +883,13 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
  *         NaN, infinite or outside its domain, or a condition fails;
  *         FORCESTAB_EUNSTABLE if P = 0.0 is already unstable;
  *         FORCESTAB_EUNDECIDED if the verdict at P = 0.0 is undecided or no
- *         decided-unstable gain follows an undecided one;
+ *         decided-unstable gain follows an undecided one (every output NaN), or if no crossing
+ *         of the unit circle was found in the bracket (P_star NaN, the bracket kept);
  *         FORCESTAB_ENULL if an output pointer is NULL. On any error every non-NULL
  *         output is NaN.
  */
 int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
-        forcestab_real *P_max, forcestab_real *P_unstable);
+        forcestab_real *P_max, forcestab_real *P_unstable, forcestab_real *P_star);
 
 #ifndef FORCESTAB_NO_MANY
 /**
@@ -835,7 +903,7 @@ int forcestab_act_and_wait_max_stable_P(forcestab_real alpha, forcestab_real zet
  */
 int forcestab_act_and_wait_max_stable_P_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *K, const forcestab_real *R, forcestab_real *P_max, forcestab_real *P_unstable,
-        int *status_);
+        forcestab_real *P_star, int *status_);
 #endif
 
 /**
@@ -847,7 +915,7 @@ int forcestab_act_and_wait_max_stable_P_many(size_t n_, const forcestab_real *al
 #define FORCESTAB_ACT_AND_WAIT_MAX_STABLE_P_WORK_SIZE sizeof(forcestab_act_and_wait_stable_prepared)
 int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real zeta, forcestab_real K,
         forcestab_real R, forcestab_act_and_wait_stable_prepared *work_, forcestab_real *P_max,
-        forcestab_real *P_unstable);
+        forcestab_real *P_unstable, forcestab_real *P_star);
 
 
 #ifdef __cplusplus

@@ -953,6 +953,107 @@ def _force_error_ratio():
                        ["ratio"])
 
 
+def _pencil():
+    """The monodromy as the pencil Phi0 + P c r^T, rank one in P (the gain enters through u = P x alone): Psi (K = 1) or M padded with a zero multiplier (K >= R + 1). Eq. (4), (9)."""
+    alpha = ca.SX.sym("alpha")
+    zeta = ca.SX.sym("zeta")
+    K = ca.SX.sym("K")
+    R = ca.SX.sym("R")
+    w0 = zeta**2
+    w1 = w0 - 1
+    w2 = (zeta < 1)
+    w3 = ca.sqrt(ca.if_else(w2, -w1, 1))
+    w4 = ca.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = ca.sin(w6)
+    w8 = w3*ca.cos(w6)
+    w9 = w7*zeta + w8
+    w10 = w3**(-1)
+    w11 = w4*zeta
+    w12 = 2*w11
+    w13 = -w12
+    w14 = w10*ca.exp(ca.if_else(w2, w13, 0))
+    w15 = (zeta >= 1)
+    w16 = (zeta > 1)
+    w17 = ca.logic_and(w15, w16)
+    w18 = ca.sqrt(ca.if_else(w17, w1, 1))
+    w19 = w18*w5
+    w20 = ca.if_else(w17, w19, 0)
+    w21 = ca.sinh(w20)
+    w22 = w18*ca.cosh(w20)
+    w23 = w21*zeta + w22
+    w24 = w18**(-1)
+    w25 = w24*ca.exp(ca.if_else(w17, w13, 0))
+    w26 = w12 + 1
+    w27 = ca.logic_and(w15, (zeta <= 1))
+    w28 = ca.exp(ca.if_else(w27, w13, 0))
+    w29 = ca.if_else(w2, w14*w9, ca.if_else(w16, w23*w25, w26*w28))
+    w30 = 1/(ca.pi*alpha)
+    w31 = w14*w30
+    w32 = (1/2)*w21
+    w33 = w25*w30
+    w34 = ca.if_else(w2, (1/2)*w31*w7, ca.if_else(w16, w32*w33, w28))
+    w35 = 4*w34
+    w36 = ca.pi**2
+    w37 = alpha**2
+    w38 = w36*w37
+    w39 = ca.exp(ca.if_else(w2, w12, 0))
+    w40 = (1/4)/(w36*w37)
+    w41 = w18*ca.exp(ca.if_else(w17, w12, 0))
+    w42 = -ca.exp(ca.if_else(w27, w12, 0))
+    w43 = ca.if_else(w2, w14*w40*(w3*w39 - w9), ca.if_else(w16, -w25*w40*(w23 - w41), w28*w40*(-w26 - w42)/w0))
+    w44 = 4*w38
+    w45 = w43*w44
+    w46 = 4*w11
+    w47 = w44*(-w43*w46 + ca.if_else(w2, w31*(-w0*w7 + w3*w39*zeta + (1/2)*w7 - w8*zeta), ca.if_else(w16, -w33*(w0*w21 + w22*zeta - w32 - w41*zeta), w28*w30*(-w11 - w42 - 1)/zeta)))
+    w48 = K*w6
+    w49 = ca.sin(w48)
+    w50 = K*w12
+    w51 = -w50
+    w52 = w10*ca.exp(ca.if_else(w2, w51, 0))
+    w53 = ca.if_else(w17, K*w19, 0)
+    w54 = ca.sinh(w53)
+    w55 = w24*ca.exp(ca.if_else(w17, w51, 0))
+    w56 = ca.exp(ca.if_else(w27, w51, 0))
+    w57 = ca.if_else(w2, w52*(w3*ca.cos(w48) + w49*zeta), ca.if_else(w16, w55*(w18*ca.cosh(w53) + w54*zeta), w56*(w50 + 1)))
+    w58 = (1/2)*w30
+    w59 = ca.if_else(w2, w49*w52*w58, ca.if_else(w16, w54*w55*w58, K*w56))
+    w60 = K - R - 1
+    w61 = w6*w60
+    w62 = ca.sin(w61)
+    w63 = w12*w60
+    w64 = -w63
+    w65 = w10*ca.exp(ca.if_else(w2, w64, 0))
+    w66 = ca.if_else(w17, w19*w60, 0)
+    w67 = ca.sinh(w66)
+    w68 = w24*ca.exp(ca.if_else(w17, w64, 0))
+    w69 = ca.exp(ca.if_else(w27, w64, 0))
+    w70 = ca.if_else(w2, w65*(w3*ca.cos(w61) + w62*zeta), ca.if_else(w16, w68*(w18*ca.cosh(w66) + w67*zeta), w69*(w63 + 1)))
+    w71 = ca.if_else(w2, w58*w62*w65, ca.if_else(w16, w58*w67*w68, w60*w69))
+    a11 = w29
+    a12 = w34
+    a21 = -w35*w38
+    a22 = -w11*w35 + w29
+    b1 = -w45
+    b2 = -w47
+    p11 = w57
+    p12 = w59
+    p21 = -w44*w59
+    p22 = -w46*w59 + w57
+    q1 = -w45*w70 - w47*w71
+    q2 = 16*ca.pi**4*alpha**4*w43*w71 - w47*(-w46*w71 + w70)
+    w72 = ca.logic_and((K == 1), (R == 1))
+    outputs = [
+        ca.reshape(ca.vertcat(ca.if_else(w72, a11, p11), ca.if_else(w72, a12, p12), ca.if_else(w72, b1, 0), ca.if_else(w72, a21, p21), ca.if_else(w72, a22, p22), ca.if_else(w72, b2, 0), 0, 0, 0), 3, 3).T,
+        ca.reshape(ca.vertcat(ca.if_else(w72, 0, q1), ca.if_else(w72, 0, q2), ca.if_else(w72, 1, 0)), 3, 1).T,
+        ca.reshape(ca.vertcat(1, 0, 0), 3, 1).T,
+    ]
+    return ca.Function("forcestab_act_and_wait_pencil", [alpha, zeta, K, R], outputs,
+                       ["alpha", "zeta", "K", "R"],
+                       ["Phi0", "col", "row"])
+
+
 _BUILDERS = {
     "dimensionless": _dimensionless,
     "zoh": _zoh,
@@ -966,6 +1067,7 @@ _BUILDERS = {
     "forcing": _forcing,
     "force_unit": _force_unit,
     "force_error_ratio": _force_error_ratio,
+    "pencil": _pencil,
 }
 
 

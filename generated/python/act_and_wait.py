@@ -59,6 +59,80 @@ def _cosh(x):
 
 
 
+
+# ---- the edge of a sampled loop on the unit circle: derive/unit_circle.py, verbatim
+EDGE_CELLS = 1024
+EDGE_LOWEST = 1e-07
+EDGE_BISECTIONS = 100
+EDGE_SLACK = 1e-10
+
+
+def _edge_w(phi0, col, row, re, im):
+    """w(z) = rᵀ (zI − Φ0)⁻¹ c at z = re + i im, as (Re w, Im w, ok); ok is False at a zero or
+    non-finite pivot (z a multiplier of Φ0 to machine precision)."""
+    n = len(col)
+    a = [[complex(re if i == j else 0.0, im if i == j else 0.0) - phi0[i][j] for j in range(n)] + [complex(col[i])]
+         for i in range(n)]
+    for k in range(n):
+        p = max(range(k, n), key=lambda i: abs(a[i][k]))
+        if not abs(a[p][k]) > 0.0 or not math.isfinite(abs(a[p][k])):
+            return 0.0, 0.0, False
+        a[k], a[p] = a[p], a[k]
+        for i in range(k + 1, n):
+            f = a[i][k] / a[k][k]
+            for j in range(k, n + 1):
+                a[i][j] -= f * a[k][j]
+    x = [0j] * n
+    for i in range(n - 1, -1, -1):
+        s = a[i][n]
+        for j in range(i + 1, n):
+            s -= a[i][j] * x[j]
+        x[i] = s / a[i][i]
+    w = sum(row[i] * x[i] for i in range(n))
+    if not (math.isfinite(w.real) and math.isfinite(w.imag)):
+        return 0.0, 0.0, False
+    return w.real, w.imag, True
+
+
+def _edge_gain(re, ok, lo, top, best):
+    """The smaller of ``best`` and the crossing gain 1/re where it lies in the widened bracket."""
+    if not ok or re == 0.0:
+        return best
+    g = 1.0 / re
+    if lo - EDGE_SLACK * top <= g <= top + EDGE_SLACK * top and g < best:
+        return g
+    return best
+
+
+def _unit_circle_edge(phi0, col, row, lo, top):
+    """The smallest gain in [lo, top] (widened by EDGE_SLACK) at which a multiplier of Φ0 + g c rᵀ
+    lies on the unit circle, as (gain, found); found is False where no crossing was found there."""
+    best = math.inf
+    for z in (1.0, -1.0):
+        re, _, ok = _edge_w(phi0, col, row, z, 0.0)
+        best = _edge_gain(re, ok, lo, top, best)
+    a = math.pi * EDGE_LOWEST
+    fa = _edge_w(phi0, col, row, math.cos(a), math.sin(a))
+    for i in range(1, EDGE_CELLS + 1):
+        b = math.pi * EDGE_LOWEST ** (1.0 - i / EDGE_CELLS)
+        fb = _edge_w(phi0, col, row, math.cos(b), math.sin(b))
+        if fa[2] and fb[2] and (fa[1] < 0.0) != (fb[1] < 0.0):
+            left, right, fl = a, b, fa
+            for _ in range(EDGE_BISECTIONS):
+                mid = left + 0.5 * (right - left)
+                if not left < mid < right:
+                    break
+                fm = _edge_w(phi0, col, row, math.cos(mid), math.sin(mid))
+                if not fm[2]:
+                    break
+                if (fm[1] < 0.0) == (fl[1] < 0.0):
+                    left, fl = mid, fm
+                else:
+                    right = mid
+            best = _edge_gain(fl[0], fl[2], lo, top, best)
+        a, fa = b, fb
+    return best, best < math.inf
+
 def dimensionless(mb, k, b, dt):
     """Dimensionless parameters of (17) from the physical ones.
 
@@ -1335,8 +1409,139 @@ Raises:
     }
 
 
+def pencil(alpha, zeta, K, R):
+    """The monodromy as the pencil Phi0 + P c r^T, rank one in P (the gain enters through u = P x alone): Psi (K = 1) or M padded with a zero multiplier (K >= R + 1).
+
+    Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9).
+    Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+
+    Args:
+        alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
+        zeta: damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
+        K: period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
+        R: feedback delay in sampling steps [1]; domain: R integer >= 1
+
+    Returns:
+        dict with
+        Phi0: the monodromy at P = 0 [1], 3x3 tuple of rows
+        col: column c of Phi = Phi0 + P c r^T [1], 1x3 tuple of rows
+        row: row r of Phi = Phi0 + P c r^T [1], 1x3 tuple of rows
+
+Raises:
+        ValueError: naming the parameter that is not a finite number in its domain,
+            or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)).
+    """
+    alpha = _check("alpha", alpha, "positive")
+    zeta = _check("zeta", zeta, "positive")
+    K = _check("K", K, "positive_integer")
+    R = _check("R", R, "positive_integer")
+    if not ((K == 1) and (R == 1) or (K >= R + 1)):
+        raise ValueError("pencil: requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait)")
+    if not ((alpha >= 1/1000) and (alpha <= 10)):
+        raise ValueError("pencil: outside its accurate domain, which requires 0.001 <= alpha <= 10")
+    if not ((zeta >= 1/1000) and (zeta <= 100)):
+        raise ValueError("pencil: outside its accurate domain, which requires 0.001 <= zeta <= 100")
+    if not ((K >= 1) and (K <= 1000)):
+        raise ValueError("pencil: outside its accurate domain, which requires 1 <= K <= 1000")
+    if not ((R >= 1) and (R <= 999)):
+        raise ValueError("pencil: outside its accurate domain, which requires 1 <= R <= 999")
+    if not ((2*math.pi*K*alpha*zeta < 350.0)):
+        raise ValueError("pencil: outside its accurate domain, which requires 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K))")
+
+    w0 = (zeta*zeta)
+    w1 = w0 - 1
+    w2 = (zeta < 1)
+    w3 = _sqrt((-w1 if w2 else 1))
+    w4 = math.pi*alpha
+    w5 = 2*w4
+    w6 = w3*w5
+    w7 = math.sin(w6)
+    w8 = w3*math.cos(w6)
+    w9 = w7*zeta + w8
+    w10 = _div(1, w3)
+    w11 = w4*zeta
+    w12 = 2*w11
+    w13 = -w12
+    w14 = w10*_exp((w13 if w2 else 0))
+    w15 = (zeta >= 1)
+    w16 = (zeta > 1)
+    w17 = w15 and w16
+    w18 = _sqrt((w1 if w17 else 1))
+    w19 = w18*w5
+    w20 = (w19 if w17 else 0)
+    w21 = _sinh(w20)
+    w22 = w18*_cosh(w20)
+    w23 = w21*zeta + w22
+    w24 = _div(1, w18)
+    w25 = w24*_exp((w13 if w17 else 0))
+    w26 = w12 + 1
+    w27 = w15 and (zeta <= 1)
+    w28 = _exp((w13 if w27 else 0))
+    w29 = ((w14*w9) if w2 else (w23*w25) if w16 else (w26*w28))
+    w30 = _div(1/math.pi, alpha)
+    w31 = w14*w30
+    w32 = (1/2)*w21
+    w33 = w25*w30
+    w34 = (((1/2)*w31*w7) if w2 else (w32*w33) if w16 else (w28))
+    w35 = 4*w34
+    w36 = (math.pi*math.pi)
+    w37 = (alpha*alpha)
+    w38 = w36*w37
+    w39 = _exp((w12 if w2 else 0))
+    w40 = _div(1/4, w36*w37)
+    w41 = w18*_exp((w12 if w17 else 0))
+    w42 = -_exp((w12 if w27 else 0))
+    w43 = ((w14*w40*(w3*w39 - w9)) if w2 else (-w25*w40*(w23 - w41)) if w16 else (_div(w28*w40*(-w26 - w42), w0)))
+    w44 = 4*w38
+    w45 = w43*w44
+    w46 = 4*w11
+    w47 = w44*(-w43*w46 + ((w31*(-w0*w7 + w3*w39*zeta + (1/2)*w7 - w8*zeta)) if w2 else (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) if w16 else (_div(w28*w30*(-w11 - w42 - 1), zeta))))
+    w48 = K*w6
+    w49 = math.sin(w48)
+    w50 = K*w12
+    w51 = -w50
+    w52 = w10*_exp((w51 if w2 else 0))
+    w53 = (K*w19 if w17 else 0)
+    w54 = _sinh(w53)
+    w55 = w24*_exp((w51 if w17 else 0))
+    w56 = _exp((w51 if w27 else 0))
+    w57 = ((w52*(w3*math.cos(w48) + w49*zeta)) if w2 else (w55*(w18*_cosh(w53) + w54*zeta)) if w16 else (w56*(w50 + 1)))
+    w58 = (1/2)*w30
+    w59 = ((w49*w52*w58) if w2 else (w54*w55*w58) if w16 else (K*w56))
+    w60 = K - R - 1
+    w61 = w6*w60
+    w62 = math.sin(w61)
+    w63 = w12*w60
+    w64 = -w63
+    w65 = w10*_exp((w64 if w2 else 0))
+    w66 = (w19*w60 if w17 else 0)
+    w67 = _sinh(w66)
+    w68 = w24*_exp((w64 if w17 else 0))
+    w69 = _exp((w64 if w27 else 0))
+    w70 = ((w65*(w3*math.cos(w61) + w62*zeta)) if w2 else (w68*(w18*_cosh(w66) + w67*zeta)) if w16 else (w69*(w63 + 1)))
+    w71 = ((w58*w62*w65) if w2 else (w58*w67*w68) if w16 else (w60*w69))
+    a11 = w29
+    a12 = w34
+    a21 = -w35*w38
+    a22 = -w11*w35 + w29
+    b1 = -w45
+    b2 = -w47
+    p11 = w57
+    p12 = w59
+    p21 = -w44*w59
+    p22 = -w46*w59 + w57
+    q1 = -w45*w70 - w47*w71
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w43*w71 - w47*(-w46*w71 + w70)
+    w72 = (K == 1) and (R == 1)
+    return {
+        "Phi0": ((((a11) if w72 else (p11)), ((a12) if w72 else (p12)), ((b1) if w72 else (0)), ), (((a21) if w72 else (p21)), ((a22) if w72 else (p22)), ((b2) if w72 else (0)), ), (0, 0, 0, ), ),
+        "col": ((((0) if w72 else (q1)), ((0) if w72 else (q2)), ((1) if w72 else (0)), ), ),
+        "row": ((1, 0, 0, ), ),
+    }
+
+
 def max_stable_P(alpha, zeta, K, R):
-    """Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the Schur–Cohn verdict.
+    """Maximum stable proportional gain: upper edge of the stable interval of P from 0, by bracketing and bisection on the Schur–Cohn verdict, then solved on the unit circle inside the bracket.
 
     Source: insperger-kovacs-galambos-stepan-act-and-wait.txt, eq. (4), (9), (12). Search on stable: from
     P = 0.0 (must be decided stable) the bracket grows as 0.0 + 1.0 * 2^k
@@ -1344,13 +1549,20 @@ def max_stable_P(alpha, zeta, K, R):
     bisection steps narrow it; if that probe is undecided, at most 64 more find the
     first decided-unstable probe above it (policy of derive.search). Both outputs are
     decided verdicts; the edge lies between them. Assumes no unstable gap below the
-    bracket found.
+    bracket found. Then the edge itself:
+    P_star is the P at which a multiplier of the map Phi0 + P c r^T (pencil) reaches the
+    unit circle, solved inside the bracket: z = 1 or z = -1 with P = 1/w(z), w(z) = r^T (zI
+    - Phi0)^-1 c by complex elimination on the map, or z = e^(i theta) where Im w = 0, found
+    as a sign change on 1024 cells log-uniform in theta from pi*1e-07 to pi and bisected to
+    adjacent doubles (derive/unit_circle.py); the smallest such P in the bracket (widened by
+    1e-10 relative) is the edge. Accurate to about 1e-12 relative where the map is (checked
+    against 50-digit spectral radii in tests/test_own_sampled.py).
     The verdict stable it probes is accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
-    The edge is known only to its bracket [P_max, P_unstable], which ends where the verdict's double
-    error bounds leave P undecided (the accuracy above is the verdict's, not the edge's): measured
-    in double (C and Python) at 300 seeded points of its accurate domain against 50-digit
-    references, the bracket is at most 3.1e-06 wide relative to max(1, P_unstable), 0 wrong sides,
-    28 % undecided (status undecided).
+    The edge P_star is solved inside the bracket [P_max, P_unstable] of decided verdicts: measured
+    in double (C and Python, python benchmarks/accuracy.py --searches --points 300 --seed 0) at 300
+    seeded points of its accurate domain against 50-digit references, P_star is at most 5.9e-12
+    relative from the 50-digit edge, the bracket at most 3.1e-06 wide relative to max(1,
+    P_unstable), 0 wrong sides, 28 % undecided (status undecided).
 
     Args:
         alpha: frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
@@ -1362,13 +1574,15 @@ def max_stable_P(alpha, zeta, K, R):
         dict with
         P_max: largest probed P that stable decides stable [1]; inf if no unstable gain was found
         P_unstable: smallest probed P above P_max that stable decides unstable [1]; inf if no unstable gain was found
+        P_star: the edge: the P in [P_max, P_unstable] at which a multiplier reaches the unit circle [1]; inf if no unstable gain was found
 
 Raises:
         ValueError: naming the parameter that is not a finite number in its domain,
             or the condition that fails: K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait); 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat).
             Also if P = 0.0 is already unstable.
         Undecided: if the verdict at P = 0.0 is undecided, or no decided-unstable
-            gain follows an undecided one.
+            gain follows an undecided one, or no crossing of the unit circle was found in
+            the bracket.
     """
     alpha = _check("alpha", alpha, "positive")
     zeta = _check("zeta", zeta, "positive")
@@ -1412,7 +1626,7 @@ Raises:
         elif at_hi_ is False:
             top_ = hi_
     if at_hi_ is True:
-        return {"P_max": math.inf, "P_unstable": math.inf}
+        return {"P_max": math.inf, "P_unstable": math.inf, "P_star": math.inf}
     for _ in range(64):
         mid_ = lo_ + 0.5 * (hi_ - lo_)
         if not lo_ < mid_ < hi_:
@@ -1440,4 +1654,9 @@ Raises:
                 top_ = mid_
             else:
                 hi_ = mid_
-    return {"P_max": lo_, "P_unstable": top_}
+    pencil_ = pencil(alpha, zeta, K, R)
+    edge_, found_ = _unit_circle_edge(pencil_["Phi0"], pencil_["col"][0], pencil_["row"][0], lo_, top_)
+    if not found_:
+        raise Undecided("max_stable_P: no crossing of the unit circle found in the bracket [" + repr(lo_) + ", "
+                        + repr(top_) + "]")
+    return {"P_max": lo_, "P_unstable": top_, "P_star": edge_}
