@@ -95,7 +95,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "7d0bd1d01c12a923"
+#define FORCESTAB_ACT_AND_WAIT_HASH "96be59a962756249"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -621,6 +621,7 @@ int forcestab_act_and_wait_tuned_gain_many(size_t n_, const forcestab_real *alph
 #define FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE 3  /* g_act: row-major 3x1 */
 #define FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE 3  /* gd: row-major 3x1 */
 #define FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE 9  /* entry: row-major 3x3 */
+#define FORCESTAB_ACT_AND_WAIT_FORCING_EXIT_SIZE 9  /* exit: row-major 3x3 */
 /**
  * Inputs, contact force and the flows inside the samples of the monodromy: z(K) = Phi z(0) + bF w_F/k + bd d/k, F = k
  *   cF z; inside step i of a period y' = flow y + g w_F/k + gd d/k from y = entry z(0) (flow_act, g_act in step act).
@@ -649,6 +650,9 @@ int forcestab_act_and_wait_tuned_gain_many(size_t n_, const forcestab_real *alph
  *   row-major 3x1
  * @param[out] entry (x, x', u) at the start of a period from the state of the monodromy [1];
  *   FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE (9) values, row-major 3x3
+ * @param[out] exit the state of the monodromy at the end of a period of K >= R + 1 samples from (x, x', u) there (K =
+ *   1: one sample, the held u(j-1) is not the flow's) [1]; FORCESTAB_ACT_AND_WAIT_FORCING_EXIT_SIZE (9) values,
+ *   row-major 3x3
  * @param[out] act the acting step of the period (0 for K = 1) [1]
  * Accurate to 1e-9 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; -1000 <= P <= 1000; 1 <= K <= 1000; 1 <= R
  *   <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K));
@@ -677,7 +681,8 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
         forcestab_real g[FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE],
         forcestab_real g_act[FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE],
         forcestab_real gd[FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE],
-        forcestab_real entry[FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE], forcestab_real *act);
+        forcestab_real entry[FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE],
+        forcestab_real exit[FORCESTAB_ACT_AND_WAIT_FORCING_EXIT_SIZE], forcestab_real *act);
 
 #ifndef FORCESTAB_NO_MANY
 /**
@@ -690,15 +695,16 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
  * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE], g_act (row-major 3x1) at [k *
  * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE], gd (row-major 3x1) at [k *
  * FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE], entry (row-major 3x3) at [k *
- * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE]; each array holds n_ (bF n_ *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE], exit (row-major 3x3) at [k *
+ * FORCESTAB_ACT_AND_WAIT_FORCING_EXIT_SIZE]; each array holds n_ (bF n_ *
  * FORCESTAB_ACT_AND_WAIT_FORCING_BF_SIZE, bd n_ * FORCESTAB_ACT_AND_WAIT_FORCING_BD_SIZE, cF n_ *
  * FORCESTAB_ACT_AND_WAIT_FORCING_CF_SIZE, flow n_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_SIZE, flow_act
  * n_ * FORCESTAB_ACT_AND_WAIT_FORCING_FLOW_ACT_SIZE, g n_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_SIZE,
  * g_act n_ * FORCESTAB_ACT_AND_WAIT_FORCING_G_ACT_SIZE, gd n_ *
- * FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE, entry n_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE)
- * values, no output overlapping an input. status_[k] and the outputs of point k are the status
- * forcestab_act_and_wait_forcing returns there and the outputs it writes (NaN where status_[k] !=
- * FORCESTAB_OK).
+ * FORCESTAB_ACT_AND_WAIT_FORCING_GD_SIZE, entry n_ * FORCESTAB_ACT_AND_WAIT_FORCING_ENTRY_SIZE, exit
+ * n_ * FORCESTAB_ACT_AND_WAIT_FORCING_EXIT_SIZE) values, no output overlapping an input. status_[k]
+ * and the outputs of point k are the status forcestab_act_and_wait_forcing returns there and the
+ * outputs it writes (NaN where status_[k] != FORCESTAB_OK).
  * @return FORCESTAB_OK (0) if every point's status is; else the first nonzero status_[k];
  *         FORCESTAB_ENULL if n_ > 0 and a pointer is NULL (then every non-NULL output is NaN and
  *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
@@ -706,7 +712,8 @@ int forcestab_act_and_wait_forcing(forcestab_real alpha, forcestab_real zeta, fo
 int forcestab_act_and_wait_forcing_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
         const forcestab_real *P, const forcestab_real *K, const forcestab_real *R, forcestab_real *bF,
         forcestab_real *bd, forcestab_real *cF, forcestab_real *flow, forcestab_real *flow_act, forcestab_real *g,
-        forcestab_real *g_act, forcestab_real *gd, forcestab_real *entry, forcestab_real *act, int *status_);
+        forcestab_real *g_act, forcestab_real *gd, forcestab_real *entry, forcestab_real *exit, forcestab_real *act,
+        int *status_);
 #endif
 
 /**
