@@ -95,7 +95,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "96be59a962756249"
+#define FORCESTAB_ACT_AND_WAIT_HASH "f410cc7f050efc87"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -794,6 +794,7 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
  * @param[out] row row r of Phi = Phi0 + P c r^T [1]; FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE (3) values, row-major 1x3
  * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha
  *   K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
+ * Float build (-DFORCESTAB_REAL=float): 2.3e-07 from the double build at 21 test points.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 5 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).
