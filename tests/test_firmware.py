@@ -129,8 +129,10 @@ def test_cross_compiles_strict(model, target, real, compiled_c):
     # test_qemu_equals_host links (compiled once per session)
     done = compiled_c(cc, [*fw.target_flags(target, real), *fw.BOARD_SPECS, "-c"], [fw.C_DIR / f"{model}.c"])
     assert done.returncode == 0 and not done.stderr.strip(), done.stderr
-    # the exact crossing searches compute in double in either build (docs/crossings.md); the rest stays float
-    in_double = "typedef double forcestab_work" in (fw.C_DIR / f"{model}.c").read_text(encoding="utf-8")
+    # the exact crossing searches (docs/crossings.md) and the unit-circle edge of a sampled loop's search
+    # (docs/controllers.md) compute in double in either build; the rest stays float
+    source = (fw.C_DIR / f"{model}.c").read_text(encoding="utf-8")
+    in_double = any(mark in source for mark in IN_DOUBLE)
     if real == "float" and not in_double:
         nm = fw.need("arm-none-eabi-nm")
         undefined = {line.split()[-1] for line in fw.run([nm, "-u", done.path]).stdout.splitlines()}
@@ -139,6 +141,9 @@ def test_cross_compiles_strict(model, target, real, compiled_c):
         assert all(u.endswith("f") for u in undefined), sorted(undefined)
 
 
+IN_DOUBLE = ("typedef double forcestab_work", "Computed in double in either build.")
+"""What a generated source says where a part of it computes in double in the float build too: the work
+type of the exact crossing searches, the comment of the unit-circle edge helpers (templates/c/unit_circle.j2)."""
 DOUBLE_LIBM = {"sqrt", "fabs", "exp", "log", "sin", "cos", "tan", "sinh", "cosh", "tanh", "asin", "acos", "atan",
                "atan2", "floor", "ceil", "fmax", "fmin", "fmod", "pow", "cbrt", "ldexp", "hypot", "expm1", "log1p"}
 
