@@ -430,14 +430,18 @@ def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None =
     first exact one), found without derivatives (:mod:`derive.tune`: a grid of
     ``points`` exact verdicts, then golden-section search in the best grid gain's
     bracket to 1e-7 of the range), with the critical gain, the gain margin
-    critical/best and the delay margin at the best gain (delay methods).
+    critical/best and the delay margin at the best gain (delay methods). A polynomial
+    method whose coefficients are affine in the gain is solved as a value instead
+    (:mod:`derive.tune_poly`: the best of the ends, multiple roots, level and stationary
+    points, ``kind`` says which, confirmed by the certified verdict ``verdict``).
 
     Returns
     -------
     derive.tune.Tuning
         ``best``, ``measure``, ``bracket``, ``spacing``, ``critical``, ``gain_margin``,
-        ``delay_margin``, the scanned ``grid`` and ``values``; ``to_dict()`` keys the
-        gain by its name.
+        ``delay_margin``, the scanned ``grid`` and ``values`` (and for a solved polynomial
+        loop ``kind``, ``gain_error``, ``measure_error``, ``candidates``, ``verdict``);
+        ``to_dict()`` keys the gain by its name.
 
     Raises
     ------

@@ -106,8 +106,9 @@ def register(sub, command, model_options, method_option, count, params_help) -> 
     tn = command(sub, "tune", "the gain with the fastest decay (smallest abscissa or spectral radius) in a range",
                  "The exact engine's measure on a grid of --points gains (undecided ones skipped and counted), the "
                  "best grid gain's bracket narrowed by golden-section search to 1e-7 of the range (no derivative: "
-                 "the optimum is where the rightmost roots change); with the critical gain, the gain margin "
-                 "critical/best and the delay margin at the best gain.")
+                 "the optimum is where the rightmost roots change); a polynomial method affine in the gain is "
+                 "solved as a value (ends, multiple roots, level and stationary points); with the critical "
+                 "gain, the gain margin critical/best and the delay margin at the best gain.")
     model_options(tn)
     tn.add_argument("gain", help="the tuned parameter (dimensionless or physical)")
     tn.add_argument("params", nargs="*", metavar="NAME=VALUE", help=params_help)

@@ -2,6 +2,13 @@
 that minimizes the spectral abscissa of the exact delay system (the largest real part
 of its roots) or the spectral radius of the exact map, with the margins at that gain.
 
+A polynomial method (``hurwitz``, ``schur``) whose coefficients are affine in the gain,
+p = D + g N (checked at five gains of the range), is solved as a value by
+:mod:`derive.tune_poly`: the best of a complete candidate set (the ends, the multiple
+roots, the gains where two branches level, the stationary points), each candidate
+solved by Newton on its own equations, then confirmed by the method's certified verdict
+at the tuned gain. Every other method takes the search below.
+
 The abscissa is not differentiable where the rightmost roots change (two branches cross
 or a pair coalesces), and the optimum usually sits exactly there, so no derivative is
 used: the measure is evaluated by the exact engine on an equidistant grid of
@@ -19,13 +26,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import sweeps, verdicts
+from . import runtime, sweeps, tune_poly, verdicts
+from .arguments import _call, _checked, _method_spec
 from .decide import Undecided
-from .lookup import _method, _model
+from .lookup import _function, _method, _model
 
 TOLERANCE = 1e-7
 """Golden-section stops when the bracket is this share of hi − lo."""
 GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0
+POLYNOMIAL_KINDS = ("hurwitz", "schur")
+AFFINE_TOL = 1e-10
+"""The coefficients at the five probe gains must lie on D + g N to this share of their largest."""
+AGREEMENT = 1e-4
+"""The certified verdict's measure at the tuned gain must agree with the solved one to this
+share of max(1, |measure|) (the verdict's roots are numpy's: a k-fold root to about
+EPS^(1/k), 6e-6 for a triple one)."""
 
 
 @dataclass(frozen=True)
@@ -34,7 +49,11 @@ class Tuning:
     time, or spectral radius), ``bracket`` (the true minimizer lies in it when the
     measure is unimodal there), the grid ``spacing``, the ``critical`` gain (upper edge
     of stability from small gains) and ``gain_margin`` = critical / best, the
-    ``delay_margin`` at the best gain (delay methods), and the scanned grid."""
+    ``delay_margin`` at the best gain (delay methods), and the scanned grid. A polynomial
+    loop solved as a value (:mod:`derive.tune_poly`) also has the candidate's ``kind``,
+    the estimated rounding ``gain_error`` and ``measure_error``, the ``candidates`` count
+    and the certified ``verdict`` (stable True, False, None undecided) at the best gain;
+    ``bracket`` is then best ± gain_error."""
 
     model: str
     method: str
@@ -51,12 +70,24 @@ class Tuning:
     skipped: int
     grid: np.ndarray
     values: np.ndarray
+    kind: str | None = None
+    gain_error: float | None = None
+    measure_error: float | None = None
+    candidates: int | None = None
+    verdict: bool | None = None
 
     def to_dict(self) -> dict:
+        if self.kind is None:
+            accuracy = (f"minimizer within the bracket of width {self.bracket[1] - self.bracket[0]:.3g} "
+                        f"(grid spacing {self.spacing:.3g}: a minimum narrower than it can be missed)")
+            solved = {}
+        else:
+            accuracy = (f"the optimum of D + {self.gain} N solved as a value ({self.kind}, the best of "
+                        f"{self.candidates} candidates): {self.gain} to {self.gain_error:.2g}, the "
+                        f"{self.measure_name} to {self.measure_error:.2g} (rounding estimates)")
+            solved = {"optimum": self.kind, "stable_at_best": self.verdict}
         return {"model": self.model, "method": self.method, self.gain: self.best, self.measure_name: self.measure,
-                "bracket": list(self.bracket), "grid_spacing": self.spacing,
-                "accuracy": f"minimizer within the bracket of width {self.bracket[1] - self.bracket[0]:.3g} "
-                            f"(grid spacing {self.spacing:.3g}: a minimum narrower than it can be missed)",
+                **solved, "bracket": list(self.bracket), "grid_spacing": self.spacing, "accuracy": accuracy,
                 "critical": self.critical, "gain_margin": self.gain_margin,
                 **({f"{self.delay}_margin": self.delay_margin} if self.delay else {}),
                 "skipped_undecided": self.skipped}
@@ -90,15 +121,22 @@ def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None =
         raise ValueError(f"points = {points!r} must be from 3 to 100000")
     m = _method(model, method)
     grid = np.linspace(lo, hi, points)
-    values = np.array([_measure(model, m.name, gain, g, params) for g in grid])
-    if not np.isfinite(values).any():
-        raise Undecided(f"no gain of {lo!r}:{hi!r} could be decided", {})
-    i = int(np.nanargmin(values))
-    a, b = grid[max(i - 1, 0)], grid[min(i + 1, points - 1)]
-    (a, b), (c, fc), (d, fd) = golden_section(lambda x: _measure(model, m.name, gain, x, params), a, b,
-                                              TOLERANCE * (hi - lo))
-    candidates = [(values[i], grid[i]), (fc, c), (fd, d)]
-    measure, best = min((v, g) for v, g in candidates if math.isfinite(v))
+    solved = _solved(model, m, gain, lo, hi, params)
+    if solved is not None:
+        found, rate, loop = solved
+        best, measure = found.gain, found.measure * rate
+        values = np.array([loop.measure(g) * rate for g in grid])
+        a, b = max(best - found.gain_error, lo), min(best + found.gain_error, hi)
+    else:
+        values = np.array([_measure(model, m.name, gain, g, params) for g in grid])
+        if not np.isfinite(values).any():
+            raise Undecided(f"no gain of {lo!r}:{hi!r} could be decided", {})
+        i = int(np.nanargmin(values))
+        a, b = grid[max(i - 1, 0)], grid[min(i + 1, points - 1)]
+        (a, b), (c, fc), (d, fd) = golden_section(lambda x: _measure(model, m.name, gain, x, params), a, b,
+                                                  TOLERANCE * (hi - lo))
+        candidates = [(values[i], grid[i]), (fc, c), (fd, d)]
+        measure, best = min((v, g) for v, g in candidates if math.isfinite(v))
     critical = margin = None
     try:
         critical = float(sweeps.critical_gain(model, gain, method=m.name, **params)[gain])
@@ -114,10 +152,85 @@ def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None =
         except (ValueError, Undecided):
             margin = None
         delay = name
+    extra = {} if solved is None else dict(
+        kind=found.kind, gain_error=found.gain_error, measure_error=found.measure_error * rate,
+        candidates=len(solved[2].candidates), verdict=solved[2].verdict)
     return Tuning(model, m.name, gain, float(best), "spectral_radius" if m.discrete else "abscissa", float(measure),
                   (float(a), float(b)), float(grid[1] - grid[0]), critical,
                   critical / best if critical is not None and best > 0 else None, delay, margin,
-                  int(np.count_nonzero(~np.isfinite(values))), grid, values)
+                  int(np.count_nonzero(~np.isfinite(values))), grid, values, **extra)
+
+
+def _coefficients(model: str, m, gain: str, g: float, params: dict) -> tuple[np.ndarray, float]:
+    """The generated polynomial's coefficients (highest first) of method ``m`` at ``gain`` = g
+    and the factor from its roots to the reported ones (the time scale of a dimensional call)."""
+    spec = _method_spec(model, m)
+    call = _call(model, spec, {**params, gain: g})
+    values = _checked(model, spec, call.values())
+    function = _function(model, m.function)
+    inputs = {k: v for k, v in values.items() if k in set(function.input_names)}
+    out = runtime.call(model, function, "python", inputs, flatten=False)
+    rate = 1.0 if m.discrete else verdicts._root_rate(call)
+    return np.ravel([out[o.name] for o in function.outputs]).astype(float), float(rate)
+
+
+def affine_loop(model: str, m, gain: str, lo: float, hi: float, params: dict):
+    """(D, N, rate) where method ``m`` is a polynomial method whose coefficients are D + g N
+    in ``gain`` over [lo, hi] (least squares through five probe gains, every probe within
+    :data:`AFFINE_TOL`; the time scale the same at each), else None."""
+    if m.kind not in POLYNOMIAL_KINDS:
+        return None
+    probes = lo + (hi - lo) * np.array([0.0, 0.25, 0.5, 0.75, 1.0])
+    try:
+        found = [_coefficients(model, m, gain, float(g), params) for g in probes]
+    except (ValueError, ArithmeticError, runtime.OutsideAccuracy):
+        return None
+    coeffs = np.array([c for c, _ in found])
+    rates = np.array([r for _, r in found])
+    if not (np.all(np.isfinite(coeffs)) and np.all(rates == rates[0]) and np.isfinite(rates[0]) and rates[0] > 0):
+        return None
+    design = np.column_stack([np.ones_like(probes), probes])
+    (D, N), *_ = np.linalg.lstsq(design, coeffs, rcond=None)
+    fixed = np.all(coeffs == coeffs[0], axis=0)  # not moved by the gain: exactly so in N
+    D, N = np.where(fixed, coeffs[0], D), np.where(fixed, 0.0, N)
+    scale = np.abs(coeffs).max(axis=1, keepdims=True)
+    if not np.all(np.abs(coeffs - (D + probes[:, None] * N)) <= AFFINE_TOL * scale) or not np.any(N):
+        return None
+    zero = np.all(coeffs == 0.0, axis=0)
+    return D[~zero], N[~zero], float(rates[0])
+
+
+def _solved(model: str, m, gain: str, lo: float, hi: float, params: dict):
+    """(best candidate, rate, solution with the loop's measure) of a polynomial loop affine in
+    the gain, confirmed by the method's verdict at the tuned gain; None where the loop is
+    not such a loop or the verdict's measure disagrees (then the search of the module)."""
+    loop = affine_loop(model, m, gain, lo, hi, params)
+    if loop is None:
+        return None
+    D, N, rate = loop
+    try:
+        found = tune_poly.optimum(D, N, lo, hi, m.discrete)
+    except (ValueError, ArithmeticError, np.linalg.LinAlgError):
+        return None
+    if found.unresolved or found.best.measure > found.node_minimum + 1e-9 * max(1.0, abs(found.node_minimum)):
+        return None
+    verdict = verdicts.stability(model, method=m.name, **{**params, gain: float(found.best.gain)})
+    checked = verdict["spectral_radius"] if m.discrete else verdict["abscissa"]
+    if not abs(checked - found.best.measure * rate) <= AGREEMENT * max(1.0, abs(found.best.measure * rate)):
+        return None
+    return found.best, rate, _Measured(tune_poly.Loop(D, N, m.discrete), found.candidates, verdict["stable"])
+
+
+@dataclass(frozen=True)
+class _Measured:
+    """The solved loop's measure at any gain, its candidates and the verdict at the best gain."""
+
+    loop: tune_poly.Loop
+    candidates: tuple
+    verdict: bool | None
+
+    def measure(self, g: float) -> float:
+        return self.loop.measure(g)
 
 
 def checked_range(name: str, lo: float, hi: float) -> tuple[float, float]:
