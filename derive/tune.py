@@ -7,7 +7,9 @@ p = D + g N (checked at five gains of the range), is solved as a value by
 :mod:`derive.tune_poly`: the best of a complete candidate set (the ends, the multiple
 roots, the gains where two branches level, the stationary points), each candidate
 solved by Newton on its own equations, then confirmed by the method's certified verdict
-at the tuned gain. Every other method takes the search below.
+at the tuned gain. Every other method takes the search below, and an exact-delay, state
+matrix or map method then solves the level point of its two top branches where the search
+ends next to one (:mod:`derive.tune_delay`).
 
 The abscissa is not differentiable where the rightmost roots change (two branches cross
 or a pair coalesces), and the optimum usually sits exactly there, so no derivative is
@@ -26,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import runtime, sweeps, tune_poly, verdicts
+from . import decide, runtime, sweeps, tune_delay, tune_poly, verdicts
 from .arguments import _call, _checked, _method_spec
 from .decide import Undecided
 from .lookup import _function, _method, _model
@@ -53,7 +55,8 @@ class Tuning:
     loop solved as a value (:mod:`derive.tune_poly`) also has the candidate's ``kind``,
     the estimated rounding ``gain_error`` and ``measure_error``, the ``candidates`` count
     and the certified ``verdict`` (stable True, False, None undecided) at the best gain;
-    ``bracket`` is then best ± gain_error."""
+    ``bracket`` is then best ± gain_error. So has a searched optimum refined to a level
+    point (``kind`` "level of two branches (refined)", no ``candidates``)."""
 
     model: str
     method: str
@@ -82,9 +85,12 @@ class Tuning:
                         f"(grid spacing {self.spacing:.3g}: a minimum narrower than it can be missed)")
             solved = {}
         else:
-            accuracy = (f"the optimum of D + {self.gain} N solved as a value ({self.kind}, the best of "
-                        f"{self.candidates} candidates): {self.gain} to {self.gain_error:.2g}, the "
-                        f"{self.measure_name} to {self.measure_error:.2g} (rounding estimates)")
+            how = (f"the optimum of D + {self.gain} N solved as a value ({self.kind}, the best of "
+                   f"{self.candidates} candidates)" if self.candidates is not None else
+                   f"the search's optimum solved as the level point of the two rightmost branches (a minimum "
+                   f"narrower than the grid spacing {self.spacing:.3g} can be missed)")
+            accuracy = (f"{how}: {self.gain} to {self.gain_error:.2g}, the {self.measure_name} to "
+                        f"{self.measure_error:.2g} (rounding estimates)")
             solved = {"optimum": self.kind, "stable_at_best": self.verdict}
         return {"model": self.model, "method": self.method, self.gain: self.best, self.measure_name: self.measure,
                 **solved, "bracket": list(self.bracket), "grid_spacing": self.spacing, "accuracy": accuracy,
@@ -122,6 +128,7 @@ def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None =
     m = _method(model, method)
     grid = np.linspace(lo, hi, points)
     solved = _solved(model, m, gain, lo, hi, params)
+    refined = None
     if solved is not None:
         found, rate, loop = solved
         best, measure = found.gain, found.measure * rate
@@ -137,6 +144,10 @@ def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None =
                                                   TOLERANCE * (hi - lo))
         candidates = [(values[i], grid[i]), (fc, c), (fd, d)]
         measure, best = min((v, g) for v, g in candidates if math.isfinite(v))
+        refined = _refined(model, m, gain, lo, hi, best, measure, params) if m.kind in REFINED_KINDS else None
+        if refined is not None:
+            best, measure, gain_error, measure_error, verdict = refined
+            a, b = max(best - gain_error, lo), min(best + gain_error, hi)
     critical = margin = None
     try:
         critical = float(sweeps.critical_gain(model, gain, method=m.name, **params)[gain])
@@ -152,18 +163,23 @@ def tune(model: str, gain: str, lo: float, hi: float, /, *, method: str | None =
         except (ValueError, Undecided):
             margin = None
         delay = name
-    extra = {} if solved is None else dict(
-        kind=found.kind, gain_error=found.gain_error, measure_error=found.measure_error * rate,
-        candidates=len(solved[2].candidates), verdict=solved[2].verdict)
+    extra = {}
+    if solved is not None:
+        extra = dict(kind=found.kind, gain_error=found.gain_error, measure_error=found.measure_error * rate,
+                     candidates=len(solved[2].candidates), verdict=solved[2].verdict)
+    elif refined is not None:
+        extra = dict(kind="level of two branches (refined)", gain_error=gain_error, measure_error=measure_error,
+                     verdict=verdict)
     return Tuning(model, m.name, gain, float(best), "spectral_radius" if m.discrete else "abscissa", float(measure),
                   (float(a), float(b)), float(grid[1] - grid[0]), critical,
                   critical / best if critical is not None and best > 0 else None, delay, margin,
                   int(np.count_nonzero(~np.isfinite(values))), grid, values, **extra)
 
 
-def _coefficients(model: str, m, gain: str, g: float, params: dict) -> tuple[np.ndarray, float]:
-    """The generated polynomial's coefficients (highest first) of method ``m`` at ``gain`` = g
-    and the factor from its roots to the reported ones (the time scale of a dimensional call)."""
+def _outputs(model: str, m, gain: str, g: float, params: dict) -> tuple[list, dict, float]:
+    """The outputs of method ``m``'s generated function at ``gain`` = g, the method's
+    values, and the factor from its roots to the reported ones (the time scale of a
+    dimensional call, else 1)."""
     spec = _method_spec(model, m)
     call = _call(model, spec, {**params, gain: g})
     values = _checked(model, spec, call.values())
@@ -171,7 +187,53 @@ def _coefficients(model: str, m, gain: str, g: float, params: dict) -> tuple[np.
     inputs = {k: v for k, v in values.items() if k in set(function.input_names)}
     out = runtime.call(model, function, "python", inputs, flatten=False)
     rate = 1.0 if m.discrete else verdicts._root_rate(call)
-    return np.ravel([out[o.name] for o in function.outputs]).astype(float), float(rate)
+    return [out[o.name] for o in function.outputs], values, float(rate)
+
+
+def _coefficients(model: str, m, gain: str, g: float, params: dict) -> tuple[np.ndarray, float]:
+    """The generated polynomial's coefficients (highest first) of method ``m`` at ``gain`` = g
+    and the factor from its roots to the reported ones."""
+    outputs, _, rate = _outputs(model, m, gain, g, params)
+    return np.ravel(outputs).astype(float), rate
+
+
+REFINED_KINDS = ("delay", "eigenvalues", "map")
+"""Methods whose search's optimum is refined to a level point (:mod:`derive.tune_delay`)."""
+
+
+def _matrices(model: str, m, gain: str, params: dict):
+    """g → (A0, [(A_i, τ_i), …]) of an exact-delay method (zero delays folded into A0), or
+    (A, []) of a state matrix or a map."""
+    def matrices(g: float):
+        outputs, values, _ = _outputs(model, m, gain, g, params)
+        if m.kind != "delay":
+            return np.array(outputs[0], dtype=float), []
+        return decide._undelayed_terms(*decide._delayed(outputs, m, values), m)
+    return matrices
+
+
+def _refined(model: str, m, gain: str, lo: float, hi: float, best: float, measure: float, params: dict):
+    """(gain, measure, gain error, measure error, verdict) of the level point of the two
+    top branches next to the searched ``best`` of a matrix method (:mod:`derive.tune_delay`),
+    confirmed by the verdict there; None where the optimum is no such point or the
+    refinement is not confirmed (the search's answer stands)."""
+    name = "spectral_radius" if m.discrete else "abscissa"
+    try:
+        found = verdicts.stability(model, method=m.name, **{**params, gain: best})
+        rate = _outputs(model, m, gain, best, params)[2]
+        roots = [complex(re, im) / rate for re, im in found["roots"]]
+        solved = tune_delay.refined(_matrices(model, m, gain, params), roots, best, lo, hi, m.discrete)
+        if solved is None:
+            return None
+        g, la, _, gain_error, measure_error = solved
+        checked = verdicts.stability(model, method=m.name, **{**params, gain: float(g)})
+    except (ValueError, ArithmeticError, np.linalg.LinAlgError, Undecided):
+        return None
+    value = (abs(la) if m.discrete else la.real) * rate
+    scale = max(1.0, abs(value))
+    if not (abs(checked[name] - value) <= 1e-8 * scale and value <= measure + 1e-9 * scale):
+        return None
+    return float(g), float(value), float(gain_error), float(measure_error * rate), checked["stable"]
 
 
 def affine_loop(model: str, m, gain: str, lo: float, hi: float, params: dict):

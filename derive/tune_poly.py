@@ -91,6 +91,10 @@ class Loop:
     def dp(self, lam, g):
         return np.polyval(self.dD, lam) + g * np.polyval(self.dN, lam)
 
+    def dg(self, lam, g):
+        """∂p/∂g = N(λ)."""
+        return np.polyval(self.N, lam)
+
     def scale(self, lam, g) -> float:
         """The size of the terms of p(λ; g): its rounding is about EPS times this."""
         return float(np.polyval(np.abs(self.D) + abs(g) * np.abs(self.N), abs(lam)))
@@ -221,10 +225,12 @@ def _continued(loop: Loop, z: complex, g0: float, g: float) -> complex:
     return complex(loop.polished(guess, g, steps=NEWTON_STEPS)[0])
 
 
-def _level(loop: Loop, a: complex, b: complex, g0: float):
+def level(loop, a: complex, b: complex, g0: float):
     """Newton on p(λ_a; g) = 0, p(λ_b; g) = 0, v(λ_a) = v(λ_b) from the branches a, b at g0:
     (g, λ_a, λ_b, gain error, measure error), or None where it does not converge. A real
-    root keeps one unknown, a pair two (σ, ω)."""
+    root keeps one unknown, a pair two (σ, ω). ``loop`` is a :class:`Loop` or any
+    characteristic function with its ``p``, ``dp`` (∂/∂λ), ``dg`` (∂/∂g), ``value``,
+    ``scale`` (the size of the terms of p) and ``discrete``."""
     real_a, real_b = a.imag == 0, b.imag == 0
     x = np.array([g0, a.real] + ([] if real_a else [a.imag]) + [b.real] + ([] if real_b else [b.imag]), float)
     split = 2 if real_a else 3
@@ -249,7 +255,7 @@ def _level(loop: Loop, a: complex, b: complex, g0: float):
         J = np.zeros((len(x), len(x)))
         row = 0
         for lam, real, col in ((la, real_a, 1), (lb, real_b, split)):
-            n_lam, d = np.polyval(loop.N, lam), loop.dp(lam, g)
+            n_lam, d = loop.dg(lam, g), loop.dp(lam, g)
             if real:
                 J[row, 0], J[row, col] = n_lam.real, d.real
                 row += 1
@@ -399,7 +405,7 @@ def _events(loop: Loop, left: _Node, right: _Node, match: np.ndarray) -> tuple[l
         delta_r = right.values[match[a]] - right.values[b_right]
         g0 = left.g + h * delta_l / (delta_l - delta_r) if delta_l != delta_r else left.g + h / 2
         lam_a, lam_b = _continued(loop, left.modes[a], left.g, g0), _continued(loop, left.modes[b], left.g, g0)
-        solved = _level(loop, lam_a, lam_b, g0)
+        solved = level(loop, lam_a, lam_b, g0)
         if solved is None:
             return [], True
         g, la, lb, gain_error, measure_error = solved

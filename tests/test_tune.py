@@ -1,7 +1,8 @@
 """``tune`` against brute force: the tuned gain and its measure against a dense scan of
 the spectral radius of the generated map by numpy's eigenvalues, and of the exact delay
-engine's abscissa; the margins at the tuned gain against the critical-gain and
-delay-margin searches; the command line."""
+engine's abscissa (the search's optimum refined to the level point of its two rightmost
+branches: level in the engine's roots); the margins at the tuned gain against the
+critical-gain and delay-margin searches; the command line."""
 from __future__ import annotations
 
 import numpy as np
@@ -34,6 +35,12 @@ def test_the_tuned_delay_gain_against_a_dense_exact_scan():
     values = np.array([api.stability("cooperating", s=s, **params).abscissa for s in scan])
     assert found.measure <= values.min() + 1e-9
     assert abs(found.best - scan[int(np.argmin(values))]) <= 2 * (scan[1] - scan[0])
+    # the search's optimum is solved as the level point of a real root and a pair
+    assert found.kind == "level of two branches (refined)" and found.verdict is True
+    roots = api.stability("cooperating", s=found.best, **params).roots
+    top = sorted(roots, key=lambda z: -z[0])[:3]
+    assert max(z[0] for z in top) - min(z[0] for z in top) <= 1e-12
+    assert found.measure == pytest.approx(top[0][0], abs=1e-13)
     assert found.critical == pytest.approx(api.critical_gain("cooperating", "s", **params).critical)
     assert found.gain_margin == pytest.approx(found.critical / found.best)
     margin = api.delay_margin("cooperating", "tau", s=found.best, **{k: v for k, v in params.items() if k != "tau"})
