@@ -116,10 +116,10 @@ class Loop:
         real = best.imag == 0
         residual = np.abs(self.p(best, g))
         for _ in range(steps):
-            with np.errstate(divide="ignore", invalid="ignore"):
+            with np.errstate(all="ignore"):  # a step to infinity is not kept
                 step = best - self.p(best, g) / self.dp(best, g)
-            step = np.where(real, step.real + 0j, step)
-            r = np.abs(self.p(step, g))
+                step = np.where(real, step.real + 0j, step)
+                r = np.abs(self.p(step, g))
             better = r < residual
             if not better.any():
                 break

@@ -3,7 +3,8 @@ independent numerics: the level point of docs/simulate-and-tune.md's counterexam
 50-digit mpmath solution of its equations; seeded random (D, N) of degree 2 to 6, in s and in
 z, against a brute-force scan written here (numpy roots of the polynomial on a dense grid, the
 best grid gain's bracket narrowed by golden-section search); built-in methods against the
-eigenvalues of their state matrix or map and against act_and_wait's generated tuned gain."""
+eigenvalues of their state matrix or map and against act_and_wait's generated tuned gain, and
+the state matrix's refined search (``derive.tune_delay``) against the polynomial's solved point."""
 from __future__ import annotations
 
 import math
@@ -130,13 +131,18 @@ def _drill_lag_abscissa(f: float, params: dict) -> float:
 
 
 @pytest.mark.slow
-def test_the_drill_lag_against_its_state_matrix():
+def test_the_drill_lag_against_its_state_matrix_and_the_refined_matrix_search():
     params = dict(alpha=2.0, beta=0.1, mu=1.0, tau=0.1)
     found = api.tune("drill", "f", 0.01, 5.0, method="lag", points=11, **params)
     assert found.kind is not None and found.kind.startswith("level") and found.verdict is True
     scan, _ = _scanned(lambda f: _drill_lag_abscissa(f, params), 0.01, 5.0, 1001)
     assert found.measure <= scan + 1e-9
     assert _drill_lag_abscissa(found.best, params) == pytest.approx(found.measure, abs=1e-9)
+    # the state matrix's search, refined to its level point (derive.tune_delay), lands on the same point
+    refined = api.tune("drill", "f", 0.01, 5.0, method="eig", points=41, **params)
+    assert refined.kind == "level of two branches (refined)"
+    assert refined.best == pytest.approx(found.best, rel=1e-10)
+    assert refined.measure == pytest.approx(found.measure, rel=1e-12)
 
 
 def test_a_gain_that_enters_nonlinearly_keeps_the_search():
