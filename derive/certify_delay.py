@@ -20,10 +20,11 @@ f(λ) = det Δ(λ), Δ(λ) = λI − A0 − Σ A_i e^{−λτ_i} (real A_i: f(λ
   is the change of arg f along its upper half divided by π, i.e. Stépán's formula
   N = n/2 + (Arg g(iR) − Δ_[0,R] arg f(iω))/π, g(λ) = f(λ)/λⁿ (on the arc g lies in the
   open right half-plane, so its change there is the principal-argument difference; g(R)
-  is real positive). The segment [0, R] is split into pieces [a, b] on each of which the
-  ball image of f over the whole box i[a, b] excludes 0: then f(iω) stays in that convex
+  is real positive). The segment [0, R] is split into pieces [a, b] on each of which an
+  enclosure of f over the whole box i[a, b] (the ball image, else the mean-value form
+  f(iω_m) + f'(i[a, b])·(i[a, b] − iω_m)) excludes 0: then f(iω) stays in that convex
   set, an open half-plane through 0 holds it, f has no zero on the piece and its arg
-  changes there by Arg(f(ib)/f(ia)) exactly. Pieces whose image contains 0 are halved
+  changes there by Arg(f(ib)/f(ia)) exactly. Pieces whose enclosure contains 0 are halved
   (adaptively); the sum is a ball, and N is the one integer in it.
 
 Each decision escalates in precision (:data:`PRECISIONS`), the generated function
@@ -357,11 +358,20 @@ def _comparison_reach(system: _System, radius: float, free: int, points: int = 6
 
 
 def _box_change(system: _System, a: float, b: float, value):
-    """The change of arg f(iω) over [a, b] where the ball image of f over the whole box i[a, b]
+    """The change of arg f(iω) over [a, b] where an enclosure of f over the whole box X = i[a, b]
     excludes 0 (f then stays in that convex set, an open half-plane through 0 holds it, and its
-    arg changes by Arg(f(ib)/f(ia)) exactly), else None."""
+    arg changes by Arg(f(ib)/f(ia)) exactly), else None. The enclosure: the ball image f(X), or
+    where that holds 0 the mean-value form f(iω_m) + f'(X)(X − iω_m) (ω_m the middle; f(z) −
+    f(iω_m) = (z − iω_m) times the mean of f' on the segment, which lies in the convex box
+    f'(X)): next to a root on the axis the ball image of the determinant overestimates by a
+    factor of about a hundred, the mean-value form by little, so that far fewer pieces around
+    the root are halved."""
     flint = system.flint
-    image = system.value(flint.acb(0, flint.arb(a).union(flint.arb(b))))
+    box = flint.acb(0, flint.arb(a).union(flint.arb(b)))
+    image = system.value(box)
+    middle = 0.5 * (a + b)
+    if not (image.is_finite() and not image.contains(0)) and a < middle < b:
+        image = value(middle) + system.slope(box) * (box - flint.acb(0, middle))
     if not (image.is_finite() and not image.contains(0)):
         return None
     change = (value(b) / value(a)).arg()

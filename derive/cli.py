@@ -172,6 +172,9 @@ intervals after it. The fields:
                   (destabilizing: roots move right as the delay grows; stabilizing: left; tangent)
   edges           how the edges were found
   enclosure       the margin's proven enclosure [lo, hi]
+  confirmed_stable_at, unstable_at  the delays beside the enclosure decided stable and unstable by
+                  certified verdicts (2.5e-13 relative beyond its ends, doubling up to 2e-12)
+  confirmed_by    how each of the two was decided: double (the exact engine) or balls, N bits
   proof           how the margin was proven: the crossing det Delta(i omega; DELAY) = 0 unique in a Krawczyk
                   box in ball arithmetic, transversal, or "edge not proven" and why
   exact, error_vs_exact, warning  an approximate method's margin against the exact one"""

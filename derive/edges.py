@@ -11,7 +11,13 @@ until the lower is decided stable and the upper decided unstable; the edge (a ch
 decided verdict) lies between. Where the crossing is simple and the verdicts are
 certified, the relative width is about 1e-13 (within the declared accuracy of the
 data); a ``value`` that the verdicts do not confirm within :data:`LAST` is dropped for
-the bracket's own midpoint."""
+the bracket's own midpoint.
+
+A proven enclosure (an exact-delay edge proven on its crossing condition,
+:mod:`derive.edge_proof`) is confirmed the same way (:func:`confirm`): the verdicts at its
+stable end·(1 − δ) and its unstable end·(1 + δ), δ from :data:`CONFIRM_FIRST` doubling up
+to :data:`CONFIRM_LAST`, so that the confirmed bracket is about 1e-12 relative wide; a
+verdict on the wrong side means that another root is involved."""
 from __future__ import annotations
 
 import math
@@ -24,16 +30,38 @@ FIRST = 2.5e-14
 """The first relative distance from the value at which the verdicts are asked."""
 LAST = 1e-4
 """No confirmation beyond this relative distance: the value is not the edge."""
+CONFIRM_FIRST = 2.5e-13
+"""The first relative distance from a proven enclosure's ends at which the verdicts confirm
+it (both sides at it: a confirmed bracket about 5e-13 relative wider than the enclosure)."""
+CONFIRM_LAST = 2e-12
+"""No confirmation of a proven enclosure beyond this relative distance (four tries a side)."""
+
+
+@dataclass(frozen=True)
+class Confirmed:
+    """The verdicts beside a proven enclosure (:func:`confirm`): decided stable at
+    ``stable_at`` and decided unstable at ``unstable_at`` (None where no verdict within
+    :data:`CONFIRM_LAST` was), and per side (stable, unstable) whether a verdict there, nearer
+    than the confirming one, was decided the other way (another root is involved)."""
+
+    stable_at: float | None
+    unstable_at: float | None
+    contradicted: tuple[bool, bool]
+    by: tuple[str, str] = ("", "")
+    """How each side's verdict was decided (the caller's words, e.g. the engine and precision)."""
 
 
 @dataclass(frozen=True)
 class Edge:
     """An edge ``value`` and its enclosure [``lo``, ``hi``]: decided stable at ``lo``
-    and decided unstable at ``hi`` (or the reverse for an upper edge)."""
+    and decided unstable at ``hi`` (or the reverse for an upper edge), or, for an edge
+    proven on its crossing condition, the proven enclosure with the verdicts beside it
+    (``confirmed``)."""
 
     value: float
     lo: float
     hi: float
+    confirmed: Confirmed | None = None
 
     @property
     def width(self) -> float:
@@ -67,13 +95,13 @@ def zero(margin: Callable[[float], float], a: float, b: float) -> float | None:
 
 
 def _side(verdict: Callable[[float], object], value: float, sign: float, want: bool,
-          limit: float) -> tuple[float | None, bool]:
-    """The nearest of value·(1 + sign·δ), δ = FIRST·2^k up to ``limit`` (absolute
-    distance), at which the verdict is ``want`` (None if none), and whether every verdict
-    asked before it was undecided (none contradicted the value)."""
-    delta, clear = FIRST, True
-    while delta <= LAST:
-        g = value * (1.0 + sign * delta) if value else sign * delta
+          limit: float, first: float = FIRST, last: float = LAST) -> tuple[float | None, bool]:
+    """The nearest of value·(1 ± δ) on the side of ``sign`` (sign·δ at 0), δ = ``first``·2^k up to ``last``
+    and ``limit`` (absolute distance), at which the verdict is ``want`` (None if none), and
+    whether every verdict asked before it was undecided (none contradicted the value)."""
+    delta, clear = first, True
+    while delta <= last:
+        g = value * (1.0 + sign * math.copysign(delta, value)) if value else sign * delta
         if abs(g - value) > limit:
             return None, clear
         found = verdict(g)
@@ -110,3 +138,14 @@ def refine(verdict: Callable[[float], object], margin: Callable[[float], float] 
     if found is None and margin is not None:
         found = confirmed(zero(margin, min(stable, unstable), max(stable, unstable)))
     return found
+
+
+def confirm(verdict: Callable[[float], object], lo: float, hi: float, up: float) -> Confirmed:
+    """The verdicts beside the proven enclosure [``lo``, ``hi``] of an edge that is stable
+    below and unstable above it for ``up`` > 0 (the reverse for ``up`` < 0): the nearest
+    decided-stable value past its stable end and decided-unstable value past its unstable
+    end (:func:`_side`, δ from :data:`CONFIRM_FIRST` to :data:`CONFIRM_LAST`)."""
+    stable_end, unstable_end = (lo, hi) if up > 0 else (hi, lo)
+    stable_at, stable_clear = _side(verdict, stable_end, -up, True, math.inf, CONFIRM_FIRST, CONFIRM_LAST)
+    unstable_at, unstable_clear = _side(verdict, unstable_end, up, False, math.inf, CONFIRM_FIRST, CONFIRM_LAST)
+    return Confirmed(stable_at, unstable_at, (not stable_clear, not unstable_clear))

@@ -247,6 +247,11 @@ class StableIntervals(Result):
         proven (the crossing pair solved and proven unique in a Krawczyk box, transversal,
         between the bracket's decided verdicts; :mod:`derive.edge_proof`), or why it was not
         (then the enclosure is the verdicts', as for other methods).
+    confirmations : list of dict or None
+        For an exact delay method, one per entry of ``enclosures``: for a proven edge the
+        certified verdicts beside its enclosure (``stable_at``, ``unstable_at``, ``by``, as
+        ``confirmed_stable_at``, ``unstable_at`` and ``confirmed_by`` of
+        :class:`CriticalGain`), None for an edge that was not proven.
     certified : str or None
         A range next to 0 certified stable by the model's generated exact crossing
         function and the exact engine, where the sampled verdicts were undecided.
@@ -271,6 +276,7 @@ class StableIntervals(Result):
     edges: str
     enclosures: list | None = None
     proofs: list | None = None
+    confirmations: list | None = None
     certified: str | None = None
     exact: dict | None = None
     error_vs_exact: float | None = None
@@ -350,7 +356,15 @@ class CriticalGain(Result):
         The generated exact crossing function whose value is the edge (confirmed by the
         exact engine's verdicts on both sides, or the search's own bracket around it).
     confirmed_stable_at : float or None
-        The gain below that edge at which the exact engine confirmed stability.
+        The gain below that edge at which the exact engine confirmed stability; for a
+        proven edge the certified verdict at the enclosure's lower end·(1 − δ), δ from
+        2.5e-13 (so that [``confirmed_stable_at``, ``unstable_at``] is about 1e-12 relative
+        wide), or the search's bracket where that verdict stayed undecided.
+    confirmed_by : list of str or None
+        For a proven edge: how the verdicts at [``confirmed_stable_at``, ``unstable_at``]
+        were decided, ``double`` (the exact engine) or ``balls, N bits``
+        (:mod:`derive.certify_delay` at N bits), or the bracket's verdict where the
+        certified ones were undecided.
     proof : str or None
         For an exact delay method: how the edge was proven (the crossing pair
         det Δ(iω; g) = 0 solved and proven unique in a Krawczyk box whose g-interval is
@@ -382,6 +396,7 @@ class CriticalGain(Result):
     frequency_unit: str | None = None
     edge: str | None = None
     confirmed_stable_at: float | None = None
+    confirmed_by: list | None = None
     proof: str | None = None
     exact: float | None = None
     error_vs_exact: float | None = None
@@ -430,6 +445,12 @@ class DelayMargin(Result):
         [lo, hi] of a margin found by the search policy and solved as a value: for an
         exact delay method the proven enclosure of the crossing (``proof``), else decided
         stable at lo, decided unstable at hi (:mod:`derive.edges`).
+    confirmed_stable_at, unstable_at : float or None
+        For a margin solved as a value: the delays beside it decided stable and unstable
+        (for a proven margin the certified verdicts beside its enclosure, as for
+        :class:`CriticalGain`; None on a side they left undecided).
+    confirmed_by : list of str or None
+        How those two verdicts were decided (as for :class:`CriticalGain`).
     proof : str or None
         How the margin was proven, or why it was not (as for :class:`CriticalGain`).
     edges : str
@@ -453,6 +474,9 @@ class DelayMargin(Result):
     frequency: float | None = None
     crossing_frequencies: list | None = None
     enclosure: list | None = None
+    confirmed_stable_at: float | None = None
+    unstable_at: float | None = None
+    confirmed_by: list | None = None
     proof: str | None = None
     edges: str | None = None
     exact: float | None = None

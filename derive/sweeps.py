@@ -7,6 +7,7 @@ rests on decided verdicts only; where an undecided one would change it,
 :class:`~derive.decide.Undecided` carries the decided part."""
 from __future__ import annotations
 
+import dataclasses
 import math
 import operator
 
@@ -181,9 +182,10 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     verdict = _labels(gain, _verdict(model, m, spec, call, gain, domain), reasons, in_c)
     found = _crossing_intervals(model, m, call, gain, lo, hi, verdict)
     if found is not None:
-        found, enclosures, proofs = _form_edges(model, m, call, gain, domain, found, lo, hi)
+        found, enclosures, proofs, confirmations = _form_edges(model, m, call, gain, domain, found, lo, hi)
         return {"intervals": found, "method": m.name, "edges": "exact crossings of the gain-delay form",
-                **({"enclosures": enclosures, "proofs": proofs} if enclosures else {})}
+                **({"enclosures": enclosures, "proofs": proofs, "confirmations": confirmations}
+                   if enclosures else {})}
     grid = np.linspace(lo, hi, samples)
     if in_c is not None:
         in_c.prefetch(grid)  # the grid stage in one C call; bisection and undecided points per point
@@ -201,10 +203,11 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
         where = ", ".join(f"[{a!r}, {b!r}]" for a, b in undecided)
         raise Undecided(f"{m.name}: the verdict is undecided for {gain} in {where} ({reasons[0]})",
                         {"intervals": result, "undecided": undecided})
-    result, enclosures, proofs = _interval_edges(model, m, call, gain, domain, runs, result, in_c)
+    result, enclosures, proofs, confirmations = _interval_edges(model, m, call, gain, domain, runs, result, in_c)
     details = {"method": m.name, "edges": f"verdict sampled at {samples} points, changes bisected"
                                           + (", each edge solved and proved (enclosures)" if enclosures else ""),
-               **({"enclosures": enclosures} if enclosures else {}), **({"proofs": proofs} if proofs else {}),
+               **({"enclosures": enclosures} if enclosures else {}),
+               **({"proofs": proofs, "confirmations": confirmations} if proofs else {}),
                **({"certified": f"({gain} = 0, {certified!r}) stable by the generated exact crossing function, "
                                 "confirmed by the exact engine"} if certified is not None else {})}
     if m.approximates:
@@ -233,7 +236,7 @@ def _interval_edges(model: str, m: Method, call: units.Call, gain: str, domain: 
     range's ends stay."""
     spec = _method_spec(model, m)
     roots = _verdict(model, m, spec, call, gain, domain)
-    solved, enclosures, proofs = {}, [], []
+    solved, enclosures, proofs, confirmations = {}, [], [], []
     crossing = _crossing_edge(model, m, call, gain, domain) if m.exact_delay else None
     for left, right in zip(runs[:-1], runs[1:]):
         if {left.verdict, right.verdict} != {True, False}:
@@ -248,7 +251,8 @@ def _interval_edges(model: str, m: Method, call: units.Call, gain: str, domain: 
             enclosures.append([found.lo, found.hi])
             if m.exact_delay:
                 proofs.append(why)
-    return [(solved.get(a, a), solved.get(b, b)) for a, b in intervals], enclosures, proofs
+                confirmations.append(_confirmed_entry(proven, stable, unstable))
+    return [(solved.get(a, a), solved.get(b, b)) for a, b in intervals], enclosures, proofs, confirmations
 
 
 def _form_edges(model: str, m: Method, call: units.Call, gain: str, domain: str, intervals: list, lo: float,
@@ -258,7 +262,7 @@ def _form_edges(model: str, m: Method, call: units.Call, gain: str, domain: str,
     the stable side the interval that an exact verdict labelled), the enclosures and the
     proofs of the edges that were; an edge not proven keeps the form's value."""
     roots = _verdict(model, m, _method_spec(model, m), call, gain, domain)
-    solved, enclosures, proofs = {}, [], []
+    solved, enclosures, proofs, confirmations = {}, [], [], []
     for a, b in intervals:
         for edge, inward in ((a, 1.0), (b, -1.0)):
             if edge in (lo, hi) or edge in solved:
@@ -271,7 +275,18 @@ def _form_edges(model: str, m: Method, call: units.Call, gain: str, domain: str,
                 solved[edge] = proven.value
                 enclosures.append([proven.lo, proven.hi])
                 proofs.append(why)
-    return [(solved.get(a, a), solved.get(b, b)) for a, b in intervals], enclosures, proofs
+                confirmations.append(_confirmed_entry(proven, None, None))
+    return [(solved.get(a, a), solved.get(b, b)) for a, b in intervals], enclosures, proofs, confirmations
+
+
+def _confirmed_entry(proven: edges.Edge | None, stable: float | None, unstable: float | None) -> dict | None:
+    """An entry of a sweep's ``confirmations``: the decided verdicts beside the proven edge
+    (:func:`_beside`; ``stable``, ``unstable`` the bracket's ends where decided verdicts hold
+    them) as ``stable_at``, ``unstable_at`` and ``by``, or None for an edge not proven."""
+    if proven is None:
+        return None
+    stable_at, unstable_at, by = _beside(proven, stable, unstable)
+    return {"stable_at": stable_at, "unstable_at": unstable_at, "by": by}
 
 
 def _certified_from_zero(model: str, m: Method, spec: Function, call: units.Call, gain: str,
@@ -406,9 +421,10 @@ def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str
     found = proven or _refined(model, m, call, gain, domain, roots, edge.stable, edge.unstable, in_c, crossing)
     if found is not None:
         by = {"edge": crossing[0]} if crossing and found.value == crossing[1] else {}
-        ends = (edge.unstable, edge.stable) if proven else (found.hi, found.lo)
-        partial = {gain: found.value, "unstable_at": ends[0], **result, "accuracy": found.hi - found.lo,
-                   "enclosure": [found.lo, found.hi], "confirmed_stable_at": ends[1], **by}
+        below, above, paths = _beside(found, edge.stable, edge.unstable)
+        partial = {gain: found.value, "unstable_at": above, **result, "accuracy": found.hi - found.lo,
+                   "enclosure": [found.lo, found.hi], "confirmed_stable_at": below, **by,
+                   **({"confirmed_by": paths} if paths else {})}
     if found is not None or why:
         partial["proof"] = why
     values, _ = roots(partial["unstable_at"])
@@ -428,6 +444,25 @@ def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str
         if rate != 1.0:
             extra["frequency_unit"] = "Hz"
     return {**partial, "type": kind, "critical_root": [float(critical.real), float(critical.imag)], **extra}
+
+
+SEARCHED = "double (the bracket's verdict)"
+"""How a side that the certified verdicts beside a proven edge did not confirm was decided."""
+
+
+def _beside(found: edges.Edge, stable: float | None, unstable: float | None) -> tuple:
+    """(decided stable at, decided unstable at, how each was decided or None) beside the edge
+    ``found`` between ``stable`` and ``unstable``: for a proven edge the certified verdicts
+    that confirmed it (:func:`_confirmation`), on a side they did not the bracket's end
+    (None: no decided verdict there); for an edge of the verdicts (:func:`derive.edges.refine`)
+    its enclosure's ends."""
+    c = found.confirmed
+    if c is None:
+        return (found.lo, found.hi, None) if unstable > stable else (found.hi, found.lo, None)
+    fallback = [SEARCHED if end is not None else "not confirmed" for end in (stable, unstable)]
+    return (c.stable_at if c.stable_at is not None else stable,
+            c.unstable_at if c.unstable_at is not None else unstable,
+            [path or otherwise for path, otherwise in zip(c.by, fallback)])
 
 
 def _refined(model: str, m: Method, call: units.Call, gain: str, domain: str, roots, stable: float,
@@ -516,11 +551,13 @@ def _crossing_critical(model: str, m: Method, spec: Function, call: units.Call, 
     extra = {"frequency": float(abs(critical.imag)) / (2 * math.pi),
              **({"frequency_unit": "Hz"} if rate != 1.0 else {})}
     proven, why = _proven(model, m, call, gain, roots, below, above, found)
+    below, above, paths = _beside(proven, below, above) if proven else (below, above, None)
     value = {gain: proven.value, "unstable_at": above, "accuracy": proven.hi - proven.lo,
              "enclosure": [proven.lo, proven.hi]} if proven else {gain: edge, "unstable_at": above,
                                                                     "accuracy": above - edge}
     return {**value, **result, **({"edge": name} if value[gain] == edge else {}),
-            "confirmed_stable_at": below, "type": classify.root_kind(critical),
+            "confirmed_stable_at": below, **({"confirmed_by": paths} if paths else {}),
+            "type": classify.root_kind(critical),
             "critical_root": [float(critical.real), float(critical.imag)], **extra,
             "proof": why}
 
@@ -531,9 +568,11 @@ def _proven(model: str, m: Method, call: units.Call, gain: str, roots, stable: f
     delay method solved on its crossing condition and proven (:func:`derive.edge_proof.prove`:
     a unique crossing in a Krawczyk box, transversal in the direction of the verdict change),
     started from the crossing function's value (where it lies in the bracket) or the bracket's
-    middle and the engine's rightmost root there: (the edge, how it was proven), or (None, why not);
-    (None, "") for a method that is not an exact delay one. The value is the crossing
-    function's where the proven enclosure holds it, else the proven crossing's middle.
+    middle and the engine's rightmost root there, then confirmed by certified verdicts beside the
+    enclosure (:func:`_confirmation`, in the edge's ``confirmed``): (the edge, how it was proven),
+    or (None, why not), also where a confirming verdict is decided the other way; (None, "") for a
+    method that is not an exact delay one. The value is the crossing function's where the proven
+    enclosure holds it, else the proven crossing's middle.
     ``sides``: what decided the two sides (default: the verdicts at ``stable`` and ``unstable``)."""
     if not m.exact_delay:
         return None, ""
@@ -574,12 +613,51 @@ def _proven(model: str, m: Method, call: units.Call, gain: str, roots, stable: f
     if not proof.transversal or (proof.rate_lo > 0) != (toward > 0):
         return None, ("edge not proven: the crossing is not proven transversal in the direction of the verdict change "
                       "(a tangency or a double crossing): the enclosure is the verdicts'")
+    confirmed, said = _confirmation(model, m, call, gain, lo, hi, 1.0 if unstable > stable else -1.0)
+    if confirmed is None:
+        return None, f"edge not proven: the crossing [{lo!r}, {hi!r}] is proven, but {said}"
     edge_value = value if crossing and lo <= crossing[1] <= hi else 0.5 * (lo + hi)
     text = (f"crossing det Delta(i omega; {target}) = 0 proven unique in a box (Krawczyk, {proof.bits} bits), "
             f"omega in [{proof.omega_lo!r}, {proof.omega_hi!r}]; transversal, d Re lambda/d{target} in "
             f"[{proof.rate_lo:.6g}, {proof.rate_hi:.6g}]; "
-            + (sides or f"decided stable at {stable!r} and unstable at {unstable!r}"))
-    return edges.Edge(edge_value, lo, hi), text
+            + (sides or f"decided stable at {stable!r} and unstable at {unstable!r}") + f"; {said}")
+    return edges.Edge(edge_value, lo, hi, confirmed), text
+
+
+def _confirmation(model: str, m: Method, call: units.Call, gain: str, lo: float, hi: float,
+                  up: float) -> tuple[edges.Confirmed | None, str]:
+    """The certified verdicts beside the proven enclosure [``lo``, ``hi``] of an edge stable
+    below and unstable above it for ``up`` > 0 (:func:`derive.edges.confirm`): each by the
+    double engine, in balls (:mod:`derive.certify_delay`, escalating in precision) where it is
+    undecided so close to the edge. (the confirmation with the path of each side's verdict in
+    ``by``, what it says), or (None, why) where a verdict beside the enclosure is decided the
+    other way (another root is involved there)."""
+    spec = _method_spec(model, m)
+    asked = {}
+
+    def verdict(g: float) -> bool | None:
+        try:
+            _, result = _roots(model, m, _checked(model, spec, call.values(g)))
+        except ValueError as error:
+            result = {"stable": None, "reason": str(error)}
+        certified = result.get("certified")
+        asked[g] = (result["stable"], f"balls, {certified['bits']} bits" if certified else "double",
+                    result.get("reason", "undecided"))
+        return result["stable"]
+
+    found = edges.confirm(verdict, lo, hi, up)
+    sides = (("stable", found.stable_at, True), ("unstable", found.unstable_at, False))
+    on_side = {want: [g for g in asked if (g < lo) == ((up > 0) == want)] for want in (True, False)}
+    for (_, _, want), contradicted in zip(sides, found.contradicted):
+        if contradicted:
+            g = next(g for g in on_side[want] if asked[g][0] is (not want))
+            return None, (f"the verdict beside it at {gain} = {g!r} is {'unstable' if want else 'stable'} "
+                          f"({asked[g][1]}): another root is involved there (the enclosure is the verdicts')")
+    by = tuple(asked[at][1] if at is not None else "" for _, at, _ in sides)
+    said = [f"{name} at {at!r} ({path})" if at is not None else
+            f"{name} side not confirmed within {edges.CONFIRM_LAST:g} relative ({asked[on_side[want][-1]][2]})"
+            for (name, at, want), path in zip(sides, by)]
+    return dataclasses.replace(found, by=by), "confirmed by certified verdicts: " + ", ".join(said)
 
 
 def _scaled_in_balls(model: str, call: units.Call) -> tuple[dict, object]:
@@ -646,7 +724,8 @@ def delay_margin(model: str, delay: str, /, *, method: str | None = None, **para
         result = {delay: found[delay], "model": model, "method": m.name,
                   **({"unit": units.unit(model, delay)} if call.dimensional else {}),
                   "frequency": found.get("frequency"),
-                  **({"enclosure": found["enclosure"]} if "enclosure" in found else {}),
+                  **{key: found[key] for key in ("enclosure", "confirmed_stable_at", "unstable_at", "confirmed_by")
+                     if key in found and "enclosure" in found},
                   **({"proof": found["proof"]} if "proof" in found else {}),
                   "edges": "critical value of the delay by the search policy"
                   + (", solved as a value and proved (enclosure)" if "enclosure" in found else "")}
@@ -691,6 +770,8 @@ def _exact_margin(model, m, spec, call, delay, domain, form, gain) -> dict:
     if proven:
         margin = proven.value
         intervals[0] = (0.0, margin)
+        stable_at, unstable_at, paths = _beside(proven, None, None)
+        proof.update({"confirmed_stable_at": stable_at, "unstable_at": unstable_at, "confirmed_by": paths})
     return {delay: margin, "model": model, "method": m.name, **proof, **({"proof": why} if why else {}),
             **({"unit": units.unit(model, delay)} if call.dimensional else {}),
             "intervals": intervals, "verified": found.verified, "checked_up_to": found.checked_up_to / scale,

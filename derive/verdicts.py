@@ -32,8 +32,9 @@ def _scaled_roots(result: dict, rate: float) -> dict:
 SWEPT_IN_DOUBLE = ("delay", "pade")
 """Kinds whose verdicts a sweep takes from the double engine alone (``in_sweep``): their
 certification in balls (an argument-principle contour, :mod:`derive.certify_delay`) costs
-about a second at a point next to an edge, where a sweep asks dozens of verdicts; the edge
-itself is solved as a value (:mod:`derive.edges`)."""
+up to a second at a point next to an edge, where a sweep asks dozens of verdicts; the edge
+itself is solved as a value (:mod:`derive.edges`), and an exact-delay edge proven on its crossing
+condition is confirmed by two certified verdicts beside it (:func:`derive.sweeps._confirmation`)."""
 
 
 def _roots(model: str, method: Method, values: dict, in_sweep: bool = False) -> tuple[np.ndarray, dict]:
