@@ -117,12 +117,20 @@ the float-rounded inputs rounded once to float, within two float ulps: tests/tes
 BISECTIONS = 2 * ITERATIONS
 """Bisection steps of one root at most: geometric while the bracket spans more than a factor 2
 (about 11 over the whole double range), then arithmetic to adjacent doubles (53)."""
+PI_LOW = 1.2246467991473532e-16
+"""π − fl(π): π = math.pi + PI_LOW to about 1e-32 (:func:`_multiple`)."""
 TINY = 2.2250738585072014e-308
 """The smallest positive normal double: the left end of a bracket that starts at 0."""
 SPLIT = 134217729.0
 """Veltkamp's splitting constant 2^27 + 1 of double (:func:`_two_product`)."""
 SPLIT_LIMIT = 2.0**995
 """The largest factor (and product) :func:`_two_product` splits: SPLIT times it stays finite."""
+POLISH = 2
+"""Newton steps of the final polish of a crossing delay on its crossing pair (:func:`_polish_delay`)."""
+POLISH_BELOW = 1.0
+"""The phase θ = ωτ0 below which a crossing delay is polished: there |D + g N| = |g N| |1 − e^{−iθ}| < |g N|
+cancels and |D| − |g||N| loses digits that the crossing pair in C = D + g N keeps; above it the polish's
+residual, rounded to ε |g N|, is no better than the phase of C/(g N)."""
 CONDITION = 4.0
 """The checked accurate domain: a result whose error bound CONDITION ε K exceeds
 :data:`ACCURACY` is refused (status LIMIT), K its relative condition in units of the machine
@@ -144,6 +152,7 @@ _RETRIES, _LEVEL_CELLS, _LEVEL_STEP, _LEVEL_GROWTH, _LEVEL_MARGIN = RETRIES, LEV
     LEVEL_MARGIN
 _BISECTIONS, _TINY, _CONDITION, _ACCURACY, _EPSILON = BISECTIONS, TINY, CONDITION, ACCURACY, 2.0**-52
 _SPLIT, _SPLIT_LIMIT = SPLIT, SPLIT_LIMIT
+_POLISH, _POLISH_BELOW, _PI, _PI_LOW = POLISH, POLISH_BELOW, math.pi, PI_LOW
 _OK, _LIMIT, _UNSTABLE = OK, LIMIT, UNSTABLE
 
 
@@ -349,18 +358,29 @@ def _structured(c, w, tr, ti, rho):
     return total
 
 
+def _turn(w, tau):
+    """(cos ωτ, sin ωτ) with ωτ taken exactly as the pair of :func:`_two_product` (ph + pl): the cosine and sine
+    of ph corrected to first order in pl, so that the phase of e^{iωτ} errs by about ε and not by ε ωτ (the
+    rounding of the product, 3e-14 rad at ωτ = 1e3, which moves a crossing gain next to a resonance by as much
+    relative); beyond SPLIT_LIMIT the rounded product's."""
+    ph, pl = _two_product(w, tau)
+    c, s = math.cos(ph), math.sin(ph)
+    return c - pl * s, s + pl * c
+
+
 def _crossing_gain(d, r, n, m, tau, w):
     """(|g|, K) of the crossing refined to ω = w: |g| = ω^m |W̃|/|N| at the
     crossing itself, a fraction δ of an ulp from w (solved on the linear model of W̃ and N there: at a sharp
     resonance the phase turns by up to 1e-4 over one ulp and g with it), and its relative condition K in
     units of the machine epsilon: the rounding of the coefficients of D̃, R̃, N (:func:`_structured`) and of
-    ωτ, the compensated evaluation's error (:func:`_rounding`) through magnitude and phase (1 + |ρ|,
-    ρ = d log g/dω over du/dω), the error of δ, and the linear model's, δ² |W̃″|/|W̃| (|W̃″| bounded by
+    τ (a scaled input; the product ωτ itself is exact, :func:`_turn`), the compensated evaluation's error
+    (:func:`_rounding`) through magnitude and phase (1 + |ρ|, ρ = d log g/dω over du/dω), the error of δ, and
+    the linear model's, δ² |W̃″|/|W̃| (|W̃″| bounded by
     (len/ω + τ)² Σ|c_k| ω^k). K = inf where W̃, N or the phase's speed vanish."""
     dr, di, ddr, ddi = _axis(d, w)
     rr, ri, drr, dri = _axis(r, w)
     nr, ni, dnr, dni = _axis(n, w)
-    c, s = math.cos(w * tau), math.sin(w * tau)
+    c, s = _turn(w, tau)
     wr, wi = dr * c - di * s + rr, dr * s + di * c + ri
     vr, vi = ddr + tau * dr, ddi + tau * di
     dwr, dwi = vr * c - vi * s + drr, vr * s + vi * c + dri
@@ -519,8 +539,19 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
     return used
 
 
+def _multiple(k, tau):
+    """(w, δ): kπ/τ = w + δ to about ε² (π as the pair PI + PI_LOW, the products by :func:`_two_product`, the
+    division's remainder exact), w the double kπ/τ of the scan."""
+    p, pe = _two_product(k, _PI)
+    w = p / tau
+    t, te = _two_product(w, tau)
+    return w, ((p - t) - te + (pe + k * _PI_LOW)) / tau
+
+
 def _scan_real(d, n, tau, a, b, best, used, found):
-    """The real case: the crossings ω = kπ/τ in [a, b) with g = −(−1)^k D N̄/|N|²."""
+    """The real case: the crossings ω = kπ/τ in [a, b) with g = −(−1)^k D N̄/|N|², D and N taken at kπ/τ
+    itself, the fraction of an ulp :func:`_multiple` gives from the double ω on their linear models (next to a
+    resonance of D the gain moves by ω D′/D times the rounding of ω)."""
     if not (tau > 0.0 and b * tau / math.pi < 2.0**52):  # also a delay so large that ceil would overflow
         return -1
     k0, k1 = max(1.0, math.ceil(a * tau / math.pi)), math.ceil(b * tau / math.pi) - 1.0
@@ -528,9 +559,10 @@ def _scan_real(d, n, tau, a, b, best, used, found):
         return -1
     for i in range(max(int(k1 - k0) + 1, 0)):
         k = k0 + i
-        w = k * math.pi / tau
-        dr, di, _, _ = _axis(d, w)
-        nr, ni, _, _ = _axis(n, w)
+        w, move = _multiple(k, tau)
+        dr, di, ddr, ddi = _axis(d, w)
+        nr, ni, dnr, dni = _axis(n, w)
+        dr, di, nr, ni = dr - move * ddi, di + move * ddr, nr - move * dni, ni + move * dnr
         den = nr * nr + ni * ni
         if den > 0.0:
             g = (dr * nr + di * ni) / den
@@ -882,6 +914,36 @@ def _crossing_frequency(d, n, g, x):
     return w, abs(theta) / w
 
 
+def _polish_delay(c, n, g, delta, theta):
+    """Newton's method (POLISH steps) on the crossing pair of a delay, G(δ, θ) = C(i(ω + δ)) + g N(i(ω + δ))
+    (e^{−iθ} − 1) = 0 with C = D + g N, from (δ, θ): C and N on their linear models at the double ω, c = (re,
+    im, re′, im′, ω) of C there (compensated, :func:`_axis_sum`), n = (re, im, re′, im′) of N, and e^{−iθ} − 1
+    = −2 sin²(θ/2) − i sin θ without cancellation. Next to a root of C on the axis (θ small) the residual is a
+    sum of small terms, while |D| − |g||N|, which fixed δ, cancels: each step takes ω from G itself. Returns
+    (δ, θ) after the steps (stopped at a singular Jacobian or a step that is not finite), or the start where
+    that leaves θ ∈ [0, 2π) or |δ| <= ω/2."""
+    cr, ci, dcr, dci, _ = c
+    nr, ni, dnr, dni = n
+    start = (delta, theta)
+    for _ in range(_POLISH):
+        vr, vi, yr, yi = cr - delta * dci, ci + delta * dcr, nr - delta * dni, ni + delta * dnr
+        half = math.sin(0.5 * theta)
+        co, si = math.cos(theta), math.sin(theta)
+        er, ei = -2.0 * half * half, -si
+        gr, gi = vr + g * (yr * er - yi * ei), vi + g * (yr * ei + yi * er)
+        ar, ai = dcr + g * (dnr * er - dni * ei), dci + g * (dnr * ei + dni * er)
+        j11, j21 = -ai, ar
+        j12, j22 = g * (yi * co - yr * si), -g * (yr * co + yi * si)
+        det = j11 * j22 - j12 * j21
+        if not (det != 0.0 and math.isfinite(det)):
+            break
+        step_d, step_t = -(gr * j22 - j12 * gi) / det, -(j11 * gi - gr * j21) / det
+        if not (math.isfinite(step_d) and math.isfinite(step_t)):
+            break
+        delta, theta = delta + step_d, theta + step_t
+    return (delta, theta) if 0.0 <= theta < 2.0 * math.pi and abs(delta) <= 0.5 * c[4] else start
+
+
 def _crossing_delay(d, n, g, x):
     """(ω, τ0, K) of the crossing at x = ω² (a root of p − g² q located to adjacent doubles): ω and the
     smallest delay τ0 = θ/ω >= 0 taken at the crossing itself, a fraction δ of an ulp from √x (solved on the
@@ -906,6 +968,7 @@ def _crossing_delay(d, n, g, x):
     if not abs(delta) <= 0.5 * w:
         return w, 0.0, math.inf
     vr, vi, yr, yi = cr - delta * dci, ci + delta * dcr, nr - delta * dni, ni + delta * dnr
+    base = w
     w += delta
     # e^{-iωτ} = −D/(g N) = 1 − q, q = (D + g N)/(g N) from C = D + g N itself: θ = atan2(Im q, 1 − Re q) in
     # [0, 2π) keeps its digits where θ is small (D + g N has a root next to iω), where −D/(g N) is next to 1.
@@ -914,9 +977,15 @@ def _crossing_delay(d, n, g, x):
     theta = math.atan2(qi, 1.0 - qr)
     if theta < 0.0:
         theta += 2.0 * math.pi
+    move = delta
+    if theta < _POLISH_BELOW:
+        move, theta = _polish_delay((cr, ci, dcr, dci, base), (nr, ni, dnr, dni), g, delta, theta)
+    at, low = _two_sum(base, move)
+    tau0 = theta / at
+    tau0 -= tau0 * low / at
     s = w * slope
     if not (theta > 0.0 and s != 0.0):
-        return w, theta / w, math.inf
+        return base + move, tau0, math.inf
     turn = -w * ((ddr * dr + ddi * di) / ad2 - (dnr * nr + dni * ni) / an2)
     sigma = (turn / theta - 1.0) / s
     ad, an, ac = math.sqrt(ad2), math.sqrt(an2), math.sqrt(cr * cr + ci * ci)
@@ -932,7 +1001,7 @@ def _crossing_delay(d, n, g, x):
                                  + delta * delta * spread / _EPSILON)
                  + phase * math.sqrt(qr * qr + qi * qi) / theta
                  + 4.0 + 16.0 * (len(d) + len(n)) * abs(s * sigma * delta) / w)
-    return w, theta / w, condition
+    return base + move, tau0, condition
 
 
 def _delay_margin(d, n, p, q, g):
@@ -994,15 +1063,15 @@ def _nearest_factors(factors, tau, sides, lower):
     return best[0], best[1], best[2], best[3], _OK
 
 
-GENERATED = ("_EXPANSIONS", "_ITERATIONS", "_CELLS", "_PHASE", "_RESOLUTION", "_OK", "_LIMIT", "_UNSTABLE",
-             "_axis", "_slope", "_degree", "_root_bound", "_window", "_point", "_record", "_refine",
-             "_step", "_scan", "_scan_real", "_first_level", "_nearest_gains", "_derivative", "_bisect_monotone",
-             "_BISECTIONS", "_TINY", "_CONDITION", "_ACCURACY", "_EPSILON", "_magnitude", "_finite", "_log_slopes",
-             "_crossing_gain", "_structured", "_rounding", "_two_sum", "_two_product", "_SPLIT", "_SPLIT_LIMIT",
-             "_checked", "_unresolved", "_still_bounds", "_excess", "_value", "_crossing_delay", "_axis_sum",
-             "_positive_roots", "_routh_count", "_hurwitz", "_crossing_frequency", "_delay_margin", "_lower_stable",
-             "_nearest_factors", "_RETRIES", "_LEVEL_CELLS", "_LEVEL_STEP", "_LEVEL_GROWTH", "_LEVEL_MARGIN",
-             "_level_poly", "_level_set", "_difference")
+GENERATED = ("_EXPANSIONS", "_ITERATIONS", "_CELLS", "_PHASE", "_RESOLUTION", "_OK", "_LIMIT", "_UNSTABLE", "_axis",
+             "_slope", "_degree", "_root_bound", "_window", "_point", "_record", "_refine", "_step", "_scan",
+             "_scan_real", "_first_level", "_nearest_gains", "_derivative", "_bisect_monotone", "_BISECTIONS", "_TINY",
+             "_CONDITION", "_ACCURACY", "_EPSILON", "_magnitude", "_finite", "_log_slopes", "_crossing_gain",
+             "_structured", "_rounding", "_two_sum", "_two_product", "_SPLIT", "_SPLIT_LIMIT", "_checked", "_turn",
+             "_polish_delay", "_POLISH", "_POLISH_BELOW", "_multiple", "_PI", "_PI_LOW", "_unresolved", "_still_bounds",
+             "_excess", "_value", "_crossing_delay", "_axis_sum", "_positive_roots", "_routh_count", "_hurwitz",
+             "_crossing_frequency", "_delay_margin", "_lower_stable", "_nearest_factors", "_RETRIES", "_LEVEL_CELLS",
+             "_LEVEL_STEP", "_LEVEL_GROWTH", "_LEVEL_MARGIN", "_level_poly", "_level_set", "_difference")
 """The constants and helpers a generated standalone Python module embeds (by value, by source)."""
 
 

@@ -455,6 +455,8 @@ def crossing_code(derivation: Derivation, model: str) -> dict | None:
             "expansions": gain_delay.EXPANSIONS, "iterations": gain_delay.ITERATIONS, "cells": gain_delay.CELLS,
             "bisections": gain_delay.BISECTIONS, "condition": repr(gain_delay.CONDITION),
             "accuracy": repr(gain_delay.ACCURACY), "split_limit": repr(gain_delay.SPLIT_LIMIT),
+            "polish": gain_delay.POLISH, "polish_below": repr(gain_delay.POLISH_BELOW),
+            "pi_low": repr(gain_delay.PI_LOW),
             "phase": repr(gain_delay.PHASE), "resolution": repr(gain_delay.RESOLUTION),
             "retries": gain_delay.RETRIES, "level_cells": gain_delay.LEVEL_CELLS,
             "level_step": repr(gain_delay.LEVEL_STEP), "level_growth": repr(gain_delay.LEVEL_GROWTH),
