@@ -29,6 +29,7 @@ from derive import gain_delay, runtime
 FUNCTIONS = ("drill.fstar_exact", "drill.kF_star_exact", "drill.tau_margin_exact", "drill.T_margin_exact",
              "two_dof_delay.stable_P_exact", "cooperating.sstar_exact", "cooperating.kp_star_exact")
 ULPS4 = 4 * 2.0**-53
+"""Four ulps, relative, counted at the bottom of a binade (an ulp is 2^-53 to 2^-52 of the value)."""
 
 
 def _value(c, lam):

@@ -13,7 +13,7 @@ import pytest
 from derive import api, runtime
 
 ULPS4 = 4 * 2.0**-53
-"""Four ulps, relative."""
+"""Four ulps, relative, counted at the bottom of a binade (an ulp is 2^-53 to 2^-52 of the value): 4.4e-16."""
 
 
 def _captured(function: str, entry: str, point: dict):
@@ -54,7 +54,8 @@ def _solved(d, n, gain=None, tau=None, start=(0.0, 0.0)):
                                    dict(alpha=0.06284508865486749, beta=0.0, mu=0.00556800554364833,
                                         tau=10.562007904198001)])
 def test_a_crossing_gain_at_a_long_delay_is_within_4_ulps(point):
-    """ωτ = 2.1e3 and 141: before the polish 5.2e2 and 56 ulps off the crossing of its own coefficients."""
+    """ωτ = 2.1e3 and 141: before the polish 1.1e-13 and 1.2e-14 relative off the crossing of its own
+    coefficients (1036 and 112 units of 2^-53), now 1.3 and 0.2."""
     out, (factors, tau, _, _) = _captured("fstar_exact", "_nearest_factors", point)
     d, _, n = factors[0][:3]
     w, g = _solved(d, n, tau=tau, start=(out["omega_exact"], out["fstar_exact"]))
@@ -65,7 +66,7 @@ def test_a_crossing_gain_at_a_long_delay_is_within_4_ulps(point):
 
 def test_a_delay_margin_with_a_tiny_phase_is_within_4_ulps():
     """θ = ωτ0 = 7e-8 (α = 1e-10, μ = 1e-5, a root of D + f N next to the axis): before the polish 4.2e-12
-    relative off the crossing of its own coefficients (about 1.9e4 ulps)."""
+    relative off the crossing of its own coefficients (3.8e4 units of 2^-53), now 0.1."""
     point = dict(alpha=9.765603015180438e-11, beta=0.0, mu=1.1443058613117466e-05, f=4.54871735619997e-06)
     out, (d, n, _, _, g) = _captured("tau_margin_exact", "_delay_margin", point)
     w, tau = _solved(d, n, gain=g, start=(out["omega_margin"], out["tau_margin"]))
