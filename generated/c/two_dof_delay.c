@@ -142,6 +142,8 @@ static int forcestab_work_fits(forcestab_work x)
    resolves the phase on that scale). */
 #define forcestab_two_dof_delay_crossing_RESOLUTION FORCESTAB_WORK_R(3.552713678800501e-15)
 #define forcestab_two_dof_delay_crossing_PI FORCESTAB_WORK_R(3.14159265358979323846)
+/* pi - PI (derive/gain_delay.py PI_LOW). */
+#define forcestab_two_dof_delay_crossing_PI_LOW FORCESTAB_WORK_R(1.2246467991473532e-16)
 #define forcestab_two_dof_delay_crossing_BISECTIONS 128
 #define forcestab_two_dof_delay_crossing_CONDITION FORCESTAB_WORK_R(4.0)
 /* The checked accurate domain: a result whose error bound CONDITION eps K (K its relative condition, eps the
@@ -152,6 +154,10 @@ static int forcestab_work_fits(forcestab_work x)
 /* Veltkamp's splitting constant 2^27 + 1 and the largest factor (and product) two_product splits. */
 #define forcestab_two_dof_delay_crossing_SPLIT FORCESTAB_WORK_R(134217729.0)
 #define forcestab_two_dof_delay_crossing_SPLIT_LIMIT FORCESTAB_WORK_R(3.3484643974570854e+299)
+/* Newton steps of the final polish of a crossing delay on its crossing pair, where its phase theta lies below
+   POLISH_BELOW (derive/gain_delay.py). */
+#define forcestab_two_dof_delay_crossing_POLISH 2
+#define forcestab_two_dof_delay_crossing_POLISH_BELOW FORCESTAB_WORK_R(1.0)
 /* The gain levels (derive/gain_delay.py): at most RETRIES smaller raises of one level, each a quarter of the last
    down to LEVEL_STEP, while the new cells predicted (tau times the new width over PHASE) exceed LEVEL_CELLS; a raise
    grows x4 up to LEVEL_GROWTH after one that scanned at most LEVEL_CELLS cells; LEVEL_MARGIN: the relative margin
@@ -383,6 +389,19 @@ static void forcestab_two_dof_delay_crossing_record(forcestab_work *best, int si
     }
 }
 
+/* (*c, *s) = (cos w tau, sin w tau) with w tau taken exactly as the pair of two_product (ph + pl): the cosine and
+   sine of ph corrected to first order in pl, so that the phase errs by about eps and not by eps w tau
+   (derive/gain_delay.py _turn). */
+static void forcestab_two_dof_delay_crossing_turn(forcestab_work w, forcestab_work tau, forcestab_work *c,
+        forcestab_work *s)
+{
+    forcestab_work pl;
+    const forcestab_work ph = forcestab_two_dof_delay_crossing_two_product(w, tau, &pl);
+    const forcestab_work c0 = FORCESTAB_WORK_COS(ph), s0 = FORCESTAB_WORK_SIN(ph);
+    *c = c0 - pl * s0;
+    *s = s0 + pl * c0;
+}
+
 /* *gain = |g| of the crossing refined to omega = w, taken at the crossing itself a fraction delta of an ulp from w
    (solved on the linear model of W and N there); returns its relative condition K in units of eps, inf where W,
    N or the phase's speed vanish (derive/gain_delay.py _crossing_gain). */
@@ -395,7 +414,8 @@ static forcestab_work forcestab_two_dof_delay_crossing_crossing_gain(const force
     forcestab_two_dof_delay_crossing_axis(r, nr, w, rv);
     forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
     *gain = FORCESTAB_WORK_INF;
-    const forcestab_work c = FORCESTAB_WORK_COS(w * tau), s = FORCESTAB_WORK_SIN(w * tau);
+    forcestab_work c, s;
+    forcestab_two_dof_delay_crossing_turn(w, tau, &c, &s);
     const forcestab_work wr = dv[0] * c - dv[1] * s + rv[0], wi = dv[0] * s + dv[1] * c + rv[1];
     const forcestab_work vr = dv[2] + tau * dv[0], vi = dv[3] + tau * dv[1];
     const forcestab_work dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
@@ -596,6 +616,19 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_work *d, int n
     return used;
 }
 
+/* k pi/tau = w + *move to about eps^2 (pi as PI + PI_LOW, the products by two_product, the division's remainder
+   exact), w the double k PI / tau (derive/gain_delay.py _multiple). */
+static forcestab_work forcestab_two_dof_delay_crossing_multiple(forcestab_work k, forcestab_work tau,
+        forcestab_work *move)
+{
+    forcestab_work pe, te;
+    const forcestab_work p = forcestab_two_dof_delay_crossing_two_product(k, forcestab_two_dof_delay_crossing_PI, &pe);
+    const forcestab_work w = p / tau;
+    const forcestab_work t = forcestab_two_dof_delay_crossing_two_product(w, tau, &te);
+    *move = ((p - t) - te + (pe + k * forcestab_two_dof_delay_crossing_PI_LOW)) / tau;
+    return w;
+}
+
 /* The real case: the crossings omega = k pi/tau in [a, b) with g = -(-1)^k D conj(N)/|N|^2 (an integer counter). */
 static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_work *d, int nd, const forcestab_work *n, int nn,
         forcestab_work tau, forcestab_work a, forcestab_work b, forcestab_work *best, long used)
@@ -610,12 +643,15 @@ static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_work *d, 
     for (long i = 0; i < count; ++i) {
         forcestab_work dv[4], nv[4], ls[3], lsn[3];
         const forcestab_work k = k0 + (forcestab_work)i;
-        const forcestab_work w = k * forcestab_two_dof_delay_crossing_PI / tau;
+        forcestab_work move;
+        const forcestab_work w = forcestab_two_dof_delay_crossing_multiple(k, tau, &move);
         forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
         forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
-        const forcestab_work den = nv[0] * nv[0] + nv[1] * nv[1];
+        const forcestab_work dr = dv[0] - move * dv[3], di = dv[1] + move * dv[2];
+        const forcestab_work nr_ = nv[0] - move * nv[3], ni = nv[1] + move * nv[2];
+        const forcestab_work den = nr_ * nr_ + ni * ni;
         if (den > FORCESTAB_WORK_R(0.0)) {
-            forcestab_work g = (dv[0] * nv[0] + dv[1] * nv[1]) / den;
+            forcestab_work g = (dr * nr_ + di * ni) / den;
             if (FORCESTAB_WORK_FMOD(k, FORCESTAB_WORK_R(2.0)) < FORCESTAB_WORK_R(0.5)) g = -g;
             if (!FORCESTAB_WORK_IS_ZERO(g)) {
                 forcestab_two_dof_delay_crossing_record(best, g > FORCESTAB_WORK_R(0.0) ? 1 : 0, FORCESTAB_WORK_FABS(g),

@@ -267,7 +267,9 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
 
 
 def _scan_real(d, n, tau, a, b, best, used, found):
-    """The real case: the crossings ω = kπ/τ in [a, b) with g = −(−1)^k D N̄/|N|²."""
+    """The real case: the crossings ω = kπ/τ in [a, b) with g = −(−1)^k D N̄/|N|², D and N taken at kπ/τ
+    itself, the fraction of an ulp :func:`_multiple` gives from the double ω on their linear models (next to a
+    resonance of D the gain moves by ω D′/D times the rounding of ω)."""
     if not (tau > 0.0 and b * tau / math.pi < 2.0**52):  # also a delay so large that ceil would overflow
         return -1
     k0, k1 = max(1.0, math.ceil(a * tau / math.pi)), math.ceil(b * tau / math.pi) - 1.0
@@ -275,9 +277,10 @@ def _scan_real(d, n, tau, a, b, best, used, found):
         return -1
     for i in range(max(int(k1 - k0) + 1, 0)):
         k = k0 + i
-        w = k * math.pi / tau
-        dr, di, _, _ = _axis(d, w)
-        nr, ni, _, _ = _axis(n, w)
+        w, move = _multiple(k, tau)
+        dr, di, ddr, ddi = _axis(d, w)
+        nr, ni, dnr, dni = _axis(n, w)
+        dr, di, nr, ni = dr - move * ddi, di + move * ddr, nr - move * dni, ni + move * dnr
         den = nr * nr + ni * ni
         if den > 0.0:
             g = (dr * nr + di * ni) / den
@@ -444,13 +447,14 @@ def _crossing_gain(d, r, n, m, tau, w):
     crossing itself, a fraction δ of an ulp from w (solved on the linear model of W̃ and N there: at a sharp
     resonance the phase turns by up to 1e-4 over one ulp and g with it), and its relative condition K in
     units of the machine epsilon: the rounding of the coefficients of D̃, R̃, N (:func:`_structured`) and of
-    ωτ, the compensated evaluation's error (:func:`_rounding`) through magnitude and phase (1 + |ρ|,
-    ρ = d log g/dω over du/dω), the error of δ, and the linear model's, δ² |W̃″|/|W̃| (|W̃″| bounded by
+    τ (a scaled input; the product ωτ itself is exact, :func:`_turn`), the compensated evaluation's error
+    (:func:`_rounding`) through magnitude and phase (1 + |ρ|, ρ = d log g/dω over du/dω), the error of δ, and
+    the linear model's, δ² |W̃″|/|W̃| (|W̃″| bounded by
     (len/ω + τ)² Σ|c_k| ω^k). K = inf where W̃, N or the phase's speed vanish."""
     dr, di, ddr, ddi = _axis(d, w)
     rr, ri, drr, dri = _axis(r, w)
     nr, ni, dnr, dni = _axis(n, w)
-    c, s = math.cos(w * tau), math.sin(w * tau)
+    c, s = _turn(w, tau)
     wr, wi = dr * c - di * s + rr, dr * s + di * c + ri
     vr, vi = ddr + tau * dr, ddi + tau * di
     dwr, dwi = vr * c - vi * s + drr, vr * s + vi * c + dri
@@ -546,6 +550,29 @@ def _checked(best, side, gain, condition):
     bound = _CONDITION * _EPSILON * condition
     if bound > _ACCURACY and gain * max(0.0, 1.0 - bound) < best[4 + side]:
         best[4 + side] = gain * max(0.0, 1.0 - bound)
+
+
+def _turn(w, tau):
+    """(cos ωτ, sin ωτ) with ωτ taken exactly as the pair of :func:`_two_product` (ph + pl): the cosine and sine
+    of ph corrected to first order in pl, so that the phase of e^{iωτ} errs by about ε and not by ε ωτ (the
+    rounding of the product, 3e-14 rad at ωτ = 1e3, which moves a crossing gain next to a resonance by as much
+    relative); beyond SPLIT_LIMIT the rounded product's."""
+    ph, pl = _two_product(w, tau)
+    c, s = math.cos(ph), math.sin(ph)
+    return c - pl * s, s + pl * c
+_POLISH = 2
+_POLISH_BELOW = 1.0
+
+
+def _multiple(k, tau):
+    """(w, δ): kπ/τ = w + δ to about ε² (π as the pair PI + PI_LOW, the products by :func:`_two_product`, the
+    division's remainder exact), w the double kπ/τ of the scan."""
+    p, pe = _two_product(k, _PI)
+    w = p / tau
+    t, te = _two_product(w, tau)
+    return w, ((p - t) - te + (pe + k * _PI_LOW)) / tau
+_PI = 3.141592653589793
+_PI_LOW = 1.2246467991473532e-16
 
 
 def _unresolved(best, found, side, glb, w):

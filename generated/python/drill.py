@@ -267,7 +267,9 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
 
 
 def _scan_real(d, n, tau, a, b, best, used, found):
-    """The real case: the crossings ω = kπ/τ in [a, b) with g = −(−1)^k D N̄/|N|²."""
+    """The real case: the crossings ω = kπ/τ in [a, b) with g = −(−1)^k D N̄/|N|², D and N taken at kπ/τ
+    itself, the fraction of an ulp :func:`_multiple` gives from the double ω on their linear models (next to a
+    resonance of D the gain moves by ω D′/D times the rounding of ω)."""
     if not (tau > 0.0 and b * tau / math.pi < 2.0**52):  # also a delay so large that ceil would overflow
         return -1
     k0, k1 = max(1.0, math.ceil(a * tau / math.pi)), math.ceil(b * tau / math.pi) - 1.0
@@ -275,9 +277,10 @@ def _scan_real(d, n, tau, a, b, best, used, found):
         return -1
     for i in range(max(int(k1 - k0) + 1, 0)):
         k = k0 + i
-        w = k * math.pi / tau
-        dr, di, _, _ = _axis(d, w)
-        nr, ni, _, _ = _axis(n, w)
+        w, move = _multiple(k, tau)
+        dr, di, ddr, ddi = _axis(d, w)
+        nr, ni, dnr, dni = _axis(n, w)
+        dr, di, nr, ni = dr - move * ddi, di + move * ddr, nr - move * dni, ni + move * dnr
         den = nr * nr + ni * ni
         if den > 0.0:
             g = (dr * nr + di * ni) / den
@@ -444,13 +447,14 @@ def _crossing_gain(d, r, n, m, tau, w):
     crossing itself, a fraction δ of an ulp from w (solved on the linear model of W̃ and N there: at a sharp
     resonance the phase turns by up to 1e-4 over one ulp and g with it), and its relative condition K in
     units of the machine epsilon: the rounding of the coefficients of D̃, R̃, N (:func:`_structured`) and of
-    ωτ, the compensated evaluation's error (:func:`_rounding`) through magnitude and phase (1 + |ρ|,
-    ρ = d log g/dω over du/dω), the error of δ, and the linear model's, δ² |W̃″|/|W̃| (|W̃″| bounded by
+    τ (a scaled input; the product ωτ itself is exact, :func:`_turn`), the compensated evaluation's error
+    (:func:`_rounding`) through magnitude and phase (1 + |ρ|, ρ = d log g/dω over du/dω), the error of δ, and
+    the linear model's, δ² |W̃″|/|W̃| (|W̃″| bounded by
     (len/ω + τ)² Σ|c_k| ω^k). K = inf where W̃, N or the phase's speed vanish."""
     dr, di, ddr, ddi = _axis(d, w)
     rr, ri, drr, dri = _axis(r, w)
     nr, ni, dnr, dni = _axis(n, w)
-    c, s = math.cos(w * tau), math.sin(w * tau)
+    c, s = _turn(w, tau)
     wr, wi = dr * c - di * s + rr, dr * s + di * c + ri
     vr, vi = ddr + tau * dr, ddi + tau * di
     dwr, dwi = vr * c - vi * s + drr, vr * s + vi * c + dri
@@ -548,6 +552,59 @@ def _checked(best, side, gain, condition):
         best[4 + side] = gain * max(0.0, 1.0 - bound)
 
 
+def _turn(w, tau):
+    """(cos ωτ, sin ωτ) with ωτ taken exactly as the pair of :func:`_two_product` (ph + pl): the cosine and sine
+    of ph corrected to first order in pl, so that the phase of e^{iωτ} errs by about ε and not by ε ωτ (the
+    rounding of the product, 3e-14 rad at ωτ = 1e3, which moves a crossing gain next to a resonance by as much
+    relative); beyond SPLIT_LIMIT the rounded product's."""
+    ph, pl = _two_product(w, tau)
+    c, s = math.cos(ph), math.sin(ph)
+    return c - pl * s, s + pl * c
+
+
+def _polish_delay(c, n, g, delta, theta):
+    """Newton's method (POLISH steps) on the crossing pair of a delay, G(δ, θ) = C(i(ω + δ)) + g N(i(ω + δ))
+    (e^{−iθ} − 1) = 0 with C = D + g N, from (δ, θ): C and N on their linear models at the double ω, c = (re,
+    im, re′, im′, ω) of C there (compensated, :func:`_axis_sum`), n = (re, im, re′, im′) of N, and e^{−iθ} − 1
+    = −2 sin²(θ/2) − i sin θ without cancellation. Next to a root of C on the axis (θ small) the residual is a
+    sum of small terms, while |D| − |g||N|, which fixed δ, cancels: each step takes ω from G itself. Returns
+    (δ, θ) after the steps (stopped at a singular Jacobian or a step that is not finite), or the start where
+    that leaves θ ∈ [0, 2π) or |δ| <= ω/2."""
+    cr, ci, dcr, dci, _ = c
+    nr, ni, dnr, dni = n
+    start = (delta, theta)
+    for _ in range(_POLISH):
+        vr, vi, yr, yi = cr - delta * dci, ci + delta * dcr, nr - delta * dni, ni + delta * dnr
+        half = math.sin(0.5 * theta)
+        co, si = math.cos(theta), math.sin(theta)
+        er, ei = -2.0 * half * half, -si
+        gr, gi = vr + g * (yr * er - yi * ei), vi + g * (yr * ei + yi * er)
+        ar, ai = dcr + g * (dnr * er - dni * ei), dci + g * (dnr * ei + dni * er)
+        j11, j21 = -ai, ar
+        j12, j22 = g * (yi * co - yr * si), -g * (yr * co + yi * si)
+        det = j11 * j22 - j12 * j21
+        if not (det != 0.0 and math.isfinite(det)):
+            break
+        step_d, step_t = -(gr * j22 - j12 * gi) / det, -(j11 * gi - gr * j21) / det
+        if not (math.isfinite(step_d) and math.isfinite(step_t)):
+            break
+        delta, theta = delta + step_d, theta + step_t
+    return (delta, theta) if 0.0 <= theta < 2.0 * math.pi and abs(delta) <= 0.5 * c[4] else start
+_POLISH = 2
+_POLISH_BELOW = 1.0
+
+
+def _multiple(k, tau):
+    """(w, δ): kπ/τ = w + δ to about ε² (π as the pair PI + PI_LOW, the products by :func:`_two_product`, the
+    division's remainder exact), w the double kπ/τ of the scan."""
+    p, pe = _two_product(k, _PI)
+    w = p / tau
+    t, te = _two_product(w, tau)
+    return w, ((p - t) - te + (pe + k * _PI_LOW)) / tau
+_PI = 3.141592653589793
+_PI_LOW = 1.2246467991473532e-16
+
+
 def _unresolved(best, found, side, glb, w):
     """A cell not resolved at RESOLUTION, where a crossing of |g| >= glb may hide: listed as
     a crossing of ``glb`` (``found``: conservative enumeration), else the doubt of its side
@@ -633,6 +690,7 @@ def _crossing_delay(d, n, g, x):
     if not abs(delta) <= 0.5 * w:
         return w, 0.0, math.inf
     vr, vi, yr, yi = cr - delta * dci, ci + delta * dcr, nr - delta * dni, ni + delta * dnr
+    base = w
     w += delta
     # e^{-iωτ} = −D/(g N) = 1 − q, q = (D + g N)/(g N) from C = D + g N itself: θ = atan2(Im q, 1 − Re q) in
     # [0, 2π) keeps its digits where θ is small (D + g N has a root next to iω), where −D/(g N) is next to 1.
@@ -641,9 +699,15 @@ def _crossing_delay(d, n, g, x):
     theta = math.atan2(qi, 1.0 - qr)
     if theta < 0.0:
         theta += 2.0 * math.pi
+    move = delta
+    if theta < _POLISH_BELOW:
+        move, theta = _polish_delay((cr, ci, dcr, dci, base), (nr, ni, dnr, dni), g, delta, theta)
+    at, low = _two_sum(base, move)
+    tau0 = theta / at
+    tau0 -= tau0 * low / at
     s = w * slope
     if not (theta > 0.0 and s != 0.0):
-        return w, theta / w, math.inf
+        return base + move, tau0, math.inf
     turn = -w * ((ddr * dr + ddi * di) / ad2 - (dnr * nr + dni * ni) / an2)
     sigma = (turn / theta - 1.0) / s
     ad, an, ac = math.sqrt(ad2), math.sqrt(an2), math.sqrt(cr * cr + ci * ci)
@@ -659,7 +723,7 @@ def _crossing_delay(d, n, g, x):
                                  + delta * delta * spread / _EPSILON)
                  + phase * math.sqrt(qr * qr + qi * qi) / theta
                  + 4.0 + 16.0 * (len(d) + len(n)) * abs(s * sigma * delta) / w)
-    return w, theta / w, condition
+    return base + move, tau0, condition
 
 
 def _axis_sum(d, n, g, w):
