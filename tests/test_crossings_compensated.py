@@ -38,6 +38,43 @@ def test_two_product_and_two_sum_are_exact():
         assert Fraction(s) + Fraction(e) == Fraction(a) + Fraction(b)
 
 
+def _axis_by_the_steps(c, w):
+    """The compensated Horner scheme composed of the two error-free steps (what
+    :func:`gain_delay._axis` writes out for speed)."""
+    re = im = rel = iml = dre = dim = 0.0
+    for k in range(len(c) - 1, -1, -1):
+        dre, dim = re - dim * w, im + dre * w
+        ph, pl = gain_delay._two_product(im, w)
+        qh, ql = gain_delay._two_product(re, w)
+        sh, sl = gain_delay._two_sum(c[k], -ph)
+        re, rel, im, iml = sh, sl - (pl + iml * w), qh, ql + rel * w
+    return re + rel, im + iml, dre, dim
+
+
+def test_the_written_out_axis_and_slope_are_the_steps_bit_for_bit():
+    """The scan's inner loop (``_axis``, ``_slope`` on ``_slope_terms``) computes the same doubles as the
+    error-free steps composed, signed zeros, infinities, NaN and the split limit included."""
+    rng = np.random.default_rng(23)
+    special = (0.0, -0.0, math.inf, -math.inf, math.nan, gain_delay.SPLIT_LIMIT, -2.0 * gain_delay.SPLIT_LIMIT, 1e-310)
+
+    def value():
+        if rng.random() < 0.1:
+            return special[int(rng.integers(len(special)))]
+        return float(rng.choice((-1.0, 1.0)) * 10.0 ** rng.uniform(-300.0, 300.0 if rng.random() < 0.3 else 20.0))
+
+    bits = np.array  # compared as the doubles' bit patterns: NaN and signed zeros exactly
+    for _ in range(20000):
+        c = [value() for _ in range(int(rng.integers(1, 9)))]
+        w = abs(value()) if rng.random() < 0.9 else value()
+        assert bits(gain_delay._axis(c, w)).view(np.uint64).tolist() == \
+            bits(_axis_by_the_steps(c, w)).view(np.uint64).tolist()
+        by_terms = 0.0
+        for k in range(len(c) - 1, 0, -1):
+            by_terms = by_terms * w + k * abs(c[k])
+        slope = gain_delay._slope(gain_delay._slope_terms(c), w)
+        assert bits([slope]).view(np.uint64).tolist() == bits([by_terms]).view(np.uint64).tolist()
+
+
 def test_two_product_beyond_the_split_limit_stays_finite():
     """A factor whose splitting would overflow keeps the plain product (error term 0), finite."""
     for a, b in ((1e300, 1e-5), (-1e308, 1e-300), (3e299, 1.0)):
