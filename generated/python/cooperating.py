@@ -67,22 +67,48 @@ def _axis(c, w):
     (re c, im c, re c′, im c′), by Horner's scheme in real arithmetic; c(iω) compensated (the
     rounding of every product and sum kept by :func:`_two_product`, :func:`_two_sum` and carried
     along, Graillat's compensated Horner): its error is about ε |c(iω)| + (2 len c)² ε² Σ|c_k| ω^k
-    instead of len c · ε Σ|c_k| ω^k, so Im D, which cancels at a resonance of D, keeps its digits."""
+    instead of len c · ε Σ|c_k| ω^k, so Im D, which cancels at a resonance of D, keeps its digits.
+    The two error-free steps are written out here (the same operations in the same order, w split
+    once, |x| < SPLIT_LIMIT as −SPLIT_LIMIT < x < SPLIT_LIMIT): this is the innermost loop of every scan."""
     re = im = rel = iml = dre = dim = 0.0
+    top = _SPLIT_LIMIT
+    split = -top < w < top
+    if split:
+        t = _SPLIT * w
+        wh = t - (t - w)
+        wl = w - wh
     for k in range(len(c) - 1, -1, -1):
         dre, dim = re - dim * w, im + dre * w
-        ph, pl = _two_product(im, w)
-        qh, ql = _two_product(re, w)
-        sh, sl = _two_sum(c[k], -ph)
+        ph, qh = im * w, re * w
+        pl = ql = 0.0
+        if split and -top < im < top and -top < ph < top:
+            t = _SPLIT * im
+            ah = t - (t - im)
+            al = im - ah
+            pl = ((ah * wh - ph) + ah * wl + al * wh) + al * wl
+        if split and -top < re < top and -top < qh < top:
+            t = _SPLIT * re
+            ah = t - (t - re)
+            al = re - ah
+            ql = ((ah * wh - qh) + ah * wl + al * wh) + al * wl
+        a, b = c[k], -ph
+        sh = a + b
+        t = sh - a
+        sl = (a - (sh - t)) + (b - t)
         re, rel, im, iml = sh, sl - (pl + iml * w), qh, ql + rel * w
     return re + rel, im + iml, dre, dim
 
 
-def _slope(c, w):
-    """Σ k |c_k| w^(k−1): a bound of |c′(iω)| for 0 <= ω <= w."""
+def _slope_terms(c):
+    """k |c_k| for k = len c − 1 down to 1: the coefficients of :func:`_slope`'s Horner scheme."""
+    return [k * abs(c[k]) for k in range(len(c) - 1, 0, -1)]
+
+
+def _slope(terms, w):
+    """Σ k |c_k| w^(k−1) (``terms`` from :func:`_slope_terms`): a bound of |c′(iω)| for 0 <= ω <= w."""
     s = 0.0
-    for k in range(len(c) - 1, 0, -1):
-        s = s * w + k * abs(c[k])
+    for t in terms:
+        s = s * w + t
     return s
 
 
@@ -200,6 +226,7 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
     by the cells of the module docstring. Returns the evaluations used so far, −1
     once more than CELLS."""
     affine = _degree(r) >= 0
+    td, tr, tn = _slope_terms(d), _slope_terms(r), _slope_terms(n)
     if tau * _RESOLUTION * max(a, _RESOLUTION * b) > _PHASE:
         return -1
     w = a
@@ -212,7 +239,7 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
         hmin = _RESOLUTION * max(w, _RESOLUTION * b)
         x = min(w + h, b)
         h = x - w
-        sd, sr, sn = _slope(d, x), _slope(r, x), _slope(n, x)
+        sd, sr, sn = _slope(td, x), _slope(tr, x), _slope(tn, x)
         ur = ar + h * sr
         lw = aw - h * (sd + sr + (tau * (ad + h * sd) if affine else 0.0))
         ln = an - h * sn
@@ -512,29 +539,6 @@ def _rounding(c, w, size):
     """The error of :func:`_axis`'s value of c(iω), |c(iω)| = ``size``, in units of ε: 2 |c(iω)| +
     4 (len c)² ε Σ|c_k| ω^k (the compensated scheme's bound, doubled for the complex steps)."""
     return 2.0 * size + 4.0 * len(c) * len(c) * _EPSILON * _magnitude(c, w)
-
-
-def _two_sum(a, b):
-    """(s, e) with s = fl(a + b) and a + b = s + e exactly (Knuth's TwoSum)."""
-    s = a + b
-    t = s - a
-    return s, (a - (s - t)) + (b - t)
-
-
-def _two_product(a, b):
-    """(p, e) with p = fl(a b) and a b = p + e exactly (Dekker's TwoProduct by Veltkamp's splitting, no
-    fused multiply-add); e = 0 where a factor or the product is beyond :data:`SPLIT_LIMIT` (the splitting
-    would overflow) and exact only up to the underflow of e."""
-    p = a * b
-    if not (abs(a) < _SPLIT_LIMIT and abs(b) < _SPLIT_LIMIT and abs(p) < _SPLIT_LIMIT):
-        return p, 0.0
-    t = _SPLIT * a
-    ah = t - (t - a)
-    al = a - ah
-    t = _SPLIT * b
-    bh = t - (t - b)
-    bl = b - bh
-    return p, ((ah * bh - p) + ah * bl + al * bh) + al * bl
 _SPLIT = 134217729.0
 _SPLIT_LIMIT = 3.3484643974570854e+299
 
