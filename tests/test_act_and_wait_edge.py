@@ -1,10 +1,14 @@
 """The act-and-wait search max_stable_P returns its edge as a value: P_star, solved on the
 unit circle inside the decided bracket [P_max, P_unstable] from the pencil of the monodromy,
 lies within 1e-12 relative of the true edge at seeded log-uniform points of the accurate
-domain (generated Python and C), and critical_gain's enclosure is as narrow. The reference
+domain and of its corner of small alpha and zeta, where the hold's closed forms cancel
+(generated Python and C), and critical_gain's enclosure is as narrow. The edge near the
+multiplier closest to the circle takes a few dozen evaluations of w, not the scan's 1100, and
+the C search skips it where P_star is NULL. The reference
 is independent of the generated code: the monodromy as the product of the K one-step maps
 (1), (5), (6) from mpmath's 50-digit matrix exponential of (18), its spectral radius by
 mpmath's eigenvalues."""
+import ctypes
 import functools
 import math
 
@@ -12,7 +16,7 @@ import mpmath
 import numpy as np
 import pytest
 
-from derive import api
+from derive import api, runtime, unit_circle
 
 MODEL = "act_and_wait"
 DIGITS = 50
@@ -47,12 +51,16 @@ def _radius(alpha: float, zeta: float, p, period: int, delay: int):
         return max(abs(z) for z in mpmath.eig(out, left=False, right=False))
 
 
-def _points(n: int, seed: int) -> list[dict]:
+SMALL = ((-3, math.log10(0.011)), (-3, math.log10(0.03)))
+"""log10 ranges of alpha and zeta of the corner where the hold's closed forms cancel."""
+
+
+def _points(n: int, seed: int, ranges=((-3, 1), (-3, 2))) -> list[dict]:
     """Seeded log-uniform points of the search's accurate domain (K small enough for the product)."""
     rng = np.random.default_rng(seed)
     found = []
     while len(found) < n:
-        alpha, zeta = 10 ** rng.uniform(-3, 1), 10 ** rng.uniform(-3, 2)
+        alpha, zeta = 10 ** rng.uniform(*ranges[0]), 10 ** rng.uniform(*ranges[1])
         period = int(rng.choice([1, 2, 3, 5, 10]))
         delay = 1 if period == 1 else int(rng.integers(1, period))
         if 2 * math.pi * alpha * period * zeta < 350 and (period > 1 or 2 * math.pi * alpha * zeta < 80):
@@ -66,10 +74,10 @@ def _is_edge(point: dict, lo: float, hi: float) -> bool:
     return _radius(point["alpha"], point["zeta"], lo, k, r) < 1 < _radius(point["alpha"], point["zeta"], hi, k, r)
 
 
-@pytest.mark.parametrize("backend", ["python", "c"])
-def test_the_generated_search_returns_the_edge_to_1e_12(backend):
+def _solved(backend: str, points: list[dict]) -> int:
+    """How many of the points have a decided bracket; each one's P_star within REL of the edge."""
     solved = 0
-    for point in _points(14, 26):
+    for point in points:
         try:
             out = api.evaluate(MODEL, "max_stable_P", backend=backend, **point)
         except api.Undecided:
@@ -80,7 +88,61 @@ def test_the_generated_search_returns_the_edge_to_1e_12(backend):
         assert lo <= star <= hi, point
         assert _is_edge(point, star * (1 - REL), star * (1 + REL)), point
         solved += 1
-    assert solved >= 8
+    return solved
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_the_generated_search_returns_the_edge_to_1e_12(backend):
+    assert _solved(backend, _points(14, 26)) >= 8
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_the_edge_is_as_accurate_at_small_alpha_and_zeta(backend):
+    """The hold's B from its Taylor series there (the closed form lost up to 2e-13 relative)."""
+    assert _solved(backend, _points(4, 11, SMALL)) >= 3
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_the_edge_is_as_accurate_at_more_points_of_the_small_corner(backend):
+    assert _solved(backend, _points(30, 12, SMALL)) >= 20
+
+
+def test_the_edge_takes_a_few_dozen_evaluations_of_w(monkeypatch):
+    """The refinement near the multiplier closest to the circle decides at every seeded point with a
+    decided bracket, the full scan (1100 evaluations) nowhere."""
+    calls = []
+    inner = unit_circle._edge_w
+    monkeypatch.setattr(unit_circle, "_edge_w", lambda *a: calls.append(1) or inner(*a))
+    checked = 0
+    for point in _points(20, 5) + _points(5, 6, SMALL):
+        try:
+            out = api.evaluate(MODEL, "max_stable_P", **point)
+        except api.Undecided:
+            continue
+        if not math.isfinite(out["P_unstable"]):
+            continue
+        pencil = api.evaluate(MODEL, "pencil", **point)
+        calls.clear()
+        star, found = unit_circle._unit_circle_edge(pencil["Phi0"], pencil["col"][0], pencil["row"][0],
+                                                    out["P_max"], out["P_unstable"])
+        assert found and star == out["P_star"] and len(calls) <= 60, (point, len(calls))
+        checked += 1
+    assert checked >= 12
+
+
+def test_the_c_search_skips_the_edge_where_p_star_is_null():
+    search = runtime.c_function(runtime._library(MODEL), "forcestab_act_and_wait_max_stable_P")
+    search.restype = ctypes.c_int
+    search.argtypes = [ctypes.c_double] * 4 + [ctypes.POINTER(ctypes.c_double)] * 3
+    point = _points(1, 26)[0]
+    lo, hi, star = ctypes.c_double(), ctypes.c_double(), ctypes.c_double()
+    args = [point[n] for n in ("alpha", "zeta", "K", "R")]
+    assert search(*args, ctypes.byref(lo), ctypes.byref(hi), ctypes.byref(star)) == 0
+    bracket = (lo.value, hi.value)
+    assert search(*args, ctypes.byref(lo), ctypes.byref(hi), None) == 0
+    assert (lo.value, hi.value) == bracket and bracket[0] <= star.value <= bracket[1]
+    assert search(*args, None, ctypes.byref(hi), None) != 0
 
 
 def test_critical_gain_prints_the_edge_with_an_enclosure_of_1e_12():

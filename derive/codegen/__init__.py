@@ -628,11 +628,15 @@ def _search_view(model: str, search: Search, test: Function, parameters: dict, b
 
 EDGE_TEXT = ("{star} is the {gain} at which a multiplier of the map Phi0 + {gain} c r^T ({pencil}) reaches the unit "
              "circle, solved inside the bracket: z = 1 or z = -1 with {gain} = 1/w(z), w(z) = r^T (zI - Phi0)^-1 c by "
-             "complex elimination on the map, or z = e^(i theta) where Im w = 0, found as a sign change on "
-             f"{unit_circle.EDGE_CELLS} cells log-uniform in theta from pi*{unit_circle.EDGE_LOWEST!r} to pi and "
-             "bisected to adjacent doubles (derive/unit_circle.py); the smallest such {gain} in the bracket (widened "
-             f"by {unit_circle.EDGE_SLACK!r} relative) is the edge. Accurate to about 1e-12 relative where the map "
-             "is (checked against 50-digit spectral radii in tests/test_own_sampled.py).")
+             "complex elimination on the map, or z = e^(i theta) where Im w = 0, found as a sign change of Im w near "
+             "the angle of the multiplier of the map at the bracket's midpoint closest to the circle (Durand-Kerner "
+             "on its characteristic polynomial) and narrowed by Illinois steps to adjacent doubles, some 20 "
+             "evaluations of w; where that yields no crossing in the bracket, as a sign change on "
+             f"{unit_circle.EDGE_CELLS} cells log-uniform in theta from pi*{unit_circle.EDGE_LOWEST!r} to pi, "
+             "narrowed alike (about 1100 evaluations; derive/unit_circle.py). The smallest such {gain} in the "
+             f"bracket (widened by {unit_circle.EDGE_SLACK!r} relative) is the edge. Accurate to about 1e-12 "
+             "relative where the map is (checked against 50-digit spectral radii in tests/test_own_sampled.py and "
+             "tests/test_act_and_wait_edge.py).")
 """How a search with an edge solves it, in words (C header, docstrings)."""
 
 
@@ -653,7 +657,9 @@ def edge_code(derivation: Derivation, model: str) -> dict | None:
         chunks.append("\n\n" + inspect.getsource(value).rstrip("\n") if callable(value) else f"{name} = {value!r}")
     return {"prefix": edge_prefix(model), "dim": max(f.outputs[1].expr.shape[1] for f in edges),
             "cells": unit_circle.EDGE_CELLS, "lowest": repr(unit_circle.EDGE_LOWEST),
-            "bisections": unit_circle.EDGE_BISECTIONS, "slack": repr(unit_circle.EDGE_SLACK),
+            "refine": unit_circle.EDGE_REFINE, "slack": repr(unit_circle.EDGE_SLACK),
+            "root_steps": unit_circle.EDGE_ROOT_STEPS, "spread": repr(unit_circle.EDGE_SPREAD),
+            "widenings": unit_circle.EDGE_WIDENINGS,
             "python": "\n".join(chunks)}
 
 
