@@ -17,6 +17,7 @@ quotes the figures.
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import sys
 import time
@@ -24,7 +25,7 @@ import time
 import mpmath
 import numpy as np
 
-from derive import balls, decide, models, runtime, spectral
+from derive import balls, decide, models, runtime
 from derive.lookup import _function, _method
 from derive.pipeline import reference
 
@@ -83,48 +84,94 @@ def _unstable_confirmed(a0, rest, roots) -> bool:
     return False
 
 
-def _winding_count(a0, rest, bound: float, limit: int) -> int | None:
-    """Stépán's count n/2 + (Arg g(iR) − Δ arg det Δ(iω)|_0^R)/π in mpmath: first samples
-    π/(16 n Σ τ) apart (e^{−iωτ} turns by less than π/16n between them), then halved
-    until every phase step is at most π/8. Where the uniform samples would exceed half of
-    ``limit`` (a stiff system: R up to 1e10), they stop at a quarter of it and continue on
-    a geometric grid (a quarter of ``limit``, ratio at most 1 + 1/(16 n)) up to R, also halved
-    until every phase step is at most π/8: a sampled reference, not a proof, independent of the
-    balls' comparison with det(λI − A0)."""
+def _sample(a0, rest, omega):
+    """det Δ(iω), ‖Δ(iω)⁻¹‖_F and each ‖Δ(iω)⁻¹A_k‖_F at the working precision, raised (doubled,
+    up to 400 digits) until Δ(iω)·Δ(iω)⁻¹ is within 1e-6 of I; None for the norms where Δ(iω)
+    is singular."""
+    lam = mpmath.mpc(0, omega)
     n = a0.rows
-    radius = mpmath.mpf(bound)
-    step = math.pi / (16 * n * sum(float(t) for _, t in rest))
-    first = max(16, math.ceil(bound / step))
-    if first <= limit // 2:
-        omega = [radius * k / first for k in range(first + 1)]
-    else:
-        uniform = limit // 4
-        knee = step * uniform
-        ratio = (bound / knee) ** (1.0 / uniform)
-        if ratio > 1 + 1 / (16 * n):
+    m = lam * mpmath.eye(n) - a0
+    for a, t in rest:
+        m -= a * mpmath.exp(-lam * t)
+    try:
+        inverse = mpmath.inverse(m)
+    except ZeroDivisionError:
+        return mpmath.mpf(0), None
+    if mpmath.mnorm(m * inverse - mpmath.eye(n), 1) >= 1e-6 and mpmath.mp.dps < 400:
+        with mpmath.workdps(2 * mpmath.mp.dps):
+            return _sample(a0, rest, omega)
+    return mpmath.det(m), [mpmath.mnorm(inverse, "f")] + [mpmath.mnorm(inverse * a, "f") for a, _ in rest]
+
+
+def _balanced(a0, rest):
+    """D⁻¹A0D and each D⁻¹A_kD for a diagonal D of powers of 2 that balances the row and column
+    norms of |A0| + Σ|A_k| (Osborne's iteration): det Δ is unchanged, and its smallest singular
+    value, which sets the count's steps, no longer reflects the scaling of the state."""
+    n = a0.rows
+    total = np.abs(np.array(a0.tolist(), dtype=float))
+    for a, _ in rest:
+        total += np.abs(np.array(a.tolist(), dtype=float))
+    scale = np.ones(n)
+    for _ in range(100):
+        changed = False
+        for i in range(n):
+            similar = total * scale[None, :] / scale[:, None]
+            row, col = similar[i].sum() - similar[i, i], similar[:, i].sum() - similar[i, i]
+            if row > 0 and col > 0:
+                step = 2.0 ** round(0.5 * math.log2(row / col))
+                if step != 1:
+                    scale[i] *= step
+                    changed = True
+        if not changed:
+            break
+    d = [mpmath.mpf(x) for x in scale]
+
+    def similar(a):
+        return mpmath.matrix([[a[i, j] * d[j] / d[i] for j in range(n)] for i in range(n)])
+
+    return similar(a0), [(similar(a), t) for a, t in rest]
+
+
+def _winding_count(a0, rest, limit: int) -> int | None:
+    """Stépán's count n/2 + (Arg g(iR) − Δ arg det Δ(iω)|_0^R)/π in mpmath, every phase step
+    proven (up to the rounding of the working precision) below π/2, so that no full turn is
+    missed between two samples. From a sample ω_a, Δ(iω) = Δ(iω_a)(I + X) with
+    X = Δ(iω_a)⁻¹(ihI − Σ A_k e^{−iω_aτ_k}(e^{−ihτ_k} − 1)) at ω = ω_a + h, so
+    ‖X‖₂ ≤ h‖Δ(iω_a)⁻¹‖_F + Σ ‖Δ(iω_a)⁻¹A_k‖_F min(hτ_k, 2); while that is at most
+    q = 0.9 sin(π/2n), every eigenvalue of I + X lies within q of 1, so det Δ has no zero
+    on the step and its arg turns by less than n·arcsin q < π/2. The step taken is the
+    largest h with that bound: narrow next to a root near the axis (a lightly damped mode
+    of A0, a near-zero real root), growing geometrically far from every root. The system is
+    first balanced (:func:`_balanced`). R = 1.25 (‖A0‖_F + Σ‖A_k‖_F)/sin(π/2n) bounds every root
+    with Re λ ≥ 0 and keeps |Arg g| < π/2 on the arc, g(λ) = det Δ(λ)/λⁿ. None where a sample
+    is singular (a root on the axis) or more than ``limit`` samples are needed. Independent of
+    the decider: no engine, no balls."""
+    n = a0.rows
+    a0, rest = _balanced(a0, rest)
+    sine = mpmath.sin(mpmath.pi / (2 * n))
+    q = mpmath.mpf("0.9") * sine
+    radius = mpmath.mpf("1.25") * (mpmath.mnorm(a0, "f") + sum(mpmath.mnorm(a, "f") for a, _ in rest)) / sine
+    taus = [t for _, t in rest]
+    omega = mpmath.mpf(0)
+    value, norms = _sample(a0, rest, omega)
+    total = mpmath.mpf(0)
+    for _ in range(limit):
+        if norms is None:
             return None
-        omega = [mpmath.mpf(knee) * k / uniform for k in range(uniform)]
-        omega += [mpmath.mpf(knee) * mpmath.mpf(ratio) ** k for k in range(uniform)] + [radius]
-    values = [_det(a0, rest, mpmath.mpc(0, w)) for w in omega]
-    total, i, used = mpmath.mpf(0), 0, len(omega)
-    while i < len(omega) - 1:
-        change = mpmath.arg(values[i + 1] / values[i])
-        if abs(change) > mpmath.pi / 8:
-            if used >= limit:
-                return None
-            mid = (omega[i] + omega[i + 1]) / 2
-            omega.insert(i + 1, mid)
-            values.insert(i + 1, _det(a0, rest, mpmath.mpc(0, mid)))
-            used += 1
-            continue
-        total += change
-        i += 1
-    g = values[-1] / mpmath.mpc(0, radius) ** n
-    return int(mpmath.nint(mpmath.mpf(n) / 2 + (mpmath.arg(g) - total) / mpmath.pi))
+        inverse, delayed = norms[0], norms[1:]
+        step = max(q / (inverse + sum(b * t for b, t in zip(delayed, taus))), (q - 2 * sum(delayed)) / inverse)
+        omega = min(omega + step, radius)
+        following, norms = _sample(a0, rest, omega)
+        total += mpmath.arg(following / value)
+        value = following
+        if omega == radius:
+            g = value / mpmath.mpc(0, radius) ** n
+            return int(mpmath.nint(mpmath.mpf(n) / 2 + (mpmath.arg(g) - total) / mpmath.pi))
+    return None
 
 
 def run(model: str, name: str, points: int, seed: int, samples: int, every: int = 1, digits: int = COUNT_DIGITS,
-        progress: bool = False, first: int = 0):
+        progress: bool = False, first: int = 0, record=None, check: bool = True):
     derivation = models.derivation(model)
     method = _method(model, name)
     spec = _function(model, method.function)
@@ -152,6 +199,13 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
             start = time.process_time()
             found = decide.decide(method, outputs, values, rtol, balls.evaluator(model, spec, inputs))
             stats["escalated_cpu"].append(time.process_time() - start)
+        if record is not None:
+            record.write(json.dumps({"model": model, "method": name, "index": k, "values": values,
+                                     "before": before.stable, "after": found.stable, "reason": found.reason,
+                                     "cpu": stats["escalated_cpu"][-1] if before.stable is None else 0.0,
+                                     "roots": _rightmost(found.roots)}) + "\n")
+            record.flush()
+        if before.stable is None:
             if found.stable is None:
                 stats["after"] += 1
                 stats["notes"].append(f"undecided at {values}: {found.reason[:160]}")
@@ -162,22 +216,15 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
                 print(f"    point {stats['points']}: escalated, {'stable' if found.stable else 'unstable'} in "
                       f"{stats['escalated_cpu'][-1]:.3f} s CPU at "
                       f"{', '.join(f'{k} = {x:.3g}' for k, x in values.items())}", flush=True)
-        if method.kind != "delay":
+        if method.kind != "delay" or not check:
             continue  # the Padé verdicts are checked against their own definition by the tests
         if before.stable is not None and (stats["points"] - 1) % every:
             stats["skipped"] += 1
             continue  # decided in double: only every ``every``-th point is checked
-        with mpmath.workdps(reference.DIGITS):
-            a0, rest = _mp_system(ref, values, method, spec)
-        with mpmath.workdps(digits):
-            if found.stable is False and _unstable_confirmed(a0, rest, found.roots):
-                ok = True
-            else:
-                count = _count_reference(a0, rest, method, values, samples)
-                if count is None:
-                    stats["unchecked"] += 1
-                    continue
-                ok = (count == 0) is found.stable
+        ok = _agrees(ref, values, method, spec, found.stable, found.roots, samples, digits)
+        if ok is None:
+            stats["unchecked"] += 1
+            continue
         stats["checked"] += 1
         if progress:
             print(f"    point {stats['points']}: {'stable' if found.stable else 'unstable'}"
@@ -190,14 +237,64 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
     return stats
 
 
-def _count_reference(a0, rest, method, values, samples):
-    a0f = np.array(a0.tolist(), dtype=float)
-    mats = [np.array(a.tolist(), dtype=float) for a, _ in rest]
-    taus = [float(t) for _, t in rest]
-    if not mats:
-        return None
-    bound = 1.25 * float(spectral.root_bound(a0f, mats, taus)) / math.sin(math.pi / (2 * a0f.shape[0]))
-    return _winding_count(a0, rest, bound, samples)
+def _agrees(ref, values, method, spec, stable, roots, samples, digits) -> bool | None:
+    """Whether the 50-digit reference confirms the verdict ``stable`` (None: unchecked, the
+    count needed more than ``samples`` samples or met a root on the axis)."""
+    with mpmath.workdps(reference.DIGITS):
+        a0, rest = _mp_system(ref, values, method, spec)
+    with mpmath.workdps(digits):
+        if stable is False and _unstable_confirmed(a0, rest, roots):
+            return True
+        count = _winding_count(a0, rest, samples) if rest else None
+    return None if count is None else (count == 0) is stable
+
+
+def check_record(path: str, samples: int, every: int, digits: int, progress: bool) -> dict:
+    """Check the verdicts of a --record file against the reference: every escalated point
+    decided, and every ``every``-th point decided in double (by its index)."""
+    stats = {}
+    systems = {}
+    with open(path) as lines:
+        for line in lines:
+            entry = json.loads(line)
+            key = (entry["model"], entry["method"])
+            if key not in systems:
+                derivation = models.derivation(key[0])
+                method = _method(*key)
+                spec = _function(key[0], method.function)
+                systems[key] = (reference.Reference(derivation, derivation.function(method.function)), method, spec)
+                stats[key] = {"checked": 0, "escalated_checked": 0, "unchecked": 0, "wrong": 0, "notes": []}
+            ref, method, spec = systems[key]
+            tally = stats[key]
+            escalated = entry["before"] is None
+            if entry["after"] is None or (not escalated and entry["index"] % every):
+                continue
+            roots = np.array([complex(*z) for z in entry["roots"]])
+            start = time.process_time()
+            ok = _agrees(ref, entry["values"], method, spec, entry["after"], roots, samples, digits)
+            if progress:
+                print(f"    point {entry['index']}: {'stable' if entry['after'] else 'unstable'}"
+                      f"{' (escalated)' if escalated else ''}, reference "
+                      f"{'unchecked' if ok is None else 'agrees' if ok else 'DISAGREES'} "
+                      f"({time.process_time() - start:.2f} s CPU)", flush=True)
+            if ok is None:
+                tally["unchecked"] += 1
+                tally["notes"].append(f"unchecked at {entry['values']}")
+                continue
+            tally["checked"] += 1
+            tally["escalated_checked"] += escalated
+            if not ok:
+                tally["wrong"] += 1
+                verdict = "stable" if entry["after"] else "unstable"
+                tally["notes"].append(f"{verdict} not confirmed at {entry['values']}")
+    return stats
+
+
+def _rightmost(roots, count: int = 8) -> list:
+    """The ``count`` rightmost roots as [re, im] pairs (a record's roots for the reference)."""
+    if roots is None:
+        return []
+    return [[z.real, z.imag] for z in sorted(np.asarray(roots, dtype=complex), key=lambda z: -z.real)[:count]]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -214,7 +311,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--progress", action="store_true", help="a line per checked or undecided point as it comes")
     parser.add_argument("--first", type=int, default=0,
                         help="skip the points before this one (a run split into parts: --first 200 --points 400)")
+    parser.add_argument("--record", help="append each point's values and verdicts to this JSON-lines file")
+    parser.add_argument("--decide-only", action="store_true",
+                        help="decide (and --record) without the reference; check the record later with --check")
+    parser.add_argument("--check", help="check the verdicts of this --record file instead of deciding")
     args = parser.parse_args(argv)
+    if args.check:
+        stats = check_record(args.check, args.samples, args.check_every, args.count_digits, args.progress)
+        for (model, name), s in stats.items():
+            print(f"{model:14} {name:14} checked {s['checked']} (escalated {s['escalated_checked']}), "
+                  f"unchecked {s['unchecked']}, wrong {s['wrong']}")
+            for note in s["notes"]:
+                print(f"    {note}")
+        return 1 if any(s["wrong"] for s in stats.values()) else 0
+    record = open(args.record, "a") if args.record else None
     wrong = 0
     print(f"{'model':14} {'method':14} {'points':>6} {'before':>8} {'after':>8} {'ms/escalated':>12} "
           f"{'checked':>7} {'of them escalated':>17} {'unchecked':>9} {'not sampled':>11} {'wrong':>5}")
@@ -224,7 +334,7 @@ def main(argv: list[str] | None = None) -> int:
             if args.method and name not in args.method:
                 continue
             s = run(model, name, args.points, args.seed + 200 + i, args.samples, args.check_every, args.count_digits,
-                  args.progress, args.first)
+                  args.progress, args.first, record, not args.decide_only)
             cpu = 1e3 * float(np.median(s["escalated_cpu"])) if s["escalated_cpu"] else 0.0
             n = max(s["points"], 1)
             print(f"{model:14} {name:14} {s['points']:6d} {s['before'] / n:8.2%} {s['after'] / n:8.2%} {cpu:12.1f} "
