@@ -7,12 +7,16 @@ of the decider: the matrices evaluated from the SymPy expressions in mpmath
 (derive.pipeline.reference.Reference; det Δ then at 20 digits, or --count-digits), an
 "unstable" confirmed by a root with Re λ > 0 that mpmath.findroot reaches from the engine's
 rightmost roots, a "stable" by a winding count of 0 of det Δ along the imaginary axis up to
-a root bound (Stépán's formula, sampled finely, then until every phase step is below π/8;
-points that need more than --samples samples are left unchecked and counted). Derives every
-delay model (SymPy): a build-layer benchmark, not part of the test suite. docs/verdicts.md
-quotes the figures.
+a root bound (Stépán's formula, each step between samples chosen from ‖Δ(iω)⁻¹‖ so that the
+phase provably turns by less than π/2 on it: no full turn near a lightly damped mode or a
+near-zero root is missed; points that need more than --samples samples are left unchecked
+and counted). Derives every delay model (SymPy): a build-layer benchmark, not part of the
+test suite. docs/verdicts.md quotes the figures. A long run splits into parts (--first) that
+--record their verdicts with --decide-only; --check then checks a record.
 
     python benchmarks/undecided_delay.py [--points 200] [--seed 0] [--model drill]
+    python benchmarks/undecided_delay.py --model cooperating --method exact --points 500 \
+        --decide-only --record part.jsonl && python benchmarks/undecided_delay.py --check part.jsonl
 """
 from __future__ import annotations
 
