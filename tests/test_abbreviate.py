@@ -38,3 +38,16 @@ def test_a_long_sum_is_broken_into_lines_of_about_line_characters():
     rows = whole.split("\n")[1:-1]
     assert len(rows) > 5 and max(len(r) for r in rows) <= 120 + 40
     assert structure == whole  # a sum alone is broken, not named
+
+
+def test_latex_prints_what_sympy_prints_without_asking_about_constant_exponents():
+    m, c, h, k, a = sp.symbols("m c h k a", positive=True)
+    x, n = sp.Symbol("x"), sp.Symbol("n", integer=True)
+    root = sp.sqrt(4 * k * m - c**2)
+    exprs = [sp.exp(-c * h / (2 * m)) * sp.sin(h * root / (2 * m)) / root, x**(-a) * sp.exp(-h) / (m + k),
+             sp.Piecewise((h * sp.exp(-c * h / m), c**2 - 4 * k * m < 0), (sp.exp(-h) / m**n, True)),
+             sp.Matrix([[sp.exp(-a * x), 1 / sp.sqrt(m)], [sp.Rational(-3, 2) * k**-a, x]]), sp.Integer(3)]
+    for expr in exprs:
+        assert abbreviate.latex(expr) == sp.latex(expr)
+    clash = sp.Symbol("m") * sp.exp(-m)  # two symbols named m: printed as they are
+    assert abbreviate.latex(clash) == sp.latex(clash)

@@ -11,6 +11,24 @@ LINE = 320
 """Characters of LaTeX per line of the abbreviated form."""
 
 
+def latex(expr) -> str:
+    """``sp.latex(expr)``, the same text, printed with every commutative symbol that carries
+    assumptions (``positive=True``, …) replaced by a plain symbol of its name. SymPy's
+    printer asks of each negative exponent of a product (``exp(-c h/(2 m))``, ``x**(-a)``)
+    whether it is constant (``fraction(exact=True)`` → ``is_constant``, which simplifies it);
+    a nonconstant exponent stays in the numerator, as one of unknown sign does, so the
+    answer is the same and the costly question is not asked (of examples/force_pi_sampled.py's
+    report 65 of 335 profile seconds). Printing reads names, never assumptions; where two
+    symbols share a name the expression is printed as it is."""
+    symbols = getattr(expr, "free_symbols", set())
+    names = {s.name for s in symbols}
+    plain = {s: sp.Symbol(s.name) for s in symbols
+             if type(s) is sp.Symbol and s.is_commutative and s.assumptions0 != {"commutative": True}}
+    if not plain or len(names) != len(symbols):
+        return sp.latex(expr)
+    return sp.latex(expr.xreplace(plain))
+
+
 class _Namer:
     """Names the subexpressions that keep a node longer than :data:`LINE`, children first."""
 
@@ -21,7 +39,7 @@ class _Namer:
 
     def size(self, expr) -> int:
         if expr not in self._sizes:
-            self._sizes[expr] = len(sp.latex(expr))
+            self._sizes[expr] = len(latex(expr))
         return self._sizes[expr]
 
     def name(self, expr) -> sp.Symbol:
@@ -49,10 +67,10 @@ class _Namer:
 def _terms(expr, line: int) -> list[str]:
     """The LaTeX of ``expr`` in lines of about ``line`` characters (a sum broken at its terms)."""
     if not getattr(expr, "is_Add", False):
-        return [sp.latex(expr)]
+        return [latex(expr)]
     lines, current = [], ""
     for term in sorted(expr.args, key=sp.default_sort_key):
-        text = sp.latex(term)
+        text = latex(term)
         signed = text if text.startswith("-") else f"+ {text}"
         if not current:
             current = text if not lines else signed
@@ -85,5 +103,5 @@ def aligned(expr, result: str, line: int = LINE) -> tuple[str, str]:
         structure = _rows(result, shortened[0], line)
     else:
         structure = [row for i, p in enumerate(shortened) for row in _rows(f"{result}_{{{i + 1}}}", p, line)]
-    definitions = [row for symbol, value in namer.definitions for row in _rows(sp.latex(symbol), value, line)]
+    definitions = [row for symbol, value in namer.definitions for row in _rows(latex(symbol), value, line)]
     return _block(structure), _block(definitions + structure)

@@ -17,6 +17,8 @@ import functools
 
 import sympy as sp
 
+from .zero import is_zero
+
 A, B, D = sp.symbols("A B D", commutative=False)
 """Block symbols: A (n×n), B (n×m), D (m×n)."""
 
@@ -46,8 +48,8 @@ def _companion_modes():
     e = (j * h).exp()
     c, s = sp.cosh(w * h), sp.sinh(w * h) / w
     f0, f1 = sp.exp(-sigma * h) * (c + sigma * s), sp.exp(-sigma * h) * s
-    residual = (e - f0 * sp.eye(2) - f1 * j).applyfunc(lambda x: sp.simplify(x.rewrite(sp.exp)))
-    if residual != sp.zeros(2, 2):
+    residual = (e - f0 * sp.eye(2) - f1 * j).applyfunc(lambda x: x.rewrite(sp.exp))
+    if not all(is_zero(x) for x in residual):
         raise ValueError("matrix exponential of the companion is not f0 I + f1 J")
     return sigma, w, h, f0, f1
 

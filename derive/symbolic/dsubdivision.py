@@ -20,6 +20,7 @@ import sympy as sp
 from . import criteria
 from .charpoly import LAMBDA, delays_in
 from .declarations import Certificate, Function, GainDelay, Output
+from .zero import is_zero
 
 
 @dataclass(frozen=True)
@@ -255,7 +256,7 @@ def gain_delay(form: GainDelayForm, gain: str, offset, delay: str, parameters: t
     value_d = sum(c * (sp.I * w)**k for k, c in enumerate(full))
     value_n = sum(c * (sp.I * w)**k for k, c in enumerate(n))
     cross = sp.expand(sp.im(sp.expand_complex(sp.expand(value_d * sp.conjugate(value_n)))))
-    real = sp.simplify(cross) == 0 and not integrators
+    real = not integrators and is_zero(cross)
     degree_d, degree_n = sp.degree(form.D, lam), sp.degree(form.N, lam)
     lead = sp.Poly(form.D, lam).LC()
     certificates = [Certificate(equation, "deg N < deg D with a nonzero leading coefficient of D: retarded, "

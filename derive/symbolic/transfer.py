@@ -96,7 +96,7 @@ def ss(A, B, C, D=0, *, input: int = 0, output: int = 0) -> TransferFunction:
         raise ValueError(f"ss: D must be a scalar or {C.rows} x {B.cols}")
     B, C = B[:, input], C[output, :]
     resolvent = S * sp.eye(n) - A
-    den = sp.expand(resolvent.det())
+    den = sp.expand(resolvent.det(method="berkowitz"))
     num = sp.expand((C * resolvent.adjugate() * B)[0, 0] + sp.sympify(D) * den)
     return TransferFunction(*_cleared(num, den))
 
@@ -249,7 +249,7 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
     a1 = sp.zeros(order, order)
     a1[:, 0] = -_column([g * c for c in nn], order, lead)
     e = sp.Symbol("E_")
-    det = sp.expand((lam * sp.eye(order) - a0 - a1 * e).det() * lead)
+    det = sp.expand((lam * sp.eye(order) - a0 - a1 * e).det(method="berkowitz") * lead)
     realized = sp.expand(det - (form.D + g * e * form.N)) == 0
     inputs = parameters + (gain,)
     ranges = _ranges(spec, inputs + (delay,))
