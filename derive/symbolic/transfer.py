@@ -32,6 +32,7 @@ from .declarations import (
     Output,
     StabilityMethod,
 )
+from .zero import is_zero
 
 S = sp.Symbol("s")
 """The Laplace variable of transfer functions written as expressions (python-control's ``s``)."""
@@ -250,7 +251,7 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
     a1[:, 0] = -_column([g * c for c in nn], order, lead)
     e = sp.Symbol("E_")
     det = sp.expand((lam * sp.eye(order) - a0 - a1 * e).det(method="berkowitz") * lead)
-    realized = sp.expand(det - (form.D + g * e * form.N)) == 0
+    realized = is_zero(det - (form.D + g * e * form.N))
     inputs = parameters + (gain,)
     ranges = _ranges(spec, inputs + (delay,))
     accurate = lambda names: Accuracy(rtol, {n: r for n, r in ranges.items() if n in names},  # noqa: E731
