@@ -32,6 +32,7 @@ from .declarations import (
     Output,
     StabilityMethod,
 )
+from .zero import is_zero
 
 S = sp.Symbol("s")
 """The Laplace variable of transfer functions written as expressions (python-control's ``s``)."""
@@ -96,7 +97,7 @@ def ss(A, B, C, D=0, *, input: int = 0, output: int = 0) -> TransferFunction:
         raise ValueError(f"ss: D must be a scalar or {C.rows} x {B.cols}")
     B, C = B[:, input], C[output, :]
     resolvent = S * sp.eye(n) - A
-    den = sp.expand(resolvent.det())
+    den = sp.expand(resolvent.det(method="berkowitz"))
     num = sp.expand((C * resolvent.adjugate() * B)[0, 0] + sp.sympify(D) * den)
     return TransferFunction(*_cleared(num, den))
 
@@ -249,8 +250,8 @@ def delay_model(spec: ModelSpec, quasi: sp.Expr, gain: str, delay: str, *, equat
     a1 = sp.zeros(order, order)
     a1[:, 0] = -_column([g * c for c in nn], order, lead)
     e = sp.Symbol("E_")
-    det = sp.expand((lam * sp.eye(order) - a0 - a1 * e).det() * lead)
-    realized = sp.expand(det - (form.D + g * e * form.N)) == 0
+    det = sp.expand((lam * sp.eye(order) - a0 - a1 * e).det(method="berkowitz") * lead)
+    realized = is_zero(det - (form.D + g * e * form.N))
     inputs = parameters + (gain,)
     ranges = _ranges(spec, inputs + (delay,))
     accurate = lambda names: Accuracy(rtol, {n: r for n, r in ranges.items() if n in names},  # noqa: E731
