@@ -71,40 +71,7 @@ def _case_modes():
     return sigma_c, h_c, tuple(per_case)
 
 
-SERIES_RADIUS = sp.Rational(1, 2)
-"""The bound on |λ| h (λ an eigenvalue of a_c) below which :func:`modes_2x2` with ``series``
-takes the hold integrals g0, g1 from their Taylor series: the closed forms cancel there
-(g1 = (1 − f0)/det(a_c) loses ε/(|λ| h)² relative, like 1 − cos x)."""
-
-
-@functools.cache
-def _series_terms(radius: sp.Rational) -> int:
-    """The fewest Taylor terms of g0, g1 whose tail bound is below 2⁻⁵⁶ relative for
-    |λ| h ≤ ``radius``: with a_cᵏ = pₖ I + qₖ a_c, |pₖ| ≤ (k − 1)ρᵏ and |qₖ| ≤ kρᵏ⁻¹ (ρ the
-    spectral radius), the tail of g1 after N terms is at most 2 Σ_{k≥N} k mᵏ⁻¹/(k + 1)!
-    relative to h²/2 (m = ρh), and that of g0 is smaller."""
-    k = sp.Symbol("k", integer=True, positive=True)
-    tail = 2 * k * radius**(k - 1) / sp.factorial(k + 1)
-    n = 1
-    while sp.Sum(tail, (k, n, n + 40)).doit() * 2 >= sp.Rational(1, 2**56):
-        n += 1
-    return n
-
-
-def _series_integrals(a_c: sp.Matrix, h, terms: int) -> tuple:
-    """g0, g1 of ∫_0^h e^{a_c s} ds = g0 I + g1 a_c as the Taylor series Σ a_cᵏ h^{k+1}/(k+1)!
-    truncated after ``terms`` terms, the powers reduced by Cayley–Hamilton
-    (a_c² = tr a_c · a_c − det a_c · I)."""
-    trace, det = a_c.trace(), a_c.det()
-    p, q, g0, g1 = sp.Integer(1), sp.Integer(0), sp.Integer(0), sp.Integer(0)
-    for k in range(terms):
-        scale = h**(k + 1) / sp.factorial(k + 1)
-        g0, g1 = g0 + p * scale, g1 + q * scale
-        p, q = sp.expand(-det * q), sp.expand(p + trace * q)
-    return g0, g1
-
-
-def modes_2x2(a_c: sp.Matrix, sign, series: bool = False) -> tuple:
+def modes_2x2(a_c: sp.Matrix, sign) -> tuple:
     """Mode functions of a 2×2 matrix a_c in closed form, for every damping case.
 
     With σ = −tr(a_c)/2 and d = σ² − det(a_c), returns functions ``f(h)`` giving the
@@ -112,20 +79,12 @@ def modes_2x2(a_c: sp.Matrix, sign, series: bool = False) -> tuple:
     and ∫_0^h e^{a_c s} ds = g0 I + g1 a_c. ``sign`` is an expression with the sign of
     d (checked): d < 0 oscillatory (cos, sin), d > 0 overdamped (cosh, sinh), d = 0
     critical (the limit w → 0). The g's are SymPy integrals of the f's. The simplified
-    cases are derived once per matrix and sign (a derivation asks again for the same).
-    With ``series``, g0 and g1 are their Taylor series where 2 (σ² + |d|) h² <
-    :data:`SERIES_RADIUS`² (so |λ| h < SERIES_RADIUS), free of the closed forms' cancellation."""
+    cases are derived once per matrix and sign (a derivation asks again for the same)."""
     h_c, conditions, per_case = _matrix_modes(sp.ImmutableMatrix(a_c), sign)
 
     def at(h):
-        found = [sp.Piecewise(*[(case[k].subs(h_c, h), cond) for case, cond in zip(per_case, conditions)])
-                 for k in range(4)]
-        if series:
-            sigma = -a_c.trace() / 2
-            small = 2 * (sigma**2 + sp.Abs(sp.factor(sigma**2 - a_c.det()))) * h**2 < SERIES_RADIUS**2
-            found[2:] = [sp.Piecewise((s, small), (g, True))
-                         for s, g in zip(_series_integrals(a_c, h, _series_terms(SERIES_RADIUS)), found[2:])]
-        return tuple(found)
+        return tuple(sp.Piecewise(*[(case[k].subs(h_c, h), cond) for case, cond in zip(per_case, conditions)])
+                     for k in range(4))
     return at
 
 

@@ -63,11 +63,9 @@ class Boundaries:
 
 
 def hold(a_hat, b_hat, zeta) -> Hold:
-    """(19): exact zero-order hold of (18) by damping case; A^h = e^{Ahat h} for any real h;
-    B from the Taylor series of the hold integrals where |eig(Ahat)| is small (small alpha:
-    the closed forms cancel, :data:`derive.symbolic.discrete.SERIES_RADIUS`). Entry symbols
-    keep the algebra of the maps small; the closed forms go in last."""
-    modes = discrete.modes_2x2(a_hat, zeta - 1, series=True)
+    """(19): exact zero-order hold of (18) by damping case; A^h = e^{Ahat h} for any real h.
+    Entry symbols keep the algebra of the maps small; the closed forms go in last."""
+    modes = discrete.modes_2x2(a_hat, zeta - 1)
 
     def power(h):
         f0, f1, _, _ = modes(h)
