@@ -77,13 +77,18 @@
 
 /* ---- the edge of a sampled loop on the unit circle (derive/unit_circle.py) ----
    A multiplier z of Phi0 + g c r^T off the spectrum of Phi0 needs g = 1/w(z), w(z) = r^T (zI - Phi0)^-1 c:
-   z = 1, z = -1, or e^(i theta) with Im w = 0 (sign changes on CELLS cells log-uniform in theta from
-   pi LOWEST to pi, bisected to adjacent doubles). Computed in double in either build. */
+   z = 1, z = -1, or e^(i theta) with Im w = 0: a sign change near the angle of the multiplier of the map at
+   the bracket's midpoint closest to the circle, narrowed by Illinois steps to adjacent doubles (some 20
+   evaluations of w); where that gives no gain in the bracket, the sign changes on CELLS cells log-uniform
+   in theta from pi LOWEST to pi (about 1100). Computed in double in either build. */
 
 #define forcestab_act_and_wait_edge_DIM 3
 #define forcestab_act_and_wait_edge_CELLS 1024
 #define forcestab_act_and_wait_edge_LOWEST 1e-07
-#define forcestab_act_and_wait_edge_BISECTIONS 100
+#define forcestab_act_and_wait_edge_REFINE 100
+#define forcestab_act_and_wait_edge_ROOT_STEPS 64
+#define forcestab_act_and_wait_edge_SPREAD 0.015625
+#define forcestab_act_and_wait_edge_WIDENINGS 8
 #define forcestab_act_and_wait_edge_PI 3.14159265358979323846
 /* The relative widening of the bracket within which a crossing gain is accepted (the float build's pencil
    carries float's rounding). */
@@ -173,18 +178,170 @@ static double forcestab_act_and_wait_edge_gain(double wr, int ok, double lo, dou
             && g < best) ? g : best;
 }
 
+/* Narrow a sign change of Im w on [a, b] (ar, ai the value of w at a, bi Im w at b) by Illinois steps
+   (regula falsi, the retained end's value halved when it is kept twice) to adjacent doubles: Re w at the
+   end on the side of a. */
+static double forcestab_act_and_wait_edge_refine(const double *phi0, const double *col, const double *row, int n,
+        double a, double ar,
+        double ai, double b, double bi)
+{
+    double ya = ai, yb = bi;
+    int kept = 0;
+    for (int k = 0; k < forcestab_act_and_wait_edge_REFINE; ++k) {
+        const double mid = a + 0.5 * (b - a);
+        double m, mr = 0.0, mi = 0.0;
+        if (!(mid > a && mid < b)) break;
+        m = b - yb * (b - a) / (yb - ya);
+        if (!(m > a && m < b)) m = mid;
+        if (!forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(m), sin(m), &mr, &mi)) break;
+        if ((mi < 0.0) == (ai < 0.0)) {
+            a = m;
+            ar = mr;
+            ai = mi;
+            ya = mi;
+            if (kept == 1) yb *= 0.5;
+            kept = 1;
+        } else {
+            b = m;
+            yb = mi;
+            if (kept == -1) ya *= 0.5;
+            kept = -1;
+        }
+    }
+    return ar;
+}
+
+/* The multipliers of Phi0 + gain c r^T, rough (a guess of theta0): the characteristic polynomial by
+   Faddeev-LeVerrier, its roots by Durand-Kerner from the Cauchy bound, into zr, zi. */
+static void forcestab_act_and_wait_edge_roots(const double *phi0, const double *col, const double *row, int n,
+        double gain, double *zr,
+        double *zi)
+{
+    double a[forcestab_act_and_wait_edge_DIM][forcestab_act_and_wait_edge_DIM],
+            m[forcestab_act_and_wait_edge_DIM][forcestab_act_and_wait_edge_DIM],
+            t[forcestab_act_and_wait_edge_DIM][forcestab_act_and_wait_edge_DIM],
+            coef[forcestab_act_and_wait_edge_DIM + 1];
+    double bound = 0.0, ur = 1.0, ui = 0.0;
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+            a[i][j] = phi0[i * n + j] + gain * col[i] * row[j];
+            m[i][j] = 0.0;
+        }
+        coef[i] = 0.0;
+    }
+    coef[n] = 1.0;
+    for (int k = 1; k <= n; ++k) {
+        double trace = 0.0;
+        for (int i = 0; i < n; ++i) {
+            for (int j = 0; j < n; ++j) {
+                double s = 0.0;
+                for (int l = 0; l < n; ++l) s += a[i][l] * m[l][j];
+                t[i][j] = s + (i == j ? coef[n - k + 1] : 0.0);
+            }
+        }
+        for (int i = 0; i < n; ++i) {
+            for (int j = 0; j < n; ++j) m[i][j] = t[i][j];
+        }
+        for (int i = 0; i < n; ++i) {
+            for (int l = 0; l < n; ++l) trace += a[i][l] * m[l][i];
+        }
+        coef[n - k] = -trace / k;
+    }
+    for (int i = 0; i < n; ++i) bound = fabs(coef[i]) > bound ? fabs(coef[i]) : bound;
+    bound += 1.0;
+    for (int i = 0; i < n; ++i) {
+        const double r = 0.4 * ur - 0.9 * ui;
+        zr[i] = bound * ur;
+        zi[i] = bound * ui;
+        ui = 0.9 * ur + 0.4 * ui;
+        ur = r;
+    }
+    for (int s = 0; s < forcestab_act_and_wait_edge_ROOT_STEPS; ++s) {
+        double step = 0.0;
+        for (int i = 0; i < n; ++i) {
+            double vr = 0.0, vi = 0.0, qr = 1.0, qi = 0.0, d, dr, di;
+            for (int k = n; k >= 0; --k) {
+                const double r = vr * zr[i] - vi * zi[i] + coef[k];
+                vi = vr * zi[i] + vi * zr[i];
+                vr = r;
+            }
+            for (int j = 0; j < n; ++j) {
+                if (j != i) {
+                    const double er = zr[i] - zr[j], ei = zi[i] - zi[j];
+                    const double r = qr * er - qi * ei;
+                    qi = qr * ei + qi * er;
+                    qr = r;
+                }
+            }
+            d = qr * qr + qi * qi;
+            if (!(d > 0.0)) continue;
+            dr = (vr * qr + vi * qi) / d;
+            di = (vi * qr - vr * qi) / d;
+            zr[i] -= dr;
+            zi[i] -= di;
+            {
+                const double size = hypot(zr[i], zi[i]);
+                const double rel = hypot(dr, di) / (size > 1e-300 ? size : 1e-300);
+                step = rel > step ? rel : step;
+            }
+        }
+        if (!(step > 1e-15)) break;
+    }
+}
+
+/* The complex crossing gain near the multiplier of the map at the bracket's midpoint closest to the unit
+   circle, into *gain (HUGE_VAL if none in the widened bracket): 1 where that multiplier is real, else 0. */
+static int forcestab_act_and_wait_edge_near(const double *phi0, const double *col, const double *row, int n, double lo,
+        double top,
+        double *gain)
+{
+    double zr[forcestab_act_and_wait_edge_DIM], zi[forcestab_act_and_wait_edge_DIM], theta, fr = 0.0, fi = 0.0;
+    int c = 0;
+    *gain = HUGE_VAL;
+    forcestab_act_and_wait_edge_roots(phi0, col, row, n, lo + 0.5 * (top - lo), zr, zi);
+    for (int i = 1; i < n; ++i) {
+        if (fabs(hypot(zr[i], zi[i]) - 1.0) < fabs(hypot(zr[c], zi[c]) - 1.0)) c = i;
+    }
+    if (!(fabs(zi[c]) > 1e-9 * hypot(zr[c], zi[c]))) return 1;
+    theta = atan2(fabs(zi[c]), zr[c]);
+    if (!forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(theta), sin(theta), &fr, &fi)) return 0;
+    for (int k = 0; k < forcestab_act_and_wait_edge_WIDENINGS; ++k) {
+        const double s = forcestab_act_and_wait_edge_SPREAD * ldexp(1.0, k);
+        for (int e = 0; e < 2; ++e) {
+            const double end = e == 0 ? theta / (1.0 + s) : (theta * (1.0 + s) < forcestab_act_and_wait_edge_PI
+                    ? theta * (1.0 + s) : forcestab_act_and_wait_edge_PI);
+            double er = 0.0, ei = 0.0;
+            if (forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(end), sin(end), &er, &ei)
+                    && ((ei < 0.0) != (fi < 0.0))) {
+                const double wr = end < theta ? forcestab_act_and_wait_edge_refine(phi0, col, row, n, end, er, ei,
+                        theta, fi)
+                                              : forcestab_act_and_wait_edge_refine(phi0, col, row, n, theta, fr, fi,
+                                                      end, ei);
+                *gain = forcestab_act_and_wait_edge_gain(wr, 1, lo, top, HUGE_VAL);
+                return 0;
+            }
+        }
+    }
+    return 0;
+}
+
 /* The smallest gain in the widened bracket [lo, top] at which a multiplier of Phi0 + g c r^T lies on the
    unit circle: 1 and *edge, or 0 where no crossing was found there. */
 static int forcestab_act_and_wait_edge_solve(const double *phi0, const double *col, const double *row, int n, double lo,
         double top,
         double *edge)
 {
-    double best = HUGE_VAL, wr = 0.0, wi = 0.0, a, fr = 0.0, fi = 0.0;
-    int ok, fok;
+    double best = HUGE_VAL, near = HUGE_VAL, wr = 0.0, wi = 0.0, a, fr = 0.0, fi = 0.0;
+    int ok, fok, real;
     ok = forcestab_act_and_wait_edge_w(phi0, col, row, n, 1.0, 0.0, &wr, &wi);
     best = forcestab_act_and_wait_edge_gain(wr, ok, lo, top, best);
     ok = forcestab_act_and_wait_edge_w(phi0, col, row, n, -1.0, 0.0, &wr, &wi);
     best = forcestab_act_and_wait_edge_gain(wr, ok, lo, top, best);
+    real = forcestab_act_and_wait_edge_near(phi0, col, row, n, lo, top, &near);
+    if (near < HUGE_VAL || (real && best < HUGE_VAL)) {
+        *edge = near < best ? near : best;
+        return 1;
+    }
     a = forcestab_act_and_wait_edge_PI * forcestab_act_and_wait_edge_LOWEST;
     fok = forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(a), sin(a), &fr, &fi);
     for (int i = 1; i <= forcestab_act_and_wait_edge_CELLS; ++i) {
@@ -193,21 +350,8 @@ static int forcestab_act_and_wait_edge_solve(const double *phi0, const double *c
         double br = 0.0, bi = 0.0;
         const int bok = forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(b), sin(b), &br, &bi);
         if (fok && bok && ((fi < 0.0) != (bi < 0.0))) {
-            double left = a, right = b, lr = fr, li = fi;
-            for (int k = 0; k < forcestab_act_and_wait_edge_BISECTIONS; ++k) {
-                const double mid = left + 0.5 * (right - left);
-                double mr = 0.0, mi = 0.0;
-                if (!(mid > left && mid < right)) break;
-                if (!forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(mid), sin(mid), &mr, &mi)) break;
-                if ((mi < 0.0) == (li < 0.0)) {
-                    left = mid;
-                    lr = mr;
-                    li = mi;
-                } else {
-                    right = mid;
-                }
-            }
-            best = forcestab_act_and_wait_edge_gain(lr, 1, lo, top, best);
+            best = forcestab_act_and_wait_edge_gain(forcestab_act_and_wait_edge_refine(phi0, col, row, n, a, fr, fi, b,
+                    bi), 1, lo, top, best);
         }
         a = b;
         fr = br;
@@ -1823,7 +1967,7 @@ int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real 
     forcestab_real top_ = FORCESTAB_INF;
     int at_hi_ = 1;
     int k_ = 0;
-    if (!work_ || !P_max || !P_unstable || !P_star) {
+    if (!work_ || !P_max || !P_unstable) {
         if (P_max) *P_max = FORCESTAB_NAN;
         if (P_unstable) *P_unstable = FORCESTAB_NAN;
         if (P_star) *P_star = FORCESTAB_NAN;
@@ -1850,7 +1994,7 @@ int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real 
     if (status != FORCESTAB_OK) {
         *P_max = FORCESTAB_NAN;
         *P_unstable = FORCESTAB_NAN;
-        *P_star = FORCESTAB_NAN;
+        if (P_star) *P_star = FORCESTAB_NAN;
         return status;
     }
     for (; k_ < 64 && at_hi_ == 1; ++k_) {
@@ -1862,7 +2006,7 @@ int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real 
     if (at_hi_ == 1) {
         *P_max = FORCESTAB_INF;
         *P_unstable = FORCESTAB_INF;
-        *P_star = FORCESTAB_INF;
+        if (P_star) *P_star = FORCESTAB_INF;
         return FORCESTAB_OK;
     }
     for (int i_ = 0; i_ < 64; ++i_) {
@@ -1886,7 +2030,7 @@ int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real 
         if (!(top_ < FORCESTAB_INF)) {
             *P_max = FORCESTAB_NAN;
             *P_unstable = FORCESTAB_NAN;
-            *P_star = FORCESTAB_NAN;
+            if (P_star) *P_star = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
         }
         for (int i_ = 0; i_ < 64; ++i_) {
@@ -1898,7 +2042,7 @@ int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real 
     }
     *P_max = lo_;
     *P_unstable = top_;
-    {
+    if (P_star) {
         forcestab_real phi0_[9], col_[3], row_[3];
         double phi0w_[9], colw_[3], roww_[3], edge_ = 0.0;
         if (forcestab_act_and_wait_pencil(alpha, zeta, K, R, phi0_, col_, row_) != FORCESTAB_OK) {

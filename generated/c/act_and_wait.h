@@ -95,7 +95,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "f410cc7f050efc87"
+#define FORCESTAB_ACT_AND_WAIT_HASH "740b43ff4370ed01"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -848,10 +848,14 @@ int forcestab_act_and_wait_pencil_many(size_t n_, const forcestab_real *alpha, c
  * Then the edge itself: P_star is the P at which a multiplier of the map Phi0 + P c r^T (pencil) reaches the unit
  * circle, solved inside the bracket: z = 1 or z = -1 with P = 1/w(z), w(z) = r^T (zI -
  * Phi0)^-1 c by complex elimination on the map, or z = e^(i theta) where Im w = 0, found as
- * a sign change on 1024 cells log-uniform in theta from pi*1e-07 to pi and bisected to
- * adjacent doubles (derive/unit_circle.py); the smallest such P in the bracket (widened by
- * 1e-10 relative) is the edge. Accurate to about 1e-12 relative where the map is (checked
- * against 50-digit spectral radii in tests/test_own_sampled.py).
+ * a sign change of Im w near the angle of the multiplier of the map at the bracket's
+ * midpoint closest to the circle (Durand-Kerner on its characteristic polynomial) and
+ * narrowed by Illinois steps to adjacent doubles, some 20 evaluations of w; where that
+ * yields no crossing in the bracket, as a sign change on 1024 cells log-uniform in theta
+ * from pi*1e-07 to pi, narrowed alike (about 1100 evaluations; derive/unit_circle.py). The
+ * smallest such P in the bracket (widened by 1e-10 relative) is the edge. Accurate to about
+ * 1e-12 relative where the map is (checked against 50-digit spectral radii in
+ * tests/test_own_sampled.py and tests/test_act_and_wait_edge.py).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
@@ -861,7 +865,8 @@ int forcestab_act_and_wait_pencil_many(size_t n_, const forcestab_real *alpha, c
  * @param[out] P_unstable smallest probed P above P_max that stable decides unstable [1]; +INFINITY if no unstable gain
  *   was found
  * @param[out] P_star the edge: the P in [P_max, P_unstable] at which a multiplier reaches the unit circle [1];
- *   +INFINITY if no unstable gain was found
+ *   +INFINITY if no unstable gain was found;
+ *         may be NULL: the edge is then not solved (the search alone, its cost without the edge's)
  * The verdict stable it probes is accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <=
  *   1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of
  *   e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion

@@ -63,8 +63,11 @@ def _cosh(x):
 # ---- the edge of a sampled loop on the unit circle: derive/unit_circle.py, verbatim
 EDGE_CELLS = 1024
 EDGE_LOWEST = 1e-07
-EDGE_BISECTIONS = 100
+EDGE_REFINE = 100
 EDGE_SLACK = 1e-10
+EDGE_ROOT_STEPS = 64
+EDGE_SPREAD = 0.015625
+EDGE_WIDENINGS = 8
 
 
 def _edge_w(phi0, col, row, re, im):
@@ -104,6 +107,83 @@ def _edge_gain(re, ok, lo, top, best):
     return best
 
 
+def _edge_refine(phi0, col, row, a, fa, b, fb):
+    """Narrow a sign change of Im w on [a, b] (fa, fb the values of :func:`_edge_w` there) by
+    Illinois steps (regula falsi, the retained end's value halved when it is kept twice) to
+    adjacent doubles: Re w at the end on the side of a."""
+    ya, yb, kept = fa[1], fb[1], 0
+    for _ in range(EDGE_REFINE):
+        mid = a + 0.5 * (b - a)
+        if not a < mid < b:
+            break
+        m = b - yb * (b - a) / (yb - ya)
+        if not a < m < b:
+            m = mid
+        fm = _edge_w(phi0, col, row, math.cos(m), math.sin(m))
+        if not fm[2]:
+            break
+        if (fm[1] < 0.0) == (fa[1] < 0.0):
+            a, fa, ya = m, fm, fm[1]
+            yb = 0.5 * yb if kept == 1 else yb
+            kept = 1
+        else:
+            b, yb = m, fm[1]
+            ya = 0.5 * ya if kept == -1 else ya
+            kept = -1
+    return fa[0]
+
+
+def _edge_roots(phi0, col, row, gain):
+    """The multipliers of Φ0 + gain c rᵀ, rough (a guess of θ0): the characteristic polynomial by
+    Faddeev–LeVerrier, its roots by Durand–Kerner from the Cauchy bound."""
+    n = len(col)
+    a = [[phi0[i][j] + gain * col[i] * row[j] for j in range(n)] for i in range(n)]
+    coef, m = [0.0] * n + [1.0], [[0.0] * n for _ in range(n)]
+    for k in range(1, n + 1):
+        m = [[sum(a[i][t] * m[t][j] for t in range(n)) + (coef[n - k + 1] if i == j else 0.0) for j in range(n)]
+             for i in range(n)]
+        coef[n - k] = -sum(a[i][t] * m[t][i] for i in range(n) for t in range(n)) / k
+    bound = 1.0 + max(abs(c) for c in coef[:n])
+    z = [bound * complex(0.4, 0.9) ** i for i in range(n)]
+    for _ in range(EDGE_ROOT_STEPS):
+        step = 0.0
+        for i in range(n):
+            p, q = 0j, 1 + 0j
+            for c in reversed(coef):
+                p = p * z[i] + c
+            for j in range(n):
+                if j != i:
+                    q *= z[i] - z[j]
+            if q == 0:
+                continue
+            z[i] -= p / q
+            step = max(step, abs(p / q) / max(abs(z[i]), 1e-300))
+        if not step > 1e-15:
+            break
+    return z
+
+
+def _edge_near(phi0, col, row, lo, top):
+    """The complex crossing gain near the multiplier of Φ at the bracket's midpoint closest to the
+    unit circle, as (gain, real): gain is inf where that multiplier is real (then real is True)
+    or no crossing gain near it lies in the widened bracket."""
+    z = min(_edge_roots(phi0, col, row, lo + 0.5 * (top - lo)), key=lambda v: abs(abs(v) - 1.0))
+    if not abs(z.imag) > 1e-9 * abs(z):
+        return math.inf, True
+    theta = math.atan2(abs(z.imag), z.real)
+    f0 = _edge_w(phi0, col, row, math.cos(theta), math.sin(theta))
+    if not f0[2]:
+        return math.inf, False
+    for k in range(EDGE_WIDENINGS):
+        s = EDGE_SPREAD * 2.0**k
+        for end in (theta / (1.0 + s), min(math.pi, theta * (1.0 + s))):
+            fe = _edge_w(phi0, col, row, math.cos(end), math.sin(end))
+            if fe[2] and (fe[1] < 0.0) != (f0[1] < 0.0):
+                left, fl, right, fr = (end, fe, theta, f0) if end < theta else (theta, f0, end, fe)
+                return _edge_gain(_edge_refine(phi0, col, row, left, fl, right, fr), True, lo, top, math.inf), False
+    return math.inf, False
+
+
 def _unit_circle_edge(phi0, col, row, lo, top):
     """The smallest gain in [lo, top] (widened by EDGE_SLACK) at which a multiplier of Φ0 + g c rᵀ
     lies on the unit circle, as (gain, found); found is False where no crossing was found there."""
@@ -111,25 +191,16 @@ def _unit_circle_edge(phi0, col, row, lo, top):
     for z in (1.0, -1.0):
         re, _, ok = _edge_w(phi0, col, row, z, 0.0)
         best = _edge_gain(re, ok, lo, top, best)
+    near, real = _edge_near(phi0, col, row, lo, top)
+    if near < math.inf or (real and best < math.inf):
+        return min(best, near), True
     a = math.pi * EDGE_LOWEST
     fa = _edge_w(phi0, col, row, math.cos(a), math.sin(a))
     for i in range(1, EDGE_CELLS + 1):
         b = math.pi * EDGE_LOWEST ** (1.0 - i / EDGE_CELLS)
         fb = _edge_w(phi0, col, row, math.cos(b), math.sin(b))
         if fa[2] and fb[2] and (fa[1] < 0.0) != (fb[1] < 0.0):
-            left, right, fl = a, b, fa
-            for _ in range(EDGE_BISECTIONS):
-                mid = left + 0.5 * (right - left)
-                if not left < mid < right:
-                    break
-                fm = _edge_w(phi0, col, row, math.cos(mid), math.sin(mid))
-                if not fm[2]:
-                    break
-                if (fm[1] < 0.0) == (fl[1] < 0.0):
-                    left, fl = mid, fm
-                else:
-                    right = mid
-            best = _edge_gain(fl[0], fl[2], lo, top, best)
+            best = _edge_gain(_edge_refine(phi0, col, row, a, fa, b, fb), True, lo, top, best)
         a, fa = b, fb
     return best, best < math.inf
 
@@ -1555,10 +1626,14 @@ def max_stable_P(alpha, zeta, K, R):
     P_star is the P at which a multiplier of the map Phi0 + P c r^T (pencil) reaches the
     unit circle, solved inside the bracket: z = 1 or z = -1 with P = 1/w(z), w(z) = r^T (zI
     - Phi0)^-1 c by complex elimination on the map, or z = e^(i theta) where Im w = 0, found
-    as a sign change on 1024 cells log-uniform in theta from pi*1e-07 to pi and bisected to
-    adjacent doubles (derive/unit_circle.py); the smallest such P in the bracket (widened by
-    1e-10 relative) is the edge. Accurate to about 1e-12 relative where the map is (checked
-    against 50-digit spectral radii in tests/test_own_sampled.py).
+    as a sign change of Im w near the angle of the multiplier of the map at the bracket's
+    midpoint closest to the circle (Durand-Kerner on its characteristic polynomial) and
+    narrowed by Illinois steps to adjacent doubles, some 20 evaluations of w; where that
+    yields no crossing in the bracket, as a sign change on 1024 cells log-uniform in theta
+    from pi*1e-07 to pi, narrowed alike (about 1100 evaluations; derive/unit_circle.py). The
+    smallest such P in the bracket (widened by 1e-10 relative) is the edge. Accurate to
+    about 1e-12 relative where the map is (checked against 50-digit spectral radii in
+    tests/test_own_sampled.py and tests/test_act_and_wait_edge.py).
     The verdict stable it probes is accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
     The edge P_star is solved inside the bracket [P_max, P_unstable] of decided verdicts: measured
     in double (C and Python, python benchmarks/accuracy.py --searches --points 300 --seed 0) at 300

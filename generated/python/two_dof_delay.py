@@ -543,6 +543,22 @@ def _rounding(c, w, size):
     """The error of :func:`_axis`'s value of c(iω), |c(iω)| = ``size``, in units of ε: 2 |c(iω)| +
     4 (len c)² ε Σ|c_k| ω^k (the compensated scheme's bound, doubled for the complex steps)."""
     return 2.0 * size + 4.0 * len(c) * len(c) * _EPSILON * _magnitude(c, w)
+
+
+def _two_product(a, b):
+    """(p, e) with p = fl(a b) and a b = p + e exactly (Dekker's TwoProduct by Veltkamp's splitting, no
+    fused multiply-add); e = 0 where a factor or the product is beyond :data:`SPLIT_LIMIT` (the splitting
+    would overflow) and exact only up to the underflow of e."""
+    p = a * b
+    if not (abs(a) < _SPLIT_LIMIT and abs(b) < _SPLIT_LIMIT and abs(p) < _SPLIT_LIMIT):
+        return p, 0.0
+    t = _SPLIT * a
+    ah = t - (t - a)
+    al = a - ah
+    t = _SPLIT * b
+    bh = t - (t - b)
+    bl = b - bh
+    return p, ((ah * bh - p) + ah * bl + al * bh) + al * bl
 _SPLIT = 134217729.0
 _SPLIT_LIMIT = 3.3484643974570854e+299
 
