@@ -1090,10 +1090,10 @@ def _nearest_factors(factors, tau, sides, lower):
     return best[0], best[1], best[2], best[3], _OK
 
 
-GENERATED = ("_EXPANSIONS", "_ITERATIONS", "_CELLS", "_PHASE", "_RESOLUTION", "_OK", "_LIMIT", "_UNSTABLE", "_axis", "_slope_terms",
-             "_slope", "_degree", "_root_bound", "_window", "_point", "_record", "_refine", "_step", "_scan",
-             "_scan_real", "_first_level", "_nearest_gains", "_derivative", "_bisect_monotone", "_BISECTIONS", "_TINY",
-             "_CONDITION", "_ACCURACY", "_EPSILON", "_magnitude", "_finite", "_log_slopes", "_crossing_gain",
+GENERATED = ("_EXPANSIONS", "_ITERATIONS", "_CELLS", "_PHASE", "_RESOLUTION", "_OK", "_LIMIT", "_UNSTABLE", "_axis",
+             "_slope_terms", "_slope", "_degree", "_root_bound", "_window", "_point", "_record", "_refine", "_step",
+             "_scan", "_scan_real", "_first_level", "_nearest_gains", "_derivative", "_bisect_monotone", "_BISECTIONS",
+             "_TINY", "_CONDITION", "_ACCURACY", "_EPSILON", "_magnitude", "_finite", "_log_slopes", "_crossing_gain",
              "_structured", "_rounding", "_two_sum", "_two_product", "_SPLIT", "_SPLIT_LIMIT", "_checked", "_turn",
              "_polish_delay", "_POLISH", "_POLISH_BELOW", "_multiple", "_PI", "_PI_LOW", "_unresolved", "_still_bounds",
              "_excess", "_value", "_crossing_delay", "_axis_sum", "_positive_roots", "_routh_count", "_hurwitz",

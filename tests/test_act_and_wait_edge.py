@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 
 from derive import api, runtime, unit_circle
+from derive.lookup import _function
 
 MODEL = "act_and_wait"
 DIGITS = 50
@@ -124,7 +125,7 @@ def test_the_edge_takes_a_few_dozen_evaluations_of_w(monkeypatch):
             continue
         if not math.isfinite(out["P_unstable"]):
             continue
-        pencil = api.evaluate(MODEL, "pencil", **point)
+        pencil = runtime.call(MODEL, _function(MODEL, "pencil"), "python", point, flatten=False)
         calls.clear()
         star, found = unit_circle._unit_circle_edge(pencil["Phi0"], pencil["col"][0], pencil["row"][0],
                                                     out["P_max"], out["P_unstable"])
