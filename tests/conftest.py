@@ -24,7 +24,10 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
+import threading
 import warnings
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -201,26 +204,60 @@ class CompiledC:
     """Each C build (compiler, flags, sources and their content, libraries) run once per
     session into a folder of its own; ``-c`` builds an object, ``-shared`` a library, anything else a
     program. Objects, libraries and programs are reused by every test that asks for the
-    same build."""
+    same build; a compiler named by its path or by its name is one compiler. With ``workers``,
+    :meth:`prefetch` starts builds the session will ask for in background threads (the
+    compiler runs on a core the single-process test run leaves idle); a build asked for
+    before its turn in that queue is run at once by the test that asks."""
 
-    def __init__(self, folder: Path):
+    def __init__(self, folder: Path, workers: int = 0):
         self.folder = Path(folder)
-        self._built: dict[tuple, Built] = {}
+        self._built: dict[tuple, Future] = {}
+        self._lock = threading.Lock()
+        self._pool = ThreadPoolExecutor(workers, thread_name_prefix="compile") if workers else None
 
-    def __call__(self, cc: str, flags: list, sources: list, libs: list = ()) -> Built:
+    @staticmethod
+    def _key(cc: str, flags: list, sources: list, libs: list) -> tuple:
         flags, sources, libs = [str(f) for f in flags], [str(s) for s in sources], [str(x) for x in libs]
         contents = tuple(hashlib.sha256(Path(s).read_bytes()).hexdigest() for s in sources)
-        key = (cc, tuple(flags), tuple(sources), contents, tuple(libs))
-        if key not in self._built:
-            suffix = ".o" if "-c" in flags else ".so" if "-shared" in flags else ""
-            name = Path(sources[0]).stem if len(sources) == 1 else "program"
-            digest = hashlib.sha256(repr(key).encode()).hexdigest()[:12]
-            path = self.folder / digest / f"{'lib' if suffix == '.so' else ''}{name}{suffix}"
-            path.parent.mkdir(parents=True, exist_ok=True)
-            command = (str(cc), *flags, *sources, "-o", str(path), *libs)
-            done = subprocess.run(command, capture_output=True, text=True)
-            self._built[key] = Built(path, done.returncode, done.stderr, command)
-        return self._built[key]
+        return shutil.which(str(cc)) or str(cc), tuple(flags), tuple(sources), contents, tuple(libs)
+
+    def _build(self, key: tuple) -> Built:
+        cc, flags, sources, _, libs = key
+        suffix = ".o" if "-c" in flags else ".so" if "-shared" in flags else ""
+        name = Path(sources[0]).stem if len(sources) == 1 else "program"
+        digest = hashlib.sha256(repr(key).encode()).hexdigest()[:12]
+        path = self.folder / digest / f"{'lib' if suffix == '.so' else ''}{name}{suffix}"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        command = (cc, *flags, *sources, "-o", str(path), *libs)
+        done = subprocess.run(command, capture_output=True, text=True)
+        return Built(path, done.returncode, done.stderr, command)
+
+    def prefetch(self, cc: str, flags: list, sources: list, libs: list = ()) -> None:
+        """Start the build in the background (nothing without workers or a compiler)."""
+        if self._pool is None or shutil.which(str(cc)) is None:
+            return
+        key = self._key(cc, flags, sources, libs)
+        with self._lock:
+            if key not in self._built:
+                self._built[key] = self._pool.submit(self._build, key)
+
+    def __call__(self, cc: str, flags: list, sources: list, libs: list = ()) -> Built:
+        key = self._key(cc, flags, sources, libs)
+        with self._lock:
+            future = self._built.get(key)
+            here = future is None or future.cancel()  # not asked yet, or still waiting in the queue
+            if here:
+                future = self._built[key] = Future()
+        if here:
+            try:
+                future.set_result(self._build(key))
+            except BaseException as error:  # a missing compiler: every test asking for it sees the error
+                future.set_exception(error)
+        return future.result()
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
 
     def object(self, cc: str, flags: list, source) -> Path:
         """The object of one source under ``flags`` (``-c`` added); fails the test on an error
@@ -237,9 +274,50 @@ class CompiledC:
         return built.path
 
 
+_COMPILED: list[CompiledC] = []
+"""The session's one :class:`CompiledC` (made when collection ends, so that its builds start then)."""
+
+
+def _generated_builds(items) -> list[tuple[str, str, Path]]:
+    """(compiler, scalar type, source) of each generated model's C that the collected tests
+    compile under the host flags (tests/firmware.py host_flags: the strict build every C test
+    shares), in the order the tests first ask for them: read from each test's parameters
+    ``model``, ``compiler`` (default gcc) and ``real`` (default double)."""
+    c_dir = ROOT / "generated" / "c"
+    wanted = {}
+    for item in items:
+        params = getattr(getattr(item, "callspec", None), "params", {})
+        if "compiled_c" not in item.fixturenames or not isinstance(params.get("model"), str):
+            continue
+        source = c_dir / f"{params['model']}.c"
+        compiler, real = params.get("compiler", "gcc"), params.get("real", "double")
+        if source.is_file() and compiler in ("gcc", "clang") and real in ("double", "float"):
+            wanted.setdefault((compiler, real, source), None)
+    return list(wanted)
+
+
+def pytest_collection_finish(session):
+    """Make the session's compiled C and start, in the background, the builds of the generated C
+    that the collected tests will ask for."""
+    from firmware import host_flags
+    builds = _generated_builds(session.items)
+    compiled = CompiledC(Path(tempfile.mkdtemp(prefix="forcestab-compiled-")),
+                         workers=max(1, (os.cpu_count() or 1) - 1) if builds else 0)
+    for compiler, real, source in builds:
+        compiled.prefetch(compiler, [*host_flags(real), "-c"], [source])
+    _COMPILED.append(compiled)
+
+
+def pytest_sessionfinish(session):
+    for compiled in _COMPILED:
+        compiled.close()
+        shutil.rmtree(compiled.folder, ignore_errors=True)
+    _COMPILED.clear()
+
+
 @pytest.fixture(scope="session")
 def compiled_c(tmp_path_factory) -> CompiledC:
-    return CompiledC(tmp_path_factory.mktemp("compiled"))
+    return _COMPILED[-1] if _COMPILED else CompiledC(tmp_path_factory.mktemp("compiled"))
 
 
 # ---------------------------------------------------------------- the examples generated, once per session
