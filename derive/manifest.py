@@ -142,12 +142,14 @@ class Input:
 
 @dataclass(frozen=True)
 class Output:
-    """An output of a function: a scalar (``shape`` ()) or a matrix (rows, columns)."""
+    """An output of a function: a scalar (``shape`` ()) or a matrix (rows, columns);
+    ``optional``: the C caller may pass NULL for it, which skips its computation (a search's edge)."""
 
     name: str
     shape: tuple[int, ...]
     unit: str
     description: str
+    optional: bool = False
 
     @property
     def size(self) -> int:
@@ -159,10 +161,11 @@ class Output:
 
     @classmethod
     def from_json(cls, data: dict) -> Output:
-        return cls(data["name"], tuple(data["shape"]), data["unit"], data["description"])
+        return cls(data["name"], tuple(data["shape"]), data["unit"], data["description"], data.get("optional", False))
 
     def to_json(self) -> dict:
-        return {"name": self.name, "shape": list(self.shape), "unit": self.unit, "description": self.description}
+        data = {"name": self.name, "shape": list(self.shape), "unit": self.unit, "description": self.description}
+        return data | {"optional": True} if self.optional else data
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from .tune_poly import EPS, level
+from .tune_poly import EPS, Branches, level
 
 LEVEL_GAP = 1e-3
 """The two top branches are taken for a level point when their real parts (moduli) at the
@@ -18,7 +18,7 @@ searched optimum are within this share of max(1, |v|) (the search's bracket is 1
 the range, so a level point leaves them far closer; a smooth minimum, farther)."""
 
 
-class Quasipolynomial:
+class Quasipolynomial(Branches):
     """Δ(λ; g) from ``matrices`` (g → (A0, [(A_i, τ_i), …])), its derivatives (∂/∂λ by
     Jacobi's formula, ∂/∂g by a central difference: only Newton's steps use it, not its
     residual) and the size of its terms for the rounding estimate."""
@@ -47,9 +47,6 @@ class Quasipolynomial:
 
     def dg(self, lam, g):
         return (self.p(lam, g + self._step) - self.p(lam, g - self._step)) / (2 * self._step)
-
-    def value(self, lam):
-        return np.abs(lam) if self.discrete else np.real(lam)
 
     def scale(self, lam, g) -> float:
         """Hadamard's bound of |Δ| from the rows of λI − A0 − Σ A_i e^{−λτ_i} taken apart."""

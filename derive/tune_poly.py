@@ -72,7 +72,17 @@ class Optimum:
     node_minimum: float
 
 
-class Loop:
+class Branches:
+    """What :func:`level` needs of a characteristic function besides p, dp, dg and scale: the
+    measure's branch value v of a root λ, Re λ, or |λ| for a map (``discrete``)."""
+
+    discrete: bool
+
+    def value(self, lam):
+        return np.abs(lam) if self.discrete else np.real(lam)
+
+
+class Loop(Branches):
     """p(λ; g) = D(λ) + g N(λ) (coefficients highest first) and the measure's branch value v."""
 
     def __init__(self, D, N, discrete: bool):
@@ -98,9 +108,6 @@ class Loop:
     def scale(self, lam, g) -> float:
         """The size of the terms of p(λ; g): its rounding is about EPS times this."""
         return float(np.polyval(np.abs(self.D) + abs(g) * np.abs(self.N), abs(lam)))
-
-    def value(self, lam):
-        return np.abs(lam) if self.discrete else np.real(lam)
 
     def slope(self, lam, g):
         """dv/dg along the branch through the simple root λ."""

@@ -383,21 +383,21 @@ print(json.dumps([result, written]))
 def test_null_output_pointer_returns_enull(build, model, name, compiler):
     """Each output pointer in turn NULL, at a valid and at an invalid point (run in a
     child process so that a NULL dereference fails this test instead of crashing pytest):
-    FORCESTAB_ENULL, and NaN in every other output; a search's edge (its third output) may be
-    NULL, which skips the edge (the header says so)."""
+    FORCESTAB_ENULL, and NaN in every other output; an output the manifest marks optional (a
+    search's edge) may be NULL, which skips it (the header says so)."""
     spec = vp.spec(model, name)
     n_out = len(spec["outputs"])
     done = _run([sys.executable, "-c", _NULL_PROBE, build(model, compiler), spec["backends"]["c"],
                  json.dumps(vp.inputs(model, name)), json.dumps([vp.size(o) for o in spec["outputs"]])])
     assert done.returncode == 0, f"child process died (signal {-done.returncode}?):\n{done.stderr}"
     statuses, written = json.loads(done.stdout)
-    edge = n_out - 1 if spec["kind"] == "search" and n_out == 3 else None  # the search's edge, documented optional
-    required = [i for i in range(2 * n_out) if i % n_out != edge]
+    optional = [i for i, o in enumerate(spec["outputs"]) if o.get("optional")]
+    required = [i for i in range(2 * n_out) if i % n_out not in optional]
     assert [statuses[i] for i in required] == [Status.ENULL] * len(required), \
         "NULL outputs are reported first, before invalid inputs"
     assert all(written[i] for i in required), "on FORCESTAB_ENULL every non-NULL output is NaN (the documented contract)"
-    if edge is not None:
-        assert statuses[edge] != Status.ENULL and statuses[n_out + edge] == 1, "a NULL edge skips the edge alone"
+    for edge in optional:
+        assert statuses[edge] != Status.ENULL and statuses[n_out + edge] == 1, "a NULL optional output is skipped"
 
 
 @pytest.mark.parametrize("compiler", ["gcc", "clang"])

@@ -188,7 +188,8 @@ def float_domain_text(function: Function) -> str:
 
 def search_outputs(search: Search, test: Function, unit: str) -> list[dict]:
     """The outputs of a search (name, description, unit): the bracket, and the edge solved in it
-    where the search has one (:attr:`~derive.symbolic.declarations.Search.edge`)."""
+    where the search has one (:attr:`~derive.symbolic.declarations.Search.edge`); the edge is
+    optional (a NULL pointer in C skips it)."""
     maximum, unstable = search.outputs[:2]
     found = [{"name": maximum, "description": f"largest probed {search.gain} that {test.name} decides stable",
               "unit": unit, "shape": [], "size": 1},
@@ -197,7 +198,7 @@ def search_outputs(search: Search, test: Function, unit: str) -> list[dict]:
     if search.edge:
         found.append({"name": search.outputs[2], "description": f"the edge: the {search.gain} in [{maximum}, "
                       f"{unstable}] at which a multiplier reaches the unit circle", "unit": unit, "shape": [],
-                      "size": 1})
+                      "size": 1, "optional": True})
     return found
 
 

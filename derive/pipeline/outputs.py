@@ -78,7 +78,7 @@ def manifest_entry(derivation: Derivation) -> manifest.Model:
                                      for o in fn.outputs], parameters)
     for search in derivation.searches:
         test = derivation.function(search.test)
-        outputs = [manifest.Output(o["name"], (), o["unit"], o["description"])
+        outputs = [manifest.Output(o["name"], (), o["unit"], o["description"], o.get("optional", False))
                    for o in codegen.search_outputs(search, test, parameters[search.gain].unit)]
         functions[search.name] = _entry(
             spec.name, codegen.search_shell(search, test), "search", looping, outputs, parameters,
