@@ -88,6 +88,15 @@ class _Spied:
             self.module._div = lambda a, b: mp.mpf(a) / b if b != 0 else mp.nan
             self.module._sqrt = mp.sqrt
             self.module._pow = lambda x, y: mp.mpf(x) ** y
+            exact_pairs = {"_dd_add": lambda a, b: (mp.mpf(a[0]) + a[1] + b[0] + b[1], 0),
+                           "_dd_sub": lambda a, b: (mp.mpf(a[0]) + a[1] - b[0] - b[1], 0),
+                           "_dd_mul": lambda a, b: ((mp.mpf(a[0]) + a[1]) * (mp.mpf(b[0]) + b[1]), 0),
+                           "_dd_div": lambda a, b: ((mp.mpf(a[0]) + a[1]) / (mp.mpf(b[0]) + b[1]), 0),
+                           "_dd_sqrt": lambda a: (mp.sqrt(mp.mpf(a[0]) + a[1]), 0),
+                           "_polish_factors": lambda factors, lows, tau, found: found}
+            for name, value in exact_pairs.items():  # the pair code at 50 digits; no polish of exact values
+                if hasattr(self.module, name):
+                    setattr(self.module, name, value)
 
     def _spy(self, entry):
         search = getattr(self.module, entry)

@@ -231,6 +231,139 @@ def _axis_sum(d, n, g, w):
     return hi, re + lre, im + lim, dre, dim
 
 
+
+def _dd_normal(s, e):
+    """The pair (h, l) with h = fl(s + e) and s + e = h + l (for |e| ≲ ulp(s): Dekker's FastTwoSum)."""
+    h = s + e
+    return h, e - (h - s)
+
+
+def _dd_add(a, b):
+    """a + b of double-double pairs (hi, lo), to about 4 ε² relative where no sum cancels."""
+    s, e = _two_sum(a[0], b[0])
+    return _dd_normal(s, e + (a[1] + b[1]))
+
+
+def _dd_sub(a, b):
+    """a − b of double-double pairs."""
+    return _dd_add(a, (-b[0], -b[1]))
+
+
+def _dd_mul(a, b):
+    """a b of double-double pairs, to about 4 ε² relative."""
+    p, e = _two_product(a[0], b[0])
+    return _dd_normal(p, e + (a[0] * b[1] + a[1] * b[0]))
+
+
+def _dd_div(a, b):
+    """a / b of double-double pairs, to about 8 ε² relative (one correction of the quotient by its exact
+    remainder); NaN where b = 0."""
+    if b[0] == 0.0:
+        return math.nan, math.nan
+    q = a[0] / b[0]
+    p, e = _two_product(q, b[0])
+    return _dd_normal(q, (((a[0] - p) - e) + (a[1] - q * b[1])) / b[0])
+
+
+def _dd_sqrt(a):
+    """√a of a double-double pair a >= 0, to about 8 ε² relative (one Newton correction by the exact
+    remainder); NaN for a < 0."""
+    if not a[0] > 0.0:
+        return (0.0, 0.0) if a[0] == 0.0 else (math.nan, math.nan)
+    s = math.sqrt(a[0])
+    p, e = _two_product(s, s)
+    return _dd_normal(s, (((a[0] - p) - e) + a[1]) / (2.0 * s))
+
+
+def _dd_low(a, h):
+    """The low part l of a double-double value a relative to a double h close to it (a = h + l to ε²): the
+    coefficient h the search computed in double, and l its rounding."""
+    return (a[0] - h) + a[1]
+
+
+
+
+def _dd_or(a, fallback):
+    """The double-double value a rounded to double (its high part), ``fallback`` where that is not finite."""
+    return a[0] if abs(a[0]) < math.inf else fallback
+
+def _pair_gain(d, r, n, m, tau, lows, w):
+    """(|g|, δ) of the crossing of D + e^{−λτ}(R + g N) next to ω = w from the pair coefficients d + dl,
+    r + rl, n + nl (``lows`` = (dl, rl, nl, τl), τ + τl the delay to ε²): D, R, N at iω compensated
+    (:func:`_axis` of the high and of the low parts), ωτ as an exact pair plus ω τl (:func:`_turn`), the crossing
+    ω + δ of the linear model of z = (iω)^m W̃ conj N as in :func:`_crossing_gain`, and |g| = ω^m |W̃|/|N| there;
+    (inf, inf) where W̃ or N vanish."""
+    dl, rl, nl, taul = lows
+    dr, di, ddr, ddi = _axis(d, w)
+    rr, ri, drr, dri = _axis(r, w)
+    nr, ni, dnr, dni = _axis(n, w)
+    er, ei, _, _ = _axis(dl, w)
+    dr, di = dr + er, di + ei
+    er, ei, _, _ = _axis(rl, w)
+    rr, ri = rr + er, ri + ei
+    er, ei, _, _ = _axis(nl, w)
+    nr, ni = nr + er, ni + ei
+    ph, pl = _two_product(w, tau)
+    pl += w * taul
+    c, s = math.cos(ph), math.sin(ph)
+    c, s = c - pl * s, s + pl * c
+    wr, wi = dr * c - di * s + rr, dr * s + di * c + ri
+    vr, vi = ddr + tau * dr, ddi + tau * di
+    dwr, dwi = vr * c - vi * s + drr, vr * s + vi * c + dri
+    zi = wi * nr - wr * ni
+    z1r = dwr * nr + dwi * ni - (wr * dnr + wi * dni)
+    z1i = dwi * nr - dwr * ni - (wi * dnr - wr * dni)
+    z1r, z1i = -z1i, z1r
+    zr = wr * nr + wi * ni
+    for _ in range(m % 4):
+        zr, zi = -zi, zr
+        z1r, z1i = -z1i, z1r
+    delta = -zi / z1i if z1i != 0.0 else math.inf
+    xr, xi, yr, yi = wr - delta * dwi, wi + delta * dwr, nr - delta * dni, ni + delta * dnr
+    an = math.sqrt(yr * yr + yi * yi)
+    if not (an > 0.0 and abs(delta) <= 0.5 * w):
+        return math.inf, math.inf
+    return w**m * (1.0 + m * delta / w) * math.sqrt(xr * xr + xi * xi) / an, delta
+
+
+def _polish_gain(factor, lows, tau, g, w):
+    """(|g|, ω) of the crossing found at (g, ω = w) polished on the pair coefficients (:func:`_pair_gain`): two
+    steps, the second from ω + δ rounded; (inf, w) where a step fails or the polish moves |g| by more than
+    :data:`ACCURACY` (another crossing, or coefficients beyond the pairs' range)."""
+    d, r, n, m = factor[:4]
+    gain, delta = _pair_gain(d, r, n, m, tau, lows, w)
+    if not abs(delta) < math.inf:
+        return math.inf, w
+    w1 = w + delta
+    gain, delta = _pair_gain(d, r, n, m, tau, lows, w1)
+    if not (abs(gain - abs(g)) <= _ACCURACY * abs(g)):
+        return math.inf, w
+    return gain, w1 + delta
+
+
+def _polish_factors(factors, lows, tau, found):
+    """The result ``found`` = (g-, ω-, g+, ω+, status) of :func:`_nearest_factors` with each side's crossing
+    polished on the coefficients of D, R, N and the delay exact to ε² (``lows``, per factor (dl, rl, nl, τl)):
+    the search's coefficients are rounded to double, which at a sharp resonance of D (Im D cancels) moves a
+    crossing gain by up to 100 ulps; the polish of the factor that moves it least is taken, the search's
+    crossing where none succeeds (:func:`_polish_gain`) or a low part is not finite."""
+    out = list(found)
+    if out[4] != _OK or not all(_finite(c) for low in lows for c in low[:3]) or not all(
+            abs(low[3]) < math.inf for low in lows):
+        return found
+    for k in (0, 2):
+        g, w = out[k], out[k + 1]
+        if not (0.0 < abs(g) < math.inf and 0.0 < w < math.inf):
+            continue
+        best = (math.inf, w)
+        for factor, low in zip(factors, lows):
+            polished = _polish_gain(factor, low, tau, g, w)
+            if abs(polished[0] - abs(g)) < abs(best[0] - abs(g)):
+                best = polished
+        if best[0] < math.inf:
+            out[k], out[k + 1] = math.copysign(best[0], g), best[1]
+    return tuple(out)
+
 def _rounding(c, w, size):
     """The error of :func:`_axis`'s value of c(iω), |c(iω)| = ``size``, in units of ε: 2 |c(iω)| +
     4 (len c)² ε Σ|c_k| ω^k (the compensated scheme's bound, doubled for the complex steps)."""
@@ -971,6 +1104,35 @@ def _polish_delay(c, n, g, delta, theta):
     return (delta, theta) if 0.0 <= theta < 2.0 * math.pi and abs(delta) <= 0.5 * c[4] else start
 
 
+def _polish_margin(d, n, lows, g, found):
+    """The result ``found`` = (τ_m, ω_m, status) of :func:`_delay_margin` with its crossing polished on the
+    coefficients of D, N and the gain exact to ε² (``lows`` = (dl, nl, gl)): C = D + g N with coefficients
+    d_k + g n_k exact as in :func:`_axis_sum` plus dl_k + g nl_k + gl n_k, C and N = n + nl at iω_m compensated,
+    then the Newton steps of :func:`_polish_delay` from θ = ω_m τ_m; the search's crossing where a low part is
+    not finite or the polish moves τ_m by more than :data:`ACCURACY`."""
+    tau, w, status = found
+    dl, nl, gl = lows
+    if status != _OK or not (0.0 < tau < math.inf and 0.0 < w < math.inf and abs(gl) < math.inf
+                             and _finite(dl) and _finite(nl)):
+        return found
+    hi, lo = [], []
+    for k in range(len(d)):
+        p, pe = _two_product(g, n[k]) if k < len(n) else (0.0, 0.0)
+        h, he = _two_sum(d[k], p)
+        hi.append(h)
+        lo.append(he + pe + dl[k] + (g * nl[k] + gl * n[k] if k < len(n) else 0.0))
+    cr, ci, dcr, dci = _axis(hi, w)
+    lr, li, _, _ = _axis(lo, w)
+    nr, ni, dnr, dni = _axis(n, w)
+    mr, mi, _, _ = _axis(nl, w)
+    delta, theta = _polish_delay((cr + lr, ci + li, dcr, dci, w), (nr + mr, ni + mi, dnr, dni), g, 0.0, w * tau)
+    at, low = _two_sum(w, delta)
+    polished = theta / at
+    polished -= polished * low / at
+    if not abs(polished - tau) <= _ACCURACY * tau:
+        return found
+    return polished, w + delta, status
+
 def _crossing_delay(d, n, g, x):
     """(ω, τ0, K) of the crossing at x = ω² (a root of p − g² q located to adjacent doubles): ω and the
     smallest delay τ0 = θ/ω >= 0 taken at the crossing itself, a fraction δ of an ulp from √x (solved on the
@@ -1098,7 +1260,9 @@ GENERATED = ("_EXPANSIONS", "_ITERATIONS", "_CELLS", "_PHASE", "_RESOLUTION", "_
              "_polish_delay", "_POLISH", "_POLISH_BELOW", "_multiple", "_PI", "_PI_LOW", "_unresolved", "_still_bounds",
              "_excess", "_value", "_crossing_delay", "_axis_sum", "_positive_roots", "_routh_count", "_hurwitz",
              "_crossing_frequency", "_delay_margin", "_lower_stable", "_nearest_factors", "_RETRIES", "_LEVEL_CELLS",
-             "_LEVEL_STEP", "_LEVEL_GROWTH", "_LEVEL_MARGIN", "_level_poly", "_level_set", "_difference")
+             "_LEVEL_STEP", "_LEVEL_GROWTH", "_LEVEL_MARGIN", "_level_poly", "_level_set", "_difference", "_dd_normal",
+             "_dd_add", "_dd_sub", "_dd_mul", "_dd_div", "_dd_sqrt", "_dd_low", "_dd_or", "_pair_gain", "_polish_gain",
+             "_polish_margin", "_polish_factors")
 """The constants and helpers a generated standalone Python module embeds (by value, by source)."""
 
 

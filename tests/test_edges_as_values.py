@@ -1,7 +1,8 @@
 """Edges as values (derive.edges): a critical gain is its crossing condition solved to
 the last digits, with an enclosure that decided verdicts prove, checked against
 50-digit roots (mpmath) of the generated characteristic polynomial on both sides; the
-exact method's edge and the generated exact crossing function print the same number."""
+exact method's edge and the generated exact crossing function print the same number (the README robot, by the
+command line in this process)."""
 import mpmath
 import pytest
 from conftest import run_cli
@@ -40,6 +41,26 @@ def test_the_exact_edge_is_the_generated_crossing_functions_number():
     printed = run_cli("critical", "drill", "kF", "--method", "exact", *(f"{k}={v}" for k, v in ROBOT.items()))
     assert printed.returncode == 0
     assert f"kF = {found.critical!r}" in printed.stdout
+
+
+def _printed(text: str, key: str) -> str:
+    return next(line for line in text.splitlines() if line.startswith(f"{key} = ")).split(" = ", 1)[1]
+
+
+def test_critical_and_kF_star_exact_print_the_same_kF_at_the_readme_robot():
+    """Issue 26: kF_star_exact, polished on its coefficients and delay in double-double, lies inside the
+    proven enclosure, so `critical` takes it as the edge's value and both print the same digits (equal
+    printing holds where the crossing function lies inside the enclosure, about ±5 ulps here: both are within
+    a few ulps of the 50-digit edge, neither is proven correctly rounded)."""
+    args = [f"{k}={v}" for k, v in ROBOT.items()]
+    critical = run_cli("critical", "drill", "kF", *args)
+    evaluated = run_cli("eval", "drill", "kF_star_exact", *args)
+    assert critical.returncode == 0 and evaluated.returncode == 0, critical.stderr + evaluated.stderr
+    kf = _printed(critical.stdout, "kF")
+    assert kf == _printed(evaluated.stdout, "kF_star_exact")
+    assert _printed(critical.stdout, "edge") == "kF_star_exact"
+    lo, hi = (float(x) for x in _printed(critical.stdout, "enclosure").strip("[]").split(","))
+    assert lo <= float(kf) <= hi
 
 
 @pytest.mark.parametrize("stable, unstable", [(0.0, 3.0), (3.0, 0.0)])

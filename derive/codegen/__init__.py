@@ -10,7 +10,7 @@ import hashlib
 import inspect
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import jinja2
@@ -22,7 +22,7 @@ from ..domains import DOMAINS, domain, number
 from ..statuses import Status
 from ..symbolic.declarations import Crossing, Derivation, Function, GainDelay, Search
 from ..symbolic.scalar import REAL_CONSTANTS
-from . import records, shares
+from . import double_double, records, shares
 from .backends import BACKENDS, Backend
 from .backends.c import firmware
 from .backends.c.printer import C_MATH, work_code
@@ -209,6 +209,15 @@ generated crossing search: ``d_``, ``r_``, … for the first factor, ``d1_``, �
 def array_names(factor: int) -> tuple[str, ...]:
     """The local names of the coefficient arrays of one factor."""
     return tuple(f"{stem}{factor if factor else ''}_" for stem in ARRAYS)
+PAIR_HELPERS = ("_dd_add", "_dd_sub", "_dd_mul", "_dd_div", "_dd_sqrt", "_dd_low", "_dd_or")
+"""The double-double helpers that printed pair code calls (:mod:`.double_double`)."""
+PAIRS_TEXT = (" The crossing found is then polished on the coefficients of D, R, N and the delay (or gain) evaluated "
+              "in double-double from their expressions, and the outputs' scaling is evaluated in double-double and "
+              "rounded once: the digits the coefficients' rounding to double would cost at a resonance of D are kept "
+              "(docs/crossings.md, Digits).")
+"""How a crossing search with pair coefficients ends, after :func:`crossing_method` (C header, docstrings)."""
+PAIR_PREFIX = TEMP_PREFIX + "d"
+"""Prefix of the double-double temporaries of a crossing search (inputs never start with TEMP_PREFIX)."""
 AT = "at_"
 """Local name of the delay (``solve="gain"``) or the gain g (``solve="delay"``)."""
 
@@ -223,6 +232,11 @@ class CrossingKernel:
     at: sp.Expr
     after: tuple[tuple[sp.Symbol, sp.Expr], ...]
     outputs: tuple[tuple[sp.Expr, ...], ...]
+    pairs: tuple[tuple[tuple[sp.Symbol, sp.Expr], ...], tuple[tuple[tuple[sp.Expr, ...], ...], ...], sp.Expr]
+    """The coefficients of D, R, N per factor and the delay (or gain) after a CSE of their own (temporaries
+    PAIR_PREFIX…), to be printed in double-double (:mod:`.double_double`): (temporaries, arrays, delay)."""
+    exact_outputs: tuple[sp.Expr, ...]
+    """The outputs as declared (printed in double-double where :mod:`.double_double` can)."""
 
 
 def crossing_shell(crossing: Crossing) -> Function:
@@ -270,7 +284,18 @@ def crossing_kernel(crossing: Crossing, forms: tuple[GainDelay, ...], spec) -> C
         if not o.expr.free_symbols <= allowed:
             raise ValueError(f"{crossing.name}: output {o.name} uses {o.expr.free_symbols - allowed}")
     after, outputs = sp.cse([o.expr for o in crossing.outputs], symbols=numbered, order="canonical")
-    return CrossingKernel(tuple(before), tuple(split), reduced[-1], tuple(after), tuple((e,) for e in outputs))
+    exact = [c for factor in arrays for coeffs in factor[:3] for c in coeffs] + [at]
+    pair_before, pair_reduced = sp.cse(exact, symbols=sp.numbered_symbols(PAIR_PREFIX), order="canonical")
+    pair_split, i = [], 0
+    for factor in arrays:
+        part = []
+        for coeffs in factor[:3]:
+            part.append(tuple(pair_reduced[i:i + len(coeffs)]))
+            i += len(coeffs)
+        pair_split.append(tuple(part))
+    return CrossingKernel(tuple(before), tuple(split), reduced[-1], tuple(after), tuple((e,) for e in outputs),
+                          (tuple(pair_before), tuple(pair_split), pair_reduced[-1]),
+                          tuple(o.expr for o in crossing.outputs))
 
 
 def crossing_method(crossing: Crossing, forms: tuple[GainDelay, ...]) -> str:
@@ -383,6 +408,10 @@ def _crossing_view(model: str, crossing: Crossing, forms: tuple[GainDelay, ...],
                  "track_cost": backend.text(firmware.track_text(("real",) if form.real else ("gain", "delay"),
                                                                 _measured()[1])),
                  "casadi": None})
+    view["pairs"] = _pairs_view(model, backend, kern, crossing.solve, view["factors"])
+    view["method_text"] += backend.text(PAIRS_TEXT) if view["pairs"] else ""
+    for o, exact in zip(view["outputs"], kern.exact_outputs):
+        o["pair_code"] = _pair_code(model, backend, exact, o["code"][0])
     guess = crossing_guess(crossing, forms)
     if guess is not None and backend.name == "casadi":
         name, omega, solution = guess
@@ -391,6 +420,53 @@ def _crossing_view(model: str, crossing: Crossing, forms: tuple[GainDelay, ...],
         view["casadi"] = {"guess": name, "omega_code": printer.doprint(solution), "side": side,
                           "unknowns": [str(u) for u in unknowns]}
     return view
+
+
+def _spelling(model: str, backend: Backend) -> double_double.Spelling | None:
+    """How ``backend`` writes double-double pairs (None for one without them, CasADi)."""
+    if backend.name == "python":
+        return double_double.python_spelling(backend.printer)
+    if backend.name == "c":
+        return double_double.c_spelling(backend.printer, crossing_prefix(model))
+    return None
+
+
+def _pair_code(model: str, backend: Backend, expr: sp.Expr, fallback: str) -> str | None:
+    """An output of a crossing search in double-double, rounded once to double, its double code ``fallback``
+    where the pair is not finite (an infinite edge, an overflow); None where a kind is not printed in pairs."""
+    spell = _spelling(model, backend)
+    try:
+        code = double_double.code(expr, spell) if spell else None
+    except double_double.Unsupported:
+        return None
+    if code is None:
+        return None
+    rounded = "_dd_or" if backend.name == "python" else crossing_prefix(model) + "dd_or"
+    return f"{rounded}({code}, {fallback})"
+
+
+def _pairs_view(model: str, backend: Backend, kern: CrossingKernel, solve: str, factors: list) -> dict | None:
+    """The low parts of a crossing search's coefficients of D, R, N and of its delay (or gain), from their
+    expressions in double-double relative to the doubles the search takes (:func:`derive.gain_delay._dd_low`),
+    for the polish of its crossings (:func:`derive.gain_delay._polish_factors`,
+    :func:`derive.gain_delay._polish_margin`); None for a backend without pairs or a kind
+    :mod:`.double_double` does not print."""
+    spell = _spelling(model, backend)
+    if spell is None:
+        return None
+    before, arrays, at = kern.pairs
+    spell = replace(spell, pairs=frozenset(a for a, _ in before))
+    low = "_dd_low" if backend.name == "python" else crossing_prefix(model) + "dd_low"
+    try:
+        temps = [(str(a), double_double.code(e, spell)) for a, e in before]
+        lows = [[{"name": f"{view['name'].removesuffix('_')}l_", "used": view["used"],
+                  "arg": f"{view['name'].removesuffix('_')}l_" if view["used"] else view["arg"], "size": view["size"],
+                  "code": [f"{low}({double_double.code(e, spell)}, {view['name']}[{k}])" for k, e in enumerate(c)]}
+                 for view, c in zip(f["arrays"][:3], coeffs)] for f, coeffs in zip(factors, arrays)]
+        at_low = f"{low}({double_double.code(at, spell)}, {AT})"
+    except double_double.Unsupported:
+        return None
+    return {"before": temps, "factors": lows, "at": at_low, "at_name": "atl_"}
 
 
 def _array_view(backend: Backend, stem: str, name: str, coeffs: tuple[sp.Expr, ...], solve: str) -> dict:
@@ -440,6 +516,11 @@ def python_helpers(entries: tuple[str, ...]) -> str:
     return "\n".join(chunks)
 
 
+def crossing_prefix(model: str) -> str:
+    """The prefix of the C helpers of a model's crossing searches."""
+    return f"forcestab_{model}_crossing_"
+
+
 def crossing_code(derivation: Derivation, model: str) -> dict | None:
     """What the templates need to emit the helpers of a model's crossing searches once
     (in the work type, double in either build: the same resolution and accuracy)."""
@@ -448,8 +529,10 @@ def crossing_code(derivation: Derivation, model: str) -> dict | None:
     forms = derivation.factors()
     solves = {c.solve for c in derivation.crossings}
     lower = any(f.lower for f in forms)
-    entries = tuple(e for solve, e in (("gain", "_nearest_factors"), ("delay", "_delay_margin")) if solve in solves)
-    return {"prefix": f"forcestab_{model}_crossing_",
+    entries = tuple(e for solve, e in (("gain", "_nearest_factors"), ("gain", "_polish_factors"),
+                                       ("delay", "_delay_margin"), ("delay", "_polish_margin"))
+                    if solve in solves) + PAIR_HELPERS
+    return {"prefix": crossing_prefix(model),
             "maxlen": max(max(len(f.D), len(f.R), len(f.p), len(f.rho)) for f in forms) + 1,
             "gain": "gain" in solves, "delay": "delay" in solves, "lower": lower,
             "expansions": gain_delay.EXPANSIONS, "iterations": gain_delay.ITERATIONS, "cells": gain_delay.CELLS,
@@ -721,12 +804,14 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
                      for c, k in zip(derivation.crossings, crossing_kernels)]
         if backend.name == "casadi":
             crossings = [c for c in crossings if c["casadi"]]
+        helpers_here = {**crossing_helpers, "pairs": pair_helpers(crossings, crossing_prefix(spec.name))} \
+            if crossing_helpers else None
         model = {"name": spec.name, "title": backend.text(spec.title), "paper": spec.paper,
                  "verdicts": any(fn.verdict for fn in derivation.functions)}
         approximations = [v for v in views if v["approximation"]]
         for (_pattern, template), path in zip(backend.files, backend.paths(spec.name)):
             text = env.get_template(template).render(model=model, functions=views, searches=searches,
-                                                     crossings=crossings, crossing_helpers=crossing_helpers,
+                                                     crossings=crossings, crossing_helpers=helpers_here,
                                                      edge_helpers=edge_helpers if backend.searches else None,
                                                      helpers=used_helpers(views + crossings),
                                                      approximations=approximations, domains=python_domains(),
@@ -744,6 +829,20 @@ def with_content_hash(text: str, model: str) -> str:
         return text
     digest = hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
     return text.replace(marker, marker.replace("0" * 16, digest), 1)
+
+
+def pair_helpers(crossings: list[dict], prefix: str) -> list[str]:
+    """The double-double helpers of the C scan (gain_delay_scan.j2) that the printed pair code of the crossing
+    searches calls, by name without the prefix (``dd_add``, …), and ``polish`` (``polish_margin``) where a gain
+    (delay) search polishes its crossings (C warns of an unused static function)."""
+    code = "\n".join([o["pair_code"] or "" for c in crossings for o in c["outputs"]]
+                     + [x for c in crossings if c["pairs"] for x in
+                        [e for _, e in c["pairs"]["before"]] + [c["pairs"]["at"]]
+                        + [y for f in c["pairs"]["factors"] for a in f for y in a["code"]]])
+    names = [n for n in ("dd_add", "dd_sub", "dd_mul", "dd_div", "dd_sqrt", "dd_of", "dd_low", "dd_or")
+             if f"{prefix}{n}(" in code]
+    return names + [name for name, solve in (("polish", "gain"), ("polish_margin", "delay"))
+                    if any(c["pairs"] and c["solve"] == solve for c in crossings)]
 
 
 def used_helpers(views: list[dict]) -> list[str]:

@@ -221,6 +221,84 @@ static forcestab_work forcestab_cooperating_crossing_two_product(forcestab_work 
     return p;
 }
 
+/* A double-double value hi + lo (derive/gain_delay.py _dd_*): the coefficients of D, R, N, the delay and the
+   outputs' scaling of a crossing search kept to about eps^2 (printed by derive/codegen/double_double.py). */
+typedef struct {
+    forcestab_work hi, lo;
+} forcestab_cooperating_crossing_dd;
+
+static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_pair(forcestab_work hi, forcestab_work lo)
+{
+    forcestab_cooperating_crossing_dd v;
+    v.hi = hi;
+    v.lo = lo;
+    return v;
+}
+
+static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_of(forcestab_work x)
+{
+    return forcestab_cooperating_crossing_dd_pair(x, FORCESTAB_WORK_R(0.0));
+}
+
+/* h = fl(s + e) and s + e = h + l for |e| up to about ulp(s) (Dekker's FastTwoSum). */
+static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_normal(forcestab_work s, forcestab_work e)
+{
+    const forcestab_work h = s + e;
+    return forcestab_cooperating_crossing_dd_pair(h, e - (h - s));
+}
+
+static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd a,
+        forcestab_cooperating_crossing_dd b)
+{
+    forcestab_work e;
+    const forcestab_work s = forcestab_cooperating_crossing_two_sum(a.hi, b.hi, &e);
+    return forcestab_cooperating_crossing_dd_normal(s, e + (a.lo + b.lo));
+}
+
+
+static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd a,
+        forcestab_cooperating_crossing_dd b)
+{
+    forcestab_work e;
+    const forcestab_work p = forcestab_cooperating_crossing_two_product(a.hi, b.hi, &e);
+    return forcestab_cooperating_crossing_dd_normal(p, e + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* a / b, one correction of the quotient by its exact remainder; NaN where b = 0. */
+static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_div(forcestab_cooperating_crossing_dd a,
+        forcestab_cooperating_crossing_dd b)
+{
+    if (FORCESTAB_WORK_IS_ZERO(b.hi)) return forcestab_cooperating_crossing_dd_pair(FORCESTAB_WORK_NAN,
+            FORCESTAB_WORK_NAN);
+    forcestab_work e;
+    const forcestab_work q = a.hi / b.hi, p = forcestab_cooperating_crossing_two_product(q, b.hi, &e);
+    return forcestab_cooperating_crossing_dd_normal(q, (((a.hi - p) - e) + (a.lo - q * b.lo)) / b.hi);
+}
+
+/* sqrt(a), one Newton correction by the exact remainder; NaN for a < 0. */
+static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_sqrt(forcestab_cooperating_crossing_dd a)
+{
+    if (!(a.hi > FORCESTAB_WORK_R(0.0))) {
+        return FORCESTAB_WORK_IS_ZERO(a.hi) ? forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(0.0))
+                : forcestab_cooperating_crossing_dd_pair(FORCESTAB_WORK_NAN, FORCESTAB_WORK_NAN);
+    }
+    forcestab_work e;
+    const forcestab_work s = FORCESTAB_WORK_SQRT(a.hi), p = forcestab_cooperating_crossing_two_product(s, s, &e);
+    return forcestab_cooperating_crossing_dd_normal(s, (((a.hi - p) - e) + a.lo) / (FORCESTAB_WORK_R(2.0) * s));
+}
+
+/* The low part of a relative to the double h the search computed (a = h + low to eps^2). */
+static forcestab_work forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd a, forcestab_work h)
+{
+    return (a.hi - h) + a.lo;
+}
+
+/* a rounded to the work type, fallback where that is not finite. */
+static forcestab_work forcestab_cooperating_crossing_dd_or(forcestab_cooperating_crossing_dd a, forcestab_work fallback)
+{
+    return FORCESTAB_WORK_FABS(a.hi) < FORCESTAB_WORK_INF ? a.hi : fallback;
+}
+
 /* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme; c(i w) compensated
    (Graillat's compensated Horner: the rounding of every product and sum carried along), so that Im D, which
    cancels at a resonance of D, keeps its digits. */
@@ -1104,6 +1182,92 @@ static int forcestab_cooperating_crossing_nearest_gains(const forcestab_work *d,
     if (!(sides & 2)) best[2] = best[3] = FORCESTAB_WORK_NAN;
     out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
     return 0;
+}
+
+/* |g| of the crossing next to omega = w from the pair coefficients d + dl, r + rl, n + nl and the delay tau + taul,
+   *delta its move from w on the linear model (derive/gain_delay.py _pair_gain); inf where W or N vanish. */
+static forcestab_work forcestab_cooperating_crossing_pair_gain(const forcestab_work *d, const forcestab_work *dl,
+        int nd, const forcestab_work *r, const forcestab_work *rl, int nr, const forcestab_work *n,
+        const forcestab_work *nl, int nn, int m, forcestab_work tau, forcestab_work taul, forcestab_work w,
+        forcestab_work *delta)
+{
+    forcestab_work dv[4], rv[4], nv[4], lv[4];
+    forcestab_cooperating_crossing_axis(d, nd, w, dv);
+    forcestab_cooperating_crossing_axis(r, nr, w, rv);
+    forcestab_cooperating_crossing_axis(n, nn, w, nv);
+    forcestab_cooperating_crossing_axis(dl, nd, w, lv);
+    const forcestab_work dr = dv[0] + lv[0], di = dv[1] + lv[1];
+    forcestab_cooperating_crossing_axis(rl, nr, w, lv);
+    const forcestab_work rr = rv[0] + lv[0], ri = rv[1] + lv[1];
+    forcestab_cooperating_crossing_axis(nl, nn, w, lv);
+    const forcestab_work nr_ = nv[0] + lv[0], ni = nv[1] + lv[1], dnr = nv[2], dni = nv[3];
+    forcestab_work pl;
+    const forcestab_work ph = forcestab_cooperating_crossing_two_product(w, tau, &pl);
+    pl += w * taul;
+    const forcestab_work c0 = FORCESTAB_WORK_COS(ph), s0 = FORCESTAB_WORK_SIN(ph);
+    const forcestab_work c = c0 - pl * s0, s = s0 + pl * c0;
+    const forcestab_work wr = dr * c - di * s + rr, wi = dr * s + di * c + ri;
+    const forcestab_work vr = dv[2] + tau * dr, vi = dv[3] + tau * di;
+    const forcestab_work dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
+    forcestab_work zi = wi * nr_ - wr * ni;
+    forcestab_work z1r = -(dwi * nr_ - dwr * ni - (wi * dnr - wr * dni)),
+            z1i = dwr * nr_ + dwi * ni - (wr * dnr + wi * dni);
+    forcestab_work zr = wr * nr_ + wi * ni;
+    for (int i = 0; i < m % 4; ++i) {
+        forcestab_work t = zr;
+        zr = -zi;
+        zi = t;
+        t = z1r;
+        z1r = -z1i;
+        z1i = t;
+    }
+    *delta = FORCESTAB_WORK_IS_ZERO(z1i) ? FORCESTAB_WORK_INF : -zi / z1i;
+    const forcestab_work xr = wr - *delta * dwi, xi = wi + *delta * dwr, yr = nr_ - *delta * dni,
+            yi = ni + *delta * dnr;
+    const forcestab_work an = FORCESTAB_WORK_SQRT(yr * yr + yi * yi);
+    if (!(an > FORCESTAB_WORK_R(0.0) && FORCESTAB_WORK_FABS(*delta) <= FORCESTAB_WORK_R(0.5) * w)) {
+        *delta = FORCESTAB_WORK_INF;
+        return FORCESTAB_WORK_INF;
+    }
+    return forcestab_cooperating_crossing_power(w, m) * (FORCESTAB_WORK_R(1.0) + (forcestab_work)m * *delta / w)
+            * FORCESTAB_WORK_SQRT(xr * xr + xi * xi) / an;
+}
+
+/* The crossing (|g|, omega) found at (g, w) of one factor polished on its pair coefficients, two steps, the second
+   from w + delta rounded, into best[2 k], best[2 k + 1] (side k) if it moves |g| less than the best so far; no
+   change where a step fails or the polish moves |g| by more than ACCURACY (derive/gain_delay.py _polish_gain and
+   _polish_factors). */
+static void forcestab_cooperating_crossing_polish_factor(const forcestab_work *d, const forcestab_work *dl, int nd,
+        const forcestab_work *r, const forcestab_work *rl, int nr, const forcestab_work *n, const forcestab_work *nl,
+        int nn, int m, forcestab_work tau, forcestab_work taul, const forcestab_work *found, forcestab_work *best)
+{
+    for (int k = 0; k <= 2; k += 2) {
+        const forcestab_work g = FORCESTAB_WORK_FABS(found[k]), w = found[k + 1];
+        if (!(g > FORCESTAB_WORK_R(0.0) && g < FORCESTAB_WORK_INF && w > FORCESTAB_WORK_R(0.0)
+                && w < FORCESTAB_WORK_INF)) continue;
+        forcestab_work delta;
+        forcestab_cooperating_crossing_pair_gain(d, dl, nd, r, rl, nr, n, nl, nn, m, tau, taul, w, &delta);
+        if (!(FORCESTAB_WORK_FABS(delta) < FORCESTAB_WORK_INF)) continue;
+        const forcestab_work w1 = w + delta;
+        const forcestab_work gain = forcestab_cooperating_crossing_pair_gain(d, dl, nd, r, rl, nr, n, nl, nn, m, tau,
+                taul, w1, &delta);
+        if (!(FORCESTAB_WORK_FABS(gain - g) <= forcestab_cooperating_crossing_ACCURACY * g)) continue;
+        if (FORCESTAB_WORK_FABS(gain - g) < FORCESTAB_WORK_FABS(best[k] - g)) {
+            best[k] = gain;
+            best[k + 1] = w1 + delta;
+        }
+    }
+}
+
+/* found (g-, w-, g+, w+) with each side's polished crossing from best (derive/gain_delay.py _polish_factors). */
+static void forcestab_cooperating_crossing_polished(const forcestab_work *best, forcestab_work *found)
+{
+    for (int k = 0; k <= 2; k += 2) {
+        if (best[k] < FORCESTAB_WORK_INF) {
+            found[k] = found[k] < FORCESTAB_WORK_R(0.0) ? -best[k] : best[k];
+            found[k + 1] = best[k + 1];
+        }
+    }
 }
 
 /* One factor of a product into best (g-, w-, g+, w+, running: the nearest crossing of any factor on each side).
@@ -4650,11 +4814,66 @@ static int forcestab_cooperating_sstar_exact_work(forcestab_work alpha, forcesta
     if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2,
             found_) != 0) return FORCESTAB_EUNDECIDED;
     }
+    const forcestab_cooperating_crossing_dd wd0 =
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(beta),
+            forcestab_cooperating_crossing_dd_of(f));
+    const forcestab_cooperating_crossing_dd wd1 =
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(2.0)),
+            forcestab_cooperating_crossing_dd_of(alpha));
+    const forcestab_cooperating_crossing_dd wd2 =
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(2.0)),
+            forcestab_cooperating_crossing_dd_of(beta));
+    const forcestab_work dl_[3] =
+            {forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(1.0)), d_[0]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_of(alpha),
+            forcestab_cooperating_crossing_dd_of(beta)), d_[1]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(1.0)), d_[2])};
+    const forcestab_work rl_[2] = {forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_of(f),
+            r_[0]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_of(v),
+            wd0), r_[1])};
+    const forcestab_work nl_[1] =
+            {forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(1.0)), n_[0])};
+    const forcestab_work d1l_[4] = {forcestab_cooperating_crossing_dd_low(wd1, d1_[0]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_mul(wd1,
+            forcestab_cooperating_crossing_dd_of(beta)), forcestab_cooperating_crossing_dd_of(mu)),
+            forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(2.0))), d1_[1]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(alpha),
+            forcestab_cooperating_crossing_dd_of(mu)),
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(beta),
+            forcestab_cooperating_crossing_dd_of(mu))), wd2), d1_[2]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_of(mu), d1_[3])};
+    const forcestab_work r1l_[3] =
+            {forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(2.0)),
+            forcestab_cooperating_crossing_dd_of(v)), r1_[0]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(f),
+            forcestab_cooperating_crossing_dd_of(mu)), forcestab_cooperating_crossing_dd_mul(wd2,
+            forcestab_cooperating_crossing_dd_of(v))), r1_[1]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(v),
+            forcestab_cooperating_crossing_dd_of(mu)), forcestab_cooperating_crossing_dd_mul(wd0,
+            forcestab_cooperating_crossing_dd_of(mu))), r1_[2])};
+    const forcestab_work n1l_[3] =
+            {forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(2.0)), n1_[0]),
+            forcestab_cooperating_crossing_dd_low(wd2, n1_[1]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_of(mu), n1_[2])};
+    const forcestab_work atl_ = forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_of(tau), at_);
+    if (FORCESTAB_WORK_FABS(atl_) < FORCESTAB_WORK_INF && forcestab_cooperating_crossing_finite(dl_, 3)
+            && forcestab_cooperating_crossing_finite(rl_, 2) && forcestab_cooperating_crossing_finite(nl_, 1)
+            && forcestab_cooperating_crossing_finite(d1l_, 4) && forcestab_cooperating_crossing_finite(r1l_, 3)
+            && forcestab_cooperating_crossing_finite(n1l_, 3)) {
+        forcestab_work best_[4];
+        best_[0] = FORCESTAB_WORK_INF; best_[1] = found_[1]; best_[2] = FORCESTAB_WORK_INF; best_[3] = found_[3];
+        forcestab_cooperating_crossing_polish_factor(d_, dl_, 3, r_, rl_, 2, n_, nl_, 1, 0, at_, atl_, found_, best_);
+        forcestab_cooperating_crossing_polish_factor(d1_, d1l_, 4, r1_, r1l_, 3, n1_, n1l_, 3, 1, at_, atl_, found_,
+                best_);
+        forcestab_cooperating_crossing_polished(best_, found_);
+    }
     {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
-        *sstar_exact = g_plus_;
-        *omega_exact = omega_plus_;
+        *sstar_exact = forcestab_cooperating_crossing_dd_or(forcestab_cooperating_crossing_dd_of(g_plus_), g_plus_);
+        *omega_exact = forcestab_cooperating_crossing_dd_or(forcestab_cooperating_crossing_dd_of(omega_plus_),
+                omega_plus_);
     }
     return FORCESTAB_OK;
 }
@@ -4785,11 +5004,115 @@ static int forcestab_cooperating_kp_star_exact_work(forcestab_work C1, forcestab
     if (forcestab_cooperating_crossing_nearest_factor(d1_, 4, r1_, 3, n1_, 3, 1, p1_, 5, rho1_, 4, q1_, 3, at_, 0, 2,
             found_) != 0) return FORCESTAB_EUNDECIDED;
     }
+    const forcestab_cooperating_crossing_dd wd0 =
+            forcestab_cooperating_crossing_dd_div(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(1.0)),
+            forcestab_cooperating_crossing_dd_sqrt(forcestab_cooperating_crossing_dd_of(J)));
+    const forcestab_cooperating_crossing_dd wd1 =
+            forcestab_cooperating_crossing_dd_sqrt(forcestab_cooperating_crossing_dd_of(k));
+    const forcestab_cooperating_crossing_dd wd2 =
+            forcestab_cooperating_crossing_dd_div(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(1.0)), wd1);
+    const forcestab_cooperating_crossing_dd wd3 = forcestab_cooperating_crossing_dd_mul(wd0, wd2);
+    const forcestab_cooperating_crossing_dd wd4 =
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(b),
+            forcestab_cooperating_crossing_dd_of(rho));
+    const forcestab_cooperating_crossing_dd wd5 = forcestab_cooperating_crossing_dd_mul(wd3, wd4);
+    const forcestab_cooperating_crossing_dd wd6 =
+            forcestab_cooperating_crossing_dd_div(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(1.0)),
+            forcestab_cooperating_crossing_dd_of(rho));
+    const forcestab_cooperating_crossing_dd wd7 =
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_mul(wd3, wd6),
+            forcestab_cooperating_crossing_dd_of(C2));
+    const forcestab_cooperating_crossing_dd wd8 =
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(kF),
+            forcestab_cooperating_crossing_dd_of(C1));
+    const forcestab_cooperating_crossing_dd wd9 =
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(kV),
+            forcestab_cooperating_crossing_dd_of(C1));
+    const forcestab_cooperating_crossing_dd wd10 = forcestab_cooperating_crossing_dd_mul(wd3, wd9);
+    const forcestab_cooperating_crossing_dd wd11 = forcestab_cooperating_crossing_dd_mul(wd8,
+            forcestab_cooperating_crossing_dd_of(b));
+    const forcestab_cooperating_crossing_dd wd12 =
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(rho),
+            forcestab_cooperating_crossing_dd_of(rho));
+    const forcestab_cooperating_crossing_dd wd13 =
+            forcestab_cooperating_crossing_dd_div(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(1.0)),
+            forcestab_cooperating_crossing_dd_of(J));
+    const forcestab_cooperating_crossing_dd wd14 = forcestab_cooperating_crossing_dd_mul(wd13,
+            forcestab_cooperating_crossing_dd_of(M0));
+    const forcestab_cooperating_crossing_dd wd15 = forcestab_cooperating_crossing_dd_mul(wd12, wd14);
+    const forcestab_cooperating_crossing_dd wd16 =
+            forcestab_cooperating_crossing_dd_div(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(2.0)),
+            wd13), forcestab_cooperating_crossing_dd_of(k));
+    const forcestab_cooperating_crossing_dd wd17 =
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(2.0)), wd5);
+    const forcestab_cooperating_crossing_dd wd18 =
+            forcestab_cooperating_crossing_dd_div(forcestab_cooperating_crossing_dd_mul(wd2,
+            forcestab_cooperating_crossing_dd_of(M0)),
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_sqrt(forcestab_cooperating_crossing_dd_of(J)),
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_sqrt(forcestab_cooperating_crossing_dd_of(J)),
+            forcestab_cooperating_crossing_dd_sqrt(forcestab_cooperating_crossing_dd_of(J)))));
+    const forcestab_cooperating_crossing_dd wd19 = forcestab_cooperating_crossing_dd_mul(wd12, wd18);
+    const forcestab_work dl_[3] =
+            {forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(1.0)), d_[0]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_add(wd5, wd7), d_[1]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(1.0)), d_[2])};
+    const forcestab_work rl_[2] = {forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_mul(wd6,
+            wd8), r_[0]), forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_add(wd10,
+            forcestab_cooperating_crossing_dd_mul(wd11, wd3)), r_[1])};
+    const forcestab_work nl_[1] =
+            {forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(1.0)), n_[0])};
+    const forcestab_work d1l_[4] =
+            {forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(2.0)),
+            wd7), d1_[0]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_mul(wd16,
+            forcestab_cooperating_crossing_dd_of(b)), forcestab_cooperating_crossing_dd_of(C2)), wd15),
+            forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(2.0))), d1_[1]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_mul(wd18,
+            forcestab_cooperating_crossing_dd_of(C2)), forcestab_cooperating_crossing_dd_of(rho)),
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_mul(wd18,
+            forcestab_cooperating_crossing_dd_of(b)),
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(rho),
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(rho),
+            forcestab_cooperating_crossing_dd_of(rho))))), wd17), d1_[2]),
+            forcestab_cooperating_crossing_dd_low(wd15, d1_[3])};
+    const forcestab_work r1l_[3] =
+            {forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(2.0)),
+            wd10), r1_[0]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_mul(wd14,
+            wd8), forcestab_cooperating_crossing_dd_of(rho)),
+            forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_mul(wd16, wd4), wd9)), r1_[1]),
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd_mul(wd11,
+            wd19), forcestab_cooperating_crossing_dd_mul(wd19, wd9)), r1_[2])};
+    const forcestab_work n1l_[3] =
+            {forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(2.0)), n1_[0]),
+            forcestab_cooperating_crossing_dd_low(wd17, n1_[1]), forcestab_cooperating_crossing_dd_low(wd15, n1_[2])};
+    const forcestab_work atl_ =
+            forcestab_cooperating_crossing_dd_low(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_mul(wd0,
+            wd1), forcestab_cooperating_crossing_dd_of(T)), forcestab_cooperating_crossing_dd_of(rho)), at_);
+    if (FORCESTAB_WORK_FABS(atl_) < FORCESTAB_WORK_INF && forcestab_cooperating_crossing_finite(dl_, 3)
+            && forcestab_cooperating_crossing_finite(rl_, 2) && forcestab_cooperating_crossing_finite(nl_, 1)
+            && forcestab_cooperating_crossing_finite(d1l_, 4) && forcestab_cooperating_crossing_finite(r1l_, 3)
+            && forcestab_cooperating_crossing_finite(n1l_, 3)) {
+        forcestab_work best_[4];
+        best_[0] = FORCESTAB_WORK_INF; best_[1] = found_[1]; best_[2] = FORCESTAB_WORK_INF; best_[3] = found_[3];
+        forcestab_cooperating_crossing_polish_factor(d_, dl_, 3, r_, rl_, 2, n_, nl_, 1, 0, at_, atl_, found_, best_);
+        forcestab_cooperating_crossing_polish_factor(d1_, d1l_, 4, r1_, r1l_, 3, n1_, n1l_, 3, 1, at_, atl_, found_,
+                best_);
+        forcestab_cooperating_crossing_polished(best_, found_);
+    }
     {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
-        *kp_star_exact = g_plus_*k*rho/C1;
-        *omega_star = FORCESTAB_WORK_SQRT(k)*omega_plus_*rho/FORCESTAB_WORK_SQRT(J);
+        *kp_star_exact =
+                forcestab_cooperating_crossing_dd_or(forcestab_cooperating_crossing_dd_div(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(g_plus_),
+                forcestab_cooperating_crossing_dd_of(k)), forcestab_cooperating_crossing_dd_of(rho)),
+                forcestab_cooperating_crossing_dd_of(C1)), g_plus_*k*rho/C1);
+        *omega_star =
+                forcestab_cooperating_crossing_dd_or(forcestab_cooperating_crossing_dd_div(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd_of(omega_plus_),
+                forcestab_cooperating_crossing_dd_of(rho)),
+                forcestab_cooperating_crossing_dd_sqrt(forcestab_cooperating_crossing_dd_of(k))),
+                forcestab_cooperating_crossing_dd_sqrt(forcestab_cooperating_crossing_dd_of(J))),
+                FORCESTAB_WORK_SQRT(k)*omega_plus_*rho/FORCESTAB_WORK_SQRT(J));
     }
     return FORCESTAB_OK;
 }

@@ -99,7 +99,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_COOPERATING_VERSION "0.2.0.dev0"
-#define FORCESTAB_COOPERATING_HASH "dabdf4501e046f21"
+#define FORCESTAB_COOPERATING_HASH "bb98d4cdf25e73c0"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_cooperating_charpoly FORCESTAB_LINK_NAME(forcestab_cooperating_charpoly)
@@ -1639,7 +1639,11 @@ int forcestab_cooperating_max_stable_s_ws(forcestab_real alpha, forcestab_real b
  * that polynomial in omega^2; it holds every omega with abs D <= abs R + G abs N), G raised in steps
  * that bound the cells each adds until the nearest crossing of each sign lies below it; first the
  * stability for g -> 0+ by Routh's array at zero delay and the crossing delays of D + e^(-lambda tau)
- * R (0 if it is unstable there). Relative accuracy of the result: 1e-09.
+ * R (0 if it is unstable there). The crossing found is then polished on the coefficients of D, R, N
+ * and the delay (or gain) evaluated in double-double from their expressions, and the outputs' scaling
+ * is evaluated in double-double and rounded once: the digits the coefficients' rounding to double
+ * would cost at a resonance of D are kept (docs/crossings.md, Digits). Relative accuracy of the
+ * result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 2.7e-07 from the double build at 21 test points.
  * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 1.08 G instructions on
  * Cortex-M4F in double, 1.08 G in float (6.42 s at 168 MHz), 36.5 M and 36.5 M on Cortex-M7, at the
@@ -1706,7 +1710,11 @@ int forcestab_cooperating_sstar_exact_many(size_t n_, const forcestab_real *alph
  * that polynomial in omega^2; it holds every omega with abs D <= abs R + G abs N), G raised in steps
  * that bound the cells each adds until the nearest crossing of each sign lies below it; first the
  * stability for g -> 0+ by Routh's array at zero delay and the crossing delays of D + e^(-lambda tau)
- * R (0 if it is unstable there). Relative accuracy of the result: 1e-09.
+ * R (0 if it is unstable there). The crossing found is then polished on the coefficients of D, R, N
+ * and the delay (or gain) evaluated in double-double from their expressions, and the outputs' scaling
+ * is evaluated in double-double and rounded once: the digits the coefficients' rounding to double
+ * would cost at a resonance of D are kept (docs/crossings.md, Digits). Relative accuracy of the
+ * result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 0 from the double build at 21 test points.
  * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 8.56 G instructions on
  * Cortex-M4F in double, 8.56 G in float (50.9 s at 168 MHz), 290 M and 290 M on Cortex-M7, at the

@@ -221,6 +221,88 @@ static forcestab_work forcestab_drill_crossing_two_product(forcestab_work a, for
     return p;
 }
 
+/* A double-double value hi + lo (derive/gain_delay.py _dd_*): the coefficients of D, R, N, the delay and the
+   outputs' scaling of a crossing search kept to about eps^2 (printed by derive/codegen/double_double.py). */
+typedef struct {
+    forcestab_work hi, lo;
+} forcestab_drill_crossing_dd;
+
+static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_pair(forcestab_work hi, forcestab_work lo)
+{
+    forcestab_drill_crossing_dd v;
+    v.hi = hi;
+    v.lo = lo;
+    return v;
+}
+
+static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_of(forcestab_work x)
+{
+    return forcestab_drill_crossing_dd_pair(x, FORCESTAB_WORK_R(0.0));
+}
+
+/* h = fl(s + e) and s + e = h + l for |e| up to about ulp(s) (Dekker's FastTwoSum). */
+static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_normal(forcestab_work s, forcestab_work e)
+{
+    const forcestab_work h = s + e;
+    return forcestab_drill_crossing_dd_pair(h, e - (h - s));
+}
+
+static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd a,
+        forcestab_drill_crossing_dd b)
+{
+    forcestab_work e;
+    const forcestab_work s = forcestab_drill_crossing_two_sum(a.hi, b.hi, &e);
+    return forcestab_drill_crossing_dd_normal(s, e + (a.lo + b.lo));
+}
+
+static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_sub(forcestab_drill_crossing_dd a,
+        forcestab_drill_crossing_dd b)
+{
+    return forcestab_drill_crossing_dd_add(a, forcestab_drill_crossing_dd_pair(-b.hi, -b.lo));
+}
+
+static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd a,
+        forcestab_drill_crossing_dd b)
+{
+    forcestab_work e;
+    const forcestab_work p = forcestab_drill_crossing_two_product(a.hi, b.hi, &e);
+    return forcestab_drill_crossing_dd_normal(p, e + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* a / b, one correction of the quotient by its exact remainder; NaN where b = 0. */
+static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd a,
+        forcestab_drill_crossing_dd b)
+{
+    if (FORCESTAB_WORK_IS_ZERO(b.hi)) return forcestab_drill_crossing_dd_pair(FORCESTAB_WORK_NAN, FORCESTAB_WORK_NAN);
+    forcestab_work e;
+    const forcestab_work q = a.hi / b.hi, p = forcestab_drill_crossing_two_product(q, b.hi, &e);
+    return forcestab_drill_crossing_dd_normal(q, (((a.hi - p) - e) + (a.lo - q * b.lo)) / b.hi);
+}
+
+/* sqrt(a), one Newton correction by the exact remainder; NaN for a < 0. */
+static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd a)
+{
+    if (!(a.hi > FORCESTAB_WORK_R(0.0))) {
+        return FORCESTAB_WORK_IS_ZERO(a.hi) ? forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(0.0))
+                : forcestab_drill_crossing_dd_pair(FORCESTAB_WORK_NAN, FORCESTAB_WORK_NAN);
+    }
+    forcestab_work e;
+    const forcestab_work s = FORCESTAB_WORK_SQRT(a.hi), p = forcestab_drill_crossing_two_product(s, s, &e);
+    return forcestab_drill_crossing_dd_normal(s, (((a.hi - p) - e) + a.lo) / (FORCESTAB_WORK_R(2.0) * s));
+}
+
+/* The low part of a relative to the double h the search computed (a = h + low to eps^2). */
+static forcestab_work forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd a, forcestab_work h)
+{
+    return (a.hi - h) + a.lo;
+}
+
+/* a rounded to the work type, fallback where that is not finite. */
+static forcestab_work forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd a, forcestab_work fallback)
+{
+    return FORCESTAB_WORK_FABS(a.hi) < FORCESTAB_WORK_INF ? a.hi : fallback;
+}
+
 /* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme; c(i w) compensated
    (Graillat's compensated Horner: the rounding of every product and sum carried along), so that Im D, which
    cancels at a resonance of D, keeps its digits. */
@@ -930,6 +1012,45 @@ static void forcestab_drill_crossing_polish_delay(const forcestab_work *cv, cons
     }
 }
 
+/* found (tau_m, w_m) of delay_margin polished on the pair coefficients d + dl, n + nl and the gain g + gl: C = D + g N
+   with coefficients exact as in axis_sum plus dl + g nl + gl n, C and N at i w_m compensated, then polish_delay from
+   theta = w_m tau_m; unchanged where a low part is not finite or the polish moves tau_m by more than ACCURACY
+   (derive/gain_delay.py _polish_margin). */
+static void forcestab_drill_crossing_polish_margin(const forcestab_work *d, const forcestab_work *dl, int nd,
+        const forcestab_work *n, const forcestab_work *nl, int nn, forcestab_work g, forcestab_work gl,
+        forcestab_work *found)
+{
+    const forcestab_work tau = found[0], w = found[1];
+    if (!(tau > FORCESTAB_WORK_R(0.0) && tau < FORCESTAB_WORK_INF && w > FORCESTAB_WORK_R(0.0) && w < FORCESTAB_WORK_INF
+            && FORCESTAB_WORK_FABS(gl) < FORCESTAB_WORK_INF && forcestab_drill_crossing_finite(dl, nd)
+            && forcestab_drill_crossing_finite(nl, nn))) return;
+    forcestab_work hi[5], lo[5], cv[4], nv[4], lv[4], x[2];
+    for (int k = 0; k < nd; ++k) {
+        forcestab_work pe = FORCESTAB_WORK_R(0.0), he;
+        const forcestab_work p = k < nn ? forcestab_drill_crossing_two_product(g, n[k], &pe) : FORCESTAB_WORK_R(0.0);
+        hi[k] = forcestab_drill_crossing_two_sum(d[k], p, &he);
+        lo[k] = he + pe + dl[k] + (k < nn ? g * nl[k] + gl * n[k] : FORCESTAB_WORK_R(0.0));
+    }
+    forcestab_drill_crossing_axis(hi, nd, w, cv);
+    forcestab_drill_crossing_axis(lo, nd, w, lv);
+    cv[0] += lv[0];
+    cv[1] += lv[1];
+    forcestab_drill_crossing_axis(n, nn, w, nv);
+    forcestab_drill_crossing_axis(nl, nn, w, lv);
+    nv[0] += lv[0];
+    nv[1] += lv[1];
+    x[0] = FORCESTAB_WORK_R(0.0);
+    x[1] = w * tau;
+    forcestab_drill_crossing_polish_delay(cv, nv, w, g, x);
+    forcestab_work low;
+    const forcestab_work at = forcestab_drill_crossing_two_sum(w, x[0], &low);
+    forcestab_work polished = x[1] / at;
+    polished -= polished * low / at;
+    if (!(FORCESTAB_WORK_FABS(polished - tau) <= forcestab_drill_crossing_ACCURACY * tau)) return;
+    found[0] = polished;
+    found[1] = w + x[0];
+}
+
 /* out = (omega, tau0) of the crossing at x = omega^2 (a root of p - g^2 q), both taken at the crossing itself a
    fraction delta of an ulp from sqrt(x) (the linear model of D and N there); returns the relative condition K of
    tau0 in units of eps, inf at theta = 0, s = 0 or g = 0 (derive/gain_delay.py _crossing_delay). */
@@ -1196,6 +1317,91 @@ static int forcestab_drill_crossing_nearest_gains(const forcestab_work *d, int n
     if (!(sides & 2)) best[2] = best[3] = FORCESTAB_WORK_NAN;
     out[0] = -best[0]; out[1] = best[1]; out[2] = best[2]; out[3] = best[3];
     return 0;
+}
+
+/* |g| of the crossing next to omega = w from the pair coefficients d + dl, r + rl, n + nl and the delay tau + taul,
+   *delta its move from w on the linear model (derive/gain_delay.py _pair_gain); inf where W or N vanish. */
+static forcestab_work forcestab_drill_crossing_pair_gain(const forcestab_work *d, const forcestab_work *dl, int nd,
+        const forcestab_work *r, const forcestab_work *rl, int nr, const forcestab_work *n, const forcestab_work *nl,
+        int nn, int m, forcestab_work tau, forcestab_work taul, forcestab_work w, forcestab_work *delta)
+{
+    forcestab_work dv[4], rv[4], nv[4], lv[4];
+    forcestab_drill_crossing_axis(d, nd, w, dv);
+    forcestab_drill_crossing_axis(r, nr, w, rv);
+    forcestab_drill_crossing_axis(n, nn, w, nv);
+    forcestab_drill_crossing_axis(dl, nd, w, lv);
+    const forcestab_work dr = dv[0] + lv[0], di = dv[1] + lv[1];
+    forcestab_drill_crossing_axis(rl, nr, w, lv);
+    const forcestab_work rr = rv[0] + lv[0], ri = rv[1] + lv[1];
+    forcestab_drill_crossing_axis(nl, nn, w, lv);
+    const forcestab_work nr_ = nv[0] + lv[0], ni = nv[1] + lv[1], dnr = nv[2], dni = nv[3];
+    forcestab_work pl;
+    const forcestab_work ph = forcestab_drill_crossing_two_product(w, tau, &pl);
+    pl += w * taul;
+    const forcestab_work c0 = FORCESTAB_WORK_COS(ph), s0 = FORCESTAB_WORK_SIN(ph);
+    const forcestab_work c = c0 - pl * s0, s = s0 + pl * c0;
+    const forcestab_work wr = dr * c - di * s + rr, wi = dr * s + di * c + ri;
+    const forcestab_work vr = dv[2] + tau * dr, vi = dv[3] + tau * di;
+    const forcestab_work dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
+    forcestab_work zi = wi * nr_ - wr * ni;
+    forcestab_work z1r = -(dwi * nr_ - dwr * ni - (wi * dnr - wr * dni)),
+            z1i = dwr * nr_ + dwi * ni - (wr * dnr + wi * dni);
+    forcestab_work zr = wr * nr_ + wi * ni;
+    for (int i = 0; i < m % 4; ++i) {
+        forcestab_work t = zr;
+        zr = -zi;
+        zi = t;
+        t = z1r;
+        z1r = -z1i;
+        z1i = t;
+    }
+    *delta = FORCESTAB_WORK_IS_ZERO(z1i) ? FORCESTAB_WORK_INF : -zi / z1i;
+    const forcestab_work xr = wr - *delta * dwi, xi = wi + *delta * dwr, yr = nr_ - *delta * dni,
+            yi = ni + *delta * dnr;
+    const forcestab_work an = FORCESTAB_WORK_SQRT(yr * yr + yi * yi);
+    if (!(an > FORCESTAB_WORK_R(0.0) && FORCESTAB_WORK_FABS(*delta) <= FORCESTAB_WORK_R(0.5) * w)) {
+        *delta = FORCESTAB_WORK_INF;
+        return FORCESTAB_WORK_INF;
+    }
+    return forcestab_drill_crossing_power(w, m) * (FORCESTAB_WORK_R(1.0) + (forcestab_work)m * *delta / w)
+            * FORCESTAB_WORK_SQRT(xr * xr + xi * xi) / an;
+}
+
+/* The crossing (|g|, omega) found at (g, w) of one factor polished on its pair coefficients, two steps, the second
+   from w + delta rounded, into best[2 k], best[2 k + 1] (side k) if it moves |g| less than the best so far; no
+   change where a step fails or the polish moves |g| by more than ACCURACY (derive/gain_delay.py _polish_gain and
+   _polish_factors). */
+static void forcestab_drill_crossing_polish_factor(const forcestab_work *d, const forcestab_work *dl, int nd,
+        const forcestab_work *r, const forcestab_work *rl, int nr, const forcestab_work *n, const forcestab_work *nl,
+        int nn, int m, forcestab_work tau, forcestab_work taul, const forcestab_work *found, forcestab_work *best)
+{
+    for (int k = 0; k <= 2; k += 2) {
+        const forcestab_work g = FORCESTAB_WORK_FABS(found[k]), w = found[k + 1];
+        if (!(g > FORCESTAB_WORK_R(0.0) && g < FORCESTAB_WORK_INF && w > FORCESTAB_WORK_R(0.0)
+                && w < FORCESTAB_WORK_INF)) continue;
+        forcestab_work delta;
+        forcestab_drill_crossing_pair_gain(d, dl, nd, r, rl, nr, n, nl, nn, m, tau, taul, w, &delta);
+        if (!(FORCESTAB_WORK_FABS(delta) < FORCESTAB_WORK_INF)) continue;
+        const forcestab_work w1 = w + delta;
+        const forcestab_work gain = forcestab_drill_crossing_pair_gain(d, dl, nd, r, rl, nr, n, nl, nn, m, tau, taul,
+                w1, &delta);
+        if (!(FORCESTAB_WORK_FABS(gain - g) <= forcestab_drill_crossing_ACCURACY * g)) continue;
+        if (FORCESTAB_WORK_FABS(gain - g) < FORCESTAB_WORK_FABS(best[k] - g)) {
+            best[k] = gain;
+            best[k + 1] = w1 + delta;
+        }
+    }
+}
+
+/* found (g-, w-, g+, w+) with each side's polished crossing from best (derive/gain_delay.py _polish_factors). */
+static void forcestab_drill_crossing_polished(const forcestab_work *best, forcestab_work *found)
+{
+    for (int k = 0; k <= 2; k += 2) {
+        if (best[k] < FORCESTAB_WORK_INF) {
+            found[k] = found[k] < FORCESTAB_WORK_R(0.0) ? -best[k] : best[k];
+            found[k + 1] = best[k + 1];
+        }
+    }
 }
 
 /* One factor of a product into best (g-, w-, g+, w+, running: the nearest crossing of any factor on each side).
@@ -2450,11 +2656,33 @@ static int forcestab_drill_fstar_exact_work(forcestab_work alpha, forcestab_work
             found_[3] = FORCESTAB_WORK_R(0.0);
     if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, p_, 4,
             (const forcestab_work *)0, 0, q_, 3, at_, 0, 2, found_) != 0) return FORCESTAB_EUNDECIDED;
+    const forcestab_drill_crossing_dd wd0 = forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(beta),
+            forcestab_drill_crossing_dd_of(mu));
+    const forcestab_work dl_[4] = {forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_of(alpha), d_[0]),
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(beta),
+            forcestab_drill_crossing_dd_of(alpha)), forcestab_drill_crossing_dd_of(mu)),
+            forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(1.0))), d_[1]),
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(alpha),
+            forcestab_drill_crossing_dd_of(mu)), forcestab_drill_crossing_dd_of(beta)), wd0), d_[2]),
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_of(mu), d_[3])};
+    const forcestab_work nl_[3] =
+            {forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(0.0)), n_[0]),
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_of(mu), n_[1]),
+            forcestab_drill_crossing_dd_low(wd0, n_[2])};
+    const forcestab_work atl_ = forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_of(tau), at_);
+    if (FORCESTAB_WORK_FABS(atl_) < FORCESTAB_WORK_INF && forcestab_drill_crossing_finite(dl_, 4)
+            && forcestab_drill_crossing_finite(nl_, 3)) {
+        forcestab_work best_[4];
+        best_[0] = FORCESTAB_WORK_INF; best_[1] = found_[1]; best_[2] = FORCESTAB_WORK_INF; best_[3] = found_[3];
+        forcestab_drill_crossing_polish_factor(d_, dl_, 4, (const forcestab_work *)0, (const forcestab_work *)0, 0, n_,
+                nl_, 3, 0, at_, atl_, found_, best_);
+        forcestab_drill_crossing_polished(best_, found_);
+    }
     {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
-        *fstar_exact = g_plus_;
-        *omega_exact = omega_plus_;
+        *fstar_exact = forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_of(g_plus_), g_plus_);
+        *omega_exact = forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_of(omega_plus_), omega_plus_);
     }
     return FORCESTAB_OK;
 }
@@ -2577,11 +2805,87 @@ static int forcestab_drill_kF_star_exact_work(forcestab_work m1, forcestab_work 
             found_[3] = FORCESTAB_WORK_R(0.0);
     if (forcestab_drill_crossing_nearest_factor(d_, 4, (const forcestab_work *)0, 0, n_, 3, 0, p_, 4,
             (const forcestab_work *)0, 0, q_, 3, at_, 0, 2, found_) != 0) return FORCESTAB_EUNDECIDED;
+    const forcestab_drill_crossing_dd wd0 = forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(j),
+            forcestab_drill_crossing_dd_of(j));
+    const forcestab_drill_crossing_dd wd1 = forcestab_drill_crossing_dd_mul(wd0, forcestab_drill_crossing_dd_of(Mn));
+    const forcestab_drill_crossing_dd wd2 = forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(r),
+            forcestab_drill_crossing_dd_of(r));
+    const forcestab_drill_crossing_dd wd3 =
+            forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(1.0)), wd2);
+    const forcestab_drill_crossing_dd wd4 =
+            forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(1.0)),
+            forcestab_drill_crossing_dd_of(phi_n));
+    const forcestab_drill_crossing_dd wd5 = forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_of(k));
+    const forcestab_drill_crossing_dd wd6 =
+            forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(1.0)), wd5);
+    const forcestab_drill_crossing_dd wd7 = forcestab_drill_crossing_dd_mul(wd0, forcestab_drill_crossing_dd_of(JG));
+    const forcestab_drill_crossing_dd wd8 = forcestab_drill_crossing_dd_mul(wd3, wd7);
+    const forcestab_drill_crossing_dd wd9 = forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_of(m1), wd8);
+    const forcestab_drill_crossing_dd wd10 = forcestab_drill_crossing_dd_sqrt(wd9);
+    const forcestab_drill_crossing_dd wd11 =
+            forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(1.0)), wd10);
+    const forcestab_drill_crossing_dd wd12 = forcestab_drill_crossing_dd_mul(wd11, wd6);
+    const forcestab_drill_crossing_dd wd13 = forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(M2), wd9);
+    const forcestab_drill_crossing_dd wd14 = forcestab_drill_crossing_dd_mul(wd0, forcestab_drill_crossing_dd_of(Mp));
+    const forcestab_drill_crossing_dd wd15 = forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(k),
+            forcestab_drill_crossing_dd_of(phi_n));
+    const forcestab_drill_crossing_dd wd16 = forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(b),
+            forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(wd15, wd2),
+            forcestab_drill_crossing_dd_of(m1)), forcestab_drill_crossing_dd_mul(wd15, wd7)));
+    const forcestab_drill_crossing_dd wd17 = forcestab_drill_crossing_dd_mul(wd10, wd5);
+    const forcestab_drill_crossing_dd wd18 = forcestab_drill_crossing_dd_mul(wd17, forcestab_drill_crossing_dd_of(m1));
+    const forcestab_drill_crossing_dd wd19 =
+            forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(b),
+            forcestab_drill_crossing_dd_of(M2)), forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(wd17,
+            wd8), wd18));
+    const forcestab_drill_crossing_dd wd20 = forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(M2),
+            forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(wd17, wd7),
+            forcestab_drill_crossing_dd_of(phi_n)),
+            forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(wd18, wd2),
+            forcestab_drill_crossing_dd_of(phi_n))));
+    const forcestab_work dl_[4] =
+            {forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_sub(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(wd0,
+            wd11), wd3), wd4), wd6), forcestab_drill_crossing_dd_of(Mp)),
+            forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(wd1, wd12),
+            wd3), wd4)), d_[0]),
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_sub(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(0.0)),
+            forcestab_drill_crossing_dd_mul(wd1, wd16)), wd13), forcestab_drill_crossing_dd_mul(wd14, wd16)),
+            forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(1.0))), d_[1]),
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_sub(forcestab_drill_crossing_dd_mul(wd12,
+            forcestab_drill_crossing_dd_of(b)), forcestab_drill_crossing_dd_mul(wd1, wd20)),
+            forcestab_drill_crossing_dd_mul(wd14, wd20)), wd19), d_[2]), forcestab_drill_crossing_dd_low(wd13, d_[3])};
+    const forcestab_work nl_[3] =
+            {forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(0.0)), n_[0]),
+            forcestab_drill_crossing_dd_low(wd13, n_[1]), forcestab_drill_crossing_dd_low(wd19, n_[2])};
+    const forcestab_work atl_ =
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(wd11, wd5),
+            forcestab_drill_crossing_dd_of(T)), at_);
+    if (FORCESTAB_WORK_FABS(atl_) < FORCESTAB_WORK_INF && forcestab_drill_crossing_finite(dl_, 4)
+            && forcestab_drill_crossing_finite(nl_, 3)) {
+        forcestab_work best_[4];
+        best_[0] = FORCESTAB_WORK_INF; best_[1] = found_[1]; best_[2] = FORCESTAB_WORK_INF; best_[3] = found_[3];
+        forcestab_drill_crossing_polish_factor(d_, dl_, 4, (const forcestab_work *)0, (const forcestab_work *)0, 0, n_,
+                nl_, 3, 0, at_, atl_, found_, best_);
+        forcestab_drill_crossing_polished(best_, found_);
+    }
     {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
-        *kF_star_exact = Un*g_plus_*r/(Mn*j);
-        *omega_star = FORCESTAB_WORK_SQRT(k)*omega_plus_*r/FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
+        *kF_star_exact =
+                forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(g_plus_),
+                forcestab_drill_crossing_dd_of(Un)), forcestab_drill_crossing_dd_of(r)),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(Mn), forcestab_drill_crossing_dd_of(j))),
+                Un*g_plus_*r/(Mn*j));
+        *omega_star =
+                forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(omega_plus_),
+                forcestab_drill_crossing_dd_of(r)),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_of(k))),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(JG),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(j), forcestab_drill_crossing_dd_of(j))),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(m1),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(r),
+                forcestab_drill_crossing_dd_of(r)))))), FORCESTAB_WORK_SQRT(k)*omega_plus_*r
+                /FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r)));
     }
     return FORCESTAB_OK;
 }
@@ -2657,11 +2961,26 @@ static int forcestab_drill_tau_margin_exact_work(forcestab_work alpha, forcestab
     const int margin_ = forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_);
     if (margin_ == 1) return FORCESTAB_EUNDECIDED;
     if (margin_ != 0) return FORCESTAB_EUNSTABLE;
+    const forcestab_drill_crossing_dd wd0 = forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(beta),
+            forcestab_drill_crossing_dd_of(mu));
+    const forcestab_work dl_[4] = {forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_of(alpha), d_[0]),
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(beta),
+            forcestab_drill_crossing_dd_of(alpha)), forcestab_drill_crossing_dd_of(mu)),
+            forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(1.0))), d_[1]),
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(alpha),
+            forcestab_drill_crossing_dd_of(mu)), forcestab_drill_crossing_dd_of(beta)), wd0), d_[2]),
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_of(mu), d_[3])};
+    const forcestab_work nl_[3] =
+            {forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(0.0)), n_[0]),
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_of(mu), n_[1]),
+            forcestab_drill_crossing_dd_low(wd0, n_[2])};
+    const forcestab_work atl_ = forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_of(f), at_);
+    forcestab_drill_crossing_polish_margin(d_, dl_, 4, n_, nl_, 3, at_, atl_, found_);
     {
         const forcestab_work tau_margin_ = found_[0];
         const forcestab_work omega_margin_ = found_[1];
-        *tau_margin = tau_margin_;
-        *omega_margin = omega_margin_;
+        *tau_margin = forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_of(tau_margin_), tau_margin_);
+        *omega_margin = forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_of(omega_margin_), omega_margin_);
     }
     return FORCESTAB_OK;
 }
@@ -2783,13 +3102,87 @@ static int forcestab_drill_T_margin_exact_work(forcestab_work m1, forcestab_work
     const int margin_ = forcestab_drill_crossing_delay_margin(d_, 4, n_, 3, p_, 4, q_, 3, at_, found_);
     if (margin_ == 1) return FORCESTAB_EUNDECIDED;
     if (margin_ != 0) return FORCESTAB_EUNSTABLE;
+    const forcestab_drill_crossing_dd wd0 = forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(j),
+            forcestab_drill_crossing_dd_of(j));
+    const forcestab_drill_crossing_dd wd1 = forcestab_drill_crossing_dd_mul(wd0, forcestab_drill_crossing_dd_of(Mn));
+    const forcestab_drill_crossing_dd wd2 = forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(r),
+            forcestab_drill_crossing_dd_of(r));
+    const forcestab_drill_crossing_dd wd3 =
+            forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(1.0)), wd2);
+    const forcestab_drill_crossing_dd wd4 =
+            forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(1.0)),
+            forcestab_drill_crossing_dd_of(phi_n));
+    const forcestab_drill_crossing_dd wd5 = forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_of(k));
+    const forcestab_drill_crossing_dd wd6 =
+            forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(1.0)), wd5);
+    const forcestab_drill_crossing_dd wd7 = forcestab_drill_crossing_dd_mul(wd0, forcestab_drill_crossing_dd_of(JG));
+    const forcestab_drill_crossing_dd wd8 = forcestab_drill_crossing_dd_mul(wd3, wd7);
+    const forcestab_drill_crossing_dd wd9 = forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_of(m1), wd8);
+    const forcestab_drill_crossing_dd wd10 = forcestab_drill_crossing_dd_sqrt(wd9);
+    const forcestab_drill_crossing_dd wd11 =
+            forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(1.0)), wd10);
+    const forcestab_drill_crossing_dd wd12 = forcestab_drill_crossing_dd_mul(wd11, wd6);
+    const forcestab_drill_crossing_dd wd13 = forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(M2), wd9);
+    const forcestab_drill_crossing_dd wd14 = forcestab_drill_crossing_dd_mul(wd0, forcestab_drill_crossing_dd_of(Mp));
+    const forcestab_drill_crossing_dd wd15 = forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(k),
+            forcestab_drill_crossing_dd_of(phi_n));
+    const forcestab_drill_crossing_dd wd16 = forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(b),
+            forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(wd15, wd2),
+            forcestab_drill_crossing_dd_of(m1)), forcestab_drill_crossing_dd_mul(wd15, wd7)));
+    const forcestab_drill_crossing_dd wd17 = forcestab_drill_crossing_dd_mul(wd10, wd5);
+    const forcestab_drill_crossing_dd wd18 = forcestab_drill_crossing_dd_mul(wd17, forcestab_drill_crossing_dd_of(m1));
+    const forcestab_drill_crossing_dd wd19 =
+            forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(b),
+            forcestab_drill_crossing_dd_of(M2)), forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(wd17,
+            wd8), wd18));
+    const forcestab_drill_crossing_dd wd20 = forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_of(M2),
+            forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(wd17, wd7),
+            forcestab_drill_crossing_dd_of(phi_n)),
+            forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(wd18, wd2),
+            forcestab_drill_crossing_dd_of(phi_n))));
+    const forcestab_work dl_[4] =
+            {forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_sub(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(wd0,
+            wd11), wd3), wd4), wd6), forcestab_drill_crossing_dd_of(Mp)),
+            forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(wd1, wd12),
+            wd3), wd4)), d_[0]),
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_sub(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(0.0)),
+            forcestab_drill_crossing_dd_mul(wd1, wd16)), wd13), forcestab_drill_crossing_dd_mul(wd14, wd16)),
+            forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(1.0))), d_[1]),
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_sub(forcestab_drill_crossing_dd_mul(wd12,
+            forcestab_drill_crossing_dd_of(b)), forcestab_drill_crossing_dd_mul(wd1, wd20)),
+            forcestab_drill_crossing_dd_mul(wd14, wd20)), wd19), d_[2]), forcestab_drill_crossing_dd_low(wd13, d_[3])};
+    const forcestab_work nl_[3] =
+            {forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(0.0)), n_[0]),
+            forcestab_drill_crossing_dd_low(wd13, n_[1]), forcestab_drill_crossing_dd_low(wd19, n_[2])};
+    const forcestab_work atl_ =
+            forcestab_drill_crossing_dd_low(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(kF),
+            forcestab_drill_crossing_dd_of(Mn)), forcestab_drill_crossing_dd_of(j)),
+            forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(Un), forcestab_drill_crossing_dd_of(r))),
+            at_);
+    forcestab_drill_crossing_polish_margin(d_, dl_, 4, n_, nl_, 3, at_, atl_, found_);
     {
         const forcestab_work tau_margin_ = found_[0];
         const forcestab_work omega_margin_ = found_[1];
         const forcestab_work w60 = FORCESTAB_WORK_SQRT(k);
         const forcestab_work w61 = FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
-        *T_margin = tau_margin_*w61/(r*w60);
-        *omega_margin = omega_margin_*r*w60/w61;
+        *T_margin =
+                forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(tau_margin_),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(JG),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(j), forcestab_drill_crossing_dd_of(j))),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(m1),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(r),
+                forcestab_drill_crossing_dd_of(r)))))),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_of(k)),
+                forcestab_drill_crossing_dd_of(r))), tau_margin_*w61/(r*w60));
+        *omega_margin =
+                forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(omega_margin_),
+                forcestab_drill_crossing_dd_of(r)),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_of(k))),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(JG),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(j), forcestab_drill_crossing_dd_of(j))),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(m1),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(r),
+                forcestab_drill_crossing_dd_of(r)))))), omega_margin_*r*w60/w61);
     }
     return FORCESTAB_OK;
 }
@@ -2879,8 +3272,8 @@ static int forcestab_drill_fstar_exact_prepare_work(forcestab_work alpha, forces
     {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
-        *fstar_exact = g_plus_;
-        *omega_exact = omega_plus_;
+        *fstar_exact = forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_of(g_plus_), g_plus_);
+        *omega_exact = forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_of(omega_plus_), omega_plus_);
     }
     return FORCESTAB_OK;
 }
@@ -2980,8 +3373,8 @@ static int forcestab_drill_fstar_exact_track_work(forcestab_work alpha, forcesta
     {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
-        *fstar_exact = g_plus_;
-        *omega_exact = omega_plus_;
+        *fstar_exact = forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_of(g_plus_), g_plus_);
+        *omega_exact = forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_of(omega_plus_), omega_plus_);
     }
     return FORCESTAB_OK;
 }
@@ -3116,8 +3509,21 @@ static int forcestab_drill_kF_star_exact_prepare_work(forcestab_work m1, forcest
     {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
-        *kF_star_exact = Un*g_plus_*r/(Mn*j);
-        *omega_star = FORCESTAB_WORK_SQRT(k)*omega_plus_*r/FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
+        *kF_star_exact =
+                forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(g_plus_),
+                forcestab_drill_crossing_dd_of(Un)), forcestab_drill_crossing_dd_of(r)),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(Mn), forcestab_drill_crossing_dd_of(j))),
+                Un*g_plus_*r/(Mn*j));
+        *omega_star =
+                forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(omega_plus_),
+                forcestab_drill_crossing_dd_of(r)),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_of(k))),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(JG),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(j), forcestab_drill_crossing_dd_of(j))),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(m1),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(r),
+                forcestab_drill_crossing_dd_of(r)))))), FORCESTAB_WORK_SQRT(k)*omega_plus_*r
+                /FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r)));
     }
     return FORCESTAB_OK;
 }
@@ -3286,8 +3692,21 @@ static int forcestab_drill_kF_star_exact_track_work(forcestab_work m1, forcestab
     {
         const forcestab_work g_plus_ = found_[2];
         const forcestab_work omega_plus_ = found_[3];
-        *kF_star_exact = Un*g_plus_*r/(Mn*j);
-        *omega_star = FORCESTAB_WORK_SQRT(k)*omega_plus_*r/FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
+        *kF_star_exact =
+                forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(g_plus_),
+                forcestab_drill_crossing_dd_of(Un)), forcestab_drill_crossing_dd_of(r)),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(Mn), forcestab_drill_crossing_dd_of(j))),
+                Un*g_plus_*r/(Mn*j));
+        *omega_star =
+                forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(omega_plus_),
+                forcestab_drill_crossing_dd_of(r)),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_of(k))),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(JG),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(j), forcestab_drill_crossing_dd_of(j))),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(m1),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(r),
+                forcestab_drill_crossing_dd_of(r)))))), FORCESTAB_WORK_SQRT(k)*omega_plus_*r
+                /FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r)));
     }
     return FORCESTAB_OK;
 }
@@ -3375,8 +3794,8 @@ static int forcestab_drill_tau_margin_exact_prepare_work(forcestab_work alpha, f
     {
         const forcestab_work tau_margin_ = found_[0];
         const forcestab_work omega_margin_ = found_[1];
-        *tau_margin = tau_margin_;
-        *omega_margin = omega_margin_;
+        *tau_margin = forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_of(tau_margin_), tau_margin_);
+        *omega_margin = forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_of(omega_margin_), omega_margin_);
     }
     return FORCESTAB_OK;
 }
@@ -3479,8 +3898,8 @@ static int forcestab_drill_tau_margin_exact_track_work(forcestab_work alpha, for
     {
         const forcestab_work tau_margin_ = found_[0];
         const forcestab_work omega_margin_ = found_[1];
-        *tau_margin = tau_margin_;
-        *omega_margin = omega_margin_;
+        *tau_margin = forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_of(tau_margin_), tau_margin_);
+        *omega_margin = forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_of(omega_margin_), omega_margin_);
     }
     return FORCESTAB_OK;
 }
@@ -3615,8 +4034,24 @@ static int forcestab_drill_T_margin_exact_prepare_work(forcestab_work m1, forces
         const forcestab_work omega_margin_ = found_[1];
         const forcestab_work w60 = FORCESTAB_WORK_SQRT(k);
         const forcestab_work w61 = FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
-        *T_margin = tau_margin_*w61/(r*w60);
-        *omega_margin = omega_margin_*r*w60/w61;
+        *T_margin =
+                forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(tau_margin_),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(JG),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(j), forcestab_drill_crossing_dd_of(j))),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(m1),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(r),
+                forcestab_drill_crossing_dd_of(r)))))),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_of(k)),
+                forcestab_drill_crossing_dd_of(r))), tau_margin_*w61/(r*w60));
+        *omega_margin =
+                forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(omega_margin_),
+                forcestab_drill_crossing_dd_of(r)),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_of(k))),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(JG),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(j), forcestab_drill_crossing_dd_of(j))),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(m1),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(r),
+                forcestab_drill_crossing_dd_of(r)))))), omega_margin_*r*w60/w61);
     }
     return FORCESTAB_OK;
 }
@@ -3790,8 +4225,24 @@ static int forcestab_drill_T_margin_exact_track_work(forcestab_work m1, forcesta
         const forcestab_work omega_margin_ = found_[1];
         const forcestab_work w60 = FORCESTAB_WORK_SQRT(k);
         const forcestab_work w61 = FORCESTAB_WORK_SQRT(JG*(j*j) + m1*(r*r));
-        *T_margin = tau_margin_*w61/(r*w60);
-        *omega_margin = omega_margin_*r*w60/w61;
+        *T_margin =
+                forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(tau_margin_),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(JG),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(j), forcestab_drill_crossing_dd_of(j))),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(m1),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(r),
+                forcestab_drill_crossing_dd_of(r)))))),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_of(k)),
+                forcestab_drill_crossing_dd_of(r))), tau_margin_*w61/(r*w60));
+        *omega_margin =
+                forcestab_drill_crossing_dd_or(forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(omega_margin_),
+                forcestab_drill_crossing_dd_of(r)),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_of(k))),
+                forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(JG),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(j), forcestab_drill_crossing_dd_of(j))),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(m1),
+                forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd_of(r),
+                forcestab_drill_crossing_dd_of(r)))))), omega_margin_*r*w60/w61);
     }
     return FORCESTAB_OK;
 }

@@ -125,7 +125,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_DRILL_VERSION "0.2.0.dev0"
-#define FORCESTAB_DRILL_HASH "f34b6966fb5289b4"
+#define FORCESTAB_DRILL_HASH "da3739a6a1b9c520"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_drill_charpoly FORCESTAB_LINK_NAME(forcestab_drill_charpoly)
@@ -1129,7 +1129,11 @@ int forcestab_drill_force_unit_many(size_t n_, const forcestab_real *r, const fo
  * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, over the
  * set of omega where |D(i omega)| <= G |N(i omega)| (between the positive roots of |D(i omega)|^2 -
  * G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the cells each adds until the nearest
- * crossing of each sign lies below it. Relative accuracy of the result: 1e-09.
+ * crossing of each sign lies below it. The crossing found is then polished on the coefficients of D,
+ * R, N and the delay (or gain) evaluated in double-double from their expressions, and the outputs'
+ * scaling is evaluated in double-double and rounded once: the digits the coefficients' rounding to
+ * double would cost at a resonance of D are kept (docs/crossings.md, Digits). Relative accuracy of the
+ * result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 8.5e-08 from the double build at 21 test points.
  * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 7.21 G instructions on
  * Cortex-M4F in double, 7.14 G in float (42.5 s at 168 MHz), 243 M and 241 M on Cortex-M7, at the
@@ -1193,7 +1197,11 @@ int forcestab_drill_fstar_exact_many(size_t n_, const forcestab_real *alpha, con
  * e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois method, over the
  * set of omega where |D(i omega)| <= G |N(i omega)| (between the positive roots of |D(i omega)|^2 -
  * G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the cells each adds until the nearest
- * crossing of each sign lies below it. Relative accuracy of the result: 1e-09.
+ * crossing of each sign lies below it. The crossing found is then polished on the coefficients of D,
+ * R, N and the delay (or gain) evaluated in double-double from their expressions, and the outputs'
+ * scaling is evaluated in double-double and rounded once: the digits the coefficients' rounding to
+ * double would cost at a resonance of D are kept (docs/crossings.md, Digits). Relative accuracy of the
+ * result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 1e-07 from the double build at 21 test points.
  * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 4.86 G instructions on
  * Cortex-M4F in double, 4.86 G in float (28.9 s at 168 MHz), 152 M and 152 M on Cortex-M7, at the
@@ -1267,8 +1275,11 @@ int forcestab_drill_kF_star_exact_many(size_t n_, const forcestab_real *m1, cons
  * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary
  * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
- * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
- * 1e-09.
+ * roots of its derivatives; stable at zero delay by Routh's array. The crossing found is then polished
+ * on the coefficients of D, R, N and the delay (or gain) evaluated in double-double from their
+ * expressions, and the outputs' scaling is evaluated in double-double and rounded once: the digits the
+ * coefficients' rounding to double would cost at a resonance of D are kept (docs/crossings.md,
+ * Digits). Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 7.7e-08 from the double build at 21 test points.
  * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 931 k instructions on
  * Cortex-M4F in double, 901 k in float (5.37 ms at 168 MHz), 48.9 k and 47.4 k on Cortex-M7, at the
@@ -1326,8 +1337,11 @@ int forcestab_drill_tau_margin_exact_many(size_t n_, const forcestab_real *alpha
  * the float result is the double one at the float inputs within two float ulps, tests/test_crossings_float.py).
  * Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the imaginary
  * axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated between the
- * roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy of the result:
- * 1e-09.
+ * roots of its derivatives; stable at zero delay by Routh's array. The crossing found is then polished
+ * on the coefficients of D, R, N and the delay (or gain) evaluated in double-double from their
+ * expressions, and the outputs' scaling is evaluated in double-double and rounded once: the digits the
+ * coefficients' rounding to double would cost at a resonance of D are kept (docs/crossings.md,
+ * Digits). Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 3.7e-08 from the double build at 21 test points.
  * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 326 k instructions on
  * Cortex-M4F in double, 321 k in float (1.91 ms at 168 MHz), 23.9 k and 23.7 k on Cortex-M7, at the

@@ -222,6 +222,60 @@ static forcestab_work forcestab_two_dof_delay_crossing_two_product(forcestab_wor
     return p;
 }
 
+/* A double-double value hi + lo (derive/gain_delay.py _dd_*): the coefficients of D, R, N, the delay and the
+   outputs' scaling of a crossing search kept to about eps^2 (printed by derive/codegen/double_double.py). */
+typedef struct {
+    forcestab_work hi, lo;
+} forcestab_two_dof_delay_crossing_dd;
+
+static forcestab_two_dof_delay_crossing_dd forcestab_two_dof_delay_crossing_dd_pair(forcestab_work hi,
+        forcestab_work lo)
+{
+    forcestab_two_dof_delay_crossing_dd v;
+    v.hi = hi;
+    v.lo = lo;
+    return v;
+}
+
+static forcestab_two_dof_delay_crossing_dd forcestab_two_dof_delay_crossing_dd_of(forcestab_work x)
+{
+    return forcestab_two_dof_delay_crossing_dd_pair(x, FORCESTAB_WORK_R(0.0));
+}
+
+/* h = fl(s + e) and s + e = h + l for |e| up to about ulp(s) (Dekker's FastTwoSum). */
+static forcestab_two_dof_delay_crossing_dd forcestab_two_dof_delay_crossing_dd_normal(forcestab_work s,
+        forcestab_work e)
+{
+    const forcestab_work h = s + e;
+    return forcestab_two_dof_delay_crossing_dd_pair(h, e - (h - s));
+}
+
+static forcestab_two_dof_delay_crossing_dd forcestab_two_dof_delay_crossing_dd_add(forcestab_two_dof_delay_crossing_dd a,
+        forcestab_two_dof_delay_crossing_dd b)
+{
+    forcestab_work e;
+    const forcestab_work s = forcestab_two_dof_delay_crossing_two_sum(a.hi, b.hi, &e);
+    return forcestab_two_dof_delay_crossing_dd_normal(s, e + (a.lo + b.lo));
+}
+
+
+static forcestab_two_dof_delay_crossing_dd forcestab_two_dof_delay_crossing_dd_mul(forcestab_two_dof_delay_crossing_dd a,
+        forcestab_two_dof_delay_crossing_dd b)
+{
+    forcestab_work e;
+    const forcestab_work p = forcestab_two_dof_delay_crossing_two_product(a.hi, b.hi, &e);
+    return forcestab_two_dof_delay_crossing_dd_normal(p, e + (a.hi * b.lo + a.lo * b.hi));
+}
+
+
+
+/* The low part of a relative to the double h the search computed (a = h + low to eps^2). */
+static forcestab_work forcestab_two_dof_delay_crossing_dd_low(forcestab_two_dof_delay_crossing_dd a, forcestab_work h)
+{
+    return (a.hi - h) + a.lo;
+}
+
+
 /* c(i w) and c'(i w) for real coefficients c (ascending powers of lambda), by Horner's scheme; c(i w) compensated
    (Graillat's compensated Horner: the rounding of every product and sum carried along), so that Im D, which
    cancels at a resonance of D, keeps its digits. */
@@ -1018,6 +1072,92 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_work *
     return 0;
 }
 
+/* |g| of the crossing next to omega = w from the pair coefficients d + dl, r + rl, n + nl and the delay tau + taul,
+   *delta its move from w on the linear model (derive/gain_delay.py _pair_gain); inf where W or N vanish. */
+static forcestab_work forcestab_two_dof_delay_crossing_pair_gain(const forcestab_work *d, const forcestab_work *dl,
+        int nd, const forcestab_work *r, const forcestab_work *rl, int nr, const forcestab_work *n,
+        const forcestab_work *nl, int nn, int m, forcestab_work tau, forcestab_work taul, forcestab_work w,
+        forcestab_work *delta)
+{
+    forcestab_work dv[4], rv[4], nv[4], lv[4];
+    forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
+    forcestab_two_dof_delay_crossing_axis(r, nr, w, rv);
+    forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
+    forcestab_two_dof_delay_crossing_axis(dl, nd, w, lv);
+    const forcestab_work dr = dv[0] + lv[0], di = dv[1] + lv[1];
+    forcestab_two_dof_delay_crossing_axis(rl, nr, w, lv);
+    const forcestab_work rr = rv[0] + lv[0], ri = rv[1] + lv[1];
+    forcestab_two_dof_delay_crossing_axis(nl, nn, w, lv);
+    const forcestab_work nr_ = nv[0] + lv[0], ni = nv[1] + lv[1], dnr = nv[2], dni = nv[3];
+    forcestab_work pl;
+    const forcestab_work ph = forcestab_two_dof_delay_crossing_two_product(w, tau, &pl);
+    pl += w * taul;
+    const forcestab_work c0 = FORCESTAB_WORK_COS(ph), s0 = FORCESTAB_WORK_SIN(ph);
+    const forcestab_work c = c0 - pl * s0, s = s0 + pl * c0;
+    const forcestab_work wr = dr * c - di * s + rr, wi = dr * s + di * c + ri;
+    const forcestab_work vr = dv[2] + tau * dr, vi = dv[3] + tau * di;
+    const forcestab_work dwr = vr * c - vi * s + rv[2], dwi = vr * s + vi * c + rv[3];
+    forcestab_work zi = wi * nr_ - wr * ni;
+    forcestab_work z1r = -(dwi * nr_ - dwr * ni - (wi * dnr - wr * dni)),
+            z1i = dwr * nr_ + dwi * ni - (wr * dnr + wi * dni);
+    forcestab_work zr = wr * nr_ + wi * ni;
+    for (int i = 0; i < m % 4; ++i) {
+        forcestab_work t = zr;
+        zr = -zi;
+        zi = t;
+        t = z1r;
+        z1r = -z1i;
+        z1i = t;
+    }
+    *delta = FORCESTAB_WORK_IS_ZERO(z1i) ? FORCESTAB_WORK_INF : -zi / z1i;
+    const forcestab_work xr = wr - *delta * dwi, xi = wi + *delta * dwr, yr = nr_ - *delta * dni,
+            yi = ni + *delta * dnr;
+    const forcestab_work an = FORCESTAB_WORK_SQRT(yr * yr + yi * yi);
+    if (!(an > FORCESTAB_WORK_R(0.0) && FORCESTAB_WORK_FABS(*delta) <= FORCESTAB_WORK_R(0.5) * w)) {
+        *delta = FORCESTAB_WORK_INF;
+        return FORCESTAB_WORK_INF;
+    }
+    return forcestab_two_dof_delay_crossing_power(w, m) * (FORCESTAB_WORK_R(1.0) + (forcestab_work)m * *delta / w)
+            * FORCESTAB_WORK_SQRT(xr * xr + xi * xi) / an;
+}
+
+/* The crossing (|g|, omega) found at (g, w) of one factor polished on its pair coefficients, two steps, the second
+   from w + delta rounded, into best[2 k], best[2 k + 1] (side k) if it moves |g| less than the best so far; no
+   change where a step fails or the polish moves |g| by more than ACCURACY (derive/gain_delay.py _polish_gain and
+   _polish_factors). */
+static void forcestab_two_dof_delay_crossing_polish_factor(const forcestab_work *d, const forcestab_work *dl, int nd,
+        const forcestab_work *r, const forcestab_work *rl, int nr, const forcestab_work *n, const forcestab_work *nl,
+        int nn, int m, forcestab_work tau, forcestab_work taul, const forcestab_work *found, forcestab_work *best)
+{
+    for (int k = 0; k <= 2; k += 2) {
+        const forcestab_work g = FORCESTAB_WORK_FABS(found[k]), w = found[k + 1];
+        if (!(g > FORCESTAB_WORK_R(0.0) && g < FORCESTAB_WORK_INF && w > FORCESTAB_WORK_R(0.0)
+                && w < FORCESTAB_WORK_INF)) continue;
+        forcestab_work delta;
+        forcestab_two_dof_delay_crossing_pair_gain(d, dl, nd, r, rl, nr, n, nl, nn, m, tau, taul, w, &delta);
+        if (!(FORCESTAB_WORK_FABS(delta) < FORCESTAB_WORK_INF)) continue;
+        const forcestab_work w1 = w + delta;
+        const forcestab_work gain = forcestab_two_dof_delay_crossing_pair_gain(d, dl, nd, r, rl, nr, n, nl, nn, m, tau,
+                taul, w1, &delta);
+        if (!(FORCESTAB_WORK_FABS(gain - g) <= forcestab_two_dof_delay_crossing_ACCURACY * g)) continue;
+        if (FORCESTAB_WORK_FABS(gain - g) < FORCESTAB_WORK_FABS(best[k] - g)) {
+            best[k] = gain;
+            best[k + 1] = w1 + delta;
+        }
+    }
+}
+
+/* found (g-, w-, g+, w+) with each side's polished crossing from best (derive/gain_delay.py _polish_factors). */
+static void forcestab_two_dof_delay_crossing_polished(const forcestab_work *best, forcestab_work *found)
+{
+    for (int k = 0; k <= 2; k += 2) {
+        if (best[k] < FORCESTAB_WORK_INF) {
+            found[k] = found[k] < FORCESTAB_WORK_R(0.0) ? -best[k] : best[k];
+            found[k + 1] = best[k + 1];
+        }
+    }
+}
+
 /* One factor of a product into best (g-, w-, g+, w+, running: the nearest crossing of any factor on each side).
    Returns 0, or 1 (LIMIT) past the budget. */
 static int forcestab_two_dof_delay_crossing_nearest_factor(const forcestab_work *d, int nd, const forcestab_work *r,
@@ -1404,6 +1544,36 @@ static int forcestab_two_dof_delay_stable_P_exact_work(forcestab_work tau, force
             found_[3] = FORCESTAB_WORK_R(0.0);
     if (forcestab_two_dof_delay_crossing_nearest_factor(d_, 5, (const forcestab_work *)0, 0, n_, 3, 0, p_, 5,
             (const forcestab_work *)0, 0, q_, 3, at_, 1, 3, found_) != 0) return FORCESTAB_EUNDECIDED;
+    const forcestab_two_dof_delay_crossing_dd wd0 =
+            forcestab_two_dof_delay_crossing_dd_mul(forcestab_two_dof_delay_crossing_dd_of(k),
+            forcestab_two_dof_delay_crossing_dd_of(ks));
+    const forcestab_two_dof_delay_crossing_dd wd1 =
+            forcestab_two_dof_delay_crossing_dd_mul(forcestab_two_dof_delay_crossing_dd_of(ks),
+            forcestab_two_dof_delay_crossing_dd_of(m));
+    const forcestab_work dl_[5] = {forcestab_two_dof_delay_crossing_dd_low(wd0, d_[0]),
+            forcestab_two_dof_delay_crossing_dd_low(forcestab_two_dof_delay_crossing_dd_of(FORCESTAB_WORK_R(0.0)),
+            d_[1]),
+            forcestab_two_dof_delay_crossing_dd_low(forcestab_two_dof_delay_crossing_dd_add(forcestab_two_dof_delay_crossing_dd_add(forcestab_two_dof_delay_crossing_dd_mul(forcestab_two_dof_delay_crossing_dd_of(M),
+            forcestab_two_dof_delay_crossing_dd_of(k)),
+            forcestab_two_dof_delay_crossing_dd_mul(forcestab_two_dof_delay_crossing_dd_of(M),
+            forcestab_two_dof_delay_crossing_dd_of(ks))), wd1), d_[2]),
+            forcestab_two_dof_delay_crossing_dd_low(forcestab_two_dof_delay_crossing_dd_of(FORCESTAB_WORK_R(0.0)),
+            d_[3]),
+            forcestab_two_dof_delay_crossing_dd_low(forcestab_two_dof_delay_crossing_dd_mul(forcestab_two_dof_delay_crossing_dd_of(M),
+            forcestab_two_dof_delay_crossing_dd_of(m)), d_[4])};
+    const forcestab_work nl_[3] = {forcestab_two_dof_delay_crossing_dd_low(wd0, n_[0]),
+            forcestab_two_dof_delay_crossing_dd_low(forcestab_two_dof_delay_crossing_dd_of(FORCESTAB_WORK_R(0.0)),
+            n_[1]), forcestab_two_dof_delay_crossing_dd_low(wd1, n_[2])};
+    const forcestab_work atl_ = forcestab_two_dof_delay_crossing_dd_low(forcestab_two_dof_delay_crossing_dd_of(tau),
+            at_);
+    if (FORCESTAB_WORK_FABS(atl_) < FORCESTAB_WORK_INF && forcestab_two_dof_delay_crossing_finite(dl_, 5)
+            && forcestab_two_dof_delay_crossing_finite(nl_, 3)) {
+        forcestab_work best_[4];
+        best_[0] = FORCESTAB_WORK_INF; best_[1] = found_[1]; best_[2] = FORCESTAB_WORK_INF; best_[3] = found_[3];
+        forcestab_two_dof_delay_crossing_polish_factor(d_, dl_, 5, (const forcestab_work *)0, (const forcestab_work *)0,
+                0, n_, nl_, 3, 0, at_, atl_, found_, best_);
+        forcestab_two_dof_delay_crossing_polished(best_, found_);
+    }
     {
         const forcestab_work g_minus_ = found_[0];
         const forcestab_work g_plus_ = found_[2];

@@ -98,7 +98,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_TWO_DOF_DELAY_VERSION "0.2.0.dev0"
-#define FORCESTAB_TWO_DOF_DELAY_HASH "9a4b83227dffa028"
+#define FORCESTAB_TWO_DOF_DELAY_HASH "dec5724b28f84e35"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_two_dof_delay_modal_parameters FORCESTAB_LINK_NAME(forcestab_two_dof_delay_modal_parameters)
@@ -399,8 +399,11 @@ int forcestab_two_dof_delay_forcing_many(size_t n_, const forcestab_real *P, con
  * imaginary axis at the delay, over every branch k: the crossings omega tau = k pi (D(i omega) conj
  * N(i omega) is real), over the set of omega where |D(i omega)| <= G |N(i omega)| (between the
  * positive roots of |D(i omega)|^2 - G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the
- * cells each adds until the nearest crossing of each sign lies below it. Relative accuracy of the
- * result: 1e-09.
+ * cells each adds until the nearest crossing of each sign lies below it. The crossing found is then
+ * polished on the coefficients of D, R, N and the delay (or gain) evaluated in double-double from
+ * their expressions, and the outputs' scaling is evaluated in double-double and rounded once: the
+ * digits the coefficients' rounding to double would cost at a resonance of D are kept
+ * (docs/crossings.md, Digits). Relative accuracy of the result: 1e-09.
  * Float build (-DFORCESTAB_REAL=float): 4.6e-07 from the double build at 21 test points.
  * Worst case (QEMU -icount, arm-none-eabi-gcc -Os, benchmarks/worst_case.py): 267 M instructions on
  * Cortex-M4F in double, 264 M in float (1.57 s at 168 MHz), 16.7 M and 16.5 M on Cortex-M7, at the
