@@ -5,6 +5,7 @@ symbols. The run-time checks, the model declarations and the templates all read 
 Knows no model."""
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -74,13 +75,20 @@ class Range:
 
     def relation(self, symbol):
         """The condition on a SymPy ``symbol`` (build time; ends as exact decimals)."""
-        from fractions import Fraction
-        parts = []
-        if math.isfinite(self.lo):
-            parts.append(symbol >= Fraction(number(self.lo)))
-        if math.isfinite(self.hi):
-            parts.append(symbol <= Fraction(number(self.hi)))
-        return parts[0] if len(parts) == 1 else parts[0] & parts[1]
+        return _relation(self, symbol)
+
+
+@functools.cache
+def _relation(bounds: Range, symbol):
+    """:meth:`Range.relation`, built once per range and symbol (every backend and the
+    manifest ask for the same)."""
+    from fractions import Fraction
+    parts = []
+    if math.isfinite(bounds.lo):
+        parts.append(symbol >= Fraction(number(bounds.lo)))
+    if math.isfinite(bounds.hi):
+        parts.append(symbol <= Fraction(number(bounds.hi)))
+    return parts[0] if len(parts) == 1 else parts[0] & parts[1]
 
 
 def domain(name: str) -> Domain:

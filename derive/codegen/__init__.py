@@ -60,6 +60,13 @@ def guarded(expr, condition=sp.true):
     where it is not taken."""
     if not isinstance(expr, sp.Basic) or expr.is_Atom:
         return expr
+    return _guarded(expr, condition)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _guarded(expr, condition):
+    """:func:`guarded` of a compound ``expr``, remembered: a subexpression that recurs (in
+    every entry of a map, in every branch, in every function of a model) is rebuilt once."""
     if isinstance(expr, sp.Piecewise):
         pieces, previous = [], sp.true
         for value, cond in expr.args:

@@ -5,6 +5,8 @@ characters at most. The report shows this form and folds the expanded one. Knows
 model."""
 from __future__ import annotations
 
+import functools
+
 import sympy as sp
 
 LINE = 320
@@ -19,7 +21,20 @@ def latex(expr) -> str:
     a nonconstant exponent stays in the numerator, as one of unknown sign does, so the
     answer is the same and the costly question is not asked (of examples/force_pi_sampled.py's
     report 65 of 335 profile seconds). Printing reads names, never assumptions; where two
-    symbols share a name the expression is printed as it is."""
+    symbols share a name the expression is printed as it is. Printed once per expression
+    (the abbreviation measures every node, the report prints the whole again)."""
+    try:
+        return _latex_once(expr)
+    except TypeError:  # unhashable (a mutable matrix)
+        return _latex_uncached(expr)
+
+
+@functools.lru_cache(maxsize=1 << 14)
+def _latex_once(expr) -> str:
+    return _latex_uncached(expr)
+
+
+def _latex_uncached(expr) -> str:
     symbols = getattr(expr, "free_symbols", set())
     names = {s.name for s in symbols}
     plain = {s: sp.Symbol(s.name) for s in symbols

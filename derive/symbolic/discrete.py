@@ -22,8 +22,6 @@ from .zero import is_zero
 A, B, D = sp.symbols("A B D", commutative=False)
 """Block symbols: A (n×n), B (n×m), D (m×n)."""
 
-_T = sp.Symbol("t", positive=True)
-
 
 # ---------------------------------------------------------------- zero-order hold
 
@@ -57,16 +55,25 @@ def _companion_modes():
 @functools.cache
 def _case_modes():
     """(f0, f1, g0, g1) of the companion in each damping case, as functions of σ, the
-    case's frequency symbol and h: oscillatory (w = i v), overdamped, critical (w → 0)."""
+    case's frequency symbol and h: oscillatory (w = i v), overdamped, critical (w → 0).
+    The g's by Cayley–Hamilton, not by integration: J² + 2σJ + q I = 0 with q = det J =
+    σ² − w² gives J⁻¹ = −(J + 2σI)/q, so ∫_0^h e^{Js} ds = J⁻¹(e^{Jh} − I) = g0 I + g1 J with
+    g0 = −(2σ(f0 − 1) − f1 q)/q, g1 = −(f0 − 1)/q; checked as integrals of the f's
+    (dg/dh = f and g(0) = 0, ValueError otherwise)."""
     sigma_c, w_c, h_c, f0_c, f1_c = _companion_modes()
     v = sp.Symbol("v", positive=True)
-    cases = [(f0_c.subs(w_c, sp.I * v), f1_c.subs(w_c, sp.I * v), v), (f0_c, f1_c, w_c),
-             (sp.limit(f0_c, w_c, 0), sp.limit(f1_c, w_c, 0), None)]
+    q_c = sigma_c**2 - w_c**2
+    cases = [(f0_c.subs(w_c, sp.I * v), f1_c.subs(w_c, sp.I * v), q_c.subs(w_c, sp.I * v), v),
+             (f0_c, f1_c, q_c, w_c),
+             (sp.limit(f0_c, w_c, 0), sp.limit(f1_c, w_c, 0), q_c.subs(w_c, 0), None)]
     per_case = []
-    for f0, f1, freq in cases:
+    for f0, f1, q, freq in cases:
         f0, f1 = sp.simplify(f0), sp.simplify(f1)
-        g0 = sp.simplify(sp.integrate(f0.subs(h_c, _T), (_T, 0, h_c), conds="none"))
-        g1 = sp.simplify(sp.integrate(f1.subs(h_c, _T), (_T, 0, h_c), conds="none"))
+        g0 = sp.simplify(sp.cancel(-(2 * sigma_c * (f0 - 1) - f1 * q) / q))
+        g1 = sp.simplify(-(f0 - 1) / q)
+        integral = [sp.diff(g, h_c) - f for g, f in ((g0, f0), (g1, f1))] + [g0.subs(h_c, 0), g1.subs(h_c, 0)]
+        if not all(is_zero(x) for x in integral):
+            raise ValueError("the Cayley–Hamilton g0, g1 are not the integrals of f0, f1")
         per_case.append(((f0, f1, g0, g1), freq))
     return sigma_c, h_c, tuple(per_case)
 
@@ -78,7 +85,7 @@ def modes_2x2(a_c: sp.Matrix, sign) -> tuple:
     Piecewise scalars (f0, f1, g0, g1) of e^{a_c h} = f0 I + f1 a_c (Cayley–Hamilton)
     and ∫_0^h e^{a_c s} ds = g0 I + g1 a_c. ``sign`` is an expression with the sign of
     d (checked): d < 0 oscillatory (cos, sin), d > 0 overdamped (cosh, sinh), d = 0
-    critical (the limit w → 0). The g's are SymPy integrals of the f's. The simplified
+    critical (the limit w → 0). The g's are the integrals of the f's (:func:`_case_modes`). The simplified
     cases are derived once per matrix and sign (a derivation asks again for the same)."""
     h_c, conditions, per_case = _matrix_modes(sp.ImmutableMatrix(a_c), sign)
 
