@@ -451,8 +451,13 @@ def crossing_code(derivation: Derivation, model: str) -> dict | None:
     entries = tuple(e for solve, e in (("gain", "_nearest_factors"), ("delay", "_delay_margin")) if solve in solves)
     return {"prefix": f"forcestab_{model}_crossing_",
             "maxlen": max(max(len(f.D), len(f.R), len(f.p), len(f.rho)) for f in forms) + 1,
-            "gain": "gain" in solves, "delay": "delay" in solves, "lower": lower,
-            "expansions": gain_delay.EXPANSIONS, "iterations": gain_delay.ITERATIONS, "cells": gain_delay.CELLS,
+            "gain": "gain" in solves, "delay": "delay" in solves, "lower": lower, **crossing_constants(),
+            "python": python_helpers(entries)}
+
+
+def crossing_constants() -> dict:
+    """The constants of :mod:`derive.gain_delay` the C scan (gain_delay_scan.j2) renders by value."""
+    return {"expansions": gain_delay.EXPANSIONS, "iterations": gain_delay.ITERATIONS, "cells": gain_delay.CELLS,
             "bisections": gain_delay.BISECTIONS, "condition": repr(gain_delay.CONDITION),
             "accuracy": repr(gain_delay.ACCURACY), "split_limit": repr(gain_delay.SPLIT_LIMIT),
             "polish": gain_delay.POLISH, "polish_below": repr(gain_delay.POLISH_BELOW),
@@ -460,7 +465,7 @@ def crossing_code(derivation: Derivation, model: str) -> dict | None:
             "phase": repr(gain_delay.PHASE), "resolution": repr(gain_delay.RESOLUTION),
             "retries": gain_delay.RETRIES, "level_cells": gain_delay.LEVEL_CELLS,
             "level_step": repr(gain_delay.LEVEL_STEP), "level_growth": repr(gain_delay.LEVEL_GROWTH),
-            "level_margin": repr(gain_delay.LEVEL_MARGIN), "python": python_helpers(entries)}
+            "level_margin": repr(gain_delay.LEVEL_MARGIN)}
 
 
 @functools.cache

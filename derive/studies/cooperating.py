@@ -16,7 +16,7 @@ from .. import gain_delay
 from ..models.cooperating import PRINTED, READING, TABLE
 from ..symbolic import errata
 from ..symbolic.declarations import Derivation
-from . import comparison
+from . import comparison, compiled
 from .forced import step_figure
 from .tables import Figure, Study, Table
 
@@ -89,7 +89,7 @@ class Numerics:
         for names, zeros, real, arrays in self.forms:
             d, r, n, p, rho, q = (tuple(float(x) for x in a(*[point[k] for k in names])) for a in arrays)
             rows.append((d, r, n, zeros, p, rho, q, real))
-        _, _, edge, _, status = gain_delay._nearest_factors(tuple(rows), tau, 2, True)
+        _, _, edge, _, status = compiled.nearest_factors(tuple(rows), tau, 2, True)
         if status != gain_delay.OK:
             return None
         if edge == 0.0:

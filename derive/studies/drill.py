@@ -18,7 +18,7 @@ from ..models.drill.printed import PRINTED
 from ..symbolic import dsubdivision
 from ..symbolic.charpoly import LAMBDA
 from ..symbolic.declarations import Derivation
-from . import comparison
+from . import comparison, compiled
 from .forced import step_figure
 from .tables import Figure, Study, Table, adaptive
 
@@ -92,7 +92,12 @@ class Numerics:
         if name == "lag":
             return float(self.lag(alpha, beta, mu, tau))
         if name == "exact":
-            return float(gain_delay.nearest_gains(*self._form(alpha, beta, mu), tau)[2])
+            d, n, p, q = self._form(alpha, beta, mu)
+            edge = compiled.nearest_factors(((d, (0.0,), n, 0, p, (0.0,), q, False),), tau, 3, False)
+            if edge[4] != gain_delay.OK:
+                raise ValueError(f"crossing search at tau = {tau!r}: not resolved within {gain_delay.CELLS} "
+                                 "evaluations")
+            return float(edge[2])
         return self.fstar_pade(name, alpha, beta, mu, tau)
 
     def methods(self, alpha, beta, mu, tau) -> dict:

@@ -184,6 +184,35 @@ static forcestab_work forcestab_two_dof_delay_crossing_power(forcestab_work w, i
     return v;
 }
 
+/* Python's max(a, b) and min(a, b), written out: a unless b is greater (smaller). Unlike fmax and fmin, they keep
+   the first of two equal zeros and a NaN in a, as derive/gain_delay.py does. */
+static forcestab_work forcestab_two_dof_delay_crossing_max(forcestab_work a, forcestab_work b)
+{
+    return b > a ? b : a;
+}
+
+static forcestab_work forcestab_two_dof_delay_crossing_min(forcestab_work a, forcestab_work b)
+{
+    return b < a ? b : a;
+}
+
+/* sqrt(x^2 + y^2) as a sqrt(1 + (b/a)^2), a >= b the magnitudes (no overflow or underflow of the squares): inf where
+   either is infinite, NaN where either is NaN (otherwise), 0 for two zeros; the steps of derive/gain_delay.py
+   _hypot (libm's hypot and Python's math.hypot round differently). */
+static forcestab_work forcestab_two_dof_delay_crossing_hypot(forcestab_work x, forcestab_work y)
+{
+    forcestab_work a = FORCESTAB_WORK_FABS(x), b = FORCESTAB_WORK_FABS(y);
+    if (a >= FORCESTAB_WORK_INF || b >= FORCESTAB_WORK_INF) return FORCESTAB_WORK_INF;
+    if (b > a) {
+        const forcestab_work t = a;
+        a = b;
+        b = t;
+    }
+    if (!(a > FORCESTAB_WORK_R(0.0))) return a + b;
+    const forcestab_work t = b / a;
+    return a * FORCESTAB_WORK_SQRT(FORCESTAB_WORK_R(1.0) + t * t);
+}
+
 /* Whether every coefficient is finite (an overflowed input is refused, not searched). */
 static int forcestab_two_dof_delay_crossing_finite(const forcestab_work *c, int len)
 {
@@ -298,7 +327,7 @@ static forcestab_work forcestab_two_dof_delay_crossing_root_bound(const forcesta
     forcestab_work bound = FORCESTAB_WORK_R(0.0);
     for (int i = 0; i < m; ++i) {
         const forcestab_work c = reverse ? r[m - i] : r[i];
-        if (c < FORCESTAB_WORK_R(0.0)) bound = FORCESTAB_WORK_FMAX(bound,
+        if (c < FORCESTAB_WORK_R(0.0)) bound = forcestab_two_dof_delay_crossing_max(bound,
                 FORCESTAB_WORK_POW(-c / lead, FORCESTAB_WORK_R(1.0) / (forcestab_work)(m - i)));
     }
     return FORCESTAB_WORK_R(2.0) * bound;
@@ -471,7 +500,8 @@ static void forcestab_two_dof_delay_crossing_checked(forcestab_work *best, int s
         forcestab_work condition)
 {
     const forcestab_work bound = forcestab_two_dof_delay_crossing_CONDITION * FORCESTAB_WORK_EPSILON * condition;
-    const forcestab_work low = gain * FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(0.0), FORCESTAB_WORK_R(1.0) - bound);
+    const forcestab_work low = gain * forcestab_two_dof_delay_crossing_max(FORCESTAB_WORK_R(0.0),
+            FORCESTAB_WORK_R(1.0) - bound);
     if (bound > forcestab_two_dof_delay_crossing_ACCURACY && low < best[4 + side]) best[4 + side] = low;
 }
 
@@ -484,7 +514,8 @@ static forcestab_work forcestab_two_dof_delay_crossing_refine(const forcestab_wo
     forcestab_work v[7], ta = fa;
     for (int it = 0; it < forcestab_two_dof_delay_crossing_ITERATIONS; ++it) {
         forcestab_work c = b - fb * (b - a) / (fb - fa);
-        if (!(FORCESTAB_WORK_FMIN(a, b) < c && c < FORCESTAB_WORK_FMAX(a, b))) c = a + FORCESTAB_WORK_R(0.5) * (b - a);
+        if (!(forcestab_two_dof_delay_crossing_min(a, b) < c && c < forcestab_two_dof_delay_crossing_max(a, b))) c =
+                a + FORCESTAB_WORK_R(0.5) * (b - a);
         forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, c, v);
         const forcestab_work fc = v[1] / (v[2] * v[3]);
         if (FORCESTAB_WORK_IS_ZERO(fc)) return c;
@@ -513,9 +544,9 @@ static forcestab_work forcestab_two_dof_delay_crossing_step(forcestab_work zr, f
             ? forcestab_two_dof_delay_crossing_PI * (FORCESTAB_WORK_FLOOR(u / forcestab_two_dof_delay_crossing_PI)
             + FORCESTAB_WORK_R(1.0)) - u : u - forcestab_two_dof_delay_crossing_PI
             * (FORCESTAB_WORK_CEIL(u / forcestab_two_dof_delay_crossing_PI) - FORCESTAB_WORK_R(1.0));
-    const forcestab_work turn = FORCESTAB_WORK_FMIN(forcestab_two_dof_delay_crossing_PHASE,
+    const forcestab_work turn = forcestab_two_dof_delay_crossing_min(forcestab_two_dof_delay_crossing_PHASE,
             FORCESTAB_WORK_R(1.25) * dist);
-    return FORCESTAB_WORK_FMAX(turn / FORCESTAB_WORK_FABS(speed), hmin);
+    return forcestab_two_dof_delay_crossing_max(turn / FORCESTAB_WORK_FABS(speed), hmin);
 }
 
 /* Every crossing in [a, b] that can be nearer than best (|g-|, w-, |g+|, w+); a cell unresolved at RESOLUTION
@@ -527,18 +558,18 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_work *d, int n
     forcestab_work buffers[2][7];
     forcestab_work *v = buffers[0], *v2 = buffers[1];
     const int affine = forcestab_two_dof_delay_crossing_degree(r, nr) >= 0;
-    if (tau * forcestab_two_dof_delay_crossing_RESOLUTION * FORCESTAB_WORK_FMAX(a,
+    if (tau * forcestab_two_dof_delay_crossing_RESOLUTION * forcestab_two_dof_delay_crossing_max(a,
             forcestab_two_dof_delay_crossing_RESOLUTION * b) > forcestab_two_dof_delay_crossing_PHASE) return -1;
     forcestab_work w = a;
     forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
     forcestab_work h = forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4],
-            forcestab_two_dof_delay_crossing_RESOLUTION * FORCESTAB_WORK_FMAX(w,
+            forcestab_two_dof_delay_crossing_RESOLUTION * forcestab_two_dof_delay_crossing_max(w,
             forcestab_two_dof_delay_crossing_RESOLUTION * b));
     while (w < b) {
         if (++used > forcestab_two_dof_delay_crossing_CELLS) return -1;
         const forcestab_work hmin = forcestab_two_dof_delay_crossing_RESOLUTION
-                * FORCESTAB_WORK_FMAX(w, forcestab_two_dof_delay_crossing_RESOLUTION * b);
-        const forcestab_work x = FORCESTAB_WORK_FMIN(w + h, b);
+                * forcestab_two_dof_delay_crossing_max(w, forcestab_two_dof_delay_crossing_RESOLUTION * b);
+        const forcestab_work x = forcestab_two_dof_delay_crossing_min(w + h, b);
         h = x - w;
         const forcestab_work sd = forcestab_two_dof_delay_crossing_slope(d, nd, x),
                 sr = forcestab_two_dof_delay_crossing_slope(r, nr, x),
@@ -547,11 +578,11 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_work *d, int n
         const forcestab_work lw = v[2] - h * (sd + sr + (affine ? tau * (v[5] + h * sd) : FORCESTAB_WORK_R(0.0)));
         const forcestab_work ln = v[3] - h * sn;
         const forcestab_work glb = forcestab_two_dof_delay_crossing_power(w, m)
-                * FORCESTAB_WORK_FMAX(lw, FORCESTAB_WORK_R(0.0)) / (v[3] + h * sn);
-        if (glb >= FORCESTAB_WORK_FMAX(best[0], best[2])) {
+                * forcestab_two_dof_delay_crossing_max(lw, FORCESTAB_WORK_R(0.0)) / (v[3] + h * sn);
+        if (glb >= forcestab_two_dof_delay_crossing_max(best[0], best[2])) {
             w = x;
             forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, w, v);
-            h = FORCESTAB_WORK_FMAX(forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], hmin),
+            h = forcestab_two_dof_delay_crossing_max(forcestab_two_dof_delay_crossing_step(v[0], v[1], v[4], hmin),
                     FORCESTAB_WORK_R(2.0) * h);
             continue;
         }
@@ -563,8 +594,8 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_work *d, int n
                 continue;
             }
             if (lw <= FORCESTAB_WORK_R(0.0) || ln <= FORCESTAB_WORK_R(0.0)) return -1;
-            best[4] = FORCESTAB_WORK_FMIN(best[4], glb);
-            best[5] = FORCESTAB_WORK_FMIN(best[5], glb);
+            best[4] = forcestab_two_dof_delay_crossing_min(best[4], glb);
+            best[5] = forcestab_two_dof_delay_crossing_min(best[5], glb);
         } else {
             const int side = v[0] < FORCESTAB_WORK_R(0.0) ? 1 : 0;
             forcestab_two_dof_delay_crossing_point(d, nd, r, nr, n, nn, m, tau, x, v2);
@@ -599,7 +630,7 @@ static long forcestab_two_dof_delay_crossing_scan(const forcestab_work *d, int n
                         h *= FORCESTAB_WORK_R(0.5);
                         continue;
                     }
-                    best[4 + side] = FORCESTAB_WORK_FMIN(best[4 + side], glb);
+                    best[4 + side] = forcestab_two_dof_delay_crossing_min(best[4 + side], glb);
                 }
             }
             forcestab_work *spare = v;
@@ -633,7 +664,7 @@ static forcestab_work forcestab_two_dof_delay_crossing_multiple(forcestab_work k
 static long forcestab_two_dof_delay_crossing_scan_real(const forcestab_work *d, int nd, const forcestab_work *n, int nn,
         forcestab_work tau, forcestab_work a, forcestab_work b, forcestab_work *best, long used)
 {
-    const forcestab_work k0 = FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(1.0),
+    const forcestab_work k0 = forcestab_two_dof_delay_crossing_max(FORCESTAB_WORK_R(1.0),
             FORCESTAB_WORK_CEIL(a * tau / forcestab_two_dof_delay_crossing_PI)),
             k1 = FORCESTAB_WORK_CEIL(b * tau / forcestab_two_dof_delay_crossing_PI) - FORCESTAB_WORK_R(1.0);
     if (!(tau > FORCESTAB_WORK_R(0.0) && k1 - k0 + (forcestab_work)used
@@ -676,9 +707,9 @@ static forcestab_work forcestab_two_dof_delay_crossing_first_level(const forcest
             : FORCESTAB_WORK_R(1.0);
     forcestab_two_dof_delay_crossing_axis(d, nd, w, dv);
     forcestab_two_dof_delay_crossing_axis(n, nn, w, nv);
-    const forcestab_work an = FORCESTAB_WORK_HYPOT(nv[0], nv[1]);
+    const forcestab_work an = forcestab_two_dof_delay_crossing_hypot(nv[0], nv[1]);
     const forcestab_work level = an > FORCESTAB_WORK_R(0.0) ? forcestab_two_dof_delay_crossing_power(w, m)
-            * FORCESTAB_WORK_HYPOT(dv[0], dv[1]) / an : FORCESTAB_WORK_INF;
+            * forcestab_two_dof_delay_crossing_hypot(dv[0], dv[1]) / an : FORCESTAB_WORK_INF;
     return (level > FORCESTAB_WORK_R(0.0) && level < FORCESTAB_WORK_INF) ? level : FORCESTAB_WORK_R(1.0);
 }
 
@@ -706,9 +737,9 @@ static int forcestab_two_dof_delay_crossing_still_bounds(const forcestab_work *d
     int low = 0;
     while (FORCESTAB_WORK_IS_ZERO(c[low])) ++low;
     forcestab_work hi = FORCESTAB_WORK_R(0.0), lo = FORCESTAB_WORK_R(0.0);
-    for (int i = low; i < top; ++i) hi = FORCESTAB_WORK_FMAX(hi,
+    for (int i = low; i < top; ++i) hi = forcestab_two_dof_delay_crossing_max(hi,
             FORCESTAB_WORK_POW(FORCESTAB_WORK_FABS(c[i] / c[top]), FORCESTAB_WORK_R(1.0) / (forcestab_work)(top - i)));
-    for (int i = low + 1; i <= top; ++i) lo = FORCESTAB_WORK_FMAX(lo,
+    for (int i = low + 1; i <= top; ++i) lo = forcestab_two_dof_delay_crossing_max(lo,
             FORCESTAB_WORK_POW(FORCESTAB_WORK_FABS(c[i] / c[low]), FORCESTAB_WORK_R(1.0) / (forcestab_work)(i - low)));
     if (low < top) {
         bounds[0] = FORCESTAB_WORK_R(0.5) / lo;
@@ -760,11 +791,13 @@ static forcestab_work forcestab_two_dof_delay_crossing_excess(const forcestab_tw
     const forcestab_work scale = forcestab_two_dof_delay_crossing_power(w, e->m);
     if (forcestab_two_dof_delay_crossing_degree(e->r, e->nr) >= 0) {
         forcestab_two_dof_delay_crossing_axis(e->r, e->nr, w, rv);
-        return scale * FORCESTAB_WORK_HYPOT(dv[0], dv[1]) - FORCESTAB_WORK_SQRT(FORCESTAB_WORK_R(2.0))
-                * FORCESTAB_WORK_HYPOT(scale * FORCESTAB_WORK_HYPOT(rv[0], rv[1]),
-                e->g * FORCESTAB_WORK_HYPOT(nv[0], nv[1]));
+        return scale * forcestab_two_dof_delay_crossing_hypot(dv[0], dv[1])
+                - FORCESTAB_WORK_SQRT(FORCESTAB_WORK_R(2.0)) * forcestab_two_dof_delay_crossing_hypot(scale
+                * forcestab_two_dof_delay_crossing_hypot(rv[0], rv[1]),
+                e->g * forcestab_two_dof_delay_crossing_hypot(nv[0], nv[1]));
     }
-    return scale * FORCESTAB_WORK_HYPOT(dv[0], dv[1]) - FORCESTAB_WORK_FABS(e->g) * FORCESTAB_WORK_HYPOT(nv[0], nv[1]);
+    return scale * forcestab_two_dof_delay_crossing_hypot(dv[0], dv[1])
+            - FORCESTAB_WORK_FABS(e->g) * forcestab_two_dof_delay_crossing_hypot(nv[0], nv[1]);
 }
 
 /* The level-th derivative of c at x; at level 0 the signed direct value where direct is not NULL. */
@@ -821,7 +854,8 @@ static int forcestab_two_dof_delay_crossing_positive_roots(const forcestab_work 
     const forcestab_two_dof_delay_crossing_direct *use = d != 0 ? &direct : 0;
     const forcestab_work hi = forcestab_two_dof_delay_crossing_root_bound(top, m, 0);
     if (hi <= FORCESTAB_WORK_R(0.0)) return 0;
-    if (!(forcestab_two_dof_delay_crossing_magnitude(top, m + 1, FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(1.0), hi))
+    if (!(forcestab_two_dof_delay_crossing_magnitude(top, m + 1,
+            forcestab_two_dof_delay_crossing_max(FORCESTAB_WORK_R(1.0), hi))
             * forcestab_two_dof_delay_crossing_power((forcestab_work)m, m) < FORCESTAB_WORK_INF)) return -1;
     int count = 0;
     for (int level = m - 1; level >= 0; --level) {
@@ -870,8 +904,8 @@ static int forcestab_two_dof_delay_crossing_level_set(const forcestab_work *d, i
                 * forcestab_two_dof_delay_crossing_magnitude(r, nr, w)
                 + level * forcestab_two_dof_delay_crossing_magnitude(n, nn, w));
         if (!(forcestab_two_dof_delay_crossing_CONDITION * FORCESTAB_WORK_EPSILON * error
-                <= forcestab_two_dof_delay_crossing_LEVEL_MARGIN * scale * FORCESTAB_WORK_HYPOT(dv[0], dv[1]))) sound =
-                0;
+                <= forcestab_two_dof_delay_crossing_LEVEL_MARGIN * scale
+                * forcestab_two_dof_delay_crossing_hypot(dv[0], dv[1]))) sound = 0;
     }
     const forcestab_two_dof_delay_crossing_direct direct = {d, nd, r, nr, n, nn, m, level, FORCESTAB_WORK_R(1.0)};
     int count = 0, open = 0;
@@ -921,7 +955,7 @@ static forcestab_work forcestab_two_dof_delay_crossing_difference(const forcesta
                     width += old[2 * j] - cursor;
                     ++k;
                 }
-                cursor = FORCESTAB_WORK_FMAX(cursor, old[2 * j + 1]);
+                cursor = forcestab_two_dof_delay_crossing_max(cursor, old[2 * j + 1]);
             }
         }
         if (cursor < b) {
@@ -978,9 +1012,10 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_work *
             if (tau * width <= (forcestab_work)forcestab_two_dof_delay_crossing_LEVEL_CELLS
                     * forcestab_two_dof_delay_crossing_PHASE || attempt == forcestab_two_dof_delay_crossing_RETRIES - 1
                     || (done >= FORCESTAB_WORK_R(0.0) && step <= forcestab_two_dof_delay_crossing_LEVEL_STEP)) break;
-            step = FORCESTAB_WORK_FMAX(FORCESTAB_WORK_R(0.25) * step, forcestab_two_dof_delay_crossing_LEVEL_STEP);
-            level = done >= FORCESTAB_WORK_R(0.0) ? FORCESTAB_WORK_FMIN(level, done * (FORCESTAB_WORK_R(1.0) + step))
-                    : FORCESTAB_WORK_R(0.25) * level;
+            step = forcestab_two_dof_delay_crossing_max(FORCESTAB_WORK_R(0.25) * step,
+                    forcestab_two_dof_delay_crossing_LEVEL_STEP);
+            level = done >= FORCESTAB_WORK_R(0.0) ? forcestab_two_dof_delay_crossing_min(level,
+                    done * (FORCESTAB_WORK_R(1.0) + step)) : FORCESTAB_WORK_R(0.25) * level;
         }
         const long before = used;
         for (int i = 0; i < npieces; ++i) {
@@ -1002,11 +1037,13 @@ static int forcestab_two_dof_delay_crossing_nearest_gains(const forcestab_work *
             break;
         }
         if (used - before <= forcestab_two_dof_delay_crossing_LEVEL_CELLS) step =
-                FORCESTAB_WORK_FMIN(FORCESTAB_WORK_R(4.0) * step, forcestab_two_dof_delay_crossing_LEVEL_GROWTH);
-        const forcestab_work nearest = FORCESTAB_WORK_FMAX(best[0], best[2]);
-        level = nearest < FORCESTAB_WORK_INF ? FORCESTAB_WORK_FMIN(done * (FORCESTAB_WORK_R(1.0) + step),
-                nearest * (FORCESTAB_WORK_R(1.0) + FORCESTAB_WORK_R(2.0)
-                * forcestab_two_dof_delay_crossing_LEVEL_MARGIN)) : done * (FORCESTAB_WORK_R(1.0) + step);
+                forcestab_two_dof_delay_crossing_min(FORCESTAB_WORK_R(4.0) * step,
+                forcestab_two_dof_delay_crossing_LEVEL_GROWTH);
+        const forcestab_work nearest = forcestab_two_dof_delay_crossing_max(best[0], best[2]);
+        level = nearest < FORCESTAB_WORK_INF ? forcestab_two_dof_delay_crossing_min(done
+                * (FORCESTAB_WORK_R(1.0) + step), nearest * (FORCESTAB_WORK_R(1.0)
+                + FORCESTAB_WORK_R(2.0) * forcestab_two_dof_delay_crossing_LEVEL_MARGIN))
+                : done * (FORCESTAB_WORK_R(1.0) + step);
     }
     if (!complete || (tau > FORCESTAB_WORK_R(0.0) && !(best[0] < FORCESTAB_WORK_INF
             && best[2] < FORCESTAB_WORK_INF))) return 1;

@@ -243,7 +243,7 @@ def _scan(d, r, n, m, tau, a, b, best, used, found):
         ur = ar + h * sr
         lw = aw - h * (sd + sr + (tau * (ad + h * sd) if affine else 0.0))
         ln = an - h * sn
-        glb = w**m * max(lw, 0.0) / (an + h * sn)
+        glb = _power(w, m) * max(lw, 0.0) / (an + h * sn)
         if glb >= max(best[0], best[2]):
             w = x
             zr, zi, aw, an, speed, ad, ar = _point(d, r, n, m, tau, w)
@@ -326,8 +326,8 @@ def _first_level(d, n, m, tau):
     w = math.pi / tau if tau > 0.0 else 1.0
     dr, di, _, _ = _axis(d, w)
     nr, ni, _, _ = _axis(n, w)
-    an = math.hypot(nr, ni)
-    level = w**m * math.hypot(dr, di) / an if an > 0.0 else math.inf
+    an = _hypot(nr, ni)
+    level = _power(w, m) * _hypot(dr, di) / an if an > 0.0 else math.inf
     return level if 0.0 < level < math.inf else 1.0
 
 
@@ -509,11 +509,12 @@ def _crossing_gain(d, r, n, m, tau, w):
     ad, ar = math.sqrt(dr * dr + di * di), math.sqrt(rr * rr + ri * ri)
     if not (aw > 0.0 and an > 0.0 and abs(delta) <= 0.5 * w):
         return math.inf, math.inf
-    gain = w**m * aw / an
+    gain = _power(w, m) * aw / an
     # e^{iωτ}/W̃, 1/W̃, 1/N: the factors of D̃(iω), R̃(iω), N(iω) in z (up to i^m conj).
     er, ei = (c * wr + s * wi) / aw2, (s * wr - c * wi) / aw2
     qr, qi = (dr * er - di * ei), (dr * ei + di * er)
-    curvature = (len(d) / w + tau) ** 2 * (_magnitude(d, w) + _magnitude(r, w)) / aw + (len(n) / w) ** 2 * \
+    spread_w, spread_n = len(d) / w + tau, len(n) / w
+    curvature = spread_w * spread_w * (_magnitude(d, w) + _magnitude(r, w)) / aw + spread_n * spread_n * \
         _magnitude(n, w) / an
     condition = (_structured(d, w, er, ei, rho) + _structured(r, w, wr / aw2, -wi / aw2, rho)
                  + _structured(n, w, nr / an2, -ni / an2, rho) + abs(qi + rho * qr) * w * tau
@@ -640,12 +641,11 @@ def _excess(d, r, n, m, g, x):
     w = math.sqrt(x)
     dr, di, _, _ = _axis(d, w)
     nr, ni, _, _ = _axis(n, w)
-    scale = w**m
+    scale = _power(w, m)
     if _degree(r) >= 0:
         rr, ri, _, _ = _axis(r, w)
-        return scale * math.hypot(dr, di) - math.sqrt(2.0) * math.hypot(scale * math.hypot(rr, ri),
-                                                                      g * math.hypot(nr, ni))
-    return scale * math.hypot(dr, di) - abs(g) * math.hypot(nr, ni)
+        return scale * _hypot(dr, di) - math.sqrt(2.0) * _hypot(scale * _hypot(rr, ri), g * _hypot(nr, ni))
+    return scale * _hypot(dr, di) - abs(g) * _hypot(nr, ni)
 
 
 def _value(c, m, level, x, direct):
@@ -672,7 +672,7 @@ def _positive_roots(r, roots, direct=None):
     hi = _root_bound(top, m, False)
     if hi <= 0.0:
         return 0
-    if not (_magnitude(top, max(1.0, hi)) * float(m) ** m < math.inf):
+    if not (_magnitude(top, max(1.0, hi)) * _power(float(m), m) < math.inf):
         return -1
     previous = []
     for level in range(m - 1, -1, -1):
@@ -818,9 +818,9 @@ def _level_set(d, r, n, m, p, rho, q, level, out):
     for x in roots:
         w = math.sqrt(x)
         dr, di, _, _ = _axis(d, w)
-        scale = w**m
+        scale = _power(w, m)
         error = scale * _magnitude(d, w) + math.sqrt(2.0) * (scale * _magnitude(r, w) + level * _magnitude(n, w))
-        sound = sound and _CONDITION * _EPSILON * error <= _LEVEL_MARGIN * scale * math.hypot(dr, di)
+        sound = sound and _CONDITION * _EPSILON * error <= _LEVEL_MARGIN * scale * _hypot(dr, di)
     count, a, inside = 0, 0.0, False
     for i in range(len(roots) + 1 if sound else 0):
         b = roots[i] if i < len(roots) else math.inf
@@ -864,6 +864,31 @@ def _difference(new, old, out):
             out.extend((cursor, b))
             width += b - cursor
     return width
+
+
+def _power(w, m):
+    """w^m for an integer m >= 0 by m products in order (``w**m`` is libm's pow, not an IEEE basic
+    operation, and rounds differently): the same steps as the C's."""
+    v = 1.0
+    for _ in range(m):
+        v *= w
+    return v
+
+
+def _hypot(x, y):
+    """√(x² + y²) as a √(1 + (b/a)²), a >= b the magnitudes of x and y (no overflow or underflow of the
+    squares): inf where either is infinite, NaN where either is NaN (otherwise), 0 for two zeros. IEEE basic
+    operations in the order of the C's (``math.hypot`` and libm's ``hypot`` round differently from each
+    other)."""
+    a, b = abs(x), abs(y)
+    if a >= math.inf or b >= math.inf:
+        return math.inf
+    if b > a:
+        a, b = b, a
+    if not a > 0.0:
+        return a + b
+    t = b / a
+    return a * math.sqrt(1.0 + t * t)
 
 def charpoly(alpha, beta, mu, f, v, tau, s):
     """Characteristic polynomial F8 = F3 F5 of (17) with the first-order delay model (9).
