@@ -42,7 +42,7 @@ def source(templates: Path | None = None) -> str:
     """The C of the compiled scan, rendered from ``templates`` (the package's by default)."""
     from ..codegen import SCALAR, crossing_constants, environment
     env = environment(Path(templates or locations.templates()))
-    helpers = {"prefix": PREFIX, "maxlen": LONGEST, "gain": True, "delay": True, "lower": True,
+    helpers = {"prefix": PREFIX, "maxlen": LONGEST, "gain": True, "delay": True, "lower": True, "pairs": [],
                **crossing_constants()}
     return env.get_template("c/study_scan.c.j2").render(h=helpers, scalar=SCALAR)
 

@@ -546,6 +546,13 @@ def _rounding(c, w, size):
     return 2.0 * size + 4.0 * len(c) * len(c) * _EPSILON * _magnitude(c, w)
 
 
+def _two_sum(a, b):
+    """(s, e) with s = fl(a + b) and a + b = s + e exactly (Knuth's TwoSum)."""
+    s = a + b
+    t = s - a
+    return s, (a - (s - t)) + (b - t)
+
+
 def _two_product(a, b):
     """(p, e) with p = fl(a b) and a b = p + e exactly (Dekker's TwoProduct by Veltkamp's splitting, no
     fused multiply-add); e = 0 where a factor or the product is beyond :data:`SPLIT_LIMIT` (the splitting
@@ -864,6 +871,138 @@ def _difference(new, old, out):
             out.extend((cursor, b))
             width += b - cursor
     return width
+
+
+def _dd_normal(s, e):
+    """The pair (h, l) with h = fl(s + e) and s + e = h + l (for |e| ≲ ulp(s): Dekker's FastTwoSum)."""
+    h = s + e
+    return h, e - (h - s)
+
+
+def _dd_add(a, b):
+    """a + b of double-double pairs (hi, lo), to about 4 ε² relative where no sum cancels."""
+    s, e = _two_sum(a[0], b[0])
+    return _dd_normal(s, e + (a[1] + b[1]))
+
+
+def _dd_sub(a, b):
+    """a − b of double-double pairs."""
+    return _dd_add(a, (-b[0], -b[1]))
+
+
+def _dd_mul(a, b):
+    """a b of double-double pairs, to about 4 ε² relative."""
+    p, e = _two_product(a[0], b[0])
+    return _dd_normal(p, e + (a[0] * b[1] + a[1] * b[0]))
+
+
+def _dd_div(a, b):
+    """a / b of double-double pairs, to about 8 ε² relative (one correction of the quotient by its exact
+    remainder); NaN where b = 0."""
+    if b[0] == 0.0:
+        return math.nan, math.nan
+    q = a[0] / b[0]
+    p, e = _two_product(q, b[0])
+    return _dd_normal(q, (((a[0] - p) - e) + (a[1] - q * b[1])) / b[0])
+
+
+def _dd_sqrt(a):
+    """√a of a double-double pair a >= 0, to about 8 ε² relative (one Newton correction by the exact
+    remainder); NaN for a < 0."""
+    if not a[0] > 0.0:
+        return (0.0, 0.0) if a[0] == 0.0 else (math.nan, math.nan)
+    s = math.sqrt(a[0])
+    p, e = _two_product(s, s)
+    return _dd_normal(s, (((a[0] - p) - e) + a[1]) / (2.0 * s))
+
+
+def _dd_low(a, h):
+    """The low part l of a double-double value a relative to a double h close to it (a = h + l to ε²): the
+    coefficient h the search computed in double, and l its rounding."""
+    return (a[0] - h) + a[1]
+
+
+def _dd_or(a, fallback):
+    """The double-double value a rounded to double (its high part), ``fallback`` where that is not finite."""
+    return a[0] if abs(a[0]) < math.inf else fallback
+
+
+def _pair_gain(d, r, n, m, tau, lows, w):
+    """(|g|, δ) of the crossing of D + e^{−λτ}(R + g N) next to ω = w from the pair coefficients d + dl,
+    r + rl, n + nl (``lows`` = (dl, rl, nl, τl), τ + τl the delay to ε²): D, R, N at iω compensated
+    (:func:`_axis` of the high and of the low parts), ωτ as an exact pair plus ω τl (:func:`_turn`), the crossing
+    ω + δ of the linear model of z = (iω)^m W̃ conj N as in :func:`_crossing_gain`, and |g| = ω^m |W̃|/|N| there;
+    (inf, inf) where W̃ or N vanish."""
+    dl, rl, nl, taul = lows
+    dr, di, ddr, ddi = _axis(d, w)
+    rr, ri, drr, dri = _axis(r, w)
+    nr, ni, dnr, dni = _axis(n, w)
+    er, ei, _, _ = _axis(dl, w)
+    dr, di = dr + er, di + ei
+    er, ei, _, _ = _axis(rl, w)
+    rr, ri = rr + er, ri + ei
+    er, ei, _, _ = _axis(nl, w)
+    nr, ni = nr + er, ni + ei
+    ph, pl = _two_product(w, tau)
+    pl += w * taul
+    c, s = math.cos(ph), math.sin(ph)
+    c, s = c - pl * s, s + pl * c
+    wr, wi = dr * c - di * s + rr, dr * s + di * c + ri
+    vr, vi = ddr + tau * dr, ddi + tau * di
+    dwr, dwi = vr * c - vi * s + drr, vr * s + vi * c + dri
+    zi = wi * nr - wr * ni
+    z1r = dwr * nr + dwi * ni - (wr * dnr + wi * dni)
+    z1i = dwi * nr - dwr * ni - (wi * dnr - wr * dni)
+    z1r, z1i = -z1i, z1r
+    zr = wr * nr + wi * ni
+    for _ in range(m % 4):
+        zr, zi = -zi, zr
+        z1r, z1i = -z1i, z1r
+    delta = -zi / z1i if z1i != 0.0 else math.inf
+    xr, xi, yr, yi = wr - delta * dwi, wi + delta * dwr, nr - delta * dni, ni + delta * dnr
+    an = math.sqrt(yr * yr + yi * yi)
+    if not (an > 0.0 and abs(delta) <= 0.5 * w):
+        return math.inf, math.inf
+    return w**m * (1.0 + m * delta / w) * math.sqrt(xr * xr + xi * xi) / an, delta
+
+
+def _polish_gain(factor, lows, tau, g, w):
+    """(|g|, ω) of the crossing found at (g, ω = w) polished on the pair coefficients (:func:`_pair_gain`): two
+    steps, the second from ω + δ rounded; (inf, w) where a step fails or the polish moves |g| by more than
+    :data:`ACCURACY` (another crossing, or coefficients beyond the pairs' range)."""
+    d, r, n, m = factor[:4]
+    gain, delta = _pair_gain(d, r, n, m, tau, lows, w)
+    if not abs(delta) < math.inf:
+        return math.inf, w
+    w1 = w + delta
+    gain, delta = _pair_gain(d, r, n, m, tau, lows, w1)
+    if not (abs(gain - abs(g)) <= _ACCURACY * abs(g)):
+        return math.inf, w
+    return gain, w1 + delta
+
+
+def _polish_factors(factors, lows, tau, found):
+    """The result ``found`` = (g-, ω-, g+, ω+, status) of :func:`_nearest_factors` with each side's crossing
+    polished on the coefficients of D, R, N and the delay exact to ε² (``lows``, per factor (dl, rl, nl, τl)):
+    the search's coefficients are rounded to double, which at a sharp resonance of D (Im D cancels) moves a
+    crossing gain by up to 100 ulps; the polish of the factor that moves it least is taken, the search's
+    crossing where none succeeds (:func:`_polish_gain`) or a low part is not finite."""
+    out = list(found)
+    if out[4] != _OK or not all(_finite(c) for low in lows for c in low[:3]) or not all(
+            abs(low[3]) < math.inf for low in lows):
+        return found
+    for k in (0, 2):
+        g, w = out[k], out[k + 1]
+        if not (0.0 < abs(g) < math.inf and 0.0 < w < math.inf):
+            continue
+        best = (math.inf, w)
+        for factor, low in zip(factors, lows):
+            polished = _polish_gain(factor, low, tau, g, w)
+            if abs(polished[0] - abs(g)) < abs(best[0] - abs(g)):
+                best = polished
+        if best[0] < math.inf:
+            out[k], out[k + 1] = math.copysign(best[0], g), best[1]
+    return tuple(out)
 
 
 def _power(w, m):
@@ -3612,8 +3751,11 @@ def sstar_exact(alpha, beta, mu, f, v, tau):
     the positive roots of that polynomial in omega^2; it holds every omega with abs D <= abs R + G
     abs N), G raised in steps that bound the cells each adds until the nearest crossing of each sign
     lies below it; first the stability for g -> 0+ by Routh's array at zero delay and the crossing
-    delays of D + e^(-lambda tau) R (0 if it is unstable there). Relative accuracy of the result:
-    1e-09.
+    delays of D + e^(-lambda tau) R (0 if it is unstable there). The crossing found is then polished
+    on the coefficients of D, R, N and the delay (or gain) evaluated in double-double from their
+    expressions, and the outputs' scaling is evaluated in double-double and rounded once: the digits
+    the coefficients' rounding to double would cost at a resonance of D are kept (docs/crossings.md,
+    Digits). Relative accuracy of the result: 1e-09.
 
     Args:
         alpha: motor damping, d2/sqrt(M k) = C2/(rho sqrt(J k)) [1]; domain: alpha > 0
@@ -3682,12 +3824,23 @@ def sstar_exact(alpha, beta, mu, f, v, tau):
     q1_ = (4, w15, w13,)
     at_ = tau
     factors_ = ((d_, r_, n_, 0, p_, rho_, q_, False), (d1_, r1_, n1_, 1, p1_, rho1_, q1_, False),)
-    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_factors(factors_, at_, 2, True)
+    wd0 = _dd_mul((beta, 0.0), (f, 0.0))
+    wd1 = _dd_mul((2.0, 0.0), (alpha, 0.0))
+    wd2 = _dd_mul((2.0, 0.0), (beta, 0.0))
+    dl_ = (_dd_low((1.0, 0.0), d_[0]), _dd_low(_dd_add((alpha, 0.0), (beta, 0.0)), d_[1]), _dd_low((1.0, 0.0), d_[2]),)
+    rl_ = (_dd_low((f, 0.0), r_[0]), _dd_low(_dd_add((v, 0.0), wd0), r_[1]),)
+    nl_ = (_dd_low((1.0, 0.0), n_[0]),)
+    d1l_ = (_dd_low(wd1, d1_[0]), _dd_low(_dd_add(_dd_add(_dd_mul(wd1, (beta, 0.0)), (mu, 0.0)), (2.0, 0.0)), d1_[1]), _dd_low(_dd_add(_dd_add(_dd_mul((alpha, 0.0), (mu, 0.0)), _dd_mul((beta, 0.0), (mu, 0.0))), wd2), d1_[2]), _dd_low((mu, 0.0), d1_[3]),)
+    r1l_ = (_dd_low(_dd_mul((2.0, 0.0), (v, 0.0)), r1_[0]), _dd_low(_dd_add(_dd_mul((f, 0.0), (mu, 0.0)), _dd_mul(wd2, (v, 0.0))), r1_[1]), _dd_low(_dd_add(_dd_mul((v, 0.0), (mu, 0.0)), _dd_mul(wd0, (mu, 0.0))), r1_[2]),)
+    n1l_ = (_dd_low((2.0, 0.0), n1_[0]), _dd_low(wd2, n1_[1]), _dd_low((mu, 0.0), n1_[2]),)
+    atl_ = _dd_low((tau, 0.0), at_)
+    lows_ = ((dl_, rl_, nl_, atl_), (d1l_, r1l_, n1l_, atl_),)
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _polish_factors(factors_, lows_, at_, _nearest_factors(factors_, at_, 2, True))
     if status_ != _OK:
         raise Undecided("sstar_exact: outside the checked accurate domain (budget, overflow or conditioning)")
     return {
-        "sstar_exact": g_plus_,
-        "omega_exact": omega_plus_,
+        "sstar_exact": _dd_or((g_plus_, 0.0), g_plus_),
+        "omega_exact": _dd_or((omega_plus_, 0.0), omega_plus_),
     }
 
 
@@ -3703,8 +3856,11 @@ def kp_star_exact(C1, C2, rho, J, k, M0, b, kV, kF, T):
     the positive roots of that polynomial in omega^2; it holds every omega with abs D <= abs R + G
     abs N), G raised in steps that bound the cells each adds until the nearest crossing of each sign
     lies below it; first the stability for g -> 0+ by Routh's array at zero delay and the crossing
-    delays of D + e^(-lambda tau) R (0 if it is unstable there). Relative accuracy of the result:
-    1e-09.
+    delays of D + e^(-lambda tau) R (0 if it is unstable there). The crossing found is then polished
+    on the coefficients of D, R, N and the delay (or gain) evaluated in double-double from their
+    expressions, and the outputs' scaling is evaluated in double-double and rounded once: the digits
+    the coefficients' rounding to double would cost at a resonance of D are kept (docs/crossings.md,
+    Digits). Relative accuracy of the result: 1e-09.
 
     Args:
         C1: motor torque per volt, Mn/Un [N m/V]; domain: C1 > 0
@@ -3815,10 +3971,38 @@ def kp_star_exact(C1, C2, rho, J, k, M0, b, kV, kF, T):
     q1_ = (4, 4*w12*w13*w18*w23 - w36, w41,)
     at_ = T*rho*w0*w1
     factors_ = ((d_, r_, n_, 0, p_, rho_, q_, False), (d1_, r1_, n1_, 1, p1_, rho1_, q1_, False),)
-    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_factors(factors_, at_, 2, True)
+    wd0 = _dd_div((1.0, 0.0), _dd_sqrt((J, 0.0)))
+    wd1 = _dd_sqrt((k, 0.0))
+    wd2 = _dd_div((1.0, 0.0), wd1)
+    wd3 = _dd_mul(wd0, wd2)
+    wd4 = _dd_mul((b, 0.0), (rho, 0.0))
+    wd5 = _dd_mul(wd3, wd4)
+    wd6 = _dd_div((1.0, 0.0), (rho, 0.0))
+    wd7 = _dd_mul(_dd_mul(wd3, wd6), (C2, 0.0))
+    wd8 = _dd_mul((kF, 0.0), (C1, 0.0))
+    wd9 = _dd_mul((kV, 0.0), (C1, 0.0))
+    wd10 = _dd_mul(wd3, wd9)
+    wd11 = _dd_mul(wd8, (b, 0.0))
+    wd12 = _dd_mul((rho, 0.0), (rho, 0.0))
+    wd13 = _dd_div((1.0, 0.0), (J, 0.0))
+    wd14 = _dd_mul(wd13, (M0, 0.0))
+    wd15 = _dd_mul(wd12, wd14)
+    wd16 = _dd_div(_dd_mul((2.0, 0.0), wd13), (k, 0.0))
+    wd17 = _dd_mul((2.0, 0.0), wd5)
+    wd18 = _dd_div(_dd_mul(wd2, (M0, 0.0)), _dd_mul(_dd_sqrt((J, 0.0)), _dd_mul(_dd_sqrt((J, 0.0)), _dd_sqrt((J, 0.0)))))
+    wd19 = _dd_mul(wd12, wd18)
+    dl_ = (_dd_low((1.0, 0.0), d_[0]), _dd_low(_dd_add(wd5, wd7), d_[1]), _dd_low((1.0, 0.0), d_[2]),)
+    rl_ = (_dd_low(_dd_mul(wd6, wd8), r_[0]), _dd_low(_dd_add(wd10, _dd_mul(wd11, wd3)), r_[1]),)
+    nl_ = (_dd_low((1.0, 0.0), n_[0]),)
+    d1l_ = (_dd_low(_dd_mul((2.0, 0.0), wd7), d1_[0]), _dd_low(_dd_add(_dd_add(_dd_mul(_dd_mul(wd16, (b, 0.0)), (C2, 0.0)), wd15), (2.0, 0.0)), d1_[1]), _dd_low(_dd_add(_dd_add(_dd_mul(_dd_mul(wd18, (C2, 0.0)), (rho, 0.0)), _dd_mul(_dd_mul(wd18, (b, 0.0)), _dd_mul((rho, 0.0), _dd_mul((rho, 0.0), (rho, 0.0))))), wd17), d1_[2]), _dd_low(wd15, d1_[3]),)
+    r1l_ = (_dd_low(_dd_mul((2.0, 0.0), wd10), r1_[0]), _dd_low(_dd_add(_dd_mul(_dd_mul(wd14, wd8), (rho, 0.0)), _dd_mul(_dd_mul(wd16, wd4), wd9)), r1_[1]), _dd_low(_dd_add(_dd_mul(wd11, wd19), _dd_mul(wd19, wd9)), r1_[2]),)
+    n1l_ = (_dd_low((2.0, 0.0), n1_[0]), _dd_low(wd17, n1_[1]), _dd_low(wd15, n1_[2]),)
+    atl_ = _dd_low(_dd_mul(_dd_mul(_dd_mul(wd0, wd1), (T, 0.0)), (rho, 0.0)), at_)
+    lows_ = ((dl_, rl_, nl_, atl_), (d1l_, r1l_, n1l_, atl_),)
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _polish_factors(factors_, lows_, at_, _nearest_factors(factors_, at_, 2, True))
     if status_ != _OK:
         raise Undecided("kp_star_exact: outside the checked accurate domain (budget, overflow or conditioning)")
     return {
-        "kp_star_exact": _div(g_plus_*k*rho, C1),
-        "omega_star": _div(_sqrt(k)*omega_plus_*rho, _sqrt(J)),
+        "kp_star_exact": _dd_or(_dd_div(_dd_mul(_dd_mul((g_plus_, 0.0), (k, 0.0)), (rho, 0.0)), (C1, 0.0)), _div(g_plus_*k*rho, C1)),
+        "omega_star": _dd_or(_dd_div(_dd_mul(_dd_mul((omega_plus_, 0.0), (rho, 0.0)), _dd_sqrt((k, 0.0))), _dd_sqrt((J, 0.0))), _div(_sqrt(k)*omega_plus_*rho, _sqrt(J))),
     }

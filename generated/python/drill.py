@@ -1013,6 +1013,168 @@ def _difference(new, old, out):
     return width
 
 
+def _dd_normal(s, e):
+    """The pair (h, l) with h = fl(s + e) and s + e = h + l (for |e| ≲ ulp(s): Dekker's FastTwoSum)."""
+    h = s + e
+    return h, e - (h - s)
+
+
+def _dd_add(a, b):
+    """a + b of double-double pairs (hi, lo), to about 4 ε² relative where no sum cancels."""
+    s, e = _two_sum(a[0], b[0])
+    return _dd_normal(s, e + (a[1] + b[1]))
+
+
+def _dd_sub(a, b):
+    """a − b of double-double pairs."""
+    return _dd_add(a, (-b[0], -b[1]))
+
+
+def _dd_mul(a, b):
+    """a b of double-double pairs, to about 4 ε² relative."""
+    p, e = _two_product(a[0], b[0])
+    return _dd_normal(p, e + (a[0] * b[1] + a[1] * b[0]))
+
+
+def _dd_div(a, b):
+    """a / b of double-double pairs, to about 8 ε² relative (one correction of the quotient by its exact
+    remainder); NaN where b = 0."""
+    if b[0] == 0.0:
+        return math.nan, math.nan
+    q = a[0] / b[0]
+    p, e = _two_product(q, b[0])
+    return _dd_normal(q, (((a[0] - p) - e) + (a[1] - q * b[1])) / b[0])
+
+
+def _dd_sqrt(a):
+    """√a of a double-double pair a >= 0, to about 8 ε² relative (one Newton correction by the exact
+    remainder); NaN for a < 0."""
+    if not a[0] > 0.0:
+        return (0.0, 0.0) if a[0] == 0.0 else (math.nan, math.nan)
+    s = math.sqrt(a[0])
+    p, e = _two_product(s, s)
+    return _dd_normal(s, (((a[0] - p) - e) + a[1]) / (2.0 * s))
+
+
+def _dd_low(a, h):
+    """The low part l of a double-double value a relative to a double h close to it (a = h + l to ε²): the
+    coefficient h the search computed in double, and l its rounding."""
+    return (a[0] - h) + a[1]
+
+
+def _dd_or(a, fallback):
+    """The double-double value a rounded to double (its high part), ``fallback`` where that is not finite."""
+    return a[0] if abs(a[0]) < math.inf else fallback
+
+
+def _pair_gain(d, r, n, m, tau, lows, w):
+    """(|g|, δ) of the crossing of D + e^{−λτ}(R + g N) next to ω = w from the pair coefficients d + dl,
+    r + rl, n + nl (``lows`` = (dl, rl, nl, τl), τ + τl the delay to ε²): D, R, N at iω compensated
+    (:func:`_axis` of the high and of the low parts), ωτ as an exact pair plus ω τl (:func:`_turn`), the crossing
+    ω + δ of the linear model of z = (iω)^m W̃ conj N as in :func:`_crossing_gain`, and |g| = ω^m |W̃|/|N| there;
+    (inf, inf) where W̃ or N vanish."""
+    dl, rl, nl, taul = lows
+    dr, di, ddr, ddi = _axis(d, w)
+    rr, ri, drr, dri = _axis(r, w)
+    nr, ni, dnr, dni = _axis(n, w)
+    er, ei, _, _ = _axis(dl, w)
+    dr, di = dr + er, di + ei
+    er, ei, _, _ = _axis(rl, w)
+    rr, ri = rr + er, ri + ei
+    er, ei, _, _ = _axis(nl, w)
+    nr, ni = nr + er, ni + ei
+    ph, pl = _two_product(w, tau)
+    pl += w * taul
+    c, s = math.cos(ph), math.sin(ph)
+    c, s = c - pl * s, s + pl * c
+    wr, wi = dr * c - di * s + rr, dr * s + di * c + ri
+    vr, vi = ddr + tau * dr, ddi + tau * di
+    dwr, dwi = vr * c - vi * s + drr, vr * s + vi * c + dri
+    zi = wi * nr - wr * ni
+    z1r = dwr * nr + dwi * ni - (wr * dnr + wi * dni)
+    z1i = dwi * nr - dwr * ni - (wi * dnr - wr * dni)
+    z1r, z1i = -z1i, z1r
+    zr = wr * nr + wi * ni
+    for _ in range(m % 4):
+        zr, zi = -zi, zr
+        z1r, z1i = -z1i, z1r
+    delta = -zi / z1i if z1i != 0.0 else math.inf
+    xr, xi, yr, yi = wr - delta * dwi, wi + delta * dwr, nr - delta * dni, ni + delta * dnr
+    an = math.sqrt(yr * yr + yi * yi)
+    if not (an > 0.0 and abs(delta) <= 0.5 * w):
+        return math.inf, math.inf
+    return w**m * (1.0 + m * delta / w) * math.sqrt(xr * xr + xi * xi) / an, delta
+
+
+def _polish_gain(factor, lows, tau, g, w):
+    """(|g|, ω) of the crossing found at (g, ω = w) polished on the pair coefficients (:func:`_pair_gain`): two
+    steps, the second from ω + δ rounded; (inf, w) where a step fails or the polish moves |g| by more than
+    :data:`ACCURACY` (another crossing, or coefficients beyond the pairs' range)."""
+    d, r, n, m = factor[:4]
+    gain, delta = _pair_gain(d, r, n, m, tau, lows, w)
+    if not abs(delta) < math.inf:
+        return math.inf, w
+    w1 = w + delta
+    gain, delta = _pair_gain(d, r, n, m, tau, lows, w1)
+    if not (abs(gain - abs(g)) <= _ACCURACY * abs(g)):
+        return math.inf, w
+    return gain, w1 + delta
+
+
+def _polish_margin(d, n, lows, g, found):
+    """The result ``found`` = (τ_m, ω_m, status) of :func:`_delay_margin` with its crossing polished on the
+    coefficients of D, N and the gain exact to ε² (``lows`` = (dl, nl, gl)): C = D + g N with coefficients
+    d_k + g n_k exact as in :func:`_axis_sum` plus dl_k + g nl_k + gl n_k, C and N = n + nl at iω_m compensated,
+    then the Newton steps of :func:`_polish_delay` from θ = ω_m τ_m; the search's crossing where a low part is
+    not finite or the polish moves τ_m by more than :data:`ACCURACY`."""
+    tau, w, status = found
+    dl, nl, gl = lows
+    if status != _OK or not (0.0 < tau < math.inf and 0.0 < w < math.inf and abs(gl) < math.inf
+                             and _finite(dl) and _finite(nl)):
+        return found
+    hi, lo = [], []
+    for k in range(len(d)):
+        p, pe = _two_product(g, n[k]) if k < len(n) else (0.0, 0.0)
+        h, he = _two_sum(d[k], p)
+        hi.append(h)
+        lo.append(he + pe + dl[k] + (g * nl[k] + gl * n[k] if k < len(n) else 0.0))
+    cr, ci, dcr, dci = _axis(hi, w)
+    lr, li, _, _ = _axis(lo, w)
+    nr, ni, dnr, dni = _axis(n, w)
+    mr, mi, _, _ = _axis(nl, w)
+    delta, theta = _polish_delay((cr + lr, ci + li, dcr, dci, w), (nr + mr, ni + mi, dnr, dni), g, 0.0, w * tau)
+    at, low = _two_sum(w, delta)
+    polished = theta / at
+    polished -= polished * low / at
+    if not abs(polished - tau) <= _ACCURACY * tau:
+        return found
+    return polished, w + delta, status
+
+
+def _polish_factors(factors, lows, tau, found):
+    """The result ``found`` = (g-, ω-, g+, ω+, status) of :func:`_nearest_factors` with each side's crossing
+    polished on the coefficients of D, R, N and the delay exact to ε² (``lows``, per factor (dl, rl, nl, τl)):
+    the search's coefficients are rounded to double, which at a sharp resonance of D (Im D cancels) moves a
+    crossing gain by up to 100 ulps; the polish of the factor that moves it least is taken, the search's
+    crossing where none succeeds (:func:`_polish_gain`) or a low part is not finite."""
+    out = list(found)
+    if out[4] != _OK or not all(_finite(c) for low in lows for c in low[:3]) or not all(
+            abs(low[3]) < math.inf for low in lows):
+        return found
+    for k in (0, 2):
+        g, w = out[k], out[k + 1]
+        if not (0.0 < abs(g) < math.inf and 0.0 < w < math.inf):
+            continue
+        best = (math.inf, w)
+        for factor, low in zip(factors, lows):
+            polished = _polish_gain(factor, low, tau, g, w)
+            if abs(polished[0] - abs(g)) < abs(best[0] - abs(g)):
+                best = polished
+        if best[0] < math.inf:
+            out[k], out[k + 1] = math.copysign(best[0], g), best[1]
+    return tuple(out)
+
+
 def _power(w, m):
     """w^m for an integer m >= 0 by m products in order (``w**m`` is libm's pow, not an IEEE basic
     operation, and rounds differently): the same steps as the C's."""
@@ -2289,8 +2451,11 @@ def fstar_exact(alpha, beta, mu, tau):
     omega) e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois
     method, over the set of omega where |D(i omega)| <= G |N(i omega)| (between the positive roots
     of |D(i omega)|^2 - G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the cells each
-    adds until the nearest crossing of each sign lies below it. Relative accuracy of the result:
-    1e-09.
+    adds until the nearest crossing of each sign lies below it. The crossing found is then polished
+    on the coefficients of D, R, N and the delay (or gain) evaluated in double-double from their
+    expressions, and the outputs' scaling is evaluated in double-double and rounded once: the digits
+    the coefficients' rounding to double would cost at a resonance of D are kept (docs/crossings.md,
+    Digits). Relative accuracy of the result: 1e-09.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -2339,12 +2504,17 @@ def fstar_exact(alpha, beta, mu, tau):
     q_ = (0, w4, w7,)
     at_ = tau
     factors_ = ((d_, (), n_, 0, p_, (), q_, False),)
-    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_factors(factors_, at_, 2, False)
+    wd0 = _dd_mul((beta, 0.0), (mu, 0.0))
+    dl_ = (_dd_low((alpha, 0.0), d_[0]), _dd_low(_dd_add(_dd_add(_dd_mul((beta, 0.0), (alpha, 0.0)), (mu, 0.0)), (1.0, 0.0)), d_[1]), _dd_low(_dd_add(_dd_add(_dd_mul((alpha, 0.0), (mu, 0.0)), (beta, 0.0)), wd0), d_[2]), _dd_low((mu, 0.0), d_[3]),)
+    nl_ = (_dd_low((0.0, 0.0), n_[0]), _dd_low((mu, 0.0), n_[1]), _dd_low(wd0, n_[2]),)
+    atl_ = _dd_low((tau, 0.0), at_)
+    lows_ = ((dl_, (), nl_, atl_),)
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _polish_factors(factors_, lows_, at_, _nearest_factors(factors_, at_, 2, False))
     if status_ != _OK:
         raise Undecided("fstar_exact: outside the checked accurate domain (budget, overflow or conditioning)")
     return {
-        "fstar_exact": g_plus_,
-        "omega_exact": omega_plus_,
+        "fstar_exact": _dd_or((g_plus_, 0.0), g_plus_),
+        "omega_exact": _dd_or((omega_plus_, 0.0), omega_plus_),
     }
 
 
@@ -2357,8 +2527,11 @@ def kF_star_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     omega) e^(i omega tau) in cells with a bounded turn, each crossing refined by the Illinois
     method, over the set of omega where |D(i omega)| <= G |N(i omega)| (between the positive roots
     of |D(i omega)|^2 - G^2 |N(i omega)|^2 in omega^2), G raised in steps that bound the cells each
-    adds until the nearest crossing of each sign lies below it. Relative accuracy of the result:
-    1e-09.
+    adds until the nearest crossing of each sign lies below it. The crossing found is then polished
+    on the coefficients of D, R, N and the delay (or gain) evaluated in double-double from their
+    expressions, and the outputs' scaling is evaluated in double-double and rounded once: the digits
+    the coefficients' rounding to double would cost at a resonance of D are kept (docs/crossings.md,
+    Digits). Relative accuracy of the result: 1e-09.
 
     Args:
         m1: mass of the manipulator's bar [kg]; domain: m1 > 0
@@ -2478,12 +2651,37 @@ def kF_star_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, T):
     q_ = (0, w40, w57,)
     at_ = T*w11*w5
     factors_ = ((d_, (), n_, 0, p_, (), q_, False),)
-    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_factors(factors_, at_, 2, False)
+    wd0 = _dd_mul((j, 0.0), (j, 0.0))
+    wd1 = _dd_mul(wd0, (Mn, 0.0))
+    wd2 = _dd_mul((r, 0.0), (r, 0.0))
+    wd3 = _dd_div((1.0, 0.0), wd2)
+    wd4 = _dd_div((1.0, 0.0), (phi_n, 0.0))
+    wd5 = _dd_sqrt((k, 0.0))
+    wd6 = _dd_div((1.0, 0.0), wd5)
+    wd7 = _dd_mul(wd0, (JG, 0.0))
+    wd8 = _dd_mul(wd3, wd7)
+    wd9 = _dd_add((m1, 0.0), wd8)
+    wd10 = _dd_sqrt(wd9)
+    wd11 = _dd_div((1.0, 0.0), wd10)
+    wd12 = _dd_mul(wd11, wd6)
+    wd13 = _dd_div((M2, 0.0), wd9)
+    wd14 = _dd_mul(wd0, (Mp, 0.0))
+    wd15 = _dd_mul((k, 0.0), (phi_n, 0.0))
+    wd16 = _dd_div((b, 0.0), _dd_add(_dd_mul(_dd_mul(wd15, wd2), (m1, 0.0)), _dd_mul(wd15, wd7)))
+    wd17 = _dd_mul(wd10, wd5)
+    wd18 = _dd_mul(wd17, (m1, 0.0))
+    wd19 = _dd_div(_dd_mul((b, 0.0), (M2, 0.0)), _dd_add(_dd_mul(wd17, wd8), wd18))
+    wd20 = _dd_div((M2, 0.0), _dd_add(_dd_mul(_dd_mul(wd17, wd7), (phi_n, 0.0)), _dd_mul(_dd_mul(wd18, wd2), (phi_n, 0.0))))
+    dl_ = (_dd_low(_dd_sub(_dd_mul(_dd_mul(_dd_mul(_dd_mul(_dd_mul(wd0, wd11), wd3), wd4), wd6), (Mp, 0.0)), _dd_mul(_dd_mul(_dd_mul(wd1, wd12), wd3), wd4)), d_[0]), _dd_low(_dd_add(_dd_add(_dd_add(_dd_sub((0.0, 0.0), _dd_mul(wd1, wd16)), wd13), _dd_mul(wd14, wd16)), (1.0, 0.0)), d_[1]), _dd_low(_dd_add(_dd_add(_dd_sub(_dd_mul(wd12, (b, 0.0)), _dd_mul(wd1, wd20)), _dd_mul(wd14, wd20)), wd19), d_[2]), _dd_low(wd13, d_[3]),)
+    nl_ = (_dd_low((0.0, 0.0), n_[0]), _dd_low(wd13, n_[1]), _dd_low(wd19, n_[2]),)
+    atl_ = _dd_low(_dd_mul(_dd_mul(wd11, wd5), (T, 0.0)), at_)
+    lows_ = ((dl_, (), nl_, atl_),)
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _polish_factors(factors_, lows_, at_, _nearest_factors(factors_, at_, 2, False))
     if status_ != _OK:
         raise Undecided("kF_star_exact: outside the checked accurate domain (budget, overflow or conditioning)")
     return {
-        "kF_star_exact": _div(Un*g_plus_*r, Mn*j),
-        "omega_star": _div(_sqrt(k)*omega_plus_*r, _sqrt(JG*(j*j) + m1*(r*r))),
+        "kF_star_exact": _dd_or(_dd_div(_dd_mul(_dd_mul((g_plus_, 0.0), (Un, 0.0)), (r, 0.0)), _dd_mul((Mn, 0.0), (j, 0.0))), _div(Un*g_plus_*r, Mn*j)),
+        "omega_star": _dd_or(_dd_div(_dd_mul(_dd_mul((omega_plus_, 0.0), (r, 0.0)), _dd_sqrt((k, 0.0))), _dd_sqrt(_dd_add(_dd_mul((JG, 0.0), _dd_mul((j, 0.0), (j, 0.0))), _dd_mul((m1, 0.0), _dd_mul((r, 0.0), (r, 0.0)))))), _div(_sqrt(k)*omega_plus_*r, _sqrt(JG*(j*j) + m1*(r*r)))),
     }
 
 
@@ -2493,8 +2691,11 @@ def tau_margin_exact(alpha, beta, mu, f):
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16).
     Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the
     imaginary axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated
-    between the roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy
-    of the result: 1e-09.
+    between the roots of its derivatives; stable at zero delay by Routh's array. The crossing found
+    is then polished on the coefficients of D, R, N and the delay (or gain) evaluated in double-
+    double from their expressions, and the outputs' scaling is evaluated in double-double and
+    rounded once: the digits the coefficients' rounding to double would cost at a resonance of D are
+    kept (docs/crossings.md, Digits). Relative accuracy of the result: 1e-09.
 
     Args:
         alpha: motor damping, d2/sqrt(M1 k) [1]; domain: alpha > 0
@@ -2541,14 +2742,18 @@ def tau_margin_exact(alpha, beta, mu, f):
     p_ = (w2, -w2*w3 + w2*w5 + w3 + w4 + 1, w0*w6 + w2*w4 + w3*w5 - w3 + w5 - w6 + w7, w4,)
     q_ = (0, w4, w7,)
     at_ = f
-    tau_margin_, omega_margin_, status_ = _delay_margin(d_, n_, p_, q_, at_)
+    wd0 = _dd_mul((beta, 0.0), (mu, 0.0))
+    dl_ = (_dd_low((alpha, 0.0), d_[0]), _dd_low(_dd_add(_dd_add(_dd_mul((beta, 0.0), (alpha, 0.0)), (mu, 0.0)), (1.0, 0.0)), d_[1]), _dd_low(_dd_add(_dd_add(_dd_mul((alpha, 0.0), (mu, 0.0)), (beta, 0.0)), wd0), d_[2]), _dd_low((mu, 0.0), d_[3]),)
+    nl_ = (_dd_low((0.0, 0.0), n_[0]), _dd_low((mu, 0.0), n_[1]), _dd_low(wd0, n_[2]),)
+    atl_ = _dd_low((f, 0.0), at_)
+    tau_margin_, omega_margin_, status_ = _polish_margin(d_, n_, (dl_, nl_, atl_), at_, _delay_margin(d_, n_, p_, q_, at_))
     if status_ == _LIMIT:
         raise Undecided("tau_margin_exact: outside the checked accurate domain (overflow or conditioning)")
     if status_ != _OK:
         raise ValueError("tau_margin_exact: the loop is not stable at zero delay")
     return {
-        "tau_margin": tau_margin_,
-        "omega_margin": omega_margin_,
+        "tau_margin": _dd_or((tau_margin_, 0.0), tau_margin_),
+        "omega_margin": _dd_or((omega_margin_, 0.0), omega_margin_),
     }
 
 
@@ -2558,8 +2763,11 @@ def T_margin_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, kF):
     Source: schneider-zeidis-zimmermann-manipulator-drill.txt, eq. (16), (14).
     Exact: the smallest delay at which a root of D(lambda) + g e^(-lambda tau) N(lambda) reaches the
     imaginary axis: the positive roots of |D(i omega)|^2 - g^2 |N(i omega)|^2 in omega^2, isolated
-    between the roots of its derivatives; stable at zero delay by Routh's array. Relative accuracy
-    of the result: 1e-09.
+    between the roots of its derivatives; stable at zero delay by Routh's array. The crossing found
+    is then polished on the coefficients of D, R, N and the delay (or gain) evaluated in double-
+    double from their expressions, and the outputs' scaling is evaluated in double-double and
+    rounded once: the digits the coefficients' rounding to double would cost at a resonance of D are
+    kept (docs/crossings.md, Digits). Relative accuracy of the result: 1e-09.
 
     Args:
         m1: mass of the manipulator's bar [kg]; domain: m1 > 0
@@ -2677,7 +2885,31 @@ def T_margin_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, kF):
     p_ = (w23*w29 + w29*w30 - w29*w32, 4*M2*w24*w31*w44 + w33 + w40 - w45*w47 + w45*w51 - w47*w48 + w48*w51 - w51*w52 + 1, -w1*w58 + w14*w58 - w33 - 2*w40 + w45*w59 + _div(w46*w49, k*w38 + w16*w39 + w42) + w48*w59 + _div(w49, k*w8 + w16) - w52*w59 + w57, w40,)
     q_ = (0, w40, w57,)
     at_ = _div(Mn*j*kF, Un*r)
-    tau_margin_, omega_margin_, status_ = _delay_margin(d_, n_, p_, q_, at_)
+    wd0 = _dd_mul((j, 0.0), (j, 0.0))
+    wd1 = _dd_mul(wd0, (Mn, 0.0))
+    wd2 = _dd_mul((r, 0.0), (r, 0.0))
+    wd3 = _dd_div((1.0, 0.0), wd2)
+    wd4 = _dd_div((1.0, 0.0), (phi_n, 0.0))
+    wd5 = _dd_sqrt((k, 0.0))
+    wd6 = _dd_div((1.0, 0.0), wd5)
+    wd7 = _dd_mul(wd0, (JG, 0.0))
+    wd8 = _dd_mul(wd3, wd7)
+    wd9 = _dd_add((m1, 0.0), wd8)
+    wd10 = _dd_sqrt(wd9)
+    wd11 = _dd_div((1.0, 0.0), wd10)
+    wd12 = _dd_mul(wd11, wd6)
+    wd13 = _dd_div((M2, 0.0), wd9)
+    wd14 = _dd_mul(wd0, (Mp, 0.0))
+    wd15 = _dd_mul((k, 0.0), (phi_n, 0.0))
+    wd16 = _dd_div((b, 0.0), _dd_add(_dd_mul(_dd_mul(wd15, wd2), (m1, 0.0)), _dd_mul(wd15, wd7)))
+    wd17 = _dd_mul(wd10, wd5)
+    wd18 = _dd_mul(wd17, (m1, 0.0))
+    wd19 = _dd_div(_dd_mul((b, 0.0), (M2, 0.0)), _dd_add(_dd_mul(wd17, wd8), wd18))
+    wd20 = _dd_div((M2, 0.0), _dd_add(_dd_mul(_dd_mul(wd17, wd7), (phi_n, 0.0)), _dd_mul(_dd_mul(wd18, wd2), (phi_n, 0.0))))
+    dl_ = (_dd_low(_dd_sub(_dd_mul(_dd_mul(_dd_mul(_dd_mul(_dd_mul(wd0, wd11), wd3), wd4), wd6), (Mp, 0.0)), _dd_mul(_dd_mul(_dd_mul(wd1, wd12), wd3), wd4)), d_[0]), _dd_low(_dd_add(_dd_add(_dd_add(_dd_sub((0.0, 0.0), _dd_mul(wd1, wd16)), wd13), _dd_mul(wd14, wd16)), (1.0, 0.0)), d_[1]), _dd_low(_dd_add(_dd_add(_dd_sub(_dd_mul(wd12, (b, 0.0)), _dd_mul(wd1, wd20)), _dd_mul(wd14, wd20)), wd19), d_[2]), _dd_low(wd13, d_[3]),)
+    nl_ = (_dd_low((0.0, 0.0), n_[0]), _dd_low(wd13, n_[1]), _dd_low(wd19, n_[2]),)
+    atl_ = _dd_low(_dd_div(_dd_mul(_dd_mul((kF, 0.0), (Mn, 0.0)), (j, 0.0)), _dd_mul((Un, 0.0), (r, 0.0))), at_)
+    tau_margin_, omega_margin_, status_ = _polish_margin(d_, n_, (dl_, nl_, atl_), at_, _delay_margin(d_, n_, p_, q_, at_))
     if status_ == _LIMIT:
         raise Undecided("T_margin_exact: outside the checked accurate domain (overflow or conditioning)")
     if status_ != _OK:
@@ -2685,6 +2917,6 @@ def T_margin_exact(m1, JG, r, j, Mp, Mn, phi_n, Un, M2, k, b, kF):
     w60 = _sqrt(k)
     w61 = _sqrt(JG*(j*j) + m1*(r*r))
     return {
-        "T_margin": _div(tau_margin_*w61, r*w60),
-        "omega_margin": _div(omega_margin_*r*w60, w61),
+        "T_margin": _dd_or(_dd_div(_dd_mul((tau_margin_, 0.0), _dd_sqrt(_dd_add(_dd_mul((JG, 0.0), _dd_mul((j, 0.0), (j, 0.0))), _dd_mul((m1, 0.0), _dd_mul((r, 0.0), (r, 0.0)))))), _dd_mul(_dd_sqrt((k, 0.0)), (r, 0.0))), _div(tau_margin_*w61, r*w60)),
+        "omega_margin": _dd_or(_dd_div(_dd_mul(_dd_mul((omega_margin_, 0.0), (r, 0.0)), _dd_sqrt((k, 0.0))), _dd_sqrt(_dd_add(_dd_mul((JG, 0.0), _dd_mul((j, 0.0), (j, 0.0))), _dd_mul((m1, 0.0), _dd_mul((r, 0.0), (r, 0.0)))))), _div(omega_margin_*r*w60, w61)),
     }

@@ -546,6 +546,13 @@ def _rounding(c, w, size):
     return 2.0 * size + 4.0 * len(c) * len(c) * _EPSILON * _magnitude(c, w)
 
 
+def _two_sum(a, b):
+    """(s, e) with s = fl(a + b) and a + b = s + e exactly (Knuth's TwoSum)."""
+    s = a + b
+    t = s - a
+    return s, (a - (s - t)) + (b - t)
+
+
 def _two_product(a, b):
     """(p, e) with p = fl(a b) and a b = p + e exactly (Dekker's TwoProduct by Veltkamp's splitting, no
     fused multiply-add); e = 0 where a factor or the product is beyond :data:`SPLIT_LIMIT` (the splitting
@@ -864,6 +871,138 @@ def _difference(new, old, out):
             out.extend((cursor, b))
             width += b - cursor
     return width
+
+
+def _dd_normal(s, e):
+    """The pair (h, l) with h = fl(s + e) and s + e = h + l (for |e| ≲ ulp(s): Dekker's FastTwoSum)."""
+    h = s + e
+    return h, e - (h - s)
+
+
+def _dd_add(a, b):
+    """a + b of double-double pairs (hi, lo), to about 4 ε² relative where no sum cancels."""
+    s, e = _two_sum(a[0], b[0])
+    return _dd_normal(s, e + (a[1] + b[1]))
+
+
+def _dd_sub(a, b):
+    """a − b of double-double pairs."""
+    return _dd_add(a, (-b[0], -b[1]))
+
+
+def _dd_mul(a, b):
+    """a b of double-double pairs, to about 4 ε² relative."""
+    p, e = _two_product(a[0], b[0])
+    return _dd_normal(p, e + (a[0] * b[1] + a[1] * b[0]))
+
+
+def _dd_div(a, b):
+    """a / b of double-double pairs, to about 8 ε² relative (one correction of the quotient by its exact
+    remainder); NaN where b = 0."""
+    if b[0] == 0.0:
+        return math.nan, math.nan
+    q = a[0] / b[0]
+    p, e = _two_product(q, b[0])
+    return _dd_normal(q, (((a[0] - p) - e) + (a[1] - q * b[1])) / b[0])
+
+
+def _dd_sqrt(a):
+    """√a of a double-double pair a >= 0, to about 8 ε² relative (one Newton correction by the exact
+    remainder); NaN for a < 0."""
+    if not a[0] > 0.0:
+        return (0.0, 0.0) if a[0] == 0.0 else (math.nan, math.nan)
+    s = math.sqrt(a[0])
+    p, e = _two_product(s, s)
+    return _dd_normal(s, (((a[0] - p) - e) + a[1]) / (2.0 * s))
+
+
+def _dd_low(a, h):
+    """The low part l of a double-double value a relative to a double h close to it (a = h + l to ε²): the
+    coefficient h the search computed in double, and l its rounding."""
+    return (a[0] - h) + a[1]
+
+
+def _dd_or(a, fallback):
+    """The double-double value a rounded to double (its high part), ``fallback`` where that is not finite."""
+    return a[0] if abs(a[0]) < math.inf else fallback
+
+
+def _pair_gain(d, r, n, m, tau, lows, w):
+    """(|g|, δ) of the crossing of D + e^{−λτ}(R + g N) next to ω = w from the pair coefficients d + dl,
+    r + rl, n + nl (``lows`` = (dl, rl, nl, τl), τ + τl the delay to ε²): D, R, N at iω compensated
+    (:func:`_axis` of the high and of the low parts), ωτ as an exact pair plus ω τl (:func:`_turn`), the crossing
+    ω + δ of the linear model of z = (iω)^m W̃ conj N as in :func:`_crossing_gain`, and |g| = ω^m |W̃|/|N| there;
+    (inf, inf) where W̃ or N vanish."""
+    dl, rl, nl, taul = lows
+    dr, di, ddr, ddi = _axis(d, w)
+    rr, ri, drr, dri = _axis(r, w)
+    nr, ni, dnr, dni = _axis(n, w)
+    er, ei, _, _ = _axis(dl, w)
+    dr, di = dr + er, di + ei
+    er, ei, _, _ = _axis(rl, w)
+    rr, ri = rr + er, ri + ei
+    er, ei, _, _ = _axis(nl, w)
+    nr, ni = nr + er, ni + ei
+    ph, pl = _two_product(w, tau)
+    pl += w * taul
+    c, s = math.cos(ph), math.sin(ph)
+    c, s = c - pl * s, s + pl * c
+    wr, wi = dr * c - di * s + rr, dr * s + di * c + ri
+    vr, vi = ddr + tau * dr, ddi + tau * di
+    dwr, dwi = vr * c - vi * s + drr, vr * s + vi * c + dri
+    zi = wi * nr - wr * ni
+    z1r = dwr * nr + dwi * ni - (wr * dnr + wi * dni)
+    z1i = dwi * nr - dwr * ni - (wi * dnr - wr * dni)
+    z1r, z1i = -z1i, z1r
+    zr = wr * nr + wi * ni
+    for _ in range(m % 4):
+        zr, zi = -zi, zr
+        z1r, z1i = -z1i, z1r
+    delta = -zi / z1i if z1i != 0.0 else math.inf
+    xr, xi, yr, yi = wr - delta * dwi, wi + delta * dwr, nr - delta * dni, ni + delta * dnr
+    an = math.sqrt(yr * yr + yi * yi)
+    if not (an > 0.0 and abs(delta) <= 0.5 * w):
+        return math.inf, math.inf
+    return w**m * (1.0 + m * delta / w) * math.sqrt(xr * xr + xi * xi) / an, delta
+
+
+def _polish_gain(factor, lows, tau, g, w):
+    """(|g|, ω) of the crossing found at (g, ω = w) polished on the pair coefficients (:func:`_pair_gain`): two
+    steps, the second from ω + δ rounded; (inf, w) where a step fails or the polish moves |g| by more than
+    :data:`ACCURACY` (another crossing, or coefficients beyond the pairs' range)."""
+    d, r, n, m = factor[:4]
+    gain, delta = _pair_gain(d, r, n, m, tau, lows, w)
+    if not abs(delta) < math.inf:
+        return math.inf, w
+    w1 = w + delta
+    gain, delta = _pair_gain(d, r, n, m, tau, lows, w1)
+    if not (abs(gain - abs(g)) <= _ACCURACY * abs(g)):
+        return math.inf, w
+    return gain, w1 + delta
+
+
+def _polish_factors(factors, lows, tau, found):
+    """The result ``found`` = (g-, ω-, g+, ω+, status) of :func:`_nearest_factors` with each side's crossing
+    polished on the coefficients of D, R, N and the delay exact to ε² (``lows``, per factor (dl, rl, nl, τl)):
+    the search's coefficients are rounded to double, which at a sharp resonance of D (Im D cancels) moves a
+    crossing gain by up to 100 ulps; the polish of the factor that moves it least is taken, the search's
+    crossing where none succeeds (:func:`_polish_gain`) or a low part is not finite."""
+    out = list(found)
+    if out[4] != _OK or not all(_finite(c) for low in lows for c in low[:3]) or not all(
+            abs(low[3]) < math.inf for low in lows):
+        return found
+    for k in (0, 2):
+        g, w = out[k], out[k + 1]
+        if not (0.0 < abs(g) < math.inf and 0.0 < w < math.inf):
+            continue
+        best = (math.inf, w)
+        for factor, low in zip(factors, lows):
+            polished = _polish_gain(factor, low, tau, g, w)
+            if abs(polished[0] - abs(g)) < abs(best[0] - abs(g)):
+                best = polished
+        if best[0] < math.inf:
+            out[k], out[k + 1] = math.copysign(best[0], g), best[1]
+    return tuple(out)
 
 
 def _power(w, m):
@@ -1206,8 +1345,11 @@ def stable_P_exact(tau, m, M, k, ks):
     imaginary axis at the delay, over every branch k: the crossings omega tau = k pi (D(i omega)
     conj N(i omega) is real), over the set of omega where |D(i omega)| <= G |N(i omega)| (between
     the positive roots of |D(i omega)|^2 - G^2 |N(i omega)|^2 in omega^2), G raised in steps that
-    bound the cells each adds until the nearest crossing of each sign lies below it. Relative
-    accuracy of the result: 1e-09.
+    bound the cells each adds until the nearest crossing of each sign lies below it. The crossing
+    found is then polished on the coefficients of D, R, N and the delay (or gain) evaluated in
+    double-double from their expressions, and the outputs' scaling is evaluated in double-double and
+    rounded once: the digits the coefficients' rounding to double would cost at a resonance of D are
+    kept (docs/crossings.md, Digits). Relative accuracy of the result: 1e-09.
 
     Args:
         tau: feedback delay [s]; domain: tau > 0
@@ -1266,7 +1408,13 @@ def stable_P_exact(tau, m, M, k, ks):
     q_ = (w7, -w11, w14,)
     at_ = tau
     factors_ = ((d_, (), n_, 0, p_, (), q_, True),)
-    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _nearest_factors(factors_, at_, 3, False)
+    wd0 = _dd_mul((k, 0.0), (ks, 0.0))
+    wd1 = _dd_mul((ks, 0.0), (m, 0.0))
+    dl_ = (_dd_low(wd0, d_[0]), _dd_low((0.0, 0.0), d_[1]), _dd_low(_dd_add(_dd_add(_dd_mul((M, 0.0), (k, 0.0)), _dd_mul((M, 0.0), (ks, 0.0))), wd1), d_[2]), _dd_low((0.0, 0.0), d_[3]), _dd_low(_dd_mul((M, 0.0), (m, 0.0)), d_[4]),)
+    nl_ = (_dd_low(wd0, n_[0]), _dd_low((0.0, 0.0), n_[1]), _dd_low(wd1, n_[2]),)
+    atl_ = _dd_low((tau, 0.0), at_)
+    lows_ = ((dl_, (), nl_, atl_),)
+    g_minus_, omega_minus_, g_plus_, omega_plus_, status_ = _polish_factors(factors_, lows_, at_, _nearest_factors(factors_, at_, 3, False))
     if status_ != _OK:
         raise Undecided("stable_P_exact: outside the checked accurate domain (budget, overflow or conditioning)")
     w16 = _sqrt(2)
