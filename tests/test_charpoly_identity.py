@@ -22,3 +22,19 @@ def test_companion_matrix():
     a = sp.Matrix([[0, 1, 0], [0, 0, 1], [-a0, -a1, -a2]])
     assert charpoly.is_characteristic_polynomial(a, [1, a2, a1, a0])
     assert not charpoly.is_characteristic_polynomial(a, [1, a1, a2, a0])
+
+
+def test_expanded_determinant_is_the_expanded_berkowitz_determinant():
+    """Same value and same form as sp.expand(det(method="berkowitz")): odd and even sizes,
+    exponentials of delays (each its own generator), rational numbers, a non-polynomial
+    entry (Berkowitz on expressions then), the empty matrix."""
+    lam, tau, T = sp.symbols("lambda tau T", positive=True)
+    e = sp.exp(-lam * tau)
+    cases = [sp.Matrix([[m * lam**2 + c * lam + k, -k * e], [-k, m * lam**2 + k * e**2]]),
+             sp.Matrix([[lam, 1, 0], [0, lam, 1], [k / 3, c * e, lam + s * sp.exp(-lam * T)]]),
+             sp.Matrix([[1 / (1 + lam * T), k], [c, lam]]), sp.Matrix([[k]])]
+    for a in cases:
+        expected = sp.expand(a.det(method="berkowitz"))
+        got = charpoly.expanded_determinant(a)
+        assert got == expected and sp.srepr(got) == sp.srepr(expected), a
+    assert charpoly.expanded_determinant(sp.zeros(0, 0)) == 1

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.symbolic.zero import is_zero
+from derive.symbolic.zero import is_zero, vanishes_by_pythagoras
 
 
 def test_is_zero_answers_as_simplify_does():
@@ -14,3 +14,16 @@ def test_is_zero_answers_as_simplify_does():
              sp.Float(0.5) * x - x / 2, sp.Integer(0), sp.sqrt(x) * sp.sqrt(y) - sp.sqrt(x * y)]
     for expr in cases:
         assert is_zero(expr) == (sp.simplify(expr) == 0), expr
+
+
+def test_vanishes_by_pythagoras_proves_only_zeros():
+    """True only for differences that are 0 (angle sums expanded, sin² + cos² = 1 used);
+    False (undecided) for nonzero ones and for what it cannot reduce."""
+    w, t, tau = sp.symbols("omega t tau", positive=True)
+    zeros = [sp.sin(w * t) * sp.sin(w * t + w * tau) + sp.cos(w * t) * sp.cos(w * t + w * tau) - sp.cos(w * tau),
+             sp.sin(w * t)**2 * sp.cos(w * t + w * tau) / sp.cos(w * t) - sp.sin(w * t) * sp.sin(w * t + w * tau)
+             + sp.cos(w * tau) - sp.cos(w * t + w * tau) / sp.cos(w * t),
+             sp.sin(2 * t) - 2 * sp.sin(t) * sp.cos(t), sp.Integer(0)]
+    others = [sp.sin(t)**2 - sp.cos(t), sp.sin(t + tau) - sp.sin(t) * sp.cos(tau), sp.exp(t) * sp.sin(t)**2 - 1, t - 1]
+    assert all(vanishes_by_pythagoras(e) and sp.simplify(e) == 0 for e in zeros)
+    assert not any(vanishes_by_pythagoras(e) for e in others)

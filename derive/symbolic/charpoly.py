@@ -109,6 +109,29 @@ def characteristic_polynomial(expr, lam=LAMBDA):
     return sp.Poly(coeffs, lam), zeros, den
 
 
+def expanded_determinant(matrix: sp.Matrix) -> sp.Expr:
+    """``sp.expand(matrix.det(method="berkowitz"))`` of a square matrix whose entries are
+    polynomials in their symbols and exponentials, computed exactly in the polynomial ring
+    they span (each exponential a generator of its own, put back afterwards): the expanded
+    form of a polynomial is unique, so the value and its form are the same, without the
+    expansion of the cofactor products. Entries that are not polynomial take Berkowitz's
+    route on expressions."""
+    size = matrix.shape[0]
+    if size == 0:
+        return sp.Integer(1)
+    entries = [sp.sympify(e) for e in matrix]
+    exponentials = sorted(set().union(*(e.atoms(sp.exp) for e in entries)), key=sp.default_sort_key)
+    marks = {e: sp.Dummy(f"E{i}") for i, e in enumerate(exponentials)}
+    domain, values = construct_domain([e.xreplace(marks) for e in entries])
+    if not (domain.is_ZZ or domain.is_QQ or domain.is_PolynomialRing):
+        return sp.expand(matrix.det(method="berkowitz"))
+    # det(-A) = (-1)^n det A is the constant coefficient of det(lambda I - A): Berkowitz's
+    # division-free recursion in the ring (faster there than fraction-free elimination).
+    constant = DomainMatrix([values[i * size:(i + 1) * size] for i in range(size)], (size, size), domain).charpoly()[-1]
+    det = constant if size % 2 == 0 else -constant
+    return domain.to_sympy(det).xreplace({m: e for e, m in marks.items()})
+
+
 def is_characteristic_polynomial(matrix: sp.Matrix, coefficients) -> bool:
     """Whether the polynomial with ``coefficients`` (highest power first) is c0 det(λI − A) for the
     square ``matrix`` A, c0 its leading coefficient: exactly, in the field of rational functions of

@@ -9,6 +9,7 @@ import itertools
 import sympy as sp
 
 from ..polynomials import SAFETY, UNIT_ROUNDOFF, Ops, coefficient, schur_cohn_steps, schur_cohn_verdict
+from .charpoly import expanded_determinant
 from .scalar import real_constant
 
 
@@ -74,14 +75,14 @@ def all_terms_positive(expr) -> tuple[bool, str]:
 def leading_principal_minors(matrix: sp.Matrix) -> list:
     """The leading principal minors of a square matrix, expanded."""
     n = matrix.shape[0]
-    return [sp.expand(matrix[:k, :k].det(method="berkowitz")) for k in range(1, n + 1)]
+    return [expanded_determinant(matrix[:k, :k]) for k in range(1, n + 1)]
 
 
 def principal_minors(matrix: sp.Matrix) -> list:
     """Every principal minor of a square matrix (rows = columns = a nonempty subset),
     expanded, by subset size and then lexicographically."""
     n = matrix.shape[0]
-    return [sp.expand(matrix.extract(list(rows), list(rows)).det(method="berkowitz"))
+    return [expanded_determinant(matrix.extract(list(rows), list(rows)))
             for size in range(1, n + 1) for rows in itertools.combinations(range(n), size)]
 
 

@@ -29,6 +29,7 @@ from collections.abc import Callable
 
 import sympy as sp
 
+from ..symbolic import zero
 from ..symbolic.declarations import Derivation, Numbered, Printed
 
 KINDS = ("erratum", "sign", "truncation", "normalisation", "rounding", "measured")
@@ -88,10 +89,12 @@ def nonzero_somewhere(expr) -> bool:
 def compare_scalar(printed, derived) -> dict:
     """One printed expression against the derived one: ``matches``, a common ``factor``
     (printed = factor × derived), or the terms each side has alone. The difference is 0
-    if it expands to 0 or simplifies to 0; one that is nonzero at a point
-    (:func:`nonzero_somewhere`) is not simplified."""
+    if it expands to 0, reduces to 0 by sin² + cos² = 1 (:func:`~derive.symbolic.zero.vanishes_by_pythagoras`)
+    or simplifies to 0; one that is nonzero at a point (:func:`nonzero_somewhere`) is neither
+    reduced nor simplified."""
     difference = sp.expand(printed - derived)
-    if difference == 0 or (not nonzero_somewhere(difference) and sp.simplify(difference) == 0):
+    if difference == 0 or (not nonzero_somewhere(difference) and
+                           (zero.vanishes_by_pythagoras(difference) or sp.simplify(difference) == 0)):
         return {"verdict": "matches"}
     if derived != 0 and derived.is_commutative and printed.is_commutative:
         ratio = sp.factor(sp.cancel(sp.together(printed / derived)))

@@ -51,9 +51,9 @@ def factors(sc: Scaled) -> Factors:
     lam = charpoly.LAMBDA
     tau = MODEL.parameter("tau").symbol
     blocks = symmetry.blocks(sc.k17, PAIRS, NAMES)
-    c5, f5 = symmetry.primitive(blocks.plus.det(method="berkowitz"), lam)
-    c3, f3 = symmetry.primitive(blocks.minus.det(method="berkowitz"), lam)
-    f8 = sp.Poly(sp.expand(sc.k17.det(method="berkowitz")), lam)
+    c5, f5 = symmetry.primitive(charpoly.expanded_determinant(blocks.plus), lam)
+    c3, f3 = symmetry.primitive(charpoly.expanded_determinant(blocks.minus), lam)
+    f8 = sp.Poly(charpoly.expanded_determinant(sc.k17), lam)
     f8_constant = sp.cancel(f8.LC() / (f3.LC() * f5.LC()))
     f8_is_product = sp.expand(f8.as_expr() - f8_constant * f3.as_expr() * f5.as_expr()) == 0
     f3c, f5c, f8c = ([sp.expand(c) for c in p.all_coeffs()] for p in (f3, f5, f8))
@@ -74,10 +74,9 @@ def exact_factors(sc: Scaled, quasi) -> ExactFactors:
     s = MODEL.parameter("s").symbol
     blocks_exact = symmetry.blocks(sc.k17_exact, PAIRS, NAMES)
     omega = MODEL.parameter("omega").symbol
-    forms = {"antisymmetric": dsubdivision.affine_gain_delay_form(
-                 sp.expand(blocks_exact.minus.det(method="berkowitz")), s),
-             "symmetric": dsubdivision.affine_gain_delay_form(sp.expand(blocks_exact.plus.det(method="berkowitz")), s)}
+    minus, plus = (charpoly.expanded_determinant(b) for b in (blocks_exact.minus, blocks_exact.plus))
+    forms = {"antisymmetric": dsubdivision.affine_gain_delay_form(minus, s),
+             "symmetric": dsubdivision.affine_gain_delay_form(plus, s)}
     curves = {key: dsubdivision.affine_crossing_curves(form, omega=omega) for key, form in forms.items()}
-    factors_ok = sp.expand(quasi - sp.expand(blocks_exact.minus.det(method="berkowitz"))
-                           * sp.expand(blocks_exact.plus.det(method="berkowitz"))) == 0
+    factors_ok = sp.expand(quasi - minus * plus) == 0
     return ExactFactors(forms=forms, curves=curves, factors_ok=factors_ok)

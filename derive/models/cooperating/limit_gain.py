@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...symbolic import criteria, extrema
+from ...symbolic import criteria, expansion, extrema
 from .algebra import limit, positive, square_roots
 from .factors import Factors
 from .parameters import MODEL
@@ -109,7 +109,7 @@ def small_delay(sc: Scaled, lg: LimitGain) -> SmallDelay:
     f, tau, s = MODEL.symbols("f", "tau", "s")
     C2, kp = MODEL.symbols("C2", "kp")
     f_pos = sp.Symbol("f", positive=True)
-    small_tau, small_tau_f0 = (sp.expand(sp.cancel(square_roots(sp.series(lg.sstar.subs(f, g), tau, 0, 1).removeO())))
+    small_tau, small_tau_f0 = (sp.expand(sp.cancel(square_roots(expansion.terms_below(lg.sstar.subs(f, g), tau, 1))))
                                .subs(f_pos, f) for g in (f_pos, 0))
     kp_of = sp.solve(sp.Eq(s, sc.groups[s]), kp)[0]
     dimensional = {g: e for g, e in sc.groups.items() if g != s}
@@ -133,6 +133,15 @@ def no_force_feedback(lg: LimitGain) -> NoForceFeedback:
                            c0_positive=c0_positive, b0_positive=b0_positive)
 
 
+def _in_groups(edge: sp.Min, dimensional: dict) -> sp.Min:
+    """The Min ``edge`` over the dimensionless groups with each group replaced by its
+    definition in ``dimensional``, argument by argument. The groups vary independently over
+    the positive numbers as the table's quantities do, so two edges that Min could not order
+    over the groups stay unordered: the Min is rebuilt unevaluated (SymPy's evaluation
+    would only try again, at length, to order them)."""
+    return sp.Min(*(e.subs(dimensional) for e in edge.args), evaluate=False)
+
+
 def critical_gain(sc: Scaled, lg: LimitGain, sd: SmallDelay, nf: NoForceFeedback) -> CriticalGain:
     """3.2: k_p*(T) = S* rho k/C1 in the table's quantities (kF -> 0 for its limits), the
     limits in tau and mu (T and M0 times positive constants), and at the table's data the
@@ -141,7 +150,7 @@ def critical_gain(sc: Scaled, lg: LimitGain, sd: SmallDelay, nf: NoForceFeedback
     J, kF, T = MODEL.symbols("J", "kF", "T")
     groups, kp_of = sc.groups, sd.kp_of
     dimensional = {g: e for g, e in groups.items() if g != s}
-    kp_star = kp_of.subs(s, lg.sstar_edge).subs(dimensional)
+    kp_star = kp_of.subs(s, _in_groups(lg.sstar_edge, dimensional))
     kp0 = kp_of.subs(s, nf.sstar0).subs(dimensional).subs(kF, 0)
     asymptote, limit_heavy, limit_light = (sp.factor(sp.expand(kp_of.subs(s, limit(nf.sstar0, var, point))
                                                                .subs(dimensional)))

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...symbolic import criteria, mechanics
+from ...symbolic import charpoly, criteria, mechanics
 from .parameters import MODEL
 
 
@@ -46,6 +46,6 @@ def lyapunov(deviation, signals) -> Lyapunov:
         "KV": [criteria.all_terms_nonnegative(m) for m in criteria.principal_minors(damping)],
     }
     gains = MODEL.symbols("kp1", "kp2")
-    singular = sp.expand(stiffness.det(method="berkowitz").subs({g: 0 for g in gains}))
+    singular = sp.expand(charpoly.expanded_determinant(stiffness).subs({g: 0 for g in gains}))
     return Lyapunov(M=mass, KV=damping, Kp=stiffness, linear=rest == sp.zeros(3, 1), rate_ok=rate_ok, checks=checks,
                     singular=singular)

@@ -42,8 +42,8 @@ def state_space(dev: Deviation, sc: Scaled, fa: Factors) -> StateSpace:
     exact_u = statespace.delay_realization(dev.k_exact, NAMES)
     a0, (a1, _) = exact.matrix, exact.delayed[0]
     eig_ok = charpoly.is_characteristic_polynomial(realization.matrix, fa.f8c)
-    quasi = sp.expand(sc.k17_exact.det(method="berkowitz"))
-    dde_det = sp.expand((lam * sp.eye(a0.shape[0]) - a0 - a1 * sp.exp(-lam * tau)).det(method="berkowitz"))
+    quasi = charpoly.expanded_determinant(sc.k17_exact)
+    dde_det = charpoly.expanded_determinant(lam * sp.eye(a0.shape[0]) - a0 - a1 * sp.exp(-lam * tau))
     dde_factor, dde_ok = proportional(quasi, dde_det, [lam, sp.exp(-lam * tau)])
     return StateSpace(realization=realization, exact=exact, realization_u=realization_u, exact_u=exact_u, a0=a0,
                       a1=a1, eig_ok=eig_ok, quasi=quasi, dde_factor=dde_factor, dde_ok=dde_ok)

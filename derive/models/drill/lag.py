@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...symbolic import charpoly, criteria
+from ...symbolic import charpoly, criteria, expansion
 from ...symbolic.delay import LAG
 from .parameters import MODEL
 from .physics import Physics
@@ -64,7 +64,7 @@ def lag(sc: Scaled) -> Lag:
     edge = criteria.stable_edge_of_quadratic(A_, B_, C_)
     fstar = edge.subs({A_: a_, B_: b_, C_: c_}, simultaneous=True)
     root_branch = edge.args[0][0]
-    series = sp.series(root_branch.subs({A_: a0_, B_: b0_, C_: c0_}), tau, 0, 1).removeO()
+    series = expansion.terms_below(root_branch.subs({A_: a0_, B_: b0_, C_: c0_}), tau, 1)
     fstar_asym = sp.expand(sp.simplify(series))
 
     # tau = 0: P3 and its Hurwitz minor Delta2 (21)-(22).
