@@ -256,7 +256,8 @@ typedef struct {
     forcestab_work hi, lo;
 } forcestab_cooperating_crossing_dd;
 
-static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_pair(forcestab_work hi, forcestab_work lo)
+static forcestab_cooperating_crossing_dd
+forcestab_cooperating_crossing_dd_pair(forcestab_work hi, forcestab_work lo)
 {
     forcestab_cooperating_crossing_dd v;
     v.hi = hi;
@@ -264,20 +265,22 @@ static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_pair(
     return v;
 }
 
-static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_of(forcestab_work x)
+static forcestab_cooperating_crossing_dd
+forcestab_cooperating_crossing_dd_of(forcestab_work x)
 {
     return forcestab_cooperating_crossing_dd_pair(x, FORCESTAB_WORK_R(0.0));
 }
 
 /* h = fl(s + e) and s + e = h + l for |e| up to about ulp(s) (Dekker's FastTwoSum). */
-static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_normal(forcestab_work s, forcestab_work e)
+static forcestab_cooperating_crossing_dd
+forcestab_cooperating_crossing_dd_normal(forcestab_work s, forcestab_work e)
 {
     const forcestab_work h = s + e;
     return forcestab_cooperating_crossing_dd_pair(h, e - (h - s));
 }
 
-static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd a,
-        forcestab_cooperating_crossing_dd b)
+static forcestab_cooperating_crossing_dd
+forcestab_cooperating_crossing_dd_add(forcestab_cooperating_crossing_dd a, forcestab_cooperating_crossing_dd b)
 {
     forcestab_work e;
     const forcestab_work s = forcestab_cooperating_crossing_two_sum(a.hi, b.hi, &e);
@@ -285,8 +288,8 @@ static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_add(f
 }
 
 
-static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd a,
-        forcestab_cooperating_crossing_dd b)
+static forcestab_cooperating_crossing_dd
+forcestab_cooperating_crossing_dd_mul(forcestab_cooperating_crossing_dd a, forcestab_cooperating_crossing_dd b)
 {
     forcestab_work e;
     const forcestab_work p = forcestab_cooperating_crossing_two_product(a.hi, b.hi, &e);
@@ -294,8 +297,8 @@ static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_mul(f
 }
 
 /* a / b, one correction of the quotient by its exact remainder; NaN where b = 0. */
-static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_div(forcestab_cooperating_crossing_dd a,
-        forcestab_cooperating_crossing_dd b)
+static forcestab_cooperating_crossing_dd
+forcestab_cooperating_crossing_dd_div(forcestab_cooperating_crossing_dd a, forcestab_cooperating_crossing_dd b)
 {
     if (FORCESTAB_WORK_IS_ZERO(b.hi)) return forcestab_cooperating_crossing_dd_pair(FORCESTAB_WORK_NAN,
             FORCESTAB_WORK_NAN);
@@ -305,7 +308,8 @@ static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_div(f
 }
 
 /* sqrt(a), one Newton correction by the exact remainder; NaN for a < 0. */
-static forcestab_cooperating_crossing_dd forcestab_cooperating_crossing_dd_sqrt(forcestab_cooperating_crossing_dd a)
+static forcestab_cooperating_crossing_dd
+forcestab_cooperating_crossing_dd_sqrt(forcestab_cooperating_crossing_dd a)
 {
     if (!(a.hi > FORCESTAB_WORK_R(0.0))) {
         return FORCESTAB_WORK_IS_ZERO(a.hi) ? forcestab_cooperating_crossing_dd_of(FORCESTAB_WORK_R(0.0))

@@ -256,7 +256,8 @@ typedef struct {
     forcestab_work hi, lo;
 } forcestab_drill_crossing_dd;
 
-static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_pair(forcestab_work hi, forcestab_work lo)
+static forcestab_drill_crossing_dd
+forcestab_drill_crossing_dd_pair(forcestab_work hi, forcestab_work lo)
 {
     forcestab_drill_crossing_dd v;
     v.hi = hi;
@@ -264,34 +265,36 @@ static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_pair(forcestab_wo
     return v;
 }
 
-static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_of(forcestab_work x)
+static forcestab_drill_crossing_dd
+forcestab_drill_crossing_dd_of(forcestab_work x)
 {
     return forcestab_drill_crossing_dd_pair(x, FORCESTAB_WORK_R(0.0));
 }
 
 /* h = fl(s + e) and s + e = h + l for |e| up to about ulp(s) (Dekker's FastTwoSum). */
-static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_normal(forcestab_work s, forcestab_work e)
+static forcestab_drill_crossing_dd
+forcestab_drill_crossing_dd_normal(forcestab_work s, forcestab_work e)
 {
     const forcestab_work h = s + e;
     return forcestab_drill_crossing_dd_pair(h, e - (h - s));
 }
 
-static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd a,
-        forcestab_drill_crossing_dd b)
+static forcestab_drill_crossing_dd
+forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd a, forcestab_drill_crossing_dd b)
 {
     forcestab_work e;
     const forcestab_work s = forcestab_drill_crossing_two_sum(a.hi, b.hi, &e);
     return forcestab_drill_crossing_dd_normal(s, e + (a.lo + b.lo));
 }
 
-static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_sub(forcestab_drill_crossing_dd a,
-        forcestab_drill_crossing_dd b)
+static forcestab_drill_crossing_dd
+forcestab_drill_crossing_dd_sub(forcestab_drill_crossing_dd a, forcestab_drill_crossing_dd b)
 {
     return forcestab_drill_crossing_dd_add(a, forcestab_drill_crossing_dd_pair(-b.hi, -b.lo));
 }
 
-static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd a,
-        forcestab_drill_crossing_dd b)
+static forcestab_drill_crossing_dd
+forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd a, forcestab_drill_crossing_dd b)
 {
     forcestab_work e;
     const forcestab_work p = forcestab_drill_crossing_two_product(a.hi, b.hi, &e);
@@ -299,8 +302,8 @@ static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_mul(forcestab_dri
 }
 
 /* a / b, one correction of the quotient by its exact remainder; NaN where b = 0. */
-static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd a,
-        forcestab_drill_crossing_dd b)
+static forcestab_drill_crossing_dd
+forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd a, forcestab_drill_crossing_dd b)
 {
     if (FORCESTAB_WORK_IS_ZERO(b.hi)) return forcestab_drill_crossing_dd_pair(FORCESTAB_WORK_NAN, FORCESTAB_WORK_NAN);
     forcestab_work e;
@@ -309,7 +312,8 @@ static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_div(forcestab_dri
 }
 
 /* sqrt(a), one Newton correction by the exact remainder; NaN for a < 0. */
-static forcestab_drill_crossing_dd forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd a)
+static forcestab_drill_crossing_dd
+forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd a)
 {
     if (!(a.hi > FORCESTAB_WORK_R(0.0))) {
         return FORCESTAB_WORK_IS_ZERO(a.hi) ? forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(0.0))

@@ -257,8 +257,8 @@ typedef struct {
     forcestab_work hi, lo;
 } forcestab_two_dof_delay_crossing_dd;
 
-static forcestab_two_dof_delay_crossing_dd forcestab_two_dof_delay_crossing_dd_pair(forcestab_work hi,
-        forcestab_work lo)
+static forcestab_two_dof_delay_crossing_dd
+forcestab_two_dof_delay_crossing_dd_pair(forcestab_work hi, forcestab_work lo)
 {
     forcestab_two_dof_delay_crossing_dd v;
     v.hi = hi;
@@ -266,21 +266,22 @@ static forcestab_two_dof_delay_crossing_dd forcestab_two_dof_delay_crossing_dd_p
     return v;
 }
 
-static forcestab_two_dof_delay_crossing_dd forcestab_two_dof_delay_crossing_dd_of(forcestab_work x)
+static forcestab_two_dof_delay_crossing_dd
+forcestab_two_dof_delay_crossing_dd_of(forcestab_work x)
 {
     return forcestab_two_dof_delay_crossing_dd_pair(x, FORCESTAB_WORK_R(0.0));
 }
 
 /* h = fl(s + e) and s + e = h + l for |e| up to about ulp(s) (Dekker's FastTwoSum). */
-static forcestab_two_dof_delay_crossing_dd forcestab_two_dof_delay_crossing_dd_normal(forcestab_work s,
-        forcestab_work e)
+static forcestab_two_dof_delay_crossing_dd
+forcestab_two_dof_delay_crossing_dd_normal(forcestab_work s, forcestab_work e)
 {
     const forcestab_work h = s + e;
     return forcestab_two_dof_delay_crossing_dd_pair(h, e - (h - s));
 }
 
-static forcestab_two_dof_delay_crossing_dd forcestab_two_dof_delay_crossing_dd_add(forcestab_two_dof_delay_crossing_dd a,
-        forcestab_two_dof_delay_crossing_dd b)
+static forcestab_two_dof_delay_crossing_dd
+forcestab_two_dof_delay_crossing_dd_add(forcestab_two_dof_delay_crossing_dd a, forcestab_two_dof_delay_crossing_dd b)
 {
     forcestab_work e;
     const forcestab_work s = forcestab_two_dof_delay_crossing_two_sum(a.hi, b.hi, &e);
@@ -288,8 +289,8 @@ static forcestab_two_dof_delay_crossing_dd forcestab_two_dof_delay_crossing_dd_a
 }
 
 
-static forcestab_two_dof_delay_crossing_dd forcestab_two_dof_delay_crossing_dd_mul(forcestab_two_dof_delay_crossing_dd a,
-        forcestab_two_dof_delay_crossing_dd b)
+static forcestab_two_dof_delay_crossing_dd
+forcestab_two_dof_delay_crossing_dd_mul(forcestab_two_dof_delay_crossing_dd a, forcestab_two_dof_delay_crossing_dd b)
 {
     forcestab_work e;
     const forcestab_work p = forcestab_two_dof_delay_crossing_two_product(a.hi, b.hi, &e);

@@ -1103,7 +1103,7 @@ def _pair_gain(d, r, n, m, tau, lows, w):
     an = math.sqrt(yr * yr + yi * yi)
     if not (an > 0.0 and abs(delta) <= 0.5 * w):
         return math.inf, math.inf
-    return w**m * (1.0 + m * delta / w) * math.sqrt(xr * xr + xi * xi) / an, delta
+    return _power(w, m) * (1.0 + m * delta / w) * math.sqrt(xr * xr + xi * xi) / an, delta
 
 
 def _polish_gain(factor, lows, tau, g, w):
