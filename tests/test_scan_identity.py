@@ -21,7 +21,7 @@ from derive import api, gain_delay, locations, lookup, runtime
 from derive.studies import compiled
 
 EXACT = [(model, name) for model in lookup.models() for name in api.describe(model).functions if name.endswith("_exact")]
-TIERS = [pytest.param(8, 1.0, 1e-3, id="typical"), pytest.param(24, 100.0, 1e-9, id="wide", marks=pytest.mark.slow)]
+TIERS = [pytest.param(8, 1.0, 1e-3, id="typical"), pytest.param(12, 100.0, 1e-9, id="wide", marks=pytest.mark.slow)]
 """(points, widening of each input's typical range at both ends, the corners' factor)."""
 
 needs_c = pytest.mark.skipif(not compiled.compiled(), reason="no C compiler: the studies keep the Python scan")

@@ -251,7 +251,9 @@ static forcestab_work forcestab_drill_crossing_two_product(forcestab_work a, for
 }
 
 /* A double-double value hi + lo (derive/gain_delay.py _dd_*): the coefficients of D, R, N, the delay and the
-   outputs' scaling of a crossing search kept to about eps^2 (printed by derive/codegen/double_double.py). */
+   outputs' scaling of a crossing search kept to about eps^2 (printed by derive/codegen/double_double.py). An
+   operand that is not finite (an edge at +inf) gives the double result with no low part: the error terms
+   would compute inf - inf and raise FE_INVALID; the output then takes its double code (dd_or), as in Python. */
 typedef struct {
     forcestab_work hi, lo;
 } forcestab_drill_crossing_dd;
@@ -282,6 +284,7 @@ forcestab_drill_crossing_dd_normal(forcestab_work s, forcestab_work e)
 static forcestab_drill_crossing_dd
 forcestab_drill_crossing_dd_add(forcestab_drill_crossing_dd a, forcestab_drill_crossing_dd b)
 {
+    if (!isfinite(a.hi) || !isfinite(b.hi)) return forcestab_drill_crossing_dd_pair(a.hi + b.hi, FORCESTAB_WORK_R(0.0));
     forcestab_work e;
     const forcestab_work s = forcestab_drill_crossing_two_sum(a.hi, b.hi, &e);
     return forcestab_drill_crossing_dd_normal(s, e + (a.lo + b.lo));
@@ -296,6 +299,7 @@ forcestab_drill_crossing_dd_sub(forcestab_drill_crossing_dd a, forcestab_drill_c
 static forcestab_drill_crossing_dd
 forcestab_drill_crossing_dd_mul(forcestab_drill_crossing_dd a, forcestab_drill_crossing_dd b)
 {
+    if (!isfinite(a.hi) || !isfinite(b.hi)) return forcestab_drill_crossing_dd_pair(a.hi * b.hi, FORCESTAB_WORK_R(0.0));
     forcestab_work e;
     const forcestab_work p = forcestab_drill_crossing_two_product(a.hi, b.hi, &e);
     return forcestab_drill_crossing_dd_normal(p, e + (a.hi * b.lo + a.lo * b.hi));
@@ -306,6 +310,7 @@ static forcestab_drill_crossing_dd
 forcestab_drill_crossing_dd_div(forcestab_drill_crossing_dd a, forcestab_drill_crossing_dd b)
 {
     if (FORCESTAB_WORK_IS_ZERO(b.hi)) return forcestab_drill_crossing_dd_pair(FORCESTAB_WORK_NAN, FORCESTAB_WORK_NAN);
+    if (!isfinite(a.hi) || !isfinite(b.hi)) return forcestab_drill_crossing_dd_pair(a.hi / b.hi, FORCESTAB_WORK_R(0.0));
     forcestab_work e;
     const forcestab_work q = a.hi / b.hi, p = forcestab_drill_crossing_two_product(q, b.hi, &e);
     return forcestab_drill_crossing_dd_normal(q, (((a.hi - p) - e) + (a.lo - q * b.lo)) / b.hi);
@@ -319,6 +324,7 @@ forcestab_drill_crossing_dd_sqrt(forcestab_drill_crossing_dd a)
         return FORCESTAB_WORK_IS_ZERO(a.hi) ? forcestab_drill_crossing_dd_of(FORCESTAB_WORK_R(0.0))
                 : forcestab_drill_crossing_dd_pair(FORCESTAB_WORK_NAN, FORCESTAB_WORK_NAN);
     }
+    if (!isfinite(a.hi)) return forcestab_drill_crossing_dd_pair(a.hi, FORCESTAB_WORK_R(0.0));
     forcestab_work e;
     const forcestab_work s = FORCESTAB_WORK_SQRT(a.hi), p = forcestab_drill_crossing_two_product(s, s, &e);
     return forcestab_drill_crossing_dd_normal(s, (((a.hi - p) - e) + a.lo) / (FORCESTAB_WORK_R(2.0) * s));

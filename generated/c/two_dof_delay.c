@@ -252,7 +252,9 @@ static forcestab_work forcestab_two_dof_delay_crossing_two_product(forcestab_wor
 }
 
 /* A double-double value hi + lo (derive/gain_delay.py _dd_*): the coefficients of D, R, N, the delay and the
-   outputs' scaling of a crossing search kept to about eps^2 (printed by derive/codegen/double_double.py). */
+   outputs' scaling of a crossing search kept to about eps^2 (printed by derive/codegen/double_double.py). An
+   operand that is not finite (an edge at +inf) gives the double result with no low part: the error terms
+   would compute inf - inf and raise FE_INVALID; the output then takes its double code (dd_or), as in Python. */
 typedef struct {
     forcestab_work hi, lo;
 } forcestab_two_dof_delay_crossing_dd;
@@ -283,6 +285,8 @@ forcestab_two_dof_delay_crossing_dd_normal(forcestab_work s, forcestab_work e)
 static forcestab_two_dof_delay_crossing_dd
 forcestab_two_dof_delay_crossing_dd_add(forcestab_two_dof_delay_crossing_dd a, forcestab_two_dof_delay_crossing_dd b)
 {
+    if (!isfinite(a.hi) || !isfinite(b.hi)) return forcestab_two_dof_delay_crossing_dd_pair(a.hi + b.hi,
+            FORCESTAB_WORK_R(0.0));
     forcestab_work e;
     const forcestab_work s = forcestab_two_dof_delay_crossing_two_sum(a.hi, b.hi, &e);
     return forcestab_two_dof_delay_crossing_dd_normal(s, e + (a.lo + b.lo));
@@ -292,6 +296,8 @@ forcestab_two_dof_delay_crossing_dd_add(forcestab_two_dof_delay_crossing_dd a, f
 static forcestab_two_dof_delay_crossing_dd
 forcestab_two_dof_delay_crossing_dd_mul(forcestab_two_dof_delay_crossing_dd a, forcestab_two_dof_delay_crossing_dd b)
 {
+    if (!isfinite(a.hi) || !isfinite(b.hi)) return forcestab_two_dof_delay_crossing_dd_pair(a.hi * b.hi,
+            FORCESTAB_WORK_R(0.0));
     forcestab_work e;
     const forcestab_work p = forcestab_two_dof_delay_crossing_two_product(a.hi, b.hi, &e);
     return forcestab_two_dof_delay_crossing_dd_normal(p, e + (a.hi * b.lo + a.lo * b.hi));
