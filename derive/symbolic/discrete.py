@@ -59,7 +59,9 @@ def _case_modes():
     The g's by Cayley–Hamilton, not by integration: J² + 2σJ + q I = 0 with q = det J =
     σ² − w² gives J⁻¹ = −(J + 2σI)/q, so ∫_0^h e^{Js} ds = J⁻¹(e^{Jh} − I) = g0 I + g1 J with
     g0 = −(2σ(f0 − 1) − f1 q)/q, g1 = −(f0 − 1)/q; checked as integrals of the f's
-    (dg/dh = f and g(0) = 0, ValueError otherwise)."""
+    (dg/dh = f and g(0) = 0, ValueError otherwise). Each is written over one denominator
+    (:func:`_one_fraction`; ``simplify`` gave the same but for the signs of the overdamped
+    g's, at 5 CPU s)."""
     sigma_c, w_c, h_c, f0_c, f1_c = _companion_modes()
     v = sp.Symbol("v", positive=True)
     q_c = sigma_c**2 - w_c**2
@@ -68,14 +70,19 @@ def _case_modes():
              (sp.limit(f0_c, w_c, 0), sp.limit(f1_c, w_c, 0), q_c.subs(w_c, 0), None)]
     per_case = []
     for f0, f1, q, freq in cases:
-        f0, f1 = sp.simplify(f0), sp.simplify(f1)
-        g0 = sp.simplify(sp.cancel(-(2 * sigma_c * (f0 - 1) - f1 * q) / q))
-        g1 = sp.simplify(-(f0 - 1) / q)
+        f0, f1 = _one_fraction(f0), _one_fraction(f1)
+        g0, g1 = _one_fraction(sp.cancel(-(2 * sigma_c * (f0 - 1) - f1 * q) / q)), _one_fraction(-(f0 - 1) / q)
         integral = [sp.diff(g, h_c) - f for g, f in ((g0, f0), (g1, f1))] + [g0.subs(h_c, 0), g1.subs(h_c, 0)]
         if not all(is_zero(x) for x in integral):
             raise ValueError("the Cayley–Hamilton g0, g1 are not the integrals of f0, f1")
         per_case.append(((f0, f1, g0, g1), freq))
     return sigma_c, h_c, tuple(per_case)
+
+
+def _one_fraction(expr):
+    """``expr`` over one denominator with its common factors taken out (``together`` of
+    ``factor_terms``: an identity, the cheap form that stands for ``simplify`` here)."""
+    return sp.together(sp.factor_terms(expr))
 
 
 def modes_2x2(a_c: sp.Matrix, sign) -> tuple:
@@ -85,7 +92,7 @@ def modes_2x2(a_c: sp.Matrix, sign) -> tuple:
     Piecewise scalars (f0, f1, g0, g1) of e^{a_c h} = f0 I + f1 a_c (Cayley–Hamilton)
     and ∫_0^h e^{a_c s} ds = g0 I + g1 a_c. ``sign`` is an expression with the sign of
     d (checked): d < 0 oscillatory (cos, sin), d > 0 overdamped (cosh, sinh), d = 0
-    critical (the limit w → 0). The g's are the integrals of the f's (:func:`_case_modes`). The simplified
+    critical (the limit w → 0). The g's are the integrals of the f's (:func:`_case_modes`). The
     cases are derived once per matrix and sign (a derivation asks again for the same)."""
     h_c, conditions, per_case = _matrix_modes(sp.ImmutableMatrix(a_c), sign)
 
@@ -97,19 +104,34 @@ def modes_2x2(a_c: sp.Matrix, sign) -> tuple:
 
 @functools.cache
 def _matrix_modes(a_c: sp.ImmutableMatrix, sign) -> tuple:
-    """(h, conditions, per-case (f0, f1, g0, g1)) of :func:`modes_2x2`."""
+    """(h, conditions, per-case (f0, f1, g0, g1)) of :func:`modes_2x2`: the generic cases
+    of :func:`_case_modes` with σ and the case's frequency substituted, over one
+    denominator (:func:`_one_fraction`, no ``simplify`` per matrix: it took 6 CPU s). The
+    frequency is √(±d) written as √(numerator)/√(denominator) of ±d with the common
+    factors of the numerator taken out (:func:`_root`)."""
     sigma_c, h_c, cases = _case_modes()
     sigma = sp.simplify(-a_c.trace() / 2)
     d = sp.factor(sigma**2 - a_c.det())
     if not sp.simplify(d / sign).is_positive:
         raise ValueError(f"{sign} does not have the sign of the discriminant {d}")
-    values = (sp.sqrt(-d), sp.sqrt(d), None)
+    values = (_root(-d), _root(d), None)
     conditions = [sign < 0, sign > 0, True]
     per_case = []
     for (exprs, freq), value in zip(cases, values):
         subs = {sigma_c: sigma, **({freq: value} if freq is not None else {})}
-        per_case.append(tuple(sp.simplify(sp.factor_terms(e.subs(subs))) for e in exprs))
+        per_case.append(tuple(_one_fraction(e.subs(subs)) for e in exprs))
     return h_c, tuple(conditions), tuple(per_case)
+
+
+def _root(x):
+    """√x as √(n)/√(q) for x = n/q with the common factors of the expanded n taken out
+    (2πα√(1 − ζ²) rather than 2πα√(1 − ζ)√(ζ + 1)); checked: its square is x
+    (ValueError otherwise)."""
+    n, q = sp.fraction(sp.together(x))
+    root = sp.sqrt(sp.factor_terms(sp.expand(n))) / sp.sqrt(q)
+    if sp.cancel(sp.expand(root**2 - x)) != 0:
+        raise ValueError(f"{root} is not the square root of {x}")
+    return root
 
 
 def zoh_2x2(a_c: sp.Matrix, b_c: sp.Matrix, sign, h=1) -> tuple[sp.Matrix, sp.Matrix]:

@@ -95,7 +95,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "740b43ff4370ed01"
+#define FORCESTAB_ACT_AND_WAIT_HASH "1eaa803b873db0e9"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -479,10 +479,10 @@ typedef struct forcestab_act_and_wait_stable_prepared {
     forcestab_real a12;
     forcestab_real a21;
     forcestab_real a22;
-    forcestab_real w72;
+    forcestab_real w73;
     forcestab_real b1;
     forcestab_real b2;
-    forcestab_real w75;
+    forcestab_real w76;
     forcestab_real p11;
     forcestab_real p12;
     forcestab_real p21;
@@ -490,11 +490,11 @@ typedef struct forcestab_act_and_wait_stable_prepared {
     forcestab_real q1;
     forcestab_real q2;
     forcestab_real scc0;
-    forcestab_real w76;
-    forcestab_real w79;
+    forcestab_real w77;
+    forcestab_real w80;
     forcestab_real scc4;
     forcestab_real scc7;
-    forcestab_real w84;
+    forcestab_real w85;
 } forcestab_act_and_wait_stable_prepared;
 
 /**

@@ -22,7 +22,7 @@ def certificates(r: Steps, functions: list[Function]) -> list[Certificate]:
         Certificate("(6), (4)", "K = 1 gives g(j) = 1: one step of the continuous controller is Psi",
                     continuous_ok, "one_step_product(1, 1) == Psi blocks"),
         Certificate("(19)", "the closed forms of A and B equal the exponential of the augmented matrix "
-                    "[[Ahat, Bhat], [0, 0]] (SymPy), and M equals A^K + A^(K-R-1) B D from integer powers",
+                    "[[Ahat, Bhat], [0, 0]] (mpmath), and M equals A^K + A^(K-R-1) B D from integer powers",
                     closed_ok[0], closed_ok[1]),
         Certificate("III.C", "the act-and-wait boundaries are affine in P: fold, flip, secondary Hopf gains in "
                     "closed form", all(sp.diff(e, P, 2) == 0 for e in boundary.values()) and
