@@ -8,6 +8,7 @@ wrong verdicts). Not part of the test suite; the slow tests run 5e3 points per m
     python benchmarks/accuracy.py --float [--points 300]   # the float build of the C alone, over its domain
     python benchmarks/accuracy.py --methods [--points 300]  # the run-time deciders of the methods alone
     python benchmarks/accuracy.py --searches [--points 300] [--model M]  # the generated searches alone (double)
+    python benchmarks/accuracy.py --searches --corner [--model M]  # at their corner of small arguments, printed only
 
 With --float the rows of the float build (backend c_float: the generated C compiled with
 -DFORCESTAB_REAL=float, at points of its accurate domain, the narrower float one where a
@@ -37,6 +38,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--methods", action="store_true", help="measure the run-time deciders of the methods alone")
     parser.add_argument("--searches", action="store_true", help="measure the generated searches alone (double)")
     parser.add_argument("--model", action="append", help="with --searches: only this model (repeatable)")
+    parser.add_argument("--corner", action="store_true", help="with --searches: every positive range that is not of "
+                        "integers narrowed to its lowest decade (printed, not recorded)")
     args = parser.parse_args(argv)
     if args.searches:
         return _searches(args)
@@ -110,7 +113,8 @@ def _searches(args) -> int:
     for model in args.model or models.names():
         derivation = models.derivation(model)
         figures = [f for i, search in enumerate(derivation.searches)
-                   for f in reference.run_search(derivation, search, args.points, args.seed + 200 + i)]
+                   for f in reference.run_search(derivation, search, args.points, args.seed + 200 + i,
+                                                 corner=args.corner)]
         measured = {(f.function, f.backend): f.row() for f in figures}
         rows = [measured.pop((r["function"], r["backend"]), r) for r in record["models"].get(model, [])]
         record["models"][model] = rows + list(measured.values())
@@ -119,7 +123,7 @@ def _searches(args) -> int:
             edge = "" if f.edge is None else f", edge within {f.edge:.3g} of the 50-digit edge"
             print(f"{model} {f.function} {f.backend}: bracket {f.worst:.3g}{edge}, {f.undecided} of {f.points} "
                   f"undecided, {f.wrong} wrong", flush=True)
-    return _written(record, "searches", args, bad)
+    return int(bad > 0) if args.corner else _written(record, "searches", args, bad)
 
 
 if __name__ == "__main__":

@@ -10,7 +10,10 @@ iff g = 1/w(z): a real map crosses the circle at z = 1 (g = 1/w(1)), at z = −1
 (g = 1/w(−1)) or with a complex pair z = e^{±iθ}, 0 < θ < π, where Im w(e^{iθ}) = 0 and
 g = 1/Re w. w is evaluated by a complex Gaussian elimination with partial pivoting on the
 matrix itself (not on the characteristic polynomial, whose coefficients lose the digits
-of clustered multipliers at short periods). The edge is the smallest crossing gain inside
+of clustered multipliers at short periods), in the shifted form zI − Φ0 = (z − 1)I − D0
+with D0 = Φ0 − I given by the pencil and z − 1 = −2 sin²(θ/2) + i sin θ: at short periods
+Φ0 ≈ I and the crossing z ≈ 1, so nothing of size 1 is subtracted (one rounding of an
+entry of Φ0 near 1 would move the edge by some 1e-11 relative). The edge is the smallest crossing gain inside
 the bracket [lo, top] of decided verdicts (widened by :data:`EDGE_SLACK` relative): the
 bracket proves it is the edge.
 
@@ -31,7 +34,7 @@ from __future__ import annotations
 import math
 
 GENERATED = ("EDGE_CELLS", "EDGE_LOWEST", "EDGE_REFINE", "EDGE_SLACK", "EDGE_ROOT_STEPS", "EDGE_SPREAD",
-             "EDGE_WIDENINGS", "_edge_w", "_edge_gain", "_edge_refine", "_edge_roots", "_edge_near",
+             "EDGE_WIDENINGS", "_edge_z", "_edge_w", "_edge_gain", "_edge_refine", "_edge_roots", "_edge_near",
              "_unit_circle_edge")
 """What the generated Python modules copy, in this order."""
 
@@ -57,11 +60,17 @@ EDGE_WIDENINGS = 8
 """Doublings of that half-width at most (to 4 relative) before the full scan decides."""
 
 
-def _edge_w(phi0, col, row, re, im):
-    """w(z) = rᵀ (zI − Φ0)⁻¹ c at z = re + i im, as (Re w, Im w, ok); ok is False at a zero or
-    non-finite pivot (z a multiplier of Φ0 to machine precision)."""
+def _edge_z(theta):
+    """z − 1 at z = e^{iθ} as (Re, Im): −2 sin²(θ/2) and sin θ, without subtracting 1."""
+    half = math.sin(0.5 * theta)
+    return -2.0 * half * half, math.sin(theta)
+
+
+def _edge_w(d0, col, row, re, im):
+    """w(z) = rᵀ ((z − 1)I − D0)⁻¹ c at z − 1 = re + i im, D0 = Φ0 − I, as (Re w, Im w, ok); ok is
+    False at a zero or non-finite pivot (z a multiplier of Φ0 to machine precision)."""
     n = len(col)
-    a = [[complex(re if i == j else 0.0, im if i == j else 0.0) - phi0[i][j] for j in range(n)] + [complex(col[i])]
+    a = [[complex(re if i == j else 0.0, im if i == j else 0.0) - d0[i][j] for j in range(n)] + [complex(col[i])]
          for i in range(n)]
     for k in range(n):
         p = max(range(k, n), key=lambda i: abs(a[i][k]))
@@ -94,7 +103,7 @@ def _edge_gain(re, ok, lo, top, best):
     return best
 
 
-def _edge_refine(phi0, col, row, a, fa, b, fb):
+def _edge_refine(d0, col, row, a, fa, b, fb):
     """Narrow a sign change of Im w on [a, b] (fa, fb the values of :func:`_edge_w` there) by
     Illinois steps (regula falsi, the retained end's value halved when it is kept twice) to
     adjacent doubles: Re w at the end on the side of a."""
@@ -106,7 +115,7 @@ def _edge_refine(phi0, col, row, a, fa, b, fb):
         m = b - yb * (b - a) / (yb - ya)
         if not a < m < b:
             m = mid
-        fm = _edge_w(phi0, col, row, math.cos(m), math.sin(m))
+        fm = _edge_w(d0, col, row, *_edge_z(m))
         if not fm[2]:
             break
         if (fm[1] < 0.0) == (fa[1] < 0.0):
@@ -120,11 +129,11 @@ def _edge_refine(phi0, col, row, a, fa, b, fb):
     return fa[0]
 
 
-def _edge_roots(phi0, col, row, gain):
-    """The multipliers of Φ0 + gain c rᵀ, rough (a guess of θ0): the characteristic polynomial by
+def _edge_roots(d0, col, row, gain):
+    """The multipliers of I + D0 + gain c rᵀ, rough (a guess of θ0): the characteristic polynomial by
     Faddeev–LeVerrier, its roots by Durand–Kerner from the Cauchy bound."""
     n = len(col)
-    a = [[phi0[i][j] + gain * col[i] * row[j] for j in range(n)] for i in range(n)]
+    a = [[(1.0 if i == j else 0.0) + d0[i][j] + gain * col[i] * row[j] for j in range(n)] for i in range(n)]
     coef, m = [0.0] * n + [1.0], [[0.0] * n for _ in range(n)]
     for k in range(1, n + 1):
         m = [[sum(a[i][t] * m[t][j] for t in range(n)) + (coef[n - k + 1] if i == j else 0.0) for j in range(n)]
@@ -150,43 +159,44 @@ def _edge_roots(phi0, col, row, gain):
     return z
 
 
-def _edge_near(phi0, col, row, lo, top):
+def _edge_near(d0, col, row, lo, top):
     """The complex crossing gain near the multiplier of Φ at the bracket's midpoint closest to the
     unit circle, as (gain, real): gain is inf where that multiplier is real (then real is True)
     or no crossing gain near it lies in the widened bracket."""
-    z = min(_edge_roots(phi0, col, row, lo + 0.5 * (top - lo)), key=lambda v: abs(abs(v) - 1.0))
+    z = min(_edge_roots(d0, col, row, lo + 0.5 * (top - lo)), key=lambda v: abs(abs(v) - 1.0))
     if not abs(z.imag) > 1e-9 * abs(z):
         return math.inf, True
     theta = math.atan2(abs(z.imag), z.real)
-    f0 = _edge_w(phi0, col, row, math.cos(theta), math.sin(theta))
+    f0 = _edge_w(d0, col, row, *_edge_z(theta))
     if not f0[2]:
         return math.inf, False
     for k in range(EDGE_WIDENINGS):
         s = EDGE_SPREAD * 2.0**k
         for end in (theta / (1.0 + s), min(math.pi, theta * (1.0 + s))):
-            fe = _edge_w(phi0, col, row, math.cos(end), math.sin(end))
+            fe = _edge_w(d0, col, row, *_edge_z(end))
             if fe[2] and (fe[1] < 0.0) != (f0[1] < 0.0):
                 left, fl, right, fr = (end, fe, theta, f0) if end < theta else (theta, f0, end, fe)
-                return _edge_gain(_edge_refine(phi0, col, row, left, fl, right, fr), True, lo, top, math.inf), False
+                return _edge_gain(_edge_refine(d0, col, row, left, fl, right, fr), True, lo, top, math.inf), False
     return math.inf, False
 
 
-def _unit_circle_edge(phi0, col, row, lo, top):
+def _unit_circle_edge(d0, col, row, lo, top):
     """The smallest gain in [lo, top] (widened by EDGE_SLACK) at which a multiplier of Φ0 + g c rᵀ
-    lies on the unit circle, as (gain, found); found is False where no crossing was found there."""
+    (D0 = Φ0 − I) lies on the unit circle, as (gain, found); found is False where no crossing was
+    found there."""
     best = math.inf
-    for z in (1.0, -1.0):
-        re, _, ok = _edge_w(phi0, col, row, z, 0.0)
+    for shift in (0.0, -2.0):
+        re, _, ok = _edge_w(d0, col, row, shift, 0.0)
         best = _edge_gain(re, ok, lo, top, best)
-    near, real = _edge_near(phi0, col, row, lo, top)
+    near, real = _edge_near(d0, col, row, lo, top)
     if near < math.inf or (real and best < math.inf):
         return min(best, near), True
     a = math.pi * EDGE_LOWEST
-    fa = _edge_w(phi0, col, row, math.cos(a), math.sin(a))
+    fa = _edge_w(d0, col, row, *_edge_z(a))
     for i in range(1, EDGE_CELLS + 1):
         b = math.pi * EDGE_LOWEST ** (1.0 - i / EDGE_CELLS)
-        fb = _edge_w(phi0, col, row, math.cos(b), math.sin(b))
+        fb = _edge_w(d0, col, row, *_edge_z(b))
         if fa[2] and fb[2] and (fa[1] < 0.0) != (fb[1] < 0.0):
-            best = _edge_gain(_edge_refine(phi0, col, row, a, fa, b, fb), True, lo, top, best)
+            best = _edge_gain(_edge_refine(d0, col, row, a, fa, b, fb), True, lo, top, best)
         a, fa = b, fb
     return best, best < math.inf

@@ -1,8 +1,9 @@
 """The act-and-wait search max_stable_P returns its edge as a value: P_star, solved on the
 unit circle inside the decided bracket [P_max, P_unstable] from the pencil of the monodromy,
 lies within 1e-12 relative of the true edge at seeded log-uniform points of the accurate
-domain (generated Python and C), within 1e-11 at its corner of small alpha and zeta, where the
-hold's closed forms cancel, and critical_gain's enclosure is as narrow. The edge near the
+domain (generated Python and C), also at its corner of small alpha and zeta, where Phi0 is near I
+(the pencil gives D0 = Phi0 - I, its entries to a few ulps of the 50-digit ones), and
+critical_gain's enclosure is as narrow. The edge near the
 multiplier closest to the circle takes a few dozen evaluations of w, not the scan's 1100, and
 the C search skips it where P_star is NULL. The reference
 is independent of the generated code: the monodromy as the product of the K one-step maps
@@ -53,9 +54,9 @@ def _radius(alpha: float, zeta: float, p, period: int, delay: int):
 
 
 SMALL = ((-3, math.log10(0.011)), (-3, math.log10(0.03)))
-"""log10 ranges of alpha and zeta of the corner where the hold's closed forms cancel."""
-SMALL_REL = 1e-11
-"""The edge's tolerance there (measured 5.9e-12 worst at 300 points)."""
+"""log10 ranges of alpha and zeta of the corner where Phi0 is near I and the hold's closed forms cancel."""
+D0_REL = 1e-14
+"""The pencil's entries against the 50-digit ones there, relative to the largest entry of their row."""
 
 
 def _points(n: int, seed: int, ranges=((-3, 1), (-3, 2))) -> list[dict]:
@@ -101,14 +102,37 @@ def test_the_generated_search_returns_the_edge_to_1e_12(backend):
 
 @pytest.mark.parametrize("backend", ["python", "c"])
 def test_the_edge_is_as_accurate_at_small_alpha_and_zeta(backend):
-    """The hold's closed form loses up to 2e-13 relative in B there (measured: 5.9e-12 in P_star)."""
-    assert _solved(backend, _points(4, 11, SMALL), SMALL_REL) >= 3
+    """Phi0 is near I there: the solve on (z - 1)I - D0 with D0 from the pencil (with Phi0 itself, one ulp
+    of its entries moved the edge by 6e-12)."""
+    assert _solved(backend, _points(4, 11, SMALL)) >= 3
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("backend", ["python", "c"])
 def test_the_edge_is_as_accurate_at_more_points_of_the_small_corner(backend):
-    assert _solved(backend, _points(30, 12, SMALL), SMALL_REL) >= 20
+    assert _solved(backend, _points(30, 12, SMALL)) >= 20
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_the_pencil_gives_phi0_less_the_identity_to_a_few_ulps_at_small_alpha_and_zeta(backend):
+    """D0 = Phi0 - I and c against the 50-digit monodromy at P = 0 and its column (the hold's closed forms
+    rewritten into Taylor tails, A^h - I as Ahat times the integral of e^(Ahat s))."""
+    for point in _points(6, 13, SMALL):
+        k, r = int(point["K"]), int(point["R"])
+        pencil = runtime.call(MODEL, _function(MODEL, "pencil"), backend, point, flatten=False)
+        with mpmath.workdps(DIGITS):
+            a, b = _hold(point["alpha"], point["zeta"])
+            d0 = mpmath.zeros(3, 3)
+            if k == 1:
+                d0[0:2, 0:2], d0[0:2, 2], col = a, b, [0, 0, 1]
+            else:
+                g = a ** (k - r - 1) * b
+                d0[0:2, 0:2], col = a ** k, [g[0], g[1], 0]
+            d0 -= mpmath.eye(3)
+            for i in range(3):
+                size = max(abs(d0[i, j]) for j in range(3))
+                assert all(abs(pencil["D0"][i][j] - d0[i, j]) <= D0_REL * size for j in range(3)), (point, i)
+            assert all(abs(pencil["col"][0][i] - col[i]) <= D0_REL * max(map(abs, col)) for i in range(3)), point
 
 
 def test_the_edge_takes_a_few_dozen_evaluations_of_w(monkeypatch):
@@ -127,7 +151,7 @@ def test_the_edge_takes_a_few_dozen_evaluations_of_w(monkeypatch):
             continue
         pencil = runtime.call(MODEL, _function(MODEL, "pencil"), "python", point, flatten=False)
         calls.clear()
-        star, found = unit_circle._unit_circle_edge(pencil["Phi0"], pencil["col"][0], pencil["row"][0],
+        star, found = unit_circle._unit_circle_edge(pencil["D0"], pencil["col"][0], pencil["row"][0],
                                                     out["P_max"], out["P_unstable"])
         assert found and star == out["P_star"] and len(calls) <= 60, (point, len(calls))
         checked += 1

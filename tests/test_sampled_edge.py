@@ -18,15 +18,15 @@ from derive.unit_circle import _unit_circle_edge
 
 
 def test_a_scalar_map_crosses_at_minus_one_where_its_closed_form_says():
-    """Phi(g) = a - g b: the multiplier reaches -1 at g = (1 + a)/b."""
+    """Phi(g) = a - g b (D0 = a - 1): the multiplier reaches -1 at g = (1 + a)/b."""
     for a, b in ((0.5, 2.0), (0.9, 0.01), (-0.3, 7.0)):
         edge = (1 + a) / b
-        got, found = _unit_circle_edge([[a]], [1.0], [-b], edge * 0.99, edge * 1.01)
+        got, found = _unit_circle_edge([[a - 1]], [1.0], [-b], edge * 0.99, edge * 1.01)
         assert found and abs(got / edge - 1) < 1e-15
 
 
 def test_no_crossing_in_the_bracket_is_reported_not_guessed():
-    got, found = _unit_circle_edge([[0.5]], [1.0], [-2.0], 0.1, 0.2)
+    got, found = _unit_circle_edge([[-0.5]], [1.0], [-2.0], 0.1, 0.2)
     assert not found and got == math.inf
 
 
@@ -40,7 +40,8 @@ def test_the_pi_loop_edge_is_the_50_digit_spectral_radius_edge():
             args = [mp.mpf(plant[n]) for n in ("m", "c", "k", "Ti")]
             phi0 = reference_map(*args, 0, mp.mpf(h))
             row = reference_map(*args, 1, mp.mpf(h)) - phi0
-        got, found = _unit_circle_edge([[float(phi0[i, j]) for j in range(4)] for i in range(4)], [0, 0, 0, 1.0],
+        got, found = _unit_circle_edge([[float(phi0[i, j] - (i == j)) for j in range(4)] for i in range(4)],
+                                       [0, 0, 0, 1.0],
                                        [float(row[3, j]) for j in range(4)], reference * (1 - 1e-5),
                                        reference * (1 + 1e-5))
         assert found and abs(got / reference - 1) < 1e-13, (h, got, reference)
@@ -55,8 +56,8 @@ def test_the_derived_pencil_without_delay_gives_the_closed_form_edge():
     derivation = sampled_model(spec, tf([1], [1, a]), tf([g], [1]), "g", "h", steps=0)
     pencil = derivation.function("map_pencil")
     at = {a: 2, h: sp.Rational(1, 10)}
-    phi0, col, row = (sp.Matrix(o.expr).subs(dict(pencil.definitions)).subs(at) for o in pencil.outputs)
+    d0, col, row = (sp.Matrix(o.expr).subs(dict(pencil.definitions)).subs(at) for o in pencil.outputs)
     edge = 2 * (1 + math.exp(-0.2)) / (1 - math.exp(-0.2))
-    got, found = _unit_circle_edge([[float(phi0[0, 0])]], [float(col[0, 0])], [float(row[0, 0])], edge * 0.999,
+    got, found = _unit_circle_edge([[float(d0[0, 0])]], [float(col[0, 0])], [float(row[0, 0])], edge * 0.999,
                                    edge * 1.001)
     assert found and abs(got / edge - 1) < 1e-14

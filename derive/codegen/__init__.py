@@ -22,7 +22,7 @@ from ..domains import DOMAINS, domain, number
 from ..statuses import Status
 from ..symbolic.declarations import Crossing, Derivation, Function, GainDelay, Search
 from ..symbolic.scalar import REAL_CONSTANTS
-from . import double_double, records, shares
+from . import double_double, records, shares, tails
 from .backends import BACKENDS, Backend
 from .backends.c import firmware
 from .backends.c.printer import C_MATH, work_code
@@ -83,14 +83,17 @@ def _guarded(expr, condition):
     return expr.func(*args)
 
 
-def kernel(function: Function) -> Kernel:
+def kernel(function: Function, without_cancellation: bool = False) -> Kernel:
     """One CSE pass over the function's definitions, then one over every scalar of
     every output (which may use the definitions' symbols), every Piecewise
     :func:`guarded`; the temporaries in an order in which each follows what it uses,
-    and only those the outputs need."""
+    and only those the outputs need. With ``without_cancellation`` (the pencil of a search's
+    edge) every sum that cancels at small arguments is first rewritten into Taylor tails
+    (:func:`derive.codegen.tails.accurate`)."""
+    prepared = (lambda e: guarded(tails.accurate(e))) if without_cancellation else guarded
     flat, sizes = [], []
     for out in function.outputs:
-        values = [guarded(v) for v in (list(out.expr) if out.shape else [out.expr])]
+        values = [prepared(v) for v in (list(out.expr) if out.shape else [out.expr])]
         flat.extend(values)
         sizes.append(len(values))
     names = list(function.inputs) + [str(s) for s, _ in function.definitions]
@@ -100,7 +103,7 @@ def kernel(function: Function) -> Kernel:
     temporaries = []
     if function.definitions:
         symbols, exprs = zip(*function.definitions)
-        exprs = [guarded(e) for e in exprs]
+        exprs = [prepared(e) for e in exprs]
         defined, reduced_defs = sp.cse(list(exprs), symbols=numbered, order="canonical")
         temporaries = _ordered(list(defined), list(zip(symbols, reduced_defs)))
     found, reduced = sp.cse(flat, symbols=numbered, order="canonical")
@@ -726,7 +729,9 @@ def _search_view(model: str, search: Search, test: Function, parameters: dict, b
 
 EDGE_TEXT = ("{star} is the {gain} at which a multiplier of the map Phi0 + {gain} c r^T ({pencil}) reaches the unit "
              "circle, solved inside the bracket: z = 1 or z = -1 with {gain} = 1/w(z), w(z) = r^T (zI - Phi0)^-1 c by "
-             "complex elimination on the map, or z = e^(i theta) where Im w = 0, found as a sign change of Im w near "
+             "complex elimination on (z - 1)I - D0 (D0 = Phi0 - I from the pencil, z - 1 = -2 sin^2(theta/2) + "
+             "i sin theta: nothing of size 1 subtracted where Phi0 is near I), or z = e^(i theta) where Im w = 0, "
+             "found as a sign change of Im w near "
              "the angle of the multiplier of the map at the bracket's midpoint closest to the circle (Durand-Kerner "
              "on its characteristic polynomial) and narrowed by Illinois steps to adjacent doubles, some 20 "
              "evaluations of w; where that yields no crossing in the bracket, as a sign change on "
@@ -804,7 +809,8 @@ def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, s
     """Every generated file of one model, in every backend: relative path -> text."""
     spec = derivation.spec
     parameters = {p.name: p for p in spec.parameters}
-    kernels = [kernel(fn) for fn in derivation.functions]
+    edges = {s.edge for s in derivation.searches}
+    kernels = [kernel(fn, fn.name in edges) for fn in derivation.functions]
     crossing_kernels = [crossing_kernel(c, derivation.factors(), spec) for c in derivation.crossings]
     crossing_helpers = crossing_code(derivation, spec.name)
     edge_helpers = edge_code(derivation, spec.name)

@@ -79,10 +79,12 @@ def _holds(relation: sp.Basic, point: dict, real: str = "double") -> bool:
     return bool(test(*[point[s.name] for s in names]))
 
 
-def sample(derivation: Derivation, fn: Function, n: int, seed: int, real: str = "double") -> list[dict[str, float]]:
+def sample(derivation: Derivation, fn: Function, n: int, seed: int, real: str = "double",
+           corner: bool = False) -> list[dict[str, float]]:
     """``n`` seeded points in the accurate domain of ``fn`` for the scalar type ``real``
     (in float the narrower one where declared, :class:`~.model.Accuracy`) that meet its
-    requirements."""
+    requirements; with ``corner`` every positive range that is not of integers narrowed to its
+    lowest decade [lo, 10 lo] (the corner of small arguments, where closed forms cancel)."""
     rng = np.random.default_rng(seed)
     parameters = {p.name: p for p in derivation.spec.parameters}
     acc = fn.accuracy
@@ -96,6 +98,7 @@ def sample(derivation: Derivation, fn: Function, n: int, seed: int, real: str = 
             r = acc.range(name, real)
             lo = r.lo if r else (0.0 if dom in ("nonnegative", "real") else 1e-3)
             hi = r.hi if r else 1e3
+            hi = min(hi, 10 * lo) if corner and lo > 0 and dom != "positive_integer" else hi
             lo = -1e3 if (r is None and dom == "real") else lo
             point[name] = _draw(rng, name, dom, lo, hi)
         if all(_holds(c, point, real) for c in checks):
@@ -501,11 +504,13 @@ def reference_edge(truth: Truth, point: dict, gain: str, stable: float, unstable
         return b
 
 
-def run_search(derivation: Derivation, search, points: int, seed: int, backends=("python", "c")) -> list[Figures]:
+def run_search(derivation: Derivation, search, points: int, seed: int, backends=("python", "c"),
+               corner: bool = False) -> list[Figures]:
     """A generated search: the last decided-stable and the first decided-unstable gain
     it returns must be stable and unstable by the 50-digit verdict of the matrix method;
     where the search solves the edge too (``search.edge``), its error relative to the
-    50-digit edge (:func:`reference_edge`) is measured."""
+    50-digit edge (:func:`reference_edge`) is measured; ``corner``: at the points of
+    :func:`sample`'s corner."""
     from .. import runtime
     from ..decide import Undecided
     model = derivation.spec.name
@@ -516,7 +521,7 @@ def run_search(derivation: Derivation, search, points: int, seed: int, backends=
     shell = [n for n in test.inputs if n != search.gain]
     figures = {b: Figures(search.name, b, edge=0.0 if search.edge else None) for b in backends}
     lo_name, hi_name = search.outputs[:2]
-    for point in _rounded(sample(derivation, test, points, seed, _real(backends)), backends):
+    for point in _rounded(sample(derivation, test, points, seed, _real(backends), corner), backends):
         values = {n: point[n] for n in shell}
         exact = {}
         for backend, fig in figures.items():

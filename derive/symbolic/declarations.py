@@ -349,7 +349,7 @@ class Search:
     It assumes that the stable set has no gap between ``lower`` and the bracket found.
     Rendered in C and Python; CasADi has no loops of this kind and skips it.
 
-    With ``edge`` (a generated function of the other inputs giving ``Phi0``, ``col`` and
+    With ``edge`` (a generated function of the other inputs giving ``D0`` = Φ0 − I, ``col`` and
     ``row`` of a map Φ0 + g·col·row that is rank-one in the gain, a sampled loop) the search
     also solves the edge itself on the unit circle from the bracket (:mod:`derive.unit_circle`)
     and returns it as ``<gain>_star``.

@@ -240,6 +240,16 @@ def gain_pencil(phi: sp.Matrix, gain: sp.Symbol) -> tuple[sp.Matrix, sp.Matrix, 
     return phi0, col, row, ok
 
 
+def shifted_pencil(phi0: sp.Matrix, less_one: dict | None = None) -> sp.Matrix:
+    """D0 = Φ0 − I, the form :mod:`derive.unit_circle` solves on ((z − 1)I − D0): where Φ0 ≈ I
+    (short periods) one rounding of an entry near 1 moves the edge by far more than the
+    entries' own error, so an entry symbol s of Φ0 that is near 1 is given as 1 + t
+    (``less_one``: s → t, t's closed form computed without forming s, e.g. e^{Ah} − I =
+    A ∫_0^h e^{As} ds) and nothing of size 1 is subtracted. Exact; Piecewise entries are folded."""
+    shifted = phi0.xreplace({s: 1 + t for s, t in (less_one or {}).items()}) - sp.eye(phi0.shape[0])
+    return shifted.applyfunc(lambda e: sp.piecewise_fold(sp.expand(e)))
+
+
 # ---------------------------------------------------------------- vibration frequencies
 
 def frequency_formula():

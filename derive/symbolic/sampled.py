@@ -214,7 +214,8 @@ def sampled_model(spec: ModelSpec, plant, controller: TransferFunction, gain: st
                                    joint=True),
                  verdict="stable", gain=gain),
         Function("map_pencil", tuple(i for i in inputs if i != gain),
-                 (Output("Phi0", phi0, f"map of one sampling period at {gain} = 0"),
+                 (Output("D0", discrete.shifted_pencil(phi0), f"Phi0 - I: the map of one sampling period at {gain} = 0 "
+                         "less the identity"),
                   Output("col", col, f"column c of Phi = Phi0 + {gain} c r^T"),
                   Output("row", row, f"row r of Phi = Phi0 + {gain} c r^T")),
                  source, f"The map of one sampling period as the pencil Phi0 + {gain} c r^T, rank one in {gain} "

@@ -76,7 +76,8 @@
 #define FORCESTAB_IS_ZERO(x) ((x) <= FORCESTAB_R(0.0) && (x) >= FORCESTAB_R(0.0))  /* x == 0 without -Wfloat-equal */
 
 /* ---- the edge of a sampled loop on the unit circle (derive/unit_circle.py) ----
-   A multiplier z of Phi0 + g c r^T off the spectrum of Phi0 needs g = 1/w(z), w(z) = r^T (zI - Phi0)^-1 c:
+   A multiplier z of Phi0 + g c r^T off the spectrum of Phi0 needs g = 1/w(z), w(z) = r^T (zI - Phi0)^-1 c,
+   solved as r^T ((z - 1)I - D0)^-1 c with D0 = Phi0 - I and z - 1 = -2 sin^2(theta/2) + i sin theta:
    z = 1, z = -1, or e^(i theta) with Im w = 0: a sign change near the angle of the multiplier of the map at
    the bracket's midpoint closest to the circle, narrowed by Illinois steps to adjacent doubles (some 20
    evaluations of w); where that gives no gain in the bracket, the sign changes on CELLS cells log-uniform
@@ -98,9 +99,17 @@
 #define forcestab_act_and_wait_edge_SLACK 1e-10
 #endif
 
-/* w(z) = r^T (zI - Phi0)^-1 c at z = zr + i zi by complex Gaussian elimination with partial pivoting:
-   1 and *wr, *wi, or 0 at a zero or non-finite pivot. */
-static int forcestab_act_and_wait_edge_w(const double *phi0, const double *col, const double *row, int n, double zr,
+/* z - 1 at z = e^(i theta) without subtracting 1: -2 sin^2(theta/2) into *zr, sin theta into *zi. */
+static void forcestab_act_and_wait_edge_z(double theta, double *zr, double *zi)
+{
+    const double half = sin(0.5 * theta);
+    *zr = -2.0 * half * half;
+    *zi = sin(theta);
+}
+
+/* w(z) = r^T ((z - 1)I - D0)^-1 c at z - 1 = zr + i zi, D0 = Phi0 - I, by complex Gaussian elimination with
+   partial pivoting: 1 and *wr, *wi, or 0 at a zero or non-finite pivot. */
+static int forcestab_act_and_wait_edge_w(const double *d0, const double *col, const double *row, int n, double zr,
         double zi,
         double *wr, double *wi)
 {
@@ -110,7 +119,7 @@ static int forcestab_act_and_wait_edge_w(const double *phi0, const double *col, 
     double sr = 0.0, si = 0.0;
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
-            ar[i][j] = (i == j ? zr : 0.0) - phi0[i * n + j];
+            ar[i][j] = (i == j ? zr : 0.0) - d0[i * n + j];
             ai[i][j] = i == j ? zi : 0.0;
         }
         ar[i][n] = col[i];
@@ -181,7 +190,7 @@ static double forcestab_act_and_wait_edge_gain(double wr, int ok, double lo, dou
 /* Narrow a sign change of Im w on [a, b] (ar, ai the value of w at a, bi Im w at b) by Illinois steps
    (regula falsi, the retained end's value halved when it is kept twice) to adjacent doubles: Re w at the
    end on the side of a. */
-static double forcestab_act_and_wait_edge_refine(const double *phi0, const double *col, const double *row, int n,
+static double forcestab_act_and_wait_edge_refine(const double *d0, const double *col, const double *row, int n,
         double a, double ar,
         double ai, double b, double bi)
 {
@@ -189,11 +198,12 @@ static double forcestab_act_and_wait_edge_refine(const double *phi0, const doubl
     int kept = 0;
     for (int k = 0; k < forcestab_act_and_wait_edge_REFINE; ++k) {
         const double mid = a + 0.5 * (b - a);
-        double m, mr = 0.0, mi = 0.0;
+        double m, mr = 0.0, mi = 0.0, zr = 0.0, zi = 0.0;
         if (!(mid > a && mid < b)) break;
         m = b - yb * (b - a) / (yb - ya);
         if (!(m > a && m < b)) m = mid;
-        if (!forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(m), sin(m), &mr, &mi)) break;
+        forcestab_act_and_wait_edge_z(m, &zr, &zi);
+        if (!forcestab_act_and_wait_edge_w(d0, col, row, n, zr, zi, &mr, &mi)) break;
         if ((mi < 0.0) == (ai < 0.0)) {
             a = m;
             ar = mr;
@@ -211,9 +221,9 @@ static double forcestab_act_and_wait_edge_refine(const double *phi0, const doubl
     return ar;
 }
 
-/* The multipliers of Phi0 + gain c r^T, rough (a guess of theta0): the characteristic polynomial by
+/* The multipliers of I + D0 + gain c r^T, rough (a guess of theta0): the characteristic polynomial by
    Faddeev-LeVerrier, its roots by Durand-Kerner from the Cauchy bound, into zr, zi. */
-static void forcestab_act_and_wait_edge_roots(const double *phi0, const double *col, const double *row, int n,
+static void forcestab_act_and_wait_edge_roots(const double *d0, const double *col, const double *row, int n,
         double gain, double *zr,
         double *zi)
 {
@@ -224,7 +234,7 @@ static void forcestab_act_and_wait_edge_roots(const double *phi0, const double *
     double bound = 0.0, ur = 1.0, ui = 0.0;
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
-            a[i][j] = phi0[i * n + j] + gain * col[i] * row[j];
+            a[i][j] = (i == j ? 1.0 : 0.0) + d0[i * n + j] + gain * col[i] * row[j];
             m[i][j] = 0.0;
         }
         coef[i] = 0.0;
@@ -291,32 +301,34 @@ static void forcestab_act_and_wait_edge_roots(const double *phi0, const double *
 
 /* The complex crossing gain near the multiplier of the map at the bracket's midpoint closest to the unit
    circle, into *gain (HUGE_VAL if none in the widened bracket): 1 where that multiplier is real, else 0. */
-static int forcestab_act_and_wait_edge_near(const double *phi0, const double *col, const double *row, int n, double lo,
+static int forcestab_act_and_wait_edge_near(const double *d0, const double *col, const double *row, int n, double lo,
         double top,
         double *gain)
 {
-    double zr[forcestab_act_and_wait_edge_DIM], zi[forcestab_act_and_wait_edge_DIM], theta, fr = 0.0, fi = 0.0;
+    double zr[forcestab_act_and_wait_edge_DIM], zi[forcestab_act_and_wait_edge_DIM], theta, fr = 0.0, fi = 0.0,
+            sr = 0.0, si = 0.0;
     int c = 0;
     *gain = HUGE_VAL;
-    forcestab_act_and_wait_edge_roots(phi0, col, row, n, lo + 0.5 * (top - lo), zr, zi);
+    forcestab_act_and_wait_edge_roots(d0, col, row, n, lo + 0.5 * (top - lo), zr, zi);
     for (int i = 1; i < n; ++i) {
         if (fabs(hypot(zr[i], zi[i]) - 1.0) < fabs(hypot(zr[c], zi[c]) - 1.0)) c = i;
     }
     if (!(fabs(zi[c]) > 1e-9 * hypot(zr[c], zi[c]))) return 1;
     theta = atan2(fabs(zi[c]), zr[c]);
-    if (!forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(theta), sin(theta), &fr, &fi)) return 0;
+    forcestab_act_and_wait_edge_z(theta, &sr, &si);
+    if (!forcestab_act_and_wait_edge_w(d0, col, row, n, sr, si, &fr, &fi)) return 0;
     for (int k = 0; k < forcestab_act_and_wait_edge_WIDENINGS; ++k) {
         const double s = forcestab_act_and_wait_edge_SPREAD * ldexp(1.0, k);
         for (int e = 0; e < 2; ++e) {
             const double end = e == 0 ? theta / (1.0 + s) : (theta * (1.0 + s) < forcestab_act_and_wait_edge_PI
                     ? theta * (1.0 + s) : forcestab_act_and_wait_edge_PI);
             double er = 0.0, ei = 0.0;
-            if (forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(end), sin(end), &er, &ei)
-                    && ((ei < 0.0) != (fi < 0.0))) {
-                const double wr = end < theta ? forcestab_act_and_wait_edge_refine(phi0, col, row, n, end, er, ei,
-                        theta, fi)
-                                              : forcestab_act_and_wait_edge_refine(phi0, col, row, n, theta, fr, fi,
-                                                      end, ei);
+            forcestab_act_and_wait_edge_z(end, &sr, &si);
+            if (forcestab_act_and_wait_edge_w(d0, col, row, n, sr, si, &er, &ei) && ((ei < 0.0) != (fi < 0.0))) {
+                const double wr = end < theta ? forcestab_act_and_wait_edge_refine(d0, col, row, n, end, er, ei, theta,
+                        fi)
+                                              : forcestab_act_and_wait_edge_refine(d0, col, row, n, theta, fr, fi, end,
+                                                      ei);
                 *gain = forcestab_act_and_wait_edge_gain(wr, 1, lo, top, HUGE_VAL);
                 return 0;
             }
@@ -325,32 +337,35 @@ static int forcestab_act_and_wait_edge_near(const double *phi0, const double *co
     return 0;
 }
 
-/* The smallest gain in the widened bracket [lo, top] at which a multiplier of Phi0 + g c r^T lies on the
-   unit circle: 1 and *edge, or 0 where no crossing was found there. */
-static int forcestab_act_and_wait_edge_solve(const double *phi0, const double *col, const double *row, int n, double lo,
+/* The smallest gain in the widened bracket [lo, top] at which a multiplier of Phi0 + g c r^T (D0 = Phi0 - I)
+   lies on the unit circle: 1 and *edge, or 0 where no crossing was found there. */
+static int forcestab_act_and_wait_edge_solve(const double *d0, const double *col, const double *row, int n, double lo,
         double top,
         double *edge)
 {
-    double best = HUGE_VAL, near = HUGE_VAL, wr = 0.0, wi = 0.0, a, fr = 0.0, fi = 0.0;
+    double best = HUGE_VAL, near = HUGE_VAL, wr = 0.0, wi = 0.0, a, fr = 0.0, fi = 0.0, sr = 0.0, si = 0.0;
     int ok, fok, real;
-    ok = forcestab_act_and_wait_edge_w(phi0, col, row, n, 1.0, 0.0, &wr, &wi);
+    ok = forcestab_act_and_wait_edge_w(d0, col, row, n, 0.0, 0.0, &wr, &wi);
     best = forcestab_act_and_wait_edge_gain(wr, ok, lo, top, best);
-    ok = forcestab_act_and_wait_edge_w(phi0, col, row, n, -1.0, 0.0, &wr, &wi);
+    ok = forcestab_act_and_wait_edge_w(d0, col, row, n, -2.0, 0.0, &wr, &wi);
     best = forcestab_act_and_wait_edge_gain(wr, ok, lo, top, best);
-    real = forcestab_act_and_wait_edge_near(phi0, col, row, n, lo, top, &near);
+    real = forcestab_act_and_wait_edge_near(d0, col, row, n, lo, top, &near);
     if (near < HUGE_VAL || (real && best < HUGE_VAL)) {
         *edge = near < best ? near : best;
         return 1;
     }
     a = forcestab_act_and_wait_edge_PI * forcestab_act_and_wait_edge_LOWEST;
-    fok = forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(a), sin(a), &fr, &fi);
+    forcestab_act_and_wait_edge_z(a, &sr, &si);
+    fok = forcestab_act_and_wait_edge_w(d0, col, row, n, sr, si, &fr, &fi);
     for (int i = 1; i <= forcestab_act_and_wait_edge_CELLS; ++i) {
         const double b = forcestab_act_and_wait_edge_PI * pow(forcestab_act_and_wait_edge_LOWEST,
                 1.0 - (double)i / forcestab_act_and_wait_edge_CELLS);
-        double br = 0.0, bi = 0.0;
-        const int bok = forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(b), sin(b), &br, &bi);
+        double br = 0.0, bi = 0.0, bzr = 0.0, bzi = 0.0;
+        int bok;
+        forcestab_act_and_wait_edge_z(b, &bzr, &bzi);
+        bok = forcestab_act_and_wait_edge_w(d0, col, row, n, bzr, bzi, &br, &bi);
         if (fok && bok && ((fi < 0.0) != (bi < 0.0))) {
-            best = forcestab_act_and_wait_edge_gain(forcestab_act_and_wait_edge_refine(phi0, col, row, n, a, fr, fi, b,
+            best = forcestab_act_and_wait_edge_gain(forcestab_act_and_wait_edge_refine(d0, col, row, n, a, fr, fi, b,
                     bi), 1, lo, top, best);
         }
         a = b;
@@ -1803,13 +1818,13 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
 /* The monodromy as the pencil Phi0 + P c r^T, rank one in P (the gain enters through u = P x alone): Psi (K = 1) or M
    padded with a zero multiplier (K >= R + 1). Eq. (4), (9). */
 int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
-        forcestab_real Phi0[FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE],
+        forcestab_real D0[FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE],
         forcestab_real col[FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE],
         forcestab_real row[FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE])
 {
     int status = FORCESTAB_OK;
-    if (!Phi0 || !col || !row) {
-        if (Phi0) for (int i = 0; i < 9; ++i) Phi0[i] = FORCESTAB_NAN;
+    if (!D0 || !col || !row) {
+        if (D0) for (int i = 0; i < 9; ++i) D0[i] = FORCESTAB_NAN;
         if (col) for (int i = 0; i < 3; ++i) col[i] = FORCESTAB_NAN;
         if (row) for (int i = 0; i < 3; ++i) row[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
@@ -1826,7 +1841,7 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
     else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 10;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 9; ++i) Phi0[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 9; ++i) D0[i] = FORCESTAB_NAN;
         for (int i = 0; i < 3; ++i) col[i] = FORCESTAB_NAN;
         for (int i = 0; i < 3; ++i) row[i] = FORCESTAB_NAN;
         return status;
@@ -1834,109 +1849,279 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
     {
         const forcestab_real w0 = (zeta*zeta);
         const forcestab_real w1 = w0 - 1;
-        const int w2 = zeta < 1;
-        const forcestab_real w3 = FORCESTAB_SQRT(((w2) ? (-w1) : (1)));
-        const forcestab_real w4 = FORCESTAB_R(3.14159265358979323846)*alpha;
-        const forcestab_real w5 = 2*w4;
-        const forcestab_real w6 = w3*w5;
-        const forcestab_real w7 = FORCESTAB_SIN(w6);
-        const forcestab_real w8 = w3*FORCESTAB_COS(w6);
-        const forcestab_real w9 = w7*zeta + w8;
-        const forcestab_real w10 = (FORCESTAB_R(1.0)/w3);
-        const forcestab_real w11 = w4*zeta;
-        const forcestab_real w12 = 2*w11;
-        const forcestab_real w13 = -w12;
-        const forcestab_real w14 = w10*FORCESTAB_EXP(((w2) ? (w13) : (0)));
-        const int w15 = zeta >= 1;
-        const int w16 = zeta > 1;
-        const int w17 = (w15) && (w16);
-        const forcestab_real w18 = FORCESTAB_SQRT(((w17) ? (w1) : (1)));
-        const forcestab_real w19 = w18*w5;
-        const forcestab_real w20 = ((w17) ? (w19) : (0));
-        const forcestab_real w21 = FORCESTAB_SINH(w20);
-        const forcestab_real w22 = w18*FORCESTAB_COSH(w20);
-        const forcestab_real w23 = w21*zeta + w22;
-        const forcestab_real w24 = (FORCESTAB_R(1.0)/w18);
-        const forcestab_real w25 = w24*FORCESTAB_EXP(((w17) ? (w13) : (0)));
-        const forcestab_real w26 = w12 + 1;
-        const int w27 = (w15) && (zeta <= 1);
-        const forcestab_real w28 = FORCESTAB_EXP(((w27) ? (w13) : (0)));
-        const forcestab_real w29 = ((w2) ? (w14*w9) : (((w16) ? (w23*w25) : (w26*w28))));
-        const forcestab_real w30 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
-        const forcestab_real w31 = w14*w30;
-        const forcestab_real w32 = (FORCESTAB_R(0.5))*w21;
-        const forcestab_real w33 = w25*w30;
-        const forcestab_real w34 = ((w2) ? ((FORCESTAB_R(0.5))*w31*w7) : (((w16) ? (w32*w33) : (w28))));
-        const forcestab_real w35 = 4*w34;
-        const forcestab_real w36 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
-        const forcestab_real w37 = (alpha*alpha);
-        const forcestab_real w38 = w36*w37;
-        const forcestab_real w39 = FORCESTAB_EXP(((w2) ? (w12) : (0)));
-        const forcestab_real w40 = (FORCESTAB_R(0.25))/(w36*w37);
-        const forcestab_real w41 = w18*FORCESTAB_EXP(((w17) ? (w12) : (0)));
-        const forcestab_real w42 = -FORCESTAB_EXP(((w27) ? (w12) : (0)));
-        const forcestab_real w43 = ((w2) ? (w14*w40*(w3*w39 - w9))
-                : (((w16) ? (-w25*w40*(w23 - w41)) : (w28*w40*(-w26 - w42)/w0))));
-        const forcestab_real w44 = 4*w38;
-        const forcestab_real w45 = w43*w44;
-        const forcestab_real w46 = 4*w11;
-        const forcestab_real w47 = w44*(-w43*w46 + ((w2) ? (w31
-                *(-w0*w7 + w3*w39*zeta + (FORCESTAB_R(0.5))*w7 - w8*zeta))
-                : (((w16) ? (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) : (w28*w30*(-w11 - w42 - 1)/zeta)))));
-        const forcestab_real w48 = K*w6;
-        const forcestab_real w49 = FORCESTAB_SIN(w48);
-        const forcestab_real w50 = K*w12;
-        const forcestab_real w51 = -w50;
-        const forcestab_real w52 = w10*FORCESTAB_EXP(((w2) ? (w51) : (0)));
-        const forcestab_real w53 = ((w17) ? (K*w19) : (0));
-        const forcestab_real w54 = FORCESTAB_SINH(w53);
-        const forcestab_real w55 = w24*FORCESTAB_EXP(((w17) ? (w51) : (0)));
-        const forcestab_real w56 = FORCESTAB_EXP(((w27) ? (w51) : (0)));
-        const forcestab_real w57 = ((w2) ? (w52*(w3*FORCESTAB_COS(w48) + w49*zeta))
-                : (((w16) ? (w55*(w18*FORCESTAB_COSH(w53) + w54*zeta)) : (w56*(w50 + 1)))));
-        const forcestab_real w58 = (FORCESTAB_R(0.5))*w30;
-        const forcestab_real w59 = ((w2) ? (w49*w52*w58) : (((w16) ? (w54*w55*w58) : (K*w56))));
-        const forcestab_real w60 = K - R - 1;
-        const forcestab_real w61 = w6*w60;
-        const forcestab_real w62 = FORCESTAB_SIN(w61);
-        const forcestab_real w63 = w12*w60;
-        const forcestab_real w64 = -w63;
-        const forcestab_real w65 = w10*FORCESTAB_EXP(((w2) ? (w64) : (0)));
-        const forcestab_real w66 = ((w17) ? (w19*w60) : (0));
-        const forcestab_real w67 = FORCESTAB_SINH(w66);
-        const forcestab_real w68 = w24*FORCESTAB_EXP(((w17) ? (w64) : (0)));
-        const forcestab_real w69 = FORCESTAB_EXP(((w27) ? (w64) : (0)));
-        const forcestab_real w70 = ((w2) ? (w65*(w3*FORCESTAB_COS(w61) + w62*zeta))
-                : (((w16) ? (w68*(w18*FORCESTAB_COSH(w66) + w67*zeta)) : (w69*(w63 + 1)))));
-        const forcestab_real w71 = ((w2) ? (w58*w62*w65) : (((w16) ? (w58*w67*w68) : (w60*w69))));
-        const forcestab_real a11 = w29;
-        const forcestab_real a12 = w34;
-        const forcestab_real a21 = -w35*w38;
-        const forcestab_real a22 = -w11*w35 + w29;
-        const forcestab_real b1 = -w45;
-        const forcestab_real b2 = -w47;
-        const forcestab_real p11 = w57;
-        const forcestab_real p12 = w59;
-        const forcestab_real p21 = -w44*w59;
-        const forcestab_real p22 = -w46*w59 + w57;
-        const forcestab_real q1 = -w45*w70 - w47*w71;
+        const forcestab_real w2 = -w1;
+        const int w3 = zeta < 1;
+        const forcestab_real w4 = FORCESTAB_SQRT(((w3) ? (w2) : (1)));
+        const forcestab_real w5 = FORCESTAB_R(3.14159265358979323846)*alpha;
+        const forcestab_real w6 = 2*w5;
+        const forcestab_real w7 = w4*w6;
+        const forcestab_real w8 = FORCESTAB_SIN(w7);
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/w4);
+        const forcestab_real w10 = w5*zeta;
+        const forcestab_real w11 = 2*w10;
+        const forcestab_real w12 = -w11;
+        const forcestab_real w13 = w9*FORCESTAB_EXP(((w3) ? (w12) : (0)));
+        const int w14 = zeta >= 1;
+        const int w15 = zeta > 1;
+        const int w16 = (w14) && (w15);
+        const forcestab_real w17 = FORCESTAB_SQRT(((w16) ? (w1) : (1)));
+        const forcestab_real w18 = w17*w6;
+        const forcestab_real w19 = ((w16) ? (w18) : (0));
+        const forcestab_real w20 = FORCESTAB_SINH(w19);
+        const forcestab_real w21 = (FORCESTAB_R(1.0)/w17);
+        const forcestab_real w22 = w21*FORCESTAB_EXP(((w16) ? (w12) : (0)));
+        const forcestab_real w23 = w11 + 1;
+        const int w24 = zeta <= 1;
+        const int w25 = (w14) && (w24);
+        const forcestab_real w26 = FORCESTAB_EXP(((w25) ? (w12) : (0)));
+        const forcestab_real w28 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w29 = w13*w28;
+        const forcestab_real w30 = (FORCESTAB_R(0.5))*w20;
+        const forcestab_real w31 = w22*w28;
+        const forcestab_real w32 = ((w3) ? ((FORCESTAB_R(0.5))*w29*w8) : (((w15) ? (w30*w31) : (w26))));
+        const forcestab_real w33 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w34 = (alpha*alpha);
+        const forcestab_real w35 = w33*w34;
+        const forcestab_real w36 = 4*w32;
+        const forcestab_real w37 = ((FORCESTAB_R(1.0)/FORCESTAB_R(7755605021665492992000000.0)))*w10;
+        const forcestab_real w38 = w11*(w11*(w11*(w11*(w11*(w11
+                *(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11
+                *(w11*(w11*(w11*(w11*(w11*(w37 + (FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0))) + FORCESTAB_R(0.5);
+        const forcestab_real w39 = 4*w35;
+        const forcestab_real w40 = w0*w39;
+        const forcestab_real w41 = w38*w40;
+        const int w42 = w10 < FORCESTAB_R(1.0);
+        const int w43 = w10 >= FORCESTAB_R(1.0);
+        const forcestab_real w44 = FORCESTAB_EXP((((w3) && (w43)) ? (w11) : (0)));
+        const forcestab_real w45 = w2*w35;
+        const forcestab_real w46 = ((FORCESTAB_R(1.0)/FORCESTAB_R(155112100433309859840000.0)))*w45;
+        const forcestab_real w47 = 4*w45;
+        const forcestab_real w48 = w5*FORCESTAB_FABS(w4);
+        const int w49 = w48 < FORCESTAB_R(1.0);
+        const forcestab_real w50 = w5*FORCESTAB_FABS(FORCESTAB_SQRT(w2));
+        const forcestab_real w51 = w5*FORCESTAB_SQRT((((w3) && (w50 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
+        const forcestab_real w52 = w4*((w49) ? (w47*(w47*(w47
+                *(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w46 + (FORCESTAB_R(-1.0)
+                /FORCESTAB_R(1124000727777607680000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
+                : (-2*((FORCESTAB_SIN(w51))*(FORCESTAB_SIN(w51)))));
+        const forcestab_real w53 = ((FORCESTAB_R(1.0)/FORCESTAB_R(3877802510832746496000000.0)))*w45;
+        const forcestab_real w54 = 8*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
+                *FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha);
+        const forcestab_real w55 = 2*w51;
+        const forcestab_real w56 = (FORCESTAB_R(0.25))/(w33*w34);
+        const forcestab_real w57 = FORCESTAB_EXP((((w14) && (w15) && (w43)) ? (w11) : (0)));
+        const forcestab_real w58 = w1*w35;
+        const forcestab_real w59 = ((FORCESTAB_R(1.0)/FORCESTAB_R(155112100433309859840000.0)))*w58;
+        const forcestab_real w60 = 4*w58;
+        const forcestab_real w61 = w5*FORCESTAB_FABS(w17);
+        const int w62 = w61 < FORCESTAB_R(1.0);
+        const forcestab_real w63 = w5*FORCESTAB_FABS(FORCESTAB_SQRT(w1));
+        const int w64 = (w14) && (w15) && (w63 >= FORCESTAB_R(1.0));
+        const forcestab_real w65 = w6*FORCESTAB_SQRT(((w64) ? (w1) : (1)));
+        const forcestab_real w66 = ((w64) ? (w65) : (0));
+        const forcestab_real w67 = w17*((w62) ? (w60*(w60*(w60
+                *(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w59 + (FORCESTAB_R(1.0)
+                /FORCESTAB_R(1124000727777607680000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w66) - 1));
+        const forcestab_real w68 = ((FORCESTAB_R(1.0)/FORCESTAB_R(3877802510832746496000000.0)))*w58;
+        const forcestab_real w69 = w56/w0;
+        const forcestab_real w70 = ((w3) ? (w13*w56*(w4*((w42) ? (w41) : (-w23 + w44)) - w52
+                - zeta*((w49) ? (w54*(w47*(w47*(w47*(w47*(w47*(w47*(w47
+                *(w47*(w47*(w47*(w53 + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
+                *(((((w3) && (w50 < FORCESTAB_R(1.0))) ? (w2) : (1)))
+                *FORCESTAB_SQRT((((w3) && (w50 < FORCESTAB_R(1.0))) ? (w2) : (1))))) : (-w55 + FORCESTAB_SIN(w55)))))
+                : (((w15) ? (-w22*w56*(-w17*((w42) ? (w41) : (-w23 + w57)) + w67
+                + zeta*((w62) ? (w54*(w60*(w60*(w60*(w60*(w60*(w60*(w60
+                *(w60*(w60*(w60*(w68 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
+                *(((((w14) && (w15) && (w63 < FORCESTAB_R(1.0))) ? (w1) : (1)))
+                *FORCESTAB_SQRT((((w14) && (w15) && (w63 < FORCESTAB_R(1.0))) ? (w1) : (1)))))
+                : (-w65 + FORCESTAB_SINH(w66))))) : (w26*w69*((w42) ? (w41)
+                : (-w23 + FORCESTAB_EXP((((w14) && (w24) && (w43)) ? (w11) : (0)))))))));
+        const forcestab_real w71 = w39*w70;
+        const forcestab_real w72 = -w71;
+        const forcestab_real w73 = w11*(w11*w38 + 1);
+        const forcestab_real w74 = w17*zeta;
+        const forcestab_real w75 = w28/zeta;
+        const forcestab_real w76 = 4*w10;
+        const forcestab_real w77 = -w70*w76 + ((w3) ? (w29*(-w0*w8 + w4*zeta*((w42) ? (w73) : (w44 - 1)) - w52*zeta
+                + (FORCESTAB_R(0.5))*w8)) : (((w15) ? (-w31*(w0*w20 - w30 + w67*zeta - w74*((w42) ? (w73) : (w57 - 1))))
+                : (w26*w75*(-w10 + FORCESTAB_EXP(((w25) ? (w11) : (0))) - 1)))));
+        const forcestab_real w78 = w39*w77;
+        const forcestab_real w79 = K*w7;
+        const forcestab_real w80 = FORCESTAB_SIN(w79);
+        const forcestab_real w81 = K*w11;
+        const forcestab_real w82 = -w81;
+        const forcestab_real w83 = w9*FORCESTAB_EXP(((w3) ? (w82) : (0)));
+        const forcestab_real w84 = ((w16) ? (K*w18) : (0));
+        const forcestab_real w85 = FORCESTAB_SINH(w84);
+        const forcestab_real w86 = w21*FORCESTAB_EXP(((w16) ? (w82) : (0)));
+        const forcestab_real w87 = w81 + 1;
+        const forcestab_real w88 = FORCESTAB_EXP(((w25) ? (w82) : (0)));
+        const forcestab_real w90 = w28*w83;
+        const forcestab_real w91 = (FORCESTAB_R(0.5))*w85;
+        const forcestab_real w92 = w28*w86;
+        const forcestab_real w93 = ((w3) ? ((FORCESTAB_R(0.5))*w80*w90) : (((w15) ? (w91*w92) : (K*w88))));
+        const forcestab_real w94 = K - R - 1;
+        const forcestab_real w95 = w7*w94;
+        const forcestab_real w96 = FORCESTAB_SIN(w95);
+        const forcestab_real w97 = w11*w94;
+        const forcestab_real w98 = -w97;
+        const forcestab_real w99 = w9*FORCESTAB_EXP(((w3) ? (w98) : (0)));
+        const forcestab_real w100 = ((w16) ? (w18*w94) : (0));
+        const forcestab_real w101 = FORCESTAB_SINH(w100);
+        const forcestab_real w102 = w21*FORCESTAB_EXP(((w16) ? (w98) : (0)));
+        const forcestab_real w103 = FORCESTAB_EXP(((w25) ? (w98) : (0)));
+        const forcestab_real w104 = ((w3) ? (w99*(w4*FORCESTAB_COS(w95) + w96*zeta))
+                : (((w15) ? (w102*(w101*zeta + w17*FORCESTAB_COSH(w100))) : (w103*(w97 + 1)))));
+        const forcestab_real w105 = (FORCESTAB_R(0.5))*w28;
+        const forcestab_real w106 = ((w3) ? (w105*w96*w99) : (((w15) ? (w101*w102*w105) : (w103*w94))));
+        const forcestab_real w107 = (K*K);
+        const forcestab_real w108 = w81*(w81*(w81*(w81*(w81*(w81
+                *(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81
+                *(w81*(w81*(w81*(w81*(w81*(K*w37 + (FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0))) + FORCESTAB_R(0.5);
+        const forcestab_real w109 = w107*w108*w40;
+        const forcestab_real w110 = K*w10;
+        const int w111 = w110 < FORCESTAB_R(1.0);
+        const int w112 = w110 >= FORCESTAB_R(1.0);
+        const forcestab_real w113 = FORCESTAB_EXP((((w112) && (w3)) ? (w81) : (0)));
+        const forcestab_real w114 = w107*w47;
+        const int w115 = K*w48 < FORCESTAB_R(1.0);
+        const forcestab_real w116 = K*w50;
+        const forcestab_real w117 = K*FORCESTAB_SQRT((((w3) && (w116 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
+        const forcestab_real w118 = w4*((w115) ? (w114*(w114
+                *(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114
+                *(w107*w46 + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
+                : (-2*((FORCESTAB_SIN(w117*w5))*(FORCESTAB_SIN(w117*w5)))));
+        const forcestab_real w119 = (K*K*K)*w54;
+        const forcestab_real w120 = w117*w6;
+        const forcestab_real w121 = FORCESTAB_EXP((((w112) && (w14) && (w15)) ? (w81) : (0)));
+        const forcestab_real w122 = w107*w60;
+        const int w123 = K*w61 < FORCESTAB_R(1.0);
+        const forcestab_real w124 = K*w63;
+        const int w125 = (w14) && (w15) && (w124 >= FORCESTAB_R(1.0));
+        const forcestab_real w126 = K*w6*FORCESTAB_SQRT(((w125) ? (w1) : (1)));
+        const forcestab_real w127 = ((w125) ? (w126) : (0));
+        const forcestab_real w128 = w17*((w123) ? (w122*(w122
+                *(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122
+                *(w107*w59 + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w127) - 1));
+        const forcestab_real w129 = ((w3) ? (w56*w83*(-w118 + w4*((w111) ? (w109) : (w113 - w87))
+                - zeta*((w115) ? (w119*(w114*(w114*(w114*(w114*(w114
+                *(w114*(w114*(w114*(w114*(w114*(w107*w53 + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
+                *(((((w3) && (w116 < FORCESTAB_R(1.0))) ? (w2) : (1)))
+                *FORCESTAB_SQRT((((w3) && (w116 < FORCESTAB_R(1.0))) ? (w2) : (1))))) : (-w120 + FORCESTAB_SIN(w120)))))
+                : (((w15) ? (-w56*w86*(w128 - w17*((w111) ? (w109) : (w121 - w87))
+                + zeta*((w123) ? (w119*(w122*(w122*(w122*(w122*(w122
+                *(w122*(w122*(w122*(w122*(w122*(w107*w68 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
+                *(((((w14) && (w15) && (w124 < FORCESTAB_R(1.0))) ? (w1) : (1)))
+                *FORCESTAB_SQRT((((w14) && (w15) && (w124 < FORCESTAB_R(1.0))) ? (w1) : (1)))))
+                : (-w126 + FORCESTAB_SINH(w127))))) : (w69*w88*((w111) ? (w109)
+                : (-w87 + FORCESTAB_EXP((((w112) && (w14) && (w24)) ? (w81) : (0)))))))));
+        const forcestab_real w130 = w129*w39;
+        const forcestab_real w131 = w81*(w108*w81 + 1);
+        const forcestab_real a12 = w32;
+        const forcestab_real a21 = -w35*w36;
+        const forcestab_real b1 = w72;
+        const forcestab_real b2 = -w78;
+        const forcestab_real p12 = w93;
+        const forcestab_real p21 = -w39*w93;
+        const forcestab_real q1 = -w104*w71 - w106*w78;
         const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
-                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w43
-                *w71 - w47*(-w46*w71 + w70);
-        const int w72 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
+                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w106
+                *w70 - w78*(w104 - w106*w76);
+        const forcestab_real da11 = w72;
+        const forcestab_real da22 = -w71 - w76*w77;
+        const forcestab_real dp11 = -w130;
+        const forcestab_real dp22 = -w130 - w76*(-w129*w76 + ((w3)
+                ? (w90*(-w0*w80 - w118*zeta + w4*zeta*((w111) ? (w131) : (w113 - 1)) + (FORCESTAB_R(0.5))*w80))
+                : (((w15) ? (-w92*(w0*w85 + w128*zeta - w74*((w111) ? (w131) : (w121 - 1)) - w91))
+                : (w75*w88*(-w110 + FORCESTAB_EXP(((w25) ? (w81) : (0))) - 1))))));
+        const int w132 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
 
-        Phi0[0] = ((w72) ? (a11) : (p11));
-        Phi0[1] = ((w72) ? (a12) : (p12));
-        Phi0[2] = ((w72) ? (b1) : (0));
-        Phi0[3] = ((w72) ? (a21) : (p21));
-        Phi0[4] = ((w72) ? (a22) : (p22));
-        Phi0[5] = ((w72) ? (b2) : (0));
-        Phi0[6] = 0;
-        Phi0[7] = 0;
-        Phi0[8] = 0;
-        col[0] = ((w72) ? (0) : (q1));
-        col[1] = ((w72) ? (0) : (q2));
-        col[2] = ((w72) ? (1) : (0));
+        D0[0] = ((w132) ? (da11) : (dp11));
+        D0[1] = ((w132) ? (a12) : (p12));
+        D0[2] = ((w132) ? (b1) : (0));
+        D0[3] = ((w132) ? (a21) : (p21));
+        D0[4] = ((w132) ? (da22) : (dp22));
+        D0[5] = ((w132) ? (b2) : (0));
+        D0[6] = 0;
+        D0[7] = 0;
+        D0[8] = -1;
+        col[0] = ((w132) ? (0) : (q1));
+        col[1] = ((w132) ? (0) : (q2));
+        col[2] = ((w132) ? (1) : (0));
         row[0] = 1;
         row[1] = 0;
         row[2] = 0;
@@ -2043,18 +2228,18 @@ int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real 
     *P_max = lo_;
     *P_unstable = top_;
     if (P_star) {
-        forcestab_real phi0_[9], col_[3], row_[3];
-        double phi0w_[9], colw_[3], roww_[3], edge_ = 0.0;
-        if (forcestab_act_and_wait_pencil(alpha, zeta, K, R, phi0_, col_, row_) != FORCESTAB_OK) {
+        forcestab_real d0_[9], col_[3], row_[3];
+        double d0w_[9], colw_[3], roww_[3], edge_ = 0.0;
+        if (forcestab_act_and_wait_pencil(alpha, zeta, K, R, d0_, col_, row_) != FORCESTAB_OK) {
             *P_star = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
         }
-        for (int i_ = 0; i_ < 9; ++i_) phi0w_[i_] = (double)phi0_[i_];
+        for (int i_ = 0; i_ < 9; ++i_) d0w_[i_] = (double)d0_[i_];
         for (int i_ = 0; i_ < 3; ++i_) {
             colw_[i_] = (double)col_[i_];
             roww_[i_] = (double)row_[i_];
         }
-        if (!forcestab_act_and_wait_edge_solve(phi0w_, colw_, roww_, 3, (double)lo_, (double)top_, &edge_)) {
+        if (!forcestab_act_and_wait_edge_solve(d0w_, colw_, roww_, 3, (double)lo_, (double)top_, &edge_)) {
             *P_star = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
         }
@@ -2434,15 +2619,15 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
 
 /* forcestab_act_and_wait_pencil at many points. */
 int forcestab_act_and_wait_pencil_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        const forcestab_real *K, const forcestab_real *R, forcestab_real *Phi0, forcestab_real *col,
-        forcestab_real *row, int *status_)
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *D0, forcestab_real *col, forcestab_real *row,
+        int *status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !zeta || !K || !R || !Phi0 || !col || !row || !status_) {
+    if (!alpha || !zeta || !K || !R || !D0 || !col || !row || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (Phi0) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE;
-                    ++i_) Phi0[k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE + i_] = FORCESTAB_NAN;
+            if (D0) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE;
+                    ++i_) D0[k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE + i_] = FORCESTAB_NAN;
             if (col) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE;
                     ++i_) col[k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE + i_] = FORCESTAB_NAN;
             if (row) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE;
@@ -2453,7 +2638,7 @@ int forcestab_act_and_wait_pencil_many(size_t n_, const forcestab_real *alpha, c
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
         const int s_ = forcestab_act_and_wait_pencil(alpha[k_], zeta[k_], K[k_], R[k_],
-                Phi0 + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE, col + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE,
+                D0 + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE, col + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE,
                 row + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE);
         status_[k_] = s_;
         if (first_ == FORCESTAB_OK) first_ = s_;

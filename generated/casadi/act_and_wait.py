@@ -962,97 +962,155 @@ def _pencil():
     R = ca.SX.sym("R")
     w0 = zeta**2
     w1 = w0 - 1
-    w2 = (zeta < 1)
-    w3 = ca.sqrt(ca.if_else(w2, -w1, 1))
-    w4 = ca.pi*alpha
-    w5 = 2*w4
-    w6 = w3*w5
-    w7 = ca.sin(w6)
-    w8 = w3*ca.cos(w6)
-    w9 = w7*zeta + w8
-    w10 = w3**(-1)
-    w11 = w4*zeta
-    w12 = 2*w11
-    w13 = -w12
-    w14 = w10*ca.exp(ca.if_else(w2, w13, 0))
-    w15 = (zeta >= 1)
-    w16 = (zeta > 1)
-    w17 = ca.logic_and(w15, w16)
-    w18 = ca.sqrt(ca.if_else(w17, w1, 1))
-    w19 = w18*w5
-    w20 = ca.if_else(w17, w19, 0)
-    w21 = ca.sinh(w20)
-    w22 = w18*ca.cosh(w20)
-    w23 = w21*zeta + w22
-    w24 = w18**(-1)
-    w25 = w24*ca.exp(ca.if_else(w17, w13, 0))
-    w26 = w12 + 1
-    w27 = ca.logic_and(w15, (zeta <= 1))
-    w28 = ca.exp(ca.if_else(w27, w13, 0))
-    w29 = ca.if_else(w2, w14*w9, ca.if_else(w16, w23*w25, w26*w28))
-    w30 = 1/(ca.pi*alpha)
-    w31 = w14*w30
-    w32 = (1/2)*w21
-    w33 = w25*w30
-    w34 = ca.if_else(w2, (1/2)*w31*w7, ca.if_else(w16, w32*w33, w28))
-    w35 = 4*w34
-    w36 = ca.pi**2
-    w37 = alpha**2
-    w38 = w36*w37
-    w39 = ca.exp(ca.if_else(w2, w12, 0))
-    w40 = (1/4)/(w36*w37)
-    w41 = w18*ca.exp(ca.if_else(w17, w12, 0))
-    w42 = -ca.exp(ca.if_else(w27, w12, 0))
-    w43 = ca.if_else(w2, w14*w40*(w3*w39 - w9), ca.if_else(w16, -w25*w40*(w23 - w41), w28*w40*(-w26 - w42)/w0))
-    w44 = 4*w38
-    w45 = w43*w44
-    w46 = 4*w11
-    w47 = w44*(-w43*w46 + ca.if_else(w2, w31*(-w0*w7 + w3*w39*zeta + (1/2)*w7 - w8*zeta), ca.if_else(w16, -w33*(w0*w21 + w22*zeta - w32 - w41*zeta), w28*w30*(-w11 - w42 - 1)/zeta)))
-    w48 = K*w6
-    w49 = ca.sin(w48)
-    w50 = K*w12
-    w51 = -w50
-    w52 = w10*ca.exp(ca.if_else(w2, w51, 0))
-    w53 = ca.if_else(w17, K*w19, 0)
-    w54 = ca.sinh(w53)
-    w55 = w24*ca.exp(ca.if_else(w17, w51, 0))
-    w56 = ca.exp(ca.if_else(w27, w51, 0))
-    w57 = ca.if_else(w2, w52*(w3*ca.cos(w48) + w49*zeta), ca.if_else(w16, w55*(w18*ca.cosh(w53) + w54*zeta), w56*(w50 + 1)))
-    w58 = (1/2)*w30
-    w59 = ca.if_else(w2, w49*w52*w58, ca.if_else(w16, w54*w55*w58, K*w56))
-    w60 = K - R - 1
-    w61 = w6*w60
-    w62 = ca.sin(w61)
-    w63 = w12*w60
-    w64 = -w63
-    w65 = w10*ca.exp(ca.if_else(w2, w64, 0))
-    w66 = ca.if_else(w17, w19*w60, 0)
-    w67 = ca.sinh(w66)
-    w68 = w24*ca.exp(ca.if_else(w17, w64, 0))
-    w69 = ca.exp(ca.if_else(w27, w64, 0))
-    w70 = ca.if_else(w2, w65*(w3*ca.cos(w61) + w62*zeta), ca.if_else(w16, w68*(w18*ca.cosh(w66) + w67*zeta), w69*(w63 + 1)))
-    w71 = ca.if_else(w2, w58*w62*w65, ca.if_else(w16, w58*w67*w68, w60*w69))
-    a11 = w29
-    a12 = w34
-    a21 = -w35*w38
-    a22 = -w11*w35 + w29
-    b1 = -w45
-    b2 = -w47
-    p11 = w57
-    p12 = w59
-    p21 = -w44*w59
-    p22 = -w46*w59 + w57
-    q1 = -w45*w70 - w47*w71
-    q2 = 16*ca.pi**4*alpha**4*w43*w71 - w47*(-w46*w71 + w70)
-    w72 = ca.logic_and((K == 1), (R == 1))
+    w2 = -w1
+    w3 = (zeta < 1)
+    w4 = ca.sqrt(ca.if_else(w3, w2, 1))
+    w5 = ca.pi*alpha
+    w6 = 2*w5
+    w7 = w4*w6
+    w8 = ca.sin(w7)
+    w9 = w4**(-1)
+    w10 = w5*zeta
+    w11 = 2*w10
+    w12 = -w11
+    w13 = w9*ca.exp(ca.if_else(w3, w12, 0))
+    w14 = (zeta >= 1)
+    w15 = (zeta > 1)
+    w16 = ca.logic_and(w14, w15)
+    w17 = ca.sqrt(ca.if_else(w16, w1, 1))
+    w18 = w17*w6
+    w19 = ca.if_else(w16, w18, 0)
+    w20 = ca.sinh(w19)
+    w21 = w17**(-1)
+    w22 = w21*ca.exp(ca.if_else(w16, w12, 0))
+    w23 = w11 + 1
+    w24 = (zeta <= 1)
+    w25 = ca.logic_and(w14, w24)
+    w26 = ca.exp(ca.if_else(w25, w12, 0))
+    w28 = 1/(ca.pi*alpha)
+    w29 = w13*w28
+    w30 = (1/2)*w20
+    w31 = w22*w28
+    w32 = ca.if_else(w3, (1/2)*w29*w8, ca.if_else(w15, w30*w31, w26))
+    w33 = ca.pi**2
+    w34 = alpha**2
+    w35 = w33*w34
+    w36 = 4*w32
+    w37 = (1/7755605021665492992000000)*w10
+    w38 = w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w37 + 1/620448401733239439360000) + 1/25852016738884976640000) + 1/1124000727777607680000) + 1/51090942171709440000) + 1/2432902008176640000) + 1/121645100408832000) + 1/6402373705728000) + 1/355687428096000) + 1/20922789888000) + 1/1307674368000) + 1/87178291200) + 1/6227020800) + 1/479001600) + 1/39916800) + 1/3628800) + 1/362880) + 1/40320) + 1/5040) + 1/720) + 1/120) + 1/24) + 1/6) + 1/2
+    w39 = 4*w35
+    w40 = w0*w39
+    w41 = w38*w40
+    w42 = (w10 < 1.0)
+    w43 = (w10 >= 1.0)
+    w44 = ca.exp(ca.if_else(ca.logic_and(w3, w43), w11, 0))
+    w45 = w2*w35
+    w46 = (1/155112100433309859840000)*w45
+    w47 = 4*w45
+    w48 = w5*abs(w4)
+    w49 = (w48 < 1.0)
+    w50 = w5*abs(ca.sqrt(w2))
+    w51 = w5*ca.sqrt(ca.if_else(ca.logic_and(w3, (w50 >= 1.0)), w2, 1))
+    w52 = w4*ca.if_else(w49, w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w46 - 1/1124000727777607680000) + 1/2432902008176640000) - 1/6402373705728000) + 1/20922789888000) - 1/87178291200) + 1/479001600) - 1/3628800) + 1/40320) - 1/720) + 1/24) - 1/2), -2*(ca.sin(w51))**2)
+    w53 = (1/3877802510832746496000000)*w45
+    w54 = 8*ca.pi**3*alpha**3
+    w55 = 2*w51
+    w56 = (1/4)/(w33*w34)
+    w57 = ca.exp(ca.if_else(ca.logic_and(ca.logic_and(w14, w15), w43), w11, 0))
+    w58 = w1*w35
+    w59 = (1/155112100433309859840000)*w58
+    w60 = 4*w58
+    w61 = w5*abs(w17)
+    w62 = (w61 < 1.0)
+    w63 = w5*abs(ca.sqrt(w1))
+    w64 = ca.logic_and(ca.logic_and(w14, w15), (w63 >= 1.0))
+    w65 = w6*ca.sqrt(ca.if_else(w64, w1, 1))
+    w66 = ca.if_else(w64, w65, 0)
+    w67 = w17*ca.if_else(w62, w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w59 + 1/1124000727777607680000) + 1/2432902008176640000) + 1/6402373705728000) + 1/20922789888000) + 1/87178291200) + 1/479001600) + 1/3628800) + 1/40320) + 1/720) + 1/24) + 1/2), ca.cosh(w66) - 1)
+    w68 = (1/3877802510832746496000000)*w58
+    w69 = w56/w0
+    w70 = ca.if_else(w3, w13*w56*(w4*ca.if_else(w42, w41, -w23 + w44) - w52 - zeta*ca.if_else(w49, w54*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w53 - 1/25852016738884976640000) + 1/51090942171709440000) - 1/121645100408832000) + 1/355687428096000) - 1/1307674368000) + 1/6227020800) - 1/39916800) + 1/362880) - 1/5040) + 1/120) - 1/6)*(ca.if_else(ca.logic_and(w3, (w50 < 1.0)), w2, 1))**(3/2), -w55 + ca.sin(w55))), ca.if_else(w15, -w22*w56*(-w17*ca.if_else(w42, w41, -w23 + w57) + w67 + zeta*ca.if_else(w62, w54*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w68 + 1/25852016738884976640000) + 1/51090942171709440000) + 1/121645100408832000) + 1/355687428096000) + 1/1307674368000) + 1/6227020800) + 1/39916800) + 1/362880) + 1/5040) + 1/120) + 1/6)*(ca.if_else(ca.logic_and(ca.logic_and(w14, w15), (w63 < 1.0)), w1, 1))**(3/2), -w65 + ca.sinh(w66))), w26*w69*ca.if_else(w42, w41, -w23 + ca.exp(ca.if_else(ca.logic_and(ca.logic_and(w14, w24), w43), w11, 0)))))
+    w71 = w39*w70
+    w72 = -w71
+    w73 = w11*(w11*w38 + 1)
+    w74 = w17*zeta
+    w75 = w28/zeta
+    w76 = 4*w10
+    w77 = -w70*w76 + ca.if_else(w3, w29*(-w0*w8 + w4*zeta*ca.if_else(w42, w73, w44 - 1) - w52*zeta + (1/2)*w8), ca.if_else(w15, -w31*(w0*w20 - w30 + w67*zeta - w74*ca.if_else(w42, w73, w57 - 1)), w26*w75*(-w10 + ca.exp(ca.if_else(w25, w11, 0)) - 1)))
+    w78 = w39*w77
+    w79 = K*w7
+    w80 = ca.sin(w79)
+    w81 = K*w11
+    w82 = -w81
+    w83 = w9*ca.exp(ca.if_else(w3, w82, 0))
+    w84 = ca.if_else(w16, K*w18, 0)
+    w85 = ca.sinh(w84)
+    w86 = w21*ca.exp(ca.if_else(w16, w82, 0))
+    w87 = w81 + 1
+    w88 = ca.exp(ca.if_else(w25, w82, 0))
+    w90 = w28*w83
+    w91 = (1/2)*w85
+    w92 = w28*w86
+    w93 = ca.if_else(w3, (1/2)*w80*w90, ca.if_else(w15, w91*w92, K*w88))
+    w94 = K - R - 1
+    w95 = w7*w94
+    w96 = ca.sin(w95)
+    w97 = w11*w94
+    w98 = -w97
+    w99 = w9*ca.exp(ca.if_else(w3, w98, 0))
+    w100 = ca.if_else(w16, w18*w94, 0)
+    w101 = ca.sinh(w100)
+    w102 = w21*ca.exp(ca.if_else(w16, w98, 0))
+    w103 = ca.exp(ca.if_else(w25, w98, 0))
+    w104 = ca.if_else(w3, w99*(w4*ca.cos(w95) + w96*zeta), ca.if_else(w15, w102*(w101*zeta + w17*ca.cosh(w100)), w103*(w97 + 1)))
+    w105 = (1/2)*w28
+    w106 = ca.if_else(w3, w105*w96*w99, ca.if_else(w15, w101*w102*w105, w103*w94))
+    w107 = K**2
+    w108 = w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(K*w37 + 1/620448401733239439360000) + 1/25852016738884976640000) + 1/1124000727777607680000) + 1/51090942171709440000) + 1/2432902008176640000) + 1/121645100408832000) + 1/6402373705728000) + 1/355687428096000) + 1/20922789888000) + 1/1307674368000) + 1/87178291200) + 1/6227020800) + 1/479001600) + 1/39916800) + 1/3628800) + 1/362880) + 1/40320) + 1/5040) + 1/720) + 1/120) + 1/24) + 1/6) + 1/2
+    w109 = w107*w108*w40
+    w110 = K*w10
+    w111 = (w110 < 1.0)
+    w112 = (w110 >= 1.0)
+    w113 = ca.exp(ca.if_else(ca.logic_and(w112, w3), w81, 0))
+    w114 = w107*w47
+    w115 = (K*w48 < 1.0)
+    w116 = K*w50
+    w117 = K*ca.sqrt(ca.if_else(ca.logic_and(w3, (w116 >= 1.0)), w2, 1))
+    w118 = w4*ca.if_else(w115, w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w107*w46 - 1/1124000727777607680000) + 1/2432902008176640000) - 1/6402373705728000) + 1/20922789888000) - 1/87178291200) + 1/479001600) - 1/3628800) + 1/40320) - 1/720) + 1/24) - 1/2), -2*(ca.sin(w117*w5))**2)
+    w119 = K**3*w54
+    w120 = w117*w6
+    w121 = ca.exp(ca.if_else(ca.logic_and(ca.logic_and(w112, w14), w15), w81, 0))
+    w122 = w107*w60
+    w123 = (K*w61 < 1.0)
+    w124 = K*w63
+    w125 = ca.logic_and(ca.logic_and(w14, w15), (w124 >= 1.0))
+    w126 = K*w6*ca.sqrt(ca.if_else(w125, w1, 1))
+    w127 = ca.if_else(w125, w126, 0)
+    w128 = w17*ca.if_else(w123, w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w107*w59 + 1/1124000727777607680000) + 1/2432902008176640000) + 1/6402373705728000) + 1/20922789888000) + 1/87178291200) + 1/479001600) + 1/3628800) + 1/40320) + 1/720) + 1/24) + 1/2), ca.cosh(w127) - 1)
+    w129 = ca.if_else(w3, w56*w83*(-w118 + w4*ca.if_else(w111, w109, w113 - w87) - zeta*ca.if_else(w115, w119*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w107*w53 - 1/25852016738884976640000) + 1/51090942171709440000) - 1/121645100408832000) + 1/355687428096000) - 1/1307674368000) + 1/6227020800) - 1/39916800) + 1/362880) - 1/5040) + 1/120) - 1/6)*(ca.if_else(ca.logic_and(w3, (w116 < 1.0)), w2, 1))**(3/2), -w120 + ca.sin(w120))), ca.if_else(w15, -w56*w86*(w128 - w17*ca.if_else(w111, w109, w121 - w87) + zeta*ca.if_else(w123, w119*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w107*w68 + 1/25852016738884976640000) + 1/51090942171709440000) + 1/121645100408832000) + 1/355687428096000) + 1/1307674368000) + 1/6227020800) + 1/39916800) + 1/362880) + 1/5040) + 1/120) + 1/6)*(ca.if_else(ca.logic_and(ca.logic_and(w14, w15), (w124 < 1.0)), w1, 1))**(3/2), -w126 + ca.sinh(w127))), w69*w88*ca.if_else(w111, w109, -w87 + ca.exp(ca.if_else(ca.logic_and(ca.logic_and(w112, w14), w24), w81, 0)))))
+    w130 = w129*w39
+    w131 = w81*(w108*w81 + 1)
+    a12 = w32
+    a21 = -w35*w36
+    b1 = w72
+    b2 = -w78
+    p12 = w93
+    p21 = -w39*w93
+    q1 = -w104*w71 - w106*w78
+    q2 = 16*ca.pi**4*alpha**4*w106*w70 - w78*(w104 - w106*w76)
+    da11 = w72
+    da22 = -w71 - w76*w77
+    dp11 = -w130
+    dp22 = -w130 - w76*(-w129*w76 + ca.if_else(w3, w90*(-w0*w80 - w118*zeta + w4*zeta*ca.if_else(w111, w131, w113 - 1) + (1/2)*w80), ca.if_else(w15, -w92*(w0*w85 + w128*zeta - w74*ca.if_else(w111, w131, w121 - 1) - w91), w75*w88*(-w110 + ca.exp(ca.if_else(w25, w81, 0)) - 1))))
+    w132 = ca.logic_and((K == 1), (R == 1))
     outputs = [
-        ca.reshape(ca.vertcat(ca.if_else(w72, a11, p11), ca.if_else(w72, a12, p12), ca.if_else(w72, b1, 0), ca.if_else(w72, a21, p21), ca.if_else(w72, a22, p22), ca.if_else(w72, b2, 0), 0, 0, 0), 3, 3).T,
-        ca.reshape(ca.vertcat(ca.if_else(w72, 0, q1), ca.if_else(w72, 0, q2), ca.if_else(w72, 1, 0)), 3, 1).T,
+        ca.reshape(ca.vertcat(ca.if_else(w132, da11, dp11), ca.if_else(w132, a12, p12), ca.if_else(w132, b1, 0), ca.if_else(w132, a21, p21), ca.if_else(w132, da22, dp22), ca.if_else(w132, b2, 0), 0, 0, -1), 3, 3).T,
+        ca.reshape(ca.vertcat(ca.if_else(w132, 0, q1), ca.if_else(w132, 0, q2), ca.if_else(w132, 1, 0)), 3, 1).T,
         ca.reshape(ca.vertcat(1, 0, 0), 3, 1).T,
     ]
     return ca.Function("forcestab_act_and_wait_pencil", [alpha, zeta, K, R], outputs,
                        ["alpha", "zeta", "K", "R"],
-                       ["Phi0", "col", "row"])
+                       ["D0", "col", "row"])
 
 
 _BUILDERS = {

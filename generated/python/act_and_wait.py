@@ -37,6 +37,18 @@ def _div(a, b):
     return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
+def _pow(x, y):
+    odd = y == math.floor(y) and y % 2 == 1
+    try:
+        return math.pow(x, y)
+    except OverflowError:
+        return math.copysign(math.inf, x) if odd else math.inf
+    except ValueError:
+        if x == 0:
+            return math.copysign(math.inf, x) if odd else math.inf
+        return math.nan
+
+
 def _exp(x):
     try:
         return math.exp(x)
@@ -70,11 +82,17 @@ EDGE_SPREAD = 0.015625
 EDGE_WIDENINGS = 8
 
 
-def _edge_w(phi0, col, row, re, im):
-    """w(z) = rᵀ (zI − Φ0)⁻¹ c at z = re + i im, as (Re w, Im w, ok); ok is False at a zero or
-    non-finite pivot (z a multiplier of Φ0 to machine precision)."""
+def _edge_z(theta):
+    """z − 1 at z = e^{iθ} as (Re, Im): −2 sin²(θ/2) and sin θ, without subtracting 1."""
+    half = math.sin(0.5 * theta)
+    return -2.0 * half * half, math.sin(theta)
+
+
+def _edge_w(d0, col, row, re, im):
+    """w(z) = rᵀ ((z − 1)I − D0)⁻¹ c at z − 1 = re + i im, D0 = Φ0 − I, as (Re w, Im w, ok); ok is
+    False at a zero or non-finite pivot (z a multiplier of Φ0 to machine precision)."""
     n = len(col)
-    a = [[complex(re if i == j else 0.0, im if i == j else 0.0) - phi0[i][j] for j in range(n)] + [complex(col[i])]
+    a = [[complex(re if i == j else 0.0, im if i == j else 0.0) - d0[i][j] for j in range(n)] + [complex(col[i])]
          for i in range(n)]
     for k in range(n):
         p = max(range(k, n), key=lambda i: abs(a[i][k]))
@@ -107,7 +125,7 @@ def _edge_gain(re, ok, lo, top, best):
     return best
 
 
-def _edge_refine(phi0, col, row, a, fa, b, fb):
+def _edge_refine(d0, col, row, a, fa, b, fb):
     """Narrow a sign change of Im w on [a, b] (fa, fb the values of :func:`_edge_w` there) by
     Illinois steps (regula falsi, the retained end's value halved when it is kept twice) to
     adjacent doubles: Re w at the end on the side of a."""
@@ -119,7 +137,7 @@ def _edge_refine(phi0, col, row, a, fa, b, fb):
         m = b - yb * (b - a) / (yb - ya)
         if not a < m < b:
             m = mid
-        fm = _edge_w(phi0, col, row, math.cos(m), math.sin(m))
+        fm = _edge_w(d0, col, row, *_edge_z(m))
         if not fm[2]:
             break
         if (fm[1] < 0.0) == (fa[1] < 0.0):
@@ -133,11 +151,11 @@ def _edge_refine(phi0, col, row, a, fa, b, fb):
     return fa[0]
 
 
-def _edge_roots(phi0, col, row, gain):
-    """The multipliers of Φ0 + gain c rᵀ, rough (a guess of θ0): the characteristic polynomial by
+def _edge_roots(d0, col, row, gain):
+    """The multipliers of I + D0 + gain c rᵀ, rough (a guess of θ0): the characteristic polynomial by
     Faddeev–LeVerrier, its roots by Durand–Kerner from the Cauchy bound."""
     n = len(col)
-    a = [[phi0[i][j] + gain * col[i] * row[j] for j in range(n)] for i in range(n)]
+    a = [[(1.0 if i == j else 0.0) + d0[i][j] + gain * col[i] * row[j] for j in range(n)] for i in range(n)]
     coef, m = [0.0] * n + [1.0], [[0.0] * n for _ in range(n)]
     for k in range(1, n + 1):
         m = [[sum(a[i][t] * m[t][j] for t in range(n)) + (coef[n - k + 1] if i == j else 0.0) for j in range(n)]
@@ -163,44 +181,45 @@ def _edge_roots(phi0, col, row, gain):
     return z
 
 
-def _edge_near(phi0, col, row, lo, top):
+def _edge_near(d0, col, row, lo, top):
     """The complex crossing gain near the multiplier of Φ at the bracket's midpoint closest to the
     unit circle, as (gain, real): gain is inf where that multiplier is real (then real is True)
     or no crossing gain near it lies in the widened bracket."""
-    z = min(_edge_roots(phi0, col, row, lo + 0.5 * (top - lo)), key=lambda v: abs(abs(v) - 1.0))
+    z = min(_edge_roots(d0, col, row, lo + 0.5 * (top - lo)), key=lambda v: abs(abs(v) - 1.0))
     if not abs(z.imag) > 1e-9 * abs(z):
         return math.inf, True
     theta = math.atan2(abs(z.imag), z.real)
-    f0 = _edge_w(phi0, col, row, math.cos(theta), math.sin(theta))
+    f0 = _edge_w(d0, col, row, *_edge_z(theta))
     if not f0[2]:
         return math.inf, False
     for k in range(EDGE_WIDENINGS):
         s = EDGE_SPREAD * 2.0**k
         for end in (theta / (1.0 + s), min(math.pi, theta * (1.0 + s))):
-            fe = _edge_w(phi0, col, row, math.cos(end), math.sin(end))
+            fe = _edge_w(d0, col, row, *_edge_z(end))
             if fe[2] and (fe[1] < 0.0) != (f0[1] < 0.0):
                 left, fl, right, fr = (end, fe, theta, f0) if end < theta else (theta, f0, end, fe)
-                return _edge_gain(_edge_refine(phi0, col, row, left, fl, right, fr), True, lo, top, math.inf), False
+                return _edge_gain(_edge_refine(d0, col, row, left, fl, right, fr), True, lo, top, math.inf), False
     return math.inf, False
 
 
-def _unit_circle_edge(phi0, col, row, lo, top):
+def _unit_circle_edge(d0, col, row, lo, top):
     """The smallest gain in [lo, top] (widened by EDGE_SLACK) at which a multiplier of Φ0 + g c rᵀ
-    lies on the unit circle, as (gain, found); found is False where no crossing was found there."""
+    (D0 = Φ0 − I) lies on the unit circle, as (gain, found); found is False where no crossing was
+    found there."""
     best = math.inf
-    for z in (1.0, -1.0):
-        re, _, ok = _edge_w(phi0, col, row, z, 0.0)
+    for shift in (0.0, -2.0):
+        re, _, ok = _edge_w(d0, col, row, shift, 0.0)
         best = _edge_gain(re, ok, lo, top, best)
-    near, real = _edge_near(phi0, col, row, lo, top)
+    near, real = _edge_near(d0, col, row, lo, top)
     if near < math.inf or (real and best < math.inf):
         return min(best, near), True
     a = math.pi * EDGE_LOWEST
-    fa = _edge_w(phi0, col, row, math.cos(a), math.sin(a))
+    fa = _edge_w(d0, col, row, *_edge_z(a))
     for i in range(1, EDGE_CELLS + 1):
         b = math.pi * EDGE_LOWEST ** (1.0 - i / EDGE_CELLS)
-        fb = _edge_w(phi0, col, row, math.cos(b), math.sin(b))
+        fb = _edge_w(d0, col, row, *_edge_z(b))
         if fa[2] and fb[2] and (fa[1] < 0.0) != (fb[1] < 0.0):
-            best = _edge_gain(_edge_refine(phi0, col, row, a, fa, b, fb), True, lo, top, best)
+            best = _edge_gain(_edge_refine(d0, col, row, a, fa, b, fb), True, lo, top, best)
         a, fa = b, fb
     return best, best < math.inf
 
@@ -1496,7 +1515,7 @@ def pencil(alpha, zeta, K, R):
 
     Returns:
         dict with
-        Phi0: the monodromy at P = 0 [1], 3x3 tuple of rows
+        D0: Phi0 - I: the monodromy at P = 0 less the identity, without forming Phi0 (its entries near 1 at short periods: A^h - I = Ahat integral of e^(Ahat s) ds) [1], 3x3 tuple of rows
         col: column c of Phi = Phi0 + P c r^T [1], 1x3 tuple of rows
         row: row r of Phi = Phi0 + P c r^T [1], 1x3 tuple of rows
 
@@ -1523,92 +1542,150 @@ Raises:
 
     w0 = (zeta*zeta)
     w1 = w0 - 1
-    w2 = (zeta < 1)
-    w3 = _sqrt((-w1 if w2 else 1))
-    w4 = math.pi*alpha
-    w5 = 2*w4
-    w6 = w3*w5
-    w7 = math.sin(w6)
-    w8 = w3*math.cos(w6)
-    w9 = w7*zeta + w8
-    w10 = _div(1, w3)
-    w11 = w4*zeta
-    w12 = 2*w11
-    w13 = -w12
-    w14 = w10*_exp((w13 if w2 else 0))
-    w15 = (zeta >= 1)
-    w16 = (zeta > 1)
-    w17 = w15 and w16
-    w18 = _sqrt((w1 if w17 else 1))
-    w19 = w18*w5
-    w20 = (w19 if w17 else 0)
-    w21 = _sinh(w20)
-    w22 = w18*_cosh(w20)
-    w23 = w21*zeta + w22
-    w24 = _div(1, w18)
-    w25 = w24*_exp((w13 if w17 else 0))
-    w26 = w12 + 1
-    w27 = w15 and (zeta <= 1)
-    w28 = _exp((w13 if w27 else 0))
-    w29 = ((w14*w9) if w2 else (w23*w25) if w16 else (w26*w28))
-    w30 = _div(1/math.pi, alpha)
-    w31 = w14*w30
-    w32 = (1/2)*w21
-    w33 = w25*w30
-    w34 = (((1/2)*w31*w7) if w2 else (w32*w33) if w16 else (w28))
-    w35 = 4*w34
-    w36 = (math.pi*math.pi)
-    w37 = (alpha*alpha)
-    w38 = w36*w37
-    w39 = _exp((w12 if w2 else 0))
-    w40 = _div(1/4, w36*w37)
-    w41 = w18*_exp((w12 if w17 else 0))
-    w42 = -_exp((w12 if w27 else 0))
-    w43 = ((w14*w40*(w3*w39 - w9)) if w2 else (-w25*w40*(w23 - w41)) if w16 else (_div(w28*w40*(-w26 - w42), w0)))
-    w44 = 4*w38
-    w45 = w43*w44
-    w46 = 4*w11
-    w47 = w44*(-w43*w46 + ((w31*(-w0*w7 + w3*w39*zeta + (1/2)*w7 - w8*zeta)) if w2 else (-w33*(w0*w21 + w22*zeta - w32 - w41*zeta)) if w16 else (_div(w28*w30*(-w11 - w42 - 1), zeta))))
-    w48 = K*w6
-    w49 = math.sin(w48)
-    w50 = K*w12
-    w51 = -w50
-    w52 = w10*_exp((w51 if w2 else 0))
-    w53 = (K*w19 if w17 else 0)
-    w54 = _sinh(w53)
-    w55 = w24*_exp((w51 if w17 else 0))
-    w56 = _exp((w51 if w27 else 0))
-    w57 = ((w52*(w3*math.cos(w48) + w49*zeta)) if w2 else (w55*(w18*_cosh(w53) + w54*zeta)) if w16 else (w56*(w50 + 1)))
-    w58 = (1/2)*w30
-    w59 = ((w49*w52*w58) if w2 else (w54*w55*w58) if w16 else (K*w56))
-    w60 = K - R - 1
-    w61 = w6*w60
-    w62 = math.sin(w61)
-    w63 = w12*w60
-    w64 = -w63
-    w65 = w10*_exp((w64 if w2 else 0))
-    w66 = (w19*w60 if w17 else 0)
-    w67 = _sinh(w66)
-    w68 = w24*_exp((w64 if w17 else 0))
-    w69 = _exp((w64 if w27 else 0))
-    w70 = ((w65*(w3*math.cos(w61) + w62*zeta)) if w2 else (w68*(w18*_cosh(w66) + w67*zeta)) if w16 else (w69*(w63 + 1)))
-    w71 = ((w58*w62*w65) if w2 else (w58*w67*w68) if w16 else (w60*w69))
-    a11 = w29
-    a12 = w34
-    a21 = -w35*w38
-    a22 = -w11*w35 + w29
-    b1 = -w45
-    b2 = -w47
-    p11 = w57
-    p12 = w59
-    p21 = -w44*w59
-    p22 = -w46*w59 + w57
-    q1 = -w45*w70 - w47*w71
-    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w43*w71 - w47*(-w46*w71 + w70)
-    w72 = (K == 1) and (R == 1)
+    w2 = -w1
+    w3 = (zeta < 1)
+    w4 = _sqrt((w2 if w3 else 1))
+    w5 = math.pi*alpha
+    w6 = 2*w5
+    w7 = w4*w6
+    w8 = math.sin(w7)
+    w9 = _div(1, w4)
+    w10 = w5*zeta
+    w11 = 2*w10
+    w12 = -w11
+    w13 = w9*_exp((w12 if w3 else 0))
+    w14 = (zeta >= 1)
+    w15 = (zeta > 1)
+    w16 = w14 and w15
+    w17 = _sqrt((w1 if w16 else 1))
+    w18 = w17*w6
+    w19 = (w18 if w16 else 0)
+    w20 = _sinh(w19)
+    w21 = _div(1, w17)
+    w22 = w21*_exp((w12 if w16 else 0))
+    w23 = w11 + 1
+    w24 = (zeta <= 1)
+    w25 = w14 and w24
+    w26 = _exp((w12 if w25 else 0))
+    w28 = _div(1/math.pi, alpha)
+    w29 = w13*w28
+    w30 = (1/2)*w20
+    w31 = w22*w28
+    w32 = (((1/2)*w29*w8) if w3 else (w30*w31) if w15 else (w26))
+    w33 = (math.pi*math.pi)
+    w34 = (alpha*alpha)
+    w35 = w33*w34
+    w36 = 4*w32
+    w37 = (1/7755605021665492992000000)*w10
+    w38 = w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w37 + 1/620448401733239439360000) + 1/25852016738884976640000) + 1/1124000727777607680000) + 1/51090942171709440000) + 1/2432902008176640000) + 1/121645100408832000) + 1/6402373705728000) + 1/355687428096000) + 1/20922789888000) + 1/1307674368000) + 1/87178291200) + 1/6227020800) + 1/479001600) + 1/39916800) + 1/3628800) + 1/362880) + 1/40320) + 1/5040) + 1/720) + 1/120) + 1/24) + 1/6) + 1/2
+    w39 = 4*w35
+    w40 = w0*w39
+    w41 = w38*w40
+    w42 = (w10 < 1.0)
+    w43 = (w10 >= 1.0)
+    w44 = _exp((w11 if w3 and w43 else 0))
+    w45 = w2*w35
+    w46 = (1/155112100433309859840000)*w45
+    w47 = 4*w45
+    w48 = w5*abs(w4)
+    w49 = (w48 < 1.0)
+    w50 = w5*abs(_sqrt(w2))
+    w51 = w5*_sqrt((w2 if w3 and (w50 >= 1.0) else 1))
+    w52 = w4*((w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w46 - 1/1124000727777607680000) + 1/2432902008176640000) - 1/6402373705728000) + 1/20922789888000) - 1/87178291200) + 1/479001600) - 1/3628800) + 1/40320) - 1/720) + 1/24) - 1/2)) if w49 else (-2*((math.sin(w51))*(math.sin(w51)))))
+    w53 = (1/3877802510832746496000000)*w45
+    w54 = 8*(math.pi*math.pi*math.pi)*(alpha*alpha*alpha)
+    w55 = 2*w51
+    w56 = _div(1/4, w33*w34)
+    w57 = _exp((w11 if w14 and w15 and w43 else 0))
+    w58 = w1*w35
+    w59 = (1/155112100433309859840000)*w58
+    w60 = 4*w58
+    w61 = w5*abs(w17)
+    w62 = (w61 < 1.0)
+    w63 = w5*abs(_sqrt(w1))
+    w64 = w14 and w15 and (w63 >= 1.0)
+    w65 = w6*_sqrt((w1 if w64 else 1))
+    w66 = (w65 if w64 else 0)
+    w67 = w17*((w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w59 + 1/1124000727777607680000) + 1/2432902008176640000) + 1/6402373705728000) + 1/20922789888000) + 1/87178291200) + 1/479001600) + 1/3628800) + 1/40320) + 1/720) + 1/24) + 1/2)) if w62 else (_cosh(w66) - 1))
+    w68 = (1/3877802510832746496000000)*w58
+    w69 = _div(w56, w0)
+    w70 = ((w13*w56*(w4*((w41) if w42 else (-w23 + w44)) - w52 - zeta*((w54*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w53 - 1/25852016738884976640000) + 1/51090942171709440000) - 1/121645100408832000) + 1/355687428096000) - 1/1307674368000) + 1/6227020800) - 1/39916800) + 1/362880) - 1/5040) + 1/120) - 1/6)*_pow((w2 if w3 and (w50 < 1.0) else 1), 1.5)) if w49 else (-w55 + math.sin(w55))))) if w3 else (-w22*w56*(-w17*((w41) if w42 else (-w23 + w57)) + w67 + zeta*((w54*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w68 + 1/25852016738884976640000) + 1/51090942171709440000) + 1/121645100408832000) + 1/355687428096000) + 1/1307674368000) + 1/6227020800) + 1/39916800) + 1/362880) + 1/5040) + 1/120) + 1/6)*_pow((w1 if w14 and w15 and (w63 < 1.0) else 1), 1.5)) if w62 else (-w65 + _sinh(w66))))) if w15 else (w26*w69*((w41) if w42 else (-w23 + _exp((w11 if w14 and w24 and w43 else 0))))))
+    w71 = w39*w70
+    w72 = -w71
+    w73 = w11*(w11*w38 + 1)
+    w74 = w17*zeta
+    w75 = _div(w28, zeta)
+    w76 = 4*w10
+    w77 = -w70*w76 + ((w29*(-w0*w8 + w4*zeta*((w73) if w42 else (w44 - 1)) - w52*zeta + (1/2)*w8)) if w3 else (-w31*(w0*w20 - w30 + w67*zeta - w74*((w73) if w42 else (w57 - 1)))) if w15 else (w26*w75*(-w10 + _exp((w11 if w25 else 0)) - 1)))
+    w78 = w39*w77
+    w79 = K*w7
+    w80 = math.sin(w79)
+    w81 = K*w11
+    w82 = -w81
+    w83 = w9*_exp((w82 if w3 else 0))
+    w84 = (K*w18 if w16 else 0)
+    w85 = _sinh(w84)
+    w86 = w21*_exp((w82 if w16 else 0))
+    w87 = w81 + 1
+    w88 = _exp((w82 if w25 else 0))
+    w90 = w28*w83
+    w91 = (1/2)*w85
+    w92 = w28*w86
+    w93 = (((1/2)*w80*w90) if w3 else (w91*w92) if w15 else (K*w88))
+    w94 = K - R - 1
+    w95 = w7*w94
+    w96 = math.sin(w95)
+    w97 = w11*w94
+    w98 = -w97
+    w99 = w9*_exp((w98 if w3 else 0))
+    w100 = (w18*w94 if w16 else 0)
+    w101 = _sinh(w100)
+    w102 = w21*_exp((w98 if w16 else 0))
+    w103 = _exp((w98 if w25 else 0))
+    w104 = ((w99*(w4*math.cos(w95) + w96*zeta)) if w3 else (w102*(w101*zeta + w17*_cosh(w100))) if w15 else (w103*(w97 + 1)))
+    w105 = (1/2)*w28
+    w106 = ((w105*w96*w99) if w3 else (w101*w102*w105) if w15 else (w103*w94))
+    w107 = (K*K)
+    w108 = w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(w81*(K*w37 + 1/620448401733239439360000) + 1/25852016738884976640000) + 1/1124000727777607680000) + 1/51090942171709440000) + 1/2432902008176640000) + 1/121645100408832000) + 1/6402373705728000) + 1/355687428096000) + 1/20922789888000) + 1/1307674368000) + 1/87178291200) + 1/6227020800) + 1/479001600) + 1/39916800) + 1/3628800) + 1/362880) + 1/40320) + 1/5040) + 1/720) + 1/120) + 1/24) + 1/6) + 1/2
+    w109 = w107*w108*w40
+    w110 = K*w10
+    w111 = (w110 < 1.0)
+    w112 = (w110 >= 1.0)
+    w113 = _exp((w81 if w112 and w3 else 0))
+    w114 = w107*w47
+    w115 = (K*w48 < 1.0)
+    w116 = K*w50
+    w117 = K*_sqrt((w2 if w3 and (w116 >= 1.0) else 1))
+    w118 = w4*((w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w107*w46 - 1/1124000727777607680000) + 1/2432902008176640000) - 1/6402373705728000) + 1/20922789888000) - 1/87178291200) + 1/479001600) - 1/3628800) + 1/40320) - 1/720) + 1/24) - 1/2)) if w115 else (-2*((math.sin(w117*w5))*(math.sin(w117*w5)))))
+    w119 = (K*K*K)*w54
+    w120 = w117*w6
+    w121 = _exp((w81 if w112 and w14 and w15 else 0))
+    w122 = w107*w60
+    w123 = (K*w61 < 1.0)
+    w124 = K*w63
+    w125 = w14 and w15 and (w124 >= 1.0)
+    w126 = K*w6*_sqrt((w1 if w125 else 1))
+    w127 = (w126 if w125 else 0)
+    w128 = w17*((w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w107*w59 + 1/1124000727777607680000) + 1/2432902008176640000) + 1/6402373705728000) + 1/20922789888000) + 1/87178291200) + 1/479001600) + 1/3628800) + 1/40320) + 1/720) + 1/24) + 1/2)) if w123 else (_cosh(w127) - 1))
+    w129 = ((w56*w83*(-w118 + w4*((w109) if w111 else (w113 - w87)) - zeta*((w119*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w114*(w107*w53 - 1/25852016738884976640000) + 1/51090942171709440000) - 1/121645100408832000) + 1/355687428096000) - 1/1307674368000) + 1/6227020800) - 1/39916800) + 1/362880) - 1/5040) + 1/120) - 1/6)*_pow((w2 if w3 and (w116 < 1.0) else 1), 1.5)) if w115 else (-w120 + math.sin(w120))))) if w3 else (-w56*w86*(w128 - w17*((w109) if w111 else (w121 - w87)) + zeta*((w119*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w122*(w107*w68 + 1/25852016738884976640000) + 1/51090942171709440000) + 1/121645100408832000) + 1/355687428096000) + 1/1307674368000) + 1/6227020800) + 1/39916800) + 1/362880) + 1/5040) + 1/120) + 1/6)*_pow((w1 if w14 and w15 and (w124 < 1.0) else 1), 1.5)) if w123 else (-w126 + _sinh(w127))))) if w15 else (w69*w88*((w109) if w111 else (-w87 + _exp((w81 if w112 and w14 and w24 else 0))))))
+    w130 = w129*w39
+    w131 = w81*(w108*w81 + 1)
+    a12 = w32
+    a21 = -w35*w36
+    b1 = w72
+    b2 = -w78
+    p12 = w93
+    p21 = -w39*w93
+    q1 = -w104*w71 - w106*w78
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w106*w70 - w78*(w104 - w106*w76)
+    da11 = w72
+    da22 = -w71 - w76*w77
+    dp11 = -w130
+    dp22 = -w130 - w76*(-w129*w76 + ((w90*(-w0*w80 - w118*zeta + w4*zeta*((w131) if w111 else (w113 - 1)) + (1/2)*w80)) if w3 else (-w92*(w0*w85 + w128*zeta - w74*((w131) if w111 else (w121 - 1)) - w91)) if w15 else (w75*w88*(-w110 + _exp((w81 if w25 else 0)) - 1))))
+    w132 = (K == 1) and (R == 1)
     return {
-        "Phi0": ((((a11) if w72 else (p11)), ((a12) if w72 else (p12)), ((b1) if w72 else (0)), ), (((a21) if w72 else (p21)), ((a22) if w72 else (p22)), ((b2) if w72 else (0)), ), (0, 0, 0, ), ),
-        "col": ((((0) if w72 else (q1)), ((0) if w72 else (q2)), ((1) if w72 else (0)), ), ),
+        "D0": ((((da11) if w132 else (dp11)), ((a12) if w132 else (p12)), ((b1) if w132 else (0)), ), (((a21) if w132 else (p21)), ((da22) if w132 else (dp22)), ((b2) if w132 else (0)), ), (0, 0, -1, ), ),
+        "col": ((((0) if w132 else (q1)), ((0) if w132 else (q2)), ((1) if w132 else (0)), ), ),
         "row": ((1, 0, 0, ), ),
     }
 
@@ -1625,19 +1702,21 @@ def max_stable_P(alpha, zeta, K, R):
     bracket found. Then the edge itself:
     P_star is the P at which a multiplier of the map Phi0 + P c r^T (pencil) reaches the
     unit circle, solved inside the bracket: z = 1 or z = -1 with P = 1/w(z), w(z) = r^T (zI
-    - Phi0)^-1 c by complex elimination on the map, or z = e^(i theta) where Im w = 0, found
-    as a sign change of Im w near the angle of the multiplier of the map at the bracket's
-    midpoint closest to the circle (Durand-Kerner on its characteristic polynomial) and
-    narrowed by Illinois steps to adjacent doubles, some 20 evaluations of w; where that
-    yields no crossing in the bracket, as a sign change on 1024 cells log-uniform in theta
-    from pi*1e-07 to pi, narrowed alike (about 1100 evaluations; derive/unit_circle.py). The
-    smallest such P in the bracket (widened by 1e-10 relative) is the edge. Accurate to
-    about 1e-12 relative where the map is (checked against 50-digit spectral radii in
-    tests/test_own_sampled.py and tests/test_act_and_wait_edge.py).
+    - Phi0)^-1 c by complex elimination on (z - 1)I - D0 (D0 = Phi0 - I from the pencil, z -
+    1 = -2 sin^2(theta/2) + i sin theta: nothing of size 1 subtracted where Phi0 is near I),
+    or z = e^(i theta) where Im w = 0, found as a sign change of Im w near the angle of the
+    multiplier of the map at the bracket's midpoint closest to the circle (Durand-Kerner on
+    its characteristic polynomial) and narrowed by Illinois steps to adjacent doubles, some
+    20 evaluations of w; where that yields no crossing in the bracket, as a sign change on
+    1024 cells log-uniform in theta from pi*1e-07 to pi, narrowed alike (about 1100
+    evaluations; derive/unit_circle.py). The smallest such P in the bracket (widened by
+    1e-10 relative) is the edge. Accurate to about 1e-12 relative where the map is (checked
+    against 50-digit spectral radii in tests/test_own_sampled.py and
+    tests/test_act_and_wait_edge.py).
     The verdict stable it probes is accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
     The edge P_star is solved inside the bracket [P_max, P_unstable] of decided verdicts: measured
     in double (C and Python, python benchmarks/accuracy.py --searches --points 300 --seed 0) at 300
-    seeded points of its accurate domain against 50-digit references, P_star is at most 5.9e-12
+    seeded points of its accurate domain against 50-digit references, P_star is at most 1e-12
     relative from the 50-digit edge, the bracket at most 3.1e-06 wide relative to max(1,
     P_unstable), 0 wrong sides, 28 % undecided (status undecided).
 
@@ -1732,7 +1811,7 @@ Raises:
             else:
                 hi_ = mid_
     pencil_ = pencil(alpha, zeta, K, R)
-    edge_, found_ = _unit_circle_edge(pencil_["Phi0"], pencil_["col"][0], pencil_["row"][0], lo_, top_)
+    edge_, found_ = _unit_circle_edge(pencil_["D0"], pencil_["col"][0], pencil_["row"][0], lo_, top_)
     if not found_:
         raise Undecided("max_stable_P: no crossing of the unit circle found in the bracket [" + repr(lo_) + ", "
                         + repr(top_) + "]")

@@ -93,12 +93,14 @@ def functions(r: Steps) -> list[Function]:
                  "(12)", "Maximum steady-state force error relative to the Coulomb friction.",
                  domains={"P": "nonnegative"}, accuracy=Accuracy(1e-15)),
         Function("pencil", ("alpha", "zeta", "K", "R"),
-                 (Output("Phi0", r.mp.pencil[0], "the monodromy at P = 0"),
+                 (Output("D0", r.mp.pencil[0], "Phi0 - I: the monodromy at P = 0 less the identity, without "
+                         "forming Phi0 (its entries near 1 at short periods: A^h - I = Ahat integral of "
+                         "e^(Ahat s) ds)"),
                   Output("col", r.mp.pencil[1], "column c of Phi = Phi0 + P c r^T"),
                   Output("row", r.mp.pencil[2], "row r of Phi = Phi0 + P c r^T")),
                  "(4), (9)", "The monodromy as the pencil Phi0 + P c r^T, rank one in P (the gain enters through "
                  "u = P x alone): Psi (K = 1) or M padded with a zero multiplier (K >= R + 1).",
-                 domains=domain_k, constraints=structure, definitions=defs_ab + defs_m,
+                 domains=domain_k, constraints=structure, definitions=defs_ab + defs_m + r.mp.defs_shift,
                  accuracy=accuracy(("alpha", "zeta", "K", "R"))),
     ]
 

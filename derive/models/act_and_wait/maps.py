@@ -22,6 +22,7 @@ class Hold:
     """(19): A = e^Ahat and B = integral of e^(Ahat s) ds Bhat, and A^h for any real h."""
 
     power: Callable      # h -> A^h = e^(Ahat h)
+    less_identity: Callable  # h -> A^h - I = Ahat (integral of e^(Ahat s) ds), without forming A^h
     a_d: sp.Matrix       # A in closed form
     b_d: sp.Matrix       # B in closed form
     a_sym: sp.Matrix     # A in entry symbols a_ij
@@ -49,7 +50,8 @@ class Maps:
     monodromy: sp.Matrix  # Psi, or M padded with a zero multiplier
     defs_ab: tuple       # the entries of A, B as definitions
     defs_m: tuple        # the entries of A^K, A^(K-R-1) B as definitions
-    pencil: tuple        # Phi0, c, r of the monodromy Phi0 + P c r^T (rank one in P), by structure
+    pencil: tuple        # Phi0 - I, c, r of the monodromy Phi0 + P c r^T (rank one in P), by structure
+    defs_shift: tuple    # the diagonal entries of A - I, A^K - I as definitions (Phi0 - I without forming Phi0)
     pencil_ok: bool      # both maps are that pencil (expanded differences 0)
 
 
@@ -71,12 +73,16 @@ def hold(a_hat, b_hat, zeta) -> Hold:
         f0, f1, _, _ = modes(h)
         return f0 * sp.eye(2) + f1 * a_hat
 
+    def less_identity(h):
+        _, _, g0_h, g1_h = modes(h)
+        return a_hat * (g0_h * sp.eye(2) + g1_h * a_hat)
+
     _, _, g0, g1 = modes(1)
     a_d, b_d = power(1), (g0 * sp.eye(2) + g1 * a_hat) * b_hat
     a11, a12, a21, a22, b1, b2 = sp.symbols("a11 a12 a21 a22 b1 b2", real=True)
     a_sym, b_sym = sp.Matrix([[a11, a12], [a21, a22]]), sp.Matrix([b1, b2])
     entries = dict(zip((a11, a12, a21, a22, b1, b2), list(a_d) + list(b_d)))
-    return Hold(power=power, a_d=a_d, b_d=b_d, a_sym=a_sym, b_sym=b_sym, entries=entries)
+    return Hold(power=power, less_identity=less_identity, a_d=a_d, b_d=b_d, a_sym=a_sym, b_sym=b_sym, entries=entries)
 
 
 def maps(zoh: Hold, d_hat) -> Maps:
@@ -109,11 +115,18 @@ def maps(zoh: Hold, d_hat) -> Maps:
     monodromy = sp.Matrix(3, 3, lambda i, j: sp.Piecewise((psi_sym[i, j], continuous), (m_padded[i, j], True)))
     psi_pencil = discrete.gain_pencil(psi_sym, MODEL.parameter("P").symbol)
     m_pencil = discrete.gain_pencil(m_padded, MODEL.parameter("P").symbol)
-    pencil = tuple(_by_structure(a, b, continuous) for a, b in zip(psi_pencil[:3], m_pencil[:3]))
+    shift = sp.symbols("da11 da22 dp11 dp22", real=True)
+    near_one = (zoh.a_sym[0, 0], zoh.a_sym[1, 1], p11, p22)
+    less = (zoh.less_identity(1), zoh.less_identity(K))
+    defs_shift = tuple(zip(shift, (less[0][0, 0], less[0][1, 1], less[1][0, 0], less[1][1, 1])))
+    shifted = [discrete.shifted_pencil(p[0], dict(zip(near_one, shift))) for p in (psi_pencil, m_pencil)]
+    pencil = tuple(_by_structure(a, b, continuous) for a, b in zip([shifted[0], *psi_pencil[1:3]],
+                                                                    [shifted[1], *m_pencil[1:3]]))
     return Maps(psi_sym=psi_sym, cubic=cubic, m_blocks=m_blocks, m_sym=m_sym, m_entries=m_entries, m_closed=m_closed,
                 quadratic=quadratic, m_mat=m_mat, cubic_steps=cubic_steps, quad_steps=quad_steps,
                 continuous=continuous, stable=stable, charpoly=charpoly, monodromy=monodromy,
                 defs_ab=tuple(zoh.entries.items()), defs_m=tuple(m_entries.items()), pencil=pencil,
+                defs_shift=defs_shift,
                 pencil_ok=psi_pencil[3] and m_pencil[3])
 
 

@@ -1,0 +1,192 @@
+"""Sums that cancel at small arguments, rewritten for the printers without the
+cancellation: exp, sin, cos, sinh and cosh of an argument u are split into their Taylor
+polynomial of order m and the tail f(u) − T_m(u) (:class:`Tail`); where the Taylor
+polynomials of a sum's terms cancel exactly up to order m (e^x − 1, 1 − cos x, sinh x − x,
+e^x − 1 − x, ω e^{ζx} − ω cos ωx − ζ sin ωx, …), the sum is the sum of its terms' tails, each
+computed without cancellation (a series on the small side, :func:`lower`). Meant for the
+expressions the printers receive (:func:`derive.codegen.kernel`), never for a model's
+formulas; applied to the pencil of a search's edge (kernel's ``without_cancellation``). The rewrite is exact
+(:meth:`Tail.definition` gives back the sum). Knows no model."""
+from __future__ import annotations
+
+import functools
+
+import sympy as sp
+
+MAX_ORDER = 4
+"""The highest Taylor order tried: a sum whose polynomials cancel beyond it is left as it is."""
+SWITCH = {0: 2.0, 1: 2.0, 2: 2.0, 3: 3.0, 4: 3.0}
+"""By the tail's order m: |u| below which a tail is its series, above which it is computed
+directly (:meth:`Tail.direct`). Chosen with ``python benchmarks/tails.py --switches 1.5 2 3 4``,
+which measures both sides against the tail at 120 digits: the direct side's error falls as |u|
+grows (its terms cancel less; at 1.5 up to 33 ulps for m = 4), the series side's stays at 2-3 ulps
+(it is summed to 2^-60 of its first term); at these switches both are within 3 ulps for m <= 2 and
+within 4 for m = 3, 4 (2 and 3 would give up to 20 ulps on the direct side of m = 3, 4)."""
+SERIES_EPS = 2.0 ** -60
+"""The series stops where its next term is below this share of its first at the switch."""
+_X = sp.Dummy("x")
+
+
+class Tail(sp.Function):
+    """f(u) − T_m(u) for ``f`` = :attr:`base` (exp, sin, cos, sinh, cosh): arguments (m, u)."""
+
+    nargs = 2
+    base = None
+
+    def definition(self) -> sp.Expr:
+        """The tail as f(u) minus its Taylor polynomial (exact)."""
+        order, arg = self.args
+        return self.base(arg) - taylor(self.base, int(order), arg)
+
+    def direct(self) -> sp.Expr:
+        """The tail for large |u|: cos u − 1 as −2 sin²(u/2), which keeps its relative accuracy near
+        the zeros of cos u − 1; else :meth:`definition`."""
+        order, arg = self.args
+        if self.base in HALF_ANGLE and int(order) < 2:
+            return HALF_ANGLE[self.base](arg)
+        return self.definition()
+
+    def lowered(self) -> sp.Expr:
+        """The tail for the printers: its series where |u| < :data:`SWITCH`, else :meth:`direct`."""
+        order, arg = self.args
+        return sp.Piecewise((series(self.base, int(order), arg), sp.Abs(arg) < sp.Float(SWITCH[int(order)])),
+                            (self.direct(), True))
+
+    def _eval_is_real(self):
+        return self.args[1].is_real
+
+
+HALF_ANGLE = {sp.cos: lambda u: -2 * sp.sin(u / 2) ** 2}
+"""cos u − 1 without cancellation near its zeros u = 2πk (cosh u − 1 has none above the switch, and its
+direct form keeps libm's cosh, whose rounding a sum of large terms amplifies least)."""
+TAILS = {f: type(f"{f.__name__.capitalize()}Tail", (Tail,), {"base": f}) for f in (sp.exp, sp.sin, sp.cos,
+                                                                                   sp.sinh, sp.cosh)}
+"""The tail class of each function a sum's terms may carry."""
+
+
+COEFFICIENTS = 40
+"""How many Taylor coefficients :func:`coefficients` derives (more than any series needs)."""
+
+
+@functools.cache
+def coefficients(f) -> tuple:
+    """The first :data:`COEFFICIENTS` Taylor coefficients of ``f`` at 0, exact rationals (derived by
+    SymPy: the derivatives at 0 over k!)."""
+    found, derivative = [], f(_X)
+    for k in range(COEFFICIENTS):
+        found.append(sp.Rational(derivative.subs(_X, 0)) / sp.factorial(k))
+        derivative = derivative.diff(_X)
+    return tuple(found)
+
+
+def taylor(f, order: int, arg) -> sp.Expr:
+    """T_m(u): the Taylor polynomial of ``f`` of order ``order`` at ``arg``."""
+    return sp.Add(*(c * arg ** k for k, c in enumerate(coefficients(f)[:order + 1])))
+
+
+@functools.cache
+def series_terms(f, order: int, switch: float) -> tuple:
+    """(k, c_k) of the tail's series after order m up to where |c_k| s^k (s = ``switch``) is below
+    :data:`SERIES_EPS` of the first term's, the zero coefficients left out."""
+    k, found = order + 1, []
+    while True:
+        c = coefficients(f)[k]
+        if c != 0:
+            if found and abs(float(c)) * switch ** k < SERIES_EPS * abs(float(found[0][1])) * switch ** found[0][0]:
+                return tuple(found)
+            found.append((k, c))
+        k += 1
+
+
+def series(f, order: int, arg, switch: float | None = None) -> sp.Expr:
+    """The tail's series in Horner form: u^k0 (c0 + v (c1 + v (…))), v = u or u² (the step
+    of the nonzero coefficients' powers), long enough for |u| up to ``switch`` (default :data:`SWITCH`)."""
+    terms = series_terms(f, order, SWITCH[order] if switch is None else switch)
+    step = terms[1][0] - terms[0][0] if len(terms) > 1 else 1
+    v = arg ** step
+    nested = terms[-1][1]
+    for _, c in reversed(terms[:-1]):
+        nested = c + v * nested
+    return arg ** terms[0][0] * nested
+
+
+def _split(term) -> tuple:
+    """A term as (coefficient, f, u) where it is a coefficient times f(u) of one function
+    of :data:`TAILS`, or (term, None, None)."""
+    factors = sp.Mul.make_args(term)
+    calls = [a for a in factors if a.func in TAILS]
+    if len(calls) != 1:
+        return term, None, None
+    call = calls[0]
+    rest = sp.Mul(*(a for a in factors if a is not call))
+    if rest.has(*TAILS):
+        return term, None, None
+    return rest, call.func, call.args[0]
+
+
+def _without_cancellation(add: sp.Add) -> sp.Expr:
+    """``add`` as the sum of its terms' tails of order m where its terms' Taylor polynomials
+    of order m cancel exactly (the last of the first run of such orders up to
+    :data:`MAX_ORDER`: e^x − 1 − x cancels at order 1, not 0), else ``add`` itself. The
+    cancelling polynomials are gone exactly; at large arguments each tail is its function's
+    value less a polynomial much smaller than it. What is left: a sum whose tails cancel
+    partly at the next order (a different sum of their leading terms), and one whose
+    polynomials never cancel exactly (e^x − 1 − x/2), are as accurate as before."""
+    split = [_split(t) for t in add.args]
+    if not any(f for _, f, _ in split):
+        return add
+    cancelled = None
+    for order in range(MAX_ORDER + 1):
+        if _vanishes([c * (taylor(f, order, u) if f else 1) for c, f, u in split]):
+            cancelled = order
+        elif cancelled is not None:
+            break
+    if cancelled is None:
+        return add
+    return sp.Add(*(c * _tail(f, cancelled, u) for c, f, u in split if f))
+
+
+def _vanishes(terms: list) -> bool:
+    """Whether the sum of ``terms`` is 0: decided by its value at a fixed point of its symbols
+    (30 digits, the k-th symbol by name at 1/2 + sqrt(k + 2)/7) where that is not 0 relative to
+    the terms, else by its expanded form (exact)."""
+    symbols = sorted(set().union(*(sp.sympify(t).free_symbols for t in terms)), key=lambda s: s.name)
+    point = {s: sp.Rational(1, 2) + sp.sqrt(k + 2) / 7 for k, s in enumerate(symbols)}
+    values = [sp.N(t, 30, subs=point) for t in terms]
+    if all(v.is_number for v in values):
+        if abs(sp.Add(*values)) > sp.Float(1e-20, 30) * sp.Add(*(abs(v) for v in values)):
+            return False
+    return sp.expand(sp.Add(*terms)) == 0
+
+
+def _tail(f, order: int, arg) -> sp.Expr:
+    """f(u) − T_m(u) as a :class:`Tail`, or f(u) itself where T_m is 0 (sin and sinh at m = 0)."""
+    return f(arg) if taylor(f, order, arg) == 0 else TAILS[f](order, arg)
+
+
+@functools.lru_cache(maxsize=4096)
+def rewrite(expr):
+    """``expr`` with every sum that cancels at small arguments rewritten
+    (:func:`_without_cancellation`), inside out; deterministic, exact."""
+    if not isinstance(expr, sp.Basic) or expr.is_Atom:
+        return expr
+    args = tuple(rewrite(a) for a in expr.args)
+    if args != expr.args:
+        expr = expr.func(*args)
+    return _without_cancellation(expr) if expr.is_Add else expr
+
+
+def exact(expr):
+    """``expr`` with every :class:`Tail` replaced by its definition (the sum before :func:`rewrite`)."""
+    return expr.xreplace({t: t.definition() for t in expr.atoms(Tail)})
+
+
+def lower(expr):
+    """``expr`` with every :class:`Tail` as the Piecewise the printers print (:meth:`Tail.lowered`)."""
+    return expr.xreplace({t: t.lowered() for t in expr.atoms(Tail)})
+
+
+def accurate(expr):
+    """What the printers would print: :func:`rewrite`, then :func:`lower`."""
+    return lower(rewrite(expr))
+

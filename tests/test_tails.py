@@ -1,0 +1,106 @@
+"""The codegen rewrite of sums that cancel at small arguments (derive/codegen/tails.py): exact
+(the tails' definitions give back the sum), only where the Taylor polynomials cancel,
+deterministic, and accurate to a few ulps against mpmath where the closed form loses digits;
+each tail's series and direct sides within 4 ulps at its switch (benchmarks/tails.py measures
+the same at more points)."""
+from __future__ import annotations
+
+import math
+
+import mpmath as mp
+import numpy as np
+import pytest
+import sympy as sp
+
+from derive.codegen import tails
+
+x = sp.Symbol("x", positive=True)
+z = sp.Symbol("z", positive=True)
+w = sp.sqrt(1 - z**2)
+u = sp.Symbol("u", real=True)
+
+CANCELLING = [
+    sp.exp(x) - 1 - x,
+    sp.exp(x) - 1,
+    1 - sp.cos(x),
+    sp.sinh(x) - x,
+    sp.cosh(x) - 1,
+    x - sp.sin(x),
+    # the underdamped hold's first entry of B: e^{-zx} (w e^{zx} - z sin wx - w cos wx) / (w x^2)
+    (w * sp.exp(z * x) - z * sp.sin(w * x) - w * sp.cos(w * x)) * sp.exp(-z * x) / (w * x**2),
+    # and its second entry's bracket, whose polynomials cancel at order 0 only
+    -z**2 * sp.sin(w * x) + z * w * sp.exp(z * x) - z * w * sp.cos(w * x) + sp.sin(w * x) / 2,
+    # a coefficient that the order-1 polynomial cancels with everything else
+    sp.expand(sp.Symbol("p") * (sp.exp(x) - 1 - x)),
+    # the overdamped one
+    (sp.sqrt(z**2 - 1) * sp.exp(z * x) - z * sp.sinh(sp.sqrt(z**2 - 1) * x)
+     - sp.sqrt(z**2 - 1) * sp.cosh(sp.sqrt(z**2 - 1) * x)) / x**2,
+]
+"""Sums whose terms cancel at small x."""
+KEPT = [sp.exp(x) + 1, sp.sin(x) * sp.cos(z) + x, sp.exp(x) - 2, sp.cos(x) + z, sp.exp(x) - 1 - x / 2]
+"""Sums without a cancelling Taylor polynomial (the last cancels only partly: e^x − 1 against a
+lower-order term, which the rewrite does not see), left as they are."""
+
+
+@pytest.mark.parametrize("expr", CANCELLING, ids=str)
+def test_the_rewrite_is_exact_and_uses_tails(expr):
+    rewritten = tails.rewrite(expr)
+    assert rewritten.atoms(tails.Tail)
+    assert sp.expand(tails.exact(rewritten) - expr) == 0
+
+
+@pytest.mark.parametrize("expr", KEPT, ids=str)
+def test_sums_that_do_not_cancel_are_kept(expr):
+    assert tails.rewrite(expr) == expr
+
+
+def test_the_rewrite_is_deterministic():
+    tails.rewrite.cache_clear()
+    first = [sp.srepr(tails.accurate(e)) for e in CANCELLING]
+    tails.rewrite.cache_clear()
+    assert [sp.srepr(tails.accurate(e)) for e in CANCELLING] == first
+
+
+def _ulps(expr, symbols, points) -> float:
+    """The largest error of the lowered expression in double against the original at 120 digits, in ulps."""
+    double = sp.lambdify(symbols, tails.accurate(expr), "math")
+    exact = sp.lambdify(symbols, expr, "mpmath")
+    worst = 0.0
+    with mp.workdps(120):
+        for point in points:
+            reference = exact(*(mp.mpf(v) for v in point))
+            worst = max(worst, float(abs((double(*point) - reference) / reference)) / 2.0 ** -53)
+    return worst
+
+
+@pytest.mark.parametrize("expr", CANCELLING[:6], ids=str)  # one symbol each
+def test_the_lowered_sum_is_accurate_at_small_arguments(expr):
+    points = [(v,) for v in np.geomspace(1e-7, 5.0, 40)]
+    assert _ulps(expr, (x,), points) <= 4
+
+
+def test_the_hold_entry_is_accurate_where_its_closed_form_lost_digits():
+    """The closed form loses about 2 / x^2 ulps (x = 2 pi alpha: 1.9e-13 relative at alpha = 2e-3)."""
+    expr = CANCELLING[6]
+    points = [(xv, zv) for xv in np.geomspace(2 * math.pi * 1e-3, 2 * math.pi * 0.05, 6) for zv in (1e-3, 0.03, 0.5)]
+    assert _ulps(expr, (x, z), points) <= 8
+    plain = sp.lambdify((x, z), expr, "math")
+    with mp.workdps(120):
+        xv, zv = 2 * math.pi * 2e-3, 0.01
+        reference = sp.lambdify((x, z), expr, "mpmath")(mp.mpf(xv), mp.mpf(zv))
+        assert abs(plain(xv, zv) / reference - 1) > 1e-14  # what the rewrite removes
+
+
+@pytest.mark.parametrize("f", list(tails.TAILS), ids=lambda f: f.__name__)
+@pytest.mark.parametrize("order", range(tails.MAX_ORDER + 1))
+def test_both_sides_of_every_tail_are_within_4_ulps_at_its_switch(f, order):
+    s = tails.SWITCH[order]
+    tail = tails.TAILS[f](order, u)
+    below = [sign * v for v in np.geomspace(1e-3 * s, s, 12)[:-1] for sign in (1, -1)]
+    above = [sign * v for v in np.linspace(s, 8 * s, 12) for sign in (1, -1)]
+    for lowered, points in ((tails.series(f, order, u), below), (tail.direct(), above)):
+        double = sp.lambdify(u, lowered, "math")
+        exact = sp.lambdify(u, tail.definition(), "mpmath")
+        with mp.workdps(120):
+            errors = [float(abs(double(v) / exact(mp.mpf(v)) - 1)) / 2.0 ** -53 for v in points]
+        assert max(errors) <= 4, (f, order)
