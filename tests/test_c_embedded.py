@@ -13,6 +13,7 @@
 from __future__ import annotations
 
 import ctypes
+import functools
 import json
 import math
 import os
@@ -463,14 +464,21 @@ def test_c_backend_equals_python_backend(model, name):
     assert finite > 0, "every output infinite: the comparison proved nothing"
 
 
+@functools.cache
+def _python_outputs(model: str, name: str, seed: int) -> tuple:
+    """(point, :func:`_evaluate` of the Python backend) at the seeded random points: the
+    reference both compilers' builds are compared with, computed once."""
+    return tuple((point, _evaluate(model, name, "python", point))
+                 for point in vp.random_points(model, name, RANDOM_POINTS, seed=seed))
+
+
 @pytest.mark.parametrize("compiler", ["gcc", "clang"])
 @pytest.mark.parametrize("model, name", FUNCTIONS, ids=FUNCTION_IDS)
 def test_each_compiler_build_equals_python_backend(load, model, name, compiler):
     """The gcc and the clang build (-O2) agree with the Python backend too."""
     spec = vp.spec(model, name)
     mismatches = []
-    for point in vp.random_points(model, name, RANDOM_POINTS, seed=1000 + _seed(model, name)):
-        py = _evaluate(model, name, "python", point)
+    for point, py in _python_outputs(model, name, 1000 + _seed(model, name)):
         status, outputs = _c_call(load(model, compiler), spec, vp.inputs(model, name, point))
         if py is None:
             assert status == Status.EUNDECIDED and _all_nan(outputs), point

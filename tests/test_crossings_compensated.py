@@ -51,9 +51,11 @@ def _axis_by_the_steps(c, w):
     return re + rel, im + iml, dre, dim
 
 
-def test_the_written_out_axis_and_slope_are_the_steps_bit_for_bit():
+@pytest.mark.parametrize("cases", [4000, pytest.param(20000, marks=pytest.mark.slow)])
+def test_the_written_out_axis_and_slope_are_the_steps_bit_for_bit(cases):
     """The scan's inner loop (``_axis``, ``_slope`` on ``_slope_terms``) computes the same doubles as the
-    error-free steps composed, signed zeros, infinities, NaN and the split limit included."""
+    error-free steps composed, signed zeros, infinities, NaN and the split limit included (seeded random
+    cases: the default run the first 4000, the slow tier all 20000)."""
     rng = np.random.default_rng(23)
     special = (0.0, -0.0, math.inf, -math.inf, math.nan, gain_delay.SPLIT_LIMIT, -2.0 * gain_delay.SPLIT_LIMIT, 1e-310)
 
@@ -63,7 +65,7 @@ def test_the_written_out_axis_and_slope_are_the_steps_bit_for_bit():
         return float(rng.choice((-1.0, 1.0)) * 10.0 ** rng.uniform(-300.0, 300.0 if rng.random() < 0.3 else 20.0))
 
     bits = np.array  # compared as the doubles' bit patterns: NaN and signed zeros exactly
-    for _ in range(20000):
+    for _ in range(cases):
         c = [value() for _ in range(int(rng.integers(1, 9)))]
         w = abs(value()) if rng.random() < 0.9 else value()
         assert bits(gain_delay._axis(c, w)).view(np.uint64).tolist() == \

@@ -43,12 +43,13 @@ def _random_drill(n, seed):
 
 
 def _lobe_delays(params, taus):
-    """Delays just before and after each jump of f*(tau) on the grid (a lobe opening), by bisection."""
+    """Delays just before and after each jump of f*(tau) on the grid (a lobe opening), by bisection
+    to 1e-7 of the delay (the points lie 1e-6 outside the bracket)."""
     values = [api.evaluate("drill", "fstar_exact", tau=t, **params)["fstar_exact"] for t in taus]
     found = []
     for a, b, fa, fb in zip(taus[:-1], taus[1:], values[:-1], values[1:]):
         if abs(fb / fa - 1) > 0.3:
-            for _ in range(40):
+            while b - a > 1e-7 * b:
                 mid = 0.5 * (a + b)
                 fm = api.evaluate("drill", "fstar_exact", tau=mid, **params)["fstar_exact"]
                 if abs(fm / fa - 1) < abs(fm / fb - 1):

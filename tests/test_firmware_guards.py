@@ -58,32 +58,30 @@ def test_fast_math_is_an_error(tmp_path):
         assert done.returncode != 0 and "do not compile the generated C with -ffast-math" in done.stderr, flag
 
 
-def _library_and_callers(cc: str, folder: Path) -> dict[str, Path]:
-    objects = {}
+@pytest.fixture(scope="module")
+def objects(compiled_c, tmp_path_factory) -> dict[str, Path]:
+    """The model's object and a caller's in each scalar type, under the host flags: the
+    session's objects (tests/conftest.py compiled_c; the model's is test_c_embedded's), built
+    once for the module's tests."""
+    cc, folder, built = _gcc(), tmp_path_factory.mktemp("guards"), {}
     for real in ("double", "float"):
-        objects[f"lib_{real}"] = folder / f"{MODEL}_{real}.o"
-        done = _compile(cc, fw.C_DIR / f"{MODEL}.c", objects[f"lib_{real}"], f"-DFORCESTAB_REAL={real}")
-        assert done.returncode == 0, done.stderr
+        built[f"lib_{real}"] = compiled_c.object(cc, fw.host_flags(real), fw.C_DIR / f"{MODEL}.c")
         caller = folder / f"caller_{real}.c"
         caller.write_text(CALLER.format(real=real), encoding="utf-8")
-        objects[f"caller_{real}"] = folder / f"caller_{real}.o"
-        done = _compile(cc, caller, objects[f"caller_{real}"], f"-DFORCESTAB_REAL={real}")
-        assert done.returncode == 0, done.stderr
-    return objects
+        built[f"caller_{real}"] = compiled_c.object(cc, [*fw.host_flags(real), f"-I{fw.C_DIR}"], caller)
+    return built
 
 
-def test_a_caller_of_the_other_scalar_type_fails_to_link(tmp_path):
+def test_a_caller_of_the_other_scalar_type_fails_to_link(tmp_path, objects):
     cc = _gcc()
-    objects = _library_and_callers(cc, tmp_path)
     main = tmp_path / "main.c"
     main.write_text("int call_double(void);\nint main(void) { return call_double(); }\n", encoding="utf-8")
     done = fw.run([cc, main, objects["caller_double"], objects["lib_float"], "-lm", "-o", tmp_path / "mixed"])
     assert done.returncode != 0 and "forcestab_act_and_wait_dimensionless_double" in done.stderr, done.stderr
 
 
-def test_float_and_double_builds_share_one_image(tmp_path):
+def test_float_and_double_builds_share_one_image(tmp_path, objects):
     cc = _gcc()
-    objects = _library_and_callers(cc, tmp_path)
     main = tmp_path / "main.c"
     main.write_text("int call_double(void);\nint call_float(void);\n"
                     "int main(void) { return call_double() + call_float(); }\n", encoding="utf-8")
@@ -100,10 +98,8 @@ def test_float_and_double_builds_share_one_image(tmp_path):
         assert a == pytest.approx(alpha, rel=tolerance) and z == pytest.approx(zeta, rel=tolerance), (real, a, z)
 
 
-def test_every_global_symbol_carries_the_scalar_type(tmp_path):
-    cc = _gcc()
+def test_every_global_symbol_carries_the_scalar_type(objects):
     nm = fw.tool("nm") or pytest.skip("nm not found on PATH")
-    objects = _library_and_callers(cc, tmp_path)
     for real in ("double", "float"):
         names = [line.split()[-1] for line in fw.run([nm, "-g", "--defined-only", objects[f"lib_{real}"]])
                  .stdout.splitlines()]

@@ -24,11 +24,28 @@ def _measure(D, N, g, discrete):
     return float((np.abs(roots) if discrete else roots.real).max())
 
 
-def _scanned(fun, lo, hi, points):
-    """The brute force: the smallest of ``points`` equidistant values, then golden-section
-    search in its bracket to 1e-13 of the range: (measure, gain)."""
+def _measures(D, N, gains, discrete):
+    """``_measure`` at every gain of ``gains`` in one batch: the eigenvalues of the stacked
+    companion matrices np.roots builds (the same matrices, so the same roots); a gain whose
+    polynomial ends in a zero coefficient (np.roots strips it) by ``_measure`` itself."""
+    coefficients = np.array([np.polyadd(D, g * np.asarray(N, float)) for g in gains])
+    n = coefficients.shape[1] - 1
+    companion = np.zeros((len(gains), n, n))
+    companion[:, 1:, :-1] = np.eye(n - 1)
+    companion[:, 0, :] = -coefficients[:, 1:] / coefficients[:, :1]
+    roots = np.linalg.eigvals(companion)
+    values = (np.abs(roots) if discrete else roots.real).max(axis=1)
+    for i in np.flatnonzero((coefficients[:, -1] == 0) | (coefficients[:, 0] == 0)):
+        values[i] = _measure(D, N, gains[i], discrete)
+    return values
+
+
+def _scanned(fun, lo, hi, points, grid=None):
+    """The brute force: the smallest of ``points`` equidistant values (``grid``: ``fun`` at
+    every gain at once), then golden-section search in its bracket to 1e-13 of the range:
+    (measure, gain)."""
     gains = np.linspace(lo, hi, points)
-    values = np.array([fun(g) for g in gains])
+    values = grid(gains) if grid is not None else np.array([fun(g) for g in gains])
     i = int(np.argmin(values))
     a, b = gains[max(i - 1, 0)], gains[min(i + 1, points - 1)]
     ratio = (math.sqrt(5.0) - 1.0) / 2.0
@@ -64,7 +81,8 @@ def test_the_counterexample_is_a_real_root_level_with_a_pair_to_50_digits():
     assert abs(found.measure - float(sigma)) <= 1e-12 * abs(float(sigma))
     # what the docs state: -0.4617 at 0.3124, better than every multiple-root gain and end
     assert round(found.measure, 4) == -0.4618 and round(found.gain, 4) == 0.3124
-    scan, _ = _scanned(lambda x: _measure(D3, N3, x, False), 0.0, 5.0, 2001)
+    scan, _ = _scanned(lambda x: _measure(D3, N3, x, False), 0.0, 5.0, 2001,
+                       lambda gains: _measures(D3, N3, gains, False))
     assert found.measure <= scan + 1e-12
 
 
@@ -95,7 +113,8 @@ def _check_against_the_scan(D, N, lo, hi, discrete):
     # the solved measure is the polynomial's at the solved gain (numpy roots, no polishing) ...
     assert _measure(D, N, best.gain, discrete) == pytest.approx(best.measure, abs=1e-7 * scale)
     # ... and no gain of the brute force does better
-    scan, gain = _scanned(lambda g: _measure(D, N, g, discrete), lo, hi, 2001)
+    scan, gain = _scanned(lambda g: _measure(D, N, g, discrete), lo, hi, 2001,
+                          lambda gains: _measures(D, N, gains, discrete))
     assert best.measure <= scan + 1e-9 * scale, (D, N, hi, discrete, best, gain)
     return best.kind
 
