@@ -26,12 +26,14 @@ def test_companion_matrix():
 
 def test_expanded_determinant_is_the_expanded_berkowitz_determinant():
     """Same value and same form as sp.expand(det(method="berkowitz")): odd and even sizes,
-    exponentials of delays (each its own generator), rational numbers, a non-polynomial
+    exponentials of delays (each its own generator), rational numbers, entries with
+    monomial denominators (Laurent polynomials: the field of fractions), a non-polynomial
     entry (Berkowitz on expressions then), the empty matrix."""
     lam, tau, T = sp.symbols("lambda tau T", positive=True)
     e = sp.exp(-lam * tau)
     cases = [sp.Matrix([[m * lam**2 + c * lam + k, -k * e], [-k, m * lam**2 + k * e**2]]),
              sp.Matrix([[lam, 1, 0], [0, lam, 1], [k / 3, c * e, lam + s * sp.exp(-lam * T)]]),
+             sp.Matrix([[lam + c / m, -k / (2 * m**2) * e, 0], [k / m, lam, s / c], [0, -e / m, lam + k / (m * c)]]),
              sp.Matrix([[1 / (1 + lam * T), k], [c, lam]]), sp.Matrix([[k]])]
     for a in cases:
         expected = sp.expand(a.det(method="berkowitz"))

@@ -3,7 +3,12 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.symbolic.zero import is_zero, vanishes_by_pythagoras
+from derive.symbolic.zero import (
+    is_zero,
+    vanishes_by_pythagoras,
+    vanishes_modulo_square_roots,
+    vanishes_with_square_roots,
+)
 
 
 def test_is_zero_answers_as_simplify_does():
@@ -27,3 +32,21 @@ def test_vanishes_by_pythagoras_proves_only_zeros():
     others = [sp.sin(t)**2 - sp.cos(t), sp.sin(t + tau) - sp.sin(t) * sp.cos(tau), sp.exp(t) * sp.sin(t)**2 - 1, t - 1]
     assert all(vanishes_by_pythagoras(e) and sp.simplify(e) == 0 for e in zeros)
     assert not any(vanishes_by_pythagoras(e) for e in others)
+
+
+def test_vanishes_modulo_square_roots_proves_only_zeros():
+    """True only for differences that are 0 with √b as a root r of r² = b (a root of a
+    discriminant in a quotient, its odd powers, an exponential beside it); False for
+    nonzero ones (a root of a product is not the product of the roots) and where it
+    does not apply (nested roots, inexact numbers)."""
+    x, y, lam, tau = sp.symbols("x y lambda tau")
+    r = sp.sqrt(x**2 + 4 * y)
+    root = (-x + r) / 2
+    e = sp.exp(-lam * tau)
+    zeros = [root**2 + x * root - y, (x + r) * (x - r) * e + 4 * y * e, 2 * y / (x + r) - root,
+             1 / (x - r) + (x + r) / (4 * y), sp.Integer(0)]
+    others = [root**2 - y, sp.sqrt(x * y) - sp.sqrt(x) * sp.sqrt(y), sp.sqrt(1 + sp.sqrt(x)) - x,
+              sp.Float(0.5) * r - x, x - y]
+    assert all(vanishes_modulo_square_roots(e) and vanishes_with_square_roots(e) for e in zeros)
+    assert all(sp.simplify(e) == 0 for e in zeros)
+    assert not any(vanishes_modulo_square_roots(e) for e in others)

@@ -7,6 +7,7 @@ from sympy.polys.constructor import construct_domain
 from sympy.polys.matrices import DomainMatrix
 
 from .mechanics import TIME, apply_signals
+from .zero import is_zero
 
 LAMBDA = sp.Symbol("lambda")
 
@@ -22,8 +23,7 @@ def characteristic_matrix(equations, unknowns, lam=LAMBDA, t=TIME) -> sp.Matrix:
         e = sp.expand(sp.powsimp(sp.expand(apply_signals(eq, ansatz, t) * sp.exp(-lam * t))))
         e = sp.expand(sp.powsimp(e))
         row = [e.coeff(a) for a in amplitudes]
-        rest = sp.simplify(e - sum(c * a for c, a in zip(row, amplitudes)))
-        if rest != 0 or any(r.has(t) for r in row):
+        if not is_zero(e - sum(c * a for c, a in zip(row, amplitudes))) or any(r.has(t) for r in row):
             raise ValueError(f"equation is not linear homogeneous time-invariant: {eq}")
         rows.append([sp.expand(sp.powsimp(c)) for c in row])
     return sp.Matrix(rows)
@@ -114,8 +114,9 @@ def expanded_determinant(matrix: sp.Matrix) -> sp.Expr:
     polynomials in their symbols and exponentials, computed exactly in the polynomial ring
     they span (each exponential a generator of its own, put back afterwards): the expanded
     form of a polynomial is unique, so the value and its form are the same, without the
-    expansion of the cofactor products. Entries that are not polynomial take Berkowitz's
-    route on expressions."""
+    expansion of the cofactor products. Entries with monomial denominators (Laurent
+    polynomials) go the same way in the field of fractions, the result expanded; other
+    entries take Berkowitz's route on expressions."""
     size = matrix.shape[0]
     if size == 0:
         return sp.Integer(1)
@@ -123,13 +124,16 @@ def expanded_determinant(matrix: sp.Matrix) -> sp.Expr:
     exponentials = sorted(set().union(*(e.atoms(sp.exp) for e in entries)), key=sp.default_sort_key)
     marks = {e: sp.Dummy(f"E{i}") for i, e in enumerate(exponentials)}
     domain, values = construct_domain([e.xreplace(marks) for e in entries])
-    if not (domain.is_ZZ or domain.is_QQ or domain.is_PolynomialRing):
+    laurent = domain.is_FractionField and all(v.denom.is_monomial for v in values)
+    if not (domain.is_ZZ or domain.is_QQ or domain.is_PolynomialRing or laurent):
         return sp.expand(matrix.det(method="berkowitz"))
     # det(-A) = (-1)^n det A is the constant coefficient of det(lambda I - A): Berkowitz's
     # division-free recursion in the ring (faster there than fraction-free elimination).
     constant = DomainMatrix([values[i * size:(i + 1) * size] for i in range(size)], (size, size), domain).charpoly()[-1]
-    det = constant if size % 2 == 0 else -constant
-    return domain.to_sympy(det).xreplace({m: e for e, m in marks.items()})
+    det = domain.to_sympy(constant if size % 2 == 0 else -constant).xreplace({m: e for e, m in marks.items()})
+    # Entries with monomial denominators (Laurent polynomials) have a Laurent polynomial as
+    # determinant, whose expanded form is as unique as a polynomial's.
+    return sp.expand(det) if laurent else det
 
 
 def is_characteristic_polynomial(matrix: sp.Matrix, coefficients) -> bool:

@@ -153,10 +153,13 @@ def rounding_bound(expr) -> sp.Expr:
     moduli of its expanded terms (the standard bound γ_k Σ|terms| of a sum of products,
     with a margin for the evaluation order that common subexpressions give), u the unit
     roundoff of the scalar type the code computes in (FORCESTAB_UNIT_ROUNDOFF)."""
-    poly = sp.Poly(sp.expand(expr), *sorted(sp.expand(expr).free_symbols, key=sp.default_sort_key))
+    expanded = sp.expand(expr)
+    poly = sp.Poly(expanded, *sorted(expanded.free_symbols, key=sp.default_sort_key))
     if poly.is_zero:
         return sp.Integer(0)
-    moduli = sum(abs(c) * sp.Mul(*[g**e for g, e in zip(poly.gens, m)]) for m, c in poly.terms())
+    # One Add of all the terms (the same canonical sum as adding them one by one, without
+    # re-flattening the growing partial sums).
+    moduli = sp.Add(*[abs(c) * sp.Mul(*[g**e for g, e in zip(poly.gens, m)]) for m, c in poly.terms()])
     count = len(poly.terms()) + poly.total_degree()
     return sp.Float(SAFETY * count, 3) * real_constant("FORCESTAB_UNIT_ROUNDOFF") * moduli
 

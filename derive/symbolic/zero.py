@@ -37,3 +37,41 @@ def vanishes_by_pythagoras(expr) -> bool:
         return False
     _, remainder = sp.reduced(numerator, [s**2 + c**2 - 1 for s, c in zip(sines, cosines)], *sines, *cosines)
     return remainder == 0
+
+
+def vanishes_modulo_square_roots(expr) -> bool:
+    """A cheap exact proof that ``expr`` is identically 0 where it is defined when its only
+    irrational parts are square roots √b of radicands b free of roots: each √b becomes a
+    variable r (an odd power √b^p becomes r^p), the numerator of the rational function
+    (over ℤ, every other atom an indeterminate of its own) is reduced modulo r² − b of
+    each radicand (those relations, their leading terms r² coprime, are a Gröbner basis
+    with the r's first, so the remainder is the normal form). A zero remainder makes the
+    numerator a multiple of the relations, so it vanishes at r = √b: True proves 0; False
+    says nothing (roots of other kinds, nested roots, inexact coefficients): ask
+    :func:`sympy.simplify` then."""
+    expr = sp.sympify(expr)
+    if expr == 0:
+        return True
+    halves = {a for a in expr.atoms(sp.Pow) if a.exp.is_Rational and a.exp.q == 2}
+    radicands = sorted({a.base for a in halves}, key=sp.default_sort_key)
+    if not radicands or expr.has(sp.Float) or any(b.has(*halves) for b in radicands):
+        return False
+    roots = [sp.Dummy(f"r{i}") for i in range(len(radicands))]
+    numerator = sp.numer(sp.together(expr.xreplace({a: roots[radicands.index(a.base)]**a.exp.p for a in halves})))
+    others = sorted((numerator.free_symbols - set(roots)) | numerator.atoms(sp.Function), key=sp.default_sort_key)
+    try:
+        gens = [*roots, *others]
+        numerator = sp.Poly(numerator, *gens, domain=sp.ZZ)
+        relations = [sp.Poly(r**2 - b, *gens, domain=sp.ZZ) for r, b in zip(roots, radicands)]
+    except (sp.PolynomialError, sp.CoercionFailed):
+        return False
+    _, remainder = sp.reduced(numerator, relations, *gens)
+    return remainder.is_zero
+
+
+def vanishes_with_square_roots(expr) -> bool:
+    """``sp.simplify(expr) == 0``'s answer for an expression with square roots (e.g. a
+    difference after values with a root of a discriminant are substituted): the proof
+    modulo r² = b (:func:`vanishes_modulo_square_roots`) first, ``simplify`` only where
+    that proof does not apply."""
+    return vanishes_modulo_square_roots(expr) or sp.simplify(expr) == 0

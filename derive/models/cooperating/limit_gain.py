@@ -138,8 +138,10 @@ def _in_groups(edge: sp.Min, dimensional: dict) -> sp.Min:
     definition in ``dimensional``, argument by argument. The groups vary independently over
     the positive numbers as the table's quantities do, so two edges that Min could not order
     over the groups stay unordered: the Min is rebuilt unevaluated (SymPy's evaluation
-    would only try again, at length, to order them)."""
-    return sp.Min(*(e.subs(dimensional) for e in edge.args), evaluate=False)
+    would only try again, at length, to order them). The groups are symbols and their
+    definitions free of them: replaced all at once (what subs gives, without its evaluation
+    after each group in turn)."""
+    return sp.Min(*(e.xreplace(dimensional) for e in edge.args), evaluate=False)
 
 
 def critical_gain(sc: Scaled, lg: LimitGain, sd: SmallDelay, nf: NoForceFeedback) -> CriticalGain:

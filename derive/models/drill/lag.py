@@ -64,7 +64,10 @@ def lag(sc: Scaled) -> Lag:
     edge = criteria.stable_edge_of_quadratic(A_, B_, C_)
     fstar = edge.subs({A_: a_, B_: b_, C_: c_}, simultaneous=True)
     root_branch = edge.args[0][0]
-    series = expansion.terms_below(root_branch.subs({A_: a0_, B_: b0_, C_: c0_}), tau, 1)
+    # The root moved to the numerator (radsimp, then cancel: the same function of tau,
+    # so the same expansion) spares nseries the series of a quotient by B + sqrt(B^2 - 4AC).
+    rationalized = sp.cancel(sp.radsimp(root_branch.subs({A_: a0_, B_: b0_, C_: c0_})))
+    series = expansion.terms_below(rationalized, tau, 1)
     fstar_asym = sp.expand(sp.simplify(series))
 
     # tau = 0: P3 and its Hurwitz minor Delta2 (21)-(22).
@@ -86,7 +89,9 @@ def dimensional(ph: Physics, sc: Scaled, lg: Lag) -> Dimensional:
     table = {q: e.subs(values) for q, e in raw.items()}
     expand_defs = {M1: definitions[M1], d2: definitions[d2], d1: definitions[d1]}
     dimensional = {g: d.subs(expand_defs).subs(rho, definitions[rho]) for g, d in groups.items()}
-    kf_star = lg.fstar.subs(dimensional) / raw[d1]
+    # The groups are symbols and their definitions free of them: replaced all at once
+    # (the Piecewise that subs gives, without its evaluation after each group in turn).
+    kf_star = lg.fstar.xreplace(dimensional) / raw[d1]
     kf_star_asym = sp.expand(lg.fstar_asym.subs({alpha: groups[alpha], mu: groups[mu], tau: groups[tau]}) / d1)
     return Dimensional(raw=raw, table=table, expand_defs=expand_defs, dimensional=dimensional, kf_star=kf_star,
                        kf_star_asym=kf_star_asym)

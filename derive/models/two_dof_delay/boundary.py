@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...symbolic import charpoly
+from ...symbolic import charpoly, zero
 from .. import _two_dof as two_dof
 from .parameters import MODEL
 from .physics import Characteristic
@@ -84,7 +84,7 @@ def curves(ph: two_dof.Physics, ch: Characteristic) -> Curves:
     (asym_sq,) = sp.solve(n_p.subs(lam, sp.I * omega), omega**2)
     den_modal = sp.fraction(sp.together(p_n_modal))[1]
     modal_asym = sp.solve(sp.expand(den_modal), omega**2)
-    modal_asym_check = sp.simplify(ph.modal_values(modal_asym[0]) - k / m) == 0 if modal_asym else False
+    modal_asym_check = zero.vanishes_with_square_roots(ph.modal_values(modal_asym[0]) - k / m) if modal_asym else False
     static = sp.solve(sp.factor(ch.k_phys.det().subs(lam, 0)), P)
     d0_zeros_modal = sp.factor(d0_m.subs(lam, sp.I * omega))
     return Curves(charfun_modal=charfun_modal, re_p=re_p, im_p=im_p, im_factors=im_factors, tau_n=tau_n,

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ...symbolic import charpoly
+from ...symbolic import charpoly, zero
 from ...symbolic.declarations import Certificate
 from .parameters import MODEL
 from .steps import Steps
@@ -26,7 +26,8 @@ def certificates(r: Steps) -> list[Certificate]:
         Certificate("(18)", "no e^{-2 lambda tau} term (R has rank one)", q_m == 0 and q_p == 0,
                     "coefficient of e^{-2 lambda tau} expands to 0"),
         Certificate("(18)", "the physical and modal characteristic functions agree up to det(Phi)^2 = 1/(m M)",
-                    sp.simplify(ph.modal_values(sp.expand(k_modal.det())) - sp.expand(k_phys.det()) / (m * M)) == 0,
+                    zero.vanishes_with_square_roots(ph.modal_values(sp.expand(k_modal.det()))
+                                                    - sp.expand(k_phys.det()) / (m * M)),
                     "simplified difference"),
         Certificate("(19)", "Im D(i omega) = -(P - 1) N(omega) sin(omega tau)",
                     sp.simplify(im_p + (P - 1) * n_p.subs(lam, sp.I * omega) * sp.sin(omega * tau)) == 0,
