@@ -2,6 +2,8 @@
 their non-dimensional form, and the removal of structural zero roots. Knows no model."""
 from __future__ import annotations
 
+import functools
+
 import sympy as sp
 from sympy.polys.constructor import construct_domain
 from sympy.polys.matrices import DomainMatrix
@@ -54,11 +56,20 @@ def nondimensional_matrix(matrix, time_scale, unknown_scales, groups, eliminate,
     scaled = sp.Matrix(rows)
     elimination = solve_groups(groups, eliminate)
     dimensional = set().union(*(d.free_symbols for d in groups.values()))
-    result = scaled.applyfunc(lambda e: sp.expand(sp.powsimp(sp.simplify(e.subs(elimination)), force=True)))
+    result = scaled.applyfunc(lambda e: _nondimensional_entry(e.subs(elimination)))
     left = result.free_symbols & dimensional
     if left:
         raise ValueError(f"dimensionless groups do not close: {sorted(map(str, left))} remain")
     return result
+
+
+@functools.lru_cache(maxsize=1024)
+def _nondimensional_entry(entry: sp.Expr) -> sp.Expr:
+    """An entry of a non-dimensional matrix in its simplified, expanded form, remembered:
+    the matrices of one model with the first-order model and with the exact delay (and
+    its input columns) share most entries, and each was simplified again. A pure function
+    of the (structurally compared) entry, so the same expressions come out."""
+    return sp.expand(sp.powsimp(sp.simplify(entry), force=True))
 
 
 def solve_groups(groups: dict, eliminate: dict) -> dict:
