@@ -7,12 +7,15 @@ of the decider: the matrices evaluated from the SymPy expressions in mpmath
 (derive.pipeline.reference.Reference; det Δ then at 20 digits, or --count-digits), an
 "unstable" confirmed by a root with Re λ > 0 that mpmath.findroot reaches from the engine's
 rightmost roots, a "stable" by a winding count of 0 of det Δ along the imaginary axis up to
-a root bound (Stépán's formula, each step between samples chosen from ‖Δ(iω)⁻¹‖ so that the
-phase provably turns by less than π/2 on it: no full turn near a lightly damped mode or a
-near-zero root is missed; points that need more than --samples samples are left unchecked
-and counted). Derives every delay model (SymPy): a build-layer benchmark, not part of the
-test suite. docs/verdicts.md quotes the figures. A long run splits into parts (--first) that
---record their verdicts with --decide-only; --check then checks a record.
+a root bound (Stépán's formula on det Δ expanded as a quasi-polynomial Σ c·λ^m·e^{−λs}, each
+step between samples proven to keep det Δ within half its modulus: no full turn near a
+lightly damped mode or a near-zero root is missed, however stiff the matrices; a sample
+within its rounding of 0 is redone at twice the digits, up to 400; points that need more
+than --samples samples, or whose det Δ stays within its rounding of 0 at 400 digits, are
+left unchecked, counted, and named with the reason). Derives every delay model (SymPy): a
+build-layer benchmark, not part of the test suite. docs/verdicts.md quotes the figures. A
+long run splits into parts (--first) that --record their verdicts with --decide-only;
+--check then checks a record.
 
     python benchmarks/undecided_delay.py [--points 200] [--seed 0] [--model drill]
     python benchmarks/undecided_delay.py --model cooperating --method exact --points 500 \
@@ -21,6 +24,7 @@ test suite. docs/verdicts.md quotes the figures. A long run splits into parts (-
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import math
 import sys
@@ -88,29 +92,11 @@ def _unstable_confirmed(a0, rest, roots) -> bool:
     return False
 
 
-def _sample(a0, rest, omega):
-    """det Δ(iω), ‖Δ(iω)⁻¹‖_F and each ‖Δ(iω)⁻¹A_k‖_F at the working precision, raised (doubled,
-    up to 400 digits) until Δ(iω)·Δ(iω)⁻¹ is within 1e-6 of I; None for the norms where Δ(iω)
-    is singular."""
-    lam = mpmath.mpc(0, omega)
-    n = a0.rows
-    m = lam * mpmath.eye(n) - a0
-    for a, t in rest:
-        m -= a * mpmath.exp(-lam * t)
-    try:
-        inverse = mpmath.inverse(m)
-    except ZeroDivisionError:
-        return mpmath.mpf(0), None
-    if mpmath.mnorm(m * inverse - mpmath.eye(n), 1) >= 1e-6 and mpmath.mp.dps < 400:
-        with mpmath.workdps(2 * mpmath.mp.dps):
-            return _sample(a0, rest, omega)
-    return mpmath.det(m), [mpmath.mnorm(inverse, "f")] + [mpmath.mnorm(inverse * a, "f") for a, _ in rest]
-
-
 def _balanced(a0, rest):
     """D⁻¹A0D and each D⁻¹A_kD for a diagonal D of powers of 2 that balances the row and column
-    norms of |A0| + Σ|A_k| (Osborne's iteration): det Δ is unchanged, and its smallest singular
-    value, which sets the count's steps, no longer reflects the scaling of the state."""
+    norms of |A0| + Σ|A_k| (Osborne's iteration), exact (mpmath.ldexp rounds nothing, so a
+    count redone at more digits sees the matrices' own digits): det Δ is unchanged, and the
+    root bound R no longer reflects the scaling of the state."""
     n = a0.rows
     total = np.abs(np.array(a0.tolist(), dtype=float))
     for a, _ in rest:
@@ -128,50 +114,134 @@ def _balanced(a0, rest):
                     changed = True
         if not changed:
             break
-    d = [mpmath.mpf(x) for x in scale]
+    exponents = [int(round(math.log2(x))) for x in scale]
 
     def similar(a):
-        return mpmath.matrix([[a[i, j] * d[j] / d[i] for j in range(n)] for i in range(n)])
+        return mpmath.matrix([[mpmath.ldexp(a[i, j], exponents[j] - exponents[i]) for j in range(n)]
+                              for i in range(n)])
 
     return similar(a0), [(similar(a), t) for a, t in rest]
 
 
-def _winding_count(a0, rest, limit: int) -> int | None:
-    """Stépán's count n/2 + (Arg g(iR) − Δ arg det Δ(iω)|_0^R)/π in mpmath, every phase step
-    proven (up to the rounding of the working precision) below π/2, so that no full turn is
-    missed between two samples. From a sample ω_a, Δ(iω) = Δ(iω_a)(I + X) with
-    X = Δ(iω_a)⁻¹(ihI − Σ A_k e^{−iω_aτ_k}(e^{−ihτ_k} − 1)) at ω = ω_a + h, so
-    ‖X‖₂ ≤ h‖Δ(iω_a)⁻¹‖_F + Σ ‖Δ(iω_a)⁻¹A_k‖_F min(hτ_k, 2); while that is at most
-    q = 0.9 sin(π/2n), every eigenvalue of I + X lies within q of 1, so det Δ has no zero
-    on the step and its arg turns by less than n·arcsin q < π/2. The step taken is the
-    largest h with that bound: narrow next to a root near the axis (a lightly damped mode
-    of A0, a near-zero real root), growing geometrically far from every root. The system is
-    first balanced (:func:`_balanced`). R = 1.25 (‖A0‖_F + Σ‖A_k‖_F)/sin(π/2n) bounds every root
-    with Re λ ≥ 0 and keeps |Arg g| < π/2 on the arc, g(λ) = det Δ(λ)/λⁿ. None where a sample
-    is singular (a root on the axis) or more than ``limit`` samples are needed. Independent of
-    the decider: no engine, no balls."""
-    n = a0.rows
-    a0, rest = _balanced(a0, rest)
-    sine = mpmath.sin(mpmath.pi / (2 * n))
-    q = mpmath.mpf("0.9") * sine
-    radius = mpmath.mpf("1.25") * (mpmath.mnorm(a0, "f") + sum(mpmath.mnorm(a, "f") for a, _ in rest)) / sine
+def _quasi_polynomial(a0, rest):
+    """det Δ(λ) = Σ c·λ^m·e^{−λs} as a list of (c, m, s), each s = Σ j_k τ_k, and a bound on the
+    coefficients' error. det(λI − A0 − Σ z_k A_k) is a polynomial of degree at most n in λ and
+    in each z_k, so its coefficients are the discrete Fourier transform of its values at the
+    (n+1)-th roots of unity in every variable (mpmath at the working precision). Every entry
+    has degree at most 1 in (λ, z): only the terms of total degree up to n are kept, and λⁿ's
+    coefficient is exactly 1. The matrices are real, so the imaginary parts left in the
+    coefficients are rounding: the error bound is that residue, at least n·10^{5 − digits}
+    times the largest Hadamard bound Π‖row‖ of a sampled matrix (a backward-stable det is
+    off by about n·eps·Π‖row‖)."""
+    n, count = a0.rows, len(rest)
+    size = n + 1
+    nodes = [mpmath.expjpi(mpmath.mpf(2 * k) / size) for k in range(size)]
+    values = np.empty((size,) * (count + 1), dtype=object)
+    hadamard = mpmath.mpf(0)
+    for index in itertools.product(range(size), repeat=count + 1):
+        m = nodes[index[0]] * mpmath.eye(n) - a0
+        for (a, _), k in zip(rest, index[1:]):
+            m -= a * nodes[k]
+        values[index] = mpmath.det(m)
+        hadamard = max(hadamard, mpmath.fprod(mpmath.norm(m[i, :]) for i in range(n)))
+    transform = np.array([[mpmath.conj(nodes[(i * k) % size]) / size for k in range(size)] for i in range(size)],
+                         dtype=object)
+    coefficients = values
+    for axis in range(count + 1):
+        coefficients = np.moveaxis(np.tensordot(transform, coefficients, axes=([1], [axis])), 0, axis)
+    error = max([abs(mpmath.im(c)) for c in coefficients.flat] + [n * hadamard * mpmath.mpf(10) ** (5 - mpmath.mp.dps)])
     taus = [t for _, t in rest]
-    omega = mpmath.mpf(0)
-    value, norms = _sample(a0, rest, omega)
-    total = mpmath.mpf(0)
-    for _ in range(limit):
-        if norms is None:
-            return None
-        inverse, delayed = norms[0], norms[1:]
-        step = max(q / (inverse + sum(b * t for b, t in zip(delayed, taus))), (q - 2 * sum(delayed)) / inverse)
-        omega = min(omega + step, radius)
-        following, norms = _sample(a0, rest, omega)
-        total += mpmath.arg(following / value)
-        value = following
-        if omega == radius:
-            g = value / mpmath.mpc(0, radius) ** n
-            return int(mpmath.nint(mpmath.mpf(n) / 2 + (mpmath.arg(g) - total) / mpmath.pi))
-    return None
+    terms = [(mpmath.re(coefficients[index]), index[0], sum(j * t for j, t in zip(index[1:], taus)))
+             for index in itertools.product(range(size), repeat=count + 1) if sum(index) <= n and index[0] < n]
+    return [(mpmath.mpf(1), n, mpmath.mpf(0)), *terms], error
+
+
+def _axis_value(terms, error, omega):
+    """det Δ(iω) from its terms, with a bound on its error: the coefficients' ``error`` per
+    term, and the sum's rounding (4 per term and operation of the working precision)."""
+    lam = mpmath.mpc(0, omega)
+    value = mpmath.fsum(c * lam ** m * mpmath.expj(-omega * s) for c, m, s in terms)
+    rounding = 8 * len(terms) * mpmath.mp.eps
+    bound = mpmath.fsum((error + abs(c) * rounding) * omega ** m for c, m, _ in terms)
+    return value, bound
+
+
+def _change(terms, error, omega, step):
+    """A bound on |det Δ(iω') − det Δ(iω)| for every ω' in [ω, ω + step]: per term,
+    |(iω')^m e^{−iω's} − (iω)^m e^{−iωs}| ≤ (ω + step)^m − ω^m + ω^m·min(step·s, 2), with the
+    coefficients' ``error`` added to each |c|."""
+    end = omega + step
+    return mpmath.fsum((abs(c) + error) * (end ** m - omega ** m + omega ** m * min(step * s, 2)) for c, m, s in terms)
+
+
+def _step(terms, error, omega, reach):
+    """The largest step (within a factor 2) from ω whose change (:func:`_change`) stays within
+    ``reach``: from the derivative's bound (the change is at most step·Σ(|c| + error)(m W^{m−1}
+    + sW^m), W = ω + step, increasing in W, so reach over it taken at ω + reach/(it at ω) is a
+    step within reach), then doubled while the change allows."""
+    def slope(end):
+        return mpmath.fsum((abs(c) + error) * ((m * end ** (m - 1) if m else 0) + s * end ** m) for c, m, s in terms)
+
+    step = reach / slope(omega + reach / slope(omega))
+    for _ in range(60):
+        if _change(terms, error, omega, 2 * step) > reach:
+            break
+        step *= 2
+    return step
+
+
+MAX_COUNT_DIGITS = 400
+"""The precision at which a count that meets a sample within its rounding of 0 gives up."""
+
+
+def _winding_count(a0, rest, limit: int) -> tuple[int | None, str]:
+    """Stépán's count n/2 + (Arg g(iR) − Δ arg det Δ(iω)|_0^R)/π in mpmath, every phase step
+    proven below π/6, and the count's reason where it gives none. det Δ is first expanded as
+    the quasi-polynomial f(λ) = Σ c·λ^m·e^{−λs} (:func:`_quasi_polynomial`, exact up to the
+    rounding of the working precision). A step h from a sample ω_a whose change bound
+    (:func:`_change`: per term |c|((ω_a + h)^m − ω_a^m + ω_a^m·min(hs, 2)), increasing in h)
+    stays within ½(|f(iω_a)| − δ_a) (δ_a the sample's error bound, :func:`_axis_value`) keeps
+    f within half its modulus of f(iω_a): no zero on the step, and its arg turns by less than
+    π/6 (:func:`_step` takes the largest such h within a factor 2). Unlike a bound
+    through ‖Δ(iω_a)⁻¹‖, which a stiff state matrix inflates by its condition number (a real
+    root at −1.4e-9 next to a mode at −1.5e8: 4000 steps reached ω = 2e-12), this follows
+    |f| itself: narrow next to a root near the axis, growing geometrically away from every
+    root. The samples' arg errors telescope (each arg(f_b/f_a) is the true turn plus the
+    errors of f_b and f_a), so the sum is off by less than 2·arcsin ⅛ when every δ ≤ |f|/8;
+    a sample with δ > |f|/8 (det Δ within its rounding of 0: a root on or next to the axis)
+    restarts the count at twice the digits, up to :data:`MAX_COUNT_DIGITS`. R = 1.25
+    (‖A0‖_F + Σ‖A_k‖_F)/sin(π/2n) of the balanced system (:func:`_balanced`) bounds every root
+    with Re λ ≥ 0 and keeps |Arg g| < π/2 on the arc, g(λ) = det Δ(λ)/λⁿ. None (with the
+    reason) where the samples stay within their rounding of 0 at 400 digits or more than
+    ``limit`` samples are needed. Independent of the decider: no engine, no balls."""
+    n = a0.rows
+    balanced, balanced_rest = _balanced(a0, rest)
+    radius = mpmath.mpf("1.25") * (mpmath.mnorm(balanced, "f") + sum(mpmath.mnorm(a, "f") for a, _ in balanced_rest))
+    radius /= mpmath.sin(mpmath.pi / (2 * n))
+    while True:
+        terms, error = _quasi_polynomial(balanced, balanced_rest)
+        omega = mpmath.mpf(0)
+        value, bound = _axis_value(terms, error, omega)
+        total = mpmath.mpf(0)
+        for _ in range(limit):
+            if 8 * bound > abs(value):
+                break
+            reach = (abs(value) - bound) / 2
+            step = _step(terms, error, omega, reach)
+            omega = min(omega + step, radius)
+            following, bound = _axis_value(terms, error, omega)
+            total += mpmath.arg(following / value) if 8 * bound <= abs(following) else 0
+            value = following
+            if omega == radius and 8 * bound <= abs(value):
+                g = value / mpmath.mpc(0, radius) ** n
+                return int(mpmath.nint(mpmath.mpf(n) / 2 + (mpmath.arg(g) - total) / mpmath.pi)), ""
+        else:
+            return None, (f"more than {limit} samples (reached ω = {mpmath.nstr(omega, 3)} of "
+                          f"R = {mpmath.nstr(radius, 3)})")
+        if 2 * mpmath.mp.dps > MAX_COUNT_DIGITS:
+            return None, (f"det Δ(iω) within its rounding of 0 at ω = {mpmath.nstr(omega, 3)} at {mpmath.mp.dps} digits"
+                          " (a root on or next to the axis)")
+        mpmath.mp.dps *= 2
 
 
 def run(model: str, name: str, points: int, seed: int, samples: int, every: int = 1, digits: int = COUNT_DIGITS,
@@ -225,7 +295,7 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
         if before.stable is not None and (stats["points"] - 1) % every:
             stats["skipped"] += 1
             continue  # decided in double: only every ``every``-th point is checked
-        ok = _agrees(ref, values, method, spec, found.stable, found.roots, samples, digits)
+        ok, _ = _agrees(ref, values, method, spec, found.stable, found.roots, samples, digits)
         if ok is None:
             stats["unchecked"] += 1
             continue
@@ -241,16 +311,19 @@ def run(model: str, name: str, points: int, seed: int, samples: int, every: int 
     return stats
 
 
-def _agrees(ref, values, method, spec, stable, roots, samples, digits) -> bool | None:
-    """Whether the 50-digit reference confirms the verdict ``stable`` (None: unchecked, the
-    count needed more than ``samples`` samples or met a root on the axis)."""
+def _agrees(ref, values, method, spec, stable, roots, samples, digits) -> tuple[bool | None, str]:
+    """Whether the 50-digit reference confirms the verdict ``stable``, and its count's reason
+    where it is unchecked (None: the count needed more than ``samples`` samples or met a root
+    on the axis at 400 digits)."""
     with mpmath.workdps(reference.DIGITS):
         a0, rest = _mp_system(ref, values, method, spec)
     with mpmath.workdps(digits):
         if stable is False and _unstable_confirmed(a0, rest, roots):
-            return True
-        count = _winding_count(a0, rest, samples) if rest else None
-    return None if count is None else (count == 0) is stable
+            return True, ""
+        if not rest:
+            return None, "no delay left to count"
+        count, reason = _winding_count(a0, rest, samples)
+    return (None, reason) if count is None else ((count == 0) is stable, f"{count} roots right of the axis")
 
 
 def check_record(path: str, samples: int, every: int, digits: int, progress: bool) -> dict:
@@ -275,22 +348,22 @@ def check_record(path: str, samples: int, every: int, digits: int, progress: boo
                 continue
             roots = np.array([complex(*z) for z in entry["roots"]])
             start = time.process_time()
-            ok = _agrees(ref, entry["values"], method, spec, entry["after"], roots, samples, digits)
+            ok, reason = _agrees(ref, entry["values"], method, spec, entry["after"], roots, samples, digits)
             if progress:
                 print(f"    point {entry['index']}: {'stable' if entry['after'] else 'unstable'}"
                       f"{' (escalated)' if escalated else ''}, reference "
                       f"{'unchecked' if ok is None else 'agrees' if ok else 'DISAGREES'} "
-                      f"({time.process_time() - start:.2f} s CPU)", flush=True)
+                      f"({reason or 'a root right of the axis'}; {time.process_time() - start:.2f} s CPU)", flush=True)
             if ok is None:
                 tally["unchecked"] += 1
-                tally["notes"].append(f"unchecked at {entry['values']}")
+                tally["notes"].append(f"unchecked at point {entry['index']}, {entry['values']}: {reason}")
                 continue
             tally["checked"] += 1
             tally["escalated_checked"] += escalated
             if not ok:
                 tally["wrong"] += 1
                 verdict = "stable" if entry["after"] else "unstable"
-                tally["notes"].append(f"{verdict} not confirmed at {entry['values']}")
+                tally["notes"].append(f"{verdict} not confirmed at point {entry['index']}, {entry['values']}: {reason}")
     return stats
 
 
