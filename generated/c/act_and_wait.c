@@ -76,7 +76,8 @@
 #define FORCESTAB_IS_ZERO(x) ((x) <= FORCESTAB_R(0.0) && (x) >= FORCESTAB_R(0.0))  /* x == 0 without -Wfloat-equal */
 
 /* ---- the edge of a sampled loop on the unit circle (derive/unit_circle.py) ----
-   A multiplier z of Phi0 + g c r^T off the spectrum of Phi0 needs g = 1/w(z), w(z) = r^T (zI - Phi0)^-1 c:
+   A multiplier z of Phi0 + g c r^T off the spectrum of Phi0 needs g = 1/w(z), w(z) = r^T (zI - Phi0)^-1 c,
+   solved as r^T ((z - 1)I - D0)^-1 c with D0 = Phi0 - I and z - 1 = -2 sin^2(theta/2) + i sin theta:
    z = 1, z = -1, or e^(i theta) with Im w = 0: a sign change near the angle of the multiplier of the map at
    the bracket's midpoint closest to the circle, narrowed by Illinois steps to adjacent doubles (some 20
    evaluations of w); where that gives no gain in the bracket, the sign changes on CELLS cells log-uniform
@@ -98,9 +99,17 @@
 #define forcestab_act_and_wait_edge_SLACK 1e-10
 #endif
 
-/* w(z) = r^T (zI - Phi0)^-1 c at z = zr + i zi by complex Gaussian elimination with partial pivoting:
-   1 and *wr, *wi, or 0 at a zero or non-finite pivot. */
-static int forcestab_act_and_wait_edge_w(const double *phi0, const double *col, const double *row, int n, double zr,
+/* z - 1 at z = e^(i theta) without subtracting 1: -2 sin^2(theta/2) into *zr, sin theta into *zi. */
+static void forcestab_act_and_wait_edge_z(double theta, double *zr, double *zi)
+{
+    const double half = sin(0.5 * theta);
+    *zr = -2.0 * half * half;
+    *zi = sin(theta);
+}
+
+/* w(z) = r^T ((z - 1)I - D0)^-1 c at z - 1 = zr + i zi, D0 = Phi0 - I, by complex Gaussian elimination with
+   partial pivoting: 1 and *wr, *wi, or 0 at a zero or non-finite pivot. */
+static int forcestab_act_and_wait_edge_w(const double *d0, const double *col, const double *row, int n, double zr,
         double zi,
         double *wr, double *wi)
 {
@@ -110,7 +119,7 @@ static int forcestab_act_and_wait_edge_w(const double *phi0, const double *col, 
     double sr = 0.0, si = 0.0;
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
-            ar[i][j] = (i == j ? zr : 0.0) - phi0[i * n + j];
+            ar[i][j] = (i == j ? zr : 0.0) - d0[i * n + j];
             ai[i][j] = i == j ? zi : 0.0;
         }
         ar[i][n] = col[i];
@@ -181,7 +190,7 @@ static double forcestab_act_and_wait_edge_gain(double wr, int ok, double lo, dou
 /* Narrow a sign change of Im w on [a, b] (ar, ai the value of w at a, bi Im w at b) by Illinois steps
    (regula falsi, the retained end's value halved when it is kept twice) to adjacent doubles: Re w at the
    end on the side of a. */
-static double forcestab_act_and_wait_edge_refine(const double *phi0, const double *col, const double *row, int n,
+static double forcestab_act_and_wait_edge_refine(const double *d0, const double *col, const double *row, int n,
         double a, double ar,
         double ai, double b, double bi)
 {
@@ -189,11 +198,12 @@ static double forcestab_act_and_wait_edge_refine(const double *phi0, const doubl
     int kept = 0;
     for (int k = 0; k < forcestab_act_and_wait_edge_REFINE; ++k) {
         const double mid = a + 0.5 * (b - a);
-        double m, mr = 0.0, mi = 0.0;
+        double m, mr = 0.0, mi = 0.0, zr = 0.0, zi = 0.0;
         if (!(mid > a && mid < b)) break;
         m = b - yb * (b - a) / (yb - ya);
         if (!(m > a && m < b)) m = mid;
-        if (!forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(m), sin(m), &mr, &mi)) break;
+        forcestab_act_and_wait_edge_z(m, &zr, &zi);
+        if (!forcestab_act_and_wait_edge_w(d0, col, row, n, zr, zi, &mr, &mi)) break;
         if ((mi < 0.0) == (ai < 0.0)) {
             a = m;
             ar = mr;
@@ -211,9 +221,9 @@ static double forcestab_act_and_wait_edge_refine(const double *phi0, const doubl
     return ar;
 }
 
-/* The multipliers of Phi0 + gain c r^T, rough (a guess of theta0): the characteristic polynomial by
+/* The multipliers of I + D0 + gain c r^T, rough (a guess of theta0): the characteristic polynomial by
    Faddeev-LeVerrier, its roots by Durand-Kerner from the Cauchy bound, into zr, zi. */
-static void forcestab_act_and_wait_edge_roots(const double *phi0, const double *col, const double *row, int n,
+static void forcestab_act_and_wait_edge_roots(const double *d0, const double *col, const double *row, int n,
         double gain, double *zr,
         double *zi)
 {
@@ -224,7 +234,7 @@ static void forcestab_act_and_wait_edge_roots(const double *phi0, const double *
     double bound = 0.0, ur = 1.0, ui = 0.0;
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
-            a[i][j] = phi0[i * n + j] + gain * col[i] * row[j];
+            a[i][j] = (i == j ? 1.0 : 0.0) + d0[i * n + j] + gain * col[i] * row[j];
             m[i][j] = 0.0;
         }
         coef[i] = 0.0;
@@ -291,32 +301,34 @@ static void forcestab_act_and_wait_edge_roots(const double *phi0, const double *
 
 /* The complex crossing gain near the multiplier of the map at the bracket's midpoint closest to the unit
    circle, into *gain (HUGE_VAL if none in the widened bracket): 1 where that multiplier is real, else 0. */
-static int forcestab_act_and_wait_edge_near(const double *phi0, const double *col, const double *row, int n, double lo,
+static int forcestab_act_and_wait_edge_near(const double *d0, const double *col, const double *row, int n, double lo,
         double top,
         double *gain)
 {
-    double zr[forcestab_act_and_wait_edge_DIM], zi[forcestab_act_and_wait_edge_DIM], theta, fr = 0.0, fi = 0.0;
+    double zr[forcestab_act_and_wait_edge_DIM], zi[forcestab_act_and_wait_edge_DIM], theta, fr = 0.0, fi = 0.0,
+            sr = 0.0, si = 0.0;
     int c = 0;
     *gain = HUGE_VAL;
-    forcestab_act_and_wait_edge_roots(phi0, col, row, n, lo + 0.5 * (top - lo), zr, zi);
+    forcestab_act_and_wait_edge_roots(d0, col, row, n, lo + 0.5 * (top - lo), zr, zi);
     for (int i = 1; i < n; ++i) {
         if (fabs(hypot(zr[i], zi[i]) - 1.0) < fabs(hypot(zr[c], zi[c]) - 1.0)) c = i;
     }
     if (!(fabs(zi[c]) > 1e-9 * hypot(zr[c], zi[c]))) return 1;
     theta = atan2(fabs(zi[c]), zr[c]);
-    if (!forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(theta), sin(theta), &fr, &fi)) return 0;
+    forcestab_act_and_wait_edge_z(theta, &sr, &si);
+    if (!forcestab_act_and_wait_edge_w(d0, col, row, n, sr, si, &fr, &fi)) return 0;
     for (int k = 0; k < forcestab_act_and_wait_edge_WIDENINGS; ++k) {
         const double s = forcestab_act_and_wait_edge_SPREAD * ldexp(1.0, k);
         for (int e = 0; e < 2; ++e) {
             const double end = e == 0 ? theta / (1.0 + s) : (theta * (1.0 + s) < forcestab_act_and_wait_edge_PI
                     ? theta * (1.0 + s) : forcestab_act_and_wait_edge_PI);
             double er = 0.0, ei = 0.0;
-            if (forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(end), sin(end), &er, &ei)
-                    && ((ei < 0.0) != (fi < 0.0))) {
-                const double wr = end < theta ? forcestab_act_and_wait_edge_refine(phi0, col, row, n, end, er, ei,
-                        theta, fi)
-                                              : forcestab_act_and_wait_edge_refine(phi0, col, row, n, theta, fr, fi,
-                                                      end, ei);
+            forcestab_act_and_wait_edge_z(end, &sr, &si);
+            if (forcestab_act_and_wait_edge_w(d0, col, row, n, sr, si, &er, &ei) && ((ei < 0.0) != (fi < 0.0))) {
+                const double wr = end < theta ? forcestab_act_and_wait_edge_refine(d0, col, row, n, end, er, ei, theta,
+                        fi)
+                                              : forcestab_act_and_wait_edge_refine(d0, col, row, n, theta, fr, fi, end,
+                                                      ei);
                 *gain = forcestab_act_and_wait_edge_gain(wr, 1, lo, top, HUGE_VAL);
                 return 0;
             }
@@ -325,32 +337,35 @@ static int forcestab_act_and_wait_edge_near(const double *phi0, const double *co
     return 0;
 }
 
-/* The smallest gain in the widened bracket [lo, top] at which a multiplier of Phi0 + g c r^T lies on the
-   unit circle: 1 and *edge, or 0 where no crossing was found there. */
-static int forcestab_act_and_wait_edge_solve(const double *phi0, const double *col, const double *row, int n, double lo,
+/* The smallest gain in the widened bracket [lo, top] at which a multiplier of Phi0 + g c r^T (D0 = Phi0 - I)
+   lies on the unit circle: 1 and *edge, or 0 where no crossing was found there. */
+static int forcestab_act_and_wait_edge_solve(const double *d0, const double *col, const double *row, int n, double lo,
         double top,
         double *edge)
 {
-    double best = HUGE_VAL, near = HUGE_VAL, wr = 0.0, wi = 0.0, a, fr = 0.0, fi = 0.0;
+    double best = HUGE_VAL, near = HUGE_VAL, wr = 0.0, wi = 0.0, a, fr = 0.0, fi = 0.0, sr = 0.0, si = 0.0;
     int ok, fok, real;
-    ok = forcestab_act_and_wait_edge_w(phi0, col, row, n, 1.0, 0.0, &wr, &wi);
+    ok = forcestab_act_and_wait_edge_w(d0, col, row, n, 0.0, 0.0, &wr, &wi);
     best = forcestab_act_and_wait_edge_gain(wr, ok, lo, top, best);
-    ok = forcestab_act_and_wait_edge_w(phi0, col, row, n, -1.0, 0.0, &wr, &wi);
+    ok = forcestab_act_and_wait_edge_w(d0, col, row, n, -2.0, 0.0, &wr, &wi);
     best = forcestab_act_and_wait_edge_gain(wr, ok, lo, top, best);
-    real = forcestab_act_and_wait_edge_near(phi0, col, row, n, lo, top, &near);
+    real = forcestab_act_and_wait_edge_near(d0, col, row, n, lo, top, &near);
     if (near < HUGE_VAL || (real && best < HUGE_VAL)) {
         *edge = near < best ? near : best;
         return 1;
     }
     a = forcestab_act_and_wait_edge_PI * forcestab_act_and_wait_edge_LOWEST;
-    fok = forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(a), sin(a), &fr, &fi);
+    forcestab_act_and_wait_edge_z(a, &sr, &si);
+    fok = forcestab_act_and_wait_edge_w(d0, col, row, n, sr, si, &fr, &fi);
     for (int i = 1; i <= forcestab_act_and_wait_edge_CELLS; ++i) {
         const double b = forcestab_act_and_wait_edge_PI * pow(forcestab_act_and_wait_edge_LOWEST,
                 1.0 - (double)i / forcestab_act_and_wait_edge_CELLS);
-        double br = 0.0, bi = 0.0;
-        const int bok = forcestab_act_and_wait_edge_w(phi0, col, row, n, cos(b), sin(b), &br, &bi);
+        double br = 0.0, bi = 0.0, bzr = 0.0, bzi = 0.0;
+        int bok;
+        forcestab_act_and_wait_edge_z(b, &bzr, &bzi);
+        bok = forcestab_act_and_wait_edge_w(d0, col, row, n, bzr, bzi, &br, &bi);
         if (fok && bok && ((fi < 0.0) != (bi < 0.0))) {
-            best = forcestab_act_and_wait_edge_gain(forcestab_act_and_wait_edge_refine(phi0, col, row, n, a, fr, fi, b,
+            best = forcestab_act_and_wait_edge_gain(forcestab_act_and_wait_edge_refine(d0, col, row, n, a, fr, fi, b,
                     bi), 1, lo, top, best);
         }
         a = b;
@@ -1803,13 +1818,13 @@ int forcestab_act_and_wait_force_error_ratio(forcestab_real P, forcestab_real *r
 /* The monodromy as the pencil Phi0 + P c r^T, rank one in P (the gain enters through u = P x alone): Psi (K = 1) or M
    padded with a zero multiplier (K >= R + 1). Eq. (4), (9). */
 int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
-        forcestab_real Phi0[FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE],
+        forcestab_real D0[FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE],
         forcestab_real col[FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE],
         forcestab_real row[FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE])
 {
     int status = FORCESTAB_OK;
-    if (!Phi0 || !col || !row) {
-        if (Phi0) for (int i = 0; i < 9; ++i) Phi0[i] = FORCESTAB_NAN;
+    if (!D0 || !col || !row) {
+        if (D0) for (int i = 0; i < 9; ++i) D0[i] = FORCESTAB_NAN;
         if (col) for (int i = 0; i < 3; ++i) col[i] = FORCESTAB_NAN;
         if (row) for (int i = 0; i < 3; ++i) row[i] = FORCESTAB_NAN;
         return FORCESTAB_ENULL;
@@ -1826,7 +1841,7 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
     else if (!(2*FORCESTAB_R(3.14159265358979323846)*K*alpha*zeta < FORCESTAB_EXP_RANGE)) status = 10;
 
     if (status != FORCESTAB_OK) {
-        for (int i = 0; i < 9; ++i) Phi0[i] = FORCESTAB_NAN;
+        for (int i = 0; i < 9; ++i) D0[i] = FORCESTAB_NAN;
         for (int i = 0; i < 3; ++i) col[i] = FORCESTAB_NAN;
         for (int i = 0; i < 3; ++i) row[i] = FORCESTAB_NAN;
         return status;
@@ -1841,102 +1856,271 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
         const forcestab_real w6 = 2*w5;
         const forcestab_real w7 = w4*w6;
         const forcestab_real w8 = FORCESTAB_SIN(w7);
-        const forcestab_real w9 = w4*FORCESTAB_COS(w7);
-        const forcestab_real w10 = w8*zeta + w9;
-        const forcestab_real w11 = (FORCESTAB_R(1.0)/w4);
-        const forcestab_real w12 = w5*zeta;
-        const forcestab_real w13 = 2*w12;
-        const forcestab_real w14 = -w13;
-        const forcestab_real w15 = w11*FORCESTAB_EXP(((w3) ? (w14) : (0)));
-        const int w16 = zeta >= 1;
-        const int w17 = zeta > 1;
-        const int w18 = (w16) && (w17);
-        const forcestab_real w19 = FORCESTAB_SQRT(((w18) ? (w1) : (1)));
-        const forcestab_real w20 = w19*w6;
-        const forcestab_real w21 = ((w18) ? (w20) : (0));
-        const forcestab_real w22 = FORCESTAB_SINH(w21);
-        const forcestab_real w23 = w19*FORCESTAB_COSH(w21);
-        const forcestab_real w24 = w22*zeta + w23;
-        const forcestab_real w25 = (FORCESTAB_R(1.0)/w19);
-        const forcestab_real w26 = w25*FORCESTAB_EXP(((w18) ? (w14) : (0)));
-        const forcestab_real w27 = w13 + 1;
-        const int w28 = (w16) && (zeta <= 1);
-        const forcestab_real w29 = FORCESTAB_EXP(((w28) ? (w14) : (0)));
-        const forcestab_real w30 = ((w3) ? (w10*w15) : (((w17) ? (w24*w26) : (w27*w29))));
-        const forcestab_real w31 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
-        const forcestab_real w32 = (FORCESTAB_R(0.5))*w31;
-        const forcestab_real w33 = w15*w32;
-        const forcestab_real w34 = w26*w32;
-        const forcestab_real w35 = ((w3) ? (w33*w8) : (((w17) ? (w22*w34) : (w29))));
-        const forcestab_real w36 = 4*w35;
-        const forcestab_real w37 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
-        const forcestab_real w38 = (alpha*alpha);
-        const forcestab_real w39 = w37*w38;
-        const forcestab_real w40 = FORCESTAB_EXP(((w3) ? (w13) : (0)));
-        const forcestab_real w41 = (FORCESTAB_R(0.25))/(w37*w38);
-        const forcestab_real w42 = FORCESTAB_EXP(((w18) ? (w13) : (0)));
-        const forcestab_real w43 = -FORCESTAB_EXP(((w28) ? (w13) : (0)));
-        const forcestab_real w44 = ((w3) ? (w15*w41*(-w10 + w4*w40))
-                : (((w17) ? (w26*w41*(w19*w42 - w24)) : (w29*w41*(-w27 - w43)/w0))));
-        const forcestab_real w45 = 4*w39;
-        const forcestab_real w46 = w44*w45;
-        const forcestab_real w47 = 4*w12;
-        const forcestab_real w48 = 2*zeta;
-        const forcestab_real w49 = w45*(-w44*w47 + ((w3) ? (w33*(-w0*w8 + w2*w8 + 2*w4*w40*zeta - w48*w9))
-                : (((w17) ? (-w34*(w0*w22 + w1*w22 - w19*w42*w48 + w23*w48)) : (w29*w31*(-w12 - w43 - 1)/zeta)))));
-        const forcestab_real w50 = K*w7;
-        const forcestab_real w51 = FORCESTAB_SIN(w50);
-        const forcestab_real w52 = K*w13;
-        const forcestab_real w53 = -w52;
-        const forcestab_real w54 = w11*FORCESTAB_EXP(((w3) ? (w53) : (0)));
-        const forcestab_real w55 = ((w18) ? (K*w20) : (0));
-        const forcestab_real w56 = FORCESTAB_SINH(w55);
-        const forcestab_real w57 = w25*FORCESTAB_EXP(((w18) ? (w53) : (0)));
-        const forcestab_real w58 = FORCESTAB_EXP(((w28) ? (w53) : (0)));
-        const forcestab_real w59 = ((w3) ? (w54*(w4*FORCESTAB_COS(w50) + w51*zeta))
-                : (((w17) ? (w57*(w19*FORCESTAB_COSH(w55) + w56*zeta)) : (w58*(w52 + 1)))));
-        const forcestab_real w60 = ((w3) ? (w32*w51*w54) : (((w17) ? (w32*w56*w57) : (K*w58))));
-        const forcestab_real w61 = K - R - 1;
-        const forcestab_real w62 = w61*w7;
-        const forcestab_real w63 = FORCESTAB_SIN(w62);
-        const forcestab_real w64 = w13*w61;
-        const forcestab_real w65 = -w64;
-        const forcestab_real w66 = w11*FORCESTAB_EXP(((w3) ? (w65) : (0)));
-        const forcestab_real w67 = ((w18) ? (w20*w61) : (0));
-        const forcestab_real w68 = FORCESTAB_SINH(w67);
-        const forcestab_real w69 = w25*FORCESTAB_EXP(((w18) ? (w65) : (0)));
-        const forcestab_real w70 = FORCESTAB_EXP(((w28) ? (w65) : (0)));
-        const forcestab_real w71 = ((w3) ? (w66*(w4*FORCESTAB_COS(w62) + w63*zeta))
-                : (((w17) ? (w69*(w19*FORCESTAB_COSH(w67) + w68*zeta)) : (w70*(w64 + 1)))));
-        const forcestab_real w72 = ((w3) ? (w32*w63*w66) : (((w17) ? (w32*w68*w69) : (w61*w70))));
-        const forcestab_real a11 = w30;
-        const forcestab_real a12 = w35;
-        const forcestab_real a21 = -w36*w39;
-        const forcestab_real a22 = -w12*w36 + w30;
-        const forcestab_real b1 = -w46;
-        const forcestab_real b2 = -w49;
-        const forcestab_real p11 = w59;
-        const forcestab_real p12 = w60;
-        const forcestab_real p21 = -w45*w60;
-        const forcestab_real p22 = -w47*w60 + w59;
-        const forcestab_real q1 = -w46*w71 - w49*w72;
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/w4);
+        const forcestab_real w10 = w5*zeta;
+        const forcestab_real w11 = 2*w10;
+        const forcestab_real w12 = -w11;
+        const forcestab_real w13 = w9*FORCESTAB_EXP(((w3) ? (w12) : (0)));
+        const int w14 = zeta >= 1;
+        const int w15 = zeta > 1;
+        const int w16 = (w14) && (w15);
+        const forcestab_real w17 = FORCESTAB_SQRT(((w16) ? (w1) : (1)));
+        const forcestab_real w18 = w17*w6;
+        const forcestab_real w19 = ((w16) ? (w18) : (0));
+        const forcestab_real w20 = FORCESTAB_SINH(w19);
+        const forcestab_real w21 = (FORCESTAB_R(1.0)/w17);
+        const forcestab_real w22 = w21*FORCESTAB_EXP(((w16) ? (w12) : (0)));
+        const forcestab_real w23 = w11 + 1;
+        const int w24 = zeta <= 1;
+        const int w25 = (w14) && (w24);
+        const forcestab_real w26 = FORCESTAB_EXP(((w25) ? (w12) : (0)));
+        const forcestab_real w28 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w29 = (FORCESTAB_R(0.5))*w28;
+        const forcestab_real w30 = w13*w29;
+        const forcestab_real w31 = w22*w29;
+        const forcestab_real w32 = ((w3) ? (w30*w8) : (((w15) ? (w20*w31) : (w26))));
+        const forcestab_real w33 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w34 = (alpha*alpha);
+        const forcestab_real w35 = w33*w34;
+        const forcestab_real w36 = 4*w32;
+        const forcestab_real w37 = ((FORCESTAB_R(1.0)/FORCESTAB_R(7755605021665492992000000.0)))*w10;
+        const forcestab_real w38 = w11*(w11*(w11*(w11*(w11*(w11
+                *(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11
+                *(w11*(w11*(w11*(w11*(w11*(w37 + (FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0))) + FORCESTAB_R(0.5);
+        const forcestab_real w39 = 4*w35;
+        const forcestab_real w40 = w0*w39;
+        const forcestab_real w41 = w38*w40;
+        const int w42 = w10 < FORCESTAB_R(1.0);
+        const int w43 = w10 >= FORCESTAB_R(1.0);
+        const forcestab_real w44 = FORCESTAB_EXP((((w3) && (w43)) ? (w11) : (0)));
+        const forcestab_real w45 = w2*w35;
+        const forcestab_real w46 = ((FORCESTAB_R(1.0)/FORCESTAB_R(155112100433309859840000.0)))*w45;
+        const forcestab_real w47 = 4*w45;
+        const forcestab_real w48 = w5*FORCESTAB_FABS(w4);
+        const int w49 = w48 < FORCESTAB_R(1.0);
+        const forcestab_real w50 = w5*FORCESTAB_FABS(FORCESTAB_SQRT(w2));
+        const forcestab_real w51 = w5*FORCESTAB_SQRT((((w3) && (w50 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
+        const forcestab_real w52 = w4*((w49) ? (w47*(w47*(w47
+                *(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w46 + (FORCESTAB_R(-1.0)
+                /FORCESTAB_R(1124000727777607680000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
+                : (-2*((FORCESTAB_SIN(w51))*(FORCESTAB_SIN(w51)))));
+        const forcestab_real w53 = ((FORCESTAB_R(1.0)/FORCESTAB_R(3877802510832746496000000.0)))*w45;
+        const forcestab_real w54 = 8*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
+                *FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha);
+        const forcestab_real w55 = 2*w51;
+        const forcestab_real w56 = (FORCESTAB_R(0.25))/(w33*w34);
+        const forcestab_real w57 = FORCESTAB_EXP((((w14) && (w15) && (w43)) ? (w11) : (0)));
+        const forcestab_real w58 = w1*w35;
+        const forcestab_real w59 = ((FORCESTAB_R(1.0)/FORCESTAB_R(155112100433309859840000.0)))*w58;
+        const forcestab_real w60 = 4*w58;
+        const forcestab_real w61 = w5*FORCESTAB_FABS(w17);
+        const int w62 = w61 < FORCESTAB_R(1.0);
+        const forcestab_real w63 = w5*FORCESTAB_FABS(FORCESTAB_SQRT(w1));
+        const int w64 = (w14) && (w15) && (w63 >= FORCESTAB_R(1.0));
+        const forcestab_real w65 = w6*FORCESTAB_SQRT(((w64) ? (w1) : (1)));
+        const forcestab_real w66 = ((w64) ? (w65) : (0));
+        const forcestab_real w67 = w17*((w62) ? (w60*(w60*(w60
+                *(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w59 + (FORCESTAB_R(1.0)
+                /FORCESTAB_R(1124000727777607680000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w66) - 1));
+        const forcestab_real w68 = ((FORCESTAB_R(1.0)/FORCESTAB_R(3877802510832746496000000.0)))*w58;
+        const forcestab_real w69 = w56/w0;
+        const forcestab_real w70 = ((w3) ? (w13*w56*(w4*((w42) ? (w41) : (-w23 + w44)) - w52
+                - zeta*((w49) ? (w54*(w47*(w47*(w47*(w47*(w47*(w47*(w47
+                *(w47*(w47*(w47*(w53 + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
+                *(((((w3) && (w50 < FORCESTAB_R(1.0))) ? (w2) : (1)))
+                *FORCESTAB_SQRT((((w3) && (w50 < FORCESTAB_R(1.0))) ? (w2) : (1))))) : (-w55 + FORCESTAB_SIN(w55)))))
+                : (((w15) ? (w22*w56*(w17*((w42) ? (w41) : (-w23 + w57)) - w67
+                - zeta*((w62) ? (w54*(w60*(w60*(w60*(w60*(w60*(w60*(w60
+                *(w60*(w60*(w60*(w68 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
+                *(((((w14) && (w15) && (w63 < FORCESTAB_R(1.0))) ? (w1) : (1)))
+                *FORCESTAB_SQRT((((w14) && (w15) && (w63 < FORCESTAB_R(1.0))) ? (w1) : (1)))))
+                : (-w65 + FORCESTAB_SINH(w66))))) : (w26*w69*((w42) ? (w41)
+                : (-w23 + FORCESTAB_EXP((((w14) && (w24) && (w43)) ? (w11) : (0)))))))));
+        const forcestab_real w71 = w39*w70;
+        const forcestab_real w72 = -w71;
+        const forcestab_real w73 = w11*(w11*w38 + 1);
+        const forcestab_real w74 = 2*zeta;
+        const forcestab_real w75 = w17*w74;
+        const forcestab_real w76 = w28/zeta;
+        const forcestab_real w77 = 4*w10;
+        const forcestab_real w78 = -w70*w77 + ((w3) ? (w30*(-w0*w8 + w2*w8 + 2*w4*zeta*((w42) ? (w73) : (w44 - 1))
+                - w52*w74)) : (((w15) ? (-w31*(w0*w20 + w1*w20 + w67*w74 - w75*((w42) ? (w73) : (w57 - 1))))
+                : (w26*w76*(-w10 + FORCESTAB_EXP(((w25) ? (w11) : (0))) - 1)))));
+        const forcestab_real w79 = w39*w78;
+        const forcestab_real w80 = K*w7;
+        const forcestab_real w81 = FORCESTAB_SIN(w80);
+        const forcestab_real w82 = K*w11;
+        const forcestab_real w83 = -w82;
+        const forcestab_real w84 = w9*FORCESTAB_EXP(((w3) ? (w83) : (0)));
+        const forcestab_real w85 = ((w16) ? (K*w18) : (0));
+        const forcestab_real w86 = FORCESTAB_SINH(w85);
+        const forcestab_real w87 = w21*FORCESTAB_EXP(((w16) ? (w83) : (0)));
+        const forcestab_real w88 = w82 + 1;
+        const forcestab_real w89 = FORCESTAB_EXP(((w25) ? (w83) : (0)));
+        const forcestab_real w91 = w29*w84;
+        const forcestab_real w92 = w29*w87;
+        const forcestab_real w93 = ((w3) ? (w81*w91) : (((w15) ? (w86*w92) : (K*w89))));
+        const forcestab_real w94 = K - R - 1;
+        const forcestab_real w95 = w7*w94;
+        const forcestab_real w96 = FORCESTAB_SIN(w95);
+        const forcestab_real w97 = w11*w94;
+        const forcestab_real w98 = -w97;
+        const forcestab_real w99 = w9*FORCESTAB_EXP(((w3) ? (w98) : (0)));
+        const forcestab_real w100 = ((w16) ? (w18*w94) : (0));
+        const forcestab_real w101 = FORCESTAB_SINH(w100);
+        const forcestab_real w102 = w21*FORCESTAB_EXP(((w16) ? (w98) : (0)));
+        const forcestab_real w103 = FORCESTAB_EXP(((w25) ? (w98) : (0)));
+        const forcestab_real w104 = ((w3) ? (w99*(w4*FORCESTAB_COS(w95) + w96*zeta))
+                : (((w15) ? (w102*(w101*zeta + w17*FORCESTAB_COSH(w100))) : (w103*(w97 + 1)))));
+        const forcestab_real w105 = ((w3) ? (w29*w96*w99) : (((w15) ? (w101*w102*w29) : (w103*w94))));
+        const forcestab_real w106 = (K*K);
+        const forcestab_real w107 = w82*(w82*(w82*(w82*(w82*(w82
+                *(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82
+                *(w82*(w82*(w82*(w82*(w82*(K*w37 + (FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0))) + FORCESTAB_R(0.5);
+        const forcestab_real w108 = w106*w107*w40;
+        const forcestab_real w109 = K*w10;
+        const int w110 = w109 < FORCESTAB_R(1.0);
+        const int w111 = w109 >= FORCESTAB_R(1.0);
+        const forcestab_real w112 = FORCESTAB_EXP((((w111) && (w3)) ? (w82) : (0)));
+        const forcestab_real w113 = w106*w47;
+        const int w114 = K*w48 < FORCESTAB_R(1.0);
+        const forcestab_real w115 = K*w50;
+        const forcestab_real w116 = K*FORCESTAB_SQRT((((w3) && (w115 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
+        const forcestab_real w117 = w4*((w114) ? (w113*(w113
+                *(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113
+                *(w106*w46 + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
+                : (-2*((FORCESTAB_SIN(w116*w5))*(FORCESTAB_SIN(w116*w5)))));
+        const forcestab_real w118 = (K*K*K)*w54;
+        const forcestab_real w119 = w116*w6;
+        const forcestab_real w120 = FORCESTAB_EXP((((w111) && (w14) && (w15)) ? (w82) : (0)));
+        const forcestab_real w121 = w106*w60;
+        const int w122 = K*w61 < FORCESTAB_R(1.0);
+        const forcestab_real w123 = K*w63;
+        const int w124 = (w14) && (w15) && (w123 >= FORCESTAB_R(1.0));
+        const forcestab_real w125 = K*w6*FORCESTAB_SQRT(((w124) ? (w1) : (1)));
+        const forcestab_real w126 = ((w124) ? (w125) : (0));
+        const forcestab_real w127 = w17*((w122) ? (w121*(w121
+                *(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121
+                *(w106*w59 + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w126) - 1));
+        const forcestab_real w128 = ((w3) ? (w56*w84*(-w117 + w4*((w110) ? (w108) : (w112 - w88))
+                - zeta*((w114) ? (w118*(w113*(w113*(w113*(w113*(w113
+                *(w113*(w113*(w113*(w113*(w113*(w106*w53 + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
+                *(((((w3) && (w115 < FORCESTAB_R(1.0))) ? (w2) : (1)))
+                *FORCESTAB_SQRT((((w3) && (w115 < FORCESTAB_R(1.0))) ? (w2) : (1))))) : (-w119 + FORCESTAB_SIN(w119)))))
+                : (((w15) ? (w56*w87*(-w127 + w17*((w110) ? (w108) : (w120 - w88))
+                - zeta*((w122) ? (w118*(w121*(w121*(w121*(w121*(w121
+                *(w121*(w121*(w121*(w121*(w121*(w106*w68 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
+                *(((((w14) && (w15) && (w123 < FORCESTAB_R(1.0))) ? (w1) : (1)))
+                *FORCESTAB_SQRT((((w14) && (w15) && (w123 < FORCESTAB_R(1.0))) ? (w1) : (1)))))
+                : (-w125 + FORCESTAB_SINH(w126))))) : (w69*w89*((w110) ? (w108)
+                : (-w88 + FORCESTAB_EXP((((w111) && (w14) && (w24)) ? (w82) : (0)))))))));
+        const forcestab_real w129 = w128*w39;
+        const forcestab_real w130 = w82*(w107*w82 + 1);
+        const forcestab_real a12 = w32;
+        const forcestab_real a21 = -w35*w36;
+        const forcestab_real b1 = w72;
+        const forcestab_real b2 = -w79;
+        const forcestab_real p12 = w93;
+        const forcestab_real p21 = -w39*w93;
+        const forcestab_real q1 = -w104*w71 - w105*w79;
         const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
-                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w44
-                *w72 - w49*(-w47*w72 + w71);
-        const int w73 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
+                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w105
+                *w70 - w79*(w104 - w105*w77);
+        const forcestab_real da11 = w72;
+        const forcestab_real da22 = -w71 - w77*w78;
+        const forcestab_real dp11 = -w129;
+        const forcestab_real dp22 = -w129 - w77*(-w128*w77 + ((w3)
+                ? (w91*(-w0*w81 - w117*w74 + w2*w81 + 2*w4*zeta*((w110) ? (w130) : (w112 - 1))))
+                : (((w15) ? (-w92*(w0*w86 + w1*w86 + w127*w74 - w75*((w110) ? (w130) : (w120 - 1))))
+                : (w76*w89*(-w109 + FORCESTAB_EXP(((w25) ? (w82) : (0))) - 1))))));
+        const int w131 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
 
-        Phi0[0] = ((w73) ? (a11) : (p11));
-        Phi0[1] = ((w73) ? (a12) : (p12));
-        Phi0[2] = ((w73) ? (b1) : (0));
-        Phi0[3] = ((w73) ? (a21) : (p21));
-        Phi0[4] = ((w73) ? (a22) : (p22));
-        Phi0[5] = ((w73) ? (b2) : (0));
-        Phi0[6] = 0;
-        Phi0[7] = 0;
-        Phi0[8] = 0;
-        col[0] = ((w73) ? (0) : (q1));
-        col[1] = ((w73) ? (0) : (q2));
-        col[2] = ((w73) ? (1) : (0));
+        D0[0] = ((w131) ? (da11) : (dp11));
+        D0[1] = ((w131) ? (a12) : (p12));
+        D0[2] = ((w131) ? (b1) : (0));
+        D0[3] = ((w131) ? (a21) : (p21));
+        D0[4] = ((w131) ? (da22) : (dp22));
+        D0[5] = ((w131) ? (b2) : (0));
+        D0[6] = 0;
+        D0[7] = 0;
+        D0[8] = -1;
+        col[0] = ((w131) ? (0) : (q1));
+        col[1] = ((w131) ? (0) : (q2));
+        col[2] = ((w131) ? (1) : (0));
         row[0] = 1;
         row[1] = 0;
         row[2] = 0;
@@ -2043,18 +2227,18 @@ int forcestab_act_and_wait_max_stable_P_ws(forcestab_real alpha, forcestab_real 
     *P_max = lo_;
     *P_unstable = top_;
     if (P_star) {
-        forcestab_real phi0_[9], col_[3], row_[3];
-        double phi0w_[9], colw_[3], roww_[3], edge_ = 0.0;
-        if (forcestab_act_and_wait_pencil(alpha, zeta, K, R, phi0_, col_, row_) != FORCESTAB_OK) {
+        forcestab_real d0_[9], col_[3], row_[3];
+        double d0w_[9], colw_[3], roww_[3], edge_ = 0.0;
+        if (forcestab_act_and_wait_pencil(alpha, zeta, K, R, d0_, col_, row_) != FORCESTAB_OK) {
             *P_star = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
         }
-        for (int i_ = 0; i_ < 9; ++i_) phi0w_[i_] = (double)phi0_[i_];
+        for (int i_ = 0; i_ < 9; ++i_) d0w_[i_] = (double)d0_[i_];
         for (int i_ = 0; i_ < 3; ++i_) {
             colw_[i_] = (double)col_[i_];
             roww_[i_] = (double)row_[i_];
         }
-        if (!forcestab_act_and_wait_edge_solve(phi0w_, colw_, roww_, 3, (double)lo_, (double)top_, &edge_)) {
+        if (!forcestab_act_and_wait_edge_solve(d0w_, colw_, roww_, 3, (double)lo_, (double)top_, &edge_)) {
             *P_star = FORCESTAB_NAN;
             return FORCESTAB_EUNDECIDED;
         }
@@ -2434,15 +2618,15 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
 
 /* forcestab_act_and_wait_pencil at many points. */
 int forcestab_act_and_wait_pencil_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        const forcestab_real *K, const forcestab_real *R, forcestab_real *Phi0, forcestab_real *col,
-        forcestab_real *row, int *status_)
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *D0, forcestab_real *col, forcestab_real *row,
+        int *status_)
 {
     int first_ = FORCESTAB_OK;
     if (n_ == 0) return FORCESTAB_OK;
-    if (!alpha || !zeta || !K || !R || !Phi0 || !col || !row || !status_) {
+    if (!alpha || !zeta || !K || !R || !D0 || !col || !row || !status_) {
         for (size_t k_ = 0; k_ < n_; ++k_) {
-            if (Phi0) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE;
-                    ++i_) Phi0[k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE + i_] = FORCESTAB_NAN;
+            if (D0) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE;
+                    ++i_) D0[k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE + i_] = FORCESTAB_NAN;
             if (col) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE;
                     ++i_) col[k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE + i_] = FORCESTAB_NAN;
             if (row) for (size_t i_ = 0; i_ < FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE;
@@ -2453,7 +2637,7 @@ int forcestab_act_and_wait_pencil_many(size_t n_, const forcestab_real *alpha, c
     }
     for (size_t k_ = 0; k_ < n_; ++k_) {
         const int s_ = forcestab_act_and_wait_pencil(alpha[k_], zeta[k_], K[k_], R[k_],
-                Phi0 + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE, col + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE,
+                D0 + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE, col + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE,
                 row + k_ * FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE);
         status_[k_] = s_;
         if (first_ == FORCESTAB_OK) first_ = s_;

@@ -95,7 +95,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "1eaa803b873db0e9"
+#define FORCESTAB_ACT_AND_WAIT_HASH "8a21daa0a5a36eeb"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -776,7 +776,7 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
         int *status_);
 #endif
 
-#define FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE 9  /* Phi0: row-major 3x3 */
+#define FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE 9  /* D0: row-major 3x3 */
 #define FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE 3  /* col: row-major 1x3 */
 #define FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE 3  /* row: row-major 1x3 */
 /**
@@ -788,7 +788,9 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
- * @param[out] Phi0 the monodromy at P = 0 [1]; FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE (9) values, row-major 3x3
+ * @param[out] D0 Phi0 - I: the monodromy at P = 0 less the identity, without forming Phi0 (its entries near 1 at short
+ *   periods: A^h - I = Ahat integral of e^(Ahat s) ds) [1]; FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE (9) values, row-major
+ *   3x3
  * @param[out] col column c of Phi = Phi0 + P c r^T [1]; FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE (3) values, row-major
  *   1x3
  * @param[out] row row r of Phi = Phi0 + P c r^T [1]; FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE (3) values, row-major 1x3
@@ -809,17 +811,17 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
  *         output is NaN.
  */
 int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, forcestab_real K, forcestab_real R,
-        forcestab_real Phi0[FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE],
+        forcestab_real D0[FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE],
         forcestab_real col[FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE],
         forcestab_real row[FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE]);
 
 #ifndef FORCESTAB_NO_MANY
 /**
  * forcestab_act_and_wait_pencil at n_ points, structure of arrays: every input and scalar output of
- * point k at [k], Phi0 (row-major 3x3) at [k * FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE], col (row-
- * major 1x3) at [k * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE], row (row-major 1x3) at [k *
- * FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE]; each array holds n_ (Phi0 n_ *
- * FORCESTAB_ACT_AND_WAIT_PENCIL_PHI0_SIZE, col n_ * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE, row n_ *
+ * point k at [k], D0 (row-major 3x3) at [k * FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE], col (row-major
+ * 1x3) at [k * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE], row (row-major 1x3) at [k *
+ * FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE]; each array holds n_ (D0 n_ *
+ * FORCESTAB_ACT_AND_WAIT_PENCIL_D0_SIZE, col n_ * FORCESTAB_ACT_AND_WAIT_PENCIL_COL_SIZE, row n_ *
  * FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE) values, no output overlapping an input. status_[k] and the
  * outputs of point k are the status forcestab_act_and_wait_pencil returns there and the outputs it
  * writes (NaN where status_[k] != FORCESTAB_OK).
@@ -828,8 +830,8 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
  *         every status_[k], if status_ is not NULL, FORCESTAB_ENULL).
  */
 int forcestab_act_and_wait_pencil_many(size_t n_, const forcestab_real *alpha, const forcestab_real *zeta,
-        const forcestab_real *K, const forcestab_real *R, forcestab_real *Phi0, forcestab_real *col,
-        forcestab_real *row, int *status_);
+        const forcestab_real *K, const forcestab_real *R, forcestab_real *D0, forcestab_real *col, forcestab_real *row,
+        int *status_);
 #endif
 
 /**
@@ -847,15 +849,16 @@ int forcestab_act_and_wait_pencil_many(size_t n_, const forcestab_real *alpha, c
  *
  * Then the edge itself: P_star is the P at which a multiplier of the map Phi0 + P c r^T (pencil) reaches the unit
  * circle, solved inside the bracket: z = 1 or z = -1 with P = 1/w(z), w(z) = r^T (zI -
- * Phi0)^-1 c by complex elimination on the map, or z = e^(i theta) where Im w = 0, found as
- * a sign change of Im w near the angle of the multiplier of the map at the bracket's
- * midpoint closest to the circle (Durand-Kerner on its characteristic polynomial) and
- * narrowed by Illinois steps to adjacent doubles, some 20 evaluations of w; where that
- * yields no crossing in the bracket, as a sign change on 1024 cells log-uniform in theta
- * from pi*1e-07 to pi, narrowed alike (about 1100 evaluations; derive/unit_circle.py). The
- * smallest such P in the bracket (widened by 1e-10 relative) is the edge. Accurate to about
- * 1e-12 relative where the map is (checked against 50-digit spectral radii in
- * tests/test_own_sampled.py and tests/test_act_and_wait_edge.py).
+ * Phi0)^-1 c by complex elimination on (z - 1)I - D0 (D0 = Phi0 - I from the pencil, z - 1 =
+ * -2 sin^2(theta/2) + i sin theta: nothing of size 1 subtracted where Phi0 is near I), or z
+ * = e^(i theta) where Im w = 0, found as a sign change of Im w near the angle of the
+ * multiplier of the map at the bracket's midpoint closest to the circle (Durand-Kerner on
+ * its characteristic polynomial) and narrowed by Illinois steps to adjacent doubles, some 20
+ * evaluations of w; where that yields no crossing in the bracket, as a sign change on 1024
+ * cells log-uniform in theta from pi*1e-07 to pi, narrowed alike (about 1100 evaluations;
+ * derive/unit_circle.py). The smallest such P in the bracket (widened by 1e-10 relative) is
+ * the edge. Accurate to about 1e-12 relative where the map is (checked against 50-digit
+ * spectral radii in tests/test_own_sampled.py and tests/test_act_and_wait_edge.py).
  *
  * @param alpha frequency ratio f_n/f_s = f_n dt (16) [1]; domain: alpha > 0
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
@@ -874,9 +877,9 @@ int forcestab_act_and_wait_pencil_many(size_t n_, const forcestab_real *alpha, c
  *   outside.
  * The edge P_star is solved inside the bracket [P_max, P_unstable] of decided verdicts: measured in
  * double (C and Python, python benchmarks/accuracy.py --searches --points 300 --seed 0) at 300 seeded
- * points of its accurate domain against 50-digit references, P_star is at most 5.9e-12 relative from
- * the 50-digit edge, the bracket at most 3.1e-06 wide relative to max(1, P_unstable), 0 wrong sides,
- * 28 % undecided (status undecided).
+ * points of its accurate domain against 50-digit references, P_star is at most 1e-12 relative from the
+ * 50-digit edge, the bracket at most 3.1e-06 wide relative to max(1, P_unstable), 0 wrong sides, 28 %
+ * undecided (status undecided).
  * Float build (-DFORCESTAB_REAL=float): at 300 points of its float accurate domain the bracket is at
  * most 0.93 wide relative to its upper end, 0 wrong sides against 50-digit references, 51 % undecided;
  * 0.11 from the double build at 21 test points. Float decides too little here: use the double build

@@ -982,91 +982,147 @@ def _pencil():
     w6 = 2*w5
     w7 = w4*w6
     w8 = ca.sin(w7)
-    w9 = w4*ca.cos(w7)
-    w10 = w8*zeta + w9
-    w11 = w4**(-1)
-    w12 = w5*zeta
-    w13 = 2*w12
-    w14 = -w13
-    w15 = w11*ca.exp(ca.if_else(w3, w14, 0))
-    w16 = (zeta >= 1)
-    w17 = (zeta > 1)
-    w18 = ca.logic_and(w16, w17)
-    w19 = ca.sqrt(ca.if_else(w18, w1, 1))
-    w20 = w19*w6
-    w21 = ca.if_else(w18, w20, 0)
-    w22 = ca.sinh(w21)
-    w23 = w19*ca.cosh(w21)
-    w24 = w22*zeta + w23
-    w25 = w19**(-1)
-    w26 = w25*ca.exp(ca.if_else(w18, w14, 0))
-    w27 = w13 + 1
-    w28 = ca.logic_and(w16, (zeta <= 1))
-    w29 = ca.exp(ca.if_else(w28, w14, 0))
-    w30 = ca.if_else(w3, w10*w15, ca.if_else(w17, w24*w26, w27*w29))
-    w31 = 1/(ca.pi*alpha)
-    w32 = (1/2)*w31
-    w33 = w15*w32
-    w34 = w26*w32
-    w35 = ca.if_else(w3, w33*w8, ca.if_else(w17, w22*w34, w29))
-    w36 = 4*w35
-    w37 = ca.pi**2
-    w38 = alpha**2
-    w39 = w37*w38
-    w40 = ca.exp(ca.if_else(w3, w13, 0))
-    w41 = (1/4)/(w37*w38)
-    w42 = ca.exp(ca.if_else(w18, w13, 0))
-    w43 = -ca.exp(ca.if_else(w28, w13, 0))
-    w44 = ca.if_else(w3, w15*w41*(-w10 + w4*w40), ca.if_else(w17, w26*w41*(w19*w42 - w24), w29*w41*(-w27 - w43)/w0))
-    w45 = 4*w39
-    w46 = w44*w45
-    w47 = 4*w12
-    w48 = 2*zeta
-    w49 = w45*(-w44*w47 + ca.if_else(w3, w33*(-w0*w8 + w2*w8 + 2*w4*w40*zeta - w48*w9), ca.if_else(w17, -w34*(w0*w22 + w1*w22 - w19*w42*w48 + w23*w48), w29*w31*(-w12 - w43 - 1)/zeta)))
-    w50 = K*w7
-    w51 = ca.sin(w50)
-    w52 = K*w13
-    w53 = -w52
-    w54 = w11*ca.exp(ca.if_else(w3, w53, 0))
-    w55 = ca.if_else(w18, K*w20, 0)
-    w56 = ca.sinh(w55)
-    w57 = w25*ca.exp(ca.if_else(w18, w53, 0))
-    w58 = ca.exp(ca.if_else(w28, w53, 0))
-    w59 = ca.if_else(w3, w54*(w4*ca.cos(w50) + w51*zeta), ca.if_else(w17, w57*(w19*ca.cosh(w55) + w56*zeta), w58*(w52 + 1)))
-    w60 = ca.if_else(w3, w32*w51*w54, ca.if_else(w17, w32*w56*w57, K*w58))
-    w61 = K - R - 1
-    w62 = w61*w7
-    w63 = ca.sin(w62)
-    w64 = w13*w61
-    w65 = -w64
-    w66 = w11*ca.exp(ca.if_else(w3, w65, 0))
-    w67 = ca.if_else(w18, w20*w61, 0)
-    w68 = ca.sinh(w67)
-    w69 = w25*ca.exp(ca.if_else(w18, w65, 0))
-    w70 = ca.exp(ca.if_else(w28, w65, 0))
-    w71 = ca.if_else(w3, w66*(w4*ca.cos(w62) + w63*zeta), ca.if_else(w17, w69*(w19*ca.cosh(w67) + w68*zeta), w70*(w64 + 1)))
-    w72 = ca.if_else(w3, w32*w63*w66, ca.if_else(w17, w32*w68*w69, w61*w70))
-    a11 = w30
-    a12 = w35
-    a21 = -w36*w39
-    a22 = -w12*w36 + w30
-    b1 = -w46
-    b2 = -w49
-    p11 = w59
-    p12 = w60
-    p21 = -w45*w60
-    p22 = -w47*w60 + w59
-    q1 = -w46*w71 - w49*w72
-    q2 = 16*ca.pi**4*alpha**4*w44*w72 - w49*(-w47*w72 + w71)
-    w73 = ca.logic_and((K == 1), (R == 1))
+    w9 = w4**(-1)
+    w10 = w5*zeta
+    w11 = 2*w10
+    w12 = -w11
+    w13 = w9*ca.exp(ca.if_else(w3, w12, 0))
+    w14 = (zeta >= 1)
+    w15 = (zeta > 1)
+    w16 = ca.logic_and(w14, w15)
+    w17 = ca.sqrt(ca.if_else(w16, w1, 1))
+    w18 = w17*w6
+    w19 = ca.if_else(w16, w18, 0)
+    w20 = ca.sinh(w19)
+    w21 = w17**(-1)
+    w22 = w21*ca.exp(ca.if_else(w16, w12, 0))
+    w23 = w11 + 1
+    w24 = (zeta <= 1)
+    w25 = ca.logic_and(w14, w24)
+    w26 = ca.exp(ca.if_else(w25, w12, 0))
+    w28 = 1/(ca.pi*alpha)
+    w29 = (1/2)*w28
+    w30 = w13*w29
+    w31 = w22*w29
+    w32 = ca.if_else(w3, w30*w8, ca.if_else(w15, w20*w31, w26))
+    w33 = ca.pi**2
+    w34 = alpha**2
+    w35 = w33*w34
+    w36 = 4*w32
+    w37 = (1/7755605021665492992000000)*w10
+    w38 = w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w37 + 1/620448401733239439360000) + 1/25852016738884976640000) + 1/1124000727777607680000) + 1/51090942171709440000) + 1/2432902008176640000) + 1/121645100408832000) + 1/6402373705728000) + 1/355687428096000) + 1/20922789888000) + 1/1307674368000) + 1/87178291200) + 1/6227020800) + 1/479001600) + 1/39916800) + 1/3628800) + 1/362880) + 1/40320) + 1/5040) + 1/720) + 1/120) + 1/24) + 1/6) + 1/2
+    w39 = 4*w35
+    w40 = w0*w39
+    w41 = w38*w40
+    w42 = (w10 < 1.0)
+    w43 = (w10 >= 1.0)
+    w44 = ca.exp(ca.if_else(ca.logic_and(w3, w43), w11, 0))
+    w45 = w2*w35
+    w46 = (1/155112100433309859840000)*w45
+    w47 = 4*w45
+    w48 = w5*abs(w4)
+    w49 = (w48 < 1.0)
+    w50 = w5*abs(ca.sqrt(w2))
+    w51 = w5*ca.sqrt(ca.if_else(ca.logic_and(w3, (w50 >= 1.0)), w2, 1))
+    w52 = w4*ca.if_else(w49, w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w46 - 1/1124000727777607680000) + 1/2432902008176640000) - 1/6402373705728000) + 1/20922789888000) - 1/87178291200) + 1/479001600) - 1/3628800) + 1/40320) - 1/720) + 1/24) - 1/2), -2*(ca.sin(w51))**2)
+    w53 = (1/3877802510832746496000000)*w45
+    w54 = 8*ca.pi**3*alpha**3
+    w55 = 2*w51
+    w56 = (1/4)/(w33*w34)
+    w57 = ca.exp(ca.if_else(ca.logic_and(ca.logic_and(w14, w15), w43), w11, 0))
+    w58 = w1*w35
+    w59 = (1/155112100433309859840000)*w58
+    w60 = 4*w58
+    w61 = w5*abs(w17)
+    w62 = (w61 < 1.0)
+    w63 = w5*abs(ca.sqrt(w1))
+    w64 = ca.logic_and(ca.logic_and(w14, w15), (w63 >= 1.0))
+    w65 = w6*ca.sqrt(ca.if_else(w64, w1, 1))
+    w66 = ca.if_else(w64, w65, 0)
+    w67 = w17*ca.if_else(w62, w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w59 + 1/1124000727777607680000) + 1/2432902008176640000) + 1/6402373705728000) + 1/20922789888000) + 1/87178291200) + 1/479001600) + 1/3628800) + 1/40320) + 1/720) + 1/24) + 1/2), ca.cosh(w66) - 1)
+    w68 = (1/3877802510832746496000000)*w58
+    w69 = w56/w0
+    w70 = ca.if_else(w3, w13*w56*(w4*ca.if_else(w42, w41, -w23 + w44) - w52 - zeta*ca.if_else(w49, w54*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w53 - 1/25852016738884976640000) + 1/51090942171709440000) - 1/121645100408832000) + 1/355687428096000) - 1/1307674368000) + 1/6227020800) - 1/39916800) + 1/362880) - 1/5040) + 1/120) - 1/6)*(ca.if_else(ca.logic_and(w3, (w50 < 1.0)), w2, 1))**(3/2), -w55 + ca.sin(w55))), ca.if_else(w15, w22*w56*(w17*ca.if_else(w42, w41, -w23 + w57) - w67 - zeta*ca.if_else(w62, w54*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w68 + 1/25852016738884976640000) + 1/51090942171709440000) + 1/121645100408832000) + 1/355687428096000) + 1/1307674368000) + 1/6227020800) + 1/39916800) + 1/362880) + 1/5040) + 1/120) + 1/6)*(ca.if_else(ca.logic_and(ca.logic_and(w14, w15), (w63 < 1.0)), w1, 1))**(3/2), -w65 + ca.sinh(w66))), w26*w69*ca.if_else(w42, w41, -w23 + ca.exp(ca.if_else(ca.logic_and(ca.logic_and(w14, w24), w43), w11, 0)))))
+    w71 = w39*w70
+    w72 = -w71
+    w73 = w11*(w11*w38 + 1)
+    w74 = 2*zeta
+    w75 = w17*w74
+    w76 = w28/zeta
+    w77 = 4*w10
+    w78 = -w70*w77 + ca.if_else(w3, w30*(-w0*w8 + w2*w8 + 2*w4*zeta*ca.if_else(w42, w73, w44 - 1) - w52*w74), ca.if_else(w15, -w31*(w0*w20 + w1*w20 + w67*w74 - w75*ca.if_else(w42, w73, w57 - 1)), w26*w76*(-w10 + ca.exp(ca.if_else(w25, w11, 0)) - 1)))
+    w79 = w39*w78
+    w80 = K*w7
+    w81 = ca.sin(w80)
+    w82 = K*w11
+    w83 = -w82
+    w84 = w9*ca.exp(ca.if_else(w3, w83, 0))
+    w85 = ca.if_else(w16, K*w18, 0)
+    w86 = ca.sinh(w85)
+    w87 = w21*ca.exp(ca.if_else(w16, w83, 0))
+    w88 = w82 + 1
+    w89 = ca.exp(ca.if_else(w25, w83, 0))
+    w91 = w29*w84
+    w92 = w29*w87
+    w93 = ca.if_else(w3, w81*w91, ca.if_else(w15, w86*w92, K*w89))
+    w94 = K - R - 1
+    w95 = w7*w94
+    w96 = ca.sin(w95)
+    w97 = w11*w94
+    w98 = -w97
+    w99 = w9*ca.exp(ca.if_else(w3, w98, 0))
+    w100 = ca.if_else(w16, w18*w94, 0)
+    w101 = ca.sinh(w100)
+    w102 = w21*ca.exp(ca.if_else(w16, w98, 0))
+    w103 = ca.exp(ca.if_else(w25, w98, 0))
+    w104 = ca.if_else(w3, w99*(w4*ca.cos(w95) + w96*zeta), ca.if_else(w15, w102*(w101*zeta + w17*ca.cosh(w100)), w103*(w97 + 1)))
+    w105 = ca.if_else(w3, w29*w96*w99, ca.if_else(w15, w101*w102*w29, w103*w94))
+    w106 = K**2
+    w107 = w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(K*w37 + 1/620448401733239439360000) + 1/25852016738884976640000) + 1/1124000727777607680000) + 1/51090942171709440000) + 1/2432902008176640000) + 1/121645100408832000) + 1/6402373705728000) + 1/355687428096000) + 1/20922789888000) + 1/1307674368000) + 1/87178291200) + 1/6227020800) + 1/479001600) + 1/39916800) + 1/3628800) + 1/362880) + 1/40320) + 1/5040) + 1/720) + 1/120) + 1/24) + 1/6) + 1/2
+    w108 = w106*w107*w40
+    w109 = K*w10
+    w110 = (w109 < 1.0)
+    w111 = (w109 >= 1.0)
+    w112 = ca.exp(ca.if_else(ca.logic_and(w111, w3), w82, 0))
+    w113 = w106*w47
+    w114 = (K*w48 < 1.0)
+    w115 = K*w50
+    w116 = K*ca.sqrt(ca.if_else(ca.logic_and(w3, (w115 >= 1.0)), w2, 1))
+    w117 = w4*ca.if_else(w114, w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w106*w46 - 1/1124000727777607680000) + 1/2432902008176640000) - 1/6402373705728000) + 1/20922789888000) - 1/87178291200) + 1/479001600) - 1/3628800) + 1/40320) - 1/720) + 1/24) - 1/2), -2*(ca.sin(w116*w5))**2)
+    w118 = K**3*w54
+    w119 = w116*w6
+    w120 = ca.exp(ca.if_else(ca.logic_and(ca.logic_and(w111, w14), w15), w82, 0))
+    w121 = w106*w60
+    w122 = (K*w61 < 1.0)
+    w123 = K*w63
+    w124 = ca.logic_and(ca.logic_and(w14, w15), (w123 >= 1.0))
+    w125 = K*w6*ca.sqrt(ca.if_else(w124, w1, 1))
+    w126 = ca.if_else(w124, w125, 0)
+    w127 = w17*ca.if_else(w122, w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w106*w59 + 1/1124000727777607680000) + 1/2432902008176640000) + 1/6402373705728000) + 1/20922789888000) + 1/87178291200) + 1/479001600) + 1/3628800) + 1/40320) + 1/720) + 1/24) + 1/2), ca.cosh(w126) - 1)
+    w128 = ca.if_else(w3, w56*w84*(-w117 + w4*ca.if_else(w110, w108, w112 - w88) - zeta*ca.if_else(w114, w118*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w106*w53 - 1/25852016738884976640000) + 1/51090942171709440000) - 1/121645100408832000) + 1/355687428096000) - 1/1307674368000) + 1/6227020800) - 1/39916800) + 1/362880) - 1/5040) + 1/120) - 1/6)*(ca.if_else(ca.logic_and(w3, (w115 < 1.0)), w2, 1))**(3/2), -w119 + ca.sin(w119))), ca.if_else(w15, w56*w87*(-w127 + w17*ca.if_else(w110, w108, w120 - w88) - zeta*ca.if_else(w122, w118*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w106*w68 + 1/25852016738884976640000) + 1/51090942171709440000) + 1/121645100408832000) + 1/355687428096000) + 1/1307674368000) + 1/6227020800) + 1/39916800) + 1/362880) + 1/5040) + 1/120) + 1/6)*(ca.if_else(ca.logic_and(ca.logic_and(w14, w15), (w123 < 1.0)), w1, 1))**(3/2), -w125 + ca.sinh(w126))), w69*w89*ca.if_else(w110, w108, -w88 + ca.exp(ca.if_else(ca.logic_and(ca.logic_and(w111, w14), w24), w82, 0)))))
+    w129 = w128*w39
+    w130 = w82*(w107*w82 + 1)
+    a12 = w32
+    a21 = -w35*w36
+    b1 = w72
+    b2 = -w79
+    p12 = w93
+    p21 = -w39*w93
+    q1 = -w104*w71 - w105*w79
+    q2 = 16*ca.pi**4*alpha**4*w105*w70 - w79*(w104 - w105*w77)
+    da11 = w72
+    da22 = -w71 - w77*w78
+    dp11 = -w129
+    dp22 = -w129 - w77*(-w128*w77 + ca.if_else(w3, w91*(-w0*w81 - w117*w74 + w2*w81 + 2*w4*zeta*ca.if_else(w110, w130, w112 - 1)), ca.if_else(w15, -w92*(w0*w86 + w1*w86 + w127*w74 - w75*ca.if_else(w110, w130, w120 - 1)), w76*w89*(-w109 + ca.exp(ca.if_else(w25, w82, 0)) - 1))))
+    w131 = ca.logic_and((K == 1), (R == 1))
     outputs = [
-        ca.reshape(ca.vertcat(ca.if_else(w73, a11, p11), ca.if_else(w73, a12, p12), ca.if_else(w73, b1, 0), ca.if_else(w73, a21, p21), ca.if_else(w73, a22, p22), ca.if_else(w73, b2, 0), 0, 0, 0), 3, 3).T,
-        ca.reshape(ca.vertcat(ca.if_else(w73, 0, q1), ca.if_else(w73, 0, q2), ca.if_else(w73, 1, 0)), 3, 1).T,
+        ca.reshape(ca.vertcat(ca.if_else(w131, da11, dp11), ca.if_else(w131, a12, p12), ca.if_else(w131, b1, 0), ca.if_else(w131, a21, p21), ca.if_else(w131, da22, dp22), ca.if_else(w131, b2, 0), 0, 0, -1), 3, 3).T,
+        ca.reshape(ca.vertcat(ca.if_else(w131, 0, q1), ca.if_else(w131, 0, q2), ca.if_else(w131, 1, 0)), 3, 1).T,
         ca.reshape(ca.vertcat(1, 0, 0), 3, 1).T,
     ]
     return ca.Function("forcestab_act_and_wait_pencil", [alpha, zeta, K, R], outputs,
                        ["alpha", "zeta", "K", "R"],
-                       ["Phi0", "col", "row"])
+                       ["D0", "col", "row"])
 
 
 _BUILDERS = {

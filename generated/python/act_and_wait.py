@@ -37,6 +37,18 @@ def _div(a, b):
     return math.copysign(math.inf, a) * math.copysign(1.0, b)
 
 
+def _pow(x, y):
+    odd = y == math.floor(y) and y % 2 == 1
+    try:
+        return math.pow(x, y)
+    except OverflowError:
+        return math.copysign(math.inf, x) if odd else math.inf
+    except ValueError:
+        if x == 0:
+            return math.copysign(math.inf, x) if odd else math.inf
+        return math.nan
+
+
 def _exp(x):
     try:
         return math.exp(x)
@@ -70,11 +82,17 @@ EDGE_SPREAD = 0.015625
 EDGE_WIDENINGS = 8
 
 
-def _edge_w(phi0, col, row, re, im):
-    """w(z) = rᵀ (zI − Φ0)⁻¹ c at z = re + i im, as (Re w, Im w, ok); ok is False at a zero or
-    non-finite pivot (z a multiplier of Φ0 to machine precision)."""
+def _edge_z(theta):
+    """z − 1 at z = e^{iθ} as (Re, Im): −2 sin²(θ/2) and sin θ, without subtracting 1."""
+    half = math.sin(0.5 * theta)
+    return -2.0 * half * half, math.sin(theta)
+
+
+def _edge_w(d0, col, row, re, im):
+    """w(z) = rᵀ ((z − 1)I − D0)⁻¹ c at z − 1 = re + i im, D0 = Φ0 − I, as (Re w, Im w, ok); ok is
+    False at a zero or non-finite pivot (z a multiplier of Φ0 to machine precision)."""
     n = len(col)
-    a = [[complex(re if i == j else 0.0, im if i == j else 0.0) - phi0[i][j] for j in range(n)] + [complex(col[i])]
+    a = [[complex(re if i == j else 0.0, im if i == j else 0.0) - d0[i][j] for j in range(n)] + [complex(col[i])]
          for i in range(n)]
     for k in range(n):
         p = max(range(k, n), key=lambda i: abs(a[i][k]))
@@ -107,7 +125,7 @@ def _edge_gain(re, ok, lo, top, best):
     return best
 
 
-def _edge_refine(phi0, col, row, a, fa, b, fb):
+def _edge_refine(d0, col, row, a, fa, b, fb):
     """Narrow a sign change of Im w on [a, b] (fa, fb the values of :func:`_edge_w` there) by
     Illinois steps (regula falsi, the retained end's value halved when it is kept twice) to
     adjacent doubles: Re w at the end on the side of a."""
@@ -119,7 +137,7 @@ def _edge_refine(phi0, col, row, a, fa, b, fb):
         m = b - yb * (b - a) / (yb - ya)
         if not a < m < b:
             m = mid
-        fm = _edge_w(phi0, col, row, math.cos(m), math.sin(m))
+        fm = _edge_w(d0, col, row, *_edge_z(m))
         if not fm[2]:
             break
         if (fm[1] < 0.0) == (fa[1] < 0.0):
@@ -133,11 +151,11 @@ def _edge_refine(phi0, col, row, a, fa, b, fb):
     return fa[0]
 
 
-def _edge_roots(phi0, col, row, gain):
-    """The multipliers of Φ0 + gain c rᵀ, rough (a guess of θ0): the characteristic polynomial by
+def _edge_roots(d0, col, row, gain):
+    """The multipliers of I + D0 + gain c rᵀ, rough (a guess of θ0): the characteristic polynomial by
     Faddeev–LeVerrier, its roots by Durand–Kerner from the Cauchy bound."""
     n = len(col)
-    a = [[phi0[i][j] + gain * col[i] * row[j] for j in range(n)] for i in range(n)]
+    a = [[(1.0 if i == j else 0.0) + d0[i][j] + gain * col[i] * row[j] for j in range(n)] for i in range(n)]
     coef, m = [0.0] * n + [1.0], [[0.0] * n for _ in range(n)]
     for k in range(1, n + 1):
         m = [[sum(a[i][t] * m[t][j] for t in range(n)) + (coef[n - k + 1] if i == j else 0.0) for j in range(n)]
@@ -163,44 +181,45 @@ def _edge_roots(phi0, col, row, gain):
     return z
 
 
-def _edge_near(phi0, col, row, lo, top):
+def _edge_near(d0, col, row, lo, top):
     """The complex crossing gain near the multiplier of Φ at the bracket's midpoint closest to the
     unit circle, as (gain, real): gain is inf where that multiplier is real (then real is True)
     or no crossing gain near it lies in the widened bracket."""
-    z = min(_edge_roots(phi0, col, row, lo + 0.5 * (top - lo)), key=lambda v: abs(abs(v) - 1.0))
+    z = min(_edge_roots(d0, col, row, lo + 0.5 * (top - lo)), key=lambda v: abs(abs(v) - 1.0))
     if not abs(z.imag) > 1e-9 * abs(z):
         return math.inf, True
     theta = math.atan2(abs(z.imag), z.real)
-    f0 = _edge_w(phi0, col, row, math.cos(theta), math.sin(theta))
+    f0 = _edge_w(d0, col, row, *_edge_z(theta))
     if not f0[2]:
         return math.inf, False
     for k in range(EDGE_WIDENINGS):
         s = EDGE_SPREAD * 2.0**k
         for end in (theta / (1.0 + s), min(math.pi, theta * (1.0 + s))):
-            fe = _edge_w(phi0, col, row, math.cos(end), math.sin(end))
+            fe = _edge_w(d0, col, row, *_edge_z(end))
             if fe[2] and (fe[1] < 0.0) != (f0[1] < 0.0):
                 left, fl, right, fr = (end, fe, theta, f0) if end < theta else (theta, f0, end, fe)
-                return _edge_gain(_edge_refine(phi0, col, row, left, fl, right, fr), True, lo, top, math.inf), False
+                return _edge_gain(_edge_refine(d0, col, row, left, fl, right, fr), True, lo, top, math.inf), False
     return math.inf, False
 
 
-def _unit_circle_edge(phi0, col, row, lo, top):
+def _unit_circle_edge(d0, col, row, lo, top):
     """The smallest gain in [lo, top] (widened by EDGE_SLACK) at which a multiplier of Φ0 + g c rᵀ
-    lies on the unit circle, as (gain, found); found is False where no crossing was found there."""
+    (D0 = Φ0 − I) lies on the unit circle, as (gain, found); found is False where no crossing was
+    found there."""
     best = math.inf
-    for z in (1.0, -1.0):
-        re, _, ok = _edge_w(phi0, col, row, z, 0.0)
+    for shift in (0.0, -2.0):
+        re, _, ok = _edge_w(d0, col, row, shift, 0.0)
         best = _edge_gain(re, ok, lo, top, best)
-    near, real = _edge_near(phi0, col, row, lo, top)
+    near, real = _edge_near(d0, col, row, lo, top)
     if near < math.inf or (real and best < math.inf):
         return min(best, near), True
     a = math.pi * EDGE_LOWEST
-    fa = _edge_w(phi0, col, row, math.cos(a), math.sin(a))
+    fa = _edge_w(d0, col, row, *_edge_z(a))
     for i in range(1, EDGE_CELLS + 1):
         b = math.pi * EDGE_LOWEST ** (1.0 - i / EDGE_CELLS)
-        fb = _edge_w(phi0, col, row, math.cos(b), math.sin(b))
+        fb = _edge_w(d0, col, row, *_edge_z(b))
         if fa[2] and fb[2] and (fa[1] < 0.0) != (fb[1] < 0.0):
-            best = _edge_gain(_edge_refine(phi0, col, row, a, fa, b, fb), True, lo, top, best)
+            best = _edge_gain(_edge_refine(d0, col, row, a, fa, b, fb), True, lo, top, best)
         a, fa = b, fb
     return best, best < math.inf
 
@@ -1509,7 +1528,7 @@ def pencil(alpha, zeta, K, R):
 
     Returns:
         dict with
-        Phi0: the monodromy at P = 0 [1], 3x3 tuple of rows
+        D0: Phi0 - I: the monodromy at P = 0 less the identity, without forming Phi0 (its entries near 1 at short periods: A^h - I = Ahat integral of e^(Ahat s) ds) [1], 3x3 tuple of rows
         col: column c of Phi = Phi0 + P c r^T [1], 1x3 tuple of rows
         row: row r of Phi = Phi0 + P c r^T [1], 1x3 tuple of rows
 
@@ -1543,86 +1562,142 @@ Raises:
     w6 = 2*w5
     w7 = w4*w6
     w8 = math.sin(w7)
-    w9 = w4*math.cos(w7)
-    w10 = w8*zeta + w9
-    w11 = _div(1, w4)
-    w12 = w5*zeta
-    w13 = 2*w12
-    w14 = -w13
-    w15 = w11*_exp((w14 if w3 else 0))
-    w16 = (zeta >= 1)
-    w17 = (zeta > 1)
-    w18 = w16 and w17
-    w19 = _sqrt((w1 if w18 else 1))
-    w20 = w19*w6
-    w21 = (w20 if w18 else 0)
-    w22 = _sinh(w21)
-    w23 = w19*_cosh(w21)
-    w24 = w22*zeta + w23
-    w25 = _div(1, w19)
-    w26 = w25*_exp((w14 if w18 else 0))
-    w27 = w13 + 1
-    w28 = w16 and (zeta <= 1)
-    w29 = _exp((w14 if w28 else 0))
-    w30 = ((w10*w15) if w3 else (w24*w26) if w17 else (w27*w29))
-    w31 = _div(1/math.pi, alpha)
-    w32 = (1/2)*w31
-    w33 = w15*w32
-    w34 = w26*w32
-    w35 = ((w33*w8) if w3 else (w22*w34) if w17 else (w29))
-    w36 = 4*w35
-    w37 = (math.pi*math.pi)
-    w38 = (alpha*alpha)
-    w39 = w37*w38
-    w40 = _exp((w13 if w3 else 0))
-    w41 = _div(1/4, w37*w38)
-    w42 = _exp((w13 if w18 else 0))
-    w43 = -_exp((w13 if w28 else 0))
-    w44 = ((w15*w41*(-w10 + w4*w40)) if w3 else (w26*w41*(w19*w42 - w24)) if w17 else (_div(w29*w41*(-w27 - w43), w0)))
-    w45 = 4*w39
-    w46 = w44*w45
-    w47 = 4*w12
-    w48 = 2*zeta
-    w49 = w45*(-w44*w47 + ((w33*(-w0*w8 + w2*w8 + 2*w4*w40*zeta - w48*w9)) if w3 else (-w34*(w0*w22 + w1*w22 - w19*w42*w48 + w23*w48)) if w17 else (_div(w29*w31*(-w12 - w43 - 1), zeta))))
-    w50 = K*w7
-    w51 = math.sin(w50)
-    w52 = K*w13
-    w53 = -w52
-    w54 = w11*_exp((w53 if w3 else 0))
-    w55 = (K*w20 if w18 else 0)
-    w56 = _sinh(w55)
-    w57 = w25*_exp((w53 if w18 else 0))
-    w58 = _exp((w53 if w28 else 0))
-    w59 = ((w54*(w4*math.cos(w50) + w51*zeta)) if w3 else (w57*(w19*_cosh(w55) + w56*zeta)) if w17 else (w58*(w52 + 1)))
-    w60 = ((w32*w51*w54) if w3 else (w32*w56*w57) if w17 else (K*w58))
-    w61 = K - R - 1
-    w62 = w61*w7
-    w63 = math.sin(w62)
-    w64 = w13*w61
-    w65 = -w64
-    w66 = w11*_exp((w65 if w3 else 0))
-    w67 = (w20*w61 if w18 else 0)
-    w68 = _sinh(w67)
-    w69 = w25*_exp((w65 if w18 else 0))
-    w70 = _exp((w65 if w28 else 0))
-    w71 = ((w66*(w4*math.cos(w62) + w63*zeta)) if w3 else (w69*(w19*_cosh(w67) + w68*zeta)) if w17 else (w70*(w64 + 1)))
-    w72 = ((w32*w63*w66) if w3 else (w32*w68*w69) if w17 else (w61*w70))
-    a11 = w30
-    a12 = w35
-    a21 = -w36*w39
-    a22 = -w12*w36 + w30
-    b1 = -w46
-    b2 = -w49
-    p11 = w59
-    p12 = w60
-    p21 = -w45*w60
-    p22 = -w47*w60 + w59
-    q1 = -w46*w71 - w49*w72
-    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w44*w72 - w49*(-w47*w72 + w71)
-    w73 = (K == 1) and (R == 1)
+    w9 = _div(1, w4)
+    w10 = w5*zeta
+    w11 = 2*w10
+    w12 = -w11
+    w13 = w9*_exp((w12 if w3 else 0))
+    w14 = (zeta >= 1)
+    w15 = (zeta > 1)
+    w16 = w14 and w15
+    w17 = _sqrt((w1 if w16 else 1))
+    w18 = w17*w6
+    w19 = (w18 if w16 else 0)
+    w20 = _sinh(w19)
+    w21 = _div(1, w17)
+    w22 = w21*_exp((w12 if w16 else 0))
+    w23 = w11 + 1
+    w24 = (zeta <= 1)
+    w25 = w14 and w24
+    w26 = _exp((w12 if w25 else 0))
+    w28 = _div(1/math.pi, alpha)
+    w29 = (1/2)*w28
+    w30 = w13*w29
+    w31 = w22*w29
+    w32 = ((w30*w8) if w3 else (w20*w31) if w15 else (w26))
+    w33 = (math.pi*math.pi)
+    w34 = (alpha*alpha)
+    w35 = w33*w34
+    w36 = 4*w32
+    w37 = (1/7755605021665492992000000)*w10
+    w38 = w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w37 + 1/620448401733239439360000) + 1/25852016738884976640000) + 1/1124000727777607680000) + 1/51090942171709440000) + 1/2432902008176640000) + 1/121645100408832000) + 1/6402373705728000) + 1/355687428096000) + 1/20922789888000) + 1/1307674368000) + 1/87178291200) + 1/6227020800) + 1/479001600) + 1/39916800) + 1/3628800) + 1/362880) + 1/40320) + 1/5040) + 1/720) + 1/120) + 1/24) + 1/6) + 1/2
+    w39 = 4*w35
+    w40 = w0*w39
+    w41 = w38*w40
+    w42 = (w10 < 1.0)
+    w43 = (w10 >= 1.0)
+    w44 = _exp((w11 if w3 and w43 else 0))
+    w45 = w2*w35
+    w46 = (1/155112100433309859840000)*w45
+    w47 = 4*w45
+    w48 = w5*abs(w4)
+    w49 = (w48 < 1.0)
+    w50 = w5*abs(_sqrt(w2))
+    w51 = w5*_sqrt((w2 if w3 and (w50 >= 1.0) else 1))
+    w52 = w4*((w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w46 - 1/1124000727777607680000) + 1/2432902008176640000) - 1/6402373705728000) + 1/20922789888000) - 1/87178291200) + 1/479001600) - 1/3628800) + 1/40320) - 1/720) + 1/24) - 1/2)) if w49 else (-2*((math.sin(w51))*(math.sin(w51)))))
+    w53 = (1/3877802510832746496000000)*w45
+    w54 = 8*(math.pi*math.pi*math.pi)*(alpha*alpha*alpha)
+    w55 = 2*w51
+    w56 = _div(1/4, w33*w34)
+    w57 = _exp((w11 if w14 and w15 and w43 else 0))
+    w58 = w1*w35
+    w59 = (1/155112100433309859840000)*w58
+    w60 = 4*w58
+    w61 = w5*abs(w17)
+    w62 = (w61 < 1.0)
+    w63 = w5*abs(_sqrt(w1))
+    w64 = w14 and w15 and (w63 >= 1.0)
+    w65 = w6*_sqrt((w1 if w64 else 1))
+    w66 = (w65 if w64 else 0)
+    w67 = w17*((w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w59 + 1/1124000727777607680000) + 1/2432902008176640000) + 1/6402373705728000) + 1/20922789888000) + 1/87178291200) + 1/479001600) + 1/3628800) + 1/40320) + 1/720) + 1/24) + 1/2)) if w62 else (_cosh(w66) - 1))
+    w68 = (1/3877802510832746496000000)*w58
+    w69 = _div(w56, w0)
+    w70 = ((w13*w56*(w4*((w41) if w42 else (-w23 + w44)) - w52 - zeta*((w54*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w53 - 1/25852016738884976640000) + 1/51090942171709440000) - 1/121645100408832000) + 1/355687428096000) - 1/1307674368000) + 1/6227020800) - 1/39916800) + 1/362880) - 1/5040) + 1/120) - 1/6)*_pow((w2 if w3 and (w50 < 1.0) else 1), 1.5)) if w49 else (-w55 + math.sin(w55))))) if w3 else (w22*w56*(w17*((w41) if w42 else (-w23 + w57)) - w67 - zeta*((w54*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w68 + 1/25852016738884976640000) + 1/51090942171709440000) + 1/121645100408832000) + 1/355687428096000) + 1/1307674368000) + 1/6227020800) + 1/39916800) + 1/362880) + 1/5040) + 1/120) + 1/6)*_pow((w1 if w14 and w15 and (w63 < 1.0) else 1), 1.5)) if w62 else (-w65 + _sinh(w66))))) if w15 else (w26*w69*((w41) if w42 else (-w23 + _exp((w11 if w14 and w24 and w43 else 0))))))
+    w71 = w39*w70
+    w72 = -w71
+    w73 = w11*(w11*w38 + 1)
+    w74 = 2*zeta
+    w75 = w17*w74
+    w76 = _div(w28, zeta)
+    w77 = 4*w10
+    w78 = -w70*w77 + ((w30*(-w0*w8 + w2*w8 + 2*w4*zeta*((w73) if w42 else (w44 - 1)) - w52*w74)) if w3 else (-w31*(w0*w20 + w1*w20 + w67*w74 - w75*((w73) if w42 else (w57 - 1)))) if w15 else (w26*w76*(-w10 + _exp((w11 if w25 else 0)) - 1)))
+    w79 = w39*w78
+    w80 = K*w7
+    w81 = math.sin(w80)
+    w82 = K*w11
+    w83 = -w82
+    w84 = w9*_exp((w83 if w3 else 0))
+    w85 = (K*w18 if w16 else 0)
+    w86 = _sinh(w85)
+    w87 = w21*_exp((w83 if w16 else 0))
+    w88 = w82 + 1
+    w89 = _exp((w83 if w25 else 0))
+    w91 = w29*w84
+    w92 = w29*w87
+    w93 = ((w81*w91) if w3 else (w86*w92) if w15 else (K*w89))
+    w94 = K - R - 1
+    w95 = w7*w94
+    w96 = math.sin(w95)
+    w97 = w11*w94
+    w98 = -w97
+    w99 = w9*_exp((w98 if w3 else 0))
+    w100 = (w18*w94 if w16 else 0)
+    w101 = _sinh(w100)
+    w102 = w21*_exp((w98 if w16 else 0))
+    w103 = _exp((w98 if w25 else 0))
+    w104 = ((w99*(w4*math.cos(w95) + w96*zeta)) if w3 else (w102*(w101*zeta + w17*_cosh(w100))) if w15 else (w103*(w97 + 1)))
+    w105 = ((w29*w96*w99) if w3 else (w101*w102*w29) if w15 else (w103*w94))
+    w106 = (K*K)
+    w107 = w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(K*w37 + 1/620448401733239439360000) + 1/25852016738884976640000) + 1/1124000727777607680000) + 1/51090942171709440000) + 1/2432902008176640000) + 1/121645100408832000) + 1/6402373705728000) + 1/355687428096000) + 1/20922789888000) + 1/1307674368000) + 1/87178291200) + 1/6227020800) + 1/479001600) + 1/39916800) + 1/3628800) + 1/362880) + 1/40320) + 1/5040) + 1/720) + 1/120) + 1/24) + 1/6) + 1/2
+    w108 = w106*w107*w40
+    w109 = K*w10
+    w110 = (w109 < 1.0)
+    w111 = (w109 >= 1.0)
+    w112 = _exp((w82 if w111 and w3 else 0))
+    w113 = w106*w47
+    w114 = (K*w48 < 1.0)
+    w115 = K*w50
+    w116 = K*_sqrt((w2 if w3 and (w115 >= 1.0) else 1))
+    w117 = w4*((w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w106*w46 - 1/1124000727777607680000) + 1/2432902008176640000) - 1/6402373705728000) + 1/20922789888000) - 1/87178291200) + 1/479001600) - 1/3628800) + 1/40320) - 1/720) + 1/24) - 1/2)) if w114 else (-2*((math.sin(w116*w5))*(math.sin(w116*w5)))))
+    w118 = (K*K*K)*w54
+    w119 = w116*w6
+    w120 = _exp((w82 if w111 and w14 and w15 else 0))
+    w121 = w106*w60
+    w122 = (K*w61 < 1.0)
+    w123 = K*w63
+    w124 = w14 and w15 and (w123 >= 1.0)
+    w125 = K*w6*_sqrt((w1 if w124 else 1))
+    w126 = (w125 if w124 else 0)
+    w127 = w17*((w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w106*w59 + 1/1124000727777607680000) + 1/2432902008176640000) + 1/6402373705728000) + 1/20922789888000) + 1/87178291200) + 1/479001600) + 1/3628800) + 1/40320) + 1/720) + 1/24) + 1/2)) if w122 else (_cosh(w126) - 1))
+    w128 = ((w56*w84*(-w117 + w4*((w108) if w110 else (w112 - w88)) - zeta*((w118*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w106*w53 - 1/25852016738884976640000) + 1/51090942171709440000) - 1/121645100408832000) + 1/355687428096000) - 1/1307674368000) + 1/6227020800) - 1/39916800) + 1/362880) - 1/5040) + 1/120) - 1/6)*_pow((w2 if w3 and (w115 < 1.0) else 1), 1.5)) if w114 else (-w119 + math.sin(w119))))) if w3 else (w56*w87*(-w127 + w17*((w108) if w110 else (w120 - w88)) - zeta*((w118*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w106*w68 + 1/25852016738884976640000) + 1/51090942171709440000) + 1/121645100408832000) + 1/355687428096000) + 1/1307674368000) + 1/6227020800) + 1/39916800) + 1/362880) + 1/5040) + 1/120) + 1/6)*_pow((w1 if w14 and w15 and (w123 < 1.0) else 1), 1.5)) if w122 else (-w125 + _sinh(w126))))) if w15 else (w69*w89*((w108) if w110 else (-w88 + _exp((w82 if w111 and w14 and w24 else 0))))))
+    w129 = w128*w39
+    w130 = w82*(w107*w82 + 1)
+    a12 = w32
+    a21 = -w35*w36
+    b1 = w72
+    b2 = -w79
+    p12 = w93
+    p21 = -w39*w93
+    q1 = -w104*w71 - w105*w79
+    q2 = 16*(math.pi*math.pi*math.pi*math.pi)*(alpha*alpha*alpha*alpha)*w105*w70 - w79*(w104 - w105*w77)
+    da11 = w72
+    da22 = -w71 - w77*w78
+    dp11 = -w129
+    dp22 = -w129 - w77*(-w128*w77 + ((w91*(-w0*w81 - w117*w74 + w2*w81 + 2*w4*zeta*((w130) if w110 else (w112 - 1)))) if w3 else (-w92*(w0*w86 + w1*w86 + w127*w74 - w75*((w130) if w110 else (w120 - 1)))) if w15 else (w76*w89*(-w109 + _exp((w82 if w25 else 0)) - 1))))
+    w131 = (K == 1) and (R == 1)
     return {
-        "Phi0": ((((a11) if w73 else (p11)), ((a12) if w73 else (p12)), ((b1) if w73 else (0)), ), (((a21) if w73 else (p21)), ((a22) if w73 else (p22)), ((b2) if w73 else (0)), ), (0, 0, 0, ), ),
-        "col": ((((0) if w73 else (q1)), ((0) if w73 else (q2)), ((1) if w73 else (0)), ), ),
+        "D0": ((((da11) if w131 else (dp11)), ((a12) if w131 else (p12)), ((b1) if w131 else (0)), ), (((a21) if w131 else (p21)), ((da22) if w131 else (dp22)), ((b2) if w131 else (0)), ), (0, 0, -1, ), ),
+        "col": ((((0) if w131 else (q1)), ((0) if w131 else (q2)), ((1) if w131 else (0)), ), ),
         "row": ((1, 0, 0, ), ),
     }
 
@@ -1639,19 +1714,21 @@ def max_stable_P(alpha, zeta, K, R):
     bracket found. Then the edge itself:
     P_star is the P at which a multiplier of the map Phi0 + P c r^T (pencil) reaches the
     unit circle, solved inside the bracket: z = 1 or z = -1 with P = 1/w(z), w(z) = r^T (zI
-    - Phi0)^-1 c by complex elimination on the map, or z = e^(i theta) where Im w = 0, found
-    as a sign change of Im w near the angle of the multiplier of the map at the bracket's
-    midpoint closest to the circle (Durand-Kerner on its characteristic polynomial) and
-    narrowed by Illinois steps to adjacent doubles, some 20 evaluations of w; where that
-    yields no crossing in the bracket, as a sign change on 1024 cells log-uniform in theta
-    from pi*1e-07 to pi, narrowed alike (about 1100 evaluations; derive/unit_circle.py). The
-    smallest such P in the bracket (widened by 1e-10 relative) is the edge. Accurate to
-    about 1e-12 relative where the map is (checked against 50-digit spectral radii in
-    tests/test_own_sampled.py and tests/test_act_and_wait_edge.py).
+    - Phi0)^-1 c by complex elimination on (z - 1)I - D0 (D0 = Phi0 - I from the pencil, z -
+    1 = -2 sin^2(theta/2) + i sin theta: nothing of size 1 subtracted where Phi0 is near I),
+    or z = e^(i theta) where Im w = 0, found as a sign change of Im w near the angle of the
+    multiplier of the map at the bracket's midpoint closest to the circle (Durand-Kerner on
+    its characteristic polynomial) and narrowed by Illinois steps to adjacent doubles, some
+    20 evaluations of w; where that yields no crossing in the bracket, as a sign change on
+    1024 cells log-uniform in theta from pi*1e-07 to pi, narrowed alike (about 1100
+    evaluations; derive/unit_circle.py). The smallest such P in the bracket (widened by
+    1e-10 relative) is the edge. Accurate to about 1e-12 relative where the map is (checked
+    against 50-digit spectral radii in tests/test_own_sampled.py and
+    tests/test_act_and_wait_edge.py).
     The verdict stable it probes is accurate to 1e-11 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); K >= 2 or 2 pi alpha zeta < 80 (float: 8) (no overflow in the error bounds of the cubic Jury recursion of Psi, which multiply up to seven entries of e^Ahat) (the verdict is decided correctly or undecided); refuses outside.
     The edge P_star is solved inside the bracket [P_max, P_unstable] of decided verdicts: measured
     in double (C and Python, python benchmarks/accuracy.py --searches --points 300 --seed 0) at 300
-    seeded points of its accurate domain against 50-digit references, P_star is at most 5.9e-12
+    seeded points of its accurate domain against 50-digit references, P_star is at most 1e-12
     relative from the 50-digit edge, the bracket at most 3.1e-06 wide relative to max(1,
     P_unstable), 0 wrong sides, 28 % undecided (status undecided).
 
@@ -1746,7 +1823,7 @@ Raises:
             else:
                 hi_ = mid_
     pencil_ = pencil(alpha, zeta, K, R)
-    edge_, found_ = _unit_circle_edge(pencil_["Phi0"], pencil_["col"][0], pencil_["row"][0], lo_, top_)
+    edge_, found_ = _unit_circle_edge(pencil_["D0"], pencil_["col"][0], pencil_["row"][0], lo_, top_)
     if not found_:
         raise Undecided("max_stable_P: no crossing of the unit circle found in the bracket [" + repr(lo_) + ", "
                         + repr(top_) + "]")
