@@ -58,9 +58,16 @@ def guarded(expr, condition=sp.true):
     branch is chosen and by a harmless value (1, or 0 for exp, sinh, cosh) elsewhere.
     The value is unchanged; no branch raises a floating-point exception or sets errno
     where it is not taken."""
-    if not isinstance(expr, sp.Basic) or expr.is_Atom:
+    if not isinstance(expr, sp.Basic) or expr.is_Atom or (condition == sp.true and not _has_piecewise(expr)):
         return expr
     return _guarded(expr, condition)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _has_piecewise(expr) -> bool:
+    """Whether ``expr`` holds a Piecewise (remembered per subexpression: :func:`guarded` asks of
+    every node; a tree without one is its own guarded form where no branch encloses it)."""
+    return isinstance(expr, sp.Piecewise) or any(_has_piecewise(a) for a in expr.args if not a.is_Atom)
 
 
 @functools.lru_cache(maxsize=1 << 16)
@@ -80,6 +87,10 @@ def _guarded(expr, condition):
             args[0] = _safe(args[0], condition, 1)
         elif expr.func in GUARD_SAFE:
             args[0] = _safe(args[0], condition, GUARD_SAFE[expr.func])
+    if all(new is old for new, old in zip(args, expr.args)):
+        return expr
+    if isinstance(expr, (sp.Max, sp.Min)):  # its arguments compared already; guarded ones compare alike
+        return expr.func(*args, evaluate=False)
     return expr.func(*args)
 
 
