@@ -4,6 +4,8 @@ scalar type (:mod:`derive.symbolic.scalar`) printed at their double values. Know
 model."""
 from __future__ import annotations
 
+import functools
+
 import sympy as sp
 
 from ..symbolic.scalar import REAL_CONSTANTS
@@ -43,6 +45,22 @@ def nested_choice(printer, expr: sp.Piecewise, pattern: str) -> str:
 def positive_power(base, exp):
     """base**exp unevaluated, or base itself for exp = 1."""
     return base if exp == 1 else sp.Pow(base, exp, evaluate=False)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _ordered_terms(expr, order) -> tuple:
+    return tuple(expr.as_ordered_terms(order=order))
+
+
+class OrderedOnce:
+    """The terms of a sum in SymPy's printing order, found once per sum and order and shared by
+    every printer (each backend prints the same temporaries; ordering is most of printing's cost)."""
+
+    def _as_ordered_terms(self, expr, order=None):
+        order = order or self.order
+        if order in ("old", "none"):
+            return super()._as_ordered_terms(expr, order)
+        return list(_ordered_terms(expr, order))
 
 
 class DoubleConstants:

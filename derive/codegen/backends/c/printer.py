@@ -8,7 +8,7 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
 from ....symbolic.scalar import REAL_CONSTANTS
-from ...printing import nested_choice
+from ...printing import OrderedOnce, nested_choice
 
 C_MATH = {"sqrt", "fabs", "exp", "log", "sin", "cos", "tan", "sinh", "cosh", "tanh", "asin", "acos", "atan", "atan2",
           "floor", "ceil", "fmax", "fmin", "fmod", "pow", "cbrt", "ldexp", "hypot", "expm1", "log1p"}
@@ -36,7 +36,7 @@ def _c_math(name: str) -> str:
     return f"FORCESTAB_{name.upper()}"
 
 
-class CPrinter(C99CodePrinter):
+class CPrinter(OrderedOnce, C99CodePrinter):
     """C99 in the scalar type ``forcestab_real`` (double or float at compile time): every
     literal through FORCESTAB_R(x) (x or xF), every libm call through FORCESTAB_<NAME>
     (:data:`C_MATH`), NaN and infinity as FORCESTAB_NAN and FORCESTAB_INF; integer and

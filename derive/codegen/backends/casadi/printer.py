@@ -5,10 +5,10 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
-from ...printing import DoubleConstants, nested_choice
+from ...printing import DoubleConstants, OrderedOnce, nested_choice
 
 
-class CasadiPrinter(DoubleConstants, PythonCodePrinter):
+class CasadiPrinter(OrderedOnce, DoubleConstants, PythonCodePrinter):
     """Python building CasADi SX expressions (module imported as ``ca``): the math
     functions and constants of the Python printer become CasADi's."""
 

@@ -6,13 +6,13 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
-from ...printing import DoubleConstants, positive_power
+from ...printing import DoubleConstants, OrderedOnce, positive_power
 
 PYTHON_HELPERS = ("_sqrt", "_div", "_pow", "_exp", "_sinh", "_cosh")
 """The helpers of the generated Python module that printed code may call."""
 
 
-class PyPrinter(DoubleConstants, PythonCodePrinter):
+class PyPrinter(OrderedOnce, DoubleConstants, PythonCodePrinter):
     """Python using only ``math``, with the C printer's arithmetic: integer powers 2 … 4
     as products; square roots through the module's ``_sqrt`` (NaN for negative
     arguments), quotients with a symbolic denominator through ``_div`` (IEEE ±inf/NaN
