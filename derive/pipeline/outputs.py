@@ -208,8 +208,8 @@ def figure_files(model: str, figure) -> dict[str, str | bytes]:
     """The files of one figure: its SVG (the report's) and the PNG beside it (the README's).
     Matplotlib is imported here, by the first figure: an own model has none."""
     from . import figures
-    return {figure_path(model, figure.name): figures.svg(figure, HEADER),
-            figure_path(model, figure.name, "png"): figures.png(figure, HEADER)}
+    text, image = figures.images(figure, HEADER)
+    return {figure_path(model, figure.name): text, figure_path(model, figure.name, "png"): image}
 
 
 def unproven(derivation: Derivation) -> list[str]:
