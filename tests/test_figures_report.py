@@ -88,3 +88,20 @@ def test_reproduce_writes_svg_png_and_tables(tmp_path, capsys):
     assert capsys.readouterr().out.count("wrote ") == len(names)
     assert cli.main(["reproduce", "two_dof_samplde", "-o", str(tmp_path)]) == 2
     assert "did you mean two_dof_sampled" in capsys.readouterr().err
+
+
+def _draw_two_panels(fig, data):
+    axes = fig.subplots(1, 2)
+    for ax in axes:
+        ax.loglog(data["x"], data["x"] ** 2, label=r"$x^2$")
+        ax.set_xlabel(r"delay $\tau$ [s]")
+    axes[0].legend()
+    fig.tight_layout()
+
+
+def test_one_draw_gives_the_bytes_of_both_formats():
+    """figures.images (what generate writes) equals figures.svg and figures.png drawn apart, tight layout included."""
+    from derive.pipeline import figures
+    from derive.studies.tables import Figure
+    figure = Figure("toy", "toy", "toy", _draw_two_panels, {"x": np.geomspace(1e-3, 10, 30)}, size=(5.0, 2.5))
+    assert figures.images(figure, "header") == (figures.svg(figure, "header"), figures.png(figure, "header"))
