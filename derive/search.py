@@ -94,20 +94,14 @@ def narrow(lo: float, hi: float, policy: Policy) -> bool:
 
 
 def bisect(verdict: Callable[[float], object], inside: float, outside: float, policy: Policy = GENERATED,
-           side: object = None, prefetch: Callable[[list[float]], None] | None = None,
-           ahead: int = 0) -> tuple[float, float]:
+           side: object = None) -> tuple[float, float]:
     """Narrow [inside, outside] (either order), where ``verdict(inside)`` is ``side``
     (default: evaluated) and ``verdict(outside)`` is not, by at most
-    ``policy.iterations`` halvings; returns the narrowed pair (inside, outside). With
-    ``prefetch`` and ``ahead`` > 0, every ``ahead`` halvings ``prefetch`` is told the
-    midpoints the next ``ahead`` halvings may probe (:func:`midpoints`; a batch evaluator
-    decides them at once, the halvings and their result stay the same)."""
+    ``policy.iterations`` halvings; returns the narrowed pair (inside, outside)."""
     side = verdict(inside) if side is None else side
-    for step in range(policy.iterations):
+    for _ in range(policy.iterations):
         if _done(inside, outside, policy.rtol):
             break
-        if prefetch is not None and ahead > 0 and step % ahead == 0:
-            prefetch(midpoints(inside, outside, ahead))
         mid = inside + 0.5 * (outside - inside)
         if verdict(mid) == side:
             inside = mid
@@ -116,21 +110,11 @@ def bisect(verdict: Callable[[float], object], inside: float, outside: float, po
     return inside, outside
 
 
-def midpoints(inside: float, outside: float, depth: int) -> list[float]:
-    """Every midpoint that ``depth`` halvings of :func:`bisect` from [inside, outside] may probe,
-    computed as it computes them (2^depth − 1 points, the first halving's first)."""
-    if depth <= 0:
-        return []
-    mid = inside + 0.5 * (outside - inside)
-    return [mid, *midpoints(mid, outside, depth - 1), *midpoints(inside, mid, depth - 1)]
-
-
 def first_edge(verdict: Verdict, lower: float, step: float, policy: Policy = GENERATED,
-               prefetch: Callable[[list[float]], None] | None = None, ahead: int = 0) -> Edge:
+               prefetch: Callable[[list[float]], None] | None = None) -> Edge:
     """The edge of the stable set that contains ``lower``, in the direction of the
     sign of ``step`` (see the module docstring). ``prefetch``, if given, is told the
-    probes of the scan before they are asked for (a batch evaluator computes them at once),
-    and with ``ahead`` > 0 also those of the bisections, ``ahead`` halvings at a time (:func:`bisect`)."""
+    probes of the scan before they are asked for (a batch evaluator computes them at once)."""
     start = verdict(lower)
     if start is not True:
         return Edge(math.nan, math.nan, start=start)
@@ -163,7 +147,7 @@ def first_edge(verdict: Verdict, lower: float, step: float, policy: Policy = GEN
                 lo, hi = previous, g
                 break
             previous = g
-    lo, hi = bisect(lambda g: probe(g) is True, lo, hi, policy, side=True, prefetch=prefetch, ahead=ahead)
+    lo, hi = bisect(lambda g: probe(g) is True, lo, hi, policy, side=True)
     if seen[hi] is False:
         return Edge(lo, hi)
     beyond = [g for g, v in seen.items() if v is False and (g - hi) * step > 0]
@@ -177,7 +161,7 @@ def first_edge(verdict: Verdict, lower: float, step: float, policy: Policy = GEN
             top = g
     if top is None:
         return Edge(lo, math.nan, hi)
-    _, top = bisect(lambda g: probe(g) is False, hi, top, policy, side=False, prefetch=prefetch, ahead=ahead)
+    _, top = bisect(lambda g: probe(g) is False, hi, top, policy, side=False)
     return Edge(lo, top, hi)
 
 

@@ -139,19 +139,3 @@ def test_generated_search_reports_an_undecided_lower_end(toy):
     lib, module = toy
     status, lo, hi = _c(lib, "edge", math.inf)
     assert status == 1 and math.isnan(lo) and math.isnan(hi)
-
-
-def test_bisect_prefetch_names_every_probe_ahead_and_keeps_the_result():
-    """search.bisect with ``ahead``: every probe was among the midpoints told before it, the halvings the same."""
-    def run(prefetch=None, ahead=0):
-        probes = []
-
-        def verdict(g):
-            probes.append(g)
-            return g < math.pi
-
-        return search.bisect(verdict, 1.0, 10.0, search.GENERATED, side=True, prefetch=prefetch, ahead=ahead), probes
-
-    told = set()
-    assert run(told.update, 3) == run()
-    assert set(run()[1]) <= told

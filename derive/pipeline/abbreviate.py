@@ -37,33 +37,11 @@ def _latex_once(expr) -> str:
 def _latex_uncached(expr) -> str:
     symbols = getattr(expr, "free_symbols", set())
     names = {s.name for s in symbols}
-    if not any(map(_assumed, symbols)) or len(names) != len(symbols):
+    plain = {s: sp.Symbol(s.name) for s in symbols
+             if type(s) is sp.Symbol and s.is_commutative and s.assumptions0 != {"commutative": True}}
+    if not plain or len(names) != len(symbols):
         return sp.latex(expr)
-    if isinstance(expr, sp.Basic):
-        return sp.latex(_plain(expr))
-    return sp.latex(expr.xreplace({s: sp.Symbol(s.name) for s in symbols if _assumed(s)}))
-
-
-def _assumed(symbol) -> bool:
-    """Whether ``symbol`` is a commutative Symbol that carries assumptions (printed as a plain one)."""
-    return type(symbol) is sp.Symbol and symbol.is_commutative and symbol.assumptions0 != {"commutative": True}
-
-
-@functools.lru_cache(maxsize=1 << 16)
-def _plain(expr):
-    """``expr.xreplace`` of every :func:`_assumed` symbol by a plain symbol of its name, the same tree
-    rebuilt the same way (a node is rebuilt where an argument changed), remembered per subexpression: the
-    abbreviation prints every node of a formula, and each would otherwise rebuild its whole subtree."""
-    if _assumed(expr):
-        return sp.Symbol(expr.name)
-    if isinstance(expr, sp.MatrixBase):
-        return expr.applyfunc(_plain)
-    if expr.is_Atom or not expr.args:
-        return expr
-    args = tuple(_plain(a) if isinstance(a, sp.Basic) else a for a in expr.args)
-    if all(new is old for new, old in zip(args, expr.args)):
-        return expr
-    return expr.func(*args)
+    return sp.latex(expr.xreplace(plain))
 
 
 class _Namer:

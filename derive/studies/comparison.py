@@ -34,10 +34,9 @@ def gain_edge(stable: Callable[[float], bool], start: float) -> float:
 
 def hurwitz_gain_edge(coefficients: Callable[[float], list], start: float) -> float:
     """:func:`gain_edge` of :func:`hurwitz_stable` on ``coefficients(gain)``, the same number to the bit
-    with fewer scalar tests: the doubling probes, the scan's probes and the midpoints of the next
-    :data:`AHEAD` halvings of each bisection are decided together
-    (:func:`polynomials.lienard_chipart_known`), each verdict that batch cannot vouch for by
-    :func:`polynomials.lienard_chipart` itself, each probe once."""
+    with fewer scalar tests: the doubling probes and the scan's probes are decided together
+    (:func:`polynomials.lienard_chipart_known`), each verdict that batch cannot vouch for (and every
+    bisection probe) by :func:`polynomials.lienard_chipart` itself, each probe once."""
     single = hurwitz_stable(coefficients)
     verdicts: dict[float, bool | None] = {}
 
@@ -57,14 +56,12 @@ def hurwitz_gain_edge(coefficients: Callable[[float], list], start: float) -> fl
         return verdicts[gain]
 
     prefetch([start, *(start + start * 2.0**k for k in range(DOUBLINGS))])
-    edge = search.first_edge(stable, start, start, EDGE_POLICY, prefetch=prefetch, ahead=AHEAD)
+    edge = search.first_edge(stable, start, start, EDGE_POLICY, prefetch=prefetch)
     if edge.start_unstable:
         return math.nan
     return 0.5 * (edge.stable + edge.unstable) if edge.found else math.inf
 
 
-AHEAD = 3
-"""Halvings of :func:`hurwitz_gain_edge`'s bisection whose probes (2^AHEAD − 1) are decided in one batch."""
 DOUBLINGS = 32
 """Doubling probes of :func:`hurwitz_gain_edge` decided in one batch (from 1e-6, up to about 2e3: the report's
 edges; probes beyond are tested one by one)."""
