@@ -77,9 +77,10 @@ def _guarded(expr, condition):
     if isinstance(expr, sp.Piecewise):
         pieces, previous = [], sp.true
         for value, cond in expr.args:
-            chosen = sp.And(condition, previous, cond)
-            pieces.append((guarded(value, chosen), guarded(cond, sp.And(condition, previous))))
-            previous = sp.And(previous, sp.Not(cond))
+            safe = guarded(cond, sp.And(condition, previous))
+            chosen = sp.And(condition, previous, safe)
+            pieces.append((guarded(value, chosen), safe))
+            previous = sp.And(previous, sp.Not(safe))
         return sp.Piecewise(*pieces, evaluate=False)
     args = [guarded(a, condition) for a in expr.args]
     if condition != sp.true:

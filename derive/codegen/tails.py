@@ -47,9 +47,13 @@ class Tail(sp.Function):
         return self.definition()
 
     def lowered(self) -> sp.Expr:
-        """The tail for the printers: its series where |u| < :data:`SWITCH`, else :meth:`direct`."""
+        """The tail for the printers: its series where |u| < :data:`SWITCH`, else :meth:`direct`.
+        The code evaluates both branches, so the series takes u only where it is chosen (0
+        elsewhere): its high powers of a large u would overflow (float: u² = 5e6 at act_and_wait's
+        α = 0.56, K = 625)."""
         order, arg = self.args
-        return sp.Piecewise((series(self.base, int(order), arg), sp.Abs(arg) < sp.Float(SWITCH[int(order)])),
+        small = sp.Abs(arg) < sp.Float(SWITCH[int(order)])
+        return sp.Piecewise((series(self.base, int(order), sp.Piecewise((arg, small), (0, True))), small),
                             (self.direct(), True))
 
     def _eval_is_real(self):

@@ -262,6 +262,15 @@ def gain_pencil(phi: sp.Matrix, gain: sp.Symbol) -> tuple[sp.Matrix, sp.Matrix, 
     return phi0, col, row, ok
 
 
+def entry_less_one(entry: sp.Symbol, without_one: sp.Expr) -> sp.Expr:
+    """``entry`` − 1 for the generated code: ``without_one`` (a closed form of it that never
+    forms the entry, e.g. A ∫_0^h e^{As} ds) where the entry exceeds 1/2, where subtracting 1
+    would cancel; the entry less 1 itself below (no cancellation there: |entry − 1| ≥ 1/2, and
+    the closed form may lose what the entry keeps, e.g. at heavy damping and long holds, where
+    the entry is near 0)."""
+    return sp.Piecewise((entry - 1, entry < sp.Rational(1, 2)), (without_one, True))
+
+
 def shifted_pencil(phi0: sp.Matrix, less_one: dict | None = None) -> sp.Matrix:
     """D0 = Φ0 − I, the form :mod:`derive.unit_circle` solves on ((z − 1)I − D0): where Φ0 ≈ I
     (short periods) one rounding of an entry near 1 moves the edge by far more than the

@@ -99,7 +99,7 @@
 #define forcestab_act_and_wait_edge_SLACK 1e-10
 #endif
 
-/* z - 1 at z = e^(i theta) without subtracting 1: -2 sin^2(theta/2) into *zr, sin theta into *zi. */
+/* z - 1 at z = e^(i theta) without subtracting 1: -2 sin^2(theta/2) (real part) and sin theta (imaginary part). */
 static void forcestab_act_and_wait_edge_z(double theta, double *zr, double *zi)
 {
     const double half = sin(0.5 * theta);
@@ -1403,31 +1403,32 @@ int forcestab_act_and_wait_boundary_gains(forcestab_real alpha, forcestab_real z
         const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
                 *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w59
                 *w61 - 4*w64*(-w11*w62 + w45);
-        const forcestab_real w65 = p12*q2;
-        const forcestab_real w66 = p22*q1;
+        const forcestab_real w65 = p12*p21;
+        const forcestab_real w66 = p11*p22;
         const forcestab_real w67 = w65 - w66;
-        const forcestab_real w68 = q1 + w67;
-        const forcestab_real w69 = p12*p21;
-        const forcestab_real w70 = p11*p22;
-        const forcestab_real w71 = w69 - w70;
-        const forcestab_real w72 = p11 + p22;
-        const forcestab_real w73 = -w71 - w72 + 1;
-        const forcestab_real w74 = w73/w68;
-        const forcestab_real w75 = q1 - w65 + w66;
-        const forcestab_real w76 = w69 - w70 - w72 - 1;
-        const forcestab_real w77 = w76/w75;
-        const forcestab_real w78 = -w71 - 1;
-        const forcestab_real w79 = w78/w67;
-        const int w80 = w79 > 0;
-        const int w81 = w77 > 0;
-        const int w82 = w74 > 0;
+        const forcestab_real w68 = p11 + p22;
+        const forcestab_real w69 = -w67 - w68 + 1;
+        const forcestab_real w70 = p12*q2;
+        const forcestab_real w71 = p22*q1;
+        const forcestab_real w72 = w70 - w71;
+        const forcestab_real w73 = q1 + w72;
+        const int w74 = ((w73 < 0) || (w73 > 0));
+        const forcestab_real w75 = w65 - w66 - w68 - 1;
+        const forcestab_real w76 = q1 - w70 + w71;
+        const int w77 = ((w76 < 0) || (w76 > 0));
+        const forcestab_real w78 = -w67 - 1;
+        const int w79 = ((w72 < 0) || (w72 > 0));
+        const int w80 = ((w79) ? (w78/w72 > 0) : (1));
+        const int w81 = ((w77) ? (w75/w76 > 0) : (1));
+        const int w82 = ((w74) ? (w69/w73 > 0) : (1));
 
-        *P_fold = w74;
-        *P_flip = w77;
-        *P_hopf = w79;
-        *P_crit = FORCESTAB_FMIN(((w82) ? (w73/((w82) ? (w68) : (1))) : (FORCESTAB_INF)),
-                FORCESTAB_FMIN(((w81) ? (w76/((w81) ? (w75) : (1))) : (FORCESTAB_INF)),
-                ((w80) ? (w78/((w80) ? (w67) : (1))) : (FORCESTAB_INF))));
+        *P_fold = ((w74) ? (w69/((w74) ? (w73) : (1))) : (FORCESTAB_INF));
+        *P_flip = ((w77) ? (w75/((w77) ? (w76) : (1))) : (FORCESTAB_INF));
+        *P_hopf = ((w79) ? (w78/((w79) ? (w72) : (1))) : (FORCESTAB_INF));
+        *P_crit = FORCESTAB_FMIN(((w82) ? (((w74) ? (w69/(((w74) && (w82)) ? (w73) : (1))) : (FORCESTAB_INF)))
+                : (FORCESTAB_INF)), FORCESTAB_FMIN(((w81) ? (((w77) ? (w75/(((w77) && (w81)) ? (w76) : (1)))
+                : (FORCESTAB_INF))) : (FORCESTAB_INF)), ((w80) ? (((w79) ? (w78/(((w79) && (w80)) ? (w72) : (1)))
+                : (FORCESTAB_INF))) : (FORCESTAB_INF))));
         return FORCESTAB_OK;
     }
 }
@@ -1874,19 +1875,25 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
         const int w24 = zeta <= 1;
         const int w25 = (w14) && (w24);
         const forcestab_real w26 = FORCESTAB_EXP(((w25) ? (w12) : (0)));
+        const forcestab_real w27 = ((w3) ? (w13*(w4*FORCESTAB_COS(w7) + w8*zeta))
+                : (((w15) ? (w22*(w17*FORCESTAB_COSH(w19) + w20*zeta)) : (w23*w26))));
         const forcestab_real w28 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
         const forcestab_real w29 = (FORCESTAB_R(0.5))*w28;
         const forcestab_real w30 = w13*w29;
         const forcestab_real w31 = w22*w29;
         const forcestab_real w32 = ((w3) ? (w30*w8) : (((w15) ? (w20*w31) : (w26))));
-        const forcestab_real w33 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
-        const forcestab_real w34 = (alpha*alpha);
-        const forcestab_real w35 = w33*w34;
-        const forcestab_real w36 = 4*w32;
-        const forcestab_real w37 = ((FORCESTAB_R(1.0)/FORCESTAB_R(7755605021665492992000000.0)))*w10;
-        const forcestab_real w38 = w11*(w11*(w11*(w11*(w11*(w11
-                *(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11*(w11
-                *(w11*(w11*(w11*(w11*(w11*(w37 + (FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
+        const forcestab_real w33 = 4*w32;
+        const forcestab_real w34 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w35 = (alpha*alpha);
+        const forcestab_real w36 = w34*w35;
+        const forcestab_real w37 = 4*w36;
+        const forcestab_real w38 = w0*w37;
+        const int w39 = w10 < FORCESTAB_R(1.0);
+        const forcestab_real w40 = ((w39) ? (w11) : (0));
+        const forcestab_real w41 = w40*(w40*(w40*(w40*(w40*(w40
+                *(w40*(w40*(w40*(w40*(w40*(w40*(w40*(w40*(w40*(w40*(w40
+                *(w40*(w40*(w40*(w40*(w40*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w40
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
@@ -1901,119 +1908,224 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0))) + FORCESTAB_R(0.5);
-        const forcestab_real w39 = 4*w35;
-        const forcestab_real w40 = w0*w39;
-        const forcestab_real w41 = w38*w40;
-        const int w42 = w10 < FORCESTAB_R(1.0);
+        const forcestab_real w42 = w41*((w39) ? (w38) : (0));
         const int w43 = w10 >= FORCESTAB_R(1.0);
         const forcestab_real w44 = FORCESTAB_EXP((((w3) && (w43)) ? (w11) : (0)));
-        const forcestab_real w45 = w2*w35;
-        const forcestab_real w46 = ((FORCESTAB_R(1.0)/FORCESTAB_R(155112100433309859840000.0)))*w45;
-        const forcestab_real w47 = 4*w45;
-        const forcestab_real w48 = w5*FORCESTAB_FABS(w4);
-        const int w49 = w48 < FORCESTAB_R(1.0);
-        const forcestab_real w50 = w5*FORCESTAB_FABS(FORCESTAB_SQRT(w2));
-        const forcestab_real w51 = w5*FORCESTAB_SQRT((((w3) && (w50 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
-        const forcestab_real w52 = w4*((w49) ? (w47*(w47*(w47
-                *(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w46 + (FORCESTAB_R(-1.0)
-                /FORCESTAB_R(1124000727777607680000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+        const forcestab_real w45 = w2*w37;
+        const forcestab_real w46 = w5*FORCESTAB_FABS(w4);
+        const int w47 = w46 < FORCESTAB_R(1.0);
+        const int w48 = w5*FORCESTAB_FABS(FORCESTAB_SQRT((((w3) && (w47)) ? (w2) : (1)))) < FORCESTAB_R(1.0);
+        const forcestab_real w49 = ((w48) ? (w45) : (0));
+        const forcestab_real w50 = w5*FORCESTAB_SQRT((((w3) && (w46 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
+        const forcestab_real w51 = w4*((w47) ? (w49*(w49*(w49
+                *(w49*(w49*(w49*(w49*(w49*(w49*(w49*(w49*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
+                *w49 + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(87178291200.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
-                : (-2*((FORCESTAB_SIN(w51))*(FORCESTAB_SIN(w51)))));
-        const forcestab_real w53 = ((FORCESTAB_R(1.0)/FORCESTAB_R(3877802510832746496000000.0)))*w45;
-        const forcestab_real w54 = 8*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
+                : (-2*((FORCESTAB_SIN(w50))*(FORCESTAB_SIN(w50)))));
+        const forcestab_real w52 = 8*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
                 *FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha);
-        const forcestab_real w55 = 2*w51;
-        const forcestab_real w56 = (FORCESTAB_R(0.25))/(w33*w34);
-        const forcestab_real w57 = FORCESTAB_EXP((((w14) && (w15) && (w43)) ? (w11) : (0)));
-        const forcestab_real w58 = w1*w35;
-        const forcestab_real w59 = ((FORCESTAB_R(1.0)/FORCESTAB_R(155112100433309859840000.0)))*w58;
-        const forcestab_real w60 = 4*w58;
-        const forcestab_real w61 = w5*FORCESTAB_FABS(w17);
-        const int w62 = w61 < FORCESTAB_R(1.0);
-        const forcestab_real w63 = w5*FORCESTAB_FABS(FORCESTAB_SQRT(w1));
-        const int w64 = (w14) && (w15) && (w63 >= FORCESTAB_R(1.0));
-        const forcestab_real w65 = w6*FORCESTAB_SQRT(((w64) ? (w1) : (1)));
-        const forcestab_real w66 = ((w64) ? (w65) : (0));
-        const forcestab_real w67 = w17*((w62) ? (w60*(w60*(w60
-                *(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w59 + (FORCESTAB_R(1.0)
-                /FORCESTAB_R(1124000727777607680000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+        const forcestab_real w53 = 2*w50;
+        const forcestab_real w54 = (FORCESTAB_R(0.25))/(w34*w35);
+        const forcestab_real w55 = FORCESTAB_EXP((((w14) && (w15) && (w43)) ? (w11) : (0)));
+        const forcestab_real w56 = w1*w37;
+        const forcestab_real w57 = w5*FORCESTAB_FABS(w17);
+        const int w58 = w57 < FORCESTAB_R(1.0);
+        const int w59 = w5*FORCESTAB_FABS(FORCESTAB_SQRT((((w14) && (w15) && (w58)) ? (w1) : (1)))) < FORCESTAB_R(1.0);
+        const forcestab_real w60 = ((w59) ? (w56) : (0));
+        const int w61 = (w14) && (w15) && (w57 >= FORCESTAB_R(1.0));
+        const forcestab_real w62 = w6*FORCESTAB_SQRT(((w61) ? (w1) : (1)));
+        const forcestab_real w63 = ((w61) ? (w62) : (0));
+        const forcestab_real w64 = w17*((w58) ? (w60*(w60*(w60
+                *(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
+                *w60 + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
-                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w66) - 1));
-        const forcestab_real w68 = ((FORCESTAB_R(1.0)/FORCESTAB_R(3877802510832746496000000.0)))*w58;
-        const forcestab_real w69 = w56/w0;
-        const forcestab_real w70 = ((w3) ? (w13*w56*(w4*((w42) ? (w41) : (-w23 + w44)) - w52
-                - zeta*((w49) ? (w54*(w47*(w47*(w47*(w47*(w47*(w47*(w47
-                *(w47*(w47*(w47*(w53 + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w63) - 1));
+        const forcestab_real w65 = w54/w0;
+        const forcestab_real w66 = ((w3) ? (w13*w54*(w4*((w39) ? (w42) : (-w23 + w44)) - w51
+                - zeta*((w47) ? ((w49*(w49*(w49*(w49*(w49*(w49*(w49*(w49
+                *(w49*(w49*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w49
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(1307674368000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
-                *(((((w3) && (w50 < FORCESTAB_R(1.0))) ? (w2) : (1)))
-                *FORCESTAB_SQRT((((w3) && (w50 < FORCESTAB_R(1.0))) ? (w2) : (1))))) : (-w55 + FORCESTAB_SIN(w55)))))
-                : (((w15) ? (w22*w56*(w17*((w42) ? (w41) : (-w23 + w57)) - w67
-                - zeta*((w62) ? (w54*(w60*(w60*(w60*(w60*(w60*(w60*(w60
-                *(w60*(w60*(w60*(w68 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                *((w48) ? (w52*(((((w3) && (w47) && (w48)) ? (w2) : (1)))
+                *FORCESTAB_SQRT((((w3) && (w47) && (w48)) ? (w2) : (1))))) : (0))) : (-w53 + FORCESTAB_SIN(w53)))))
+                : (((w15) ? (w22*w54*(w17*((w39) ? (w42) : (-w23 + w55)) - w64
+                - zeta*((w58) ? ((w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60
+                *(w60*(w60*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w60
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
-                *(((((w14) && (w15) && (w63 < FORCESTAB_R(1.0))) ? (w1) : (1)))
-                *FORCESTAB_SQRT((((w14) && (w15) && (w63 < FORCESTAB_R(1.0))) ? (w1) : (1)))))
-                : (-w65 + FORCESTAB_SINH(w66))))) : (w26*w69*((w42) ? (w41)
+                *((w59) ? (w52*(((((w14) && (w15) && (w58) && (w59)) ? (w1) : (1)))
+                *FORCESTAB_SQRT((((w14) && (w15) && (w58) && (w59)) ? (w1) : (1))))) : (0)))
+                : (-w62 + FORCESTAB_SINH(w63))))) : (w26*w65*((w39) ? (w42)
                 : (-w23 + FORCESTAB_EXP((((w14) && (w24) && (w43)) ? (w11) : (0)))))))));
-        const forcestab_real w71 = w39*w70;
-        const forcestab_real w72 = -w71;
-        const forcestab_real w73 = w11*(w11*w38 + 1);
-        const forcestab_real w74 = 2*zeta;
-        const forcestab_real w75 = w17*w74;
-        const forcestab_real w76 = w28/zeta;
-        const forcestab_real w77 = 4*w10;
-        const forcestab_real w78 = -w70*w77 + ((w3) ? (w30*(-w0*w8 + w2*w8 + 2*w4*zeta*((w42) ? (w73) : (w44 - 1))
-                - w52*w74)) : (((w15) ? (-w31*(w0*w20 + w1*w20 + w67*w74 - w75*((w42) ? (w73) : (w57 - 1))))
-                : (w26*w76*(-w10 + FORCESTAB_EXP(((w25) ? (w11) : (0))) - 1)))));
-        const forcestab_real w79 = w39*w78;
-        const forcestab_real w80 = K*w7;
-        const forcestab_real w81 = FORCESTAB_SIN(w80);
-        const forcestab_real w82 = K*w11;
-        const forcestab_real w83 = -w82;
-        const forcestab_real w84 = w9*FORCESTAB_EXP(((w3) ? (w83) : (0)));
-        const forcestab_real w85 = ((w16) ? (K*w18) : (0));
-        const forcestab_real w86 = FORCESTAB_SINH(w85);
-        const forcestab_real w87 = w21*FORCESTAB_EXP(((w16) ? (w83) : (0)));
-        const forcestab_real w88 = w82 + 1;
-        const forcestab_real w89 = FORCESTAB_EXP(((w25) ? (w83) : (0)));
-        const forcestab_real w91 = w29*w84;
-        const forcestab_real w92 = w29*w87;
-        const forcestab_real w93 = ((w3) ? (w81*w91) : (((w15) ? (w86*w92) : (K*w89))));
-        const forcestab_real w94 = K - R - 1;
-        const forcestab_real w95 = w7*w94;
-        const forcestab_real w96 = FORCESTAB_SIN(w95);
-        const forcestab_real w97 = w11*w94;
-        const forcestab_real w98 = -w97;
-        const forcestab_real w99 = w9*FORCESTAB_EXP(((w3) ? (w98) : (0)));
-        const forcestab_real w100 = ((w16) ? (w18*w94) : (0));
-        const forcestab_real w101 = FORCESTAB_SINH(w100);
-        const forcestab_real w102 = w21*FORCESTAB_EXP(((w16) ? (w98) : (0)));
-        const forcestab_real w103 = FORCESTAB_EXP(((w25) ? (w98) : (0)));
-        const forcestab_real w104 = ((w3) ? (w99*(w4*FORCESTAB_COS(w95) + w96*zeta))
-                : (((w15) ? (w102*(w101*zeta + w17*FORCESTAB_COSH(w100))) : (w103*(w97 + 1)))));
-        const forcestab_real w105 = ((w3) ? (w29*w96*w99) : (((w15) ? (w101*w102*w29) : (w103*w94))));
-        const forcestab_real w106 = (K*K);
-        const forcestab_real w107 = w82*(w82*(w82*(w82*(w82*(w82
-                *(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82*(w82
-                *(w82*(w82*(w82*(w82*(w82*(K*w37 + (FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
+        const forcestab_real w67 = w37*w66;
+        const forcestab_real w68 = w40*(w40*w41 + 1);
+        const forcestab_real w69 = 2*zeta;
+        const forcestab_real w70 = w10 + 1;
+        const forcestab_real w71 = w28/zeta;
+        const forcestab_real w72 = 4*w10;
+        const forcestab_real w73 = w37*(-w66*w72 + ((w3) ? (w30
+                *(-w0*w8 + w2*w8 + 2*w4*zeta*((w39) ? (w68) : (w44 - 1)) - w51*w69))
+                : (((w15) ? (-w31*(w0*w20 + w1*w20 - w17*w69*((w39) ? (w68) : (w55 - 1)) + w64*w69))
+                : (w26*w71*(-w70 + FORCESTAB_EXP(((w25) ? (w11) : (0)))))))));
+        const forcestab_real w74 = K*w7;
+        const forcestab_real w75 = FORCESTAB_SIN(w74);
+        const forcestab_real w76 = K*w11;
+        const forcestab_real w77 = -w76;
+        const forcestab_real w78 = w9*FORCESTAB_EXP(((w3) ? (w77) : (0)));
+        const forcestab_real w79 = ((w16) ? (K*w18) : (0));
+        const forcestab_real w80 = FORCESTAB_SINH(w79);
+        const forcestab_real w81 = w21*FORCESTAB_EXP(((w16) ? (w77) : (0)));
+        const forcestab_real w82 = w76 + 1;
+        const forcestab_real w83 = FORCESTAB_EXP(((w25) ? (w77) : (0)));
+        const forcestab_real w84 = ((w3) ? (w78*(w4*FORCESTAB_COS(w74) + w75*zeta))
+                : (((w15) ? (w81*(w17*FORCESTAB_COSH(w79) + w80*zeta)) : (w82*w83))));
+        const forcestab_real w85 = ((w3) ? (w29*w75*w78) : (((w15) ? (w29*w80*w81) : (K*w83))));
+        const forcestab_real w86 = K - R - 1;
+        const forcestab_real w87 = w7*w86;
+        const forcestab_real w88 = FORCESTAB_SIN(w87);
+        const forcestab_real w89 = w11*w86;
+        const forcestab_real w90 = -w89;
+        const forcestab_real w91 = w9*FORCESTAB_EXP(((w3) ? (w90) : (0)));
+        const forcestab_real w92 = ((w16) ? (w18*w86) : (0));
+        const forcestab_real w93 = FORCESTAB_SINH(w92);
+        const forcestab_real w94 = w21*FORCESTAB_EXP(((w16) ? (w90) : (0)));
+        const forcestab_real w95 = FORCESTAB_EXP(((w25) ? (w90) : (0)));
+        const forcestab_real w96 = ((w3) ? (w91*(w4*FORCESTAB_COS(w87) + w88*zeta))
+                : (((w15) ? (w94*(w17*FORCESTAB_COSH(w92) + w93*zeta)) : (w95*(w89 + 1)))));
+        const forcestab_real w97 = ((w3) ? (w29*w88*w91) : (((w15) ? (w29*w93*w94) : (w86*w95))));
+        const forcestab_real a11 = w27;
+        const int w98 = a11 >= FORCESTAB_R(0.5);
+        const int w99 = (w3) && (w98);
+        const forcestab_real w100 = FORCESTAB_SQRT(((w99) ? (w2) : (1)));
+        const forcestab_real w101 = w5*FORCESTAB_FABS(w100);
+        const int w102 = w101 < FORCESTAB_R(1.0);
+        const int w103 = w5*FORCESTAB_FABS(FORCESTAB_SQRT((((w102) && (w3) && (w98)) ? (w2) : (1)))) < FORCESTAB_R(1.0);
+        const forcestab_real w104 = ((w103) ? (w45) : (0));
+        const forcestab_real w105 = w5*FORCESTAB_SQRT((((w3) && (w98) && (w101 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
+        const forcestab_real w106 = 2*w105;
+        const int w107 = (w14) && (w15) && (w98);
+        const forcestab_real w108 = FORCESTAB_SQRT(((w107) ? (w1) : (1)));
+        const forcestab_real w109 = w5*FORCESTAB_FABS(w108);
+        const int w110 = w109 < FORCESTAB_R(1.0);
+        const int w111 = w5*FORCESTAB_FABS(FORCESTAB_SQRT((((w110) && (w14) && (w15) && (w98)) ? (w1) : (1))))
+                < FORCESTAB_R(1.0);
+        const forcestab_real w112 = ((w111) ? (w56) : (0));
+        const int w113 = (w14) && (w15) && (w98) && (w109 >= FORCESTAB_R(1.0));
+        const forcestab_real w114 = w6*FORCESTAB_SQRT(((w113) ? (w1) : (1)));
+        const forcestab_real w115 = ((w113) ? (w114) : (0));
+        const forcestab_real a12 = w32;
+        const forcestab_real a21 = -w33*w36;
+        const forcestab_real a22 = -w10*w33 + w27;
+        const int w116 = a22 >= FORCESTAB_R(0.5);
+        const int w117 = (w116) && (w3);
+        const forcestab_real w118 = FORCESTAB_SQRT(((w117) ? (w2) : (1)));
+        const forcestab_real w119 = FORCESTAB_EXP((((w116) && (w3) && (w43)) ? (w11) : (0)));
+        const forcestab_real w120 = w5*FORCESTAB_FABS(w118);
+        const int w121 = w120 < FORCESTAB_R(1.0);
+        const int w122 = w5*FORCESTAB_FABS(FORCESTAB_SQRT((((w116) && (w121) && (w3)) ? (w2) : (1))))
+                < FORCESTAB_R(1.0);
+        const forcestab_real w123 = ((w122) ? (w45) : (0));
+        const forcestab_real w124 = w5*FORCESTAB_SQRT((((w116) && (w3) && (w120 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
+        const forcestab_real w125 = w118*((w121) ? (w123*(w123
+                *(w123*(w123*(w123*(w123*(w123*(w123*(w123*(w123*(w123
+                *(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w123
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
+                : (-2*((FORCESTAB_SIN(w124))*(FORCESTAB_SIN(w124)))));
+        const forcestab_real w126 = 2*w124;
+        const forcestab_real w127 = FORCESTAB_EXP(((w117) ? (w12) : (0)))/w118;
+        const int w128 = (w116) && (w14) && (w15);
+        const forcestab_real w129 = FORCESTAB_SQRT(((w128) ? (w1) : (1)));
+        const forcestab_real w130 = FORCESTAB_EXP((((w116) && (w14) && (w15) && (w43)) ? (w11) : (0)));
+        const forcestab_real w131 = w5*FORCESTAB_FABS(w129);
+        const int w132 = w131 < FORCESTAB_R(1.0);
+        const int w133 = w5*FORCESTAB_FABS(FORCESTAB_SQRT((((w116) && (w132) && (w14) && (w15)) ? (w1) : (1))))
+                < FORCESTAB_R(1.0);
+        const forcestab_real w134 = ((w133) ? (w56) : (0));
+        const int w135 = (w116) && (w14) && (w15) && (w131 >= FORCESTAB_R(1.0));
+        const forcestab_real w136 = w6*FORCESTAB_SQRT(((w135) ? (w1) : (1)));
+        const forcestab_real w137 = ((w135) ? (w136) : (0));
+        const forcestab_real w138 = w129*((w132) ? (w134*(w134
+                *(w134*(w134*(w134*(w134*(w134*(w134*(w134*(w134*(w134
+                *(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w134
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w137) - 1));
+        const forcestab_real w139 = FORCESTAB_EXP(((w128) ? (w12) : (0)))/w129;
+        const int w140 = (w116) && (w14) && (w24);
+        const forcestab_real w141 = FORCESTAB_EXP(((w140) ? (w12) : (0)));
+        const forcestab_real w142 = ((w3) ? (w127*w54*(w118*((w39) ? (w42) : (w119 - w23)) - w125
+                - zeta*((w121) ? ((w123*(w123*(w123*(w123*(w123*(w123
+                *(w123*(w123*(w123*(w123*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w123
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
+                *((w122) ? (w52*(((((w116) && (w121) && (w122) && (w3)) ? (w2) : (1)))
+                *FORCESTAB_SQRT((((w116) && (w121) && (w122) && (w3)) ? (w2) : (1))))) : (0)))
+                : (-w126 + FORCESTAB_SIN(w126))))) : (((w15) ? (w139*w54
+                *(w129*((w39) ? (w42) : (w130 - w23)) - w138 - zeta*((w132)
+                ? ((w134*(w134*(w134*(w134*(w134*(w134*(w134*(w134*(w134
+                *(w134*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w134
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
+                *((w133) ? (w52*(((((w116) && (w132) && (w133) && (w14) && (w15)) ? (w1) : (1)))
+                *FORCESTAB_SQRT((((w116) && (w132) && (w133) && (w14) && (w15)) ? (w1) : (1))))) : (0)))
+                : (-w136 + FORCESTAB_SINH(w137))))) : (w141*w65*((w39) ? (w42)
+                : (-w23 + FORCESTAB_EXP((((w116) && (w14) && (w24) && (w43)) ? (w11) : (0)))))))));
+        const forcestab_real w143 = FORCESTAB_SIN(w118*w6);
+        const forcestab_real w144 = FORCESTAB_SINH(((w128) ? (w129*w6) : (0)));
+        const forcestab_real b1 = -w67;
+        const forcestab_real b2 = -w73;
+        const forcestab_real p11 = w84;
+        const int w145 = p11 >= FORCESTAB_R(0.5);
+        const int w146 = (w145) && (w3);
+        const forcestab_real w147 = FORCESTAB_SQRT(((w146) ? (w2) : (1)));
+        const forcestab_real w148 = (K*K);
+        const forcestab_real w149 = K*w10;
+        const int w150 = w149 < FORCESTAB_R(1.0);
+        const forcestab_real w151 = ((w150) ? (w76) : (0));
+        const forcestab_real w152 = w151*(w151*(w151*(w151*(w151
+                *(w151*(w151*(w151*(w151*(w151*(w151*(w151*(w151*(w151
+                *(w151*(w151*(w151*(w151*(w151*(w151*(w151*(w151*(((FORCESTAB_R(1.0)
+                /FORCESTAB_R(15511210043330985984000000.0)))*w151 + (FORCESTAB_R(1.0)
+                /FORCESTAB_R(620448401733239439360000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
@@ -2027,100 +2139,233 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0))) + FORCESTAB_R(0.5);
-        const forcestab_real w108 = w106*w107*w40;
-        const forcestab_real w109 = K*w10;
-        const int w110 = w109 < FORCESTAB_R(1.0);
-        const int w111 = w109 >= FORCESTAB_R(1.0);
-        const forcestab_real w112 = FORCESTAB_EXP((((w111) && (w3)) ? (w82) : (0)));
-        const forcestab_real w113 = w106*w47;
-        const int w114 = K*w48 < FORCESTAB_R(1.0);
-        const forcestab_real w115 = K*w50;
-        const forcestab_real w116 = K*FORCESTAB_SQRT((((w3) && (w115 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
-        const forcestab_real w117 = w4*((w114) ? (w113*(w113
-                *(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113*(w113
-                *(w106*w46 + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
+        const forcestab_real w153 = w152*((w150) ? (w148*w38) : (0));
+        const int w154 = w149 >= FORCESTAB_R(1.0);
+        const forcestab_real w155 = w148*w45;
+        const forcestab_real w156 = K*w5;
+        const forcestab_real w157 = w156*FORCESTAB_FABS(w147);
+        const int w158 = w157 < FORCESTAB_R(1.0);
+        const int w159 = w156*FORCESTAB_FABS(FORCESTAB_SQRT((((w145) && (w158) && (w3)) ? (w2) : (1))))
+                < FORCESTAB_R(1.0);
+        const forcestab_real w160 = ((w159) ? (w155) : (0));
+        const forcestab_real w161 = FORCESTAB_SQRT((((w145) && (w3) && (w157 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
+        const forcestab_real w162 = (K*K*K)*w52;
+        const forcestab_real w163 = K*w6;
+        const forcestab_real w164 = w161*w163;
+        const int w165 = (w14) && (w145) && (w15);
+        const forcestab_real w166 = FORCESTAB_SQRT(((w165) ? (w1) : (1)));
+        const forcestab_real w167 = w148*w56;
+        const forcestab_real w168 = w156*FORCESTAB_FABS(w166);
+        const int w169 = w168 < FORCESTAB_R(1.0);
+        const int w170 = w156*FORCESTAB_FABS(FORCESTAB_SQRT((((w14) && (w145) && (w15) && (w169)) ? (w1) : (1))))
+                < FORCESTAB_R(1.0);
+        const forcestab_real w171 = ((w170) ? (w167) : (0));
+        const int w172 = (w14) && (w145) && (w15) && (w168 >= FORCESTAB_R(1.0));
+        const forcestab_real w173 = w163*FORCESTAB_SQRT(((w172) ? (w1) : (1)));
+        const forcestab_real w174 = ((w172) ? (w173) : (0));
+        const forcestab_real p12 = w85;
+        const forcestab_real p21 = -w37*w85;
+        const forcestab_real p22 = -w72*w85 + w84;
+        const int w175 = p22 >= FORCESTAB_R(0.5);
+        const int w176 = (w175) && (w3);
+        const forcestab_real w177 = FORCESTAB_SQRT(((w176) ? (w2) : (1)));
+        const forcestab_real w178 = FORCESTAB_EXP((((w154) && (w175) && (w3)) ? (w76) : (0)));
+        const forcestab_real w179 = w156*FORCESTAB_FABS(w177);
+        const int w180 = w179 < FORCESTAB_R(1.0);
+        const int w181 = w156*FORCESTAB_FABS(FORCESTAB_SQRT((((w175) && (w180) && (w3)) ? (w2) : (1))))
+                < FORCESTAB_R(1.0);
+        const forcestab_real w182 = ((w181) ? (w155) : (0));
+        const forcestab_real w183 = FORCESTAB_SQRT((((w175) && (w3) && (w179 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
+        const forcestab_real w184 = w177*((w180) ? (w182*(w182
+                *(w182*(w182*(w182*(w182*(w182*(w182*(w182*(w182*(w182
+                *(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w182
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(87178291200.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
-                : (-2*((FORCESTAB_SIN(w116*w5))*(FORCESTAB_SIN(w116*w5)))));
-        const forcestab_real w118 = (K*K*K)*w54;
-        const forcestab_real w119 = w116*w6;
-        const forcestab_real w120 = FORCESTAB_EXP((((w111) && (w14) && (w15)) ? (w82) : (0)));
-        const forcestab_real w121 = w106*w60;
-        const int w122 = K*w61 < FORCESTAB_R(1.0);
-        const forcestab_real w123 = K*w63;
-        const int w124 = (w14) && (w15) && (w123 >= FORCESTAB_R(1.0));
-        const forcestab_real w125 = K*w6*FORCESTAB_SQRT(((w124) ? (w1) : (1)));
-        const forcestab_real w126 = ((w124) ? (w125) : (0));
-        const forcestab_real w127 = w17*((w122) ? (w121*(w121
-                *(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121*(w121
-                *(w106*w59 + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                : (-2*((FORCESTAB_SIN(w156*w183))*(FORCESTAB_SIN(w156*w183)))));
+        const forcestab_real w185 = w163*w183;
+        const forcestab_real w186 = FORCESTAB_EXP(((w176) ? (w77) : (0)))/w177;
+        const int w187 = (w14) && (w15) && (w175);
+        const forcestab_real w188 = FORCESTAB_SQRT(((w187) ? (w1) : (1)));
+        const forcestab_real w189 = FORCESTAB_EXP((((w14) && (w15) && (w154) && (w175)) ? (w76) : (0)));
+        const forcestab_real w190 = w156*FORCESTAB_FABS(w188);
+        const int w191 = w190 < FORCESTAB_R(1.0);
+        const int w192 = w156*FORCESTAB_FABS(FORCESTAB_SQRT((((w14) && (w15) && (w175) && (w191)) ? (w1) : (1))))
+                < FORCESTAB_R(1.0);
+        const forcestab_real w193 = ((w192) ? (w167) : (0));
+        const int w194 = (w14) && (w15) && (w175) && (w190 >= FORCESTAB_R(1.0));
+        const forcestab_real w195 = w163*FORCESTAB_SQRT(((w194) ? (w1) : (1)));
+        const forcestab_real w196 = ((w194) ? (w195) : (0));
+        const forcestab_real w197 = w188*((w191) ? (w193*(w193
+                *(w193*(w193*(w193*(w193*(w193*(w193*(w193*(w193*(w193
+                *(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w193
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
-                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w126) - 1));
-        const forcestab_real w128 = ((w3) ? (w56*w84*(-w117 + w4*((w110) ? (w108) : (w112 - w88))
-                - zeta*((w114) ? (w118*(w113*(w113*(w113*(w113*(w113
-                *(w113*(w113*(w113*(w113*(w113*(w106*w53 + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w196) - 1));
+        const forcestab_real w198 = FORCESTAB_EXP(((w187) ? (w77) : (0)))/w188;
+        const int w199 = (w14) && (w175) && (w24);
+        const forcestab_real w200 = FORCESTAB_EXP(((w199) ? (w77) : (0)));
+        const forcestab_real w201 = ((w3) ? (w186*w54*(w177*((w150) ? (w153) : (w178 - w82)) - w184
+                - zeta*((w180) ? ((w182*(w182*(w182*(w182*(w182*(w182
+                *(w182*(w182*(w182*(w182*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w182
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(1307674368000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
-                *(((((w3) && (w115 < FORCESTAB_R(1.0))) ? (w2) : (1)))
-                *FORCESTAB_SQRT((((w3) && (w115 < FORCESTAB_R(1.0))) ? (w2) : (1))))) : (-w119 + FORCESTAB_SIN(w119)))))
-                : (((w15) ? (w56*w87*(-w127 + w17*((w110) ? (w108) : (w120 - w88))
-                - zeta*((w122) ? (w118*(w121*(w121*(w121*(w121*(w121
-                *(w121*(w121*(w121*(w121*(w121*(w106*w68 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                *((w181) ? (w162*(((((w175) && (w180) && (w181) && (w3)) ? (w2) : (1)))
+                *FORCESTAB_SQRT((((w175) && (w180) && (w181) && (w3)) ? (w2) : (1))))) : (0)))
+                : (-w185 + FORCESTAB_SIN(w185))))) : (((w15) ? (w198*w54
+                *(w188*((w150) ? (w153) : (w189 - w82)) - w197 - zeta
+                *((w191) ? ((w193*(w193*(w193*(w193*(w193*(w193*(w193
+                *(w193*(w193*(w193*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w193
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
-                *(((((w14) && (w15) && (w123 < FORCESTAB_R(1.0))) ? (w1) : (1)))
-                *FORCESTAB_SQRT((((w14) && (w15) && (w123 < FORCESTAB_R(1.0))) ? (w1) : (1)))))
-                : (-w125 + FORCESTAB_SINH(w126))))) : (w69*w89*((w110) ? (w108)
-                : (-w88 + FORCESTAB_EXP((((w111) && (w14) && (w24)) ? (w82) : (0)))))))));
-        const forcestab_real w129 = w128*w39;
-        const forcestab_real w130 = w82*(w107*w82 + 1);
-        const forcestab_real a12 = w32;
-        const forcestab_real a21 = -w35*w36;
-        const forcestab_real b1 = w72;
-        const forcestab_real b2 = -w79;
-        const forcestab_real p12 = w93;
-        const forcestab_real p21 = -w39*w93;
-        const forcestab_real q1 = -w104*w71 - w105*w79;
+                *((w192) ? (w162*(((((w14) && (w15) && (w175) && (w191) && (w192)) ? (w1) : (1)))
+                *FORCESTAB_SQRT((((w14) && (w15) && (w175) && (w191) && (w192)) ? (w1) : (1))))) : (0)))
+                : (-w195 + FORCESTAB_SINH(w196))))) : (w200*w65*((w150) ? (w153)
+                : (-w82 + FORCESTAB_EXP((((w14) && (w154) && (w175) && (w24)) ? (w76) : (0)))))))));
+        const forcestab_real w202 = FORCESTAB_SIN(w163*w177);
+        const forcestab_real w203 = w151*(w151*w152 + 1);
+        const forcestab_real w204 = FORCESTAB_SINH(((w187) ? (w163*w188) : (0)));
+        const forcestab_real q1 = -w67*w96 - w73*w97;
         const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
-                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w105
-                *w70 - w79*(w104 - w105*w77);
-        const forcestab_real da11 = w72;
-        const forcestab_real da22 = -w71 - w77*w78;
-        const forcestab_real dp11 = -w129;
-        const forcestab_real dp22 = -w129 - w77*(-w128*w77 + ((w3)
-                ? (w91*(-w0*w81 - w117*w74 + w2*w81 + 2*w4*zeta*((w110) ? (w130) : (w112 - 1))))
-                : (((w15) ? (-w92*(w0*w86 + w1*w86 + w127*w74 - w75*((w110) ? (w130) : (w120 - 1))))
-                : (w76*w89*(-w109 + FORCESTAB_EXP(((w25) ? (w82) : (0))) - 1))))));
-        const int w131 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
+                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w66
+                *w97 - w73*(-w72*w97 + w96);
+        const forcestab_real da11 = ((a11 < FORCESTAB_R(0.5)) ? (a11 - 1)
+                : (-w37*((w3) ? (w54*(w100*((w39) ? (w42) : (-w23 + FORCESTAB_EXP((((w3) && (w43) && (w98)) ? (w11)
+                : (0))))) - w100*((w102) ? (w104*(w104*(w104*(w104*(w104
+                *(w104*(w104*(w104*(w104*(w104*(w104*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w104
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
+                : (-2*((FORCESTAB_SIN(w105))*(FORCESTAB_SIN(w105)))))
+                - zeta*((w102) ? ((w104*(w104*(w104*(w104*(w104*(w104
+                *(w104*(w104*(w104*(w104*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w104
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
+                *((w103) ? (w52*(((((w102) && (w103) && (w3) && (w98)) ? (w2) : (1)))
+                *FORCESTAB_SQRT((((w102) && (w103) && (w3) && (w98)) ? (w2) : (1))))) : (0)))
+                : (-w106 + FORCESTAB_SIN(w106))))*FORCESTAB_EXP(((w99) ? (w12) : (0)))/w100)
+                : (((w15) ? (w54*(w108*((w39) ? (w42) : (-w23 + FORCESTAB_EXP((((w14) && (w15) && (w43) && (w98))
+                ? (w11) : (0))))) - w108*((w110) ? (w112*(w112*(w112
+                *(w112*(w112*(w112*(w112*(w112*(w112*(w112*(w112*(((FORCESTAB_R(1.0)
+                /FORCESTAB_R(620448401733239439360000.0)))*w112 + (FORCESTAB_R(1.0)
+                /FORCESTAB_R(1124000727777607680000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w115) - 1))
+                - zeta*((w110) ? ((w112*(w112*(w112*(w112*(w112*(w112
+                *(w112*(w112*(w112*(w112*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w112
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
+                *((w111) ? (w52*(((((w110) && (w111) && (w14) && (w15) && (w98)) ? (w1) : (1)))
+                *FORCESTAB_SQRT((((w110) && (w111) && (w14) && (w15) && (w98)) ? (w1) : (1))))) : (0)))
+                : (-w114 + FORCESTAB_SINH(w115))))*FORCESTAB_EXP(((w107) ? (w12) : (0)))/w108)
+                : (w65*((w39) ? (w42) : (-w23 + FORCESTAB_EXP((((w14) && (w24) && (w43) && (w98)) ? (w11) : (0)))))
+                *FORCESTAB_EXP((((w14) && (w24) && (w98)) ? (w12) : (0)))))))));
+        const forcestab_real da22 = ((a22 < FORCESTAB_R(0.5)) ? (a22 - 1)
+                : (-w142*w37 - w72*(-w142*w72 + ((w3) ? (w127*w29*(-w0*w143 + 2*w118*zeta*((w39) ? (w68) : (w119 - 1))
+                - w125*w69 + w143*w2)) : (((w15) ? (-w139*w29*(w0*w144 + w1*w144 - w129*w69*((w39) ? (w68) : (w130 - 1))
+                + w138*w69)) : (w141*w71*(-w70 + FORCESTAB_EXP(((w140) ? (w11) : (0)))))))))));
+        const forcestab_real dp11 = ((p11 < FORCESTAB_R(0.5)) ? (p11 - 1)
+                : (-w37*((w3) ? (w54*(w147*((w150) ? (w153) : (-w82 + FORCESTAB_EXP((((w145) && (w154) && (w3)) ? (w76)
+                : (0))))) - w147*((w158) ? (w160*(w160*(w160*(w160*(w160
+                *(w160*(w160*(w160*(w160*(w160*(w160*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w160
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
+                : (-2*((FORCESTAB_SIN(w156*w161))*(FORCESTAB_SIN(w156*w161)))))
+                - zeta*((w158) ? ((w160*(w160*(w160*(w160*(w160*(w160
+                *(w160*(w160*(w160*(w160*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w160
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
+                *((w159) ? (w162*(((((w145) && (w158) && (w159) && (w3)) ? (w2) : (1)))
+                *FORCESTAB_SQRT((((w145) && (w158) && (w159) && (w3)) ? (w2) : (1))))) : (0)))
+                : (-w164 + FORCESTAB_SIN(w164))))*FORCESTAB_EXP(((w146) ? (w77) : (0)))/w147)
+                : (((w15) ? (w54*(w166*((w150) ? (w153) : (-w82 + FORCESTAB_EXP((((w14) && (w145) && (w15) && (w154))
+                ? (w76) : (0))))) - w166*((w169) ? (w171*(w171*(w171
+                *(w171*(w171*(w171*(w171*(w171*(w171*(w171*(w171*(((FORCESTAB_R(1.0)
+                /FORCESTAB_R(620448401733239439360000.0)))*w171 + (FORCESTAB_R(1.0)
+                /FORCESTAB_R(1124000727777607680000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w174) - 1))
+                - zeta*((w169) ? ((w171*(w171*(w171*(w171*(w171*(w171
+                *(w171*(w171*(w171*(w171*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w171
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(355687428096000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(1307674368000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
+                *((w170) ? (w162*(((((w14) && (w145) && (w15) && (w169) && (w170)) ? (w1) : (1)))
+                *FORCESTAB_SQRT((((w14) && (w145) && (w15) && (w169) && (w170)) ? (w1) : (1))))) : (0)))
+                : (-w173 + FORCESTAB_SINH(w174))))*FORCESTAB_EXP(((w165) ? (w77) : (0)))/w166)
+                : (w65*((w150) ? (w153) : (-w82 + FORCESTAB_EXP((((w14) && (w145) && (w154) && (w24)) ? (w76) : (0)))))
+                *FORCESTAB_EXP((((w14) && (w145) && (w24)) ? (w77) : (0)))))))));
+        const forcestab_real dp22 = ((p22 < FORCESTAB_R(0.5)) ? (p22 - 1)
+                : (-w201*w37 - w72*(-w201*w72 + ((w3) ? (w186*w29*(-w0*w202 + 2*w177*zeta*((w150) ? (w203) : (w178 - 1))
+                - w184*w69 + w2*w202)) : (((w15) ? (-w198*w29*(w0*w204 + w1*w204
+                - w188*w69*((w150) ? (w203) : (w189 - 1)) + w197*w69))
+                : (w200*w71*(-w149 + FORCESTAB_EXP(((w199) ? (w76) : (0))) - 1))))))));
+        const int w205 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
 
-        D0[0] = ((w131) ? (da11) : (dp11));
-        D0[1] = ((w131) ? (a12) : (p12));
-        D0[2] = ((w131) ? (b1) : (0));
-        D0[3] = ((w131) ? (a21) : (p21));
-        D0[4] = ((w131) ? (da22) : (dp22));
-        D0[5] = ((w131) ? (b2) : (0));
+        D0[0] = ((w205) ? (da11) : (dp11));
+        D0[1] = ((w205) ? (a12) : (p12));
+        D0[2] = ((w205) ? (b1) : (0));
+        D0[3] = ((w205) ? (a21) : (p21));
+        D0[4] = ((w205) ? (da22) : (dp22));
+        D0[5] = ((w205) ? (b2) : (0));
         D0[6] = 0;
         D0[7] = 0;
         D0[8] = -1;
-        col[0] = ((w131) ? (0) : (q1));
-        col[1] = ((w131) ? (0) : (q2));
-        col[2] = ((w131) ? (1) : (0));
+        col[0] = ((w205) ? (0) : (q1));
+        col[1] = ((w205) ? (0) : (q2));
+        col[2] = ((w205) ? (1) : (0));
         row[0] = 1;
         row[1] = 0;
         row[2] = 0;

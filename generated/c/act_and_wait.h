@@ -95,7 +95,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "8a21daa0a5a36eeb"
+#define FORCESTAB_ACT_AND_WAIT_HASH "a7297723c418b060"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -325,7 +325,7 @@ int forcestab_act_and_wait_act_and_wait_map_many(size_t n_, const forcestab_real
  *   <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K));
  *   refuses outside.
  * Float build (-DFORCESTAB_REAL=float): worst relative error 0.00087 against 50-digit references at
- * 300 points of its float accurate domain; 1.2e-06 from the double build at 21 test points.
+ * 300 points of its float accurate domain; 9.4e-07 from the double build at 21 test points.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 6 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 7 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 8 otherwise).
@@ -521,9 +521,9 @@ int forcestab_act_and_wait_stable_evaluate(const forcestab_act_and_wait_stable_p
  * @param zeta damping ratio b/(2 m_b omega_n) [1]; domain: zeta > 0
  * @param K period parameter of the switching g(j) (6); 1 = continuous controller [1]; domain: K integer >= 1
  * @param R feedback delay in sampling steps [1]; domain: R integer >= 1
- * @param[out] P_fold P where the fold condition of M holds with equality [1]
- * @param[out] P_flip P where the flip condition of M holds with equality [1]
- * @param[out] P_hopf P where the hopf condition of M holds with equality [1]
+ * @param[out] P_fold P where the fold condition of M holds with equality; +inf where its coefficient of P is 0 [1]
+ * @param[out] P_flip P where the flip condition of M holds with equality; +inf where its coefficient of P is 0 [1]
+ * @param[out] P_hopf P where the hopf condition of M holds with equality; +inf where its coefficient of P is 0 [1]
  * @param[out] P_crit smallest positive of them: the upper edge of the stable interval from P = 0; +inf if none [1]
  * Accurate to 1e-8 relative, for values up to 10000 in modulus (a larger one only says |value| > 1000) for 0.001 <=
  *   alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha K zeta < 350 (float: 40) (no overflow
@@ -796,7 +796,7 @@ int forcestab_act_and_wait_force_error_ratio_many(size_t n_, const forcestab_rea
  * @param[out] row row r of Phi = Phi0 + P c r^T [1]; FORCESTAB_ACT_AND_WAIT_PENCIL_ROW_SIZE (3) values, row-major 1x3
  * Accurate to 1e-10 relative for 0.001 <= alpha <= 10; 0.001 <= zeta <= 100; 1 <= K <= 1000; 1 <= R <= 999; 2 pi alpha
  *   K zeta < 350 (float: 40) (no overflow or underflow in products of the entries of e^(Ahat K)); refuses outside.
- * Float build (-DFORCESTAB_REAL=float): 2.3e-07 from the double build at 21 test points.
+ * Float build (-DFORCESTAB_REAL=float): 5e-07 from the double build at 21 test points.
  * Requires K = 1 with R = 1 (continuous controller) or K >= R + 1 (act-and-wait) (status 5 otherwise).
  * Accurate domain: 0.001 <= alpha <= 10 (status 6 otherwise).
  * Accurate domain: 0.001 <= zeta <= 100 (status 7 otherwise).

@@ -61,7 +61,8 @@ def functions(r: Steps) -> list[Function]:
                                     bounds=(CUBIC,)),
                  verdict="stable", gain="P"),
         Function("boundary_gains", ("alpha", "zeta", "K", "R"),
-                 tuple(Output(f"P_{name}", g, f"P where the {name} condition of M holds with equality")
+                 tuple(Output(f"P_{name}", g, f"P where the {name} condition of M holds with equality; "
+                              "+inf where its coefficient of P is 0")
                        for name, g in boundary_symbolic.items())
                  + (Output("P_crit", closed_edge, "smallest positive of them: the upper edge of the stable "
                                                   "interval from P = 0; +inf if none"),),

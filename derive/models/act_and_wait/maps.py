@@ -118,7 +118,8 @@ def maps(zoh: Hold, d_hat) -> Maps:
     shift = sp.symbols("da11 da22 dp11 dp22", real=True)
     near_one = (zoh.a_sym[0, 0], zoh.a_sym[1, 1], p11, p22)
     less = (zoh.less_identity(1), zoh.less_identity(K))
-    defs_shift = tuple(zip(shift, (less[0][0, 0], less[0][1, 1], less[1][0, 0], less[1][1, 1])))
+    integral = (less[0][0, 0], less[0][1, 1], less[1][0, 0], less[1][1, 1])
+    defs_shift = tuple((t, discrete.entry_less_one(s, form)) for t, s, form in zip(shift, near_one, integral))
     shifted = [discrete.shifted_pencil(p[0], dict(zip(near_one, shift))) for p in (psi_pencil, m_pencil)]
     pencil = tuple(_by_structure(a, b, continuous) for a, b in zip([shifted[0], *psi_pencil[1:3]],
                                                                     [shifted[1], *m_pencil[1:3]]))
@@ -143,9 +144,18 @@ def boundaries(mp: Maps) -> Boundaries:
     P = MODEL.parameter("P").symbol
     c1, c2 = mp.quadratic[1], mp.quadratic[2]
     boundary = {"fold": 1 + c1 + c2, "flip": 1 - c1 + c2, "hopf": c2 - 1}
-    boundary_symbolic = {name: sp.solve(expr, P)[0] for name, expr in boundary.items()}
+    boundary_symbolic = {name: _affine_root(expr, P) for name, expr in boundary.items()}
     positive_root = [sp.Piecewise((g, g > 0), (sp.oo, True)) for g in boundary_symbolic.values()]
     return Boundaries(boundary=boundary, gains=boundary_symbolic, closed_edge=sp.Min(*positive_root))
+
+
+def _affine_root(expr: sp.Expr, gain: sp.Symbol) -> sp.Expr:
+    """The root in ``gain`` of ``expr``, affine in it, as numerator/denominator; +inf where the
+    denominator (the coefficient of the gain) is 0, where no finite gain meets the condition:
+    the code then never divides by 0 (a heavily overdamped plant's Hopf coefficient rounds to
+    0 in double, its root beyond 1e50)."""
+    root = sp.solve(expr, gain)[0]
+    return sp.Piecewise((root, sp.Ne(sp.fraction(root)[1], 0)), (sp.oo, True))
 
 
 def margins(coeffs) -> list:
