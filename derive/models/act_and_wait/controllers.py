@@ -74,10 +74,28 @@ def controllers(functions: dict) -> Controllers:
             return stack(mat, *[np.broadcast_to(v, a.shape) for v in values(a)], p)
         verdicts[name], maps[name] = shaped, stacked
     boundary = functions["boundary_gains"]
-    defs_m = dict(boundary.definitions)
-    gains = {o.name[2:]: sp.lambdify(alpha, o.expr.subs(defs_m).subs({**at, K: 2, R: 1}), "numpy")
+    gains = {o.name[2:]: _chained(boundary.definitions, o.expr, (alpha, zeta, K, R), (float(ZETA), 2, 1))
              for o in boundary.outputs if o.name != "P_crit"}
     return Controllers(verdicts, maps, gains)
+
+
+def _chained(definitions, expr: sp.Expr, arguments: tuple, fixed: tuple):
+    """``expr`` after its ``definitions`` as a numeric function of the first of
+    ``arguments``, the others at ``fixed``: each definition lambdified on its own and
+    evaluated in order, as the generated code does (no symbolic substitution: a
+    Piecewise's conditions, e.g. :func:`.maps._affine_root`'s, are never re-evaluated on
+    the substituted expressions)."""
+    names = tuple(t for t, _ in definitions)
+    steps = [sp.lambdify(arguments + names[:i], e, "numpy") for i, (_, e) in enumerate(definitions)]
+    final = sp.lambdify(arguments + names, expr, "numpy")
+
+    def evaluate(x):
+        values = (x, *fixed)
+        with np.errstate(invalid="ignore", divide="ignore"):  # a Piecewise's branches not taken
+            for step in steps:
+                values += (step(*values),)
+            return final(*values)
+    return evaluate
 
 
 def stack(f, *args):
