@@ -522,14 +522,32 @@ def run(models: list[str] | None, count: int, output: str | None, quick: bool = 
     return path
 
 
-def generate_cpu() -> float:
-    """CPU seconds of ``forcestab generate --out <temporary folder>`` with an unchanged derivation cache
-    (the second of two runs)."""
+def generate_cpu() -> dict:
+    """CPU seconds of ``forcestab generate --out <temporary folder>``: ``warm`` with an unchanged
+    derivation cache (the second of two runs), ``cold`` of every built-in model and ``own`` of the
+    slowest worked example model file (``own_model`` names it), both derived afresh
+    (``--no-cache``, ``FORCESTAB_DERIVATION_CACHE=0``). The cold runs need the build dependencies
+    (``[generate]``); without them they are None."""
+    import importlib.util
+    import os
     import sys
     with tempfile.TemporaryDirectory() as tmp:
-        command = [sys.executable, "-m", "derive.cli", "generate", "--out", str(Path(tmp) / "generated")]
+        out = str(Path(tmp) / "generated")
+        command = [sys.executable, "-m", "derive.cli", "generate", "--out", out]
         _child_cpu(command)
-        return _child_cpu(command)
+        found = {"warm": _child_cpu(command), "cold": None, "own": None, "own_model": None}
+        if not all(importlib.util.find_spec(m) for m in ("sympy", "jinja2", "matplotlib", "casadi")):
+            return found
+        cold = {**os.environ, "FORCESTAB_DERIVATION_CACHE": "0"}
+        found["cold"] = _child_cpu(command + ["--no-cache"], cold)
+        own = {}
+        for example in sorted(locations.examples().glob("*.py")):
+            own[example.stem] = _child_cpu([sys.executable, "-m", "derive.cli", "generate", "--no-cache", "--model",
+                                            str(example), "--out", str(Path(tmp) / example.stem)], cold)
+        if own:
+            found["own_model"] = max(own, key=own.get)
+            found["own"] = own[found["own_model"]]
+    return found
 
 
 def summary(results: dict, started: dict | None, extra: dict) -> list[str]:
@@ -541,9 +559,13 @@ def summary(results: dict, started: dict | None, extra: dict) -> list[str]:
         lines += [f"| `forcestab {name}` ÷ `python -c \"import numpy\"` (CPU) | {1e3 * started['cpu_s'][name]:.0f} ms "
                   f"÷ {1e3 * base:.0f} ms | {started['ratio'][name]:.2f} | ≤ {target:g} |"
                   for name, target in started["target"].items()]
-    generate = extra.get("generate")
-    lines.append(f"| `forcestab generate`, derivation cache unchanged | "
-                 f"{f'{generate:.1f} CPU s' if generate is not None else 'full run only'} | — | ≤ 5 CPU s |")
+    generate = extra.get("generate") or {}
+    for key, label, target in (("warm", "derivation cache unchanged", 5), ("cold", "cold, every built-in model", 30),
+                               ("own", "cold, the slowest example model file", 5)):
+        value = generate.get(key)
+        shown = f"{value:.1f} CPU s" if value is not None else ("full run only" if not generate else "needs [generate]")
+        name = f" ({generate['own_model']})" if key == "own" and generate.get("own_model") else ""
+        lines.append(f"| `forcestab generate`, {label}{name} | {shown} | — | ≤ {target} CPU s |")
     shares = [r["ours"] / r["DDE-BIFTOOL"]["seconds"] for entry in results.values() for rows in entry["delay"].values()
               for r in rows if r.get("DDE-BIFTOOL")]
     lines.append(f"| exact engine ÷ DDE-BIFTOOL (CPU, median of {len(shares)} points) | — | "

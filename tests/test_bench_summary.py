@@ -21,15 +21,19 @@ def test_summary_names_the_ratios():
     results = {"drill": {"methods": {"lag": {"chart C verdict": 3000.0, "chart decider": 100.0}},
                          "delay": {"exact": [{"ours": 0.01, "DDE-BIFTOOL": {"seconds": 0.04}},
                                              {"ours": 0.03, "DDE-BIFTOOL": {"seconds": 0.04}}]}}}
-    extra = {"vector": {"run-time flags": (40.0, 25.0)}, "sweep": {"C": 0.05, "Python": 0.15}, "generate": 4.2}
+    extra = {"vector": {"run-time flags": (40.0, 25.0)}, "sweep": {"C": 0.05, "Python": 0.15},
+             "generate": {"warm": 4.2, "cold": 28.0, "own": 4.5, "own_model": "force_pi_sampled"}}
     text = "\n".join(bench.summary(results, started, extra))
     assert "| `forcestab eval` ÷ `python -c \"import numpy\"` (CPU) | 300 ms ÷ 200 ms | 1.50 | ≤ 2 |" in text
-    assert "| `forcestab generate`, derivation cache unchanged | 4.2 CPU s |" in text
+    assert "| `forcestab generate`, derivation cache unchanged | 4.2 CPU s | — | ≤ 5 CPU s |" in text
+    assert "| `forcestab generate`, cold, every built-in model | 28.0 CPU s | — | ≤ 30 CPU s |" in text
+    assert "| `forcestab generate`, cold, the slowest example model file (force_pi_sampled) | 4.5 CPU s |" in text
     assert "median of 2 points) | — | 0.5 | < 1 |" in text
     assert "| 25.0 ÷ 40.0 ns | 1.60× faster |" in text
     assert "| chart drill lag: C verdict ÷ decider (points/s) | 3e+03 ÷ 100 | 30× |" in text
     assert "| 150 ÷ 50 ms | 3× |" in text
-    assert "not run" in "\n".join(bench.summary({}, None, {"generate": None}))
+    quick = "\n".join(bench.summary({}, None, {"generate": None}))
+    assert "not run" in quick and "| `forcestab generate`, cold, every built-in model | full run only |" in quick
 
 
 def test_rates_count_undecided_points(monkeypatch):
