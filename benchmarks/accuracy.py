@@ -4,7 +4,7 @@ REPORT.md shows (worst relative error per function and backend, share undecided,
 wrong verdicts). Not part of the test suite; the slow tests run 5e3 points per model
 (1e5 with FORCESTAB_DIFFERENTIAL_POINTS=100000, see tests/test_differential.py).
 
-    python benchmarks/accuracy.py [--points 1000] [--seed 0]
+    python benchmarks/accuracy.py [--points 1000] [--seed 0] [--model M]
     python benchmarks/accuracy.py --float [--points 300]   # the float build of the C alone, over its domain
     python benchmarks/accuracy.py --methods [--points 300]  # the run-time deciders of the methods alone
     python benchmarks/accuracy.py --searches [--points 300] [--model M]  # the generated searches alone (double)
@@ -17,7 +17,8 @@ the C headers state them. With --methods the rows of the run-time deciders (back
 decide: the polynomial and matrix methods, at the seeds a full run uses) replace those
 of the record, the other rows stay; with --searches those of the generated searches in double
 (the bracket, and the edge's error against the 50-digit edge where the search solves it), at
-the seeds a full run uses.
+the seeds a full run uses. ``--model M`` (repeatable) limits any of them to those models; the
+record keeps the other models' rows (a full run of some models records its command per model).
 """
 from __future__ import annotations
 
@@ -37,10 +38,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--float", action="store_true", help="measure the float build of the C alone")
     parser.add_argument("--methods", action="store_true", help="measure the run-time deciders of the methods alone")
     parser.add_argument("--searches", action="store_true", help="measure the generated searches alone (double)")
-    parser.add_argument("--model", action="append", help="with --searches: only this model (repeatable)")
+    parser.add_argument("--model", action="append", help="only this model (repeatable)")
     parser.add_argument("--corner", action="store_true", help="with --searches: every positive range that is not of "
                         "integers narrowed to its lowest decade (printed, not recorded)")
     args = parser.parse_args(argv)
+    unknown = sorted(set(args.model or ()) - set(models.names()))
+    if unknown:
+        parser.error(f"unknown model {', '.join(unknown)}; known models: {', '.join(models.names())}")
+    args.chosen = args.model or models.names()
     if args.searches:
         return _searches(args)
     if args.float:
@@ -48,7 +53,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.methods:
         return _methods(args)
     found, bad = {}, 0
-    for model in models.names():
+    for model in args.chosen:
         start = time.process_time()
         figures = reference.run_model(model, args.points, args.seed)
         found[model] = [f.row() for f in figures]
@@ -56,8 +61,14 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{model}: {sum(f.points for f in figures)} function-points in {time.process_time() - start:.0f} s CPU, "
               f"{sum(f.wrong for f in figures)} wrong verdicts, {sum(f.outside_band for f in figures)} undecided "
               "outside the band")
-    record = {"command": f"python benchmarks/accuracy.py --points {args.points} --seed {args.seed}",
-              "digits": reference.DIGITS, "band": reference.BAND, "data_band": reference.DATA_BAND, "models": found}
+    command = f"python benchmarks/accuracy.py --points {args.points} --seed {args.seed}"
+    if args.model:
+        record = reference.read_measured()
+        record["models"].update(found)
+        record.setdefault("model_commands", {}).update({m: f"{command} --model {m}" for m in found})
+    else:
+        record = {"command": command, "digits": reference.DIGITS, "band": reference.BAND,
+                  "data_band": reference.DATA_BAND, "models": found}
     reference.MEASURED.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
     print(f"wrote {reference.MEASURED}")
     return 1 if bad else 0
@@ -75,7 +86,7 @@ def _float(args) -> int:
     """The float rows: measured, then merged into the record (wrong verdicts fail)."""
     record = reference.read_measured()
     bad = 0
-    for model in models.names():
+    for model in args.chosen:
         figures = reference.run_model(model, args.points, args.seed, real="float")
         rows = [r for r in record["models"].get(model, []) if r["backend"] != reference.FLOAT]
         rows += [f.row() for f in figures]
@@ -90,7 +101,7 @@ def _methods(args) -> int:
     then merged into the record (wrong verdicts or undecided ones outside the band fail)."""
     record = reference.read_measured()
     bad = 0
-    for model in models.names():
+    for model in args.chosen:
         derivation = models.derivation(model)
         figures = [f for i, method in enumerate(derivation.stability)
                    if (f := reference.run_method(derivation, method, args.points, args.seed + 100 + i)) is not None]
@@ -110,7 +121,7 @@ def _searches(args) -> int:
     :func:`derive.pipeline.reference.run_model`, then merged into the record (wrong sides fail)."""
     record = reference.read_measured()
     bad = 0
-    for model in args.model or models.names():
+    for model in args.chosen:
         derivation = models.derivation(model)
         figures = [f for i, search in enumerate(derivation.searches)
                    for f in reference.run_search(derivation, search, args.points, args.seed + 200 + i,
