@@ -104,3 +104,29 @@ def test_both_sides_of_every_tail_are_within_4_ulps_at_its_switch(f, order):
         with mp.workdps(120):
             errors = [float(abs(double(v) / exact(mp.mpf(v)) - 1)) / 2.0 ** -53 for v in points]
         assert max(errors) <= 4, (f, order)
+
+
+a = sp.Symbol("a", positive=True)
+k = sp.Symbol("k", positive=True)
+PHASES = [2 * sp.pi * a * k * w, sp.pi * a * w * (k - 3), 2 * sp.pi * a * w]
+"""Phases of 2π times a π-free number of turns (the hold's ω_d h): reduced (:func:`tails.reduce_phases`)."""
+
+
+@pytest.mark.parametrize("phase", PHASES, ids=str)
+def test_reduced_phases_are_exact_and_accurate_to_ulps_at_large_phases(phase):
+    """sin and cos of a phase of 10^4 turns: the plain product rounds the phase by 1e-12 rad, the
+    reduced form keeps sin and cos to about 1e-16 of 1 where the damping is light (act_and_wait's column A^16 B: 1e-12 of P_star)."""
+    for f in (sp.sin, sp.cos):
+        reduced = tails.reduce_phases(f(phase))
+        assert reduced != f(phase) and reduced.has(sp.floor)
+        double = sp.lambdify((a, k, z), reduced, "math")
+        exact = sp.lambdify((a, k, z), f(phase), "mpmath")
+        with mp.workdps(50):
+            for point in [(8.211897860133828, 307.0, 0.002839395324088575), (9.87654321, 999.0, 0.01),
+                          (1.2345e-3, 17.0, 1e-3)]:
+                assert abs(double(*point) - exact(*(mp.mpf(v) for v in point))) < 4 * 2.0 ** -53
+
+
+def test_phases_with_pi_in_their_turns_are_kept():
+    assert tails.reduce_phases(sp.sin(x * w)) == sp.sin(x * w)
+    assert tails.reduce_phases(sp.cos(2 * sp.pi * sp.exp(x))) == sp.cos(2 * sp.pi * sp.exp(x))

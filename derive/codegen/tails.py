@@ -6,7 +6,10 @@ e^x − 1 − x, ω e^{ζx} − ω cos ωx − ζ sin ωx, …), the sum is the 
 computed without cancellation (a series on the small side, :func:`lower`). Meant for the
 expressions the printers receive (:func:`derive.codegen.kernel`), never for a model's
 formulas; applied to the pencil of a search's edge (kernel's ``without_cancellation``). The rewrite is exact
-(:meth:`Tail.definition` gives back the sum). Knows no model."""
+(:meth:`Tail.definition` gives back the sum). Then the phase of every sin and cos whose argument is 2π
+times a π-free number of turns is reduced to one turn without rounding the large product
+(:func:`reduce_phases`): an entry that nearly cancels over many periods (∫ e^{−σs} sin ωs ds over a step
+of eight periods) is as sensitive to the phase as the phase is large. Knows no model."""
 from __future__ import annotations
 
 import functools
@@ -190,7 +193,76 @@ def lower(expr):
     return expr.xreplace({t: t.lowered() for t in expr.atoms(Tail)})
 
 
+SPLIT = 2**26
+"""The scale of the split x = x_hi + x_lo of a phase's factors (:func:`reduced_phase`): x_hi =
+floor(2^26 x)/2^26 keeps 26 bits after the binary point (an integer below 2^26 is its own x_hi), so
+that the product of two high parts is an exact double where they have 53 bits together (act_and_wait:
+α < 16 times an integer K < 2^23)."""
+
+
+def _phase_factors(turns) -> tuple | None:
+    """A phase in turns as (c, (x[, y]), n): its rational coefficient c, one or two π-free
+    polynomial factors and the radicand n of its square-root factors of the form √(1 + a
+    polynomial without constant term) (1 if none); None for any other form (its turns are
+    rounded anyway)."""
+    c, factors = turns.as_coeff_mul()
+    plain, radicands = [], []
+    for f in factors:
+        if f.is_Pow and f.exp == sp.S.Half and sp.expand(f.base).as_coeff_Add()[0] == 1:
+            radicands.append(f.base)
+        else:
+            plain.append(f)
+    if not 1 <= len(plain) <= 2 or any(f.has(sp.pi) or not f.is_polynomial() for f in plain):
+        return None
+    return c, tuple(plain), sp.Mul(*radicands)
+
+
+def _high(x):
+    """x_hi of :data:`SPLIT`: x rounded down to 26 bits after the binary point (exact in double)."""
+    return sp.floor(SPLIT * x) / SPLIT
+
+
+@functools.cache
+def reduced_phase(turns):
+    """(F, l) with turns = F + l + an integer, F in [0, 1) exact and l small where the phase is
+    large: with x = x_hi + x_lo (:func:`_high`, x_lo = x − x_hi exact) and √n = 1 + δ, δ = (n − 1)/(√n +
+    1) (n − 1 expanded, its 1 cancelled symbolically), c x y √n = p + c (x_hi y_lo + x_lo y_hi + x_lo y_lo
+    + x y δ) with p = c x_hi y_hi an exact product, F = p − floor(p) (one factor x alone: p = c x, l = c x δ).
+    None where :func:`_phase_factors` finds no such form. Checked: F + l − turns = −floor(p)
+    (ValueError otherwise)."""
+    split = _phase_factors(turns)
+    if split is None:
+        return None
+    c, plain, n = split
+    x, y = (*plain, sp.Integer(1))[:2]
+    x_hi, y_hi = (_high(x), _high(y)) if len(plain) == 2 else (x, y)
+    x_lo, y_lo = x - x_hi, y - y_hi
+    delta = sp.expand(n - 1) / (sp.sqrt(n) + 1)
+    product = c * x_hi * y_hi
+    low = c * (x_hi * y_lo + x_lo * y_hi + x_lo * y_lo + x * y * delta)
+    fraction = product - sp.floor(product)
+    if sp.simplify(fraction + low - turns + sp.floor(product)) != 0:
+        raise ValueError(f"the reduced phase of {turns} is not the phase less an integer")
+    return fraction, low
+
+
+def reduce_phases(expr):
+    """``expr`` with sin u and cos u of a phase u = 2π(F + l + k) (:func:`reduced_phase` of
+    u/(2π), k an integer) by the angle sum of 2πF and 2πl: no argument above 2π, no rounding of the
+    large product; exact."""
+    def reduced(call):
+        phase = reduced_phase(call.args[0] / (2 * sp.pi))
+        if phase is None:
+            return call
+        big, small = (2 * sp.pi * part for part in phase)
+        if call.func is sp.sin:
+            return sp.sin(big) * sp.cos(small) + sp.cos(big) * sp.sin(small)
+        return sp.cos(big) * sp.cos(small) - sp.sin(big) * sp.sin(small)
+    calls = expr.atoms(sp.sin, sp.cos) if isinstance(expr, sp.Basic) else ()
+    return expr.xreplace({call: reduced(call) for call in calls}) if calls else expr
+
+
 def accurate(expr):
-    """What the printers would print: :func:`rewrite`, then :func:`lower`."""
-    return lower(rewrite(expr))
+    """What the printers would print: :func:`rewrite`, then :func:`lower`, then :func:`reduce_phases`."""
+    return reduce_phases(lower(rewrite(expr)))
 

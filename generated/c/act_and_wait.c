@@ -1848,51 +1848,58 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
         return status;
     }
     {
-        const forcestab_real w0 = (zeta*zeta);
-        const forcestab_real w1 = w0 - 1;
-        const forcestab_real w2 = -w1;
-        const int w3 = zeta < 1;
-        const forcestab_real w4 = FORCESTAB_SQRT(((w3) ? (w2) : (1)));
-        const forcestab_real w5 = FORCESTAB_R(3.14159265358979323846)*alpha;
-        const forcestab_real w6 = 2*w5;
-        const forcestab_real w7 = w4*w6;
-        const forcestab_real w8 = FORCESTAB_SIN(w7);
-        const forcestab_real w9 = (FORCESTAB_R(1.0)/w4);
-        const forcestab_real w10 = w5*zeta;
-        const forcestab_real w11 = 2*w10;
-        const forcestab_real w12 = -w11;
-        const forcestab_real w13 = w9*FORCESTAB_EXP(((w3) ? (w12) : (0)));
-        const int w14 = zeta >= 1;
-        const int w15 = zeta > 1;
-        const int w16 = (w14) && (w15);
-        const forcestab_real w17 = FORCESTAB_SQRT(((w16) ? (w1) : (1)));
-        const forcestab_real w18 = w17*w6;
-        const forcestab_real w19 = ((w16) ? (w18) : (0));
-        const forcestab_real w20 = FORCESTAB_SINH(w19);
-        const forcestab_real w21 = (FORCESTAB_R(1.0)/w17);
-        const forcestab_real w22 = w21*FORCESTAB_EXP(((w16) ? (w12) : (0)));
-        const forcestab_real w23 = w11 + 1;
-        const int w24 = zeta <= 1;
-        const int w25 = (w14) && (w24);
-        const forcestab_real w26 = FORCESTAB_EXP(((w25) ? (w12) : (0)));
-        const forcestab_real w27 = ((w3) ? (w13*(w4*FORCESTAB_COS(w7) + w8*zeta))
-                : (((w15) ? (w22*(w17*FORCESTAB_COSH(w19) + w20*zeta)) : (w23*w26))));
-        const forcestab_real w28 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
-        const forcestab_real w29 = (FORCESTAB_R(0.5))*w28;
-        const forcestab_real w30 = w13*w29;
-        const forcestab_real w31 = w22*w29;
-        const forcestab_real w32 = ((w3) ? (w30*w8) : (((w15) ? (w20*w31) : (w26))));
-        const forcestab_real w33 = 4*w32;
-        const forcestab_real w34 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
-        const forcestab_real w35 = (alpha*alpha);
-        const forcestab_real w36 = w34*w35;
-        const forcestab_real w37 = 4*w36;
-        const forcestab_real w38 = w0*w37;
-        const int w39 = w10 < FORCESTAB_R(1.0);
-        const forcestab_real w40 = ((w39) ? (w11) : (0));
-        const forcestab_real w41 = w40*(w40*(w40*(w40*(w40*(w40
-                *(w40*(w40*(w40*(w40*(w40*(w40*(w40*(w40*(w40*(w40*(w40
-                *(w40*(w40*(w40*(w40*(w40*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w40
+        const forcestab_real w0 = 2*alpha;
+        const forcestab_real w1 = FORCESTAB_R(3.14159265358979323846)*w0;
+        const forcestab_real w2 = w1*zeta;
+        const forcestab_real w3 = -w2;
+        const int w4 = zeta < 1;
+        const forcestab_real w5 = (zeta*zeta);
+        const forcestab_real w6 = w5 - 1;
+        const forcestab_real w7 = -w6;
+        const forcestab_real w8 = FORCESTAB_SQRT(((w4) ? (w7) : (1)));
+        const forcestab_real w9 = (FORCESTAB_R(1.0)/w8);
+        const forcestab_real w10 = w9*FORCESTAB_EXP(((w4) ? (w3) : (0)));
+        const forcestab_real w11 = FORCESTAB_R(3.14159265358979323846)*(w0 - 2*FORCESTAB_FLOOR(alpha));
+        const forcestab_real w12 = FORCESTAB_SIN(w11);
+        const forcestab_real w13 = w1*w5;
+        const forcestab_real w14 = (FORCESTAB_R(1.0)/(((w4) ? (w8 + 1) : (1))));
+        const forcestab_real w15 = w13*w14;
+        const forcestab_real w16 = FORCESTAB_COS(w15);
+        const forcestab_real w17 = FORCESTAB_COS(w11);
+        const forcestab_real w18 = FORCESTAB_SIN(w15);
+        const forcestab_real w19 = w12*w16 - w17*w18;
+        const int w20 = zeta >= 1;
+        const int w21 = zeta > 1;
+        const int w22 = (w20) && (w21);
+        const forcestab_real w23 = FORCESTAB_SQRT(((w22) ? (w6) : (1)));
+        const forcestab_real w24 = w1*w23;
+        const forcestab_real w25 = ((w22) ? (w24) : (0));
+        const forcestab_real w26 = FORCESTAB_SINH(w25);
+        const forcestab_real w27 = (FORCESTAB_R(1.0)/w23);
+        const forcestab_real w28 = w27*FORCESTAB_EXP(((w22) ? (w3) : (0)));
+        const forcestab_real w29 = w2 + 1;
+        const int w30 = zeta <= 1;
+        const int w31 = (w20) && (w30);
+        const forcestab_real w32 = FORCESTAB_EXP(((w31) ? (w3) : (0)));
+        const forcestab_real w33 = ((w4) ? (w10*(w19*zeta + w8*(w12*w18 + w16*w17)))
+                : (((w21) ? (w28*(w23*FORCESTAB_COSH(w25) + w26*zeta)) : (w29*w32))));
+        const forcestab_real w34 = 1/(FORCESTAB_R(3.14159265358979323846)*alpha);
+        const forcestab_real w35 = (FORCESTAB_R(0.5))*w34;
+        const forcestab_real w36 = w10*w35;
+        const forcestab_real w37 = w28*w35;
+        const forcestab_real w38 = ((w4) ? (w19*w36) : (((w21) ? (w26*w37) : (w32))));
+        const forcestab_real w39 = (FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846));
+        const forcestab_real w40 = (alpha*alpha);
+        const forcestab_real w41 = 4*w39*w40;
+        const forcestab_real w42 = FORCESTAB_R(3.14159265358979323846)*alpha;
+        const forcestab_real w43 = w42*zeta;
+        const forcestab_real w44 = 4*w43;
+        const forcestab_real w45 = w41*w5;
+        const int w46 = w43 < FORCESTAB_R(1.0);
+        const forcestab_real w47 = ((w46) ? (w2) : (0));
+        const forcestab_real w48 = w47*(w47*(w47*(w47*(w47*(w47
+                *(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47*(w47
+                *(w47*(w47*(w47*(w47*(w47*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w47
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
@@ -1908,51 +1915,60 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0))) + FORCESTAB_R(0.5);
-        const forcestab_real w42 = w41*((w39) ? (w38) : (0));
-        const int w43 = w10 >= FORCESTAB_R(1.0);
-        const forcestab_real w44 = FORCESTAB_EXP((((w3) && (w43)) ? (w11) : (0)));
-        const forcestab_real w45 = w2*w37;
-        const forcestab_real w46 = w5*FORCESTAB_FABS(w4);
-        const int w47 = w46 < FORCESTAB_R(1.0);
-        const int w48 = w5*FORCESTAB_FABS(FORCESTAB_SQRT((((w3) && (w47)) ? (w2) : (1)))) < FORCESTAB_R(1.0);
-        const forcestab_real w49 = ((w48) ? (w45) : (0));
-        const forcestab_real w50 = w5*FORCESTAB_SQRT((((w3) && (w46 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
-        const forcestab_real w51 = w4*((w47) ? (w49*(w49*(w49
-                *(w49*(w49*(w49*(w49*(w49*(w49*(w49*(w49*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
-                *w49 + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
+        const forcestab_real w49 = w48*((w46) ? (w45) : (0));
+        const int w50 = w43 >= FORCESTAB_R(1.0);
+        const forcestab_real w51 = FORCESTAB_EXP((((w4) && (w50)) ? (w2) : (0)));
+        const forcestab_real w52 = w41*w7;
+        const forcestab_real w53 = w42*FORCESTAB_FABS(w8);
+        const int w54 = w53 < FORCESTAB_R(1.0);
+        const int w55 = w42*FORCESTAB_FABS(FORCESTAB_SQRT((((w4) && (w54)) ? (w7) : (1)))) < FORCESTAB_R(1.0);
+        const forcestab_real w56 = ((w55) ? (w52) : (0));
+        const forcestab_real w57 = FORCESTAB_R(3.14159265358979323846)
+                *(alpha - 2*FORCESTAB_FLOOR((FORCESTAB_R(0.5))*alpha));
+        const forcestab_real w58 = FORCESTAB_SIN(w57);
+        const int w59 = (w4) && (w53 >= FORCESTAB_R(1.0));
+        const forcestab_real w60 = FORCESTAB_SQRT(((w59) ? (w7) : (1)));
+        const forcestab_real w61 = (FORCESTAB_R(1.0)/(((w59) ? (w60 + 1) : (1))));
+        const forcestab_real w62 = w42*w5;
+        const forcestab_real w63 = w61*w62;
+        const forcestab_real w64 = FORCESTAB_COS(w57);
+        const forcestab_real w65 = w8*((w54) ? (w56*(w56*(w56
+                *(w56*(w56*(w56*(w56*(w56*(w56*(w56*(w56*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
+                *w56 + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(87178291200.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
-                : (-2*((FORCESTAB_SIN(w50))*(FORCESTAB_SIN(w50)))));
-        const forcestab_real w52 = 8*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
+                : (-2*((w58*FORCESTAB_COS(w63) - w64*FORCESTAB_SIN(w63))
+                *(w58*FORCESTAB_COS(w63) - w64*FORCESTAB_SIN(w63)))));
+        const forcestab_real w66 = 8*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
                 *FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha);
-        const forcestab_real w53 = 2*w50;
-        const forcestab_real w54 = (FORCESTAB_R(0.25))/(w34*w35);
-        const forcestab_real w55 = FORCESTAB_EXP((((w14) && (w15) && (w43)) ? (w11) : (0)));
-        const forcestab_real w56 = w1*w37;
-        const forcestab_real w57 = w5*FORCESTAB_FABS(w17);
-        const int w58 = w57 < FORCESTAB_R(1.0);
-        const int w59 = w5*FORCESTAB_FABS(FORCESTAB_SQRT((((w14) && (w15) && (w58)) ? (w1) : (1)))) < FORCESTAB_R(1.0);
-        const forcestab_real w60 = ((w59) ? (w56) : (0));
-        const int w61 = (w14) && (w15) && (w57 >= FORCESTAB_R(1.0));
-        const forcestab_real w62 = w6*FORCESTAB_SQRT(((w61) ? (w1) : (1)));
-        const forcestab_real w63 = ((w61) ? (w62) : (0));
-        const forcestab_real w64 = w17*((w58) ? (w60*(w60*(w60
-                *(w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
-                *w60 + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
+        const forcestab_real w67 = w13*w61;
+        const forcestab_real w68 = (FORCESTAB_R(0.25))/(w39*w40);
+        const forcestab_real w69 = FORCESTAB_EXP((((w20) && (w21) && (w50)) ? (w2) : (0)));
+        const forcestab_real w70 = w41*w6;
+        const forcestab_real w71 = w42*FORCESTAB_FABS(w23);
+        const int w72 = w71 < FORCESTAB_R(1.0);
+        const int w73 = w42*FORCESTAB_FABS(FORCESTAB_SQRT((((w20) && (w21) && (w72)) ? (w6) : (1)))) < FORCESTAB_R(1.0);
+        const forcestab_real w74 = ((w73) ? (w70) : (0));
+        const int w75 = (w20) && (w21) && (w71 >= FORCESTAB_R(1.0));
+        const forcestab_real w76 = w1*FORCESTAB_SQRT(((w75) ? (w6) : (1)));
+        const forcestab_real w77 = ((w75) ? (w76) : (0));
+        const forcestab_real w78 = w23*((w72) ? (w74*(w74*(w74
+                *(w74*(w74*(w74*(w74*(w74*(w74*(w74*(w74*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))
+                *w74 + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
-                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w63) - 1));
-        const forcestab_real w65 = w54/w0;
-        const forcestab_real w66 = ((w3) ? (w13*w54*(w4*((w39) ? (w42) : (-w23 + w44)) - w51
-                - zeta*((w47) ? ((w49*(w49*(w49*(w49*(w49*(w49*(w49*(w49
-                *(w49*(w49*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w49
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w77) - 1));
+        const forcestab_real w79 = w68/w5;
+        const forcestab_real w80 = ((w4) ? (w10*w68*(-w65 + w8*((w46) ? (w49) : (-w29 + w51))
+                - zeta*((w54) ? ((w56*(w56*(w56*(w56*(w56*(w56*(w56*(w56
+                *(w56*(w56*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w56
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
@@ -1960,11 +1976,12 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
-                *((w48) ? (w52*(((((w3) && (w47) && (w48)) ? (w2) : (1)))
-                *FORCESTAB_SQRT((((w3) && (w47) && (w48)) ? (w2) : (1))))) : (0))) : (-w53 + FORCESTAB_SIN(w53)))))
-                : (((w15) ? (w22*w54*(w17*((w39) ? (w42) : (-w23 + w55)) - w64
-                - zeta*((w58) ? ((w60*(w60*(w60*(w60*(w60*(w60*(w60*(w60
-                *(w60*(w60*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w60
+                *((w55) ? (w66*(((((w4) && (w54) && (w55)) ? (w7) : (1)))
+                *FORCESTAB_SQRT((((w4) && (w54) && (w55)) ? (w7) : (1))))) : (0)))
+                : (-w1*w60 + w12*FORCESTAB_COS(w67) - w17*FORCESTAB_SIN(w67)))))
+                : (((w21) ? (w28*w68*(w23*((w46) ? (w49) : (-w29 + w69)) - w78
+                - zeta*((w72) ? ((w74*(w74*(w74*(w74*(w74*(w74*(w74*(w74
+                *(w74*(w74*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w74
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
@@ -1972,82 +1989,120 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
-                *((w59) ? (w52*(((((w14) && (w15) && (w58) && (w59)) ? (w1) : (1)))
-                *FORCESTAB_SQRT((((w14) && (w15) && (w58) && (w59)) ? (w1) : (1))))) : (0)))
-                : (-w62 + FORCESTAB_SINH(w63))))) : (w26*w65*((w39) ? (w42)
-                : (-w23 + FORCESTAB_EXP((((w14) && (w24) && (w43)) ? (w11) : (0)))))))));
-        const forcestab_real w67 = w37*w66;
-        const forcestab_real w68 = w40*(w40*w41 + 1);
-        const forcestab_real w69 = 2*zeta;
-        const forcestab_real w70 = w10 + 1;
-        const forcestab_real w71 = w28/zeta;
-        const forcestab_real w72 = 4*w10;
-        const forcestab_real w73 = w37*(-w66*w72 + ((w3) ? (w30
-                *(-w0*w8 + w2*w8 + 2*w4*zeta*((w39) ? (w68) : (w44 - 1)) - w51*w69))
-                : (((w15) ? (-w31*(w0*w20 + w1*w20 - w17*w69*((w39) ? (w68) : (w55 - 1)) + w64*w69))
-                : (w26*w71*(-w70 + FORCESTAB_EXP(((w25) ? (w11) : (0)))))))));
-        const forcestab_real w74 = K*w7;
-        const forcestab_real w75 = FORCESTAB_SIN(w74);
-        const forcestab_real w76 = K*w11;
-        const forcestab_real w77 = -w76;
-        const forcestab_real w78 = w9*FORCESTAB_EXP(((w3) ? (w77) : (0)));
-        const forcestab_real w79 = ((w16) ? (K*w18) : (0));
-        const forcestab_real w80 = FORCESTAB_SINH(w79);
-        const forcestab_real w81 = w21*FORCESTAB_EXP(((w16) ? (w77) : (0)));
-        const forcestab_real w82 = w76 + 1;
-        const forcestab_real w83 = FORCESTAB_EXP(((w25) ? (w77) : (0)));
-        const forcestab_real w84 = ((w3) ? (w78*(w4*FORCESTAB_COS(w74) + w75*zeta))
-                : (((w15) ? (w81*(w17*FORCESTAB_COSH(w79) + w80*zeta)) : (w82*w83))));
-        const forcestab_real w85 = ((w3) ? (w29*w75*w78) : (((w15) ? (w29*w80*w81) : (K*w83))));
-        const forcestab_real w86 = K - R - 1;
-        const forcestab_real w87 = w7*w86;
-        const forcestab_real w88 = FORCESTAB_SIN(w87);
-        const forcestab_real w89 = w11*w86;
-        const forcestab_real w90 = -w89;
-        const forcestab_real w91 = w9*FORCESTAB_EXP(((w3) ? (w90) : (0)));
-        const forcestab_real w92 = ((w16) ? (w18*w86) : (0));
-        const forcestab_real w93 = FORCESTAB_SINH(w92);
-        const forcestab_real w94 = w21*FORCESTAB_EXP(((w16) ? (w90) : (0)));
-        const forcestab_real w95 = FORCESTAB_EXP(((w25) ? (w90) : (0)));
-        const forcestab_real w96 = ((w3) ? (w91*(w4*FORCESTAB_COS(w87) + w88*zeta))
-                : (((w15) ? (w94*(w17*FORCESTAB_COSH(w92) + w93*zeta)) : (w95*(w89 + 1)))));
-        const forcestab_real w97 = ((w3) ? (w29*w88*w91) : (((w15) ? (w29*w93*w94) : (w86*w95))));
-        const forcestab_real a11 = w27;
-        const int w98 = a11 >= FORCESTAB_R(0.5);
-        const int w99 = (w3) && (w98);
-        const forcestab_real w100 = FORCESTAB_SQRT(((w99) ? (w2) : (1)));
-        const forcestab_real w101 = w5*FORCESTAB_FABS(w100);
-        const int w102 = w101 < FORCESTAB_R(1.0);
-        const int w103 = w5*FORCESTAB_FABS(FORCESTAB_SQRT((((w102) && (w3) && (w98)) ? (w2) : (1)))) < FORCESTAB_R(1.0);
-        const forcestab_real w104 = ((w103) ? (w45) : (0));
-        const forcestab_real w105 = w5*FORCESTAB_SQRT((((w3) && (w98) && (w101 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
-        const forcestab_real w106 = 2*w105;
-        const int w107 = (w14) && (w15) && (w98);
-        const forcestab_real w108 = FORCESTAB_SQRT(((w107) ? (w1) : (1)));
-        const forcestab_real w109 = w5*FORCESTAB_FABS(w108);
-        const int w110 = w109 < FORCESTAB_R(1.0);
-        const int w111 = w5*FORCESTAB_FABS(FORCESTAB_SQRT((((w110) && (w14) && (w15) && (w98)) ? (w1) : (1))))
+                *((w73) ? (w66*(((((w20) && (w21) && (w72) && (w73)) ? (w6) : (1)))
+                *FORCESTAB_SQRT((((w20) && (w21) && (w72) && (w73)) ? (w6) : (1))))) : (0)))
+                : (-w76 + FORCESTAB_SINH(w77))))) : (w32*w79*((w46) ? (w49)
+                : (-w29 + FORCESTAB_EXP((((w20) && (w30) && (w50)) ? (w2) : (0)))))))));
+        const forcestab_real w81 = w41*w80;
+        const forcestab_real w82 = w47*(w47*w48 + 1);
+        const forcestab_real w83 = 2*zeta;
+        const forcestab_real w84 = w43 + 1;
+        const forcestab_real w85 = w34/zeta;
+        const forcestab_real w86 = -w44*w80 + ((w4) ? (w36*(-w19*w5 + w19*w7 - w65*w83
+                + w8*w83*((w46) ? (w82) : (w51 - 1)))) : (((w21) ? (-w37
+                *(-w23*w83*((w46) ? (w82) : (w69 - 1)) + w26*w5 + w26*w6 + w78*w83))
+                : (w32*w85*(-w84 + FORCESTAB_EXP(((w31) ? (w2) : (0))))))));
+        const forcestab_real w87 = K*w2;
+        const forcestab_real w88 = -w87;
+        const forcestab_real w89 = w9*FORCESTAB_EXP(((w4) ? (w88) : (0)));
+        const forcestab_real w90 = FORCESTAB_R(67108864.0)*K;
+        const forcestab_real w91 = FORCESTAB_FLOOR(w90);
+        const forcestab_real w92 = FORCESTAB_FLOOR(FORCESTAB_R(67108864.0)*alpha);
+        const forcestab_real w93 = w91*w92;
+        const forcestab_real w94 = (FORCESTAB_R(2.220446049250313e-16))*w93;
+        const forcestab_real w95 = FORCESTAB_R(3.14159265358979323846)
+                *((FORCESTAB_R(4.440892098500626e-16))*w93 - 2*FORCESTAB_FLOOR(w94));
+        const forcestab_real w96 = FORCESTAB_SIN(w95);
+        const forcestab_real w97 = w0*w5;
+        const forcestab_real w98 = K*w97;
+        const forcestab_real w99 = (FORCESTAB_R(1.4901161193847656e-08))*w91;
+        const forcestab_real w100 = K - w99;
+        const forcestab_real w101 = (FORCESTAB_R(1.4901161193847656e-08))*w92;
+        const forcestab_real w102 = alpha - w101;
+        const forcestab_real w103 = w100*w102;
+        const forcestab_real w104 = (FORCESTAB_R(2.9802322387695312e-08))*w92;
+        const forcestab_real w105 = w100*w104 + (FORCESTAB_R(2.9802322387695312e-08))*w102*w91 + 2*w103;
+        const forcestab_real w106 = FORCESTAB_R(3.14159265358979323846)*(w105 - w14*w98);
+        const forcestab_real w107 = FORCESTAB_COS(w106);
+        const forcestab_real w108 = FORCESTAB_COS(w95);
+        const forcestab_real w109 = FORCESTAB_SIN(w106);
+        const forcestab_real w110 = w107*w96 + w108*w109;
+        const forcestab_real w111 = ((w22) ? (K*w24) : (0));
+        const forcestab_real w112 = FORCESTAB_SINH(w111);
+        const forcestab_real w113 = w27*FORCESTAB_EXP(((w22) ? (w88) : (0)));
+        const forcestab_real w114 = w87 + 1;
+        const forcestab_real w115 = FORCESTAB_EXP(((w31) ? (w88) : (0)));
+        const forcestab_real w116 = ((w4) ? (w89*(w110*zeta + w8*(w107*w108 - w109*w96)))
+                : (((w21) ? (w113*(w112*zeta + w23*FORCESTAB_COSH(w111))) : (w114*w115))));
+        const forcestab_real w117 = ((w4) ? (w110*w35*w89) : (((w21) ? (w112*w113*w35) : (K*w115))));
+        const forcestab_real w118 = -K + R;
+        const forcestab_real w119 = -w118 - 1;
+        const forcestab_real w120 = w119*w2;
+        const forcestab_real w121 = -w120;
+        const forcestab_real w122 = w9*FORCESTAB_EXP(((w4) ? (w121) : (0)));
+        const forcestab_real w123 = (FORCESTAB_R(1.4901161193847656e-08))
+                *FORCESTAB_FLOOR(-FORCESTAB_R(67108864.0)*R + w90);
+        const forcestab_real w124 = w123 - 1;
+        const forcestab_real w125 = FORCESTAB_R(3.14159265358979323846)*(w104*w124 - 2*FORCESTAB_FLOOR(w101*w124));
+        const forcestab_real w126 = FORCESTAB_SIN(w125);
+        const forcestab_real w127 = -w118 - w123;
+        const forcestab_real w128 = 2*w102;
+        const forcestab_real w129 = FORCESTAB_R(3.14159265358979323846)
+                *(w104*w127 - w119*w14*w97 + w124*w128 + w127*w128);
+        const forcestab_real w130 = FORCESTAB_COS(w129);
+        const forcestab_real w131 = FORCESTAB_COS(w125);
+        const forcestab_real w132 = FORCESTAB_SIN(w129);
+        const forcestab_real w133 = w126*w130 + w131*w132;
+        const forcestab_real w134 = ((w22) ? (w119*w24) : (0));
+        const forcestab_real w135 = FORCESTAB_SINH(w134);
+        const forcestab_real w136 = w27*FORCESTAB_EXP(((w22) ? (w121) : (0)));
+        const forcestab_real w137 = FORCESTAB_EXP(((w31) ? (w121) : (0)));
+        const forcestab_real w138 = ((w4) ? (w122*(w133*zeta + w8*(-w126*w132 + w130*w131)))
+                : (((w21) ? (w136*(w135*zeta + w23*FORCESTAB_COSH(w134))) : (w137*(w120 + 1)))));
+        const forcestab_real w139 = ((w4) ? (w122*w133*w35) : (((w21) ? (w135*w136*w35) : (w119*w137))));
+        const forcestab_real a11 = w33;
+        const int w140 = a11 >= FORCESTAB_R(0.5);
+        const int w141 = (w140) && (w4);
+        const forcestab_real w142 = FORCESTAB_SQRT(((w141) ? (w7) : (1)));
+        const forcestab_real w143 = w42*FORCESTAB_FABS(w142);
+        const int w144 = w143 < FORCESTAB_R(1.0);
+        const int w145 = w42*FORCESTAB_FABS(FORCESTAB_SQRT((((w140) && (w144) && (w4)) ? (w7) : (1))))
                 < FORCESTAB_R(1.0);
-        const forcestab_real w112 = ((w111) ? (w56) : (0));
-        const int w113 = (w14) && (w15) && (w98) && (w109 >= FORCESTAB_R(1.0));
-        const forcestab_real w114 = w6*FORCESTAB_SQRT(((w113) ? (w1) : (1)));
-        const forcestab_real w115 = ((w113) ? (w114) : (0));
-        const forcestab_real a12 = w32;
-        const forcestab_real a21 = -w33*w36;
-        const forcestab_real a22 = -w10*w33 + w27;
-        const int w116 = a22 >= FORCESTAB_R(0.5);
-        const int w117 = (w116) && (w3);
-        const forcestab_real w118 = FORCESTAB_SQRT(((w117) ? (w2) : (1)));
-        const forcestab_real w119 = FORCESTAB_EXP((((w116) && (w3) && (w43)) ? (w11) : (0)));
-        const forcestab_real w120 = w5*FORCESTAB_FABS(w118);
-        const int w121 = w120 < FORCESTAB_R(1.0);
-        const int w122 = w5*FORCESTAB_FABS(FORCESTAB_SQRT((((w116) && (w121) && (w3)) ? (w2) : (1))))
+        const forcestab_real w146 = ((w145) ? (w52) : (0));
+        const int w147 = (w140) && (w4) && (w143 >= FORCESTAB_R(1.0));
+        const forcestab_real w148 = FORCESTAB_SQRT(((w147) ? (w7) : (1)));
+        const forcestab_real w149 = (FORCESTAB_R(1.0)/(((w147) ? (w148 + 1) : (1))));
+        const forcestab_real w150 = w149*w62;
+        const forcestab_real w151 = w13*w149;
+        const int w152 = (w140) && (w20) && (w21);
+        const forcestab_real w153 = FORCESTAB_SQRT(((w152) ? (w6) : (1)));
+        const forcestab_real w154 = w42*FORCESTAB_FABS(w153);
+        const int w155 = w154 < FORCESTAB_R(1.0);
+        const int w156 = w42*FORCESTAB_FABS(FORCESTAB_SQRT((((w140) && (w155) && (w20) && (w21)) ? (w6) : (1))))
                 < FORCESTAB_R(1.0);
-        const forcestab_real w123 = ((w122) ? (w45) : (0));
-        const forcestab_real w124 = w5*FORCESTAB_SQRT((((w116) && (w3) && (w120 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
-        const forcestab_real w125 = w118*((w121) ? (w123*(w123
-                *(w123*(w123*(w123*(w123*(w123*(w123*(w123*(w123*(w123
-                *(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w123
+        const forcestab_real w157 = ((w156) ? (w70) : (0));
+        const int w158 = (w140) && (w20) && (w21) && (w154 >= FORCESTAB_R(1.0));
+        const forcestab_real w159 = w1*FORCESTAB_SQRT(((w158) ? (w6) : (1)));
+        const forcestab_real w160 = ((w158) ? (w159) : (0));
+        const forcestab_real a12 = w38;
+        const forcestab_real a21 = -w38*w41;
+        const forcestab_real a22 = w33 - w38*w44;
+        const int w161 = a22 >= FORCESTAB_R(0.5);
+        const int w162 = (w161) && (w4);
+        const forcestab_real w163 = FORCESTAB_SQRT(((w162) ? (w7) : (1)));
+        const forcestab_real w164 = FORCESTAB_EXP((((w161) && (w4) && (w50)) ? (w2) : (0)));
+        const forcestab_real w165 = w42*FORCESTAB_FABS(w163);
+        const int w166 = w165 < FORCESTAB_R(1.0);
+        const int w167 = w42*FORCESTAB_FABS(FORCESTAB_SQRT((((w161) && (w166) && (w4)) ? (w7) : (1))))
+                < FORCESTAB_R(1.0);
+        const forcestab_real w168 = ((w167) ? (w52) : (0));
+        const int w169 = (w161) && (w4) && (w165 >= FORCESTAB_R(1.0));
+        const forcestab_real w170 = FORCESTAB_SQRT(((w169) ? (w7) : (1)));
+        const forcestab_real w171 = (FORCESTAB_R(1.0)/(((w169) ? (w170 + 1) : (1))));
+        const forcestab_real w172 = w171*w62;
+        const forcestab_real w173 = w163*((w166) ? (w168*(w168
+                *(w168*(w168*(w168*(w168*(w168*(w168*(w168*(w168*(w168
+                *(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w168
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
@@ -2055,36 +2110,37 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
-                : (-2*((FORCESTAB_SIN(w124))*(FORCESTAB_SIN(w124)))));
-        const forcestab_real w126 = 2*w124;
-        const forcestab_real w127 = FORCESTAB_EXP(((w117) ? (w12) : (0)))/w118;
-        const int w128 = (w116) && (w14) && (w15);
-        const forcestab_real w129 = FORCESTAB_SQRT(((w128) ? (w1) : (1)));
-        const forcestab_real w130 = FORCESTAB_EXP((((w116) && (w14) && (w15) && (w43)) ? (w11) : (0)));
-        const forcestab_real w131 = w5*FORCESTAB_FABS(w129);
-        const int w132 = w131 < FORCESTAB_R(1.0);
-        const int w133 = w5*FORCESTAB_FABS(FORCESTAB_SQRT((((w116) && (w132) && (w14) && (w15)) ? (w1) : (1))))
+                : (-2*((w58*FORCESTAB_COS(w172) - w64*FORCESTAB_SIN(w172))
+                *(w58*FORCESTAB_COS(w172) - w64*FORCESTAB_SIN(w172)))));
+        const forcestab_real w174 = w13*w171;
+        const forcestab_real w175 = FORCESTAB_EXP(((w162) ? (w3) : (0)))/w163;
+        const int w176 = (w161) && (w20) && (w21);
+        const forcestab_real w177 = FORCESTAB_SQRT(((w176) ? (w6) : (1)));
+        const forcestab_real w178 = FORCESTAB_EXP((((w161) && (w20) && (w21) && (w50)) ? (w2) : (0)));
+        const forcestab_real w179 = w42*FORCESTAB_FABS(w177);
+        const int w180 = w179 < FORCESTAB_R(1.0);
+        const int w181 = w42*FORCESTAB_FABS(FORCESTAB_SQRT((((w161) && (w180) && (w20) && (w21)) ? (w6) : (1))))
                 < FORCESTAB_R(1.0);
-        const forcestab_real w134 = ((w133) ? (w56) : (0));
-        const int w135 = (w116) && (w14) && (w15) && (w131 >= FORCESTAB_R(1.0));
-        const forcestab_real w136 = w6*FORCESTAB_SQRT(((w135) ? (w1) : (1)));
-        const forcestab_real w137 = ((w135) ? (w136) : (0));
-        const forcestab_real w138 = w129*((w132) ? (w134*(w134
-                *(w134*(w134*(w134*(w134*(w134*(w134*(w134*(w134*(w134
-                *(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w134
+        const forcestab_real w182 = ((w181) ? (w70) : (0));
+        const int w183 = (w161) && (w20) && (w21) && (w179 >= FORCESTAB_R(1.0));
+        const forcestab_real w184 = w1*FORCESTAB_SQRT(((w183) ? (w6) : (1)));
+        const forcestab_real w185 = ((w183) ? (w184) : (0));
+        const forcestab_real w186 = w177*((w180) ? (w182*(w182
+                *(w182*(w182*(w182*(w182*(w182*(w182*(w182*(w182*(w182
+                *(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w182
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
-                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w137) - 1));
-        const forcestab_real w139 = FORCESTAB_EXP(((w128) ? (w12) : (0)))/w129;
-        const int w140 = (w116) && (w14) && (w24);
-        const forcestab_real w141 = FORCESTAB_EXP(((w140) ? (w12) : (0)));
-        const forcestab_real w142 = ((w3) ? (w127*w54*(w118*((w39) ? (w42) : (w119 - w23)) - w125
-                - zeta*((w121) ? ((w123*(w123*(w123*(w123*(w123*(w123
-                *(w123*(w123*(w123*(w123*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w123
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w185) - 1));
+        const forcestab_real w187 = FORCESTAB_EXP(((w176) ? (w3) : (0)))/w177;
+        const int w188 = (w161) && (w20) && (w30);
+        const forcestab_real w189 = FORCESTAB_EXP(((w188) ? (w3) : (0)));
+        const forcestab_real w190 = ((w4) ? (w175*w68*(w163*((w46) ? (w49) : (w164 - w29)) - w173
+                - zeta*((w166) ? ((w168*(w168*(w168*(w168*(w168*(w168
+                *(w168*(w168*(w168*(w168*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w168
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
@@ -2092,12 +2148,12 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
-                *((w122) ? (w52*(((((w116) && (w121) && (w122) && (w3)) ? (w2) : (1)))
-                *FORCESTAB_SQRT((((w116) && (w121) && (w122) && (w3)) ? (w2) : (1))))) : (0)))
-                : (-w126 + FORCESTAB_SIN(w126))))) : (((w15) ? (w139*w54
-                *(w129*((w39) ? (w42) : (w130 - w23)) - w138 - zeta*((w132)
-                ? ((w134*(w134*(w134*(w134*(w134*(w134*(w134*(w134*(w134
-                *(w134*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w134
+                *((w167) ? (w66*(((((w161) && (w166) && (w167) && (w4)) ? (w7) : (1)))
+                *FORCESTAB_SQRT((((w161) && (w166) && (w167) && (w4)) ? (w7) : (1))))) : (0)))
+                : (-w1*w170 + w12*FORCESTAB_COS(w174) - w17*FORCESTAB_SIN(w174)))))
+                : (((w21) ? (w187*w68*(w177*((w46) ? (w49) : (w178 - w29)) - w186
+                - zeta*((w180) ? ((w182*(w182*(w182*(w182*(w182*(w182
+                *(w182*(w182*(w182*(w182*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w182
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
@@ -2105,26 +2161,27 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
-                *((w133) ? (w52*(((((w116) && (w132) && (w133) && (w14) && (w15)) ? (w1) : (1)))
-                *FORCESTAB_SQRT((((w116) && (w132) && (w133) && (w14) && (w15)) ? (w1) : (1))))) : (0)))
-                : (-w136 + FORCESTAB_SINH(w137))))) : (w141*w65*((w39) ? (w42)
-                : (-w23 + FORCESTAB_EXP((((w116) && (w14) && (w24) && (w43)) ? (w11) : (0)))))))));
-        const forcestab_real w143 = FORCESTAB_SIN(w118*w6);
-        const forcestab_real w144 = FORCESTAB_SINH(((w128) ? (w129*w6) : (0)));
-        const forcestab_real b1 = -w67;
-        const forcestab_real b2 = -w73;
-        const forcestab_real p11 = w84;
-        const int w145 = p11 >= FORCESTAB_R(0.5);
-        const int w146 = (w145) && (w3);
-        const forcestab_real w147 = FORCESTAB_SQRT(((w146) ? (w2) : (1)));
-        const forcestab_real w148 = (K*K);
-        const forcestab_real w149 = K*w10;
-        const int w150 = w149 < FORCESTAB_R(1.0);
-        const forcestab_real w151 = ((w150) ? (w76) : (0));
-        const forcestab_real w152 = w151*(w151*(w151*(w151*(w151
-                *(w151*(w151*(w151*(w151*(w151*(w151*(w151*(w151*(w151
-                *(w151*(w151*(w151*(w151*(w151*(w151*(w151*(w151*(((FORCESTAB_R(1.0)
-                /FORCESTAB_R(15511210043330985984000000.0)))*w151 + (FORCESTAB_R(1.0)
+                *((w181) ? (w66*(((((w161) && (w180) && (w181) && (w20) && (w21)) ? (w6) : (1)))
+                *FORCESTAB_SQRT((((w161) && (w180) && (w181) && (w20) && (w21)) ? (w6) : (1))))) : (0)))
+                : (-w184 + FORCESTAB_SINH(w185))))) : (w189*w79*((w46) ? (w49)
+                : (-w29 + FORCESTAB_EXP((((w161) && (w20) && (w30) && (w50)) ? (w2) : (0)))))))));
+        const forcestab_real w191 = w13/((w162) ? (w163 + 1) : (1));
+        const forcestab_real w192 = w12*FORCESTAB_COS(w191) - w17*FORCESTAB_SIN(w191);
+        const forcestab_real w193 = FORCESTAB_SINH(((w176) ? (w1*w177) : (0)));
+        const forcestab_real b1 = -w81;
+        const forcestab_real b2 = -w41*w86;
+        const forcestab_real p11 = w116;
+        const int w194 = p11 >= FORCESTAB_R(0.5);
+        const int w195 = (w194) && (w4);
+        const forcestab_real w196 = FORCESTAB_SQRT(((w195) ? (w7) : (1)));
+        const forcestab_real w197 = (K*K);
+        const forcestab_real w198 = K*w43;
+        const int w199 = w198 < FORCESTAB_R(1.0);
+        const forcestab_real w200 = ((w199) ? (w87) : (0));
+        const forcestab_real w201 = w200*(w200*(w200*(w200*(w200
+                *(w200*(w200*(w200*(w200*(w200*(w200*(w200*(w200*(w200
+                *(w200*(w200*(w200*(w200*(w200*(w200*(w200*(w200*(((FORCESTAB_R(1.0)
+                /FORCESTAB_R(15511210043330985984000000.0)))*w200 + (FORCESTAB_R(1.0)
                 /FORCESTAB_R(620448401733239439360000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
@@ -2139,46 +2196,58 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0))) + FORCESTAB_R(0.5);
-        const forcestab_real w153 = w152*((w150) ? (w148*w38) : (0));
-        const int w154 = w149 >= FORCESTAB_R(1.0);
-        const forcestab_real w155 = w148*w45;
-        const forcestab_real w156 = K*w5;
-        const forcestab_real w157 = w156*FORCESTAB_FABS(w147);
-        const int w158 = w157 < FORCESTAB_R(1.0);
-        const int w159 = w156*FORCESTAB_FABS(FORCESTAB_SQRT((((w145) && (w158) && (w3)) ? (w2) : (1))))
+        const forcestab_real w202 = w201*((w199) ? (w197*w45) : (0));
+        const int w203 = w198 >= FORCESTAB_R(1.0);
+        const forcestab_real w204 = w197*w52;
+        const forcestab_real w205 = K*w42;
+        const forcestab_real w206 = w205*FORCESTAB_FABS(w196);
+        const int w207 = w206 < FORCESTAB_R(1.0);
+        const int w208 = w205*FORCESTAB_FABS(FORCESTAB_SQRT((((w194) && (w207) && (w4)) ? (w7) : (1))))
                 < FORCESTAB_R(1.0);
-        const forcestab_real w160 = ((w159) ? (w155) : (0));
-        const forcestab_real w161 = FORCESTAB_SQRT((((w145) && (w3) && (w157 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
-        const forcestab_real w162 = (K*K*K)*w52;
-        const forcestab_real w163 = K*w6;
-        const forcestab_real w164 = w161*w163;
-        const int w165 = (w14) && (w145) && (w15);
-        const forcestab_real w166 = FORCESTAB_SQRT(((w165) ? (w1) : (1)));
-        const forcestab_real w167 = w148*w56;
-        const forcestab_real w168 = w156*FORCESTAB_FABS(w166);
-        const int w169 = w168 < FORCESTAB_R(1.0);
-        const int w170 = w156*FORCESTAB_FABS(FORCESTAB_SQRT((((w14) && (w145) && (w15) && (w169)) ? (w1) : (1))))
+        const forcestab_real w209 = ((w208) ? (w204) : (0));
+        const forcestab_real w210 = FORCESTAB_R(3.14159265358979323846)
+                *(w94 - 2*FORCESTAB_FLOOR((FORCESTAB_R(1.1102230246251565e-16))*w93));
+        const forcestab_real w211 = FORCESTAB_SIN(w210);
+        const int w212 = (w194) && (w4) && (w206 >= FORCESTAB_R(1.0));
+        const forcestab_real w213 = FORCESTAB_SQRT(((w212) ? (w7) : (1)));
+        const forcestab_real w214 = (FORCESTAB_R(1.0)/(((w212) ? (w213 + 1) : (1))));
+        const forcestab_real w215 = K*alpha*w5;
+        const forcestab_real w216 = w100*w101 + w102*w99 + w103;
+        const forcestab_real w217 = FORCESTAB_R(3.14159265358979323846)*(-w214*w215 + w216);
+        const forcestab_real w218 = FORCESTAB_COS(w210);
+        const forcestab_real w219 = (K*K*K)*w66;
+        const forcestab_real w220 = K*w1;
+        const forcestab_real w221 = FORCESTAB_R(3.14159265358979323846)*(w105 - w214*w98);
+        const int w222 = (w194) && (w20) && (w21);
+        const forcestab_real w223 = FORCESTAB_SQRT(((w222) ? (w6) : (1)));
+        const forcestab_real w224 = w197*w70;
+        const forcestab_real w225 = w205*FORCESTAB_FABS(w223);
+        const int w226 = w225 < FORCESTAB_R(1.0);
+        const int w227 = w205*FORCESTAB_FABS(FORCESTAB_SQRT((((w194) && (w20) && (w21) && (w226)) ? (w6) : (1))))
                 < FORCESTAB_R(1.0);
-        const forcestab_real w171 = ((w170) ? (w167) : (0));
-        const int w172 = (w14) && (w145) && (w15) && (w168 >= FORCESTAB_R(1.0));
-        const forcestab_real w173 = w163*FORCESTAB_SQRT(((w172) ? (w1) : (1)));
-        const forcestab_real w174 = ((w172) ? (w173) : (0));
-        const forcestab_real p12 = w85;
-        const forcestab_real p21 = -w37*w85;
-        const forcestab_real p22 = -w72*w85 + w84;
-        const int w175 = p22 >= FORCESTAB_R(0.5);
-        const int w176 = (w175) && (w3);
-        const forcestab_real w177 = FORCESTAB_SQRT(((w176) ? (w2) : (1)));
-        const forcestab_real w178 = FORCESTAB_EXP((((w154) && (w175) && (w3)) ? (w76) : (0)));
-        const forcestab_real w179 = w156*FORCESTAB_FABS(w177);
-        const int w180 = w179 < FORCESTAB_R(1.0);
-        const int w181 = w156*FORCESTAB_FABS(FORCESTAB_SQRT((((w175) && (w180) && (w3)) ? (w2) : (1))))
+        const forcestab_real w228 = ((w227) ? (w224) : (0));
+        const int w229 = (w194) && (w20) && (w21) && (w225 >= FORCESTAB_R(1.0));
+        const forcestab_real w230 = w220*FORCESTAB_SQRT(((w229) ? (w6) : (1)));
+        const forcestab_real w231 = ((w229) ? (w230) : (0));
+        const forcestab_real p12 = w117;
+        const forcestab_real p21 = -w117*w41;
+        const forcestab_real p22 = w116 - w117*w44;
+        const int w232 = p22 >= FORCESTAB_R(0.5);
+        const int w233 = (w232) && (w4);
+        const forcestab_real w234 = FORCESTAB_SQRT(((w233) ? (w7) : (1)));
+        const forcestab_real w235 = FORCESTAB_EXP((((w203) && (w232) && (w4)) ? (w87) : (0)));
+        const forcestab_real w236 = w205*FORCESTAB_FABS(w234);
+        const int w237 = w236 < FORCESTAB_R(1.0);
+        const int w238 = w205*FORCESTAB_FABS(FORCESTAB_SQRT((((w232) && (w237) && (w4)) ? (w7) : (1))))
                 < FORCESTAB_R(1.0);
-        const forcestab_real w182 = ((w181) ? (w155) : (0));
-        const forcestab_real w183 = FORCESTAB_SQRT((((w175) && (w3) && (w179 >= FORCESTAB_R(1.0))) ? (w2) : (1)));
-        const forcestab_real w184 = w177*((w180) ? (w182*(w182
-                *(w182*(w182*(w182*(w182*(w182*(w182*(w182*(w182*(w182
-                *(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w182
+        const forcestab_real w239 = ((w238) ? (w204) : (0));
+        const int w240 = (w232) && (w4) && (w236 >= FORCESTAB_R(1.0));
+        const forcestab_real w241 = FORCESTAB_SQRT(((w240) ? (w7) : (1)));
+        const forcestab_real w242 = (FORCESTAB_R(1.0)/(((w240) ? (w241 + 1) : (1))));
+        const forcestab_real w243 = FORCESTAB_R(3.14159265358979323846)*(-w215*w242 + w216);
+        const forcestab_real w244 = w234*((w237) ? (w239*(w239
+                *(w239*(w239*(w239*(w239*(w239*(w239*(w239*(w239*(w239
+                *(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w239
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
@@ -2186,36 +2255,37 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
-                : (-2*((FORCESTAB_SIN(w156*w183))*(FORCESTAB_SIN(w156*w183)))));
-        const forcestab_real w185 = w163*w183;
-        const forcestab_real w186 = FORCESTAB_EXP(((w176) ? (w77) : (0)))/w177;
-        const int w187 = (w14) && (w15) && (w175);
-        const forcestab_real w188 = FORCESTAB_SQRT(((w187) ? (w1) : (1)));
-        const forcestab_real w189 = FORCESTAB_EXP((((w14) && (w15) && (w154) && (w175)) ? (w76) : (0)));
-        const forcestab_real w190 = w156*FORCESTAB_FABS(w188);
-        const int w191 = w190 < FORCESTAB_R(1.0);
-        const int w192 = w156*FORCESTAB_FABS(FORCESTAB_SQRT((((w14) && (w15) && (w175) && (w191)) ? (w1) : (1))))
+                : (-2*((w211*FORCESTAB_COS(w243) + w218*FORCESTAB_SIN(w243))
+                *(w211*FORCESTAB_COS(w243) + w218*FORCESTAB_SIN(w243)))));
+        const forcestab_real w245 = FORCESTAB_R(3.14159265358979323846)*(w105 - w242*w98);
+        const forcestab_real w246 = FORCESTAB_EXP(((w233) ? (w88) : (0)))/w234;
+        const int w247 = (w20) && (w21) && (w232);
+        const forcestab_real w248 = FORCESTAB_SQRT(((w247) ? (w6) : (1)));
+        const forcestab_real w249 = FORCESTAB_EXP((((w20) && (w203) && (w21) && (w232)) ? (w87) : (0)));
+        const forcestab_real w250 = w205*FORCESTAB_FABS(w248);
+        const int w251 = w250 < FORCESTAB_R(1.0);
+        const int w252 = w205*FORCESTAB_FABS(FORCESTAB_SQRT((((w20) && (w21) && (w232) && (w251)) ? (w6) : (1))))
                 < FORCESTAB_R(1.0);
-        const forcestab_real w193 = ((w192) ? (w167) : (0));
-        const int w194 = (w14) && (w15) && (w175) && (w190 >= FORCESTAB_R(1.0));
-        const forcestab_real w195 = w163*FORCESTAB_SQRT(((w194) ? (w1) : (1)));
-        const forcestab_real w196 = ((w194) ? (w195) : (0));
-        const forcestab_real w197 = w188*((w191) ? (w193*(w193
-                *(w193*(w193*(w193*(w193*(w193*(w193*(w193*(w193*(w193
-                *(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w193
+        const forcestab_real w253 = ((w252) ? (w224) : (0));
+        const int w254 = (w20) && (w21) && (w232) && (w250 >= FORCESTAB_R(1.0));
+        const forcestab_real w255 = w220*FORCESTAB_SQRT(((w254) ? (w6) : (1)));
+        const forcestab_real w256 = ((w254) ? (w255) : (0));
+        const forcestab_real w257 = w248*((w251) ? (w253*(w253
+                *(w253*(w253*(w253*(w253*(w253*(w253*(w253*(w253*(w253
+                *(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w253
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
-                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w196) - 1));
-        const forcestab_real w198 = FORCESTAB_EXP(((w187) ? (w77) : (0)))/w188;
-        const int w199 = (w14) && (w175) && (w24);
-        const forcestab_real w200 = FORCESTAB_EXP(((w199) ? (w77) : (0)));
-        const forcestab_real w201 = ((w3) ? (w186*w54*(w177*((w150) ? (w153) : (w178 - w82)) - w184
-                - zeta*((w180) ? ((w182*(w182*(w182*(w182*(w182*(w182
-                *(w182*(w182*(w182*(w182*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w182
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w256) - 1));
+        const forcestab_real w258 = FORCESTAB_EXP(((w247) ? (w88) : (0)))/w248;
+        const int w259 = (w20) && (w232) && (w30);
+        const forcestab_real w260 = FORCESTAB_EXP(((w259) ? (w88) : (0)));
+        const forcestab_real w261 = ((w4) ? (w246*w68*(w234*((w199) ? (w202) : (-w114 + w235)) - w244
+                - zeta*((w237) ? ((w239*(w239*(w239*(w239*(w239*(w239
+                *(w239*(w239*(w239*(w239*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w239
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
@@ -2223,12 +2293,12 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
-                *((w181) ? (w162*(((((w175) && (w180) && (w181) && (w3)) ? (w2) : (1)))
-                *FORCESTAB_SQRT((((w175) && (w180) && (w181) && (w3)) ? (w2) : (1))))) : (0)))
-                : (-w185 + FORCESTAB_SIN(w185))))) : (((w15) ? (w198*w54
-                *(w188*((w150) ? (w153) : (w189 - w82)) - w197 - zeta
-                *((w191) ? ((w193*(w193*(w193*(w193*(w193*(w193*(w193
-                *(w193*(w193*(w193*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w193
+                *((w238) ? (w219*(((((w232) && (w237) && (w238) && (w4)) ? (w7) : (1)))
+                *FORCESTAB_SQRT((((w232) && (w237) && (w238) && (w4)) ? (w7) : (1))))) : (0)))
+                : (w108*FORCESTAB_SIN(w245) - w220*w241 + w96*FORCESTAB_COS(w245)))))
+                : (((w21) ? (w258*w68*(w248*((w199) ? (w202) : (-w114 + w249)) - w257
+                - zeta*((w251) ? ((w253*(w253*(w253*(w253*(w253*(w253
+                *(w253*(w253*(w253*(w253*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w253
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
@@ -2236,21 +2306,22 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
-                *((w192) ? (w162*(((((w14) && (w15) && (w175) && (w191) && (w192)) ? (w1) : (1)))
-                *FORCESTAB_SQRT((((w14) && (w15) && (w175) && (w191) && (w192)) ? (w1) : (1))))) : (0)))
-                : (-w195 + FORCESTAB_SINH(w196))))) : (w200*w65*((w150) ? (w153)
-                : (-w82 + FORCESTAB_EXP((((w14) && (w154) && (w175) && (w24)) ? (w76) : (0)))))))));
-        const forcestab_real w202 = FORCESTAB_SIN(w163*w177);
-        const forcestab_real w203 = w151*(w151*w152 + 1);
-        const forcestab_real w204 = FORCESTAB_SINH(((w187) ? (w163*w188) : (0)));
-        const forcestab_real q1 = -w67*w96 - w73*w97;
+                *((w252) ? (w219*(((((w20) && (w21) && (w232) && (w251) && (w252)) ? (w6) : (1)))
+                *FORCESTAB_SQRT((((w20) && (w21) && (w232) && (w251) && (w252)) ? (w6) : (1))))) : (0)))
+                : (-w255 + FORCESTAB_SINH(w256))))) : (w260*w79*((w199) ? (w202)
+                : (-w114 + FORCESTAB_EXP((((w20) && (w203) && (w232) && (w30)) ? (w87) : (0)))))))));
+        const forcestab_real w262 = FORCESTAB_R(3.14159265358979323846)*(w105 - w98/((w233) ? (w234 + 1) : (1)));
+        const forcestab_real w263 = w108*FORCESTAB_SIN(w262) + w96*FORCESTAB_COS(w262);
+        const forcestab_real w264 = w200*(w200*w201 + 1);
+        const forcestab_real w265 = FORCESTAB_SINH(((w247) ? (w220*w248) : (0)));
+        const forcestab_real q1 = -w138*w81 - w139*w41*w86;
         const forcestab_real q2 = 16*(FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846)
-                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w66
-                *w97 - w73*(-w72*w97 + w96);
+                *FORCESTAB_R(3.14159265358979323846)*FORCESTAB_R(3.14159265358979323846))*(alpha*alpha*alpha*alpha)*w139
+                *w80 - w41*w86*(w138 - w139*w44);
         const forcestab_real da11 = ((a11 < FORCESTAB_R(0.5)) ? (a11 - 1)
-                : (-w37*((w3) ? (w54*(w100*((w39) ? (w42) : (-w23 + FORCESTAB_EXP((((w3) && (w43) && (w98)) ? (w11)
-                : (0))))) - w100*((w102) ? (w104*(w104*(w104*(w104*(w104
-                *(w104*(w104*(w104*(w104*(w104*(w104*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w104
+                : (-w41*((w4) ? (w68*(w142*((w46) ? (w49) : (-w29 + FORCESTAB_EXP((((w140) && (w4) && (w50)) ? (w2)
+                : (0))))) - w142*((w144) ? (w146*(w146*(w146*(w146*(w146
+                *(w146*(w146*(w146*(w146*(w146*(w146*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w146
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
@@ -2258,9 +2329,10 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
-                : (-2*((FORCESTAB_SIN(w105))*(FORCESTAB_SIN(w105)))))
-                - zeta*((w102) ? ((w104*(w104*(w104*(w104*(w104*(w104
-                *(w104*(w104*(w104*(w104*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w104
+                : (-2*((w58*FORCESTAB_COS(w150) - w64*FORCESTAB_SIN(w150))
+                *(w58*FORCESTAB_COS(w150) - w64*FORCESTAB_SIN(w150)))))
+                - zeta*((w144) ? ((w146*(w146*(w146*(w146*(w146*(w146
+                *(w146*(w146*(w146*(w146*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w146
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
@@ -2268,21 +2340,22 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
-                *((w103) ? (w52*(((((w102) && (w103) && (w3) && (w98)) ? (w2) : (1)))
-                *FORCESTAB_SQRT((((w102) && (w103) && (w3) && (w98)) ? (w2) : (1))))) : (0)))
-                : (-w106 + FORCESTAB_SIN(w106))))*FORCESTAB_EXP(((w99) ? (w12) : (0)))/w100)
-                : (((w15) ? (w54*(w108*((w39) ? (w42) : (-w23 + FORCESTAB_EXP((((w14) && (w15) && (w43) && (w98))
-                ? (w11) : (0))))) - w108*((w110) ? (w112*(w112*(w112
-                *(w112*(w112*(w112*(w112*(w112*(w112*(w112*(w112*(((FORCESTAB_R(1.0)
-                /FORCESTAB_R(620448401733239439360000.0)))*w112 + (FORCESTAB_R(1.0)
-                /FORCESTAB_R(1124000727777607680000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                *((w145) ? (w66*(((((w140) && (w144) && (w145) && (w4)) ? (w7) : (1)))
+                *FORCESTAB_SQRT((((w140) && (w144) && (w145) && (w4)) ? (w7) : (1))))) : (0)))
+                : (-w1*w148 + w12*FORCESTAB_COS(w151) - w17*FORCESTAB_SIN(w151))))*FORCESTAB_EXP(((w141) ? (w3) : (0)))
+                /w142) : (((w21) ? (w68*(w153*((w46) ? (w49) : (-w29
+                + FORCESTAB_EXP((((w140) && (w20) && (w21) && (w50)) ? (w2) : (0)))))
+                - w153*((w155) ? (w157*(w157*(w157*(w157*(w157*(w157
+                *(w157*(w157*(w157*(w157*(w157*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w157
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
-                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w115) - 1))
-                - zeta*((w110) ? ((w112*(w112*(w112*(w112*(w112*(w112
-                *(w112*(w112*(w112*(w112*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w112
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w160) - 1))
+                - zeta*((w155) ? ((w157*(w157*(w157*(w157*(w157*(w157
+                *(w157*(w157*(w157*(w157*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w157
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
@@ -2290,19 +2363,20 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
-                *((w111) ? (w52*(((((w110) && (w111) && (w14) && (w15) && (w98)) ? (w1) : (1)))
-                *FORCESTAB_SQRT((((w110) && (w111) && (w14) && (w15) && (w98)) ? (w1) : (1))))) : (0)))
-                : (-w114 + FORCESTAB_SINH(w115))))*FORCESTAB_EXP(((w107) ? (w12) : (0)))/w108)
-                : (w65*((w39) ? (w42) : (-w23 + FORCESTAB_EXP((((w14) && (w24) && (w43) && (w98)) ? (w11) : (0)))))
-                *FORCESTAB_EXP((((w14) && (w24) && (w98)) ? (w12) : (0)))))))));
+                *((w156) ? (w66*(((((w140) && (w155) && (w156) && (w20) && (w21)) ? (w6) : (1)))
+                *FORCESTAB_SQRT((((w140) && (w155) && (w156) && (w20) && (w21)) ? (w6) : (1))))) : (0)))
+                : (-w159 + FORCESTAB_SINH(w160))))*FORCESTAB_EXP(((w152) ? (w3) : (0)))/w153)
+                : (w79*((w46) ? (w49) : (-w29 + FORCESTAB_EXP((((w140) && (w20) && (w30) && (w50)) ? (w2) : (0)))))
+                *FORCESTAB_EXP((((w140) && (w20) && (w30)) ? (w3) : (0)))))))));
         const forcestab_real da22 = ((a22 < FORCESTAB_R(0.5)) ? (a22 - 1)
-                : (-w142*w37 - w72*(-w142*w72 + ((w3) ? (w127*w29*(-w0*w143 + 2*w118*zeta*((w39) ? (w68) : (w119 - 1))
-                - w125*w69 + w143*w2)) : (((w15) ? (-w139*w29*(w0*w144 + w1*w144 - w129*w69*((w39) ? (w68) : (w130 - 1))
-                + w138*w69)) : (w141*w71*(-w70 + FORCESTAB_EXP(((w140) ? (w11) : (0)))))))))));
+                : (-w190*w41 - w44*(-w190*w44 + ((w4) ? (w175*w35*(2*w163*zeta*((w46) ? (w82) : (w164 - 1)) - w173*w83
+                - w192*w5 + w192*w7)) : (((w21) ? (-w187*w35*(-w177*w83*((w46) ? (w82) : (w178 - 1)) + w186*w83
+                + w193*w5 + w193*w6)) : (w189*w85*(-w84 + FORCESTAB_EXP(((w188) ? (w2) : (0)))))))))));
         const forcestab_real dp11 = ((p11 < FORCESTAB_R(0.5)) ? (p11 - 1)
-                : (-w37*((w3) ? (w54*(w147*((w150) ? (w153) : (-w82 + FORCESTAB_EXP((((w145) && (w154) && (w3)) ? (w76)
-                : (0))))) - w147*((w158) ? (w160*(w160*(w160*(w160*(w160
-                *(w160*(w160*(w160*(w160*(w160*(w160*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w160
+                : (-w41*((w4) ? (w68*(w196*((w199) ? (w202) : (-w114
+                + FORCESTAB_EXP((((w194) && (w203) && (w4)) ? (w87) : (0)))))
+                - w196*((w207) ? (w209*(w209*(w209*(w209*(w209*(w209
+                *(w209*(w209*(w209*(w209*(w209*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w209
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(1124000727777607680000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(6402373705728000.0)))
@@ -2310,9 +2384,10 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(720.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(-0.5)))
-                : (-2*((FORCESTAB_SIN(w156*w161))*(FORCESTAB_SIN(w156*w161)))))
-                - zeta*((w158) ? ((w160*(w160*(w160*(w160*(w160*(w160
-                *(w160*(w160*(w160*(w160*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w160
+                : (-2*((w211*FORCESTAB_COS(w217) + w218*FORCESTAB_SIN(w217))
+                *(w211*FORCESTAB_COS(w217) + w218*FORCESTAB_SIN(w217)))))
+                - zeta*((w207) ? ((w209*(w209*(w209*(w209*(w209*(w209
+                *(w209*(w209*(w209*(w209*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w209
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(-1.0)/FORCESTAB_R(121645100408832000.0)))
@@ -2320,21 +2395,22 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(-1.0)/FORCESTAB_R(6.0)))
-                *((w159) ? (w162*(((((w145) && (w158) && (w159) && (w3)) ? (w2) : (1)))
-                *FORCESTAB_SQRT((((w145) && (w158) && (w159) && (w3)) ? (w2) : (1))))) : (0)))
-                : (-w164 + FORCESTAB_SIN(w164))))*FORCESTAB_EXP(((w146) ? (w77) : (0)))/w147)
-                : (((w15) ? (w54*(w166*((w150) ? (w153) : (-w82 + FORCESTAB_EXP((((w14) && (w145) && (w15) && (w154))
-                ? (w76) : (0))))) - w166*((w169) ? (w171*(w171*(w171
-                *(w171*(w171*(w171*(w171*(w171*(w171*(w171*(w171*(((FORCESTAB_R(1.0)
-                /FORCESTAB_R(620448401733239439360000.0)))*w171 + (FORCESTAB_R(1.0)
-                /FORCESTAB_R(1124000727777607680000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
+                *((w208) ? (w219*(((((w194) && (w207) && (w208) && (w4)) ? (w7) : (1)))
+                *FORCESTAB_SQRT((((w194) && (w207) && (w208) && (w4)) ? (w7) : (1))))) : (0)))
+                : (w108*FORCESTAB_SIN(w221) - w213*w220 + w96*FORCESTAB_COS(w221))))
+                *FORCESTAB_EXP(((w195) ? (w88) : (0)))/w196) : (((w21)
+                ? (w68*(w223*((w199) ? (w202) : (-w114 + FORCESTAB_EXP((((w194) && (w20) && (w203) && (w21)) ? (w87)
+                : (0))))) - w223*((w226) ? (w228*(w228*(w228*(w228*(w228
+                *(w228*(w228*(w228*(w228*(w228*(w228*(((FORCESTAB_R(1.0)/FORCESTAB_R(620448401733239439360000.0)))*w228
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(1124000727777607680000.0)))
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(2432902008176640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6402373705728000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(20922789888000.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(87178291200.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(479001600.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(3628800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(40320.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(720.0)))
-                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w174) - 1))
-                - zeta*((w169) ? ((w171*(w171*(w171*(w171*(w171*(w171
-                *(w171*(w171*(w171*(w171*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w171
+                + (FORCESTAB_R(1.0)/FORCESTAB_R(24.0))) + FORCESTAB_R(0.5))) : (FORCESTAB_COSH(w231) - 1))
+                - zeta*((w226) ? ((w228*(w228*(w228*(w228*(w228*(w228
+                *(w228*(w228*(w228*(w228*(((FORCESTAB_R(1.0)/FORCESTAB_R(15511210043330985984000000.0)))*w228
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(25852016738884976640000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(51090942171709440000.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(121645100408832000.0)))
@@ -2342,30 +2418,29 @@ int forcestab_act_and_wait_pencil(forcestab_real alpha, forcestab_real zeta, for
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(6227020800.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(39916800.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(362880.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(5040.0)))
                 + (FORCESTAB_R(1.0)/FORCESTAB_R(120.0))) + (FORCESTAB_R(1.0)/FORCESTAB_R(6.0)))
-                *((w170) ? (w162*(((((w14) && (w145) && (w15) && (w169) && (w170)) ? (w1) : (1)))
-                *FORCESTAB_SQRT((((w14) && (w145) && (w15) && (w169) && (w170)) ? (w1) : (1))))) : (0)))
-                : (-w173 + FORCESTAB_SINH(w174))))*FORCESTAB_EXP(((w165) ? (w77) : (0)))/w166)
-                : (w65*((w150) ? (w153) : (-w82 + FORCESTAB_EXP((((w14) && (w145) && (w154) && (w24)) ? (w76) : (0)))))
-                *FORCESTAB_EXP((((w14) && (w145) && (w24)) ? (w77) : (0)))))))));
+                *((w227) ? (w219*(((((w194) && (w20) && (w21) && (w226) && (w227)) ? (w6) : (1)))
+                *FORCESTAB_SQRT((((w194) && (w20) && (w21) && (w226) && (w227)) ? (w6) : (1))))) : (0)))
+                : (-w230 + FORCESTAB_SINH(w231))))*FORCESTAB_EXP(((w222) ? (w88) : (0)))/w223)
+                : (w79*((w199) ? (w202) : (-w114 + FORCESTAB_EXP((((w194) && (w20) && (w203) && (w30)) ? (w87) : (0)))))
+                *FORCESTAB_EXP((((w194) && (w20) && (w30)) ? (w88) : (0)))))))));
         const forcestab_real dp22 = ((p22 < FORCESTAB_R(0.5)) ? (p22 - 1)
-                : (-w201*w37 - w72*(-w201*w72 + ((w3) ? (w186*w29*(-w0*w202 + 2*w177*zeta*((w150) ? (w203) : (w178 - 1))
-                - w184*w69 + w2*w202)) : (((w15) ? (-w198*w29*(w0*w204 + w1*w204
-                - w188*w69*((w150) ? (w203) : (w189 - 1)) + w197*w69))
-                : (w200*w71*(-w149 + FORCESTAB_EXP(((w199) ? (w76) : (0))) - 1))))))));
-        const int w205 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
+                : (-w261*w41 - w44*(-w261*w44 + ((w4) ? (w246*w35*(2*w234*zeta*((w199) ? (w264) : (w235 - 1)) - w244*w83
+                - w263*w5 + w263*w7)) : (((w21) ? (-w258*w35*(-w248*w83*((w199) ? (w264) : (w249 - 1)) + w257*w83
+                + w265*w5 + w265*w6)) : (w260*w85*(-w198 + FORCESTAB_EXP(((w259) ? (w87) : (0))) - 1))))))));
+        const int w266 = (((K <= 1) && (K >= 1))) && (((R <= 1) && (R >= 1)));
 
-        D0[0] = ((w205) ? (da11) : (dp11));
-        D0[1] = ((w205) ? (a12) : (p12));
-        D0[2] = ((w205) ? (b1) : (0));
-        D0[3] = ((w205) ? (a21) : (p21));
-        D0[4] = ((w205) ? (da22) : (dp22));
-        D0[5] = ((w205) ? (b2) : (0));
+        D0[0] = ((w266) ? (da11) : (dp11));
+        D0[1] = ((w266) ? (a12) : (p12));
+        D0[2] = ((w266) ? (b1) : (0));
+        D0[3] = ((w266) ? (a21) : (p21));
+        D0[4] = ((w266) ? (da22) : (dp22));
+        D0[5] = ((w266) ? (b2) : (0));
         D0[6] = 0;
         D0[7] = 0;
         D0[8] = -1;
-        col[0] = ((w205) ? (0) : (q1));
-        col[1] = ((w205) ? (0) : (q2));
-        col[2] = ((w205) ? (1) : (0));
+        col[0] = ((w266) ? (0) : (q1));
+        col[1] = ((w266) ? (0) : (q2));
+        col[2] = ((w266) ? (1) : (0));
         row[0] = 1;
         row[1] = 0;
         row[2] = 0;

@@ -95,7 +95,7 @@ typedef enum forcestab_status {
  * both, or check them against the library it was built with).
  */
 #define FORCESTAB_ACT_AND_WAIT_VERSION "0.2.0.dev0"
-#define FORCESTAB_ACT_AND_WAIT_HASH "a7297723c418b060"
+#define FORCESTAB_ACT_AND_WAIT_HASH "ae5fde986bd546e8"
 
 /* The public names and their link names (see FORCESTAB_LINK_NAME). */
 #define forcestab_act_and_wait_dimensionless FORCESTAB_LINK_NAME(forcestab_act_and_wait_dimensionless)
@@ -877,7 +877,7 @@ int forcestab_act_and_wait_pencil_many(size_t n_, const forcestab_real *alpha, c
  *   outside.
  * The edge P_star is solved inside the bracket [P_max, P_unstable] of decided verdicts: measured in
  * double (C and Python, python benchmarks/accuracy.py --searches --points 300 --seed 0) at 300 seeded
- * points of its accurate domain against 50-digit references, P_star is at most 1e-12 relative from the
+ * points of its accurate domain against 50-digit references, P_star is at most 3e-13 relative from the
  * 50-digit edge, the bracket at most 3.1e-06 wide relative to max(1, P_unstable), 0 wrong sides, 28 %
  * undecided (status undecided).
  * Float build (-DFORCESTAB_REAL=float): at 300 points of its float accurate domain the bracket is at
