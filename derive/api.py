@@ -218,7 +218,8 @@ def stable_intervals(model: str, gain: str, lo: float, hi: float, /, *, method: 
     return StableIntervals.from_dict(found, model=model, gain=gain)
 
 
-def critical_gain(model: str, gain: str, /, *, method: str | None = None, **params) -> CriticalGain:
+def critical_gain(model: str, gain: str, /, *, method: str | None = None, certify_interval: bool = False,
+                  **params) -> CriticalGain:
     """Upper edge of the stable interval of ``gain`` that contains small positive gains.
 
     ``gain`` and the parameters may be dimensional (e.g. ``kF`` in V/N with ``m1``, ``k``,
@@ -239,6 +240,12 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
         The gain (a method input, or a dimensional parameter of the model's scaling).
     method : str, optional
         The stability method (default: the model's first exact one).
+    certify_interval : bool, optional
+        Also prove that every gain from the start up to the edge is stable
+        (``first_change``; the search decides that range at finitely many probes): the
+        generated function in balls with the gain as an interval, for polynomial and matrix
+        methods (:mod:`derive.certify_interval`; python-flint; about 0.1 s for a degree-4
+        polynomial, seconds for a matrix or a higher degree).
     **params : float
         The other parameters.
 
@@ -281,7 +288,8 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
     """
     from . import sweeps
 
-    return CriticalGain.from_dict(sweeps.critical_gain(model, gain, method=method, **params), gain=gain)
+    return CriticalGain.from_dict(sweeps.critical_gain(model, gain, method=method, certify_interval=certify_interval,
+                                                       **params), gain=gain)
 
 
 def delay_margin(model: str, delay: str, /, *, method: str | None = None, **params) -> DelayMargin:

@@ -213,8 +213,10 @@ def evaluator(model: str, spec, values: dict) -> Callable[[int], list]:
     output of ``spec.outputs``, a ball or a nested list of balls. Nothing is read or
     imported until it is called (the fast path stays light); it raises NotStraightLine
     where the function cannot be rewritten, and Ambiguous where a case of the function
-    is not decided by the balls."""
-    inputs = {n: float(values[n]) for n in spec.input_names}
+    is not decided by the balls. An input given as a ball (:func:`is_ball`, e.g. a gain
+    interval [g1, g2]) stays that ball: every output then encloses the expression's values
+    for every input in it, and a case the ball straddles raises Ambiguous."""
+    inputs = {n: values[n] if is_ball(values[n]) else float(values[n]) for n in spec.input_names}
 
     def evaluate(bits: int) -> list:
         out = _called(model, spec, bits, _namespace, lambda flint: {n: flint.arb(x) for n, x in inputs.items()})

@@ -341,7 +341,6 @@ def hurwitz_exact(evaluate, degree: int) -> Certified | None:
     :func:`derive.balls.evaluator`, ``degree`` the double path's): every a_i > 0 (scale
     max |a_j|) and Δ_{n−1}, Δ_{n−3}, … > 0 (scale the Hadamard bound of the minor),
     escalating in precision. None where the balls give no answer."""
-    from . import polynomials
 
     def decide_at(flint, outputs, bits):
         coeffs = _trimmed(flint, _flat(outputs), degree)
@@ -351,19 +350,29 @@ def hurwitz_exact(evaluate, degree: int) -> Certified | None:
             return _ball_verdict([("a0", coeffs[0], _scale(flint, coeffs))], bits)
         if coeffs[0] < 0:
             coeffs = [-c for c in coeffs]
-        size = _scale(flint, coeffs)
-        conditions = [(f"a{i}", c, size) for i, c in enumerate(coeffs)]
-        zero = flint.arb(0)
-        for k in polynomials.lienard_chipart_minors(len(coeffs) - 1):
-            rows = [[coeffs[2 * j - i] if 0 <= 2 * j - i < len(coeffs) else zero for j in range(1, k + 1)]
-                    for i in range(1, k + 1)]
-            hadamard = flint.arb(1)
-            for row in rows:
-                hadamard *= sum((abs(x) * abs(x) for x in row), zero).sqrt()
-            conditions.append((f"Delta{k}", flint.arb_mat(rows).det(), hadamard.upper()))
-        return _with_roots(flint, _ball_verdict(conditions, bits), coeffs, bits)
+        return _with_roots(flint, _ball_verdict(hurwitz_conditions(flint, coeffs), bits), coeffs, bits)
 
     return _escalate_exact(evaluate, decide_at)
+
+
+def hurwitz_conditions(flint, coeffs: list) -> list[tuple[str, object, object]]:
+    """The Liénard–Chipart conditions (name, ball, scale) on the ball coefficients
+    a0 > 0, a1, …, an (highest power first): every a_i (scale max |a_j|) and the minors
+    Δ_{n−1}, Δ_{n−3}, … of the Hurwitz matrix (scale the Hadamard bound of the minor). All
+    positive: every polynomial the balls hold has its roots in the open left half-plane;
+    one negative: none has."""
+    from . import polynomials
+    size = _scale(flint, coeffs)
+    conditions = [(f"a{i}", c, size) for i, c in enumerate(coeffs)]
+    zero = flint.arb(0)
+    for k in polynomials.lienard_chipart_minors(len(coeffs) - 1):
+        rows = [[coeffs[2 * j - i] if 0 <= 2 * j - i < len(coeffs) else zero for j in range(1, k + 1)]
+                for i in range(1, k + 1)]
+        hadamard = flint.arb(1)
+        for row in rows:
+            hadamard *= sum((abs(x) * abs(x) for x in row), zero).sqrt()
+        conditions.append((f"Delta{k}", flint.arb_mat(rows).det(), hadamard.upper()))
+    return conditions
 
 
 def schur_exact(evaluate, degree: int) -> Certified | None:
@@ -377,20 +386,29 @@ def schur_exact(evaluate, degree: int) -> Certified | None:
             return Certified(None, {}, bits, "the balls do not confirm the degree"), True
         if _sign(coeffs[0]) is None:
             return _ball_verdict([("c0", coeffs[0], _scale(flint, coeffs))], bits)
-        p = [c / coeffs[0] for c in coeffs]
-        conditions = []
-        one = flint.arb(1)
-        while len(p) > 1:
-            n = len(p) - 1
-            k = p[n]
-            margin = 1 - k * k
-            conditions.append((f"1-k{len(conditions) + 1}^2", margin, one))
-            if _sign(margin) != 1:
-                break
-            p = [p[0]] + [(p[j] - k * p[n - j]) / margin for j in range(1, n)]
-        return _with_roots(flint, _ball_verdict(conditions, bits), coeffs, bits)
+        return _with_roots(flint, _ball_verdict(schur_conditions(flint, coeffs), bits), coeffs, bits)
 
     return _escalate_exact(evaluate, decide_at)
+
+
+def schur_conditions(flint, coeffs: list) -> list[tuple[str, object, object]]:
+    """The Schur–Cohn conditions (name, ball, scale 1) on the ball coefficients
+    c0 ≠ 0, c1, …, cn (highest power first): the margins 1 − k_i² of the normalized
+    recursion q = (p − k p*)/(z(1 − k²)), up to the first one not proven positive. All
+    positive: every polynomial the balls hold has its roots in the open unit disk; one
+    negative: none has."""
+    p = [c / coeffs[0] for c in coeffs]
+    conditions = []
+    one = flint.arb(1)
+    while len(p) > 1:
+        n = len(p) - 1
+        k = p[n]
+        margin = 1 - k * k
+        conditions.append((f"1-k{len(conditions) + 1}^2", margin, one))
+        if _sign(margin) != 1:
+            break
+        p = [p[0]] + [(p[j] - k * p[n - j]) / margin for j in range(1, n)]
+    return conditions
 
 
 def spectrum_exact(evaluate, discrete: bool) -> Certified | None:

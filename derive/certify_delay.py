@@ -231,6 +231,22 @@ def _tail_change(system: _System, a: float, b: float, at, free):
     that is < π, Δ arg p0 = Arg(p0(ib)/p0(ia)) (both lie in (−π, π] and differ by a multiple
     of 2π). Then Δ arg f = Arg(p0(ib)/p0(ia)) + Arg q(ib) − Arg q(ia)."""
     flint = system.flint
+    resolvent = compared(system, a, b, free)
+    if resolvent is None:
+        return None
+    speed = (flint.arb(b) - flint.arb(a)) * abs(resolvent.trace().real)
+    if not speed < flint.arb.pi():
+        return None
+    (fa, pa), (fb, pb) = at(a), at(b)
+    change = (pb / pa).arg() + (fb / pb).arg() - (fa / pa).arg()
+    return change if change.is_finite() and change.rad() < 0.1 else None
+
+
+def compared(system: _System, a: float, b: float, free: int):
+    """The resolvent (λI − A0)⁻¹ over the box X = i[a, b] where the comparison with
+    p0(λ) = det(λI − A0) proves f = p0·q with |q − 1| < 1 on X, (1 + κ)^r − 1 < 1
+    (:func:`_tail_change`: f has no zero on X), else None."""
+    flint = system.flint
     if free == 0:
         return None
     box = flint.acb(0, flint.arb(a).union(flint.arb(b)))
@@ -248,12 +264,7 @@ def _tail_change(system: _System, a: float, b: float, at, free):
     kappa = flint.arb(0)
     for k in parts:
         kappa += _norm(flint, k.tolist(), scale)
-    speed = (flint.arb(b) - flint.arb(a)) * abs(resolvent.trace().real)
-    if not ((1 + kappa) ** free - 1 < 1 and speed < flint.arb.pi()):
-        return None
-    (fa, pa), (fb, pb) = at(a), at(b)
-    change = (pb / pa).arg() + (fb / pb).arg() - (fa / pa).arg()
-    return change if change.is_finite() and change.rad() < 0.1 else None
+    return resolvent if (1 + kappa) ** free - 1 < 1 else None
 
 
 def _count(system: _System, taus: list[float], radius: float, ranks: int, free: int | None = None):
@@ -291,17 +302,7 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int, free: 
             factors[omega] = (value(omega), (system.eye * flint.acb(0, omega) - system.a0).det())
         return factors[omega]
 
-    ends = [radius]
-    while ends[-1] / 2 > 8 * step and len(ends) < 2000:
-        ends.append(ends[-1] / 2)
-    if free is None:
-        first = max(8, math.ceil(radius / step))
-        ends = [radius * k / first for k in range(first, 0, -1)]
-    else:
-        first = max(8, math.ceil(ends[-1] / step))
-        ends += [ends[-1] * k / first for k in range(first - 1, 0, -1)]
-    ends.append(0.0)
-    stack = list(zip(ends[1:], ends[:-1]))[::-1]  # pieces (a, b), the one at 0 on top
+    stack = axis_pieces(radius, step, geometric=free is not None)  # popped from the top of the segment down
     total = flint.arb(0)
     used = 0
     while stack:
@@ -337,6 +338,23 @@ def _count(system: _System, taus: list[float], radius: float, ranks: int, free: 
     return int(found), ""
 
 
+def axis_pieces(radius: float, step: float, geometric: bool = True) -> list[tuple[float, float]]:
+    """The first pieces (a, b) of the segment [0, ``radius``] from 0 upwards: [R/2, R],
+    [R/4, R/2], … down to 8 phase steps ``step`` (``geometric``), then pieces of about one step
+    down to 0; without ``geometric`` uniform pieces of about one step (at least 8)."""
+    ends = [radius]
+    while ends[-1] / 2 > 8 * step and len(ends) < 2000:
+        ends.append(ends[-1] / 2)
+    if not geometric:
+        first = max(8, math.ceil(radius / step))
+        ends = [radius * k / first for k in range(first, 0, -1)]
+    else:
+        first = max(8, math.ceil(ends[-1] / step))
+        ends += [ends[-1] * k / first for k in range(first - 1, 0, -1)]
+    ends.append(0.0)
+    return list(zip(ends[1:], ends[:-1]))[::-1]
+
+
 def _comparison_reach(system: _System, radius: float, free: int, points: int = 64) -> float:
     """An estimate in double (not a proof: it only decides when to give up early) of the ω
     below which :func:`_tail_change` fails: the largest of ``points`` geometric samples in
@@ -357,6 +375,30 @@ def _comparison_reach(system: _System, radius: float, free: int, points: int = 6
     return float(omega[np.argmax(failing)]) if failing.any() else 0.0
 
 
+def excludes_zero(flint, image, slope, a: float, b: float, point=None) -> bool:
+    """Whether an enclosure of F(t) over t in [a, b] excludes 0 (:func:`_box_change`): the ball
+    image ``image(box)``, or the mean-value form F(t_m) + F'([a, b])·([a, b] − t_m), ``slope(box)``
+    an enclosure of F' (next to a zero the ball image of a determinant overestimates by a factor
+    of about a hundred, the mean-value form by little); ``point(t)``: F at a double t (a cache),
+    else ``image``."""
+    box = flint.arb(a).union(flint.arb(b))
+    found = image(box)
+    if found.is_finite() and not found.contains(0):
+        return True
+    middle = 0.5 * (a + b)
+    if not a < middle < b:
+        return False
+    found = (point(middle) if point else image(flint.arb(middle))) + slope(box) * (box - middle)
+    return bool(found.is_finite() and not found.contains(0))
+
+
+def on_axis(system: _System):
+    """(image, slope) of f(iω) for :func:`excludes_zero`: f over i·t and d/dω f(iω) = i f'(iω)."""
+    flint = system.flint
+    return (lambda t: system.value(flint.acb(0, t)),
+            lambda t: system.slope(flint.acb(0, t)) * flint.acb(0, 1))
+
+
 def _box_change(system: _System, a: float, b: float, value):
     """The change of arg f(iω) over [a, b] where an enclosure of f over the whole box X = i[a, b]
     excludes 0 (f then stays in that convex set, an open half-plane through 0 holds it, and its
@@ -366,13 +408,7 @@ def _box_change(system: _System, a: float, b: float, value):
     f'(X)): next to a root on the axis the ball image of the determinant overestimates by a
     factor of about a hundred, the mean-value form by little, so that far fewer pieces around
     the root are halved."""
-    flint = system.flint
-    box = flint.acb(0, flint.arb(a).union(flint.arb(b)))
-    image = system.value(box)
-    middle = 0.5 * (a + b)
-    if not (image.is_finite() and not image.contains(0)) and a < middle < b:
-        image = value(middle) + system.slope(box) * (box - flint.acb(0, middle))
-    if not (image.is_finite() and not image.contains(0)):
+    if not excludes_zero(system.flint, *on_axis(system), a, b, value):
         return None
     change = (value(b) / value(a)).arg()
     return change if change.is_finite() and change.rad() < 0.1 else None

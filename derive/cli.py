@@ -256,6 +256,9 @@ def _parser() -> argparse.ArgumentParser:
     cr.add_argument("gain", help="the swept parameter (dimensionless or physical, e.g. kF in V/N)")
     cr.add_argument("params", nargs="*", metavar="NAME=VALUE", help=PARAMS_HELP)
     _method_option(cr)
+    cr.add_argument("--prove-interval", action="store_true",
+                    help="also prove every gain from the start to the edge stable (first_change; polynomial and "
+                         "matrix methods, ball arithmetic with the gain as an interval)")
     cr.add_argument("--json", action="store_true", help="strict JSON")
     ch = _command(sub, "chart", "stability chart over two parameters (PNG and/or CSV)")
     _model_options(ch)
@@ -596,8 +599,8 @@ def _run(args) -> int:
             print(f"forcestab: undecided: {result.reason}", file=sys.stderr)
             return 3
     elif args.command == "critical":
-        _show(api.critical_gain(args.model, args.gain, method=args.method, **_params(args.params)).to_dict(),
-              args.json)
+        _show(api.critical_gain(args.model, args.gain, method=args.method, certify_interval=args.prove_interval,
+                                **_params(args.params)).to_dict(), args.json)
     elif args.command == "chart":
         _chart(args)
     elif args.command == "robustness":

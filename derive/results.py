@@ -371,6 +371,13 @@ class CriticalGain(Result):
         ``enclosure``, transversal in the direction of the verdict change, between the
         decided verdicts at ``confirmed_stable_at`` and ``unstable_at``;
         :mod:`derive.edge_proof`), or why it was not (then ``enclosure`` is the verdicts').
+    first_change : dict or None
+        With ``certify_interval=True``: whether every gain from the small start (0, or
+        1e-12) up to ``confirmed_stable_at`` is proven stable, so that the edge is the first
+        verdict change (:mod:`derive.certify_interval`): ``proven``, ``lo``, ``hi``, the
+        ``pieces`` of the cover and its ``depth``, ``text`` ("proven: stable on [lo, hi] …"
+        or "not proven: why"), and ``unstable`` (a sub-interval on which no gain is stable:
+        an unstable window the search jumped over) or ``undecided`` (the piece left at a cap).
     exact : float or None
         For an approximate method: the exact edge (None where it could not be compared).
     error_vs_exact : float or None
@@ -398,6 +405,7 @@ class CriticalGain(Result):
     confirmed_stable_at: float | None = None
     confirmed_by: list | None = None
     proof: str | None = None
+    first_change: dict | None = None
     exact: float | None = None
     error_vs_exact: float | None = None
     warning: str | None = None

@@ -80,8 +80,10 @@ def manifest() -> Manifest:
 
 
 def folder(model: str) -> Path:
-    """The generated folder holding ``model``'s files."""
-    return _manifest_and_folders()[1].get(model, _generated())
+    """The generated folder holding ``model``'s files (the default one looked up only where no
+    other holds it: ``_generated`` costs about 1 ms, and every evaluation in balls asks)."""
+    found = _manifest_and_folders()[1].get(model)
+    return found if found is not None else _generated()
 
 
 def _code(path: Path):

@@ -374,9 +374,12 @@ def _edge_band(runs: list, i: int) -> bool:
 
 
 @_phrased
-def critical_gain(model: str, gain: str, /, *, method: str | None = None, **params) -> dict:
+def critical_gain(model: str, gain: str, /, *, method: str | None = None, certify_interval: bool = False,
+                  **params) -> dict:
     """The critical gain of :func:`derive.api.critical_gain` as a dict (``{gain: edge, ...}``,
-    the keys of :class:`derive.results.CriticalGain`), phrased for the call."""
+    the keys of :class:`derive.results.CriticalGain`), phrased for the call; ``certify_interval``:
+    with ``first_change``, the certificate that every gain below the edge is stable
+    (:func:`_first_change`)."""
     m, spec, call, domain = _sweep(model, gain, method, params)
     try:
         result = _critical(model, m, spec, call, gain, domain)
@@ -384,6 +387,9 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
         result = _crossing_critical(model, m, spec, call, gain, domain)
         if result is None:
             raise
+    if certify_interval:
+        top = result.get("confirmed_stable_at", result[gain])
+        result["first_change"] = _first_change(model, m, call, gain, _start(domain), top).to_dict()
     if m.approximates:
         try:
             exact = _exact_edge(model, m, call, gain, domain, params)
@@ -394,9 +400,58 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, **para
     return result
 
 
+def _start(domain: str) -> float:
+    """The small gain a search from small gains starts at: 0 where the domain holds it, else 1e-12."""
+    return 0.0 if domain in ("real", "nonnegative") else 1e-12
+
+
+def _first_change(model: str, m: Method, call: units.Call, gain: str, lower: float, top: float):
+    """The certificate that every ``gain`` in [``lower``, ``top``] is stable for ``m``
+    (:func:`derive.certify_interval.cover`, the generated function in balls with the gain
+    an interval; for a dimensional call the method's inputs made by the scaling function in
+    balls from the caller's parameters), or why it is not attempted."""
+    from . import certify_interval
+    if m.kind not in certify_interval.KINDS:
+        return certify_interval.not_proven(lower, top, f"the kind {m.kind} has no interval certificate")
+    if not (math.isfinite(top) and lower < top):
+        return certify_interval.not_proven(lower, top, f"no finite interval [{lower!r}, {top!r}] to cover")
+    if call.target in m.delays:
+        return certify_interval.not_proven(lower, top, "the swept parameter is a delay of the method")
+    spec = _method_spec(model, m)
+    try:  # the domains are intervals: both ends valid, every gain between is
+        fixed, _ = (_checked(model, spec, call.values(g)) for g in (lower, top))
+    except ValueError as error:
+        return certify_interval.not_proven(lower, top, f"an end is no valid input: {error}")
+    taus = [fixed[d] for d in m.delays]
+    return certify_interval.cover(_over_gain(model, _function(model, m.function), call, fixed), m.kind,
+                                  lower, top, (*m.order, taus) if m.kind == "pade" else None, taus)
+
+
+def _over_gain(model: str, function: Function, call: units.Call, fixed: dict):
+    """``evaluate(gain, bits)``: the outputs of ``function`` in balls with the swept parameter
+    the ball ``gain``: the method's input times its factor, or, where the swept parameter is
+    an input of the scaling function, every input the scaling function makes, evaluated in
+    balls from the caller's (exact) parameters and ``gain``."""
+    from . import balls
+    names = function.input_names
+    entry = _model(model).scaling if call.dimensional is not None else None
+    scaling = _function(model, entry.function) if entry else None
+    if scaling is not None and call.sweep not in scaling.input_names:
+        scaling = None
+
+    def evaluate(g, bits: int) -> list:
+        if scaling is None:
+            inputs = {**fixed, call.target: g * call.factor}
+        else:
+            made = balls.evaluator(model, scaling, {**call.dimensional, call.sweep: g})(bits)
+            inputs = {**fixed, **{o.name: v for o, v in zip(scaling.outputs, made) if o.name in names}}
+        return balls.evaluator(model, function, {n: inputs[n] for n in names})(bits)
+    return evaluate
+
+
 def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str, domain: str) -> dict:
     """:func:`critical_gain` by the search policy on the verdicts of ``m``."""
-    start = 0.0 if domain in ("real", "nonnegative") else 1e-12
+    start = _start(domain)
     roots = _verdict(model, m, spec, call, gain, domain)
     reasons = []
     in_c = _in_c(model, m, spec, call, gain, domain)
@@ -494,7 +549,7 @@ def _crossing_edge(model: str, m: Method, call: units.Call, gain: str, domain: s
     by the model's generated exact crossing function of ``gain``, if it has one whose
     inputs the call gives and it answers; else None (the search decides: a crossing
     function that refuses, e.g. past its budget at a huge delay, leaves the edge to it)."""
-    start = 0.0 if domain in ("real", "nonnegative") else 1e-12
+    start = _start(domain)
     available = call.dimensional if call.dimensional is not None else \
         _checked(model, _method_spec(model, m), call.values(start))
     for spec in _model(model).functions.values():

@@ -1,0 +1,347 @@
+"""A certificate that a whole interval of a gain is stable, in ball arithmetic (Arb through
+python-flint): the generated function evaluated with the gain as a wide ball [g1, g2]
+(:func:`derive.balls.evaluator`), the certified criteria of :mod:`derive.certify` decided on
+those balls, and the interval subdivided where they do not decide. Knows no model.
+
+Where every deciding quantity is proven positive over a ball [g1, g2], every polynomial
+(matrix) that the model's expressions define at a gain in [g1, g2] is stable: the balls
+enclose the exact values of the expressions for every gain in the ball (a case of a
+piecewise expression that the ball straddles refuses, :class:`derive.balls.Ambiguous`, and
+the piece is halved). The criteria, per stability kind:
+
+- ``hurwitz``: Liénard–Chipart on the ball coefficients (:func:`derive.certify.hurwitz_conditions`);
+- ``schur``: the Schur–Cohn margins (:func:`derive.certify.schur_conditions`);
+- ``eigenvalues`` and ``map``: the same criteria on the characteristic polynomial of the ball
+  matrix (``arb_mat.charpoly``: its coefficients enclose those of every matrix in the ball;
+  the enclosures of eigenvalues need isolated clusters, which a wide ball does not give);
+- ``pade``: Liénard–Chipart on the characteristic polynomial of the Padé realization built in
+  balls (:func:`derive.certify_delay.pade_exact`'s realization; its extra roots lie in the open
+  left half-plane for m ≤ n ≤ m + 2).
+
+A piece [a, b] is accepted where every condition is positive, and the cover fails at once
+where one is negative (no gain of the piece is stable: an unstable window, found); otherwise
+it is halved. Near the edge the margin goes to 0 linearly, so the accepted pieces shrink
+geometrically towards it: the depth of halving (:data:`MAX_DEPTH`) and the ball evaluations
+(:data:`MAX_PIECES`) are capped, and a cover that reaches a cap says so. Exact delay methods
+(kind ``delay``) are not covered (:data:`KINDS`).
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from . import certify
+
+KINDS = ("hurwitz", "schur", "eigenvalues", "map", "pade", "delay")
+"""The stability kinds whose intervals this module certifies."""
+BITS = 106
+"""The precision of the ball arithmetic (the width of a piece, not the rounding, limits it)."""
+MAX_PIECES = 10_000
+"""Ball evaluations per interval at most."""
+MAX_DEPTH = 64
+"""Halvings of the interval at most (a piece 2^-64 of it wide)."""
+AXIS_BUDGET = 128
+"""Pieces of the boundary (the imaginary axis, the unit circle) per piece of the gain at most."""
+FINEST = 1e-3
+"""The narrowest piece of the boundary, relative to its length, per relative width of the gain's piece."""
+
+
+@dataclass(frozen=True)
+class IntervalProof:
+    """Whether every gain of [``lo``, ``hi``] is proven stable (``proven``), by ``pieces`` ball
+    evaluations at most ``depth`` halvings deep; otherwise ``reason`` says why not, with
+    ``unstable`` a piece [a, b] on which no gain is stable (an unstable window) or ``undecided``
+    the first piece that the balls left undecided at a cap."""
+
+    proven: bool
+    lo: float
+    hi: float
+    pieces: int = 0
+    depth: int = 0
+    reason: str = ""
+    unstable: tuple[float, float] | None = None
+    undecided: tuple[float, float] | None = None
+
+    def text(self) -> str:
+        """One line: "proven: stable on [lo, hi] …" or "not proven: why"."""
+        if self.proven:
+            return (f"proven: stable on [{self.lo!r}, {self.hi!r}] (the generated function in balls with the gain "
+                    f"as an interval, {self.pieces} pieces, {self.depth} halvings deep)")
+        return f"not proven: {self.reason}"
+
+    def to_dict(self) -> dict:
+        return {"proven": self.proven, "lo": self.lo, "hi": self.hi, "pieces": self.pieces, "depth": self.depth,
+                "text": self.text(), **({"unstable": list(self.unstable)} if self.unstable else {}),
+                **({"undecided": list(self.undecided)} if self.undecided else {})}
+
+
+def not_proven(lo: float, hi: float, reason: str) -> IntervalProof:
+    """A certificate not attempted, with the reason."""
+    return IntervalProof(False, lo, hi, reason=reason)
+
+
+def _flint():
+    import flint  # noqa: PLC0415 -- only when a certificate is asked for (the fast path stays light)
+    return flint
+
+
+def _leading(coeffs: list) -> list:
+    """The ball coefficients without leading ones that are exactly 0 for every gain."""
+    start = next((i for i, c in enumerate(coeffs) if not c.is_zero()), len(coeffs))
+    return coeffs[start:]
+
+
+def _charpoly(matrix) -> list:
+    """The coefficients (highest power first) of the characteristic polynomial of an arb_mat."""
+    poly = matrix.charpoly()
+    return [poly[k] for k in range(poly.degree(), -1, -1)]
+
+
+def coefficients(flint, kind: str, outputs: list, pade: tuple | None = None) -> list:
+    """The ball coefficients (highest power first) of the characteristic polynomial that decides
+    ``kind`` on the ball outputs of its generated function. ``pade``: (m, n, delays) of a Padé
+    method."""
+    if kind in ("hurwitz", "schur"):
+        return _leading(certify._flat(outputs))
+    if kind in ("eigenvalues", "map"):
+        return _charpoly(flint.arb_mat(outputs[0]))
+    from . import certify_delay
+    m, n, taus = pade
+    a0, mats, delays = certify_delay._folded(flint, outputs, list(taus))
+    return _charpoly(certify_delay._realization(flint, a0, mats, delays, m, n) if mats else flint.arb_mat(a0))
+
+
+def conditions(flint, kind: str, coeffs: list) -> list[tuple[str, object]] | str:
+    """The deciding quantities (name, ball) of ``kind`` on the ball ``coeffs``, all of which
+    must be positive; or why there are none (a leading coefficient not proven nonzero)."""
+    if len(coeffs) < 2:
+        return "the polynomial has degree < 1 in balls"
+    lead = certify._sign(coeffs[0])
+    if lead is None:
+        return "its leading coefficient is not proven nonzero"
+    if kind in ("schur", "map"):
+        found = certify.schur_conditions(flint, coeffs)
+    else:
+        found = certify.hurwitz_conditions(flint, coeffs if lead > 0 else [-c for c in coeffs])
+    return [(name, ball) for name, ball, _ in found]
+
+
+def piece_verdict(flint, kind: str, coeffs: list) -> tuple[bool | None, str]:
+    """(True, "") where every deciding quantity is proven positive over the piece, (False, which)
+    where one is proven negative, (None, why) otherwise."""
+    found = conditions(flint, kind, coeffs)
+    if isinstance(found, str):
+        return None, found
+    signs = [certify._sign(ball) for _, ball in found]
+    if -1 in signs:
+        name, ball = found[signs.index(-1)]
+        return False, f"{name} = {ball.str(5)} < 0"
+    if None in signs:
+        name, ball = found[signs.index(None)]
+        return None, f"{name} = {ball.str(5)} is not proven positive"
+    return True, ""
+
+
+def _nonzero_on(proves: Callable[[float, float], bool], pieces: list[tuple[float, float]], finest: float,
+                budget: int) -> bool:
+    """Whether ``proves(a, b)`` holds on every piece of ``pieces`` or on the halves of one that it
+    does not, down to pieces ``finest`` wide, with at most ``budget`` tries."""
+    stack, used = list(pieces), 0
+    while stack:
+        a, b = stack.pop()
+        used += 1
+        if used > budget:
+            return False
+        if proves(a, b):
+            continue
+        mid = a + 0.5 * (b - a)
+        if b - a <= finest or not a < mid < b:
+            return False
+        stack.extend([(mid, b), (a, mid)])
+    return True
+
+
+def _horner(coeffs: list, z):
+    total = 0 * z
+    for c in coeffs:
+        total = total * z + c
+    return total
+
+
+def _clear(flint, image, slope, top: float, finest: float, extra=None) -> bool:
+    """Whether F(t) ≠ 0 for t in [0, ``top``] (:func:`_nonzero_on` from 16 pieces; each by the
+    enclosures of :func:`derive.certify_delay.excludes_zero`, or ``extra(a, b)``)."""
+    from . import certify_delay
+    if not math.isfinite(top):
+        return False
+
+    def proves(a, b):
+        return certify_delay.excludes_zero(flint, image, slope, a, b) or bool(extra and extra(a, b))
+    return _nonzero_on(proves, [(top * k / 16, top * (k + 1) / 16) for k in range(16)], finest * top, AXIS_BUDGET)
+
+
+def _on_circle(flint, value, derivative):
+    """(image, slope) of F(θ) = value(e^{iθ}), F' = derivative(e^{iθ})·i e^{iθ}."""
+    def slope(t):
+        z = flint.acb(0, t).exp()
+        return derivative(z) * z * flint.acb(0, 1)
+    return (lambda t: value(flint.acb(0, t).exp())), slope
+
+
+def polynomial_crosses_not(flint, coeffs: list, discrete: bool, finest: float) -> bool:
+    """Whether no polynomial of the ball ``coeffs`` (highest power first) has a root on the
+    imaginary axis (on the unit circle, ``discrete``), nor loses degree: the leading coefficient
+    excludes 0 and p(iω) ≠ 0 for ω in [0, R] (R = 1 + max|c_k|/|c_0|, Cauchy's bound: no root
+    beyond; real coefficients, so ω ≥ 0 suffices), or p(e^{iθ}) ≠ 0 for θ in [0, π]."""
+    lead = abs(coeffs[0]).lower()
+    if not lead > 0:
+        return False
+    slopes = [c * (len(coeffs) - 1 - k) for k, c in enumerate(coeffs[:-1])]
+    if discrete:
+        return _clear(flint, *_on_circle(flint, lambda z: _horner(coeffs, z), lambda z: _horner(slopes, z)),
+                      math.pi, finest)
+    top = float((1 + max(abs(c).upper() for c in coeffs[1:]) / lead).upper())
+    return _clear(flint, lambda t: _horner(coeffs, flint.acb(0, t)),
+                  lambda t: _horner(slopes, flint.acb(0, t)) * flint.acb(0, 1), top, finest)
+
+
+def matrix_crosses_not(flint, rows: list, discrete: bool, finest: float) -> bool:
+    """Whether no matrix of the ball ``rows`` has an eigenvalue on the imaginary axis (on the
+    unit circle, ``discrete``): det(λI − A) ≠ 0 for λ = iω, ω in [0, R] (R the bound of
+    :func:`derive.certify_delay.root_radius`: no eigenvalue with Re λ ≥ 0 beyond), or
+    λ = e^{iθ}, θ in [0, π] (real entries: the lower halves are the conjugates)."""
+    from . import certify_delay
+    system = certify_delay._System(flint, rows, [], [])
+    if discrete:
+        return _clear(flint, *_on_circle(flint, system.value, system.slope), math.pi, finest)
+    return _clear(flint, *certify_delay.on_axis(system), certify_delay.root_radius(flint, rows, []), finest)
+
+
+def delay_crosses_not(flint, outputs: list, taus, finest: float) -> bool:
+    """Whether no delay system of the ball matrices ``outputs`` (A0, A1, … with ``taus``) has a
+    root on the imaginary axis: det Δ(iω) ≠ 0 for ω in [0, R], R the root bound of
+    :func:`derive.certify_delay.root_radius` over the balls (no root with Re λ ≥ 0 beyond it),
+    each piece by the enclosures of :func:`derive.certify_delay.excludes_zero` or the comparison
+    with det(λI − A0) (:func:`derive.certify_delay.compared`), from the pieces of
+    :func:`derive.certify_delay.axis_pieces` (the phase of the delays resolved)."""
+    from . import certify_delay
+    a0, mats, delays = certify_delay._folded(flint, outputs, list(taus))
+    if not mats:
+        return matrix_crosses_not(flint, a0, False, finest)
+    system = certify_delay._System(flint, a0, mats, delays)
+    radius = certify_delay.root_radius(flint, a0, mats)
+    if not math.isfinite(radius):
+        return False
+    free = certify_delay._rank_bound(mats)
+    step = math.pi / (4.0 * sum(delays) * max(free, 1))
+    pieces = certify_delay.axis_pieces(radius, step, geometric=bool(free))
+    if len(pieces) > AXIS_BUDGET:
+        return False
+    image, slope = certify_delay.on_axis(system)
+
+    def proves(a, b):
+        return (certify_delay.excludes_zero(flint, image, slope, a, b)
+                or certify_delay.compared(system, a, b, free) is not None)
+    return _nonzero_on(proves, pieces, finest * radius, AXIS_BUDGET)
+
+
+def _start_stable(flint, evaluate, kind: str, lo: float, pade: tuple | None, taus) -> bool:
+    """Whether the verdict at ``lo`` itself is proven stable in balls: the criterion on the point
+    ball, or for an exact delay method the certified count of :func:`derive.certify_delay.exact_delay`."""
+    at = flint.arb(lo)
+    if kind != "delay":
+        return piece_verdict(flint, kind, coefficients(flint, kind, evaluate(at, BITS), pade))[0] is True
+    import numpy as np
+
+    from . import certify_delay
+    outputs = evaluate(at, BITS)
+    delayed = [np.array([[float(x.mid()) for x in row] for row in a]) for a, tau in zip(outputs[1:], taus) if tau]
+    rank = int(np.linalg.matrix_rank(np.vstack(delayed))) if delayed else 0
+    found = certify_delay.exact_delay(lambda bits: evaluate(at, bits), list(taus), [], rank)
+    return found is not None and found.stable is True
+
+
+def _crosses_not(flint, kind: str, outputs: list, pade: tuple | None, taus, finest: float) -> bool:
+    """Whether no root reaches the boundary of the stable region for any gain of the piece."""
+    if kind == "delay":
+        return delay_crosses_not(flint, outputs, taus, finest)
+    if kind in ("eigenvalues", "map"):
+        return matrix_crosses_not(flint, outputs[0], kind == "map", finest)
+    if kind == "pade":
+        from . import certify_delay
+        m, n, delays = pade
+        a0, mats, delays = certify_delay._folded(flint, outputs, list(delays))
+        realization = certify_delay._realization(flint, a0, mats, delays, m, n) if mats else flint.arb_mat(a0)
+        return matrix_crosses_not(flint, realization.tolist(), False, finest)
+    return polynomial_crosses_not(flint, coefficients(flint, kind, outputs, pade), kind == "schur", finest)
+
+
+def cover(evaluate: Callable[[object, int], list], kind: str, lo: float, hi: float, pade: tuple | None = None,
+          taus=(), max_pieces: int = MAX_PIECES, max_depth: int = MAX_DEPTH) -> IntervalProof:
+    """The certificate that every gain of [``lo``, ``hi``] is stable: ``evaluate(gain, bits)``
+    returns the outputs of the generated function in balls with the gain the ball ``gain``
+    (``taus``: the delays of a delay system, ``pade``: (m, n, delays) of a Padé method).
+    The pieces are decided from ``lo`` upwards: by the criterion on the balls
+    (:func:`piece_verdict`, not for an exact delay method), else, where the verdict at ``lo``
+    is proven stable and every piece below was accepted, by proving that no root reaches the
+    boundary for any gain of the piece (:func:`polynomial_crosses_not`,
+    :func:`delay_crosses_not`: the roots move continuously with the gain and none comes from
+    infinity, so the piece stays stable from its stable lower end); an undecided piece is halved.
+    The cover stops at the first piece proven not stable (an unstable window, ``unstable``) or
+    at the piece count cap; a piece still undecided at the depth cap (or at adjacent doubles:
+    a verdict change inside) is kept as ``undecided`` and the cover goes on above it, so that
+    a window beyond a change is still found."""
+    from . import balls
+    flint = _flint()
+    saved = flint.ctx.prec
+    flint.ctx.prec = BITS
+    stack, used, deepest, left = [(lo, hi, 0)], 0, 0, None
+    try:
+        try:
+            start = _start_stable(flint, evaluate, kind, lo, pade, taus)
+        except balls.NotStraightLine as error:
+            return not_proven(lo, hi, f"the generated function cannot be evaluated in balls ({error})")
+        except balls.Ambiguous:
+            start = False
+        if kind == "delay" and not start:
+            return not_proven(lo, hi, f"the verdict at {lo!r} is not proven stable in balls")
+        while stack and used < max_pieces:
+            a, b, depth = stack.pop()
+            used += 1
+            deepest = max(deepest, depth)
+            try:
+                outputs = evaluate(flint.arb(a).union(flint.arb(b)), BITS)
+                verdict, why = ((None, "det Delta(i omega) is not proven nonzero on the axis") if kind == "delay"
+                                else piece_verdict(flint, kind, coefficients(flint, kind, outputs, pade)))
+                if verdict is None and start and left is None:
+                    width = (b - a) / max(abs(a), abs(b))
+                    if _crosses_not(flint, kind, outputs, pade, taus, max(2.0 ** -60, FINEST * width)):
+                        verdict = True
+            except balls.Ambiguous as error:
+                verdict, why = None, f"a case of the generated function is not decided ({error})"
+            except balls.NotStraightLine as error:
+                return not_proven(lo, hi, f"the generated function cannot be evaluated in balls ({error})")
+            if verdict is True:
+                continue
+            if verdict is False:
+                return IntervalProof(False, lo, hi, used, deepest,
+                                     f"no gain in [{a!r}, {b!r}] is stable ({why}): an unstable window below the edge"
+                                     + (f"; {left[1]}" if left else ""), unstable=(a, b),
+                                     undecided=left[0] if left else None)
+            mid = a + 0.5 * (b - a)
+            if depth >= max_depth or not a < mid < b:
+                # a verdict change (or a case) inside: not proven; the pieces above may still show a window
+                cap = "the halving depth cap" if depth >= max_depth else "adjacent doubles"
+                left = left or ((a, b), f"[{a!r}, {b!r}] is left undecided at {cap} ({why})")
+                continue
+            stack.extend([(mid, b, depth + 1), (a, mid, depth + 1)])
+    finally:
+        flint.ctx.prec = saved
+    if stack:
+        a, b, _ = stack[-1]
+        left = left or ((a, b), f"[{a!r}, {b!r}] is left undecided at the piece count cap")
+    if left:
+        return IntervalProof(False, lo, hi, used, deepest, f"{left[1]}; {used} pieces, {deepest} halvings deep",
+                             undecided=left[0])
+    return IntervalProof(True, lo, hi, used, deepest)

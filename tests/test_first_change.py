@@ -1,0 +1,150 @@
+"""The edge of critical_gain is the first verdict change (derive.certify_interval): every gain
+from the start up to confirmed_stable_at proven stable in balls with the gain as an interval,
+checked against numpy roots at random gains inside; a synthetic family with an unstable window
+narrower than the search's scan step, which the search jumps over, is not certified and the
+window is found; an exact delay method by no root on the imaginary axis for any gain."""
+import random
+
+import flint
+import numpy as np
+import pytest
+from conftest import run_cli
+
+from derive import api, balls, certify_interval, search, sweeps
+
+
+def _drill(seed: int) -> dict:
+    rng = random.Random(seed)
+    return dict(alpha=10 ** rng.uniform(-1, 1), beta=10 ** rng.uniform(-2, 0), mu=10 ** rng.uniform(-1, 1),
+                tau=10 ** rng.uniform(-2, 0))
+
+
+def _act_and_wait(seed: int) -> dict:
+    rng = random.Random(seed)
+    return dict(alpha=10 ** rng.uniform(-2, -0.5), zeta=10 ** rng.uniform(-1.3, 0.3), K=rng.randint(1, 4))
+
+
+def _rightmost(model: str, function: str, gain: str, g: float, params: dict, discrete: bool) -> float:
+    """The largest real part (modulus) of the numpy roots of the generated polynomial at ``gain`` = g."""
+    out = api.evaluate(model, function, **{gain: g}, **params)
+    roots = np.roots([out[k] for k in sorted(out, key=lambda k: int(k[1:]))])
+    return float(np.abs(roots).max() if discrete else roots.real.max())
+
+
+def _holds(model: str, gain: str, method: str, function: str, params: dict, discrete: bool = False):
+    found = api.critical_gain(model, gain, method=method, certify_interval=True, **params)
+    proof = found.first_change
+    assert proof["proven"], proof["text"]
+    assert proof["lo"] == 0.0 and proof["hi"] == found.confirmed_stable_at
+    assert proof["text"].startswith("proven: stable on [0.0, ")
+    rng = random.Random(7)
+    for g in [proof["hi"] * rng.random() for _ in range(20)] + [proof["hi"]]:
+        assert _rightmost(model, function, gain, g, params, discrete) < (1.0 if discrete else 0.0)
+    return found
+
+
+@pytest.mark.parametrize("seed", [3, 4])
+def test_the_drill_lag_interval_below_its_edge_is_proven_stable(seed):
+    _holds("drill", "f", "lag", "charpoly", _drill(seed))
+
+
+@pytest.mark.parametrize("seed", [2, 6])
+def test_the_act_and_wait_default_method_interval_is_proven_stable(seed):
+    _holds("act_and_wait", "P", "jury", "charpoly", _act_and_wait(seed), discrete=True)
+
+
+def test_a_dimensional_call_is_proven_through_the_scaling_in_balls():
+    robot = dict(m1=2, k=8e3, T=0.015, b=0, JG=1.14e-6, r=0.057, j=350, Mp=0.0147, Mn=0.0049, phi_n=628, Un=27,
+                 M2=0.5)
+    found = api.critical_gain("drill", "kF", method="lag", certify_interval=True, **robot)
+    assert found.first_change["proven"] and found.first_change["hi"] == found.confirmed_stable_at
+
+
+@pytest.mark.slow  # a matrix: the characteristic polynomial of a wide ball matrix needs thousands of pieces
+@pytest.mark.parametrize("seed", [3, 4])
+def test_the_matrix_methods_interval_is_proven_stable(seed):
+    found = api.critical_gain("drill", "f", method="eig", certify_interval=True, **_drill(seed))
+    assert found.first_change["proven"], found.first_change["text"]
+    found = api.critical_gain("act_and_wait", "P", method="eig", certify_interval=True, **_act_and_wait(seed))
+    assert found.first_change["proven"], found.first_change["text"]
+
+
+def test_without_the_option_there_is_no_certificate():
+    assert api.critical_gain("drill", "f", method="lag", **_drill(3)).first_change is None
+
+
+def test_an_exact_delay_method_interval_is_proven_stable():
+    params = dict(alpha=0.5, beta=0.0, mu=0.3, tau=0.1)
+    found = api.critical_gain("drill", "f", method="exact", certify_interval=True, **params)
+    proof = found.first_change
+    assert proof["proven"] and proof["hi"] == found.confirmed_stable_at, proof["text"]
+    rng = random.Random(3)
+    for g in [proof["hi"] * rng.random() for _ in range(10)]:  # the exact engine, independent of the balls
+        assert api.stability("drill", method="exact", f=g, **params).stable is True
+
+
+def test_a_swept_delay_is_not_covered():
+    found = sweeps.critical_gain("drill", "tau", method="exact", certify_interval=True, alpha=0.5, beta=0.0, mu=0.3,
+                                 f=2.0)
+    assert found["first_change"]["text"] == "not proven: the swept parameter is a delay of the method"
+
+
+# p(lambda; g) = lambda^2 + c(g) lambda + (3/2 - g): stable iff c(g) > 0 and g < 3/2, with
+# c(g) = (g - 0.3037)^2 - 1e-8 < 0 on the window (0.3036, 0.3038), 2e-4 wide, between the
+# scan's probes (multiples of 0.01): the search from 0 finds the edge 3/2 and jumps over it.
+WINDOW = (0.3037 - 1e-4, 0.3037 + 1e-4)
+
+
+def _family(g, window: bool = True):
+    centre, depth = 0.3037, (1e-8 if window else -1e-8)
+    return [1, (g - centre) ** 2 - depth, 1.5 - g]
+
+
+def _verdict(g: float, window: bool = True) -> bool:
+    return bool(np.roots(_family(g, window)).real.max() < 0)
+
+
+def _in_balls(window: bool):
+    def evaluate(g, bits):
+        return [[flint.arb(c) for c in _family(g, window)]]
+    return evaluate
+
+
+def test_the_search_jumps_over_a_narrow_unstable_window():
+    edge = search.first_edge(_verdict, 0.0, 1.0, sweeps.CRITICAL_POLICY)
+    assert edge.stable == pytest.approx(1.5, rel=1e-9)
+    assert not _verdict(0.3037)  # the window the probes missed
+
+
+def test_a_narrow_unstable_window_below_the_edge_is_found_not_certified():
+    proof = certify_interval.cover(_in_balls(window=True), "hurwitz", 0.0, 1.5 * (1 - 1e-12))
+    assert not proof.proven and proof.unstable is not None
+    a, b = proof.unstable
+    assert WINDOW[0] <= a < b <= WINDOW[1]
+    assert not any(_verdict(g) for g in np.linspace(a, b, 7))
+    assert proof.text().startswith(f"not proven: no gain in [{a!r}, {b!r}] is stable")
+    low, high = proof.undecided  # the window's lower edge: the verdict changes inside
+    assert low <= WINDOW[0] <= high and high - low <= 1e-15
+
+
+def test_without_the_window_the_same_family_is_certified():
+    proof = certify_interval.cover(_in_balls(window=False), "hurwitz", 0.0, 1.5 * (1 - 1e-12))
+    assert proof.proven and proof.depth < certify_interval.MAX_DEPTH
+
+
+def test_a_cap_is_said():
+    proof = certify_interval.cover(_in_balls(window=False), "hurwitz", 0.0, 1.5 * (1 - 1e-12), max_pieces=10)
+    assert not proof.proven and proof.undecided is not None
+    assert "at the piece count cap" in proof.reason
+
+
+def test_a_wide_ball_across_a_branch_point_refuses_rather_than_picks_a_branch():
+    flint.ctx.prec = 106
+    with pytest.raises(balls.Ambiguous):
+        balls._compare("<", flint.arb(0).union(flint.arb(2)), 1)
+    assert balls._compare("<", flint.arb(0).union(flint.arb(0.5)), 1) is True
+
+
+def test_the_command_line_proves_the_interval():
+    done = run_cli("critical", "act_and_wait", "P", "alpha=0.05", "zeta=1.57", "K=2", "--prove-interval")
+    assert done.returncode == 0 and "first_change" in done.stdout and "'proven': True" in done.stdout
