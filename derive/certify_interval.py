@@ -18,12 +18,19 @@ the piece is halved). The criteria, per stability kind:
   balls (:func:`derive.certify_delay.pade_exact`'s realization; its extra roots lie in the open
   left half-plane for m ≤ n ≤ m + 2).
 
-A piece [a, b] is accepted where every condition is positive, and the cover fails at once
-where one is negative (no gain of the piece is stable: an unstable window, found); otherwise
-it is halved. Near the edge the margin goes to 0 linearly, so the accepted pieces shrink
-geometrically towards it: the depth of halving (:data:`MAX_DEPTH`) and the ball evaluations
-(:data:`MAX_PIECES`) are capped, and a cover that reaches a cap says so. Exact delay methods
-(kind ``delay``) are not covered (:data:`KINDS`).
+A piece [a, b] is accepted where every condition is positive; else, while every piece below
+it was accepted and the verdict at ``lo`` is proven stable in balls, where no root reaches the
+boundary for any gain of the piece (:func:`polynomial_crosses_not`, :func:`matrix_crosses_not`,
+:func:`delay_crosses_not`: the boundary function — p(iω), det(iωI − A), det Δ(iω), or on the
+unit circle — proven nonzero on pieces of the boundary up to a root bound, and the degree
+constant; the roots move continuously with the gain and none comes from infinity, so the piece
+stays stable from its stable lower end). This route also covers the exact delay methods (kind
+``delay``), which have no criterion. The cover fails at once where a condition is proven
+negative (no gain of the piece is stable: an unstable window, found); otherwise a piece is
+halved. Near the edge the margin goes to 0 linearly, so the accepted pieces shrink
+geometrically towards it: the depth of halving (:data:`MAX_DEPTH`), the ball evaluations
+(:data:`MAX_PIECES`) and the boundary pieces (:data:`AXIS_BUDGET`, :data:`BOUNDARY_BUDGET`) are
+capped, and a cover that reaches a cap says so.
 """
 from __future__ import annotations
 
@@ -37,12 +44,14 @@ KINDS = ("hurwitz", "schur", "eigenvalues", "map", "pade", "delay")
 """The stability kinds whose intervals this module certifies."""
 BITS = 106
 """The precision of the ball arithmetic (the width of a piece, not the rounding, limits it)."""
-MAX_PIECES = 10_000
-"""Ball evaluations per interval at most."""
+MAX_PIECES = 4_000
+"""Ball evaluations of the generated function per interval at most."""
 MAX_DEPTH = 64
 """Halvings of the interval at most (a piece 2^-64 of it wide)."""
 AXIS_BUDGET = 128
 """Pieces of the boundary (the imaginary axis, the unit circle) per piece of the gain at most."""
+BOUNDARY_BUDGET = 100_000
+"""Pieces of the boundary per interval at most (then only the criterion accepts pieces)."""
 FINEST = 1e-3
 """The narrowest piece of the boundary, relative to its length, per relative width of the gain's piece."""
 
@@ -143,15 +152,25 @@ def piece_verdict(flint, kind: str, coeffs: list) -> tuple[bool | None, str]:
     return True, ""
 
 
+class Budget:
+    """The boundary pieces a cover may still try (:data:`BOUNDARY_BUDGET`), at most
+    :data:`AXIS_BUDGET` per piece of the gain."""
+
+    def __init__(self, left: int):
+        self.left = left
+
+
 def _nonzero_on(proves: Callable[[float, float], bool], pieces: list[tuple[float, float]], finest: float,
-                budget: int) -> bool:
+                budget: Budget) -> bool:
     """Whether ``proves(a, b)`` holds on every piece of ``pieces`` or on the halves of one that it
-    does not, down to pieces ``finest`` wide, with at most ``budget`` tries."""
+    does not, down to pieces ``finest`` wide, with at most :data:`AXIS_BUDGET` tries (and what is
+    left of ``budget``)."""
     stack, used = list(pieces), 0
     while stack:
         a, b = stack.pop()
         used += 1
-        if used > budget:
+        budget.left -= 1
+        if used > AXIS_BUDGET or budget.left < 0:
             return False
         if proves(a, b):
             continue
@@ -169,16 +188,16 @@ def _horner(coeffs: list, z):
     return total
 
 
-def _clear(flint, image, slope, top: float, finest: float, extra=None) -> bool:
+def _clear(flint, image, slope, top: float, finest: float, budget: Budget) -> bool:
     """Whether F(t) ≠ 0 for t in [0, ``top``] (:func:`_nonzero_on` from 16 pieces; each by the
-    enclosures of :func:`derive.certify_delay.excludes_zero`, or ``extra(a, b)``)."""
+    enclosures of :func:`derive.certify_delay.excludes_zero`)."""
     from . import certify_delay
     if not math.isfinite(top):
         return False
 
     def proves(a, b):
-        return certify_delay.excludes_zero(flint, image, slope, a, b) or bool(extra and extra(a, b))
-    return _nonzero_on(proves, [(top * k / 16, top * (k + 1) / 16) for k in range(16)], finest * top, AXIS_BUDGET)
+        return certify_delay.excludes_zero(flint, image, slope, a, b)
+    return _nonzero_on(proves, [(top * k / 16, top * (k + 1) / 16) for k in range(16)], finest * top, budget)
 
 
 def _on_circle(flint, value, derivative):
@@ -189,7 +208,7 @@ def _on_circle(flint, value, derivative):
     return (lambda t: value(flint.acb(0, t).exp())), slope
 
 
-def polynomial_crosses_not(flint, coeffs: list, discrete: bool, finest: float) -> bool:
+def polynomial_crosses_not(flint, coeffs: list, discrete: bool, finest: float, budget: Budget) -> bool:
     """Whether no polynomial of the ball ``coeffs`` (highest power first) has a root on the
     imaginary axis (on the unit circle, ``discrete``), nor loses degree: the leading coefficient
     excludes 0 and p(iω) ≠ 0 for ω in [0, R] (R = 1 + max|c_k|/|c_0|, Cauchy's bound: no root
@@ -200,13 +219,13 @@ def polynomial_crosses_not(flint, coeffs: list, discrete: bool, finest: float) -
     slopes = [c * (len(coeffs) - 1 - k) for k, c in enumerate(coeffs[:-1])]
     if discrete:
         return _clear(flint, *_on_circle(flint, lambda z: _horner(coeffs, z), lambda z: _horner(slopes, z)),
-                      math.pi, finest)
+                      math.pi, finest, budget)
     top = float((1 + max(abs(c).upper() for c in coeffs[1:]) / lead).upper())
     return _clear(flint, lambda t: _horner(coeffs, flint.acb(0, t)),
-                  lambda t: _horner(slopes, flint.acb(0, t)) * flint.acb(0, 1), top, finest)
+                  lambda t: _horner(slopes, flint.acb(0, t)) * flint.acb(0, 1), top, finest, budget)
 
 
-def matrix_crosses_not(flint, rows: list, discrete: bool, finest: float) -> bool:
+def matrix_crosses_not(flint, rows: list, discrete: bool, finest: float, budget: Budget) -> bool:
     """Whether no matrix of the ball ``rows`` has an eigenvalue on the imaginary axis (on the
     unit circle, ``discrete``): det(λI − A) ≠ 0 for λ = iω, ω in [0, R] (R the bound of
     :func:`derive.certify_delay.root_radius`: no eigenvalue with Re λ ≥ 0 beyond), or
@@ -214,11 +233,11 @@ def matrix_crosses_not(flint, rows: list, discrete: bool, finest: float) -> bool
     from . import certify_delay
     system = certify_delay._System(flint, rows, [], [])
     if discrete:
-        return _clear(flint, *_on_circle(flint, system.value, system.slope), math.pi, finest)
-    return _clear(flint, *certify_delay.on_axis(system), certify_delay.root_radius(flint, rows, []), finest)
+        return _clear(flint, *_on_circle(flint, system.value, system.slope), math.pi, finest, budget)
+    return _clear(flint, *certify_delay.on_axis(system), certify_delay.root_radius(flint, rows, []), finest, budget)
 
 
-def delay_crosses_not(flint, outputs: list, taus, finest: float) -> bool:
+def delay_crosses_not(flint, outputs: list, taus, finest: float, budget: Budget) -> bool:
     """Whether no delay system of the ball matrices ``outputs`` (A0, A1, … with ``taus``) has a
     root on the imaginary axis: det Δ(iω) ≠ 0 for ω in [0, R], R the root bound of
     :func:`derive.certify_delay.root_radius` over the balls (no root with Re λ ≥ 0 beyond it),
@@ -228,7 +247,7 @@ def delay_crosses_not(flint, outputs: list, taus, finest: float) -> bool:
     from . import certify_delay
     a0, mats, delays = certify_delay._folded(flint, outputs, list(taus))
     if not mats:
-        return matrix_crosses_not(flint, a0, False, finest)
+        return matrix_crosses_not(flint, a0, False, finest, budget)
     system = certify_delay._System(flint, a0, mats, delays)
     radius = certify_delay.root_radius(flint, a0, mats)
     if not math.isfinite(radius):
@@ -236,14 +255,14 @@ def delay_crosses_not(flint, outputs: list, taus, finest: float) -> bool:
     free = certify_delay._rank_bound(mats)
     step = math.pi / (4.0 * sum(delays) * max(free, 1))
     pieces = certify_delay.axis_pieces(radius, step, geometric=bool(free))
-    if len(pieces) > AXIS_BUDGET:
+    if len(pieces) > min(AXIS_BUDGET, budget.left):
         return False
     image, slope = certify_delay.on_axis(system)
 
     def proves(a, b):
         return (certify_delay.excludes_zero(flint, image, slope, a, b)
                 or certify_delay.compared(system, a, b, free) is not None)
-    return _nonzero_on(proves, pieces, finest * radius, AXIS_BUDGET)
+    return _nonzero_on(proves, pieces, finest * radius, budget)
 
 
 def _start_stable(flint, evaluate, kind: str, lo: float, pade: tuple | None, taus) -> bool:
@@ -262,19 +281,15 @@ def _start_stable(flint, evaluate, kind: str, lo: float, pade: tuple | None, tau
     return found is not None and found.stable is True
 
 
-def _crosses_not(flint, kind: str, outputs: list, pade: tuple | None, taus, finest: float) -> bool:
-    """Whether no root reaches the boundary of the stable region for any gain of the piece."""
+def _crosses_not(flint, kind: str, outputs: list, pade: tuple | None, taus, finest: float, budget: Budget) -> bool:
+    """Whether no root reaches the boundary of the stable region for any gain of the piece (not for a
+    Padé method: the boundary of its realization, 12–20 states for [1/2] … [2/2] of a 4-state system,
+    costs about 0.5 s per piece in balls; its criterion alone decides)."""
     if kind == "delay":
-        return delay_crosses_not(flint, outputs, taus, finest)
+        return delay_crosses_not(flint, outputs, taus, finest, budget)
     if kind in ("eigenvalues", "map"):
-        return matrix_crosses_not(flint, outputs[0], kind == "map", finest)
-    if kind == "pade":
-        from . import certify_delay
-        m, n, delays = pade
-        a0, mats, delays = certify_delay._folded(flint, outputs, list(delays))
-        realization = certify_delay._realization(flint, a0, mats, delays, m, n) if mats else flint.arb_mat(a0)
-        return matrix_crosses_not(flint, realization.tolist(), False, finest)
-    return polynomial_crosses_not(flint, coefficients(flint, kind, outputs, pade), kind == "schur", finest)
+        return matrix_crosses_not(flint, outputs[0], kind == "map", finest, budget)
+    return polynomial_crosses_not(flint, coefficients(flint, kind, outputs, pade), kind == "schur", finest, budget)
 
 
 def cover(evaluate: Callable[[object, int], list], kind: str, lo: float, hi: float, pade: tuple | None = None,
@@ -296,7 +311,7 @@ def cover(evaluate: Callable[[object, int], list], kind: str, lo: float, hi: flo
     flint = _flint()
     saved = flint.ctx.prec
     flint.ctx.prec = BITS
-    stack, used, deepest, left = [(lo, hi, 0)], 0, 0, None
+    stack, used, deepest, left, budget = [(lo, hi, 0)], 0, 0, None, Budget(BOUNDARY_BUDGET)
     try:
         try:
             start = _start_stable(flint, evaluate, kind, lo, pade, taus)
@@ -314,9 +329,9 @@ def cover(evaluate: Callable[[object, int], list], kind: str, lo: float, hi: flo
                 outputs = evaluate(flint.arb(a).union(flint.arb(b)), BITS)
                 verdict, why = ((None, "det Delta(i omega) is not proven nonzero on the axis") if kind == "delay"
                                 else piece_verdict(flint, kind, coefficients(flint, kind, outputs, pade)))
-                if verdict is None and start and left is None:
+                if verdict is None and start and left is None and kind != "pade":
                     width = (b - a) / max(abs(a), abs(b))
-                    if _crosses_not(flint, kind, outputs, pade, taus, max(2.0 ** -60, FINEST * width)):
+                    if _crosses_not(flint, kind, outputs, pade, taus, max(2.0 ** -60, FINEST * width), budget):
                         verdict = True
             except balls.Ambiguous as error:
                 verdict, why = None, f"a case of the generated function is not decided ({error})"
@@ -340,7 +355,8 @@ def cover(evaluate: Callable[[object, int], list], kind: str, lo: float, hi: flo
         flint.ctx.prec = saved
     if stack:
         a, b, _ = stack[-1]
-        left = left or ((a, b), f"[{a!r}, {b!r}] is left undecided at the piece count cap")
+        left = left or ((a, b), f"[{a!r}, {b!r}] is left undecided at the piece count cap"
+                                + (" (the boundary budget spent)" if budget.left < 0 else ""))
     if left:
         return IntervalProof(False, lo, hi, used, deepest, f"{left[1]}; {used} pieces, {deepest} halvings deep",
                              undecided=left[0])
