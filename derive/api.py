@@ -243,9 +243,9 @@ def critical_gain(model: str, gain: str, /, *, method: str | None = None, certif
     certify_interval : bool, optional
         Also prove that every gain from the start up to the edge is stable
         (``first_change``; the search decides that range at finitely many probes): the
-        generated function in balls with the gain as an interval, for polynomial and matrix
-        methods (:mod:`derive.certify_interval`; python-flint; about 0.1 s for a degree-4
-        polynomial, seconds for a matrix or a higher degree).
+        generated function in balls with the gain as an interval, for polynomial, matrix and
+        exact delay methods (:mod:`derive.certify_interval`; python-flint; about the call's
+        CPU for a degree-4 polynomial or the drill's exact delay, seconds where it reaches a cap).
     **params : float
         The other parameters.
 

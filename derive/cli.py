@@ -257,8 +257,8 @@ def _parser() -> argparse.ArgumentParser:
     cr.add_argument("params", nargs="*", metavar="NAME=VALUE", help=PARAMS_HELP)
     _method_option(cr)
     cr.add_argument("--prove-interval", action="store_true",
-                    help="also prove every gain from the start to the edge stable (first_change; polynomial and "
-                         "matrix methods, ball arithmetic with the gain as an interval)")
+                    help="also prove every gain from the start to the edge stable (first_change; ball "
+                         "arithmetic with the gain as an interval)")
     cr.add_argument("--json", action="store_true", help="strict JSON")
     ch = _command(sub, "chart", "stability chart over two parameters (PNG and/or CSV)")
     _model_options(ch)
