@@ -120,47 +120,6 @@ def lienard_chipart(coeffs, rtol: float = 0.0) -> tuple[bool | None, dict]:
                     "bounds": {k: b for k, (_, b) in conditions.items()}, **({"reason": reason} if reason else {})}
 
 
-def lienard_chipart_known(rows) -> tuple[np.ndarray, np.ndarray]:
-    """The verdicts of :func:`lienard_chipart` at ``rtol`` = 0 for many polynomials at once, where
-    they are certain: rows [a0, …, an] of one length n + 1; returns (known, stable), two boolean
-    arrays: where ``known``, ``lienard_chipart(row)[0] is stable`` (True or False, never None);
-    elsewhere the caller asks :func:`lienard_chipart` itself.
-
-    The coefficients' conditions are the scalar test's to the bit (the same floats, sign-flipped
-    where a0 < 0). A minor Δk is computed here in another order (a matrix product over the k!
-    terms), so its value may differ from the scalar one; both lie within γ (k + k!) u perm|H_k|
-    of the exact minor (each term a product of k factors, the sum of k! terms in any order), so
-    a minor is taken as decided here only where it lies beyond the scalar's bound by
-    4 (k + k! + 4) u perm|H_k| (both rounding errors and the rounding of the bound itself):
-    then the scalar value is decided the same way. Rows with a0 = 0 (a lower degree) or with
-    a coefficient or a minor that is not finite are never known."""
-    rows = np.array(rows, dtype=float)
-    count, size = rows.shape
-    rows = np.where(rows[:, :1] < 0.0, -rows, rows)
-    lead = (rows[:, 0] != 0.0) & np.isfinite(rows).all(axis=1)
-    negative = (rows < 0.0).any(axis=1)
-    positive = (rows > 0.0).all(axis=1)
-    n = size - 1
-    index = np.array([[2 * j - i for j in range(1, n + 1)] for i in range(1, n + 1)]).reshape(-1)
-    padded = np.concatenate([rows, np.zeros((count, 1))], axis=1)
-    h = padded[:, np.where((index >= 0) & (index < size), index, size)].reshape(count, n, n)
-    certain_negative = np.zeros(count, dtype=bool)
-    certain_positive = np.ones(count, dtype=bool)
-    with np.errstate(all="ignore"):
-        for k in lienard_chipart_minors(n):
-            perms, signs = _permutations(k)
-            terms = np.prod(h[:, np.arange(k)[None, :], perms], axis=2)
-            det, scale = terms @ signs, np.abs(terms).sum(axis=1)
-            bound = SAFETY * (k + 2) * UNIT_ROUNDOFF * scale
-            error = 4.0 * (k + len(signs) + 4) * UNIT_ROUNDOFF * scale
-            finite = np.isfinite(det) & np.isfinite(scale)
-            certain_negative |= finite & (det + error < -bound)
-            certain_positive &= finite & (det - error > bound)
-    unstable = lead & (negative | certain_negative)
-    stable = lead & ~unstable & positive & certain_positive
-    return unstable | stable, stable
-
-
 @dataclass(frozen=True)
 class Ops:
     """The arithmetic the Schur–Cohn recursion runs on: modulus, maximum, a choice

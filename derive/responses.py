@@ -124,10 +124,11 @@ def _run(a0, mats, taus, x0, h: float, steps: int, per_block: int, forcing=None)
 
 
 def delay_response(a0, mats, taus, x0, duration: float, steps: int = 24,
-                   forcing=None, delayed=None) -> tuple[np.ndarray, np.ndarray, float]:
+                   forcing=None, delayed=None, estimate: bool = True) -> tuple[np.ndarray, np.ndarray, float]:
     """(t, x, error): the response of the delay system from the constant history ``x0``
     on t = 0, h, … ≤ ``duration`` with h = min τ / ``steps``, and the estimated largest
-    error of any state (the run with h/2 against this one, over 15); ``forcing``
+    error of any state (the run with h/2 against this one, over 15; without ``estimate``
+    NaN, the run with h not made: x is the same); ``forcing``
     (b0, b1): the term b0 + b1 t added to the right side for t ≥ 0; ``delayed``
     (c0, c1, T): c0 + c1 (t − T) added for t ≥ T, T a whole number of steps h (an input
     under a delay, zero before 0): by superposition the response to it from zero history,
@@ -139,16 +140,18 @@ def delay_response(a0, mats, taus, x0, duration: float, steps: int = 24,
     count = min(int(math.ceil(duration / h - 1e-9)), MAX_BLOCKS * steps)
     if delayed is not None and abs(delayed[2] / h - round(delayed[2] / h)) > 1e-9 * max(delayed[2] / h, 1.0):
         raise ValueError(f"the input delay {delayed[2]!r} is not a whole number of steps h = {h!r}")
-    coarse = _run(a0, mats, taus, x0, h, count, steps, forcing)
-    fine = _run(a0, mats, taus, x0, h / 2, 2 * count, 2 * steps, forcing)
+    runs = {2: _run(a0, mats, taus, x0, h / 2, 2 * count, 2 * steps, forcing)}
+    if estimate:
+        runs[1] = _run(a0, mats, taus, x0, h, count, steps, forcing)
     if delayed is not None:
         shift = int(round(delayed[2] / h))
-        for run, factor in ((coarse, 1), (fine, 2)):
+        for factor, run in runs.items():
             late = run.shape[0] - shift * factor
             if late > 0:
                 run[shift * factor:] += _run(a0, mats, taus, np.zeros_like(x0), h / factor, late - 1,
                                              steps * factor, delayed[:2])
-    error = float(np.abs(fine[::2] - coarse).max()) / 15.0
+    fine = runs[2]
+    error = float(np.abs(fine[::2] - runs[1]).max()) / 15.0 if estimate else math.nan
     return h * np.arange(count + 1), fine[::2], error
 
 

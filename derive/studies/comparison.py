@@ -7,64 +7,41 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
-from .. import polynomials, search
+from .. import gain_delay, search
+from . import compiled
+
+EDGE_LIMIT = 1e12
+"""Edges of the report's comparisons beyond this gain count as +inf."""
 
 
-def hurwitz_stable(coefficients: Callable[..., list]) -> Callable[..., bool]:
-    """Stability verdict from a callable returning polynomial coefficients
-    [a0, …, an] (Liénard–Chipart); the verdict takes the callable's arguments."""
-    def stable(*args) -> bool:
-        return polynomials.lienard_chipart([float(c) for c in coefficients(*args)])[0]
-    return stable
-
-
-EDGE_POLICY = search.Policy(scan=64, rtol=1e-10, limit=1e12)
-"""Edges of the report's comparisons: doubling up to 1e12, a 64-point scan, 1e-10 relative."""
-
-
-def gain_edge(stable: Callable[[float], bool], start: float) -> float:
-    """Upper edge of the stable interval of a gain that contains ``start`` (small and
-    stable), by :data:`EDGE_POLICY`: the middle of the final bracket; +inf if stable up
-    to the limit; NaN if ``start`` itself is unstable."""
-    edge = search.first_edge(stable, start, start, EDGE_POLICY)
-    if edge.start_unstable:
+def polynomial_gain_edge(d, n) -> float:
+    """Upper edge of the stable interval of the gain g that starts at g = 0+, for the polynomial
+    family D(λ) + g N(λ) (real coefficients ascending in λ, deg N < deg D): the nearest positive
+    crossing gain, solved on its crossing condition (Im D(iω) conj N(iω) = 0, g = −D/N there; the
+    static root g = −D(0)/N(0)) by the exact crossing scan of :mod:`derive.gain_delay` at zero delay
+    (:func:`compiled.nearest_factors`; at τ = 0 it scans every crossing frequency inside Fujiwara's
+    bounds once, each crossing frequency refined by the Illinois method to a bracket 4 ε wide), after the
+    stability next to g = 0 (Routh's array of D). NaN where g → 0+ is unstable, +inf where no crossing
+    lies at or below :data:`EDGE_LIMIT`; ValueError where the scan does not resolve (a root of D on the
+    imaginary axis, an unresolved cell). The bisection of a Liénard–Chipart verdict it replaces gave the
+    same edges within its tolerance (1e-10 relative)."""
+    d, n = tuple(float(c) for c in d), tuple(float(c) for c in n)
+    factor = (d, (0.0,), n, 0, squared_magnitude(d), (0.0,), squared_magnitude(n), False)
+    _, _, edge, _, status = compiled.nearest_factors((factor,), 0.0, 2, True)
+    if status != gain_delay.OK:
+        raise ValueError(f"crossing search of D + g N, D = {d!r}, N = {n!r}: not resolved")
+    if edge == 0.0:
         return math.nan
-    return 0.5 * (edge.stable + edge.unstable) if edge.found else math.inf
+    return edge if edge <= EDGE_LIMIT else math.inf
 
 
-def hurwitz_gain_edge(coefficients: Callable[[float], list], start: float) -> float:
-    """:func:`gain_edge` of :func:`hurwitz_stable` on ``coefficients(gain)``, the same number to the bit
-    with fewer scalar tests: the doubling probes and the scan's probes are decided together
-    (:func:`polynomials.lienard_chipart_known`), each verdict that batch cannot vouch for (and every
-    bisection probe) by :func:`polynomials.lienard_chipart` itself, each probe once."""
-    single = hurwitz_stable(coefficients)
-    verdicts: dict[float, bool | None] = {}
-
-    def prefetch(gains) -> None:
-        gains = [g for g in gains if g not in verdicts]
-        if not gains:
-            return
-        rows = [[float(c) for c in coefficients(g)] for g in gains]
-        if len({len(row) for row in rows}) != 1:
-            return
-        known, stable = polynomials.lienard_chipart_known(rows)
-        verdicts.update((g, bool(s)) for g, k, s in zip(gains, known, stable) if k)
-
-    def stable(gain: float) -> bool | None:
-        if gain not in verdicts:
-            verdicts[gain] = single(gain)
-        return verdicts[gain]
-
-    prefetch([start, *(start + start * 2.0**k for k in range(DOUBLINGS))])
-    edge = search.first_edge(stable, start, start, EDGE_POLICY, prefetch=prefetch)
-    if edge.start_unstable:
-        return math.nan
-    return 0.5 * (edge.stable + edge.unstable) if edge.found else math.inf
-
-
-DOUBLINGS = 32
-"""Doubling probes of :func:`hurwitz_gain_edge` decided in one batch (from 1e-6, up to about 2e3: the report's
-edges; probes beyond are tested one by one)."""
+def squared_magnitude(c) -> tuple[float, ...]:
+    """The coefficients (ascending in x = ω²) of |c(iω)|² for real coefficients ``c`` (ascending in λ):
+    the coefficient of x^k is Σ_{i+j=2k} (−1)^((i−j)/2) c_i c_j."""
+    c = [float(v) for v in c]
+    return tuple(math.fsum((-1.0 if (i - (2 * k - i)) % 4 else 1.0) * c[i] * c[2 * k - i]
+                           for i in range(max(0, 2 * k - len(c) + 1), min(len(c), 2 * k + 1)))
+                 for k in range(len(c)))
 
 
 def relative_error(approximate, exact) -> float:

@@ -4,11 +4,14 @@ in C where a compiler is at hand, in Python otherwise, with the same bits either
 
 The C is rendered in this process from the templates of the generated C (``gain_delay_scan.j2``, the
 helpers every generated model embeds, with the one exported entry of ``study_scan.c.j2``), written into
-a private temporary folder (``tempfile.mkdtemp``: mode 0700, removed at exit) and compiled there with
-the run time's flags (:data:`derive.runtime.C_FLAGS`, ``-ffp-contract=off``: no fused multiply-adds)
-and ``-fno-builtin`` for sin and cos (no merging into sincos): nothing is loaded from a path another
-user could write, and no generated/ file is needed (a cold ``generate`` renders the studies before it
-writes). The coefficients are computed once, in Python, by the study, and handed to either scan.
+a private temporary folder (``tempfile.mkdtemp``: mode 0700, removed after the build) and compiled there
+with the run time's flags (:data:`derive.runtime.C_FLAGS`, ``-ffp-contract=off``: no fused multiply-adds)
+and ``-fno-builtin`` for sin and cos (no merging into sincos); the library is kept in the user's private,
+verified cache for compiled code (:func:`derive.cache.library`, keyed by the rendered source, the compiler
+and the flags, as the run time keeps the generated C), so a later ``generate`` loads it instead of
+compiling again (about 1.2 CPU s of cc). Nothing is loaded from a path another user could write (no
+private cache folder: the Python scan), and no generated/ file is needed (a cold ``generate`` renders the
+studies before it writes). The coefficients are computed once, in Python, by the study, and handed to either scan.
 
 Why the bits are the same (tests/test_scan_identity.py checks it over each crossing function's domain):
 both scans use only IEEE basic operations, correctly rounded in either language, in the same order
@@ -19,9 +22,9 @@ to it). Where ``FLT_EVAL_METHOD`` of the build is not 0 (x87 excess precision), 
 ``FORCESTAB_STUDY_C=0``, or no compiler runs, the studies keep the Python scan: the same values."""
 from __future__ import annotations
 
-import atexit
 import ctypes
 import functools
+import hashlib
 import os
 import shutil
 import tempfile
@@ -55,16 +58,23 @@ def _library():
     compiler = os.environ.get("CC", "cc")
     if shutil.which(compiler) is None:
         return None
-    folder = Path(tempfile.mkdtemp(prefix="forcestab-study-"))
-    atexit.register(shutil.rmtree, folder, True)
-    path = folder / "study_scan.c"
-    path.write_text(source(), encoding="utf-8")
+    text = source()
+    command = [compiler, *runtime.C_FLAGS, *FLAGS, "-shared", "-fPIC"]
+    key = hashlib.sha256(text.encode() + "\0".join(command).encode()).hexdigest()[:16]
+
+    def build(partial: Path) -> None:
+        folder = Path(tempfile.mkdtemp(prefix="forcestab-study-"))
+        try:
+            path = folder / "study_scan.c"
+            path.write_text(text, encoding="utf-8")
+            cache.compile_shared([*command, str(path), "-o", str(partial), "-lm"], str(path))
+        finally:
+            shutil.rmtree(folder, True)
+
     try:
-        cache.compile_shared([compiler, *runtime.C_FLAGS, *FLAGS, "-shared", "-fPIC", str(path), "-o",
-                              str(folder / "libstudy_scan.so"), "-lm"], str(path))
-    except ValueError:
+        library = ctypes.CDLL(str(cache.library(key, "libstudy_scan.so", build)))
+    except ValueError:   # the compiler failed, or no private cache folder: the Python scan, the same values
         return None
-    library = ctypes.CDLL(str(folder / "libstudy_scan.so"))
     if library.forcestab_study_eval_method() != 0:
         return None
     double_p, int_p = ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_int)
@@ -84,21 +94,33 @@ def compiled() -> bool:
 def nearest_factors(factors, tau: float, sides: int, lower: bool) -> tuple[float, float, float, float, int]:
     """:func:`derive.gain_delay._nearest_factors` (g-, ω-, g+, ω+, status) for factors (d, r, n, m, p, rho,
     q, real) of float sequences: by the compiled scan where there is one, else by the Python scan."""
-    factors = tuple((*(tuple(float(v) for v in a) for a in f[:3]), int(f[3]), *(tuple(float(v) for v in a)
-                                                                               for a in f[4:7]), bool(f[7]))
-                    for f in factors)
-    library = _library()
-    polynomials = [a for f in factors for a in (*f[:3], *f[4:7])]
-    if library is None or any(len(a) >= LONGEST for a in polynomials):
-        return gain_delay._nearest_factors(factors, tau, sides, lower)
-    pointers = (ctypes.POINTER(ctypes.c_double) * len(polynomials))(*[_array(a) for a in polynomials])
-    lengths = (ctypes.c_int * len(polynomials))(*[len(a) for a in polynomials])
-    zeros = (ctypes.c_int * len(factors))(*[f[3] for f in factors])
-    reals = (ctypes.c_int * len(factors))(*[1 if f[7] else 0 for f in factors])
-    out = (ctypes.c_double * 4)()
-    status = library.forcestab_study_nearest_factors(len(factors), pointers, lengths, zeros, reals, float(tau),
-                                                     int(sides), 1 if lower else 0, out)
-    return out[0], out[1], out[2], out[3], gain_delay.OK if status == 0 else gain_delay.LIMIT
+    return Factors(factors).nearest(tau, sides, lower)
+
+
+class Factors:
+    """Factors (d, r, n, m, p, rho, q, real) as floats, with their C arguments built once, for the scans of
+    one form at many delays (:meth:`nearest` is :func:`nearest_factors` on them)."""
+
+    def __init__(self, factors):
+        self.factors = tuple((*(tuple(float(v) for v in a) for a in f[:3]), int(f[3]),
+                              *(tuple(float(v) for v in a) for a in f[4:7]), bool(f[7])) for f in factors)
+        polynomials = [a for f in self.factors for a in (*f[:3], *f[4:7])]
+        self.arrays = None
+        if _library() is not None and all(len(a) < LONGEST for a in polynomials):
+            held = [_array(a) for a in polynomials]
+            self.arrays = ((ctypes.POINTER(ctypes.c_double) * len(held))(*held),
+                           (ctypes.c_int * len(polynomials))(*[len(a) for a in polynomials]),
+                           (ctypes.c_int * len(self.factors))(*[f[3] for f in self.factors]),
+                           (ctypes.c_int * len(self.factors))(*[1 if f[7] else 0 for f in self.factors]), held)
+
+    def nearest(self, tau: float, sides: int, lower: bool) -> tuple[float, float, float, float, int]:
+        """(g-, ω-, g+, ω+, status) at the delay ``tau`` (:func:`nearest_factors`)."""
+        if self.arrays is None:
+            return gain_delay._nearest_factors(self.factors, tau, sides, lower)
+        out = (ctypes.c_double * 4)()
+        status = _library().forcestab_study_nearest_factors(len(self.factors), *self.arrays[:4], float(tau),
+                                                            int(sides), 1 if lower else 0, out)
+        return out[0], out[1], out[2], out[3], gain_delay.OK if status == 0 else gain_delay.LIMIT
 
 
 def delay_margin(d, n, p, q, g: float) -> tuple[float, float, int]:

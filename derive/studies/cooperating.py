@@ -36,7 +36,7 @@ TAUS = (0.003, 0.01, 0.03, 0.1, 0.2, 0.3, 0.5)
 
 def _function(derivation: Derivation, name: str, module: str = "math"):
     """A generated function of the derivation as a callable of its inputs (keywords)
-    returning a dict of its outputs."""
+    returning a dict of its outputs (with ``module`` "numpy": of arrays, elementwise)."""
     fn = derivation.function(name)
     compiled = sp.lambdify(derivation.spec.symbols(*fn.inputs), [o.expr for o in fn.outputs], module)
 
@@ -56,6 +56,7 @@ class Numerics:
     def __init__(self, derivation: Derivation):
         self.sstar = _function(derivation, "sstar")
         self.kp_star = _function(derivation, "kp_star")
+        self.kp_star_grid = _function(derivation, "kp_star", "numpy")
         self.groups = _function(derivation, "dimensionless")
         self.small = _function(derivation, "kp_star_small_T")
         self.limits = _function(derivation, "kp_star_limits")
@@ -216,7 +217,8 @@ def _minima_table(num: Numerics) -> Table:
     for m0 in MINIMA_LOADS:
         values = dict(_values(kF=0.0, M0=m0))
         kp = lambda T, v=values: num.kp_star(**v, T=float(T))["kp_star"]  # noqa: E731
-        ys = np.array([kp(T) for T in MINIMA_T])
+        with np.errstate(all="ignore"):   # numpy evaluates every branch of the Piecewise, the unused ones too
+            ys = np.broadcast_to(num.kp_star_grid(**values, T=MINIMA_T)["kp_star"], MINIMA_T.shape)
         found = [i for i in range(1, len(ys) - 1) if ys[i] < ys[i - 1] and ys[i] <= ys[i + 1]]
         asymptote = num.limits(**{n: values[n] for n in num.limits.inputs if n != "T"}, T=1.0)["asymptote"]
         if not found:

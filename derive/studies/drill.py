@@ -40,6 +40,17 @@ def _outputs(derivation: Derivation, name: str) -> tuple[tuple[sp.Symbol, ...], 
     return derivation.spec.symbols(*fn.inputs), [o.expr for o in fn.outputs]
 
 
+def _split(inputs, coefficients, gain: sp.Symbol):
+    """The characteristic polynomial with ``coefficients`` (of λ^n first) affine in ``gain``, as a callable
+    of the other ``inputs`` returning (D, N), each ascending in λ: the polynomial is D(λ) + gain N(λ).
+    ValueError where a coefficient is not affine in the gain."""
+    if any(sp.diff(c, gain, 2) != 0 for c in coefficients):
+        raise ValueError(f"the characteristic polynomial is not affine in {gain}")
+    d = [c.subs(gain, 0) for c in reversed(coefficients)]
+    n = [sp.diff(c, gain) for c in reversed(coefficients)]
+    return sp.lambdify([s for s in inputs if s != gain], [d, n], "math")
+
+
 class Numerics:
     """Numeric callables of the derived expressions (the generated functions' and the
     D-subdivision form's)."""
@@ -49,8 +60,7 @@ class Numerics:
         inputs, (fstar,) = _outputs(derivation, "fstar")
         self.lag = sp.lambdify(inputs, fstar, "math")
         self.pade_methods = [s.name for s in derivation.stability if s.kind == "hurwitz" and s.name.startswith("pade")]
-        self.pade = {name: sp.lambdify(*_outputs(derivation, f"charpoly_{name}"), "math")
-                     for name in self.pade_methods}
+        self.pade = {name: _split(*_outputs(derivation, f"charpoly_{name}"), f) for name in self.pade_methods}
         self.dde = sp.lambdify(*_outputs(derivation, "dde_matrices"), "numpy")
         self.state_matrix = sp.lambdify(*_outputs(derivation, "state_matrix"), "numpy")
         inputs, (gain, theta, _) = _outputs(derivation, "dsubdivision")
@@ -73,16 +83,19 @@ class Numerics:
         self.drive = drive.inputs
 
     def fstar_pade(self, name, alpha, beta, mu, tau) -> float:
-        coeffs = self.pade[name]
-        return comparison.hurwitz_gain_edge(lambda f: coeffs(alpha, beta, mu, f, tau), 1e-6)
+        """f* of the Padé loop ``name``: the nearest positive crossing gain of its characteristic polynomial
+        D + f N (:func:`comparison.polynomial_gain_edge`)."""
+        return comparison.polynomial_gain_edge(*self.pade[name](alpha, beta, mu, tau))
 
     def fstar_exact(self, alpha, beta, mu, taus) -> np.ndarray:
         """The exact f* at each delay: the nearest positive crossing gain of the form."""
         return np.array([self.method("exact", alpha, beta, mu, float(tau)) for tau in taus])
 
     @functools.cache
-    def _form(self, alpha, beta, mu) -> tuple:
-        return tuple(self.form(alpha, beta, mu))
+    def _form(self, alpha, beta, mu) -> compiled.Factors:
+        """The gain–delay form at (alpha, beta, mu) as the one factor of the exact scan, built once."""
+        d, n, p, q = self.form(alpha, beta, mu)
+        return compiled.Factors(((d, (0.0,), n, 0, p, (0.0,), q, False),))
 
     @functools.cache
     def method(self, name, alpha, beta, mu, tau) -> float:
@@ -92,8 +105,7 @@ class Numerics:
         if name == "lag":
             return float(self.lag(alpha, beta, mu, tau))
         if name == "exact":
-            d, n, p, q = self._form(alpha, beta, mu)
-            edge = compiled.nearest_factors(((d, (0.0,), n, 0, p, (0.0,), q, False),), tau, 3, False)
+            edge = self._form(alpha, beta, mu).nearest(tau, 3, False)
             if edge[4] != gain_delay.OK:
                 raise ValueError(f"crossing search at tau = {tau!r}: not resolved within {gain_delay.CELLS} "
                                  "evaluations")
@@ -339,7 +351,8 @@ def _experiment_figure(num, base, seconds: float = 8.0) -> Figure:
         g = num.dimensionless({**base, "k": EXPERIMENT["k"], "b": 0.0, "T": t_ms * 1e-3, "kF": EXPERIMENT["kF"]})
         f, rate = EXPERIMENT["kF"] * g["d1"], g["tau"] / (t_ms * 1e-3)
         a0, a1 = (np.array(x, dtype=float) for x in num.dde(g["alpha"], 0.0, g["mu"], f))
-        t, x, _ = responses.delay_response(a0, [a1], [g["tau"]], np.array([1.0, 0.0, 0.0]), seconds * rate)
+        t, x, _ = responses.delay_response(a0, [a1], [g["tau"]], np.array([1.0, 0.0, 0.0]), seconds * rate,
+                                           estimate=False)
         lag = np.array(num.state_matrix(g["alpha"], 0.0, g["mu"], f, g["tau"])[0], dtype=float)
         tl = np.linspace(0.0, seconds * rate, 2001)
         zl = responses.map_response(expm(lag * (tl[1] - tl[0])), np.array([1.0, 0.0, 0.0, 0.0]), tl.size - 1)

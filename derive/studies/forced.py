@@ -68,7 +68,8 @@ def _response(derivation: Derivation, method, values: dict, level: float, durati
     b_f = io["bd"].ravel() * level if disturbance else io.get("bF", zero).ravel() * level
     late = zero if disturbance else io.get("bFT", zero).ravel() * level
     t, x, _ = responses.delay_response(mats[0], mats[1:], taus, zero, duration, 16, (b_f, zero),
-                                       (late, zero, taus[0]) if "bFT" in io and not disturbance else None)
+                                       (late, zero, taus[0]) if "bFT" in io and not disturbance else None,
+                                       estimate=False)
     p0 = np.linalg.solve(sum(mats), -(b_f + late))
     root = spectral.rightmost(mats[0], list(zip(mats[1:], taus))).abscissa
     return t, x @ io["cF"].ravel(), root, responses.fitted_rate(t, x - p0)
