@@ -40,3 +40,19 @@ def test_expanded_determinant_is_the_expanded_berkowitz_determinant():
         got = charpoly.expanded_determinant(a)
         assert got == expected and sp.srepr(got) == sp.srepr(expected), a
     assert charpoly.expanded_determinant(sp.zeros(0, 0)) == 1
+
+
+def test_determinant_polynomial_is_the_poly_of_the_expanded_determinant():
+    """The same Poly (domain, coefficients, srepr) as sp.Poly(expanded_determinant(M), gen):
+    integer and rational coefficients, the generator absent or alone, an exponential (the
+    expression's route, in another generator), the empty matrix."""
+    lam, tau = sp.symbols("lambda tau")
+    e = sp.exp(-lam * tau)
+    matrices = [sp.Matrix([[lam + k, -c], [m * lam**2, lam - s]]),
+                sp.Matrix([[lam / 2, 1, 0], [0, lam + sp.Rational(3, 4), k], [m, 0, lam * c]]),
+                sp.Matrix([[k, c], [m, s]]), sp.Matrix([[lam, 0], [0, lam]]), sp.Matrix([[1, 2], [3, 4]]),
+                sp.zeros(0, 0)]
+    for a in matrices:
+        assert sp.srepr(charpoly.determinant_polynomial(a, lam)) == sp.srepr(sp.Poly(charpoly.expanded_determinant(a), lam))
+    delayed = sp.Matrix([[lam + k * e, 1], [c, lam]])
+    assert sp.srepr(charpoly.determinant_polynomial(delayed, k)) == sp.srepr(sp.Poly(charpoly.expanded_determinant(delayed), k))

@@ -162,3 +162,19 @@ def test_every_numbered_equation_is_classified():
     assert {m: len(numbered[m]) for m in last} == last
     # act-and-wait: every numbered equation is compared or a definition; (4), (15), (17) are derived and compared
     assert not [r["equation"] for r in numbered["act_and_wait"] if r["status"] not in ("compared", "definition")]
+
+
+def test_the_common_factor_is_skipped_only_where_it_cannot_be_simple():
+    """errata._may_factor_simply: False only where sympy.factor of the cancelled ratio is no
+    product of numbers, symbols and powers (a sum to the first power is left)."""
+    from derive.symbolic import errata
+
+    x, y, z = sp.symbols("x y z", positive=True)
+    ratios = [2 * x / y, (x + y)**2 / z, x * (x + y) / (x + 2 * y), (x**2 - y**2) / (x - y), x**3 * y / 7,
+              (x + y)**2 * (x - y) / ((x + 2 * y)**3 * z), sp.Integer(3), (x + 1) / (x + 1)**3, sp.exp(x) / (1 + x)]
+    for ratio in ratios:
+        ratio = sp.cancel(ratio)
+        if not errata._may_factor_simply(ratio):
+            assert not errata._simple(sp.factor(ratio)), ratio
+    assert not errata._may_factor_simply(sp.cancel(x * (x + y) / (x + 2 * y)))
+    assert errata._may_factor_simply(sp.cancel((x + y)**2 / z)) and errata._simple(sp.factor((x + y)**2 / z))

@@ -76,8 +76,17 @@ def solve_groups(groups: dict, eliminate: dict) -> dict:
     """Invert the definitions of dimensionless groups: solve each definition for the
     dimensional symbol ``eliminate[group]``; return dimensional symbol -> expression
     in the groups and the remaining symbols."""
+    return dict(_solved_groups(tuple(groups.items()), tuple(eliminate.items())))
+
+
+@functools.lru_cache(maxsize=64)
+def _solved_groups(groups: tuple, eliminate: tuple) -> tuple:
+    """:func:`solve_groups` on the items of its dicts, remembered: a model's matrices (with the
+    first-order model, with the exact delay, with the input columns) share their groups, and
+    each solved them again. A pure function of the (structurally compared) definitions."""
+    eliminate = dict(eliminate)
     elimination = {}
-    for g, definition in groups.items():
+    for g, definition in groups:
         s = eliminate[g]
         sol = sp.solve(sp.Eq(g, definition.subs(elimination)), s, dict=True)
         if len(sol) != 1:
@@ -85,7 +94,7 @@ def solve_groups(groups: dict, eliminate: dict) -> dict:
         value = sol[0][s]
         elimination = {k: v.subs(s, value) for k, v in elimination.items()}
         elimination[s] = value
-    return elimination
+    return tuple(elimination.items())
 
 
 def delays_in(expr, lam=LAMBDA) -> list:
@@ -128,23 +137,52 @@ def expanded_determinant(matrix: sp.Matrix) -> sp.Expr:
     expansion of the cofactor products. Entries with monomial denominators (Laurent
     polynomials) go the same way in the field of fractions, the result expanded; other
     entries take Berkowitz's route on expressions."""
-    size = matrix.shape[0]
-    if size == 0:
-        return sp.Integer(1)
-    entries = [sp.sympify(e) for e in matrix]
-    exponentials = sorted(set().union(*(e.atoms(sp.exp) for e in entries)), key=sp.default_sort_key)
-    marks = {e: sp.Dummy(f"E{i}") for i, e in enumerate(exponentials)}
-    domain, values = construct_domain([e.xreplace(marks) for e in entries])
-    laurent = domain.is_FractionField and all(v.denom.is_monomial for v in values)
-    if not (domain.is_ZZ or domain.is_QQ or domain.is_PolynomialRing or laurent):
+    ring = _ring_determinant(matrix)
+    if ring is None:
         return sp.expand(matrix.det(method="berkowitz"))
-    # det(-A) = (-1)^n det A is the constant coefficient of det(lambda I - A): Berkowitz's
-    # division-free recursion in the ring (faster there than fraction-free elimination).
-    constant = DomainMatrix([values[i * size:(i + 1) * size] for i in range(size)], (size, size), domain).charpoly()[-1]
-    det = domain.to_sympy(constant if size % 2 == 0 else -constant).xreplace({m: e for e, m in marks.items()})
+    domain, det, marks, laurent = ring
+    det = domain.to_sympy(det).xreplace(marks)
     # Entries with monomial denominators (Laurent polynomials) have a Laurent polynomial as
     # determinant, whose expanded form is as unique as a polynomial's.
     return sp.expand(det) if laurent else det
+
+
+def determinant_polynomial(matrix: sp.Matrix, gen) -> sp.Poly:
+    """``sp.Poly(expanded_determinant(matrix), gen)``, its coefficients read off the ring's
+    determinant (entries polynomials in their symbols, no exponential): the same
+    coefficient expressions and so the same Poly, without parsing the expanded sum back."""
+    ring = _ring_determinant(matrix)
+    gens = ring[0].symbols if ring is not None and ring[0].is_PolynomialRing and not ring[2] else ()
+    if gen not in gens:
+        return sp.Poly(expanded_determinant(matrix), gen)
+    domain, det = ring[:2]
+    at = gens.index(gen)
+    by_power = {}
+    for monomial, coefficient in det.terms():
+        rest = monomial[:at] + (0,) + monomial[at + 1:]
+        by_power.setdefault(monomial[at], {})[rest] = coefficient
+    coefficients = {(k,): domain.to_sympy(domain.ring.from_dict(terms)) for k, terms in by_power.items()}
+    return sp.Poly.from_dict(coefficients or {(0,): sp.Integer(0)}, gen)
+
+
+def _ring_determinant(matrix: sp.Matrix):
+    """det of ``matrix`` in the ring (or Laurent field) its entries span, exponentials marked:
+    (domain, det, marks back to the exponentials, whether Laurent), or None where the entries
+    are not polynomials (or Laurent polynomials) in their atoms."""
+    size = matrix.shape[0]
+    entries = [sp.sympify(e) for e in matrix]
+    exponentials = sorted(set().union(*(e.atoms(sp.exp) for e in entries)), key=sp.default_sort_key)
+    marks = {e: sp.Dummy(f"E{i}") for i, e in enumerate(exponentials)}
+    if size == 0:
+        return sp.ZZ, sp.ZZ.one, {}, False
+    domain, values = construct_domain([e.xreplace(marks) for e in entries])
+    laurent = domain.is_FractionField and all(v.denom.is_monomial for v in values)
+    if not (domain.is_ZZ or domain.is_QQ or domain.is_PolynomialRing or laurent):
+        return None
+    # det(-A) = (-1)^n det A is the constant coefficient of det(lambda I - A): Berkowitz's
+    # division-free recursion in the ring (faster there than fraction-free elimination).
+    constant = DomainMatrix([values[i * size:(i + 1) * size] for i in range(size)], (size, size), domain).charpoly()[-1]
+    return domain, constant if size % 2 == 0 else -constant, {m: e for e, m in marks.items()}, laurent
 
 
 def is_characteristic_polynomial(matrix: sp.Matrix, coefficients) -> bool:

@@ -164,13 +164,23 @@ def rounding_bound(expr) -> sp.Expr:
     return sp.Float(SAFETY * count, 3) * real_constant("FORCESTAB_UNIT_ROUNDOFF") * moduli
 
 
+def _positive_terms(expr) -> bool:
+    """Whether the expanded ``expr`` is positive term by term: every term a positive
+    number times a product of powers of positive symbols."""
+    return all(t.as_coeff_Mul()[0].is_positive and all(s.is_positive for s in t.free_symbols)
+               and not t.has(sp.Function) for t in sp.Add.make_args(expr))
+
+
 def positive_conditions_verdict(conditions) -> sp.Expr:
     """The three-valued verdict of conditions that must all be positive (polynomials in
     nonnegative symbols, e.g. the Liénard–Chipart coefficients and minors): 0 where one
     is below minus its :func:`rounding_bound`, 1 where all exceed theirs, NaN
     (undecided) otherwise — :func:`derive.polynomials.verdict` as an expression."""
     bounds = [rounding_bound(c) for c in conditions]
-    return sp.Piecewise((0, sp.Or(*[c < -b for c, b in zip(conditions, bounds)])),
+    # c < -b is False where c > 0 by its terms (every bound is nonnegative): what SymPy's
+    # relation decides there, without its assumption queries on the sum c + b.
+    below = [sp.false if _positive_terms(c) else c < -b for c, b in zip(conditions, bounds)]
+    return sp.Piecewise((0, sp.Or(*below)),
                         (1, sp.And(*[c > b for c, b in zip(conditions, bounds)])), (sp.nan, True))
 
 

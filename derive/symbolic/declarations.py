@@ -14,6 +14,7 @@ import sympy as sp
 from .. import gain_delay, search
 from ..domains import DOMAINS, Range, check_value, domain
 from ..manifest import DECLARED_KINDS, KINDS
+from .zero import is_zero
 
 
 @dataclass(frozen=True)
@@ -469,7 +470,7 @@ def linear_pairs(scaling: Scaling, function: Function, spec: ModelSpec) -> Certi
     for dim, dimless in scaling.linear:
         x = spec.parameter(dim).symbol
         expr = outputs[dimless]
-        if sp.simplify(expr - x * sp.diff(expr, x)) != 0 or sp.diff(expr, x, 2) != 0:
+        if not is_zero(expr - x * sp.diff(expr, x)) or sp.diff(expr, x, 2) != 0:
             failed.append(f"{dimless}({dim})")
     pairs = ", ".join(f"{b} = c {a}" for a, b in scaling.linear)
     return Certificate(function.equation, f"the dimensionless {pairs} with c free of the dimensional value",

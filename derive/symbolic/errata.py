@@ -97,12 +97,36 @@ def compare_scalar(printed, derived) -> dict:
                            (zero.vanishes_by_pythagoras(difference) or sp.simplify(difference) == 0)):
         return {"verdict": "matches"}
     if derived != 0 and derived.is_commutative and printed.is_commutative:
-        ratio = sp.factor(sp.cancel(sp.together(printed / derived)))
-        if ratio != 0 and (ratio.is_number or ratio.is_Symbol or ratio.is_Pow or
-                           (ratio.is_Mul and all(a.is_number or a.is_Symbol or a.is_Pow for a in ratio.args))):
+        ratio = sp.cancel(sp.together(printed / derived))
+        ratio = sp.factor(ratio) if _may_factor_simply(ratio) else ratio
+        if ratio != 0 and _simple(ratio):
             return {"verdict": "factor", "factor": str(ratio)}
     p, d = set(_terms(printed)), set(_terms(derived))
     return {"verdict": "differs", "printed_only": sorted(p - d), "derived_only": sorted(d - p)}
+
+
+def _simple(ratio) -> bool:
+    """A number, a symbol, a power, or a product of those: what a common factor may be."""
+    return ratio.is_number or ratio.is_Symbol or ratio.is_Pow or (
+        ratio.is_Mul and all(a.is_number or a.is_Symbol or a.is_Pow for a in ratio.args))
+
+
+def _may_factor_simply(ratio) -> bool:
+    """Whether the factored form of the cancelled ``ratio`` can be :func:`_simple`: False
+    where the numerator or denominator has a factor of multiplicity one that is not a
+    monomial (the product of those factors is the first part of the square-free
+    decomposition, cheaper than the factorization), so that :func:`sympy.factor` shows an
+    irreducible sum to the power one. True where that cannot be read off."""
+    for part in sp.fraction(ratio):
+        if part.is_number:
+            continue
+        try:
+            poly = sp.Poly(part)
+        except (sp.PolynomialError, sp.GeneratorsNeeded):
+            return True
+        if not all(p.is_monomial for p, k in poly.sqf_list()[1] if k == 1):
+            return False
+    return True
 
 
 def _entries(expr) -> list:

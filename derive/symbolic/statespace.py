@@ -9,6 +9,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from .charpoly import LAMBDA, delays_in
+from .zero import is_zero
 
 
 @dataclass(frozen=True)
@@ -257,7 +258,7 @@ def reduce_inputs_outputs(real: Realization, b: sp.Matrix, c: sp.Matrix) -> tupl
     output that sees the cyclic coordinate has no value in the quotient: ValueError)."""
     _, steps = _quotients([real.matrix] + [a for a, _ in real.delayed])
     for l_map, e, v in steps:
-        if any(sp.simplify(x) != 0 for x in c * v):
+        if not all(is_zero(x) for x in c * v):
             raise ValueError("an output depends on the cyclic coordinate that the realization removes")
         b, c = (l_map * b).applyfunc(sp.cancel), (c * e.T).applyfunc(sp.cancel)
     return b, c

@@ -45,9 +45,10 @@ def vanishes_modulo_square_roots(expr) -> bool:
     variable r (an odd power √b^p becomes r^p), the numerator of the rational function
     (over ℤ, every other atom an indeterminate of its own) is reduced modulo r² − b of
     each radicand (those relations, their leading terms r² coprime, are a Gröbner basis
-    with the r's first, so the remainder is the normal form). A zero remainder makes the
-    numerator a multiple of the relations, so it vanishes at r = √b: True proves 0; False
-    says nothing (roots of other kinds, nested roots, inexact coefficients): ask
+    with the r's first, so the remainder is the normal form); the numerator goes to the ring
+    by the ring's own arithmetic (:func:`_fraction`), never expanded as an expression. A zero
+    remainder makes the numerator a multiple of the relations, so it vanishes at r = √b:
+    True proves 0; False says nothing (roots of other kinds, nested roots, inexact coefficients): ask
     :func:`sympy.simplify` then."""
     expr = sp.sympify(expr)
     if expr == 0:
@@ -59,14 +60,47 @@ def vanishes_modulo_square_roots(expr) -> bool:
     roots = [sp.Dummy(f"r{i}") for i in range(len(radicands))]
     numerator = sp.numer(sp.together(expr.xreplace({a: roots[radicands.index(a.base)]**a.exp.p for a in halves})))
     others = sorted((numerator.free_symbols - set(roots)) | numerator.atoms(sp.Function), key=sp.default_sort_key)
+    ring, *gens = sp.polys.rings.ring([*roots, *others], sp.ZZ, sp.polys.orderings.lex)
+    atoms = dict(zip([*roots, *others], gens))
     try:
-        gens = [*roots, *others]
-        numerator = sp.Poly(numerator, *gens, domain=sp.ZZ)
-        relations = [sp.Poly(r**2 - b, *gens, domain=sp.ZZ) for r, b in zip(roots, radicands)]
-    except (sp.PolynomialError, sp.CoercionFailed):
+        numerator, _ = _fraction(numerator, atoms, ring)
+        radicands = [_fraction(b, atoms, ring) for b in radicands]
+    except ValueError:
         return False
-    _, remainder = sp.reduced(numerator, relations, *gens)
-    return remainder.is_zero
+    if any(d != 1 for _, d in radicands):
+        return False
+    return numerator.rem([r**2 - b for r, (b, _) in zip(gens, radicands)]) == 0
+
+
+def _fraction(expr, gens: dict, ring) -> tuple:
+    """``expr`` as a numerator and a denominator in ``ring`` (polynomials over ℤ in the
+    atoms ``gens``), built by the ring's arithmetic node by node (the expression tree is
+    never expanded as expressions; no common factors are cancelled, and a multiple of a
+    numerator vanishes where it does). ValueError where a node is not rational in the
+    atoms over ℚ."""
+    if expr in gens:
+        return gens[expr], ring.one
+    if expr.is_Rational:
+        return ring(expr.p), ring(expr.q)
+    if expr.is_Add or expr.is_Mul:
+        parts = [_fraction(a, gens, ring) for a in expr.args]
+        if expr.is_Mul:
+            numerator, denominator = ring.one, ring.one
+            for n, d in parts:
+                numerator, denominator = numerator * n, denominator * d
+            return numerator, denominator
+        numerator, denominator = parts[0]
+        for n, d in parts[1:]:
+            if d == denominator:
+                numerator += n
+            else:
+                numerator, denominator = numerator * d + n * denominator, denominator * d
+        return numerator, denominator
+    if expr.is_Pow and expr.exp.is_Integer:
+        n, d = _fraction(expr.base, gens, ring)
+        e = int(expr.exp)
+        return (n**e, d**e) if e >= 0 else (d**-e, n**-e)
+    raise ValueError(f"not rational in the atoms: {expr}")
 
 
 def vanishes_with_square_roots(expr) -> bool:

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from ...symbolic import zero
 from ...symbolic.declarations import Certificate, Formula
 from .modes import Modes, modal_form
 from .parameters import GAIN, PHYSICAL
@@ -61,12 +62,13 @@ def formulas(lp: Loop, md: Modes) -> list[Formula]:
         Formula("B", "(10)-(12)", "Feedback matrix B: M x'' + K x + (P - 1) B x_m = 0", feedback),
         Formula("closed", "(12)", "Deviation equations of the closed loop, left side", lp.closed),
         Formula("omega_sq", "(13)", "Natural frequencies squared, roots of det(K - w M) = 0",
-                [sp.simplify(wr) for wr in w_roots]),
+                list(w_roots)),  # the forms of modes.modal_form (the lower without cancellation)
         Formula("d", "(13)", "d_i = 1/(sqrt(M) |Phi_2i|) of the mass-normalized modes", d),
         Formula("R_modal", "(13)", "R = Phi^T B Phi in the modal parameters", r_modal),
     ]
     for key, expr in (("omega_n1", modal[om1]), ("omega_n2", modal[om2]), ("d1", d[0]), ("d2", d[1])):
-        formulas.append(Formula(f"value_{key}", "(16)", f"{key} for (15)", expr.subs(values)))
+        # The values all at once (xreplace: the same numbers as subs, without its rebuild per symbol).
+        formulas.append(Formula(f"value_{key}", "(16)", f"{key} for (15)", expr.xreplace(values)))
     return formulas
 
 
@@ -84,13 +86,13 @@ def certificates(lp: Loop, md: Modes) -> list[Certificate]:
         Certificate("(13)", "two distinct natural frequencies: the discriminant is a sum of squares",
                     sp.expand(disc - sum_of_squares) == 0, f"discriminant = {sum_of_squares}"),
         Certificate("(13)", "w1 < (k + ks)/m < w2, so the actuator components of the modes oriented "
-                    "with workpiece component > 0 have signs +, -", sp.simplify(between + ks**2) == 0,
+                    "with workpiece component > 0 have signs +, -", zero.is_zero(between + ks**2),
                     f"det(K - w M) at w = (k + ks)/m is {between}"),
         Certificate("(13)-(14)", "Phi^T M Phi = I and Phi^T K Phi = diag(w1, w2)", unit_modes,
                     "entries reduced with Vieta's formulas (symmetric) or modulo det(K - w M) (one root)"),
         Certificate("(13)", "Phi^T B Phi equals R of (13) in terms of omega_n1, omega_n2, d1, d2", r_exact,
                     "k_s (1 - a_j) = M omega_nj^2 by the choice a_j = 1 - M omega_nj^2/k_s; cancelled entry by entry"),
-        Certificate("(13)", "R has rank one: det R = 0", sp.simplify(r_modal.det()) == 0,
+        Certificate("(13)", "R has rank one: det R = 0", zero.is_zero(r_modal.det()),
                     "det of R in the modal parameters"),
         Certificate("(13)", "1/d1^2 + 1/d2^2 = 1 (M Phi Phi^T = M M^-1, actuator entry)", d_sum_ok,
                     "reduced with Vieta's formulas"),

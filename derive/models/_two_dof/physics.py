@@ -68,7 +68,8 @@ def loop() -> Loop:
     equilibrium = mechanics.stationary_motion(closed, {q1: q10 + 0 * t, q2: q20 + 0 * t}, [q10, q20])
     q0 = {q1: equilibrium[q10], q2: equilibrium[q20]}
     # (3): (1) at rest, with the actuator force that (2) gives at the equilibrium.
-    q_rest = sp.simplify(control(sensor(q1, q2)).subs(q0))
+    # A rational function of the parameters: cancel reduces it (to F_d, simplify's answer).
+    q_rest = sp.cancel(control(sensor(q1, q2)).subs(q0))
     at_rest = stiffness * sp.Matrix([q10, q20]) - sp.Matrix([0, q_rest])
 
     # (5)–(12): deviations x, y and the measured deviations x_m, y_m kept apart.

@@ -74,7 +74,7 @@ def deviation(ph: Physics, st: Stationary) -> Deviation:
     lag_rows = [sp.cancel(charpoly.replace_delays(k_exact[i, :], LAG) * (1 + lam * T_) - k_lag[i, :])
                 for i, T_ in ((3, T1), (4, T2))]
     lag_is_model = all(r == sp.zeros(1, 5) for r in lag_rows) and k_exact[:3, :] == k_lag[:3, :]
-    f8 = sp.Poly(charpoly.expanded_determinant(k_lag), lam)
+    f8 = charpoly.determinant_polynomial(k_lag, lam)
     return Deviation(lag=dev_lag, k_lag=k_lag, k_exact=k_exact, lag_is_model=lag_is_model, f8=f8)
 
 

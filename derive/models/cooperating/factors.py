@@ -53,7 +53,7 @@ def factors(sc: Scaled) -> Factors:
     blocks = symmetry.blocks(sc.k17, PAIRS, NAMES)
     c5, f5 = symmetry.primitive(charpoly.expanded_determinant(blocks.plus), lam)
     c3, f3 = symmetry.primitive(charpoly.expanded_determinant(blocks.minus), lam)
-    f8 = sp.Poly(charpoly.expanded_determinant(sc.k17), lam)
+    f8 = charpoly.determinant_polynomial(sc.k17, lam)
     f8_constant = sp.cancel(f8.LC() / (f3.LC() * f5.LC()))
     f8_is_product = sp.expand(f8.as_expr() - f8_constant * f3.as_expr() * f5.as_expr()) == 0
     f3c, f5c, f8c = ([sp.expand(c) for c in p.all_coeffs()] for p in (f3, f5, f8))

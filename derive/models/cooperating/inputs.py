@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...symbolic import charpoly, mechanics, statespace
+from ...symbolic import charpoly, mechanics, statespace, zero
 from .deviation import Equal, Stationary
 from .factors import NAMES
 from .parameters import MODEL
@@ -48,12 +48,12 @@ def inputs(ph: Physics, st: Stationary, eq: Equal, sc: Scaled) -> Inputs:
     force_scale = sc.row_scales[0]
     k_forced = charpoly.nondimensional_matrix(k_dim, sc.time_scale, [*sc.scales, force_scale], sc.groups,
                                               sc.eliminate, row_scales=sc.row_scales)
-    if (k_forced[:, :5] - sc.k17_exact).applyfunc(sp.simplify) != sp.zeros(5, 5):
+    if not all(zero.is_zero(e) for e in k_forced[:, :5] - sc.k17_exact):
         raise ValueError("the forced characteristic matrix is not that of (17)")
     delay = sp.exp(-lam * tau)
     column = [sp.expand(g) for g in k_forced[:, 5]]
     under = sp.Matrix([g.coeff(delay) for g in column])
-    if any(sp.simplify(g - u * delay) != 0 for g, u in zip(column, under)) or under.has(lam):
+    if not all(zero.is_zero(g - u * delay) for g, u in zip(column, under)) or under.has(lam):
         raise ValueError("the programmed force does not enter (17) under e^(-lambda tau) alone")
     c_row = charpoly.nondimensional_matrix(row, sc.time_scale, sc.scales, sc.groups, sc.eliminate,
                                            row_scales=[force_scale])

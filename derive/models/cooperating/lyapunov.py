@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...symbolic import charpoly, criteria, mechanics
+from ...symbolic import charpoly, criteria, mechanics, zero
 from .parameters import MODEL
 
 
@@ -38,7 +38,7 @@ def lyapunov(deviation, signals) -> Lyapunov:
     lyapunov = sp.Rational(1, 2) * ((y.diff(t).T * mass * y.diff(t))[0] + (y.T * stiffness * y)[0])
     accelerations = mass.LUsolve(-damping * y.diff(t) - stiffness * y)
     rate = lyapunov.diff(t).subs({q.diff(t, 2): acc for q, acc in zip(coords, accelerations)})
-    rate_ok = sp.simplify(rate + (y.diff(t).T * damping * y.diff(t))[0]) == 0
+    rate_ok = zero.is_zero(rate + (y.diff(t).T * damping * y.diff(t))[0])
     positive = {s_: sp.Symbol(s_.name, positive=True) for s_ in stiffness.free_symbols}
     checks = {
         "M": [criteria.all_terms_positive(m) for m in criteria.leading_principal_minors(mass)],

@@ -47,7 +47,8 @@ def physics() -> Physics:
     rayleigh = sp.Rational(1, 2) * (d2 * x1.diff(t)**2 + b * (x2.diff(t) - x1.diff(t))**2)
     forces = mechanics.generalized_forces(d1 * U * dx1 - F0 * dx2, [dx1, dx2])
     eom = mechanics.lagrange_equations(kinetic, [x1, x2], potential, rayleigh, forces)
-    eom = [sp.expand(e.subs(m1, sp.solve(M1 - definitions[M1], m1)[0])) for e in eom]
+    m1_of_M1 = sp.solve(M1 - definitions[M1], m1)[0]
+    eom = [sp.expand(e.subs(m1, m1_of_M1)) for e in eom]
     # Force measured by the sensor: the force of the viscoelastic element on the tool.
     force = -(sp.diff(potential, x2) + sp.diff(rayleigh, x2.diff(t)))
     # (11): U(t) = -kF (F(t - T) - Fp).

@@ -73,9 +73,14 @@ def curves(ph: two_dof.Physics, ch: Characteristic) -> Curves:
     on_sin_zero = sp.sin(omega * tau_n.subs(n, integer_n))
 
     def gain(re):
+        # On τ = nπ/ω the real part is affine in P, c1 P + c0, so P − 1 = −c0/c1 − 1; with
+        # σ = (−1)^n (σ² = 1) a denominator σ^d moves up as σ^d, the rest is factored.
         on_curve = sp.expand(re.subs(tau, integer_n * sp.pi / omega))
-        (p_sol,) = sp.solve(on_curve, P)
-        return sp.factor(sp.simplify(p_sol - 1)).subs(integer_n, n)
+        c1, c0 = sp.Poly(on_curve, P).all_coeffs()
+        sign = sp.Dummy("sign")
+        num, den = sp.fraction(sp.cancel((-c0 / c1 - 1).xreplace({(-1)**integer_n: sign})))
+        d = sp.Poly(den, sign).degree()
+        return sp.factor(num * sign**d / sp.cancel(den / sign**d)).xreplace({sign: (-1)**integer_n}).subs(integer_n, n)
 
     p_n_modal = gain(re_m)
     p_n_phys = gain(re_p)
@@ -113,7 +118,12 @@ def bands(ph: two_dof.Physics, ch: Characteristic) -> Bands:
     sensitivity = []
     for wi in (om1, om2):
         dl = (-sp.diff(D, P) / sp.diff(D, lam)).subs(P, 1).subs(lam, sp.I * wi)
-        re_dl = sp.simplify(sp.expand_complex(sp.re(sp.expand(dl))))
+        re_dl = sp.expand_complex(sp.re(sp.expand(dl)))
+        # Factored, the quotient keeps sin² + cos² of ω_ni τ as a factor: it is 1 (what simplify
+        # gives, without its search); simplify only where a cosine is left.
+        pythagoras = {sp.sin(wi * tau)**2 + sp.cos(wi * tau)**2: 1}
+        factored = sp.factor(re_dl).xreplace(pythagoras)
+        re_dl = factored if not factored.has(sp.cos) else sp.simplify(re_dl)
         sensitivity.append(re_dl)
     return Bands(no_delay=no_delay, quadratic=(c2, c1, c0), mu_disc=mu_disc, mu_squares=mu_squares, D=D,
                  sensitivity=sensitivity, band_rule=[sp.sign(e) for e in sensitivity])

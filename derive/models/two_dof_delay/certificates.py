@@ -30,10 +30,10 @@ def certificates(r: Steps) -> list[Certificate]:
                                                     - sp.expand(k_phys.det()) / (m * M)),
                     "simplified difference"),
         Certificate("(19)", "Im D(i omega) = -(P - 1) N(omega) sin(omega tau)",
-                    sp.simplify(im_p + (P - 1) * n_p.subs(lam, sp.I * omega) * sp.sin(omega * tau)) == 0,
+                    zero.is_zero(im_p + (P - 1) * n_p.subs(lam, sp.I * omega) * sp.sin(omega * tau)),
                     f"factors of Im: {', '.join(map(str, im_factors))}"),
         Certificate("(20)", "P(omega) - 1 vanishes at omega_n1, omega_n2",
-                    sp.simplify(d0_zeros_modal - (om1**2 - omega**2) * (om2**2 - omega**2)) == 0,
+                    zero.is_zero(d0_zeros_modal - (om1**2 - omega**2) * (om2**2 - omega**2)),
                     f"numerator {d0_zeros_modal}; physical zeros {len(zeros)} roots of D0(i omega)"),
         Certificate("(20)", "the asymptote of the modal form is omega^2 = k/m", bool(modal_asym_check),
                     "denominator root in omega_n1, omega_n2, d1, d2 simplified with (13)"),
@@ -42,10 +42,10 @@ def certificates(r: Steps) -> list[Certificate]:
         Certificate("(17)", "tau = 0: the quadratic in lambda^2 has discriminant (M(k+ks) - P ks m)^2 "
                     "+ 4 P m M ks^2 and sum of roots -(M(k+ks) + P ks m)/(m M)",
                     sp.expand(mu_disc - mu_squares) == 0
-                    and sp.simplify(c1 / c2 - (M * (k + ks) + P * ks * m) / (m * M)) == 0,
+                    and zero.is_zero(c1 / c2 - (M * (k + ks) + P * ks * m) / (m * M)),
                     "so for P > 0 both lambda^2 are real and negative: marginal stability, no decay"),
         Certificate("(17)", "at P = 1 the roots are +-i omega_n1, +-i omega_n2 for every tau",
-                    sp.simplify(D.subs(P, 1) - (lam**2 + om1**2) * (lam**2 + om2**2)) == 0,
+                    zero.is_zero(D.subs(P, 1) - (lam**2 + om1**2) * (lam**2 + om2**2)),
                     "D(lambda) at P = 1 is (lambda^2 + omega_n1^2)(lambda^2 + omega_n2^2)"),
-        Certificate("(19)", "sin(omega tau_n) = 0 for integer n", sp.simplify(on_sin_zero) == 0, str(on_sin_zero)),
+        Certificate("(19)", "sin(omega tau_n) = 0 for integer n", zero.is_zero(on_sin_zero), str(on_sin_zero)),
     ]
