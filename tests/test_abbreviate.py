@@ -51,3 +51,18 @@ def test_latex_prints_what_sympy_prints_without_asking_about_constant_exponents(
         assert abbreviate.latex(expr) == sp.latex(expr)
     clash = sp.Symbol("m") * sp.exp(-m)  # two symbols named m: printed as they are
     assert abbreviate.latex(clash) == sp.latex(clash)
+
+
+def test_latex_of_max_min_relations_and_bound_symbols_is_sympys():
+    """The plain rebuild builds Max, Min and relations unevaluated and every subexpression once
+    (abbreviate._plain, the printer's memo); a bound symbol (an integral's variable) goes the
+    xreplace way. Every text equals sp.latex, for the whole and for each subexpression."""
+    m, c, h, k = sp.symbols("m c h k", positive=True)
+    t = sp.Symbol("t", positive=True)
+    inner = sp.Max(c * h / m - 1, sp.sqrt(k / m)) + sp.Min(h, 1 / c)
+    exprs = [inner, sp.Piecewise((inner**2, c * h > m), (sp.exp(-h / m), True)), sp.Lt(inner, k * h),
+             sp.Integral(sp.exp(-c * t / m), (t, 0, h)) + t, sp.ImmutableMatrix([[inner, h], [1 / k, m]])]
+    for expr in exprs:
+        assert abbreviate.latex(expr) == sp.latex(expr)
+        for sub in sp.preorder_traversal(expr):
+            assert abbreviate.latex(sub) == sp.latex(sub)

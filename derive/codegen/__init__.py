@@ -90,7 +90,10 @@ def _guarded(expr, condition):
             args[0] = _safe(args[0], condition, GUARD_SAFE[expr.func])
     if all(new is old for new, old in zip(args, expr.args)):
         return expr
-    if isinstance(expr, (sp.Max, sp.Min)):  # its arguments compared already; guarded ones compare alike
+    if isinstance(expr, (sp.Max, sp.Min)) or expr.is_Relational:
+        # its arguments compared already (a relation in the tree is one SymPy left undecided); a guarded
+        # argument is the same value with no more known of it (Guarded is known real at most), so it
+        # compares alike, and the comparison of large polynomials is most of the cost of a rebuild
         return expr.func(*args, evaluate=False)
     return expr.func(*args)
 
@@ -388,8 +391,15 @@ def casadi_guess(crossing: Crossing) -> tuple[str, sp.Symbol, sp.Expr] | None:
     out = next(o for o in crossing.outputs if o.name == crossing.casadi_guess)
     omega = next(s for s in crossing.symbols()[1::2] if out.expr.has(s))
     guess = sp.Symbol(f"{out.name}_guess", real=True)
-    (solution,) = sp.solve(sp.Eq(out.expr, guess), omega)
-    return guess.name, omega, solution
+    return guess.name, omega, _solved(out.expr, omega, guess)
+
+
+@functools.lru_cache(maxsize=64)
+def _solved(expr: sp.Expr, omega: sp.Symbol, value: sp.Symbol) -> sp.Expr:
+    """The one solution of expr = value for omega (once per process: the CasADi code and the
+    manifest both ask)."""
+    (solution,) = sp.solve(sp.Eq(expr, value), omega)
+    return solution
 
 
 def crossing_guess(crossing: Crossing, forms: tuple[GainDelay, ...]) -> tuple[str, sp.Symbol, sp.Expr] | None:
@@ -435,8 +445,8 @@ def _crossing_view(model: str, crossing: Crossing, forms: tuple[GainDelay, ...],
     view["method_text"] += backend.text(PAIRS_TEXT) if view["pairs"] else ""
     for o, exact in zip(view["outputs"], kern.exact_outputs):
         o["pair_code"] = _pair_code(model, backend, exact, o["code"][0])
-    guess = crossing_guess(crossing, forms)
-    if guess is not None and backend.name == "casadi":
+    guess = crossing_guess(crossing, forms) if backend.name == "casadi" else None
+    if guess is not None:
         name, omega, solution = guess
         side = "plus" if crossing.solve == "gain" and "plus" in sides else "minus"
         unknowns = pairs[side] if crossing.solve == "gain" else crossing.symbols()
@@ -505,7 +515,7 @@ def _array_view(backend: Backend, stem: str, name: str, coeffs: tuple[sp.Expr, .
 def _helper_names(entries: tuple[str, ...]) -> list[str]:
     """The helpers of :mod:`derive.gain_delay` the ``entries`` need (their closure under
     references), in the module's order."""
-    tree = ast.parse(inspect.getsource(gain_delay))
+    tree = _module_tree()
     nodes = {}
     for node in tree.body:
         if isinstance(node, ast.FunctionDef):
@@ -527,8 +537,16 @@ def _helper_names(entries: tuple[str, ...]) -> list[str]:
     return [n for n in gain_delay.GENERATED if n in wanted]
 
 
+@functools.cache
+def _module_tree() -> ast.Module:
+    """The syntax tree of :mod:`derive.gain_delay` (parsed once per process)."""
+    return ast.parse(inspect.getsource(gain_delay))
+
+
+@functools.cache
 def python_helpers(entries: tuple[str, ...]) -> str:
-    """Source of the helpers the ``entries`` need: constants by value, functions verbatim."""
+    """Source of the helpers the ``entries`` need: constants by value, functions verbatim
+    (once per process and ``entries``: every model with crossing searches embeds them)."""
     chunks = []
     for name in _helper_names(entries):
         value = getattr(gain_delay, name)

@@ -52,15 +52,53 @@ def _ordered_terms(expr, order) -> tuple:
     return tuple(expr.as_ordered_terms(order=order))
 
 
+@functools.lru_cache(maxsize=1 << 16)
+def ordered_factors(expr) -> tuple:
+    """The factors of a product in SymPy's printing order (``as_ordered_factors``), found once per
+    product for every printer."""
+    return tuple(expr.as_ordered_factors())
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _holds_re(expr) -> bool:
+    """Whether ``expr`` holds a ``re(...)`` (remembered per subexpression and shared by every printer)."""
+    return isinstance(expr, sp.re) or any(_holds_re(a) for a in expr.args if not a.is_Atom)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _printed(printer, expr) -> str:
+    return super(OrderedOnce, printer).doprint(expr)
+
+
 class OrderedOnce:
     """The terms of a sum in SymPy's printing order, found once per sum and order and shared by
-    every printer (each backend prints the same temporaries; ordering is most of printing's cost)."""
+    every printer (each backend prints the same temporaries; ordering is most of printing's cost);
+    an expression printed once per printer (the same conditions recur in every function of a
+    model, the same expressions in the searches' and crossings' views)."""
 
     def _as_ordered_terms(self, expr, order=None):
         order = order or self.order
         if order in ("old", "none"):
             return super()._as_ordered_terms(expr, order)
         return list(_ordered_terms(expr, order))
+
+    def doprint(self, expr, assign_to=None):
+        if assign_to is None and isinstance(expr, sp.Basic):
+            try:
+                return _printed(self, expr)
+            except TypeError:  # unhashable (a mutable matrix)
+                pass
+        return super().doprint(expr, assign_to)
+
+    def _handle_UnevaluatedExpr(self, expr):
+        """SymPy's removal of ``re`` around UnevaluatedExpr, skipped where there is no ``re``
+        (its ``replace`` walks the whole tree and gives it back unchanged there)."""
+        try:
+            if not _holds_re(expr):
+                return expr
+        except TypeError:  # unhashable (a mutable matrix)
+            pass
+        return super()._handle_UnevaluatedExpr(expr)
 
 
 class DoubleConstants:

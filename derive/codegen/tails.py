@@ -187,7 +187,13 @@ def exact(expr):
 
 def lower(expr):
     """``expr`` with every :class:`Tail` as the Piecewise the printers print (:meth:`Tail.lowered`)."""
-    return expr.xreplace({t: t.lowered() for t in expr.atoms(Tail)})
+    return expr.xreplace({t: _lowered(t) for t in expr.atoms(Tail)})
+
+
+@functools.lru_cache(maxsize=4096)
+def _lowered(tail: Tail) -> sp.Expr:
+    """:meth:`Tail.lowered`, built once per tail (the entries of a pencil share their tails)."""
+    return tail.lowered()
 
 
 def accurate(expr):

@@ -8,6 +8,7 @@ from __future__ import annotations
 import functools
 
 import sympy as sp
+from sympy.printing.latex import LatexPrinter
 
 LINE = 320
 """Characters of LaTeX per line of the abbreviated form."""
@@ -22,7 +23,8 @@ def latex(expr) -> str:
     answer is the same and the costly question is not asked (of examples/force_pi_sampled.py's
     report 65 of 335 profile seconds). Printing reads names, never assumptions; where two
     symbols share a name the expression is printed as it is. Printed once per expression
-    (the abbreviation measures every node, the report prints the whole again)."""
+    (the abbreviation measures every node, the report prints the whole again), and each
+    subexpression once (:class:`_Latex`, :func:`_plain`)."""
     try:
         return _latex_once(expr)
     except TypeError:  # unhashable (a mutable matrix)
@@ -37,11 +39,61 @@ def _latex_once(expr) -> str:
 def _latex_uncached(expr) -> str:
     symbols = getattr(expr, "free_symbols", set())
     names = {s.name for s in symbols}
-    plain = {s: sp.Symbol(s.name) for s in symbols
-             if type(s) is sp.Symbol and s.is_commutative and s.assumptions0 != {"commutative": True}}
-    if not plain or len(names) != len(symbols):
-        return sp.latex(expr)
-    return sp.latex(expr.xreplace(plain))
+    if not any(_assumed(s) for s in symbols) or len(names) != len(symbols):
+        return _PRINTER.doprint(expr)
+    matrix = isinstance(expr, sp.MatrixBase)
+    if frozenset().union(*map(_symbols, expr if matrix else [expr])) == symbols:  # none bound: _plain is xreplace
+        return _PRINTER.doprint(expr.applyfunc(_plain) if matrix else _plain(expr))
+    return _PRINTER.doprint(expr.xreplace({s: sp.Symbol(s.name) for s in symbols if _assumed(s)}))
+
+
+def _assumed(symbol) -> bool:
+    """Whether ``symbol`` is a commutative :class:`~sympy.Symbol` that carries assumptions."""
+    return type(symbol) is sp.Symbol and symbol.is_commutative and symbol.assumptions0 != {"commutative": True}
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _symbols(expr) -> frozenset:
+    """Every symbol in ``expr``, bound ones too (remembered per subexpression)."""
+    if isinstance(expr, sp.Symbol):
+        return frozenset((expr,))
+    return frozenset().union(*(_symbols(a) for a in expr.args if isinstance(a, sp.Basic)))
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _plain(expr):
+    """``expr.xreplace`` of every symbol with assumptions by a plain one of its name, remembered per
+    subexpression (the abbreviation asks of every node); a Max, Min or relation built unevaluated: its
+    arguments were compared when it was built (a relation in the tree is one SymPy left undecided), and
+    of plain symbols less is known, so they compare alike (the comparison, by ``factor_terms`` of their
+    differences, was most of the rebuild)."""
+    if isinstance(expr, sp.Symbol):
+        return sp.Symbol(expr.name) if _assumed(expr) else expr
+    args = tuple(_plain(a) if isinstance(a, sp.Basic) else a for a in expr.args)
+    if all(new is old for new, old in zip(args, expr.args)):
+        return expr
+    if isinstance(expr, (sp.Max, sp.Min)) or expr.is_Relational:
+        return expr.func(*args, evaluate=False)
+    return expr.func(*args)
+
+
+class _Latex(LatexPrinter):
+    """SymPy's LaTeX printer (default settings) printing each compound subexpression once: its text
+    depends on the subexpression alone where no keyword (``exp=`` of a power's base) is passed, and
+    the abbreviation prints every node and then the whole again."""
+
+    def _print(self, expr, **kwargs):
+        if kwargs or not isinstance(expr, sp.Basic) or expr.is_Atom:
+            return super()._print(expr, **kwargs)
+        return _node_latex(expr)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _node_latex(expr) -> str:
+    return super(_Latex, _PRINTER)._print(expr)
+
+
+_PRINTER = _Latex()
 
 
 class _Namer:

@@ -53,6 +53,8 @@ def _ends_in_comment(line: str, in_comment: bool) -> bool:
         if end < 0:
             return True
         line = line[end + 2:]
+    if "/*" not in line:  # no comment opens in it (most lines: tokenized only where one might)
+        return False
     return any(t.lastgroup == "comment" and not t.group().endswith("*/") for t in _TOKEN.finditer(line))
 
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
-from ...printing import DoubleConstants, OrderedOnce, positive_power
+from ...printing import DoubleConstants, OrderedOnce, ordered_factors, positive_power
 
 PYTHON_HELPERS = ("_sqrt", "_div", "_pow", "_exp", "_sinh", "_cosh")
 """The helpers of the generated Python module that printed code may call."""
@@ -46,7 +46,7 @@ class PyPrinter(OrderedOnce, DoubleConstants, PythonCodePrinter):
 
     def _print_Mul(self, expr):
         numerator, denominator = [], []
-        for factor in expr.as_ordered_factors():
+        for factor in ordered_factors(expr):
             if factor.is_Pow and factor.exp.is_Rational and factor.exp.is_negative and not factor.base.is_number:
                 denominator.append(positive_power(factor.base, -factor.exp))
             else:
