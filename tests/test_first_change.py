@@ -140,8 +140,8 @@ def test_a_cap_is_said():
     assert "at the piece count cap" in proof.reason
 
 
-def test_a_wide_ball_across_a_branch_point_refuses_rather_than_picks_a_branch():
-    flint.ctx.prec = 106
+def test_a_wide_ball_across_a_branch_point_refuses_rather_than_picks_a_branch(monkeypatch):
+    monkeypatch.setattr(flint.ctx, "prec", 106)  # restored after the test: later tests run at the default
     with pytest.raises(balls.Ambiguous):
         balls._compare("<", flint.arb(0).union(flint.arb(2)), 1)
     assert balls._compare("<", flint.arb(0).union(flint.arb(0.5)), 1) is True
