@@ -97,3 +97,16 @@ def test_against_50_digit_references_per_model(model):
     per_case = math.ceil(_slow_points() / len(cases))
     for i, (m, what, name) in enumerate(cases):
         _check(m, what, name, _run(m, what, name, per_case, 10_000 + i))
+
+
+def test_the_reference_margin_keeps_its_digits():
+    """A multiplier 5.1e-17 inside the unit circle (two_dof_sampled map at tau = 0.00538,
+    P = 0.00395, m = 0.529, M = 18822, k = 2.61e8, ks = 2285, proven stable in balls) had the
+    reference margin rho - 1 = 0 at mpmath's default 15 digits, and the certified "stable"
+    counted as wrong; at the reference's 50 digits it is -5.1e-17."""
+    import mpmath
+    with mpmath.workdps(reference.DIGITS):
+        inside = [(1 - mpmath.mpf("5.1e-17")) * mpmath.expj("0.18"), mpmath.mpc("1e-6", 0)]
+        right = [mpmath.mpc(-mpmath.mpf("3e-20"), 2)]
+    assert reference.margin("map", inside) == pytest.approx(-5.1e-17, rel=1e-9, abs=0)
+    assert reference.margin("hurwitz", right) < 0

@@ -225,11 +225,13 @@ def ambiguity(kind: str, values: list[float], joint: bool = True) -> float:
 
 def margin(kind: str, roots: list) -> float:
     """The reference's deciding quantity, negative where stable: ρ − 1 (discrete) or the
-    largest Re λ over max(1, |λ|) (continuous)."""
-    if KINDS[kind].discrete:
-        return float(max(abs(z) for z in roots) - 1)
-    worst = max(roots, key=lambda z: mpmath.re(z))
-    return float(mpmath.re(worst) / max(1, abs(worst)))
+    largest Re λ over max(1, |λ|) (continuous), computed at :data:`DIGITS` digits (at
+    mpmath's default 15, a multiplier 5e-17 inside the circle gave ρ − 1 = 0)."""
+    with mpmath.workdps(DIGITS):
+        if KINDS[kind].discrete:
+            return float(max(abs(z) for z in roots) - 1)
+        worst = max(roots, key=lambda z: mpmath.re(z))
+        return float(mpmath.re(worst) / max(1, abs(worst)))
 
 
 # ---------------------------------------------------------------- comparison
