@@ -152,6 +152,60 @@ def piece_verdict(flint, kind: str, coeffs: list) -> tuple[bool | None, str]:
     return True, ""
 
 
+CENTRED = ("hurwitz",)
+"""The kinds whose pieces are also decided in slope form in the gain (:func:`_routh_column`)."""
+
+
+def _duals(values) -> list:
+    """The duals of nested outputs in order (:func:`derive.certify._flat` of duals)."""
+    return [d for v in values for d in (_duals(v) if isinstance(v, list) else [v])]
+
+
+def _pairs(middle: list, slopes: list) -> list:
+    """The coefficients in slope form (a(m), a'(G)), the sign made that of a positive leading one."""
+    flip = -1 if certify._sign(middle[0]) < 0 else 1
+    return [(flip * c, flip * d.slope) for c, d in zip(middle, slopes)]
+
+
+def _routh_column(pairs: list, offset) -> list | None:
+    """The first column r0, r1, …, rn of the Routh array of the coefficients ``pairs`` (highest
+    power first, r0 > 0), each an enclosure over every gain g of the piece G = m + ``offset``.
+    Every quantity x is carried in slope form (x(m), s) with x(g) − x(m) ∈ s·(g − m) on G (the
+    coefficients' s their derivative over G, :func:`_pairs`), by the rules
+    uv: U·s_v + v(m)·s_u and u/w: (s_u − (u/w)(m)·s_w)/W (U, W the ranges x(m) + s·(G − m));
+    the entries are these ranges. None where a divisor's range is not proven nonzero. All
+    positive: every polynomial of the piece is Hurwitz stable (r_k = Δ_k/Δ_{k−1}). The Routh
+    entries are of the coefficients' size, so the second-order term of their slope form is
+    small where the Hurwitz minors cancel (cooperating ``lag``: Δ7 ≈ 1e6 beside a scale 1e17),
+    and where the wide balls of the minors need pieces 1e-11 of the gain wide these take
+    pieces of 1e-4 … 1e-2."""
+    def span(pair):
+        return pair[0] + pair[1] * offset
+
+    def product(u, v):
+        return u[0] * v[0], span(u) * v[1] + v[0] * u[1]
+
+    def quotient(u, w, w_span):
+        ratio = u[0] / w[0]
+        return ratio, (u[1] - ratio * w[1]) / w_span
+
+    upper, lower = pairs[0::2], pairs[1::2]
+    column = [span(upper[0])]
+    while lower:
+        divisor = span(lower[0])
+        if certify._sign(divisor) is None or certify._sign(lower[0][0]) is None:
+            return None
+        column.append(divisor)
+        ratio = quotient(upper[0], lower[0], divisor)
+        zero = (0 * lower[0][0], 0 * lower[0][1])
+        following = []
+        for j in range(1, len(upper)):
+            term = product(ratio, lower[j] if j < len(lower) else zero)
+            following.append((upper[j][0] - term[0], upper[j][1] - term[1]))
+        upper, lower = lower, following
+    return column
+
+
 class Budget:
     """The boundary pieces a cover may still try (:data:`BOUNDARY_BUDGET`), at most
     :data:`AXIS_BUDGET` per piece of the gain."""
@@ -292,8 +346,27 @@ def _crosses_not(flint, kind: str, outputs: list, pade: tuple | None, taus, fine
     return polynomial_crosses_not(flint, coefficients(flint, kind, outputs, pade), kind == "schur", finest, budget)
 
 
+def _piece(flint, kind: str, outputs: list, pade, evaluate, slopes, box, at: float) -> tuple[bool | None, str]:
+    """:func:`piece_verdict` on the ball ``outputs`` over the piece ``box``, and where it does not
+    decide and ``slopes`` is given, the Routh column in slope form about ``at``
+    (:func:`_routh_column`: all positive, the piece is stable; it never rejects one)."""
+    coeffs = coefficients(flint, kind, outputs, pade)
+    verdict, why = piece_verdict(flint, kind, coeffs)
+    if verdict is not None or slopes is None or kind not in CENTRED or len(coeffs) < 2:
+        return verdict, why
+    middle = certify._flat(evaluate(flint.arb(at), BITS))[-len(coeffs):]
+    duals = _duals(slopes(box, BITS))[-len(coeffs):]
+    if certify._sign(middle[0]) is None:
+        return verdict, why
+    column = _routh_column(_pairs(middle, duals), box - at)
+    if column is not None and all(certify._sign(r) == 1 for r in column):
+        return True, ""
+    return verdict, why
+
+
 def cover(evaluate: Callable[[object, int], list], kind: str, lo: float, hi: float, pade: tuple | None = None,
-          taus=(), max_pieces: int = MAX_PIECES, max_depth: int = MAX_DEPTH) -> IntervalProof:
+          taus=(), max_pieces: int = MAX_PIECES, max_depth: int = MAX_DEPTH,
+          slopes: Callable[[object, int], list] | None = None) -> IntervalProof:
     """The certificate that every gain of [``lo``, ``hi``] is stable: ``evaluate(gain, bits)``
     returns the outputs of the generated function in balls with the gain the ball ``gain``
     (``taus``: the delays of a delay system, ``pade``: (m, n, delays) of a Padé method).
@@ -303,6 +376,9 @@ def cover(evaluate: Callable[[object, int], list], kind: str, lo: float, hi: flo
     boundary for any gain of the piece (:func:`polynomial_crosses_not`,
     :func:`delay_crosses_not`: the roots move continuously with the gain and none comes from
     infinity, so the piece stays stable from its stable lower end); an undecided piece is halved.
+    ``slopes(gain, bits)``: the same outputs as duals with their derivative in the gain over
+    the ball ``gain`` (where given, an undecided piece is tried again with the mean-value
+    form of its Routh column, :func:`_routh_column`).
     The cover stops at the first piece proven not stable (an unstable window, ``unstable``) or
     at the piece count cap; a piece still undecided at the depth cap (or at adjacent doubles:
     a verdict change inside) is kept as ``undecided`` and the cover goes on above it, so that
@@ -326,9 +402,10 @@ def cover(evaluate: Callable[[object, int], list], kind: str, lo: float, hi: flo
             used += 1
             deepest = max(deepest, depth)
             try:
-                outputs = evaluate(flint.arb(a).union(flint.arb(b)), BITS)
+                box = flint.arb(a).union(flint.arb(b))
+                outputs = evaluate(box, BITS)
                 verdict, why = ((None, "det Delta(i omega) is not proven nonzero on the axis") if kind == "delay"
-                                else piece_verdict(flint, kind, coefficients(flint, kind, outputs, pade)))
+                                else _piece(flint, kind, outputs, pade, evaluate, slopes, box, a + 0.5 * (b - a)))
                 if verdict is None and start and left is None and kind != "pade":
                     width = (b - a) / max(abs(a), abs(b))
                     if _crosses_not(flint, kind, outputs, pade, taus, max(2.0 ** -60, FINEST * width), budget):

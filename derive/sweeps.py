@@ -423,8 +423,10 @@ def _first_change(model: str, m: Method, call: units.Call, gain: str, lower: flo
     except ValueError as error:
         return certify_interval.not_proven(lower, top, f"an end is no valid input: {error}")
     taus = [fixed[d] for d in m.delays]
-    return certify_interval.cover(_over_gain(model, _function(model, m.function), call, fixed), m.kind,
-                                  lower, top, (*m.order, taus) if m.kind == "pade" else None, taus)
+    function = _function(model, m.function)
+    return certify_interval.cover(_over_gain(model, function, call, fixed), m.kind, lower, top,
+                                  (*m.order, taus) if m.kind == "pade" else None, taus,
+                                  slopes=_slopes_over_gain(model, function, call, fixed))
 
 
 def _over_gain(model: str, function: Function, call: units.Call, fixed: dict):
@@ -447,6 +449,30 @@ def _over_gain(model: str, function: Function, call: units.Call, fixed: dict):
             inputs = {**fixed, **{o.name: v for o, v in zip(scaling.outputs, made) if o.name in names}}
         return balls.evaluator(model, function, {n: inputs[n] for n in names})(bits)
     return evaluate
+
+
+def _slopes_over_gain(model: str, function: Function, call: units.Call, fixed: dict):
+    """``slopes(gain, bits)``: the outputs of ``function`` over the ball ``gain`` as duals with their
+    derivative in the swept parameter (:func:`derive.balls.slope_evaluator`, times the call's
+    factor); None where the swept parameter reaches the method through the scaling function."""
+    from . import balls
+    entry = _model(model).scaling if call.dimensional is not None else None
+    if call.factor is None or (entry is not None and call.sweep in _function(model, entry.function).input_names):
+        return None
+    evaluate = balls.slope_evaluator(model, function, {n: fixed[n] for n in function.input_names if n != call.target},
+                                     call.target)
+
+    def slopes(g, bits: int) -> list:
+        return _per_gain(evaluate(bits, g * call.factor), call.factor)
+    return slopes
+
+
+def _per_gain(values, factor: float):
+    """Nested duals with their slopes times ``factor`` (d/d gain = factor · d/d target)."""
+    from . import duals
+    if isinstance(values, list):
+        return [_per_gain(v, factor) for v in values]
+    return duals.Dual(values.value, values.slope * factor)
 
 
 def _critical(model: str, m: Method, spec: Function, call: units.Call, gain: str, domain: str) -> dict:

@@ -31,14 +31,15 @@ def _rightmost(model: str, function: str, gain: str, g: float, params: dict, dis
     return float(np.abs(roots).max() if discrete else roots.real.max())
 
 
-def _holds(model: str, gain: str, method: str, function: str, params: dict, discrete: bool = False):
+def _holds(model: str, gain: str, method: str, function: str, params: dict, discrete: bool = False,
+           start: float = 0.0):
     found = api.critical_gain(model, gain, method=method, certify_interval=True, **params)
     proof = found.first_change
     assert proof["proven"], proof["text"]
-    assert proof["lo"] == 0.0 and proof["hi"] == found.confirmed_stable_at
-    assert proof["text"].startswith("proven: stable on [0.0, ")
+    assert proof["lo"] == start and proof["hi"] == found.confirmed_stable_at
+    assert proof["text"].startswith(f"proven: stable on [{start!r}, ")
     rng = random.Random(7)
-    for g in [proof["hi"] * rng.random() for _ in range(20)] + [proof["hi"]]:
+    for g in [start + (proof["hi"] - start) * rng.random() for _ in range(20)] + [proof["hi"]]:
         assert _rightmost(model, function, gain, g, params, discrete) < (1.0 if discrete else 0.0)
     return found
 
@@ -46,6 +47,37 @@ def _holds(model: str, gain: str, method: str, function: str, params: dict, disc
 @pytest.mark.parametrize("seed", [3, 4])
 def test_the_drill_lag_interval_below_its_edge_is_proven_stable(seed):
     _holds("drill", "f", "lag", "charpoly", _drill(seed))
+
+
+def test_the_cooperating_lag_interval_is_proven_by_the_centred_minors():
+    # degree 8: the Hurwitz minors cancel (Delta7 ~ 1e6 beside a scale 1e17); their centred forms in the gain decide
+    params = dict(alpha=0.9, beta=0.0, mu=1.0, f=0.6, v=2.0, tau=0.3)
+    _holds("cooperating", "s", "lag", "charpoly", params, start=1e-12)
+
+
+def _routh(coeffs) -> list[float]:
+    """The first column of the Routh array in double."""
+    upper, lower, column = list(coeffs[0::2]), list(coeffs[1::2]), [coeffs[0]]
+    while lower:
+        column.append(lower[0])
+        ratio = upper[0] / lower[0]
+        upper, lower = lower, [upper[j] - ratio * (lower[j] if j < len(lower) else 0.0) for j in range(1, len(upper))]
+    return column
+
+
+def test_the_routh_column_in_slope_form_encloses_it_over_the_piece():
+    base, rate = np.poly([-0.5, -1.0, -1.5 + 2j, -1.5 - 2j, -3.0]).real, np.array([0.0, 0.3, -0.2, 1.0, 0.5, -0.1])
+    flint.ctx.prec = 106
+    box, at = flint.arb(0.2).union(flint.arb(0.3)), 0.25
+    pairs = [(flint.arb(c) + at * flint.arb(r), flint.arb(r)) for c, r in zip(base, rate)]
+    column = certify_interval._routh_column(pairs, box - at)
+    assert len(column) == len(base) and all(r > 0 for r in column)
+    for g in np.linspace(0.2, 0.3, 11):
+        for enclosure, value in zip(column, _routh(base + g * rate)):
+            slack = 1e-12 * abs(value)  # the double Routh's rounding
+            assert float(enclosure.lower()) - slack <= value <= float(enclosure.upper()) + slack, (g, value)
+    unstable = [(flint.arb(c), flint.arb(0)) for c in np.poly([0.1, -1.0, -2.0])]
+    assert not all(r > 0 for r in certify_interval._routh_column(unstable, flint.arb(0)))
 
 
 @pytest.mark.parametrize("seed", [2, 6])
