@@ -206,6 +206,31 @@ def _routh_column(pairs: list, offset) -> list | None:
     return column
 
 
+def determinant_slope(rows: list, offset):
+    """The slope s of det X over the piece, det X(g) − det X(m) ∈ s·(g − m) for every g of
+    G = m + ``offset``: ``rows`` the square matrix in slope form, each entry (x(m), s_x) or
+    None (exactly 0 for every g), balls real or complex. Division-free (Laplace along the
+    rows over the column subsets, n·2^n products, no pivot to prove nonzero), with the slope
+    rule of a product uv: U·s_v + v(m)·s_u, U = u(m) + s_u·(G − m) (each partial minor's
+    range its own centred form)."""
+    size = len(rows)
+    previous = {0: (1, 0)}
+    for i in range(size):
+        current = {}
+        for subset, (below, below_slope) in previous.items():
+            for j in range(size):
+                if subset >> j & 1 or rows[i][j] is None:
+                    continue
+                value, slope = rows[i][j]
+                term = (value * below, (value + slope * offset) * below_slope + below * slope)
+                if bin(subset >> j).count("1") % 2:  # (-1)^(i + the position of j) = (-1)^(the columns above j)
+                    term = (-term[0], -term[1])
+                key = subset | 1 << j
+                current[key] = (current[key][0] + term[0], current[key][1] + term[1]) if key in current else term
+        previous = current
+    return previous.get((1 << size) - 1, (0, 0))[1]
+
+
 class Budget:
     """The boundary pieces a cover may still try (:data:`BOUNDARY_BUDGET`), at most
     :data:`AXIS_BUDGET` per piece of the gain."""
@@ -218,8 +243,11 @@ def _nonzero_on(proves: Callable[[float, float], bool], pieces: list[tuple[float
                 budget: Budget) -> bool:
     """Whether ``proves(a, b)`` holds on every piece of ``pieces`` or on the halves of one that it
     does not, down to pieces ``finest`` wide, with at most :data:`AXIS_BUDGET` tries (and what is
-    left of ``budget``)."""
-    stack, used = list(pieces), 0
+    left of ``budget``). A piece [0, b] is halved further where ``proves(0, 0)``: F(0) ≠ 0 for
+    every gain, as the constant coefficient of a root that approaches the origin with the gain
+    (cooperating as s → 0+: F(iω) ≈ c·s + i·k·ω − K·ω², so the pieces at 0 must be about
+    √(c·s/K) wide, geometric halvings; above them |F| ≈ k·ω)."""
+    stack, used, origin = list(pieces), 0, None
     while stack:
         a, b = stack.pop()
         used += 1
@@ -229,7 +257,9 @@ def _nonzero_on(proves: Callable[[float, float], bool], pieces: list[tuple[float
         if proves(a, b):
             continue
         mid = a + 0.5 * (b - a)
-        if b - a <= finest or not a < mid < b:
+        if b - a <= finest and a == 0.0 and origin is None:
+            origin = proves(0.0, 0.0)
+        if (b - a <= finest and not (a == 0.0 and origin)) or not a < mid < b:
             return False
         stack.extend([(mid, b), (a, mid)])
     return True
@@ -291,13 +321,54 @@ def matrix_crosses_not(flint, rows: list, discrete: bool, finest: float, budget:
     return _clear(flint, *certify_delay.on_axis(system), certify_delay.root_radius(flint, rows, []), finest, budget)
 
 
-def delay_crosses_not(flint, outputs: list, taus, finest: float, budget: Budget) -> bool:
+def _gain_spread(flint, middle: list, slopes: list, delays: list[float], offset):
+    """``spread(box)``: an enclosure of det Δ(λ; g) − det Δ(λ; m) for λ in the complex ball
+    ``box`` and every gain g of G = m + ``offset``: the slope of the determinant
+    (:func:`determinant_slope`) of the entries Δ(λ; m) of the system ``middle`` at the midpoint
+    (a :class:`derive.certify_delay._System`) with their slopes −A0'(G) − Σ A_k'(G) e^{−λτ_k}
+    (``slopes``: the folded derivative matrices over G), times G − m. Where the ball Δ(λ; G)
+    loses the dependency of the entries on the gain, this form shrinks quadratically with G."""
+    derivative0, derivatives = slopes[0], slopes[1]
+    size = len(derivative0)
+
+    def spread(box):
+        entries = middle.delta(box).tolist()
+        rows = [[-flint.acb(x) for x in row] for row in derivative0]
+        for a, tau in zip(derivatives, delays):
+            decay = (-box * flint.arb(tau)).exp()
+            rows = [[rows[i][j] - a[i][j] * decay for j in range(size)] for i in range(size)]
+        pairs = [[(entries[i][j], rows[i][j]) for j in range(size)] for i in range(size)]
+        return determinant_slope(pairs, offset) * offset
+    return spread
+
+
+def _on_axis_centred(flint, system, a: float, b: float):
+    """An enclosure of det Δ(iω) for ω in [a, b]: det Δ(iω_m) + s·([a, b] − ω_m), ω_m the
+    midpoint, s the slope of the determinant (:func:`determinant_slope`) of the entries
+    Δ(iω_m) with their derivatives i(I + Σ τ_k A_k e^{−iωτ_k}) over [a, b]. Where the ball
+    determinant of a box matrix overestimates (cooperating, 6 states: ±212 beside |det| = 16
+    on a piece 0.1 wide), this one shrinks quadratically with the piece."""
+    middle, box = 0.5 * (a + b), flint.arb(a).union(flint.arb(b))
+    at, over = flint.acb(0, middle), flint.acb(0, box)
+    entries = system.delta(at).tolist()
+    rate = system.eye
+    for matrix, tau in zip(system.mats, system.taus):
+        rate = rate + matrix * (tau * (-over * tau).exp())
+    rate = (rate * flint.acb(0, 1)).tolist()
+    pairs = [[None if x.is_zero() and d.is_zero() else (x, d) for x, d in zip(row, rates)]
+             for row, rates in zip(entries, rate)]
+    return system.value(at) + determinant_slope(pairs, box - middle) * (box - middle)
+
+
+def delay_crosses_not(flint, outputs: list, taus, finest: float, budget: Budget, centred: tuple | None = None) -> bool:
     """Whether no delay system of the ball matrices ``outputs`` (A0, A1, … with ``taus``) has a
     root on the imaginary axis: det Δ(iω) ≠ 0 for ω in [0, R], R the root bound of
     :func:`derive.certify_delay.root_radius` over the balls (no root with Re λ ≥ 0 beyond it),
     each piece by the enclosures of :func:`derive.certify_delay.excludes_zero` or the comparison
     with det(λI − A0) (:func:`derive.certify_delay.compared`), from the pieces of
-    :func:`derive.certify_delay.axis_pieces` (the phase of the delays resolved)."""
+    :func:`derive.certify_delay.axis_pieces` (the phase of the delays resolved); ``centred``:
+    (the ball matrices at the piece's midpoint m, their derivatives in the gain over it, G − m),
+    then also det Δ(iω; m) + the gain's spread (:func:`_gain_spread`)."""
     from . import certify_delay
     a0, mats, delays = certify_delay._folded(flint, outputs, list(taus))
     if not mats:
@@ -312,10 +383,23 @@ def delay_crosses_not(flint, outputs: list, taus, finest: float, budget: Budget)
     if len(pieces) > min(AXIS_BUDGET, budget.left):
         return False
     image, slope = certify_delay.on_axis(system)
+    spread = None
+    if centred is not None:
+        middle, derivatives, offset = centred
+        at0, at_mats, _ = certify_delay._folded(flint, middle, list(taus))
+        d0, d_mats, _ = certify_delay._folded(flint, derivatives, list(taus))
+        at_middle = certify_delay._System(flint, at0, at_mats, delays)
+        spread = _gain_spread(flint, at_middle, (d0, d_mats), delays, offset)
 
     def proves(a, b):
-        return (certify_delay.excludes_zero(flint, image, slope, a, b)
-                or certify_delay.compared(system, a, b, free) is not None)
+        if (certify_delay.excludes_zero(flint, image, slope, a, b)
+                or certify_delay.compared(system, a, b, free) is not None):
+            return True
+        if spread is None:
+            found = _on_axis_centred(flint, system, a, b)
+        else:
+            found = _on_axis_centred(flint, at_middle, a, b) + spread(flint.acb(0, flint.arb(a).union(flint.arb(b))))
+        return bool(found.is_finite() and not found.contains(0))
     return _nonzero_on(proves, pieces, finest * radius, budget)
 
 
@@ -335,12 +419,13 @@ def _start_stable(flint, evaluate, kind: str, lo: float, pade: tuple | None, tau
     return found is not None and found.stable is True
 
 
-def _crosses_not(flint, kind: str, outputs: list, pade: tuple | None, taus, finest: float, budget: Budget) -> bool:
+def _crosses_not(flint, kind: str, outputs: list, pade: tuple | None, taus, finest: float, budget: Budget,
+                 centred: Callable[[], tuple] | None = None) -> bool:
     """Whether no root reaches the boundary of the stable region for any gain of the piece (not for a
     Padé method: the boundary of its realization, 12–20 states for [1/2] … [2/2] of a 4-state system,
     costs about 0.5 s per piece in balls; its criterion alone decides)."""
     if kind == "delay":
-        return delay_crosses_not(flint, outputs, taus, finest, budget)
+        return delay_crosses_not(flint, outputs, taus, finest, budget, centred() if centred else None)
     if kind in ("eigenvalues", "map"):
         return matrix_crosses_not(flint, outputs[0], kind == "map", finest, budget)
     return polynomial_crosses_not(flint, coefficients(flint, kind, outputs, pade), kind == "schur", finest, budget)
@@ -355,13 +440,35 @@ def _piece(flint, kind: str, outputs: list, pade, evaluate, slopes, box, at: flo
     if verdict is not None or slopes is None or kind not in CENTRED or len(coeffs) < 2:
         return verdict, why
     middle = certify._flat(evaluate(flint.arb(at), BITS))[-len(coeffs):]
-    duals = _duals(slopes(box, BITS))[-len(coeffs):]
-    if certify._sign(middle[0]) is None:
+    derivatives = _slopes_or_none(slopes, box)
+    if derivatives is None or certify._sign(middle[0]) is None:
         return verdict, why
+    duals = _duals(derivatives)[-len(coeffs):]
     column = _routh_column(_pairs(middle, duals), box - at)
     if column is not None and all(certify._sign(r) == 1 for r in column):
         return True, ""
     return verdict, why
+
+
+def _centred(flint, evaluate, slopes, box, at: float) -> Callable[[], tuple | None]:
+    """(the outputs at ``at``, their derivatives in the gain over ``box``, ``box`` − ``at``),
+    evaluated when asked for."""
+    def made() -> tuple | None:
+        found = _slopes_or_none(slopes, box)
+        if found is None:
+            return None
+        derivatives = [[[x.slope for x in row] for row in matrix] for matrix in found]
+        return evaluate(flint.arb(at), BITS), derivatives, box - at
+    return made
+
+
+def _slopes_or_none(slopes, box) -> list | None:
+    """``slopes(box)``, or None where the duals cannot evaluate the function (the plain balls still decide)."""
+    from . import balls
+    try:
+        return slopes(box, BITS)
+    except balls.NotStraightLine:
+        return None
 
 
 def cover(evaluate: Callable[[object, int], list], kind: str, lo: float, hi: float, pade: tuple | None = None,
@@ -408,7 +515,8 @@ def cover(evaluate: Callable[[object, int], list], kind: str, lo: float, hi: flo
                                 else _piece(flint, kind, outputs, pade, evaluate, slopes, box, a + 0.5 * (b - a)))
                 if verdict is None and start and left is None and kind != "pade":
                     width = (b - a) / max(abs(a), abs(b))
-                    if _crosses_not(flint, kind, outputs, pade, taus, max(2.0 ** -60, FINEST * width), budget):
+                    if _crosses_not(flint, kind, outputs, pade, taus, max(2.0 ** -60, FINEST * width), budget,
+                                    _centred(flint, evaluate, slopes, box, a + 0.5 * (b - a)) if slopes else None):
                         verdict = True
             except balls.Ambiguous as error:
                 verdict, why = None, f"a case of the generated function is not decided ({error})"

@@ -49,8 +49,8 @@ def test_the_drill_lag_interval_below_its_edge_is_proven_stable(seed):
     _holds("drill", "f", "lag", "charpoly", _drill(seed))
 
 
-def test_the_cooperating_lag_interval_is_proven_by_the_centred_minors():
-    # degree 8: the Hurwitz minors cancel (Delta7 ~ 1e6 beside a scale 1e17); their centred forms in the gain decide
+def test_the_cooperating_lag_interval_is_proven_by_the_routh_column_in_slope_form():
+    # degree 8: the wide-ball Hurwitz minors cancel (Delta7 ~ 1e6 beside a scale 1e17); the Routh column in slope form decides
     params = dict(alpha=0.9, beta=0.0, mu=1.0, f=0.6, v=2.0, tau=0.3)
     _holds("cooperating", "s", "lag", "charpoly", params, start=1e-12)
 
@@ -63,6 +63,35 @@ def _routh(coeffs) -> list[float]:
         ratio = upper[0] / lower[0]
         upper, lower = lower, [upper[j] - ratio * (lower[j] if j < len(lower) else 0.0) for j in range(1, len(upper))]
     return column
+
+
+def test_the_determinant_slope_encloses_the_change_over_the_piece():
+    rng = np.random.default_rng(8)
+    base, rate = rng.normal(size=(5, 5)) + 1j * rng.normal(size=(5, 5)), rng.normal(size=(5, 5))
+    base[0, 3] = rate[0, 3] = 0.0  # an exact zero entry is skipped
+    flint.ctx.prec = 106
+    box, at = flint.arb(0.2).union(flint.arb(0.3)), 0.25
+    rows = [[None if base[i, j] == 0 else (flint.acb(base[i, j].real, base[i, j].imag) + at * flint.arb(rate[i, j]),
+                                          flint.acb(rate[i, j])) for j in range(5)] for i in range(5)]
+    slope = certify_interval.determinant_slope(rows, box - at)
+    middle = np.linalg.det(base + at * rate)
+    for g in np.linspace(0.2, 0.3, 11):
+        change = np.linalg.det(base + g * rate) - middle
+        assert (slope * (g - at)).contains(flint.acb(change.real, change.imag) + flint.acb(flint.arb(0, 1e-13),
+                                                                                            flint.arb(0, 1e-13))) \
+            or abs(g - at) < 1e-15, g
+
+
+def test_the_centred_axis_enclosure_holds_the_determinant_on_the_piece():
+    from derive import certify_delay
+    flint.ctx.prec = 106
+    a0 = [[flint.arb(x) for x in row] for row in [[0.0, 1.0, 0.0], [-2.0, -0.5, 1.0], [1.0, 0.0, -1.5]]]
+    a1 = [[flint.arb(x) for x in row] for row in [[0.0, 0.0, 0.0], [0.3, 0.0, -0.7], [0.0, 0.2, 0.0]]]
+    system = certify_delay._System(flint, a0, [a1], [0.4])
+    enclosure = certify_interval._on_axis_centred(flint, system, 0.9, 1.1)
+    assert enclosure.rad() < 0.5 * abs(system.value(flint.acb(0, 1.0)))
+    for omega in np.linspace(0.9, 1.1, 9):
+        assert enclosure.contains(system.value(flint.acb(0, float(omega)))), omega
 
 
 def test_the_routh_column_in_slope_form_encloses_it_over_the_piece():
@@ -78,6 +107,18 @@ def test_the_routh_column_in_slope_form_encloses_it_over_the_piece():
             assert float(enclosure.lower()) - slack <= value <= float(enclosure.upper()) + slack, (g, value)
     unstable = [(flint.arb(c), flint.arb(0)) for c in np.poly([0.1, -1.0, -2.0])]
     assert not all(r > 0 for r in certify_interval._routh_column(unstable, flint.arb(0)))
+
+
+def test_the_cooperating_default_method_is_proven_past_its_root_at_the_origin():
+    # exact delay: as s -> 0+ a root approaches lambda = 0 (det Delta(0) ~ c s); geometric pieces at s0 and at omega = 0
+    params = dict(alpha=1.991796786826326, beta=0.0, mu=0.8541864760721152, f=0.45918513679933554,
+                  v=2.1329633786894355, tau=0.4507606181429935)
+    found = api.critical_gain("cooperating", "s", method="exact", certify_interval=True, **params)
+    proof = found.first_change
+    assert proof["proven"] and proof["lo"] == 1e-12 and proof["hi"] == found.confirmed_stable_at, proof["text"]
+    rng = random.Random(3)
+    for g in [proof["hi"] * rng.random() for _ in range(6)]:  # the exact engine, independent of the balls
+        assert api.stability("cooperating", method="exact", s=g, **params).stable is True
 
 
 @pytest.mark.parametrize("seed", [2, 6])
