@@ -18,13 +18,16 @@ the piece is halved). The criteria, per stability kind:
   balls (:func:`derive.certify_delay.pade_exact`'s realization; its extra roots lie in the open
   left half-plane for m ≤ n ≤ m + 2).
 
-A piece [a, b] is accepted where every condition is positive; else, while every piece below
+A piece [a, b] is accepted where every condition is positive, or (``hurwitz``) where the Routh
+column in slope form in the gain is (:func:`_routh_column`: the coefficients at the midpoint
+and their derivative over the piece, ``slopes`` of :func:`cover`); else, while every piece below
 it was accepted and the verdict at ``lo`` is proven stable in balls, where no root reaches the
 boundary for any gain of the piece (:func:`polynomial_crosses_not`, :func:`matrix_crosses_not`,
 :func:`delay_crosses_not`: the boundary function — p(iω), det(iωI − A), det Δ(iω), or on the
 unit circle — proven nonzero on pieces of the boundary up to a root bound, and the degree
 constant; the roots move continuously with the gain and none comes from infinity, so the piece
-stays stable from its stable lower end). This route also covers the exact delay methods (kind
+stays stable from its stable lower end; for a delay method also by the slope forms of det Δ in
+ω and the gain, :func:`_centred_on_axis`). This route also covers the exact delay methods (kind
 ``delay``), which have no criterion. The cover fails at once where a condition is proven
 negative (no gain of the piece is stable: an unstable window, found); otherwise a piece is
 halved. Near the edge the margin goes to 0 linearly, so the accepted pieces shrink
@@ -272,15 +275,15 @@ def _horner(coeffs: list, z):
     return total
 
 
-def _clear(flint, image, slope, top: float, finest: float, budget: Budget) -> bool:
+def _clear(flint, image, slope, top: float, finest: float, budget: Budget, also=None) -> bool:
     """Whether F(t) ≠ 0 for t in [0, ``top``] (:func:`_nonzero_on` from 16 pieces; each by the
-    enclosures of :func:`derive.certify_delay.excludes_zero`)."""
+    enclosures of :func:`derive.certify_delay.excludes_zero`, or ``also(a, b)``)."""
     from . import certify_delay
     if not math.isfinite(top):
         return False
 
     def proves(a, b):
-        return certify_delay.excludes_zero(flint, image, slope, a, b)
+        return certify_delay.excludes_zero(flint, image, slope, a, b) or bool(also and also(a, b))
     return _nonzero_on(proves, [(top * k / 16, top * (k + 1) / 16) for k in range(16)], finest * top, budget)
 
 
@@ -309,16 +312,20 @@ def polynomial_crosses_not(flint, coeffs: list, discrete: bool, finest: float, b
                   lambda t: _horner(slopes, flint.acb(0, t)) * flint.acb(0, 1), top, finest, budget)
 
 
-def matrix_crosses_not(flint, rows: list, discrete: bool, finest: float, budget: Budget) -> bool:
+def matrix_crosses_not(flint, rows: list, discrete: bool, finest: float, budget: Budget,
+                       centred: tuple | None = None) -> bool:
     """Whether no matrix of the ball ``rows`` has an eigenvalue on the imaginary axis (on the
     unit circle, ``discrete``): det(λI − A) ≠ 0 for λ = iω, ω in [0, R] (R the bound of
     :func:`derive.certify_delay.root_radius`: no eigenvalue with Re λ ≥ 0 beyond), or
-    λ = e^{iθ}, θ in [0, π] (real entries: the lower halves are the conjugates)."""
+    λ = e^{iθ}, θ in [0, π] (real entries: the lower halves are the conjugates); ``centred``
+    (as for :func:`_centred_on_axis`, a delay method whose delays are all 0): on the axis also
+    by those slope forms."""
     from . import certify_delay
     system = certify_delay._System(flint, rows, [], [])
     if discrete:
         return _clear(flint, *_on_circle(flint, system.value, system.slope), math.pi, finest, budget)
-    return _clear(flint, *certify_delay.on_axis(system), certify_delay.root_radius(flint, rows, []), finest, budget)
+    return _clear(flint, *certify_delay.on_axis(system), certify_delay.root_radius(flint, rows, []), finest, budget,
+                  _centred_on_axis(flint, system, centred, []) if centred is not None else None)
 
 
 def _gain_spread(flint, middle: list, slopes: list, delays: list[float], offset):
@@ -360,6 +367,32 @@ def _on_axis_centred(flint, system, a: float, b: float):
     return system.value(at) + determinant_slope(pairs, box - middle) * (box - middle)
 
 
+def _centred_on_axis(flint, system, centred: tuple | None, taus: list) -> Callable[[float, float], bool]:
+    """``proves(a, b)``: whether det Δ(iω) ≠ 0 for ω in [a, b] and every gain of the piece by the
+    slope forms: :func:`_on_axis_centred` of the ball ``system``, or with ``centred`` (the outputs
+    at the gain's midpoint m, their derivatives in the gain over G, G − m; ``taus`` their delays)
+    that of the system at m plus the gain's spread (:func:`_gain_spread`)."""
+    from . import certify_delay
+    if centred is None:
+        def proves(a, b):
+            return _excludes(_on_axis_centred(flint, system, a, b))
+        return proves
+    middle, derivatives, offset = centred
+    a0, mats, delays = certify_delay._folded(flint, middle, taus)
+    d0, d_mats, _ = certify_delay._folded(flint, derivatives, taus)
+    at_middle = certify_delay._System(flint, a0, mats, delays)
+    spread = _gain_spread(flint, at_middle, (d0, d_mats), delays, offset)
+
+    def proves(a, b):
+        box = flint.acb(0, flint.arb(a).union(flint.arb(b)))
+        return _excludes(_on_axis_centred(flint, at_middle, a, b) + spread(box))
+    return proves
+
+
+def _excludes(ball) -> bool:
+    return bool(ball.is_finite() and not ball.contains(0))
+
+
 def delay_crosses_not(flint, outputs: list, taus, finest: float, budget: Budget, centred: tuple | None = None) -> bool:
     """Whether no delay system of the ball matrices ``outputs`` (A0, A1, … with ``taus``) has a
     root on the imaginary axis: det Δ(iω) ≠ 0 for ω in [0, R], R the root bound of
@@ -372,7 +405,11 @@ def delay_crosses_not(flint, outputs: list, taus, finest: float, budget: Budget,
     from . import certify_delay
     a0, mats, delays = certify_delay._folded(flint, outputs, list(taus))
     if not mats:
-        return matrix_crosses_not(flint, a0, False, finest, budget)
+        if centred is not None:  # every delay 0: the folded A0 at m and its derivative
+            middle, derivatives, offset = centred
+            centred = ([certify_delay._folded(flint, middle, list(taus))[0]],
+                       [certify_delay._folded(flint, derivatives, list(taus))[0]], offset)
+        return matrix_crosses_not(flint, a0, False, finest, budget, centred)
     system = certify_delay._System(flint, a0, mats, delays)
     radius = certify_delay.root_radius(flint, a0, mats)
     if not math.isfinite(radius):
@@ -383,23 +420,11 @@ def delay_crosses_not(flint, outputs: list, taus, finest: float, budget: Budget,
     if len(pieces) > min(AXIS_BUDGET, budget.left):
         return False
     image, slope = certify_delay.on_axis(system)
-    spread = None
-    if centred is not None:
-        middle, derivatives, offset = centred
-        at0, at_mats, _ = certify_delay._folded(flint, middle, list(taus))
-        d0, d_mats, _ = certify_delay._folded(flint, derivatives, list(taus))
-        at_middle = certify_delay._System(flint, at0, at_mats, delays)
-        spread = _gain_spread(flint, at_middle, (d0, d_mats), delays, offset)
+    centred_form = _centred_on_axis(flint, system, centred, list(taus))
 
     def proves(a, b):
-        if (certify_delay.excludes_zero(flint, image, slope, a, b)
-                or certify_delay.compared(system, a, b, free) is not None):
-            return True
-        if spread is None:
-            found = _on_axis_centred(flint, system, a, b)
-        else:
-            found = _on_axis_centred(flint, at_middle, a, b) + spread(flint.acb(0, flint.arb(a).union(flint.arb(b))))
-        return bool(found.is_finite() and not found.contains(0))
+        return (certify_delay.excludes_zero(flint, image, slope, a, b)
+                or certify_delay.compared(system, a, b, free) is not None or centred_form(a, b))
     return _nonzero_on(proves, pieces, finest * radius, budget)
 
 
@@ -426,7 +451,7 @@ def _crosses_not(flint, kind: str, outputs: list, pade: tuple | None, taus, fine
     costs about 0.5 s per piece in balls; its criterion alone decides)."""
     if kind == "delay":
         return delay_crosses_not(flint, outputs, taus, finest, budget, centred() if centred else None)
-    if kind in ("eigenvalues", "map"):
+    if kind in ("eigenvalues", "map"):  # the slope forms of a state matrix's det (8 states: 2^8 subsets) cost too much
         return matrix_crosses_not(flint, outputs[0], kind == "map", finest, budget)
     return polynomial_crosses_not(flint, coefficients(flint, kind, outputs, pade), kind == "schur", finest, budget)
 
