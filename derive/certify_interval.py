@@ -18,9 +18,10 @@ the piece is halved). The criteria, per stability kind:
   balls (:func:`derive.certify_delay.pade_exact`'s realization; its extra roots lie in the open
   left half-plane for m ≤ n ≤ m + 2).
 
-A piece [a, b] is accepted where every condition is positive, or (``hurwitz``) where the Routh
-column in slope form in the gain is (:func:`_routh_column`: the coefficients at the midpoint
-and their derivative over the piece, ``slopes`` of :func:`cover`); else, while every piece below
+A piece [a, b] is accepted where every condition is positive, or (``hurwitz``, ``eigenvalues``)
+where the Routh column in slope form in the gain is (:func:`_routh_column`: the coefficients,
+or the characteristic polynomial's by :func:`_charpoly_slopes`, at the midpoint and their
+derivative over the piece, ``slopes`` of :func:`cover`); else, while every piece below
 it was accepted and the verdict at ``lo`` is proven stable in balls, where no root reaches the
 boundary for any gain of the piece (:func:`polynomial_crosses_not`, :func:`matrix_crosses_not`,
 :func:`delay_crosses_not`: the boundary function — p(iω), det(iωI − A), det Δ(iω), or on the
@@ -155,7 +156,7 @@ def piece_verdict(flint, kind: str, coeffs: list) -> tuple[bool | None, str]:
     return True, ""
 
 
-CENTRED = ("hurwitz",)
+CENTRED = ("hurwitz", "eigenvalues")
 """The kinds whose pieces are also decided in slope form in the gain (:func:`_routh_column`)."""
 
 
@@ -459,20 +460,66 @@ def _crosses_not(flint, kind: str, outputs: list, pade: tuple | None, taus, fine
 def _piece(flint, kind: str, outputs: list, pade, evaluate, slopes, box, at: float) -> tuple[bool | None, str]:
     """:func:`piece_verdict` on the ball ``outputs`` over the piece ``box``, and where it does not
     decide and ``slopes`` is given, the Routh column in slope form about ``at``
-    (:func:`_routh_column`: all positive, the piece is stable; it never rejects one)."""
+    (:func:`_routh_column` of the coefficients, or of the characteristic polynomial of the
+    matrix, :func:`_charpoly_slopes`: all positive, the piece is stable; it never rejects one)."""
     coeffs = coefficients(flint, kind, outputs, pade)
     verdict, why = piece_verdict(flint, kind, coeffs)
     if verdict is not None or slopes is None or kind not in CENTRED or len(coeffs) < 2:
         return verdict, why
-    middle = certify._flat(evaluate(flint.arb(at), BITS))[-len(coeffs):]
-    derivatives = _slopes_or_none(slopes, box)
-    if derivatives is None or certify._sign(middle[0]) is None:
+    found = _slopes_or_none(slopes, box)
+    if found is None:
         return verdict, why
-    duals = _duals(derivatives)[-len(coeffs):]
-    column = _routh_column(_pairs(middle, duals), box - at)
+    offset = box - at
+    if kind == "eigenvalues":
+        middle = evaluate(flint.arb(at), BITS)[0]
+        pairs = _charpoly_slopes([[(x, d.slope) for x, d in zip(row, rates)] for row, rates in zip(middle, found[0])],
+                                 offset)
+    else:
+        middle = certify._flat(evaluate(flint.arb(at), BITS))[-len(coeffs):]
+        if certify._sign(middle[0]) is None:
+            return verdict, why
+        pairs = _pairs(middle, _duals(found)[-len(coeffs):])
+    column = _routh_column(pairs, offset)
     if column is not None and all(certify._sign(r) == 1 for r in column):
         return True, ""
     return verdict, why
+
+
+def _charpoly_slopes(rows: list, offset) -> list:
+    """The coefficients 1, c1, …, cn of det(λI − A) (highest power first) in slope form, ``rows``
+    the matrix A in slope form (a(m), s_a) as for :func:`_routh_column`: Faddeev–LeVerrier,
+    M_k = A·M_{k−1} + c_{k−1}·I, c_k = −tr(A·M_k)/k (products by the slope rule of
+    :func:`determinant_slope`, n³ a step). The characteristic polynomial of the ball matrix
+    loses the dependency of the entries on the gain; this form keeps it to first order."""
+    size = len(rows)
+
+    def product(u, v):
+        return u[0] * v[0], (u[0] + u[1] * offset) * v[1] + v[0] * u[1]
+
+    def times(left, right):
+        result = []
+        for i in range(size):
+            row = []
+            for j in range(size):
+                total = (0 * offset, 0 * offset)
+                for k in range(size):
+                    term = product(left[i][k], right[k][j])
+                    total = (total[0] + term[0], total[1] + term[1])
+                row.append(total)
+            result.append(row)
+        return result
+
+    zero = (0 * offset, 0 * offset)
+    found, applied = [(0 * offset + 1, zero[1])], [[zero] * size for _ in range(size)]  # A·M_0 = 0
+    for k in range(1, size + 1):
+        c = found[-1]
+        current = [[(x[0] + c[0], x[1] + c[1]) if i == j else x for j, x in enumerate(row)]
+                   for i, row in enumerate(applied)]  # M_k = A·M_{k−1} + c_{k−1}·I
+        applied = times(rows, current)
+        diagonal = [row[i] for i, row in enumerate(applied)]
+        total = (sum((x[0] for x in diagonal), zero[0]), sum((x[1] for x in diagonal), zero[1]))
+        found.append((-total[0] / k, -total[1] / k))
+    return found
 
 
 def _centred(flint, evaluate, slopes, box, at: float) -> Callable[[], tuple | None]:

@@ -94,6 +94,21 @@ def test_the_centred_axis_enclosure_holds_the_determinant_on_the_piece():
         assert enclosure.contains(system.value(flint.acb(0, float(omega)))), omega
 
 
+def test_the_characteristic_polynomial_in_slope_form_encloses_it_over_the_piece():
+    rng = np.random.default_rng(2)
+    base, rate = rng.normal(size=(4, 4)), rng.normal(size=(4, 4))
+    flint.ctx.prec = 106
+    box, at = flint.arb(0.2).union(flint.arb(0.3)), 0.25
+    rows = [[(flint.arb(base[i, j]) + at * flint.arb(rate[i, j]), flint.arb(rate[i, j])) for j in range(4)]
+            for i in range(4)]
+    found = certify_interval._charpoly_slopes(rows, box - at)
+    assert [float(c.mid()) for c, _ in found] == pytest.approx(np.poly(base + at * rate), rel=1e-12)
+    for g in np.linspace(0.2, 0.3, 11):
+        for (value, slope), reference in zip(found, np.poly(base + g * rate)):
+            enclosure = value + slope * (box - at)
+            assert float(enclosure.lower()) - 1e-12 <= reference <= float(enclosure.upper()) + 1e-12, g
+
+
 def test_the_routh_column_in_slope_form_encloses_it_over_the_piece():
     base, rate = np.poly([-0.5, -1.0, -1.5 + 2j, -1.5 - 2j, -3.0]).real, np.array([0.0, 0.3, -0.2, 1.0, 0.5, -0.1])
     flint.ctx.prec = 106
@@ -121,6 +136,19 @@ def test_the_cooperating_default_method_is_proven_past_its_root_at_the_origin():
         assert api.stability("cooperating", method="exact", s=g, **params).stable is True
 
 
+@pytest.mark.slow  # an 8-state matrix: Faddeev-LeVerrier in slope form on ~200 pieces, about 4 s
+def test_the_cooperating_state_matrix_is_proven_by_its_characteristic_polynomial_in_slope_form():
+    params = dict(alpha=1.991796786826326, beta=0.0, mu=0.8541864760721152, f=0.45918513679933554,
+                  v=2.1329633786894355, tau=0.4507606181429935)
+    found = api.critical_gain("cooperating", "s", method="eig", certify_interval=True, **params)
+    assert found.first_change["proven"] and found.first_change["lo"] == 1e-12, found.first_change["text"]
+    for g in np.linspace(1e-12, found.first_change["hi"], 9):
+        entries = api.evaluate("cooperating", "state_matrix", s=float(g), **params)  # "A[i,j]": value
+        size = round(len(entries) ** 0.5)
+        state = np.array([[entries[f"A[{i},{j}]"] for j in range(size)] for i in range(size)])
+        assert np.linalg.eigvals(state).real.max() < 0, g
+
+
 @pytest.mark.parametrize("seed", [2, 6])
 def test_the_act_and_wait_default_method_interval_is_proven_stable(seed):
     _holds("act_and_wait", "P", "jury", "charpoly", _act_and_wait(seed), discrete=True)
@@ -138,10 +166,9 @@ def test_a_dimensional_call_is_proven_through_the_scaling_in_balls():
 def test_the_matrix_methods_interval_is_proven_stable(seed):
     found = api.critical_gain("act_and_wait", "P", method="eig", certify_interval=True, **_act_and_wait(seed))
     assert found.first_change["proven"], found.first_change["text"]
-    if seed == 3:  # the drill's state matrix at the paper's point (at seeded ones it reaches the caps)
-        found = api.critical_gain("drill", "f", method="eig", certify_interval=True, alpha=0.5, beta=0.0, mu=0.3,
-                                  tau=0.1)
-        assert found.first_change["proven"], found.first_change["text"]
+    # the drill's state matrix: its characteristic polynomial in slope form (the ball charpoly reached the caps)
+    found = api.critical_gain("drill", "f", method="eig", certify_interval=True, **_drill(seed))
+    assert found.first_change["proven"], found.first_change["text"]
 
 
 def test_without_the_option_there_is_no_certificate():
