@@ -45,11 +45,11 @@ def _mp_winding(a0, mats, taus, radius, samples=400) -> int:
 @pytest.mark.parametrize("a, b, tau", [(0.1, -1.0, 2.0), (2.0, -1.0, 1.0),
                                        pytest.param(-1.0, -2.0, 1.0, marks=pytest.mark.slow),
                                        pytest.param(-1.0, -0.5, 4.0, marks=pytest.mark.slow)])
-def test_contour_count_matches_the_mpmath_winding_number(a, b, tau):
+def test_contour_count_matches_the_mpmath_winding_number(a, b, tau, monkeypatch):
     """x' = a x + b x(t − τ): the certified count in the right half-disk equals the
     winding number mpmath finds on the same contour."""
     a0, mats = [[a]], [[[b]]]
-    flint.ctx.prec = 53
+    monkeypatch.setattr(flint.ctx, "prec", 53)
     system = certify_delay._System(flint, [[flint.arb(a)]], [[[flint.arb(b)]]], [tau])
     radius = certify_delay.root_radius(flint, [[flint.arb(a)]], [[[flint.arb(b)]]])
     assert radius >= (abs(a) + abs(b)) / math.sin(math.pi / 2)  # the bound of the docstring, n = 1

@@ -92,12 +92,12 @@ def _stiff_system(rng):
     return a0, a1, float(rng.uniform(0.2, 3.0))
 
 
-def test_tail_changes_match_the_sampled_phase():
+def test_tail_changes_match_the_sampled_phase(monkeypatch):
     """Every arg change over a piece [a, b] that the comparison with det(λI − A0) proves
     equals the change of arg det Δ(iω) sampled densely (4000 points, numpy, unwrapped), at
     seeded stiff systems; the comparison proves most of [10, R]."""
     rng = np.random.default_rng(26)
-    flint.ctx.prec = 53
+    monkeypatch.setattr(flint.ctx, "prec", 53)
     for _ in range(4):
         a0, a1, tau = _stiff_system(rng)
         b0, b1 = ([[flint.arb(float(x)) for x in row] for row in m] for m in (a0, a1))

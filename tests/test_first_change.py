@@ -65,11 +65,11 @@ def _routh(coeffs) -> list[float]:
     return column
 
 
-def test_the_determinant_slope_encloses_the_change_over_the_piece():
+def test_the_determinant_slope_encloses_the_change_over_the_piece(monkeypatch):
     rng = np.random.default_rng(8)
     base, rate = rng.normal(size=(5, 5)) + 1j * rng.normal(size=(5, 5)), rng.normal(size=(5, 5))
     base[0, 3] = rate[0, 3] = 0.0  # an exact zero entry is skipped
-    flint.ctx.prec = 106
+    monkeypatch.setattr(flint.ctx, "prec", 106)
     box, at = flint.arb(0.2).union(flint.arb(0.3)), 0.25
     rows = [[None if base[i, j] == 0 else (flint.acb(base[i, j].real, base[i, j].imag) + at * flint.arb(rate[i, j]),
                                           flint.acb(rate[i, j])) for j in range(5)] for i in range(5)]
@@ -82,9 +82,9 @@ def test_the_determinant_slope_encloses_the_change_over_the_piece():
             or abs(g - at) < 1e-15, g
 
 
-def test_the_centred_axis_enclosure_holds_the_determinant_on_the_piece():
+def test_the_centred_axis_enclosure_holds_the_determinant_on_the_piece(monkeypatch):
     from derive import certify_delay
-    flint.ctx.prec = 106
+    monkeypatch.setattr(flint.ctx, "prec", 106)
     a0 = [[flint.arb(x) for x in row] for row in [[0.0, 1.0, 0.0], [-2.0, -0.5, 1.0], [1.0, 0.0, -1.5]]]
     a1 = [[flint.arb(x) for x in row] for row in [[0.0, 0.0, 0.0], [0.3, 0.0, -0.7], [0.0, 0.2, 0.0]]]
     system = certify_delay._System(flint, a0, [a1], [0.4])
@@ -94,10 +94,10 @@ def test_the_centred_axis_enclosure_holds_the_determinant_on_the_piece():
         assert enclosure.contains(system.value(flint.acb(0, float(omega)))), omega
 
 
-def test_the_characteristic_polynomial_in_slope_form_encloses_it_over_the_piece():
+def test_the_characteristic_polynomial_in_slope_form_encloses_it_over_the_piece(monkeypatch):
     rng = np.random.default_rng(2)
     base, rate = rng.normal(size=(4, 4)), rng.normal(size=(4, 4))
-    flint.ctx.prec = 106
+    monkeypatch.setattr(flint.ctx, "prec", 106)
     box, at = flint.arb(0.2).union(flint.arb(0.3)), 0.25
     rows = [[(flint.arb(base[i, j]) + at * flint.arb(rate[i, j]), flint.arb(rate[i, j])) for j in range(4)]
             for i in range(4)]
@@ -109,9 +109,9 @@ def test_the_characteristic_polynomial_in_slope_form_encloses_it_over_the_piece(
             assert float(enclosure.lower()) - 1e-12 <= reference <= float(enclosure.upper()) + 1e-12, g
 
 
-def test_the_routh_column_in_slope_form_encloses_it_over_the_piece():
+def test_the_routh_column_in_slope_form_encloses_it_over_the_piece(monkeypatch):
     base, rate = np.poly([-0.5, -1.0, -1.5 + 2j, -1.5 - 2j, -3.0]).real, np.array([0.0, 0.3, -0.2, 1.0, 0.5, -0.1])
-    flint.ctx.prec = 106
+    monkeypatch.setattr(flint.ctx, "prec", 106)
     box, at = flint.arb(0.2).union(flint.arb(0.3)), 0.25
     pairs = [(flint.arb(c) + at * flint.arb(r), flint.arb(r)) for c, r in zip(base, rate)]
     column = certify_interval._routh_column(pairs, box - at)
