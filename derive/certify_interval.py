@@ -171,6 +171,12 @@ def _pairs(middle: list, slopes: list) -> list:
     return [(flip * c, flip * d.slope) for c, d in zip(middle, slopes)]
 
 
+def _slope_product(u, v, offset):
+    """uv in slope form over G = m + ``offset``: (u(m)·v(m), U·s_v + v(m)·s_u), U = u(m) + s_u·(G − m)
+    the range of u, for ``u``, ``v`` each (x(m), s_x)."""
+    return u[0] * v[0], (u[0] + u[1] * offset) * v[1] + v[0] * u[1]
+
+
 def _routh_column(pairs: list, offset) -> list | None:
     """The first column r0, r1, …, rn of the Routh array of the coefficients ``pairs`` (highest
     power first, r0 > 0), each an enclosure over every gain g of the piece G = m + ``offset``.
@@ -185,9 +191,6 @@ def _routh_column(pairs: list, offset) -> list | None:
     pieces of 1e-4 … 1e-2."""
     def span(pair):
         return pair[0] + pair[1] * offset
-
-    def product(u, v):
-        return u[0] * v[0], span(u) * v[1] + v[0] * u[1]
 
     def quotient(u, w, w_span):
         ratio = u[0] / w[0]
@@ -204,7 +207,7 @@ def _routh_column(pairs: list, offset) -> list | None:
         zero = (0 * lower[0][0], 0 * lower[0][1])
         following = []
         for j in range(1, len(upper)):
-            term = product(ratio, lower[j] if j < len(lower) else zero)
+            term = _slope_product(ratio, lower[j] if j < len(lower) else zero, offset)
             following.append((upper[j][0] - term[0], upper[j][1] - term[1]))
         upper, lower = lower, following
     return column
@@ -225,8 +228,7 @@ def determinant_slope(rows: list, offset):
             for j in range(size):
                 if subset >> j & 1 or rows[i][j] is None:
                     continue
-                value, slope = rows[i][j]
-                term = (value * below, (value + slope * offset) * below_slope + below * slope)
+                term = _slope_product(rows[i][j], (below, below_slope), offset)
                 if bin(subset >> j).count("1") % 2:  # (-1)^(i + the position of j) = (-1)^(the columns above j)
                     term = (-term[0], -term[1])
                 key = subset | 1 << j
@@ -488,13 +490,10 @@ def _piece(flint, kind: str, outputs: list, pade, evaluate, slopes, box, at: flo
 def _charpoly_slopes(rows: list, offset) -> list:
     """The coefficients 1, c1, …, cn of det(λI − A) (highest power first) in slope form, ``rows``
     the matrix A in slope form (a(m), s_a) as for :func:`_routh_column`: Faddeev–LeVerrier,
-    M_k = A·M_{k−1} + c_{k−1}·I, c_k = −tr(A·M_k)/k (products by the slope rule of
-    :func:`determinant_slope`, n³ a step). The characteristic polynomial of the ball matrix
-    loses the dependency of the entries on the gain; this form keeps it to first order."""
+    M_k = A·M_{k−1} + c_{k−1}·I, c_k = −tr(A·M_k)/k (products by :func:`_slope_product`, n³ a
+    step). The characteristic polynomial of the ball matrix loses the dependency of the entries
+    on the gain; this form keeps it to first order."""
     size = len(rows)
-
-    def product(u, v):
-        return u[0] * v[0], (u[0] + u[1] * offset) * v[1] + v[0] * u[1]
 
     def times(left, right):
         result = []
@@ -503,7 +502,7 @@ def _charpoly_slopes(rows: list, offset) -> list:
             for j in range(size):
                 total = (0 * offset, 0 * offset)
                 for k in range(size):
-                    term = product(left[i][k], right[k][j])
+                    term = _slope_product(left[i][k], right[k][j], offset)
                     total = (total[0] + term[0], total[1] + term[1])
                 row.append(total)
             result.append(row)
