@@ -436,10 +436,7 @@ def _over_gain(model: str, function: Function, call: units.Call, fixed: dict):
     balls from the caller's (exact) parameters and ``gain``."""
     from . import balls
     names = function.input_names
-    entry = _model(model).scaling if call.dimensional is not None else None
-    scaling = _function(model, entry.function) if entry else None
-    if scaling is not None and call.sweep not in scaling.input_names:
-        scaling = None
+    scaling = _sweeping_scaling(model, call)
 
     def evaluate(g, bits: int) -> list:
         if scaling is None:
@@ -451,13 +448,20 @@ def _over_gain(model: str, function: Function, call: units.Call, fixed: dict):
     return evaluate
 
 
+def _sweeping_scaling(model: str, call: units.Call) -> Function | None:
+    """The model's scaling function where a dimensional call's swept parameter is one of its
+    inputs (the method's inputs then come from it), else None."""
+    entry = _model(model).scaling if call.dimensional is not None else None
+    scaling = _function(model, entry.function) if entry else None
+    return scaling if scaling is not None and call.sweep in scaling.input_names else None
+
+
 def _slopes_over_gain(model: str, function: Function, call: units.Call, fixed: dict):
     """``slopes(gain, bits)``: the outputs of ``function`` over the ball ``gain`` as duals with their
     derivative in the swept parameter (:func:`derive.balls.slope_evaluator`, times the call's
     factor); None where the swept parameter reaches the method through the scaling function."""
     from . import balls
-    entry = _model(model).scaling if call.dimensional is not None else None
-    if call.factor is None or (entry is not None and call.sweep in _function(model, entry.function).input_names):
+    if call.factor is None or _sweeping_scaling(model, call) is not None:
         return None
     evaluate = balls.slope_evaluator(model, function, {n: fixed[n] for n in function.input_names if n != call.target},
                                      call.target)
