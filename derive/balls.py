@@ -26,6 +26,7 @@ imported, only when an evaluation runs.
 from __future__ import annotations
 
 import ast
+import contextlib
 import functools
 import re
 from collections.abc import Callable
@@ -234,12 +235,21 @@ def _called(model: str, spec, bits: int, namespace: Callable[[], dict], given: C
     if code is None:
         raise NotStraightLine(f"{model}.{spec.name} is not straight-line code")
     flint = _flint()
-    saved = flint.ctx.prec
-    flint.ctx.prec = bits
-    try:
+    with precision(bits):
         space = namespace()
         exec(code, space)  # noqa: S102 -- the rewritten generated function
         return space[spec.name](**given(flint))
+
+
+@contextlib.contextmanager
+def precision(bits: int):
+    """Arb's working precision ``bits`` inside, the caller's again after: a result made
+    inside does not depend on the precision the caller has set."""
+    flint = _flint()
+    saved = flint.ctx.prec
+    flint.ctx.prec = bits
+    try:
+        yield
     finally:
         flint.ctx.prec = saved
 

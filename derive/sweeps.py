@@ -768,11 +768,12 @@ def _scaled_in_balls(model: str, call: units.Call) -> tuple[dict, object]:
 def _per_factor(lo: float, hi: float, factor) -> tuple[float, float]:
     """The swept parameter's enclosure from the method input's [lo, hi] and the linear factor
     (a double, or a ball of the scaling), rounded outward."""
-    from . import balls
+    from . import balls, edge_proof
     if balls.is_ball(factor):
         import flint  # noqa: PLC0415 -- only where an edge was proven in balls
-        ends = [flint.arb(x) / factor for x in (lo, hi)]
-        low, high = min(float(e.lower()) for e in ends), max(float(e.upper()) for e in ends)
+        with balls.precision(max(edge_proof.PRECISIONS)):
+            ends = [flint.arb(x) / factor for x in (lo, hi)]
+            low, high = min(float(e.lower()) for e in ends), max(float(e.upper()) for e in ends)
     else:
         low, high = sorted((lo / factor, hi / factor))
     return math.nextafter(low, -math.inf), math.nextafter(high, math.inf)

@@ -6,14 +6,17 @@ binary (``bytes``, e.g. a PNG, written as is); both are compared by their bytes.
 Knows no model."""
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import difflib
 import errno
 import functools
+import gc
 import glob
 import os
 import shutil
 import stat
+import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -30,15 +33,57 @@ def encoded(content: Content) -> bytes:
     return content.encode("utf-8") if isinstance(content, str) else content
 
 
+SYMPY_CACHE_SIZE = 20000
+"""Results SymPy keeps per cached function while generating (its default is 1000). A cold
+generate asks the same assumption and construction questions far more often than 1000 apart;
+with this cache it takes about a tenth less CPU time, for about 15 MB more memory. The output
+is the same."""
+
+
+def _import_sympy() -> None:
+    """Import SymPy with :data:`SYMPY_CACHE_SIZE`, which SymPy reads from the environment when it is
+    first imported (a SymPy imported earlier keeps its own size, or the caller's ``SYMPY_CACHE_SIZE``).
+    The environment is left as it was."""
+    if "sympy" in sys.modules or "SYMPY_CACHE_SIZE" in os.environ:
+        return
+    os.environ["SYMPY_CACHE_SIZE"] = str(SYMPY_CACHE_SIZE)
+    try:
+        import sympy  # noqa: F401
+    except ImportError:
+        pass
+    finally:
+        del os.environ["SYMPY_CACHE_SIZE"]
+
+
+COLLECTOR_THRESHOLD = (10000, 50, 100)
+"""Python's cyclic garbage collector thresholds while rendering (its default is (700, 10, 10)).
+A derivation allocates SymPy objects by the million and frees almost all of them by reference
+count; at the default the collector traverses the caches' live objects in about 1650 runs, 2.7 of
+52 CPU s of a cold generate under load, at this threshold in about 100 runs, 1.1 s."""
+
+
+@contextlib.contextmanager
+def _fewer_collections():
+    """:data:`COLLECTOR_THRESHOLD` inside, the caller's thresholds again after."""
+    before = gc.get_threshold()
+    gc.set_threshold(*COLLECTOR_THRESHOLD)
+    try:
+        yield
+    finally:
+        gc.set_threshold(*before)
+
+
 @functools.cache
 def _rendered(templates: str, model_file: str | None) -> tuple[tuple[str, Content], ...]:
+    _import_sympy()
     try:
         from . import outputs  # SymPy, Jinja2, Matplotlib: not needed where the derivation cache answers
     except ImportError as error:
         raise ValueError(f"generate and check need the build dependencies ({error.name} is not installed): "
                          "pip install 'forcestab[generate]'") from None
     sources = outputs.file_sources(model_file) if model_file else None
-    return tuple(outputs.render_all(Path(templates), sources).items())
+    with _fewer_collections():
+        return tuple(outputs.render_all(Path(templates), sources).items())
 
 
 def render(templates: Path | None = None, model_file: Path | None = None, cached: bool = True) -> dict[str, Content]:
