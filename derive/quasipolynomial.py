@@ -32,19 +32,28 @@ def unstable_count(values: np.ndarray, degree: int, leading: complex = 1.0) -> n
     return np.rint(degree / 2 - change / np.pi).astype(int)
 
 
-def unstable_counts_gain_delay(d, n, taus, gains, omegas, degree: int, leading: complex = 1.0,
-                               batch: int = 256) -> np.ndarray:
+def unstable_counts_gain_delay(d, n, taus, gains, omegas, degree: int, leading: complex = 1.0) -> np.ndarray:
     """Roots in the open right half-plane of D(λ) + g N(λ) e^{−λτ} at the points
     (τ, g) (broadcast arrays), from ``d`` = D(iω) and ``n`` = N(iω) on the grid
-    ``omegas`` (see :func:`unstable_count` for what the grid must resolve); evaluated
-    ``batch`` points at a time."""
+    ``omegas`` (see :func:`unstable_count` for what the grid must resolve).
+
+    :func:`unstable_count` of the values, with N(iω) e^{−iωτ} evaluated once per distinct delay
+    and the change of arg D(iω) summed from the principal arguments of the ratios of neighbouring
+    values, arg(D_{j+1} conj D_j): the unwrapped phase's increments where each is below π, as
+    :func:`unstable_count` requires of the grid."""
     taus, gains = np.broadcast_arrays(np.asarray(taus, float), np.asarray(gains, float))
     out = np.empty(taus.shape, dtype=int)
     lam = 1j * np.asarray(omegas, dtype=float)
+    d = np.asarray(d, dtype=complex)
     flat_t, flat_g, flat_o = taus.ravel(), gains.ravel(), out.reshape(-1)
-    for start in range(0, flat_t.size, batch):
-        tt, gg = flat_t[start:start + batch, None], flat_g[start:start + batch, None]
-        flat_o[start:start + batch] = unstable_count(d + gg * n * np.exp(-lam * tt), degree, leading)
+    limit = np.angle(leading) + degree * np.pi / 2
+    delays, which = np.unique(flat_t, return_inverse=True)
+    for k, tau in enumerate(delays):
+        points = np.flatnonzero(which == k)
+        values = d + flat_g[points, None] * (n * np.exp(-lam * tau))
+        change = np.angle(values[:, 1:] * values[:, :-1].conj()).sum(axis=-1)
+        tail = np.angle(np.exp(1j * (limit - np.angle(values[:, -1]))))
+        flat_o[points] = np.rint(degree / 2 - (change + tail) / np.pi).astype(int)
     return out
 
 

@@ -60,6 +60,20 @@ def test_two_dof_exact_chart_equals_the_argument_principle_of_the_study():
     assert found.summary()["stable"] > 0
 
 
+
+def test_gain_delay_counts_equal_the_unwrapped_phase_count():
+    from derive import quasipolynomial
+    omegas = np.linspace(0.0, 60.0, 6001)
+    lam = 1j * omegas
+    d, n = lam**3 + 2 * lam**2 + 3 * lam + 1, 2 * lam + 1
+    rng = np.random.default_rng(4)
+    taus = np.repeat(rng.uniform(0.0, 3.0, 40), 3)
+    gains = rng.uniform(-4.0, 12.0, taus.size)
+    found = quasipolynomial.unstable_counts_gain_delay(d, n, taus, gains, omegas, 3)
+    expected = [quasipolynomial.unstable_count(d + g * n * np.exp(-lam * t), 3) for t, g in zip(taus, gains)]
+    np.testing.assert_array_equal(found, expected)
+    assert len(set(found.tolist())) > 2
+
 def test_continuation_tracks_rather_than_rediscretizes():
     a0, a1 = physics.delay_dimensionless(**PAPER, f=2.0)
     taus = np.linspace(0.05, 2.5, 40)
