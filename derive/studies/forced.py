@@ -18,11 +18,19 @@ from ..symbolic.declarations import Derivation
 from .tables import Figure
 
 
-def _evaluate(fn, values: dict) -> dict:
-    """The outputs of a declared function at ``values`` (by name), its definitions first (SymPy, 30 digits)."""
+def _evaluate(fn, values: dict, evaluated: dict | None = None) -> dict:
+    """The outputs of a declared function at ``values`` (by name), its definitions first (SymPy, 30 digits).
+    ``evaluated`` (expression and the values of its free symbols → value) keeps the definitions already
+    evaluated for the calls that share it: a definition met again with the same values is not evaluated
+    again (the functions of one method and the points of one figure share most of theirs)."""
+    evaluated = {} if evaluated is None else evaluated
     known = {s: values[s.name] for s in _symbols(fn) if s.name in values}
     for symbol, expr in fn.definitions:
-        known[symbol] = sp.N(sp.sympify(expr).xreplace(known), 30)
+        expr = sp.sympify(expr)
+        key = (expr, frozenset((s, known[s]) for s in expr.free_symbols if s in known))
+        if key not in evaluated:
+            evaluated[key] = sp.N(expr.xreplace(known), 30)
+        known[symbol] = evaluated[key]
     out = {}
     for o in fn.outputs:
         value = sp.N(sp.sympify(o.expr).xreplace(known), 30)
@@ -40,11 +48,13 @@ def _symbols(fn) -> set:
 
 
 def _response(derivation: Derivation, method, values: dict, level: float, duration: float, inside: int,
-              disturbance: bool = False):
+              disturbance: bool = False, evaluated: dict | None = None):
     """(t, force, root rate, fitted rate) of a step ``level`` (in the method's force unit) of the
-    desired force, or of the disturbance force with ``disturbance``."""
-    mats = list(_evaluate(derivation.function(method.function), values).values())
-    io = _evaluate(derivation.function(method.forcing), values)
+    desired force, or of the disturbance force with ``disturbance``; ``evaluated``: the definitions
+    evaluated so far (:func:`_evaluate`)."""
+    evaluated = {} if evaluated is None else evaluated
+    mats = list(_evaluate(derivation.function(method.function), values, evaluated).values())
+    io = _evaluate(derivation.function(method.forcing), values, evaluated)
     n = mats[0].shape[0]
     zero = np.zeros(n)
     if method.discrete:
@@ -84,9 +94,10 @@ def step_figure(derivation: Derivation, method_name: str, points: dict, *, level
     in N over the time in ``time`` = (scale to the unit shown, its name); ``what``: the
     caption's first sentence (the model, the point, the gains)."""
     method = next(m for m in derivation.stability if m.name == method_name)
-    curves = []
+    curves, evaluated = [], {}
     for label, values in points.items():
-        t, force, root, fitted = _response(derivation, method, values, level, duration, inside, disturbance)
+        t, force, root, fitted = _response(derivation, method, values, level, duration, inside, disturbance,
+                                           evaluated)
         scale = time[0]
         curves.append((label, t * scale, force * unit, root / scale, fitted / scale))
     rates = "; ".join(f"{label}: rightmost {root:.4g}, fitted {fit:.4g} 1/{time[1]}"
