@@ -37,10 +37,8 @@ def unstable_counts_gain_delay(d, n, taus, gains, omegas, degree: int, leading: 
     (τ, g) (broadcast arrays), from ``d`` = D(iω) and ``n`` = N(iω) on the grid
     ``omegas`` (see :func:`unstable_count` for what the grid must resolve).
 
-    :func:`unstable_count` of the values, with N(iω) e^{−iωτ} evaluated once per distinct delay
-    and the change of arg D(iω) summed from the principal arguments of the ratios of neighbouring
-    values, arg(D_{j+1} conj D_j): the unwrapped phase's increments where each is below π, as
-    :func:`unstable_count` requires of the grid."""
+    :func:`unstable_count` of the values, with N(iω) e^{−iωτ} evaluated once per distinct delay and
+    the unwrapped phase counted rather than summed (:func:`_phase_change`)."""
     taus, gains = np.broadcast_arrays(np.asarray(taus, float), np.asarray(gains, float))
     out = np.empty(taus.shape, dtype=int)
     lam = 1j * np.asarray(omegas, dtype=float)
@@ -50,11 +48,27 @@ def unstable_counts_gain_delay(d, n, taus, gains, omegas, degree: int, leading: 
     delays, which = np.unique(flat_t, return_inverse=True)
     for k, tau in enumerate(delays):
         points = np.flatnonzero(which == k)
-        values = d + flat_g[points, None] * (n * np.exp(-lam * tau))
-        change = np.angle(values[:, 1:] * values[:, :-1].conj()).sum(axis=-1)
-        tail = np.angle(np.exp(1j * (limit - np.angle(values[:, -1]))))
+        change, last = _phase_change(d + flat_g[points, None] * (n * np.exp(-lam * tau)))
+        tail = np.angle(np.exp(1j * (limit - last)))
         flat_o[points] = np.rint(degree / 2 - (change + tail) / np.pi).astype(int)
     return out
+
+
+def _phase_change(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(Δ, arg of the last value) along the last axis of ``values``, Δ the change of the unwrapped phase
+    (np.unwrap of np.angle) where every step turns by less than π: the principal arguments of the ends
+    (a zero imaginary part taken as +0) and 2π for each step that crosses the negative real axis, which
+    is a step between the closed upper half-plane (Im ≥ 0) and the open lower one turning through π:
+    anticlockwise from above (Im(v_{j+1} conj v_j) > 0) or clockwise from below (< 0)."""
+    imag, real = values.imag, values.real
+    lower = imag < 0
+    first, last = np.arctan2(imag[..., 0] + 0.0, real[..., 0]), np.arctan2(imag[..., -1] + 0.0, real[..., -1])
+    down = ~lower[..., :-1] & lower[..., 1:]
+    row, step = np.nonzero(down | (lower[..., :-1] & ~lower[..., 1:]))
+    turn = imag[row, step + 1] * real[row, step] - real[row, step + 1] * imag[row, step]
+    crossings = np.zeros(values.shape[0])
+    np.add.at(crossings, row, np.where(down[row, step], 1.0 * (turn > 0), -1.0 * (turn < 0)))
+    return last - first + 2 * np.pi * crossings, last
 
 
 PHASE_STEP = np.pi / 4
