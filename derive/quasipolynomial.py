@@ -32,10 +32,12 @@ def unstable_count(values: np.ndarray, degree: int, leading: complex = 1.0) -> n
     return np.rint(degree / 2 - change / np.pi).astype(int)
 
 
-def unstable_counts_gain_delay(d, n, taus, gains, omegas, degree: int, leading: complex = 1.0) -> np.ndarray:
+def unstable_counts_gain_delay(d, n, taus, gains, omegas, degree: int, leading: complex = 1.0,
+                               batch: int = 256) -> np.ndarray:
     """Roots in the open right half-plane of D(λ) + g N(λ) e^{−λτ} at the points
     (τ, g) (broadcast arrays), from ``d`` = D(iω) and ``n`` = N(iω) on the grid
-    ``omegas`` (see :func:`unstable_count` for what the grid must resolve).
+    ``omegas`` (see :func:`unstable_count` for what the grid must resolve); evaluated
+    at most ``batch`` points at a time.
 
     :func:`unstable_count` of the values, with N(iω) e^{−iωτ} evaluated once per distinct delay and
     the unwrapped phase counted rather than summed (:func:`_phase_change`)."""
@@ -47,10 +49,12 @@ def unstable_counts_gain_delay(d, n, taus, gains, omegas, degree: int, leading: 
     limit = np.angle(leading) + degree * np.pi / 2
     delays, which = np.unique(flat_t, return_inverse=True)
     for k, tau in enumerate(delays):
-        points = np.flatnonzero(which == k)
-        change, last = _phase_change(d + flat_g[points, None] * (n * np.exp(-lam * tau)))
-        tail = np.angle(np.exp(1j * (limit - last)))
-        flat_o[points] = np.rint(degree / 2 - (change + tail) / np.pi).astype(int)
+        delayed = n * np.exp(-lam * tau)
+        at = np.flatnonzero(which == k)
+        for points in np.array_split(at, -(-at.size // batch)):
+            change, last = _phase_change(d + flat_g[points, None] * delayed)
+            tail = np.angle(np.exp(1j * (limit - last)))
+            flat_o[points] = np.rint(degree / 2 - (change + tail) / np.pi).astype(int)
     return out
 
 
