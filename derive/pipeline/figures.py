@@ -16,10 +16,13 @@ import contextlib
 import io
 
 import matplotlib
+import matplotlib.axis
+import matplotlib.lines
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure as MplFigure
+from matplotlib.markers import MarkerStyle
 from matplotlib.mathtext import MathTextParser
 from matplotlib.ticker import Locator
 from PIL import Image, PngImagePlugin
@@ -90,16 +93,77 @@ def _parse_once(parser, s, dpi, prop, antialiased, load_glyph_flags):
     return _parsed[key]
 
 
+_shared_markers: dict[tuple, MarkerStyle] = {}
+
+
+class _SharedMarkerStyle(MarkerStyle):
+    """What :mod:`matplotlib.lines` makes a line's marker with while a figure is rendered: a
+    ``MarkerStyle`` is immutable, so a copy of one (``Line2D.update_from``, which every new tick
+    goes through, copies by ``deepcopy``) is the same marker, and a built-in marker of a fill
+    style is built once (every tick line has one). Returns ``MarkerStyle`` objects, never its
+    own instances."""
+
+    def __new__(cls, marker, fillstyle=None, transform=None, capstyle=None, joinstyle=None):
+        if transform is not None or capstyle is not None or joinstyle is not None:
+            return MarkerStyle(marker, fillstyle, transform, capstyle, joinstyle)
+        if isinstance(marker, MarkerStyle):
+            return marker  # MarkerStyle(m, f) copies all of m, its fill style too
+        if not isinstance(marker, (str, int)) or marker not in MarkerStyle.markers:
+            return MarkerStyle(marker, fillstyle)
+        key = (type(marker), marker, fillstyle if fillstyle is not None else matplotlib.rcParams["markers.fillstyle"])
+        if key not in _shared_markers:
+            _shared_markers[key] = MarkerStyle(marker, fillstyle)
+        return _shared_markers[key]
+
+
+_update_ticks = matplotlib.axis.Axis._update_ticks
+
+
+def _ticks_once(axis):
+    """``Axis._update_ticks`` remembered on the axis while what it reads is unchanged: one draw asks
+    for an axis' ticks several times (its own draw, its label's placement beside the sibling axes',
+    the spines' extents), each time locating, formatting and placing them anew. What it reads: the
+    view and scale, the axes' box and the figure's resolution (a locator's tick space), the locators
+    and formatters and the tick parameters."""
+    key = (tuple(axis.get_view_interval()), axis.get_scale(), axis.axes.bbox.bounds, axis.get_figure(root=True).dpi,
+           axis.major.locator, axis.major.formatter, axis.minor.locator, axis.minor.formatter,
+           repr(axis._major_tick_kw), repr(axis._minor_tick_kw))
+    remembered = axis.__dict__.get("_forcestab_ticks")
+    if remembered is None or remembered[0] != key:
+        remembered = axis._forcestab_ticks = (key, _update_ticks(axis))
+    return remembered[1]
+
+
+_ticklabel_bboxes = matplotlib.axis.Axis._get_ticklabel_bboxes
+
+
+def _ticklabel_bboxes_once(axis, ticks, renderer):
+    """``Axis._get_ticklabel_bboxes`` remembered on the axis for the ticks :func:`_ticks_once` gave
+    and the renderer (the axis' draw, its label's placement and the sibling axes' each measure
+    every tick label): the ticks are the same objects in the same places while that list stands."""
+    remembered = axis.__dict__.get("_forcestab_ticklabel_bboxes")
+    if remembered is None or remembered[0] is not ticks or remembered[1] is not renderer:
+        remembered = axis._forcestab_ticklabel_bboxes = (ticks, renderer, _ticklabel_bboxes(axis, ticks, renderer))
+    return remembered[2]
+
+
 @contextlib.contextmanager
 def _rendering():
-    """While a figure is drawn and saved: :data:`STYLE`, and mathtext parsed by :func:`_parse_once`."""
+    """While a figure is drawn and saved: :data:`STYLE`, mathtext parsed by :func:`_parse_once`,
+    markers shared (:class:`_SharedMarkerStyle`) and ticks updated once per state (:func:`_ticks_once`)."""
     original = MathTextParser._parse_cached
     MathTextParser._parse_cached = _parse_once
+    matplotlib.lines.MarkerStyle = _SharedMarkerStyle
+    matplotlib.axis.Axis._update_ticks = _ticks_once
+    matplotlib.axis.Axis._get_ticklabel_bboxes = _ticklabel_bboxes_once
     try:
         with matplotlib.rc_context(STYLE):
             yield
     finally:
         MathTextParser._parse_cached = original
+        matplotlib.lines.MarkerStyle = MarkerStyle
+        matplotlib.axis.Axis._update_ticks = _update_ticks
+        matplotlib.axis.Axis._get_ticklabel_bboxes = _ticklabel_bboxes
 
 
 class _Figure(MplFigure):
