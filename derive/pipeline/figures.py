@@ -18,6 +18,7 @@ import io
 import matplotlib
 import matplotlib.axis
 import matplotlib.lines
+import matplotlib.text
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.backends.backend_svg import FigureCanvasSVG
@@ -147,6 +148,25 @@ def _ticklabel_bboxes_once(axis, ticks, renderer):
     return remembered[2]
 
 
+_text_layout = matplotlib.text.Text._get_layout
+
+
+def _text_layout_once(text, renderer):
+    """``Text._get_layout`` remembered on the text for the renderer and what the layout reads: it
+    is relative to the text's position (a tick label, an axis label, a legend entry is measured and
+    drawn several times a draw, each time finding its font, its height metrics and every line's
+    size anew). Not for wrapped text (its lines depend on where the text is)."""
+    if text.get_wrap():
+        return _text_layout(text, renderer)
+    key = (text.get_figure(root=True).dpi, text.get_text(), hash(text.get_fontproperties()), text.get_usetex(),
+           text.get_parse_math(), text.get_linespacing(), text._get_multialignment(), text.get_rotation(),
+           text.get_rotation_mode(), text.get_horizontalalignment(), text.get_verticalalignment())
+    remembered = text.__dict__.get("_forcestab_layout")
+    if remembered is None or remembered[0] is not renderer or remembered[1] != key:
+        remembered = text._forcestab_layout = (renderer, key, _text_layout(text, renderer))
+    return remembered[2]
+
+
 @contextlib.contextmanager
 def _rendering():
     """While a figure is drawn and saved: :data:`STYLE`, mathtext parsed by :func:`_parse_once`,
@@ -156,6 +176,7 @@ def _rendering():
     matplotlib.lines.MarkerStyle = _SharedMarkerStyle
     matplotlib.axis.Axis._update_ticks = _ticks_once
     matplotlib.axis.Axis._get_ticklabel_bboxes = _ticklabel_bboxes_once
+    matplotlib.text.Text._get_layout = _text_layout_once
     try:
         with matplotlib.rc_context(STYLE):
             yield
@@ -164,6 +185,7 @@ def _rendering():
         matplotlib.lines.MarkerStyle = MarkerStyle
         matplotlib.axis.Axis._update_ticks = _update_ticks
         matplotlib.axis.Axis._get_ticklabel_bboxes = _ticklabel_bboxes
+        matplotlib.text.Text._get_layout = _text_layout
 
 
 class _Figure(MplFigure):
