@@ -20,7 +20,8 @@ import matplotlib.axis
 import matplotlib.lines
 import matplotlib.text
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
+from matplotlib.backends.backend_mixed import MixedModeRenderer
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure as MplFigure
 from matplotlib.markers import MarkerStyle
@@ -167,6 +168,45 @@ def _text_layout_once(text, renderer):
     return remembered[2]
 
 
+_text_metrics = matplotlib.text._get_text_metrics_with_cache
+_measured: dict[tuple, tuple[float, float, float]] = {}
+
+
+def _text_metrics_once(renderer, text, fontprop, ismath, dpi):
+    """``text._get_text_metrics_with_cache`` for every renderer of a kind and resolution: Matplotlib
+    keeps the sizes per renderer, and every figure (each format) has its own, so a tick label (each
+    FreeType layout of a string is about half a millisecond) was measured anew in every figure. A
+    size depends on the string, font, math mode and the kind of renderer (Agg: its resolution and
+    hinting; SVG: its text-to-path measure), not on the renderer."""
+    drawing = renderer._renderer if isinstance(renderer, MixedModeRenderer) else renderer
+    key = (type(drawing), getattr(drawing, "dpi", None), matplotlib.rcParams["text.hinting"],
+           matplotlib.rcParams["text.hinting_factor"], text, hash(fontprop), ismath, dpi)
+    if key not in _measured:
+        _measured[key] = _text_metrics(renderer, text, fontprop, ismath, dpi)
+    return _measured[key]
+
+
+_draw_text = RendererAgg.draw_text
+_laid_out: dict[tuple, list] = {}
+
+
+def _draw_text_laid_out_once(renderer, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+    """``RendererAgg.draw_text`` with each string's FreeType layout (its glyphs and their offsets)
+    found once for the resolution, hinting, font and text features: the same tick labels are drawn
+    in many figures. The glyphs are rendered as Matplotlib 3.11 renders them."""
+    if ismath:
+        return renderer.draw_mathtext(gc, x, y, s, prop, angle)
+    features = mtext.get_fontfeatures() if mtext is not None else None
+    language = mtext.get_language() if mtext is not None else None
+    flags = get_hinting_flag()
+    key = (renderer.dpi, flags, s, hash(prop), None if features is None else tuple(features), language)
+    if key not in _laid_out:
+        _laid_out[key] = renderer._prepare_font(prop)._layout(s, flags=flags, features=features, language=language)
+    size = prop.get_size_in_points()
+    glyphs = ((item.ft_object, size, item.glyph_index, 0, 1, item.x, item.y) for item in _laid_out[key])
+    renderer._draw_text_glyphs_and_boxes(gc, x, y, angle, glyphs, [])
+
+
 @contextlib.contextmanager
 def _rendering():
     """While a figure is drawn and saved: :data:`STYLE`, mathtext parsed by :func:`_parse_once`,
@@ -177,6 +217,8 @@ def _rendering():
     matplotlib.axis.Axis._update_ticks = _ticks_once
     matplotlib.axis.Axis._get_ticklabel_bboxes = _ticklabel_bboxes_once
     matplotlib.text.Text._get_layout = _text_layout_once
+    matplotlib.text._get_text_metrics_with_cache = _text_metrics_once
+    RendererAgg.draw_text = _draw_text_laid_out_once
     try:
         with matplotlib.rc_context(STYLE):
             yield
@@ -186,6 +228,8 @@ def _rendering():
         matplotlib.axis.Axis._update_ticks = _update_ticks
         matplotlib.axis.Axis._get_ticklabel_bboxes = _ticklabel_bboxes
         matplotlib.text.Text._get_layout = _text_layout
+        matplotlib.text._get_text_metrics_with_cache = _text_metrics
+        RendererAgg.draw_text = _draw_text
 
 
 class _Figure(MplFigure):
