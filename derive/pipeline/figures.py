@@ -6,10 +6,10 @@ paths, no date, no tool version), :func:`png` the image beside it for the README
 
 One draw serves both formats: the figure is drawn at the PNG's resolution on the Agg canvas,
 where the draw's ``tight_layout`` measures its text, and saved as PNG; the SVG is saved from the
-same layout. Each mathtext string (the log axes' tick labels, the axis labels) is parsed once per
-size and output type for all renderers (:func:`_parse_once`), and a log axis locates only
-the ticks inside its view (:class:`_InView`): what Matplotlib draws is the same, it creates and
-formats fewer ticks."""
+same layout. While a figure is rendered, Matplotlib finds what it asks for again only once
+(:mod:`.matplotlib_once`: mathtext parses, markers, an axis' ticks, text layouts and sizes), and
+a log axis locates only the ticks inside its view (:class:`_InView`): what Matplotlib draws is
+the same, it creates and formats fewer ticks."""
 from __future__ import annotations
 
 import contextlib
@@ -20,11 +20,11 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure as MplFigure
-from matplotlib.mathtext import MathTextParser
 from matplotlib.ticker import Locator
 from PIL import Image, PngImagePlugin
 
 from ..studies.tables import Figure
+from . import matplotlib_once
 
 STYLE = {"svg.hashsalt": "forcestab", "svg.fonttype": "path", "font.family": "DejaVu Sans", "font.size": 9,
          "axes.grid": True, "grid.alpha": 0.3, "path.simplify": False, "axes.titley": 1.0}
@@ -76,30 +76,11 @@ def _ticks_in_view(fig: MplFigure) -> None:
                         ticker.locator = _InView(ticker.locator)
 
 
-_parse = MathTextParser._parse_cached.__wrapped__
-_parsed: dict[tuple, object] = {}
-
-
-def _parse_once(parser, s, dpi, prop, antialiased, load_glyph_flags):
-    """``MathTextParser._parse_cached`` remembered for every parser of the output type: its
-    result depends on the string, size, font, antialiasing, hinting and output type only, but
-    Matplotlib keeps it per parser, and every renderer (each save, each format) has its own."""
-    key = (parser._output_type, s, dpi, prop, antialiased, load_glyph_flags)
-    if key not in _parsed:
-        _parsed[key] = _parse(parser, s, dpi, prop, antialiased, load_glyph_flags)
-    return _parsed[key]
-
-
 @contextlib.contextmanager
 def _rendering():
-    """While a figure is drawn and saved: :data:`STYLE`, and mathtext parsed by :func:`_parse_once`."""
-    original = MathTextParser._parse_cached
-    MathTextParser._parse_cached = _parse_once
-    try:
-        with matplotlib.rc_context(STYLE):
-            yield
-    finally:
-        MathTextParser._parse_cached = original
+    """While a figure is drawn and saved: :data:`STYLE` and :func:`.matplotlib_once.patched`."""
+    with matplotlib_once.patched(), matplotlib.rc_context(STYLE):
+        yield
 
 
 class _Figure(MplFigure):
