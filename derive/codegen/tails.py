@@ -16,6 +16,8 @@ import functools
 
 import sympy as sp
 
+from ..symbolic.zero import is_zero
+
 MAX_ORDER = 4
 """The highest Taylor order tried: a sum whose polynomials cancel beyond it is left as it is."""
 SWITCH = {0: 2.0, 1: 2.0, 2: 2.0, 3: 3.0, 4: 3.0}
@@ -142,9 +144,14 @@ def _without_cancellation(add: sp.Add) -> sp.Expr:
     split = [_split(t) for t in add.args]
     if not any(f for _, f, _ in split):
         return add
+    point = _point(add)
+    values = [(_value(c, point), _value(u, point) if f else 0) for c, f, u in split]
+    numeric = all(c is not None and u is not None for c, u in values)
     cancelled = None
     for order in range(MAX_ORDER + 1):
-        if _vanishes([c * (taylor(f, order, u) if f else 1) for c, f, u in split]):
+        if _vanishes([c * (taylor(f, order, u) if f else 1) for c, f, u in split],
+                     [c * (taylor(f, order, u) if f else 1) for (c, u), (_, f, _) in zip(values, split)]
+                     if numeric else None):
             cancelled = order
         elif cancelled is not None:
             break
@@ -153,14 +160,25 @@ def _without_cancellation(add: sp.Add) -> sp.Expr:
     return sp.Add(*(c * _tail(f, cancelled, u) for c, f, u in split if f))
 
 
-def _vanishes(terms: list) -> bool:
-    """Whether the sum of ``terms`` is 0: decided by its value at a fixed point of its symbols
-    (30 digits, the k-th symbol by name at 1/2 + sqrt(k + 2)/7) where that is not 0 relative to
-    the terms, else by its expanded form (exact)."""
-    symbols = sorted(set().union(*(sp.sympify(t).free_symbols for t in terms)), key=lambda s: s.name)
-    point = {s: sp.Rational(1, 2) + sp.sqrt(k + 2) / 7 for k, s in enumerate(symbols)}
-    values = [sp.N(t, 30, subs=point) for t in terms]
-    if all(v.is_number for v in values):
+def _point(expr) -> dict:
+    """The fixed point of :func:`_vanishes`: the k-th symbol of ``expr`` by name at 1/2 + sqrt(k + 2)/7."""
+    symbols = sorted(expr.free_symbols, key=lambda s: s.name)
+    return {s: sp.Rational(1, 2) + sp.sqrt(k + 2) / 7 for k, s in enumerate(symbols)}
+
+
+def _value(expr, point: dict):
+    """``expr`` at ``point`` to 30 digits, or None where that is not a finite number."""
+    value = sp.N(expr, 30, subs=point)
+    return value if value.is_number and value.is_finite else None
+
+
+def _vanishes(terms: list, values: list | None) -> bool:
+    """Whether the sum of ``terms`` is 0: decided by ``values``, the terms at the fixed point of
+    :func:`_point` (each term's coefficient and argument evaluated to 30 digits once, the Taylor
+    polynomial summed from them: its error is some 1e-29 of the terms'), where their sum is not 0
+    relative to the terms, else by its expanded form (exact; also where ``values`` is None). A sum that
+    vanishes is below the bound at any point, so the answer is the exact one either way."""
+    if values is not None:
         if abs(sp.Add(*values)) > sp.Float(1e-20, 30) * sp.Add(*(abs(v) for v in values)):
             return False
     return sp.expand(sp.Add(*terms)) == 0
@@ -190,7 +208,7 @@ def exact(expr):
 
 def lower(expr):
     """``expr`` with every :class:`Tail` as the Piecewise the printers print (:meth:`Tail.lowered`)."""
-    return expr.xreplace({t: _lowered(t) for t in expr.atoms(Tail)})
+    return _replaced(expr, {t: _lowered(t) for t in _calls(expr, (Tail,))})
 
 
 @functools.lru_cache(maxsize=4096)
@@ -247,7 +265,7 @@ def reduced_phase(turns):
     product = c * x_hi * y_hi
     low = c * (x_hi * y_lo + x_lo * y_hi + x_lo * y_lo + x * y * delta)
     fraction = product - sp.floor(product)
-    if sp.simplify(fraction + low - turns + sp.floor(product)) != 0:
+    if not is_zero(fraction + low - turns + sp.floor(product)):
         raise ValueError(f"the reduced phase of {turns} is not the phase less an integer")
     return fraction, low
 
@@ -264,8 +282,38 @@ def reduce_phases(expr):
         if call.func is sp.sin:
             return sp.sin(big) * sp.cos(small) + sp.cos(big) * sp.sin(small)
         return sp.cos(big) * sp.cos(small) - sp.sin(big) * sp.sin(small)
-    calls = expr.atoms(sp.sin, sp.cos) if isinstance(expr, sp.Basic) else ()
-    return expr.xreplace({call: reduced(call) for call in calls}) if calls else expr
+    calls = _calls(expr, (sp.sin, sp.cos)) if isinstance(expr, sp.Basic) else ()
+    return _replaced(expr, {call: reduced(call) for call in calls}) if calls else expr
+
+
+def _replaced(expr, mapping: dict):
+    """``expr.xreplace(mapping)`` with each shared subtree rebuilt once (the same expression:
+    a node whose arguments changed is ``func(*args)`` of the new ones, as ``xreplace`` builds it)."""
+    done = dict(mapping)
+
+    def walk(node):
+        if node in done:
+            return done[node]
+        args = tuple(walk(a) for a in node.args)
+        new = node.func(*args) if args != node.args else node
+        done[node] = new
+        return new
+    return walk(expr) if mapping else expr
+
+
+def _calls(expr, kinds: tuple) -> set:
+    """The subexpressions of ``expr`` of the ``kinds`` (``expr.atoms(*kinds)``), each shared
+    subtree visited once: a pencil's entries repeat their subtrees many times over."""
+    found, seen, stack = set(), set(), [expr]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, kinds):
+            found.add(node)
+        for arg in node.args:
+            if arg not in seen:
+                seen.add(arg)
+                stack.append(arg)
+    return found
 
 
 def accurate(expr):
