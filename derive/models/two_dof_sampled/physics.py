@@ -46,13 +46,15 @@ def sampled_map(ph: two_dof.Physics) -> Map:
     # named C_{2i-1}, C_{2i} after the cosine and the sine they multiply.
     c = sp.symbols("C1:5", real=True)
     mode = sp.Function("mode")
-    modes = []
+    modes, generals = [], []
     for i in range(2):
         general = sp.dsolve(mode(t).diff(t, 2) + om[i]**2 * mode(t) - a[i], mode(t)).rhs
         constants = sorted(general.free_symbols - {t, a[i], om[i]}, key=str)
         names = {k: c[2 * i] if general.coeff(k).has(sp.cos) else c[2 * i + 1] for k in constants}
         modes.append(general.subs(names))
-    residual = [sp.simplify(q.diff(t, 2) + om[i]**2 * q - a[i]) for i, q in enumerate(modes)]
+        generals.append((general, constants))
+    # Expanded, q'' + ω² q − a is 0 term by term (the sines and cosines of q'' and ω² q cancel).
+    residual = [sp.expand(q.diff(t, 2) + om[i]**2 * q - a[i]) for i, q in enumerate(modes)]
     unknowns = list(a) + list(c)
 
     def states_at(time):
@@ -64,9 +66,8 @@ def sampled_map(ph: two_dof.Physics) -> Map:
     # at t_j, without H: xi_i(t_j + tau) and its rate, and a_{j+1} = (1 - P) R xi(t_j) by (22).
     z = sp.symbols("z1:7", real=True)
     ends = []
-    for i in range(2):
-        ivp = sp.dsolve(mode(t).diff(t, 2) + om[i]**2 * mode(t) - z[i], mode(t),
-                        ics={mode(tj): z[2 + i], mode(t).diff(t).subs(t, tj): z[4 + i]}).rhs
+    for i, (general, constants) in enumerate(generals):
+        ivp = _initial_value(general.subs(a[i], z[i]), constants, t, tj, (z[2 + i], z[4 + i]))
         ends.append((ivp.subs(t, tj + tau), ivp.diff(t).subs(t, tj + tau)))
     # The coefficients, with sin²(ω_i t_j) = 1 − cos²(ω_i t_j), cancelled (the forms simplify gives, 7x cheaper).
     z_next = [*((1 - P) * ph.r_modal * sp.Matrix(z[2:4])), ends[0][0], ends[1][0], ends[0][1], ends[1][1]]
@@ -90,3 +91,12 @@ def sampled_map(ph: two_dof.Physics) -> Map:
     return Map(xi_prev=xi_prev, a_j=a_j, modes=sp.Matrix(modes), residual=residual, step=step, h_j=h_j,
                h_next=h_next, h_0=h_0, a_map=a_map, autonomous=autonomous,
                names={"a1": a[0], "a2": a[1], **{str(ci): ci for ci in c}, "t": t})
+
+
+def _initial_value(general: sp.Expr, constants: list, t: sp.Symbol, start: sp.Symbol, values: tuple) -> sp.Expr:
+    """The solution of the initial value problem x(start) = values[0], x'(start) = values[1] from the
+    general solution of a second-order ODE: its ``constants`` solved from those two conditions, as
+    ``dsolve(..., ics=...)`` solves them (the same equations, the same ``solve``; without classifying
+    the ODE again)."""
+    conditions = [sp.Eq(values[0], general.subs(t, start)), sp.Eq(values[1], general.diff(t).subs(t, start))]
+    return general.subs(sp.solve(conditions, constants, dict=True)[0])
