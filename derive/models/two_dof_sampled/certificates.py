@@ -5,6 +5,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ...symbolic.declarations import Certificate
+from ...symbolic.zero import is_zero
 from .steps import Steps
 
 
@@ -23,6 +24,6 @@ def certificates(r: Steps) -> list[Certificate]:
                     "((1 - c1) p2/d1^2 + (1 - c2) p1/d2^2), p_i = z^2 - 2 c_i z + 1",
                     structure_ok and zero_roots == 1, "expanded difference is zero"),
         Certificate("(26)", "q(1) = 4 (1 - c1)(1 - c2) P with 1/d1^2 + 1/d2^2 = 1: multiplier 1 only at P = 0 "
-                    "(or c_i = 1)", sp.simplify(at_one.subs(d2, 1 / sp.sqrt(1 - 1 / d1**2))
-                                                - 4 * (1 - cs[0]) * (1 - cs[1]) * P) == 0, str(at_one)),
+                    "(or c_i = 1)", is_zero(at_one.subs(d2, 1 / sp.sqrt(1 - 1 / d1**2))
+                                                - 4 * (1 - cs[0]) * (1 - cs[1]) * P), str(at_one)),
     ]

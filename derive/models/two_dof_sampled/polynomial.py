@@ -66,12 +66,14 @@ def polynomial(ph: two_dof.Physics, mp: Map) -> Polynomial:
     # At z = 1: q(1) = 4 (1 − c1)(1 − c2) [1 − (1 − P)(1/d1² + 1/d2²)] = 4 (1 − c1)(1 − c2) P.
     at_one = sp.factor(q.subs(z, 1))
 
+    # The symbols replaced at once (xreplace): the keys are symbols absent from the values, so
+    # this is what subs gives, without a pass over the tree per key.
     untrig = {v: k for k, v in trig.items()}
-    coeffs_tau = [ph.modal_values(ci.subs(untrig)) for ci in coeffs]
+    coeffs_tau = [ci.xreplace(untrig).xreplace(ph.modal) for ci in coeffs]
     c_sym = sp.symbols(f"c0:{len(coeffs_tau)}", real=True)
     stable, margins, recursion = criteria.schur_cohn_conditions(c_sym, RTOL, "sc")
     omega_n2 = ph.modal_values(s["omega_n2"])
-    a_phys = ph.modal_values(a_map)
+    a_phys = a_map.xreplace(ph.modal)
     return Polynomial(cs=cs, zero_roots=zero_roots, q=q, structure_ok=structure_ok, at_one=at_one,
                       coeffs_tau=coeffs_tau, c_sym=c_sym, stable=stable, margins=margins, recursion=recursion,
                       omega_n2=omega_n2, a_phys=a_phys)
