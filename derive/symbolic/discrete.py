@@ -38,17 +38,19 @@ def zoh(a_c: sp.Matrix, b_c: sp.Matrix, h=1) -> tuple[sp.Matrix, sp.Matrix]:
 
 
 def _companion_modes():
-    """f0, f1 with e^{J h} = f0 I + f1 J for the companion J of λ² + 2σλ + (σ² − w²),
-    from SymPy's matrix exponential, cast as f0 = e^{−σh}(C + σ S), f1 = e^{−σh} S with
-    C = cosh(w h), S = sinh(w h)/w; the cast is checked (ValueError otherwise)."""
+    """f0, f1 with e^{J h} = f0 I + f1 J for the companion J of λ² + 2σλ + (σ² − w²), cast
+    as f0 = e^{−σh}(C + σ S), f1 = e^{−σh} S with C = cosh(w h), S = sinh(w h)/w; the cast is
+    checked to be the exponential by its defining initial value problem: E = f0 I + f1 J
+    satisfies dE/dh = J E and E(0) = I, whose solution is unique (ValueError otherwise; SymPy's
+    matrix exponential of J gave the same at about 20 times the cost)."""
     sigma, w, h = sp.symbols("sigma w h", positive=True)
     j = sp.Matrix([[0, 1], [-(sigma**2 - w**2), -2 * sigma]])
-    e = (j * h).exp()
     c, s = sp.cosh(w * h), sp.sinh(w * h) / w
     f0, f1 = sp.exp(-sigma * h) * (c + sigma * s), sp.exp(-sigma * h) * s
-    residual = (e - f0 * sp.eye(2) - f1 * j).applyfunc(lambda x: x.rewrite(sp.exp))
-    if not all(is_zero(x) for x in residual):
-        raise ValueError("matrix exponential of the companion is not f0 I + f1 J")
+    e = f0 * sp.eye(2) + f1 * j
+    residual = [*(e.diff(h) - j * e), *(e.subs(h, 0) - sp.eye(2))]
+    if not all(is_zero(x.rewrite(sp.exp)) for x in residual):
+        raise ValueError("f0 I + f1 J is not the matrix exponential of the companion")
     return sigma, w, h, f0, f1
 
 

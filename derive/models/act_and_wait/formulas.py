@@ -18,7 +18,7 @@ def formulas(r: Steps) -> list[Formula]:
     P, K, R = MODEL.symbols("P", "K", "R")
     eq17, dimensionless, a_hat, b_hat = r.eq17, r.dimensionless, r.a_hat, r.b_hat
     a_d, b_d, m_blocks, cubic, quadratic = r.zoh.a_d, r.zoh.b_d, r.mp.m_blocks, r.mp.cubic, r.mp.quadratic
-    boundary, fe12, f26 = r.bd.boundary, r.fe12, r.f26
+    roots, fe12, f26 = r.bd.roots, r.fe12, r.f26
     omega_n, zeta_exp, alpha_of = r.ex.omega_n, r.ex.zeta_exp, r.ex.alpha_of
     return [
         *(Formula(f"Psi4_R{delay}", "(4)", f"Psi from (1)-(2) on z = (x(j), u(j-1), ..., u(j-R)), R = {delay} "
@@ -46,9 +46,9 @@ def formulas(r: Steps) -> list[Formula]:
         Formula("jury_quadratic", "(9)", "Schur–Cohn margins 1 - k_i^2 (all > 0) of the quadratic",
                 margins(quadratic)),
         Formula("hopf_gain", "(9)", "Act-and-wait: P where det M = 1 (complex pair on the unit circle)",
-                sp.solve(boundary["hopf"], P)[0]),
-        Formula("flip_gain", "(9)", "Act-and-wait: P where M has the multiplier -1", sp.solve(boundary["flip"], P)[0]),
-        Formula("fold_gain", "(9)", "Act-and-wait: P where M has the multiplier +1", sp.solve(boundary["fold"], P)[0]),
+                roots["hopf"]),
+        Formula("flip_gain", "(9)", "Act-and-wait: P where M has the multiplier -1", roots["flip"]),
+        Formula("fold_gain", "(9)", "Act-and-wait: P where M has the multiplier +1", roots["fold"]),
         Formula("Fe12", "(12)", "Maximum steady-state force error from (11)", fe12),
         Formula("f26", "(26)", "Vibration frequencies f_vib/f_s from the phase angle phi of mu_1 (24)-(25)", f26),
         Formula("omega_n", "IV", "omega_n = sqrt(k/m_b) in rad/s", omega_n),

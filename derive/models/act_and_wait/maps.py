@@ -8,6 +8,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import sympy as sp
+from sympy.core.mul import _keep_coeff
 
 from ...symbolic import criteria, discrete
 from .accuracy import CHARPOLY_RTOL
@@ -60,7 +61,8 @@ class Boundaries:
     """The act-and-wait stability boundaries: each Schur–Cohn condition of M is affine in P."""
 
     boundary: dict       # "fold", "flip", "hopf" -> the condition's expression
-    gains: dict          # the same keys -> the gain P where it holds with equality
+    roots: dict          # the same keys -> the root in P of the condition (solved once)
+    gains: dict          # the same keys -> that root, +inf where its denominator is 0
     closed_edge: sp.Expr  # the smallest positive of them, +inf if none
 
 
@@ -144,27 +146,37 @@ def boundaries(mp: Maps) -> Boundaries:
     P = MODEL.parameter("P").symbol
     c1, c2 = mp.quadratic[1], mp.quadratic[2]
     boundary = {"fold": 1 + c1 + c2, "flip": 1 - c1 + c2, "hopf": c2 - 1}
-    boundary_symbolic = {name: _affine_root(expr, P) for name, expr in boundary.items()}
+    roots = {name: sp.solve(expr, P)[0] for name, expr in boundary.items()}
+    boundary_symbolic = {name: _affine_root(root) for name, root in roots.items()}
     positive_root = [sp.Piecewise((g, g > 0), (sp.oo, True)) for g in boundary_symbolic.values()]
-    return Boundaries(boundary=boundary, gains=boundary_symbolic, closed_edge=sp.Min(*positive_root))
+    return Boundaries(boundary=boundary, roots=roots, gains=boundary_symbolic, closed_edge=sp.Min(*positive_root))
 
 
-def _affine_root(expr: sp.Expr, gain: sp.Symbol) -> sp.Expr:
-    """The root in ``gain`` of ``expr``, affine in it, as numerator/denominator; +inf where the
+def _affine_root(root: sp.Expr) -> sp.Expr:
+    """The root in the gain of a condition affine in it, as numerator/denominator; +inf where the
     denominator (the coefficient of the gain) is 0, where no finite gain meets the condition:
     the code then never divides by 0 (a heavily overdamped plant's Hopf coefficient rounds to
     0 in double, its root beyond 1e50)."""
-    root = sp.solve(expr, gain)[0]
     return sp.Piecewise((root, sp.Ne(sp.fraction(root)[1], 0)), (sp.oo, True))
 
 
 def margins(coeffs) -> list:
     """The Schur–Cohn margins 1 − k_i² of a monic polynomial in closed form (for the
     report): the recursion of :func:`derive.polynomials.schur_cohn_steps` without its
-    guards and bounds."""
+    guards and bounds. With k = n/d in lowest terms, 1 − k² = (d − n)(d + n)/d² (coprime), so
+    its factorization (what ``factor`` gives) is that of the three smaller polynomials; the next
+    coefficients (p_j − k p_{n−j})/(1 − k²) = d (d p_j − n p_{n−j})/((d − n)(d + n)), the middle
+    one (j = n − j) p_j d/(d + n)."""
     p, found = list(coeffs), []
     while len(p) > 1:
-        n, k = len(p) - 1, p[-1]
-        found.append(sp.factor(1 - k**2))
-        p = [1] + [sp.cancel((p[j] - k * p[n - j]) / (1 - k**2)) for j in range(1, n)]
+        n, (num, den) = len(p) - 1, sp.fraction(p[-1])
+        coeff, factors = sp.S.One, []
+        for part, power in ((den - num, 1), (den + num, 1), (den, -2)):
+            c, found_factors = sp.factor_list(part)
+            coeff *= c**power
+            factors += [f**(m * power) for f, m in found_factors]
+        found.append(_keep_coeff(coeff, sp.Mul(*factors)))
+        p = [1] + [sp.cancel(den * p[j] / (den + num) if 2 * j == n
+                             else den * (den * p[j] - num * p[n - j]) / ((den - num) * (den + num)))
+                   for j in range(1, n)]
     return found
