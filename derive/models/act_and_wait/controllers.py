@@ -58,7 +58,9 @@ def controllers(functions: dict) -> Controllers:
         fn = functions[source]
         defs = dict(fn.definitions)
         symbols = tuple(defs)
-        values = sp.lambdify(alpha, [e.subs({**at, K: kk, R: 1}) for e in defs.values()], "numpy")
+        # xreplace: the symbols at numbers at once (what subs gives here, without a pass per symbol)
+        values = sp.lambdify(alpha, [e.xreplace({**at, K: sp.Integer(kk), R: sp.S.One}) for e in defs.values()],
+                             "numpy")
         coeffs = [c for c in (o.expr.subs({K: kk, R: 1}) for o in charpoly.outputs) if c != 0]
         polynomial = sp.lambdify(symbols + (P,), coeffs, "numpy")
         mat = sp.lambdify(symbols + (P,), fn.outputs[0].expr.tolist(), "numpy")
@@ -74,28 +76,30 @@ def controllers(functions: dict) -> Controllers:
             return stack(mat, *[np.broadcast_to(v, a.shape) for v in values(a)], p)
         verdicts[name], maps[name] = shaped, stacked
     boundary = functions["boundary_gains"]
-    gains = {o.name[2:]: _chained(boundary.definitions, o.expr, (alpha, zeta, K, R), (float(ZETA), 2, 1))
-             for o in boundary.outputs if o.name != "P_crit"}
+    outputs = [o for o in boundary.outputs if o.name != "P_crit"]
+    chained = _chained(boundary.definitions, [o.expr for o in outputs], (alpha, zeta, K, R), (float(ZETA), 2, 1))
+    gains = {o.name[2:]: evaluate for o, evaluate in zip(outputs, chained)}
     return Controllers(verdicts, maps, gains)
 
 
-def _chained(definitions, expr: sp.Expr, arguments: tuple, fixed: tuple):
-    """``expr`` after its ``definitions`` as a numeric function of the first of
-    ``arguments``, the others at ``fixed``: each definition lambdified on its own and
-    evaluated in order, as the generated code does (no symbolic substitution: a
-    Piecewise's conditions, e.g. :func:`.maps._affine_root`'s, are never re-evaluated on
-    the substituted expressions)."""
+def _chained(definitions, exprs: list, arguments: tuple, fixed: tuple) -> list:
+    """Each of ``exprs`` after their ``definitions`` as a numeric function of the first of
+    ``arguments``, the others at ``fixed``: each definition lambdified on its own (once for
+    all ``exprs``) and evaluated in order, as the generated code does (no symbolic
+    substitution: a Piecewise's conditions, e.g. :func:`.maps._affine_root`'s, are never
+    re-evaluated on the substituted expressions)."""
     names = tuple(t for t, _ in definitions)
     steps = [sp.lambdify(arguments + names[:i], e, "numpy") for i, (_, e) in enumerate(definitions)]
-    final = sp.lambdify(arguments + names, expr, "numpy")
 
-    def evaluate(x):
-        values = (x, *fixed)
-        with np.errstate(invalid="ignore", divide="ignore"):  # a Piecewise's branches not taken
-            for step in steps:
-                values += (step(*values),)
-            return final(*values)
-    return evaluate
+    def chained(final):
+        def evaluate(x):
+            values = (x, *fixed)
+            with np.errstate(invalid="ignore", divide="ignore"):  # a Piecewise's branches not taken
+                for step in steps:
+                    values += (step(*values),)
+                return final(*values)
+        return evaluate
+    return [chained(sp.lambdify(arguments + names, expr, "numpy")) for expr in exprs]
 
 
 def stack(f, *args):
