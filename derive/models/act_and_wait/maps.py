@@ -105,7 +105,7 @@ def maps(zoh: Hold, d_hat) -> Maps:
     m_entries = dict(zip((p11, p12, p21, p22, q1, q2), list(power(K)) + list(gain_vector)))
     m_closed = discrete.block_map(sp.Matrix([[m_blocks]]), zoh.a_d, zoh.b_d, d_hat, power=power)
     quadratic = [sp.expand(c) for c in m_sym.charpoly(mu).all_coeffs()]
-    m_mat = m_sym.subs(m_entries)
+    m_mat = m_sym.xreplace(m_entries)  # the entry symbols at once: they are absent from the closed forms
 
     cubic_verdict, _, cubic_steps = criteria.schur_cohn_conditions(cubic, CHARPOLY_RTOL, "scc")
     quad_verdict, _, quad_steps = criteria.schur_cohn_conditions(quadratic, CHARPOLY_RTOL, "scq")

@@ -6,6 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ...symbolic.declarations import parameter_symbol
+from ...symbolic.zero import is_zero
 from .parameters import MODEL
 
 X, X_PREV = sp.symbols("x x_{j-1}", real=True)
@@ -43,7 +44,7 @@ def equation_of_motion(alpha, zeta, P):
     scaled = sp.expand(eq15.subs({XDOT: X1 / dt, XDDOT: X2 / dt**2}) * dt**2)
     eq17 = sp.expand(scaled.subs(OMEGA_N, 2 * sp.pi * alpha / dt))
     coeff = {v: eq17.coeff(v) for v in (X, X1, X2, X_PREV)}
-    if sp.simplify(coeff[X2] - 1) != 0 or eq17.has(dt):
+    if not is_zero(coeff[X2] - 1) or eq17.has(dt):
         raise ValueError("(17) is not monic in x'' or not free of dt")
     a_hat = sp.Matrix([[0, 1], [-coeff[X], -coeff[X1]]])
     b_hat = sp.Matrix([0, -sp.cancel(coeff[X_PREV] / P)])
