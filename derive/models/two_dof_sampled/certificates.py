@@ -18,8 +18,8 @@ def certificates(r: Steps) -> list[Certificate]:
         Certificate("(23)", "(23) solves xi'' + Omega xi = a_j on [t_j, t_{j+1})", all(r == 0 for r in residual),
                     "substituted into (14) with the held input"),
         Certificate("(25)", "A = H_{j+1} H_j^{-1} + H_0 does not depend on t_j", autonomous,
-                    "each entry minus the step's of the initial value problem (free of t_j) reduces to 0 "
-                    "by sin^2 + cos^2 = 1"),
+                    "each entry of (S - H_0) H_j - H_{j+1}, S the step of the initial value problem (free of "
+                    f"t_j), reduces to 0 by sin^2 + cos^2 = 1, and det H_j = {r.mp.det_h_j} by it"),
         Certificate("(26)", f"det(zI - A) = z^{zero_roots} q(z) with q(z) = z p1 p2 - (1 - P)(z + 1)"
                     "((1 - c1) p2/d1^2 + (1 - c2) p1/d2^2), p_i = z^2 - 2 c_i z + 1",
                     structure_ok and zero_roots == 1, "expanded difference is zero"),

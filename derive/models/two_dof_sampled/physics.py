@@ -24,6 +24,7 @@ class Map:
     h_j: sp.Matrix       # H_j of (24)
     h_next: sp.Matrix    # H_{j+1}
     h_0: sp.Matrix       # H_0
+    det_h_j: sp.Expr     # det H_j with sin² + cos² = 1 (not 0: H_j is invertible)
     a_map: sp.Matrix     # A of (25)-(26)
     autonomous: bool     # A does not depend on t_j
     names: dict          # the symbols of (23) by the paper's names: a1, a2, C1 … C4, t
@@ -81,15 +82,18 @@ def sampled_map(ph: two_dof.Physics) -> Map:
     h_next = sp.Matrix.vstack(sp.zeros(2, 6), states_at(tj + tau))
     h_0 = sp.zeros(6, 6)
     h_0[0:2, 2:4] = (1 - P) * ph.r_modal
-    # (25): z_{j+1} = A z_j with A = H_{j+1} H_j^{-1} + H_0. Each entry minus the step's reduces to 0 by
-    # sin² + cos² = 1 (a proof; ValueError otherwise), so A is the step, simplified once; it is free of t_j.
-    a_raw = h_next * h_j.inv() + h_0
-    if not all(zero.vanishes_by_pythagoras(e - f) for e, f in zip(a_raw, step)):
+    # (25): z_{j+1} = A z_j with A = H_{j+1} H_j^{-1} + H_0. A is the step, without inverting H_j: every
+    # entry of (step − H_0) H_j − H_{j+1} reduces to 0 by sin² + cos² = 1 and det H_j, reduced the same
+    # way, is not 0 (a proof; ValueError otherwise); the step is free of t_j.
+    det_raw = h_j.det()
+    det_h = sp.factor_terms(sp.cancel(sp.expand(det_raw).subs(pythagoras)))
+    if not (det_h.is_nonzero and zero.vanishes_by_pythagoras(det_raw - det_h)
+            and all(zero.vanishes_by_pythagoras(e) for e in (step - h_0) * h_j - h_next)):
         raise ValueError("A = H_{j+1} H_j^{-1} + H_0 is not the map of the initial value problem")
     a_map = step
     autonomous = not a_map.has(tj)
     return Map(xi_prev=xi_prev, a_j=a_j, modes=sp.Matrix(modes), residual=residual, step=step, h_j=h_j,
-               h_next=h_next, h_0=h_0, a_map=a_map, autonomous=autonomous,
+               h_next=h_next, h_0=h_0, det_h_j=det_h, a_map=a_map, autonomous=autonomous,
                names={"a1": a[0], "a2": a[1], **{str(ci): ci for ci in c}, "t": t})
 
 
