@@ -29,7 +29,6 @@ grows (its terms cancel less; at 1.5 up to 33 ulps for m = 4), the series side's
 within 4 for m = 3, 4 (2 and 3 would give up to 20 ulps on the direct side of m = 3, 4)."""
 SERIES_EPS = 2.0 ** -60
 """The series stops where its next term is below this share of its first at the switch."""
-_X = sp.Dummy("x")
 
 
 class Tail(sp.Function):
@@ -79,13 +78,10 @@ COEFFICIENTS = 40
 
 @functools.cache
 def coefficients(f) -> tuple:
-    """The first :data:`COEFFICIENTS` Taylor coefficients of ``f`` at 0, exact rationals (derived by
-    SymPy: the derivatives at 0 over k!)."""
-    found, derivative = [], f(_X)
-    for k in range(COEFFICIENTS):
-        found.append(sp.Rational(derivative.subs(_X, 0)) / sp.factorial(k))
-        derivative = derivative.diff(_X)
-    return tuple(found)
+    """The first :data:`COEFFICIENTS` Taylor coefficients of ``f`` at 0, exact rationals (SymPy's
+    k-th term of the series at 1, ``f.taylor_term(k, 1)``: the k-th derivative at 0 over k!, as
+    differentiating k times gives it, 40 times cheaper)."""
+    return tuple(sp.Rational(f.taylor_term(k, sp.S.One)) for k in range(COEFFICIENTS))
 
 
 def taylor(f, order: int, arg) -> sp.Expr:
@@ -149,7 +145,7 @@ def _without_cancellation(add: sp.Add) -> sp.Expr:
     numeric = all(c is not None and u is not None for c, u in values)
     cancelled = None
     for order in range(MAX_ORDER + 1):
-        if _vanishes([c * (taylor(f, order, u) if f else 1) for c, f, u in split],
+        if _vanishes(lambda order=order: [c * (taylor(f, order, u) if f else 1) for c, f, u in split],
                      [c * (taylor(f, order, u) if f else 1) for (c, u), (_, f, _) in zip(values, split)]
                      if numeric else None):
             cancelled = order
@@ -172,16 +168,17 @@ def _value(expr, point: dict):
     return value if value.is_number and value.is_finite else None
 
 
-def _vanishes(terms: list, values: list | None) -> bool:
-    """Whether the sum of ``terms`` is 0: decided by ``values``, the terms at the fixed point of
-    :func:`_point` (each term's coefficient and argument evaluated to 30 digits once, the Taylor
-    polynomial summed from them: its error is some 1e-29 of the terms'), where their sum is not 0
-    relative to the terms, else by its expanded form (exact; also where ``values`` is None). A sum that
-    vanishes is below the bound at any point, so the answer is the exact one either way."""
+def _vanishes(terms, values: list | None) -> bool:
+    """Whether the sum of the terms (``terms()`` builds them) is 0: decided by ``values``, the terms
+    at the fixed point of :func:`_point` (each term's coefficient and argument evaluated to 30 digits
+    once, the Taylor polynomial summed from them: its error is some 1e-29 of the terms'), where their
+    sum is not 0 relative to the terms, else by the expanded sum of the terms (exact; also where
+    ``values`` is None). A sum that vanishes is below the bound at any point, so the answer is the
+    exact one either way."""
     if values is not None:
         if abs(sp.Add(*values)) > sp.Float(1e-20, 30) * sp.Add(*(abs(v) for v in values)):
             return False
-    return sp.expand(sp.Add(*terms)) == 0
+    return sp.expand(sp.Add(*terms())) == 0
 
 
 def _tail(f, order: int, arg) -> sp.Expr:
