@@ -149,7 +149,10 @@ def boundaries(mp: Maps) -> Boundaries:
     roots = {name: sp.solve(expr, P)[0] for name, expr in boundary.items()}
     boundary_symbolic = {name: _affine_root(root) for name, root in roots.items()}
     positive_root = [sp.Piecewise((g, g > 0), (sp.oo, True)) for g in boundary_symbolic.values()]
-    return Boundaries(boundary=boundary, roots=roots, gains=boundary_symbolic, closed_edge=sp.Min(*positive_root))
+    # Unevaluated: SymPy's pairwise comparisons of the three Piecewise edges cannot order them (they
+    # cross in alpha, zeta, K, R) and took most of this step; the arguments in the same canonical order.
+    return Boundaries(boundary=boundary, roots=roots, gains=boundary_symbolic,
+                      closed_edge=sp.Min(*positive_root, evaluate=False))
 
 
 def _affine_root(root: sp.Expr) -> sp.Expr:
