@@ -437,3 +437,24 @@ def test_closed_form_critical_gain_equals_the_search_and_eigenvalues(backend):
                 (alpha, period, delay, closed, search)
     assert math.isclose(api.evaluate(MODEL, "boundary_gains", backend=backend, alpha=0.2, zeta=ZETA, K=2)["P_crit"],
                         edge(0.2, ZETA, 2), rel_tol=1e-10)
+
+
+def test_the_report_margins_are_factor_of_one_less_the_square():
+    """``maps.margins`` (1 − k² from the factors of d − n, d + n and d; the middle coefficient as
+    p_j d/(d + n)) gives what ``factor(1 − k²)`` and the plain recursion with ``cancel`` give, in
+    ``srepr``, on a cubic and a quadratic with polynomial coefficients."""
+    import sympy as sp
+
+    from derive.models.act_and_wait.maps import margins
+
+    a, b, c, P = sp.symbols("a b c P", real=True)
+
+    def reference(coeffs):
+        p, found = list(coeffs), []
+        while len(p) > 1:
+            n, k = len(p) - 1, p[-1]
+            found.append(sp.factor(1 - k**2))
+            p = [1] + [sp.cancel((p[j] - k * p[n - j]) / (1 - k**2)) for j in range(1, n)]
+        return found
+    for coeffs in ([1, -a - P * b, a * c - 2 * P, -P * c + b], [1, -a - 1 + P * c, a - P * b * c]):
+        assert [sp.srepr(m) for m in margins(coeffs)] == [sp.srepr(m) for m in reference(coeffs)]

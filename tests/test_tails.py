@@ -130,3 +130,21 @@ def test_reduced_phases_are_exact_and_accurate_to_ulps_at_large_phases(phase):
 def test_phases_with_pi_in_their_turns_are_kept():
     assert tails.reduce_phases(sp.sin(x * w)) == sp.sin(x * w)
     assert tails.reduce_phases(sp.cos(2 * sp.pi * sp.exp(x))) == sp.cos(2 * sp.pi * sp.exp(x))
+
+
+def test_the_shared_subtree_walks_are_atoms_and_xreplace():
+    """:func:`tails._calls` and :func:`tails._replaced` visit a repeated subtree once; they give what
+    ``atoms`` and ``xreplace`` give."""
+    inner = sp.sin(x * z) * sp.cos(x) + sp.exp(-z * x) * sp.sin(x * z)
+    expr = sp.Piecewise((inner**2 + sp.cos(inner), x < 1), (inner * sp.sin(x), True))
+    assert tails._calls(expr, (sp.sin, sp.cos)) == expr.atoms(sp.sin, sp.cos)
+    mapping = {sp.sin(x * z): u + 1, sp.cos(x): sp.Integer(2)}
+    assert sp.srepr(tails._replaced(expr, mapping)) == sp.srepr(expr.xreplace(mapping))
+    assert tails._replaced(expr, {}) is expr
+
+
+def test_the_taylor_coefficients_are_the_derivatives_at_zero():
+    """SymPy's ``taylor_term`` at 1 is the k-th derivative at 0 over k!."""
+    for f in (sp.exp, sp.sin, sp.cos, sp.sinh, sp.cosh):
+        derivatives = [sp.diff(f(u), u, k).subs(u, 0) / sp.factorial(k) for k in range(12)]
+        assert list(tails.coefficients(f)[:12]) == derivatives
