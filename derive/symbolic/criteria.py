@@ -164,24 +164,80 @@ def rounding_bound(expr) -> sp.Expr:
     return sp.Float(SAFETY * count, 3) * real_constant("FORCESTAB_UNIT_ROUNDOFF") * moduli
 
 
-def _positive_terms(expr) -> bool:
-    """Whether the expanded ``expr`` is positive term by term: every term a positive
-    number times a product of powers of positive symbols."""
-    return all(t.as_coeff_Mul()[0].is_positive and all(s.is_positive for s in t.free_symbols)
-               and not t.has(sp.Function) for t in sp.Add.make_args(expr))
+def _nonnegative_terms(expr) -> bool:
+    """Whether the expanded ``expr`` is nonnegative term by term: every term a positive
+    number times a product of positive integer powers of nonnegative symbols."""
+    def power(factor):
+        base, exponent = factor.as_base_exp()
+        return base.is_Symbol and base.is_nonnegative and exponent.is_Integer and exponent > 0
+    terms = [t.as_coeff_Mul() for t in sp.Add.make_args(expr)]
+    return all(c.is_positive and (m == 1 or all(power(f) for f in sp.Mul.make_args(m))) for c, m in terms)
+
+
+def _takes_both_signs(expr, signs) -> bool:
+    """Whether the polynomial ``expr`` in nonnegative symbols takes each sign of ``signs``
+    (+1, -1) somewhere on their domain: its exact values at the point of ones and at the
+    points with one symbol at 1000, the others at 1 (a sufficient test: False says
+    nothing)."""
+    symbols = sorted(expr.free_symbols, key=sp.default_sort_key)
+    if not all(s.is_nonnegative for s in symbols):
+        return False
+    points = [{s: 1 for s in symbols}] + [{s: 1000 if s == x else 1 for s in symbols} for x in symbols]
+    found = set()
+    for point in points:
+        value = expr.xreplace(point)
+        found.add(1 if value > 0 else -1 if value < 0 else 0)
+        if set(signs) <= found:
+            return True
+    return False
+
+
+def _held(relation):
+    """An unevaluated, undecided ``relation`` as Piecewise keeps a condition. Piecewise's
+    evaluation replaces each relation by SymPy's ``piecewise._canonical_coeff`` of it (the
+    canonical relation with the rational constant of its left side moved to the right and
+    its rational coefficient divided out) and evaluates itself again until no condition
+    changes: the same steps here, each relation built unevaluated (it is equivalent to
+    ``relation``, so as undecided)."""
+    for _ in range(16):
+        rel = relation.canonical
+        constant, rest = rel.lhs.as_coeff_Add(rational=True)
+        factor, lhs = rest.as_coeff_Mul(rational=True)
+        cls = rel.reversed.func if factor < 0 else rel.func
+        held = cls(lhs, (rel.rhs - constant) / factor, evaluate=False)
+        if held == relation:
+            return held
+        relation = held
+    raise ValueError(f"no canonical form of {relation} reached")
 
 
 def positive_conditions_verdict(conditions) -> sp.Expr:
     """The three-valued verdict of conditions that must all be positive (polynomials in
     nonnegative symbols, e.g. the Liénard–Chipart coefficients and minors): 0 where one
     is below minus its :func:`rounding_bound`, 1 where all exceed theirs, NaN
-    (undecided) otherwise — :func:`derive.polynomials.verdict` as an expression."""
+    (undecided) otherwise — :func:`derive.polynomials.verdict` as an expression.
+
+    The Piecewise SymPy's evaluation gives, where possible without the assumption queries
+    of that evaluation on the relations' large sides: c < −b is False where c ≥ 0 by its
+    terms (every bound b is nonnegative). A bound is K u Σ|terms of c| with K > 0 and u the
+    unit roundoff, a positive symbol free in c, so c > b is undecided where c > 0 somewhere
+    (true there as u → 0, false as u → ∞), and c < −b where c takes both signs: SymPy's
+    evaluation of an undecided relation returns it unevaluated, and the relations are built
+    so, as Piecewise holds them (:func:`_held`)."""
     bounds = [rounding_bound(c) for c in conditions]
-    # c < -b is False where c > 0 by its terms (every bound is nonnegative): what SymPy's
-    # relation decides there, without its assumption queries on the sum c + b.
-    below = [sp.false if _positive_terms(c) else c < -b for c, b in zip(conditions, bounds)]
-    return sp.Piecewise((0, sp.Or(*below)),
-                        (1, sp.And(*[c > b for c, b in zip(conditions, bounds)])), (sp.nan, True))
+    decided_below = [_nonnegative_terms(c) for c in conditions]
+    undecided = all(b != 0 and (low or _takes_both_signs(c, (1, -1))) and _takes_both_signs(c, (1,))
+                    for c, b, low in zip(conditions, bounds, decided_below))
+    if not undecided or all(decided_below):
+        below = [sp.false if low else c < -b for c, b, low in zip(conditions, bounds, decided_below)]
+        return sp.Piecewise((0, sp.Or(*below)), (1, sp.And(*[c > b for c, b in zip(conditions, bounds)])),
+                            (sp.nan, True))
+    below = [_held(sp.StrictLessThan(c, -b, evaluate=False)) for c, b, low in zip(conditions, bounds, decided_below)
+             if not low]
+    above = [_held(sp.StrictGreaterThan(c, b, evaluate=False)) for c, b in zip(conditions, bounds)]
+    # Canonical relations, none repeating another or its negation, three different values:
+    # Piecewise's evaluation would return these pieces as they are.
+    return sp.Piecewise((0, sp.Or(*below)), (1, sp.And(*above)), (sp.nan, True), evaluate=False)
 
 
 def schur_cohn_conditions(coeffs, rtol: float, prefix: str) -> tuple[sp.Expr, list, tuple]:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ...symbolic import criteria
+from ...symbolic import criteria, expansion
 
 
 def positive(expr) -> tuple[bool, str]:
@@ -43,5 +43,16 @@ def square_roots(expr):
 
 
 def limit(expr, var, point):
-    """A limit by SymPy, square roots of perfect squares taken."""
-    return sp.factor(square_roots(sp.limit(expr, var, point)))
+    """A limit, square roots of perfect squares taken: exactly by ``expansion.root_limit``
+    where it applies (a rational function after the roots are taken, so ``factor`` gives it the
+    same form as SymPy's limit), by SymPy otherwise."""
+    value = expansion.root_limit(expr, var, point)
+    return sp.factor(square_roots(sp.limit(expr, var, point) if value is None else value))
+
+
+def terms_below(expr, var, n):
+    """The terms of the expansion at var = 0+ below var**n, square roots of perfect squares
+    taken, cancelled and expanded: exactly by ``expansion.root_terms_below`` where it
+    applies (the same value, so the same expanded fraction), by SymPy's series otherwise."""
+    series = expansion.root_terms_below(expr, var, n)
+    return sp.expand(sp.cancel(square_roots(expansion.terms_below(expr, var, n) if series is None else series)))

@@ -7,8 +7,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...symbolic import criteria, expansion, extrema
-from .algebra import limit, positive, square_roots
+from ...symbolic import criteria, extrema
+from .algebra import limit, positive, terms_below
 from .factors import Factors
 from .parameters import MODEL
 from .printed import PRINTED, READING
@@ -90,12 +90,20 @@ def limit_gain(fa: Factors) -> LimitGain:
     content = sp.factor(sp.gcd_list(delta4.all_coeffs()))
     quadratic = sp.expand(delta4.as_expr() / content)
     (q2, q1, q0), big_b, disc, delta4_edge = sstar_roots(quadratic, s)
-    # Delta2 of F3 (= Delta2(F5)/mu^2 at beta = 0) is affine in s: its root, the other edge of the stable set.
-    delta2_edge = sp.expand(sp.solve(fa.minors3[1].subs(undamped), s)[0])
+    # Delta2 of F3 (= Delta2(F5)/mu^2 at beta = 0) is affine in s: its root -c0/c1, the other edge of
+    # the stable set.
+    delta2 = sp.Poly(fa.minors3[1].subs(undamped), s)
+    if delta2.degree() != 1:
+        raise ValueError("Delta2 of F3 is not affine in s")
+    c1, c0 = delta2.all_coeffs()
+    delta2_edge = sp.expand(-c0 / c1)
     # Where Delta4 <= 0 at s = 0+ (q0 <= 0) no s near 0 is stable: the edge is 0 (the quadratic's edge
     # assumes q0 > 0).
     delta4_edge = sp.Piecewise((delta4_edge, q0 > 0), (0, True))
-    sstar_edge = sp.Min(delta4_edge, delta2_edge)
+    # The two edges are not ordered (Delta2's root is negative for large f, where Delta4's edge is
+    # not; at the data of 3.2 Delta4 binds): SymPy's Min could only fail to order them, so it is
+    # built unevaluated (the same Min).
+    sstar_edge = sp.Min(delta4_edge, delta2_edge, evaluate=False)
     sstar = (big_b - sp.sqrt(disc)) / 2
     delta2_same = sp.expand(fa.minors5[1].subs(undamped) - mu**2 * fa.minors3[1].subs(undamped)) == 0
     return LimitGain(content=content, q=(q2, q1, q0), big_b=big_b, disc=disc, delta4_edge=delta4_edge,
@@ -109,8 +117,7 @@ def small_delay(sc: Scaled, lg: LimitGain) -> SmallDelay:
     f, tau, s = MODEL.symbols("f", "tau", "s")
     C2, kp = MODEL.symbols("C2", "kp")
     f_pos = sp.Symbol("f", positive=True)
-    small_tau, small_tau_f0 = (sp.expand(sp.cancel(square_roots(expansion.terms_below(lg.sstar.subs(f, g), tau, 1))))
-                               .subs(f_pos, f) for g in (f_pos, 0))
+    small_tau, small_tau_f0 = (terms_below(lg.sstar.subs(f, g), tau, 1).subs(f_pos, f) for g in (f_pos, 0))
     kp_of = sp.solve(sp.Eq(s, sc.groups[s]), kp)[0]
     dimensional = {g: e for g, e in sc.groups.items() if g != s}
     small_T = sp.expand(kp_of.subs(s, small_tau).subs(dimensional))

@@ -1,0 +1,26 @@
+"""derive.symbolic.criteria.positive_conditions_verdict builds, without evaluating its
+relations, the Piecewise that SymPy's evaluation of them gives."""
+from __future__ import annotations
+
+import sympy as sp
+
+from derive.symbolic import criteria
+
+
+def _evaluated(conditions):
+    """The verdict as SymPy's evaluation builds it: every relation and the Piecewise evaluated."""
+    bounds = [criteria.rounding_bound(c) for c in conditions]
+    return sp.Piecewise((0, sp.Or(*[c < -b for c, b in zip(conditions, bounds)])),
+                        (1, sp.And(*[c > b for c, b in zip(conditions, bounds)])), (sp.nan, True))
+
+
+def test_verdict_is_the_evaluated_piecewise():
+    a, b = sp.symbols("a b", positive=True)
+    t = sp.Symbol("t", nonnegative=True)
+    cases = [[a + 1, a * b + t, 2 * a + 3 * b * t + 2],                 # every condition positive by its terms
+             [a + 1, a * b - t + 1, 3 - 2 * a * t, a * t],              # some take both signs
+             [2 * a * b - 4 * t + 6, a + b, -a - b + 3],                # constants and coefficients moved
+             [a, a - b], [a**2 * t + t + 1, b], [3 * a * b * t, a * t - 2, -2 * a * b + 5 * t]]
+    for conditions in cases:
+        assert sp.srepr(criteria.positive_conditions_verdict(conditions)) == sp.srepr(_evaluated(conditions)), \
+            conditions
