@@ -24,3 +24,16 @@ def test_verdict_is_the_evaluated_piecewise():
     for conditions in cases:
         assert sp.srepr(criteria.positive_conditions_verdict(conditions)) == sp.srepr(_evaluated(conditions)), \
             conditions
+
+
+def test_rounding_bound_is_the_sum_of_the_poly_terms_moduli():
+    a, b = sp.symbols("a b", positive=True)
+    t = sp.Symbol("t", nonnegative=True)
+    for expr in [3 * a**2 * b - 2 * t + 5, -a * b * t, a + b * t**3 - sp.Rational(1, 3), (a - b) ** 3]:
+        expanded = sp.expand(expr)
+        poly = sp.Poly(expanded, *sorted(expanded.free_symbols, key=sp.default_sort_key))
+        moduli = sp.Add(*[abs(c) * sp.Mul(*[g**e for g, e in zip(poly.gens, m)]) for m, c in poly.terms()])
+        count = len(poly.terms()) + poly.total_degree()
+        expected = sp.Float(criteria.SAFETY * count, 3) * criteria.real_constant("FORCESTAB_UNIT_ROUNDOFF") * moduli
+        assert sp.srepr(criteria.rounding_bound(expr)) == sp.srepr(expected), expr
+    assert criteria.rounding_bound(a - a) == 0

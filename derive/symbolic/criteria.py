@@ -154,24 +154,47 @@ def rounding_bound(expr) -> sp.Expr:
     with a margin for the evaluation order that common subexpressions give), u the unit
     roundoff of the scalar type the code computes in (FORCESTAB_UNIT_ROUNDOFF)."""
     expanded = sp.expand(expr)
-    poly = sp.Poly(expanded, *sorted(expanded.free_symbols, key=sp.default_sort_key))
-    if poly.is_zero:
+    if expanded == 0:
         return sp.Integer(0)
+    terms = sp.Add.make_args(expanded)
+    degrees = [_monomial_degree(t.as_coeff_Mul()) for t in terms]
+    if None in degrees:
+        poly = sp.Poly(expanded, *sorted(expanded.free_symbols, key=sp.default_sort_key))
+        terms = [abs(c) * sp.Mul(*[g**e for g, e in zip(poly.gens, m)]) for m, c in poly.terms()]
+        degrees = [poly.total_degree()]
+    else:
+        # The expanded sum's own terms, each with its coefficient's modulus (the same
+        # canonical products as Poly's terms rebuilt, without parsing the sum).
+        terms = [t if t.as_coeff_Mul()[0] > 0 else -t for t in terms]
     # One Add of all the terms (the same canonical sum as adding them one by one, without
     # re-flattening the growing partial sums).
-    moduli = sp.Add(*[abs(c) * sp.Mul(*[g**e for g, e in zip(poly.gens, m)]) for m, c in poly.terms()])
-    count = len(poly.terms()) + poly.total_degree()
-    return sp.Float(SAFETY * count, 3) * real_constant("FORCESTAB_UNIT_ROUNDOFF") * moduli
+    count = len(terms) + max(degrees)
+    return sp.Float(SAFETY * count, 3) * real_constant("FORCESTAB_UNIT_ROUNDOFF") * sp.Add(*terms)
+
+
+def _monomial_degree(term) -> int | None:
+    """The total degree of ``term`` = (coefficient, product) where the coefficient is a
+    nonzero rational and the product one of positive integer powers of symbols; None
+    otherwise."""
+    coefficient, product = term
+    if not coefficient.is_Rational or coefficient == 0:
+        return None
+    degree = 0
+    for factor in sp.Mul.make_args(product):
+        if factor == 1:
+            continue
+        base, exponent = factor.as_base_exp()
+        if not (base.is_Symbol and exponent.is_Integer and exponent > 0):
+            return None
+        degree += int(exponent)
+    return degree
 
 
 def _nonnegative_terms(expr) -> bool:
     """Whether the expanded ``expr`` is nonnegative term by term: every term a positive
     number times a product of positive integer powers of nonnegative symbols."""
-    def power(factor):
-        base, exponent = factor.as_base_exp()
-        return base.is_Symbol and base.is_nonnegative and exponent.is_Integer and exponent > 0
-    terms = [t.as_coeff_Mul() for t in sp.Add.make_args(expr)]
-    return all(c.is_positive and (m == 1 or all(power(f) for f in sp.Mul.make_args(m))) for c, m in terms)
+    return all(t.as_coeff_Mul()[0].is_positive and _monomial_degree(t.as_coeff_Mul()) is not None
+               and all(s.is_nonnegative for s in t.free_symbols) for t in sp.Add.make_args(expr))
 
 
 def _takes_both_signs(expr, signs) -> bool:

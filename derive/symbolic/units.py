@@ -1,14 +1,16 @@
 """Physical units of parameters, symbolically: a unit text such as ``N m/V`` or
-``kg m^2`` as a SymPy quantity, and the check that an expression of parameters is
-dimensionless in their units. Knows no model."""
+``kg m^2`` as a product of powers of the SI base units kilogram, metre, second and ampere
+(positive symbols), and the check that an expression of parameters is dimensionless in
+their units. Knows no model."""
 from __future__ import annotations
 
 import sympy as sp
-from sympy.physics import units as u
 
-SYMBOLS = {"N": u.newton, "m": u.meter, "s": u.second, "kg": u.kilogram, "V": u.volt, "A": u.ampere,
+BASE = list(sp.symbols("kilogram meter second ampere", positive=True))
+_KG, _M, _S, _A = BASE
+SYMBOLS = {"N": _KG * _M / _S**2, "m": _M, "s": _S, "kg": _KG, "V": _KG * _M**2 / (_S**3 * _A), "A": _A,
            "rad": sp.Integer(1), "1": sp.Integer(1)}
-BASE = [u.kilogram, u.meter, u.second, u.ampere]
+"""The unit names of parameter texts in the base units (newton kg m/s², volt kg m²/(s³ A))."""
 
 
 def quantity(text: str) -> sp.Expr:
@@ -30,7 +32,7 @@ def quantity(text: str) -> sp.Expr:
 def in_base_units(expr, units: dict) -> sp.Expr:
     """``expr`` with every symbol replaced by its unit (``units``: symbol -> unit text),
     in kilogram, metre, second and ampere."""
-    return sp.simplify(u.convert_to(expr.subs({sym: quantity(text) for sym, text in units.items()}), BASE))
+    return sp.simplify(expr.subs({sym: quantity(text) for sym, text in units.items()}))
 
 
 def dimensionless(expr, units: dict) -> tuple[bool, str]:

@@ -23,18 +23,30 @@ def positive(expr) -> tuple[bool, str]:
 def proportional(p, q, variables) -> tuple[sp.Expr, bool]:
     """The constant c with p = c q for two polynomials in ``variables`` (an exponential
     e^{-lambda tau} after lambda: later variables are replaced first), and whether
-    p = c q holds."""
+    p = c q holds (in the polynomial ring of the variables: p d = q n for c = n/d)."""
     marks = sp.symbols(f"z0:{len(variables)}")
 
     def marked(e):
         e = sp.expand(e)
-        for var, mark in reversed(list(zip(variables, marks))):
-            e = e.subs(var, mark)
-        return sp.Poly(e, *marks)
+        mapping = {}
+        for var, mark in zip(variables, marks):
+            if isinstance(var, sp.exp):
+                # Every exponential a positive integer power k of var: mark**k, all at once
+                # (what subs gives); otherwise subs, later variables first.
+                powers = {a: sp.cancel(a.args[0] / var.args[0]) for a in e.atoms(sp.exp)}
+                if not all(k.is_Integer and k > 0 for k in powers.values()):
+                    for var_, mark_ in reversed(list(zip(variables, marks))):
+                        e = e.subs(var_, mark_)
+                    return sp.Poly(e, *marks)
+                mapping.update({a: mark**k for a, k in powers.items()})
+            else:
+                mapping[var] = mark
+        return sp.Poly(e.xreplace(mapping), *marks)
 
     p_, q_ = marked(p), marked(q)
     c = sp.cancel(p_.LC() / q_.LC())
-    return c, sp.expand(p_.as_expr() - c * q_.as_expr()) == 0
+    numerator, denominator = sp.fraction(c)
+    return c, (p_ * denominator - q_ * numerator).is_zero
 
 
 def square_roots(expr):
