@@ -5,6 +5,7 @@ from __future__ import annotations
 import functools
 
 import sympy as sp
+from sympy.core.function import AppliedUndef
 from sympy.polys.constructor import construct_domain
 from sympy.polys.matrices import DomainMatrix
 
@@ -18,17 +19,29 @@ def characteristic_matrix(equations, unknowns, lam=LAMBDA, t=TIME) -> sp.Matrix:
     """Matrix K(λ) of the linear homogeneous ``equations`` in the signals ``unknowns``
     under the exponential ansatz q_j(t) = Q_j e^{λt}; a delayed signal q(t − T)
     contributes e^{−λT}."""
-    amplitudes = [sp.Dummy(f"Q{j}") for j in range(len(unknowns))]
-    ansatz = {q: a * sp.exp(lam * t) for q, a in zip(unknowns, amplitudes)}
     rows = []
     for eq in equations:
-        e = sp.expand(sp.powsimp(sp.expand(apply_signals(eq, ansatz, t) * sp.exp(-lam * t))))
-        e = sp.expand(sp.powsimp(e))
-        row = [e.coeff(a) for a in amplitudes]
-        if not is_zero(e - sum(c * a for c, a in zip(row, amplitudes))) or any(r.has(t) for r in row):
-            raise ValueError(f"equation is not linear homogeneous time-invariant: {eq}")
-        rows.append([sp.expand(sp.powsimp(c)) for c in row])
+        # The row over the signals the equation holds (an absent signal's coefficient is 0).
+        present = {f.func for f in eq.atoms(AppliedUndef)}
+        held = tuple(q for q in unknowns if q.func in present)
+        row = dict(zip(held, _characteristic_row(eq, held, lam, t)))
+        rows.append([row.get(q, sp.Integer(0)) for q in unknowns])
     return sp.Matrix(rows)
+
+
+@functools.lru_cache(maxsize=256)
+def _characteristic_row(eq, unknowns: tuple, lam, t) -> tuple:
+    """The row of :func:`characteristic_matrix` of one equation, remembered: a model's
+    matrices with the first-order model and with the exact delay share the rows of the
+    equations of motion. A pure function of the (structurally compared) equation."""
+    amplitudes = [sp.Dummy(f"Q{j}") for j in range(len(unknowns))]
+    ansatz = {q: a * sp.exp(lam * t) for q, a in zip(unknowns, amplitudes)}
+    e = sp.expand(sp.powsimp(sp.expand(apply_signals(eq, ansatz, t) * sp.exp(-lam * t))))
+    e = sp.expand(sp.powsimp(e))
+    row = [e.coeff(a) for a in amplitudes]
+    if not is_zero(e - sum(c * a for c, a in zip(row, amplitudes))) or any(r.has(t) for r in row):
+        raise ValueError(f"equation is not linear homogeneous time-invariant: {eq}")
+    return tuple(sp.expand(sp.powsimp(c)) for c in row)
 
 
 def nondimensional_matrix(matrix, time_scale, unknown_scales, groups, eliminate, lam=LAMBDA, row_scales=None):

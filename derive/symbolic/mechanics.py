@@ -2,7 +2,10 @@
 and deviation equations. Knows no model."""
 from __future__ import annotations
 
+import functools
+
 import sympy as sp
+from sympy.core.function import AppliedUndef
 
 TIME = sp.Symbol("t", real=True)
 
@@ -88,12 +91,23 @@ def stationary_motion(equations, ansatz: dict, unknowns, t=TIME) -> dict:
 def deviation_equations(equations, motion: dict, t=TIME) -> list[sp.Expr]:
     """Equations in deviations from a stationary motion, keeping the former names:
     every signal q is replaced by q* + q and the equations of q* are subtracted."""
-    shifted = {q: value + sp.Function(f"_dev_{q.func.__name__}")(t) for q, value in motion.items()}
-    back = {sp.Function(f"_dev_{q.func.__name__}"): q.func for q in motion}
     result = []
     for eq in equations:
-        e = sp.expand(apply_signals(eq, shifted, t) - apply_signals(eq, motion, t))
-        for tmp, func in back.items():
-            e = e.replace(tmp, func)
-        result.append(sp.expand(e))
+        # The motion of the signals the equation holds (the others leave it as it is).
+        present = {f.func for f in eq.atoms(AppliedUndef)}
+        result.append(_deviation_equation(eq, tuple((q, v) for q, v in motion.items() if q.func in present), t))
     return result
+
+
+@functools.lru_cache(maxsize=256)
+def _deviation_equation(eq, motion: tuple, t) -> sp.Expr:
+    """One equation of :func:`deviation_equations`, remembered: a model's equations of motion
+    go with the first-order model, with the exact delay and with the inputs. A pure function
+    of the (structurally compared) equation and motion."""
+    shifted = {q: value + sp.Function(f"_dev_{q.func.__name__}")(t) for q, value in motion}
+    back = {sp.Function(f"_dev_{q.func.__name__}"): q.func for q, _ in motion}
+    motion = dict(motion)
+    e = sp.expand(apply_signals(eq, shifted, t) - apply_signals(eq, motion, t))
+    for tmp, func in back.items():
+        e = e.replace(tmp, func)
+    return sp.expand(e)
