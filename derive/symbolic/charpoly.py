@@ -68,8 +68,9 @@ def nondimensional_matrix(matrix, time_scale, unknown_scales, groups, eliminate,
         rows.append([scaled[i, j] / pivot for j in range(columns)])
     scaled = sp.Matrix(rows)
     elimination = solve_groups(groups, eliminate)
-    dimensional = set().union(*(d.free_symbols for d in groups.values()))
-    result = scaled.applyfunc(lambda e: _nondimensional_entry(e.subs(elimination)))
+    dimensional = frozenset().union(*(d.free_symbols for d in groups.values()))
+    # The eliminated symbols replaced all at once (their values are free of them: what subs gives).
+    result = scaled.applyfunc(lambda e: _nondimensional_entry(e.xreplace(elimination), dimensional))
     left = result.free_symbols & dimensional
     if left:
         raise ValueError(f"dimensionless groups do not close: {sorted(map(str, left))} remain")
@@ -77,12 +78,31 @@ def nondimensional_matrix(matrix, time_scale, unknown_scales, groups, eliminate,
 
 
 @functools.lru_cache(maxsize=1024)
-def _nondimensional_entry(entry: sp.Expr) -> sp.Expr:
-    """An entry of a non-dimensional matrix in its simplified, expanded form, remembered:
-    the matrices of one model with the first-order model and with the exact delay (and
-    its input columns) share most entries, and each was simplified again. A pure function
-    of the (structurally compared) entry, so the same expressions come out."""
+def _nondimensional_entry(entry: sp.Expr, dimensional: frozenset) -> sp.Expr:
+    """An entry of a non-dimensional matrix in its simplified, expanded form
+    ``expand(powsimp(simplify(entry), force=True))``, remembered: the matrices of one model
+    with the first-order model and with the exact delay (and its input columns) share most
+    entries. Where ``expand(powsimp(entry, force=True))`` is already free of the
+    ``dimensional`` symbols and a sum of rational multiples of products of integer powers of
+    symbols and exponentials, it is that form: the expanded form of a (Laurent) polynomial in
+    its atoms is unique, and ``simplify`` keeps the value, so ``simplify`` is skipped. A pure
+    function of the (structurally compared) entry, so the same expressions come out."""
+    expanded = sp.expand(sp.powsimp(entry, force=True))
+    if not expanded.free_symbols & dimensional and _expanded_laurent(expanded):
+        return expanded
     return sp.expand(sp.powsimp(sp.simplify(entry), force=True))
+
+
+def _expanded_laurent(expr) -> bool:
+    """Whether ``expr`` is a sum of rational numbers times products of integer powers of
+    symbols and exponentials."""
+    def power(factor):
+        if isinstance(factor, sp.exp):
+            return not factor.args[0].has(sp.exp)
+        base, exponent = factor.as_base_exp()
+        return base.is_Symbol and exponent.is_Integer
+    return all(c.is_Rational and (m == 1 or all(power(f) for f in sp.Mul.make_args(m)))
+               for c, m in (t.as_coeff_Mul() for t in sp.Add.make_args(expr)))
 
 
 def solve_groups(groups: dict, eliminate: dict) -> dict:
