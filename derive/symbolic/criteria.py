@@ -197,7 +197,7 @@ def _nonnegative_terms(expr) -> bool:
                and all(s.is_nonnegative for s in t.free_symbols) for t in sp.Add.make_args(expr))
 
 
-def _takes_both_signs(expr, signs) -> bool:
+def takes_signs(expr, signs) -> bool:
     """Whether the polynomial ``expr`` in nonnegative symbols takes each sign of ``signs``
     (+1, -1) somewhere on their domain: its exact values at the point of ones and at the
     points with one symbol at 1000, the others at 1 (a sufficient test: False says
@@ -205,10 +205,13 @@ def _takes_both_signs(expr, signs) -> bool:
     symbols = sorted(expr.free_symbols, key=sp.default_sort_key)
     if not all(s.is_nonnegative for s in symbols):
         return False
-    points = [{s: 1 for s in symbols}] + [{s: 1000 if s == x else 1 for s in symbols} for x in symbols]
+    one, large = sp.Integer(1), sp.Integer(1000)
+    points = [{s: one for s in symbols}] + [{s: large if s == x else one for s in symbols} for x in symbols]
     found = set()
     for point in points:
         value = expr.xreplace(point)
+        if not (value.is_Number and value.is_real):
+            continue
         found.add(1 if value > 0 else -1 if value < 0 else 0)
         if set(signs) <= found:
             return True
@@ -249,7 +252,7 @@ def positive_conditions_verdict(conditions) -> sp.Expr:
     so, as Piecewise holds them (:func:`_held`)."""
     bounds = [rounding_bound(c) for c in conditions]
     decided_below = [_nonnegative_terms(c) for c in conditions]
-    undecided = all(b != 0 and (low or _takes_both_signs(c, (1, -1))) and _takes_both_signs(c, (1,))
+    undecided = all(b != 0 and (low or takes_signs(c, (1, -1))) and takes_signs(c, (1,))
                     for c, b, low in zip(conditions, bounds, decided_below))
     if not undecided or all(decided_below):
         below = [sp.false if low else c < -b for c, b, low in zip(conditions, bounds, decided_below)]

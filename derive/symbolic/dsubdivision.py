@@ -158,9 +158,12 @@ def affine_crossing_curves(form: AffineGainDelayForm, lam=LAMBDA, omega: sp.Symb
     radicand = cross**2 - n2 * (rr**2 + ri**2 - d2)
     n0 = form.N.subs(lam, 0)
     static = sp.cancel(-(form.D + form.R).subs(lam, 0) / n0) if n0 != 0 else sp.oo
+    # Where the radicand takes both signs on the domain, SymPy's Max can drop neither argument:
+    # built unevaluated (the same Max, without its comparisons of the radicand with 0).
+    clipped = sp.Max(radicand, 0, evaluate=not criteria.takes_signs(radicand, (1, -1)))
     branches = []
     for sign in (1, -1):
-        g = (-cross + sign * sp.sqrt(sp.Max(radicand, 0))) / n2
+        g = (-cross + sign * sp.sqrt(clipped)) / n2
         pr, pi = rr + g * nr, ri + g * ni
         cos = -(dr * pr + di * pi) / d2
         sin = (di * pr - dr * pi) / d2
