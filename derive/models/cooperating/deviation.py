@@ -56,9 +56,21 @@ def stationary(ph: Physics) -> Stationary:
     motion = mechanics.stationary_motion(ph.eom + ph.lagged + [F1 - ph.Fp], ansatz, [X, X1, X2, u1, u2, xp2])
     at_rest = {q: value.subs(motion) for q, value in ansatz.items()}
     relation = sp.expand(motion[xp2] - xp1)
-    f2 = sp.simplify(mechanics.apply_signals(F2, at_rest))
+    f2 = _simplified(mechanics.apply_signals(F2, at_rest))
     return Stationary(voltages=(motion[u1], motion[u2]), at_rest=at_rest, relation=relation, f2=f2,
                       programmed={xp2: motion[xp2]})
+
+
+def _simplified(expr):
+    """``sp.simplify(expr)`` of a rational function: its cancelled form where that is one
+    rational number times integer powers of symbols (SymPy's canonical product, the only
+    form ``simplify`` can return for that value), ``simplify`` otherwise."""
+    cancelled = sp.cancel(expr)
+    factors = sp.Mul.make_args(cancelled.as_coeff_Mul()[1])
+    if cancelled.as_coeff_Mul()[0].is_Rational and all(
+            f == 1 or f.as_base_exp()[0].is_Symbol and f.as_base_exp()[1].is_Integer for f in factors):
+        return cancelled
+    return sp.simplify(expr)
 
 
 def deviation(ph: Physics, st: Stationary) -> Deviation:
