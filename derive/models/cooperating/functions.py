@@ -50,6 +50,7 @@ def functions(r: Steps) -> list[Function]:
     groups, curves, f8_unequal = r.sc.groups, r.ex.curves, r.dev.f8
     realization, exact, realization_u, exact_u = r.ss.realization, r.ss.exact, r.ss.realization_u, r.ss.exact_u
     a0, a1 = r.ss.a0, r.ss.a1
+    no_kF = {f: sp.Integer(0)}  # f = 0 at once (what subs gives for a symbol, without its pattern search)
     stable_text = ("1 if every coefficient and Liénard–Chipart minor of F3 and F5 exceeds its rounding bound, 0 if "
                    "one is below minus its bound, NaN (undecided) otherwise")
     return [
@@ -85,9 +86,9 @@ def functions(r: Steps) -> list[Function]:
                  "(21)", "Small-delay expansion of S* (beta = 0); at f = 0 the O(1) term is 0 instead.",
                  domains={"tau": "positive", "f": "positive"}),
         Function("sstar_kF0", ("alpha", "mu", "v", "tau"),
-                 (Output("sstar", sstar_edge.subs(f, 0), "upper edge of the stable interval from s = 0+: the "
+                 (Output("sstar", sstar_edge.xreplace(no_kF), "upper edge of the stable interval from s = 0+: the "
                                                          "smaller of S* of (23) and the root of Delta2"),
-                  Output("sstar_delta4", delta4_edge.subs(f, 0), "S* of (23)"), Output("D", d23, "D of (23)")),
+                  Output("sstar_delta4", delta4_edge.xreplace(no_kF), "S* of (23)"), Output("D", d23, "D of (23)")),
                  "(23)", "Limit gain S* and D for kF -> 0 (beta = 0).", domains=positive_tau),
         Function("kp_star", table_in,
                  (Output("kp_star", kp_star, "critical position gain; stable for 0 < kp < kp_star; <= 0: no "
