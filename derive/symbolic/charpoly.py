@@ -5,6 +5,7 @@ from __future__ import annotations
 import functools
 
 import sympy as sp
+from sympy.core.function import AppliedUndef
 from sympy.polys.constructor import construct_domain
 from sympy.polys.matrices import DomainMatrix
 
@@ -18,17 +19,29 @@ def characteristic_matrix(equations, unknowns, lam=LAMBDA, t=TIME) -> sp.Matrix:
     """Matrix K(λ) of the linear homogeneous ``equations`` in the signals ``unknowns``
     under the exponential ansatz q_j(t) = Q_j e^{λt}; a delayed signal q(t − T)
     contributes e^{−λT}."""
-    amplitudes = [sp.Dummy(f"Q{j}") for j in range(len(unknowns))]
-    ansatz = {q: a * sp.exp(lam * t) for q, a in zip(unknowns, amplitudes)}
     rows = []
     for eq in equations:
-        e = sp.expand(sp.powsimp(sp.expand(apply_signals(eq, ansatz, t) * sp.exp(-lam * t))))
-        e = sp.expand(sp.powsimp(e))
-        row = [e.coeff(a) for a in amplitudes]
-        if not is_zero(e - sum(c * a for c, a in zip(row, amplitudes))) or any(r.has(t) for r in row):
-            raise ValueError(f"equation is not linear homogeneous time-invariant: {eq}")
-        rows.append([sp.expand(sp.powsimp(c)) for c in row])
+        # The row over the signals the equation holds (an absent signal's coefficient is 0).
+        present = {f.func for f in eq.atoms(AppliedUndef)}
+        held = tuple(q for q in unknowns if q.func in present)
+        row = dict(zip(held, _characteristic_row(eq, held, lam, t)))
+        rows.append([row.get(q, sp.Integer(0)) for q in unknowns])
     return sp.Matrix(rows)
+
+
+@functools.lru_cache(maxsize=256)
+def _characteristic_row(eq, unknowns: tuple, lam, t) -> tuple:
+    """The row of :func:`characteristic_matrix` of one equation, remembered: a model's
+    matrices with the first-order model and with the exact delay share the rows of the
+    equations of motion. A pure function of the (structurally compared) equation."""
+    amplitudes = [sp.Dummy(f"Q{j}") for j in range(len(unknowns))]
+    ansatz = {q: a * sp.exp(lam * t) for q, a in zip(unknowns, amplitudes)}
+    e = sp.expand(sp.powsimp(sp.expand(apply_signals(eq, ansatz, t) * sp.exp(-lam * t))))
+    e = sp.expand(sp.powsimp(e))
+    row = [e.coeff(a) for a in amplitudes]
+    if not is_zero(e - sum(c * a for c, a in zip(row, amplitudes))) or any(r.has(t) for r in row):
+        raise ValueError(f"equation is not linear homogeneous time-invariant: {eq}")
+    return tuple(sp.expand(sp.powsimp(c)) for c in row)
 
 
 def nondimensional_matrix(matrix, time_scale, unknown_scales, groups, eliminate, lam=LAMBDA, row_scales=None):
@@ -55,8 +68,9 @@ def nondimensional_matrix(matrix, time_scale, unknown_scales, groups, eliminate,
         rows.append([scaled[i, j] / pivot for j in range(columns)])
     scaled = sp.Matrix(rows)
     elimination = solve_groups(groups, eliminate)
-    dimensional = set().union(*(d.free_symbols for d in groups.values()))
-    result = scaled.applyfunc(lambda e: _nondimensional_entry(e.subs(elimination)))
+    dimensional = frozenset().union(*(d.free_symbols for d in groups.values()))
+    # The eliminated symbols replaced all at once (their values are free of them: what subs gives).
+    result = scaled.applyfunc(lambda e: _nondimensional_entry(e.xreplace(elimination), dimensional))
     left = result.free_symbols & dimensional
     if left:
         raise ValueError(f"dimensionless groups do not close: {sorted(map(str, left))} remain")
@@ -64,12 +78,31 @@ def nondimensional_matrix(matrix, time_scale, unknown_scales, groups, eliminate,
 
 
 @functools.lru_cache(maxsize=1024)
-def _nondimensional_entry(entry: sp.Expr) -> sp.Expr:
-    """An entry of a non-dimensional matrix in its simplified, expanded form, remembered:
-    the matrices of one model with the first-order model and with the exact delay (and
-    its input columns) share most entries, and each was simplified again. A pure function
-    of the (structurally compared) entry, so the same expressions come out."""
+def _nondimensional_entry(entry: sp.Expr, dimensional: frozenset) -> sp.Expr:
+    """An entry of a non-dimensional matrix in its simplified, expanded form
+    ``expand(powsimp(simplify(entry), force=True))``, remembered: the matrices of one model
+    with the first-order model and with the exact delay (and its input columns) share most
+    entries. Where ``expand(powsimp(entry, force=True))`` is already free of the
+    ``dimensional`` symbols and a sum of rational multiples of products of integer powers of
+    symbols and exponentials, it is that form: the expanded form of a (Laurent) polynomial in
+    its atoms is unique, and ``simplify`` keeps the value, so ``simplify`` is skipped. A pure
+    function of the (structurally compared) entry, so the same expressions come out."""
+    expanded = sp.expand(sp.powsimp(entry, force=True))
+    if not expanded.free_symbols & dimensional and _expanded_laurent(expanded):
+        return expanded
     return sp.expand(sp.powsimp(sp.simplify(entry), force=True))
+
+
+def _expanded_laurent(expr) -> bool:
+    """Whether ``expr`` is a sum of rational numbers times products of integer powers of
+    symbols and exponentials."""
+    def power(factor):
+        if isinstance(factor, sp.exp):
+            return not factor.args[0].has(sp.exp)
+        base, exponent = factor.as_base_exp()
+        return base.is_Symbol and exponent.is_Integer
+    return all(c.is_Rational and (m == 1 or all(power(f) for f in sp.Mul.make_args(m)))
+               for c, m in (t.as_coeff_Mul() for t in sp.Add.make_args(expr)))
 
 
 def solve_groups(groups: dict, eliminate: dict) -> dict:
