@@ -262,7 +262,7 @@ def gain_delay(form: GainDelayForm, gain: str, offset, delay: str, parameters: t
     certificates = [Certificate(equation, "deg N < deg D with a nonzero leading coefficient of D: retarded, "
                                 "the crossing gain abs D(i omega) / abs N(i omega) grows without bound, so every "
                                 "crossing with a gain of at most G lies in a bounded window of omega",
-                                degree_n < degree_d and bool(sp.ask(sp.Q.nonzero(lead)) or lead.is_nonzero),
+                                degree_n < degree_d and bool(lead.is_nonzero or sp.ask(sp.Q.nonzero(lead))),
                                 f"deg D = {degree_d}, deg N = {degree_n}, leading coefficient {lead}")]
     lower = bool(integrators)
     if real:
@@ -315,7 +315,7 @@ def affine_gain_delay(form: AffineGainDelayForm, gain: str, offset, delay: str, 
                                 "retarded; a crossing with abs(g) <= G has abs D <= abs R + G abs N, so it lies in the "
                                 "bounded window of omega where abs D^2 <= 2 abs R^2 + 2 G^2 abs N^2",
                                 degree_r < degree_d and degree_n < degree_d
-                                and bool(sp.ask(sp.Q.nonzero(lead)) or lead.is_nonzero),
+                                and bool(lead.is_nonzero or sp.ask(sp.Q.nonzero(lead))),
                                 f"deg D = {degree_d}, deg R = {degree_r}, deg N = {degree_n}, leading coefficient "
                                 f"{lead}")]
     return GainDelay(gain, sp.sympify(offset), delay, tuple(parameters), d, n, p, q, False, r, rho, zeros,

@@ -62,13 +62,17 @@ def lag(sc: Scaled) -> Lag:
     a0_, b0_, c0_ = (sp.expand(e.subs(at0)) for e in (a_, b_, c_))
     A_, B_, C_ = ABC
     edge = criteria.stable_edge_of_quadratic(A_, B_, C_)
-    fstar = edge.subs({A_: a_, B_: b_, C_: c_}, simultaneous=True)
+    # A, B, C are symbols and a_, b_, c_ free of them: replaced all at once (the same Piecewise as subs).
+    fstar = edge.xreplace({A_: a_, B_: b_, C_: c_})
     root_branch = edge.args[0][0]
-    # The root moved to the numerator (radsimp, then cancel: the same function of tau,
-    # so the same expansion) spares nseries the series of a quotient by B + sqrt(B^2 - 4AC).
-    rationalized = sp.cancel(sp.radsimp(root_branch.subs({A_: a0_, B_: b0_, C_: c0_})))
-    series = expansion.terms_below(rationalized, tau, 1)
-    fstar_asym = sp.expand(sp.simplify(series))
+    # The root moved to the numerator on the symbols, (-B + sqrt(B^2 - 4AC))/(2A) (radsimp: the
+    # same function where A C != 0, so the same expansion), its radicand expanded at beta = 0,
+    # spares nseries the series of a quotient by B + sqrt(B^2 - 4AC). The series is a Laurent
+    # polynomial, whose expanded form is unique.
+    discriminant = sp.sqrt(B_**2 - 4 * A_ * C_)
+    rationalized = sp.radsimp(root_branch).xreplace(
+        {discriminant: sp.sqrt(sp.expand(b0_**2 - 4 * a0_ * c0_)), A_: a0_, B_: b0_, C_: c0_})
+    fstar_asym = sp.expand(expansion.terms_below(rationalized, tau, 1))
 
     # tau = 0: P3 and its Hurwitz minor Delta2 (21)-(22).
     p3 = [sp.expand(c.subs(tau, 0)) for c in coeffs[1:]]
