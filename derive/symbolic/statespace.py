@@ -4,6 +4,7 @@ system x' = A0 x + Σ A_i x(t − τ_i); and the removal of structural zero
 eigenvalues (cyclic coordinates). Knows no model."""
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import sympy as sp
@@ -220,12 +221,24 @@ def lag_input_output(matrix: sp.Matrix, rows: sp.Matrix, unknowns: list[str],
 
 def _quotients(mats: list[sp.Matrix]) -> tuple[list[sp.Matrix], list[tuple]]:
     """The matrices with every common kernel quotiented out, and the steps (L, E, v) taken
-    (see :func:`remove_structural_zeros`)."""
+    (see :func:`remove_structural_zeros`), as new mutable matrices."""
+    quotients, steps = _quotients_of(tuple(sp.ImmutableMatrix(a) for a in mats))
+    return [sp.Matrix(a) for a in quotients], [tuple(sp.Matrix(m) for m in step) for step in steps]
+
+
+@functools.lru_cache(maxsize=64)
+def _quotients_of(mats: tuple) -> tuple:
+    """:func:`_quotients` of immutable matrices, remembered: a realization's structural zeros
+    are removed once for the realization and again for its inputs and outputs
+    (:func:`reduce_inputs_outputs`), each with the same nullspaces. A pure function of the
+    (structurally compared) entries, so the same matrices come out."""
+    mats = [sp.Matrix(a) for a in mats]
     steps = []
     while True:
         kernel = sp.Matrix.vstack(*mats).nullspace(simplify=True)
         if not kernel:
-            return mats, steps
+            return tuple(sp.ImmutableMatrix(a) for a in mats), tuple(tuple(sp.ImmutableMatrix(m) for m in step)
+                                                                     for step in steps)
         v = kernel[0]
         size = v.shape[0]
         p = next(i for i in range(size) if v[i] != 0)

@@ -54,11 +54,9 @@ def inputs(ph: Physics, sc: Scaled, re: Realizations) -> Inputs:
     eliminate = {alpha: d2, beta: b, mu: M2, f: kF, tau: T}
     k_forced = charpoly.nondimensional_matrix(k_dim, time_scale, scales, groups, eliminate)
     c_row = charpoly.nondimensional_matrix(row, time_scale, scales[:3], groups, eliminate, row_scales=[d1 * Un])
-    full = statespace.delay_realization(sc.k_mat, STATES)
     b_full = statespace.input_matrix(k_forced, STATES)
     c_full = statespace.output_matrix(c_row, sc.k_mat, STATES)
-    b_red, c_red = statespace.reduce_inputs_outputs(full, b_full, c_full)
-    b_lag, c_lag = statespace.reduce_inputs_outputs(statespace.lag_realization(sc.k_mat, STATES),
-                                                    *statespace.lag_input_output(k_forced, c_row, STATES))
+    b_red, c_red = statespace.reduce_inputs_outputs(re.exact_full, b_full, c_full)
+    b_lag, c_lag = statespace.reduce_inputs_outputs(re.lag_full, *statespace.lag_input_output(k_forced, c_row, STATES))
     return Inputs(b_f=b_red[:, 0], b_d=b_red[:, 1], c=c_red, lag=(b_lag[:, 0], b_lag[:, 1], c_lag), k_forced=k_forced,
                   force_unit=(d1 * Un).subs(d1, ph.definitions[d1]).subs(rho, ph.definitions[rho]))

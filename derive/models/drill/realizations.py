@@ -21,9 +21,11 @@ STATES = ["x1", "x2", "U"]
 class Realizations:
     """The state-space and Padé forms of (15)."""
 
-    realization: object  # the lag realization, structural zeros removed
+    lag_full: object     # the lag realization of (15)
+    realization: object  # the same, structural zeros removed
     removed: int         # its structural zero eigenvalues removed
-    exact: object        # the exact delay realization, the cyclic coordinate quotiented out
+    exact_full: object   # the exact delay realization of (15)
+    exact: object        # the same, the cyclic coordinate quotiented out
     removed_exact: int   # its common kernel vectors removed
     a_0: sp.Matrix       # the undelayed matrix
     a_1: sp.Matrix       # the matrix of the states delayed by tau
@@ -35,10 +37,12 @@ def realizations(sc: Scaled) -> Realizations:
     """(15) with the lag as a first-order state; with the exact delay; with Padé [m/n] of the delay."""
     lam, tau = charpoly.LAMBDA, MODEL.parameter("tau").symbol
     # State-space realization of (15) with the lag as a first-order state.
-    realization, removed = statespace.remove_structural_zeros(statespace.lag_realization(sc.k_mat, STATES))
+    lag_full = statespace.lag_realization(sc.k_mat, STATES)
+    realization, removed = statespace.remove_structural_zeros(lag_full)
 
     # The exact delay: (15) as x' = A0 x + A1 x(t - tau), the cyclic coordinate quotiented out.
-    exact, removed_exact = statespace.remove_structural_zeros(statespace.delay_realization(sc.k_mat, STATES))
+    exact_full = statespace.delay_realization(sc.k_mat, STATES)
+    exact, removed_exact = statespace.remove_structural_zeros(exact_full)
     a_0, (a_1, _) = exact.matrix, exact.delayed[0]
     size = a_0.shape[0]
     dde_det = (lam * sp.eye(size) - a_0 - a_1 * sp.exp(-lam * tau)).det()
@@ -49,5 +53,6 @@ def realizations(sc: Scaled) -> Realizations:
     for m_, n_ in PADE_ORDERS:
         poly, zeros_, _ = charpoly.characteristic_polynomial(charpoly.replace_delays(sc.quasi, pade(m_, n_)))
         pade_polys[(m_, n_)] = ([sp.expand(c) for c in poly.all_coeffs()], zeros_)
-    return Realizations(realization=realization, removed=removed, exact=exact, removed_exact=removed_exact,
+    return Realizations(lag_full=lag_full, realization=realization, removed=removed, exact_full=exact_full,
+                        exact=exact, removed_exact=removed_exact,
                         a_0=a_0, a_1=a_1, dde_factor=dde_factor, pade_polys=pade_polys)
