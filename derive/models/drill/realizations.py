@@ -46,7 +46,11 @@ def realizations(sc: Scaled) -> Realizations:
     a_0, (a_1, _) = exact.matrix, exact.delayed[0]
     size = a_0.shape[0]
     dde_det = (lam * sp.eye(size) - a_0 - a_1 * sp.exp(-lam * tau)).det()
-    dde_factor = sp.simplify(sc.quasi / (lam**removed_exact * dde_det))
+    quotient = sc.quasi / (lam**removed_exact * dde_det)
+    # Cancelled first: a number or a lone symbol is what simplify gives (no equal form is
+    # shorter, and each of its steps keeps it); simplify only otherwise.
+    cancelled = sp.cancel(quotient)
+    dde_factor = cancelled if cancelled.is_Symbol or cancelled.is_Number else sp.simplify(quotient)
 
     # Padé [m/n] in place of the lag: P_mn(lambda) and their Liénard–Chipart methods.
     pade_polys = {}
