@@ -68,7 +68,8 @@ def modal_form(lp: Loop) -> Modes:
 
     gram = modes_sym.T * mass * modes_sym - sp.eye(2)
     spectral = modes_sym.T * stiffness * modes_sym - sp.diag(*roots)
-    unit_modes = all(vanishes(e) for e in list(gram) + list(spectral))
+    # Each distinct entry once (Φᵀ M Φ is symmetric: its two off-diagonal entries are one expression).
+    unit_modes = all(vanishes(e) for e in dict.fromkeys(list(gram) + list(spectral)))
     r_sym = modes_sym.T * feedback * modes_sym
 
     om1, om2, d1, d2 = (parameter_symbol(n) for n in ("omega_n1", "omega_n2", "d1", "d2"))

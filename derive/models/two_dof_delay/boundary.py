@@ -58,7 +58,7 @@ def curves(ph: two_dof.Physics, ch: Characteristic) -> Curves:
     integer_n = sp.Symbol("n", integer=True, nonnegative=True)
     (d0_m, n_m, _), (d0_p, n_p, _) = ch.modal, ch.phys
     on_axis = {lam: sp.I * omega}
-    charfun_modal = sp.expand(ch.k_modal.det().subs(on_axis))
+    charfun_modal = sp.expand(ch.det_modal.subs(on_axis))
 
     def parts(d0, nn):
         value = sp.expand(d0.subs(on_axis) + (P - 1) * nn.subs(on_axis) * sp.exp(-sp.I * omega * tau))
@@ -90,7 +90,7 @@ def curves(ph: two_dof.Physics, ch: Characteristic) -> Curves:
     den_modal = sp.fraction(sp.together(p_n_modal))[1]
     modal_asym = sp.solve(sp.expand(den_modal), omega**2)
     modal_asym_check = zero.vanishes_with_square_roots(ph.modal_values(modal_asym[0]) - k / m) if modal_asym else False
-    static = sp.solve(sp.factor(ch.k_phys.det().subs(lam, 0)), P)
+    static = sp.solve(sp.factor(ch.det_phys.subs(lam, 0)), P)
     d0_zeros_modal = sp.factor(d0_m.subs(lam, sp.I * omega))
     return Curves(charfun_modal=charfun_modal, re_p=re_p, im_p=im_p, im_factors=im_factors, tau_n=tau_n,
                   on_sin_zero=on_sin_zero, p_n_modal=p_n_modal, p_n_phys=p_n_phys, p_n_value=1 + p_n_phys,
@@ -108,7 +108,7 @@ def bands(ph: two_dof.Physics, ch: Characteristic) -> Bands:
     lam = charpoly.LAMBDA
     d0_m, n_m, _ = ch.modal
     mu = sp.Symbol("mu")
-    quadratic = sp.Poly(sp.expand(ch.k_phys.det().subs(tau, 0)).subs(lam, sp.sqrt(mu)), mu)
+    quadratic = sp.Poly(sp.expand(ch.det_phys.subs(tau, 0)).subs(lam, sp.sqrt(mu)), mu)
     c2, c1, c0 = quadratic.all_coeffs()
     no_delay = sp.factor(c0 / (k * ks))
     mu_disc = sp.expand(c1**2 - 4 * c2 * c0)

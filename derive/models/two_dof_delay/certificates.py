@@ -17,7 +17,7 @@ def certificates(r: Steps) -> list[Certificate]:
     m, M, k, ks, P, om1, om2 = (s[n] for n in ("m", "M", "k", "ks", "P", "omega_n1", "omega_n2"))
     tau, omega = MODEL.symbols("tau", "omega")
     lam = charpoly.LAMBDA
-    form_certificates, k_modal, k_phys = r.ex.form_certificates, r.ch.k_modal, r.ch.k_phys
+    form_certificates, det_modal, det_phys = r.ex.form_certificates, r.ch.det_modal, r.ch.det_phys
     (_, _, q_m), (_, n_p, q_p) = r.ch.modal, r.ch.phys
     im_p, im_factors, d0_zeros_modal, zeros = cv.im_p, cv.im_factors, cv.d0_zeros_modal, cv.zeros
     modal_asym_check, static, on_sin_zero = cv.modal_asym_check, cv.static, cv.on_sin_zero
@@ -26,8 +26,8 @@ def certificates(r: Steps) -> list[Certificate]:
         Certificate("(18)", "no e^{-2 lambda tau} term (R has rank one)", q_m == 0 and q_p == 0,
                     "coefficient of e^{-2 lambda tau} expands to 0"),
         Certificate("(18)", "the physical and modal characteristic functions agree up to det(Phi)^2 = 1/(m M)",
-                    zero.vanishes_with_square_roots(ph.modal_values(sp.expand(k_modal.det()))
-                                                    - sp.expand(k_phys.det()) / (m * M)),
+                    zero.vanishes_with_square_roots(ph.modal_values(sp.expand(det_modal))
+                                                    - sp.expand(det_phys) / (m * M)),
                     "simplified difference"),
         Certificate("(19)", "Im D(i omega) = -(P - 1) N(omega) sin(omega tau)",
                     zero.is_zero(im_p + (P - 1) * n_p.subs(lam, sp.I * omega) * sp.sin(omega * tau)),
@@ -38,7 +38,7 @@ def certificates(r: Steps) -> list[Certificate]:
         Certificate("(20)", "the asymptote of the modal form is omega^2 = k/m", bool(modal_asym_check),
                     "denominator root in omega_n1, omega_n2, d1, d2 simplified with (13)"),
         Certificate("3.2", "P = 0 is the only gain with a root lambda = 0", static == [0],
-                    f"D(0) = {sp.factor(k_phys.det().subs(lam, 0))}"),
+                    f"D(0) = {sp.factor(det_phys.subs(lam, 0))}"),
         Certificate("(17)", "tau = 0: the quadratic in lambda^2 has discriminant (M(k+ks) - P ks m)^2 "
                     "+ 4 P m M ks^2 and sum of roots -(M(k+ks) + P ks m)/(m M)",
                     sp.expand(mu_disc - mu_squares) == 0

@@ -34,10 +34,10 @@ def exact(ph: two_dof.Physics, ch: Characteristic, bd: Bands) -> Exact:
     s = ph.symbols
     m, M, k, ks, P = (s[n] for n in ("m", "M", "k", "ks", "P"))
     tau = MODEL.parameter("tau").symbol
-    k_phys, sensitivity, physical = ch.k_phys, bd.sensitivity, PHYSICAL
+    det_phys, sensitivity, physical = ch.det_phys, bd.sensitivity, PHYSICAL
     g = sp.Symbol("g", real=True)
     exact_form, form_certificates = dsubdivision.gain_delay(
-        dsubdivision.gain_delay_form(sp.expand(k_phys.det()).subs(P, g + 1), g), "P", 1, "tau", physical, "(18)")
+        dsubdivision.gain_delay_form(sp.expand(det_phys).subs(P, g + 1), g), "P", 1, "tau", physical, "(18)")
     g_minus, _, g_plus, _ = CROSSING_SYMBOLS["gain"]
     s1, s2 = (ph.modal_values(e) for e in sensitivity)
     below, above = sp.And(s1 > 0, s2 > 0), sp.And(s1 < 0, s2 < 0)

@@ -16,7 +16,7 @@ def formulas(r: Steps) -> list[Formula]:
     ph, cv, bd = r.ph, r.cv, r.bd
     tau = MODEL.parameter("tau").symbol
     E = sp.exp(-charpoly.LAMBDA * tau)
-    charfun_modal, k_phys, re_p, im_p, tau_n = cv.charfun_modal, r.ch.k_phys, cv.re_p, cv.im_p, cv.tau_n
+    charfun_modal, det_phys, re_p, im_p, tau_n = cv.charfun_modal, r.ch.det_phys, cv.re_p, cv.im_p, cv.tau_n
     p_n_modal, p_n_phys, d0_zeros_modal, asym_sq, static = cv.p_n_modal, cv.p_n_phys, cv.d0_zeros_modal, \
         cv.asym_sq, cv.static
     no_delay, band_rule, sensitivity = bd.no_delay, bd.band_rule, bd.sensitivity
@@ -25,7 +25,7 @@ def formulas(r: Steps) -> list[Formula]:
                 charfun_modal),
         Formula("charfun_phys", "(18)",
                 "The same in the physical coordinates: det(lambda^2 M + K + (P-1) B e^{-lambda tau})",
-                sp.collect(sp.expand(k_phys.det()), E)),
+                sp.collect(sp.expand(det_phys), E)),
         Formula("re_im", "(18)", "Real and imaginary parts on lambda = i omega (physical coordinates)", [re_p, im_p]),
         Formula("tau_n", "(19)", "sin(omega tau) = 0", tau_n),
         Formula("P_n_modal", "(20)", "P(omega) - 1 on the n-th curve, modal parameters", p_n_modal),

@@ -19,6 +19,8 @@ class Characteristic:
     omega_mat: sp.Matrix  # Ω = diag(ω_n1², ω_n2²)
     k_modal: sp.Matrix   # characteristic matrix of (14) with the delay
     k_phys: sp.Matrix    # the same of (12)
+    det_modal: sp.Expr   # det k_modal, computed once (every later step takes this one)
+    det_phys: sp.Expr    # det k_phys
     modal: tuple         # D0, N, Q of det k_modal
     phys: tuple          # D0, N, Q of det k_phys
 
@@ -47,8 +49,9 @@ def characteristic(ph: two_dof.Physics) -> Characteristic:
         lin = sp.expand(det.coeff(E))
         return sp.expand(det - lin * E - quad * sp.exp(-2 * lam * tau)), sp.factor(lin / (P - 1)), quad
 
-    return Characteristic(omega_mat=omega_mat, k_modal=k_modal, k_phys=k_phys, modal=split(k_modal.det()),
-                          phys=split(k_phys.det()))
+    det_modal, det_phys = k_modal.det(), k_phys.det()
+    return Characteristic(omega_mat=omega_mat, k_modal=k_modal, k_phys=k_phys, det_modal=det_modal,
+                          det_phys=det_phys, modal=split(det_modal), phys=split(det_phys))
 
 
 def state_matrices(ph: two_dof.Physics) -> tuple[sp.Matrix, sp.Matrix]:
