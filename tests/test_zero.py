@@ -5,6 +5,7 @@ import sympy as sp
 
 from derive.symbolic.zero import (
     is_zero,
+    vanishes_at_roots,
     vanishes_by_pythagoras,
     vanishes_modulo_square_roots,
     vanishes_with_square_roots,
@@ -50,3 +51,20 @@ def test_vanishes_modulo_square_roots_proves_only_zeros():
     assert all(vanishes_modulo_square_roots(e) and vanishes_with_square_roots(e) for e in zeros)
     assert all(sp.simplify(e) == 0 for e in zeros)
     assert not any(vanishes_modulo_square_roots(e) for e in others)
+
+
+def test_vanishes_at_roots_proves_only_zeros():
+    """True only for expressions that are 0 at the common roots of the relations (the two
+    roots W1, W2 of a w² + b w + c by Vieta, a square root √(1 + W/a) beside them, one-root
+    and symmetric expressions); False for nonzero ones and where the leading monomials of
+    the relations are not coprime (no Gröbner basis by the first criterion)."""
+    a, b, c = sp.symbols("a b c", positive=True)
+    w1, w2 = sp.symbols("W1 W2", positive=True)
+    vieta = [a * (w1 + w2) + b, a * w2**2 + b * w2 + c]
+    d = sp.sqrt(1 + w1 / a)
+    zeros = [a * w1**2 + b * w1 + c, w1 * w2 - c / a, 1 / (w1 + w2) + a / b, d**2 * a - a - w1,
+             (d * sp.sqrt(a) - sp.sqrt(a + w1)) * (a * w2**2 + b * w2 + c), sp.Integer(0)]
+    others = [w1 - w2, a * w1**2 + c, d - 1, w1 * w2 + c / a]
+    assert all(vanishes_at_roots(e, (w1, w2), vieta, (a, b, c)) for e in zeros)
+    assert not any(vanishes_at_roots(e, (w1, w2), vieta, (a, b, c)) for e in others)
+    assert not vanishes_at_roots(w1 * w2 - c / a, (w1, w2), [a * (w1 + w2) + b, a * w1 * w2 - c], (a, b, c))

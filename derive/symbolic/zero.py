@@ -72,6 +72,44 @@ def vanishes_modulo_square_roots(expr) -> bool:
     return numerator.rem([r**2 - b for r, (b, _) in zip(gens, radicands)]) == 0
 
 
+def vanishes_at_roots(expr, unknowns, relations, parameters) -> bool:
+    """A cheap exact proof that ``expr`` is 0 where the ``unknowns`` satisfy the polynomial
+    ``relations`` (coefficients rational in the ``parameters``) and each square root √b in it
+    is a root of r² = b (b free of roots, its denominator free of the unknowns): in the ring
+    over the field ℚ(parameters), the roots r first, then the unknowns, in lex order, the
+    numerator of ``expr`` (built by the ring's arithmetic, :func:`_fraction`) is reduced
+    modulo r² · den(b) − num(b) and the relations. Where the leading monomials of these
+    are pairwise coprime they are a Gröbner basis (Buchberger's first criterion), so the
+    remainder is the normal form; 0 puts the numerator in their ideal, so it vanishes at
+    every common root: True proves 0. False says nothing (not rational in those atoms,
+    leading monomials not coprime, or not in the ideal)."""
+    expr = sp.sympify(expr)
+    if expr.has(sp.Float):
+        return False
+    halves = {a for a in expr.atoms(sp.Pow) if a.exp.is_Rational and a.exp.q == 2}
+    radicands = sorted({a.base for a in halves}, key=sp.default_sort_key)
+    if any(b.has(*halves) for b in radicands):
+        return False
+    roots = [sp.Dummy(f"r{i}") for i in range(len(radicands))]
+    field = sp.QQ.frac_field(*parameters)
+    ring, *gens = sp.polys.rings.ring([*roots, *unknowns], field, sp.polys.orderings.lex)
+    atoms = {**dict(zip([*roots, *unknowns], gens)), **{p: ring(field.from_sympy(p)) for p in parameters}}
+    try:
+        numerator, _ = _fraction(expr.xreplace({a: roots[radicands.index(a.base)]**a.exp.p for a in halves}),
+                                 atoms, ring)
+        squares = [_fraction(b, atoms, ring) for b in radicands]
+        basis = [_fraction(sp.sympify(r), atoms, ring)[0] for r in relations]
+    except ValueError:
+        return False
+    if any(not d.is_ground for _, d in squares):
+        return False
+    basis = [r**2 * d - n for r, (n, d) in zip(gens, squares)] + basis
+    leading = [f.LM for f in basis]
+    if any(any(a and b for a, b in zip(x, y)) for i, x in enumerate(leading) for y in leading[i + 1:]):
+        return False
+    return numerator.rem(basis) == 0
+
+
 def _fraction(expr, gens: dict, ring) -> tuple:
     """``expr`` as a numerator and a denominator in ``ring`` (polynomials over ℤ in the
     atoms ``gens``), built by the ring's arithmetic node by node (the expression tree is

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from ...symbolic import zero
 from ...symbolic.declarations import parameter_symbol
 from .parameters import PHYSICAL
 from .physics import Loop
@@ -56,8 +57,15 @@ def modal_form(lp: Loop) -> Modes:
     modes_sym = sp.Matrix.hstack(*[sigma * sp.Matrix([a, 1]) / (sp.sqrt(M) * di)
                                    for a, di, sigma in zip(shape_a, d_sym, orientation)])
 
+    # Vieta's W1 + W2 = −a1/a2 and W1 W2 = a0/a2, with W1 eliminated from the product.
+    vieta = [a2 * (roots[0] + roots[1]) + a1, a2 * roots[1]**2 + a1 * roots[1] + a0]
+
     def vanishes(expr) -> bool:
-        """``expr`` = 0 for W1, W2 the two roots of det(K − w M)."""
+        """``expr`` = 0 for W1, W2 the two roots of det(K − w M): in the polynomial ring, the
+        square roots and W1, W2 reduced modulo their relations (:func:`~derive.symbolic.zero.vanishes_at_roots`);
+        where that does not prove it, cancelled, then by Vieta's formulas or modulo det(K − w M)."""
+        if zero.vanishes_at_roots(expr, roots, vieta, (m, M, k, ks)):
+            return True
         num = sp.expand(sp.fraction(sp.cancel(sp.together(expr)))[0])
         present = [r for r in roots if num.has(r)]
         if len(present) == 1:
