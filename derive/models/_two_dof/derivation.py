@@ -35,8 +35,10 @@ class Physics:
     # (both in the modal symbols; modal_values gives them in m, M, k, k_s)
 
     def modal_values(self, expr):
-        """``expr`` (in ω_n1, ω_n2, d_1, d_2 and the parameters) in m, M, k, k_s only."""
-        return expr.subs(self.modal) if hasattr(expr, "subs") else expr
+        """``expr`` (in ω_n1, ω_n2, d_1, d_2 and the parameters) in m, M, k, k_s only. The modal
+        symbols replaced all at once (xreplace: their values are free of them; the same
+        expressions as subs, without its rebuild per symbol)."""
+        return expr.xreplace(self.modal) if hasattr(expr, "xreplace") else expr
 
 
 def formulas(lp: Loop, md: Modes) -> list[Formula]:
