@@ -117,13 +117,14 @@ def bands(ph: two_dof.Physics, ch: Characteristic) -> Bands:
     D = d0_m + (P - 1) * n_m * sp.exp(-lam * tau)
     sensitivity = []
     for wi in (om1, om2):
-        dl = (-sp.diff(D, P) / sp.diff(D, lam)).subs(P, 1).subs(lam, sp.I * wi)
-        re_dl = sp.expand_complex(sp.re(sp.expand(dl)))
-        # Factored, the quotient keeps sin² + cos² of ω_ni τ as a factor: it is 1 (what simplify
-        # gives, without its search); simplify only where a cosine is left.
-        pythagoras = {sp.sin(wi * tau)**2 + sp.cos(wi * tau)**2: 1}
-        factored = sp.factor(re_dl).xreplace(pythagoras)
-        re_dl = factored if not factored.has(sp.cos) else sp.simplify(re_dl)
-        sensitivity.append(re_dl)
+        # dλ/dP = c e^{−iω_ni τ} with c = −N(iω_ni)/D0′(iω_ni) free of τ: Re = Re c cos + Im c sin,
+        # the real part of the quotient without its denominator |e^{iω_ni τ}|² = sin² + cos²,
+        # which factor kept as a factor of the expanded real part (and replaced by 1 then).
+        c = sp.cancel((-sp.diff(D, P) * sp.exp(lam * tau) / sp.diff(D, lam)).subs(P, 1).subs(lam, sp.I * wi))
+        re_c, im_c = c.as_real_imag()
+        factored = sp.factor(sp.expand(re_c * sp.cos(wi * tau) + im_c * sp.sin(wi * tau)))
+        # simplify (of the real part of the quotient, as before) only where a cosine is left.
+        sensitivity.append(factored if not factored.has(sp.cos) and not c.has(tau) else sp.simplify(
+            sp.expand_complex(sp.re(sp.expand((-sp.diff(D, P) / sp.diff(D, lam)).subs(P, 1).subs(lam, sp.I * wi))))))
     return Bands(no_delay=no_delay, quadratic=(c2, c1, c0), mu_disc=mu_disc, mu_squares=mu_squares, D=D,
                  sensitivity=sensitivity, band_rule=[sp.sign(e) for e in sensitivity])
