@@ -66,13 +66,17 @@ def lag(sc: Scaled) -> Lag:
     fstar = edge.xreplace({A_: a_, B_: b_, C_: c_})
     root_branch = edge.args[0][0]
     # The root moved to the numerator on the symbols, (-B + sqrt(B^2 - 4AC))/(2A) (radsimp: the
-    # same function where A C != 0, so the same expansion), its radicand expanded at beta = 0,
-    # spares nseries the series of a quotient by B + sqrt(B^2 - 4AC). The series is a Laurent
+    # same function where A C != 0, so the same expansion), a + b sqrt(B^2 - 4AC); at beta = 0
+    # a and b are Laurent polynomials in tau (A0 is a monomial) and the radicand a polynomial:
+    # the binomial series of the root (expansion.root_terms_below). The series is a Laurent
     # polynomial, whose expanded form is unique.
     discriminant = sp.sqrt(B_**2 - 4 * A_ * C_)
-    rationalized = sp.radsimp(root_branch).xreplace(
-        {discriminant: sp.sqrt(sp.expand(b0_**2 - 4 * a0_ * c0_)), A_: a0_, B_: b0_, C_: c0_})
-    fstar_asym = sp.expand(expansion.terms_below(rationalized, tau, 1))
+    rationalized = sp.expand(sp.radsimp(root_branch))
+    b_root = rationalized.coeff(discriminant)
+    at_zero = {A_: a0_, B_: b0_, C_: c0_}
+    fstar_asym = sp.expand(expansion.root_terms_below(
+        sp.expand((rationalized - b_root * discriminant).xreplace(at_zero)), sp.expand(b_root.xreplace(at_zero)),
+        sp.expand(b0_**2 - 4 * a0_ * c0_), tau, 1))
 
     # tau = 0: P3 and its Hurwitz minor Delta2 (21)-(22).
     p3 = [sp.expand(c.subs(tau, 0)) for c in coeffs[1:]]
