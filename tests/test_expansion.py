@@ -34,3 +34,14 @@ def test_root_terms_below_and_root_limit_give_series_and_limit_values():
     for expr, var, point in limits:
         assert sp.cancel(root_limit(expr, var, point) - sp.limit(expr, var, point)) == 0, expr
     assert root_limit(sp.sqrt(x**2 + a) - a * x, x, sp.oo) is None   # infinite
+
+
+def test_root_terms_below_of_drill_shaped_roots_gives_the_series():
+    """a + b √r with a, b Laurent polynomials and r a polynomial in x, as drill's (26) at β = 0:
+    the expanded terms of the series (a Laurent polynomial's expanded form is unique)."""
+    x, a, b = sp.symbols("x a b", positive=True)
+    cases = [(-b / x + a, 1 / (2 * x), a**2 + x + 3 * x**2, 1), (x, x**-2, 4 + a * x - x**3, 2),
+             (1 / x, a / x**2, b**2 + b * x**2, 0)]
+    for a_, b_, r, n in cases:
+        series = sp.expand(sp.series(a_ + b_ * sp.sqrt(r), x, 0, n).removeO())
+        assert sp.expand(root_terms_below(a_ + b_ * sp.sqrt(r), x, n)) == series, (a_, b_, r, n)

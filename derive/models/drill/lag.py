@@ -62,13 +62,21 @@ def lag(sc: Scaled) -> Lag:
     a0_, b0_, c0_ = (sp.expand(e.subs(at0)) for e in (a_, b_, c_))
     A_, B_, C_ = ABC
     edge = criteria.stable_edge_of_quadratic(A_, B_, C_)
-    fstar = edge.subs({A_: a_, B_: b_, C_: c_}, simultaneous=True)
+    # A, B, C are symbols and a_, b_, c_ free of them: replaced all at once (the same Piecewise as subs).
+    fstar = edge.xreplace({A_: a_, B_: b_, C_: c_})
     root_branch = edge.args[0][0]
-    # The root moved to the numerator (radsimp, then cancel: the same function of tau,
-    # so the same expansion) spares nseries the series of a quotient by B + sqrt(B^2 - 4AC).
-    rationalized = sp.cancel(sp.radsimp(root_branch.subs({A_: a0_, B_: b0_, C_: c0_})))
-    series = expansion.terms_below(rationalized, tau, 1)
-    fstar_asym = sp.expand(sp.simplify(series))
+    # The root moved to the numerator on the symbols, (-B + sqrt(B^2 - 4AC))/(2A) (radsimp: the
+    # same function where A C != 0, so the same expansion), a + b sqrt(B^2 - 4AC); at beta = 0
+    # a and b are Laurent polynomials in tau (A0 is a monomial) and the radicand a polynomial:
+    # the exact Laurent series of the root (expansion.root_terms_below). The series is a Laurent
+    # polynomial, whose expanded form is unique.
+    discriminant = sp.sqrt(B_**2 - 4 * A_ * C_)
+    rationalized = sp.expand(sp.radsimp(root_branch))
+    b_root = rationalized.coeff(discriminant)
+    at_zero = {A_: a0_, B_: b0_, C_: c0_}
+    a_part, b_part = (sp.expand(e.xreplace(at_zero)) for e in (rationalized - b_root * discriminant, b_root))
+    fstar_asym = sp.expand(expansion.root_terms_below(a_part + b_part * sp.sqrt(sp.expand(b0_**2 - 4 * a0_ * c0_)),
+                                                      tau, 1))
 
     # tau = 0: P3 and its Hurwitz minor Delta2 (21)-(22).
     p3 = [sp.expand(c.subs(tau, 0)) for c in coeffs[1:]]

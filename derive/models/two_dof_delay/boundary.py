@@ -58,7 +58,7 @@ def curves(ph: two_dof.Physics, ch: Characteristic) -> Curves:
     integer_n = sp.Symbol("n", integer=True, nonnegative=True)
     (d0_m, n_m, _), (d0_p, n_p, _) = ch.modal, ch.phys
     on_axis = {lam: sp.I * omega}
-    charfun_modal = sp.expand(ch.k_modal.det().subs(on_axis))
+    charfun_modal = sp.expand(ch.det_modal.subs(on_axis))
 
     def parts(d0, nn):
         value = sp.expand(d0.subs(on_axis) + (P - 1) * nn.subs(on_axis) * sp.exp(-sp.I * omega * tau))
@@ -90,7 +90,7 @@ def curves(ph: two_dof.Physics, ch: Characteristic) -> Curves:
     den_modal = sp.fraction(sp.together(p_n_modal))[1]
     modal_asym = sp.solve(sp.expand(den_modal), omega**2)
     modal_asym_check = zero.vanishes_with_square_roots(ph.modal_values(modal_asym[0]) - k / m) if modal_asym else False
-    static = sp.solve(sp.factor(ch.k_phys.det().subs(lam, 0)), P)
+    static = sp.solve(sp.factor(ch.det_phys.subs(lam, 0)), P)
     d0_zeros_modal = sp.factor(d0_m.subs(lam, sp.I * omega))
     return Curves(charfun_modal=charfun_modal, re_p=re_p, im_p=im_p, im_factors=im_factors, tau_n=tau_n,
                   on_sin_zero=on_sin_zero, p_n_modal=p_n_modal, p_n_phys=p_n_phys, p_n_value=1 + p_n_phys,
@@ -108,7 +108,7 @@ def bands(ph: two_dof.Physics, ch: Characteristic) -> Bands:
     lam = charpoly.LAMBDA
     d0_m, n_m, _ = ch.modal
     mu = sp.Symbol("mu")
-    quadratic = sp.Poly(sp.expand(ch.k_phys.det().subs(tau, 0)).subs(lam, sp.sqrt(mu)), mu)
+    quadratic = sp.Poly(sp.expand(ch.det_phys.subs(tau, 0)).subs(lam, sp.sqrt(mu)), mu)
     c2, c1, c0 = quadratic.all_coeffs()
     no_delay = sp.factor(c0 / (k * ks))
     mu_disc = sp.expand(c1**2 - 4 * c2 * c0)
@@ -117,13 +117,14 @@ def bands(ph: two_dof.Physics, ch: Characteristic) -> Bands:
     D = d0_m + (P - 1) * n_m * sp.exp(-lam * tau)
     sensitivity = []
     for wi in (om1, om2):
-        dl = (-sp.diff(D, P) / sp.diff(D, lam)).subs(P, 1).subs(lam, sp.I * wi)
-        re_dl = sp.expand_complex(sp.re(sp.expand(dl)))
-        # Factored, the quotient keeps sin² + cos² of ω_ni τ as a factor: it is 1 (what simplify
-        # gives, without its search); simplify only where a cosine is left.
-        pythagoras = {sp.sin(wi * tau)**2 + sp.cos(wi * tau)**2: 1}
-        factored = sp.factor(re_dl).xreplace(pythagoras)
-        re_dl = factored if not factored.has(sp.cos) else sp.simplify(re_dl)
-        sensitivity.append(re_dl)
+        # dλ/dP = c e^{−iω_ni τ} with c = −N(iω_ni)/D0′(iω_ni) free of τ: Re = Re c cos + Im c sin,
+        # the real part of the quotient without its denominator |e^{iω_ni τ}|² = sin² + cos²,
+        # which factor kept as a factor of the expanded real part (and replaced by 1 then).
+        c = sp.cancel((-sp.diff(D, P) * sp.exp(lam * tau) / sp.diff(D, lam)).subs(P, 1).subs(lam, sp.I * wi))
+        re_c, im_c = c.as_real_imag()
+        factored = sp.factor(sp.expand(re_c * sp.cos(wi * tau) + im_c * sp.sin(wi * tau)))
+        # simplify (of the real part of the quotient, as before) only where a cosine is left.
+        sensitivity.append(factored if not factored.has(sp.cos) and not c.has(tau) else sp.simplify(
+            sp.expand_complex(sp.re(sp.expand((-sp.diff(D, P) / sp.diff(D, lam)).subs(P, 1).subs(lam, sp.I * wi))))))
     return Bands(no_delay=no_delay, quadratic=(c2, c1, c0), mu_disc=mu_disc, mu_squares=mu_squares, D=D,
                  sensitivity=sensitivity, band_rule=[sp.sign(e) for e in sensitivity])
