@@ -22,7 +22,7 @@ from ..domains import DOMAINS, domain, number
 from ..statuses import Status
 from ..symbolic.declarations import Crossing, Derivation, Function, GainDelay, Search
 from ..symbolic.scalar import REAL_CONSTANTS
-from . import double_double, records, shares, tails
+from . import double_double, ordering, records, shares, tails
 from .backends import BACKENDS, Backend
 from .backends.c import firmware
 from .backends.c.printer import C_MATH, work_code
@@ -836,7 +836,13 @@ def environment(templates: Path) -> jinja2.Environment:
 
 
 def render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, str]:
-    """Every generated file of one model, in every backend: relative path -> text."""
+    """Every generated file of one model, in every backend: relative path -> text (SymPy's
+    canonical order counting nodes once, :func:`.ordering.remembered_node_counts`)."""
+    with ordering.remembered_node_counts():
+        return _render_model(derivation, env)
+
+
+def _render_model(derivation: Derivation, env: jinja2.Environment) -> dict[str, str]:
     spec = derivation.spec
     parameters = {p.name: p for p in spec.parameters}
     edges = {s.edge for s in derivation.searches}
