@@ -13,6 +13,7 @@ import errno
 import functools
 import gc
 import glob
+import importlib
 import os
 import shutil
 import stat
@@ -62,15 +63,26 @@ count; at the default the collector traverses the caches' live objects in about 
 52 CPU s of a cold generate under load, at this threshold in about 100 runs, 1.1 s."""
 
 
+def _in_given_order(facts: list) -> None:
+    """SymPy's shuffle of the facts an assumption query checks next, as the identity."""
+
+
 @contextlib.contextmanager
-def _fewer_collections():
-    """:data:`COLLECTOR_THRESHOLD` inside, the caller's thresholds again after."""
-    before = gc.get_threshold()
+def _build_settings():
+    """While rendering: :data:`COLLECTOR_THRESHOLD`, and SymPy's assumption queries check the
+    facts in their given order instead of shuffling them (``sympy.core.assumptions.shuffle``, a
+    generator unseeded per process: half a million shuffles, about 0.65 of 28 CPU s of a cold
+    generate). The order is one SymPy could draw; every query's answer is the same for every order,
+    which is why the output is byte-identical from run to run. The caller's settings again after."""
+    assumptions = importlib.import_module("sympy.core.assumptions")  # the module; sympy.core.assumptions is a function
+    before, shuffle = gc.get_threshold(), assumptions.shuffle
     gc.set_threshold(*COLLECTOR_THRESHOLD)
+    assumptions.shuffle = _in_given_order
     try:
         yield
     finally:
         gc.set_threshold(*before)
+        assumptions.shuffle = shuffle
 
 
 @functools.cache
@@ -82,7 +94,7 @@ def _rendered(templates: str, model_file: str | None) -> tuple[tuple[str, Conten
         raise ValueError(f"generate and check need the build dependencies ({error.name} is not installed): "
                          "pip install 'forcestab[generate]'") from None
     sources = outputs.file_sources(model_file) if model_file else None
-    with _fewer_collections():
+    with _build_settings():
         return tuple(outputs.render_all(Path(templates), sources).items())
 
 
