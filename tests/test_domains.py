@@ -1,11 +1,11 @@
-"""The accurate-domain relations (derive.domains._compared) as SymPy evaluates them, for every
+"""The accurate-domain relations (derive.symbolic.ranges._compared) as SymPy evaluates them, for every
 assumption set of a parameter's symbol and bounds of each sign."""
 from fractions import Fraction
 
 import pytest
 import sympy as sp
 
-from derive import domains
+from derive.symbolic import ranges
 
 BOUNDS = ("-700", "-1", "-0.001", "0", "1e-06", "0.001", "1", "700", "1000000")
 
@@ -17,5 +17,5 @@ def test_compared_as_sympy(extra, op):
     for text in BOUNDS:
         bound = Fraction(text)
         expected = x >= bound if op == ">=" else x <= bound
-        found = domains._compared(x, op, bound)
+        found = ranges._compared(x, op, bound)
         assert found == expected and sp.srepr(found) == sp.srepr(expected), (extra, op, text)

@@ -14,6 +14,7 @@ import sympy as sp
 from .. import gain_delay, search
 from ..domains import DOMAINS, Range, check_value, domain
 from ..manifest import DECLARED_KINDS, KINDS
+from . import ranges
 from .zero import is_zero
 
 
@@ -131,7 +132,7 @@ class Accuracy:
         conditions (double None): its ranges of inputs without a double one, its bounds."""
         def ranged(n, real):
             r = self.range(n, real)
-            return Constraint(r.relation(symbols[n]), r.text(n)) if r is not None else None
+            return Constraint(ranges.relation(r, symbols[n]), r.text(n)) if r is not None else None
 
         shared = tuple((ranged(n, "double"), ranged(n, "float")) for n in inputs if n in self.ranges)
         alone = tuple((None, ranged(n, "float")) for n in inputs if n in self.float_ranges and n not in self.ranges)
