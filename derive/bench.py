@@ -522,12 +522,17 @@ def run(models: list[str] | None, count: int, output: str | None, quick: bool = 
     return path
 
 
+COLD_RUNS = 3
+"""How many cold runs of every built-in model :func:`generate_cpu` takes the median of."""
+
+
 def generate_cpu() -> dict:
     """CPU seconds of ``forcestab generate --out <temporary folder>``: ``warm`` with an unchanged
-    derivation cache (the second of two runs), ``cold`` of every built-in model and ``own`` of the
-    slowest worked example model file (``own_model`` names it), both derived afresh
-    (``--no-cache``, ``FORCESTAB_DERIVATION_CACHE=0``). The cold runs need the build dependencies
-    (``[generate]``); without them they are None."""
+    derivation cache (the second of two runs), ``cold`` of every built-in model (the median of
+    :data:`COLD_RUNS` runs, each with its own hash seed: one run on a shared host varies by about
+    ±10 %) and ``own`` of the slowest worked example model file (``own_model`` names it), both
+    derived afresh (``--no-cache``, ``FORCESTAB_DERIVATION_CACHE=0``); ``cold_runs`` lists the cold
+    runs. The cold runs need the build dependencies (``[generate]``); without them they are None."""
     import importlib.util
     import os
     import sys
@@ -539,7 +544,8 @@ def generate_cpu() -> dict:
         if not all(importlib.util.find_spec(m) for m in ("sympy", "jinja2", "matplotlib", "casadi")):
             return found
         cold = {**os.environ, "FORCESTAB_DERIVATION_CACHE": "0"}
-        found["cold"] = _child_cpu(command + ["--no-cache"], cold)
+        found["cold_runs"] = [_child_cpu(command + ["--no-cache"], cold) for _ in range(COLD_RUNS)]
+        found["cold"] = float(np.median(found["cold_runs"]))
         own = {}
         for example in sorted(locations.examples().glob("*.py")):
             own[example.stem] = _child_cpu([sys.executable, "-m", "derive.cli", "generate", "--no-cache", "--model",
@@ -560,8 +566,10 @@ def summary(results: dict, started: dict | None, extra: dict) -> list[str]:
                   f"÷ {1e3 * base:.0f} ms | {started['ratio'][name]:.2f} | ≤ {target:g} |"
                   for name, target in started["target"].items()]
     generate = extra.get("generate") or {}
-    for key, label, target in (("warm", "derivation cache unchanged", 5), ("cold", "cold, every built-in model", 30),
-                               ("own", "cold, the slowest example model file", 5)):
+    rows = (("warm", "derivation cache unchanged", 5),
+            ("cold", f"cold, every built-in model (median of {COLD_RUNS} runs)", 30),
+            ("own", "cold, the slowest example model file", 5))
+    for key, label, target in rows:
         value = generate.get(key)
         shown = f"{value:.1f} CPU s" if value is not None else ("full run only" if not generate else "needs [generate]")
         name = f" ({generate['own_model']})" if key == "own" and generate.get("own_model") else ""

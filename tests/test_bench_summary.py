@@ -26,14 +26,14 @@ def test_summary_names_the_ratios():
     text = "\n".join(bench.summary(results, started, extra))
     assert "| `forcestab eval` ÷ `python -c \"import numpy\"` (CPU) | 300 ms ÷ 200 ms | 1.50 | ≤ 2 |" in text
     assert "| `forcestab generate`, derivation cache unchanged | 4.2 CPU s | — | ≤ 5 CPU s |" in text
-    assert "| `forcestab generate`, cold, every built-in model | 28.0 CPU s | — | ≤ 30 CPU s |" in text
+    assert "| `forcestab generate`, cold, every built-in model (median of 3 runs) | 28.0 CPU s | — | ≤ 30 CPU s |" in text
     assert "| `forcestab generate`, cold, the slowest example model file (force_pi_sampled) | 4.5 CPU s |" in text
     assert "median of 2 points) | — | 0.5 | < 1 |" in text
     assert "| 25.0 ÷ 40.0 ns | 1.60× faster |" in text
     assert "| chart drill lag: C verdict ÷ decider (points/s) | 3e+03 ÷ 100 | 30× |" in text
     assert "| 150 ÷ 50 ms | 3× |" in text
     quick = "\n".join(bench.summary({}, None, {"generate": None}))
-    assert "not run" in quick and "| `forcestab generate`, cold, every built-in model | full run only |" in quick
+    assert "not run" in quick and "| `forcestab generate`, cold, every built-in model (median of 3 runs) | full run only |" in quick
 
 
 def test_rates_count_undecided_points(monkeypatch):
