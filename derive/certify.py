@@ -137,17 +137,14 @@ def _escalate(decide_at, rtol: float) -> Certified:
     undecided result says that the quantity lies on the boundary."""
     why = (f"contains 0 within the declared accuracy rtol = {rtol:.3g}" if rtol > 0
            else "contains 0 (on the boundary)")
+    from . import balls
     flint = _flint()
-    saved = flint.ctx.prec
-    try:
-        for bits in PRECISIONS:
-            flint.ctx.prec = bits
+    for bits in PRECISIONS:
+        with balls.precision(bits):
             result = decide_at(flint, bits, why)
-            if result.stable is not None:
-                return result
-        return result
-    finally:
-        flint.ctx.prec = saved
+        if result.stable is not None:
+            return result
+    return result
 
 
 def _radius(values, rtol: float) -> float:
@@ -297,23 +294,19 @@ def _escalate_exact(evaluate, decide_at, precisions=PRECISIONS) -> Certified | N
     decide) or the function is not straight-line code."""
     from . import balls
     flint = _flint()
-    saved = flint.ctx.prec
     result = None
-    try:
-        for bits in precisions:
-            try:
-                outputs = evaluate(bits)
-            except balls.Ambiguous:
-                continue
-            except balls.NotStraightLine:
-                return None
-            flint.ctx.prec = bits
+    for bits in precisions:
+        try:
+            outputs = evaluate(bits)
+        except balls.Ambiguous:
+            continue
+        except balls.NotStraightLine:
+            return None
+        with balls.precision(bits):
             result, final = decide_at(flint, outputs, bits)
-            if final:
-                return result
-        return result
-    finally:
-        flint.ctx.prec = saved
+        if final:
+            return result
+    return result
 
 
 def _scale(flint, values) -> object:

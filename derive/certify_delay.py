@@ -505,14 +505,11 @@ def pade_exact(evaluate, taus, m: int, n: int, size: int) -> Certified | None:
     delayed = sum(1 for tau in taus if tau != 0.0)
 
     def realization(bits, then):
+        from . import balls
         outputs = evaluate(bits)
-        saved = flint.ctx.prec
-        flint.ctx.prec = bits
-        try:
+        with balls.precision(bits):
             a0, mats, delays = _folded(flint, outputs, list(taus))
             return then(_realization(flint, a0, mats, delays, m, n) if mats else flint.arb_mat([list(r) for r in a0]))
-        finally:
-            flint.ctx.prec = saved
 
     def coefficients(bits):
         poly = realization(bits, lambda matrix: matrix.charpoly())

@@ -563,10 +563,8 @@ def cover(evaluate: Callable[[object, int], list], kind: str, lo: float, hi: flo
     a window beyond a change is still found."""
     from . import balls
     flint = _flint()
-    saved = flint.ctx.prec
-    flint.ctx.prec = BITS
     stack, used, deepest, left, budget = [(lo, hi, 0)], 0, 0, None, Budget(BOUNDARY_BUDGET)
-    try:
+    with balls.precision(BITS):
         try:
             start = _start_stable(flint, evaluate, kind, lo, pade, taus)
         except balls.NotStraightLine as error:
@@ -607,8 +605,6 @@ def cover(evaluate: Callable[[object, int], list], kind: str, lo: float, hi: flo
                 left = left or ((a, b), f"[{a!r}, {b!r}] is left undecided at {cap} ({why})")
                 continue
             stack.extend([(mid, b, depth + 1), (a, mid, depth + 1)])
-    finally:
-        flint.ctx.prec = saved
     if stack:
         a, b, _ = stack[-1]
         left = left or ((a, b), f"[{a!r}, {b!r}] is left undecided at the piece count cap"

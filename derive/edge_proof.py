@@ -179,15 +179,12 @@ def prove(evaluate, delays: list[tuple[float | None, bool]], omega: float, t: fl
     (:func:`derive.balls.slope_evaluator`); ``delays``: per delayed matrix (fixed τ, False)
     or (None, True) for the swept delay τ = t."""
     from . import balls
-    flint = _flint()
     if not (omega > 0 and math.isfinite(omega) and math.isfinite(t) and t != 0):
         return None, f"no crossing pair to prove at omega = {omega:.6g} (a real root crosses, or none)"
     condition = _Condition(evaluate, delays)
-    saved = flint.ctx.prec
     why = "the Krawczyk test failed on every box"
-    try:
-        for bits in PRECISIONS:
-            flint.ctx.prec = bits
+    for bits in PRECISIONS:
+        with balls.precision(bits):
             try:
                 start = _newton(condition, omega, t)
             except (balls.Ambiguous, ZeroDivisionError, ValueError) as error:
@@ -211,6 +208,4 @@ def prove(evaluate, delays: list[tuple[float | None, bool]], omega: float, t: fl
                 return Crossing(_down(k_t.lower()), _up(k_t.upper()), _down(k_omega.lower()), _up(k_omega.upper()),
                                 _down(rate.lower()) if proven else None, _up(rate.upper()) if proven else None,
                                 bits), ""
-    finally:
-        flint.ctx.prec = saved
     return None, why
